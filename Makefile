@@ -1,0 +1,34 @@
+# Wallbuilder: the two set-up commands are `make run` and `make test`.
+# Each creates .venv when missing and installs the project into it.
+VENV   := .venv
+PY     := $(VENV)/bin/python
+WB     := $(VENV)/bin/wallbuilder
+STAMP  := $(VENV)/.installed
+TSTAMP := $(VENV)/.installed-test
+
+.PHONY: run test bench install clean
+
+$(STAMP): pyproject.toml
+	test -x $(PY) || python3 -m venv $(VENV)
+	$(PY) -m pip install -q --upgrade pip
+	$(PY) -m pip install -q -e .
+	touch $@
+
+$(TSTAMP): pyproject.toml $(STAMP)
+	$(PY) -m pip install -q -e '.[test]'
+	touch $@
+
+install: $(STAMP)
+
+run: $(STAMP)
+	$(WB) materials load
+	$(WB) plan data/walls/house.json
+
+test: $(TSTAMP)
+	$(VENV)/bin/pytest
+
+bench: $(STAMP)
+	$(PY) benchmarks/run_all.py
+
+clean:
+	rm -rf var .pytest_cache .hypothesis
