@@ -42,3 +42,9 @@ class UnreachableError(MotionError):
     def __init__(self, message: str, *, reason: str = "outside_reach", path: str | None = None) -> None:
         super().__init__(message, path=path)
         self.reason = reason
+
+
+class Cancelled(WallbuilderError):
+    """The caller asked a long operation to stop (a cancelled job)."""
+
+    code = "cancelled"

@@ -15,3 +15,17 @@ def report(progress: Optional[Progress], stage: str, done: int, total: int) -> N
     """Call ``progress`` if one was given."""
     if progress is not None:
         progress(stage, done, total)
+
+
+Cancel = Callable[[], bool]
+
+
+def check_cancel(cancel: Optional[Cancel], where: str = "") -> None:
+    """Raise :class:`motion.errors.Cancelled` if ``cancel()`` says so.
+
+    Long operations accept ``cancel: Cancel | None`` and call this between stages and items.
+    """
+    if cancel is not None and cancel():
+        from motion.errors import Cancelled
+
+        raise Cancelled(f"cancelled{' during ' + where if where else ''}")
