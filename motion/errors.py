@@ -48,3 +48,9 @@ class Cancelled(WallbuilderError):
     """The caller asked a long operation to stop (a cancelled job)."""
 
     code = "cancelled"
+
+
+class RobotDescriptionError(MotionError):
+    """The robot description (data/robots/*.yaml) is invalid; ``path`` names the field."""
+
+    code = "robot_description_invalid"

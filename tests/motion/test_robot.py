@@ -1,0 +1,71 @@
+"""The robot description loads, is complete, and every invalid field is named in the error."""
+from __future__ import annotations
+
+import copy
+import math
+
+import numpy as np
+import pytest
+import yaml
+
+from motion.errors import RobotDescriptionError
+from motion.robot import DEFAULT_PATH, load_robot, parse_robot
+
+
+@pytest.fixture(scope="module")
+def doc() -> dict:
+    return yaml.safe_load(DEFAULT_PATH.read_text(encoding="utf-8"))
+
+
+def test_default_robot_loads_complete() -> None:
+    r = load_robot()
+    a = r.arm
+    assert a.joint_limits.shape == (5, 2)
+    assert math.isclose(a.k, (a.L + a.l) / a.l)
+    assert np.all(a.v_max > 0) and np.all(a.a_max > 0) and np.all(a.j_max > 0)
+    assert np.all(a.resolution > 0) and np.all(a.resolution < 1e-4)
+    assert 1.4 <= r.platform.length <= 1.8 and 1.0 <= r.platform.width <= 1.4
+    assert len(r.platform.driven_wheels) == 2 and r.platform.encoder_wheel.driven is False
+    (x1, y1), (x2, y2) = (w.position for w in r.platform.driven_wheels)
+    assert x1 * x2 < 0 and y1 * y2 < 0  # diagonal
+    assert r.leveling.positions.shape == (4, 2) and len(r.leveling.inclinometers) == 2
+    assert set(r.drives) >= {"keb", "ls600"}
+    assert r.drives["ls600"].speed_ripple > r.drives["keb"].speed_ripple
+    assert r.control.servo_period == 0.001
+    assert {g: len(v.axes) for g, v in r.control.groups.items()} == {"arm": 5, "vehicle": 3, "leveling": 4}
+    assert r.sensors.laser.mount_height > 0
+    assert r.gripper.opening_max > r.gripper.opening_min
+
+
+@pytest.mark.parametrize(
+    "mutate, path",
+    [
+        (lambda d: d["arm"]["joints"][2].__setitem__("v_max", -1.0), "arm.joints[2].v_max"),
+        (lambda d: d["arm"]["joints"][1].__setitem__("max", -0.5), "arm.joints[1].max"),
+        (lambda d: d["arm"]["linkage"].pop("l"), "arm.linkage.l"),
+        (lambda d: d["arm"]["joints"][0].__setitem__("drive", "siemens"), "arm.joints[0].drive"),
+        (lambda d: d["platform"].__setitem__("mass", "heavy"), "platform.mass"),
+        (lambda d: d["platform"]["wheels"].__setitem__("driven", ["front_left", "front_right"]), "platform.wheels.driven"),
+        (lambda d: d["leveling"]["actuators"].pop("rear_left"), "leveling.actuators"),
+        (lambda d: d["control"]["groups"]["arm"].__setitem__("kp", [1.0, 2.0]), "control.groups.arm.kp"),
+        (lambda d: d["drives"].pop("ls600"), "drives.ls600"),
+        (lambda d: d["sensors"]["laser"].pop("max_range"), "sensors.laser.max_range"),
+        (lambda d: d["gripper"].__setitem__("opening_max", 0.01), "gripper.opening_max"),
+        (lambda d: d["arm"]["linkage"].__setitem__("l", 0.2), "arm.joints[1].max"),  # stretched
+    ],
+)
+def test_invalid_field_is_named(doc: dict, mutate, path: str) -> None:
+    bad = copy.deepcopy(doc)
+    mutate(bad)
+    with pytest.raises(RobotDescriptionError) as info:
+        parse_robot(bad)
+    assert info.value.path == path, str(info.value)
+
+
+def test_unreadable_and_invalid_yaml(tmp_path) -> None:
+    with pytest.raises(RobotDescriptionError):
+        load_robot(tmp_path / "missing.yaml")
+    p = tmp_path / "bad.yaml"
+    p.write_text("arm: [1, 2\n")
+    with pytest.raises(RobotDescriptionError):
+        load_robot(p)
