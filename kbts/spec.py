@@ -1,0 +1,581 @@
+"""The wall-plan format ``wallbuilder/plan@1``: validation, unit conversion, catalogue checks.
+
+A plan document (JSON, see issue 2 §2 and ``wallbuilder schema``) goes through
+:func:`parse_plan`, which
+
+1. checks ``units`` ("mm" or "m") and converts every length to metres (yaw angles are radians
+   in every unit system and are not converted);
+2. resolves ``defaults`` into every wall (each :class:`Wall` has its own brick, mortar, bond,
+   thickness, bed_joint, head_joint and head_joint_tolerance);
+3. validates types and signs with the pydantic models below, translating the first pydantic
+   error into a :class:`kbts.errors.PlanError` whose ``path`` is the JSON path of the field
+   (``walls[2].openings[0].width``);
+4. runs the structural checks that need no catalogue: zero-length walls, openings beyond the
+   wall's end or above its height, overlapping openings, duplicate ids.
+
+:func:`check_plan` adds the checks that need the materials catalogue (unknown brick / mortar /
+pallet type with a "did you mean", bond vs thickness, a wall shorter than one brick, joints
+outside the mortar's range).
+
+The models are frozen and hold SI values (metres, radians). Constructing them directly takes
+metres; only :func:`parse_plan` converts units. Frames: the site frame, x and y on the floor, z up;
+a wall runs from ``start`` to ``end`` (its centre line), ``base_z`` is the underside of its
+first bed joint; opening ``offset`` is measured along the wall from ``start`` to the opening's
+near side, ``sill`` and ``head`` are heights above ``base_z``.
+"""
+from __future__ import annotations
+
+import copy
+import difflib
+import math
+from typing import TYPE_CHECKING, Any, Iterable, Literal, Optional
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from kbts.errors import PlanError
+
+if TYPE_CHECKING:  # pragma: no cover
+    from kbts.catalog import Catalog
+
+SCHEMA_ID = "wallbuilder/plan@1"
+UNITS_SCALE = {"mm": 1e-3, "m": 1.0}  # plan unit -> metres
+TOL_LENGTH = 1e-6  # 1 um: slack for mm -> m rounding in geometric comparisons [m]
+TOL_THICKNESS = 2e-3  # 2 mm: wall thickness vs brick length/width for bond checks [m]
+
+Bond = Literal["stretcher", "english", "flemish", "header", "stack"]
+BONDS: tuple[str, ...] = ("stretcher", "english", "flemish", "header", "stack")
+OpeningKind = Literal["door", "window", "opening"]
+Point2 = tuple[float, float]  # (x, y) [m]
+Point3 = tuple[float, float, float]  # (x, y, z) [m]
+Pose2 = tuple[float, float, float]  # (x [m], y [m], yaw [rad])
+
+_WALL_DEFAULTABLE = ("brick", "mortar", "bond", "thickness", "bed_joint", "head_joint", "head_joint_tolerance")
+# Fallbacks when neither the wall nor ``defaults`` gives a value [m].
+_FALLBACKS: dict[str, Any] = {"bond": "stretcher", "bed_joint": 0.010, "head_joint": 0.010, "head_joint_tolerance": 0.002}
+
+_CONFIG = ConfigDict(frozen=True, extra="forbid", allow_inf_nan=False, populate_by_name=True)
+_LEN = "[plan units; metres after loading]"
+
+
+class Opening(BaseModel):
+    """A door, window or plain opening in a wall. Lengths [m]."""
+
+    model_config = _CONFIG
+
+    id: str = Field(min_length=1)
+    kind: OpeningKind = "opening"
+    offset: float = Field(ge=0, description=f"from the wall's start to the opening's near side, along the wall {_LEN}")
+    width: float = Field(gt=0, description=f"clear width along the wall {_LEN}")
+    sill: float = Field(default=0.0, ge=0, description=f"bottom of the opening above base_z (0 for a door) {_LEN}")
+    head: float = Field(gt=0, description=f"top of the opening above base_z {_LEN}")
+
+    @property
+    def end(self) -> float:
+        """Far side of the opening along the wall, ``offset + width`` [m]."""
+        return self.offset + self.width
+
+
+class Wall(BaseModel):
+    """One straight wall, its centre line from ``start`` to ``end``. Lengths [m], angles [rad]."""
+
+    model_config = _CONFIG
+
+    id: str = Field(min_length=1)
+    start: Point2 = Field(description=f"centre line start (x, y) {_LEN}")
+    end: Point2 = Field(description=f"centre line end (x, y) {_LEN}")
+    base_z: float = Field(default=0.0, description=f"underside of the first bed joint {_LEN}")
+    height: float = Field(gt=0, description=f"target wall height above base_z {_LEN}")
+    thickness: float = Field(gt=0, description=f"wall thickness {_LEN}")
+    bond: Bond
+    brick: str = Field(min_length=1, description="brick type id from the catalogue")
+    mortar: str = Field(min_length=1, description="mortar type id from the catalogue")
+    bed_joint: float = Field(ge=0, description=f"bed joint thickness {_LEN}")
+    head_joint: float = Field(ge=0, description=f"nominal head (perpend) joint {_LEN}")
+    head_joint_tolerance: float = Field(ge=0, description=f"allowed head-joint adjustment either way {_LEN}")
+    openings: list[Opening] = Field(default_factory=list)
+
+    @property
+    def length(self) -> float:
+        """Length of the centre line, end to end of masonry [m]."""
+        return math.hypot(self.end[0] - self.start[0], self.end[1] - self.start[1])
+
+    @property
+    def direction(self) -> tuple[float, float]:
+        """Unit vector from start to end (site frame); (1, 0) for a zero-length wall."""
+        n = self.length
+        if n == 0.0:
+            return (1.0, 0.0)
+        return ((self.end[0] - self.start[0]) / n, (self.end[1] - self.start[1]) / n)
+
+    @property
+    def yaw(self) -> float:
+        """Heading of the wall about z, ``atan2(dy, dx)`` [rad]."""
+        return math.atan2(self.end[1] - self.start[1], self.end[0] - self.start[0])
+
+
+class Defaults(BaseModel):
+    """Values every wall inherits unless it gives its own. Lengths [m]."""
+
+    model_config = _CONFIG
+
+    brick: Optional[str] = None
+    mortar: Optional[str] = None
+    bond: Bond = "stretcher"
+    thickness: Optional[float] = Field(default=None, gt=0, description=_LEN)
+    bed_joint: float = Field(default=0.010, ge=0, description=_LEN)
+    head_joint: float = Field(default=0.010, ge=0, description=_LEN)
+    head_joint_tolerance: float = Field(default=0.002, ge=0, description=_LEN)
+
+
+class Obstacle(BaseModel):
+    """Something on site the vehicle must drive around (container, skip, scaffold). [m]"""
+
+    model_config = _CONFIG
+
+    id: str = Field(min_length=1)
+    polygon: list[Point2] = Field(min_length=3, description=f"footprint corners (x, y) {_LEN}")
+    height: float = Field(gt=0, description=_LEN)
+
+
+class Site(BaseModel):
+    """The site around the walls: boundary, laser reflectors, vehicle start, obstacles. [m, rad]"""
+
+    model_config = _CONFIG
+
+    boundary: Optional[list[Point2]] = Field(default=None, min_length=3, description=f"site polygon (x, y) {_LEN}")
+    reflectors: list[Point3] = Field(default_factory=list, description=f"laser reflectors (x, y, z) {_LEN}")
+    start: Optional[Pose2] = Field(default=None, description=f"vehicle start (x, y {_LEN}, yaw [rad])")
+    obstacles: list[Obstacle] = Field(default_factory=list)
+
+
+class PalletSpec(BaseModel):
+    """A brick pallet placed by the engineer. position [m], yaw [rad]."""
+
+    model_config = _CONFIG
+
+    id: str = Field(min_length=1)
+    position: Point2 = Field(description=f"pallet centre (x, y) {_LEN}")
+    yaw: float = Field(default=0.0, description="[rad]")
+    type: str = Field(min_length=1, description="pallet type id from the catalogue")
+    brick: str = Field(min_length=1, description="brick type id on this pallet")
+
+
+class WallPlan(BaseModel):
+    """A validated wall plan in SI units. ``units`` records the document's original unit."""
+
+    model_config = _CONFIG
+
+    schema_: Literal["wallbuilder/plan@1"] = Field(default=SCHEMA_ID, alias="schema")
+    name: str = ""
+    units: Literal["mm", "m"]
+    defaults: Defaults = Field(default_factory=Defaults)
+    site: Site = Field(default_factory=Site)
+    walls: list[Wall] = Field(min_length=1)
+    pallets: Literal["auto"] | list[PalletSpec] = "auto"
+
+    def wall(self, wall_id: str) -> Wall:
+        """The wall with this id (``KeyError`` if none)."""
+        for w in self.walls:
+            if w.id == wall_id:
+                return w
+        raise KeyError(wall_id)
+
+
+# ---------------------------------------------------------------------------------------------
+# Unit conversion on the raw document (structure preserved, so error paths stay the same).
+
+def _is_num(v: Any) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def _scale_value(v: Any, s: float) -> Any:
+    return v * s if _is_num(v) else v
+
+
+def _scale_point(p: Any, s: float, n: int | None = None) -> Any:
+    """Scale the first ``n`` numbers of a point list (all when ``n`` is None)."""
+    if not isinstance(p, (list, tuple)):
+        return p
+    return [(_scale_value(v, s) if (n is None or i < n) else v) for i, v in enumerate(p)]
+
+
+def _scale_points(ps: Any, s: float) -> Any:
+    if not isinstance(ps, (list, tuple)):
+        return ps
+    return [_scale_point(p, s) for p in ps]
+
+
+def _scale_fields(d: Any, s: float, fields: Iterable[str]) -> None:
+    if isinstance(d, dict):
+        for f in fields:
+            if f in d:
+                d[f] = _scale_value(d[f], s)
+
+
+def _to_si(doc: dict, s: float) -> dict:
+    """A deep copy of ``doc`` with every length multiplied by ``s`` (unit -> metres)."""
+    doc = copy.deepcopy(doc)
+    _scale_fields(doc.get("defaults"), s, ("thickness", "bed_joint", "head_joint", "head_joint_tolerance"))
+    site = doc.get("site")
+    if isinstance(site, dict):
+        if "boundary" in site:
+            site["boundary"] = _scale_points(site["boundary"], s)
+        if "reflectors" in site:
+            site["reflectors"] = _scale_points(site["reflectors"], s)
+        if "start" in site:
+            site["start"] = _scale_point(site["start"], s, n=2)
+        if isinstance(site.get("obstacles"), list):
+            for ob in site["obstacles"]:
+                if isinstance(ob, dict):
+                    if "polygon" in ob:
+                        ob["polygon"] = _scale_points(ob["polygon"], s)
+                    _scale_fields(ob, s, ("height",))
+    walls = doc.get("walls")
+    if isinstance(walls, list):
+        for w in walls:
+            if not isinstance(w, dict):
+                continue
+            for f in ("start", "end"):
+                if f in w:
+                    w[f] = _scale_point(w[f], s)
+            _scale_fields(w, s, ("base_z", "height", "thickness", "bed_joint", "head_joint", "head_joint_tolerance"))
+            if isinstance(w.get("openings"), list):
+                for o in w["openings"]:
+                    _scale_fields(o, s, ("offset", "width", "sill", "head"))
+    pallets = doc.get("pallets")
+    if isinstance(pallets, list):
+        for p in pallets:
+            if isinstance(p, dict) and "position" in p:
+                p["position"] = _scale_point(p["position"], s)
+    return doc
+
+
+def _resolve_defaults(doc: dict) -> None:
+    """Fill each wall's defaultable fields from ``defaults`` (then fallbacks), in place."""
+    defaults = doc.get("defaults")
+    if not isinstance(defaults, dict):
+        defaults = {}
+    walls = doc.get("walls")
+    if not isinstance(walls, list):
+        return
+    for w in walls:
+        if not isinstance(w, dict):
+            continue
+        for f in _WALL_DEFAULTABLE:
+            if f not in w or w[f] is None:
+                if defaults.get(f) is not None:
+                    w[f] = defaults[f]
+                elif f in _FALLBACKS:
+                    w[f] = _FALLBACKS[f]
+
+
+# ---------------------------------------------------------------------------------------------
+# Errors: JSON paths and pydantic translation.
+
+def json_path(loc: Iterable[Any]) -> str:
+    """``("walls", 2, "openings", 0, "width")`` -> ``"walls[2].openings[0].width"``."""
+    out = ""
+    for part in loc:
+        if isinstance(part, int):
+            out += f"[{part}]"
+        else:
+            out += ("." if out else "") + str(part)
+    return out
+
+
+def _is_union_tag(part: Any) -> bool:
+    return isinstance(part, str) and ("[" in part or part in {"str", "int", "float", "list", "dict"})
+
+
+def _lookup(doc: Any, loc: Iterable[Any]) -> tuple[bool, Any]:
+    cur = doc
+    for part in loc:
+        try:
+            cur = cur[part]
+        except (KeyError, IndexError, TypeError):
+            return False, None
+    return True, cur
+
+
+def _fmt_input(v: Any) -> str:
+    if isinstance(v, str):
+        return repr(v)
+    if isinstance(v, (dict, list)):
+        s = repr(v)
+        return s if len(s) <= 60 else s[:57] + "..."
+    return repr(v)
+
+
+def _point_shape(loc: tuple) -> str:
+    names = [p for p in loc if isinstance(p, str)]
+    last = names[-1] if names else ""
+    if last == "reflectors":
+        return "[x, y, z]"
+    if names[-2:] == ["site", "start"]:
+        return "[x, y, yaw]"
+    return "[x, y]"
+
+
+def _friendly(err: dict, original: Any, has_original: bool) -> tuple[str, str]:
+    """(code, message) for one pydantic error dict."""
+    t = err["type"]
+    ctx = err.get("ctx") or {}
+    got = f" (got {_fmt_input(original)})" if has_original else ""
+    loc = err["loc"]
+    if t == "missing":
+        if loc and isinstance(loc[-1], int):
+            return "invalid_value", f"too few values: must be {_point_shape(loc[:-1])}"
+        if len(loc) == 3 and loc[0] == "walls" and loc[-1] in _WALL_DEFAULTABLE:
+            return "missing_field", "required field is missing (give it on the wall or in defaults)"
+        return "missing_field", "required field is missing"
+    if t == "extra_forbidden":
+        return "unknown_field", f"unknown field {loc[-1]!r}"
+    if t == "finite_number":
+        return "not_finite", f"must be a finite number{got}"
+    if t in ("greater_than", "greater_than_equal"):
+        bound = ctx.get("gt", ctx.get("ge"))
+        op = ">" if t == "greater_than" else ">="
+        word = "positive" if (t == "greater_than" and bound == 0) else ("non-negative" if bound == 0 else f"{op} {bound}")
+        return "invalid_dimension", f"must be {word}{got}"
+    if t == "literal_error":
+        return "invalid_value", f"must be {ctx.get('expected', 'one of the allowed values')}{got}"
+    if t in ("float_type", "float_parsing", "int_type", "int_parsing"):
+        return "invalid_type", f"must be a number{got}"
+    if t == "string_type":
+        return "invalid_type", f"must be a string{got}"
+    if t in ("list_type", "tuple_type"):
+        return "invalid_type", f"must be a list{got}"
+    if t in ("model_type", "dict_type", "model_attributes_type"):
+        return "invalid_type", f"must be an object{got}"
+    if t == "too_short":
+        if "min_length" in ctx and ctx.get("min_length") == 1:
+            return "invalid_value", "must not be empty"
+        return "invalid_value", f"needs at least {ctx.get('min_length')} items"
+    if t == "too_long":
+        return "invalid_value", f"has too many items (at most {ctx.get('max_length')})"
+    if t == "string_too_short":
+        return "invalid_value", "must not be empty"
+    return "invalid_value", str(err.get("msg", "invalid value"))
+
+
+def plan_error_from_validation(exc: ValidationError, raw: Any) -> PlanError:
+    """The first error of a pydantic ``ValidationError`` as a :class:`PlanError` with its path.
+
+    ``raw`` is the original document (before unit conversion) so that messages quote the
+    values as the user wrote them.
+    """
+    errors = exc.errors(include_url=False)
+    # A union (pallets: "auto" | list) reports one error per branch; keep the branch that
+    # matches the input's type, i.e. drop the literal-branch errors when others exist.
+    non_literal = [e for e in errors if not any(isinstance(p, str) and p.startswith("literal[") for p in e["loc"])]
+    if non_literal:
+        errors = non_literal
+    err = errors[0]
+    loc = tuple(p for p in err["loc"] if not _is_union_tag(p))
+    if err["type"] == "missing" and loc and isinstance(loc[-1], int):
+        loc = loc[:-1]  # a point with too few values: name the point, not the missing slot
+        err = dict(err, loc=err["loc"])
+        code, msg = _friendly(err, None, False)
+        has, original = _lookup(raw, loc)
+        return PlanError(msg + (f" (got {_fmt_input(original)})" if has else ""), code=code, path=json_path(loc))
+    err = dict(err, loc=loc)
+    has, original = _lookup(raw, loc)
+    code, msg = _friendly(err, original, has)
+    return PlanError(msg, code=code, path=json_path(loc) or None)
+
+
+# ---------------------------------------------------------------------------------------------
+# Parsing and structural checks.
+
+def _fmt_len(v: float, units: str) -> str:
+    """A length [m] in the plan's units, for messages."""
+    if units == "mm":
+        return f"{v * 1e3:.6g} mm"
+    return f"{v:.6g} m"
+
+
+def parse_plan(data: Any) -> WallPlan:
+    """Validate a plan document (a dict from JSON) and return it in SI units.
+
+    Raises :class:`PlanError` (with ``path``) for anything malformed; never a pydantic error.
+    """
+    if not isinstance(data, dict):
+        raise PlanError(f"a plan must be a JSON object, got {type(data).__name__}", code="invalid_type", path=None)
+    if "units" not in data:
+        raise PlanError("required field is missing (\"mm\" or \"m\")", code="missing_field", path="units")
+    units = data["units"]
+    if not isinstance(units, str) or units not in UNITS_SCALE:
+        raise PlanError(f"unknown units {units!r}: must be \"mm\" or \"m\"", code="unknown_units", path="units")
+    pallets = data.get("pallets", "auto")
+    if not (pallets == "auto" or isinstance(pallets, list)):
+        raise PlanError(f"must be \"auto\" or a list of pallets (got {_fmt_input(pallets)})",
+                        code="invalid_value", path="pallets")
+    doc = _to_si(data, UNITS_SCALE[units])
+    _resolve_defaults(doc)
+    try:
+        plan = WallPlan.model_validate(doc)
+    except ValidationError as exc:
+        raise plan_error_from_validation(exc, data) from None
+    check_structure(plan)
+    return plan
+
+
+def _check_unique(ids: list[str], where: str, field: str = "id", what: str = "id", where_text: str = "") -> None:
+    seen: dict[str, int] = {}
+    for i, ident in enumerate(ids):
+        if ident in seen:
+            raise PlanError(
+                f"duplicate {what} {ident!r}{where_text} (also at {where}[{seen[ident]}])",
+                code="duplicate_id",
+                path=f"{where}[{i}].{field}",
+            )
+        seen[ident] = i
+
+
+def check_structure(plan: WallPlan) -> None:
+    """Checks that need no catalogue: ids, wall lengths, openings inside walls and apart.
+
+    Called by :func:`parse_plan`; call it yourself on a :class:`WallPlan` built in code.
+    """
+    u = plan.units
+    _check_unique([w.id for w in plan.walls], "walls", what="wall id")
+    if isinstance(plan.pallets, list):
+        _check_unique([p.id for p in plan.pallets], "pallets", what="pallet id")
+    _check_unique([o.id for o in plan.site.obstacles], "site.obstacles", what="obstacle id")
+    for i, w in enumerate(plan.walls):
+        wp = f"walls[{i}]"
+        length = w.length
+        if length <= TOL_LENGTH:
+            raise PlanError(f"wall {w.id!r} has zero length: end equals start", code="zero_length_wall", path=f"{wp}.end")
+        _check_unique([o.id for o in w.openings], f"{wp}.openings", what="opening id", where_text=f" in wall {w.id!r}")
+        for j, o in enumerate(w.openings):
+            op = f"{wp}.openings[{j}]"
+            if o.offset >= length - TOL_LENGTH:
+                raise PlanError(
+                    f"opening {o.id!r} starts at {_fmt_len(o.offset, u)}, beyond the end of wall {w.id!r} "
+                    f"({_fmt_len(length, u)} long)", code="opening_outside_wall", path=f"{op}.offset")
+            if o.end > length + TOL_LENGTH:
+                raise PlanError(
+                    f"opening {o.id!r} runs past the end of wall {w.id!r}: offset + width = "
+                    f"{_fmt_len(o.end, u)} > wall length {_fmt_len(length, u)}",
+                    code="opening_outside_wall", path=f"{op}.width")
+            if o.kind == "door" and o.sill > TOL_LENGTH:
+                raise PlanError(f"door {o.id!r} must have sill 0 (got {_fmt_len(o.sill, u)})",
+                                code="invalid_value", path=f"{op}.sill")
+            if o.head <= o.sill + TOL_LENGTH:
+                raise PlanError(
+                    f"opening {o.id!r}: head {_fmt_len(o.head, u)} must be above sill {_fmt_len(o.sill, u)}",
+                    code="invalid_dimension", path=f"{op}.head")
+            if o.head > w.height + TOL_LENGTH:
+                raise PlanError(
+                    f"opening {o.id!r} reaches {_fmt_len(o.head, u)}, above the height of wall {w.id!r} "
+                    f"({_fmt_len(w.height, u)})", code="opening_outside_wall", path=f"{op}.head")
+        for j, o in enumerate(w.openings):
+            for k in range(j):
+                p = w.openings[k]
+                horiz = min(o.end, p.end) - max(o.offset, p.offset)
+                vert = min(o.head, p.head) - max(o.sill, p.sill)
+                if horiz > TOL_LENGTH and vert > TOL_LENGTH:
+                    raise PlanError(
+                        f"opening {o.id!r} overlaps opening {p.id!r} ({wp}.openings[{k}]) by "
+                        f"{_fmt_len(horiz, u)} along the wall", code="opening_overlap", path=f"{wp}.openings[{j}].offset")
+
+
+def did_you_mean(name: str, choices: Iterable[str]) -> str:
+    """``" (did you mean 'm4'?)"`` or, with no close match, the list of known ids."""
+    choices = sorted(choices)
+    close = difflib.get_close_matches(name, choices, n=3, cutoff=0.5)
+    if not close:
+        # ids like "uk-215x102.5x65" vs "uk-215": try a case-insensitive prefix match too
+        close = [c for c in choices if c.lower().startswith(name.lower()) or name.lower().startswith(c.lower())][:3]
+    if close:
+        return " (did you mean " + " or ".join(repr(c) for c in close) + "?)"
+    return " (known: " + ", ".join(choices) + ")" if choices else " (the catalogue is empty)"
+
+
+def _bond_fits(bond: str, thickness: float, brick_length: float, brick_width: float) -> tuple[bool, str, float]:
+    """(fits, which dimension it needs, needed thickness [m])."""
+    if bond in ("english", "flemish", "header"):
+        return abs(thickness - brick_length) <= TOL_THICKNESS, "the brick's length", brick_length
+    return abs(thickness - brick_width) <= TOL_THICKNESS, "the brick's width", brick_width
+
+
+def check_plan(plan: WallPlan, catalog: "Catalog") -> None:
+    """Catalogue-dependent checks; raises :class:`PlanError` with the field's path.
+
+    Unknown brick, mortar, pallet type (with a "did you mean"), a bond that does not fit the
+    wall's thickness (English, Flemish and header bond need thickness = brick length;
+    stretcher and stack bond need thickness = brick width, within 2 mm), a wall shorter than
+    one brick or lower than one course, and joints outside the mortar's range.
+    """
+    u = plan.units
+    d = plan.defaults
+    if d.brick is not None and d.brick not in catalog.bricks:
+        raise PlanError(f"unknown brick type {d.brick!r}{did_you_mean(d.brick, catalog.bricks)}",
+                        code="unknown_brick", path="defaults.brick")
+    if d.mortar is not None and d.mortar not in catalog.mortars:
+        raise PlanError(f"unknown mortar type {d.mortar!r}{did_you_mean(d.mortar, catalog.mortars)}",
+                        code="unknown_mortar", path="defaults.mortar")
+    for i, w in enumerate(plan.walls):
+        wp = f"walls[{i}]"
+        if w.brick not in catalog.bricks:
+            raise PlanError(f"unknown brick type {w.brick!r}{did_you_mean(w.brick, catalog.bricks)}",
+                            code="unknown_brick", path=f"{wp}.brick")
+        if w.mortar not in catalog.mortars:
+            raise PlanError(f"unknown mortar type {w.mortar!r}{did_you_mean(w.mortar, catalog.mortars)}",
+                            code="unknown_mortar", path=f"{wp}.mortar")
+        b = catalog.bricks[w.brick]
+        m = catalog.mortars[w.mortar]
+        fits, needs, needed = _bond_fits(w.bond, w.thickness, b.length, b.width)
+        if not fits:
+            raise PlanError(
+                f"{w.bond} bond with brick {b.id!r} needs a wall as thick as {needs} "
+                f"({_fmt_len(needed, u)}); wall {w.id!r} is {_fmt_len(w.thickness, u)} thick",
+                code="bond_thickness", path=f"{wp}.bond")
+        unit = b.width if w.bond == "header" else b.length
+        if w.length < unit - TOL_LENGTH:
+            raise PlanError(
+                f"wall {w.id!r} is {_fmt_len(w.length, u)} long, shorter than one brick "
+                f"({_fmt_len(unit, u)} for {w.bond} bond with {b.id!r})", code="wall_too_short", path=f"{wp}.end")
+        if w.height < b.height + w.bed_joint - TOL_LENGTH:
+            raise PlanError(
+                f"wall {w.id!r} is {_fmt_len(w.height, u)} high, lower than one course "
+                f"({_fmt_len(b.height + w.bed_joint, u)})", code="wall_too_low", path=f"{wp}.height")
+        if not (m.bed_joint_min - TOL_LENGTH <= w.bed_joint <= m.bed_joint_max + TOL_LENGTH):
+            raise PlanError(
+                f"bed joint {_fmt_len(w.bed_joint, u)} is outside mortar {m.id!r}'s range "
+                f"{_fmt_len(m.bed_joint_min, u)} to {_fmt_len(m.bed_joint_max, u)}",
+                code="joint_out_of_range", path=f"{wp}.bed_joint")
+        if not (m.head_joint_min - TOL_LENGTH <= w.head_joint <= m.head_joint_max + TOL_LENGTH):
+            raise PlanError(
+                f"head joint {_fmt_len(w.head_joint, u)} is outside mortar {m.id!r}'s range "
+                f"{_fmt_len(m.head_joint_min, u)} to {_fmt_len(m.head_joint_max, u)}",
+                code="joint_out_of_range", path=f"{wp}.head_joint")
+    if isinstance(plan.pallets, list):
+        for k, p in enumerate(plan.pallets):
+            pp = f"pallets[{k}]"
+            if p.type not in catalog.pallets:
+                raise PlanError(f"unknown pallet type {p.type!r}{did_you_mean(p.type, catalog.pallets)}",
+                                code="unknown_pallet_type", path=f"{pp}.type")
+            if p.brick not in catalog.bricks:
+                raise PlanError(f"unknown brick type {p.brick!r}{did_you_mean(p.brick, catalog.bricks)}",
+                                code="unknown_brick", path=f"{pp}.brick")
+            pt = catalog.pallets[p.type]
+            if pt.brick is not None and pt.brick != p.brick:
+                raise PlanError(
+                    f"pallet type {pt.id!r} is stacked for brick {pt.brick!r}, not {p.brick!r}",
+                    code="pallet_brick_mismatch", path=f"{pp}.brick")
+
+
+def plan_json_schema() -> dict:
+    """The JSON Schema of a plan *document* (lengths in the document's ``units``).
+
+    Wall fields that ``defaults`` can supply are not required on the wall.
+    """
+    schema = WallPlan.model_json_schema(by_alias=True, mode="validation")
+    schema["title"] = "Wallbuilder wall plan (wallbuilder/plan@1)"
+    schema["$id"] = SCHEMA_ID
+    wall = schema.get("$defs", {}).get("Wall", {})
+    if "required" in wall:
+        wall["required"] = [f for f in wall["required"] if f not in _WALL_DEFAULTABLE]
+    return schema
