@@ -56,8 +56,10 @@ Tool frame (the paper's R_5^0 columns n, s, a)::
     G = (o_r + k d3) u + (o_z + k d2) z
     P = G + d n + R (g, t_s, t_a)
 
-Gripper vertical (brick placement) is ``beta = 180deg``: ``n = -z`` and the brick's long axis
-is ``a``; :meth:`Arm.brick_tool_pose` gives ``R = Rz(yaw) Ry(90deg)``.
+Gripper vertical (brick placement) is ``beta = 180deg``: ``n = -z``. The held brick's frame
+(x along its length, z up, origin at its centre = P) is ``[-a, -s, -n]``, so
+:meth:`Arm.brick_tool_pose` gives ``R = Rz(yaw) M`` with ``M = [[0,0,-1],[0,-1,0],[-1,0,0]]``
+(M = M^T = M^-1) and then ``theta5 = theta1 - yaw``: a brick lying radially needs no roll.
 
 Inverse (closed form, every branch explicit): G from P and R; ``theta1 = atan2(G_y, G_x)``
 (the radius o_r + k d3 is positive over the joint range, so one branch); d2, d3 from G;
@@ -309,12 +311,13 @@ class Arm:
     def brick_tool_pose(x: float, y: float, z: float, yaw: float) -> np.ndarray:
         """Tool pose (4, 4) holding a brick centred at (x, y, z) [m], yaw [rad], gripper vertical.
 
-        ``R = Rz(yaw) Ry(90deg)``: roll axis n = -z, the brick's long axis along a. The brick's
-        own frame is ``T @ BRICK_FROM_TOOL``.
+        ``R = Rz(yaw) M``: roll axis n = -z, the brick's long axis along -a; theta5 = theta1 - yaw.
+        The brick's own frame is ``T @ BRICK_FROM_TOOL``. A brick is symmetric under yaw + pi:
+        callers may pick whichever keeps theta5 inside its range (see :meth:`brick_yaw_for`).
         """
         cy, sy = math.cos(yaw), math.sin(yaw)
         return np.array(
-            [[0.0, -sy, cy, x], [0.0, cy, sy, y], [-1.0, 0.0, 0.0, z], [0.0, 0.0, 0.0, 1.0]]
+            [[0.0, sy, -cy, x], [0.0, -cy, -sy, y], [-1.0, 0.0, 0.0, z], [0.0, 0.0, 0.0, 1.0]]
         )
 
     @staticmethod
@@ -323,8 +326,8 @@ class Arm:
         b = np.asarray(xyzyaw, dtype=float).reshape(-1, 4)
         cy, sy = np.cos(b[:, 3]), np.sin(b[:, 3])
         T = np.zeros((b.shape[0], 4, 4))
-        T[:, 0, 1], T[:, 0, 2] = -sy, cy
-        T[:, 1, 1], T[:, 1, 2] = cy, sy
+        T[:, 0, 1], T[:, 0, 2] = sy, -cy
+        T[:, 1, 1], T[:, 1, 2] = -cy, -sy
         T[:, 2, 0] = -1.0
         T[:, :3, 3] = b[:, :3]
         T[:, 3, 3] = 1.0
@@ -334,7 +337,19 @@ class Arm:
     def tool_to_brick(T) -> tuple[float, float, float, float]:
         """(x, y, z, yaw) of the brick held at tool pose T (inverse of brick_tool_pose)."""
         T = np.asarray(T, dtype=float)
-        return float(T[0, 3]), float(T[1, 3]), float(T[2, 3]), math.atan2(T[1, 2], T[0, 2])
+        return float(T[0, 3]), float(T[1, 3]), float(T[2, 3]), math.atan2(-T[1, 2], -T[0, 2])
+
+    @staticmethod
+    def brick_yaw_for(x: float, y: float, yaw: float) -> float:
+        """The yaw equivalent to ``yaw`` for a symmetric brick (yaw or yaw + pi, wrapped to
+        (-pi, pi]) that makes the roll theta5 = theta1 - yaw smallest, theta1 ~ atan2(y, x)."""
+        t1 = math.atan2(y, x)
+        best = None
+        for cand in (yaw, yaw + math.pi):
+            t5 = math.remainder(t1 - cand, TWO_PI)
+            if best is None or abs(t5) < best[0]:
+                best = (abs(t5), math.remainder(cand, TWO_PI))
+        return best[1]
 
     # ------------------------------------------------------------------ differential
     def jacobian(self, q) -> np.ndarray:
@@ -403,5 +418,5 @@ class Arm:
 
 
 BRICK_FROM_TOOL = np.array(
-    [[0.0, 0.0, -1.0, 0.0], [0.0, 1.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0]]
-)  # Ry(-90deg): brick frame (x long axis, z up) from the tool frame; P is the brick centre
+    [[0.0, 0.0, -1.0, 0.0], [0.0, -1.0, 0.0, 0.0], [-1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0]]
+)  # M: brick frame (x long axis, z up) = tool frame @ M; P is the brick centre

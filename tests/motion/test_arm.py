@@ -1,0 +1,183 @@
+"""Arm kinematics: exact closed-form round trips, Jacobian, workspace, unreachable poses."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings, strategies as st
+from scipy.spatial.transform import Rotation
+
+from motion.arm import Arm
+from motion.errors import UnreachableError
+from motion.robot import load_robot
+
+TOL_POSITION = 1e-9  # [m]
+TOL_ANGLE = 1e-9  # [rad]
+TOL_JOINT = 1e-9  # [rad | m]
+TOL_JACOBIAN = 1e-6  # [m/rad, -] central differences with eps 1e-6
+WORKSPACE_HEIGHT = 3.5  # [m] the paper's workspace
+
+ARM: Arm = load_robot().arm
+LO, HI = ARM.joint_limits[:, 0], ARM.joint_limits[:, 1]
+SETTINGS = settings(max_examples=300, deadline=None, derandomize=True)
+
+
+def joints() -> st.SearchStrategy:
+    return st.tuples(*[st.floats(float(lo), float(hi)) for lo, hi in ARM.joint_limits]).map(np.array)
+
+
+def rot_err(A: np.ndarray, B: np.ndarray) -> float:
+    """Angle [rad] of A^T B."""
+    return float(np.linalg.norm(Rotation.from_matrix(A[:3, :3].T @ B[:3, :3]).as_rotvec()))
+
+
+@SETTINGS
+@given(joints())
+def test_inverse_of_forward_is_identity_on_joints(q) -> None:
+    T = ARM.forward(q)
+    assert np.allclose(T[:3, :3] @ T[:3, :3].T, np.eye(3), atol=1e-12)
+    assert np.linalg.det(T[:3, :3]) == pytest.approx(1.0, abs=1e-12)
+    q2 = ARM.inverse(T)
+    assert np.max(np.abs(q2 - q)) <= TOL_JOINT
+
+
+@SETTINGS
+@given(joints())
+def test_forward_of_inverse_reproduces_pose(q) -> None:
+    T = ARM.forward(q)
+    T2 = ARM.forward(ARM.inverse(T))
+    assert np.linalg.norm(T2[:3, 3] - T[:3, 3]) <= TOL_POSITION
+    assert rot_err(T, T2) <= TOL_ANGLE
+
+
+@settings(max_examples=300, deadline=None, derandomize=True)
+@given(st.floats(0.7, 2.4), st.floats(-math.pi, math.pi), st.floats(-0.9, 2.8), st.floats(-math.pi, math.pi))
+def test_brick_poses_round_trip_or_raise(r, phi, z, yaw) -> None:
+    T = ARM.brick_tool_pose(r * math.cos(phi), r * math.sin(phi), z, yaw)
+    try:
+        q = ARM.inverse(T)
+    except UnreachableError as exc:
+        assert exc.reason in {"outside_reach", "joint_limit", "singular"}
+        return
+    assert ARM.within_limits(q)
+    T2 = ARM.forward(q)
+    assert np.linalg.norm(T2[:3, 3] - T[:3, 3]) <= TOL_POSITION
+    assert rot_err(T, T2) <= TOL_ANGLE
+    assert ARM.tool_to_brick(T2) == pytest.approx((T[0, 3], T[1, 3], T[2, 3], math.atan2(math.sin(yaw), math.cos(yaw))), abs=1e-9)
+
+
+def test_beta_is_tool_pitch_in_space() -> None:
+    rng = np.random.default_rng(1)
+    for q in LO + (HI - LO) * rng.random((200, 5)):
+        a1, a2 = ARM.linkage_angles(q[1], q[2])
+        beta = math.pi / 2 - a1 + a2 + q[3]
+        n = ARM.forward(q)[:3, 0]
+        assert n[2] == pytest.approx(math.cos(beta), abs=1e-12)
+        u = np.array([math.cos(q[0]), math.sin(q[0]), 0.0])
+        assert n @ u == pytest.approx(math.sin(beta), abs=1e-12)
+
+
+def test_linkage_is_a_pantograph() -> None:
+    rng = np.random.default_rng(2)
+    for q in LO + (HI - LO) * rng.random((100, 5)):
+        p = ARM.linkage_points(q)
+        dist = lambda a, b: float(np.linalg.norm(p[a] - p[b]))  # noqa: E731
+        assert dist("C", "D") == pytest.approx(ARM.l) and dist("E", "F") == pytest.approx(ARM.l)
+        assert dist("D", "E") == pytest.approx(ARM.L) and dist("C", "F") == pytest.approx(ARM.L)
+        assert dist("O", "D") == pytest.approx(ARM.l) and dist("F", "G") == pytest.approx(ARM.L)
+        assert np.allclose(p["G"] - p["O"], ARM.k * (p["C"] - p["O"]), atol=1e-12)
+        u = np.array([math.cos(q[0]), math.sin(q[0]), 0.0])
+        assert np.allclose(p["C"] - p["O"], q[2] * u + q[1] * np.array([0, 0, 1.0]), atol=1e-12)
+
+
+def test_inverse_batch_matches_scalar() -> None:
+    rng = np.random.default_rng(3)
+    Q = LO + (HI - LO) * rng.random((2000, 5))
+    T = ARM.forward_batch(Q)
+    # add poses that must fail: far away, tilted out of the arm plane, behind the theta1 stop
+    bad = T[:300].copy()
+    bad[:100, 2, 3] += 8.0
+    bad[100:200, :3, :3] = Rotation.from_rotvec([0.2, 0.1, 0.0]).as_matrix() @ bad[100:200, :3, :3]
+    bad[200:300] = [ARM.brick_tool_pose(-1.5, 0.001 * i - 0.05, 0.5, 0.0) for i in range(100)]
+    allT = np.concatenate([T, bad])
+    q, ok = ARM.inverse_batch(allT)
+    assert np.allclose(ARM.forward_batch(Q), np.stack([ARM.forward(x) for x in Q]), atol=1e-14)
+    for i in range(len(allT)):
+        reason = ARM.unreachable_reason(allT[i])
+        assert ok[i] == (reason is None), i
+        if ok[i]:
+            assert np.max(np.abs(q[i] - ARM.inverse(allT[i]))) <= 1e-12
+        else:
+            assert np.all(np.isnan(q[i]))
+    assert ok[:2000].all() and not ok[2000:].any()
+
+
+def fd_jacobian(q: np.ndarray, eps: float = 1e-6) -> np.ndarray:
+    J = np.zeros((6, 5))
+    for i in range(5):
+        dq = np.zeros(5)
+        dq[i] = eps
+        Tp, Tm = ARM.forward(q + dq), ARM.forward(q - dq)
+        J[:3, i] = (Tp[:3, 3] - Tm[:3, 3]) / (2 * eps)
+        J[3:, i] = Rotation.from_matrix(Tp[:3, :3] @ Tm[:3, :3].T).as_rotvec() / (2 * eps)
+    return J
+
+
+@settings(max_examples=100, deadline=None, derandomize=True)
+@given(joints())
+def test_jacobian_matches_finite_differences(q) -> None:
+    assert np.max(np.abs(ARM.jacobian(q) - fd_jacobian(q))) <= TOL_JACOBIAN
+    assert ARM.manipulability(q) > 1e-3  # no singularity inside the joint range
+    assert not ARM.is_singular(q)
+
+
+def test_singularity_detection() -> None:
+    q = np.array([0.0, 0.0, 2 * ARM.l - 1e-4, 1.0, 0.0])  # linkage stretched (beyond d3 range)
+    assert ARM.singularity(q) == "linkage_stretched"
+    assert ARM.singularity(np.array([0.0, 0.0, 1e-4, 1.0, 0.0])) == "linkage_folded"
+    near = np.array([0.0, 0.0, 2 * ARM.l - 1e-6, 1.0, 0.0])
+    assert ARM.manipulability(near) < 0.05 * ARM.manipulability(ARM.home)
+    T = ARM.brick_tool_pose(0.0, 0.0, 1.0, 0.0)  # wrist on the column axis
+    with pytest.raises(UnreachableError) as info:
+        ARM.inverse(T)
+    assert info.value.reason == "singular"
+
+
+def test_workspace_spans_paper_height() -> None:
+    """Vertical-gripper brick poses at 1.5 m radius are reachable over >= 3.5 m of height."""
+    zs = np.arange(-2.0, 4.0, 0.005)
+    T = ARM.brick_tool_pose_batch(np.stack([np.full_like(zs, 1.5), np.zeros_like(zs), zs, np.zeros_like(zs)], 1))
+    _, ok = ARM.inverse_batch(T)
+    idx = np.flatnonzero(ok)
+    assert idx.size and np.all(np.diff(idx) == 1)  # one contiguous band
+    assert zs[idx[-1]] - zs[idx[0]] >= WORKSPACE_HEIGHT
+
+
+@pytest.mark.parametrize(
+    "T, reason",
+    [
+        (Arm.brick_tool_pose(2.6, 0.0, 1.0, 0.0), "joint_limit"),  # d3 beyond its stroke
+        (Arm.brick_tool_pose(4.0, 0.0, 1.0, 0.0), "outside_reach"),  # linkage would stretch
+        (Arm.brick_tool_pose(0.0, 0.0, 1.0, 0.0), "singular"),
+        (Arm.brick_tool_pose(-1.5, 0.0, 1.0, 0.0), "joint_limit"),  # behind the theta1 stop
+        (Arm.brick_tool_pose(1.5, 0.0, 2.9, 0.0), "joint_limit"),  # above the d2 stroke
+        (Arm.brick_tool_pose(1.5, 0.0, 1.0, 0.0) @ np.diag([1, 1, 1, 1.0]) @ np.block(
+            [[Rotation.from_rotvec([0.0, 0.0, 0.3]).as_matrix(), np.zeros((3, 1))], [np.zeros((1, 3)), np.ones((1, 1))]]),
+         "outside_reach"),  # roll axis tilted out of the arm's plane
+    ],
+)
+def test_unreachable_poses_raise(T, reason) -> None:
+    with pytest.raises(UnreachableError) as info:
+        ARM.inverse(T)
+    assert info.value.reason == reason
+
+
+def test_linkage_cannot_stretch() -> None:
+    # with wider joint limits the linkage stop (|OC| >= 2l) is what fails
+    wide = Arm(l=ARM.l, L=ARM.L, pivot_r=ARM.pivot_r, pivot_z=ARM.pivot_z, wrist_d=ARM.wrist_d,
+               tool_offset=ARM.tool_offset, joint_limits=np.array([[-3, 3], [-5, 5], [-5, 5], [-7, -1e-3], [-3, 3]]),
+               v_max=ARM.v_max, a_max=ARM.a_max, j_max=ARM.j_max, resolution=ARM.resolution)
+    with pytest.raises(UnreachableError) as info:
+        wide.inverse(Arm.brick_tool_pose(5.0, 0.0, 1.0, 0.0))
+    assert info.value.reason == "outside_reach"
