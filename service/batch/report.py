@@ -1,0 +1,230 @@
+"""A site's self-contained HTML report (no external assets: SVG inline, plots as data URIs).
+
+Contents: the site plan (walls, pallets, stations, routes, reflectors), wall elevations coloured
+by build order, the KPI table (from :func:`service.batch.summary.site_kpis`, the same numbers as
+``result.json``), joint position and speed plots and the error and cycle-time distributions
+where the simulation recorded them, and renders when the simulation produced any.
+"""
+from __future__ import annotations
+
+import base64
+import html
+import io
+import math
+from pathlib import Path
+from typing import Any
+
+from service.batch.summary import KPI_COLUMNS, site_kpis
+
+_CSS = """
+body{font:14px/1.45 system-ui,sans-serif;margin:24px auto;max-width:1100px;color:#1d2330;padding:0 16px}
+h1{font-size:22px}h2{font-size:17px;margin-top:28px;border-bottom:1px solid #ccd;padding-bottom:4px}
+table{border-collapse:collapse}td,th{padding:3px 10px;border-bottom:1px solid #e3e5ea;text-align:left}
+td.num{text-align:right;font-variant-numeric:tabular-nums}svg{background:#fafbfc;border:1px solid #dde}
+.err{color:#a40000}.muted{color:#667}figure{margin:8px 0}figcaption{font-size:12px;color:#556}
+"""
+
+
+def _fmt(v: Any) -> str:
+    if v is None:
+        return "–"
+    if isinstance(v, float):
+        if not math.isfinite(v):
+            return str(v)
+        return f"{v:,.3f}" if abs(v) < 1000 else f"{v:,.0f}"
+    return html.escape(str(v))
+
+
+def _png_data_uri(fig) -> str:
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=90)
+    import matplotlib.pyplot as plt
+
+    plt.close(fig)
+    return "data:image/png;base64," + base64.b64encode(buf.getvalue()).decode("ascii")
+
+
+def _site_svg(entry: dict[str, Any], width_px: int = 760) -> str:
+    """Plan view in the site frame (x right, y up), metres scaled to pixels."""
+    out = entry.get("plan_output") or {}
+    walls = entry.get("walls") or []
+    pts: list[tuple[float, float]] = []
+    for w in walls:
+        pts += [tuple(w["start"]), tuple(w["end"])]
+    for key in ("pallets", "stations"):
+        pts += [(p["x"], p["y"]) for p in out.get(key) or []]
+    pts += [tuple(r[:2]) for r in entry.get("reflectors") or []]
+    if not pts:
+        return "<p class='muted'>no geometry</p>"
+    xs, ys = [p[0] for p in pts], [p[1] for p in pts]
+    pad = 1.0
+    x0, x1, y0, y1 = min(xs) - pad, max(xs) + pad, min(ys) - pad, max(ys) + pad
+    s = width_px / max(x1 - x0, 1e-6)
+    h_px = max(120, int((y1 - y0) * s))
+
+    def X(x): return (x - x0) * s
+    def Y(y): return (y1 - y) * s
+
+    parts = [f"<svg role='img' aria-label='site plan' width='{width_px}' height='{h_px}' "
+             f"viewBox='0 0 {width_px} {h_px}' xmlns='http://www.w3.org/2000/svg'>"]
+    for w in walls:
+        parts.append(f"<line x1='{X(w['start'][0]):.1f}' y1='{Y(w['start'][1]):.1f}' x2='{X(w['end'][0]):.1f}' "
+                     f"y2='{Y(w['end'][1]):.1f}' stroke='#8a3b1c' stroke-width='{max(2.0, w.get('thickness', 0.1) * s):.1f}'>"
+                     f"<title>{html.escape(w['id'])}</title></line>")
+    for r in out.get("routes") or []:
+        for seg in r.get("segments") or []:
+            parts.append(f"<line x1='{X(seg['start'][0]):.1f}' y1='{Y(seg['start'][1]):.1f}' x2='{X(seg['end'][0]):.1f}' "
+                         f"y2='{Y(seg['end'][1]):.1f}' stroke='#1f6fd1' stroke-width='1.5' stroke-dasharray='5 3'/>")
+    for p in out.get("pallets") or []:
+        L, W = p.get("length", 1.2), p.get("width", 0.8)
+        parts.append(f"<rect x='{X(p['x']) - L * s / 2:.1f}' y='{Y(p['y']) - W * s / 2:.1f}' width='{L * s:.1f}' "
+                     f"height='{W * s:.1f}' fill='#e0b060' stroke='#7a5a10' "
+                     f"transform='rotate({-math.degrees(p.get('yaw', 0.0)):.1f} {X(p['x']):.1f} {Y(p['y']):.1f})'>"
+                     f"<title>{html.escape(str(p['id']))}</title></rect>")
+    for st in out.get("stations") or []:
+        cx, cy, yaw = X(st["x"]), Y(st["y"]), st.get("yaw", 0.0)
+        parts.append(f"<circle cx='{cx:.1f}' cy='{cy:.1f}' r='5' fill='#2a9d4b'><title>{html.escape(st['id'])}: "
+                     f"{len(st.get('bricks', []))} bricks</title></circle>"
+                     f"<line x1='{cx:.1f}' y1='{cy:.1f}' x2='{cx + 12 * math.cos(yaw):.1f}' "
+                     f"y2='{cy - 12 * math.sin(yaw):.1f}' stroke='#2a9d4b' stroke-width='2'/>"
+                     f"<text x='{cx + 6:.1f}' y='{cy - 6:.1f}' font-size='10'>{html.escape(st['id'])}</text>")
+    for i, r in enumerate(entry.get("reflectors") or []):
+        parts.append(f"<path d='M{X(r[0]):.1f},{Y(r[1]) - 7:.1f} l6,11 h-12 z' fill='#c0392b'>"
+                     f"<title>reflector {i + 1}</title></path>")
+    parts.append("</svg>")
+    return "".join(parts)
+
+
+def _elevation_svgs(entry: dict[str, Any], width_px: int = 760) -> str:
+    """One elevation per wall: bricks at (distance along the wall, height), coloured by build order."""
+    import matplotlib
+
+    cmap = matplotlib.colormaps["viridis"]
+    out = entry.get("plan_output") or {}
+    bricks = out.get("bricks") or []
+    nseq = max((b.get("seq", 0) for b in bricks), default=0) or 1
+    blocks = []
+    for w in entry.get("walls") or []:
+        sx, sy = w["start"]
+        ex, ey = w["end"]
+        L = math.hypot(ex - sx, ey - sy) or 1.0
+        ux, uy = (ex - sx) / L, (ey - sy) / L
+        mine = [b for b in bricks if b.get("wall") == w["id"]]
+        if not mine:
+            continue
+        ch = w.get("course_height", 0.075)
+        H = max(w.get("height", 1.0), max(b["z"] for b in mine) + ch)
+        s = width_px / (L + 0.4)
+        h_px = int(H * s) + 20
+        parts = [f"<figure><svg role='img' aria-label='elevation of wall {html.escape(w['id'])}' width='{width_px}' "
+                 f"height='{h_px}' viewBox='0 0 {width_px} {h_px}' xmlns='http://www.w3.org/2000/svg'>"]
+        for b in mine:
+            along = (b["x"] - sx) * ux + (b["y"] - sy) * uy
+            bl = b.get("length", 0.2)
+            if abs(math.cos(b.get("yaw", 0.0) - math.atan2(uy, ux))) < 0.5:  # a header seen end-on
+                bl = w.get("thickness", bl)
+            r, g, bb, _ = cmap(b.get("seq", 0) / nseq)
+            parts.append(f"<rect x='{(along - bl / 2 + 0.2) * s:.1f}' y='{h_px - 10 - (b['z'] + ch / 2 - w.get('base_z', 0.0)) * s:.1f}' "
+                         f"width='{max(bl * s - 0.6, 0.5):.1f}' height='{max(ch * s - 0.6, 0.5):.1f}' "
+                         f"fill='rgb({int(r * 255)},{int(g * 255)},{int(bb * 255)})'><title>{html.escape(b['id'])} "
+                         f"seq {b.get('seq')}</title></rect>")
+        for li in out.get("lintels") or []:
+            if li.get("wall") != w["id"]:
+                continue
+            along = (li["x"] - sx) * ux + (li["y"] - sy) * uy
+            parts.append(f"<rect x='{(along - li['length'] / 2 + 0.2) * s:.1f}' "
+                         f"y='{h_px - 10 - (li['z'] - w.get('base_z', 0.0) + li.get('height', 0.065) / 2) * s:.1f}' "
+                         f"width='{li['length'] * s:.1f}' height='{li.get('height', 0.065) * s:.1f}' fill='#555'>"
+                         f"<title>lintel {html.escape(str(li['id']))}</title></rect>")
+        parts.append(f"</svg><figcaption>Wall {html.escape(w['id'])}: {len(mine)} bricks, colour = build order "
+                     f"(dark first, yellow last)</figcaption></figure>")
+        blocks.append("".join(parts))
+    return "".join(blocks) or "<p class='muted'>no bricks</p>"
+
+
+def _plots(entry: dict[str, Any]) -> str:
+    """Joint position/speed over time (from the simulation's sampled trace) and distributions."""
+    sim = entry.get("simulation") or {}
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    figs = []
+    trace = sim.get("trace") or {}
+    t = trace.get("t")
+    q = trace.get("q") or trace.get("joints")
+    if t and q:
+        t_arr, q_arr = np.asarray(t, float), np.asarray(q, float)
+        if q_arr.ndim == 2 and len(t_arr) == len(q_arr) and len(t_arr) > 2:
+            names = trace.get("joint_names") or [f"q{i + 1}" for i in range(q_arr.shape[1])]
+            qd = np.gradient(q_arr, t_arr, axis=0)
+            fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 3.4))
+            for j in range(q_arr.shape[1]):
+                a1.plot(t_arr, q_arr[:, j], label=names[j], lw=0.8)
+                a2.plot(t_arr, qd[:, j], label=names[j], lw=0.8)
+            a1.set_title("joint positions [rad or m]"), a2.set_title("joint speeds [rad/s or m/s]")
+            for a in (a1, a2):
+                a.set_xlabel("simulated time [s]"), a.grid(alpha=0.3)
+            a1.legend(fontsize=7)
+            fig.tight_layout()
+            figs.append((_png_data_uri(fig), "Joint positions and speeds over the simulated build"))
+    errs = [b.get("error_mm") for b in sim.get("bricks") or [] if b.get("placed") and b.get("error_mm") is not None]
+    cycles = [b.get("cycle_time_s") for b in sim.get("bricks") or [] if b.get("cycle_time_s") is not None]
+    if errs or cycles:
+        fig, axes = plt.subplots(1, 2, figsize=(10, 3.0))
+        if errs:
+            axes[0].hist(errs, bins=30, color="tab:blue")
+        axes[0].set_title("placement error [mm]")
+        if cycles:
+            axes[1].hist(cycles, bins=30, color="tab:green")
+        axes[1].set_title("cycle time [s]")
+        fig.tight_layout()
+        figs.append((_png_data_uri(fig), "Distributions over the placed bricks"))
+    if not figs:
+        return "<p class='muted'>No simulation trace in this result.</p>"
+    return "".join(f"<figure><img alt='{html.escape(c)}' src='{u}'><figcaption>{html.escape(c)}</figcaption></figure>"
+                   for u, c in figs)
+
+
+def render_report(result: dict[str, Any]) -> str:
+    """The report's HTML text."""
+    kpis = site_kpis(result)
+    title = f"Wallbuilder site report: {result['site']}"
+    rows = "".join(f"<tr><th scope='row'>{html.escape(label)}{' [' + unit + ']' if unit else ''}</th>"
+                   f"<td class='num' data-kpi='{key}'>{_fmt(kpis.get(key))}</td></tr>"
+                   for key, label, unit in KPI_COLUMNS)
+    opts = "".join(f"<tr><th scope='row'>{html.escape(k)}</th><td>{_fmt(v)}</td></tr>"
+                   for k, v in (result.get("options") or {}).items())
+    body = [f"<h1>{html.escape(title)}</h1>",
+            f"<p class='muted'>site file {html.escape(result.get('site_file', ''))}</p>",
+            "<h2>Key figures</h2>", f"<table class='kpi'>{rows}</table>",
+            "<h2>Run options</h2>", f"<table>{opts}</table>"]
+    for entry in result.get("plans", []):
+        sim = entry.get("simulation") or {}
+        body.append(f"<h2>Plan {html.escape(str(entry.get('name') or entry.get('plan')))}</h2>")
+        for w in entry.get("import_warnings") or []:
+            body.append(f"<p class='err'>import: {html.escape(str(w))}</p>")
+        for w in (entry.get("plan_output") or {}).get("warnings") or []:
+            body.append(f"<p class='err'>plan: {html.escape(str(w))}</p>")
+        body.append("<h3>Site plan</h3>" + _site_svg(entry))
+        body.append("<h3>Wall elevations</h3>" + _elevation_svgs(entry))
+        body.append("<h3>Simulation</h3>" + _plots(entry))
+        faults = sim.get("faults") or []
+        if faults:
+            body.append("<h3>Faults</h3><ul>" + "".join(f"<li class='err'>{html.escape(str(f))}</li>" for f in faults) + "</ul>")
+        for frame in (sim.get("renders") or [])[:6]:
+            p = Path(frame)
+            if p.is_file():
+                uri = "data:image/png;base64," + base64.b64encode(p.read_bytes()).decode("ascii")
+                body.append(f"<figure><img alt='render {html.escape(p.name)}' src='{uri}' width='480'></figure>")
+    return (f"<!doctype html><html lang='en'><head><meta charset='utf-8'><title>{html.escape(title)}</title>"
+            f"<meta name='viewport' content='width=device-width,initial-scale=1'><style>{_CSS}</style></head>"
+            f"<body>{''.join(body)}</body></html>")
+
+
+def write_report(result: dict[str, Any], path: Path) -> Path:
+    path = Path(path)
+    path.write_text(render_report(result), encoding="utf-8")
+    return path
