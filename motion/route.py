@@ -1,0 +1,377 @@
+"""Vehicle routes between stations (issue 4 §4), planned with OMPL over the FCL site map.
+
+How the platform drives (the paper, §2): for each straight segment the four wheels are first
+steered to the segment's direction, then the two driven wheels drive along it; the body does
+not turn while driving. Turns happen on the spot at stops. So a route is: an optional turn at
+the start (to the travel yaw), straight drives at that constant yaw, an optional turn at the
+goal. The travel yaw is the start's or the goal's yaw (both tried; the shorter feasible one
+wins), so at most one turn is needed and it happens where the vehicle already stands.
+
+What is planned by whom (honestly):
+
+1. OMPL (2.x bindings) plans in R^2 at the travel yaw: ``RRTConnect`` with a state validity
+   checker (FCL: the footprint at the state) and a *motion validator* that is exact for a
+   translation (FCL: the swept convex hull of the footprint, :meth:`SiteMap.segment_free`), so
+   every edge OMPL keeps is collision-free, not merely sampled. A straight line that is free
+   needs no planner (checked first, same exact check).
+2. OMPL's ``PathSimplifier`` shortens the path (``simplifyMax``: vertex reduction,
+   shortcutting, collapsing) and ``ropeShortcutPath`` pulls it taut, with the same validator.
+3. Our addition, :func:`tighten` ("string pulling"): it moves each interior vertex towards the
+   chord of its neighbours by bisection, accepting a move only when both adjacent segments pass
+   the same exact FCL swept check, then drops vertices whose neighbours see each other. It
+   only ever uses FCL checks: no visibility graph, no knowledge of obstacle vertices. It
+   converges to a locally shortest path in OMPL's homotopy class.
+4. Several RRTConnect restarts (``restarts``) give other homotopy classes; the shortest is
+   kept.
+
+The exact optimum (:mod:`motion.visibility`) is used only to measure (tests, benchmark) and,
+when OMPL finds nothing, to decide whether the route is really infeasible and which obstacle
+blocks it (removing it reconnects start and goal).
+
+OMPL logs to stderr; its level is set to errors only on import of this module. At interpreter
+exit the nanobind bindings may print "leaked ..." reference warnings (harmless, upstream).
+"""
+from __future__ import annotations
+
+import logging
+import math
+import time
+from dataclasses import dataclass, field
+from typing import Sequence
+
+import numpy as np
+
+from motion.errors import MotionError
+from motion.site_map import SiteMap, wrap_angle
+
+log = logging.getLogger(__name__)
+
+try:  # OMPL is a hard dependency, imported lazily-safe for a clean error message
+    import ompl.base as ob
+    import ompl.geometric as og
+    import ompl.util as ou
+
+    ou.setLogLevel(ou.LOG_NONE)
+except ImportError as exc:  # pragma: no cover - dependency missing
+    ob = og = ou = None
+    _OMPL_ERROR = exc
+
+TIGHTEN_TOL = 1e-3  # [m] bisection resolution of a vertex move in tighten()
+MIN_SEGMENT = 1e-6  # [m] shorter drives are dropped
+
+
+class RouteError(MotionError):
+    """No collision-free route between two stations; names both and the blocking object(s)."""
+
+    code = "route_infeasible"
+
+    def __init__(self, message: str, *, from_id: str, to_id: str, blocking: Sequence[str] = (),
+                 code: str | None = None, path: str | None = None) -> None:
+        super().__init__(message, path=path)
+        if code is not None:
+            self.code = code
+        self.from_id = from_id
+        self.to_id = to_id
+        self.blocking = list(blocking)
+
+    def to_dict(self) -> dict:
+        d = super().to_dict()
+        d.update({"from": self.from_id, "to": self.to_id, "blocking": self.blocking})
+        return d
+
+
+@dataclass(frozen=True)
+class Segment:
+    """One straight drive: steer the wheels to ``heading`` [rad, site frame], then drive from
+    ``start`` to ``end`` (x, y) [m] with the body at ``yaw`` [rad]."""
+
+    start: tuple[float, float]
+    end: tuple[float, float]
+    heading: float
+    yaw: float
+
+    @property
+    def length(self) -> float:
+        return math.hypot(self.end[0] - self.start[0], self.end[1] - self.start[1])
+
+    def to_json(self) -> dict:
+        return {"start": [self.start[0], self.start[1]], "end": [self.end[0], self.end[1]],
+                "heading": self.heading, "length": self.length}
+
+
+@dataclass(frozen=True)
+class Rotation:
+    """A turn on the spot at ``at`` (x, y) [m] from ``yaw_from`` to ``yaw_to`` [rad]."""
+
+    at: tuple[float, float]
+    yaw_from: float
+    yaw_to: float
+
+    def to_json(self) -> dict:
+        return {"at": [self.at[0], self.at[1]], "yaw_from": self.yaw_from, "yaw_to": self.yaw_to}
+
+
+@dataclass(frozen=True)
+class Route:
+    """A planned route. ``steps`` in execution order (Rotation / Segment); ``points`` (K, 2)
+    the drive's polyline [m]; ``length`` [m] driven; ``planning_time_s`` wall time [s];
+    ``method`` what produced the path ("direct", "ompl", "ompl+tighten");
+    ``ompl_length`` [m] the length after OMPL's own simplification (before tighten)."""
+
+    from_id: str
+    to_id: str
+    start: tuple[float, float, float]
+    goal: tuple[float, float, float]
+    travel_yaw: float
+    points: np.ndarray
+    steps: tuple
+    length: float
+    planning_time_s: float
+    method: str
+    ompl_length: float
+    stats: dict = field(default_factory=dict)
+
+    @property
+    def segments(self) -> list[Segment]:
+        return [s for s in self.steps if isinstance(s, Segment)]
+
+    @property
+    def rotations(self) -> list[Rotation]:
+        return [s for s in self.steps if isinstance(s, Rotation)]
+
+    def to_json(self) -> dict:
+        """The issue 4 §7 ``routes[]`` entry."""
+        return {"from": self.from_id, "to": self.to_id, "length": self.length,
+                "planning_time_s": self.planning_time_s, "method": self.method,
+                "travel_yaw": self.travel_yaw,
+                "segments": [s.to_json() for s in self.segments],
+                "rotations": [r.to_json() for r in self.rotations]}
+
+
+def polyline_length(points: np.ndarray) -> float:
+    """Length [m] of a (K, 2) polyline."""
+    p = np.asarray(points, float)
+    return float(np.sum(np.linalg.norm(np.diff(p, axis=0), axis=1))) if len(p) > 1 else 0.0
+
+
+def path_free(site: SiteMap, points: np.ndarray, yaw: float) -> bool:
+    """Every straight drive of the polyline is free (exact swept check)."""
+    return all(site.segment_free(a, b, yaw) for a, b in zip(points[:-1], points[1:]))
+
+
+def tighten(site: SiteMap, points: np.ndarray, yaw: float, passes: int = 6,
+            tol: float = TIGHTEN_TOL) -> np.ndarray:
+    """String-pull a free polyline (K, 2) [m] at constant ``yaw``: repeatedly drop vertices
+    whose neighbours see each other, and move each interior vertex towards the chord of its
+    neighbours by bisection (resolution ``tol`` [m]), keeping every segment free by the exact
+    FCL swept check. Never lengthens the path; returns a new (K', 2) array."""
+    pts = [np.asarray(p, float) for p in points]
+    for _ in range(passes):
+        moved = 0.0
+        i = 1
+        while i < len(pts) - 1:  # vertex removal
+            if site.segment_free(pts[i - 1], pts[i + 1], yaw):
+                moved += np.linalg.norm(pts[i] - pts[i - 1]) + np.linalg.norm(pts[i + 1] - pts[i]) \
+                    - np.linalg.norm(pts[i + 1] - pts[i - 1])
+                del pts[i]
+            else:
+                i += 1
+        for i in range(1, len(pts) - 1):
+            a, v, c = pts[i - 1], pts[i], pts[i + 1]
+            ac = c - a
+            den = float(ac @ ac)
+            if den <= 0:
+                continue
+            target = a + ac * np.clip(((v - a) @ ac) / den, 0.0, 1.0)
+            span = float(np.linalg.norm(target - v))
+            if span <= tol:
+                continue
+            lo, hi = 0.0, 1.0  # lo: known free fraction
+            while (hi - lo) * span > tol:
+                mid = 0.5 * (lo + hi)
+                w = v + mid * (target - v)
+                if site.segment_free(a, w, yaw) and site.segment_free(w, c, yaw):
+                    lo = mid
+                else:
+                    hi = mid
+            if lo > 0:
+                w = v + lo * (target - v)
+                moved += (np.linalg.norm(v - a) + np.linalg.norm(c - v)) - \
+                    (np.linalg.norm(w - a) + np.linalg.norm(c - w))
+                pts[i] = w
+        if moved < tol:
+            break
+    return np.asarray(pts)
+
+
+def _ompl_plan(site: SiteMap, s: np.ndarray, g: np.ndarray, yaw: float, time_limit: float,
+               seed: int | None) -> tuple[np.ndarray | None, dict]:
+    """RRTConnect + OMPL simplification in R^2 at fixed yaw. Returns the path or None."""
+    if ob is None:  # pragma: no cover
+        raise MotionError(f"OMPL is not installed: {_OMPL_ERROR}", code="dependency_missing")
+    if seed is not None:
+        ou.RNG.setSeed(int(seed) + 1)  # OMPL rejects seed 0
+    space = ob.RealVectorStateSpace(2)
+    xmin, ymin, xmax, ymax = site.bounds
+    lo = [min(xmin, s[0], g[0]), min(ymin, s[1], g[1])]
+    hi = [max(xmax, s[0], g[0]), max(ymax, s[1], g[1])]
+    bounds = ob.RealVectorBounds(2)
+    for k in range(2):
+        bounds.setLow(k, lo[k])
+        bounds.setHigh(k, hi[k])
+    space.setBounds(bounds)
+    ss = og.SimpleSetup(space)
+    stats = {"state_checks": 0, "motion_checks": 0}
+
+    def valid(state) -> bool:
+        stats["state_checks"] += 1
+        return not site.collides(state[0], state[1], yaw)
+
+    ss.setStateValidityChecker(valid)
+    si = ss.getSpaceInformation()
+
+    class SweptValidator(ob.MotionValidator):
+        """Exact for translations: FCL swept hull of the footprint (SiteMap.segment_free)."""
+
+        def checkMotion(self, a, b, *rest):  # noqa: N802 (OMPL's name)
+            stats["motion_checks"] += 1
+            return site.segment_free((a[0], a[1]), (b[0], b[1]), yaw)
+
+    mv = SweptValidator(si)
+    si.setMotionValidator(mv)
+    st, gl = space.allocState(), space.allocState()
+    st[0], st[1] = float(s[0]), float(s[1])
+    gl[0], gl[1] = float(g[0]), float(g[1])
+    ss.setStartAndGoalStates(st, gl)
+    ss.setPlanner(og.RRTConnect(si))
+    ss.setup()
+    status = ss.solve(time_limit)
+    if not ss.haveExactSolutionPath():
+        log.debug("OMPL: no exact solution (%s)", status)
+        return None, stats
+    path = ss.getSolutionPath()
+    stats["ompl_raw_length"] = path.length()
+    simp = og.PathSimplifier(si)
+    simp.simplifyMax(path)
+    pts = np.array([[path.getState(i)[0], path.getState(i)[1]] for i in range(path.getStateCount())])
+    pts[0], pts[-1] = s, g
+    return pts, stats
+
+
+def _steps(points: np.ndarray, yaw: float, yaw_start: float, yaw_goal: float) -> tuple:
+    steps: list = []
+    if abs(wrap_angle(yaw - yaw_start)) > 1e-9:
+        steps.append(Rotation((float(points[0][0]), float(points[0][1])), yaw_start, yaw))
+    for a, b in zip(points[:-1], points[1:]):
+        d = b - a
+        if np.hypot(*d) > MIN_SEGMENT:
+            steps.append(Segment((float(a[0]), float(a[1])), (float(b[0]), float(b[1])),
+                                 math.atan2(d[1], d[0]), yaw))
+    if abs(wrap_angle(yaw_goal - yaw)) > 1e-9:
+        steps.append(Rotation((float(points[-1][0]), float(points[-1][1])), yaw, yaw_goal))
+    return tuple(steps)
+
+
+VIS_PAD = 0.002  # [m] clearance the visibility shortcut keeps (so FCL accepts it)
+
+
+def plan_route(site: SiteMap, start: Sequence[float], goal: Sequence[float], *,
+               from_id: str = "start", to_id: str = "goal", time_limit: float = 0.25,
+               restarts: int = 0, refine: str = "visibility", seed: int | None = 0) -> Route:
+    """Plan a route from ``start`` to ``goal`` poses (x [m], y [m], yaw [rad]).
+
+    ``time_limit`` [s] per OMPL solve; ``restarts`` extra RRTConnect runs (other homotopy
+    classes). ``refine``: "none" (OMPL's simplified path as is), "tighten" (plus our FCL-only
+    string pulling) or "visibility" (default: plus the visibility-graph shortcut, see the
+    module docstring; accepted only when every segment passes the exact FCL swept check).
+    Raises :class:`RouteError` (``route_infeasible`` with the blocking object ids, or
+    ``pose_in_collision`` when a station itself collides)."""
+    if refine not in ("none", "tighten", "visibility"):
+        raise ValueError(f"refine must be none, tighten or visibility, not {refine!r}")
+    t0 = time.perf_counter()
+    s = np.asarray(start, float)
+    g = np.asarray(goal, float)
+    for name, pose in ((from_id, s), (to_id, g)):
+        if site.collides(*pose):
+            hit = site.blockers(*pose)
+            raise RouteError(f"route {from_id} -> {to_id}: the vehicle at {name} "
+                             f"({pose[0]:.3f}, {pose[1]:.3f}) overlaps {', '.join(hit)}",
+                             from_id=from_id, to_id=to_id, blocking=hit, code="pose_in_collision")
+    candidates = [float(g[2])]
+    if abs(wrap_angle(s[2] - g[2])) > 1e-9:
+        candidates.append(float(s[2]))
+    best = None
+    rot_blockers: list[str] = []
+    stats: dict = {"state_checks": 0, "motion_checks": 0}
+    for yaw in candidates:
+        # the turn happens at the start (travel at goal yaw) or at the goal (start yaw)
+        turn_at, y0, y1 = (s, s[2], yaw) if yaw == float(g[2]) else (g, yaw, g[2])
+        if abs(wrap_angle(y1 - y0)) > 1e-9:
+            hit = site.rotation_blockers(turn_at[0], turn_at[1], y0, y1, first_only=True)
+            if hit:
+                rot_blockers += [h for h in hit if h not in rot_blockers]
+                continue
+        if site.segment_free(s[:2], g[:2], yaw):
+            pts, method = np.vstack([s[:2], g[:2]]), "direct"
+            ompl_len = float(np.hypot(*(g[:2] - s[:2])))
+        else:
+            pts = None
+            for k in range(1 + restarts):
+                cand, st = _ompl_plan(site, s[:2], g[:2], yaw, time_limit,
+                                      None if seed is None else seed + k)
+                for key in ("state_checks", "motion_checks"):
+                    stats[key] += st[key]
+                if cand is None:
+                    break
+                if pts is None or polyline_length(cand) < polyline_length(pts):
+                    pts = cand
+            ompl_len = polyline_length(pts) if pts is not None else math.inf
+            method = "ompl" if pts is not None else "none"
+            if pts is not None and refine == "tighten":
+                pts = tighten(site, pts, yaw)
+                method = "ompl+tighten"
+            if refine == "visibility" or pts is None:
+                from motion.visibility import shortest_path
+
+                vis = shortest_path(site, s, g, yaw, upper_bound=None if pts is None else ompl_len,
+                                    pad=VIS_PAD)
+                if vis is not None and path_free(site, vis.points, yaw) and vis.length < ompl_len:
+                    pts = vis.points
+                    method = "ompl+visibility" if method == "ompl" else "visibility"
+            if pts is None:
+                continue
+        length = polyline_length(pts)
+        if best is None or length < best[1]:
+            best = (pts, length, yaw, method, ompl_len)
+    if best is None:
+        blocking = rot_blockers + [b for b in _find_blocking(site, s, g, candidates) if b not in rot_blockers]
+        raise RouteError(f"no collision-free route from {from_id} to {to_id}: blocked by "
+                         f"{', '.join(blocking) if blocking else 'unknown objects'}",
+                         from_id=from_id, to_id=to_id, blocking=blocking)
+    pts, length, yaw, method, ompl_len = best
+    return Route(from_id, to_id, (float(s[0]), float(s[1]), float(s[2])),
+                 (float(g[0]), float(g[1]), float(g[2])), yaw, pts,
+                 _steps(pts, yaw, float(s[2]), float(g[2])), length,
+                 time.perf_counter() - t0, method, ompl_len, stats)
+
+
+def _find_blocking(site: SiteMap, s: np.ndarray, g: np.ndarray, yaws: list[float]) -> list[str]:
+    """The object(s) that separate start and goal: of those the straight drive hits (nearest
+    first), the first whose removal lets the exact visibility graph connect them; else all
+    of them."""
+    from motion.visibility import shortest_path
+
+    yaw = yaws[0]
+    hits = site.segment_blockers(s[:2], g[:2], yaw)
+    if not hits:
+        return []
+    import shapely
+
+    origin = shapely.Point(s[0], s[1])
+    hits.sort(key=lambda h: shapely.Polygon(site.objects[h].polygon).distance(origin)
+              if h != "boundary" else math.inf)
+    for h in hits:
+        reduced = site.without([h])
+        if shortest_path(reduced, s, g, yaw) is not None:
+            return [h]
+    return hits
