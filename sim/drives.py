@@ -1,0 +1,151 @@
+r"""Frequency-converter (drive) models: the control core's speed command -> joint force.
+
+The robot description's ``control`` section makes the control core's output a **speed
+reference** ``u`` [rad/s | m/s] per axis, as on the real machine, where the NI motion
+controller's analog output goes to a frequency converter that closes the speed loop. Each
+converter preset in ``drives`` (``keb``, ``ls600``) gives the parameters that matter::
+
+    u(t) --[dead time: delay]--> u_d --[x (1 + ripple(t))]--> w_ref
+    tau = clamp( kv * (w_ref - qd), -tau_max, +tau_max )        (speed loop, P)
+    kv  = 2 pi * speed_loop_bandwidth * J_eff                    [N m s/rad | N s/m]
+    tau_max = torque_limit * gear_ratio   (revolute)  |  torque_limit * 2 pi / lead  (ball screw)
+    ripple(t) = sqrt(2) * speed_ripple * sin(2 pi ripple_frequency t + phi_axis)
+
+``J_eff`` is the axis' effective inertia in the MuJoCo model at the home pose, closed-chain
+constraints included (measured with a unit force and ``mj_forward``): the converter's speed
+loop is tuned to the axis it drives, as commissioning does. The KEB preset holds speed (high
+bandwidth, short delay, 0.5 % ripple); the LS-600 preset (low bandwidth, 6 ms, 6 % ripple at
+3 Hz) reaches the position, since the controller's position loop closes around it, but its
+speed fluctuates: the paper's figs. 7 and 8.
+
+Everything but the ripple runs inside MuJoCo (C): the speed loop is a ``general`` actuator with
+fixed gain ``kv`` and affine bias ``-kv qd``, the torque limit its ``forcerange``, the dead time
+MuJoCo 4's actuator ``delay`` (a ctrl history buffer). The ripple is one vectorised multiply
+per tick in :mod:`sim.plant`, from a table computed in blocks (:class:`RippleTable`).
+The converter's ``current_limit`` is not modelled separately: with no motor constant in the
+description, the torque limit is the binding limit.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from sim.errors import SimOptionsError
+
+DRIVE_PRESETS = ("keb", "ls600")
+
+
+@dataclass(frozen=True)
+class AxisDrive:
+    """The drive of one axis, in joint units: kv [N m s/rad | N s/m], tau_max [N m | N],
+    delay [s], ripple amplitude [-] (peak, relative), ripple frequency [Hz], phase [rad]."""
+
+    axis: str
+    preset: str
+    kv: float
+    tau_max: float
+    delay: float
+    ripple_amp: float
+    ripple_freq: float
+    phase: float
+
+
+def joint_force_limit(drive, axis_spec) -> float:
+    """Joint-side force/torque limit [N m | N] from the motor-side torque limit [N m]."""
+    enc = axis_spec.encoder
+    if enc.lead is not None:
+        return drive.torque_limit * 2.0 * math.pi / enc.lead
+    return drive.torque_limit * (enc.gear_ratio or 1.0)
+
+
+def preset_for(robot, axis_spec, override: str | None) -> str:
+    """The preset of an axis: ``override`` (all axes) or the description's per-axis choice."""
+    key = override or axis_spec.drive
+    if key not in robot.drives:
+        raise SimOptionsError(f"unknown drive preset {key!r} (have {sorted(robot.drives)})",
+                              path="drive")
+    return key
+
+
+def effective_inertia(model: mujoco.MjModel, data: mujoco.MjData, dof_adr: np.ndarray) -> np.ndarray:
+    """Effective inertia [kg m^2 | kg] of each dof at the current state, constraints included:
+    ``F / delta(qacc)`` for a unit test force, from ``mj_forward``."""
+    d = mujoco.MjData(model)
+    d.qpos[:] = data.qpos
+    d.eq_active[:] = data.eq_active
+    d.qvel[:] = 0.0
+    d.ctrl[:] = 0.0
+    saved_gain = model.actuator_gainprm.copy()
+    saved_bias = model.actuator_biasprm.copy()
+    model.actuator_gainprm[:, 0] = 0.0
+    model.actuator_biasprm[:, :3] = 0.0
+    try:
+        mujoco.mj_forward(model, d)
+        base = d.qacc.copy()
+        out = np.empty(len(dof_adr))
+        for i, dof in enumerate(dof_adr):
+            F = 100.0
+            d.qfrc_applied[:] = 0.0
+            d.qfrc_applied[dof] = F
+            mujoco.mj_forward(model, d)
+            da = d.qacc[dof] - base[dof]
+            out[i] = F / da if da > 1e-12 else float("inf")
+    finally:
+        model.actuator_gainprm[:] = saved_gain
+        model.actuator_biasprm[:] = saved_bias
+    return out
+
+
+def axis_drives(sim_model, override: str | None = None, seed: int = 0) -> list[AxisDrive]:
+    """The drive of every driven axis of ``sim_model`` (in its axis order)."""
+    robot = sim_model.robot
+    J = effective_inertia(sim_model.model, sim_model.data, sim_model.dof_adr)
+    rng = np.random.default_rng(seed)
+    out = []
+    for name, spec, j in zip(sim_model.axis_names, sim_model.axis_specs(), J):
+        key = preset_for(robot, spec, override)
+        dr = robot.drives[key]
+        out.append(AxisDrive(
+            axis=name, preset=key,
+            kv=2.0 * math.pi * dr.speed_loop_bandwidth * float(j),
+            tau_max=joint_force_limit(dr, spec),
+            delay=dr.delay,
+            ripple_amp=math.sqrt(2.0) * dr.speed_ripple,
+            ripple_freq=dr.ripple_frequency,
+            phase=float(rng.uniform(0, 2 * math.pi)),
+        ))
+    return out
+
+
+def apply_drives(sim_model, drives: list[AxisDrive]) -> None:
+    """Install the drives in the model: speed-loop gain and bias, force limit and dead time
+    (the dead time sizes MuJoCo's history buffer, so this recompiles; state is kept)."""
+    sim_model.drive_params = {d.axis: d for d in drives}
+    sim_model.recompile()
+
+
+class RippleTable:
+    """Per-tick speed-reference multipliers ``1 + ripple(t)`` (n_axes,), computed in blocks of
+    ``block`` ticks so the servo loop only indexes a row."""
+
+    def __init__(self, drives: list[AxisDrive], dt: float, block: int = 2000) -> None:
+        self.amp = np.array([d.ripple_amp for d in drives])
+        self.w = 2.0 * math.pi * np.array([d.ripple_freq for d in drives])
+        self.phase = np.array([d.phase for d in drives])
+        self.dt = dt
+        self.block = block
+        self.start = -1
+        self.rows = np.ones((block, len(drives)))
+
+    def block_at(self, tick: int) -> np.ndarray:
+        """The block of rows that contains ``tick``; row ``tick - start``."""
+        start = (tick // self.block) * self.block
+        if start != self.start:
+            t = (start + np.arange(self.block))[:, None] * self.dt
+            np.multiply(self.amp, np.sin(self.w * t + self.phase), out=self.rows)
+            self.rows += 1.0
+            self.start = start
+        return self.rows

@@ -1,0 +1,723 @@
+r"""The MuJoCo model of the construction robot, generated from the robot description with MjSpec.
+
+Nothing here repeats a number of ``data/robots/construction-robot.yaml``: every length, mass,
+inertia, range and sensor position is read from :class:`motion.robot.Robot`. The few modelling
+constants below (``MODEL_*``) are choices of the simulation itself (solver settings, the mass of
+parts the description does not list), each documented.
+
+Kinematic tree (site frame: x, y on the floor, z up)::
+
+    world
+     +- floor, reflectors, obstacles, pallets (deck box + one mesh of the remaining bricks),
+     |  the placed wall (static meshes, one per flushed batch) + a small pool of placed-brick boxes
+     +- base            joints base_x, base_y (slide), base_yaw (hinge z)  -- planar base
+         +- steering    hinge z: the common steering transmission (a virtual axis, no geometry)
+         +- wheel_*     hinge about the axle: the two driven diagonal wheels
+         +- chassis     joints lev_z (slide z), lev_roll (hinge x), lev_pitch (hinge y)
+             +- leg_*   slide -z: the four levelling screw jacks (stroke s_i)
+             +- column  hinge z: theta1 (arm base frame at platform.arm_base)
+                 +- carriage  slide z: d2          +- link_OE  hinge -w at O (passive)
+                     +- slider  slide u: d3            +- link_DC  hinge -w at D (passive)
+                        (site C_drive)                 +- link_EG  hinge -w at E (passive)
+                                                           +- wrist_base hinge -w at G (passive)
+                                                               +- wrist  hinge w: theta4
+                                                                   +- flange hinge n: theta5
+                                                                       +- gripper, hand_brick,
+                                                                          site tool (point P)
+
+Choices, and why:
+
+* **Planar base** (``base_x, base_y, base_yaw``) instead of wheel-floor contacts: omni wheels in
+  contact are slow and noisy to simulate and add nothing to what is measured here. The wheels
+  and the steering are real joints with drive models (the vehicle group's 3 axes); the plant
+  (:mod:`sim.plant`) maps their speeds to the base's planar velocity with the paper's wheel
+  kinematics plus a seeded slip, through stiff velocity actuators on the base joints. When the
+  vehicle is parked (levelling jacks down) the base joints are locked by joint equalities.
+* **Levelling** as a linearised 4-jack mechanism: the chassis' height, roll and pitch are tied
+  to the four strokes by three fixed-tendon equalities (least-squares plane through the jack
+  heads: ``z = mean(s) - s_nominal``, ``roll = sum(py_i s_i)/sum(py^2)``,
+  ``pitch = -sum(px_i s_i)/sum(px^2)``), each plus the local floor tilt at the station (the
+  equalities' constants, set per station). The error of the linearisation is of order
+  ``angle^3`` (< 1e-6 rad at 1 deg).
+* **Pantograph as a closed chain**: links OE, DC, EG hang off the pivot O as a tree; the
+  parallelogram's fourth link CF is the joint equality ``q(D) = q(E)`` (DC stays parallel to EG)
+  and the input point C on link DC is tied to the end of the d2/d3 slides by a connect equality
+  (site ``C_link`` == site ``C_drive``). The wrist pitch base is driven by the linkage through a
+  transmission (the description's ``beta = 90deg - alpha1 + alpha2 + theta4``: the roll axis
+  counter-rotates with link EG), modelled as the fixed-tendon equality
+  ``q(wrist_base) + 2 q(O) + 2 q(E) = 0``.
+* **Gripper**: the held brick is the body ``hand_brick`` fixed under the gripper; grasping sets
+  its pose in the gripper to the pallet brick's actual relative pose (so pick errors carry
+  over) and its mass to the brick's; releasing records its world pose and sets the mass back to
+  a negligible value. No free body, no contact: cheap and deterministic.
+* **Placed bricks do not slow the step**: a placed brick first goes into a pool of
+  ``pool_size`` pre-allocated static boxes; :meth:`SimModel.flush` (between stations, or when
+  the pool is full) merges the pool into one static mesh and recompiles with MjSpec
+  (``spec.recompile`` keeps the state). The per-step cost grows with the number of batches, not
+  bricks. Contacts are disabled altogether (nothing in the measured behaviour needs them).
+"""
+from __future__ import annotations
+
+import logging
+import math
+from dataclasses import dataclass, field
+
+import mujoco
+import numpy as np
+
+from motion.robot import Robot
+from sim.errors import ModelBuildError
+
+log = logging.getLogger(__name__)
+
+# ----------------------------------------------------------------- modelling constants
+MODEL_TIMESTEP = 1e-3  # [s] default; the plant uses the description's servo period
+MODEL_EQ_SOLREF = (0.002, 1.0)  # closed-chain equalities: time constant 2 dt [s], damping ratio
+MODEL_EQ_SOLIMP = (0.99, 0.999, 0.001, 0.5, 2.0)
+MODEL_LOCK_SOLREF = (0.002, 1.0)  # base locks while parked
+MODEL_LEG_MASS_FRACTION = 0.01  # leg (screw jack) mass as a fraction of the platform mass
+MODEL_WHEEL_MASS_FRACTION = 0.005  # wheel mass as a fraction of the platform mass
+MODEL_SMALL_MASS = 1e-3  # [kg] hand brick while empty, virtual bodies
+MODEL_BASE_KV_PER_KG = 200.0  # [N s/m per kg] base velocity actuators: 1/tau = 200 1/s
+MODEL_HIDDEN_Z = -10.0  # [m] where unused pool boxes wait (below the floor)
+MODEL_POOL_SIZE = 64  # placed-brick boxes before a flush into a mesh
+MODEL_JOINT_DAMPING = 0.0  # the drives' speed loops provide the damping
+
+BRICK_RGBA = (0.72, 0.33, 0.22, 1.0)
+PALLET_RGBA = (0.55, 0.42, 0.25, 1.0)
+
+ARM_JOINTS = ("theta1", "d2", "d3", "theta4", "theta5")
+PASSIVE_JOINTS = ("link_O", "link_D", "link_E", "wrist_base")
+BASE_JOINTS = ("base_x", "base_y", "base_yaw")
+CHASSIS_JOINTS = ("lev_z", "lev_roll", "lev_pitch")
+
+
+# ----------------------------------------------------------------- scene description
+@dataclass
+class PalletScene:
+    """A pallet: deck footprint (length, width, height) [m] at pose (x, y, yaw) [m, rad], and the
+    brick slots: ``slots`` (N, 4) brick centre poses (x, y, z, yaw) in the site frame with their
+    brick ``size`` (length, width, height) [m]; ``remaining`` (N,) bool."""
+
+    id: str
+    x: float
+    y: float
+    yaw: float
+    deck: tuple[float, float, float]
+    slots: np.ndarray
+    size: tuple[float, float, float]
+    remaining: np.ndarray | None = None
+
+    def __post_init__(self) -> None:
+        self.slots = np.asarray(self.slots, dtype=float).reshape(-1, 4)
+        if self.remaining is None:
+            self.remaining = np.ones(len(self.slots), dtype=bool)
+
+
+@dataclass
+class Scene:
+    """What surrounds the robot: reflectors (N, 3) [m], pallets, obstacles
+    (polygon [(x, y)], height [m]), floor half-size [m] and the start pose (x, y, yaw)."""
+
+    reflectors: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    pallets: list[PalletScene] = field(default_factory=list)
+    obstacles: list[tuple[list[tuple[float, float]], float]] = field(default_factory=list)
+    floor_center: tuple[float, float] = (0.0, 0.0)
+    floor_half: float = 20.0
+    start: tuple[float, float, float] = (0.0, 0.0, 0.0)
+
+
+# ----------------------------------------------------------------- small geometry helpers
+def quat_z(yaw: float) -> np.ndarray:
+    """Quaternion (w, x, y, z) of a rotation by yaw [rad] about z."""
+    return np.array([math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2)])
+
+
+def _mat_to_quat(R: np.ndarray) -> np.ndarray:
+    q = np.zeros(4)
+    mujoco.mju_mat2Quat(q, np.asarray(R, dtype=float).reshape(9))
+    return q
+
+
+def box_mesh(poses: np.ndarray, sizes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Vertices (8N, 3) and faces (12N, 3) of N boxes centred at poses (N, 4) [x, y, z, yaw]
+    with full sizes (N, 3) [m] (length along the yawed x)."""
+    poses = np.asarray(poses, dtype=float).reshape(-1, 4)
+    sizes = np.broadcast_to(np.asarray(sizes, dtype=float), (len(poses), 3))
+    corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)], float)
+    faces = np.array([[0, 1, 3], [0, 3, 2], [4, 6, 7], [4, 7, 5], [0, 4, 5], [0, 5, 1],
+                      [2, 3, 7], [2, 7, 6], [0, 2, 6], [0, 6, 4], [1, 5, 7], [1, 7, 3]])
+    local = corners[None, :, :] * (0.5 * sizes)[:, None, :]  # (N, 8, 3)
+    c, s = np.cos(poses[:, 3])[:, None], np.sin(poses[:, 3])[:, None]
+    x = c * local[:, :, 0] - s * local[:, :, 1] + poses[:, 0:1]
+    y = s * local[:, :, 0] + c * local[:, :, 1] + poses[:, 1:2]
+    z = local[:, :, 2] + poses[:, 2:3]
+    verts = np.stack([x, y, z], axis=2).reshape(-1, 3)
+    fc = (faces[None, :, :] + 8 * np.arange(len(poses))[:, None, None]).reshape(-1, 3)
+    return verts, fc
+
+
+# ----------------------------------------------------------------- the model
+class SimModel:
+    """The compiled MuJoCo model and its data, with the index maps the plant needs.
+
+    ``axis_names`` lists the 12 driven axes in controller order (arm 5, vehicle 3, levelling 4);
+    ``actuator`` / ``qpos_adr`` / ``dof_adr`` give their MuJoCo indices (arrays, same order).
+    """
+
+    def __init__(self, robot: Robot, scene: Scene | None = None, *, timestep: float | None = None,
+                 pool_size: int = MODEL_POOL_SIZE) -> None:
+        self.robot = robot
+        self.scene = scene or Scene()
+        self.timestep = float(timestep or robot.control.servo_period or MODEL_TIMESTEP)
+        self.pool_size = int(pool_size)
+        self.batches: list[tuple[np.ndarray, np.ndarray]] = []  # flushed placed bricks
+        self.pool: list[tuple[np.ndarray, np.ndarray]] = []  # (pose (4,), size (3,)) not yet flushed
+        self._pallet_dirty: set[int] = set()
+        self.recompiles = 0
+        self.on_recompile: list = []  # callbacks(sim_model) after a flush recompiled the model
+        self.drive_params: dict = {}  # axis name -> sim.drives.AxisDrive (set by apply_drives)
+        try:
+            self.spec = self._build_spec()
+            self.model = self.spec.compile()
+        except ModelBuildError:
+            raise
+        except Exception as exc:  # MuJoCo compile errors are ValueError
+            raise ModelBuildError(f"MuJoCo model could not be compiled: {exc}") from exc
+        self.data = mujoco.MjData(self.model)
+        self._index()
+        self.reset_home()
+
+    # ------------------------------------------------------------ naming
+    @property
+    def axis_names(self) -> tuple[str, ...]:
+        return self.group_axes["arm"] + self.group_axes["vehicle"] + self.group_axes["leveling"]
+
+    @property
+    def group_axes(self) -> dict[str, tuple[str, ...]]:
+        r = self.robot
+        return {
+            "arm": tuple(a.name for a in r.arm_axes),
+            "vehicle": tuple(a.name for a in r.platform.drive_axes) + (r.platform.steering.name,),
+            "leveling": tuple(f"lev_{n}" for n in r.leveling.names),
+        }
+
+    def axis_specs(self) -> list:
+        """The description's AxisSpec per driven axis, in :attr:`axis_names` order."""
+        r = self.robot
+        lev = r.leveling
+        out = list(r.arm_axes) + list(r.platform.drive_axes) + [r.platform.steering]
+        for n in lev.names:
+            out.append(type(r.arm_axes[0])(f"lev_{n}", "prismatic", lev.stroke_min, lev.stroke_max,
+                                           lev.speed, lev.a_max, lev.j_max, lev.encoder, lev.drive,
+                                           lev.stroke_nominal))
+        return out
+
+    # ------------------------------------------------------------ building
+    def _build_spec(self) -> mujoco.MjSpec:
+        r = self.robot
+        s = mujoco.MjSpec()
+        s.modelname = r.name
+        s.option.timestep = self.timestep
+        s.option.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
+        s.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+        s.compiler.degree = False
+        s.visual.global_.offwidth = 1280
+        s.visual.global_.offheight = 960
+        w = s.worldbody
+        sc = self.scene
+        cx, cy = sc.floor_center
+        w.add_geom(name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE, pos=[cx, cy, 0],
+                   size=[sc.floor_half, sc.floor_half, 0.1], rgba=[0.8, 0.8, 0.78, 1])
+        w.add_light(pos=[cx, cy, 15], dir=[0, 0, -1], type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL)
+        for i, (x, y, z) in enumerate(np.asarray(sc.reflectors, dtype=float).reshape(-1, 3)):
+            w.add_geom(name=f"reflector_{i}", type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+                       pos=[x, y, z / 2], size=[0.03, z / 2, 0], rgba=[0.9, 0.9, 0.1, 1])
+            w.add_site(name=f"reflector_{i}", pos=[x, y, z], size=[0.02, 0, 0])
+        for i, (poly, height) in enumerate(sc.obstacles):
+            self._add_prism(s, f"obstacle_{i}", poly, height, (0.4, 0.4, 0.45, 1.0))
+        for i, p in enumerate(sc.pallets):
+            w.add_geom(name=f"pallet_{i}", type=mujoco.mjtGeom.mjGEOM_BOX,
+                       pos=[p.x, p.y, p.deck[2] / 2], quat=quat_z(p.yaw),
+                       size=[p.deck[0] / 2, p.deck[1] / 2, p.deck[2] / 2], rgba=PALLET_RGBA)
+            self._add_pallet_mesh(s, i)
+        for k in range(self.pool_size):
+            w.add_geom(name=f"pool_{k}", type=mujoco.mjtGeom.mjGEOM_BOX,
+                       pos=[0, 0, MODEL_HIDDEN_Z], size=[0.1, 0.05, 0.03], rgba=BRICK_RGBA)
+        for b, _ in enumerate(self.batches):
+            self._add_batch_mesh(s, b)
+        self._add_robot(s)
+        return s
+
+    def _add_prism(self, s, name, poly, height, rgba):
+        poly = np.asarray(poly, dtype=float).reshape(-1, 2)
+        n = len(poly)
+        verts = np.concatenate([np.c_[poly, np.zeros(n)], np.c_[poly, np.full(n, height)]])
+        s.add_mesh(name=name, uservert=verts.ravel().tolist())  # convex hull of the prism
+        s.worldbody.add_geom(name=name, type=mujoco.mjtGeom.mjGEOM_MESH, meshname=name,
+                             rgba=list(rgba), mass=0)
+
+    def _add_pallet_mesh(self, s, i):
+        p = self.scene.pallets[i]
+        name = f"pallet_bricks_{i}"
+        keep = p.slots[p.remaining]
+        if len(keep) == 0:
+            return
+        v, f = box_mesh(keep, p.size)
+        m = s.add_mesh(name=name, uservert=v.ravel().tolist(), userface=f.ravel().tolist())
+        m.inertia = mujoco.mjtMeshInertia.mjMESH_INERTIA_SHELL
+        s.worldbody.add_geom(name=name, type=mujoco.mjtGeom.mjGEOM_MESH, meshname=name,
+                             rgba=list(BRICK_RGBA), mass=0)
+
+    def _add_batch_mesh(self, s, b):
+        poses, sizes = self.batches[b]
+        v, f = box_mesh(poses, sizes)
+        name = f"wall_batch_{b}"
+        m = s.add_mesh(name=name, uservert=v.ravel().tolist(), userface=f.ravel().tolist())
+        m.inertia = mujoco.mjtMeshInertia.mjMESH_INERTIA_SHELL
+        s.worldbody.add_geom(name=name, type=mujoco.mjtGeom.mjGEOM_MESH, meshname=name,
+                             rgba=list(BRICK_RGBA), mass=0)
+
+    def _add_robot(self, s):
+        r = self.robot
+        pf, lev, arm = r.platform, r.leveling, r.arm
+        J = mujoco.mjtJoint
+        G = mujoco.mjtGeom
+        x0, y0, yaw0 = self.scene.start
+        base = s.worldbody.add_body(name="base", pos=[0, 0, 0])
+        base.add_joint(name="base_x", type=J.mjJNT_SLIDE, axis=[1, 0, 0], ref=0.0)
+        base.add_joint(name="base_y", type=J.mjJNT_SLIDE, axis=[0, 1, 0])
+        base.add_joint(name="base_yaw", type=J.mjJNT_HINGE, axis=[0, 0, 1])
+        base.add_geom(type=G.mjGEOM_SPHERE, size=[0.01, 0, 0], mass=MODEL_SMALL_MASS,
+                      rgba=[0, 0, 0, 0])
+        m_total = pf.mass + sum(l.mass for l in r.arm_links) + r.gripper.mass
+        # steering: a virtual axis (the common transmission), inertia from the description's
+        # platform is not involved; a small disk keeps it well-conditioned
+        steer = base.add_body(name="steering")
+        steer.add_joint(name=pf.steering.name, type=J.mjJNT_HINGE, axis=[0, 0, 1],
+                        range=[pf.steering.min, pf.steering.max], limited=mujoco.mjtLimited.mjLIMITED_TRUE)
+        steer.add_geom(type=G.mjGEOM_CYLINDER, size=[0.05, 0.01, 0],
+                       mass=MODEL_WHEEL_MASS_FRACTION * pf.mass, rgba=[0.2, 0.2, 0.2, 1])
+        wheel_axes = {a.name: a for a in pf.drive_axes}
+        for wspec, ax in zip(pf.driven_wheels, pf.drive_axes):
+            wb = base.add_body(name=f"wheel_{wspec.name}", pos=[wspec.position[0], wspec.position[1], pf.wheel_radius])
+            # the driven wheels carry the vehicle: reflected inertia of half the total mass
+            wb.add_joint(name=ax.name, type=J.mjJNT_HINGE, axis=[0, 1, 0],
+                         armature=0.5 * m_total * pf.wheel_radius ** 2)
+            wb.add_geom(type=G.mjGEOM_CYLINDER, size=[pf.wheel_radius, pf.wheel_width / 2, 0],
+                        quat=[math.cos(math.pi / 4), math.sin(math.pi / 4), 0, 0],
+                        mass=MODEL_WHEEL_MASS_FRACTION * pf.mass, rgba=[0.1, 0.1, 0.1, 1])
+        del wheel_axes
+        for wspec in pf.wheels:
+            if not wspec.driven:
+                base.add_geom(type=G.mjGEOM_CYLINDER, size=[pf.wheel_radius, pf.wheel_width / 2, 0],
+                              pos=[wspec.position[0], wspec.position[1], pf.wheel_radius],
+                              quat=[math.cos(math.pi / 4), math.sin(math.pi / 4), 0, 0],
+                              mass=MODEL_SMALL_MASS, rgba=[0.3, 0.3, 0.3, 1])
+        # chassis: height, roll, pitch tied to the strokes by tendon equalities
+        ch = base.add_body(name="chassis", pos=[0, 0, 0])
+        ch.add_joint(name="lev_z", type=J.mjJNT_SLIDE, axis=[0, 0, 1])
+        ch.add_joint(name="lev_roll", type=J.mjJNT_HINGE, axis=[1, 0, 0])
+        ch.add_joint(name="lev_pitch", type=J.mjJNT_HINGE, axis=[0, 1, 0])
+        ch.add_geom(name="deck", type=G.mjGEOM_BOX, pos=[0, 0, pf.height - 0.05],
+                    size=[pf.length / 2, pf.width / 2, 0.05], rgba=[0.15, 0.35, 0.6, 1], mass=0)
+        ch.add_geom(type=G.mjGEOM_BOX, pos=[0, 0, (pf.height - 0.1) / 2 + 0.12],
+                    size=[pf.length / 2 - 0.1, pf.width / 2 - 0.1, (pf.height - 0.1 - 0.12) / 2],
+                    rgba=[0.2, 0.2, 0.25, 1], mass=0)
+        ch.add_site(name="platform", pos=[0, 0, 0])
+        ch.add_site(name="laser", pos=list(r.sensors.laser.mount), size=[0.04, 0, 0], rgba=[1, 0, 0, 1])
+        for inc in lev.inclinometers:
+            ch.add_site(name=inc.name, pos=list(inc.position), size=[0.02, 0, 0])
+        ch.mass = pf.mass
+        ch.ipos = list(pf.com)
+        ch.inertia = list(pf.inertia)
+        ch.explicitinertial = True
+        for name, (px, py) in zip(lev.names, lev.positions):
+            leg = ch.add_body(name=f"leg_{name}", pos=[px, py, 0.12])
+            leg.add_joint(name=f"lev_{name}", type=J.mjJNT_SLIDE, axis=[0, 0, -1],
+                          range=[lev.stroke_min, lev.stroke_max], limited=mujoco.mjtLimited.mjLIMITED_TRUE)
+            leg.add_geom(type=G.mjGEOM_CYLINDER, size=[0.04, 0.06, 0], pos=[0, 0, -0.06],
+                         mass=MODEL_LEG_MASS_FRACTION * pf.mass, rgba=[0.6, 0.6, 0.6, 1])
+        self._add_arm(s, ch)
+        # --- equalities: levelling tendons, parallelogram, C closure, wrist transmission, locks
+        pos = np.asarray(lev.positions, dtype=float)
+        sx2, sy2 = float(np.sum(pos[:, 0] ** 2)), float(np.sum(pos[:, 1] ** 2))
+        n = len(lev.names)
+        for tname, own, coefs in (
+            ("lev_tz", "lev_z", [-1.0 / n] * n),
+            ("lev_troll", "lev_roll", list(-pos[:, 1] / sy2)),
+            ("lev_tpitch", "lev_pitch", list(pos[:, 0] / sx2)),
+        ):
+            t = s.add_tendon(name=tname)
+            t.wrap_joint(own, 1.0)
+            for lname, c in zip(lev.names, coefs):
+                t.wrap_joint(f"lev_{lname}", float(c))
+            e = s.add_equality(name=f"eq_{tname}", type=mujoco.mjtEq.mjEQ_TENDON, name1=tname)
+            e.solref, e.solimp = list(MODEL_EQ_SOLREF), list(MODEL_EQ_SOLIMP)
+        e = s.add_equality(name="eq_parallelogram", type=mujoco.mjtEq.mjEQ_JOINT,
+                           name1="link_D", name2="link_E")
+        e.data[:5] = [0, 1, 0, 0, 0]
+        e.solref, e.solimp = list(MODEL_EQ_SOLREF), list(MODEL_EQ_SOLIMP)
+        e = s.add_equality(name="eq_closure_C", type=mujoco.mjtEq.mjEQ_CONNECT,
+                           name1="C_link", name2="C_drive", objtype=mujoco.mjtObj.mjOBJ_SITE)
+        e.solref, e.solimp = list(MODEL_EQ_SOLREF), list(MODEL_EQ_SOLIMP)
+        t = s.add_tendon(name="wrist_transmission")
+        t.wrap_joint("wrist_base", 1.0)
+        t.wrap_joint("link_O", 2.0)
+        t.wrap_joint("link_E", 2.0)
+        e = s.add_equality(name="eq_wrist_transmission", type=mujoco.mjtEq.mjEQ_TENDON,
+                           name1="wrist_transmission")
+        e.solref, e.solimp = list(MODEL_EQ_SOLREF), list(MODEL_EQ_SOLIMP)
+        for j in BASE_JOINTS:
+            e = s.add_equality(name=f"lock_{j}", type=mujoco.mjtEq.mjEQ_JOINT, name1=j)
+            e.solref = list(MODEL_LOCK_SOLREF)
+        # --- base velocity actuators (traction from the wheels, see sim.plant)
+        for j in BASE_JOINTS:
+            kv = MODEL_BASE_KV_PER_KG * (m_total if j != "base_yaw" else float(sum(pf.inertia)) / 2)
+            a = s.add_actuator(name=f"traction_{j}", target=j, trntype=mujoco.mjtTrn.mjTRN_JOINT)
+            a.set_to_velocity(kv=kv)
+        # --- drive actuators (speed loops; gains set by sim.drives after compile)
+        for name in self.axis_names:
+            a = s.add_actuator(name=f"drive_{name}", target=name, trntype=mujoco.mjtTrn.mjTRN_JOINT)
+            a.gaintype = mujoco.mjtGain.mjGAIN_FIXED
+            a.biastype = mujoco.mjtBias.mjBIAS_AFFINE
+            dr = self.drive_params.get(name)
+            kv = dr.kv if dr is not None else 1.0
+            a.gainprm[0] = kv
+            a.biasprm[2] = -kv
+            if dr is not None:
+                a.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
+                a.forcerange = [-dr.tau_max, dr.tau_max]
+                if dr.delay > 0:
+                    a.delay = dr.delay
+                    a.nsample = int(math.ceil(dr.delay / self.timestep)) + 2
+
+    def _add_arm(self, s, chassis):
+        r = self.robot
+        arm = r.arm
+        J = mujoco.mjtJoint
+        G = mujoco.mjtGeom
+        links = {l.name: l for l in r.arm_links}
+        lim = arm.joint_limits
+        bx, by, bz, byaw = r.platform.arm_base
+        lt = mujoco.mjtLimited.mjLIMITED_TRUE
+
+        def inertial(body, lname, along=(1.0, 0.0, 0.0)):
+            spec = links.get(lname)
+            if spec is None:
+                body.mass = MODEL_SMALL_MASS
+                body.inertia = [1e-5] * 3
+            else:
+                body.mass = spec.mass
+                body.ipos = [spec.com * along[0], spec.com * along[1], spec.com * along[2]]
+                body.inertia = list(spec.inertia)
+            body.explicitinertial = True
+
+        col = chassis.add_body(name="column", pos=[bx, by, bz], quat=quat_z(byaw))
+        col.add_joint(name="theta1", type=J.mjJNT_HINGE, axis=[0, 0, 1], range=list(lim[0]), limited=lt)
+        col.add_geom(type=G.mjGEOM_CYLINDER, size=[0.12, arm.pivot_z / 2, 0], pos=[0, 0, arm.pivot_z / 2],
+                     rgba=[0.9, 0.55, 0.1, 1], mass=0)
+        inertial(col, "column", (0.0, 0.0, 1.0))
+        O = [arm.pivot_r, 0.0, arm.pivot_z]
+        car = col.add_body(name="carriage", pos=O)
+        car.add_joint(name="d2", type=J.mjJNT_SLIDE, axis=[0, 0, 1], range=list(lim[1]), limited=lt)
+        car.add_geom(type=G.mjGEOM_BOX, size=[0.05, 0.08, 0.05], rgba=[0.3, 0.3, 0.3, 1], mass=0)
+        inertial(car, "slide_d2", (0.0, 0.0, 0.0))
+        sl = car.add_body(name="slider")
+        sl.add_joint(name="d3", type=J.mjJNT_SLIDE, axis=[1, 0, 0], range=list(lim[2]), limited=lt)
+        sl.add_geom(type=G.mjGEOM_BOX, size=[0.03, 0.05, 0.03], rgba=[0.3, 0.3, 0.3, 1], mass=0)
+        sl.add_site(name="C_drive")
+        inertial(sl, "slide_d3", (0.0, 0.0, 0.0))
+        l, L = arm.l, arm.L
+        axis_mw = [0, -1, 0]  # positive angle = positive elevation in the arm plane
+        oe = col.add_body(name="link_OE", pos=O)
+        oe.add_joint(name="link_O", type=J.mjJNT_HINGE, axis=axis_mw)
+        oe.add_geom(type=G.mjGEOM_CAPSULE, fromto=[0, 0, 0, l + L, 0, 0], size=[0.03, 0, 0],
+                    rgba=[0.95, 0.6, 0.1, 1], mass=0)
+        inertial(oe, "link_OE")
+        dc = oe.add_body(name="link_DC", pos=[l, 0, 0])
+        dc.add_joint(name="link_D", type=J.mjJNT_HINGE, axis=axis_mw)
+        dc.add_geom(type=G.mjGEOM_CAPSULE, fromto=[0, 0, 0, l, 0, 0], size=[0.025, 0, 0],
+                    rgba=[0.95, 0.6, 0.1, 1], mass=0)
+        dc.add_site(name="C_link", pos=[l, 0, 0])
+        # link CF (parallel to DE) rides with DC for its mass; it is the joint equality D = E
+        inertial(dc, "link_DC")
+        eg = oe.add_body(name="link_EG", pos=[l + L, 0, 0])
+        eg.add_joint(name="link_E", type=J.mjJNT_HINGE, axis=axis_mw)
+        eg.add_geom(type=G.mjGEOM_CAPSULE, fromto=[0, 0, 0, l + L, 0, 0], size=[0.03, 0, 0],
+                    rgba=[0.95, 0.6, 0.1, 1], mass=0)
+        inertial(eg, "link_EG")
+        cf = links.get("link_CF")
+        if cf is not None and "link_EG" in links:  # CF's mass lumped on EG at F (EF = l)
+            me = links["link_EG"]
+            mt = me.mass + cf.mass
+            eg.mass = mt
+            eg.ipos = [(me.mass * me.com + cf.mass * l) / mt, 0, 0]
+            eg.inertia = [me.inertia[0] + cf.inertia[0], me.inertia[1] + cf.inertia[1],
+                          me.inertia[2] + cf.inertia[2]]
+        wb = eg.add_body(name="wrist_base", pos=[l + L, 0, 0])
+        wb.add_joint(name="wrist_base", type=J.mjJNT_HINGE, axis=axis_mw)
+        inertial(wb, "")
+        wr = wb.add_body(name="wrist")
+        wr.add_joint(name="theta4", type=J.mjJNT_HINGE, axis=[0, 1, 0], range=list(lim[3]), limited=lt)
+        wr.add_geom(type=G.mjGEOM_CAPSULE, fromto=[0, 0, 0, arm.wrist_d, 0, 0], size=[0.04, 0, 0],
+                    rgba=[0.3, 0.3, 0.35, 1], mass=0)
+        inertial(wr, "wrist_pitch")
+        fl = wr.add_body(name="flange", pos=[arm.wrist_d, 0, 0], quat=[0, 1, 0, 0])  # Rx(pi)
+        fl.add_joint(name="theta5", type=J.mjJNT_HINGE, axis=[1, 0, 0], range=list(lim[4]), limited=lt)
+        inertial(fl, "wrist_roll")
+        g, ts, ta = arm.tool_offset
+        gr = fl.add_body(name="gripper")
+        gr.mass = r.gripper.mass
+        gr.ipos = [0.5 * g, 0, 0]
+        gr.inertia = [0.05, 0.05, 0.05]
+        gr.explicitinertial = True
+        fw = r.gripper.finger_length
+        gr.add_geom(type=G.mjGEOM_BOX, size=[0.02, 0.06, 0.15], pos=[max(g - fw, 0.02), 0, 0],
+                    rgba=[0.25, 0.25, 0.25, 1], mass=0)
+        for side in (-1, 1):
+            gr.add_geom(name=f"jaw_{'ab'[side > 0]}", type=G.mjGEOM_BOX, size=[fw / 2, 0.08, 0.01],
+                        pos=[g - fw / 2, 0, side * 0.06], rgba=[0.25, 0.25, 0.25, 1], mass=0)
+        gr.add_site(name="tool", pos=[g, ts, ta], size=[0.01, 0, 0], rgba=[0, 1, 0, 1])
+        from motion.arm import BRICK_FROM_TOOL
+        hb = gr.add_body(name="hand_brick", pos=[g, ts, ta], quat=_mat_to_quat(BRICK_FROM_TOOL[:3, :3]))
+        hb.mass = MODEL_SMALL_MASS
+        hb.inertia = [1e-6] * 3
+        hb.explicitinertial = True
+        hb.add_geom(name="hand_brick", type=G.mjGEOM_BOX, size=[0.1075, 0.05125, 0.0325],
+                    rgba=[BRICK_RGBA[0], BRICK_RGBA[1], BRICK_RGBA[2], 0.0], mass=0)
+
+    # ------------------------------------------------------------ indices
+    def _index(self) -> None:
+        m = self.model
+        jid = lambda n: mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, n)  # noqa: E731
+        self.qpos_adr = np.array([m.jnt_qposadr[jid(n)] for n in self.axis_names])
+        self.dof_adr = np.array([m.jnt_dofadr[jid(n)] for n in self.axis_names])
+        self.actuator = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, f"drive_{n}")
+                                  for n in self.axis_names])
+        self.traction = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, f"traction_{n}")
+                                  for n in BASE_JOINTS])
+        self.base_qpos = np.array([m.jnt_qposadr[jid(n)] for n in BASE_JOINTS])
+        self.base_dof = np.array([m.jnt_dofadr[jid(n)] for n in BASE_JOINTS])
+        self.chassis_qpos = np.array([m.jnt_qposadr[jid(n)] for n in CHASSIS_JOINTS])
+        self.passive_qpos = np.array([m.jnt_qposadr[jid(n)] for n in PASSIVE_JOINTS])
+        eq = lambda n: mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_EQUALITY, n)  # noqa: E731
+        self.eq_lock = np.array([eq(f"lock_{n}") for n in BASE_JOINTS])
+        self.eq_lev = np.array([eq(n) for n in ("eq_lev_tz", "eq_lev_troll", "eq_lev_tpitch")])
+        self.site_tool = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, "tool")
+        self.site_laser = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, "laser")
+        self.site_platform = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, "platform")
+        self.body_column = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "column")
+        self.body_chassis = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "chassis")
+        self.body_gripper = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "gripper")
+        self.body_hand = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "hand_brick")
+        self.geom_hand = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, "hand_brick")
+        self.geom_pool = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, f"pool_{k}")
+                                   for k in range(self.pool_size)], dtype=int)
+        self.arm_qpos = self.qpos_adr[:5]
+        self.lev_qpos = self.qpos_adr[8:12]
+        lev = self.robot.leveling
+        self.lev_positions = np.asarray(lev.positions, dtype=float)
+
+    # ------------------------------------------------------------ state setters
+    def passive_from_arm(self, q) -> np.ndarray:
+        """Passive linkage angles (link_O, link_D, link_E, wrist_base) [rad] for arm joints q (5,)."""
+        _, d2, d3, _, _ = (float(v) for v in q)
+        a1, a2 = self.robot.arm.linkage_angles(d2, d3)
+        return np.array([a2 + a1, -2.0 * a1, -2.0 * a1, -2.0 * (a2 - a1)])
+
+    def set_arm(self, q, data: mujoco.MjData | None = None) -> None:
+        """Set the arm joints (and the consistent passive linkage) in ``data`` (no stepping)."""
+        d = data or self.data
+        d.qpos[self.arm_qpos] = np.asarray(q, dtype=float)
+        d.qpos[self.passive_qpos] = self.passive_from_arm(q)
+
+    def set_base(self, x: float, y: float, yaw: float, data: mujoco.MjData | None = None) -> None:
+        """Set the planar base pose [m, m, rad] and the locks' constants to it."""
+        d = data or self.data
+        d.qpos[self.base_qpos] = (x, y, yaw)
+        self.model.eq_data[self.eq_lock, 0] = (x, y, yaw)
+
+    def set_floor(self, roll: float = 0.0, pitch: float = 0.0, dz: float = 0.0,
+                  data: mujoco.MjData | None = None) -> None:
+        """Local floor under the platform: tilt roll, pitch [rad] (platform frame) and height dz
+        [m]; moves the chassis accordingly for the current strokes."""
+        d = data or self.data
+        s_nom = self.robot.leveling.stroke_nominal
+        self.model.eq_data[self.eq_lev, 0] = (dz - s_nom, roll, pitch)
+        self.sync_chassis(d)
+
+    def sync_chassis(self, data: mujoco.MjData | None = None) -> None:
+        """Put the chassis joints where the levelling equalities want them (for the strokes)."""
+        d = data or self.data
+        s = d.qpos[self.lev_qpos]
+        pos = self.lev_positions
+        c0 = self.model.eq_data[self.eq_lev, 0]
+        d.qpos[self.chassis_qpos[0]] = c0[0] + np.mean(s)
+        d.qpos[self.chassis_qpos[1]] = c0[1] + float(pos[:, 1] @ s) / float(np.sum(pos[:, 1] ** 2))
+        d.qpos[self.chassis_qpos[2]] = c0[2] - float(pos[:, 0] @ s) / float(np.sum(pos[:, 0] ** 2))
+
+    def set_levelling(self, strokes, data: mujoco.MjData | None = None) -> None:
+        d = data or self.data
+        d.qpos[self.lev_qpos] = np.asarray(strokes, dtype=float)
+        self.sync_chassis(d)
+
+    def reset_home(self) -> None:
+        """Home pose: arm at its home joints, strokes nominal, base at the scene's start, parked."""
+        d = self.data
+        mujoco.mj_resetData(self.model, d)
+        self.set_arm(self.robot.arm.home if self.robot.arm.home is not None else np.zeros(5))
+        self.set_base(*self.scene.start)
+        self.set_floor(0.0, 0.0, 0.0)
+        self.set_levelling([self.robot.leveling.stroke_nominal] * 4)
+        self.park(True)
+        mujoco.mj_forward(self.model, d)
+
+    def park(self, parked: bool) -> None:
+        """Lock (True) or release (False) the planar base joints at their current pose."""
+        d = self.data
+        if parked:
+            self.model.eq_data[self.eq_lock, 0] = d.qpos[self.base_qpos]
+        d.eq_active[self.eq_lock] = 1 if parked else 0
+
+    # ------------------------------------------------------------ poses
+    def tool_pose_world(self) -> np.ndarray:
+        """(4, 4) tool site pose in the site frame (after the last mj_step / mj_forward)."""
+        d = self.data
+        T = np.eye(4)
+        T[:3, :3] = d.site_xmat[self.site_tool].reshape(3, 3)
+        T[:3, 3] = d.site_xpos[self.site_tool]
+        return T
+
+    def arm_base_world(self) -> np.ndarray:
+        """(4, 4) arm base frame (column body frame at theta1 = 0) in the site frame."""
+        d = self.data
+        bx, by, bz, byaw = self.robot.platform.arm_base
+        Tc = np.eye(4)
+        Tc[:3, :3] = d.xmat[self.body_chassis].reshape(3, 3)
+        Tc[:3, 3] = d.xpos[self.body_chassis]
+        return Tc @ self.robot.platform.arm_base_matrix
+
+    def tool_pose_arm(self) -> np.ndarray:
+        """(4, 4) tool pose in the arm base frame (what :meth:`motion.arm.Arm.forward` gives)."""
+        return np.linalg.inv(self.arm_base_world()) @ self.tool_pose_world()
+
+    def hand_brick_pose(self) -> np.ndarray:
+        """(x, y, z, yaw) of the held brick's centre in the site frame."""
+        d = self.data
+        R = d.xmat[self.body_hand].reshape(3, 3)
+        p = d.xpos[self.body_hand]
+        return np.array([p[0], p[1], p[2], math.atan2(R[1, 0], R[0, 0])])
+
+    # ------------------------------------------------------------ grasp / release
+    def grasp(self, brick_pose_world, size, mass: float) -> None:
+        """Attach a brick at its current world pose (x, y, z, yaw) under the gripper."""
+        m, d = self.model, self.data
+        x, y, z, yaw = (float(v) for v in brick_pose_world)
+        Tb = np.eye(4)
+        Tb[:3, :3] = np.array([[math.cos(yaw), -math.sin(yaw), 0], [math.sin(yaw), math.cos(yaw), 0], [0, 0, 1]])
+        Tb[:3, 3] = (x, y, z)
+        Tg = np.eye(4)
+        Tg[:3, :3] = d.xmat[self.body_gripper].reshape(3, 3)
+        Tg[:3, 3] = d.xpos[self.body_gripper]
+        rel = np.linalg.inv(Tg) @ Tb
+        m.body_pos[self.body_hand] = rel[:3, 3]
+        m.body_quat[self.body_hand] = _mat_to_quat(rel[:3, :3])
+        lx, wy, hz = size
+        m.body_mass[self.body_hand] = mass
+        m.body_inertia[self.body_hand] = (mass / 12 * (wy ** 2 + hz ** 2), mass / 12 * (lx ** 2 + hz ** 2),
+                                          mass / 12 * (lx ** 2 + wy ** 2))
+        m.geom_size[self.geom_hand] = (lx / 2, wy / 2, hz / 2)
+        m.geom_rgba[self.geom_hand, 3] = 1.0
+
+    def release(self) -> np.ndarray:
+        """Let go of the held brick; returns its world pose (x, y, z, yaw) at release."""
+        m = self.model
+        pose = self.hand_brick_pose()
+        m.body_mass[self.body_hand] = MODEL_SMALL_MASS
+        m.body_inertia[self.body_hand] = (1e-6, 1e-6, 1e-6)
+        m.geom_rgba[self.geom_hand, 3] = 0.0
+        return pose
+
+    # ------------------------------------------------------------ the growing wall
+    def place_static(self, pose, size) -> None:
+        """Add a placed brick (pose (x, y, z, yaw) [m, rad], full size (3,) [m]) as static geometry."""
+        if len(self.pool) >= self.pool_size:
+            self.flush()
+        k = len(self.pool)
+        self.pool.append((np.asarray(pose, dtype=float).copy(), np.asarray(size, dtype=float).copy()))
+        g = self.geom_pool[k]
+        m = self.model
+        m.geom_pos[g] = pose[:3]
+        m.geom_quat[g] = quat_z(float(pose[3]))
+        m.geom_size[g] = 0.5 * np.asarray(size, dtype=float)
+
+    def take_from_pallet(self, pallet_index: int, slot: int) -> None:
+        """Mark a pallet slot empty (its mesh is rebuilt at the next flush)."""
+        self.scene.pallets[pallet_index].remaining[slot] = False
+        self._pallet_dirty.add(pallet_index)
+
+    def flush(self) -> None:
+        """Merge the pool of placed bricks into one static mesh, rebuild emptied pallets'
+        meshes, and recompile (state kept). Per-step cost then stays flat as the wall grows."""
+        if not self.pool and not self._pallet_dirty:
+            return
+        if self.pool:
+            poses = np.array([p for p, _ in self.pool])
+            sizes = np.array([s for _, s in self.pool])
+            self.batches.append((poses, sizes))
+            self.pool = []
+        self._pallet_dirty.clear()
+        self.recompile()
+
+    def recompile(self) -> None:
+        """Rebuild the spec (scene, wall batches, drives) and recompile, keeping the state."""
+        old_m, old_d = self.model, self.data
+        keep_eq = old_m.eq_data.copy()
+        hand = (old_m.body_pos[self.body_hand].copy(), old_m.body_quat[self.body_hand].copy(),
+                old_m.body_mass[self.body_hand].copy(), old_m.body_inertia[self.body_hand].copy(),
+                old_m.geom_size[self.geom_hand].copy(), old_m.geom_rgba[self.geom_hand].copy())
+        try:
+            self.spec = self._build_spec()
+            m = self.spec.compile()
+        except Exception as exc:
+            raise ModelBuildError(f"MuJoCo model could not be recompiled: {exc}") from exc
+        self.model = m
+        self._index()
+        new = mujoco.MjData(m)
+        new.qpos[:] = old_d.qpos
+        new.qvel[:] = old_d.qvel
+        new.act[:] = old_d.act
+        new.ctrl[:] = old_d.ctrl
+        new.time = old_d.time
+        new.eq_active[:] = old_d.eq_active
+        new.qacc_warmstart[:] = old_d.qacc_warmstart
+        m.eq_data[:] = keep_eq
+        (m.body_pos[self.body_hand], m.body_quat[self.body_hand], m.body_mass[self.body_hand],
+         m.body_inertia[self.body_hand], m.geom_size[self.geom_hand], m.geom_rgba[self.geom_hand]) = hand
+        self._copy_delays(old_d, new)
+        k = len(self.pool)
+        for i, (pose, size) in enumerate(self.pool):
+            g = self.geom_pool[i]
+            m.geom_pos[g] = pose[:3]
+            m.geom_quat[g] = quat_z(float(pose[3]))
+            m.geom_size[g] = 0.5 * size
+        del k
+        self.data = new
+        self.recompiles += 1
+        mujoco.mj_forward(m, new)
+        for cb in list(self.on_recompile):
+            cb(self)
+
+    def _copy_delays(self, old: mujoco.MjData, new: mujoco.MjData) -> None:
+        if hasattr(old, "history") and hasattr(new, "history") and old.history.shape == new.history.shape:
+            new.history[:] = old.history
+
+    @property
+    def placed_count(self) -> int:
+        return sum(len(p) for p, _ in self.batches) + len(self.pool)
+
+
+def build_model(robot: Robot, scene: Scene | None = None, **kw) -> SimModel:
+    """Generate and compile the MuJoCo model of ``robot`` in ``scene`` (see module docstring)."""
+    return SimModel(robot, scene, **kw)
