@@ -25,6 +25,18 @@ class Settings(BaseSettings):
     upload_limit_bytes: int = Field(default=20 * 1024 * 1024, validation_alias="WALLBUILDER_UPLOAD_LIMIT")
     host: str = Field(default="127.0.0.1", validation_alias="WALLBUILDER_HOST")
     port: int = Field(default=8000, validation_alias="WALLBUILDER_PORT")
+    # --- service (owner: service helper) ---
+    rate_limit_per_s: float = Field(default=50.0, validation_alias="WALLBUILDER_RATE_LIMIT")  # [1/s] per key; <= 0 disables
+    rate_limit_burst: float = Field(default=200.0, validation_alias="WALLBUILDER_RATE_BURST")  # requests at once
+    celery_queue: str = Field(default="wallbuilder", validation_alias="WALLBUILDER_QUEUE")
+    job_max_attempts: int = Field(default=3, validation_alias="WALLBUILDER_JOB_MAX_ATTEMPTS")
+    heartbeat_s: float = Field(default=2.0, validation_alias="WALLBUILDER_HEARTBEAT")  # [s] runner heartbeat period
+    stale_after_s: float = Field(default=30.0, validation_alias="WALLBUILDER_STALE_AFTER")  # [s] no heartbeat -> dead runner
+    sandbox_timeout_s: float = Field(default=60.0, validation_alias="WALLBUILDER_SANDBOX_TIMEOUT")  # [s] CAD parse wall time
+    sandbox_memory_bytes: int = Field(default=2 * 1024**3, validation_alias="WALLBUILDER_SANDBOX_MEMORY")  # [B] CAD parse address space
+    # Fault injection for tests and benchmarks only: sleep this long [s] at each job stage
+    # (cancellation is still checked while sleeping). 0 in normal use.
+    job_stage_delay_s: float = Field(default=0.0, validation_alias="WALLBUILDER_JOB_STAGE_DELAY")
 
 
 @lru_cache(maxsize=1)

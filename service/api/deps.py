@@ -1,0 +1,66 @@
+"""Request dependencies: settings, a DB session, the calling principal (Bearer key + rate limit)."""
+from __future__ import annotations
+
+from typing import Annotated, Iterator
+
+from fastapi import Depends, Request
+from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
+from sqlalchemy.orm import Session
+
+from service import crud, security
+from service.db import session_factory
+from service.errors import Forbidden, RateLimited, Unauthorized
+from service.settings import Settings
+
+bearer = HTTPBearer(auto_error=False, description="an API key from `wallbuilder keys create`")
+
+
+def get_settings_dep(request: Request) -> Settings:
+    return request.app.state.settings
+
+
+def get_db(request: Request) -> Iterator[Session]:
+    """A session per request; routes commit what they change."""
+    session = session_factory(request.app.state.settings.database_url)()
+    try:
+        yield session
+    finally:
+        session.close()
+
+
+SettingsDep = Annotated[Settings, Depends(get_settings_dep)]
+SessionDep = Annotated[Session, Depends(get_db)]
+
+
+def _principal(request: Request, creds: HTTPAuthorizationCredentials | None) -> security.Principal:
+    if creds is None or creds.scheme.lower() != "bearer" or not creds.credentials:
+        raise Unauthorized("send an API key as 'Authorization: Bearer <key>'", code="missing_api_key")
+    state = request.app.state
+    key_hash = security.hash_key(creds.credentials)
+    principal = state.key_cache.get(key_hash)
+    if principal is None:
+        with session_factory(state.settings.database_url)() as s:
+            principal = crud.principal_for_key(s, creds.credentials)
+        if principal is None:
+            raise Unauthorized("unknown or revoked API key", code="invalid_api_key")
+        state.key_cache.put(key_hash, principal)
+    wait = state.rate_limiter.take(principal.key_id)
+    if wait > 0:
+        raise RateLimited(f"rate limit of {state.settings.rate_limit_per_s:g} requests/s exceeded", retry_after=wait)
+    return principal
+
+
+def current_principal(
+    request: Request, creds: Annotated[HTTPAuthorizationCredentials | None, Depends(bearer)]
+) -> security.Principal:
+    return _principal(request, creds)
+
+
+def admin_principal(principal: Annotated[security.Principal, Depends(current_principal)]) -> security.Principal:
+    if not principal.admin:
+        raise Forbidden("this needs an admin key (wallbuilder keys create --admin)", code="admin_required")
+    return principal
+
+
+PrincipalDep = Annotated[security.Principal, Depends(current_principal)]
+AdminDep = Annotated[security.Principal, Depends(admin_principal)]

@@ -1,0 +1,112 @@
+"""``/v1/plans``: upload (JSON body or multipart ``file``), list, read, delete."""
+from __future__ import annotations
+
+from typing import Annotated
+
+from fastapi import APIRouter, Query, Request, Response
+from starlette.concurrency import run_in_threadpool
+from starlette.datastructures import UploadFile
+from starlette.formparsers import MultiPartException, MultiPartParser
+
+from service import crud
+from service.api import uploads
+from service.api.deps import PrincipalDep, SessionDep
+from service.db import session_scope
+from service.errors import InvalidRequest, UnsupportedMediaType
+from service.ingest import Ingested, ingest_document, ingest_file
+from service.models import Plan
+from service.schemas import PLAN_UPLOAD_OPENAPI, ErrorBody, Page, PlanDetail, PlanOut
+
+router = APIRouter(prefix="/plans", tags=["plans"])
+
+ERRORS = {401: {"model": ErrorBody}, 404: {"model": ErrorBody}, 422: {"model": ErrorBody}, 429: {"model": ErrorBody}}
+MAX_FORM_FIELD = 64 * 1024  # [B] non-file multipart fields
+
+
+def plan_links(plan_id: str) -> dict[str, str]:
+    return {"self": f"/v1/plans/{plan_id}", "jobs": f"/v1/jobs?plan_id={plan_id}"}
+
+
+def plan_out(plan: Plan, detail: bool = False) -> PlanOut:
+    cls = PlanDetail if detail else PlanOut
+    data = {c: getattr(plan, c) for c in ("id", "name", "source_format", "filename", "summary", "warnings", "created_at")}
+    if detail:
+        data["document"] = plan.document
+    return cls(**data, links=plan_links(plan.id))
+
+
+async def _read_multipart(request: Request, limit: int) -> tuple[bytes, str, str]:
+    parser = MultiPartParser(request.headers, uploads.limited(request.stream(), limit), max_files=1, max_fields=8,
+                             max_part_size=MAX_FORM_FIELD)
+    try:
+        form = await parser.parse()
+    except MultiPartException as exc:
+        raise InvalidRequest(f"malformed multipart body: {exc.message}", code="malformed_multipart", path="file") from None
+    try:
+        part = form.get("file")
+        if not isinstance(part, UploadFile):
+            raise InvalidRequest("the multipart body needs a file field named 'file'", code="missing_file", path="file")
+        data = await part.read()
+        return data, part.filename or "", uploads.base_media_type(part.content_type)
+    finally:
+        await form.close()
+
+
+@router.post("", status_code=201, response_model=PlanOut, openapi_extra=PLAN_UPLOAD_OPENAPI,
+             responses={**ERRORS, 413: {"model": ErrorBody}, 415: {"model": ErrorBody}})
+async def create_plan(request: Request, principal: PrincipalDep, response: Response) -> PlanOut:
+    """Store a plan: a JSON body (the plan document) or a multipart upload with field ``file``."""
+    settings = request.app.state.settings
+    limit = settings.upload_limit_bytes
+    uploads.check_declared_length(request.headers.get("content-length"), limit)
+    media = uploads.base_media_type(request.headers.get("content-type"))
+    if media == "application/json" or media.endswith("+json"):
+        body = await uploads.read_all(uploads.limited(request.stream(), limit))
+        document = uploads.parse_json_body(body)
+        ingested: Ingested = await run_in_threadpool(ingest_document, document, settings)
+        filename = None
+    elif media == "multipart/form-data":
+        data, filename, declared = await _read_multipart(request, limit)
+        suffix = uploads.suffix_of(filename)
+        uploads.check_content(data, suffix, declared)
+        ingested = await run_in_threadpool(ingest_file, data, filename, settings)
+    else:
+        raise UnsupportedMediaType("send the plan as application/json or multipart/form-data (field 'file')",
+                                   code="unsupported_media_type")
+
+    def store() -> PlanOut:
+        with session_scope(settings.database_url) as s:
+            plan = crud.create_plan(s, principal.tenant_id, document=ingested.document, name=ingested.name,
+                                    summary=ingested.summary, source_format=ingested.source_format,
+                                    filename=filename, warnings=ingested.warnings)
+            return plan_out(plan)
+
+    out = await run_in_threadpool(store)
+    response.headers["Location"] = f"/v1/plans/{out.id}"
+    return out
+
+
+@router.get("", response_model=Page[PlanOut], responses=ERRORS)
+def list_plans(
+    request: Request,
+    principal: PrincipalDep,
+    s: SessionDep,
+    limit: Annotated[int, Query(ge=1, le=200)] = 50,
+    offset: Annotated[int, Query(ge=0, le=10**9)] = 0,
+) -> Page[PlanOut]:
+    rows, total = crud.list_plans(s, principal.tenant_id, limit=limit, offset=offset)
+    nxt = f"/v1/plans?limit={limit}&offset={offset + limit}" if offset + limit < total else None
+    return Page[PlanOut](items=[plan_out(p) for p in rows], total=total, limit=limit, offset=offset, next=nxt)
+
+
+@router.get("/{plan_id}", response_model=PlanDetail, responses=ERRORS)
+def get_plan(plan_id: str, principal: PrincipalDep, s: SessionDep) -> PlanDetail:
+    return plan_out(crud.get_plan(s, principal.tenant_id, plan_id, with_document=True), detail=True)
+
+
+@router.delete("/{plan_id}", status_code=204, responses={**ERRORS, 409: {"model": ErrorBody}})
+def delete_plan(plan_id: str, principal: PrincipalDep, s: SessionDep) -> Response:
+    """Delete a plan with its finished jobs and artifacts (409 while one of its jobs is queued or running)."""
+    crud.delete_plan(s, principal.tenant_id, plan_id)
+    s.commit()
+    return Response(status_code=204)

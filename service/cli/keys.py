@@ -1,0 +1,65 @@
+"""``wallbuilder keys create --tenant NAME [--admin]`` and ``wallbuilder keys dev``."""
+from __future__ import annotations
+
+import os
+
+import typer
+from rich.console import Console
+
+keys_app = typer.Typer(help="API keys (stored hashed; a new key is printed once).", no_args_is_help=True)
+
+DEV_TENANT = "dev"
+
+
+@keys_app.command("create")
+def create(
+    tenant: str = typer.Option(..., "--tenant", help="tenant name (created if new)"),
+    admin: bool = typer.Option(False, "--admin", help="may write the materials catalogue"),
+    quiet: bool = typer.Option(False, "--quiet", "-q", help="print only the key"),
+) -> None:
+    """Create an API key for TENANT and print it (it cannot be shown again)."""
+    from service import crud
+    from service.db import session_scope
+    from service.settings import get_settings
+
+    with session_scope(get_settings().database_url) as s:
+        _, plain = crud.create_api_key(s, tenant, admin=admin)
+    if quiet:
+        typer.echo(plain)
+    else:
+        Console().print(f"API key for tenant [bold]{tenant}[/]{' (admin)' if admin else ''}:\n{plain}\n"
+                        "Store it now: only its hash is kept.", highlight=False)
+
+
+@keys_app.command("dev")
+def dev() -> None:
+    """On first start, create the development tenant and an admin key (kept in var/dev-api-key);
+    print how to use it."""
+    from service import crud
+    from service.db import session_scope
+    from service.settings import get_settings
+
+    settings = get_settings()
+    path = settings.var_dir / "dev-api-key"
+    key = path.read_text().strip() if path.exists() else ""
+    if key:
+        with session_scope(settings.database_url) as s:
+            if crud.principal_for_key(s, key) is None:
+                key = ""
+    if not key:
+        with session_scope(settings.database_url) as s:
+            _, key = crud.create_api_key(s, DEV_TENANT, admin=True)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o600)
+        with os.fdopen(fd, "w") as f:
+            f.write(key + "\n")
+    base = f"http://{settings.host}:{settings.port}"
+    Console().print(
+        f"development tenant [bold]{DEV_TENANT}[/], admin key in {path}:\n  {key}\n"
+        f"try:\n  curl -H 'Authorization: Bearer {key}' {base}/v1/health\n"
+        f"  curl -H 'Authorization: Bearer {key}' -F file=@data/walls/room.json {base}/v1/plans\n"
+        f"  API docs: {base}/docs", highlight=False)
+
+
+def register(app: typer.Typer) -> None:
+    app.add_typer(keys_app, name="keys")

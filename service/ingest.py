@@ -1,0 +1,61 @@
+"""From uploaded bytes to a validated, stored-ready plan (no HTTP here).
+
+JSON is read in-process (``kbts.importers.read_plan_bytes``); DXF and IFC go through
+:mod:`service.sandbox`. Every plan is then validated with ``kbts.spec.parse_plan`` and checked
+against the catalogue with ``kbts.spec.check_plan``; errors carry the field's JSON path.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from service.jobs.runner import load_inputs, optional_import
+from service.sandbox import parse_in_sandbox
+from service.settings import Settings
+
+SANDBOXED = (".dxf", ".ifc")
+
+
+@dataclass(frozen=True)
+class Ingested:
+    document: dict
+    name: str
+    summary: dict
+    warnings: list[str] = field(default_factory=list)
+    source_format: str = "json"
+
+
+def read_upload(data: bytes, filename: str, settings: Settings) -> tuple[dict, list[str], str]:
+    """``(plan document, warnings, source format)`` from a file's bytes."""
+    if filename.lower().endswith(SANDBOXED):
+        res = parse_in_sandbox(data, filename, timeout_s=settings.sandbox_timeout_s,
+                               memory_bytes=settings.sandbox_memory_bytes)
+        return res.plan, res.warnings, res.source_format
+    importers = optional_import("kbts.importers", "plan import (kbts.importers)")
+    res = importers.read_plan_bytes(data, filename)
+    return res.plan, list(res.warnings), res.source_format
+
+
+def summarise(plan) -> dict:
+    """A short description of a validated ``WallPlan`` (lengths in metres)."""
+    walls = plan.walls
+    return {
+        "units": plan.units,
+        "walls": len(walls),
+        "openings": sum(len(w.openings) for w in walls),
+        "wall_length_m": round(sum(w.length for w in walls), 6),
+        "max_height_m": round(max(w.height for w in walls), 6),
+        "bricks": sorted({w.brick for w in walls}),
+        "pallets": plan.pallets if isinstance(plan.pallets, str) else len(plan.pallets),
+    }
+
+
+def ingest_document(document: dict, settings: Settings, *, warnings: list[str] = (), source_format: str = "json",
+                    ) -> Ingested:
+    plan, _catalog = load_inputs(document, settings.database_url)
+    return Ingested(document=document, name=(plan.name or "unnamed")[:200], summary=summarise(plan),
+                    warnings=list(warnings), source_format=source_format)
+
+
+def ingest_file(data: bytes, filename: str, settings: Settings) -> Ingested:
+    document, warnings, fmt = read_upload(data, filename, settings)
+    return ingest_document(document, settings, warnings=warnings, source_format=fmt or "json")

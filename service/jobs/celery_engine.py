@@ -1,0 +1,94 @@
+"""The ``celery`` engine: jobs run on Celery workers (``wallbuilder worker``) over RabbitMQ.
+
+Late acknowledgement + reject-on-worker-lost + prefetch 1: a message is acknowledged only
+after ``run_job`` returns, so a worker that dies mid-job (even SIGKILL) leaves the message to
+be redelivered to another worker, which takes the job over (its heartbeat has stopped). No
+result backend: the database is the record. Workers read ``DATABASE_URL`` themselves (it is
+not sent over the broker), so they must share the service's database.
+"""
+from __future__ import annotations
+
+import logging
+import os
+from functools import lru_cache
+
+from celery import Celery
+
+from service.settings import get_settings
+
+log = logging.getLogger(__name__)
+
+TASK_NAME = "wallbuilder.run_job"
+
+
+@lru_cache(maxsize=4)
+def make_celery(broker_url: str, queue: str) -> Celery:
+    app = Celery("wallbuilder", broker=broker_url, set_as_current=False)
+    app.conf.update(
+        task_acks_late=True,
+        task_reject_on_worker_lost=True,
+        worker_prefetch_multiplier=1,
+        task_ignore_result=True,
+        task_default_queue=queue,
+        task_serializer="json",
+        accept_content=["json"],
+        broker_connection_retry_on_startup=True,
+        worker_hijack_root_logger=False,
+        worker_send_task_events=False,
+        broker_heartbeat=10,
+    )
+
+    @app.task(name=TASK_NAME, bind=True, acks_late=True, reject_on_worker_lost=True)
+    def run_job_task(self, job_id: str) -> str:
+        from service.jobs.runner import run_job
+
+        redelivered = bool((self.request.delivery_info or {}).get("redelivered"))
+        return run_job(job_id, redelivered=redelivered)
+
+    return app
+
+
+def celery_app() -> Celery:
+    s = get_settings()
+    return make_celery(s.broker_url, s.celery_queue)
+
+
+class CeleryEngine:
+    """Queue job ids on the broker; the workers run them."""
+
+    name = "celery"
+
+    def __init__(self, broker_url: str, queue: str, database_url: str) -> None:
+        self.app = make_celery(broker_url, queue)
+        self.queue = queue
+        self.database_url = database_url
+
+    def start(self) -> None:
+        pass
+
+    def submit(self, job_id: str) -> None:
+        self.app.send_task(TASK_NAME, args=[job_id], queue=self.queue)
+
+    def ping(self) -> bool:
+        try:
+            with self.app.connection_for_write() as conn:
+                conn.ensure_connection(max_retries=1, timeout=2)
+            return True
+        except Exception:
+            return False
+
+    def shutdown(self, timeout: float = 5.0) -> None:
+        pass
+
+
+def worker_main(concurrency: int, queue: str, loglevel: str = "INFO") -> None:
+    """Run a Celery worker in this process (``wallbuilder worker``)."""
+    from service.jobs.runner import warm_up
+
+    warm_up()
+    app = celery_app()
+    app.worker_main([
+        "worker", f"--queues={queue}", f"--concurrency={concurrency}", "--prefetch-multiplier=1",
+        "--pool=prefork", f"--loglevel={loglevel}", "--without-gossip", "--without-mingle",
+        f"--hostname=wallbuilder-{os.getpid()}@%h",
+    ])

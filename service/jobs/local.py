@@ -1,0 +1,174 @@
+"""The ``local`` engine: a pool of worker processes inside the service, sized to the cores.
+
+Written on :mod:`multiprocessing` (``spawn``) rather than ``concurrent.futures``: a
+``ProcessPoolExecutor`` whose worker dies marks the *whole* pool broken and fails every job in
+it, whereas here each worker is watched on its own: if its process dies, only the job it held
+is failed (``worker_crashed``) and a fresh worker takes its place. Each worker dies with the
+service (``PR_SET_PDEATHSIG``), so no job runs on unobserved.
+"""
+from __future__ import annotations
+
+import collections
+import ctypes
+import logging
+import multiprocessing as mp
+import os
+import signal
+import threading
+from multiprocessing.connection import Connection, wait
+
+from service.db import session_scope
+
+log = logging.getLogger(__name__)
+
+_PR_SET_PDEATHSIG = 1
+
+
+def _die_with_parent() -> None:
+    try:
+        ctypes.CDLL("libc.so.6", use_errno=True).prctl(_PR_SET_PDEATHSIG, signal.SIGKILL)
+    except OSError:  # not Linux: rely on the pipe's EOF instead
+        pass
+
+
+def _worker_main(conn: Connection, database_url: str) -> None:
+    """A pool process: receive job ids, run them, report back; exit on ``None`` or EOF."""
+    _die_with_parent()
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    from service.jobs.runner import run_job, warm_up
+
+    warm_up()
+    while True:
+        try:
+            job_id = conn.recv()
+        except (EOFError, OSError):
+            return
+        if job_id is None:
+            return
+        try:
+            outcome = run_job(job_id, database_url)
+        except Exception as exc:  # run_job catches everything it expects; this is a last resort
+            log.exception("job %s: runner error", job_id)
+            outcome = f"runner error: {exc!r}"
+        try:
+            conn.send(("done", job_id, outcome))
+        except (BrokenPipeError, OSError):
+            return
+
+
+class _Slot:
+    def __init__(self, ctx, database_url: str) -> None:
+        parent, child = ctx.Pipe()
+        self.conn = parent
+        self.proc = ctx.Process(target=_worker_main, args=(child, database_url), daemon=True,
+                                name="wallbuilder-job")
+        self.proc.start()
+        child.close()
+        self.job: str | None = None
+
+
+class LocalEngine:
+    """Run jobs in ``workers`` spawned processes; ``submit`` is non-blocking."""
+
+    name = "local"
+
+    def __init__(self, database_url: str, workers: int = 0) -> None:
+        self.database_url = database_url
+        self.workers = workers or os.cpu_count() or 1
+        self._ctx = mp.get_context("spawn")
+        self._pending: collections.deque[str] = collections.deque()
+        self._lock = threading.Lock()
+        self._wake_r, self._wake_w = self._ctx.Pipe(duplex=False)
+        self._slots: list[_Slot] = []
+        self._thread: threading.Thread | None = None
+        self._stopping = False
+
+    # -- public -------------------------------------------------------------------------
+    def start(self) -> None:
+        self._slots = [_Slot(self._ctx, self.database_url) for _ in range(self.workers)]
+        self._thread = threading.Thread(target=self._loop, name="wallbuilder-local-engine", daemon=True)
+        self._thread.start()
+
+    def submit(self, job_id: str) -> None:
+        with self._lock:
+            if job_id not in self._pending:
+                self._pending.append(job_id)
+        self._wake()
+
+    def running_jobs(self) -> set[str]:
+        return {s.job for s in self._slots if s.job}
+
+    def ping(self) -> bool:
+        return self._thread is not None and self._thread.is_alive()
+
+    def shutdown(self, timeout: float = 5.0) -> None:
+        self._stopping = True
+        self._wake()
+        if self._thread is not None:
+            self._thread.join(timeout)
+        for slot in self._slots:
+            try:
+                slot.conn.send(None)
+            except (BrokenPipeError, OSError):
+                pass
+        for slot in self._slots:
+            slot.proc.join(timeout if slot.job is None else 0.1)
+            if slot.proc.is_alive():
+                slot.proc.kill()
+                slot.proc.join(1)
+
+    # -- dispatcher thread --------------------------------------------------------------
+    def _wake(self) -> None:
+        try:
+            self._wake_w.send_bytes(b"x")
+        except OSError:
+            pass
+
+    def _dispatch(self) -> None:
+        for slot in self._slots:
+            if slot.job is not None or not slot.proc.is_alive():
+                continue
+            with self._lock:
+                if not self._pending:
+                    return
+                job_id = self._pending.popleft()
+            slot.job = job_id
+            try:
+                slot.conn.send(job_id)
+            except (BrokenPipeError, OSError):
+                with self._lock:
+                    self._pending.appendleft(job_id)
+                slot.job = None
+
+    def _loop(self) -> None:
+        while not self._stopping:
+            self._dispatch()
+            waitables = [self._wake_r] + [s.conn for s in self._slots] + [s.proc.sentinel for s in self._slots]
+            ready = wait(waitables, timeout=1.0)
+            if self._wake_r in ready:
+                while self._wake_r.poll():
+                    self._wake_r.recv_bytes()
+            for i, slot in enumerate(list(self._slots)):
+                if slot.conn in ready:
+                    try:
+                        _, job_id, outcome = slot.conn.recv()
+                        log.debug("job %s: %s", job_id, outcome)
+                        slot.job = None
+                    except (EOFError, OSError):
+                        pass
+                if not slot.proc.is_alive() and not self._stopping:
+                    self._replace(i, slot)
+
+    def _replace(self, i: int, slot: _Slot) -> None:
+        slot.proc.join(0.1)
+        code = slot.proc.exitcode
+        if slot.job is not None:
+            log.error("job process %s died (exit code %s) running job %s", slot.proc.pid, code, slot.job)
+            from service.jobs import store
+
+            with session_scope(self.database_url) as s:
+                store.fail_active(s, slot.job, {
+                    "code": "worker_crashed", "path": None,
+                    "message": f"the job's process died (exit code {code}); the job was not finished"})
+        slot.conn.close()
+        self._slots[i] = _Slot(self._ctx, self.database_url)

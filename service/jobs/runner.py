@@ -1,0 +1,243 @@
+"""``run_job(job_id)``: the one job function every engine runs.
+
+It claims the job row, reads the stored plan, runs the pipeline stage by stage (parse and
+check the plan against the catalogue, ``kbts.pipeline.plan_site``, and for ``simulate`` jobs
+``sim.run.simulate_plan``), writes stage and progress to the row, checks for cancellation
+between stages and (through the pipeline's ``cancel`` callback) between bricks, and stores the
+result and artifacts. A stage whose package is not there fails the job with ``not_available``;
+nothing is faked.
+"""
+from __future__ import annotations
+
+import importlib
+import logging
+import threading
+import time
+from typing import Any, Callable
+
+from motion.errors import Cancelled, WallbuilderError
+from service.db import session_scope, session_factory
+from service.errors import NotAvailable
+from service.jobs import store
+from service.settings import get_settings
+
+log = logging.getLogger(__name__)
+
+PROGRESS_WRITE_PERIOD = 0.1  # [s] at most this often a progress write to the DB
+CANCEL_CHECK_PERIOD = 0.2  # [s] at most this often a cancellation read from the DB
+
+# progress span (start, end) of each stage per job kind, in 0..1
+STAGE_SPANS: dict[str, dict[str, tuple[float, float]]] = {
+    "plan": {"load": (0.0, 0.05), "plan": (0.05, 0.9), "artifacts": (0.9, 1.0)},
+    "simulate": {"load": (0.0, 0.05), "plan": (0.05, 0.3), "simulate": (0.3, 0.9), "artifacts": (0.9, 1.0)},
+}
+
+
+def optional_import(module: str, what: str):
+    """Import a pipeline module, or raise ``NotAvailable`` saying which part is missing."""
+    try:
+        return importlib.import_module(module)
+    except ImportError as exc:
+        raise NotAvailable(f"{what} is not available in this installation ({module}: {exc})") from exc
+
+
+class _Context:
+    """Progress, cancellation and heartbeat for one claimed run."""
+
+    def __init__(self, database_url: str, job_id: str, token: str, kind: str, heartbeat_s: float) -> None:
+        self.url = database_url
+        self.job_id = job_id
+        self.token = token
+        self.spans = STAGE_SPANS[kind]
+        self._session = session_factory(database_url)()
+        self._lock = threading.Lock()
+        self._last_write = 0.0
+        self._last_cancel_check = 0.0
+        self._cancelled = False
+        self._stage = ""
+        self._stop = threading.Event()
+        self._beat = threading.Thread(target=self._heartbeat, args=(heartbeat_s,), daemon=True)
+        self._beat.start()
+
+    def close(self) -> None:
+        self._stop.set()
+        self._beat.join(timeout=5)
+        self._session.close()
+
+    def _heartbeat(self, period: float) -> None:
+        s = session_factory(self.url)()
+        try:
+            while not self._stop.wait(period):
+                try:
+                    store.write(s, self.job_id, self.token, heartbeat_at=store.utcnow())
+                except store.Fenced:
+                    return
+                except Exception:  # a missed beat is not fatal; the next one retries
+                    s.rollback()
+                    log.warning("heartbeat of job %s failed", self.job_id, exc_info=True)
+        finally:
+            s.close()
+
+    def stage(self, name: str, sub: str | None = None) -> None:
+        self._stage = name
+        self.write(sub or name, 0.0, force=True)
+
+    def write(self, label: str, fraction: float, *, force: bool = False) -> None:
+        now = time.monotonic()
+        if not force and now - self._last_write < PROGRESS_WRITE_PERIOD:
+            return
+        lo, hi = self.spans.get(self._stage, (0.0, 1.0))
+        value = lo + (hi - lo) * min(max(fraction, 0.0), 1.0)
+        with self._lock:
+            store.write(self._session, self.job_id, self.token, stage=label[:64], progress=value,
+                        heartbeat_at=store.utcnow())
+            self._last_write = now
+
+    def progress(self, stage: str, done: int, total: int) -> None:
+        """The pipeline's ``progress(stage, done, total)`` callback."""
+        self.write(f"{self._stage}:{stage}" if stage and stage != self._stage else self._stage,
+                   done / total if total else 0.0)
+
+    def cancel(self) -> bool:
+        """The pipeline's ``cancel()`` callback (reads the DB at most every 0.2 s)."""
+        now = time.monotonic()
+        if not self._cancelled and now - self._last_cancel_check >= CANCEL_CHECK_PERIOD:
+            with self._lock:
+                self._cancelled = store.cancel_requested(self._session, self.job_id, self.token)
+                self._last_cancel_check = now
+        return self._cancelled
+
+    def check_cancel(self, where: str) -> None:
+        self._last_cancel_check = 0.0
+        if self.cancel():
+            raise Cancelled(f"cancelled during {where}")
+
+    def delay(self, seconds: float) -> None:
+        """Fault-injection sleep (``WALLBUILDER_JOB_STAGE_DELAY``), still cancellable."""
+        end = time.monotonic() + seconds
+        while time.monotonic() < end:
+            self.check_cancel(self._stage)
+            time.sleep(min(0.05, max(end - time.monotonic(), 0.0)))
+
+
+def load_inputs(document: dict, database_url: str) -> tuple[Any, Any]:
+    """Validate a stored plan document and load the catalogue: ``(WallPlan, Catalog)``."""
+    spec = optional_import("kbts.spec", "plan validation (kbts.spec)")
+    catalog_mod = optional_import("kbts.catalog", "the materials catalogue (kbts.catalog)")
+    plan = spec.parse_plan(document)
+    catalog = catalog_mod.load_catalog(database_url)
+    spec.check_plan(plan, catalog)
+    return plan, catalog
+
+
+def load_robot(robot_path) -> Any | None:
+    """The robot description, or None while ``motion.robot`` is not there."""
+    try:
+        robot_mod = importlib.import_module("motion.robot")
+    except ImportError:
+        return None
+    return robot_mod.load_robot(robot_path)
+
+
+def plan_output(plan, catalog, robot, progress=None, cancel=None) -> dict:
+    """The ``wallbuilder plan`` document for ``plan``, as the CLI computes it."""
+    pipeline = optional_import("kbts.pipeline", "site planning (kbts.pipeline)")
+    return pipeline.plan_site(plan, catalog, robot=robot, progress=progress, cancel=cancel)
+
+
+def simulation_output(plan, catalog, robot, options: dict, progress=None, cancel=None) -> dict:
+    sim_run = optional_import("sim.run", "simulation (sim.run)")
+    if robot is None:
+        raise NotAvailable("simulation needs the robot description (motion.robot)")
+    sim_options = sim_run.SimOptions(**options) if hasattr(sim_run, "SimOptions") else options
+    return sim_run.simulate_plan(plan, catalog, robot, sim_options, progress=progress, cancel=cancel)
+
+
+def run_job(job_id: str, database_url: str | None = None, *, redelivered: bool = False) -> str:
+    """Run job ``job_id`` to its end; return its final state (or why it was not run).
+
+    ``redelivered`` (a broker redelivery after a lost worker) lets the runner take over a
+    ``running`` job whose heartbeat stopped 3 heartbeat periods ago; otherwise only after
+    ``stale_after_s``.
+    """
+    settings = get_settings()
+    url = database_url or settings.database_url
+    reclaim_after = 3 * settings.heartbeat_s if redelivered else settings.stale_after_s
+    with session_scope(url) as s:
+        token, why = store.claim(s, job_id, max_attempts=settings.job_max_attempts, reclaim_after_s=reclaim_after)
+        if token is None:
+            log.info("job %s not run: %s", job_id, why)
+            return why
+        job, document = store.load_plan_document(s, job_id)
+        kind, options = job.kind, dict(job.options or {})
+    ctx = _Context(url, job_id, token, kind, settings.heartbeat_s)
+    delay = settings.job_stage_delay_s
+    try:
+        try:
+            result, artifacts = _pipeline(ctx, kind, options, document, url, settings, delay)
+            _end(url, job_id, token, state="succeeded", result=result, artifacts=artifacts)
+            return "succeeded"
+        except Cancelled as exc:
+            _end(url, job_id, token, state="cancelled", error=exc.to_dict())
+            return "cancelled"
+        except WallbuilderError as exc:
+            log.info("job %s failed: %s", job_id, exc)
+            _end(url, job_id, token, state="failed", error=exc.to_dict())
+            return "failed"
+        except store.Fenced:
+            raise
+        except Exception as exc:  # a bug in a stage: fail the job, keep the traceback in the log
+            log.exception("job %s crashed", job_id)
+            _end(url, job_id, token, state="failed",
+                 error={"code": "internal_error", "message": f"{type(exc).__name__}: {exc}"[:500], "path": None})
+            return "failed"
+    except store.Fenced:
+        log.warning("job %s was taken over by another runner; this run stops", job_id)
+        return "fenced"
+    finally:
+        ctx.close()
+
+
+def _end(url: str, job_id: str, token: str, **kw) -> None:
+    with session_scope(url) as s:
+        store.finish(s, job_id, token, **kw)
+
+
+def _pipeline(ctx: _Context, kind: str, options: dict, document: dict, url: str, settings, delay: float):
+    from service.jobs import artifacts as artifacts_mod
+
+    ctx.stage("load")
+    if delay:
+        ctx.delay(delay)
+    plan, catalog = load_inputs(document, url)
+    robot = load_robot(settings.robot_path)
+    ctx.check_cancel("load")
+
+    ctx.stage("plan")
+    if delay:
+        ctx.delay(delay)
+    result: dict[str, Any] = {"kind": kind, "plan": plan_output(plan, catalog, robot, ctx.progress, ctx.cancel)}
+    ctx.check_cancel("plan")
+
+    if kind == "simulate":
+        ctx.stage("simulate")
+        if delay:
+            ctx.delay(delay)
+        result["simulation"] = simulation_output(plan, catalog, robot, options, ctx.progress, ctx.cancel)
+        ctx.check_cancel("simulate")
+
+    ctx.stage("artifacts")
+    files = artifacts_mod.build(result)
+    return result, files
+
+
+Runner = Callable[[str], str]
+
+
+def warm_up() -> None:
+    """Import the pipeline's modules ahead of the first job (worker start-up), if present."""
+    for name in ("kbts.spec", "kbts.catalog", "kbts.pipeline", "motion.robot", "sim.run"):
+        try:
+            importlib.import_module(name)
+        except Exception:  # absent or broken: the job that needs it reports not_available
+            log.debug("warm-up: %s not importable", name, exc_info=True)

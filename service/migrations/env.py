@@ -1,0 +1,56 @@
+"""Alembic environment: the service's metadata and the catalogue's (``kbts.catalog_db``)."""
+from __future__ import annotations
+
+from alembic import context
+from service.db import make_engine
+from service.models import Base
+
+config = context.config
+
+
+def _metadata():
+    metas = [Base.metadata]
+    try:
+        from kbts.catalog_db import CatalogBase
+
+        metas.append(CatalogBase.metadata)
+    except ImportError:
+        pass
+    return metas
+
+
+target_metadata = _metadata()
+
+
+def run_migrations_offline() -> None:
+    context.configure(url=config.get_main_option("sqlalchemy.url"), target_metadata=target_metadata,
+                      literal_binds=True, render_as_batch=True)
+    with context.begin_transaction():
+        context.run_migrations()
+
+
+def run_migrations_online() -> None:
+    connection = config.attributes.get("connection")
+    if connection is not None:
+        _run(connection)
+        return
+    engine = make_engine(config.get_main_option("sqlalchemy.url"))
+    try:
+        with engine.connect() as conn:
+            _run(conn)
+            conn.commit()
+    finally:
+        engine.dispose()
+
+
+def _run(connection) -> None:
+    context.configure(connection=connection, target_metadata=target_metadata,
+                      render_as_batch=connection.dialect.name == "sqlite", compare_type=True)
+    with context.begin_transaction():
+        context.run_migrations()
+
+
+if context.is_offline_mode():
+    run_migrations_offline()
+else:
+    run_migrations_online()
