@@ -1,0 +1,845 @@
+"""DXF wall plans -> a plan document, in the convention of ``docs/cad.md``.
+
+Read with ezdxf's recover mode (``ezdxf.recover.read``), which repairs what it can of a
+damaged drawing; what it repaired is reported as warnings. Two forms are understood:
+
+**Centre-line form.** Each ``LINE`` or straight ``LWPOLYLINE``/``POLYLINE`` segment on the
+wall layer (``WALLS``, option ``wall_layer``) is a wall's centre line, drawn from its start
+to its end. Thickness: the polyline's constant width (or equal start/end widths), else
+``thickness=`` in the entity's XDATA, else the option ``layer_thickness[layer]``, else the
+option ``thickness``. Height: ``height=`` in XDATA, else the entity's DXF thickness
+(extrusion), else the option ``height``. Base: ``base_z=`` in XDATA, else the entity's z /
+elevation, else ``base_z``. XDATA (application ``WALLBUILDER``, group-1000 strings
+``key=value``) may also give ``id``, ``bond``, ``brick``, ``mortar`` and ``material`` (a
+material name mapped through ``data/materials/material_map.yaml``). Openings are block
+references (``INSERT``, any layer) whose block name starts with ``DOOR``, ``WINDOW`` or
+``OPENING``, inserted at the opening's centre on the wall line, with attributes ``WIDTH``
+(required), ``SILL``, ``HEAD`` (defaults per kind from the option ``openings``) and ``ID``.
+
+**Face-line form** (how architects draw): each wall is its two faces, parallel lines (or
+the edges of closed polylines) on the wall layer, with gaps where the openings are. Parallel
+face lines between ``min_thickness`` and ``max_thickness`` apart are paired (nearest first)
+into walls: the centre line lies midway, the thickness is their distance and the ends are the
+means of the two faces' ends (exact at mitred L-corners); an end that butts against another
+wall's face is extended to that wall's centre line (a T-junction). A gap present in both
+faces is an opening: its kind, sill and head come from a DOOR/WINDOW/OPENING insert in the
+gap, else it is an ``opening`` with the option ``openings`` heights; a gap wider than
+``max_opening_width`` separates two walls. Lines across a wall (end caps, jambs) are
+absorbed. A ``TEXT``/``MTEXT`` on the wall layer inside a wall names it (its text is the id,
+its XDATA as above) and its reading direction is the wall's start-to-end direction; without
+a label walls are named W1, W2, ... and run towards +x (or +y). What cannot be paired is
+reported with its entity handle.
+
+``form`` = ``auto`` (default) picks the face form when most of the wall layer's length pairs
+up into faces and no polyline carries a width; ``centre``/``faces`` force one.
+Units: ``$INSUNITS`` (unitless drawings use the option ``units``, default mm, with a
+warning). All results are in metres.
+"""
+from __future__ import annotations
+
+import io
+import logging
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from kbts.importers.cad_common import (
+    CadImportError,
+    ImportOptions,
+    check_size,
+    map_material,
+    material_table,
+    plan_document,
+    r,
+    unique_id,
+)
+
+log = logging.getLogger(__name__)
+
+APPID = "WALLBUILDER"
+TOL_LEN = 1e-4  # [m] coincidence of points/lines in a drawing (0.1 mm)
+TOL_ANGLE = 1e-5  # [rad] parallelism
+OPENING_PREFIXES = (("DOOR", "door"), ("WINDOW", "window"), ("OPENING", "opening"))
+#: $INSUNITS code -> metres per drawing unit
+INSUNITS = {1: 0.0254, 2: 0.3048, 4: 0.001, 5: 0.01, 6: 1.0, 14: 0.1}
+UNIT_NAMES = {"mm": 0.001, "cm": 0.01, "dm": 0.1, "m": 1.0, "in": 0.0254, "ft": 0.3048}
+LENGTH_KEYS = ("thickness", "height", "base_z")
+MAX_FACE_SEGMENTS = 50_000  # the face pairing is O(n log n) + O(pairs); beyond this: an error
+
+
+@dataclass
+class _Seg:
+    a: np.ndarray  # (2,) [m]
+    b: np.ndarray  # (2,) [m]
+    handle: str
+    z: float  # [m]
+    extrusion: float  # [m] the entity's DXF thickness (a wall height), 0 if none
+    width: float  # [m] polyline width, 0 if none
+    layer: str
+    xdata: dict[str, str]
+
+
+@dataclass
+class _Insert:
+    kind: str
+    p: np.ndarray
+    handle: str
+    attribs: dict[str, str]
+    used: bool = False
+
+
+@dataclass
+class _Label:
+    text: str
+    p: np.ndarray
+    direction: np.ndarray
+    handle: str
+    xdata: dict[str, str]
+
+
+@dataclass
+class _Drawing:
+    segments: list[_Seg] = field(default_factory=list)
+    inserts: list[_Insert] = field(default_factory=list)
+    labels: list[_Label] = field(default_factory=list)
+    scale: float = 0.001
+
+
+def read_dxf_bytes(data: bytes, filename: str = "plan.dxf", **options: Any) -> tuple[dict, list[str]]:
+    """Parse a DXF file's bytes into ``(plan document, warnings)``.
+
+    ``options``: see :class:`~kbts.importers.cad_common.ImportOptions` (``wall_layer``,
+    ``layer_thickness``, ``thickness``, ``height``, ``base_z``, ``units``, ``form``,
+    ``min_thickness``, ``max_thickness``, ``max_opening_width``, ``openings``,
+    ``material_map``, ``defaults``, ``site``, ``name``, ``max_bytes``, ``max_entities``).
+    Raises :class:`~kbts.importers.cad_common.CadImportError` with code ``empty_file``,
+    ``file_too_large``, ``invalid_dxf``, ``too_many_entities``, ``no_wall_layer`` or
+    ``no_walls``.
+    """
+    opts = ImportOptions.from_kwargs(options)
+    check_size(data, opts, "DXF")
+    warnings: list[str] = []
+    doc = _recover(bytes(data), warnings)
+    drawing = _collect(doc, opts, warnings)
+    table = material_table(opts.material_map)
+    form = opts.form
+    if form == "auto":
+        form = _guess_form(drawing, opts)
+    if form == "faces":
+        walls = _FaceForm(drawing, opts, warnings, table).walls()
+    else:
+        walls = _centre_form(drawing, opts, warnings, table)
+    if not walls:
+        raise CadImportError(f"no usable wall on layer {opts.wall_layer!r}: "
+                             + ("; ".join(warnings[-5:]) or "no straight segments"), code="no_walls")
+    return plan_document(Path(filename).stem, walls, opts), warnings
+
+
+def read_dxf_file(path: Path | str, **options: Any) -> tuple[dict, list[str]]:
+    """:func:`read_dxf_bytes` on a file's content."""
+    p = Path(path)
+    return read_dxf_bytes(p.read_bytes(), p.name, **options)
+
+
+# ---------------------------------------------------------------- reading the drawing
+
+def _recover(data: bytes, warnings: list[str]):
+    from ezdxf import recover
+
+    if b"\x00" in data[:22] and not data.startswith(b"AutoCAD Binary DXF"):
+        raise CadImportError("not a DXF file: binary data", code="invalid_dxf")
+    try:
+        doc, auditor = recover.read(io.BytesIO(data))
+    # ezdxf's recover parser is the boundary to untrusted bytes: any failure inside it
+    # (DXFStructureError and the plain ValueError/IndexError/... it lets through on hostile
+    # input) means "this is not a readable DXF", which is the user's error, not ours.
+    except Exception as exc:  # noqa: BLE001
+        raise CadImportError(f"cannot read the DXF file: {type(exc).__name__}: {str(exc)[:200]}",
+                             code="invalid_dxf") from None
+    for err in list(auditor.errors)[:10]:
+        warnings.append(f"DXF repair: {err.message}")
+    if len(auditor.fixes) > 0:
+        warnings.append(f"DXF recover mode fixed {len(auditor.fixes)} problem(s) in the file")
+    return doc
+
+
+def _xdata(e) -> dict[str, str]:
+    try:
+        if not e.has_xdata(APPID):
+            return {}
+        tags = e.get_xdata(APPID)
+    except Exception:  # noqa: BLE001 - broken XDATA of one entity: treat as none
+        return {}
+    out = {}
+    for tag in tags:
+        if tag.code == 1000 and isinstance(tag.value, str) and "=" in tag.value:
+            k, v = tag.value.split("=", 1)
+            out[k.strip().lower()] = v.strip()
+    return out
+
+
+def _finite(*vals: float) -> bool:
+    return all(math.isfinite(v) for v in vals)
+
+
+def _collect(doc, opts: ImportOptions, warnings: list[str]) -> _Drawing:
+    d = _Drawing()
+    try:
+        code = int(doc.header.get("$INSUNITS", 0) or 0)
+    except (TypeError, ValueError):
+        code = 0
+    if code in INSUNITS:
+        d.scale = INSUNITS[code]
+    else:
+        unit = opts.units or "mm"
+        if unit not in UNIT_NAMES:
+            raise CadImportError(f"unknown units {unit!r}; use one of {sorted(UNIT_NAMES)}",
+                                 code="invalid_options", path="units")
+        d.scale = UNIT_NAMES[unit]
+        if not opts.units:
+            warnings.append(f"the drawing has no supported $INSUNITS ({code}); assuming millimetres")
+    s = d.scale
+    layer = opts.wall_layer.upper()
+    msp = doc.modelspace()
+    n = 0
+    layers_seen: set[str] = set()
+    on_layer = 0
+    for e in msp:
+        n += 1
+        if n > opts.max_entities:
+            raise CadImportError(f"the drawing has more than {opts.max_entities} entities",
+                                 code="too_many_entities")
+        try:
+            etype = e.dxftype()
+            elayer = str(e.dxf.get("layer", "0"))
+            layers_seen.add(elayer)
+            if etype == "INSERT":
+                _collect_insert(d, e, s)
+                continue
+            if elayer.upper() != layer:
+                continue
+            on_layer += 1
+            if etype == "LINE":
+                a, b = e.dxf.start, e.dxf.end
+                if abs(a.z - b.z) > TOL_LEN / s:
+                    warnings.append(f"LINE {e.dxf.handle}: not horizontal; skipped")
+                    continue
+                _add_seg(d, (a.x, a.y), (b.x, b.y), e, a.z, 0.0)
+            elif etype == "LWPOLYLINE":
+                _collect_lwpolyline(d, e, warnings)
+            elif etype == "POLYLINE":
+                _collect_polyline(d, e, warnings)
+            elif etype in ("TEXT", "MTEXT"):
+                _collect_label(d, e, etype)
+            elif etype in ("ARC", "CIRCLE", "ELLIPSE", "SPLINE"):
+                warnings.append(f"{etype} {e.dxf.handle} on layer {elayer}: curved walls are "
+                                "not supported; skipped")
+            else:
+                warnings.append(f"{etype} {e.dxf.handle} on layer {elayer}: not a wall entity; ignored")
+        except CadImportError:
+            raise
+        except Exception as exc:  # noqa: BLE001 - one damaged entity must not sink the drawing
+            handle = getattr(getattr(e, "dxf", None), "handle", "?")
+            warnings.append(f"entity {handle}: cannot be read ({type(exc).__name__}); skipped")
+    if on_layer == 0:
+        try:
+            declared = {str(x.dxf.name) for x in doc.layers}
+        except Exception:  # noqa: BLE001
+            declared = set()
+        names = sorted(declared | layers_seen)
+        raise CadImportError(
+            f"the drawing has no entities on the wall layer {opts.wall_layer!r}; its layers are: "
+            + (", ".join(names) if names else "(none)")
+            + ". Draw walls on that layer or pass wall_layer=...", code="no_wall_layer")
+    return d
+
+
+def _add_seg(d: _Drawing, a, b, e, z: float, width: float) -> None:
+    s = d.scale
+    a = np.array(a[:2], float) * s
+    b = np.array(b[:2], float) * s
+    if not (np.all(np.isfinite(a)) and np.all(np.isfinite(b)) and _finite(z, width)):
+        raise ValueError("non-finite coordinates")
+    ext = float(e.dxf.get("thickness", 0.0) or 0.0)
+    d.segments.append(_Seg(a, b, str(e.dxf.handle), float(z) * s, abs(ext) * s, abs(width) * s,
+                           str(e.dxf.get("layer", "0")), _xdata(e)))
+
+
+def _check_extrusion(e) -> bool:
+    ex = e.dxf.get("extrusion", (0.0, 0.0, 1.0))
+    return abs(abs(ex[2]) - 1.0) < 1e-9
+
+
+def _collect_lwpolyline(d: _Drawing, e, warnings: list[str]) -> None:
+    from ezdxf.math import OCS
+
+    if not _check_extrusion(e):
+        warnings.append(f"LWPOLYLINE {e.dxf.handle}: not in the plan (tilted extrusion); skipped")
+        return
+    ocs = OCS(e.dxf.get("extrusion", (0, 0, 1)))
+    elev = float(e.dxf.get("elevation", 0.0) or 0.0)
+    pts = list(e.get_points("xyseb"))
+    if len(pts) < 2:
+        warnings.append(f"LWPOLYLINE {e.dxf.handle}: fewer than two vertices; skipped")
+        return
+    const = float(e.dxf.get("const_width", 0.0) or 0.0)
+    closed = bool(e.closed)
+    n = len(pts) if closed else len(pts) - 1
+    for i in range(n):
+        p, q = pts[i], pts[(i + 1) % len(pts)]
+        if abs(p[4]) > 1e-9:
+            warnings.append(f"LWPOLYLINE {e.dxf.handle} segment {i + 1}: an arc (bulge); "
+                            "curved walls are not supported; skipped")
+            continue
+        width = const or (p[2] if abs(p[2] - p[3]) < 1e-9 else 0.0)
+        a = ocs.to_wcs((p[0], p[1], elev))
+        b = ocs.to_wcs((q[0], q[1], elev))
+        _add_seg(d, (a.x, a.y), (b.x, b.y), e, a.z, width)
+
+
+def _collect_polyline(d: _Drawing, e, warnings: list[str]) -> None:
+    if not e.is_2d_polyline:
+        warnings.append(f"POLYLINE {e.dxf.handle}: a 3D polyline or mesh; skipped")
+        return
+    from ezdxf.math import OCS
+
+    ocs = OCS(e.dxf.get("extrusion", (0, 0, 1)))
+    verts = list(e.vertices)
+    closed = bool(e.is_closed)
+    n = len(verts) if closed else len(verts) - 1
+    const = float(e.dxf.get("default_start_width", 0.0) or 0.0)
+    for i in range(max(n, 0)):
+        v, w = verts[i], verts[(i + 1) % len(verts)]
+        if abs(float(v.dxf.get("bulge", 0.0) or 0.0)) > 1e-9:
+            warnings.append(f"POLYLINE {e.dxf.handle} segment {i + 1}: an arc (bulge); skipped")
+            continue
+        a = ocs.to_wcs(v.dxf.location)
+        b = ocs.to_wcs(w.dxf.location)
+        _add_seg(d, (a.x, a.y), (b.x, b.y), e, a.z, const)
+
+
+def _collect_insert(d: _Drawing, e, s: float) -> None:
+    name = str(e.dxf.get("name", "")).upper()
+    kind = next((k for prefix, k in OPENING_PREFIXES if name.startswith(prefix)), None)
+    if kind is None:
+        return
+    p = e.dxf.insert
+    if not _check_extrusion(e):
+        return
+    from ezdxf.math import OCS
+
+    w = OCS(e.dxf.get("extrusion", (0, 0, 1))).to_wcs(p)
+    pt = np.array([w.x, w.y], float) * s
+    if not np.all(np.isfinite(pt)):
+        return
+    attribs = {str(a.dxf.tag).upper(): str(a.dxf.text) for a in e.attribs}
+    d.inserts.append(_Insert(kind, pt, str(e.dxf.handle), attribs))
+
+
+def _collect_label(d: _Drawing, e, etype: str) -> None:
+    if etype == "TEXT":
+        _, p, _ = e.get_placement()
+        text = str(e.dxf.get("text", ""))
+        rot = math.radians(float(e.dxf.get("rotation", 0.0) or 0.0))
+    else:
+        p = e.dxf.insert
+        text = e.plain_text() if hasattr(e, "plain_text") else str(e.text)
+        rot = math.radians(float(e.get_rotation()) if hasattr(e, "get_rotation")
+                           else float(e.dxf.get("rotation", 0.0) or 0.0))
+    text = text.strip()
+    if not text or not _finite(p.x, p.y, rot):
+        return
+    d.labels.append(_Label(text, np.array([p.x, p.y]) * d.scale,
+                           np.array([math.cos(rot), math.sin(rot)]), str(e.dxf.handle), _xdata(e)))
+
+
+# ---------------------------------------------------------------- shared wall helpers
+
+def _length_value(xd: dict[str, str], key: str, scale: float, warnings: list[str], handle: str):
+    if key not in xd:
+        return None
+    try:
+        v = float(xd[key]) * scale
+    except ValueError:
+        warnings.append(f"entity {handle}: XDATA {key}={xd[key]!r} is not a number; ignored")
+        return None
+    if not math.isfinite(v):
+        warnings.append(f"entity {handle}: XDATA {key} is not finite; ignored")
+        return None
+    return v
+
+
+def _wall_fields(xd: dict[str, str], table) -> dict[str, str]:
+    out = {k: xd[k] for k in ("bond", "brick", "mortar") if xd.get(k)}
+    if "brick" not in out and xd.get("material"):
+        brick = map_material([xd["material"]], table)
+        if brick:
+            out["brick"] = brick
+    return out
+
+
+def _opening_heights(ins: _Insert | None, kind: str, opts: ImportOptions, scale: float,
+                     warnings: list[str]) -> tuple[float, float] | None:
+    od = opts.openings
+    sill = {"door": 0.0, "window": od.window_sill}.get(kind, od.opening_sill)
+    head = {"door": od.door_head, "window": od.window_head}.get(kind, od.opening_head)
+    if ins is None:
+        return sill, head
+    vals = {}
+    for key in ("SILL", "HEAD"):
+        if key in ins.attribs and ins.attribs[key].strip():
+            try:
+                v = float(ins.attribs[key]) * scale
+            except ValueError:
+                warnings.append(f"INSERT {ins.handle}: attribute {key}={ins.attribs[key]!r} "
+                                "is not a number; skipped")
+                return None
+            if not math.isfinite(v):
+                warnings.append(f"INSERT {ins.handle}: attribute {key} is not finite; skipped")
+                return None
+            vals[key] = v
+    return vals.get("SILL", sill), vals.get("HEAD", head)
+
+
+def _wall_doc(wid, a, b, base_z, height, thickness, fields_) -> dict:
+    return {"id": wid, "start": [r(a[0]), r(a[1])], "end": [r(b[0]), r(b[1])],
+            "base_z": r(base_z), "height": r(height), "thickness": r(thickness),
+            **fields_, "openings": []}
+
+
+# ---------------------------------------------------------------- centre-line form
+
+def _centre_form(d: _Drawing, opts: ImportOptions, warnings: list[str], table) -> list[dict]:
+    s = d.scale
+    walls: list[dict] = []
+    geo = []  # (a, u, n, length, thickness)
+    used: set[str] = set()
+    defaulted_t, defaulted_h = [], []
+    per_entity: dict[str, int] = {}
+    for seg in d.segments:
+        per_entity[seg.handle] = per_entity.get(seg.handle, 0) + 1
+    counter: dict[str, int] = {}
+    for seg in d.segments:
+        length = float(np.hypot(*(seg.b - seg.a)))
+        if length < TOL_LEN:
+            warnings.append(f"entity {seg.handle}: a zero-length wall line; skipped")
+            continue
+        xd = seg.xdata
+        t = seg.width or _length_value(xd, "thickness", s, warnings, seg.handle)
+        if not t:
+            t = (opts.layer_thickness or {}).get(seg.layer) or \
+                (opts.layer_thickness or {}).get(seg.layer.upper())
+            if not t:
+                t = opts.thickness
+                defaulted_t.append(seg.handle)
+        h = _length_value(xd, "height", s, warnings, seg.handle) or seg.extrusion
+        if not h:
+            h = opts.height
+            defaulted_h.append(seg.handle)
+        z = _length_value(xd, "base_z", s, warnings, seg.handle)
+        z = seg.z if z is None else z
+        z = z if z else opts.base_z
+        if t <= 0 or h <= 0:
+            warnings.append(f"entity {seg.handle}: non-positive thickness or height; skipped")
+            continue
+        base = xd.get("id") or f"W{len(walls) + 1}"
+        if per_entity[seg.handle] > 1 and xd.get("id"):
+            counter[seg.handle] = counter.get(seg.handle, 0) + 1
+            base = f"{base}-{counter[seg.handle]}"
+        wid = unique_id(base, used)
+        walls.append(_wall_doc(wid, seg.a, seg.b, z, h, t, _wall_fields(xd, table)))
+        u = (seg.b - seg.a) / length
+        geo.append((seg.a, u, np.array([-u[1], u[0]]), length, t))
+    if defaulted_t:
+        warnings.append(f"{len(defaulted_t)} wall(s) without a thickness use the default "
+                        f"{opts.thickness} m (entities {', '.join(defaulted_t[:10])})")
+    if defaulted_h:
+        warnings.append(f"{len(defaulted_h)} wall(s) without a height use the default "
+                        f"{opts.height} m (entities {', '.join(defaulted_h[:10])})")
+    used_o: set[str] = set()
+    for ins in d.inserts:
+        best, best_d = None, math.inf
+        for i, (a, u, n, length, t) in enumerate(geo):
+            rel = ins.p - a
+            along, lat = float(rel @ u), abs(float(rel @ n))
+            if -TOL_LEN <= along <= length + TOL_LEN and lat <= t / 2 + TOL_LEN and lat < best_d:
+                best, best_d = i, lat
+        if best is None:
+            warnings.append(f"INSERT {ins.handle} ({ins.kind}): not on a wall line; ignored")
+            continue
+        a, u, n, length, t = geo[best]
+        try:
+            width = float(ins.attribs.get("WIDTH", "")) * s
+        except ValueError:
+            warnings.append(f"INSERT {ins.handle}: no numeric WIDTH attribute; skipped")
+            continue
+        if not (math.isfinite(width) and width > 0):
+            warnings.append(f"INSERT {ins.handle}: WIDTH must be positive; skipped")
+            continue
+        hs = _opening_heights(ins, ins.kind, opts, s, warnings)
+        if hs is None:
+            continue
+        along = float((ins.p - a) @ u)
+        offset = along - width / 2
+        if offset < -TOL_LEN or offset + width > length + TOL_LEN:
+            warnings.append(f"INSERT {ins.handle}: the {ins.kind} reaches beyond the end of wall "
+                            f"{walls[best]['id']} (across two walls?); skipped")
+            continue
+        oid = unique_id(ins.attribs.get("ID") or f"O{sum(len(w['openings']) for w in walls) + 1}",
+                        used_o)
+        walls[best]["openings"].append({"id": oid, "kind": ins.kind, "offset": r(max(offset, 0.0)),
+                                        "width": r(width), "sill": r(hs[0]), "head": r(hs[1])})
+    for w in walls:
+        w["openings"].sort(key=lambda o: o["offset"])
+    return walls
+
+
+# ---------------------------------------------------------------- face-line form
+
+@dataclass
+class _Line:
+    """Collinear face segments: direction d, normal offset c, intervals along d [m]."""
+
+    d: np.ndarray
+    c: float
+    segs: list[tuple[float, float, _Seg]]
+    intervals: list[list[float]] = field(default_factory=list)  # merged, sorted [t0, t1]
+
+    def merge(self) -> None:
+        iv = sorted((min(a, b), max(a, b)) for a, b, _ in self.segs)
+        out: list[list[float]] = []
+        for a, b in iv:
+            if out and a <= out[-1][1] + TOL_LEN:
+                out[-1][1] = max(out[-1][1], b)
+            else:
+                out.append([a, b])
+        self.intervals = out
+
+    def runs(self, max_gap: float) -> list[tuple[float, float]]:
+        out: list[list[float]] = []
+        for a, b in self.intervals:
+            if out and a - out[-1][1] <= max_gap + TOL_LEN:
+                out[-1][1] = b
+            else:
+                out.append([a, b])
+        return [(a, b) for a, b in out]
+
+
+def _lines(segments: list[_Seg]) -> list[_Line]:
+    """Group segments into collinear lines (sort by angle, then by offset)."""
+    rows = []
+    for seg in segments:
+        v = seg.b - seg.a
+        length = float(np.hypot(*v))
+        if length < TOL_LEN:
+            continue
+        theta = math.atan2(v[1], v[0]) % math.pi
+        rows.append((theta, seg))
+    rows.sort(key=lambda x: x[0])
+    groups: list[list[tuple[float, _Seg]]] = []
+    for theta, seg in rows:
+        if groups and theta - groups[-1][-1][0] < TOL_ANGLE:
+            groups[-1].append((theta, seg))
+        else:
+            groups.append([(theta, seg)])
+    if len(groups) > 1 and groups[0][0][0] + math.pi - groups[-1][-1][0] < TOL_ANGLE:
+        groups[0] = [(t - math.pi, s_) for t, s_ in groups.pop()] + groups[0]
+    out: list[_Line] = []
+    for g in groups:
+        theta = float(np.mean([t for t, _ in g]))
+        d = np.array([math.cos(theta), math.sin(theta)])
+        if d[0] < -1e-12 or (abs(d[0]) <= 1e-12 and d[1] < 0):
+            d = -d
+        n = np.array([-d[1], d[0]])
+        items = sorted(((float(seg.a @ n), seg) for _, seg in g), key=lambda x: x[0])
+        cur: list[tuple[float, _Seg]] = []
+        for c, seg in items:
+            if cur and c - cur[-1][0] > TOL_LEN:
+                out.append(_make_line(d, cur))
+                cur = []
+            cur.append((c, seg))
+        if cur:
+            out.append(_make_line(d, cur))
+    return out
+
+
+def _make_line(d: np.ndarray, items) -> _Line:
+    c = float(np.mean([c for c, _ in items]))
+    line = _Line(d, c, [(float(seg.a @ d), float(seg.b @ d), seg) for _, seg in items])
+    line.merge()
+    return line
+
+
+@dataclass
+class _FWall:
+    a: np.ndarray
+    b: np.ndarray
+    d: np.ndarray
+    n: np.ndarray
+    c: float
+    thickness: float
+    s: float  # span along d [m]
+    e: float
+    faces: tuple  # ((_Line, run), (_Line, run))
+    segs: list[_Seg]
+
+
+def _pair(lines: list[_Line], opts: ImportOptions):
+    """Greedy pairing of face runs, nearest first. Returns (walls, used run keys)."""
+    cands = []
+    runs = {id(line): line.runs(opts.max_opening_width) for line in lines}
+    by_dir: dict[int, list[_Line]] = {}
+    dirs: list[np.ndarray] = []
+    for line in lines:
+        for k, dv in enumerate(dirs):
+            if abs(dv[0] * line.d[1] - dv[1] * line.d[0]) < TOL_ANGLE and dv @ line.d > 0:
+                by_dir[k].append(line)
+                break
+        else:
+            dirs.append(line.d)
+            by_dir[len(dirs) - 1] = [line]
+    for group in by_dir.values():
+        group.sort(key=lambda x: x.c)
+        cs = [x.c for x in group]
+        for i, la in enumerate(group):
+            j0 = int(np.searchsorted(cs, la.c + opts.min_thickness - TOL_LEN))
+            j1 = int(np.searchsorted(cs, la.c + opts.max_thickness + TOL_LEN, side="right"))
+            for lb in group[j0:j1]:
+                dist = lb.c - la.c
+                for ra in runs[id(la)]:
+                    for rb in runs[id(lb)]:
+                        ov = min(ra[1], rb[1]) - max(ra[0], rb[0])
+                        if ov > dist:  # faces must overlap by more than the thickness
+                            cands.append((round(dist, 6), -ov, la, ra, lb, rb))
+    cands.sort(key=lambda x: (x[0], x[1]))
+    used: set = set()
+    walls: list[_FWall] = []
+    for dist, _, la, ra, lb, rb in cands:
+        ka, kb = (id(la), ra), (id(lb), rb)
+        if ka in used or kb in used:
+            continue
+        used.add(ka)
+        used.add(kb)
+        s0, e0 = (ra[0] + rb[0]) / 2, (ra[1] + rb[1]) / 2
+        c = (la.c + lb.c) / 2
+        n = np.array([-la.d[1], la.d[0]])
+        segs = [sg for a, b, sg in la.segs if ra[0] - TOL_LEN <= min(a, b) and max(a, b) <= ra[1] + TOL_LEN]
+        segs += [sg for a, b, sg in lb.segs if rb[0] - TOL_LEN <= min(a, b) and max(a, b) <= rb[1] + TOL_LEN]
+        walls.append(_FWall(la.d * s0 + n * c, la.d * e0 + n * c, la.d, n, c, lb.c - la.c,
+                            s0, e0, ((la, ra), (lb, rb)), segs))
+    return walls, used
+
+
+def _gaps(line: _Line, run: tuple[float, float]) -> list[tuple[float, float]]:
+    out = []
+    prev = None
+    for a, b in line.intervals:
+        if b < run[0] - TOL_LEN or a > run[1] + TOL_LEN:
+            continue
+        if prev is not None and a - prev > TOL_LEN:
+            out.append((prev, a))
+        prev = b if prev is None else max(prev, b)
+    return out
+
+
+def _intersect(g1, g2):
+    out = []
+    for a0, a1 in g1:
+        for b0, b1 in g2:
+            lo, hi = max(a0, b0), min(a1, b1)
+            if hi - lo > TOL_LEN:
+                out.append((lo, hi))
+    return out
+
+
+def _guess_form(d: _Drawing, opts: ImportOptions) -> str:
+    if any(seg.width > 0 for seg in d.segments) or len(d.segments) > MAX_FACE_SEGMENTS:
+        return "centre"
+    total = sum(float(np.hypot(*(sg.b - sg.a))) for sg in d.segments)
+    if total <= 0:
+        return "centre"
+    walls, _ = _pair(_lines(d.segments), opts)
+    paired = sum(float(np.hypot(*(sg.b - sg.a))) for w in walls for sg in w.segs)
+    return "faces" if paired >= 0.5 * total else "centre"
+
+
+class _FaceForm:
+    def __init__(self, d: _Drawing, opts: ImportOptions, warnings: list[str], table) -> None:
+        self.d, self.opts, self.warnings, self.table = d, opts, warnings, table
+
+    def walls(self) -> list[dict]:
+        d, opts, warnings = self.d, self.opts, self.warnings
+        if len(d.segments) > MAX_FACE_SEGMENTS:
+            raise CadImportError(f"{len(d.segments)} face segments are more than the face form "
+                                 f"handles ({MAX_FACE_SEGMENTS}); use centre lines", code="too_many_entities")
+        lines = _lines(d.segments)
+        fw, used = _pair(lines, opts)
+        self.report_unpaired(lines, used, fw)
+        self.snap_junctions(fw)
+        docs = self.label(fw)
+        self.add_openings(fw, docs)
+        for ins in d.inserts:
+            if not ins.used:
+                warnings.append(f"INSERT {ins.handle} ({ins.kind}): not in an opening of a wall; ignored")
+        return docs
+
+    def report_unpaired(self, lines, used, fw: list[_FWall]) -> None:
+        bad = []
+        for line in lines:
+            for run in line.runs(self.opts.max_opening_width):
+                if (id(line), run) in used:
+                    continue
+                for a, b, seg in line.segs:
+                    if not (run[0] - TOL_LEN <= min(a, b) and max(a, b) <= run[1] + TOL_LEN):
+                        continue
+                    if not any(self.inside(w, seg.a) and self.inside(w, seg.b) for w in fw):
+                        bad.append(seg.handle)
+        if bad:
+            uniq = list(dict.fromkeys(bad))
+            self.warnings.append(f"{len(uniq)} wall-layer entit{'y' if len(uniq) == 1 else 'ies'} "
+                                 f"could not be paired into walls and were skipped: handles "
+                                 + ", ".join(uniq[:20]) + (" ..." if len(uniq) > 20 else ""))
+
+    @staticmethod
+    def inside(w: _FWall, p: np.ndarray, tol: float = TOL_LEN) -> bool:
+        """Whether p lies in the wall's footprint (span widened by half a thickness: corners)."""
+        t = float(p @ w.d)
+        lat = float(p @ w.n) - w.c
+        return abs(lat) <= w.thickness / 2 + tol and \
+            w.s - w.thickness / 2 - tol <= t <= w.e + w.thickness / 2 + tol
+
+    def snap_junctions(self, fw: list[_FWall]) -> None:
+        """Extend an end that butts against another wall's face to that wall's centre line."""
+        for w in fw:
+            for end in (0, 1):
+                p = w.a if end == 0 else w.b
+                if any(np.hypot(*(p - q)) < TOL_LEN for o in fw if o is not w for q in (o.a, o.b)):
+                    continue  # an L corner (or collinear continuation): already a shared end
+                for o in fw:
+                    if o is w or abs(w.d[0] * o.d[1] - w.d[1] * o.d[0]) < TOL_ANGLE:
+                        continue
+                    lat = float(p @ o.n) - o.c
+                    t = float(p @ o.d)
+                    if abs(abs(lat) - o.thickness / 2) < 1e-3 and o.s - TOL_LEN <= t <= o.e + TOL_LEN:
+                        # solve p + k*w.d on o's centre line
+                        denom = float(w.d @ o.n)
+                        k = -lat / denom
+                        q = p + k * w.d
+                        if end == 0:
+                            w.a, w.s = q, float(q @ w.d)
+                        else:
+                            w.b, w.e = q, float(q @ w.d)
+                        break
+
+    def label(self, fw: list[_FWall]) -> list[dict]:
+        opts, s = self.opts, self.d.scale
+        labels = {}
+        for lab in self.d.labels:
+            hits = [w for w in fw if self.inside(w, lab.p, tol=TOL_LEN) and
+                    w.s - TOL_LEN <= float(lab.p @ w.d) <= w.e + TOL_LEN]
+            if len(hits) == 1 and id(hits[0]) not in labels:
+                labels[id(hits[0])] = lab
+            elif not hits:
+                self.warnings.append(f"{lab.text!r} ({lab.handle}) on the wall layer lies in no wall; ignored")
+        order = sorted(fw, key=lambda w: (round(min(w.a[1], w.b[1]), 6), round(min(w.a[0], w.b[0]), 6)))
+        used: set[str] = set()
+        docs = []
+        n = 0
+        for w in order:
+            lab = labels.get(id(w))
+            if lab is not None and float(lab.direction @ w.d) < 0:
+                w.a, w.b, w.d, w.n = w.b, w.a, -w.d, -w.n
+                w.s, w.e, w.c = -w.e, -w.s, -w.c
+            xd: dict[str, str] = {}
+            for seg in w.segs:
+                for k, v in seg.xdata.items():
+                    xd.setdefault(k, v)
+            if lab is not None:
+                xd.update(lab.xdata)
+            n += 1
+            wid = unique_id(lab.text if lab is not None else f"W{n}", used)
+            h = _length_value(xd, "height", s, self.warnings, lab.handle if lab else w.segs[0].handle) \
+                or max((sg.extrusion for sg in w.segs), default=0.0) or opts.height
+            z = _length_value(xd, "base_z", s, self.warnings, lab.handle if lab else w.segs[0].handle)
+            z = z if z is not None else (min(sg.z for sg in w.segs) if w.segs else opts.base_z)
+            doc = _wall_doc(wid, w.a, w.b, z, h, w.thickness, _wall_fields(xd, self.table))
+            doc["_fw"] = w
+            docs.append(doc)
+        # keep the reading order of the labels' ids stable: by id when all are labelled
+        return docs
+
+    def add_openings(self, fw: list[_FWall], docs: list[dict]) -> None:
+        s, opts = self.d.scale, self.opts
+        used_o: set[str] = set()
+        count = 0
+        for doc in docs:
+            w: _FWall = doc.pop("_fw")
+            (la, ra), (lb, rb) = w.faces
+            ga, gb = _gaps(la, ra), _gaps(lb, rb)
+            both = _intersect(ga, gb)
+            for g in (ga, gb):
+                for lo, hi in g:
+                    if any(lo - TOL_LEN <= x0 and x1 <= hi + TOL_LEN for x0, x1 in both):
+                        continue
+                    mid = la.d * ((lo + hi) / 2)
+                    if not self.junction_near(fw, w, lo, hi, la.d):
+                        self.warnings.append(f"wall {doc['id']}: a gap in one face only at "
+                                             f"{lo:.3f}..{hi:.3f} m along its line, where no wall "
+                                             f"joins; ignored (at x={mid[0]:.3f})")
+            flip = float(w.d @ la.d) < 0
+            length = float(np.hypot(*(w.b - w.a)))
+            for lo, hi in both:
+                # positions along the wall from its start
+                if flip:
+                    lo, hi = -hi, -lo
+                o0, o1 = lo - w.s, hi - w.s
+                ins = self.insert_in(w, lo, hi)
+                kind = ins.kind if ins else "opening"
+                width = o1 - o0
+                if ins is not None and "WIDTH" in ins.attribs:
+                    try:
+                        wv = float(ins.attribs["WIDTH"]) * s
+                        if abs(wv - width) > 1e-3:
+                            self.warnings.append(f"INSERT {ins.handle}: WIDTH {wv:.4f} m differs from "
+                                                 f"the gap {width:.4f} m in the faces; the gap is used")
+                    except ValueError:
+                        pass
+                hs = _opening_heights(ins, kind, opts, s, self.warnings)
+                if hs is None:
+                    continue
+                count += 1
+                if ins is None:
+                    self.warnings.append(f"wall {doc['id']}: an opening at {o0:.3f} m without a "
+                                         f"DOOR/WINDOW block; sill {hs[0]} m, head {hs[1]} m assumed")
+                oid = unique_id((ins.attribs.get("ID") if ins else None) or f"O{count}", used_o)
+                if o0 < -TOL_LEN or o1 > length + TOL_LEN:
+                    continue
+                doc["openings"].append({"id": oid, "kind": kind, "offset": r(max(o0, 0.0)),
+                                        "width": r(width), "sill": r(hs[0]), "head": r(hs[1])})
+            doc["openings"].sort(key=lambda o: o["offset"])
+
+    def insert_in(self, w: _FWall, lo: float, hi: float) -> _Insert | None:
+        for ins in self.d.inserts:
+            if ins.used:
+                continue
+            t = float(ins.p @ w.d)
+            lat = float(ins.p @ w.n) - w.c
+            if lo - TOL_LEN <= t <= hi + TOL_LEN and abs(lat) <= w.thickness / 2 + TOL_LEN:
+                ins.used = True
+                return ins
+        return None
+
+    @staticmethod
+    def junction_near(fw: list[_FWall], w: _FWall, lo: float, hi: float, d: np.ndarray) -> bool:
+        for o in fw:
+            if o is w:
+                continue
+            for p in (o.a, o.b):
+                lat = float(p @ w.n) - w.c
+                t = float(p @ d)
+                if abs(lat) <= w.thickness / 2 + 1e-3 and lo - 1e-3 <= t <= hi + 1e-3:
+                    return True
+        return False
