@@ -1,0 +1,69 @@
+"""The paper's electronic gear: straight joint-space line, reaches p_f within one count,
+agrees with the phase-synchronised profile."""
+from __future__ import annotations
+
+import numpy as np
+from hypothesis import given, settings, strategies as st
+
+from motion.gear import gear_path, gear_plan, gear_trajectory
+from motion.profiles import check_limits, ptp
+from motion.robot import load_robot
+
+ARM = load_robot().arm
+RES = ARM.resolution  # [rad | m] per encoder count
+SETTINGS = settings(max_examples=25, deadline=None, derandomize=True)
+
+
+def configs() -> st.SearchStrategy:
+    return st.tuples(*[st.floats(float(lo), float(hi)) for lo, hi in ARM.joint_limits]).map(np.array)
+
+
+def moves() -> st.SearchStrategy:
+    """Moves of up to ~0.3 rad / 0.06 m per axis (kept short so the count-level path stays small)."""
+    return st.tuples(configs(), st.tuples(*[st.floats(-1, 1)] * 5).map(np.array)).map(
+        lambda a: (a[0], np.clip(a[0] + a[1] * np.array([0.3, 0.06, 0.06, 0.3, 0.3]), ARM.joint_limits[:, 0], ARM.joint_limits[:, 1])))
+
+
+@SETTINGS
+@given(moves())
+def test_gear_array_and_straight_path(move) -> None:
+    p_i, p_f = move
+    gp = gear_plan(p_i, p_f, RES)
+    assert gp.gear[gp.master] == 1.0
+    assert np.all(np.abs(gp.gear) <= 1.0)
+    path = gear_path(gp)
+    assert np.array_equal(path[0], p_i) and np.array_equal(path[-1], p_f)
+    # straight line in joint space: every point within one encoder count of the line
+    d = p_f - p_i
+    s = (path[:, gp.master] - p_i[gp.master]) / d[gp.master] if d[gp.master] else np.zeros(len(path))
+    line = p_i + s[:, None] * d
+    assert np.all(np.abs(path - line) <= RES * (1 + 1e-9))
+    # the master moves exactly one count per increment, slaves at most one
+    steps = np.abs(np.diff(path[:-1], axis=0)) / RES
+    assert np.allclose(steps[:, gp.master], 1.0)
+    assert np.all(steps <= 1.0 + 1e-6)
+    # after the n master increments every axis is within one count of p_f (then p_f is commanded)
+    assert np.all(np.abs(path[-2] - p_f) <= RES * (1 + 1e-9))
+    assert len(path) == gp.n_steps + 2
+
+
+@SETTINGS
+@given(moves(), st.sampled_from(["trapezoid", "scurve"]))
+def test_gear_trajectory_agrees_with_phase_sync_profile(move, kind) -> None:
+    p_i, p_f = move
+    g = gear_trajectory(p_i, p_f, RES, ARM.v_max, ARM.a_max, ARM.j_max, kind=kind)
+    assert np.array_equal(g.q[-1], p_f)
+    assert check_limits(g, ARM.v_max, ARM.a_max * (1 + 1e-6)) == []
+    ref = ptp(p_i, p_f, ARM.v_max, ARM.a_max, ARM.j_max, kind=kind, sync="phase")
+    # durations differ only by rounding the master path to whole counts
+    assert abs(g.duration - ref.duration) <= 0.01 * ref.duration + 2e-3
+    n = min(len(g), len(ref))
+    # same path: each gear sample lies within ~one count of the profile's line at that time
+    # (plus the small time-scale difference from the rounding)
+    v_err = np.abs(ref.qd[:n]) * abs(g.duration - ref.duration)
+    assert np.all(np.abs(g.q[:n] - ref.q[:n]) <= 1.5 * RES + v_err + 1e-12)
+
+
+def test_zero_move() -> None:
+    g = gear_trajectory(ARM.home, ARM.home, RES, ARM.v_max, ARM.a_max)
+    assert len(g) == 1 and np.array_equal(g.q[0], ARM.home)
