@@ -144,7 +144,10 @@ def create_tables(engine: Engine) -> None:
 def seed_database(database_url: str, dir: Path | str | None = None) -> dict[str, int]:
     """Create missing tables and upsert every seed record (idempotent). Returns
     ``{kind: (rows written)}``. User-added rows with other ids are kept."""
+    from kbts.rules import validate_rules
+
     catalog = Catalog.from_seed(dir)
+    validate_rules(catalog)  # a bad rule fails the load, not a later program generation
     engine = make_engine(database_url)
     counts: dict[str, int] = {}
     try:

@@ -1,0 +1,122 @@
+# Technology rules (issue 4 §6): the knowledge the KBTS uses to set the motion and grasping
+# parameters of the robot's application program. Values are SI: m, m/s, m/s^2, N, s, kg.
+# applies_to: {brick: <id>, mortar: <id>}; a missing key means any. For each parameter the
+# most specific applicable rule wins (brick and mortar > brick > mortar > any), then the
+# higher priority. kbts.rules.resolve_rules lists every parameter with the rule that set it.
+# Paper = Borangiu, Anton, Anton: "LabVIEW based control and simulation of a construction
+# robot" (shared/reference/000_b7c224b18d01b861.txt).
+rules:
+  - id: motion-default
+    name: Default motion of a brick cycle
+    source: >-
+      Paper §2-3: the KBTS generates trajectory type, speed and pick offsets; pick-and-place
+      sequences are joint-space (coordinated, electronic gearing) while mortar application and
+      placement are linear Cartesian paths (contouring). Approach/retract heights and speeds
+      are assumed engineering values for a 0.2 mm-precise arm (paper §4).
+    parameters:
+      trajectory_transfer: joint
+      trajectory_mortar: linear
+      trajectory_approach: linear
+      trajectory_place: linear
+      trajectory_retract: linear
+      approach_height: 0.10        # start of the linear descent above the target [m]
+      retract_height: 0.10         # end of the linear lift above the target [m]
+      approach_speed: 0.10         # linear descent until place_distance above the target [m/s]
+      place_distance: 0.010        # last part of the descent, at place_speed [m]
+      place_speed: 0.02            # into the mortar bed [m/s]
+      retract_speed: 0.20          # [m/s]
+      cartesian_acceleration: 0.5  # linear phases, before payload scaling [m/s^2]
+      transfer_speed_fraction: 0.8 # of each joint's velocity limit, before payload scaling
+      pick_offset: [0.0, 0.0, 0.0] # tool point relative to the brick centre, brick frame [m]
+      place_offset: [0.0, 0.0, 0.0]
+  - id: gripper-clearance
+    name: Gripper opens wider than the brick
+    source: >-
+      Assumed: jaws open 15 mm beyond the gripped dimension (the brick's width) to clear the
+      brick's dimensional tolerance (EN 771-1 T2 up to about 4 mm) and neighbours on the pallet.
+    parameters:
+      gripper_clearance: 0.015     # gripper_opening = brick width + this [m]
+  - id: grip-friction
+    name: Friction grip with a safety factor
+    source: >-
+      Two-jaw friction grip: force = safety x m x (g + a) / (2 mu), a = vertical acceleration
+      of the linear phases after payload scaling; mu = 0.4 for rubber pads on fired clay or
+      concrete (conservative; dry values 0.5-0.8), safety factor 2.
+    parameters:
+      grip_friction_coefficient: 0.4
+      grip_safety_factor: 2.0
+  - id: payload-scaling
+    name: Scale speed and acceleration down with the payload mass
+    source: >-
+      Paper §4: the robot must move with small accelerations, otherwise the structure
+      vibrates. acceleration_scale = clamp((m_ref/m)^1, min_scale, 1), speed_scale =
+      clamp((m_ref/m)^0.5, min_scale, 1) with m the brick mass; m_ref = 3 kg (a standard brick
+      moves at full speed).
+    parameters:
+      payload_reference_mass: 3.0  # [kg]
+      acceleration_scale_exponent: 1.0
+      speed_scale_exponent: 0.5
+      min_scale: 0.25
+  - id: open-time
+    name: Mortar may lie for the mortar type's open time
+    source: >-
+      The mortar type's open_time_s from the catalogue (mortars.yaml) times this factor; lower
+      it in hot, dry or windy weather (site engineer's rule).
+    parameters:
+      open_time_factor: 1.0
+  - id: mortar-pass-general
+    name: Mortar pass for general-purpose mortar
+    source: >-
+      Paper §2: mortar is applied to the brick held in the gripper along a linear Cartesian
+      path. The pass covers the brick's length (mortar_pass_length = brick length + extra);
+      0.10 m/s assumed for a 10 mm bed from a nozzle.
+    parameters:
+      mortar_pass_speed: 0.10      # [m/s]
+      mortar_pass_extra: 0.0       # beyond the brick's length [m]
+  - id: mortar-pass-m2
+    name: Mortar pass for lime-rich M2 mortar
+    applies_to: {mortar: m2}
+    source: >-
+      Lime-rich M2 flows more readily from the nozzle: a faster pass gives the same bed
+      (assumed from practice).
+    parameters:
+      mortar_pass_speed: 0.12
+  - id: mortar-pass-m12
+    name: Mortar pass for cement-rich M12 mortar
+    applies_to: {mortar: m12}
+    source: >-
+      Cement-rich M12 is stiffer: slower pass (assumed from practice).
+    parameters:
+      mortar_pass_speed: 0.08
+  - id: mortar-pass-thin-bed
+    name: Thin-bed mortar applied with a sled
+    applies_to: {mortar: thin-bed}
+    source: >-
+      Thin-layer mortar (EN 998-2 T, 0.5-3 mm joints) is applied full-length with a notched
+      sled; slower pass, 10 mm overrun so the bed reaches the brick's ends; lower approach for
+      precise placement on thin joints (manufacturers' instructions, assumed values).
+    parameters:
+      mortar_pass_speed: 0.05
+      mortar_pass_extra: 0.010
+      approach_height: 0.05
+      place_speed: 0.01
+  - id: block-handling
+    name: Heavy concrete blocks
+    applies_to: {brick: block-440x215x100}
+    source: >-
+      A 13 kg block on a 5-axis arm: higher approach to clear the 215 mm course, slower final
+      placement (assumed); payload scaling (payload-scaling) lowers speed and acceleration.
+    parameters:
+      approach_height: 0.15
+      retract_height: 0.15
+      place_speed: 0.01
+      gripper_clearance: 0.020
+  - id: block-thin-bed
+    name: Blocks on thin-bed mortar
+    applies_to: {brick: block-440x215x100, mortar: thin-bed}
+    source: >-
+      Thin joints under a heavy block leave little room: the lowest approach and the slowest
+      placement (assumed; the brick- and mortar-specific rule overrides both).
+    parameters:
+      approach_height: 0.08
+      place_speed: 0.005

@@ -1,0 +1,338 @@
+"""Technology rules: from catalogue knowledge to the motion and grasping parameters of a brick.
+
+The robot program's parameters (gripper opening and force, pick/place offsets, approach and
+retract heights and speeds, the mortar pass, the mortar's open time, payload-scaled speed and
+acceleration, the trajectory type of each phase) come from rules stored in the catalogue
+(``data/materials/rules.yaml`` -> table ``catalog_rules``), not from constants here. Each rule
+has an id, a source, what it applies to (a brick type, a mortar, both, or any) and a mapping
+of parameter names to SI values.
+
+:func:`resolve_rules` picks, for every parameter, the most specific applicable rule (brick and
+mortar > brick > mortar > any; then the higher ``priority``; two different values at the same
+rank are a :class:`~kbts.errors.RuleError`). Derived parameters are computed from resolved
+inputs and the catalogue entries:
+
+- ``gripper_opening = brick.width + gripper_clearance`` [m] (the jaws close across the width);
+- ``gripper_force = grip_safety_factor * m * (g + a) / (2 * grip_friction_coefficient)`` [N],
+  m the brick mass [kg], a the payload-scaled ``cartesian_acceleration`` [m/s^2];
+- ``acceleration_scale = clamp((m_ref / m) ** acceleration_scale_exponent, min_scale, 1)``,
+  ``speed_scale = clamp((m_ref / m) ** speed_scale_exponent, min_scale, 1)`` (the paper: a loaded
+  arm must accelerate gently or the structure vibrates); the Cartesian speeds, the
+  acceleration and ``transfer_speed_fraction`` are returned already scaled;
+- ``mortar_pass_length = brick.length + mortar_pass_extra`` [m];
+- ``mortar_open_time = open_time_factor * mortar.open_time_s`` [s].
+
+A rule may also set a derived parameter directly (e.g. ``gripper_force``), which then wins.
+Every returned :class:`Param` carries ``rule`` (the id of the rule that set its value) and
+``via`` (further rules / catalogue entries it was computed with), so a site engineer can see
+why the robot moves as it does and change the rule rather than the code.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, fields
+from typing import Any, Mapping
+
+from kbts.catalog import Catalog, TechnologyRule
+from kbts.errors import RuleError
+
+G = 9.81  # [m/s^2]
+TRAJECTORY_TYPES = ("joint", "linear")
+PHASES = ("transfer", "mortar", "approach", "place", "retract")
+
+# name -> (unit, check) for parameters a rule may set
+_PARAM_SPECS: dict[str, tuple[str, str]] = {
+    **{f"trajectory_{p}": ("", "trajectory") for p in PHASES},
+    "approach_height": ("m", "positive"),
+    "retract_height": ("m", "positive"),
+    "approach_speed": ("m/s", "positive"),
+    "place_distance": ("m", "nonneg"),
+    "place_speed": ("m/s", "positive"),
+    "retract_speed": ("m/s", "positive"),
+    "cartesian_acceleration": ("m/s^2", "positive"),
+    "transfer_speed_fraction": ("", "fraction"),
+    "pick_offset": ("m", "vec3"),
+    "place_offset": ("m", "vec3"),
+    "gripper_clearance": ("m", "nonneg"),
+    "grip_friction_coefficient": ("", "positive"),
+    "grip_safety_factor": ("", "at_least_one"),
+    "payload_reference_mass": ("kg", "positive"),
+    "acceleration_scale_exponent": ("", "nonneg"),
+    "speed_scale_exponent": ("", "nonneg"),
+    "min_scale": ("", "fraction"),
+    "open_time_factor": ("", "positive"),
+    "mortar_pass_speed": ("m/s", "positive"),
+    "mortar_pass_extra": ("m", "finite"),
+    # derived parameters a rule may set directly
+    "gripper_opening": ("m", "positive"),
+    "gripper_force": ("N", "positive"),
+    "mortar_pass_length": ("m", "positive"),
+    "mortar_open_time": ("s", "positive"),
+    "speed_scale": ("", "fraction"),
+    "acceleration_scale": ("", "fraction"),
+}
+PARAMETER_NAMES: tuple[str, ...] = tuple(_PARAM_SPECS)
+
+
+@dataclass(frozen=True)
+class Param:
+    """A resolved parameter: ``value`` in ``unit``, set by rule ``rule``, computed ``via`` others."""
+
+    value: Any
+    rule: str
+    unit: str = ""
+    via: tuple[str, ...] = ()
+
+    def to_dict(self) -> dict:
+        v = list(self.value) if isinstance(self.value, tuple) else self.value
+        return {"value": v, "unit": self.unit, "rule": self.rule, "via": list(self.via)}
+
+
+@dataclass(frozen=True)
+class TechnologyParameters:
+    """Everything the program generator needs for one brick type laid in one mortar (SI).
+
+    Speeds and accelerations are already scaled for the payload. Offsets are in the brick's
+    frame (x along its length, z up) from its centre to the tool point [m].
+    """
+
+    brick: str
+    mortar: str
+    payload_mass: Param  # [kg]
+    gripper_opening: Param  # [m]
+    gripper_force: Param  # [N]
+    pick_offset: Param  # (dx, dy, dz) [m]
+    place_offset: Param  # (dx, dy, dz) [m]
+    approach_height: Param  # [m] above the target where the linear descent starts
+    retract_height: Param  # [m] above the target where the linear lift ends
+    approach_speed: Param  # [m/s]
+    place_distance: Param  # [m] last part of the descent, at place_speed
+    place_speed: Param  # [m/s]
+    retract_speed: Param  # [m/s]
+    cartesian_acceleration: Param  # [m/s^2] of the linear phases
+    transfer_speed_fraction: Param  # of each joint's velocity limit
+    transfer_acceleration_fraction: Param  # of each joint's acceleration limit
+    speed_scale: Param
+    acceleration_scale: Param
+    mortar_pass_length: Param  # [m]
+    mortar_pass_speed: Param  # [m/s]
+    mortar_open_time: Param  # [s] longest time between mortar and placement
+    trajectory_transfer: Param  # "joint" | "linear"
+    trajectory_mortar: Param
+    trajectory_approach: Param
+    trajectory_place: Param
+    trajectory_retract: Param
+
+    def params(self) -> dict[str, Param]:
+        """Name -> :class:`Param` for every parameter."""
+        return {f.name: getattr(self, f.name) for f in fields(self) if f.name not in ("brick", "mortar")}
+
+    def trajectory(self, phase: str) -> str:
+        """The trajectory type ("joint" or "linear") of a phase (one of :data:`PHASES`)."""
+        return getattr(self, f"trajectory_{phase}").value
+
+    def rules_used(self) -> list[str]:
+        """Ids of every rule (and catalogue entry) that contributed, sorted."""
+        out: set[str] = set()
+        for p in self.params().values():
+            out.add(p.rule)
+            out.update(p.via)
+        return sorted(out)
+
+    def to_dict(self) -> dict:
+        """``{"brick", "mortar", "parameters": {name: {"value", "unit", "rule", "via"}}}``."""
+        return {"brick": self.brick, "mortar": self.mortar,
+                "parameters": {k: p.to_dict() for k, p in self.params().items()}}
+
+
+def _check_value(rule_id: str, name: str, value: Any) -> Any:
+    if name not in _PARAM_SPECS:
+        import difflib
+
+        close = difflib.get_close_matches(name, PARAMETER_NAMES, n=1)
+        hint = f" (did you mean {close[0]!r}?)" if close else ""
+        raise RuleError(f"rule {rule_id!r} sets unknown parameter {name!r}{hint}", code="rule_unknown_parameter",
+                        path=f"rules.{rule_id}.parameters.{name}")
+    unit, check = _PARAM_SPECS[name]
+    path = f"rules.{rule_id}.parameters.{name}"
+
+    def bad(what: str) -> RuleError:
+        return RuleError(f"rule {rule_id!r}: {name} must be {what} (got {value!r})", code="rule_invalid_value", path=path)
+
+    if check == "trajectory":
+        if value not in TRAJECTORY_TYPES:
+            raise bad(" or ".join(repr(t) for t in TRAJECTORY_TYPES))
+        return value
+    if check == "vec3":
+        if not (isinstance(value, (list, tuple)) and len(value) == 3):
+            raise bad("a list of 3 numbers [m]")
+        vals = tuple(_num(rule_id, name, v, bad) for v in value)
+        return vals
+    v = _num(rule_id, name, value, bad)
+    if check == "positive" and not v > 0:
+        raise bad("positive")
+    if check == "nonneg" and not v >= 0:
+        raise bad("non-negative")
+    if check == "fraction" and not 0 < v <= 1:
+        raise bad("in (0, 1]")
+    if check == "at_least_one" and not v >= 1:
+        raise bad(">= 1")
+    return v
+
+
+def _num(rule_id: str, name: str, v: Any, bad) -> float:
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+        raise bad("a finite number")
+    return float(v)
+
+
+def validate_rules(catalog: Catalog) -> None:
+    """Check every rule: known parameter names, valid values, known brick / mortar ids."""
+    from kbts.spec import did_you_mean
+
+    for r in catalog.rules.values():
+        if r.brick is not None and r.brick not in catalog.bricks:
+            raise RuleError(f"rule {r.id!r} applies to unknown brick {r.brick!r}{did_you_mean(r.brick, catalog.bricks)}",
+                            code="rule_unknown_target", path=f"rules.{r.id}.applies_to.brick")
+        if r.mortar is not None and r.mortar not in catalog.mortars:
+            raise RuleError(f"rule {r.id!r} applies to unknown mortar {r.mortar!r}{did_you_mean(r.mortar, catalog.mortars)}",
+                            code="rule_unknown_target", path=f"rules.{r.id}.applies_to.mortar")
+        for name, value in r.parameters.items():
+            _check_value(r.id, name, value)
+
+
+def _rank(rule: TechnologyRule) -> tuple[int, int]:
+    return (2 * (rule.brick is not None) + (rule.mortar is not None), rule.priority)
+
+
+def _select(catalog: Catalog, brick_id: str, mortar_id: str) -> dict[str, tuple[Any, str]]:
+    """name -> (value, rule id) from the winning rule for each parameter."""
+    applicable = [r for r in catalog.rules.values()
+                  if r.brick in (None, brick_id) and r.mortar in (None, mortar_id)]
+    chosen: dict[str, tuple[Any, str, tuple[int, int]]] = {}
+    for r in sorted(applicable, key=lambda r: (_rank(r), r.id)):
+        rank = _rank(r)
+        for name, raw in r.parameters.items():
+            value = _check_value(r.id, name, raw)
+            prev = chosen.get(name)
+            if prev is not None and prev[2] == rank and prev[0] != value:
+                raise RuleError(
+                    f"rules {prev[1]!r} and {r.id!r} both set {name} for brick {brick_id!r} with mortar "
+                    f"{mortar_id!r} ({prev[0]!r} vs {value!r}) at the same specificity and priority; "
+                    f"give one a higher priority", code="rule_conflict", path=f"rules.{r.id}.parameters.{name}")
+            chosen[name] = (value, r.id, rank)
+    return {k: (v, rid) for k, (v, rid, _) in chosen.items()}
+
+
+def resolve_rules(catalog: Catalog, brick_id: str, mortar_id: str) -> TechnologyParameters:
+    """The technology parameters for laying brick type ``brick_id`` in mortar ``mortar_id``.
+
+    Raises :class:`kbts.errors.CatalogError` for an unknown brick or mortar and
+    :class:`kbts.errors.RuleError` when no rule sets a needed parameter or two rules conflict.
+    For many bricks use :class:`RuleResolver`, which caches per (brick, mortar).
+    """
+    brick = catalog.brick(brick_id)
+    mortar = catalog.mortar(mortar_id)
+    sel = _select(catalog, brick_id, mortar_id)
+    brick_ref = f"brick:{brick_id}"
+    mortar_ref = f"mortar:{mortar_id}"
+
+    def need(name: str) -> tuple[Any, str]:
+        if name not in sel:
+            raise RuleError(f"no technology rule sets {name!r} for brick {brick_id!r} with mortar {mortar_id!r}",
+                            code="rule_missing", path=None)
+        return sel[name]
+
+    def base(name: str) -> Param:
+        v, rid = need(name)
+        return Param(v, rid, _PARAM_SPECS[name][0])
+
+    m = brick.mass
+    payload = Param(m, brick_ref, "kg")
+
+    def scale(name: str, exp_name: str) -> Param:
+        if name in sel:
+            return base(name)
+        m_ref, r1 = need("payload_reference_mass")
+        exp, r2 = need(exp_name)
+        lo, r3 = need("min_scale")
+        s = min(1.0, max(lo, (m_ref / m) ** exp)) if m > 0 else 1.0
+        via = tuple(dict.fromkeys(x for x in (r2, r3, brick_ref) if x != r1))
+        return Param(s, r1, "", via)
+
+    speed_scale = scale("speed_scale", "speed_scale_exponent")
+    accel_scale = scale("acceleration_scale", "acceleration_scale_exponent")
+
+    def scaled(name: str, by: Param) -> Param:
+        p = base(name)
+        return Param(p.value * by.value, p.rule, p.unit, tuple(dict.fromkeys((by.rule, *by.via))))
+
+    cart_acc = scaled("cartesian_acceleration", accel_scale)
+
+    if "gripper_opening" in sel:
+        opening = base("gripper_opening")
+    else:
+        c, rid = need("gripper_clearance")
+        opening = Param(brick.width + c, rid, "m", (brick_ref,))
+    if "gripper_force" in sel:
+        force = base("gripper_force")
+    else:
+        mu, r_mu = need("grip_friction_coefficient")
+        sf, r_sf = need("grip_safety_factor")
+        f = sf * m * (G + cart_acc.value) / (2.0 * mu)
+        via = tuple(dict.fromkeys(x for x in (r_sf, brick_ref, cart_acc.rule, *cart_acc.via) if x != r_mu))
+        force = Param(f, r_mu, "N", via)
+    if "mortar_pass_length" in sel:
+        pass_len = base("mortar_pass_length")
+    else:
+        extra, rid = need("mortar_pass_extra")
+        pass_len = Param(brick.length + extra, rid, "m", (brick_ref,))
+    if "mortar_open_time" in sel:
+        open_time = base("mortar_open_time")
+    else:
+        k, rid = need("open_time_factor")
+        open_time = Param(k * mortar.open_time_s, rid, "s", (mortar_ref,))
+
+    return TechnologyParameters(
+        brick=brick_id,
+        mortar=mortar_id,
+        payload_mass=payload,
+        gripper_opening=opening,
+        gripper_force=force,
+        pick_offset=base("pick_offset"),
+        place_offset=base("place_offset"),
+        approach_height=base("approach_height"),
+        retract_height=base("retract_height"),
+        approach_speed=scaled("approach_speed", speed_scale),
+        place_distance=base("place_distance"),
+        place_speed=scaled("place_speed", speed_scale),
+        retract_speed=scaled("retract_speed", speed_scale),
+        cartesian_acceleration=cart_acc,
+        transfer_speed_fraction=scaled("transfer_speed_fraction", speed_scale),
+        transfer_acceleration_fraction=Param(accel_scale.value, accel_scale.rule, "", accel_scale.via),
+        speed_scale=speed_scale,
+        acceleration_scale=accel_scale,
+        mortar_pass_length=pass_len,
+        mortar_pass_speed=base("mortar_pass_speed"),
+        mortar_open_time=open_time,
+        **{f"trajectory_{p}": base(f"trajectory_{p}") for p in PHASES},
+    )
+
+
+class RuleResolver:
+    """:func:`resolve_rules` with a cache per (brick, mortar), for programs of many bricks."""
+
+    def __init__(self, catalog: Catalog) -> None:
+        self.catalog = catalog
+        self._cache: dict[tuple[str, str], TechnologyParameters] = {}
+
+    def __call__(self, brick_id: str, mortar_id: str) -> TechnologyParameters:
+        key = (brick_id, mortar_id)
+        hit = self._cache.get(key)
+        if hit is None:
+            hit = self._cache[key] = resolve_rules(self.catalog, brick_id, mortar_id)
+        return hit
+
+
+__all__ = ["PARAMETER_NAMES", "PHASES", "Param", "RuleResolver", "TechnologyParameters", "resolve_rules",
+           "validate_rules"]
