@@ -1,0 +1,171 @@
+"""The job function and the machinery around it, in-process: claims and fencing, not_available,
+cancellation, recovery of orphaned jobs, a crashed pool process."""
+from __future__ import annotations
+
+import os
+import signal
+import sys
+import threading
+import time
+
+import pytest
+
+from tests.service.conftest import SMALL_PLAN, auth
+
+
+def _plan_and_job(api, kind="plan", key=None):
+    key = key or api.key_a
+    r = api.post("/v1/plans", content=SMALL_PLAN.read_bytes(), headers={**auth(key), "Content-Type": "application/json"})
+    plan = r.json()
+    job = api.post("/v1/jobs", json={"plan_id": plan["id"], "kind": kind}, headers=auth(key)).json()
+    return plan, job
+
+
+def _row(url, job_id):
+    from service.db import session_scope
+    from service.models import Job
+
+    with session_scope(url) as s:
+        job = s.get(Job, job_id)
+        s.expunge(job)
+        return job
+
+
+def test_simulate_without_sim_is_not_available(api, monkeypatch):
+    from service.jobs import run_job
+
+    monkeypatch.setitem(sys.modules, "sim.run", None)  # as if sim/run.py did not exist
+    _, job = _plan_and_job(api, kind="simulate")
+    state = run_job(job["id"], api.url_db)
+    got = api.get(f"/v1/jobs/{job['id']}", headers=auth(api.key_a)).json()
+    if got["error"]["code"] == "not_available" and "kbts.pipeline" in got["error"]["message"]:
+        pytest.skip("kbts.pipeline is not there yet: the plan stage itself is not_available")
+    assert state == "failed"
+    assert got["state"] == "failed" and got["error"]["code"] == "not_available"
+    assert "sim.run" in got["error"]["message"]
+    assert api.get(f"/v1/jobs/{job['id']}/result", headers=auth(api.key_a)).status_code == 409
+
+
+def test_claim_is_exclusive_and_fenced(api):
+    from service.db import session_scope
+    from service.jobs import store
+
+    _, job = _plan_and_job(api)
+    with session_scope(api.url_db) as s:
+        t1, _ = store.claim(s, job["id"], max_attempts=3, reclaim_after_s=30)
+        t2, why = store.claim(s, job["id"], max_attempts=3, reclaim_after_s=30)
+        assert t1 and t2 is None and why == "running elsewhere"
+        t3, _ = store.claim(s, job["id"], max_attempts=3, reclaim_after_s=0.0)  # presumed dead: taken over
+        assert t3 and t3 != t1
+        with pytest.raises(store.Fenced):
+            store.write(s, job["id"], t1, progress=0.5)
+        store.write(s, job["id"], t3, progress=0.5)
+    assert _row(api.url_db, job["id"]).attempts == 2
+
+
+def test_attempts_are_bounded(api):
+    from service.db import session_scope
+    from service.jobs import store
+
+    _, job = _plan_and_job(api)
+    with session_scope(api.url_db) as s:
+        for _ in range(2):
+            assert store.claim(s, job["id"], max_attempts=2, reclaim_after_s=0.0)[0]
+        assert store.claim(s, job["id"], max_attempts=2, reclaim_after_s=0.0)[0] is None
+    row = _row(api.url_db, job["id"])
+    assert row.state == "failed" and row.error["code"] == "attempts_exhausted"
+
+
+def test_cancel_a_running_job(api, settings_env):
+    from service.jobs import run_job
+
+    settings_env(api.url_db, WALLBUILDER_JOB_STAGE_DELAY="5", WALLBUILDER_RATE_LIMIT="0")
+    _, job = _plan_and_job(api)
+    out = {}
+    t = threading.Thread(target=lambda: out.setdefault("state", run_job(job["id"], api.url_db)))
+    t0 = time.monotonic()
+    t.start()
+    while api.get(f"/v1/jobs/{job['id']}", headers=auth(api.key_a)).json()["state"] != "running":
+        time.sleep(0.02)
+    r = api.post(f"/v1/jobs/{job['id']}/cancel", headers=auth(api.key_a))
+    assert r.status_code == 200
+    t.join(10)
+    assert out["state"] == "cancelled" and time.monotonic() - t0 < 4.0
+    got = api.get(f"/v1/jobs/{job['id']}", headers=auth(api.key_a)).json()
+    assert got["state"] == "cancelled" and got["error"]["code"] == "cancelled" and got["finished_at"]
+
+
+def test_supervisor_requeues_or_fails_orphans(api, settings_env):
+    from sqlalchemy import update
+
+    from service.db import session_scope
+    from service.jobs import Supervisor, store
+    from service.models import Job
+
+    settings = settings_env(api.url_db, WALLBUILDER_JOB_MAX_ATTEMPTS="2", WALLBUILDER_STALE_AFTER="5")
+    _, j1 = _plan_and_job(api)
+    _, j2 = _plan_and_job(api)
+    with session_scope(api.url_db) as s:
+        for jid in (j1["id"], j2["id"]):
+            store.claim(s, jid, max_attempts=2, reclaim_after_s=30)
+        s.execute(update(Job).where(Job.id == j2["id"]).values(attempts=2))
+        # j1's heartbeat is old: its runner is gone
+        s.execute(update(Job).where(Job.id.in_([j1["id"], j2["id"]])).values(
+            heartbeat_at=store.utcnow().replace(year=2000)))
+
+    class Recorder:
+        name = "local"
+        submitted: list[str] = []
+
+        def submit(self, job_id):
+            self.submitted.append(job_id)
+
+        def running_jobs(self):
+            return set()
+
+    eng = Recorder()
+    counts = Supervisor(eng, settings).recover(startup=False)
+    assert counts["requeued"] >= 1 and j1["id"] in eng.submitted
+    assert _row(api.url_db, j1["id"]).state == "queued"
+    row2 = _row(api.url_db, j2["id"])
+    assert row2.state == "failed" and row2.error["code"] == "attempts_exhausted"
+
+
+def test_local_pool_survives_a_crashed_job_process(sqlite_url, settings_env):
+    """SIGKILL the pool process running a job: that job fails (worker_crashed), the pool goes on."""
+    from fastapi.testclient import TestClient
+
+    from service.app import create_app
+    from service.jobs.local import LocalEngine
+    from tests.service.conftest import make_key
+
+    settings = settings_env(sqlite_url, WALLBUILDER_JOB_STAGE_DELAY="3", WALLBUILDER_RATE_LIMIT="0")
+    key = make_key(sqlite_url, "crash")
+    engine = LocalEngine(sqlite_url, workers=1)
+    engine.start()
+    try:
+        with TestClient(create_app(settings, start_engine=False)) as api:
+            api.key_a = key
+            _, job = _plan_and_job(api)
+            engine.submit(job["id"])
+            deadline = time.monotonic() + 30
+            while api.get(f"/v1/jobs/{job['id']}", headers=auth(key)).json()["state"] != "running":
+                assert time.monotonic() < deadline
+                time.sleep(0.05)
+            os.kill(engine._slots[0].proc.pid, signal.SIGKILL)
+            while (got := api.get(f"/v1/jobs/{job['id']}", headers=auth(key)).json())["state"] == "running":
+                assert time.monotonic() < deadline
+                time.sleep(0.05)
+            assert got["state"] == "failed" and got["error"]["code"] == "worker_crashed"
+            _, job2 = _plan_and_job(api)  # the replacement process takes the next job
+            engine.submit(job2["id"])
+            while api.get(f"/v1/jobs/{job2['id']}", headers=auth(key)).json()["state"] != "running":
+                assert time.monotonic() < deadline
+                time.sleep(0.05)
+            api.post(f"/v1/jobs/{job2['id']}/cancel", headers=auth(key))
+            while api.get(f"/v1/jobs/{job2['id']}", headers=auth(key)).json()["state"] == "running":
+                assert time.monotonic() < deadline
+                time.sleep(0.05)
+            assert api.get(f"/v1/jobs/{job2['id']}", headers=auth(key)).json()["state"] == "cancelled"
+    finally:
+        engine.shutdown()
