@@ -6,7 +6,7 @@ WB     := $(VENV)/bin/wallbuilder
 STAMP  := $(VENV)/.installed
 TSTAMP := $(VENV)/.installed-test
 
-.PHONY: run test bench install clean
+.PHONY: run test bench install clean console
 
 $(STAMP): pyproject.toml
 	test -x $(PY) || python3 -m venv $(VENV)
@@ -32,3 +32,8 @@ bench: $(STAMP)
 
 clean:
 	rm -rf var .pytest_cache .hypothesis
+
+# Rebuild the console's 3D-view bundle (three.js + esbuild from the npm registry); the result,
+# service/static/vendor/viewer.js, is committed so that running the service needs no Node.js.
+console:
+	cd console && npm ci --no-audit --no-fund && npm run build

@@ -115,6 +115,9 @@ def create_app(settings: Settings | None = None, *, start_engine: bool = True) -
     install_error_handlers(app)
     for module in (health, plans, materials, jobs):
         app.include_router(module.router, prefix="/v1")
+    from service.console import mount_console
+
+    mount_console(app)
     return app
 
 
