@@ -21,8 +21,10 @@ $(TSTAMP): pyproject.toml $(STAMP)
 install: $(STAMP)
 
 run: $(STAMP)
+	$(WB) db upgrade
 	$(WB) materials load
-	$(WB) plan data/walls/house.json
+	$(WB) keys dev
+	$(WB) serve --host 127.0.0.1 --port 8000
 
 test: $(TSTAMP)
 	$(VENV)/bin/pytest
