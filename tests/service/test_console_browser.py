@@ -1,0 +1,143 @@
+"""The operator console in a real browser: Debian's Chromium, headless, driven by Playwright.
+
+Against a live ``wallbuilder serve`` on 127.0.0.1: sign in, upload room.json through the file
+picker, start a job, watch it reach ``succeeded``, open the job page, check the KPIs shown
+equal the API's result, scrub the 3D replay, keep a screenshot as an artifact; and the errors
+of a wrong key and of a malformed upload.
+"""
+from __future__ import annotations
+
+import json
+import os
+import shutil
+from pathlib import Path
+
+import httpx
+import pytest
+
+from tests.service.conftest import ROOT, ROOM, LiveService, make_key, need_service, wait_job
+
+CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
+ARTIFACTS = ROOT / "artifacts"
+BROWSER_ARGS = ["--headless=new", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                "--disable-background-networking", "--disable-component-update", "--disable-sync",
+                "--enable-unsafe-swiftshader", "--use-angle=swiftshader"]
+TIMEOUT_MS = 60_000
+
+
+@pytest.fixture(scope="module")
+def browser():
+    need_service("Chromium", Path(CHROMIUM).exists(), f"{CHROMIUM} not installed (apt-get install chromium)")
+    try:
+        from playwright.sync_api import sync_playwright
+    except ImportError:  # pragma: no cover - the test extra installs it
+        need_service("Playwright", False, "the playwright package is not installed")
+    with sync_playwright() as p:
+        b = p.chromium.launch(executable_path=CHROMIUM, args=BROWSER_ARGS)
+        yield b
+        b.close()
+
+
+@pytest.fixture
+def live(sqlite_url, tmp_path):
+    svc = LiveService(sqlite_url, tmp_path).start()
+    svc.key = make_key(sqlite_url, "console")
+    yield svc
+    svc.stop()
+
+
+def _page(browser):
+    page = browser.new_page(viewport={"width": 1280, "height": 800})
+    page.set_default_timeout(TIMEOUT_MS)
+    errors: list[str] = []
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    page.errors = errors
+    return page
+
+
+def _sign_in(page, base: str, key: str) -> None:
+    page.goto(base + "/")
+    page.get_by_label("API key").fill(key)
+    page.get_by_role("button", name="Sign in").click()
+
+
+def test_upload_job_kpis_and_replay(browser, live) -> None:
+    page = _page(browser)
+    _sign_in(page, live.base, live.key)
+    page.wait_for_selector("text=Upload a plan")
+    page.set_input_files("#plan-file", str(ROOM))
+    page.wait_for_selector("text=Stored plan")
+    page.get_by_label("Kind").select_option("plan")
+    page.get_by_role("button", name="Start").click()
+    page.wait_for_url("**/#/jobs/*")
+    job_id = page.url.rsplit("/", 1)[1]
+    page.wait_for_selector("[data-state=succeeded]", timeout=120_000)
+    page.wait_for_selector("table.kpi")
+
+    with httpx.Client(base_url=live.base, headers={"Authorization": f"Bearer {live.key}"}) as c:
+        job = wait_job(c, job_id)
+        result = c.get(f"/v1/jobs/{job_id}/result").json()
+    assert job["state"] == "succeeded"
+    shown = page.eval_on_selector("[data-kpi='plan.bricks']", "e => Number(e.dataset.value)")
+    expected = sum(v["total"] for v in result["plan"]["quantities"]["bricks"].values())
+    assert shown == expected == len(result["plan"]["bricks"])
+    mass = page.eval_on_selector("[data-kpi='plan.mass_kg']", "e => Number(e.dataset.value)")
+    assert mass == pytest.approx(result["plan"]["quantities"]["mass_kg"])
+
+    # the site plan and the elevation show the layout
+    assert page.locator("svg[aria-label^='site plan'] line").count() >= 4
+    page.get_by_label("Build order").fill("0")
+    first = page.locator("svg[aria-label^='elevation'] rect[data-seq]").count()
+    page.get_by_label("Build order").fill(str(max(b["seq"] for b in result["plan"]["bricks"])))
+    assert page.locator("svg[aria-label^='elevation'] rect[data-seq]").count() > first
+
+    # scrub the 3D replay: the placed count follows the slider
+    page.wait_for_selector("#replay-scrub")
+    assert not page.locator("#replay .err").count(), page.locator("#replay").inner_text()
+    page.locator("#replay-scrub").fill("0")
+    none_placed = int(page.eval_on_selector("#replay-label", "e => e.dataset.placed"))
+    page.locator("#replay-scrub").fill("1000")
+    all_placed = int(page.eval_on_selector("#replay-label", "e => e.dataset.placed"))
+    assert none_placed < all_placed == len(result["plan"]["bricks"])
+    page.locator("#replay-scrub").fill("500")
+    half = int(page.eval_on_selector("#replay-label", "e => e.dataset.placed"))
+    assert none_placed < half < all_placed
+
+    ARTIFACTS.mkdir(exist_ok=True)
+    page.screenshot(path=str(ARTIFACTS / "console-job.png"), full_page=True)
+    assert (ARTIFACTS / "console-job.png").stat().st_size > 10_000
+    assert not page.errors, page.errors
+    page.close()
+
+
+def test_wrong_key_is_refused_with_a_message(browser, live) -> None:
+    page = _page(browser)
+    _sign_in(page, live.base, "wb_not-a-key")
+    alert = page.get_by_role("alert")
+    alert.wait_for()
+    assert "refused" in alert.inner_text()
+    page.close()
+
+
+def test_malformed_upload_shows_the_error_at_its_field(browser, live, tmp_path) -> None:
+    doc = json.loads(ROOM.read_text())
+    doc["walls"][1]["openings"] = doc["walls"][1].get("openings", []) + [
+        {"id": "BAD", "kind": "window", "offset": 100, "width": -5, "sill": 300, "head": 900}]
+    bad = tmp_path / "bad-room.json"
+    bad.write_text(json.dumps(doc))
+    page = _page(browser)
+    _sign_in(page, live.base, live.key)
+    page.wait_for_selector("text=Upload a plan")
+    page.set_input_files("#plan-file", str(bad))
+    note = page.locator("[data-error-path]")
+    note.wait_for()
+    n = len(doc["walls"][1]["openings"]) - 1
+    assert note.get_attribute("data-error-path") == f"walls[1].openings[{n}].width"
+    marked = page.locator("pre.doc span.bad").inner_text()
+    assert '"width": -5' in marked
+    garbage = tmp_path / "garbage.json"
+    garbage.write_text("{not json")
+    page.set_input_files("#plan-file", str(garbage))
+    page.get_by_role("alert").first.wait_for()
+    assert "json" in page.get_by_role("alert").first.inner_text().lower()
+    page.close()
