@@ -67,6 +67,7 @@ MATERIAL_NAMES = {
     "block-440x215x100": "Concrete block 440x215x100",
 }
 WALL_FIELDS = ("bond", "brick", "mortar")
+JOINT_FIELDS = ("bed_joint", "head_joint", "head_joint_tolerance")  # lengths
 
 
 # ---------------------------------------------------------------- plan in SI
@@ -88,7 +89,8 @@ def load_plan(path: Path) -> dict:
             "base_z": float(get("base_z", 0.0)) * s,
             "height": float(get("height")) * s,
             "thickness": float(get("thickness")) * s,
-            **{k: w[k] for k in WALL_FIELDS if k in w},
+            **{k: get(k) for k in WALL_FIELDS if get(k) is not None},
+            **{k: float(get(k)) * s for k in JOINT_FIELDS if get(k) is not None},
             "openings": [
                 {"id": o["id"], "kind": o.get("kind", "opening"),
                  "offset": o["offset"] * s, "width": o["width"] * s,
@@ -180,6 +182,8 @@ def write_ifc(plan: dict, out: Path, *, building_offset=(12.5, -3.0, 0.0), build
         run("pset.edit_qto", f, qto=qto, properties={"Length": length * k, "Width": t * k,
                                                      "Height": h * k})
         extra = {name.capitalize(): w[name] for name in ("bond", "mortar") if name in w}
+        extra.update({"".join(p.capitalize() for p in name.split("_")): w[name] * k
+                      for name in JOINT_FIELDS if name in w})
         if extra:
             ps = run("pset.add_pset", f, product=wall, name="Wallbuilder_Wall")
             run("pset.edit_pset", f, pset=ps, properties=extra)
@@ -264,8 +268,11 @@ def _insert_opening(msp, plan: dict, w: dict, o: dict) -> None:
                           "HEAD": f"{o['head'] * k:.6f}", "ID": o["id"]})
 
 
-def _xdata(w: dict, *keys: str) -> list:
-    return [(1000, f"{key}={w[key]}") for key in keys if key in w]
+def _xdata(w: dict, *keys: str, k: float = 1.0) -> list:
+    """XDATA strings key=value; the joint lengths (always added) in drawing units (k per m)."""
+    out = [(1000, f"{key}={w[key]}") for key in keys if key in w]
+    out += [(1000, f"{key}={w[key] * k:.6f}") for key in JOINT_FIELDS if key in w]
+    return out
 
 
 # ---------------------------------------------------------------- DXF centre lines
@@ -280,11 +287,11 @@ def write_dxf_centre(plan: dict, out: Path) -> None:
         if i % 2 == 0:  # half the walls as polylines with constant width ...
             e = msp.add_lwpolyline([tuple(a), tuple(b)], dxfattribs={
                 **attrs, "const_width": w["thickness"] * k, "elevation": w["base_z"] * k})
-            xd = _xdata(w, "id", *WALL_FIELDS)
+            xd = _xdata(w, "id", *WALL_FIELDS, k=k)
         else:  # ... the others as lines with the thickness in XDATA
             z = w["base_z"] * k
             e = msp.add_line((a[0], a[1], z), (b[0], b[1], z), dxfattribs=attrs)
-            xd = _xdata(w, "id", *WALL_FIELDS) + [(1000, f"thickness={w['thickness'] * k:.6f}")]
+            xd = _xdata(w, "id", *WALL_FIELDS, k=k) + [(1000, f"thickness={w['thickness'] * k:.6f}")]
         e.set_xdata("WALLBUILDER", xd)
         for o in w["openings"]:
             _insert_opening(msp, plan, w, o)
@@ -358,7 +365,7 @@ def write_dxf_faces(plan: dict, out: Path, *, as_polylines: bool) -> None:
                     z = w["base_z"] * k
                     e = msp.add_line((*(p * k), z), (*(q * k), z),
                                      dxfattribs={"layer": "WALLS", "thickness": w["height"] * k})
-                    e.set_xdata("WALLBUILDER", _xdata(w, *WALL_FIELDS))
+                    e.set_xdata("WALLBUILDER", _xdata(w, *WALL_FIELDS, k=k))
     for w in walls:
         u, n, length = frame(w)
         # label near the wall's middle, clear of openings where possible
@@ -370,7 +377,7 @@ def write_dxf_faces(plan: dict, out: Path, *, as_polylines: bool) -> None:
         txt = msp.add_text(w["id"], dxfattribs={
             "layer": "WALLS", "height": 0.05 * k, "rotation": math.degrees(math.atan2(u[1], u[0]))})
         txt.set_placement((c[0], c[1]), align=ezdxf.enums.TextEntityAlignment.MIDDLE_CENTER)
-        txt.set_xdata("WALLBUILDER", _xdata(w, *WALL_FIELDS))
+        txt.set_xdata("WALLBUILDER", _xdata(w, *WALL_FIELDS, k=k))
         for o in w["openings"]:
             _insert_opening(msp, plan, w, o)
     doc.saveas(out)

@@ -196,11 +196,19 @@ def unique_id(wanted: str, used: set[str]) -> str:
     return cand
 
 
+#: plan defaults of an imported document when neither the file nor the ``defaults`` option
+#: gives them (a CAD file names no mortar; the brick falls back when no material maps)
+IMPORT_DEFAULTS: dict[str, Any] = {"brick": "uk-215x102.5x65", "mortar": "m4", "bond": "stretcher"}
+
+
 def plan_document(name: str, walls: list[dict], options: ImportOptions) -> dict:
-    """Assemble the plan document (units "m") around the imported walls."""
+    """Assemble the plan document (units "m") around the imported walls.
+
+    ``defaults`` is :data:`IMPORT_DEFAULTS` updated with the ``defaults`` option (whose
+    lengths, like everything in the document, are metres).
+    """
     doc: dict[str, Any] = {"schema": PLAN_SCHEMA, "name": options.name or name, "units": "m"}
-    if options.defaults:
-        doc["defaults"] = dict(options.defaults)
+    doc["defaults"] = {**IMPORT_DEFAULTS, **dict(options.defaults or {})}
     if options.site:
         doc["site"] = dict(options.site)
     doc["walls"] = walls

@@ -10,8 +10,9 @@ to its end. Thickness: the polyline's constant width (or equal start/end widths)
 option ``thickness``. Height: ``height=`` in XDATA, else the entity's DXF thickness
 (extrusion), else the option ``height``. Base: ``base_z=`` in XDATA, else the entity's z /
 elevation, else ``base_z``. XDATA (application ``WALLBUILDER``, group-1000 strings
-``key=value``) may also give ``id``, ``bond``, ``brick``, ``mortar`` and ``material`` (a
-material name mapped through ``data/materials/material_map.yaml``). Openings are block
+``key=value``) may also give ``id``, ``bond``, ``brick``, ``mortar``, ``bed_joint``,
+``head_joint``, ``head_joint_tolerance`` (drawing units) and ``material`` (a material name
+mapped through ``data/materials/material_map.yaml``). Openings are block
 references (``INSERT``, any layer) whose block name starts with ``DOOR``, ``WINDOW`` or
 ``OPENING``, inserted at the opening's centre on the wall line, with attributes ``WIDTH``
 (required), ``SILL``, ``HEAD`` (defaults per kind from the option ``openings``) and ``ID``.
@@ -46,6 +47,7 @@ from typing import Any
 
 import numpy as np
 
+from kbts.importers import ImportResult
 from kbts.importers.cad_common import (
     CadImportError,
     ImportOptions,
@@ -67,6 +69,7 @@ OPENING_PREFIXES = (("DOOR", "door"), ("WINDOW", "window"), ("OPENING", "opening
 INSUNITS = {1: 0.0254, 2: 0.3048, 4: 0.001, 5: 0.01, 6: 1.0, 14: 0.1}
 UNIT_NAMES = {"mm": 0.001, "cm": 0.01, "dm": 0.1, "m": 1.0, "in": 0.0254, "ft": 0.3048}
 LENGTH_KEYS = ("thickness", "height", "base_z")
+JOINT_KEYS = ("bed_joint", "head_joint", "head_joint_tolerance")  # XDATA lengths, drawing units
 MAX_FACE_SEGMENTS = 50_000  # the face pairing is O(n log n) + O(pairs); beyond this: an error
 
 
@@ -136,6 +139,12 @@ def read_dxf_bytes(data: bytes, filename: str = "plan.dxf", **options: Any) -> t
         raise CadImportError(f"no usable wall on layer {opts.wall_layer!r}: "
                              + ("; ".join(warnings[-5:]) or "no straight segments"), code="no_walls")
     return plan_document(Path(filename).stem, walls, opts), warnings
+
+
+def read_dxf(data: bytes, filename: str = "plan.dxf", **options: Any) -> ImportResult:
+    """The ``kbts.importers`` reader for ``.dxf``: :func:`read_dxf_bytes` as an ImportResult."""
+    plan, warnings = read_dxf_bytes(data, filename, **options)
+    return ImportResult(plan=plan, warnings=warnings, source_format="dxf")
 
 
 def read_dxf_file(path: Path | str, **options: Any) -> tuple[dict, list[str]]:
@@ -250,6 +259,10 @@ def _collect(doc, opts: ImportOptions, warnings: list[str]) -> _Drawing:
         except Exception:  # noqa: BLE001
             declared = set()
         names = sorted(declared | layers_seen)
+        if layer in {x.upper() for x in declared}:
+            raise CadImportError(
+                f"the wall layer {opts.wall_layer!r} is declared but holds no entities "
+                f"({n} entities in the model space; is the file truncated?)", code="no_walls")
         raise CadImportError(
             f"the drawing has no entities on the wall layer {opts.wall_layer!r}; its layers are: "
             + (", ".join(names) if names else "(none)")
@@ -372,8 +385,13 @@ def _length_value(xd: dict[str, str], key: str, scale: float, warnings: list[str
     return v
 
 
-def _wall_fields(xd: dict[str, str], table) -> dict[str, str]:
-    out = {k: xd[k] for k in ("bond", "brick", "mortar") if xd.get(k)}
+def _wall_fields(xd: dict[str, str], table, scale: float = 1.0,
+                 warnings: list[str] | None = None, handle: str = "?") -> dict[str, Any]:
+    out: dict[str, Any] = {k: xd[k] for k in ("bond", "brick", "mortar") if xd.get(k)}
+    for key in JOINT_KEYS:
+        v = _length_value(xd, key, scale, warnings if warnings is not None else [], handle)
+        if v is not None and v >= 0:
+            out[key] = r(v)
     if "brick" not in out and xd.get("material"):
         brick = map_material([xd["material"]], table)
         if brick:
@@ -450,7 +468,7 @@ def _centre_form(d: _Drawing, opts: ImportOptions, warnings: list[str], table) -
             counter[seg.handle] = counter.get(seg.handle, 0) + 1
             base = f"{base}-{counter[seg.handle]}"
         wid = unique_id(base, used)
-        walls.append(_wall_doc(wid, seg.a, seg.b, z, h, t, _wall_fields(xd, table)))
+        walls.append(_wall_doc(wid, seg.a, seg.b, z, h, t, _wall_fields(xd, table, s, warnings, seg.handle)))
         u = (seg.b - seg.a) / length
         geo.append((seg.a, u, np.array([-u[1], u[0]]), length, t))
     if defaulted_t:
@@ -765,7 +783,8 @@ class _FaceForm:
                 or max((sg.extrusion for sg in w.segs), default=0.0) or opts.height
             z = _length_value(xd, "base_z", s, self.warnings, lab.handle if lab else w.segs[0].handle)
             z = z if z is not None else (min(sg.z for sg in w.segs) if w.segs else opts.base_z)
-            doc = _wall_doc(wid, w.a, w.b, z, h, w.thickness, _wall_fields(xd, self.table))
+            doc = _wall_doc(wid, w.a, w.b, z, h, w.thickness, _wall_fields(xd, self.table, s, self.warnings,
+                                                                    lab.handle if lab else w.segs[0].handle))
             doc["_fw"] = w
             docs.append(doc)
         # keep the reading order of the labels' ids stable: by id when all are labelled

@@ -23,8 +23,9 @@ fails on real files). For every wall:
   and the vertical.
 - **brick**: the wall's material names (layers thickest first, then the set's name) through
   the material map (``data/materials/material_map.yaml``, overridable with the
-  ``material_map`` option); a ``Wallbuilder_Wall`` property set may give ``Brick``, ``Bond``
-  and ``Mortar`` directly.
+  ``material_map`` option); a ``Wallbuilder_Wall`` property set may give ``Brick``, ``Bond``,
+  ``Mortar`` and the joints ``BedJoint``, ``HeadJoint``, ``HeadJointTolerance`` (file length
+  units) directly.
 - **units**: the file's ``IfcUnitAssignment`` length unit (``ifcopenshell.util.unit``).
 
 What cannot be mapped (curved or bent axes, bodies that are not vertical extrusions,
@@ -41,6 +42,7 @@ from typing import Any
 
 import numpy as np
 
+from kbts.importers import ImportResult
 from kbts.importers.cad_common import (
     CadImportError,
     ImportOptions,
@@ -61,6 +63,11 @@ MAX_PLACEMENT_DEPTH = 64  # deeper placement chains are treated as cyclic/hostil
 # errors that a broken (truncated, dangling-reference) file raises from ifcopenshell
 _BROKEN = (RuntimeError, AttributeError, TypeError, ValueError, IndexError, KeyError,
            ZeroDivisionError, OverflowError)
+
+
+#: Wallbuilder_Wall length properties (file length units) -> plan wall fields [m]
+JOINT_PROPS = {"bed_joint": "BedJoint", "head_joint": "HeadJoint",
+               "head_joint_tolerance": "HeadJointTolerance"}
 
 
 class _Skip(Exception):
@@ -92,6 +99,12 @@ def read_ifc_bytes(data: bytes, filename: str = "plan.ifc", **options: Any) -> t
     walls = _Reader(model, opts, warnings).walls()
     name = _project_name(model) or Path(filename).stem
     return plan_document(name, walls, opts), warnings
+
+
+def read_ifc(data: bytes, filename: str = "plan.ifc", **options: Any) -> ImportResult:
+    """The ``kbts.importers`` reader for ``.ifc``: :func:`read_ifc_bytes` as an ImportResult."""
+    plan, warnings = read_ifc_bytes(data, filename, **options)
+    return ImportResult(plan=plan, warnings=warnings, source_format="ifc")
 
 
 def read_ifc_file(path: Path | str, **options: Any) -> tuple[dict, list[str]]:
@@ -471,6 +484,9 @@ class _Reader:
         for key in ("bond", "mortar"):
             if props.get(key):
                 wall[key] = props[key]
+        for key in JOINT_PROPS:
+            if key in props:
+                wall[key] = r(props[key])
         wall["openings"] = self.openings(el, a, u, n, length, base_z, height, thickness)
         return wall
 
@@ -521,15 +537,20 @@ class _Reader:
             names = [m_.Name for m_ in mat.Materials or []]
         return usage, total, [n_ for n_ in names if n_]
 
-    def wallbuilder_pset(self, el) -> dict[str, str]:
+    def wallbuilder_pset(self, el) -> dict[str, Any]:
         import ifcopenshell.util.element
 
         try:
             ps = ifcopenshell.util.element.get_psets(el, psets_only=True).get("Wallbuilder_Wall") or {}
         except _BROKEN:
             return {}
-        return {k.lower(): str(v) for k, v in ps.items()
-                if k.lower() in ("brick", "bond", "mortar") and isinstance(v, str) and v}
+        out: dict[str, Any] = {k.lower(): str(v) for k, v in ps.items()
+                               if k.lower() in ("brick", "bond", "mortar") and isinstance(v, str) and v}
+        for key, name in JOINT_PROPS.items():
+            v = ps.get(name)
+            if isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) and v >= 0:
+                out[key] = float(v) * self.s
+        return out
 
     def storey_correction(self, el) -> float:
         """A storey's Elevation when its placement does not already carry it [m]."""

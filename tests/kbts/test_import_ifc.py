@@ -1,0 +1,239 @@
+"""IFC import: the committed IFC versions of the example plans give the JSON plans back, and
+what cannot be mapped is reported per element (``#id``) and skipped.
+
+The IFC files are written by data/cad/make_cad.py with ifcopenshell.api (building placement
+offset and rotated, storeys raised, mm or m file units), so these tests exercise the
+placement chain, unit assignment, material layer usage, quantities and opening extrusions.
+"""
+from __future__ import annotations
+
+import importlib.util
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from kbts.catalog import Catalog
+from kbts.errors import PlanError
+from kbts.importers import read_plan_bytes, read_plan_file
+from kbts.importers.cad_common import load_material_map, map_material, material_table
+from kbts.importers.ifc import read_ifc_bytes
+from kbts.spec import parse_plan
+
+ROOT = Path(__file__).resolve().parents[2]
+CAD = ROOT / "data" / "cad"
+TOL_POSITION = 1e-6  # 1 um: walls and openings must come back within this [m]
+TOL_POSE = 1e-6  # brick centres from the same plan [m]
+
+SOURCES = {"angled": CAD / "angled.json", "room": ROOT / "data/walls/room.json",
+           "house": ROOT / "data/walls/house.json"}
+EXAMPLES = [n for n, p in SOURCES.items() if p.exists()]
+
+
+def _make_cad():
+    spec = importlib.util.spec_from_file_location("make_cad", CAD / "make_cad.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+make_cad = _make_cad()
+
+
+def assert_same_walls(got, want, tol=TOL_POSITION) -> None:
+    """Two parsed plans have the same walls (by id) and openings, lengths within tol [m]."""
+    assert [w.id for w in got.walls] == [w.id for w in want.walls]
+    for g, w in zip(got.walls, want.walls):
+        for f in ("start", "end"):
+            assert np.allclose(getattr(g, f), getattr(w, f), atol=tol, rtol=0), (g.id, f)
+        for f in ("base_z", "height", "thickness", "bed_joint", "head_joint", "head_joint_tolerance"):
+            assert abs(getattr(g, f) - getattr(w, f)) <= tol, (g.id, f, getattr(g, f), getattr(w, f))
+        for f in ("bond", "brick", "mortar"):
+            assert getattr(g, f) == getattr(w, f), (g.id, f)
+        assert [o.id for o in g.openings] == [o.id for o in w.openings], g.id
+        for og, ow in zip(g.openings, w.openings):
+            assert og.kind == ow.kind, (g.id, og.id)
+            for f in ("offset", "width", "sill", "head"):
+                assert abs(getattr(og, f) - getattr(ow, f)) <= tol, (g.id, og.id, f)
+
+
+def assert_same_layout(got_plan, want_plan) -> None:
+    layout_mod = pytest.importorskip("kbts.layout")
+    cat = Catalog.from_seed()
+    a = layout_mod.layout_plan(got_plan, cat)
+    b = layout_mod.layout_plan(want_plan, cat)
+    ja, jb = a.to_json(), b.to_json()
+    assert len(ja["bricks"]) == len(jb["bricks"]) > 0
+    key = lambda x: (x["wall"], x["course"], round(x["x"], 5), round(x["y"], 5))  # noqa: E731
+    for p, q in zip(sorted(ja["bricks"], key=key), sorted(jb["bricks"], key=key)):
+        assert (p["wall"], p["course"], p["kind"], p["brick"]) == (q["wall"], q["course"], q["kind"], q["brick"])
+        for f in ("x", "y", "z", "length"):
+            assert abs(p[f] - q[f]) <= TOL_POSE, (p["id"], f)
+        assert abs(math.remainder(p["yaw"] - q["yaw"], 2 * math.pi)) <= 1e-9
+    assert ja["quantities"]["bricks"] == jb["quantities"]["bricks"]
+
+
+@pytest.mark.parametrize("name", EXAMPLES)
+def test_ifc_gives_the_json_plan(name):
+    want = parse_plan(read_plan_file(SOURCES[name]).plan)
+    res = read_plan_file(CAD / f"{name}.ifc")
+    assert res.source_format == "ifc"
+    assert res.warnings == []
+    assert res.plan["units"] == "m"
+    assert_same_walls(parse_plan(res.plan), want)
+
+
+@pytest.mark.parametrize("name", [n for n in EXAMPLES if n != "house"][:1] + (["house"] if "house" in EXAMPLES else []))
+def test_ifc_gives_the_json_layout(name):
+    want = parse_plan(read_plan_file(SOURCES[name]).plan)
+    got = parse_plan(read_plan_file(CAD / f"{name}.ifc").plan)
+    assert_same_layout(got, want)
+
+
+def _plan(units="mm"):
+    return make_cad.load_plan(SOURCES["angled"]) if units == "mm" else _metres(make_cad.load_plan(SOURCES["angled"]))
+
+
+def _metres(p):
+    p["units"], p["scale"] = "m", 1.0
+    return p
+
+
+def _write(tmp_path, plan, **kw) -> Path:
+    out = tmp_path / "t.ifc"
+    make_cad.write_ifc(plan, out, **kw)
+    return out
+
+
+@pytest.mark.parametrize("units,style,offset,yaw", [("m", "elevation", (0, 0, 0), 0.0),
+                                                    ("mm", "elevation", (-40.0, 7.0, 0), -2.0),
+                                                    ("m", "plan", (3.0, 1e3, 0), 3.0)])
+def test_units_placement_chain_and_opening_styles(tmp_path, units, style, offset, yaw):
+    """File units (m/mm), the building's placement and the opening extrusion style do not
+    change the imported plan."""
+    want = parse_plan(read_plan_file(SOURCES["angled"]).plan)
+    f = _write(tmp_path, _plan(units), opening_style=style, building_offset=offset, building_yaw=yaw)
+    res = read_plan_file(f)
+    assert res.warnings == []
+    assert_same_walls(parse_plan(res.plan), want)
+
+
+def _open(path):
+    import ifcopenshell
+
+    return ifcopenshell.open(str(path))
+
+
+def _reimport(model, **options):
+    return read_ifc_bytes(model.to_string().encode(), "t.ifc", **options)
+
+
+def test_curved_and_tilted_walls_are_skipped_with_their_id(tmp_path):
+    m = _open(_write(tmp_path, _plan("m")))
+    w1, w2 = m.by_type("IfcWall")
+    # A1: a curved axis (trimmed circle)
+    axis = next(r for r in w1.Representation.Representations if r.RepresentationIdentifier == "Axis")
+    circle = m.createIfcCircle(m.createIfcAxis2Placement2D(m.createIfcCartesianPoint((0.0, 0.0))), 2.0)
+    axis.Items = [m.createIfcTrimmedCurve(circle, [m.create_entity("IfcParameterValue", 0.0)],
+                                          [m.create_entity("IfcParameterValue", 90.0)], True, "PARAMETER")]
+    doc, warnings = _reimport(m)
+    assert [w["id"] for w in doc["walls"]] == ["A2"]
+    assert any(f"#{w1.id()}" in x and "curved" in x and "skipped" in x for x in warnings), warnings
+    # A2 tilted: its body extruded along a sloping direction
+    body = next(r for r in w2.Representation.Representations if r.RepresentationIdentifier == "Body")
+    body.Items[0].ExtrudedDirection = m.createIfcDirection((0.0, 0.3, 1.0))
+    with pytest.raises(PlanError) as ei:
+        _reimport(m)
+    assert ei.value.code == "no_walls"
+    assert f"#{w2.id()}" in ei.value.message and "vertical extrusion" in ei.value.message
+
+
+def test_bent_axis_is_skipped(tmp_path):
+    m = _open(_write(tmp_path, _plan("m")))
+    w1 = m.by_type("IfcWall")[0]
+    axis = next(r for r in w1.Representation.Representations if r.RepresentationIdentifier == "Axis")
+    axis.Items = [m.createIfcPolyline([m.createIfcCartesianPoint(p) for p in
+                                       ((0.0, 0.0), (1.5, 0.4), (3.0, 0.0))])]
+    doc, warnings = _reimport(m)
+    assert [w["id"] for w in doc["walls"]] == ["A2"]
+    assert any(f"#{w1.id()}" in x and "bends" in x for x in warnings)
+
+
+def test_opening_across_two_walls_and_past_the_end(tmp_path):
+    import ifcopenshell.guid
+
+    m = _open(_write(tmp_path, _plan("m")))
+    w1, w2 = m.by_type("IfcWall")
+    d1 = next(o for o in m.by_type("IfcOpeningElement") if o.Name == "D1")
+    m.createIfcRelVoidsElement(ifcopenshell.guid.new(), None, None, None, w2, d1)  # D1 voids both walls
+    n1 = next(o for o in m.by_type("IfcOpeningElement") if o.Name == "N1")
+    n1.ObjectPlacement.RelativePlacement.Location.Coordinates = (1.5, 0.0, 0.3)  # runs past A2's end
+    doc, warnings = _reimport(m)
+    assert [len(w["openings"]) for w in doc["walls"]] == [0, 0]
+    assert any(f"#{d1.id()}" in x and "across two walls" in x for x in warnings), warnings
+    assert any(f"#{n1.id()}" in x and "beyond the end" in x for x in warnings), warnings
+    parse_plan(doc)
+
+
+def test_wall_without_axis_uses_its_body(tmp_path):
+    m = _open(_write(tmp_path, _plan("mm")))
+    for w in m.by_type("IfcWall"):
+        w.Representation.Representations = [r for r in w.Representation.Representations
+                                            if r.RepresentationIdentifier != "Axis"]
+    for rel in m.by_type("IfcRelAssociatesMaterial"):  # no layer usage either: centre from the body
+        m.remove(rel)
+    doc, warnings = _reimport(m)
+    want = parse_plan(read_plan_file(SOURCES["angled"]).plan)
+    got = parse_plan(doc)
+    assert_same_walls(got.model_copy(update={"walls": [w.model_copy(update={"brick": "uk-215x102.5x65"})
+                                                        for w in got.walls]}), want)
+    assert sum("no material" in x for x in warnings) == 2
+
+
+def test_storey_elevation_without_placement(tmp_path):
+    p = _plan("m")
+    for w in p["walls"]:
+        w["base_z"] = 0.0
+    m = _open(_write(tmp_path, p))
+    storey = m.by_type("IfcBuildingStorey")[0]
+    storey.Elevation = 1.25
+    doc, warnings = _reimport(m)
+    assert all(abs(w["base_z"] - 1.25) < TOL_POSITION for w in doc["walls"])
+    assert any("Elevation" in x for x in warnings)
+
+
+def test_material_map_default_override_and_unmapped(tmp_path):
+    f = _write(tmp_path, _plan("m"))
+    data = f.read_bytes()
+    doc, _ = read_ifc_bytes(data, "t.ifc")
+    assert {w["brick"] for w in doc["walls"]} == {"uk-215x102.5x65"}
+    doc, _ = read_ifc_bytes(data, "t.ifc", material_map={"*facing brick*": "de-nf-240x115x71"})
+    assert {w["brick"] for w in doc["walls"]} == {"de-nf-240x115x71"}
+    m = _open(f)
+    for mat in m.by_type("IfcMaterial"):
+        mat.Name = "Unobtainium"
+    for ls in m.by_type("IfcMaterialLayerSet"):
+        ls.LayerSetName = None
+    doc, warnings = _reimport(m, defaults={"brick": "de-df-240x115x52"})
+    assert all("brick" not in w for w in doc["walls"])
+    assert {w.brick for w in parse_plan(doc).walls} == {"de-df-240x115x52"}
+    assert sum("Unobtainium" in x for x in warnings) == 2
+
+
+def test_material_map_file_names_catalogue_bricks():
+    table = load_material_map()
+    assert len(table) >= 10
+    bricks = set(Catalog.from_seed().bricks)
+    assert {b for _, b in table} <= bricks
+    assert map_material(["Vollziegel NF 240x115x71"], table) == "de-nf-240x115x71"
+    assert map_material(["Concrete block 440x215x100"], table) == "block-440x215x100"
+    assert map_material(["Timber"], table) is None
+    assert material_table({"timber*": "x"})[0] == ("timber*", "x")
+
+
+def test_no_walls_is_an_error(tmp_path):
+    text = _write(tmp_path, _plan("m")).read_text().replace("IFCWALL(", "IFCSLAB(")
+    with pytest.raises(PlanError) as ei:
+        read_plan_bytes(text.encode(), "x.ifc")
+    assert ei.value.code == "no_walls"
