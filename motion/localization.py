@@ -1,0 +1,207 @@
+"""Auto-locating the platform from laser ranges to reflectors (issue 4 §5; the paper §2).
+
+Once the platform stops, a laser scanner on it sweeps 360 deg in a horizontal plane and
+measures the range (and bearing) to reflectors at known site positions. The pose
+(x, y, yaw) of the platform frame is the nonlinear least-squares fit
+(``scipy.optimize.least_squares``) of the measurement model
+
+    laser position   l = (x, y) + R(yaw) m          (m: laser mount in the platform frame [m])
+    range            d_i = |r_i - l|                [m] (horizontal: the sweep is planar)
+    bearing          b_i = atan2(r_i - l) - yaw     [rad] in the platform frame
+
+with residuals whitened by the sensor noise (range_std [m], bearing_std [rad]), so the
+returned covariance (J^T J)^-1 is in real units [m^2, rad^2]. The initial guess is the
+odometry pose when given, else a closed-form linear trilateration of the laser position plus
+the circular mean of the bearing-implied headings.
+
+Geometry checks (errors, never a wrong answer): fewer than 3 visible reflectors
+(``too_few_reflectors``); reflectors (nearly) on one line (``near_collinear``); a geometric
+dilution of precision above ``max_gdop`` (``poor_geometry``). GDOP is the classic
+sqrt(trace((H^T H)^-1)) of the range-only position problem, H the unit line-of-sight rows.
+
+Occlusion: a reflector is visible when the laser beam (laser -> reflector, in plan) crosses no
+occluder taller than the beam (the lower of mount and reflector height), and it is within
+``max_range``; walls, pallets and obstacles are the occluders (shapely ray casting).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Sequence
+
+import numpy as np
+import shapely
+from scipy.optimize import least_squares
+
+from motion.errors import MotionError
+
+COLLINEAR_TOL = 0.02  # [-] smallest/largest singular value of the centred reflector layout
+MAX_GDOP = 20.0  # [-]
+BEAM_END_GAP = 0.01  # [m] a beam stops this short of the reflector (reflectors sit on walls)
+
+
+class LocalizationError(MotionError):
+    """The pose cannot be determined reliably; ``code`` says why."""
+
+    code = "localization_failed"
+
+
+@dataclass(frozen=True)
+class Occluder:
+    """Something that can block the laser beam: polygon (N, 2) [m], height [m]."""
+
+    id: str
+    polygon: np.ndarray
+    height: float
+
+
+@dataclass(frozen=True)
+class LaserScan:
+    """What the scanner returned: reflector indices, ranges [m], bearings [rad, platform frame]."""
+
+    indices: np.ndarray
+    ranges: np.ndarray
+    bearings: np.ndarray
+
+
+@dataclass(frozen=True)
+class PoseEstimate:
+    """Least-squares pose (x [m], y [m], yaw [rad]), covariance (3, 3) [m^2, m rad, rad^2],
+    GDOP [-], the reflector indices used, whitened residual RMS [-] and solver evaluations."""
+
+    pose: np.ndarray
+    covariance: np.ndarray
+    gdop: float
+    used: tuple[int, ...]
+    residual_rms: float
+    nfev: int
+
+    @property
+    def std(self) -> np.ndarray:
+        """Standard deviations (x [m], y [m], yaw [rad])."""
+        return np.sqrt(np.diag(self.covariance))
+
+
+def _wrap(a):
+    return (np.asarray(a) + np.pi) % (2 * np.pi) - np.pi
+
+
+def laser_position(pose: Sequence[float], mount: Sequence[float]) -> np.ndarray:
+    """(x, y) [m] of the laser for a platform pose and mount (x, y[, z]) in the platform frame."""
+    x, y, yaw = pose
+    c, s = math.cos(yaw), math.sin(yaw)
+    return np.array([x + c * mount[0] - s * mount[1], y + s * mount[0] + c * mount[1]])
+
+
+def visible_reflectors(pose: Sequence[float], reflectors: np.ndarray, mount: Sequence[float],
+                       occluders: Sequence[Occluder] = (), max_range: float = math.inf) -> np.ndarray:
+    """(M,) bool: which reflectors (M, 2 or 3) [m] the laser sees from ``pose``."""
+    refl = np.atleast_2d(np.asarray(reflectors, float))
+    lp = laser_position(pose, mount)
+    mount_z = mount[2] if len(mount) > 2 else 0.0
+    d = np.linalg.norm(refl[:, :2] - lp, axis=1)
+    vis = d <= max_range
+    if occluders:
+        polys = [shapely.Polygon(o.polygon) for o in occluders]
+        heights = np.array([o.height for o in occluders])
+        tree = shapely.STRtree(polys)
+        for i, r in enumerate(refl):
+            if not vis[i]:
+                continue
+            u = (r[:2] - lp) / max(d[i], 1e-12)
+            end = r[:2] - u * min(BEAM_END_GAP, d[i] / 2)
+            beam = shapely.LineString([lp, end])
+            beam_z = min(mount_z, r[2] if len(r) > 2 else mount_z)
+            for k in tree.query(beam, predicate="intersects"):
+                if heights[k] > beam_z:
+                    vis[i] = False
+                    break
+    return vis
+
+
+def simulate_scan(pose: Sequence[float], reflectors: np.ndarray, mount: Sequence[float], *,
+                  range_std: float = 0.0, bearing_std: float = 0.0,
+                  rng: np.random.Generator | None = None, occluders: Sequence[Occluder] = (),
+                  max_range: float = math.inf) -> LaserScan:
+    """Ranges/bearings to the visible reflectors from the true ``pose``, with Gaussian noise."""
+    rng = rng or np.random.default_rng()
+    refl = np.atleast_2d(np.asarray(reflectors, float))
+    vis = visible_reflectors(pose, refl, mount, occluders, max_range)
+    idx = np.flatnonzero(vis)
+    lp = laser_position(pose, mount)
+    diff = refl[idx, :2] - lp
+    ranges = np.linalg.norm(diff, axis=1) + rng.normal(0.0, range_std, len(idx)) * (range_std > 0)
+    bearings = _wrap(np.arctan2(diff[:, 1], diff[:, 0]) - pose[2]
+                     + rng.normal(0.0, bearing_std, len(idx)) * (bearing_std > 0))
+    return LaserScan(idx, ranges, bearings)
+
+
+def gdop(laser_xy: Sequence[float], reflectors: np.ndarray) -> float:
+    """Range-only GDOP [-] at the laser position: sqrt(trace((H^T H)^-1))."""
+    diff = np.atleast_2d(reflectors)[:, :2] - np.asarray(laser_xy)[:2]
+    h = diff / np.linalg.norm(diff, axis=1, keepdims=True)
+    hth = h.T @ h
+    if np.linalg.cond(hth) > 1e12:
+        return math.inf
+    return float(np.sqrt(np.trace(np.linalg.inv(hth))))
+
+
+def _initial_guess(refl: np.ndarray, ranges: np.ndarray, bearings: np.ndarray,
+                   mount: Sequence[float]) -> np.ndarray:
+    """Linear trilateration of the laser position, circular-mean heading, then the platform."""
+    r0, d0 = refl[0], ranges[0]
+    a = 2 * (refl[1:] - r0)
+    b = d0 ** 2 - ranges[1:] ** 2 + np.sum(refl[1:] ** 2, axis=1) - np.sum(r0 ** 2)
+    lp = np.linalg.lstsq(a, b, rcond=None)[0]
+    diff = refl - lp
+    yaws = np.arctan2(diff[:, 1], diff[:, 0]) - bearings
+    yaw = math.atan2(np.mean(np.sin(yaws)), np.mean(np.cos(yaws)))
+    c, s = math.cos(yaw), math.sin(yaw)
+    return np.array([lp[0] - (c * mount[0] - s * mount[1]), lp[1] - (s * mount[0] + c * mount[1]), yaw])
+
+
+def localize(scan: LaserScan, reflectors: np.ndarray, mount: Sequence[float], *,
+             range_std: float = 0.003, bearing_std: float = 0.0017,
+             initial: Sequence[float] | None = None, max_gdop: float = MAX_GDOP,
+             collinear_tol: float = COLLINEAR_TOL) -> PoseEstimate:
+    """Estimate the platform pose from a scan (see the module docstring)."""
+    refl_all = np.atleast_2d(np.asarray(reflectors, float))[:, :2]
+    idx = np.asarray(scan.indices, int)
+    if len(idx) < 3:
+        raise LocalizationError(
+            f"only {len(idx)} reflector(s) visible (need 3 or more to locate the platform)",
+            code="too_few_reflectors")
+    refl = refl_all[idx]
+    centred = refl - refl.mean(axis=0)
+    sv = np.linalg.svd(centred, compute_uv=False)
+    if sv[0] <= 0 or sv[-1] / sv[0] < collinear_tol:
+        raise LocalizationError(
+            f"visible reflectors {idx.tolist()} are (nearly) collinear "
+            f"(singular value ratio {sv[-1] / max(sv[0], 1e-300):.4f} < {collinear_tol})",
+            code="near_collinear")
+    ranges = np.asarray(scan.ranges, float)
+    bearings = np.asarray(scan.bearings, float)
+    x0 = np.asarray(initial, float) if initial is not None else _initial_guess(refl, ranges, bearings, mount)
+    mx, my = float(mount[0]), float(mount[1])
+
+    def residuals(p: np.ndarray) -> np.ndarray:
+        c, s = math.cos(p[2]), math.sin(p[2])
+        lx, ly = p[0] + c * mx - s * my, p[1] + s * mx + c * my
+        dx, dy = refl[:, 0] - lx, refl[:, 1] - ly
+        rr = (np.hypot(dx, dy) - ranges) / range_std
+        rb = _wrap(np.arctan2(dy, dx) - p[2] - bearings) / bearing_std
+        return np.r_[rr, rb]
+
+    sol = least_squares(residuals, x0, method="lm", x_scale=[1.0, 1.0, 1.0])
+    j = sol.jac
+    jtj = j.T @ j
+    if np.linalg.cond(jtj) > 1e14:
+        raise LocalizationError("the pose is not observable from these reflectors", code="poor_geometry")
+    cov = np.linalg.inv(jtj)
+    pose = np.array([sol.x[0], sol.x[1], float(_wrap(sol.x[2]))])
+    g = gdop(laser_position(pose, mount), refl)
+    if g > max_gdop:
+        raise LocalizationError(f"geometric dilution of precision {g:.1f} exceeds {max_gdop:.1f}",
+                                code="poor_geometry")
+    rms = float(np.sqrt(np.mean(sol.fun ** 2)))
+    return PoseEstimate(pose, cov, g, tuple(int(i) for i in idx), rms, int(sol.nfev))
