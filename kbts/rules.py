@@ -187,18 +187,24 @@ def _num(rule_id: str, name: str, v: Any, bad) -> float:
 
 
 def validate_rules(catalog: Catalog) -> None:
-    """Check every rule: known parameter names, valid values, known brick / mortar ids."""
+    """Check every rule of the catalogue (see :func:`validate_rule`)."""
+    for r in catalog.rules.values():
+        validate_rule(r, catalog)
+
+
+def validate_rule(r: TechnologyRule, catalog: Catalog) -> None:
+    """Check one rule before it is stored: known parameter names, valid values, known brick /
+    mortar ids. Raises :class:`RuleError` with ``path`` ``rules.<id>.parameters.<name>``."""
     from kbts.spec import did_you_mean
 
-    for r in catalog.rules.values():
-        if r.brick is not None and r.brick not in catalog.bricks:
-            raise RuleError(f"rule {r.id!r} applies to unknown brick {r.brick!r}{did_you_mean(r.brick, catalog.bricks)}",
-                            code="rule_unknown_target", path=f"rules.{r.id}.applies_to.brick")
-        if r.mortar is not None and r.mortar not in catalog.mortars:
-            raise RuleError(f"rule {r.id!r} applies to unknown mortar {r.mortar!r}{did_you_mean(r.mortar, catalog.mortars)}",
-                            code="rule_unknown_target", path=f"rules.{r.id}.applies_to.mortar")
-        for name, value in r.parameters.items():
-            _check_value(r.id, name, value)
+    if r.brick is not None and r.brick not in catalog.bricks:
+        raise RuleError(f"rule {r.id!r} applies to unknown brick {r.brick!r}{did_you_mean(r.brick, catalog.bricks)}",
+                        code="rule_unknown_target", path=f"rules.{r.id}.applies_to.brick")
+    if r.mortar is not None and r.mortar not in catalog.mortars:
+        raise RuleError(f"rule {r.id!r} applies to unknown mortar {r.mortar!r}{did_you_mean(r.mortar, catalog.mortars)}",
+                        code="rule_unknown_target", path=f"rules.{r.id}.applies_to.mortar")
+    for name, value in r.parameters.items():
+        _check_value(r.id, name, value)
 
 
 def _rank(rule: TechnologyRule) -> tuple[int, int]:
@@ -335,4 +341,4 @@ class RuleResolver:
 
 
 __all__ = ["PARAMETER_NAMES", "PHASES", "Param", "RuleResolver", "TechnologyParameters", "resolve_rules",
-           "validate_rules"]
+           "validate_rule", "validate_rules"]

@@ -28,9 +28,9 @@ from __future__ import annotations
 import copy
 import difflib
 import math
-from typing import TYPE_CHECKING, Any, Iterable, Literal, Optional
+from typing import TYPE_CHECKING, Any, Iterable, Literal, Optional, get_args
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, ConfigDict, Field, StrictFloat, ValidationError
 
 from kbts.errors import PlanError
 
@@ -45,9 +45,12 @@ TOL_THICKNESS = 2e-3  # 2 mm: wall thickness vs brick length/width for bond chec
 Bond = Literal["stretcher", "english", "flemish", "header", "stack"]
 BONDS: tuple[str, ...] = ("stretcher", "english", "flemish", "header", "stack")
 OpeningKind = Literal["door", "window", "opening"]
-Point2 = tuple[float, float]  # (x, y) [m]
-Point3 = tuple[float, float, float]  # (x, y, z) [m]
-Pose2 = tuple[float, float, float]  # (x [m], y [m], yaw [rad])
+# Numbers are strict: a string such as "750" is an error, not silently a number that escaped
+# unit conversion.
+Num = StrictFloat
+Point2 = tuple[StrictFloat, StrictFloat]  # (x, y) [m]
+Point3 = tuple[StrictFloat, StrictFloat, StrictFloat]  # (x, y, z) [m]
+Pose2 = tuple[StrictFloat, StrictFloat, StrictFloat]  # (x [m], y [m], yaw [rad])
 
 _WALL_DEFAULTABLE = ("brick", "mortar", "bond", "thickness", "bed_joint", "head_joint", "head_joint_tolerance")
 # Fallbacks when neither the wall nor ``defaults`` gives a value [m].
@@ -64,10 +67,10 @@ class Opening(BaseModel):
 
     id: str = Field(min_length=1)
     kind: OpeningKind = "opening"
-    offset: float = Field(ge=0, description=f"from the wall's start to the opening's near side, along the wall {_LEN}")
-    width: float = Field(gt=0, description=f"clear width along the wall {_LEN}")
-    sill: float = Field(default=0.0, ge=0, description=f"bottom of the opening above base_z (0 for a door) {_LEN}")
-    head: float = Field(gt=0, description=f"top of the opening above base_z {_LEN}")
+    offset: Num = Field(ge=0, description=f"from the wall's start to the opening's near side, along the wall {_LEN}")
+    width: Num = Field(gt=0, description=f"clear width along the wall {_LEN}")
+    sill: Num = Field(default=0.0, ge=0, description=f"bottom of the opening above base_z (0 for a door) {_LEN}")
+    head: Num = Field(gt=0, description=f"top of the opening above base_z {_LEN}")
 
     @property
     def end(self) -> float:
@@ -83,15 +86,15 @@ class Wall(BaseModel):
     id: str = Field(min_length=1)
     start: Point2 = Field(description=f"centre line start (x, y) {_LEN}")
     end: Point2 = Field(description=f"centre line end (x, y) {_LEN}")
-    base_z: float = Field(default=0.0, description=f"underside of the first bed joint {_LEN}")
-    height: float = Field(gt=0, description=f"target wall height above base_z {_LEN}")
-    thickness: float = Field(gt=0, description=f"wall thickness {_LEN}")
+    base_z: Num = Field(default=0.0, description=f"underside of the first bed joint {_LEN}")
+    height: Num = Field(gt=0, description=f"target wall height above base_z {_LEN}")
+    thickness: Num = Field(gt=0, description=f"wall thickness {_LEN}")
     bond: Bond
     brick: str = Field(min_length=1, description="brick type id from the catalogue")
     mortar: str = Field(min_length=1, description="mortar type id from the catalogue")
-    bed_joint: float = Field(ge=0, description=f"bed joint thickness {_LEN}")
-    head_joint: float = Field(ge=0, description=f"nominal head (perpend) joint {_LEN}")
-    head_joint_tolerance: float = Field(ge=0, description=f"allowed head-joint adjustment either way {_LEN}")
+    bed_joint: Num = Field(ge=0, description=f"bed joint thickness {_LEN}")
+    head_joint: Num = Field(ge=0, description=f"nominal head (perpend) joint {_LEN}")
+    head_joint_tolerance: Num = Field(ge=0, description=f"allowed head-joint adjustment either way {_LEN}")
     openings: list[Opening] = Field(default_factory=list)
 
     @property
@@ -121,10 +124,10 @@ class Defaults(BaseModel):
     brick: Optional[str] = None
     mortar: Optional[str] = None
     bond: Bond = "stretcher"
-    thickness: Optional[float] = Field(default=None, gt=0, description=_LEN)
-    bed_joint: float = Field(default=0.010, ge=0, description=_LEN)
-    head_joint: float = Field(default=0.010, ge=0, description=_LEN)
-    head_joint_tolerance: float = Field(default=0.002, ge=0, description=_LEN)
+    thickness: Optional[Num] = Field(default=None, gt=0, description=_LEN)
+    bed_joint: Num = Field(default=0.010, ge=0, description=_LEN)
+    head_joint: Num = Field(default=0.010, ge=0, description=_LEN)
+    head_joint_tolerance: Num = Field(default=0.002, ge=0, description=_LEN)
 
 
 class Obstacle(BaseModel):
@@ -134,7 +137,7 @@ class Obstacle(BaseModel):
 
     id: str = Field(min_length=1)
     polygon: list[Point2] = Field(min_length=3, description=f"footprint corners (x, y) {_LEN}")
-    height: float = Field(gt=0, description=_LEN)
+    height: Num = Field(gt=0, description=_LEN)
 
 
 class Site(BaseModel):
@@ -155,7 +158,7 @@ class PalletSpec(BaseModel):
 
     id: str = Field(min_length=1)
     position: Point2 = Field(description=f"pallet centre (x, y) {_LEN}")
-    yaw: float = Field(default=0.0, description="[rad]")
+    yaw: Num = Field(default=0.0, description="[rad]")
     type: str = Field(min_length=1, description="pallet type id from the catalogue")
     brick: str = Field(min_length=1, description="brick type id on this pallet")
 
@@ -306,6 +309,30 @@ def _fmt_input(v: Any) -> str:
     return repr(v)
 
 
+def _model_in(annotation: Any) -> type[BaseModel] | None:
+    """The pydantic model inside an annotation such as ``list[Wall] | None``."""
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        return annotation
+    for arg in get_args(annotation):
+        m = _model_in(arg)
+        if m is not None:
+            return m
+    return None
+
+
+def _fields_at(loc: tuple) -> list[str]:
+    """Field names (by alias) of the model at ``loc`` inside a :class:`WallPlan` document."""
+    model: type[BaseModel] | None = WallPlan
+    for part in loc:
+        if isinstance(part, int) or model is None:
+            continue
+        info = next((f for n, f in model.model_fields.items() if (f.alias or n) == part), None)
+        model = _model_in(info.annotation) if info is not None else None
+    if model is None:
+        return []
+    return [f.alias or n for n, f in model.model_fields.items()]
+
+
 def _point_shape(loc: tuple) -> str:
     names = [p for p in loc if isinstance(p, str)]
     last = names[-1] if names else ""
@@ -329,7 +356,9 @@ def _friendly(err: dict, original: Any, has_original: bool) -> tuple[str, str]:
             return "missing_field", "required field is missing (give it on the wall or in defaults)"
         return "missing_field", "required field is missing"
     if t == "extra_forbidden":
-        return "unknown_field", f"unknown field {loc[-1]!r}"
+        allowed = _fields_at(loc[:-1])
+        hint = did_you_mean(str(loc[-1]), allowed) if allowed else ""
+        return "unknown_field", f"unknown field {loc[-1]!r}{hint}"
     if t == "finite_number":
         return "not_finite", f"must be a finite number{got}"
     if t in ("greater_than", "greater_than_equal"):

@@ -86,4 +86,4 @@ def read_plan_file(path: Path | str, **options: Any) -> ImportResult:
     return read_plan_bytes(data, p.name, **options)
 
 
-__all__ = ["ImportResult", "READERS", "read_plan_bytes", "read_plan_file", "register_reader"]
+__all__ = ["ImportError_", "ImportResult", "READERS", "read_plan_bytes", "read_plan_file", "register_reader"]

@@ -217,6 +217,9 @@ STRUCTURAL = [
     ("nan height", _set(["walls", 0, "height"], float("nan")), "walls[0].height", "not_finite"),
     ("inf end", _set(["walls", 0, "end"], [float("inf"), 0]), "walls[0].end[0]", "not_finite"),
     ("string height", _set(["walls", 0, "height"], "tall"), "walls[0].height", "invalid_type"),
+    # a numeric string must not slip past unit conversion and become 750 m
+    ("numeric string height", _set(["walls", 0, "height"], "750"), "walls[0].height", "invalid_type"),
+    ("boolean width", _set(["walls", 0, "openings", 0, "width"], True), "walls[0].openings[0].width", "invalid_type"),
     ("short point", _set(["walls", 0, "start"], [0]), "walls[0].start", "invalid_value"),
     ("bad bond name", _set(["walls", 0, "bond"], "running"), "walls[0].bond", "invalid_value"),
     ("bad opening kind", _set(["walls", 0, "openings", 0, "kind"], "hatch"), "walls[0].openings[0].kind", "invalid_value"),
@@ -265,6 +268,18 @@ def test_message_quotes_the_users_value_in_plan_units() -> None:
     with pytest.raises(PlanError) as info:
         parse_plan(d)
     assert "-750" in info.value.message
+
+
+def test_unknown_field_says_did_you_mean() -> None:
+    d = doc()
+    d["walls"][0]["openings"][0]["sil"] = 300
+    with pytest.raises(PlanError, match=r"did you mean 'sill'") as info:
+        parse_plan(d)
+    assert info.value.path == "walls[0].openings[0].sil"
+    d = doc()
+    d["site"]["obstacle"] = []
+    with pytest.raises(PlanError, match=r"did you mean 'obstacles'"):
+        parse_plan(d)
 
 
 def test_stacked_openings_that_do_not_overlap_are_allowed() -> None:
