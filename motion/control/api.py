@@ -1,0 +1,656 @@
+"""The motion-control command API: what programs (the simulation's executor, a teach pendant)
+call. It runs the servo loop of all groups against a :class:`~motion.control.plant.Plant`.
+
+Example (the same calls drive the MuJoCo plant in ``sim/``)::
+
+    from motion.robot import load_robot
+    from motion.control import MotionController, SimplePlant, control_spec_from_robot
+
+    spec = control_spec_from_robot(load_robot())          # arm(5), vehicle(3), leveling(4)
+    plant = SimplePlant.for_spec(spec, inertia=2.0, friction=5.0)
+    mc = MotionController(spec, plant)                     # period = spec.period (1 kHz)
+    mc.home("arm")                                         # breakpoint moves + zeroing + back-off
+    r = mc.wait("arm", timeout=60.0)                       # runs ticks (advances the plant)
+    mc.load_move("arm", [0.3, 0.1, 0.25, 2.4, 0.0], profile="scurve")
+    mc.start("arm")
+    r = mc.wait("arm", timeout=30.0)                       # WaitResult(ok, reason, time, ...)
+    s = mc.status("arm")                                   # GroupStatus: position, following_error...
+    mc.load_trajectory("arm", brick_cycle)                 # anything with .t .q .qd .qdd
+    mc.load_contour("arm", rel_points, times=t_points)     # support points relative to the start
+    mc.load_gear_move("arm", q_final)                      # the paper's electronic gear
+    mc.start("arm", "leveling"); mc.wait("arm", "leveling")
+    mc.estop(); ...; mc.reset()                            # latched until reset
+
+Commands (all raise :mod:`motion.control.errors` subclasses when refused, never fail silently):
+
+- ``MotionController(spec, plant, period=None, groups=None)``: ``spec`` is a
+  :class:`~motion.control.config.ControlSpec`, a ``motion.robot.Robot`` or the raw robot dict.
+- ``configure_group(group, **axis_fields)``: override per-axis fields (``kp=[...]``,
+  ``fe_limit=...``, ``soft_min``...; scalar or one per axis); only while the group is idle.
+- ``load_move(group, target, profile="scurve"|"trapezoid", v_max=, a_max=, j_max=, duration=)``
+- ``load_trajectory(group, traj | MoveRequest, *, t=, q=, qd=, qdd=, check_limits=True)``
+- ``load_contour(group, points, times=None, v_max=, a_max=)``; ``load_gear_move(group, target, ...)``
+- ``load_breakpoint(group, axes=None, speed=, direction=)`` / ``home(group, axes=None)``
+- ``jog(group, velocity)``: velocity mode, brakes to stop at the soft limits; end it with stop().
+- ``start(*groups)``: start every named group's loaded motion in the same tick.
+- ``wait(*groups, timeout=None) -> WaitResult``; ``run(seconds)``; ``tick()``.
+- ``status(group) -> GroupStatus``; ``positions(group)``; ``faults``; ``fault_log``; ``time``.
+- ``stop(*groups)``: controlled stop along the path at the groups' decel; back to idle.
+- ``estop(category=1)``; ``reset(*groups)`` (clears faults; with no groups also the estop latch).
+- ``enable_trace(decimate=1, capacity=...)`` / ``trace()``: recorded t, q, q_ref, qd_ref, e, u.
+
+The tick (read encoders and switches, advance references, PID + feed-forward for all N axes,
+monitor, write commands, step the plant) is a fixed sequence of ~15 numpy calls on
+preallocated arrays, independent of the mode (see ``benchmarks/bench_control.py``).
+"""
+from __future__ import annotations
+
+import logging
+import math
+from dataclasses import dataclass, field, replace
+from typing import Any, Sequence
+
+import numpy as np
+
+from motion.control.config import AxisSpec, ControlSpec, GroupSpec, control_spec_from_robot
+from motion.control.errors import ControlConfigError, SoftLimitError, StateError, TrajectoryError
+from motion.control.group import (BUSY_STATES, ESTOP, HOMING, IDLE, MOVING, STOPPED_FAULT, STOPPING,
+                                  AxisGroup, BufferedRef, VelocityRef)
+from motion.control.monitor import Fault, Monitor, check_soft_limits
+from motion.control import reference as refgen
+from motion.control.servo import E, ServoBank
+
+log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class MoveRequest:
+    """A profile request for :meth:`MotionController.load_trajectory`: point-to-point to
+    ``target`` (n,) [rad | m]; limits default to the axes' (scalars or (n,))."""
+
+    target: Sequence[float]
+    profile: str = "scurve"
+    v_max: Any = None
+    a_max: Any = None
+    j_max: Any = None
+    duration: float | None = None
+
+
+@dataclass(frozen=True)
+class WaitResult:
+    """Outcome of :meth:`MotionController.wait`. ``reason``: done | fault | estop | timeout."""
+
+    ok: bool
+    reason: str
+    time: float                    # plant time at return [s]
+    ticks: int                     # ticks run by this wait
+    states: dict[str, str]
+    faults: tuple[Fault, ...] = ()
+
+
+@dataclass(frozen=True)
+class GroupStatus:
+    """Snapshot of a group. Arrays (n,) in joint units [rad | m], velocities per second."""
+
+    group: str
+    state: str
+    mode: str | None
+    time: float
+    axes: tuple[str, ...]
+    position: np.ndarray
+    velocity: np.ndarray
+    reference: np.ndarray
+    reference_velocity: np.ndarray
+    following_error: np.ndarray
+    max_following_error: np.ndarray    # max |e| per axis since the group's last start
+    command: np.ndarray
+    in_position: bool
+    homed: np.ndarray
+    progress: float                    # 0..1 of the buffered reference (1 when idle)
+    loaded: str | None                 # mode of a loaded, not yet started motion
+    faults: tuple[Fault, ...]
+
+    def to_dict(self) -> dict:
+        d = {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in self.__dict__.items()}
+        d["faults"] = [f.to_dict() for f in self.faults]
+        return d
+
+
+class _Trace:
+    def __init__(self, N: int, decimate: int, capacity: int) -> None:
+        self.decimate = max(1, int(decimate))
+        self.cap = int(capacity)
+        self.i = 0
+        self.count = 0
+        self.t = np.zeros(self.cap)
+        self.q = np.zeros((self.cap, N))
+        self.q_ref = np.zeros((self.cap, N))
+        self.qd_ref = np.zeros((self.cap, N))
+        self.e = np.zeros((self.cap, N))
+        self.u = np.zeros((self.cap, N))
+
+
+class MotionController:
+    """The control core: groups, servo, monitor and the command API (see the module docstring)."""
+
+    def __init__(self, spec: Any, plant, period: float | None = None,
+                 groups: Sequence[str] | None = None) -> None:
+        spec = control_spec_from_robot(spec, groups)
+        if period is not None:
+            spec = replace(spec, period=float(period))
+        if not spec.groups:
+            raise ControlConfigError("no axis groups configured", path="control.groups")
+        self.spec = spec
+        self.period = float(spec.period)
+        pp = getattr(plant, "period", None)
+        if pp is not None and abs(float(pp) - self.period) > 1e-12:
+            raise ControlConfigError(f"plant period {pp} s differs from the servo period {self.period} s",
+                                     path="control.servo_period")
+        self.plant = plant
+        axes = [a for g in spec.groups for a in g.axes]
+        self.N = N = len(axes)
+        col = lambda attr: np.array([float(getattr(a, attr)) for a in axes])  # noqa: E731
+        self.servo = ServoBank(self.period, col("kp"), col("ki"), col("kd"), col("kvff"), col("kaff"),
+                               col("u_max"), col("i_limit"))
+        self.monitor = Monitor(col("fe_limit"))
+        self._servo_update = self.servo.update
+        self._xe = self.servo.X[E]
+        self.pos = np.zeros(N)
+        self.pos_prev = np.zeros(N)
+        self.offset = np.zeros(N)
+        self.groups: dict[str, AxisGroup] = {}
+        self._active: list = []
+        i = 0
+        for g in spec.groups:
+            self.groups[g.name] = AxisGroup(g, slice(i, i + g.n), self)
+            i += g.n
+        self._drives_off = False
+        self._ticks = 0
+        self._trace: _Trace | None = None
+        self._bind_plant(plant)
+        # bumpless start: hold where the axes stand
+        raw = self._read_enc()
+        np.subtract(raw, self.offset, out=self.pos)
+        self.pos_prev[...] = self.pos
+        self.servo.reset_axes(slice(None), self.pos)
+
+    # ------------------------------------------------------------------ plant binding
+    def _bind_plant(self, plant) -> None:
+        layout = tuple((g.name, g.n) for g in self.spec.groups)
+        fast = (getattr(plant, "axis_layout", None) is not None
+                and tuple((str(a), int(b)) for a, b in plant.axis_layout) == layout
+                and all(hasattr(plant, m) for m in ("read_all_encoders", "read_all_limit_switches",
+                                                     "write_all_commands")))
+        self._step = plant.step
+        self._fast_path = fast
+        if fast:
+            self._read_enc = plant.read_all_encoders
+            self._read_sw = plant.read_all_limit_switches
+            self._write = plant.write_all_commands
+            probe = plant.read_all_limit_switches()
+            if not (isinstance(probe, np.ndarray) and probe.dtype == bool and probe.shape == (self.N, 2)
+                    and probe.flags.c_contiguous):
+                raw_sw = plant.read_all_limit_switches
+                self._read_sw = lambda: np.ascontiguousarray(raw_sw(), dtype=bool).reshape(self.N, 2)
+        else:
+            enc = np.zeros(self.N)
+            sw = np.zeros((self.N, 2), dtype=bool)
+            names = [(g.name, self.groups[g.name].sl) for g in self.spec.groups]
+
+            def read_enc() -> np.ndarray:
+                for name, sl in names:
+                    enc[sl] = plant.read_encoders(name)
+                return enc
+
+            def read_sw() -> np.ndarray:
+                for name, sl in names:
+                    sw[sl] = np.asarray(plant.read_limit_switches(name), dtype=bool).reshape(-1, 2)
+                return sw
+
+            def write(u: np.ndarray) -> None:
+                for name, sl in names:
+                    plant.write_commands(name, u[sl])
+
+            self._read_enc, self._read_sw, self._write = read_enc, read_sw, write
+
+    def read_switches(self, group: AxisGroup) -> np.ndarray:
+        """(n, 2) bool limit switches of one group (homing)."""
+        if self._fast_path:
+            return self._read_sw()[group.sl]
+        return np.asarray(self.plant.read_limit_switches(group.name), dtype=bool)
+
+    # ------------------------------------------------------------------ the servo tick
+    def _refresh_active(self) -> None:
+        self._active = [g.advance for g in self.groups.values() if g.busy]
+
+    def tick(self) -> None:
+        """One servo period: read, advance references, PID+FF, monitor, write, step the plant."""
+        pos = self.pos
+        self.pos_prev[...] = pos
+        np.subtract(self._read_enc(), self.offset, out=pos)
+        for adv in self._active:
+            adv()
+        u = self._servo_update(pos)
+        mon = self.monitor
+        ae = mon.abs_e
+        np.abs(self._xe, out=ae)
+        np.maximum(mon.max_abs_e, ae, out=mon.max_abs_e)
+        np.greater(ae, mon.fe_eff, out=mon.trip)
+        if mon.trip.tobytes() != mon.no_trip:
+            self._on_following_error()
+        sw = self._read_sw()
+        if sw.tobytes() != mon.no_switch:
+            self._on_switches(sw)
+        if self._drives_off:
+            u[...] = 0.0
+        self._write(u)
+        tr = self._trace
+        if tr is not None:
+            self._record(tr, u)
+        self._step()
+        self._ticks += 1
+
+    def _record(self, tr: _Trace, u: np.ndarray) -> None:
+        if self._ticks % tr.decimate or tr.count >= tr.cap:
+            return
+        i = tr.count
+        X = self.servo.X
+        tr.t[i] = self.time
+        tr.q[i] = self.pos
+        tr.q_ref[i] = X[3]
+        tr.qd_ref[i] = X[4]
+        tr.e[i] = X[E]
+        tr.u[i] = u
+        tr.count = i + 1
+
+    # ------------------------------------------------------------------ monitoring reactions
+    def _fault(self, fault: Fault) -> Fault:
+        log.warning("fault %s: %s", fault.code, fault.message)
+        return self.monitor.record(fault)
+
+    def _group_of(self, col: int) -> tuple[AxisGroup, int]:
+        for g in self.groups.values():
+            if g.sl.start <= col < g.sl.stop:
+                return g, col - g.sl.start
+        raise IndexError(col)
+
+    def _on_following_error(self) -> None:
+        mon = self.monitor
+        for col in mon.following_trips():
+            g, i = self._group_of(int(col))
+            ax = g.spec.axes[i]
+            self._fault(Fault("following_error", g.name, ax.name, i, self.time, float(self.servo.X[E, col]),
+                              float(mon.fe_limit[col]),
+                              f"{g.name}.{ax.name}: following error {self.servo.X[E, col]:.6g} exceeds "
+                              f"{mon.fe_limit[col]:.6g}"))
+            mon.fe_eff[col] = math.inf          # suspended on this axis until reset
+            if g.state in (IDLE, MOVING, HOMING):
+                g.begin_stop(g.decel, ESTOP if mon.estop_latched else STOPPED_FAULT)
+            elif g.state == STOPPING and g._next_state == IDLE:
+                g._next_state = STOPPED_FAULT
+
+    def _on_switches(self, sw: np.ndarray) -> None:
+        mon = self.monitor
+        for col, side in mon.new_switches(sw):
+            g, i = self._group_of(int(col))
+            ax = g.spec.axes[i]
+            self._fault(Fault("hard_limit", g.name, ax.name, i, self.time, float(self.pos[col]), None,
+                              f"{g.name}.{ax.name}: {'lower' if side == 0 else 'upper'} limit switch"))
+            mon.sw_latched[col, side] = True
+            if g.state in BUSY_STATES or g.state == IDLE:
+                g.begin_stop(g.edecel, ESTOP if mon.estop_latched else STOPPED_FAULT)
+
+    def _hold_tripped(self, g: AxisGroup) -> None:
+        """Entering stopped_fault: axes whose monitoring tripped hold where they stand."""
+        cols = g.cols[~np.isfinite(self.monitor.fe_eff[g.sl])]
+        if cols.size:
+            self.servo.reset_axes(cols, self.pos)
+
+    def _shift_zero(self, g: AxisGroup, i: int, delta: float) -> None:
+        """New encoder zero of axis i: positions and references shift by -delta (bumpless)."""
+        col = g.cols[i]
+        self.offset[col] += delta
+        self.pos[col] -= delta
+        self.pos_prev[col] -= delta
+        self.servo.shift(col, delta)
+
+    # ------------------------------------------------------------------ helpers
+    @property
+    def time(self) -> float:
+        """Plant time [s]."""
+        return float(self.plant.time)
+
+    @property
+    def ticks(self) -> int:
+        return self._ticks
+
+    @property
+    def faults(self) -> tuple[Fault, ...]:
+        """Active faults (since the last reset)."""
+        return tuple(self.monitor.faults)
+
+    @property
+    def fault_log(self) -> tuple[Fault, ...]:
+        """Every fault since construction."""
+        return tuple(self.monitor.log)
+
+    @property
+    def estop_latched(self) -> bool:
+        return self.monitor.estop_latched
+
+    def group(self, name: str) -> AxisGroup:
+        try:
+            return self.groups[name]
+        except KeyError:
+            raise ControlConfigError(f"no axis group {name!r} (have {list(self.groups)})", path=name) from None
+
+    def _loadable(self, name: str) -> AxisGroup:
+        g = self.group(name)
+        if self.monitor.estop_latched:
+            raise StateError("emergency stop latched: reset first", code="estop_latched", path=name)
+        if g.state != IDLE:
+            raise StateError(f"group {name} is {g.state}: loads need idle", path=name)
+        return g
+
+    def _limits(self, g: AxisGroup, v_max, a_max, j_max) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        def pick(x, d):
+            if x is None:
+                return d.copy()
+            return np.minimum(np.broadcast_to(np.asarray(x, dtype=float), (g.n,)), d)
+        return pick(v_max, g.v_max), pick(a_max, g.a_max), pick(j_max, g.j_max)
+
+    def _set_pending(self, g: AxisGroup, buf: np.ndarray, mode: str, check_soft: bool = True) -> None:
+        if check_soft:
+            check_soft_limits(g.spec, buf[:, 0])
+        g.pending = (mode, BufferedRef(buf, mode))
+
+    def reference(self, group: str) -> np.ndarray:
+        """(n,) current position reference of the group [rad | m]."""
+        g = self.group(group)
+        return self.servo.X[3, g.sl].copy()
+
+    def positions(self, group: str) -> np.ndarray:
+        """(n,) measured positions of the group [rad | m] (after homing offsets)."""
+        return self.pos[self.group(group).sl].copy()
+
+    # ------------------------------------------------------------------ configuration
+    def configure_group(self, group: str, **fields: Any) -> GroupSpec:
+        """Override per-axis :class:`~motion.control.config.AxisSpec` fields of ``group``
+        (a scalar for every axis or one value per axis); gains and limits apply at once."""
+        g = self.group(group)
+        if g.state not in (IDLE, STOPPED_FAULT, ESTOP):
+            raise StateError(f"group {group} is {g.state}: configure while at rest", path=group)
+        valid = set(AxisSpec.__dataclass_fields__) - {"name"}
+        axes = list(g.spec.axes)
+        for key, val in fields.items():
+            if key not in valid:
+                raise ControlConfigError(f"unknown axis field {key!r}", path=f"{group}.{key}")
+            vals = list(val) if isinstance(val, (list, tuple, np.ndarray)) else [val] * g.n
+            if len(vals) != g.n:
+                raise ControlConfigError(f"{key}: {len(vals)} values for {g.n} axes", path=f"{group}.{key}")
+            axes = [replace(a, **{key: (v if isinstance(v, str) else float(v))}) for a, v in zip(axes, vals)]
+        spec = replace(g.spec, axes=tuple(axes))
+        self.spec = self.spec.with_group(spec)
+        g.refresh_spec(spec)
+        c = g.sl
+        self.servo.set_gains(spec.column("kp"), spec.column("ki"), spec.column("kd"), spec.column("kvff"),
+                             spec.column("kaff"), spec.column("i_limit"), cols=c)
+        self.servo.u_max[c] = spec.column("u_max")
+        self.servo._u_lo[c] = -spec.column("u_max")
+        fe = spec.column("fe_limit")
+        self.monitor.fe_limit[c] = fe
+        self.monitor.fe_eff[c] = np.where(np.isfinite(self.monitor.fe_eff[c]), fe, np.inf)
+        return spec
+
+    # ------------------------------------------------------------------ loading motions
+    def load_move(self, group: str, target, *, profile: str = "scurve", v_max=None, a_max=None,
+                  j_max=None, duration: float | None = None, sync: str = "phase") -> float:
+        """Coordinated vector move from the current reference to ``target`` (n,) [rad | m]:
+        ``profile`` "scurve" | "trapezoid"; ``sync`` "phase" (a straight joint-space line, every
+        axis on the same normalised profile) or "time" (finish together); limits default to (and
+        are capped at) the axes'; ``duration`` [s] stretches the move. Returns its duration [s]."""
+        g = self._loadable(group)
+        v, a, j = self._limits(g, v_max, a_max, j_max)
+        tgt = np.broadcast_to(np.asarray(target, dtype=float), (g.n,))
+        check_soft_limits(g.spec, tgt[None, :])
+        start = self.servo.X[3, g.sl].copy()
+        buf = refgen.profile_buffer(start, tgt, v, a, j, self.period, kind=profile, duration=duration, sync=sync)
+        self._set_pending(g, buf, "move")
+        return (buf.shape[0] - 1) * self.period
+
+    def load_trajectory(self, group: str, traj: Any = None, *, t=None, q=None, qd=None, qdd=None,
+                        check_limits: bool = True, start_tolerance: float | None = None) -> float:
+        """Load a sampled joint trajectory: ``traj`` with attributes ``t, q, qd, qdd`` (e.g. a
+        ``BrickCycle``) or the arrays by keyword ((K,) [s], (K, n) [rad | m], [/s], [/s^2]), or a
+        :class:`MoveRequest` (profile request). It must start at the current reference (within
+        ``start_tolerance`` [rad | m], default 10 encoder counts), stay inside the soft limits
+        and (``check_limits``) within 105 % of the axes' v/a limits. Returns the duration [s]."""
+        if isinstance(traj, MoveRequest):
+            return self.load_move(group, traj.target, profile=traj.profile, v_max=traj.v_max,
+                                  a_max=traj.a_max, j_max=traj.j_max, duration=traj.duration)
+        g = self._loadable(group)
+        if traj is not None:
+            t = getattr(traj, "t", t)
+            q = getattr(traj, "q")
+            qd = getattr(traj, "qd", qd)
+            qdd = getattr(traj, "qdd", qdd)
+        if q is None:
+            raise TrajectoryError("no trajectory given (traj or q=...)", path=group)
+        q = np.asarray(q, dtype=float)
+        if q.ndim == 1 and g.n == 1:
+            q = q[:, None]
+        if q.ndim != 2 or q.shape[1] != g.n:
+            raise TrajectoryError(f"q must be (K, {g.n}) for group {group}, got {q.shape}", path=group)
+        buf = refgen.trajectory_buffer(q, qd, qdd, t, self.period)
+        tol = np.full(g.n, start_tolerance) if start_tolerance is not None else 10.0 * g.spec.column("resolution")
+        gap = np.abs(buf[0, 0] - self.servo.X[3, g.sl])
+        if np.any(gap > tol):
+            i = int(np.argmax(gap - tol))
+            raise TrajectoryError(f"trajectory starts {gap[i]:.6g} from the "
+                                  f"current reference (tolerance {tol[i]:.3g}); load a move there first",
+                                  code="trajectory_start_mismatch", path=f"{group}.{g.spec.axes[i].name}")
+        if check_limits:
+            bad = refgen.check_buffer_limits(buf, g.v_max, g.a_max)
+            if bad is not None:
+                i, kind, val, lim = bad
+                raise TrajectoryError(f"{kind} {val:.6g} exceeds the limit {lim:.6g}",
+                                      code=f"{kind}_limit", path=f"{group}.{g.spec.axes[i].name}")
+        self._set_pending(g, buf, "trajectory")
+        return (buf.shape[0] - 1) * self.period
+
+    def load_contour(self, group: str, points, *, times=None, v_max=None, a_max=None) -> float:
+        """Contouring: ``points`` (M, n) joint support points relative to the current reference
+        [rad | m]; cubic-spline interpolation, time-scaled so that ``v_max``/``a_max`` (default the
+        axes' limits) hold; ``times`` (M,) [s] optional timing of the points. Returns the duration."""
+        g = self._loadable(group)
+        v, a, _ = self._limits(g, v_max, a_max, None)
+        P = np.asarray(points, dtype=float)
+        if P.ndim != 2 or P.shape[1] != g.n:
+            raise TrajectoryError(f"contour points must be (M, {g.n}), got {P.shape}", path=group)
+        start = self.servo.X[3, g.sl].copy()
+        buf = refgen.contour_buffer(P, v, a, self.period, times=times, start=start)
+        self._set_pending(g, buf, "contour")
+        return (buf.shape[0] - 1) * self.period
+
+    def load_gear_move(self, group: str, target, *, profile: str = "trapezoid", v_max=None, a_max=None,
+                       j_max=None) -> float:
+        """Electronic gear to ``target`` (n,): master = largest path difference, slaves geared
+        by the ratio array (straight line in joint space). Returns the duration [s]."""
+        g = self._loadable(group)
+        v, a, j = self._limits(g, v_max, a_max, j_max)
+        tgt = np.broadcast_to(np.asarray(target, dtype=float), (g.n,))
+        check_soft_limits(g.spec, tgt[None, :])
+        start = self.servo.X[3, g.sl].copy()
+        buf = refgen.gear_buffer(start, tgt, v, a, j, g.spec.column("resolution"), self.period, kind=profile)
+        self._set_pending(g, buf, "gear")
+        return (buf.shape[0] - 1) * self.period
+
+    def load_breakpoint(self, group: str, axes: Sequence[int] | None = None, *, speed=None,
+                        direction=None) -> None:
+        """Breakpoint (homing) move for ``axes`` (indices, default all): drive toward the limit
+        switch (``direction`` -1 lower / +1 upper, default from ``home_switch``) at ``speed``
+        [unit/s] (default ``home_speed`` or v_max/4) until it trips, stop, set the axis zero so that
+        the switch is at ``switch_position``, back off by ``home_backoff``."""
+        g = self._loadable(group)
+        idx = np.arange(g.n) if axes is None else np.asarray(list(axes), dtype=int)
+        sp = np.array([a.home_speed if a.home_speed is not None else a.v_max / 4 for a in g.spec.axes])
+        if speed is not None:
+            sp = np.broadcast_to(np.asarray(speed, dtype=float), (g.n,)).copy()
+        dr = np.array([1.0 if a.home_switch == "upper" else -1.0 for a in g.spec.axes])
+        if direction is not None:
+            dr = np.sign(np.broadcast_to(np.asarray(direction, dtype=float), (g.n,))).copy()
+        g.pending = ("home", (idx, sp, dr))
+
+    def home(self, group: str, axes: Sequence[int] | None = None, **kw: Any) -> None:
+        """``load_breakpoint`` and ``start``; then ``wait(group)``."""
+        self.load_breakpoint(group, axes, **kw)
+        self.start(group)
+
+    def jog(self, group: str, velocity) -> None:
+        """Velocity mode: ramp each axis to ``velocity`` (n,) [unit/s] at a_max; it brakes to stop at
+        the soft limits. Ends with :meth:`stop`."""
+        g = self._loadable(group)
+        v = np.broadcast_to(np.asarray(velocity, dtype=float), (g.n,))
+        r = VelocityRef(self.servo.X[3, g.sl].copy(), g.a_max.copy(), "jog")
+        r.v_target[:] = np.clip(v, -g.v_max, g.v_max)
+        g.activate(r, "jog")
+
+    # ------------------------------------------------------------------ start / wait / stop
+    def start(self, *groups: str) -> None:
+        """Start the loaded motion of each group (all in the same tick)."""
+        if self.monitor.estop_latched:
+            raise StateError("emergency stop latched: reset first", code="estop_latched")
+        gs = [self._loadable(n) for n in groups]
+        for g in gs:
+            if g.pending is None:
+                raise StateError(f"group {g.name}: nothing loaded", code="nothing_loaded", path=g.name)
+        for g in gs:
+            mode, payload = g.pending
+            g.pending = None
+            if mode == "home":
+                g.begin_home(*payload)
+            else:
+                g.activate(payload, mode)
+
+    def wait(self, *groups: str, timeout: float | None = None) -> WaitResult:
+        """Run ticks until every named group (default all) is at rest (idle / stopped_fault /
+        estop) or ``timeout`` [s of plant time] passes. In simulation this advances the plant."""
+        gs = [self.group(n) for n in groups] if groups else list(self.groups.values())
+        n0 = self._ticks
+        limit = math.inf if timeout is None else int(round(timeout / self.period))
+        tick = self.tick
+        k = 0
+        while k < limit:
+            if not any(g.busy for g in gs):
+                break
+            tick()
+            k += 1
+        states = {g.name: g.state for g in gs}
+        if any(g.busy for g in gs):
+            reason = "timeout"
+        elif self.monitor.estop_latched:
+            reason = "estop"
+        elif any(g.state == STOPPED_FAULT for g in gs):
+            reason = "fault"
+        else:
+            reason = "done"
+        return WaitResult(reason == "done", reason, self.time, self._ticks - n0, states, self.faults)
+
+    def run(self, seconds: float) -> None:
+        """Run ticks for ``seconds`` [s] of plant time whatever the states (holding included)."""
+        for _ in range(int(round(seconds / self.period))):
+            self.tick()
+
+    def stop(self, *groups: str) -> None:
+        """Controlled stop (along the path, at each group's decel); the groups end idle."""
+        for n in (groups or tuple(self.groups)):
+            g = self.group(n)
+            g.pending = None
+            if g.busy:
+                g.begin_stop(g.decel, g._next_state if g.state == STOPPING else IDLE)
+
+    def estop(self, category: int = 1) -> None:
+        """Emergency stop, latched until :meth:`reset`. Category 1: every group stops along its
+        path at the emergency deceleration and holds; category 0: drive commands zeroed now."""
+        if category not in (0, 1):
+            raise ControlConfigError("estop category must be 0 or 1", path="category")
+        mon = self.monitor
+        first = not mon.estop_latched
+        mon.estop_latched = True
+        mon.estop_category = min(category, mon.estop_category) if not first else category
+        if first or category == 0:
+            self._fault(Fault("estop", "*", None, None, self.time, None, None,
+                              f"emergency stop (category {category})"))
+        for g in self.groups.values():
+            g.pending = None
+            if category == 0:
+                g.ref = None
+                g.set_state(ESTOP)
+            else:
+                g.begin_stop(g.edecel, ESTOP)
+        if category == 0:
+            self._drives_off = True
+            mon.fe_eff[:] = math.inf
+
+    def reset(self, *groups: str) -> None:
+        """Clear faults and return groups at rest to idle, holding where they stand. With no
+        groups: every group, and the emergency-stop latch. A group still stopping is refused."""
+        mon = self.monitor
+        names = groups or tuple(self.groups)
+        gs = [self.group(n) for n in names]
+        if not groups or mon.estop_latched:
+            gs = list(self.groups.values())
+            if any(g.state == STOPPING for g in gs):
+                raise StateError("groups are still stopping: wait, then reset", code="still_stopping")
+        for g in gs:
+            if g.state == STOPPING:
+                raise StateError(f"group {g.name} is still stopping", code="still_stopping", path=g.name)
+        if not groups or mon.estop_latched:
+            mon.estop_latched = False
+            mon.estop_category = 1
+            self._drives_off = False
+        for g in gs:
+            if g.state in (STOPPED_FAULT, ESTOP) or not groups:
+                if g.busy:
+                    continue
+                self.servo.reset_axes(g.cols, self.pos)
+                mon.fe_eff[g.sl] = mon.fe_limit[g.sl]
+                g.ref = None
+                g.pending = None
+                g.set_state(IDLE)
+        names_set = {g.name for g in gs}
+        mon.faults = [f for f in mon.faults if f.group not in names_set and f.group != "*"]
+
+    # ------------------------------------------------------------------ status / trace
+    def status(self, group: str) -> GroupStatus:
+        g = self.group(group)
+        sl = g.sl
+        X = self.servo.X
+        r = g.ref
+        if isinstance(r, BufferedRef):
+            prog = min(1.0, (r.sigma if g.state == STOPPING else r.k) / max(r.K, 1))
+        else:
+            prog = 1.0 if g.state == IDLE else 0.0
+        return GroupStatus(
+            group=g.name, state=g.state, mode=g.mode, time=self.time, axes=g.spec.axis_names,
+            position=self.pos[sl].copy(), velocity=(self.pos[sl] - self.pos_prev[sl]) / self.period,
+            reference=X[3, sl].copy(), reference_velocity=X[4, sl].copy(),
+            following_error=X[E, sl].copy(), max_following_error=self.monitor.max_abs_e[sl].copy(),
+            command=self.servo.u[sl].copy(), in_position=bool(g.in_position), homed=g.homed.copy(),
+            progress=float(prog), loaded=None if g.pending is None else g.pending[0],
+            faults=tuple(f for f in self.monitor.faults if f.group in (g.name, "*")))
+
+    def enable_trace(self, decimate: int = 1, capacity: int = 200_000) -> None:
+        """Record every ``decimate``-th tick (t, q, q_ref, qd_ref, e, u for all N axes) into
+        preallocated arrays of ``capacity`` rows; costs ~1 us per recorded tick."""
+        self._trace = _Trace(self.N, decimate, capacity)
+
+    def trace(self, group: str | None = None) -> dict[str, np.ndarray]:
+        """The recorded samples: ``t`` (k,) [s] and ``q, q_ref, qd_ref, e, u`` (k, n) (group columns)."""
+        tr = self._trace
+        if tr is None:
+            raise StateError("trace not enabled (enable_trace first)", code="no_trace")
+        c = slice(None) if group is None else self.group(group).sl
+        k = tr.count
+        return {"t": tr.t[:k].copy(), "q": tr.q[:k, c].copy(), "q_ref": tr.q_ref[:k, c].copy(),
+                "qd_ref": tr.qd_ref[:k, c].copy(), "e": tr.e[:k, c].copy(), "u": tr.u[:k, c].copy()}

@@ -1,0 +1,333 @@
+"""An axis group (arm 5, vehicle 3, leveling 4): its state machine and reference generation.
+
+States::
+
+    idle ──start──► moving ──(reference ended and in position / settle time)──► idle
+      │               │ stop()                           fault (following error, limit switch)
+      │               ▼                                             │
+      │            stopping ──(at rest)──► idle | stopped_fault | estop
+      └─start(home)─► homing ──(all switches found, zeroed)──► moving (back-off) ──► idle
+    stopped_fault ──reset──► idle          estop ──reset (latched)──► idle
+
+In ``idle`` the servo holds the last reference; in ``stopped_fault`` and ``estop`` it holds the
+stop point (tripped axes where they stand). A group only ever follows a precomputed buffer
+(:mod:`motion.control.reference`) or, for homing and jogging, a velocity reference integrated
+per tick at the axis' acceleration limit.
+
+Controlled stop (category 1) of a buffered move: the path parameter sigma (in ticks) advances at
+a rate rho that ramps from 1 to 0, so the reference decelerates *along the same path*; the ramp
+length is chosen so that every axis decelerates within its limit (``decel`` for a stop or a
+fault, ``estop_decel`` for the emergency stop): drho = min_i(decel_i dt / |qd_i|). The
+reference is q(sigma), qd(sigma) rho, qdd(sigma) rho^2 - qd(sigma) drho/dt.
+"""
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from motion.control.config import GroupSpec
+from motion.control.monitor import Fault
+
+if TYPE_CHECKING:  # pragma: no cover
+    from motion.control.api import MotionController
+
+IDLE = "idle"
+MOVING = "moving"
+STOPPING = "stopping"
+STOPPED_FAULT = "stopped_fault"
+ESTOP = "estop"
+HOMING = "homing"
+BUSY_STATES = frozenset((MOVING, STOPPING, HOMING))
+
+
+class BufferedRef:
+    """A precomputed reference (K, 3, n) and the cursor k (next row to apply)."""
+
+    __slots__ = ("buf", "K", "k", "mode", "sigma", "rho", "drho", "on_done")
+
+    def __init__(self, buf: np.ndarray, mode: str, on_done=None) -> None:
+        self.buf = np.ascontiguousarray(buf, dtype=float)
+        self.K = int(self.buf.shape[0])
+        self.k = 0
+        self.mode = mode
+        self.sigma = 0.0
+        self.rho = 1.0
+        self.drho = 0.0
+        self.on_done = on_done
+
+    @property
+    def duration(self) -> float:
+        return self.K
+
+
+class VelocityRef:
+    """A reference integrated per tick: each axis' speed ramps to its target at ``acc``."""
+
+    __slots__ = ("q", "v", "v_target", "acc", "mode", "origin")
+
+    def __init__(self, q0: np.ndarray, acc: np.ndarray, mode: str) -> None:
+        self.q = np.array(q0, dtype=float)
+        self.v = np.zeros_like(self.q)
+        self.v_target = np.zeros_like(self.q)
+        self.acc = np.array(acc, dtype=float)
+        self.mode = mode
+        self.origin = self.q.copy()
+
+
+class AxisGroup:
+    """One group's state; the controller calls ``self.advance()`` once per tick while busy."""
+
+    def __init__(self, spec: GroupSpec, sl: slice, ctrl: "MotionController") -> None:
+        self.ctrl = ctrl
+        self.spec = spec
+        self.name = spec.name
+        self.sl = sl
+        self.n = spec.n
+        self.cols = np.arange(sl.start, sl.stop)
+        self.ref_view = ctrl.servo.X[3:6, sl]        # (3, n): q_ref, qd_ref, qdd_ref of this group
+        self.state = IDLE
+        self.busy = False
+        self.ref: BufferedRef | VelocityRef | None = None
+        self.pending = None
+        self.mode: str | None = None
+        self.homed = np.zeros(self.n, dtype=bool)
+        self.in_position = True
+        self.last_done_time: float | None = None
+        self._settle_t0: float | None = None
+        self._next_state = IDLE
+        self._home: dict | None = None
+        self.advance = self._noop
+        self.refresh_spec(spec)
+
+    def refresh_spec(self, spec: GroupSpec) -> None:
+        self.spec = spec
+        self.in_pos = spec.column("in_position")
+        self.decel = spec.column("stop_decel")
+        self.edecel = spec.column("emergency_decel")
+        self.v_max = spec.column("v_max")
+        self.a_max = spec.column("a_max")
+        self.j_max = spec.column("j_max")
+        self.soft_min = spec.column("soft_min")
+        self.soft_max = spec.column("soft_max")
+        self.settle_time = float(spec.settle_time)
+
+    # ------------------------------------------------------------------ state
+    def set_state(self, state: str) -> None:
+        self.state = state
+        self.busy = state in BUSY_STATES
+        if state == MOVING:
+            self.advance = self._buffer_step if isinstance(self.ref, BufferedRef) else self._jog_step
+        elif state == STOPPING:
+            self.advance = self._stop_buffer if isinstance(self.ref, BufferedRef) else self._stop_velocity
+        elif state == HOMING:
+            self.advance = self._home_step
+        else:
+            self.advance = self._noop
+        self.ctrl._refresh_active()
+
+    def _noop(self) -> None:
+        return None
+
+    def activate(self, ref, mode: str) -> None:
+        """Start following ``ref`` (a BufferedRef in state moving, a VelocityRef for jog/home)."""
+        self.ref = ref
+        self.mode = mode
+        self._settle_t0 = None
+        self.in_position = False
+        self.ctrl.monitor.max_abs_e[self.sl] = 0.0
+        self.set_state(HOMING if mode == "home" else MOVING)
+
+    # ------------------------------------------------------------------ per-tick generators
+    def _buffer_step(self) -> None:
+        r = self.ref
+        k = r.k
+        if k < r.K:
+            self.ref_view[...] = r.buf[k]
+            r.k = k + 1
+            return
+        self._settle()
+
+    def _settle(self) -> None:
+        t = self.ctrl.time
+        if self._settle_t0 is None:
+            self._settle_t0 = t
+        ok = bool(np.all(self.ctrl.monitor.abs_e[self.sl] <= self.in_pos))
+        if ok or t - self._settle_t0 >= self.settle_time - 1e-12:
+            self.in_position = ok
+            self.last_done_time = t
+            r = self.ref
+            self.ref = None
+            self.set_state(IDLE)
+            if isinstance(r, BufferedRef) and r.on_done is not None:
+                r.on_done()
+
+    def _velocity_integrate(self, r: VelocityRef) -> None:
+        dt = self.ctrl.period
+        dv = np.clip(r.v_target - r.v, -r.acc * dt, r.acc * dt)
+        v_old = r.v.copy()
+        r.v += dv
+        r.q += 0.5 * (v_old + r.v) * dt
+        rv = self.ref_view
+        rv[0] = r.q
+        rv[1] = r.v
+        rv[2] = dv / dt
+
+    def _jog_step(self) -> None:
+        r = self.ref
+        # brake so as to stop at the soft limits: stopping distance v^2 / (2 decel)
+        d = r.v * np.abs(r.v) / (2.0 * self.decel)
+        over = ((r.v > 0) & (r.q + d >= self.soft_max)) | ((r.v < 0) & (r.q + d <= self.soft_min))
+        if over.any():
+            r.v_target[over] = 0.0
+            r.acc[over] = self.decel[over]
+        self._velocity_integrate(r)
+
+    # ------------------------------------------------------------------ stopping
+    def begin_stop(self, decel: np.ndarray, next_state: str) -> None:
+        """Category-1 stop: decelerate along the path within ``decel`` (n,), then ``next_state``."""
+        self._next_state = next_state
+        self.pending = None
+        r = self.ref
+        if self.state not in BUSY_STATES or r is None:
+            self._finish_stop()
+            return
+        if isinstance(r, BufferedRef):
+            if self.state != STOPPING:
+                r.sigma = float(max(r.k - 1, 0))
+                r.rho = 1.0 if r.k < r.K else 0.0
+            i = min(int(r.sigma), r.K - 1)
+            v = np.abs(r.buf[i, 1]) * r.rho
+            dt = self.ctrl.period
+            with np.errstate(divide="ignore"):
+                need = np.where(v > 1e-12, decel * dt / np.maximum(v, 1e-300) * r.rho, np.inf)
+            r.drho = float(min(np.min(need), r.rho)) if r.rho > 0 else 1.0
+            if not math.isfinite(r.drho) or r.drho <= 0:
+                r.drho = max(r.rho, 1e-9)
+        else:
+            r.v_target[:] = 0.0
+            r.acc[:] = decel
+        self.set_state(STOPPING)
+
+    def _stop_buffer(self) -> None:
+        r = self.ref
+        r.rho -= r.drho
+        rv = self.ref_view
+        if r.rho <= 1e-12:
+            rv[1] = 0.0
+            rv[2] = 0.0
+            self._finish_stop()
+            return
+        r.sigma += r.rho
+        last = r.K - 1
+        if r.sigma >= last:
+            rv[0] = r.buf[last, 0]
+            rv[1] = 0.0
+            rv[2] = 0.0
+            self._finish_stop()
+            return
+        i = int(r.sigma)
+        f = r.sigma - i
+        b0 = r.buf[i]
+        b1 = r.buf[i + 1]
+        s = b0 + (b1 - b0) * f
+        rv[0] = s[0]
+        rv[1] = s[1] * r.rho
+        rv[2] = s[2] * r.rho * r.rho - s[1] * (r.drho / self.ctrl.period)
+
+    def _stop_velocity(self) -> None:
+        r = self.ref
+        self._velocity_integrate(r)
+        if not np.any(r.v):
+            self.ref_view[2] = 0.0
+            self._finish_stop()
+
+    def _finish_stop(self) -> None:
+        nxt = self._next_state
+        self.ref = None
+        self._home = None
+        self.ctrl.monitor.sw_homing[self.sl] = False
+        if nxt == STOPPED_FAULT:
+            self.ctrl._hold_tripped(self)
+        self.in_position = False
+        self.set_state(nxt)
+
+    # ------------------------------------------------------------------ homing (breakpoint)
+    def begin_home(self, axes: np.ndarray, speed: np.ndarray, direction: np.ndarray) -> None:
+        """Breakpoint move: drive ``axes`` (indices) at ``speed`` toward their switch
+        (``direction`` -1 lower / +1 upper per axis); axes without a switch are zeroed at once."""
+        ctrl = self.ctrl
+        r = VelocityRef(self.ref_view[0].copy(), self.a_max.copy(), "home")
+        search = []
+        for i in axes:
+            ax = self.spec.axes[i]
+            if ax.home_switch == "none":
+                delta = ctrl.pos[self.cols[i]] - ax.switch_position
+                ctrl._shift_zero(self, i, delta)
+                r.q[i] -= delta
+                self.homed[i] = True
+                continue
+            side = 0 if direction[i] < 0 else 1
+            r.v_target[i] = direction[i] * speed[i]
+            ctrl.monitor.sw_homing[self.cols[i], side] = True
+            search.append(i)
+        r.origin = r.q.copy()
+        self._home = {"search": search, "trip": {}, "dir": direction.copy(), "axes": list(axes)}
+        self.activate(r, "home")
+
+    def _home_step(self) -> None:
+        ctrl = self.ctrl
+        h = self._home
+        r = self.ref
+        if h["search"]:
+            sw = ctrl.read_switches(self)
+            for i in list(h["search"]):
+                side = 0 if h["dir"][i] < 0 else 1
+                if sw[i, side]:
+                    h["trip"][i] = float(ctrl.pos[self.cols[i]])
+                    h["search"].remove(i)
+                    r.v_target[i] = 0.0
+                    r.acc[i] = self.edecel[i]
+                elif abs(r.q[i] - r.origin[i]) > self.spec.axes[i].home_max_travel:
+                    ax = self.spec.axes[i]
+                    ctrl._fault(Fault("home_not_found", self.name, ax.name, i, ctrl.time,
+                                      float(abs(r.q[i] - r.origin[i])), ax.home_max_travel,
+                                      f"{self.name}.{ax.name}: no limit switch within {ax.home_max_travel} of travel"))
+                    self.begin_stop(self.decel, STOPPED_FAULT)
+                    return
+        self._velocity_integrate(r)
+        if h["search"] or np.any(r.v):
+            return
+        # every switch found and at rest: set the zeros, then back off the switches
+        target = self.ref_view[0].copy()
+        moved = False
+        for i, p_trip in h["trip"].items():
+            ax = self.spec.axes[i]
+            delta = p_trip - ax.switch_position
+            ctrl._shift_zero(self, i, delta)
+            side = 0 if h["dir"][i] < 0 else 1
+            ctrl.monitor.sw_homing[self.cols[i], side] = False
+            ctrl.monitor.sw_latched[self.cols[i], side] = True
+            target[i] = ax.switch_position - h["dir"][i] * ax.home_backoff
+            moved = True
+        self._home = None
+        start = self.ref_view[0].copy()
+        homed_axes = list(h["trip"].keys())
+
+        def _done() -> None:
+            self.homed[homed_axes] = True
+
+        if moved:
+            from motion.control.reference import profile_buffer
+
+            buf = profile_buffer(start, target, self.v_max * 0.5, self.a_max, self.j_max, ctrl.period, "scurve")
+            self.ref = BufferedRef(buf, "home", on_done=_done)
+            self.mode = "home"
+            self._settle_t0 = None
+            self.set_state(MOVING)
+        else:
+            self.ref = None
+            _done()
+            self.in_position = True
+            self.set_state(IDLE)
