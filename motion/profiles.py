@@ -305,11 +305,12 @@ def check_limits(traj: JointTrajectory, v_max, a_max, lower=None, upper=None,
                  slack: float = LIMIT_SLACK) -> list[str]:
     """The limit violations of a sampled trajectory (empty list = none), naming axis and limit."""
     out = []
-    v_max = np.broadcast_to(np.asarray(v_max, float), (traj.n_axes,))
-    a_max = np.broadcast_to(np.asarray(a_max, float), (traj.n_axes,))
-    for i in range(traj.n_axes):
-        vm = float(np.max(np.abs(traj.qd[:, i]))) if len(traj) else 0.0
-        am = float(np.max(np.abs(traj.qdd[:, i]))) if len(traj) else 0.0
+    n = traj.q.shape[1]
+    v_max = np.broadcast_to(np.asarray(v_max, float), (n,))
+    a_max = np.broadcast_to(np.asarray(a_max, float), (n,))
+    for i in range(n):
+        vm = float(np.max(np.abs(traj.qd[:, i]))) if len(traj.t) else 0.0
+        am = float(np.max(np.abs(traj.qdd[:, i]))) if len(traj.t) else 0.0
         if vm > v_max[i] * (1 + slack) + 1e-12:
             out.append(f"axis {i}: |qd| {vm:.6g} > v_max {v_max[i]:.6g}")
         if am > a_max[i] * (1 + slack) + 1e-12:
@@ -319,3 +320,26 @@ def check_limits(traj: JointTrajectory, v_max, a_max, lower=None, upper=None,
         if upper is not None and float(np.max(traj.q[:, i])) > upper[i] + 1e-9:
             out.append(f"axis {i}: q above {upper[i]:.6g}")
     return out
+
+
+def rest_to_rest_duration(D, v, a, j=np.inf) -> np.ndarray:
+    """Minimum time [s] of a 1-axis rest-to-rest move of distance D >= 0 under v, a, j limits
+    (j = inf: trapezoid), vectorised over any broadcastable arrays. The closed form of the
+    profile ruckig computes (tests compare the two); used for fast batch cycle times."""
+    D, v, a, j = np.broadcast_arrays(*(np.asarray(x, dtype=float) for x in (D, v, a, j)))
+    D = np.abs(D)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        aj = np.where(np.isinf(j), 0.0, a / j)  # [s] jerk ramp time to full acceleration
+        vcrit = a * aj  # peak speed at which full acceleration is just reached
+        # half-profile (accelerate from 0 to vp) time and rest-to-rest distance at peak vp
+        t1v = np.where(v >= vcrit, v / a + aj, 2.0 * np.sqrt(v / j))
+        Dv = v * t1v
+        T_cruise = D / v + t1v
+        # peak speed below v: solve D(vp) = D
+        Dcrit = 2.0 * vcrit * aj  # distance at vp = vcrit
+        vp_a = 0.5 * a * (-aj + np.sqrt(aj * aj + 4.0 * D / a))
+        T_a = 2.0 * (vp_a / a + aj)
+        T_j = 4.0 * np.cbrt(D / (2.0 * np.where(np.isinf(j), 1.0, j)))
+        T_peak = np.where(D >= Dcrit, T_a, T_j)
+        T = np.where(D >= Dv, T_cruise, T_peak)
+    return np.where(D > 0, T, 0.0)

@@ -1,0 +1,255 @@
+"""Linear Cartesian paths of the arm (the paper's trajectory planner, section 3.1).
+
+1. Support points by linear interpolation along the operational path: position linear,
+   orientation by slerp, timed by a speed profile along the path (a jerk-limited 1-axis
+   ruckig profile of the path fraction u in [0, 1] under linear and angular speed,
+   acceleration and jerk limits), one support point every ``support_dt`` [s].
+2. Conversion to joint space either by the closed-form inverse kinematics at each support
+   point (:func:`to_joints_ik`) or by RMRC (:func:`to_joints_rmrc`):
+   ``dq = J^+(q_k) dx`` with the paper's drift correction ``dx = x_d(t_{k+1}) - dk(q_k)``
+   (the error is taken against the forward kinematics of the current joints, not the
+   previous desired point, so integration errors do not accumulate). J is the (6, 5) geometric
+   Jacobian; J^+ its least-squares inverse (the paper's J^-1 for a 5-axis arm).
+3. The joint support points are interpolated by a clamped cubic spline (scipy ``CubicSpline``:
+   the controller's contouring mode) and sampled at the servo period.
+4. :func:`path_deviation` evaluates the executed path by forward kinematics at the servo rate:
+   distance to the ideal straight line [m], to the ideal point at the same time [m], and the
+   orientation error [rad].
+
+A 5-axis arm reaches only orientations whose roll axis lies in the arm's vertical plane; a
+line keeps them reachable when the gripper stays vertical (brick handling: orientation
+Rz(yaw) M, slerp stays of that form) or when theta1 does not change. Other lines raise
+``UnreachableError`` at the first support point that leaves the reachable set.
+
+Units: m, rad, s; poses (4, 4) in the arm base frame.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.interpolate import CubicSpline
+from scipy.spatial.transform import Rotation, Slerp
+
+from motion.arm import Arm
+from motion.errors import UnreachableError
+from motion.profiles import DEFAULT_DT, JointTrajectory, Profile, ProfileError, plan, sample_times
+
+DEFAULT_SUPPORT_DT = 0.01  # [s] support-point interval (100 points per second of motion)
+MAX_RETIME = 4  # slow-down iterations when a joint limit would be exceeded
+
+
+@dataclass(frozen=True)
+class CartesianLimits:
+    """Speed limits along a Cartesian path."""
+
+    v: float = 0.25  # [m/s] tool-point speed
+    a: float = 0.5  # [m/s^2]
+    j: float = 2.5  # [m/s^3]
+    omega: float = 0.6  # [rad/s] tool angular speed
+    alpha: float = 1.2  # [rad/s^2]
+    zeta: float = 6.0  # [rad/s^3] angular jerk
+
+
+@dataclass(frozen=True, eq=False)
+class SupportPoints:
+    """Timed poses along the line: ``t`` (K,) [s], ``u`` (K,) path fraction, ``T`` (K, 4, 4)."""
+
+    t: np.ndarray
+    u: np.ndarray
+    T: np.ndarray
+    T0: np.ndarray
+    T1: np.ndarray
+    profile: Profile | None = None  # u(t) as planned (None for a zero-length move)
+
+    def u_at(self, t) -> np.ndarray:
+        """Path fraction at times t [s] from the planned profile."""
+        if self.profile is None:
+            return np.zeros(np.size(t))
+        return self.profile.evaluate(t)[0][:, 0]
+
+    @property
+    def duration(self) -> float:
+        return float(self.t[-1])
+
+
+@dataclass(frozen=True, eq=False)
+class CartesianMove:
+    """A linear move converted to joint space: the support points, their joint values
+    (K, 5), the contouring trajectory at the servo rate, the method and the time scale applied
+    to respect the joint limits (1 = the Cartesian profile as planned)."""
+
+    support: SupportPoints
+    q_support: np.ndarray
+    trajectory: JointTrajectory
+    method: str
+    time_scale: float
+
+    @property
+    def duration(self) -> float:
+        return self.trajectory.duration
+
+
+def interpolate_poses(T0: np.ndarray, T1: np.ndarray, u: np.ndarray) -> np.ndarray:
+    """Poses (len(u), 4, 4) along the line T0 -> T1: position linear, orientation slerp."""
+    u = np.asarray(u, dtype=float)
+    rots = Rotation.from_matrix(np.stack([T0[:3, :3], T1[:3, :3]]))
+    R = Slerp([0.0, 1.0], rots)(np.clip(u, 0.0, 1.0)).as_matrix()
+    T = np.zeros((u.size, 4, 4))
+    T[:, :3, :3] = R
+    T[:, :3, 3] = T0[:3, 3] + u[:, None] * (T1[:3, 3] - T0[:3, 3])
+    T[:, 3, 3] = 1.0
+    return T
+
+
+def _angle(T0: np.ndarray, T1: np.ndarray) -> float:
+    return float(np.linalg.norm(Rotation.from_matrix(T1[:3, :3] @ T0[:3, :3].T).as_rotvec()))
+
+
+def support_points(T0, T1, limits: CartesianLimits = CartesianLimits(), *,
+                   support_dt: float = DEFAULT_SUPPORT_DT, time_scale: float = 1.0) -> SupportPoints:
+    """Support points along the line T0 -> T1 every ``support_dt`` [s] (the last exactly at
+    the end), timed by a jerk-limited profile under ``limits``, slowed by ``time_scale`` >= 1."""
+    T0 = np.asarray(T0, dtype=float)
+    T1 = np.asarray(T1, dtype=float)
+    dist = float(np.linalg.norm(T1[:3, 3] - T0[:3, 3]))
+    ang = _angle(T0, T1)
+    if dist < 1e-12 and ang < 1e-12:
+        return SupportPoints(np.zeros(1), np.zeros(1), T0[None].copy(), T0, T1)
+    # path fraction u in [0, 1]: the tightest of the linear and angular limits
+    cand = []
+    for length, (v, a, j) in ((dist, (limits.v, limits.a, limits.j)), (ang, (limits.omega, limits.alpha, limits.zeta))):
+        if length > 1e-12:
+            cand.append((v / length, a / length, j / length))
+    uv, ua, uj = (min(c[i] for c in cand) for i in range(3))
+    s = time_scale
+    prof = plan([0.0], [1.0], [uv / s], [ua / s ** 2], [uj / s ** 3], kind="scurve", sync="time")
+    t = sample_times(prof.duration, support_dt)
+    u = prof.evaluate(t)[0][:, 0]
+    u[-1] = 1.0
+    return SupportPoints(t, u, interpolate_poses(T0, T1, u), T0, T1, prof)
+
+
+def to_joints_ik(arm: Arm, sp: SupportPoints) -> np.ndarray:
+    """Closed-form IK at every support point -> (K, 5). Raises UnreachableError naming the point."""
+    q, ok = arm.inverse_batch(sp.T)
+    if not ok.all():
+        k = int(np.flatnonzero(~ok)[0])
+        try:
+            arm.inverse(sp.T[k])
+        except UnreachableError as exc:
+            raise UnreachableError(f"support point {k} (t = {sp.t[k]:.3f} s): {exc.message}",
+                                   reason=exc.reason, path=f"support[{k}]") from exc
+        raise UnreachableError(f"support point {k} unreachable", path=f"support[{k}]")
+    return _unwrap(q)
+
+
+def _unwrap(q: np.ndarray) -> np.ndarray:
+    """Keep theta1/theta5 continuous along a path (no 2 pi jumps between support points)."""
+    q = q.copy()
+    for i in (0, 4):
+        q[:, i] = np.unwrap(q[:, i])
+    return q
+
+
+def pose_error(T_d: np.ndarray, T: np.ndarray) -> np.ndarray:
+    """6-vector [p_d - p; rotvec(R_d R^T)] [m, rad] in the base frame."""
+    dx = np.empty(6)
+    dx[:3] = T_d[:3, 3] - T[:3, 3]
+    dx[3:] = Rotation.from_matrix(T_d[:3, :3] @ T[:3, :3].T).as_rotvec()
+    return dx
+
+
+def to_joints_rmrc(arm: Arm, sp: SupportPoints, q0=None, *, correct: bool = True) -> np.ndarray:
+    """RMRC conversion -> (K, 5): q_{k+1} = q_k + J^+(q_k) dx_k.
+
+    With ``correct`` (the paper's form) dx_k = x_d(t_{k+1}) - dk(q_k); without, the open-loop
+    increment x_d(t_{k+1}) - x_d(t_k) (drifts; kept for comparison). q0 defaults to IK(T0).
+    """
+    K = len(sp.t)
+    q = np.empty((K, 5))
+    q[0] = arm.inverse(sp.T[0]) if q0 is None else np.asarray(q0, dtype=float)
+    for k in range(K - 1):
+        Tk = arm.forward(q[k]) if correct else sp.T[k]
+        dx = pose_error(sp.T[k + 1], Tk)
+        J = arm.jacobian(q[k])
+        dq = np.linalg.lstsq(J, dx, rcond=None)[0]
+        q[k + 1] = q[k] + dq
+    lo, hi = arm.joint_limits[:, 0], arm.joint_limits[:, 1]
+    bad = np.flatnonzero(np.any((q < lo - 1e-9) | (q > hi + 1e-9), axis=1))
+    if bad.size:
+        k = int(bad[0])
+        raise UnreachableError(f"RMRC support point {k} leaves the joint range", reason="joint_limit",
+                               path=f"support[{k}]")
+    return q
+
+
+def contour(t_support: np.ndarray, q_support: np.ndarray, dt: float = DEFAULT_DT,
+            kind: str = "contour") -> JointTrajectory:
+    """Clamped cubic spline (zero end velocities) through joint support points, sampled at dt."""
+    t_support = np.asarray(t_support, dtype=float)
+    q_support = np.asarray(q_support, dtype=float)
+    if len(t_support) < 2:
+        z = np.zeros_like(q_support[:1])
+        return JointTrajectory(np.zeros(1), q_support[:1].copy(), z, z.copy(), kind=kind)
+    cs = CubicSpline(t_support, q_support, axis=0, bc_type="clamped")
+    t = sample_times(float(t_support[-1]), dt)
+    q = cs(t)
+    q[-1] = q_support[-1]
+    qd = cs(t, 1)
+    qdd = cs(t, 2)
+    qd[-1] = 0.0
+    return JointTrajectory(t, q, qd, qdd, kind=kind)
+
+
+def linear_move(arm: Arm, T0, T1, limits: CartesianLimits = CartesianLimits(), *, method: str = "ik",
+                q0=None, support_dt: float = DEFAULT_SUPPORT_DT, dt: float = DEFAULT_DT) -> CartesianMove:
+    """A linear Cartesian move T0 -> T1 as a contouring joint trajectory.
+
+    method ``"ik"`` (closed form per support point) or ``"rmrc"``. The Cartesian profile is
+    slowed (uniform time scaling) until every sample respects the arm's joint velocity and
+    acceleration limits. Raises UnreachableError / ProfileError.
+    """
+    if method not in ("ik", "rmrc"):
+        raise ProfileError(f"unknown conversion method {method!r} (ik or rmrc)", path="method")
+    scale = 1.0
+    for _ in range(MAX_RETIME + 1):
+        sp = support_points(T0, T1, limits, support_dt=support_dt, time_scale=scale)
+        qs = to_joints_ik(arm, sp) if method == "ik" else to_joints_rmrc(arm, sp, q0)
+        if q0 is not None and method == "ik":
+            q0a = np.asarray(q0, dtype=float)
+            for i in (0, 4):  # continue from the caller's branch of the angle
+                qs[:, i] += 2 * math.pi * np.round((q0a[i] - qs[0, i]) / (2 * math.pi))
+        tr = contour(sp.t, qs, dt, kind=f"linear/{method}")
+        ratio = max(float(np.max(np.abs(tr.qd) / arm.v_max)), math.sqrt(float(np.max(np.abs(tr.qdd) / arm.a_max))))
+        if ratio <= 1.0:
+            return CartesianMove(sp, qs, tr, method, scale)
+        scale *= ratio * 1.02
+    raise ProfileError("could not time the Cartesian move within the joint limits")
+
+
+def path_deviation(arm: Arm, traj: JointTrajectory, sp: SupportPoints) -> dict[str, float]:
+    """Evaluate the executed joint path by FK at every sample against the ideal line.
+
+    Returns ``line`` [m] (max distance of the tool point from the straight segment),
+    ``tracking`` [m] (max distance from the ideal point at the same time, the support profile
+    interpolated in time), ``orientation`` [rad] (max angle from the ideal orientation).
+    """
+    T = arm.forward_batch(traj.q)
+    P = T[:, :3, 3]
+    p0, p1 = sp.T0[:3, 3], sp.T1[:3, 3]
+    d = p1 - p0
+    L2 = float(d @ d)
+    if L2 > 0:
+        s = np.clip((P - p0) @ d / L2, 0.0, 1.0)
+        line = np.linalg.norm(P - (p0 + s[:, None] * d), axis=1)
+    else:
+        line = np.linalg.norm(P - p0, axis=1)
+    u = sp.u_at(traj.t)
+    Td = interpolate_poses(sp.T0, sp.T1, u)
+    tracking = np.linalg.norm(P - Td[:, :3, 3], axis=1)
+    Rerr = np.einsum("nij,nkj->nik", Td[:, :3, :3], T[:, :3, :3])
+    cosang = np.clip((np.trace(Rerr, axis1=1, axis2=2) - 1.0) / 2.0, -1.0, 1.0)
+    return {"line": float(line.max()), "tracking": float(tracking.max()),
+            "orientation": float(np.arccos(cosang).max())}

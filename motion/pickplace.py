@@ -1,0 +1,402 @@
+"""The brick cycle: pick a brick from a pallet slot, apply mortar, place it in the wall.
+
+Phases (``kind``: ``linear`` = Cartesian line through :mod:`motion.cartesian`, ``joint`` =
+phase-synchronised PTP through :mod:`motion.profiles`, ``dwell`` = standing still)::
+
+    return          joint   from start_q (e.g. the previous cycle's end) to above the pick
+    pick_approach   linear  down approach_height onto the brick in its pallet slot
+    grip            dwell   gripper closes (grip_time)
+    pick_retract    linear  up retract_height
+    transfer        joint   to the start of the mortar pass
+    mortar_pass     linear  the brick's bed face passes over the applicator (mortar_pass_length
+                            along the pass direction at mortar_speed)
+    transfer_place  joint   to above the place pose
+    place_approach  linear  down to settle_height above the place pose
+    placement       linear  the last settle_height at placement_speed (into the mortar bed)
+    release         dwell   gripper opens (release_time)
+    place_retract   linear  up retract_height
+
+All poses are tool poses (4, 4) in the arm base frame with the gripper vertical
+(:meth:`motion.arm.Arm.brick_tool_pose`); the tool point is the held brick's centre. A brick is
+symmetric under a half turn, so each pose may be flipped by pi about the vertical to keep the
+roll axis theta5 small (``CycleParams.symmetric_brick``).
+
+:func:`brick_cycle` builds the whole sampled joint trajectory of one brick (what the
+simulation executes); :func:`cycle_times` computes the same durations and phase breakdown for
+many bricks at once from the closed-form profile durations (no sampling), for planning and
+the cycle-time / bricks-per-hour figures.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from motion.arm import Arm
+from motion.cartesian import CartesianLimits, linear_move
+from motion.errors import UnreachableError
+from motion.profiles import (
+    DEFAULT_DT,
+    JointTrajectory,
+    ProfileError,
+    concatenate,
+    ptp,
+    rest_to_rest_duration,
+    sample_times,
+)
+
+PHASES = ("return", "pick_approach", "grip", "pick_retract", "transfer", "mortar_pass",
+          "transfer_place", "place_approach", "placement", "release", "place_retract")
+KINDS = {"return": "joint", "pick_approach": "linear", "grip": "dwell", "pick_retract": "linear",
+         "transfer": "joint", "mortar_pass": "linear", "transfer_place": "joint",
+         "place_approach": "linear", "placement": "linear", "release": "dwell",
+         "place_retract": "linear"}
+
+
+@dataclass(frozen=True)
+class CycleParams:
+    """Application parameters of a brick cycle (the KBTS rules fill these). SI units."""
+
+    approach_height: float = 0.15  # [m] above pick and place poses before descending
+    retract_height: float = 0.15  # [m] lift after grip / release
+    settle_height: float = 0.02  # [m] final placement stroke
+    linear: CartesianLimits = field(default_factory=CartesianLimits)  # approach/retract lines
+    placement_speed: float = 0.03  # [m/s] final placement stroke speed
+    mortar: bool = True  # do the mortar pass
+    mortar_station: tuple[float, float, float, float] = (-0.75, 0.45, 0.25, 0.0)  # (x, y, z [m], pass yaw [rad]), arm base frame
+    mortar_pass_length: float = 0.30  # [m]
+    mortar_speed: float = 0.10  # [m/s]
+    transfer_speed: float = 1.0  # [-] fraction of the joint limits for joint transfers (0, 1]
+    transfer_profile: str = "scurve"  # "scurve" | "trapezoid"
+    grip_time: float = 0.4  # [s]
+    release_time: float = 0.3  # [s]
+    symmetric_brick: bool = True  # flip poses by pi about the vertical to minimise |theta5|
+    support_dt: float = 0.01  # [s] Cartesian support-point interval
+    dt: float = DEFAULT_DT  # [s] servo period
+
+    def validate(self) -> None:
+        for name in ("approach_height", "retract_height", "placement_speed", "mortar_pass_length",
+                     "mortar_speed", "support_dt", "dt"):
+            if not getattr(self, name) > 0:
+                raise ProfileError(f"{name} must be > 0, got {getattr(self, name)}", path=name)
+        for name in ("settle_height", "grip_time", "release_time"):
+            if not getattr(self, name) >= 0:
+                raise ProfileError(f"{name} must be >= 0", path=name)
+        if not self.settle_height < self.approach_height:
+            raise ProfileError("settle_height must be below approach_height", path="settle_height")
+        if not 0 < self.transfer_speed <= 1:
+            raise ProfileError("transfer_speed must be in (0, 1]", path="transfer_speed")
+        if self.transfer_profile not in ("scurve", "trapezoid"):
+            raise ProfileError("transfer_profile must be scurve or trapezoid", path="transfer_profile")
+
+
+@dataclass(frozen=True)
+class Phase:
+    name: str
+    t0: float  # [s]
+    t1: float  # [s]
+    kind: str  # "linear" | "joint" | "dwell"
+
+    @property
+    def duration(self) -> float:
+        return self.t1 - self.t0
+
+
+@dataclass(frozen=True, eq=False)
+class BrickCycle:
+    """One brick's joint trajectory sampled at the servo period and its phases."""
+
+    t: np.ndarray  # (N,) [s]
+    q: np.ndarray  # (N, 5)
+    qd: np.ndarray
+    qdd: np.ndarray
+    phases: tuple[Phase, ...]
+    gripper: np.ndarray  # (N,) bool: closed on a brick
+    poses: dict  # name -> (4, 4) key tool poses used
+
+    @property
+    def duration(self) -> float:
+        return float(self.t[-1])
+
+    def phase(self, name: str) -> Phase:
+        return next(p for p in self.phases if p.name == name)
+
+    def breakdown(self) -> dict[str, float]:
+        """Phase name -> duration [s]."""
+        return {p.name: p.duration for p in self.phases}
+
+
+def _lift(T: np.ndarray, dz: float) -> np.ndarray:
+    T = T.copy()
+    T[2, 3] += dz
+    return T
+
+
+def _flip(T: np.ndarray) -> np.ndarray:
+    """The same brick pose turned by pi about the vertical (tool n axis)."""
+    F = T.copy()
+    F[:3, 1] = -T[:3, 1]
+    F[:3, 2] = -T[:3, 2]
+    return F
+
+
+def _choose(arm: Arm, T: np.ndarray, params: CycleParams, lifts=()) -> np.ndarray:
+    """T or its flip, whichever is reachable (also lifted by ``lifts``) with the smaller |theta5|."""
+    cands = [T, _flip(T)] if params.symmetric_brick else [T]
+    best, best_cost, err = None, math.inf, None
+    for C in cands:
+        try:
+            q = arm.inverse(C)
+            for dz in lifts:
+                arm.inverse(_lift(C, dz))
+        except UnreachableError as exc:
+            err = exc
+            continue
+        if abs(q[4]) < best_cost:
+            best, best_cost = C, abs(q[4])
+    if best is None:
+        raise err  # type: ignore[misc]
+    return best
+
+
+def _mortar_poses(arm: Arm, params: CycleParams) -> tuple[np.ndarray, np.ndarray]:
+    x, y, z, yaw = params.mortar_station
+    h = 0.5 * params.mortar_pass_length
+    c, s = math.cos(yaw), math.sin(yaw)
+    A = arm.brick_tool_pose(x - h * c, y - h * s, z, yaw)
+    B = arm.brick_tool_pose(x + h * c, y + h * s, z, yaw)
+    if params.symmetric_brick:
+        try:
+            qa = arm.inverse(A)
+            arm.inverse(B)
+            keep = abs(qa[4]) <= math.pi / 2
+        except UnreachableError:
+            keep = False
+        if not keep:
+            A, B = _flip(A), _flip(B)
+    return A, B
+
+
+def _dwell(q: np.ndarray, duration: float, dt: float) -> JointTrajectory:
+    t = sample_times(duration, dt)
+    z = np.zeros((len(t), q.size))
+    return JointTrajectory(t, np.repeat(q[None], len(t), 0), z, z.copy(), kind="dwell")
+
+
+def brick_cycle(arm: Arm, pick_T, place_T, params: CycleParams = CycleParams(), start_q=None) -> BrickCycle:
+    """The whole joint trajectory of one brick from pick pose to place pose (tool poses (4, 4),
+    arm base frame, gripper vertical). ``start_q`` (5,): where the arm is when the cycle begins
+    (default: already above the pick). Raises UnreachableError / ProfileError."""
+    params.validate()
+    pick = _choose(arm, np.asarray(pick_T, dtype=float), params, (params.approach_height, params.retract_height))
+    place = _choose(arm, np.asarray(place_T, dtype=float), params,
+                    (params.approach_height, params.retract_height, params.settle_height))
+    lin = params.linear
+    slow = CartesianLimits(v=params.placement_speed, a=lin.a, j=lin.j, omega=lin.omega, alpha=lin.alpha, zeta=lin.zeta)
+    mortar = CartesianLimits(v=params.mortar_speed, a=lin.a, j=lin.j, omega=lin.omega, alpha=lin.alpha, zeta=lin.zeta)
+    poses = {
+        "pick_above": _lift(pick, params.approach_height), "pick": pick,
+        "pick_retract": _lift(pick, params.retract_height),
+        "place_above": _lift(place, params.approach_height),
+        "place_settle": _lift(place, params.settle_height), "place": place,
+        "place_retract": _lift(place, params.retract_height),
+    }
+    if params.mortar:
+        poses["mortar_start"], poses["mortar_end"] = _mortar_poses(arm, params)
+    sd, dt = params.support_dt, params.dt
+    parts: list[tuple[str, JointTrajectory]] = []
+    gripped: list[bool] = []
+
+    def joint(name: str, qa: np.ndarray, qb: np.ndarray, holding: bool) -> None:
+        s = params.transfer_speed
+        tr = ptp(qa, qb, arm.v_max * s, arm.a_max * s * s, arm.j_max * s ** 3,
+                 kind=params.transfer_profile, sync="phase", dt=dt)
+        parts.append((name, tr))
+        gripped.append(holding)
+
+    def line(name: str, Ta: np.ndarray, Tb: np.ndarray, limits: CartesianLimits, q0, holding: bool) -> np.ndarray:
+        mv = linear_move(arm, Ta, Tb, limits, method="ik", q0=q0, support_dt=sd, dt=dt)
+        parts.append((name, mv.trajectory))
+        gripped.append(holding)
+        return mv.trajectory.q[-1]
+
+    # theta1 and theta5 ranges are narrower than 2 pi, so every pose has one joint solution
+    q_pick_above = arm.inverse(poses["pick_above"])
+    if start_q is not None:
+        q_start = np.asarray(start_q, dtype=float)
+        q_pick_above = q_pick_above
+        joint("return", q_start, q_pick_above, False)
+    q = line("pick_approach", poses["pick_above"], pick, lin, q_pick_above, False)
+    parts.append(("grip", _dwell(q, params.grip_time, dt)))
+    gripped.append(True)
+    q = line("pick_retract", pick, poses["pick_retract"], lin, q, True)
+    if params.mortar:
+        q_ms = arm.inverse(poses["mortar_start"])
+        joint("transfer", q, q_ms, True)
+        q = line("mortar_pass", poses["mortar_start"], poses["mortar_end"], mortar, q_ms, True)
+    q_pa = arm.inverse(poses["place_above"])
+    joint("transfer_place" if params.mortar else "transfer", q, q_pa, True)
+    q = line("place_approach", poses["place_above"], poses["place_settle"], lin, q_pa, True)
+    if params.settle_height > 0:
+        q = line("placement", poses["place_settle"], place, slow, q, True)
+    parts.append(("release", _dwell(q, params.release_time, dt)))
+    gripped.append(False)
+    line("place_retract", place, poses["place_retract"], lin, q, False)
+
+    traj = concatenate([p for _, p in parts], dt, kind="brick_cycle")
+    phases, grip = [], np.zeros(len(traj.t), dtype=bool)
+    t0, i0 = 0.0, 0
+    for k, ((name, p), holding) in enumerate(zip(parts, gripped)):
+        t1 = t0 + p.duration
+        n = len(p) - (0 if k == 0 else 1)
+        grip[i0:i0 + n] = holding
+        i0 += n
+        phases.append(Phase(name, t0, t1, KINDS[name]))
+        t0 = t1
+    return BrickCycle(traj.t, traj.q, traj.qd, traj.qdd, tuple(phases), grip, poses)
+
+
+# ---------------------------------------------------------------------------- batch timing
+@dataclass(frozen=True, eq=False)
+class CycleTimes:
+    """Durations [s] of many brick cycles: ``duration`` (N,), ``phases`` name -> (N,),
+    ``ok`` (N,) reachable, ``reason`` per brick (None when ok)."""
+
+    duration: np.ndarray
+    phases: dict[str, np.ndarray]
+    ok: np.ndarray
+    reason: list
+
+    @property
+    def mean(self) -> float:
+        return float(np.mean(self.duration[self.ok])) if self.ok.any() else float("nan")
+
+
+def _line_durations(P0: np.ndarray, P1: np.ndarray, yaw0, yaw1, lim: CartesianLimits) -> np.ndarray:
+    """Duration of linear moves between brick poses (vertical gripper): (N,)."""
+    dist = np.linalg.norm(P1 - P0, axis=-1)
+    ang = np.abs(np.angle(np.exp(1j * (np.asarray(yaw1) - np.asarray(yaw0)))))
+    with np.errstate(divide="ignore"):
+        uv = np.minimum(np.where(dist > 0, lim.v / dist, np.inf), np.where(ang > 0, lim.omega / ang, np.inf))
+        ua = np.minimum(np.where(dist > 0, lim.a / dist, np.inf), np.where(ang > 0, lim.alpha / ang, np.inf))
+        uj = np.minimum(np.where(dist > 0, lim.j / dist, np.inf), np.where(ang > 0, lim.zeta / ang, np.inf))
+    moving = np.isfinite(uv)
+    T = rest_to_rest_duration(1.0, np.where(moving, uv, 1.0), np.where(moving, ua, 1.0), np.where(moving, uj, 1.0))
+    return np.where(moving, T, 0.0)
+
+
+def _joint_durations(qa: np.ndarray, qb: np.ndarray, arm: Arm, params: CycleParams) -> np.ndarray:
+    """Phase-synchronised PTP durations (N,) between joint rows."""
+    s = params.transfer_speed
+    d = np.abs(qb - qa)
+    v, a, j = arm.v_max * s, arm.a_max * s * s, arm.j_max * s ** 3
+    if params.transfer_profile == "trapezoid":
+        j = np.full(5, np.inf)
+    with np.errstate(divide="ignore"):
+        uv = np.min(np.where(d > 0, v / d, np.inf), axis=1)
+        ua = np.min(np.where(d > 0, a / d, np.inf), axis=1)
+        uj = np.min(np.where(d > 0, j / d, np.inf), axis=1)
+    moving = np.isfinite(uv)
+    T = rest_to_rest_duration(1.0, np.where(moving, uv, 1.0), np.where(moving, ua, 1.0),
+                              np.where(moving & np.isfinite(uj), uj, np.inf))
+    return np.where(np.max(d, axis=1) > 1e-12, T, 0.0)
+
+
+def _flip_batch(T: np.ndarray) -> np.ndarray:
+    F = T.copy()
+    F[:, :3, 1:3] *= -1.0
+    return F
+
+
+def _choose_batch(arm: Arm, T: np.ndarray, params: CycleParams, lifts) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Vectorised :func:`_choose`: (poses (N,4,4), q (N,5), ok (N,))."""
+    def reach(C):
+        q, ok = arm.inverse_batch(C)
+        for dz in lifts:
+            L = C.copy()
+            L[:, 2, 3] += dz
+            ok &= arm.inverse_batch(L)[1]
+        return q, ok
+    q, ok = reach(T)
+    if not params.symmetric_brick:
+        return T, q, ok
+    F = _flip_batch(T)
+    qf, okf = reach(F)
+    use_f = okf & (~ok | (np.abs(qf[:, 4]) < np.abs(q[:, 4])))
+    return np.where(use_f[:, None, None], F, T), np.where(use_f[:, None], qf, q), ok | okf
+
+
+def cycle_times(arm: Arm, pick_T, place_T, params: CycleParams = CycleParams(), start_q=None,
+                chain: bool = False) -> CycleTimes:
+    """Durations and phase breakdown of N brick cycles at once (no trajectory sampling).
+
+    pick_T, place_T: (N, 4, 4) tool poses. ``start_q`` (5,) adds the ``return`` phase from it
+    to the first pick; with ``chain`` every later cycle returns from the previous cycle's end
+    (bricks laid in sequence). Agrees with :func:`brick_cycle`'s phases to the servo period
+    (the sampled trajectory rounds each phase up to whole periods) as long as no linear move
+    has to be slowed for the joint limits (cycle_times does not check that).
+    """
+    params.validate()
+    pick_T = np.asarray(pick_T, dtype=float).reshape(-1, 4, 4)
+    place_T = np.asarray(place_T, dtype=float).reshape(-1, 4, 4)
+    N = pick_T.shape[0]
+    ah, rh, sh = params.approach_height, params.retract_height, params.settle_height
+    pick, q_pick, ok_p = _choose_batch(arm, pick_T, params, (ah, rh))
+    place, q_place, ok_l = _choose_batch(arm, place_T, params, (ah, rh, sh))
+    ok = ok_p & ok_l
+    lin = params.linear
+    slow = CartesianLimits(v=params.placement_speed, a=lin.a, j=lin.j, omega=lin.omega, alpha=lin.alpha, zeta=lin.zeta)
+    zero = np.zeros(N)
+    vert = lambda h: _line_durations(np.zeros((1, 3)), np.array([[0.0, 0.0, h]]), 0.0, 0.0, lin)[0]  # noqa: E731
+    ph: dict[str, np.ndarray] = {}
+
+    def lifted(T, dz):
+        L = T.copy()
+        L[:, 2, 3] += dz
+        return L
+
+    q_pick_above, _ = arm.inverse_batch(lifted(pick, ah))
+    q_pick_retract, _ = arm.inverse_batch(lifted(pick, rh))
+    q_place_above, _ = arm.inverse_batch(lifted(place, ah))
+    q_place_retract, _ = arm.inverse_batch(lifted(place, rh))
+    if start_q is not None or chain:
+        prev = np.empty((N, 5))
+        prev[0] = np.asarray(start_q, dtype=float) if start_q is not None else q_pick_above[0]
+        if chain and N > 1:
+            prev[1:] = q_place_retract[:-1]
+        elif N > 1:
+            prev[1:] = prev[0]
+        ph["return"] = _joint_durations(prev, q_pick_above, arm, params)
+    ph["pick_approach"] = np.full(N, vert(ah))
+    ph["grip"] = np.full(N, params.grip_time)
+    ph["pick_retract"] = np.full(N, vert(rh))
+    if params.mortar:
+        A, B = _mortar_poses(arm, params)
+        qa, qb = arm.inverse(A), arm.inverse(B)
+        ph["transfer"] = _joint_durations(q_pick_retract, np.repeat(qa[None], N, 0), arm, params)
+        ya = math.atan2(-A[1, 2], -A[0, 2])
+        mort = CartesianLimits(v=params.mortar_speed, a=lin.a, j=lin.j, omega=lin.omega, alpha=lin.alpha, zeta=lin.zeta)
+        ph["mortar_pass"] = np.full(N, _line_durations(A[None, :3, 3], B[None, :3, 3], ya, ya, mort)[0])
+        ph["transfer_place"] = _joint_durations(np.repeat(qb[None], N, 0), q_place_above, arm, params)
+    else:
+        ph["transfer"] = _joint_durations(q_pick_retract, q_place_above, arm, params)
+    ph["place_approach"] = np.full(N, vert(ah - sh))
+    if sh > 0:
+        ph["placement"] = np.full(N, _line_durations(np.zeros((1, 3)), np.array([[0.0, 0.0, sh]]), 0.0, 0.0, slow)[0])
+    ph["release"] = np.full(N, params.release_time)
+    ph["place_retract"] = np.full(N, vert(rh))
+    ph = {k: np.where(ok, v, np.nan) for k, v in ph.items() if k in PHASES}
+    total = np.sum(np.stack(list(ph.values())), axis=0) if ph else zero
+    reasons: list = [None] * N
+    for i in np.flatnonzero(~ok)[:1000]:
+        for T in (pick_T[i], place_T[i]):
+            for C in (T, _lift(T, ah), _lift(T, rh)):
+                r = arm.unreachable_reason(C)
+                if r and (not params.symmetric_brick or arm.unreachable_reason(_flip(C))):
+                    reasons[i] = r
+                    break
+            if reasons[i]:
+                break
+        reasons[i] = reasons[i] or "outside_reach"
+    return CycleTimes(total, ph, ok, reasons)
