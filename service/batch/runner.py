@@ -1,24 +1,26 @@
-"""Run site points in parallel and write their results; one failing site never stops the others.
+"""Run site points through the service's job function and engines; one failing site never
+stops the others.
 
-Each point runs :func:`run_point` (plan, then simulate, then the report) in a worker process of
-the chosen engine. A point's folder holds ``result.json`` once it has finished (written
-atomically), so a re-run skips it unless ``force``; a failed point leaves ``error.json`` and is
-retried on the next run.
+Each plan of each site point becomes a job row (kind ``simulate``, or ``plan`` when the point's
+options say ``simulate: false``) in a job database, run by ``service.jobs.runner.run_job`` on
+the chosen engine: ``local`` (the service's process pool, on this machine, with a private
+SQLite database under the output folder) or ``celery`` (the service's Celery workers, which
+must share ``DATABASE_URL`` and the broker; so a batch spreads over machines). The parent
+polls the rows, draws progress, and when all jobs of a point have ended writes the point's
+``result.json`` (atomically) and ``report.html``. A finished point is skipped on the next run
+unless ``force``; a failed one leaves ``error.json`` and is retried.
 """
 from __future__ import annotations
 
 import json
 import logging
 import os
-import resource
-import signal
 import time
-import traceback
-from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from dataclasses import dataclass, field
-from multiprocessing import get_context
 from pathlib import Path
 from typing import Any, Callable
+
+from sqlalchemy import select
 
 from motion.errors import WallbuilderError
 from service.batch.site import SitePoint
@@ -26,7 +28,15 @@ from service.batch.site import SitePoint
 log = logging.getLogger(__name__)
 
 RESULT_SCHEMA = "wallbuilder/batch-result@1"
+BATCH_TENANT = "batch"
+POLL_S = 0.25  # [s] between polls of the job rows
 ProgressEvent = tuple[str, str, int, int]  # (point key, stage, done, total)
+
+
+class BatchEngineError(WallbuilderError):
+    """The chosen engine cannot run the batch (broker down, database not shared, ...)."""
+
+    code = "batch_engine_unavailable"
 
 
 @dataclass
@@ -34,20 +44,23 @@ class PointOutcome:
     """What one point ended with: the summary row, or the error that stopped it."""
 
     key: str
-    status: str  # succeeded | failed | skipped
+    status: str  # succeeded | failed
     row: dict[str, Any] = field(default_factory=dict)
     error: dict[str, Any] | None = None
+
+
+@dataclass
+class BatchRun:
+    """The outcomes of a run, and whether Ctrl-C cut it short."""
+
+    outcomes: dict[str, PointOutcome] = field(default_factory=dict)
+    interrupted: bool = False
 
 
 def _write_json_atomic(path: Path, doc: Any) -> None:
     tmp = path.with_suffix(path.suffix + ".tmp")
     tmp.write_text(json.dumps(doc, indent=1, default=float), encoding="utf-8")
     os.replace(tmp, path)
-
-
-def _peak_rss_mb() -> float:
-    """Peak resident set size of this process so far [MiB] (Linux reports KiB)."""
-    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
 
 def point_dir(out_dir: Path, point: SitePoint) -> Path:
@@ -58,119 +71,205 @@ def is_finished(out_dir: Path, point: SitePoint) -> bool:
     return (point_dir(out_dir, point) / "result.json").is_file()
 
 
-def run_point(point: SitePoint, out_dir: Path, progress: Callable[[str, int, int], None] | None = None) -> dict:
-    """Plan and simulate every plan of one site point; write result.json and report.html.
+def job_request(point: SitePoint) -> tuple[str, dict[str, Any]]:
+    """The job kind and options of a point (the simulation's options, as the API takes them)."""
+    o = point.options
+    if not o.simulate:
+        return "plan", {}
+    options: dict[str, Any] = {"drive": o.drive, "profile": o.profile, "speed_scale": o.speed_scale,
+                               "range_noise_mm": o.range_noise_mm, "bearing_noise_deg": o.bearing_noise_deg,
+                               "seed": o.seed}
+    if o.max_bricks is not None:
+        options["max_bricks"] = o.max_bricks
+    return "simulate", options
 
-    Returns the summary row. Raises :class:`WallbuilderError` for expected failures.
-    """
-    from service.batch.pipeline import execute_point
+
+# --- what a point is made of --------------------------------------------------------------
+
+@dataclass
+class _PointJobs:
+    point: SitePoint
+    entries: list[dict[str, Any]]  # per plan: file, name, warnings, walls, reflectors
+    job_ids: list[str]
+    t0: float = field(default_factory=time.perf_counter)
+
+
+def _plan_entry(path: Path, catalog) -> tuple[dict[str, Any], dict[str, Any]]:
+    """Read and validate one plan file: ``(document, report entry)``. Raises WallbuilderError."""
+    from kbts.importers import read_plan_file
+    from kbts.spec import check_plan, parse_plan
+
+    imported = read_plan_file(path)
+    plan = parse_plan(imported.plan)
+    check_plan(plan, catalog)
+    walls = []
+    for w in plan.walls:
+        brick = catalog.brick(w.brick)
+        walls.append({"id": w.id, "start": [float(w.start[0]), float(w.start[1])],
+                      "end": [float(w.end[0]), float(w.end[1])], "thickness": float(w.thickness),
+                      "height": float(w.height), "base_z": float(w.base_z),
+                      "course_height": float(brick.height + w.bed_joint)})
+    reflectors = [[float(c) for c in r] for r in (plan.site.reflectors or [])] if plan.site else []
+    entry = {"plan": path.name, "name": plan.name, "import_warnings": list(imported.warnings),
+             "walls": walls, "reflectors": reflectors}
+    return imported.plan, entry
+
+
+def _failed(point: SitePoint, out_dir: Path, error: dict[str, Any]) -> PointOutcome:
+    folder = point_dir(out_dir, point)
+    folder.mkdir(parents=True, exist_ok=True)
+    _write_json_atomic(folder / "error.json", {"site": point.name, "key": point.key, "error": error})
+    return PointOutcome(point.key, "failed", row={"site": point.name, "key": point.key, "status": "failed",
+                                                   **{f"sweep.{k}": v for k, v in point.sweep}}, error=error)
+
+
+def _finish_point(pj: _PointJobs, jobs: dict[str, Any], results: dict[str, dict], out_dir: Path) -> PointOutcome:
+    """All jobs of a point ended: write its result and report, or its error."""
     from service.batch.report import write_report
     from service.batch.summary import site_kpis, summary_row
 
+    point = pj.point
+    for jid in pj.job_ids:
+        job = jobs[jid]
+        if job.state != "succeeded":
+            err = dict(job.error or {"code": job.state, "message": f"job {jid} ended {job.state}", "path": None})
+            err["message"] = f"{pj.entries[pj.job_ids.index(jid)]['plan']}: {err.get('message')}"
+            return _failed(point, out_dir, err)
+    plans = []
+    workers = []
+    for entry, jid in zip(pj.entries, pj.job_ids):
+        res = results[jid]
+        plans.append({**entry, "job": jid, "plan_output": res.get("plan"), "simulation": res.get("simulation")})
+        if res.get("worker"):
+            workers.append(res["worker"])
+    result = {
+        "schema": RESULT_SCHEMA, "site": point.name, "key": point.key, "site_file": str(point.site_path),
+        "options": point.options.model_dump(), "sweep": dict(point.sweep), "plans": plans,
+        "wall_time_s": time.perf_counter() - pj.t0,
+        "worker": max(workers, key=lambda w: w.get("peak_rss_mb") or 0.0) if workers else None,
+    }
+    result["kpis"] = site_kpis(result)
     folder = point_dir(out_dir, point)
     folder.mkdir(parents=True, exist_ok=True)
     (folder / "error.json").unlink(missing_ok=True)
-    t0 = time.perf_counter()
-    result = execute_point(point, progress=progress)
-    result["wall_time_s"] = time.perf_counter() - t0
-    result["worker"] = {"pid": os.getpid(), "peak_rss_mb": _peak_rss_mb()}
-    result["kpis"] = site_kpis(result)
     write_report(result, folder / "report.html")
     _write_json_atomic(folder / "result.json", result)
-    return summary_row(result)
+    return PointOutcome(point.key, "succeeded", row=summary_row(result))
 
 
-# --- worker-process side -------------------------------------------------------------------
+# --- the engines ------------------------------------------------------------------------------
 
-_QUEUE = None
+def _make_engine(name: str, database_url: str, workers: int):
+    from service.settings import get_settings
 
+    settings = get_settings()
+    if name == "local":
+        from service.jobs.local import LocalEngine
 
-def _worker_init(queue) -> None:
-    """Workers ignore Ctrl-C: the parent decides what stops (and terminates them)."""
-    global _QUEUE
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    _QUEUE = queue
-    logging.basicConfig(level=logging.WARNING)
+        return LocalEngine(database_url, workers)
+    from service.jobs.celery_engine import CeleryEngine
 
-
-def _worker_run(point: SitePoint, out_dir: str) -> PointOutcome:
-    def progress(stage: str, done: int, total: int) -> None:
-        if _QUEUE is not None:
-            _QUEUE.put((point.key, stage, int(done), int(total)))
-
-    folder = point_dir(Path(out_dir), point)
-    try:
-        row = run_point(point, Path(out_dir), progress)
-        return PointOutcome(point.key, "succeeded", row=row)
-    except WallbuilderError as exc:
-        error = exc.to_dict()
-    except Exception as exc:  # a bug in one site is reported in the summary, not fatal to the batch
-        log.exception("site %s crashed", point.key)
-        error = {"code": "internal_error", "message": f"{type(exc).__name__}: {exc}", "path": None,
-                 "traceback": traceback.format_exc()}
-    folder.mkdir(parents=True, exist_ok=True)
-    _write_json_atomic(folder / "error.json", {"site": point.name, "key": point.key, "error": error})
-    return PointOutcome(point.key, "failed", row={"site": point.name, "key": point.key,
-                                                   "status": "failed", **dict(point.sweep)}, error=error)
+    engine = CeleryEngine(settings.broker_url, settings.celery_queue, database_url)
+    if not engine.ping():
+        raise BatchEngineError(f"celery engine: the broker at {settings.broker_url.split('@')[-1]} does not answer; "
+                               "start it, or use --engine local")
+    return engine
 
 
-# --- parent side ---------------------------------------------------------------------------
+def batch_database(engine: str, out_dir: Path) -> str:
+    """The job database: a private SQLite file for ``local``; the shared ``DATABASE_URL`` for
+    ``celery`` (its workers read the jobs from there)."""
+    from service.settings import get_settings
 
-@dataclass
-class BatchRun:
-    """The parent's view of a running batch (what the CLI draws)."""
-
-    outcomes: dict[str, PointOutcome] = field(default_factory=dict)
-    interrupted: bool = False
+    if engine == "local":
+        return f"sqlite:///{Path(out_dir).resolve() / 'batch-jobs.db'}"
+    return get_settings().database_url
 
 
-def run_local(points: list[SitePoint], out_dir: Path, workers: int,
+def run_batch(points: list[SitePoint], out_dir: Path, *, engine: str = "local", workers: int = 0,
               on_event: Callable[[ProgressEvent], None] | None = None,
               on_done: Callable[[PointOutcome], None] | None = None) -> BatchRun:
-    """Run points on ``workers`` local processes. Ctrl-C terminates the running points cleanly:
-    what finished stays, and the interrupted ones simply have no result.json."""
-    ctx = get_context("forkserver")
-    ctx.set_forkserver_preload(["numpy", "service.batch.pipeline"])
-    manager = ctx.Manager()
-    queue = manager.Queue()
-    run = BatchRun()
-    pool = ProcessPoolExecutor(max_workers=max(1, workers), mp_context=ctx,
-                               initializer=_worker_init, initargs=(queue,))
-    futures: dict[Future, SitePoint] = {pool.submit(_worker_run, p, str(out_dir)): p for p in points}
+    """Run ``points`` on ``engine``; calls ``on_event`` with progress and ``on_done`` per point.
 
-    def drain() -> None:
-        while True:
-            try:
-                event = queue.get_nowait()
-            except Exception:
-                return
-            if on_event is not None:
-                on_event(event)
+    Ctrl-C (KeyboardInterrupt) cancels the jobs still running and returns with
+    ``interrupted``: what finished stays written.
+    """
+    from kbts.catalog import load_catalog, seed_database
+    from service import crud
+    from service.db import session_scope
+    from service.migrate import upgrade
+    from service.models import Job
 
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    url = batch_database(engine, out_dir)
     try:
-        pending = set(futures)
-        while pending:
-            done, pending = wait(pending, timeout=0.1, return_when=FIRST_COMPLETED)
-            drain()
-            for fut in done:
-                point = futures[fut]
-                try:
-                    outcome = fut.result()
-                except Exception as exc:  # the worker process itself died (OOM kill, segfault)
-                    outcome = PointOutcome(point.key, "failed", row={"site": point.name, "key": point.key,
-                                                                      "status": "failed", **dict(point.sweep)},
-                                           error={"code": "worker_died", "message": repr(exc), "path": None})
-                run.outcomes[point.key] = outcome
-                if on_done is not None:
-                    on_done(outcome)
-        drain()
+        upgrade(url)
+        if engine == "local":
+            seed_database(url)
+        catalog = load_catalog(url)
+    except WallbuilderError:
+        raise
+    except Exception as exc:
+        raise BatchEngineError(f"job database {url.split('@')[-1]} is not usable: {exc}") from exc
+    run = BatchRun()
+
+    def done(outcome: PointOutcome) -> None:
+        run.outcomes[outcome.key] = outcome
+        if on_done is not None:
+            on_done(outcome)
+
+    runner = _make_engine(engine, url, workers)
+    runner.start()
+    active: list[_PointJobs] = []
+    try:
+        with session_scope(url) as s:
+            tenant_id = crud.get_or_create_tenant(s, BATCH_TENANT).id
+        kind_opts = {}
+        for point in points:
+            try:
+                docs, entries = zip(*[_plan_entry(p, catalog) for p in point.plans])
+            except WallbuilderError as exc:
+                done(_failed(point, out_dir, exc.to_dict()))
+                continue
+            kind, options = job_request(point)
+            kind_opts[point.key] = (kind, options)
+            ids = []
+            with session_scope(url) as s:
+                for doc, entry in zip(docs, entries):
+                    plan = crud.create_plan(s, tenant_id, document=doc, name=entry["name"][:200], summary={},
+                                            source_format="json", filename=entry["plan"],
+                                            warnings=entry["import_warnings"])
+                    job, _ = crud.create_job(s, tenant_id, plan_id=plan.id, kind=kind, options=options,
+                                             engine=engine)
+                    ids.append(job.id)
+            for jid in ids:  # rows are committed before they are queued
+                runner.submit(jid)
+            active.append(_PointJobs(point, list(entries), ids))
+        while active:
+            time.sleep(POLL_S)
+            ids = [j for pj in active for j in pj.job_ids]
+            with session_scope(url) as s:
+                rows = {j.id: j for j in s.scalars(select(Job).where(Job.id.in_(ids))).all()}
+                for pj in list(active):
+                    jobs = [rows[j] for j in pj.job_ids]
+                    if on_event is not None:
+                        frac = sum(j.progress or 0.0 for j in jobs) / len(jobs)
+                        stage = next((j.stage for j in jobs if j.state == "running"), None) or jobs[-1].state
+                        on_event((pj.point.key, stage or "", int(frac * 1000), 1000))
+                    if all(j.state in ("succeeded", "failed", "cancelled") for j in jobs):
+                        results = {j.id: crud.get_result(s, tenant_id, j.id) for j in jobs if j.state == "succeeded"}
+                        done(_finish_point(pj, {j.id: j for j in jobs}, results, out_dir))
+                        active.remove(pj)
     except KeyboardInterrupt:
         run.interrupted = True
-        for proc in list(getattr(pool, "_processes", {}).values()):
-            proc.terminate()
-        pool.shutdown(wait=False, cancel_futures=True)
-        manager.shutdown()
-        return run
-    pool.shutdown(wait=True)
-    manager.shutdown()
+        with session_scope(url) as s:
+            for pj in active:
+                for jid in pj.job_ids:
+                    try:
+                        crud.cancel_job(s, tenant_id, jid)
+                    except WallbuilderError:
+                        pass
+    finally:
+        runner.shutdown(timeout=5.0 if not run.interrupted else 1.0)
     return run

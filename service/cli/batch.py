@@ -15,7 +15,6 @@ from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
-from motion.errors import WallbuilderError
 
 
 def _summary_table(rows: list[dict]) -> Table:
@@ -49,7 +48,7 @@ def register(app: typer.Typer) -> None:
         force: bool = typer.Option(False, "--force", help="re-run sites already finished in --out"),
     ) -> None:
         """Plan and simulate whole building sites in parallel, with reports and a summary."""
-        from service.batch.runner import is_finished, run_local
+        from service.batch.runner import BatchEngineError, BatchRun, is_finished, run_batch
         from service.batch.site import SiteError, expand, parse_sweep
         from service.batch.summary import write_summary, write_sweep_plot
 
@@ -103,22 +102,19 @@ def register(app: typer.Typer) -> None:
                     bar.console.print(f"[red]{outcome.key} failed:[/] {outcome.error.get('message')}")
                 rows[outcome.key] = row
 
-            if engine == "local":
-                run = run_local(todo, out, n_workers, on_event=on_event, on_done=on_done)
-            else:
-                from service.batch.celery_engine import run_celery
-
-                try:
-                    run = run_celery(todo, out, on_event=on_event, on_done=on_done)
-                except WallbuilderError as exc:
-                    console.print(f"[red]error:[/] {exc}")
-                    raise typer.Exit(2)
+            try:
+                run = (run_batch(todo, out, engine=engine, workers=min(n_workers, len(todo)), on_event=on_event,
+                                 on_done=on_done) if todo else BatchRun())
+            except BatchEngineError as exc:
+                console.print(f"[red]error:[/] {exc}")
+                raise typer.Exit(2)
         write_summary(list(rows.values()), out)
         if sweep:
             write_sweep_plot(list(rows.values()), out)
         console.print(_summary_table(list(rows.values())))
         console.print(f"results in {out}/ (summary.json, summary.csv)")
-        if run_interrupted := (todo and run.interrupted):
+        run_interrupted = bool(todo) and run.interrupted
+        if run_interrupted:
             console.print("[yellow]interrupted:[/] finished sites are kept; run again to resume")
         failed = [r for r in rows.values() if r.get("status") == "failed"]
         raise typer.Exit(1 if failed or run_interrupted else 0)
