@@ -1,0 +1,158 @@
+"""Filling one course segment with bricks, and repairing the few places where the bond breaks.
+
+A segment is a stretch ``[a, b]`` of one course (along the run, [m]) between wall ends,
+openings, lintels and junctions. It is first filled from the bond's joint grid
+(:func:`kbts.bond.grid_joints`): every grid joint strictly inside becomes a head joint, so the
+pieces are whole units except at the ends, which are cut to fit. Then :func:`repair` fixes what
+the grid cannot guarantee:
+
+- pieces shorter than the minimum cut (or longer than a brick) at segment ends;
+- head joints closer than ``q`` (a quarter brick) to a perpend of the course below or a fixed
+  joint of the course above (near junctions, lintel ends and off-module lengths).
+
+A repair re-splits a small window of adjacent pieces into n pieces by dynamic programming on a
+0.5 mm lattice of joint positions (Viterbi over joints: each joint must keep ``q`` from every
+forbidden position, each piece must lie within its length bounds; among the feasible splits the
+one with the largest clearance from forbidden positions and the longest pieces wins). No library
+does this masonry-specific search, hence our own; it only runs at the handful of places where
+the grid fails, so the grid fill (numpy) dominates the cost.
+"""
+from __future__ import annotations
+
+import numpy as np
+from numpy.lib.stride_tricks import sliding_window_view
+
+from kbts.bond import CoursePattern, grid_joints
+
+EPS = 1e-7  # [m]
+RES = 5e-4  # 0.5 mm lattice for repairs [m]
+W_LENGTH = 0.01  # preference for long pieces vs clearance in the repair score [m per full piece]
+
+
+def fill_segment(a: float, b: float, pattern: CoursePattern, g0: float, j: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Pieces (starts, ends, element index) of ``[a, b]`` from the grid [m]."""
+    p = pattern.period
+    g, el = grid_joints(pattern, g0, a - p - j, b + p + j)
+    inside = (g - j / 2 > a + EPS) & (g + j / 2 < b - EPS)
+    gi = g[inside]
+    starts = np.concatenate(([a], gi + j / 2))
+    ends = np.concatenate((gi - j / 2, [b]))
+    mids = (starts + ends) / 2
+    k = np.clip(np.searchsorted(g, mids) - 1, 0, len(g) - 1)
+    return starts, ends, el[k]
+
+
+def _dist(x: np.ndarray, forb: np.ndarray) -> np.ndarray:
+    if len(forb) == 0:
+        return np.full(x.shape, np.inf)
+    i = np.searchsorted(forb, x)
+    left = forb[np.clip(i - 1, 0, len(forb) - 1)]
+    right = forb[np.clip(i, 0, len(forb) - 1)]
+    return np.minimum(np.abs(x - left), np.abs(right - x))
+
+
+def resplit(x0: float, x1: float, n: int, pmin: float, pmax: float, j: float,
+            forb: np.ndarray, q: float) -> np.ndarray | None:
+    """Joint centres (n-1,) that split ``[x0, x1]`` into n pieces of length in [pmin, pmax],
+    each joint at least ``q`` from every ``forb`` position (sorted) [m]; None if impossible."""
+    total = x1 - x0
+    if n == 1:
+        return np.empty(0) if pmin - EPS <= total <= pmax + EPS else None
+    if total < n * pmin + (n - 1) * j - EPS or total > n * pmax + (n - 1) * j + EPS:
+        return None
+    lo_x = x0 + pmin + j / 2
+    hi_x = x1 - pmin - j / 2
+    if hi_x < lo_x - EPS:
+        return None
+    m = int(np.floor((hi_x - lo_x) / RES + 1e-6)) + 1
+    X = lo_x + RES * np.arange(m)
+    d = _dist(X, forb)
+    score = np.where(d >= q - EPS, np.minimum(d, q + 0.02), -np.inf)
+    lo_k = int(np.ceil((pmin + j) / RES - 1e-6))
+    hi_k = int(np.floor((pmax + j) / RES + 1e-6))
+    if hi_k < lo_k:
+        return None
+    # V[i][x]: best score of joints 1..i with joint i at X[x]
+    first_len = X - j / 2 - x0
+    V = np.where(first_len <= pmax + EPS, score + W_LENGTH * first_len / pmax, -np.inf)
+    back = []
+    offs = np.arange(lo_k, hi_k + 1)
+    bonus = W_LENGTH * (offs * RES - j) / pmax
+    for _ in range(n - 2):
+        padded = np.concatenate((np.full(hi_k, -np.inf), V))
+        # candidate predecessor of x at x - off: padded index x + hi_k - off
+        win = sliding_window_view(padded, hi_k - lo_k + 1)[: m]  # win[x, t] = padded[x + t]
+        # t = hi_k - off  -> off = hi_k - t
+        cand = win[:, ::-1] + bonus[None, :]  # column i <-> off = lo_k + i
+        best = np.argmax(cand, axis=1)
+        val = cand[np.arange(m), best]
+        back.append(np.arange(m) - offs[best])
+        V = score + val
+    last_len = x1 - (X + j / 2)
+    final = np.where((last_len >= pmin - EPS) & (last_len <= pmax + EPS), V + W_LENGTH * last_len / pmax, -np.inf)
+    x = int(np.argmax(final))
+    if not np.isfinite(final[x]):
+        return None
+    out = [x]
+    for bk in reversed(back):
+        x = int(bk[x])
+        out.append(x)
+    return X[np.array(out[::-1])]
+
+
+def violations(starts, ends, elems, bounds, forb, q, j) -> list[tuple[int, int]]:
+    """Windows (first piece, last piece) that break a rule: a piece out of its length bounds
+    (``bounds[elem] = (pmin, pmax)``) or a joint within ``q`` of a forbidden position."""
+    out = []
+    lens = ends - starts
+    pmin = np.array([bounds[e][0] for e in elems])
+    pmax = np.array([bounds[e][1] for e in elems])
+    bad = np.flatnonzero((lens < pmin - EPS) | (lens > pmax + EPS))
+    out.extend((int(i), int(i)) for i in bad)
+    if q > 0 and len(starts) > 1 and len(forb):
+        y = (ends[:-1] + starts[1:]) / 2
+        badj = np.flatnonzero(_dist(y, forb) < q - EPS)
+        out.extend((int(i), int(i) + 1) for i in badj)
+    return sorted(out)
+
+
+GROWTH = ((0, 0), (0, 1), (1, 0), (1, 1), (0, 2), (2, 0), (2, 2), (3, 3))
+
+
+def repair(starts, ends, elems, bounds, repair_elem, forb, q, j, max_iter: int = 64):
+    """Fix :func:`violations` by re-splitting windows (see the module docstring).
+
+    Returns (starts, ends, elems, unresolved) with ``unresolved`` the positions [m] of rule
+    breaks that no window could fix."""
+    unresolved: list[float] = []
+    pmin, pmax = bounds[repair_elem]
+    skip_upto = -np.inf
+    for _ in range(max_iter):
+        viol = [v for v in violations(starts, ends, elems, bounds, forb, q, j) if starts[v[0]] > skip_upto]
+        if not viol:
+            break
+        i0, i1 = viol[0]
+        npieces = len(starts)
+        done = False
+        for gl, gr in GROWTH:
+            w0, w1 = max(0, i0 - gl), min(npieces - 1, i1 + gr)
+            wcount = w1 - w0 + 1
+            for n in (wcount, wcount + 1, wcount - 1, wcount + 2):
+                if n < 1:
+                    continue
+                ys = resplit(starts[w0], ends[w1], n, pmin, pmax, j, forb, q)
+                if ys is None:
+                    continue
+                ns = np.concatenate(([starts[w0]], ys + j / 2))
+                ne = np.concatenate((ys - j / 2, [ends[w1]]))
+                starts = np.concatenate((starts[:w0], ns, starts[w1 + 1:]))
+                ends = np.concatenate((ends[:w0], ne, ends[w1 + 1:]))
+                elems = np.concatenate((elems[:w0], np.full(n, repair_elem, dtype=elems.dtype), elems[w1 + 1:]))
+                done = True
+                break
+            if done:
+                break
+        if not done:
+            unresolved.append(float(starts[i0]))
+            skip_upto = float(starts[i0])
+    return starts, ends, elems, unresolved

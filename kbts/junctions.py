@@ -1,0 +1,309 @@
+"""Wall junctions: straight continuations, corners and T-junctions, found from the geometry.
+
+Walls are centre lines (``start`` -> ``end``) with a thickness. Where walls share an end point
+(within :data:`TOL_NODE`) they are joined:
+
+- two collinear walls form one **run**: the layout engine lays a run as one wall, so the bond
+  carries on across the shared point (the bricks tooth into each other; each brick belongs to
+  the wall that holds its centre);
+- two perpendicular run ends form a **corner**: course by course one run passes through to the
+  other's outer face while the other stops one head joint short of its inner face, and the roles
+  swap in the next course;
+- a run end meeting another run's interior (at a shared point of two collinear walls, or on a
+  wall's centre line) perpendicularly forms a **T-junction**: in alternate courses the stem
+  passes through the other wall (which leaves a gap for it) or stops at its face.
+
+Anything else (oblique junctions, four walls at a point) is refused with a
+:class:`kbts.errors.LayoutError` naming the wall. Frames: site frame, x, y on the floor [m].
+A run's coordinate ``s`` runs along its axis ``u`` from ``origin`` [m]; ``n`` is the left normal.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from kbts.errors import LayoutError
+
+TOL_NODE = 1e-3  # 1 mm: end points closer than this are one junction [m]
+TOL_ANGLE = 2e-3  # |cos| below this is perpendicular, above 1 - this is collinear [-]
+
+
+@dataclass(frozen=True)
+class WallGeom:
+    """What junction finding needs of a wall. start, end, thickness [m]; key: walls with equal
+    keys may be laid as one run; course_key: walls with equal course keys may be bonded."""
+
+    index: int
+    id: str
+    start: tuple[float, float]
+    end: tuple[float, float]
+    thickness: float
+    key: tuple
+    course_key: tuple
+
+
+@dataclass(frozen=True)
+class RunWall:
+    """A wall inside a run: plan index, its interval [s0, s1] in run coordinates [m], and
+    whether it points against the run's axis."""
+
+    index: int
+    s0: float
+    s1: float
+    reversed: bool
+
+
+@dataclass
+class RunEnd:
+    """How a run ends. kind: "free", "corner" (partner run's end meets it at a right angle) or
+    "stem" (it ends against the partner run's side). through_odd: the run passes through the
+    junction in odd courses (and stops short in even ones) when True, else the reverse.
+    partner_thickness [m]."""
+
+    kind: str = "free"
+    partner: int | None = None
+    partner_thickness: float = 0.0
+    through_odd: bool = True
+
+
+@dataclass
+class Tee:
+    """A stem run meeting this run's side at run coordinate ``s`` [m]. The stem passes through
+    this run in odd courses when ``stem_through_odd``."""
+
+    s: float
+    stem: int
+    stem_thickness: float
+    stem_through_odd: bool
+
+
+@dataclass
+class Run:
+    """Collinear walls laid as one: axis origin (2,), unit direction u (2,), length [m]."""
+
+    walls: list[RunWall]
+    origin: np.ndarray
+    u: np.ndarray
+    length: float
+    thickness: float
+    ends: list[RunEnd] = field(default_factory=lambda: [RunEnd(), RunEnd()])
+    tees: list[Tee] = field(default_factory=list)
+
+    @property
+    def n(self) -> np.ndarray:
+        return np.array([-self.u[1], self.u[0]])
+
+    @property
+    def yaw(self) -> float:
+        return float(np.arctan2(self.u[1], self.u[0]))
+
+    def partners(self) -> set[int]:
+        out = {e.partner for e in self.ends if e.partner is not None}
+        out.update(t.stem for t in self.tees)
+        return out
+
+
+@dataclass
+class Junctions:
+    """Runs of a plan and the run of each wall (``wall_run[i]``)."""
+
+    runs: list[Run]
+    wall_run: list[int]
+
+    def partners(self, r: int) -> set[int]:
+        """Runs bonded to run r (corner partners, stems, and runs it is a stem of)."""
+        out = set(self.runs[r].partners())
+        for q, run in enumerate(self.runs):
+            if r in run.partners():
+                out.add(q)
+        out.discard(r)
+        return out
+
+
+def _unit(w: WallGeom) -> np.ndarray:
+    d = np.subtract(w.end, w.start)
+    return d / np.linalg.norm(d)
+
+
+def find_junctions(walls: list[WallGeom]) -> Junctions:
+    """Group walls into runs and classify every junction (see the module docstring)."""
+    n = len(walls)
+    pts = np.array([[w.start, w.end] for w in walls], dtype=float).reshape(2 * n, 2)
+    # leaving direction of each wall end: from the end point into the wall [-]
+    dirs = np.array([[_unit(w), -_unit(w)] for w in walls]).reshape(2 * n, 2)
+    node = -np.ones(2 * n, dtype=int)
+    nodes: list[list[int]] = []
+    for a in range(2 * n):
+        if node[a] >= 0:
+            continue
+        close = np.flatnonzero(np.linalg.norm(pts - pts[a], axis=1) < TOL_NODE)
+        for b in close:
+            if node[b] < 0:
+                node[b] = len(nodes)
+        nodes.append([int(b) for b in close if node[b] == len(nodes)])
+
+    def path(end: int) -> str:
+        return f"walls[{walls[end // 2].index}].{'start' if end % 2 == 0 else 'end'}"
+
+    # collinear continuations: next_end[end] = the other wall's end at the same point
+    cont = -np.ones(2 * n, dtype=int)
+    for members in nodes:
+        for ia, a in enumerate(members):
+            for b in members[ia + 1:]:
+                if a // 2 == b // 2:
+                    continue
+                if float(dirs[a] @ dirs[b]) < -1 + TOL_ANGLE and cont[a] < 0 and cont[b] < 0:
+                    wa, wb = walls[a // 2], walls[b // 2]
+                    if wa.key != wb.key:
+                        raise LayoutError(
+                            f"walls {wa.id!r} and {wb.id!r} continue each other in a straight line but differ "
+                            "in brick, bond, thickness, base or joints, so they cannot be bonded",
+                            code="junction_mismatch", path=path(b))
+                    cont[a], cont[b] = b, a
+    # chains of walls into runs
+    wall_run = [-1] * n
+    runs: list[Run] = []
+    for i in range(n):
+        if wall_run[i] >= 0:
+            continue
+        # walk back to the chain's first wall
+        cur, entry = i, 0  # entry: which end of `cur` we leave by when walking backwards
+        seen = {i}
+        while cont[2 * cur + entry] >= 0:
+            other = int(cont[2 * cur + entry])
+            if other // 2 in seen:
+                break
+            cur = other // 2
+            entry = 1 - other % 2  # continue from cur's far end
+            seen.add(cur)
+        # now cur's end `entry` is the chain's free extreme; walk forward
+        first_end = 2 * cur + entry
+        origin = pts[first_end].copy()
+        u = dirs[first_end].copy()
+        members: list[RunWall] = []
+        s = 0.0
+        w_idx, enter = cur, entry
+        while True:
+            w = walls[w_idx]
+            length = float(np.linalg.norm(np.subtract(w.end, w.start)))
+            members.append(RunWall(w_idx, s, s + length, reversed=(enter == 1)))
+            wall_run[w_idx] = len(runs)
+            s += length
+            leave = 2 * w_idx + (1 - enter)
+            nxt = int(cont[leave])
+            if nxt < 0 or wall_run[nxt // 2] >= 0:
+                break
+            w_idx, enter = nxt // 2, nxt % 2
+        runs.append(Run(members, origin, u, s, walls[cur].thickness))
+
+    def run_end_of(end: int) -> tuple[int, int]:
+        r = wall_run[end // 2]
+        run = runs[r]
+        rw = next(m for m in run.walls if m.index == end // 2)
+        at_start = (end % 2 == 0) != rw.reversed
+        return r, (0 if at_start else 1)
+
+    parity: dict[int, bool] = {}
+    corners: list[tuple[int, int, int, int, int]] = []
+    for members in nodes:
+        unpaired = [a for a in members if cont[a] < 0]
+        paired = [a for a in members if cont[a] >= 0]
+        if not unpaired:
+            continue
+        if len(unpaired) == 1 and not paired:
+            a = unpaired[0]
+            hit = _interior_hit(walls, a // 2, pts[a])
+            if hit is None:
+                continue  # a free end
+            _check_perp(walls, a, hit * 2, dirs[a], _unit(walls[hit]), path(a))
+            _check_courses(walls[a // 2], walls[hit], path(a))
+            r, e = run_end_of(a)
+            q = wall_run[hit]
+            s = float((pts[a] - runs[q].origin) @ runs[q].u)
+            _add_tee(runs, r, e, q, s)
+            continue
+        if len(unpaired) == 1 and len(paired) == 2:
+            a = unpaired[0]
+            b = paired[0]
+            _check_perp(walls, a, b, dirs[a], dirs[b], path(a))
+            _check_courses(walls[a // 2], walls[b // 2], path(a))
+            r, e = run_end_of(a)
+            q = wall_run[b // 2]
+            s = float((pts[a] - runs[q].origin) @ runs[q].u)
+            _add_tee(runs, r, e, q, s)
+            continue
+        if len(unpaired) == 2 and not paired:
+            a, b = unpaired
+            _check_perp(walls, a, b, dirs[a], dirs[b], path(b))
+            _check_courses(walls[a // 2], walls[b // 2], path(b))
+            ra, ea = run_end_of(a)
+            rb, eb = run_end_of(b)
+            if ra == rb:
+                raise LayoutError(f"wall run of {walls[a // 2].id!r} closes on itself at a corner",
+                                  code="junction_unsupported", path=path(b))
+            corners.append((ra, ea, rb, eb, a))
+            continue
+        ids = sorted({walls[m // 2].id for m in members})
+        raise LayoutError(
+            f"junction of walls {', '.join(map(repr, ids))} is not supported: only straight continuations, "
+            "right-angled corners and T-junctions are bonded", code="junction_unsupported", path=path(members[-1]))
+    # corner parity: greedy two-colouring so that most runs pass through on the same courses
+    for ra, ea, rb, eb, _ in corners:
+        pa, pb = parity.get(ra), parity.get(rb)
+        if pa is None and pb is None:
+            pa, pb = True, False
+        elif pa is None:
+            pa = not pb
+        elif pb is None:
+            pb = not pa
+        elif pa == pb:
+            pb = not pa  # local choice at this corner
+        parity.setdefault(ra, pa)
+        parity.setdefault(rb, pb)
+        runs[ra].ends[ea] = RunEnd("corner", rb, runs[rb].thickness, pa)
+        runs[rb].ends[eb] = RunEnd("corner", ra, runs[ra].thickness, pb)
+    for run in runs:
+        for e in run.ends:
+            if e.kind == "stem":
+                e.through_odd = parity.get(e.partner, False) is False
+    for q, run in enumerate(runs):
+        for t in run.tees:
+            t.stem_through_odd = next(e.through_odd for e in runs[t.stem].ends
+                                      if e.kind == "stem" and e.partner == q)
+    return Junctions(runs, wall_run)
+
+
+def _add_tee(runs: list[Run], r: int, e: int, q: int, s: float) -> None:
+    runs[r].ends[e] = RunEnd("stem", q, runs[q].thickness, True)
+    runs[q].tees.append(Tee(s, r, runs[r].thickness, True))
+
+
+def _interior_hit(walls: list[WallGeom], i: int, p: np.ndarray) -> int | None:
+    for w in walls:
+        if w.index == walls[i].index:
+            continue
+        a = np.asarray(w.start, dtype=float)
+        d = np.subtract(w.end, w.start)
+        length = float(np.linalg.norm(d))
+        u = d / length
+        s = float((p - a) @ u)
+        off = float(abs((p - a) @ np.array([-u[1], u[0]])))
+        if TOL_NODE < s < length - TOL_NODE and off < TOL_NODE:
+            return walls.index(w)
+    return None
+
+
+def _check_perp(walls, a, b, da, db, path) -> None:
+    if abs(float(da @ db)) > TOL_ANGLE:
+        ang = float(np.degrees(np.arccos(np.clip(abs(float(da @ db)), 0, 1))))
+        raise LayoutError(
+            f"walls {walls[a // 2].id!r} and {walls[b // 2].id!r} meet at {90 - ang:.1f} degrees off square: "
+            "only right-angled corners and T-junctions are bonded", code="junction_angle", path=path)
+
+
+def _check_courses(wa: WallGeom, wb: WallGeom, path: str) -> None:
+    if wa.course_key != wb.course_key:
+        raise LayoutError(
+            f"walls {wa.id!r} and {wb.id!r} meet but their courses differ (base, brick height or bed joint), "
+            "so they cannot be bonded", code="junction_mismatch", path=path)

@@ -1,0 +1,702 @@
+"""The layout engine: a validated wall plan to brick placements, lintels and quantities.
+
+Conventions (issue 2 §4; all lengths [m], poses in the site frame, yaw [rad] about z):
+
+- A wall is its centre line ``start`` -> ``end``; its masonry runs end to end, so n bricks in a
+  course occupy n*l + (n-1)*j (l brick length, j head joint).
+- Course k (1 = lowest) has a bed joint under it: its bricks' centres are at
+  ``z = base_z + bed + (k-1)*(h + bed) + h/2``. The number of courses is the wall height over
+  (h + bed), rounded, so the top of the last course is within half a course of the height;
+  ``built_height`` reports it.
+- Bonds (:mod:`kbts.bond`): at a free wall start, odd courses of stretcher bond begin with a full
+  brick and even ones with a half brick.
+- A length that is not a whole number of bricks first has its head joints adjusted within
+  ``head_joint_tolerance``; otherwise cut bricks fill it, never shorter than
+  ``min_cut_fraction`` of a brick (the brick type's value, or :class:`LayoutOptions`).
+- Openings and lintels: :mod:`kbts.openings`; junctions: :mod:`kbts.junctions`; the grid fill
+  and its repairs: :mod:`kbts.fill` (consecutive courses keep their perpends at least a quarter
+  brick apart); supports and build order: :mod:`kbts.sequence`.
+
+Collinear walls that share an end are laid as one *run*; every brick belongs to the wall that
+holds its centre.
+"""
+from __future__ import annotations
+
+import logging
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from kbts import bond as bondmod
+from kbts.errors import CatalogError, LayoutError
+from kbts.fill import fill_segment, repair
+from kbts.junctions import Junctions, Run, WallGeom, find_junctions
+from kbts.openings import LintelPlacement, OpeningSpan, blocked_courses, place_lintel
+from motion.progress import check_cancel, report
+
+log = logging.getLogger(__name__)
+
+EPS = 1e-7  # [m]
+TOL_LEN = 1e-6  # 1 um [m]
+
+
+@dataclass(frozen=True)
+class LayoutOptions:
+    """min_cut_fraction: shortest cut as a fraction of the brick length (None: the brick
+    type's own); perpend_lap_fraction: least offset between perpends of consecutive courses,
+    as a fraction of the brick length."""
+
+    min_cut_fraction: float | None = None
+    perpend_lap_fraction: float = 0.25
+
+
+@dataclass(frozen=True)
+class BrickTable:
+    """All bricks as numpy columns, in build order (row i has ``seq``-ordered position).
+
+    id, wall, brick: str arrays; wall_index, run, course: int; kind: int8 codes into
+    :data:`kbts.bond.KINDS`; length: the piece's own length (its long side) [m]; along, across:
+    its extent along and across its wall [m]; header: laid across the wall; s0, s1, o0, o1: its
+    footprint in its run's frame [m]; x, y, z: centre in the site frame [m]; yaw [rad];
+    seq: build order (shared with lintels); supports: CSR (``support_ptr``, ``support_idx``)
+    into items numbered bricks first (0..n-1), then lintels (n..n+m-1); support_fraction: the
+    share of the bed resting on supports (1 for course 1).
+    """
+
+    id: np.ndarray
+    wall: np.ndarray
+    wall_index: np.ndarray
+    run: np.ndarray
+    course: np.ndarray
+    kind: np.ndarray
+    brick: np.ndarray
+    length: np.ndarray
+    along: np.ndarray
+    across: np.ndarray
+    header: np.ndarray
+    s0: np.ndarray
+    s1: np.ndarray
+    o0: np.ndarray
+    o1: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    z: np.ndarray
+    yaw: np.ndarray
+    height: np.ndarray
+    seq: np.ndarray
+    support_ptr: np.ndarray
+    support_idx: np.ndarray
+    support_fraction: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.id)
+
+    @property
+    def kind_name(self) -> np.ndarray:
+        return np.asarray(bondmod.KINDS, dtype=object)[self.kind]
+
+    def supports_of(self, i: int) -> np.ndarray:
+        """Item indices supporting brick i (bricks < len(self) <= lintels)."""
+        return self.support_idx[self.support_ptr[i]:self.support_ptr[i + 1]]
+
+
+@dataclass(frozen=True)
+class Lintel:
+    """A placed lintel: centre x, y, z [m], yaw [rad], length/width/height [m], mass [kg];
+    s0, s1 its ends in its run's frame [m]; course: first course slot; supports: brick
+    indices it bears on."""
+
+    id: str
+    wall: str
+    wall_index: int
+    opening: str
+    type: str
+    run: int
+    length: float
+    width: float
+    height: float
+    mass: float
+    x: float
+    y: float
+    z: float
+    yaw: float
+    s0: float
+    s1: float
+    course: int
+    courses: int
+    bearing: float
+    seq: int = 0
+    supports: tuple[int, ...] = ()
+
+
+@dataclass(frozen=True)
+class WallInfo:
+    """A wall as laid: its run, its interval [s0, s1] on the run [m], whether it points
+    against the run, courses, built height above base_z [m], geometry for plots."""
+
+    id: str
+    index: int
+    run: int
+    s0: float
+    s1: float
+    reversed: bool
+    base_z: float
+    height: float
+    built_height: float
+    thickness: float
+    courses: int
+    course_height: float
+    bed_joint: float
+    head_joint: float
+    openings: tuple[tuple[str, float, float, float, float], ...]  # (id, offset, width, sill, head)
+
+    def along(self, s: np.ndarray) -> np.ndarray:
+        """Run coordinate -> distance from this wall's start [m]."""
+        return (self.s1 - s) if self.reversed else (s - self.s0)
+
+
+@dataclass(frozen=True)
+class Layout:
+    """What :func:`layout_plan` returns; :meth:`to_json` gives the ``wallbuilder/layout@1``
+    document."""
+
+    bricks: BrickTable
+    lintels: list[Lintel]
+    quantities: dict
+    built_height: dict[str, float]
+    warnings: list[str]
+    walls: list[WallInfo] = field(default_factory=list)
+    runs: list[Run] = field(default_factory=list)
+    name: str = ""
+
+    def to_json(self) -> dict:
+        from kbts.layout_io import layout_to_json
+
+        return layout_to_json(self)
+
+
+# --------------------------------------------------------------------------------------------
+@dataclass
+class _RunCtx:
+    index: int
+    run: Run
+    bond: str
+    brick_id: str
+    l: float
+    w: float
+    h: float
+    bed: float
+    j: float  # adjusted head joint [m]
+    j_nominal: float
+    thickness: float
+    base_z: float
+    min_cut: float  # fraction of l
+    wall_courses: list[int]
+    end_courses: list[int]  # courses of the partner at each end (0: no partner)
+    tee_courses: list = field(default_factory=list)  # courses of each T-junction's stem
+    g0: float = 0.0
+    n_courses: int = 0
+    courses: list = field(default_factory=list)  # per course: list of (a, b, fa, fb)
+    fixed: list = field(default_factory=list)  # per course: fixed joint centres (sorted)
+    pieces: list = field(default_factory=list)  # per course: (starts, ends, elems(str array))
+
+    def pattern(self, k: int) -> bondmod.CoursePattern:
+        return bondmod.course_pattern(self.bond, k, self.l, self.w, self.j)
+
+
+def _wall_geoms(plan, catalog) -> tuple[list[WallGeom], list]:
+    geoms, bricks = [], []
+    for i, w in enumerate(plan.walls):
+        try:
+            b = catalog.brick(w.brick)
+        except CatalogError as exc:
+            raise LayoutError(exc.message, code="unknown_brick", path=f"walls[{i}].brick") from None
+        bricks.append(b)
+        key = (w.brick, w.bond, round(w.thickness, 6), round(w.base_z, 6), round(w.bed_joint, 6),
+               round(w.head_joint, 6), round(w.head_joint_tolerance, 6), round(_pitch(w, b) * 1e6))
+        geoms.append(WallGeom(i, w.id, tuple(w.start), tuple(w.end), w.thickness, key,
+                              (round(w.base_z, 6), round(b.height, 6), round(w.bed_joint, 6))))
+    return geoms, bricks
+
+
+def _pitch(w, b) -> float:
+    return b.height + w.bed_joint
+
+
+def _n_courses(w, b) -> int:
+    return max(1, int(math.floor(w.height / _pitch(w, b) + 0.5 + 1e-9)))
+
+
+def _end_adjust(ctx: _RunCtx, e: int, k: int) -> tuple[float, bool]:
+    """(how far the course extends beyond run end e [m], whether the end is a fixed joint)."""
+    end = ctx.run.ends[e]
+    if end.kind == "free":
+        return 0.0, False
+    through = ((k % 2 == 1) == end.through_odd) or k > ctx.end_courses[e]
+    if through:
+        return end.partner_thickness / 2, False
+    return -(end.partner_thickness / 2 + ctx.j), True
+
+
+def _present(ctx: _RunCtx, k: int) -> list[tuple[float, float]]:
+    out: list[list[float]] = []
+    for rw, n in zip(ctx.run.walls, ctx.wall_courses):
+        if n < k:
+            continue
+        if out and abs(out[-1][1] - rw.s0) < TOL_LEN:
+            out[-1][1] = rw.s1
+        else:
+            out.append([rw.s0, rw.s1])
+    return [(a, b) for a, b in out]
+
+
+def _subtract(a: float, b: float, fa: bool, fb: bool, blocked: list[tuple[float, float, bool]]):
+    """[a, b] minus blocked intervals (b0, b1, fixed) -> segments (a, b, fa, fb)."""
+    segs = []
+    cur, fcur = a, fa
+    for b0, b1, fixed in sorted(blocked):
+        if b1 <= cur + EPS or b0 >= b - EPS:
+            continue
+        if b0 > cur + EPS:
+            segs.append((cur, b0, fcur, fixed))
+        if b1 > cur:
+            cur, fcur = b1, fixed
+    if b > cur + EPS:
+        segs.append((cur, b, fcur, fb))
+    return segs
+
+
+def _opening_spans(plan, ctx: _RunCtx) -> list[OpeningSpan]:
+    spans = []
+    for rw in ctx.run.walls:
+        w = plan.walls[rw.index]
+        for oi, o in enumerate(w.openings):
+            if rw.reversed:
+                s0, s1 = rw.s1 - o.offset - o.width, rw.s1 - o.offset
+            else:
+                s0, s1 = rw.s0 + o.offset, rw.s0 + o.offset + o.width
+            spans.append(OpeningSpan(rw.index, oi, o.id, s0, s1, o.sill, o.head))
+    return spans
+
+
+def _check_clear(ctx: _RunCtx, op: OpeningSpan, s0: float, s1: float, what: str, plan) -> None:
+    """An opening (or its lintel) must keep clear of corners and T-junctions of the run."""
+    path = f"walls[{op.wall_index}].openings[{op.opening_index}].offset"
+    wid = plan.walls[op.wall_index].id
+    zones = []
+    for e, end in enumerate(ctx.run.ends):
+        if end.kind != "free":
+            edge = 0.0 if e == 0 else ctx.run.length
+            half = end.partner_thickness / 2 + ctx.j
+            zones.append((edge - half, edge + half))
+    for t in ctx.run.tees:
+        half = t.stem_thickness / 2 + ctx.j
+        zones.append((t.s - half, t.s + half))
+    for z0, z1 in zones:
+        if s0 < z1 - EPS and s1 > z0 + EPS:
+            raise LayoutError(
+                f"{what} of opening {op.id!r} in wall {wid!r} runs into a junction with another wall "
+                f"(it must keep {1e3 * (z1 - z0) / 2:.0f} mm clear of the junction's centre line)",
+                code="opening_at_junction", path=path)
+
+
+def layout_plan(plan, catalog, progress=None, cancel=None, options: LayoutOptions | None = None) -> Layout:
+    """Lay out every wall of ``plan`` (a :class:`kbts.spec.WallPlan`) with bricks and lintels of
+    ``catalog``. Raises :class:`kbts.errors.LayoutError` (with the plan path) for plans that are
+    valid but cannot be built as drawn."""
+    options = options or LayoutOptions()
+    warnings: list[str] = []
+    report(progress, "layout: junctions", 0, 0)
+    geoms, bricks = _wall_geoms(plan, catalog)
+    junc = find_junctions(geoms)
+    ctxs = [_make_ctx(plan, bricks, junc, r, options) for r in range(len(junc.runs))]
+    lintels: list[LintelPlacement] = []
+    for r, ctx in enumerate(ctxs):
+        check_cancel(cancel, "layout")
+        report(progress, "layout: courses", r, len(ctxs))
+        lintels.extend(_plan_courses(plan, catalog, ctx, warnings, options))
+    for r, ctx in enumerate(ctxs):
+        check_cancel(cancel, "layout")
+        _fill_run(ctx, options, warnings, plan)
+    report(progress, "layout: courses", len(ctxs), len(ctxs))
+    check_cancel(cancel, "layout")
+    table_cols = _bricks_table(plan, ctxs, junc)
+    lint = _lintels(plan, ctxs, lintels)
+    from kbts.sequence import build_sequence
+
+    report(progress, "layout: sequence", 0, 1)
+    bricks_t, lint = build_sequence(table_cols, lint, junc)
+    report(progress, "layout: sequence", 1, 1)
+    weak = np.flatnonzero((bricks_t.course > 1) & (bricks_t.support_fraction < 0.5 - 1e-9))
+    if len(weak):
+        warnings.append(f"{len(weak)} bricks rest on less than half of their bed (first: {bricks_t.id[weak[0]]})")
+    walls = _wall_infos(plan, bricks, junc)
+    built = {w.id: round(w.built_height, 6) for w in walls}
+    quantities = _quantities(plan, catalog, bricks_t, lint, ctxs)
+    log.info("laid out %d bricks and %d lintels in %d walls", len(bricks_t), len(lint), len(plan.walls))
+    return Layout(bricks_t, lint, quantities, built, warnings, walls, junc.runs, plan.name)
+
+
+def _make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions) -> _RunCtx:
+    run = junc.runs[r]
+    first = plan.walls[run.walls[0].index]
+    b = bricks[run.walls[0].index]
+    wall_courses = [_n_courses(plan.walls[rw.index], bricks[rw.index]) for rw in run.walls]
+    end_courses = []
+    for e, end in enumerate(run.ends):
+        if end.kind == "free":
+            end_courses.append(0)
+            continue
+        prun = junc.runs[end.partner]
+        if end.kind == "corner":
+            # the partner's wall at the end that meets us
+            here = run.origin if e == 0 else run.origin + run.u * run.length
+            d0 = np.linalg.norm(prun.origin - here)
+            rw = prun.walls[0] if d0 < 1e-3 else prun.walls[-1]
+        else:
+            here = run.origin if e == 0 else run.origin + run.u * run.length
+            s = float((here - prun.origin) @ prun.u)
+            rw = next((m for m in prun.walls if m.s0 - 1e-3 <= s <= m.s1 + 1e-3), prun.walls[0])
+        end_courses.append(_n_courses(plan.walls[rw.index], bricks[rw.index]))
+    mcf = options.min_cut_fraction if options.min_cut_fraction is not None else b.min_cut_fraction
+    ctx = _RunCtx(r, run, first.bond, b.id, b.length, b.width, b.height, first.bed_joint,
+                  first.head_joint, first.head_joint, first.thickness, first.base_z, mcf,
+                  wall_courses, end_courses)
+    ctx.n_courses = max(wall_courses)
+    for t in run.tees:
+        srun = junc.runs[t.stem]
+        e = next(i for i, en in enumerate(srun.ends) if en.kind == "stem" and en.partner == r)
+        rw = srun.walls[0] if e == 0 else srun.walls[-1]
+        ctx.tee_courses.append(_n_courses(plan.walls[rw.index], bricks[rw.index]))
+    _adjust_joint(ctx, first.head_joint_tolerance)
+    ctx.g0 = _anchor(ctx)
+    return ctx
+
+
+def _course_extent(ctx: _RunCtx, k: int):
+    """Present intervals of course k with the run's end conditions: (a, b, fa, fb) list."""
+    out = []
+    for a, b in _present(ctx, k):
+        fa = fb = False
+        if abs(a) < TOL_LEN:
+            d, fa = _end_adjust(ctx, 0, k)
+            a = -d
+        if abs(b - ctx.run.length) < TOL_LEN:
+            d, fb = _end_adjust(ctx, 1, k)
+            b = b + d
+        out.append((a, b, fa, fb))
+    return out
+
+
+def _adjust_joint(ctx: _RunCtx, tol: float) -> None:
+    """Head-joint adjustment within tolerance so that course 1 is a whole number of units."""
+    pat = bondmod.course_pattern(ctx.bond, 1, ctx.l, ctx.w, ctx.j)
+    if not pat.single or tol <= 0:
+        return
+    ext = _course_extent(ctx, 1)
+    if len(ext) != 1:
+        return
+    a, b, _, _ = ext[0]
+    length = b - a
+    unit = pat.alongs[0]
+    n = int(round((length + ctx.j) / (unit + ctx.j)))
+    if n < 2:
+        return
+    j2 = (length - n * unit) / (n - 1)
+    if abs(j2 - ctx.j) <= tol + 1e-9 and j2 > 0:
+        ctx.j = j2
+
+
+def _anchor(ctx: _RunCtx) -> float:
+    """The grid anchor g0 (a head-joint centre) of the run [m]."""
+    j = ctx.j
+    ends = ctx.run.ends
+    if ends[0].kind != "free":
+        k = 1 if ends[0].through_odd else 2
+        return -ends[0].partner_thickness / 2 - j / 2 - ctx.pattern(k).phase
+    if ends[1].kind != "free":
+        k = 1 if ends[1].through_odd else 2
+        return ctx.run.length + ends[1].partner_thickness / 2 + j / 2 - ctx.pattern(k).phase
+    return -j / 2
+
+
+def _plan_courses(plan, catalog, ctx: _RunCtx, warnings: list[str], options: LayoutOptions) -> list[LintelPlacement]:
+    """Segments of every course of the run (openings, lintels, T-junction gaps cut out)."""
+    spans = _opening_spans(plan, ctx)
+    lintels: list[LintelPlacement] = []
+    blocked: list[list] = [[] for _ in range(ctx.n_courses + 2)]
+    for op in spans:
+        _check_clear(ctx, op, op.s0, op.s1, "the side", plan)
+        for k in blocked_courses(op.sill, op.head, ctx.h, ctx.bed, ctx.n_courses):
+            blocked[k].append((op.s0, op.s1, False))
+        wall = plan.walls[op.wall_index]
+        path = f"walls[{op.wall_index}].openings[{op.opening_index}]"
+        from kbts.openings import lintel_course
+
+        kl = lintel_course(op.head, ctx.h, ctx.bed)
+        if kl > ctx.n_courses:
+            warnings.append(f"opening {op.id!r} of wall {wall.id!r} reaches the top of the wall: no lintel")
+            continue
+        try:
+            lt = catalog.lintel_for(op.s1 - op.s0, ctx.thickness, course_height=ctx.h)
+        except CatalogError as exc:
+            raise LayoutError(exc.message, code="no_lintel", path=f"{path}.width") from None
+        from kbts.openings import lintel_slots
+
+        nc = lintel_slots(lt.height, ctx.h, ctx.bed)
+        near = []
+        for k in (kl - 1, kl + nc):
+            if 1 <= k <= ctx.n_courses:
+                g, _ = bondmod.grid_joints(ctx.pattern(k), ctx.g0, op.s0 - lt.length, op.s1 + lt.length)
+                if k == kl - 1:
+                    g = g[(g < op.s0) | (g > op.s1)]
+                near.append(g)
+        joints = np.sort(np.concatenate(near)) if near else None
+        lp = place_lintel(op, lt, ctx.h, ctx.bed, f"{wall.id}-L-{op.id}", joints, ctx.j,
+                          options.perpend_lap_fraction * ctx.l)
+        _check_clear(ctx, op, lp.s0, lp.s1, "the lintel", plan)
+        if kl + lp.courses - 1 > ctx.n_courses:
+            warnings.append(f"lintel of opening {op.id!r} in wall {wall.id!r} rises above the built height")
+        lintels.append(lp)
+        for k in range(kl, min(ctx.n_courses, kl + lp.courses - 1) + 1):
+            blocked[k].append((lp.s0 - ctx.j, lp.s1 + ctx.j, True))
+    # lintel bearings must rest on masonry of the course below
+    for lp in lintels:
+        k = lp.course - 1
+        if k < 1:
+            continue
+        ext = _course_extent(ctx, k)
+        ok = any(a - EPS <= lp.s0 and lp.s1 <= b + EPS for a, b, _, _ in ext)
+        op = lp.opening
+        for b0, b1, _ in blocked[k]:
+            if abs(b0 - op.s0) < EPS and abs(b1 - op.s1) < EPS:
+                continue  # the opening itself
+            if (b1 > lp.s0 + EPS and b0 < op.s0 - EPS) or (b0 < lp.s1 - EPS and b1 > op.s1 + EPS):
+                ok = False
+        if not ok:
+            op = lp.opening
+            raise LayoutError(
+                f"lintel {lp.type.id!r} over opening {op.id!r} needs {lp.bearing * 1e3:.0f} mm of bearing on each "
+                "side but the masonry beside the opening is shorter", code="lintel_bearing",
+                path=f"walls[{op.wall_index}].openings[{op.opening_index}].offset")
+    for k in range(1, ctx.n_courses + 1):
+        bl = list(blocked[k])
+        for ti, t in enumerate(ctx.run.tees):
+            if k <= ctx.tee_courses[ti] and ((k % 2 == 1) == t.stem_through_odd):
+                half = t.stem_thickness / 2 + ctx.j
+                bl.append((t.s - half, t.s + half, True))
+        segs = []
+        for a, b, fa, fb in _course_extent(ctx, k):
+            segs.extend(_subtract(a, b, fa, fb, bl))
+        ctx.courses.append(segs)
+        fixed = [a - ctx.j / 2 for a, _, fa, _ in segs if fa] + [b + ctx.j / 2 for _, b, _, fb in segs if fb]
+        ctx.fixed.append(np.array(sorted(fixed)))
+    return lintels
+
+
+def _fill_run(ctx: _RunCtx, options: LayoutOptions, warnings: list[str], plan) -> None:
+    q = options.perpend_lap_fraction * ctx.l
+    below = np.empty(0)
+    for k in range(1, ctx.n_courses + 1):
+        pat = ctx.pattern(k)
+        bounds = {i: (bondmod.min_piece(e, ctx.l, ctx.w, ctx.j, ctx.min_cut), bondmod.max_piece(e, ctx.l, ctx.w))
+                  for i, e in enumerate(pat.elements)}
+        repair_el = 0 if pat.single else pat.elements.index("S")
+        above_fixed = ctx.fixed[k] if k < ctx.n_courses else np.empty(0)
+        forb = np.sort(np.concatenate((below, above_fixed))) if pat.staggered else np.empty(0)
+        qq = q if pat.staggered else 0.0
+        course_pieces = []
+        joints = [ctx.fixed[k - 1]]
+        for a, b, fa, fb in ctx.courses[k - 1]:
+            length = b - a
+            pmin = min(bd[0] for bd in bounds.values())
+            if length < pmin - EPS:
+                if length > 1e-4:
+                    wid = _wall_at(plan, ctx, (a + b) / 2)
+                    warnings.append(f"wall {wid!r} course {k}: {length * 1e3:.0f} mm gap too short for a brick, left open")
+                continue
+            st, en, el = fill_segment(a, b, pat, ctx.g0, ctx.j)
+            st, en, el, bad = repair(st, en, el, bounds, repair_el, forb, qq, ctx.j)
+            for s in bad:
+                wid = _wall_at(plan, ctx, s)
+                warnings.append(f"wall {wid!r} course {k}: bond rule not met near {s:.3f} m along the run "
+                                "(a cut shorter than allowed or perpends less than a quarter brick apart)")
+            course_pieces.append((st, en, el))
+            joints.append((en[:-1] + st[1:]) / 2)
+        ctx.pieces.append((course_pieces, pat))
+        below = np.sort(np.concatenate(joints)) if joints else np.empty(0)
+
+
+def _wall_at(plan, ctx: _RunCtx, s: float) -> str:
+    for rw in ctx.run.walls:
+        if s <= rw.s1 + EPS:
+            return plan.walls[rw.index].id
+    return plan.walls[ctx.run.walls[-1].index].id
+
+
+def _bricks_table(plan, ctxs: list[_RunCtx], junc: Junctions) -> dict:
+    """Columns of all bricks (unsorted), vectorised per run."""
+    cols: dict[str, list] = {k: [] for k in (
+        "run", "course", "s0", "s1", "o0", "o1", "header", "x", "y", "z", "yaw", "wall_index",
+        "brick", "length", "along", "across", "kind", "height", "bed")}
+    for ctx in ctxs:
+        run = ctx.run
+        leaf_o, _ = bondmod.leaves(ctx.thickness, ctx.w, ctx.j_nominal)
+        nl = len(leaf_o)
+        for k, (course_pieces, pat) in enumerate(ctx.pieces, start=1):
+            if not course_pieces:
+                continue
+            st = np.concatenate([c[0] for c in course_pieces])
+            en = np.concatenate([c[1] for c in course_pieces])
+            el = np.concatenate([c[2] for c in course_pieces])
+            is_h = np.asarray(pat.elements, dtype=object)[el] == "H"
+            # stretchers: one brick per leaf; headers: one brick through the wall
+            s_idx = np.flatnonzero(~is_h)
+            h_idx = np.flatnonzero(is_h)
+            s0 = np.concatenate((np.repeat(st[s_idx], nl), st[h_idx]))
+            s1 = np.concatenate((np.repeat(en[s_idx], nl), en[h_idx]))
+            hdr = np.concatenate((np.zeros(len(s_idx) * nl, bool), np.ones(len(h_idx), bool)))
+            oc = np.concatenate((np.tile(leaf_o, len(s_idx)), np.zeros(len(h_idx))))
+            half_across = np.where(hdr, min(ctx.l, ctx.thickness) / 2, ctx.w / 2)
+            n = len(s0)
+            sc = (s0 + s1) / 2
+            xy = run.origin[None, :] + sc[:, None] * run.u[None, :] + oc[:, None] * run.n[None, :]
+            along = s1 - s0
+            yaw = run.yaw + np.where(hdr, np.pi / 2, 0.0)
+            yaw = (yaw + np.pi) % (2 * np.pi) - np.pi
+            bounds = np.array([rw.s1 for rw in run.walls])
+            wpos = np.clip(np.searchsorted(bounds, sc - EPS), 0, len(run.walls) - 1)
+            widx = np.array([rw.index for rw in run.walls])[wpos]
+            cols["run"].append(np.full(n, ctx.index))
+            cols["course"].append(np.full(n, k))
+            cols["s0"].append(s0)
+            cols["s1"].append(s1)
+            cols["o0"].append(oc - half_across)
+            cols["o1"].append(oc + half_across)
+            cols["header"].append(hdr)
+            cols["x"].append(xy[:, 0])
+            cols["y"].append(xy[:, 1])
+            cols["z"].append(np.full(n, ctx.base_z + ctx.bed + (k - 1) * (ctx.h + ctx.bed) + ctx.h / 2))
+            cols["yaw"].append(yaw)
+            cols["wall_index"].append(widx)
+            cols["brick"].append(np.full(n, ctx.brick_id, dtype=object))
+            cols["length"].append(np.where(hdr, ctx.l, along))
+            cols["along"].append(along)
+            cols["across"].append(2 * half_across)
+            cols["kind"].append(bondmod.classify(along, hdr, ctx.l, ctx.w, ctx.j_nominal))
+            cols["height"].append(np.full(n, ctx.h))
+            cols["bed"].append(np.full(n, ctx.bed))
+    out = {}
+    for k, v in cols.items():
+        out[k] = np.concatenate(v) if v else np.empty(0)
+    out["kind"] = out["kind"].astype(np.int8)
+    out["header"] = out["header"].astype(bool)
+    for k in ("run", "course", "wall_index"):
+        out[k] = out[k].astype(np.int64)
+    wall_ids = np.array([w.id for w in plan.walls], dtype=object)
+    out["wall"] = wall_ids[out["wall_index"]] if len(out["wall_index"]) else np.empty(0, dtype=object)
+    # ids: per wall and course, numbered along the wall's own direction
+    rev = np.array([next(rw.reversed for rw in junc.runs[junc.wall_run[i]].walls if rw.index == i)
+                    for i in range(len(plan.walls))])
+    if len(out["s0"]):
+        t = (out["s0"] + out["s1"]) / 2
+        t = np.where(rev[out["wall_index"]], -t, t)
+        oc = (out["o0"] + out["o1"]) / 2
+        order = np.lexsort((oc, t, out["course"], out["wall_index"]))
+        wi, co = out["wall_index"][order], out["course"][order]
+        new = np.ones(len(order), bool)
+        new[1:] = (wi[1:] != wi[:-1]) | (co[1:] != co[:-1])
+        starts = np.flatnonzero(new)
+        grp = np.cumsum(new) - 1
+        num = np.arange(len(order)) - starts[grp] + 1
+        ids = np.empty(len(order), dtype=object)
+        ids[order] = [f"{w}-c{c:02d}-{i:03d}" for w, c, i in zip(wall_ids[wi], co, num)]
+        out["id"] = ids
+    else:
+        out["id"] = np.empty(0, dtype=object)
+    return out
+
+
+def _lintels(plan, ctxs: list[_RunCtx], placements: list[LintelPlacement]) -> list[Lintel]:
+    out = []
+    by_run = {}
+    for ctx in ctxs:
+        for rw in ctx.run.walls:
+            by_run[rw.index] = ctx
+    for lp in placements:
+        ctx = by_run[lp.wall_index]
+        run = ctx.run
+        sc = (lp.s0 + lp.s1) / 2
+        xy = run.origin + sc * run.u
+        zb = ctx.base_z + ctx.bed + (lp.course - 1) * (ctx.h + ctx.bed)
+        out.append(Lintel(
+            id=lp.id, wall=plan.walls[lp.wall_index].id, wall_index=lp.wall_index, opening=lp.opening.id,
+            type=lp.type.id, run=ctx.index, length=lp.type.length, width=lp.type.width, height=lp.type.height,
+            mass=lp.type.mass, x=float(xy[0]), y=float(xy[1]), z=zb + lp.type.height / 2, yaw=run.yaw,
+            s0=lp.s0, s1=lp.s1, course=lp.course, courses=lp.courses, bearing=lp.bearing))
+    return out
+
+
+def _wall_infos(plan, bricks, junc: Junctions) -> list[WallInfo]:
+    out = []
+    for i, w in enumerate(plan.walls):
+        b = bricks[i]
+        r = junc.wall_run[i]
+        rw = next(m for m in junc.runs[r].walls if m.index == i)
+        n = _n_courses(w, b)
+        out.append(WallInfo(
+            w.id, i, r, rw.s0, rw.s1, rw.reversed, w.base_z, w.height, n * _pitch(w, b), w.thickness, n,
+            b.height, w.bed_joint, w.head_joint,
+            tuple((o.id, o.offset, o.width, o.sill, o.head) for o in w.openings)))
+    return out
+
+
+def _quantities(plan, catalog, t: BrickTable, lintels: list[Lintel], ctxs: list[_RunCtx]) -> dict:
+    """Counts by brick type and kind, cut lengths, mortar volume [m^3] and mass [kg]."""
+    bricks: dict[str, dict[str, int]] = {}
+    mass = 0.0
+    mortar = 0.0
+    for bid in sorted(set(t.brick.tolist())):
+        sel = t.brick == bid
+        counts = np.bincount(t.kind[sel], minlength=len(bondmod.KINDS))
+        d = {k: int(c) for k, c in zip(bondmod.KINDS, counts)}
+        d["total"] = int(sel.sum())
+        bricks[bid] = d
+        bt = catalog.brick(bid)
+        vol_frac = (t.along[sel] * t.across[sel]) / (bt.length * bt.width)
+        mass += float(bt.mass * vol_frac.sum())
+    # mortar: each brick's bed joint under it and one head joint beside it, plus collar joints
+    j = np.array([c.j for c in ctxs])[t.run] if len(t) else np.empty(0)
+    bed = np.array([c.bed for c in ctxs])[t.run] if len(t) else np.empty(0)
+    if len(t):
+        mortar = float(np.sum((t.along + j) * t.across * (t.height + bed) - t.along * t.across * t.height))
+        for c in ctxs:
+            leaf_o, gap = bondmod.leaves(c.thickness, c.w, c.j_nominal)
+            if gap > 0:
+                sel = (t.run == c.index) & ~t.header
+                mortar += float(np.sum(t.along[sel] * gap * (c.h + c.bed))) * (len(leaf_o) - 1) / len(leaf_o)
+    density = {}
+    for w in plan.walls:
+        try:
+            density[w.mortar] = catalog.mortar(w.mortar).density
+        except CatalogError:
+            density[w.mortar] = 0.0
+    rho = float(np.mean(list(density.values()))) if density else 0.0
+    lintel_counts: dict[str, int] = {}
+    for lt in lintels:
+        lintel_counts[lt.type] = lintel_counts.get(lt.type, 0) + 1
+        mass += lt.mass
+    cut = t.kind == bondmod.KIND_CODE["cut"]
+    lens_mm = np.round(t.length[cut] * 1e3, 1)
+    uniq, cnt = np.unique(lens_mm, return_counts=True)
+    brick_mass = mass - sum(lt.mass for lt in lintels)
+    return {
+        "bricks": bricks,
+        "lintels": lintel_counts,
+        "cuts": {"count": int(cut.sum()), "lengths_mm": {f"{u:g}": int(c) for u, c in zip(uniq, cnt)}},
+        "mortar_m3": round(mortar, 6),
+        "mass_kg": round(mass + mortar * rho, 3),
+        "mass_breakdown_kg": {"bricks": round(brick_mass, 3), "lintels": round(sum(lt.mass for lt in lintels), 3),
+                              "mortar": round(mortar * rho, 3)},
+    }

@@ -1,0 +1,79 @@
+"""The ``wallbuilder/layout@1`` JSON document (issue 2 §5).
+
+```json
+{"schema": "wallbuilder/layout@1", "units": "m",
+ "bricks": [{"id": "W1-c01-001", "wall": "W1", "course": 1, "kind": "full", "brick": "uk-215x102.5x65",
+             "length": 0.215, "x": 0.1075, "y": 0.0, "z": 0.0425, "yaw": 0.0, "seq": 0, "supports": []}],
+ "lintels": [{"id": "...", "wall": "W1", "opening": "O1", "length": 0, "x": 0, "y": 0, "z": 0, "yaw": 0, "seq": 0}],
+ "quantities": {"bricks": {"uk-215x102.5x65": {"full": 0, "half": 0, "cut": 0, "total": 0}},
+                "mortar_m3": 0.0, "mass_kg": 0.0},
+ "built_height": {"W1": 0.75},
+ "warnings": []}
+```
+
+Bricks are listed in build order. ``length`` is the piece's own length [m] (a header keeps the
+brick's length; ``along`` is its extent along the wall). Extra fields beyond the contract:
+``along``, ``width`` (extent across the wall), ``height``, ``orientation``
+("stretcher"|"header") on bricks; ``type``, ``width``, ``height``, ``mass``, ``course``,
+``bearing``, ``supports`` on lintels; ``lintels``, ``cuts`` and ``mass_breakdown_kg`` in
+quantities; ``walls`` (courses per wall). Coordinates are rounded to 0.1 um.
+"""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+from kbts.bond import KINDS
+
+SCHEMA = "wallbuilder/layout@1"
+DIGITS = 7  # 0.1 um [m]
+
+
+def layout_to_json(layout) -> dict:
+    """The document for a :class:`kbts.layout.Layout`."""
+    t = layout.bricks
+    n = len(t)
+    item_ids = np.concatenate((t.id, np.array([lt.id for lt in layout.lintels], dtype=object)))
+    kinds = np.asarray(KINDS, dtype=object)[t.kind].tolist()
+    r = lambda a: np.round(a, DIGITS).tolist()  # noqa: E731
+    length, along, across, height = r(t.length), r(t.along), r(t.across), r(t.height)
+    x, y, z, yaw = r(t.x), r(t.y), r(t.z), np.round(t.yaw, 9).tolist()
+    ids, walls, bricks_, courses, seq = t.id.tolist(), t.wall.tolist(), t.brick.tolist(), t.course.tolist(), t.seq.tolist()
+    hdr = t.header.tolist()
+    ptr = t.support_ptr.tolist()
+    sup_ids = item_ids[t.support_idx].tolist() if len(t.support_idx) else []
+    bricks = [
+        {"id": ids[i], "wall": walls[i], "course": courses[i], "kind": kinds[i], "brick": bricks_[i],
+         "length": length[i], "x": x[i], "y": y[i], "z": z[i], "yaw": yaw[i], "seq": seq[i],
+         "supports": sup_ids[ptr[i]:ptr[i + 1]],
+         "along": along[i], "width": across[i], "height": height[i],
+         "orientation": "header" if hdr[i] else "stretcher"}
+        for i in range(n)
+    ]
+    lintels = [
+        {"id": lt.id, "wall": lt.wall, "opening": lt.opening, "length": round(lt.length, DIGITS),
+         "x": round(lt.x, DIGITS), "y": round(lt.y, DIGITS), "z": round(lt.z, DIGITS), "yaw": round(lt.yaw, 9),
+         "seq": lt.seq, "type": lt.type, "width": round(lt.width, DIGITS), "height": round(lt.height, DIGITS),
+         "mass": lt.mass, "course": lt.course, "bearing": round(lt.bearing, DIGITS),
+         "supports": [str(t.id[b]) for b in lt.supports]}
+        for lt in layout.lintels
+    ]
+    return {
+        "schema": SCHEMA,
+        "units": "m",
+        "name": layout.name,
+        "bricks": bricks,
+        "lintels": lintels,
+        "quantities": layout.quantities,
+        "built_height": dict(layout.built_height),
+        "walls": [{"id": w.id, "courses": w.courses, "height": round(w.height, DIGITS),
+                   "built_height": round(w.built_height, DIGITS)} for w in layout.walls],
+        "warnings": list(layout.warnings),
+    }
+
+
+def write_layout(doc: dict, path: Path | str) -> None:
+    """Write a layout (or plan output) document as compact JSON."""
+    Path(path).write_text(json.dumps(doc, separators=(",", ":")))

@@ -1,0 +1,100 @@
+"""Openings and lintels: which courses an opening interrupts and where its lintel sits.
+
+Course k (1-based) of a wall has its bricks' underside at ``base_z + bed + (k-1)*c`` and top at
+``base_z + k*c``, with c = brick height + bed joint. An opening (``offset``, ``width`` along the
+wall, ``sill`` and ``head`` above ``base_z``, all [m]) interrupts every course whose bricks
+would overlap it. Its lintel (from the catalogue, :meth:`kbts.catalog.Catalog.lintel_for`) sits
+on a bed joint on the course below the first course whose underside is at or above the head, so
+neither bricks nor the lintel enter the opening; it occupies as many course slots as its height
+needs, with at least the lintel's ``min_bearing`` on both sides, shifted within that so its end
+joints fall clear of the perpends of the courses below and above it, and the courses
+above rest on it. Bricks beside a lintel stop one head joint short of its ends.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from kbts.catalog import LintelType
+
+EPS = 1e-6  # 1 um [m]
+
+
+@dataclass(frozen=True)
+class OpeningSpan:
+    """An opening in run coordinates: s0..s1 along the run [m], sill/head above base [m]."""
+
+    wall_index: int
+    opening_index: int
+    id: str
+    s0: float
+    s1: float
+    sill: float
+    head: float
+
+
+@dataclass(frozen=True)
+class LintelPlacement:
+    """A lintel over one opening, in run coordinates. s0..s1 its ends [m]; course: the first
+    course slot it occupies; courses: how many slots; bearing: on each side [m]."""
+
+    id: str
+    wall_index: int
+    opening: OpeningSpan
+    type: LintelType
+    s0: float
+    s1: float
+    course: int
+    courses: int
+    bearing: float
+
+
+def blocked_courses(sill: float, head: float, h: float, bed: float, n: int) -> range:
+    """Courses (1-based) whose bricks would overlap an opening from ``sill`` to ``head``."""
+    c = h + bed
+    first = max(1, math.floor(sill / c + EPS) + 1)  # first course whose top is above the sill
+    last = min(n, lintel_course(head, h, bed) - 1)
+    return range(first, last + 1)
+
+
+def lintel_course(head: float, h: float, bed: float) -> int:
+    """The first course whose bricks' underside is at or above ``head``: the lintel's slot."""
+    c = h + bed
+    return max(1, math.ceil((head - bed) / c - EPS) + 1)
+
+
+def lintel_slots(lintel_height: float, h: float, bed: float) -> int:
+    """Course slots a lintel ``lintel_height`` high fills (1 up to a brick height)."""
+    c = h + bed
+    return max(1, math.ceil((lintel_height - h) / c - EPS) + 1)
+
+
+def place_lintel(op: OpeningSpan, lintel: LintelType, h: float, bed: float, lintel_id: str,
+                 joints: np.ndarray | None = None, j: float = 0.0, q: float = 0.0) -> LintelPlacement:
+    """Place ``lintel`` over ``op``: centred, unless ``joints`` (sorted perpend positions of the
+    courses just below and above it [m]) are given, in which case its bearing on each side
+    (between ``min_bearing`` and what the length leaves) is chosen so that the head joints at
+    its ends keep as far as possible (ideally at least ``q``) from those perpends."""
+    spare = lintel.length - (op.s1 - op.s0)
+    left = spare / 2
+    if joints is not None and len(joints) and spare - 2 * lintel.min_bearing > 1e-4:
+        cand = np.arange(lintel.min_bearing, spare - lintel.min_bearing + 1e-9, 5e-4)
+        yl = op.s0 - cand - j / 2
+        yr = op.s1 + (spare - cand) + j / 2
+        clear = np.minimum(_dist(yl, joints), _dist(yr, joints))
+        score = np.minimum(clear, q) - 1e-3 * np.abs(cand - spare / 2)  # then prefer centred
+        left = float(cand[int(np.argmax(score))])
+    return LintelPlacement(
+        id=lintel_id, wall_index=op.wall_index, opening=op, type=lintel,
+        s0=op.s0 - left, s1=op.s1 + (spare - left),
+        course=lintel_course(op.head, h, bed), courses=lintel_slots(lintel.height, h, bed),
+        bearing=min(left, spare - left))
+
+
+def _dist(x: np.ndarray, pts: np.ndarray) -> np.ndarray:
+    i = np.searchsorted(pts, x)
+    a = pts[np.clip(i - 1, 0, len(pts) - 1)]
+    b = pts[np.clip(i, 0, len(pts) - 1)]
+    return np.minimum(np.abs(x - a), np.abs(b - x))
