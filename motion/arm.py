@@ -364,29 +364,27 @@ class Arm:
         # beta = pi/2 - alpha1 + alpha2 + theta4
         db2 = d2 / (c * root) + d3 / (c * c)  # d beta / d d2
         db3 = d3 / (c * root) - d2 / (c * c)  # d beta / d d3
-        T = self.forward(q)
-        n = T[:3, 0]
-        P = T[:3, 3]
+        T = self.forward(q).tolist()
+        nx, ny, nz = T[0][0], T[1][0], T[2][0]
+        px, py, pz = T[0][3], T[1][3], T[2][3]
         c1, s1 = math.cos(t1), math.sin(t1)
-        u = np.array([c1, s1, 0.0])
-        w = np.array([-s1, c1, 0.0])
-        z = np.array([0.0, 0.0, 1.0])
         k = self.k
-        G = np.array([(self.pivot_r + k * d3) * c1, (self.pivot_r + k * d3) * s1, self.pivot_z + k * d2])
-        H = G + self.wrist_d * n
-        wxPG = np.cross(w, P - G)
-        J = np.empty((6, 5))
-        J[:3, 0] = np.cross(z, P)
-        J[3:, 0] = z
-        J[:3, 1] = k * z + db2 * wxPG
-        J[3:, 1] = db2 * w
-        J[:3, 2] = k * u + db3 * wxPG
-        J[3:, 2] = db3 * w
-        J[:3, 3] = wxPG
-        J[3:, 3] = w
-        J[:3, 4] = np.cross(n, P - H)
-        J[3:, 4] = n
-        return J
+        r = self.pivot_r + k * d3
+        # r_PG = P - G ; w x r_PG with w = (-s1, c1, 0)
+        rx, ry, rz = px - r * c1, py - r * s1, pz - (self.pivot_z + k * d2)
+        wrx, wry, wrz = c1 * rz, s1 * rz, -s1 * ry - c1 * rx
+        # r_PH = P - H = r_PG - d n ; n x r_PH
+        d = self.wrist_d
+        hx, hy, hz = rx - d * nx, ry - d * ny, rz - d * nz
+        nrx, nry, nrz = ny * hz - nz * hy, nz * hx - nx * hz, nx * hy - ny * hx
+        return np.array([
+            [-py, db2 * wrx, k * c1 + db3 * wrx, wrx, nrx],
+            [px, db2 * wry, k * s1 + db3 * wry, wry, nry],
+            [0.0, k + db2 * wrz, db3 * wrz, wrz, nrz],
+            [0.0, -db2 * s1, -db3 * s1, -s1, nx],
+            [0.0, db2 * c1, db3 * c1, c1, ny],
+            [1.0, 0.0, 0.0, 0.0, nz],
+        ])
 
     def manipulability(self, q, length: float = 1.0) -> float:
         """Smallest singular value of J with the angular rows scaled by ``length`` [m]."""

@@ -157,7 +157,14 @@ def pose_error(T_d: np.ndarray, T: np.ndarray) -> np.ndarray:
     """6-vector [p_d - p; rotvec(R_d R^T)] [m, rad] in the base frame."""
     dx = np.empty(6)
     dx[:3] = T_d[:3, 3] - T[:3, 3]
-    dx[3:] = Rotation.from_matrix(T_d[:3, :3] @ T[:3, :3].T).as_rotvec()
+    E = T_d[:3, :3] @ T[:3, :3].T
+    w = 0.5 * np.array([E[2, 1] - E[1, 2], E[0, 2] - E[2, 0], E[1, 0] - E[0, 1]])
+    sn = math.sqrt(float(w @ w))  # sin(angle)
+    cs = 0.5 * (E[0, 0] + E[1, 1] + E[2, 2] - 1.0)  # cos(angle)
+    if cs < -0.9:  # near a half turn the skew part loses the axis: use scipy's robust log
+        dx[3:] = Rotation.from_matrix(E).as_rotvec()
+    else:
+        dx[3:] = w * (math.atan2(sn, cs) / sn if sn > 1e-12 else 1.0)
     return dx
 
 
@@ -174,7 +181,7 @@ def to_joints_rmrc(arm: Arm, sp: SupportPoints, q0=None, *, correct: bool = True
         Tk = arm.forward(q[k]) if correct else sp.T[k]
         dx = pose_error(sp.T[k + 1], Tk)
         J = arm.jacobian(q[k])
-        dq = np.linalg.lstsq(J, dx, rcond=None)[0]
+        dq = np.linalg.solve(J.T @ J, J.T @ dx)  # least squares (J has full column rank 5)
         q[k + 1] = q[k] + dq
     lo, hi = arm.joint_limits[:, 0], arm.joint_limits[:, 1]
     bad = np.flatnonzero(np.any((q < lo - 1e-9) | (q > hi + 1e-9), axis=1))
