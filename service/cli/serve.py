@@ -1,10 +1,16 @@
 """``wallbuilder serve`` (the REST service) and ``wallbuilder worker`` (a Celery job worker)."""
 from __future__ import annotations
 
+import logging
 import os
 from typing import Optional
 
 import typer
+
+
+def _logging(level: str) -> None:
+    logging.basicConfig(level=getattr(logging, level.upper(), logging.INFO),
+                        format="%(asctime)s %(levelname)s %(name)s: %(message)s")
 
 
 def register(app: typer.Typer) -> None:
@@ -19,6 +25,8 @@ def register(app: typer.Typer) -> None:
         import uvicorn
 
         from service.settings import get_settings
+
+        _logging(log_level)
 
         if engine:
             os.environ["WALLBUILDER_ENGINE"] = engine
@@ -38,6 +46,8 @@ def register(app: typer.Typer) -> None:
         """Run a Celery worker for the ``celery`` engine (broker: WALLBUILDER_BROKER_URL)."""
         from service.jobs.celery_engine import worker_main
         from service.settings import get_settings
+
+        _logging(loglevel)
 
         settings = get_settings()
         worker_main(concurrency or os.cpu_count() or 1, queue or settings.celery_queue, loglevel)

@@ -39,11 +39,17 @@ def make_celery(broker_url: str, queue: str) -> Celery:
     )
 
     @app.task(name=TASK_NAME, bind=True, acks_late=True, reject_on_worker_lost=True)
-    def run_job_task(self, job_id: str) -> str:
+    def run_job_task(self, job_id: str, reclaim: bool = False) -> str:
         from service.jobs.runner import run_job
 
-        redelivered = bool((self.request.delivery_info or {}).get("redelivered"))
-        return run_job(job_id, redelivered=redelivered)
+        redelivered = reclaim or bool((self.request.delivery_info or {}).get("redelivered"))
+        outcome = run_job(job_id, redelivered=redelivered)
+        if redelivered and outcome == "running elsewhere":
+            # The lost worker's heartbeat is not stale yet: look again once it must be.
+            s = get_settings()
+            raise self.retry(kwargs={"job_id": job_id, "reclaim": True}, args=(),
+                             countdown=3 * s.heartbeat_s + 0.5, max_retries=5)
+        return outcome
 
     return app
 

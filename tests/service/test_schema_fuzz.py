@@ -1,0 +1,68 @@
+"""Schemathesis against the live service's /openapi.json, bounded in examples and time:
+no 5xx anywhere, responses (status, content type, body) conform to the schema."""
+from __future__ import annotations
+
+import time
+
+import pytest
+import schemathesis
+from schemathesis import GenerationMode
+from hypothesis import HealthCheck, Phase, given, settings
+from hypothesis.errors import Unsatisfiable
+from schemathesis.checks import not_a_server_error
+from schemathesis.specs.openapi.checks import (
+    content_type_conformance,
+    response_schema_conformance,
+    status_code_conformance,
+)
+
+from tests.service.conftest import SMALL_PLAN, LiveService, auth, make_key, prepare_database
+
+EXAMPLES_PER_OPERATION = 6
+TIME_BUDGET_S = 40.0  # [s] for the whole run
+CHECKS = [not_a_server_error, status_code_conformance, content_type_conformance, response_schema_conformance]
+
+
+@pytest.fixture(scope="module")
+def live(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("fuzz")
+    url = prepare_database(f"sqlite:///{tmp / 'fuzz.db'}")
+    key = make_key(url, "fuzz", admin=True)
+    svc = LiveService(url, tmp, WALLBUILDER_WORKERS="1").start()
+    with svc.client(key) as c:  # a plan and a job, so that some generated ids may exist
+        plan = c.post("/v1/plans", files={"file": ("a.json", SMALL_PLAN.read_bytes(), "application/json")}).json()
+        c.post("/v1/jobs", json={"plan_id": plan["id"]})
+    yield svc, key
+    svc.stop()
+
+
+def test_openapi_fuzz_no_5xx_and_conformant(live):
+    svc, key = live
+    schema = schemathesis.openapi.from_url(f"{svc.base}/openapi.json")
+    deadline = time.monotonic() + TIME_BUDGET_S
+    tested, failures = [], []
+    for result in schema.get_all_operations():
+        op = result.ok()
+        if time.monotonic() > deadline:
+            break
+        if op.path.endswith("/events"):
+            continue  # a stream of a live job; covered by test_live / test_api
+
+        for mode in (GenerationMode.POSITIVE, GenerationMode.NEGATIVE):
+
+            @settings(max_examples=EXAMPLES_PER_OPERATION, deadline=None, database=None, derandomize=True,
+                      phases=[Phase.explicit, Phase.generate], suppress_health_check=list(HealthCheck))
+            @given(case=op.as_strategy(generation_mode=mode))
+            def run(case):
+                case.call_and_validate(base_url=svc.base, headers=auth(key), checks=CHECKS, timeout=20)
+
+            try:
+                run()
+            except Unsatisfiable:  # nothing to negate (an operation without inputs)
+                pass
+            except Exception as exc:  # collect every operation's failure, report them together
+                failures.append(f"{mode.value} {op.method.upper()} {op.path}: {str(exc)[:1500]}")
+        tested.append(f"{op.method.upper()} {op.path}")
+    print(f"schemathesis: {len(tested)} operations, {time.monotonic() - deadline + TIME_BUDGET_S:.1f} s")
+    assert len(tested) >= 10, tested
+    assert not failures, "\n\n".join(failures)
