@@ -486,11 +486,13 @@ class MotionController:
         return (buf.shape[0] - 1) * self.period
 
     def load_breakpoint(self, group: str, axes: Sequence[int] | None = None, *, speed=None,
-                        direction=None) -> None:
+                        direction=None, fine_speed=None) -> None:
         """Breakpoint (homing) move for ``axes`` (indices, default all): drive toward the limit
         switch (``direction`` -1 lower / +1 upper, default from ``home_switch``) at ``speed``
-        [unit/s] (default ``home_speed`` or v_max/4) until it trips, stop, set the axis zero so that
-        the switch is at ``switch_position``, back off by ``home_backoff``."""
+        [unit/s] (default ``home_speed`` or v_max/4) until it trips, stop, back off, re-approach
+        at ``fine_speed`` (default speed/10; ``False``: one pass only), set the axis zero so that
+        the switch is at ``switch_position``, and back off by ``home_backoff``. Zero accuracy:
+        ``fine_speed * period / 2`` plus the switch's repeatability."""
         g = self._loadable(group)
         idx = np.arange(g.n) if axes is None else np.asarray(list(axes), dtype=int)
         sp = np.array([a.home_speed if a.home_speed is not None else a.v_max / 4 for a in g.spec.axes])
@@ -499,7 +501,10 @@ class MotionController:
         dr = np.array([1.0 if a.home_switch == "upper" else -1.0 for a in g.spec.axes])
         if direction is not None:
             dr = np.sign(np.broadcast_to(np.asarray(direction, dtype=float), (g.n,))).copy()
-        g.pending = ("home", (idx, sp, dr))
+        fine = None
+        if fine_speed is not False:
+            fine = sp / 10.0 if fine_speed is None else np.broadcast_to(np.asarray(fine_speed, dtype=float), (g.n,)).copy()
+        g.pending = ("home", (idx, sp, dr, fine))
 
     def home(self, group: str, axes: Sequence[int] | None = None, **kw: Any) -> None:
         """``load_breakpoint`` and ``start``; then ``wait(group)``."""

@@ -177,7 +177,7 @@ class AxisGroup:
     def _jog_step(self) -> None:
         r = self.ref
         # brake so as to stop at the soft limits: stopping distance v^2 / (2 decel)
-        d = r.v * np.abs(r.v) / (2.0 * self.decel)
+        d = r.v * np.abs(r.v) / (2.0 * self.decel) + r.v * (2.0 * self.ctrl.period)  # + 2 ticks' lookahead
         over = ((r.v > 0) & (r.q + d >= self.soft_max)) | ((r.v < 0) & (r.q + d <= self.soft_min))
         if over.any():
             r.v_target[over] = 0.0
@@ -254,12 +254,20 @@ class AxisGroup:
         self.set_state(nxt)
 
     # ------------------------------------------------------------------ homing (breakpoint)
-    def begin_home(self, axes: np.ndarray, speed: np.ndarray, direction: np.ndarray) -> None:
+    def begin_home(self, axes: np.ndarray, speed: np.ndarray, direction: np.ndarray,
+                   fine_speed: np.ndarray | None = None) -> None:
         """Breakpoint move: drive ``axes`` (indices) at ``speed`` toward their switch
-        (``direction`` -1 lower / +1 upper per axis); axes without a switch are zeroed at once."""
+        (``direction`` -1 lower / +1 upper per axis); axes without a switch are zeroed at once.
+
+        Two passes when ``fine_speed`` is given: the fast search finds the switch, the axis
+        backs off and re-approaches at ``fine_speed``; the zero is set from the slow pass. The
+        switch trips between two ticks; the trip position is taken as the mean of the positions
+        at those ticks, so the zero is good to ``fine_speed * dt / 2`` plus the switch's own
+        repeatability."""
         ctrl = self.ctrl
         r = VelocityRef(self.ref_view[0].copy(), self.a_max.copy(), "home")
         search = []
+        speeds: dict[int, float] = {}
         for i in axes:
             ax = self.spec.axes[i]
             if ax.home_switch == "none":
@@ -270,10 +278,12 @@ class AxisGroup:
                 continue
             side = 0 if direction[i] < 0 else 1
             r.v_target[i] = direction[i] * speed[i]
+            speeds[i] = float(speed[i])
             ctrl.monitor.sw_homing[self.cols[i], side] = True
             search.append(i)
         r.origin = r.q.copy()
-        self._home = {"search": search, "trip": {}, "dir": direction.copy(), "axes": list(axes)}
+        self._home = {"search": search, "trip": {}, "dir": direction.copy(), "axes": list(axes),
+                      "fine": fine_speed, "speed": speeds}
         self.activate(r, "home")
 
     def _home_step(self) -> None:
@@ -285,7 +295,8 @@ class AxisGroup:
             for i in list(h["search"]):
                 side = 0 if h["dir"][i] < 0 else 1
                 if sw[i, side]:
-                    h["trip"][i] = float(ctrl.pos[self.cols[i]])
+                    c = self.cols[i]
+                    h["trip"][i] = 0.5 * float(ctrl.pos[c] + ctrl.pos_prev[c])
                     h["search"].remove(i)
                     r.v_target[i] = 0.0
                     r.acc[i] = self.edecel[i]
@@ -309,14 +320,27 @@ class AxisGroup:
             side = 0 if h["dir"][i] < 0 else 1
             ctrl.monitor.sw_homing[self.cols[i], side] = False
             ctrl.monitor.sw_latched[self.cols[i], side] = True
-            target[i] = ax.switch_position - h["dir"][i] * ax.home_backoff
+            back = ax.home_backoff
+            if h["fine"] is not None:
+                # retract just past the coarse pass' overshoot, so the slow approach is short
+                v = abs(h.get("speed", {}).get(i, 0.0))
+                back = min(back, 2.0 * v * v / (2.0 * self.edecel[i]) + 20.0 * v * ctrl.period)
+            target[i] = ax.switch_position - h["dir"][i] * back
             moved = True
         self._home = None
         start = self.ref_view[0].copy()
         homed_axes = list(h["trip"].keys())
+        fine = h["fine"]
 
-        def _done() -> None:
-            self.homed[homed_axes] = True
+        if fine is not None and homed_axes:
+            axes_fine = np.array(homed_axes, dtype=int)
+            dirs = h["dir"]
+
+            def _done() -> None:          # second, slow approach from the backed-off position
+                self.begin_home(axes_fine, fine, dirs, None)
+        else:
+            def _done() -> None:
+                self.homed[homed_axes] = True
 
         if moved:
             from motion.control.reference import profile_buffer

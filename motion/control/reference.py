@@ -137,9 +137,17 @@ def trajectory_buffer(q, qd=None, qdd=None, t=None, period: float = 0.001) -> np
         qdd = np.gradient(np.asarray(qd, dtype=float), axis=0) / dt_s[:, None] if K > 1 else np.zeros_like(q)
     qd = np.asarray(qd, dtype=float).reshape(K, n)
     qdd = np.asarray(qdd, dtype=float).reshape(K, n)
-    if t is not None and K > 1 and not np.allclose(np.diff(t), period, rtol=1e-6, atol=1e-9):
-        tt = np.arange(t[0], t[-1] + period * 0.5, period)
-        tt[-1] = min(tt[-1], t[-1])
+    dts = np.diff(t) if t is not None and K > 1 else None
+    # on the servo grid already (a last, shorter interval to the exact end time is accepted:
+    # the end state is applied on the next tick)
+    on_grid = dts is None or (np.allclose(dts[:-1], period, rtol=1e-6, atol=1e-9)
+                              and dts[-1] <= period * (1 + 1e-6))
+    if not on_grid:
+        tt = np.arange(t[0], t[-1], period)
+        if t[-1] - tt[-1] > 1e-9:
+            tt = np.append(tt, t[-1])
+        else:
+            tt[-1] = t[-1]
         out = np.empty((len(tt), 3, n))
         for i, a in enumerate((q, qd, qdd)):
             for d in range(n):
