@@ -244,6 +244,24 @@ class AxisGroup:
             self._finish_stop()
 
     def _finish_stop(self) -> None:
+        """The reference is at rest: wait (still stopping) until the axes that are still
+        monitored are in position, or the settle time passes; then enter the next state."""
+        if self.state != STOPPING:
+            self._enter_next()
+            return
+        self._settle_t0 = self.ctrl.time
+        self.advance = self._stop_settle
+        self.ctrl._refresh_active()
+        self._stop_settle()
+
+    def _stop_settle(self) -> None:
+        mon = self.ctrl.monitor
+        sl = self.sl
+        ok = bool(np.all((mon.abs_e[sl] <= self.in_pos) | ~np.isfinite(mon.fe_eff[sl])))
+        if ok or self.ctrl.time - self._settle_t0 >= self.settle_time - 1e-12:
+            self._enter_next()
+
+    def _enter_next(self) -> None:
         nxt = self._next_state
         self.ref = None
         self._home = None
