@@ -322,6 +322,29 @@ def _footprints(plan: dict) -> list[Polygon]:
     return polys
 
 
+def _label_position(w: dict, walls: list[dict]) -> float:
+    """Where along the wall to put its label [m]: near the middle, clear (by 0.15 m) of its
+    openings and of the points where other walls meet or cross it."""
+    u, n, length = frame(w)
+    busy = [(o["offset"], o["offset"] + o["width"]) for o in w["openings"]]
+    for o in walls:
+        if o is w:
+            continue
+        ou, on, olen = frame(o)
+        den = float(u @ on)
+        if abs(den) < 1e-9:
+            continue
+        t = float((o["start"] - w["start"]) @ on) / den  # o's centre line crosses w's at t
+        q = w["start"] + u * t
+        if -1e-6 <= float((q - o["start"]) @ ou) <= olen + 1e-6:
+            busy.append((t - o["thickness"] / 2, t + o["thickness"] / 2))
+    for frac in (0.5, 0.4, 0.6, 0.3, 0.7, 0.2, 0.8, 0.45, 0.55, 0.35, 0.65, 0.25, 0.75, 0.15, 0.85):
+        s_ = frac * length
+        if all(s_ < a - 0.15 or s_ > b + 0.15 for a, b in busy):
+            return s_
+    return 0.5 * length
+
+
 def write_dxf_faces(plan: dict, out: Path, *, as_polylines: bool) -> None:
     doc = _dxf_doc(plan)
     msp = doc.modelspace()
@@ -368,12 +391,7 @@ def write_dxf_faces(plan: dict, out: Path, *, as_polylines: bool) -> None:
                     e.set_xdata("WALLBUILDER", _xdata(w, *WALL_FIELDS, k=k))
     for w in walls:
         u, n, length = frame(w)
-        # label near the wall's middle, clear of openings where possible
-        s_lab = length / 2
-        for o in w["openings"]:
-            if o["offset"] - 0.05 <= s_lab <= o["offset"] + o["width"] + 0.05:
-                s_lab = o["offset"] + o["width"] + min(0.2, (length - o["offset"] - o["width"]) / 2)
-        c = (w["start"] + u * s_lab) * k
+        c = (w["start"] + u * _label_position(w, walls)) * k
         txt = msp.add_text(w["id"], dxfattribs={
             "layer": "WALLS", "height": 0.05 * k, "rotation": math.degrees(math.atan2(u[1], u[0]))})
         txt.set_placement((c[0], c[1]), align=ezdxf.enums.TextEntityAlignment.MIDDLE_CENTER)

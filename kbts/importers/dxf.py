@@ -593,36 +593,70 @@ def _make_line(d: np.ndarray, items) -> _Line:
 
 @dataclass
 class _FWall:
-    a: np.ndarray
-    b: np.ndarray
+    """A wall found from a pair of face lines. Everything is measured in the first face
+    line's frame: ``d`` its direction, ``n`` the left normal, ``c`` the centre line's offset
+    along ``n``, ``[s, e]`` the span along ``d`` [m]; ``flipped`` when the wall runs along -d."""
+
     d: np.ndarray
     n: np.ndarray
     c: float
     thickness: float
-    s: float  # span along d [m]
+    s: float
     e: float
-    faces: tuple  # ((_Line, run), (_Line, run))
+    faces: tuple  # ((_Line, (t0, t1)), (_Line, (t0, t1))): the face lines and their extents
     segs: list[_Seg]
+    labels: list[_Label] = field(default_factory=list)
+    flipped: bool = False
+
+    def point(self, t: float) -> np.ndarray:
+        return self.d * t + self.n * self.c
+
+    @property
+    def ends(self) -> tuple[np.ndarray, np.ndarray]:
+        a, b = self.point(self.s), self.point(self.e)
+        return (b, a) if self.flipped else (a, b)
+
+    def contains(self, p: np.ndarray, tol: float = TOL_LEN, widen: bool = True) -> bool:
+        """Whether p lies in the footprint (the span widened by half a thickness: corners)."""
+        t = float(p @ self.d)
+        lat = float(p @ self.n) - self.c
+        ext = self.thickness / 2 if widen else 0.0
+        return abs(lat) <= self.thickness / 2 + tol and self.s - ext - tol <= t <= self.e + ext + tol
+
+    def crossing(self, o: "_FWall") -> float | None:
+        """Parameter t on this centre line where o's centre line (within o's span) crosses it."""
+        den = float(self.d @ o.n)
+        if abs(den) < TOL_ANGLE:
+            return None
+        t = (o.c - float((self.n * self.c) @ o.n)) / den
+        to = float(self.point(t) @ o.d)
+        return t if o.s - TOL_LEN <= to <= o.e + TOL_LEN else None
 
 
-def _pair(lines: list[_Line], opts: ImportOptions):
-    """Greedy pairing of face runs, nearest first. Returns (walls, used run keys)."""
+def _pair(lines: list[_Line], opts: ImportOptions) -> list[_FWall]:
+    """Greedy pairing of face lines into walls, nearest pair first.
+
+    Candidates are runs (intervals joined across gaps up to ``max_opening_width``) of two
+    parallel lines ``min_thickness..max_thickness`` apart that overlap by more than that
+    distance. A face may reach past its partner by at most ``max_thickness`` (the outer face
+    at a corner); intervals further away belong to something else (a collinear end cap).
+    A stretch of a line serves one wall only.
+    """
     cands = []
     runs = {id(line): line.runs(opts.max_opening_width) for line in lines}
-    by_dir: dict[int, list[_Line]] = {}
-    dirs: list[np.ndarray] = []
+    groups: list[list[_Line]] = []
     for line in lines:
-        for k, dv in enumerate(dirs):
+        for g in groups:
+            dv = g[0].d
             if abs(dv[0] * line.d[1] - dv[1] * line.d[0]) < TOL_ANGLE and dv @ line.d > 0:
-                by_dir[k].append(line)
+                g.append(line)
                 break
         else:
-            dirs.append(line.d)
-            by_dir[len(dirs) - 1] = [line]
-    for group in by_dir.values():
+            groups.append([line])
+    for group in groups:
         group.sort(key=lambda x: x.c)
         cs = [x.c for x in group]
-        for i, la in enumerate(group):
+        for la in group:
             j0 = int(np.searchsorted(cs, la.c + opts.min_thickness - TOL_LEN))
             j1 = int(np.searchsorted(cs, la.c + opts.max_thickness + TOL_LEN, side="right"))
             for lb in group[j0:j1]:
@@ -630,32 +664,44 @@ def _pair(lines: list[_Line], opts: ImportOptions):
                 for ra in runs[id(la)]:
                     for rb in runs[id(lb)]:
                         ov = min(ra[1], rb[1]) - max(ra[0], rb[0])
-                        if ov > dist:  # faces must overlap by more than the thickness
+                        if ov > dist:
                             cands.append((round(dist, 6), -ov, la, ra, lb, rb))
     cands.sort(key=lambda x: (x[0], x[1]))
-    used: set = set()
+    used: dict[int, list[tuple[float, float]]] = {}
     walls: list[_FWall] = []
+
+    def clip(line: _Line, run, lo: float, hi: float):
+        ivs = [(max(a, lo), min(b, hi)) for a, b in line.intervals
+               if run[0] - TOL_LEN <= a and b <= run[1] + TOL_LEN and b > lo and a < hi]
+        return (min(a for a, _ in ivs), max(b for _, b in ivs)) if ivs else None
+
+    def taken(line: _Line, lo: float, hi: float) -> bool:
+        return any(min(hi, b) - max(lo, a) > TOL_LEN for a, b in used.get(id(line), []))
+
     for dist, _, la, ra, lb, rb in cands:
-        ka, kb = (id(la), ra), (id(lb), rb)
-        if ka in used or kb in used:
+        o0, o1 = max(ra[0], rb[0]), min(ra[1], rb[1])
+        if taken(la, o0, o1) or taken(lb, o0, o1):
             continue
-        used.add(ka)
-        used.add(kb)
-        s0, e0 = (ra[0] + rb[0]) / 2, (ra[1] + rb[1]) / 2
-        c = (la.c + lb.c) / 2
+        ea = clip(la, ra, o0 - opts.max_thickness, o1 + opts.max_thickness)
+        eb = clip(lb, rb, o0 - opts.max_thickness, o1 + opts.max_thickness)
+        if ea is None or eb is None:
+            continue
+        used.setdefault(id(la), []).append(ea)
+        used.setdefault(id(lb), []).append(eb)
         n = np.array([-la.d[1], la.d[0]])
-        segs = [sg for a, b, sg in la.segs if ra[0] - TOL_LEN <= min(a, b) and max(a, b) <= ra[1] + TOL_LEN]
-        segs += [sg for a, b, sg in lb.segs if rb[0] - TOL_LEN <= min(a, b) and max(a, b) <= rb[1] + TOL_LEN]
-        walls.append(_FWall(la.d * s0 + n * c, la.d * e0 + n * c, la.d, n, c, lb.c - la.c,
-                            s0, e0, ((la, ra), (lb, rb)), segs))
-    return walls, used
+        segs = [sg for a, b, sg in la.segs if ea[0] - TOL_LEN <= min(a, b) and max(a, b) <= ea[1] + TOL_LEN]
+        segs += [sg for a, b, sg in lb.segs if eb[0] - TOL_LEN <= min(a, b) and max(a, b) <= eb[1] + TOL_LEN]
+        walls.append(_FWall(la.d, n, (la.c + lb.c) / 2, lb.c - la.c, (ea[0] + eb[0]) / 2,
+                            (ea[1] + eb[1]) / 2, ((la, ea), (lb, eb)), segs))
+    return walls
 
 
-def _gaps(line: _Line, run: tuple[float, float]) -> list[tuple[float, float]]:
+def _gaps(line: _Line, extent: tuple[float, float]) -> list[tuple[float, float]]:
+    """Gaps between a line's intervals inside ``extent``."""
     out = []
     prev = None
     for a, b in line.intervals:
-        if b < run[0] - TOL_LEN or a > run[1] + TOL_LEN:
+        if b < extent[0] - TOL_LEN or a > extent[1] + TOL_LEN:
             continue
         if prev is not None and a - prev > TOL_LEN:
             out.append((prev, a))
@@ -679,7 +725,7 @@ def _guess_form(d: _Drawing, opts: ImportOptions) -> str:
     total = sum(float(np.hypot(*(sg.b - sg.a))) for sg in d.segments)
     if total <= 0:
         return "centre"
-    walls, _ = _pair(_lines(d.segments), opts)
+    walls = _pair(_lines(d.segments), opts)
     paired = sum(float(np.hypot(*(sg.b - sg.a))) for w in walls for sg in w.segs)
     return "faces" if paired >= 0.5 * total else "centre"
 
@@ -689,156 +735,165 @@ class _FaceForm:
         self.d, self.opts, self.warnings, self.table = d, opts, warnings, table
 
     def walls(self) -> list[dict]:
-        d, opts, warnings = self.d, self.opts, self.warnings
+        d = self.d
         if len(d.segments) > MAX_FACE_SEGMENTS:
             raise CadImportError(f"{len(d.segments)} face segments are more than the face form "
                                  f"handles ({MAX_FACE_SEGMENTS}); use centre lines", code="too_many_entities")
-        lines = _lines(d.segments)
-        fw, used = _pair(lines, opts)
-        self.report_unpaired(lines, used, fw)
+        fw = _pair(_lines(d.segments), self.opts)
+        self.report_unpaired(fw)
         self.snap_junctions(fw)
-        docs = self.label(fw)
-        self.add_openings(fw, docs)
+        fw = self.split_by_labels(fw)
+        docs = self.documents(fw)
         for ins in d.inserts:
             if not ins.used:
-                warnings.append(f"INSERT {ins.handle} ({ins.kind}): not in an opening of a wall; ignored")
+                self.warnings.append(f"INSERT {ins.handle} ({ins.kind}): not in an opening of a wall; ignored")
         return docs
 
-    def report_unpaired(self, lines, used, fw: list[_FWall]) -> None:
-        bad = []
-        for line in lines:
-            for run in line.runs(self.opts.max_opening_width):
-                if (id(line), run) in used:
-                    continue
-                for a, b, seg in line.segs:
-                    if not (run[0] - TOL_LEN <= min(a, b) and max(a, b) <= run[1] + TOL_LEN):
-                        continue
-                    if not any(self.inside(w, seg.a) and self.inside(w, seg.b) for w in fw):
-                        bad.append(seg.handle)
+    def report_unpaired(self, fw: list[_FWall]) -> None:
+        paired = {id(sg) for w in fw for sg in w.segs}
+        bad = [sg.handle for sg in self.d.segments if id(sg) not in paired and not any(
+            w.contains(sg.a) and w.contains(sg.b) for w in fw)]
         if bad:
             uniq = list(dict.fromkeys(bad))
             self.warnings.append(f"{len(uniq)} wall-layer entit{'y' if len(uniq) == 1 else 'ies'} "
                                  f"could not be paired into walls and were skipped: handles "
                                  + ", ".join(uniq[:20]) + (" ..." if len(uniq) > 20 else ""))
 
-    @staticmethod
-    def inside(w: _FWall, p: np.ndarray, tol: float = TOL_LEN) -> bool:
-        """Whether p lies in the wall's footprint (span widened by half a thickness: corners)."""
-        t = float(p @ w.d)
-        lat = float(p @ w.n) - w.c
-        return abs(lat) <= w.thickness / 2 + tol and \
-            w.s - w.thickness / 2 - tol <= t <= w.e + w.thickness / 2 + tol
-
     def snap_junctions(self, fw: list[_FWall]) -> None:
-        """Extend an end that butts against another wall's face to that wall's centre line."""
+        """Carry an end that butts against another wall's face to that wall's centre line."""
         for w in fw:
-            for end in (0, 1):
-                p = w.a if end == 0 else w.b
-                if any(np.hypot(*(p - q)) < TOL_LEN for o in fw if o is not w for q in (o.a, o.b)):
-                    continue  # an L corner (or collinear continuation): already a shared end
+            for end in ("s", "e"):
+                p = w.point(getattr(w, end))
+                if any(np.hypot(*(p - q)) < TOL_LEN for o in fw if o is not w
+                       for q in (o.point(o.s), o.point(o.e))):
+                    continue  # an L corner: already a shared end
                 for o in fw:
-                    if o is w or abs(w.d[0] * o.d[1] - w.d[1] * o.d[0]) < TOL_ANGLE:
+                    if o is w or abs(float(w.d @ o.n)) < TOL_ANGLE:
                         continue
                     lat = float(p @ o.n) - o.c
-                    t = float(p @ o.d)
-                    if abs(abs(lat) - o.thickness / 2) < 1e-3 and o.s - TOL_LEN <= t <= o.e + TOL_LEN:
-                        # solve p + k*w.d on o's centre line
-                        denom = float(w.d @ o.n)
-                        k = -lat / denom
-                        q = p + k * w.d
-                        if end == 0:
-                            w.a, w.s = q, float(q @ w.d)
-                        else:
-                            w.b, w.e = q, float(q @ w.d)
-                        break
+                    if abs(abs(lat) - o.thickness / 2) < 1e-3 and \
+                            o.s - TOL_LEN <= float(p @ o.d) <= o.e + TOL_LEN:
+                        t = w.crossing(o)
+                        if t is not None:
+                            setattr(w, end, t)
+                            break
 
-    def label(self, fw: list[_FWall]) -> list[dict]:
-        opts, s = self.opts, self.d.scale
-        labels = {}
+    def split_by_labels(self, fw: list[_FWall]) -> list[_FWall]:
+        """Give each wall its labels; a wall holding several is split at the junctions
+        (other walls' centre lines) between them, one label per piece."""
         for lab in self.d.labels:
-            hits = [w for w in fw if self.inside(w, lab.p, tol=TOL_LEN) and
-                    w.s - TOL_LEN <= float(lab.p @ w.d) <= w.e + TOL_LEN]
-            if len(hits) == 1 and id(hits[0]) not in labels:
-                labels[id(hits[0])] = lab
-            elif not hits:
-                self.warnings.append(f"{lab.text!r} ({lab.handle}) on the wall layer lies in no wall; ignored")
-        order = sorted(fw, key=lambda w: (round(min(w.a[1], w.b[1]), 6), round(min(w.a[0], w.b[0]), 6)))
+            hits = [w for w in fw if w.contains(lab.p, widen=False)]
+            if hits:  # at a junction: the wall the label reads along, then the nearest
+                best = max(hits, key=lambda w: (round(abs(float(lab.direction @ w.d)), 3),
+                                                -abs(float(lab.p @ w.n) - w.c)))
+                best.labels.append(lab)
+            else:
+                self.warnings.append(f"label {lab.text!r} ({lab.handle}) on the wall layer lies "
+                                     "in no wall; ignored")
+        out: list[_FWall] = []
+        for w in fw:
+            labs = sorted(w.labels, key=lambda lab: float(lab.p @ w.d))
+            if len(labs) <= 1:
+                out.append(w)
+                continue
+            cuts = sorted(t for o in fw if o is not w for t in [w.crossing(o)]
+                          if t is not None and w.s + TOL_LEN < t < w.e - TOL_LEN)
+            pieces, start, current = [], w.s, [labs[0]]
+            for la_, lb_ in zip(labs, labs[1:]):
+                ta, tb = float(la_.p @ w.d), float(lb_.p @ w.d)
+                between = [t for t in cuts if ta < t < tb]
+                if not between:
+                    self.warnings.append(f"labels {la_.text!r} and {lb_.text!r} lie in one wall with "
+                                         f"no junction between them; {la_.text!r} names it")
+                    continue
+                cut = min(between, key=lambda t: abs(t - (ta + tb) / 2))
+                pieces.append((start, cut, current))
+                start, current = cut, [lb_]
+            pieces.append((start, w.e, current))
+            for s0, e0, labels in pieces:
+                segs = [sg for sg in w.segs if min(float(sg.a @ w.d), float(sg.b @ w.d)) < e0 - TOL_LEN
+                        and max(float(sg.a @ w.d), float(sg.b @ w.d)) > s0 + TOL_LEN]
+                out.append(_FWall(w.d, w.n, w.c, w.thickness, s0, e0, w.faces, segs, labels))
+        return out
+
+    def documents(self, fw: list[_FWall]) -> list[dict]:
+        """Plan walls: labelled ones in the order of their labels, then the others by position."""
+        order = {id(lab): i for i, lab in enumerate(self.d.labels)}
+        labelled = sorted((w for w in fw if w.labels), key=lambda w: order[id(w.labels[0])])
+        others = sorted((w for w in fw if not w.labels),
+                        key=lambda w: (round(min(w.point(w.s)[1], w.point(w.e)[1]), 6),
+                                       round(min(w.point(w.s)[0], w.point(w.e)[0]), 6)))
         used: set[str] = set()
+        used_o: set[str] = set()
         docs = []
-        n = 0
-        for w in order:
-            lab = labels.get(id(w))
-            if lab is not None and float(lab.direction @ w.d) < 0:
-                w.a, w.b, w.d, w.n = w.b, w.a, -w.d, -w.n
-                w.s, w.e, w.c = -w.e, -w.s, -w.c
+        s_, opts = self.d.scale, self.opts
+        for k, w in enumerate(labelled + others):
+            lab = w.labels[0] if w.labels else None
+            if lab is not None:
+                w.flipped = float(lab.direction @ w.d) < 0
             xd: dict[str, str] = {}
             for seg in w.segs:
-                for k, v in seg.xdata.items():
-                    xd.setdefault(k, v)
+                for key, v in seg.xdata.items():
+                    xd.setdefault(key, v)
             if lab is not None:
                 xd.update(lab.xdata)
-            n += 1
-            wid = unique_id(lab.text if lab is not None else f"W{n}", used)
-            h = _length_value(xd, "height", s, self.warnings, lab.handle if lab else w.segs[0].handle) \
+            handle = lab.handle if lab else (w.segs[0].handle if w.segs else "?")
+            wid = unique_id(lab.text if lab is not None else f"W{k + 1}", used)
+            h = _length_value(xd, "height", s_, self.warnings, handle) \
                 or max((sg.extrusion for sg in w.segs), default=0.0) or opts.height
-            z = _length_value(xd, "base_z", s, self.warnings, lab.handle if lab else w.segs[0].handle)
+            z = _length_value(xd, "base_z", s_, self.warnings, handle)
             z = z if z is not None else (min(sg.z for sg in w.segs) if w.segs else opts.base_z)
-            doc = _wall_doc(wid, w.a, w.b, z, h, w.thickness, _wall_fields(xd, self.table, s, self.warnings,
-                                                                    lab.handle if lab else w.segs[0].handle))
-            doc["_fw"] = w
+            a, b = w.ends
+            doc = _wall_doc(wid, a, b, z, h, w.thickness,
+                            _wall_fields(xd, self.table, s_, self.warnings, handle))
+            doc["openings"] = self.openings(w, fw, wid, h, used_o)
             docs.append(doc)
-        # keep the reading order of the labels' ids stable: by id when all are labelled
         return docs
 
-    def add_openings(self, fw: list[_FWall], docs: list[dict]) -> None:
-        s, opts = self.d.scale, self.opts
-        used_o: set[str] = set()
-        count = 0
-        for doc in docs:
-            w: _FWall = doc.pop("_fw")
-            (la, ra), (lb, rb) = w.faces
-            ga, gb = _gaps(la, ra), _gaps(lb, rb)
-            both = _intersect(ga, gb)
-            for g in (ga, gb):
-                for lo, hi in g:
-                    if any(lo - TOL_LEN <= x0 and x1 <= hi + TOL_LEN for x0, x1 in both):
-                        continue
-                    mid = la.d * ((lo + hi) / 2)
-                    if not self.junction_near(fw, w, lo, hi, la.d):
-                        self.warnings.append(f"wall {doc['id']}: a gap in one face only at "
-                                             f"{lo:.3f}..{hi:.3f} m along its line, where no wall "
-                                             f"joins; ignored (at x={mid[0]:.3f})")
-            flip = float(w.d @ la.d) < 0
-            length = float(np.hypot(*(w.b - w.a)))
-            for lo, hi in both:
-                # positions along the wall from its start
-                if flip:
-                    lo, hi = -hi, -lo
-                o0, o1 = lo - w.s, hi - w.s
-                ins = self.insert_in(w, lo, hi)
-                kind = ins.kind if ins else "opening"
-                width = o1 - o0
-                if ins is not None and "WIDTH" in ins.attribs:
-                    try:
-                        wv = float(ins.attribs["WIDTH"]) * s
-                        if abs(wv - width) > 1e-3:
-                            self.warnings.append(f"INSERT {ins.handle}: WIDTH {wv:.4f} m differs from "
-                                                 f"the gap {width:.4f} m in the faces; the gap is used")
-                    except ValueError:
-                        pass
-                hs = _opening_heights(ins, kind, opts, s, self.warnings)
-                if hs is None:
-                    continue
-                count += 1
-                if ins is None:
-                    self.warnings.append(f"wall {doc['id']}: an opening at {o0:.3f} m without a "
-                                         f"DOOR/WINDOW block; sill {hs[0]} m, head {hs[1]} m assumed")
-                oid = unique_id((ins.attribs.get("ID") if ins else None) or f"O{count}", used_o)
-                if o0 < -TOL_LEN or o1 > length + TOL_LEN:
-                    continue
-                doc["openings"].append({"id": oid, "kind": kind, "offset": r(max(o0, 0.0)),
-                                        "width": r(width), "sill": r(hs[0]), "head": r(hs[1])})
-            doc["openings"].sort(key=lambda o: o["offset"])
+    def junction_at(self, fw: list[_FWall], w: _FWall, lo: float, hi: float) -> bool:
+        """Whether another wall meets w's centre line inside [lo, hi] (a T or a crossing)."""
+        p = w.point((lo + hi) / 2)
+        return any(o is not w and o.contains(p, tol=1e-3) for o in fw)
+
+    def openings(self, w: _FWall, fw: list[_FWall], wid: str, height: float, used_o: set[str]) -> list[dict]:
+        s_, opts = self.d.scale, self.opts
+        (la, ea), (lb, eb) = w.faces
+        ga = [g for g in _gaps(la, ea) if g[1] > w.s + TOL_LEN and g[0] < w.e - TOL_LEN]
+        gb = [g for g in _gaps(lb, eb) if g[1] > w.s + TOL_LEN and g[0] < w.e - TOL_LEN]
+        both = [g for g in _intersect(ga, gb) if not self.junction_at(fw, w, *g)]
+        for lo, hi in ga + gb:
+            if not any(lo - TOL_LEN <= x0 and x1 <= hi + TOL_LEN for x0, x1 in both) and \
+                    not self.junction_at(fw, w, lo, hi):
+                self.warnings.append(f"wall {wid}: a gap in one face only, {lo - w.s:.3f}..{hi - w.s:.3f} m "
+                                     "along it, where no wall joins; ignored")
+        length = w.e - w.s
+        out = []
+        for lo, hi in both:
+            o0, o1 = (w.e - hi, w.e - lo) if w.flipped else (lo - w.s, hi - w.s)
+            ins = self.insert_in(w, lo, hi)
+            kind = ins.kind if ins else "opening"
+            width = o1 - o0
+            if ins is not None and ins.attribs.get("WIDTH", "").strip():
+                try:
+                    wv = float(ins.attribs["WIDTH"]) * s_
+                    if abs(wv - width) > 1e-3:
+                        self.warnings.append(f"INSERT {ins.handle}: WIDTH {wv:.4f} m differs from the "
+                                             f"gap of {width:.4f} m in the faces; the gap is used")
+                except ValueError:
+                    pass
+            hs = _opening_heights(ins, kind, opts, s_, self.warnings)
+            if hs is None:
+                continue
+            if ins is None:
+                self.warnings.append(f"wall {wid}: an opening at {o0:.3f} m without a DOOR/WINDOW "
+                                     f"block; sill {hs[0]} m and head {hs[1]} m assumed")
+            if o0 < -TOL_LEN or o1 > length + TOL_LEN:
+                continue
+            oid = unique_id((ins.attribs.get("ID") if ins else None) or f"O{len(used_o) + 1}", used_o)
+            out.append({"id": oid, "kind": kind, "offset": r(max(o0, 0.0)), "width": r(width),
+                        "sill": r(hs[0]), "head": r(hs[1])})
+        out.sort(key=lambda o: o["offset"])
+        return out
 
     def insert_in(self, w: _FWall, lo: float, hi: float) -> _Insert | None:
         for ins in self.d.inserts:
@@ -850,15 +905,3 @@ class _FaceForm:
                 ins.used = True
                 return ins
         return None
-
-    @staticmethod
-    def junction_near(fw: list[_FWall], w: _FWall, lo: float, hi: float, d: np.ndarray) -> bool:
-        for o in fw:
-            if o is w:
-                continue
-            for p in (o.a, o.b):
-                lat = float(p @ w.n) - w.c
-                t = float(p @ d)
-                if abs(lat) <= w.thickness / 2 + 1e-3 and lo - 1e-3 <= t <= hi + 1e-3:
-                    return True
-        return False
