@@ -26,6 +26,7 @@ log = logging.getLogger(__name__)
 DEFAULT_SEED_DIR = Path(__file__).resolve().parents[1] / "data" / "materials"
 TOL_WIDTH = 0.0125  # 12.5 mm: a lintel may be this much narrower/wider than the wall [m]
 MM = 1e-3
+_YAML_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml when present: ~10x faster
 
 
 @dataclass(frozen=True)
@@ -279,7 +280,7 @@ def read_seed_records(dir: Path | str | None = None) -> dict[str, list[dict]]:
     for p in files:
         try:
             text = p.read_text(encoding="utf-8")
-            doc = json.loads(text) if p.suffix == ".json" else yaml.safe_load(text)
+            doc = json.loads(text) if p.suffix == ".json" else yaml.load(text, Loader=_YAML_LOADER)
         except (OSError, ValueError, yaml.YAMLError) as exc:
             raise CatalogError(f"cannot read seed file {p.name}: {exc}", code="catalog_seed") from None
         if doc is None:

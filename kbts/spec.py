@@ -535,7 +535,8 @@ def check_plan(plan: WallPlan, catalog: "Catalog") -> None:
     Unknown brick, mortar, pallet type (with a "did you mean"), a bond that does not fit the
     wall's thickness (English, Flemish and header bond need thickness = brick length;
     stretcher and stack bond need thickness = brick width, within 2 mm), a wall shorter than
-    one brick or lower than one course, and joints outside the mortar's range.
+    one brick or lower than one course, joints outside the mortar's range, and a given pallet
+    whose brick no wall uses or whose type is stacked for another brick.
     """
     u = plan.units
     d = plan.defaults
@@ -589,6 +590,10 @@ def check_plan(plan: WallPlan, catalog: "Catalog") -> None:
             if p.brick not in catalog.bricks:
                 raise PlanError(f"unknown brick type {p.brick!r}{did_you_mean(p.brick, catalog.bricks)}",
                                 code="unknown_brick", path=f"{pp}.brick")
+            used = sorted({w.brick for w in plan.walls})
+            if p.brick not in used:
+                raise PlanError(f"pallet {p.id!r} holds brick {p.brick!r}, which no wall uses (walls use "
+                                f"{', '.join(repr(b) for b in used)})", code="pallet_brick_unused", path=f"{pp}.brick")
             pt = catalog.pallets[p.type]
             if pt.brick is not None and pt.brick != p.brick:
                 raise PlanError(

@@ -111,6 +111,7 @@ def test_yaw_is_not_scaled_by_units() -> None:
     assert plan.site.obstacles[0].polygon[1] == pytest.approx((2.0, 0.0))
     assert plan.site.obstacles[0].height == pytest.approx(1.5)
     assert plan.pallets[0].position == pytest.approx((3.0, -1.0)) and plan.pallets[0].yaw == 0.5
+    check_plan(plan, Catalog.from_seed())  # a valid pallet list passes the catalogue checks
 
 
 def test_defaults_resolve_into_every_wall_and_walls_override() -> None:
@@ -321,9 +322,12 @@ CATALOGUE_CASES = [
     ("unknown pallet brick", _set(["pallets"], [{"id": "P1", "position": [0, -2000], "type": "euro-1200x800",
                                                   "brick": "de-nf-240x115x72"}]), "pallets[0].brick", "unknown_brick",
      "de-nf-240x115x71"),
-    ("pallet type for another brick", _set(["pallets"], [{"id": "P1", "position": [0, -2000], "type": "euro-1200x800",
-                                                           "brick": "de-nf-240x115x71"}]), "pallets[0].brick",
-     "pallet_brick_mismatch", "uk-215x102.5x65"),
+    ("pallet of a brick no wall uses", _set(["pallets"], [{"id": "P1", "position": [0, -2000], "type": "euro-1200x800",
+                                                            "brick": "de-nf-240x115x71"}]), "pallets[0].brick",
+     "pallet_brick_unused", "uk-215x102.5x65"),
+    ("pallet type for another brick", lambda d: (
+        d.update(pallets=[{"id": "P1", "position": [0, -2000], "type": "euro-1200x800-nf", "brick": "uk-215x102.5x65"}])),
+     "pallets[0].brick", "pallet_brick_mismatch", "de-nf-240x115x71"),
 ]
 
 
