@@ -83,6 +83,7 @@ from motion.errors import UnreachableError
 
 ORIENTATION_TOL = 1e-6  # [-] |n . w| above this: the orientation is not reachable by 5 axes
 LIMIT_TOL = 1e-9  # [rad or m] joint-limit slack accepted by inverse()
+BATCH_CHUNK = 8192  # rows per inverse_batch chunk
 SINGULAR_MARGIN = 1e-3  # [m] c within this of 0 or 2l, or G radius below it: singular
 
 JOINT_NAMES = ("theta1", "d2", "d3", "theta4", "theta5")
@@ -122,6 +123,8 @@ class Arm:
         object.__setattr__(self, "tool_offset", tuple(float(v) for v in self.tool_offset))
         # plain-float caches for the scalar hot paths
         object.__setattr__(self, "_lim", tuple(tuple(map(float, r)) for r in jl))
+        object.__setattr__(self, "_lo", jl[:, 0] - LIMIT_TOL)
+        object.__setattr__(self, "_hi", jl[:, 1] + LIMIT_TOL)
 
     # ------------------------------------------------------------------ constants
     @property
@@ -251,8 +254,8 @@ class Arm:
         t4 = lo4 + (t4 - lo4) % TWO_PI
         if t4 > lim[3][1] + LIMIT_TOL and t4 - TWO_PI >= lo4 - LIMIT_TOL:
             t4 -= TWO_PI
-        t5 = math.atan2(-s1 * ax + c1 * ay, -(-s1 * sx + c1 * sy))
-        t1 = math.atan2(s1, c1)
+        t5 = math.atan2(c1 * ay - s1 * ax, s1 * sx - c1 * sy)
+        t1 = math.atan2(gy, gx)
         q = (t1, d2, d3, t4, t5)
         for i in range(5):
             if q[i] < lim[i][0] - LIMIT_TOL or q[i] > lim[i][1] + LIMIT_TOL:
@@ -268,35 +271,55 @@ class Arm:
         Rows that :meth:`inverse` would reject have ``ok == False`` (their q is NaN).
         """
         T = np.asarray(T, dtype=float)
-        R = T[:, :3, :3]
-        P = T[:, :3, 3]
-        g, ts, ta = self.tool_offset
-        e = self.wrist_d + g
-        n, s, a = R[:, :, 0], R[:, :, 1], R[:, :, 2]
-        G = P - e * n - ts * s - ta * a
-        r = np.hypot(G[:, 0], G[:, 1])
-        ok = r >= SINGULAR_MARGIN
-        rs = np.where(ok, r, 1.0)
-        c1, s1 = G[:, 0] / rs, G[:, 1] / rs
-        ok &= np.abs(-s1 * n[:, 0] + c1 * n[:, 1]) <= ORIENTATION_TOL
-        k = self.k
-        d3 = (r - self.pivot_r) / k
-        d2 = (G[:, 2] - self.pivot_z) / k
-        c = np.hypot(d2, d3)
-        two_l = 2.0 * self.l
-        ok &= (c >= SINGULAR_MARGIN) & (two_l - c >= SINGULAR_MARGIN)
-        beta = np.arctan2(c1 * n[:, 0] + s1 * n[:, 1], n[:, 2])
-        a1 = np.arccos(np.clip(c / two_l, -1.0, 1.0))
-        t4 = beta - 0.5 * np.pi + a1 - np.arctan2(d2, d3)
-        lo, hi = self.joint_limits[:, 0], self.joint_limits[:, 1]
-        t4 = lo[3] + np.mod(t4 - lo[3], TWO_PI)
-        t4 = np.where((t4 > hi[3] + LIMIT_TOL) & (t4 - TWO_PI >= lo[3] - LIMIT_TOL), t4 - TWO_PI, t4)
-        t5 = np.arctan2(-s1 * a[:, 0] + c1 * a[:, 1], s1 * s[:, 0] - c1 * s[:, 1])
-        t1 = np.arctan2(s1, c1)
-        q = np.stack([t1, d2, d3, t4, t5], axis=1)
-        ok &= np.all((q >= lo - LIMIT_TOL) & (q <= hi + LIMIT_TOL), axis=1)
+        N = T.shape[0]
+        F = np.ascontiguousarray(T).reshape(N, 16)
+        q = np.empty((N, 5))
+        ok = np.empty(N, dtype=bool)
+        for i0 in range(0, N, BATCH_CHUNK):  # chunks stay in cache: ~2x faster than one pass
+            i1 = min(N, i0 + BATCH_CHUNK)
+            self._inverse_chunk(F[i0:i1], q[i0:i1], ok[i0:i1])
         q[~ok] = np.nan
         return q, ok
+
+    def _inverse_chunk(self, F: np.ndarray, q: np.ndarray, ok: np.ndarray) -> None:
+        nx, sx, ax, px = F[:, 0], F[:, 1], F[:, 2], F[:, 3]
+        ny, sy, ay, py = F[:, 4], F[:, 5], F[:, 6], F[:, 7]
+        nz, sz, az, pz = F[:, 8], F[:, 9], F[:, 10], F[:, 11]
+        g, ts, ta = self.tool_offset
+        e = self.wrist_d + g
+        if ts == 0.0 and ta == 0.0:
+            gx, gy, gz = px - e * nx, py - e * ny, pz - e * nz
+        else:
+            gx = px - e * nx - ts * sx - ta * ax
+            gy = py - e * ny - ts * sy - ta * ay
+            gz = pz - e * nz - ts * sz - ta * az
+        r = np.hypot(gx, gy)
+        np.greater_equal(r, SINGULAR_MARGIN, out=ok)
+        rinv = 1.0 / np.where(ok, r, 1.0)
+        c1 = gx * rinv
+        s1 = gy * rinv
+        ok &= np.abs(c1 * ny - s1 * nx) <= ORIENTATION_TOL
+        kinv = 1.0 / self.k
+        d3 = (r - self.pivot_r) * kinv
+        d2 = (gz - self.pivot_z) * kinv
+        c = np.hypot(d2, d3)
+        two_l = 2.0 * self.l
+        ok &= (c >= SINGULAR_MARGIN) & (c <= two_l - SINGULAR_MARGIN)
+        lim = self._lim
+        lo4, hi4 = lim[3]
+        t4 = np.arctan2(c1 * nx + s1 * ny, nz)
+        t4 += np.arccos(np.minimum(c * (1.0 / two_l), 1.0))
+        t4 -= np.arctan2(d2, d3)
+        t4 -= 0.5 * math.pi + lo4
+        np.mod(t4, TWO_PI, out=t4)
+        t4 += lo4
+        t4 -= np.where((t4 > hi4 + LIMIT_TOL) & (t4 - TWO_PI >= lo4 - LIMIT_TOL), TWO_PI, 0.0)
+        q[:, 0] = np.arctan2(gy, gx)
+        q[:, 1] = d2
+        q[:, 2] = d3
+        q[:, 3] = t4
+        q[:, 4] = np.arctan2(c1 * ay - s1 * ax, s1 * sx - c1 * sy)
+        ok &= np.all((q >= self._lo) & (q <= self._hi), axis=1)
 
     def unreachable_reason(self, T) -> str | None:
         """None if T is reachable, else the ``UnreachableError.reason`` inverse() would give."""
