@@ -311,6 +311,10 @@ def layout_plan(plan, catalog, progress=None, cancel=None, options: LayoutOption
     geoms, bricks = _wall_geoms(plan, catalog)
     junc = find_junctions(geoms)
     ctxs = [_make_ctx(plan, bricks, junc, r, options) for r in range(len(junc.runs))]
+    for _ in range(3):  # stems' anchors depend on the runs they meet: settle in a few passes
+        if not _choose_tee_parity(junc, ctxs):
+            break
+        ctxs = [_make_ctx(plan, bricks, junc, r, options) for r in range(len(junc.runs))]
     lintels: list[LintelPlacement] = []
     for r, ctx in enumerate(ctxs):
         check_cancel(cancel, "layout")
@@ -372,6 +376,27 @@ def _make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions) -> 
     _adjust_joint(ctx, first.head_joint_tolerance)
     ctx.g0 = _anchor(ctx)
     return ctx
+
+
+def _choose_tee_parity(junc: Junctions, ctxs: list[_RunCtx]) -> bool:
+    """Let each stem pass through the other wall in the courses whose bond grid has a head
+    joint nearest the stem's centre line, so the bricks beside the gap are three-quarter bats
+    rather than short cuts. Returns whether anything changed."""
+    changed = False
+    for q, ctx in enumerate(ctxs):
+        for t in ctx.run.tees:
+            dist = []
+            for k in (1, 2):
+                g, _ = bondmod.grid_joints(ctx.pattern(k), ctx.g0, t.s - 1.0, t.s + 1.0)
+                dist.append(float(np.min(np.abs(g - t.s))) if len(g) else np.inf)
+            odd = dist[0] <= dist[1] + 1e-9
+            if odd != t.stem_through_odd:
+                changed = True
+                t.stem_through_odd = odd
+                for e in junc.runs[t.stem].ends:
+                    if e.kind == "stem" and e.partner == q:
+                        e.through_odd = odd
+    return changed
 
 
 def _course_extent(ctx: _RunCtx, k: int):
@@ -460,7 +485,8 @@ def _plan_courses(plan, catalog, ctx: _RunCtx, warnings: list[str], options: Lay
             warnings.append(f"lintel of opening {op.id!r} in wall {wall.id!r} rises above the built height")
         lintels.append(lp)
         for k in range(kl, min(ctx.n_courses, kl + lp.courses - 1) + 1):
-            blocked[k].append((lp.s0 - ctx.j, lp.s1 + ctx.j, True))
+            # bricks stop a joint short of the lintel; that joint is not a brick perpend
+            blocked[k].append((lp.s0 - ctx.j, lp.s1 + ctx.j, False))
     # lintel bearings must rest on masonry of the course below
     for lp in lintels:
         k = lp.course - 1

@@ -67,8 +67,10 @@ def room():
 def house():
     # outside 12590 x 8990 mm (56 x 40 bricks), centre lines 12487.5 x 8887.5 mm, 2700 mm high (36 courses)
     X, Y, H = 12487.5, 8887.5, 2700
+    # T-junctions sit on the half-brick grid of the walls they meet (-56.25 + k*112.5 mm from a
+    # corner), so the bond around them needs only three-quarter bats
     ym = 4443.75  # spine wall centre line
-    x1, x2 = 4162.5, 8325.0  # cross walls
+    x1, x2 = 4106.25, 8268.75  # cross walls
     walls = [
         wall("S", (0, 0), (X, 0), H, [window("S-W1", 1500), door("S-D1", 5700, 1135), window("S-W2", 9800)]),
         wall("E", (X, 0), (X, Y), H, [window("E-W1", 1500), window("E-W2", 6000)]),
@@ -79,7 +81,7 @@ def house():
         wall("C2", (x2, 0), (x2, ym), H, [door("I-D4", 2200)]),
         wall("C3", (x1, ym), (x1, Y), H, [door("I-D5", 1200)]),
         wall("C4", (x2, ym), (x2, Y), H, [door("I-D6", 1200)]),
-        wall("C5", (x1, 1200), (0, 1200), H),
+        wall("C5", (x1, 1181.25), (0, 1181.25), H),
     ]
     return plan("house ground floor", walls,
                 [[-6000, -6000], [19000, -6000], [19000, 15000], [-6000, 15000]],

@@ -1,0 +1,39 @@
+"""The ``wallbuilder plan`` pipeline: a validated plan and the catalogue to the output document.
+
+:func:`plan_site` is what the CLI and the service's plan job call. Today it lays the plan out
+(:func:`kbts.layout.layout_plan`: bricks, lintels, supports, build order) and returns the
+``wallbuilder/layout@1`` document; the site planner adds pallets, stations, routes and the
+robot program to the same document when a ``robot`` is given. :func:`run_plan` returns the
+:class:`kbts.layout.Layout` as well, for callers that also print or plot it.
+"""
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass
+
+from kbts.layout import Layout, LayoutOptions, layout_plan
+from motion.progress import Cancel, Progress, check_cancel
+
+log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class PlanOutput:
+    """The laid-out plan and its output document."""
+
+    layout: Layout
+    document: dict
+
+
+def run_plan(plan, catalog, robot=None, progress: Progress | None = None, cancel: Cancel | None = None,
+             options: LayoutOptions | None = None) -> PlanOutput:
+    """Lay out ``plan`` (:class:`kbts.spec.WallPlan`, already checked against ``catalog``)."""
+    layout = layout_plan(plan, catalog, progress=progress, cancel=cancel, options=options)
+    check_cancel(cancel, "plan")
+    document = layout.to_json()
+    return PlanOutput(layout, document)
+
+
+def plan_site(plan, catalog, robot=None, progress: Progress | None = None, cancel: Cancel | None = None) -> dict:
+    """The whole ``wallbuilder plan`` output document for ``plan`` (see the module docstring)."""
+    return run_plan(plan, catalog, robot=robot, progress=progress, cancel=cancel).document
