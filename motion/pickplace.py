@@ -64,7 +64,9 @@ class CycleParams:
     linear: CartesianLimits = field(default_factory=CartesianLimits)  # approach/retract lines
     placement_speed: float = 0.03  # [m/s] final placement stroke speed
     mortar: bool = True  # do the mortar pass
-    mortar_station: tuple[float, float, float, float] = (-0.75, 0.45, 0.25, 0.0)  # (x, y, z [m], pass yaw [rad]), arm base frame
+    # mortar applicator on a bracket at the platform's right side: (x, y, z [m], pass yaw [rad])
+    # of the held brick's centre at mid-pass, arm base frame (0.78 m from the column)
+    mortar_station: tuple[float, float, float, float] = (-0.20, -0.75, 0.20, 0.0)
     mortar_pass_length: float = 0.30  # [m]
     mortar_speed: float = 0.10  # [m/s]
     transfer_speed: float = 1.0  # [-] fraction of the joint limits for joint transfers (0, 1]
