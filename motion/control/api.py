@@ -168,6 +168,7 @@ class MotionController:
         self._ticks = 0
         self._trace: _Trace | None = None
         self._bind_plant(plant)
+        self.tick = self._build_tick()
         # bumpless start: hold where the axes stand
         raw = self._read_enc()
         np.subtract(raw, self.offset, out=self.pos)
@@ -221,34 +222,59 @@ class MotionController:
 
     # ------------------------------------------------------------------ the servo tick
     def _refresh_active(self) -> None:
+        # a new list (never mutated): a tick iterating the old one is not disturbed
         self._active = [g.advance for g in self.groups.values() if g.busy]
 
-    def tick(self) -> None:
-        """One servo period: read, advance references, PID+FF, monitor, write, step the plant."""
-        pos = self.pos
-        self.pos_prev[...] = pos
-        np.subtract(self._read_enc(), self.offset, out=pos)
-        for adv in self._active:
-            adv()
-        u = self._servo_update(pos)
+    def _build_tick(self):
+        """The servo tick as a closure over the preallocated arrays (no attribute look-ups, no
+        allocation): read, advance references, PID + FF (:meth:`ServoBank.update` inlined),
+        monitor, write, step the plant."""
+        from motion.control.servo import _add_reduce, _clip
+
+        sv = self.servo
         mon = self.monitor
-        ae = mon.abs_e
-        np.abs(self._xe, out=ae)
-        np.maximum(mon.max_abs_e, ae, out=mon.max_abs_e)
-        np.greater(ae, mon.fe_eff, out=mon.trip)
-        if mon.trip.tobytes() != mon.no_trip:
-            self._on_following_error()
-        sw = self._read_sw()
-        if sw.tobytes() != mon.no_switch:
-            self._on_switches(sw)
-        if self._drives_off:
-            u[...] = 0.0
-        self._write(u)
-        tr = self._trace
-        if tr is not None:
-            self._record(tr, u)
-        self._step()
-        self._ticks += 1
+        pos, pos_prev, offset = self.pos, self.pos_prev, self.offset
+        read_enc, read_sw, write, step = self._read_enc, self._read_sw, self._write, self._step
+        X, G, T, u = sv.X, sv.G, sv._T, sv.u
+        e, de, ii, qref = sv._xe, sv._xde, sv._xi, sv._xq
+        e_prev, i_lo, i_hi, u_lo, u_hi = sv._e_prev, sv._i_lo, sv._i_hi, sv._u_lo, sv.u_max
+        ae, max_ae, fe_eff, trip, no_trip, no_sw = (mon.abs_e, mon.max_abs_e, mon.fe_eff, mon.trip,
+                                                   mon.no_trip, mon.no_switch)
+        subtract, add, multiply, absolute, maximum, greater = (np.subtract, np.add, np.multiply, np.absolute,
+                                                               np.maximum, np.greater)
+        ctrl = self
+
+        def tick() -> None:
+            """One servo period (see :meth:`MotionController._build_tick`)."""
+            pos_prev[...] = pos
+            subtract(read_enc(), offset, out=pos)
+            for adv in ctrl._active:
+                adv()
+            subtract(qref, pos, out=e)
+            subtract(e, e_prev, out=de)
+            e_prev[...] = e
+            add(ii, e, out=ii)
+            _clip(ii, i_lo, i_hi, out=ii)
+            multiply(X, G, out=T)
+            _add_reduce(T, 0, None, u)
+            _clip(u, u_lo, u_hi, out=u)
+            absolute(e, out=ae)
+            maximum(max_ae, ae, out=max_ae)
+            greater(ae, fe_eff, out=trip)
+            if trip.tobytes() != no_trip:
+                ctrl._on_following_error()
+            sw = read_sw()
+            if sw.tobytes() != no_sw:
+                ctrl._on_switches(sw)
+            if ctrl._drives_off:
+                u[...] = 0.0
+            write(u)
+            if ctrl._trace is not None:
+                ctrl._record(ctrl._trace, u)
+            step()
+            ctrl._ticks += 1
+
+        return tick
 
     def _record(self, tr: _Trace, u: np.ndarray) -> None:
         if self._ticks % tr.decimate or tr.count >= tr.cap:
@@ -415,7 +441,9 @@ class MotionController:
         check_soft_limits(g.spec, tgt[None, :])
         start = self.servo.X[3, g.sl].copy()
         buf = refgen.profile_buffer(start, tgt, v, a, j, self.period, kind=profile, duration=duration, sync=sync)
-        self._set_pending(g, buf, "move")
+        # a phase-synchronised move is a straight line (monotonic path parameter): the target
+        # check covers it, and a move from outside back inside the limits is allowed
+        self._set_pending(g, buf, "move", check_soft=(sync != "phase"))
         return (buf.shape[0] - 1) * self.period
 
     def load_trajectory(self, group: str, traj: Any = None, *, t=None, q=None, qd=None, qdd=None,
@@ -482,7 +510,7 @@ class MotionController:
         check_soft_limits(g.spec, tgt[None, :])
         start = self.servo.X[3, g.sl].copy()
         buf = refgen.gear_buffer(start, tgt, v, a, j, g.spec.column("resolution"), self.period, kind=profile)
-        self._set_pending(g, buf, "gear")
+        self._set_pending(g, buf, "gear", check_soft=False)     # a straight line: the target check covers it
         return (buf.shape[0] - 1) * self.period
 
     def load_breakpoint(self, group: str, axes: Sequence[int] | None = None, *, speed=None,
@@ -545,11 +573,19 @@ class MotionController:
         limit = math.inf if timeout is None else int(round(timeout / self.period))
         tick = self.tick
         k = 0
-        while k < limit:
-            if not any(g.busy for g in gs):
-                break
-            tick()
-            k += 1
+        if len(gs) == len(self.groups):          # all groups: busy <=> the active list is non-empty
+            while k < limit and self._active:
+                tick()
+                k += 1
+        elif len(gs) == 1:
+            g = gs[0]
+            while k < limit and g.busy:
+                tick()
+                k += 1
+        else:
+            while k < limit and any([g.busy for g in gs]):
+                tick()
+                k += 1
         states = {g.name: g.state for g in gs}
         if any(g.busy for g in gs):
             reason = "timeout"

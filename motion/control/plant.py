@@ -154,6 +154,12 @@ class SimplePlant:
         self._sw_buf = np.zeros((self.N, 2), dtype=bool)
         self._sw_stale = True
         self._h = self.period / self.substeps
+        self._tmp = np.zeros(self.N)
+        self._hJ = self._h / self.J
+        self._b_hJ = self.b * self._hJ
+        self._load_hJ = self.load * self._hJ
+        self._tau_lo = -self.tau_max
+        self._has_stops = bool(np.isfinite(self.stop_lo).any() or np.isfinite(self.stop_hi).any())
         self._incl_group = inclinometer_axes
         self._lev_xy = None if leveling_xy is None else np.asarray(leveling_xy, dtype=float)
         self._base_slope = np.asarray(base_slope, dtype=float)
@@ -237,14 +243,21 @@ class SimplePlant:
     def step(self) -> None:
         k = self._k
         u = self._cmd[(k - self.delay) % (self.delay + 1)] if k >= self.delay else self._cmd[-1] * 0.0
-        q, qd, h, tau = self.q, self.qd, self._h, self.tau
+        q, qd, h, tau, tmp = self.q, self.qd, self._h, self.tau, self._tmp
         for _ in range(self.substeps):
+            # tau = sat(kc u - kfb qd); qd += (tau - b qd - load) h / J; q += qd h
             np.multiply(self._kc, u, out=tau)
-            tau -= self._kfb * qd
-            np.clip(tau, -self.tau_max, self.tau_max, out=tau)
-            acc = (tau - self.b * qd - self.load) / self.J
-            qd += acc * h
-            q += qd * h
+            np.multiply(self._kfb, qd, out=tmp)
+            np.subtract(tau, tmp, out=tau)
+            np.minimum(tau, self.tau_max, out=tau)
+            np.maximum(tau, self._tau_lo, out=tau)
+            np.multiply(self._b_hJ, qd, out=tmp)
+            np.subtract(qd, tmp, out=qd)
+            np.multiply(tau, self._hJ, out=tmp)
+            np.add(qd, tmp, out=qd)
+            np.subtract(qd, self._load_hJ, out=qd)
+            np.multiply(qd, h, out=tmp)
+            np.add(q, tmp, out=q)
         if self._jam_at:
             t_next = (k + 1) * self.period
             for t_j, i in list(self._jam_at):
@@ -256,7 +269,7 @@ class SimplePlant:
         if self._jammed:
             q[self._jam] = self._jam_q[self._jam]
             qd[self._jam] = 0.0
-        if np.isfinite(self.stop_lo).any() or np.isfinite(self.stop_hi).any():
+        if self._has_stops:
             hit = (q < self.stop_lo) | (q > self.stop_hi)
             if hit.any():
                 np.clip(q, self.stop_lo, self.stop_hi, out=q)
@@ -275,6 +288,12 @@ class SimplePlant:
             self._jammed = True
         else:
             self._jam_at.append((float(at_time), i))
+
+    def set_load(self, group: str, axis: int, value: float) -> None:
+        """Set the constant load [N m | N] on one axis (e.g. a payload picked up)."""
+        i = self._slices[group].start + int(axis)
+        self.load[i] = float(value)
+        self._load_hJ[i] = self.load[i] * self._hJ[i]
 
     def true_positions(self, group: str) -> np.ndarray:
         """(n,) true joint positions [rad | m] (not quantised, no encoder offset)."""

@@ -62,8 +62,9 @@ class ServoBank:
             lim = np.where(kidt > 0, il / np.where(kidt > 0, kidt, 1.0), 0.0)
         if not hasattr(self, "_i_hi"):
             self._i_hi = np.zeros(self.N)
+            self._i_lo = np.zeros(self.N)
         self._i_hi[c] = lim
-        self._i_lo = -self._i_hi
+        np.negative(self._i_hi, out=self._i_lo)   # in place: the controller's tick holds these arrays
 
     def update(self, pos: np.ndarray) -> np.ndarray:
         """One servo tick from measured positions ``pos`` (N,); returns the command ``u`` (N,)

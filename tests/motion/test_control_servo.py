@@ -92,7 +92,7 @@ def test_integrator_holds_gravity_load_and_antiwindup_limits_it():
     assert ig < 0.0 or ig > 0.0
     il = spec.group("arm").axes[1].i_limit
     mc.configure_group("arm", kp=[40.0, 1e-3, 50.0, 40.0, 40.0], fe_limit=10.0)
-    plant.load[1] = 1e5                                   # far beyond what the drive can hold
+    plant.set_load("arm", 1, 1e5)                        # far beyond what the drive can hold
     mc.run(1.0)
     assert abs(mc.servo.X[2, 1] * mc.servo.G[2, 1]) <= il * (1 + 1e-9)
 
