@@ -13,6 +13,8 @@ Error codes raised here (all :class:`kbts.errors.ImportError_`, so PlanError-der
 ``invalid_ifc``     ifcopenshell cannot parse it as STEP/IFC
 ``no_wall_layer``   a DXF without the wall layer (the message lists the layers it has)
 ``no_walls``        nothing usable remains after the unmappable elements were skipped
+``truncated_file``  the file lacks its end marker (IFC ``END-ISO-10303-21;``, DXF ``EOF``);
+                    ``allow_truncated=True`` reads what is there, with a warning
 ``too_many_entities`` more entities than ``ImportOptions.max_entities``
 ``invalid_options`` an import option of the wrong type or value
 """
@@ -83,6 +85,7 @@ class ImportOptions:
     max_thickness: float = 0.60  # [m]
     max_opening_width: float = 4.0  # [m] a wider gap in a face line separates two walls
     openings: OpeningDefaults = field(default_factory=OpeningDefaults)
+    allow_truncated: bool = False
     # limits
     max_bytes: int = DEFAULT_MAX_BYTES
     max_entities: int = DEFAULT_MAX_ENTITIES

@@ -125,7 +125,14 @@ def read_dxf_bytes(data: bytes, filename: str = "plan.dxf", **options: Any) -> t
     opts = ImportOptions.from_kwargs(options)
     check_size(data, opts, "DXF")
     warnings: list[str] = []
-    doc = _recover(bytes(data), warnings)
+    data = bytes(data)
+    _sniff(data)
+    if not data.startswith(b"AutoCAD Binary DXF") and data.rstrip()[-3:].upper() != b"EOF":
+        if not opts.allow_truncated:
+            raise CadImportError("the DXF file is truncated: it does not end with 0/EOF",
+                                 code="truncated_file")
+        warnings.append("the DXF file does not end with EOF; it may be truncated")
+    doc = _recover(data, warnings)
     drawing = _collect(doc, opts, warnings)
     table = material_table(opts.material_map)
     form = opts.form
@@ -155,11 +162,21 @@ def read_dxf_file(path: Path | str, **options: Any) -> tuple[dict, list[str]]:
 
 # ---------------------------------------------------------------- reading the drawing
 
+def _sniff(data: bytes) -> None:
+    """Refuse what is plainly not a DXF before the parser sees it."""
+    if data.startswith(b"AutoCAD Binary DXF"):
+        return
+    if b"\x00" in data[:4096]:
+        raise CadImportError("not a DXF file: binary data", code="invalid_dxf")
+    first = data.lstrip()[:16].split(b"\n", 1)[0].strip()
+    if not first.lstrip(b"-").isdigit():
+        raise CadImportError("not a DXF file: it does not start with a group code "
+                             f"(starts with {first[:12]!r})", code="invalid_dxf")
+
+
 def _recover(data: bytes, warnings: list[str]):
     from ezdxf import recover
 
-    if b"\x00" in data[:22] and not data.startswith(b"AutoCAD Binary DXF"):
-        raise CadImportError("not a DXF file: binary data", code="invalid_dxf")
     try:
         doc, auditor = recover.read(io.BytesIO(data))
     # ezdxf's recover parser is the boundary to untrusted bytes: any failure inside it

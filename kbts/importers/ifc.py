@@ -84,18 +84,18 @@ def read_ifc_bytes(data: bytes, filename: str = "plan.ifc", **options: Any) -> t
     """
     opts = ImportOptions.from_kwargs(options)
     check_size(data, opts, "IFC")
+    n_entities = bytes(data).count(b"\n#") + bytes(data[:1]).count(b"#")  # one instance per line
+    if n_entities > opts.max_entities:
+        raise CadImportError(f"the IFC file has {n_entities} entity instances, more than the limit "
+                             f"of {opts.max_entities}", code="too_many_entities")
     model = _open(bytes(data))
     warnings: list[str] = []
     tail = bytes(data[-256:]).rstrip()
     if b"END-ISO-10303-21" not in tail:
+        if not opts.allow_truncated:
+            raise CadImportError("the IFC file is truncated: it does not end with END-ISO-10303-21;",
+                                 code="truncated_file")
         warnings.append("the IFC file does not end with END-ISO-10303-21; it may be truncated")
-    try:
-        n_entities = len(model)  # type: ignore[arg-type]
-    except TypeError:
-        n_entities = 0
-    if n_entities > opts.max_entities:
-        raise CadImportError(f"the IFC file has {n_entities} entities, more than the limit of "
-                             f"{opts.max_entities}", code="too_many_entities")
     walls = _Reader(model, opts, warnings).walls()
     name = _project_name(model) or Path(filename).stem
     return plan_document(name, walls, opts), warnings
@@ -132,8 +132,13 @@ def _open(data: bytes):
         model = ifcopenshell.file.from_string(text)
     except _BROKEN as exc:
         raise CadImportError(f"cannot parse the IFC file: {exc}", code="invalid_ifc") from None
-    if not getattr(model, "schema", None):
-        raise CadImportError("cannot parse the IFC file: no schema", code="invalid_ifc")
+    try:
+        schema = model.schema
+    except _BROKEN:
+        schema = None
+    if not schema:
+        raise CadImportError("cannot parse the IFC file: no known schema in its header",
+                             code="invalid_ifc")
     return model
 
 
