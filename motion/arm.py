@@ -56,6 +56,11 @@ Tool frame (the paper's R_5^0 columns n, s, a)::
     G = (o_r + k d3) u + (o_z + k d2) z
     P = G + d n + R (g, t_s, t_a)
 
+These are exactly the columns of the paper's R_5^0 (n = [s1 sin b, -c1 sin b, cos b], ...)
+with its radial direction (s1, -c1, 0), i.e. its theta1 measured from -y; here theta1 is
+measured from +x (u = (c1, s1, 0)), the usual convention. The paper's position formulas mix
+(s1, c1) and (s1, -c1) (scanning damage); the model above is the consistent version.
+
 Gripper vertical (brick placement) is ``beta = 180deg``: ``n = -z``. The held brick's frame
 (x along its length, z up, origin at its centre = P) is ``[-a, -s, -n]``, so
 :meth:`Arm.brick_tool_pose` gives ``R = Rz(yaw) M`` with ``M = [[0,0,-1],[0,-1,0],[-1,0,0]]``

@@ -90,13 +90,21 @@ class Profile:
         q = np.empty((t.size, n))
         qd = np.empty_like(q)
         qdd = np.empty_like(q)
-        for i in range(n):
-            seg = np.clip(np.searchsorted(self.t0[i], t, side="right") - 1, 0, 6)
-            tau = t - self.t0[i, seg]
-            jj, aa, vv, pp = self.j[i, seg], self.a0[i, seg], self.v0[i, seg], self.p0[i, seg]
-            qdd[:, i] = aa + jj * tau
-            qd[:, i] = vv + tau * (aa + 0.5 * jj * tau)
-            q[:, i] = pp + tau * (vv + tau * (0.5 * aa + jj * tau / 6.0))
+        if self.sync == "phase" and n > 1:  # one shared segment table: evaluate all axes at once
+            seg = np.clip(np.searchsorted(self.t0[0], t, side="right") - 1, 0, 6)
+            tau = (t - self.t0[0, seg])[:, None]
+            jj, aa, vv, pp = self.j[:, seg].T, self.a0[:, seg].T, self.v0[:, seg].T, self.p0[:, seg].T
+            qdd[:] = aa + jj * tau
+            qd[:] = vv + tau * (aa + 0.5 * jj * tau)
+            q[:] = pp + tau * (vv + tau * (0.5 * aa + jj * tau / 6.0))
+        else:
+            for i in range(n):
+                seg = np.clip(np.searchsorted(self.t0[i], t, side="right") - 1, 0, 6)
+                tau = t - self.t0[i, seg]
+                jj, aa, vv, pp = self.j[i, seg], self.a0[i, seg], self.v0[i, seg], self.p0[i, seg]
+                qdd[:, i] = aa + jj * tau
+                qd[:, i] = vv + tau * (aa + 0.5 * jj * tau)
+                q[:, i] = pp + tau * (vv + tau * (0.5 * aa + jj * tau / 6.0))
         end = t >= self.duration
         if end.any():  # exact end state (rest at the target)
             q[end] = self.q_end
