@@ -181,3 +181,15 @@ def test_linkage_cannot_stretch() -> None:
     with pytest.raises(UnreachableError) as info:
         wide.inverse(Arm.brick_tool_pose(5.0, 0.0, 1.0, 0.0))
     assert info.value.reason == "outside_reach"
+
+
+def test_brick_yaw_for_keeps_roll_small() -> None:
+    rng = np.random.default_rng(5)
+    for _ in range(200):
+        r, phi, yaw = rng.uniform(0.9, 2.2), rng.uniform(-3.0, 3.0), rng.uniform(-6, 6)
+        x, y = r * math.cos(phi), r * math.sin(phi)
+        y2 = ARM.brick_yaw_for(x, y, yaw)
+        assert abs(math.remainder(y2 - yaw, math.pi)) < 1e-12  # same brick (half-turn symmetric)
+        q = ARM.inverse(ARM.brick_tool_pose(x, y, 0.5, y2))
+        assert abs(q[4]) <= math.pi / 2 + 1e-9
+        assert q[4] == pytest.approx(math.remainder(q[0] - y2, 2 * math.pi), abs=1e-9)  # theta5 = theta1 - yaw

@@ -113,3 +113,15 @@ def test_unreachable_line_raises_with_support_index() -> None:
     with pytest.raises(UnreachableError) as info:
         linear_move(ARM, T0, T1)
     assert info.value.path.startswith("support[")
+
+
+def test_tilted_tool_line_in_the_arm_plane() -> None:
+    """A line in the arm's vertical plane with a pitch change (theta1 constant) is reachable."""
+    q0 = np.array([0.4, 0.05, 0.25, 2.0, 0.3])
+    q1 = np.array([0.4, 0.15, 0.30, 1.6, 0.3])
+    T0, T1 = ARM.forward(q0), ARM.forward(q1)
+    # same theta1 and roll: slerp rotates about the pitch axis only, the position stays in-plane
+    mv = linear_move(ARM, T0, T1)
+    dev = path_deviation(ARM, mv.trajectory, mv.support)
+    assert dev["line"] < TOL_DEVIATION and dev["orientation"] < 1e-4
+    assert np.allclose(mv.trajectory.q[:, 0], 0.4, atol=1e-9)
