@@ -59,6 +59,7 @@ from motion.control.group import (BUSY_STATES, ESTOP, HOMING, IDLE, MOVING, STOP
 from motion.control.monitor import Fault, Monitor, check_soft_limits
 from motion.control import reference as refgen
 from motion.control.servo import E, ServoBank
+from motion.progress import Cancel, check_cancel
 
 log = logging.getLogger(__name__)
 
@@ -565,27 +566,34 @@ class MotionController:
             else:
                 g.activate(payload, mode)
 
-    def wait(self, *groups: str, timeout: float | None = None) -> WaitResult:
+    def wait(self, *groups: str, timeout: float | None = None, cancel: Cancel | None = None) -> WaitResult:
         """Run ticks until every named group (default all) is at rest (idle / stopped_fault /
-        estop) or ``timeout`` [s of plant time] passes. In simulation this advances the plant."""
+        estop) or ``timeout`` [s of plant time] passes. In simulation this advances the plant.
+        ``cancel`` is polled every 1000 ticks (raises :class:`motion.errors.Cancelled`)."""
         gs = [self.group(n) for n in groups] if groups else list(self.groups.values())
         n0 = self._ticks
         limit = math.inf if timeout is None else int(round(timeout / self.period))
         tick = self.tick
         k = 0
-        if len(gs) == len(self.groups):          # all groups: busy <=> the active list is non-empty
-            while k < limit and self._active:
-                tick()
-                k += 1
-        elif len(gs) == 1:
-            g = gs[0]
-            while k < limit and g.busy:
-                tick()
-                k += 1
-        else:
-            while k < limit and any([g.busy for g in gs]):
-                tick()
-                k += 1
+        every_group = len(gs) == len(self.groups)
+        while k < limit:
+            chunk = min(limit, k + 1000)
+            if every_group:                  # all groups: busy <=> the active list is non-empty
+                while k < chunk and self._active:
+                    tick()
+                    k += 1
+            elif len(gs) == 1:
+                g = gs[0]
+                while k < chunk and g.busy:
+                    tick()
+                    k += 1
+            else:
+                while k < chunk and any([g.busy for g in gs]):
+                    tick()
+                    k += 1
+            if k < chunk:
+                break
+            check_cancel(cancel, "motion wait")
         states = {g.name: g.state for g in gs}
         if any(g.busy for g in gs):
             reason = "timeout"

@@ -176,3 +176,25 @@ def test_jog_brakes_at_the_soft_limit(robot):
     mc.stop("arm")
     assert mc.wait("arm", timeout=2).ok
     assert not mc.faults
+
+
+from hypothesis import given, settings, strategies as st  # noqa: E402
+
+
+@settings(max_examples=25, deadline=None, derandomize=True)
+@given(seed=st.integers(0, 10_000), m=st.integers(2, 12), timed=st.booleans())
+def test_contour_buffer_respects_limits_and_interpolates(seed, m, timed):
+    rng = np.random.default_rng(seed)
+    n = 3
+    v_max = np.array([0.6, 0.12, 1.0])
+    a_max = np.array([0.8, 0.15, 1.5])
+    steps = rng.uniform(-0.05, 0.05, (m, n)) * np.array([4.0, 1.0, 6.0])
+    pts = np.cumsum(steps, axis=0)
+    times = np.cumsum(rng.uniform(0.05, 0.3, m)) if timed else None
+    buf = contour_buffer(pts, v_max, a_max, 0.001, times=times, start=np.zeros(n))
+    assert np.all(np.abs(buf[:, 1]) <= v_max * LIMIT_SLACK)
+    assert np.all(np.abs(buf[:, 2]) <= a_max * LIMIT_SLACK)
+    assert np.allclose(buf[0, 0], 0.0) and np.allclose(buf[-1, 0], pts[-1])
+    assert np.allclose(buf[-1, 1:], 0.0)
+    for p in pts:
+        assert _distance_to_polyline(p, buf[:, 0]) < 1e-6

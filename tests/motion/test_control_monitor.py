@@ -191,3 +191,19 @@ def test_protocol_plant_without_fast_path(robot):
     assert incl[0] == pytest.approx(np.arctan(0.02 / 1.4), abs=2e-4) and abs(incl[1]) < 2e-4
     laser = plant.read_laser()
     assert laser.shape == (2, 2) and np.allclose(laser[:, 0], 5.0)
+
+
+def test_wait_timeout_and_cancel(robot):
+    from motion.errors import Cancelled
+
+    spec, plant, mc = setup(robot)
+    mc.load_move("leveling", [0.11] * 4)           # 5 s at 10 mm/s
+    mc.start("leveling")
+    res = mc.wait("leveling", timeout=0.5)
+    assert res.reason == "timeout" and res.ticks == 500 and mc.status("leveling").state == "moving"
+    with pytest.raises(Cancelled):
+        mc.wait("leveling", cancel=lambda: True)
+    mc.stop("leveling")
+    res = mc.wait("leveling", timeout=5)
+    assert res.ok and mc.status("leveling").state == "idle"
+    assert np.all(np.abs(mc.status("leveling").reference_velocity) == 0.0)
