@@ -5,9 +5,10 @@ reference** ``u`` [rad/s | m/s] per axis, as on the real machine, where the NI m
 controller's analog output goes to a frequency converter that closes the speed loop. Each
 converter preset in ``drives`` (``keb``, ``ls600``) gives the parameters that matter::
 
-    u(t) --[dead time: delay]--> u_d --[x (1 + ripple(t))]--> w_ref
-    tau = clamp( kv * (w_ref - qd), -tau_max, +tau_max )        (speed loop, P)
-    kv  = 2 pi * speed_loop_bandwidth * J_eff                    [N m s/rad | N s/m]
+    u(t) --[x (1 + ripple(t))]--[dead time: delay]--> w_ref
+    tau = clamp( kp (w_ref - qd) + ki integral(w_ref - qd) dt, -tau_max, +tau_max )   (PI speed loop)
+    kp = J_eff wb,  ki = kp wb / 4,  wb = 2 pi speed_loop_bandwidth   (the integral's corner at a
+                                                                        quarter of the bandwidth)
     tau_max = torque_limit * gear_ratio   (revolute)  |  torque_limit * 2 pi / lead  (ball screw)
     ripple(t) = sqrt(2) * speed_ripple * sin(2 pi ripple_frequency t + phi_axis)
 
@@ -18,9 +19,13 @@ bandwidth, short delay, 0.5 % ripple); the LS-600 preset (low bandwidth, 6 ms, 6
 3 Hz) reaches the position, since the controller's position loop closes around it, but its
 speed fluctuates: the paper's figs. 7 and 8.
 
-Everything but the ripple runs inside MuJoCo (C): the speed loop is a ``general`` actuator with
-fixed gain ``kv`` and affine bias ``-kv qd``, the torque limit its ``forcerange``, the dead time
-MuJoCo 4's actuator ``delay`` (a ctrl history buffer). The ripple is one vectorised multiply
+The PI speed loop is the usual converter speed controller: its integral holds gravity loads
+(the levelling jacks carry the whole machine) with no steady speed error. Everything but the
+ripple runs inside MuJoCo (C), as two actuators per axis fed the same speed reference: the P
+part (gain ``kp``, bias ``-kp qd``: MuJoCo's implicit integrator treats it implicitly, so it is
+stable at any gain) and the I part (integrator dynamics, ``act`` = the integrated reference,
+gain ``ki``, bias ``-ki q``); the joint's ``actfrcrange`` clamps their sum to the torque limit,
+and MuJoCo 4's actuator ``delay`` (a ctrl history buffer) is the dead time. The ripple is one vectorised multiply
 per tick in :mod:`sim.plant`, from a table computed in blocks (:class:`RippleTable`).
 The converter's ``current_limit`` is not modelled separately: with no motor constant in the
 description, the torque limit is the binding limit.
@@ -36,16 +41,19 @@ import numpy as np
 from sim.errors import SimOptionsError
 
 DRIVE_PRESETS = ("keb", "ls600")
+BW_3DB = 0.6436  # -3 dB bandwidth of a critically damped 2nd-order loop, in units of wn
 
 
 @dataclass(frozen=True)
 class AxisDrive:
-    """The drive of one axis, in joint units: kv [N m s/rad | N s/m], tau_max [N m | N],
-    delay [s], ripple amplitude [-] (peak, relative), ripple frequency [Hz], phase [rad]."""
+    """The drive of one axis, in joint units: ki [N m/rad | N/m], kp [N m s/rad | N s/m],
+    tau_max [N m | N], delay [s], ripple amplitude [-] (peak, relative), ripple frequency [Hz],
+    phase [rad]."""
 
     axis: str
     preset: str
-    kv: float
+    ki: float
+    kp: float
     tau_max: float
     delay: float
     ripple_amp: float
@@ -70,11 +78,22 @@ def preset_for(robot, axis_spec, override: str | None) -> str:
     return key
 
 
-def effective_inertia(model: mujoco.MjModel, data: mujoco.MjData, dof_adr: np.ndarray) -> np.ndarray:
-    """Effective inertia [kg m^2 | kg] of each dof at the current state, constraints included:
-    ``F / delta(qacc)`` for a unit test force, from ``mj_forward``."""
+def axis_jacobian(sim_model) -> np.ndarray:
+    """(N, nv): each driven axis' velocity as a linear map of the joint velocities (the axis'
+    joint, or its transmission tendon); also the direction its drive force acts."""
+    return sim_model.trn_V.copy()
+
+
+def effective_inertia(sim_model) -> np.ndarray:
+    """Effective inertia [kg m^2 | kg] of each driven axis at the current state, with the other
+    driven axes held (as their own speed loops hold them) and the passive linkage and the
+    closed-chain constraints free: from unit-force probes with ``mj_forward``,
+    ``A = d(axis acc)/d(axis force)`` (N, N) and ``J_i = (A^-1)_ii``."""
+    model, data = sim_model.model, sim_model.data
+    G = axis_jacobian(sim_model)
     d = mujoco.MjData(model)
     d.qpos[:] = data.qpos
+    d.act[:] = data.act
     d.eq_active[:] = data.eq_active
     d.qvel[:] = 0.0
     d.ctrl[:] = 0.0
@@ -82,27 +101,62 @@ def effective_inertia(model: mujoco.MjModel, data: mujoco.MjData, dof_adr: np.nd
     saved_bias = model.actuator_biasprm.copy()
     model.actuator_gainprm[:, 0] = 0.0
     model.actuator_biasprm[:, :3] = 0.0
+    F = 10.0
     try:
         mujoco.mj_forward(model, d)
-        base = d.qacc.copy()
-        out = np.empty(len(dof_adr))
-        for i, dof in enumerate(dof_adr):
-            F = 100.0
-            d.qfrc_applied[:] = 0.0
-            d.qfrc_applied[dof] = F
+        base = G @ d.qacc
+        A = np.empty((len(G), len(G)))
+        for i in range(len(G)):
+            d.qfrc_applied[:] = F * G[i]
             mujoco.mj_forward(model, d)
-            da = d.qacc[dof] - base[dof]
-            out[i] = F / da if da > 1e-12 else float("inf")
+            A[:, i] = (G @ d.qacc - base) / F
     finally:
         model.actuator_gainprm[:] = saved_gain
         model.actuator_biasprm[:] = saved_bias
-    return out
+    return np.diag(np.linalg.inv(A))
+
+
+def holding_forces(sim_model) -> np.ndarray:
+    """(N,) axis forces [N m | N] that hold the machine still where it stands (gravity and the
+    closed chain): least squares ``qacc(f) = 0`` over all dofs, from unit-force probes."""
+    model, data = sim_model.model, sim_model.data
+    G = sim_model.trn_V
+    d = mujoco.MjData(model)
+    d.qpos[:] = data.qpos
+    d.eq_active[:] = data.eq_active
+    saved_gain = model.actuator_gainprm.copy()
+    saved_bias = model.actuator_biasprm.copy()
+    model.actuator_gainprm[:, 0] = 0.0
+    model.actuator_biasprm[:, :3] = 0.0
+    F = 10.0
+    try:
+        mujoco.mj_forward(model, d)
+        a0 = d.qacc.copy()
+        B = np.empty((model.nv, len(G)))
+        for i in range(len(G)):
+            d.qfrc_applied[:] = F * G[i]
+            mujoco.mj_forward(model, d)
+            B[:, i] = (d.qacc - a0) / F
+    finally:
+        model.actuator_gainprm[:] = saved_gain
+        model.actuator_biasprm[:] = saved_bias
+    f, *_ = np.linalg.lstsq(B, -a0, rcond=None)
+    return f
+
+
+def preload(sim_model) -> None:
+    """Start every drive's speed-loop integral at the force that holds its axis (a servo
+    enabled with the brakes on, so releasing them does not drop the arm)."""
+    f = holding_forces(sim_model)
+    ki = np.array([sim_model.model.actuator_gainprm[a, 0] for a in sim_model.actuator_i])
+    sim_model.sync_drive_states()
+    sim_model.data.act[sim_model.act_adr] += f / ki
 
 
 def axis_drives(sim_model, override: str | None = None, seed: int = 0) -> list[AxisDrive]:
     """The drive of every driven axis of ``sim_model`` (in its axis order)."""
     robot = sim_model.robot
-    J = effective_inertia(sim_model.model, sim_model.data, sim_model.dof_adr)
+    J = effective_inertia(sim_model)
     rng = np.random.default_rng(seed)
     out = []
     for name, spec, j in zip(sim_model.axis_names, sim_model.axis_specs(), J):
@@ -110,7 +164,8 @@ def axis_drives(sim_model, override: str | None = None, seed: int = 0) -> list[A
         dr = robot.drives[key]
         out.append(AxisDrive(
             axis=name, preset=key,
-            kv=2.0 * math.pi * dr.speed_loop_bandwidth * float(j),
+            kp=float(j) * 2.0 * math.pi * dr.speed_loop_bandwidth,
+            ki=float(j) * (2.0 * math.pi * dr.speed_loop_bandwidth) ** 2 / 4.0,
             tau_max=joint_force_limit(dr, spec),
             delay=dr.delay,
             ripple_amp=math.sqrt(2.0) * dr.speed_ripple,

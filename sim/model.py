@@ -19,11 +19,10 @@ Kinematic tree (site frame: x, y on the floor, z up)::
                  +- carriage  slide z: d2          +- link_OE  hinge -w at O (passive)
                      +- slider  slide u: d3            +- link_DC  hinge -w at D (passive)
                         (site C_drive)                 +- link_EG  hinge -w at E (passive)
-                                                           +- wrist_base hinge -w at G (passive)
-                                                               +- wrist  hinge w: theta4
-                                                                   +- flange hinge n: theta5
-                                                                       +- gripper, hand_brick,
-                                                                          site tool (point P)
+                                                           +- wrist  hinge w at G: theta4_link
+                                                               +- flange hinge n: theta5
+                                                                   +- gripper, hand_brick,
+                                                                      site tool (point P)
 
 Choices, and why:
 
@@ -42,10 +41,12 @@ Choices, and why:
 * **Pantograph as a closed chain**: links OE, DC, EG hang off the pivot O as a tree; the
   parallelogram's fourth link CF is the joint equality ``q(D) = q(E)`` (DC stays parallel to EG)
   and the input point C on link DC is tied to the end of the d2/d3 slides by a connect equality
-  (site ``C_link`` == site ``C_drive``). The wrist pitch base is driven by the linkage through a
-  transmission (the description's ``beta = 90deg - alpha1 + alpha2 + theta4``: the roll axis
-  counter-rotates with link EG), modelled as the fixed-tendon equality
-  ``q(wrist_base) + 2 q(O) + 2 q(E) = 0``.
+  (site ``C_link`` == site ``C_drive``). The pitch joint ``theta4_link`` sits on link EG; the
+  description's ``beta = 90deg - alpha1 + alpha2 + theta4`` makes the roll axis counter-rotate
+  with EG: the axis theta4 (what its encoder reads, :meth:`SimModel.axis_positions`) is
+  ``q(theta4_link) - 2 q(O) - 2 q(E)``, the pitch measured against the linkage's reference
+  (a transmission across the parallelogram to the encoder). The pitch motor and its speed
+  loop sit on link EG and turn ``theta4_link``; the position loop closes on the encoder.
 * **Gripper**: the held brick is the body ``hand_brick`` fixed under the gripper; grasping sets
   its pose in the gripper to the pallet brick's actual relative pose (so pick errors carry
   over) and its mass to the brick's; releasing records its world pose and sets the mass back to
@@ -75,19 +76,22 @@ MODEL_TIMESTEP = 1e-3  # [s] default; the plant uses the description's servo per
 MODEL_EQ_SOLREF = (0.002, 1.0)  # closed-chain equalities: time constant 2 dt [s], damping ratio
 MODEL_EQ_SOLIMP = (0.99, 0.999, 0.001, 0.5, 2.0)
 MODEL_LOCK_SOLREF = (0.002, 1.0)  # base locks while parked
-MODEL_LEG_MASS_FRACTION = 0.01  # leg (screw jack) mass as a fraction of the platform mass
+MODEL_WARP_MASS_FRACTION = 0.25  # warp mode of the 4-jack support: modal mass / platform mass
+MODEL_WARP_FREQ = 20.0  # [Hz] warp mode (chassis torsion on the jacks) natural frequency
 MODEL_WHEEL_MASS_FRACTION = 0.005  # wheel mass as a fraction of the platform mass
 MODEL_SMALL_MASS = 1e-3  # [kg] hand brick while empty, virtual bodies
 MODEL_BASE_KV_PER_KG = 200.0  # [N s/m per kg] base velocity actuators: 1/tau = 200 1/s
 MODEL_HIDDEN_Z = -10.0  # [m] where unused pool boxes wait (below the floor)
 MODEL_POOL_SIZE = 64  # placed-brick boxes before a flush into a mesh
 MODEL_JOINT_DAMPING = 0.0  # the drives' speed loops provide the damping
+MODEL_HARDSTOP_MARGIN = 0.02  # [rad | m] mechanical stops beyond the description's soft range
+#   (the control core's limit switches sit 0.002-0.005 beyond it; homing must reach them)
 
 BRICK_RGBA = (0.72, 0.33, 0.22, 1.0)
 PALLET_RGBA = (0.55, 0.42, 0.25, 1.0)
 
 ARM_JOINTS = ("theta1", "d2", "d3", "theta4", "theta5")
-PASSIVE_JOINTS = ("link_O", "link_D", "link_E", "wrist_base")
+PASSIVE_JOINTS = ("link_O", "link_D", "link_E", "theta4_link")
 BASE_JOINTS = ("base_x", "base_y", "base_yaw")
 CHASSIS_JOINTS = ("lev_z", "lev_roll", "lev_pitch")
 
@@ -247,6 +251,15 @@ class SimModel:
         for b, _ in enumerate(self.batches):
             self._add_batch_mesh(s, b)
         self._add_robot(s)
+        for g in s.geoms:  # laser ray casting sees the static scene only (sim.sensors)
+            if g.name == "floor":
+                g.group = 3
+            elif g.name.startswith("reflector_"):
+                g.group = 1
+            elif g.parent.name != s.worldbody.name:
+                g.group = 2
+            else:
+                g.group = 0
         return s
 
     def _add_prism(self, s, name, poly, height, rgba):
@@ -295,7 +308,7 @@ class SimModel:
         # platform is not involved; a small disk keeps it well-conditioned
         steer = base.add_body(name="steering")
         steer.add_joint(name=pf.steering.name, type=J.mjJNT_HINGE, axis=[0, 0, 1],
-                        range=[pf.steering.min, pf.steering.max], limited=mujoco.mjtLimited.mjLIMITED_TRUE)
+                        range=[pf.steering.min - MODEL_HARDSTOP_MARGIN, pf.steering.max + MODEL_HARDSTOP_MARGIN], limited=mujoco.mjtLimited.mjLIMITED_TRUE)
         steer.add_geom(type=G.mjGEOM_CYLINDER, size=[0.05, 0.01, 0],
                        mass=MODEL_WHEEL_MASS_FRACTION * pf.mass, rgba=[0.2, 0.2, 0.2, 1])
         wheel_axes = {a.name: a for a in pf.drive_axes}
@@ -314,7 +327,7 @@ class SimModel:
                               pos=[wspec.position[0], wspec.position[1], pf.wheel_radius],
                               quat=[math.cos(math.pi / 4), math.sin(math.pi / 4), 0, 0],
                               mass=MODEL_SMALL_MASS, rgba=[0.3, 0.3, 0.3, 1])
-        # chassis: height, roll, pitch tied to the strokes by tendon equalities
+        # chassis: height, roll, pitch and the warp mode; the four jacks are tendons over them
         ch = base.add_body(name="chassis", pos=[0, 0, 0])
         ch.add_joint(name="lev_z", type=J.mjJNT_SLIDE, axis=[0, 0, 1])
         ch.add_joint(name="lev_roll", type=J.mjJNT_HINGE, axis=[1, 0, 0])
@@ -332,28 +345,26 @@ class SimModel:
         ch.ipos = list(pf.com)
         ch.inertia = list(pf.inertia)
         ch.explicitinertial = True
+        warp = ch.add_body(name="chassis_warp")
+        warp.add_joint(name="lev_warp", type=J.mjJNT_SLIDE, axis=[0, 0, 1],
+                       armature=MODEL_WARP_MASS_FRACTION * pf.mass,
+                       stiffness=MODEL_WARP_MASS_FRACTION * pf.mass * (2 * math.pi * MODEL_WARP_FREQ) ** 2,
+                       damping=2 * MODEL_WARP_MASS_FRACTION * pf.mass * 2 * math.pi * MODEL_WARP_FREQ)
+        warp.mass = MODEL_SMALL_MASS
+        warp.inertia = [1e-6] * 3
+        warp.explicitinertial = True
         for name, (px, py) in zip(lev.names, lev.positions):
-            leg = ch.add_body(name=f"leg_{name}", pos=[px, py, 0.12])
-            leg.add_joint(name=f"lev_{name}", type=J.mjJNT_SLIDE, axis=[0, 0, -1],
-                          range=[lev.stroke_min, lev.stroke_max], limited=mujoco.mjtLimited.mjLIMITED_TRUE)
-            leg.add_geom(type=G.mjGEOM_CYLINDER, size=[0.04, 0.06, 0], pos=[0, 0, -0.06],
-                         mass=MODEL_LEG_MASS_FRACTION * pf.mass, rgba=[0.6, 0.6, 0.6, 1])
+            ch.add_geom(type=G.mjGEOM_CYLINDER, size=[0.04, 0.06, 0], pos=[px, py, 0.06],
+                        mass=0, rgba=[0.6, 0.6, 0.6, 1])
         self._add_arm(s, ch)
         # --- equalities: levelling tendons, parallelogram, C closure, wrist transmission, locks
-        pos = np.asarray(lev.positions, dtype=float)
-        sx2, sy2 = float(np.sum(pos[:, 0] ** 2)), float(np.sum(pos[:, 1] ** 2))
-        n = len(lev.names)
-        for tname, own, coefs in (
-            ("lev_tz", "lev_z", [-1.0 / n] * n),
-            ("lev_troll", "lev_roll", list(-pos[:, 1] / sy2)),
-            ("lev_tpitch", "lev_pitch", list(pos[:, 0] / sx2)),
-        ):
-            t = s.add_tendon(name=tname)
-            t.wrap_joint(own, 1.0)
-            for lname, c in zip(lev.names, coefs):
-                t.wrap_joint(f"lev_{lname}", float(c))
-            e = s.add_equality(name=f"eq_{tname}", type=mujoco.mjtEq.mjEQ_TENDON, name1=tname)
-            e.solref, e.solimp = list(MODEL_EQ_SOLREF), list(MODEL_EQ_SOLIMP)
+        lim4 = arm.joint_limits[3]
+        for name, (px, py), w in zip(lev.names, lev.positions, self._warp_signs()):
+            t = s.add_tendon(name=f"lev_{name}")
+            t.wrap_joint("lev_z", 1.0)
+            t.wrap_joint("lev_roll", float(py))
+            t.wrap_joint("lev_pitch", float(-px))
+            t.wrap_joint("lev_warp", float(w))
         e = s.add_equality(name="eq_parallelogram", type=mujoco.mjtEq.mjEQ_JOINT,
                            name1="link_D", name2="link_E")
         e.data[:5] = [0, 1, 0, 0, 0]
@@ -361,13 +372,12 @@ class SimModel:
         e = s.add_equality(name="eq_closure_C", type=mujoco.mjtEq.mjEQ_CONNECT,
                            name1="C_link", name2="C_drive", objtype=mujoco.mjtObj.mjOBJ_SITE)
         e.solref, e.solimp = list(MODEL_EQ_SOLREF), list(MODEL_EQ_SOLIMP)
-        t = s.add_tendon(name="wrist_transmission")
-        t.wrap_joint("wrist_base", 1.0)
-        t.wrap_joint("link_O", 2.0)
-        t.wrap_joint("link_E", 2.0)
-        e = s.add_equality(name="eq_wrist_transmission", type=mujoco.mjtEq.mjEQ_TENDON,
-                           name1="wrist_transmission")
-        e.solref, e.solimp = list(MODEL_EQ_SOLREF), list(MODEL_EQ_SOLIMP)
+        t = s.add_tendon(name="theta4")
+        t.wrap_joint("theta4_link", 1.0)
+        t.wrap_joint("link_O", -2.0)
+        t.wrap_joint("link_E", -2.0)
+        t.limited = mujoco.mjtLimited.mjLIMITED_TRUE
+        t.range = [lim4[0] - MODEL_HARDSTOP_MARGIN, lim4[1] + MODEL_HARDSTOP_MARGIN]
         for j in BASE_JOINTS:
             e = s.add_equality(name=f"lock_{j}", type=mujoco.mjtEq.mjEQ_JOINT, name1=j)
             e.solref = list(MODEL_LOCK_SOLREF)
@@ -376,21 +386,39 @@ class SimModel:
             kv = MODEL_BASE_KV_PER_KG * (m_total if j != "base_yaw" else float(sum(pf.inertia)) / 2)
             a = s.add_actuator(name=f"traction_{j}", target=j, trntype=mujoco.mjtTrn.mjTRN_JOINT)
             a.set_to_velocity(kv=kv)
-        # --- drive actuators (speed loops; gains set by sim.drives after compile)
-        for name in self.axis_names:
-            a = s.add_actuator(name=f"drive_{name}", target=name, trntype=mujoco.mjtTrn.mjTRN_JOINT)
-            a.gaintype = mujoco.mjtGain.mjGAIN_FIXED
-            a.biastype = mujoco.mjtBias.mjBIAS_AFFINE
-            dr = self.drive_params.get(name)
-            kv = dr.kv if dr is not None else 1.0
-            a.gainprm[0] = kv
-            a.biasprm[2] = -kv
-            if dr is not None:
-                a.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
-                a.forcerange = [-dr.tau_max, dr.tau_max]
-                if dr.delay > 0:
+        # --- drive actuators: the converters' PI speed loops (sim.drives), two actuators per axis:
+        # drive_<axis>   P part:  kp (u - qd)             (velocity feedback: implicit in MuJoCo)
+        # drivei_<axis>  I part:  ki (integral(u) - q)    (integrator dynamics, act = integral(u))
+        # both fed the same (delayed) speed reference u; the joint's (or tendon's) actfrcrange
+        # clamps their sum to the torque limit.
+        for part in ("P", "I"):
+            for name in self.axis_names:
+                dr = self.drive_params.get(name)
+                a = s.add_actuator(name=f"drive_{name}" if part == "P" else f"drivei_{name}", target=name)
+                if name == "theta4":  # the pitch motor on link EG: its speed loop sees theta4_link
+                    a.target = "theta4_link"
+                a.trntype = mujoco.mjtTrn.mjTRN_TENDON if name.startswith("lev_") else mujoco.mjtTrn.mjTRN_JOINT
+                a.gaintype = mujoco.mjtGain.mjGAIN_FIXED
+                a.biastype = mujoco.mjtBias.mjBIAS_AFFINE
+                kp, ki = (dr.kp, dr.ki) if dr is not None else (1e-6, 1e-6)
+                if part == "P":
+                    a.gainprm[0] = kp
+                    a.biasprm[:3] = [0.0, 0.0, -kp]
+                else:
+                    a.dyntype = mujoco.mjtDyn.mjDYN_INTEGRATOR
+                    a.gainprm[0] = ki
+                    a.biasprm[:3] = [0.0, -ki, 0.0]
+                if dr is not None and dr.delay > 0:
                     a.delay = dr.delay
                     a.nsample = int(math.ceil(dr.delay / self.timestep)) + 2
+        for name in self.axis_names:
+            dr = self.drive_params.get(name)
+            if dr is None:
+                continue
+            el = (s.tendon(name) if name.startswith("lev_")
+                  else s.joint("theta4_link" if name == "theta4" else name))
+            el.actfrclimited = mujoco.mjtLimited.mjLIMITED_TRUE
+            el.actfrcrange = [-dr.tau_max, dr.tau_max]
 
     def _add_arm(self, s, chassis):
         r = self.robot
@@ -401,6 +429,7 @@ class SimModel:
         lim = arm.joint_limits
         bx, by, bz, byaw = r.platform.arm_base
         lt = mujoco.mjtLimited.mjLIMITED_TRUE
+        lim = lim + np.array([-MODEL_HARDSTOP_MARGIN, MODEL_HARDSTOP_MARGIN])
 
         def inertial(body, lname, along=(1.0, 0.0, 0.0)):
             spec = links.get(lname)
@@ -455,11 +484,10 @@ class SimModel:
             eg.ipos = [(me.mass * me.com + cf.mass * l) / mt, 0, 0]
             eg.inertia = [me.inertia[0] + cf.inertia[0], me.inertia[1] + cf.inertia[1],
                           me.inertia[2] + cf.inertia[2]]
-        wb = eg.add_body(name="wrist_base", pos=[l + L, 0, 0])
-        wb.add_joint(name="wrist_base", type=J.mjJNT_HINGE, axis=axis_mw)
-        inertial(wb, "")
-        wr = wb.add_body(name="wrist")
-        wr.add_joint(name="theta4", type=J.mjJNT_HINGE, axis=[0, 1, 0], range=list(lim[3]), limited=lt)
+        # the pitch joint sits on link EG; the pitch motor drives it through a transmission
+        # across the linkage, so the axis theta4 is the tendon theta4_link - 2 q(O) - 2 q(E)
+        wr = eg.add_body(name="wrist", pos=[l + L, 0, 0])
+        wr.add_joint(name="theta4_link", type=J.mjJNT_HINGE, axis=[0, 1, 0])
         wr.add_geom(type=G.mjGEOM_CAPSULE, fromto=[0, 0, 0, arm.wrist_d, 0, 0], size=[0.04, 0, 0],
                     rgba=[0.3, 0.3, 0.35, 1], mass=0)
         inertial(wr, "wrist_pitch")
@@ -488,22 +516,68 @@ class SimModel:
                     rgba=[BRICK_RGBA[0], BRICK_RGBA[1], BRICK_RGBA[2], 0.0], mass=0)
 
     # ------------------------------------------------------------ indices
+    def _warp_signs(self) -> np.ndarray:
+        """Warp-mode sign of each jack: + for front-left/rear-right, - for the other diagonal."""
+        pos = np.asarray(self.robot.leveling.positions, dtype=float)
+        return np.sign(pos[:, 0] * pos[:, 1])
+
     def _index(self) -> None:
         m = self.model
         jid = lambda n: mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, n)  # noqa: E731
-        self.qpos_adr = np.array([m.jnt_qposadr[jid(n)] for n in self.axis_names])
-        self.dof_adr = np.array([m.jnt_dofadr[jid(n)] for n in self.axis_names])
+        qa = lambda n: int(m.jnt_qposadr[jid(n)])  # noqa: E731
+        da = lambda n: int(m.jnt_dofadr[jid(n)])  # noqa: E731
+        names = self.axis_names
+        n_ax = len(names)
+        # every axis position is linear in qpos: axis = P qpos + offset (theta4 through its
+        # transmission, the jacks as tendons over the chassis joints); velocities: V qvel
+        P = np.zeros((n_ax, m.nq))
+        V = np.zeros((n_ax, m.nv))
+        lev = self.robot.leveling
+        self.lev_positions = np.asarray(lev.positions, dtype=float)
+        warp = self._warp_signs()
+        for i, name in enumerate(names):
+            if name == "theta4":
+                terms = [("theta4_link", 1.0), ("link_O", -2.0), ("link_E", -2.0)]
+            elif name.startswith("lev_"):
+                j = [f"lev_{n}" for n in lev.names].index(name)
+                px, py = self.lev_positions[j]
+                terms = [("lev_z", 1.0), ("lev_roll", py), ("lev_pitch", -px), ("lev_warp", warp[j])]
+            else:
+                terms = [(name, 1.0)]
+            for jn, c in terms:
+                P[i, qa(jn)] += c
+                V[i, da(jn)] += c
+        self.P, self.V = P, V
+        # the drives' transmission coordinates (what each speed loop measures): the axis
+        # itself, except theta4 whose motor sits on link EG and turns theta4_link
+        self.trn_P, self.trn_V = P.copy(), V.copy()
+        i4 = names.index("theta4")
+        self.trn_P[i4] = 0.0
+        self.trn_V[i4] = 0.0
+        self.trn_P[i4, qa("theta4_link")] = 1.0
+        self.trn_V[i4, da("theta4_link")] = 1.0
+        if not hasattr(self, "offset"):
+            self.offset = np.zeros(n_ax)
+            self.offset[8:12] = lev.stroke_nominal
+        self.qpos_adr = np.array([qa("theta4_link" if n == "theta4" else
+                                     ("lev_z" if n.startswith("lev_") else n)) for n in names])
+        self.dof_adr = np.array([da("theta4_link" if n == "theta4" else
+                                    ("lev_z" if n.startswith("lev_") else n)) for n in names])
         self.actuator = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, f"drive_{n}")
-                                  for n in self.axis_names])
+                                  for n in names])
+        self.actuator_i = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, f"drivei_{n}")
+                                    for n in names])
+        self.act_adr = np.array([m.actuator_actadr[a] for a in self.actuator_i])
         self.traction = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, f"traction_{n}")
                                   for n in BASE_JOINTS])
-        self.base_qpos = np.array([m.jnt_qposadr[jid(n)] for n in BASE_JOINTS])
-        self.base_dof = np.array([m.jnt_dofadr[jid(n)] for n in BASE_JOINTS])
-        self.chassis_qpos = np.array([m.jnt_qposadr[jid(n)] for n in CHASSIS_JOINTS])
-        self.passive_qpos = np.array([m.jnt_qposadr[jid(n)] for n in PASSIVE_JOINTS])
+        self.base_qpos = np.array([qa(n) for n in BASE_JOINTS])
+        self.base_dof = np.array([da(n) for n in BASE_JOINTS])
+        self.chassis_qpos = np.array([qa(n) for n in CHASSIS_JOINTS + ("lev_warp",)])
+        self.passive_qpos = np.array([qa(n) for n in PASSIVE_JOINTS])
+        self.arm_qpos = np.array([qa(n) for n in ARM_JOINTS if n != "theta4"])
+        self.arm_qpos_idx = np.array([0, 1, 2, 4])
         eq = lambda n: mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_EQUALITY, n)  # noqa: E731
         self.eq_lock = np.array([eq(f"lock_{n}") for n in BASE_JOINTS])
-        self.eq_lev = np.array([eq(n) for n in ("eq_lev_tz", "eq_lev_troll", "eq_lev_tpitch")])
         self.site_tool = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, "tool")
         self.site_laser = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, "laser")
         self.site_platform = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, "platform")
@@ -514,22 +588,31 @@ class SimModel:
         self.geom_hand = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, "hand_brick")
         self.geom_pool = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, f"pool_{k}")
                                    for k in range(self.pool_size)], dtype=int)
-        self.arm_qpos = self.qpos_adr[:5]
-        self.lev_qpos = self.qpos_adr[8:12]
-        lev = self.robot.leveling
-        self.lev_positions = np.asarray(lev.positions, dtype=float)
+
+    def axis_positions(self, data: mujoco.MjData | None = None, out: np.ndarray | None = None) -> np.ndarray:
+        """(12,) true positions of the driven axes [rad | m]: ``P qpos + offset``."""
+        d = data or self.data
+        out = np.dot(self.P, d.qpos, out=out)
+        out += self.offset
+        return out
+
+    def axis_velocities(self, data: mujoco.MjData | None = None, out: np.ndarray | None = None) -> np.ndarray:
+        """(12,) true velocities of the driven axes [rad/s | m/s]."""
+        d = data or self.data
+        return np.dot(self.V, d.qvel, out=out)
 
     # ------------------------------------------------------------ state setters
     def passive_from_arm(self, q) -> np.ndarray:
-        """Passive linkage angles (link_O, link_D, link_E, wrist_base) [rad] for arm joints q (5,)."""
-        _, d2, d3, _, _ = (float(v) for v in q)
+        """Linkage joint angles (link_O, link_D, link_E, theta4_link) [rad] for arm joints q (5,)."""
+        _, d2, d3, t4, _ = (float(v) for v in q)
         a1, a2 = self.robot.arm.linkage_angles(d2, d3)
-        return np.array([a2 + a1, -2.0 * a1, -2.0 * a1, -2.0 * (a2 - a1)])
+        return np.array([a2 + a1, -2.0 * a1, -2.0 * a1, t4 + 2.0 * (a2 - a1)])
 
     def set_arm(self, q, data: mujoco.MjData | None = None) -> None:
         """Set the arm joints (and the consistent passive linkage) in ``data`` (no stepping)."""
         d = data or self.data
-        d.qpos[self.arm_qpos] = np.asarray(q, dtype=float)
+        q = np.asarray(q, dtype=float)
+        d.qpos[self.arm_qpos] = q[self.arm_qpos_idx]
         d.qpos[self.passive_qpos] = self.passive_from_arm(q)
 
     def set_base(self, x: float, y: float, yaw: float, data: mujoco.MjData | None = None) -> None:
@@ -540,27 +623,26 @@ class SimModel:
 
     def set_floor(self, roll: float = 0.0, pitch: float = 0.0, dz: float = 0.0,
                   data: mujoco.MjData | None = None) -> None:
-        """Local floor under the platform: tilt roll, pitch [rad] (platform frame) and height dz
-        [m]; moves the chassis accordingly for the current strokes."""
+        """Local floor under the platform: tilt roll, pitch [rad] (platform frame, small angles)
+        and height dz [m]. The jack strokes stay; the chassis moves with the floor."""
         d = data or self.data
-        s_nom = self.robot.leveling.stroke_nominal
-        self.model.eq_data[self.eq_lev, 0] = (dz - s_nom, roll, pitch)
-        self.sync_chassis(d)
-
-    def sync_chassis(self, data: mujoco.MjData | None = None) -> None:
-        """Put the chassis joints where the levelling equalities want them (for the strokes)."""
-        d = data or self.data
-        s = d.qpos[self.lev_qpos]
-        pos = self.lev_positions
-        c0 = self.model.eq_data[self.eq_lev, 0]
-        d.qpos[self.chassis_qpos[0]] = c0[0] + np.mean(s)
-        d.qpos[self.chassis_qpos[1]] = c0[1] + float(pos[:, 1] @ s) / float(np.sum(pos[:, 1] ** 2))
-        d.qpos[self.chassis_qpos[2]] = c0[2] - float(pos[:, 0] @ s) / float(np.sum(pos[:, 0] ** 2))
+        strokes = self.axis_positions(d)[8:12].copy()
+        px, py = self.lev_positions[:, 0], self.lev_positions[:, 1]
+        floor = dz + py * roll - px * pitch  # floor height under each jack
+        self.offset[8:12] = self.robot.leveling.stroke_nominal - floor
+        self.set_levelling(strokes, d)
 
     def set_levelling(self, strokes, data: mujoco.MjData | None = None) -> None:
+        """Set the chassis joints (z, roll, pitch, warp) so that the jacks have ``strokes`` (4,) [m]."""
         d = data or self.data
-        d.qpos[self.lev_qpos] = np.asarray(strokes, dtype=float)
-        self.sync_chassis(d)
+        A = self.P[8:12][:, self.chassis_qpos]
+        d.qpos[self.chassis_qpos] = np.linalg.solve(A, np.asarray(strokes, dtype=float) - self.offset[8:12])
+        self.sync_drive_states(d)
+
+    def sync_drive_states(self, data: mujoco.MjData | None = None) -> None:
+        """Set each drive's integrated speed reference to its joint's position (no jump)."""
+        d = data or self.data
+        d.act[self.act_adr] = self.trn_P @ d.qpos
 
     def reset_home(self) -> None:
         """Home pose: arm at its home joints, strokes nominal, base at the scene's start, parked."""
@@ -568,9 +650,10 @@ class SimModel:
         mujoco.mj_resetData(self.model, d)
         self.set_arm(self.robot.arm.home if self.robot.arm.home is not None else np.zeros(5))
         self.set_base(*self.scene.start)
-        self.set_floor(0.0, 0.0, 0.0)
+        self.offset[8:12] = self.robot.leveling.stroke_nominal
         self.set_levelling([self.robot.leveling.stroke_nominal] * 4)
         self.park(True)
+        self.sync_drive_states()
         mujoco.mj_forward(self.model, d)
 
     def park(self, parked: bool) -> None:

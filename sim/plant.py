@@ -1,0 +1,240 @@
+"""The MuJoCo plant: :class:`motion.control.plant.Plant` over the generated model.
+
+One servo period = one ``mj_step`` (the model's timestep is the description's servo period).
+Per tick the plant does a fixed, small amount of numpy work on whole-machine arrays (this is
+the loop's overhead over bare ``mj_step``):
+
+- ``write_all_commands(u)``: the controller's 12 speed references (arm 5, vehicle 3,
+  levelling 4) are kept; ``step()`` writes ``u * (1 + ripple)`` into the drives' ``ctrl``
+  slice (one multiply, :mod:`sim.drives`), MuJoCo applies the dead time, the speed loop and
+  the torque limit in C, and steps.
+- While the vehicle is driving (base unparked) it also maps the two driven wheels' speeds and
+  the steering angle to the base's planar velocity (the paper's wheel kinematics, below) with a
+  seeded slip, into the traction actuators.
+- ``read_all_encoders()`` quantises the 12 joint positions (with their unknown zero offsets).
+
+Wheel kinematics (platform frame; all four wheels steered to the angle ``phi``; the driven
+wheels 1, 2 at diagonal positions p1 = -p2; rolling speeds ``r w1``, ``r w2``)::
+
+    e = (cos phi, sin phi),  c = p1_x e_y - p1_y e_x
+    r w1 = v + omega c,  r w2 = v - omega c   =>   v = r (w1 + w2) / 2,  omega = r (w1 - w2) / (2 c)
+
+equal commands drive along ``e``, opposite ones turn the platform (the paper). The omni wheels'
+rollers let the platform slip sideways; the plant adds a seeded longitudinal slip (the platform
+covers ``1 - slip`` of the wheel distance) and a lateral drift, which localisation corrects.
+"""
+from __future__ import annotations
+
+import math
+
+import mujoco
+import numpy as np
+
+from sim.drives import RippleTable, apply_drives, axis_drives, preload
+from sim.errors import SimOptionsError
+from sim.model import SimModel
+from sim.sensors import Encoders, Inclinometers, Laser, LimitSwitches
+
+
+class MujocoPlant:
+    """The control core's plant over a :class:`sim.model.SimModel`.
+
+    ``control_spec``: the core's :class:`motion.control.config.ControlSpec` (group order, axis
+    names, switch positions). ``drive``: a preset for every axis (``"keb"``/``"ls600"``) or None
+    for the description's per-axis choice. ``range_noise`` / ``bearing_noise`` override the
+    laser's noise [m, rad]. ``encoder_offsets``: give each encoder a seeded unknown zero (within
+    +-``encoder_offset_max`` [rad | m]), which homing must find. ``slip``: mean longitudinal
+    wheel slip [-] (with 30 % seeded spread) and ``drift``: lateral drift per metre [-].
+    """
+
+    def __init__(self, sim: SimModel, control_spec, *, drive: str | None = None, seed: int = 0,
+                 range_noise: float | None = None, bearing_noise: float | None = None,
+                 encoder_offsets: bool = True, encoder_offset_max: float = 0.002,
+                 slip: float = 0.01, drift: float = 0.003) -> None:
+        self.sim = sim
+        self.spec = control_spec
+        self.rng = np.random.default_rng(seed)
+        self.axis_layout = tuple((g.name, g.n) for g in control_spec.groups)
+        want = sim.group_axes
+        for g in control_spec.groups:
+            if g.name not in want or tuple(g.axis_names) != tuple(want[g.name]):
+                raise SimOptionsError(
+                    f"control group {g.name!r} axes {g.axis_names} do not match the model's "
+                    f"{want.get(g.name)}", path=f"control.groups.{g.name}")
+        if [g for g, _ in self.axis_layout] != ["arm", "vehicle", "leveling"]:
+            raise SimOptionsError("the plant expects the groups arm, vehicle, leveling in that order",
+                                  path="control.groups")
+        self.period = float(control_spec.period)
+        if abs(self.period - sim.timestep) > 1e-12:
+            raise SimOptionsError(f"model timestep {sim.timestep} != servo period {self.period}")
+        self.N = sum(n for _, n in self.axis_layout)
+        self._slices = {}
+        i = 0
+        for g, n in self.axis_layout:
+            self._slices[g] = slice(i, i + n)
+            i += n
+        self.drives = axis_drives(sim, drive, seed=seed)
+        apply_drives(sim, self.drives)
+        preload(sim)
+        self.ripple = RippleTable(self.drives, self.period)
+        axes = [a for g in control_spec.groups for a in g.axes]
+        res = np.array([a.resolution for a in axes])
+        off = self.rng.uniform(-encoder_offset_max, encoder_offset_max, self.N) if encoder_offsets else None
+        self.encoders = Encoders(res, off)
+        sens = sim.robot.sensors
+        self.switches = LimitSwitches(
+            np.array([a.soft_min - a.switch_margin for a in axes]),
+            np.array([a.soft_max + a.switch_margin for a in axes]),
+            sens.limit_switch_repeatability, self.rng)
+        self.inclinometers = Inclinometers(sens.inclinometer_noise_std, sens.inclinometer_range, self.rng)
+        lz = sens.laser
+        self.laser = Laser(sim.scene.reflectors,
+                           lz.range_noise_std if range_noise is None else range_noise,
+                           lz.bearing_noise_std if bearing_noise is None else bearing_noise,
+                           lz.max_range, self.rng)
+        self.u = np.zeros(self.N)
+        self._k = 0
+        self.driving = False
+        self.slip_mean = float(slip)
+        self.drift = float(drift)
+        self._slip = 0.0
+        self._drift = 0.0
+        pf = sim.robot.platform
+        w1, w2 = pf.driven_wheels[:2]
+        self._r = pf.wheel_radius
+        self._p1 = np.asarray(w1.position, dtype=float)
+        self.odometry_distance = 0.0  # [m] rolled by the loose encoder wheel
+        self.jammed: list[str] = []
+        self._bind()
+        sim.on_recompile.append(lambda _s: self._bind())
+
+    # ------------------------------------------------------------ model views (rebound after a flush)
+    def _bind(self) -> None:
+        sim = self.sim
+        self.m, self.d = sim.model, sim.data
+        act = np.concatenate([sim.actuator, sim.actuator_i])
+        if not np.array_equal(act, np.arange(act[0], act[0] + len(act))):
+            raise SimOptionsError("drive actuators must be contiguous")
+        # (2, N) view: row 0 the P parts, row 1 the I parts, both get u * (1 + ripple)
+        self._ctrl = self.d.ctrl[act[0]:act[0] + len(act)].reshape(2, self.N)
+        self._trac = sim.traction
+        self._qadr = sim.qpos_adr
+        self._vadr = sim.dof_adr
+        self._qbuf = np.empty(self.N)
+        self._vbuf = np.empty(self.N)
+        self._veh_v = self._vadr[5:7]
+        self._steer_q = int(self._qadr[7])
+        self._base_q = sim.base_qpos
+        for name in self.jammed:
+            self._apply_jam(name)
+
+    # ------------------------------------------------------------ Plant protocol
+    @property
+    def time(self) -> float:
+        return self._k * self.period
+
+    @property
+    def tick(self) -> int:
+        return self._k
+
+    def true_positions(self) -> np.ndarray:
+        """(N,) true axis positions [rad | m] (no quantisation, no offset)."""
+        return self.sim.axis_positions(self.d, self._qbuf)
+
+    def true_velocities(self) -> np.ndarray:
+        return self.sim.axis_velocities(self.d, self._vbuf)
+
+    def read_all_encoders(self) -> np.ndarray:
+        return self.encoders.read(self.true_positions())
+
+    def read_encoders(self, group: str) -> np.ndarray:
+        return self.read_all_encoders()[self._slices[group]].copy()
+
+    def read_all_limit_switches(self) -> np.ndarray:
+        return self.switches.read(self.true_positions())
+
+    def read_limit_switches(self, group: str) -> np.ndarray:
+        return self.read_all_limit_switches()[self._slices[group]].copy()
+
+    def write_all_commands(self, u: np.ndarray) -> None:
+        self.u[:] = u
+
+    def write_commands(self, group: str, u: np.ndarray) -> None:
+        self.u[self._slices[group]] = u
+
+    def read_inclinometers(self) -> np.ndarray:
+        return self.inclinometers.read(self.d.xmat[self.sim.body_chassis])
+
+    def read_laser(self) -> np.ndarray:
+        """(k, 2) range [m], bearing [rad] (platform frame) of the reflectors seen; their
+        indices into the scene's reflectors in ``laser.last_ids``."""
+        d = self.d
+        origin = d.site_xpos[self.sim.site_laser].copy()
+        R = d.xmat[self.sim.body_chassis].reshape(3, 3)
+        yaw = math.atan2(R[1, 0], R[0, 0])
+        return self.laser.read(self.m, d, origin, yaw)
+
+    def step(self, n: int = 1) -> None:
+        """Advance ``n`` servo periods with the commands held (the controller calls n = 1)."""
+        for _ in range(n):
+            k = self._k
+            rows = self.ripple.block_at(k)
+            np.multiply(self.u, rows[k - self.ripple.start], out=self._ctrl)
+            if self.driving:
+                self._traction()
+            mujoco.mj_step(self.m, self.d)
+            self._k = k + 1
+
+    # ------------------------------------------------------------ the vehicle
+    def _traction(self) -> None:
+        d = self.d
+        w1, w2 = d.qvel[self._veh_v]
+        phi = d.qpos[self._steer_q]
+        ex, ey = math.cos(phi), math.sin(phi)
+        c = self._p1[0] * ey - self._p1[1] * ex
+        r = self._r
+        v = 0.5 * r * (w1 + w2) * (1.0 - self._slip)
+        omega = 0.5 * r * (w1 - w2) / c * (1.0 - self._slip) if abs(c) > 0.05 else 0.0
+        yaw = d.qpos[self._base_q[2]]
+        hx, hy = math.cos(yaw + phi), math.sin(yaw + phi)
+        lat = self._drift * v
+        d.ctrl[self._trac[0]] = v * hx - lat * hy
+        d.ctrl[self._trac[1]] = v * hy + lat * hx
+        d.ctrl[self._trac[2]] = omega
+        self.odometry_distance += v / (1.0 - self._slip) * self.period if self._slip < 1 else 0.0
+
+    def start_driving(self) -> None:
+        """Unpark the base (jacks up): the wheels move it, with a freshly drawn slip."""
+        self._slip = max(0.0, self.rng.normal(self.slip_mean, 0.3 * self.slip_mean))
+        self._drift = self.rng.normal(0.0, self.drift)
+        self.sim.park(False)
+        self.driving = True
+
+    def stop_driving(self) -> None:
+        """Park the base where it stands."""
+        self.d.ctrl[self._trac] = 0.0
+        self.d.qvel[self.sim.base_dof] = 0.0
+        self.sim.park(True)
+        self.driving = False
+
+    def set_floor(self, roll: float, pitch: float, dz: float = 0.0) -> None:
+        """The local floor tilt under the platform at a stop (see :meth:`SimModel.set_floor`)."""
+        self.sim.set_floor(roll, pitch, dz)
+
+    # ------------------------------------------------------------ faults
+    def jam(self, axis: str) -> None:
+        """Jam an axis from now on (a seized bearing or gearbox): it stops dead."""
+        if axis not in self.sim.axis_names:
+            raise SimOptionsError(f"unknown axis {axis!r} (have {self.sim.axis_names})", path="faults.jam")
+        self.jammed.append(axis)
+        self._apply_jam(axis)
+
+    def _apply_jam(self, axis: str) -> None:
+        i = self.sim.axis_names.index(axis)
+        dof = self._vadr[i]
+        self.m.dof_damping[dof] = 1e9
+        self.d.qvel[dof] = 0.0
+
+    def lose_reflector(self, index: int) -> None:
+        """A reflector disappears (knocked over, covered): the laser never sees it again."""
+        self.laser.lost.add(int(index))
