@@ -110,13 +110,17 @@ def create_app(settings: Settings | None = None, *, start_engine: bool = True) -
         lifespan=lifespan,
         openapi_url="/openapi.json",
         docs_url="/docs",
+        # FastAPI's native OpenTelemetry costs ~100 us a request even with no-op providers;
+        # on only when asked for (WALLBUILDER_TELEMETRY=1), with the global providers.
+        telemetry=None if settings.telemetry else {"tracing": False, "metrics": False, "logs": False,
+                                                     "operation_spans": False},
     )
     app.state.settings = settings
     app.state.engine = None
     app.state.key_cache = KeyCache()
     app.state.rate_limiter = TokenBucket(settings.rate_limit_per_s, settings.rate_limit_burst)
     install_error_handlers(app)
-    for module in (health, plans, materials, jobs):
+    for module in (jobs, plans, materials, health):  # the hot GET /v1/jobs/{id} matches first
         app.include_router(module.router, prefix="/v1")
     from service.console import mount_console
 

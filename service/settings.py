@@ -34,6 +34,7 @@ class Settings(BaseSettings):
     stale_after_s: float = Field(default=30.0, validation_alias="WALLBUILDER_STALE_AFTER")  # [s] no heartbeat -> dead runner
     sandbox_timeout_s: float = Field(default=60.0, validation_alias="WALLBUILDER_SANDBOX_TIMEOUT")  # [s] CAD parse wall time
     sandbox_memory_bytes: int = Field(default=2 * 1024**3, validation_alias="WALLBUILDER_SANDBOX_MEMORY")  # [B] CAD parse address space
+    telemetry: bool = Field(default=False, validation_alias="WALLBUILDER_TELEMETRY")  # FastAPI's OpenTelemetry
     # Fault injection for tests and benchmarks only: sleep this long [s] at each job stage
     # (cancellation is still checked while sleeping). 0 in normal use.
     job_stage_delay_s: float = Field(default=0.0, validation_alias="WALLBUILDER_JOB_STAGE_DELAY")

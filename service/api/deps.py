@@ -6,6 +6,7 @@ from typing import Annotated, Iterator
 from fastapi import Depends, Request
 from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 from sqlalchemy.orm import Session
+from starlette.concurrency import run_in_threadpool
 
 from service import crud, security
 from service.db import session_factory
@@ -32,15 +33,24 @@ SettingsDep = Annotated[Settings, Depends(get_settings_dep)]
 SessionDep = Annotated[Session, Depends(get_db)]
 
 
-def _principal(request: Request, creds: HTTPAuthorizationCredentials | None) -> security.Principal:
-    if creds is None or creds.scheme.lower() != "bearer" or not creds.credentials:
+def _lookup_key(url: str, plain: str) -> security.Principal | None:
+    with session_factory(url)() as s:
+        return crud.principal_for_key(s, plain)
+
+
+async def authenticate(request: Request) -> security.Principal:
+    """The caller behind the ``Authorization: Bearer`` key (cached for ``KeyCache.ttl``), after
+    the per-key rate limit. A cached key costs no thread hop; a miss reads the DB in the threadpool.
+    """
+    scheme, _, plain = (request.headers.get("authorization") or "").partition(" ")
+    plain = plain.strip()
+    if scheme.lower() != "bearer" or not plain:
         raise Unauthorized("send an API key as 'Authorization: Bearer <key>'", code="missing_api_key")
     state = request.app.state
-    key_hash = security.hash_key(creds.credentials)
+    key_hash = security.hash_key(plain)
     principal = state.key_cache.get(key_hash)
     if principal is None:
-        with session_factory(state.settings.database_url)() as s:
-            principal = crud.principal_for_key(s, creds.credentials)
+        principal = await run_in_threadpool(_lookup_key, state.settings.database_url, plain)
         if principal is None:
             raise Unauthorized("unknown or revoked API key", code="invalid_api_key")
         state.key_cache.put(key_hash, principal)
@@ -50,10 +60,15 @@ def _principal(request: Request, creds: HTTPAuthorizationCredentials | None) -> 
     return principal
 
 
-def current_principal(
+async def current_principal(
     request: Request, creds: Annotated[HTTPAuthorizationCredentials | None, Depends(bearer)]
 ) -> security.Principal:
-    return _principal(request, creds)
+    """The dependency form of :func:`authenticate` (declares the Bearer scheme in OpenAPI)."""
+    return await authenticate(request)
+
+
+# for routes that call authenticate() themselves (the hot path): same scheme in OpenAPI
+BEARER_OPENAPI = {"security": [{"HTTPBearer": []}]}
 
 
 def admin_principal(principal: Annotated[security.Principal, Depends(current_principal)]) -> security.Principal:

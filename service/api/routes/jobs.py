@@ -9,12 +9,12 @@ from typing import Annotated, Optional
 
 from fastapi import APIRouter, Header, Query, Request, Response
 from fastapi.responses import StreamingResponse
-from sqlalchemy import select
+from sqlalchemy import bindparam, select
 from starlette.concurrency import run_in_threadpool
 
 from service import crud
-from service.api.deps import PrincipalDep, SessionDep
-from service.db import session_factory
+from service.api.deps import BEARER_OPENAPI, PrincipalDep, SessionDep, authenticate
+from service.db import get_engine
 from service.errors import NotAvailable, NotFound
 from service.jobs import store
 from service.models import TERMINAL_STATES, Job
@@ -86,9 +86,16 @@ def list_jobs(
     return Page[JobOut](items=[job_out(j) for j in rows], total=total, limit=limit, offset=offset, next=nxt)
 
 
-@router.get("/{job_id}", response_model=JobOut, responses=ERRORS)
-def get_job(job_id: str, principal: PrincipalDep, s: SessionDep) -> JobOut:
-    return job_out(crud.get_job(s, principal.tenant_id, job_id))
+@router.get("/{job_id}", response_model=JobOut, responses=ERRORS, openapi_extra=BEARER_OPENAPI)
+async def get_job(job_id: str, request: Request) -> Response:
+    """The job's state, stage and progress (the hot path: no dependency tree, one indexed read
+    in the threadpool, one serialisation)."""
+    principal = await authenticate(request)
+    body = await run_in_threadpool(_snapshot_json, request.app.state.settings.database_url, principal.tenant_id,
+                                   job_id)
+    if body is None:
+        raise NotFound(f"no job {job_id!r}", code="job_not_found", path="job_id")
+    return Response(body, media_type="application/json")
 
 
 @router.post("/{job_id}/cancel", response_model=JobOut, responses={**ERRORS, 409: {"model": ErrorBody}})
@@ -99,13 +106,23 @@ def cancel_job(job_id: str, principal: PrincipalDep, s: SessionDep) -> JobOut:
     return job_out(job)
 
 
+_SNAPSHOT = select(*[getattr(Job, f) for f in JOB_FIELDS]).where(
+    Job.id == bindparam("job_id"), Job.tenant_id == bindparam("tenant_id"))
+
+
+def _snapshot_row(url: str, tenant_id: str, job_id: str):
+    with get_engine(url).connect() as conn:
+        return conn.execute(_SNAPSHOT, {"job_id": job_id, "tenant_id": tenant_id}).first()
+
+
+def _snapshot_json(url: str, tenant_id: str, job_id: str) -> bytes | None:
+    row = _snapshot_row(url, tenant_id, job_id)
+    return None if row is None else job_out(row).model_dump_json().encode()
+
+
 def _snapshot(url: str, tenant_id: str, job_id: str) -> dict | None:
-    with session_factory(url)() as s:
-        row = s.execute(select(*[getattr(Job, f) for f in JOB_FIELDS]).where(
-            Job.id == job_id, Job.tenant_id == tenant_id)).first()
-    if row is None:
-        return None
-    return job_out(row).model_dump(mode="json")
+    row = _snapshot_row(url, tenant_id, job_id)
+    return None if row is None else job_out(row).model_dump(mode="json")
 
 
 @router.get("/{job_id}/events", responses={**ERRORS, 200: {"content": {"text/event-stream": {}},

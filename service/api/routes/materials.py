@@ -105,11 +105,15 @@ def get_material(kind: Kind, item_id: str, principal: PrincipalDep, s: SessionDe
 
 @router.put("/{kind}/{item_id}", response_model=MaterialRecord,
             responses={**ERRORS, 403: {"model": ErrorBody}})
-def put_material(kind: Kind, item_id: str, principal: AdminDep, s: SessionDep,
+def put_material(kind: Kind, item_id: str, principal: AdminDep, s: SessionDep, request: Request,
                  body: dict[str, Any] = Body(..., description="the full record, SI units")) -> dict[str, Any]:
     """Create or replace a catalogue entry (admin key)."""
-    row_cls, _ = _tables()[kind.value]
+    row_cls, dc = _tables()[kind.value]
     values = _validate(kind.value, item_id, body)
+    if kind is Kind.rules:  # known parameter names and values, known brick / mortar ids
+        rules = optional_import("kbts.rules", "technology rules (kbts.rules)")
+        catalog = optional_import("kbts.catalog", "the materials catalogue (kbts.catalog)")
+        rules.validate_rule(dc(**values), catalog.load_catalog(request.app.state.settings.database_url))
     row = s.merge(row_cls(**values))
     s.commit()
     return _record(row, row_cls)

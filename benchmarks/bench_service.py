@@ -1,0 +1,283 @@
+"""Service benchmark (issue 6 §6): a separate load process against one uvicorn worker on 127.0.0.1.
+
+1. ``GET /v1/jobs/{id}``: requests/s and p50/p99 latency over keep-alive connections
+   (target >= 1,500 req/s, p99 < 20 ms). The load generator is a separate process speaking
+   raw HTTP/1.1 on asyncio (a Python HTTP client library would be the bottleneck on 2 cores).
+2. ``POST /v1/jobs`` -> ``running``: for the local engine and the celery engine (a real worker
+   over RabbitMQ), from the server's timestamps (created_at -> started_at) and as the client
+   sees it (POST sent -> first GET that shows running or later). Target < 100 ms local.
+3. 100 concurrent ``room.json`` plan jobs: all must end ``succeeded``, none lost.
+
+Run: ``.venv/bin/python benchmarks/bench_service.py`` (about a minute). Uses a private SQLite
+database under a temp dir and a private Celery queue.
+"""
+from __future__ import annotations
+
+import asyncio
+import json
+import os
+import shutil
+import signal
+import socket
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+import uuid
+from datetime import datetime
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+ROOM = ROOT / "data" / "walls" / "room.json"
+AMQP = os.environ.get("WALLBUILDER_BROKER_URL", "amqp://guest:guest@127.0.0.1:5672//")
+
+GET_DURATION_S = 6.0  # [s] of measured load
+GET_CONNECTIONS = 8
+LATENCY_JOBS = 20  # POST -> running samples per engine
+CONCURRENT_JOBS = 100
+JOBS_TIMEOUT_S = 120.0
+
+
+# --- the load process ----------------------------------------------------------------------
+
+async def _load(host: str, port: int, path: str, key: str, duration: float, conns: int) -> dict:
+    req = (f"GET {path} HTTP/1.1\r\nHost: {host}:{port}\r\nAuthorization: Bearer {key}\r\n"
+           f"Accept: application/json\r\n\r\n").encode()
+    lat: list[float] = []
+    errors = {"non200": 0, "io": 0}
+    stop_at = time.perf_counter() + duration
+
+    async def one() -> None:
+        reader, writer = await asyncio.open_connection(host, port)
+        try:
+            while time.perf_counter() < stop_at:
+                t0 = time.perf_counter()
+                writer.write(req)
+                head = await reader.readuntil(b"\r\n\r\n")
+                status = int(head[9:12])
+                n = 0
+                for line in head.split(b"\r\n"):
+                    if line[:15].lower() == b"content-length:":
+                        n = int(line[15:])
+                await reader.readexactly(n)
+                lat.append(time.perf_counter() - t0)
+                if status != 200:
+                    errors["non200"] += 1
+        except (OSError, asyncio.IncompleteReadError):
+            errors["io"] += 1
+        finally:
+            writer.close()
+
+    t0 = time.perf_counter()
+    await asyncio.gather(*[one() for _ in range(conns)])
+    wall = time.perf_counter() - t0
+    lat.sort()
+    q = lambda p: lat[min(len(lat) - 1, int(p * len(lat)))] if lat else float("nan")  # noqa: E731
+    return {"requests": len(lat), "seconds": wall, "rps": len(lat) / wall, "p50_ms": q(0.50) * 1e3,
+            "p99_ms": q(0.99) * 1e3, "max_ms": lat[-1] * 1e3 if lat else float("nan"), **errors}
+
+
+def load_main(argv: list[str]) -> None:
+    host, port, path, key, duration, conns = argv[0], int(argv[1]), argv[2], argv[3], float(argv[4]), int(argv[5])
+    try:
+        import uvloop
+
+        uvloop.install()
+    except ImportError:
+        pass
+    print(json.dumps(asyncio.run(_load(host, port, path, key, duration, conns))))
+
+
+# --- orchestration -------------------------------------------------------------------------
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def wb(*args: str) -> list[str]:
+    return [sys.executable, "-c", "from service.cli import main; main()", *args]
+
+
+class Service:
+    def __init__(self, env: dict, tmp: Path, name: str) -> None:
+        self.port = free_port()
+        self.base = f"http://127.0.0.1:{self.port}"
+        self.log = open(tmp / f"{name}.log", "wb")
+        self.p = subprocess.Popen(wb("serve", "--host", "127.0.0.1", "--port", str(self.port), "--log-level", "warning"),
+                                  env=env, stdout=self.log, stderr=subprocess.STDOUT, start_new_session=True, cwd=ROOT)
+        import httpx
+
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline:
+            try:
+                if httpx.get(self.base + "/v1/health", timeout=1).status_code == 200:
+                    return
+            except httpx.HTTPError:
+                time.sleep(0.1)
+        raise RuntimeError("service did not start")
+
+    def stop(self) -> None:
+        for sig in (signal.SIGTERM, signal.SIGKILL):
+            try:
+                os.killpg(self.p.pid, sig)
+                self.p.wait(10)
+            except (ProcessLookupError, subprocess.TimeoutExpired):
+                pass
+        self.log.close()
+
+
+def parse_t(s: str) -> datetime:
+    return datetime.fromisoformat(s)
+
+
+def wait_all(c, ids: list[str], timeout: float) -> dict[str, dict]:
+    done: dict[str, dict] = {}
+    deadline = time.monotonic() + timeout
+    while len(done) < len(ids) and time.monotonic() < deadline:
+        page = c.get("/v1/jobs", params={"limit": 200}).json()["items"]
+        for j in page:
+            if j["id"] in ids and j["state"] in ("succeeded", "failed", "cancelled"):
+                done[j["id"]] = j
+        time.sleep(0.2)
+    return done
+
+
+def post_to_running(c, plan_id: str, n: int) -> dict:
+    server, client = [], []
+    for _ in range(n):
+        t0 = time.perf_counter()
+        job = c.post("/v1/jobs", json={"plan_id": plan_id, "kind": "plan"}).json()
+        while True:
+            j = c.get(f"/v1/jobs/{job['id']}").json()
+            if j["state"] != "queued":
+                client.append(time.perf_counter() - t0)
+                break
+            if time.perf_counter() - t0 > 30:
+                raise RuntimeError(f"job {job['id']} stayed queued")
+            time.sleep(0.002)
+        j = wait_all(c, [job["id"]], 60)[job["id"]]
+        if j.get("started_at"):
+            server.append((parse_t(j["started_at"]) - parse_t(j["created_at"])).total_seconds())
+    return {"server_p50_ms": statistics.median(server) * 1e3, "server_max_ms": max(server) * 1e3,
+            "client_p50_ms": statistics.median(client) * 1e3, "client_max_ms": max(client) * 1e3, "n": n}
+
+
+def main() -> int:
+    import httpx
+
+    from kbts.catalog_db import seed_database
+    from service import crud
+    from service.db import session_scope
+    from service.migrate import upgrade
+
+    tmp = Path(tempfile.mkdtemp(prefix="wb-bench-"))
+    url = f"sqlite:///{tmp / 'bench.db'}"
+    upgrade(url)
+    seed_database(url)
+    with session_scope(url) as s:
+        key = crud.create_api_key(s, "bench")[1]
+    queue = f"wbbench-{uuid.uuid4().hex[:6]}"
+    env = {**os.environ, "DATABASE_URL": url, "WALLBUILDER_VAR_DIR": str(tmp), "WALLBUILDER_RATE_LIMIT": "0",
+           "WALLBUILDER_QUEUE": queue, "WALLBUILDER_BROKER_URL": AMQP, "PYTHONUNBUFFERED": "1"}
+    room = ROOM.read_bytes()
+    print(f"service benchmark on {os.cpu_count()} cores; SQLite (WAL) at {tmp}")
+    svc = Service({**env, "WALLBUILDER_ENGINE": "local"}, tmp, "local")
+    ok = True
+    try:
+        with httpx.Client(base_url=svc.base, headers={"Authorization": f"Bearer {key}"}, timeout=30) as c:
+            plan_id = c.post("/v1/plans", files={"file": ("room.json", room, "application/json")}).json()["id"]
+            first = c.post("/v1/jobs", json={"plan_id": plan_id}).json()
+            first_done = wait_all(c, [first["id"]], 60)[first["id"]]
+            print(f"room.json plan job: {first_done['state']}"
+                  + (f" ({first_done['error']['code']}: {first_done['error']['message']})" if first_done["error"] else ""))
+
+            # 1. GET /v1/jobs/{id} throughput from a separate load process
+            out = subprocess.run([sys.executable, __file__, "--load", "127.0.0.1", str(svc.port),
+                                  f"/v1/jobs/{first['id']}", key, str(GET_DURATION_S), str(GET_CONNECTIONS)],
+                                 capture_output=True, timeout=GET_DURATION_S + 60, cwd=ROOT)
+            r = json.loads(out.stdout.decode().strip().splitlines()[-1])
+            print(f"GET /v1/jobs/{{id}}: {r['rps']:.0f} req/s (target >= 1500, ratio {r['rps'] / 1500:.2f}), "
+                  f"p50 {r['p50_ms']:.2f} ms, p99 {r['p99_ms']:.2f} ms (target < 20, ratio {r['p99_ms'] / 20:.2f}), "
+                  f"max {r['max_ms']:.1f} ms; {r['requests']} requests over {GET_CONNECTIONS} connections, "
+                  f"non-200 {r['non200']}, io errors {r['io']}")
+            ok &= r["non200"] == 0
+
+            # 2a. POST -> running, local engine
+            lr = post_to_running(c, plan_id, LATENCY_JOBS)
+            print(f"POST /v1/jobs -> running (local): server p50 {lr['server_p50_ms']:.1f} ms, max "
+                  f"{lr['server_max_ms']:.1f} ms (target < 100, ratio {lr['server_p50_ms'] / 100:.2f}); "
+                  f"client-seen p50 {lr['client_p50_ms']:.1f} ms, max {lr['client_max_ms']:.1f} ms; n={lr['n']}")
+
+            # 3. 100 concurrent room.json plan jobs
+            t0 = time.perf_counter()
+
+            async def burst() -> list[str]:
+                async with httpx.AsyncClient(base_url=svc.base, headers={"Authorization": f"Bearer {key}"},
+                                             timeout=60) as ac:
+                    rs = await asyncio.gather(*[ac.post("/v1/jobs", json={"plan_id": plan_id})
+                                                for _ in range(CONCURRENT_JOBS)])
+                return [x.json()["id"] for x in rs if x.status_code == 202]
+
+            ids = asyncio.run(burst())
+            accepted = time.perf_counter() - t0
+            done = wait_all(c, ids, JOBS_TIMEOUT_S)
+            wall = time.perf_counter() - t0
+            states: dict[str, int] = {}
+            for j in done.values():
+                states[j["state"]] = states.get(j["state"], 0) + 1
+            lost = CONCURRENT_JOBS - len(done)
+            print(f"{CONCURRENT_JOBS} concurrent room.json plan jobs: accepted {len(ids)} in {accepted:.2f} s, "
+                  f"finished {len(done)} in {wall:.1f} s ({len(done) / wall:.1f} jobs/s), states {states}, "
+                  f"lost {lost}")
+            ok &= lost == 0 and len(ids) == CONCURRENT_JOBS and states.get("succeeded", 0) == CONCURRENT_JOBS
+    finally:
+        svc.stop()
+
+    # 2b. POST -> running, celery engine with one real worker
+    try:
+        socket.create_connection(("127.0.0.1", 5672), timeout=1).close()
+    except OSError:
+        print("celery engine: RabbitMQ is not answering on 127.0.0.1:5672; not measured")
+        return 0 if ok else 1
+    wlog = open(tmp / "worker.log", "wb")
+    worker = subprocess.Popen(wb("worker", "--concurrency", "1", "--queue", queue, "--loglevel", "WARNING"),
+                              env=env, stdout=wlog, stderr=subprocess.STDOUT, start_new_session=True, cwd=ROOT)
+    svc = Service({**env, "WALLBUILDER_ENGINE": "celery"}, tmp, "celery")
+    try:
+        with httpx.Client(base_url=svc.base, headers={"Authorization": f"Bearer {key}"}, timeout=30) as c:
+            time.sleep(3)  # let the worker connect
+            warm = c.post("/v1/jobs", json={"plan_id": plan_id}).json()
+            wait_all(c, [warm["id"]], 60)
+            cr = post_to_running(c, plan_id, LATENCY_JOBS)
+            print(f"POST /v1/jobs -> running (celery, 1 worker): server p50 {cr['server_p50_ms']:.1f} ms, max "
+                  f"{cr['server_max_ms']:.1f} ms; client-seen p50 {cr['client_p50_ms']:.1f} ms, "
+                  f"max {cr['client_max_ms']:.1f} ms; n={cr['n']}")
+    finally:
+        svc.stop()
+        for sig in (signal.SIGTERM, signal.SIGKILL):
+            try:
+                os.killpg(worker.pid, sig)
+                worker.wait(10)
+            except (ProcessLookupError, subprocess.TimeoutExpired):
+                pass
+        wlog.close()
+        try:
+            from service.jobs.celery_engine import make_celery
+
+            with make_celery(AMQP, queue).connection_for_write() as conn:
+                conn.default_channel.queue_delete(queue)
+        except Exception:
+            pass
+    shutil.rmtree(tmp, ignore_errors=True)
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    if len(sys.argv) > 1 and sys.argv[1] == "--load":
+        load_main(sys.argv[2:])
+    else:
+        sys.exit(main())
