@@ -37,7 +37,7 @@ Commands (all raise :mod:`motion.control.errors` subclasses when refused, never 
 - ``status(group) -> GroupStatus``; ``positions(group)``; ``faults``; ``fault_log``; ``time``.
 - ``stop(*groups)``: controlled stop along the path at the groups' decel; back to idle.
 - ``estop(category=1)``; ``reset(*groups)`` (clears faults; with no groups also the estop latch).
-- ``enable_trace(decimate=1, capacity=...)`` / ``trace()``: recorded t, q, q_ref, qd_ref, e, u.
+- ``enable_trace(decimate=1, capacity=...)`` / ``trace(group)``: recorded t, q, qd, q_ref, qd_ref, e, u.
 
 The tick (read encoders and switches, advance references, PID + feed-forward for all N axes,
 monitor, write commands, step the plant) is a fixed sequence of ~15 numpy calls on
@@ -125,6 +125,7 @@ class _Trace:
         self.count = 0
         self.t = np.zeros(self.cap)
         self.q = np.zeros((self.cap, N))
+        self.qd = np.zeros((self.cap, N))
         self.q_ref = np.zeros((self.cap, N))
         self.qd_ref = np.zeros((self.cap, N))
         self.e = np.zeros((self.cap, N))
@@ -284,6 +285,8 @@ class MotionController:
         X = self.servo.X
         tr.t[i] = self.time
         tr.q[i] = self.pos
+        np.subtract(self.pos, self.pos_prev, out=tr.qd[i])
+        tr.qd[i] /= self.period
         tr.q_ref[i] = X[3]
         tr.qd_ref[i] = X[4]
         tr.e[i] = X[E]
@@ -690,16 +693,19 @@ class MotionController:
             faults=tuple(f for f in self.monitor.faults if f.group in (g.name, "*")))
 
     def enable_trace(self, decimate: int = 1, capacity: int = 200_000) -> None:
-        """Record every ``decimate``-th tick (t, q, q_ref, qd_ref, e, u for all N axes) into
+        """Record every ``decimate``-th tick (t, q, qd, q_ref, qd_ref, e, u for all N axes) into
         preallocated arrays of ``capacity`` rows; costs ~1 us per recorded tick."""
         self._trace = _Trace(self.N, decimate, capacity)
 
     def trace(self, group: str | None = None) -> dict[str, np.ndarray]:
-        """The recorded samples: ``t`` (k,) [s] and ``q, q_ref, qd_ref, e, u`` (k, n) (group columns)."""
+        """The recorded samples: ``t`` (k,) [s] and ``q`` (measured), ``qd`` (measured, encoder
+        difference), ``q_ref, qd_ref, e`` (following error), ``u`` (command), each (k, n) for the
+        group's columns (all N axes without a group)."""
         tr = self._trace
         if tr is None:
             raise StateError("trace not enabled (enable_trace first)", code="no_trace")
         c = slice(None) if group is None else self.group(group).sl
         k = tr.count
-        return {"t": tr.t[:k].copy(), "q": tr.q[:k, c].copy(), "q_ref": tr.q_ref[:k, c].copy(),
+        return {"t": tr.t[:k].copy(), "q": tr.q[:k, c].copy(), "qd": tr.qd[:k, c].copy(),
+                "q_ref": tr.q_ref[:k, c].copy(),
                 "qd_ref": tr.qd_ref[:k, c].copy(), "e": tr.e[:k, c].copy(), "u": tr.u[:k, c].copy()}

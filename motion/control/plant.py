@@ -15,8 +15,9 @@ the programs above the core (levelling, localisation).
 
 Optional fast path (the controller uses it when present; per-group calls otherwise):
 ``axis_layout`` -> tuple of (group, n_axes) in the controller's order, ``read_all_encoders()``
--> (N,), ``read_all_limit_switches()`` -> (N, 2) bool, ``write_all_commands(u (N,))``. A plant
-may also expose ``period`` [s]; the controller then checks it equals its own.
+-> (N,), ``read_all_limit_switches()`` -> (N, 2) bool (C-contiguous), ``write_all_commands(u
+(N,))``. A plant may also expose ``period`` [s]; the controller then checks it equals its own.
+The controller passes the same ``u`` array every tick: a plant that keeps it must copy it.
 
 :class:`SimplePlant` is the reference plant the core is tested against: per axis an inertia
 ``J`` [kg m^2 | kg], viscous friction ``b`` [N m s/rad | N s/m], a constant load (e.g. gravity)
