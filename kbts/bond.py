@@ -97,10 +97,14 @@ def grid_joints(pattern: CoursePattern, g0: float, lo: float, hi: float) -> tupl
     base = g0 + pattern.phase
     k0 = int(np.floor((lo - base) / p)) - 1
     k1 = int(np.ceil((hi - base) / p)) + 1
-    ks = np.arange(k0, k1 + 1)
-    offs = np.asarray(pattern.offsets)
-    g = (base + ks[:, None] * p + offs[None, :]).ravel()
-    el = np.tile(np.arange(len(offs)), len(ks))
+    ks = np.arange(k0, k1 + 1, dtype=float)
+    if len(pattern.offsets) == 1:
+        g = base + pattern.offsets[0] + ks * p
+        el = np.zeros(len(g), dtype=np.int64)
+    else:
+        offs = np.asarray(pattern.offsets)
+        g = (base + ks[:, None] * p + offs[None, :]).ravel()
+        el = np.tile(np.arange(len(offs)), len(ks))
     keep = (g >= lo) & (g <= hi)
     return g[keep], el[keep]
 

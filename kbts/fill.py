@@ -11,7 +11,7 @@ the grid cannot guarantee:
   joint of the course above (near junctions, lintel ends and off-module lengths).
 
 A repair re-splits a small window of adjacent pieces into n pieces by dynamic programming on a
-0.5 mm lattice of joint positions (Viterbi over joints: each joint must keep ``q`` from every
+1 mm lattice of joint positions (Viterbi over joints: each joint must keep ``q`` from every
 forbidden position, each piece must lie within its length bounds; among the feasible splits the
 one with the largest clearance from forbidden positions and the longest pieces wins). No library
 does this masonry-specific search, hence our own; it only runs at the handful of places where
@@ -25,7 +25,7 @@ from numpy.lib.stride_tricks import sliding_window_view
 from kbts.bond import CoursePattern, grid_joints
 
 EPS = 1e-7  # [m]
-RES = 5e-4  # 0.5 mm lattice for repairs [m]
+RES = 1e-3  # 1 mm lattice for repairs [m]
 W_LENGTH = 0.01  # preference for long pieces vs clearance in the repair score [m per full piece]
 
 
@@ -38,16 +38,15 @@ def fill_segment(a: float, b: float, pattern: CoursePattern, g0: float, j: float
     starts = np.concatenate(([a], gi + j / 2))
     ends = np.concatenate((gi - j / 2, [b]))
     mids = (starts + ends) / 2
-    k = np.clip(np.searchsorted(g, mids) - 1, 0, len(g) - 1)
-    return starts, ends, el[k]
+    return starts, ends, el.take(np.searchsorted(g, mids) - 1, mode="clip")
 
 
 def _dist(x: np.ndarray, forb: np.ndarray) -> np.ndarray:
     if len(forb) == 0:
         return np.full(x.shape, np.inf)
     i = np.searchsorted(forb, x)
-    left = forb[np.clip(i - 1, 0, len(forb) - 1)]
-    right = forb[np.clip(i, 0, len(forb) - 1)]
+    left = forb.take(i - 1, mode="clip")
+    right = forb.take(i, mode="clip")
     return np.minimum(np.abs(x - left), np.abs(right - x))
 
 
@@ -105,15 +104,21 @@ def violations(starts, ends, elems, bounds, forb, q, j) -> list[tuple[int, int]]
     (``bounds[elem] = (pmin, pmax)``) or a joint within ``q`` of a forbidden position."""
     out = []
     lens = ends - starts
-    pmin = np.array([bounds[e][0] for e in elems])
-    pmax = np.array([bounds[e][1] for e in elems])
-    bad = np.flatnonzero((lens < pmin - EPS) | (lens > pmax + EPS))
+    lo, hi = _bound_arrays(bounds)
+    bad = np.flatnonzero((lens < lo.take(elems) - EPS) | (lens > hi.take(elems) + EPS))
     out.extend((int(i), int(i)) for i in bad)
     if q > 0 and len(starts) > 1 and len(forb):
         y = (ends[:-1] + starts[1:]) / 2
         badj = np.flatnonzero(_dist(y, forb) < q - EPS)
         out.extend((int(i), int(i) + 1) for i in badj)
-    return sorted(out)
+    return sorted(out) if len(out) > 1 else out
+
+
+def _bound_arrays(bounds: dict) -> tuple[np.ndarray, np.ndarray]:
+    n = max(bounds) + 1
+    lo = np.array([bounds[i][0] if i in bounds else 0.0 for i in range(n)])
+    hi = np.array([bounds[i][1] if i in bounds else np.inf for i in range(n)])
+    return lo, hi
 
 
 GROWTH = ((0, 0), (0, 1), (1, 0), (1, 1), (0, 2), (2, 0), (2, 2), (3, 3))

@@ -11,7 +11,9 @@ Walls are centre lines (``start`` -> ``end``) with a thickness. Where walls shar
   swap in the next course;
 - a run end meeting another run's interior (at a shared point of two collinear walls, or on a
   wall's centre line) perpendicularly forms a **T-junction**: in alternate courses the stem
-  passes through the other wall (which leaves a gap for it) or stops at its face.
+  passes through the other wall (which leaves a gap for it) or stops at its face;
+- two runs crossing at right angles (four walls at a point, or a run through another's
+  interior) pass through in turns, each leaving a gap for the other in alternate courses.
 
 Anything else (oblique junctions, four walls at a point) is refused with a
 :class:`kbts.errors.LayoutError` naming the wall. Frames: site frame, x, y on the floor [m].
@@ -76,6 +78,7 @@ class Tee:
     stem: int
     stem_thickness: float
     stem_through_odd: bool
+    crossing: bool = False  # the other run crosses this one (both pass through, in turns)
 
 
 @dataclass
@@ -210,6 +213,24 @@ def find_junctions(walls: list[WallGeom]) -> Junctions:
         unpaired = [a for a in members if cont[a] < 0]
         paired = [a for a in members if cont[a] >= 0]
         if not unpaired:
+            # a straight run through the point: it may cross another run there
+            pairs = sorted({min(a, int(cont[a])) for a in paired})
+            if len(pairs) == 2:
+                a, b = pairs
+                _check_perp(walls, a, b, dirs[a], dirs[b], path(b))
+                _check_courses(walls[a // 2], walls[b // 2], path(b))
+                _add_cross(runs, wall_run[a // 2], wall_run[b // 2], pts[a])
+            elif len(pairs) == 1:
+                a = pairs[0]
+                hit = _interior_hit(walls, a // 2, pts[a], exclude={int(cont[a]) // 2})
+                if hit is not None:
+                    _check_perp(walls, a, hit * 2, dirs[a], _unit(walls[hit]), path(a))
+                    _check_courses(walls[a // 2], walls[hit], path(a))
+                    _add_cross(runs, wall_run[hit], wall_run[a // 2], pts[a])
+            elif len(pairs) > 2:
+                ids = sorted({walls[m // 2].id for m in members})
+                raise LayoutError(f"junction of walls {', '.join(map(repr, ids))} is not supported",
+                                  code="junction_unsupported", path=path(members[-1]))
             continue
         if len(unpaired) == 1 and not paired:
             a = unpaired[0]
@@ -269,6 +290,8 @@ def find_junctions(walls: list[WallGeom]) -> Junctions:
                 e.through_odd = parity.get(e.partner, False) is False
     for q, run in enumerate(runs):
         for t in run.tees:
+            if t.crossing:
+                continue
             t.stem_through_odd = next(e.through_odd for e in runs[t.stem].ends
                                       if e.kind == "stem" and e.partner == q)
     return Junctions(runs, wall_run)
@@ -279,9 +302,17 @@ def _add_tee(runs: list[Run], r: int, e: int, q: int, s: float) -> None:
     runs[q].tees.append(Tee(s, r, runs[r].thickness, True))
 
 
-def _interior_hit(walls: list[WallGeom], i: int, p: np.ndarray) -> int | None:
+def _add_cross(runs: list[Run], ra: int, rb: int, p: np.ndarray) -> None:
+    """Runs ra and rb cross at p: ra passes through in odd courses, rb in even ones."""
+    sa = float((p - runs[ra].origin) @ runs[ra].u)
+    sb = float((p - runs[rb].origin) @ runs[rb].u)
+    runs[ra].tees.append(Tee(sa, rb, runs[rb].thickness, False, crossing=True))
+    runs[rb].tees.append(Tee(sb, ra, runs[ra].thickness, True, crossing=True))
+
+
+def _interior_hit(walls: list[WallGeom], i: int, p: np.ndarray, exclude: set[int] = frozenset()) -> int | None:
     for w in walls:
-        if w.index == walls[i].index:
+        if w.index == walls[i].index or walls.index(w) in exclude:
             continue
         a = np.asarray(w.start, dtype=float)
         d = np.subtract(w.end, w.start)

@@ -370,8 +370,9 @@ def _make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions) -> 
     ctx.n_courses = max(wall_courses)
     for t in run.tees:
         srun = junc.runs[t.stem]
-        e = next(i for i, en in enumerate(srun.ends) if en.kind == "stem" and en.partner == r)
-        rw = srun.walls[0] if e == 0 else srun.walls[-1]
+        point = run.origin + t.s * run.u
+        s_other = float((point - srun.origin) @ srun.u)
+        rw = next((m for m in srun.walls if m.s0 - 1e-3 <= s_other <= m.s1 + 1e-3), srun.walls[0])
         ctx.tee_courses.append(_n_courses(plan.walls[rw.index], bricks[rw.index]))
     _adjust_joint(ctx, first.head_joint_tolerance)
     ctx.g0 = _anchor(ctx)
@@ -390,9 +391,16 @@ def _choose_tee_parity(junc: Junctions, ctxs: list[_RunCtx]) -> bool:
                 g, _ = bondmod.grid_joints(ctx.pattern(k), ctx.g0, t.s - 1.0, t.s + 1.0)
                 dist.append(float(np.min(np.abs(g - t.s))) if len(g) else np.inf)
             odd = dist[0] <= dist[1] + 1e-9
+            if t.crossing and t.stem < q:
+                continue  # the crossing's parity is chosen by the lower-numbered run
             if odd != t.stem_through_odd:
                 changed = True
                 t.stem_through_odd = odd
+                if t.crossing:
+                    for t2 in junc.runs[t.stem].tees:
+                        if t2.crossing and t2.stem == q:
+                            t2.stem_through_odd = not odd
+                    continue
                 for e in junc.runs[t.stem].ends:
                     if e.kind == "stem" and e.partner == q:
                         e.through_odd = odd
@@ -470,16 +478,20 @@ def _plan_courses(plan, catalog, ctx: _RunCtx, warnings: list[str], options: Lay
         from kbts.openings import lintel_slots
 
         nc = lintel_slots(lt.height, ctx.h, ctx.bed)
-        near = []
-        for k in (kl - 1, kl + nc):
+        near, own = [], []
+        for k in range(kl - 1, kl + nc + 1):
             if 1 <= k <= ctx.n_courses:
                 g, _ = bondmod.grid_joints(ctx.pattern(k), ctx.g0, op.s0 - lt.length, op.s1 + lt.length)
                 if k == kl - 1:
-                    g = g[(g < op.s0) | (g > op.s1)]
-                near.append(g)
-        joints = np.sort(np.concatenate(near)) if near else None
+                    near.append(g[(g < op.s0) | (g > op.s1)])
+                elif k == kl + nc:
+                    near.append(g)
+                else:
+                    own.append(g)
+        joints = np.sort(np.concatenate(near)) if near else np.empty(0)
+        pmin = min(bondmod.min_piece(e, ctx.l, ctx.w, ctx.j, ctx.min_cut) for e in ctx.pattern(kl).elements)
         lp = place_lintel(op, lt, ctx.h, ctx.bed, f"{wall.id}-L-{op.id}", joints, ctx.j,
-                          options.perpend_lap_fraction * ctx.l)
+                          options.perpend_lap_fraction * ctx.l, own, pmin)
         _check_clear(ctx, op, lp.s0, lp.s1, "the lintel", plan)
         if kl + lp.courses - 1 > ctx.n_courses:
             warnings.append(f"lintel of opening {op.id!r} in wall {wall.id!r} rises above the built height")
@@ -570,49 +582,49 @@ def _bricks_table(plan, ctxs: list[_RunCtx], junc: Junctions) -> dict:
         run = ctx.run
         leaf_o, _ = bondmod.leaves(ctx.thickness, ctx.w, ctx.j_nominal)
         nl = len(leaf_o)
-        for k, (course_pieces, pat) in enumerate(ctx.pieces, start=1):
-            if not course_pieces:
-                continue
-            st = np.concatenate([c[0] for c in course_pieces])
-            en = np.concatenate([c[1] for c in course_pieces])
-            el = np.concatenate([c[2] for c in course_pieces])
-            is_h = np.asarray(pat.elements, dtype=object)[el] == "H"
-            # stretchers: one brick per leaf; headers: one brick through the wall
-            s_idx = np.flatnonzero(~is_h)
-            h_idx = np.flatnonzero(is_h)
-            s0 = np.concatenate((np.repeat(st[s_idx], nl), st[h_idx]))
-            s1 = np.concatenate((np.repeat(en[s_idx], nl), en[h_idx]))
-            hdr = np.concatenate((np.zeros(len(s_idx) * nl, bool), np.ones(len(h_idx), bool)))
-            oc = np.concatenate((np.tile(leaf_o, len(s_idx)), np.zeros(len(h_idx))))
-            half_across = np.where(hdr, min(ctx.l, ctx.thickness) / 2, ctx.w / 2)
-            n = len(s0)
-            sc = (s0 + s1) / 2
-            xy = run.origin[None, :] + sc[:, None] * run.u[None, :] + oc[:, None] * run.n[None, :]
-            along = s1 - s0
-            yaw = run.yaw + np.where(hdr, np.pi / 2, 0.0)
-            yaw = (yaw + np.pi) % (2 * np.pi) - np.pi
-            bounds = np.array([rw.s1 for rw in run.walls])
-            wpos = np.clip(np.searchsorted(bounds, sc - EPS), 0, len(run.walls) - 1)
-            widx = np.array([rw.index for rw in run.walls])[wpos]
-            cols["run"].append(np.full(n, ctx.index))
-            cols["course"].append(np.full(n, k))
-            cols["s0"].append(s0)
-            cols["s1"].append(s1)
-            cols["o0"].append(oc - half_across)
-            cols["o1"].append(oc + half_across)
-            cols["header"].append(hdr)
-            cols["x"].append(xy[:, 0])
-            cols["y"].append(xy[:, 1])
-            cols["z"].append(np.full(n, ctx.base_z + ctx.bed + (k - 1) * (ctx.h + ctx.bed) + ctx.h / 2))
-            cols["yaw"].append(yaw)
-            cols["wall_index"].append(widx)
-            cols["brick"].append(np.full(n, ctx.brick_id, dtype=object))
-            cols["length"].append(np.where(hdr, ctx.l, along))
-            cols["along"].append(along)
-            cols["across"].append(2 * half_across)
-            cols["kind"].append(bondmod.classify(along, hdr, ctx.l, ctx.w, ctx.j_nominal))
-            cols["height"].append(np.full(n, ctx.h))
-            cols["bed"].append(np.full(n, ctx.bed))
+        parts = [(k, c, pat) for k, (course_pieces, pat) in enumerate(ctx.pieces, start=1) for c in course_pieces]
+        if not parts:
+            continue
+        st = np.concatenate([c[0] for _, c, _ in parts])
+        en = np.concatenate([c[1] for _, c, _ in parts])
+        kk = np.concatenate([np.full(len(c[0]), k) for k, c, _ in parts])
+        is_h = np.concatenate([np.asarray(pat.elements, dtype=object)[c[2]] == "H" for _, c, pat in parts])
+        # stretchers: one brick per leaf; headers: one brick through the wall
+        s_idx = np.flatnonzero(~is_h)
+        h_idx = np.flatnonzero(is_h)
+        s0 = np.concatenate((np.repeat(st[s_idx], nl), st[h_idx]))
+        s1 = np.concatenate((np.repeat(en[s_idx], nl), en[h_idx]))
+        course = np.concatenate((np.repeat(kk[s_idx], nl), kk[h_idx]))
+        hdr = np.concatenate((np.zeros(len(s_idx) * nl, bool), np.ones(len(h_idx), bool)))
+        oc = np.concatenate((np.tile(leaf_o, len(s_idx)), np.zeros(len(h_idx))))
+        half_across = np.where(hdr, min(ctx.l, ctx.thickness) / 2, ctx.w / 2)
+        n = len(s0)
+        sc = (s0 + s1) / 2
+        along = s1 - s0
+        yaw = run.yaw + np.where(hdr, np.pi / 2, 0.0)
+        yaw = (yaw + np.pi) % (2 * np.pi) - np.pi
+        bounds = np.array([rw.s1 for rw in run.walls])
+        wpos = np.minimum(np.searchsorted(bounds, sc - EPS), len(run.walls) - 1)
+        widx = np.array([rw.index for rw in run.walls])[wpos]
+        cols["run"].append(np.full(n, ctx.index))
+        cols["course"].append(course)
+        cols["s0"].append(s0)
+        cols["s1"].append(s1)
+        cols["o0"].append(oc - half_across)
+        cols["o1"].append(oc + half_across)
+        cols["header"].append(hdr)
+        cols["x"].append(run.origin[0] + sc * run.u[0] + oc * run.n[0])
+        cols["y"].append(run.origin[1] + sc * run.u[1] + oc * run.n[1])
+        cols["z"].append(ctx.base_z + ctx.bed + (course - 1) * (ctx.h + ctx.bed) + ctx.h / 2)
+        cols["yaw"].append(yaw)
+        cols["wall_index"].append(widx)
+        cols["brick"].append(np.full(n, ctx.brick_id, dtype=object))
+        cols["length"].append(np.where(hdr, ctx.l, along))
+        cols["along"].append(along)
+        cols["across"].append(2 * half_across)
+        cols["kind"].append(bondmod.classify(along, hdr, ctx.l, ctx.w, ctx.j_nominal))
+        cols["height"].append(np.full(n, ctx.h))
+        cols["bed"].append(np.full(n, ctx.bed))
     out = {}
     for k, v in cols.items():
         out[k] = np.concatenate(v) if v else np.empty(0)

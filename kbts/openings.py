@@ -72,25 +72,55 @@ def lintel_slots(lintel_height: float, h: float, bed: float) -> int:
 
 
 def place_lintel(op: OpeningSpan, lintel: LintelType, h: float, bed: float, lintel_id: str,
-                 joints: np.ndarray | None = None, j: float = 0.0, q: float = 0.0) -> LintelPlacement:
-    """Place ``lintel`` over ``op``: centred, unless ``joints`` (sorted perpend positions of the
-    courses just below and above it [m]) are given, in which case its bearing on each side
-    (between ``min_bearing`` and what the length leaves) is chosen so that the head joints at
-    its ends keep as far as possible (ideally at least ``q``) from those perpends."""
+                 joints: np.ndarray | None = None, j: float = 0.0, q: float = 0.0,
+                 own: list[np.ndarray] | None = None, pmin: float = 0.0) -> LintelPlacement:
+    """Place ``lintel`` over ``op`` with at least ``min_bearing`` on both sides.
+
+    Centred, unless the bond grid is given: ``joints`` (sorted head-joint positions of the
+    courses just below and above the lintel [m]) and ``own`` (those of each course the lintel
+    sits in). Then the bearing on each side is chosen so that the joint at each lintel end
+    keeps at least ``q`` from ``joints`` and leaves the bricks beside it in its own courses
+    either whole (the end joint on the grid) or no shorter than ``pmin``; among the placements
+    that do, the most central wins."""
     spare = lintel.length - (op.s1 - op.s0)
     left = spare / 2
-    if joints is not None and len(joints) and spare - 2 * lintel.min_bearing > 1e-4:
+    if joints is not None and spare - 2 * lintel.min_bearing > 1e-4:
         cand = np.arange(lintel.min_bearing, spare - lintel.min_bearing + 1e-9, 5e-4)
         yl = op.s0 - cand - j / 2
         yr = op.s1 + (spare - cand) + j / 2
-        clear = np.minimum(_dist(yl, joints), _dist(yr, joints))
-        score = np.minimum(clear, q) - 1e-3 * np.abs(cand - spare / 2)  # then prefer centred
+        score = np.zeros(len(cand))
+        for y, outward in ((yl, -1.0), (yr, 1.0)):
+            clear = _dist(y, joints) if len(joints) else np.full(len(y), q)
+            ok = np.ones(len(y), bool)
+            on_grid = np.zeros(len(y), bool)
+            for g in own or []:
+                if not len(g):
+                    continue
+                d = _dist_side(y, g, outward)
+                on = d < 1e-4
+                ok &= on | (d - j >= pmin - 1e-9)
+                on_grid |= on
+            s_end = np.where(ok, np.minimum(clear, q) + 1e-3 * on_grid, -1.0)
+            score = s_end if outward < 0 else np.minimum(score, s_end)
+        score = score - 1e-4 * np.abs(cand - spare / 2)  # then prefer centred
         left = float(cand[int(np.argmax(score))])
     return LintelPlacement(
         id=lintel_id, wall_index=op.wall_index, opening=op, type=lintel,
         s0=op.s0 - left, s1=op.s1 + (spare - left),
         course=lintel_course(op.head, h, bed), courses=lintel_slots(lintel.height, h, bed),
         bearing=min(left, spare - left))
+
+
+def _dist_side(x: np.ndarray, pts: np.ndarray, side: float) -> np.ndarray:
+    """Distance from each x to the nearest of ``pts`` on the given side (+1 above, -1 below)
+    or at x itself [m]."""
+    if side > 0:
+        i = np.searchsorted(pts, x - 1e-9)
+        v = pts[np.clip(i, 0, len(pts) - 1)]
+        return np.where(i < len(pts), v - x, np.inf)
+    i = np.searchsorted(pts, x + 1e-9) - 1
+    v = pts[np.clip(i, 0, len(pts) - 1)]
+    return np.where(i >= 0, x - v, np.inf)
 
 
 def _dist(x: np.ndarray, pts: np.ndarray) -> np.ndarray:

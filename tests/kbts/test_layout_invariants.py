@@ -1,0 +1,267 @@
+"""Independent checks of a layout's physical rules (used by the property and golden tests).
+
+They recompute everything from the output columns (site-frame boxes), not from the engine's
+internals, by brute force over small layouts. Walls in the checked plans are axis-aligned or
+checked in their own frame.
+"""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+from kbts.catalog import Catalog
+from kbts.layout import layout_plan
+from kbts.sequence import check_order
+from kbts.spec import check_plan, parse_plan
+
+TOL_GEOM = 1e-6  # 1 um: slack for float geometry [m]
+TOL_AREA = 1e-9  # [m^2]
+DATA = Path(__file__).resolve().parents[2] / "data"
+_CATALOG = None
+
+
+def catalog() -> Catalog:
+    global _CATALOG
+    if _CATALOG is None:
+        _CATALOG = Catalog.from_seed()
+    return _CATALOG
+
+
+def lay(doc: dict):
+    plan = parse_plan(doc)
+    check_plan(plan, catalog())
+    return plan, layout_plan(plan, catalog())
+
+
+def load_example(name: str) -> dict:
+    return json.loads((DATA / "walls" / name).read_text())
+
+
+def boxes(layout):
+    """Site-frame axis-aligned boxes (x0, x1, y0, y1, z0, z1) of bricks; walls must be axis-aligned."""
+    t = layout.bricks
+    c, s = np.abs(np.cos(t.yaw)), np.abs(np.sin(t.yaw))
+    assert np.all(np.minimum(c, s) < 1e-9), "box checks need axis-aligned bricks"
+    # a brick's own x axis is its long side along yaw; for headers yaw is turned by 90 degrees
+    ex = np.where(t.header, t.across, t.along)  # extent along the brick's yaw direction
+    ey = np.where(t.header, t.along, t.across)
+    hx = np.where(c > 0.5, ex, ey) / 2
+    hy = np.where(c > 0.5, ey, ex) / 2
+    return np.stack([t.x - hx, t.x + hx, t.y - hy, t.y + hy, t.z - t.height / 2, t.z + t.height / 2], axis=1)
+
+
+def lintel_boxes(layout):
+    out = []
+    for lt in layout.lintels:
+        c = abs(np.cos(lt.yaw))
+        hx = (lt.length if c > 0.5 else lt.width) / 2
+        hy = (lt.width if c > 0.5 else lt.length) / 2
+        out.append([lt.x - hx, lt.x + hx, lt.y - hy, lt.y + hy, lt.z - lt.height / 2, lt.z + lt.height / 2])
+    return np.array(out).reshape(-1, 6)
+
+
+def _overlap(a, b):
+    """Pairwise overlap lengths along x, y, z of boxes a (n,6) and b (m,6): (n,m,3)."""
+    lo = np.maximum(a[:, None, 0::2], b[None, :, 0::2])
+    hi = np.minimum(a[:, None, 1::2], b[None, :, 1::2])
+    return hi - lo
+
+
+def check_no_overlap(plan, layout) -> None:
+    """No two bricks (or brick and lintel) overlap; in a course, bricks keep a joint apart."""
+    B = boxes(layout)
+    L = lintel_boxes(layout)
+    gap = min(min(w.head_joint - w.head_joint_tolerance for w in plan.walls), min(w.bed_joint for w in plan.walls))
+    half = max(gap / 2 - TOL_GEOM, 0.0)
+    inflated = B.copy()
+    inflated[:, [0, 2, 4]] -= half
+    inflated[:, [1, 3, 5]] += half
+    for z in np.unique(np.round(B[:, 4], 6)):
+        sel = np.flatnonzero(np.abs(B[:, 4] - z) < 1e-6)
+        ov = _overlap(inflated[sel], inflated[sel])
+        hit = np.all(ov > TOL_GEOM, axis=2)
+        np.fill_diagonal(hit, False)
+        if hit.any():
+            i, j = np.argwhere(hit)[0]
+            raise AssertionError(f"bricks {layout.bricks.id[sel[i]]} and {layout.bricks.id[sel[j]]} overlap "
+                                 f"(or are closer than a joint): {ov[i, j]}")
+    if len(L):
+        ov = _overlap(B, L)
+        hit = np.all(ov > TOL_GEOM, axis=2)
+        assert not hit.any(), f"brick {layout.bricks.id[np.argwhere(hit)[0][0]]} overlaps a lintel"
+        ovl = _overlap(L, L)
+        hl = np.all(ovl > TOL_GEOM, axis=2)
+        np.fill_diagonal(hl, False)
+        assert not hl.any(), "two lintels overlap"
+
+
+def opening_boxes(plan):
+    out = []
+    for w in plan.walls:
+        a = np.array(w.start)
+        u = np.array(w.direction)
+        n = np.array([-u[1], u[0]])
+        for o in w.openings:
+            p0 = a + u * o.offset
+            p1 = a + u * (o.offset + o.width)
+            pts = np.array([p0 + n * w.thickness / 2, p0 - n * w.thickness / 2, p1 + n * w.thickness / 2,
+                            p1 - n * w.thickness / 2])
+            out.append((w.id, o.id, [pts[:, 0].min(), pts[:, 0].max(), pts[:, 1].min(), pts[:, 1].max(),
+                                     w.base_z + o.sill, w.base_z + o.head]))
+    return out
+
+
+def check_no_intrusion(plan, layout) -> None:
+    B = boxes(layout)
+    L = lintel_boxes(layout)
+    for wid, oid, box in opening_boxes(plan):
+        ob = np.array([box])
+        for what, X in (("brick", B), ("lintel", L)):
+            if not len(X):
+                continue
+            ov = _overlap(X, ob)[:, 0, :]
+            hit = np.all(ov > TOL_GEOM, axis=1)
+            assert not hit.any(), f"a {what} intrudes into opening {oid} of wall {wid}"
+
+
+def check_supported(plan, layout, min_fraction: float = 0.5) -> None:
+    """Every brick above course 1 rests on bricks or lintels over >= min_fraction of its bed
+    (brute force over the site-frame boxes, independent of the engine's support lists), and the
+    build order puts every support first."""
+    B = boxes(layout)
+    L = lintel_boxes(layout)
+    t = layout.bricks
+    tops = np.concatenate((B[:, 5], L[:, 5])) if len(L) else B[:, 5]
+    allb = np.concatenate((B, L)) if len(L) else B
+    for z in np.unique(np.round(B[:, 4], 6)):
+        sel = np.flatnonzero((np.abs(B[:, 4] - z) < 1e-6) & (t.course > 1))
+        if not len(sel):
+            continue
+        below = np.flatnonzero((tops <= z + TOL_GEOM) & (tops >= z - 0.05))
+        ov = _overlap(B[sel], allb[below])
+        area = np.where((ov[..., 0] > 0) & (ov[..., 1] > 0), ov[..., 0] * ov[..., 1], 0.0).sum(axis=1)
+        own = (B[sel, 1] - B[sel, 0]) * (B[sel, 3] - B[sel, 2])
+        frac = area / own
+        worst = int(np.argmin(frac))
+        assert frac[worst] >= min_fraction - 1e-9, \
+            f"brick {t.id[sel[worst]]} rests on only {frac[worst]:.2f} of its bed"
+    assert check_order(t, layout.lintels) == []
+    # the engine's own support lists agree with the geometry
+    assert np.all(t.support_fraction[t.course > 1] >= min_fraction - 1e-9)
+    counts = np.diff(t.support_ptr)
+    assert np.all(counts[t.course > 1] >= 1)
+    assert np.all(counts[t.course == 1] == 0)
+
+
+def wall_envelope_ext(plan):
+    """How far (along the wall, [m]) each wall end may hold masonry beyond its end point:
+    half the thickest other wall meeting it there (corner, T, continuation toothing: a brick)."""
+    ext = {}
+    for i, w in enumerate(plan.walls):
+        e = [0.0, 0.0]
+        for k, p in enumerate((np.array(w.start), np.array(w.end))):
+            for j, v in enumerate(plan.walls):
+                if j == i:
+                    continue
+                a, b = np.array(v.start), np.array(v.end)
+                d = b - a
+                s = np.clip((p - a) @ d / (d @ d), 0, 1)
+                if np.linalg.norm(a + s * d - p) < 1e-3:
+                    u_w, u_v = np.array(w.direction), np.array(v.direction)
+                    collinear = abs(u_w @ u_v) > 0.99
+                    e[k] = max(e[k], v.thickness / 2 if not collinear else 0.3)
+        ext[w.id] = e
+    return ext
+
+
+def check_envelope(plan, layout) -> None:
+    t = layout.bricks
+    ext = wall_envelope_ext(plan)
+    built = layout.built_height
+    for w in plan.walls:
+        sel = np.flatnonzero(t.wall == w.id)
+        if not len(sel):
+            continue
+        a = np.array(w.start)
+        u = np.array(w.direction)
+        n = np.array([-u[1], u[0]])
+        # brick corners in the wall's frame
+        c, s = np.cos(t.yaw[sel]), np.sin(t.yaw[sel])
+        ex = np.where(t.header[sel], t.across[sel], t.along[sel]) / 2
+        ey = np.where(t.header[sel], t.along[sel], t.across[sel]) / 2
+        for sx, sy in ((1, 1), (1, -1), (-1, 1), (-1, -1)):
+            px = t.x[sel] + sx * ex * c - sy * ey * s
+            py = t.y[sel] + sx * ex * s + sy * ey * c
+            al = (px - a[0]) * u[0] + (py - a[1]) * u[1]
+            ac = (px - a[0]) * n[0] + (py - a[1]) * n[1]
+            assert np.all(al >= -ext[w.id][0] - TOL_GEOM), f"a brick of {w.id} sticks out before its start"
+            assert np.all(al <= w.length + ext[w.id][1] + TOL_GEOM), f"a brick of {w.id} sticks out past its end"
+            assert np.all(np.abs(ac) <= w.thickness / 2 + TOL_GEOM), f"a brick of {w.id} sticks out of its face"
+        assert np.all(t.z[sel] - t.height[sel] / 2 >= w.base_z - TOL_GEOM)
+        assert np.all(t.z[sel] + t.height[sel] / 2 <= w.base_z + built[w.id] + TOL_GEOM)
+        brick = catalog().brick(w.brick)
+        assert abs(built[w.id] - w.height) <= (brick.height + w.bed_joint) / 2 + TOL_GEOM
+
+
+def perpends(layout, run: int, course: int, head_joint: float, tol: float) -> np.ndarray:
+    """Centres of the head joints between neighbouring bricks of one course of a run, in the run's
+    frame [m] (a joint: two bricks of the same leaf a head joint apart)."""
+    t = layout.bricks
+    sel = np.flatnonzero((t.run == run) & (t.course == course))
+    out = []
+    oc = np.round((t.o0[sel] + t.o1[sel]) / 2, 5)
+    for leaf in np.unique(oc):
+        idx = sel[oc == leaf]
+        idx = idx[np.argsort(t.s0[idx])]
+        gaps = t.s0[idx][1:] - t.s1[idx][:-1]
+        joint = (gaps > head_joint - tol - TOL_GEOM) & (gaps < head_joint + tol + TOL_GEOM)
+        out.append(((t.s0[idx][1:] + t.s1[idx][:-1]) / 2)[joint])
+    return np.sort(np.concatenate(out)) if out else np.empty(0)
+
+
+def check_perpends(plan, layout, lap_fraction: float = 0.25) -> None:
+    """Perpends of consecutive courses of a wall are at least a quarter brick apart."""
+    t = layout.bricks
+    for r in np.unique(t.run):
+        w = plan.walls[int(t.wall_index[t.run == r][0])]
+        if w.bond == "stack":
+            continue
+        brick = catalog().brick(w.brick)
+        q = lap_fraction * brick.length
+        courses = np.unique(t.course[t.run == r])
+        prev = None
+        for k in courses:
+            cur = perpends(layout, int(r), int(k), w.head_joint, w.head_joint_tolerance)
+            if prev is not None and len(prev) and len(cur):
+                i = np.clip(np.searchsorted(prev, cur), 1, len(prev)) - 1
+                d = np.minimum(np.abs(cur - prev[i]), np.abs(cur - prev[np.minimum(i + 1, len(prev) - 1)]))
+                assert d.min() >= q - 1e-6, (
+                    f"wall {w.id}: perpends of courses {k - 1} and {k} only {d.min() * 1e3:.1f} mm apart "
+                    f"near {cur[np.argmin(d)]:.3f} m")
+            prev = cur
+
+
+def check_cuts(plan, layout) -> None:
+    """No piece shorter than the minimum cut; every cut brick reports its length."""
+    t = layout.bricks
+    for w in plan.walls:
+        b = catalog().brick(w.brick)
+        sel = (t.wall == w.id) & ~t.header
+        assert np.all(t.along[sel] >= b.min_cut_fraction * b.length - 1e-6), f"a cut in {w.id} is too short"
+        assert np.all(t.along[sel] <= b.length + 1e-6)
+        hs = (t.wall == w.id) & t.header
+        assert np.all(t.along[hs] <= b.width + 1e-6)
+        assert np.all(t.along[hs] >= min(b.min_cut_fraction * b.length, (b.width - w.head_joint) / 2) - 1e-6)
+    assert len(set(t.id.tolist())) == len(t), "brick ids are not unique"
+
+
+def check_all(plan, layout) -> None:
+    check_no_overlap(plan, layout)
+    check_no_intrusion(plan, layout)
+    check_supported(plan, layout)
+    check_envelope(plan, layout)
+    check_perpends(plan, layout)
+    check_cuts(plan, layout)
+    assert not layout.warnings, layout.warnings
