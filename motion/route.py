@@ -16,7 +16,7 @@ What is planned by whom (honestly):
    needs no planner (checked first, same exact check).
 2. OMPL's ``PathSimplifier`` shortens the path (``simplifyMax``: vertex reduction,
    shortcutting, collapsing) and ``ropeShortcutPath`` pulls it taut, with the same validator.
-3. Our addition, :func:`tighten` ("string pulling"): it moves each interior vertex towards the
+3. Optional (``refine="tighten"``), our addition :func:`tighten` ("string pulling"): it moves each interior vertex towards the
    chord of its neighbours by bisection, accepting a move only when both adjacent segments pass
    the same exact FCL swept check, then drops vertices whose neighbours see each other. It
    only ever uses FCL checks: no visibility graph, no knowledge of obstacle vertices. It
@@ -258,27 +258,69 @@ def _ompl_plan(site: SiteMap, s: np.ndarray, g: np.ndarray, yaw: float, time_lim
     return pts, stats
 
 
-def _steps(points: np.ndarray, yaw: float, yaw_start: float, yaw_goal: float) -> tuple:
+def _steps_legs(legs: list[tuple[np.ndarray, float]], yaw_start: float, yaw_goal: float) -> tuple:
+    """Steps for legs [(points (K, 2), yaw)], with turns on the spot where the yaw changes."""
     steps: list = []
-    if abs(wrap_angle(yaw - yaw_start)) > 1e-9:
-        steps.append(Rotation((float(points[0][0]), float(points[0][1])), yaw_start, yaw))
-    for a, b in zip(points[:-1], points[1:]):
-        d = b - a
-        if np.hypot(*d) > MIN_SEGMENT:
-            steps.append(Segment((float(a[0]), float(a[1])), (float(b[0]), float(b[1])),
-                                 math.atan2(d[1], d[0]), yaw))
+    yaw = yaw_start
+    for pts, leg_yaw in legs:
+        if abs(wrap_angle(leg_yaw - yaw)) > 1e-9:
+            steps.append(Rotation((float(pts[0][0]), float(pts[0][1])), yaw, leg_yaw))
+        for a, b in zip(pts[:-1], pts[1:]):
+            d = b - a
+            if np.hypot(*d) > MIN_SEGMENT:
+                steps.append(Segment((float(a[0]), float(a[1])), (float(b[0]), float(b[1])),
+                                     math.atan2(d[1], d[0]), leg_yaw))
+        yaw = leg_yaw
+    last = legs[-1][0][-1]
     if abs(wrap_angle(yaw_goal - yaw)) > 1e-9:
-        steps.append(Rotation((float(points[-1][0]), float(points[-1][1])), yaw, yaw_goal))
+        steps.append(Rotation((float(last[0]), float(last[1])), yaw, yaw_goal))
     return tuple(steps)
 
 
 VIS_PAD = 0.002  # [m] clearance the visibility shortcut keeps (so FCL accepts it)
+TURN_RADII = (0.5, 1.0, 1.5, 2.0, 3.0, 4.0)  # [m] where an intermediate turn is tried
+TURN_DIRECTIONS = 16
+
+
+def _plan_leg(site: SiteMap, a: np.ndarray, b: np.ndarray, yaw: float, time_limit: float,
+              restarts: int, refine: str, seed: int | None, stats: dict):
+    """A drive a -> b (x, y) at constant yaw: (points, method, ompl_length) or None."""
+    if site.segment_free(a, b, yaw):
+        return np.vstack([a, b]), "direct", float(np.hypot(*(b - a)))
+    pts = None
+    for k in range(1 + restarts):
+        cand, st = _ompl_plan(site, a, b, yaw, time_limit, None if seed is None else seed + k)
+        for key in ("state_checks", "motion_checks"):
+            stats[key] += st[key]
+        if cand is None:
+            break
+        if pts is None or polyline_length(cand) < polyline_length(pts):
+            pts = cand
+    ompl_len = polyline_length(pts) if pts is not None else math.inf
+    method = "ompl" if pts is not None else "none"
+    if pts is not None and refine == "tighten":
+        pts = tighten(site, pts, yaw)
+        method = "ompl+tighten"
+    if refine == "visibility" or pts is None:
+        from motion.visibility import shortest_path
+
+        vis = shortest_path(site, a, b, yaw, upper_bound=None if pts is None else ompl_len, pad=VIS_PAD)
+        if vis is not None and path_free(site, vis.points, yaw) and vis.length < ompl_len:
+            pts = vis.points
+            method = "ompl+visibility" if method == "ompl" else "visibility"
+    if pts is None:
+        return None
+    return pts, method, ompl_len
 
 
 def plan_route(site: SiteMap, start: Sequence[float], goal: Sequence[float], *,
                from_id: str = "start", to_id: str = "goal", time_limit: float = 0.25,
                restarts: int = 0, refine: str = "visibility", seed: int | None = 0) -> Route:
     """Plan a route from ``start`` to ``goal`` poses (x [m], y [m], yaw [rad]).
+
+    The turn (when the yaws differ) is made at the start, else at the goal, else (both too
+    tight, e.g. stops close to walls) at an intermediate point near either where the turn is
+    free: drive there at the start's yaw, turn, drive on at the goal's yaw.
 
     ``time_limit`` [s] per OMPL solve; ``restarts`` extra RRTConnect runs (other homotopy
     classes). ``refine``: "none" (OMPL's simplified path as is), "tighten" (plus our FCL-only
@@ -297,62 +339,79 @@ def plan_route(site: SiteMap, start: Sequence[float], goal: Sequence[float], *,
             raise RouteError(f"route {from_id} -> {to_id}: the vehicle at {name} "
                              f"({pose[0]:.3f}, {pose[1]:.3f}) overlaps {', '.join(hit)}",
                              from_id=from_id, to_id=to_id, blocking=hit, code="pose_in_collision")
-    candidates = [float(g[2])]
-    if abs(wrap_angle(s[2] - g[2])) > 1e-9:
-        candidates.append(float(s[2]))
-    best = None
-    rot_blockers: list[str] = []
+    ys, yg = float(s[2]), float(g[2])
+    turning = abs(wrap_angle(ys - yg)) > 1e-9
     stats: dict = {"state_checks": 0, "motion_checks": 0}
-    for yaw in candidates:
-        # the turn happens at the start (travel at goal yaw) or at the goal (start yaw)
-        turn_at, y0, y1 = (s, s[2], yaw) if yaw == float(g[2]) else (g, yaw, g[2])
-        if abs(wrap_angle(y1 - y0)) > 1e-9:
-            hit = site.rotation_blockers(turn_at[0], turn_at[1], y0, y1, first_only=True)
+    options = []  # (legs, method, ompl_len)
+    rot_blockers: list[str] = []
+    plans = [(yg, s)] + ([(ys, g)] if turning else [])
+    for yaw, turn_at in plans:
+        if turning:
+            hit = site.rotation_blockers(turn_at[0], turn_at[1], ys, yg, first_only=True)
             if hit:
                 rot_blockers += [h for h in hit if h not in rot_blockers]
                 continue
-        if site.segment_free(s[:2], g[:2], yaw):
-            pts, method = np.vstack([s[:2], g[:2]]), "direct"
-            ompl_len = float(np.hypot(*(g[:2] - s[:2])))
-        else:
-            pts = None
-            for k in range(1 + restarts):
-                cand, st = _ompl_plan(site, s[:2], g[:2], yaw, time_limit,
-                                      None if seed is None else seed + k)
-                for key in ("state_checks", "motion_checks"):
-                    stats[key] += st[key]
-                if cand is None:
-                    break
-                if pts is None or polyline_length(cand) < polyline_length(pts):
-                    pts = cand
-            ompl_len = polyline_length(pts) if pts is not None else math.inf
-            method = "ompl" if pts is not None else "none"
-            if pts is not None and refine == "tighten":
-                pts = tighten(site, pts, yaw)
-                method = "ompl+tighten"
-            if refine == "visibility" or pts is None:
-                from motion.visibility import shortest_path
-
-                vis = shortest_path(site, s, g, yaw, upper_bound=None if pts is None else ompl_len,
-                                    pad=VIS_PAD)
-                if vis is not None and path_free(site, vis.points, yaw) and vis.length < ompl_len:
-                    pts = vis.points
-                    method = "ompl+visibility" if method == "ompl" else "visibility"
-            if pts is None:
-                continue
-        length = polyline_length(pts)
-        if best is None or length < best[1]:
-            best = (pts, length, yaw, method, ompl_len)
-    if best is None:
-        blocking = rot_blockers + [b for b in _find_blocking(site, s, g, candidates) if b not in rot_blockers]
+        leg = _plan_leg(site, s[:2], g[:2], yaw, time_limit, restarts, refine, seed, stats)
+        if leg is not None:
+            options.append(([(leg[0], yaw)], leg[1], leg[2]))
+    if not options and turning:
+        options += _intermediate_turn(site, s, g, time_limit, restarts, refine, seed, stats)
+    if not options:
+        blocking = rot_blockers + [b for b in _find_blocking(site, s, g, [yg, ys]) if b not in rot_blockers]
         raise RouteError(f"no collision-free route from {from_id} to {to_id}: blocked by "
                          f"{', '.join(blocking) if blocking else 'unknown objects'}",
                          from_id=from_id, to_id=to_id, blocking=blocking)
-    pts, length, yaw, method, ompl_len = best
-    return Route(from_id, to_id, (float(s[0]), float(s[1]), float(s[2])),
-                 (float(g[0]), float(g[1]), float(g[2])), yaw, pts,
-                 _steps(pts, yaw, float(s[2]), float(g[2])), length,
+    legs, method, ompl_len = min(options, key=lambda o: sum(polyline_length(p) for p, _ in o[0]))
+    pts = np.vstack([legs[0][0]] + [p[1:] for p, _ in legs[1:]])
+    length = sum(polyline_length(p) for p, _ in legs)
+    return Route(from_id, to_id, (float(s[0]), float(s[1]), ys), (float(g[0]), float(g[1]), yg),
+                 legs[-1][1], pts, _steps_legs(legs, ys, yg), length,
                  time.perf_counter() - t0, method, ompl_len, stats)
+
+
+def _intermediate_turn(site: SiteMap, s: np.ndarray, g: np.ndarray, time_limit: float, restarts: int,
+                       refine: str, seed: int | None, stats: dict) -> list:
+    """Routes that turn on the spot at a free point X near the start (reached by one straight
+    drive at the start's yaw) or near the goal (left by one straight drive at the goal's yaw);
+    the other leg is planned like any leg. X with the shortest straight-line detour first; a
+    leg that the exact visibility graph shows disconnected is not handed to OMPL."""
+    from motion.visibility import shortest_path
+
+    ys, yg = float(s[2]), float(g[2])
+    cands = []
+    for near_start, centre in ((True, s), (False, g)):
+        for r in TURN_RADII:
+            for k in range(TURN_DIRECTIONS):
+                a = 2 * math.pi * k / TURN_DIRECTIONS
+                x = np.array([centre[0] + r * math.cos(a), centre[1] + r * math.sin(a)])
+                detour = float(np.linalg.norm(x - s[:2]) + np.linalg.norm(x - g[:2]))
+                cands.append((detour, near_start, x))
+    cands.sort(key=lambda c: c[0])
+    out = []
+    tried = 0
+    for detour, near_start, x in cands:
+        if site.collides(x[0], x[1], ys) or site.collides(x[0], x[1], yg):
+            continue
+        if near_start and not site.segment_free(s[:2], x, ys):
+            continue
+        if not near_start and not site.segment_free(x, g[:2], yg):
+            continue
+        if not site.rotation_free(x[0], x[1], ys, yg):
+            continue
+        a, bpt, yaw = (x, g[:2], yg) if near_start else (s[:2], x, ys)
+        if not site.segment_free(a, bpt, yaw) and shortest_path(site, a, bpt, yaw) is None:
+            continue
+        tried += 1
+        other = _plan_leg(site, a, bpt, yaw, time_limit, restarts, refine, seed, stats)
+        if other is not None:
+            straight = np.vstack([s[:2], x]) if near_start else np.vstack([x, g[:2]])
+            legs = [(straight, ys), (other[0], yg)] if near_start else [(other[0], ys), (straight, yg)]
+            out.append((legs, "turn-between:" + other[1], other[2] + float(np.hypot(*(straight[1] - straight[0])))))
+            if len(out) >= 2:
+                break
+        if tried >= 4:
+            break
+    return out
 
 
 def _find_blocking(site: SiteMap, s: np.ndarray, g: np.ndarray, yaws: list[float]) -> list[str]:
