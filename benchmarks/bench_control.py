@@ -135,6 +135,14 @@ def bench_loading(n: int = 300) -> dict[str, float]:
         mc.load_move("arm", q, profile="scurve")
     out["load_move (scurve, phase sync) moves/s"] = n / (time.perf_counter() - t0)
     out["mean move duration [s]"] = samples / n * mc.period
+    # a pre-sampled trajectory (e.g. a brick cycle) handed over as t, q, qd, qdd
+    from motion.profiles import ptp
+
+    jts = [ptp(ARM_HOME, q, v, a, j, kind="scurve") for q in targets[:50]]
+    t0 = time.perf_counter()
+    for jt in jts:
+        mc.load_trajectory("arm", jt)
+    out["load_trajectory (sampled) trajectories/s"] = len(jts) / (time.perf_counter() - t0)
     # anchor: ruckig directly, sampled with at_time at every servo tick
     otg = ruckig.Ruckig(5)
     inp = ruckig.InputParameter(5)

@@ -113,3 +113,50 @@ def test_torque_mode_group_explicit_gains():
     assert res.ok
     assert abs(plant.true_positions("axis")[0] - 1.5) < 1.5e-4
     assert mc.status("axis").max_following_error[0] < 0.01
+
+
+def test_servo_bank_matches_scalar_pid_law():
+    """The vectorised law against a per-axis scalar evaluation, clamps included."""
+    from motion.control.servo import ServoBank
+
+    rng = np.random.default_rng(7)
+    N, dt = 12, 0.001
+    kp, ki, kd = rng.uniform(5, 50, N), rng.uniform(0, 300, N), rng.uniform(0, 0.1, N)
+    kvff, kaff = rng.uniform(0, 1, N), rng.uniform(0, 0.01, N)
+    u_max, i_lim = rng.uniform(0.05, 0.5, N), rng.uniform(0.001, 0.05, N)
+    sb = ServoBank(dt, kp, ki, kd, kvff, kaff, u_max, i_lim)
+    integ = np.zeros(N)
+    e_prev = np.zeros(N)
+    for _ in range(50):
+        q_ref, v_ref, a_ref = rng.normal(0, 1e-3, N), rng.normal(0, 0.1, N), rng.normal(0, 1, N)
+        pos = q_ref + rng.normal(0, 2e-3, N)
+        sb.X[3], sb.X[4], sb.X[5] = q_ref, v_ref, a_ref
+        u = sb.update(pos).copy()
+        for i in range(N):
+            e = q_ref[i] - pos[i]
+            integ[i] = min(max(integ[i] + ki[i] * dt * e, -i_lim[i]), i_lim[i])
+            ui = kvff[i] * v_ref[i] + kaff[i] * a_ref[i] + kp[i] * e + integ[i] + kd[i] * (e - e_prev[i]) / dt
+            e_prev[i] = e
+            assert u[i] == pytest.approx(min(max(ui, -u_max[i]), u_max[i]), rel=1e-9, abs=1e-12)
+
+
+def test_controller_tick_uses_the_same_law():
+    spec, plant, mc = robot_setup()
+    mc.load_move("arm", [0.3, 0.1, 0.3, 2.0, 0.2])
+    mc.start("arm")
+    mc.run(0.3)
+    # replay one tick's law by hand from the controller's state
+    sv = mc.servo
+    X0 = sv.X.copy()
+    e_prev = sv._e_prev.copy()
+    raw = plant.read_all_encoders().copy()
+    mc.tick()
+    pos = raw - mc.offset
+    g = mc.group("arm")
+    q_ref, v_ref, a_ref = sv.X[3], sv.X[4], sv.X[5]
+    e = q_ref - pos
+    integ = np.clip(X0[2] + e, sv._i_lo, sv._i_hi)
+    u = sv.G[0] * e + sv.G[1] * (e - e_prev) + sv.G[2] * integ + sv.G[4] * v_ref + sv.G[5] * a_ref
+    u = np.clip(u, -sv.u_max, sv.u_max)
+    assert np.allclose(mc.status("arm").command, u[g.sl], rtol=1e-12, atol=1e-15)
+    assert np.allclose(plant._cmd[(plant._k - 1) % (plant.delay + 1)], u, rtol=1e-12, atol=1e-15)
