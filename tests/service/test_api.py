@@ -225,3 +225,17 @@ def test_rate_limit_429(db_url, settings_env):
     with TestClient(create_app(settings, start_engine=False)) as c:
         codes = [c.get("/v1/plans", headers=auth(key)).status_code for _ in range(8)]
     assert codes[:5] == [200] * 5 and 429 in codes[5:]
+
+
+def test_a_bug_is_a_clean_500(api, monkeypatch):
+    from service import crud
+
+    def broken(*a, **k):
+        raise RuntimeError("secret internal detail")
+
+    monkeypatch.setattr(crud, "list_plans", broken)
+    r = api.get("/v1/plans", headers=auth(api.key_a))
+    assert r.status_code == 500
+    err = error_of(r)
+    assert err["code"] == "internal_error"
+    assert "secret" not in r.text and "Traceback" not in r.text

@@ -1,0 +1,57 @@
+"""Alembic: `wallbuilder db upgrade` builds the schema the models describe (service and catalogue),
+on SQLite and PostgreSQL, and is idempotent; SQLite runs in WAL mode."""
+from __future__ import annotations
+
+import os
+import subprocess
+
+from alembic.autogenerate import compare_metadata
+from alembic.runtime.migration import MigrationContext
+from sqlalchemy import text
+
+from tests.service.conftest import ROOT, wallbuilder_cmd
+
+
+def _diff(url: str) -> list:
+    from kbts.catalog_db import CatalogBase
+    from service.db import get_engine
+    from service.models import Base
+
+    with get_engine(url).connect() as conn:
+        ctx = MigrationContext.configure(conn, opts={"compare_type": True})
+        return compare_metadata(ctx, [Base.metadata, CatalogBase.metadata])
+
+
+def test_migrations_match_the_models(db_url):
+    from service.migrate import current, head, upgrade
+
+    assert current(db_url) == head()
+    assert upgrade(db_url) == head()  # idempotent
+    diff = _diff(db_url)
+    assert diff == [], f"models and migrations differ (add a migration): {diff}"
+
+
+def test_cli_db_upgrade_and_sqlite_wal(tmp_path):
+    url = f"sqlite:///{tmp_path / 'cli.db'}"
+    env = {**os.environ, "DATABASE_URL": url, "WALLBUILDER_VAR_DIR": str(tmp_path)}
+    for _ in range(2):
+        p = subprocess.run(wallbuilder_cmd("db", "upgrade"), env=env, cwd=ROOT, capture_output=True, timeout=60)
+        assert p.returncode == 0, p.stderr.decode()
+    from service.db import get_engine
+
+    with get_engine(url).connect() as conn:
+        assert conn.execute(text("PRAGMA journal_mode")).scalar() == "wal"
+        assert conn.execute(text("PRAGMA busy_timeout")).scalar() >= 1000
+        tables = {r[0] for r in conn.execute(text("SELECT name FROM sqlite_master WHERE type='table'"))}
+    assert {"tenants", "api_keys", "plans", "jobs", "artifacts", "catalog_bricks", "alembic_version"} <= tables
+
+
+def test_upgrade_after_materials_load_created_the_catalogue(tmp_path):
+    """`wallbuilder materials load` before the first `db upgrade` must not break the migration."""
+    from kbts.catalog_db import seed_database
+    from service.migrate import head, upgrade
+
+    url = f"sqlite:///{tmp_path / 'order.db'}"
+    seed_database(url)
+    assert upgrade(url) == head()
+    assert _diff(url) == []
