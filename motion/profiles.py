@@ -34,7 +34,8 @@ from ruckig import InputParameter, Result, Ruckig, Synchronization, Trajectory
 from motion.errors import MotionError
 
 DEFAULT_DT = 0.001  # [s] servo period
-MIN_MOVE = 1e-12  # [rad | m] smaller moves are done in zero time (numerically meaningless)
+MIN_MOVE = 1e-12  # [rad | m] smaller phase-synchronised moves take zero time (the normalised
+#                   path limits would overflow; far below one encoder count)
 LIMIT_SLACK = 1e-9  # [relative] accepted overshoot of a limit by a sample (rounding)
 
 
@@ -174,7 +175,8 @@ def plan(q0, q1, v_max, a_max, j_max=None, *, kind: str = "scurve", sync: str = 
         jm = _limits("j_max", j_max, n)
     else:
         jm = np.full(n, math.inf)
-    if np.max(np.abs(q1 - q0)) <= MIN_MOVE:  # nothing to move (far below one encoder count)
+    dmax = float(np.max(np.abs(q1 - q0)))
+    if dmax == 0.0 or (sync == "phase" and dmax <= MIN_MOVE):  # nothing (meaningful) to move
         z = np.zeros((n, 7))
         t0 = np.zeros((n, 8))
         return Profile(t0, np.repeat(q0[:, None], 7, 1), z, z, z, q1, 0.0, kind, sync)
