@@ -76,14 +76,15 @@ def _q0(spec) -> np.ndarray:
 
 
 def _per_tick(mc: MotionController, n: int) -> float:
+    """Median over batches of 100 ticks [us/tick] (robust to other processes on the 2 cores)."""
     tick = mc.tick
-    best = math.inf
-    for _ in range(7):
+    per = []
+    for _ in range(max(1, n // 100)):
         t0 = time.perf_counter()
-        for _ in range(n):
+        for _ in range(100):
             tick()
-        best = min(best, (time.perf_counter() - t0) / n)
-    return best * 1e6
+        per.append((time.perf_counter() - t0) / 100)
+    return float(np.median(per)) * 1e6
 
 
 def bench_tick() -> dict[str, float]:
@@ -98,15 +99,18 @@ def bench_tick() -> dict[str, float]:
     mc.load_move("vehicle", [300.0, 300.0, 1.0])
     mc.load_move("leveling", [0.11] * 4)
     mc.start("arm", "vehicle", "leveling")
-    out["null plant, 3 groups moving"] = _per_tick(mc, 300)
+    out["null plant, 3 groups moving"] = _per_tick(mc, 2500)
     assert all(mc.group(g).state == "moving" for g in ("arm", "vehicle", "leveling"))
     plant = SimplePlant.for_spec(spec, inertia=5.0, friction=2.0, q0={"arm": ARM_HOME, "leveling": 0.06})
     mc = MotionController(spec, plant)
     out["SimplePlant (4 substeps), holding"] = _per_tick(mc, 5000)
-    t0 = time.perf_counter()
-    for _ in range(5000):
-        plant.step()
-    out["SimplePlant.step alone"] = (time.perf_counter() - t0) / 5000 * 1e6
+    per = []
+    for _ in range(50):
+        t0 = time.perf_counter()
+        for _ in range(100):
+            plant.step()
+        per.append((time.perf_counter() - t0) / 100)
+    out["SimplePlant.step alone"] = float(np.median(per)) * 1e6
     return out
 
 

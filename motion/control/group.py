@@ -118,7 +118,7 @@ class AxisGroup:
         self.state = state
         self.busy = state in BUSY_STATES
         if state == MOVING:
-            self.advance = self._buffer_step if isinstance(self.ref, BufferedRef) else self._jog_step
+            self.advance = self._make_buffer_step(self.ref) if isinstance(self.ref, BufferedRef) else self._jog_step
         elif state == STOPPING:
             self.advance = self._stop_buffer if isinstance(self.ref, BufferedRef) else self._stop_velocity
         elif state == HOMING:
@@ -140,6 +140,20 @@ class AxisGroup:
         self.set_state(HOMING if mode == "home" else MOVING)
 
     # ------------------------------------------------------------------ per-tick generators
+    def _make_buffer_step(self, r: BufferedRef):
+        """The per-tick step of a buffered move as a closure (one row copy, no look-ups)."""
+        buf, K, dst, settle = r.buf, r.K, self.ref_view, self._settle
+
+        def step() -> None:
+            k = r.k
+            if k < K:
+                dst[...] = buf[k]
+                r.k = k + 1
+            else:
+                settle()
+
+        return step
+
     def _buffer_step(self) -> None:
         r = self.ref
         k = r.k
