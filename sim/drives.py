@@ -12,8 +12,9 @@ converter preset in ``drives`` (``keb``, ``ls600``) gives the parameters that ma
     tau_max = torque_limit * gear_ratio   (revolute)  |  torque_limit * 2 pi / lead  (ball screw)
     ripple(t) = sqrt(2) * speed_ripple * sin(2 pi ripple_frequency t + phi_axis)
 
-``J_eff`` is the axis' effective inertia in the MuJoCo model at the home pose, closed-chain
-constraints included (measured with a unit force and ``mj_forward``): the converter's speed
+``J_eff`` is the axis' effective inertia in the MuJoCo model, closed-chain constraints
+included and the other axes held (measured with unit-force probes and ``mj_forward``), the
+largest over a grid of the linkage's range (:func:`tuning_inertia`): the converter's speed
 loop is tuned to the axis it drives, as commissioning does. The KEB preset holds speed (high
 bandwidth, short delay, 0.5 % ripple); the LS-600 preset (low bandwidth, 6 ms, 6 % ripple at
 3 Hz) reaches the position, since the controller's position loop closes around it, but its
@@ -153,10 +154,35 @@ def preload(sim_model) -> None:
     sim_model.data.act[sim_model.act_adr] += f / ki
 
 
+def tuning_inertia(sim_model, n: int = 3) -> np.ndarray:
+    """The inertia each converter is tuned for: the largest effective inertia of its axis over
+    an n x n grid of the linkage's (d2, d3) range (the pantograph's reflected inertia varies
+    4-5x over the workspace), so the speed loop has at least its nominal bandwidth everywhere."""
+    arm = sim_model.robot.arm
+    d = sim_model.data
+    saved = d.qpos.copy()
+    lo, hi = arm.joint_limits[:, 0], arm.joint_limits[:, 1]
+    home = arm.home if arm.home is not None else 0.5 * (lo + hi)
+    J = effective_inertia(sim_model)
+    try:
+        for d2 in np.linspace(lo[1], hi[1], n + 2)[1:-1]:
+            for d3 in np.linspace(lo[2], hi[2], n + 2)[1:-1]:
+                q = np.array(home, dtype=float)
+                q[1], q[2] = d2, d3
+                if arm.is_singular(q, 0.02):
+                    continue
+                sim_model.set_arm(q)
+                J = np.maximum(J, effective_inertia(sim_model))
+    finally:
+        d.qpos[:] = saved
+        mujoco.mj_forward(sim_model.model, d)
+    return J
+
+
 def axis_drives(sim_model, override: str | None = None, seed: int = 0) -> list[AxisDrive]:
     """The drive of every driven axis of ``sim_model`` (in its axis order)."""
     robot = sim_model.robot
-    J = effective_inertia(sim_model)
+    J = tuning_inertia(sim_model)
     rng = np.random.default_rng(seed)
     out = []
     for name, spec, j in zip(sim_model.axis_names, sim_model.axis_specs(), J):

@@ -43,10 +43,10 @@ Choices, and why:
   and the input point C on link DC is tied to the end of the d2/d3 slides by a connect equality
   (site ``C_link`` == site ``C_drive``). The pitch joint ``theta4_link`` sits on link EG; the
   description's ``beta = 90deg - alpha1 + alpha2 + theta4`` makes the roll axis counter-rotate
-  with EG: the axis theta4 (what its encoder reads, :meth:`SimModel.axis_positions`) is
-  ``q(theta4_link) - 2 q(O) - 2 q(E)``, the pitch measured against the linkage's reference
-  (a transmission across the parallelogram to the encoder). The pitch motor and its speed
-  loop sit on link EG and turn ``theta4_link``; the position loop closes on the encoder.
+  with EG, i.e. the pitch motor drives the wrist through a transmission across the linkage:
+  the axis theta4 is the fixed tendon ``q(theta4_link) - 2 q(O) - 2 q(E)``, its drive a
+  tendon actuator (the transmission's reaction acts on the linkage joints) and its encoder
+  reads the tendon (:meth:`SimModel.axis_positions`).
 * **Gripper**: the held brick is the body ``hand_brick`` fixed under the gripper; grasping sets
   its pose in the gripper to the pallet brick's actual relative pose (so pick errors carry
   over) and its mass to the brick's; releasing records its world pose and sets the mass back to
@@ -395,9 +395,8 @@ class SimModel:
             for name in self.axis_names:
                 dr = self.drive_params.get(name)
                 a = s.add_actuator(name=f"drive_{name}" if part == "P" else f"drivei_{name}", target=name)
-                if name == "theta4":  # the pitch motor on link EG: its speed loop sees theta4_link
-                    a.target = "theta4_link"
-                a.trntype = mujoco.mjtTrn.mjTRN_TENDON if name.startswith("lev_") else mujoco.mjtTrn.mjTRN_JOINT
+                a.trntype = (mujoco.mjtTrn.mjTRN_TENDON if name == "theta4" or name.startswith("lev_")
+                             else mujoco.mjtTrn.mjTRN_JOINT)
                 a.gaintype = mujoco.mjtGain.mjGAIN_FIXED
                 a.biastype = mujoco.mjtBias.mjBIAS_AFFINE
                 kp, ki = (dr.kp, dr.ki) if dr is not None else (1e-6, 1e-6)
@@ -415,8 +414,7 @@ class SimModel:
             dr = self.drive_params.get(name)
             if dr is None:
                 continue
-            el = (s.tendon(name) if name.startswith("lev_")
-                  else s.joint("theta4_link" if name == "theta4" else name))
+            el = s.tendon(name) if name == "theta4" or name.startswith("lev_") else s.joint(name)
             el.actfrclimited = mujoco.mjtLimited.mjLIMITED_TRUE
             el.actfrcrange = [-dr.tau_max, dr.tau_max]
 
@@ -548,14 +546,8 @@ class SimModel:
                 P[i, qa(jn)] += c
                 V[i, da(jn)] += c
         self.P, self.V = P, V
-        # the drives' transmission coordinates (what each speed loop measures): the axis
-        # itself, except theta4 whose motor sits on link EG and turns theta4_link
-        self.trn_P, self.trn_V = P.copy(), V.copy()
-        i4 = names.index("theta4")
-        self.trn_P[i4] = 0.0
-        self.trn_V[i4] = 0.0
-        self.trn_P[i4, qa("theta4_link")] = 1.0
-        self.trn_V[i4, da("theta4_link")] = 1.0
+        # the drives' transmission coordinates (what each speed loop measures): the axes
+        self.trn_P, self.trn_V = P, V
         if not hasattr(self, "offset"):
             self.offset = np.zeros(n_ax)
             self.offset[8:12] = lev.stroke_nominal

@@ -122,6 +122,8 @@ class MujocoPlant:
         self._vadr = sim.dof_adr
         self._qbuf = np.empty(self.N)
         self._vbuf = np.empty(self.N)
+        self._P, self._off = sim.P, sim.offset
+        sim.axis_positions(self.d, self._qbuf)
         self._veh_v = self._vadr[5:7]
         self._steer_q = int(self._qadr[7])
         self._base_q = sim.base_qpos
@@ -138,20 +140,25 @@ class MujocoPlant:
         return self._k
 
     def true_positions(self) -> np.ndarray:
-        """(N,) true axis positions [rad | m] (no quantisation, no offset)."""
-        return self.sim.axis_positions(self.d, self._qbuf)
+        """(N,) true axis positions [rad | m] (no quantisation, no offset; an internal buffer,
+        updated every step)."""
+        return self._qbuf
 
     def true_velocities(self) -> np.ndarray:
         return self.sim.axis_velocities(self.d, self._vbuf)
 
+    def refresh(self) -> None:
+        """Recompute the axis positions from the MuJoCo state (after editing it directly)."""
+        self.sim.axis_positions(self.d, self._qbuf)
+
     def read_all_encoders(self) -> np.ndarray:
-        return self.encoders.read(self.true_positions())
+        return self.encoders.read(self._qbuf)
 
     def read_encoders(self, group: str) -> np.ndarray:
         return self.read_all_encoders()[self._slices[group]].copy()
 
     def read_all_limit_switches(self) -> np.ndarray:
-        return self.switches.read(self.true_positions())
+        return self.switches.read(self._qbuf)
 
     def read_limit_switches(self, group: str) -> np.ndarray:
         return self.read_all_limit_switches()[self._slices[group]].copy()
@@ -184,6 +191,8 @@ class MujocoPlant:
                 self._traction()
             mujoco.mj_step(self.m, self.d)
             self._k = k + 1
+        np.dot(self._P, self.d.qpos, out=self._qbuf)
+        self._qbuf += self._off
 
     # ------------------------------------------------------------ the vehicle
     def _traction(self) -> None:
