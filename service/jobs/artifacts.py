@@ -1,5 +1,5 @@
-"""A finished job's files: the report (JSON), brick placements (CSV), a layout plot (PNG),
-and for simulations the per-brick placement errors (CSV).
+"""A finished job's files: the report (JSON), brick placements (CSV), a plan-view plot and the
+wall elevations (PNG), and for simulations the per-brick placement errors (CSV).
 
 Built from the job's result document only (no recomputation); each is ``(name, media type,
 bytes)``.
@@ -77,7 +77,25 @@ def placement_errors_csv(sim_doc: dict) -> bytes:
     return out.getvalue().encode()
 
 
-def build(result: dict) -> list[tuple[str, str, bytes]]:
+def elevation_png(layout) -> bytes | None:
+    """The wall elevations as ``wallbuilder plan --plot`` draws them (``kbts.plot``), if present."""
+    try:
+        from kbts.plot import plot_elevations
+    except ImportError:
+        return None
+    import tempfile
+    from pathlib import Path
+
+    import matplotlib.pyplot as plt
+
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "elevation.png"
+        fig = plot_elevations(layout, path)
+        plt.close(fig)
+        return path.read_bytes()
+
+
+def build(result: dict, layout=None) -> list[tuple[str, str, bytes]]:
     files: list[tuple[str, str, bytes]] = [
         ("report.json", "application/json", json.dumps(result, indent=1, sort_keys=True).encode())
     ]
@@ -89,6 +107,13 @@ def build(result: dict) -> list[tuple[str, str, bytes]]:
             files.append(("layout.png", "image/png", layout_png(bricks, str(plan_doc.get("name", "layout")))))
         except Exception:  # a plot failure must not fail a computed job
             log.warning("layout plot failed", exc_info=True)
+    if layout is not None:
+        try:
+            png = elevation_png(layout)
+            if png:
+                files.append(("elevation.png", "image/png", png))
+        except Exception:  # a plot failure must not fail a computed job
+            log.warning("elevation plot failed", exc_info=True)
     sim_doc = result.get("simulation")
     if isinstance(sim_doc, dict):
         files.append(("placement_errors.csv", "text/csv", placement_errors_csv(sim_doc)))

@@ -139,10 +139,14 @@ def load_robot(robot_path) -> Any | None:
     return robot_mod.load_robot(robot_path)
 
 
-def plan_output(plan, catalog, robot, progress=None, cancel=None) -> dict:
-    """The ``wallbuilder plan`` document for ``plan``, as the CLI computes it."""
+def plan_output(plan, catalog, robot, progress=None, cancel=None) -> tuple[dict, Any | None]:
+    """The ``wallbuilder plan`` document for ``plan`` as the CLI computes it, and the
+    ``kbts.layout.Layout`` when the pipeline gives it (for the elevation plot)."""
     pipeline = optional_import("kbts.pipeline", "site planning (kbts.pipeline)")
-    return pipeline.plan_site(plan, catalog, robot=robot, progress=progress, cancel=cancel)
+    if hasattr(pipeline, "run_plan"):  # what `wallbuilder plan` calls; it returns the Layout too
+        out = pipeline.run_plan(plan, catalog, robot=robot, progress=progress, cancel=cancel)
+        return out.document, out.layout
+    return pipeline.plan_site(plan, catalog, robot=robot, progress=progress, cancel=cancel), None
 
 
 def simulation_output(plan, catalog, robot, options: dict, progress=None, cancel=None) -> dict:
@@ -216,7 +220,8 @@ def _pipeline(ctx: _Context, kind: str, options: dict, document: dict, url: str,
     ctx.stage("plan")
     if delay:
         ctx.delay(delay)
-    result: dict[str, Any] = {"kind": kind, "plan": plan_output(plan, catalog, robot, ctx.progress, ctx.cancel)}
+    document, layout = plan_output(plan, catalog, robot, ctx.progress, ctx.cancel)
+    result: dict[str, Any] = {"kind": kind, "plan": document}
     ctx.check_cancel("plan")
 
     if kind == "simulate":
@@ -227,8 +232,17 @@ def _pipeline(ctx: _Context, kind: str, options: dict, document: dict, url: str,
         ctx.check_cancel("simulate")
 
     ctx.stage("artifacts")
-    files = artifacts_mod.build(result)
+    files = artifacts_mod.build(result, layout=layout)
+    result["worker"] = worker_stats()
     return result, files
+
+
+def worker_stats() -> dict[str, Any]:
+    """Which process ran the job and its peak resident memory so far [MiB] (batch reports it)."""
+    import os
+    import resource
+
+    return {"pid": os.getpid(), "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0}
 
 
 Runner = Callable[[str], str]

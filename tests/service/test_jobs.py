@@ -38,8 +38,6 @@ def test_simulate_without_sim_is_not_available(api, monkeypatch):
     _, job = _plan_and_job(api, kind="simulate")
     state = run_job(job["id"], api.url_db)
     got = api.get(f"/v1/jobs/{job['id']}", headers=auth(api.key_a)).json()
-    if got["error"]["code"] == "not_available" and "kbts.pipeline" in got["error"]["message"]:
-        pytest.skip("kbts.pipeline is not there yet: the plan stage itself is not_available")
     assert state == "failed"
     assert got["state"] == "failed" and got["error"]["code"] == "not_available"
     assert "sim.run" in got["error"]["message"]
@@ -169,3 +167,29 @@ def test_local_pool_survives_a_crashed_job_process(sqlite_url, settings_env):
             assert api.get(f"/v1/jobs/{job2['id']}", headers=auth(key)).json()["state"] == "cancelled"
     finally:
         engine.shutdown()
+
+
+def test_plan_job_in_process_equals_the_pipeline(api):
+    """run_job's result is kbts.pipeline's document for the stored plan, with its artifacts."""
+    import json as _json
+
+    from kbts.catalog import load_catalog
+    from kbts.pipeline import run_plan
+    from kbts.spec import check_plan, parse_plan
+    from service.jobs import run_job
+
+    _, job = _plan_and_job(api)
+    assert run_job(job["id"], api.url_db) == "succeeded"
+    plan = parse_plan(_json.loads(SMALL_PLAN.read_bytes()))
+    catalog = load_catalog(api.url_db)
+    check_plan(plan, catalog)
+    expected = run_plan(plan, catalog).document
+    h = auth(api.key_a)
+    got = api.get(f"/v1/jobs/{job['id']}", headers=h).json()
+    assert got["state"] == "succeeded" and got["progress"] == 1.0 and got["attempts"] == 1
+    assert api.get(f"/v1/jobs/{job['id']}/result", headers=h).json()["plan"] == expected
+    report = api.get(f"/v1/jobs/{job['id']}/artifacts/report.json", headers=h)
+    assert report.headers["content-type"].startswith("application/json")
+    assert _json.loads(report.content)["plan"] == expected
+    assert run_job(job["id"], api.url_db) == "succeeded"  # a duplicate delivery does not rerun it
+    assert api.get(f"/v1/jobs/{job['id']}", headers=h).json()["attempts"] == 1

@@ -87,7 +87,7 @@ def test_local_engine_room_matches_cli(tmp_path, room_bytes, cli_room_output):
             assert result["kind"] == "plan"
             assert result["plan"] == cli_room_output
             arts = {a["name"]: a for a in c.get(f"/v1/jobs/{job['id']}/artifacts").json()}
-            assert {"report.json", "bricks.csv", "layout.png"} <= set(arts)
+            assert {"report.json", "bricks.csv", "layout.png", "elevation.png"} <= set(arts)
             png = c.get(arts["layout.png"]["links"]["self"])
             assert png.headers["content-type"] == "image/png" and png.content[:8] == b"\x89PNG\r\n\x1a\n"
             csv_lines = c.get(f"/v1/jobs/{job['id']}/artifacts/bricks.csv").text.strip().splitlines()
