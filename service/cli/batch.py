@@ -19,7 +19,7 @@ from rich.table import Table
 
 def _summary_table(rows: list[dict]) -> Table:
     table = Table(title="Batch summary")
-    for col in ("site", "status", "bricks placed", "stations", "sim time [s]", "bricks/h",
+    for col in ("site", "status", "bricks placed/planned", "stations", "sim time [s]", "bricks/h",
                 "placement p95 [mm]", "faults", "peak RSS [MiB]"):
         table.add_column(col, justify="left" if col in ("site", "status") else "right")
 
@@ -31,7 +31,7 @@ def _summary_table(rows: list[dict]) -> Table:
         style = {"succeeded": "green", "failed": "red", "skipped": "cyan"}.get(status, "")
         err = r.get("error") or {}
         table.add_row(r["key"], f"[{style}]{status}[/]" + (f" {err.get('code')}" if err else ""),
-                      f(r.get("bricks_placed")), f(r.get("stations")), f(r.get("sim_time_s")),
+                      f"{f(r.get('bricks_placed'))}/{f(r.get('bricks_planned'))}", f(r.get("stations")), f(r.get("sim_time_s")),
                       f(r.get("bricks_per_hour"), "{:.0f}"), f(r.get("placement_error_p95_mm"), "{:.2f}"),
                       f(r.get("faults")), f(r.get("peak_rss_mb"), "{:.0f}"))
     return table
