@@ -393,31 +393,49 @@ def _local(base: np.ndarray, pose: np.ndarray) -> tuple[float, float, float, flo
     return lx, ly, pose[2] - base[2], pose[3] - base[3]
 
 
-def connected_to(site: SiteMap, ref: np.ndarray, poses: np.ndarray) -> np.ndarray:
-    """(M,) bool: the vehicle can translate from ``ref`` (x, y) to each pose's (x, y) at the
-    pose's yaw: both lie in the same connected component of the free configuration space at
-    that yaw (the plane minus the C-obstacles of :mod:`motion.visibility`; exact). Turning on
-    the spot is not considered here (the route planner checks it)."""
+def _free_components(site: SiteMap, yaw: float, frame) -> list:
     from motion.visibility import c_obstacles
 
+    obst = shapely.union_all([shapely.Polygon(p) for p in c_obstacles(site, yaw)])
+    free = frame.difference(obst)
+    return [g for g in getattr(free, "geoms", [free]) if g.area > 0]
+
+
+def connected_to(site: SiteMap, ref: np.ndarray, poses: np.ndarray) -> np.ndarray:
+    """(M,) bool: can the vehicle drive from ``ref`` (x, y, yaw) to each pose (x, y, yaw)?
+
+    Straight drives keep the yaw, turns happen on the spot. At a fixed yaw the free
+    configuration space is the plane minus the C-obstacles of :mod:`motion.visibility`; a pose
+    at the same yaw (mod pi: the footprint is symmetric) is reachable when it lies in ref's
+    component; at another yaw, when its component and ref's share a point where a turn on the
+    spot is free (the footprint's circumscribed disc touches nothing: conservative)."""
     out = np.zeros(len(poses), bool)
+    if len(poses) == 0:
+        return out
     xmin, ymin, xmax, ymax = site.bounds
     frame = shapely.box(xmin - 10, ymin - 10, xmax + 10, ymax + 10)
+    ref_yaw = float(ref[2]) if len(ref) > 2 else float(poses[0, 2])
+    pt = shapely.Point(ref[0], ref[1])
+    comp_ref = next((g for g in _free_components(site, ref_yaw, frame) if g.covers(pt)), None)
+    if comp_ref is None:
+        return out
+    rot_zone = None
     keys = np.round(np.remainder(poses[:, 2], math.pi), 9)
     for key in np.unique(keys):
         m = keys == key
         yaw = float(poses[np.flatnonzero(m)[0], 2])
-        obst = shapely.union_all([shapely.Polygon(p) for p in c_obstacles(site, yaw)])
-        free = frame.difference(obst)
-        comp = None
-        pt = shapely.Point(ref[0], ref[1])
-        for g in getattr(free, "geoms", [free]):
-            if g.contains(pt):
-                comp = g
-                break
-        if comp is None:
-            continue
-        out[m] = shapely.contains_xy(comp, poses[m, 0], poses[m, 1])
+        if abs(math.remainder(yaw - ref_yaw, math.pi)) < 1e-9:
+            good = [comp_ref]
+        else:
+            if rot_zone is None:
+                raw = shapely.union_all([shapely.Polygon(pc.polygon) for pc in site.pieces])
+                rot_free = frame.difference(raw.buffer(site.footprint.radius)) if not raw.is_empty else frame
+                rot_zone = comp_ref.intersection(rot_free)
+            if rot_zone.is_empty:
+                continue
+            good = [g for g in _free_components(site, yaw, frame) if g.intersects(rot_zone)]
+        for g in good:
+            out[m] |= shapely.contains_xy(g, poses[m, 0], poses[m, 1])
     return out
 
 
@@ -506,62 +524,110 @@ def _improve_sequence(layout, reach: np.ndarray, poses: np.ndarray, seq: list[in
 
 
 def _greedy_stations(layout, reach: np.ndarray, poses: np.ndarray, start: np.ndarray | None,
-                     cancel=None) -> tuple[list[int], list[np.ndarray], dict[int, list[int]]]:
-    """Choose stops one after another, each time the candidate that can lay the most bricks now
+                     ref: np.ndarray, world_at, cancel=None, progress=None,
+                     top_k: int = 150) -> tuple[list[int], list[np.ndarray], dict[int, list[int]]]:
+    """Choose stops one after another (the walls grow between them).
+
+    Each step: among the candidates that are free and that the vehicle can drive to in the
+    world as built so far (``world_at(laid)``), the one that can lay the most bricks now
     (reachable, not laid, supports laid before or at this stop); among those within 2 % of the
-    best, the nearest to the previous stop (fewest stops first, then driving distance).
-    Lintels are set as soon as their supports are laid (they may then support bricks at the
-    same stop). Returns (candidate index per stop, brick indices per stop in build order,
-    stop -> lintel indices)."""
+    best, the nearest to the previous stop (fewest stops first, then driving distance). A stop
+    is accepted only if, after its bricks are laid, the vehicle can still drive out to the open
+    site (``ref``): it never walls itself in. Lintels are set as soon as their supports are laid.
+    Returns (candidate index per stop, brick indices per stop in build order, stop -> lintels)."""
     b = layout.bricks
     n = len(b)
     sup, nsup = _support_matrix(layout)
     items = sup.shape[0]
-    reach_items = np.zeros((len(poses), items), bool)
-    reach_items[:, :n] = reach
-    reach_items[:, n:] = True  # lintels are set where their supports are complete
     laid = np.zeros(items, bool)
     prev = start
     order: list[int] = []
     lay_sets: list[np.ndarray] = []
     lintel_at: dict[int, list[int]] = {}
-    useful = reach.any(axis=1)
     while not laid[:n].all():
         check_cancel(cancel, "station selection")
-        cand = np.flatnonzero(useful & (reach & ~laid[None, :n]).any(axis=1))
+        report(progress, "site: stations", int(laid[:n].sum()), n)
+        world = world_at(laid[:n])
+        upper = (reach & ~laid[None, :n]).sum(axis=1)
+        cand = np.flatnonzero(upper > 0)
         if len(cand) == 0:
             break
-        new = _lay_now(sup, nsup, reach_items[cand], laid)
+        free, _ = world.is_free_batch(poses[cand], with_clearance=False)
+        cand = cand[free]
+        if len(cand):
+            # drive there: out to the open site and on, or directly from the previous stop
+            ok = connected_to(world, ref, poses[cand])
+            if prev is not None:
+                ok |= connected_to(world, prev, poses[cand])
+            cand = cand[ok]
+        if len(cand) == 0:
+            break
+        cand = cand[np.argsort(-upper[cand], kind="stable")[:top_k]]
+        r_items = np.zeros((len(cand), items), bool)
+        r_items[:, :n] = reach[cand]
+        r_items[:, n:] = True  # lintels are set where their supports are complete
+        new = _lay_now(sup, nsup, r_items, laid)
         gain = new[:, :n].sum(axis=1)
         best = gain.max()
         if best == 0:
             break
-        top = np.flatnonzero(gain >= 0.98 * best)
-        if prev is not None:
-            d = np.hypot(poses[cand[top], 0] - prev[0], poses[cand[top], 1] - prev[1])
-            pick = top[int(np.argmin(d))]
-        else:
-            pick = top[int(np.argmax(gain[top]))]
+        d = (np.hypot(poses[cand, 0] - prev[0], poses[cand, 1] - prev[1]) if prev is not None
+             else np.zeros(len(cand)))
+        near_best = gain >= 0.98 * best
+        ranking = np.lexsort((d, -gain, ~near_best))  # near-best by distance, then by gain
+        pick = None
+        for j in ranking[:12]:
+            if gain[j] == 0:
+                break
+            after = world_at((laid | new[j])[:n])
+            c = int(cand[j])
+            if not after.collides(*poses[c]) and connected_to(after, ref, poses[c:c + 1])[0]:
+                pick = j
+                break
+        if pick is None:
+            break
         c = int(cand[pick])
-        got = np.flatnonzero(new[pick, :n])
-        lints = (np.flatnonzero(new[pick, n:])).tolist()
-        laid |= new[pick]
+        lints = np.flatnonzero(new[pick, n:]).tolist()
         if lints:
             lintel_at[len(order)] = lints
         order.append(c)
-        lay_sets.append(got)
+        lay_sets.append(np.flatnonzero(new[pick, :n]))
+        laid |= new[pick]
         prev = poses[c]
     if not laid[:n].all():
         stuck = b.id[~laid[:n]][:20]
-        raise SiteError("the build order cannot be kept: bricks wait for supports no station can lay: "
-                        + ", ".join(map(str, stuck)), code="sequence_deadlock")
-    order = _improve_sequence(layout, reach, poses, order, start, cancel)
-    sup2, nsup2 = _support_matrix(layout)
-    reach_items2 = np.zeros((len(poses), sup2.shape[0]), bool)
-    reach_items2[:, :n] = reach
-    reach_items2[:, n:] = True
-    sets, lints = _simulate(sup2, nsup2, reach_items2, order, n)
-    return order, sets, {k: v for k, v in enumerate(lints) if v}
+        raise SiteError(f"{int((~laid[:n]).sum())} brick(s) cannot be laid from any station the vehicle can "
+                        "drive to (and leave again) while keeping the build order: " + ", ".join(map(str, stuck)),
+                        code="unreachable_bricks")
+    return order, lay_sets, lintel_at
+
+
+def built_walls(plan, layout, laid: np.ndarray, margin: float = WALL_MARGIN) -> list[SiteObject]:
+    """The walls as far as they are built: per wall, the along-wall intervals covered by laid
+    bricks (any course) as footprints inflated by ``margin`` [m] (ids: the wall id, then
+    ``<id>#2``, ...). Unbuilt stretches are free for the vehicle."""
+    b = layout.bricks
+    out: list[SiteObject] = []
+    for w in plan.walls:
+        m = laid & (b.wall == w.id)
+        if not m.any():
+            continue
+        ux, uy = w.direction
+        a = (b.x[m] - w.start[0]) * ux + (b.y[m] - w.start[1]) * uy
+        half = np.maximum(b.along[m], b.across[m]) / 2
+        iv = sorted(zip(a - half, a + half))
+        merged = [list(iv[0])]
+        for lo, hi in iv[1:]:
+            if lo <= merged[-1][1] + 1e-3:
+                merged[-1][1] = max(merged[-1][1], hi)
+            else:
+                merged.append([lo, hi])
+        for k, (lo, hi) in enumerate(merged):
+            p0 = (w.start[0] + ux * lo, w.start[1] + uy * lo)
+            p1 = (w.start[0] + ux * hi, w.start[1] + uy * hi)
+            out.append(wall_object(w.id if k == 0 else f"{w.id}#{k + 1}", p0, p1, w.thickness, margin,
+                                   w.base_z + w.height))
+    return out
 
 
 def _outside_reference(plan, cands: _Candidates) -> np.ndarray:
@@ -587,8 +653,15 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
     given_pallets = validate_pallets(plan, catalog, brick_types) if given else []
     static = static_objects(plan)
     boundary = plan.site.boundary
-    base_map = SiteMap(static + [pallet_object(p.id, p.x, p.y, p.yaw, p.type.length, p.type.width)
-                                 for p in given_pallets], footprint, boundary=boundary)
+    fixed = [o for o in static if o.kind != "wall"] + [pallet_object(p.id, p.x, p.y, p.yaw, p.type.length,
+                                                                       p.type.width) for p in given_pallets]
+    base_map = SiteMap(static + fixed[len(plan.site.obstacles):], footprint, boundary=boundary)
+    open_map = SiteMap(fixed, footprint, boundary=boundary)  # before any brick is laid
+
+    def world_at(laid_bricks: np.ndarray, extra: Sequence[SiteObject] = ()) -> SiteMap:
+        """The vehicle's world once ``laid_bricks`` are laid: the built parts of the walls."""
+        return SiteMap(fixed + built_walls(plan, layout, laid_bricks) + list(extra), footprint,
+                       boundary=boundary, bounds=open_map.bounds)
     if n == 0:
         return SitePlan([], {}, [], [], [], None, 0, 0.0, base_map, {}, ["no bricks to lay"])
     brick_h = {t: catalog.brick(t).height for t in brick_types}
@@ -602,7 +675,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
     report(progress, "site: candidate stations", 1, 5)
     check_cancel(cancel, "site planning")
     cands = _candidates(plan, footprint)
-    free, _ = base_map.is_free_batch(cands.poses, with_clearance=False)
+    free, _ = open_map.is_free_batch(cands.poses, with_clearance=False)
     cands = _Candidates(cands.poses[free], cands.side[free], cands.wall[free])
     if len(cands.poses) == 0:
         raise SiteError("no collision-free vehicle station beside any wall", code="no_stations")
@@ -628,13 +701,9 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
 
     # stations: cover, connectivity, order ------------------------------------------------
     report(progress, "site: stations", 2, 5)
-    ref = start if start is not None else _outside_reference(plan, cands)
-    reach &= connected_to(base_map, ref, cands.poses)[:, None]
-    if (~reach.any(axis=0)).any():
-        raise SiteError("bricks reachable only from stations the vehicle cannot drive to: "
-                        + ", ".join(map(str, b.id[~reach.any(axis=0)][:20])), code="unreachable_bricks")
-    report(progress, "site: stations", 2, 5)
-    seq_stations, lay_sets, lintel_at = _greedy_stations(layout, reach, cands.poses, start, cancel)
+    ref = _outside_reference(plan, cands)
+    seq_stations, lay_sets, lintel_at = _greedy_stations(layout, reach, cands.poses, start, ref, world_at,
+                                                         cancel, progress)
     st_poses = cands.poses[seq_stations]
     st_side = cands.side[seq_stations]
 
@@ -657,6 +726,30 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
             slot_reach[key] = reach_matrix(arm, platform, st_poses[k:k + 1], slots)[0]
         return slot_reach[key]
 
+    # laid bricks before each stop (the walls the vehicle drives around on its way there)
+    laid_before = []
+    acc = np.zeros(n, bool)
+    for got in lay_sets:
+        laid_before.append(acc.copy())
+        acc[got] = True
+    stops = ([start] if start is not None else []) + list(st_poses)
+    off = 1 if start is not None else 0  # pair j drives stops[j] -> stops[j + 1] = station j + 1 - off
+
+    def drivable(cand: PlacedPallet, pair_ids: list[int]) -> bool:
+        extra = [pallet_object(p.id, p.x, p.y, p.yaw, p.type.length, p.type.width)
+                 for p in pallets if p not in given_pallets]
+        extra.append(pallet_object(cand.id, cand.x, cand.y, cand.yaw, cand.type.length, cand.type.width))
+        for j in pair_ids:
+            a, c = stops[j], stops[j + 1]
+            world = world_at(laid_before[j + 1 - off], extra)
+            if world.collides(*a) or world.collides(*c):
+                log.debug("pallet %s at (%.2f, %.2f): stop of pair %d collides (%s / %s)", cand.id, cand.x,
+                          cand.y, j, world.blockers(*a), world.blockers(*c))
+                return False
+            if not connected_to(world, a, np.array([c]))[0]:
+                return False
+        return True
+
     def pallet_for(k: int, t: str) -> PlacedPallet:
         for p in pallets:
             if p.brick == t and stock.remaining(p.id) > 0 and reachable_slots(k, p)[stock.peek(p.id)]:
@@ -666,7 +759,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
                             f"given pallet of it with bricks left is within reach", code="pallets_exhausted",
                             path="pallets")
         p = _place_pallet(k, t, catalog, st_poses, st_side, footprint, base_map, pallets, corridors,
-                          arm, platform, brick_h[t], len(pallets) + 1)
+                          arm, platform, brick_h[t], len(pallets) + 1, drivable)
         pallets.append(p)
         stock.pallets[p.id] = p
         pallet_bricks[p.id] = []
@@ -698,20 +791,25 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
 
     # routes -----------------------------------------------------------------------------
     report(progress, "site: routes", 4, 5)
-    world = SiteMap(static + [pallet_object(p.id, p.x, p.y, p.yaw, p.type.length, p.type.width)
-                              for p in pallets], footprint, boundary=boundary)
+    auto_objs = [pallet_object(p.id, p.x, p.y, p.yaw, p.type.length, p.type.width)
+                 for p in pallets if p not in given_pallets]
     routes: list[Route] = []
     prev_id, prev_pose = ("start", start) if start is not None else (None, None)
-    for s in stations:
+    laid_so_far = np.zeros(n, bool)
+    for k, st_ in enumerate(stations):
         check_cancel(cancel, "route planning")
-        pose = np.array([s.x, s.y, s.yaw])
+        report(progress, "site: routes", k, len(stations))
+        pose = np.array([st_.x, st_.y, st_.yaw])
         if prev_pose is not None and not np.allclose(prev_pose, pose):
+            world = world_at(laid_so_far, auto_objs)
             try:
-                routes.append(plan_route(world, prev_pose, pose, from_id=prev_id, to_id=s.id,
+                routes.append(plan_route(world, prev_pose, pose, from_id=prev_id, to_id=st_.id,
                                          time_limit=route_time_limit))
             except RouteError as exc:
                 raise SiteError(exc.message, code=exc.code, path="site") from None
-        prev_id, prev_pose = s.id, pose
+        laid_so_far[lay_sets[k]] = True
+        prev_id, prev_pose = st_.id, pose
+    world = world_at(laid_so_far, auto_objs)
     report(progress, "site: done", 5, 5)
     return SitePlan(pallets, pallet_bricks, stations, picks, routes,
                     None if start is None else tuple(map(float, start)), lower, stretch, world,
@@ -720,24 +818,20 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
 
 def _corridors(st_poses: np.ndarray, start: np.ndarray | None, footprint: Footprint) -> list:
     """What pallets must keep clear of: each station's footprint (grown by 0.9 PALLET_GAP)
-    and, per consecutive pair of stops, the two ways of driving between them (turn on the spot
-    at the first stop then drive at the second's yaw, or drive at the first's yaw then turn at
-    the second): the straight drive's swept hull and the turn's disc. A pallet is acceptable
-    when, for every pair, at least one of the two ways stays clear (the route planner then
-    finds it or a detour)."""
+    and, per consecutive pair of stops, the straight drive between them at either stop's yaw
+    (swept hull). A pallet is acceptable when, for every pair, at least one of the two stays
+    clear. Turns are left to the route planner (it turns at a stop or between stops, or
+    detours); a route it cannot find is an error then."""
     pts = ([start] if start is not None else []) + list(st_poses)
     out: list = []
     for p in pts:
         out.append(shapely.Polygon(footprint.corners(*p)).buffer(0.9 * PALLET_GAP))
     for a, c in zip(pts[:-1], pts[1:]):
         ways = []
-        for yaw, turn_at in ((c[2], a), (a[2], c)):
+        for yaw in (c[2], a[2]):
             hull = shapely.MultiPoint(np.vstack([footprint.corners(a[0], a[1], yaw),
                                                  footprint.corners(c[0], c[1], yaw)])).convex_hull
-            shape = hull.buffer(CORRIDOR_MARGIN)
-            if abs(math.remainder(a[2] - c[2], 2 * math.pi)) > 1e-9:
-                shape = shape.union(shapely.Point(turn_at[0], turn_at[1]).buffer(footprint.radius + CORRIDOR_MARGIN))
-            ways.append(shape)
+            ways.append(hull.buffer(CORRIDOR_MARGIN))
         out.append(ways)
     return out
 
@@ -753,6 +847,16 @@ def _blocks(poly, corridors) -> bool:
     return False
 
 
+def _blocks_station(poly, corridors) -> bool:
+    return any(not isinstance(c, list) and poly.intersects(c) for c in corridors)
+
+
+def _crossed_pairs(poly, corridors) -> list[int]:
+    """Indices (into the list of consecutive stop pairs) whose straight drives the pallet crosses."""
+    pairs = [c for c in corridors if isinstance(c, list)]
+    return [k for k, ways in enumerate(pairs) if any(poly.intersects(w) for w in ways)]
+
+
 def _commit(poly, corridors) -> None:
     """A pallet was placed: the ways between stops it blocks are no longer available."""
     for cor in corridors:
@@ -762,8 +866,10 @@ def _commit(poly, corridors) -> None:
 
 def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint: Footprint,
                   base_map: SiteMap, pallets: list[PlacedPallet], corridors, arm, platform,
-                  brick_height: float, number: int) -> PlacedPallet:
-    """A new full pallet of ``brick_type`` beside station k (see the module docstring)."""
+                  brick_height: float, number: int, drivable=None) -> PlacedPallet:
+    """A new full pallet of ``brick_type`` beside station k (see the module docstring).
+    ``drivable(pallet, pairs)``: are the drives of the given stop pairs still possible with this
+    pallet on site (checked for the pairs whose straight drives it would cross)."""
     ptype = _pallet_type_for(catalog, brick_type)
     x, y, yaw = st_poses[k]
     side = -st_side[k]  # away from the wall
@@ -796,14 +902,15 @@ def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint
             reason = "on a wall or obstacle"
         elif any(poly.intersects(o) for o in others):
             reason = "on another pallet"
-        elif _blocks(poly, corridors):
-            reason = "in a driving corridor or station"
+        elif _blocks_station(poly, corridors):
+            reason = "on a station"
+        elif drivable is not None and not drivable(cand, _crossed_pairs(poly, corridors)):
+            reason = "blocking a drive between stations"
         else:
             slots = slot_poses(cand, brick_height, np.arange(cand.capacity))
             if not reach_matrix(arm, platform, st_poses[k:k + 1], slots)[0].all():
                 reason = "slots out of reach"
         if reason is None:
-            _commit(poly, corridors)
             return cand
         why[reason] = why.get(reason, 0) + 1
     raise SiteError(f"no free spot for a pallet of {brick_type} within reach of the station at "

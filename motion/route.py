@@ -411,7 +411,55 @@ def _intermediate_turn(site: SiteMap, s: np.ndarray, g: np.ndarray, time_limit: 
                 break
         if tried >= 4:
             break
+    if out:
+        return out
+    # anywhere on site: a point both yaws' free components share where the turn is free
+    zone = turn_zone(site, s, g)
+    if zone is None or zone.is_empty:
+        return out
+    inner = zone.buffer(-0.05)
+    if not inner.is_empty:
+        zone = inner
+    import shapely
+    from shapely.ops import nearest_points
+
+    for ref in (shapely.Point(s[0], s[1]), shapely.Point(g[0], g[1]), shapely.LineString([s[:2], g[:2]])):
+        x = np.array(nearest_points(zone, ref)[0].coords[0])
+        if site.collides(x[0], x[1], ys) or site.collides(x[0], x[1], yg) or \
+                not site.rotation_free(x[0], x[1], ys, yg):
+            continue
+        l1 = _plan_leg(site, s[:2], x, ys, time_limit, restarts, refine, seed, stats)
+        l2 = _plan_leg(site, x, g[:2], yg, time_limit, restarts, refine, seed, stats) if l1 else None
+        if l1 and l2:
+            out.append(([(l1[0], ys), (l2[0], yg)], "turn-between:" + "+".join(sorted({l1[1], l2[1]})),
+                        l1[2] + l2[2]))
     return out
+
+
+def turn_zone(site: SiteMap, s: Sequence[float], g: Sequence[float]):
+    """Where the vehicle can turn from s's yaw to g's yaw: points in s's free component at
+    s's yaw and in g's at g's yaw whose circumscribed disc (the turn's swept area,
+    conservative) touches nothing. A shapely geometry (possibly empty), None if s or g is not
+    free. Built from the exact C-obstacles of :mod:`motion.visibility`."""
+    import shapely
+
+    from motion.visibility import c_obstacles
+
+    xmin, ymin, xmax, ymax = site.bounds
+    frame = shapely.box(xmin - 10, ymin - 10, xmax + 10, ymax + 10)
+
+    def component(pose):
+        obst = shapely.union_all([shapely.Polygon(p) for p in c_obstacles(site, float(pose[2]))])
+        free = frame.difference(obst)
+        pt = shapely.Point(pose[0], pose[1])
+        return next((c for c in getattr(free, "geoms", [free]) if c.covers(pt)), None)
+
+    cs, cg = component(s), component(g)
+    if cs is None or cg is None:
+        return None
+    raw = shapely.union_all([shapely.Polygon(pc.polygon) for pc in site.pieces])
+    rot_free = frame.difference(raw.buffer(site.footprint.radius + 0.01)) if not raw.is_empty else frame
+    return cs.intersection(cg).intersection(rot_free)
 
 
 def _find_blocking(site: SiteMap, s: np.ndarray, g: np.ndarray, yaws: list[float]) -> list[str]:
