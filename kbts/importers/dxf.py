@@ -177,6 +177,11 @@ def _sniff(data: bytes) -> None:
 def _recover(data: bytes, warnings: list[str]):
     from ezdxf import recover
 
+    # ezdxf logs every repair of a damaged file as a warning; those reach the user as our
+    # warnings (from the auditor) instead, so its logger is quietened while it reads
+    ezdxf_log = logging.getLogger("ezdxf")
+    level = ezdxf_log.level
+    ezdxf_log.setLevel(logging.ERROR)
     try:
         doc, auditor = recover.read(io.BytesIO(data))
     # ezdxf's recover parser is the boundary to untrusted bytes: any failure inside it
@@ -185,6 +190,8 @@ def _recover(data: bytes, warnings: list[str]):
     except Exception as exc:  # noqa: BLE001
         raise CadImportError(f"cannot read the DXF file: {type(exc).__name__}: {str(exc)[:200]}",
                              code="invalid_dxf") from None
+    finally:
+        ezdxf_log.setLevel(level)
     for err in list(auditor.errors)[:10]:
         warnings.append(f"DXF repair: {err.message}")
     if len(auditor.fixes) > 0:
@@ -650,6 +657,32 @@ class _FWall:
         return t if o.s - TOL_LEN <= to <= o.e + TOL_LEN else None
 
 
+class _Index:
+    """The walls' frames as arrays, for "which walls contain this point" in one numpy step."""
+
+    def __init__(self, fw: list[_FWall]) -> None:
+        self.fw = fw
+        self.d = np.array([w.d for w in fw]).reshape(-1, 2)
+        self.n = np.array([w.n for w in fw]).reshape(-1, 2)
+        self.c = np.array([w.c for w in fw])
+        self.t = np.array([w.thickness for w in fw])
+        self.refresh()
+
+    def refresh(self) -> None:
+        self.s = np.array([w.s for w in self.fw])
+        self.e = np.array([w.e for w in self.fw])
+
+    def containing(self, p: np.ndarray, tol: float = TOL_LEN, widen: bool = True) -> np.ndarray:
+        """Indices of the walls whose footprint holds p (see :meth:`_FWall.contains`)."""
+        if not self.fw:
+            return np.zeros(0, int)
+        t = self.d @ p
+        lat = self.n @ p - self.c
+        ext = self.t / 2 if widen else 0.0
+        ok = (np.abs(lat) <= self.t / 2 + tol) & (t >= self.s - ext - tol) & (t <= self.e + ext + tol)
+        return np.flatnonzero(ok)
+
+
 def _pair(lines: list[_Line], opts: ImportOptions) -> list[_FWall]:
     """Greedy pairing of face lines into walls, nearest pair first.
 
@@ -757,9 +790,12 @@ class _FaceForm:
             raise CadImportError(f"{len(d.segments)} face segments are more than the face form "
                                  f"handles ({MAX_FACE_SEGMENTS}); use centre lines", code="too_many_entities")
         fw = _pair(_lines(d.segments), self.opts)
+        self.index = _Index(fw)
         self.report_unpaired(fw)
         self.snap_junctions(fw)
+        self.index.refresh()
         fw = self.split_by_labels(fw)
+        self.index = _Index(fw)
         docs = self.documents(fw)
         for ins in d.inserts:
             if not ins.used:
@@ -768,8 +804,8 @@ class _FaceForm:
 
     def report_unpaired(self, fw: list[_FWall]) -> None:
         paired = {id(sg) for w in fw for sg in w.segs}
-        bad = [sg.handle for sg in self.d.segments if id(sg) not in paired and not any(
-            w.contains(sg.a) and w.contains(sg.b) for w in fw)]
+        bad = [sg.handle for sg in self.d.segments if id(sg) not in paired and not
+               np.intersect1d(self.index.containing(sg.a), self.index.containing(sg.b)).size]
         if bad:
             uniq = list(dict.fromkeys(bad))
             self.warnings.append(f"{len(uniq)} wall-layer entit{'y' if len(uniq) == 1 else 'ies'} "
@@ -778,13 +814,15 @@ class _FaceForm:
 
     def snap_junctions(self, fw: list[_FWall]) -> None:
         """Carry an end that butts against another wall's face to that wall's centre line."""
-        for w in fw:
+        ends = np.array([q for o in fw for q in (o.point(o.s), o.point(o.e))]).reshape(-1, 2)
+        for i, w in enumerate(fw):
             for end in ("s", "e"):
                 p = w.point(getattr(w, end))
-                if any(np.hypot(*(p - q)) < TOL_LEN for o in fw if o is not w
-                       for q in (o.point(o.s), o.point(o.e))):
+                near = np.flatnonzero(np.hypot(*(ends - p).T) < TOL_LEN) // 2
+                if np.any(near != i):
                     continue  # an L corner: already a shared end
-                for o in fw:
+                for j in self.index.containing(p, tol=1e-3, widen=False):
+                    o = fw[j]
                     if o is w or abs(float(w.d @ o.n)) < TOL_ANGLE:
                         continue
                     lat = float(p @ o.n) - o.c
@@ -799,7 +837,7 @@ class _FaceForm:
         """Give each wall its labels; a wall holding several is split at the junctions
         (other walls' centre lines) between them, one label per piece."""
         for lab in self.d.labels:
-            hits = [w for w in fw if w.contains(lab.p, widen=False)]
+            hits = [fw[j] for j in self.index.containing(lab.p, widen=False)]
             if hits:  # at a junction: the wall the label reads along, then the nearest
                 best = max(hits, key=lambda w: (round(abs(float(lab.direction @ w.d)), 3),
                                                 -abs(float(lab.p @ w.n) - w.c)))
@@ -815,22 +853,46 @@ class _FaceForm:
                 continue
             cuts = sorted(t for o in fw if o is not w for t in [w.crossing(o)]
                           if t is not None and w.s + TOL_LEN < t < w.e - TOL_LEN)
+            gaps = self.unmarked_gaps(fw, w)
             pieces, start, current = [], w.s, [labs[0]]
             for la_, lb_ in zip(labs, labs[1:]):
                 ta, tb = float(la_.p @ w.d), float(lb_.p @ w.d)
+                mid = (ta + tb) / 2
+                free = [g for g in gaps if ta < g[0] and g[1] < tb]
                 between = [t for t in cuts if ta < t < tb]
-                if not between:
+                if free:  # two named walls on one line with a gap between them
+                    _, _, end, nxt = min(free, key=lambda g: abs((g[0] + g[1]) / 2 - mid))
+                    pieces.append((start, end, current))
+                    start, current = nxt, [lb_]
+                elif between:  # two walls meeting at a junction (a crossing or a T)
+                    cut = min(between, key=lambda t: abs(t - mid))
+                    pieces.append((start, cut, current))
+                    start, current = cut, [lb_]
+                else:
                     self.warnings.append(f"labels {la_.text!r} and {lb_.text!r} lie in one wall with "
-                                         f"no junction between them; {la_.text!r} names it")
-                    continue
-                cut = min(between, key=lambda t: abs(t - (ta + tb) / 2))
-                pieces.append((start, cut, current))
-                start, current = cut, [lb_]
+                                         f"no junction or gap between them; {la_.text!r} names it")
             pieces.append((start, w.e, current))
             for s0, e0, labels in pieces:
                 segs = [sg for sg in w.segs if min(float(sg.a @ w.d), float(sg.b @ w.d)) < e0 - TOL_LEN
                         and max(float(sg.a @ w.d), float(sg.b @ w.d)) > s0 + TOL_LEN]
                 out.append(_FWall(w.d, w.n, w.c, w.thickness, s0, e0, w.faces, segs, labels))
+        return out
+
+    def unmarked_gaps(self, fw: list[_FWall], w: _FWall) -> list[tuple[float, float, float, float]]:
+        """Gaps through both faces of w with no opening block in them and no wall crossing
+        there: ``(lo, hi, end, start)`` along w.d [m], where ``end``/``start`` are the centre-line
+        ends of the walls before and after the gap (the means of the two faces' ends)."""
+        (la, ea), (lb, eb) = w.faces
+        ga, gb = _gaps(la, ea), _gaps(lb, eb)
+        out = []
+        for lo, hi in _intersect(ga, gb):
+            if any(lo - TOL_LEN <= float(ins.p @ w.d) <= hi + TOL_LEN and
+                   abs(float(ins.p @ w.n) - w.c) <= w.thickness / 2 + TOL_LEN
+                   for ins in self.d.inserts) or self.junction_at(fw, w, lo, hi):
+                continue
+            a = next(g for g in ga if g[0] - TOL_LEN <= lo and hi <= g[1] + TOL_LEN)
+            b = next(g for g in gb if g[0] - TOL_LEN <= lo and hi <= g[1] + TOL_LEN)
+            out.append((lo, hi, (a[0] + b[0]) / 2, (a[1] + b[1]) / 2))
         return out
 
     def documents(self, fw: list[_FWall]) -> list[dict]:
@@ -870,13 +932,13 @@ class _FaceForm:
     def junction_at(self, fw: list[_FWall], w: _FWall, lo: float, hi: float) -> bool:
         """Whether another wall meets w's centre line inside [lo, hi] (a T or a crossing)."""
         p = w.point((lo + hi) / 2)
-        return any(o is not w and o.contains(p, tol=1e-3) for o in fw)
+        return any(fw[j] is not w for j in self.index.containing(p, tol=1e-3))
 
     def openings(self, w: _FWall, fw: list[_FWall], wid: str, height: float, used_o: set[str]) -> list[dict]:
         s_, opts = self.d.scale, self.opts
         (la, ea), (lb, eb) = w.faces
-        ga = [g for g in _gaps(la, ea) if g[1] > w.s + TOL_LEN and g[0] < w.e - TOL_LEN]
-        gb = [g for g in _gaps(lb, eb) if g[1] > w.s + TOL_LEN and g[0] < w.e - TOL_LEN]
+        ga = [g for g in _gaps(la, ea) if w.s < (g[0] + g[1]) / 2 < w.e]
+        gb = [g for g in _gaps(lb, eb) if w.s < (g[0] + g[1]) / 2 < w.e]
         both = [g for g in _intersect(ga, gb) if not self.junction_at(fw, w, *g)]
         for lo, hi in ga + gb:
             if not any(lo - TOL_LEN <= x0 and x1 <= hi + TOL_LEN for x0, x1 in both) and \

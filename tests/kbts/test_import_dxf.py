@@ -258,3 +258,24 @@ def test_read_plan_bytes_dispatches_dxf():
     data = (CAD / "angled.dxf").read_bytes()
     res = read_plan_bytes(data, "upload.DXF")
     assert res.source_format == "dxf" and math.isclose(res.plan["walls"][0]["end"][0], 2.4)
+
+
+def test_faces_of_a_grid_of_rooms_give_the_centre_line_plan(tmp_path):
+    """Twelve copies of room.json in a grid, 1.6 m apart: collinear walls of neighbouring
+    rooms share face lines with gaps between them; the labels split them again."""
+    mk = _ifc_tests.make_cad
+    plan = mk.load_plan(SOURCES["room"] if "room" in EXAMPLES else SOURCES["angled"])
+    walls = []
+    for i in range(12):
+        off = np.array([6.0 * (i % 4), 5.0 * (i // 4)])
+        for w in plan["walls"]:
+            walls.append({**w, "id": f"{w['id']}{i}", "start": w["start"] + off, "end": w["end"] + off,
+                          "openings": [{**o, "id": f"{o['id']}-{i}"} for o in w["openings"]]})
+    plan["walls"] = walls
+    mk.write_dxf_centre(plan, tmp_path / "grid.dxf")
+    mk.write_dxf_faces(plan, tmp_path / "grid-faces.dxf", as_polylines=False)
+    centre = read_plan_file(tmp_path / "grid.dxf")
+    faces = read_plan_file(tmp_path / "grid-faces.dxf")
+    assert centre.warnings == [] and faces.warnings == []
+    assert len(faces.plan["walls"]) == len(walls)
+    assert_same_walls(parse_plan(faces.plan), parse_plan(centre.plan))

@@ -161,7 +161,7 @@ def _fuzz_main(seed: int, n: int) -> None:
     from kbts.spec import parse_plan
 
     sources = [CAD / f for f in ("angled.ifc", "angled.dxf", "angled-faces.dxf", "room.ifc", "room.dxf",
-                                 "room-faces.dxf")]
+                                 "room-faces.dxf", "house.ifc", "house-faces.dxf")]
     blobs = [(p.name, p.read_bytes()) for p in sources if p.exists()]
     rng = random.Random(seed)
 

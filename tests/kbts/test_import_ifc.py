@@ -199,6 +199,38 @@ def test_wall_without_axis_uses_its_body(tmp_path):
     assert sum("no material" in x for x in warnings) == 2
 
 
+def test_axis_on_a_face_is_moved_to_the_centre_by_the_layer_usage(tmp_path):
+    """Reference line on the wall's face (usage offset 0, sense POSITIVE, body from y=0 to
+    y=t): the plan's centre line lies t/2 to the wall's left."""
+    import ifcopenshell.api
+
+    plan = _plan("m")
+    m = _open(_write(tmp_path, plan))
+    body_ctx = next(c for c in m.by_type("IfcGeometricRepresentationSubContext") if c.ContextIdentifier == "Body")
+    for wall, w in zip(m.by_type("IfcWall"), plan["walls"]):
+        old = next(r for r in wall.Representation.Representations if r.RepresentationIdentifier == "Body")
+        new = ifcopenshell.api.run("geometry.add_wall_representation", m, context=body_ctx,
+                                   length=3.0 if w["id"] == "A1" else 1.8, height=w["height"],
+                                   thickness=w["thickness"], offset=0.0)
+        wall.Representation.Representations = [r if r != old else new
+                                               for r in wall.Representation.Representations]
+    for usage in m.by_type("IfcMaterialLayerSetUsage"):
+        usage.OffsetFromReferenceLine = 0.0
+    doc, warnings = _reimport(m)
+    assert warnings == []
+    for got, w in zip(doc["walls"], plan["walls"]):
+        u, n, _ = make_cad.frame(w)
+        shift = n * w["thickness"] / 2
+        assert np.allclose(got["start"], w["start"] + shift, atol=TOL_POSITION)
+        assert np.allclose(got["end"], w["end"] + shift, atol=TOL_POSITION)
+    # without the usage, the body footprint gives the same centre line
+    for rel in m.by_type("IfcRelAssociatesMaterial"):
+        m.remove(rel)
+    doc2, _ = _reimport(m)
+    for a, b in zip(doc["walls"], doc2["walls"]):
+        assert np.allclose(a["start"], b["start"], atol=TOL_POSITION) and a["thickness"] == b["thickness"]
+
+
 def test_storey_elevation_without_placement(tmp_path):
     p = _plan("m")
     for w in p["walls"]:
