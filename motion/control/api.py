@@ -154,7 +154,9 @@ class MotionController:
         col = lambda attr: np.array([float(getattr(a, attr)) for a in axes])  # noqa: E731
         self.servo = ServoBank(self.period, col("kp"), col("ki"), col("kd"), col("kvff"), col("kaff"),
                                col("u_max"), col("i_limit"))
-        self.monitor = Monitor(col("fe_limit"))
+        # a latched limit switch re-arms once the axis is back inside by min(500 counts, half the
+        # homing back-off): beyond a servo's dither and a switch's repeatability band
+        self.monitor = Monitor(col("fe_limit"), np.minimum(500.0 * col("resolution"), 0.5 * col("home_backoff")))
         self._servo_update = self.servo.update
         self._xe = self.servo.X[E]
         self.pos = np.zeros(N)
@@ -266,7 +268,7 @@ class MotionController:
             if trip.tobytes() != no_trip:
                 ctrl._on_following_error()
             sw = read_sw()
-            if sw.tobytes() != no_sw:
+            if sw.tobytes() != no_sw or mon.any_latched:
                 ctrl._on_switches(sw)
             if ctrl._drives_off:
                 u[...] = 0.0
@@ -321,12 +323,12 @@ class MotionController:
 
     def _on_switches(self, sw: np.ndarray) -> None:
         mon = self.monitor
-        for col, side in mon.new_switches(sw):
+        for col, side in mon.new_switches(sw, self.pos):
             g, i = self._group_of(int(col))
             ax = g.spec.axes[i]
             self._fault(Fault("hard_limit", g.name, ax.name, i, self.time, float(self.pos[col]), None,
                               f"{g.name}.{ax.name}: {'lower' if side == 0 else 'upper'} limit switch"))
-            mon.sw_latched[col, side] = True
+            mon.latch_switch(int(col), int(side), float(self.pos[col]))
             if g.state in BUSY_STATES or g.state == IDLE:
                 g.begin_stop(g.edecel, ESTOP if mon.estop_latched else STOPPED_FAULT)
 

@@ -279,7 +279,12 @@ class AxisGroup:
         nxt = self._next_state
         self.ref = None
         self._home = None
-        self.ctrl.monitor.sw_homing[self.sl] = False
+        mon = self.ctrl.monitor
+        if mon.sw_homing[self.sl].any():      # an interrupted search: those switches are expected
+            for c, side in np.argwhere(mon.sw_homing[self.sl]):
+                col = int(self.cols[c])
+                mon.latch_switch(col, int(side), float(self.ctrl.pos[col]))
+            mon.sw_homing[self.sl] = False
         if nxt == STOPPED_FAULT:
             self.ctrl._hold_tripped(self)
         self.in_position = False
@@ -351,7 +356,7 @@ class AxisGroup:
             ctrl._shift_zero(self, i, delta)
             side = 0 if h["dir"][i] < 0 else 1
             ctrl.monitor.sw_homing[self.cols[i], side] = False
-            ctrl.monitor.sw_latched[self.cols[i], side] = True
+            ctrl.monitor.latch_switch(int(self.cols[i]), side, float(ctrl.pos[self.cols[i]]))
             back = ax.home_backoff
             if h["fine"] is not None:
                 # retract just past the coarse pass' overshoot, so the slow approach is short

@@ -68,7 +68,7 @@ def check_soft_limits(spec: GroupSpec, q: np.ndarray) -> None:
 class Monitor:
     """Per-axis monitoring state over all N axes of the controller."""
 
-    def __init__(self, fe_limit: np.ndarray) -> None:
+    def __init__(self, fe_limit: np.ndarray, release_distance: np.ndarray | None = None) -> None:
         self.fe_limit = np.asarray(fe_limit, dtype=float).copy()
         self.fe_eff = self.fe_limit.copy()       # inf where monitoring is suspended
         N = self.fe_limit.size
@@ -79,6 +79,13 @@ class Monitor:
         self.no_switch = np.zeros((N, 2), dtype=bool).tobytes()
         self.sw_homing = np.zeros((N, 2), dtype=bool)   # switches a breakpoint move is looking for
         self.sw_latched = np.zeros((N, 2), dtype=bool)  # handled; ignored until released
+        self.sw_release = np.zeros((N, 2), dtype=np.int64)  # ticks inactive since latched
+        self.release_ticks = 20                          # debounce [ticks]
+        self.latch_pos = np.zeros((N, 2))
+        # [rad | m] how far back inside a latched switch's axis must come before it is re-armed
+        self.release_distance = (np.full(N, 1e-3) if release_distance is None
+                                 else np.asarray(release_distance, dtype=float).copy())
+        self.any_latched = False
         self.estop_latched = False
         self.estop_category = 1
         self.faults: list[Fault] = []            # active (since the last reset)
@@ -93,9 +100,28 @@ class Monitor:
         """Indices of axes whose |e| exceeds their effective limit (call after the tick's check)."""
         return np.flatnonzero(self.abs_e > self.fe_eff)
 
-    def new_switches(self, sw: np.ndarray) -> np.ndarray:
+    def latch_switch(self, col: int, side: int, pos: float) -> None:
+        """Ignore this switch until released: inactive for ``release_ticks`` ticks *and* the axis
+        ``release_distance`` [rad | m] back inside from where it was latched (a switch chatters
+        within its repeatability band, and a servo holding at the trip point dithers across it)."""
+        self.sw_latched[col, side] = True
+        self.sw_release[col, side] = 0
+        self.latch_pos[col, side] = pos
+        self.any_latched = True
+
+    def new_switches(self, sw: np.ndarray, pos: np.ndarray) -> np.ndarray:
         """(k, 2) [axis, side] of active switches not expected by homing and not yet handled;
-        releases latched switches that are no longer active."""
-        self.sw_latched &= sw
+        releases latched switches (see :meth:`latch_switch`)."""
+        if self.any_latched:
+            off = self.sw_latched & ~sw
+            self.sw_release[off] += 1
+            self.sw_release[sw] = 0
+            inside = np.column_stack([pos > self.latch_pos[:, 0] + self.release_distance,
+                                      pos < self.latch_pos[:, 1] - self.release_distance])
+            done = (self.sw_release >= self.release_ticks) & inside
+            if done.any():
+                self.sw_latched[done] = False
+                self.sw_release[done] = 0
+            self.any_latched = bool(self.sw_latched.any())
         act = sw & ~(self.sw_homing | self.sw_latched)
         return np.argwhere(act)
