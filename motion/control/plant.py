@@ -27,7 +27,8 @@ applies a torque command; the drive torque saturates at ``torque_limit`` and lag
 ``delay_ticks`` servo periods. Integration: semi-implicit Euler with ``substeps`` per period.
 Encoders quantise to their resolution and read ``q + encoder_offset`` (an incremental encoder
 that starts at an unknown zero: what homing corrects). Limit switches trip at fixed true
-positions. An axis can be jammed (it stops dead from then on) to exercise the monitor.
+positions (optionally jittered per read by ``switch_noise``: a chattering switch). An axis can be
+jammed (it stops dead from then on) to exercise the monitor.
 """
 from __future__ import annotations
 
@@ -113,7 +114,8 @@ class SimplePlant:
                  substeps: int = 4, inclinometer_axes: str = "leveling",
                  leveling_xy: np.ndarray | None = None, base_slope=(0.0, 0.0),
                  reflectors: np.ndarray | None = None, pose=(0.0, 0.0, 0.0),
-                 range_noise: float = 0.0, bearing_noise: float = 0.0, seed: int = 0) -> None:
+                 range_noise: float = 0.0, bearing_noise: float = 0.0, switch_noise: float = 0.0,
+                 seed: int = 0) -> None:
         self.axis_layout = tuple((str(g), int(n)) for g, n in groups)
         self.period = float(period)
         self.N = sum(n for _, n in self.axis_layout)
@@ -168,6 +170,7 @@ class SimplePlant:
         self.pose = np.asarray(pose, dtype=float)
         self._rng = np.random.default_rng(seed)
         self._range_noise = float(range_noise)
+        self._switch_noise = float(switch_noise)   # [rad | m] trip point jitter per read (chatter)
         self._bearing_noise = float(bearing_noise)
 
     @classmethod
@@ -209,8 +212,13 @@ class SimplePlant:
 
     def read_all_limit_switches(self) -> np.ndarray:
         if self._sw_stale:
-            np.less_equal(self.q, self.sw_lo, out=self._sw_buf[:, 0])
-            np.greater_equal(self.q, self.sw_hi, out=self._sw_buf[:, 1])
+            if self._switch_noise > 0:
+                jit = self._rng.normal(0.0, self._switch_noise, (2, self.N))
+                np.less_equal(self.q, self.sw_lo + jit[0], out=self._sw_buf[:, 0])
+                np.greater_equal(self.q, self.sw_hi + jit[1], out=self._sw_buf[:, 1])
+            else:
+                np.less_equal(self.q, self.sw_lo, out=self._sw_buf[:, 0])
+                np.greater_equal(self.q, self.sw_hi, out=self._sw_buf[:, 1])
             self._sw_stale = False
         return self._sw_buf
 

@@ -129,9 +129,12 @@ def test_gear_move_is_straight_in_joint_space(robot):
     assert np.all(np.abs(plant.true_positions("arm") - p_f) < 6e-5)
 
 
+SWITCH_NOISE = 2e-5  # [rad | m] the description's switch repeatability: the switches chatter
+
+
 def test_homing_finds_switches_and_sets_zeros(robot):
     offset = {"arm": [0.7, -0.05, 0.11, -1.3, 0.4], "leveling": [0.01, -0.02, 0.03, 0.004]}
-    spec, plant, mc = setup(robot, encoder_offset=offset)
+    spec, plant, mc = setup(robot, encoder_offset=offset, switch_noise=SWITCH_NOISE)
     # before homing the controller believes the encoders
     assert not np.allclose(mc.positions("arm"), plant.true_positions("arm"), atol=1e-3)
     mc.home("arm")
@@ -143,11 +146,11 @@ def test_homing_finds_switches_and_sets_zeros(robot):
         assert st.homed.all()
         ax = spec.group(g)
         fine_speed = ax.column("v_max") / 4 / 10
-        tol = fine_speed * mc.period / 2 + 2 * ax.column("resolution")   # trip between two ticks
+        tol = fine_speed * mc.period / 2 + 2 * ax.column("resolution") + 4 * SWITCH_NOISE
         err = np.abs(mc.positions(g) - plant.true_positions(g))
         assert np.all(err <= tol + 1e-9), (g, err, tol)
-        # backed off the switch: no switch active, axes just inside their soft limits
-        assert not plant.read_limit_switches(g).any()
+        # backed off the switch: no switch active, no fault, axes just inside their soft limits
+        assert not plant.read_limit_switches(g).any() and not mc.fault_log
         assert np.all(mc.positions(g) >= ax.column("soft_min") - 1e-6)
     # after homing a move goes where it should in true coordinates
     mc.load_move("arm", ARM_HOME)
