@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import sys
 from pathlib import Path
 
@@ -225,7 +226,19 @@ def write_ifc(plan: dict, out: Path, *, building_offset=(12.5, -3.0, 0.0), build
                 run("feature.add_filling", f, opening=op, element=fill)
                 run("geometry.edit_object_placement", f, product=fill,
                     matrix=m_wall @ rot_z(0.0, (o["offset"], 0.0, o["sill"])))
+    _deterministic_ifc(f)
     f.write(str(out))
+
+
+def _deterministic_ifc(f) -> None:
+    """Stable GlobalIds and header time stamp, so regenerating does not churn the files."""
+    import hashlib
+    import uuid
+
+    for e in f.by_type("IfcRoot"):
+        digest = hashlib.sha1(f"{e.is_a()}#{e.id()}".encode()).hexdigest()[:32]
+        e.GlobalId = ifcopenshell.guid.compress(uuid.UUID(digest).hex)
+    f.header.file_name.time_stamp = "2026-12-14T00:00:00+00:00"
 
 
 # ---------------------------------------------------------------- DXF common
@@ -243,6 +256,21 @@ def _dxf_doc(plan: dict):
         for i, tag in enumerate(("WIDTH", "SILL", "HEAD", "ID")):
             blk.add_attdef(tag, (0, -0.2 * (i + 1)), dxfattribs={"height": 0.1})
     return doc
+
+
+def _save_dxf(doc, out: Path) -> None:
+    """Save with fixed time stamps and GUIDs, so regenerating does not churn the files."""
+    import re
+
+    doc.saveas(out)
+    text = out.read_text()
+    for var, value in (("$TDCREATE", "2461389.0"), ("$TDUCREATE", "2461389.0"), ("$TDUPDATE", "2461389.0"),
+                       ("$TDUUPDATE", "2461389.0"), ("$TDINDWG", "0.0"), ("$TDUSRTIMER", "0.0"),
+                       ("$FINGERPRINTGUID", "{00000000-0000-4000-8000-000000000001}"),
+                       ("$VERSIONGUID", "{00000000-0000-4000-8000-000000000002}")):
+        text = re.sub(rf"(\n  9\n\{var}\n *\d+\n)[^\n]*", lambda m: m.group(1) + value, text)
+    text = re.sub(r"(\n\d+\.\d+\.\d+ @ )\d{4}-\d\d-\d\dT[^\n]*", r"\g<1>2026-12-14T00:00:00+00:00", text)
+    out.write_text(text)
 
 
 def _door_block(blk) -> None:
@@ -295,7 +323,7 @@ def write_dxf_centre(plan: dict, out: Path) -> None:
         e.set_xdata("WALLBUILDER", xd)
         for o in w["openings"]:
             _insert_opening(msp, plan, w, o)
-    doc.saveas(out)
+    _save_dxf(doc, out)
 
 
 # ---------------------------------------------------------------- DXF face lines
@@ -398,7 +426,7 @@ def write_dxf_faces(plan: dict, out: Path, *, as_polylines: bool) -> None:
         txt.set_xdata("WALLBUILDER", _xdata(w, *WALL_FIELDS, k=k))
         for o in w["openings"]:
             _insert_opening(msp, plan, w, o)
-    doc.saveas(out)
+    _save_dxf(doc, out)
 
 
 def main(argv: list[str]) -> int:
@@ -417,4 +445,6 @@ def main(argv: list[str]) -> int:
 
 
 if __name__ == "__main__":
+    if os.environ.get("PYTHONHASHSEED") != "0":  # ezdxf writes some objects in set order
+        os.execve(sys.executable, [sys.executable, *sys.argv], {**os.environ, "PYTHONHASHSEED": "0"})
     sys.exit(main(sys.argv[1:]))
