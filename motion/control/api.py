@@ -142,6 +142,10 @@ class MotionController:
             spec = replace(spec, period=float(period))
         if not spec.groups:
             raise ControlConfigError("no axis groups configured", path="control.groups")
+        if not spec.period > 0:
+            raise ControlConfigError("servo period must be > 0 [s]", path="control.servo_period")
+        for g in spec.groups:
+            g.validate()
         self.spec = spec
         self.period = float(spec.period)
         pp = getattr(plant, "period", None)
@@ -421,7 +425,7 @@ class MotionController:
             if len(vals) != g.n:
                 raise ControlConfigError(f"{key}: {len(vals)} values for {g.n} axes", path=f"{group}.{key}")
             axes = [replace(a, **{key: (v if isinstance(v, str) else float(v))}) for a, v in zip(axes, vals)]
-        spec = replace(g.spec, axes=tuple(axes))
+        spec = replace(g.spec, axes=tuple(axes)).validate()
         self.spec = self.spec.with_group(spec)
         g.refresh_spec(spec)
         c = g.sl

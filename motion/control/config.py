@@ -100,6 +100,27 @@ class GroupSpec:
     def axis_names(self) -> tuple[str, ...]:
         return tuple(a.name for a in self.axes)
 
+    def validate(self) -> "GroupSpec":
+        """Raise :class:`ControlConfigError` naming the first bad field (``control.groups.arm.kp[1]``)."""
+        if self.command not in COMMAND_KINDS:
+            raise ControlConfigError(f"command must be one of {COMMAND_KINDS}", path=f"control.groups.{self.name}.command")
+        for i, a in enumerate(self.axes):
+            def bad(field: str, why: str) -> None:
+                raise ControlConfigError(f"{a.name}: {field} {why}", path=f"control.groups.{self.name}.{field}[{i}]")
+            for f in ("kp", "ki", "kd", "kvff", "kaff"):
+                v = getattr(a, f)
+                if not (math.isfinite(v) and v >= 0):
+                    bad(f, f"must be finite and >= 0, got {v}")
+            for f in ("u_max", "i_limit", "fe_limit", "in_position", "v_max", "a_max", "j_max", "resolution"):
+                v = getattr(a, f)
+                if not v > 0:
+                    bad(f, f"must be > 0, got {v}")
+            if not a.soft_min < a.soft_max:
+                bad("soft_min", f"must be below soft_max ({a.soft_min} >= {a.soft_max})")
+            if a.home_switch not in ("lower", "upper", "none"):
+                bad("home_switch", f"must be lower, upper or none, got {a.home_switch!r}")
+        return self
+
     def column(self, attr: str) -> np.ndarray:
         """One attribute of every axis as a float array (n,)."""
         return np.array([float(getattr(a, attr)) for a in self.axes], dtype=float)

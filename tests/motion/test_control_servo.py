@@ -160,3 +160,23 @@ def test_controller_tick_uses_the_same_law():
     u = np.clip(u, -sv.u_max, sv.u_max)
     assert np.allclose(mc.status("arm").command, u[g.sl], rtol=1e-12, atol=1e-15)
     assert np.allclose(plant._cmd[(plant._k - 1) % (plant.delay + 1)], u, rtol=1e-12, atol=1e-15)
+
+
+def test_bad_configuration_names_the_field():
+    from motion.control import ControlConfigError
+
+    spec, plant, mc = robot_setup()
+    with pytest.raises(ControlConfigError) as ei:
+        mc.configure_group("arm", fe_limit=[0.005, -1.0, 0.002, 0.01, 0.01])
+    assert ei.value.path == "control.groups.arm.fe_limit[1]"
+    with pytest.raises(ControlConfigError) as ei:
+        mc.configure_group("arm", gain=1.0)
+    assert "unknown axis field" in ei.value.message
+    raw = dict(load_robot().raw)
+    raw["control"] = {**raw["control"], "groups": {**raw["control"]["groups"],
+                                                  "arm": {**raw["control"]["groups"]["arm"], "kp": [1.0, 2.0]}}}
+    with pytest.raises(ControlConfigError) as ei:
+        control_spec_from_robot(raw)
+    assert ei.value.path == "control.groups.arm.kp"
+    with pytest.raises(ControlConfigError):
+        MotionController(spec, plant, period=0.002)          # the plant steps 1 ms
