@@ -155,6 +155,7 @@ drives:                # frequency converter presets (the paper compares KEB and
     delay: 0.0015              # [s] command -> torque dead time
     speed_ripple: 0.005        # [-] relative speed ripple (std / set speed)
     ripple_frequency: 8.0      # [Hz]
+    rotor_inertia: 0.00025     # [kg m^2] the servo motor's rotor (reflected through the gear / screw; sim)
   ls600:
     name: LS 600
     torque_limit: 12.0
@@ -163,6 +164,7 @@ drives:                # frequency converter presets (the paper compares KEB and
     delay: 0.006
     speed_ripple: 0.06
     ripple_frequency: 3.0
+    rotor_inertia: 0.00025     # [kg m^2] same motors as with the KEB converters
 
 sensors:
   laser:
