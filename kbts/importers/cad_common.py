@@ -16,6 +16,7 @@ Error codes raised here (all :class:`kbts.errors.ImportError_`, so PlanError-der
 ``truncated_file``  the file lacks its end marker (IFC ``END-ISO-10303-21;``, DXF ``EOF``);
                     ``allow_truncated=True`` reads what is there, with a warning
 ``too_many_entities`` more entities than ``ImportOptions.max_entities``
+``too_many_walls``  more walls than ``ImportOptions.max_walls``
 ``invalid_options`` an import option of the wrong type or value
 """
 from __future__ import annotations
@@ -40,6 +41,7 @@ ROUND_DIGITS = 9  # [m] coordinates are rounded to 1 nm to drop float noise of u
 #: Upload limits: beyond these an import fails fast instead of exhausting the worker.
 DEFAULT_MAX_BYTES = 64 * 1024 * 1024  # [B]
 DEFAULT_MAX_ENTITIES = 500_000
+DEFAULT_MAX_WALLS = 10_000  # a plan beyond this is not a building site's wall plan
 
 
 class CadImportError(ImportError_):
@@ -89,6 +91,7 @@ class ImportOptions:
     # limits
     max_bytes: int = DEFAULT_MAX_BYTES
     max_entities: int = DEFAULT_MAX_ENTITIES
+    max_walls: int = DEFAULT_MAX_WALLS
 
     @classmethod
     def from_kwargs(cls, options: Mapping[str, Any]) -> "ImportOptions":
@@ -210,6 +213,9 @@ def plan_document(name: str, walls: list[dict], options: ImportOptions) -> dict:
     ``defaults`` is :data:`IMPORT_DEFAULTS` updated with the ``defaults`` option (whose
     lengths, like everything in the document, are metres).
     """
+    if len(walls) > options.max_walls:
+        raise CadImportError(f"the file holds {len(walls)} walls, more than the limit of "
+                             f"{options.max_walls}", code="too_many_walls")
     doc: dict[str, Any] = {"schema": PLAN_SCHEMA, "name": options.name or name, "units": "m"}
     doc["defaults"] = {**IMPORT_DEFAULTS, **dict(options.defaults or {})}
     if options.site:

@@ -502,13 +502,21 @@ def _centre_form(d: _Drawing, opts: ImportOptions, warnings: list[str], table) -
         warnings.append(f"{len(defaulted_h)} wall(s) without a height use the default "
                         f"{opts.height} m (entities {', '.join(defaulted_h[:10])})")
     used_o: set[str] = set()
+    if geo:
+        ga = np.array([g[0] for g in geo])
+        gu = np.array([g[1] for g in geo])
+        gn = np.array([g[2] for g in geo])
+        glen = np.array([g[3] for g in geo])
+        gt = np.array([g[4] for g in geo])
     for ins in d.inserts:
-        best, best_d = None, math.inf
-        for i, (a, u, n, length, t) in enumerate(geo):
-            rel = ins.p - a
-            along, lat = float(rel @ u), abs(float(rel @ n))
-            if -TOL_LEN <= along <= length + TOL_LEN and lat <= t / 2 + TOL_LEN and lat < best_d:
-                best, best_d = i, lat
+        best = None
+        if geo:  # the wall line nearest to the insert point that it lies on
+            rel = ins.p - ga
+            along = np.einsum("ij,ij->i", rel, gu)
+            lat = np.abs(np.einsum("ij,ij->i", rel, gn))
+            ok = (along >= -TOL_LEN) & (along <= glen + TOL_LEN) & (lat <= gt / 2 + TOL_LEN)
+            if ok.any():
+                best = int(np.flatnonzero(ok)[np.argmin(lat[ok])])
         if best is None:
             warnings.append(f"INSERT {ins.handle} ({ins.kind}): not on a wall line; ignored")
             continue

@@ -84,6 +84,8 @@ def test_huge_files_are_refused_before_parsing():
     assert _err(ROOM_IFC, "x.ifc", max_bytes=1000).code == "file_too_large"
     assert _err(ROOM_DXF, "x.dxf", max_entities=3).code == "too_many_entities"
     assert _err(ROOM_IFC, "x.ifc", max_entities=50).code == "too_many_entities"
+    assert _err(ROOM_DXF, "x.dxf", max_walls=1).code == "too_many_walls"
+    assert _err(ROOM_IFC, "x.ifc", max_walls=1).code == "too_many_walls"
 
 
 def test_cyclic_placement_does_not_hang():
