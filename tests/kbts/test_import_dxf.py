@@ -279,3 +279,22 @@ def test_faces_of_a_grid_of_rooms_give_the_centre_line_plan(tmp_path):
     assert centre.warnings == [] and faces.warnings == []
     assert len(faces.plan["walls"]) == len(walls)
     assert_same_walls(parse_plan(faces.plan), parse_plan(centre.plan))
+
+
+def test_one_polyline_for_several_walls_and_mtext_labels():
+    doc = _doc()
+    msp = doc.modelspace()
+    room = msp.add_lwpolyline([(0, 0), (4, 0), (4, 3), (0, 3)], close=True,
+                              dxfattribs={"layer": "WALLS", "const_width": 0.1025, "thickness": 2.4})
+    room.set_xdata("WALLBUILDER", [(1000, "id=R")])
+    plan, warnings = _read(doc)
+    assert [w["id"] for w in plan["walls"]] == ["R-1", "R-2", "R-3", "R-4"]
+    assert plan["walls"][3]["start"] == [0.0, 3.0] and plan["walls"][3]["end"] == [0.0, 0.0]
+    parse_plan(plan)
+    # face form with an MTEXT label
+    doc = _doc()
+    msp = doc.modelspace()
+    _faces(msp, (0, 0), (3, 0), 0.1)
+    msp.add_mtext("Garden", dxfattribs={"layer": "WALLS", "insert": (1.5, 0.0), "rotation": 180.0})
+    plan, warnings = _read(doc)
+    assert plan["walls"][0]["id"] == "Garden" and plan["walls"][0]["start"] == [3.0, 0.0]

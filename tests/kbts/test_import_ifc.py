@@ -277,3 +277,31 @@ def test_no_walls_is_an_error(tmp_path):
     with pytest.raises(PlanError) as ei:
         read_plan_bytes(text.encode(), "x.ifc")
     assert ei.value.code == "no_walls"
+
+
+def test_walls_on_two_storeys(tmp_path):
+    """A wall on a raised storey (its own IfcBuildingStorey) keeps its base elevation."""
+    raw = read_plan_file(SOURCES["angled"]).plan
+    raw["walls"][1]["base_z"] = 2700
+    want = parse_plan(raw)
+    p = _plan("mm")
+    p["walls"][1]["base_z"] = 2.7
+    m = _open(_write(tmp_path, p))
+    assert len(m.by_type("IfcBuildingStorey")) == 2
+    doc, warnings = _reimport(m)
+    assert warnings == []
+    assert_same_walls(parse_plan(doc), want)
+
+
+def test_clipped_body_keeps_the_extrusion(tmp_path):
+    """A body clipped by a half space (IfcBooleanClippingResult, as BIM tools cut walls under
+    roofs) still gives the wall from its first operand; quantities give the height."""
+    m = _open(_write(tmp_path, _plan("m")))
+    for wall in m.by_type("IfcWall"):
+        body = next(r for r in wall.Representation.Representations if r.RepresentationIdentifier == "Body")
+        plane = m.createIfcPlane(m.createIfcAxis2Placement3D(m.createIfcCartesianPoint((0.0, 0.0, 0.8))))
+        half = m.createIfcHalfSpaceSolid(plane, False)
+        body.Items = [m.createIfcBooleanClippingResult("DIFFERENCE", body.Items[0], half)]
+    doc, warnings = _reimport(m)
+    assert warnings == []
+    assert_same_walls(parse_plan(doc), parse_plan(read_plan_file(SOURCES["angled"]).plan))
