@@ -29,10 +29,18 @@ RES = 1e-3  # 1 mm lattice for repairs [m]
 W_LENGTH = 0.01  # preference for long pieces vs clearance in the repair score [m per full piece]
 
 
-def fill_segment(a: float, b: float, pattern: CoursePattern, g0: float, j: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Pieces (starts, ends, element index) of ``[a, b]`` from the grid [m]."""
+def fill_segment(a: float, b: float, pattern: CoursePattern, g0: float, j: float,
+                 g1: float | None = None, cut_at: float = 0.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Pieces (starts, ends, element index) of ``[a, b]`` from the grid anchored at ``g0``
+    [m]; with ``g1``, joints beyond ``cut_at`` come from the grid anchored there instead."""
     p = pattern.period
     g, el = grid_joints(pattern, g0, a - p - j, b + p + j)
+    if g1 is not None and cut_at < b + p:
+        keep = g < cut_at - 1e-6
+        g2, el2 = grid_joints(pattern, g1, a - p - j, b + p + j)
+        keep2 = g2 >= cut_at - 1e-6
+        g = np.concatenate((g[keep], g2[keep2]))
+        el = np.concatenate((el[keep], el2[keep2]))
     inside = (g - j / 2 > a + EPS) & (g + j / 2 < b - EPS)
     gi = g[inside]
     starts = np.concatenate(([a], gi + j / 2))

@@ -32,7 +32,7 @@ from kbts import bond as bondmod
 from kbts.errors import CatalogError, LayoutError
 from kbts.fill import fill_segment, repair
 from kbts.junctions import Junctions, Run, WallGeom, find_junctions
-from kbts.openings import LintelPlacement, OpeningSpan, blocked_courses, place_lintel
+from kbts.openings import LintelPlacement, OpeningSpan, blocked_courses, choose_lintel, place_lintel
 from motion.progress import check_cancel, report
 
 log = logging.getLogger(__name__)
@@ -196,6 +196,8 @@ class _RunCtx:
     end_courses: list[int]  # courses of the partner at each end (0: no partner)
     tee_courses: list = field(default_factory=list)  # courses of each T-junction's stem
     g0: float = 0.0
+    g1: float | None = None  # grid anchor of the far end when both ends are bonded [m]
+    cut_at: float = 0.0  # where the two grids meet [m]
     n_courses: int = 0
     courses: list = field(default_factory=list)  # per course: list of (a, b, fa, fb)
     fixed: list = field(default_factory=list)  # per course: fixed joint centres (sorted)
@@ -376,6 +378,19 @@ def _make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions) -> 
         ctx.tee_courses.append(_n_courses(plan.walls[rw.index], bricks[rw.index]))
     _adjust_joint(ctx, first.head_joint_tolerance)
     ctx.g0 = _anchor(ctx)
+    ends = run.ends
+    if ends[0].kind != "free" and ends[1].kind != "free":
+        # bonded at both ends: each end keeps its own grid (whole quoins, half-brick laps at
+        # the junction) and the two grids meet at one column, inside an opening if there is
+        # one (the sill and lintel courses take the cut), else mid-run
+        k = 1 if ends[1].through_odd else 2
+        ctx.g1 = run.length + ends[1].partner_thickness / 2 + ctx.j / 2 - ctx.pattern(k).phase
+        spans = _opening_spans(plan, ctx)
+        if spans:
+            widest = max(spans, key=lambda o: o.s1 - o.s0)
+            ctx.cut_at = (widest.s0 + widest.s1) / 2
+        else:
+            ctx.cut_at = run.length / 2
     return ctx
 
 
@@ -427,6 +442,10 @@ def _adjust_joint(ctx: _RunCtx, tol: float) -> None:
     pat = bondmod.course_pattern(ctx.bond, 1, ctx.l, ctx.w, ctx.j)
     if not pat.single or tol <= 0:
         return
+    if any(e.kind != "free" for e in ctx.run.ends) or ctx.run.tees:
+        # at junctions the courses' extents differ by the other wall's thickness: keep the
+        # nominal joint, on which a half-brick return gives the half-brick lap exactly
+        return
     ext = _course_extent(ctx, 1)
     if len(ext) != 1:
         return
@@ -472,7 +491,7 @@ def _plan_courses(plan, catalog, ctx: _RunCtx, warnings: list[str], options: Lay
             warnings.append(f"opening {op.id!r} of wall {wall.id!r} reaches the top of the wall: no lintel")
             continue
         try:
-            lt = catalog.lintel_for(op.s1 - op.s0, ctx.thickness, course_height=ctx.h)
+            lt = choose_lintel(catalog, op.s1 - op.s0, ctx.thickness, ctx.h, ctx.bed)
         except CatalogError as exc:
             raise LayoutError(exc.message, code="no_lintel", path=f"{path}.width") from None
         from kbts.openings import lintel_slots
@@ -554,7 +573,7 @@ def _fill_run(ctx: _RunCtx, options: LayoutOptions, warnings: list[str], plan) -
                     wid = _wall_at(plan, ctx, (a + b) / 2)
                     warnings.append(f"wall {wid!r} course {k}: {length * 1e3:.0f} mm gap too short for a brick, left open")
                 continue
-            st, en, el = fill_segment(a, b, pat, ctx.g0, ctx.j)
+            st, en, el = fill_segment(a, b, pat, ctx.g0, ctx.j, ctx.g1, ctx.cut_at)
             st, en, el, bad = repair(st, en, el, bounds, repair_el, forb, qq, ctx.j)
             for s in bad:
                 wid = _wall_at(plan, ctx, s)

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from kbts.catalog import LintelType
+from kbts.catalog import TOL_WIDTH, LintelType
 
 EPS = 1e-6  # 1 um [m]
 
@@ -69,6 +69,31 @@ def lintel_slots(lintel_height: float, h: float, bed: float) -> int:
     """Course slots a lintel ``lintel_height`` high fills (1 up to a brick height)."""
     c = h + bed
     return max(1, math.ceil((lintel_height - h) / c - EPS) + 1)
+
+
+TOL_SLOT = 3e-3  # 3 mm: a lintel this close to whole course slots fills them [m]
+
+
+def choose_lintel(catalog, span: float, width: float, h: float, bed: float) -> LintelType:
+    """The catalogue lintel for a clear ``span`` in a wall ``width`` thick with courses
+    ``h`` + ``bed`` high [m]: as :meth:`kbts.catalog.Catalog.lintel_for` (which raises the
+    error when none spans it), but preferring lintels whose height fills whole course slots
+    (n*(h + bed) - bed), so the course above rests on it, then the shortest."""
+    first = catalog.lintel_for(span, width, course_height=h)
+    c = h + bed
+
+    def fills(lt: LintelType) -> bool:
+        n = lintel_slots(lt.height, h, bed)
+        return abs(n * c - bed - lt.height) <= TOL_SLOT
+
+    if fills(first):
+        return first
+    cands = [lt for lt in catalog.lintels.values()
+             if abs(lt.width - width) <= TOL_WIDTH and lt.max_span >= span - 1e-9 and fills(lt)]
+    if not cands:
+        return first
+    return min(cands, key=lambda lt: (round(abs(lt.width - width) * 1e3), round(lt.length, 6),
+                                      lt.material != "concrete", lt.id))
 
 
 def place_lintel(op: OpeningSpan, lintel: LintelType, h: float, bed: float, lintel_id: str,

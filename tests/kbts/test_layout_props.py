@@ -1,0 +1,191 @@
+"""Property tests of the layout over random valid plans (hypothesis, seeded and bounded).
+
+Each random plan is laid out and checked with the independent rules of
+``test_layout_invariants``: no overlapping bricks (joints respected), nothing in an opening,
+every brick above course 1 resting on most of its bed, everything inside its wall's envelope,
+perpends of consecutive courses at least a quarter brick apart, no cut below the minimum.
+"""
+from __future__ import annotations
+
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, seed, settings
+from hypothesis import strategies as st
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from test_layout_invariants import check_all, lay  # noqa: E402
+
+SETTINGS = dict(max_examples=25, deadline=None, derandomize=True,
+                suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+MODULE_UK = 0.225 * 0.075  # one UK brick with its joints [m^2]
+
+BRICKS = {  # id: (length, width, height) [mm]
+    "uk-215x102.5x65": (215, 102.5, 65),
+    "de-nf-240x115x71": (240, 115, 71),
+    "us-modular-194x92x57": (193.7, 92.1, 57.2),
+    "block-440x215x100": (440, 100, 215),
+}
+
+
+def _plan(walls, brick="uk-215x102.5x65", bond="stretcher", thickness=None):
+    L, W, H = BRICKS[brick]
+    t = thickness if thickness is not None else (L if bond in ("english", "flemish", "header") else W)
+    return {"schema": "wallbuilder/plan@1", "name": "random", "units": "mm",
+            "defaults": {"brick": brick, "mortar": "m4", "bond": bond, "thickness": t,
+                         "bed_joint": 10, "head_joint": 10, "head_joint_tolerance": 2},
+            "walls": walls}
+
+
+@st.composite
+def openings(draw, length, height, prefix, margin=600.0):
+    """0-2 openings along a wall ``length`` mm long, ``margin`` mm from its ends and apart."""
+    out = []
+    pos = margin
+    for i in range(draw(st.integers(0, 2))):
+        width = draw(st.floats(400, 1400)).__round__(1)
+        gap = draw(st.floats(0, 1500)).__round__(1)
+        if pos + gap + width > length - margin:
+            break
+        off = pos + gap
+        door = draw(st.booleans())
+        sill = 0.0 if door else draw(st.floats(150, 900)).__round__(1)
+        head_max = height - 350
+        if head_max < sill + 300:
+            break
+        head = draw(st.floats(sill + 300, head_max)).__round__(1)
+        out.append({"id": f"{prefix}O{i}", "kind": "door" if door else "window", "offset": off, "width": width,
+                    "sill": sill, "head": head})
+        pos = off + width + 900
+    return out
+
+
+@st.composite
+def straight_walls(draw):
+    bond = draw(st.sampled_from(["stretcher", "english", "flemish", "header", "stack"]))
+    brick = draw(st.sampled_from(["uk-215x102.5x65", "de-nf-240x115x71", "us-modular-194x92x57"]
+                                 + (["block-440x215x100"] if bond in ("stretcher", "stack") else [])))
+    L, W, H = BRICKS[brick]
+    height = round(draw(st.floats(400, 2600)), 1)
+    if brick == "block-440x215x100":
+        height = max(height, 1300.0)
+    if bond in ("stretcher", "stack"):
+        # any length, any openings: head joints adjust or cuts fill in
+        length = round(draw(st.floats(1200, 7000)), 1)
+        ops = draw(openings(length, height, "W"))
+    else:
+        # quarter-lap bonds are rigid (a joint may move only ~2.5 mm and keep its quarter-brick
+        # lap), so they are checked on their module: n whole bricks (Flemish: n stretcher+header
+        # pairs) long, no openings
+        if brick == "us-modular-194x92x57":
+            brick = "uk-215x102.5x65"
+            L, W, H = BRICKS[brick]
+        n = draw(st.integers(3, 20))
+        length = n * (L + W + 20) - 10 if bond == "flemish" else n * (L + 10) - 10
+        ops = []
+    yaw = draw(st.sampled_from([0.0, 0.5, 1.0, 1.5])) * math.pi
+    x0, y0 = round(draw(st.floats(-2000, 2000)), 1), round(draw(st.floats(-2000, 2000)), 1)
+    end = [round(x0 + length * math.cos(yaw), 3), round(y0 + length * math.sin(yaw), 3)]
+    return _plan([{"id": "W", "start": [x0, y0], "end": end, "height": height, "openings": ops}], brick, bond)
+
+
+@st.composite
+def rooms(draw):
+    """Four stretcher-bond walls with bonded corners, of any (not only modular) size."""
+    brick = draw(st.sampled_from(["uk-215x102.5x65", "de-nf-240x115x71"]))
+    X = round(draw(st.floats(1400, 5000)), 1)
+    Y = round(draw(st.floats(1400, 5000)), 1)
+    H = round(draw(st.floats(500, 2600)), 1)
+    pts = [(0, 0), (X, 0), (X, Y), (0, Y)]
+    walls = []
+    for i in range(4):
+        a, b = pts[i], pts[(i + 1) % 4]
+        length = X if i % 2 == 0 else Y
+        ops = draw(openings(length, H, f"R{i}", margin=650.0)) if draw(st.booleans()) else []
+        walls.append({"id": f"R{i}", "start": list(a), "end": list(b), "height": H, "openings": ops})
+    return _plan(walls, brick)
+
+
+@st.composite
+def tees(draw):
+    """A straight wall with a stem (a T-junction) or two (a crossing), plus a corner."""
+    L = round(draw(st.floats(2500, 7000)), 1)
+    H = round(draw(st.floats(500, 2400)), 1)
+    s = round(draw(st.floats(800, L - 800)), 1)
+    stem = round(draw(st.floats(1000, 3000)), 1)
+    walls = [{"id": "A", "start": [0, 0], "end": [L, 0], "height": H},
+             {"id": "B", "start": [s, 0], "end": [s, stem], "height": H}]
+    kind = draw(st.sampled_from(["tee", "cross", "corner+tee", "split-tee"]))
+    if kind == "cross":
+        walls.append({"id": "C", "start": [s, 0], "end": [s, -stem], "height": H})
+    elif kind == "corner+tee":
+        walls.append({"id": "C", "start": [L, 0], "end": [L, stem], "height": H})
+    elif kind == "split-tee":  # the through wall drawn as two walls meeting at the T
+        walls[0] = {"id": "A", "start": [0, 0], "end": [s, 0], "height": H}
+        walls.append({"id": "A2", "start": [s, 0], "end": [L, 0], "height": H})
+    return _plan(walls)
+
+
+@settings(**SETTINGS)
+@given(straight_walls())
+def test_straight_walls_obey_the_rules(doc):
+    plan, layout = lay(doc)
+    check_all(plan, layout)
+
+
+@settings(**SETTINGS)
+@given(rooms())
+def test_rooms_with_bonded_corners_obey_the_rules(doc):
+    plan, layout = lay(doc)
+    check_all(plan, layout)
+
+
+@settings(**SETTINGS)
+@given(tees())
+def test_t_junctions_and_crossings_obey_the_rules(doc):
+    plan, layout = lay(doc)
+    check_all(plan, layout)
+
+
+@settings(max_examples=15, deadline=None, derandomize=True)
+@given(st.floats(6000, 20000), st.floats(1500, 3000), st.sampled_from([0.0, 0.3, 1.2]))
+def test_plain_wall_uses_59_3_bricks_per_square_metre(length, height, yaw):
+    """1 / (0.225 m x 0.075 m) = 59.26 bricks per m^2 of a plain 215x102.5x65 wall with 10 mm
+    joints. Counted as full-brick equivalents (a half counts 0.5: (l+j)/2 of length) over the
+    built area; the count of pieces may exceed it by the halves at even courses' ends."""
+    length, height = round(length, 1), round(height, 1)
+    end = [round(length * math.cos(yaw), 3), round(length * math.sin(yaw), 3)]
+    plan, layout = lay(_plan([{"id": "W", "start": [0, 0], "end": end, "height": height}]))
+    t = layout.bricks
+    area = (length / 1000) * layout.built_height["W"]
+    equivalents = np.sum(t.along + 0.010) / 0.225
+    per_m2 = equivalents / area
+    assert per_m2 == pytest.approx(1 / MODULE_UK, rel=0.01)  # edge effect: (L + j) / L < 0.2 %
+    assert 1 / MODULE_UK * 0.98 < len(t) / area < 1 / MODULE_UK * 1.04
+    # every course fills the wall end to end: pieces plus joints = the length
+    for k in np.unique(t.course):
+        sel = t.course == k
+        n = int(sel.sum())
+        gaps = np.sort(t.s0[sel])[1:] - np.sort(t.s1[sel])[:-1]
+        assert np.sum(t.along[sel]) + np.sum(gaps) == pytest.approx(length / 1000, abs=1e-6)
+        assert np.all(np.abs(gaps - 0.010) <= 0.002 + 1e-9)  # head joints within tolerance
+        assert n >= 1
+
+
+@seed(7)
+@settings(max_examples=10, deadline=None, derandomize=True)
+@given(st.integers(2, 40), st.floats(-0.002, 0.002))
+def test_head_joints_absorb_lengths_within_tolerance(n, dj):
+    """A length n*l + (n-1)*(j+dj) with |dj| <= tolerance gets no cuts: the joints adjust."""
+    dj = round(dj, 5)
+    length = round(n * 215 + (n - 1) * (10 + dj * 1000), 3)
+    plan, layout = lay(_plan([{"id": "W", "start": [0, 0], "end": [length, 0], "height": 600}]))
+    t = layout.bricks
+    assert not np.any(t.kind_name == "cut")
+    odd = t.course % 2 == 1
+    assert np.all(t.kind_name[odd] == "full")
+    assert np.sum(odd & (t.course == 1)) == n
+    assert np.sum(t.course == 2) == n + 1  # n - 1 full and two halves
