@@ -177,6 +177,7 @@ class MotionController:
         self._trace: _Trace | None = None
         self._bind_plant(plant)
         self.tick = self._build_tick()
+        self._sw_now = np.zeros((self.N, 2), dtype=bool)     # the switches read this tick
         # bumpless start: hold where the axes stand
         raw = self._read_enc()
         np.subtract(raw, self.offset, out=self.pos)
@@ -224,9 +225,7 @@ class MotionController:
 
     def read_switches(self, group: AxisGroup) -> np.ndarray:
         """(n, 2) bool limit switches of one group (homing)."""
-        if self._fast_path:
-            return self._read_sw()[group.sl]
-        return np.asarray(self.plant.read_limit_switches(group.name), dtype=bool)
+        return self._sw_now[group.sl]
 
     # ------------------------------------------------------------------ the servo tick
     def _refresh_active(self) -> None:
@@ -256,6 +255,8 @@ class MotionController:
             """One servo period (see :meth:`MotionController._build_tick`)."""
             pos_prev[...] = pos
             subtract(read_enc(), offset, out=pos)
+            sw = read_sw()                       # sampled with the encoders; homing reads it too
+            ctrl._sw_now = sw
             for adv in ctrl._active:
                 adv()
             subtract(qref, pos, out=e)
@@ -271,7 +272,6 @@ class MotionController:
             greater(ae, fe_eff, out=trip)
             if trip.tobytes() != no_trip:
                 ctrl._on_following_error()
-            sw = read_sw()
             if sw.tobytes() != no_sw or mon.any_latched:
                 ctrl._on_switches(sw)
             if ctrl._drives_off:

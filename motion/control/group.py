@@ -29,6 +29,7 @@ import numpy as np
 
 from motion.control.config import GroupSpec
 from motion.control.monitor import Fault
+from motion.control.servo import _clip
 
 if TYPE_CHECKING:  # pragma: no cover
     from motion.control.api import MotionController
@@ -65,7 +66,7 @@ class BufferedRef:
 class VelocityRef:
     """A reference integrated per tick: each axis' speed ramps to its target at ``acc``."""
 
-    __slots__ = ("q", "v", "v_target", "acc", "mode", "origin")
+    __slots__ = ("q", "v", "v_target", "acc", "mode", "origin", "dv", "lim", "nlim", "tmp")
 
     def __init__(self, q0: np.ndarray, acc: np.ndarray, mode: str) -> None:
         self.q = np.array(q0, dtype=float)
@@ -74,6 +75,10 @@ class VelocityRef:
         self.acc = np.array(acc, dtype=float)
         self.mode = mode
         self.origin = self.q.copy()
+        self.dv = np.zeros_like(self.q)      # work arrays: the per-tick update allocates nothing
+        self.lim = np.zeros_like(self.q)
+        self.nlim = np.zeros_like(self.q)
+        self.tmp = np.zeros_like(self.q)
 
 
 class AxisGroup:
@@ -178,15 +183,22 @@ class AxisGroup:
                 r.on_done()
 
     def _velocity_integrate(self, r: VelocityRef) -> None:
+        """Speed toward its target at +-acc, position by the trapezoidal rule (in place)."""
         dt = self.ctrl.period
-        dv = np.clip(r.v_target - r.v, -r.acc * dt, r.acc * dt)
-        v_old = r.v.copy()
-        r.v += dv
-        r.q += 0.5 * (v_old + r.v) * dt
+        dv, tmp = r.dv, r.tmp
+        np.subtract(r.v_target, r.v, out=dv)
+        np.multiply(r.acc, dt, out=r.lim)
+        np.negative(r.lim, out=r.nlim)
+        _clip(dv, r.nlim, r.lim, out=dv)
+        np.multiply(dv, 0.5, out=tmp)           # q += (v_old + v_new) / 2 * dt
+        np.add(tmp, r.v, out=tmp)
+        np.multiply(tmp, dt, out=tmp)
+        np.add(r.q, tmp, out=r.q)
+        np.add(r.v, dv, out=r.v)
         rv = self.ref_view
         rv[0] = r.q
         rv[1] = r.v
-        rv[2] = dv / dt
+        np.multiply(dv, 1.0 / dt, out=rv[2])
 
     def _jog_step(self) -> None:
         r = self.ref
@@ -319,8 +331,13 @@ class AxisGroup:
             ctrl.monitor.sw_homing[self.cols[i], side] = True
             search.append(i)
         r.origin = r.q.copy()
+        mask = np.zeros(self.n, dtype=bool)
+        mask[search] = True
+        travel = np.array([a.home_max_travel for a in self.spec.axes])
         self._home = {"search": search, "trip": {}, "dir": direction.copy(), "axes": list(axes),
-                      "fine": fine_speed, "speed": speeds}
+                      "fine": fine_speed, "speed": speeds, "mask": mask, "rows": np.arange(self.n),
+                      "side": np.where(direction < 0, 0, 1), "max_travel": travel,
+                      "finite_travel": bool(np.isfinite(travel[search]).any()) if search else False}
         self.activate(r, "home")
 
     def _home_step(self) -> None:
@@ -329,9 +346,12 @@ class AxisGroup:
         r = self.ref
         if h["search"]:
             sw = ctrl.read_switches(self)
-            for i in list(h["search"]):
-                side = 0 if h["dir"][i] < 0 else 1
-                if sw[i, side]:
+            hit = sw[h["rows"], h["side"]] & h["mask"]
+            far = h["finite_travel"] and bool(np.any((np.abs(r.q - r.origin) > h["max_travel"]) & h["mask"]))
+            for i in (list(h["search"]) if (hit.any() or far) else ()):
+                side = h["side"][i]
+                if hit[i]:
+                    h["mask"][i] = False
                     c = self.cols[i]
                     h["trip"][i] = 0.5 * float(ctrl.pos[c] + ctrl.pos_prev[c])
                     h["search"].remove(i)
@@ -345,7 +365,7 @@ class AxisGroup:
                     self.begin_stop(self.decel, STOPPED_FAULT)
                     return
         self._velocity_integrate(r)
-        if h["search"] or np.any(r.v):
+        if h["search"] or r.v.any():
             return
         # every switch found and at rest: set the zeros, then back off the switches
         target = self.ref_view[0].copy()

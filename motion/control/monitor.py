@@ -86,6 +86,8 @@ class Monitor:
         self.release_distance = (np.full(N, 1e-3) if release_distance is None
                                  else np.asarray(release_distance, dtype=float).copy())
         self.any_latched = False
+        self._ign = np.zeros((N, 2), dtype=bool)
+        self._act = np.zeros((N, 2), dtype=bool)
         self.estop_latched = False
         self.estop_category = 1
         self.faults: list[Fault] = []            # active (since the last reset)
@@ -123,5 +125,8 @@ class Monitor:
                 self.sw_latched[done] = False
                 self.sw_release[done] = 0
             self.any_latched = bool(self.sw_latched.any())
-        act = sw & ~(self.sw_homing | self.sw_latched)
+        ign = np.bitwise_or(self.sw_homing, self.sw_latched, out=self._ign)
+        act = np.greater(sw, ign, out=self._act)            # sw and not ignored
+        if act.tobytes() == self.no_switch:
+            return ()
         return np.argwhere(act)
