@@ -135,14 +135,16 @@ def parse_t(s: str) -> datetime:
 
 
 def wait_all(c, ids: list[str], timeout: float) -> dict[str, dict]:
+    """Poll until every job in ``ids`` is finished (or ``timeout``); returns the finished ones."""
     done: dict[str, dict] = {}
     deadline = time.monotonic() + timeout
     while len(done) < len(ids) and time.monotonic() < deadline:
-        page = c.get("/v1/jobs", params={"limit": 200}).json()["items"]
-        for j in page:
-            if j["id"] in ids and j["state"] in ("succeeded", "failed", "cancelled"):
-                done[j["id"]] = j
-        time.sleep(0.2)
+        for jid in [j for j in ids if j not in done]:
+            j = c.get(f"/v1/jobs/{jid}").json()
+            if j["state"] in ("succeeded", "failed", "cancelled"):
+                done[jid] = j
+        if len(done) < len(ids):
+            time.sleep(0.25)
     return done
 
 
@@ -229,11 +231,13 @@ def main() -> int:
             states: dict[str, int] = {}
             for j in done.values():
                 states[j["state"]] = states.get(j["state"], 0) + 1
-            lost = CONCURRENT_JOBS - len(done)
+            pending = [c.get(f"/v1/jobs/{j}") for j in ids if j not in done]
+            lost = sum(1 for r in pending if r.status_code == 404) + (CONCURRENT_JOBS - len(ids))
+            unfinished = len(pending) - sum(1 for r in pending if r.status_code == 404)
             print(f"{CONCURRENT_JOBS} concurrent room.json plan jobs: accepted {len(ids)} in {accepted:.2f} s, "
                   f"finished {len(done)} in {wall:.1f} s ({len(done) / wall:.1f} jobs/s), states {states}, "
-                  f"lost {lost}")
-            ok &= lost == 0 and len(ids) == CONCURRENT_JOBS and states.get("succeeded", 0) == CONCURRENT_JOBS
+                  f"unfinished at the {JOBS_TIMEOUT_S:.0f} s bound {unfinished}, lost {lost}")
+            ok &= lost == 0 and unfinished == 0 and states.get("succeeded", 0) == CONCURRENT_JOBS
     finally:
         svc.stop()
 

@@ -10,7 +10,6 @@ import csv
 import io
 import json
 import logging
-import math
 
 log = logging.getLogger(__name__)
 
@@ -37,34 +36,63 @@ def bricks_csv(bricks: list[dict]) -> bytes:
 def layout_png(bricks: list[dict], title: str) -> bytes:
     """Plan view of the placed bricks (site frame, metres), coloured by course."""
     import matplotlib
+    import numpy as np
 
     matplotlib.use("Agg")
+    from matplotlib.collections import PolyCollection
     from matplotlib.figure import Figure
-    from matplotlib.patches import Polygon
 
+    n = len(bricks)
+    num = lambda key, default: np.array([float(b.get(key, default) or default) for b in bricks])  # noqa: E731
+    x, y, yaw = num("x", 0.0), num("y", 0.0), num("yaw", 0.0)
+    half_l, half_w = num("length", 0.2) / 2, num("width", 0.1) / 2
+    course = np.array([int(b.get("course", 0) or 0) for b in bricks])
+    c, s = np.cos(yaw), np.sin(yaw)
+    corners = np.empty((n, 4, 2))
+    for k, (sx, sy) in enumerate(((-1, -1), (1, -1), (1, 1), (-1, 1))):
+        dx, dy = sx * half_l, sy * half_w
+        corners[:, k, 0] = x + c * dx - s * dy
+        corners[:, k, 1] = y + s * dx + c * dy
     fig = Figure(figsize=(7, 6), dpi=100)
     ax = fig.add_subplot(1, 1, 1)
-    courses = [int(b.get("course", 0) or 0) for b in bricks] or [0]
-    top = max(courses) or 1
-    cmap = matplotlib.colormaps["viridis"]
-    for b, course in zip(bricks, courses):
-        length = float(b.get("length", 0.2) or 0.2)
-        width = float(b.get("width", 0.1) or 0.1)
-        yaw = float(b.get("yaw", 0.0) or 0.0)
-        c, s = math.cos(yaw), math.sin(yaw)
-        x, y = float(b.get("x", 0.0)), float(b.get("y", 0.0))
-        pts = [(x + c * dx - s * dy, y + s * dx + c * dy)
-               for dx, dy in ((-length / 2, -width / 2), (length / 2, -width / 2),
-                              (length / 2, width / 2), (-length / 2, width / 2))]
-        ax.add_patch(Polygon(pts, closed=True, facecolor=cmap(course / top), edgecolor="k", linewidth=0.2))
+    coll = PolyCollection(corners, array=course, cmap="viridis", edgecolors="k", linewidths=0.2)
+    ax.add_collection(coll)
     ax.autoscale_view()
     ax.set_aspect("equal")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
-    ax.set_title(f"{title}: {len(bricks)} bricks (colour: course)")
+    fig.colorbar(coll, ax=ax, label="course")
+    ax.set_title(f"{title}: {n} bricks, plan view")
     buf = io.BytesIO()
     fig.savefig(buf, format="png")
     return buf.getvalue()
+
+
+def report(result: dict) -> dict:
+    """A short report of the job's output: counts, quantities, heights, warnings, and the
+    simulation's figures (the full documents are the job's result)."""
+    plan_doc = result.get("plan") or {}
+    bricks = _bricks(plan_doc)
+    by_kind: dict[str, int] = {}
+    by_wall: dict[str, int] = {}
+    for b in bricks:
+        by_kind[str(b.get("kind"))] = by_kind.get(str(b.get("kind")), 0) + 1
+        by_wall[str(b.get("wall"))] = by_wall.get(str(b.get("wall")), 0) + 1
+    out = {
+        "kind": result.get("kind"),
+        "plan_schema": plan_doc.get("schema"),
+        "bricks": len(bricks),
+        "bricks_by_kind": by_kind,
+        "bricks_by_wall": by_wall,
+        "lintels": len(plan_doc.get("lintels") or []),
+        "quantities": plan_doc.get("quantities"),
+        "built_height": plan_doc.get("built_height"),
+        "warnings": plan_doc.get("warnings", []),
+    }
+    sim_doc = result.get("simulation")
+    if isinstance(sim_doc, dict):
+        out["simulation"] = {k: v for k, v in sim_doc.items() if k not in ("bricks", "trace")}
+    return out
 
 
 def placement_errors_csv(sim_doc: dict) -> bytes:
@@ -90,14 +118,14 @@ def elevation_png(layout) -> bytes | None:
 
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "elevation.png"
-        fig = plot_elevations(layout, path)
+        fig = plot_elevations(layout, path, label=False, dpi=100)  # seq labels cost ~0.5 s a wall
         plt.close(fig)
         return path.read_bytes()
 
 
 def build(result: dict, layout=None) -> list[tuple[str, str, bytes]]:
     files: list[tuple[str, str, bytes]] = [
-        ("report.json", "application/json", json.dumps(result, indent=1, sort_keys=True).encode())
+        ("report.json", "application/json", json.dumps(report(result), indent=1, sort_keys=True).encode())
     ]
     plan_doc = result.get("plan") or {}
     bricks = _bricks(plan_doc)
