@@ -49,7 +49,7 @@ import ifcopenshell.guid
 import ifcopenshell.util.element
 import numpy as np
 import shapely
-from shapely.geometry import LineString, Polygon
+from shapely.geometry import Polygon
 from shapely.ops import unary_union
 
 HERE = Path(__file__).resolve().parent

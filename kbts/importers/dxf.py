@@ -68,7 +68,6 @@ OPENING_PREFIXES = (("DOOR", "door"), ("WINDOW", "window"), ("OPENING", "opening
 #: $INSUNITS code -> metres per drawing unit
 INSUNITS = {1: 0.0254, 2: 0.3048, 4: 0.001, 5: 0.01, 6: 1.0, 14: 0.1}
 UNIT_NAMES = {"mm": 0.001, "cm": 0.01, "dm": 0.1, "m": 1.0, "in": 0.0254, "ft": 0.3048}
-LENGTH_KEYS = ("thickness", "height", "base_z")
 JOINT_KEYS = ("bed_joint", "head_joint", "head_joint_tolerance")  # XDATA lengths, drawing units
 MAX_FACE_SEGMENTS = 50_000  # the face pairing is O(n log n) + O(pairs); beyond this: an error
 
