@@ -197,6 +197,16 @@ def test_wall_without_axis_uses_its_body(tmp_path):
     assert_same_walls(got.model_copy(update={"walls": [w.model_copy(update={"brick": "uk-215x102.5x65"})
                                                         for w in got.walls]}), want)
     assert sum("no material" in x for x in warnings) == 2
+    # and without quantities: thickness and height from the body itself
+    for rel in m.by_type("IfcRelDefinesByProperties"):
+        if rel.RelatingPropertyDefinition.is_a("IfcElementQuantity"):
+            m.remove(rel)
+    doc2, _ = _reimport(m)
+    for a, b in zip(doc["walls"], doc2["walls"]):
+        for f in ("start", "end"):
+            assert np.allclose(a[f], b[f], atol=TOL_POSITION)
+        for f in ("thickness", "height", "base_z"):
+            assert abs(a[f] - b[f]) <= TOL_POSITION, f
 
 
 def test_axis_on_a_face_is_moved_to_the_centre_by_the_layer_usage(tmp_path):
