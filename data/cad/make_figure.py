@@ -23,6 +23,7 @@ from kbts.importers.dxf import read_dxf_file  # noqa: E402
 
 HERE = Path(__file__).resolve().parent
 OUT = HERE.parents[1] / "docs" / "cad-dxf-convention.png"
+OUT_HOUSE = HERE.parents[1] / "docs" / "cad-house-faces.png"
 
 
 def _walls_and_openings(ax, plan: dict, colour: str, label: str) -> None:
@@ -95,6 +96,49 @@ def faces_panel(ax) -> None:
     ax.set_title("face-line form (angled-faces.dxf)", fontsize=9)
 
 
+def house_figure() -> None:
+    """house-faces.dxf (closed outline polylines) and the walls read from it: L corners,
+    T-junctions (stems carried to the centre line), a crossing (C1/C3 split by their labels)."""
+    src = HERE / "house-faces.dxf"
+    doc = ezdxf.readfile(src)
+    s = 0.001
+    fig, ax = plt.subplots(figsize=(10, 7.5))
+    first = True
+    for e in doc.modelspace():
+        if e.dxftype() == "LWPOLYLINE":
+            pts = np.array([p[:2] for p in e.get_points("xy")] + [e.get_points("xy")[0][:2]]) * s
+            ax.plot(*pts.T, color="k", lw=0.8, label="closed LWPOLYLINE outlines on WALLS" if first else None)
+            first = False
+        elif e.dxftype() == "TEXT":
+            _, p, _ = e.get_placement()
+            ax.text(p.x * s, p.y * s, e.dxf.text, rotation=e.dxf.rotation, fontsize=7, ha="center",
+                    va="center", color="tab:purple", rotation_mode="anchor",
+                    bbox={"fc": "white", "ec": "tab:purple", "lw": 0.5, "pad": 0.8})
+        elif e.dxftype() == "INSERT":
+            p = np.array(e.dxf.insert)[:2] * s
+            ax.plot(*p, "s", color="tab:green", ms=4)
+    plan, warnings = read_dxf_file(src)
+    for i, w in enumerate(plan["walls"]):
+        a, b = np.array(w["start"]), np.array(w["end"])
+        ax.plot(*zip(a, b), ls="--", color="tab:blue", lw=1.0, label="derived centre lines" if i == 0 else None)
+        ax.plot(*a, "o", color="tab:blue", ms=3)
+        u = (b - a) / np.linalg.norm(b - a)
+        for o in w["openings"]:
+            p0, p1 = a + u * o["offset"], a + u * (o["offset"] + o["width"])
+            ax.plot(*zip(p0, p1), color="tab:red", lw=4, alpha=0.5, solid_capstyle="butt",
+                    label="openings (gap in both faces)" if i == 0 and o is w["openings"][0] else None)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.08), ncol=3, fontsize=8)
+    ax.set_title(f"house-faces.dxf read back: {len(plan['walls'])} walls, "
+                 f"{sum(len(w['openings']) for w in plan['walls'])} openings, {len(warnings)} warnings", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(OUT_HOUSE, dpi=120)
+    print(f"wrote {OUT_HOUSE}")
+
+
 def main() -> None:
     fig, axes = plt.subplots(1, 2, figsize=(11, 5.2))
     centre_panel(axes[0])
@@ -112,6 +156,7 @@ def main() -> None:
     OUT.parent.mkdir(exist_ok=True)
     fig.savefig(OUT, dpi=130)
     print(f"wrote {OUT}")
+    house_figure()
 
 
 if __name__ == "__main__":
