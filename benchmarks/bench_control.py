@@ -101,6 +101,11 @@ def bench_tick() -> dict[str, float]:
     mc.start("arm", "vehicle", "leveling")
     out["null plant, 3 groups moving"] = _per_tick(mc, 2500)
     assert all(mc.group(g).state == "moving" for g in ("arm", "vehicle", "leveling"))
+    mc = MotionController(spec, NullPlant(spec, _q0(spec)))
+    for g in ("arm", "vehicle", "leveling"):
+        mc.configure_group(g, fe_limit=1e9)
+    mc.home("arm")                                   # the null plant's switches never trip
+    out["null plant, arm homing (search)"] = _per_tick(mc, 2000)
     plant = SimplePlant.for_spec(spec, inertia=5.0, friction=2.0, q0={"arm": ARM_HOME, "leveling": 0.06})
     mc = MotionController(spec, plant)
     out["SimplePlant (4 substeps), holding"] = _per_tick(mc, 5000)
