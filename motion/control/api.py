@@ -27,14 +27,19 @@ Commands (all raise :mod:`motion.control.errors` subclasses when refused, never 
   :class:`~motion.control.config.ControlSpec`, a ``motion.robot.Robot`` or the raw robot dict.
 - ``configure_group(group, **axis_fields)``: override per-axis fields (``kp=[...]``,
   ``fe_limit=...``, ``soft_min``...; scalar or one per axis); only while the group is idle.
-- ``load_move(group, target, profile="scurve"|"trapezoid", v_max=, a_max=, j_max=, duration=)``
-- ``load_trajectory(group, traj | MoveRequest, *, t=, q=, qd=, qdd=, check_limits=True)``
-- ``load_contour(group, points, times=None, v_max=, a_max=)``; ``load_gear_move(group, target, ...)``
-- ``load_breakpoint(group, axes=None, speed=, direction=)`` / ``home(group, axes=None)``
+- ``load_move(group, target, profile="scurve"|"trapezoid", v_max=, a_max=, j_max=, duration=,
+  sync="phase"|"time") -> duration [s]``: from the current reference, limits capped at the axes'.
+- ``load_trajectory(group, traj | MoveRequest, *, t=, q=, qd=, qdd=, check_limits=True,
+  start_tolerance=None) -> duration``: must start at the current reference.
+- ``load_contour(group, points, times=None, v_max=, a_max=) -> duration``;
+  ``load_gear_move(group, target, profile="trapezoid", v_max=, a_max=, j_max=) -> duration``.
+- ``load_breakpoint(group, axes=None, speed=, direction=, fine_speed=)`` / ``home(group, axes=None)``
 - ``jog(group, velocity)``: velocity mode, brakes to stop at the soft limits; end it with stop().
 - ``start(*groups)``: start every named group's loaded motion in the same tick.
-- ``wait(*groups, timeout=None) -> WaitResult``; ``run(seconds)``; ``tick()``.
-- ``status(group) -> GroupStatus``; ``positions(group)``; ``faults``; ``fault_log``; ``time``.
+- ``wait(*groups, timeout=None, cancel=None) -> WaitResult``; ``run(seconds)``; ``tick()``.
+- ``status(group) -> GroupStatus``; ``positions(group)``, ``reference(group)`` (n,);
+  ``faults`` (active), ``fault_log`` (all); ``time`` [s]; ``estop_latched``; ``group(name).busy``.
+- Loads need the group ``idle`` (and no latched estop); a new load replaces a loaded one.
 - ``stop(*groups)``: controlled stop along the path at the groups' decel; back to idle.
 - ``estop(category=1)``; ``reset(*groups)`` (clears faults; with no groups also the estop latch).
 - ``enable_trace(decimate=1, capacity=...)`` / ``trace(group)``: recorded t, q, qd, q_ref, qd_ref, e, u.
