@@ -178,6 +178,7 @@ class MotionController:
             self.groups[g.name] = AxisGroup(g, slice(i, i + g.n), self)
             i += g.n
         self._drives_off = False
+        self._dead_cols: np.ndarray | None = None
         self._ticks = 0
         self._trace: _Trace | None = None
         self._bind_plant(plant)
@@ -250,10 +251,10 @@ class MotionController:
         X, G, T, u = sv.X, sv.G, sv._T, sv.u
         e, de, ii, qref = sv._xe, sv._xde, sv._xi, sv._xq
         e_prev, i_lo, i_hi, u_lo, u_hi = sv._e_prev, sv._i_lo, sv._i_hi, sv._u_lo, sv.u_max
-        ae, max_ae, fe_eff, trip, no_trip, no_sw = (mon.abs_e, mon.max_abs_e, mon.fe_eff, mon.trip,
-                                                   mon.no_trip, mon.no_switch)
-        subtract, add, multiply, absolute, maximum, greater = (np.subtract, np.add, np.multiply, np.absolute,
-                                                               np.maximum, np.greater)
+        ae, max_ae, fe_eff, within, all_within, no_sw = (mon.abs_e, mon.max_abs_e, mon.fe_eff, mon.within,
+                                                         mon.all_within, mon.no_switch)
+        subtract, add, multiply, absolute, maximum, less_equal = (np.subtract, np.add, np.multiply, np.absolute,
+                                                                  np.maximum, np.less_equal)
         ctrl = self
 
         def tick() -> None:
@@ -274,13 +275,15 @@ class MotionController:
             _clip(u, u_lo, u_hi, out=u)
             absolute(e, out=ae)
             maximum(max_ae, ae, out=max_ae)
-            greater(ae, fe_eff, out=trip)
-            if trip.tobytes() != no_trip:
+            less_equal(ae, fe_eff, out=within)
+            if within.tobytes() != all_within:
                 ctrl._on_following_error()
             if sw.tobytes() != no_sw or mon.any_latched:
                 ctrl._on_switches(sw)
             if ctrl._drives_off:
                 u[...] = 0.0
+            elif ctrl._dead_cols is not None:     # axes with no valid position: no drive command
+                u[ctrl._dead_cols] = 0.0
             write(u)
             if ctrl._trace is not None:
                 ctrl._record(ctrl._trace, u)
@@ -325,6 +328,10 @@ class MotionController:
                               f"{g.name}.{ax.name}: following error {self.servo.X[E, col]:.6g} exceeds "
                               f"{mon.fe_limit[col]:.6g}"))
             mon.fe_eff[col] = math.inf          # suspended on this axis until reset
+            if not np.isfinite(self.pos[col]):   # no position: cut this axis' drive (category 0)
+                dead = {int(col)} | (set() if self._dead_cols is None else set(self._dead_cols.tolist()))
+                self._dead_cols = np.array(sorted(dead), dtype=int)
+                self.servo.X[2, col] = 0.0
             if g.state in (IDLE, MOVING, HOMING):
                 g.begin_stop(g.decel, ESTOP if mon.estop_latched else STOPPED_FAULT)
             elif g.state == STOPPING and g._next_state == IDLE:
@@ -672,6 +679,9 @@ class MotionController:
             mon.estop_latched = False
             mon.estop_category = 1
             self._drives_off = False
+        if self._dead_cols is not None:          # re-enable axes whose encoders read again
+            ok = np.isfinite(self.pos[self._dead_cols])
+            self._dead_cols = None if ok.all() else self._dead_cols[~ok]
         for g in gs:
             if g.state in (STOPPED_FAULT, ESTOP) or not groups:
                 if g.busy:

@@ -73,8 +73,9 @@ class Monitor:
         self.fe_eff = self.fe_limit.copy()       # inf where monitoring is suspended
         N = self.fe_limit.size
         self.abs_e = np.zeros(N)
-        self.trip = np.zeros(N, dtype=bool)      # |e| > fe_eff
-        self.no_trip = self.trip.tobytes()       # bytes comparison is the cheapest any() (~50 ns)
+        # within = |e| <= fe_eff (False for NaN too: a plant that returns NaN trips the monitor)
+        self.within = np.ones(N, dtype=bool)
+        self.all_within = self.within.tobytes()  # bytes comparison is the cheapest all() (~50 ns)
         self.max_abs_e = np.zeros(N)             # since each group's last start
         self.no_switch = np.zeros((N, 2), dtype=bool).tobytes()
         self.sw_homing = np.zeros((N, 2), dtype=bool)   # switches a breakpoint move is looking for
@@ -100,7 +101,7 @@ class Monitor:
 
     def following_trips(self) -> np.ndarray:
         """Indices of axes whose |e| exceeds their effective limit (call after the tick's check)."""
-        return np.flatnonzero(self.abs_e > self.fe_eff)
+        return np.flatnonzero(~(self.abs_e <= self.fe_eff))
 
     def latch_switch(self, col: int, side: int, pos: float) -> None:
         """Ignore this switch until released: inactive for ``release_ticks`` ticks *and* the axis

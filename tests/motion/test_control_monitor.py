@@ -207,3 +207,15 @@ def test_wait_timeout_and_cancel(robot):
     res = mc.wait("leveling", timeout=5)
     assert res.ok and mc.status("leveling").state == "idle"
     assert np.all(np.abs(mc.status("leveling").reference_velocity) == 0.0)
+
+
+def test_nan_encoder_reading_trips_the_monitor(robot):
+    spec, plant, mc = setup(robot)
+    mc.run(0.05)
+    plant.enc_off[2] = np.nan                # a broken encoder / a simulation gone bad
+    mc.tick()
+    f = [x for x in mc.faults if x.code == "following_error"]
+    assert f and f[0].axis == "d3"
+    mc.run(0.5)
+    assert mc.status("arm").command[2] == 0.0 and np.all(np.isfinite(mc.status("arm").command))
+    assert mc.status("arm").state == "stopped_fault"
