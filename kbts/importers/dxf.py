@@ -64,7 +64,10 @@ log = logging.getLogger(__name__)
 APPID = "WALLBUILDER"
 TOL_LEN = 1e-4  # [m] coincidence of points/lines in a drawing (0.1 mm)
 TOL_ANGLE = 1e-5  # [rad] parallelism
-OPENING_PREFIXES = (("DOOR", "door"), ("WINDOW", "window"), ("OPENING", "opening"))
+#: block-name prefixes (upper case) of opening inserts -> kind (English and German names)
+OPENING_PREFIXES = (("DOOR", "door"), ("TUER", "door"), ("TÜR", "door"), ("WINDOW", "window"),
+                    ("WIN", "window"), ("FENSTER", "window"), ("OPENING", "opening"))
+INSERT_TOL = 0.05  # [m] face form: how far outside its gap a door/window insert may sit
 #: $INSUNITS code -> metres per drawing unit
 INSUNITS = {1: 0.0254, 2: 0.3048, 4: 0.001, 5: 0.01, 6: 1.0, 14: 0.1}
 UNIT_NAMES = {"mm": 0.001, "cm": 0.01, "dm": 0.1, "m": 1.0, "in": 0.0254, "ft": 0.3048}
@@ -238,6 +241,7 @@ def _collect(doc, opts: ImportOptions, warnings: list[str]) -> _Drawing:
     msp = doc.modelspace()
     n = 0
     layers_seen: set[str] = set()
+    ignored: dict[str, int] = {}
     on_layer = 0
     for e in msp:
         n += 1
@@ -270,12 +274,15 @@ def _collect(doc, opts: ImportOptions, warnings: list[str]) -> _Drawing:
                 warnings.append(f"{etype} {e.dxf.handle} on layer {elayer}: curved walls are "
                                 "not supported; skipped")
             else:
-                warnings.append(f"{etype} {e.dxf.handle} on layer {elayer}: not a wall entity; ignored")
+                ignored[etype] = ignored.get(etype, 0) + 1
         except CadImportError:
             raise
         except Exception as exc:  # noqa: BLE001 - one damaged entity must not sink the drawing
             handle = getattr(getattr(e, "dxf", None), "handle", "?")
             warnings.append(f"entity {handle}: cannot be read ({type(exc).__name__}); skipped")
+    if ignored:
+        warnings.append(f"entities on layer {opts.wall_layer} that are not walls were ignored: "
+                        + ", ".join(f"{n} {t}" for t, n in sorted(ignored.items())))
     if on_layer == 0:
         try:
             declared = {str(x.dxf.name) for x in doc.layers}
@@ -893,8 +900,8 @@ class _FaceForm:
         ga, gb = _gaps(la, ea), _gaps(lb, eb)
         out = []
         for lo, hi in _intersect(ga, gb):
-            if any(lo - TOL_LEN <= float(ins.p @ w.d) <= hi + TOL_LEN and
-                   abs(float(ins.p @ w.n) - w.c) <= w.thickness / 2 + TOL_LEN
+            if any(lo - INSERT_TOL <= float(ins.p @ w.d) <= hi + INSERT_TOL and
+                   abs(float(ins.p @ w.n) - w.c) <= w.thickness / 2 + INSERT_TOL
                    for ins in self.d.inserts) or self.junction_at(fw, w, lo, hi):
                 continue
             a = next(g for g in ga if g[0] - TOL_LEN <= lo and hi <= g[1] + TOL_LEN)
@@ -982,12 +989,18 @@ class _FaceForm:
         return out
 
     def insert_in(self, w: _FWall, lo: float, hi: float) -> _Insert | None:
+        """The nearest unused opening insert in the gap [lo, hi] (drawn blocks often sit on a
+        jamb or a face: ``INSERT_TOL`` either way)."""
+        best, best_d = None, math.inf
         for ins in self.d.inserts:
             if ins.used:
                 continue
             t = float(ins.p @ w.d)
             lat = float(ins.p @ w.n) - w.c
-            if lo - TOL_LEN <= t <= hi + TOL_LEN and abs(lat) <= w.thickness / 2 + TOL_LEN:
-                ins.used = True
-                return ins
-        return None
+            if lo - INSERT_TOL <= t <= hi + INSERT_TOL and abs(lat) <= w.thickness / 2 + INSERT_TOL:
+                dist = abs(t - (lo + hi) / 2) + abs(lat)
+                if dist < best_d:
+                    best, best_d = ins, dist
+        if best is not None:
+            best.used = True
+        return best

@@ -298,3 +298,23 @@ def test_one_polyline_for_several_walls_and_mtext_labels():
     msp.add_mtext("Garden", dxfattribs={"layer": "WALLS", "insert": (1.5, 0.0), "rotation": 180.0})
     plan, warnings = _read(doc)
     assert plan["walls"][0]["id"] == "Garden" and plan["walls"][0]["start"] == [3.0, 0.0]
+
+
+def test_real_drawing_habits_hatches_and_jamb_inserts():
+    """Hatched walls, a door block inserted on its jamb at the face, a window block named WIN-..."""
+    doc = _doc()
+    for name in ("WIN-1200",):
+        doc.blocks.new(name)
+    msp = doc.modelspace()
+    _faces(msp, (0, 0), (5, 0), 0.2, gaps=[(1.0, 1.9), (3.0, 4.2)])
+    hatch = msp.add_hatch(dxfattribs={"layer": "WALLS"})
+    hatch.paths.add_polyline_path([(0, -0.1), (5, -0.1), (5, 0.1), (0, 0.1)])
+    msp.add_blockref("DOOR", (1.0, -0.1))  # on the hinge jamb, at the face, no attributes
+    msp.add_blockref("WIN-1200", (3.6, 0.0))
+    plan, warnings = _read(doc)
+    (w,) = plan["walls"]
+    assert [(o["kind"], o["offset"], o["width"], o["sill"], o["head"]) for o in w["openings"]] == \
+        [("door", pytest.approx(1.0), pytest.approx(0.9), 0.0, 2.1),
+         ("window", pytest.approx(3.0), pytest.approx(1.2), 0.9, 2.1)]
+    assert any("1 HATCH" in x for x in warnings)
+    assert not any("without a DOOR/WINDOW block" in x for x in warnings)
