@@ -74,7 +74,7 @@ log = logging.getLogger(__name__)
 # ----------------------------------------------------------------- modelling constants
 MODEL_TIMESTEP = 1e-3  # [s] default; the plant uses the description's servo period
 MODEL_EQ_SOLREF = (0.002, 1.0)  # closed-chain equalities: time constant 2 dt [s], damping ratio
-MODEL_EQ_SOLIMP = (0.99, 0.999, 0.001, 0.5, 2.0)
+MODEL_EQ_SOLIMP = (0.9999, 0.9999, 0.001, 0.5, 2.0)  # stiff: the light link DC carries ~600 N m
 MODEL_LOCK_SOLREF = (0.002, 1.0)  # base locks while parked
 MODEL_WARP_MASS_FRACTION = 0.25  # warp mode of the 4-jack support: modal mass / platform mass
 MODEL_WARP_FREQ = 20.0  # [Hz] warp mode (chassis torsion on the jacks) natural frequency
@@ -216,6 +216,16 @@ class SimModel:
                                            lev.speed, lev.a_max, lev.j_max, lev.encoder, lev.drive,
                                            lev.stroke_nominal))
         return out
+
+    def reflected_inertia(self, axis_spec) -> float:
+        """The motor rotor's inertia seen at the axis [kg m^2 | kg]: the description's
+        ``drives.<preset>.rotor_inertia`` times gear_ratio^2 (revolute) or (2 pi / lead)^2
+        (ball screw). Modelled as the joint's (or tendon's) armature."""
+        raw = (self.robot.raw.get("drives") or {}).get(axis_spec.drive) or {}
+        jm = float(raw.get("rotor_inertia", 0.0))
+        enc = axis_spec.encoder
+        ratio = 2.0 * math.pi / enc.lead if enc.lead is not None else float(enc.gear_ratio or 1.0)
+        return jm * ratio * ratio
 
     # ------------------------------------------------------------ building
     def _build_spec(self) -> mujoco.MjSpec:
@@ -381,6 +391,14 @@ class SimModel:
         for j in BASE_JOINTS:
             e = s.add_equality(name=f"lock_{j}", type=mujoco.mjtEq.mjEQ_JOINT, name1=j)
             e.solref = list(MODEL_LOCK_SOLREF)
+        # --- motor rotors reflected through the gears / screws (armature)
+        for ax in self.axis_specs():
+            arm_j = self.reflected_inertia(ax)
+            if ax.name == "theta4" or ax.name.startswith("lev_"):
+                s.tendon(ax.name).armature = arm_j
+            else:
+                jnt = s.joint(ax.name)
+                jnt.armature = jnt.armature + arm_j
         # --- base velocity actuators (traction from the wheels, see sim.plant)
         for j in BASE_JOINTS:
             kv = MODEL_BASE_KV_PER_KG * (m_total if j != "base_yaw" else float(sum(pf.inertia)) / 2)

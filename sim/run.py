@@ -57,6 +57,7 @@ SCHEMA = "wallbuilder/simulation@1"
 TRACE_SCHEMA = "wallbuilder/trace@1"
 TRACE_RATE = 25.0  # [Hz] of simulated time
 FAULT_KINDS = ("jam", "lost_reflector", "estop")
+LOCALISE_TIME = 1.0  # [s] standing still for the auto-locating procedure (every laser sweep used)
 
 
 # ----------------------------------------------------------------------------- options
@@ -303,8 +304,9 @@ class _Recorder:
 
 # ----------------------------------------------------------------------------- the executor
 class _Executor:
-    def __init__(self, plan, catalog, robot, options: SimOptions, progress, cancel) -> None:
+    def __init__(self, plan, catalog, robot, options: SimOptions, progress, cancel, frame_hook=None) -> None:
         self.plan, self.catalog, self.robot, self.opt = plan, catalog, robot, options
+        self.frame_hook = frame_hook
         self.progress, self.cancel = progress, cancel
         self.arm: Arm = robot.arm
         self.warnings: list[str] = []
@@ -318,6 +320,7 @@ class _Executor:
         self.frames: list = []
         self.stopped = False
         self.brick_counter = 0
+        self.loc_errors: list[float] = []
 
     # ------------------------------------------------------------ set-up
     def prepare(self) -> None:
@@ -536,19 +539,8 @@ class _Executor:
         tilt = self.opt.floor_tilt
         self.plant.set_floor(*self.rng.uniform(-tilt, tilt, 2))
         self.mc.run(0.2)  # settle after the floor change
-        meas = self.plant.read_laser()
-        scan = LaserScan(np.asarray(self.plant.laser.last_ids, int), meas[:, 0], meas[:, 1])
-        lz = self.robot.sensors.laser
-        try:
-            est = localize(scan, self.scene.reflectors, lz.mount,
-                           range_std=self.plant.laser.range_noise or lz.range_noise_std,
-                           bearing_std=self.plant.laser.bearing_noise or lz.bearing_noise_std,
-                           initial=self.belief)
-        except LocalizationError as exc:
-            self._fault("localisation_refused", f"station {sid}: {exc.message}", sid, code=exc.code)
+        if not self._localise(sid):
             return None
-        self.belief = np.asarray(est.pose, dtype=float).copy()
-        self.loc_err = float(np.hypot(*(est.pose[:2] - self.plant.d.qpos[self.sim.base_qpos][:2])))
         geom = LevelingGeometry.from_spec(self.robot.leveling)
         for _ in range(2):
             incl = self.plant.read_inclinometers()
@@ -563,6 +555,9 @@ class _Executor:
                 self._fault("levelling", f"station {sid}: levelling move stopped", sid,
                             control=self._controller_faults())
                 return None
+        # again, level: a tilted platform moves the scanner ~1 mm per mrad (mount height 1 m)
+        if not self._localise(sid):
+            return None
         strokes = self.mc.positions("leveling")
         incl = self.plant.read_inclinometers()
         x, y, yaw = self.belief
@@ -573,6 +568,39 @@ class _Executor:
         Ry = np.array([[math.cos(-incl[0]), 0, math.sin(-incl[0])], [0, 1, 0], [-math.sin(-incl[0]), 0, math.cos(-incl[0])]])
         T[:3, :3] = T[:3, :3] @ Rx @ Ry
         return T @ self.robot.platform.arm_base_matrix
+
+    def _localise(self, sid: str) -> bool:
+        """The auto-locating procedure: every laser sweep of LOCALISE_TIME [s] standing still,
+        stacked into one least-squares fit (:func:`motion.localization.localize`)."""
+        from motion.localization import LaserScan, LocalizationError, localize
+
+        lz = self.robot.sensors.laser
+        n_scans = max(1, int(round(LOCALISE_TIME * lz.scan_rate)))
+        ids, rng_, brg = [], [], []
+        for k in range(n_scans):
+            if k:
+                self.mc.run(1.0 / lz.scan_rate)
+            meas = self.plant.read_laser()
+            ids.append(np.asarray(self.plant.laser.last_ids, int))
+            rng_.append(meas[:, 0])
+            brg.append(meas[:, 1])
+        scan = LaserScan(np.concatenate(ids), np.concatenate(rng_), np.concatenate(brg))
+        try:
+            seen = len(set(scan.indices.tolist()))
+            if seen < 3:  # the same reflector seen n times is one reflector
+                raise LocalizationError(f"only {seen} reflector(s) visible (need 3 or more to locate "
+                                        "the platform)", code="too_few_reflectors")
+            est = localize(scan, self.scene.reflectors, lz.mount,
+                           range_std=self.plant.laser.range_noise or lz.range_noise_std,
+                           bearing_std=self.plant.laser.bearing_noise or lz.bearing_noise_std,
+                           initial=self.belief)
+        except LocalizationError as exc:
+            self._fault("localisation_refused", f"station {sid}: {exc.message}", sid, code=exc.code)
+            return False
+        self.belief = np.asarray(est.pose, dtype=float).copy()
+        true = self.plant.d.qpos[self.sim.base_qpos]
+        self.loc_errors.append(float(np.hypot(*(est.pose[:2] - true[:2]))) * 1e3)
+        return True
 
     def brick(self, station: dict, bid: str, T_base: np.ndarray) -> None:
         """One brick: cycle, grasp, mortar, place, release, measure."""
@@ -663,6 +691,7 @@ class _Executor:
                     mc.stop("arm")
                     self._wait("arm", 30.0)
                     return
+                rec["grip_offset_mm"] = round(float(np.linalg.norm(tool - slot_pose[:3])) * 1e3, 4)
                 self.sim.grasp(slot_pose, size, bt.mass)
                 self.sim.take_from_pallet(pi, slot)
                 self.rec.hand = bid
@@ -716,8 +745,12 @@ class _Executor:
         self.path_err.append(worst_path * 1e3)
         rec["path_error_mm"] = round(worst_path * 1e3, 4)
         self.cycle_times.append(cyc.duration)
-        if self.opt.render_every and self.brick_counter % self.opt.render_every == 0:
-            self.frames.append(self.plant.time)
+        if self.frame_hook is not None and self.opt.render_every and self.brick_counter % self.opt.render_every == 0:
+            try:
+                self.frames.append(self.frame_hook(self.sim, bid))
+            except Exception as exc:  # rendering must never break the run
+                self.warnings.append(f"rendering stopped: {exc}")
+                self.frame_hook = None
 
     # ------------------------------------------------------------ the whole job
     def run(self) -> None:
@@ -788,6 +821,8 @@ class _Executor:
             "stations": [{"id": s["id"], "x": s["x"], "y": s["y"], "yaw": s["yaw"], "bricks": len(s["bricks"])}
                          for s in self.site.stations] if hasattr(self, "site") else [],
             "recompiles": self.sim.recompiles if hasattr(self, "sim") else 0,
+            "localisation_error_mm": {"max": round(max(self.loc_errors, default=0.0), 4),
+                                      "mean": round(float(np.mean(self.loc_errors)) if self.loc_errors else 0.0, 4)},
             "warnings": self.warnings,
         }
 
@@ -810,14 +845,15 @@ _LINE_ENDS = {
 
 # ----------------------------------------------------------------------------- public API
 def run_simulation(plan, catalog, robot, options: SimOptions | None = None, progress: Progress | None = None,
-                   cancel: Cancel | None = None) -> SimResult:
+                   cancel: Cancel | None = None, frame_hook=None) -> SimResult:
     """Simulate building ``plan`` (a validated :class:`kbts.spec.WallPlan`) and return the
     document plus the series (``options.series``), the trace (``options.trace``) and the
-    sim model (for rendering). Expected failures raise :class:`WallbuilderError` subclasses;
+    sim model (for rendering); ``frame_hook(sim_model, brick_id) -> path`` is called every
+    ``options.render_every`` bricks (:class:`sim.render.FrameWriter`). Expected failures raise :class:`WallbuilderError` subclasses;
     faults never raise (they are in the document's ``faults``)."""
     options = options or SimOptions()
     options.validate(robot)
-    ex = _Executor(plan, catalog, robot, options, progress, cancel)
+    ex = _Executor(plan, catalog, robot, options, progress, cancel, frame_hook)
     try:
         ex.run()
     except WallbuilderError:

@@ -1,0 +1,137 @@
+"""``wallbuilder simulate PLAN [-o sim.json] [--drive keb|ls600] [--seed N] [--plots DIR]
+[--trace FILE] [--render DIR]``: build the plan in the MuJoCo simulation (issue 5 section 4).
+
+Reads and validates the plan like ``wallbuilder plan``, runs :func:`sim.run.run_simulation`
+(layout, site, homing, stations, brick cycles through the control core at 1 kHz), prints a
+summary, writes the ``wallbuilder/simulation@1`` document, the figures (``--plots``), the
+25 Hz trace (``--trace``) and PNG frames (``--render``, when an OpenGL backend is available;
+otherwise it says so and carries on). Expected errors: one red line and exit status 2.
+"""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import List, Optional
+
+import typer
+from rich.console import Console
+from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+from rich.markup import escape
+from rich.table import Table
+
+from motion.errors import WallbuilderError
+
+
+def register(app: typer.Typer) -> None:
+    @app.command("simulate")
+    def simulate_cmd(
+        plan_file: Path = typer.Argument(..., metavar="PLAN", help="Wall plan (.json, .dxf or .ifc)."),
+        output: Optional[Path] = typer.Option(None, "-o", "--output", help="Write sim.json here."),
+        drive: Optional[str] = typer.Option(None, "--drive", help="Converter preset for every axis: keb | ls600 "
+                                            "(default: the robot description's per-axis presets)."),
+        seed: int = typer.Option(0, "--seed", help="Seed of every noise source."),
+        plots: Optional[Path] = typer.Option(None, "--plots", help="Write the figures into this directory."),
+        trace: Optional[Path] = typer.Option(None, "--trace", help="Write the 25 Hz replay trace (JSON) here."),
+        render: Optional[Path] = typer.Option(None, "--render", help="Write PNG frames of the build here."),
+        render_every: int = typer.Option(1, "--render-every", help="A frame every N bricks."),
+        max_bricks: Optional[int] = typer.Option(None, "--max-bricks", help="Simulate only the first N bricks."),
+        range_noise: Optional[float] = typer.Option(None, "--range-noise", help="Laser range noise std [m]."),
+        fault: List[str] = typer.Option([], "--fault", help="Inject a fault: jam:axis=d3,brick=2,at=3 | "
+                                        "lost_reflector:reflector=0[,station=S2] | estop:brick=1,at=4"),
+        database_url: Optional[str] = typer.Option(None, "--database-url", help="Overrides DATABASE_URL."),
+        quiet: bool = typer.Option(False, "-q", "--quiet", help="No progress bar."),
+    ) -> None:
+        """Simulate building a wall plan with the robot; report accuracy and speed."""
+        console = Console(width=140)
+        err = Console(stderr=True)
+        writer = None
+        if render is not None:
+            from sim.render import gl_available
+
+            ok, why = gl_available()
+            if ok:
+                from sim.render import FrameWriter
+
+                writer = FrameWriter(render)
+            else:
+                console.print(f"[yellow]warning[/]: --render: no frames: {why}; carrying on", highlight=False)
+        try:
+            from kbts.importers import read_plan_file
+            from kbts.spec import check_plan, parse_plan
+            from motion.robot import load_robot
+            from service.cli.plan import _catalog
+            from sim.run import FaultSpec, SimOptions, run_simulation
+
+            imported = read_plan_file(plan_file)
+            for w in imported.warnings:
+                console.print(f"[yellow]warning[/]: {plan_file}: {w}", highlight=False)
+            plan = parse_plan(imported.plan)
+            catalog, source = _catalog(database_url, console)
+            check_plan(plan, catalog)
+            robot = load_robot()
+            opts = SimOptions(drive=drive, seed=seed, range_noise=range_noise, max_bricks=max_bricks,
+                              faults=tuple(FaultSpec.parse(f) for f in fault), trace=trace is not None,
+                              series=plots is not None, render_every=render_every if writer else 0)
+            if quiet:
+                res = run_simulation(plan, catalog, robot, opts, frame_hook=writer)
+            else:
+                with Progress(TextColumn("{task.description}"), BarColumn(), TimeElapsedColumn(),
+                              console=console, transient=True) as bar:
+                    task = bar.add_task("simulate", total=None)
+
+                    def progress(stage: str, done: int, total: int) -> None:
+                        bar.update(task, description=stage, completed=done, total=total or None)
+
+                    res = run_simulation(plan, catalog, robot, opts, progress=progress, frame_hook=writer)
+            doc = res.document
+            _summary(console, doc)
+            if output is not None:
+                output.parent.mkdir(parents=True, exist_ok=True)
+                output.write_text(json.dumps(doc, indent=1))
+                console.print(f"wrote {output}", highlight=False)
+            if plots is not None and res.series is not None:
+                from sim.plots import write_plots
+
+                for p in write_plots(res.series, plots, title=plan.name or ""):
+                    console.print(f"wrote {p}", highlight=False)
+            if trace is not None and res.trace is not None:
+                trace.parent.mkdir(parents=True, exist_ok=True)
+                trace.write_text(json.dumps(res.trace, separators=(",", ":")))
+                console.print(f"wrote {trace} ({len(res.trace['frames'])} frames at 25 Hz)", highlight=False)
+            if writer is not None:
+                console.print(f"wrote {writer.count} frames into {render}", highlight=False)
+        except WallbuilderError as exc:
+            err.print(f"[bold red]error[/]: {plan_file}: {exc}", highlight=False, soft_wrap=True)
+            raise typer.Exit(code=2)
+        except OSError as exc:
+            err.print(f"[bold red]error[/]: {exc.filename or plan_file}: {exc.strerror or exc}", highlight=False,
+                      soft_wrap=True)
+            raise typer.Exit(code=2)
+        finally:
+            if writer is not None:
+                writer.close()
+
+
+def _summary(console: Console, doc: dict) -> None:
+    t = Table(title="Simulated build")
+    t.add_column("figure")
+    t.add_column("value", justify="right")
+    pe, ae = doc["placement_error_mm"], doc["arm_positioning_error_mm"]
+    rows = [
+        ("bricks placed / planned", f"{doc['bricks_placed']} / {doc['bricks_planned']}"),
+        ("placement error [mm] max / p95 / mean", f"{pe['max']:.3f} / {pe['p95']:.3f} / {pe['mean']:.3f}"),
+        ("arm positioning error [mm] max / p95", f"{ae['max']:.3f} / {ae['p95']:.3f}"),
+        ("path error [mm] max", f"{doc['path_error_mm']['max']:.3f}"),
+        ("cycle time [s] mean / p95", f"{doc['cycle_time_s']['mean']:.2f} / {doc['cycle_time_s']['p95']:.2f}"),
+        ("bricks per hour", f"{doc['bricks_per_hour']:.0f}"),
+        ("simulated / wall time [s]", f"{doc['sim_time_s']:.1f} / {doc['wall_time_s']:.1f}"),
+        ("realtime factor", f"{doc['realtime_factor']:.1f}"),
+        ("drive", str(doc.get("drive"))),
+    ]
+    for r in rows:
+        t.add_row(escape(r[0]), r[1])
+    console.print(t)
+    for f in doc["faults"]:
+        console.print(f"[red]fault[/] {f['kind']}: {f['message']}", highlight=False)
+    for w in doc.get("warnings", []):
+        console.print(f"[yellow]warning[/]: {w}", highlight=False)
