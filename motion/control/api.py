@@ -242,7 +242,7 @@ class MotionController:
         """The servo tick as a closure over the preallocated arrays (no attribute look-ups, no
         allocation): read, advance references, PID + FF (:meth:`ServoBank.update` inlined),
         monitor, write, step the plant."""
-        from motion.control.servo import _add_reduce, _clip
+        from motion.control.servo import _clip
 
         sv = self.servo
         mon = self.monitor
@@ -256,6 +256,7 @@ class MotionController:
         subtract, add, multiply, absolute, maximum, less_equal = (np.subtract, np.add, np.multiply, np.absolute,
                                                                   np.maximum, np.less_equal)
         ctrl = self
+        ones_dot = np.ones(X.shape[0]).dot
 
         def tick() -> None:
             """One servo period (see :meth:`MotionController._build_tick`)."""
@@ -271,7 +272,7 @@ class MotionController:
             add(ii, e, out=ii)
             _clip(ii, i_lo, i_hi, out=ii)
             multiply(X, G, out=T)
-            _add_reduce(T, 0, None, u)
+            ones_dot(T, out=u)                   # column sums (BLAS: cheaper than add.reduce)
             _clip(u, u_lo, u_hi, out=u)
             absolute(e, out=ae)
             maximum(max_ae, ae, out=max_ae)

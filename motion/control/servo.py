@@ -39,6 +39,7 @@ class ServoBank:
         self.G = np.zeros((6, N))
         self.u = np.zeros(N)
         self._T = np.zeros((6, N))
+        self._ones = np.ones(6)
         self._e_prev = np.zeros(N)
         X = self.X   # row views, made once (a view costs ~0.1 us per tick)
         self._xe, self._xde, self._xi, self._xq = X[E], X[DE], X[INTEG], X[QREF]
@@ -79,7 +80,8 @@ class ServoBank:
         T = self._T
         np.multiply(self.X, self.G, out=T)
         u = self.u
-        _add_reduce(T, 0, None, u)
+        self._ones.dot(T, out=u)                  # column sums
+
         _clip(u, self._u_lo, self.u_max, out=u)
         return u
 
