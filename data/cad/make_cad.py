@@ -120,10 +120,37 @@ def rot_z(yaw: float, t=(0.0, 0.0, 0.0)) -> np.ndarray:
     return m
 
 
-def write_ifc(plan: dict, out: Path, *, building_offset=(12.5, -3.0, 0.0), building_yaw=0.35,
-              opening_style="plan") -> None:
+def _ifc2x3_owner(f):
+    """IFC2X3 requires an owner history on every rooted entity: a fixed author/application.
+    Returns the previous ifcopenshell owner callbacks (to restore)."""
+    import ifcopenshell.api.owner.settings as owner
+
+    previous = (owner.get_user, owner.get_application)
+    person = f.createIfcPerson(None, "Wallbuilder", None)
+    org = f.createIfcOrganization(None, "Wallbuilder", None)
+    user = f.createIfcPersonAndOrganization(person, org)
+    app = f.createIfcApplication(org, "0.1", "Wallbuilder make_cad", "make_cad")
+    owner.get_user = lambda _f: user
+    owner.get_application = lambda _f: app
+    return previous
+
+
+def write_ifc(plan: dict, out: Path, *, schema: str = "IFC4", **kw) -> None:
+    """Write ``plan`` as IFC (``schema`` IFC4 or IFC2X3; see :func:`_write_ifc` for ``kw``)."""
+    import ifcopenshell.api.owner.settings as owner
+
+    f = ifcopenshell.api.project.create_file(version=schema)
+    previous = _ifc2x3_owner(f) if schema == "IFC2X3" else None
+    try:
+        _write_ifc(f, plan, out, schema=schema, **kw)
+    finally:
+        if previous is not None:
+            owner.get_user, owner.get_application = previous
+
+
+def _write_ifc(f, plan: dict, out: Path, *, building_offset=(12.5, -3.0, 0.0), building_yaw=0.35,
+               opening_style="plan", schema="IFC4") -> None:
     run = ifcopenshell.api.run
-    f = ifcopenshell.api.project.create_file(version="IFC4")
     project = run("root.create_entity", f, ifc_class="IfcProject", name=plan["name"])
     prefix = "MILLI" if plan["units"] == "mm" else None
     lu = run("unit.add_si_unit", f, unit_type="LENGTHUNIT", prefix=prefix)
@@ -157,8 +184,10 @@ def write_ifc(plan: dict, out: Path, *, building_offset=(12.5, -3.0, 0.0), build
         u, n, length = frame(w)
         yaw = math.atan2(u[1], u[0])
         t, h = w["thickness"], w["height"]
-        wall = run("root.create_entity", f, ifc_class="IfcWall", name=w["id"],
-                   predefined_type="STANDARD")
+        if schema == "IFC2X3":
+            wall = run("root.create_entity", f, ifc_class="IfcWallStandardCase", name=w["id"])
+        else:
+            wall = run("root.create_entity", f, ifc_class="IfcWall", name=w["id"], predefined_type="STANDARD")
         run("spatial.assign_container", f, products=[wall], relating_structure=storey)
         m_wall = rot_z(yaw, (w["start"][0], w["start"][1], z0))
         run("geometry.edit_object_placement", f, product=wall, matrix=m_wall)
@@ -170,7 +199,8 @@ def write_ifc(plan: dict, out: Path, *, building_offset=(12.5, -3.0, 0.0), build
         brick = w.get("brick", plan["defaults"].get("brick", "uk-215x102.5x65"))
         mname = MATERIAL_NAMES.get(brick, brick)
         if mname not in materials:
-            materials[mname] = run("material.add_material", f, name=mname, category="brick")
+            materials[mname] = run("material.add_material", f, name=mname,
+                                   category=None if schema == "IFC2X3" else "brick")
         lset = run("material.add_material_set", f, name=f"{mname} {t * 1000:g}",
                    set_type="IfcMaterialLayerSet")
         layer = run("material.add_layer", f, layer_set=lset, material=materials[mname])

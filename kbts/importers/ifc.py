@@ -88,8 +88,12 @@ def read_ifc_bytes(data: bytes, filename: str = "plan.ifc", **options: Any) -> t
     if n_entities > opts.max_entities:
         raise CadImportError(f"the IFC file has {n_entities} entity instances, more than the limit "
                              f"of {opts.max_entities}", code="too_many_entities")
-    model = _open(bytes(data))
     warnings: list[str] = []
+    data = bytes(data)
+    if data.startswith(b"\xef\xbb\xbf"):  # a UTF-8 byte order mark: not STEP, but common
+        data = data[3:]
+        warnings.append("the IFC file starts with a UTF-8 byte order mark; ignored")
+    model = _open(data)
     tail = bytes(data[-256:]).rstrip()
     if b"END-ISO-10303-21" not in tail:
         if not opts.allow_truncated:

@@ -73,6 +73,11 @@ def test_dxf_without_the_wall_layer():
     assert e.code == "no_wall_layer" and "WALLS" in e.message and "OPENINGS" in e.message
 
 
+def test_byte_order_mark_is_tolerated():
+    res = _read(b"\xef\xbb\xbf" + ROOM_IFC, "x.ifc")
+    assert len(res.plan["walls"]) == 2 and any("byte order mark" in w for w in res.warnings)
+
+
 def test_truncated_files_can_be_read_when_asked():
     res = _read(ROOM_IFC[: int(len(ROOM_IFC) * 0.8)], "x.ifc", allow_truncated=True)
     assert any("truncated" in w for w in res.warnings)

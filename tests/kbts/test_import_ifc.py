@@ -114,14 +114,18 @@ def _write(tmp_path, plan, **kw) -> Path:
     return out
 
 
-@pytest.mark.parametrize("units,style,offset,yaw", [("m", "elevation", (0, 0, 0), 0.0),
-                                                    ("mm", "elevation", (-40.0, 7.0, 0), -2.0),
-                                                    ("m", "plan", (3.0, 1e3, 0), 3.0)])
-def test_units_placement_chain_and_opening_styles(tmp_path, units, style, offset, yaw):
-    """File units (m/mm), the building's placement and the opening extrusion style do not
-    change the imported plan."""
+@pytest.mark.parametrize("units,style,offset,yaw,schema", [("m", "elevation", (0, 0, 0), 0.0, "IFC4"),
+                                                           ("mm", "elevation", (-40.0, 7.0, 0), -2.0, "IFC4"),
+                                                           ("m", "plan", (3.0, 1e3, 0), 3.0, "IFC4"),
+                                                           ("mm", "plan", (1.0, 2.0, 0), 1.0, "IFC2X3"),
+                                                           ("m", "elevation", (0, 0, 0), 0.5, "IFC2X3")])
+def test_units_placement_chain_opening_styles_and_schemas(tmp_path, units, style, offset, yaw, schema):
+    """File units (m/mm), the building's placement, the opening extrusion style and the
+    schema (IFC4 IfcWall, IFC2X3 IfcWallStandardCase) do not change the imported plan."""
     want = parse_plan(read_plan_file(SOURCES["angled"]).plan)
-    f = _write(tmp_path, _plan(units), opening_style=style, building_offset=offset, building_yaw=yaw)
+    f = _write(tmp_path, _plan(units), opening_style=style, building_offset=offset, building_yaw=yaw,
+               schema=schema)
+    assert schema in f.read_text()[:600]
     res = read_plan_file(f)
     assert res.warnings == []
     assert_same_walls(parse_plan(res.plan), want)
