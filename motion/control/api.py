@@ -676,6 +676,7 @@ class MotionController:
         for g in gs:
             if g.state == STOPPING:
                 raise StateError(f"group {g.name} is still stopping", code="still_stopping", path=g.name)
+        drives_were_off = self._drives_off
         if not groups or mon.estop_latched:
             mon.estop_latched = False
             mon.estop_category = 1
@@ -684,14 +685,16 @@ class MotionController:
             ok = np.isfinite(self.pos[self._dead_cols])
             self._dead_cols = None if ok.all() else self._dead_cols[~ok]
         for g in gs:
-            if g.state in (STOPPED_FAULT, ESTOP) or not groups:
-                if g.busy:
-                    continue
-                self.servo.reset_axes(g.cols, self.pos)
-                mon.fe_eff[g.sl] = mon.fe_limit[g.sl]
-                g.ref = None
-                g.pending = None
-                g.set_state(IDLE)
+            if g.state not in (STOPPED_FAULT, ESTOP):
+                continue                          # idle groups keep holding as they are
+            # bumpless: axes that tripped (or all, after drives were cut) restart from where they
+            # stand; the others keep their reference and integrator (e.g. holding a load)
+            tripped = g.cols[~np.isfinite(mon.fe_eff[g.sl])]
+            self.servo.reset_axes(g.cols if drives_were_off else tripped, self.pos)
+            mon.fe_eff[g.sl] = mon.fe_limit[g.sl]
+            g.ref = None
+            g.pending = None
+            g.set_state(IDLE)
         names_set = {g.name for g in gs}
         mon.faults = [f for f in mon.faults if f.group not in names_set and f.group != "*"]
 
