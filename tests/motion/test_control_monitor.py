@@ -219,3 +219,20 @@ def test_nan_encoder_reading_trips_the_monitor(robot):
     mc.run(0.5)
     assert mc.status("arm").command[2] == 0.0 and np.all(np.isfinite(mc.status("arm").command))
     assert mc.status("arm").state == "stopped_fault"
+
+
+def test_reset_after_estop_is_bumpless_under_load(robot):
+    spec, plant, mc = setup(robot, load={"arm": [0.0, 80.0 * 9.81, 0.0, 0.0, 0.0]})
+    mc.run(1.0)                                          # the integrator takes up the load
+    mc.load_move("arm", [0.2, 0.1, 0.25, 2.3, 0.1])
+    mc.start("arm")
+    mc.run(0.5)
+    mc.estop()
+    assert mc.wait(timeout=5).reason == "estop"
+    mc.run(0.5)
+    before = plant.true_positions("arm")
+    mc.reset()
+    mc.run(0.5)
+    band = spec.group("arm").column("in_position")
+    assert np.all(np.abs(plant.true_positions("arm") - before) <= band)
+    assert not mc.faults
