@@ -1,0 +1,165 @@
+"""Layout conventions one by one: bonds, kinds, cuts, head joints, openings, junction errors,
+progress and cancellation."""
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from test_layout_invariants import catalog, check_all, lay  # noqa: E402
+from test_layout_props import _plan  # noqa: E402
+
+from kbts.errors import LayoutError  # noqa: E402
+from kbts.layout import LayoutOptions, layout_plan  # noqa: E402
+from kbts.pipeline import plan_site  # noqa: E402
+from kbts.spec import parse_plan  # noqa: E402
+from motion.errors import Cancelled  # noqa: E402
+
+TOL_POSITION = 1e-6  # 1 um [m]
+
+
+def wall(length, height=600, **kw):
+    return {"id": "W", "start": [0, 0], "end": [length, 0], "height": height, **kw}
+
+
+def kinds(layout, course):
+    t = layout.bricks
+    sel = t.course == course
+    order = np.argsort(t.s0[sel] + 1e-3 * t.o0[sel])
+    return t.kind_name[sel][order].tolist()
+
+
+def test_course_heights_and_built_height():
+    # 1000 mm / 75 mm = 13.3 -> 13 courses, built 975 mm (within half a course of 1000)
+    plan, layout = lay(_plan([wall(2240, 1000)]))
+    t = layout.bricks
+    assert t.course.max() == 13
+    assert layout.built_height["W"] == pytest.approx(0.975)
+    # course k centre: bed 10 + (k - 1) * 75 + 65 / 2 mm
+    for k in (1, 2, 13):
+        assert np.allclose(t.z[t.course == k], 0.010 + (k - 1) * 0.075 + 0.0325, atol=TOL_POSITION)
+
+
+def test_english_bond_alternates_stretcher_and_header_courses():
+    # 10 bricks = 2240 mm, one brick (215 mm) thick: stretcher courses have two leaves of 10;
+    # header courses start and end with a queen closer (46.25 mm) and hold 19 headers:
+    # 2240 = 2 * 46.25 + 19 * 102.5 + 20 * 10
+    plan, layout = lay(_plan([wall(2240)], bond="english"))
+    check_all(plan, layout)
+    assert kinds(layout, 1) == ["full"] * 20
+    assert kinds(layout, 2) == ["quarter"] + ["header"] * 19 + ["quarter"]
+    t = layout.bricks
+    assert np.all(t.header[t.course == 2]) and not np.any(t.header[t.course == 1])
+    assert np.allclose(np.abs(np.sin(t.yaw[t.course == 2])), 1.0)  # laid across the wall
+
+
+def test_flemish_bond_alternates_in_each_course():
+    # 3 * (215 + 102.5 + 20) - 10 = 1002.5 mm: S H S H S H in course 1
+    plan, layout = lay(_plan([wall(1002.5)], bond="flemish"))
+    check_all(plan, layout)
+    t = layout.bricks
+    sel = (t.course == 1) & (t.o0 >= -t.across / 2 - 1e-9)
+    heads = t.header[t.course == 1][np.argsort(t.s0[t.course == 1])]
+    # each stretcher position holds two bricks (two leaves), each header one
+    assert heads.tolist() == [False, False, True, False, False, True, False, False, True]
+    assert sel.any()
+
+
+def test_header_and_stack_bonds():
+    plan, layout = lay(_plan([wall(1115)], bond="header"))  # 10 * 112.5 - 10
+    check_all(plan, layout)
+    assert kinds(layout, 1) == ["header"] * 10
+    assert kinds(layout, 2) == ["quarter"] + ["header"] * 9 + ["quarter"]
+    plan, layout = lay(_plan([wall(2240)], bond="stack"))
+    t = layout.bricks
+    assert np.allclose(np.sort(t.s0[t.course == 1]), np.sort(t.s0[t.course == 2]))  # perpends in line
+    assert set(t.kind_name) == {"full"}
+
+
+def test_cut_bricks_are_reported_and_never_below_the_minimum():
+    # 2100 mm is 9.38 modules: 9 bricks would need 20.6 mm joints (tolerance 10 +- 2), so cuts fill it
+    plan, layout = lay(_plan([wall(2100)]))
+    check_all(plan, layout)
+    t = layout.bricks
+    cuts = t.kind_name == "cut"
+    assert cuts.any()
+    assert np.all(t.along[cuts] >= 0.25 * 0.215 - 1e-9)
+    q = layout.quantities["cuts"]
+    assert q["count"] == int(cuts.sum()) and sum(q["lengths_mm"].values()) == q["count"]
+    doc = layout.to_json()
+    assert all(b["length"] == pytest.approx(b["along"]) for b in doc["bricks"] if b["kind"] == "cut")
+    # the minimum cut is configurable
+    plan = parse_plan(_plan([wall(2100)]))
+    strict = layout_plan(plan, catalog(), options=LayoutOptions(min_cut_fraction=0.5))
+    assert np.all(strict.bricks.along >= 0.5 * 0.215 - 1e-9)
+
+
+def test_head_joints_adjust_before_cutting():
+    # 10 bricks with 11.5 mm joints: 2150 + 9 * 11.5 = 2253.5 mm -> no cuts, joints 11.5 mm
+    plan, layout = lay(_plan([wall(2253.5)]))
+    t = layout.bricks
+    assert "cut" not in set(t.kind_name)
+    c1 = np.sort(t.s0[t.course == 1])
+    assert np.allclose(np.diff(c1), 0.215 + 0.0115, atol=TOL_POSITION)
+    # beyond the 2 mm tolerance (13 mm joints) it cuts instead
+    plan, layout = lay(_plan([wall(2150 + 9 * 13)]))
+    assert "cut" in set(layout.bricks.kind_name)
+
+
+def test_window_reveals_are_bonded_and_lintel_bears_on_both_sides():
+    w = wall(3365, 1800, openings=[{"id": "O1", "kind": "window", "offset": 1115, "width": 1135, "sill": 450,
+                                    "head": 1200}])
+    plan, layout = lay(_plan([w]))
+    check_all(plan, layout)
+    (lt,) = layout.lintels
+    assert lt.opening == "O1" and lt.wall == "W"
+    assert lt.s0 <= 1.115 - 0.1 + 1e-9 and lt.s1 >= 1.115 + 1.135 + 0.1 - 1e-9  # >= 100 mm bearing
+    # bricks beside the window: a full brick at one jamb in one course, a half in the next
+    t = layout.bricks
+    k = 8  # 450 / 75 = 6 courses below the sill; 7.. are beside it
+    for kk in (k, k + 1):
+        sel = (t.course == kk) & (np.abs(t.s1 - 1.115) < 1e-6)
+        assert sel.sum() == 1
+    left = {kk: t.kind_name[(t.course == kk) & (np.abs(t.s1 - 1.115) < 1e-6)][0] for kk in (k, k + 1)}
+    assert sorted(left.values()) == ["full", "half"]
+
+
+def test_oblique_junction_is_refused_with_the_wall_path():
+    walls = [{"id": "A", "start": [0, 0], "end": [3000, 0], "height": 600},
+             {"id": "B", "start": [3000, 0], "end": [5000, 1500], "height": 600}]
+    with pytest.raises(LayoutError) as e:
+        lay(_plan(walls))
+    assert e.value.code == "junction_angle" and e.value.path.startswith("walls[")
+
+
+def test_opening_into_a_junction_is_refused():
+    walls = [{"id": "A", "start": [0, 0], "end": [3000, 0], "height": 1500,
+              "openings": [{"id": "D", "kind": "door", "offset": 20, "width": 900, "sill": 0, "head": 1000}]},
+             {"id": "B", "start": [0, 0], "end": [0, 2000], "height": 1500}]
+    with pytest.raises(LayoutError) as e:
+        lay(_plan(walls))
+    assert e.value.path == "walls[0].openings[0].offset"
+
+
+def test_no_lintel_long_enough_is_an_error_with_the_path():
+    w = wall(9000, 2400, openings=[{"id": "BIG", "kind": "opening", "offset": 1000, "width": 5000, "sill": 0,
+                                    "head": 2000}])
+    with pytest.raises(LayoutError) as e:
+        lay(_plan([w]))
+    assert e.value.path == "walls[0].openings[0].width" and "lintel" in e.value.message
+
+
+def test_progress_cancel_and_plan_site():
+    plan = parse_plan(_plan([wall(2240)]))
+    seen = []
+    layout_plan(plan, catalog(), progress=lambda stage, done, total: seen.append(stage))
+    assert any("courses" in s for s in seen) and any("sequence" in s for s in seen)
+    with pytest.raises(Cancelled):
+        layout_plan(plan, catalog(), cancel=lambda: True)
+    doc = plan_site(plan, catalog())
+    # 600 / 75 = 8 courses: 4 odd of 10 full bricks, 4 even of 9 full + 2 halves
+    assert doc["schema"] == "wallbuilder/layout@1" and len(doc["bricks"]) == 4 * 10 + 4 * 11
+    assert doc["built_height"] == {"W": pytest.approx(0.6)}
