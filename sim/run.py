@@ -421,6 +421,9 @@ class _Executor:
             if (k0 := k0 + 1) % every == 0:
                 rec.sample(self.plant.time, self.plant)
 
+    def _run_for(self, seconds: float) -> None:
+        self._run_ticks(int(round(seconds / self.spec.period)))
+
     def _wait(self, group: str, timeout: float) -> str:
         """Run until the group is at rest; returns the wait reason."""
         g = self.mc.group(group)
@@ -538,7 +541,7 @@ class _Executor:
                 self._fault("lost_reflector", f"reflector {f.reflector} lost before station {sid}", sid)
         tilt = self.opt.floor_tilt
         self.plant.set_floor(*self.rng.uniform(-tilt, tilt, 2))
-        self.mc.run(0.2)  # settle after the floor change
+        self._run_for(0.2)  # settle after the floor change
         if not self._localise(sid):
             return None
         geom = LevelingGeometry.from_spec(self.robot.leveling)
@@ -579,7 +582,7 @@ class _Executor:
         ids, rng_, brg = [], [], []
         for k in range(n_scans):
             if k:
-                self.mc.run(1.0 / lz.scan_rate)
+                self._run_for(1.0 / lz.scan_rate)
             meas = self.plant.read_laser()
             ids.append(np.asarray(self.plant.laser.last_ids, int))
             rng_.append(meas[:, 0])
@@ -717,11 +720,20 @@ class _Executor:
                 mc.estop()
                 self._wait("arm", 10.0)
                 q_stop = self.plant.true_positions()[:5].copy()
+                r_stop = mc.reference("arm").copy()
+                try:  # no motion until reset: a new move is refused while latched
+                    mc.load_move("arm", self.arm.home)
+                    refused = False
+                except WallbuilderError:
+                    refused = True
                 self._run_ticks(int(round(est.hold / dt)))
                 moved = float(np.abs(self.plant.true_positions()[:5] - q_stop).max())
+                ref_moved = float(np.abs(mc.reference("arm") - r_stop).max())
                 self._fault("estop", f"emergency stop at brick {bid}, {est.at:.2f} s into its cycle; "
-                            f"latched: largest axis motion while latched {moved:.2e} (rad | m)", sid,
-                            brick=bid, moved_while_latched=moved, latched=self.mc.estop_latched)
+                            f"latched: reference moved {ref_moved:.1e}, axes settled by {moved:.1e} (rad | m) "
+                            f"in {est.hold:.1f} s, new moves refused: {refused}", sid,
+                            brick=bid, moved_while_latched=moved, reference_moved_while_latched=ref_moved,
+                            motion_refused_while_latched=refused, latched=self.mc.estop_latched)
                 mc.reset()
                 if held:
                     self.sim.release()

@@ -1,0 +1,103 @@
+"""simulate_plan end to end on a few bricks of the garden wall, and the injected faults
+(issue 5 section 5): each is reported, none crashes the run or loses the record."""
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from kbts.catalog import Catalog
+from kbts.spec import parse_plan
+from motion.robot import load_robot
+from sim.run import FaultSpec, SimOptions, run_simulation, simulate_plan
+
+TOL_PLACEMENT_MM = 2.0  # site frame, 1 mm range noise (issue 5 section 6)
+TOL_ARM_MM = 0.2  # relative to the arm base (the paper's 0.2 mm)
+TOL_PATH_MM = 1.0  # linear Cartesian moves (the paper's 1 mm)
+TOL_STILL = 1e-4  # [rad | m] 0.1 mm: axes only settle at the stop point while latched
+
+KEYS = {"schema", "bricks_planned", "bricks_placed", "placement_error_mm", "arm_positioning_error_mm",
+        "path_error_mm", "cycle_time_s", "bricks_per_hour", "sim_time_s", "wall_time_s",
+        "realtime_factor", "faults", "bricks"}
+
+
+@pytest.fixture(scope="module")
+def setup(data_dir):
+    plan = parse_plan(json.loads((data_dir / "walls" / "garden-wall.json").read_text()))
+    return plan, Catalog.from_seed(), load_robot()
+
+
+def test_builds_bricks_measured_against_the_plan(setup):
+    plan, catalog, robot = setup
+    res = run_simulation(plan, catalog, robot, SimOptions(drive="keb", max_bricks=2, range_noise=0.001,
+                                                           trace=True, seed=1))
+    doc = res.document
+    assert KEYS <= set(doc)
+    assert doc["schema"] == "wallbuilder/simulation@1"
+    assert doc["bricks_planned"] == 2 and doc["bricks_placed"] == 2
+    assert doc["faults"] == []
+    assert [b["id"] for b in doc["bricks"]] == ["W1-c01-001", "W1-c01-002"]
+    assert all(b["placed"] and b["station"] == "S1" for b in doc["bricks"])
+    assert 0 < doc["placement_error_mm"]["max"] < TOL_PLACEMENT_MM
+    assert 0 < doc["arm_positioning_error_mm"]["max"] < TOL_ARM_MM
+    assert 0 < doc["path_error_mm"]["max"] < TOL_PATH_MM
+    assert doc["cycle_time_s"]["mean"] > 0 and doc["bricks_per_hour"] == pytest.approx(
+        3600 / doc["cycle_time_s"]["mean"], rel=1e-3)
+    assert doc["sim_time_s"] > 0 and doc["realtime_factor"] > 0
+    json.dumps(doc)  # serialisable as is
+    tr = res.trace
+    t = np.array([f[0] for f in tr["frames"]])
+    assert np.allclose(np.diff(t), 1 / 25, atol=2e-3)  # 25 Hz of simulated time
+    assert [p["id"] for p in tr["placed"]] == ["W1-c01-001", "W1-c01-002"]
+    assert any(f[-1] == "W1-c01-001" for f in tr["frames"])  # the brick in hand is traced
+
+
+def test_jammed_axis_stops_the_group_and_keeps_the_record(setup):
+    plan, catalog, robot = setup
+    opts = SimOptions(drive="keb", max_bricks=2, home=False, encoder_offsets=False,
+                      faults=(FaultSpec("jam", axis="d3", brick=1, at=3.0),))
+    doc = simulate_plan(plan, catalog, robot, opts)
+    assert doc["bricks_placed"] == 1
+    kinds = [f["kind"] for f in doc["faults"]]
+    assert "following_error" in kinds
+    fe = next(f for f in doc["faults"] if f["kind"] == "following_error")
+    assert any(c["code"] == "following_error" and c["axis"] == "d3" for c in fe["control"])
+    assert [b["placed"] for b in doc["bricks"]] == [True, False]
+
+
+def test_lost_reflector_refuses_the_station(setup):
+    plan, catalog, robot = setup
+    opts = SimOptions(drive="keb", max_bricks=1, home=False, encoder_offsets=False,
+                      faults=(FaultSpec("lost_reflector", reflector=2, station="S1"),))
+    doc = simulate_plan(plan, catalog, robot, opts)
+    assert doc["bricks_placed"] == 0
+    refused = [f for f in doc["faults"] if f["kind"] == "localisation_refused"]
+    assert refused and refused[0]["station"] == "S1" and refused[0]["code"] == "too_few_reflectors"
+    assert doc["bricks"][0]["reason"].startswith("station refused")
+
+
+def test_estop_mid_move_latches_then_resumes(setup):
+    plan, catalog, robot = setup
+    opts = SimOptions(drive="keb", max_bricks=2, home=False, encoder_offsets=False,
+                      faults=(FaultSpec("estop", brick=0, at=6.0, hold=1.0),))
+    doc = simulate_plan(plan, catalog, robot, opts)
+    est = [f for f in doc["faults"] if f["kind"] == "estop"]
+    assert len(est) == 1
+    assert est[0]["reference_moved_while_latched"] == 0.0
+    assert est[0]["moved_while_latched"] < TOL_STILL  # only the servo settling at the stop point
+    assert est[0]["motion_refused_while_latched"] is True
+    assert est[0]["latched"] is True
+    assert [b["placed"] for b in doc["bricks"]] == [False, True]
+    assert doc["bricks"][0]["reason"] == "aborted by the emergency stop"
+
+
+def test_fault_spec_parsing():
+    f = FaultSpec.parse("jam:axis=d3,brick=2,at=3.5")
+    assert (f.kind, f.axis, f.brick, f.at) == ("jam", "d3", 2, 3.5)
+    from sim.errors import SimOptionsError
+
+    with pytest.raises(SimOptionsError):
+        FaultSpec.parse("meltdown:brick=1")
+    with pytest.raises(SimOptionsError):
+        FaultSpec.parse("jam:brick=1")
