@@ -52,13 +52,13 @@ from __future__ import annotations
 
 import logging
 import math
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 from typing import Any, Sequence
 
 import numpy as np
 
 from motion.control.config import AxisSpec, ControlSpec, GroupSpec, control_spec_from_robot
-from motion.control.errors import ControlConfigError, SoftLimitError, StateError, TrajectoryError
+from motion.control.errors import ControlConfigError, StateError, TrajectoryError
 from motion.control.group import (BUSY_STATES, ESTOP, HOMING, IDLE, MOVING, STOPPED_FAULT, STOPPING,
                                   AxisGroup, BufferedRef, VelocityRef)
 from motion.control.monitor import Fault, Monitor, check_soft_limits
@@ -166,8 +166,6 @@ class MotionController:
         # a latched limit switch re-arms once the axis is back inside by min(500 counts, half the
         # homing back-off): beyond a servo's dither and a switch's repeatability band
         self.monitor = Monitor(col("fe_limit"), np.minimum(500.0 * col("resolution"), 0.5 * col("home_backoff")))
-        self._servo_update = self.servo.update
-        self._xe = self.servo.X[E]
         self.pos = np.zeros(N)
         self.pos_prev = np.zeros(N)
         self.offset = np.zeros(N)

@@ -59,7 +59,8 @@ class BufferedRef:
         self.on_done = on_done
 
     @property
-    def duration(self) -> float:
+    def ticks(self) -> int:
+        """Number of samples (servo ticks) in the buffer."""
         return self.K
 
 
@@ -158,15 +159,6 @@ class AxisGroup:
                 settle()
 
         return step
-
-    def _buffer_step(self) -> None:
-        r = self.ref
-        k = r.k
-        if k < r.K:
-            self.ref_view[...] = r.buf[k]
-            r.k = k + 1
-            return
-        self._settle()
 
     def _settle(self) -> None:
         t = self.ctrl.time
