@@ -5,6 +5,7 @@ Printed side by side:
   all groups holding, and all three groups following buffered moves; the same with the pure
   numpy SimplePlant for context. The simulation needs controller + mj_step within 2x of bare
   mj_step, so the controller's share must be a few microseconds.
+- the whole loop with the MuJoCo plant of ``sim/`` (when importable) beside bare ``mj_step``.
 - moves per second: ``MotionController.load_move`` (profile planning, sampling at 1 kHz, soft-
   and velocity-limit checks, buffer) beside the anchor, ruckig called directly on the same moves
   and sampled with ``Trajectory.at_time`` per servo tick, and ruckig's planning alone.
@@ -181,13 +182,48 @@ def bench_loading(n: int = 300) -> dict[str, float]:
     return out
 
 
+def bench_mujoco() -> dict[str, float] | None:
+    """The controller in the loop with the MuJoCo plant (sim/) beside bare ``mj_step``."""
+    try:
+        import mujoco
+
+        from sim.model import Scene, SimModel
+        from sim.plant import MujocoPlant
+    except Exception as exc:  # the sim layer is optional for this benchmark
+        print(f"  (MuJoCo plant not available: {exc!r})")
+        return None
+    robot = load_robot()
+    spec = control_spec_from_robot(robot)
+    sim = SimModel(robot, Scene(reflectors=np.array([[-4, -4, 0.5], [7, -4, 0.5], [0, 4.5, 0.5]])))
+    plant = MujocoPlant(sim, spec, drive="keb")
+    mc = MotionController(spec, plant)
+    out = {"controller + MuJoCo plant, holding": _per_tick(mc, 3000)}
+    q = mc.reference("arm")
+    mc.load_move("arm", q + np.array([0.5, 0.1, 0.1, -0.3, 0.5]))
+    mc.start("arm")
+    out["controller + MuJoCo plant, arm moving"] = _per_tick(mc, 1500)
+    per = []
+    for _ in range(30):
+        t0 = time.perf_counter()
+        mujoco.mj_step(plant.m, plant.d, nstep=100)
+        per.append((time.perf_counter() - t0) / 100)
+    out["bare mj_step (nstep=100)"] = float(np.median(per)) * 1e6
+    return out
+
+
 def main() -> None:
     ticks = bench_tick()
     print("control tick, 12 axes (arm 5, vehicle 3, leveling 4) [us/tick]:")
     for k, val in ticks.items():
         print(f"  {k:<40s} {val:8.2f}")
-    share = ticks["null plant, 3 groups moving"]
-    print(f"  controller share vs SimplePlant.step: {share / ticks['SimplePlant.step alone']:.2f}x")
+    mj = bench_mujoco()
+    if mj:
+        for k, val in mj.items():
+            print(f"  {k:<40s} {val:8.2f}")
+        bare = mj["bare mj_step (nstep=100)"]
+        print(f"  loop / bare mj_step: holding {mj['controller + MuJoCo plant, holding'] / bare:.2f}x, moving "
+              f"{mj['controller + MuJoCo plant, arm moving'] / bare:.2f}x (issue 5 target <= 2.0); "
+              f"controller alone {ticks['null plant, 3 groups moving'] / bare:.2f}x of mj_step")
     load = bench_loading()
     print("trajectory loading (arm, random moves inside the soft limits, 1 kHz):")
     for k, val in load.items():

@@ -247,8 +247,8 @@ class MotionController:
         pos, pos_prev, offset = self.pos, self.pos_prev, self.offset
         read_enc, read_sw, write, step = self._read_enc, self._read_sw, self._write, self._step
         X, G, T, u = sv.X, sv.G, sv._T, sv.u
-        e, de, ii, qref = sv._xe, sv._xde, sv._xi, sv._xq
-        e_prev, i_lo, i_hi, u_lo, u_hi = sv._e_prev, sv._i_lo, sv._i_hi, sv._u_lo, sv.u_max
+        e, e_prev, ii, qref = sv._xe, sv._xep, sv._xi, sv._xq
+        i_lo, i_hi, u_lo, u_hi = sv._i_lo, sv._i_hi, sv._u_lo, sv.u_max
         ae, max_ae, fe_eff, within, all_within, no_sw = (mon.abs_e, mon.max_abs_e, mon.fe_eff, mon.within,
                                                          mon.all_within, mon.no_switch)
         subtract, add, multiply, absolute, maximum, less_equal = (np.subtract, np.add, np.multiply, np.absolute,
@@ -264,9 +264,8 @@ class MotionController:
             ctrl._sw_now = sw
             for adv in ctrl._active:
                 adv()
-            subtract(qref, pos, out=e)
-            subtract(e, e_prev, out=de)
             e_prev[...] = e
+            subtract(qref, pos, out=e)
             add(ii, e, out=ii)
             _clip(ii, i_lo, i_hi, out=ii)
             multiply(X, G, out=T)

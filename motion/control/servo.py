@@ -10,10 +10,12 @@ with the integrator term clamped to +-i_limit (anti-windup: the stored sum is cl
 following error, i.e. on the speed error ``qd_ref - qd`` ("PID on position and speed").
 
 Layout for speed (one tick of 12 axes is ~10 numpy calls, no allocation, no per-axis Python):
-the state is one (6, N) array ``X`` with rows E, DE, I, Q_REF, QD_REF, QDD_REF and the gains one
-(6, N) array ``G`` (0, kd/dt, ki*dt, 0, kvff, kaff ... with kp on E), so ``u = sum(G * X, 0)``.
-The reference generators write the three reference rows of their group's columns directly
-(``X[3:6, group_slice] = buf[k]``: a sampled (3, n) row of q, qd, qdd).
+the state is one (6, N) array ``X`` with rows E, E_PREV (last tick's error), I (sum of e), Q_REF,
+QD_REF, QDD_REF and the gains one (6, N) array ``G`` with rows kp + kd/dt, -kd/dt, ki*dt, 0,
+kvff, kaff, so ``u = sum(G * X, 0)`` (the derivative term kd (e - e_prev)/dt is split over the
+two error rows: one subtraction less per tick). The reference generators write the three
+reference rows of their group's columns directly (``X[3:6, group_slice] = buf[k]``: a sampled
+(3, n) row of q, qd, qdd).
 """
 from __future__ import annotations
 
@@ -24,7 +26,7 @@ try:  # the clip ufunc itself: np.clip's Python wrapper costs ~1.5 us per call
 except ImportError:  # numpy < 2
     from numpy.core.umath import clip as _clip  # type: ignore[no-redef]
 
-E, DE, INTEG, QREF, VREF, AREF = range(6)
+E, EPREV, INTEG, QREF, VREF, AREF = range(6)
 _add_reduce = np.add.reduce
 
 
@@ -40,9 +42,8 @@ class ServoBank:
         self.u = np.zeros(N)
         self._T = np.zeros((6, N))
         self._ones = np.ones(6)
-        self._e_prev = np.zeros(N)
         X = self.X   # row views, made once (a view costs ~0.1 us per tick)
-        self._xe, self._xde, self._xi, self._xq = X[E], X[DE], X[INTEG], X[QREF]
+        self._xe, self._xep, self._xi, self._xq = X[E], X[EPREV], X[INTEG], X[QREF]
         self.u_max = np.asarray(u_max, dtype=float).copy()
         self._u_lo = -self.u_max
         self.set_gains(kp, ki, kd, kvff, kaff, i_limit)
@@ -52,8 +53,8 @@ class ServoBank:
         c = slice(None) if cols is None else cols
         dt = self.period
         kp, ki, kd = (np.asarray(v, dtype=float) for v in (kp, ki, kd))
-        self.G[E, c] = kp
-        self.G[DE, c] = kd / dt
+        self.G[E, c] = kp + kd / dt
+        self.G[EPREV, c] = -kd / dt
         self.G[INTEG, c] = ki * dt
         self.G[VREF, c] = kvff
         self.G[AREF, c] = kaff
@@ -71,9 +72,8 @@ class ServoBank:
         """One servo tick from measured positions ``pos`` (N,); returns the command ``u`` (N,)
         (the same array every call: copy it to keep it)."""
         e = self._xe
+        self._xep[...] = e
         np.subtract(self._xq, pos, out=e)
-        np.subtract(e, self._e_prev, out=self._xde)
-        self._e_prev[...] = e
         ii = self._xi
         np.add(ii, e, out=ii)
         _clip(ii, self._i_lo, self._i_hi, out=ii)
@@ -86,19 +86,16 @@ class ServoBank:
         return u
 
     def reset_axes(self, cols, pos: np.ndarray | None = None) -> None:
-        """Zero integrator and error history of ``cols``; with ``pos`` (N,) also set the position
-        reference there (at rest): a bumpless restart from where the axes stand."""
+        """Zero the integrator and error history of ``cols``; with ``pos`` (N,) also set the
+        position reference there (at rest): a bumpless restart from where the axes stand."""
         X = self.X
         X[INTEG, cols] = 0.0
-        X[DE, cols] = 0.0
         if pos is not None:
             X[QREF, cols] = pos[cols]
             X[VREF, cols] = 0.0
             X[AREF, cols] = 0.0
-            self._e_prev[cols] = 0.0
             X[E, cols] = 0.0
-        else:
-            self._e_prev[cols] = X[E, cols]
+        X[EPREV, cols] = X[E, cols]
 
     def shift(self, cols, delta: np.ndarray) -> None:
         """Shift the position reference of ``cols`` by ``-delta`` (a new encoder zero): the

@@ -148,7 +148,7 @@ def test_controller_tick_uses_the_same_law():
     # replay one tick's law by hand from the controller's state
     sv = mc.servo
     X0 = sv.X.copy()
-    e_prev = sv._e_prev.copy()
+    e_prev = sv.X[0].copy()                              # this tick's "previous error"
     raw = plant.read_all_encoders().copy()
     mc.tick()
     pos = raw - mc.offset
@@ -156,10 +156,14 @@ def test_controller_tick_uses_the_same_law():
     q_ref, v_ref, a_ref = sv.X[3], sv.X[4], sv.X[5]
     e = q_ref - pos
     integ = np.clip(X0[2] + e, sv._i_lo, sv._i_hi)
-    u = sv.G[0] * e + sv.G[1] * (e - e_prev) + sv.G[2] * integ + sv.G[4] * v_ref + sv.G[5] * a_ref
+    spec_arm = spec.group("arm")
+    kp = np.concatenate([g.column("kp") for g in spec.groups])
+    kd = np.concatenate([g.column("kd") for g in spec.groups])
+    u = kp * e + kd * (e - e_prev) / mc.period + sv.G[2] * integ + sv.G[4] * v_ref + sv.G[5] * a_ref
+    assert spec_arm.n == 5
     u = np.clip(u, -sv.u_max, sv.u_max)
-    assert np.allclose(mc.status("arm").command, u[g.sl], rtol=1e-12, atol=1e-15)
-    assert np.allclose(plant._cmd[(plant._k - 1) % (plant.delay + 1)], u, rtol=1e-12, atol=1e-15)
+    assert np.allclose(mc.status("arm").command, u[g.sl], rtol=1e-9, atol=1e-12)
+    assert np.allclose(plant._cmd[(plant._k - 1) % (plant.delay + 1)], u, rtol=1e-9, atol=1e-12)
 
 
 def test_bad_configuration_names_the_field():
