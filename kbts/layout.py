@@ -405,9 +405,18 @@ def _choose_tee_parity(junc: Junctions, ctxs: list[_RunCtx]) -> bool:
             for k in (1, 2):
                 g, _ = bondmod.grid_joints(ctx.pattern(k), ctx.g0, t.s - 1.0, t.s + 1.0)
                 dist.append(float(np.min(np.abs(g - t.s))) if len(g) else np.inf)
+            if t.crossing:
+                if t.stem < q:
+                    continue  # the crossing's parity is chosen with the lower-numbered run
+                # both runs leave gaps, in opposite courses: suit both grids as well as can be
+                other = ctxs[t.stem]
+                t2 = next(x for x in other.run.tees if x.crossing and x.stem == q)
+                d2 = []
+                for k in (1, 2):
+                    g, _ = bondmod.grid_joints(other.pattern(k), other.g0, t2.s - 1.0, t2.s + 1.0)
+                    d2.append(float(np.min(np.abs(g - t2.s))) if len(g) else np.inf)
+                dist = [dist[0] + d2[1], dist[1] + d2[0]]
             odd = dist[0] <= dist[1] + 1e-9
-            if t.crossing and t.stem < q:
-                continue  # the crossing's parity is chosen by the lower-numbered run
             if odd != t.stem_through_odd:
                 changed = True
                 t.stem_through_odd = odd
