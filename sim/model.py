@@ -31,7 +31,8 @@ Choices, and why:
   and the steering are real joints with drive models (the vehicle group's 3 axes); the plant
   (:mod:`sim.plant`) maps their speeds to the base's planar velocity with the paper's wheel
   kinematics plus a seeded slip, through stiff velocity actuators on the base joints. When the
-  vehicle is parked (levelling jacks down) the base joints are locked by joint equalities.
+  vehicle is parked (levelling jacks down) the base joints get a very large implicit damping
+  (:meth:`SimModel.park`).
 * **Levelling** as a linearised 4-jack mechanism: the chassis' height, roll and pitch are tied
   to the four strokes by three fixed-tendon equalities (least-squares plane through the jack
   heads: ``z = mean(s) - s_nominal``, ``roll = sum(py_i s_i)/sum(py^2)``,
@@ -75,7 +76,7 @@ log = logging.getLogger(__name__)
 MODEL_TIMESTEP = 1e-3  # [s] default; the plant uses the description's servo period
 MODEL_EQ_SOLREF = (0.002, 1.0)  # closed-chain equalities: time constant 2 dt [s], damping ratio
 MODEL_EQ_SOLIMP = (0.9999, 0.9999, 0.001, 0.5, 2.0)  # stiff: the light link DC carries ~600 N m
-MODEL_LOCK_SOLREF = (0.002, 1.0)  # base locks while parked
+MODEL_PARK_DAMPING = 1e8  # [N s/m | N m s/rad] base joints while parked (implicit; see park())
 MODEL_WARP_MASS_FRACTION = 0.25  # warp mode of the 4-jack support: modal mass / platform mass
 MODEL_WARP_FREQ = 20.0  # [Hz] warp mode (chassis torsion on the jacks) natural frequency
 MODEL_WHEEL_MASS_FRACTION = 0.005  # wheel mass as a fraction of the platform mass
@@ -234,7 +235,9 @@ class SimModel:
         s.modelname = r.name
         s.option.timestep = self.timestep
         s.option.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
-        s.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+        s.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST  # implicit drive damping
+        s.option.solver = mujoco.mjtSolver.mjSOL_CG  # a few equality rows: CG is the cheapest
+        s.option.jacobian = mujoco.mjtJacobian.mjJAC_DENSE  # small model: dense is faster
         s.compiler.degree = False
         s.visual.global_.offwidth = 1280
         s.visual.global_.offheight = 960
@@ -388,9 +391,6 @@ class SimModel:
         t.wrap_joint("link_E", -2.0)
         t.limited = mujoco.mjtLimited.mjLIMITED_TRUE
         t.range = [lim4[0] - MODEL_HARDSTOP_MARGIN, lim4[1] + MODEL_HARDSTOP_MARGIN]
-        for j in BASE_JOINTS:
-            e = s.add_equality(name=f"lock_{j}", type=mujoco.mjtEq.mjEQ_JOINT, name1=j)
-            e.solref = list(MODEL_LOCK_SOLREF)
         # --- motor rotors reflected through the gears / screws (armature)
         for ax in self.axis_specs():
             arm_j = self.reflected_inertia(ax)
@@ -587,7 +587,6 @@ class SimModel:
         self.arm_qpos = np.array([qa(n) for n in ARM_JOINTS if n != "theta4"])
         self.arm_qpos_idx = np.array([0, 1, 2, 4])
         eq = lambda n: mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_EQUALITY, n)  # noqa: E731
-        self.eq_lock = np.array([eq(f"lock_{n}") for n in BASE_JOINTS])
         self.site_tool = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, "tool")
         self.site_laser = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, "laser")
         self.site_platform = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, "platform")
@@ -629,7 +628,6 @@ class SimModel:
         """Set the planar base pose [m, m, rad] and the locks' constants to it."""
         d = data or self.data
         d.qpos[self.base_qpos] = (x, y, yaw)
-        self.model.eq_data[self.eq_lock, 0] = (x, y, yaw)
 
     def set_floor(self, roll: float = 0.0, pitch: float = 0.0, dz: float = 0.0,
                   data: mujoco.MjData | None = None) -> None:
@@ -667,11 +665,15 @@ class SimModel:
         mujoco.mj_forward(self.model, d)
 
     def park(self, parked: bool) -> None:
-        """Lock (True) or release (False) the planar base joints at their current pose."""
-        d = self.data
-        if parked:
-            self.model.eq_data[self.eq_lock, 0] = d.qpos[self.base_qpos]
-        d.eq_active[self.eq_lock] = 1 if parked else 0
+        """Park (True: the jacks hold the platform on the floor) or release the planar base.
+
+        Parked is modelled as a very large viscous coupling of the base joints to the floor
+        (``MODEL_PARK_DAMPING``, integrated implicitly): the arm's reaction forces move the
+        base by their impulse over the damping, i.e. by nothing over a rest-to-rest move, and it
+        costs no constraint rows (an equality lock would add three to every step)."""
+        self.parked = bool(parked)
+        self.model.dof_damping[self.base_dof] = MODEL_PARK_DAMPING if parked else 0.0
+        self.data.qvel[self.base_dof] = 0.0
 
     # ------------------------------------------------------------ poses
     def tool_pose_world(self) -> np.ndarray:
@@ -786,6 +788,7 @@ class SimModel:
         new.eq_active[:] = old_d.eq_active
         new.qacc_warmstart[:] = old_d.qacc_warmstart
         m.eq_data[:] = keep_eq
+        m.dof_damping[self.base_dof] = MODEL_PARK_DAMPING if getattr(self, "parked", True) else 0.0
         (m.body_pos[self.body_hand], m.body_quat[self.body_hand], m.body_mass[self.body_hand],
          m.body_inertia[self.body_hand], m.geom_size[self.geom_hand], m.geom_rgba[self.geom_hand]) = hand
         self._copy_delays(old_d, new)

@@ -1,0 +1,146 @@
+"""Simulation benchmark (issue 5 section 6), bounded to about 1-2 minutes.
+
+Prints, side by side in one process:
+
+1. per-tick wall time of our loop (the control core's 1 kHz tick + the MuJoCo plant: drives,
+   sensors, one mj_step) against MuJoCo stepping the same model alone (``mj_step`` with
+   ``nstep``, no controller), both during a brick cycle; ratio (target <= 2.0);
+2. the whole job on ``data/walls/garden-wall.json`` (keb preset, default gains, 1 mm laser
+   range noise; homing, station set-up and the first ``BRICKS`` bricks): simulated seconds per
+   wall-clock second (target >= 50), arm_positioning_error_mm.max (<= 0.2),
+   path_error_mm.max (<= 1.0), placement_error_mm.p95 (<= 2.0), bricks per hour;
+3. per-step cost with 1,000 placed bricks against 10 (target ratio <= 1.2);
+4. the converters: speed variation of ls600 over keb on the same move (figs. 7/8).
+
+The machine is shared (2 cores): timings are the minimum of several repeats, interleaved.
+"""
+from __future__ import annotations
+
+import json
+import os
+import sys
+import time
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from kbts.catalog import Catalog  # noqa: E402
+from kbts.spec import parse_plan  # noqa: E402
+from motion.control import MotionController, control_spec_from_robot  # noqa: E402
+from motion.robot import load_robot  # noqa: E402
+from sim.model import Scene, build_model  # noqa: E402
+from sim.plant import MujocoPlant  # noqa: E402
+from sim.run import SimOptions, simulate_plan  # noqa: E402
+
+BRICKS = int(os.environ.get("BENCH_SIM_BRICKS", "12"))
+
+
+def _min_time(fn, n: int, repeats: int = 5) -> float:
+    best = float("inf")
+    for _ in range(repeats):
+        t = time.perf_counter()
+        fn(n)
+        best = min(best, (time.perf_counter() - t) / n)
+    return best
+
+
+def per_tick(robot) -> tuple[float, float]:
+    """(our loop, bare mj_step) per tick [s] during a brick-cycle-like arm move."""
+    from motion.pickplace import brick_cycle
+
+    spec = control_spec_from_robot(robot)
+    sim = build_model(robot, Scene(reflectors=np.array([[-4, -4, 0.5], [7, -4, 0.5], [0, 4.5, 0.5]])))
+    plant = MujocoPlant(sim, spec, drive="keb", encoder_offsets=False)
+    mc = MotionController(spec, plant)
+    arm = robot.arm
+    cyc = brick_cycle(arm, arm.brick_tool_pose(-0.3, 1.2, 0.25, 0.0), arm.brick_tool_pose(1.6, 0.4, 0.1, 0.3),
+                      start_q=mc.reference("arm"))
+    mc.load_trajectory("arm", cyc)
+    mc.start("arm")
+    m, d = sim.model, sim.data
+    ours, bare = [], []
+    n = 2000
+    for _ in range(5):  # interleaved: the same load conditions for both
+        t = time.perf_counter()
+        mc.run(n * spec.period)
+        ours.append((time.perf_counter() - t) / n)
+        saved = mujoco.MjData(m)
+        mujoco.mj_copyData(saved, m, d)
+        t = time.perf_counter()
+        mujoco.mj_step(m, d, nstep=n)
+        bare.append((time.perf_counter() - t) / n)
+        mujoco.mj_copyData(d, m, saved)  # back to where the controller left it
+    return min(ours), min(bare)
+
+
+def wall_growth(robot) -> tuple[float, float, int]:
+    """(per-step cost with 10 placed bricks, with 1000) [s] and the recompiles it took."""
+    sim = build_model(robot, Scene())
+    spec = control_spec_from_robot(robot)
+    MujocoPlant(sim, spec, drive="keb", encoder_offsets=False)  # drives installed
+    size = (0.215, 0.1025, 0.065)
+
+    def place(k0, k1):
+        for k in range(k0, k1):
+            c, r = k % 40, k // 40
+            sim.place_static((0.225 * c, 3.0, 0.0425 + 0.075 * r, 0.0), size)
+        sim.flush()
+
+    def step(n):
+        mujoco.mj_step(sim.model, sim.data, nstep=n)
+
+    place(0, 10)
+    t10 = _min_time(step, 2000)
+    place(10, 1000)
+    t1000 = _min_time(step, 2000)
+    t10b = _min_time(lambda n: None, 1)  # noqa: F841 (keeps the timer warm)
+    return t10, t1000, sim.recompiles
+
+
+def drives(robot) -> tuple[float, float]:
+    sys.path.insert(0, str(ROOT / "tests" / "sim"))
+    from test_drives import _move  # the test's move: theta1 0.8 rad, trapezoid
+
+    return _move(robot, "keb")[3], _move(robot, "ls600")[3]
+
+
+def main() -> int:
+    robot = load_robot()
+    ours, bare = per_tick(robot)
+    print(f"per tick: our loop (control core 1 kHz + plant) {ours * 1e6:.1f} us, bare mj_step(nstep) "
+          f"{bare * 1e6:.1f} us, ratio {ours / bare:.2f} (target <= 2.0); loop-only RTF {1e-3 / ours:.0f}")
+    t10, t1000, rc = wall_growth(robot)
+    print(f"placed bricks: step {t10 * 1e6:.1f} us at 10, {t1000 * 1e6:.1f} us at 1000 "
+          f"({rc} recompiles), ratio {t1000 / t10:.2f} (target <= 1.2)")
+    plan = parse_plan(json.loads((ROOT / "data" / "walls" / "garden-wall.json").read_text()))
+    opts = SimOptions(drive="keb", range_noise=0.001, max_bricks=BRICKS, seed=0)
+    t = time.perf_counter()
+    doc = simulate_plan(plan, Catalog.from_seed(), robot, opts)
+    wall = time.perf_counter() - t
+    print(f"garden-wall.json, keb, 1 mm range noise, first {doc['bricks_planned']} bricks "
+          f"(placed {doc['bricks_placed']}; homing and station set-up included):")
+    print(f"  simulated {doc['sim_time_s']:.0f} s in {doc['wall_time_s']:.1f} s wall: realtime factor "
+          f"{doc['realtime_factor']:.1f} (target >= 50)   [total incl. layout/site/model: {wall:.1f} s]")
+    ae, pe = doc["arm_positioning_error_mm"], doc["placement_error_mm"]
+    print(f"  arm_positioning_error_mm.max {ae['max']:.3f} (target <= 0.2), p95 {ae['p95']:.3f}")
+    print(f"  path_error_mm.max {doc['path_error_mm']['max']:.3f} (target <= 1.0)")
+    print(f"  placement_error_mm.p95 {pe['p95']:.3f} (target <= 2.0), max {pe['max']:.3f}, mean {pe['mean']:.3f}")
+    print(f"  localisation error mm: mean {doc['localisation_error_mm']['mean']:.3f}, "
+          f"max {doc['localisation_error_mm']['max']:.3f}")
+    print(f"  cycle time {doc['cycle_time_s']['mean']:.2f} s mean, {doc['cycle_time_s']['p95']:.2f} s p95: "
+          f"{doc['bricks_per_hour']:.0f} bricks per hour (default parameters)")
+    if doc["faults"]:
+        print("  faults:", [f["kind"] for f in doc["faults"]])
+    keb, ls = drives(robot)
+    print(f"converters (theta1 0.8 rad move): speed deviation std keb {keb * 1e3:.2f} mrad/s, "
+          f"ls600 {ls * 1e3:.2f} mrad/s, ratio {ls / keb:.1f}")
+    print(f"load average during the run: {os.getloadavg()[0]:.1f} (2 cores shared)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
