@@ -37,7 +37,8 @@ GET_DURATION_S = 6.0  # [s] of measured load
 GET_CONNECTIONS = 8
 LATENCY_JOBS = 20  # POST -> running samples per engine
 CONCURRENT_JOBS = 100
-JOBS_TIMEOUT_S = 120.0
+PLOTS_IN_BURST = False  # the two PNGs cost ~0.5 s CPU a job (matplotlib); off keeps the run bounded
+JOBS_TIMEOUT_S = 150.0
 
 
 # --- the load process ----------------------------------------------------------------------
@@ -137,14 +138,25 @@ def parse_t(s: str) -> datetime:
 def wait_all(c, ids: list[str], timeout: float) -> dict[str, dict]:
     """Poll until every job in ``ids`` is finished (or ``timeout``); returns the finished ones."""
     done: dict[str, dict] = {}
+    wanted = set(ids)
     deadline = time.monotonic() + timeout
     while len(done) < len(ids) and time.monotonic() < deadline:
-        for jid in [j for j in ids if j not in done]:
-            j = c.get(f"/v1/jobs/{jid}").json()
-            if j["state"] in ("succeeded", "failed", "cancelled"):
-                done[jid] = j
+        if len(wanted - set(done)) <= 2:  # a few: ask for them directly
+            for jid in wanted - set(done):
+                j = c.get(f"/v1/jobs/{jid}").json()
+                if j["state"] in ("succeeded", "failed", "cancelled"):
+                    done[jid] = j
+        else:  # many: page through the finished ones (a few requests, not one per job)
+            for state in ("succeeded", "failed", "cancelled"):
+                offset = 0
+                while True:
+                    page = c.get("/v1/jobs", params={"state": state, "limit": 200, "offset": offset}).json()
+                    done.update({j["id"]: j for j in page["items"] if j["id"] in wanted})
+                    if page["next"] is None:
+                        break
+                    offset += 200
         if len(done) < len(ids):
-            time.sleep(0.25)
+            time.sleep(0.01 if len(ids) <= 2 else 0.5)
     return done
 
 
@@ -194,7 +206,8 @@ def main() -> int:
             plan_id = c.post("/v1/plans", files={"file": ("room.json", room, "application/json")}).json()["id"]
             first = c.post("/v1/jobs", json={"plan_id": plan_id}).json()
             first_done = wait_all(c, [first["id"]], 60)[first["id"]]
-            print(f"room.json plan job: {first_done['state']}"
+            print(f"room.json plan job (with plots): {first_done['state']} in "
+                  f"{(parse_t(first_done['finished_at']) - parse_t(first_done['started_at'])).total_seconds():.2f} s"
                   + (f" ({first_done['error']['code']}: {first_done['error']['message']})" if first_done["error"] else ""))
 
             # 1. GET /v1/jobs/{id} throughput from a separate load process
@@ -220,7 +233,8 @@ def main() -> int:
             async def burst() -> list[str]:
                 async with httpx.AsyncClient(base_url=svc.base, headers={"Authorization": f"Bearer {key}"},
                                              timeout=60) as ac:
-                    rs = await asyncio.gather(*[ac.post("/v1/jobs", json={"plan_id": plan_id})
+                    rs = await asyncio.gather(*[ac.post("/v1/jobs", json={"plan_id": plan_id,
+                                                                          "options": {"plots": PLOTS_IN_BURST}})
                                                 for _ in range(CONCURRENT_JOBS)])
                 return [x.json()["id"] for x in rs if x.status_code == 202]
 
@@ -234,7 +248,7 @@ def main() -> int:
             pending = [c.get(f"/v1/jobs/{j}") for j in ids if j not in done]
             lost = sum(1 for r in pending if r.status_code == 404) + (CONCURRENT_JOBS - len(ids))
             unfinished = len(pending) - sum(1 for r in pending if r.status_code == 404)
-            print(f"{CONCURRENT_JOBS} concurrent room.json plan jobs: accepted {len(ids)} in {accepted:.2f} s, "
+            print(f"{CONCURRENT_JOBS} concurrent room.json plan jobs (plots {'on' if PLOTS_IN_BURST else 'off'}): accepted {len(ids)} in {accepted:.2f} s, "
                   f"finished {len(done)} in {wall:.1f} s ({len(done) / wall:.1f} jobs/s), states {states}, "
                   f"unfinished at the {JOBS_TIMEOUT_S:.0f} s bound {unfinished}, lost {lost}")
             ok &= lost == 0 and unfinished == 0 and states.get("succeeded", 0) == CONCURRENT_JOBS

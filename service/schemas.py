@@ -77,7 +77,8 @@ class JobCreate(BaseModel):
 
     plan_id: str = Field(min_length=1, max_length=64)
     kind: JobKind = "plan"
-    options: dict[str, Any] = Field(default_factory=dict, description="kind-specific options (simulate: SimOptions)")
+    options: dict[str, Any] = Field(default_factory=dict, description=(
+        "`plots` (bool, default true: PNG artifacts); simulate jobs: also sim.run.SimOptions fields"))
 
 
 class JobOut(_Out):

@@ -123,19 +123,20 @@ def elevation_png(layout) -> bytes | None:
         return path.read_bytes()
 
 
-def build(result: dict, layout=None) -> list[tuple[str, str, bytes]]:
+def build(result: dict, layout=None, plots: bool = True) -> list[tuple[str, str, bytes]]:
+    """Every artifact of a result; ``plots=False`` leaves out the PNGs (~0.5 s of CPU a job)."""
     files: list[tuple[str, str, bytes]] = [
         ("report.json", "application/json", json.dumps(report(result), indent=1, sort_keys=True).encode())
     ]
     plan_doc = result.get("plan") or {}
     bricks = _bricks(plan_doc)
     files.append(("bricks.csv", "text/csv", bricks_csv(bricks)))
-    if bricks:
+    if bricks and plots:
         try:
             files.append(("layout.png", "image/png", layout_png(bricks, str(plan_doc.get("name", "layout")))))
         except Exception:  # a plot failure must not fail a computed job
             log.warning("layout plot failed", exc_info=True)
-    if layout is not None:
+    if layout is not None and plots:
         try:
             png = elevation_png(layout)
             if png:

@@ -207,8 +207,14 @@ def _end(url: str, job_id: str, token: str, **kw) -> None:
         store.finish(s, job_id, token, **kw)
 
 
+JOB_OPTIONS = {"plots"}  # options of every kind; the rest of a simulate job's options go to SimOptions
+
+
 def _pipeline(ctx: _Context, kind: str, options: dict, document: dict, url: str, settings, delay: float):
     from service.jobs import artifacts as artifacts_mod
+
+    plots = bool(options.get("plots", True))
+    sim_options = {k: v for k, v in options.items() if k not in JOB_OPTIONS}
 
     ctx.stage("load")
     if delay:
@@ -228,11 +234,11 @@ def _pipeline(ctx: _Context, kind: str, options: dict, document: dict, url: str,
         ctx.stage("simulate")
         if delay:
             ctx.delay(delay)
-        result["simulation"] = simulation_output(plan, catalog, robot, options, ctx.progress, ctx.cancel)
+        result["simulation"] = simulation_output(plan, catalog, robot, sim_options, ctx.progress, ctx.cancel)
         ctx.check_cancel("simulate")
 
     ctx.stage("artifacts")
-    files = artifacts_mod.build(result, layout=layout)
+    files = artifacts_mod.build(result, layout=layout, plots=plots)
     result["worker"] = worker_stats()
     return result, files
 

@@ -239,3 +239,13 @@ def test_a_bug_is_a_clean_500(api, monkeypatch):
     err = error_of(r)
     assert err["code"] == "internal_error"
     assert "secret" not in r.text and "Traceback" not in r.text
+
+
+def test_job_options_are_checked(api):
+    plan = upload(api, api.key_a)
+    h = auth(api.key_a)
+    r = api.post("/v1/jobs", json={"plan_id": plan["id"], "options": {"colour": "red"}}, headers=h)
+    assert r.status_code == 422 and error_of(r)["path"] == "options.colour"
+    r = api.post("/v1/jobs", json={"plan_id": plan["id"], "options": {"plots": "yes"}}, headers=h)
+    assert r.status_code == 422 and error_of(r)["path"] == "options.plots"
+    assert api.post("/v1/jobs", json={"plan_id": plan["id"], "options": {"plots": False}}, headers=h).status_code == 202

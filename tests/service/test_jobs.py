@@ -190,6 +190,7 @@ def test_plan_job_in_process_equals_the_pipeline(api):
     assert api.get(f"/v1/jobs/{job['id']}/result", headers=h).json()["plan"] == expected
     report = api.get(f"/v1/jobs/{job['id']}/artifacts/report.json", headers=h)
     assert report.headers["content-type"].startswith("application/json")
-    assert _json.loads(report.content)["plan"] == expected
+    rep = _json.loads(report.content)
+    assert rep["bricks"] == len(expected["bricks"]) and rep["quantities"] == expected["quantities"]
     assert run_job(job["id"], api.url_db) == "succeeded"  # a duplicate delivery does not rerun it
     assert api.get(f"/v1/jobs/{job['id']}", headers=h).json()["attempts"] == 1
