@@ -38,6 +38,7 @@ warning). All results are in metres.
 """
 from __future__ import annotations
 
+import bisect
 import io
 import logging
 import math
@@ -565,6 +566,8 @@ class _Line:
     intervals: list[list[float]] = field(default_factory=list)  # merged, sorted [t0, t1]
 
     def merge(self) -> None:
+        self.segs.sort(key=lambda x: min(x[0], x[1]))
+        self.seg_lo = np.array([min(a, b) for a, b, _ in self.segs])
         iv = sorted((min(a, b), max(a, b)) for a, b, _ in self.segs)
         out: list[list[float]] = []
         for a, b in iv:
@@ -573,6 +576,20 @@ class _Line:
             else:
                 out.append([a, b])
         self.intervals = out
+        self.iv_lo = np.array([a for a, _ in out])
+        self.iv_hi = np.array([b for _, b in out])
+
+    def intervals_in(self, lo: float, hi: float) -> list[list[float]]:
+        """The merged intervals that reach into [lo, hi] (binary search: lines can be long)."""
+        i = int(np.searchsorted(self.iv_hi, lo - TOL_LEN))
+        j = int(np.searchsorted(self.iv_lo, hi + TOL_LEN, side="right"))
+        return self.intervals[i:j]
+
+    def segs_in(self, lo: float, hi: float) -> list[_Seg]:
+        """The segments lying within [lo, hi]."""
+        j = int(np.searchsorted(self.seg_lo, hi + TOL_LEN, side="right"))
+        i = int(np.searchsorted(self.seg_lo, lo - TOL_LEN))
+        return [sg for a, b, sg in self.segs[i:j] if max(a, b) <= hi + TOL_LEN]
 
     def runs(self, max_gap: float) -> list[tuple[float, float]]:
         out: list[list[float]] = []
@@ -725,22 +742,32 @@ def _pair(lines: list[_Line], opts: ImportOptions) -> list[_FWall]:
             j1 = int(np.searchsorted(cs, la.c + opts.max_thickness + TOL_LEN, side="right"))
             for lb in group[j0:j1]:
                 dist = lb.c - la.c
-                for ra in runs[id(la)]:
-                    for rb in runs[id(lb)]:
-                        ov = min(ra[1], rb[1]) - max(ra[0], rb[0])
-                        if ov > dist:
-                            cands.append((round(dist, 6), -ov, la, ra, lb, rb))
+                ras, rbs = runs[id(la)], runs[id(lb)]
+                i = j = 0
+                while i < len(ras) and j < len(rbs):  # sorted, disjoint runs: a merge walk
+                    ra, rb = ras[i], rbs[j]
+                    ov = min(ra[1], rb[1]) - max(ra[0], rb[0])
+                    if ov > dist:
+                        cands.append((round(dist, 6), -ov, la, ra, lb, rb))
+                    if ra[1] < rb[1]:
+                        i += 1
+                    else:
+                        j += 1
     cands.sort(key=lambda x: (x[0], x[1]))
     used: dict[int, list[tuple[float, float]]] = {}
     walls: list[_FWall] = []
 
     def clip(line: _Line, run, lo: float, hi: float):
-        ivs = [(max(a, lo), min(b, hi)) for a, b in line.intervals
+        ivs = [(max(a, lo), min(b, hi)) for a, b in line.intervals_in(max(lo, run[0]), min(hi, run[1]))
                if run[0] - TOL_LEN <= a and b <= run[1] + TOL_LEN and b > lo and a < hi]
         return (min(a for a, _ in ivs), max(b for _, b in ivs)) if ivs else None
 
     def taken(line: _Line, lo: float, hi: float) -> bool:
-        return any(min(hi, b) - max(lo, a) > TOL_LEN for a, b in used.get(id(line), []))
+        iv = used.get(id(line))
+        if not iv:
+            return False
+        k = bisect.bisect_left(iv, (lo, -math.inf))  # sorted by start; check the neighbours
+        return any(min(hi, b) - max(lo, a) > TOL_LEN for a, b in iv[max(0, k - 2): k + 2])
 
     for dist, _, la, ra, lb, rb in cands:
         o0, o1 = max(ra[0], rb[0]), min(ra[1], rb[1])
@@ -750,11 +777,10 @@ def _pair(lines: list[_Line], opts: ImportOptions) -> list[_FWall]:
         eb = clip(lb, rb, o0 - opts.max_thickness, o1 + opts.max_thickness)
         if ea is None or eb is None:
             continue
-        used.setdefault(id(la), []).append(ea)
-        used.setdefault(id(lb), []).append(eb)
+        bisect.insort(used.setdefault(id(la), []), ea)
+        bisect.insort(used.setdefault(id(lb), []), eb)
         n = np.array([-la.d[1], la.d[0]])
-        segs = [sg for a, b, sg in la.segs if ea[0] - TOL_LEN <= min(a, b) and max(a, b) <= ea[1] + TOL_LEN]
-        segs += [sg for a, b, sg in lb.segs if eb[0] - TOL_LEN <= min(a, b) and max(a, b) <= eb[1] + TOL_LEN]
+        segs = la.segs_in(*ea) + lb.segs_in(*eb)
         walls.append(_FWall(la.d, n, (la.c + lb.c) / 2, lb.c - la.c, (ea[0] + eb[0]) / 2,
                             (ea[1] + eb[1]) / 2, ((la, ea), (lb, eb)), segs))
     return walls
@@ -764,7 +790,7 @@ def _gaps(line: _Line, extent: tuple[float, float]) -> list[tuple[float, float]]
     """Gaps between a line's intervals inside ``extent``."""
     out = []
     prev = None
-    for a, b in line.intervals:
+    for a, b in line.intervals_in(*extent):
         if b < extent[0] - TOL_LEN or a > extent[1] + TOL_LEN:
             continue
         if prev is not None and a - prev > TOL_LEN:
