@@ -74,15 +74,20 @@ def per_tick(robot) -> tuple[float, float]:
         mujoco.mj_step(m, d, nstep=n)
         bare.append((time.perf_counter() - t) / n)
         mujoco.mj_copyData(d, m, saved)  # back to where the controller left it
+    if mc.faults:
+        print("  (per-tick run had faults:", [f.code for f in mc.faults], ")")
     return min(ours), min(bare)
 
 
 def wall_growth(robot) -> tuple[float, float, int]:
-    """(per-step cost with 10 placed bricks, with 1000) [s] and the recompiles it took."""
+    """(per-step cost with 10 placed bricks, with 1000) [s] and the recompiles it took; both
+    timed from the same dynamic state (the arm at rest, drives holding)."""
     sim = build_model(robot, Scene())
     spec = control_spec_from_robot(robot)
     MujocoPlant(sim, spec, drive="keb", encoder_offsets=False)  # drives installed
     size = (0.215, 0.1025, 0.065)
+    d0 = sim.data
+    state = (d0.qpos.copy(), d0.qvel.copy(), d0.act.copy())
 
     def place(k0, k1):
         for k in range(k0, k1):
@@ -91,13 +96,14 @@ def wall_growth(robot) -> tuple[float, float, int]:
         sim.flush()
 
     def step(n):
-        mujoco.mj_step(sim.model, sim.data, nstep=n)
+        d = sim.data
+        d.qpos[:], d.qvel[:], d.act[:] = state
+        mujoco.mj_step(sim.model, d, nstep=n)
 
     place(0, 10)
-    t10 = _min_time(step, 2000)
+    t10 = _min_time(step, 1000, repeats=7)
     place(10, 1000)
-    t1000 = _min_time(step, 2000)
-    t10b = _min_time(lambda n: None, 1)  # noqa: F841 (keeps the timer warm)
+    t1000 = _min_time(step, 1000, repeats=7)
     return t10, t1000, sim.recompiles
 
 

@@ -83,7 +83,8 @@ MODEL_WHEEL_MASS_FRACTION = 0.005  # wheel mass as a fraction of the platform ma
 MODEL_SMALL_MASS = 1e-3  # [kg] hand brick while empty, virtual bodies
 MODEL_BASE_KV_PER_KG = 200.0  # [N s/m per kg] base velocity actuators: 1/tau = 200 1/s
 MODEL_HIDDEN_Z = -10.0  # [m] where unused pool boxes wait (below the floor)
-MODEL_POOL_SIZE = 64  # placed-brick boxes before a flush into a mesh
+MODEL_MAX_BATCHES = 16  # wall meshes before they are merged into one
+MODEL_POOL_SIZE = 16  # placed-brick boxes before a flush into a mesh (each costs kinematics per step)
 MODEL_JOINT_DAMPING = 0.0  # the drives' speed loops provide the damping
 MODEL_HARDSTOP_MARGIN = 0.02  # [rad | m] mechanical stops beyond the description's soft range
 #   (the control core's limit switches sit 0.002-0.005 beyond it; homing must reach them)
@@ -762,6 +763,9 @@ class SimModel:
             sizes = np.array([s for _, s in self.pool])
             self.batches.append((poses, sizes))
             self.pool = []
+            if len(self.batches) > MODEL_MAX_BATCHES:  # merge: the geom count stays bounded
+                self.batches = [(np.concatenate([p for p, _ in self.batches]),
+                                 np.concatenate([z for _, z in self.batches]))]
         self._pallet_dirty.clear()
         self.recompile()
 
