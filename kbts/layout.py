@@ -203,8 +203,15 @@ class _RunCtx:
     fixed: list = field(default_factory=list)  # per course: fixed joint centres (sorted)
     pieces: list = field(default_factory=list)  # per course: (starts, ends, elems(str array))
 
+    shift: int = 0  # course-type offset of the bond (English corners: the two walls differ)
+    english_ends: tuple = (None, None)  # per end: index of the outer leaf at an English corner
+
     def pattern(self, k: int) -> bondmod.CoursePattern:
-        return bondmod.course_pattern(self.bond, k, self.l, self.w, self.j)
+        return bondmod.course_pattern(self.bond, k + self.shift, self.l, self.w, self.j)
+
+    def per_leaf(self, k: int) -> bool:
+        """Course k's leaves end differently (a stretcher course at an English corner)."""
+        return any(e is not None for e in self.english_ends) and self.pattern(k).elements == ("S",)
 
 
 def _wall_geoms(plan, catalog) -> tuple[list[WallGeom], list]:
@@ -230,12 +237,23 @@ def _n_courses(w, b) -> int:
     return max(1, int(math.floor(w.height / _pitch(w, b) + 0.5 + 1e-9)))
 
 
-def _end_adjust(ctx: _RunCtx, e: int, k: int) -> tuple[float, bool]:
-    """(how far the course extends beyond run end e [m], whether the end is a fixed joint)."""
+def _end_adjust(ctx: _RunCtx, e: int, k: int, leaf: int | None = None) -> tuple[float, bool]:
+    """(how far the course extends beyond run end e [m], whether the end is a fixed joint).
+
+    At an English-bond corner of one-brick walls the wall showing stretchers passes through
+    with its outer leaf only (its inner leaf stops at the other wall's inner face) and the other
+    wall's header course runs on to that outer leaf: its first piece is the queen closer."""
     end = ctx.run.ends[e]
     if end.kind == "free":
         return 0.0, False
     through = ((k % 2 == 1) == end.through_odd) or k > ctx.end_courses[e]
+    outer = ctx.english_ends[e]
+    if outer is not None and k <= ctx.end_courses[e]:
+        if through:
+            if leaf is None or leaf == outer:
+                return end.partner_thickness / 2, False
+            return -(end.partner_thickness / 2 + ctx.j), True
+        return end.partner_thickness / 2 - ctx.w - ctx.j, True
     if through:
         return end.partner_thickness / 2, False
     return -(end.partner_thickness / 2 + ctx.j), True
@@ -312,11 +330,12 @@ def layout_plan(plan, catalog, progress=None, cancel=None, options: LayoutOption
     report(progress, "layout: junctions", 0, 0)
     geoms, bricks = _wall_geoms(plan, catalog)
     junc = find_junctions(geoms)
-    ctxs = [_make_ctx(plan, bricks, junc, r, options) for r in range(len(junc.runs))]
+    shifts, outer = _english_corners(plan, junc)
+    ctxs = [_make_ctx(plan, bricks, junc, r, options, shifts, outer) for r in range(len(junc.runs))]
     for _ in range(3):  # stems' anchors depend on the runs they meet: settle in a few passes
         if not _choose_tee_parity(junc, ctxs):
             break
-        ctxs = [_make_ctx(plan, bricks, junc, r, options) for r in range(len(junc.runs))]
+        ctxs = [_make_ctx(plan, bricks, junc, r, options, shifts, outer) for r in range(len(junc.runs))]
     lintels: list[LintelPlacement] = []
     for r, ctx in enumerate(ctxs):
         check_cancel(cancel, "layout")
@@ -344,7 +363,39 @@ def layout_plan(plan, catalog, progress=None, cancel=None, options: LayoutOption
     return Layout(bricks_t, lint, quantities, built, warnings, walls, junc.runs, plan.name)
 
 
-def _make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions) -> _RunCtx:
+def _english_corners(plan, junc: Junctions) -> tuple[dict[int, int], dict[tuple[int, int], int]]:
+    """English-bond corners of one-brick walls: the two walls must show stretchers and headers
+    in opposite courses, so each run gets a course-type shift (0 or 1, two-colouring the corner
+    graph) and passes through in the courses it shows stretchers; and, per corner end, the
+    index of its outer leaf (the one away from the other wall)."""
+    def english(r: int) -> bool:
+        w = plan.walls[junc.runs[r].walls[0].index]
+        return w.bond == "english"
+
+    shifts: dict[int, int] = {}
+    outer: dict[tuple[int, int], int] = {}
+    for r, run in enumerate(junc.runs):
+        if not english(r):
+            continue
+        for e, end in enumerate(run.ends):
+            if end.kind != "corner" or not english(end.partner):
+                continue
+            if r not in shifts:
+                shifts[r] = 1 - shifts[end.partner] if end.partner in shifts else 0
+            if end.partner not in shifts:
+                shifts[end.partner] = 1 - shifts[r]
+            p = junc.runs[end.partner]
+            here = run.origin if e == 0 else run.origin + run.u * run.length
+            into = p.u if np.linalg.norm(p.origin - here) < 1e-3 else -p.u
+            outer[(r, e)] = 0 if float(into @ run.n) > 0 else 1
+    for (r, e), _ in outer.items():
+        end = junc.runs[r].ends[e]
+        end.through_odd = shifts[r] == 0  # odd courses show stretchers when not shifted
+    return shifts, outer
+
+
+def _make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions,
+              shifts: dict | None = None, outer: dict | None = None) -> _RunCtx:
     run = junc.runs[r]
     first = plan.walls[run.walls[0].index]
     b = bricks[run.walls[0].index]
@@ -370,6 +421,8 @@ def _make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions) -> 
                   first.head_joint, first.head_joint, first.thickness, first.base_z, mcf,
                   wall_courses, end_courses)
     ctx.n_courses = max(wall_courses)
+    ctx.shift = (shifts or {}).get(r, 0)
+    ctx.english_ends = tuple((outer or {}).get((r, e)) for e in (0, 1))
     for t in run.tees:
         srun = junc.runs[t.stem]
         point = run.origin + t.s * run.u
@@ -431,16 +484,17 @@ def _choose_tee_parity(junc: Junctions, ctxs: list[_RunCtx]) -> bool:
     return changed
 
 
-def _course_extent(ctx: _RunCtx, k: int):
-    """Present intervals of course k with the run's end conditions: (a, b, fa, fb) list."""
+def _course_extent(ctx: _RunCtx, k: int, leaf: int | None = None):
+    """Present intervals of course k (of one leaf, or all) with the run's end conditions:
+    (a, b, fa, fb) list."""
     out = []
     for a, b in _present(ctx, k):
         fa = fb = False
         if abs(a) < TOL_LEN:
-            d, fa = _end_adjust(ctx, 0, k)
+            d, fa = _end_adjust(ctx, 0, k, leaf)
             a = -d
         if abs(b - ctx.run.length) < TOL_LEN:
-            d, fb = _end_adjust(ctx, 1, k)
+            d, fb = _end_adjust(ctx, 1, k, leaf)
             b = b + d
         out.append((a, b, fa, fb))
     return out
@@ -533,7 +587,7 @@ def _plan_courses(plan, catalog, ctx: _RunCtx, warnings: list[str], options: Lay
         if k < 1:
             continue
         ext = _course_extent(ctx, k)
-        ok = any(a - EPS <= lp.s0 and lp.s1 <= b + EPS for a, b, _, _ in ext)
+        ok = any(a - EPS <= lp.s0 and lp.s1 <= b + EPS for a, b, _, _ in ext)  # (a, b, fa, fb)
         op = lp.opening
         for b0, b1, _ in blocked[k]:
             if abs(b0 - op.s0) < EPS and abs(b1 - op.s1) < EPS:
@@ -553,11 +607,12 @@ def _plan_courses(plan, catalog, ctx: _RunCtx, warnings: list[str], options: Lay
                 half = t.stem_thickness / 2 + ctx.j
                 bl.append((t.s - half, t.s + half, True))
         segs = []
-        for a, b, fa, fb in _course_extent(ctx, k):
-            segs.extend(_subtract(a, b, fa, fb, bl))
+        for leaf in ((0, 1) if ctx.per_leaf(k) else (None,)):
+            for a, b, fa, fb in _course_extent(ctx, k, leaf):
+                segs.extend((*sg, leaf) for sg in _subtract(a, b, fa, fb, bl))
         ctx.courses.append(segs)
-        fixed = [a - ctx.j / 2 for a, _, fa, _ in segs if fa] + [b + ctx.j / 2 for _, b, _, fb in segs if fb]
-        ctx.fixed.append(np.array(sorted(fixed)))
+        fixed = [sg[0] - ctx.j / 2 for sg in segs if sg[2]] + [sg[1] + ctx.j / 2 for sg in segs if sg[3]]
+        ctx.fixed.append(np.unique(np.round(np.array(fixed), 9)))
     return lintels
 
 
@@ -574,7 +629,7 @@ def _fill_run(ctx: _RunCtx, options: LayoutOptions, warnings: list[str], plan) -
         qq = q if pat.staggered else 0.0
         course_pieces = []
         joints = [ctx.fixed[k - 1]]
-        for a, b, fa, fb in ctx.courses[k - 1]:
+        for a, b, fa, fb, leaf in ctx.courses[k - 1]:
             length = b - a
             pmin = min(bd[0] for bd in bounds.values())
             if length < pmin - EPS:
@@ -588,10 +643,10 @@ def _fill_run(ctx: _RunCtx, options: LayoutOptions, warnings: list[str], plan) -
                 wid = _wall_at(plan, ctx, s)
                 warnings.append(f"wall {wid!r} course {k}: bond rule not met near {s:.3f} m along the run "
                                 "(a cut shorter than allowed or perpends less than a quarter brick apart)")
-            course_pieces.append((st, en, el))
+            course_pieces.append((st, en, el, leaf))
             joints.append((en[:-1] + st[1:]) / 2)
         ctx.pieces.append((course_pieces, pat))
-        below = np.sort(np.concatenate(joints)) if joints else np.empty(0)
+        below = np.unique(np.round(np.concatenate(joints), 9)) if joints else np.empty(0)
 
 
 def _wall_at(plan, ctx: _RunCtx, s: float) -> str:
@@ -616,15 +671,18 @@ def _bricks_table(plan, ctxs: list[_RunCtx], junc: Junctions) -> dict:
         st = np.concatenate([c[0] for _, c, _ in parts])
         en = np.concatenate([c[1] for _, c, _ in parts])
         kk = np.concatenate([np.full(len(c[0]), k) for k, c, _ in parts])
+        lf = np.concatenate([np.full(len(c[0]), -1 if c[3] is None else c[3]) for _, c, _ in parts])
         is_h = np.concatenate([np.asarray(pat.elements, dtype=object)[c[2]] == "H" for _, c, pat in parts])
-        # stretchers: one brick per leaf; headers: one brick through the wall
-        s_idx = np.flatnonzero(~is_h)
+        # stretchers: one brick per leaf (or on their own leaf); headers: one brick through the wall
+        s_idx = np.flatnonzero(~is_h & (lf < 0))
+        l_idx = np.flatnonzero(~is_h & (lf >= 0))
         h_idx = np.flatnonzero(is_h)
-        s0 = np.concatenate((np.repeat(st[s_idx], nl), st[h_idx]))
-        s1 = np.concatenate((np.repeat(en[s_idx], nl), en[h_idx]))
-        course = np.concatenate((np.repeat(kk[s_idx], nl), kk[h_idx]))
-        hdr = np.concatenate((np.zeros(len(s_idx) * nl, bool), np.ones(len(h_idx), bool)))
-        oc = np.concatenate((np.tile(leaf_o, len(s_idx)), np.zeros(len(h_idx))))
+        s0 = np.concatenate((np.repeat(st[s_idx], nl), st[l_idx], st[h_idx]))
+        s1 = np.concatenate((np.repeat(en[s_idx], nl), en[l_idx], en[h_idx]))
+        course = np.concatenate((np.repeat(kk[s_idx], nl), kk[l_idx], kk[h_idx]))
+        hdr = np.concatenate((np.zeros(len(s_idx) * nl + len(l_idx), bool), np.ones(len(h_idx), bool)))
+        oc = np.concatenate((np.tile(leaf_o, len(s_idx)), leaf_o[np.minimum(lf[l_idx], nl - 1)],
+                             np.zeros(len(h_idx))))
         half_across = np.where(hdr, min(ctx.l, ctx.thickness) / 2, ctx.w / 2)
         n = len(s0)
         sc = (s0 + s1) / 2

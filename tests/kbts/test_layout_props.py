@@ -110,6 +110,18 @@ def rooms(draw):
 
 
 @st.composite
+def english_rooms(draw):
+    """Four one-brick walls in English bond, outside dimensions on the brick module (n * 225 - 10
+    mm): queen closers at every quoin, no cuts."""
+    nx, ny = draw(st.integers(5, 20)), draw(st.integers(5, 20))
+    X, Y = nx * 225 - 10 - 215, ny * 225 - 10 - 215  # centre lines
+    H = round(draw(st.floats(500, 2000)), 1)
+    pts = [(0, 0), (X, 0), (X, Y), (0, Y)]
+    walls = [{"id": f"E{i}", "start": list(pts[i]), "end": list(pts[(i + 1) % 4]), "height": H} for i in range(4)]
+    return _plan(walls, bond="english")
+
+
+@st.composite
 def tees(draw):
     """A straight wall with a stem (a T-junction) or two (a crossing), plus a corner."""
     L = round(draw(st.floats(2500, 7000)), 1)
@@ -141,6 +153,15 @@ def test_straight_walls_obey_the_rules(doc):
 def test_rooms_with_bonded_corners_obey_the_rules(doc):
     plan, layout = lay(doc)
     check_all(plan, layout)
+
+
+@settings(**(SETTINGS | {"max_examples": 10}))
+@given(english_rooms())
+def test_english_bond_rooms_obey_the_rules(doc):
+    plan, layout = lay(doc)
+    check_all(plan, layout)
+    kinds = set(layout.bricks.kind_name)
+    assert kinds <= {"full", "header", "quarter"}  # whole bricks and queen closers only
 
 
 @settings(**SETTINGS)
