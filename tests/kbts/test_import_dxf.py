@@ -318,3 +318,21 @@ def test_real_drawing_habits_hatches_and_jamb_inserts():
          ("window", pytest.approx(3.0), pytest.approx(1.2), 0.9, 2.1)]
     assert any("1 HATCH" in x for x in warnings)
     assert not any("without a DOOR/WINDOW block" in x for x in warnings)
+
+
+def test_faces_as_overlapping_wall_rectangles():
+    """Each wall drawn as its own closed rectangle, overlapping its neighbours at the corners
+    (a common drafting habit): the ends butt against the other walls' faces and are carried
+    to their centre lines, so the corners are shared end points again."""
+    doc = _doc()
+    msp = doc.modelspace()
+    t, L, W = 0.1025, 4.3875, 3.2625
+    h = t / 2
+    for x0, y0, x1, y1 in ((-h, -h, L + h, h), (L - h, -h, L + h, W + h), (-h, W - h, L + h, W + h),
+                           (-h, -h, h, W + h)):
+        msp.add_lwpolyline([(x0, y0), (x1, y0), (x1, y1), (x0, y1)], close=True,
+                           dxfattribs={"layer": "WALLS", "thickness": 2.4})
+    plan, warnings = _read(doc)
+    assert warnings == []
+    ends = sorted((tuple(w["start"]), tuple(w["end"])) for w in plan["walls"])
+    assert ends == [((0.0, 0.0), (0.0, W)), ((0.0, 0.0), (L, 0.0)), ((0.0, W), (L, W)), ((L, 0.0), (L, W))]
