@@ -15,7 +15,15 @@ Walls are centre lines (``start`` -> ``end``) with a thickness. Where walls shar
 - two runs crossing at right angles (four walls at a point, or a run through another's
   interior) pass through in turns, each leaving a gap for the other in alternate courses.
 
-Anything else (oblique junctions, four walls at a point) is refused with a
+One-brick English-bond walls meeting at a corner show stretchers and headers in opposite
+courses; the stretcher course passes through with its outer leaf and the header course runs on
+to it, starting with a queen closer (see :func:`kbts.layout._english_corners`).
+
+Limits: junctions of header-bond walls, and T-junctions of one-brick English-bond walls, are
+laid without overlaps and fully supported, but their perpends may come closer than a quarter
+brick; every such place is reported in the layout's warnings.
+
+Anything else (oblique junctions, more than two runs at a point) is refused with a
 :class:`kbts.errors.LayoutError` naming the wall. Frames: site frame, x, y on the floor [m].
 A run's coordinate ``s`` runs along its axis ``u`` from ``origin`` [m]; ``n`` is the left normal.
 """

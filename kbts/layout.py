@@ -18,7 +18,12 @@ Conventions (issue 2 §4; all lengths [m], poses in the site frame, yaw [rad] ab
   brick apart); supports and build order: :mod:`kbts.sequence`.
 
 Collinear walls that share an end are laid as one *run*; every brick belongs to the wall that
-holds its centre.
+holds its centre. A run bonded at both ends lays each end on its own bond grid (whole quoins) and
+lets the two grids meet at one column, inside its widest opening if it has one.
+
+Where the bond rules cannot all be met (quarter-lap bonds - English, Flemish, header - off their
+module, header-bond junctions), the layout is still built without overlaps and fully supported
+and every place that breaks a rule is listed in ``Layout.warnings``.
 """
 from __future__ import annotations
 
