@@ -183,7 +183,9 @@ def bench_loading(n: int = 300) -> dict[str, float]:
 
 
 def bench_mujoco() -> dict[str, float] | None:
-    """The controller in the loop with the MuJoCo plant (sim/) beside bare ``mj_step``."""
+    """The controller in the loop with the MuJoCo plant (sim/) beside bare ``mj_step``: batches
+    of 100 loop ticks alternate with 100 bare ``mj_step`` (nstep=100) on a copy of the same state,
+    so both see the same physics and the same machine load; medians of the batches."""
     try:
         import mujoco
 
@@ -197,17 +199,30 @@ def bench_mujoco() -> dict[str, float] | None:
     sim = SimModel(robot, Scene(reflectors=np.array([[-4, -4, 0.5], [7, -4, 0.5], [0, 4.5, 0.5]])))
     plant = MujocoPlant(sim, spec, drive="keb")
     mc = MotionController(spec, plant)
-    out = {"controller + MuJoCo plant, holding": _per_tick(mc, 3000)}
+    mc.run(0.2)
+    out: dict[str, float] = {}
+
+    def paired(label: str, batches: int) -> None:
+        loop, bare = [], []
+        scratch = mujoco.MjData(plant.m)
+        for _ in range(batches):
+            mujoco.mj_copyData(scratch, plant.m, plant.d)
+            t0 = time.perf_counter()
+            for _ in range(100):
+                mc.tick()
+            loop.append((time.perf_counter() - t0) / 100)
+            t0 = time.perf_counter()
+            mujoco.mj_step(plant.m, scratch, nstep=100)
+            bare.append((time.perf_counter() - t0) / 100)
+        out[f"loop with MuJoCo plant, {label}"] = float(np.median(loop)) * 1e6
+        out[f"bare mj_step (nstep=100), {label}"] = float(np.median(bare)) * 1e6
+        out[f"ratio, {label}"] = float(np.median(np.array(loop) / np.array(bare)))
+
+    paired("holding", 20)
     q = mc.reference("arm")
     mc.load_move("arm", q + np.array([0.5, 0.1, 0.1, -0.3, 0.5]))
     mc.start("arm")
-    out["controller + MuJoCo plant, arm moving"] = _per_tick(mc, 1500)
-    per = []
-    for _ in range(30):
-        t0 = time.perf_counter()
-        mujoco.mj_step(plant.m, plant.d, nstep=100)
-        per.append((time.perf_counter() - t0) / 100)
-    out["bare mj_step (nstep=100)"] = float(np.median(per)) * 1e6
+    paired("arm moving", 15)
     return out
 
 
@@ -218,12 +233,12 @@ def main() -> None:
         print(f"  {k:<40s} {val:8.2f}")
     mj = bench_mujoco()
     if mj:
+        print("control loop with the MuJoCo plant of sim/ [us/tick] (issue 5 target: ratio <= 2.0):")
         for k, val in mj.items():
             print(f"  {k:<40s} {val:8.2f}")
-        bare = mj["bare mj_step (nstep=100)"]
-        print(f"  loop / bare mj_step: holding {mj['controller + MuJoCo plant, holding'] / bare:.2f}x, moving "
-              f"{mj['controller + MuJoCo plant, arm moving'] / bare:.2f}x (issue 5 target <= 2.0); "
-              f"controller alone {ticks['null plant, 3 groups moving'] / bare:.2f}x of mj_step")
+        bare = mj["bare mj_step (nstep=100), arm moving"]
+        print(f"  controller alone (null plant, 3 groups moving) = {ticks['null plant, 3 groups moving'] / bare:.2f}"
+              f" x bare mj_step")
     load = bench_loading()
     print("trajectory loading (arm, random moves inside the soft limits, 1 kHz):")
     for k, val in load.items():
