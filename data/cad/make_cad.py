@@ -268,6 +268,11 @@ def _deterministic_ifc(f) -> None:
     for e in f.by_type("IfcRoot"):
         digest = hashlib.sha1(f"{e.is_a()}#{e.id()}".encode()).hexdigest()[:32]
         e.GlobalId = ifcopenshell.guid.compress(uuid.UUID(digest).hex)
+    for rel in f.by_type("IfcRelationship"):  # ifcopenshell.api fills these from sets
+        for i in range(len(rel)):
+            v = rel[i]
+            if isinstance(v, tuple) and v and all(isinstance(x, ifcopenshell.entity_instance) for x in v):
+                rel[i] = tuple(sorted(v, key=lambda x: x.id()))
     f.header.file_name.time_stamp = "2026-12-14T00:00:00+00:00"
 
 
@@ -460,6 +465,11 @@ def write_dxf_faces(plan: dict, out: Path, *, as_polylines: bool) -> None:
 
 
 def main(argv: list[str]) -> int:
+    """``make_cad.py [--out DIR] [NAME ...]``: write the CAD files of the named examples."""
+    out = HERE
+    if argv[:1] == ["--out"]:
+        out, argv = Path(argv[1]), argv[2:]
+        out.mkdir(parents=True, exist_ok=True)
     names = argv or list(PLANS)
     for name in names:
         src = PLANS[name]
@@ -467,9 +477,9 @@ def main(argv: list[str]) -> int:
             print(f"skip {name}: {src} does not exist")
             continue
         plan = load_plan(src)
-        write_ifc(plan, HERE / f"{name}.ifc", opening_style="plan" if name != "house" else "elevation")
-        write_dxf_centre(plan, HERE / f"{name}.dxf")
-        write_dxf_faces(plan, HERE / f"{name}-faces.dxf", as_polylines=(name == "house"))
+        write_ifc(plan, out / f"{name}.ifc", opening_style="plan" if name != "house" else "elevation")
+        write_dxf_centre(plan, out / f"{name}.dxf")
+        write_dxf_faces(plan, out / f"{name}-faces.dxf", as_polylines=(name == "house"))
         print(f"{name}: {len(plan['walls'])} walls -> {name}.ifc, {name}.dxf, {name}-faces.dxf")
     return 0
 

@@ -319,3 +319,17 @@ def test_clipped_body_keeps_the_extrusion(tmp_path):
     doc, warnings = _reimport(m)
     assert warnings == []
     assert_same_walls(parse_plan(doc), parse_plan(read_plan_file(SOURCES["angled"]).plan))
+
+
+def test_committed_cad_files_are_current(tmp_path):
+    """The committed CAD files are what make_cad.py writes from today's JSON plans (the
+    script is deterministic); if this fails, run ``.venv/bin/python data/cad/make_cad.py``."""
+    import subprocess
+    import sys
+
+    proc = subprocess.run([sys.executable, str(CAD / "make_cad.py"), "--out", str(tmp_path), *EXAMPLES],
+                          capture_output=True, timeout=120, cwd=ROOT)
+    assert proc.returncode == 0, proc.stderr.decode()[-2000:]
+    stale = [f"{n}{suffix}" for n in EXAMPLES for suffix in (".ifc", ".dxf", "-faces.dxf")
+             if (tmp_path / f"{n}{suffix}").read_bytes() != (CAD / f"{n}{suffix}").read_bytes()]
+    assert not stale, f"stale CAD files {stale}: run .venv/bin/python data/cad/make_cad.py"
