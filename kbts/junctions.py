@@ -198,7 +198,7 @@ def find_junctions(walls: list[WallGeom]) -> Junctions:
         while True:
             w = walls[w_idx]
             length = float(np.linalg.norm(np.subtract(w.end, w.start)))
-            members.append(RunWall(w_idx, s, s + length, reversed=(enter == 1)))
+            members.append(RunWall(w_idx, _snap(s), _snap(s + length), reversed=(enter == 1)))
             wall_run[w_idx] = len(runs)
             s += length
             leave = 2 * w_idx + (1 - enter)
@@ -206,7 +206,7 @@ def find_junctions(walls: list[WallGeom]) -> Junctions:
             if nxt < 0 or wall_run[nxt // 2] >= 0:
                 break
             w_idx, enter = nxt // 2, nxt % 2
-        runs.append(Run(members, origin, u, s, walls[cur].thickness))
+        runs.append(Run(members, origin, u, _snap(s), walls[cur].thickness))
 
     def run_end_of(end: int) -> tuple[int, int]:
         r = wall_run[end // 2]
@@ -249,7 +249,7 @@ def find_junctions(walls: list[WallGeom]) -> Junctions:
             _check_courses(walls[a // 2], walls[hit], path(a))
             r, e = run_end_of(a)
             q = wall_run[hit]
-            s = float((pts[a] - runs[q].origin) @ runs[q].u)
+            s = _snap(float((pts[a] - runs[q].origin) @ runs[q].u))
             _add_tee(runs, r, e, q, s)
             continue
         if len(unpaired) == 1 and len(paired) == 2:
@@ -259,7 +259,7 @@ def find_junctions(walls: list[WallGeom]) -> Junctions:
             _check_courses(walls[a // 2], walls[b // 2], path(a))
             r, e = run_end_of(a)
             q = wall_run[b // 2]
-            s = float((pts[a] - runs[q].origin) @ runs[q].u)
+            s = _snap(float((pts[a] - runs[q].origin) @ runs[q].u))
             _add_tee(runs, r, e, q, s)
             continue
         if len(unpaired) == 2 and not paired:
@@ -305,6 +305,12 @@ def find_junctions(walls: list[WallGeom]) -> Junctions:
     return Junctions(runs, wall_run)
 
 
+def _snap(s: float) -> float:
+    """Positions along runs on a 1 nm lattice, so that rounding noise in the input (a plan
+    read back from CAD) cannot tip the layout's ties one way or the other [m]."""
+    return round(s, 9)
+
+
 def _add_tee(runs: list[Run], r: int, e: int, q: int, s: float) -> None:
     runs[r].ends[e] = RunEnd("stem", q, runs[q].thickness, True)
     runs[q].tees.append(Tee(s, r, runs[r].thickness, True))
@@ -312,8 +318,8 @@ def _add_tee(runs: list[Run], r: int, e: int, q: int, s: float) -> None:
 
 def _add_cross(runs: list[Run], ra: int, rb: int, p: np.ndarray) -> None:
     """Runs ra and rb cross at p: ra passes through in odd courses, rb in even ones."""
-    sa = float((p - runs[ra].origin) @ runs[ra].u)
-    sb = float((p - runs[rb].origin) @ runs[rb].u)
+    sa = _snap(float((p - runs[ra].origin) @ runs[ra].u))
+    sb = _snap(float((p - runs[rb].origin) @ runs[rb].u))
     runs[ra].tees.append(Tee(sa, rb, runs[rb].thickness, False, crossing=True))
     runs[rb].tees.append(Tee(sb, ra, runs[ra].thickness, True, crossing=True))
 

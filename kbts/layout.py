@@ -301,7 +301,8 @@ def _opening_spans(plan, ctx: _RunCtx) -> list[OpeningSpan]:
                 s0, s1 = rw.s1 - o.offset - o.width, rw.s1 - o.offset
             else:
                 s0, s1 = rw.s0 + o.offset, rw.s0 + o.offset + o.width
-            spans.append(OpeningSpan(rw.index, oi, o.id, s0, s1, o.sill, o.head))
+            spans.append(OpeningSpan(rw.index, oi, o.id, round(s0, 9), round(s1, 9), round(o.sill, 9),
+                                     round(o.head, 9)))
     return spans
 
 
@@ -435,17 +436,17 @@ def _make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions,
         rw = next((m for m in srun.walls if m.s0 - 1e-3 <= s_other <= m.s1 + 1e-3), srun.walls[0])
         ctx.tee_courses.append(_n_courses(plan.walls[rw.index], bricks[rw.index]))
     _adjust_joint(ctx, first.head_joint_tolerance)
-    ctx.g0 = _anchor(ctx)
+    ctx.g0 = round(_anchor(ctx), 9)
     ends = run.ends
     if ends[0].kind != "free" and ends[1].kind != "free":
         # bonded at both ends: each end keeps its own grid (whole quoins, half-brick laps at
         # the junction) and the two grids meet at one column, inside an opening if there is
         # one (the sill and lintel courses take the cut), else mid-run
         k = 1 if ends[1].through_odd else 2
-        ctx.g1 = run.length + ends[1].partner_thickness / 2 + ctx.j / 2 - ctx.pattern(k).phase
+        ctx.g1 = round(run.length + ends[1].partner_thickness / 2 + ctx.j / 2 - ctx.pattern(k).phase, 9)
         spans = _opening_spans(plan, ctx)
         if spans:
-            widest = max(spans, key=lambda o: o.s1 - o.s0)
+            widest = max(spans, key=lambda o: round(o.s1 - o.s0, 6))  # ties: the first (robust to noise)
             ctx.cut_at = (widest.s0 + widest.s1) / 2
         else:
             ctx.cut_at = run.length / 2

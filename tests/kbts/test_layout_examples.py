@@ -136,3 +136,16 @@ def test_house(house):
     # regression values of the whole house (the hand checks above bound them)
     assert counts(layout)["total"] == 10885
     assert list(layout.built_height.values()) == pytest.approx([2.7] * 10)  # 36 courses * 75 mm
+
+
+def test_rounding_noise_in_the_input_does_not_change_the_layout(house):
+    """A plan read back from CAD differs by ~1e-15 m: the layout must not notice."""
+    plan, layout = house
+    doc = load_example("house.json")
+    for i, w in enumerate(doc["walls"]):
+        eps = 1e-9 * (1 if i % 2 else -1)  # [mm] -> 1e-12 m
+        w["start"] = [c + eps for c in w["start"]]
+        w["end"] = [c - eps for c in w["end"]]
+    _, noisy = lay(doc)
+    assert counts(noisy) == counts(layout)
+    assert np.allclose(np.sort(noisy.bricks.x), np.sort(layout.bricks.x), atol=TOL_POSITION)
