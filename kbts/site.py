@@ -18,12 +18,14 @@ and the robot. Output: a :class:`SitePlan`.
    a brick is symmetric, so the yaw (or yaw + pi) with the smaller wrist roll is used. With a
    given pallet list a candidate serves a brick type only if it also reaches every slot of a
    given pallet of that type (auto pallets are placed beside the station, see 5).
-4. **Stations**: fewest stops first: greedy set cover of the bricks, then redundant stops
-   removed; driving distance second: the stops ordered as an open tour from the start
-   (nearest neighbour + 2-opt). Then the laying order: at each stop, in build sequence, every
-   reachable brick whose supports are laid; a brick whose supports come from a later stop is
-   laid on a second round (a revisit, reported as its own station). Lintels are set at the stop
-   where their last support is laid.
+4. **Stations** (:func:`_plan_stations`): the build planned backwards as unbuilding the
+   finished walls, with the vehicle on the open site: each step the stop, free and drivable
+   in the world as it then stands (walls as built, :func:`built_walls`), that takes away the
+   most bricks (those nothing rests on any more); ties within 2 % to the nearest. Reversed,
+   this keeps the build order and never walls the vehicle in (obstacles only grow during the
+   build, so a stop reachable in the taller world is reachable when the vehicle goes there).
+   Fewest stops first (greedy), then driving distance (nearest). Lintels are set at the stop
+   that lays their last support.
 5. **Pallets** (``"auto"``): when a stop needs bricks of a type and no pallet of that type with
    bricks left is reachable, a full pallet is put beside the vehicle on the side away from the
    wall (or in front / behind), at the first spot whose every slot the arm reaches from that
@@ -60,6 +62,8 @@ STATION_GAPS = (0.05, 0.25, 0.45)  # [m] vehicle side to the wall's margin
 ALONG_STEP = 0.25  # [m] candidate spacing along a wall
 PALLET_GAP = 0.10  # [m] vehicle side to pallet deck; also pallet to pallet
 PALLET_SIDE_GAPS = (PALLET_GAP, 0.30, 0.50)  # [m] tried vehicle side -> pallet deck gaps
+PALLET_RINGS = (1.1, 1.3, 1.5, 1.7)  # [m] further pallet spots: centre distance from the arm axis
+PALLET_RING_DIRECTIONS = 24
 CORRIDOR_MARGIN = 0.05  # [m] pallets keep this from the straight drives between stops
 MAX_REACH_PREFILTER = 2.6  # [m] bricks farther than this from the arm axis are not tried
 
@@ -122,12 +126,20 @@ class SitePlan:
     site_map: SiteMap
     lintel_station: dict[str, str] = field(default_factory=dict)
     warnings: list[str] = field(default_factory=list)
+    pallet_life: dict[str, tuple[str, str]] = field(default_factory=dict)
+    pallet_replaces: dict[str, str] = field(default_factory=dict)
+    pallets_at_stop: list[str] = field(default_factory=list)
 
     def to_json(self) -> dict:
         """``pallets``, ``stations``, ``routes`` of the plan output (issue 4 §7)."""
         return {
             "pallets": [{"id": p.id, "type": p.type.id, "brick": p.brick, "x": p.x, "y": p.y, "yaw": p.yaw,
-                         "bricks": self.pallet_bricks.get(p.id, [])} for p in self.pallets],
+                         "bricks": self.pallet_bricks.get(p.id, []),
+                         "on_site": list(self.pallet_life.get(p.id, ())),
+                         **({"replaces": self.pallet_replaces[p.id]} if p.id in self.pallet_replaces else {}),
+                         **({"set_down": "while the vehicle stands at its stop"} if p.id in self.pallets_at_stop
+                            else {})}
+                        for p in self.pallets],
             "stations": [s.to_json() for s in self.stations],
             "routes": [r.to_json() for r in self.routes],
             "site_summary": {"stations": len(self.stations), "lower_bound": self.lower_bound,
@@ -285,59 +297,6 @@ def _candidates(plan, footprint: Footprint) -> _Candidates:
     return _Candidates(np.vstack(poses), np.concatenate(side), np.concatenate(wall))
 
 
-def _set_cover(reach: np.ndarray, must: np.ndarray) -> list[int]:
-    """Greedy set cover of the columns ``must`` by rows of ``reach``, then redundant rows
-    removed (last chosen first)."""
-    uncovered = must.copy()
-    chosen: list[int] = []
-    r = reach.astype(np.int32)
-    while uncovered.any():
-        gain = r @ uncovered.astype(np.int32)
-        best = int(np.argmax(gain))
-        if gain[best] == 0:
-            break
-        chosen.append(best)
-        uncovered &= ~reach[best]
-    for c in list(reversed(chosen)):
-        others = [k for k in chosen if k != c]
-        if others and not (must & ~reach[others].any(axis=0)).any():
-            chosen.remove(c)
-    return chosen
-
-
-def _tour(points: np.ndarray, start: np.ndarray | None) -> list[int]:
-    """Open tour over ``points`` (K, 2) [m] from ``start`` (or from the best end): nearest
-    neighbour, then 2-opt on straight-line distance."""
-    k = len(points)
-    if k <= 1:
-        return list(range(k))
-    d = np.linalg.norm(points[:, None] - points[None], axis=2)
-    if start is not None:
-        first = int(np.argmin(np.linalg.norm(points - start, axis=1)))
-    else:
-        first = int(np.argmax(d.sum(axis=1)))  # an extreme stop
-    order = [first]
-    left = set(range(k)) - {first}
-    while left:
-        nxt = min(left, key=lambda j: d[order[-1], j])
-        order.append(nxt)
-        left.remove(nxt)
-
-    def length(o):
-        s = sum(d[o[i], o[i + 1]] for i in range(len(o) - 1))
-        return s + (np.linalg.norm(points[o[0]] - start) if start is not None else 0.0)
-
-    improved = True
-    while improved:
-        improved = False
-        for i in range(0 if start is None else 0, k - 1):
-            for j in range(i + 1, k):
-                cand = order[:i] + order[i:j + 1][::-1] + order[j + 1:]
-                if length(cand) < length(order) - 1e-9:
-                    order, improved = cand, True
-    return order
-
-
 def _lower_bound(plan, layout, reach: np.ndarray) -> tuple[int, float]:
     """(stations lower bound, longest stretch [m] one stop covers)."""
     b = layout.bricks
@@ -457,149 +416,89 @@ def _support_matrix(layout):
     return sup, np.asarray(sup.sum(axis=1)).ravel()
 
 
-def _lay_now(sup, nsup, reach_items: np.ndarray, laid: np.ndarray) -> np.ndarray:
-    """(C, items) what each of C stops would lay now: reachable, not laid, every support laid
-    before or at the stop (fixpoint over the support chains)."""
-    r = reach_items & ~laid[None]
-    new = np.zeros_like(r)
+def _remove_now(dep, reach_items: np.ndarray, present: np.ndarray) -> np.ndarray:
+    """(C, items) what each of C stops could take away now in the reverse (unbuilding) view:
+    reachable, present, and every item it supports gone before or at the stop (fixpoint)."""
+    r = reach_items & present[None]
+    gone = np.zeros_like(r)
     while True:
-        done = (laid[None] | new).astype(np.float32)
-        sat = (sup @ done.T).T  # (C, items) satisfied supports
-        nxt = r & ~new & (sat >= nsup[None] - 0.5)
+        still = (present[None] & ~gone).astype(np.float32)
+        dep_left = (dep @ still.T).T  # (C, items) dependents still standing
+        nxt = r & ~gone & (dep_left < 0.5)
         if not nxt.any():
-            return new
-        new |= nxt
+            return gone
+        gone |= nxt
 
 
-def _simulate(sup, nsup, reach_items: np.ndarray, seq: list[int], n: int):
-    """Lay along a fixed stop sequence; (brick sets, lintel sets) or None if bricks remain."""
-    laid = np.zeros(reach_items.shape[1], bool)
-    sets, lints = [], []
-    for c in seq:
-        new = _lay_now(sup, nsup, reach_items[c:c + 1], laid)[0]
-        laid |= new
-        sets.append(np.flatnonzero(new[:n]))
-        lints.append(np.flatnonzero(new[n:]).tolist())
-    return (sets, lints) if laid[:n].all() else None
+def _plan_stations(layout, reach: np.ndarray, poses: np.ndarray, ref: np.ndarray, world_at,
+                   cancel=None, progress=None, top_k: int = 300) -> tuple[list[int], list[np.ndarray], dict[int, list[int]]]:
+    """Choose the stops by planning the build backwards, as unbuilding the finished walls.
 
-
-def _improve_sequence(layout, reach: np.ndarray, poses: np.ndarray, seq: list[int],
-                      start: np.ndarray | None, cancel=None) -> list[int]:
-    """Drop stops the others can do without (smallest first), then shorten the straight-line
-    tour by 2-opt reversals, keeping only sequences that still lay every brick in a valid
-    order."""
-    n = len(layout.bricks)
-    sup, nsup = _support_matrix(layout)
-    reach_items = np.zeros((len(poses), sup.shape[0]), bool)
-    reach_items[:, :n] = reach
-    reach_items[:, n:] = True
-    base = _simulate(sup, nsup, reach_items, seq, n)
-    if base is None:
-        return seq
-    sizes = [len(x) for x in base[0]]
-    for k in sorted(range(len(seq)), key=lambda k: sizes[k]):
-        check_cancel(cancel, "station selection")
-        if seq[k] is None:
-            continue
-        trial = [c for j, c in enumerate(seq) if j != k and c is not None]
-        if _simulate(sup, nsup, reach_items, trial, n) is not None:
-            seq = seq[:k] + [None] + seq[k + 1:]
-    seq = [c for c in seq if c is not None]
-
-    def tour_len(o):
-        pts = ([start[:2]] if start is not None else []) + [poses[c, :2] for c in o]
-        return sum(float(np.hypot(*(q - p))) for p, q in zip(pts[:-1], pts[1:]))
-
-    best = tour_len(seq)
-    improved = True
-    while improved:
-        improved = False
-        for i in range(len(seq) - 1):
-            for j in range(i + 1, len(seq)):
-                cand = seq[:i] + seq[i:j + 1][::-1] + seq[j + 1:]
-                length = tour_len(cand)
-                if length < best - 1e-6 and _simulate(sup, nsup, reach_items, cand, n) is not None:
-                    seq, best, improved = cand, length, True
-    return seq
-
-
-def _greedy_stations(layout, reach: np.ndarray, poses: np.ndarray, start: np.ndarray | None,
-                     ref: np.ndarray, world_at, cancel=None, progress=None,
-                     top_k: int = 150) -> tuple[list[int], list[np.ndarray], dict[int, list[int]]]:
-    """Choose stops one after another (the walls grow between them).
-
-    Each step: among the candidates that are free and that the vehicle can drive to in the
-    world as built so far (``world_at(laid)``), the one that can lay the most bricks now
-    (reachable, not laid, supports laid before or at this stop); among those within 2 % of the
-    best, the nearest to the previous stop (fewest stops first, then driving distance). A stop
-    is accepted only if, after its bricks are laid, the vehicle can still drive out to the open
-    site (``ref``): it never walls itself in. Lintels are set as soon as their supports are laid.
-    Returns (candidate index per stop, brick indices per stop in build order, stop -> lintels)."""
+    Start from every brick laid and the vehicle on the open site (``ref``). Each step picks the
+    stop that is free and drivable from the open site in the world as it stands
+    (``world_at(present)``: the walls still standing) and can take away the most bricks now
+    (reachable, and every brick or lintel resting on them already gone); among those within 2 %
+    of the best, the nearest to the previous pick. Reversed, this is the build: at every stop
+    the walls are lower than in the world the stop was chosen in, so (obstacles only grow)
+    each stop is reachable from the open site when the vehicle drives there and after its
+    bricks are laid; the vehicle never walls itself in, and the build order is kept (a brick's
+    supports are laid at an earlier stop or earlier at the same one). Fewest stops first
+    (greedy), then driving distance (nearest). Returns (candidate index per stop, brick indices
+    per stop in build order, stop -> lintel indices), in build order."""
     b = layout.bricks
     n = len(b)
-    sup, nsup = _support_matrix(layout)
+    sup, _ = _support_matrix(layout)
+    dep = sup.T.tocsr()  # dep[s, i] = 1 when s supports i
     items = sup.shape[0]
-    laid = np.zeros(items, bool)
-    prev = start
+    present = np.ones(items, bool)
+    prev = None
     order: list[int] = []
-    lay_sets: list[np.ndarray] = []
-    lintel_at: dict[int, list[int]] = {}
-    while not laid[:n].all():
+    sets: list[np.ndarray] = []
+    lints: list[list[int]] = []
+    while present[:n].any():
         check_cancel(cancel, "station selection")
-        report(progress, "site: stations", int(laid[:n].sum()), n)
-        world = world_at(laid[:n])
-        upper = (reach & ~laid[None, :n]).sum(axis=1)
+        report(progress, "site: stations", int((~present[:n]).sum()), n)
+        world = world_at(present[:n])
+        upper = (reach & present[None, :n]).sum(axis=1)
         cand = np.flatnonzero(upper > 0)
-        if len(cand) == 0:
-            break
-        free, _ = world.is_free_batch(poses[cand], with_clearance=False)
-        cand = cand[free]
         if len(cand):
-            # drive there: out to the open site and on, or directly from the previous stop
-            ok = connected_to(world, ref, poses[cand])
-            if prev is not None:
-                ok |= connected_to(world, prev, poses[cand])
-            cand = cand[ok]
+            free, _ = world.is_free_batch(poses[cand], with_clearance=False)
+            cand = cand[free]
+        if len(cand):
+            cand = cand[connected_to(world, ref, poses[cand])]
         if len(cand) == 0:
             break
         cand = cand[np.argsort(-upper[cand], kind="stable")[:top_k]]
         r_items = np.zeros((len(cand), items), bool)
         r_items[:, :n] = reach[cand]
-        r_items[:, n:] = True  # lintels are set where their supports are complete
-        new = _lay_now(sup, nsup, r_items, laid)
-        gain = new[:, :n].sum(axis=1)
+        r_items[:, n:] = True  # lintels go with the last brick they rest on
+        gone = _remove_now(dep, r_items, present)
+        gain = gone[:, :n].sum(axis=1)
         best = gain.max()
         if best == 0:
             break
-        d = (np.hypot(poses[cand, 0] - prev[0], poses[cand, 1] - prev[1]) if prev is not None
-             else np.zeros(len(cand)))
-        near_best = gain >= 0.98 * best
-        ranking = np.lexsort((d, -gain, ~near_best))  # near-best by distance, then by gain
-        pick = None
-        for j in ranking[:12]:
-            if gain[j] == 0:
-                break
-            after = world_at((laid | new[j])[:n])
-            c = int(cand[j])
-            if not after.collides(*poses[c]) and connected_to(after, ref, poses[c:c + 1])[0]:
-                pick = j
-                break
-        if pick is None:
-            break
-        c = int(cand[pick])
-        lints = np.flatnonzero(new[pick, n:]).tolist()
-        if lints:
-            lintel_at[len(order)] = lints
+        top = np.flatnonzero(gain >= 0.98 * best)
+        if prev is not None:
+            d = np.hypot(poses[cand[top], 0] - prev[0], poses[cand[top], 1] - prev[1])
+            j = int(top[int(np.argmin(d))])
+        else:
+            j = int(top[int(np.argmax(gain[top]))])
+        c = int(cand[j])
+        log.debug("unbuilding: stop at %s takes %d bricks", np.round(poses[c], 2).tolist(), int(gain[j]))
         order.append(c)
-        lay_sets.append(np.flatnonzero(new[pick, :n]))
-        laid |= new[pick]
+        sets.append(np.flatnonzero(gone[j, :n]))
+        lints.append(np.flatnonzero(gone[j, n:]).tolist())
+        present &= ~gone[j]
         prev = poses[c]
-    if not laid[:n].all():
-        stuck = b.id[~laid[:n]][:20]
-        raise SiteError(f"{int((~laid[:n]).sum())} brick(s) cannot be laid from any station the vehicle can "
-                        "drive to (and leave again) while keeping the build order: " + ", ".join(map(str, stuck)),
+    if present[:n].any():
+        stuck = b.id[present[:n]][:20]
+        raise SiteError(f"{int(present[:n].sum())} brick(s) cannot be laid from any station the vehicle can "
+                        "drive to while keeping the build order: " + ", ".join(map(str, stuck)),
                         code="unreachable_bricks")
-    return order, lay_sets, lintel_at
+    order.reverse()
+    sets.reverse()
+    lints.reverse()
+    return order, sets, {k: v for k, v in enumerate(lints) if v}
 
 
 def built_walls(plan, layout, laid: np.ndarray, margin: float = WALL_MARGIN) -> list[SiteObject]:
@@ -702,22 +601,41 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
     # stations: cover, connectivity, order ------------------------------------------------
     report(progress, "site: stations", 2, 5)
     ref = _outside_reference(plan, cands)
-    seq_stations, lay_sets, lintel_at = _greedy_stations(layout, reach, cands.poses, start, ref, world_at,
-                                                         cancel, progress)
+    seq_stations, lay_sets, lintel_at = _plan_stations(layout, reach, cands.poses, ref, world_at,
+                                                       cancel, progress)
     st_poses = cands.poses[seq_stations]
     st_side = cands.side[seq_stations]
 
     # pallets and slots along the laying order --------------------------------------------
     report(progress, "site: pallets", 3, 5)
+    log.debug("stations in order: %s", np.round(st_poses, 2).tolist())
     pallets: list[PlacedPallet] = list(given_pallets)
     stock = StackState({p.id: p for p in pallets})
     pallet_bricks: dict[str, list[str]] = {p.id: [] for p in pallets}
+    # auto pallets live from the stop they are set for to the last stop that picks from them
+    life: dict[str, list[int]] = {p.id: [0, len(st_poses) - 1] for p in given_pallets}
     slot_reach: dict[tuple[int, str], np.ndarray] = {}
-    corridors = _corridors(st_poses, start, footprint)
-    log.debug("stations in order: %s", np.round(st_poses, 2).tolist())
+    replaces: dict[str, str] = {}  # a pallet set on the spot of an emptied one
     picks: list[Pick] = []
     stations: list[Station] = []
     first_visit: dict[int, str] = {}
+    stops = ([start] if start is not None else []) + list(st_poses)
+    off = 1 if start is not None else 0  # stop k is stops[k + off]
+    laid_before = []
+    acc = np.zeros(n, bool)
+    for got in lay_sets:
+        laid_before.append(acc.copy())
+        acc[got] = True
+
+    at_stop: set[str] = set()  # set down and taken away while the vehicle stands at its stop
+
+    def alive(k: int, all_: bool = False) -> list[PlacedPallet]:
+        """Pallets on site around stop k (for driving: without those set down at the stop)."""
+        return [p for p in pallets if life[p.id][0] <= k <= life[p.id][1] and (all_ or p.id not in at_stop)]
+
+    def objs(ps) -> list[SiteObject]:
+        return [pallet_object(p.id, p.x, p.y, p.yaw, p.type.length, p.type.width) for p in ps
+                if p not in given_pallets]
 
     def reachable_slots(k: int, p: PlacedPallet) -> np.ndarray:
         key = (k, p.id)
@@ -726,41 +644,57 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
             slot_reach[key] = reach_matrix(arm, platform, st_poses[k:k + 1], slots)[0]
         return slot_reach[key]
 
-    # laid bricks before each stop (the walls the vehicle drives around on its way there)
-    laid_before = []
-    acc = np.zeros(n, bool)
-    for got in lay_sets:
-        laid_before.append(acc.copy())
-        acc[got] = True
-    stops = ([start] if start is not None else []) + list(st_poses)
-    off = 1 if start is not None else 0  # pair j drives stops[j] -> stops[j + 1] = station j + 1 - off
-
-    def drivable(cand: PlacedPallet, pair_ids: list[int]) -> bool:
-        extra = [pallet_object(p.id, p.x, p.y, p.yaw, p.type.length, p.type.width)
-                 for p in pallets if p not in given_pallets]
-        extra.append(pallet_object(cand.id, cand.x, cand.y, cand.yaw, cand.type.length, cand.type.width))
-        for j in pair_ids:
-            a, c = stops[j], stops[j + 1]
-            world = world_at(laid_before[j + 1 - off], extra)
-            if world.collides(*a) or world.collides(*c):
-                log.debug("pallet %s at (%.2f, %.2f): stop of pair %d collides (%s / %s)", cand.id, cand.x,
-                          cand.y, j, world.blockers(*a), world.blockers(*c))
-                return False
-            if not connected_to(world, a, np.array([c]))[0]:
-                return False
-        return True
+    def drive_ok(k_from: int, k_to: int, extra: list[PlacedPallet]) -> bool:
+        """Can the vehicle drive stop k_from -> k_to (k_from -1: the start) with the pallets
+        alive then, plus ``extra``?"""
+        if k_from < 0 and start is None:
+            return True
+        a, c = stops[k_from + off], stops[k_to + off]
+        present = {p.id: p for p in alive(max(k_from, 0)) + alive(k_to) + extra}
+        world = world_at(laid_before[k_to], objs(present.values()))
+        return (not world.collides(*a) and not world.collides(*c)
+                and bool(connected_to(world, a, np.array([c]))[0]))
 
     def pallet_for(k: int, t: str) -> PlacedPallet:
         for p in pallets:
-            if p.brick == t and stock.remaining(p.id) > 0 and reachable_slots(k, p)[stock.peek(p.id)]:
+            if p.brick != t or stock.remaining(p.id) <= 0 or not reachable_slots(k, p)[stock.peek(p.id)]:
+                continue
+            if life[p.id][1] >= k:
                 return p
+            if life[p.id][1] == k - 1 and p not in given_pallets and p.id not in at_stop:
+                # keep it one stop longer if the vehicle can stand and drive there with it
+                poly = shapely.Polygon(p.footprint())
+                if not poly.intersects(shapely.Polygon(footprint.corners(*st_poses[k])).buffer(0.9 * PALLET_GAP)) \
+                        and (k + 1 >= len(st_poses) or drive_ok(k, k + 1, [p])):
+                    life[p.id][1] = k
+                    return p
         if given:
             raise SiteError(f"station at ({st_poses[k][0]:.2f}, {st_poses[k][1]:.2f}) m needs brick {t} but no "
                             f"given pallet of it with bricks left is within reach", code="pallets_exhausted",
                             path="pallets")
-        p = _place_pallet(k, t, catalog, st_poses, st_side, footprint, base_map, pallets, corridors,
-                          arm, platform, brick_h[t], len(pallets) + 1, drivable)
+
+        # an emptied pallet at this stop is swapped for a full one on the same spot
+        for p in reversed(pallets):
+            if p.brick == t and life[p.id][1] == k and stock.remaining(p.id) == 0 and p not in given_pallets:
+                q = PlacedPallet(f"P{len(pallets) + 1}", p.type, t, p.x, p.y, p.yaw)
+                pallets.append(q)
+                life[q.id] = [k, k]
+                stock.pallets[q.id] = q
+                pallet_bricks[q.id] = []
+                replaces[q.id] = p.id
+                if p.id in at_stop:
+                    at_stop.add(q.id)
+                return q
+
+        def drivable(cand: PlacedPallet) -> bool:
+            return drive_ok(k - 1, k, [cand]) and (k + 1 >= len(st_poses) or drive_ok(k, k + 1, [cand]))
+
+        p, stays = _place_pallet(k, t, catalog, st_poses, st_side, footprint, base_map, alive(k, True), arm,
+                                 platform, brick_h[t], len(pallets) + 1, drivable)
         pallets.append(p)
+        life[p.id] = [k, k]
+        if not stays:
+            at_stop.add(p.id)
         stock.pallets[p.id] = p
         pallet_bricks[p.id] = []
         return p
@@ -768,6 +702,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
     lintel_station: dict[str, str] = {}
     for k, (cidx, got) in enumerate(zip(seq_stations, lay_sets)):
         check_cancel(cancel, "site planning")
+        report(progress, "site: pallets", k, len(st_poses))
         sid = f"S{k + 1}"
         used: list[str] = []
         for i in got:  # in build order
@@ -788,88 +723,47 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
         first_visit.setdefault(int(cidx), sid)
     if any(s_.revisit_of for s_ in stations):
         warnings.append(f"{sum(1 for s_ in stations if s_.revisit_of)} station(s) revisited to keep the build order")
+    left = {p.id: stock.remaining(p.id) for p in pallets if stock.remaining(p.id) and p not in given_pallets}
+    if left:
+        warnings.append(f"{len(left)} pallet(s) are taken away with bricks left ({sum(left.values())} bricks)")
 
     # routes -----------------------------------------------------------------------------
     report(progress, "site: routes", 4, 5)
-    auto_objs = [pallet_object(p.id, p.x, p.y, p.yaw, p.type.length, p.type.width)
-                 for p in pallets if p not in given_pallets]
     routes: list[Route] = []
-    prev_id, prev_pose = ("start", start) if start is not None else (None, None)
-    laid_so_far = np.zeros(n, bool)
     for k, st_ in enumerate(stations):
         check_cancel(cancel, "route planning")
         report(progress, "site: routes", k, len(stations))
+        if k == 0 and start is None:
+            continue
+        a = stops[k - 1 + off]
         pose = np.array([st_.x, st_.y, st_.yaw])
-        if prev_pose is not None and not np.allclose(prev_pose, pose):
-            world = world_at(laid_so_far, auto_objs)
-            try:
-                routes.append(plan_route(world, prev_pose, pose, from_id=prev_id, to_id=st_.id,
-                                         time_limit=route_time_limit))
-            except RouteError as exc:
-                raise SiteError(exc.message, code=exc.code, path="site") from None
-        laid_so_far[lay_sets[k]] = True
-        prev_id, prev_pose = st_.id, pose
-    world = world_at(laid_so_far, auto_objs)
+        if np.allclose(a, pose):
+            continue
+        present = {p.id: p for p in alive(max(k - 1, 0)) + alive(k)}
+        world = world_at(laid_before[k], objs(present.values()))
+        try:
+            routes.append(plan_route(world, a, pose, from_id="start" if k == 0 else stations[k - 1].id,
+                                     to_id=st_.id, time_limit=route_time_limit))
+        except RouteError as exc:
+            raise SiteError(exc.message, code=exc.code, path="site") from None
+    world = world_at(acc, objs(alive(len(stations) - 1)))
     report(progress, "site: done", 5, 5)
     return SitePlan(pallets, pallet_bricks, stations, picks, routes,
                     None if start is None else tuple(map(float, start)), lower, stretch, world,
-                    lintel_station, warnings)
-
-
-def _corridors(st_poses: np.ndarray, start: np.ndarray | None, footprint: Footprint) -> list:
-    """What pallets must keep clear of: each station's footprint (grown by 0.9 PALLET_GAP)
-    and, per consecutive pair of stops, the straight drive between them at either stop's yaw
-    (swept hull). A pallet is acceptable when, for every pair, at least one of the two stays
-    clear. Turns are left to the route planner (it turns at a stop or between stops, or
-    detours); a route it cannot find is an error then."""
-    pts = ([start] if start is not None else []) + list(st_poses)
-    out: list = []
-    for p in pts:
-        out.append(shapely.Polygon(footprint.corners(*p)).buffer(0.9 * PALLET_GAP))
-    for a, c in zip(pts[:-1], pts[1:]):
-        ways = []
-        for yaw in (c[2], a[2]):
-            hull = shapely.MultiPoint(np.vstack([footprint.corners(a[0], a[1], yaw),
-                                                 footprint.corners(c[0], c[1], yaw)])).convex_hull
-            ways.append(hull.buffer(CORRIDOR_MARGIN))
-        out.append(ways)
-    return out
-
-
-def _blocks(poly, corridors) -> bool:
-    """Does a pallet polygon block a station, or every remaining way between a pair?"""
-    for cor in corridors:
-        if isinstance(cor, list):
-            if all(poly.intersects(w) for w in cor):
-                return True
-        elif poly.intersects(cor):
-            return True
-    return False
-
-
-def _blocks_station(poly, corridors) -> bool:
-    return any(not isinstance(c, list) and poly.intersects(c) for c in corridors)
-
-
-def _crossed_pairs(poly, corridors) -> list[int]:
-    """Indices (into the list of consecutive stop pairs) whose straight drives the pallet crosses."""
-    pairs = [c for c in corridors if isinstance(c, list)]
-    return [k for k, ways in enumerate(pairs) if any(poly.intersects(w) for w in ways)]
-
-
-def _commit(poly, corridors) -> None:
-    """A pallet was placed: the ways between stops it blocks are no longer available."""
-    for cor in corridors:
-        if isinstance(cor, list):
-            cor[:] = [w for w in cor if not poly.intersects(w)]
+                    lintel_station, warnings, {pid: (stations[a].id, stations[b_].id) for pid, (a, b_) in life.items()},
+                    replaces, sorted(at_stop))
 
 
 def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint: Footprint,
-                  base_map: SiteMap, pallets: list[PlacedPallet], corridors, arm, platform,
-                  brick_height: float, number: int, drivable=None) -> PlacedPallet:
-    """A new full pallet of ``brick_type`` beside station k (see the module docstring).
-    ``drivable(pallet, pairs)``: are the drives of the given stop pairs still possible with this
-    pallet on site (checked for the pairs whose straight drives it would cross)."""
+                  base_map: SiteMap, pallets: list[PlacedPallet], arm, platform,
+                  brick_height: float, number: int, drivable=None) -> tuple[PlacedPallet, bool]:
+    """A new full pallet of ``brick_type`` beside station k (see the module docstring):
+    inside the boundary, off every wall footprint (with margin) and obstacle, ``PALLET_GAP``
+    from the pallets then on site and from the vehicle at stop k, every slot within the arm's
+    reach from stop k, and ``drivable(pallet)`` (the drives into and out of stop k stay
+    possible with it). Returns (pallet, True); when only the last condition fails everywhere,
+    (pallet, False): it is set down after the vehicle has arrived and taken away before it
+    leaves (the crew brings it; e.g. inside a room)."""
     ptype = _pallet_type_for(catalog, brick_type)
     x, y, yaw = st_poses[k]
     side = -st_side[k]  # away from the wall
@@ -886,10 +780,23 @@ def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint
         # in front of / behind the vehicle
         for sign in (1.0, -1.0):
             spots.append((sign * (footprint.length / 2 + PALLET_GAP + half_l), 0.0, pyaw))
+    # then anywhere around the arm: rings about the arm axis, radial and tangential
+    for r in PALLET_RINGS:
+        for kk in range(PALLET_RING_DIRECTIONS):
+            phi = 2 * math.pi * kk / PALLET_RING_DIRECTIONS
+            for pyaw in (phi, phi + math.pi / 2):
+                spots.append((ax + r * math.cos(phi), r * math.sin(phi), pyaw))
     boundary = shapely.Polygon(base_map.boundary) if base_map.boundary is not None else None
     others = [shapely.Polygon(p.footprint()).buffer(0.9 * PALLET_GAP) for p in pallets]
     statics = [shapely.Polygon(o.polygon) for o in base_map.objects.values() if o.kind != "boundary"]
+    here = shapely.Polygon(footprint.corners(x, y, yaw)).buffer(0.9 * PALLET_GAP)
+
+    def _slots_ok(cand: PlacedPallet) -> bool:
+        slots = slot_poses(cand, brick_height, np.arange(cand.capacity))
+        return bool(reach_matrix(arm, platform, st_poses[k:k + 1], slots)[0].all())
+
     why: dict[str, int] = {}
+    fallback = None
     for along, lateral, pyaw in spots:
         px, py = x + c * along - s * lateral, y + s * along + c * lateral
         cand = PlacedPallet(f"P{number}", ptype, brick_type, float(px), float(py),
@@ -902,17 +809,19 @@ def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint
             reason = "on a wall or obstacle"
         elif any(poly.intersects(o) for o in others):
             reason = "on another pallet"
-        elif _blocks_station(poly, corridors):
-            reason = "on a station"
-        elif drivable is not None and not drivable(cand, _crossed_pairs(poly, corridors)):
+        elif poly.intersects(here):
+            reason = "on the station"
+        elif not _slots_ok(cand):
+            reason = "slots out of reach"
+        elif drivable is not None and not drivable(cand):
             reason = "blocking a drive between stations"
-        else:
-            slots = slot_poses(cand, brick_height, np.arange(cand.capacity))
-            if not reach_matrix(arm, platform, st_poses[k:k + 1], slots)[0].all():
-                reason = "slots out of reach"
+            if fallback is None:
+                fallback = cand
         if reason is None:
-            return cand
+            return cand, True
         why[reason] = why.get(reason, 0) + 1
+    if fallback is not None:
+        return fallback, False
     raise SiteError(f"no free spot for a pallet of {brick_type} within reach of the station at "
                     f"({x:.2f}, {y:.2f}) m; tried {len(spots)} spots: "
                     + ", ".join(f"{v} {k}" for k, v in why.items()), code="no_pallet_spot")

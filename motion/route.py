@@ -357,6 +357,8 @@ def plan_route(site: SiteMap, start: Sequence[float], goal: Sequence[float], *,
     if not options and turning:
         options += _intermediate_turn(site, s, g, time_limit, restarts, refine, seed, stats)
     if not options:
+        options += _two_turns(site, s, g, time_limit, restarts, refine, seed, stats)
+    if not options:
         blocking = rot_blockers + [b for b in _find_blocking(site, s, g, [yg, ys]) if b not in rot_blockers]
         raise RouteError(f"no collision-free route from {from_id} to {to_id}: blocked by "
                          f"{', '.join(blocking) if blocking else 'unknown objects'}",
@@ -433,6 +435,76 @@ def _intermediate_turn(site: SiteMap, s: np.ndarray, g: np.ndarray, time_limit: 
         if l1 and l2:
             out.append(([(l1[0], ys), (l2[0], yg)], "turn-between:" + "+".join(sorted({l1[1], l2[1]})),
                         l1[2] + l2[2]))
+    return out
+
+
+def _frame(site: SiteMap):
+    import shapely
+
+    xmin, ymin, xmax, ymax = site.bounds
+    return shapely.box(xmin - 10, ymin - 10, xmax + 10, ymax + 10)
+
+
+def _components(site: SiteMap, yaw: float) -> list:
+    """Connected components (shapely polygons) of the free configuration space at ``yaw``."""
+    import shapely
+
+    from motion.visibility import c_obstacles
+
+    obst = shapely.union_all([shapely.Polygon(p) for p in c_obstacles(site, float(yaw))])
+    free = _frame(site).difference(obst)
+    return [c for c in getattr(free, "geoms", [free]) if c.area > 0]
+
+
+def _turn_free_zone(site: SiteMap):
+    """Points where a turn on the spot is free (circumscribed disc clear; conservative)."""
+    import shapely
+
+    raw = shapely.union_all([shapely.Polygon(pc.polygon) for pc in site.pieces])
+    frame = _frame(site)
+    return frame.difference(raw.buffer(site.footprint.radius + 0.01)) if not raw.is_empty else frame
+
+
+def _two_turns(site: SiteMap, s: np.ndarray, g: np.ndarray, time_limit: float, restarts: int,
+               refine: str, seed: int | None, stats: dict) -> list:
+    """Routes with two turns: s's yaw -> an intermediate yaw psi at X1, psi -> g's yaw at X2
+    (when no single turn point connects s's and g's free components)."""
+    import shapely
+    from shapely.ops import nearest_points
+
+    ys, yg = float(s[2]), float(g[2])
+    pt_s, pt_g = shapely.Point(s[0], s[1]), shapely.Point(g[0], g[1])
+    cs = next((c for c in _components(site, ys) if c.covers(pt_s)), None)
+    cg = next((c for c in _components(site, yg) if c.covers(pt_g)), None)
+    if cs is None or cg is None:
+        return []
+    rot = _turn_free_zone(site)
+    z1, z2 = cs.intersection(rot), cg.intersection(rot)
+    if z1.is_empty or z2.is_empty:
+        return []
+    out = []
+    for psi in (ys + math.pi / 2, yg + math.pi / 2, 0.0, math.pi / 2, math.pi / 4, -math.pi / 4):
+        psi = float(wrap_angle(psi))
+        for comp in _components(site, psi):
+            a1, a2 = comp.intersection(z1), comp.intersection(z2)
+            if a1.is_empty or a2.is_empty:
+                continue
+            a1 = a1.buffer(-0.05) if not a1.buffer(-0.05).is_empty else a1
+            a2 = a2.buffer(-0.05) if not a2.buffer(-0.05).is_empty else a2
+            x1 = np.array(nearest_points(a1, pt_s)[0].coords[0])
+            x2 = np.array(nearest_points(a2, pt_g)[0].coords[0])
+            if not (site.rotation_free(x1[0], x1[1], ys, psi) and site.rotation_free(x2[0], x2[1], psi, yg)):
+                continue
+            legs = []
+            for a, b, yaw in ((s[:2], x1, ys), (x1, x2, psi), (x2, g[:2], yg)):
+                leg = _plan_leg(site, a, b, yaw, time_limit, restarts, refine, seed, stats)
+                if leg is None:
+                    break
+                legs.append((leg[0], yaw, leg[1], leg[2]))
+            if len(legs) == 3:
+                out.append(([(p, y) for p, y, _, _ in legs], "two-turns:" + "+".join(sorted({m for *_, m, _ in legs})),
+                            sum(o for *_, o in legs)))
+                return out
     return out
 
 
