@@ -49,9 +49,7 @@ def test_dxf_gives_the_json_plan(name, form):
     assert_same_walls(parse_plan(res.plan), want)
 
 
-@pytest.mark.parametrize("name,form", [
-    f if f[0] != "house" else pytest.param(*f, marks=_ifc_tests.LAYOUT_NOISE_XFAIL)
-    for f in FORMS if f[0] != "angled"])
+@pytest.mark.parametrize("name,form", FORMS)
 def test_dxf_gives_the_json_layout(name, form):
     want = parse_plan(read_plan_file(SOURCES[name]).plan)
     got = parse_plan(read_plan_file(CAD / f"{name}{form}.dxf").plan)

@@ -58,13 +58,6 @@ def assert_same_walls(got, want, tol=TOL_POSITION) -> None:
                 assert abs(getattr(og, f) - getattr(ow, f)) <= tol, (g.id, og.id, f)
 
 
-#: kbts.layout (first cut) lays house.json out differently when its coordinates move by
-#: 1e-15 m (float noise of mm -> m scaling): C3, E and W get other brick poses. Any import
-#: carries such noise, so the house layout comparison waits for the layout to be robust.
-LAYOUT_NOISE_XFAIL = pytest.mark.xfail(
-    reason="kbts.layout is sensitive to 1e-15 m coordinate noise on house.json", strict=False)
-
-
 def assert_same_layout(got_plan, want_plan) -> None:
     layout_mod = pytest.importorskip("kbts.layout")
     cat = Catalog.from_seed()
@@ -91,8 +84,7 @@ def test_ifc_gives_the_json_plan(name):
     assert_same_walls(parse_plan(res.plan), want)
 
 
-@pytest.mark.parametrize("name", [n if n != "house" else pytest.param(n, marks=LAYOUT_NOISE_XFAIL)
-                                  for n in EXAMPLES if n != "angled"])
+@pytest.mark.parametrize("name", EXAMPLES)
 def test_ifc_gives_the_json_layout(name):
     want = parse_plan(read_plan_file(SOURCES[name]).plan)
     got = parse_plan(read_plan_file(CAD / f"{name}.ifc").plan)
