@@ -101,6 +101,11 @@ class BrickTable:
     def kind_name(self) -> np.ndarray:
         return np.asarray(bondmod.KINDS, dtype=object)[self.kind]
 
+    @property
+    def supports(self) -> list[np.ndarray]:
+        """Per brick, the item indices supporting it (bricks < len(self) <= lintels)."""
+        return np.split(self.support_idx, self.support_ptr[1:-1])
+
     def supports_of(self, i: int) -> np.ndarray:
         """Item indices supporting brick i (bricks < len(self) <= lintels)."""
         return self.support_idx[self.support_ptr[i]:self.support_ptr[i + 1]]

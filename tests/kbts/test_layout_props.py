@@ -21,6 +21,7 @@ from test_layout_invariants import check_all, lay  # noqa: E402
 
 SETTINGS = dict(max_examples=25, deadline=None, derandomize=True,
                 suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+MARGIN = 650.0  # openings keep this far from wall ends [mm]
 MODULE_UK = 0.225 * 0.075  # one UK brick with its joints [m^2]
 
 BRICKS = {  # id: (length, width, height) [mm]
@@ -104,7 +105,7 @@ def rooms(draw):
     for i in range(4):
         a, b = pts[i], pts[(i + 1) % 4]
         length = X if i % 2 == 0 else Y
-        ops = draw(openings(length, H, f"R{i}", margin=650.0)) if draw(st.booleans()) else []
+        ops = draw(openings(length, H, f"R{i}", margin=MARGIN)) if draw(st.booleans()) else []
         walls.append({"id": f"R{i}", "start": list(a), "end": list(b), "height": H, "openings": ops})
     return _plan(walls, brick)
 
