@@ -198,7 +198,8 @@ def main() -> int:
     env = {**os.environ, "DATABASE_URL": url, "WALLBUILDER_VAR_DIR": str(tmp), "WALLBUILDER_RATE_LIMIT": "0",
            "WALLBUILDER_QUEUE": queue, "WALLBUILDER_BROKER_URL": AMQP, "PYTHONUNBUFFERED": "1"}
     room = ROOM.read_bytes()
-    print(f"service benchmark on {os.cpu_count()} cores; SQLite (WAL) at {tmp}")
+    print(f"service benchmark on {os.cpu_count()} cores (load average {os.getloadavg()[0]:.1f} at start: other "
+          f"processes share them); SQLite (WAL) at {tmp}")
     svc = Service({**env, "WALLBUILDER_ENGINE": "local"}, tmp, "local")
     ok = True
     try:

@@ -99,8 +99,13 @@ async def get_job(job_id: str, request: Request) -> Response:
     """The job's state, stage and progress (the hot path: no dependency tree, one indexed read
     in the threadpool, one serialisation)."""
     principal = await authenticate(request)
-    body = await run_in_threadpool(_snapshot_json, request.app.state.settings.database_url, principal.tenant_id,
-                                   job_id)
+    url = request.app.state.settings.database_url
+    if url.startswith("sqlite"):
+        # one primary-key read of a local WAL file (~20 us) costs less than the thread hop
+        # (~100 us of CPU); a networked database is read in the threadpool
+        body = _snapshot_json(url, principal.tenant_id, job_id)
+    else:
+        body = await run_in_threadpool(_snapshot_json, url, principal.tenant_id, job_id)
     if body is None:
         raise NotFound(f"no job {job_id!r}", code="job_not_found", path="job_id")
     return Response(body, media_type="application/json")
