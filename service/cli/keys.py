@@ -54,11 +54,16 @@ def dev() -> None:
         with os.fdopen(fd, "w") as f:
             f.write(key + "\n")
     base = f"http://{settings.host}:{settings.port}"
-    Console().print(
-        f"development tenant [bold]{DEV_TENANT}[/], admin key in {path}:\n  {key}\n"
-        f"try:\n  curl -H 'Authorization: Bearer {key}' {base}/v1/health\n"
-        f"  curl -H 'Authorization: Bearer {key}' -F file=@data/walls/room.json {base}/v1/plans\n"
-        f"  API docs: {base}/docs", highlight=False)
+    auth = f"-H 'Authorization: Bearer {key}'"
+    Console(soft_wrap=True).print(
+        f"development tenant [bold]{DEV_TENANT}[/], admin key (kept in {path}):\n  {key}\n"
+        f"try:\n"
+        f"  curl {base}/v1/health\n"
+        f"  curl {auth} -F file=@data/walls/room.json {base}/v1/plans          # -> plan id\n"
+        f"  curl {auth} -H 'Content-Type: application/json' -d '{{\"plan_id\": \"<id>\", \"kind\": \"plan\"}}' "
+        f"{base}/v1/jobs   # -> job id\n"
+        f"  curl {auth} {base}/v1/jobs/<job id>/events     # follow it; then .../result, .../artifacts\n"
+        f"  API docs: {base}/docs    console: {base}/", highlight=False, markup=True)
 
 
 def register(app: typer.Typer) -> None:
