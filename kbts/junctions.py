@@ -15,13 +15,17 @@ Walls are centre lines (``start`` -> ``end``) with a thickness. Where walls shar
 - two runs crossing at right angles (four walls at a point, or a run through another's
   interior) pass through in turns, each leaving a gap for the other in alternate courses.
 
-One-brick English-bond walls meeting at a corner show stretchers and headers in opposite
-courses; the stretcher course passes through with its outer leaf and the header course runs on
-to it, starting with a queen closer (see :func:`kbts.layout._english_corners`).
+One-brick English-bond walls meeting at a corner or a T show stretchers and headers in
+opposite courses. At a corner the stretcher course passes through with its outer leaf and the
+header course runs on to it, starting with a queen closer; at a T the stem's header course runs
+on to the through wall's far leaf through a gap in its near leaf, and the stem's stretcher
+course stops at the wall's face (see :func:`kbts.layout._english_corners`). English bond is
+rigid (a quarter-brick lap leaves joints no room to move), so this keeps every rule only when
+the T sits on the half-brick grid of the through wall's stretcher courses.
 
-Limits: junctions of header-bond walls, and T-junctions of one-brick English-bond walls, are
-laid without overlaps and fully supported, but their perpends may come closer than a quarter
-brick; every such place is reported in the layout's warnings.
+Limits: junctions of header-bond walls, and English T-junctions or openings off the module,
+are laid without overlaps and fully supported, but their perpends may come closer than a
+quarter brick; every such place is reported in the layout's warnings.
 
 Anything else (oblique junctions, more than two runs at a point) is refused with a
 :class:`kbts.errors.LayoutError` naming the wall. Frames: site frame, x, y on the floor [m].
@@ -87,6 +91,7 @@ class Tee:
     stem_thickness: float
     stem_through_odd: bool
     crossing: bool = False  # the other run crosses this one (both pass through, in turns)
+    english_leaf: int | None = None  # English bond: the leaf on the stem's side, which leaves the gap
 
 
 @dataclass

@@ -221,7 +221,9 @@ class _RunCtx:
 
     def per_leaf(self, k: int) -> bool:
         """Course k's leaves end differently (a stretcher course at an English corner)."""
-        return any(e is not None for e in self.english_ends) and self.pattern(k).elements == ("S",)
+        english = any(e is not None and e >= 0 for e in self.english_ends) or \
+            any(getattr(t, "english_leaf", None) is not None for t in self.run.tees)
+        return english and self.pattern(k).elements == ("S",)
 
 
 def _wall_geoms(plan, catalog) -> tuple[list[WallGeom], list]:
@@ -258,6 +260,12 @@ def _end_adjust(ctx: _RunCtx, e: int, k: int, leaf: int | None = None) -> tuple[
         return 0.0, False
     through = ((k % 2 == 1) == end.through_odd) or k > ctx.end_courses[e]
     outer = ctx.english_ends[e]
+    if outer == -1:  # an English stem end
+        if k > ctx.end_courses[e]:
+            return end.partner_thickness / 2, False
+        if ctx.pattern(k).elements == ("H",):
+            return end.partner_thickness / 2 - ctx.w - ctx.j, True
+        return -(end.partner_thickness / 2 + ctx.j), True
     if outer is not None and k <= ctx.end_courses[e]:
         if through:
             if leaf is None or leaf == outer:
@@ -402,6 +410,23 @@ def _english_corners(plan, junc: Junctions) -> tuple[dict[int, int], dict[tuple[
     for (r, e), _ in outer.items():
         end = junc.runs[r].ends[e]
         end.through_odd = shifts[r] == 0  # odd courses show stretchers when not shifted
+    # T-junctions of one-brick English walls: the stem shows headers where the through wall
+    # shows stretchers; its header course runs on to the through wall's far leaf, whose near
+    # leaf leaves a gap for it; its stretcher course stops at the through wall's face
+    for q, run in enumerate(junc.runs):
+        if not english(q):
+            continue
+        for t in run.tees:
+            if t.crossing or not english(t.stem):
+                continue
+            shifts.setdefault(q, 0)
+            shifts.setdefault(t.stem, 1 - shifts[q])
+            srun = junc.runs[t.stem]
+            e = next(i for i, en in enumerate(srun.ends) if en.kind == "stem" and en.partner == q)
+            outer[(t.stem, e)] = -1  # marks an English stem end
+            here = run.origin + run.u * t.s
+            into = srun.u if np.linalg.norm(srun.origin - here) < 1e-3 else -srun.u
+            t.english_leaf = 1 if float(into @ run.n) > 0 else 0  # the through wall's near leaf
     return shifts, outer
 
 
@@ -465,6 +490,8 @@ def _choose_tee_parity(junc: Junctions, ctxs: list[_RunCtx]) -> bool:
     changed = False
     for q, ctx in enumerate(ctxs):
         for t in ctx.run.tees:
+            if getattr(t, "english_leaf", None) is not None:
+                continue  # set by the English bond's course types
             dist = []
             for k in (1, 2):
                 g, _ = bondmod.grid_joints(ctx.pattern(k), ctx.g0, t.s - 1.0, t.s + 1.0)
@@ -613,14 +640,22 @@ def _plan_courses(plan, catalog, ctx: _RunCtx, warnings: list[str], options: Lay
                 path=f"walls[{op.wall_index}].openings[{op.opening_index}].offset")
     for k in range(1, ctx.n_courses + 1):
         bl = list(blocked[k])
+        leaf_bl: dict[int, list] = {0: [], 1: []}
         for ti, t in enumerate(ctx.run.tees):
-            if k <= ctx.tee_courses[ti] and ((k % 2 == 1) == t.stem_through_odd):
-                half = t.stem_thickness / 2 + ctx.j
+            if k > ctx.tee_courses[ti]:
+                continue
+            half = t.stem_thickness / 2 + ctx.j
+            near = getattr(t, "english_leaf", None)
+            if near is not None:
+                if ctx.pattern(k).elements == ("S",):
+                    leaf_bl[near].append((t.s - half, t.s + half, True))
+            elif (k % 2 == 1) == t.stem_through_odd:
                 bl.append((t.s - half, t.s + half, True))
         segs = []
         for leaf in ((0, 1) if ctx.per_leaf(k) else (None,)):
+            blk = bl + (leaf_bl[leaf] if leaf is not None else [])
             for a, b, fa, fb in _course_extent(ctx, k, leaf):
-                segs.extend((*sg, leaf) for sg in _subtract(a, b, fa, fb, bl))
+                segs.extend((*sg, leaf) for sg in _subtract(a, b, fa, fb, blk))
         ctx.courses.append(segs)
         fixed = [sg[0] - ctx.j / 2 for sg in segs if sg[2]] + [sg[1] + ctx.j / 2 for sg in segs if sg[3]]
         ctx.fixed.append(np.unique(np.round(np.array(fixed), 9)))

@@ -163,3 +163,19 @@ def test_progress_cancel_and_plan_site():
     # 600 / 75 = 8 courses: 4 odd of 10 full bricks, 4 even of 9 full + 2 halves
     assert doc["schema"] == "wallbuilder/layout@1" and len(doc["bricks"]) == 4 * 10 + 4 * 11
     assert doc["built_height"] == {"W": pytest.approx(0.6)}
+
+
+def test_english_t_junction_on_the_module_keeps_the_bond():
+    """A one-brick English stem meeting a one-brick wall (at -5 + k * 112.5 mm, the half-brick
+    grid of its stretcher courses): where the wall shows stretchers the stem's header course
+    runs on to its far leaf through a gap in the near leaf; where it shows headers the stem's
+    stretchers stop at its face. Every rule holds; the stem's far free end is cut to fit."""
+    walls = [{"id": "A", "start": [0, 0], "end": [4490, 0], "height": 900},
+             {"id": "B", "start": [1907.5, 0], "end": [1907.5, 2000], "height": 900}]
+    plan, layout = lay(_plan(walls, bond="english"))
+    check_all(plan, layout)
+    t = layout.bricks
+    near = (t.wall == "A") & ~t.header & (t.o0 > 0)  # A's leaf on B's side
+    far = (t.wall == "A") & ~t.header & (t.o1 < 0)
+    assert near.sum() < far.sum()  # the gaps for B's headers
+    assert np.all(t.header[(t.wall == "B") & (t.course % 2 == 1)])  # B shows headers in A's stretcher courses
