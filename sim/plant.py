@@ -124,9 +124,13 @@ class MujocoPlant:
         self._vbuf = np.empty(self.N)
         self._P, self._off = sim.P, sim.offset
         sim.axis_positions(self.d, self._qbuf)
-        self._veh_v = self._vadr[5:7]
+        self._w1, self._w2 = int(self._vadr[5]), int(self._vadr[6])
         self._steer_q = int(self._qadr[7])
         self._base_q = sim.base_qpos
+        self._yaw_q = int(sim.base_qpos[2])
+        self._t0, self._t1, self._t2 = (int(a) for a in sim.traction)
+        self._phi = math.nan
+        self._inv2c = 0.0
         for name in self.jammed:
             self._apply_jam(name)
 
@@ -197,20 +201,25 @@ class MujocoPlant:
     # ------------------------------------------------------------ the vehicle
     def _traction(self) -> None:
         d = self.d
-        w1, w2 = d.qvel[self._veh_v]
-        phi = d.qpos[self._steer_q]
-        ex, ey = math.cos(phi), math.sin(phi)
-        c = self._p1[0] * ey - self._p1[1] * ex
-        r = self._r
-        v = 0.5 * r * (w1 + w2) * (1.0 - self._slip)
-        omega = 0.5 * r * (w1 - w2) / c * (1.0 - self._slip) if abs(c) > 0.05 else 0.0
-        yaw = d.qpos[self._base_q[2]]
-        hx, hy = math.cos(yaw + phi), math.sin(yaw + phi)
+        qv, qp = d.qvel, d.qpos
+        w1, w2 = qv[self._w1], qv[self._w2]
+        phi = qp[self._steer_q]
+        if phi != self._phi:  # steering moved: recompute the rolling direction terms
+            self._phi = phi
+            ex, ey = math.cos(phi), math.sin(phi)
+            c = self._p1[0] * ey - self._p1[1] * ex
+            self._inv2c = 0.5 / c if abs(c) > 0.05 else 0.0
+        r = self._r * (1.0 - self._slip)
+        v = 0.5 * r * (w1 + w2)
+        omega = r * (w1 - w2) * self._inv2c
+        a = qp[self._yaw_q] + phi
+        hx, hy = math.cos(a), math.sin(a)
         lat = self._drift * v
-        d.ctrl[self._trac[0]] = v * hx - lat * hy
-        d.ctrl[self._trac[1]] = v * hy + lat * hx
-        d.ctrl[self._trac[2]] = omega
-        self.odometry_distance += v / (1.0 - self._slip) * self.period if self._slip < 1 else 0.0
+        ctrl = d.ctrl
+        ctrl[self._t0] = v * hx - lat * hy
+        ctrl[self._t1] = v * hy + lat * hx
+        ctrl[self._t2] = omega
+        self.odometry_distance += 0.5 * self._r * (w1 + w2) * self.period
 
     def start_driving(self) -> None:
         """Unpark the base (jacks up): the wheels move it, with a freshly drawn slip."""

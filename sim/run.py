@@ -23,7 +23,10 @@ plots, the 25 Hz trace and the rendered frames) does what issue 5 section 4 desc
    and levelling), the arm's positioning error at each placement (the tool's true pose in the
    arm base frame against the commanded place pose: what the paper's 0.2 mm means), the worst
    deviation of the tool point from the ideal line on the linear Cartesian phases (sampled
-   every ``path_sample_ticks`` servo ticks; the paper's 1 mm), cycle times.
+   every ``path_sample_ticks`` servo ticks; the paper's 1 mm), cycle times. ``wall_time_s``
+   and ``realtime_factor`` are those of the simulation loop (homing, stations, bricks: the
+   control core at 1 kHz); the layout, site planning and model building before it are
+   ``planning_wall_time_s`` (``total_wall_time_s`` = both).
 
 Faults (:class:`FaultSpec`, issue 5 section 5) are injected by options: ``jam`` (an axis seizes
 at a brick: following error, the group stops, the run ends reporting what was built),
@@ -57,7 +60,7 @@ SCHEMA = "wallbuilder/simulation@1"
 TRACE_SCHEMA = "wallbuilder/trace@1"
 TRACE_RATE = 25.0  # [Hz] of simulated time
 FAULT_KINDS = ("jam", "lost_reflector", "estop")
-LOCALISE_TIME = 1.0  # [s] standing still for the auto-locating procedure (every laser sweep used)
+LOCALISE_TIME = 2.0  # [s] standing still for the auto-locating procedure (every laser sweep used)
 
 
 # ----------------------------------------------------------------------------- options
@@ -111,7 +114,8 @@ class SimOptions:
     description's per-axis presets. ``range_noise`` / ``bearing_noise`` [m, rad] override the
     laser's. ``floor_tilt`` [rad]: the largest local floor tilt at a stop (seeded per station).
     ``slip`` [-]: mean wheel slip. ``max_bricks``: simulate only the first n bricks of the build
-    (None: all). ``trace``: record the 25 Hz trace. ``series``: record the control series for
+    (None: all); ``bricks_per_station``: only the first n of every station (a quick tour of the
+    whole site). ``trace``: record the 25 Hz trace. ``series``: record the control series for
     plots (every ``series_decimate`` ticks). ``render_every``: a frame every n bricks (with a
     renderer). ``params``: :class:`motion.pickplace.CycleParams` overrides."""
 
@@ -122,6 +126,7 @@ class SimOptions:
     floor_tilt: float = 0.003
     slip: float = 0.01
     max_bricks: int | None = None
+    bricks_per_station: int | None = None
     faults: tuple[FaultSpec, ...] = ()
     trace: bool = False
     series: bool = False
@@ -349,6 +354,12 @@ class _Executor:
                 site = _fallback_site(self.plan, self.layout, self.catalog, self.robot)
         self.site = site
         self.warnings.extend(site.warnings)
+        if self.opt.bricks_per_station is not None:
+            n_all = sum(len(s["bricks"]) for s in site.stations)
+            for s in site.stations:
+                s["bricks"] = s["bricks"][: self.opt.bricks_per_station]
+            self.warnings.append(f"bricks_per_station={self.opt.bricks_per_station}: "
+                                 f"{sum(len(s['bricks']) for s in site.stations)} of {n_all} bricks simulated")
         order = [bid for s in site.stations for bid in s["bricks"]]
         if self.opt.max_bricks is not None:
             keep = set(order[: self.opt.max_bricks])
@@ -358,18 +369,22 @@ class _Executor:
             order = order[: self.opt.max_bricks]
         self.order = order
         # the scene
-        pallets = []
-        self.pallet_index = {}
+        # every pallet's stack; the scene holds those the current station picks from (a site
+        # may see hundreds of pallets delivered and taken away over the build)
+        from kbts.stack import PlacedPallet, slot_poses
+
+        self.all_pallets: dict[str, PalletScene] = {}
         for p in site.pallets:
             bt = self.catalog.brick(p["brick"])
-            from kbts.stack import PlacedPallet, slot_poses
-
             pp = PlacedPallet(p["id"], p["type"], p["brick"], p["x"], p["y"], p["yaw"])
             slots = slot_poses(pp, bt.height, np.arange(pp.capacity))
             pt = p["type"]
-            self.pallet_index[p["id"]] = len(pallets)
-            pallets.append(PalletScene(p["id"], p["x"], p["y"], p["yaw"], (pt.length, pt.width, pt.height),
-                                       slots, (bt.length, bt.width, bt.height)))
+            self.all_pallets[p["id"]] = PalletScene(p["id"], p["x"], p["y"], p["yaw"],
+                                                    (pt.length, pt.width, pt.height), slots,
+                                                    (bt.length, bt.width, bt.height))
+        first_st = next((s for s in site.stations if s["bricks"]), None)
+        pallets = self._station_pallets(first_st)
+        self.pallet_index = {p.id: i for i, p in enumerate(pallets)}
         refl = np.asarray(self.plan.site.reflectors or np.zeros((0, 3)), dtype=float).reshape(-1, 3)
         obstacles = [(list(o.polygon), float(o.height)) for o in (self.plan.site.obstacles or [])]
         pts = [np.array([[s["x"], s["y"]] for s in site.stations])] if site.stations else []
@@ -404,6 +419,26 @@ class _Executor:
             if f.kind == "lost_reflector" and f.station is None:
                 self.plant.lose_reflector(f.reflector)
                 self._fault("lost_reflector", f"reflector {f.reflector} lost from the start", None)
+
+    def _station_pallets(self, station: dict | None) -> list[PalletScene]:
+        if station is None:
+            return []
+        ids = []
+        for bid in station["bricks"]:
+            pid = self.site.picks[bid][0]
+            if pid not in ids:
+                ids.append(pid)
+        return [self.all_pallets[i] for i in ids]
+
+    def _use_pallets(self, station: dict) -> None:
+        """Put the station's pallets into the scene (a recompile when they change)."""
+        pallets = self._station_pallets(station)
+        if [p.id for p in pallets] == [p.id for p in self.sim.scene.pallets]:
+            return
+        self.sim.flush()
+        self.sim.scene.pallets = pallets
+        self.pallet_index = {p.id: i for i, p in enumerate(pallets)}
+        self.sim.recompile()
 
     # ------------------------------------------------------------ running the controller
     def _run_ticks(self, n: int) -> None:
@@ -769,6 +804,8 @@ class _Executor:
         self.t_wall0 = time.perf_counter()
         self.prepare()
         self.t_sim0 = self.plant.time
+        self.t_plan = time.perf_counter() - self.t_wall0
+        self.t_loop0 = time.perf_counter()
         if self.opt.home and not self.home():
             self.stopped = True
         prev = None
@@ -784,6 +821,7 @@ class _Executor:
                 self.stopped = True
                 break
             prev = st["id"]
+            self._use_pallets(st)
             T_base = self.localise_and_level(st)
             if T_base is None:
                 for bid in st["bricks"]:
@@ -806,6 +844,7 @@ class _Executor:
                 self.bricks_out.append({"id": bid, "placed": False, "error_mm": None, "station": None,
                                         "reason": "not reached: the run stopped"})
         self.t_wall = time.perf_counter() - self.t_wall0
+        self.t_loop = time.perf_counter() - getattr(self, "t_loop0", self.t_wall0)
 
     def document(self) -> dict:
         pe = _stats(self.place_err)
@@ -824,8 +863,10 @@ class _Executor:
             "cycle_time_s": {"mean": round(mean_ct, 3), "p95": round(ct[1], 3)},
             "bricks_per_hour": round(3600.0 / mean_ct, 1) if mean_ct > 0 else 0.0,
             "sim_time_s": round(sim_t, 3),
-            "wall_time_s": round(self.t_wall, 3),
-            "realtime_factor": round(sim_t / self.t_wall, 2) if self.t_wall > 0 else 0.0,
+            "wall_time_s": round(self.t_loop, 3),
+            "realtime_factor": round(sim_t / self.t_loop, 2) if self.t_loop > 0 else 0.0,
+            "planning_wall_time_s": round(self.t_plan, 3),
+            "total_wall_time_s": round(self.t_wall, 3),
             "faults": self.faults,
             "bricks": self.bricks_out,
             "drive": self.opt.drive or "per-axis",

@@ -35,6 +35,8 @@ def register(app: typer.Typer) -> None:
         render: Optional[Path] = typer.Option(None, "--render", help="Write PNG frames of the build here."),
         render_every: int = typer.Option(1, "--render-every", help="A frame every N bricks."),
         max_bricks: Optional[int] = typer.Option(None, "--max-bricks", help="Simulate only the first N bricks."),
+        bricks_per_station: Optional[int] = typer.Option(None, "--bricks-per-station",
+                                                         help="Simulate only the first N bricks of every station."),
         range_noise: Optional[float] = typer.Option(None, "--range-noise", help="Laser range noise std [m]."),
         fault: List[str] = typer.Option([], "--fault", help="Inject a fault: jam:axis=d3,brick=2,at=3 | "
                                         "lost_reflector:reflector=0[,station=S2] | estop:brick=1,at=4"),
@@ -70,6 +72,7 @@ def register(app: typer.Typer) -> None:
             check_plan(plan, catalog)
             robot = load_robot()
             opts = SimOptions(drive=drive, seed=seed, range_noise=range_noise, max_bricks=max_bricks,
+                              bricks_per_station=bricks_per_station,
                               faults=tuple(FaultSpec.parse(f) for f in fault), trace=trace is not None,
                               series=plots is not None, render_every=render_every if writer else 0)
             if quiet:

@@ -101,3 +101,19 @@ def test_fault_spec_parsing():
         FaultSpec.parse("meltdown:brick=1")
     with pytest.raises(SimOptionsError):
         FaultSpec.parse("jam:brick=1")
+
+
+def test_drives_between_stations(setup):
+    """Garden wall: S1 then S2 (the same spot turned by pi): a turn on the spot, localised again."""
+    plan, catalog, robot = setup
+    res = run_simulation(plan, catalog, robot, SimOptions(drive="keb", bricks_per_station=1, home=False,
+                                                           encoder_offsets=False, range_noise=0.001))
+    doc = res.document
+    assert [b["station"] for b in doc["bricks"]] == ["S1", "S2"]
+    assert doc["bricks_placed"] == 2, doc["bricks"]
+    assert doc["placement_error_mm"]["max"] < TOL_PLACEMENT_MM
+    s1, s2 = doc["stations"][0], doc["stations"][1]
+    assert abs(abs(s1["yaw"] - s2["yaw"]) - np.pi) < 1e-6  # a half turn between the stops
+    yaw = res.sim.data.qpos[res.sim.base_qpos[2]]
+    err = (yaw - s2["yaw"] + np.pi) % (2 * np.pi) - np.pi
+    assert abs(err) < 0.1  # turned; the wheel slip leaves a small error that localisation measures
