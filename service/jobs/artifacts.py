@@ -123,7 +123,42 @@ def elevation_png(layout) -> bytes | None:
         return path.read_bytes()
 
 
-def build(result: dict, layout=None, plots: bool = True) -> list[tuple[str, str, bytes]]:
+def trajectories_csv(series: dict, max_rows: int = 20_000) -> bytes:
+    """The control series as CSV: time [s], then per axis measured and reference position and
+    following error (SI: m or rad), decimated evenly to at most ``max_rows`` rows."""
+    import numpy as np
+
+    t = np.asarray(series["t"])
+    step = max(1, int(np.ceil(len(t) / max_rows)))
+    names = list(series.get("axes") or [f"axis{i}" for i in range(np.asarray(series["q"]).shape[1])])
+    cols = [("t", t)]
+    for key in ("q", "q_ref", "e"):
+        arr = np.asarray(series[key])
+        cols += [(f"{key}_{n}", arr[:, i]) for i, n in enumerate(names)]
+    out = io.StringIO()
+    w = csv.writer(out, lineterminator="\n")
+    w.writerow([c for c, _ in cols])
+    data = np.column_stack([v for _, v in cols])[::step]
+    for row in data:
+        w.writerow([f"{x:.6g}" for x in row])
+    return out.getvalue().encode()
+
+
+def sim_plots(series: dict, title: str) -> list[tuple[str, str, bytes]]:
+    """Position/speed per axis, following error, placement-error histogram (``sim.plots``)."""
+    try:
+        from sim.plots import write_plots
+    except ImportError:
+        return []
+    import tempfile
+    from pathlib import Path
+
+    with tempfile.TemporaryDirectory() as tmp:
+        return [(p.name, "image/png", p.read_bytes()) for p in write_plots(series, Path(tmp), title=title)]
+
+
+def build(result: dict, layout=None, plots: bool = True, series: dict | None = None,
+          trace: dict | None = None) -> list[tuple[str, str, bytes]]:
     """Every artifact of a result; ``plots=False`` leaves out the PNGs (~0.5 s of CPU a job)."""
     files: list[tuple[str, str, bytes]] = [
         ("report.json", "application/json", json.dumps(report(result), indent=1, sort_keys=True).encode())
@@ -146,4 +181,13 @@ def build(result: dict, layout=None, plots: bool = True) -> list[tuple[str, str,
     sim_doc = result.get("simulation")
     if isinstance(sim_doc, dict):
         files.append(("placement_errors.csv", "text/csv", placement_errors_csv(sim_doc)))
+    if series is not None:
+        files.append(("trajectories.csv", "text/csv", trajectories_csv(series)))
+        if plots:
+            try:
+                files += sim_plots(series, str(plan_doc.get("name", "")))
+            except Exception:
+                log.warning("simulation plots failed", exc_info=True)
+    if trace is not None:
+        files.append(("trace.json", "application/json", json.dumps(trace, separators=(",", ":")).encode()))
     return files

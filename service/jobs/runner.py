@@ -149,12 +149,47 @@ def plan_output(plan, catalog, robot, progress=None, cancel=None) -> tuple[dict,
     return pipeline.plan_site(plan, catalog, robot=robot, progress=progress, cancel=cancel), None
 
 
-def simulation_output(plan, catalog, robot, options: dict, progress=None, cancel=None) -> dict:
+SIM_OPTIONS_REFUSED = {"render_every", "render_size"}  # no renderer in a job process
+
+
+def sim_options(options: dict, *, plots: bool):
+    """A job's JSON options as ``sim.run.SimOptions`` (raises InvalidRequest naming the option).
+
+    ``faults`` are given in the CLI form (``"jam:axis=d3,brick=2,at=3.5"``) or as objects;
+    ``series`` (the control series behind the plots and trajectories.csv) follows ``plots``
+    unless given.
+    """
+    import dataclasses
+
+    from service.errors import InvalidRequest
+
+    sim_run = optional_import("sim.run", "simulation (sim.run)")
+    fields = {f.name for f in dataclasses.fields(sim_run.SimOptions)} - SIM_OPTIONS_REFUSED
+    kw = {}
+    for key, value in options.items():
+        if key not in fields:
+            raise InvalidRequest(f"unknown simulation option {key!r} (known: {sorted(fields)})",
+                                 code="unknown_option", path=f"options.{key}")
+        kw[key] = value
+    try:
+        if "faults" in kw:
+            kw["faults"] = tuple(sim_run.FaultSpec.parse(f) if isinstance(f, str) else sim_run.FaultSpec(**f)
+                                 for f in (kw["faults"] or []))
+        kw.setdefault("series", plots)
+        return sim_run.SimOptions(**kw)
+    except (TypeError, ValueError, AttributeError) as exc:
+        raise InvalidRequest(f"invalid simulation options: {exc}", code="invalid_option", path="options") from None
+
+
+def simulation_output(plan, catalog, robot, options, progress=None, cancel=None):
+    """``(simulation document, series or None, trace or None)`` from ``sim.run``."""
     sim_run = optional_import("sim.run", "simulation (sim.run)")
     if robot is None:
         raise NotAvailable("simulation needs the robot description (motion.robot)")
-    sim_options = sim_run.SimOptions(**options) if hasattr(sim_run, "SimOptions") else options
-    return sim_run.simulate_plan(plan, catalog, robot, sim_options, progress=progress, cancel=cancel)
+    if hasattr(sim_run, "run_simulation"):
+        res = sim_run.run_simulation(plan, catalog, robot, options, progress=progress, cancel=cancel)
+        return res.document, res.series, res.trace
+    return sim_run.simulate_plan(plan, catalog, robot, options, progress=progress, cancel=cancel), None, None
 
 
 def run_job(job_id: str, database_url: str | None = None, *, redelivered: bool = False) -> str:
@@ -214,7 +249,7 @@ def _pipeline(ctx: _Context, kind: str, options: dict, document: dict, url: str,
     from service.jobs import artifacts as artifacts_mod
 
     plots = bool(options.get("plots", True))
-    sim_options = {k: v for k, v in options.items() if k not in JOB_OPTIONS}
+    series = trace = None
 
     ctx.stage("load")
     if delay:
@@ -234,11 +269,12 @@ def _pipeline(ctx: _Context, kind: str, options: dict, document: dict, url: str,
         ctx.stage("simulate")
         if delay:
             ctx.delay(delay)
-        result["simulation"] = simulation_output(plan, catalog, robot, sim_options, ctx.progress, ctx.cancel)
+        opts = sim_options({k: v for k, v in options.items() if k not in JOB_OPTIONS}, plots=plots)
+        result["simulation"], series, trace = simulation_output(plan, catalog, robot, opts, ctx.progress, ctx.cancel)
         ctx.check_cancel("simulate")
 
     ctx.stage("artifacts")
-    files = artifacts_mod.build(result, layout=layout, plots=plots)
+    files = artifacts_mod.build(result, layout=layout, plots=plots, series=series, trace=trace)
     result["worker"] = worker_stats()
     return result, files
 

@@ -194,3 +194,25 @@ def test_plan_job_in_process_equals_the_pipeline(api):
     assert rep["bricks"] == len(expected["bricks"]) and rep["quantities"] == expected["quantities"]
     assert run_job(job["id"], api.url_db) == "succeeded"  # a duplicate delivery does not rerun it
     assert api.get(f"/v1/jobs/{job['id']}", headers=h).json()["attempts"] == 1
+
+
+def test_simulate_job_runs_sim_and_stores_its_files(api):
+    """A simulate job (one brick of the small angled plan, no homing) through run_job: the
+    plan and simulation documents, per-brick errors, the control series as CSV and plots."""
+    from service.jobs import run_job
+
+    r = api.post("/v1/plans", content=SMALL_PLAN.read_bytes(), headers={**auth(api.key_a), "Content-Type": "application/json"})
+    h = auth(api.key_a)
+    bad = api.post("/v1/jobs", json={"plan_id": r.json()["id"], "kind": "simulate", "options": {"warp": 9}}, headers=h)
+    assert bad.status_code == 422 and bad.json()["error"]["path"] == "options.warp"
+    job = api.post("/v1/jobs", json={"plan_id": r.json()["id"], "kind": "simulate",
+                                     "options": {"max_bricks": 1, "home": False, "seed": 3}}, headers=h).json()
+    assert run_job(job["id"], api.url_db) == "succeeded"
+    result = api.get(f"/v1/jobs/{job['id']}/result", headers=h).json()
+    assert result["kind"] == "simulate" and result["plan"]["schema"] == "wallbuilder/layout@1"
+    sim = result["simulation"]
+    assert sim["schema"] == "wallbuilder/simulation@1" and sim["bricks_planned"] == 1 and sim["seed"] == 3
+    names = {a["name"] for a in api.get(f"/v1/jobs/{job['id']}/artifacts", headers=h).json()}
+    assert {"placement_errors.csv", "trajectories.csv", "following_error.png"} <= names
+    csv_head = api.get(f"/v1/jobs/{job['id']}/artifacts/trajectories.csv", headers=h).text.splitlines()[0]
+    assert csv_head.startswith("t,q_")

@@ -3,6 +3,7 @@ result, artifacts."""
 from __future__ import annotations
 
 import asyncio
+import importlib.util
 import json
 import time
 from typing import Annotated, Optional
@@ -16,7 +17,7 @@ from service import crud
 from service.api.deps import BEARER_OPENAPI, PrincipalDep, SessionDep, authenticate
 from service.db import get_engine
 from service.errors import InvalidRequest, NotAvailable, NotFound
-from service.jobs.runner import JOB_OPTIONS
+from service.jobs.runner import JOB_OPTIONS, sim_options
 from service.jobs import store
 from service.models import TERMINAL_STATES, Job
 from service.schemas import ArtifactOut, ErrorBody, JobCreate, JobOut, JobResult, JobState, Page
@@ -56,13 +57,15 @@ def create_job(
     """Queue a job. The row is committed before the engine hears of it; the same
     ``Idempotency-Key`` with the same body returns the same job."""
     engine = request.app.state.engine
-    if body.kind == "plan":  # simulate options are checked by sim.run.SimOptions when the job runs
+    if body.kind == "plan":
         unknown = sorted(set(body.options) - JOB_OPTIONS)
         if unknown:
             raise InvalidRequest(f"unknown option {unknown[0]!r} for a plan job (known: {sorted(JOB_OPTIONS)})",
                                  code="unknown_option", path=f"options.{unknown[0]}")
     if not isinstance(body.options.get("plots", True), bool):
         raise InvalidRequest("options.plots is true or false", code="invalid_option", path="options.plots")
+    if body.kind == "simulate" and importlib.util.find_spec("sim.run") is not None:
+        sim_options({k: v for k, v in body.options.items() if k not in JOB_OPTIONS}, plots=True)
     job, created = crud.create_job(s, principal.tenant_id, plan_id=body.plan_id, kind=body.kind,
                                    options=body.options, engine=engine.name, idempotency_key=idempotency_key)
     s.commit()
