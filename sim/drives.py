@@ -218,7 +218,7 @@ class RippleTable:
         self.phase = np.array([d.phase for d in drives])
         self.dt = dt
         self.block = block
-        self.start = -1
+        self.start = -(10 ** 12)  # no block yet
         self.rows = np.ones((block, len(drives)))
 
     def block_at(self, tick: int) -> np.ndarray:

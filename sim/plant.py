@@ -92,7 +92,8 @@ class MujocoPlant:
                            lz.range_noise_std if range_noise is None else range_noise,
                            lz.bearing_noise_std if bearing_noise is None else bearing_noise,
                            lz.max_range, self.rng)
-        self.u = np.zeros(self.N)
+        self._u_own = np.zeros(self.N)
+        self.u = self._u_own
         self._k = 0
         self.driving = False
         self.slip_mean = float(slip)
@@ -168,9 +169,14 @@ class MujocoPlant:
         return self.read_all_limit_switches()[self._slices[group]].copy()
 
     def write_all_commands(self, u: np.ndarray) -> None:
-        self.u[:] = u
+        """Keep the controller's command array (N,) [speed references]; read at :meth:`step`
+        (the control core writes its own preallocated ``u`` every tick, so no copy)."""
+        self.u = u
 
     def write_commands(self, group: str, u: np.ndarray) -> None:
+        if self.u is not self._u_own:
+            self._u_own[:] = self.u
+            self.u = self._u_own
         self.u[self._slices[group]] = u
 
     def read_inclinometers(self) -> np.ndarray:
@@ -187,10 +193,14 @@ class MujocoPlant:
 
     def step(self, n: int = 1) -> None:
         """Advance ``n`` servo periods with the commands held (the controller calls n = 1)."""
+        rip = self.ripple
         for _ in range(n):
             k = self._k
-            rows = self.ripple.block_at(k)
-            np.multiply(self.u, rows[k - self.ripple.start], out=self._ctrl)
+            i = k - rip.start
+            if i >= rip.block or i < 0:
+                rip.block_at(k)
+                i = k - rip.start
+            np.multiply(self.u, rip.rows[i], out=self._ctrl)
             if self.driving:
                 self._traction()
             mujoco.mj_step(self.m, self.d)
