@@ -51,7 +51,7 @@ def make_sites(folder: Path, n: int, seed: int = 7) -> list[Path]:
         plan_path.write_text(json.dumps(plan))
         site = {"schema": "wallbuilder/site@1", "name": f"gen-{i:03d}", "plans": [plan_path.name],
                 "robot": str(ROOT / "data" / "robots" / "construction-robot.yaml"),
-                "options": {"seed": i, "simulate": SIMULATE, "speed_scale": rng.choice([0.8, 1.0, 1.2])}}
+                "options": {"seed": i, "simulate": SIMULATE, "speed_scale": rng.choice([0.7, 0.85, 1.0])}}
         site_path = folder / f"site-{i:03d}.json"
         site_path.write_text(json.dumps(site))
         sites.append(site_path)

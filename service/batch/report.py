@@ -142,8 +142,20 @@ def _elevation_svgs(entry: dict[str, Any], width_px: int = 760) -> str:
     return "".join(blocks) or "<p class='muted'>no bricks</p>"
 
 
-def _plots(entry: dict[str, Any]) -> str:
-    """Joint position/speed over time (from the simulation's sampled trace) and distributions."""
+def _placement_intervals(bricks: list[dict[str, Any]]) -> list[float]:
+    """Cycle times as the intervals between consecutive placements at one station [s]."""
+    out, last = [], {}
+    for b in sorted((b for b in bricks if b.get("placed") and b.get("time_s") is not None), key=lambda b: b["time_s"]):
+        st = b.get("station")
+        if st in last:
+            out.append(b["time_s"] - last[st])
+        last[st] = b["time_s"]
+    return out
+
+
+def _plots(entry: dict[str, Any], images: list[tuple[str, bytes]] | None = None) -> str:
+    """The job's plots (joint position and speed over time, following error, placement-error
+    histogram), then the distributions over the placed bricks."""
     sim = entry.get("simulation") or {}
     import matplotlib
 
@@ -151,7 +163,8 @@ def _plots(entry: dict[str, Any]) -> str:
     import matplotlib.pyplot as plt
     import numpy as np
 
-    figs = []
+    figs = [("data:image/png;base64," + base64.b64encode(data).decode("ascii"), name.removesuffix(".png").replace("_", " "))
+            for name, data in (images or [])]
     trace = sim.get("trace") or {}
     t = trace.get("t")
     q = trace.get("q") or trace.get("joints")
@@ -171,7 +184,7 @@ def _plots(entry: dict[str, Any]) -> str:
             fig.tight_layout()
             figs.append((_png_data_uri(fig), "Joint positions and speeds over the simulated build"))
     errs = [b.get("error_mm") for b in sim.get("bricks") or [] if b.get("placed") and b.get("error_mm") is not None]
-    cycles = [b.get("cycle_time_s") for b in sim.get("bricks") or [] if b.get("cycle_time_s") is not None]
+    cycles = _placement_intervals(sim.get("bricks") or [])
     if errs or cycles:
         fig, axes = plt.subplots(1, 2, figsize=(10, 3.0))
         if errs:
@@ -179,7 +192,7 @@ def _plots(entry: dict[str, Any]) -> str:
         axes[0].set_title("placement error [mm]")
         if cycles:
             axes[1].hist(cycles, bins=30, color="tab:green")
-        axes[1].set_title("cycle time [s]")
+        axes[1].set_title("cycle time: interval between placements [s]")
         fig.tight_layout()
         figs.append((_png_data_uri(fig), "Distributions over the placed bricks"))
     if not figs:
@@ -188,8 +201,8 @@ def _plots(entry: dict[str, Any]) -> str:
                    for u, c in figs)
 
 
-def render_report(result: dict[str, Any]) -> str:
-    """The report's HTML text."""
+def render_report(result: dict[str, Any], images: dict[str, list[tuple[str, bytes]]] | None = None) -> str:
+    """The report's HTML text; ``images``: the PNG plots of each plan's job, by job id."""
     kpis = site_kpis(result)
     title = f"Wallbuilder site report: {result['site']}"
     rows = "".join(f"<tr><th scope='row'>{html.escape(label)}{' [' + unit + ']' if unit else ''}</th>"
@@ -210,7 +223,7 @@ def render_report(result: dict[str, Any]) -> str:
             body.append(f"<p class='err'>plan: {html.escape(str(w))}</p>")
         body.append("<h3>Site plan</h3>" + _site_svg(entry))
         body.append("<h3>Wall elevations</h3>" + _elevation_svgs(entry))
-        body.append("<h3>Simulation</h3>" + _plots(entry))
+        body.append("<h3>Simulation</h3>" + _plots(entry, (images or {}).get(entry.get("job"), [])))
         faults = sim.get("faults") or []
         if faults:
             body.append("<h3>Faults</h3><ul>" + "".join(f"<li class='err'>{html.escape(str(f))}</li>" for f in faults) + "</ul>")
@@ -224,7 +237,7 @@ def render_report(result: dict[str, Any]) -> str:
             f"<body>{''.join(body)}</body></html>")
 
 
-def write_report(result: dict[str, Any], path: Path) -> Path:
+def write_report(result: dict[str, Any], path: Path, images: dict[str, list[tuple[str, bytes]]] | None = None) -> Path:
     path = Path(path)
-    path.write_text(render_report(result), encoding="utf-8")
+    path.write_text(render_report(result, images), encoding="utf-8")
     return path

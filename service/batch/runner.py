@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import json
 import logging
+import math
 import os
 import time
 from dataclasses import dataclass, field
@@ -72,13 +73,16 @@ def is_finished(out_dir: Path, point: SitePoint) -> bool:
 
 
 def job_request(point: SitePoint) -> tuple[str, dict[str, Any]]:
-    """The job kind and options of a point (the simulation's options, as the API takes them)."""
+    """The job kind and options of a point, as the API takes them (``sim.run.SimOptions``
+    fields: noise in SI units; the profile type and speed scale apply to the joint transfers)."""
     o = point.options
     if not o.simulate:
         return "plan", {}
-    options: dict[str, Any] = {"drive": o.drive, "profile": o.profile, "speed_scale": o.speed_scale,
-                               "range_noise_mm": o.range_noise_mm, "bearing_noise_deg": o.bearing_noise_deg,
-                               "seed": o.seed}
+    options: dict[str, Any] = {
+        "drive": o.drive, "seed": o.seed,
+        "range_noise": o.range_noise_mm / 1000.0, "bearing_noise": math.radians(o.bearing_noise_deg),
+        "params": {"transfer_profile": o.profile, "transfer_speed": o.speed_scale},
+    }
     if o.max_bricks is not None:
         options["max_bricks"] = o.max_bricks
     return "simulate", options
@@ -123,7 +127,8 @@ def _failed(point: SitePoint, out_dir: Path, error: dict[str, Any]) -> PointOutc
                                                    **{f"sweep.{k}": v for k, v in point.sweep}}, error=error)
 
 
-def _finish_point(pj: _PointJobs, jobs: dict[str, Any], results: dict[str, dict], out_dir: Path) -> PointOutcome:
+def _finish_point(pj: _PointJobs, jobs: dict[str, Any], results: dict[str, dict], out_dir: Path,
+                  images: dict[str, list[tuple[str, bytes]]] | None = None) -> PointOutcome:
     """All jobs of a point ended: write its result and report, or its error."""
     from service.batch.report import write_report
     from service.batch.summary import site_kpis, summary_row
@@ -139,7 +144,8 @@ def _finish_point(pj: _PointJobs, jobs: dict[str, Any], results: dict[str, dict]
     workers = []
     for entry, jid in zip(pj.entries, pj.job_ids):
         res = results[jid]
-        plans.append({**entry, "job": jid, "plan_output": res.get("plan"), "simulation": res.get("simulation")})
+        plans.append({**entry, "job": jid, "plan_output": res.get("plan"), "simulation": res.get("simulation"),
+                      "plots": [name for name, _ in (images or {}).get(jid, [])]})
         if res.get("worker"):
             workers.append(res["worker"])
     result = {
@@ -152,9 +158,20 @@ def _finish_point(pj: _PointJobs, jobs: dict[str, Any], results: dict[str, dict]
     folder = point_dir(out_dir, point)
     folder.mkdir(parents=True, exist_ok=True)
     (folder / "error.json").unlink(missing_ok=True)
-    write_report(result, folder / "report.html")
+    write_report(result, folder / "report.html", images=images)
     _write_json_atomic(folder / "result.json", result)
     return PointOutcome(point.key, "succeeded", row=summary_row(result))
+
+
+def _plot_images(s, tenant_id: str, job_id: str) -> list[tuple[str, bytes]]:
+    """The job's PNG artifacts (joint position/speed, following error, placement errors)."""
+    from service import crud
+
+    out = []
+    for art in crud.list_artifacts(s, tenant_id, job_id):
+        if art.media_type == "image/png":
+            out.append((art.name, crud.get_artifact(s, tenant_id, job_id, art.name).content))
+    return out
 
 
 # --- the engines ------------------------------------------------------------------------------
@@ -258,8 +275,10 @@ def run_batch(points: list[SitePoint], out_dir: Path, *, engine: str = "local", 
                         stage = next((j.stage for j in jobs if j.state == "running"), None) or jobs[-1].state
                         on_event((pj.point.key, stage or "", int(frac * 1000), 1000))
                     if all(j.state in ("succeeded", "failed", "cancelled") for j in jobs):
-                        results = {j.id: crud.get_result(s, tenant_id, j.id) for j in jobs if j.state == "succeeded"}
-                        done(_finish_point(pj, {j.id: j for j in jobs}, results, out_dir))
+                        ok = [j for j in jobs if j.state == "succeeded"]
+                        results = {j.id: crud.get_result(s, tenant_id, j.id) for j in ok}
+                        images = {j.id: _plot_images(s, tenant_id, j.id) for j in ok}
+                        done(_finish_point(pj, {j.id: j for j in jobs}, results, out_dir, images))
                         active.remove(pj)
     except KeyboardInterrupt:
         run.interrupted = True

@@ -41,7 +41,7 @@ class RunOptions(BaseModel):
 
     drive: Literal["keb", "ls600"] = "keb"
     profile: Literal["scurve", "trapezoid"] = "scurve"
-    speed_scale: float = Field(1.0, gt=0.0, le=2.0)
+    speed_scale: float = Field(1.0, gt=0.0, le=1.0, description="joint transfers at this fraction of the joint limits")
     range_noise_mm: float = Field(1.0, ge=0.0, le=100.0)
     bearing_noise_deg: float = Field(0.05, ge=0.0, le=10.0)
     seed: int = 0

@@ -209,12 +209,14 @@ function jobForm(plans) {
   const kind = h("select", { id: "job-kind" }, h("option", { value: "plan" }, "plan"), h("option", { value: "simulate" }, "simulate"));
   const drive = h("select", { id: "job-drive" }, h("option", { value: "keb" }, "keb (holds speed)"), h("option", { value: "ls600" }, "ls600 (speed ripples)"));
   const profile = h("select", { id: "job-profile" }, h("option", { value: "scurve" }, "S-curve"), h("option", { value: "trapezoid" }, "trapezoid"));
-  const speed = h("input", { id: "job-speed", type: "number", min: "0.1", max: "2", step: "0.1", value: "1.0" });
+  const speed = h("input", { id: "job-speed", type: "number", min: "0.1", max: "1", step: "0.1", value: "1.0" });
   const out = h("div", { "aria-live": "polite" });
   return h("form", {
     class: "card", "aria-label": "start a job", onsubmit: async (ev) => {
       ev.preventDefault();
-      const options = kind.value === "simulate" ? { drive: drive.value, profile: profile.value, speed_scale: Number(speed.value) } : {};
+      // the simulation's options (sim.run.SimOptions): the profile type and speed scale of the joint transfers
+      const options = kind.value === "simulate"
+        ? { drive: drive.value, params: { transfer_profile: profile.value, transfer_speed: Number(speed.value) } } : {};
       try {
         const job = await api("/v1/jobs", { method: "POST", body: { plan_id: plan.value, kind: kind.value, options } });
         location.hash = `#/jobs/${job.id}`;
@@ -224,7 +226,7 @@ function jobForm(plans) {
     h("h2", {}, "Start a job"),
     h("label", { for: "job-plan" }, "Plan", plan), h("label", { for: "job-kind" }, "Kind", kind),
     h("label", { for: "job-drive" }, "Drive preset", drive), h("label", { for: "job-profile" }, "Profile type", profile),
-    h("label", { for: "job-speed" }, "Speed scale", speed),
+    h("label", { for: "job-speed" }, "Speed scale (of the joint limits)", speed),
     h("button", { class: "primary", type: "submit", disabled: plans.length ? null : true }, "Start"), out);
 }
 
@@ -492,29 +494,29 @@ async function artifactImages(job, artifacts) {
 // simulation trace when there is one; otherwise the build order as steps (1 step = 1 brick).
 async function replayData(job, result, artifacts) {
   const out = result.plan || {};
-  let trace = result.simulation && result.simulation.trace;
-  const art = artifacts.find((a) => /trace.*\.json$/.test(a.name));
-  if (!trace && art) {
-    try { trace = await (await api(`/v1/jobs/${job.id}/artifacts/${encodeURIComponent(art.name)}`, { raw: true })).json(); } catch { trace = null; }
+  const art = artifacts.find((a) => a.name === "trace.json");
+  let trace = null;
+  if (art) {
+    try { trace = await (await api(`/v1/jobs/${job.id}/artifacts/trace.json`, { raw: true })).json(); } catch { trace = null; }
   }
-  const size = new Map();
   const bricks = (out.bricks || []).map((b) => ({ ...b, t: b.seq ?? 0 }));
-  let timed = false, t = [], platform = [], tool = [];
-  if (trace) {
-    const placed = new Map((trace.bricks || trace.placements || []).map((p) => [p.id, p]));
-    if (placed.size) {
-      timed = true;
-      for (const b of bricks) {
-        const p = placed.get(b.id);
-        b.t = p ? (p.t ?? p.time ?? p.t_placed ?? Infinity) : Infinity;
-        if (p && p.pose) { b.x = p.pose[0]; b.y = p.pose[1]; b.z = p.pose[2]; b.yaw = p.pose[3] ?? b.yaw; }
-      }
+  const replay = { bricks, walls: [], t: [], platform: [], tool: [], timed: false };
+  if (trace && Array.isArray(trace.frames)) {
+    // wallbuilder/trace@1: frames [t, x, y, yaw, joints..., brick_in_hand], placed [{id, t, pose}]
+    const col = Object.fromEntries((trace.columns || []).map((c, i) => [c, i]));
+    const placed = new Map((trace.placed || []).map((p) => [p.id, p]));
+    for (const b of bricks) {
+      const p = placed.get(b.id);
+      b.t = p ? p.t : Infinity; // never placed: never shown
+      if (p && p.pose) { [b.x, b.y, b.z] = p.pose; b.yaw = p.pose[3] ?? b.yaw; }
     }
-    t = trace.t || [];
-    platform = trace.platform || [];
-    tool = trace.tool || [];
+    const ix = col.x ?? 1, iy = col.y ?? 2, iyaw = col.yaw ?? 3;
+    replay.t = trace.frames.map((f) => f[col.t ?? 0]);
+    replay.platform = trace.frames.map((f) => [f[ix], f[iy], f[iyaw]]);
+    if (col.tool_x !== undefined) replay.tool = trace.frames.map((f) => [f[col.tool_x], f[col.tool_y], f[col.tool_z]]);
+    replay.timed = true;
   }
-  return { bricks, walls: [], t, platform, tool, timed, size };
+  return replay;
 }
 
 async function view3d(job, result, artifacts) {
