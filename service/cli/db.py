@@ -27,6 +27,18 @@ def current() -> None:
     Console().print(cur(get_settings().database_url) or "(not migrated)")
 
 
+@db_app.command("revision")
+def revision(message: str = typer.Option(..., "-m", "--message", help="what the migration changes")) -> None:
+    """Autogenerate a migration from the models (service and catalogue) against DATABASE_URL,
+    which must be at head. Review the file it writes under service/migrations/versions/."""
+    from alembic import command
+
+    from service.migrate import alembic_config
+    from service.settings import get_settings
+
+    command.revision(alembic_config(get_settings().database_url), message=message, autogenerate=True)
+
+
 def _safe(url: str) -> str:
     """The URL without a password."""
     from sqlalchemy.engine import make_url
