@@ -75,9 +75,10 @@ class Supervisor:
                 else:
                     counts["failed"] += 1
         counts["requeued"] = len(requeued)
-        # Local: the in-memory queue was lost with the old process, so queued jobs go in again at
-        # start-up. Celery: queued jobs are still on the broker; only re-queued ones need a message.
-        todo = (queued + requeued) if (startup and self.engine.name == "local") else requeued
+        # At start-up every queued job is submitted again: the local engine's in-memory queue died
+        # with the old process, and a celery job may have been committed but never sent (a crash
+        # between the two). A duplicate message is harmless: only one runner can claim a job.
+        todo = (queued + requeued) if startup else requeued
         for job_id in todo:
             self.engine.submit(job_id)
         counts["resubmitted"] = len(todo)
