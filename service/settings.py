@@ -32,6 +32,7 @@ class Settings(BaseSettings):
     job_max_attempts: int = Field(default=3, validation_alias="WALLBUILDER_JOB_MAX_ATTEMPTS")
     heartbeat_s: float = Field(default=2.0, validation_alias="WALLBUILDER_HEARTBEAT")  # [s] runner heartbeat period
     stale_after_s: float = Field(default=30.0, validation_alias="WALLBUILDER_STALE_AFTER")  # [s] no heartbeat -> dead runner
+    job_timeout_s: float = Field(default=6 * 3600.0, validation_alias="WALLBUILDER_JOB_TIMEOUT")  # [s] a running job past this fails
     sandbox_timeout_s: float = Field(default=60.0, validation_alias="WALLBUILDER_SANDBOX_TIMEOUT")  # [s] CAD parse wall time
     sandbox_memory_bytes: int = Field(default=2 * 1024**3, validation_alias="WALLBUILDER_SANDBOX_MEMORY")  # [B] CAD parse address space
     telemetry: bool = Field(default=False, validation_alias="WALLBUILDER_TELEMETRY")  # FastAPI's OpenTelemetry

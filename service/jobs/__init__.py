@@ -74,6 +74,13 @@ class Supervisor:
                     requeued.append(job_id)
                 else:
                     counts["failed"] += 1
+            for job_id in store.overdue(s, engine=self.engine.name, timeout_s=s_.job_timeout_s):
+                if store.fail_active(s, job_id, {"code": "job_timeout", "path": None,
+                                                 "message": f"the job ran longer than {s_.job_timeout_s:g} s"}):
+                    counts["timed_out"] = counts.get("timed_out", 0) + 1
+                    kill = getattr(self.engine, "kill_job", None)
+                    if kill is not None:
+                        kill(job_id)
         counts["requeued"] = len(requeued)
         # At start-up every queued job is submitted again: the local engine's in-memory queue died
         # with the old process, and a celery job may have been committed but never sent (a crash

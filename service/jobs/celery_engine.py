@@ -36,6 +36,7 @@ def make_celery(broker_url: str, queue: str) -> Celery:
         worker_hijack_root_logger=False,
         worker_send_task_events=False,
         broker_heartbeat=10,
+        task_time_limit=get_settings().job_timeout_s + 60,  # [s] hard limit; the service fails the job first
     )
 
     @app.task(name=TASK_NAME, bind=True, acks_late=True, reject_on_worker_lost=True)

@@ -65,6 +65,7 @@ class _Slot:
         self.proc.start()
         child.close()
         self.job: str | None = None
+        self.dying = False
 
 
 class LocalEngine:
@@ -98,6 +99,17 @@ class LocalEngine:
     def running_jobs(self) -> set[str]:
         return {s.job for s in self._slots if s.job}
 
+    def kill_job(self, job_id: str) -> bool:
+        """Kill the process running ``job_id`` (a replacement is started); False if none does."""
+        for slot in self._slots:
+            if slot.job == job_id and slot.proc.is_alive():
+                slot.job = None  # already failed by the caller; the dispatcher only replaces it
+                slot.dying = True
+                slot.proc.kill()
+                self._wake()
+                return True
+        return False
+
     def ping(self) -> bool:
         return self._thread is not None and self._thread.is_alive()
 
@@ -126,7 +138,7 @@ class LocalEngine:
 
     def _dispatch(self) -> None:
         for slot in self._slots:
-            if slot.job is not None or not slot.proc.is_alive():
+            if slot.job is not None or slot.dying or not slot.proc.is_alive():
                 continue
             with self._lock:
                 if not self._pending:

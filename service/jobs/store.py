@@ -152,5 +152,12 @@ def requeue(s: Session, job_id: str, *, max_attempts: int, reason: str) -> bool:
     return res.rowcount == 1
 
 
+def overdue(s: Session, *, engine: str, timeout_s: float) -> list[str]:
+    """Running jobs of ``engine`` started more than ``timeout_s`` ago."""
+    limit = utcnow() - timedelta(seconds=timeout_s)
+    return list(s.scalars(select(Job.id).where(Job.engine == engine, Job.state == "running",
+                                                Job.started_at < limit)))
+
+
 def is_terminal(state: str) -> bool:
     return state in TERMINAL_STATES

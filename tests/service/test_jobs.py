@@ -216,3 +216,36 @@ def test_simulate_job_runs_sim_and_stores_its_files(api):
     assert {"placement_errors.csv", "trajectories.csv", "following_error.png"} <= names
     csv_head = api.get(f"/v1/jobs/{job['id']}/artifacts/trajectories.csv", headers=h).text.splitlines()[0]
     assert csv_head.startswith("t,q_")
+
+
+def test_overdue_running_job_fails_with_timeout(api, settings_env):
+    from sqlalchemy import update
+
+    from service.db import session_scope
+    from service.jobs import Supervisor, store
+    from service.models import Job
+
+    settings = settings_env(api.url_db, WALLBUILDER_JOB_TIMEOUT="60")
+    _, job = _plan_and_job(api)
+    with session_scope(api.url_db) as s:
+        store.claim(s, job["id"], max_attempts=3, reclaim_after_s=30)
+        s.execute(update(Job).where(Job.id == job["id"]).values(started_at=store.utcnow().replace(year=2000),
+                                                                 heartbeat_at=store.utcnow()))
+
+    class Eng:
+        name = "local"
+        killed: list[str] = []
+
+        def submit(self, job_id):
+            pass
+
+        def running_jobs(self):
+            return {job["id"]}
+
+        def kill_job(self, job_id):
+            self.killed.append(job_id)
+
+    eng = Eng()
+    assert Supervisor(eng, settings).recover(startup=False)["timed_out"] == 1
+    row = _row(api.url_db, job["id"])
+    assert row.state == "failed" and row.error["code"] == "job_timeout" and eng.killed == [job["id"]]
