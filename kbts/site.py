@@ -129,6 +129,7 @@ class SitePlan:
     pallet_life: dict[str, tuple[str, str]] = field(default_factory=dict)
     pallet_replaces: dict[str, str] = field(default_factory=dict)
     pallets_at_stop: list[str] = field(default_factory=list)
+    pallet_moved_from: dict[str, str] = field(default_factory=dict)
 
     def to_json(self) -> dict:
         """``pallets``, ``stations``, ``routes`` of the plan output (issue 4 §7)."""
@@ -138,7 +139,8 @@ class SitePlan:
                          "on_site": list(self.pallet_life.get(p.id, ())),
                          **({"replaces": self.pallet_replaces[p.id]} if p.id in self.pallet_replaces else {}),
                          **({"set_down": "while the vehicle stands at its stop"} if p.id in self.pallets_at_stop
-                            else {})}
+                            else {}),
+                         **({"continues": self.pallet_moved_from[p.id]} if p.id in self.pallet_moved_from else {})}
                         for p in self.pallets],
             "stations": [s.to_json() for s in self.stations],
             "routes": [r.to_json() for r in self.routes],
@@ -418,16 +420,33 @@ def _support_matrix(layout):
 
 def _remove_now(dep, reach_items: np.ndarray, present: np.ndarray) -> np.ndarray:
     """(C, items) what each of C stops could take away now in the reverse (unbuilding) view:
-    reachable, present, and every item it supports gone before or at the stop (fixpoint)."""
-    r = reach_items & present[None]
+    reachable, present, and every item it supports gone before or at the stop (fixpoint).
+
+    Works on the items some stop can reach (dependents outside them count as standing), in
+    items x stops layout so the sparse product needs no transposes."""
+    r_any = (reach_items & present[None]).any(axis=0)
+    cols = np.flatnonzero(r_any)
+    out = np.zeros(reach_items.shape, bool)
+    if len(cols) == 0:
+        return out
+    others = np.flatnonzero(present & ~r_any)
+    dep_cols = dep[cols]
+    fixed_left = np.asarray(dep_cols[:, others].sum(axis=1)).ravel() if len(others) else np.zeros(len(cols))
+    blocked = fixed_left > 0.5  # something the stops cannot reach still rests on it
+    sub = dep_cols[:, cols].tocsr()
+    r = (reach_items[:, cols] & present[cols][None]).T.copy()  # (items', C)
+    r[blocked] = False
     gone = np.zeros_like(r)
+    still = np.broadcast_to(present[cols][:, None], r.shape).astype(np.float32)
     while True:
-        still = (present[None] & ~gone).astype(np.float32)
-        dep_left = (dep @ still.T).T  # (C, items) dependents still standing
+        dep_left = sub @ still  # (items', C) dependents still standing
         nxt = r & ~gone & (dep_left < 0.5)
         if not nxt.any():
-            return gone
+            break
         gone |= nxt
+        still[nxt] = 0.0
+    out[:, cols] = gone.T
+    return out
 
 
 def _plan_stations(layout, reach: np.ndarray, poses: np.ndarray, ref: np.ndarray, world_at,
@@ -498,7 +517,58 @@ def _plan_stations(layout, reach: np.ndarray, poses: np.ndarray, ref: np.ndarray
     order.reverse()
     sets.reverse()
     lints.reverse()
+    order, sets, lints = _absorb_small_stops(dep, n, reach, order, sets, lints)
     return order, sets, {k: v for k, v in enumerate(lints) if v}
+
+
+def _absorb_small_stops(dep, n: int, reach: np.ndarray, order: list[int], sets: list[np.ndarray],
+                        lints: list[list[int]], small: float = 0.25, horizon: int = 6):
+    """Fold stops that lay few bricks (under ``small`` of the largest) into one of the next
+    ``horizon`` stops, moving along whatever rests on them and is laid in between, when the
+    receiving stop reaches all of it. Laying bricks later keeps every guarantee of
+    :func:`_plan_stations`: the world at the stops in between only gets smaller (the vehicle
+    still gets through) and is unchanged from the receiving stop on; the build order holds
+    (within a stop bricks go in build order)."""
+    biggest = max((len(x) for x in sets), default=0)
+    k = 0
+    while k < len(order):
+        if len(sets[k]) >= small * biggest or len(order) == 1:
+            k += 1
+            continue
+        stop_of = np.full(dep.shape[0], -1, int)
+        for j, (bs, ls) in enumerate(zip(sets, lints)):
+            stop_of[bs] = j
+            stop_of[np.asarray(ls, int) + n] = j
+        done = False
+        for j in range(k + 1, min(k + 1 + horizon, len(order))):
+            moving = set(np.r_[sets[k], np.asarray(lints[k], int) + n].astype(int).tolist())
+            frontier = list(moving)
+            ok = True
+            while frontier and ok:
+                item = frontier.pop()
+                for d in dep[item].indices:
+                    sd = stop_of[d]
+                    if k < sd < j and d not in moving:
+                        moving.add(int(d))
+                        frontier.append(int(d))
+            mv = np.array(sorted(moving), int)
+            bricks_mv = mv[mv < n]
+            if not reach[order[j]][bricks_mv].all():
+                continue
+            for jj in range(k, j):
+                sets[jj] = np.setdiff1d(sets[jj], bricks_mv)
+                lints[jj] = [x for x in lints[jj] if x + n not in moving]
+            sets[j] = np.union1d(sets[j], bricks_mv)
+            lints[j] = sorted(set(lints[j]) | {int(x) - n for x in mv[mv >= n]})
+            keep = [jj for jj in range(len(order)) if len(sets[jj]) or lints[jj]]
+            order = [order[jj] for jj in keep]
+            sets = [sets[jj] for jj in keep]
+            lints = [lints[jj] for jj in keep]
+            done = True
+            break
+        if not done:
+            k += 1
+    return order, sets, lints
 
 
 def built_walls(plan, layout, laid: np.ndarray, margin: float = WALL_MARGIN) -> list[SiteObject]:
@@ -616,6 +686,8 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
     life: dict[str, list[int]] = {p.id: [0, len(st_poses) - 1] for p in given_pallets}
     slot_reach: dict[tuple[int, str], np.ndarray] = {}
     replaces: dict[str, str] = {}  # a pallet set on the spot of an emptied one
+    replaced: set[str] = set()
+    moved_from: dict[str, str] = {}  # a placement continuing a pallet taken away part-used
     picks: list[Pick] = []
     stations: list[Station] = []
     first_visit: dict[int, str] = {}
@@ -655,6 +727,15 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
         return (not world.collides(*a) and not world.collides(*c)
                 and bool(connected_to(world, a, np.array([c]))[0]))
 
+    def continue_leftover(p: PlacedPallet, k: int) -> None:
+        """The crew brings what is left on a pallet taken away earlier rather than a full one."""
+        for q in pallets:
+            if (q is not p and q.brick == p.brick and q not in given_pallets and life[q.id][1] < k
+                    and q.type.id == p.type.id and 0 < stock.remaining(q.id) < q.capacity):
+                stock.transfer(q.id, p.id)
+                moved_from[p.id] = q.id
+                return
+
     def pallet_for(k: int, t: str) -> PlacedPallet:
         for p in pallets:
             if p.brick != t or stock.remaining(p.id) <= 0 or not reachable_slots(k, p)[stock.peek(p.id)]:
@@ -675,8 +756,12 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
 
         # an emptied pallet at this stop is swapped for a full one on the same spot
         for p in reversed(pallets):
-            if p.brick == t and life[p.id][1] == k and stock.remaining(p.id) == 0 and p not in given_pallets:
+            if (p.brick == t and life[p.id][1] == k and stock.remaining(p.id) == 0 and p not in given_pallets
+                    and p.id not in replaced):
                 q = PlacedPallet(f"P{len(pallets) + 1}", p.type, t, p.x, p.y, p.yaw)
+                replaced.add(p.id)
+                if not reachable_slots(k, q).all():
+                    continue
                 pallets.append(q)
                 life[q.id] = [k, k]
                 stock.pallets[q.id] = q
@@ -684,6 +769,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
                 replaces[q.id] = p.id
                 if p.id in at_stop:
                     at_stop.add(q.id)
+                continue_leftover(q, k)
                 return q
 
         def drivable(cand: PlacedPallet) -> bool:
@@ -697,6 +783,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
             at_stop.add(p.id)
         stock.pallets[p.id] = p
         pallet_bricks[p.id] = []
+        continue_leftover(p, k)
         return p
 
     lintel_station: dict[str, str] = {}
@@ -725,7 +812,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
         warnings.append(f"{sum(1 for s_ in stations if s_.revisit_of)} station(s) revisited to keep the build order")
     left = {p.id: stock.remaining(p.id) for p in pallets if stock.remaining(p.id) and p not in given_pallets}
     if left:
-        warnings.append(f"{len(left)} pallet(s) are taken away with bricks left ({sum(left.values())} bricks)")
+        warnings.append(f"{len(left)} pallet(s) end with bricks left ({sum(left.values())} bricks)")
 
     # routes -----------------------------------------------------------------------------
     report(progress, "site: routes", 4, 5)
@@ -751,7 +838,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
     return SitePlan(pallets, pallet_bricks, stations, picks, routes,
                     None if start is None else tuple(map(float, start)), lower, stretch, world,
                     lintel_station, warnings, {pid: (stations[a].id, stations[b_].id) for pid, (a, b_) in life.items()},
-                    replaces, sorted(at_stop))
+                    replaces, sorted(at_stop), moved_from)
 
 
 def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint: Footprint,

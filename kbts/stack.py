@@ -112,6 +112,15 @@ class StackState:
         self.taken[pallet_id] = slot + 1
         return slot
 
+    def transfer(self, old_id: str, new_id: str) -> None:
+        """The crew moves what is left of pallet ``old_id`` to a new placement ``new_id`` (same
+        type): the new placement starts at the old one's next slot; the old one is empty."""
+        old, new = self._get(old_id), self._get(new_id)
+        if old.type.id != new.type.id:
+            raise StackError(f"cannot move pallet {old_id} ({old.type.id}) to {new_id} ({new.type.id})")
+        self.taken[new_id] = self.taken.get(old_id, 0)
+        self.taken[old_id] = old.capacity
+
     def _get(self, pallet_id: str) -> PlacedPallet:
         try:
             return self.pallets[pallet_id]
