@@ -23,6 +23,7 @@ class PlanOutput:
 
     layout: Layout
     document: dict
+    site: object = None  # kbts.site.SitePlan when a robot was given
 
 
 def run_plan(plan, catalog, robot=None, progress: Progress | None = None, cancel: Cancel | None = None,
@@ -31,7 +32,16 @@ def run_plan(plan, catalog, robot=None, progress: Progress | None = None, cancel
     layout = layout_plan(plan, catalog, progress=progress, cancel=cancel, options=options)
     check_cancel(cancel, "plan")
     document = layout.to_json()
-    return PlanOutput(layout, document)
+    site = None
+    if robot is not None:  # pallets, stations, routes, program (issue 4 §7)
+        from kbts.program import build_program
+        from kbts.site import plan_site_work
+
+        site = plan_site_work(plan, layout, catalog, robot, progress=progress, cancel=cancel)
+        document.update(site.to_json())
+        document["program"], program_warnings = build_program(plan, layout, site, catalog, robot)
+        document["warnings"] = list(document.get("warnings", [])) + site.warnings + program_warnings
+    return PlanOutput(layout, document, site)
 
 
 def plan_site(plan, catalog, robot=None, progress: Progress | None = None, cancel: Cancel | None = None) -> dict:
