@@ -79,6 +79,58 @@ def per_tick(robot) -> tuple[float, float]:
     return min(ours), min(bare)
 
 
+class _NullPlant:
+    """The plant interface doing nothing: isolates the control core's own cost per tick."""
+
+    def __init__(self, spec, q0) -> None:
+        self.axis_layout = tuple((g.name, g.n) for g in spec.groups)
+        self.period = spec.period
+        self._q = np.array(q0, dtype=float)
+        self._sw = np.zeros((len(self._q), 2), dtype=bool)
+        self.time = 0.0
+
+    def read_all_encoders(self):
+        return self._q
+
+    def read_all_limit_switches(self):
+        return self._sw
+
+    def write_all_commands(self, u):
+        pass
+
+    def step(self):
+        pass
+
+    read_inclinometers = read_laser = read_encoders = read_limit_switches = write_commands = None
+
+
+def split(robot) -> tuple[float, float]:
+    """(control core tick with a null plant, our plant's overhead over bare mj_step incl. the
+    encoder and switch reads) per tick [s]."""
+    spec = control_spec_from_robot(robot)
+    sim = build_model(robot, Scene())
+    plant = MujocoPlant(sim, spec, drive="keb", encoder_offsets=False)
+    mc0 = MotionController(spec, _NullPlant(spec, plant.read_all_encoders().copy()))
+    core = _min_time(lambda n: mc0.run(n * spec.period), 2000)
+    m, d = sim.model, sim.data
+    saved = mujoco.MjData(m)
+    mujoco.mj_copyData(saved, m, d)
+
+    def ours(n):
+        mujoco.mj_copyData(d, m, saved)
+        for _ in range(n):
+            plant.read_all_encoders()
+            plant.read_all_limit_switches()
+            plant.write_all_commands(plant.u)
+            plant.step()
+
+    def bare(n):
+        mujoco.mj_copyData(d, m, saved)
+        mujoco.mj_step(m, d, nstep=n)
+
+    return core, _min_time(ours, 2000) - _min_time(bare, 2000)
+
+
 def wall_growth(robot) -> tuple[float, float, int]:
     """(per-step cost with 10 placed bricks, with 1000) [s] and the recompiles it took; both
     timed from the same dynamic state (the arm at rest, drives holding)."""
@@ -119,6 +171,9 @@ def main() -> int:
     ours, bare = per_tick(robot)
     print(f"per tick: our loop (control core 1 kHz + plant) {ours * 1e6:.1f} us, bare mj_step(nstep) "
           f"{bare * 1e6:.1f} us, ratio {ours / bare:.2f} (target <= 2.0); loop-only RTF {1e-3 / ours:.0f}")
+    core, over = split(robot)
+    print(f"  of which: control core tick (null plant) {core * 1e6:.1f} us, MuJoCo plant overhead over "
+          f"mj_step (drives' ripple, traction, axis map, encoders, switches) {over * 1e6:.1f} us")
     t10, t1000, rc = wall_growth(robot)
     print(f"placed bricks: step {t10 * 1e6:.1f} us at 10, {t1000 * 1e6:.1f} us at 1000 "
           f"({rc} recompiles), ratio {t1000 / t10:.2f} (target <= 1.2)")

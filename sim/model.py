@@ -236,6 +236,8 @@ class SimModel:
         s.modelname = r.name
         s.option.timestep = self.timestep
         s.option.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
+        if hasattr(mujoco.mjtDisableBit, "mjDSBL_ISLAND"):  # one kinematic tree: no island search
+            s.option.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_ISLAND)
         s.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST  # implicit drive damping
         s.option.solver = mujoco.mjtSolver.mjSOL_CG  # a few equality rows: CG is the cheapest
         s.option.jacobian = mujoco.mjtJacobian.mjJAC_DENSE  # small model: dense is faster
