@@ -591,11 +591,11 @@ def built_walls(plan, layout, laid: np.ndarray, margin: float = WALL_MARGIN) -> 
                 merged[-1][1] = max(merged[-1][1], hi)
             else:
                 merged.append([lo, hi])
+        top = float(np.max(b.z[m] + b.height[m] / 2))  # [m] as built so far
         for k, (lo, hi) in enumerate(merged):
             p0 = (w.start[0] + ux * lo, w.start[1] + uy * lo)
             p1 = (w.start[0] + ux * hi, w.start[1] + uy * hi)
-            out.append(wall_object(w.id if k == 0 else f"{w.id}#{k + 1}", p0, p1, w.thickness, margin,
-                                   w.base_z + w.height))
+            out.append(wall_object(w.id if k == 0 else f"{w.id}#{k + 1}", p0, p1, w.thickness, margin, top))
     return out
 
 
