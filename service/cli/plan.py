@@ -90,6 +90,10 @@ def register(app: typer.Typer) -> None:
         plan_file: Path = typer.Argument(..., metavar="PLAN", help="Wall plan (.json, .dxf or .ifc)."),
         output: Optional[Path] = typer.Option(None, "-o", "--output", help="Write the layout document (JSON) here."),
         plot: Optional[Path] = typer.Option(None, "--plot", help="Draw the wall elevations (PNG, SVG or PDF) here."),
+        site: bool = typer.Option(False, "--site", help="Also plan pallets, stations, routes and the robot program."),
+        plot_site: Optional[Path] = typer.Option(None, "--plot-site",
+                                                 help="Draw the site plan (implies --site) here (PNG, SVG or PDF)."),
+        robot_file: Optional[Path] = typer.Option(None, "--robot", help="Robot description (default: the repo's)."),
         database_url: Optional[str] = typer.Option(None, "--database-url", help="Overrides DATABASE_URL."),
         quiet: bool = typer.Option(False, "-q", "--quiet", help="No progress bar."),
     ) -> None:
@@ -108,9 +112,14 @@ def register(app: typer.Typer) -> None:
             plan = parse_plan(imported.plan)
             catalog, source = _catalog(database_url, console)
             check_plan(plan, catalog)
+            robot = None
+            if site or plot_site is not None:
+                from motion.robot import load_robot
+
+                robot = load_robot(robot_file)
             t0 = time.perf_counter()
             if quiet:
-                out = run_plan(plan, catalog)
+                out = run_plan(plan, catalog, robot=robot)
             else:
                 with Progress(TextColumn("{task.description}"), BarColumn(), TimeElapsedColumn(),
                               console=console, transient=True) as bar:
@@ -119,9 +128,16 @@ def register(app: typer.Typer) -> None:
                     def progress(stage: str, done: int, total: int) -> None:
                         bar.update(task, description=stage, completed=done, total=total or None)
 
-                    out = run_plan(plan, catalog, progress=progress)
+                    out = run_plan(plan, catalog, robot=robot, progress=progress)
             elapsed = time.perf_counter() - t0
             _summary(console, plan, out.layout, elapsed, source)
+            if out.site is not None:
+                sp = out.site
+                console.print(f"site: {len(sp.stations)} stations (lower bound {sp.lower_bound}), "
+                              f"{len(sp.pallets)} pallet placements, driving {sum(r.length for r in sp.routes):.1f} m "
+                              f"in {len(sp.routes)} routes", highlight=False)
+                for w in sp.warnings:
+                    console.print(f"[yellow]warning[/]: {w}", highlight=False)
             if output is not None:
                 write_layout(out.document, output)
                 console.print(f"wrote {output}", highlight=False)
@@ -130,6 +146,11 @@ def register(app: typer.Typer) -> None:
 
                 plot_elevations(out.layout, plot)
                 console.print(f"wrote {plot}", highlight=False)
+            if plot_site is not None:
+                from kbts.site_plot import plot_site as draw_site
+
+                draw_site(plan, out.layout, out.site, robot, plot_site)
+                console.print(f"wrote {plot_site}", highlight=False)
         except WallbuilderError as exc:
             err.print(f"[bold red]error[/]: {plan_file}: {exc}", highlight=False, soft_wrap=True)
             raise typer.Exit(code=2)
