@@ -12,7 +12,9 @@ Prints, side by side in one process:
 3. per-step cost with 1,000 placed bricks against 10 (target ratio <= 1.2);
 4. the converters: speed variation of ls600 over keb on the same move (figs. 7/8).
 
-The machine is shared (2 cores): timings are the minimum of several repeats, interleaved.
+The machine is shared (2 cores, often loaded 3-8): per-tick figures are CPU time of this thread
+(``time.thread_time``), the minimum of several interleaved repeats; the whole-job realtime
+factor is wall time, so it also shows the load (printed at the end).
 """
 from __future__ import annotations
 
@@ -39,12 +41,16 @@ from sim.run import SimOptions, simulate_plan  # noqa: E402
 BRICKS = int(os.environ.get("BENCH_SIM_BRICKS", "12"))
 
 
+CLOCK = time.thread_time  # CPU time of this thread: robust to the shared machine's load
+
+
 def _min_time(fn, n: int, repeats: int = 5) -> float:
+    """Best CPU time per item [s] of ``fn(n)`` over ``repeats`` runs."""
     best = float("inf")
     for _ in range(repeats):
-        t = time.perf_counter()
+        t = CLOCK()
         fn(n)
-        best = min(best, (time.perf_counter() - t) / n)
+        best = min(best, (CLOCK() - t) / n)
     return best
 
 
@@ -65,14 +71,14 @@ def per_tick(robot) -> tuple[float, float]:
     ours, bare = [], []
     n = 2000
     for _ in range(5):  # interleaved: the same load conditions for both
-        t = time.perf_counter()
+        t = CLOCK()
         mc.run(n * spec.period)
-        ours.append((time.perf_counter() - t) / n)
+        ours.append((CLOCK() - t) / n)
         saved = mujoco.MjData(m)
         mujoco.mj_copyData(saved, m, d)
-        t = time.perf_counter()
+        t = CLOCK()
         mujoco.mj_step(m, d, nstep=n)
-        bare.append((time.perf_counter() - t) / n)
+        bare.append((CLOCK() - t) / n)
         mujoco.mj_copyData(d, m, saved)  # back to where the controller left it
     if mc.faults:
         print("  (per-tick run had faults:", [f.code for f in mc.faults], ")")
@@ -179,13 +185,15 @@ def main() -> int:
           f"({rc} recompiles), ratio {t1000 / t10:.2f} (target <= 1.2)")
     plan = parse_plan(json.loads((ROOT / "data" / "walls" / "garden-wall.json").read_text()))
     opts = SimOptions(drive="keb", range_noise=0.001, max_bricks=BRICKS, seed=0)
-    t = time.perf_counter()
+    t, c = time.perf_counter(), CLOCK()
     doc = simulate_plan(plan, Catalog.from_seed(), robot, opts)
-    wall = time.perf_counter() - t
+    wall, cpu = time.perf_counter() - t, CLOCK() - c
     print(f"garden-wall.json, keb, 1 mm range noise, first {doc['bricks_planned']} bricks "
           f"(placed {doc['bricks_placed']}; homing and station set-up included):")
     print(f"  simulated {doc['sim_time_s']:.0f} s in {doc['wall_time_s']:.1f} s wall: realtime factor "
           f"{doc['realtime_factor']:.1f} (target >= 50)   [total incl. layout/site/model: {wall:.1f} s]")
+    print(f"  on CPU time (this thread, the machine's load excluded): {doc['sim_time_s'] / cpu:.1f} simulated "
+          f"s per CPU s for the whole job ({cpu:.1f} s CPU incl. planning {doc['planning_wall_time_s']:.1f} s wall)")
     ae, pe = doc["arm_positioning_error_mm"], doc["placement_error_mm"]
     print(f"  arm_positioning_error_mm.max {ae['max']:.3f} (target <= 0.2), p95 {ae['p95']:.3f}")
     print(f"  path_error_mm.max {doc['path_error_mm']['max']:.3f} (target <= 1.0)")

@@ -220,6 +220,7 @@ class RippleTable:
         self.block = block
         self.start = -(10 ** 12)  # no block yet
         self.rows = np.ones((block, len(drives)))
+        self.row_views = list(self.rows)  # one view per row: indexing a list makes no object
 
     def block_at(self, tick: int) -> np.ndarray:
         """The block of rows that contains ``tick``; row ``tick - start``."""

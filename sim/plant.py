@@ -82,9 +82,10 @@ class MujocoPlant:
         off = self.rng.uniform(-encoder_offset_max, encoder_offset_max, self.N) if encoder_offsets else None
         self.encoders = Encoders(res, off)
         sens = sim.robot.sensors
+        # the switches compare encoder-offset positions (the plant keeps one buffer per tick)
         self.switches = LimitSwitches(
-            np.array([a.soft_min - a.switch_margin for a in axes]),
-            np.array([a.soft_max + a.switch_margin for a in axes]),
+            np.array([a.soft_min - a.switch_margin for a in axes]) + self.encoders.offset,
+            np.array([a.soft_max + a.switch_margin for a in axes]) + self.encoders.offset,
             sens.limit_switch_repeatability, self.rng)
         self.inclinometers = Inclinometers(sens.inclinometer_noise_std, sens.inclinometer_range, self.rng)
         lz = sens.laser
@@ -123,8 +124,10 @@ class MujocoPlant:
         self._vadr = sim.dof_adr
         self._qbuf = np.empty(self.N)
         self._vbuf = np.empty(self.N)
-        self._P, self._off = sim.P, sim.offset
-        sim.axis_positions(self.d, self._qbuf)
+        self._qe = np.empty(self.N)  # axis positions + encoder offsets, computed once per step
+        self._P = sim.P
+        self._off = np.empty(self.N)
+        self._update_offsets()
         self._w1, self._w2 = int(self._vadr[5]), int(self._vadr[6])
         self._steer_q = int(self._qadr[7])
         self._base_q = sim.base_qpos
@@ -144,26 +147,31 @@ class MujocoPlant:
     def tick(self) -> int:
         return self._k
 
+    def _update_offsets(self) -> None:
+        np.add(self.sim.offset, self.encoders.offset, out=self._off)
+        np.dot(self._P, self.d.qpos, out=self._qe)
+        self._qe += self._off
+
     def true_positions(self) -> np.ndarray:
-        """(N,) true axis positions [rad | m] (no quantisation, no offset; an internal buffer,
-        updated every step)."""
-        return self._qbuf
+        """(N,) true axis positions [rad | m] (no quantisation, no encoder offset; an internal
+        buffer)."""
+        return np.subtract(self._qe, self.encoders.offset, out=self._qbuf)
 
     def true_velocities(self) -> np.ndarray:
         return self.sim.axis_velocities(self.d, self._vbuf)
 
     def refresh(self) -> None:
         """Recompute the axis positions from the MuJoCo state (after editing it directly)."""
-        self.sim.axis_positions(self.d, self._qbuf)
+        self._update_offsets()
 
     def read_all_encoders(self) -> np.ndarray:
-        return self.encoders.read(self._qbuf)
+        return self.encoders.read_shifted(self._qe)
 
     def read_encoders(self, group: str) -> np.ndarray:
         return self.read_all_encoders()[self._slices[group]].copy()
 
     def read_all_limit_switches(self) -> np.ndarray:
-        return self.switches.read(self._qbuf)
+        return self.switches.read(self._qe)
 
     def read_limit_switches(self, group: str) -> np.ndarray:
         return self.read_all_limit_switches()[self._slices[group]].copy()
@@ -200,13 +208,13 @@ class MujocoPlant:
             if i >= rip.block or i < 0:
                 rip.block_at(k)
                 i = k - rip.start
-            np.multiply(self.u, rip.rows[i], out=self._ctrl)
+            np.multiply(self.u, rip.row_views[i], out=self._ctrl)
             if self.driving:
                 self._traction()
             mujoco.mj_step(self.m, self.d)
             self._k = k + 1
-        np.dot(self._P, self.d.qpos, out=self._qbuf)
-        self._qbuf += self._off
+        np.dot(self._P, self.d.qpos, out=self._qe)
+        self._qe += self._off
 
     # ------------------------------------------------------------ the vehicle
     def _traction(self) -> None:
@@ -248,6 +256,7 @@ class MujocoPlant:
     def set_floor(self, roll: float, pitch: float, dz: float = 0.0) -> None:
         """The local floor tilt under the platform at a stop (see :meth:`SimModel.set_floor`)."""
         self.sim.set_floor(roll, pitch, dz)
+        self._update_offsets()
 
     # ------------------------------------------------------------ faults
     def jam(self, axis: str) -> None:

@@ -45,6 +45,14 @@ class Encoders:
         np.multiply(out, self.res, out=out)
         return out
 
+    def read_shifted(self, q_plus_offset: np.ndarray) -> np.ndarray:
+        """:meth:`read` for positions that already include :attr:`offset` (one op fewer)."""
+        out = self.out
+        np.multiply(q_plus_offset, self.inv, out=out)
+        np.rint(out, out=out)
+        np.multiply(out, self.res, out=out)
+        return out
+
 
 class LimitSwitches:
     """Lower/upper switches at true positions ``lo``, ``hi`` (N,) with seeded trip offsets."""
