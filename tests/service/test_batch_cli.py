@@ -19,6 +19,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 ROBOT = ROOT / "data" / "robots" / "construction-robot.yaml"
 SIMULATE = os.environ.get("WALLBUILDER_BATCH_TEST_SIMULATE", "1") == "1"
+MAX_BRICKS = 2  # simulate the first bricks only: the batch machinery, not the robot, is under test
 
 
 def _plan(path: Path, name: str, length_mm: float, height_mm: float = 150) -> Path:
@@ -37,7 +38,7 @@ def _plan(path: Path, name: str, length_mm: float, height_mm: float = 150) -> Pa
 
 def _site(dirpath: Path, name: str, plan: Path, **options) -> Path:
     doc = {"schema": "wallbuilder/site@1", "name": name, "plans": [str(plan)], "robot": str(ROBOT),
-           "options": {"seed": 1, "simulate": SIMULATE, **options}}
+           "options": {"seed": 1, "simulate": SIMULATE, "max_bricks": MAX_BRICKS, **options}}
     path = dirpath / f"{name}.json"
     path.write_text(json.dumps(doc))
     return path
@@ -98,11 +99,12 @@ def test_a_failing_site_does_not_stop_the_others(sites, tmp_path: Path) -> None:
                                     "walls": [{"id": "W1", "start": [0, 0], "end": [0, 0], "height": 100,
                                                "thickness": 102.5, "brick": "uk-215x102.5x65", "mortar": "m4"}]}))
     bad = _site(tmp_path, "broken", bad_plan)
+    good = _site(tmp_path, "good", _plan(tmp_path / "g.json", "good", 665), simulate=False)
     out = tmp_path / "out"
-    res = _batch(str(sites["a"]), str(bad), "--workers", "2", "--out", str(out))
+    res = _batch(str(good), str(bad), "--workers", "2", "--out", str(out))
     assert res.returncode == 1
     rows = {r["key"]: r for r in json.loads((out / "summary.json").read_text())["sites"]}
-    assert rows["short-a"]["status"] == "succeeded"
+    assert rows["good"]["status"] == "succeeded"
     assert rows["broken"]["status"] == "failed"
     assert rows["broken"]["error"]["path"] == "walls[0].end"
     assert (out / "broken" / "error.json").is_file() and not (out / "broken" / "result.json").exists()
@@ -121,8 +123,8 @@ def test_sweep_gives_a_point_per_value_and_a_plot(sites, tmp_path: Path) -> None
 
 
 def test_interrupted_batch_resumes_where_it_stopped(tmp_path: Path) -> None:
-    quick = _site(tmp_path, "quick", _plan(tmp_path / "q.json", "quick", 440, 75))
-    slow = _site(tmp_path, "slow", _plan(tmp_path / "s.json", "slow", 4490, 1500))
+    quick = _site(tmp_path, "quick", _plan(tmp_path / "q.json", "quick", 440, 75), simulate=False)
+    slow = _site(tmp_path, "slow", _plan(tmp_path / "s.json", "slow", 4490, 1500), max_bricks=None)
     out = tmp_path / "out"
     env = {**os.environ, "PYTHONUNBUFFERED": "1"}
     proc = subprocess.Popen([sys.executable, "-c", "from service.cli import main; main()", "batch", str(quick),
