@@ -700,6 +700,15 @@ class SimModel:
         """(4, 4) tool pose in the arm base frame (what :meth:`motion.arm.Arm.forward` gives)."""
         return np.linalg.inv(self.arm_base_world()) @ self.tool_pose_world()
 
+    def tool_point_arm(self) -> np.ndarray:
+        """(3,) tool point in the arm base frame [m] (cheap: no matrix inverse)."""
+        d = self.data
+        Rc = d.xmat[self.body_chassis].reshape(3, 3)
+        A = self.robot.platform.arm_base_matrix
+        Rb = Rc @ A[:3, :3]
+        tb = d.xpos[self.body_chassis] + Rc @ A[:3, 3]
+        return Rb.T @ (d.site_xpos[self.site_tool] - tb)
+
     def hand_brick_pose(self) -> np.ndarray:
         """(x, y, z, yaw) of the held brick's centre in the site frame."""
         d = self.data

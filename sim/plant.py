@@ -107,7 +107,9 @@ class MujocoPlant:
         self._p1 = np.asarray(w1.position, dtype=float)
         self.odometry_distance = 0.0  # [m] rolled by the loose encoder wheel
         self.jammed: list[str] = []
+        self._ctx: list = []
         self._bind()
+        self.step = self._make_step()
         sim.on_recompile.append(lambda _s: self._bind())
 
     # ------------------------------------------------------------ model views (rebound after a flush)
@@ -128,6 +130,7 @@ class MujocoPlant:
         self._P = sim.P
         self._off = np.empty(self.N)
         self._update_offsets()
+        self._ctx[:] = [self.m, self.d, self._ctrl, self._P, self._qe, self._off]
         self._w1, self._w2 = int(self._vadr[5]), int(self._vadr[6])
         self._steer_q = int(self._qadr[7])
         self._base_q = sim.base_qpos
@@ -199,22 +202,33 @@ class MujocoPlant:
         yaw = math.atan2(R[1, 0], R[0, 0])
         return self.laser.read(self.m, d, origin, yaw)
 
-    def step(self, n: int = 1) -> None:
-        """Advance ``n`` servo periods with the commands held (the controller calls n = 1)."""
+    def _make_step(self):
+        """The servo period as a closure over locals (the control core binds ``plant.step``
+        once, so the closure reads the current model from ``self._ctx``, which a recompile
+        updates): ripple x command -> ctrl, traction while driving, mj_step, axis positions."""
+        ctx = self._ctx
         rip = self.ripple
-        for _ in range(n):
-            k = self._k
-            i = k - rip.start
-            if i >= rip.block or i < 0:
-                rip.block_at(k)
+        plant = self
+        mj_step, multiply, dot, add = mujoco.mj_step, np.multiply, np.dot, np.add
+
+        def step(n: int = 1) -> None:
+            """Advance ``n`` servo periods with the commands held (the controller calls n = 1)."""
+            m, d, ctrl, P, qe, off = ctx
+            for _ in range(n):
+                k = plant._k
                 i = k - rip.start
-            np.multiply(self.u, rip.row_views[i], out=self._ctrl)
-            if self.driving:
-                self._traction()
-            mujoco.mj_step(self.m, self.d)
-            self._k = k + 1
-        np.dot(self._P, self.d.qpos, out=self._qe)
-        self._qe += self._off
+                if i >= rip.block or i < 0:
+                    rip.block_at(k)
+                    i = k - rip.start
+                multiply(plant.u, rip.row_views[i], out=ctrl)
+                if plant.driving:
+                    plant._traction()
+                mj_step(m, d)
+                plant._k = k + 1
+            dot(P, d.qpos, out=qe)
+            add(qe, off, out=qe)
+
+        return step
 
     # ------------------------------------------------------------ the vehicle
     def _traction(self) -> None:

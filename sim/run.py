@@ -717,7 +717,7 @@ class _Executor:
                         n_run = max(1, min(n_run, int(math.ceil((nxt - t_now) / dt))))
                 self._run_ticks(n_run)
                 if line is not None:
-                    p = self.sim.tool_pose_arm()[:3, 3]
+                    p = self.sim.tool_point_arm()
                     worst_path = max(worst_path, _seg_distance(p, line[2], line[3]))
             if not g.busy and what != "end":
                 break
