@@ -26,8 +26,9 @@ ripple runs inside MuJoCo (C), as two actuators per axis fed the same speed refe
 part (gain ``kp``, bias ``-kp qd``: MuJoCo's implicit integrator treats it implicitly, so it is
 stable at any gain) and the I part (integrator dynamics, ``act`` = the integrated reference,
 gain ``ki``, bias ``-ki q``); the joint's ``actfrcrange`` clamps their sum to the torque limit,
-and MuJoCo 4's actuator ``delay`` (a ctrl history buffer) is the dead time. The ripple is one vectorised multiply
-per tick in :mod:`sim.plant`, from a table computed in blocks (:class:`RippleTable`).
+and MuJoCo 4's actuator ``delay`` (a ctrl history buffer) is the dead time. The ripple is one
+vectorised multiply per tick in :mod:`sim.plant`, from a table computed in blocks
+(:class:`RippleTable`).
 The converter's ``current_limit`` is not modelled separately: with no motor constant in the
 description, the torque limit is the binding limit.
 """
@@ -42,7 +43,6 @@ import numpy as np
 from sim.errors import SimOptionsError
 
 DRIVE_PRESETS = ("keb", "ls600")
-BW_3DB = 0.6436  # -3 dB bandwidth of a critically damped 2nd-order loop, in units of wn
 
 
 @dataclass(frozen=True)

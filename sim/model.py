@@ -8,13 +8,15 @@ parts the description does not list), each documented.
 Kinematic tree (site frame: x, y on the floor, z up)::
 
     world
-     +- floor, reflectors, obstacles, pallets (deck box + one mesh of the remaining bricks),
-     |  the placed wall (static meshes, one per flushed batch) + a small pool of placed-brick boxes
+     +- floor, reflectors, obstacles, the current station's pallets (deck box + one mesh of the
+     |  remaining bricks), the placed wall (static meshes, merged beyond MODEL_MAX_BATCHES) and a
+     |  small pool of placed-brick boxes
      +- base            joints base_x, base_y (slide), base_yaw (hinge z)  -- planar base
          +- steering    hinge z: the common steering transmission (a virtual axis, no geometry)
          +- wheel_*     hinge about the axle: the two driven diagonal wheels
          +- chassis     joints lev_z (slide z), lev_roll (hinge x), lev_pitch (hinge y)
-             +- leg_*   slide -z: the four levelling screw jacks (stroke s_i)
+             +- chassis_warp  slide z: the warp mode of the 4-point support (stiff, damped)
+             |          the four jacks lev_* are fixed tendons over these four joints
              +- column  hinge z: theta1 (arm base frame at platform.arm_base)
                  +- carriage  slide z: d2          +- link_OE  hinge -w at O (passive)
                      +- slider  slide u: d3            +- link_DC  hinge -w at D (passive)
@@ -33,11 +35,13 @@ Choices, and why:
   kinematics plus a seeded slip, through stiff velocity actuators on the base joints. When the
   vehicle is parked (levelling jacks down) the base joints get a very large implicit damping
   (:meth:`SimModel.park`).
-* **Levelling** as a linearised 4-jack mechanism: the chassis' height, roll and pitch are tied
-  to the four strokes by three fixed-tendon equalities (least-squares plane through the jack
-  heads: ``z = mean(s) - s_nominal``, ``roll = sum(py_i s_i)/sum(py^2)``,
-  ``pitch = -sum(px_i s_i)/sum(px^2)``), each plus the local floor tilt at the station (the
-  equalities' constants, set per station). The error of the linearisation is of order
+* **Levelling** as a linearised 4-jack mechanism without constraints: the chassis has joints
+  for height, roll, pitch and the support's warp mode (a stiff, damped spring: the chassis'
+  torsion on four feet), and each jack's stroke is the fixed tendon
+  ``s_i = z + py_i roll - px_i pitch + w_i warp`` (plus ``s_nominal`` minus the local floor
+  height under the jack, :meth:`SimModel.set_floor`); the jack drives are tendon actuators.
+  (Jack bodies tied to the chassis by equality constraints made light bodies on soft
+  constraints under stiff drives, which vibrated.) The linearisation error is of order
   ``angle^3`` (< 1e-6 rad at 1 deg).
 * **Pantograph as a closed chain**: links OE, DC, EG hang off the pivot O as a tree; the
   parallelogram's fourth link CF is the joint equality ``q(D) = q(E)`` (DC stays parallel to EG)
@@ -52,11 +56,15 @@ Choices, and why:
   its pose in the gripper to the pallet brick's actual relative pose (so pick errors carry
   over) and its mass to the brick's; releasing records its world pose and sets the mass back to
   a negligible value. No free body, no contact: cheap and deterministic.
+* **Drives** (:mod:`sim.drives`): two actuators per axis (the converter's PI speed loop), the
+  motors' rotor inertia reflected through gear or screw as armature (it dominates the axes'
+  local inertia and keeps the stiff loops clear of the closed chain's soft constraints).
 * **Placed bricks do not slow the step**: a placed brick first goes into a pool of
   ``pool_size`` pre-allocated static boxes; :meth:`SimModel.flush` (between stations, or when
-  the pool is full) merges the pool into one static mesh and recompiles with MjSpec
-  (``spec.recompile`` keeps the state). The per-step cost grows with the number of batches, not
-  bricks. Contacts are disabled altogether (nothing in the measured behaviour needs them).
+  the pool is full) merges the pool into one static mesh and recompiles from the spec (the
+  state is carried over); beyond ``MODEL_MAX_BATCHES`` meshes they are merged into one, so the
+  geom count stays bounded whatever the number of bricks. Contacts are disabled altogether
+  (nothing in the measured behaviour needs them).
 """
 from __future__ import annotations
 
