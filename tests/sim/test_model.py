@@ -95,3 +95,17 @@ def test_placed_bricks_are_batched_and_keep_state(robot, scene):
     # drives survived the recompile
     act = sm.actuator[0]
     assert sm.model.actuator_gainprm[act, 0] > 1.0
+
+
+def test_geom_count_stays_bounded_as_the_wall_grows(robot):
+    """1,000 placed bricks cost a bounded number of geoms (merged meshes), so the per-step
+    cost does not grow with the wall (timed in benchmarks/bench_sim.py)."""
+    from sim.model import MODEL_MAX_BATCHES
+
+    sm = build_model(robot, Scene(), pool_size=16)
+    ngeom0 = sm.model.ngeom
+    for k in range(1000):
+        sm.place_static([0.225 * (k % 40), 3.0, 0.0425 + 0.075 * (k // 40), 0.0], [0.215, 0.1025, 0.065])
+    sm.flush()
+    assert sm.placed_count == 1000
+    assert sm.model.ngeom <= ngeom0 + MODEL_MAX_BATCHES + 1
