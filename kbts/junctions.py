@@ -126,13 +126,21 @@ class Junctions:
 
     runs: list[Run]
     wall_run: list[int]
+    _bonded_to: dict[int, set[int]] | None = field(default=None, init=False, repr=False, compare=False)
 
     def partners(self, r: int) -> set[int]:
-        """Runs bonded to run r (corner partners, stems, and runs it is a stem of)."""
-        out = set(self.runs[r].partners())
-        for q, run in enumerate(self.runs):
-            if r in run.partners():
-                out.add(q)
+        """Runs bonded to run r (corner partners, stems, and runs it is a stem of).
+
+        The reverse relation is built once on the first call (a scan of every run per call
+        made sequencing quadratic in the number of runs); the junctions are complete by then.
+        """
+        if self._bonded_to is None:
+            rev: dict[int, set[int]] = {}
+            for q, run in enumerate(self.runs):
+                for p in run.partners():
+                    rev.setdefault(p, set()).add(q)
+            self._bonded_to = rev
+        out = set(self.runs[r].partners()) | self._bonded_to.get(r, set())
         out.discard(r)
         return out
 
@@ -220,6 +228,7 @@ def find_junctions(walls: list[WallGeom]) -> Junctions:
         at_start = (end % 2 == 0) != rw.reversed
         return r, (0 if at_start else 1)
 
+    lines = _Lines.of(walls)
     parity: dict[int, bool] = {}
     corners: list[tuple[int, int, int, int, int]] = []
     for members in nodes:
@@ -235,7 +244,7 @@ def find_junctions(walls: list[WallGeom]) -> Junctions:
                 _add_cross(runs, wall_run[a // 2], wall_run[b // 2], pts[a])
             elif len(pairs) == 1:
                 a = pairs[0]
-                hit = _interior_hit(walls, a // 2, pts[a], exclude={int(cont[a]) // 2})
+                hit = _interior_hit(lines, a // 2, pts[a], exclude={int(cont[a]) // 2})
                 if hit is not None:
                     _check_perp(walls, a, hit * 2, dirs[a], _unit(walls[hit]), path(a))
                     _check_courses(walls[a // 2], walls[hit], path(a))
@@ -247,7 +256,7 @@ def find_junctions(walls: list[WallGeom]) -> Junctions:
             continue
         if len(unpaired) == 1 and not paired:
             a = unpaired[0]
-            hit = _interior_hit(walls, a // 2, pts[a])
+            hit = _interior_hit(lines, a // 2, pts[a])
             if hit is None:
                 continue  # a free end
             _check_perp(walls, a, hit * 2, dirs[a], _unit(walls[hit]), path(a))
@@ -329,19 +338,39 @@ def _add_cross(runs: list[Run], ra: int, rb: int, p: np.ndarray) -> None:
     runs[rb].tees.append(Tee(sb, ra, runs[ra].thickness, True, crossing=True))
 
 
-def _interior_hit(walls: list[WallGeom], i: int, p: np.ndarray, exclude: set[int] = frozenset()) -> int | None:
-    for w in walls:
-        if w.index == walls[i].index or walls.index(w) in exclude:
-            continue
-        a = np.asarray(w.start, dtype=float)
-        d = np.subtract(w.end, w.start)
-        length = float(np.linalg.norm(d))
-        u = d / length
-        s = float((p - a) @ u)
-        off = float(abs((p - a) @ np.array([-u[1], u[0]])))
-        if TOL_NODE < s < length - TOL_NODE and off < TOL_NODE:
-            return walls.index(w)
-    return None
+@dataclass(frozen=True)
+class _Lines:
+    """Centre lines of all walls as arrays, for point queries: start a (n, 2) [m], unit
+    direction u (n, 2) [-], length (n,) [m], plan index (n,)."""
+
+    a: np.ndarray
+    u: np.ndarray
+    length: np.ndarray
+    index: np.ndarray
+
+    @classmethod
+    def of(cls, walls: list[WallGeom]) -> "_Lines":
+        a = np.array([w.start for w in walls], dtype=float).reshape(-1, 2)
+        d = np.array([w.end for w in walls], dtype=float).reshape(-1, 2) - a
+        length = np.linalg.norm(d, axis=1)
+        return cls(a, d / length[:, None], length, np.array([w.index for w in walls], dtype=int))
+
+
+def _interior_hit(lines: _Lines, i: int, p: np.ndarray, exclude: set[int] = frozenset()) -> int | None:
+    """Position of the first wall (other than wall ``i`` and the positions in ``exclude``)
+    whose centre line passes through point ``p`` (2,) [m] strictly between its ends (more than
+    :data:`TOL_NODE` from both), or None. Vectorised over the walls: the per-wall loop it
+    replaces (with a list search inside) made find_junctions cubic in the number of walls."""
+    rel = np.asarray(p, dtype=float) - lines.a
+    u = lines.u
+    s = rel[:, 0] * u[:, 0] + rel[:, 1] * u[:, 1]
+    off = np.abs(rel[:, 1] * u[:, 0] - rel[:, 0] * u[:, 1])
+    ok = (TOL_NODE < s) & (s < lines.length - TOL_NODE) & (off < TOL_NODE)
+    ok &= lines.index != lines.index[i]
+    if exclude:
+        ok[list(exclude)] = False
+    hits = np.flatnonzero(ok)
+    return int(hits[0]) if len(hits) else None
 
 
 def _check_perp(walls, a, b, da, db, path) -> None:

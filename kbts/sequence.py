@@ -54,10 +54,13 @@ def supports(cols: dict, lintels: list, junc: Junctions):
     course = cols["course"]
     run_of = cols["run"]
     lint_run = np.array([lt.run for lt in lintels], dtype=np.int64)
+    # bricks grouped by run once (a scan of all bricks per run was quadratic on large plans)
+    by_run = np.argsort(run_of, kind="stable")
+    bounds = np.searchsorted(run_of[by_run], np.arange(len(junc.runs) + 1))
     for r, run in enumerate(junc.runs):
-        mine = np.flatnonzero(run_of == r)
+        mine = by_run[bounds[r]:bounds[r + 1]]
         partners = sorted(junc.partners(r))
-        cand_b = np.flatnonzero(np.isin(run_of, [r] + partners))
+        cand_b = np.sort(np.concatenate([by_run[bounds[q]:bounds[q + 1]] for q in [r] + partners]))
         if len(cand_b) == 0:
             continue
         cs0 = np.empty(len(cand_b))
