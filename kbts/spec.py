@@ -41,6 +41,11 @@ SCHEMA_ID = "wallbuilder/plan@1"
 UNITS_SCALE = {"mm": 1e-3, "m": 1.0}  # plan unit -> metres
 TOL_LENGTH = 1e-6  # 1 um: slack for mm -> m rounding in geometric comparisons [m]
 TOL_THICKNESS = 2e-3  # 2 mm: wall thickness vs brick length/width for bond checks [m]
+# Largest magnitude of any coordinate or dimension [m]: 1000 km keeps site coordinates (even
+# projected ones) exact on the layout's 1 nm lattice (1e6 m / 1e-9 m < 2**53); beyond it a
+# number is a typo or an attack, not a site.
+MAX_COORD = 1e6
+MAX_TEXT = 200  # characters in a name or id
 
 Bond = Literal["stretcher", "english", "flemish", "header", "stack"]
 BONDS: tuple[str, ...] = ("stretcher", "english", "flemish", "header", "stack")
@@ -65,7 +70,7 @@ class Opening(BaseModel):
 
     model_config = _CONFIG
 
-    id: str = Field(min_length=1)
+    id: str = Field(min_length=1, max_length=MAX_TEXT)
     kind: OpeningKind = "opening"
     offset: Num = Field(ge=0, description=f"from the wall's start to the opening's near side, along the wall {_LEN}")
     width: Num = Field(gt=0, description=f"clear width along the wall {_LEN}")
@@ -83,15 +88,15 @@ class Wall(BaseModel):
 
     model_config = _CONFIG
 
-    id: str = Field(min_length=1)
+    id: str = Field(min_length=1, max_length=MAX_TEXT)
     start: Point2 = Field(description=f"centre line start (x, y) {_LEN}")
     end: Point2 = Field(description=f"centre line end (x, y) {_LEN}")
     base_z: Num = Field(default=0.0, description=f"underside of the first bed joint {_LEN}")
     height: Num = Field(gt=0, description=f"target wall height above base_z {_LEN}")
     thickness: Num = Field(gt=0, description=f"wall thickness {_LEN}")
     bond: Bond
-    brick: str = Field(min_length=1, description="brick type id from the catalogue")
-    mortar: str = Field(min_length=1, description="mortar type id from the catalogue")
+    brick: str = Field(min_length=1, max_length=MAX_TEXT, description="brick type id from the catalogue")
+    mortar: str = Field(min_length=1, max_length=MAX_TEXT, description="mortar type id from the catalogue")
     bed_joint: Num = Field(ge=0, description=f"bed joint thickness {_LEN}")
     head_joint: Num = Field(ge=0, description=f"nominal head (perpend) joint {_LEN}")
     head_joint_tolerance: Num = Field(ge=0, description=f"allowed head-joint adjustment either way {_LEN}")
@@ -121,8 +126,8 @@ class Defaults(BaseModel):
 
     model_config = _CONFIG
 
-    brick: Optional[str] = None
-    mortar: Optional[str] = None
+    brick: Optional[str] = Field(default=None, max_length=MAX_TEXT)
+    mortar: Optional[str] = Field(default=None, max_length=MAX_TEXT)
     bond: Bond = "stretcher"
     thickness: Optional[Num] = Field(default=None, gt=0, description=_LEN)
     bed_joint: Num = Field(default=0.010, ge=0, description=_LEN)
@@ -135,7 +140,7 @@ class Obstacle(BaseModel):
 
     model_config = _CONFIG
 
-    id: str = Field(min_length=1)
+    id: str = Field(min_length=1, max_length=MAX_TEXT)
     polygon: list[Point2] = Field(min_length=3, description=f"footprint corners (x, y) {_LEN}")
     height: Num = Field(gt=0, description=_LEN)
 
@@ -156,11 +161,11 @@ class PalletSpec(BaseModel):
 
     model_config = _CONFIG
 
-    id: str = Field(min_length=1)
+    id: str = Field(min_length=1, max_length=MAX_TEXT)
     position: Point2 = Field(description=f"pallet centre (x, y) {_LEN}")
     yaw: Num = Field(default=0.0, description="[rad]")
-    type: str = Field(min_length=1, description="pallet type id from the catalogue")
-    brick: str = Field(min_length=1, description="brick type id on this pallet")
+    type: str = Field(min_length=1, max_length=MAX_TEXT, description="pallet type id from the catalogue")
+    brick: str = Field(min_length=1, max_length=MAX_TEXT, description="brick type id on this pallet")
 
 
 class WallPlan(BaseModel):
@@ -169,7 +174,7 @@ class WallPlan(BaseModel):
     model_config = _CONFIG
 
     schema_: Literal["wallbuilder/plan@1"] = Field(default=SCHEMA_ID, alias="schema")
-    name: str = ""
+    name: str = Field(default="", max_length=MAX_TEXT)
     units: Literal["mm", "m"]
     defaults: Defaults = Field(default_factory=Defaults)
     site: Site = Field(default_factory=Site)
@@ -192,7 +197,12 @@ def _is_num(v: Any) -> bool:
 
 
 def _scale_value(v: Any, s: float) -> Any:
-    return v * s if _is_num(v) else v
+    if not _is_num(v):
+        return v
+    try:
+        return v * s
+    except OverflowError:  # an integer too large for a float (10**400): validation says "finite"
+        return math.inf
 
 
 def _scale_point(p: Any, s: float, n: int | None = None) -> Any:
@@ -301,12 +311,11 @@ def _lookup(doc: Any, loc: Iterable[Any]) -> tuple[bool, Any]:
 
 
 def _fmt_input(v: Any) -> str:
-    if isinstance(v, str):
-        return repr(v)
-    if isinstance(v, (dict, list)):
-        s = repr(v)
-        return s if len(s) <= 60 else s[:57] + "..."
-    return repr(v)
+    """The user's value for a message, at most 60 characters."""
+    if isinstance(v, int) and not isinstance(v, bool) and abs(v) > 10**18:
+        return f"an integer of {len(str(abs(v)))} digits" if abs(v) < 10**4000 else "a huge integer"
+    s = repr(v)
+    return s if len(s) <= 60 else s[:57] + "..."
 
 
 def _model_in(annotation: Any) -> type[BaseModel] | None:
@@ -384,6 +393,8 @@ def _friendly(err: dict, original: Any, has_original: bool) -> tuple[str, str]:
         return "invalid_value", f"has too many items (at most {ctx.get('max_length')})"
     if t == "string_too_short":
         return "invalid_value", "must not be empty"
+    if t == "string_too_long":
+        return "invalid_value", f"is too long (at most {ctx.get('max_length')} characters)"
     return "invalid_value", str(err.get("msg", "invalid value"))
 
 
@@ -461,12 +472,30 @@ def _check_unique(ids: list[str], where: str, field: str = "id", what: str = "id
         seen[ident] = i
 
 
+def _check_magnitudes(doc: Any, units: str, path: str = "") -> None:
+    """Every number of a dumped plan within :data:`MAX_COORD` (lengths [m], angles [rad])."""
+    if isinstance(doc, dict):
+        for k, v in doc.items():
+            _check_magnitudes(v, units, f"{path}.{k}" if path else k)
+    elif isinstance(doc, (list, tuple)):
+        for i, v in enumerate(doc):
+            _check_magnitudes(v, units, f"{path}[{i}]")
+    elif _is_num(doc) and abs(doc) > MAX_COORD:
+        angle = path.endswith("yaw") or path == "site.start[2]"
+        size = f"{abs(doc):.6g} rad" if angle else _fmt_len(abs(doc), units)
+        limit = f"{MAX_COORD:g} rad" if angle else f"{_fmt_len(MAX_COORD, units)} (1000 km)"
+        raise PlanError(f"{size} is too large: numbers in a plan must stay within {limit}",
+                        code="invalid_dimension", path=path)
+
+
 def check_structure(plan: WallPlan) -> None:
-    """Checks that need no catalogue: ids, wall lengths, openings inside walls and apart.
+    """Checks that need no catalogue: magnitudes, ids, wall lengths, openings inside walls
+    and apart.
 
     Called by :func:`parse_plan`; call it yourself on a :class:`WallPlan` built in code.
     """
     u = plan.units
+    _check_magnitudes(plan.model_dump(by_alias=True, include={"defaults", "site", "walls", "pallets"}), u)
     _check_unique([w.id for w in plan.walls], "walls", what="wall id")
     if isinstance(plan.pallets, list):
         _check_unique([p.id for p in plan.pallets], "pallets", what="pallet id")

@@ -242,6 +242,26 @@ STRUCTURAL = [
         {"id": "A", "polygon": [[0, 0], [1, 0], [1, 1]], "height": 1},
         {"id": "A", "polygon": [[5, 0], [6, 0], [6, 1]], "height": 1}]), "site.obstacles[1].id", "duplicate_id"),
     ("second wall's bad field", _wall2(height=-1), "walls[1].height", "invalid_dimension"),
+    # numbers no float can hold, or no site needs (the layout would run for hours or overflow)
+    ("integer too large for a float", _set(["walls", 0, "height"], 10**400), "walls[0].height", "not_finite"),
+    ("huge coordinate", _set(["walls", 0, "end"], [1e300, 0]), "walls[0].end[0]", "invalid_dimension"),
+    ("coordinate beyond 1000 km", _set(["walls", 0, "end"], [1e12, 0]), "walls[0].end[0]", "invalid_dimension"),
+    ("huge base", _set(["walls", 0, "base_z"], 1e300), "walls[0].base_z", "invalid_dimension"),
+    ("huge pallet yaw", _set(["pallets"], [{"id": "P1", "position": [0, -2000], "yaw": 1e300,
+                                             "type": "euro-1200x800", "brick": "uk-215x102.5x65"}]),
+     "pallets[0].yaw", "invalid_dimension"),
+    ("huge reflector", _set(["site", "reflectors", 0], [0, 0, -1e10]), "site.reflectors[0][2]", "invalid_dimension"),
+    ("wall shorter than 1 um", _set(["walls", 0, "end"], [1e-9, 0]), "walls[0].end", "zero_length_wall"),
+    ("very long name", _set(["name"], "x" * 10_000), "name", "invalid_value"),
+    ("very long wall id", _set(["walls", 0, "id"], "W" * 1000), "walls[0].id", "invalid_value"),
+    ("very long default brick", _set(["defaults", "brick"], "b" * 1000), "defaults.brick", "invalid_value"),
+    ("walls not a list", _set(["walls"], {"W1": {}}), "walls", "invalid_type"),
+    ("wall not an object", _set(["walls"], [5]), "walls[0]", "invalid_type"),
+    ("openings not a list", _set(["walls", 0, "openings"], {"id": 1}), "walls[0].openings", "invalid_type"),
+    ("defaults not an object", _set(["defaults"], 5), "defaults", "invalid_type"),
+    ("units not a string", _set(["units"], ["mm"]), "units", "unknown_units"),
+    ("wrong schema", _set(["schema"], "wallbuilder/plan@2"), "schema", "invalid_value"),
+    ("point with three values", _set(["walls", 0, "start"], [0, 0, 0]), "walls[0].start", "invalid_value"),
 ]
 
 
@@ -256,6 +276,14 @@ def test_bad_plan_names_its_path(mutate, path: str, code: str) -> None:
     text = str(err)
     assert text.startswith(f"{path}: ")
     assert "pydantic" not in text and "validation error" not in text.lower() and "\n" not in text
+    assert len(text) < 400  # the user's value is quoted, not dumped
+
+
+def test_short_point_message_names_the_shape() -> None:
+    d = doc()
+    d["site"]["reflectors"][0] = [0, 0]
+    with pytest.raises(PlanError, match=r"must be \[x, y, z\]"):
+        parse_plan(d)
 
 
 def test_message_quotes_the_users_value_in_plan_units() -> None:
@@ -376,6 +404,15 @@ def test_read_plan_file(tmp_path) -> None:
     (b'{"units": "mm", ', "p.json", "invalid_json"),
     (b"\xff\xfe\x00", "p.json", "invalid_json"),
     (b"[1, 2]", "p.json", "invalid_type"),
+    (b"", "p.json", "empty_file"),
+    (b" \n\t", "p.json", "empty_file"),
+    (b"null", "p.json", "invalid_type"),
+    (b'"plan"', "p.json", "invalid_type"),
+    (b"[" * 100_000 + b"]" * 100_000, "p.json", "invalid_json"),  # nested past the recursion limit
+    (b'{"units": "mm", "walls": ' + b"[" * 5000 + b"]" * 5000 + b"}", "p.json", "invalid_json"),
+    (b'{"units": "mm", "units": "m"}', "p.json", "duplicate_key"),
+    (b" " * (17 * 1024 * 1024), "p.json", "file_too_large"),
+    ('{"name": "M\u00e4uer"}'.encode("latin-1"), "p.json", "invalid_json"),
     (b"{}", "p.txt", "unsupported_format"),
     (b"{}", "plan", "unsupported_format"),
 ])
@@ -384,6 +421,29 @@ def test_unreadable_files(data: bytes, filename: str, code: str) -> None:
         read_plan_bytes(data, filename)
     assert info.value.code == code
     assert isinstance(info.value, PlanError)
+
+
+def test_duplicate_key_names_its_path() -> None:
+    data = b'{"units": "mm", "walls": [{"id": "W1"}, {"id": "W2", "height": 1, "height": 2}]}'
+    with pytest.raises(ImportError_) as info:
+        read_plan_bytes(data, "p.json")
+    assert (info.value.code, info.value.path) == ("duplicate_key", "walls[1].height")
+
+
+def test_json_size_limit_is_an_option() -> None:
+    data = json.dumps(ISSUE_EXAMPLE).encode()
+    with pytest.raises(ImportError_) as info:
+        read_plan_bytes(data, "p.json", max_bytes=100)
+    assert info.value.code == "file_too_large"
+    assert read_plan_bytes(data, "p.json", max_bytes=len(data)).plan == ISSUE_EXAMPLE
+
+
+@pytest.mark.parametrize("name", ["dir.json", "missing.json"])
+def test_unreadable_paths_are_import_errors(tmp_path, name: str) -> None:
+    (tmp_path / "dir.json").mkdir()
+    with pytest.raises(ImportError_) as info:
+        read_plan_file(tmp_path / name)
+    assert info.value.code == "file_not_readable"
 
 
 def test_missing_file_is_an_import_error(tmp_path) -> None:
