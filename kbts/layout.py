@@ -50,10 +50,13 @@ TOL_LEN = 1e-6  # 1 um [m]
 class LayoutOptions:
     """min_cut_fraction: shortest cut as a fraction of the brick length (None: the brick
     type's own); perpend_lap_fraction: least offset between perpends of consecutive courses,
-    as a fraction of the brick length."""
+    as a fraction of the brick length; max_bricks: the largest plan laid out, by the estimate
+    of :func:`estimate_bricks` (a plan 1000 times the size of a house would otherwise run for
+    hours and exhaust memory)."""
 
     min_cut_fraction: float | None = None
     perpend_lap_fraction: float = 0.25
+    max_bricks: int = 1_000_000  # refuse plans estimated above this many bricks (about 30 s of layout)
 
 
 @dataclass(frozen=True)
@@ -241,6 +244,25 @@ def _wall_geoms(plan, catalog) -> tuple[list[WallGeom], list]:
     return geoms, bricks
 
 
+def estimate_bricks(w, b) -> float:
+    """Bricks of type ``b`` in wall ``w`` by volume (wall length x thickness x courses over a
+    brick's bed area with its joints, plus one a course), ignoring openings: an estimate [-]."""
+    per_course = w.length * w.thickness / ((b.length + w.head_joint) * (b.width + w.head_joint))
+    return (per_course + 1.0) * _n_courses(w, b)
+
+
+def _check_size(plan, bricks: list, max_bricks: int) -> None:
+    est = [estimate_bricks(w, b) for w, b in zip(plan.walls, bricks)]
+    total = sum(est)
+    if total > max_bricks:
+        i = max(range(len(est)), key=est.__getitem__)
+        w = plan.walls[i]
+        raise LayoutError(
+            f"the plan needs about {total:,.0f} bricks, more than the limit of {max_bricks:,} "
+            f"(wall {w.id!r}, {w.length:.6g} m long and {w.height:.6g} m high, about {est[i]:,.0f}); "
+            "split it into several plans", code="plan_too_large", path=f"walls[{i}]")
+
+
 def _pitch(w, b) -> float:
     return b.height + w.bed_joint
 
@@ -348,6 +370,7 @@ def layout_plan(plan, catalog, progress=None, cancel=None, options: LayoutOption
     warnings: list[str] = []
     report(progress, "layout: junctions", 0, 0)
     geoms, bricks = _wall_geoms(plan, catalog)
+    _check_size(plan, bricks, options.max_bricks)
     junc = find_junctions(geoms)
     shifts, outer = _english_corners(plan, junc)
     ctxs = [_make_ctx(plan, bricks, junc, r, options, shifts, outer) for r in range(len(junc.runs))]

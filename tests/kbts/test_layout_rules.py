@@ -152,6 +152,24 @@ def test_no_lintel_long_enough_is_an_error_with_the_path():
     assert e.value.path == "walls[0].openings[0].width" and "lintel" in e.value.message
 
 
+@pytest.mark.parametrize("walls, path", [
+    ([wall(10_000_000, 100_000)], "walls[0]"),  # 10 km long, 100 m high: about 54 million bricks
+    ([wall(4490, 1_000_000_000)], "walls[0]"),  # 1000 km high
+    ([wall(2240), wall(5_000_000, 50_000) | {"id": "V", "start": [0, 5000], "end": [5_000_000, 5000]}], "walls[1]"),
+])
+def test_plan_too_large_is_refused_before_laying_out(walls, path):
+    with pytest.raises(LayoutError) as e:
+        lay(_plan(walls))
+    assert (e.value.code, e.value.path) == ("plan_too_large", path) and "1,000,000" in e.value.message
+
+
+def test_brick_limit_is_an_option_and_the_estimate_is_close():
+    plan = parse_plan(_plan([wall(4490, 900)]))  # 246 bricks (test_layout_examples: garden wall)
+    with pytest.raises(LayoutError):
+        layout_plan(plan, catalog(), options=LayoutOptions(max_bricks=100))
+    assert len(layout_plan(plan, catalog(), options=LayoutOptions(max_bricks=300)).bricks) == 246
+
+
 def test_progress_cancel_and_plan_site():
     plan = parse_plan(_plan([wall(2240)]))
     seen = []
