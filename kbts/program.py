@@ -25,6 +25,8 @@ import numpy as np
 from kbts.rules import RuleResolver
 from motion.localization import Occluder, gdop, laser_position, visible_reflectors
 
+LOCALIZE_SWEEPS = 4  # laser sweeps averaged at a stop (0.4 s at 10 Hz): noise / 2
+
 PICK_PARAMS = ("gripper_opening", "gripper_force", "pick_offset", "approach_height", "approach_speed",
                "retract_height", "retract_speed", "cartesian_acceleration", "payload_mass",
                "trajectory_transfer", "trajectory_approach", "trajectory_retract", "transfer_speed_fraction",
@@ -53,7 +55,9 @@ def localization_check(reflectors: np.ndarray, pose: Sequence[float], laser, occ
     if len(idx) >= 3:
         g = gdop(laser_position(pose, laser.mount), refl[idx])
         out["gdop"] = g if math.isfinite(g) else None
-        out["expected_position_std_m"] = (laser.range_noise_std * g) if math.isfinite(g) else None
+        out["sweeps"] = LOCALIZE_SWEEPS
+        out["expected_position_std_m"] = (laser.range_noise_std * g / math.sqrt(LOCALIZE_SWEEPS)
+                                          if math.isfinite(g) else None)
         out["ok"] = math.isfinite(g)
     else:
         out["why"] = f"only {len(idx)} reflector(s) visible"

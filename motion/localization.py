@@ -57,11 +57,35 @@ class Occluder:
 
 @dataclass(frozen=True)
 class LaserScan:
-    """What the scanner returned: reflector indices, ranges [m], bearings [rad, platform frame]."""
+    """What the scanner returned: reflector indices, ranges [m], bearings [rad, platform frame];
+    ``sweeps``: how many 360 deg sweeps were averaged into it (see :func:`average_scans`)."""
 
     indices: np.ndarray
     ranges: np.ndarray
     bearings: np.ndarray
+    sweeps: int = 1
+
+
+def average_scans(scans: Sequence[LaserScan]) -> LaserScan:
+    """Average several sweeps taken while the platform stands still (the scanner turns at
+    ``scan_rate``, e.g. 10 Hz): per reflector seen in every sweep, the mean range and the
+    circular mean bearing. :func:`localize` then divides the noise by sqrt(sweeps)."""
+    if not scans:
+        raise LocalizationError("no laser sweeps to average", code="too_few_reflectors")
+    common = set(np.asarray(scans[0].indices).tolist())
+    for sc in scans[1:]:
+        common &= set(np.asarray(sc.indices).tolist())
+    idx = np.array(sorted(common), int)
+    r = np.zeros(len(idx))
+    c = np.zeros(len(idx))
+    sn = np.zeros(len(idx))
+    for sc in scans:
+        pos = {int(k): j for j, k in enumerate(sc.indices)}
+        sel = [pos[int(k)] for k in idx]
+        r += np.asarray(sc.ranges)[sel]
+        c += np.cos(np.asarray(sc.bearings)[sel])
+        sn += np.sin(np.asarray(sc.bearings)[sel])
+    return LaserScan(idx, r / len(scans), np.arctan2(sn, c), sum(sc.sweeps for sc in scans))
 
 
 @dataclass(frozen=True)
@@ -181,6 +205,8 @@ def localize(scan: LaserScan, reflectors: np.ndarray, mount: Sequence[float], *,
             code="near_collinear")
     ranges = np.asarray(scan.ranges, float)
     bearings = np.asarray(scan.bearings, float)
+    range_std = range_std / math.sqrt(max(scan.sweeps, 1))
+    bearing_std = bearing_std / math.sqrt(max(scan.sweeps, 1))
     x0 = np.asarray(initial, float) if initial is not None else _initial_guess(refl, ranges, bearings, mount)
     mx, my = float(mount[0]), float(mount[1])
 

@@ -14,8 +14,9 @@ What is planned by whom (honestly):
    translation (FCL: the swept convex hull of the footprint, :meth:`SiteMap.segment_free`), so
    every edge OMPL keeps is collision-free, not merely sampled. A straight line that is free
    needs no planner (checked first, same exact check).
-2. OMPL's ``PathSimplifier`` shortens the path (``simplifyMax``: vertex reduction,
-   shortcutting, collapsing) and ``ropeShortcutPath`` pulls it taut, with the same validator.
+2. OMPL's ``PathSimplifier`` shortens the path with the same validator: ``simplifyMax``
+   (vertex reduction, shortcutting, collapsing) for ``refine="none"``/``"tighten"``; a quick
+   ``reduceVertices`` + ``collapseCloseVertices`` when the visibility shortcut follows.
 3. Optional (``refine="tighten"``), our addition :func:`tighten` ("string pulling"): it moves each interior vertex towards the
    chord of its neighbours by bisection, accepting a move only when both adjacent segments pass
    the same exact FCL swept check, then drops vertices whose neighbours see each other. It
@@ -205,8 +206,10 @@ def tighten(site: SiteMap, points: np.ndarray, yaw: float, passes: int = 6,
 
 
 def _ompl_plan(site: SiteMap, s: np.ndarray, g: np.ndarray, yaw: float, time_limit: float,
-               seed: int | None) -> tuple[np.ndarray | None, dict]:
-    """RRTConnect + OMPL simplification in R^2 at fixed yaw. Returns the path or None."""
+               seed: int | None, simplify: str = "max") -> tuple[np.ndarray | None, dict]:
+    """RRTConnect + OMPL simplification in R^2 at fixed yaw. Returns the path or None.
+    ``simplify``: "max" (PathSimplifier.simplifyMax) or "reduce" (reduceVertices +
+    collapseCloseVertices, cheaper)."""
     if ob is None:  # pragma: no cover
         raise MotionError(f"OMPL is not installed: {_OMPL_ERROR}", code="dependency_missing")
     if seed is not None:
@@ -252,7 +255,11 @@ def _ompl_plan(site: SiteMap, s: np.ndarray, g: np.ndarray, yaw: float, time_lim
     path = ss.getSolutionPath()
     stats["ompl_raw_length"] = path.length()
     simp = og.PathSimplifier(si)
-    simp.simplifyMax(path)
+    if simplify == "max":
+        simp.simplifyMax(path)
+    else:  # a quick pass: the visibility shortcut does the optimising
+        simp.reduceVertices(path)
+        simp.collapseCloseVertices(path)
     pts = np.array([[path.getState(i)[0], path.getState(i)[1]] for i in range(path.getStateCount())])
     pts[0], pts[-1] = s, g
     return pts, stats
@@ -280,16 +287,23 @@ def _steps_legs(legs: list[tuple[np.ndarray, float]], yaw_start: float, yaw_goal
 VIS_PAD = 0.002  # [m] clearance the visibility shortcut keeps (so FCL accepts it)
 TURN_RADII = (0.5, 1.0, 1.5, 2.0, 3.0, 4.0)  # [m] where an intermediate turn is tried
 TURN_DIRECTIONS = 16
+FREE_SPACE_PRECHECK = 150  # convex pieces: above, a leg is checked connected before OMPL runs
 
 
 def _plan_leg(site: SiteMap, a: np.ndarray, b: np.ndarray, yaw: float, time_limit: float,
-              restarts: int, refine: str, seed: int | None, stats: dict):
-    """A drive a -> b (x, y) at constant yaw: (points, method, ompl_length) or None."""
+              restarts: int, refine: str, seed: int | None, stats: dict, free: "_FreeSpace | None" = None):
+    """A drive a -> b (x, y) at constant yaw: (points, method, ompl_length) or None. With
+    ``free``, a leg whose ends lie in different free components is refused before OMPL runs."""
     if site.segment_free(a, b, yaw):
         return np.vstack([a, b]), "direct", float(np.hypot(*(b - a)))
+    if free is not None:
+        ca = free.component_of(a, yaw)
+        if ca is None or not ca.covers(__import__("shapely").Point(b[0], b[1])):
+            return None
     pts = None
     for k in range(1 + restarts):
-        cand, st = _ompl_plan(site, a, b, yaw, time_limit, None if seed is None else seed + k)
+        cand, st = _ompl_plan(site, a, b, yaw, time_limit, None if seed is None else seed + k,
+                              "reduce" if refine == "visibility" else "max")
         for key in ("state_checks", "motion_checks"):
             stats[key] += st[key]
         if cand is None:
@@ -331,6 +345,7 @@ def plan_route(site: SiteMap, start: Sequence[float], goal: Sequence[float], *,
     if refine not in ("none", "tighten", "visibility"):
         raise ValueError(f"refine must be none, tighten or visibility, not {refine!r}")
     t0 = time.perf_counter()
+    c0 = time.process_time()
     s = np.asarray(start, float)
     g = np.asarray(goal, float)
     for name, pose in ((from_id, s), (to_id, g)):
@@ -345,25 +360,30 @@ def plan_route(site: SiteMap, start: Sequence[float], goal: Sequence[float], *,
     options = []  # (legs, method, ompl_len)
     rot_blockers: list[str] = []
     plans = [(yg, s)] + ([(ys, g)] if turning else [])
+    free = _FreeSpace(site)
     for yaw, turn_at in plans:
         if turning:
             hit = site.rotation_blockers(turn_at[0], turn_at[1], ys, yg, first_only=True)
             if hit:
                 rot_blockers += [h for h in hit if h not in rot_blockers]
                 continue
-        leg = _plan_leg(site, s[:2], g[:2], yaw, time_limit, restarts, refine, seed, stats)
+        if options and min(polyline_length(o[0][0][0]) for o in options) <= np.hypot(*(g[:2] - s[:2])) + 1e-9:
+            break  # a straight drive already: nothing is shorter
+        leg = _plan_leg(site, s[:2], g[:2], yaw, time_limit, restarts, refine, seed, stats,
+                        free if len(site.pieces) > FREE_SPACE_PRECHECK else None)
         if leg is not None:
             options.append(([(leg[0], yaw)], leg[1], leg[2]))
     if not options and turning:
-        options += _intermediate_turn(site, s, g, time_limit, restarts, refine, seed, stats)
+        options += _intermediate_turn(site, s, g, time_limit, restarts, refine, seed, stats, free)
     if not options:
-        options += _two_turns(site, s, g, time_limit, restarts, refine, seed, stats)
+        options += _two_turns(site, s, g, time_limit, restarts, refine, seed, stats, free)
     if not options:
         blocking = rot_blockers + [b for b in _find_blocking(site, s, g, [yg, ys]) if b not in rot_blockers]
         raise RouteError(f"no collision-free route from {from_id} to {to_id}: blocked by "
                          f"{', '.join(blocking) if blocking else 'unknown objects'}",
                          from_id=from_id, to_id=to_id, blocking=blocking)
     legs, method, ompl_len = min(options, key=lambda o: sum(polyline_length(p) for p, _ in o[0]))
+    stats["cpu_s"] = time.process_time() - c0  # [s] CPU time (the wall time includes waiting on a busy machine)
     pts = np.vstack([legs[0][0]] + [p[1:] for p, _ in legs[1:]])
     length = sum(polyline_length(p) for p, _ in legs)
     return Route(from_id, to_id, (float(s[0]), float(s[1]), ys), (float(g[0]), float(g[1]), yg),
@@ -371,70 +391,85 @@ def plan_route(site: SiteMap, start: Sequence[float], goal: Sequence[float], *,
                  time.perf_counter() - t0, method, ompl_len, stats)
 
 
-def _intermediate_turn(site: SiteMap, s: np.ndarray, g: np.ndarray, time_limit: float, restarts: int,
-                       refine: str, seed: int | None, stats: dict) -> list:
-    """Routes that turn on the spot at a free point X near the start (reached by one straight
-    drive at the start's yaw) or near the goal (left by one straight drive at the goal's yaw);
-    the other leg is planned like any leg. X with the shortest straight-line detour first; a
-    leg that the exact visibility graph shows disconnected is not handed to OMPL."""
-    from motion.visibility import shortest_path
+class _FreeSpace:
+    """Free configuration-space components per yaw (exact, from motion.visibility's
+    C-obstacles; shapely), computed lazily and cached for one plan_route call."""
 
+    def __init__(self, site: SiteMap) -> None:
+        self.site = site
+        self._comps: dict[float, list] = {}
+        self._rot = None
+
+    def components(self, yaw: float) -> list:
+        key = round(float(np.remainder(yaw, math.pi)), 9)  # the footprint is symmetric under pi
+        if key not in self._comps:
+            self._comps[key] = _components(self.site, yaw)
+        return self._comps[key]
+
+    def component_of(self, p, yaw: float):
+        import shapely
+
+        pt = shapely.Point(p[0], p[1])
+        return next((c for c in self.components(yaw) if c.covers(pt)), None)
+
+    def turn_free(self):
+        if self._rot is None:
+            self._rot = _turn_free_zone(self.site)
+        return self._rot
+
+
+def _intermediate_turn(site: SiteMap, s: np.ndarray, g: np.ndarray, time_limit: float, restarts: int,
+                       refine: str, seed: int | None, stats: dict, free: "_FreeSpace | None" = None) -> list:
+    """Routes that turn on the spot at a free point X between two legs: X lies in s's free
+    component at s's yaw and in g's at g's yaw (exact component test, so no leg handed to OMPL
+    is disconnected) and the turn there is free. Points near s or g with the shortest
+    straight-line detour are tried first, then the points of the whole turn zone nearest to s,
+    g and the line between them."""
+    import shapely
+    from shapely.ops import nearest_points
+
+    free = free or _FreeSpace(site)
     ys, yg = float(s[2]), float(g[2])
-    cands = []
-    for near_start, centre in ((True, s), (False, g)):
+    cs, cg = free.component_of(s, ys), free.component_of(g, yg)
+    if cs is None or cg is None:
+        return []
+    both = cs.intersection(cg)
+    if both.is_empty:
+        return []
+    pts = []
+    for centre in (s, g):
         for r in TURN_RADII:
             for k in range(TURN_DIRECTIONS):
                 a = 2 * math.pi * k / TURN_DIRECTIONS
-                x = np.array([centre[0] + r * math.cos(a), centre[1] + r * math.sin(a)])
-                detour = float(np.linalg.norm(x - s[:2]) + np.linalg.norm(x - g[:2]))
-                cands.append((detour, near_start, x))
-    cands.sort(key=lambda c: c[0])
+                pts.append((centre[0] + r * math.cos(a), centre[1] + r * math.sin(a)))
+    pts = np.array(pts)
+    inside = shapely.contains_xy(both, pts[:, 0], pts[:, 1])
+    pts = pts[inside]
+    detour = np.linalg.norm(pts - s[:2], axis=1) + np.linalg.norm(pts - g[:2], axis=1)
+    cands = [pts[i] for i in np.argsort(detour)]
+    zone = both.intersection(free.turn_free())
+    if not zone.is_empty:
+        inner = zone.buffer(-0.05)
+        zone = inner if not inner.is_empty else zone
+        for ref in (shapely.Point(s[0], s[1]), shapely.Point(g[0], g[1]), shapely.LineString([s[:2], g[:2]])):
+            cands.append(np.array(nearest_points(zone, ref)[0].coords[0]))
     out = []
     tried = 0
-    for detour, near_start, x in cands:
+    for x in cands:
         if site.collides(x[0], x[1], ys) or site.collides(x[0], x[1], yg):
-            continue
-        if near_start and not site.segment_free(s[:2], x, ys):
-            continue
-        if not near_start and not site.segment_free(x, g[:2], yg):
             continue
         if not site.rotation_free(x[0], x[1], ys, yg):
             continue
-        a, bpt, yaw = (x, g[:2], yg) if near_start else (s[:2], x, ys)
-        if not site.segment_free(a, bpt, yaw) and shortest_path(site, a, bpt, yaw) is None:
-            continue
         tried += 1
-        other = _plan_leg(site, a, bpt, yaw, time_limit, restarts, refine, seed, stats)
-        if other is not None:
-            straight = np.vstack([s[:2], x]) if near_start else np.vstack([x, g[:2]])
-            legs = [(straight, ys), (other[0], yg)] if near_start else [(other[0], ys), (straight, yg)]
-            out.append((legs, "turn-between:" + other[1], other[2] + float(np.hypot(*(straight[1] - straight[0])))))
+        l1 = _plan_leg(site, s[:2], x, ys, time_limit, restarts, refine, seed, stats, free)
+        l2 = _plan_leg(site, x, g[:2], yg, time_limit, restarts, refine, seed, stats, free) if l1 else None
+        if l1 and l2:
+            out.append(([(l1[0], ys), (l2[0], yg)], "turn-between:" + "+".join(sorted({l1[1], l2[1]})),
+                        l1[2] + l2[2]))
             if len(out) >= 2:
                 break
         if tried >= 4:
             break
-    if out:
-        return out
-    # anywhere on site: a point both yaws' free components share where the turn is free
-    zone = turn_zone(site, s, g)
-    if zone is None or zone.is_empty:
-        return out
-    inner = zone.buffer(-0.05)
-    if not inner.is_empty:
-        zone = inner
-    import shapely
-    from shapely.ops import nearest_points
-
-    for ref in (shapely.Point(s[0], s[1]), shapely.Point(g[0], g[1]), shapely.LineString([s[:2], g[:2]])):
-        x = np.array(nearest_points(zone, ref)[0].coords[0])
-        if site.collides(x[0], x[1], ys) or site.collides(x[0], x[1], yg) or \
-                not site.rotation_free(x[0], x[1], ys, yg):
-            continue
-        l1 = _plan_leg(site, s[:2], x, ys, time_limit, restarts, refine, seed, stats)
-        l2 = _plan_leg(site, x, g[:2], yg, time_limit, restarts, refine, seed, stats) if l1 else None
-        if l1 and l2:
-            out.append(([(l1[0], ys), (l2[0], yg)], "turn-between:" + "+".join(sorted({l1[1], l2[1]})),
-                        l1[2] + l2[2]))
     return out
 
 
@@ -466,26 +501,26 @@ def _turn_free_zone(site: SiteMap):
 
 
 def _two_turns(site: SiteMap, s: np.ndarray, g: np.ndarray, time_limit: float, restarts: int,
-               refine: str, seed: int | None, stats: dict) -> list:
+               refine: str, seed: int | None, stats: dict, free: "_FreeSpace | None" = None) -> list:
     """Routes with two turns: s's yaw -> an intermediate yaw psi at X1, psi -> g's yaw at X2
     (when no single turn point connects s's and g's free components)."""
     import shapely
     from shapely.ops import nearest_points
 
+    free = free or _FreeSpace(site)
     ys, yg = float(s[2]), float(g[2])
     pt_s, pt_g = shapely.Point(s[0], s[1]), shapely.Point(g[0], g[1])
-    cs = next((c for c in _components(site, ys) if c.covers(pt_s)), None)
-    cg = next((c for c in _components(site, yg) if c.covers(pt_g)), None)
+    cs, cg = free.component_of(s, ys), free.component_of(g, yg)
     if cs is None or cg is None:
         return []
-    rot = _turn_free_zone(site)
+    rot = free.turn_free()
     z1, z2 = cs.intersection(rot), cg.intersection(rot)
     if z1.is_empty or z2.is_empty:
         return []
     out = []
     for psi in (ys + math.pi / 2, yg + math.pi / 2, 0.0, math.pi / 2, math.pi / 4, -math.pi / 4):
         psi = float(wrap_angle(psi))
-        for comp in _components(site, psi):
+        for comp in free.components(psi):
             a1, a2 = comp.intersection(z1), comp.intersection(z2)
             if a1.is_empty or a2.is_empty:
                 continue
@@ -497,7 +532,7 @@ def _two_turns(site: SiteMap, s: np.ndarray, g: np.ndarray, time_limit: float, r
                 continue
             legs = []
             for a, b, yaw in ((s[:2], x1, ys), (x1, x2, psi), (x2, g[:2], yg)):
-                leg = _plan_leg(site, a, b, yaw, time_limit, restarts, refine, seed, stats)
+                leg = _plan_leg(site, a, b, yaw, time_limit, restarts, refine, seed, stats, free)
                 if leg is None:
                     break
                 legs.append((leg[0], yaw, leg[1], leg[2]))

@@ -46,12 +46,19 @@ class VisibilityPath:
 def c_obstacles(site: SiteMap, yaw: float, pad: float = 0.0) -> list[np.ndarray]:
     """Convex C-obstacles (CCW (k, 2) [m]) of the footprint at ``yaw`` [rad], the footprint
     grown by ``pad`` [m] on every side."""
+    key = (round(float(yaw), 12), round(float(pad), 12))
+    cache = site.__dict__.setdefault("_c_obstacles_cache", {})
+    if key in cache:
+        return cache[key]
     hl, hw = site.footprint.half_extents
     offsets = box_corners(0.0, 0.0, 2 * (hl + pad), 2 * (hw + pad), yaw)
     out = []
     for pc in site.pieces:
         pts = (pc.polygon[:, None, :] + offsets[None, :, :]).reshape(-1, 2)
         out.append(convex_hull_2d(pts))
+    if len(cache) > 16:
+        cache.clear()
+    cache[key] = out
     return out
 
 

@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
 
-from motion.localization import (LocalizationError, Occluder, gdop, localize, simulate_scan,
-                                 visible_reflectors)
+from motion.localization import (LocalizationError, Occluder, average_scans, gdop, localize,
+                                 simulate_scan, visible_reflectors)
 from motion.robot import load_robot
 
 ROBOT = load_robot()
@@ -90,3 +90,18 @@ def test_gdop_geometry():
     good = gdop((10, 8), REFLECTORS)
     bad = gdop((10, 8), np.array([[0, 0], [1, 0.1], [2, 0.0]]))
     assert good < 1.5 < bad
+
+
+def test_averaging_sweeps_reduces_the_error():
+    rng = np.random.default_rng(11)
+    e1, e4 = [], []
+    for _ in range(150):
+        pose = (rng.uniform(0, 20), rng.uniform(0, 16), rng.uniform(-3, 3))
+        scans = [simulate_scan(pose, REFLECTORS, MOUNT, range_std=0.001, bearing_std=0.0017, rng=rng)
+                 for _ in range(4)]
+        one = localize(scans[0], REFLECTORS, MOUNT, range_std=0.001)
+        avg = localize(average_scans(scans), REFLECTORS, MOUNT, range_std=0.001)
+        assert avg.std[0] == pytest.approx(one.std[0] / 2, rel=0.05)
+        e1.append(np.hypot(one.pose[0] - pose[0], one.pose[1] - pose[1]))
+        e4.append(np.hypot(avg.pose[0] - pose[0], avg.pose[1] - pose[1]))
+    assert np.percentile(e4, 95) < 0.7 * np.percentile(e1, 95)

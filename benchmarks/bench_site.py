@@ -1,0 +1,181 @@
+"""Site planning benchmark (issue 4 §8), run as ``python benchmarks/bench_site.py``.
+
+1. Routes on generated 30 m x 30 m sites with 0, 10, 50, 200 pallets (random poses, seeded):
+   median planning time and length over the exact visibility-graph optimum
+   (:mod:`motion.visibility`), for the default pipeline (OMPL RRTConnect + simplification +
+   visibility shortcut, all FCL-checked) and for OMPL alone (``refine="none"``).
+   Targets: median < 50 ms with 50 pallets; length within 2 % of the optimum.
+2. Stations for ``data/walls/house.json`` over the lower bound (wall length / longest stretch).
+3. Localisation error (95th percentile) with 1 mm range noise: target < 2 mm.
+"""
+from __future__ import annotations
+
+import json
+import math
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from motion.localization import average_scans, localize, simulate_scan  # noqa: E402
+from motion.robot import load_robot  # noqa: E402
+from motion.route import RouteError, plan_route  # noqa: E402
+from motion.site_map import Footprint, SiteMap, pallet_object  # noqa: E402
+from motion.visibility import shortest_path  # noqa: E402
+
+ROUTES_PER_SITE = 12
+
+
+def _site(n: int, seed: int, fp: Footprint) -> SiteMap:
+    rng = np.random.default_rng(seed)
+    objs = [pallet_object(f"P{i}", *rng.uniform(1, 29, 2), rng.uniform(0, math.pi), 1.2, 0.8) for i in range(n)]
+    return SiteMap(objs, fp, boundary=[(-2, -2), (32, -2), (32, 32), (-2, 32)])
+
+
+def _pose(site: SiteMap, rng) -> np.ndarray:
+    while True:
+        p = np.r_[rng.uniform(0, 30, 2), rng.choice([0.0, math.pi / 2, math.pi, -math.pi / 2])]
+        if not site.collides(*p) and site.rotation_free(p[0], p[1], 0.0, math.pi):
+            return p
+
+
+def bench_routes(fp: Footprint) -> None:
+    print(f"routes: {ROUTES_PER_SITE} random start/goal pairs per site, footprint {fp.length} x {fp.width} m")
+    print("  times are CPU ms per route (the wall time, also shown, includes waiting on this shared 2-core machine)")
+    print(f"{'pallets':>7} {'median ms':>10} {'p90 ms':>8} {'wall med':>8} {'len/opt med':>11} {'p95':>7} {'max':>7} "
+          f"{'| OMPL-only ms':>14} {'len/opt med':>11} {'p95':>7} {'infeasible':>10}")
+    for n in (0, 10, 50, 200):
+        site = _site(n, 100 + n, fp)
+        rng = np.random.default_rng(n)
+        rows, rows_raw, infeasible = [], [], 0
+        for k in range(ROUTES_PER_SITE):
+            s, g = _pose(site, rng), _pose(site, rng)
+            try:
+                r = plan_route(site, s, g, seed=k)
+                r0 = plan_route(site, s, g, seed=k, refine="none")
+            except RouteError:
+                infeasible += 1
+                continue
+            opt = sum(shortest_path(site, a.points[0], a.points[-1], y, upper_bound=a.length * 1.0001 + 1e-6).length
+                      for a, y in _legs(r))
+            opt0 = sum(shortest_path(site, a.points[0], a.points[-1], y, upper_bound=a.length * 1.0001 + 1e-6).length
+                       for a, y in _legs(r0))
+            rows.append((r.stats.get("cpu_s", r.planning_time_s) * 1e3, r.length / opt if opt > 0 else 1.0,
+                         r.planning_time_s * 1e3))
+            rows_raw.append((r0.stats.get("cpu_s", r0.planning_time_s) * 1e3, r0.length / opt0 if opt0 > 0 else 1.0))
+        a, a0 = np.array(rows), np.array(rows_raw)
+        print(f"{n:>7} {np.median(a[:, 0]):>10.1f} {np.percentile(a[:, 0], 90):>8.1f} {np.median(a[:, 2]):>8.1f} "
+              f"{np.median(a[:, 1]):>11.4f} "
+              f"{np.percentile(a[:, 1], 95):>7.4f} {a[:, 1].max():>7.4f} | {np.median(a0[:, 0]):>12.1f} "
+              f"{np.median(a0[:, 1]):>11.4f} {np.percentile(a0[:, 1], 95):>7.4f} {infeasible:>10}")
+    print("  len/opt: the route's length over the exact optimum of the same legs (same travel yaw and "
+          "turn points); target <= 1.02 at the median, 50-pallet median time target < 50 ms")
+
+
+class _Leg:
+    def __init__(self, points, length):
+        self.points, self.length = points, length
+
+
+def _legs(route):
+    """The constant-yaw legs of a route (split at turns) as (points, yaw)."""
+    legs, cur, yaw = [], [], None
+    for st in route.steps:
+        if hasattr(st, "heading"):
+            if yaw is not None and abs(st.yaw - yaw) > 1e-9 and cur:
+                legs.append((cur, yaw))
+                cur = []
+            yaw = st.yaw
+            if not cur:
+                cur = [np.array(st.start)]
+            cur.append(np.array(st.end))
+        elif cur:
+            legs.append((cur, yaw))
+            cur, yaw = [], None
+    if cur:
+        legs.append((cur, yaw))
+    out = []
+    for pts, y in legs:
+        p = np.array(pts)
+        out.append((_Leg(p, float(np.sum(np.linalg.norm(np.diff(p, axis=0), axis=1)))), y))
+    return out
+
+
+def bench_house() -> None:
+    from kbts.catalog import Catalog
+    from kbts.layout import layout_plan
+    from kbts.site import plan_site_work
+    from kbts.spec import check_plan, parse_plan
+
+    cat = Catalog.from_seed()
+    robot = load_robot()
+    for name in ("garden-wall", "room", "house"):
+        plan = parse_plan(json.loads((ROOT / "data" / "walls" / f"{name}.json").read_text()))
+        check_plan(plan, cat)
+        layout = layout_plan(plan, cat)
+        t0 = time.perf_counter()
+        sp = plan_site_work(plan, layout, cat, robot)
+        dt = time.perf_counter() - t0
+        print(f"stations {name}.json: {len(sp.stations)} stations, lower bound {sp.lower_bound} "
+              f"(wall {sum(w.length for w in plan.walls):.1f} m / stretch {sp.stretch:.2f} m), "
+              f"ratio {len(sp.stations) / max(sp.lower_bound, 1):.2f}; {len(layout.bricks)} bricks, "
+              f"{len(sp.pallets)} pallet placements, driving {sum(r.length for r in sp.routes):.1f} m, "
+              f"planned in {dt:.1f} s")
+
+
+def bench_localization() -> None:
+    robot = load_robot()
+    mount = robot.sensors.laser.mount
+    refl = np.array([[-5.0, -5.0], [25.0, -4.0], [24.0, 22.0], [-4.0, 21.0]])
+    rng = np.random.default_rng(7)
+    err, yerr, t = [], [], []
+    for _ in range(2000):
+        pose = (rng.uniform(0, 20), rng.uniform(0, 16), rng.uniform(-math.pi, math.pi))
+        scan = simulate_scan(pose, refl, mount, range_std=0.001, bearing_std=robot.sensors.laser.bearing_noise_std,
+                             rng=rng)
+        t0 = time.perf_counter()
+        est = localize(scan, refl, mount, range_std=0.001, bearing_std=robot.sensors.laser.bearing_noise_std)
+        t.append(time.perf_counter() - t0)
+        err.append(math.hypot(est.pose[0] - pose[0], est.pose[1] - pose[1]))
+        yerr.append(abs(math.remainder(est.pose[2] - pose[2], 2 * math.pi)))
+    print(f"localisation (4 reflectors, 1 mm range noise, {robot.sensors.laser.bearing_noise_std:.4f} rad bearing), "
+          f"one sweep: position error p95 {np.percentile(err, 95) * 1e3:.2f} mm (target < 2 mm), median "
+          f"{np.median(err) * 1e3:.2f} mm; yaw p95 {np.degrees(np.percentile(yerr, 95)):.3f} deg; "
+          f"{np.median(t) * 1e3:.2f} ms per fix")
+    bstd = robot.sensors.laser.bearing_noise_std
+    for sweeps in (4,):
+        errs = []
+        for _ in range(1000):
+            pose = (rng.uniform(0, 20), rng.uniform(0, 16), rng.uniform(-math.pi, math.pi))
+            scans = [simulate_scan(pose, refl, mount, range_std=0.001, bearing_std=bstd, rng=rng) for _ in range(sweeps)]
+            est = localize(average_scans(scans), refl, mount, range_std=0.001, bearing_std=bstd)
+            errs.append(math.hypot(est.pose[0] - pose[0], est.pose[1] - pose[1]))
+        print(f"localisation, {sweeps} sweeps averaged ({sweeps / robot.sensors.laser.scan_rate:.1f} s standing): "
+              f"position error p95 {np.percentile(errs, 95) * 1e3:.2f} mm")
+    refl3 = refl[:3]
+    err3 = []
+    for _ in range(1000):
+        pose = (rng.uniform(0, 20), rng.uniform(0, 16), rng.uniform(-math.pi, math.pi))
+        scan = simulate_scan(pose, refl3, mount, range_std=0.001, rng=rng,
+                             bearing_std=robot.sensors.laser.bearing_noise_std)
+        est = localize(scan, refl3, mount, range_std=0.001, bearing_std=robot.sensors.laser.bearing_noise_std)
+        err3.append(math.hypot(est.pose[0] - pose[0], est.pose[1] - pose[1]))
+    print(f"localisation (3 reflectors as in the paper): position error p95 {np.percentile(err3, 95) * 1e3:.2f} mm")
+
+
+def main() -> int:
+    t0 = time.perf_counter()
+    robot = load_robot()
+    bench_routes(Footprint(robot.platform.length, robot.platform.width))
+    bench_localization()
+    bench_house()
+    print(f"bench_site total {time.perf_counter() - t0:.1f} s")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
