@@ -119,14 +119,30 @@ _KINDS: tuple[tuple[str, type, type], ...] = (
 
 
 def make_engine(database_url: str) -> Engine:
-    """An engine for ``database_url``; a SQLite file's directory is created if missing."""
-    try:
-        url = make_url(database_url)
-    except Exception as exc:  # sqlalchemy raises ArgumentError for malformed URLs
-        raise CatalogError(f"invalid database URL {database_url!r}: {exc}", code="database_url") from None
+    """An engine for ``database_url``; a SQLite file's directory is created if missing.
+
+    Raises :class:`CatalogError` (code ``database_url``) for a malformed URL, an unknown
+    dialect or a missing driver, and (code ``database``) for a directory that cannot be made.
+    """
+    url = _parse_url(database_url)
     if url.get_backend_name() == "sqlite" and url.database and url.database != ":memory:":
-        Path(url.database).expanduser().parent.mkdir(parents=True, exist_ok=True)
-    return create_engine(url)
+        try:
+            Path(url.database).expanduser().parent.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise CatalogError(f"cannot create the directory of {url.database!r}: {exc.strerror or exc}",
+                               code="database") from None
+    try:
+        return create_engine(url)
+    except (SQLAlchemyError, ImportError) as exc:  # unknown dialect (NoSuchModuleError), driver not installed
+        raise CatalogError(f"cannot use database URL {url.render_as_string(hide_password=True)!r}: {exc}",
+                           code="database_url") from None
+
+
+def _parse_url(database_url: str):
+    try:
+        return make_url(database_url)
+    except (SQLAlchemyError, ValueError, TypeError) as exc:  # ArgumentError for malformed URLs
+        raise CatalogError(f"invalid database URL: {exc}", code="database_url") from None
 
 
 def _row_values(kind: str, item: Any) -> dict:
@@ -173,7 +189,7 @@ def load_catalog(database_url: str) -> Catalog:
     Raises :class:`CatalogError` if the tables are missing or hold no bricks (run
     ``wallbuilder materials load``).
     """
-    url = make_url(database_url) if "://" in database_url else None
+    url = _parse_url(database_url)
     if url is not None and url.get_backend_name() == "sqlite" and url.database not in (None, "", ":memory:") \
             and not Path(url.database).expanduser().exists():
         raise CatalogError(f"no catalogue database at {url.database}: run `wallbuilder materials load`",
@@ -198,7 +214,8 @@ def load_catalog(database_url: str) -> Catalog:
                     fields = dc.__dataclass_fields__
                     out[kind] = {r.id: dc(**{f: getattr(r, f) for f in fields}) for r in rows}
     except SQLAlchemyError as exc:
-        raise CatalogError(f"cannot read the catalogue database: {exc.__class__.__name__}", code="database") from None
+        why = getattr(exc, "orig", None) or exc.__class__.__name__
+        raise CatalogError(f"cannot read the catalogue database: {why}", code="database") from None
     finally:
         engine.dispose()
     if not out["bricks"]:

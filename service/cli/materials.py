@@ -7,6 +7,7 @@ from typing import Optional
 
 import typer
 from rich.console import Console
+from rich.markup import escape
 from rich.table import Table
 
 from motion.errors import WallbuilderError
@@ -32,7 +33,7 @@ def _url(database_url: Optional[str]) -> str:
 
 
 def _fail(console: Console, exc: WallbuilderError) -> None:
-    console.print(f"[bold red]error[/]: {exc}", highlight=False)
+    console.print(f"[bold red]error[/]: {escape(str(exc))}", highlight=False, soft_wrap=True)
     raise typer.Exit(code=2)
 
 

@@ -43,7 +43,7 @@ def _summary(console: Console, plan, layout, elapsed: float, source: str) -> Non
     from kbts.bond import KINDS
 
     t = layout.bricks
-    console.print(f"[bold]{plan.name or 'plan'}[/]: {len(plan.walls)} walls, {len(t)} bricks, "
+    console.print(f"[bold]{escape(plan.name or 'plan')}[/]: {len(plan.walls)} walls, {len(t)} bricks, "
                   f"{len(layout.lintels)} lintels, laid out in {elapsed * 1e3:.0f} ms (catalogue: {source})",
                   highlight=False)
     walls = Table(title="Walls")
@@ -54,7 +54,7 @@ def _summary(console: Console, plan, layout, elapsed: float, source: str) -> Non
         ids, n = np.unique(t.wall, return_counts=True)
         counts = dict(zip(ids.tolist(), n.tolist()))
     for w, info in zip(plan.walls, layout.walls):
-        walls.add_row(w.id, f"{w.length:.3f}", f"{w.thickness * 1e3:g}", w.bond, str(info.courses),
+        walls.add_row(escape(w.id), f"{w.length:.3f}", f"{w.thickness * 1e3:g}", w.bond, str(info.courses),
                       f"{w.height:.3f}", f"{info.built_height:.3f}", str(counts.get(w.id, 0)), str(len(w.openings)))
     console.print(walls)
     q = layout.quantities
@@ -63,7 +63,7 @@ def _summary(console: Console, plan, layout, elapsed: float, source: str) -> Non
     for k in (*KINDS, "total"):
         kinds.add_column(k, justify="right")
     for bid, d in q["bricks"].items():
-        kinds.add_row(bid, *(str(d.get(k, 0)) for k in (*KINDS, "total")))
+        kinds.add_row(escape(bid), *(str(d.get(k, 0)) for k in (*KINDS, "total")))
     console.print(kinds)
     cuts = q["cuts"]
     if cuts["count"]:
@@ -81,7 +81,7 @@ def _summary(console: Console, plan, layout, elapsed: float, source: str) -> Non
     heights = sorted(set(round(v, 3) for v in layout.built_height.values()))
     console.print("built height: " + ", ".join(f"{h:.3f} m" for h in heights), highlight=False)
     for w in layout.warnings:
-        console.print(f"[yellow]warning[/]: {w}", highlight=False)
+        console.print(f"[yellow]warning[/]: {escape(w)}", highlight=False)
 
 
 def register(app: typer.Typer) -> None:
@@ -108,7 +108,7 @@ def register(app: typer.Typer) -> None:
         try:
             imported = read_plan_file(plan_file)
             for w in imported.warnings:
-                console.print(f"[yellow]warning[/]: {plan_file}: {w}", highlight=False)
+                console.print(f"[yellow]warning[/]: {escape(str(plan_file))}: {escape(w)}", highlight=False)
             plan = parse_plan(imported.plan)
             catalog, source = _catalog(database_url, console)
             check_plan(plan, catalog)
@@ -137,24 +137,26 @@ def register(app: typer.Typer) -> None:
                               f"{len(sp.pallets)} pallet placements, driving {sum(r.length for r in sp.routes):.1f} m "
                               f"in {len(sp.routes)} routes", highlight=False)
                 for w in sp.warnings:
-                    console.print(f"[yellow]warning[/]: {w}", highlight=False)
+                    console.print(f"[yellow]warning[/]: {escape(w)}", highlight=False)
             if output is not None:
                 write_layout(out.document, output)
-                console.print(f"wrote {output}", highlight=False)
+                console.print(f"wrote {escape(str(output))}", highlight=False)
             if plot is not None:
                 from kbts.plot import plot_elevations
 
                 plot_elevations(out.layout, plot)
-                console.print(f"wrote {plot}", highlight=False)
+                console.print(f"wrote {escape(str(plot))}", highlight=False)
             if plot_site is not None:
                 from kbts.site_plot import plot_site as draw_site
 
                 draw_site(plan, out.layout, out.site, robot, plot_site)
-                console.print(f"wrote {plot_site}", highlight=False)
+                console.print(f"wrote {escape(str(plot_site))}", highlight=False)
         except WallbuilderError as exc:
-            err.print(f"[bold red]error[/]: {plan_file}: {exc}", highlight=False, soft_wrap=True)
+            # user text (ids, "[x, y, z]") must not be read as rich markup
+            err.print(f"[bold red]error[/]: {escape(str(plan_file))}: {escape(str(exc))}", highlight=False,
+                      soft_wrap=True)
             raise typer.Exit(code=2)
         except OSError as exc:
-            err.print(f"[bold red]error[/]: {exc.filename or plan_file}: {exc.strerror or exc}", highlight=False,
-                      soft_wrap=True)
+            err.print(f"[bold red]error[/]: {escape(str(exc.filename or plan_file))}: "
+                      f"{escape(str(exc.strerror or exc))}", highlight=False, soft_wrap=True)
             raise typer.Exit(code=2)
