@@ -92,7 +92,9 @@ export function createViewer(canvas, replay) {
 
   const times = replay.t || [];
   const hasPath = times.length > 0 && (replay.platform || []).length === times.length;
-  const duration = Math.max(times.length ? times[times.length - 1] : 0, bricks.length ? (bricks[bricks.length - 1].t || 0) : 0);
+  // Bricks never placed carry t = Infinity: they are never shown and do not stretch the timeline.
+  const lastPlaced = bricks.reduce((m, b) => (Number.isFinite(b.t) ? Math.max(m, b.t) : m), 0);
+  const duration = Math.max(times.length ? times[times.length - 1] : 0, lastPlaced);
 
   const camera = new PerspectiveCamera(45, 1, 0.05, 500);
   camera.position.set(cx + span * 0.9, span * 0.8, -cy + span * 0.9);

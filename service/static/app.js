@@ -185,16 +185,16 @@ function docPreview(doc, badPath, message) {
   return pre;
 }
 
-async function uploadFile(file, out) {
+async function uploadFile(file, out, onStored) {
   out.replaceChildren(h("p", { class: "muted" }, `Uploading ${file.name}…`));
   const form = new FormData();
   form.append("file", file, file.name);
   try {
     const plan = await api("/v1/plans", { method: "POST", form });
+    toast(`Plan ${plan.name} stored`);
+    await onStored(plan);
     out.replaceChildren(h("p", { class: "ok", role: "status" }, `Stored plan “${plan.name}” (${plan.id}).`),
       ...(plan.warnings || []).map((w) => h("p", { class: "err" }, `import warning: ${w}`)));
-    toast(`Plan ${plan.name} stored`);
-    renderPlans();
   } catch (err) {
     const nodes = [errorBox(err)];
     if (file.name.toLowerCase().endsWith(".json") && err.path) {
@@ -204,19 +204,22 @@ async function uploadFile(file, out) {
   }
 }
 
-function jobForm(plans) {
-  const plan = h("select", { id: "job-plan", required: true }, plans.map((p) => h("option", { value: p.id }, `${p.name} (${p.id.slice(0, 8)})`)));
+function jobForm() {
+  const plan = h("select", { id: "job-plan", required: true });
   const kind = h("select", { id: "job-kind" }, h("option", { value: "plan" }, "plan"), h("option", { value: "simulate" }, "simulate"));
   const drive = h("select", { id: "job-drive" }, h("option", { value: "keb" }, "keb (holds speed)"), h("option", { value: "ls600" }, "ls600 (speed ripples)"));
   const profile = h("select", { id: "job-profile" }, h("option", { value: "scurve" }, "S-curve"), h("option", { value: "trapezoid" }, "trapezoid"));
   const speed = h("input", { id: "job-speed", type: "number", min: "0.1", max: "1", step: "0.1", value: "1.0" });
+  const limit = h("input", { id: "job-max-bricks", type: "number", min: "1", step: "1", placeholder: "all" });
+  const start = h("button", { class: "primary", type: "submit", disabled: true }, "Start");
   const out = h("div", { "aria-live": "polite" });
-  return h("form", {
+  const form = h("form", {
     class: "card", "aria-label": "start a job", onsubmit: async (ev) => {
       ev.preventDefault();
       // the simulation's options (sim.run.SimOptions): the profile type and speed scale of the joint transfers
       const options = kind.value === "simulate"
-        ? { drive: drive.value, params: { transfer_profile: profile.value, transfer_speed: Number(speed.value) } } : {};
+        ? { drive: drive.value, trace: true, params: { transfer_profile: profile.value, transfer_speed: Number(speed.value) } } : {};
+      if (kind.value === "simulate" && limit.value) options.max_bricks = Number(limit.value);
       try {
         const job = await api("/v1/jobs", { method: "POST", body: { plan_id: plan.value, kind: kind.value, options } });
         location.hash = `#/jobs/${job.id}`;
@@ -227,36 +230,54 @@ function jobForm(plans) {
     h("label", { for: "job-plan" }, "Plan", plan), h("label", { for: "job-kind" }, "Kind", kind),
     h("label", { for: "job-drive" }, "Drive preset", drive), h("label", { for: "job-profile" }, "Profile type", profile),
     h("label", { for: "job-speed" }, "Speed scale (of the joint limits)", speed),
-    h("button", { class: "primary", type: "submit", disabled: plans.length ? null : true }, "Start"), out);
+    h("label", { for: "job-max-bricks" }, "Bricks to simulate", limit), start, out);
+  // Keeps the user's other choices; selects ``selected`` (a new upload) or keeps the current plan.
+  form.setPlans = (plans, selected) => {
+    const keep = selected || plan.value;
+    plan.replaceChildren(...plans.map((p) => h("option", { value: p.id }, `${p.name} (${p.id.slice(0, 8)})`)));
+    if (plans.some((p) => p.id === keep)) plan.value = keep;
+    start.disabled = !plans.length;
+  };
+  return form;
+}
+
+function plansTable(plans, refresh) {
+  if (!plans.length) return h("p", { class: "muted" }, "No plans yet.");
+  return h("table", { "aria-label": "plans" },
+    h("thead", {}, h("tr", {}, h("th", {}, "Name"), h("th", {}, "Format"), h("th", {}, "Summary"), h("th", {}, "Stored"), h("th", {}, ""))),
+    h("tbody", {}, plans.map((p) => h("tr", { "data-plan": p.id },
+      h("td", {}, p.name), h("td", {}, p.source_format),
+      h("td", {}, Object.entries(p.summary || {}).filter(([, v]) => typeof v !== "object").map(([k, v]) => `${k}: ${fmt(v)}`).join(", ")),
+      h("td", {}, when(p.created_at)),
+      h("td", {}, h("button", {
+        type: "button", "aria-label": `delete plan ${p.name}`, onclick: async () => {
+          try { await api(`/v1/plans/${p.id}`, { method: "DELETE" }); await refresh(); } catch (err) { toast(err.message, true); }
+        },
+      }, "Delete"))))));
 }
 
 async function renderPlans() {
   const out = h("div", { "aria-live": "polite" });
-  const input = h("input", { id: "plan-file", type: "file", accept: ".json,.dxf,.ifc", onchange: () => input.files[0] && uploadFile(input.files[0], out) });
+  const form = jobForm();
+  const listBox = h("div", {});
+  const refresh = async (selected) => {
+    try {
+      const plans = (await api("/v1/plans?limit=100")).items;
+      form.setPlans(plans, selected);
+      listBox.replaceChildren(plansTable(plans, refresh));
+    } catch (err) { listBox.replaceChildren(errorBox(err)); }
+  };
+  const onStored = (plan) => refresh(plan.id);
+  const input = h("input", { id: "plan-file", type: "file", accept: ".json,.dxf,.ifc", onchange: () => input.files[0] && uploadFile(input.files[0], out, onStored) });
   const drop = h("div", { class: "drop", id: "drop" },
     h("p", {}, "Drop a plan file here (JSON, DXF or IFC), or "),
     h("label", { for: "plan-file" }, "choose a file", input));
   drop.addEventListener("dragover", (e) => { e.preventDefault(); drop.classList.add("over"); });
   drop.addEventListener("dragleave", () => drop.classList.remove("over"));
-  drop.addEventListener("drop", (e) => { e.preventDefault(); drop.classList.remove("over"); if (e.dataTransfer.files[0]) uploadFile(e.dataTransfer.files[0], out); });
-  let plans = [];
-  let table;
-  try {
-    plans = (await api("/v1/plans?limit=100")).items;
-    table = h("table", { "aria-label": "plans" },
-      h("thead", {}, h("tr", {}, h("th", {}, "Name"), h("th", {}, "Format"), h("th", {}, "Summary"), h("th", {}, "Stored"), h("th", {}, ""))),
-      h("tbody", {}, plans.map((p) => h("tr", { "data-plan": p.id },
-        h("td", {}, p.name), h("td", {}, p.source_format),
-        h("td", {}, Object.entries(p.summary || {}).filter(([, v]) => typeof v !== "object").map(([k, v]) => `${k}: ${fmt(v)}`).join(", ")),
-        h("td", {}, when(p.created_at)),
-        h("td", {}, h("button", {
-          type: "button", "aria-label": `delete plan ${p.name}`, onclick: async () => {
-            try { await api(`/v1/plans/${p.id}`, { method: "DELETE" }); renderPlans(); } catch (err) { toast(err.message, true); }
-          },
-        }, "Delete"))))));
-  } catch (err) { table = errorBox(err); }
+  drop.addEventListener("drop", (e) => { e.preventDefault(); drop.classList.remove("over"); if (e.dataTransfer.files[0]) uploadFile(e.dataTransfer.files[0], out, onStored); });
+  await refresh();
   setPage("Plans", h("section", { class: "card" }, h("h2", {}, "Upload a plan"), drop, out),
-    jobForm(plans), h("section", { class: "card" }, h("h2", {}, "Stored plans"), plans.length ? table : h("p", { class: "muted" }, "No plans yet.")));
+    form, h("section", { class: "card" }, h("h2", {}, "Stored plans"), listBox));
 }
 
 // ---------------------------------------------------------------------------- jobs
@@ -459,11 +480,16 @@ function programListing(program) {
     byStation.get(k).push(task);
   }
   const skip = new Set(["station", "task"]);
-  const describe = (t) => Object.entries(t).filter(([k]) => !skip.has(k)).map(([k, v]) => {
-    if (v && typeof v === "object" && "value" in v) return `${k}=${fmt(v.value)}${v.rule ? ` (rule ${v.rule})` : ""}`;
-    if (v && typeof v === "object") return `${k}=${JSON.stringify(v)}`;
+  const param = (k, v) => {
+    if (v && typeof v === "object" && !Array.isArray(v) && "value" in v) {
+      const val = Array.isArray(v.value) ? `[${v.value.map((x) => fmt(x)).join(", ")}]` : fmt(v.value);
+      return `${k}=${val}${v.unit ? " " + v.unit : ""}${v.rule ? ` (rule ${v.rule})` : ""}`;
+    }
+    if (v && typeof v === "object" && !Array.isArray(v)) return Object.entries(v).map(([k2, v2]) => param(k2, v2)).join("  ");
+    if (Array.isArray(v)) return `${k}=[${v.map((x) => (typeof x === "number" ? fmt(x) : JSON.stringify(x))).join(", ")}]`;
     return `${k}=${fmt(v)}`;
-  }).join("  ");
+  };
+  const describe = (t) => Object.entries(t).filter(([k]) => !skip.has(k)).map(([k, v]) => param(k, v)).join("  ");
   const box = h("div", { class: "program", tabindex: "0", "aria-label": "application program" });
   for (const [st, tasks] of byStation) {
     box.append(h("h3", {}, `Station ${st} (${tasks.length} tasks)`));

@@ -141,3 +141,51 @@ def test_malformed_upload_shows_the_error_at_its_field(browser, live, tmp_path) 
     page.get_by_role("alert").first.wait_for()
     assert "json" in page.get_by_role("alert").first.inner_text().lower()
     page.close()
+
+
+def test_simulate_job_shows_simulation_kpis_and_timed_replay(browser, live, tmp_path) -> None:
+    """A simulate job of the first two bricks of a short wall: the simulation's KPIs are shown
+    as the API gives them and the replay runs on simulated time from the trace."""
+    doc = json.loads(ROOM.read_text())
+    doc["name"] = "room, first bricks"
+    plan = tmp_path / "room-sim.json"
+    plan.write_text(json.dumps(doc))
+    page = _page(browser)
+    _sign_in(page, live.base, live.key)
+    page.wait_for_selector("text=Upload a plan")
+    page.set_input_files("#plan-file", str(plan))
+    page.wait_for_selector("text=Stored plan")
+    page.get_by_label("Kind").select_option("simulate")
+    page.get_by_label("Drive preset").select_option("keb")
+    page.get_by_label("Bricks to simulate").fill("2")
+    page.get_by_role("button", name="Start").click()
+    page.wait_for_url("**/#/jobs/*")
+    job_id = page.url.rsplit("/", 1)[1]
+    page.wait_for_selector("[data-state=succeeded]", timeout=240_000)
+    try:
+        page.wait_for_selector("[data-kpi='simulation.bricks_placed']")
+    except Exception:
+        ARTIFACTS.mkdir(exist_ok=True)
+        page.screenshot(path=str(ARTIFACTS / "console-simulation-failed.png"), full_page=True)
+        raise AssertionError(f"no simulation KPIs; page errors {page.errors}: {page.inner_text('main')[:2000]}")
+    with httpx.Client(base_url=live.base, headers={"Authorization": f"Bearer {live.key}"}) as c:
+        sim = c.get(f"/v1/jobs/{job_id}/result").json()["simulation"]
+        names = {a["name"] for a in c.get(f"/v1/jobs/{job_id}/artifacts").json()}
+    assert sim["bricks_placed"] == 2 and "trace.json" in names
+    for key, value in [("bricks_placed", sim["bricks_placed"]),
+                       ("placement_error_mm.max", sim["placement_error_mm"]["max"]),
+                       ("bricks_per_hour", sim["bricks_per_hour"])]:
+        shown = page.eval_on_selector(f"[data-kpi='simulation.{key}']", "e => Number(e.dataset.value)")
+        assert shown == pytest.approx(value), key
+    page.wait_for_selector("#replay-scrub")
+    label = page.locator("#replay-label")
+    page.locator("#replay-scrub").fill("0")
+    assert int(label.get_attribute("data-placed")) == 0
+    page.locator("#replay-scrub").fill("1000")
+    assert int(label.get_attribute("data-placed")) == 2
+    assert " s of " in label.inner_text()  # timed by the simulation, not by build steps
+    page.set_viewport_size({"width": 1024, "height": 768})  # a tablet
+    ARTIFACTS.mkdir(exist_ok=True)
+    page.screenshot(path=str(ARTIFACTS / "console-simulation-tablet.png"), full_page=True)
+    assert not page.errors, page.errors
+    page.close()
