@@ -220,6 +220,7 @@ def run_batch(points: list[SitePoint], out_dir: Path, *, engine: str = "local", 
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     url = batch_database(engine, out_dir)
+    runner = _make_engine(engine, url, workers)  # a broker that does not answer fails here, first
     try:
         upgrade(url)
         if engine == "local":
@@ -236,7 +237,6 @@ def run_batch(points: list[SitePoint], out_dir: Path, *, engine: str = "local", 
         if on_done is not None:
             on_done(outcome)
 
-    runner = _make_engine(engine, url, workers)
     runner.start()
     active: list[_PointJobs] = []
     try:

@@ -15,6 +15,8 @@ from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
+from motion.errors import WallbuilderError
+
 
 
 def _summary_table(rows: list[dict]) -> Table:
@@ -48,7 +50,7 @@ def register(app: typer.Typer) -> None:
         force: bool = typer.Option(False, "--force", help="re-run sites already finished in --out"),
     ) -> None:
         """Plan and simulate whole building sites in parallel, with reports and a summary."""
-        from service.batch.runner import BatchEngineError, BatchRun, is_finished, run_batch
+        from service.batch.runner import BatchRun, is_finished, run_batch
         from service.batch.site import SiteError, expand, parse_sweep
         from service.batch.summary import write_summary, write_sweep_plot
 
@@ -105,7 +107,7 @@ def register(app: typer.Typer) -> None:
             try:
                 run = (run_batch(todo, out, engine=engine, workers=min(n_workers, len(todo)), on_event=on_event,
                                  on_done=on_done) if todo else BatchRun())
-            except BatchEngineError as exc:
+            except WallbuilderError as exc:  # the engine or its database cannot run the batch
                 console.print(f"[red]error:[/] {exc}")
                 raise typer.Exit(2)
         write_summary(list(rows.values()), out)
