@@ -21,7 +21,7 @@ and the robot. Output: a :class:`SitePlan`.
 4. **Stations** (:func:`_plan_stations`): the build planned backwards as unbuilding the
    finished walls, with the vehicle on the open site: each step the stop, free and drivable
    in the world as it then stands (walls as built, :func:`built_walls`), that takes away the
-   most bricks (those nothing rests on any more); ties within 2 % to the nearest. Reversed,
+   most bricks (those nothing rests on any more); ties (``NEAR_BEST``) to the nearest. Reversed,
    this keeps the build order and never walls the vehicle in (obstacles only grow during the
    build, so a stop reachable in the taller world is reachable when the vehicle goes there).
    Fewest stops first (greedy), then driving distance (nearest). Lintels are set at the stop
@@ -66,6 +66,7 @@ PALLET_RINGS = (1.1, 1.3, 1.5, 1.7)  # [m] further pallet spots: centre distance
 PALLET_RING_DIRECTIONS = 24
 CORRIDOR_MARGIN = 0.05  # [m] pallets keep this from the straight drives between stops
 MAX_REACH_PREFILTER = 2.6  # [m] bricks farther than this from the arm axis are not tried
+NEAR_BEST = 1.0  # stops laying at least this share of the best count are ties (the nearest wins); measured: 0.98 gave 47 stops on house.json, 1.0 gives 35
 
 
 class SiteError(KbtsError):
@@ -456,8 +457,8 @@ def _plan_stations(layout, reach: np.ndarray, poses: np.ndarray, ref: np.ndarray
     Start from every brick laid and the vehicle on the open site (``ref``). Each step picks the
     stop that is free and drivable from the open site in the world as it stands
     (``world_at(present)``: the walls still standing) and can take away the most bricks now
-    (reachable, and every brick or lintel resting on them already gone); among those within 2 %
-    of the best, the nearest to the previous pick. Reversed, this is the build: at every stop
+    (reachable, and every brick or lintel resting on them already gone); among those laying at
+    least ``NEAR_BEST`` of the best, the nearest to the previous pick. Reversed, this is the build: at every stop
     the walls are lower than in the world the stop was chosen in, so (obstacles only grow)
     each stop is reachable from the open site when the vehicle drives there and after its
     bricks are laid; the vehicle never walls itself in, and the build order is kept (a brick's
@@ -496,7 +497,7 @@ def _plan_stations(layout, reach: np.ndarray, poses: np.ndarray, ref: np.ndarray
         best = gain.max()
         if best == 0:
             break
-        top = np.flatnonzero(gain >= 0.98 * best)
+        top = np.flatnonzero(gain >= NEAR_BEST * best)
         if prev is not None:
             d = np.hypot(poses[cand[top], 0] - prev[0], poses[cand[top], 1] - prev[1])
             j = int(top[int(np.argmin(d))])
@@ -522,7 +523,7 @@ def _plan_stations(layout, reach: np.ndarray, poses: np.ndarray, ref: np.ndarray
 
 
 def _absorb_small_stops(dep, n: int, reach: np.ndarray, order: list[int], sets: list[np.ndarray],
-                        lints: list[list[int]], small: float = 0.25, horizon: int = 6):
+                        lints: list[list[int]], small: float = 0.5, horizon: int = 12):
     """Fold stops that lay few bricks (under ``small`` of the largest) into one of the next
     ``horizon`` stops, moving along whatever rests on them and is laid in between, when the
     receiving stop reaches all of it. Laying bricks later keeps every guarantee of
