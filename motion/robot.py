@@ -248,7 +248,7 @@ def _section(d: Any, key: str, path: str) -> dict:
 
 def _num(d: dict, key: str, path: str, *, positive: bool = False, nonneg: bool = False,
          default: Any = ...) -> float:
-    p = f"{path}.{key}"
+    p = f"{path}.{key}" if path else key
     if key not in d:
         if default is not ...:
             return default
@@ -266,7 +266,7 @@ def _num(d: dict, key: str, path: str, *, positive: bool = False, nonneg: bool =
 
 def _vec(d: dict, key: str, path: str, n: int | None = None, *, positive: bool = False,
          nonneg: bool = False) -> tuple[float, ...]:
-    p = f"{path}.{key}"
+    p = f"{path}.{key}" if path else key
     if key not in d:
         _fail(p, "missing field")
     v = d[key]
@@ -287,7 +287,7 @@ def _vec(d: dict, key: str, path: str, n: int | None = None, *, positive: bool =
 
 
 def _str(d: dict, key: str, path: str, default: Any = ...) -> str:
-    p = f"{path}.{key}"
+    p = f"{path}.{key}" if path else key
     if key not in d:
         if default is not ...:
             return default
@@ -431,9 +431,14 @@ def _platform(doc: dict, drives: dict) -> PlatformSpec:
     loose = wh.get("loose", [])
     if not isinstance(driven, list) or len(driven) != 2:
         _fail(f"{pw}.driven", "must name the two diagonal driven wheels")
-    for nm in list(driven) + list(loose):
-        if nm not in pos:
-            _fail(f"{pw}.driven", f"unknown wheel {nm!r} (have {sorted(pos)})")
+    if not isinstance(loose, list):
+        _fail(f"{pw}.loose", "must be a list of wheel names")
+    for key, names in (("driven", driven), ("loose", loose)):
+        for i, nm in enumerate(names):
+            if not isinstance(nm, str):
+                _fail(f"{pw}.{key}[{i}]", f"must be a wheel name (got {nm!r})")
+            if nm not in pos:
+                _fail(f"{pw}.{key}[{i}]", f"unknown wheel {nm!r} (have {sorted(pos)})")
     (x1, y1), (x2, y2) = (_xy(pos, driven[0], f"{pw}.positions"), _xy(pos, driven[1], f"{pw}.positions"))
     if not (x1 * x2 < 0 and y1 * y2 < 0):
         _fail(f"{pw}.driven", "the driven wheels must be diagonal")
@@ -576,8 +581,13 @@ def load_robot(path: str | Path | None = None) -> Robot:
     except OSError as exc:
         raise RobotDescriptionError(f"cannot read robot description {p}: {exc.strerror or exc}",
                                     code="robot_file_unreadable") from exc
+    except UnicodeDecodeError as exc:
+        raise RobotDescriptionError(f"{p}: not UTF-8 text (byte {exc.start})", code="robot_file_unreadable") from None
     try:
         doc = yaml.safe_load(text)
     except yaml.YAMLError as exc:
-        raise RobotDescriptionError(f"{p}: not valid YAML: {exc}") from exc
+        # one line: the problem and where (the full text repeats the source with a caret)
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
+        raise RobotDescriptionError(f"{p}: not valid YAML: {getattr(exc, 'problem', None) or exc}{where}") from None
     return parse_robot(doc, source=p)

@@ -52,6 +52,10 @@ def test_default_robot_loads_complete() -> None:
         (lambda d: d["sensors"]["laser"].pop("max_range"), "sensors.laser.max_range"),
         (lambda d: d["gripper"].__setitem__("opening_max", 0.01), "gripper.opening_max"),
         (lambda d: d["arm"]["linkage"].__setitem__("l", 0.2), "arm.joints[1].max"),  # stretched
+        # a list where a wheel name belongs was a TypeError (unhashable list)
+        (lambda d: d["platform"]["wheels"]["driven"].__setitem__(0, [1]), "platform.wheels.driven[0]"),
+        (lambda d: d["platform"]["wheels"]["loose"].__setitem__(1, [1]), "platform.wheels.loose[1]"),
+        (lambda d: d["platform"]["wheels"].__setitem__("loose", 5), "platform.wheels.loose"),
     ],
 )
 def test_invalid_field_is_named(doc: dict, mutate, path: str) -> None:
@@ -62,10 +66,53 @@ def test_invalid_field_is_named(doc: dict, mutate, path: str) -> None:
     assert info.value.path == path, str(info.value)
 
 
+def _leaves(node, path=()):
+    if isinstance(node, dict):
+        for k, v in node.items():
+            yield from _leaves(v, path + (k,))
+    elif isinstance(node, list):
+        for i, v in enumerate(node):
+            yield from _leaves(v, path + (i,))
+    else:
+        yield path
+
+
+@pytest.mark.parametrize("kind", ["text", "nan", "null", "list", "delete"])
+def test_every_broken_field_is_a_description_error_in_its_section(doc: dict, kind: str) -> None:
+    """Sweep: each leaf of the description in turn replaced (or removed); loading either
+    still succeeds (the value was optional or still valid) or names a field of that section."""
+    value = {"text": "abc", "nan": float("nan"), "null": None, "list": [1]}.get(kind)
+    for path in _leaves(doc):
+        bad = copy.deepcopy(doc)
+        cur = bad
+        for p in path[:-1]:
+            cur = cur[p]
+        if kind == "delete":
+            if isinstance(path[-1], int):
+                continue
+            del cur[path[-1]]
+        else:
+            cur[path[-1]] = value
+        try:
+            parse_robot(bad)
+        except RobotDescriptionError as exc:
+            assert exc.path and exc.path.split(".")[0].split("[")[0] == path[0], (path, exc.path, exc.message)
+
+
 def test_unreadable_and_invalid_yaml(tmp_path) -> None:
     with pytest.raises(RobotDescriptionError):
         load_robot(tmp_path / "missing.yaml")
+    with pytest.raises(RobotDescriptionError):
+        load_robot(tmp_path)  # a directory
     p = tmp_path / "bad.yaml"
     p.write_text("arm: [1, 2\n")
-    with pytest.raises(RobotDescriptionError):
+    with pytest.raises(RobotDescriptionError) as info:
         load_robot(p)
+    assert "\n" not in str(info.value) and "line 2" in str(info.value)
+    p.write_bytes(b"\xff\xfe\x00garbage")
+    with pytest.raises(RobotDescriptionError, match="UTF-8"):
+        load_robot(p)
+    for text in ("", "[1, 2]", "just text"):
+        p.write_text(text)
+        with pytest.raises(RobotDescriptionError):
+            load_robot(p)
