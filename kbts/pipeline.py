@@ -39,7 +39,8 @@ def run_plan(plan, catalog, robot=None, progress: Progress | None = None, cancel
 
         site = plan_site_work(plan, layout, catalog, robot, progress=progress, cancel=cancel)
         document.update(site.to_json())
-        document["program"], program_warnings = build_program(plan, layout, site, catalog, robot)
+        document["program"], program_warnings, document["parameter_sets"] = build_program(
+            plan, layout, site, catalog, robot)
         document["warnings"] = list(document.get("warnings", [])) + site.warnings + program_warnings
     return PlanOutput(layout, document, site)
 

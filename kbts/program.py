@@ -80,8 +80,13 @@ def _occluders_at(plan, layout, site_plan, laid: np.ndarray, k: int, order: dict
     return out
 
 
-def build_program(plan, layout, site_plan, catalog, robot) -> tuple[list[dict], list[str]]:
-    """(program tasks, warnings) for a planned site (:class:`kbts.site.SitePlan`)."""
+def build_program(plan, layout, site_plan, catalog, robot) -> tuple[list[dict], list[str], dict]:
+    """(program tasks, warnings, parameter sets) for a planned site (:class:`kbts.site.SitePlan`).
+
+    A pick / mortar / place task names its parameters as ``"<brick>/<mortar>#<phase>"``: the
+    entry ``parameter_sets["<brick>/<mortar>"]["<phase>"]`` holds each parameter as
+    ``{"value", "unit", "rule", "via"}`` (one copy per brick type and mortar instead of one per
+    task: a house has tens of thousands of tasks)."""
     rules = RuleResolver(catalog)
     b = layout.bricks
     walls = {w.id: w for w in plan.walls}
@@ -95,6 +100,7 @@ def build_program(plan, layout, site_plan, catalog, robot) -> tuple[list[dict], 
     index_of = {str(bid): i for i, bid in enumerate(b.id)}
     tasks: list[dict] = []
     warnings: list[str] = []
+    sets: dict[str, dict] = {}
     lintels = {lt.id: lt for lt in layout.lintels}
     for k, st in enumerate(site_plan.stations):
         pose = (st.x, st.y, st.yaw)
@@ -114,18 +120,29 @@ def build_program(plan, layout, site_plan, catalog, robot) -> tuple[list[dict], 
             i = index_of[bid]
             pk = picks[i]
             wall = walls[str(b.wall[i])]
-            tp = rules(str(b.brick[i]), wall.mortar)
+            key = f"{b.brick[i]}/{wall.mortar}"
+            if key not in sets:
+                tp = rules(str(b.brick[i]), wall.mortar)
+                sets[key] = {"brick": str(b.brick[i]), "mortar": wall.mortar,
+                             "pick": _params(tp, PICK_PARAMS), "mortar_pass": _params(tp, MORTAR_PARAMS),
+                             "place": _params(tp, PLACE_PARAMS)}
             tasks.append({"station": st.id, "task": "pick", "brick": bid, "pallet": pk.pallet, "slot": pk.slot,
-                          "pose": list(pk.pick_pose), "parameters": _params(tp, PICK_PARAMS)})
+                          "pose": list(pk.pick_pose), "parameters": f"{key}#pick"})
             tasks.append({"station": st.id, "task": "mortar", "brick": bid, "mortar": wall.mortar,
-                          "parameters": _params(tp, MORTAR_PARAMS)})
+                          "parameters": f"{key}#mortar_pass"})
             tasks.append({"station": st.id, "task": "place", "brick": bid,
                           "pose": [float(b.x[i]), float(b.y[i]), float(b.z[i]), float(b.yaw[i])],
-                          "parameters": _params(tp, PLACE_PARAMS)})
+                          "parameters": f"{key}#place"})
         for bid in st.bricks:
             laid[index_of[bid]] = True
         for lid in st.lintels:
             lt = lintels[lid]
             tasks.append({"station": st.id, "task": "set_lintel", "lintel": lid, "by": "crew",
                           "pose": [lt.x, lt.y, lt.z, lt.yaw], "mass": lt.mass})
-    return tasks, warnings
+    return tasks, warnings, sets
+
+
+def task_parameters(document: dict, task: dict) -> dict:
+    """The parameter dict (name -> {"value", "unit", "rule", "via"}) a program task names."""
+    key, phase = task["parameters"].split("#")
+    return document["parameter_sets"][key][phase]

@@ -7,6 +7,7 @@ import pytest
 
 from kbts.catalog import Catalog
 from kbts.pipeline import plan_site, run_plan
+from kbts.program import task_parameters
 from kbts.rules import resolve_rules
 from kbts.spec import check_plan, parse_plan
 from motion.robot import load_robot
@@ -67,15 +68,22 @@ def test_every_parameter_names_its_rule(out):
     plan, o = out
     rules = set(CAT.rules)
     tp = resolve_rules(CAT, plan.walls[0].brick, plan.walls[0].mortar)
-    for t in o.document["program"]:
-        for name, p in t.get("parameters", {}).items():
+    d = o.document
+    seen = 0
+    for t in d["program"]:
+        if "parameters" not in t:
+            continue
+        seen += 1
+        for name, p in task_parameters(d, t).items():
             assert p["rule"] in rules or p["rule"].startswith(("brick:", "mortar:")), (name, p)
+            assert all(v in rules or v.startswith(("brick:", "mortar:")) for v in p["via"])
             expected = getattr(tp, name).value
             assert p["value"] == (list(expected) if isinstance(expected, tuple) else expected)
-    place = next(t for t in o.document["program"] if t["task"] == "place")
-    assert place["parameters"]["trajectory_place"]["value"] in ("linear", "joint")
-    mortar = next(t for t in o.document["program"] if t["task"] == "mortar")
-    assert mortar["parameters"]["mortar_open_time"]["unit"] == "s"
+    assert seen == 3 * len(d["bricks"])
+    place = next(t for t in d["program"] if t["task"] == "place")
+    assert task_parameters(d, place)["trajectory_place"]["value"] in ("linear", "joint")
+    mortar = next(t for t in d["program"] if t["task"] == "mortar")
+    assert task_parameters(d, mortar)["mortar_open_time"]["unit"] == "s"
 
 
 def test_localization_sees_reflectors_on_the_open_site(out):
