@@ -84,7 +84,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from motion.errors import UnreachableError
+from motion.errors import MotionError, UnreachableError
 
 ORIENTATION_TOL = 1e-6  # [-] |n . w| above this: the orientation is not reachable by 5 axes
 LIMIT_TOL = 1e-9  # [rad or m] joint-limit slack accepted by inverse()
@@ -150,7 +150,7 @@ class Arm:
 
     def linkage_points(self, q) -> dict[str, np.ndarray]:
         """The points O, C, D, E, F, G, H, P in the arm base frame [m] (for drawing/sim)."""
-        t1, d2, d3, t4, t5 = (float(v) for v in q)
+        t1, d2, d3, t4, t5 = _joints(q)
         a1, a2 = self.linkage_angles(d2, d3)
         u = np.array([math.cos(t1), math.sin(t1), 0.0])
         z = np.array([0.0, 0.0, 1.0])
@@ -171,7 +171,7 @@ class Arm:
     # ------------------------------------------------------------------ forward
     def forward(self, q) -> np.ndarray:
         """Tool pose T (4, 4) in the arm base frame for joints q (5,) [rad, m, m, rad, rad]."""
-        t1, d2, d3, t4, t5 = (float(v) for v in q)
+        t1, d2, d3, t4, t5 = _joints(q)
         c = math.hypot(d2, d3)
         a1 = math.acos(min(c / (2.0 * self.l), 1.0))
         beta = 0.5 * math.pi - a1 + math.atan2(d2, d3) + t4
@@ -227,8 +227,14 @@ class Arm:
         (orientation not in the arm's plane, or the linkage cannot stretch that far),
         ``singular`` (at or next to a singular configuration) or ``joint_limit``.
         """
-        (nx, sx, ax, px), (ny, sy, ay, py), (nz, sz, az, pz) = T[:3].tolist() if isinstance(
-            T, np.ndarray) else (list(T[0]), list(T[1]), list(T[2]))
+        try:
+            (nx, sx, ax, px), (ny, sy, ay, py), (nz, sz, az, pz) = T[:3].tolist() if isinstance(
+                T, np.ndarray) else (list(T[0]), list(T[1]), list(T[2]))
+        except (ValueError, TypeError, IndexError):
+            raise MotionError(f"a tool pose must be a (4, 4) matrix, got {_shape(T)}", code="invalid_argument") from None
+        if not math.isfinite(nx + sx + ax + px + ny + sy + ay + py + nz + sz + az + pz):
+            # NaN fails every comparison below and would come back as a NaN "solution"
+            raise MotionError("tool pose has non-finite entries", code="invalid_argument")
         g, ts, ta = self.tool_offset
         e = self.wrist_d + g
         gx = px - e * nx - ts * sx - ta * ax
@@ -276,6 +282,8 @@ class Arm:
         Rows that :meth:`inverse` would reject have ``ok == False`` (their q is NaN).
         """
         T = np.asarray(T, dtype=float)
+        if T.ndim != 3 or T.shape[1:] != (4, 4):
+            raise MotionError(f"tool poses must be an (N, 4, 4) array, got shape {T.shape}", code="invalid_argument")
         N = T.shape[0]
         F = np.ascontiguousarray(T).reshape(N, 16)
         q = np.empty((N, 5))
@@ -383,7 +391,7 @@ class Arm:
     def jacobian(self, q) -> np.ndarray:
         """Geometric Jacobian (6, 5) of the tool point P: rows [v (m/s); omega (rad/s)],
         in the arm base frame, per joint rate [rad/s or m/s]."""
-        t1, d2, d3, t4, t5 = (float(v) for v in q)
+        t1, d2, d3, t4, t5 = _joints(q)
         c = math.hypot(d2, d3)
         four_l2 = 4.0 * self.l * self.l
         root = math.sqrt(max(four_l2 - c * c, 0.0))
@@ -423,7 +431,7 @@ class Arm:
     def singularity(self, q, margin: float = SINGULAR_MARGIN) -> str | None:
         """Name of the singularity q is at or within ``margin`` [m] of, else None:
         ``linkage_stretched`` (c -> 2l), ``linkage_folded`` (c -> 0), ``wrist_on_axis``."""
-        _, d2, d3, _, _ = (float(v) for v in q)
+        _, d2, d3, _, _ = _joints(q)
         c = math.hypot(d2, d3)
         if 2.0 * self.l - c < margin:
             return "linkage_stretched"
@@ -446,3 +454,21 @@ class Arm:
 BRICK_FROM_TOOL = np.array(
     [[0.0, 0.0, -1.0, 0.0], [0.0, -1.0, 0.0, 0.0], [-1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0]]
 )  # M: brick frame (x long axis, z up) = tool frame @ M; P is the brick centre
+
+
+def _shape(x) -> str:
+    """A value's shape for a message: ``(3, 3)``, or its type when it has none."""
+    try:
+        return str(np.shape(x))
+    except (ValueError, TypeError):
+        return type(x).__name__
+
+
+def _joints(q) -> tuple[float, float, float, float, float]:
+    """q as five floats [rad, m, m, rad, rad]; a MotionError (``invalid_argument``) otherwise."""
+    try:
+        t1, d2, d3, t4, t5 = (float(v) for v in q)
+    except (ValueError, TypeError):
+        raise MotionError(f"joints must be 5 numbers [theta1, d2, d3, theta4, theta5], got {_shape(q)}",
+                          code="invalid_argument") from None
+    return t1, d2, d3, t4, t5

@@ -113,6 +113,10 @@ def support_points(T0, T1, limits: CartesianLimits = CartesianLimits(), *,
     the end), timed by a jerk-limited profile under ``limits``, slowed by ``time_scale`` >= 1."""
     T0 = np.asarray(T0, dtype=float)
     T1 = np.asarray(T1, dtype=float)
+    if T0.shape != (4, 4) or T1.shape != (4, 4):
+        raise ProfileError(f"poses must be (4, 4) matrices, got {T0.shape} and {T1.shape}")
+    if not (np.all(np.isfinite(T0)) and np.all(np.isfinite(T1))):
+        raise ProfileError("poses must be finite")
     dist = float(np.linalg.norm(T1[:3, 3] - T0[:3, 3]))
     ang = _angle(T0, T1)
     if dist < 1e-12 and ang < 1e-12:

@@ -28,6 +28,8 @@ import numpy as np
 
 from motion.profiles import DEFAULT_DT, JointTrajectory, ProfileError, plan, sample_times
 
+MAX_STEPS = 10_000_000  # master encoder counts in one geared move (gear_path holds a row per count)
+
 
 @dataclass(frozen=True, eq=False)
 class GearPlan:
@@ -52,14 +54,18 @@ def gear_plan(p_i, p_f, resolution) -> GearPlan:
     res = np.broadcast_to(np.asarray(resolution, dtype=float), p_i.shape).copy()
     if p_f.shape != p_i.shape:
         raise ProfileError(f"p_i has {p_i.size} axes, p_f has {p_f.size}")
-    if np.any(res <= 0):
-        raise ProfileError("encoder resolutions must be > 0", path="resolution")
+    if not np.all(res > 0) or not np.all(np.isfinite(res)):
+        raise ProfileError("encoder resolutions must be > 0 and finite", path="resolution")
+    if not (np.all(np.isfinite(p_i)) and np.all(np.isfinite(p_f))):
+        raise ProfileError("positions must be finite")
     delta = p_f - p_i
     counts = delta / res
     master = int(np.argmax(np.abs(counts)))
     cm = counts[master]
     gear = counts / cm if cm != 0 else np.zeros_like(counts)
     gear[master] = 1.0
+    if abs(cm) > MAX_STEPS:
+        raise ProfileError(f"the move is {abs(cm):.3g} encoder counts of axis {master}, more than {MAX_STEPS:,}")
     return GearPlan(p_i, p_f, res, delta, counts, master, gear, int(np.rint(abs(cm))))
 
 

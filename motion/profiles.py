@@ -29,11 +29,12 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from ruckig import InputParameter, Result, Ruckig, Synchronization, Trajectory
+from ruckig import InputParameter, Result, Ruckig, RuckigError, Synchronization, Trajectory
 
 from motion.errors import MotionError
 
 DEFAULT_DT = 0.001  # [s] servo period
+MAX_SAMPLES = 10_000_000  # samples in one trajectory: 2.8 h at 1 kHz (q of 5 axes: 400 MB)
 MIN_MOVE = 1e-12  # [rad | m] smaller phase-synchronised moves take zero time (the normalised
 #                   path limits would overflow; far below one encoder count)
 LIMIT_SLACK = 1e-9  # [relative] accepted overshoot of a limit by a sample (rounding)
@@ -121,9 +122,13 @@ class Profile:
 
 
 def sample_times(duration: float, dt: float = DEFAULT_DT) -> np.ndarray:
-    """0, dt, 2 dt, ... and exactly ``duration`` last [s]."""
-    if dt <= 0:
-        raise ProfileError(f"sample period must be > 0, got {dt}")
+    """0, dt, 2 dt, ... and exactly ``duration`` last [s]; at most :data:`MAX_SAMPLES` samples."""
+    if not dt > 0 or not math.isfinite(dt):  # NaN fails every comparison
+        raise ProfileError(f"sample period must be > 0 and finite, got {dt}")
+    if not math.isfinite(duration) or duration < 0:
+        raise ProfileError(f"duration must be finite and >= 0, got {duration}")
+    if duration / dt > MAX_SAMPLES:
+        raise ProfileError(f"{duration:.6g} s sampled every {dt:.3g} s is more than {MAX_SAMPLES:,} samples")
     n = int(math.floor(duration / dt + 1e-9))
     t = np.arange(n + 1) * dt
     if duration - t[-1] > 1e-9 * max(1.0, duration):
@@ -216,8 +221,9 @@ def _solve(q0, q1, v, a, jm, phase: bool) -> Trajectory:
     inp.synchronization = Synchronization.Phase if phase else Synchronization.Time
     try:
         res = otg.calculate(inp, traj)
-    except Exception as exc:  # ruckig raises RuntimeError on invalid input
-        raise ProfileError(f"ruckig rejected the move: {exc}") from exc
+    except (RuckigError, RuntimeError, ValueError) as exc:  # ruckig rejects invalid input
+        why = " ".join(str(exc).split())  # its message spans several lines
+        raise ProfileError(f"ruckig rejected the move: {why[:300]}") from exc
     if res not in (Result.Working, Result.Finished):
         raise ProfileError(f"ruckig could not plan the move: {res}")
     return traj

@@ -193,3 +193,32 @@ def test_brick_yaw_for_keeps_roll_small() -> None:
         q = ARM.inverse(ARM.brick_tool_pose(x, y, 0.5, y2))
         assert abs(q[4]) <= math.pi / 2 + 1e-9
         assert q[4] == pytest.approx(math.remainder(q[0] - y2, 2 * math.pi), abs=1e-9)  # theta5 = theta1 - yaw
+
+
+_Q_MID = ARM.joint_limits.mean(axis=1)
+_T_NAN = ARM.forward(_Q_MID)
+_T_NAN[0, 3] = float("nan")
+
+
+@pytest.mark.parametrize("call", [
+    lambda: ARM.inverse(_T_NAN),  # NaN fails every comparison: it came back as a NaN "solution"
+    lambda: ARM.inverse(np.eye(3)),
+    lambda: ARM.inverse([[1, 2], [3, 4]]),
+    lambda: ARM.inverse("T"),
+    lambda: ARM.inverse_batch(np.zeros((3, 3))),
+    lambda: ARM.forward([0.0, 0.0]),
+    lambda: ARM.forward("q"),
+    lambda: ARM.jacobian([0.0]),
+], ids=["inverse-nan", "inverse-3x3", "inverse-2x2-list", "inverse-str", "batch-shape", "forward-short",
+        "forward-str", "jacobian-short"])
+def test_bad_arguments_are_motion_errors(call) -> None:
+    from motion.errors import MotionError
+
+    with pytest.raises(MotionError) as info:
+        call()
+    assert info.value.code == "invalid_argument"
+
+
+def test_batch_marks_non_finite_poses_not_ok() -> None:
+    q, ok = ARM.inverse_batch(np.stack([_T_NAN, ARM.forward(_Q_MID)]))
+    assert ok.tolist() == [False, True] and np.isnan(q[0]).all()

@@ -125,3 +125,14 @@ def test_tilted_tool_line_in_the_arm_plane() -> None:
     dev = path_deviation(ARM, mv.trajectory, mv.support)
     assert dev["line"] < TOL_DEVIATION and dev["orientation"] < 1e-4
     assert np.allclose(mv.trajectory.q[:, 0], 0.4, atol=1e-9)
+
+
+def test_non_finite_or_misshapen_poses_are_profile_errors() -> None:
+    from motion.profiles import ProfileError
+
+    T = ARM.forward(ARM.joint_limits.mean(axis=1))
+    bad = T.copy()
+    bad[2, 3] = float("nan")
+    for T0, T1 in ((T, bad), (T, np.eye(3))):
+        with pytest.raises(ProfileError):
+            support_points(T0, T1)

@@ -67,3 +67,18 @@ def test_gear_trajectory_agrees_with_phase_sync_profile(move, kind) -> None:
 def test_zero_move() -> None:
     g = gear_trajectory(ARM.home, ARM.home, RES, ARM.v_max, ARM.a_max)
     assert len(g) == 1 and np.array_equal(g.q[0], ARM.home)
+
+
+import pytest  # noqa: E402
+
+from motion.profiles import ProfileError  # noqa: E402
+
+
+@pytest.mark.parametrize("p_i, p_f, res", [
+    ([float("nan"), 0.0], [1.0, 1.0], [1e-3, 1e-3]),  # was a ValueError (NaN to int)
+    ([0.0, 0.0], [1e9, 1.0], [1e-9, 1e-9]),  # 1e18 counts: was a MemoryError
+    ([0.0, 0.0], [1.0, 1.0], [float("nan"), 1e-3]),
+])
+def test_bad_gear_moves_are_profile_errors(p_i, p_f, res) -> None:
+    with pytest.raises(ProfileError):
+        gear_trajectory(p_i, p_f, res, [1.0, 1.0], [1.0, 1.0])

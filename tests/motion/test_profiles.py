@@ -115,3 +115,14 @@ def test_zero_move_and_bad_input() -> None:
         plan(ARM.home, ARM.home[:3], ARM.v_max, ARM.a_max, ARM.j_max)
     with pytest.raises(ProfileError):
         plan(ARM.home, ARM.home + 0.1, ARM.v_max, ARM.a_max, None, kind="scurve")
+
+
+@pytest.mark.parametrize("call", [
+    lambda: plan([0.0], [1.0], [1.0], [1.0], [1.0]).sample(float("nan")),  # was a ValueError
+    lambda: plan([0.0], [1e3], [1.0], [1.0], [1.0]).sample(1e-9),  # 1e12 samples: was a MemoryError
+    lambda: plan([0.0], [1e300], [1.0], [1.0], [1.0]),  # ruckig's RuckigError is not a RuntimeError
+], ids=["nan-dt", "too-many-samples", "ruckig-rejects"])
+def test_bad_sampling_and_moves_are_profile_errors(call) -> None:
+    with pytest.raises(ProfileError) as info:
+        call()
+    assert "\n" not in str(info.value)
