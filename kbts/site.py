@@ -145,6 +145,7 @@ class SitePlan:
                         for p in self.pallets],
             "stations": [s.to_json() for s in self.stations],
             "routes": [r.to_json() for r in self.routes],
+            **({"start": list(self.start)} if self.start is not None else {}),
             "site_summary": {"stations": len(self.stations), "lower_bound": self.lower_bound,
                              "stretch_per_station": self.stretch,
                              "driving_length": float(sum(r.length for r in self.routes))},

@@ -97,7 +97,7 @@ class Segment:
 
     def to_json(self) -> dict:
         return {"start": [self.start[0], self.start[1]], "end": [self.end[0], self.end[1]],
-                "heading": self.heading, "length": self.length}
+                "heading": self.heading, "yaw": self.yaw, "length": self.length}
 
 
 @dataclass(frozen=True)
@@ -146,7 +146,9 @@ class Route:
                 "planning_time_s": self.planning_time_s, "method": self.method,
                 "travel_yaw": self.travel_yaw,
                 "segments": [s.to_json() for s in self.segments],
-                "rotations": [r.to_json() for r in self.rotations]}
+                "rotations": [r.to_json() for r in self.rotations],
+                "steps": [dict(kind="drive" if isinstance(s, Segment) else "turn", **s.to_json())
+                          for s in self.steps]}
 
 
 def polyline_length(points: np.ndarray) -> float:
