@@ -37,7 +37,10 @@ GET_DURATION_S = 6.0  # [s] of measured load
 GET_CONNECTIONS = 8
 LATENCY_JOBS = 20  # POST -> running samples per engine
 CONCURRENT_JOBS = 100
-PLOTS_IN_BURST = False  # the two PNGs cost ~0.5 s CPU a job (matplotlib); off keeps the run bounded
+# Jobs in the burst and the latency runs lay the plan out without site planning and plots
+# (room.json's site plan + program takes ~3-5 s and 8.5 MB of output; plots ~1 s): they measure
+# the machinery. One full job (site + plots) is timed on its own.
+FAST_OPTIONS = {"plots": False, "site": False}
 JOBS_TIMEOUT_S = 150.0
 
 
@@ -164,7 +167,7 @@ def post_to_running(c, plan_id: str, n: int) -> dict:
     server, client = [], []
     for _ in range(n):
         t0 = time.perf_counter()
-        job = c.post("/v1/jobs", json={"plan_id": plan_id, "kind": "plan"}).json()
+        job = c.post("/v1/jobs", json={"plan_id": plan_id, "kind": "plan", "options": FAST_OPTIONS}).json()
         while True:
             j = c.get(f"/v1/jobs/{job['id']}").json()
             if j["state"] != "queued":
@@ -207,7 +210,7 @@ def main() -> int:
             plan_id = c.post("/v1/plans", files={"file": ("room.json", room, "application/json")}).json()["id"]
             first = c.post("/v1/jobs", json={"plan_id": plan_id}).json()
             first_done = wait_all(c, [first["id"]], 60)[first["id"]]
-            print(f"room.json plan job (with plots): {first_done['state']} in "
+            print(f"room.json full plan job (layout, site, program, plots): {first_done['state']} in "
                   f"{(parse_t(first_done['finished_at']) - parse_t(first_done['started_at'])).total_seconds():.2f} s"
                   + (f" ({first_done['error']['code']}: {first_done['error']['message']})" if first_done["error"] else ""))
 
@@ -235,7 +238,7 @@ def main() -> int:
                 async with httpx.AsyncClient(base_url=svc.base, headers={"Authorization": f"Bearer {key}"},
                                              timeout=60) as ac:
                     rs = await asyncio.gather(*[ac.post("/v1/jobs", json={"plan_id": plan_id,
-                                                                          "options": {"plots": PLOTS_IN_BURST}})
+                                                                          "options": FAST_OPTIONS})
                                                 for _ in range(CONCURRENT_JOBS)])
                 return [x.json()["id"] for x in rs if x.status_code == 202]
 
@@ -249,7 +252,7 @@ def main() -> int:
             pending = [c.get(f"/v1/jobs/{j}") for j in ids if j not in done]
             lost = sum(1 for r in pending if r.status_code == 404) + (CONCURRENT_JOBS - len(ids))
             unfinished = len(pending) - sum(1 for r in pending if r.status_code == 404)
-            print(f"{CONCURRENT_JOBS} concurrent room.json plan jobs (plots {'on' if PLOTS_IN_BURST else 'off'}): accepted {len(ids)} in {accepted:.2f} s, "
+            print(f"{CONCURRENT_JOBS} concurrent room.json plan jobs (options {FAST_OPTIONS}): accepted {len(ids)} in {accepted:.2f} s, "
                   f"finished {len(done)} in {wall:.1f} s ({len(done) / wall:.1f} jobs/s), states {states}, "
                   f"unfinished at the {JOBS_TIMEOUT_S:.0f} s bound {unfinished}, lost {lost}")
             ok &= lost == 0 and unfinished == 0 and states.get("succeeded", 0) == CONCURRENT_JOBS
@@ -269,7 +272,7 @@ def main() -> int:
     try:
         with httpx.Client(base_url=svc.base, headers={"Authorization": f"Bearer {key}"}, timeout=30) as c:
             time.sleep(3)  # let the worker connect
-            warm = c.post("/v1/jobs", json={"plan_id": plan_id}).json()
+            warm = c.post("/v1/jobs", json={"plan_id": plan_id, "options": FAST_OPTIONS}).json()
             wait_all(c, [warm["id"]], 60)
             cr = post_to_running(c, plan_id, LATENCY_JOBS)
             print(f"POST /v1/jobs -> running (celery, 1 worker): server p50 {cr['server_p50_ms']:.1f} ms, max "

@@ -78,7 +78,8 @@ class JobCreate(BaseModel):
     plan_id: str = Field(min_length=1, max_length=64)
     kind: JobKind = "plan"
     options: dict[str, Any] = Field(default_factory=dict, description=(
-        "`plots` (bool, default true: PNG artifacts); simulate jobs: also sim.run.SimOptions fields"))
+        "`plots` (bool, default true: PNG artifacts), `site` (bool, default true: pallets, stations, routes and "
+        "the robot program, as `wallbuilder plan --site`); simulate jobs: also sim.run.SimOptions fields"))
 
 
 class JobOut(_Out):

@@ -157,8 +157,26 @@ def sim_plots(series: dict, title: str) -> list[tuple[str, str, bytes]]:
         return [(p.name, "image/png", p.read_bytes()) for p in write_plots(series, Path(tmp), title=title)]
 
 
+def site_png(plan, layout, site_plan, robot) -> bytes | None:
+    """The site: walls, pallets, stations and routes (``kbts.site_plot``, as ``plan --plot-site``)."""
+    try:
+        from kbts.site_plot import plot_site
+    except ImportError:
+        return None
+    import tempfile
+    from pathlib import Path
+
+    import matplotlib.pyplot as plt
+
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "site.png"
+        plot_site(plan, layout, site_plan, robot, path)
+        plt.close("all")
+        return path.read_bytes()
+
+
 def build(result: dict, layout=None, plots: bool = True, series: dict | None = None,
-          trace: dict | None = None) -> list[tuple[str, str, bytes]]:
+          trace: dict | None = None, site=None) -> list[tuple[str, str, bytes]]:
     """Every artifact of a result; ``plots=False`` leaves out the PNGs (~0.5 s of CPU a job)."""
     files: list[tuple[str, str, bytes]] = [
         ("report.json", "application/json", json.dumps(report(result), indent=1, sort_keys=True).encode())
@@ -178,6 +196,13 @@ def build(result: dict, layout=None, plots: bool = True, series: dict | None = N
                 files.append(("elevation.png", "image/png", png))
         except Exception:  # a plot failure must not fail a computed job
             log.warning("elevation plot failed", exc_info=True)
+    if site is not None and layout is not None and plots:
+        try:
+            png = site_png(site[0], layout, site[1], site[2])
+            if png:
+                files.append(("site.png", "image/png", png))
+        except Exception:
+            log.warning("site plot failed", exc_info=True)
     sim_doc = result.get("simulation")
     if isinstance(sim_doc, dict):
         files.append(("placement_errors.csv", "text/csv", placement_errors_csv(sim_doc)))

@@ -25,6 +25,7 @@ log = logging.getLogger(__name__)
 
 PROGRESS_WRITE_PERIOD = 0.1  # [s] at most this often a progress write to the DB
 CANCEL_CHECK_PERIOD = 0.2  # [s] at most this often a cancellation read from the DB
+SUB_STAGE_SHARE = 0.6  # of the remaining span of a stage, taken by each new pipeline sub-stage
 
 # progress span (start, end) of each stage per job kind, in 0..1
 STAGE_SPANS: dict[str, dict[str, tuple[float, float]]] = {
@@ -55,6 +56,9 @@ class _Context:
         self._last_cancel_check = 0.0
         self._cancelled = False
         self._stage = ""
+        self._value = 0.0
+        self._sub: str | None = None
+        self._sub_lo = self._sub_hi = 0.0
         self._stop = threading.Event()
         self._beat = threading.Thread(target=self._heartbeat, args=(heartbeat_s,), daemon=True)
         self._beat.start()
@@ -80,23 +84,35 @@ class _Context:
 
     def stage(self, name: str, sub: str | None = None) -> None:
         self._stage = name
-        self.write(sub or name, 0.0, force=True)
+        lo, hi = self.spans.get(name, (0.0, 1.0))
+        self._sub, self._sub_lo, self._sub_hi = None, max(lo, self._value), hi
+        self.write(sub or name, self._sub_lo, force=True)
 
-    def write(self, label: str, fraction: float, *, force: bool = False) -> None:
+    def write(self, label: str, value: float, *, force: bool = False) -> None:
+        """Store stage ``label`` and overall progress ``value`` (0..1, never decreasing)."""
+        value = max(self._value, min(max(value, 0.0), 1.0))
+        self._value = value
         now = time.monotonic()
         if not force and now - self._last_write < PROGRESS_WRITE_PERIOD:
             return
-        lo, hi = self.spans.get(self._stage, (0.0, 1.0))
-        value = lo + (hi - lo) * min(max(fraction, 0.0), 1.0)
         with self._lock:
             store.write(self._session, self.job_id, self.token, stage=label[:64], progress=value,
                         heartbeat_at=store.utcnow())
             self._last_write = now
 
     def progress(self, stage: str, done: int, total: int) -> None:
-        """The pipeline's ``progress(stage, done, total)`` callback."""
-        self.write(f"{self._stage}:{stage}" if stage and stage != self._stage else self._stage,
-                   done / total if total else 0.0)
+        """The pipeline's ``progress(stage, done, total)`` callback.
+
+        Sub-stages (layout, site, program, ...) are not known in advance: each new one takes
+        ``SUB_STAGE_SHARE`` of what is left of the current stage's span, so progress only rises.
+        """
+        if stage != self._sub:
+            lo = self._value
+            _, hi = self.spans.get(self._stage, (0.0, 1.0))
+            self._sub, self._sub_lo, self._sub_hi = stage, lo, lo + (hi - lo) * SUB_STAGE_SHARE
+        frac = done / total if total else 0.0
+        label = f"{self._stage}:{stage}" if stage and stage != self._stage else self._stage
+        self.write(label, self._sub_lo + (self._sub_hi - self._sub_lo) * min(max(frac, 0.0), 1.0))
 
     def cancel(self) -> bool:
         """The pipeline's ``cancel()`` callback (reads the DB at most every 0.2 s)."""
@@ -139,14 +155,15 @@ def load_robot(robot_path) -> Any | None:
     return robot_mod.load_robot(robot_path)
 
 
-def plan_output(plan, catalog, robot, progress=None, cancel=None) -> tuple[dict, Any | None]:
-    """The ``wallbuilder plan`` document for ``plan`` as the CLI computes it, and the
-    ``kbts.layout.Layout`` when the pipeline gives it (for the elevation plot)."""
+def plan_output(plan, catalog, robot, progress=None, cancel=None) -> tuple[dict, Any | None, Any | None]:
+    """The ``wallbuilder plan`` document for ``plan`` as the CLI computes it (with a robot:
+    ``wallbuilder plan --site``), and the ``kbts.layout.Layout`` and site plan when the pipeline
+    gives them (for the plots)."""
     pipeline = optional_import("kbts.pipeline", "site planning (kbts.pipeline)")
     if hasattr(pipeline, "run_plan"):  # what `wallbuilder plan` calls; it returns the Layout too
         out = pipeline.run_plan(plan, catalog, robot=robot, progress=progress, cancel=cancel)
-        return out.document, out.layout
-    return pipeline.plan_site(plan, catalog, robot=robot, progress=progress, cancel=cancel), None
+        return out.document, out.layout, getattr(out, "site", None)
+    return pipeline.plan_site(plan, catalog, robot=robot, progress=progress, cancel=cancel), None, None
 
 
 SIM_OPTIONS_REFUSED = {"render_every", "render_size"}  # no renderer in a job process
@@ -242,26 +259,30 @@ def _end(url: str, job_id: str, token: str, **kw) -> None:
         store.finish(s, job_id, token, **kw)
 
 
-JOB_OPTIONS = {"plots"}  # options of every kind; the rest of a simulate job's options go to SimOptions
+# options of every kind (the rest of a simulate job's options go to SimOptions):
+# plots: PNG artifacts (default true); site: pallets, stations, routes and the robot program
+# in the plan output, like `wallbuilder plan --site` (default true; false: the layout only)
+JOB_OPTIONS = {"plots", "site"}
 
 
 def _pipeline(ctx: _Context, kind: str, options: dict, document: dict, url: str, settings, delay: float):
     from service.jobs import artifacts as artifacts_mod
 
     plots = bool(options.get("plots", True))
+    site = bool(options.get("site", True))
     series = trace = None
 
     ctx.stage("load")
     if delay:
         ctx.delay(delay)
     plan, catalog = load_inputs(document, url)
-    robot = load_robot(settings.robot_path)
+    robot = load_robot(settings.robot_path) if (site or kind == "simulate") else None
     ctx.check_cancel("load")
 
     ctx.stage("plan")
     if delay:
         ctx.delay(delay)
-    document, layout = plan_output(plan, catalog, robot, ctx.progress, ctx.cancel)
+    document, layout, site_plan = plan_output(plan, catalog, robot if site else None, ctx.progress, ctx.cancel)
     result: dict[str, Any] = {"kind": kind, "plan": document}
     ctx.check_cancel("plan")
 
@@ -274,7 +295,8 @@ def _pipeline(ctx: _Context, kind: str, options: dict, document: dict, url: str,
         ctx.check_cancel("simulate")
 
     ctx.stage("artifacts")
-    files = artifacts_mod.build(result, layout=layout, plots=plots, series=series, trace=trace)
+    files = artifacts_mod.build(result, layout=layout, plots=plots, series=series, trace=trace,
+                                site=(plan, site_plan, robot) if site_plan is not None else None)
     result["worker"] = worker_stats()
     return result, files
 

@@ -183,11 +183,16 @@ def test_plan_job_in_process_equals_the_pipeline(api):
     plan = parse_plan(_json.loads(SMALL_PLAN.read_bytes()))
     catalog = load_catalog(api.url_db)
     check_plan(plan, catalog)
-    expected = run_plan(plan, catalog).document
+    from motion.robot import load_robot
+
+    expected = run_plan(plan, catalog, robot=load_robot()).document
+    assert "program" in expected  # the whole pipeline: layout, site and program
     h = auth(api.key_a)
     got = api.get(f"/v1/jobs/{job['id']}", headers=h).json()
     assert got["state"] == "succeeded" and got["progress"] == 1.0 and got["attempts"] == 1
-    assert api.get(f"/v1/jobs/{job['id']}/result", headers=h).json()["plan"] == expected
+    from tests.service.test_live import comparable
+
+    assert comparable(api.get(f"/v1/jobs/{job['id']}/result", headers=h).json()["plan"]) == comparable(expected)
     report = api.get(f"/v1/jobs/{job['id']}/artifacts/report.json", headers=h)
     assert report.headers["content-type"].startswith("application/json")
     rep = _json.loads(report.content)

@@ -32,15 +32,27 @@ def room_bytes() -> bytes:
 
 @pytest.fixture(scope="module")
 def cli_room_output(tmp_path_factory, room_bytes) -> dict:
-    """What ``wallbuilder plan data/walls/room.json -o out.json`` writes (the CLI's own run)."""
+    """What ``wallbuilder plan data/walls/room.json --site -o out.json`` writes (the CLI's own run)."""
     tmp = tmp_path_factory.mktemp("cli")
     url = prepare_database(f"sqlite:///{tmp / 'cli.db'}")
     out = tmp / "room-plan.json"
-    proc = subprocess.run(wallbuilder_cmd("plan", str(ROOM), "-o", str(out)), cwd=ROOT, capture_output=True,
+    proc = subprocess.run(wallbuilder_cmd("plan", str(ROOM), "--site", "-q", "-o", str(out)), cwd=ROOT, capture_output=True,
                           env={**__import__("os").environ, "DATABASE_URL": url, "WALLBUILDER_VAR_DIR": str(tmp)},
                           timeout=120)
     assert proc.returncode == 0, proc.stdout.decode() + proc.stderr.decode()
     return json.loads(out.read_text())
+
+
+MEASURED_KEYS = {"planning_time_s"}  # wall-clock measurements inside the plan output (routes)
+
+
+def comparable(doc):
+    """The document without the keys that measure time (they differ between any two runs)."""
+    if isinstance(doc, dict):
+        return {k: comparable(v) for k, v in doc.items() if k not in MEASURED_KEYS}
+    if isinstance(doc, list):
+        return [comparable(v) for v in doc]
+    return doc
 
 
 def _upload_room(c: httpx.Client, room_bytes: bytes) -> str:
@@ -85,9 +97,9 @@ def test_local_engine_room_matches_cli(tmp_path, room_bytes, cli_room_output):
             assert got["started_at"] >= got["created_at"] and got["finished_at"] >= got["started_at"]
             result = c.get(f"/v1/jobs/{job['id']}/result").json()
             assert result["kind"] == "plan"
-            assert result["plan"] == cli_room_output
+            assert comparable(result["plan"]) == comparable(cli_room_output)
             arts = {a["name"]: a for a in c.get(f"/v1/jobs/{job['id']}/artifacts").json()}
-            assert {"report.json", "bricks.csv", "layout.png", "elevation.png"} <= set(arts)
+            assert {"report.json", "bricks.csv", "layout.png", "elevation.png", "site.png"} <= set(arts)
             png = c.get(arts["layout.png"]["links"]["self"])
             assert png.headers["content-type"] == "image/png" and png.content[:8] == b"\x89PNG\r\n\x1a\n"
             csv_lines = c.get(f"/v1/jobs/{job['id']}/artifacts/bricks.csv").text.strip().splitlines()
@@ -100,11 +112,11 @@ def test_local_engine_room_matches_cli(tmp_path, room_bytes, cli_room_output):
 def test_service_restart_mid_job_recovers(tmp_path, room_bytes):
     url = prepare_database(f"sqlite:///{tmp_path / 'restart.db'}")
     key = make_key(url, "live-restart")
-    svc = LiveService(url, tmp_path, WALLBUILDER_JOB_STAGE_DELAY="1.5").start()
+    svc = LiveService(url, tmp_path, WALLBUILDER_JOB_STAGE_DELAY="1.0").start()
     try:
         with svc.client(key) as c:
             plan_id = _upload_room(c, room_bytes)
-            job = _start_job(c, plan_id)
+            job = _start_job(c, plan_id, options={"site": False, "plots": False})  # the machinery, quickly
             wait_job(c, job["id"], states=("running",), timeout=20)
         svc.kill()  # SIGKILL the service and its pool: the job is left 'running'
         svc.start()
@@ -155,7 +167,7 @@ def test_celery_engine_room_matches_cli(celery_setup, room_bytes, cli_room_outpu
         got = wait_job(c, job["id"], timeout=90)
         assert got["state"] == "succeeded", (got, svc.proc.tail())
         assert got["engine"] == "celery"
-        assert c.get(f"/v1/jobs/{job['id']}/result").json()["plan"] == cli_room_output
+        assert comparable(c.get(f"/v1/jobs/{job['id']}/result").json()["plan"]) == comparable(cli_room_output)
 
 
 def test_celery_worker_sigkill_mid_job_is_recovered(celery_setup, room_bytes):
@@ -164,7 +176,7 @@ def test_celery_worker_sigkill_mid_job_is_recovered(celery_setup, room_bytes):
     key = make_key(url, f"celery-kill-{uuid.uuid4().hex[:6]}")
     with svc.client(key) as c:
         plan_id = _upload_room(c, room_bytes)
-        job = _start_job(c, plan_id)
+        job = _start_job(c, plan_id, options={"site": False, "plots": False})
         wait_job(c, job["id"], states=("running",), timeout=60)
         time.sleep(0.3)
         w1.signal(signal.SIGKILL)  # the whole worker (main process and its pool child)

@@ -62,8 +62,9 @@ def create_job(
         if unknown:
             raise InvalidRequest(f"unknown option {unknown[0]!r} for a plan job (known: {sorted(JOB_OPTIONS)})",
                                  code="unknown_option", path=f"options.{unknown[0]}")
-    if not isinstance(body.options.get("plots", True), bool):
-        raise InvalidRequest("options.plots is true or false", code="invalid_option", path="options.plots")
+    for name in JOB_OPTIONS:
+        if not isinstance(body.options.get(name, True), bool):
+            raise InvalidRequest(f"options.{name} is true or false", code="invalid_option", path=f"options.{name}")
     if body.kind == "simulate" and importlib.util.find_spec("sim.run") is not None:
         sim_options({k: v for k, v in body.options.items() if k not in JOB_OPTIONS}, plots=True)
     job, created = crud.create_job(s, principal.tenant_id, plan_id=body.plan_id, kind=body.kind,
