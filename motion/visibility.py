@@ -135,9 +135,10 @@ def shortest_path(site: SiteMap, start, goal, yaw: float,
     prev = np.vstack([s, g] + [np.roll(p, 1, axis=0) for p in polys]) if polys else verts.copy()
     nxt = np.vstack([s, g] + [np.roll(p, -1, axis=0) for p in polys]) if polys else verts.copy()
     ok = np.ones(len(verts), bool)
-    ok[2:] = ~_inside(verts[2:], normals, offs)
     if upper_bound is not None:
         ok[2:] &= (np.linalg.norm(verts[2:] - s, axis=1) + np.linalg.norm(verts[2:] - g, axis=1)) <= ub
+    cand = np.flatnonzero(ok[2:]) + 2
+    ok[cand] = ~_inside(verts[cand], normals, offs)
     nodes, prev, nxt = verts[ok], prev[ok], nxt[ok]
     n = len(nodes)
     ii, jj = np.triu_indices(n, k=1)
