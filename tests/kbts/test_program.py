@@ -96,3 +96,19 @@ def test_without_robot_the_layout_document_is_unchanged(data_dir):
     plan = parse_plan(json.loads((data_dir / "walls" / "garden-wall.json").read_text()))
     d = plan_site(plan, CAT)
     assert "program" not in d and "stations" not in d
+
+
+def test_cli_plan_site_and_plot(tmp_path, data_dir):
+    from typer.testing import CliRunner
+
+    from service.cli import app
+
+    out, png = tmp_path / "plan.json", tmp_path / "site.png"
+    result = CliRunner().invoke(app, ["plan", str(data_dir / "walls" / "garden-wall.json"), "-o", str(out),
+                                      "--plot-site", str(png), "--database-url",
+                                      f"sqlite:///{tmp_path / 'empty.db'}", "-q"])
+    assert result.exit_code == 0, result.output
+    assert "site: 2 stations (lower bound 2)" in result.output
+    doc = json.loads(out.read_text())
+    assert {"pallets", "stations", "routes", "program", "parameter_sets"} <= set(doc)
+    assert png.stat().st_size > 10_000 and png.read_bytes()[:4] == b"\x89PNG"
