@@ -373,11 +373,13 @@ def layout_plan(plan, catalog, progress=None, cancel=None, options: LayoutOption
     _check_size(plan, bricks, options.max_bricks)
     junc = find_junctions(geoms)
     shifts, outer = _english_corners(plan, junc)
-    ctxs = [_make_ctx(plan, bricks, junc, r, options, shifts, outer) for r in range(len(junc.runs))]
+    # head-joint range of each mortar [m]: the joint adjustment stays inside it
+    joints = {m.id: (m.head_joint_min, m.head_joint_max) for m in catalog.mortars.values()}
+    ctxs = [_make_ctx(plan, bricks, junc, r, options, shifts, outer, joints) for r in range(len(junc.runs))]
     for _ in range(3):  # stems' anchors depend on the runs they meet: settle in a few passes
         if not _choose_tee_parity(junc, ctxs):
             break
-        ctxs = [_make_ctx(plan, bricks, junc, r, options, shifts, outer) for r in range(len(junc.runs))]
+        ctxs = [_make_ctx(plan, bricks, junc, r, options, shifts, outer, joints) for r in range(len(junc.runs))]
     lintels: list[LintelPlacement] = []
     for r, ctx in enumerate(ctxs):
         check_cancel(cancel, "layout")
@@ -454,7 +456,8 @@ def _english_corners(plan, junc: Junctions) -> tuple[dict[int, int], dict[tuple[
 
 
 def _make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions,
-              shifts: dict | None = None, outer: dict | None = None) -> _RunCtx:
+              shifts: dict | None = None, outer: dict | None = None,
+              joints: dict[str, tuple[float, float]] | None = None) -> _RunCtx:
     run = junc.runs[r]
     first = plan.walls[run.walls[0].index]
     b = bricks[run.walls[0].index]
@@ -488,7 +491,7 @@ def _make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions,
         s_other = float((point - srun.origin) @ srun.u)
         rw = next((m for m in srun.walls if m.s0 - 1e-3 <= s_other <= m.s1 + 1e-3), srun.walls[0])
         ctx.tee_courses.append(_n_courses(plan.walls[rw.index], bricks[rw.index]))
-    _adjust_joint(ctx, first.head_joint_tolerance)
+    _adjust_joint(ctx, first.head_joint_tolerance, *(joints or {}).get(first.mortar, (0.0, math.inf)))
     ctx.g0 = round(_anchor(ctx), 9)
     ends = run.ends
     if ends[0].kind != "free" and ends[1].kind != "free":
@@ -561,8 +564,10 @@ def _course_extent(ctx: _RunCtx, k: int, leaf: int | None = None):
     return out
 
 
-def _adjust_joint(ctx: _RunCtx, tol: float) -> None:
-    """Head-joint adjustment within tolerance so that course 1 is a whole number of units."""
+def _adjust_joint(ctx: _RunCtx, tol: float, lo: float = 0.0, hi: float = math.inf) -> None:
+    """Head-joint adjustment within tolerance ``tol`` [m] so that course 1 is a whole number of
+    units, and only to a joint inside the mortar's range [lo, hi] [m] (a short wall with a large
+    tolerance could otherwise get a 120 mm perpend)."""
     pat = bondmod.course_pattern(ctx.bond, 1, ctx.l, ctx.w, ctx.j)
     if not pat.single or tol <= 0:
         return
@@ -580,7 +585,7 @@ def _adjust_joint(ctx: _RunCtx, tol: float) -> None:
     if n < 2:
         return
     j2 = (length - n * unit) / (n - 1)
-    if abs(j2 - ctx.j) <= tol + 1e-9 and j2 > 0:
+    if abs(j2 - ctx.j) <= tol + 1e-9 and j2 > 0 and lo - 1e-9 <= j2 <= hi + 1e-9:
         ctx.j = j2
 
 

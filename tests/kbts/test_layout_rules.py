@@ -170,6 +170,20 @@ def test_brick_limit_is_an_option_and_the_estimate_is_close():
     assert len(layout_plan(plan, catalog(), options=LayoutOptions(max_bricks=300)).bricks) == 246
 
 
+@pytest.mark.parametrize("length", [550, 770, 1000])
+def test_joint_adjustment_stays_in_the_mortars_range(length):
+    """A huge head_joint_tolerance once let a 550 mm wall take two bricks and a 120 mm perpend."""
+    d = _plan([wall(length, 600)])
+    d["defaults"]["head_joint_tolerance"] = 1e6
+    t = lay(d)[1].bricks
+    m = catalog().mortars["m4"]
+    for k in np.unique(t.course):
+        sel = t.course == k
+        order = np.argsort(t.s0[sel])
+        gaps = t.s0[sel][order][1:] - t.s1[sel][order][:-1]
+        assert np.all(gaps >= m.head_joint_min - TOL_POSITION) and np.all(gaps <= m.head_joint_max + TOL_POSITION)
+
+
 def test_progress_cancel_and_plan_site():
     plan = parse_plan(_plan([wall(2240)]))
     seen = []
