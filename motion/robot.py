@@ -331,9 +331,11 @@ def _axis(d: dict, path: str, *, name: str | None = None, kind: str = "revolute"
 
 
 def _drives(doc: dict) -> dict[str, DriveSpec]:
+    """The drive presets: ``keb`` and ``ls600`` are required (the paper's two converters), any
+    others are optional; each validated field by field."""
     sec = _section(doc, "drives", "")
     out = {}
-    for key in ("keb", "ls600"):
+    for key in ("keb", "ls600", *(k for k in sec if k not in ("keb", "ls600"))):
         p = f"drives.{key}"
         d = _section(sec, key, "drives")
         out[key] = DriveSpec(
@@ -342,16 +344,6 @@ def _drives(doc: dict) -> dict[str, DriveSpec]:
             _num(d, "speed_loop_bandwidth", p, positive=True), _num(d, "delay", p, nonneg=True),
             _num(d, "speed_ripple", p, nonneg=True), _num(d, "ripple_frequency", p, nonneg=True),
         )
-    for key in sec:
-        if key not in out:
-            p = f"drives.{key}"
-            d = _section(sec, key, "drives")
-            out[key] = DriveSpec(
-                key, _str(d, "name", p, default=key),
-                _num(d, "torque_limit", p, positive=True), _num(d, "current_limit", p, positive=True),
-                _num(d, "speed_loop_bandwidth", p, positive=True), _num(d, "delay", p, nonneg=True),
-                _num(d, "speed_ripple", p, nonneg=True), _num(d, "ripple_frequency", p, nonneg=True),
-            )
     return out
 
 
