@@ -160,6 +160,13 @@ def _did_you_mean(name: str, choices) -> str:
     return did_you_mean(name, choices)
 
 
+def _entry(table: Mapping[str, Any], key: str, what: str, code: str) -> Any:
+    try:
+        return table[key]
+    except KeyError:
+        raise CatalogError(f"unknown {what} type {key!r}{_did_you_mean(key, table)}", code=code) from None
+
+
 @dataclass(frozen=True)
 class Catalog:
     """All catalogue entries, keyed by id."""
@@ -172,32 +179,20 @@ class Catalog:
 
     # -- lookups ------------------------------------------------------------------------------
     def brick(self, brick_id: str) -> BrickType:
-        try:
-            return self.bricks[brick_id]
-        except KeyError:
-            raise CatalogError(f"unknown brick type {brick_id!r}{_did_you_mean(brick_id, self.bricks)}",
-                               code="unknown_brick") from None
+        """The brick type ``brick_id``; :class:`CatalogError` ``unknown_brick`` with a "did you mean"."""
+        return _entry(self.bricks, brick_id, "brick", "unknown_brick")
 
     def mortar(self, mortar_id: str) -> MortarType:
-        try:
-            return self.mortars[mortar_id]
-        except KeyError:
-            raise CatalogError(f"unknown mortar type {mortar_id!r}{_did_you_mean(mortar_id, self.mortars)}",
-                               code="unknown_mortar") from None
+        """The mortar type ``mortar_id``; :class:`CatalogError` ``unknown_mortar`` with a "did you mean"."""
+        return _entry(self.mortars, mortar_id, "mortar", "unknown_mortar")
 
     def pallet(self, pallet_id: str) -> PalletType:
-        try:
-            return self.pallets[pallet_id]
-        except KeyError:
-            raise CatalogError(f"unknown pallet type {pallet_id!r}{_did_you_mean(pallet_id, self.pallets)}",
-                               code="unknown_pallet_type") from None
+        """The pallet type ``pallet_id``; :class:`CatalogError` ``unknown_pallet_type`` with a "did you mean"."""
+        return _entry(self.pallets, pallet_id, "pallet", "unknown_pallet_type")
 
     def lintel(self, lintel_id: str) -> LintelType:
-        try:
-            return self.lintels[lintel_id]
-        except KeyError:
-            raise CatalogError(f"unknown lintel type {lintel_id!r}{_did_you_mean(lintel_id, self.lintels)}",
-                               code="unknown_lintel") from None
+        """The lintel type ``lintel_id``; :class:`CatalogError` ``unknown_lintel`` with a "did you mean"."""
+        return _entry(self.lintels, lintel_id, "lintel", "unknown_lintel")
 
     def pallet_for(self, brick_id: str) -> PalletType:
         """The pallet type for a brick: one made for it, else a generic one whose slots fit it."""

@@ -32,6 +32,7 @@ class EncoderSpec:
 
     @property
     def resolution(self) -> float:
+        """One encoder count at the joint [m] (ball screw) or [rad] (gearbox)."""
         if self.lead is not None:
             return self.lead / self.counts_per_rev
         return 2.0 * math.pi / (self.counts_per_rev * (self.gear_ratio or 1.0))
@@ -54,6 +55,7 @@ class AxisSpec:
 
     @property
     def resolution(self) -> float:
+        """One encoder count at the joint [rad | m]."""
         return self.encoder.resolution
 
 
@@ -70,6 +72,9 @@ class LinkSpec:
 
 @dataclass(frozen=True)
 class WheelSpec:
+    """A platform wheel: contact point [m] in the platform frame; driven or loose; the loose
+    encoder wheel measures odometry."""
+
     name: str
     position: tuple[float, float]  # [m] contact point in the platform frame
     driven: bool
@@ -113,6 +118,8 @@ class PlatformSpec:
 
 @dataclass(frozen=True)
 class InclinometerSpec:
+    """An inclinometer measuring tilt [rad] about platform ``axis``, mounted at ``position`` [m]."""
+
     name: str
     axis: str  # "x" | "y"
     position: tuple[float, float, float]  # [m] platform frame
@@ -138,6 +145,9 @@ class LevelingSpec:
 
 @dataclass(frozen=True)
 class GripperSpec:
+    """The brick gripper: jaw opening range [m], clamp force [N], mass [kg], finger length [m],
+    jaw speed [m/s], close and open times [s]."""
+
     opening_min: float  # [m]
     opening_max: float  # [m]
     force: float  # [N]
@@ -164,6 +174,9 @@ class DriveSpec:
 
 @dataclass(frozen=True)
 class LaserSpec:
+    """The laser scanner: 1-sigma range [m] and bearing [rad] noise, max range [m], mount point
+    [m] in the platform frame, scan rate [Hz]."""
+
     range_noise_std: float  # [m]
     bearing_noise_std: float  # [rad]
     max_range: float  # [m]
@@ -172,11 +185,16 @@ class LaserSpec:
 
     @property
     def mount_height(self) -> float:
+        """Height of the scanner above the platform frame's origin [m]."""
         return self.mount[2]
 
 
 @dataclass(frozen=True)
 class SensorsSpec:
+    """Sensor parameters: the laser, encoder and odometry resolutions, odometry wheel radius
+    [m], inclinometer noise [rad], range [rad] and bandwidth [Hz], limit-switch repeatability
+    [m | rad]."""
+
     laser: LaserSpec
     encoder_counts_per_rev: int
     odometry_counts_per_rev: int
@@ -204,15 +222,21 @@ class ControlGroup:
 
 @dataclass(frozen=True)
 class ControlSpec:
+    """The servo period [s] and the gains of each axis group (arm, vehicle, leveling)."""
+
     servo_period: float  # [s]
     groups: dict[str, ControlGroup]
 
     def group(self, name: str) -> ControlGroup:
+        """The gains of group ``name`` (KeyError if none)."""
         return self.groups[name]
 
 
 @dataclass(frozen=True, eq=False)
 class Robot:
+    """The whole validated robot description (:func:`load_robot`); SI units throughout, the
+    parsed YAML in ``raw``."""
+
     name: str
     arm: Arm
     arm_axes: tuple[AxisSpec, ...]
@@ -228,6 +252,7 @@ class Robot:
     source: Path | None = None
 
     def drive(self, key: str) -> DriveSpec:
+        """The drive preset ``key`` (``keb``, ``ls600``; KeyError if none)."""
         return self.drives[key]
 
 
