@@ -302,9 +302,11 @@ class _Recorder:
         sim = plant.sim
         base = d.qpos[sim.base_qpos]
         q = plant.true_positions()
+        tool = d.site_xpos[sim.site_tool]  # the gripper's tool point in the site frame [m]
         self.frames.append([round(t, 3), round(float(base[0]), 4), round(float(base[1]), 4),
                             round(float(base[2]), 5)] + [round(float(v), 5) for v in q[:5]] +
-                           [round(float(v), 5) for v in q[8:12]] + [self.hand])
+                           [round(float(v), 5) for v in q[8:12]] + [self.hand] +
+                           [round(float(v), 4) for v in tool])
 
 
 # ----------------------------------------------------------------------------- the executor
@@ -923,7 +925,7 @@ def run_simulation(plan, catalog, robot, options: SimOptions | None = None, prog
     if options.trace:
         trace = {"schema": TRACE_SCHEMA, "rate_hz": TRACE_RATE,
                  "columns": ["t", "x", "y", "yaw", "theta1", "d2", "d3", "theta4", "theta5",
-                             "lev_fl", "lev_fr", "lev_rl", "lev_rr", "brick_in_hand"],
+                             "lev_fl", "lev_fr", "lev_rl", "lev_rr", "brick_in_hand", "tool_x", "tool_y", "tool_z"],
                  "frames": ex.rec.frames, "placed": ex.rec.placed,
                  "bricks": [{"id": str(ex.layout.bricks.id[i]), "brick": str(ex.layout.bricks.brick[i]),
                              "length": float(ex.layout.bricks.length[i]),

@@ -50,7 +50,35 @@ def test_builds_bricks_measured_against_the_plan(setup):
     t = np.array([f[0] for f in tr["frames"]])
     assert np.allclose(np.diff(t), 1 / 25, atol=2e-3)  # 25 Hz of simulated time
     assert [p["id"] for p in tr["placed"]] == ["W1-c01-001", "W1-c01-002"]
-    assert any(f[-1] == "W1-c01-001" for f in tr["frames"])  # the brick in hand is traced
+    col = {c: i for i, c in enumerate(tr["columns"])}
+    assert tr["columns"][:14] == ["t", "x", "y", "yaw", "theta1", "d2", "d3", "theta4", "theta5",
+                                  "lev_fl", "lev_fr", "lev_rl", "lev_rr", "brick_in_hand"]  # order kept
+    assert tr["columns"][14:] == ["tool_x", "tool_y", "tool_z"]
+    assert all(len(f) == len(tr["columns"]) for f in tr["frames"])
+    assert any(f[col["brick_in_hand"]] == "W1-c01-001" for f in tr["frames"])  # the brick in hand is traced
+    _check_tool_point(robot, tr, col)
+
+
+TOL_TOOL_XY = 0.005  # [m] the traced pose is planar (x, y, yaw): the levelled tilt moves the tool ~mm
+TOL_TOOL_Z = 0.10  # [m] ... and the levelling lift (the chassis height) is not in it either
+
+
+def _check_tool_point(robot, tr, col) -> None:
+    """The traced tool point is the MuJoCo tool site: arm.forward of the traced joints composed
+    with the traced platform pose gives it, up to the platform's tilt and lift."""
+    A = robot.platform.arm_base_matrix
+    F = tr["frames"]
+    moved = np.ptp([[f[col["tool_x"]], f[col["tool_y"]], f[col["tool_z"]]] for f in F], axis=0)
+    assert moved.max() > 0.2  # the arm really moves between pick and place
+    for f in F[:: max(1, len(F) // 200)]:
+        yaw = f[col["yaw"]]
+        c, s = np.cos(yaw), np.sin(yaw)
+        Tp = np.array([[c, -s, 0, f[col["x"]]], [s, c, 0, f[col["y"]]], [0, 0, 1, 0], [0, 0, 0, 1.0]])
+        q = [f[col[n]] for n in ("theta1", "d2", "d3", "theta4", "theta5")]
+        p = (Tp @ A @ robot.arm.forward(q))[:3, 3]
+        tool = np.array([f[col["tool_x"]], f[col["tool_y"]], f[col["tool_z"]]])
+        assert np.abs(tool[:2] - p[:2]).max() < TOL_TOOL_XY
+        assert abs(tool[2] - p[2]) < TOL_TOOL_Z
 
 
 def test_jammed_axis_stops_the_group_and_keeps_the_record(setup):
