@@ -123,7 +123,9 @@ def test_station_count_against_lower_bound(case, request):
     total = sum(w.length for w in plan.walls)
     assert sp.lower_bound == math.ceil(total / sp.stretch - 1e-9)
     assert sp.lower_bound <= len({(s.x, s.y, s.yaw) for s in sp.stations})
-    assert len(sp.stations) <= 3 * sp.lower_bound  # measured: garden 2 / 2, corner see benchmark
+    assert len(sp.stations) <= 3 * sp.lower_bound
+    if case == "garden":  # one straight wall: the bound is met
+        assert len(sp.stations) == sp.lower_bound == 2
 
 
 @pytest.mark.parametrize("case", ["garden", "corner"])
