@@ -20,6 +20,20 @@ KIND_COLOURS = {
 _GLYPHS: dict = {}
 
 
+def check_plot_path(path: Path | str) -> None:
+    """Raise :class:`kbts.errors.KbtsError` (code ``unsupported_plot_format``) when matplotlib
+    cannot write a drawing with ``path``'s suffix; call it before the work the drawing shows."""
+    from matplotlib.backend_bases import FigureCanvasBase
+
+    from kbts.errors import KbtsError
+
+    suffix = Path(path).suffix.lower().lstrip(".")
+    formats = FigureCanvasBase.get_supported_filetypes()
+    if suffix and suffix not in formats:
+        raise KbtsError(f"cannot draw to {str(path)!r}: unsupported format {suffix!r} (use png, svg or pdf)",
+                        code="unsupported_plot_format")
+
+
 def _label_paths(xc, yc, numbers, height, max_width):
     """Numbers as filled glyph outlines centred at (xc, yc), ``height`` high in data units
     (shrunk to fit ``max_width``). Drawing thousands of labels as one path collection is two
@@ -51,6 +65,7 @@ def plot_elevations(layout, path: Path | str | None = None, walls: list[str] | N
     import matplotlib
 
     if path is not None:
+        check_plot_path(path)
         matplotlib.use("Agg", force=False)
     import matplotlib.pyplot as plt
     from matplotlib.collections import PatchCollection, PathCollection

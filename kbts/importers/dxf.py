@@ -998,8 +998,9 @@ class _FaceForm:
                     if abs(wv - width) > 1e-3:
                         self.warnings.append(f"INSERT {ins.handle}: WIDTH {wv:.4f} m differs from the "
                                              f"gap of {width:.4f} m in the faces; the gap is used")
-                except ValueError:
-                    pass
+                except ValueError:  # a WIDTH that is not a number: say so, the gap decides anyway
+                    self.warnings.append(f"INSERT {ins.handle}: WIDTH {ins.attribs['WIDTH']!r} is not a number; "
+                                         "the gap in the faces is used")
             hs = _opening_heights(ins, kind, opts, s_, self.warnings)
             if hs is None:
                 continue

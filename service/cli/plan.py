@@ -106,6 +106,11 @@ def register(app: typer.Typer) -> None:
         console = Console(width=140)
         err = Console(stderr=True)
         try:
+            from kbts.plot import check_plot_path
+
+            for drawing in (plot, plot_site):  # fail on the file name before the layout runs
+                if drawing is not None:
+                    check_plot_path(drawing)
             imported = read_plan_file(plan_file)
             for w in imported.warnings:
                 console.print(f"[yellow]warning[/]: {escape(str(plan_file))}: {escape(w)}", highlight=False)

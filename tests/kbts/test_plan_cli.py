@@ -201,3 +201,17 @@ def test_materials_and_schema_commands_fail_cleanly(tmp_path):
     assert result.exit_code == 0 and json.loads(text)["$id"] == "wallbuilder/plan@1"
     result, text = _run(["schema", "extra"])
     assert result.exit_code == 2 and "Traceback" not in text
+
+
+@pytest.mark.parametrize("option, target, words", [
+    ("--plot", "elevation.bogus", "unsupported format"),  # was a matplotlib ValueError traceback
+    ("--plot-site", "site.bogus", "unsupported format"),
+    ("-o", "no/such/dir/layout.json", "No such file or directory"),
+    ("--plot", "no/such/dir/elevation.png", "No such file or directory"),
+    ("-o", ".", "directory"),
+])
+def test_unwritable_outputs_exit_2(tmp_path, db_url, option, target, words):
+    result, text = _run(["plan", str(WALLS / "garden-wall.json"), option, str(tmp_path / target),
+                         "--database-url", db_url, "-q"])
+    assert result.exit_code == 2, text
+    assert "Traceback" not in text and words in text
