@@ -29,13 +29,17 @@ The exact optimum (:mod:`motion.visibility`) is used only to measure (tests, ben
 when OMPL finds nothing, to decide whether the route is really infeasible and which obstacle
 blocks it (removing it reconnects start and goal).
 
-OMPL logs to stderr; its level is set to errors only on import of this module. At interpreter
-exit the nanobind bindings may print "leaked ..." reference warnings (harmless, upstream).
+OMPL logs to stderr; its level is set to none on import of this module. At interpreter exit the
+nanobind bindings print "leaked ..." reference warnings (harmless, upstream); once OMPL has run,
+an exit handler sends them to /dev/null (WALLBUILDER_SHOW_LEAKS=1 keeps them).
 """
 from __future__ import annotations
 
+import atexit
 import logging
 import math
+import os
+import sys
 import time
 from dataclasses import dataclass, field
 from typing import Sequence
@@ -56,6 +60,30 @@ try:  # OMPL is a hard dependency, imported lazily-safe for a clean error messag
 except ImportError as exc:  # pragma: no cover - dependency missing
     ob = og = ou = None
     _OMPL_ERROR = exc
+
+_QUIET_EXIT = False
+
+
+def _silence_nanobind_leak_report() -> None:
+    """At interpreter exit the OMPL (nanobind) bindings print "leaked ..." reference warnings
+    (harmless, upstream; see NOTES.md). Once OMPL has been used, an exit handler flushes
+    stderr and points it at /dev/null, so users do not see them. Set WALLBUILDER_SHOW_LEAKS=1
+    to keep them."""
+    global _QUIET_EXIT
+    if _QUIET_EXIT or os.environ.get("WALLBUILDER_SHOW_LEAKS"):
+        return
+    _QUIET_EXIT = True
+
+    def _quiet() -> None:
+        try:
+            sys.stderr.flush()
+            devnull = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(devnull, 2)
+        except OSError:  # pragma: no cover
+            pass
+
+    atexit.register(_quiet)
+
 
 TIGHTEN_TOL = 1e-3  # [m] bisection resolution of a vertex move in tighten()
 MIN_SEGMENT = 1e-6  # [m] shorter drives are dropped
@@ -214,6 +242,7 @@ def _ompl_plan(site: SiteMap, s: np.ndarray, g: np.ndarray, yaw: float, time_lim
     collapseCloseVertices, cheaper)."""
     if ob is None:  # pragma: no cover
         raise MotionError(f"OMPL is not installed: {_OMPL_ERROR}", code="dependency_missing")
+    _silence_nanobind_leak_report()
     if seed is not None:
         ou.RNG.setSeed(int(seed) + 1)  # OMPL rejects seed 0
     space = ob.RealVectorStateSpace(2)
