@@ -124,13 +124,26 @@ class MujocoPlant:
         self._trac = sim.traction
         self._qadr = sim.qpos_adr
         self._vadr = sim.dof_adr
-        self._qbuf = np.empty(self.N)
-        self._vbuf = np.empty(self.N)
-        self._qe = np.empty(self.N)  # axis positions + encoder offsets, computed once per step
+        N = self.N
+        self._qbuf = np.empty(N)
+        self._vbuf = np.empty(N)
         self._P = sim.P
-        self._off = np.empty(self.N)
+        # one (2N, nq) map gives every axis position twice, +q and -q (interleaved): the encoders
+        # read the + column, and both limit switches of every axis are one comparison of the
+        # (N, 2) result against [lo, -hi] (q <= lo, -q <= -hi); negation is exact in floating point
+        P2 = np.empty((N, 2, self._P.shape[1]))
+        P2[:, 0], P2[:, 1] = self._P, -self._P
+        self._P2 = P2.reshape(2 * N, -1)
+        if not hasattr(self, "_z"):  # made once: the step closure holds these buffers
+            self._z = np.empty((N, 2))
+            self._zf = self._z.reshape(-1)
+            self._qe = self._z[:, 0]  # axis positions + encoder offsets, computed once per step
+            self._off = np.empty(N)
+            self._off2 = np.empty((N, 2))
+            self._thr = np.stack([self.switches.lo, -self.switches.hi], axis=1)
+        self._qpos = self.d.qpos
         self._update_offsets()
-        self._ctx[:] = [self.m, self.d, self._ctrl, self._P, self._qe, self._off]
+        self._ctx[:] = [self.m, self.d, self._ctrl, self._P2, self._zf, self._off2.reshape(-1), self._qpos]
         self._w1, self._w2 = int(self._vadr[5]), int(self._vadr[6])
         self._steer_q = int(self._qadr[7])
         self._base_q = sim.base_qpos
@@ -152,8 +165,21 @@ class MujocoPlant:
 
     def _update_offsets(self) -> None:
         np.add(self.sim.offset, self.encoders.offset, out=self._off)
-        np.dot(self._P, self.d.qpos, out=self._qe)
-        self._qe += self._off
+        self._off2[:, 0] = self._off
+        self._off2[:, 1] = -self._off
+        zf = self._zf
+        np.dot(self._P2, self.d.qpos, out=zf)
+        zf += self._off2.reshape(-1)
+        self._sense()
+
+    def _sense(self) -> None:
+        """Encoders and limit switches from the positions of this tick (the step does the same
+        inline)."""
+        enc = self.encoders
+        np.multiply(self._qe, enc.inv, enc.out)
+        np.rint(enc.out, enc.out)
+        np.multiply(enc.out, enc.res, enc.out)
+        np.less_equal(self._z, self._thr, self.switches.out)
 
     def true_positions(self) -> np.ndarray:
         """(N,) true axis positions [rad | m] (no quantisation, no encoder offset; an internal
@@ -168,13 +194,16 @@ class MujocoPlant:
         self._update_offsets()
 
     def read_all_encoders(self) -> np.ndarray:
-        return self.encoders.read_shifted(self._qe)
+        """(N,) encoder positions [rad | m] of this tick (quantised in :meth:`step`; an internal
+        buffer)."""
+        return self.encoders.out
 
     def read_encoders(self, group: str) -> np.ndarray:
         return self.read_all_encoders()[self._slices[group]].copy()
 
     def read_all_limit_switches(self) -> np.ndarray:
-        return self.switches.read(self._qe)
+        """(N, 2) bool lower/upper switches of this tick (computed in :meth:`step`)."""
+        return self.switches.out
 
     def read_limit_switches(self, group: str) -> np.ndarray:
         return self.read_all_limit_switches()[self._slices[group]].copy()
@@ -209,24 +238,32 @@ class MujocoPlant:
         ctx = self._ctx
         rip = self.ripple
         plant = self
-        mj_step, multiply, dot, add = mujoco.mj_step, np.multiply, np.dot, np.add
+        mj_step, multiply, dot, add, rint, less_equal = (mujoco.mj_step, np.multiply, np.dot, np.add, np.rint,
+                                                         np.less_equal)
+        # the sensor buffers live as long as the plant (a recompile rebinds only the model views)
+        enc, inv, res = self.encoders.out, self.encoders.inv, self.encoders.res
+        qe, z, thr, sw = self._qe, self._z, self._thr, self.switches.out
 
         def step(n: int = 1) -> None:
             """Advance ``n`` servo periods with the commands held (the controller calls n = 1)."""
-            m, d, ctrl, P, qe, off = ctx
+            m, d, ctrl, P2, zf, off2, qpos = ctx
             for _ in range(n):
                 k = plant._k
                 i = k - rip.start
                 if i >= rip.block or i < 0:
                     rip.block_at(k)
                     i = k - rip.start
-                multiply(plant.u, rip.row_views[i], out=ctrl)
+                multiply(plant.u, rip.row_views[i], ctrl)
                 if plant.driving:
                     plant._traction()
                 mj_step(m, d)
                 plant._k = k + 1
-            dot(P, d.qpos, out=qe)
-            add(qe, off, out=qe)
+            dot(P2, qpos, zf)          # (N, 2): q + offset, -(q + offset)
+            add(zf, off2, zf)
+            multiply(qe, inv, enc)     # encoders: quantised to their counts
+            rint(enc, enc)
+            multiply(enc, res, enc)
+            less_equal(z, thr, sw)     # both switches of every axis in one comparison
 
         return step
 
