@@ -26,7 +26,6 @@ from kbts.catalog import (
     MortarType,
     PalletType,
     TechnologyRule,
-    read_seed_records,
 )
 from kbts.errors import CatalogError
 

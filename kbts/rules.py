@@ -31,7 +31,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, fields
-from typing import Any, Mapping
+from typing import Any
 
 from kbts.catalog import Catalog, TechnologyRule
 from kbts.errors import RuleError
