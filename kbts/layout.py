@@ -400,6 +400,10 @@ def layout_plan(plan, catalog, progress=None, cancel=None, options: LayoutOption
     weak = np.flatnonzero((bricks_t.course > 1) & (bricks_t.support_fraction < 0.5 - 1e-9))
     if len(weak):
         warnings.append(f"{len(weak)} bricks rest on less than half of their bed (first: {bricks_t.id[weak[0]]})")
+    laid = set(np.unique(bricks_t.wall).tolist()) if len(bricks_t) else set()
+    for w in plan.walls:
+        if w.id not in laid:
+            warnings.append(f"wall {w.id!r} has no bricks (its openings, or the walls it joins, take all of it)")
     walls = _wall_infos(plan, bricks, junc)
     built = {w.id: round(w.built_height, 6) for w in walls}
     quantities = _quantities(plan, catalog, bricks_t, lint, ctxs)

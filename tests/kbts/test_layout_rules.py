@@ -184,6 +184,12 @@ def test_joint_adjustment_stays_in_the_mortars_range(length):
         assert np.all(gaps >= m.head_joint_min - TOL_POSITION) and np.all(gaps <= m.head_joint_max + TOL_POSITION)
 
 
+def test_wall_covered_by_its_opening_is_reported():
+    w = wall(2240, 600, openings=[{"id": "D", "kind": "door", "offset": 0, "width": 2240, "sill": 0, "head": 600}])
+    plan, layout = lay(_plan([w]))
+    assert len(layout.bricks) == 0 and any("'W' has no bricks" in m for m in layout.warnings)
+
+
 def test_progress_cancel_and_plan_site():
     plan = parse_plan(_plan([wall(2240)]))
     seen = []
