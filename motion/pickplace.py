@@ -78,19 +78,33 @@ class CycleParams:
     dt: float = DEFAULT_DT  # [s] servo period
 
     def validate(self) -> None:
+        """Raise :class:`ProfileError` naming the first parameter out of range (heights [m],
+        speeds [m/s], times [s] must be finite; inf passed the sign checks and hung ruckig)."""
         for name in ("approach_height", "retract_height", "placement_speed", "mortar_pass_length",
                      "mortar_speed", "support_dt", "dt"):
-            if not getattr(self, name) > 0:
-                raise ProfileError(f"{name} must be > 0, got {getattr(self, name)}", path=name)
+            v = getattr(self, name)
+            if not (_finite(v) and v > 0):
+                raise ProfileError(f"{name} must be > 0 and finite, got {v}", path=name)
         for name in ("settle_height", "grip_time", "release_time"):
-            if not getattr(self, name) >= 0:
-                raise ProfileError(f"{name} must be >= 0", path=name)
+            v = getattr(self, name)
+            if not (_finite(v) and v >= 0):
+                raise ProfileError(f"{name} must be >= 0 and finite, got {v}", path=name)
+        if not (len(self.mortar_station) == 4 and all(_finite(v) for v in self.mortar_station)):
+            raise ProfileError("mortar_station must be 4 finite numbers (x, y, z [m], yaw [rad])",
+                               path="mortar_station")
         if not self.settle_height < self.approach_height:
             raise ProfileError("settle_height must be below approach_height", path="settle_height")
         if not 0 < self.transfer_speed <= 1:
             raise ProfileError("transfer_speed must be in (0, 1]", path="transfer_speed")
         if self.transfer_profile not in ("scurve", "trapezoid"):
             raise ProfileError("transfer_profile must be scurve or trapezoid", path="transfer_profile")
+
+
+def _finite(v) -> bool:
+    try:
+        return math.isfinite(v)
+    except TypeError:  # not a number
+        return False
 
 
 @dataclass(frozen=True)

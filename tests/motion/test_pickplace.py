@@ -128,3 +128,18 @@ def test_unreachable_and_invalid() -> None:
     assert ct.reason[1] in {"outside_reach", "joint_limit"} and np.isnan(ct.duration[1])
     with pytest.raises(ProfileError):
         brick_cycle(ARM, PICK, PLACE, CycleParams(settle_height=0.5))
+
+
+@pytest.mark.parametrize("field, value", [
+    ("approach_height", float("inf")), ("mortar_speed", float("nan")), ("grip_time", float("inf")),
+    ("support_dt", "fast"), ("mortar_station", (0.0, 0.0, float("nan"), 0.0)), ("mortar_station", (0.0,)),
+])
+def test_non_finite_cycle_parameters_are_named(field, value) -> None:
+    import dataclasses
+
+    from motion.pickplace import CycleParams
+    from motion.profiles import ProfileError
+
+    with pytest.raises(ProfileError) as info:
+        dataclasses.replace(CycleParams(), **{field: value}).validate()
+    assert info.value.path == field
