@@ -259,21 +259,21 @@ class MotionController:
         def tick() -> None:
             """One servo period (see :meth:`MotionController._build_tick`)."""
             pos_prev[...] = pos
-            subtract(read_enc(), offset, out=pos)
+            subtract(read_enc(), offset, pos)
             sw = read_sw()                       # sampled with the encoders; homing reads it too
             ctrl._sw_now = sw
             for adv in ctrl._active:
                 adv()
             e_prev[...] = e
-            subtract(qref, pos, out=e)
-            add(ii, e, out=ii)
-            _clip(ii, i_lo, i_hi, out=ii)
-            multiply(X, G, out=T)
+            subtract(qref, pos, e)
+            add(ii, e, ii)
+            _clip(ii, i_lo, i_hi, ii)
+            multiply(X, G, T)
             ones_dot(T, out=u)                   # column sums (BLAS: cheaper than add.reduce)
-            _clip(u, u_lo, u_hi, out=u)
-            absolute(e, out=ae)
+            _clip(u, u_lo, u_hi, u)
+            absolute(e, ae)
             maximum(max_ae, ae, out=max_ae)
-            less_equal(ae, fe_eff, out=within)
+            less_equal(ae, fe_eff, within)
             if within.tobytes() != all_within:
                 ctrl._on_following_error()
             if sw.tobytes() != no_sw or mon.any_latched:

@@ -43,6 +43,9 @@ HOMING = "homing"
 BUSY_STATES = frozenset((MOVING, STOPPING, HOMING))
 
 
+# bound once: module globals are cheaper than np.<name> look-ups in the per-tick code
+subtract, multiply, add, negative = np.subtract, np.multiply, np.add, np.negative
+
 class BufferedRef:
     """A precomputed reference (K, 3, n) and the cursor k (next row to apply)."""
 
@@ -178,19 +181,19 @@ class AxisGroup:
         """Speed toward its target at +-acc, position by the trapezoidal rule (in place)."""
         dt = self.ctrl.period
         dv, tmp = r.dv, r.tmp
-        np.subtract(r.v_target, r.v, out=dv)
-        np.multiply(r.acc, dt, out=r.lim)
-        np.negative(r.lim, out=r.nlim)
-        _clip(dv, r.nlim, r.lim, out=dv)
-        np.multiply(dv, 0.5, out=tmp)           # q += (v_old + v_new) / 2 * dt
-        np.add(tmp, r.v, out=tmp)
-        np.multiply(tmp, dt, out=tmp)
-        np.add(r.q, tmp, out=r.q)
-        np.add(r.v, dv, out=r.v)
+        subtract(r.v_target, r.v, dv)
+        multiply(r.acc, dt, r.lim)
+        negative(r.lim, r.nlim)
+        _clip(dv, r.nlim, r.lim, dv)
+        multiply(dv, 0.5, tmp)           # q += (v_old + v_new) / 2 * dt
+        add(tmp, r.v, tmp)
+        multiply(tmp, dt, tmp)
+        add(r.q, tmp, r.q)
+        add(r.v, dv, r.v)
         rv = self.ref_view
         rv[0] = r.q
         rv[1] = r.v
-        np.multiply(dv, 1.0 / dt, out=rv[2])
+        multiply(dv, 1.0 / dt, rv[2])
 
     def _jog_step(self) -> None:
         r = self.ref
