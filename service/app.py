@@ -19,7 +19,7 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 from motion.errors import WallbuilderError
 from service import __version__
 from service.api.routes import health, jobs, materials, plans
-from service.errors import RateLimited, http_status
+from service.errors import RateLimited, Unauthorized, http_status
 from service.security import KeyCache, TokenBucket
 from service.settings import Settings, get_settings
 
@@ -54,6 +54,8 @@ def install_error_handlers(app: FastAPI) -> None:
         headers = {}
         if isinstance(exc, RateLimited):
             headers["Retry-After"] = str(max(1, round(exc.retry_after)))
+        elif isinstance(exc, Unauthorized):
+            headers["WWW-Authenticate"] = "Bearer"
         return JSONResponse(error_body(exc.code, exc.message, exc.path), status_code=http_status(exc), headers=headers)
 
     @app.exception_handler(RequestValidationError)

@@ -32,7 +32,9 @@ def test_health_needs_no_key(api):
 
 
 def test_plans_need_a_valid_key(api):
-    assert error_of(api.get("/v1/plans"))["code"] == "missing_api_key"
+    r = api.get("/v1/plans")
+    assert r.status_code == 401 and error_of(r)["code"] == "missing_api_key"
+    assert r.headers["www-authenticate"] == "Bearer"
     r = api.get("/v1/plans", headers=auth("wb_not-a-key"))
     assert r.status_code == 401 and error_of(r)["code"] == "invalid_api_key"
 
@@ -225,6 +227,11 @@ def test_rate_limit_429(db_url, settings_env):
     with TestClient(create_app(settings, start_engine=False)) as c:
         codes = [c.get("/v1/plans", headers=auth(key)).status_code for _ in range(8)]
     assert codes[:5] == [200] * 5 and 429 in codes[5:]
+    with TestClient(create_app(settings, start_engine=False)) as c:
+        for _ in range(6):
+            r = c.get("/v1/plans", headers=auth(key))
+        assert r.status_code == 429 and int(r.headers["retry-after"]) >= 1
+        assert r.json()["error"]["code"] == "rate_limited"
 
 
 def test_a_bug_is_a_clean_500(api, monkeypatch):
