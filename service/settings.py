@@ -4,7 +4,7 @@ from __future__ import annotations
 from functools import lru_cache
 from pathlib import Path
 
-from pydantic import Field
+from pydantic import Field, model_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -15,9 +15,9 @@ class Settings(BaseSettings):
 
     model_config = SettingsConfigDict(env_file=".env", extra="ignore", populate_by_name=True)
 
-    database_url: str = Field(default=f"sqlite:///{ROOT / 'var' / 'wallbuilder.db'}", validation_alias="DATABASE_URL")
-    data_dir: Path = Field(default=ROOT / "data", validation_alias="WALLBUILDER_DATA_DIR")
-    var_dir: Path = Field(default=ROOT / "var", validation_alias="WALLBUILDER_VAR_DIR")
+    # empty: the embedded SQLite file ``<var_dir>/wallbuilder.db``
+    database_url: str = Field(default="", validation_alias="DATABASE_URL")
+    var_dir: Path = Field(default=ROOT / "var", validation_alias="WALLBUILDER_VAR_DIR")  # local state: DB, dev key
     robot_path: Path = Field(default=ROOT / "data" / "robots" / "construction-robot.yaml", validation_alias="WALLBUILDER_ROBOT")
     engine: str = Field(default="local", validation_alias="WALLBUILDER_ENGINE")
     broker_url: str = Field(default="amqp://guest:guest@127.0.0.1:5672//", validation_alias="WALLBUILDER_BROKER_URL")
@@ -39,6 +39,12 @@ class Settings(BaseSettings):
     # Fault injection for tests and benchmarks only: sleep this long [s] at each job stage
     # (cancellation is still checked while sleeping). 0 in normal use.
     job_stage_delay_s: float = Field(default=0.0, validation_alias="WALLBUILDER_JOB_STAGE_DELAY")
+
+    @model_validator(mode="after")
+    def _default_database(self) -> "Settings":
+        if not self.database_url:
+            self.database_url = f"sqlite:///{self.var_dir / 'wallbuilder.db'}"
+        return self
 
 
 @lru_cache(maxsize=1)

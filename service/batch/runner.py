@@ -17,6 +17,7 @@ import logging
 import math
 import os
 import time
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
@@ -203,24 +204,43 @@ def batch_database(engine: str, out_dir: Path) -> str:
     return get_settings().database_url
 
 
+@contextmanager
+def _robot_env(robot: Path):
+    """Job processes started inside read this robot description (``WALLBUILDER_ROBOT``)."""
+    from service.settings import get_settings
+
+    old = os.environ.get("WALLBUILDER_ROBOT")
+    os.environ["WALLBUILDER_ROBOT"] = str(robot)
+    get_settings.cache_clear()
+    try:
+        yield
+    finally:
+        if old is None:
+            os.environ.pop("WALLBUILDER_ROBOT", None)
+        else:
+            os.environ["WALLBUILDER_ROBOT"] = old
+        get_settings.cache_clear()
+
+
 def run_batch(points: list[SitePoint], out_dir: Path, *, engine: str = "local", workers: int = 0,
               on_event: Callable[[ProgressEvent], None] | None = None,
               on_done: Callable[[PointOutcome], None] | None = None) -> BatchRun:
     """Run ``points`` on ``engine``; calls ``on_event`` with progress and ``on_done`` per point.
 
-    Ctrl-C (KeyboardInterrupt) cancels the jobs still running and returns with
+    Points run with the robot description their site file names: on ``local`` the points of
+    each robot file run together on a pool started for it; ``celery`` workers have their own
+    robot description (their ``WALLBUILDER_ROBOT``), so a site naming another one fails with
+    the reason. Ctrl-C (KeyboardInterrupt) cancels the jobs still running and returns with
     ``interrupted``: what finished stays written.
     """
     from kbts.catalog import load_catalog, seed_database
-    from service import crud
-    from service.db import session_scope
     from service.migrate import upgrade
-    from service.models import Job
+    from service.settings import get_settings
 
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     url = batch_database(engine, out_dir)
-    runner = _make_engine(engine, url, workers)  # a broker that does not answer fails here, first
+    celery = _make_engine(engine, url, workers) if engine == "celery" else None  # a dead broker fails first
     try:
         upgrade(url)
         if engine == "local":
@@ -237,12 +257,42 @@ def run_batch(points: list[SitePoint], out_dir: Path, *, engine: str = "local", 
         if on_done is not None:
             on_done(outcome)
 
+    default_robot = Path(get_settings().robot_path).resolve()
+    groups: dict[Path, list[SitePoint]] = {}
+    for point in points:
+        robot = Path(point.robot).resolve() if point.robot else default_robot
+        if celery is not None and robot != default_robot:
+            done(_failed(point, out_dir, {
+                "code": "robot_not_on_workers", "path": "robot",
+                "message": f"the site names robot {robot}, but Celery workers use their own "
+                           f"WALLBUILDER_ROBOT ({default_robot}); run it with --engine local"}))
+            continue
+        groups.setdefault(robot, []).append(point)
+    for robot, group in groups.items():
+        if run.interrupted:
+            break
+        if celery is not None:
+            _run_group(group, celery, engine, url, catalog, out_dir, run, done, on_event)
+        else:
+            with _robot_env(robot):
+                _run_group(group, _make_engine(engine, url, workers), engine, url, catalog, out_dir, run, done,
+                           on_event)
+    return run
+
+
+def _run_group(points: list[SitePoint], runner, engine: str, url: str, catalog, out_dir: Path, run: BatchRun,
+               done: Callable[[PointOutcome], None], on_event) -> None:
+    """Queue every point's jobs on ``runner`` and follow them to their end."""
+    from service import crud
+    from service.db import session_scope
+    from service.models import Job
+
     runner.start()
     active: list[_PointJobs] = []
+    tenant_id = None
     try:
         with session_scope(url) as s:
             tenant_id = crud.get_or_create_tenant(s, BATCH_TENANT).id
-        kind_opts = {}
         for point in points:
             try:
                 docs, entries = zip(*[_plan_entry(p, catalog) for p in point.plans])
@@ -250,7 +300,6 @@ def run_batch(points: list[SitePoint], out_dir: Path, *, engine: str = "local", 
                 done(_failed(point, out_dir, exc.to_dict()))
                 continue
             kind, options = job_request(point)
-            kind_opts[point.key] = (kind, options)
             ids = []
             with session_scope(url) as s:
                 for doc, entry in zip(docs, entries):
@@ -282,13 +331,13 @@ def run_batch(points: list[SitePoint], out_dir: Path, *, engine: str = "local", 
                         active.remove(pj)
     except KeyboardInterrupt:
         run.interrupted = True
-        with session_scope(url) as s:
-            for pj in active:
-                for jid in pj.job_ids:
-                    try:
-                        crud.cancel_job(s, tenant_id, jid)
-                    except WallbuilderError:
-                        pass
+        if tenant_id is not None:
+            with session_scope(url) as s:
+                for pj in active:
+                    for jid in pj.job_ids:
+                        try:
+                            crud.cancel_job(s, tenant_id, jid)
+                        except WallbuilderError:
+                            pass
     finally:
         runner.shutdown(timeout=5.0 if not run.interrupted else 1.0)
-    return run

@@ -41,6 +41,8 @@ def register(app: typer.Typer) -> None:
         fault: List[str] = typer.Option([], "--fault", help="Inject a fault: jam:axis=d3,brick=2,at=3 | "
                                         "lost_reflector:reflector=0[,station=S2] | estop:brick=1,at=4"),
         database_url: Optional[str] = typer.Option(None, "--database-url", help="Overrides DATABASE_URL."),
+        robot_file: Optional[Path] = typer.Option(None, "--robot", help="Robot description (default: "
+                                                  "WALLBUILDER_ROBOT, else the repo's)."),
         quiet: bool = typer.Option(False, "-q", "--quiet", help="No progress bar."),
     ) -> None:
         """Simulate building a wall plan with the robot; report accuracy and speed."""
@@ -70,7 +72,9 @@ def register(app: typer.Typer) -> None:
             plan = parse_plan(imported.plan)
             catalog, source = _catalog(database_url, console)
             check_plan(plan, catalog)
-            robot = load_robot()
+            from service.settings import get_settings
+
+            robot = load_robot(robot_file or get_settings().robot_path)
             opts = SimOptions(drive=drive, seed=seed, range_noise=range_noise, max_bricks=max_bricks,
                               bricks_per_station=bricks_per_station,
                               faults=tuple(FaultSpec.parse(f) for f in fault), trace=trace is not None,

@@ -144,3 +144,21 @@ def test_interrupted_batch_resumes_where_it_stopped(tmp_path: Path) -> None:
     res = _batch(str(quick), "--out", str(out))  # resuming skips what finished
     assert res.returncode == 0 and "skipped" in res.stdout
     assert (out / "quick" / "result.json").stat().st_mtime == finished
+
+
+def test_the_site_files_robot_is_the_one_used(tmp_path: Path) -> None:
+    """A site naming a robot description runs with it: a broken one fails that site, naming
+    the field, while a site on the default robot succeeds in the same batch."""
+    broken = tmp_path / "broken-robot.yaml"
+    broken.write_text(ROBOT.read_text().replace("l: 0.35 ", "l: -0.35 ", 1))
+    good = _site(tmp_path, "default-robot", _plan(tmp_path / "g.json", "g", 665), simulate=False)
+    odd = tmp_path / "odd.json"
+    odd.write_text(json.dumps({**json.loads(good.read_text()), "name": "odd-robot", "robot": str(broken)}))
+    out = tmp_path / "out"
+    res = _batch(str(good), str(odd), "--out", str(out))
+    assert res.returncode == 1, res.stdout + res.stderr
+    rows = {r["key"]: r for r in json.loads((out / "summary.json").read_text())["sites"]}
+    assert rows["default-robot"]["status"] == "succeeded"
+    assert rows["odd-robot"]["status"] == "failed"
+    assert rows["odd-robot"]["error"]["code"] == "robot_description_invalid"
+    assert "arm.linkage.l" in (rows["odd-robot"]["error"]["path"] or rows["odd-robot"]["error"]["message"])
