@@ -7,7 +7,7 @@ and the robot. Output: a :class:`SitePlan`.
    bond, inflated by ``WALL_MARGIN``), site obstacles, the boundary, given pallets
    (:mod:`motion.site_map`).
 2. **Candidate stations**: along every wall, on both sides, the vehicle parallel to the wall
-   (both headings), its side ``STATION_GAPS`` from the wall's margin, every ``ALONG_STEP``
+   (both headings) or at 45 deg to it (``CANDIDATE_HEADINGS``; room.json: 7 -> 6 stops), its side ``STATION_GAPS`` from the wall's margin, every ``ALONG_STEP``
    [m] from half a vehicle length before the wall's start to after its end; kept when the
    footprint is free and the vehicle can drive there from the start (exact visibility graph;
    without ``site.start`` from the candidate farthest from the walls, i.e. the open site: a
@@ -60,6 +60,7 @@ log = logging.getLogger(__name__)
 WALL_MARGIN = 0.10  # [m] the vehicle keeps this from a wall's footprint
 STATION_GAPS = (0.05, 0.25, 0.45)  # [m] vehicle side to the wall's margin
 ALONG_STEP = 0.25  # [m] candidate spacing along a wall
+CANDIDATE_HEADINGS = (0.0, math.pi, math.pi / 4, -math.pi / 4)  # [rad] vehicle yaw relative to the wall
 PALLET_GAP = 0.10  # [m] vehicle side to pallet deck; also pallet to pallet
 PALLET_SIDE_GAPS = (PALLET_GAP, 0.30, 0.50)  # [m] tried vehicle side -> pallet deck gaps
 PALLET_RINGS = (1.1, 1.3, 1.5, 1.7)  # [m] further pallet spots: centre distance from the arm axis
@@ -290,7 +291,7 @@ def _candidates(plan, footprint: Footprint) -> _Candidates:
                 off = w.thickness / 2 + WALL_MARGIN + gap + footprint.width / 2
                 cx = w.start[0] + along * ux + sgn * off * nx
                 cy = w.start[1] + along * uy + sgn * off * ny
-                for heading in (0.0, math.pi):
+                for heading in CANDIDATE_HEADINGS:
                     yaw = math.remainder(w.yaw + heading, 2 * math.pi)
                     # which side of the vehicle is the wall on: left when (wall - vehicle) . left > 0
                     left = (-math.sin(yaw), math.cos(yaw))
