@@ -41,7 +41,8 @@ CONCURRENT_JOBS = 100
 # (room.json's site plan + program takes ~3-5 s and 8.5 MB of output; plots ~1 s): they measure
 # the machinery. One full job (site + plots) is timed on its own.
 FAST_OPTIONS = {"plots": False, "site": False}
-JOBS_TIMEOUT_S = 150.0
+BURST_OPTIONS = {} if os.environ.get("WALLBUILDER_BENCH_FULL") == "1" else FAST_OPTIONS  # =1: full jobs in the burst
+JOBS_TIMEOUT_S = 150.0 if os.environ.get("WALLBUILDER_BENCH_FULL") != "1" else 900.0
 
 
 # --- the load process ----------------------------------------------------------------------
@@ -238,7 +239,7 @@ def main() -> int:
                 async with httpx.AsyncClient(base_url=svc.base, headers={"Authorization": f"Bearer {key}"},
                                              timeout=60) as ac:
                     rs = await asyncio.gather(*[ac.post("/v1/jobs", json={"plan_id": plan_id,
-                                                                          "options": FAST_OPTIONS})
+                                                                          "options": BURST_OPTIONS})
                                                 for _ in range(CONCURRENT_JOBS)])
                 return [x.json()["id"] for x in rs if x.status_code == 202]
 
@@ -252,7 +253,7 @@ def main() -> int:
             pending = [c.get(f"/v1/jobs/{j}") for j in ids if j not in done]
             lost = sum(1 for r in pending if r.status_code == 404) + (CONCURRENT_JOBS - len(ids))
             unfinished = len(pending) - sum(1 for r in pending if r.status_code == 404)
-            print(f"{CONCURRENT_JOBS} concurrent room.json plan jobs (options {FAST_OPTIONS}): accepted {len(ids)} in {accepted:.2f} s, "
+            print(f"{CONCURRENT_JOBS} concurrent room.json plan jobs (options {BURST_OPTIONS}): accepted {len(ids)} in {accepted:.2f} s, "
                   f"finished {len(done)} in {wall:.1f} s ({len(done) / wall:.1f} jobs/s), states {states}, "
                   f"unfinished at the {JOBS_TIMEOUT_S:.0f} s bound {unfinished}, lost {lost}")
             ok &= lost == 0 and unfinished == 0 and states.get("succeeded", 0) == CONCURRENT_JOBS
