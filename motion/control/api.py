@@ -399,11 +399,11 @@ class MotionController:
         return g
 
     def _limits(self, g: AxisGroup, v_max, a_max, j_max) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        def pick(x, d):
+        def pick(x, d, name):
             if x is None:
                 return d.copy()
-            return np.minimum(np.broadcast_to(np.asarray(x, dtype=float), (g.n,)), d)
-        return pick(v_max, g.v_max), pick(a_max, g.a_max), pick(j_max, g.j_max)
+            return np.minimum(_per_axis(g, x, name), d)
+        return pick(v_max, g.v_max, "v_max"), pick(a_max, g.a_max, "a_max"), pick(j_max, g.j_max, "j_max")
 
     def _set_pending(self, g: AxisGroup, buf: np.ndarray, mode: str, check_soft: bool = True) -> None:
         if check_soft:
@@ -457,7 +457,7 @@ class MotionController:
         are capped at) the axes'; ``duration`` [s] stretches the move. Returns its duration [s]."""
         g = self._loadable(group)
         v, a, j = self._limits(g, v_max, a_max, j_max)
-        tgt = np.broadcast_to(np.asarray(target, dtype=float), (g.n,))
+        tgt = _per_axis(g, target, "target")
         check_soft_limits(g.spec, tgt[None, :])
         start = self.servo.X[3, g.sl].copy()
         buf = refgen.profile_buffer(start, tgt, v, a, j, self.period, kind=profile, duration=duration, sync=sync)
@@ -526,7 +526,7 @@ class MotionController:
         by the ratio array (straight line in joint space). Returns the duration [s]."""
         g = self._loadable(group)
         v, a, j = self._limits(g, v_max, a_max, j_max)
-        tgt = np.broadcast_to(np.asarray(target, dtype=float), (g.n,))
+        tgt = _per_axis(g, target, "target")
         check_soft_limits(g.spec, tgt[None, :])
         start = self.servo.X[3, g.sl].copy()
         buf = refgen.gear_buffer(start, tgt, v, a, j, g.spec.column("resolution"), self.period, kind=profile)
@@ -542,16 +542,24 @@ class MotionController:
         the switch is at ``switch_position``, and back off by ``home_backoff``. Zero accuracy:
         ``fine_speed * period / 2`` plus the switch's repeatability."""
         g = self._loadable(group)
-        idx = np.arange(g.n) if axes is None else np.asarray(list(axes), dtype=int)
+        if axes is None:
+            idx = np.arange(g.n)
+        else:
+            try:
+                idx = np.asarray(list(axes), dtype=int)
+            except (TypeError, ValueError):
+                raise TrajectoryError(f"axes must be axis indices, got {axes!r}", path=f"{group}.axes") from None
+            if idx.size and (idx.min() < 0 or idx.max() >= g.n):
+                raise TrajectoryError(f"axis indices must be in 0..{g.n - 1}, got {idx.tolist()}", path=f"{group}.axes")
         sp = np.array([a.home_speed if a.home_speed is not None else a.v_max / 4 for a in g.spec.axes])
         if speed is not None:
-            sp = np.broadcast_to(np.asarray(speed, dtype=float), (g.n,)).copy()
+            sp = _per_axis(g, speed, "speed", positive=True)
         dr = np.array([1.0 if a.home_switch == "upper" else -1.0 for a in g.spec.axes])
         if direction is not None:
-            dr = np.sign(np.broadcast_to(np.asarray(direction, dtype=float), (g.n,))).copy()
+            dr = np.sign(_per_axis(g, direction, "direction"))
         fine = None
         if fine_speed is not False:
-            fine = sp / 10.0 if fine_speed is None else np.broadcast_to(np.asarray(fine_speed, dtype=float), (g.n,)).copy()
+            fine = sp / 10.0 if fine_speed is None else _per_axis(g, fine_speed, "fine_speed", positive=True)
         g.pending = ("home", (idx, sp, dr, fine))
 
     def home(self, group: str, axes: Sequence[int] | None = None, **kw: Any) -> None:
@@ -563,7 +571,7 @@ class MotionController:
         """Velocity mode: ramp each axis to ``velocity`` (n,) [unit/s] at a_max; it brakes to stop at
         the soft limits. Ends with :meth:`stop`."""
         g = self._loadable(group)
-        v = np.broadcast_to(np.asarray(velocity, dtype=float), (g.n,))
+        v = _per_axis(g, velocity, "velocity")
         r = VelocityRef(self.servo.X[3, g.sl].copy(), g.a_max.copy(), "jog")
         r.v_target[:] = np.clip(v, -g.v_max, g.v_max)
         g.activate(r, "jog")
@@ -591,6 +599,8 @@ class MotionController:
         ``cancel`` is polled every 1000 ticks (raises :class:`motion.errors.Cancelled`)."""
         gs = [self.group(n) for n in groups] if groups else list(self.groups.values())
         n0 = self._ticks
+        if timeout is not None and not (timeout >= 0 and math.isfinite(timeout)):
+            raise ControlConfigError(f"timeout must be finite and >= 0 [s], got {timeout}", path="timeout")
         limit = math.inf if timeout is None else int(round(timeout / self.period))
         tick = self.tick
         k = 0
@@ -626,6 +636,8 @@ class MotionController:
 
     def run(self, seconds: float) -> None:
         """Run ticks for ``seconds`` [s] of plant time whatever the states (holding included)."""
+        if not (seconds >= 0 and math.isfinite(seconds)):
+            raise ControlConfigError(f"seconds must be finite and >= 0 [s], got {seconds}", path="seconds")
         for _ in range(int(round(seconds / self.period))):
             self.tick()
 
@@ -717,7 +729,10 @@ class MotionController:
     def enable_trace(self, decimate: int = 1, capacity: int = 200_000) -> None:
         """Record every ``decimate``-th tick (t, q, qd, q_ref, qd_ref, e, u for all N axes) into
         preallocated arrays of ``capacity`` rows; costs ~1 us per recorded tick."""
-        self._trace = _Trace(self.N, decimate, capacity)
+        if int(decimate) < 1 or int(capacity) < 1:
+            raise ControlConfigError(f"decimate and capacity must be >= 1, got {decimate} and {capacity}",
+                                     path="decimate" if int(decimate) < 1 else "capacity")
+        self._trace = _Trace(self.N, int(decimate), int(capacity))
 
     def trace(self, group: str | None = None) -> dict[str, np.ndarray]:
         """The recorded samples: ``t`` (k,) [s] and ``q`` (measured), ``qd`` (measured, encoder
@@ -731,3 +746,18 @@ class MotionController:
         return {"t": tr.t[:k].copy(), "q": tr.q[:k, c].copy(), "qd": tr.qd[:k, c].copy(),
                 "q_ref": tr.q_ref[:k, c].copy(),
                 "qd_ref": tr.qd_ref[:k, c].copy(), "e": tr.e[:k, c].copy(), "u": tr.u[:k, c].copy()}
+
+
+def _per_axis(g: AxisGroup, x: Any, name: str, *, positive: bool = False) -> np.ndarray:
+    """``x`` as (n,) finite floats for group ``g`` (a scalar applies to every axis); a
+    :class:`TrajectoryError` naming ``group.name`` otherwise (a NaN jog velocity reached the
+    servo; a wrong length was a numpy broadcast error)."""
+    try:
+        v = np.broadcast_to(np.asarray(x, dtype=float), (g.n,)).copy()
+    except (TypeError, ValueError):
+        raise TrajectoryError(f"{name} must be a number or {g.n} numbers for group {g.name}, got {x!r}"[:200],
+                              path=f"{g.name}.{name}") from None
+    if not np.all(np.isfinite(v)) or (positive and not np.all(v > 0)):
+        raise TrajectoryError(f"{name} must be {'> 0 and ' if positive else ''}finite, got {v.tolist()}",
+                              path=f"{g.name}.{name}")
+    return v

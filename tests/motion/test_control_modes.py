@@ -201,3 +201,35 @@ def test_contour_buffer_respects_limits_and_interpolates(seed, m, timed):
     assert np.allclose(buf[-1, 1:], 0.0)
     for p in pts:
         assert _distance_to_polyline(p, buf[:, 0]) < 1e-6
+
+
+@pytest.mark.parametrize("call", [
+    lambda mc: mc.load_move("arm", [0.0, 0.0]),  # wrong length: was a numpy broadcast ValueError
+    lambda mc: mc.load_move("arm", "home"),
+    lambda mc: mc.load_move("arm", ARM_HOME, v_max=float("nan")),
+    lambda mc: mc.load_gear_move("arm", [0.0, 0.0]),
+    lambda mc: mc.jog("arm", [float("nan")] * 5),  # a NaN velocity reached the servo
+    lambda mc: mc.load_breakpoint("arm", [7]),  # no axis 7 in a 5-axis group
+    lambda mc: mc.load_breakpoint("arm", [0], speed=float("nan")),
+    lambda mc: mc.load_breakpoint("arm", [0], speed=-1.0),
+], ids=["move-short", "move-str", "move-nan-limit", "gear-short", "jog-nan", "home-axis", "home-nan", "home-neg"])
+def test_bad_motion_arguments_are_trajectory_errors(robot, call):
+    spec, plant, mc = setup(robot)
+    with pytest.raises(TrajectoryError) as info:
+        call(mc)
+    assert info.value.path.startswith("arm")
+
+
+@pytest.mark.parametrize("call, field", [
+    (lambda mc: mc.wait("arm", timeout=float("nan")), "timeout"),  # was "cannot convert NaN to integer"
+    (lambda mc: mc.wait("arm", timeout=-1.0), "timeout"),
+    (lambda mc: mc.run(float("nan")), "seconds"),
+    (lambda mc: mc.enable_trace(0), "decimate"),
+])
+def test_bad_run_arguments_are_config_errors(robot, call, field):
+    from motion.control import ControlConfigError
+
+    spec, plant, mc = setup(robot)
+    with pytest.raises(ControlConfigError) as info:
+        call(mc)
+    assert info.value.path == field
