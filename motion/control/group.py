@@ -45,6 +45,7 @@ BUSY_STATES = frozenset((MOVING, STOPPING, HOMING))
 
 # bound once: module globals are cheaper than np.<name> look-ups in the per-tick code
 subtract, multiply, add, negative = np.subtract, np.multiply, np.add, np.negative
+absolute, greater, logical_and, count_nonzero = np.absolute, np.greater, np.logical_and, np.count_nonzero
 
 class BufferedRef:
     """A precomputed reference (K, 3, n) and the cursor k (next row to apply)."""
@@ -70,7 +71,7 @@ class BufferedRef:
 class VelocityRef:
     """A reference integrated per tick: each axis' speed ramps to its target at ``acc``."""
 
-    __slots__ = ("q", "v", "v_target", "acc", "mode", "origin", "dv", "lim", "nlim", "tmp")
+    __slots__ = ("q", "v", "v_target", "acc", "mode", "origin", "dv", "lim", "nlim", "tmp", "acc_key")
 
     def __init__(self, q0: np.ndarray, acc: np.ndarray, mode: str) -> None:
         self.q = np.array(q0, dtype=float)
@@ -83,6 +84,7 @@ class VelocityRef:
         self.lim = np.zeros_like(self.q)
         self.nlim = np.zeros_like(self.q)
         self.tmp = np.zeros_like(self.q)
+        self.acc_key = None                  # acc's bytes when lim/nlim were last computed from it
 
 
 class AxisGroup:
@@ -182,8 +184,11 @@ class AxisGroup:
         dt = self.ctrl.period
         dv, tmp = r.dv, r.tmp
         subtract(r.v_target, r.v, dv)
-        multiply(r.acc, dt, r.lim)
-        negative(r.lim, r.nlim)
+        key = r.acc.tobytes()                   # the limits +-acc*dt only change with acc (rarely)
+        if key != r.acc_key:
+            multiply(r.acc, dt, r.lim)
+            negative(r.lim, r.nlim)
+            r.acc_key = key
         _clip(dv, r.nlim, r.lim, dv)
         multiply(dv, 0.5, tmp)           # q += (v_old + v_new) / 2 * dt
         add(tmp, r.v, tmp)
@@ -260,7 +265,7 @@ class AxisGroup:
     def _stop_velocity(self) -> None:
         r = self.ref
         self._velocity_integrate(r)
-        if not np.any(r.v):
+        if not count_nonzero(r.v):
             self.ref_view[2] = 0.0
             self._finish_stop()
 
@@ -332,7 +337,12 @@ class AxisGroup:
         self._home = {"search": search, "trip": {}, "dir": direction.copy(), "axes": list(axes),
                       "fine": fine_speed, "speed": speeds, "mask": mask, "rows": np.arange(self.n),
                       "side": np.where(direction < 0, 0, 1), "max_travel": travel,
-                      "finite_travel": bool(np.isfinite(travel[search]).any()) if search else False}
+                      "finite_travel": bool(np.isfinite(travel[search]).any()) if search else False,
+                      # per-tick work arrays: each searching axis' switch as a flat index into the
+                      # controller's (N, 2) switch array, and buffers (the step allocates nothing)
+                      "flat": (self.cols * 2 + np.where(direction < 0, 0, 1)).astype(np.intp),
+                      "hit": np.zeros(self.n, dtype=bool), "far": np.zeros(self.n, dtype=bool),
+                      "dist": np.zeros(self.n)}
         self.activate(r, "home")
 
     def _home_step(self) -> None:
@@ -340,10 +350,19 @@ class AxisGroup:
         h = self._home
         r = self.ref
         if h["search"]:
-            sw = ctrl.read_switches(self)
-            hit = sw[h["rows"], h["side"]] & h["mask"]
-            far = h["finite_travel"] and bool(np.any((np.abs(r.q - r.origin) > h["max_travel"]) & h["mask"]))
-            for i in (list(h["search"]) if (hit.any() or far) else ()):
+            # hit = sw[rows, side] & mask; far = any(|q - origin| > max_travel & mask): the same
+            # arithmetic without fancy indexing or np.any's Python wrapper (~3 us per tick)
+            mask, hit = h["mask"], h["hit"]
+            logical_and(ctrl._sw_now.take(h["flat"]), mask, hit)
+            far = False
+            if h["finite_travel"]:
+                dist, fb = h["dist"], h["far"]
+                subtract(r.q, r.origin, dist)
+                absolute(dist, dist)
+                greater(dist, h["max_travel"], fb)
+                logical_and(fb, mask, fb)
+                far = count_nonzero(fb) > 0
+            for i in (list(h["search"]) if (count_nonzero(hit) or far) else ()):
                 side = h["side"][i]
                 if hit[i]:
                     h["mask"][i] = False
@@ -360,7 +379,7 @@ class AxisGroup:
                     self.begin_stop(self.decel, STOPPED_FAULT)
                     return
         self._velocity_integrate(r)
-        if h["search"] or r.v.any():
+        if h["search"] or count_nonzero(r.v):
             return
         # every switch found and at rest: set the zeros, then back off the switches
         target = self.ref_view[0].copy()
