@@ -143,7 +143,8 @@ class MujocoPlant:
             self._thr = np.stack([self.switches.lo, -self.switches.hi], axis=1)
         self._qpos = self.d.qpos
         self._update_offsets()
-        self._ctx[:] = [self.m, self.d, self._ctrl, self._P2, self._zf, self._off2.reshape(-1), self._qpos]
+        self._ctx[:] = [self.m, self.d, self._ctrl[0], self._ctrl[1], self._P2, self._zf, self._off2.reshape(-1),
+                        self._qpos]
         self._w1, self._w2 = int(self._vadr[5]), int(self._vadr[6])
         self._steer_q = int(self._qadr[7])
         self._base_q = sim.base_qpos
@@ -246,14 +247,17 @@ class MujocoPlant:
 
         def step(n: int = 1) -> None:
             """Advance ``n`` servo periods with the commands held (the controller calls n = 1)."""
-            m, d, ctrl, P2, zf, off2, qpos = ctx
+            m, d, ctrl_p, ctrl_i, P2, zf, off2, qpos = ctx
             for _ in range(n):
                 k = plant._k
                 i = k - rip.start
                 if i >= rip.block or i < 0:
                     rip.block_at(k)
                     i = k - rip.start
-                multiply(plant.u, rip.row_views[i], ctrl)
+                # u * (1 + ripple) into the P parts, copied to the I parts (a broadcasting
+                # ufunc into the (2, N) view costs ~0.2 us more than this)
+                multiply(plant.u, rip.row_views[i], ctrl_p)
+                ctrl_i[...] = ctrl_p
                 if plant.driving:
                     plant._traction()
                 mj_step(m, d)

@@ -71,7 +71,7 @@ class BufferedRef:
 class VelocityRef:
     """A reference integrated per tick: each axis' speed ramps to its target at ``acc``."""
 
-    __slots__ = ("q", "v", "v_target", "acc", "mode", "origin", "dv", "lim", "nlim", "tmp", "acc_key")
+    __slots__ = ("q", "v", "v_target", "acc", "mode", "origin", "dv", "lim", "nlim", "tmp", "acc_key", "consts")
 
     def __init__(self, q0: np.ndarray, acc: np.ndarray, mode: str) -> None:
         self.q = np.array(q0, dtype=float)
@@ -85,6 +85,8 @@ class VelocityRef:
         self.nlim = np.zeros_like(self.q)
         self.tmp = np.zeros_like(self.q)
         self.acc_key = None                  # acc's bytes when lim/nlim were last computed from it
+        self.consts = None                   # (0.5, dt, 1/dt) as (n,) arrays: a scalar operand costs
+                                             # numpy ~0.13 us more per ufunc call than an array
 
 
 class AxisGroup:
@@ -190,15 +192,20 @@ class AxisGroup:
             negative(r.lim, r.nlim)
             r.acc_key = key
         _clip(dv, r.nlim, r.lim, dv)
-        multiply(dv, 0.5, tmp)           # q += (v_old + v_new) / 2 * dt
+        c = r.consts
+        if c is None or c[1][0] != dt:
+            n = len(dv)
+            c = r.consts = (np.full(n, 0.5), np.full(n, dt), np.full(n, 1.0 / dt))
+        half, dtv, idtv = c
+        multiply(dv, half, tmp)          # q += (v_old + v_new) / 2 * dt
         add(tmp, r.v, tmp)
-        multiply(tmp, dt, tmp)
+        multiply(tmp, dtv, tmp)
         add(r.q, tmp, r.q)
         add(r.v, dv, r.v)
         rv = self.ref_view
         rv[0] = r.q
         rv[1] = r.v
-        multiply(dv, 1.0 / dt, rv[2])
+        multiply(dv, idtv, rv[2])
 
     def _jog_step(self) -> None:
         r = self.ref
