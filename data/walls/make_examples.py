@@ -64,6 +64,24 @@ def room():
                 [[-3000, -3000, 500], [8000, -3000, 500], [2000, 7000, 500]])
 
 
+# Reflectors for the house: once the walls pass the laser's beam height (1.0 m) a station sees
+# only the reflectors in its own room or on its own side, so the site has three outside each
+# side of the house (on 1.0 m posts) and three inside every room, in its corners [mm].
+_OUTSIDE = [[-5000, -5000], [6000, -5500], [18000, -5000], [18000, 4400], [18000, 14000], [6000, 14500],
+            [-5000, 14000], [-5500, 4400]]
+_ROOMS = [(0, 4106.25, 1181.25, 4443.75), (4106.25, 8268.75, 0, 4443.75), (8268.75, 12487.5, 0, 4443.75),
+          (0, 4106.25, 4443.75, 8887.5), (4106.25, 8268.75, 4443.75, 8887.5), (8268.75, 12487.5, 4443.75, 8887.5)]
+_INSET = 400  # [mm] from the wall centre lines into the room
+
+
+def _room_reflectors(x0, x1, y0, y1):
+    return [[x0 + _INSET, y0 + _INSET], [x1 - _INSET, y0 + _INSET], [x1 - _INSET, y1 - _INSET]]
+
+
+HOUSE_REFLECTORS = ([[x, y, 1000] for x, y in _OUTSIDE] +
+                    [[x, y, 1000] for room in _ROOMS for x, y in _room_reflectors(*room)])
+
+
 def house():
     # outside 12590 x 8990 mm (56 x 40 bricks), centre lines 12487.5 x 8887.5 mm, 2700 mm high (36 courses)
     X, Y, H = 12487.5, 8887.5, 2700
@@ -85,7 +103,7 @@ def house():
     ]
     return plan("house ground floor", walls,
                 [[-6000, -6000], [19000, -6000], [19000, 15000], [-6000, 15000]],
-                [[-5000, -5000, 500], [18000, -5000, 500], [6000, 14000, 500]])
+                HOUSE_REFLECTORS)
 
 
 def main() -> None:
