@@ -123,7 +123,7 @@ def plot_elevations(layout, path: Path | str | None = None, walls: list[str] | N
     handles = [Patch(facecolor=c, edgecolor="#333333", label=k) for k, c in KIND_COLOURS.items()]
     handles.append(Patch(facecolor="#9e9e9e", hatch="///", label="lintel"))
     fig.legend(handles=handles, loc="upper right", fontsize=6, ncol=len(handles))
-    fig.subplots_adjust(left=0.04, right=0.99, bottom=0.03, top=0.97, hspace=0.35)
+    fig.subplots_adjust(left=0.07, right=0.99, bottom=0.03, top=0.97, hspace=0.35)
     if path is not None:
         fig.savefig(path, dpi=dpi)
         plt.close(fig)

@@ -130,9 +130,11 @@ class Defaults(BaseModel):
     mortar: Optional[str] = Field(default=None, max_length=MAX_TEXT)
     bond: Bond = "stretcher"
     thickness: Optional[Num] = Field(default=None, gt=0, description=_LEN)
-    bed_joint: Num = Field(default=0.010, ge=0, description=_LEN)
-    head_joint: Num = Field(default=0.010, ge=0, description=_LEN)
-    head_joint_tolerance: Num = Field(default=0.002, ge=0, description=_LEN)
+    # The defaults are SI (10 mm, 10 mm, 2 mm) whatever the plan's units: given values are in
+    # the plan's units, a missing one is 0.010 / 0.010 / 0.002 m.
+    bed_joint: Num = Field(default=0.010, ge=0, description=f"{_LEN}; default 10 mm in any units")
+    head_joint: Num = Field(default=0.010, ge=0, description=f"{_LEN}; default 10 mm in any units")
+    head_joint_tolerance: Num = Field(default=0.002, ge=0, description=f"{_LEN}; default 2 mm in any units")
 
 
 class Obstacle(BaseModel):
