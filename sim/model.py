@@ -182,6 +182,7 @@ class SimModel:
     def __init__(self, robot: Robot, scene: Scene | None = None, *, timestep: float | None = None,
                  pool_size: int = MODEL_POOL_SIZE) -> None:
         self.robot = robot
+        self._arm_base: np.ndarray | None = None  # cached arm_base_matrix (tool_point_arm)
         self.scene = scene or Scene()
         self.timestep = float(timestep or robot.control.servo_period or MODEL_TIMESTEP)
         self.pool_size = int(pool_size)
@@ -712,7 +713,9 @@ class SimModel:
         """(3,) tool point in the arm base frame [m] (cheap: no matrix inverse)."""
         d = self.data
         Rc = d.xmat[self.body_chassis].reshape(3, 3)
-        A = self.robot.platform.arm_base_matrix
+        A = self._arm_base
+        if A is None:  # the description's property builds the matrix anew on every call
+            A = self._arm_base = self.robot.platform.arm_base_matrix
         Rb = Rc @ A[:3, :3]
         tb = d.xpos[self.body_chassis] + Rc @ A[:3, 3]
         return Rb.T @ (d.site_xpos[self.site_tool] - tb)

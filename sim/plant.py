@@ -245,18 +245,22 @@ class MujocoPlant:
         enc, inv, res = self.encoders.out, self.encoders.inv, self.encoders.res
         qe, z, thr, sw = self._qe, self._z, self._thr, self.switches.out
 
+        rows, block = rip.row_views, rip.block
+
         def step(n: int = 1) -> None:
             """Advance ``n`` servo periods with the commands held (the controller calls n = 1)."""
             m, d, ctrl_p, ctrl_i, P2, zf, off2, qpos = ctx
-            for _ in range(n):
-                k = plant._k
-                i = k - rip.start
-                if i >= rip.block or i < 0:
+            k0 = plant._k
+            start = rip.start
+            for k in range(k0, k0 + n):
+                i = k - start
+                if i >= block or i < 0:
                     rip.block_at(k)
-                    i = k - rip.start
+                    start = rip.start
+                    i = k - start
                 # u * (1 + ripple) into the P parts, copied to the I parts (a broadcasting
                 # ufunc into the (2, N) view costs ~0.2 us more than this)
-                multiply(plant.u, rip.row_views[i], ctrl_p)
+                multiply(plant.u, rows[i], ctrl_p)
                 ctrl_i[...] = ctrl_p
                 if plant.driving:
                     plant._traction()

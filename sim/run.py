@@ -272,10 +272,14 @@ def _wrap(a: float) -> float:
     return (a + math.pi) % (2 * math.pi) - math.pi
 
 
-def _seg_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> float:
-    """Distance [m] of point p from the segment a-b."""
-    ab = b - a
-    L2 = float(ab @ ab)
+def _seg_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray, ab: np.ndarray | None = None,
+                  L2: float | None = None) -> float:
+    """Distance [m] of point p from the segment a-b (``ab = b - a`` and ``L2 = |ab|^2`` may be
+    passed precomputed: the path sampling calls this every few ticks on the same segment)."""
+    if ab is None:
+        ab = b - a
+    if L2 is None:
+        L2 = float(ab @ ab)
     t = 0.0 if L2 < 1e-18 else min(1.0, max(0.0, float((p - a) @ ab) / L2))
     return float(np.linalg.norm(p - (a + t * ab)))
 
@@ -695,7 +699,9 @@ class _Executor:
             if ph.kind == "linear":
                 a, bb = _LINE_ENDS.get(ph.name, (None, None))
                 if a in cyc.poses and bb in cyc.poses:
-                    lines.append((ph.t0, ph.t1, cyc.poses[a][:3, 3], cyc.poses[bb][:3, 3]))
+                    pa, pb = cyc.poses[a][:3, 3], cyc.poses[bb][:3, 3]
+                    ab = pb - pa
+                    lines.append((ph.t0, ph.t1, pa, pb, ab, float(ab @ ab)))
         events.sort()
         t0_tick = self.plant.tick
         g = mc.group("arm")
@@ -720,7 +726,7 @@ class _Executor:
                 self._run_ticks(n_run)
                 if line is not None:
                     p = self.sim.tool_point_arm()
-                    worst_path = max(worst_path, _seg_distance(p, line[2], line[3]))
+                    worst_path = max(worst_path, _seg_distance(p, line[2], line[3], line[4], line[5]))
             if not g.busy and what != "end":
                 break
             if what == "grip":
