@@ -192,8 +192,9 @@ def main() -> int:
           f"(placed {doc['bricks_placed']}; homing and station set-up included):")
     print(f"  simulated {doc['sim_time_s']:.0f} s in {doc['wall_time_s']:.1f} s wall: realtime factor "
           f"{doc['realtime_factor']:.1f} (target >= 50)   [total incl. layout/site/model: {wall:.1f} s]")
-    print(f"  on CPU time (this thread, the machine's load excluded): {doc['sim_time_s'] / cpu:.1f} simulated "
-          f"s per CPU s for the whole job ({cpu:.1f} s CPU incl. planning {doc['planning_wall_time_s']:.1f} s wall)")
+    print(f"  on CPU time (this thread, the machine's load excluded): loop (homing, stations, bricks) "
+          f"{doc['cpu_realtime_factor']:.1f} simulated s per CPU s ({doc['loop_cpu_time_s']:.1f} s CPU); whole job "
+          f"{doc['sim_time_s'] / cpu:.1f} ({cpu:.1f} s CPU incl. planning {doc['planning_wall_time_s']:.1f} s wall)")
     ae, pe = doc["arm_positioning_error_mm"], doc["placement_error_mm"]
     print(f"  arm_positioning_error_mm.max {ae['max']:.3f} (target <= 0.2), p95 {ae['p95']:.3f}")
     print(f"  path_error_mm.max {doc['path_error_mm']['max']:.3f} (target <= 1.0)")

@@ -26,7 +26,9 @@ plots, the 25 Hz trace and the rendered frames) does what issue 5 section 4 desc
    every ``path_sample_ticks`` servo ticks; the paper's 1 mm), cycle times. ``wall_time_s``
    and ``realtime_factor`` are those of the simulation loop (homing, stations, bricks: the
    control core at 1 kHz); the layout, site planning and model building before it are
-   ``planning_wall_time_s`` (``total_wall_time_s`` = both).
+   ``planning_wall_time_s`` (``total_wall_time_s`` = both); ``loop_cpu_time_s`` and
+   ``cpu_realtime_factor`` are the loop's on this thread's CPU time (a shared, loaded machine
+   inflates wall time, not CPU time).
 
 Faults (:class:`FaultSpec`, issue 5 section 5) are injected by options: ``jam`` (an axis seizes
 at a brick: following error, the group stops, the run ends reporting what was built),
@@ -814,6 +816,7 @@ class _Executor:
         self.t_sim0 = self.plant.time
         self.t_plan = time.perf_counter() - self.t_wall0
         self.t_loop0 = time.perf_counter()
+        self.c_loop0 = time.thread_time()
         if self.opt.home and not self.home():
             self.stopped = True
         prev = None
@@ -853,6 +856,7 @@ class _Executor:
                                         "reason": "not reached: the run stopped"})
         self.t_wall = time.perf_counter() - self.t_wall0
         self.t_loop = time.perf_counter() - getattr(self, "t_loop0", self.t_wall0)
+        self.c_loop = time.thread_time() - getattr(self, "c_loop0", time.thread_time())
 
     def document(self) -> dict:
         pe = _stats(self.place_err)
@@ -874,6 +878,9 @@ class _Executor:
             "wall_time_s": round(self.t_loop, 3),
             "realtime_factor": round(sim_t / self.t_loop, 2) if self.t_loop > 0 else 0.0,
             "planning_wall_time_s": round(self.t_plan, 3),
+            # CPU time of this thread in the loop: the realtime factor without the machine's load
+            "loop_cpu_time_s": round(self.c_loop, 3),
+            "cpu_realtime_factor": round(sim_t / self.c_loop, 2) if self.c_loop > 0 else 0.0,
             "total_wall_time_s": round(self.t_wall, 3),
             "faults": self.faults,
             "bricks": self.bricks_out,

@@ -45,6 +45,8 @@ def test_builds_bricks_measured_against_the_plan(setup):
     assert doc["cycle_time_s"]["mean"] > 0 and doc["bricks_per_hour"] == pytest.approx(
         3600 / doc["cycle_time_s"]["mean"], rel=1e-3)
     assert doc["sim_time_s"] > 0 and doc["realtime_factor"] > 0
+    assert 0 < doc["loop_cpu_time_s"] and doc["cpu_realtime_factor"] == pytest.approx(
+        doc["sim_time_s"] / doc["loop_cpu_time_s"], rel=1e-2)
     json.dumps(doc)  # serialisable as is
     tr = res.trace
     t = np.array([f[0] for f in tr["frames"]])
