@@ -453,8 +453,9 @@ class _Executor:
         """Run n servo ticks, sampling the 25 Hz trace."""
         mc, rec = self.mc, self.rec
         if not rec.enabled:
+            tick = mc.tick
             for _ in range(n):
-                mc.tick()
+                tick()
             return
         every = rec.every
         tick = mc.tick
