@@ -6,12 +6,16 @@ the loop's overhead over bare ``mj_step``):
 
 - ``write_all_commands(u)``: the controller's 12 speed references (arm 5, vehicle 3,
   levelling 4) are kept; ``step()`` writes ``u * (1 + ripple)`` into the drives' ``ctrl``
-  slice (one multiply, :mod:`sim.drives`), MuJoCo applies the dead time, the speed loop and
-  the torque limit in C, and steps.
+  P parts (one multiply, :mod:`sim.drives`) and copies them to the I parts, MuJoCo applies the
+  dead time, the speed loop and the torque limit in C, and steps.
 - While the vehicle is driving (base unparked) it also maps the two driven wheels' speeds and
   the steering angle to the base's planar velocity (the paper's wheel kinematics, below) with a
   seeded slip, into the traction actuators.
-- ``read_all_encoders()`` quantises the 12 joint positions (with their unknown zero offsets).
+- After ``mj_step`` the step maps ``qpos`` to the 12 axis positions (with their unknown zero
+  offsets) twice, as +q and -q in one (2N, nq) product, quantises the encoders and compares
+  all 24 limit switches at once (q <= lo and -q <= -hi); ``read_all_encoders()`` and
+  ``read_all_limit_switches()`` return those buffers. Six ufunc calls in all: at ~0.25 us
+  each, the count of numpy calls, not their arithmetic, is this loop's cost.
 
 Wheel kinematics (platform frame; all four wheels steered to the angle ``phi``; the driven
 wheels 1, 2 at diagonal positions p1 = -p2; rolling speeds ``r w1``, ``r w2``)::

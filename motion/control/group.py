@@ -185,6 +185,21 @@ class AxisGroup:
         """Speed toward its target at +-acc, position by the trapezoidal rule (in place)."""
         dt = self.ctrl.period
         dv, tmp = r.dv, r.tmp
+        c = r.consts
+        if c is None or c[1][0] != dt:
+            n = len(dv)
+            c = r.consts = (np.full(n, 0.5), np.full(n, dt), np.full(n, 1.0 / dt))
+        half, dtv, idtv = c
+        rv = self.ref_view
+        if r.v.tobytes() == r.v_target.tobytes():
+            # cruising or at rest (most of a homing search): dv = 0 exactly, so the general
+            # update below reduces to q += v dt, v and qdd = 0 (4 ufunc calls fewer per tick)
+            multiply(r.v, dtv, tmp)
+            add(r.q, tmp, r.q)
+            rv[0] = r.q
+            rv[1] = r.v
+            rv[2] = 0.0
+            return
         subtract(r.v_target, r.v, dv)
         key = r.acc.tobytes()                   # the limits +-acc*dt only change with acc (rarely)
         if key != r.acc_key:
@@ -192,17 +207,11 @@ class AxisGroup:
             negative(r.lim, r.nlim)
             r.acc_key = key
         _clip(dv, r.nlim, r.lim, dv)
-        c = r.consts
-        if c is None or c[1][0] != dt:
-            n = len(dv)
-            c = r.consts = (np.full(n, 0.5), np.full(n, dt), np.full(n, 1.0 / dt))
-        half, dtv, idtv = c
         multiply(dv, half, tmp)          # q += (v_old + v_new) / 2 * dt
         add(tmp, r.v, tmp)
         multiply(tmp, dtv, tmp)
         add(r.q, tmp, r.q)
         add(r.v, dv, r.v)
-        rv = self.ref_view
         rv[0] = r.q
         rv[1] = r.v
         multiply(dv, idtv, rv[2])

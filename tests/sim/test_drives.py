@@ -61,3 +61,33 @@ def test_sensors_are_seeded_and_quantised(robot):
     assert a.read_laser().shape == (3, 2)
     a.lose_reflector(1)
     assert a.read_laser().shape == (2, 2) and list(a.laser.last_ids) == [0, 2]
+
+
+def test_step_sensors_match_the_reference_formulas(robot):
+    """The plant computes the encoders and all limit switches inside ``step`` from one fused
+    (+q, -q) map: they equal the plain formulas on ``P qpos + offsets`` (computed here on their
+    own), in random states that trip the switches on both sides."""
+    spec = control_spec_from_robot(robot)
+    sim = build_model(robot, Scene())
+    plant = MujocoPlant(sim, spec, drive="keb", seed=5)  # seeded encoder offsets
+    rng = np.random.default_rng(7)
+    enc, swi = plant.encoders, plant.switches
+    assert len(sim.qpos_adr) == plant.N
+    finite = np.isfinite(swi.lo) & np.isfinite(swi.hi)
+    tripped = np.zeros((plant.N, 2), dtype=bool)
+    d = sim.data
+    for k in range(60):
+        q = d.qpos[sim.qpos_adr].copy()
+        span = np.where(finite, np.nan_to_num(swi.hi - swi.lo, posinf=0.0, neginf=0.0), 0.2)
+        lo = np.where(finite, np.nan_to_num(swi.lo, neginf=0.0) - enc.offset - sim.offset, q - 0.1)
+        d.qpos[sim.qpos_adr] = lo - 0.05 * span + rng.uniform(0, 1.1, plant.N) * span
+        d.qvel[:] = 0.0
+        plant.step()
+        qe = sim.P @ d.qpos + sim.offset + enc.offset
+        np.testing.assert_allclose(plant.true_positions() + enc.offset, qe, rtol=0, atol=1e-12)
+        np.testing.assert_allclose(plant.read_all_encoders(), np.rint(qe / enc.res) * enc.res, rtol=0, atol=1e-12)
+        sw = plant.read_all_limit_switches()
+        np.testing.assert_array_equal(sw[:, 0], qe <= swi.lo)
+        np.testing.assert_array_equal(sw[:, 1], qe >= swi.hi)
+        tripped |= sw
+    assert tripped[:, 0].any() and tripped[:, 1].any()  # both sides exercised
