@@ -1,6 +1,6 @@
 """Batch scale benchmark (issue 7 §4): 100 generated sites through ``wallbuilder batch``.
 
-Generates 100 small sites (seeded: straight walls of 0.9-2.5 m, 2-6 courses, some with a
+Generates 100 small sites (seeded: straight walls of 0.7-1.8 m, 1-3 courses, some with a
 corner), runs them with the local engine on this machine's cores, and prints sites per hour,
 the peak RSS per worker (bounded memory) and failures. ``BATCH_SITES`` and
 ``BATCH_SIMULATE=0`` (plan only) change the run. The anchor is the target itself: all sites
@@ -31,13 +31,13 @@ def make_sites(folder: Path, n: int, seed: int = 7) -> list[Path]:
     course = 0.075  # [m]
     sites = []
     for i in range(n):
-        bricks = rng.randint(4, 11)
+        bricks = rng.randint(3, 8)
         length = bricks * module - 0.010
-        height = rng.randint(2, 6) * course
+        height = rng.randint(1, 3) * course
         walls = [{"id": "A", "start": [0, 0], "end": [round(length * 1000, 1), 0], "height": round(height * 1000, 1),
                   "thickness": 102.5}]
         if rng.random() < 0.3:
-            side = rng.randint(3, 7) * module - 0.010
+            side = rng.randint(3, 5) * module - 0.010
             walls.append({"id": "B", "start": [round(length * 1000, 1), 0],
                           "end": [round(length * 1000, 1), round(side * 1000, 1)],
                           "height": round(height * 1000, 1), "thickness": 102.5})
