@@ -11,11 +11,12 @@ the loop's overhead over bare ``mj_step``):
 - While the vehicle is driving (base unparked) it also maps the two driven wheels' speeds and
   the steering angle to the base's planar velocity (the paper's wheel kinematics, below) with a
   seeded slip, into the traction actuators.
-- After ``mj_step`` the step maps ``qpos`` to the 12 axis positions (with their unknown zero
-  offsets) twice, as +q and -q in one (2N, nq) product, quantises the encoders and compares
-  all 24 limit switches at once (q <= lo and -q <= -hi); ``read_all_encoders()`` and
-  ``read_all_limit_switches()`` return those buffers. Six ufunc calls in all: at ~0.25 us
-  each, the count of numpy calls, not their arithmetic, is this loop's cost.
+- After ``mj_step`` the step maps ``[qpos, 1]`` to the 12 axis positions with their unknown
+  zero offsets, in encoder counts, twice, as +c and -c in one (2N, nq + 1) product, rounds the
+  encoders and compares all 24 limit switches at once (c <= lo and -c <= -hi, in counts);
+  ``read_all_encoders()`` and ``read_all_limit_switches()`` return those buffers. One copy and
+  four ufunc calls in all: at ~0.25 us each, the count of numpy calls, not their arithmetic,
+  is this loop's cost.
 
 Wheel kinematics (platform frame; all four wheels steered to the angle ``phi``; the driven
 wheels 1, 2 at diagonal positions p1 = -p2; rolling speeds ``r w1``, ``r w2``)::
@@ -132,23 +133,28 @@ class MujocoPlant:
         self._qbuf = np.empty(N)
         self._vbuf = np.empty(N)
         self._P = sim.P
-        # one (2N, nq) map gives every axis position twice, +q and -q (interleaved): the encoders
-        # read the + column, and both limit switches of every axis are one comparison of the
-        # (N, 2) result against [lo, -hi] (q <= lo, -q <= -hi); negation is exact in floating point
-        P2 = np.empty((N, 2, self._P.shape[1]))
-        P2[:, 0], P2[:, 1] = self._P, -self._P
-        self._P2 = P2.reshape(2 * N, -1)
+        # One (2N, nq + 1) map, applied to [qpos, 1], gives every axis position with its zero
+        # offsets in encoder counts, twice, as +c and -c (interleaved): the encoders round the +
+        # column, and both limit switches of every axis are one comparison of the (N, 2) result
+        # against [lo, -hi] in counts (c <= lo, -c <= -hi; negation is exact in floating point).
+        nq = self._P.shape[1]
+        inv = self.encoders.inv[:, None]
+        P2 = np.zeros((N, 2, nq + 1))
+        P2[:, 0, :nq], P2[:, 1, :nq] = self._P * inv, -(self._P * inv)
+        self._P2 = P2.reshape(2 * N, nq + 1)  # last column: the offsets, set by _update_offsets
+        self._qx = np.ones(nq + 1)            # [qpos, 1]
+        self._qx_head = self._qx[:nq]
         if not hasattr(self, "_z"):  # made once: the step closure holds these buffers
             self._z = np.empty((N, 2))
             self._zf = self._z.reshape(-1)
-            self._qe = self._z[:, 0]  # axis positions + encoder offsets, computed once per step
+            self._qc = self._z[:, 0]  # axis positions + encoder offsets [counts], once per step
             self._off = np.empty(N)
-            self._off2 = np.empty((N, 2))
-            self._thr = np.stack([self.switches.lo, -self.switches.hi], axis=1)
+            self._thr = np.stack([self.switches.lo * self.encoders.inv, -self.switches.hi * self.encoders.inv],
+                                 axis=1)
         self._qpos = self.d.qpos
         self._update_offsets()
-        self._ctx[:] = [self.m, self.d, self._ctrl[0], self._ctrl[1], self._P2, self._zf, self._off2.reshape(-1),
-                        self._qpos]
+        self._ctx[:] = [self.m, self.d, self._ctrl[0], self._ctrl[1], self._P2, self._zf, self._qx,
+                        self._qx_head, self._qpos]
         self._w1, self._w2 = int(self._vadr[5]), int(self._vadr[6])
         self._steer_q = int(self._qadr[7])
         self._base_q = sim.base_qpos
@@ -170,26 +176,26 @@ class MujocoPlant:
 
     def _update_offsets(self) -> None:
         np.add(self.sim.offset, self.encoders.offset, out=self._off)
-        self._off2[:, 0] = self._off
-        self._off2[:, 1] = -self._off
-        zf = self._zf
-        np.dot(self._P2, self.d.qpos, out=zf)
-        zf += self._off2.reshape(-1)
+        oc = self._off * self.encoders.inv
+        self._P2[0::2, -1] = oc
+        self._P2[1::2, -1] = -oc
+        self._qx_head[...] = self.d.qpos
+        np.dot(self._P2, self._qx, out=self._zf)
         self._sense()
 
     def _sense(self) -> None:
         """Encoders and limit switches from the positions of this tick (the step does the same
         inline)."""
         enc = self.encoders
-        np.multiply(self._qe, enc.inv, enc.out)
-        np.rint(enc.out, enc.out)
+        np.rint(self._qc, enc.out)
         np.multiply(enc.out, enc.res, enc.out)
         np.less_equal(self._z, self._thr, self.switches.out)
 
     def true_positions(self) -> np.ndarray:
         """(N,) true axis positions [rad | m] (no quantisation, no encoder offset; an internal
         buffer)."""
-        return np.subtract(self._qe, self.encoders.offset, out=self._qbuf)
+        np.multiply(self._qc, self.encoders.res, out=self._qbuf)
+        return np.subtract(self._qbuf, self.encoders.offset, out=self._qbuf)
 
     def true_velocities(self) -> np.ndarray:
         return self.sim.axis_velocities(self.d, self._vbuf)
@@ -243,17 +249,16 @@ class MujocoPlant:
         ctx = self._ctx
         rip = self.ripple
         plant = self
-        mj_step, multiply, dot, add, rint, less_equal = (mujoco.mj_step, np.multiply, np.dot, np.add, np.rint,
-                                                         np.less_equal)
+        mj_step, multiply, dot, rint, less_equal = mujoco.mj_step, np.multiply, np.dot, np.rint, np.less_equal
         # the sensor buffers live as long as the plant (a recompile rebinds only the model views)
-        enc, inv, res = self.encoders.out, self.encoders.inv, self.encoders.res
-        qe, z, thr, sw = self._qe, self._z, self._thr, self.switches.out
+        enc, res = self.encoders.out, self.encoders.res
+        qc, z, thr, sw = self._qc, self._z, self._thr, self.switches.out
 
         rows, block = rip.row_views, rip.block
 
         def step(n: int = 1) -> None:
             """Advance ``n`` servo periods with the commands held (the controller calls n = 1)."""
-            m, d, ctrl_p, ctrl_i, P2, zf, off2, qpos = ctx
+            m, d, ctrl_p, ctrl_i, P2, zf, qx, qx_head, qpos = ctx
             k0 = plant._k
             start = rip.start
             for k in range(k0, k0 + n):
@@ -270,10 +275,9 @@ class MujocoPlant:
                     plant._traction()
                 mj_step(m, d)
                 plant._k = k + 1
-            dot(P2, qpos, zf)          # (N, 2): q + offset, -(q + offset)
-            add(zf, off2, zf)
-            multiply(qe, inv, enc)     # encoders: quantised to their counts
-            rint(enc, enc)
+            qx_head[...] = qpos
+            dot(P2, qx, zf)            # (N, 2) counts: q + offsets, -(q + offsets)
+            rint(qc, enc)              # encoders: whole counts
             multiply(enc, res, enc)
             less_equal(z, thr, sw)     # both switches of every axis in one comparison
 
