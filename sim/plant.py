@@ -155,6 +155,8 @@ class MujocoPlant:
         self._update_offsets()
         self._ctx[:] = [self.m, self.d, self._ctrl[0], self._ctrl[1], self._P2, self._zf, self._qx,
                         self._qx_head, self._qpos]
+        if hasattr(self, "_rebind_step"):
+            self._rebind_step()
         self._w1, self._w2 = int(self._vadr[5]), int(self._vadr[6])
         self._steer_q = int(self._qadr[7])
         self._base_q = sim.base_qpos
@@ -244,8 +246,9 @@ class MujocoPlant:
 
     def _make_step(self):
         """The servo period as a closure over locals (the control core binds ``plant.step``
-        once, so the closure reads the current model from ``self._ctx``, which a recompile
-        updates): ripple x command -> ctrl, traction while driving, mj_step, axis positions."""
+        once, so a recompile updates the closure's model views from ``self._ctx`` through
+        ``self._rebind_step``): ripple x command -> ctrl, traction while driving, mj_step, axis
+        positions, encoders, switches."""
         ctx = self._ctx
         rip = self.ripple
         plant = self
@@ -256,17 +259,21 @@ class MujocoPlant:
 
         rows, block = rip.row_views, rip.block
 
+        m = d = ctrl_p = ctrl_i = P2 = zf = qx = qx_head = qpos = None
+
+        def rebind() -> None:
+            """Take the current model's views from ``self._ctx`` (after a recompile)."""
+            nonlocal m, d, ctrl_p, ctrl_i, P2, zf, qx, qx_head, qpos
+            m, d, ctrl_p, ctrl_i, P2, zf, qx, qx_head, qpos = ctx
+
         def step(n: int = 1) -> None:
             """Advance ``n`` servo periods with the commands held (the controller calls n = 1)."""
-            m, d, ctrl_p, ctrl_i, P2, zf, qx, qx_head, qpos = ctx
-            k0 = plant._k
-            start = rip.start
-            for k in range(k0, k0 + n):
-                i = k - start
+            k = plant._k
+            if n == 1:  # the servo tick, without a loop
+                i = k - rip.start
                 if i >= block or i < 0:
                     rip.block_at(k)
-                    start = rip.start
-                    i = k - start
+                    i = k - rip.start
                 # u * (1 + ripple) into the P parts, copied to the I parts (a broadcasting
                 # ufunc into the (2, N) view costs ~0.2 us more than this)
                 multiply(plant.u, rows[i], ctrl_p)
@@ -275,12 +282,26 @@ class MujocoPlant:
                     plant._traction()
                 mj_step(m, d)
                 plant._k = k + 1
+            else:
+                for k in range(k, k + n):
+                    i = k - rip.start
+                    if i >= block or i < 0:
+                        rip.block_at(k)
+                        i = k - rip.start
+                    multiply(plant.u, rows[i], ctrl_p)
+                    ctrl_i[...] = ctrl_p
+                    if plant.driving:
+                        plant._traction()
+                    mj_step(m, d)
+                    plant._k = k + 1
             qx_head[...] = qpos
             dot(P2, qx, zf)            # (N, 2) counts: q + offsets, -(q + offsets)
             rint(qc, enc)              # encoders: whole counts
             multiply(enc, res, enc)
             less_equal(z, thr, sw)     # both switches of every axis in one comparison
 
+        rebind()
+        self._rebind_step = rebind
         return step
 
     # ------------------------------------------------------------ the vehicle
