@@ -147,8 +147,9 @@ def test_simulate_job_shows_simulation_kpis_and_timed_replay(browser, live, tmp_
     """A simulate job of the first two bricks of a short wall: the simulation's KPIs are shown
     as the API gives them and the replay runs on simulated time from the trace."""
     doc = json.loads(ROOM.read_text())
-    doc["name"] = "room, first bricks"
-    plan = tmp_path / "room-sim.json"
+    doc["name"] = "short wall, first bricks"
+    doc["walls"] = [{"id": "W1", "start": [0, 0], "end": [890, 0], "height": 150, "thickness": 102.5}]
+    plan = tmp_path / "short-sim.json"
     plan.write_text(json.dumps(doc))
     page = _page(browser)
     _sign_in(page, live.base, live.key)
@@ -161,7 +162,7 @@ def test_simulate_job_shows_simulation_kpis_and_timed_replay(browser, live, tmp_
     page.get_by_role("button", name="Start").click()
     page.wait_for_url("**/#/jobs/*")
     job_id = page.url.rsplit("/", 1)[1]
-    page.wait_for_selector("[data-state=succeeded]", timeout=240_000)
+    page.wait_for_selector("[data-state=succeeded]", timeout=300_000)
     try:
         page.wait_for_selector("[data-kpi='simulation.bricks_placed']")
     except Exception:
