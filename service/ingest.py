@@ -7,6 +7,9 @@ against the catalogue with ``kbts.spec.check_plan``; errors carry the field's JS
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
+
+from motion.errors import WallbuilderError
 
 from service.jobs.runner import load_inputs, optional_import
 from service.sandbox import parse_in_sandbox
@@ -24,14 +27,16 @@ class Ingested:
     source_format: str = "json"
 
 
-def read_upload(data: bytes, filename: str, settings: Settings) -> tuple[dict, list[str], str]:
-    """``(plan document, warnings, source format)`` from a file's bytes."""
+def read_upload(data: bytes, filename: str, settings: Settings,
+                options: dict | None = None) -> tuple[dict, list[str], str]:
+    """``(plan document, warnings, source format)`` from a file's bytes; ``options`` are the
+    importer's (``kbts.importers.cad_common.ImportOptions``, checked by :func:`check_import_options`)."""
     if filename.lower().endswith(SANDBOXED):
         res = parse_in_sandbox(data, filename, timeout_s=settings.sandbox_timeout_s,
-                               memory_bytes=settings.sandbox_memory_bytes)
+                               memory_bytes=settings.sandbox_memory_bytes, options=options)
         return res.plan, res.warnings, res.source_format
     importers = optional_import("kbts.importers", "plan import (kbts.importers)")
-    res = importers.read_plan_bytes(data, filename)
+    res = importers.read_plan_bytes(data, filename, **(options or {}))
     return res.plan, list(res.warnings), res.source_format
 
 
@@ -56,6 +61,32 @@ def ingest_document(document: dict, settings: Settings, *, warnings: list[str] =
                     warnings=list(warnings), source_format=source_format)
 
 
-def ingest_file(data: bytes, filename: str, settings: Settings) -> Ingested:
-    document, warnings, fmt = read_upload(data, filename, settings)
+# Import limits stay the service's: an upload may not raise them.
+_SERVICE_ONLY_OPTIONS = {"max_bytes", "max_entities", "max_walls"}
+
+
+def check_import_options(options: Any) -> dict:
+    """The per-upload importer options (a JSON object of ``ImportOptions`` fields: material_map,
+    defaults, site, wall_layer, thickness, height, ...), or ``InvalidRequest`` naming the field."""
+    import dataclasses
+
+    from service.errors import InvalidRequest
+
+    if not isinstance(options, dict):
+        raise InvalidRequest("options must be a JSON object", code="invalid_options", path="options")
+    cad = optional_import("kbts.importers.cad_common", "CAD import (kbts.importers)")
+    known = {f.name for f in dataclasses.fields(cad.ImportOptions)} - _SERVICE_ONLY_OPTIONS
+    for key in options:
+        if key not in known:
+            raise InvalidRequest(f"unknown import option {key!r} (known: {sorted(known)})",
+                                 code="unknown_option", path=f"options.{key}")
+    try:
+        cad.ImportOptions.from_kwargs(options)
+    except WallbuilderError as exc:
+        raise InvalidRequest(exc.message, code=exc.code, path=f"options.{exc.path}" if exc.path else "options") from None
+    return options
+
+
+def ingest_file(data: bytes, filename: str, settings: Settings, options: dict | None = None) -> Ingested:
+    document, warnings, fmt = read_upload(data, filename, settings, options)
     return ingest_document(document, settings, warnings=warnings, source_format=fmt or "json")

@@ -49,13 +49,14 @@ def parse_in_sandbox(
     timeout_s: float = 60.0,
     memory_bytes: int = 2 * 1024**3,
     target: str = DEFAULT_TARGET,
+    options: dict | None = None,
 ) -> SandboxResult:
     """Run ``target(data, filename)`` (default ``kbts.importers.read_plan_bytes``) in a limited child.
 
     Raises ``SandboxError`` (``parse_timeout``, ``parse_memory``, ``parse_crashed``) or the
     importer's own error (re-created as a ``SandboxError`` with its code, message and path).
     """
-    cmd = [sys.executable, "-m", "service.sandbox", target, filename]
+    cmd = [sys.executable, "-m", "service.sandbox", target, filename, json.dumps(options or {})]
     try:
         proc = subprocess.run(cmd, input=data, capture_output=True, timeout=timeout_s,
                               preexec_fn=_limits(memory_bytes, timeout_s), env={**os.environ, "PYTHONUNBUFFERED": "1"})
@@ -87,15 +88,15 @@ def parse_in_sandbox(
                          source_format=reply.get("source_format", ""))
 
 
-def _child(target: str, filename: str) -> int:
-    """The child's side: read stdin, parse, print one JSON line."""
+def _child(target: str, filename: str, options_json: str = "{}") -> int:
+    """The child's side: read stdin, parse (with the importer options), print one JSON line."""
     import importlib
 
     data = sys.stdin.buffer.read()
     mod_name, func_name = target.split(":")
     try:
         func = getattr(importlib.import_module(mod_name), func_name)
-        res = func(data, filename)
+        res = func(data, filename, **json.loads(options_json))
         reply = {"ok": True, "plan": res.plan, "warnings": list(res.warnings), "source_format": res.source_format}
     except MemoryError:
         sys.stderr.write("MemoryError\n")
@@ -115,4 +116,4 @@ def _child(target: str, filename: str) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(_child(sys.argv[1], sys.argv[2]))
+    sys.exit(_child(*sys.argv[1:4]))

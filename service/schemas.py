@@ -128,7 +128,11 @@ PLAN_UPLOAD_OPENAPI: dict[str, Any] = {
                     "type": "object",
                     "required": ["file"],
                     "properties": {"file": {"type": "string", "format": "binary",
-                                            "description": ".json, .dxf or .ifc plan file"}},
+                                            "description": ".json, .dxf or .ifc plan file"},
+                                   "options": {"type": "string",
+                                               "description": "importer options as a JSON object: material_map, "
+                                                              "defaults, site, wall_layer, thickness, height, ... "
+                                                              "(docs/cad.md)"}},
                 }
             },
         },

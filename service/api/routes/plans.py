@@ -1,6 +1,7 @@
 """``/v1/plans``: upload (JSON body or multipart ``file``), list, read, delete."""
 from __future__ import annotations
 
+import json
 from typing import Annotated
 
 from fastapi import APIRouter, Query, Request, Response
@@ -13,7 +14,7 @@ from service.api import uploads
 from service.api.deps import PrincipalDep, SessionDep
 from service.db import session_scope
 from service.errors import InvalidRequest, UnsupportedMediaType
-from service.ingest import Ingested, ingest_document, ingest_file
+from service.ingest import Ingested, check_import_options, ingest_document, ingest_file
 from service.models import Plan
 from service.schemas import PLAN_UPLOAD_OPENAPI, ErrorBody, Page, PlanDetail, PlanOut
 
@@ -35,7 +36,7 @@ def plan_out(plan: Plan, detail: bool = False) -> PlanOut:
     return cls(**data, links=plan_links(plan.id))
 
 
-async def _read_multipart(request: Request, limit: int) -> tuple[bytes, str, str]:
+async def _read_multipart(request: Request, limit: int) -> tuple[bytes, str, str, dict | None]:
     parser = MultiPartParser(request.headers, uploads.limited(request.stream(), limit), max_files=1, max_fields=8,
                              max_part_size=MAX_FORM_FIELD)
     try:
@@ -47,7 +48,18 @@ async def _read_multipart(request: Request, limit: int) -> tuple[bytes, str, str
         if not isinstance(part, UploadFile):
             raise InvalidRequest("the multipart body needs a file field named 'file'", code="missing_file", path="file")
         data = await part.read()
-        return data, part.filename or "", uploads.base_media_type(part.content_type)
+        options = form.get("options")
+        if options is not None:
+            if not isinstance(options, str):
+                raise InvalidRequest("options is a form field holding a JSON object, not a file",
+                                     code="invalid_options", path="options")
+            try:
+                options = json.loads(options)
+            except json.JSONDecodeError as exc:
+                raise InvalidRequest(f"options is not JSON: {exc.msg}", code="invalid_options",
+                                     path="options") from None
+            options = check_import_options(options)
+        return data, part.filename or "", uploads.base_media_type(part.content_type), options
     finally:
         await form.close()
 
@@ -55,7 +67,10 @@ async def _read_multipart(request: Request, limit: int) -> tuple[bytes, str, str
 @router.post("", status_code=201, response_model=PlanOut, openapi_extra=PLAN_UPLOAD_OPENAPI,
              responses={**ERRORS, 413: {"model": ErrorBody}, 415: {"model": ErrorBody}})
 async def create_plan(request: Request, principal: PrincipalDep, response: Response) -> PlanOut:
-    """Store a plan: a JSON body (the plan document) or a multipart upload with field ``file``."""
+    """Store a plan: a JSON body (the plan document) or a multipart upload with field ``file``
+    (.json, .dxf, .ifc) and, optionally, field ``options``: a JSON object of importer options
+    (``material_map`` {pattern: brick id}, ``defaults``, ``site``, ``wall_layer``, ``thickness``,
+    ``height``, ... see docs/cad.md)."""
     settings = request.app.state.settings
     limit = settings.upload_limit_bytes
     uploads.check_declared_length(request.headers.get("content-length"), limit)
@@ -66,10 +81,10 @@ async def create_plan(request: Request, principal: PrincipalDep, response: Respo
         ingested: Ingested = await run_in_threadpool(ingest_document, document, settings)
         filename = None
     elif media == "multipart/form-data":
-        data, filename, declared = await _read_multipart(request, limit)
+        data, filename, declared, options = await _read_multipart(request, limit)
         suffix = uploads.suffix_of(filename)
         uploads.check_content(data, suffix, declared)
-        ingested = await run_in_threadpool(ingest_file, data, filename, settings)
+        ingested = await run_in_threadpool(ingest_file, data, filename, settings, options)
     else:
         raise UnsupportedMediaType("send the plan as application/json or multipart/form-data (field 'file')",
                                    code="unsupported_media_type")
