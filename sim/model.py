@@ -249,6 +249,10 @@ class SimModel:
             s.option.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_ISLAND)
         s.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST  # implicit drive damping
         s.option.solver = mujoco.mjtSolver.mjSOL_CG  # a few equality rows: CG is the cheapest
+        # no warm start: with 4 equality rows CG converges to the tolerance from the smooth
+        # acceleration in as few iterations, and skipping the warm-start evaluation makes a
+        # step ~8 % cheaper (same figures on garden-wall.json)
+        s.option.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_WARMSTART)
         s.option.jacobian = mujoco.mjtJacobian.mjJAC_DENSE  # small model: dense is faster
         s.compiler.degree = False
         s.visual.global_.offwidth = 1280
