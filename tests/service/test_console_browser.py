@@ -61,16 +61,26 @@ def _sign_in(page, base: str, key: str) -> None:
     page.get_by_role("button", name="Sign in").click()
 
 
-def test_upload_job_kpis_and_replay(browser, live) -> None:
-    page = _page(browser)
+def _upload(page, live, plan: Path) -> None:
+    """Sign in and upload ``plan`` through the file picker."""
     _sign_in(page, live.base, live.key)
     page.wait_for_selector("text=Upload a plan")
-    page.set_input_files("#plan-file", str(ROOM))
+    page.set_input_files("#plan-file", str(plan))
     page.wait_for_selector("text=Stored plan")
-    page.get_by_label("Kind").select_option("plan")
+
+
+def _start(page) -> str:
+    """Press Start on the job form; the id of the job page it opens."""
     page.get_by_role("button", name="Start").click()
     page.wait_for_url("**/#/jobs/*")
-    job_id = page.url.rsplit("/", 1)[1]
+    return page.url.rsplit("/", 1)[1]
+
+
+def test_upload_job_kpis_and_replay(browser, live) -> None:
+    page = _page(browser)
+    _upload(page, live, ROOM)
+    page.get_by_label("Kind").select_option("plan")
+    job_id = _start(page)
     page.wait_for_selector("[data-state=succeeded]", timeout=120_000)
     page.wait_for_selector("table.kpi")
 
@@ -152,16 +162,11 @@ def test_simulate_job_shows_simulation_kpis_and_timed_replay(browser, live, tmp_
     plan = tmp_path / "short-sim.json"
     plan.write_text(json.dumps(doc))
     page = _page(browser)
-    _sign_in(page, live.base, live.key)
-    page.wait_for_selector("text=Upload a plan")
-    page.set_input_files("#plan-file", str(plan))
-    page.wait_for_selector("text=Stored plan")
+    _upload(page, live, plan)
     page.get_by_label("Kind").select_option("simulate")
     page.get_by_label("Drive preset").select_option("keb")
     page.get_by_label("Bricks to simulate").fill("2")
-    page.get_by_role("button", name="Start").click()
-    page.wait_for_url("**/#/jobs/*")
-    job_id = page.url.rsplit("/", 1)[1]
+    job_id = _start(page)
     page.wait_for_selector("[data-state=succeeded]", timeout=300_000)
     try:
         page.wait_for_selector("[data-kpi='simulation.bricks_placed']")
