@@ -183,6 +183,7 @@ class SimModel:
                  pool_size: int = MODEL_POOL_SIZE) -> None:
         self.robot = robot
         self._arm_base: np.ndarray | None = None  # cached arm_base_matrix (tool_point_arm)
+        self._arm_base_rz: tuple | None = None  # (cos, sin of its yaw, x, y, z): tool_point_arm_xyz
         self.scene = scene or Scene()
         self.timestep = float(timestep or robot.control.servo_period or MODEL_TIMESTEP)
         self.pool_size = int(pool_size)
@@ -723,6 +724,25 @@ class SimModel:
         Rb = Rc @ A[:3, :3]
         tb = d.xpos[self.body_chassis] + Rc @ A[:3, 3]
         return Rb.T @ (d.site_xpos[self.site_tool] - tb)
+
+    def tool_point_arm_xyz(self) -> tuple[float, float, float]:
+        """:meth:`tool_point_arm` as three floats [m], in scalar arithmetic: the path sampling
+        calls it every few servo ticks, where a dozen tiny numpy calls cost ~4x more.
+        p = A^T (Rc^T (site - chassis) - a), with A = Rz(yaw) and a the arm base in the platform."""
+        d = self.data
+        k = self._arm_base_rz
+        if k is None:
+            x, y, z, yaw = self.robot.platform.arm_base
+            k = self._arm_base_rz = (math.cos(yaw), math.sin(yaw), float(x), float(y), float(z))
+        c, s, ax, ay, az = k
+        r00, r01, r02, r10, r11, r12, r20, r21, r22 = d.xmat[self.body_chassis].tolist()
+        cx, cy, cz = d.xpos[self.body_chassis].tolist()
+        sx, sy, sz = d.site_xpos[self.site_tool].tolist()
+        wx, wy, wz = sx - cx, sy - cy, sz - cz
+        vx = r00 * wx + r10 * wy + r20 * wz - ax
+        vy = r01 * wx + r11 * wy + r21 * wz - ay
+        vz = r02 * wx + r12 * wy + r22 * wz - az
+        return c * vx + s * vy, c * vy - s * vx, vz
 
     def hand_brick_pose(self) -> np.ndarray:
         """(x, y, z, yaw) of the held brick's centre in the site frame."""

@@ -286,6 +286,15 @@ def _seg_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray, ab: np.ndarray | 
     return float(np.linalg.norm(p - (a + t * ab)))
 
 
+def _seg_distance_xyz(p: tuple, a: tuple, ab: tuple, L2: float) -> float:
+    """:func:`_seg_distance` in scalar arithmetic for the path sampling (``p``, ``a``, ``ab =
+    b - a``: three floats each [m]; ``L2 = |ab|^2``)."""
+    dx, dy, dz = p[0] - a[0], p[1] - a[1], p[2] - a[2]
+    t = 0.0 if L2 < 1e-18 else min(1.0, max(0.0, (dx * ab[0] + dy * ab[1] + dz * ab[2]) / L2))
+    rx, ry, rz = dx - t * ab[0], dy - t * ab[1], dz - t * ab[2]
+    return math.sqrt(rx * rx + ry * ry + rz * rz)
+
+
 def _stats(values: Sequence[float]) -> tuple[float, float, float]:
     v = np.asarray(values, dtype=float)
     if len(v) == 0:
@@ -704,7 +713,8 @@ class _Executor:
                 if a in cyc.poses and bb in cyc.poses:
                     pa, pb = cyc.poses[a][:3, 3], cyc.poses[bb][:3, 3]
                     ab = pb - pa
-                    lines.append((ph.t0, ph.t1, pa, pb, ab, float(ab @ ab)))
+                    lines.append((ph.t0, ph.t1, tuple(pa.tolist()), tuple(pb.tolist()), tuple(ab.tolist()),
+                                  float(ab @ ab)))
         events.sort()
         t0_tick = self.plant.tick
         g = mc.group("arm")
@@ -728,8 +738,8 @@ class _Executor:
                         n_run = max(1, min(n_run, int(math.ceil((nxt - t_now) / dt))))
                 self._run_ticks(n_run)
                 if line is not None:
-                    p = self.sim.tool_point_arm()
-                    worst_path = max(worst_path, _seg_distance(p, line[2], line[3], line[4], line[5]))
+                    p = self.sim.tool_point_arm_xyz()
+                    worst_path = max(worst_path, _seg_distance_xyz(p, line[2], line[4], line[5]))
             if not g.busy and what != "end":
                 break
             if what == "grip":

@@ -58,6 +58,9 @@ def test_tool_site_matches_forward_kinematics(robot):
         mujoco.mj_kinematics(sm.model, sm.data)
         T = sm.tool_pose_arm()
         F = arm.forward(q)
+        # the path sampling's scalar tool point is the same point
+        np.testing.assert_allclose(sm.tool_point_arm_xyz(), T[:3, 3], rtol=0, atol=1e-12)
+        np.testing.assert_allclose(sm.tool_point_arm(), T[:3, 3], rtol=0, atol=1e-12)
         worst_p = max(worst_p, float(np.linalg.norm(T[:3, 3] - F[:3, 3])))
         worst_r = max(worst_r, float(np.abs(T[:3, :3] - F[:3, :3]).max()))
         n += 1

@@ -10,7 +10,7 @@ import pytest
 from kbts.catalog import Catalog
 from kbts.spec import parse_plan
 from motion.robot import load_robot
-from sim.run import FaultSpec, SimOptions, run_simulation, simulate_plan
+from sim.run import FaultSpec, SimOptions, _seg_distance, _seg_distance_xyz, run_simulation, simulate_plan
 
 TOL_PLACEMENT_MM = 2.0  # site frame, 1 mm range noise (issue 5 section 6)
 TOL_ARM_MM = 0.2  # relative to the arm base (the paper's 0.2 mm)
@@ -147,3 +147,16 @@ def test_drives_between_stations(setup):
     yaw = res.sim.data.qpos[res.sim.base_qpos[2]]
     err = (yaw - s2["yaw"] + np.pi) % (2 * np.pi) - np.pi
     assert abs(err) < 0.1  # turned; the wheel slip leaves a small error that localisation measures
+
+
+def test_scalar_segment_distance_matches_the_vector_one():
+    """The path sampling's scalar distance equals the numpy one: before, along and past the
+    segment, and on a degenerate (zero-length) segment."""
+    rng = np.random.default_rng(3)
+    for k in range(200):
+        a, b, p = rng.normal(size=3), rng.normal(size=3), rng.normal(size=3) * 2
+        if k % 50 == 0:
+            b = a.copy()
+        ab = b - a
+        got = _seg_distance_xyz(tuple(p), tuple(a), tuple(ab), float(ab @ ab))
+        assert got == pytest.approx(_seg_distance(p, a, b), abs=1e-12)
