@@ -87,6 +87,7 @@ class Monitor:
         self.release_distance = (np.full(N, 1e-3) if release_distance is None
                                  else np.asarray(release_distance, dtype=float).copy())
         self.any_latched = False
+        self._wk = None                          # work buffers of new_switches
         self._ign = np.zeros((N, 2), dtype=bool)
         self._act = np.zeros((N, 2), dtype=bool)
         self.estop_latched = False
@@ -116,16 +117,28 @@ class Monitor:
         """(k, 2) [axis, side] of active switches not expected by homing and not yet handled;
         releases latched switches (see :meth:`latch_switch`)."""
         if self.any_latched:
-            off = self.sw_latched & ~sw
-            self.sw_release[off] += 1
-            self.sw_release[sw] = 0
-            inside = np.column_stack([pos > self.latch_pos[:, 0] + self.release_distance,
-                                      pos < self.latch_pos[:, 1] - self.release_distance])
-            done = (self.sw_release >= self.release_ticks) & inside
-            if done.any():
+            # the same updates as ``rel[latched & ~sw] += 1; rel[sw] = 0``, ``inside = [pos > lo +
+            # d, pos < hi - d]``, ``done = (rel >= ticks) & inside`` with preallocated buffers and
+            # no boolean indexing: a held switch (homing) runs this every tick (~12 -> ~4 us)
+            if self._wk is None:
+                N = len(pos)
+                self._wk = (np.zeros((N, 2), dtype=bool), np.zeros((N, 2), dtype=bool),
+                            np.zeros((N, 2), dtype=bool), np.zeros(N))
+            off, inside, done, thr = self._wk
+            rel = self.sw_release
+            np.greater(self.sw_latched, sw, out=off)           # latched and not pressed
+            np.add(rel, off, out=rel)
+            np.copyto(rel, 0, where=sw)
+            np.add(self.latch_pos[:, 0], self.release_distance, out=thr)
+            np.greater(pos, thr, out=inside[:, 0])
+            np.subtract(self.latch_pos[:, 1], self.release_distance, out=thr)
+            np.less(pos, thr, out=inside[:, 1])
+            np.greater_equal(rel, self.release_ticks, out=done)
+            np.logical_and(done, inside, out=done)
+            if np.count_nonzero(done):
                 self.sw_latched[done] = False
-                self.sw_release[done] = 0
-            self.any_latched = bool(self.sw_latched.any())
+                rel[done] = 0
+            self.any_latched = bool(np.count_nonzero(self.sw_latched))
         ign = np.bitwise_or(self.sw_homing, self.sw_latched, out=self._ign)
         act = np.greater(sw, ign, out=self._act)            # sw and not ignored
         if act.tobytes() == self.no_switch:
