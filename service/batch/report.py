@@ -2,8 +2,9 @@
 
 Contents: the site plan (walls, pallets, stations, routes, reflectors), wall elevations coloured
 by build order, the KPI table (from :func:`service.batch.summary.site_kpis`, the same numbers as
-``result.json``), joint position and speed plots and the error and cycle-time distributions
-where the simulation recorded them, and renders when the simulation produced any.
+``result.json``), the job's plots (joint position and speed, following error, placement
+error) and the placement-error and cycle-time distributions of simulated runs. Renders are not
+included: job processes do not render (``wallbuilder simulate --render`` does).
 """
 from __future__ import annotations
 
@@ -161,28 +162,9 @@ def _plots(entry: dict[str, Any], images: list[tuple[str, bytes]] | None = None)
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    import numpy as np
 
     figs = [("data:image/png;base64," + base64.b64encode(data).decode("ascii"), name.removesuffix(".png").replace("_", " "))
             for name, data in (images or [])]
-    trace = sim.get("trace") or {}
-    t = trace.get("t")
-    q = trace.get("q") or trace.get("joints")
-    if t and q:
-        t_arr, q_arr = np.asarray(t, float), np.asarray(q, float)
-        if q_arr.ndim == 2 and len(t_arr) == len(q_arr) and len(t_arr) > 2:
-            names = trace.get("joint_names") or [f"q{i + 1}" for i in range(q_arr.shape[1])]
-            qd = np.gradient(q_arr, t_arr, axis=0)
-            fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 3.4))
-            for j in range(q_arr.shape[1]):
-                a1.plot(t_arr, q_arr[:, j], label=names[j], lw=0.8)
-                a2.plot(t_arr, qd[:, j], label=names[j], lw=0.8)
-            a1.set_title("joint positions [rad or m]"), a2.set_title("joint speeds [rad/s or m/s]")
-            for a in (a1, a2):
-                a.set_xlabel("simulated time [s]"), a.grid(alpha=0.3)
-            a1.legend(fontsize=7)
-            fig.tight_layout()
-            figs.append((_png_data_uri(fig), "Joint positions and speeds over the simulated build"))
     errs = [b.get("error_mm") for b in sim.get("bricks") or [] if b.get("placed") and b.get("error_mm") is not None]
     cycles = _placement_intervals(sim.get("bricks") or [])
     if errs or cycles:
@@ -196,7 +178,7 @@ def _plots(entry: dict[str, Any], images: list[tuple[str, bytes]] | None = None)
         fig.tight_layout()
         figs.append((_png_data_uri(fig), "Distributions over the placed bricks"))
     if not figs:
-        return "<p class='muted'>No simulation trace in this result.</p>"
+        return "<p class='muted'>No simulation in this result (a plan-only run).</p>"
     return "".join(f"<figure><img alt='{html.escape(c)}' src='{u}'><figcaption>{html.escape(c)}</figcaption></figure>"
                    for u, c in figs)
 
@@ -227,11 +209,6 @@ def render_report(result: dict[str, Any], images: dict[str, list[tuple[str, byte
         faults = sim.get("faults") or []
         if faults:
             body.append("<h3>Faults</h3><ul>" + "".join(f"<li class='err'>{html.escape(str(f))}</li>" for f in faults) + "</ul>")
-        for frame in (sim.get("renders") or [])[:6]:
-            p = Path(frame)
-            if p.is_file():
-                uri = "data:image/png;base64," + base64.b64encode(p.read_bytes()).decode("ascii")
-                body.append(f"<figure><img alt='render {html.escape(p.name)}' src='{uri}' width='480'></figure>")
     return (f"<!doctype html><html lang='en'><head><meta charset='utf-8'><title>{html.escape(title)}</title>"
             f"<meta name='viewport' content='width=device-width,initial-scale=1'><style>{_CSS}</style></head>"
             f"<body>{''.join(body)}</body></html>")
