@@ -130,8 +130,7 @@ function renderLogin(message) {
       sessionStorage.setItem(KEY, input.value.trim());
       try {
         await api("/v1/plans?limit=1");
-        location.hash = "#/plans";
-        route();
+        go("#/plans");
       } catch (err) {
         sessionStorage.removeItem(KEY);
         status.replaceChildren(h("p", { class: "err", role: "alert" },
@@ -626,6 +625,13 @@ async function renderJob(id) {
 
 // ---------------------------------------------------------------------------- router
 
+// Show ``hash``: a new hash renders through the hashchange event, the same one re-renders now
+// (rendering twice would let the second page replace the first under the user's hands).
+function go(hash) {
+  if (location.hash === hash) route();
+  else location.hash = hash;
+}
+
 async function route() {
   const hash = location.hash || "#/plans";
   document.querySelectorAll("[data-nav]").forEach((a) => a.toggleAttribute("aria-current", hash.startsWith(`#/${a.dataset.nav}`)));
@@ -643,7 +649,7 @@ async function route() {
   }
 }
 
-document.getElementById("signout").addEventListener("click", () => { sessionStorage.removeItem(KEY); location.hash = "#/plans"; route(); });
+document.getElementById("signout").addEventListener("click", () => { sessionStorage.removeItem(KEY); go("#/plans"); });
 window.addEventListener("hashchange", route);
 api("/v1/health").then((hh) => { document.getElementById("who").textContent = `service ${hh.version} · ${hh.status}`; }).catch(() => {});
 route();

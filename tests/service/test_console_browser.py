@@ -140,7 +140,10 @@ def test_malformed_upload_shows_the_error_at_its_field(browser, live, tmp_path) 
     page.wait_for_selector("text=Upload a plan")
     page.set_input_files("#plan-file", str(bad))
     note = page.locator("[data-error-path]")
-    note.wait_for()
+    try:
+        note.wait_for()
+    except Exception:
+        raise AssertionError(f"no error note; page errors {page.errors}: {page.inner_text('main')[:1500]}")
     n = len(doc["walls"][1]["openings"]) - 1
     assert note.get_attribute("data-error-path") == f"walls[1].openings[{n}].width"
     marked = page.locator("pre.doc span.bad").inner_text()
