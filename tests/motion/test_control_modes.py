@@ -6,15 +6,11 @@ import numpy as np
 import pytest
 
 from motion.cartesian import support_points, to_joints_ik
-from motion.control import (MotionController, MoveRequest, SimplePlant, SoftLimitError, TrajectoryError,
-                            control_spec_from_robot)
+from motion.control import MoveRequest, SimplePlant, SoftLimitError, TrajectoryError
 from motion.control.reference import contour_buffer
 from motion.profiles import ptp
-from motion.robot import load_robot
+from tests.motion.control_rig import ARM_HOME, robot, setup  # noqa: F401 (robot is a fixture)
 
-ARM_HOME = np.array([0.0, 0.0, 0.2, 2.4, 0.0])
-PHYS = dict(inertia={"arm": [60.0, 80.0, 60.0, 2.0, 1.0], "vehicle": [5.0, 5.0, 3.0], "leveling": 200.0},
-            friction={"arm": [20.0, 50.0, 40.0, 1.0, 0.5], "vehicle": 2.0, "leveling": 100.0})
 TOL_SUPPORT = 1e-4         # [rad | m] executed path through every contour support point
 TOL_LINE = 2e-5            # [-] gear path: deviation from the joint line relative to its length
 LIMIT_SLACK = 1.0 + 1e-6   # samples may touch the limits, never exceed them
@@ -27,17 +23,6 @@ def _distance_to_polyline(p: np.ndarray, path: np.ndarray) -> float:
     dd = np.einsum("ij,ij->i", d, d)
     t = np.clip(np.einsum("ij,ij->i", p - a, d) / np.where(dd > 0, dd, 1.0), 0.0, 1.0)
     return float(np.min(np.linalg.norm(a + t[:, None] * d - p, axis=1)))
-
-
-@pytest.fixture(scope="module")
-def robot():
-    return load_robot()
-
-
-def setup(robot, **kw):
-    spec = control_spec_from_robot(robot)
-    plant = SimplePlant.for_spec(spec, **{**PHYS, "q0": {"arm": ARM_HOME, "leveling": 0.06}, **kw})
-    return spec, plant, MotionController(spec, plant)
 
 
 def test_load_sampled_trajectory_and_profile_request(robot):

@@ -7,24 +7,10 @@ import pytest
 
 from motion.control import (MotionController, Plant, SimplePlant, SoftLimitError, StateError,
                             control_spec_from_robot)
-from motion.robot import load_robot
+from tests.motion.control_rig import ARM_HOME, PHYS, robot, setup  # noqa: F401 (robot is a fixture)
 
-ARM_HOME = np.array([0.0, 0.0, 0.2, 2.4, 0.0])
-PHYS = dict(inertia={"arm": [60.0, 80.0, 60.0, 2.0, 1.0], "vehicle": [5.0, 5.0, 3.0], "leveling": 200.0},
-            friction={"arm": [20.0, 50.0, 40.0, 1.0, 0.5], "vehicle": 2.0, "leveling": 100.0})
 TOL_HOLD = 1e-5         # [rad | m] "no motion": drift allowed while holding
 DECEL_SLACK = 1.02      # the stop ramp's deceleration may exceed the limit by the path's own curvature
-
-
-@pytest.fixture(scope="module")
-def robot():
-    return load_robot()
-
-
-def setup(robot, **kw):
-    spec = control_spec_from_robot(robot)
-    plant = SimplePlant.for_spec(spec, **{**PHYS, "q0": {"arm": ARM_HOME, "leveling": 0.06}, **kw})
-    return spec, plant, MotionController(spec, plant)
 
 
 def test_jammed_axis_trips_following_error_and_group_stops_along_path(robot):
