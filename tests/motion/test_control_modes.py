@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from motion.cartesian import support_points, to_joints_ik
-from motion.control import MoveRequest, SimplePlant, SoftLimitError, TrajectoryError
+from motion.control import MoveRequest, SoftLimitError, TrajectoryError
 from motion.control.reference import contour_buffer
 from motion.profiles import ptp
 from tests.motion.control_rig import ARM_HOME, robot, setup  # noqa: F401 (robot is a fixture)
