@@ -3,8 +3,9 @@
 Contents: the site plan (walls, pallets, stations, routes, reflectors), wall elevations coloured
 by build order, the KPI table (from :func:`service.batch.summary.site_kpis`, the same numbers as
 ``result.json``), the job's plots (joint position and speed, following error, placement
-error) and the placement-error and cycle-time distributions of simulated runs. Renders are not
-included: job processes do not render (``wallbuilder simulate --render`` does).
+error), the placement-error and cycle-time distributions of simulated runs, and the renders:
+the job's PNG frames of the build (``render_NN.png``, :mod:`service.jobs.render`), or why there
+are none ("no OpenGL backend: renders skipped" when the job's process had no renderer).
 """
 from __future__ import annotations
 
@@ -16,6 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from service.batch.summary import KPI_COLUMNS, site_kpis
+from service.jobs.render import is_render
 
 _CSS = """
 body{font:14px/1.45 system-ui,sans-serif;margin:24px auto;max-width:1100px;color:#1d2330;padding:0 16px}
@@ -23,6 +25,7 @@ h1{font-size:22px}h2{font-size:17px;margin-top:28px;border-bottom:1px solid #ccd
 table{border-collapse:collapse}td,th{padding:3px 10px;border-bottom:1px solid #e3e5ea;text-align:left}
 td.num{text-align:right;font-variant-numeric:tabular-nums}svg{background:#fafbfc;border:1px solid #dde}
 .err{color:#a40000}.muted{color:#667}figure{margin:8px 0}figcaption{font-size:12px;color:#556}
+.renders{display:flex;flex-wrap:wrap;gap:8px}.renders figure{margin:0}
 """
 
 
@@ -164,7 +167,7 @@ def _plots(entry: dict[str, Any], images: list[tuple[str, bytes]] | None = None)
     import matplotlib.pyplot as plt
 
     figs = [("data:image/png;base64," + base64.b64encode(data).decode("ascii"), name.removesuffix(".png").replace("_", " "))
-            for name, data in (images or [])]
+            for name, data in (images or []) if not is_render(name)]
     errs = [b.get("error_mm") for b in sim.get("bricks") or [] if b.get("placed") and b.get("error_mm") is not None]
     cycles = _placement_intervals(sim.get("bricks") or [])
     if errs or cycles:
@@ -181,6 +184,42 @@ def _plots(entry: dict[str, Any], images: list[tuple[str, bytes]] | None = None)
         return "<p class='muted'>No simulation in this result (a plan-only run).</p>"
     return "".join(f"<figure><img alt='{html.escape(c)}' src='{u}'><figcaption>{html.escape(c)}</figcaption></figure>"
                    for u, c in figs)
+
+
+def _renders(entry: dict[str, Any], images: list[tuple[str, bytes]] | None = None) -> str:
+    """The job's frames of the build in the order taken, or why there are none."""
+    meta = entry.get("renders")
+    if not entry.get("simulation"):
+        return "<p class='muted'>No simulation in this result (a plan-only run): no renders.</p>"
+    if not isinstance(meta, dict):
+        return "<p class='muted'>No renders in this result.</p>"
+    data = {name: png for name, png in (images or []) if is_render(name)}
+    if meta.get("status") == "no_backend":
+        return ("<p class='err' data-renders='skipped'>no OpenGL backend: renders skipped</p>"
+                f"<p class='muted'>{html.escape(str(meta.get('reason') or ''))}</p>")
+    if meta.get("status") == "off":
+        return "<p class='muted' data-renders='off'>Renders off (render_every 0).</p>"
+    figs = []
+    for f in meta.get("frames") or []:
+        png = data.get(f.get("name"))
+        if png is None:
+            continue
+        t = f.get("sim_time_s")
+        when = f"t = {t:.1f} s" if isinstance(t, (int, float)) else ""
+        n = f.get("bricks")
+        caption = (f"end of the run ({when})" if f.get("end") else
+                   f"after brick {f.get('brick')} ({n} brick{'' if n == 1 else 's'} built, {when})")
+        uri = "data:image/png;base64," + base64.b64encode(png).decode("ascii")
+        figs.append(f"<figure class='render'><img alt='{html.escape(caption)}' src='{uri}'>"
+                    f"<figcaption>{html.escape(caption)}</figcaption></figure>")
+    size = meta.get("size") or []
+    head = (f"<p class='muted'>{len(figs)} frames, {html.escape(str(meta.get('backend')))}, "
+            f"{'x'.join(str(v) for v in size)} px (height x width), one every "
+            f"{_fmt(meta.get('interval_bricks', meta.get('every')))} brick(s) and the end of the run</p>")
+    tail = f"<p class='err'>{html.escape(str(meta['reason']))}</p>" if meta.get("reason") else ""
+    if not figs:
+        return tail or "<p class='muted'>No frames were rendered.</p>"
+    return head + "<div class='renders'>" + "".join(figs) + "</div>" + tail
 
 
 def render_report(result: dict[str, Any], images: dict[str, list[tuple[str, bytes]]] | None = None) -> str:
@@ -206,6 +245,7 @@ def render_report(result: dict[str, Any], images: dict[str, list[tuple[str, byte
         body.append("<h3>Site plan</h3>" + _site_svg(entry))
         body.append("<h3>Wall elevations</h3>" + _elevation_svgs(entry))
         body.append("<h3>Simulation</h3>" + _plots(entry, (images or {}).get(entry.get("job"), [])))
+        body.append("<h3>Renders</h3>" + _renders(entry, (images or {}).get(entry.get("job"), [])))
         faults = sim.get("faults") or []
         if faults:
             body.append("<h3>Faults</h3><ul>" + "".join(f"<li class='err'>{html.escape(str(f))}</li>" for f in faults) + "</ul>")

@@ -75,7 +75,8 @@ def is_finished(out_dir: Path, point: SitePoint) -> bool:
 
 def job_request(point: SitePoint) -> tuple[str, dict[str, Any]]:
     """The job kind and options of a point, as the API takes them (``sim.run.SimOptions``
-    fields: noise in SI units; the profile type and speed scale apply to the joint transfers)."""
+    fields: noise in SI units; the profile type and speed scale apply to the joint transfers;
+    ``render_every`` asks the job for a few PNG frames, :mod:`service.jobs.render`)."""
     o = point.options
     if not o.simulate:
         return "plan", {}
@@ -86,6 +87,8 @@ def job_request(point: SitePoint) -> tuple[str, dict[str, Any]]:
     }
     if o.max_bricks is not None:
         options["max_bricks"] = o.max_bricks
+    if o.render_every:
+        options["render_every"] = o.render_every
     return "simulate", options
 
 
@@ -133,6 +136,7 @@ def _finish_point(pj: _PointJobs, jobs: dict[str, Any], results: dict[str, dict]
     """All jobs of a point ended: write its result and report, or its error."""
     from service.batch.report import write_report
     from service.batch.summary import site_kpis, summary_row
+    from service.jobs.render import is_render
 
     point = pj.point
     for jid in pj.job_ids:
@@ -145,8 +149,9 @@ def _finish_point(pj: _PointJobs, jobs: dict[str, Any], results: dict[str, dict]
     workers = []
     for entry, jid in zip(pj.entries, pj.job_ids):
         res = results[jid]
+        names = [name for name, _ in (images or {}).get(jid, [])]
         plans.append({**entry, "job": jid, "plan_output": res.get("plan"), "simulation": res.get("simulation"),
-                      "plots": [name for name, _ in (images or {}).get(jid, [])]})
+                      "plots": [n for n in names if not is_render(n)], "renders": res.get("renders")})
         if res.get("worker"):
             workers.append(res["worker"])
     result = {
@@ -165,7 +170,8 @@ def _finish_point(pj: _PointJobs, jobs: dict[str, Any], results: dict[str, dict]
 
 
 def _plot_images(s, tenant_id: str, job_id: str) -> list[tuple[str, bytes]]:
-    """The job's PNG artifacts (joint position/speed, following error, placement errors)."""
+    """The job's PNG artifacts (joint position/speed, following error, placement errors, and
+    its renders ``render_NN.png``)."""
     from service import crud
 
     out = []

@@ -6,7 +6,7 @@ A site file is JSON or YAML::
      "plans": ["../walls/garden-wall.json"],
      "robot": "../robots/construction-robot.yaml",
      "options": {"drive": "keb", "profile": "scurve", "speed_scale": 1.0,
-                 "range_noise_mm": 1.0, "seed": 1}}
+                 "range_noise_mm": 1.0, "seed": 1, "render_every": 1}}
 
 Relative paths are relative to the site file. ``--sweep KEY=V1,V2`` on the CLI multiplies a
 site into one *point* per combination of option values.
@@ -47,6 +47,8 @@ class RunOptions(BaseModel):
     seed: int = 0
     simulate: bool = True
     max_bricks: int | None = Field(None, ge=1, description="simulate only the first N bricks of the build order")
+    render_every: int = Field(1, ge=0, description="renders in the report: a frame every N bricks, at most 12 "
+                              "spread over the build, with an OpenGL backend (0: none)")
 
 
 class SiteFile(BaseModel):

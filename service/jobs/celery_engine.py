@@ -89,9 +89,12 @@ class CeleryEngine:
 
 
 def worker_main(concurrency: int, queue: str, loglevel: str = "INFO") -> None:
-    """Run a Celery worker in this process (``wallbuilder worker``)."""
+    """Run a Celery worker in this process (``wallbuilder worker``); its pool processes inherit
+    the headless GL backend chosen here before mujoco is imported (renders)."""
+    from service.jobs.render import prepare_process
     from service.jobs.runner import warm_up
 
+    prepare_process()
     warm_up()
     app = celery_app()
     app.worker_main([

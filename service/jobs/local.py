@@ -4,7 +4,9 @@ Written on :mod:`multiprocessing` (``spawn``) rather than ``concurrent.futures``
 ``ProcessPoolExecutor`` whose worker dies marks the *whole* pool broken and fails every job in
 it, whereas here each worker is watched on its own: if its process dies, only the job it held
 is failed (``worker_crashed``) and a fresh worker takes its place. Each worker dies with the
-service (``PR_SET_PDEATHSIG``), so no job runs on unobserved.
+service (``PR_SET_PDEATHSIG``), so no job runs on unobserved. A worker picks a headless GL
+backend for renders (``MUJOCO_GL``, :func:`service.jobs.render.prepare_process`) before it
+imports the pipeline.
 """
 from __future__ import annotations
 
@@ -35,8 +37,10 @@ def _worker_main(conn: Connection, database_url: str) -> None:
     """A pool process: receive job ids, run them, report back; exit on ``None`` or EOF."""
     _die_with_parent()
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    from service.jobs.render import prepare_process
     from service.jobs.runner import run_job, warm_up
 
+    prepare_process()  # the GL backend for renders, before warm_up imports mujoco
     warm_up()
     while True:
         try:

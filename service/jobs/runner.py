@@ -5,7 +5,8 @@ check the plan against the catalogue, ``kbts.pipeline.plan_site``, and for ``sim
 ``sim.run.simulate_plan``), writes stage and progress to the row, checks for cancellation
 between stages and (through the pipeline's ``cancel`` callback) between bricks, and stores the
 result and artifacts. A stage whose package is not there fails the job with ``not_available``;
-nothing is faked.
+nothing is faked. A simulate job with ``render_every`` also stores a few PNG frames of the
+build (:mod:`service.jobs.render`) when its process has an OpenGL backend.
 """
 from __future__ import annotations
 
@@ -166,28 +167,28 @@ def plan_output(plan, catalog, robot, progress=None, cancel=None) -> tuple[dict,
     return pipeline.plan_site(plan, catalog, robot=robot, progress=progress, cancel=cancel), None, None
 
 
-SIM_OPTIONS_REFUSED = {"render_every", "render_size"}  # no renderer in a job process
-
-
 def sim_options(options: dict, *, plots: bool):
     """A job's JSON options as ``sim.run.SimOptions`` (raises InvalidRequest naming the option).
 
     ``faults`` are given in the CLI form (``"jam:axis=d3,brick=2,at=3.5"``) or as objects;
     ``series`` (the control series behind the plots and trajectories.csv) follows ``plots``
-    unless given.
+    unless given; ``render_every`` / ``render_size`` are checked by
+    :func:`service.jobs.render.check_options` (a job's default size is smaller than the CLI's).
     """
     import dataclasses
 
     from service.errors import InvalidRequest
+    from service.jobs.render import check_options
 
     sim_run = optional_import("sim.run", "simulation (sim.run)")
-    fields = {f.name for f in dataclasses.fields(sim_run.SimOptions)} - SIM_OPTIONS_REFUSED
+    fields = {f.name for f in dataclasses.fields(sim_run.SimOptions)}
     kw = {}
     for key, value in options.items():
         if key not in fields:
             raise InvalidRequest(f"unknown simulation option {key!r} (known: {sorted(fields)})",
                                  code="unknown_option", path=f"options.{key}")
         kw[key] = value
+    kw.update(check_options(kw))
     try:
         if "faults" in kw:
             kw["faults"] = tuple(sim_run.FaultSpec.parse(f) if isinstance(f, str) else sim_run.FaultSpec(**f)
@@ -198,15 +199,17 @@ def sim_options(options: dict, *, plots: bool):
         raise InvalidRequest(f"invalid simulation options: {exc}", code="invalid_option", path="options") from None
 
 
-def simulation_output(plan, catalog, robot, options, progress=None, cancel=None):
-    """``(simulation document, series or None, trace or None)`` from ``sim.run``."""
+def simulation_output(plan, catalog, robot, options, progress=None, cancel=None, frame_hook=None):
+    """``(simulation document, series or None, trace or None, sim model or None)`` from
+    ``sim.run``; ``frame_hook`` is called every ``options.render_every`` bricks."""
     sim_run = optional_import("sim.run", "simulation (sim.run)")
     if robot is None:
         raise NotAvailable("simulation needs the robot description (motion.robot)")
     if hasattr(sim_run, "run_simulation"):
-        res = sim_run.run_simulation(plan, catalog, robot, options, progress=progress, cancel=cancel)
-        return res.document, res.series, res.trace
-    return sim_run.simulate_plan(plan, catalog, robot, options, progress=progress, cancel=cancel), None, None
+        res = sim_run.run_simulation(plan, catalog, robot, options, progress=progress, cancel=cancel,
+                                     frame_hook=frame_hook)
+        return res.document, res.series, res.trace, getattr(res, "sim", None)
+    return sim_run.simulate_plan(plan, catalog, robot, options, progress=progress, cancel=cancel), None, None, None
 
 
 def run_job(job_id: str, database_url: str | None = None, *, redelivered: bool = False) -> str:
@@ -267,10 +270,11 @@ JOB_OPTIONS = {"plots", "site"}
 
 def _pipeline(ctx: _Context, kind: str, options: dict, document: dict, url: str, settings, delay: float):
     from service.jobs import artifacts as artifacts_mod
+    from service.jobs import render as render_mod
 
     plots = bool(options.get("plots", True))
     site = bool(options.get("site", True))
-    series = trace = None
+    series = trace = frames = None
 
     ctx.stage("load")
     if delay:
@@ -291,12 +295,31 @@ def _pipeline(ctx: _Context, kind: str, options: dict, document: dict, url: str,
         if delay:
             ctx.delay(delay)
         opts = sim_options({k: v for k, v in options.items() if k not in JOB_OPTIONS}, plots=plots)
-        result["simulation"], series, trace = simulation_output(plan, catalog, robot, opts, ctx.progress, ctx.cancel)
+        frames, renders = render_mod.start(opts.render_every, opts.render_size)
+        if frames is None and opts.render_every:
+            import dataclasses
+
+            opts = dataclasses.replace(opts, render_every=0)
+        try:
+            result["simulation"], series, trace, sim = simulation_output(plan, catalog, robot, opts, ctx.progress,
+                                                                         ctx.cancel, frame_hook=frames)
+            if frames is not None:
+                frames.finish(sim)
+                renders = frames.meta(renders["backend"])
+        finally:
+            if frames is not None:
+                frames.close()
+        if renders["status"] == "no_backend" and isinstance(result["simulation"], dict):
+            # (a frame that fails mid-run is already in the simulation's warnings)
+            result["simulation"].setdefault("warnings", []).append(f"renders skipped: {renders['reason']}")
+        result["renders"] = renders
         ctx.check_cancel("simulate")
 
     ctx.stage("artifacts")
     files = artifacts_mod.build(result, layout=layout, plots=plots, series=series, trace=trace,
                                 site=(plan, site_plan, robot) if site_plan is not None else None)
+    if frames is not None:
+        files += frames.files()
     result["worker"] = worker_stats()
     return result, files
 
