@@ -8,7 +8,7 @@ TSTAMP := $(VENV)/.installed-test
 
 .PHONY: run test bench install clean console
 
-$(STAMP): pyproject.toml
+$(STAMP): pyproject.toml motion/control/_servo.c sim/_plantstep.c
 	test -x $(PY) || python3 -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
 	$(PY) -m pip install -q -e .

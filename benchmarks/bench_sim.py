@@ -3,8 +3,9 @@
 Prints, side by side in one process:
 
 1. per-tick wall time of our loop (the control core's 1 kHz tick + the MuJoCo plant: drives,
-   sensors, one mj_step) against MuJoCo stepping the same model alone (``mj_step`` with
-   ``nstep``, no controller), both during a brick cycle; ratio (target <= 2.0);
+   sensors, one mj_step; the compiled tick of motion/control/fast.py) against MuJoCo stepping
+   the same model alone (``mj_step`` with ``nstep``, no controller), both during a brick
+   cycle; ratio (target <= 2.0); and the Python tick beside it;
 2. the whole job on ``data/walls/garden-wall.json`` (keb preset, default gains, 1 mm laser
    range noise; homing, station set-up and the first ``BRICKS`` bricks): simulated seconds per
    wall-clock second (target >= 50), arm_positioning_error_mm.max (<= 0.2),
@@ -54,14 +55,19 @@ def _min_time(fn, n: int, repeats: int = 5) -> float:
     return best
 
 
-def per_tick(robot) -> tuple[float, float]:
-    """(our loop, bare mj_step) per tick [s] during a brick-cycle-like arm move."""
+def per_tick(robot, native: bool = True) -> tuple[float, float]:
+    """(our loop, bare mj_step) per tick [s] during a brick-cycle-like arm move; ``native``:
+    the compiled tick (motion.control.fast) or the Python tick for every period."""
     from motion.pickplace import brick_cycle
 
+    os.environ["WALLBUILDER_NATIVE_TICK"] = "1" if native else "0"
     spec = control_spec_from_robot(robot)
     sim = build_model(robot, Scene(reflectors=np.array([[-4, -4, 0.5], [7, -4, 0.5], [0, 4.5, 0.5]])))
     plant = MujocoPlant(sim, spec, drive="keb", encoder_offsets=False)
     mc = MotionController(spec, plant)
+    os.environ.pop("WALLBUILDER_NATIVE_TICK")
+    if mc.native != native:
+        raise SystemExit(f"the compiled tick is {'missing' if native else 'on'}: build the package (make install)")
     arm = robot.arm
     cyc = brick_cycle(arm, arm.brick_tool_pose(-0.3, 1.2, 0.25, 0.0), arm.brick_tool_pose(1.6, 0.4, 0.1, 0.3),
                       start_q=mc.reference("arm"))
@@ -116,7 +122,7 @@ def split(robot) -> tuple[float, float]:
     spec = control_spec_from_robot(robot)
     sim = build_model(robot, Scene())
     plant = MujocoPlant(sim, spec, drive="keb", encoder_offsets=False)
-    mc0 = MotionController(spec, _NullPlant(spec, plant.read_all_encoders().copy()))
+    mc0 = MotionController(spec, _NullPlant(spec, plant.read_all_encoders().copy()))  # no native step
     core = _min_time(lambda n: mc0.run(n * spec.period), 2000)
     m, d = sim.model, sim.data
     saved = mujoco.MjData(m)
@@ -175,10 +181,14 @@ def drives(robot) -> tuple[float, float]:
 def main() -> int:
     robot = load_robot()
     ours, bare = per_tick(robot)
-    print(f"per tick: our loop (control core 1 kHz + plant) {ours * 1e6:.1f} us, bare mj_step(nstep) "
-          f"{bare * 1e6:.1f} us, ratio {ours / bare:.2f} (target <= 2.0); loop-only RTF {1e-3 / ours:.0f}")
+    print(f"per tick: our loop (control core 1 kHz + plant, compiled tick) {ours * 1e6:.1f} us, bare "
+          f"mj_step(nstep) {bare * 1e6:.1f} us, ratio {ours / bare:.2f} (target <= 2.0); loop-only RTF "
+          f"{1e-3 / ours:.0f}")
+    py, bare_py = per_tick(robot, native=False)
+    print(f"  the same with the Python tick (WALLBUILDER_NATIVE_TICK=0): {py * 1e6:.1f} us vs {bare_py * 1e6:.1f} us, "
+          f"ratio {py / bare_py:.2f}; compiled/Python {ours / py:.2f}")
     core, over = split(robot)
-    print(f"  of which: control core tick (null plant) {core * 1e6:.1f} us, MuJoCo plant overhead over "
+    print(f"  Python tick split: control core tick (null plant) {core * 1e6:.1f} us, MuJoCo plant overhead over "
           f"mj_step (drives' ripple, traction, axis map, encoders, switches) {over * 1e6:.1f} us")
     t10, t1000, rc = wall_growth(robot)
     print(f"placed bricks: step {t10 * 1e6:.1f} us at 10, {t1000 * 1e6:.1f} us at 1000 "
@@ -195,6 +205,8 @@ def main() -> int:
     print(f"  on CPU time (this thread, the machine's load excluded): loop (homing, stations, bricks) "
           f"{doc['cpu_realtime_factor']:.1f} simulated s per CPU s ({doc['loop_cpu_time_s']:.1f} s CPU); whole job "
           f"{doc['sim_time_s'] / cpu:.1f} ({cpu:.1f} s CPU incl. planning {doc['planning_wall_time_s']:.1f} s wall)")
+    print(f"  servo ticks {doc['servo_ticks']}, {doc['compiled_ticks'] / max(doc['servo_ticks'], 1):.1%} of them "
+          f"in the compiled kernel (the rest: homing, settling, fault handling)")
     ae, pe = doc["arm_positioning_error_mm"], doc["placement_error_mm"]
     print(f"  arm_positioning_error_mm.max {ae['max']:.3f} (target <= 0.2), p95 {ae['p95']:.3f}")
     print(f"  path_error_mm.max {doc['path_error_mm']['max']:.3f} (target <= 1.0)")

@@ -32,6 +32,10 @@ from __future__ import annotations
 
 import math
 
+import ctypes
+import functools
+import os
+
 import mujoco
 import numpy as np
 
@@ -39,6 +43,24 @@ from sim.drives import RippleTable, apply_drives, axis_drives, preload
 from sim.errors import SimOptionsError
 from sim.model import SimModel
 from sim.sensors import Encoders, Inclinometers, Laser, LimitSwitches
+
+try:
+    from sim import _plantstep
+except ImportError:  # not built: the plant steps in numpy only
+    _plantstep = None
+
+
+@functools.lru_cache(maxsize=1)
+def _mj_step_address() -> int | None:
+    """Address of ``mj_step`` in the libmujoco the mujoco package loaded (None if not found)."""
+    d = os.path.dirname(mujoco.__file__)
+    for name in sorted(os.listdir(d)):
+        if name.startswith("libmujoco.so") or name.startswith("libmujoco.") and name.endswith(".dylib"):
+            try:
+                return int(ctypes.cast(ctypes.CDLL(os.path.join(d, name)).mj_step, ctypes.c_void_p).value)
+            except (OSError, AttributeError):
+                return None
+    return None
 
 
 class MujocoPlant:
@@ -113,6 +135,7 @@ class MujocoPlant:
         self.odometry_distance = 0.0  # [m] rolled by the loose encoder wheel
         self.jammed: list[str] = []
         self._ctx: list = []
+        self._native = None                   # the compiled step's context (see native_step)
         self._bind()
         self.step = self._make_step()
         sim.on_recompile.append(lambda _s: self._bind())
@@ -166,6 +189,8 @@ class MujocoPlant:
         self._inv2c = 0.0
         for name in self.jammed:
             self._apply_jam(name)
+        if self._native is not None:
+            self._bind_native()
 
     # ------------------------------------------------------------ Plant protocol
     @property
@@ -303,6 +328,60 @@ class MujocoPlant:
         rebind()
         self._rebind_step = rebind
         return step
+
+    # ------------------------------------------------------------ the compiled step
+    def native_step(self, u: np.ndarray):
+        """``(function address, context address)`` of this plant's servo period in C
+        (:mod:`sim._plantstep`: the same arithmetic as :meth:`step`), reading the command from
+        ``u`` (the controller's command array, kept by reference); None when not built. See
+        :mod:`motion.control.fast` for the protocol."""
+        if _plantstep is None or _mj_step_address() is None or not hasattr(self.m, "_address"):
+            return None
+        if not (isinstance(u, np.ndarray) and u.dtype == np.float64 and u.shape == (self.N,)
+                and u.flags.c_contiguous):
+            raise TypeError("native_step: u must be a C-contiguous float64 array of all axes")
+        self.u = u
+        self._native_u = u
+        if self._native is None:
+            self._native = _plantstep.new_ctx()
+        self._bind_native()
+        return _plantstep.addresses(self._native)
+
+    def _bind_native(self) -> None:
+        a = lambda x: int(x.ctypes.data)  # noqa: E731
+        sim, d = self.sim, self.d
+        nq = self._P2.shape[1] - 1
+        rip = self.ripple
+        _plantstep.bind(
+            self._native, _mj_step_address(), int(self.m._address), int(d._address), self.N, nq,
+            a(self._native_u), a(self._ctrl[0]), a(self._ctrl[1]), a(rip.rows), rip.block,
+            a(d.qpos), a(d.qvel), a(d.ctrl),
+            (self._w1, self._w2, self._steer_q, self._yaw_q, self._t0, self._t1, self._t2),
+            float(self._r), float(self._p1[0]), float(self._p1[1]), self.period,
+            a(self._P2), a(self._qx), a(self._zf), a(self.encoders.out), a(self.encoders.res),
+            a(self._thr), a(self.switches.out))
+        self._native_sim = sim
+
+    def native_budget(self) -> int:
+        """How many native steps may run from this tick (to the end of the drives' ripple block),
+        after copying this plant's tick and traction state into the native context; 0 when the
+        controller's command array is not the one bound."""
+        if self._native is None or self.u is not self._native_u:
+            return 0
+        rip = self.ripple
+        k = self._k
+        if not (rip.start <= k < rip.start + rip.block):
+            rip.block_at(k)
+        _plantstep.sync(self._native, k, rip.start, self.driving, self._slip, self._drift, self._phi,
+                        self._inv2c, self.odometry_distance)
+        return rip.start + rip.block - k
+
+    def native_done(self, n: int) -> None:
+        """``n`` native steps ran: take the tick and traction state back."""
+        k, self._phi, self._inv2c, self.odometry_distance = _plantstep.state(self._native)
+        if k != self._k + n:
+            raise RuntimeError(f"native plant step: tick {k} after {n} steps from {self._k}")
+        self._k = k
 
     # ------------------------------------------------------------ the vehicle
     def _traction(self) -> None:

@@ -28,7 +28,9 @@ plots, the 25 Hz trace and the rendered frames) does what issue 5 section 4 desc
    control core at 1 kHz); the layout, site planning and model building before it are
    ``planning_wall_time_s`` (``total_wall_time_s`` = both); ``loop_cpu_time_s`` and
    ``cpu_realtime_factor`` are the loop's on this thread's CPU time (a shared, loaded machine
-   inflates wall time, not CPU time).
+   inflates wall time, not CPU time). ``servo_ticks`` counts the 1 kHz ticks, ``compiled_ticks``
+   those of them the compiled kernel ran (:mod:`motion.control.fast`; the rest, homing and the
+   settling and fault handling around moves, ran in Python).
 
 Faults (:class:`FaultSpec`, issue 5 section 5) are injected by options: ``jam`` (an axis seizes
 at a brick: following error, the group stops, the run ends reporting what was built),
@@ -462,17 +464,16 @@ class _Executor:
         """Run n servo ticks, sampling the 25 Hz trace."""
         mc, rec = self.mc, self.rec
         if not rec.enabled:
-            tick = mc.tick
-            for _ in range(n):
-                tick()
+            mc.run_ticks(n)
             return
         every = rec.every
-        tick = mc.tick
-        k0 = self.plant.tick
-        for _ in range(n):
-            tick()
-            if (k0 := k0 + 1) % every == 0:
-                rec.sample(self.plant.time, self.plant)
+        plant = self.plant
+        while n > 0:  # in runs that end on the trace's sampling ticks
+            m = min(n, every - plant.tick % every)
+            mc.run_ticks(m)
+            n -= m
+            if plant.tick % every == 0:
+                rec.sample(plant.time, plant)
 
     def _run_for(self, seconds: float) -> None:
         self._run_ticks(int(round(seconds / self.spec.period)))
@@ -893,6 +894,9 @@ class _Executor:
             "loop_cpu_time_s": round(self.c_loop, 3),
             "cpu_realtime_factor": round(sim_t / self.c_loop, 2) if self.c_loop > 0 else 0.0,
             "total_wall_time_s": round(self.t_wall, 3),
+            # servo ticks run, and how many of them in the compiled kernel (motion.control.fast)
+            "servo_ticks": self.mc.ticks if hasattr(self, "mc") else 0,
+            "compiled_ticks": self.mc.native_ticks if hasattr(self, "mc") else 0,
             "faults": self.faults,
             "bricks": self.bricks_out,
             "drive": self.opt.drive or "per-axis",

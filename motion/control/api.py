@@ -178,6 +178,7 @@ class MotionController:
         self._drives_off = False
         self._dead_cols: np.ndarray | None = None
         self._ticks = 0
+        self._gen = 0                      # bumped on every group state change (native eligibility)
         self._trace: _Trace | None = None
         self._bind_plant(plant)
         self.tick = self._build_tick()
@@ -187,8 +188,31 @@ class MotionController:
         np.subtract(raw, self.offset, out=self.pos)
         self.pos_prev[...] = self.pos
         self.servo.reset_axes(slice(None), self.pos)
+        self._native = self._bind_native(plant)
 
     # ------------------------------------------------------------------ plant binding
+    def _bind_native(self, plant):
+        """The compiled tick (:mod:`motion.control.fast`) when built and the plant offers a native
+        step; None otherwise (every tick then runs in Python)."""
+        from motion.control import fast
+
+        if not (fast.available() and self._fast_path and callable(getattr(plant, "native_step", None))):
+            return None
+        try:
+            return fast.NativeServo(self, plant)
+        except (TypeError, ValueError, AttributeError) as exc:
+            log.warning("compiled servo tick unavailable (%s): running the Python tick", exc)
+            return None
+
+    @property
+    def native(self) -> bool:
+        """True when plain ticks run in the compiled kernel (see :mod:`motion.control.fast`)."""
+        return self._native is not None
+
+    @property
+    def native_ticks(self) -> int:
+        """How many ticks ran in the compiled kernel so far."""
+        return 0 if self._native is None else self._native.native_ticks
     def _bind_plant(self, plant) -> None:
         layout = tuple((g.name, g.n) for g in self.spec.groups)
         fast = (getattr(plant, "axis_layout", None) is not None
@@ -235,6 +259,7 @@ class MotionController:
     def _refresh_active(self) -> None:
         # a new list (never mutated): a tick iterating the old one is not disturbed
         self._active = [g.advance for g in self.groups.values() if g.busy]
+        self._gen += 1
 
     def _build_tick(self):
         """The servo tick as a closure over the preallocated arrays (no attribute look-ups, no
@@ -609,17 +634,14 @@ class MotionController:
             chunk = min(limit, k + 1000)
             if every_group:                  # all groups: busy <=> the active list is non-empty
                 while k < chunk and self._active:
-                    tick()
-                    k += 1
+                    k += self._ticks_upto(chunk - k, tick)
             elif len(gs) == 1:
                 g = gs[0]
                 while k < chunk and g.busy:
-                    tick()
-                    k += 1
+                    k += self._ticks_upto(chunk - k, tick)
             else:
                 while k < chunk and any([g.busy for g in gs]):
-                    tick()
-                    k += 1
+                    k += self._ticks_upto(chunk - k, tick)
             if k < chunk:
                 break
             check_cancel(cancel, "motion wait")
@@ -638,8 +660,27 @@ class MotionController:
         """Run ticks for ``seconds`` [s] of plant time whatever the states (holding included)."""
         if not (seconds >= 0 and math.isfinite(seconds)):
             raise ControlConfigError(f"seconds must be finite and >= 0 [s], got {seconds}", path="seconds")
-        for _ in range(int(round(seconds / self.period))):
-            self.tick()
+        self.run_ticks(int(round(seconds / self.period)))
+
+    def run_ticks(self, n: int) -> None:
+        """Run exactly ``n`` servo ticks whatever the states (plain ones in the compiled kernel
+        when it is available, the others in Python)."""
+        tick = self.tick
+        n = int(n)
+        while n > 0:
+            n -= self._ticks_upto(n, tick)
+
+    def _ticks_upto(self, n: int, tick) -> int:
+        """Run between 1 and ``n`` ticks: a native block if one can run now, else one Python
+        tick; returns how many ran. The caller rechecks its condition after each call (a block
+        ends at every state change, so no condition is overrun)."""
+        nat = self._native
+        if nat is not None:
+            m = nat.block(n)
+            if m:
+                return m
+        tick()
+        return 1
 
     def stop(self, *groups: str) -> None:
         """Controlled stop (along the path, at each group's decel); the groups end idle."""
@@ -733,6 +774,8 @@ class MotionController:
             raise ControlConfigError(f"decimate and capacity must be >= 1, got {decimate} and {capacity}",
                                      path="decimate" if int(decimate) < 1 else "capacity")
         self._trace = _Trace(self.N, int(decimate), int(capacity))
+        if self._native is not None:
+            self._native.bind()
 
     def trace(self, group: str | None = None) -> dict[str, np.ndarray]:
         """The recorded samples: ``t`` (k,) [s] and ``q`` (measured), ``qd`` (measured, encoder

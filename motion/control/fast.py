@@ -1,0 +1,138 @@
+"""The compiled servo tick: runs blocks of plain ticks of a :class:`MotionController` in C.
+
+A *plain* tick is one where the controller only does arithmetic: every busy group follows a
+buffered reference with rows left (a move, a trajectory, a contour, a gear move), no limit
+switch is active or latched, no drive is cut, and the following error stays within its limits.
+Those are nearly all ticks of a job, and for them :mod:`motion.control._servo` (C, built with
+the package) does exactly what :meth:`MotionController.tick` does, in the same order, then calls
+the plant's *native step*. Every other tick - a following-error trip, a limit switch, the
+settling at the end of a move, homing, jogs, stops - runs in Python as before: the kernel stops
+before such a tick (and undoes one whose following error tripped), so the Python tick handles
+the event with the state it expects. The servo still runs every period (1 kHz): the block only
+moves the loop over ticks from Python into C.
+
+The plant side is optional (see :mod:`motion.control.plant`): a plant offering
+``native_step(u)`` -> ``(function address, context address)`` of a C function
+``int step(void *ctx)`` that does one servo period with the command buffer ``u``,
+``native_budget()`` -> how many native steps it can do from now (after syncing its state into
+the context), and ``native_done(n)`` (n native steps ran: sync back). :class:`sim.plant.MujocoPlant`
+offers it; other plants run the Python tick.
+
+``WALLBUILDER_NATIVE_TICK=0`` in the environment turns the compiled path off (the Python tick
+runs every period), e.g. to compare the two; :func:`available` tells whether it was built.
+"""
+from __future__ import annotations
+
+import os
+
+import numpy as np
+
+try:
+    from motion.control import _servo
+except ImportError:  # not built (no compiler at install): the Python tick runs every period
+    _servo = None
+
+MAX_GROUPS = 8
+
+
+def available() -> bool:
+    """True when the compiled kernel is built and not switched off by the environment."""
+    return _servo is not None and os.environ.get("WALLBUILDER_NATIVE_TICK", "1") != "0"
+
+
+def _addr(a: np.ndarray) -> int:
+    if not (isinstance(a, np.ndarray) and a.flags.c_contiguous):
+        raise TypeError("native servo: buffers must be C-contiguous numpy arrays")
+    return int(a.ctypes.data)
+
+
+class NativeServo:
+    """The kernel bound to one controller and its plant (made by the controller)."""
+
+    def __init__(self, ctrl, plant) -> None:
+        self.ctrl = ctrl
+        self.plant = plant
+        u = ctrl.servo.u
+        fn, pctx = plant.native_step(u)
+        self._fn, self._pctx = int(fn), int(pctx)
+        self._groups = np.zeros((MAX_GROUPS, 5), dtype=np.int64)
+        self._gaddr = _addr(self._groups)
+        self._gen = -1              # controller state generation the eligibility was computed for
+        self._plan: list | None = None
+        self.native_ticks = 0       # ticks run in C (for the benchmark and tests)
+        self.bind()
+
+    def bind(self) -> None:
+        """(Re)bind the controller's buffers (again after ``enable_trace``)."""
+        c = self.ctrl
+        sv, mon = c.servo, c.monitor
+        self._enc = c._read_enc()
+        self._sw = c._read_sw()
+        if self._sw.dtype != bool or self._enc.dtype != np.float64:
+            raise TypeError("native servo: plant buffers must be float64 encoders and bool switches")
+        tr = c._trace
+        trace = (None,) * 7 if tr is None else tuple(_addr(a) for a in (tr.t, tr.q, tr.qd, tr.q_ref, tr.qd_ref,
+                                                                          tr.e, tr.u))
+        self._keep = (self._enc, self._sw, tr)
+        self._ctx = _servo.bind(
+            c.N, _addr(sv.X), _addr(sv.G), _addr(c.pos), _addr(c.pos_prev), _addr(c.offset), _addr(self._enc),
+            _addr(self._sw), _addr(sv._i_lo), _addr(sv._i_hi), _addr(sv._u_lo), _addr(sv.u_max), _addr(sv.u),
+            _addr(mon.abs_e), _addr(mon.max_abs_e), _addr(mon.fe_eff), _addr(mon.within), self._fn, self._pctx,
+            float(c.period), 1 if tr is None else tr.decimate, 0 if tr is None else tr.cap, *trace)
+        self._gen = -1
+
+    def _eligible(self) -> list | None:
+        """The busy groups' buffered references, or None when some busy group is not plainly
+        following a buffer (homing, stopping, jogging, settling)."""
+        from motion.control.group import MOVING, BufferedRef
+
+        plan = []
+        for g in self.ctrl.groups.values():
+            if not g.busy:
+                continue
+            r = g.ref
+            if g.state != MOVING or not isinstance(r, BufferedRef) or r.k >= r.K:
+                return None
+            plan.append((g, r))
+        return plan
+
+    def block(self, n: int) -> int:
+        """Run up to ``n`` plain ticks in C; returns how many ran (0: run a Python tick now)."""
+        c = self.ctrl
+        if c._gen != self._gen:
+            self._gen = c._gen
+            self._plan = self._eligible()
+            if self._plan is not None:
+                G = self._groups
+                for i, (g, r) in enumerate(self._plan):
+                    G[i, 0] = int(r.buf.ctypes.data)
+                    G[i, 1] = r.K
+                    G[i, 3] = g.sl.start
+                    G[i, 4] = g.n
+        plan = self._plan
+        if plan is None or c._drives_off or c._dead_cols is not None or c.monitor.any_latched:
+            return 0
+        budget = self.plant.native_budget()
+        if budget <= 0:
+            return 0
+        n = min(n, budget)
+        G = self._groups
+        for i, (_, r) in enumerate(plan):
+            G[i, 2] = r.k
+        c._write(c.servo.u)
+        tr = c._trace
+        done, count, stop = _servo.run(self._ctx, self._gaddr, len(plan), n, c._ticks, c.time,
+                                       0 if tr is None else tr.count)
+        for i, (_, r) in enumerate(plan):
+            r.k = int(G[i, 2])
+        if tr is not None:
+            tr.count = count
+        if stop == 4:
+            raise RuntimeError("native plant step refused a tick inside its budget")
+        if done:
+            self.plant.native_done(done)
+            c._ticks += done
+            self.native_ticks += done
+        if stop in (1, 2):      # a switch is active / a buffer ended: Python until the next state change
+            self._plan = None
+        return done

@@ -1,0 +1,159 @@
+"""The compiled servo tick (motion/control/_servo.c + sim/_plantstep.c) against the Python tick.
+
+The two must be the same controller: the same references, errors, commands and physics tick
+for tick (up to the last bit of a summation order), the same faults at the same ticks, the same
+job documents. Each scenario runs twice, with ``WALLBUILDER_NATIVE_TICK=0`` (every tick in
+Python) and with the kernel.
+"""
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from kbts.catalog import Catalog
+from kbts.spec import parse_plan
+from motion.control import MotionController, control_spec_from_robot
+from motion.control import fast
+from motion.pickplace import brick_cycle
+from motion.robot import load_robot
+from sim.model import Scene, build_model
+from sim.plant import MujocoPlant
+from sim.run import FaultSpec, SimOptions, simulate_plan
+
+REFLECTORS = np.array([[-4, -4, 0.5], [7, -4, 0.5], [0, 4.5, 0.5]])
+
+
+@pytest.fixture(scope="module")
+def robot():
+    return load_robot()
+
+
+def _rig(robot, monkeypatch, native: bool, seed: int = 3):
+    monkeypatch.setenv("WALLBUILDER_NATIVE_TICK", "1" if native else "0")
+    spec = control_spec_from_robot(robot)
+    sim = build_model(robot, Scene(reflectors=REFLECTORS))
+    plant = MujocoPlant(sim, spec, drive="ls600", encoder_offsets=True, seed=seed)
+    mc = MotionController(spec, plant)
+    assert mc.native is native
+    return sim, plant, mc
+
+
+def _cycle(robot, mc):
+    arm = robot.arm
+    return brick_cycle(arm, arm.brick_tool_pose(-0.3, 1.2, 0.25, 0.0), arm.brick_tool_pose(1.6, 0.4, 0.1, 0.3),
+                       start_q=mc.reference("arm"))
+
+
+def test_the_kernel_is_built():
+    """`make test` installs the package, which compiles both extensions: a broken build must
+    fail here rather than silently fall back to the Python tick."""
+    from motion.control import _servo  # noqa: F401
+    from sim import _plantstep  # noqa: F401
+
+    assert fast.available()
+
+
+def test_brick_cycle_tick_for_tick(robot, monkeypatch):
+    runs = {}
+    for native in (False, True):
+        sim, plant, mc = _rig(robot, monkeypatch, native)
+        mc.enable_trace(decimate=7)
+        mc.load_trajectory("arm", _cycle(robot, mc))
+        mc.start("arm")
+        res = mc.wait(timeout=60)
+        runs[native] = (res, mc, plant.true_positions().copy(), mc.trace(), sim.data.qvel.copy())
+    (ra, ma, qa, ta, va), (rb, mb, qb, tb, vb) = runs[False], runs[True]
+    assert ra.reason == rb.reason == "done"
+    assert ma.ticks == mb.ticks and ra.time == rb.time
+    assert ma.native_ticks == 0
+    assert mb.native_ticks > 0.99 * mb.ticks        # nearly every tick of a move is plain
+    assert np.abs(qa - qb).max() < 1e-9 and np.abs(va - vb).max() < 1e-6
+    for key in ("t", "q", "qd", "q_ref", "qd_ref", "e", "u"):
+        assert ta[key].shape == tb[key].shape, key
+        assert np.allclose(ta[key], tb[key], rtol=0, atol=1e-9), key
+    assert np.array_equal(ma.monitor.max_abs_e, mb.monitor.max_abs_e) or np.allclose(
+        ma.monitor.max_abs_e, mb.monitor.max_abs_e, rtol=0, atol=1e-12)
+
+
+def test_a_jam_trips_at_the_same_tick(robot, monkeypatch):
+    """A following-error trip inside a native block: the kernel undoes that tick, the Python
+    tick handles it - the same fault, at the same time, the same stop."""
+    out = {}
+    for native in (False, True):
+        sim, plant, mc = _rig(robot, monkeypatch, native)
+        mc.load_trajectory("arm", _cycle(robot, mc))
+        mc.start("arm")
+        mc.run(2.0)
+        plant.jam("d3")
+        res = mc.wait(timeout=30)
+        out[native] = (res.reason, [(f.code, f.axis, f.time) for f in mc.faults], mc.group("arm").state,
+                       plant.true_positions().copy(), mc.ticks)
+    a, b = out[False], out[True]
+    assert a[0] == b[0] == "fault"
+    assert a[1] == b[1] and a[1][0][:2] == ("following_error", "d3")
+    assert a[2] == b[2] == "stopped_fault"
+    assert a[4] == b[4]
+    assert np.abs(a[3] - b[3]).max() < 1e-9
+
+
+def test_driving_and_a_recompile(robot, monkeypatch):
+    """The vehicle group with the wheel kinematics (traction actuators, slip, odometry) and a
+    model recompile between two moves (the native context is rebound to the new model)."""
+    out = {}
+    for native in (False, True):
+        sim, plant, mc = _rig(robot, monkeypatch, native, seed=5)
+        start = sim.data.qpos[sim.base_qpos].copy()
+        plant.start_driving()
+        q = mc.reference("vehicle")
+        mc.load_move("vehicle", [q[0], q[1], 0.4])
+        mc.start("vehicle")
+        assert mc.wait("vehicle", timeout=30).reason == "done"
+        mc.load_move("vehicle", [q[0] + 6.0, q[1] + 6.0, 0.4])
+        mc.start("vehicle")
+        assert mc.wait("vehicle", timeout=60).reason == "done"
+        plant.stop_driving()
+        sim.flush()
+        sim.recompile()
+        mc.load_trajectory("arm", _cycle(robot, mc))
+        mc.start("arm")
+        assert mc.wait("arm", timeout=60).reason == "done"
+        base = sim.data.qpos[sim.base_qpos].copy()
+        out[native] = (base, plant.odometry_distance, plant.true_positions().copy(), mc.ticks, mc.native_ticks,
+                       start)
+    a, b = out[False], out[True]
+    assert np.linalg.norm(a[0][:2] - a[5][:2]) > 0.1  # it drove
+    assert np.abs(a[0] - b[0]).max() < 1e-9
+    assert a[1] == pytest.approx(b[1], abs=1e-9) and a[1] > 0.1
+    assert np.abs(a[2] - b[2]).max() < 1e-9
+    assert a[3] == b[3] and b[4] > 0.9 * b[3]
+
+
+def test_whole_job_documents_agree(robot, monkeypatch, data_dir):
+    """Homing (Python ticks), levelling, localisation, three bricks and a jam: the job documents
+    agree. Not bit for bit over a whole job: the kernel sums the axis map and the PID terms in
+    its own order (last-bit differences, 1e-17), and once in ~10^5 ticks such a difference
+    tips an encoder's rounding by one count; from there the two runs are two equally valid
+    simulations, a few micrometres apart."""
+    plan = parse_plan(json.loads((data_dir / "walls" / "garden-wall.json").read_text()))
+    docs = {}
+    for native in (False, True):
+        monkeypatch.setenv("WALLBUILDER_NATIVE_TICK", "1" if native else "0")
+        opts = SimOptions(drive="keb", max_bricks=3, range_noise=0.001, seed=2,
+                          faults=(FaultSpec("jam", axis="theta4", brick=2, at=4.0),))
+        docs[native] = simulate_plan(plan, Catalog.from_seed(), robot, opts)
+    a, b = docs[False], docs[True]
+    assert a["bricks_placed"] == b["bricks_placed"] == 2
+    assert [(f["kind"], f.get("brick")) for f in a["faults"]] == [(f["kind"], f.get("brick")) for f in b["faults"]]
+    for x, y in zip(a["faults"], b["faults"]):
+        assert abs(x["time_s"] - y["time_s"]) < 1.0   # the jam trips as the error grows past its limit
+    assert a["sim_time_s"] == pytest.approx(b["sim_time_s"], abs=1.0)
+    for x, y in zip(a["bricks"], b["bricks"]):
+        assert x["placed"] == y["placed"]
+        if x["placed"]:
+            assert x["error_mm"] == pytest.approx(y["error_mm"], abs=0.01)
+            assert x["time_s"] == pytest.approx(y["time_s"], abs=1e-3)
+    for key in ("placement_error_mm", "arm_positioning_error_mm", "path_error_mm"):
+        for k in a[key]:
+            assert a[key][k] == pytest.approx(b[key][k], abs=0.01), (key, k)
