@@ -1,5 +1,7 @@
 """A finished job's files: the report (JSON), brick placements (CSV), a plan-view plot and the
-wall elevations (PNG), and for simulations the per-brick placement errors (CSV).
+wall elevations (PNG), and for simulations the per-brick placement errors (CSV). (A simulate
+job's renders, ``render_NN.png``, come from :mod:`service.jobs.render`; ``report.json`` lists
+them under ``renders``.)
 
 Built from the job's result document only (no recomputation); each is ``(name, media type,
 bytes)``.
@@ -92,6 +94,8 @@ def report(result: dict) -> dict:
     sim_doc = result.get("simulation")
     if isinstance(sim_doc, dict):
         out["simulation"] = {k: v for k, v in sim_doc.items() if k not in ("bricks", "trace")}
+    if isinstance(result.get("renders"), dict):  # the render_NN.png artifacts, or why there are none
+        out["renders"] = result["renders"]
     return out
 
 
