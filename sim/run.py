@@ -120,7 +120,8 @@ class SimOptions:
     ``slip`` [-]: mean wheel slip. ``max_bricks``: simulate only the first n bricks of the build
     (None: all); ``bricks_per_station``: only the first n of every station (a quick tour of the
     whole site). ``trace``: record the 25 Hz trace. ``series``: record the control series for
-    plots (every ``series_decimate`` ticks). ``render_every``: a frame every n bricks (with a
+    plots (every ``series_decimate`` ticks, in at most 200,000 rows: a longer job is thinned to a
+    coarser uniform rate). ``render_every``: a frame every n bricks (with a
     renderer). ``params``: :class:`motion.pickplace.CycleParams` overrides."""
 
     drive: str | None = None
@@ -425,7 +426,7 @@ class _Executor:
                                  encoder_offsets=self.opt.encoder_offsets, slip=self.opt.slip)
         self.mc = MotionController(self.spec, self.plant)
         if self.opt.series:
-            self.mc.enable_trace(decimate=self.opt.series_decimate, capacity=2_000_000)
+            self.mc.enable_trace(decimate=self.opt.series_decimate, capacity=200_000, thin=True)
         self.rec = _Recorder(self.opt.trace, self.spec.period)
         self.belief = np.array(start, dtype=float)  # the controller's idea of the platform pose
         from motion.platform import WheelGeometry

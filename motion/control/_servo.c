@@ -49,6 +49,7 @@ typedef struct {
     double period;
     /* trace (enabled when tr_t != NULL) */
     Py_ssize_t tr_decimate, tr_cap;
+    int tr_stop_when_full;          /* end the block on the tick that fills the trace */
     double *tr_t, *tr_q, *tr_qd, *tr_qref, *tr_qdref, *tr_e, *tr_u;
 } servo_ctx;
 
@@ -63,17 +64,18 @@ static void ctx_free(PyObject *cap) {
 }
 
 /* bind(N, X, G, pos, pos_prev, offset, enc, sw, i_lo, i_hi, u_lo, u_hi, u, abs_e, max_abs_e,
- *      fe_eff, within, step_fn, plant_ctx, period, tr_decimate, tr_cap, tr_t, tr_q, tr_qd,
+ *      fe_eff, within, step_fn, plant_ctx, period, tr_decimate, tr_cap, tr_stop_when_full, tr_t, tr_q, tr_qd,
  *      tr_qref, tr_qdref, tr_e, tr_u) -> capsule.  Every array argument is an address (int)
  * of a C-contiguous buffer the caller keeps alive; trace addresses may be None. */
 static PyObject *bind(PyObject *self, PyObject *args) {
     Py_ssize_t N, dec, cap;
+    int stop_full;
     double period;
     PyObject *o[27];
-    if (!PyArg_ParseTuple(args, "nOOOOOOOOOOOOOOOOOOdnnOOOOOOO", &N,
+    if (!PyArg_ParseTuple(args, "nOOOOOOOOOOOOOOOOOOdnnpOOOOOOO", &N,
                           &o[0], &o[1], &o[2], &o[3], &o[4], &o[5], &o[6], &o[7], &o[8], &o[9],
                           &o[10], &o[11], &o[12], &o[13], &o[14], &o[15], &o[16], &o[17],
-                          &period, &dec, &cap,
+                          &period, &dec, &cap, &stop_full,
                           &o[18], &o[19], &o[20], &o[21], &o[22], &o[23], &o[24]))
         return NULL;
     if (N <= 0 || N > MAXN) {
@@ -91,7 +93,7 @@ static PyObject *bind(PyObject *self, PyObject *args) {
     c->fe_eff = as_ptr(o[14]); c->within = as_ptr(o[15]);
     c->step = (plant_step_fn)as_ptr(o[16]); c->plant_ctx = as_ptr(o[17]);
     c->period = period;
-    c->tr_decimate = dec > 0 ? dec : 1; c->tr_cap = cap;
+    c->tr_decimate = dec > 0 ? dec : 1; c->tr_cap = cap; c->tr_stop_when_full = stop_full;
     c->tr_t = as_ptr(o[18]); c->tr_q = as_ptr(o[19]); c->tr_qd = as_ptr(o[20]);
     c->tr_qref = as_ptr(o[21]); c->tr_qdref = as_ptr(o[22]); c->tr_e = as_ptr(o[23]); c->tr_u = as_ptr(o[24]);
     if (PyErr_Occurred()) { PyMem_Free(c); return NULL; }
@@ -119,7 +121,8 @@ static double clip(double x, double lo, double hi) {
  * buffered references of the busy groups, buf (K, 3, ncols) C-contiguous; k is updated in
  * place. tick0: the controller's tick count (trace decimation); t0: plant time [s] at the first
  * tick. stop: 0 = n ticks ran, 1 = a switch is active, 2 = a buffer ended, 3 = a following-error
- * trip (that tick was undone), 4 = the plant step refused. */
+ * trip (that tick was undone), 4 = the plant step refused, 5 = this tick filled the trace (a
+ * thinning trace: the caller halves it and carries on). */
 static PyObject *run(PyObject *self, PyObject *args) {
     PyObject *cap;
     void *gaddr_o;
@@ -217,6 +220,12 @@ static PyObject *run(PyObject *self, PyObject *args) {
                 c->tr_u[o + j] = c->u[j];
             }
             tcount += 1;
+            if (tcount >= c->tr_cap && c->tr_stop_when_full) {
+                if (c->step(c->plant_ctx) != 0) { done += 1; stop = 4; break; }
+                done += 1;
+                stop = 5;
+                break;
+            }
         }
         if (c->step(c->plant_ctx) != 0) { done += 1; stop = 4; break; }
     }

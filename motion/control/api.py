@@ -123,10 +123,15 @@ class GroupStatus:
 
 
 class _Trace:
-    def __init__(self, N: int, decimate: int, capacity: int) -> None:
+    """Preallocated rows of every ``decimate``-th tick. ``thin``: when full, keep every other row
+    and double ``decimate`` (a whole long job at a coarser, uniform rate, in bounded memory);
+    otherwise recording stops when full. ``tick0``: the controller tick of row 0."""
+
+    def __init__(self, N: int, decimate: int, capacity: int, tick0: int = 0, thin: bool = False) -> None:
         self.decimate = max(1, int(decimate))
         self.cap = int(capacity)
-        self.i = 0
+        self.thin = bool(thin) and self.cap >= 2
+        self.tick0 = -(-int(tick0) // self.decimate) * self.decimate  # the first multiple of decimate
         self.count = 0
         self.t = np.zeros(self.cap)
         self.q = np.zeros((self.cap, N))
@@ -135,6 +140,20 @@ class _Trace:
         self.qd_ref = np.zeros((self.cap, N))
         self.e = np.zeros((self.cap, N))
         self.u = np.zeros((self.cap, N))
+
+    @property
+    def arrays(self) -> tuple[np.ndarray, ...]:
+        return self.t, self.q, self.qd, self.q_ref, self.qd_ref, self.e, self.u
+
+    def halve(self) -> None:
+        """Keep the rows at multiples of 2 decimate (in place), double decimate."""
+        start = (self.tick0 // self.decimate) % 2     # row 0 at an odd multiple: keep from row 1
+        keep = np.arange(start, self.count, 2)
+        for a in self.arrays:
+            a[:len(keep)] = a[keep]
+        self.count = len(keep)
+        self.tick0 += start * self.decimate
+        self.decimate *= 2
 
 
 class MotionController:
@@ -316,8 +335,14 @@ class MotionController:
         return tick
 
     def _record(self, tr: _Trace, u: np.ndarray) -> None:
-        if self._ticks % tr.decimate or tr.count >= tr.cap:
+        if self._ticks % tr.decimate:
             return
+        if tr.count >= tr.cap:
+            if not tr.thin:
+                return
+            self._thin_trace()
+            if self._ticks % tr.decimate:
+                return
         i = tr.count
         X = self.servo.X
         tr.t[i] = self.time
@@ -767,15 +792,30 @@ class MotionController:
             progress=float(prog), loaded=None if g.pending is None else g.pending[0],
             faults=tuple(f for f in self.monitor.faults if f.group in (g.name, "*")))
 
-    def enable_trace(self, decimate: int = 1, capacity: int = 200_000) -> None:
+    def enable_trace(self, decimate: int = 1, capacity: int = 200_000, thin: bool = False) -> None:
         """Record every ``decimate``-th tick (t, q, qd, q_ref, qd_ref, e, u for all N axes) into
-        preallocated arrays of ``capacity`` rows; costs ~1 us per recorded tick."""
+        preallocated arrays of ``capacity`` rows; costs ~1 us per recorded tick (a few ns in the
+        compiled tick). When the rows are full, recording stops, or with ``thin`` every other
+        row is dropped and ``decimate`` doubles, as often as needed: a job of any length is
+        recorded whole at a uniform rate in at most ``capacity`` rows."""
         if int(decimate) < 1 or int(capacity) < 1:
             raise ControlConfigError(f"decimate and capacity must be >= 1, got {decimate} and {capacity}",
                                      path="decimate" if int(decimate) < 1 else "capacity")
-        self._trace = _Trace(self.N, int(decimate), int(capacity))
+        self._trace = _Trace(self.N, int(decimate), int(capacity), tick0=self._ticks, thin=thin)
         if self._native is not None:
             self._native.bind()
+
+    def _thin_trace(self) -> None:
+        self._trace.halve()
+        if self._native is not None:
+            self._native.bind()
+
+    @property
+    def trace_decimate(self) -> int:
+        """Ticks between recorded rows now (doubles each time a thinning trace fills)."""
+        if self._trace is None:
+            raise StateError("trace not enabled (enable_trace first)", code="no_trace")
+        return self._trace.decimate
 
     def trace(self, group: str | None = None) -> dict[str, np.ndarray]:
         """The recorded samples: ``t`` (k,) [s] and ``q`` (measured), ``qd`` (measured, encoder

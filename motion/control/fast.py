@@ -71,14 +71,14 @@ class NativeServo:
         if self._sw.dtype != bool or self._enc.dtype != np.float64:
             raise TypeError("native servo: plant buffers must be float64 encoders and bool switches")
         tr = c._trace
-        trace = (None,) * 7 if tr is None else tuple(_addr(a) for a in (tr.t, tr.q, tr.qd, tr.q_ref, tr.qd_ref,
-                                                                          tr.e, tr.u))
+        trace = (None,) * 7 if tr is None else tuple(_addr(a) for a in tr.arrays)
         self._keep = (self._enc, self._sw, tr)
         self._ctx = _servo.bind(
             c.N, _addr(sv.X), _addr(sv.G), _addr(c.pos), _addr(c.pos_prev), _addr(c.offset), _addr(self._enc),
             _addr(self._sw), _addr(sv._i_lo), _addr(sv._i_hi), _addr(sv._u_lo), _addr(sv.u_max), _addr(sv.u),
             _addr(mon.abs_e), _addr(mon.max_abs_e), _addr(mon.fe_eff), _addr(mon.within), self._fn, self._pctx,
-            float(c.period), 1 if tr is None else tr.decimate, 0 if tr is None else tr.cap, *trace)
+            float(c.period), 1 if tr is None else tr.decimate, 0 if tr is None else tr.cap,
+            1 if tr is not None and tr.thin else 0, *trace)
         self._gen = -1
 
     def _eligible(self) -> list | None:
@@ -127,6 +127,12 @@ class NativeServo:
             r.k = int(G[i, 2])
         if tr is not None:
             tr.count = count
+            if stop == 5 and tr.thin:     # the trace filled on the block's last tick
+                c._ticks += done
+                self.native_ticks += done
+                self.plant.native_done(done)
+                c._thin_trace()
+                return done
         if stop == 4:
             raise RuntimeError("native plant step refused a tick inside its budget")
         if done:

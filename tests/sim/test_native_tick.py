@@ -157,3 +157,23 @@ def test_whole_job_documents_agree(robot, monkeypatch, data_dir):
     for key in ("placement_error_mm", "arm_positioning_error_mm", "path_error_mm"):
         for k in a[key]:
             assert a[key][k] == pytest.approx(b[key][k], abs=0.01), (key, k)
+
+
+def test_a_thinning_trace_covers_the_whole_run(robot, monkeypatch):
+    """enable_trace(thin=True): when the rows fill, every other row goes and the rate halves -
+    the same rows either way, uniformly spaced from the first tick to the last."""
+    out = {}
+    for native in (False, True):
+        sim, plant, mc = _rig(robot, monkeypatch, native)
+        mc.enable_trace(decimate=1, capacity=100, thin=True)
+        mc.load_trajectory("arm", _cycle(robot, mc))
+        mc.start("arm")
+        mc.run_ticks(1000)
+        out[native] = (mc.trace(), mc.trace_decimate, mc.period)
+    (ta, da, period), (tb, db, _) = out[False], out[True]
+    assert da == db == 16                       # 100 rows -> 50 at 2 ticks -> ... -> 16 ticks
+    assert len(ta["t"]) == len(tb["t"]) == 1000 // 16 + 1
+    steps = np.diff(ta["t"])
+    assert np.allclose(steps, 16 * period) and ta["t"][0] == 0.0
+    for key in ("t", "q", "e", "u"):
+        assert np.allclose(ta[key], tb[key], rtol=0, atol=1e-9), key
