@@ -21,7 +21,9 @@ log = logging.getLogger(__name__)
 
 HEADLESS = ("osmesa", "egl")
 DISABLED = ("disable", "disabled", "off", "false", "0")  # MuJoCo's values for "no GL"
-_probe: dict[str, tuple[bool, str]] = {}  # gl_available's answer once mujoco is imported (fixed from then)
+# gl_available's answer once mujoco is imported: its GL context class is fixed from then, so
+# one probe (~0.2 s for OSMesa) serves every later job of the process
+_probe: dict[str, tuple[bool, str]] = {}
 
 
 def prepare_backend() -> str | None:
@@ -61,14 +63,14 @@ def gl_available() -> tuple[bool, str]:
     display); any other reason is the error the tiny renderer raised.
     """
     env = os.environ.get("MUJOCO_GL", "").strip().lower()
-    if env in DISABLED and env:
+    if env in DISABLED:
         return False, f"no OpenGL backend (MUJOCO_GL={env})"
     imported = "mujoco" in sys.modules
     if imported and "answer" in _probe:
         return _probe["answer"]
     if imported:
         chosen = loaded_backend()
-        if chosen is not None and chosen.strip().lower() in DISABLED and chosen.strip():
+        if chosen is not None and chosen.strip().lower() in DISABLED:
             return _remember(False, f"no OpenGL backend (mujoco was imported with MUJOCO_GL={chosen})")
         if chosen is not None and chosen not in HEADLESS and not os.environ.get("DISPLAY"):
             return _remember(False, f"no OpenGL backend: mujoco was imported with MUJOCO_GL={chosen or 'unset'} "
