@@ -79,6 +79,7 @@ on the theta1 axis (o_r + k d3 -> 0); the YAML joint ranges keep clear of all th
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 
@@ -130,6 +131,18 @@ class Arm:
         object.__setattr__(self, "_lim", tuple(tuple(map(float, r)) for r in jl))
         object.__setattr__(self, "_lo", jl[:, 0] - LIMIT_TOL)
         object.__setattr__(self, "_hi", jl[:, 1] + LIMIT_TOL)
+
+    def with_margin(self, margin) -> "Arm":
+        """This arm with every joint range shrunk by ``margin`` (5,) [rad | m] at both ends (what
+        the site planner checks reach with, so a stop a little off its pose still reaches)."""
+        m = np.broadcast_to(np.asarray(margin, dtype=float), (5,))
+        if np.any(m < 0) or not np.all(np.isfinite(m)):
+            raise MotionError(f"joint margins must be finite and >= 0, got {m.tolist()}", code="invalid_argument")
+        jl = self.joint_limits + np.c_[m, -m]
+        if np.any(jl[:, 1] <= jl[:, 0]):
+            bad = [self.names[i] for i in np.flatnonzero(jl[:, 1] <= jl[:, 0])]
+            raise MotionError(f"joint margins leave no range for {bad}", code="invalid_argument")
+        return dataclasses.replace(self, joint_limits=jl)
 
     # ------------------------------------------------------------------ constants
     @property

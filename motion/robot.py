@@ -99,6 +99,11 @@ class PlatformSpec:
     steering: AxisSpec  # common steering [rad]
     v_max: float  # [m/s]
     omega_max: float  # [rad/s]
+    # how close a stop must come to its planned pose before the arm works there (the vehicle
+    # localises and drives corrections until it is); the site planner keeps the arm's reach
+    # this far inside its limits
+    stop_tolerance: float = 0.010  # [m]
+    stop_yaw_tolerance: float = 0.004  # [rad]
 
     @property
     def driven_wheels(self) -> tuple[WheelSpec, ...]:
@@ -479,7 +484,20 @@ def _platform(doc: dict, drives: dict) -> PlatformSpec:
         _vec(pl, "arm_base", p0, 4), _num(wh, "radius", pw, positive=True),
         _num(wh, "width", pw, positive=True), wheels, drive_axes, steer,
         _num(pl, "v_max", p0, positive=True), _num(pl, "omega_max", p0, positive=True),
+        *_stop_tolerance(pl, p0),
     )
+
+
+def _stop_tolerance(pl: dict, p0: str) -> tuple[float, float]:
+    """``platform.stop_tolerance: {position: [m], yaw: [rad]}`` (optional: 10 mm, 4 mrad)."""
+    st = pl.get("stop_tolerance")
+    if st is None:
+        return 0.010, 0.004
+    if not isinstance(st, dict):
+        _fail(f"{p0}.stop_tolerance", "must be a mapping {position: m, yaw: rad}")
+    pos = _num(st, "position", f"{p0}.stop_tolerance", positive=True)
+    yaw = _num(st, "yaw", f"{p0}.stop_tolerance", positive=True)
+    return pos, yaw
 
 
 def _leveling(doc: dict, drives: dict) -> LevelingSpec:

@@ -14,7 +14,9 @@ plots, the 25 Hz trace and the rendered frames) does what issue 5 section 4 desc
 3. home every axis group (breakpoint moves to the limit switches);
 4. per station: drive the route (steer, then drive each segment; turn on the spot), park,
    take the floor's local tilt, localise from the simulated laser ranges
-   (:func:`motion.localization.localize`), level (:func:`motion.leveling.level_strokes` from
+   (:func:`motion.localization.localize`), drive corrections until the stop is within the
+   platform's stop tolerance of the planned pose (wheel slip and drift leave it up to ~1 % of
+   the route off; the site planner keeps that much reach in hand), level (:func:`motion.leveling.level_strokes` from
    the inclinometers), then per brick: the tool poses from the measured pose, the brick cycle
    (:func:`motion.pickplace.brick_cycle`: pick, mortar pass, place, release) loaded into the
    arm group as a trajectory; grasp and release happen at the cycle's grip and release
@@ -65,6 +67,7 @@ TRACE_SCHEMA = "wallbuilder/trace@1"
 TRACE_RATE = 25.0  # [Hz] of simulated time
 FAULT_KINDS = ("jam", "lost_reflector", "estop")
 LOCALISE_TIME = 2.0  # [s] standing still for the auto-locating procedure (every laser sweep used)
+FINE_POSITION_TRIES = 4  # corrections a stop may take to come within the platform's stop tolerance
 
 
 # ----------------------------------------------------------------------------- options
@@ -346,6 +349,7 @@ class _Executor:
         self.stopped = False
         self.brick_counter = 0
         self.loc_errors: list[float] = []
+        self.stop_offsets: dict[str, dict] = {}  # per station: corrections driven, final offset
 
     # ------------------------------------------------------------ set-up
     def prepare(self) -> None:
@@ -562,6 +566,10 @@ class _Executor:
             self.belief[2] = target_yaw
         if not moves:
             return True
+        return self._drive_moves(moves, station, "")
+
+    def _drive_moves(self, moves: list, station: dict, what: str) -> bool:
+        """Drive the vehicle moves (steer, then roll, each); False (fault recorded) if stopped."""
         mc, plant = self.mc, self.plant
         plant.start_driving()
         try:
@@ -578,7 +586,7 @@ class _Executor:
                     raise _Stop("vehicle", "driving")
         except _Stop as s:
             plant.stop_driving()
-            self._fault("vehicle", f"vehicle {s.what} to {station['id']} stopped", station["id"],
+            self._fault("vehicle", f"vehicle {s.what}{what} to {station['id']} stopped", station["id"],
                         control=self._controller_faults())
             return False
         plant.stop_driving()
@@ -598,6 +606,8 @@ class _Executor:
         self.plant.set_floor(*self.rng.uniform(-tilt, tilt, 2))
         self._run_for(0.2)  # settle after the floor change
         if not self._localise(sid):
+            return None
+        if not self._fine_position(station):
             return None
         geom = LevelingGeometry.from_spec(self.robot.leveling)
         for _ in range(2):
@@ -626,6 +636,43 @@ class _Executor:
         Ry = np.array([[math.cos(-incl[0]), 0, math.sin(-incl[0])], [0, 1, 0], [-math.sin(-incl[0]), 0, math.cos(-incl[0])]])
         T[:3, :3] = T[:3, :3] @ Rx @ Ry
         return T @ self.robot.platform.arm_base_matrix
+
+    def _fine_position(self, station: dict) -> bool:
+        """Where the localised pose is farther from the station than the platform's stop
+        tolerance (wheel slip and drift over the route), drive a correction (a crab move at the
+        current heading, then a turn on the spot) and localise again, up to
+        ``FINE_POSITION_TRIES`` times; the station records the corrections and the final offset.
+        False (fault recorded) if it cannot get there."""
+        from motion.platform import rotation, segment_moves
+
+        pf = self.robot.platform
+        sid = station["id"]
+        tries = 0
+        while True:
+            dx, dy = station["x"] - self.belief[0], station["y"] - self.belief[1]
+            dyaw = _wrap(station["yaw"] - self.belief[2])
+            off = math.hypot(dx, dy)
+            if off <= pf.stop_tolerance and abs(dyaw) <= pf.stop_yaw_tolerance:
+                self.stop_offsets[sid] = {"corrections": tries, "offset_mm": round(off * 1e3, 3),
+                                          "yaw_offset_mrad": round(abs(dyaw) * 1e3, 3)}
+                return True
+            if tries >= FINE_POSITION_TRIES:
+                self._fault("positioning", f"station {sid}: still {off * 1e3:.1f} mm / {abs(dyaw) * 1e3:.1f} mrad "
+                            f"off after {tries} corrections (tolerance {pf.stop_tolerance * 1e3:.0f} mm / "
+                            f"{pf.stop_yaw_tolerance * 1e3:.0f} mrad)", sid)
+                return False
+            tries += 1
+            moves = []
+            if off > 0.5 * pf.stop_tolerance:
+                moves.append(segment_moves(self.wheels, (self.belief[0], self.belief[1]),
+                                           (station["x"], station["y"]), self.belief[2]))
+            if abs(dyaw) > 0.5 * pf.stop_yaw_tolerance:
+                moves.append(rotation(self.wheels, dyaw))
+            if not self._drive_moves(moves, station, " (fine positioning)"):
+                return False
+            self._run_for(0.2)
+            if not self._localise(sid):
+                return False
 
     def _localise(self, sid: str) -> bool:
         """The auto-locating procedure: every laser sweep of LOCALISE_TIME [s] standing still,
@@ -902,7 +949,8 @@ class _Executor:
             "bricks": self.bricks_out,
             "drive": self.opt.drive or "per-axis",
             "seed": self.opt.seed,
-            "stations": [{"id": s["id"], "x": s["x"], "y": s["y"], "yaw": s["yaw"], "bricks": len(s["bricks"])}
+            "stations": [{"id": s["id"], "x": s["x"], "y": s["y"], "yaw": s["yaw"], "bricks": len(s["bricks"]),
+                          **self.stop_offsets.get(s["id"], {})}
                          for s in self.site.stations] if hasattr(self, "site") else [],
             "recompiles": self.sim.recompiles if hasattr(self, "sim") else 0,
             "localisation_error_mm": {"max": round(max(self.loc_errors, default=0.0), 4),

@@ -116,6 +116,9 @@ platform:
     drive: keb
   v_max: 0.5           # [m/s] platform speed
   omega_max: 0.4       # [rad/s] platform yaw rate
+  stop_tolerance:      # a stop is accepted within this of its planned pose (after localising,
+    position: 0.010    # [m]   the vehicle drives corrections until it is); the site planner
+    yaw: 0.004         # [rad] keeps the arm's reach this far inside its limits
 
 leveling:
   actuators:           # [m] positions in the platform frame; electric ac-motor screw jacks

@@ -242,3 +242,41 @@ def test_unreachable_bricks_are_listed(garden_doc):
     assert named and 0 < count < len(b)
     assert all(z[i] > 2.5 for i in named)  # only the top courses, each with why
     assert "joint_limit" in msg or "outside_reach" in msg
+
+
+@pytest.mark.parametrize("case", ["garden", "corner"])
+def test_every_brick_reachable_from_anywhere_within_the_stop_tolerance(case, request):
+    """The vehicle never stops exactly on its pose: every brick (and its pick slot) stays
+    reachable with the real joint limits from station poses offset by up to the platform's
+    stop tolerance in position and yaw (corners of the tolerance box, seeded)."""
+    plan, layout, sp = request.getfixturevalue(case)
+    b = layout.bricks
+    arm, pf = ROBOT.arm, ROBOT.platform
+    st = {s.id: s for s in sp.stations}
+    rng = np.random.default_rng(1)
+    e, ey = pf.stop_tolerance, pf.stop_yaw_tolerance
+    for pk in rng.choice(sp.picks, size=min(120, len(sp.picks)), replace=False):
+        s = st[pk.station]
+        i = pk.brick_index
+        for sx, sy, syaw in ((e, 0, ey), (-e, 0, -ey), (0, e, -ey), (0, -e, ey),
+                             tuple(rng.uniform(-1, 1, 3) * (e / math.sqrt(2), e / math.sqrt(2), ey))):
+            base = arm_base_pose(pf, np.array([[s.x + sx, s.y + sy, s.yaw + syaw]]))[0]
+            for pose in ((b.x[i], b.y[i], b.z[i], b.yaw[i]), pk.pick_pose):
+                dx, dy = pose[0] - base[0], pose[1] - base[1]
+                c, sn = math.cos(base[3]), math.sin(base[3])
+                lx, ly, lz = c * dx + sn * dy, -sn * dx + c * dy, pose[2] - base[2]
+                yaw = arm.brick_yaw_for(lx, ly, pose[3] - base[3])
+                arm.inverse(arm.brick_tool_pose(lx, ly, lz, yaw))  # raises UnreachableError if not
+
+
+def test_reach_margins_follow_the_stop_tolerance():
+    from dataclasses import replace
+
+    from kbts.site import reach_margins
+
+    pf = ROBOT.platform
+    m = reach_margins(ROBOT.arm, pf)
+    assert m.shape == (5,) and np.all(m > 0)
+    m2 = reach_margins(ROBOT.arm, replace(pf, stop_tolerance=2 * pf.stop_tolerance))
+    assert m2[2] > m[2] and m2[0] > m[0]       # radial stroke and slew grow with the tolerance
+    assert m2[2] == pytest.approx((2 * pf.stop_tolerance + 0.003) / ROBOT.arm.k)

@@ -222,3 +222,21 @@ def test_bad_arguments_are_motion_errors(call) -> None:
 def test_batch_marks_non_finite_poses_not_ok() -> None:
     q, ok = ARM.inverse_batch(np.stack([_T_NAN, ARM.forward(_Q_MID)]))
     assert ok.tolist() == [False, True] and np.isnan(q[0]).all()
+
+
+def test_with_margin_shrinks_every_range():
+    from motion.errors import MotionError
+
+    arm = load_robot().arm
+    m = np.array([0.01, 0.002, 0.003, 0.005, 0.01])
+    a2 = arm.with_margin(m)
+    assert np.allclose(a2.joint_limits[:, 0], arm.joint_limits[:, 0] + m)
+    assert np.allclose(a2.joint_limits[:, 1], arm.joint_limits[:, 1] - m)
+    q = arm.joint_limits[:, 0] + 0.5 * m          # inside the arm's range, outside the margin's
+    T = arm.forward(q)
+    assert np.array_equal(arm.inverse_batch(T[None])[1], [True])
+    assert np.array_equal(a2.inverse_batch(T[None])[1], [False])
+    with pytest.raises(MotionError):
+        arm.with_margin(-0.1)
+    with pytest.raises(MotionError):
+        arm.with_margin(1.0)                        # no range left for d3

@@ -160,3 +160,33 @@ def test_scalar_segment_distance_matches_the_vector_one():
         ab = b - a
         got = _seg_distance_xyz(tuple(p), tuple(a), tuple(ab), float(ab @ ab))
         assert got == pytest.approx(_seg_distance(p, a, b), abs=1e-12)
+
+
+def test_stops_are_corrected_to_the_stop_tolerance(data_dir):
+    """Room: the wheels slip and drift on every route, so the vehicle parks off its station;
+    it localises, drives corrections until it is within the platform's stop tolerance, and
+    every brick stays within reach (the site planner kept that much in hand)."""
+    plan = parse_plan(json.loads((data_dir / "walls" / "room.json").read_text()))
+    robot = load_robot()
+    doc = simulate_plan(plan, Catalog.from_seed(), robot,
+                        SimOptions(drive="keb", bricks_per_station=1, home=False, encoder_offsets=False,
+                                   range_noise=0.001, slip=0.02, seed=4))
+    assert doc["faults"] == []
+    assert doc["bricks_placed"] == doc["bricks_planned"] == len(doc["stations"]) >= 4
+    tol = robot.platform.stop_tolerance * 1e3
+    assert all(s["offset_mm"] <= tol for s in doc["stations"])
+    assert sum(s["corrections"] for s in doc["stations"]) >= len(doc["stations"]) - 1  # each drive needed one
+
+
+def test_a_stop_that_cannot_be_reached_is_a_fault_not_a_crash(data_dir, setup):
+    """A tolerance tighter than localisation can resolve: the corrections give up, the station
+    is reported, nothing raises, the record of the run is kept."""
+    from dataclasses import replace
+
+    plan, catalog, robot = setup
+    tight = replace(robot, platform=replace(robot.platform, stop_tolerance=1e-6, stop_yaw_tolerance=1e-7))
+    doc = simulate_plan(plan, catalog, tight, SimOptions(drive="keb", max_bricks=1, home=False,
+                                                         encoder_offsets=False, range_noise=0.001))
+    pos = [f for f in doc["faults"] if f["kind"] == "positioning"]
+    assert pos and pos[0]["station"] == "S1" and "corrections" in pos[0]["message"]
+    assert doc["bricks_placed"] == 0 and doc["bricks"][0]["placed"] is False
