@@ -110,6 +110,9 @@ class JobResult(BaseModel):
     kind: JobKind
     plan: dict[str, Any] = Field(description="the `wallbuilder plan` output document")
     simulation: Optional[dict[str, Any]] = Field(default=None, description="simulate jobs: the simulation document")
+    renders: Optional[dict[str, Any]] = Field(
+        default=None, description="simulate jobs: the rendered frames (status, backend, frames with their bricks) "
+                                  "or why there are none")
 
 
 class MaterialRecord(BaseModel):

@@ -131,6 +131,7 @@ def test_simulate_job_stores_renders_of_the_requested_size(service):
     h = auth(service.key_a)
     result, report, arts = _outputs(service, job["id"])
     renders = report["renders"]
+    assert result["renders"] == renders          # GET /v1/jobs/{id}/result carries the block too
     assert renders["status"] == "rendered" and renders["reason"] is None, renders
     assert renders["backend"] in ("osmesa", "egl") and renders["size"] == list(SIZE)
     # one frame after each of the two bricks; the end of the run is the second one
