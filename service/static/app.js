@@ -210,6 +210,7 @@ function jobForm() {
   const profile = h("select", { id: "job-profile" }, h("option", { value: "scurve" }, "S-curve"), h("option", { value: "trapezoid" }, "trapezoid"));
   const speed = h("input", { id: "job-speed", type: "number", min: "0.1", max: "1", step: "0.1", value: "1.0" });
   const limit = h("input", { id: "job-max-bricks", type: "number", min: "1", step: "1", placeholder: "all" });
+  const renders = h("input", { id: "job-renders", type: "checkbox" });
   const start = h("button", { class: "primary", type: "submit", disabled: true }, "Start");
   const out = h("div", { "aria-live": "polite" });
   const form = h("form", {
@@ -219,6 +220,7 @@ function jobForm() {
       const options = kind.value === "simulate"
         ? { drive: drive.value, trace: true, params: { transfer_profile: profile.value, transfer_speed: Number(speed.value) } } : {};
       if (kind.value === "simulate" && limit.value) options.max_bricks = Number(limit.value);
+      if (kind.value === "simulate" && renders.checked) options.render_every = 1;  // up to 12 frames over the build
       try {
         const job = await api("/v1/jobs", { method: "POST", body: { plan_id: plan.value, kind: kind.value, options } });
         location.hash = `#/jobs/${job.id}`;
@@ -229,7 +231,8 @@ function jobForm() {
     h("label", { for: "job-plan" }, "Plan", plan), h("label", { for: "job-kind" }, "Kind", kind),
     h("label", { for: "job-drive" }, "Drive preset", drive), h("label", { for: "job-profile" }, "Profile type", profile),
     h("label", { for: "job-speed" }, "Speed scale (of the joint limits)", speed),
-    h("label", { for: "job-max-bricks" }, "Bricks to simulate", limit), start, out);
+    h("label", { for: "job-max-bricks" }, "Bricks to simulate", limit),
+    h("label", { for: "job-renders" }, renders, " Render frames of the build (needs an OpenGL backend on the server)"), start, out);
   // Keeps the user's other choices; selects ``selected`` (a new upload) or keeps the current plan.
   form.setPlans = (plans, selected) => {
     const keep = selected || plan.value;
@@ -500,16 +503,25 @@ function programListing(program) {
   return box;
 }
 
-async function artifactImages(job, artifacts) {
-  const pngs = artifacts.filter((a) => a.media_type === "image/png");
-  if (!pngs.length) return h("p", { class: "muted" }, "No plots for this job.");
+// The job's PNG artifacts as figures: the plots, or (``renders``) the rendered frames of the
+// build, captioned with the brick each follows (result.renders.frames).
+async function artifactImages(job, artifacts, renders = null) {
+  const isRender = (a) => /^render_\d+\.png$/.test(a.name);
+  const pngs = artifacts.filter((a) => a.media_type === "image/png" && (renders ? isRender(a) : !isRender(a)));
+  if (!pngs.length) {
+    if (!renders) return h("p", { class: "muted" }, "No plots for this job.");
+    return h("p", { class: "muted" }, renders.reason ? `No renders: ${renders.reason}` : "No renders for this job.");
+  }
+  const captions = new Map(((renders && renders.frames) || []).map((f) => [f.name, f.brick ? `after brick ${f.brick}` : f.name]));
   const box = h("div", { class: "grid2" });
   for (const a of pngs) {
     try {
       const res = await api(`/v1/jobs/${job.id}/artifacts/${encodeURIComponent(a.name)}`, { raw: true });
       const url = URL.createObjectURL(await res.blob());
       cleanups.push(() => URL.revokeObjectURL(url));
-      box.append(h("figure", {}, h("img", { class: "plot", src: url, alt: `plot ${a.name}` }), h("figcaption", { class: "muted" }, a.name)));
+      const caption = captions.get(a.name) || a.name;
+      box.append(h("figure", {}, h("img", { class: "plot", src: url, alt: `${renders ? "render" : "plot"} ${a.name}` }),
+        h("figcaption", { class: "muted" }, caption)));
     } catch (err) { box.append(errorBox(err)); }
   }
   return box;
@@ -613,6 +625,7 @@ async function renderJob(id) {
       h("section", { class: "card" }, h("h2", {}, "Wall elevations"), elevations(geo, out)),
       h("section", { class: "card", id: "replay" }, h("h2", {}, "3D replay"), await view3d(job, result, artifacts)),
       h("section", { class: "card" }, h("h2", {}, "Plots"), await artifactImages(job, artifacts)),
+      ...(result.renders && result.renders.status !== "off" ? [h("section", { class: "card" }, h("h2", {}, "Renders"), await artifactImages(job, artifacts, result.renders))] : []),
       h("section", { class: "card" }, h("h2", {}, "Application program"), programListing(out.program)));
   };
   if (job.state === "succeeded") { await showResult(); return; }

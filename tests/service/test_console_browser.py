@@ -169,6 +169,7 @@ def test_simulate_job_shows_simulation_kpis_and_timed_replay(browser, live, tmp_
     page.get_by_label("Kind").select_option("simulate")
     page.get_by_label("Drive preset").select_option("keb")
     page.get_by_label("Bricks to simulate").fill("2")
+    page.locator("#job-renders").check()
     job_id = _start(page)
     page.wait_for_selector("[data-state=succeeded]", timeout=300_000)
     try:
@@ -178,9 +179,17 @@ def test_simulate_job_shows_simulation_kpis_and_timed_replay(browser, live, tmp_
         page.screenshot(path=str(ARTIFACTS / "console-simulation-failed.png"), full_page=True)
         raise AssertionError(f"no simulation KPIs; page errors {page.errors}: {page.inner_text('main')[:2000]}")
     with httpx.Client(base_url=live.base, headers={"Authorization": f"Bearer {live.key}"}) as c:
-        sim = c.get(f"/v1/jobs/{job_id}/result").json()["simulation"]
+        res = c.get(f"/v1/jobs/{job_id}/result").json()
+        sim, renders = res["simulation"], res["renders"]
         names = {a["name"] for a in c.get(f"/v1/jobs/{job_id}/artifacts").json()}
     assert sim["bricks_placed"] == 2 and "trace.json" in names
+    section = page.locator("section", has=page.locator("h2", has_text="Renders"))
+    if renders["status"] == "rendered":           # an OpenGL backend on this machine
+        section.locator("img").first.wait_for()
+        assert section.locator("img").count() == len(renders["frames"]) >= 1
+        assert "after brick W1-c01-00" in section.locator("figcaption").first.inner_text()
+    else:
+        assert "No renders" in section.inner_text()
     for key, value in [("bricks_placed", sim["bricks_placed"]),
                        ("placement_error_mm.max", sim["placement_error_mm"]["max"]),
                        ("bricks_per_hour", sim["bricks_per_hour"])]:
