@@ -6,7 +6,9 @@ Exit status: 0 when every site succeeded, 1 when any failed (or the batch was in
 from __future__ import annotations
 
 import json
+import math
 import os
+import time
 from pathlib import Path
 from typing import Optional
 
@@ -16,6 +18,8 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from rich.table import Table
 
 from motion.errors import WallbuilderError
+
+PLAIN_PROGRESS_PERIOD = 60.0  # [s] between progress lines per site when the output is not a terminal
 
 
 
@@ -86,12 +90,20 @@ def register(app: typer.Typer) -> None:
             overall = bar.add_task("[bold]all sites", total=len(points), completed=len(points) - len(todo))
             lines: dict[str, int] = {}
 
+            said: dict[str, float] = {}
+
             def on_event(event) -> None:
                 key, stage, done, total = event
                 if key not in lines:
                     lines[key] = bar.add_task(f"  {key}: {stage}", total=None)
                 bar.update(lines[key], description=f"  {key}: {stage}", completed=done,
                            total=total or None)
+                # not a terminal (a log, CI): no live bar, so a plain line per site every minute
+                now = time.monotonic()
+                if not console.is_terminal and now - said.get(key, -math.inf) >= PLAIN_PROGRESS_PERIOD:
+                    said[key] = now
+                    pct = f" ({100.0 * done / total:.1f} % of the job)" if total else ""
+                    console.print(f"{key}: {stage}{pct}", highlight=False)
 
             def on_done(outcome) -> None:
                 bar.advance(overall)

@@ -113,6 +113,8 @@ class _Context:
             self._sub, self._sub_lo, self._sub_hi = stage, lo, lo + (hi - lo) * SUB_STAGE_SHARE
         frac = done / total if total else 0.0
         label = f"{self._stage}:{stage}" if stage and stage != self._stage else self._stage
+        if total > 1:  # counted sub-stages say how far they are: "simulate:simulate: bricks 412/10885"
+            label = f"{label} {done}/{total}"
         self.write(label, self._sub_lo + (self._sub_hi - self._sub_lo) * min(max(frac, 0.0), 1.0))
 
     def cancel(self) -> bool:

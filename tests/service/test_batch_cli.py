@@ -76,6 +76,9 @@ def test_two_sites_two_workers_results_and_summary(sites, tmp_path: Path) -> Non
     rows = list(csv.DictReader((out / "summary.csv").open()))
     assert len(rows) == 2 and {"site", "status", "bricks_planned"} <= set(rows[0])
     assert "Batch summary" in res.stdout
+    # not a terminal: plain progress lines per site (stage, counts, share of the job)
+    for key in ("short-a", "short-b"):
+        assert re.search(rf"^{key}: \S.*% of the job\)$", res.stdout, re.M), res.stdout
 
     # the report's KPI cells carry the same numbers as result.json
     result = json.loads((out / "short-a" / "result.json").read_text())
