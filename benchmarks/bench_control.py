@@ -199,28 +199,35 @@ def bench_mujoco() -> dict[str, float] | None:
     sim = SimModel(robot, Scene(reflectors=np.array([[-4, -4, 0.5], [7, -4, 0.5], [0, 4.5, 0.5]])))
     plant = MujocoPlant(sim, spec, drive="keb")
     mc = MotionController(spec, plant)
+    if not mc.native:
+        print("  (the compiled tick is not built: both loops run the Python tick)")
     mc.run(0.2)
     out: dict[str, float] = {}
 
     def paired(label: str, batches: int) -> None:
-        loop, bare = [], []
+        loop, comp, bare = [], [], []
         scratch = mujoco.MjData(plant.m)
         for _ in range(batches):
             mujoco.mj_copyData(scratch, plant.m, plant.d)
             t0 = time.perf_counter()
             for _ in range(100):
-                mc.tick()
+                mc.tick()                     # the Python tick, every period
             loop.append((time.perf_counter() - t0) / 100)
+            t0 = time.perf_counter()
+            mc.run_ticks(100)                 # plain ticks in the compiled kernel (when built)
+            comp.append((time.perf_counter() - t0) / 100)
             t0 = time.perf_counter()
             mujoco.mj_step(plant.m, scratch, nstep=100)
             bare.append((time.perf_counter() - t0) / 100)
-        out[f"loop with MuJoCo plant, {label}"] = float(np.median(loop)) * 1e6
+        out[f"Python tick + MuJoCo plant, {label}"] = float(np.median(loop)) * 1e6
+        out[f"compiled tick + MuJoCo plant, {label}"] = float(np.median(comp)) * 1e6
         out[f"bare mj_step (nstep=100), {label}"] = float(np.median(bare)) * 1e6
-        out[f"ratio, {label}"] = float(np.median(np.array(loop) / np.array(bare)))
+        out[f"ratio Python tick, {label}"] = float(np.median(np.array(loop) / np.array(bare)))
+        out[f"ratio compiled tick, {label}"] = float(np.median(np.array(comp) / np.array(bare)))
 
     paired("holding", 20)
     q = mc.reference("arm")
-    mc.load_move("arm", q + np.array([0.5, 0.1, 0.1, -0.3, 0.5]))
+    mc.load_move("arm", q + np.array([0.5, 0.1, 0.1, -0.3, 0.5]), v_max=0.05 * robot.arm.v_max)  # moving throughout
     mc.start("arm")
     paired("arm moving", 15)
     return out
