@@ -97,6 +97,16 @@ def test_build_order_kept_across_stations(case, request):
     assert set(sp.lintel_station) == set(lintel_at)
 
 
+def _solve(arm, base, pose) -> None:
+    """The scalar closed-form IK of a brick pose (x, y, z, yaw; site frame) from the arm base
+    (x, y, z, yaw); raises UnreachableError if it is out of reach."""
+    dx, dy = pose[0] - base[0], pose[1] - base[1]
+    c, sn = math.cos(base[3]), math.sin(base[3])
+    lx, ly, lz = c * dx + sn * dy, -sn * dx + c * dy, pose[2] - base[2]
+    yaw = arm.brick_yaw_for(lx, ly, pose[3] - base[3])
+    arm.inverse(arm.brick_tool_pose(lx, ly, lz, yaw))
+
+
 @pytest.mark.parametrize("case", ["garden", "corner"])
 def test_bricks_and_slots_reachable_by_the_arm_from_their_station(case, request):
     """Independent check with the scalar closed-form IK (Arm.inverse), one pose at a time."""
@@ -110,11 +120,7 @@ def test_bricks_and_slots_reachable_by_the_arm_from_their_station(case, request)
         base = arm_base_pose(ROBOT.platform, np.array([[s.x, s.y, s.yaw]]))[0]
         i = pk.brick_index
         for pose in ((b.x[i], b.y[i], b.z[i], b.yaw[i]), pk.pick_pose):
-            dx, dy = pose[0] - base[0], pose[1] - base[1]
-            c, sn = math.cos(base[3]), math.sin(base[3])
-            lx, ly, lz = c * dx + sn * dy, -sn * dx + c * dy, pose[2] - base[2]
-            yaw = arm.brick_yaw_for(lx, ly, pose[3] - base[3])
-            arm.inverse(arm.brick_tool_pose(lx, ly, lz, yaw))  # raises UnreachableError if not
+            _solve(arm, base, pose)
 
 
 @pytest.mark.parametrize("case", ["garden", "corner"])
@@ -262,11 +268,7 @@ def test_every_brick_reachable_from_anywhere_within_the_stop_tolerance(case, req
                              tuple(rng.uniform(-1, 1, 3) * (e / math.sqrt(2), e / math.sqrt(2), ey))):
             base = arm_base_pose(pf, np.array([[s.x + sx, s.y + sy, s.yaw + syaw]]))[0]
             for pose in ((b.x[i], b.y[i], b.z[i], b.yaw[i]), pk.pick_pose):
-                dx, dy = pose[0] - base[0], pose[1] - base[1]
-                c, sn = math.cos(base[3]), math.sin(base[3])
-                lx, ly, lz = c * dx + sn * dy, -sn * dx + c * dy, pose[2] - base[2]
-                yaw = arm.brick_yaw_for(lx, ly, pose[3] - base[3])
-                arm.inverse(arm.brick_tool_pose(lx, ly, lz, yaw))  # raises UnreachableError if not
+                _solve(arm, base, pose)
 
 
 def test_reach_margins_follow_the_stop_tolerance():
