@@ -177,3 +177,22 @@ def test_a_thinning_trace_covers_the_whole_run(robot, monkeypatch):
     assert np.allclose(steps, 16 * period) and ta["t"][0] == 0.0
     for key in ("t", "q", "e", "u"):
         assert np.allclose(ta[key], tb[key], rtol=0, atol=1e-9), key
+
+
+def test_a_limit_switch_is_handled_by_the_python_tick(robot, monkeypatch):
+    """A switch pressed while a move is loaded: the kernel runs no tick with a switch active,
+    the Python tick raises the hard-limit stop - the same fault either way."""
+    out = {}
+    for native in (False, True):
+        sim, plant, mc = _rig(robot, monkeypatch, native)
+        mc.load_trajectory("arm", _cycle(robot, mc))
+        mc.start("arm")
+        mc.run(1.0)
+        i = sim.axis_names.index("theta5")
+        sim.data.qpos[sim.qpos_adr[i]] = plant.switches.hi[i] + 0.01   # past its upper switch
+        plant.refresh()
+        res = mc.wait(timeout=20)
+        out[native] = (res.reason, [(f.code, f.axis, f.time) for f in mc.faults], mc.ticks)
+    a, b = out[False], out[True]
+    assert a == b
+    assert a[0] == "fault" and ("hard_limit", "theta5") in [f[:2] for f in a[1]]
