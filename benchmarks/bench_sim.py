@@ -206,7 +206,7 @@ def main() -> int:
           f"{doc['cpu_realtime_factor']:.1f} simulated s per CPU s ({doc['loop_cpu_time_s']:.1f} s CPU); whole job "
           f"{doc['sim_time_s'] / cpu:.1f} ({cpu:.1f} s CPU incl. planning {doc['planning_wall_time_s']:.1f} s wall)")
     print(f"  servo ticks {doc['servo_ticks']}, {doc['compiled_ticks'] / max(doc['servo_ticks'], 1):.1%} of them "
-          f"in the compiled kernel (the rest: homing, settling, fault handling)")
+          f"in the compiled kernel (the rest: settling, switch events, fault handling)")
     ae, pe = doc["arm_positioning_error_mm"], doc["placement_error_mm"]
     print(f"  arm_positioning_error_mm.max {ae['max']:.3f} (target <= 0.2), p95 {ae['p95']:.3f}")
     print(f"  path_error_mm.max {doc['path_error_mm']['max']:.3f} (target <= 1.0)")

@@ -31,8 +31,8 @@ plots, the 25 Hz trace and the rendered frames) does what issue 5 section 4 desc
    ``planning_wall_time_s`` (``total_wall_time_s`` = both); ``loop_cpu_time_s`` and
    ``cpu_realtime_factor`` are the loop's on this thread's CPU time (a shared, loaded machine
    inflates wall time, not CPU time). ``servo_ticks`` counts the 1 kHz ticks, ``compiled_ticks``
-   those of them the compiled kernel ran (:mod:`motion.control.fast`; the rest, homing and the
-   settling and fault handling around moves, ran in Python).
+   those of them the compiled kernel ran (:mod:`motion.control.fast`; the rest, the settling at
+   the end of moves, the switch events of homing and fault handling, ran in Python).
 
 Faults (:class:`FaultSpec`, issue 5 section 5) are injected by options: ``jam`` (an axis seizes
 at a brick: following error, the group stops, the run ends reporting what was built),

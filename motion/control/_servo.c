@@ -50,6 +50,13 @@ typedef struct {
     /* trace (enabled when tr_t != NULL) */
     Py_ssize_t tr_decimate, tr_cap;
     int tr_stop_when_full;          /* end the block on the tick that fills the trace */
+    /* the monitor's switch bookkeeping (Monitor.new_switches), bound by bind_switches */
+    const uint8_t *sw_homing;       /* (N, 2) switches a homing search expects */
+    uint8_t *sw_latched;            /* (N, 2) handled switches, ignored until released */
+    int64_t *sw_release;            /* (N, 2) ticks inactive since latched */
+    const double *latch_pos;        /* (N, 2) where each was latched */
+    const double *release_dist;     /* (N,) how far back inside re-arms a latched switch */
+    int64_t release_ticks;
     double *tr_t, *tr_q, *tr_qd, *tr_qref, *tr_qdref, *tr_e, *tr_u;
 } servo_ctx;
 
@@ -109,20 +116,136 @@ static PyObject *bind(PyObject *self, PyObject *args) {
     return capsule;
 }
 
+/* bind_switches(ctx, sw_homing, sw_latched, sw_release, latch_pos, release_distance,
+ *                release_ticks): the monitor's arrays (addresses), see Monitor.new_switches. */
+static PyObject *bind_switches(PyObject *self, PyObject *args) {
+    PyObject *cap, *o[5];
+    long long ticks;
+    if (!PyArg_ParseTuple(args, "OOOOOOL", &cap, &o[0], &o[1], &o[2], &o[3], &o[4], &ticks)) return NULL;
+    servo_ctx *c = PyCapsule_GetPointer(cap, "wallbuilder.servo_ctx");
+    if (!c) return NULL;
+    void *p[5];
+    for (int j = 0; j < 5; ++j) {
+        p[j] = as_ptr(o[j]);
+        if (PyErr_Occurred()) return NULL;
+        if (!p[j]) {
+            PyErr_SetString(PyExc_ValueError, "servo kernel: a switch buffer address is null");
+            return NULL;
+        }
+    }
+    c->sw_homing = p[0]; c->sw_latched = p[1]; c->sw_release = p[2]; c->latch_pos = p[3];
+    c->release_dist = p[4]; c->release_ticks = ticks;
+    Py_RETURN_NONE;
+}
+
+/* A pressed switch that neither a homing search expects nor is latched: a hard-limit event
+ * (Python). A pressed switch cannot be released in the same tick (release needs it inactive),
+ * so this holds before and after the tick's release bookkeeping. */
+static int unexpected_switch(const servo_ctx *c) {
+    for (Py_ssize_t j = 0; j < 2 * c->N; ++j)
+        if (c->sw[j] && !c->sw_homing[j] && !c->sw_latched[j]) return 1;
+    return 0;
+}
+
+/* Monitor.new_switches' release of latched switches, element for element; returns whether any
+ * switch is still latched. */
+static int release_switches(servo_ctx *c) {
+    const Py_ssize_t N = c->N;
+    int any = 0;
+    for (Py_ssize_t i = 0; i < N; ++i) {
+        for (int side = 0; side < 2; ++side) {
+            Py_ssize_t j = 2 * i + side;
+            if (c->sw_latched[j] && !c->sw[j]) c->sw_release[j] += 1;
+            if (c->sw[j]) c->sw_release[j] = 0;
+            double thr = side == 0 ? c->latch_pos[j] + c->release_dist[i] : c->latch_pos[j] - c->release_dist[i];
+            int inside = side == 0 ? c->pos[i] > thr : c->pos[i] < thr;
+            if (c->sw_release[j] >= c->release_ticks && inside && c->sw_latched[j]) {
+                c->sw_latched[j] = 0;
+                c->sw_release[j] = 0;
+            }
+            any |= c->sw_latched[j];
+        }
+    }
+    return any;
+}
+
 static double clip(double x, double lo, double hi) {
     /* numpy's clip: minimum(maximum(x, lo), hi) */
     x = x < lo ? lo : x;
     return x > hi ? hi : x;
 }
 
+/* One busy group's reference generator, as the int64 record of the caller's group table
+ * (REC fields; addresses of the caller's arrays):
+ *   type 0, a buffered reference (moves, trajectories, contours, gearing, homing back-off):
+ *     [0, buf (K, 3, nc), K, k (in/out), col0, nc, -, -, -, -]
+ *   type 1, the velocity reference of a breakpoint (homing) search, AxisGroup._home_step:
+ *     [1, q, v, v_target, col0, nc, acc, origin, max_travel, searching (uint8), switch (intp:
+ *      each axis' searched switch as a flat index into the (N, 2) switches)]
+ * A type-1 tick integrates the speed toward its target at +-acc (the same arithmetic as
+ * AxisGroup._velocity_integrate); the block ends before a tick where Python decides: a switch
+ * (the search's trip, caught by the switch check), an axis past its search travel, or the
+ * search over and at rest (that tick is undone). */
+#define REC 11
+#define MAXNC 16
+
+static int vel_far(const int64_t *r) {
+    const double *q = (const double *)(intptr_t)r[1], *org = (const double *)(intptr_t)r[7];
+    const double *trav = (const double *)(intptr_t)r[8];
+    const uint8_t *srch = (const uint8_t *)(intptr_t)r[9];
+    for (int64_t j = 0; j < r[5]; ++j)
+        if (srch[j] && fabs(q[j] - org[j]) > trav[j]) return 1;
+    return 0;
+}
+
+static int vel_hit(const int64_t *r, const uint8_t *sw) {
+    const uint8_t *srch = (const uint8_t *)(intptr_t)r[9];
+    const int64_t *flat = (const int64_t *)(intptr_t)r[10];
+    for (int64_t j = 0; j < r[5]; ++j)
+        if (srch[j] && sw[flat[j]]) return 1;
+    return 0;
+}
+
+static int vel_finished(const int64_t *r) {
+    const double *v = (const double *)(intptr_t)r[2];
+    const uint8_t *srch = (const uint8_t *)(intptr_t)r[9];
+    for (int64_t j = 0; j < r[5]; ++j)
+        if (srch[j] || v[j] != 0.0) return 0;
+    return 1;
+}
+
+static void vel_step(const int64_t *r, double *X, Py_ssize_t N, double dt) {
+    double *q = (double *)(intptr_t)r[1], *v = (double *)(intptr_t)r[2];
+    const double *vt = (const double *)(intptr_t)r[3], *acc = (const double *)(intptr_t)r[6];
+    const int64_t col0 = r[4], nc = r[5];
+    double *rq = X + 3 * N + col0, *rv = X + 4 * N + col0, *ra = X + 5 * N + col0;
+    const double idt = 1.0 / dt;
+    if (memcmp(v, vt, nc * sizeof(double)) == 0) {  /* cruising or at rest: q += v dt */
+        for (int64_t j = 0; j < nc; ++j) {
+            q[j] = q[j] + v[j] * dt;
+            rq[j] = q[j]; rv[j] = v[j]; ra[j] = 0.0;
+        }
+        return;
+    }
+    for (int64_t j = 0; j < nc; ++j) {
+        double lim = acc[j] * dt;
+        double dv = clip(vt[j] - v[j], -lim, lim);
+        double tmp = (dv * 0.5 + v[j]) * dt;      /* q += (v_old + v_new) / 2 * dt */
+        q[j] = q[j] + tmp;
+        v[j] = v[j] + dv;
+        rq[j] = q[j]; rv[j] = v[j]; ra[j] = dv * idt;
+    }
+}
+
 /* run(ctx, groups, ngroups, n, tick0, t0, trace_count) -> (ticks_run, trace_count, stop)
  *
- * groups: address of an int64 array of ngroups records (buf_address, K, k, col0, ncols): the
- * buffered references of the busy groups, buf (K, 3, ncols) C-contiguous; k is updated in
- * place. tick0: the controller's tick count (trace decimation); t0: plant time [s] at the first
- * tick. stop: 0 = n ticks ran, 1 = a switch is active, 2 = a buffer ended, 3 = a following-error
+ * groups: address of an int64 table of ngroups records (see REC above), updated in place.
+ * tick0: the controller's tick count (trace decimation); t0: plant time [s] at the first
+ * tick. stop: 0 = n ticks ran, 1 = a switch needs Python (unexpected: a hard limit; or the one a
+ * homing search looks for), 2 = a buffer ended, 3 = a following-error
  * trip (that tick was undone), 4 = the plant step refused, 5 = this tick filled the trace (a
- * thinning trace: the caller halves it and carries on). */
+ * thinning trace: the caller halves it and carries on), 6 = a homing search needs Python (past
+ * its travel, or over and at rest). */
 static PyObject *run(PyObject *self, PyObject *args) {
     PyObject *cap;
     void *gaddr_o;
@@ -140,20 +263,36 @@ static PyObject *run(PyObject *self, PyObject *args) {
         return NULL;
     }
     int64_t *gr = (int64_t *)gaddr_o;
+    for (Py_ssize_t g = 0; g < ng; ++g) {
+        const int64_t *r = gr + REC * g;
+        if ((r[0] != 0 && r[0] != 1) || r[4] < 0 || r[5] <= 0 || r[5] > MAXNC || r[4] + r[5] > c->N) {
+            PyErr_SetString(PyExc_ValueError, "servo kernel: bad group record");
+            return NULL;
+        }
+    }
     const Py_ssize_t N = c->N;
     double *X = c->X, *G = c->G;
     double *e = X, *e_prev = X + N, *ii = X + 2 * N, *qref = X + 3 * N;
     double save_pos[MAXN], save_prev[MAXN], save_e[MAXN], save_ep[MAXN], save_i[MAXN], save_m[MAXN];
     double save_ref[3 * MAXN];
+    double save_vq[MAXG][MAXNC], save_vv[MAXG][MAXNC];
+    if (!c->sw_latched) {
+        PyErr_SetString(PyExc_ValueError, "servo kernel: switches not bound (bind_switches)");
+        return NULL;
+    }
+    int any_latched = 0;
+    for (Py_ssize_t j = 0; j < 2 * N; ++j) any_latched |= c->sw_latched[j];
     Py_ssize_t done = 0;
     int stop = 0;
     for (; done < n; ++done) {
-        /* plain tick only: no switch active (the caller checked that none is latched) */
-        for (Py_ssize_t j = 0; j < 2 * N; ++j)
-            if (c->sw[j]) { stop = 1; break; }
-        if (stop) break;
-        for (Py_ssize_t g = 0; g < ng; ++g)
-            if (gr[5 * g + 2] >= gr[5 * g + 1]) { stop = 2; break; }
+        /* plain tick only: no unexpected switch, no homing search's switch found */
+        if (unexpected_switch(c)) { stop = 1; break; }
+        for (Py_ssize_t g = 0; g < ng; ++g) {
+            const int64_t *r = gr + REC * g;
+            if (r[0] == 0 && r[3] >= r[2]) { stop = 2; break; }
+            if (r[0] == 1 && vel_hit(r, c->sw)) { stop = 1; break; }
+            if (r[0] == 1 && vel_far(r)) { stop = 6; break; }
+        }
         if (stop) break;
         memcpy(save_pos, c->pos, N * sizeof(double));
         memcpy(save_prev, c->pos_prev, N * sizeof(double));
@@ -163,18 +302,32 @@ static PyObject *run(PyObject *self, PyObject *args) {
         memcpy(save_m, c->max_abs_e, N * sizeof(double));
         for (Py_ssize_t r = 0; r < 3; ++r)
             memcpy(save_ref + r * N, X + (3 + r) * N, N * sizeof(double));
+        for (Py_ssize_t g = 0; g < ng; ++g) {
+            const int64_t *r = gr + REC * g;
+            if (r[0] == 1) {
+                memcpy(save_vq[g], (const double *)(intptr_t)r[1], r[5] * sizeof(double));
+                memcpy(save_vv[g], (const double *)(intptr_t)r[2], r[5] * sizeof(double));
+            }
+        }
 
         for (Py_ssize_t j = 0; j < N; ++j) {
             c->pos_prev[j] = c->pos[j];
             c->pos[j] = c->enc[j] - c->offset[j];
         }
+        int python_next = 0;   /* a homing search ended at rest: Python finishes it this tick */
         for (Py_ssize_t g = 0; g < ng; ++g) {
-            const double *buf = (const double *)(intptr_t)gr[5 * g];
-            int64_t k = gr[5 * g + 2], col0 = gr[5 * g + 3], nc = gr[5 * g + 4];
+            int64_t *r = gr + REC * g;
+            if (r[0] == 1) {
+                vel_step(r, X, N, c->period);
+                if (vel_finished(r)) python_next = 1;
+                continue;
+            }
+            const double *buf = (const double *)(intptr_t)r[1];
+            int64_t k = r[3], col0 = r[4], nc = r[5];
             const double *row = buf + (Py_ssize_t)k * 3 * nc;
-            for (Py_ssize_t r = 0; r < 3; ++r)
-                memcpy(X + (3 + r) * N + col0, row + r * nc, nc * sizeof(double));
-            gr[5 * g + 2] = k + 1;
+            for (Py_ssize_t rr = 0; rr < 3; ++rr)
+                memcpy(X + (3 + rr) * N + col0, row + rr * nc, nc * sizeof(double));
+            r[3] = k + 1;
         }
         int ok = 1;
         for (Py_ssize_t j = 0; j < N; ++j) {
@@ -193,7 +346,7 @@ static PyObject *run(PyObject *self, PyObject *args) {
             c->within[j] = (uint8_t)w;
             ok &= w;
         }
-        if (!ok) {  /* undo: the Python tick redoes it and handles the trip */
+        if (!ok || python_next) {  /* undo: the Python tick redoes it and handles the event */
             memcpy(c->pos, save_pos, N * sizeof(double));
             memcpy(c->pos_prev, save_prev, N * sizeof(double));
             memcpy(e, save_e, N * sizeof(double));
@@ -202,11 +355,20 @@ static PyObject *run(PyObject *self, PyObject *args) {
             memcpy(c->max_abs_e, save_m, N * sizeof(double));
             for (Py_ssize_t r = 0; r < 3; ++r)
                 memcpy(X + (3 + r) * N, save_ref + r * N, N * sizeof(double));
-            for (Py_ssize_t g = 0; g < ng; ++g) gr[5 * g + 2] -= 1;
+            for (Py_ssize_t g = 0; g < ng; ++g) {
+                int64_t *r = gr + REC * g;
+                if (r[0] == 0) {
+                    r[3] -= 1;
+                } else {
+                    memcpy((double *)(intptr_t)r[1], save_vq[g], r[5] * sizeof(double));
+                    memcpy((double *)(intptr_t)r[2], save_vv[g], r[5] * sizeof(double));
+                }
+            }
             for (Py_ssize_t j = 0; j < N; ++j) c->within[j] = 1;
-            stop = 3;
+            stop = ok ? 6 : 3;
             break;
         }
+        if (any_latched) any_latched = release_switches(c);
         Py_ssize_t tick = tick0 + done;
         if (c->tr_t && tick % c->tr_decimate == 0 && tcount < c->tr_cap) {
             Py_ssize_t o = tcount * N;
@@ -234,6 +396,7 @@ static PyObject *run(PyObject *self, PyObject *args) {
 
 static PyMethodDef methods[] = {
     {"bind", bind, METH_VARARGS, "Bind the controller's buffers (addresses) and a native plant step."},
+    {"bind_switches", bind_switches, METH_VARARGS, "Bind the monitor's switch bookkeeping arrays."},
     {"run", run, METH_VARARGS, "Run up to n plain servo ticks; returns (ticks_run, trace_count, stop)."},
     {NULL, NULL, 0, NULL},
 };

@@ -1,15 +1,18 @@
 """The compiled servo tick: runs blocks of plain ticks of a :class:`MotionController` in C.
 
 A *plain* tick is one where the controller only does arithmetic: every busy group follows a
-buffered reference with rows left (a move, a trajectory, a contour, a gear move), no limit
-switch is active or latched, no drive is cut, and the following error stays within its limits.
+buffered reference with rows left (a move, a trajectory, a contour, a gear move) or drives a
+homing search at its speed, no limit switch is pressed that is not expected (by a search) or
+latched (already handled; the kernel also does the monitor's release of latched switches), no
+drive is cut, and the following error stays within its limits.
 Those are nearly all ticks of a job, and for them :mod:`motion.control._servo` (C, built with
 the package) does exactly what :meth:`MotionController.tick` does, in the same order, then calls
 the plant's *native step*. Every other tick - a following-error trip, a limit switch, the
-settling at the end of a move, homing, jogs, stops - runs in Python as before: the kernel stops
+settling at the end of a move, the switch events of homing, jogs, stops - runs in Python as before: the kernel stops
 before such a tick (and undoes one whose following error tripped), so the Python tick handles
-the event with the state it expects. The servo still runs every period (1 kHz): the block only
-moves the loop over ticks from Python into C.
+the event with the state it expects (a homing search's trip, an axis past its search travel,
+the end of a search). The servo still runs every period (1 kHz): the block only moves the loop
+over ticks from Python into C.
 
 The plant side is optional (see :mod:`motion.control.plant`): a plant offering
 ``native_step(u)`` -> ``(function address, context address)`` of a C function
@@ -55,7 +58,7 @@ class NativeServo:
         u = ctrl.servo.u
         fn, pctx = plant.native_step(u)
         self._fn, self._pctx = int(fn), int(pctx)
-        self._groups = np.zeros((MAX_GROUPS, 5), dtype=np.int64)
+        self._groups = np.zeros((MAX_GROUPS, 11), dtype=np.int64)   # the kernel's group records
         self._gaddr = _addr(self._groups)
         self._gen = -1              # controller state generation the eligibility was computed for
         self._plan: list | None = None
@@ -79,21 +82,40 @@ class NativeServo:
             _addr(mon.abs_e), _addr(mon.max_abs_e), _addr(mon.fe_eff), _addr(mon.within), self._fn, self._pctx,
             float(c.period), 1 if tr is None else tr.decimate, 0 if tr is None else tr.cap,
             1 if tr is not None and tr.thin else 0, *trace)
+        if mon.sw_release.dtype != np.int64 or mon.sw_latched.dtype != bool or mon.sw_homing.dtype != bool:
+            raise TypeError("native servo: the monitor's switch arrays have unexpected types")
+        _servo.bind_switches(self._ctx, _addr(mon.sw_homing), _addr(mon.sw_latched), _addr(mon.sw_release),
+                             _addr(mon.latch_pos), _addr(mon.release_distance), int(mon.release_ticks))
         self._gen = -1
 
     def _eligible(self) -> list | None:
-        """The busy groups' buffered references, or None when some busy group is not plainly
-        following a buffer (homing, stopping, jogging, settling)."""
-        from motion.control.group import MOVING, BufferedRef
+        """Records of the busy groups' reference generators for the kernel - ``(group, ref,
+        record)``: a buffered reference with rows left (moving), or a homing search's velocity
+        reference - or None when some busy group is doing anything else (stopping, jogging,
+        settling at the end of a buffer)."""
+        from motion.control.group import HOMING, MOVING, BufferedRef, VelocityRef
 
         plan = []
         for g in self.ctrl.groups.values():
             if not g.busy:
                 continue
             r = g.ref
-            if g.state != MOVING or not isinstance(r, BufferedRef) or r.k >= r.K:
+            if g.state == MOVING and isinstance(r, BufferedRef) and r.k < r.K:
+                plan.append((g, r, [0, int(r.buf.ctypes.data), r.K, r.k, g.sl.start, g.n, 0, 0, 0, 0, 0]))
+            elif g.state == HOMING and isinstance(r, VelocityRef) and g._home is not None:
+                h = g._home
+                arrays = (r.q, r.v, r.v_target, r.acc, r.origin, h["max_travel"], h["mask"], h["flat"])
+                if not all(a.flags.c_contiguous for a in arrays) or any(a.shape != (g.n,) for a in arrays):
+                    return None
+                if (h["max_travel"].dtype != np.float64 or h["mask"].dtype != bool
+                        or h["flat"].dtype != np.int64):
+                    return None
+                plan.append((g, r, [1, _addr(r.q), _addr(r.v), _addr(r.v_target), g.sl.start, g.n, _addr(r.acc),
+                                    _addr(r.origin), _addr(h["max_travel"]), _addr(h["mask"]), _addr(h["flat"])]))
+            else:
                 return None
-            plan.append((g, r))
+        if len(plan) > MAX_GROUPS:
+            return None
         return plan
 
     def block(self, n: int) -> int:
@@ -103,28 +125,29 @@ class NativeServo:
             self._gen = c._gen
             self._plan = self._eligible()
             if self._plan is not None:
-                G = self._groups
-                for i, (g, r) in enumerate(self._plan):
-                    G[i, 0] = int(r.buf.ctypes.data)
-                    G[i, 1] = r.K
-                    G[i, 3] = g.sl.start
-                    G[i, 4] = g.n
+                for i, (_, _, rec) in enumerate(self._plan):
+                    self._groups[i] = rec
         plan = self._plan
-        if plan is None or c._drives_off or c._dead_cols is not None or c.monitor.any_latched:
+        if plan is None or c._drives_off or c._dead_cols is not None:
             return 0
         budget = self.plant.native_budget()
         if budget <= 0:
             return 0
         n = min(n, budget)
         G = self._groups
-        for i, (_, r) in enumerate(plan):
-            G[i, 2] = r.k
+        for i, (_, r, rec) in enumerate(plan):
+            if rec[0] == 0:
+                G[i, 3] = r.k
         c._write(c.servo.u)
         tr = c._trace
         done, count, stop = _servo.run(self._ctx, self._gaddr, len(plan), n, c._ticks, c.time,
                                        0 if tr is None else tr.count)
-        for i, (_, r) in enumerate(plan):
-            r.k = int(G[i, 2])
+        for i, (_, r, rec) in enumerate(plan):
+            if rec[0] == 0:
+                r.k = int(G[i, 3])
+        mon = c.monitor
+        if mon.any_latched:          # the kernel may have released latched switches
+            mon.any_latched = bool(np.count_nonzero(mon.sw_latched))
         if tr is not None:
             tr.count = count
             if stop == 5 and tr.thin:     # the trace filled on the block's last tick
@@ -139,6 +162,6 @@ class NativeServo:
             self.plant.native_done(done)
             c._ticks += done
             self.native_ticks += done
-        if stop in (1, 2):      # a switch is active / a buffer ended: Python until the next state change
-            self._plan = None
+        if stop in (2, 6):      # a buffer's end (settling) / a homing decision: Python until the next
+            self._plan = None   # state change (a switch, stop 1, is retried: homing presses them)
         return done

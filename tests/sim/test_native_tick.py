@@ -196,3 +196,23 @@ def test_a_limit_switch_is_handled_by_the_python_tick(robot, monkeypatch):
     a, b = out[False], out[True]
     assert a == b
     assert a[0] == "fault" and ("hard_limit", "theta5") in [f[:2] for f in a[1]]
+
+
+def test_homing_tick_for_tick(robot, monkeypatch):
+    """Breakpoint homing of all three groups (the searches run in the kernel, every switch
+    event in Python): the same zeros, the same ticks, the same trace."""
+    out = {}
+    for native in (False, True):
+        sim, plant, mc = _rig(robot, monkeypatch, native, seed=7)
+        mc.enable_trace(decimate=5)
+        for g in ("leveling", "arm", "vehicle"):
+            mc.home(g)
+        reasons = [mc.wait(g, timeout=180).reason for g in ("leveling", "arm", "vehicle")]
+        out[native] = (reasons, mc.offset.copy(), mc.ticks, mc.native_ticks, mc.trace(), list(mc.faults))
+    a, b = out[False], out[True]
+    assert a[0] == b[0] == ["done"] * 3
+    assert a[2] == b[2] and a[5] == b[5] == []
+    assert np.abs(a[1] - b[1]).max() < 1e-12                     # the homed zeros
+    assert b[3] > 0.8 * b[2]                                       # the searches ran in C
+    for key in ("q", "q_ref", "e", "u"):
+        assert np.allclose(a[4][key], b[4][key], rtol=0, atol=1e-9), key
