@@ -150,18 +150,14 @@ class NativeServo:
             mon.any_latched = bool(np.count_nonzero(mon.sw_latched))
         if tr is not None:
             tr.count = count
-            if stop == 5 and tr.thin:     # the trace filled on the block's last tick
-                c._ticks += done
-                self.native_ticks += done
-                self.plant.native_done(done)
-                c._thin_trace()
-                return done
         if stop == 4:
             raise RuntimeError("native plant step refused a tick inside its budget")
         if done:
             self.plant.native_done(done)
             c._ticks += done
             self.native_ticks += done
+        if stop == 5 and tr is not None and tr.thin:   # the trace filled on the block's last tick
+            c._thin_trace()
         if stop in (2, 6):      # a buffer's end (settling) / a homing decision: Python until the next
             self._plan = None   # state change (a switch, stop 1, is retried: homing presses them)
         return done
