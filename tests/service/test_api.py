@@ -29,6 +29,7 @@ def test_health_needs_no_key(api):
     body = r.json()
     assert body["database"]["ok"] is True
     assert body["pipeline"]["plan_validation"] is True
+    assert body["pipeline"]["compiled_servo_tick"] is True   # make test builds the C extensions
 
 
 def test_plans_need_a_valid_key(api):

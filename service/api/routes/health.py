@@ -15,6 +15,9 @@ router = APIRouter(tags=["health"])
 
 PIPELINE_MODULES = {"plan_validation": "kbts.spec", "catalogue": "kbts.catalog_db", "site_planning": "kbts.pipeline",
                     "cad_import": "kbts.importers", "simulation": "sim.run"}
+# the compiled servo tick (motion.control.fast): both halves built; without them jobs simulate
+# at about half the speed
+COMPILED_TICK_MODULES = ("motion.control._servo", "sim._plantstep")
 ENGINE_PING_TTL = 5.0  # [s] cache of the engine's reachability (a broker round trip)
 
 
@@ -46,5 +49,6 @@ def health(request: Request) -> Health:
         version=__version__,
         database=db,
         engine=eng,
-        pipeline={name: _has(mod) for name, mod in PIPELINE_MODULES.items()},
+        pipeline={**{name: _has(mod) for name, mod in PIPELINE_MODULES.items()},
+                  "compiled_servo_tick": all(_has(m) for m in COMPILED_TICK_MODULES)},
     )
