@@ -18,6 +18,11 @@ the loop's overhead over bare ``mj_step``):
   four ufunc calls in all: at ~0.25 us each, the count of numpy calls, not their arithmetic,
   is this loop's cost.
 
+The same period exists compiled (:mod:`sim._plantstep`, built with the package): the control
+core's compiled tick (:mod:`motion.control.fast`) calls it through a function pointer
+(:meth:`native_step`), with the same arithmetic in the same order; ``native_budget`` /
+``native_done`` hand the tick counter and the traction state across.
+
 Wheel kinematics (platform frame; all four wheels steered to the angle ``phi``; the driven
 wheels 1, 2 at diagonal positions p1 = -p2; rolling speeds ``r w1``, ``r w2``)::
 
@@ -30,10 +35,9 @@ covers ``1 - slip`` of the wheel distance) and a lateral drift, which localisati
 """
 from __future__ import annotations
 
-import math
-
 import ctypes
 import functools
+import math
 import os
 
 import mujoco
@@ -349,7 +353,7 @@ class MujocoPlant:
 
     def _bind_native(self) -> None:
         a = lambda x: int(x.ctypes.data)  # noqa: E731
-        sim, d = self.sim, self.d
+        d = self.d
         nq = self._P2.shape[1] - 1
         rip = self.ripple
         _plantstep.bind(
@@ -360,7 +364,6 @@ class MujocoPlant:
             float(self._r), float(self._p1[0]), float(self._p1[1]), self.period,
             a(self._P2), a(self._qx), a(self._zf), a(self.encoders.out), a(self.encoders.res),
             a(self._thr), a(self.switches.out))
-        self._native_sim = sim
 
     def native_budget(self) -> int:
         """How many native steps may run from this tick (to the end of the drives' ripple block),

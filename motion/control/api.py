@@ -219,6 +219,9 @@ class MotionController:
             return None
         try:
             return fast.NativeServo(self, plant)
+        except LookupError as exc:
+            log.debug("compiled servo tick not used: %s", exc)
+            return None
         except (TypeError, ValueError, AttributeError) as exc:
             log.warning("compiled servo tick unavailable (%s): running the Python tick", exc)
             return None

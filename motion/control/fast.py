@@ -55,9 +55,10 @@ class NativeServo:
     def __init__(self, ctrl, plant) -> None:
         self.ctrl = ctrl
         self.plant = plant
-        u = ctrl.servo.u
-        fn, pctx = plant.native_step(u)
-        self._fn, self._pctx = int(fn), int(pctx)
+        addresses = plant.native_step(ctrl.servo.u)
+        if addresses is None:
+            raise LookupError("the plant offers no native step (not built)")
+        self._fn, self._pctx = (int(a) for a in addresses)
         self._groups = np.zeros((MAX_GROUPS, 11), dtype=np.int64)   # the kernel's group records
         self._gaddr = _addr(self._groups)
         self._gen = -1              # controller state generation the eligibility was computed for
