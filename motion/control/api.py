@@ -235,6 +235,7 @@ class MotionController:
     def native_ticks(self) -> int:
         """How many ticks ran in the compiled kernel so far."""
         return 0 if self._native is None else self._native.native_ticks
+
     def _bind_plant(self, plant) -> None:
         layout = tuple((g.name, g.n) for g in self.spec.groups)
         fast = (getattr(plant, "axis_layout", None) is not None
