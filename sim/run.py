@@ -16,8 +16,8 @@ plots, the 25 Hz trace and the rendered frames) does what issue 5 section 4 desc
    take the floor's local tilt, localise from the simulated laser ranges
    (:func:`motion.localization.localize`), drive corrections until the stop is within the
    platform's stop tolerance of the planned pose (wheel slip and drift leave it up to ~1 % of
-   the route off; the site planner keeps that much reach in hand), level (:func:`motion.leveling.level_strokes` from
-   the inclinometers), then per brick: the tool poses from the measured pose, the brick cycle
+   the route off; the site planner keeps that much reach in hand), level
+   (:func:`motion.leveling.level_strokes` from the inclinometers), then per brick: the tool poses from the measured pose, the brick cycle
    (:func:`motion.pickplace.brick_cycle`: pick, mortar pass, place, release) loaded into the
    arm group as a trajectory; grasp and release happen at the cycle's grip and release
    phases; placed bricks become static geometry (:meth:`sim.model.SimModel.place_static`);
