@@ -20,7 +20,8 @@ plots, the 25 Hz trace and the rendered frames) does what issue 5 section 4 desc
    (:func:`motion.leveling.level_strokes` from the inclinometers), then per brick: the tool
    poses from the measured pose, the brick cycle (:func:`motion.pickplace.brick_cycle`: pick,
    mortar pass, place, release) loaded into the arm group as a trajectory; grasp and release
-   happen at the cycle's grip and release phases; placed bricks become static geometry (:meth:`sim.model.SimModel.place_static`);
+   happen at the cycle's grip and release phases; placed bricks become static geometry
+   (:meth:`sim.model.SimModel.place_static`);
 5. measure: each released brick's pose against the plan (site frame: includes localisation
    and levelling), the arm's positioning error at each placement (the tool's true pose in the
    arm base frame against the commanded place pose: what the paper's 0.2 mm means), the worst
