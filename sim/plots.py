@@ -2,11 +2,15 @@
 
 - ``axes_<group>.png``: position and speed over time per axis (like the paper's figs. 7/8:
   position left, speed right; measured speed from the encoder positions beside the reference);
+- ``axes_arm_start.png``: for a long job whose series was thinned to a coarse rate, the same
+  for the arm over its first ``full_rate_rows`` samples (homing, the first station and bricks)
+  at the full rate, where single moves can be read;
 - ``following_error.png``: following error per arm axis over time;
 - ``placement_error.png``: histogram of the placed bricks' errors [mm] (site frame).
 
 Input: the ``series`` of :func:`sim.run.run_simulation` (the control core's recorded trace:
-``t`` [s], ``q``, ``q_ref``, ``qd_ref``, ``e`` (k, 12) in axis order, ``axes`` names).
+``t`` [s], ``q``, ``qd``, ``q_ref``, ``qd_ref``, ``e`` (k, 12) in axis order, ``axes`` names,
+``full_rate_rows``).
 """
 from __future__ import annotations
 
@@ -32,6 +36,28 @@ def _unit(name: str) -> tuple[str, float]:
     return "deg", 180.0 / np.pi
 
 
+def _axes_figure(plt, t, q, v, qd_ref, names, idx, title: str, path: Path) -> Path:
+    """Position (left) and measured against reference speed (right) of the axes ``idx``."""
+    fig, axs = plt.subplots(len(idx), 2, figsize=(12, 2.0 * len(idx) + 1), sharex=True, squeeze=False)
+    for row, i in enumerate(idx):
+        unit, f = _unit(names[i])
+        axs[row, 0].plot(t, q[:, i] * f, lw=0.8)
+        axs[row, 0].set_ylabel(f"{names[i]} [{unit}]")
+        axs[row, 1].plot(t, v[:, i] * f, lw=0.6, label="measured")
+        axs[row, 1].plot(t, qd_ref[:, i] * f, lw=0.6, ls="--", label="reference")
+        axs[row, 1].set_ylabel(f"speed [{unit}/s]")
+    axs[0, 0].set_title("position")
+    axs[0, 1].set_title("speed")
+    axs[0, 1].legend(loc="upper right", fontsize=7)
+    axs[-1, 0].set_xlabel("time [s]")
+    axs[-1, 1].set_xlabel("time [s]")
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
 def write_plots(series: dict, out_dir: Path, title: str = "") -> list[Path]:
     """Write the figures into ``out_dir``; returns their paths."""
     plt = _plt()
@@ -42,31 +68,25 @@ def write_plots(series: dict, out_dir: Path, title: str = "") -> list[Path]:
     qd_ref = np.asarray(series["qd_ref"])
     e = np.asarray(series["e"])
     names = list(series["axes"])
+    full = int(series.get("full_rate_rows", len(t)))
+    thinned = full < len(t)
+    # measured speed: the encoder positions' slope between samples; in a thinned series the
+    # samples are too far apart for that, so the encoder speed at each sampled tick instead
+    if len(t) >= 3:
+        v = np.asarray(series["qd"]) if thinned and "qd" in series else np.gradient(q, t, axis=0)
     written = []
     for group, sl in GROUPS.items():
         idx = list(range(q.shape[1]))[sl]
         if not idx or len(t) < 3:
             continue
-        fig, axs = plt.subplots(len(idx), 2, figsize=(12, 2.0 * len(idx) + 1), sharex=True, squeeze=False)
-        for row, i in enumerate(idx):
-            unit, f = _unit(names[i])
-            v = np.gradient(q[:, i], t)
-            axs[row, 0].plot(t, q[:, i] * f, lw=0.8)
-            axs[row, 0].set_ylabel(f"{names[i]} [{unit}]")
-            axs[row, 1].plot(t, v * f, lw=0.6, label="measured")
-            axs[row, 1].plot(t, qd_ref[:, i] * f, lw=0.6, ls="--", label="reference")
-            axs[row, 1].set_ylabel(f"speed [{unit}/s]")
-        axs[0, 0].set_title("position")
-        axs[0, 1].set_title("speed")
-        axs[0, 1].legend(loc="upper right", fontsize=7)
-        axs[-1, 0].set_xlabel("time [s]")
-        axs[-1, 1].set_xlabel("time [s]")
-        fig.suptitle(f"{title} {group} axes".strip())
-        fig.tight_layout()
-        p = out_dir / f"axes_{group}.png"
-        fig.savefig(p, dpi=110)
-        plt.close(fig)
-        written.append(p)
+        written.append(_axes_figure(plt, t, q, v, qd_ref, names, idx, f"{title} {group} axes".strip(),
+                                    out_dir / f"axes_{group}.png"))
+    if thinned and full >= 3:
+        h = slice(0, full)
+        idx = list(range(q.shape[1]))[GROUPS["arm"]]
+        written.append(_axes_figure(plt, t[h], q[h], np.gradient(q[h], t[h], axis=0), qd_ref[h], names, idx,
+                                    f"{title} arm axes, the first {t[full - 1] - t[0]:.0f} s at the full rate".strip(),
+                                    out_dir / "axes_arm_start.png"))
     fig, ax = plt.subplots(figsize=(11, 4))
     for i in range(min(5, e.shape[1])):
         unit, f = _unit(names[i])

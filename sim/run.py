@@ -125,7 +125,8 @@ class SimOptions:
     (None: all); ``bricks_per_station``: only the first n of every station (a quick tour of the
     whole site). ``trace``: record the 25 Hz trace. ``series``: record the control series for
     plots (every ``series_decimate`` ticks, in at most 200,000 rows: a longer job is thinned to a
-    coarser uniform rate). ``render_every``: a frame every n bricks (with a
+    coarser uniform rate after its first 50,000 rows; ``series["full_rate_rows"]`` says how many
+    lead at the full rate). ``render_every``: a frame every n bricks (with a
     renderer). ``params``: :class:`motion.pickplace.CycleParams` overrides."""
 
     drive: str | None = None
@@ -431,7 +432,8 @@ class _Executor:
                                  encoder_offsets=self.opt.encoder_offsets, slip=self.opt.slip)
         self.mc = MotionController(self.spec, self.plant)
         if self.opt.series:
-            self.mc.enable_trace(decimate=self.opt.series_decimate, capacity=200_000, thin=True)
+            # a long job: the whole of it thinned, its first 50,000 rows (500 s at 10 ms) kept
+            self.mc.enable_trace(decimate=self.opt.series_decimate, capacity=200_000, thin=True, head=50_000)
         self.rec = _Recorder(self.opt.trace, self.spec.period)
         self.belief = np.array(start, dtype=float)  # the controller's idea of the platform pose
         from motion.platform import WheelGeometry
@@ -997,6 +999,7 @@ def run_simulation(plan, catalog, robot, options: SimOptions | None = None, prog
     series = None
     if options.series:
         series = ex.mc.trace()
+        series["full_rate_rows"] = ex.mc.trace_full_rate_rows
         series["axes"] = list(ex.sim.axis_names)
         series["placement_error_mm"] = list(ex.place_err)
     trace = None

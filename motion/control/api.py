@@ -124,14 +124,19 @@ class GroupStatus:
 
 class _Trace:
     """Preallocated rows of every ``decimate``-th tick. ``thin``: when full, keep every other row
-    and double ``decimate`` (a whole long job at a coarser, uniform rate, in bounded memory);
-    otherwise recording stops when full. ``tick0``: the controller tick of row 0."""
+    after the first ``head`` rows and double ``decimate`` (a whole long job at a coarser, uniform
+    rate, in bounded memory, its beginning at the full rate); otherwise recording stops when
+    full. ``tick0``: the controller tick of row 0."""
 
-    def __init__(self, N: int, decimate: int, capacity: int, tick0: int = 0, thin: bool = False) -> None:
+    def __init__(self, N: int, decimate: int, capacity: int, tick0: int = 0, thin: bool = False,
+                 head: int = 0) -> None:
         self.decimate = max(1, int(decimate))
         self.cap = int(capacity)
         self.thin = bool(thin) and self.cap >= 2
+        self.head = max(0, min(int(head), self.cap // 2))
         self.tick0 = -(-int(tick0) // self.decimate) * self.decimate  # the first multiple of decimate
+        self.tail_tick0 = self.tick0 + self.head * self.decimate     # the tick of row ``head``
+        self.thinned = False
         self.count = 0
         self.t = np.zeros(self.cap)
         self.q = np.zeros((self.cap, N))
@@ -145,15 +150,23 @@ class _Trace:
     def arrays(self) -> tuple[np.ndarray, ...]:
         return self.t, self.q, self.qd, self.q_ref, self.qd_ref, self.e, self.u
 
+    @property
+    def full_rate_rows(self) -> int:
+        """Leading rows at the first rate (all of them until the trace was thinned)."""
+        return min(self.head, self.count) if self.thinned else self.count
+
     def halve(self) -> None:
-        """Keep the rows at multiples of 2 decimate (in place), double decimate."""
-        start = (self.tick0 // self.decimate) % 2     # row 0 at an odd multiple: keep from row 1
-        keep = np.arange(start, self.count, 2)
+        """Keep the head and, after it, the rows at multiples of 2 decimate (in place); double
+        decimate."""
+        h = min(self.head, self.count)
+        start = (self.tail_tick0 // self.decimate) % 2   # row h at an odd multiple: keep from h + 1
+        keep = np.arange(h + start, self.count, 2)
         for a in self.arrays:
-            a[:len(keep)] = a[keep]
-        self.count = len(keep)
-        self.tick0 += start * self.decimate
+            a[h:h + len(keep)] = a[keep]
+        self.count = h + len(keep)
+        self.tail_tick0 += start * self.decimate
         self.decimate *= 2
+        self.thinned = True
 
 
 class MotionController:
@@ -796,16 +809,21 @@ class MotionController:
             progress=float(prog), loaded=None if g.pending is None else g.pending[0],
             faults=tuple(f for f in self.monitor.faults if f.group in (g.name, "*")))
 
-    def enable_trace(self, decimate: int = 1, capacity: int = 200_000, thin: bool = False) -> None:
+    def enable_trace(self, decimate: int = 1, capacity: int = 200_000, thin: bool = False,
+                     head: int = 0) -> None:
         """Record every ``decimate``-th tick (t, q, qd, q_ref, qd_ref, e, u for all N axes) into
         preallocated arrays of ``capacity`` rows; costs ~1 us per recorded tick (a few ns in the
         compiled tick). When the rows are full, recording stops, or with ``thin`` every other
-        row is dropped and ``decimate`` doubles, as often as needed: a job of any length is
-        recorded whole at a uniform rate in at most ``capacity`` rows."""
-        if int(decimate) < 1 or int(capacity) < 1:
-            raise ControlConfigError(f"decimate and capacity must be >= 1, got {decimate} and {capacity}",
-                                     path="decimate" if int(decimate) < 1 else "capacity")
-        self._trace = _Trace(self.N, int(decimate), int(capacity), tick0=self._ticks, thin=thin)
+        row after the first ``head`` (at most capacity / 2) is dropped and ``decimate`` doubles,
+        as often as needed: a job of any length is recorded whole at a uniform rate in at most
+        ``capacity`` rows, its first ``head`` rows at the full rate
+        (:attr:`trace_full_rate_rows`)."""
+        if int(decimate) < 1 or int(capacity) < 1 or int(head) < 0:
+            raise ControlConfigError(f"decimate and capacity must be >= 1 and head >= 0, got {decimate}, "
+                                     f"{capacity} and {head}",
+                                     path="decimate" if int(decimate) < 1 else "capacity" if int(capacity) < 1
+                                     else "head")
+        self._trace = _Trace(self.N, int(decimate), int(capacity), tick0=self._ticks, thin=thin, head=int(head))
         if self._native is not None:
             self._native.bind()
 
@@ -813,6 +831,13 @@ class MotionController:
         self._trace.halve()
         if self._native is not None:
             self._native.bind()
+
+    @property
+    def trace_full_rate_rows(self) -> int:
+        """Leading rows of :meth:`trace` at the first rate (all of them unless it was thinned)."""
+        if self._trace is None:
+            raise StateError("trace not enabled (enable_trace first)", code="no_trace")
+        return self._trace.full_rate_rows
 
     @property
     def trace_decimate(self) -> int:

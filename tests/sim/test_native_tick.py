@@ -216,3 +216,40 @@ def test_homing_tick_for_tick(robot, monkeypatch):
     assert b[3] > 0.8 * b[2]                                       # the searches ran in C
     for key in ("q", "q_ref", "e", "u"):
         assert np.allclose(a[4][key], b[4][key], rtol=0, atol=1e-9), key
+
+
+def test_a_thinning_trace_keeps_its_head_at_the_full_rate(robot, monkeypatch):
+    """thin=True, head=20: the first 20 rows stay one tick apart, the rest thins uniformly."""
+    out = {}
+    for native in (False, True):
+        sim, plant, mc = _rig(robot, monkeypatch, native)
+        mc.enable_trace(decimate=1, capacity=100, thin=True, head=20)
+        mc.load_trajectory("arm", _cycle(robot, mc))
+        mc.start("arm")
+        mc.run_ticks(1000)
+        out[native] = (mc.trace(), mc.trace_decimate, mc.trace_full_rate_rows, mc.period)
+    (ta, da, fa, period), (tb, db, fb, _) = out[False], out[True]
+    assert fa == fb == 20 and da == db
+    steps = np.diff(ta["t"])
+    assert np.allclose(steps[:19], period)                 # the head: every tick
+    assert np.allclose(steps[20:], da * period)            # after it: uniform at the final rate
+    assert ta["t"][-1] > 1000 * period - da * period - 1e-9  # up to the end of the run
+    assert len(ta["t"]) <= 100
+    for key in ("t", "q", "e", "u"):
+        assert np.allclose(ta[key], tb[key], rtol=0, atol=1e-9), key
+
+
+def test_plots_of_a_thinned_series_add_the_full_rate_start(tmp_path):
+    from sim.plots import write_plots
+
+    n, N = 400, 12
+    t = np.concatenate([np.arange(200) * 0.01, 2.0 + np.arange(200) * 1.0])   # fine head, coarse tail
+    q = np.sin(t)[:, None] * np.ones((1, N))
+    series = {"t": t, "q": q, "qd": np.cos(t)[:, None] * np.ones((1, N)), "q_ref": q,
+              "qd_ref": np.cos(t)[:, None] * np.ones((1, N)), "e": np.zeros((n, N)),
+              "axes": ["theta1", "d2", "d3", "theta4", "theta5", "drive_fl", "drive_rr", "steering",
+                       "lev_fl", "lev_fr", "lev_rl", "lev_rr"], "placement_error_mm": [0.3, 0.4]}
+    names = {p.name for p in write_plots({**series, "full_rate_rows": 200}, tmp_path / "thin")}
+    assert "axes_arm_start.png" in names and "axes_arm.png" in names
+    names = {p.name for p in write_plots({**series, "full_rate_rows": n}, tmp_path / "whole")}
+    assert "axes_arm_start.png" not in names
