@@ -46,6 +46,15 @@ def _cycle(robot, mc):
                        start_q=mc.reference("arm"))
 
 
+def _mid_cycle(robot, monkeypatch, native: bool, seconds: float):
+    """A rig ``seconds`` [s] into a brick cycle of the arm."""
+    sim, plant, mc = _rig(robot, monkeypatch, native)
+    mc.load_trajectory("arm", _cycle(robot, mc))
+    mc.start("arm")
+    mc.run(seconds)
+    return sim, plant, mc
+
+
 def test_the_kernel_is_built():
     """`make test` installs the package, which compiles both extensions: a broken build must
     fail here rather than silently fall back to the Python tick."""
@@ -82,10 +91,7 @@ def test_a_jam_trips_at_the_same_tick(robot, monkeypatch):
     tick handles it - the same fault, at the same time, the same stop."""
     out = {}
     for native in (False, True):
-        sim, plant, mc = _rig(robot, monkeypatch, native)
-        mc.load_trajectory("arm", _cycle(robot, mc))
-        mc.start("arm")
-        mc.run(2.0)
+        sim, plant, mc = _mid_cycle(robot, monkeypatch, native, 2.0)
         plant.jam("d3")
         res = mc.wait(timeout=30)
         out[native] = (res.reason, [(f.code, f.axis, f.time) for f in mc.faults], mc.group("arm").state,
@@ -184,10 +190,7 @@ def test_a_limit_switch_is_handled_by_the_python_tick(robot, monkeypatch):
     the Python tick raises the hard-limit stop - the same fault either way."""
     out = {}
     for native in (False, True):
-        sim, plant, mc = _rig(robot, monkeypatch, native)
-        mc.load_trajectory("arm", _cycle(robot, mc))
-        mc.start("arm")
-        mc.run(1.0)
+        sim, plant, mc = _mid_cycle(robot, monkeypatch, native, 1.0)
         i = sim.axis_names.index("theta5")
         sim.data.qpos[sim.qpos_adr[i]] = plant.switches.hi[i] + 0.01   # past its upper switch
         plant.refresh()
