@@ -297,8 +297,8 @@ class MujocoPlant:
 
         def step(n: int = 1) -> None:
             """Advance ``n`` servo periods with the commands held (the controller calls n = 1)."""
-            k = plant._k
-            if n == 1:  # the servo tick, without a loop
+            k0 = plant._k
+            for k in range(k0, k0 + n):
                 i = k - rip.start
                 if i >= block or i < 0:
                     rip.block_at(k)
@@ -311,18 +311,6 @@ class MujocoPlant:
                     plant._traction()
                 mj_step(m, d)
                 plant._k = k + 1
-            else:
-                for k in range(k, k + n):
-                    i = k - rip.start
-                    if i >= block or i < 0:
-                        rip.block_at(k)
-                        i = k - rip.start
-                    multiply(plant.u, rows[i], ctrl_p)
-                    ctrl_i[...] = ctrl_p
-                    if plant.driving:
-                        plant._traction()
-                    mj_step(m, d)
-                    plant._k = k + 1
             qx_head[...] = qpos
             dot(P2, qx, zf)            # (N, 2) counts: q + offsets, -(q + offsets)
             rint(qc, enc)              # encoders: whole counts
