@@ -85,51 +85,21 @@ def axis_jacobian(sim_model) -> np.ndarray:
     return sim_model.trn_V.copy()
 
 
-def effective_inertia(sim_model) -> np.ndarray:
-    """Effective inertia [kg m^2 | kg] of each driven axis at the current state, with the other
-    driven axes held (as their own speed loops hold them) and the passive linkage and the
-    closed-chain constraints free: from unit-force probes with ``mj_forward``,
-    ``A = d(axis acc)/d(axis force)`` (N, N) and ``J_i = (A^-1)_ii``."""
-    model, data = sim_model.model, sim_model.data
-    G = axis_jacobian(sim_model)
-    d = mujoco.MjData(model)
-    d.qpos[:] = data.qpos
-    d.act[:] = data.act
-    d.eq_active[:] = data.eq_active
-    d.qvel[:] = 0.0
-    d.ctrl[:] = 0.0
-    saved_gain = model.actuator_gainprm.copy()
-    saved_bias = model.actuator_biasprm.copy()
-    model.actuator_gainprm[:, 0] = 0.0
-    model.actuator_biasprm[:, :3] = 0.0
-    F = 10.0
-    try:
-        mujoco.mj_forward(model, d)
-        base = G @ d.qacc
-        A = np.empty((len(G), len(G)))
-        for i in range(len(G)):
-            d.qfrc_applied[:] = F * G[i]
-            mujoco.mj_forward(model, d)
-            A[:, i] = (G @ d.qacc - base) / F
-    finally:
-        model.actuator_gainprm[:] = saved_gain
-        model.actuator_biasprm[:] = saved_bias
-    return np.diag(np.linalg.inv(A))
-
-
-def holding_forces(sim_model) -> np.ndarray:
-    """(N,) axis forces [N m | N] that hold the machine still where it stands (gravity and the
-    closed chain): least squares ``qacc(f) = 0`` over all dofs, from unit-force probes."""
+def _force_probes(sim_model, F: float = 10.0) -> tuple[np.ndarray, np.ndarray]:
+    """``(a0 (nv,), B (nv, N))``: the joint accelerations where the machine stands, at rest with
+    the drives passive (their gains and biases zeroed for the probe), and their change per unit
+    force on each driven axis, from probes of ``F`` [N m | N] with ``mj_forward`` on a copy of
+    the state."""
     model, data = sim_model.model, sim_model.data
     G = sim_model.trn_V
     d = mujoco.MjData(model)
     d.qpos[:] = data.qpos
+    d.act[:] = data.act
     d.eq_active[:] = data.eq_active
     saved_gain = model.actuator_gainprm.copy()
     saved_bias = model.actuator_biasprm.copy()
     model.actuator_gainprm[:, 0] = 0.0
     model.actuator_biasprm[:, :3] = 0.0
-    F = 10.0
     try:
         mujoco.mj_forward(model, d)
         a0 = d.qacc.copy()
@@ -141,6 +111,23 @@ def holding_forces(sim_model) -> np.ndarray:
     finally:
         model.actuator_gainprm[:] = saved_gain
         model.actuator_biasprm[:] = saved_bias
+    return a0, B
+
+
+def effective_inertia(sim_model) -> np.ndarray:
+    """Effective inertia [kg m^2 | kg] of each driven axis at the current state, with the other
+    driven axes held (as their own speed loops hold them) and the passive linkage and the
+    closed-chain constraints free: from unit-force probes (:func:`_force_probes`),
+    ``A = d(axis acc)/d(axis force)`` (N, N) and ``J_i = (A^-1)_ii``."""
+    _, B = _force_probes(sim_model)
+    A = axis_jacobian(sim_model) @ B
+    return np.diag(np.linalg.inv(A))
+
+
+def holding_forces(sim_model) -> np.ndarray:
+    """(N,) axis forces [N m | N] that hold the machine still where it stands (gravity and the
+    closed chain): least squares ``qacc(f) = 0`` over all dofs, from unit-force probes."""
+    a0, B = _force_probes(sim_model)
     f, *_ = np.linalg.lstsq(B, -a0, rcond=None)
     return f
 
