@@ -15,11 +15,11 @@ from typing import Optional
 import numpy as np
 import typer
 from rich.console import Console
-from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.markup import escape
 from rich.table import Table
 
 from motion.errors import WallbuilderError
+from service.cli._progress import with_progress
 
 
 def _catalog(database_url: Optional[str], console: Console):
@@ -123,17 +123,7 @@ def register(app: typer.Typer) -> None:
 
                 robot = load_robot(robot_file)
             t0 = time.perf_counter()
-            if quiet:
-                out = run_plan(plan, catalog, robot=robot)
-            else:
-                with Progress(TextColumn("{task.description}"), BarColumn(), TimeElapsedColumn(),
-                              console=console, transient=True) as bar:
-                    task = bar.add_task("layout", total=None)
-
-                    def progress(stage: str, done: int, total: int) -> None:
-                        bar.update(task, description=stage, completed=done, total=total or None)
-
-                    out = run_plan(plan, catalog, robot=robot, progress=progress)
+            out = with_progress(console, "layout", quiet, lambda **kw: run_plan(plan, catalog, robot=robot, **kw))
             elapsed = time.perf_counter() - t0
             _summary(console, plan, out.layout, elapsed, source)
             if out.site is not None:

@@ -15,11 +15,11 @@ from typing import List, Optional
 
 import typer
 from rich.console import Console
-from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.markup import escape
 from rich.table import Table
 
 from motion.errors import WallbuilderError
+from service.cli._progress import with_progress
 
 
 def register(app: typer.Typer) -> None:
@@ -79,17 +79,8 @@ def register(app: typer.Typer) -> None:
                               bricks_per_station=bricks_per_station,
                               faults=tuple(FaultSpec.parse(f) for f in fault), trace=trace is not None,
                               series=plots is not None, render_every=render_every if writer else 0)
-            if quiet:
-                res = run_simulation(plan, catalog, robot, opts, frame_hook=writer)
-            else:
-                with Progress(TextColumn("{task.description}"), BarColumn(), TimeElapsedColumn(),
-                              console=console, transient=True) as bar:
-                    task = bar.add_task("simulate", total=None)
-
-                    def progress(stage: str, done: int, total: int) -> None:
-                        bar.update(task, description=stage, completed=done, total=total or None)
-
-                    res = run_simulation(plan, catalog, robot, opts, progress=progress, frame_hook=writer)
+            res = with_progress(console, "simulate", quiet,
+                                lambda **kw: run_simulation(plan, catalog, robot, opts, frame_hook=writer, **kw))
             doc = res.document
             _summary(console, doc)
             if output is not None:
