@@ -4,7 +4,9 @@
 (:func:`kbts.layout.layout_plan`: bricks, lintels, supports, build order) and returns the
 ``wallbuilder/layout@1`` document; the site planner adds pallets, stations, routes and the
 robot program to the same document when a ``robot`` is given. :func:`run_plan` returns the
-:class:`kbts.layout.Layout` as well, for callers that also print or plot it.
+:class:`kbts.layout.Layout`, the site plan and the typed :class:`kbts.program.Program` as well,
+for callers that also print, plot or simulate it (the simulator runs that program: the site is
+planned once).
 """
 from __future__ import annotations
 
@@ -24,6 +26,7 @@ class PlanOutput:
     layout: Layout
     document: dict
     site: object = None  # kbts.site.SitePlan when a robot was given
+    program: object = None  # kbts.program.Program when a robot was given
 
 
 def run_plan(plan, catalog, robot=None, progress: Progress | None = None, cancel: Cancel | None = None,
@@ -32,17 +35,17 @@ def run_plan(plan, catalog, robot=None, progress: Progress | None = None, cancel
     layout = layout_plan(plan, catalog, progress=progress, cancel=cancel, options=options)
     check_cancel(cancel, "plan")
     document = layout.to_json()
-    site = None
+    site = program = None
     if robot is not None:  # pallets, stations, routes, program (issue 4 §7)
         from kbts.program import build_program
         from kbts.site import plan_site_work
 
         site = plan_site_work(plan, layout, catalog, robot, progress=progress, cancel=cancel)
         document.update(site.to_json())
-        document["program"], program_warnings, document["parameter_sets"] = build_program(
-            plan, layout, site, catalog, robot)
-        document["warnings"] = list(document.get("warnings", [])) + site.warnings + program_warnings
-    return PlanOutput(layout, document, site)
+        program = build_program(plan, layout, site, catalog, robot)
+        document.update(program.to_json())
+        document["warnings"] = list(document.get("warnings", [])) + site.warnings + list(program.warnings)
+    return PlanOutput(layout, document, site, program)
 
 
 def plan_site(plan, catalog, robot=None, progress: Progress | None = None, cancel: Cancel | None = None) -> dict:

@@ -1,31 +1,45 @@
 """The application program: what the robot does, task by task (issue 4 §7; the paper's KBTS).
 
-For every station in order: ``drive`` (the route to it, when it moves), ``localize`` (the
-laser reflectors it will see and the expected geometry), ``level`` (the levelling target);
-then for every brick laid from it, in build order: ``pick`` (pallet, slot, pick pose),
-``mortar`` (the mortar pass) and ``place`` (the brick's pose). Lintels are set at the station
-where their last support is laid (``set_lintel``, by the crew: the gripper is sized for
-bricks).
+:func:`build_program` returns a typed, frozen :class:`Program`. For every station in order:
+:class:`Drive` (the route to it, when it moves), :class:`Localize` (the laser reflectors it
+will see, the expected geometry and the number of sweeps to average), :class:`Level` (the
+levelling target); then for every brick laid from it, in build order: :class:`Pick` (pallet,
+slot, pick pose), :class:`MortarPass` and :class:`Place` (the brick's pose), each carrying the
+:class:`ParameterSet` resolved from the technology rules. A lintel is set (:class:`SetLintel`,
+by the crew: the gripper is sized for bricks) right after the last of the bricks it rests on,
+so that every task comes after everything it rests on (issue 15, defect 1).
+
+Each :class:`ParameterSet` holds the rules' :class:`kbts.rules.TechnologyParameters` and the
+:class:`motion.pickplace.CycleParams` they give (:func:`cycle_params`): the simulator runs the
+brick cycle from these, so editing a rule changes the robot, and never reads the rules
+itself. ``Program.to_json()`` gives the plan output's ``program`` and ``parameter_sets``:
+every motion parameter carries the id of the rule that set it (``{"value", "unit", "rule",
+"via"}``), so a site engineer sees why the robot moves as it does and changes a rule, not the
+code. The program also carries what the executor needs of the site (:class:`SiteScene`,
+:class:`PalletLoad`): the simulator needs neither the plan, the layout nor the catalogue.
 
 Localisation: the laser sweeps a horizontal plane at its mount height; reflectors are taken to
-reach that plane (posts), and a wall or pallet taller than the plane blocks the beam.
+reach that plane (posts), and a wall or pallet taller than the plane blocks the beam. The robot
+stands still for ``LOCALIZE_TIME`` [s] and stacks every sweep into one fit.
 
-Every motion parameter comes from the technology rules of the catalogue
-(:func:`kbts.rules.resolve_rules`, cached per brick type and mortar) and carries the id of the
-rule that set it (``{"value", "unit", "rule", "via"}``), so a site engineer sees why the robot
-moves as it does and changes a rule, not the code. Units: SI (m, m/s, m/s^2, N, s, rad).
+Units: SI (m, m/s, m/s^2, N, s, rad); poses (x, y, z, yaw) in the site frame.
 """
 from __future__ import annotations
 
 import math
-from typing import Sequence
+from dataclasses import dataclass, field, replace
+from typing import Iterator, Sequence, Union
 
 import numpy as np
 
-from kbts.rules import RuleResolver
+from kbts.errors import RuleError
+from kbts.rules import RuleResolver, TechnologyParameters
+from motion.cartesian import CartesianLimits
 from motion.localization import Occluder, gdop, laser_position, visible_reflectors
+from motion.pickplace import CycleParams
+from motion.route import Route
 
-LOCALIZE_SWEEPS = 4  # laser sweeps averaged at a stop (0.4 s at 10 Hz): noise / 2
+LOCALIZE_TIME = 2.0  # [s] standing still at a stop for the auto-locating procedure
 
 PICK_PARAMS = ("gripper_opening", "gripper_force", "pick_offset", "approach_height", "approach_speed",
                "retract_height", "retract_speed", "cartesian_acceleration", "payload_mass",
@@ -37,26 +51,276 @@ PLACE_PARAMS = ("place_offset", "approach_height", "approach_speed", "place_dist
                 "retract_height", "retract_speed", "cartesian_acceleration", "trajectory_transfer",
                 "trajectory_approach", "trajectory_place", "trajectory_retract", "transfer_speed_fraction",
                 "transfer_acceleration_fraction", "gripper_opening")
+# the trajectory type of each phase the brick cycle (motion.pickplace) runs
+CYCLE_TRAJECTORIES = {"transfer": "joint", "mortar": "linear", "approach": "linear", "place": "linear",
+                      "retract": "linear"}
+
+Pose = tuple[float, float, float, float]
 
 
-def _params(tp, names: Sequence[str]) -> dict:
-    return {k: getattr(tp, k).to_dict() for k in names}
+# ----------------------------------------------------------------------------- parameters
+def cycle_params(tp: TechnologyParameters, base: CycleParams = CycleParams()) -> CycleParams:
+    """The brick cycle's parameters from resolved technology rules (SI): approach and retract
+    heights [m] and speeds [m/s], the last part of the descent (``place_distance`` [m] at
+    ``place_speed`` [m/s]), the linear phases' acceleration [m/s^2], the joint transfers'
+    speed and acceleration fractions, the mortar pass's length [m] and speed [m/s]. What no
+    rule sets (mortar station, dwell times, jerk) stays ``base``'s. Raises
+    :class:`kbts.errors.RuleError` naming the rule when it asks for a trajectory type the
+    cycle does not run."""
+    for phase, kind in CYCLE_TRAJECTORIES.items():
+        p = getattr(tp, f"trajectory_{phase}")
+        if p.value != kind:
+            raise RuleError(f"rule {p.rule!r} sets trajectory_{phase} = {p.value!r}: the brick cycle runs its "
+                            f"{phase} phase as {kind!r}", code="trajectory_unsupported",
+                            path=f"rules.{p.rule}.trajectory_{phase}")
+    lin = base.linear
+    acc = float(tp.cartesian_acceleration.value)
+    approach = CartesianLimits(v=float(tp.approach_speed.value), a=acc, j=lin.j, omega=lin.omega,
+                               alpha=lin.alpha, zeta=lin.zeta)
+    retract = CartesianLimits(v=float(tp.retract_speed.value), a=acc, j=lin.j, omega=lin.omega,
+                              alpha=lin.alpha, zeta=lin.zeta)
+    return replace(base, approach_height=float(tp.approach_height.value),
+                   retract_height=float(tp.retract_height.value), settle_height=float(tp.place_distance.value),
+                   linear=approach, retract=retract, placement_speed=float(tp.place_speed.value),
+                   mortar_pass_length=float(tp.mortar_pass_length.value),
+                   mortar_speed=float(tp.mortar_pass_speed.value),
+                   transfer_speed=float(tp.transfer_speed_fraction.value),
+                   transfer_acceleration=float(tp.transfer_acceleration_fraction.value),
+                   pick_offset=tuple(float(v) for v in tp.pick_offset.value),
+                   place_offset=tuple(float(v) for v in tp.place_offset.value))
 
 
+@dataclass(frozen=True)
+class ParameterSet:
+    """The parameters of laying brick type ``brick`` in mortar ``mortar``: the rules'
+    ``technology`` (each parameter naming its rule) and the brick ``cycle`` they give. Shared by
+    every task of that brick type and mortar (one copy, not one per task)."""
+
+    key: str  # "<brick>/<mortar>"
+    technology: TechnologyParameters
+    cycle: CycleParams
+
+    def phase(self, name: str) -> dict:
+        """``{parameter: {"value", "unit", "rule", "via"}}`` of phase ``pick`` | ``mortar_pass``
+        | ``place``."""
+        names = {"pick": PICK_PARAMS, "mortar_pass": MORTAR_PARAMS, "place": PLACE_PARAMS}[name]
+        return {k: getattr(self.technology, k).to_dict() for k in names}
+
+    def to_json(self) -> dict:
+        return {"brick": self.technology.brick, "mortar": self.technology.mortar,
+                **{ph: self.phase(ph) for ph in ("pick", "mortar_pass", "place")}}
+
+
+# ----------------------------------------------------------------------------- tasks
+@dataclass(frozen=True)
+class Drive:
+    """Drive the ``route`` (:class:`motion.route.Route`: steer to each segment's heading, then
+    drive; turn on the spot) to station ``station`` at ``goal`` (x, y, yaw) [m, rad]."""
+
+    station: str
+    route: Route
+    goal: tuple[float, float, float]
+    task = "drive"
+
+    def to_json(self) -> dict:
+        r = self.route
+        return {"station": self.station, "task": "drive", "from": r.from_id, "length": r.length,
+                "segments": len(r.segments), "turns": len(r.rotations),
+                "mode": "steer wheels to each segment's heading, then drive; turn on the spot"}
+
+
+@dataclass(frozen=True)
+class Localize:
+    """Locate the platform at station ``station`` (planned stop ``pose`` (x, y, yaw) [m, rad])
+    from the laser ranges to ``reflectors`` (indices into the site's), averaging ``sweeps``
+    sweeps; ``gdop`` and ``expected_position_std_m`` [m] the expected geometry and accuracy;
+    ``ok`` False (``why``) when it cannot localise there."""
+
+    station: str
+    pose: tuple[float, float, float]
+    reflectors: tuple[int, ...]
+    sweeps: int
+    ok: bool
+    gdop: float | None = None
+    expected_position_std_m: float | None = None
+    why: str | None = None
+    task = "localize"
+
+    def to_json(self) -> dict:
+        d = {"station": self.station, "task": "localize", "reflectors": list(self.reflectors), "gdop": self.gdop,
+             "ok": self.ok}
+        if len(self.reflectors) >= 3:
+            d["sweeps"] = self.sweeps
+            d["expected_position_std_m"] = self.expected_position_std_m
+        if self.why is not None:
+            d["why"] = self.why
+        return d
+
+
+@dataclass(frozen=True)
+class Level:
+    """Level the platform to ``tolerance_rad`` within strokes [``stroke_min_m``, ``stroke_max_m``]."""
+
+    station: str
+    tolerance_rad: float
+    stroke_min_m: float
+    stroke_max_m: float
+    task = "level"
+
+    def to_json(self) -> dict:
+        return {"station": self.station, "task": "level", "tolerance_rad": self.tolerance_rad,
+                "stroke_min_m": self.stroke_min_m, "stroke_max_m": self.stroke_max_m}
+
+
+@dataclass(frozen=True)
+class Pick:
+    """Pick brick ``brick`` from slot ``slot`` of pallet ``pallet`` at ``pose`` (the brick's
+    centre, site frame)."""
+
+    station: str
+    brick: str
+    pallet: str
+    slot: int
+    pose: Pose
+    parameters: ParameterSet
+    task = "pick"
+
+    def to_json(self) -> dict:
+        return {"station": self.station, "task": "pick", "brick": self.brick, "pallet": self.pallet,
+                "slot": self.slot, "pose": list(self.pose), "parameters": f"{self.parameters.key}#pick"}
+
+
+@dataclass(frozen=True)
+class MortarPass:
+    """Pass the held brick's bed face over the mortar applicator."""
+
+    station: str
+    brick: str
+    mortar: str
+    parameters: ParameterSet
+    task = "mortar"
+
+    def to_json(self) -> dict:
+        return {"station": self.station, "task": "mortar", "brick": self.brick, "mortar": self.mortar,
+                "parameters": f"{self.parameters.key}#mortar_pass"}
+
+
+@dataclass(frozen=True)
+class Place:
+    """Place brick ``brick`` (catalogue type ``brick_type``; the piece's ``size`` (length,
+    width, height) [m], ``mass`` [kg]) at ``pose`` (its centre, site frame)."""
+
+    station: str
+    brick: str
+    brick_type: str
+    pose: Pose
+    size: tuple[float, float, float]
+    mass: float
+    parameters: ParameterSet
+    task = "place"
+
+    def to_json(self) -> dict:
+        return {"station": self.station, "task": "place", "brick": self.brick, "pose": list(self.pose),
+                "parameters": f"{self.parameters.key}#place"}
+
+
+@dataclass(frozen=True)
+class SetLintel:
+    """The crew sets lintel ``lintel`` (``size`` (length, width, height) [m], ``mass`` [kg]) at
+    ``pose``; it rests on the bricks ``supports`` (ids), all placed before this task."""
+
+    station: str
+    lintel: str
+    pose: Pose
+    size: tuple[float, float, float]
+    mass: float
+    supports: tuple[str, ...]
+    by: str = "crew"
+    task = "set_lintel"
+
+    def to_json(self) -> dict:
+        return {"station": self.station, "task": "set_lintel", "lintel": self.lintel, "by": self.by,
+                "pose": list(self.pose), "mass": self.mass}
+
+
+Task = Union[Drive, Localize, Level, Pick, MortarPass, Place, SetLintel]
+
+
+# ----------------------------------------------------------------------------- the site
+@dataclass(frozen=True, eq=False)
+class PalletLoad:
+    """A pallet as delivered: deck ``deck`` (length, width, height) [m] at (x, y, yaw); its
+    ``slots`` (capacity, 4) brick centre poses (x, y, z, yaw) in the site frame, slot 0 taken
+    first; bricks of type ``brick`` of ``brick_size`` (length, width, height) [m]."""
+
+    id: str
+    x: float
+    y: float
+    yaw: float
+    deck: tuple[float, float, float]
+    brick: str
+    brick_size: tuple[float, float, float]
+    slots: np.ndarray
+
+
+@dataclass(frozen=True, eq=False)
+class SiteScene:
+    """What the robot's world holds besides the walls: laser ``reflectors`` (N, 3) [m],
+    ``obstacles`` ((polygon (K, 2), height) [m]), the site ``boundary`` (K, 2) or None, and the
+    vehicle's ``start`` (x, y, yaw) or None (it starts at the first station)."""
+
+    reflectors: np.ndarray
+    obstacles: tuple[tuple[tuple[tuple[float, float], ...], float], ...] = ()
+    boundary: np.ndarray | None = None
+    start: tuple[float, float, float] | None = None
+
+
+@dataclass(frozen=True, eq=False)
+class Program:
+    """The robot's application program: ``tasks`` in execution order, the ``pallets``
+    delivered, the ``site`` scene, the ``parameter_sets`` the tasks share (key -> set; not to be
+    mutated) and the ``warnings`` of generating it."""
+
+    tasks: tuple[Task, ...]
+    pallets: tuple[PalletLoad, ...]
+    site: SiteScene
+    parameter_sets: dict = field(default_factory=dict)
+    warnings: tuple[str, ...] = ()
+
+    @property
+    def stations(self) -> list[str]:
+        """Station ids in program order."""
+        return list(dict.fromkeys(t.station for t in self.tasks))
+
+    @property
+    def bricks(self) -> list[str]:
+        """Brick ids in placing order."""
+        return [t.brick for t in self.tasks if isinstance(t, Place)]
+
+    def of_station(self, station: str) -> Iterator[Task]:
+        return (t for t in self.tasks if t.station == station)
+
+    def to_json(self) -> dict:
+        """The plan output's ``program`` (task list) and ``parameter_sets``."""
+        return {"program": [t.to_json() for t in self.tasks],
+                "parameter_sets": {k: s.to_json() for k, s in self.parameter_sets.items()}}
+
+
+# ----------------------------------------------------------------------------- generation
 def localization_check(reflectors: np.ndarray, pose: Sequence[float], laser, occluders: Sequence[Occluder]) -> dict:
     """Which reflectors the laser will see from a station pose, and the geometry (GDOP)."""
     refl = np.asarray(reflectors, float).reshape(-1, 3) if len(reflectors) else np.zeros((0, 3))
+    sweeps = max(1, int(round(LOCALIZE_TIME * laser.scan_rate)))
     if len(refl) == 0:
-        return {"reflectors": [], "gdop": None, "ok": False, "why": "the plan gives no reflectors"}
+        return {"reflectors": [], "gdop": None, "ok": False, "why": "the plan gives no reflectors", "sweeps": sweeps}
     sweep = np.c_[refl[:, :2], np.full(len(refl), laser.mount[2])]  # the beam plane
     vis = visible_reflectors(pose, sweep, laser.mount, occluders, laser.max_range)
     idx = np.flatnonzero(vis).tolist()
-    out = {"reflectors": idx, "gdop": None, "ok": len(idx) >= 3}
+    out = {"reflectors": idx, "gdop": None, "ok": len(idx) >= 3, "sweeps": sweeps}
     if len(idx) >= 3:
         g = gdop(laser_position(pose, laser.mount), refl[idx])
         out["gdop"] = g if math.isfinite(g) else None
-        out["sweeps"] = LOCALIZE_SWEEPS
-        out["expected_position_std_m"] = (laser.range_noise_std * g / math.sqrt(LOCALIZE_SWEEPS)
+        out["expected_position_std_m"] = (laser.range_noise_std * g / math.sqrt(sweeps)
                                           if math.isfinite(g) else None)
         out["ok"] = math.isfinite(g)
     else:
@@ -80,66 +344,96 @@ def _occluders_at(plan, layout, site_plan, laid: np.ndarray, k: int, order: dict
     return out
 
 
-def build_program(plan, layout, site_plan, catalog, robot) -> tuple[list[dict], list[str], dict]:
-    """(program tasks, warnings, parameter sets) for a planned site (:class:`kbts.site.SitePlan`).
+def _pallets(site_plan, catalog) -> tuple[PalletLoad, ...]:
+    from kbts.stack import slot_poses
 
-    A pick / mortar / place task names its parameters as ``"<brick>/<mortar>#<phase>"``: the
-    entry ``parameter_sets["<brick>/<mortar>"]["<phase>"]`` holds each parameter as
-    ``{"value", "unit", "rule", "via"}`` (one copy per brick type and mortar instead of one per
-    task: a house has tens of thousands of tasks)."""
+    out = []
+    for p in site_plan.pallets:
+        bt = catalog.brick(p.brick)
+        pt = p.type
+        out.append(PalletLoad(p.id, float(p.x), float(p.y), float(p.yaw), (pt.length, pt.width, pt.height), p.brick,
+                              (bt.length, bt.width, bt.height), slot_poses(p, bt.height, np.arange(p.capacity))))
+    return tuple(out)
+
+
+def _scene(plan, site_plan) -> SiteScene:
+    s = plan.site
+    refl = np.asarray(s.reflectors, float).reshape(-1, 3) if s.reflectors else np.zeros((0, 3))
+    obstacles = tuple((tuple((float(x), float(y)) for x, y in o.polygon), float(o.height)) for o in (s.obstacles or []))
+    boundary = np.asarray(s.boundary, float) if s.boundary else None
+    start = tuple(float(v) for v in site_plan.start) if site_plan.start is not None else None
+    return SiteScene(refl, obstacles, boundary, start)
+
+
+def lintel_positions(station_bricks: Sequence[str], lintels: Sequence, brick_ids: np.ndarray) -> dict[int, list]:
+    """Where each of a station's lintels goes among its bricks: position p (set after the p-th
+    brick of ``station_bricks``, 0 = before the first) -> lintels, in the order given. A lintel
+    goes right after the last of its supports laid here (at 0 when all were laid before)."""
+    pos = {bid: k for k, bid in enumerate(station_bricks)}
+    out: dict[int, list] = {}
+    for lt in lintels:
+        at = max((pos[str(brick_ids[i])] + 1 for i in lt.supports if str(brick_ids[i]) in pos), default=0)
+        out.setdefault(at, []).append(lt)
+    return out
+
+
+def build_program(plan, layout, site_plan, catalog, robot) -> Program:
+    """The :class:`Program` for a planned site (:class:`kbts.site.SitePlan`).
+
+    Raises :class:`kbts.errors.RuleError` when the rules give no parameters for a brick type
+    and mortar, or ask for a trajectory type the brick cycle does not run."""
     rules = RuleResolver(catalog)
     b = layout.bricks
     walls = {w.id: w for w in plan.walls}
     picks = {p.brick_index: p for p in site_plan.picks}
     routes = {r.to_id: r for r in site_plan.routes}
-    reflectors = np.asarray(plan.site.reflectors, float) if plan.site.reflectors else np.zeros((0, 3))
+    scene = _scene(plan, site_plan)
     laser = robot.sensors.laser
     order = {st.id: k for k, st in enumerate(site_plan.stations)}
     laid = np.zeros(len(b), bool)
     obstacles = [Occluder(o.id, np.asarray(o.polygon, float), o.height) for o in plan.site.obstacles]
     index_of = {str(bid): i for i, bid in enumerate(b.id)}
-    tasks: list[dict] = []
+    tasks: list[Task] = []
     warnings: list[str] = []
-    sets: dict[str, dict] = {}
+    sets: dict[str, ParameterSet] = {}
     lintels = {lt.id: lt for lt in layout.lintels}
     for k, st in enumerate(site_plan.stations):
         pose = (st.x, st.y, st.yaw)
         occluders = obstacles + _occluders_at(plan, layout, site_plan, laid, k, order)
         if st.id in routes:
-            r = routes[st.id]
-            tasks.append({"station": st.id, "task": "drive", "from": r.from_id, "length": r.length,
-                          "segments": len(r.segments), "turns": len(r.rotations),
-                          "mode": "steer wheels to each segment's heading, then drive; turn on the spot"})
-        loc = localization_check(reflectors, pose, laser, occluders)
+            tasks.append(Drive(st.id, routes[st.id], pose))
+        loc = localization_check(scene.reflectors, pose, laser, occluders)
         if not loc["ok"]:
             warnings.append(f"station {st.id}: localisation not possible ({loc.get('why', 'poor geometry')})")
-        tasks.append({"station": st.id, "task": "localize", **loc})
-        tasks.append({"station": st.id, "task": "level", "tolerance_rad": robot.leveling.tolerance,
-                      "stroke_min_m": robot.leveling.stroke_min, "stroke_max_m": robot.leveling.stroke_max})
-        for bid in st.bricks:
+        tasks.append(Localize(st.id, pose, tuple(loc["reflectors"]), loc["sweeps"], loc["ok"], loc["gdop"],
+                              loc.get("expected_position_std_m"), loc.get("why")))
+        tasks.append(Level(st.id, robot.leveling.tolerance, robot.leveling.stroke_min, robot.leveling.stroke_max))
+        lintel_at = lintel_positions(st.bricks, [lintels[lid] for lid in st.lintels], b.id)
+
+        def set_lintels(at: int) -> None:
+            for lt in lintel_at.get(at, []):
+                tasks.append(SetLintel(st.id, lt.id, (lt.x, lt.y, lt.z, lt.yaw), (lt.length, lt.width, lt.height),
+                                       lt.mass, tuple(str(b.id[i]) for i in lt.supports)))
+
+        set_lintels(0)
+        for n, bid in enumerate(st.bricks, start=1):
             i = index_of[bid]
             pk = picks[i]
             wall = walls[str(b.wall[i])]
-            key = f"{b.brick[i]}/{wall.mortar}"
-            if key not in sets:
-                tp = rules(str(b.brick[i]), wall.mortar)
-                sets[key] = {"brick": str(b.brick[i]), "mortar": wall.mortar,
-                             "pick": _params(tp, PICK_PARAMS), "mortar_pass": _params(tp, MORTAR_PARAMS),
-                             "place": _params(tp, PLACE_PARAMS)}
-            tasks.append({"station": st.id, "task": "pick", "brick": bid, "pallet": pk.pallet, "slot": pk.slot,
-                          "pose": list(pk.pick_pose), "parameters": f"{key}#pick"})
-            tasks.append({"station": st.id, "task": "mortar", "brick": bid, "mortar": wall.mortar,
-                          "parameters": f"{key}#mortar_pass"})
-            tasks.append({"station": st.id, "task": "place", "brick": bid,
-                          "pose": [float(b.x[i]), float(b.y[i]), float(b.z[i]), float(b.yaw[i])],
-                          "parameters": f"{key}#place"})
-        for bid in st.bricks:
-            laid[index_of[bid]] = True
-        for lid in st.lintels:
-            lt = lintels[lid]
-            tasks.append({"station": st.id, "task": "set_lintel", "lintel": lid, "by": "crew",
-                          "pose": [lt.x, lt.y, lt.z, lt.yaw], "mass": lt.mass})
-    return tasks, warnings, sets
+            brick = str(b.brick[i])
+            key = f"{brick}/{wall.mortar}"
+            ps = sets.get(key)
+            if ps is None:
+                tp = rules(brick, wall.mortar)
+                ps = sets[key] = ParameterSet(key, tp, cycle_params(tp))
+            bt = catalog.brick(brick)
+            tasks.append(Pick(st.id, bid, pk.pallet, int(pk.slot), tuple(float(v) for v in pk.pick_pose), ps))
+            tasks.append(MortarPass(st.id, bid, wall.mortar, ps))
+            tasks.append(Place(st.id, bid, brick, (float(b.x[i]), float(b.y[i]), float(b.z[i]), float(b.yaw[i])),
+                               (float(b.length[i]), bt.width, bt.height), bt.mass, ps))
+            laid[i] = True
+            set_lintels(n)
+    return Program(tuple(tasks), _pallets(site_plan, catalog), scene, sets, tuple(warnings))
 
 
 def task_parameters(document: dict, task: dict) -> dict:

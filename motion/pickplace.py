@@ -56,12 +56,15 @@ KINDS = {"return": "joint", "pick_approach": "linear", "grip": "dwell", "pick_re
 
 @dataclass(frozen=True)
 class CycleParams:
-    """Application parameters of a brick cycle (the KBTS rules fill these). SI units."""
+    """Application parameters of a brick cycle, SI units. The KBTS fills them from the
+    technology rules (:func:`kbts.program.cycle_params`); these defaults are for tests and tools
+    without a catalogue."""
 
     approach_height: float = 0.15  # [m] above pick and place poses before descending
     retract_height: float = 0.15  # [m] lift after grip / release
     settle_height: float = 0.02  # [m] final placement stroke
-    linear: CartesianLimits = field(default_factory=CartesianLimits)  # approach/retract lines
+    linear: CartesianLimits = field(default_factory=CartesianLimits)  # approach lines (and retract: None below)
+    retract: CartesianLimits | None = None  # the retract lines' limits (None: ``linear``)
     placement_speed: float = 0.03  # [m/s] final placement stroke speed
     mortar: bool = True  # do the mortar pass
     # mortar applicator on a bracket at the platform's right side: (x, y, z [m], pass yaw [rad])
@@ -69,13 +72,29 @@ class CycleParams:
     mortar_station: tuple[float, float, float, float] = (-0.20, -0.75, 0.20, 0.0)
     mortar_pass_length: float = 0.30  # [m]
     mortar_speed: float = 0.10  # [m/s]
-    transfer_speed: float = 1.0  # [-] fraction of the joint limits for joint transfers (0, 1]
+    transfer_speed: float = 1.0  # [-] fraction of the joint velocity limits for joint transfers (0, 1]
+    transfer_acceleration: float | None = None  # [-] of the joint acceleration limits (None: transfer_speed^2)
     transfer_profile: str = "scurve"  # "scurve" | "trapezoid"
     grip_time: float = 0.4  # [s]
     release_time: float = 0.3  # [s]
     symmetric_brick: bool = True  # flip poses by pi about the vertical to minimise |theta5|
     support_dt: float = 0.01  # [s] Cartesian support-point interval
     dt: float = DEFAULT_DT  # [s] servo period
+    # tool point relative to the brick's centre, brick frame (x along its length, z up) [m]:
+    # applied to the pick and place poses by :func:`tool_target`
+    pick_offset: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    place_offset: tuple[float, float, float] = (0.0, 0.0, 0.0)
+
+    @property
+    def retract_limits(self) -> CartesianLimits:
+        return self.linear if self.retract is None else self.retract
+
+    @property
+    def transfer_scales(self) -> tuple[float, float, float]:
+        """(velocity, acceleration, jerk) fractions of the joint limits for the transfers."""
+        s = self.transfer_speed
+        a = s * s if self.transfer_acceleration is None else self.transfer_acceleration
+        return s, a, s ** 3
 
     def validate(self) -> None:
         """Raise :class:`ProfileError` naming the first parameter out of range (heights [m],
@@ -96,8 +115,27 @@ class CycleParams:
             raise ProfileError("settle_height must be below approach_height", path="settle_height")
         if not 0 < self.transfer_speed <= 1:
             raise ProfileError("transfer_speed must be in (0, 1]", path="transfer_speed")
+        if self.transfer_acceleration is not None and not 0 < self.transfer_acceleration <= 1:
+            raise ProfileError("transfer_acceleration must be in (0, 1]", path="transfer_acceleration")
+        for name in ("linear", "retract"):
+            lim = getattr(self, name)
+            if lim is not None and not all(_finite(v) and v > 0 for v in (lim.v, lim.a, lim.j)):
+                raise ProfileError(f"{name} limits must be > 0 and finite", path=name)
+        for name in ("pick_offset", "place_offset"):
+            v = getattr(self, name)
+            if not (len(v) == 3 and all(_finite(x) for x in v)):
+                raise ProfileError(f"{name} must be 3 finite numbers [m]", path=name)
         if self.transfer_profile not in ("scurve", "trapezoid"):
             raise ProfileError("transfer_profile must be scurve or trapezoid", path="transfer_profile")
+
+
+def tool_target(pose, offset) -> tuple[float, float, float, float]:
+    """The tool point's (x, y, z, yaw) [m, rad] for a brick at ``pose`` (its centre) with the
+    tool ``offset`` (dx, dy, dz) [m] in the brick's frame (x along its length, z up)."""
+    x, y, z, yaw = (float(v) for v in pose)
+    c, s = math.cos(yaw), math.sin(yaw)
+    dx, dy, dz = offset
+    return x + c * dx - s * dy, y + s * dx + c * dy, z + dz, yaw
 
 
 def _finite(v) -> bool:
@@ -224,9 +262,11 @@ def brick_cycle(arm: Arm, pick_T, place_T, params: CycleParams = CycleParams(), 
     parts: list[tuple[str, JointTrajectory]] = []
     gripped: list[bool] = []
 
+    sv, sa, sj = params.transfer_scales
+    ret = params.retract_limits
+
     def joint(name: str, qa: np.ndarray, qb: np.ndarray, holding: bool) -> None:
-        s = params.transfer_speed
-        tr = ptp(qa, qb, arm.v_max * s, arm.a_max * s * s, arm.j_max * s ** 3,
+        tr = ptp(qa, qb, arm.v_max * sv, arm.a_max * sa, arm.j_max * sj,
                  kind=params.transfer_profile, sync="phase", dt=dt)
         parts.append((name, tr))
         gripped.append(holding)
@@ -246,7 +286,7 @@ def brick_cycle(arm: Arm, pick_T, place_T, params: CycleParams = CycleParams(), 
     q = line("pick_approach", poses["pick_above"], pick, lin, q_pick_above, False)
     parts.append(("grip", _dwell(q, params.grip_time, dt)))
     gripped.append(True)
-    q = line("pick_retract", pick, poses["pick_retract"], lin, q, True)
+    q = line("pick_retract", pick, poses["pick_retract"], ret, q, True)
     if params.mortar:
         q_ms = arm.inverse(poses["mortar_start"])
         joint("transfer", q, q_ms, True)
@@ -258,7 +298,7 @@ def brick_cycle(arm: Arm, pick_T, place_T, params: CycleParams = CycleParams(), 
         q = line("placement", poses["place_settle"], place, slow, q, True)
     parts.append(("release", _dwell(q, params.release_time, dt)))
     gripped.append(False)
-    line("place_retract", place, poses["place_retract"], lin, q, False)
+    line("place_retract", place, poses["place_retract"], ret, q, False)
 
     traj = concatenate([p for _, p in parts], dt, kind="brick_cycle")
     phases, grip = [], np.zeros(len(traj.t), dtype=bool)
@@ -304,9 +344,9 @@ def _line_durations(P0: np.ndarray, P1: np.ndarray, yaw0, yaw1, lim: CartesianLi
 
 def _joint_durations(qa: np.ndarray, qb: np.ndarray, arm: Arm, params: CycleParams) -> np.ndarray:
     """Phase-synchronised PTP durations (N,) between joint rows."""
-    s = params.transfer_speed
+    sv, sa, sj = params.transfer_scales
     d = np.abs(qb - qa)
-    v, a, j = arm.v_max * s, arm.a_max * s * s, arm.j_max * s ** 3
+    v, a, j = arm.v_max * sv, arm.a_max * sa, arm.j_max * sj
     if params.transfer_profile == "trapezoid":
         j = np.full(5, np.inf)
     with np.errstate(divide="ignore"):
@@ -364,7 +404,8 @@ def cycle_times(arm: Arm, pick_T, place_T, params: CycleParams = CycleParams(), 
     lin = params.linear
     slow = CartesianLimits(v=params.placement_speed, a=lin.a, j=lin.j, omega=lin.omega, alpha=lin.alpha, zeta=lin.zeta)
     zero = np.zeros(N)
-    vert = lambda h: _line_durations(np.zeros((1, 3)), np.array([[0.0, 0.0, h]]), 0.0, 0.0, lin)[0]  # noqa: E731
+    vert = lambda h, lim=lin: _line_durations(np.zeros((1, 3)), np.array([[0.0, 0.0, h]]), 0.0, 0.0, lim)[0]  # noqa: E731
+    ret = params.retract_limits
     ph: dict[str, np.ndarray] = {}
 
     def lifted(T, dz):
@@ -386,7 +427,7 @@ def cycle_times(arm: Arm, pick_T, place_T, params: CycleParams = CycleParams(), 
         ph["return"] = _joint_durations(prev, q_pick_above, arm, params)
     ph["pick_approach"] = np.full(N, vert(ah))
     ph["grip"] = np.full(N, params.grip_time)
-    ph["pick_retract"] = np.full(N, vert(rh))
+    ph["pick_retract"] = np.full(N, vert(rh, ret))
     if params.mortar:
         A, B = _mortar_poses(arm, params)
         qa, qb = arm.inverse(A), arm.inverse(B)
@@ -401,7 +442,7 @@ def cycle_times(arm: Arm, pick_T, place_T, params: CycleParams = CycleParams(), 
     if sh > 0:
         ph["placement"] = np.full(N, _line_durations(np.zeros((1, 3)), np.array([[0.0, 0.0, sh]]), 0.0, 0.0, slow)[0])
     ph["release"] = np.full(N, params.release_time)
-    ph["place_retract"] = np.full(N, vert(rh))
+    ph["place_retract"] = np.full(N, vert(rh, ret))
     ph = {k: np.where(ok, v, np.nan) for k, v in ph.items() if k in PHASES}
     total = np.sum(np.stack(list(ph.values())), axis=0) if ph else zero
     reasons: list = [None] * N

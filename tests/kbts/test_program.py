@@ -3,11 +3,14 @@ from __future__ import annotations
 
 import json
 
+import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from kbts.catalog import Catalog
 from kbts.pipeline import plan_site, run_plan
-from kbts.program import task_parameters
+from kbts.program import Place, SetLintel, lintel_positions, task_parameters
 from kbts.rules import resolve_rules
 from kbts.spec import check_plan, parse_plan
 from motion.robot import load_robot
@@ -46,6 +49,8 @@ def test_program_structure_per_station(out):
         i += 2
         st = next(s for s in o.document["stations"] if s["id"] == sid)
         for bid in st["bricks"]:
+            while prog[i]["task"] == "set_lintel":  # right after the last brick it rests on
+                i += 1
             assert [t["task"] for t in prog[i:i + 3]] == ["pick", "mortar", "place"]
             assert all(t["brick"] == bid and t["station"] == sid for t in prog[i:i + 3])
             i += 3
@@ -112,3 +117,74 @@ def test_cli_plan_site_and_plot(tmp_path, data_dir):
     doc = json.loads(out.read_text())
     assert {"pallets", "stations", "routes", "program", "parameter_sets"} <= set(doc)
     assert png.stat().st_size > 10_000 and png.read_bytes()[:4] == b"\x89PNG"
+
+
+def _support_violations(layout, program) -> list[str]:
+    """Every task that comes before something it rests on (a brick on a brick or a lintel, a
+    lintel on a brick), as "item before support" strings."""
+    b = layout.bricks
+    n = len(b)
+    at = {}
+    for k, t in enumerate(program.tasks):
+        if isinstance(t, Place):
+            at[t.brick] = k
+        elif isinstance(t, SetLintel):
+            at[t.lintel] = k
+    item_id = [str(x) for x in b.id] + [lt.id for lt in layout.lintels]
+    bad = []
+    for i in range(n):
+        for s_ in b.supports_of(i):
+            if at[item_id[s_]] > at[item_id[i]]:
+                bad.append(f"{item_id[i]} before {item_id[s_]}")
+    for lt in layout.lintels:
+        for s_ in lt.supports:
+            if at[item_id[s_]] > at[lt.id]:
+                bad.append(f"{lt.id} before {item_id[s_]}")
+    assert len(at) == n + len(layout.lintels)  # every brick and lintel once
+    return bad
+
+
+def _example(data_dir, name):
+    plan = parse_plan(json.loads((data_dir / "walls" / f"{name}.json").read_text()))
+    check_plan(plan, CAT)
+    return run_plan(plan, CAT, robot=ROBOT)
+
+
+def test_every_task_comes_after_its_supports_room(data_dir):
+    """Issue 15 defect 1: the room's 21 bricks laid on a lintel before it was set."""
+    o = _example(data_dir, "room")
+    assert o.layout.lintels  # the example has lintels to check
+    assert _support_violations(o.layout, o.program) == []
+    assert len(o.document["program"]) == len(o.program.tasks)
+
+
+@pytest.mark.slow
+def test_every_task_comes_after_its_supports_house(data_dir):
+    """Issue 15 defect 1: 108 bricks of the house laid on lintels before they were set."""
+    o = _example(data_dir, "house")
+    assert _support_violations(o.layout, o.program) == []
+
+
+class _Lintel:
+    def __init__(self, id, supports):
+        self.id, self.supports = id, tuple(supports)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.data())
+def test_lintel_positions_follow_their_last_support(data):
+    """Any station order and any lintels: each goes right after the last of its supports laid
+    at the station (first when all were laid before)."""
+    n = data.draw(st.integers(1, 30))
+    ids = np.array([f"B{i}" for i in range(n)])
+    here = data.draw(st.lists(st.integers(0, n - 1), unique=True, max_size=n))
+    lintels = [_Lintel(f"L{k}", data.draw(st.lists(st.integers(0, n - 1), min_size=1, max_size=4, unique=True)))
+               for k in range(data.draw(st.integers(0, 5)))]
+    bricks = [str(ids[i]) for i in here]
+    got = lintel_positions(bricks, lintels, ids)
+    placed = [lt for p in sorted(got) for lt in got[p]]
+    assert sorted(lt.id for lt in placed) == sorted(lt.id for lt in lintels)
+    for p, lts in got.items():
+        for lt in lts:
+            mine = [bricks.index(str(ids[i])) + 1 for i in lt.supports if str(ids[i]) in bricks]
+            assert p == max(mine, default=0)
