@@ -64,7 +64,7 @@ def register(app: typer.Typer) -> None:
             from kbts.spec import check_plan, parse_plan
             from motion.robot import load_robot
             from service.cli.plan import _catalog
-            from sim.run import FaultSpec, SimOptions, run_simulation
+            from sim.run import FaultSpec, SimOptions, plan_program, run_simulation
 
             imported = read_plan_file(plan_file)
             for w in imported.warnings:
@@ -80,7 +80,8 @@ def register(app: typer.Typer) -> None:
                               faults=tuple(FaultSpec.parse(f) for f in fault), trace=trace is not None,
                               series=plots is not None, render_every=render_every if writer else 0)
             res = with_progress(console, "simulate", quiet,
-                                lambda **kw: run_simulation(plan, catalog, robot, opts, frame_hook=writer, **kw))
+                                lambda **kw: run_simulation(plan_program(plan, catalog, robot, **kw).program, robot, opts,
+                                                           frame_hook=writer, **kw))
             doc = res.document
             _summary(console, doc)
             if output is not None:

@@ -10,7 +10,7 @@ import pytest
 from kbts.catalog import Catalog
 from kbts.spec import parse_plan
 from motion.robot import load_robot
-from sim.run import FaultSpec, SimOptions, _seg_distance, _seg_distance_xyz, run_simulation, simulate_plan
+from sim.run import FaultSpec, SimOptions, _seg_distance, _seg_distance_xyz, plan_program, run_simulation, simulate_plan
 
 TOL_PLACEMENT_MM = 2.0  # site frame, 1 mm range noise (issue 5 section 6)
 TOL_ARM_MM = 0.2  # relative to the arm base (the paper's 0.2 mm)
@@ -30,8 +30,8 @@ def setup(data_dir):
 
 def test_builds_bricks_measured_against_the_plan(setup):
     plan, catalog, robot = setup
-    res = run_simulation(plan, catalog, robot, SimOptions(drive="keb", max_bricks=2, range_noise=0.001,
-                                                           trace=True, seed=1))
+    res = run_simulation(plan_program(plan, catalog, robot).program, robot,
+                         SimOptions(drive="keb", max_bricks=2, range_noise=0.001, trace=True, seed=1))
     doc = res.document
     assert KEYS <= set(doc)
     assert doc["schema"] == "wallbuilder/simulation@1"
@@ -136,8 +136,9 @@ def test_fault_spec_parsing():
 def test_drives_between_stations(setup):
     """Garden wall: S1 then S2 (the same spot turned by pi): a turn on the spot, localised again."""
     plan, catalog, robot = setup
-    res = run_simulation(plan, catalog, robot, SimOptions(drive="keb", bricks_per_station=1, home=False,
-                                                           encoder_offsets=False, range_noise=0.001))
+    res = run_simulation(plan_program(plan, catalog, robot).program, robot,
+                         SimOptions(drive="keb", bricks_per_station=1, home=False, encoder_offsets=False,
+                                    range_noise=0.001))
     doc = res.document
     assert [b["station"] for b in doc["bricks"]] == ["S1", "S2"]
     assert doc["bricks_placed"] == 2, doc["bricks"]

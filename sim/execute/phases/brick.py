@@ -1,0 +1,193 @@
+"""One brick: the cycle from the program's parameters, its timeline (grip, release, injected
+faults) and the path sampling on the linear phases.
+
+The cycle (:func:`motion.pickplace.brick_cycle`: pick, mortar pass, place, release) is built
+from the :class:`kbts.program.ParameterSet` the program's tasks carry (the technology rules'
+heights, speeds, accelerations and tool offsets), with the tool poses taken from the measured
+arm base, and loaded into the arm group as one trajectory. Grasp and release happen at the
+cycle's grip and release phases; the placed brick becomes static geometry.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+import numpy as np
+
+from kbts.program import MortarPass, Pick, Place
+from motion.arm import Arm
+from motion.errors import MotionError, UnreachableError, WallbuilderError
+from motion.pickplace import BrickCycle, brick_cycle, tool_target
+from sim.execute.faults import emergency_stop, go_home
+from sim.execute.report import BrickRecord
+
+MISSED_PICK = 0.01  # [m] gripper farther than this from the brick at the grip: missed
+IDLE_CHUNK = 40  # [ticks] run between events off the linear phases
+STOP_TIMEOUT = 30.0  # [s] for the arm to stop after a missed pick
+
+# linear phases and the key poses they run between (what the path error is measured against)
+LINE_ENDS = {
+    "pick_approach": ("pick_above", "pick"),
+    "pick_retract": ("pick", "pick_retract"),
+    "mortar_pass": ("mortar_start", "mortar_end"),
+    "place_approach": ("place_above", "place_settle"),
+    "placement": ("place_settle", "place"),
+    "place_retract": ("place", "place_retract"),
+}
+
+
+def seg_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray, ab: np.ndarray | None = None,
+                 L2: float | None = None) -> float:
+    """Distance [m] of point p from the segment a-b (``ab = b - a`` and ``L2 = |ab|^2`` may be
+    passed precomputed)."""
+    if ab is None:
+        ab = b - a
+    if L2 is None:
+        L2 = float(ab @ ab)
+    t = 0.0 if L2 < 1e-18 else min(1.0, max(0.0, float((p - a) @ ab) / L2))
+    return float(np.linalg.norm(p - (a + t * ab)))
+
+
+def seg_distance_xyz(p: tuple, a: tuple, ab: tuple, L2: float) -> float:
+    """:func:`seg_distance` in scalar arithmetic for the path sampling (``p``, ``a``, ``ab =
+    b - a``: three floats each [m]; ``L2 = |ab|^2``)."""
+    dx, dy, dz = p[0] - a[0], p[1] - a[1], p[2] - a[2]
+    t = 0.0 if L2 < 1e-18 else min(1.0, max(0.0, (dx * ab[0] + dy * ab[1] + dz * ab[2]) / L2))
+    rx, ry, rz = dx - t * ab[0], dy - t * ab[1], dz - t * ab[2]
+    return math.sqrt(rx * rx + ry * ry + rz * rz)
+
+
+def _lines(cyc: BrickCycle) -> list[tuple]:
+    """(t0, t1 [s], start (3,), -, b - a (3,), |b - a|^2) of the cycle's linear phases."""
+    out = []
+    for ph in cyc.phases:
+        if ph.kind != "linear":
+            continue
+        a, b = LINE_ENDS.get(ph.name, (None, None))
+        if a in cyc.poses and b in cyc.poses:
+            pa, pb = cyc.poses[a][:3, 3], cyc.poses[b][:3, 3]
+            ab = pb - pa
+            out.append((ph.t0, ph.t1, tuple(pa.tolist()), tuple(pb.tolist()), tuple(ab.tolist()), float(ab @ ab)))
+    return out
+
+
+def plan_cycle(ex, pick: Pick, place: Place, T_base: np.ndarray) -> BrickCycle:
+    """The brick's cycle in the arm base frame ``T_base`` (4, 4), site frame, from the program's
+    parameters (and the options' overrides). Raises UnreachableError / MotionError."""
+    params = place.parameters.cycle
+    if ex.opt.params:
+        params = replace(params, **ex.opt.params)
+    Tinv = np.linalg.inv(T_base)
+    base_yaw = math.atan2(T_base[1, 0], T_base[0, 0])
+
+    def in_arm(pose):
+        x, y, z, yaw = pose
+        p = Tinv @ np.array([x, y, z, 1.0])
+        return Arm.brick_tool_pose(p[0], p[1], p[2], yaw - base_yaw)
+
+    return brick_cycle(ex.robot.arm, in_arm(tool_target(pick.pose, params.pick_offset)),
+                       in_arm(tool_target(place.pose, params.place_offset)), params,
+                       start_q=ex.rig.mc.reference("arm").copy())
+
+
+def lay_brick(ex, pick: Pick, mortar: MortarPass | None, place: Place, T_base: np.ndarray) -> BrickRecord:
+    """Run one brick's cycle and record it."""
+    rig, clock = ex.rig, ex.clock
+    mc, plant, sim = rig.mc, rig.plant, rig.sim
+    bid, sid = place.brick, place.station
+    rec = ex.report.brick(bid, sid)
+    try:
+        cyc = plan_cycle(ex, pick, place, T_base)
+    except (UnreachableError, MotionError) as exc:
+        rec.reason = f"not planned: {exc.message}"
+        return rec
+    n = ex.brick_counter
+    ex.brick_counter += 1
+    try:
+        mc.load_trajectory("arm", cyc)
+    except WallbuilderError as exc:
+        rec.reason = f"trajectory refused: {exc.message}"
+        return rec
+    mc.start("arm")
+    dt = clock.period
+    faults = ex.faults.cycle_events(n)
+    events = sorted([(cyc.phase("grip").t0, "grip", None), (cyc.phase("release").t0, "release", None)] + faults,
+                    key=lambda e: (e[0], e[1]))
+    lines = _lines(cyc)
+    pi = rig.pallet_index(pick.pallet)
+    t0_tick = plant.tick
+    g = mc.group("arm")
+    held = False
+    sample = ex.opt.path_sample_ticks
+    worst_path = 0.0
+    jammed = any(kind == "jam" for _, kind, _ in faults)
+    for t_ev, what, spec in events + [(math.inf, "end", None)]:
+        # run to the event, sampling the path on linear phases
+        while g.busy:
+            t_now = (plant.tick - t0_tick) * dt
+            if t_now >= t_ev - 1e-9:
+                break
+            line = next((ln for ln in lines if ln[0] <= t_now < ln[1]), None)
+            n_run = sample if line else IDLE_CHUNK
+            if t_ev < math.inf:
+                n_run = min(n_run, int(round((t_ev - t_now) / dt)))
+            n_run = max(1, n_run)
+            if line is None:
+                nxt = min((ln[0] for ln in lines if ln[0] > t_now), default=math.inf)
+                if nxt < math.inf:
+                    n_run = max(1, min(n_run, int(math.ceil((nxt - t_now) / dt))))
+            clock.ticks(n_run)
+            if line is not None:
+                p = sim.tool_point_arm_xyz()
+                worst_path = max(worst_path, seg_distance_xyz(p, line[2], line[4], line[5]))
+        if not g.busy and what != "end":
+            break
+        if what == "grip":
+            slot_pose = sim.scene.pallets[pi].slots[pick.slot]
+            off = float(np.linalg.norm(sim.tool_pose_world()[:3, 3] - slot_pose[:3]))
+            if off > MISSED_PICK:
+                rec.reason = f"missed the pick: gripper {off * 1e3:.1f} mm off"
+                mc.stop("arm")
+                clock.wait("arm", STOP_TIMEOUT)
+                return rec
+            rec.grip_offset = off
+            sim.grasp(slot_pose, np.asarray(place.size, dtype=float), place.mass)
+            sim.take_from_pallet(pi, pick.slot)
+            ex.hand(bid)
+            held = True
+        elif what == "release" and held:
+            T_true = sim.tool_pose_arm()
+            e_arm = float(np.linalg.norm(T_true[:3, 3] - cyc.poses["place"][:3, 3]))
+            pose = sim.release()
+            held = False
+            ex.hand(None)
+            sim.place_static(pose, np.asarray(place.size, dtype=float))
+            rec.placed, rec.pose, rec.time_s = True, tuple(float(v) for v in pose), plant.time
+            rec.error = float(np.linalg.norm(pose[:3] - np.asarray(place.pose[:3])))
+            rec.arm_error = e_arm
+            if ex.clock.trace is not None:
+                ex.clock.trace.placed.append({"id": bid, "t": round(plant.time, 3),
+                                              "pose": [round(float(v), 5) for v in pose]})
+        elif what == "jam":
+            plant.jam(spec.axis)
+        elif what == "estop":
+            emergency_stop(ex, spec, bid, sid)
+            if held:
+                sim.release()
+                ex.hand(None)
+                held = False
+            rec.reason = "aborted by the emergency stop"
+            go_home(ex)
+            return rec
+    if held:  # the cycle did not reach its release
+        sim.release()
+        ex.hand(None)
+    done = not g.busy and g.state == "idle"
+    if g.state == "stopped_fault" or (jammed and not done):
+        ex.fault("following_error", f"arm group stopped during brick {bid}", sid, control=True, brick=bid)
+        rec.reason = "arm stopped by a fault"
+        ex.stopped = True
+        return rec
+    rec.path_error = worst_path
+    rec.cycle_time = cyc.duration
+    return rec
