@@ -1,0 +1,115 @@
+"""Changing a technology rule changes the simulated robot (issue 21): the simulator runs the
+parameters the KBTS resolved from the rules, not defaults of its own."""
+from __future__ import annotations
+
+import json
+import shutil
+
+import numpy as np
+import pytest
+
+from kbts.catalog import Catalog
+from kbts.program import Localize, Pick, Place
+from kbts.spec import parse_plan
+from motion.pickplace import cycle_times
+from motion.robot import load_robot
+from sim.execute import SimOptions, plan_program, run_simulation
+from sim.execute.phases.station import pose_matrix
+from sim.execute.rig import Rig
+
+APPROACH_HEIGHT = 0.14  # [m] edited (the seed rule says 0.10)
+APPROACH_SPEED = 0.05  # [m/s] edited (the seed rule says 0.10)
+TOL_HEIGHT = 0.002  # [m] the 25 Hz trace samples the top of the descent (at rest) within ~1 mm
+TOL_SPEED = 0.003  # [m/s] finite differences of the 25 Hz trace on the cruise of the descent
+TOL_CYCLE = 0.02  # [s] per brick: the sampled trajectory rounds each phase up to whole servo periods
+XY_AT_PICK = 0.003  # [m] trace points this close to the slot (x, y) are on the vertical pick line
+N_BRICKS = 2
+
+
+def _edited_catalog(tmp_path, data_dir) -> Catalog:
+    d = tmp_path / "materials"
+    shutil.copytree(data_dir / "materials", d)
+    rules = (d / "rules.yaml").read_text()
+    assert "      approach_height: 0.10 " in rules and "      approach_speed: 0.10 " in rules
+    rules = rules.replace("      approach_height: 0.10 ", f"      approach_height: {APPROACH_HEIGHT} ")
+    rules = rules.replace("      approach_speed: 0.10 ", f"      approach_speed: {APPROACH_SPEED} ")
+    (d / "rules.yaml").write_text(rules)
+    return Catalog.from_seed(d)
+
+
+def _run(plan, catalog, robot):
+    program = plan_program(plan, catalog, robot).program
+    res = run_simulation(program, robot, SimOptions(drive="keb", max_bricks=N_BRICKS, home=False,
+                                                    encoder_offsets=False, range_noise=0.001, trace=True))
+    assert res.document["bricks_placed"] == N_BRICKS, res.document["bricks"]
+    return program, res
+
+
+def _pick_line(program, res):
+    """(height of the tool's path above the first pick [m], fastest descent speed there [m/s])
+    from the trace: the points on the vertical line over the first brick's pallet slot."""
+    pick = next(t for t in program.tasks if isinstance(t, Pick))
+    tr = res.trace
+    col = {c: i for i, c in enumerate(tr["columns"])}
+    F = np.array([[f[col[c]] for c in ("t", "tool_x", "tool_y", "tool_z")] for f in tr["frames"]], dtype=float)
+    first = np.array([f[col["brick_in_hand"]] == pick.brick for f in tr["frames"]])
+    t_grip = F[first, 0].min()
+    near = (np.hypot(F[:, 1] - pick.pose[0], F[:, 2] - pick.pose[1]) < XY_AT_PICK) & (F[:, 0] <= t_grip)
+    seg = F[near]
+    height = seg[:, 3].max() - seg[:, 3].min()
+    v = -np.diff(seg[:, 3]) / np.diff(seg[:, 0])
+    return height, float(v.max())
+
+
+def _expected_cycles(program, robot) -> np.ndarray:
+    """The closed-form durations [s] of the first bricks' cycles with the program's parameters
+    (:func:`motion.pickplace.cycle_times`, no simulation) from the planned stop (the run's
+    localised one is within a few mm) and the arm's start: what the executed cycles take."""
+    places = [t for t in program.tasks if isinstance(t, Place)][:N_BRICKS]
+    picks = {t.brick: t for t in program.tasks if isinstance(t, Pick)}
+    stop = next(t for t in program.tasks if isinstance(t, Localize))
+    T_base = pose_matrix(stop.pose[0], stop.pose[1], 0.0, stop.pose[2]) @ robot.platform.arm_base_matrix
+    Tinv, yaw0 = np.linalg.inv(T_base), stop.pose[2]
+    arm = robot.arm
+
+    def in_arm(pose):
+        p = Tinv @ np.array([*pose[:3], 1.0])
+        return arm.brick_tool_pose(p[0], p[1], p[2], pose[3] - yaw0)
+
+    opts = SimOptions(drive="keb", home=False, encoder_offsets=False)
+    q0 = Rig.build(program, program, robot, opts).mc.reference("arm").copy()
+    pick_T = np.stack([in_arm(picks[p.brick].pose) for p in places])
+    place_T = np.stack([in_arm(p.pose) for p in places])
+    ct = cycle_times(arm, pick_T, place_T, places[0].parameters.cycle, start_q=q0, chain=True)
+    assert ct.ok.all()
+    return ct.duration
+
+
+def test_editing_a_rule_changes_the_simulated_cycle_and_path(tmp_path, data_dir):
+    plan = parse_plan(json.loads((data_dir / "walls" / "garden-wall.json").read_text()))
+    robot = load_robot()
+    seed_prog, seed = _run(plan, Catalog.from_seed(), robot)
+    edit_prog, edit = _run(plan, _edited_catalog(tmp_path, data_dir), robot)
+
+    # the program carries the edited rule's values, naming the rule
+    tp0, tp1 = (p.tasks[-1].parameters.technology for p in (seed_prog, edit_prog))
+    assert tp1.approach_height.value == pytest.approx(APPROACH_HEIGHT) and tp1.approach_height.rule == "motion-default"
+    assert tp0.approach_height.value == pytest.approx(0.10)
+
+    # the tool path: the vertical line over the pick is as high as the rule says
+    h0, v0 = _pick_line(seed_prog, seed)
+    h1, v1 = _pick_line(edit_prog, edit)
+    assert h0 == pytest.approx(tp0.approach_height.value, abs=TOL_HEIGHT)
+    assert h1 == pytest.approx(APPROACH_HEIGHT, abs=TOL_HEIGHT)
+    assert h1 - h0 == pytest.approx(APPROACH_HEIGHT - 0.10, abs=2 * TOL_HEIGHT)
+    # ... and descends at the rule's (payload-scaled) speed
+    assert v0 == pytest.approx(tp0.approach_speed.value, abs=TOL_SPEED)
+    assert v1 == pytest.approx(tp1.approach_speed.value, abs=TOL_SPEED)
+    assert tp1.approach_speed.value < tp0.approach_speed.value
+
+    # the simulated cycles take what the edited parameters give, and longer than the seed's
+    c0, c1 = seed.document["cycle_time_s"]["mean"], edit.document["cycle_time_s"]["mean"]
+    e0, e1 = _expected_cycles(seed_prog, robot).mean(), _expected_cycles(edit_prog, robot).mean()
+    assert c0 == pytest.approx(e0, abs=TOL_CYCLE) and c1 == pytest.approx(e1, abs=TOL_CYCLE)
+    assert c1 - c0 == pytest.approx(e1 - e0, abs=2 * TOL_CYCLE)
+    assert c1 - c0 > 1.0  # 2 x 0.14 m at 0.05 m/s instead of 2 x 0.10 m at 0.10 m/s: about 3.5 s more
