@@ -1,11 +1,10 @@
 """``run_job(job_id)``: the one job function every engine runs.
 
 It claims the job row, reads the stored plan, runs the pipeline stage by stage (parse and
-check the plan against the catalogue, ``kbts.pipeline.plan_site``, and for ``simulate`` jobs
-``sim.run.simulate_plan``), writes stage and progress to the row, checks for cancellation
-between stages and (through the pipeline's ``cancel`` callback) between bricks, and stores the
-result and artifacts. A stage whose package is not there fails the job with ``not_available``;
-nothing is faked. A simulate job with ``render_every`` also stores a few PNG frames of the
+check the plan against the catalogue, ``kbts.pipeline.run_plan``, and for ``simulate`` jobs
+``sim.execute.run_simulation`` of the program that planning wrote: the site is planned once),
+writes stage and progress to the row, checks for cancellation between stages and (through the
+pipeline's ``cancel`` callback) between bricks, and stores the result and artifacts. A simulate job with ``render_every`` also stores a few PNG frames of the
 build (:mod:`service.jobs.render`) when its process has an OpenGL backend.
 """
 from __future__ import annotations
@@ -36,7 +35,8 @@ STAGE_SPANS: dict[str, dict[str, tuple[float, float]]] = {
 
 
 def optional_import(module: str, what: str):
-    """Import a pipeline module, or raise ``NotAvailable`` saying which part is missing."""
+    """Import a module, or raise ``NotAvailable`` saying which part is missing (for the
+    optional extras the API offers; the job pipeline imports its own packages directly)."""
     try:
         return importlib.import_module(module)
     except ImportError as exc:
@@ -141,36 +141,33 @@ class _Context:
 
 def load_inputs(document: dict, database_url: str) -> tuple[Any, Any]:
     """Validate a stored plan document and load the catalogue: ``(WallPlan, Catalog)``."""
-    spec = optional_import("kbts.spec", "plan validation (kbts.spec)")
-    catalog_mod = optional_import("kbts.catalog", "the materials catalogue (kbts.catalog)")
-    plan = spec.parse_plan(document)
-    catalog = catalog_mod.load_catalog(database_url)
-    spec.check_plan(plan, catalog)
+    from kbts.catalog import load_catalog
+    from kbts.spec import check_plan, parse_plan
+
+    plan = parse_plan(document)
+    catalog = load_catalog(database_url)
+    check_plan(plan, catalog)
     return plan, catalog
 
 
-def load_robot(robot_path) -> Any | None:
-    """The robot description, or None while ``motion.robot`` is not there."""
-    try:
-        robot_mod = importlib.import_module("motion.robot")
-    except ImportError:
-        return None
-    return robot_mod.load_robot(robot_path)
+def load_robot(robot_path) -> Any:
+    """The robot description."""
+    from motion.robot import load_robot as load
+
+    return load(robot_path)
 
 
-def plan_output(plan, catalog, robot, progress=None, cancel=None) -> tuple[dict, Any | None, Any | None]:
-    """The ``wallbuilder plan`` document for ``plan`` as the CLI computes it (with a robot:
-    ``wallbuilder plan --site``), and the ``kbts.layout.Layout`` and site plan when the pipeline
-    gives them (for the plots)."""
-    pipeline = optional_import("kbts.pipeline", "site planning (kbts.pipeline)")
-    if hasattr(pipeline, "run_plan"):  # what `wallbuilder plan` calls; it returns the Layout too
-        out = pipeline.run_plan(plan, catalog, robot=robot, progress=progress, cancel=cancel)
-        return out.document, out.layout, getattr(out, "site", None)
-    return pipeline.plan_site(plan, catalog, robot=robot, progress=progress, cancel=cancel), None, None
+def plan_output(plan, catalog, robot, progress=None, cancel=None):
+    """The :class:`kbts.pipeline.PlanOutput` of ``plan`` as the CLI computes it (with a robot:
+    ``wallbuilder plan --site``): the document, the layout and site plan (for the plots) and the
+    robot program (what a simulate job runs)."""
+    from kbts.pipeline import run_plan
+
+    return run_plan(plan, catalog, robot=robot, progress=progress, cancel=cancel)
 
 
 def sim_options(options: dict, *, plots: bool):
-    """A job's JSON options as ``sim.run.SimOptions`` (raises InvalidRequest naming the option).
+    """A job's JSON options as ``sim.execute.SimOptions`` (raises InvalidRequest naming the option).
 
     ``faults`` are given in the CLI form (``"jam:axis=d3,brick=2,at=3.5"``) or as objects;
     ``series`` (the control series behind the plots and trajectories.csv) follows ``plots``
@@ -181,9 +178,9 @@ def sim_options(options: dict, *, plots: bool):
 
     from service.errors import InvalidRequest
     from service.jobs.render import check_options
+    from sim.execute import FaultSpec, SimOptions
 
-    sim_run = optional_import("sim.run", "simulation (sim.run)")
-    fields = {f.name for f in dataclasses.fields(sim_run.SimOptions)}
+    fields = {f.name for f in dataclasses.fields(SimOptions)}
     kw = {}
     for key, value in options.items():
         if key not in fields:
@@ -193,25 +190,20 @@ def sim_options(options: dict, *, plots: bool):
     kw.update(check_options(kw))
     try:
         if "faults" in kw:
-            kw["faults"] = tuple(sim_run.FaultSpec.parse(f) if isinstance(f, str) else sim_run.FaultSpec(**f)
+            kw["faults"] = tuple(FaultSpec.parse(f) if isinstance(f, str) else FaultSpec(**f)
                                  for f in (kw["faults"] or []))
         kw.setdefault("series", plots)
-        return sim_run.SimOptions(**kw)
+        return SimOptions(**kw)
     except (TypeError, ValueError, AttributeError) as exc:
         raise InvalidRequest(f"invalid simulation options: {exc}", code="invalid_option", path="options") from None
 
 
-def simulation_output(plan, catalog, robot, options, progress=None, cancel=None, frame_hook=None):
-    """``(simulation document, series or None, trace or None, sim model or None)`` from
-    ``sim.run``; ``frame_hook`` is called every ``options.render_every`` bricks."""
-    sim_run = optional_import("sim.run", "simulation (sim.run)")
-    if robot is None:
-        raise NotAvailable("simulation needs the robot description (motion.robot)")
-    if hasattr(sim_run, "run_simulation"):
-        res = sim_run.run_simulation(plan, catalog, robot, options, progress=progress, cancel=cancel,
-                                     frame_hook=frame_hook)
-        return res.document, res.series, res.trace, getattr(res, "sim", None)
-    return sim_run.simulate_plan(plan, catalog, robot, options, progress=progress, cancel=cancel), None, None, None
+def simulation_output(program, robot, options, progress=None, cancel=None, frame_hook=None):
+    """The :class:`sim.execute.SimResult` of running the planned ``program`` (document, series,
+    trace, sim model); ``frame_hook`` is called every ``options.render_every`` bricks."""
+    from sim.execute import run_simulation
+
+    return run_simulation(program, robot, options, progress=progress, cancel=cancel, frame_hook=frame_hook)
 
 
 def run_job(job_id: str, database_url: str | None = None, *, redelivered: bool = False) -> str:
@@ -288,8 +280,10 @@ def _pipeline(ctx: _Context, kind: str, options: dict, document: dict, url: str,
     ctx.stage("plan")
     if delay:
         ctx.delay(delay)
-    document, layout, site_plan = plan_output(plan, catalog, robot if site else None, ctx.progress, ctx.cancel)
-    result: dict[str, Any] = {"kind": kind, "plan": document}
+    # planned once: a simulate job runs the program this writes
+    out = plan_output(plan, catalog, robot if (site or kind == "simulate") else None, ctx.progress, ctx.cancel)
+    layout, site_plan = out.layout, (out.site if site else None)
+    result: dict[str, Any] = {"kind": kind, "plan": out.document if site else out.layout.to_json()}
     ctx.check_cancel("plan")
 
     if kind == "simulate":
@@ -303,15 +297,15 @@ def _pipeline(ctx: _Context, kind: str, options: dict, document: dict, url: str,
 
             opts = dataclasses.replace(opts, render_every=0)
         try:
-            result["simulation"], series, trace, sim = simulation_output(plan, catalog, robot, opts, ctx.progress,
-                                                                         ctx.cancel, frame_hook=frames)
+            res = simulation_output(out.program, robot, opts, ctx.progress, ctx.cancel, frame_hook=frames)
+            result["simulation"], series, trace = res.document, res.series, res.trace
             if frames is not None:
-                frames.finish(sim)
+                frames.finish(res.sim)
                 renders = frames.meta(renders["backend"])
         finally:
             if frames is not None:
                 frames.close()
-        if renders["status"] == "no_backend" and isinstance(result["simulation"], dict):
+        if renders["status"] == "no_backend":
             # (a frame that fails mid-run is already in the simulation's warnings)
             result["simulation"].setdefault("warnings", []).append(f"renders skipped: {renders['reason']}")
         result["renders"] = renders
@@ -338,9 +332,6 @@ Runner = Callable[[str], str]
 
 
 def warm_up() -> None:
-    """Import the pipeline's modules ahead of the first job (worker start-up), if present."""
-    for name in ("kbts.spec", "kbts.catalog", "kbts.pipeline", "motion.robot", "sim.run"):
-        try:
-            importlib.import_module(name)
-        except Exception:  # absent or broken: the job that needs it reports not_available
-            log.debug("warm-up: %s not importable", name, exc_info=True)
+    """Import the pipeline's modules ahead of the first job (worker start-up)."""
+    for name in ("kbts.spec", "kbts.catalog", "kbts.pipeline", "motion.robot", "sim.execute"):
+        importlib.import_module(name)

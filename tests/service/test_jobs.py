@@ -1,4 +1,4 @@
-"""The job function and the machinery around it, in-process: claims and fencing, not_available,
+"""The job function and the machinery around it, in-process: claims and fencing, planning once,
 cancellation, recovery of orphaned jobs, a crashed pool process."""
 from __future__ import annotations
 
@@ -31,17 +31,38 @@ def _row(url, job_id):
         return job
 
 
-def test_simulate_without_sim_is_not_available(api, monkeypatch):
+def test_a_simulate_job_plans_the_site_once_and_simulates_that_program(api, monkeypatch):
+    """The job plans the site once (kbts.site.plan_site_work is the site planner) and the
+    simulator runs the program that planning wrote: the job's plan document's program."""
+    import kbts.site
+    import sim.execute
     from service.jobs import run_job
 
-    monkeypatch.setitem(sys.modules, "sim.run", None)  # as if sim/run.py did not exist
-    _, job = _plan_and_job(api, kind="simulate")
-    state = run_job(job["id"], api.url_db)
-    got = api.get(f"/v1/jobs/{job['id']}", headers=auth(api.key_a)).json()
-    assert state == "failed"
-    assert got["state"] == "failed" and got["error"]["code"] == "not_available"
-    assert "sim.run" in got["error"]["message"]
-    assert api.get(f"/v1/jobs/{job['id']}/result", headers=auth(api.key_a)).status_code == 409
+    calls, programs = [], []
+    plan_site_work, run_simulation = kbts.site.plan_site_work, sim.execute.run_simulation
+
+    def counting(*a, **kw):
+        calls.append(1)
+        return plan_site_work(*a, **kw)
+
+    def recording(program, *a, **kw):
+        programs.append(program)
+        return run_simulation(program, *a, **kw)
+
+    monkeypatch.setattr(kbts.site, "plan_site_work", counting)
+    monkeypatch.setattr(sim.execute, "run_simulation", recording)
+    h = auth(api.key_a)
+    r = api.post("/v1/plans", content=SMALL_PLAN.read_bytes(), headers={**h, "Content-Type": "application/json"})
+    job = api.post("/v1/jobs", json={"plan_id": r.json()["id"], "kind": "simulate",
+                                     "options": {"max_bricks": 1, "home": False, "plots": False}}, headers=h).json()
+    assert run_job(job["id"], api.url_db) == "succeeded"
+    assert len(calls) == 1
+    result = api.get(f"/v1/jobs/{job['id']}/result", headers=h).json()
+    def steps(tasks):
+        return [(t["task"], t["station"], t.get("brick"), t.get("pallet"), t.get("slot")) for t in tasks]
+
+    assert len(programs) == 1 and steps(programs[0].to_json()["program"]) == steps(result["plan"]["program"])
+    assert result["simulation"]["bricks_planned"] == 1
 
 
 def test_claim_is_exclusive_and_fenced(api):
