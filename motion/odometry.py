@@ -23,6 +23,8 @@ from typing import Iterable, Sequence
 
 import numpy as np
 
+from motion.angles import wrap_angle
+
 
 @dataclass(frozen=True)
 class SlipModel:
@@ -42,7 +44,7 @@ def integrate(pose: Sequence[float], body: Sequence[float]) -> np.ndarray:
     x, y, yaw = pose
     c, s = math.cos(yaw), math.sin(yaw)
     return np.array([x + c * body[0] - s * body[1], y + s * body[0] + c * body[1],
-                     (yaw + body[2] + math.pi) % (2 * math.pi) - math.pi])
+                     wrap_angle(yaw + body[2])])
 
 
 def slip(body: Sequence[float], model: SlipModel, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
@@ -86,7 +88,7 @@ def route_moves(steps, yaw0: float) -> list[np.ndarray]:
             c, s = math.cos(yaw), math.sin(yaw)
             out.append(np.array([c * dxs + s * dys, -s * dxs + c * dys, 0.0]))
         else:
-            d = (st.yaw_to - st.yaw_from + math.pi) % (2 * math.pi) - math.pi
+            d = wrap_angle(st.yaw_to - st.yaw_from)
             out.append(np.array([0.0, 0.0, d]))
             yaw = st.yaw_to
     return out

@@ -33,6 +33,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from motion.angles import wrap_angle
 from motion.arm import Arm
 from motion.cartesian import CartesianLimits, linear_move
 from motion.errors import UnreachableError
@@ -332,7 +333,7 @@ class CycleTimes:
 def _line_durations(P0: np.ndarray, P1: np.ndarray, yaw0, yaw1, lim: CartesianLimits) -> np.ndarray:
     """Duration of linear moves between brick poses (vertical gripper): (N,)."""
     dist = np.linalg.norm(P1 - P0, axis=-1)
-    ang = np.abs(np.angle(np.exp(1j * (np.asarray(yaw1) - np.asarray(yaw0)))))
+    ang = np.abs(wrap_angle(np.asarray(yaw1, dtype=float) - np.asarray(yaw0, dtype=float)))
     with np.errstate(divide="ignore"):
         uv = np.minimum(np.where(dist > 0, lim.v / dist, np.inf), np.where(ang > 0, lim.omega / ang, np.inf))
         ua = np.minimum(np.where(dist > 0, lim.a / dist, np.inf), np.where(ang > 0, lim.alpha / ang, np.inf))

@@ -24,6 +24,7 @@ from typing import Sequence
 
 import numpy as np
 
+from motion.angles import wrap_angle
 from motion.errors import MotionError
 
 
@@ -68,7 +69,7 @@ def _c(u: np.ndarray, r: np.ndarray) -> np.ndarray:
 
 def steering_for(geom: WheelGeometry, direction: float) -> tuple[float, float]:
     """(steering angle [rad], sign) to roll along ``direction`` [rad, platform frame]."""
-    phi = (direction + math.pi) % (2 * math.pi) - math.pi
+    phi = wrap_angle(direction)
     if geom.steer_min - 1e-12 <= phi <= geom.steer_max + 1e-12:
         return phi, 1.0
     alt = phi - math.pi if phi > 0 else phi + math.pi

@@ -22,6 +22,8 @@ import math
 import mujoco
 import numpy as np
 
+from motion.angles import wrap_angle
+
 GROUP_SCENE = 0  # static geometry that blocks the laser (pallets, obstacles, placed wall)
 GROUP_ROBOT = 2  # the robot's own geometry (the scanner sits clear of it)
 GROUP_FLOOR = 3
@@ -128,5 +130,5 @@ class Laser:
         d = self.reflectors[ids, :2] - np.asarray(origin[:2])
         r = np.hypot(d[:, 0], d[:, 1]) + self.rng.normal(0.0, self.range_noise, len(ids))
         b = np.arctan2(d[:, 1], d[:, 0]) - yaw + self.rng.normal(0.0, self.bearing_noise, len(ids))
-        b = (b + math.pi) % (2 * math.pi) - math.pi
+        b = wrap_angle(b)
         return np.column_stack([r, b])

@@ -37,6 +37,7 @@ from typing import Mapping, Protocol, Sequence, runtime_checkable
 
 import numpy as np
 
+from motion.angles import wrap_angle
 from motion.control.config import ControlSpec
 from motion.control.errors import ControlConfigError
 
@@ -246,7 +247,7 @@ class SimplePlant:
         d = self._reflectors[:, :2] - np.array([x, y])
         r = np.hypot(d[:, 0], d[:, 1]) + self._rng.normal(0.0, self._range_noise, len(d)) * (self._range_noise > 0)
         b = np.arctan2(d[:, 1], d[:, 0]) - yaw + self._rng.normal(0.0, self._bearing_noise, len(d)) * (self._bearing_noise > 0)
-        b = (b + np.pi) % (2 * np.pi) - np.pi
+        b = wrap_angle(b)
         return np.column_stack([r, b])
 
     def step(self) -> None:
