@@ -63,7 +63,7 @@ from motion.control.group import (BUSY_STATES, ESTOP, HOMING, IDLE, MOVING, STOP
                                   AxisGroup, BufferedRef, VelocityRef)
 from motion.control.monitor import Fault, Monitor, check_soft_limits
 from motion.control import reference as refgen
-from motion.control.servo import E, ServoBank
+from motion.control.servo import INTEG, QREF, VREF, E, ServoBank
 from motion.progress import Cancel, check_cancel
 
 log = logging.getLogger(__name__)
@@ -366,8 +366,8 @@ class MotionController:
         tr.q[i] = self.pos
         np.subtract(self.pos, self.pos_prev, out=tr.qd[i])
         tr.qd[i] /= self.period
-        tr.q_ref[i] = X[3]
-        tr.qd_ref[i] = X[4]
+        tr.q_ref[i] = X[QREF]
+        tr.qd_ref[i] = X[VREF]
         tr.e[i] = X[E]
         tr.u[i] = u
         tr.count = i + 1
@@ -396,7 +396,7 @@ class MotionController:
             if not np.isfinite(self.pos[col]):   # no position: cut this axis' drive (category 0)
                 dead = {int(col)} | (set() if self._dead_cols is None else set(self._dead_cols.tolist()))
                 self._dead_cols = np.array(sorted(dead), dtype=int)
-                self.servo.X[2, col] = 0.0
+                self.servo.X[INTEG, col] = 0.0
             if g.state in (IDLE, MOVING, HOMING):
                 g.begin_stop(g.decel, ESTOP if mon.estop_latched else STOPPED_FAULT)
             elif g.state == STOPPING and g._next_state == IDLE:
@@ -480,7 +480,7 @@ class MotionController:
     def reference(self, group: str) -> np.ndarray:
         """(n,) current position reference of the group [rad | m]."""
         g = self.group(group)
-        return self.servo.X[3, g.sl].copy()
+        return self.servo.X[QREF, g.sl].copy()
 
     def positions(self, group: str) -> np.ndarray:
         """(n,) measured positions of the group [rad | m] (after homing offsets)."""
@@ -526,7 +526,7 @@ class MotionController:
         v, a, j = self._limits(g, v_max, a_max, j_max)
         tgt = _per_axis(g, target, "target")
         check_soft_limits(g.spec, tgt[None, :])
-        start = self.servo.X[3, g.sl].copy()
+        start = self.servo.X[QREF, g.sl].copy()
         buf = refgen.profile_buffer(start, tgt, v, a, j, self.period, kind=profile, duration=duration, sync=sync)
         # a phase-synchronised move is a straight line (monotonic path parameter): the target
         # check covers it, and a move from outside back inside the limits is allowed
@@ -558,7 +558,7 @@ class MotionController:
             raise TrajectoryError(f"q must be (K, {g.n}) for group {group}, got {q.shape}", path=group)
         buf = refgen.trajectory_buffer(q, qd, qdd, t, self.period)
         tol = np.full(g.n, start_tolerance) if start_tolerance is not None else 10.0 * g.spec.column("resolution")
-        gap = np.abs(buf[0, 0] - self.servo.X[3, g.sl])
+        gap = np.abs(buf[0, 0] - self.servo.X[QREF, g.sl])
         if np.any(gap > tol):
             i = int(np.argmax(gap - tol))
             raise TrajectoryError(f"trajectory starts {gap[i]:.6g} from the "
@@ -582,7 +582,7 @@ class MotionController:
         P = np.asarray(points, dtype=float)
         if P.ndim != 2 or P.shape[1] != g.n:
             raise TrajectoryError(f"contour points must be (M, {g.n}), got {P.shape}", path=group)
-        start = self.servo.X[3, g.sl].copy()
+        start = self.servo.X[QREF, g.sl].copy()
         buf = refgen.contour_buffer(P, v, a, self.period, times=times, start=start)
         self._set_pending(g, buf, "contour")
         return (buf.shape[0] - 1) * self.period
@@ -595,7 +595,7 @@ class MotionController:
         v, a, j = self._limits(g, v_max, a_max, j_max)
         tgt = _per_axis(g, target, "target")
         check_soft_limits(g.spec, tgt[None, :])
-        start = self.servo.X[3, g.sl].copy()
+        start = self.servo.X[QREF, g.sl].copy()
         buf = refgen.gear_buffer(start, tgt, v, a, j, g.spec.column("resolution"), self.period, kind=profile)
         self._set_pending(g, buf, "gear", check_soft=False)     # a straight line: the target check covers it
         return (buf.shape[0] - 1) * self.period
@@ -639,7 +639,7 @@ class MotionController:
         the soft limits. Ends with :meth:`stop`."""
         g = self._loadable(group)
         v = _per_axis(g, velocity, "velocity")
-        r = VelocityRef(self.servo.X[3, g.sl].copy(), g.a_max.copy(), "jog")
+        r = VelocityRef(self.servo.X[QREF, g.sl].copy(), g.a_max.copy(), "jog")
         r.v_target[:] = np.clip(v, -g.v_max, g.v_max)
         g.activate(r, "jog")
 
@@ -803,7 +803,7 @@ class MotionController:
         return GroupStatus(
             group=g.name, state=g.state, mode=g.mode, time=self.time, axes=g.spec.axis_names,
             position=self.pos[sl].copy(), velocity=(self.pos[sl] - self.pos_prev[sl]) / self.period,
-            reference=X[3, sl].copy(), reference_velocity=X[4, sl].copy(),
+            reference=X[QREF, sl].copy(), reference_velocity=X[VREF, sl].copy(),
             following_error=X[E, sl].copy(), max_following_error=self.monitor.max_abs_e[sl].copy(),
             command=self.servo.u[sl].copy(), in_position=bool(g.in_position), homed=g.homed.copy(),
             progress=float(prog), loaded=None if g.pending is None else g.pending[0],

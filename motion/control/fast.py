@@ -26,6 +26,7 @@ runs every period), e.g. to compare the two; :func:`available` tells whether it 
 """
 from __future__ import annotations
 
+import enum
 import os
 
 import numpy as np
@@ -36,6 +37,38 @@ except ImportError:  # not built (no compiler at install): the Python tick runs 
     _servo = None
 
 MAX_GROUPS = 8
+
+
+class StopCode(enum.IntEnum):
+    """Why ``_servo.run`` ended a block (the kernel's ``stop``, see ``run`` in _servo.c)."""
+
+    DONE = 0  # the n ticks ran
+    SWITCH = 1  # a switch needs Python (a hard limit, or the one a homing search looks for)
+    BUFFER_END = 2  # a buffered reference ended: the settling runs in Python
+    FOLLOWING_ERROR = 3  # a following-error trip (that tick was undone)
+    PLANT_REFUSED = 4  # the plant's native step refused a tick
+    TRACE_FULL = 5  # this tick filled the trace (a thinning trace: halve it and carry on)
+    HOMING_DECISION = 6  # a homing search needs Python (past its travel, or over and at rest)
+
+
+class Rec(enum.IntEnum):
+    """Fields of a group's int64 record in the kernel's group table (``REC`` in _servo.c)."""
+
+    KIND = 0  # 0: buffered reference, 1: homing search velocity reference
+    BUF = 1  # kind 0: address of the (K, 3, n) buffer | kind 1: address of q
+    K_END = 2  # kind 0: K rows | kind 1: address of v
+    K = 3  # kind 0: the next row (in/out) | kind 1: address of v_target
+    COL0 = 4  # the group's first column
+    N = 5  # the group's axes
+    ACC = 6  # kind 1: address of acc
+    ORIGIN = 7  # kind 1: address of the search origin
+    MAX_TRAVEL = 8  # kind 1: address of the search travel
+    SEARCHING = 9  # kind 1: address of the searching mask (bool)
+    SWITCH = 10  # kind 1: address of each axis' searched switch (flat index into (N, 2))
+
+
+REC_FIELDS = len(Rec)
+KIND_BUFFERED, KIND_SEARCH = 0, 1
 
 
 def available() -> bool:
@@ -59,7 +92,7 @@ class NativeServo:
         if addresses is None:
             raise LookupError("the plant offers no native step (not built)")
         self._fn, self._pctx = (int(a) for a in addresses)
-        self._groups = np.zeros((MAX_GROUPS, 11), dtype=np.int64)   # the kernel's group records
+        self._groups = np.zeros((MAX_GROUPS, REC_FIELDS), dtype=np.int64)   # the kernel's group records
         self._gaddr = _addr(self._groups)
         self._gen = -1              # controller state generation the eligibility was computed for
         self._plan: list | None = None
@@ -102,7 +135,7 @@ class NativeServo:
                 continue
             r = g.ref
             if g.state == MOVING and isinstance(r, BufferedRef) and r.k < r.K:
-                plan.append((g, r, [0, int(r.buf.ctypes.data), r.K, r.k, g.sl.start, g.n, 0, 0, 0, 0, 0]))
+                plan.append((g, r, [KIND_BUFFERED, int(r.buf.ctypes.data), r.K, r.k, g.sl.start, g.n, 0, 0, 0, 0, 0]))
             elif g.state == HOMING and isinstance(r, VelocityRef) and g._home is not None:
                 h = g._home
                 arrays = (r.q, r.v, r.v_target, r.acc, r.origin, h["max_travel"], h["mask"], h["flat"])
@@ -111,7 +144,7 @@ class NativeServo:
                 if (h["max_travel"].dtype != np.float64 or h["mask"].dtype != bool
                         or h["flat"].dtype != np.int64):
                     return None
-                plan.append((g, r, [1, _addr(r.q), _addr(r.v), _addr(r.v_target), g.sl.start, g.n, _addr(r.acc),
+                plan.append((g, r, [KIND_SEARCH, _addr(r.q), _addr(r.v), _addr(r.v_target), g.sl.start, g.n, _addr(r.acc),
                                     _addr(r.origin), _addr(h["max_travel"]), _addr(h["mask"]), _addr(h["flat"])]))
             else:
                 return None
@@ -137,28 +170,29 @@ class NativeServo:
         n = min(n, budget)
         G = self._groups
         for i, (_, r, rec) in enumerate(plan):
-            if rec[0] == 0:
-                G[i, 3] = r.k
+            if rec[Rec.KIND] == KIND_BUFFERED:
+                G[i, Rec.K] = r.k
         c._write(c.servo.u)
         tr = c._trace
         done, count, stop = _servo.run(self._ctx, self._gaddr, len(plan), n, c._ticks, c.time,
                                        0 if tr is None else tr.count)
         for i, (_, r, rec) in enumerate(plan):
-            if rec[0] == 0:
-                r.k = int(G[i, 3])
+            if rec[Rec.KIND] == KIND_BUFFERED:
+                r.k = int(G[i, Rec.K])
         mon = c.monitor
         if mon.any_latched:          # the kernel may have released latched switches
             mon.any_latched = bool(np.count_nonzero(mon.sw_latched))
         if tr is not None:
             tr.count = count
-        if stop == 4:
+        stop = StopCode(stop)
+        if stop is StopCode.PLANT_REFUSED:
             raise RuntimeError("native plant step refused a tick inside its budget")
         if done:
             self.plant.native_done(done)
             c._ticks += done
             self.native_ticks += done
-        if stop == 5 and tr is not None and tr.thin:   # the trace filled on the block's last tick
+        if stop is StopCode.TRACE_FULL and tr is not None and tr.thin:   # the trace filled on the block's last tick
             c._thin_trace()
-        if stop in (2, 6):      # a buffer's end (settling) / a homing decision: Python until the next
-            self._plan = None   # state change (a switch, stop 1, is retried: homing presses them)
+        if stop in (StopCode.BUFFER_END, StopCode.HOMING_DECISION):  # settling / a homing decision:
+            self._plan = None   # Python until the next state change (a SWITCH is retried: homing presses them)
         return done

@@ -29,7 +29,7 @@ import numpy as np
 
 from motion.control.config import GroupSpec
 from motion.control.monitor import Fault
-from motion.control.servo import _clip
+from motion.control.servo import AREF, QREF, _clip
 
 if TYPE_CHECKING:  # pragma: no cover
     from motion.control.api import MotionController
@@ -99,7 +99,7 @@ class AxisGroup:
         self.sl = sl
         self.n = spec.n
         self.cols = np.arange(sl.start, sl.stop)
-        self.ref_view = ctrl.servo.X[3:6, sl]        # (3, n): q_ref, qd_ref, qdd_ref of this group
+        self.ref_view = ctrl.servo.X[QREF:AREF + 1, sl]  # (3, n): q_ref, qd_ref, qdd_ref of this group
         self.state = IDLE
         self.busy = False
         self.ref: BufferedRef | VelocityRef | None = None
