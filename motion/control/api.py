@@ -64,6 +64,7 @@ from motion.control.group import (BUSY_STATES, ESTOP, HOMING, IDLE, MOVING, STOP
 from motion.control.monitor import Fault, Monitor, check_soft_limits
 from motion.control import reference as refgen
 from motion.control.servo import INTEG, QREF, VREF, E, ServoBank
+from motion.control.state import PlantIO, ServoState
 from motion.progress import Cancel, check_cancel
 
 log = logging.getLogger(__name__)
@@ -198,25 +199,19 @@ class MotionController:
         # a latched limit switch re-arms once the axis is back inside by min(500 counts, half the
         # homing back-off): beyond a servo's dither and a switch's repeatability band
         self.monitor = Monitor(col("fe_limit"), np.minimum(500.0 * col("resolution"), 0.5 * col("home_backoff")))
-        self.pos = np.zeros(N)
-        self.pos_prev = np.zeros(N)
-        self.offset = np.zeros(N)
+        st = self.state = ServoState(self.period, self.servo, self.monitor, np.zeros(N), np.zeros(N), np.zeros(N),
+                                     np.zeros((N, 2), dtype=bool), lambda: plant.time)
+        self.pos, self.pos_prev, self.offset = st.pos, st.pos_prev, st.offset  # the same arrays
         self.groups: dict[str, AxisGroup] = {}
         self._active: list = []
         i = 0
         for g in spec.groups:
-            self.groups[g.name] = AxisGroup(g, slice(i, i + g.n), self)
+            self.groups[g.name] = AxisGroup(g, slice(i, i + g.n), st, self)
             i += g.n
-        self._drives_off = False
-        self._dead_cols: np.ndarray | None = None
-        self._ticks = 0
-        self._gen = 0                      # bumped on every group state change (native eligibility)
-        self._trace: _Trace | None = None
         self._bind_plant(plant)
         self.tick = self._build_tick()
-        self._sw_now = np.zeros((self.N, 2), dtype=bool)     # the switches read this tick
         # bumpless start: hold where the axes stand
-        raw = self._read_enc()
+        raw = self.io.read_enc()
         np.subtract(raw, self.offset, out=self.pos)
         self.pos_prev[...] = self.pos
         self.servo.reset_axes(slice(None), self.pos)
@@ -231,7 +226,7 @@ class MotionController:
         if not (fast.available() and self._fast_path and callable(getattr(plant, "native_step", None))):
             return None
         try:
-            return fast.NativeServo(self, plant)
+            return fast.NativeServo(self.state, self.groups, self.io, plant, self._thin_trace)
         except LookupError as exc:
             log.debug("compiled servo tick not used: %s", exc)
             return None
@@ -255,17 +250,15 @@ class MotionController:
                 and tuple((str(a), int(b)) for a, b in plant.axis_layout) == layout
                 and all(hasattr(plant, m) for m in ("read_all_encoders", "read_all_limit_switches",
                                                      "write_all_commands")))
-        self._step = plant.step
         self._fast_path = fast
         if fast:
-            self._read_enc = plant.read_all_encoders
-            self._read_sw = plant.read_all_limit_switches
-            self._write = plant.write_all_commands
+            read_sw = plant.read_all_limit_switches
             probe = plant.read_all_limit_switches()
             if not (isinstance(probe, np.ndarray) and probe.dtype == bool and probe.shape == (self.N, 2)
                     and probe.flags.c_contiguous):
                 raw_sw = plant.read_all_limit_switches
-                self._read_sw = lambda: np.ascontiguousarray(raw_sw(), dtype=bool).reshape(self.N, 2)
+                read_sw = lambda: np.ascontiguousarray(raw_sw(), dtype=bool).reshape(self.N, 2)  # noqa: E731
+            self.io = PlantIO(plant.read_all_encoders, read_sw, plant.write_all_commands, plant.step)
         else:
             enc = np.zeros(self.N)
             sw = np.zeros((self.N, 2), dtype=bool)
@@ -285,17 +278,18 @@ class MotionController:
                 for name, sl in names:
                     plant.write_commands(name, u[sl])
 
-            self._read_enc, self._read_sw, self._write = read_enc, read_sw, write
+            self.io = PlantIO(read_enc, read_sw, write, plant.step)
 
     def read_switches(self, group: AxisGroup) -> np.ndarray:
         """(n, 2) bool limit switches of one group (homing)."""
-        return self._sw_now[group.sl]
+        return self.state.sw_now[group.sl]
 
     # ------------------------------------------------------------------ the servo tick
-    def _refresh_active(self) -> None:
+    def on_state_change(self) -> None:
+        """(:class:`ServoEvents`) the busy groups' per-tick steps, anew."""
         # a new list (never mutated): a tick iterating the old one is not disturbed
         self._active = [g.advance for g in self.groups.values() if g.busy]
-        self._gen += 1
+        self.state.gen += 1
 
     def _build_tick(self):
         """The servo tick as a closure over the preallocated arrays (no attribute look-ups, no
@@ -306,7 +300,8 @@ class MotionController:
         sv = self.servo
         mon = self.monitor
         pos, pos_prev, offset = self.pos, self.pos_prev, self.offset
-        read_enc, read_sw, write, step = self._read_enc, self._read_sw, self._write, self._step
+        read_enc, read_sw, write, step = self.io
+        st = self.state
         X, G, T, u = sv.X, sv.G, sv._T, sv.u
         e, e_prev, ii, qref = sv._xe, sv._xep, sv._xi, sv._xq
         i_lo, i_hi, u_lo, u_hi = sv._i_lo, sv._i_hi, sv._u_lo, sv.u_max
@@ -322,7 +317,7 @@ class MotionController:
             pos_prev[...] = pos
             subtract(read_enc(), offset, pos)
             sw = read_sw()                       # sampled with the encoders; homing reads it too
-            ctrl._sw_now = sw
+            st.sw_now = sw
             for adv in ctrl._active:
                 adv()
             e_prev[...] = e
@@ -339,26 +334,26 @@ class MotionController:
                 ctrl._on_following_error()
             if sw.tobytes() != no_sw or mon.any_latched:
                 ctrl._on_switches(sw)
-            if ctrl._drives_off:
+            if st.drives_off:
                 u[...] = 0.0
-            elif ctrl._dead_cols is not None:     # axes with no valid position: no drive command
-                u[ctrl._dead_cols] = 0.0
+            elif st.dead_cols is not None:     # axes with no valid position: no drive command
+                u[st.dead_cols] = 0.0
             write(u)
-            if ctrl._trace is not None:
-                ctrl._record(ctrl._trace, u)
+            if st.trace is not None:
+                ctrl._record(st.trace, u)
             step()
-            ctrl._ticks += 1
+            st.ticks += 1
 
         return tick
 
     def _record(self, tr: _Trace, u: np.ndarray) -> None:
-        if self._ticks % tr.decimate:
+        if self.state.ticks % tr.decimate:
             return
         if tr.count >= tr.cap:
             if not tr.thin:
                 return
             self._thin_trace()
-            if self._ticks % tr.decimate:
+            if self.state.ticks % tr.decimate:
                 return
         i = tr.count
         X = self.servo.X
@@ -373,7 +368,8 @@ class MotionController:
         tr.count = i + 1
 
     # ------------------------------------------------------------------ monitoring reactions
-    def _fault(self, fault: Fault) -> Fault:
+    def on_fault(self, fault: Fault) -> Fault:
+        """(:class:`ServoEvents`) record a fault."""
         log.warning("fault %s: %s", fault.code, fault.message)
         return self.monitor.record(fault)
 
@@ -388,14 +384,14 @@ class MotionController:
         for col in mon.following_trips():
             g, i = self._group_of(int(col))
             ax = g.spec.axes[i]
-            self._fault(Fault("following_error", g.name, ax.name, i, self.time, float(self.servo.X[E, col]),
+            self.on_fault(Fault("following_error", g.name, ax.name, i, self.time, float(self.servo.X[E, col]),
                               float(mon.fe_limit[col]),
                               f"{g.name}.{ax.name}: following error {self.servo.X[E, col]:.6g} exceeds "
                               f"{mon.fe_limit[col]:.6g}"))
             mon.fe_eff[col] = math.inf          # suspended on this axis until reset
             if not np.isfinite(self.pos[col]):   # no position: cut this axis' drive (category 0)
-                dead = {int(col)} | (set() if self._dead_cols is None else set(self._dead_cols.tolist()))
-                self._dead_cols = np.array(sorted(dead), dtype=int)
+                dead = {int(col)} | (set() if self.state.dead_cols is None else set(self.state.dead_cols.tolist()))
+                self.state.dead_cols = np.array(sorted(dead), dtype=int)
                 self.servo.X[INTEG, col] = 0.0
             if g.state in (IDLE, MOVING, HOMING):
                 g.begin_stop(g.decel, ESTOP if mon.estop_latched else STOPPED_FAULT)
@@ -407,20 +403,20 @@ class MotionController:
         for col, side in mon.new_switches(sw, self.pos):
             g, i = self._group_of(int(col))
             ax = g.spec.axes[i]
-            self._fault(Fault("hard_limit", g.name, ax.name, i, self.time, float(self.pos[col]), None,
+            self.on_fault(Fault("hard_limit", g.name, ax.name, i, self.time, float(self.pos[col]), None,
                               f"{g.name}.{ax.name}: {'lower' if side == 0 else 'upper'} limit switch"))
             mon.latch_switch(int(col), int(side), float(self.pos[col]))
             if g.state in BUSY_STATES or g.state == IDLE:
                 g.begin_stop(g.edecel, ESTOP if mon.estop_latched else STOPPED_FAULT)
 
-    def _hold_tripped(self, g: AxisGroup) -> None:
-        """Entering stopped_fault: axes whose monitoring tripped hold where they stand."""
+    def on_hold_tripped(self, g: AxisGroup) -> None:
+        """(:class:`ServoEvents`) entering stopped_fault: axes whose monitoring tripped hold where they stand."""
         cols = g.cols[~np.isfinite(self.monitor.fe_eff[g.sl])]
         if cols.size:
             self.servo.reset_axes(cols, self.pos)
 
-    def _shift_zero(self, g: AxisGroup, i: int, delta: float) -> None:
-        """New encoder zero of axis i: positions and references shift by -delta (bumpless)."""
+    def on_zero_shift(self, g: AxisGroup, i: int, delta: float) -> None:
+        """(:class:`ServoEvents`) new encoder zero of axis i: positions and references shift by -delta (bumpless)."""
         col = g.cols[i]
         self.offset[col] += delta
         self.pos[col] -= delta
@@ -435,7 +431,7 @@ class MotionController:
 
     @property
     def ticks(self) -> int:
-        return self._ticks
+        return self.state.ticks
 
     @property
     def faults(self) -> tuple[Fault, ...]:
@@ -665,7 +661,7 @@ class MotionController:
         estop) or ``timeout`` [s of plant time] passes. In simulation this advances the plant.
         ``cancel`` is polled every 1000 ticks (raises :class:`motion.errors.Cancelled`)."""
         gs = [self.group(n) for n in groups] if groups else list(self.groups.values())
-        n0 = self._ticks
+        n0 = self.state.ticks
         if timeout is not None and not (timeout >= 0 and math.isfinite(timeout)):
             raise ControlConfigError(f"timeout must be finite and >= 0 [s], got {timeout}", path="timeout")
         limit = math.inf if timeout is None else int(round(timeout / self.period))
@@ -696,7 +692,7 @@ class MotionController:
             reason = "fault"
         else:
             reason = "done"
-        return WaitResult(reason == "done", reason, self.time, self._ticks - n0, states, self.faults)
+        return WaitResult(reason == "done", reason, self.time, self.state.ticks - n0, states, self.faults)
 
     def run(self, seconds: float) -> None:
         """Run ticks for ``seconds`` [s] of plant time whatever the states (holding included)."""
@@ -742,7 +738,7 @@ class MotionController:
         mon.estop_latched = True
         mon.estop_category = min(category, mon.estop_category) if not first else category
         if first or category == 0:
-            self._fault(Fault("estop", "*", None, None, self.time, None, None,
+            self.on_fault(Fault("estop", "*", None, None, self.time, None, None,
                               f"emergency stop (category {category})"))
         for g in self.groups.values():
             g.pending = None
@@ -752,7 +748,7 @@ class MotionController:
             else:
                 g.begin_stop(g.edecel, ESTOP)
         if category == 0:
-            self._drives_off = True
+            self.state.drives_off = True
             mon.fe_eff[:] = math.inf
 
     def reset(self, *groups: str) -> None:
@@ -768,14 +764,14 @@ class MotionController:
         for g in gs:
             if g.state == STOPPING:
                 raise StateError(f"group {g.name} is still stopping", code="still_stopping", path=g.name)
-        drives_were_off = self._drives_off
+        drives_were_off = self.state.drives_off
         if not groups or mon.estop_latched:
             mon.estop_latched = False
             mon.estop_category = 1
-            self._drives_off = False
-        if self._dead_cols is not None:          # re-enable axes whose encoders read again
-            ok = np.isfinite(self.pos[self._dead_cols])
-            self._dead_cols = None if ok.all() else self._dead_cols[~ok]
+            self.state.drives_off = False
+        if self.state.dead_cols is not None:          # re-enable axes whose encoders read again
+            ok = np.isfinite(self.pos[self.state.dead_cols])
+            self.state.dead_cols = None if ok.all() else self.state.dead_cols[~ok]
         for g in gs:
             if g.state not in (STOPPED_FAULT, ESTOP):
                 continue                          # idle groups keep holding as they are
@@ -823,34 +819,34 @@ class MotionController:
                                      f"{capacity} and {head}",
                                      path="decimate" if int(decimate) < 1 else "capacity" if int(capacity) < 1
                                      else "head")
-        self._trace = _Trace(self.N, int(decimate), int(capacity), tick0=self._ticks, thin=thin, head=int(head))
+        self.state.trace = _Trace(self.N, int(decimate), int(capacity), tick0=self.state.ticks, thin=thin, head=int(head))
         if self._native is not None:
             self._native.bind()
 
     def _thin_trace(self) -> None:
-        self._trace.halve()
+        self.state.trace.halve()
         if self._native is not None:
             self._native.bind()
 
     @property
     def trace_full_rate_rows(self) -> int:
         """Leading rows of :meth:`trace` at the first rate (all of them unless it was thinned)."""
-        if self._trace is None:
+        if self.state.trace is None:
             raise StateError("trace not enabled (enable_trace first)", code="no_trace")
-        return self._trace.full_rate_rows
+        return self.state.trace.full_rate_rows
 
     @property
     def trace_decimate(self) -> int:
         """Ticks between recorded rows now (doubles each time a thinning trace fills)."""
-        if self._trace is None:
+        if self.state.trace is None:
             raise StateError("trace not enabled (enable_trace first)", code="no_trace")
-        return self._trace.decimate
+        return self.state.trace.decimate
 
     def trace(self, group: str | None = None) -> dict[str, np.ndarray]:
         """The recorded samples: ``t`` (k,) [s] and ``q`` (measured), ``qd`` (measured, encoder
         difference), ``q_ref, qd_ref, e`` (following error), ``u`` (command), each (k, n) for the
         group's columns (all N axes without a group)."""
-        tr = self._trace
+        tr = self.state.trace
         if tr is None:
             raise StateError("trace not enabled (enable_trace first)", code="no_trace")
         c = slice(None) if group is None else self.group(group).sl

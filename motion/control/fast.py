@@ -31,6 +31,8 @@ import os
 
 import numpy as np
 
+from motion.control.state import PlantIO, ServoState
+
 try:
     from motion.control import _servo
 except ImportError:  # not built (no compiler at install): the Python tick runs every period
@@ -85,36 +87,42 @@ def _addr(a: np.ndarray) -> int:
 class NativeServo:
     """The kernel bound to one controller and its plant (made by the controller)."""
 
-    def __init__(self, ctrl, plant) -> None:
-        self.ctrl = ctrl
+    def __init__(self, state: ServoState, groups: dict, io: PlantIO, plant, thin_trace) -> None:
+        """For the controller's servo ``state``, its axis ``groups`` (name -> AxisGroup), the
+        plant bound for the tick (``io``) and ``plant`` (its native step); ``thin_trace()``
+        halves the controller's trace when a block fills it."""
+        self.state = state
+        self.groups = groups
+        self.io = io
         self.plant = plant
-        addresses = plant.native_step(ctrl.servo.u)
+        self.thin_trace = thin_trace
+        addresses = plant.native_step(state.servo.u)
         if addresses is None:
             raise LookupError("the plant offers no native step (not built)")
         self._fn, self._pctx = (int(a) for a in addresses)
         self._groups = np.zeros((MAX_GROUPS, REC_FIELDS), dtype=np.int64)   # the kernel's group records
         self._gaddr = _addr(self._groups)
-        self._gen = -1              # controller state generation the eligibility was computed for
+        self._gen = -1              # servo state generation the eligibility was computed for
         self._plan: list | None = None
         self.native_ticks = 0       # ticks run in C (for the benchmark and tests)
         self.bind()
 
     def bind(self) -> None:
         """(Re)bind the controller's buffers (again after ``enable_trace``)."""
-        c = self.ctrl
-        sv, mon = c.servo, c.monitor
-        self._enc = c._read_enc()
-        self._sw = c._read_sw()
+        st = self.state
+        sv, mon = st.servo, st.monitor
+        self._enc = self.io.read_enc()
+        self._sw = self.io.read_sw()
         if self._sw.dtype != bool or self._enc.dtype != np.float64:
             raise TypeError("native servo: plant buffers must be float64 encoders and bool switches")
-        tr = c._trace
+        tr = st.trace
         trace = (None,) * 7 if tr is None else tuple(_addr(a) for a in tr.arrays)
         self._keep = (self._enc, self._sw, tr)
         self._ctx = _servo.bind(
-            c.N, _addr(sv.X), _addr(sv.G), _addr(c.pos), _addr(c.pos_prev), _addr(c.offset), _addr(self._enc),
+            st.N, _addr(sv.X), _addr(sv.G), _addr(st.pos), _addr(st.pos_prev), _addr(st.offset), _addr(self._enc),
             _addr(self._sw), _addr(sv._i_lo), _addr(sv._i_hi), _addr(sv._u_lo), _addr(sv.u_max), _addr(sv.u),
             _addr(mon.abs_e), _addr(mon.max_abs_e), _addr(mon.fe_eff), _addr(mon.within), self._fn, self._pctx,
-            float(c.period), 1 if tr is None else tr.decimate, 0 if tr is None else tr.cap,
+            float(st.period), 1 if tr is None else tr.decimate, 0 if tr is None else tr.cap,
             1 if tr is not None and tr.thin else 0, *trace)
         if mon.sw_release.dtype != np.int64 or mon.sw_latched.dtype != bool or mon.sw_homing.dtype != bool:
             raise TypeError("native servo: the monitor's switch arrays have unexpected types")
@@ -130,7 +138,7 @@ class NativeServo:
         from motion.control.group import HOMING, MOVING, BufferedRef, VelocityRef
 
         plan = []
-        for g in self.ctrl.groups.values():
+        for g in self.groups.values():
             if not g.busy:
                 continue
             r = g.ref
@@ -154,15 +162,15 @@ class NativeServo:
 
     def block(self, n: int) -> int:
         """Run up to ``n`` plain ticks in C; returns how many ran (0: run a Python tick now)."""
-        c = self.ctrl
-        if c._gen != self._gen:
-            self._gen = c._gen
+        st = self.state
+        if st.gen != self._gen:
+            self._gen = st.gen
             self._plan = self._eligible()
             if self._plan is not None:
                 for i, (_, _, rec) in enumerate(self._plan):
                     self._groups[i] = rec
         plan = self._plan
-        if plan is None or c._drives_off or c._dead_cols is not None:
+        if plan is None or st.drives_off or st.dead_cols is not None:
             return 0
         budget = self.plant.native_budget()
         if budget <= 0:
@@ -172,14 +180,14 @@ class NativeServo:
         for i, (_, r, rec) in enumerate(plan):
             if rec[Rec.KIND] == KIND_BUFFERED:
                 G[i, Rec.K] = r.k
-        c._write(c.servo.u)
-        tr = c._trace
-        done, count, stop = _servo.run(self._ctx, self._gaddr, len(plan), n, c._ticks, c.time,
+        self.io.write(st.servo.u)
+        tr = st.trace
+        done, count, stop = _servo.run(self._ctx, self._gaddr, len(plan), n, st.ticks, st.time,
                                        0 if tr is None else tr.count)
         for i, (_, r, rec) in enumerate(plan):
             if rec[Rec.KIND] == KIND_BUFFERED:
                 r.k = int(G[i, Rec.K])
-        mon = c.monitor
+        mon = st.monitor
         if mon.any_latched:          # the kernel may have released latched switches
             mon.any_latched = bool(np.count_nonzero(mon.sw_latched))
         if tr is not None:
@@ -189,10 +197,10 @@ class NativeServo:
             raise RuntimeError("native plant step refused a tick inside its budget")
         if done:
             self.plant.native_done(done)
-            c._ticks += done
+            st.ticks += done
             self.native_ticks += done
         if stop is StopCode.TRACE_FULL and tr is not None and tr.thin:   # the trace filled on the block's last tick
-            c._thin_trace()
+            self.thin_trace()
         if stop in (StopCode.BUFFER_END, StopCode.HOMING_DECISION):  # settling / a homing decision:
             self._plan = None   # Python until the next state change (a SWITCH is retried: homing presses them)
         return done

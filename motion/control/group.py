@@ -32,7 +32,7 @@ from motion.control.monitor import Fault
 from motion.control.servo import AREF, QREF, _clip
 
 if TYPE_CHECKING:  # pragma: no cover
-    from motion.control.api import MotionController
+    from motion.control.state import ServoEvents, ServoState
 
 IDLE = "idle"
 MOVING = "moving"
@@ -92,14 +92,15 @@ class VelocityRef:
 class AxisGroup:
     """One group's state; the controller calls ``self.advance()`` once per tick while busy."""
 
-    def __init__(self, spec: GroupSpec, sl: slice, ctrl: "MotionController") -> None:
-        self.ctrl = ctrl
+    def __init__(self, spec: GroupSpec, sl: slice, servo: ServoState, events: ServoEvents) -> None:
+        self.shared = servo  # the controller's servo state (shared with it and the other groups)
+        self.events = events  # what this group tells its controller
         self.spec = spec
         self.name = spec.name
         self.sl = sl
         self.n = spec.n
         self.cols = np.arange(sl.start, sl.stop)
-        self.ref_view = ctrl.servo.X[QREF:AREF + 1, sl]  # (3, n): q_ref, qd_ref, qdd_ref of this group
+        self.ref_view = servo.servo.X[QREF:AREF + 1, sl]  # (3, n): q_ref, qd_ref, qdd_ref of this group
         self.state = IDLE
         self.busy = False
         self.ref: BufferedRef | VelocityRef | None = None
@@ -138,7 +139,7 @@ class AxisGroup:
             self.advance = self._home_step
         else:
             self.advance = self._noop
-        self.ctrl._refresh_active()
+        self.events.on_state_change()
 
     def _noop(self) -> None:
         return None
@@ -149,7 +150,7 @@ class AxisGroup:
         self.mode = mode
         self._settle_t0 = None
         self.in_position = False
-        self.ctrl.monitor.max_abs_e[self.sl] = 0.0
+        self.shared.monitor.max_abs_e[self.sl] = 0.0
         self.set_state(HOMING if mode == "home" else MOVING)
 
     # ------------------------------------------------------------------ per-tick generators
@@ -168,10 +169,10 @@ class AxisGroup:
         return step
 
     def _settle(self) -> None:
-        t = self.ctrl.time
+        t = self.shared.time
         if self._settle_t0 is None:
             self._settle_t0 = t
-        ok = bool(np.all(self.ctrl.monitor.abs_e[self.sl] <= self.in_pos))
+        ok = bool(np.all(self.shared.monitor.abs_e[self.sl] <= self.in_pos))
         if ok or t - self._settle_t0 >= self.settle_time - 1e-12:
             self.in_position = ok
             self.last_done_time = t
@@ -183,7 +184,7 @@ class AxisGroup:
 
     def _velocity_integrate(self, r: VelocityRef) -> None:
         """Speed toward its target at +-acc, position by the trapezoidal rule (in place)."""
-        dt = self.ctrl.period
+        dt = self.shared.period
         dv, tmp = r.dv, r.tmp
         c = r.consts
         if c is None or c[1][0] != dt:
@@ -219,7 +220,7 @@ class AxisGroup:
     def _jog_step(self) -> None:
         r = self.ref
         # brake so as to stop at the soft limits: stopping distance v^2 / (2 decel)
-        d = r.v * np.abs(r.v) / (2.0 * self.decel) + r.v * (2.0 * self.ctrl.period)  # + 2 ticks' lookahead
+        d = r.v * np.abs(r.v) / (2.0 * self.decel) + r.v * (2.0 * self.shared.period)  # + 2 ticks' lookahead
         over = ((r.v > 0) & (r.q + d >= self.soft_max)) | ((r.v < 0) & (r.q + d <= self.soft_min))
         if over.any():
             r.v_target[over] = 0.0
@@ -241,7 +242,7 @@ class AxisGroup:
                 r.rho = 1.0 if r.k < r.K else 0.0
             i = min(int(r.sigma), r.K - 1)
             v = np.abs(r.buf[i, 1]) * r.rho
-            dt = self.ctrl.period
+            dt = self.shared.period
             with np.errstate(divide="ignore"):
                 need = np.where(v > 1e-12, decel * dt / np.maximum(v, 1e-300) * r.rho, np.inf)
             r.drho = float(min(np.min(need), r.rho)) if r.rho > 0 else 1.0
@@ -276,7 +277,7 @@ class AxisGroup:
         s = b0 + (b1 - b0) * f
         rv[0] = s[0]
         rv[1] = s[1] * r.rho
-        rv[2] = s[2] * r.rho * r.rho - s[1] * (r.drho / self.ctrl.period)
+        rv[2] = s[2] * r.rho * r.rho - s[1] * (r.drho / self.shared.period)
 
     def _stop_velocity(self) -> None:
         r = self.ref
@@ -291,30 +292,30 @@ class AxisGroup:
         if self.state != STOPPING:
             self._enter_next()
             return
-        self._settle_t0 = self.ctrl.time
+        self._settle_t0 = self.shared.time
         self.advance = self._stop_settle
-        self.ctrl._refresh_active()
+        self.events.on_state_change()
         self._stop_settle()
 
     def _stop_settle(self) -> None:
-        mon = self.ctrl.monitor
+        mon = self.shared.monitor
         sl = self.sl
         ok = bool(np.all((mon.abs_e[sl] <= self.in_pos) | ~np.isfinite(mon.fe_eff[sl])))
-        if ok or self.ctrl.time - self._settle_t0 >= self.settle_time - 1e-12:
+        if ok or self.shared.time - self._settle_t0 >= self.settle_time - 1e-12:
             self._enter_next()
 
     def _enter_next(self) -> None:
         nxt = self._next_state
         self.ref = None
         self._home = None
-        mon = self.ctrl.monitor
+        mon = self.shared.monitor
         if mon.sw_homing[self.sl].any():      # an interrupted search: those switches are expected
             for c, side in np.argwhere(mon.sw_homing[self.sl]):
                 col = int(self.cols[c])
-                mon.latch_switch(col, int(side), float(self.ctrl.pos[col]))
+                mon.latch_switch(col, int(side), float(self.shared.pos[col]))
             mon.sw_homing[self.sl] = False
         if nxt == STOPPED_FAULT:
-            self.ctrl._hold_tripped(self)
+            self.events.on_hold_tripped(self)
         self.in_position = False
         self.set_state(nxt)
 
@@ -329,22 +330,22 @@ class AxisGroup:
         switch trips between two ticks; the trip position is taken as the mean of the positions
         at those ticks, so the zero is good to ``fine_speed * dt / 2`` plus the switch's own
         repeatability."""
-        ctrl = self.ctrl
+        sh = self.shared
         r = VelocityRef(self.ref_view[0].copy(), self.a_max.copy(), "home")
         search = []
         speeds: dict[int, float] = {}
         for i in axes:
             ax = self.spec.axes[i]
             if ax.home_switch == "none":
-                delta = ctrl.pos[self.cols[i]] - ax.switch_position
-                ctrl._shift_zero(self, i, delta)
+                delta = sh.pos[self.cols[i]] - ax.switch_position
+                self.events.on_zero_shift(self, i, delta)
                 r.q[i] -= delta
                 self.homed[i] = True
                 continue
             side = 0 if direction[i] < 0 else 1
             r.v_target[i] = direction[i] * speed[i]
             speeds[i] = float(speed[i])
-            ctrl.monitor.sw_homing[self.cols[i], side] = True
+            sh.monitor.sw_homing[self.cols[i], side] = True
             search.append(i)
         r.origin = r.q.copy()
         mask = np.zeros(self.n, dtype=bool)
@@ -362,14 +363,14 @@ class AxisGroup:
         self.activate(r, "home")
 
     def _home_step(self) -> None:
-        ctrl = self.ctrl
+        sh = self.shared
         h = self._home
         r = self.ref
         if h["search"]:
             # hit = sw[rows, side] & mask; far = any(|q - origin| > max_travel & mask): the same
             # arithmetic without fancy indexing or np.any's Python wrapper (~3 us per tick)
             mask, hit = h["mask"], h["hit"]
-            logical_and(ctrl._sw_now.take(h["flat"]), mask, hit)
+            logical_and(sh.sw_now.take(h["flat"]), mask, hit)
             far = False
             if h["finite_travel"]:
                 dist, fb = h["dist"], h["far"]
@@ -383,13 +384,13 @@ class AxisGroup:
                 if hit[i]:
                     h["mask"][i] = False
                     c = self.cols[i]
-                    h["trip"][i] = 0.5 * float(ctrl.pos[c] + ctrl.pos_prev[c])
+                    h["trip"][i] = 0.5 * float(sh.pos[c] + sh.pos_prev[c])
                     h["search"].remove(i)
                     r.v_target[i] = 0.0
                     r.acc[i] = self.edecel[i]
                 elif abs(r.q[i] - r.origin[i]) > self.spec.axes[i].home_max_travel:
                     ax = self.spec.axes[i]
-                    ctrl._fault(Fault("home_not_found", self.name, ax.name, i, ctrl.time,
+                    self.events.on_fault(Fault("home_not_found", self.name, ax.name, i, sh.time,
                                       float(abs(r.q[i] - r.origin[i])), ax.home_max_travel,
                                       f"{self.name}.{ax.name}: no limit switch within {ax.home_max_travel} of travel"))
                     self.begin_stop(self.decel, STOPPED_FAULT)
@@ -403,15 +404,15 @@ class AxisGroup:
         for i, p_trip in h["trip"].items():
             ax = self.spec.axes[i]
             delta = p_trip - ax.switch_position
-            ctrl._shift_zero(self, i, delta)
+            self.events.on_zero_shift(self, i, delta)
             side = 0 if h["dir"][i] < 0 else 1
-            ctrl.monitor.sw_homing[self.cols[i], side] = False
-            ctrl.monitor.latch_switch(int(self.cols[i]), side, float(ctrl.pos[self.cols[i]]))
+            sh.monitor.sw_homing[self.cols[i], side] = False
+            sh.monitor.latch_switch(int(self.cols[i]), side, float(sh.pos[self.cols[i]]))
             back = ax.home_backoff
             if h["fine"] is not None:
                 # retract just past the coarse pass' overshoot, so the slow approach is short
                 v = abs(h.get("speed", {}).get(i, 0.0))
-                back = min(back, 2.0 * v * v / (2.0 * self.edecel[i]) + 20.0 * v * ctrl.period)
+                back = min(back, 2.0 * v * v / (2.0 * self.edecel[i]) + 20.0 * v * sh.period)
             target[i] = ax.switch_position - h["dir"][i] * back
             moved = True
         self._home = None
@@ -432,7 +433,7 @@ class AxisGroup:
         if moved:
             from motion.control.reference import profile_buffer
 
-            buf = profile_buffer(start, target, self.v_max * 0.5, self.a_max, self.j_max, ctrl.period, "scurve")
+            buf = profile_buffer(start, target, self.v_max * 0.5, self.a_max, self.j_max, sh.period, "scurve")
             self.ref = BufferedRef(buf, "home", on_done=_done)
             self.mode = "home"
             self._settle_t0 = None

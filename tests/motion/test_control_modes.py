@@ -71,7 +71,7 @@ def test_contour_through_support_points_within_limits(robot):
     mc.enable_trace()
     for times in (None, sp.t):
         mc.load_move("arm", qs[0]); mc.start("arm"); assert mc.wait("arm", timeout=20).ok
-        n0 = mc._trace.count
+        n0 = mc.state.trace.count
         dur = mc.load_contour("arm", rel[1:] if times is None else rel, times=times)
         mc.start("arm")
         res = mc.wait("arm", timeout=dur + 2)
