@@ -28,7 +28,8 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
-from typing import Iterator, Sequence, Union
+from functools import cached_property
+from typing import Sequence, Union
 
 import numpy as np
 
@@ -287,18 +288,26 @@ class Program:
     parameter_sets: dict = field(default_factory=dict)
     warnings: tuple[str, ...] = ()
 
+    @cached_property
+    def _by_station(self) -> dict[str, tuple[Task, ...]]:
+        out: dict[str, list[Task]] = {}
+        for t in self.tasks:
+            out.setdefault(t.station, []).append(t)
+        return {k: tuple(v) for k, v in out.items()}
+
     @property
     def stations(self) -> list[str]:
         """Station ids in program order."""
-        return list(dict.fromkeys(t.station for t in self.tasks))
+        return list(self._by_station)
 
     @property
     def bricks(self) -> list[str]:
         """Brick ids in placing order."""
         return [t.brick for t in self.tasks if isinstance(t, Place)]
 
-    def of_station(self, station: str) -> Iterator[Task]:
-        return (t for t in self.tasks if t.station == station)
+    def of_station(self, station: str) -> tuple[Task, ...]:
+        """The tasks of station ``station``, in order."""
+        return self._by_station.get(station, ())
 
     def to_json(self) -> dict:
         """The plan output's ``program`` (task list) and ``parameter_sets``."""

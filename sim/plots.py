@@ -8,7 +8,7 @@
 - ``following_error.png``: following error per arm axis over time;
 - ``placement_error.png``: histogram of the placed bricks' errors [mm] (site frame).
 
-Input: the ``series`` of :func:`sim.run.run_simulation` (the control core's recorded trace:
+Input: the ``series`` of :func:`sim.execute.run_simulation` (the control core's recorded trace:
 ``t`` [s], ``q``, ``qd``, ``q_ref``, ``qd_ref``, ``e`` (k, 12) in axis order, ``axes`` names,
 ``full_rate_rows``).
 """
