@@ -7,7 +7,6 @@ controller's belief of the platform pose, the brick count, whether it stopped); 
 from __future__ import annotations
 
 import logging
-import time
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -15,7 +14,7 @@ import numpy as np
 
 from kbts.program import Drive, Level, Localize, MortarPass, Pick, Place, Program, SetLintel
 from motion.progress import Cancel, Progress, check_cancel, report
-from sim.execute.clock import Clock, Trace
+from sim.execute.clock import Clock
 from sim.execute.faults import FaultPlan
 from sim.execute.options import SimOptions
 from sim.execute.phases.brick import lay_brick
@@ -117,8 +116,11 @@ class Execution:
         """The crew sets the lintel: static geometry, when every brick it rests on was placed."""
         placed = {r.id for r in self.report.bricks if r.placed}
         missing = [s for s in t.supports if s not in placed]
+        rec = {"id": t.lintel, "station": t.station, "set": not missing, "time_s": round(self.rig.plant.time, 3)}
+        self.report.lintels.append(rec)
         if missing:
-            self.report.warnings.append(f"lintel {t.lintel} not set: {len(missing)} of its supports not placed")
+            rec["reason"] = f"{len(missing)} of its {len(t.supports)} supports not placed"
+            self.report.warnings.append(f"lintel {t.lintel} not set: {rec['reason']}")
             return
         self.rig.sim.place_static(np.asarray(t.pose, dtype=float), np.asarray(t.size, dtype=float))
 

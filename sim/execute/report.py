@@ -68,6 +68,7 @@ class Report:
     loc_errors: list[float] = field(default_factory=list)  # [m] per localisation
     stop_offsets: dict[str, dict] = field(default_factory=dict)  # per station: corrections, final offset
     frames: list = field(default_factory=list)
+    lintels: list[dict] = field(default_factory=list)  # per SetLintel of the run: id, set, time_s
 
     def brick(self, bid: str, station: str | None, reason: str | None = None) -> BrickRecord:
         r = BrickRecord(bid, station, reason=reason)
@@ -117,6 +118,7 @@ class Report:
             "compiled_ticks": compiled_ticks,
             "faults": self.faults,
             "bricks": [r.to_json() for r in self.bricks],
+            "lintels": self.lintels,
             "drive": drive,
             "seed": seed,
             "stations": [{**s, **self.stop_offsets.get(s["id"], {})} for s in stations],

@@ -113,3 +113,30 @@ def test_editing_a_rule_changes_the_simulated_cycle_and_path(tmp_path, data_dir)
     assert c0 == pytest.approx(e0, abs=TOL_CYCLE) and c1 == pytest.approx(e1, abs=TOL_CYCLE)
     assert c1 - c0 == pytest.approx(e1 - e0, abs=2 * TOL_CYCLE)
     assert c1 - c0 > 1.0  # 2 x 0.14 m at 0.05 m/s instead of 2 x 0.10 m at 0.10 m/s: about 3.5 s more
+
+
+def test_the_crew_sets_a_lintel_where_the_program_says_after_its_supports(data_dir):
+    """Room: the program of one lintel's station cut to the bricks it rests on and the lintel:
+    the simulation places the supports, then sets the lintel (static geometry of its size)."""
+    from dataclasses import replace
+
+    from kbts.program import Drive, Level, SetLintel
+
+    plan = parse_plan(json.loads((data_dir / "walls" / "room.json").read_text()))
+    robot = load_robot()
+    full = plan_program(plan, Catalog.from_seed(), robot).program
+    here = {st: {t.brick for t in full.of_station(st) if isinstance(t, Place)} for st in full.stations}
+    lt = min((t for t in full.tasks if isinstance(t, SetLintel) and set(t.supports) <= here[t.station]),
+             key=lambda t: len(t.supports))  # all its supports laid at its station
+    keep = set(lt.supports)
+    tasks = tuple(t for t in full.of_station(lt.station)
+                  if isinstance(t, (Drive, Localize, Level)) or t is lt or getattr(t, "brick", None) in keep)
+    res = run_simulation(replace(full, tasks=tasks), robot, SimOptions(drive="keb", home=False, encoder_offsets=False,
+                                                                        range_noise=0.001))
+    doc = res.document
+    assert doc["bricks_placed"] == len(keep), doc["bricks"]
+    (rec,) = doc["lintels"]
+    assert rec["id"] == lt.lintel and rec["set"] is True
+    assert rec["time_s"] >= max(b["time_s"] for b in doc["bricks"])
+    boxes = np.concatenate([z for _, z in res.sim.batches] + [np.array([z for _, z in res.sim.pool]).reshape(-1, 3)])
+    assert np.isclose(boxes, lt.size, atol=1e-9).all(axis=1).sum() == 1  # the lintel's own box, once
