@@ -5,7 +5,7 @@ import json
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from kbts.catalog import Catalog
@@ -14,6 +14,7 @@ from kbts.program import Place, SetLintel, lintel_positions, task_parameters
 from kbts.rules import resolve_rules
 from kbts.spec import check_plan, parse_plan
 from motion.robot import load_robot
+from tests.kbts.test_layout_props import straight_walls
 
 CAT = Catalog.from_seed()
 ROBOT = load_robot()
@@ -188,3 +189,19 @@ def test_lintel_positions_follow_their_last_support(data):
         for lt in lts:
             mine = [bricks.index(str(ids[i])) + 1 for i in lt.supports if str(ids[i]) in bricks]
             assert p == max(mine, default=0)
+
+
+@pytest.mark.slow
+@settings(max_examples=6, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
+@given(straight_walls().filter(lambda d: d["walls"][0]["openings"]))
+def test_every_task_comes_after_its_supports_on_random_walls(doc):
+    """Random straight walls with openings (their lintels), planned for the robot."""
+    from kbts.errors import KbtsError
+
+    plan = parse_plan(doc)
+    try:
+        check_plan(plan, CAT)
+        o = run_plan(plan, CAT, robot=ROBOT)
+    except KbtsError:  # refused with a reason (the layout's own tests check which)
+        return
+    assert _support_violations(o.layout, o.program) == []
