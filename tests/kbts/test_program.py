@@ -191,7 +191,6 @@ def test_lintel_positions_follow_their_last_support(data):
             assert p == max(mine, default=0)
 
 
-@pytest.mark.slow
 @settings(max_examples=6, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
 @given(straight_walls().filter(lambda d: d["walls"][0]["openings"]))
 def test_every_task_comes_after_its_supports_on_random_walls(doc):
