@@ -214,7 +214,7 @@ def main() -> int:
     print(f"  localisation error mm: mean {doc['localisation_error_mm']['mean']:.3f}, "
           f"max {doc['localisation_error_mm']['max']:.3f}")
     print(f"  cycle time {doc['cycle_time_s']['mean']:.2f} s mean, {doc['cycle_time_s']['p95']:.2f} s p95: "
-          f"{doc['bricks_per_hour']:.0f} bricks per hour (default parameters)")
+          f"{doc['bricks_per_hour']:.0f} bricks per hour (the technology rules' parameters)")
     if doc["faults"]:
         print("  faults:", [f["kind"] for f in doc["faults"]])
     keb, ls = drives(robot)
