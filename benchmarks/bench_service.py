@@ -187,7 +187,7 @@ def post_to_running(c, plan_id: str, n: int) -> dict:
 def main() -> int:
     import httpx
 
-    from kbts.catalog_db import seed_database
+    from kbts.catalog.db import seed_database
     from service import crud
     from service.db import session_scope
     from service.migrate import upgrade

@@ -7,6 +7,9 @@ API returns ``{"code", "message", "path"}`` with a 4xx status.
 """
 from __future__ import annotations
 
+import difflib
+from typing import Iterable
+
 from motion.errors import WallbuilderError
 
 
@@ -47,3 +50,15 @@ class LayoutError(KbtsError):
     """A plan that is valid but cannot be laid out (raised by the layout engine)."""
 
     code = "layout_error"
+
+
+def did_you_mean(name: str, choices: Iterable[str]) -> str:
+    """``" (did you mean 'm4'?)"`` or, with no close match, the list of known ids."""
+    choices = sorted(choices)
+    close = difflib.get_close_matches(name, choices, n=3, cutoff=0.5)
+    if not close:
+        # ids like "uk-215x102.5x65" vs "uk-215": try a case-insensitive prefix match too
+        close = [c for c in choices if c.lower().startswith(name.lower()) or name.lower().startswith(c.lower())][:3]
+    if close:
+        return " (did you mean " + " or ".join(repr(c) for c in close) + "?)"
+    return " (known: " + ", ".join(choices) + ")" if choices else " (the catalogue is empty)"

@@ -11,7 +11,7 @@ Localisation: the laser sweeps a horizontal plane at its mount height; reflector
 reach that plane (posts), and a wall or pallet taller than the plane blocks the beam.
 
 Every motion parameter comes from the technology rules of the catalogue
-(:func:`kbts.rules.resolve_rules`, cached per brick type and mortar) and carries the id of the
+(:func:`kbts.catalog.rules.resolve_rules`, cached per brick type and mortar) and carries the id of the
 rule that set it (``{"value", "unit", "rule", "via"}``), so a site engineer sees why the robot
 moves as it does and changes a rule, not the code. Units: SI (m, m/s, m/s^2, N, s, rad).
 """
@@ -22,7 +22,7 @@ from typing import Sequence
 
 import numpy as np
 
-from kbts.rules import RuleResolver
+from kbts.catalog.rules import RuleResolver
 from motion.localization import Occluder, gdop, laser_position, visible_reflectors
 
 LOCALIZE_SWEEPS = 4  # laser sweeps averaged at a stop (0.4 s at 10 Hz): noise / 2

@@ -26,13 +26,12 @@ near side, ``sill`` and ``head`` are heights above ``base_z``.
 from __future__ import annotations
 
 import copy
-import difflib
 import math
 from typing import TYPE_CHECKING, Any, Iterable, Literal, Optional, get_args
 
 from pydantic import BaseModel, ConfigDict, Field, StrictFloat, ValidationError
 
-from kbts.errors import PlanError
+from kbts.errors import PlanError, did_you_mean
 
 if TYPE_CHECKING:  # pragma: no cover
     from kbts.catalog import Catalog
@@ -539,18 +538,6 @@ def check_structure(plan: WallPlan) -> None:
                     raise PlanError(
                         f"opening {o.id!r} overlaps opening {p.id!r} ({wp}.openings[{k}]) by "
                         f"{_fmt_len(horiz, u)} along the wall", code="opening_overlap", path=f"{wp}.openings[{j}].offset")
-
-
-def did_you_mean(name: str, choices: Iterable[str]) -> str:
-    """``" (did you mean 'm4'?)"`` or, with no close match, the list of known ids."""
-    choices = sorted(choices)
-    close = difflib.get_close_matches(name, choices, n=3, cutoff=0.5)
-    if not close:
-        # ids like "uk-215x102.5x65" vs "uk-215": try a case-insensitive prefix match too
-        close = [c for c in choices if c.lower().startswith(name.lower()) or name.lower().startswith(c.lower())][:3]
-    if close:
-        return " (did you mean " + " or ".join(repr(c) for c in close) + "?)"
-    return " (known: " + ", ".join(choices) + ")" if choices else " (the catalogue is empty)"
 
 
 def _bond_fits(bond: str, thickness: float, brick_length: float, brick_width: float) -> tuple[bool, str, float]:

@@ -1,7 +1,7 @@
 """The service's tables: tenants, API keys, plans, jobs, artifacts (SQLAlchemy 2.0).
 
 Every plan, job and artifact carries ``tenant_id``; every query filters on it (``service.crud``).
-The materials catalogue has its own tables on ``kbts.catalog_db``'s metadata; Alembic
+The materials catalogue has its own tables on ``kbts.catalog.db``'s metadata; Alembic
 (``service/migrations``) manages both.
 """
 from __future__ import annotations

@@ -40,3 +40,39 @@ def test_package_imports_only_downward(package: str) -> None:
         if bad:
             offenders.append(f"{path.relative_to(ROOT)} imports {sorted(bad)}")
     assert not offenders, "layering broken:\n" + "\n".join(offenders)
+
+
+def _package_imports(path: Path, package: str) -> set[str]:
+    """Modules of ``package`` (dotted, e.g. ``kbts.catalog.types``) that ``path`` imports
+    anywhere in its body, function-level imports included."""
+    tree = ast.parse(path.read_text(encoding="utf-8"), filename=str(path))
+    out: set[str] = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            out.update(a.name for a in node.names if a.name.startswith(package + "."))
+        elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module \
+                and (node.module == package or node.module.startswith(package + ".")):
+            out.add(node.module)
+    return out
+
+
+@pytest.mark.parametrize("package", ["kbts.catalog"])
+def test_no_import_circles_inside(package: str) -> None:
+    """Inside a package the modules import one way (a deferred import is still a circle)."""
+    folder = ROOT.joinpath(*package.split("."))
+    mods = {f"{package}.{p.stem}": p for p in folder.glob("*.py") if p.stem != "__init__"}
+    graph = {m: {d for d in _package_imports(p, package) if d in mods and d != m} for m, p in mods.items()}
+    state: dict[str, int] = {}
+
+    def visit(m: str, trail: list[str]) -> None:
+        state[m] = 1
+        for d in sorted(graph[m]):
+            if state.get(d) == 1:
+                raise AssertionError("import circle: " + " -> ".join(trail[trail.index(d):] + [d]))
+            if d not in state:
+                visit(d, trail + [d])
+        state[m] = 2
+
+    for m in sorted(mods):
+        if m not in state:
+            visit(m, [m])

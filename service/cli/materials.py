@@ -86,7 +86,7 @@ def load(
     seed_dir: Optional[Path] = typer.Option(None, "--seed-dir", help="Seed files (default: data/materials)."),
 ) -> None:
     """Create the catalogue tables if missing and load the seed materials (idempotent)."""
-    from kbts.catalog_db import seed_database
+    from kbts.catalog.db import seed_database
 
     console = Console()
     try:
@@ -102,7 +102,7 @@ def list_(
     database_url: Optional[str] = typer.Option(None, "--database-url", help="Overrides DATABASE_URL."),
 ) -> None:
     """List the catalogue's entries from the database."""
-    from kbts.catalog_db import load_catalog
+    from kbts.catalog.db import load_catalog
 
     console = Console(width=200)
     try:

@@ -1,4 +1,4 @@
-"""Alembic environment: the service's metadata and the catalogue's (``kbts.catalog_db``)."""
+"""Alembic environment: the service's metadata and the catalogue's (``kbts.catalog.db``)."""
 from __future__ import annotations
 
 from alembic import context
@@ -11,7 +11,7 @@ config = context.config
 def _metadata():
     metas = [Base.metadata]
     try:
-        from kbts.catalog_db import CatalogBase
+        from kbts.catalog.db import CatalogBase
 
         metas.append(CatalogBase.metadata)
     except ImportError:

@@ -8,7 +8,7 @@ import pytest
 from typer.testing import CliRunner
 
 from kbts.catalog import Catalog
-from kbts.catalog_db import CatalogBase, load_catalog, seed_database
+from kbts.catalog.db import CatalogBase, load_catalog, seed_database
 from kbts.errors import CatalogError
 
 TOL_MM = 0.05e-3  # 0.05 mm [m]

@@ -8,7 +8,7 @@ import pytest
 from kbts.catalog import Catalog
 from kbts.pipeline import plan_site, run_plan
 from kbts.program import task_parameters
-from kbts.rules import resolve_rules
+from kbts.catalog.rules import resolve_rules
 from kbts.spec import check_plan, parse_plan
 from motion.robot import load_robot
 

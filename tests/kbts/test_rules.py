@@ -8,9 +8,9 @@ import shutil
 import pytest
 
 from kbts.catalog import DEFAULT_SEED_DIR, Catalog, TechnologyRule
-from kbts.catalog_db import load_catalog, seed_database
+from kbts.catalog.db import load_catalog, seed_database
 from kbts.errors import CatalogError, RuleError
-from kbts.rules import G, PHASES, RuleResolver, resolve_rules, validate_rules
+from kbts.catalog.rules import G, PHASES, RuleResolver, resolve_rules, validate_rules
 
 UK, BLOCK, NF = "uk-215x102.5x65", "block-440x215x100", "de-nf-240x115x71"
 TOL = 1e-12

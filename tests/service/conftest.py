@@ -77,7 +77,7 @@ def pg_schema_url():
 
 
 def prepare_database(url: str) -> str:
-    from kbts.catalog_db import seed_database
+    from kbts.catalog.db import seed_database
     from service.migrate import upgrade
 
     upgrade(url)

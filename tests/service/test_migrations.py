@@ -13,7 +13,7 @@ from tests.service.conftest import ROOT, wallbuilder_cmd
 
 
 def _diff(url: str) -> list:
-    from kbts.catalog_db import CatalogBase
+    from kbts.catalog.db import CatalogBase
     from service.db import get_engine
     from service.models import Base
 
@@ -48,7 +48,7 @@ def test_cli_db_upgrade_and_sqlite_wal(tmp_path):
 
 def test_upgrade_after_materials_load_created_the_catalogue(tmp_path):
     """`wallbuilder materials load` before the first `db upgrade` must not break the migration."""
-    from kbts.catalog_db import seed_database
+    from kbts.catalog.db import seed_database
     from service.migrate import head, upgrade
 
     url = f"sqlite:///{tmp_path / 'order.db'}"

@@ -13,7 +13,7 @@ from service.schemas import ComponentHealth, Health
 
 router = APIRouter(tags=["health"])
 
-PIPELINE_MODULES = {"plan_validation": "kbts.spec", "catalogue": "kbts.catalog_db", "site_planning": "kbts.pipeline",
+PIPELINE_MODULES = {"plan_validation": "kbts.spec", "catalogue": "kbts.catalog.db", "site_planning": "kbts.pipeline",
                     "cad_import": "kbts.importers", "simulation": "sim.run"}
 # the compiled servo tick (motion.control.fast): both halves built; without them jobs simulate
 # at about half the speed

@@ -1,7 +1,7 @@
 """``/v1/materials``: read the catalogue (any key); create, replace and delete entries (admin key).
 
 Records are the catalogue's dataclasses (``kbts.catalog``) in SI units (m, kg, kg/m^3, s),
-stored in the ``kbts.catalog_db`` tables.
+stored in the ``kbts.catalog.db`` tables.
 """
 from __future__ import annotations
 
@@ -34,7 +34,7 @@ class Kind(str, Enum):
 
 def _tables() -> dict[str, tuple[type, type]]:
     catalog = optional_import("kbts.catalog", "the materials catalogue (kbts.catalog)")
-    db = optional_import("kbts.catalog_db", "the catalogue database (kbts.catalog_db)")
+    db = optional_import("kbts.catalog.db", "the catalogue database (kbts.catalog.db)")
     return {
         "bricks": (db.BrickRow, catalog.BrickType),
         "mortars": (db.MortarRow, catalog.MortarType),
@@ -111,7 +111,7 @@ def put_material(kind: Kind, item_id: str, principal: AdminDep, s: SessionDep, r
     row_cls, dc = _tables()[kind.value]
     values = _validate(kind.value, item_id, body)
     if kind is Kind.rules:  # known parameter names and values, known brick / mortar ids
-        rules = optional_import("kbts.rules", "technology rules (kbts.rules)")
+        rules = optional_import("kbts.catalog.rules", "technology rules (kbts.catalog.rules)")
         catalog = optional_import("kbts.catalog", "the materials catalogue (kbts.catalog)")
         rules.validate_rule(dc(**values), catalog.load_catalog(request.app.state.settings.database_url))
     row = s.merge(row_cls(**values))

@@ -4,7 +4,7 @@ Revision ID: 0001
 Revises: 
 Create Date: 2026-12-14 09:24:11
 
-The service tables, and the kbts catalogue tables (kbts.catalog_db.CatalogBase.metadata).
+The service tables, and the kbts catalogue tables (kbts.catalog.db.CatalogBase.metadata).
 """
 from __future__ import annotations
 

@@ -33,8 +33,8 @@ import math
 from dataclasses import dataclass, fields
 from typing import Any
 
-from kbts.catalog import Catalog, TechnologyRule
-from kbts.errors import RuleError
+from kbts.catalog.types import Catalog, TechnologyRule
+from kbts.errors import RuleError, did_you_mean
 
 G = 9.81  # [m/s^2]
 TRAJECTORY_TYPES = ("joint", "linear")
@@ -195,8 +195,6 @@ def validate_rules(catalog: Catalog) -> None:
 def validate_rule(r: TechnologyRule, catalog: Catalog) -> None:
     """Check one rule before it is stored: known parameter names, valid values, known brick /
     mortar ids. Raises :class:`RuleError` with ``path`` ``rules.<id>.parameters.<name>``."""
-    from kbts.spec import did_you_mean
-
     if r.brick is not None and r.brick not in catalog.bricks:
         raise RuleError(f"rule {r.id!r} applies to unknown brick {r.brick!r}{did_you_mean(r.brick, catalog.bricks)}",
                         code="rule_unknown_target", path=f"rules.{r.id}.applies_to.brick")

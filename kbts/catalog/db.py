@@ -5,7 +5,7 @@ Tables (all SI: m, kg, kg/m^3, s): ``catalog_bricks``, ``catalog_mortars``,
 :data:`CatalogBase.metadata`, which the service's Alembic environment includes beside its own
 metadata. :func:`seed_database` creates missing tables and upserts the seed files
 (idempotent: rows are merged by id; rows added by users are kept). :func:`load_catalog`
-reads the tables into a :class:`kbts.catalog.Catalog`.
+reads the tables into a :class:`kbts.catalog.types.Catalog`.
 """
 from __future__ import annotations
 
@@ -19,7 +19,7 @@ from sqlalchemy.engine import Engine, make_url
 from sqlalchemy.exc import SQLAlchemyError
 from sqlalchemy.orm import DeclarativeBase, Mapped, Session, mapped_column
 
-from kbts.catalog import (
+from kbts.catalog.types import (
     BrickType,
     Catalog,
     LintelType,
@@ -27,6 +27,7 @@ from kbts.catalog import (
     PalletType,
     TechnologyRule,
 )
+from kbts.catalog.rules import validate_rules
 from kbts.errors import CatalogError
 
 log = logging.getLogger(__name__)
@@ -159,8 +160,6 @@ def create_tables(engine: Engine) -> None:
 def seed_database(database_url: str, dir: Path | str | None = None) -> dict[str, int]:
     """Create missing tables and upsert every seed record (idempotent). Returns
     ``{kind: (rows written)}``. User-added rows with other ids are kept."""
-    from kbts.rules import validate_rules
-
     catalog = Catalog.from_seed(dir)
     validate_rules(catalog)  # a bad rule fails the load, not a later program generation
     engine = make_engine(database_url)

@@ -1,32 +1,25 @@
-"""The materials catalogue: brick, mortar, pallet and lintel types and technology rules.
+"""The catalogue's entry types: brick, mortar, pallet and lintel types, technology rules,
+and :class:`Catalog`, all of them keyed by id.
 
 Frozen dataclasses in SI units (m, kg, kg/m^3, s). A :class:`Catalog` is built either from
-the seed files (``data/materials/*.yaml`` or ``*.json``, :meth:`Catalog.from_seed`) or from
-the catalogue database (:func:`load_catalog`, tables in :mod:`kbts.catalog_db`). The seed
-files give lengths in millimetres (``*_mm`` keys) as the standards do; they are converted
-here.
+the seed files (:meth:`Catalog.from_seed`, :mod:`kbts.catalog.seed`) or from the catalogue
+database (:func:`kbts.catalog.db.load_catalog`). Records give lengths in millimetres
+(``*_mm`` keys); ``*_from_record`` converts them.
 
 Lookups raise :class:`kbts.errors.CatalogError` with a "did you mean".
 """
 from __future__ import annotations
 
-import json
-import logging
-import types
 from dataclasses import dataclass, field
 from pathlib import Path
+from types import MappingProxyType
 from typing import Any, Mapping, Optional
 
-import yaml
+from kbts.catalog.seed import read_seed_records
+from kbts.errors import CatalogError, did_you_mean
 
-from kbts.errors import CatalogError
-
-log = logging.getLogger(__name__)
-
-DEFAULT_SEED_DIR = Path(__file__).resolve().parents[1] / "data" / "materials"
 TOL_WIDTH = 0.0125  # 12.5 mm: a lintel may be this much narrower/wider than the wall [m]
 MM = 1e-3
-_YAML_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml when present: ~10x faster
 
 
 @dataclass(frozen=True)
@@ -127,7 +120,7 @@ class TechnologyRule:
     """One technology rule (issue 4 §6): parameters for a brick type and/or mortar.
 
     ``brick`` / ``mortar`` None means the rule applies to any. ``parameters`` maps parameter
-    names to values in SI units (see :mod:`kbts.rules` for the names). A more specific rule
+    names to values in SI units (see :mod:`kbts.catalog.rules` for the names). A more specific rule
     (brick and mortar > brick > mortar > any) overrides a less specific one; ``priority``
     breaks ties between rules of the same specificity (higher wins).
     """
@@ -141,8 +134,8 @@ class TechnologyRule:
     priority: int = 0
 
     def __post_init__(self) -> None:
-        if not isinstance(self.parameters, types.MappingProxyType):
-            object.__setattr__(self, "parameters", types.MappingProxyType(dict(self.parameters)))
+        if not isinstance(self.parameters, MappingProxyType):
+            object.__setattr__(self, "parameters", MappingProxyType(dict(self.parameters)))
 
     def __eq__(self, other: object) -> bool:
         if not isinstance(other, TechnologyRule):
@@ -154,17 +147,11 @@ class TechnologyRule:
         return hash((self.id, self.brick, self.mortar))
 
 
-def _did_you_mean(name: str, choices) -> str:
-    from kbts.spec import did_you_mean
-
-    return did_you_mean(name, choices)
-
-
 def _entry(table: Mapping[str, Any], key: str, what: str, code: str) -> Any:
     try:
         return table[key]
     except KeyError:
-        raise CatalogError(f"unknown {what} type {key!r}{_did_you_mean(key, table)}", code=code) from None
+        raise CatalogError(f"unknown {what} type {key!r}{did_you_mean(key, table)}", code=code) from None
 
 
 @dataclass(frozen=True)
@@ -261,45 +248,6 @@ class Catalog:
         return cls.from_records(read_seed_records(dir))
 
 
-SEED_KINDS = ("bricks", "mortars", "pallets", "lintels", "rules")
-
-
-def read_seed_records(dir: Path | str | None = None) -> dict[str, list[dict]]:
-    """Read every ``*.yaml`` / ``*.yml`` / ``*.json`` file of ``dir``; each file is a mapping
-    whose keys are among ``bricks, mortars, pallets, lintels, rules`` (lists of records)."""
-    d = Path(dir) if dir is not None else DEFAULT_SEED_DIR
-    if not d.is_dir():
-        raise CatalogError(f"seed directory {d} does not exist", code="catalog_seed")
-    out: dict[str, list[dict]] = {k: [] for k in SEED_KINDS}
-    files = sorted(p for p in d.iterdir() if p.suffix in (".yaml", ".yml", ".json"))
-    for p in files:
-        try:
-            text = p.read_text(encoding="utf-8")
-            doc = json.loads(text) if p.suffix == ".json" else yaml.load(text, Loader=_YAML_LOADER)
-        except (OSError, ValueError, yaml.YAMLError) as exc:
-            raise CatalogError(f"cannot read seed file {p.name}: {exc}", code="catalog_seed") from None
-        if doc is None:
-            continue
-        if not isinstance(doc, dict):
-            raise CatalogError(f"seed file {p.name} must be a mapping of kinds to lists", code="catalog_seed")
-        for kind, recs in doc.items():
-            if kind not in out:
-                # other data lives beside the catalogue (e.g. material_map.yaml for the CAD
-                # importers); sections that are not catalogue kinds are not ours to read
-                log.debug("seed file %s: skipping section %r", p.name, kind)
-                continue
-            if not isinstance(recs, list):
-                raise CatalogError(f"seed file {p.name}: {kind} must be a list", code="catalog_seed")
-            out[kind].extend(recs)
-    for kind, recs in out.items():
-        ids = [r.get("id") for r in recs]
-        dup = {i for i in ids if ids.count(i) > 1}
-        if dup:
-            raise CatalogError(f"duplicate {kind} ids in the seed files: {sorted(dup)}", code="catalog_seed")
-    log.debug("read %s seed records from %s", {k: len(v) for k, v in out.items()}, d)
-    return out
-
-
 def brick_from_record(r: Mapping[str, Any]) -> BrickType:
     return BrickType(
         id=str(r["id"]), name=str(r["name"]),
@@ -352,17 +300,3 @@ def rule_from_record(r: Mapping[str, Any]) -> TechnologyRule:
         brick=applies.get("brick"), mortar=applies.get("mortar"),
         parameters=params, priority=int(r.get("priority", 0)),
     )
-
-
-def load_catalog(database_url: str) -> Catalog:
-    """The catalogue from the database at ``database_url`` (see :mod:`kbts.catalog_db`)."""
-    from kbts.catalog_db import load_catalog as _load
-
-    return _load(database_url)
-
-
-def seed_database(database_url: str, dir: Path | str | None = None) -> dict[str, int]:
-    """Create the catalogue tables if missing and upsert the seed files (idempotent)."""
-    from kbts.catalog_db import seed_database as _seed
-
-    return _seed(database_url, dir)
