@@ -257,7 +257,48 @@ def _write_ifc(f, plan: dict, out: Path, *, building_offset=(12.5, -3.0, 0.0), b
                 run("geometry.edit_object_placement", f, product=fill,
                     matrix=m_wall @ rot_z(0.0, (o["offset"], 0.0, o["sill"])))
     _deterministic_ifc(f)
+    _round_ifc(f, k)
     f.write(str(out))
+
+
+#: Lengths are written to 1e-9 m; direction ratios to 1e-12. Floating-point noise (a sine
+#: that is 4.5e-13 on one CPU and -1.6e-29 on another) is below both, so every machine writes
+#: the same bytes.
+LENGTH_STEP_DIGITS = 9
+DIRECTION_DIGITS = 12
+
+
+def _clean(v: float, digits: int) -> float:
+    """``v`` rounded to ``digits`` decimals, with -0.0 written as 0.0."""
+    return round(v, digits) + 0.0
+
+
+def _clean_value(v, digits: int):
+    if isinstance(v, float):
+        return _clean(v, digits)
+    if isinstance(v, tuple) and v and all(isinstance(x, (float, tuple)) for x in v):
+        return tuple(_clean_value(x, digits) for x in v)
+    return v
+
+
+def _round_ifc(f, k: float) -> None:
+    """Round every real number of the file: lengths (and all other reals: angles, ratios) to
+    1e-9 m in the file's unit (``k`` file units per metre), direction ratios normalised and
+    rounded to 1e-12; wrapped measures in property values likewise."""
+    digits = LENGTH_STEP_DIGITS - round(math.log10(k))
+    for e in f:
+        if e.is_a("IfcDirection"):
+            r = np.asarray(e.DirectionRatios, dtype=float)
+            e.DirectionRatios = tuple(_clean(float(x), DIRECTION_DIGITS) for x in r / np.linalg.norm(r))
+            continue
+        for i in range(len(e)):
+            v = e[i]
+            if isinstance(v, ifcopenshell.entity_instance) and v.id() == 0 and isinstance(v.wrappedValue, float):
+                e[i] = f.create_entity(v.is_a(), _clean(v.wrappedValue, digits))
+            else:
+                new = _clean_value(v, digits)
+                if new is not v:
+                    e[i] = new
 
 
 def _deterministic_ifc(f) -> None:
@@ -293,12 +334,33 @@ def _dxf_doc(plan: dict):
     return doc
 
 
+def _is_real_code(code: int) -> bool:
+    """DXF group codes whose values are reals (coordinates, distances, angles, scales)."""
+    return 10 <= code <= 59 or 110 <= code <= 149 or 210 <= code <= 239 or 460 <= code <= 469 \
+        or 1010 <= code <= 1059
+
+
+def _round_dxf_reals(text: str) -> str:
+    """Every real value of a DXF text rounded to 1e-9 of the drawing unit, -0.0 as 0.0 (see
+    :data:`LENGTH_STEP_DIGITS`): the same bytes on every machine."""
+    lines = text.split("\n")
+    for i in range(0, len(lines) - 1, 2):
+        code = lines[i].strip()
+        if code.lstrip("-").isdigit() and _is_real_code(int(code)):
+            try:
+                v = float(lines[i + 1])
+            except ValueError:
+                continue
+            lines[i + 1] = repr(_clean(v, LENGTH_STEP_DIGITS))
+    return "\n".join(lines)
+
+
 def _save_dxf(doc, out: Path) -> None:
     """Save with fixed time stamps and GUIDs, so regenerating does not churn the files."""
     import re
 
     doc.saveas(out)
-    text = out.read_text()
+    text = _round_dxf_reals(out.read_text())
     for var, value in (("$TDCREATE", "2461389.0"), ("$TDUCREATE", "2461389.0"), ("$TDUPDATE", "2461389.0"),
                        ("$TDUUPDATE", "2461389.0"), ("$TDINDWG", "0.0"), ("$TDUSRTIMER", "0.0"),
                        ("$FINGERPRINTGUID", "{00000000-0000-4000-8000-000000000001}"),

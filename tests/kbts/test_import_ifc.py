@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import importlib.util
 import math
+import re
 from pathlib import Path
 
 import numpy as np
@@ -313,15 +314,51 @@ def test_clipped_body_keeps_the_extrusion(tmp_path):
     assert_same_walls(parse_plan(doc), parse_plan(read_plan_file(SOURCES["angled"]).plan))
 
 
+#: numbers in a CAD text that are written from the same plan agree to this [file unit]
+TOL_CAD_NUMBER = 1e-6
+_NUMBER = re.compile(r"[-+]?(?:\d+\.\d*|\.\d+|\d+)(?:[eE][-+]?\d+)?")
+
+
+def cad_text_difference(a: str, b: str) -> str | None:
+    """Where two CAD texts (STEP or DXF) differ in what they say: the same tokens, with every
+    number equal within :data:`TOL_CAD_NUMBER` (entity ids and counts are integers, so they
+    must match exactly). ``None`` when they agree, else the first difference."""
+    ta, tb = _NUMBER.split(a), _NUMBER.split(b)
+    na, nb = _NUMBER.findall(a), _NUMBER.findall(b)
+    if len(na) != len(nb):
+        return f"{len(na)} numbers against {len(nb)}"
+    for i, (x, y) in enumerate(zip(ta, tb)):
+        if x != y:
+            return f"text {x[:60]!r} against {y[:60]!r} after number {i}"
+    for x, y in zip(na, nb):
+        if abs(float(x) - float(y)) > TOL_CAD_NUMBER:
+            return f"number {x} against {y}"
+    return None
+
+
+def test_cad_text_difference_sees_meaning_not_noise():
+    assert cad_text_difference("#1=IFCDIRECTION((1.,3.9E-17,0.));", "#1=IFCDIRECTION((1.,8.4E-19,-0.));") is None
+    assert cad_text_difference("#1=IFCCARTESIANPOINT((0.,4.5E-13,0.));", "#1=IFCCARTESIANPOINT((0.,0.,0.));") is None
+    assert cad_text_difference("#1=IFCCARTESIANPOINT((0.,1.5,0.));", "#1=IFCCARTESIANPOINT((0.,1.6,0.));")
+    assert cad_text_difference("#1=IFCWALL('a');", "#2=IFCWALL('a');")
+    assert cad_text_difference("#1=IFCWALL('a');", "#1=IFCSLAB('a');")
+
+
 def test_committed_cad_files_are_current(tmp_path):
-    """The committed CAD files are what make_cad.py writes from today's JSON plans (the
-    script is deterministic); if this fails, run ``.venv/bin/python data/cad/make_cad.py``."""
+    """The committed CAD files say what make_cad.py writes from today's JSON plans. The script
+    rounds what it writes, so the bytes are normally the same; the comparison allows for
+    floating-point noise of other CPUs and library builds anyway. If this fails, run
+    ``.venv/bin/python data/cad/make_cad.py``."""
     import subprocess
     import sys
 
     proc = subprocess.run([sys.executable, str(CAD / "make_cad.py"), "--out", str(tmp_path), *EXAMPLES],
                           capture_output=True, timeout=120, cwd=ROOT)
     assert proc.returncode == 0, proc.stderr.decode()[-2000:]
-    stale = [f"{n}{suffix}" for n in EXAMPLES for suffix in (".ifc", ".dxf", "-faces.dxf")
-             if (tmp_path / f"{n}{suffix}").read_bytes() != (CAD / f"{n}{suffix}").read_bytes()]
+    stale = {}
+    for n in EXAMPLES:
+        for suffix in (".ifc", ".dxf", "-faces.dxf"):
+            why = cad_text_difference((tmp_path / f"{n}{suffix}").read_text(), (CAD / f"{n}{suffix}").read_text())
+            if why:
+                stale[f"{n}{suffix}"] = why
     assert not stale, f"stale CAD files {stale}: run .venv/bin/python data/cad/make_cad.py"
