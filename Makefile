@@ -1,21 +1,38 @@
 # Wallbuilder: the two set-up commands are `make run` and `make test`.
-# Each creates .venv when missing and installs the project into it.
-VENV   := .venv
+# Each creates .venv when missing and installs the project into it from the lock files
+# (requirements/*.lock: exact versions of everything, build tools included), so a fresh clone
+# gets the versions CI last passed with. `make lock` adds what pyproject.toml newly asks for;
+# `make lock-upgrade` moves every pin to the newest release allowed by pyproject.toml.
+VENV   ?= .venv
 PY     := $(VENV)/bin/python
 WB     := $(VENV)/bin/wallbuilder
 STAMP  := $(VENV)/.installed
 TSTAMP := $(VENV)/.installed-test
+RUN_LOCK  := requirements/run.lock
+TEST_LOCK := requirements/test.lock
+PIP    := $(PY) -m pip --disable-pip-version-check
+UV_VERSION := 0.13.15
+LOCK_ARGS  := --python-version 3.11 --custom-compile-command "make lock" -q
 
-.PHONY: run test bench install clean console
+.PHONY: run test test-random bench install clean console lock lock-upgrade docs
 
-$(STAMP): pyproject.toml motion/control/_servo.c sim/_plantstep.c
+# pip first (its own pin), then the locked set, then the project itself without resolving
+# anything (--no-deps) and with the locked setuptools (--no-build-isolation); pip check fails
+# when the lock misses something pyproject.toml asks for.
+define install_locked
 	test -x $(PY) || python3 -m venv $(VENV)
-	$(PY) -m pip install -q --upgrade pip
-	$(PY) -m pip install -q -e .
+	$(PIP) install -q "$$(grep -m1 '^pip==' $(1))"
+	$(PIP) install -q -r $(1)
+	$(PIP) install -q --no-deps --no-build-isolation -e .
+	$(PIP) check
+endef
+
+$(STAMP): pyproject.toml $(RUN_LOCK) motion/control/_servo.c sim/_plantstep.c
+	$(call install_locked,$(RUN_LOCK))
 	touch $@
 
-$(TSTAMP): pyproject.toml $(STAMP)
-	$(PY) -m pip install -q -e '.[test]'
+$(TSTAMP): $(TEST_LOCK) $(STAMP)
+	$(call install_locked,$(TEST_LOCK))
 	touch $@
 
 install: $(STAMP)
@@ -28,6 +45,24 @@ run: $(STAMP)
 
 test: $(TSTAMP)
 	$(VENV)/bin/pytest
+
+# the suite in a random order (pytest-random-order; the seed is printed, rerun with
+# `$(VENV)/bin/pytest --random-order-seed=N`)
+test-random: $(TSTAMP)
+	$(VENV)/bin/pytest --random-order
+
+# Refresh the lock files with uv (from PyPI). test.lock is the whole set (runtime, test
+# extras, build tools); run.lock is the runtime part of it at the same versions.
+lock lock-upgrade:
+	test -x $(PY) || python3 -m venv $(VENV)
+	$(PIP) install -q uv==$(UV_VERSION)
+	$(VENV)/bin/uv pip compile $(LOCK_ARGS) $(if $(filter lock-upgrade,$@),--upgrade) --extra test \
+	    pyproject.toml requirements/build.in -o $(TEST_LOCK)
+	$(VENV)/bin/uv pip compile $(LOCK_ARGS) -c $(TEST_LOCK) pyproject.toml requirements/build.in -o $(RUN_LOCK)
+
+# rewrite the sample outputs in README.md and docs/ from what the commands print today
+docs: $(STAMP)
+	$(PY) docs/samples.py
 
 bench: $(STAMP)
 	$(PY) benchmarks/run_all.py

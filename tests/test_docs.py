@@ -135,3 +135,43 @@ def test_api_doc_lists_every_route() -> None:
             if not pattern.search(doc):
                 missing.append(f"{method.upper()} {generic}")
     assert not missing, f"docs/api.md does not list {missing}"
+
+
+def _samples():
+    import importlib.util
+    import sys
+
+    spec = importlib.util.spec_from_file_location("doc_samples", ROOT / "docs" / "samples.py")
+    mod = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = mod  # dataclasses look their module up there
+    spec.loader.exec_module(mod)
+    return mod
+
+
+SAMPLES = _samples()
+
+
+def test_sample_comparison_tells_drift_from_noise() -> None:
+    diff = SAMPLES.difference
+    assert diff("site: 6 stations, driving 35.0 m", "site: 6 stations, driving 35.2 m") is None
+    assert diff("site: 7 stations, driving 35.0 m", "site: 6 stations, driving 35.0 m")
+    assert diff("site: 6 stations, driving 37.4 m", "site: 6 stations, driving 35.0 m")
+    assert diff("laid out in 43 ms", "laid out in 14 ms") is None
+    assert diff("│ bricks │ 246 │", "│ bricks │ 246 │ 3 │")
+    assert diff("one line", "one line\ntwo lines")
+    assert SAMPLES.compact("title\n┏━┳━┓\n┃ a ┃ b ┃\n┡━╇━┩\n│ 1 │ 2 │\n└─┴─┘\n") == "title\n│ a │ b │\n│ 1 │ 2 │\n"
+
+
+def test_docs_have_samples() -> None:
+    names = [" ".join(s.argv) for s in SAMPLES.samples()]
+    assert any(n.startswith("wallbuilder plan data/walls/garden-wall.json") for n in names)
+    assert any("--site" in n for n in names) and any(n.startswith("wallbuilder simulate") for n in names)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("sample", SAMPLES.samples(), ids=lambda s: " ".join(s.argv[1:4]))
+def test_sample_output_is_current(sample) -> None:
+    """Each sample block in the docs says what its command prints today (run
+    ``.venv/bin/python docs/samples.py`` to rewrite them)."""
+    why = SAMPLES.difference(sample.body, SAMPLES.run(sample), sample.approx)
+    assert why is None, f"{sample.name}: {why}\nrun .venv/bin/python docs/samples.py"
