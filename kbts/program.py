@@ -9,7 +9,7 @@ slot, pick pose), :class:`MortarPass` and :class:`Place` (the brick's pose), eac
 by the crew: the gripper is sized for bricks) right after the last of the bricks it rests on,
 so that every task comes after everything it rests on (issue 15, defect 1).
 
-Each :class:`ParameterSet` holds the rules' :class:`kbts.rules.TechnologyParameters` and the
+Each :class:`ParameterSet` holds the rules' :class:`kbts.catalog.rules.TechnologyParameters` and the
 :class:`motion.pickplace.CycleParams` they give (:func:`cycle_params`): the simulator runs the
 brick cycle from these, so editing a rule changes the robot, and never reads the rules
 itself. ``Program.to_json()`` gives the plan output's ``program`` and ``parameter_sets``:
@@ -22,7 +22,8 @@ Localisation: the laser sweeps a horizontal plane at its mount height; reflector
 reach that plane (posts), and a wall or pallet taller than the plane blocks the beam. The robot
 stands still for ``LOCALIZE_TIME`` [s] and stacks every sweep into one fit.
 
-Units: SI (m, m/s, m/s^2, N, s, rad); poses (x, y, z, yaw) in the site frame.
+The rules are resolved by :func:`kbts.catalog.rules.resolve_rules`, cached per brick type and
+mortar. Units: SI (m, m/s, m/s^2, N, s, rad); poses (x, y, z, yaw) in the site frame.
 """
 from __future__ import annotations
 
@@ -33,8 +34,8 @@ from typing import Sequence, Union
 
 import numpy as np
 
+from kbts.catalog.rules import RuleResolver, TechnologyParameters
 from kbts.errors import RuleError
-from kbts.rules import RuleResolver, TechnologyParameters
 from motion.cartesian import CartesianLimits
 from motion.localization import Occluder, gdop, laser_position, visible_reflectors
 from motion.pickplace import CycleParams

@@ -10,8 +10,8 @@ from hypothesis import strategies as st
 
 from kbts.catalog import Catalog
 from kbts.pipeline import plan_site, run_plan
+from kbts.catalog.rules import resolve_rules
 from kbts.program import Place, SetLintel, lintel_positions, task_parameters
-from kbts.rules import resolve_rules
 from kbts.spec import check_plan, parse_plan
 from motion.robot import load_robot
 from tests.kbts.test_layout_props import straight_walls
