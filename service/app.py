@@ -84,6 +84,13 @@ def install_error_handlers(app: FastAPI) -> None:
                             status_code=500)
 
 
+def operation_id(route: APIRoute) -> str:
+    """OpenAPI operation ids ``resource-action`` (``plans-create_plan``, ``jobs-job_result``):
+    the first tag and the endpoint's name, as the full-stack FastAPI template does, so that
+    generated clients read well (``api/plans/create_plan.py``, ``jobsJobResult``)."""
+    return f"{route.tags[0]}-{route.name}" if route.tags else route.name
+
+
 def create_app(settings: Settings | None = None, *, start_engine: bool = True) -> FastAPI:
     """The application. ``start_engine=False`` (tests of the HTTP layer alone) queues nothing
     to a pool: jobs stay ``queued`` until something runs them."""
@@ -111,6 +118,7 @@ def create_app(settings: Settings | None = None, *, start_engine: bool = True) -
         version=__version__,
         description="Wall plans to brick layouts, robot programs and simulated builds.",
         lifespan=lifespan,
+        generate_unique_id_function=operation_id,
         openapi_url="/openapi.json",
         docs_url="/docs",
         # FastAPI's native OpenTelemetry costs ~100 us a request even with no-op providers;

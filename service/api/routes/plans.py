@@ -24,6 +24,12 @@ ERRORS = {401: {"model": ErrorBody}, 404: {"model": ErrorBody}, 422: {"model": E
 MAX_FORM_FIELD = 64 * 1024  # [B] non-file multipart fields
 
 
+def _openapi_body(media: str) -> dict:
+    """PLAN_UPLOAD_OPENAPI's request body for one content type."""
+    body = PLAN_UPLOAD_OPENAPI["requestBody"]
+    return {"requestBody": {**body, "content": {media: body["content"][media]}}}
+
+
 def plan_links(plan_id: str) -> dict[str, str]:
     return {"self": f"/v1/plans/{plan_id}", "jobs": f"/v1/jobs?plan_id={plan_id}"}
 
@@ -64,13 +70,11 @@ async def _read_multipart(request: Request, limit: int) -> tuple[bytes, str, str
         await form.close()
 
 
-@router.post("", status_code=201, response_model=PlanOut, openapi_extra=PLAN_UPLOAD_OPENAPI,
+@router.post("", status_code=201, response_model=PlanOut, openapi_extra=_openapi_body("application/json"),
              responses={**ERRORS, 413: {"model": ErrorBody}, 415: {"model": ErrorBody}})
 async def create_plan(request: Request, principal: PrincipalDep, response: Response) -> PlanOut:
-    """Store a plan: a JSON body (the plan document) or a multipart upload with field ``file``
-    (.json, .dxf, .ifc) and, optionally, field ``options``: a JSON object of importer options
-    (``material_map`` {pattern: brick id}, ``defaults``, ``site``, ``wall_layer``, ``thickness``,
-    ``height``, ... see docs/cad.md)."""
+    """Store a plan: a JSON body (the plan document). (A multipart upload, see ``POST
+    /v1/plans/upload``, is accepted here too; the document describes it there only.)"""
     settings = request.app.state.settings
     limit = settings.upload_limit_bytes
     uploads.check_declared_length(request.headers.get("content-length"), limit)
@@ -125,3 +129,18 @@ def delete_plan(plan_id: str, principal: PrincipalDep, s: SessionDep) -> Respons
     crud.delete_plan(s, principal.tenant_id, plan_id)
     s.commit()
     return Response(status_code=204)
+
+
+# ---------------------------------------------------------------- the multipart upload
+# One operation per request content type: OpenAPI generators mishandle a required body with
+# two content types (openapi-python-client 0.29 emits `| Unset` without importing it,
+# openapi-generators/openapi-python-client#1451), so JSON is ``plans-create_plan`` and the
+# multipart upload ``plans-upload_plan``; both paths accept both, as before.
+@router.post("/upload", status_code=201, response_model=PlanOut, openapi_extra=_openapi_body("multipart/form-data"),
+             responses={**ERRORS, 413: {"model": ErrorBody}, 415: {"model": ErrorBody}})
+async def upload_plan(request: Request, principal: PrincipalDep, response: Response) -> PlanOut:
+    """Store a plan from a file: a multipart upload with field ``file`` (.json, .dxf, .ifc) and,
+    optionally, field ``options``: a JSON object of importer options (``material_map``
+    {pattern: brick id}, ``defaults``, ``site``, ``wall_layer``, ``thickness``, ``height``, ...
+    see docs/cad.md)."""
+    return await create_plan(request, principal, response)
