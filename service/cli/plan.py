@@ -94,6 +94,8 @@ def register(app: typer.Typer) -> None:
         plot_site: Optional[Path] = typer.Option(None, "--plot-site",
                                                  help="Draw the site plan (implies --site) here (PNG, SVG or PDF)."),
         robot_file: Optional[Path] = typer.Option(None, "--robot", help="Robot description (default: the repo's)."),
+        ifc_out: Optional[Path] = typer.Option(None, "--ifc-out", help="Write the bricks and lintels as IFC here "
+                                               "(into a copy of the source model when PLAN is .ifc)."),
         database_url: Optional[str] = typer.Option(None, "--database-url", help="Overrides DATABASE_URL."),
         quiet: bool = typer.Option(False, "-q", "--quiet", help="No progress bar."),
     ) -> None:
@@ -136,6 +138,12 @@ def register(app: typer.Typer) -> None:
             if output is not None:
                 write_layout(out.document, output)
                 console.print(f"wrote {escape(str(output))}", highlight=False)
+            if ifc_out is not None:
+                from kbts.export_ifc import write_layout_ifc
+
+                source = plan_file.read_bytes() if plan_file.suffix.lower() == ".ifc" else None
+                write_layout_ifc(out.document, ifc_out, source=source, plan=plan)
+                console.print(f"wrote {escape(str(ifc_out))}", highlight=False)
             if plot is not None:
                 from kbts.plot import plot_elevations
 

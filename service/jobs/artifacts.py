@@ -207,6 +207,10 @@ def build(result: dict, layout=None, plots: bool = True, series: dict | None = N
                 files.append(("site.png", "image/png", png))
         except Exception:
             log.warning("site plot failed", exc_info=True)
+    if bricks:  # the masonry as IFC (a new IFC4 model: the plan row keeps no source file)
+        from kbts.export_ifc import layout_ifc
+
+        files.append(("layout.ifc", "application/x-step", layout_ifc(plan_doc, plan=site[0] if site else None).encode()))
     sim_doc = result.get("simulation")
     if isinstance(sim_doc, dict):
         files.append(("placement_errors.csv", "text/csv", placement_errors_csv(sim_doc)))

@@ -1,0 +1,145 @@
+"""The IFC export of a layout: re-read with ifcopenshell, the units are there with their
+counts, positions, sizes, properties and walls; into a copy of the source model when the plan
+came from IFC (and that copy still imports to the same plan)."""
+from __future__ import annotations
+
+import copy
+import math
+from collections import Counter
+from pathlib import Path
+
+import ifcopenshell
+import ifcopenshell.util.element as ifc_element
+import ifcopenshell.util.placement as ifc_placement
+import ifcopenshell.util.unit as ifc_unit
+import numpy as np
+import pytest
+
+from kbts.catalog import Catalog
+from kbts.export_ifc import PSET, IfcExportError, layout_ifc, new_guid
+from kbts.importers import read_plan_bytes, read_plan_file
+from kbts.pipeline import run_plan
+from kbts.spec import check_plan, parse_plan
+
+DATA = Path(__file__).resolve().parents[2] / "data"
+POS_TOL = 1e-9  # [m] placement vs layout (both written from the same floats)
+ANGLE_TOL = 1e-9  # [rad]
+
+
+def _plan(doc_or_path):
+    imported = read_plan_file(doc_or_path) if isinstance(doc_or_path, Path) else None
+    raw = imported.plan if imported else doc_or_path
+    plan = parse_plan(raw)
+    catalog = Catalog.from_seed()
+    check_plan(plan, catalog)
+    return raw, plan, run_plan(plan, catalog).document
+
+
+def _reread(text: str):
+    model = ifcopenshell.file.from_string(text)
+    return model, float(ifc_unit.calculate_unit_scale(model))
+
+
+def _check_units(model, scale, document):
+    """Every brick and lintel once, at its place, with its size, properties and wall."""
+    bricks = {b["id"]: b for b in document["bricks"]}
+    lintels = {lt["id"]: lt for lt in document["lintels"]}
+    parts = model.by_type("IfcBuildingElementPart")
+    members = model.by_type("IfcMember")
+    assert sorted(p.Name for p in parts) == sorted(bricks)
+    assert sorted(m.Name for m in members) == sorted(lintels)
+    for el in parts + members:
+        unit = bricks.get(el.Name) or lintels[el.Name]
+        M = ifc_placement.get_local_placement(el.ObjectPlacement)
+        assert np.linalg.norm(M[:3, 3] * scale - [unit["x"], unit["y"], unit["z"]]) < POS_TOL
+        assert abs(math.remainder(math.atan2(M[1, 0], M[0, 0]) - unit["yaw"], 2 * math.pi)) < ANGLE_TOL
+        solid = el.Representation.Representations[0].Items[0]
+        dims = np.array([solid.SweptArea.XDim, solid.SweptArea.YDim, solid.Depth]) * scale
+        if el.is_a("IfcMember"):
+            want = [unit["length"], unit["width"], unit["height"]]
+        elif unit["orientation"] == "header":
+            want = [unit["width"], unit["along"], unit["height"]]
+        else:
+            want = [unit["along"], unit["width"], unit["height"]]
+        assert np.allclose(dims, want, atol=POS_TOL)
+        props = ifc_element.get_psets(el)[PSET]
+        assert props["Seq"] == unit["seq"] and props["Course"] == unit["course"] and props["Wall"] == unit["wall"]
+        assert props["BrickType" if el.is_a("IfcBuildingElementPart") else "LintelType"] == \
+            (unit["brick"] if el.is_a("IfcBuildingElementPart") else unit["type"])
+        (agg,) = el.Decomposes
+        assert agg.RelatingObject.is_a("IfcWall") and agg.RelatingObject.Name == unit["wall"]
+
+
+def test_room_json_gives_a_new_ifc4_model():
+    _, plan, doc = _plan(DATA / "walls" / "room.json")
+    model, scale = _reread(layout_ifc(doc, plan=plan))
+    assert model.schema == "IFC4" and scale == pytest.approx(1.0)
+    assert len(model.by_type("IfcProject")) == 1 and len(model.by_type("IfcBuildingStorey")) == 1
+    walls = model.by_type("IfcWall")
+    assert sorted(w.Name for w in walls) == sorted(w.id for w in plan.walls)
+    assert all(w.ContainedInStructure for w in walls)
+    _check_units(model, scale, doc)
+    assert len(doc["bricks"]) > 1000 and len(doc["lintels"]) > 0
+
+
+def test_room_ifc_units_go_into_a_copy_of_the_source():
+    src_path = DATA / "cad" / "room.ifc"
+    raw, plan, doc = _plan(src_path)
+    source = src_path.read_bytes()
+    src_model = ifcopenshell.file.from_string(source.decode())
+    text = layout_ifc(doc, source=source, plan=plan)
+    model, scale = _reread(text)
+    assert scale == pytest.approx(1e-3)  # the file is in millimetres and stays so
+    src_walls = {w.GlobalId for w in src_model.by_type("IfcWall")}
+    assert {w.GlobalId for w in model.by_type("IfcWall")} == src_walls  # no wall added or lost
+    for cls in ("IfcOpeningElement", "IfcDoor", "IfcWindow", "IfcBuildingStorey"):
+        assert len(model.by_type(cls)) == len(src_model.by_type(cls)), cls
+    _check_units(model, scale, doc)
+    per_wall = Counter(el.Decomposes[0].RelatingObject.GlobalId for el in model.by_type("IfcBuildingElementPart"))
+    assert set(per_wall) <= src_walls
+    # the planned copy still imports to the same plan (the parts do not disturb the walls)
+    again = read_plan_bytes(text.encode(), "planned.ifc")
+    assert again.plan["walls"] == raw["walls"]
+
+
+def test_station_property_comes_from_the_site_plan():
+    _, plan, doc = _plan(DATA / "walls" / "room.json")
+    doc = copy.deepcopy(doc)
+    ids = [b["id"] for b in doc["bricks"]]
+    doc["stations"] = [{"id": "S1", "bricks": ids[: len(ids) // 2]},
+                       {"id": "S2", "bricks": ids[len(ids) // 2:], "lintels": [lt["id"] for lt in doc["lintels"]]}]
+    model, _ = _reread(layout_ifc(doc, plan=plan))
+    got = {el.Name: ifc_element.get_psets(el)[PSET].get("Station")
+           for el in model.by_type("IfcBuildingElementPart") + model.by_type("IfcMember")}
+    assert Counter(got.values()) == {"S1": len(ids) // 2, "S2": len(ids) - len(ids) // 2 + len(doc["lintels"])}
+
+
+def test_names_with_quotes_and_non_ascii_survive():
+    raw = {"schema": "wallbuilder/plan@1", "units": "m", "name": "Hof 'Süd'",
+           "defaults": {"brick": "uk-215x102.5x65", "mortar": "m4", "bond": "stretcher"},
+           "walls": [{"id": "Wand 'ä'\\1", "start": [0, 0], "end": [1.5, 0], "height": 0.3, "thickness": 0.1025}]}
+    try:
+        _, plan, doc = _plan(raw)
+    except Exception as exc:  # noqa: BLE001 - the seed catalogue names differ: say which
+        pytest.fail(f"the small plan did not lay out: {exc}")
+    assert doc["bricks"]
+    model, scale = _reread(layout_ifc(doc, plan=plan))
+    assert model.by_type("IfcProject")[0].Name == "Hof 'Süd'"
+    assert [w.Name for w in model.by_type("IfcWall")] == ["Wand 'ä'\\1"]
+    _check_units(model, scale, doc)
+
+
+def test_guids_are_valid_and_distinct():
+    import ifcopenshell.guid
+
+    ids = [new_guid() for _ in range(2000)]
+    assert len(set(ids)) == len(ids)
+    for g in ids[:50]:
+        assert len(g) == 22 and g[0] in "0123" and ifcopenshell.guid.compress(ifcopenshell.guid.expand(g)) == g
+
+
+def test_a_source_that_is_not_ifc_is_refused():
+    _, plan, doc = _plan(DATA / "walls" / "room.json")
+    with pytest.raises(IfcExportError) as err:
+        layout_ifc(doc, source=b"{\"not\": \"ifc\"}", plan=plan)
+    assert err.value.code == "invalid_ifc"
