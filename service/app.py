@@ -133,6 +133,9 @@ def create_app(settings: Settings | None = None, *, start_engine: bool = True) -
     install_error_handlers(app)
     for module in (jobs, plans, materials, health):  # the hot GET /v1/jobs/{id} matches first
         add_routes(app, module.router, "/v1")
+    from service.api.routes import metrics
+
+    metrics.install(app)  # GET /metrics (Prometheus) and its request counter
     from service.console import mount_console
 
     mount_console(app)
