@@ -32,6 +32,9 @@ def register(app: typer.Typer) -> None:
         seed: int = typer.Option(0, "--seed", help="Seed of every noise source."),
         plots: Optional[Path] = typer.Option(None, "--plots", help="Write the figures into this directory."),
         trace: Optional[Path] = typer.Option(None, "--trace", help="Write the 25 Hz replay trace (JSON) here."),
+        trajectories: Optional[Path] = typer.Option(None, "--trajectories", help="Write the executed brick cycles "
+                                                    "as joint trajectories here: .json (ROS 2 JointTrajectory "
+                                                    "per cycle) or .csv (commanded, 100 Hz)."),
         render: Optional[Path] = typer.Option(None, "--render", help="Write PNG frames of the build here."),
         render_every: int = typer.Option(1, "--render-every", help="A frame every N bricks."),
         max_bricks: Optional[int] = typer.Option(None, "--max-bricks", help="Simulate only the first N bricks."),
@@ -78,7 +81,8 @@ def register(app: typer.Typer) -> None:
             opts = SimOptions(drive=drive, seed=seed, range_noise=range_noise, max_bricks=max_bricks,
                               bricks_per_station=bricks_per_station,
                               faults=tuple(FaultSpec.parse(f) for f in fault), trace=trace is not None,
-                              series=plots is not None, render_every=render_every if writer else 0)
+                              series=plots is not None or trajectories is not None,
+                              render_every=render_every if writer else 0)
             res = with_progress(console, "simulate", quiet,
                                 lambda **kw: run_simulation(plan, catalog, robot, opts, frame_hook=writer, **kw))
             doc = res.document
@@ -96,6 +100,15 @@ def register(app: typer.Typer) -> None:
                 trace.parent.mkdir(parents=True, exist_ok=True)
                 trace.write_text(json.dumps(res.trace, separators=(",", ":")))
                 console.print(f"wrote {trace} ({len(res.trace['frames'])} frames at 25 Hz)", highlight=False)
+            if trajectories is not None and res.series is not None:
+                from motion.trajectory_io import cycles_from_series
+                from service.cli.robot import write_trajectories
+
+                ends = [(b["id"], b.get("station"), b["time_s"]) for b in doc.get("bricks", [])
+                        if b.get("placed") and b.get("time_s") is not None]
+                cycles = cycles_from_series(res.series, ends)
+                n = write_trajectories(trajectories, cycles, "simulation", 100.0)
+                console.print(f"wrote {trajectories} ({len(cycles)} cycles, {n} samples)", highlight=False)
             if writer is not None:
                 console.print(f"wrote {writer.count} frames into {render}", highlight=False)
         except WallbuilderError as exc:

@@ -1,0 +1,83 @@
+"""The application program's brick cycles as joint trajectories (the nominal plan, no simulation).
+
+For every ``place`` task of a plan output's ``program`` (``wallbuilder plan --site``), in build
+order: the arm base frame from the station's planned pose (``stations[].x, y, yaw``, levelled
+at the nominal stroke) and the platform's ``arm_base``; the pick pose of the same brick's
+``pick`` task and the place pose, both turned into that frame as gripper-vertical tool poses
+(:meth:`motion.arm.Arm.brick_tool_pose`); then :func:`motion.pickplace.brick_cycle` samples the
+cycle at the servo period, starting where the previous cycle ended (the arm's home for the
+first), exactly as the simulation plans it before executing. A brick the arm cannot reach from
+its planned stop is skipped and named in the returned warnings.
+
+The cycles go out through :mod:`motion.trajectory_io` (CSV, ROS 2 JointTrajectory JSON).
+"""
+from __future__ import annotations
+
+import logging
+import math
+
+import numpy as np
+
+from kbts.errors import KbtsError
+from motion.arm import Arm
+from motion.errors import MotionError, UnreachableError
+from motion.pickplace import CycleParams, brick_cycle
+from motion.trajectory_io import Cycle
+
+log = logging.getLogger(__name__)
+
+
+def _platform(x: float, y: float, yaw: float) -> np.ndarray:
+    c, s = math.cos(yaw), math.sin(yaw)
+    return np.array([[c, -s, 0, x], [s, c, 0, y], [0, 0, 1, 0], [0, 0, 0, 1.0]])
+
+
+def program_cycles(document: dict, robot, params: CycleParams | None = None,
+                   max_cycles: int | None = None) -> tuple[list[Cycle], list[str]]:
+    """(cycles, warnings) of the plan output ``document``'s program (see the module docstring)."""
+    program = document.get("program")
+    stations = {st["id"]: st for st in document.get("stations") or []}
+    if not isinstance(program, list) or not stations:
+        raise KbtsError("the plan output has no robot program: plan it with the site (wallbuilder plan --site)",
+                        code="no_program", path="program")
+    arm: Arm = robot.arm
+    params = params or CycleParams()
+    A = robot.platform.arm_base_matrix
+    picks: dict[str, list] = {}
+    cycles: list[Cycle] = []
+    warnings: list[str] = []
+    q = np.asarray(arm.home if arm.home is not None else arm.joint_limits.mean(axis=1), dtype=float)
+    t0 = 0.0
+    for task in program:
+        kind = task.get("task")
+        if kind == "pick":
+            picks[task["brick"]] = task["pose"]
+            continue
+        if kind != "place":
+            continue
+        if max_cycles is not None and len(cycles) >= max_cycles:
+            break
+        bid, sid = task["brick"], task["station"]
+        st = stations[sid]
+        T_base = _platform(float(st["x"]), float(st["y"]), float(st["yaw"])) @ A
+        Tinv = np.linalg.inv(T_base)
+        base_yaw = math.atan2(T_base[1, 0], T_base[0, 0])
+
+        def in_arm(pose):
+            x, y, z, yaw = (float(v) for v in pose)
+            p = Tinv @ np.array([x, y, z, 1.0])
+            return Arm.brick_tool_pose(p[0], p[1], p[2], yaw - base_yaw)
+
+        if bid not in picks:
+            warnings.append(f"brick {bid}: no pick task before its place task; skipped")
+            continue
+        try:
+            cyc = brick_cycle(arm, in_arm(picks[bid]), in_arm(task["pose"]), params, start_q=q)
+        except (UnreachableError, MotionError) as exc:
+            warnings.append(f"brick {bid} at station {sid}: {exc.message}; skipped")
+            continue
+        cycles.append(Cycle(bid, sid, t0, cyc.t, cyc.q, cyc.qd, cyc.qdd))
+        t0 += cyc.duration
+        q = cyc.q[-1].copy()
+    log.info("program trajectories: %d cycles, %.1f s of arm motion, %d skipped", len(cycles), t0, len(warnings))
+    return cycles, warnings
