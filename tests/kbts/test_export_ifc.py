@@ -143,3 +143,25 @@ def test_a_source_that_is_not_ifc_is_refused():
     with pytest.raises(IfcExportError) as err:
         layout_ifc(doc, source=b"{\"not\": \"ifc\"}", plan=plan)
     assert err.value.code == "invalid_ifc"
+
+
+def test_an_ifc2x3_source_gets_owner_history_and_no_predefined_type():
+    f = ifcopenshell.file(schema="IFC2X3")
+    person = f.createIfcPerson(None, None, "t")
+    org = f.createIfcOrganization(None, "t")
+    app = f.createIfcApplication(org, "1", "t", "t")
+    oh = f.createIfcOwnerHistory(f.createIfcPersonAndOrganization(person, org), app, None, "ADDED", None, None,
+                                 None, 0)
+    units = f.createIfcUnitAssignment((f.createIfcSIUnit(None, "LENGTHUNIT", None, "METRE"),))
+    ctx = f.createIfcGeometricRepresentationContext(None, "Model", 3, 1e-5, f.createIfcAxis2Placement3D(
+        f.createIfcCartesianPoint((0.0, 0.0, 0.0)), None, None), None)
+    f.createIfcProject(new_guid(), oh, "p", None, None, None, None, (ctx,), units)
+    wall = f.createIfcWall(new_guid(), oh, "S", None, None, None, None, None)
+    doc = {"name": "x", "bricks": [{"id": "S-1", "wall": "S", "course": 1, "kind": "full", "brick": "b", "x": 1.0,
+                                    "y": 2.0, "z": 0.05, "yaw": 0.5, "seq": 0, "along": 0.215, "width": 0.1025,
+                                    "height": 0.065, "orientation": "stretcher"}], "lintels": []}
+    model, scale = _reread(layout_ifc(doc, source=f.to_string().encode()))
+    (part,) = model.by_type("IfcBuildingElementPart")
+    assert model.schema == "IFC2X3" and part.OwnerHistory is not None
+    assert part.Decomposes[0].RelatingObject.GlobalId == wall.GlobalId
+    assert ifc_element.get_psets(part)[PSET]["Seq"] == 0
