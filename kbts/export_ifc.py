@@ -6,9 +6,9 @@ planner's ``stations`` when it ran) and writes:
 - each brick as an ``IfcBuildingElementPart`` (``Name`` its id, ``ObjectType`` its brick type)
   and each lintel as an ``IfcMember`` (``ObjectType`` ``LINTEL``), with a box body (an
   ``IfcExtrudedAreaSolid`` of an ``IfcRectangleProfileDef``; one shared shape per size) and an
-  absolute placement at the unit's centre turned by its yaw (local x along the unit's own
-  long side... that is, along its yaw; the profile is along x ``along`` / across y ``width``
-  for a stretcher, swapped for a header);
+  absolute placement at the unit's centre with local x along its yaw (the profile's x is the
+  brick's ``along`` and y its ``width`` for a stretcher, swapped for a header, whose yaw is
+  turned a quarter from the wall's; a lintel's x is its ``length``);
 - the property set ``Wallbuilder_Unit``: ``BrickType`` (or ``LintelType``), ``Seq`` (build
   order), ``Course``, ``Kind`` (full, half, cut...), ``Orientation``, ``Station`` (the vehicle
   stop that lays it, when the site was planned) and ``Wall``;
@@ -28,8 +28,8 @@ Positions are the document's (site frame, m); its yaw [rad] about z.
 """
 from __future__ import annotations
 
-import logging
 import base64
+import logging
 import math
 import os
 import re
@@ -73,7 +73,6 @@ class _Writer:
         self.owner = self._owner_history()
         self.context = self._body_context()
         self.z = f.createIfcDirection((0.0, 0.0, 1.0))
-        self.x = f.createIfcDirection((1.0, 0.0, 0.0))
         self.origin = f.createIfcCartesianPoint((0.0, 0.0, 0.0))
 
     # ---------------------------------------------------------------- model plumbing

@@ -3,7 +3,6 @@ and state, job durations, queue depth and workers per engine; aggregated over te
 tenant, plan or job id in it); behind a bearer token when WALLBUILDER_METRICS_TOKEN is set."""
 from __future__ import annotations
 
-import pytest
 from prometheus_client.parser import text_string_to_metric_families
 
 from tests.service.conftest import SMALL_PLAN, auth
