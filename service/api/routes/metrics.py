@@ -6,7 +6,7 @@ label, so one tenant learns nothing about another's work from it beyond service-
 - ``wallbuilder_http_requests_total{method, route, status}`` and
   ``wallbuilder_http_request_duration_seconds{method, route}`` (histogram): every request, by
   route *template* (``/v1/jobs/{job_id}``; ``unmatched`` for paths no route matches, so label
-  values stay bounded), counted by a pure ASGI middleware (about 2 us a request);
+  values stay bounded), counted by a pure ASGI middleware (about 5 us a request here);
 - ``wallbuilder_jobs{kind, state}``: jobs in the database by kind and state (a gauge, read at
   scrape time with one GROUP BY);
 - ``wallbuilder_job_queue_depth{engine}``: queued jobs per engine;
@@ -59,6 +59,7 @@ class _RequestMetrics:
         self.app = app
         self.count = count
         self.duration = duration
+        self.children: dict[tuple, tuple] = {}  # (method, route, status) -> (counter, histogram) children
 
     async def __call__(self, scope, receive, send):
         if scope["type"] != "http":
@@ -75,10 +76,13 @@ class _RequestMetrics:
             await self.app(scope, receive, send_wrapper)
         finally:
             route = scope.get("route")
-            path = getattr(route, "path", None) or "unmatched"
-            method = scope.get("method", "")
-            self.count.labels(method, path, str(status[0])).inc()
-            self.duration.labels(method, path).observe(time.perf_counter() - t0)
+            key = (scope.get("method", ""), getattr(route, "path", None) or "unmatched", status[0])
+            child = self.children.get(key)
+            if child is None:  # labels() takes a lock and builds the key: once per series
+                child = self.children[key] = (self.count.labels(key[0], key[1], str(key[2])),
+                                              self.duration.labels(key[0], key[1]))
+            child[0].inc()
+            child[1].observe(time.perf_counter() - t0)
 
 
 class _JobCollector:
