@@ -37,6 +37,7 @@ def test_requests_are_counted_by_route_template_and_status(api):
     api.get("/v1/jobs/no-such-job", headers=h)
     api.get("/v1/health")
     api.get("/v1/definitely/not/a/route")
+    api.request("BREW", "/v1/health")  # a client's own method name is not a label value
     text, after = _scrape(api)
     key = dict(method="GET", route="/v1/jobs/{job_id}", status="404")
     assert _value(after, "wallbuilder_http_requests_total", **key) - _value(before, "wallbuilder_http_requests_total",
@@ -44,7 +45,8 @@ def test_requests_are_counted_by_route_template_and_status(api):
     assert _value(after, "wallbuilder_http_requests_total", method="GET", route="unmatched", status="404") >= 1
     assert _value(after, "wallbuilder_http_request_duration_seconds_count", method="GET",
                   route="/v1/health") >= 1
-    assert "no-such-job" not in text and "definitely" not in text
+    assert "no-such-job" not in text and "definitely" not in text and "BREW" not in text
+    assert _value(after, "wallbuilder_http_requests_total", method="other", route="/v1/health", status="405") >= 1
 
 
 def test_jobs_by_kind_and_state_and_queue_depth_without_tenant_data(api):

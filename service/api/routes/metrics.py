@@ -49,6 +49,7 @@ CELERY_PING_TIMEOUT = 0.5  # [s]
 REQUEST_BUCKETS = (0.001, 0.0025, 0.005, 0.01, 0.025, 0.05, 0.1, 0.25, 0.5, 1.0, 2.5, 5.0, 10.0)  # [s]
 JOB_BUCKETS = (0.5, 1.0, 2.5, 5.0, 10.0, 30.0, 60.0, 120.0, 300.0, 600.0, 1800.0, 3600.0)  # [s]
 FINISHED_STATES = ("succeeded", "failed", "cancelled")
+METHODS = frozenset(("GET", "HEAD", "POST", "PUT", "PATCH", "DELETE", "OPTIONS"))  # anything else: "other"
 DURATION_BATCH = 5000  # rows read per scrape at most (the rest on the next scrape)
 
 
@@ -76,7 +77,8 @@ class _RequestMetrics:
             await self.app(scope, receive, send_wrapper)
         finally:
             route = scope.get("route")
-            key = (scope.get("method", ""), getattr(route, "path", None) or "unmatched", status[0])
+            method = scope.get("method", "")
+            key = (method if method in METHODS else "other", getattr(route, "path", None) or "unmatched", status[0])
             child = self.children.get(key)
             if child is None:  # labels() takes a lock and builds the key: once per series
                 child = self.children[key] = (self.count.labels(key[0], key[1], str(key[2])),
