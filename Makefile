@@ -14,7 +14,7 @@ PIP    := $(PY) -m pip --disable-pip-version-check
 UV_VERSION := 0.13.15
 LOCK_ARGS  := --python-version 3.11 --custom-compile-command "make lock" -q
 
-.PHONY: run test test-random bench install clean console lock lock-upgrade docs
+.PHONY: run test test-random bench install clean console lock lock-upgrade docs generators
 
 # pip first (its own pin), then the locked set, then the project itself without resolving
 # anything (--no-deps) and with the locked setuptools (--no-build-isolation); pip check fails
@@ -51,6 +51,20 @@ test: $(TSTAMP)
 test-random: $(TSTAMP)
 	$(VENV)/bin/pytest --random-order
 
+# The client generators that tests/service/test_generated_client.py drives, each in its own
+# place (openapi-python-client pins httpx/typer below the service's): a venv from
+# requirements/generators.lock and openapi-typescript + tsc from requirements/typescript's npm
+# lock. The test finds them through OPENAPI_PYTHON_CLIENT, OPENAPI_TYPESCRIPT and TSC (.ci/run
+# sets them), else on PATH, else it is skipped.
+GEN := $(VENV)/generators
+generators: $(GEN)/.installed
+$(GEN)/.installed: requirements/generators.lock requirements/typescript/package-lock.json
+	test -x $(GEN)/py/bin/python || python3 -m venv $(GEN)/py
+	$(GEN)/py/bin/python -m pip --disable-pip-version-check install -q -r requirements/generators.lock
+	mkdir -p $(GEN)/ts && cp requirements/typescript/package.json requirements/typescript/package-lock.json $(GEN)/ts/
+	cd $(GEN)/ts && npm ci --no-audit --no-fund --silent
+	touch $@
+
 # Refresh the lock files with uv (from PyPI). test.lock is the whole set (runtime, test
 # extras, build tools); run.lock is the runtime part of it at the same versions.
 lock lock-upgrade:
@@ -59,6 +73,7 @@ lock lock-upgrade:
 	$(VENV)/bin/uv pip compile $(LOCK_ARGS) $(if $(filter lock-upgrade,$@),--upgrade) --extra test \
 	    pyproject.toml requirements/build.in -o $(TEST_LOCK)
 	$(VENV)/bin/uv pip compile $(LOCK_ARGS) -c $(TEST_LOCK) pyproject.toml requirements/build.in -o $(RUN_LOCK)
+	$(VENV)/bin/uv pip compile $(LOCK_ARGS) $(if $(filter lock-upgrade,$@),--upgrade) requirements/generators.in -o requirements/generators.lock
 
 # rewrite the sample outputs in README.md and docs/ from what the commands print today
 docs: $(STAMP)

@@ -30,6 +30,14 @@ def _tool(env: str, name: str) -> str | None:
     return os.environ.get(env) or shutil.which(name)
 
 
+def _missing(what: str) -> None:
+    """Skip without the generator; fail under CI (.ci/run installs them, `make generators`)."""
+    msg = f"{what} is not installed (`make generators`, then put it on PATH or in its variable)"
+    if os.environ.get("WALLBUILDER_REQUIRE_SERVICES") == "1":
+        pytest.fail(msg + " (WALLBUILDER_REQUIRE_SERVICES=1: .ci/run should have installed it)", pytrace=False)
+    pytest.skip(msg)
+
+
 @pytest.fixture(scope="module")
 def live(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("genclient")
@@ -61,8 +69,7 @@ def test_operation_ids_are_resource_action(live):
 def test_python_client_generates_imports_and_runs_a_plan_job(live, tmp_path, monkeypatch):
     gen = _tool("OPENAPI_PYTHON_CLIENT", "openapi-python-client")
     if gen is None:
-        pytest.skip("openapi-python-client is not installed (pip install openapi-python-client, "
-                    "in its own environment: it pins httpx/typer)")
+        _missing("openapi-python-client")
     out = tmp_path / "wbclient"
     env = {**os.environ, "PATH": f"{Path(gen).parent}{os.pathsep}{os.environ.get('PATH', '')}"}
     proc = subprocess.run([gen, "generate", "--path", str(live.spec_path), "--output-path", str(out), "--meta", "none"],
@@ -112,7 +119,7 @@ def test_python_client_generates_imports_and_runs_a_plan_job(live, tmp_path, mon
 def test_typescript_types_generate_and_compile(live, tmp_path):
     ots, tsc = _tool("OPENAPI_TYPESCRIPT", "openapi-typescript"), _tool("TSC", "tsc")
     if ots is None or tsc is None:
-        pytest.skip("openapi-typescript and tsc are not installed (npm install openapi-typescript typescript)")
+        _missing("openapi-typescript or tsc")
     types = tmp_path / "wallbuilder.d.ts"
     proc = subprocess.run([ots, str(live.spec_path), "-o", str(types)], capture_output=True, text=True,
                           timeout=GEN_TIMEOUT)
