@@ -61,35 +61,61 @@ Pose = tuple[float, float, float, float]
 
 
 # ----------------------------------------------------------------------------- parameters
+# what the brick cycle takes from the rules (every one is in a parameter set's phases)
+CYCLE_RULE_PARAMS = ("approach_height", "retract_height", "approach_speed", "retract_speed", "place_distance",
+                     "place_speed", "cartesian_acceleration", "transfer_speed_fraction",
+                     "transfer_acceleration_fraction", "mortar_pass_length", "mortar_pass_speed", "pick_offset",
+                     "place_offset", *(f"trajectory_{p}" for p in CYCLE_TRAJECTORIES))
+
+
 def cycle_params(tp: TechnologyParameters, base: CycleParams = CycleParams()) -> CycleParams:
     """The brick cycle's parameters from resolved technology rules (SI): approach and retract
     heights [m] and speeds [m/s], the last part of the descent (``place_distance`` [m] at
     ``place_speed`` [m/s]), the linear phases' acceleration [m/s^2], the joint transfers'
-    speed and acceleration fractions, the mortar pass's length [m] and speed [m/s]. What no
-    rule sets (mortar station, dwell times, jerk) stays ``base``'s. Raises
+    speed and acceleration fractions, the mortar pass's length [m] and speed [m/s], the tool
+    offsets [m]. What no rule sets (mortar station, dwell times, jerk) stays ``base``'s. Raises
     :class:`kbts.errors.RuleError` naming the rule when it asks for a trajectory type the
     cycle does not run."""
+    return _cycle_params({k: (getattr(tp, k).value, getattr(tp, k).rule) for k in CYCLE_RULE_PARAMS}, base)
+
+
+def cycle_params_of(parameter_set: dict, base: CycleParams = CycleParams()) -> CycleParams:
+    """:func:`cycle_params` from a plan output's ``parameter_sets`` entry (``{"pick": {name:
+    {"value", "unit", "rule", "via"}}, "mortar_pass": ..., "place": ...}``): the cycle a program
+    document's brick tasks mean, for tools that read the document rather than the
+    :class:`Program`."""
+    found = {}
+    for phase in ("pick", "mortar_pass", "place"):
+        for k, p in parameter_set.get(phase, {}).items():
+            found.setdefault(k, (p["value"], p.get("rule", "?")))
+    missing = [k for k in CYCLE_RULE_PARAMS if k not in found]
+    if missing:
+        raise RuleError(f"the parameter set has no {missing}", code="rule_missing", path="parameter_sets")
+    return _cycle_params(found, base)
+
+
+def _cycle_params(v: dict, base: CycleParams) -> CycleParams:
+    """From ``{name: (value, rule)}`` of :data:`CYCLE_RULE_PARAMS`."""
     for phase, kind in CYCLE_TRAJECTORIES.items():
-        p = getattr(tp, f"trajectory_{phase}")
-        if p.value != kind:
-            raise RuleError(f"rule {p.rule!r} sets trajectory_{phase} = {p.value!r}: the brick cycle runs its "
+        value, rule = v[f"trajectory_{phase}"]
+        if value != kind:
+            raise RuleError(f"rule {rule!r} sets trajectory_{phase} = {value!r}: the brick cycle runs its "
                             f"{phase} phase as {kind!r}", code="trajectory_unsupported",
-                            path=f"rules.{p.rule}.trajectory_{phase}")
+                            path=f"rules.{rule}.trajectory_{phase}")
+    x = {k: val for k, (val, _) in v.items()}
     lin = base.linear
-    acc = float(tp.cartesian_acceleration.value)
-    approach = CartesianLimits(v=float(tp.approach_speed.value), a=acc, j=lin.j, omega=lin.omega,
-                               alpha=lin.alpha, zeta=lin.zeta)
-    retract = CartesianLimits(v=float(tp.retract_speed.value), a=acc, j=lin.j, omega=lin.omega,
-                              alpha=lin.alpha, zeta=lin.zeta)
-    return replace(base, approach_height=float(tp.approach_height.value),
-                   retract_height=float(tp.retract_height.value), settle_height=float(tp.place_distance.value),
-                   linear=approach, retract=retract, placement_speed=float(tp.place_speed.value),
-                   mortar_pass_length=float(tp.mortar_pass_length.value),
-                   mortar_speed=float(tp.mortar_pass_speed.value),
-                   transfer_speed=float(tp.transfer_speed_fraction.value),
-                   transfer_acceleration=float(tp.transfer_acceleration_fraction.value),
-                   pick_offset=tuple(float(v) for v in tp.pick_offset.value),
-                   place_offset=tuple(float(v) for v in tp.place_offset.value))
+    acc = float(x["cartesian_acceleration"])
+    approach = CartesianLimits(v=float(x["approach_speed"]), a=acc, j=lin.j, omega=lin.omega, alpha=lin.alpha,
+                               zeta=lin.zeta)
+    retract = CartesianLimits(v=float(x["retract_speed"]), a=acc, j=lin.j, omega=lin.omega, alpha=lin.alpha,
+                              zeta=lin.zeta)
+    return replace(base, approach_height=float(x["approach_height"]), retract_height=float(x["retract_height"]),
+                   settle_height=float(x["place_distance"]), linear=approach, retract=retract,
+                   placement_speed=float(x["place_speed"]), mortar_pass_length=float(x["mortar_pass_length"]),
+                   mortar_speed=float(x["mortar_pass_speed"]), transfer_speed=float(x["transfer_speed_fraction"]),
+                   transfer_acceleration=float(x["transfer_acceleration_fraction"]),
+                   pick_offset=tuple(float(c) for c in x["pick_offset"]),
+                   place_offset=tuple(float(c) for c in x["place_offset"]))
 
 
 @dataclass(frozen=True)

@@ -13,6 +13,7 @@ from kbts.pipeline import plan_site, run_plan
 from kbts.catalog.rules import resolve_rules
 from kbts.program import Place, SetLintel, lintel_positions, task_parameters
 from kbts.spec import check_plan, parse_plan
+from motion.pickplace import CycleParams
 from motion.robot import load_robot
 from tests.kbts.test_layout_props import straight_walls
 
@@ -204,3 +205,42 @@ def test_every_task_comes_after_its_supports_on_random_walls(doc):
     except KbtsError:  # refused with a reason (the layout's own tests check which)
         return
     assert _support_violations(o.layout, o.program) == []
+
+
+TOL_PARAM = 1e-12  # [m | m/s | m/s^2 | -]: the same numbers, through JSON
+
+
+def test_the_document_parameter_set_gives_the_programs_cycle(out):
+    """cycle_params_of(parameter_sets[key]) (for tools reading the plan document) is the
+    cycle the program's tasks carry; the rules set it (0.10 m approach), not the defaults."""
+    import dataclasses
+
+    from kbts.program import cycle_params_of
+
+    plan, o = out
+    doc = json.loads(json.dumps(o.document))
+    for key, ps in o.program.parameter_sets.items():
+        got, want = cycle_params_of(doc["parameter_sets"][key]), ps.cycle
+        for f in dataclasses.fields(want):
+            a, b = getattr(got, f.name), getattr(want, f.name)
+            if dataclasses.is_dataclass(b):
+                a, b = dataclasses.astuple(a), dataclasses.astuple(b)
+            assert np.allclose(np.ravel(np.asarray(a, float)), np.ravel(np.asarray(b, float)), atol=TOL_PARAM) \
+                if not isinstance(b, (str, bool)) else a == b, f.name
+        assert want.approach_height == pytest.approx(ps.technology.approach_height.value)
+        assert want.approach_height != CycleParams().approach_height
+
+
+def test_a_rule_asking_for_a_trajectory_the_cycle_does_not_run_is_refused_naming_it():
+    import dataclasses
+
+    from kbts.catalog import TechnologyRule
+    from kbts.errors import RuleError
+    from kbts.program import cycle_params
+
+    rule = TechnologyRule("joint-place", "Place by a joint move", "test", None, None,
+                          {"trajectory_place": "joint"}, priority=10)
+    cat = dataclasses.replace(CAT, rules={**CAT.rules, rule.id: rule})
+    with pytest.raises(RuleError) as e:
+        cycle_params(resolve_rules(cat, "uk-215x102.5x65", "m4"))
+    assert e.value.code == "trajectory_unsupported" and "joint-place" in e.value.message
