@@ -6,7 +6,9 @@ at the nominal stroke) and the platform's ``arm_base``; the pick pose of the sam
 ``pick`` task and the place pose, both turned into that frame as gripper-vertical tool poses
 (:meth:`motion.arm.Arm.brick_tool_pose`); then :func:`motion.pickplace.brick_cycle` samples the
 cycle at the servo period, starting where the previous cycle ended (the arm's home for the
-first), exactly as the simulation plans it before executing. A brick the arm cannot reach from
+first), exactly as the simulation plans it before executing: with the cycle parameters of the
+task's ``parameters`` entry in ``parameter_sets`` (:func:`kbts.program.cycle_params_of`), so
+the trajectories are what the technology rules say. A brick the arm cannot reach from
 its planned stop is skipped and named in the returned warnings.
 
 The cycles go out through :mod:`motion.trajectory_io` (CSV, ROS 2 JointTrajectory JSON).
@@ -19,6 +21,7 @@ import math
 import numpy as np
 
 from kbts.errors import KbtsError
+from kbts.program import cycle_params_of
 from motion.arm import Arm
 from motion.errors import MotionError, UnreachableError
 from motion.pickplace import CycleParams, brick_cycle
@@ -34,14 +37,16 @@ def _platform(x: float, y: float, yaw: float) -> np.ndarray:
 
 def program_cycles(document: dict, robot, params: CycleParams | None = None,
                    max_cycles: int | None = None) -> tuple[list[Cycle], list[str]]:
-    """(cycles, warnings) of the plan output ``document``'s program (see the module docstring)."""
+    """(cycles, warnings) of the plan output ``document``'s program (see the module docstring).
+    ``params`` overrides the rules' cycle parameters for every brick."""
     program = document.get("program")
     stations = {st["id"]: st for st in document.get("stations") or []}
     if not isinstance(program, list) or not stations:
         raise KbtsError("the plan output has no robot program: plan it with the site (wallbuilder plan --site)",
                         code="no_program", path="program")
     arm: Arm = robot.arm
-    params = params or CycleParams()
+    sets = document.get("parameter_sets") or {}
+    resolved: dict[str, CycleParams] = {}
     A = robot.platform.arm_base_matrix
     picks: dict[str, list] = {}
     cycles: list[Cycle] = []
@@ -71,8 +76,14 @@ def program_cycles(document: dict, robot, params: CycleParams | None = None,
         if bid not in picks:
             warnings.append(f"brick {bid}: no pick task before its place task; skipped")
             continue
+        key = str(task.get("parameters", "")).split("#")[0]  # "<brick>/<mortar>#place"
+        if params is None and key not in resolved:
+            if key not in sets:
+                raise KbtsError(f"task {bid}: parameters {key!r} is not in parameter_sets", code="no_parameter_set",
+                                path="parameter_sets")
+            resolved[key] = cycle_params_of(sets[key])
         try:
-            cyc = brick_cycle(arm, in_arm(picks[bid]), in_arm(task["pose"]), params, start_q=q)
+            cyc = brick_cycle(arm, in_arm(picks[bid]), in_arm(task["pose"]), params or resolved[key], start_q=q)
         except (UnreachableError, MotionError) as exc:
             warnings.append(f"brick {bid} at station {sid}: {exc.message}; skipped")
             continue

@@ -144,3 +144,23 @@ def test_cycle_rate_must_be_positive():
     c = Cycle("b", None, 0.0, np.linspace(0, 1, 11), np.zeros((11, 5)), np.zeros((11, 5)), np.zeros((11, 5)))
     with pytest.raises(MotionError):
         decimate(c, 0.0)
+
+
+def test_program_cycles_follow_the_documents_parameter_sets(program, robot):
+    """The trajectories are the rules' cycle: a higher approach in the document's parameter set
+    gives a longer first cycle, by the extra descent at the approach speed at least."""
+    import copy
+
+    from kbts.program_trajectories import program_cycles
+
+    doc, cycles, _ = program
+    key = next(t["parameters"] for t in doc["program"] if t["task"] == "place").split("#")[0]
+    edited = copy.deepcopy(doc)
+    for phase in edited["parameter_sets"][key].values():
+        if "approach_height" in phase:
+            phase["approach_height"]["value"] += 0.05
+    longer, warnings = program_cycles(edited, robot, max_cycles=1)
+    assert not warnings
+    speed = next(p["approach_speed"]["value"] for p in doc["parameter_sets"][key].values() if "approach_speed" in p)
+    # the extra 50 mm is descended at the pick and at the place, and lifted after each
+    assert longer[0].t[-1] - cycles[0].t[-1] > 2 * 0.05 / speed * 0.9
