@@ -100,6 +100,9 @@ class Wall(BaseModel):
     head_joint: Num = Field(ge=0, description=f"nominal head (perpend) joint {_LEN}")
     head_joint_tolerance: Num = Field(ge=0, description=f"allowed head-joint adjustment either way {_LEN}")
     openings: list[Opening] = Field(default_factory=list)
+    storey: Optional[str] = Field(default=None, max_length=MAX_TEXT, description="building storey (from a CAD import)")
+    source: Optional[str] = Field(default=None, max_length=MAX_TEXT,
+                                  description="the element it came from (IFC GlobalId, DXF handle)")
 
     @property
     def length(self) -> float:

@@ -59,3 +59,183 @@ bricks:
     source: >-
       BS EN 771-3 (aggregate concrete masonry units), UK face size 440x215 mm,
       100 mm leaf; density 1400 kg/m3 (medium dense block data sheets: 1350-1500).
+  - id: de-2df-240x115x113
+    name: German 2DF clay brick 240 x 115 x 113 mm
+    length_mm: 240
+    width_mm: 115
+    height_mm: 113
+    mass_kg: 4.9
+    tolerance_mm: 3.9
+    min_cut_fraction: 0.25
+    source: >-
+      DIN 105-100 / DIN 4172 format 2DF 240x115x113 mm (Vollziegel/Hochlochziegel); EN 771-1 tolerance T2; mass: perforated brick of density class 1.6 (3.12 dm3 x 1.6 kg/dm3).
+  - id: de-3df-240x175x113
+    name: German 3DF clay brick 240 x 175 x 113 mm
+    length_mm: 240
+    width_mm: 175
+    height_mm: 113
+    mass_kg: 7.2
+    tolerance_mm: 3.9
+    min_cut_fraction: 0.25
+    source: >-
+      DIN 105-100 / DIN 4172 format 3DF 240x175x113 mm; EN 771-1 tolerance T2; mass: density class 1.5 (4.75 dm3).
+  - id: de-10df-240x300x238
+    name: German 10DF clay block 240 x 300 x 238 mm (laid across a 300 mm wall)
+    length_mm: 240
+    width_mm: 300
+    height_mm: 238
+    mass_kg: 14.6
+    tolerance_mm: 3.9
+    min_cut_fraction: 0.25
+    source: >-
+      DIN 105-100 Hochlochziegel 10DF 240x300x238 mm; mass: density class 0.85 (17.1 dm3).
+  - id: de-12df-240x365x238
+    name: German 12DF clay block 240 x 365 x 238 mm (laid across a 365 mm wall)
+    length_mm: 240
+    width_mm: 365
+    height_mm: 238
+    mass_kg: 15.3
+    tolerance_mm: 3.9
+    min_cut_fraction: 0.25
+    source: >-
+      DIN 105-100 Hochlochziegel 12DF 240x365x238 mm; mass: density class 0.75 (20.8 dm3).
+  - id: de-ks-2df-240x115x113
+    name: German calcium-silicate KS 2DF 240 x 115 x 113 mm
+    length_mm: 240
+    width_mm: 115
+    height_mm: 113
+    mass_kg: 5.6
+    tolerance_mm: 3.9
+    min_cut_fraction: 0.25
+    source: >-
+      DIN V 106 / EN 771-2 KS 2DF 240x115x113 mm; density class 1.8 (3.12 dm3).
+  - id: de-ks-6df-240x175x238
+    name: German calcium-silicate block KS 6DF 240 x 175 x 238 mm
+    length_mm: 240
+    width_mm: 175
+    height_mm: 238
+    mass_kg: 18.0
+    tolerance_mm: 3.9
+    min_cut_fraction: 0.25
+    source: >-
+      DIN V 106 / EN 771-2 KS-L 6DF 240x175x238 mm; density class 1.8 with perforation (10 dm3).
+  - id: de-ks-8df-240x240x238
+    name: German calcium-silicate block KS 8DF 240 x 240 x 238 mm
+    length_mm: 240
+    width_mm: 240
+    height_mm: 238
+    mass_kg: 24.0
+    tolerance_mm: 3.9
+    min_cut_fraction: 0.25
+    source: >-
+      DIN V 106 / EN 771-2 KS-L 8DF 240x240x238 mm; density class 1.8 with perforation (13.7 dm3).
+  - id: de-lwc-12df-490x175x238
+    name: German lightweight-concrete block 12DF 490 x 175 x 238 mm
+    length_mm: 490
+    width_mm: 175
+    height_mm: 238
+    mass_kg: 18.4
+    tolerance_mm: 5.5
+    min_cut_fraction: 0.25
+    source: >-
+      DIN V 18152-100 (Vollblöcke aus Leichtbeton) 12DF 490x175x238 mm; density class 0.9 (20.4 dm3).
+  - id: de-lwc-16df-490x240x238
+    name: German lightweight-concrete hollow block 16DF 490 x 240 x 238 mm
+    length_mm: 490
+    width_mm: 240
+    height_mm: 238
+    mass_kg: 21.0
+    tolerance_mm: 5.5
+    min_cut_fraction: 0.25
+    source: >-
+      DIN V 18151-100 (Hohlblöcke aus Leichtbeton, Hbl) 16DF 490x240x238 mm; density class 0.75 (28 dm3).
+  - id: de-lwc-20df-490x300x238
+    name: German lightweight-concrete hollow block 20DF 490 x 300 x 238 mm
+    length_mm: 490
+    width_mm: 300
+    height_mm: 238
+    mass_kg: 24.5
+    tolerance_mm: 5.5
+    min_cut_fraction: 0.25
+    source: >-
+      DIN V 18151-100 (Hbl) 20DF 490x300x238 mm; density class 0.7 (35 dm3).
+  - id: de-lwc-24df-490x365x238
+    name: German lightweight-concrete hollow block 24DF 490 x 365 x 238 mm
+    length_mm: 490
+    width_mm: 365
+    height_mm: 238
+    mass_kg: 29.8
+    tolerance_mm: 5.5
+    min_cut_fraction: 0.25
+    source: >-
+      DIN V 18151-100 (Hbl) 24DF 490x365x238 mm; density class 0.7 (42.6 dm3).
+  - id: uk-block-440x215x140
+    name: UK concrete block 440 x 215 x 140 mm (medium density)
+    length_mm: 440
+    width_mm: 140
+    height_mm: 215
+    mass_kg: 18.5
+    tolerance_mm: 5.2
+    min_cut_fraction: 0.25
+    source: >-
+      BS EN 771-3, UK face size 440x215 mm, 140 mm wide; density 1400 kg/m3 (13.2 dm3).
+  - id: uk-block-440x215x215
+    name: UK concrete block 440 x 215 x 215 mm laid flat (medium density)
+    length_mm: 440
+    width_mm: 215
+    height_mm: 215
+    mass_kg: 28.5
+    tolerance_mm: 5.2
+    min_cut_fraction: 0.25
+    source: >-
+      BS EN 771-3, 440x215x215 mm block laid flat; 1400 kg/m3 (20.3 dm3).
+  - id: us-cmu-397x92x194
+    name: US 4 in CMU 15 5/8 x 3 5/8 x 7 5/8 in (397 x 92 x 194 mm)
+    length_mm: 396.9
+    width_mm: 92.1
+    height_mm: 193.7
+    mass_kg: 11.5
+    tolerance_mm: 5.0
+    min_cut_fraction: 0.25
+    source: >-
+      ASTM C90, nominal 4x8x16 in (actual 3 5/8 x 7 5/8 x 15 5/8 in); normal-weight hollow unit, about 25 lb.
+  - id: us-cmu-397x143x194
+    name: US 6 in CMU 15 5/8 x 5 5/8 x 7 5/8 in (397 x 143 x 194 mm)
+    length_mm: 396.9
+    width_mm: 142.9
+    height_mm: 193.7
+    mass_kg: 14.5
+    tolerance_mm: 5.0
+    min_cut_fraction: 0.25
+    source: >-
+      ASTM C90, nominal 6x8x16 in; normal-weight hollow unit, about 32 lb.
+  - id: us-cmu-397x194x194
+    name: US 8 in CMU 15 5/8 x 7 5/8 x 7 5/8 in (397 x 194 x 194 mm)
+    length_mm: 396.9
+    width_mm: 193.7
+    height_mm: 193.7
+    mass_kg: 17.2
+    tolerance_mm: 5.0
+    min_cut_fraction: 0.25
+    source: >-
+      ASTM C90, nominal 8x8x16 in; normal-weight hollow unit, about 38 lb.
+  - id: es-perforado-240x115x50
+    name: Spanish ladrillo perforado 240 x 115 x 50 mm
+    length_mm: 240
+    width_mm: 115
+    height_mm: 50
+    mass_kg: 2.1
+    tolerance_mm: 3.9
+    min_cut_fraction: 0.25
+    source: >-
+      UNE-EN 771-1 / CTE DB SE-F: ladrillo perforado 24x11.5x5 cm (formato métrico); mass: about 1.5 kg/dm3 net.
+  - id: es-bloque-390x190x190
+    name: Spanish concrete block 390 x 190 x 190 mm (40x20x20 nominal)
+    length_mm: 390
+    width_mm: 190
+    height_mm: 190
+    mass_kg: 15.5
+    tolerance_mm: 4.9
+    min_cut_fraction: 0.25
+    source: >-
+      UNE-EN 771-3 bloque de hormigón hueco 40x20x20 cm nominal; manufacturers' data (about 15-17 kg).

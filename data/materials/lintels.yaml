@@ -652,3 +652,561 @@ lintels:
   mass_kg: 32.6
   source: Steel angle lintel L3-1/2 x 3-1/2 x 5/16 in (ASTM A36, 7.2 lb/ft = 10.7 kg/m) for a 4 in nominal brick leaf; minimum
     bearing 4 in (102 mm) per IRC R606.10 / TMS 402
+- id: de-pc-300x238-1000
+  name: Precast concrete lintel 300 x 238 x 1000 mm
+  material: concrete
+  length_mm: 1000
+  height_mm: 238
+  width_mm: 300
+  min_bearing_mm: 115
+  mass_kg: 128.5
+  source: DIN EN 845-2 precast (Ziegel-U-Schale/Betonsturz) lintels 300 mm wide, one 25 cm course high; bearing 115 mm per DIN EN 1996-1-1/NA
+- id: de-pc-300x238-1250
+  name: Precast concrete lintel 300 x 238 x 1250 mm
+  material: concrete
+  length_mm: 1250
+  height_mm: 238
+  width_mm: 300
+  min_bearing_mm: 115
+  mass_kg: 160.7
+  source: DIN EN 845-2 precast (Ziegel-U-Schale/Betonsturz) lintels 300 mm wide, one 25 cm course high; bearing 115 mm per DIN EN 1996-1-1/NA
+- id: de-pc-300x238-1500
+  name: Precast concrete lintel 300 x 238 x 1500 mm
+  material: concrete
+  length_mm: 1500
+  height_mm: 238
+  width_mm: 300
+  min_bearing_mm: 115
+  mass_kg: 192.8
+  source: DIN EN 845-2 precast (Ziegel-U-Schale/Betonsturz) lintels 300 mm wide, one 25 cm course high; bearing 115 mm per DIN EN 1996-1-1/NA
+- id: de-pc-300x238-1750
+  name: Precast concrete lintel 300 x 238 x 1750 mm
+  material: concrete
+  length_mm: 1750
+  height_mm: 238
+  width_mm: 300
+  min_bearing_mm: 115
+  mass_kg: 224.9
+  source: DIN EN 845-2 precast (Ziegel-U-Schale/Betonsturz) lintels 300 mm wide, one 25 cm course high; bearing 115 mm per DIN EN 1996-1-1/NA
+- id: de-pc-300x238-2000
+  name: Precast concrete lintel 300 x 238 x 2000 mm
+  material: concrete
+  length_mm: 2000
+  height_mm: 238
+  width_mm: 300
+  min_bearing_mm: 115
+  mass_kg: 257.0
+  source: DIN EN 845-2 precast (Ziegel-U-Schale/Betonsturz) lintels 300 mm wide, one 25 cm course high; bearing 115 mm per DIN EN 1996-1-1/NA
+- id: de-pc-300x238-2250
+  name: Precast concrete lintel 300 x 238 x 2250 mm
+  material: concrete
+  length_mm: 2250
+  height_mm: 238
+  width_mm: 300
+  min_bearing_mm: 115
+  mass_kg: 289.2
+  source: DIN EN 845-2 precast (Ziegel-U-Schale/Betonsturz) lintels 300 mm wide, one 25 cm course high; bearing 115 mm per DIN EN 1996-1-1/NA
+- id: de-pc-300x238-2500
+  name: Precast concrete lintel 300 x 238 x 2500 mm
+  material: concrete
+  length_mm: 2500
+  height_mm: 238
+  width_mm: 300
+  min_bearing_mm: 115
+  mass_kg: 321.3
+  source: DIN EN 845-2 precast (Ziegel-U-Schale/Betonsturz) lintels 300 mm wide, one 25 cm course high; bearing 115 mm per DIN EN 1996-1-1/NA
+- id: de-pc-300x238-2750
+  name: Precast concrete lintel 300 x 238 x 2750 mm
+  material: concrete
+  length_mm: 2750
+  height_mm: 238
+  width_mm: 300
+  min_bearing_mm: 115
+  mass_kg: 353.4
+  source: DIN EN 845-2 precast (Ziegel-U-Schale/Betonsturz) lintels 300 mm wide, one 25 cm course high; bearing 115 mm per DIN EN 1996-1-1/NA
+- id: de-pc-300x238-3000
+  name: Precast concrete lintel 300 x 238 x 3000 mm
+  material: concrete
+  length_mm: 3000
+  height_mm: 238
+  width_mm: 300
+  min_bearing_mm: 115
+  mass_kg: 385.6
+  source: DIN EN 845-2 precast (Ziegel-U-Schale/Betonsturz) lintels 300 mm wide, one 25 cm course high; bearing 115 mm per DIN EN 1996-1-1/NA
+- id: de-pc-300x238-3250
+  name: Precast concrete lintel 300 x 238 x 3250 mm
+  material: concrete
+  length_mm: 3250
+  height_mm: 238
+  width_mm: 300
+  min_bearing_mm: 115
+  mass_kg: 417.7
+  source: DIN EN 845-2 precast (Ziegel-U-Schale/Betonsturz) lintels 300 mm wide, one 25 cm course high; bearing 115 mm per DIN EN 1996-1-1/NA
+- id: de-pc-300x238-3500
+  name: Precast concrete lintel 300 x 238 x 3500 mm
+  material: concrete
+  length_mm: 3500
+  height_mm: 238
+  width_mm: 300
+  min_bearing_mm: 115
+  mass_kg: 449.8
+  source: DIN EN 845-2 precast (Ziegel-U-Schale/Betonsturz) lintels 300 mm wide, one 25 cm course high; bearing 115 mm per DIN EN 1996-1-1/NA
+- id: de-pc-365x238-1000
+  name: Precast concrete lintel 365 x 238 x 1000 mm
+  material: concrete
+  length_mm: 1000
+  height_mm: 238
+  width_mm: 365
+  min_bearing_mm: 115
+  mass_kg: 156.4
+  source: DIN EN 845-2 precast lintels 365 mm wide, one 25 cm course high; bearing 115 mm
+- id: de-pc-365x238-1250
+  name: Precast concrete lintel 365 x 238 x 1250 mm
+  material: concrete
+  length_mm: 1250
+  height_mm: 238
+  width_mm: 365
+  min_bearing_mm: 115
+  mass_kg: 195.5
+  source: DIN EN 845-2 precast lintels 365 mm wide, one 25 cm course high; bearing 115 mm
+- id: de-pc-365x238-1500
+  name: Precast concrete lintel 365 x 238 x 1500 mm
+  material: concrete
+  length_mm: 1500
+  height_mm: 238
+  width_mm: 365
+  min_bearing_mm: 115
+  mass_kg: 234.5
+  source: DIN EN 845-2 precast lintels 365 mm wide, one 25 cm course high; bearing 115 mm
+- id: de-pc-365x238-1750
+  name: Precast concrete lintel 365 x 238 x 1750 mm
+  material: concrete
+  length_mm: 1750
+  height_mm: 238
+  width_mm: 365
+  min_bearing_mm: 115
+  mass_kg: 273.6
+  source: DIN EN 845-2 precast lintels 365 mm wide, one 25 cm course high; bearing 115 mm
+- id: de-pc-365x238-2000
+  name: Precast concrete lintel 365 x 238 x 2000 mm
+  material: concrete
+  length_mm: 2000
+  height_mm: 238
+  width_mm: 365
+  min_bearing_mm: 115
+  mass_kg: 312.7
+  source: DIN EN 845-2 precast lintels 365 mm wide, one 25 cm course high; bearing 115 mm
+- id: de-pc-365x238-2250
+  name: Precast concrete lintel 365 x 238 x 2250 mm
+  material: concrete
+  length_mm: 2250
+  height_mm: 238
+  width_mm: 365
+  min_bearing_mm: 115
+  mass_kg: 351.8
+  source: DIN EN 845-2 precast lintels 365 mm wide, one 25 cm course high; bearing 115 mm
+- id: de-pc-365x238-2500
+  name: Precast concrete lintel 365 x 238 x 2500 mm
+  material: concrete
+  length_mm: 2500
+  height_mm: 238
+  width_mm: 365
+  min_bearing_mm: 115
+  mass_kg: 390.9
+  source: DIN EN 845-2 precast lintels 365 mm wide, one 25 cm course high; bearing 115 mm
+- id: de-pc-365x238-2750
+  name: Precast concrete lintel 365 x 238 x 2750 mm
+  material: concrete
+  length_mm: 2750
+  height_mm: 238
+  width_mm: 365
+  min_bearing_mm: 115
+  mass_kg: 430.0
+  source: DIN EN 845-2 precast lintels 365 mm wide, one 25 cm course high; bearing 115 mm
+- id: de-pc-365x238-3000
+  name: Precast concrete lintel 365 x 238 x 3000 mm
+  material: concrete
+  length_mm: 3000
+  height_mm: 238
+  width_mm: 365
+  min_bearing_mm: 115
+  mass_kg: 469.1
+  source: DIN EN 845-2 precast lintels 365 mm wide, one 25 cm course high; bearing 115 mm
+- id: de-pc-365x238-3250
+  name: Precast concrete lintel 365 x 238 x 3250 mm
+  material: concrete
+  length_mm: 3250
+  height_mm: 238
+  width_mm: 365
+  min_bearing_mm: 115
+  mass_kg: 508.2
+  source: DIN EN 845-2 precast lintels 365 mm wide, one 25 cm course high; bearing 115 mm
+- id: de-pc-365x238-3500
+  name: Precast concrete lintel 365 x 238 x 3500 mm
+  material: concrete
+  length_mm: 3500
+  height_mm: 238
+  width_mm: 365
+  min_bearing_mm: 115
+  mass_kg: 547.3
+  source: DIN EN 845-2 precast lintels 365 mm wide, one 25 cm course high; bearing 115 mm
+- id: us-pc-143x194-1219
+  name: Precast concrete lintel 143 x 194 x 1219 mm
+  material: concrete
+  length_mm: 1219
+  height_mm: 194
+  width_mm: 143
+  min_bearing_mm: 203
+  mass_kg: 81.2
+  source: ASTM C1623 / precast concrete lintels for 6 in CMU (5 5/8 x 7 5/8 in), bearing 8 in (203 mm) per TMS 602
+- id: us-pc-143x194-1625
+  name: Precast concrete lintel 143 x 194 x 1625 mm
+  material: concrete
+  length_mm: 1625
+  height_mm: 194
+  width_mm: 143
+  min_bearing_mm: 203
+  mass_kg: 108.2
+  source: ASTM C1623 / precast concrete lintels for 6 in CMU (5 5/8 x 7 5/8 in), bearing 8 in (203 mm) per TMS 602
+- id: us-pc-143x194-2031
+  name: Precast concrete lintel 143 x 194 x 2031 mm
+  material: concrete
+  length_mm: 2031
+  height_mm: 194
+  width_mm: 143
+  min_bearing_mm: 203
+  mass_kg: 135.2
+  source: ASTM C1623 / precast concrete lintels for 6 in CMU (5 5/8 x 7 5/8 in), bearing 8 in (203 mm) per TMS 602
+- id: us-pc-143x194-2437
+  name: Precast concrete lintel 143 x 194 x 2437 mm
+  material: concrete
+  length_mm: 2437
+  height_mm: 194
+  width_mm: 143
+  min_bearing_mm: 203
+  mass_kg: 162.3
+  source: ASTM C1623 / precast concrete lintels for 6 in CMU (5 5/8 x 7 5/8 in), bearing 8 in (203 mm) per TMS 602
+- id: us-pc-143x194-2843
+  name: Precast concrete lintel 143 x 194 x 2843 mm
+  material: concrete
+  length_mm: 2843
+  height_mm: 194
+  width_mm: 143
+  min_bearing_mm: 203
+  mass_kg: 189.3
+  source: ASTM C1623 / precast concrete lintels for 6 in CMU (5 5/8 x 7 5/8 in), bearing 8 in (203 mm) per TMS 602
+- id: us-pc-143x194-3249
+  name: Precast concrete lintel 143 x 194 x 3249 mm
+  material: concrete
+  length_mm: 3249
+  height_mm: 194
+  width_mm: 143
+  min_bearing_mm: 203
+  mass_kg: 216.3
+  source: ASTM C1623 / precast concrete lintels for 6 in CMU (5 5/8 x 7 5/8 in), bearing 8 in (203 mm) per TMS 602
+- id: us-pc-194x194-1219
+  name: Precast concrete lintel 194 x 194 x 1219 mm
+  material: concrete
+  length_mm: 1219
+  height_mm: 194
+  width_mm: 194
+  min_bearing_mm: 203
+  mass_kg: 110.1
+  source: precast concrete lintels for 8 in CMU (7 5/8 x 7 5/8 in), bearing 8 in (203 mm) per TMS 602
+- id: us-pc-194x194-1625
+  name: Precast concrete lintel 194 x 194 x 1625 mm
+  material: concrete
+  length_mm: 1625
+  height_mm: 194
+  width_mm: 194
+  min_bearing_mm: 203
+  mass_kg: 146.8
+  source: precast concrete lintels for 8 in CMU (7 5/8 x 7 5/8 in), bearing 8 in (203 mm) per TMS 602
+- id: us-pc-194x194-2031
+  name: Precast concrete lintel 194 x 194 x 2031 mm
+  material: concrete
+  length_mm: 2031
+  height_mm: 194
+  width_mm: 194
+  min_bearing_mm: 203
+  mass_kg: 183.5
+  source: precast concrete lintels for 8 in CMU (7 5/8 x 7 5/8 in), bearing 8 in (203 mm) per TMS 602
+- id: us-pc-194x194-2437
+  name: Precast concrete lintel 194 x 194 x 2437 mm
+  material: concrete
+  length_mm: 2437
+  height_mm: 194
+  width_mm: 194
+  min_bearing_mm: 203
+  mass_kg: 220.1
+  source: precast concrete lintels for 8 in CMU (7 5/8 x 7 5/8 in), bearing 8 in (203 mm) per TMS 602
+- id: us-pc-194x194-2843
+  name: Precast concrete lintel 194 x 194 x 2843 mm
+  material: concrete
+  length_mm: 2843
+  height_mm: 194
+  width_mm: 194
+  min_bearing_mm: 203
+  mass_kg: 256.8
+  source: precast concrete lintels for 8 in CMU (7 5/8 x 7 5/8 in), bearing 8 in (203 mm) per TMS 602
+- id: us-pc-194x194-3249
+  name: Precast concrete lintel 194 x 194 x 3249 mm
+  material: concrete
+  length_mm: 3249
+  height_mm: 194
+  width_mm: 194
+  min_bearing_mm: 203
+  mass_kg: 293.5
+  source: precast concrete lintels for 8 in CMU (7 5/8 x 7 5/8 in), bearing 8 in (203 mm) per TMS 602
+- id: us-pc-92x194-1219
+  name: Precast concrete lintel 92 x 194 x 1219 mm
+  material: concrete
+  length_mm: 1219
+  height_mm: 194
+  width_mm: 92
+  min_bearing_mm: 203
+  mass_kg: 52.2
+  source: precast concrete lintels for 4 in CMU (3 5/8 x 7 5/8 in), bearing 8 in (203 mm) per TMS 602
+- id: us-pc-92x194-1625
+  name: Precast concrete lintel 92 x 194 x 1625 mm
+  material: concrete
+  length_mm: 1625
+  height_mm: 194
+  width_mm: 92
+  min_bearing_mm: 203
+  mass_kg: 69.6
+  source: precast concrete lintels for 4 in CMU (3 5/8 x 7 5/8 in), bearing 8 in (203 mm) per TMS 602
+- id: us-pc-92x194-2031
+  name: Precast concrete lintel 92 x 194 x 2031 mm
+  material: concrete
+  length_mm: 2031
+  height_mm: 194
+  width_mm: 92
+  min_bearing_mm: 203
+  mass_kg: 87.0
+  source: precast concrete lintels for 4 in CMU (3 5/8 x 7 5/8 in), bearing 8 in (203 mm) per TMS 602
+- id: us-pc-92x194-2437
+  name: Precast concrete lintel 92 x 194 x 2437 mm
+  material: concrete
+  length_mm: 2437
+  height_mm: 194
+  width_mm: 92
+  min_bearing_mm: 203
+  mass_kg: 104.4
+  source: precast concrete lintels for 4 in CMU (3 5/8 x 7 5/8 in), bearing 8 in (203 mm) per TMS 602
+- id: us-pc-92x194-2843
+  name: Precast concrete lintel 92 x 194 x 2843 mm
+  material: concrete
+  length_mm: 2843
+  height_mm: 194
+  width_mm: 92
+  min_bearing_mm: 203
+  mass_kg: 121.8
+  source: precast concrete lintels for 4 in CMU (3 5/8 x 7 5/8 in), bearing 8 in (203 mm) per TMS 602
+- id: us-pc-92x194-3249
+  name: Precast concrete lintel 92 x 194 x 3249 mm
+  material: concrete
+  length_mm: 3249
+  height_mm: 194
+  width_mm: 92
+  min_bearing_mm: 203
+  mass_kg: 139.2
+  source: precast concrete lintels for 4 in CMU (3 5/8 x 7 5/8 in), bearing 8 in (203 mm) per TMS 602
+- id: uk-pc-140x215-1000
+  name: Precast concrete lintel 140 x 215 x 1000 mm
+  material: concrete
+  length_mm: 1000
+  height_mm: 215
+  width_mm: 140
+  min_bearing_mm: 100
+  mass_kg: 72.2
+  source: BS EN 845-2 prestressed concrete lintels 140 x 215 mm for 140 mm blockwork, bearing 100 mm (150 mm over 1800 mm)
+- id: uk-pc-140x215-1250
+  name: Precast concrete lintel 140 x 215 x 1250 mm
+  material: concrete
+  length_mm: 1250
+  height_mm: 215
+  width_mm: 140
+  min_bearing_mm: 100
+  mass_kg: 90.3
+  source: BS EN 845-2 prestressed concrete lintels 140 x 215 mm for 140 mm blockwork, bearing 100 mm (150 mm over 1800 mm)
+- id: uk-pc-140x215-1500
+  name: Precast concrete lintel 140 x 215 x 1500 mm
+  material: concrete
+  length_mm: 1500
+  height_mm: 215
+  width_mm: 140
+  min_bearing_mm: 100
+  mass_kg: 108.4
+  source: BS EN 845-2 prestressed concrete lintels 140 x 215 mm for 140 mm blockwork, bearing 100 mm (150 mm over 1800 mm)
+- id: uk-pc-140x215-1750
+  name: Precast concrete lintel 140 x 215 x 1750 mm
+  material: concrete
+  length_mm: 1750
+  height_mm: 215
+  width_mm: 140
+  min_bearing_mm: 100
+  mass_kg: 126.4
+  source: BS EN 845-2 prestressed concrete lintels 140 x 215 mm for 140 mm blockwork, bearing 100 mm (150 mm over 1800 mm)
+- id: uk-pc-140x215-2000
+  name: Precast concrete lintel 140 x 215 x 2000 mm
+  material: concrete
+  length_mm: 2000
+  height_mm: 215
+  width_mm: 140
+  min_bearing_mm: 150
+  mass_kg: 144.5
+  source: BS EN 845-2 prestressed concrete lintels 140 x 215 mm for 140 mm blockwork, bearing 100 mm (150 mm over 1800 mm)
+- id: uk-pc-140x215-2250
+  name: Precast concrete lintel 140 x 215 x 2250 mm
+  material: concrete
+  length_mm: 2250
+  height_mm: 215
+  width_mm: 140
+  min_bearing_mm: 150
+  mass_kg: 162.5
+  source: BS EN 845-2 prestressed concrete lintels 140 x 215 mm for 140 mm blockwork, bearing 100 mm (150 mm over 1800 mm)
+- id: uk-pc-140x215-2500
+  name: Precast concrete lintel 140 x 215 x 2500 mm
+  material: concrete
+  length_mm: 2500
+  height_mm: 215
+  width_mm: 140
+  min_bearing_mm: 150
+  mass_kg: 180.6
+  source: BS EN 845-2 prestressed concrete lintels 140 x 215 mm for 140 mm blockwork, bearing 100 mm (150 mm over 1800 mm)
+- id: uk-pc-140x215-2750
+  name: Precast concrete lintel 140 x 215 x 2750 mm
+  material: concrete
+  length_mm: 2750
+  height_mm: 215
+  width_mm: 140
+  min_bearing_mm: 150
+  mass_kg: 198.7
+  source: BS EN 845-2 prestressed concrete lintels 140 x 215 mm for 140 mm blockwork, bearing 100 mm (150 mm over 1800 mm)
+- id: uk-pc-140x215-3000
+  name: Precast concrete lintel 140 x 215 x 3000 mm
+  material: concrete
+  length_mm: 3000
+  height_mm: 215
+  width_mm: 140
+  min_bearing_mm: 150
+  mass_kg: 216.7
+  source: BS EN 845-2 prestressed concrete lintels 140 x 215 mm for 140 mm blockwork, bearing 100 mm (150 mm over 1800 mm)
+- id: uk-pc-140x215-3250
+  name: Precast concrete lintel 140 x 215 x 3250 mm
+  material: concrete
+  length_mm: 3250
+  height_mm: 215
+  width_mm: 140
+  min_bearing_mm: 150
+  mass_kg: 234.8
+  source: BS EN 845-2 prestressed concrete lintels 140 x 215 mm for 140 mm blockwork, bearing 100 mm (150 mm over 1800 mm)
+- id: uk-pc-140x215-3500
+  name: Precast concrete lintel 140 x 215 x 3500 mm
+  material: concrete
+  length_mm: 3500
+  height_mm: 215
+  width_mm: 140
+  min_bearing_mm: 150
+  mass_kg: 252.8
+  source: BS EN 845-2 prestressed concrete lintels 140 x 215 mm for 140 mm blockwork, bearing 100 mm (150 mm over 1800 mm)
+- id: es-pc-190x190-1000
+  name: Precast concrete lintel 190 x 190 x 1000 mm
+  material: concrete
+  length_mm: 1000
+  height_mm: 190
+  width_mm: 190
+  min_bearing_mm: 150
+  mass_kg: 86.6
+  source: UNE-EN 845-2 cargadero de hormigón for 20 cm block walls, bearing 150 mm
+- id: es-pc-190x190-1250
+  name: Precast concrete lintel 190 x 190 x 1250 mm
+  material: concrete
+  length_mm: 1250
+  height_mm: 190
+  width_mm: 190
+  min_bearing_mm: 150
+  mass_kg: 108.3
+  source: UNE-EN 845-2 cargadero de hormigón for 20 cm block walls, bearing 150 mm
+- id: es-pc-190x190-1500
+  name: Precast concrete lintel 190 x 190 x 1500 mm
+  material: concrete
+  length_mm: 1500
+  height_mm: 190
+  width_mm: 190
+  min_bearing_mm: 150
+  mass_kg: 130.0
+  source: UNE-EN 845-2 cargadero de hormigón for 20 cm block walls, bearing 150 mm
+- id: es-pc-190x190-1750
+  name: Precast concrete lintel 190 x 190 x 1750 mm
+  material: concrete
+  length_mm: 1750
+  height_mm: 190
+  width_mm: 190
+  min_bearing_mm: 150
+  mass_kg: 151.6
+  source: UNE-EN 845-2 cargadero de hormigón for 20 cm block walls, bearing 150 mm
+- id: es-pc-190x190-2000
+  name: Precast concrete lintel 190 x 190 x 2000 mm
+  material: concrete
+  length_mm: 2000
+  height_mm: 190
+  width_mm: 190
+  min_bearing_mm: 150
+  mass_kg: 173.3
+  source: UNE-EN 845-2 cargadero de hormigón for 20 cm block walls, bearing 150 mm
+- id: es-pc-190x190-2250
+  name: Precast concrete lintel 190 x 190 x 2250 mm
+  material: concrete
+  length_mm: 2250
+  height_mm: 190
+  width_mm: 190
+  min_bearing_mm: 150
+  mass_kg: 194.9
+  source: UNE-EN 845-2 cargadero de hormigón for 20 cm block walls, bearing 150 mm
+- id: es-pc-190x190-2500
+  name: Precast concrete lintel 190 x 190 x 2500 mm
+  material: concrete
+  length_mm: 2500
+  height_mm: 190
+  width_mm: 190
+  min_bearing_mm: 150
+  mass_kg: 216.6
+  source: UNE-EN 845-2 cargadero de hormigón for 20 cm block walls, bearing 150 mm
+- id: es-pc-190x190-2750
+  name: Precast concrete lintel 190 x 190 x 2750 mm
+  material: concrete
+  length_mm: 2750
+  height_mm: 190
+  width_mm: 190
+  min_bearing_mm: 150
+  mass_kg: 238.3
+  source: UNE-EN 845-2 cargadero de hormigón for 20 cm block walls, bearing 150 mm
+- id: es-pc-190x190-3000
+  name: Precast concrete lintel 190 x 190 x 3000 mm
+  material: concrete
+  length_mm: 3000
+  height_mm: 190
+  width_mm: 190
+  min_bearing_mm: 150
+  mass_kg: 259.9
+  source: UNE-EN 845-2 cargadero de hormigón for 20 cm block walls, bearing 150 mm
+- id: es-pc-190x190-3250
+  name: Precast concrete lintel 190 x 190 x 3250 mm
+  material: concrete
+  length_mm: 3250
+  height_mm: 190
+  width_mm: 190
+  min_bearing_mm: 150
+  mass_kg: 281.6
+  source: UNE-EN 845-2 cargadero de hormigón for 20 cm block walls, bearing 150 mm
+- id: es-pc-190x190-3500
+  name: Precast concrete lintel 190 x 190 x 3500 mm
+  material: concrete
+  length_mm: 3500
+  height_mm: 190
+  width_mm: 190
+  min_bearing_mm: 150
+  mass_kg: 303.2
+  source: UNE-EN 845-2 cargadero de hormigón for 20 cm block walls, bearing 150 mm

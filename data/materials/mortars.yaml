@@ -58,3 +58,36 @@ mortars:
     source: >-
       BS EN 998-2 thin-layer mortar (T), joints 0.5-3 mm per EN 1996-1-1 8.1.5;
       open time: manufacturers' data sheets (about 7-10 min), taken conservatively.
+  - id: us-type-n
+    name: ASTM C270 type N mortar (1:1:6 cement:lime:sand)
+    bed_joint_min_mm: 6
+    bed_joint_max_mm: 13
+    head_joint_min_mm: 6
+    head_joint_max_mm: 13
+    density_kg_m3: 1850
+    open_time_s: 900
+    source: >-
+      ASTM C270 type N (750 psi), the usual mortar for brick veneer; joints 3/8 in nominal,
+      1/4 to 1/2 in per TMS 602; open time as m4 (practice value).
+  - id: us-type-s
+    name: ASTM C270 type S mortar (1:1/2:4.5 cement:lime:sand)
+    bed_joint_min_mm: 6
+    bed_joint_max_mm: 13
+    head_joint_min_mm: 6
+    head_joint_max_mm: 13
+    density_kg_m3: 1950
+    open_time_s: 720
+    source: >-
+      ASTM C270 type S (1800 psi) for loadbearing CMU; joints 3/8 in nominal, 1/4 to
+      1/2 in per TMS 602; open time as m6 (practice value).
+  - id: es-m7.5
+    name: Mortero de albañilería M7.5 (UNE-EN 998-2)
+    bed_joint_min_mm: 8
+    bed_joint_max_mm: 15
+    head_joint_min_mm: 8
+    head_joint_max_mm: 15
+    density_kg_m3: 1900
+    open_time_s: 800
+    source: >-
+      UNE-EN 998-2 class M7.5, the usual mortar of CTE DB SE-F for loadbearing brick
+      walls; joints 10 mm nominal (8-15 mm); open time: practice value.

@@ -30,6 +30,9 @@ class ImportResult:
     plan: dict
     warnings: list[str] = field(default_factory=list)
     source_format: SourceFormat = "json"
+    #: what the import read (CAD formats): walls read, laid, skipped by reason, leaves,
+    #: storeys, openings, the local-origin shift and, per plan wall, its source element
+    summary: dict = field(default_factory=dict)
 
 
 Reader = Callable[..., ImportResult]

@@ -88,6 +88,11 @@ class ImportOptions:
     max_opening_width: float = 4.0  # [m] a wider gap in a face line separates two walls
     openings: OpeningDefaults = field(default_factory=OpeningDefaults)
     allow_truncated: bool = False
+    # masonry choice, storeys, strictness (issue 14)
+    strict: bool = False  # refuse on the first skipped element instead of skipping it
+    storeys: Any = None  # storey names to import (list, or one comma-separated string); None: all
+    catalog: Any = None  # the kbts.catalog.Catalog units are chosen from (default: the seed files)
+    junctions: bool = True  # rebuild junctions (extend/trim axes to where walls meet)
     # limits
     max_bytes: int = DEFAULT_MAX_BYTES
     max_entities: int = DEFAULT_MAX_ENTITIES
@@ -117,7 +122,49 @@ class ImportOptions:
         if kwargs.get("form", "auto") not in ("auto", "centre", "center", "faces"):
             raise CadImportError("option form must be 'auto', 'centre' or 'faces'",
                                  code="invalid_options", path="form")
+        if "strict" in kwargs:
+            kwargs["strict"] = _as_bool(kwargs["strict"], "strict")
+        if "junctions" in kwargs:
+            kwargs["junctions"] = _as_bool(kwargs["junctions"], "junctions")
+        st = kwargs.get("storeys")
+        if st is not None and not isinstance(st, (str, list, tuple)):
+            raise CadImportError("option storeys must be a storey name or a list of names",
+                                 code="invalid_options", path="storeys")
         return cls(**kwargs)
+
+    def storey_filter(self) -> set[str] | None:
+        """The storey names to import, or None for all."""
+        st = self.storeys
+        if st is None:
+            return None
+        names = [x.strip() for x in st.split(",")] if isinstance(st, str) else [str(x).strip() for x in st]
+        return {x for x in names if x} or None
+
+    def the_catalog(self):
+        """The catalogue to choose units from: the ``catalog`` option, else the seed files'."""
+        if self.catalog is not None:
+            return self.catalog
+        return _seed_catalog()
+
+
+def _as_bool(v: Any, name: str) -> bool:
+    if isinstance(v, bool):
+        return v
+    if isinstance(v, str) and v.strip().lower() in ("true", "yes", "1", "on", "false", "no", "0", "off"):
+        return v.strip().lower() in ("true", "yes", "1", "on")
+    raise CadImportError(f"option {name} must be true or false, got {v!r}", code="invalid_options", path=name)
+
+
+_SEED = None
+
+
+def _seed_catalog():
+    global _SEED
+    if _SEED is None:
+        from kbts.catalog import Catalog
+
+        _SEED = Catalog.from_seed()
+    return _SEED
 
 
 def check_size(data: bytes, options: ImportOptions, fmt: str) -> None:

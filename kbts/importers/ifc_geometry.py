@@ -1,0 +1,118 @@
+"""True geometry of IFC elements from ifcopenshell's geometry kernel (``ifcopenshell.geom``).
+
+For bodies that are not plain extrusions (clipped by half-spaces, booleans, B-reps, surface
+models, mapped items of those, walls made of parts) the kernel gives a triangulated solid in
+world coordinates [m] (the file's site frame, SI units; openings are *not* subtracted: their
+own solids come separately). This module turns such a mesh into what a wall needs, in a frame
+along the wall: extents along (``s``) and across (``t``) the axis, bottom and top [m], the
+upper envelope ``top(s)`` (the real top of gables and sloped walls) and the volume [m^3].
+"""
+from __future__ import annotations
+
+import logging
+import multiprocessing
+from dataclasses import dataclass
+
+import numpy as np
+
+log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class Mesh:
+    """A triangulated solid: ``verts`` (N, 3) [m] world coordinates, ``faces`` (M, 3) indices."""
+
+    verts: np.ndarray
+    faces: np.ndarray
+
+    @property
+    def volume(self) -> float:
+        """Enclosed volume [m^3] (divergence theorem; the mesh is closed and outward-oriented)."""
+        if not len(self.faces):
+            return 0.0
+        v = self.verts - self.verts.mean(axis=0)
+        a, b, c = v[self.faces[:, 0]], v[self.faces[:, 1]], v[self.faces[:, 2]]
+        return float(abs(np.einsum("ij,ij->i", a, np.cross(b, c)).sum()) / 6.0)
+
+    def merged(self, other: "Mesh") -> "Mesh":
+        return Mesh(np.vstack([self.verts, other.verts]), np.vstack([self.faces, other.faces + len(self.verts)]))
+
+
+def kernel_meshes(model, elements, *, subtract_openings: bool = False) -> dict[int, Mesh]:
+    """Meshes of ``elements`` by STEP id, from the geometry iterator in world coordinates.
+
+    Elements the kernel cannot build are missing from the result (the caller says why).
+    """
+    import ifcopenshell.geom
+
+    elements = list(elements)
+    if not elements:
+        return {}
+    s = ifcopenshell.geom.settings()
+    s.set("use-world-coords", True)
+    s.set("disable-opening-subtractions", not subtract_openings)
+    out: dict[int, Mesh] = {}
+    try:
+        it = ifcopenshell.geom.iterator(s, model, max(1, min(2, multiprocessing.cpu_count())), include=elements)
+        ok = it.initialize()
+    except (RuntimeError, ValueError, TypeError) as exc:
+        log.info("geometry kernel failed on %d elements: %s", len(elements), exc)
+        return out
+    while ok:
+        sh = it.get()
+        g = sh.geometry
+        v = np.asarray(g.verts, float).reshape(-1, 3)
+        f = np.asarray(g.faces, int).reshape(-1, 3)
+        if len(f) and np.all(np.isfinite(v)):
+            out[int(sh.id)] = Mesh(v, f)
+        ok = it.next()
+    return out
+
+
+@dataclass(frozen=True)
+class Extents:
+    """A body in a wall frame: origin ``a`` (x, y) [m], unit ``u`` along and ``n`` across (left)."""
+
+    s0: float
+    s1: float
+    t0: float
+    t1: float
+    z0: float
+    z1: float
+
+
+def extents(points: np.ndarray, a: np.ndarray, u: np.ndarray, n: np.ndarray) -> Extents:
+    """Extents of ``points`` (N, 3) [m] along ``u`` and ``n`` from ``a`` and in z."""
+    d = points[:, :2] - a
+    s, t = d @ u, d @ n
+    return Extents(float(s.min()), float(s.max()), float(t.min()), float(t.max()),
+                   float(points[:, 2].min()), float(points[:, 2].max()))
+
+
+def top_profile(mesh: Mesh, a: np.ndarray, u: np.ndarray, samples: np.ndarray) -> np.ndarray:
+    """The solid's top z [m] above each ``samples`` position s [m] along ``u`` from ``a``: the
+    upper envelope of its triangle edges (NaN where the solid is absent)."""
+    v = mesh.verts
+    s = (v[:, :2] - a) @ u
+    e = np.vstack([mesh.faces[:, [0, 1]], mesh.faces[:, [1, 2]], mesh.faces[:, [2, 0]]])
+    sa, sb = s[e[:, 0]], s[e[:, 1]]
+    za, zb = v[e[:, 0], 2], v[e[:, 1], 2]
+    lo, hi = np.minimum(sa, sb), np.maximum(sa, sb)
+    out = np.full(len(samples), np.nan)
+    eps = 1e-9
+    for i0 in range(0, len(samples), 256):
+        q = samples[i0:i0 + 256][:, None]
+        inside = (q >= lo - eps) & (q <= hi + eps)
+        span = np.where(hi - lo > eps, hi - lo, 1.0)
+        w = np.clip((q - np.where(sa <= sb, sa, sb)) / span, 0, 1)
+        z_lo_end = np.where(sa <= sb, za, zb)
+        z_hi_end = np.where(sa <= sb, zb, za)
+        z = z_lo_end + w * (z_hi_end - z_lo_end)
+        z = np.where(hi - lo > eps, z, np.maximum(za, zb))
+        z = np.where(inside, z, -np.inf)
+        m = z.max(axis=1)
+        out[i0:i0 + 256] = np.where(np.isfinite(m), m, np.nan)
+    return out
+
+
+__all__ = ["Extents", "Mesh", "extents", "kernel_meshes", "top_profile"]

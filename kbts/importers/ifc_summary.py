@@ -1,0 +1,87 @@
+"""The IFC import as a whole: walls read -> leaves -> junctions -> plan walls, and its summary.
+
+:func:`read_walls` returns the plan walls and the import summary (the ``import`` block of the
+layout document, issue 14 §9)::
+
+    {"format": "ifc", "walls_in_file": 57, "masonry_walls": 22, "leaves": 30, "walls": 41,
+     "skipped": {"not masonry: stud framing": 30, ...}, "storeys": {"Level 1": 20, ...},
+     "openings": 12, "junctions": {"corners": 8, "tees": 3, "butts": 1},
+     "origin_shift": [x, y, z] or None, "kernel_volume_m3": 12.3,
+     "plan_walls": [{"id": "W1", "source": "2O2Fr$t4X7Zf8NOew3FNr2", "name": "...",
+                     "rule": "us-clay-92-veneer", "storey": "Level 1"}],
+     "skipped_walls": [{"source": GlobalId, "name": ..., "reason": ..., "detail": ...}]}
+
+Volumes [m^3], lengths [m]. When no masonry remains the import fails with ``no_masonry`` and a
+message that says what was found.
+"""
+from __future__ import annotations
+
+import logging
+from collections import Counter
+
+from kbts.importers.cad_common import CadImportError, ImportOptions
+from kbts.importers.ifc_parse import _unit_scale
+from kbts.importers.ifc_walls import WallReader
+from kbts.importers.junction_rebuild import rebuild_junctions
+from kbts.importers.plan_walls import leaf_walls, local_origin
+
+log = logging.getLogger(__name__)
+
+
+def _refusal(reader: WallReader) -> str:
+    n = reader.n_walls
+    reasons = reader.skipped
+    if not reasons:
+        return f"{n} walls, none of them masonry: no masonry to lay"
+    parts = [f"{k} {why}" for why, k in reasons.most_common()]
+    if len(reasons) == 1:
+        why = next(iter(reasons))
+        return f"{n} wall{'s' if n != 1 else ''}, all {why}: no masonry to lay"
+    return f"{n} walls ({', '.join(parts)}): no masonry to lay"
+
+
+def read_walls(model, opts: ImportOptions, warnings: list[str]) -> tuple[list[dict], dict]:
+    """Plan walls (dicts in metres) and the import summary of an IFC model."""
+    catalog = opts.the_catalog()
+    reader = WallReader(model, opts, warnings, _unit_scale(model), catalog)
+    leaves = reader.read()
+    if not leaves:
+        raise CadImportError(_refusal(reader), code="no_masonry")
+    # storeys bottom up, then file order
+    leaves.sort(key=lambda lw: (round(lw.storey_elevation, 3), round(lw.base_z, 3)))
+    junctions = rebuild_junctions(leaves, warnings) if opts.junctions else {}
+    used_ids: set[str] = set()
+    used_op: set[str] = set()
+    walls: list[dict] = []
+    per_wall = []
+    for lw in leaves:
+        ws = leaf_walls(lw, catalog, used_ids, used_op, warnings)
+        for w in ws:
+            per_wall.append({"id": w["id"], "source": lw.guid, "name": lw.name, "rule": lw.choice.rule,
+                             "brick": lw.choice.brick, "bond": lw.choice.bond, "storey": lw.storey})
+        walls.extend(ws)
+    shift = local_origin(walls)
+    if shift is not None:
+        warnings.append(f"the model lies {max(abs(shift[0]), abs(shift[1])) / 1e3:.0f} km from its origin: moved to a "
+                        f"local origin; model coordinates = plan coordinates + ({shift[0]:.0f}, {shift[1]:.0f}, 0) m")
+    masonry_elements = {id(lw.element) for lw in leaves}
+    storeys = Counter(w.get("storey") or "(none)" for w in walls)
+    summary = {
+        "format": "ifc",
+        "walls_in_file": reader.n_walls,
+        "masonry_walls": len(masonry_elements),
+        "leaves": len(leaves),
+        "walls": len(walls),
+        "skipped": dict(reader.skipped),
+        "storeys": dict(storeys),
+        "openings": sum(len(w["openings"]) for w in walls),
+        "junctions": junctions,
+        "origin_shift": shift,
+        "kernel_volume_m3": round(sum(lw.kernel_volume for lw in leaves), 6),
+        "plan_walls": per_wall,
+        "skipped_walls": reader.skipped_walls,
+    }
+    return walls, summary
+
+
+__all__ = ["read_walls"]

@@ -1,0 +1,140 @@
+"""Rebuild wall junctions of imported walls (issue 14 §4): extend or trim axes to the junction.
+
+BIM tools draw axes to faces, to the reference line of the build-up, or stop short; the layout
+joins walls only where centre lines meet (within 1 mm). For each leaf end this finds a
+perpendicular leaf of another wall, of the same storey (their heights overlap: walls stacked
+on each other are not junctions) and with the same courses, whose centre line the end's line
+meets within ``reach`` (the thicker build-up of the two walls):
+
+- near that leaf's end too: an **L corner**: both ends move to the centre-line intersection
+  (of a cavity wall's leaves, the k-th from the outside pairs with the k-th from the outside);
+- inside it: a **T**: the end moves onto its centre line.
+
+An end that meets a leaf whose courses differ (another unit or bed joint) stops a joint short
+of that leaf's face instead (a butt joint): the layout does not bond those. Lengths [m].
+"""
+from __future__ import annotations
+
+import logging
+
+import numpy as np
+
+log = logging.getLogger(__name__)
+
+TOL_PERP = 0.035  # |cos| below this (2 degrees) is perpendicular [-]
+BUTT_GAP = 0.010  # [m] a butt joint: the end stops this far from the other leaf's face
+MIN_OVERLAP = 0.10  # [m] heights overlapping less than this are different storeys
+
+
+def _key(lw) -> tuple:
+    c = lw.choice
+    return (c.brick, round(c.bed_joint, 6), round(lw.base_z, 3))
+
+
+def _z_overlap(a, b) -> bool:
+    return min(a.base_z + a.height, b.base_z + b.height) - max(a.base_z, b.base_z) > MIN_OVERLAP
+
+
+def _unit(lw) -> np.ndarray:
+    d = lw.end - lw.start
+    return d / max(np.linalg.norm(d), 1e-12)
+
+
+def _intersect(p, u, q, v):
+    """Point where line p + s u meets q + t v (2D), or None when parallel."""
+    m = np.array([[u[0], -v[0]], [u[1], -v[1]]])
+    det = np.linalg.det(m)
+    if abs(det) < 1e-9:
+        return None
+    s, _ = np.linalg.solve(m, q - p)
+    return p + s * u
+
+
+def rebuild_junctions(leaves: list, warnings: list[str]) -> dict:
+    """Move leaf ends (``start``/``end`` of each :class:`~kbts.importers.ifc_walls.LeafWall`) to
+    their junctions in place; openings and top profiles follow a moved start. Returns counts
+    {"corners", "tees", "butts"}."""
+    n = len(leaves)
+    counts = {"corners": 0, "tees": 0, "butts": 0}
+    if n < 2:
+        return counts
+    units = [_unit(lw) for lw in leaves]
+    reach = [max(lw.body_thickness, lw.thickness) for lw in leaves]
+    # candidates: (cost, i, ei, j, ej or -1, X)
+    cands = []
+    for i, a in enumerate(leaves):
+        for ei in (0, 1):
+            p = a.start if ei == 0 else a.end
+            out_i = units[i] if ei == 1 else -units[i]
+            for j, b in enumerate(leaves):
+                if b.element is a.element or abs(float(units[i] @ units[j])) > TOL_PERP or not _z_overlap(a, b):
+                    continue
+                x = _intersect(p, units[i], b.start, units[j])
+                if x is None:
+                    continue
+                lim = max(reach[i], reach[j]) + 0.02
+                di = float((x - p) @ out_i)
+                if abs(di) > lim:
+                    continue
+                lj = float(np.linalg.norm(b.end - b.start))
+                sj = float((x - b.start) @ units[j])
+                if sj < -lim or sj > lj + lim:
+                    continue
+                same = _key(a) == _key(b)
+                if sj < lim or sj > lj - lim:
+                    ej = 0 if sj < lj / 2 else 1
+                    q = b.start if ej == 0 else b.end
+                    out_j = units[j] if ej == 1 else -units[j]
+                    dj = float((x - q) @ out_j)
+                    # rank from the outside of the corner among each wall's leaves meeting here
+                    rank_i = sum(1 for k, c in enumerate(leaves) if c.element is a.element and k != i
+                                 and float((c.start - a.start) @ out_j) > 1e-6)
+                    rank_j = sum(1 for k, c in enumerate(leaves) if c.element is b.element and k != j
+                                 and float((c.start - b.start) @ out_i) > 1e-6)
+                    cost = abs(di) + abs(dj) + 10.0 * abs(rank_i - rank_j)
+                    cands.append((cost, i, ei, j, ej, x, same))
+                else:
+                    cands.append((abs(di) + 1.0, i, ei, j, -1, x, same))
+    cands.sort(key=lambda c: (not c[6], c[0]))
+    done: set = set()
+    for cost, i, ei, j, ej, x, same in cands:
+        if (i, ei) in done or (ej >= 0 and (j, ej) in done):
+            continue
+        a, b = leaves[i], leaves[j]
+        out_i = units[i] if ei == 1 else -units[i]
+        if ej >= 0:
+            out_j = units[j] if ej == 1 else -units[j]
+            if same:
+                _move(a, ei, x)
+                _move(b, ej, x)
+                counts["corners"] += 1
+            else:  # b passes to a's outer face, a stops short of b's face
+                _move(b, ej, x + out_j * a.thickness / 2)
+                _move(a, ei, x - out_i * (b.thickness / 2 + BUTT_GAP))
+                counts["butts"] += 1
+            done.add((j, ej))
+        else:
+            if same:
+                _move(a, ei, x)
+                counts["tees"] += 1
+            else:
+                _move(a, ei, x - out_i * (b.thickness / 2 + BUTT_GAP))
+                counts["butts"] += 1
+        done.add((i, ei))
+    return counts
+
+
+def _move(lw, e: int, x: np.ndarray) -> None:
+    x = np.asarray(x, float)
+    if e == 0:
+        ds = float((x - lw.start) @ _unit(lw))
+        lw.start = x
+        if abs(ds) > 0:
+            lw.openings = [(s0 - ds, s1 - ds, *rest) for s0, s1, *rest in lw.openings]
+            if lw.top is not None:
+                lw.top = (lw.top[0] - ds, lw.top[1])
+    else:
+        lw.end = x
+
+
+__all__ = ["rebuild_junctions"]
