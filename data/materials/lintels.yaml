@@ -1210,3 +1210,894 @@ lintels:
   min_bearing_mm: 150
   mass_kg: 303.2
   source: UNE-EN 845-2 cargadero de hormigón for 20 cm block walls, bearing 150 mm
+- id: us-pc-92x194-3250
+  name: Precast concrete lintel 92 x 194 x 3250 mm (long span)
+  material: concrete
+  length_mm: 3250
+  height_mm: 194
+  width_mm: 92
+  min_bearing_mm: 203
+  mass_kg: 139.2
+  source: As us-pc-92x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-92x194-3500
+  name: Precast concrete lintel 92 x 194 x 3500 mm (long span)
+  material: concrete
+  length_mm: 3500
+  height_mm: 194
+  width_mm: 92
+  min_bearing_mm: 203
+  mass_kg: 150.0
+  source: As us-pc-92x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-92x194-3750
+  name: Precast concrete lintel 92 x 194 x 3750 mm (long span)
+  material: concrete
+  length_mm: 3750
+  height_mm: 194
+  width_mm: 92
+  min_bearing_mm: 203
+  mass_kg: 160.7
+  source: As us-pc-92x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-92x194-4000
+  name: Precast concrete lintel 92 x 194 x 4000 mm (long span)
+  material: concrete
+  length_mm: 4000
+  height_mm: 194
+  width_mm: 92
+  min_bearing_mm: 203
+  mass_kg: 171.4
+  source: As us-pc-92x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-92x194-4500
+  name: Precast concrete lintel 92 x 194 x 4500 mm (long span)
+  material: concrete
+  length_mm: 4500
+  height_mm: 194
+  width_mm: 92
+  min_bearing_mm: 203
+  mass_kg: 192.8
+  source: As us-pc-92x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-92x194-5000
+  name: Precast concrete lintel 92 x 194 x 5000 mm (long span)
+  material: concrete
+  length_mm: 5000
+  height_mm: 194
+  width_mm: 92
+  min_bearing_mm: 203
+  mass_kg: 214.2
+  source: As us-pc-92x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-92x194-5500
+  name: Precast concrete lintel 92 x 194 x 5500 mm (long span)
+  material: concrete
+  length_mm: 5500
+  height_mm: 194
+  width_mm: 92
+  min_bearing_mm: 203
+  mass_kg: 235.6
+  source: As us-pc-92x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-92x194-6000
+  name: Precast concrete lintel 92 x 194 x 6000 mm (long span)
+  material: concrete
+  length_mm: 6000
+  height_mm: 194
+  width_mm: 92
+  min_bearing_mm: 203
+  mass_kg: 257.1
+  source: As us-pc-92x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-100x65-3250
+  name: Precast concrete lintel 100 x 65 x 3250 mm (long span)
+  material: concrete
+  length_mm: 3250
+  height_mm: 65
+  width_mm: 100
+  min_bearing_mm: 150
+  mass_kg: 50.7
+  source: As uk-pc-100x65-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-100x65-3500
+  name: Precast concrete lintel 100 x 65 x 3500 mm (long span)
+  material: concrete
+  length_mm: 3500
+  height_mm: 65
+  width_mm: 100
+  min_bearing_mm: 150
+  mass_kg: 54.6
+  source: As uk-pc-100x65-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-100x65-3750
+  name: Precast concrete lintel 100 x 65 x 3750 mm (long span)
+  material: concrete
+  length_mm: 3750
+  height_mm: 65
+  width_mm: 100
+  min_bearing_mm: 150
+  mass_kg: 58.5
+  source: As uk-pc-100x65-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-100x65-4000
+  name: Precast concrete lintel 100 x 65 x 4000 mm (long span)
+  material: concrete
+  length_mm: 4000
+  height_mm: 65
+  width_mm: 100
+  min_bearing_mm: 150
+  mass_kg: 62.4
+  source: As uk-pc-100x65-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-100x65-4500
+  name: Precast concrete lintel 100 x 65 x 4500 mm (long span)
+  material: concrete
+  length_mm: 4500
+  height_mm: 65
+  width_mm: 100
+  min_bearing_mm: 150
+  mass_kg: 70.2
+  source: As uk-pc-100x65-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-100x65-5000
+  name: Precast concrete lintel 100 x 65 x 5000 mm (long span)
+  material: concrete
+  length_mm: 5000
+  height_mm: 65
+  width_mm: 100
+  min_bearing_mm: 150
+  mass_kg: 78.0
+  source: As uk-pc-100x65-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-100x65-5500
+  name: Precast concrete lintel 100 x 65 x 5500 mm (long span)
+  material: concrete
+  length_mm: 5500
+  height_mm: 65
+  width_mm: 100
+  min_bearing_mm: 150
+  mass_kg: 85.8
+  source: As uk-pc-100x65-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-100x65-6000
+  name: Precast concrete lintel 100 x 65 x 6000 mm (long span)
+  material: concrete
+  length_mm: 6000
+  height_mm: 65
+  width_mm: 100
+  min_bearing_mm: 150
+  mass_kg: 93.6
+  source: As uk-pc-100x65-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-100x215-3250
+  name: Precast concrete lintel 100 x 215 x 3250 mm (long span)
+  material: concrete
+  length_mm: 3250
+  height_mm: 215
+  width_mm: 100
+  min_bearing_mm: 150
+  mass_kg: 167.7
+  source: As uk-pc-100x215-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-100x215-3500
+  name: Precast concrete lintel 100 x 215 x 3500 mm (long span)
+  material: concrete
+  length_mm: 3500
+  height_mm: 215
+  width_mm: 100
+  min_bearing_mm: 150
+  mass_kg: 180.6
+  source: As uk-pc-100x215-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-100x215-3750
+  name: Precast concrete lintel 100 x 215 x 3750 mm (long span)
+  material: concrete
+  length_mm: 3750
+  height_mm: 215
+  width_mm: 100
+  min_bearing_mm: 150
+  mass_kg: 193.5
+  source: As uk-pc-100x215-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-100x215-4000
+  name: Precast concrete lintel 100 x 215 x 4000 mm (long span)
+  material: concrete
+  length_mm: 4000
+  height_mm: 215
+  width_mm: 100
+  min_bearing_mm: 150
+  mass_kg: 206.4
+  source: As uk-pc-100x215-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-100x215-4500
+  name: Precast concrete lintel 100 x 215 x 4500 mm (long span)
+  material: concrete
+  length_mm: 4500
+  height_mm: 215
+  width_mm: 100
+  min_bearing_mm: 150
+  mass_kg: 232.2
+  source: As uk-pc-100x215-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-100x215-5000
+  name: Precast concrete lintel 100 x 215 x 5000 mm (long span)
+  material: concrete
+  length_mm: 5000
+  height_mm: 215
+  width_mm: 100
+  min_bearing_mm: 150
+  mass_kg: 258.0
+  source: As uk-pc-100x215-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-100x215-5500
+  name: Precast concrete lintel 100 x 215 x 5500 mm (long span)
+  material: concrete
+  length_mm: 5500
+  height_mm: 215
+  width_mm: 100
+  min_bearing_mm: 150
+  mass_kg: 283.8
+  source: As uk-pc-100x215-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-100x215-6000
+  name: Precast concrete lintel 100 x 215 x 6000 mm (long span)
+  material: concrete
+  length_mm: 6000
+  height_mm: 215
+  width_mm: 100
+  min_bearing_mm: 150
+  mass_kg: 309.6
+  source: As uk-pc-100x215-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-115x71-3250
+  name: Precast concrete lintel 115 x 71 x 3250 mm (long span)
+  material: concrete
+  length_mm: 3250
+  height_mm: 71
+  width_mm: 115
+  min_bearing_mm: 150
+  mass_kg: 48.8
+  source: As de-flachsturz-115x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-115x71-3500
+  name: Precast concrete lintel 115 x 71 x 3500 mm (long span)
+  material: concrete
+  length_mm: 3500
+  height_mm: 71
+  width_mm: 115
+  min_bearing_mm: 150
+  mass_kg: 52.5
+  source: As de-flachsturz-115x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-115x71-3750
+  name: Precast concrete lintel 115 x 71 x 3750 mm (long span)
+  material: concrete
+  length_mm: 3750
+  height_mm: 71
+  width_mm: 115
+  min_bearing_mm: 150
+  mass_kg: 56.2
+  source: As de-flachsturz-115x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-115x71-4000
+  name: Precast concrete lintel 115 x 71 x 4000 mm (long span)
+  material: concrete
+  length_mm: 4000
+  height_mm: 71
+  width_mm: 115
+  min_bearing_mm: 150
+  mass_kg: 60.0
+  source: As de-flachsturz-115x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-115x71-4500
+  name: Precast concrete lintel 115 x 71 x 4500 mm (long span)
+  material: concrete
+  length_mm: 4500
+  height_mm: 71
+  width_mm: 115
+  min_bearing_mm: 150
+  mass_kg: 67.5
+  source: As de-flachsturz-115x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-115x71-5000
+  name: Precast concrete lintel 115 x 71 x 5000 mm (long span)
+  material: concrete
+  length_mm: 5000
+  height_mm: 71
+  width_mm: 115
+  min_bearing_mm: 150
+  mass_kg: 75.0
+  source: As de-flachsturz-115x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-115x71-5500
+  name: Precast concrete lintel 115 x 71 x 5500 mm (long span)
+  material: concrete
+  length_mm: 5500
+  height_mm: 71
+  width_mm: 115
+  min_bearing_mm: 150
+  mass_kg: 82.5
+  source: As de-flachsturz-115x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-115x71-6000
+  name: Precast concrete lintel 115 x 71 x 6000 mm (long span)
+  material: concrete
+  length_mm: 6000
+  height_mm: 71
+  width_mm: 115
+  min_bearing_mm: 150
+  mass_kg: 90.0
+  source: As de-flachsturz-115x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-140x215-3750
+  name: Precast concrete lintel 140 x 215 x 3750 mm (long span)
+  material: concrete
+  length_mm: 3750
+  height_mm: 215
+  width_mm: 140
+  min_bearing_mm: 150
+  mass_kg: 270.9
+  source: As uk-pc-140x215-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-140x215-4000
+  name: Precast concrete lintel 140 x 215 x 4000 mm (long span)
+  material: concrete
+  length_mm: 4000
+  height_mm: 215
+  width_mm: 140
+  min_bearing_mm: 150
+  mass_kg: 288.9
+  source: As uk-pc-140x215-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-140x215-4500
+  name: Precast concrete lintel 140 x 215 x 4500 mm (long span)
+  material: concrete
+  length_mm: 4500
+  height_mm: 215
+  width_mm: 140
+  min_bearing_mm: 150
+  mass_kg: 325.0
+  source: As uk-pc-140x215-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-140x215-5000
+  name: Precast concrete lintel 140 x 215 x 5000 mm (long span)
+  material: concrete
+  length_mm: 5000
+  height_mm: 215
+  width_mm: 140
+  min_bearing_mm: 150
+  mass_kg: 361.1
+  source: As uk-pc-140x215-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-140x215-5500
+  name: Precast concrete lintel 140 x 215 x 5500 mm (long span)
+  material: concrete
+  length_mm: 5500
+  height_mm: 215
+  width_mm: 140
+  min_bearing_mm: 150
+  mass_kg: 397.3
+  source: As uk-pc-140x215-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-140x215-6000
+  name: Precast concrete lintel 140 x 215 x 6000 mm (long span)
+  material: concrete
+  length_mm: 6000
+  height_mm: 215
+  width_mm: 140
+  min_bearing_mm: 150
+  mass_kg: 433.4
+  source: As uk-pc-140x215-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-143x194-3250
+  name: Precast concrete lintel 143 x 194 x 3250 mm (long span)
+  material: concrete
+  length_mm: 3250
+  height_mm: 194
+  width_mm: 143
+  min_bearing_mm: 203
+  mass_kg: 216.4
+  source: As us-pc-143x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-143x194-3500
+  name: Precast concrete lintel 143 x 194 x 3500 mm (long span)
+  material: concrete
+  length_mm: 3500
+  height_mm: 194
+  width_mm: 143
+  min_bearing_mm: 203
+  mass_kg: 233.0
+  source: As us-pc-143x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-143x194-3750
+  name: Precast concrete lintel 143 x 194 x 3750 mm (long span)
+  material: concrete
+  length_mm: 3750
+  height_mm: 194
+  width_mm: 143
+  min_bearing_mm: 203
+  mass_kg: 249.7
+  source: As us-pc-143x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-143x194-4000
+  name: Precast concrete lintel 143 x 194 x 4000 mm (long span)
+  material: concrete
+  length_mm: 4000
+  height_mm: 194
+  width_mm: 143
+  min_bearing_mm: 203
+  mass_kg: 266.3
+  source: As us-pc-143x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-143x194-4500
+  name: Precast concrete lintel 143 x 194 x 4500 mm (long span)
+  material: concrete
+  length_mm: 4500
+  height_mm: 194
+  width_mm: 143
+  min_bearing_mm: 203
+  mass_kg: 299.6
+  source: As us-pc-143x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-143x194-5000
+  name: Precast concrete lintel 143 x 194 x 5000 mm (long span)
+  material: concrete
+  length_mm: 5000
+  height_mm: 194
+  width_mm: 143
+  min_bearing_mm: 203
+  mass_kg: 332.9
+  source: As us-pc-143x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-143x194-5500
+  name: Precast concrete lintel 143 x 194 x 5500 mm (long span)
+  material: concrete
+  length_mm: 5500
+  height_mm: 194
+  width_mm: 143
+  min_bearing_mm: 203
+  mass_kg: 366.2
+  source: As us-pc-143x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-143x194-6000
+  name: Precast concrete lintel 143 x 194 x 6000 mm (long span)
+  material: concrete
+  length_mm: 6000
+  height_mm: 194
+  width_mm: 143
+  min_bearing_mm: 203
+  mass_kg: 399.4
+  source: As us-pc-143x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-175x71-3250
+  name: Precast concrete lintel 175 x 71 x 3250 mm (long span)
+  material: concrete
+  length_mm: 3250
+  height_mm: 71
+  width_mm: 175
+  min_bearing_mm: 150
+  mass_kg: 74.1
+  source: As de-flachsturz-175x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-175x71-3500
+  name: Precast concrete lintel 175 x 71 x 3500 mm (long span)
+  material: concrete
+  length_mm: 3500
+  height_mm: 71
+  width_mm: 175
+  min_bearing_mm: 150
+  mass_kg: 79.8
+  source: As de-flachsturz-175x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-175x71-3750
+  name: Precast concrete lintel 175 x 71 x 3750 mm (long span)
+  material: concrete
+  length_mm: 3750
+  height_mm: 71
+  width_mm: 175
+  min_bearing_mm: 150
+  mass_kg: 85.5
+  source: As de-flachsturz-175x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-175x71-4000
+  name: Precast concrete lintel 175 x 71 x 4000 mm (long span)
+  material: concrete
+  length_mm: 4000
+  height_mm: 71
+  width_mm: 175
+  min_bearing_mm: 150
+  mass_kg: 91.2
+  source: As de-flachsturz-175x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-175x71-4500
+  name: Precast concrete lintel 175 x 71 x 4500 mm (long span)
+  material: concrete
+  length_mm: 4500
+  height_mm: 71
+  width_mm: 175
+  min_bearing_mm: 150
+  mass_kg: 102.6
+  source: As de-flachsturz-175x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-175x71-5000
+  name: Precast concrete lintel 175 x 71 x 5000 mm (long span)
+  material: concrete
+  length_mm: 5000
+  height_mm: 71
+  width_mm: 175
+  min_bearing_mm: 150
+  mass_kg: 114.0
+  source: As de-flachsturz-175x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-175x71-5500
+  name: Precast concrete lintel 175 x 71 x 5500 mm (long span)
+  material: concrete
+  length_mm: 5500
+  height_mm: 71
+  width_mm: 175
+  min_bearing_mm: 150
+  mass_kg: 125.4
+  source: As de-flachsturz-175x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-175x71-6000
+  name: Precast concrete lintel 175 x 71 x 6000 mm (long span)
+  material: concrete
+  length_mm: 6000
+  height_mm: 71
+  width_mm: 175
+  min_bearing_mm: 150
+  mass_kg: 136.8
+  source: As de-flachsturz-175x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: es-pc-190x190-3750
+  name: Precast concrete lintel 190 x 190 x 3750 mm (long span)
+  material: concrete
+  length_mm: 3750
+  height_mm: 190
+  width_mm: 190
+  min_bearing_mm: 150
+  mass_kg: 324.9
+  source: As es-pc-190x190-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: es-pc-190x190-4000
+  name: Precast concrete lintel 190 x 190 x 4000 mm (long span)
+  material: concrete
+  length_mm: 4000
+  height_mm: 190
+  width_mm: 190
+  min_bearing_mm: 150
+  mass_kg: 346.5
+  source: As es-pc-190x190-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: es-pc-190x190-4500
+  name: Precast concrete lintel 190 x 190 x 4500 mm (long span)
+  material: concrete
+  length_mm: 4500
+  height_mm: 190
+  width_mm: 190
+  min_bearing_mm: 150
+  mass_kg: 389.8
+  source: As es-pc-190x190-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: es-pc-190x190-5000
+  name: Precast concrete lintel 190 x 190 x 5000 mm (long span)
+  material: concrete
+  length_mm: 5000
+  height_mm: 190
+  width_mm: 190
+  min_bearing_mm: 150
+  mass_kg: 433.1
+  source: As es-pc-190x190-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: es-pc-190x190-5500
+  name: Precast concrete lintel 190 x 190 x 5500 mm (long span)
+  material: concrete
+  length_mm: 5500
+  height_mm: 190
+  width_mm: 190
+  min_bearing_mm: 150
+  mass_kg: 476.5
+  source: As es-pc-190x190-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: es-pc-190x190-6000
+  name: Precast concrete lintel 190 x 190 x 6000 mm (long span)
+  material: concrete
+  length_mm: 6000
+  height_mm: 190
+  width_mm: 190
+  min_bearing_mm: 150
+  mass_kg: 519.8
+  source: As es-pc-190x190-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-194x194-3250
+  name: Precast concrete lintel 194 x 194 x 3250 mm (long span)
+  material: concrete
+  length_mm: 3250
+  height_mm: 194
+  width_mm: 194
+  min_bearing_mm: 203
+  mass_kg: 293.6
+  source: As us-pc-194x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-194x194-3500
+  name: Precast concrete lintel 194 x 194 x 3500 mm (long span)
+  material: concrete
+  length_mm: 3500
+  height_mm: 194
+  width_mm: 194
+  min_bearing_mm: 203
+  mass_kg: 316.2
+  source: As us-pc-194x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-194x194-3750
+  name: Precast concrete lintel 194 x 194 x 3750 mm (long span)
+  material: concrete
+  length_mm: 3750
+  height_mm: 194
+  width_mm: 194
+  min_bearing_mm: 203
+  mass_kg: 338.8
+  source: As us-pc-194x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-194x194-4000
+  name: Precast concrete lintel 194 x 194 x 4000 mm (long span)
+  material: concrete
+  length_mm: 4000
+  height_mm: 194
+  width_mm: 194
+  min_bearing_mm: 203
+  mass_kg: 361.3
+  source: As us-pc-194x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-194x194-4500
+  name: Precast concrete lintel 194 x 194 x 4500 mm (long span)
+  material: concrete
+  length_mm: 4500
+  height_mm: 194
+  width_mm: 194
+  min_bearing_mm: 203
+  mass_kg: 406.5
+  source: As us-pc-194x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-194x194-5000
+  name: Precast concrete lintel 194 x 194 x 5000 mm (long span)
+  material: concrete
+  length_mm: 5000
+  height_mm: 194
+  width_mm: 194
+  min_bearing_mm: 203
+  mass_kg: 451.7
+  source: As us-pc-194x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-194x194-5500
+  name: Precast concrete lintel 194 x 194 x 5500 mm (long span)
+  material: concrete
+  length_mm: 5500
+  height_mm: 194
+  width_mm: 194
+  min_bearing_mm: 203
+  mass_kg: 496.8
+  source: As us-pc-194x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-194x194-6000
+  name: Precast concrete lintel 194 x 194 x 6000 mm (long span)
+  material: concrete
+  length_mm: 6000
+  height_mm: 194
+  width_mm: 194
+  min_bearing_mm: 203
+  mass_kg: 542.0
+  source: As us-pc-194x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-215x65-2500
+  name: Precast concrete lintel 215 x 65 x 2500 mm (long span)
+  material: concrete
+  length_mm: 2500
+  height_mm: 65
+  width_mm: 215
+  min_bearing_mm: 150
+  mass_kg: 83.8
+  source: As uk-pc-215x65-2400, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-215x65-2750
+  name: Precast concrete lintel 215 x 65 x 2750 mm (long span)
+  material: concrete
+  length_mm: 2750
+  height_mm: 65
+  width_mm: 215
+  min_bearing_mm: 150
+  mass_kg: 92.1
+  source: As uk-pc-215x65-2400, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-215x65-3000
+  name: Precast concrete lintel 215 x 65 x 3000 mm (long span)
+  material: concrete
+  length_mm: 3000
+  height_mm: 65
+  width_mm: 215
+  min_bearing_mm: 150
+  mass_kg: 100.5
+  source: As uk-pc-215x65-2400, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-215x65-3250
+  name: Precast concrete lintel 215 x 65 x 3250 mm (long span)
+  material: concrete
+  length_mm: 3250
+  height_mm: 65
+  width_mm: 215
+  min_bearing_mm: 150
+  mass_kg: 108.9
+  source: As uk-pc-215x65-2400, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-215x65-3500
+  name: Precast concrete lintel 215 x 65 x 3500 mm (long span)
+  material: concrete
+  length_mm: 3500
+  height_mm: 65
+  width_mm: 215
+  min_bearing_mm: 150
+  mass_kg: 117.2
+  source: As uk-pc-215x65-2400, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-215x65-3750
+  name: Precast concrete lintel 215 x 65 x 3750 mm (long span)
+  material: concrete
+  length_mm: 3750
+  height_mm: 65
+  width_mm: 215
+  min_bearing_mm: 150
+  mass_kg: 125.6
+  source: As uk-pc-215x65-2400, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-215x65-4000
+  name: Precast concrete lintel 215 x 65 x 4000 mm (long span)
+  material: concrete
+  length_mm: 4000
+  height_mm: 65
+  width_mm: 215
+  min_bearing_mm: 150
+  mass_kg: 134.0
+  source: As uk-pc-215x65-2400, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-215x65-4500
+  name: Precast concrete lintel 215 x 65 x 4500 mm (long span)
+  material: concrete
+  length_mm: 4500
+  height_mm: 65
+  width_mm: 215
+  min_bearing_mm: 150
+  mass_kg: 150.8
+  source: As uk-pc-215x65-2400, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-215x65-5000
+  name: Precast concrete lintel 215 x 65 x 5000 mm (long span)
+  material: concrete
+  length_mm: 5000
+  height_mm: 65
+  width_mm: 215
+  min_bearing_mm: 150
+  mass_kg: 167.5
+  source: As uk-pc-215x65-2400, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-215x65-5500
+  name: Precast concrete lintel 215 x 65 x 5500 mm (long span)
+  material: concrete
+  length_mm: 5500
+  height_mm: 65
+  width_mm: 215
+  min_bearing_mm: 150
+  mass_kg: 184.3
+  source: As uk-pc-215x65-2400, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-215x65-6000
+  name: Precast concrete lintel 215 x 65 x 6000 mm (long span)
+  material: concrete
+  length_mm: 6000
+  height_mm: 65
+  width_mm: 215
+  min_bearing_mm: 150
+  mass_kg: 201.0
+  source: As uk-pc-215x65-2400, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-240x71-3250
+  name: Precast concrete lintel 240 x 71 x 3250 mm (long span)
+  material: concrete
+  length_mm: 3250
+  height_mm: 71
+  width_mm: 240
+  min_bearing_mm: 150
+  mass_kg: 101.7
+  source: As de-flachsturz-240x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-240x71-3500
+  name: Precast concrete lintel 240 x 71 x 3500 mm (long span)
+  material: concrete
+  length_mm: 3500
+  height_mm: 71
+  width_mm: 240
+  min_bearing_mm: 150
+  mass_kg: 109.5
+  source: As de-flachsturz-240x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-240x71-3750
+  name: Precast concrete lintel 240 x 71 x 3750 mm (long span)
+  material: concrete
+  length_mm: 3750
+  height_mm: 71
+  width_mm: 240
+  min_bearing_mm: 150
+  mass_kg: 117.4
+  source: As de-flachsturz-240x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-240x71-4000
+  name: Precast concrete lintel 240 x 71 x 4000 mm (long span)
+  material: concrete
+  length_mm: 4000
+  height_mm: 71
+  width_mm: 240
+  min_bearing_mm: 150
+  mass_kg: 125.2
+  source: As de-flachsturz-240x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-240x71-4500
+  name: Precast concrete lintel 240 x 71 x 4500 mm (long span)
+  material: concrete
+  length_mm: 4500
+  height_mm: 71
+  width_mm: 240
+  min_bearing_mm: 150
+  mass_kg: 140.8
+  source: As de-flachsturz-240x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-240x71-5000
+  name: Precast concrete lintel 240 x 71 x 5000 mm (long span)
+  material: concrete
+  length_mm: 5000
+  height_mm: 71
+  width_mm: 240
+  min_bearing_mm: 150
+  mass_kg: 156.5
+  source: As de-flachsturz-240x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-240x71-5500
+  name: Precast concrete lintel 240 x 71 x 5500 mm (long span)
+  material: concrete
+  length_mm: 5500
+  height_mm: 71
+  width_mm: 240
+  min_bearing_mm: 150
+  mass_kg: 172.2
+  source: As de-flachsturz-240x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-240x71-6000
+  name: Precast concrete lintel 240 x 71 x 6000 mm (long span)
+  material: concrete
+  length_mm: 6000
+  height_mm: 71
+  width_mm: 240
+  min_bearing_mm: 150
+  mass_kg: 187.8
+  source: As de-flachsturz-240x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-pc-300x238-3750
+  name: Precast concrete lintel 300 x 238 x 3750 mm (long span)
+  material: concrete
+  length_mm: 3750
+  height_mm: 238
+  width_mm: 300
+  min_bearing_mm: 150
+  mass_kg: 481.9
+  source: As de-pc-300x238-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-pc-300x238-4000
+  name: Precast concrete lintel 300 x 238 x 4000 mm (long span)
+  material: concrete
+  length_mm: 4000
+  height_mm: 238
+  width_mm: 300
+  min_bearing_mm: 150
+  mass_kg: 514.1
+  source: As de-pc-300x238-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-pc-300x238-4500
+  name: Precast concrete lintel 300 x 238 x 4500 mm (long span)
+  material: concrete
+  length_mm: 4500
+  height_mm: 238
+  width_mm: 300
+  min_bearing_mm: 150
+  mass_kg: 578.3
+  source: As de-pc-300x238-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-pc-300x238-5000
+  name: Precast concrete lintel 300 x 238 x 5000 mm (long span)
+  material: concrete
+  length_mm: 5000
+  height_mm: 238
+  width_mm: 300
+  min_bearing_mm: 150
+  mass_kg: 642.6
+  source: As de-pc-300x238-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-pc-300x238-5500
+  name: Precast concrete lintel 300 x 238 x 5500 mm (long span)
+  material: concrete
+  length_mm: 5500
+  height_mm: 238
+  width_mm: 300
+  min_bearing_mm: 150
+  mass_kg: 706.8
+  source: As de-pc-300x238-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-pc-300x238-6000
+  name: Precast concrete lintel 300 x 238 x 6000 mm (long span)
+  material: concrete
+  length_mm: 6000
+  height_mm: 238
+  width_mm: 300
+  min_bearing_mm: 150
+  mass_kg: 771.1
+  source: As de-pc-300x238-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-pc-365x238-3750
+  name: Precast concrete lintel 365 x 238 x 3750 mm (long span)
+  material: concrete
+  length_mm: 3750
+  height_mm: 238
+  width_mm: 365
+  min_bearing_mm: 150
+  mass_kg: 586.4
+  source: As de-pc-365x238-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-pc-365x238-4000
+  name: Precast concrete lintel 365 x 238 x 4000 mm (long span)
+  material: concrete
+  length_mm: 4000
+  height_mm: 238
+  width_mm: 365
+  min_bearing_mm: 150
+  mass_kg: 625.5
+  source: As de-pc-365x238-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-pc-365x238-4500
+  name: Precast concrete lintel 365 x 238 x 4500 mm (long span)
+  material: concrete
+  length_mm: 4500
+  height_mm: 238
+  width_mm: 365
+  min_bearing_mm: 150
+  mass_kg: 703.7
+  source: As de-pc-365x238-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-pc-365x238-5000
+  name: Precast concrete lintel 365 x 238 x 5000 mm (long span)
+  material: concrete
+  length_mm: 5000
+  height_mm: 238
+  width_mm: 365
+  min_bearing_mm: 150
+  mass_kg: 781.9
+  source: As de-pc-365x238-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-pc-365x238-5500
+  name: Precast concrete lintel 365 x 238 x 5500 mm (long span)
+  material: concrete
+  length_mm: 5500
+  height_mm: 238
+  width_mm: 365
+  min_bearing_mm: 150
+  mass_kg: 860.0
+  source: As de-pc-365x238-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-pc-365x238-6000
+  name: Precast concrete lintel 365 x 238 x 6000 mm (long span)
+  material: concrete
+  length_mm: 6000
+  height_mm: 238
+  width_mm: 365
+  min_bearing_mm: 150
+  mass_kg: 938.2
+  source: As de-pc-365x238-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).

@@ -40,6 +40,13 @@ def _refusal(reader: WallReader) -> str:
     return f"{n} walls ({', '.join(parts)}): no masonry to lay"
 
 
+def _shares(leaves) -> dict:
+    out: dict = {}
+    for lw in leaves:
+        out[lw.guid] = out.get(lw.guid, 0.0) + lw.thickness / max(lw.body_thickness, 1e-9)
+    return out
+
+
 def read_walls(model, opts: ImportOptions, warnings: list[str]) -> tuple[list[dict], dict]:
     """Plan walls (dicts in metres) and the import summary of an IFC model."""
     catalog = opts.the_catalog()
@@ -79,6 +86,8 @@ def read_walls(model, opts: ImportOptions, warnings: list[str]) -> tuple[list[di
         "origin_shift": shift,
         "kernel_volume_m3": round(sum(lw.kernel_volume for lw in leaves), 6),
         "plan_walls": per_wall,
+        # share of each masonry element's body that its leaves take (to weigh its kernel volume)
+        "masonry_share": {g: round(v, 6) for g, v in _shares(leaves).items()},
         "skipped_walls": reader.skipped_walls,
     }
     return walls, summary

@@ -108,6 +108,7 @@ class LeafWall:
     openings: list = field(default_factory=list)  # (s0, s1, z0, z1, kind, name) along this leaf [m]
     top: Optional[tuple[np.ndarray, np.ndarray]] = None  # (s samples, top z) along this leaf
     kernel_volume: float = 0.0
+    junctions: list = field(default_factory=list)  # (s along the leaf, other leaf's thickness) [m]
     leaf_index: int = 0
     rule_text: str = ""
 
@@ -119,6 +120,15 @@ def element_label(el) -> str:
         return f"{el.is_a()} {gid}" + (f" '{name}'" if name else "")
     except _BROKEN:
         return "an element"
+
+
+def _has_boolean(item, depth: int = 0) -> bool:
+    """Whether a body item is (or maps to) a boolean result: its exact solid needs the kernel."""
+    if depth > 16 or item.is_a("IfcBooleanResult"):
+        return True
+    if item.is_a("IfcMappedItem"):
+        return any(_has_boolean(sub, depth + 1) for sub in item.MappingSource.MappedRepresentation.Items)
+    return False
 
 
 class WallReader:
@@ -229,7 +239,7 @@ class WallReader:
             return None
         try:
             items = list(body.Items)
-            if any(it.is_a("IfcBooleanResult") for it in items):
+            if any(_has_boolean(it) for it in items):
                 return None
             solids: list = []
             for it in items:
@@ -295,7 +305,6 @@ class WallReader:
             raise SkipWall("unreadable", "its body has no height")
         y = rot[:2, 1] / max(np.linalg.norm(rot[:2, 1]), 1e-12)
         ly = float(np.sign(y @ n)) or 1.0
-        y_axis = float((a - origin[:2]) @ (y * 1.0)) if False else 0.0
         # local y of the axis line: the axis lies at local y = its offset from the placement
         y_axis = float(((a - origin[:2]) @ rot[:2, 1]) / max(np.linalg.norm(rot[:2, 1]) ** 2, 1e-12))
         return Body(a, u, n, float(length), e.s0, e.s1, e.t0, e.t1, e.z0, e.z1, ly, y_axis, mesh, exact)

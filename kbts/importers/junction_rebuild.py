@@ -23,6 +23,7 @@ log = logging.getLogger(__name__)
 
 TOL_PERP = 0.035  # |cos| below this (2 degrees) is perpendicular [-]
 BUTT_GAP = 0.010  # [m] a butt joint: the end stops this far from the other leaf's face
+LINTEL_CLEAR = 0.45  # [m] room beside a junction for a lintel: its end bearing (up to 8 in) and its length step
 MIN_OVERLAP = 0.10  # [m] heights overlapping less than this are different storeys
 
 
@@ -97,6 +98,7 @@ def rebuild_junctions(leaves: list, warnings: list[str]) -> dict:
                     cands.append((abs(di) + 1.0, i, ei, j, -1, x, same))
     cands.sort(key=lambda c: (not c[6], c[0]))
     done: set = set()
+    marks: list = []
     for cost, i, ei, j, ej, x, same in cands:
         if (i, ei) in done or (ej >= 0 and (j, ej) in done):
             continue
@@ -107,6 +109,8 @@ def rebuild_junctions(leaves: list, warnings: list[str]) -> dict:
             if same:
                 _move(a, ei, x)
                 _move(b, ej, x)
+                marks.append((a, x, b.thickness))
+                marks.append((b, x, a.thickness))
                 counts["corners"] += 1
             else:  # b passes to a's outer face, a stops short of b's face
                 _move(b, ej, x + out_j * a.thickness / 2)
@@ -116,12 +120,47 @@ def rebuild_junctions(leaves: list, warnings: list[str]) -> dict:
         else:
             if same:
                 _move(a, ei, x)
+                marks.append((a, x, b.thickness))
+                marks.append((b, x, a.thickness))
                 counts["tees"] += 1
             else:
                 _move(a, ei, x - out_i * (b.thickness / 2 + BUTT_GAP))
                 counts["butts"] += 1
         done.add((i, ei))
+    for lw, x, partner in marks:
+        sx = float((np.asarray(x) - lw.start) @ _unit(lw))
+        lw.junctions.append((sx, partner))
+    for lw in leaves:
+        _clear_openings(lw, warnings)
     return counts
+
+
+def _clear_openings(lw, warnings: list[str]) -> None:
+    """Cut openings back so they and their lintels keep clear of the leaf's junctions (the
+    layout bonds the junction there): half the other leaf, a joint and a lintel bearing."""
+    if not lw.junctions or not lw.openings:
+        return
+    zones = [(s - (t / 2 + lw.choice.head_joint + LINTEL_CLEAR), s + (t / 2 + lw.choice.head_joint + LINTEL_CLEAR))
+             for s, t in lw.junctions]
+    out = []
+    for o in lw.openings:
+        s0, s1 = o[0], o[1]
+        for z0, z1 in zones:
+            if s0 < z1 and s1 > z0:
+                if z0 <= s0 and s1 <= z1:
+                    s0 = s1  # swallowed
+                elif s0 < z0 < s1 and (z0 - s0) >= (s1 - z1):
+                    s1 = z0
+                else:
+                    s0 = z1
+        if s1 - s0 < 0.2:
+            warnings.append(f"opening {o[5]!r} of {lw.guid} lies at a junction: dropped (the junction is bonded masonry)")
+            continue
+        if (s0, s1) != (o[0], o[1]):
+            warnings.append(f"opening {o[5]!r} of {lw.guid} runs into a junction: cut to "
+                            f"{s1 - s0:.3f} m so the junction and its lintel bearing stay masonry")
+        out.append((s0, s1, *o[2:]))
+    lw.openings = out
 
 
 def _move(lw, e: int, x: np.ndarray) -> None:

@@ -1,0 +1,92 @@
+"""Checks of a laid-out import: overlapping bricks, laid masonry volume, storeys laid in turn.
+
+- :func:`overlapping_pairs`: brick pairs whose boxes (centre x, y, z, yaw, extents ``along``
+  x ``across`` x ``height``) interpenetrate by more than ``tol`` [m] (separating-axis test in
+  plan for bricks whose heights overlap).
+- :func:`laid_volume`: bricks with their bed and head joints [m^3], the masonry volume to
+  compare with the geometry kernel's wall volume.
+- :func:`layout_by_storey`: the layout of each storey's walls, bottom up. The layout's
+  junction finder works in plan, so walls of successive storeys standing on each other would
+  read as junctions; laying each storey by itself keeps them apart.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+TOL_OVERLAP = 1e-3  # [m] penetration below this is touching, not overlapping
+
+
+def _corners(x, y, yaw, a, c):
+    u = np.stack([np.cos(yaw), np.sin(yaw)], axis=-1)
+    n = np.stack([-u[..., 1], u[..., 0]], axis=-1)
+    ctr = np.stack([x, y], axis=-1)
+    return u, n, ctr
+
+
+def overlapping_pairs(t, tol: float = TOL_OVERLAP) -> int:
+    """Number of brick pairs of table ``t`` (:class:`kbts.layout.BrickTable`) that overlap."""
+    n = len(t)
+    if n < 2:
+        return 0
+    from scipy.spatial import cKDTree
+
+    x, y, z = np.asarray(t.x), np.asarray(t.y), np.asarray(t.z)
+    along, across, h, yaw = np.asarray(t.along), np.asarray(t.across), np.asarray(t.height), np.asarray(t.yaw)
+    rad = 0.5 * np.hypot(along, across)
+    tree = cKDTree(np.c_[x, y, z])
+    pairs = tree.query_pairs(r=float(2 * max(rad.max(), h.max())), output_type="ndarray")
+    if not len(pairs):
+        return 0
+    i, j = pairs[:, 0], pairs[:, 1]
+    keep = (np.abs(z[i] - z[j]) < (h[i] + h[j]) / 2 - tol) & (np.hypot(x[i] - x[j], y[i] - y[j]) < rad[i] + rad[j] - tol)
+    i, j = i[keep], j[keep]
+    if not len(i):
+        return 0
+    ui = np.stack([np.cos(yaw[i]), np.sin(yaw[i])], 1)
+    uj = np.stack([np.cos(yaw[j]), np.sin(yaw[j])], 1)
+    axes = [ui, np.stack([-ui[:, 1], ui[:, 0]], 1), uj, np.stack([-uj[:, 1], uj[:, 0]], 1)]
+    d = np.stack([x[j] - x[i], y[j] - y[i]], 1)
+    sep = np.zeros(len(i), bool)
+    for ax in axes:
+        def half(u, a, c):
+            nn = np.stack([-u[:, 1], u[:, 0]], 1)
+            return 0.5 * (a * np.abs(np.sum(u * ax, 1)) + c * np.abs(np.sum(nn * ax, 1)))
+        ri = half(ui, along[i], across[i])
+        rj = half(uj, along[j], across[j])
+        sep |= np.abs(np.sum(d * ax, 1)) >= ri + rj - tol
+    return int(np.count_nonzero(~sep))
+
+
+def laid_volume(t, plan) -> float:
+    """Volume of the bricks of ``t`` with their joints (head joint along, bed joint under),
+    joints from each brick's wall in ``plan`` [m^3]."""
+    if not len(t):
+        return 0.0
+    bed = {w.id: w.bed_joint for w in plan.walls}
+    head = {w.id: w.head_joint for w in plan.walls}
+    walls = np.asarray(t.wall)
+    b = np.array([bed[w] for w in walls])
+    j = np.array([head[w] for w in walls])
+    return float(np.sum((np.asarray(t.along) + j) * np.asarray(t.across) * (np.asarray(t.height) + b)))
+
+
+def storey_groups(plan) -> list[tuple[str | None, list[int]]]:
+    """Wall indices of each storey, bottom up (walls without a storey form one group)."""
+    groups: dict = {}
+    for i, w in enumerate(plan.walls):
+        groups.setdefault(w.storey, []).append(i)
+    return sorted(groups.items(), key=lambda kv: min(plan.walls[i].base_z for i in kv[1]))
+
+
+def layout_by_storey(plan, catalog, options=None) -> list:
+    """[(storey plan, layout)] for each storey, bottom up (see the module docstring)."""
+    from kbts.layout import layout_plan
+
+    out = []
+    for _, idx in storey_groups(plan):
+        sub = plan.model_copy(update={"walls": [plan.walls[i] for i in idx]})
+        out.append((sub, layout_plan(sub, catalog, options=options)))
+    return out
+
+
+__all__ = ["TOL_OVERLAP", "laid_volume", "layout_by_storey", "overlapping_pairs", "storey_groups"]
