@@ -74,6 +74,13 @@ def layout_to_json(layout) -> dict:
     }
 
 
+def with_import(doc: dict, summary: dict) -> dict:
+    """Add the ``import`` block (what a CAD import read, per wall with its source element:
+    :attr:`kbts.importers.ImportResult.summary`) to a layout document, in place."""
+    doc["import"] = summary
+    return doc
+
+
 def write_layout(doc: dict, path: Path | str) -> None:
     """Write a layout (or plan output) document as compact JSON."""
     Path(path).write_text(json.dumps(doc, separators=(",", ":")))

@@ -297,7 +297,7 @@ def _collect(doc, opts: ImportOptions, warnings: list[str]) -> _Drawing:
         raise CadImportError(
             f"the drawing has no entities on the wall layer {opts.wall_layer!r}; its layers are: "
             + (", ".join(names) if names else "(none)")
-            + ". Draw walls on that layer or pass wall_layer=...", code="no_wall_layer")
+            + ". Draw walls on that layer or pass the option wall_layer (CLI: --option wall_layer=NAME)", code="no_wall_layer")
     return d
 
 

@@ -84,6 +84,121 @@ def _summary(console: Console, plan, layout, elapsed: float, source: str) -> Non
         console.print(f"[yellow]warning[/]: {escape(w)}", highlight=False)
 
 
+def _parse_value(text: str):
+    """A ``--option`` value: JSON when it parses (numbers, true/false, lists, objects), else the text."""
+    import json
+
+    try:
+        return json.loads(text)
+    except ValueError:
+        return text
+
+
+def import_options(option: list[str], options_file: Optional[Path], strict: bool, storey: list[str]) -> dict:
+    """The importer options of the CLI: ``--options FILE`` (JSON or YAML mapping), then each
+    ``--option KEY=VALUE``, then ``--strict`` and ``--storey``. Bad input raises an
+    ImportError_ naming the option as the CLI spells it."""
+    import json
+
+    import yaml
+
+    from kbts.errors import ImportError_
+
+    out: dict = {}
+    if options_file is not None:
+        try:
+            text = options_file.read_text(encoding="utf-8")
+            doc = json.loads(text) if options_file.suffix.lower() == ".json" else yaml.safe_load(text)
+        except (OSError, ValueError, yaml.YAMLError) as exc:
+            raise ImportError_(f"--options {options_file}: cannot read it ({exc})", code="invalid_options") from None
+        if not isinstance(doc, dict):
+            raise ImportError_(f"--options {options_file}: expected a mapping of option names to values",
+                               code="invalid_options")
+        out.update(doc)
+    for item in option:
+        key, sep, value = item.partition("=")
+        if not sep or not key.strip():
+            raise ImportError_(f"--option {item!r}: expected KEY=VALUE (e.g. --option wall_layer=A-WALL)",
+                               code="invalid_options")
+        out[key.strip()] = _parse_value(value)
+    if strict:
+        out["strict"] = True
+    if storey:
+        out["storeys"] = list(storey)
+    return out
+
+
+def _import_table(console: Console, summary: dict) -> None:
+    """What the import read: walls, laid, skipped by reason, leaves, storeys, openings."""
+    if not summary:
+        return
+    t = Table(title="Import")
+    t.add_column("item")
+    t.add_column("count", justify="right")
+    t.add_row("walls in the file", str(summary.get("walls_in_file", "")))
+    t.add_row("masonry walls", str(summary.get("masonry_walls", "")))
+    t.add_row("masonry leaves", str(summary.get("leaves", "")))
+    t.add_row("plan walls laid", str(summary.get("walls", "")))
+    for why, n in sorted((summary.get("skipped") or {}).items(), key=lambda kv: -kv[1]):
+        t.add_row(escape(f"skipped: {why}"), str(n))
+    for st, n in (summary.get("storeys") or {}).items():
+        t.add_row(escape(f"storey {st}: walls"), str(n))
+    t.add_row("openings", str(summary.get("openings", "")))
+    for k, n in (summary.get("junctions") or {}).items():
+        t.add_row(f"junctions: {k}", str(n))
+    if summary.get("origin_shift"):
+        x, y, z = summary["origin_shift"]
+        t.add_row(escape(f"local origin: model = plan + ({x:.0f}, {y:.0f}, {z:.0f}) m"), "")
+    console.print(t)
+    rules = {}
+    for w in summary.get("plan_walls") or []:
+        rules.setdefault((w.get("rule"), w.get("brick"), w.get("bond")), 0)
+        rules[(w.get("rule"), w.get("brick"), w.get("bond"))] += 1
+    for (rule, brick, bond), n in rules.items():
+        console.print(f"masonry: {n} walls of {escape(str(brick))} in {escape(str(bond))} bond (rule {escape(str(rule))})",
+                      highlight=False)
+
+
+def _add(a, b):
+    """Sum two quantity trees (numbers added, dicts merged key by key)."""
+    if isinstance(a, dict) and isinstance(b, dict):
+        return {k: _add(a.get(k), b.get(k)) if k in a and k in b else (a[k] if k in a else b[k]) for k in {**a, **b}}
+    if isinstance(a, (int, float)) and isinstance(b, (int, float)) and not isinstance(a, bool):
+        return a + b
+    return a
+
+
+def _merge_storeys(docs):
+    """One output of the storeys laid in turn: bricks and lintels in storey order (build order
+    continues from storey to storey), quantities added, and a ``storeys`` list."""
+    from kbts.pipeline import PlanOutput
+
+    doc: dict = {}
+    seq0 = 0
+    storeys = []
+    for name, o in docs:
+        d = o.document
+        if not doc:
+            doc = {k: v for k, v in d.items()}
+            doc["bricks"], doc["lintels"], doc["walls"], doc["warnings"] = [], [], [], []
+            doc["built_height"] = {}
+            doc["quantities"] = None
+        last = seq0
+        for item in d["bricks"] + d["lintels"]:
+            item["seq"] += seq0
+            last = max(last, item["seq"] + 1)
+        doc["bricks"] += d["bricks"]
+        doc["lintels"] += d["lintels"]
+        doc["walls"] += d["walls"]
+        doc["warnings"] += [f"storey {name}: {w}" for w in d["warnings"]]
+        doc["built_height"].update(d["built_height"])
+        doc["quantities"] = d["quantities"] if doc["quantities"] is None else _add(doc["quantities"], d["quantities"])
+        storeys.append({"name": name, "walls": len(d["walls"]), "bricks": len(d["bricks"])})
+        seq0 = last
+    doc["storeys"] = storeys
+    return PlanOutput(docs[-1][1].layout, doc, None)
+
+
 def register(app: typer.Typer) -> None:
     @app.command("plan")
     def plan_cmd(
@@ -96,6 +211,12 @@ def register(app: typer.Typer) -> None:
         robot_file: Optional[Path] = typer.Option(None, "--robot", help="Robot description (default: the repo's)."),
         database_url: Optional[str] = typer.Option(None, "--database-url", help="Overrides DATABASE_URL."),
         quiet: bool = typer.Option(False, "-q", "--quiet", help="No progress bar."),
+        option: list[str] = typer.Option([], "--option", metavar="KEY=VALUE",
+                                         help="An importer option (as the API's), e.g. wall_layer=A-WALL; repeatable."),
+        options_file: Optional[Path] = typer.Option(None, "--options", metavar="FILE",
+                                                    help="Importer options from a JSON or YAML file."),
+        strict: bool = typer.Option(False, "--strict", help="Refuse the file on the first element that would be skipped."),
+        storey: list[str] = typer.Option([], "--storey", metavar="NAME", help="Plan only this storey; repeatable."),
     ) -> None:
         """Lay out a wall plan: bricks, lintels, build order; print a summary."""
         from kbts.importers import read_plan_file
@@ -111,21 +232,44 @@ def register(app: typer.Typer) -> None:
             for drawing in (plot, plot_site):  # fail on the file name before the layout runs
                 if drawing is not None:
                     check_plot_path(drawing)
-            imported = read_plan_file(plan_file)
+            catalog, source = _catalog(database_url, console)
+            opts = import_options(option, options_file, strict, storey)
+            imported = read_plan_file(plan_file, catalog=catalog, **opts)
             for w in imported.warnings:
                 console.print(f"[yellow]warning[/]: {escape(str(plan_file))}: {escape(w)}", highlight=False)
+            _import_table(console, imported.summary)
             plan = parse_plan(imported.plan)
-            catalog, source = _catalog(database_url, console)
             check_plan(plan, catalog)
             robot = None
             if site or plot_site is not None:
                 from motion.robot import load_robot
 
                 robot = load_robot(robot_file)
-            t0 = time.perf_counter()
-            out = with_progress(console, "layout", quiet, lambda **kw: run_plan(plan, catalog, robot=robot, **kw))
-            elapsed = time.perf_counter() - t0
-            _summary(console, plan, out.layout, elapsed, source)
+            from kbts.importers.layout_check import storey_groups
+
+            groups = storey_groups(plan)
+            if len(groups) > 1:
+                if robot is not None:
+                    from kbts.errors import ImportError_
+
+                    raise ImportError_("--site plans one storey at a time: pass --storey NAME (storeys: "
+                                       + ", ".join(repr(g[0]) for g in groups) + ")", code="invalid_options")
+                # storeys bottom up, each laid by itself: walls standing on each other are not junctions
+                docs = []
+                for name, idx in groups:
+                    sub = plan.model_copy(update={"walls": [plan.walls[i] for i in idx]})
+                    t0 = time.perf_counter()
+                    o = with_progress(console, f"layout {name}", quiet,
+                                      lambda sub=sub, **kw: run_plan(sub, catalog, robot=None, **kw))
+                    console.print(f"[bold]storey {escape(str(name))}[/]", highlight=False)
+                    _summary(console, sub, o.layout, time.perf_counter() - t0, source)
+                    docs.append((name, o))
+                out = _merge_storeys(docs)
+            else:
+                t0 = time.perf_counter()
+                out = with_progress(console, "layout", quiet, lambda **kw: run_plan(plan, catalog, robot=robot, **kw))
+                elapsed = time.perf_counter() - t0
+                _summary(console, plan, out.layout, elapsed, source)
             if out.site is not None:
                 sp = out.site
                 console.print(f"site: {len(sp.stations)} stations (lower bound {sp.lower_bound}), "
@@ -133,6 +277,10 @@ def register(app: typer.Typer) -> None:
                               f"in {len(sp.routes)} routes", highlight=False)
                 for w in sp.warnings:
                     console.print(f"[yellow]warning[/]: {escape(w)}", highlight=False)
+            if imported.summary:
+                from kbts.layout_io import with_import
+
+                with_import(out.document, imported.summary)
             if output is not None:
                 write_layout(out.document, output)
                 console.print(f"wrote {escape(str(output))}", highlight=False)
