@@ -14,7 +14,7 @@ coordinates). The steps (see :mod:`kbts.importers.ifc_walls` for one wall):
    (:mod:`kbts.importers.plan_walls`);
 4. a model far from the origin moved to a local origin (the shift back is in the summary).
 
-The file is refused (``no_masonry``) only when no masonry remains, with a message that says
+The file is refused (``no_walls``) only when no masonry remains, with a message that says
 what was found. Options (:class:`~kbts.importers.cad_common.ImportOptions`): ``name``,
 ``defaults``, ``site``, ``material_map``, ``strict``, ``storeys``, ``catalog``, ``junctions``
 and the size limits.

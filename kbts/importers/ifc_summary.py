@@ -11,7 +11,7 @@ layout document, issue 14 §9)::
                      "rule": "us-clay-92-veneer", "storey": "Level 1"}],
      "skipped_walls": [{"source": GlobalId, "name": ..., "reason": ..., "detail": ...}]}
 
-Volumes [m^3], lengths [m]. When no masonry remains the import fails with ``no_masonry`` and a
+Volumes [m^3], lengths [m]. When no masonry remains the import fails with ``no_walls`` and a
 message that says what was found.
 """
 from __future__ import annotations
@@ -29,6 +29,13 @@ log = logging.getLogger(__name__)
 
 
 def _refusal(reader: WallReader) -> str:
+    text = _what_was_found(reader)
+    details = [f"{w['label']}: {w['detail']}" for w in reader.skipped_walls[:5]]
+    more = len(reader.skipped_walls) - len(details)
+    return text + (" (" + "; ".join(details) + (f"; and {more} more" if more > 0 else "") + ")" if details else "")
+
+
+def _what_was_found(reader: WallReader) -> str:
     n = reader.n_walls
     reasons = reader.skipped
     if not reasons:
@@ -53,7 +60,7 @@ def read_walls(model, opts: ImportOptions, warnings: list[str]) -> tuple[list[di
     reader = WallReader(model, opts, warnings, _unit_scale(model), catalog)
     leaves = reader.read()
     if not leaves:
-        raise CadImportError(_refusal(reader), code="no_masonry")
+        raise CadImportError(_refusal(reader), code="no_walls")
     # storeys bottom up, then file order
     leaves.sort(key=lambda lw: (round(lw.storey_elevation, 3), round(lw.base_z, 3)))
     junctions = rebuild_junctions(leaves, warnings) if opts.junctions else {}

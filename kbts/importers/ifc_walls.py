@@ -47,12 +47,14 @@ from kbts.importers.ifc_parse import (
     _Skip,
     _solids,
 )
-from kbts.masonry_choice import MasonryChoice, choose_masonry, classify_material, load_knowledge
+from kbts.masonry_choice import GENERIC as GENERIC_FAMILY
+from kbts.masonry_choice import MasonryChoice, bond_thickness, choose_masonry, classify_material, load_knowledge
 
 log = logging.getLogger(__name__)
 
 #: Wallbuilder_Wall length properties (file length units) -> plan wall fields [m]
 JOINT_PROPS = {"bed_joint": "BedJoint", "head_joint": "HeadJoint", "head_joint_tolerance": "HeadJointTolerance"}
+PLAN_DEFAULTS = "plan defaults"  # rule name of a leaf laid with the plan's default brick
 MIN_OPENING = 0.05  # [m] an opening cut narrower than this by the wall's end is dropped
 LEVEL_TOP = 0.02  # [m] a top varying less than this is level
 SAMPLE = 0.01  # [m] spacing of top-profile samples
@@ -115,9 +117,9 @@ class LeafWall:
 
 def element_label(el) -> str:
     try:
-        gid = getattr(el, "GlobalId", None) or f"#{el.id()}"
+        gid = getattr(el, "GlobalId", None)
         name = getattr(el, "Name", None)
-        return f"{el.is_a()} {gid}" + (f" '{name}'" if name else "")
+        return f"#{el.id()} {el.is_a()}" + (f" {gid}" if gid else "") + (f" '{name}'" if name else "")
     except _BROKEN:
         return "an element"
 
@@ -146,6 +148,7 @@ class WallReader:
         self.skipped_walls: list[dict] = []
         self.n_walls = 0
         self.meshes: dict[int, Mesh] = {}
+        self._warned_storeys: set[int] = set()
 
     def warn(self, el, message: str) -> None:
         text = f"{element_label(el)}: {message}"
@@ -157,7 +160,7 @@ class WallReader:
             raise CadImportError(f"{element_label(el)}: {message} (strict: refusing the file)", code="element_skipped")
         self.skipped[reason] += 1
         self.skipped_walls.append({"source": getattr(el, "GlobalId", None), "name": getattr(el, "Name", None),
-                                   "reason": reason, "detail": message})
+                                   "reason": reason, "detail": message, "label": element_label(el)})
         self.warn(el, f"{message}; skipped")
 
     # ------------------------------------------------------------------ all walls
@@ -184,16 +187,33 @@ class WallReader:
             storey, elev = self.storey_of(el)
             if storeys is not None and (storey or "") not in storeys:
                 continue
-            exact = self.exact_body(el)
+            try:
+                exact = self.exact_body(el)
+            except SkipWall as exc:
+                self.skip(el, exc.reason, str(exc))
+                continue
+            except _BROKEN as exc:
+                self.skip(el, "unreadable", f"cannot be read ({type(exc).__name__}: {exc})")
+                continue
             if exact is None:
                 need_kernel.append(el)
                 for part in self.parts(el):
-                    need_kernel.append(part)
+                    try:
+                        if self.exact_corners(part) is None:
+                            need_kernel.append(part)
+                    except (SkipWall, *_BROKEN):
+                        pass
             plans.append((el, exact, storey, elev))
-            for rel in getattr(el, "HasOpenings", None) or []:
-                op = rel.RelatedOpeningElement
-                if self.exact_corners(op) is None:
-                    need_kernel.append(op)
+            try:
+                for rel in getattr(el, "HasOpenings", None) or []:
+                    op = rel.RelatedOpeningElement
+                    try:
+                        if self.exact_corners(op) is None:
+                            need_kernel.append(op)
+                    except SkipWall:
+                        pass  # read again (and warned about) with the wall's openings
+            except _BROKEN:
+                pass
         if storeys is not None and not plans:
             names = sorted({(self.storey_of(el)[0] or "") for el in elements})
             raise CadImportError(f"no wall on storey {', '.join(sorted(storeys))}: the storeys are "
@@ -226,14 +246,39 @@ class WallReader:
         except (_Skip, *_BROKEN):
             return None, 0.0
 
+    def storey_correction(self, el) -> float:
+        """A storey's Elevation when its placement does not already carry it [m] (warned once)."""
+        import ifcopenshell.util.element
+
+        try:
+            c = ifcopenshell.util.element.get_container(el)
+            if c is None or not c.is_a("IfcBuildingStorey") or c.Elevation is None:
+                return 0.0
+            z_pl = _object_placement(c)[2, 3] * self.s
+            elev = float(c.Elevation) * self.s
+        except (_Skip, *_BROKEN):
+            return 0.0
+        if abs(z_pl) < TOL and abs(elev) > TOL:
+            if c.id() not in self._warned_storeys:
+                self._warned_storeys.add(c.id())
+                self.warn(c, f"placement at z=0 but Elevation {elev:.4f} m; the Elevation is added")
+            return elev
+        return 0.0
+
     def parts(self, el) -> list:
         out = []
         for rel in getattr(el, "IsDecomposedBy", None) or []:
             out.extend(rel.RelatedObjects or [])
         return out
 
-    def exact_corners(self, el) -> Optional[np.ndarray]:
-        """World corners [m] of a body made only of vertical extrusions, else None."""
+    def exact_corners(self, el, vertical: bool = False) -> Optional[np.ndarray]:
+        """World corners [m] of a body made only of vertical extrusions, else None (the
+        geometry kernel builds it). Raises SkipWall for a broken placement or body, which the
+        kernel is not given (a hostile file must not reach native code)."""
+        try:
+            m = _object_placement(el)
+        except (_Skip, *_BROKEN) as exc:
+            raise SkipWall("unreadable", f"its placement cannot be read ({exc})") from None
         body = _representation(el, "Body")
         if body is None:
             return None
@@ -244,22 +289,24 @@ class WallReader:
             solids: list = []
             for it in items:
                 _solids(it, np.eye(4), solids)
-            if not solids:
-                return None
-            m = _object_placement(el)
-            rot = m[:3, :3]
-            world = []
-            for corners, d in solids:
-                d_w = rot @ d
-                if np.linalg.norm(d_w[:2]) > TOL_DIR * np.linalg.norm(d_w):
-                    return None
-                world.append((rot @ corners.T).T * self.s + m[:3, 3] * self.s)
-            return np.vstack(world)
-        except (_Skip, *_BROKEN):
+        except _Skip:
+            return None  # an item type read only by the kernel (B-rep, surface model, ...)
+        except _BROKEN as exc:
+            raise SkipWall("unreadable", f"its body cannot be read ({type(exc).__name__}: {exc})") from None
+        if not solids:
             return None
+        rot = m[:3, :3]
+        world = []
+        for corners, d in solids:
+            d_w = rot @ d
+            if vertical and np.linalg.norm(d_w[:2]) > TOL_DIR * np.linalg.norm(d_w):
+                raise SkipWall("unreadable", "its body is not a vertical extrusion (a leaning wall)")
+            world.append((rot @ corners.T).T * self.s + m[:3, 3] * self.s)
+        return np.vstack(world)
 
     def exact_body(self, el) -> Optional[np.ndarray]:
-        return self.exact_corners(el)
+        """A wall's exact corners: its extrusions must be vertical (a leaning wall is skipped)."""
+        return self.exact_corners(el, vertical=True)
 
     def body_points(self, el, exact) -> tuple[np.ndarray, Optional[Mesh]]:
         if exact is not None:
@@ -292,6 +339,9 @@ class WallReader:
             if length < TOL:
                 raise SkipWall("unreadable", "its axis has zero length")
             u = (b - a) / length
+            off = (pw[:, :2] - a) @ np.array([-u[1], u[0]])
+            if np.max(np.abs(off)) > 1e-4:
+                raise SkipWall("curved", "its axis is a polyline with bends (split it into straight walls)")
         else:
             u = rot[:2, 0] / max(np.linalg.norm(rot[:2, 0]), 1e-12)
             a, length = origin[:2], None
@@ -323,6 +373,7 @@ class WallReader:
             vol_total = (body.s1 - body.s0) * (body.t1 - body.t0) * (body.z1 - body.z0)
         out = []
         body_w = body.t1 - body.t0
+        dz = self.storey_correction(el)
         for k, (t0, t1, choice, text) in enumerate(leaves):
             tc = (t0 + t1) / 2
             # the leaf's length: the axis, or the body where the axis is shorter/longer than it
@@ -330,7 +381,7 @@ class WallReader:
             start = body.a + body.u * s_lo + body.n * tc
             end = body.a + body.u * s_hi + body.n * tc
             height = body.z1 - body.z0
-            leaf = LeafWall(el, gid, name, start, end, body.z0, height, choice.thickness, body_w, choice, props,
+            leaf = LeafWall(el, gid, name, start, end, body.z0 + dz, height, choice.thickness, body_w, choice, props,
                             storey, elev, leaf_index=k, rule_text=text,
                             kernel_volume=vol_total * (t1 - t0) / max(body_w, 1e-9))
             if mesh is not None:
@@ -389,13 +440,21 @@ class WallReader:
                 t0, t1, lay, c = max(known, key=lambda k: k[1] - k[0])
                 what = ", ".join(sorted({k[3].reason for k in known}))
                 raise SkipWall(f"not masonry: {c.reason}", f"its build-up is {what} ({', '.join(k[2].label for k in known)}): no masonry layer")
-            # unknown materials only (or none): assumed masonry of the default family
+            # unknown materials only (or none): the plan's default brick when the user gave one,
+            # else assumed masonry of the catalogue's default family
             t0, t1 = (min(u[0] for u in unknown), max(u[1] for u in unknown)) if unknown else (body.t0, body.t1)
             if known:
                 t0, t1 = max(unknown, key=lambda k: k[1] - k[0])[:2]
             label = unknown[0][2].label if unknown and unknown[0][2].names else None
-            self.warn(el, (f"material {label!r} is not known as masonry or otherwise" if label else "has no material")
-                      + f"; assumed masonry of the default family ({self.knowledge.default_family})")
+            default_brick = (self.opts.defaults or {}).get("brick")
+            what = (f"material {label!r} is not known as masonry or otherwise" if label else "has no material")
+            if default_brick:
+                self.warn(el, f"{what}; the plan default brick {default_brick} is used")
+                d = self.opts.defaults or {}
+                return [(t0, t1, MasonryChoice(str(default_brick), str(d.get("bond", "stretcher")),
+                                               str(d.get("mortar", "m4")), 0.010, 0.010, t1 - t0,
+                                               PLAN_DEFAULTS, GENERIC_FAMILY), "the plan defaults")]
+            self.warn(el, f"{what}; assumed masonry of the default family ({self.knowledge.default_family})")
             classes = [(t0, t1, Layer(()), None, None)]
         out = []
         merged: list[list] = []
@@ -411,8 +470,16 @@ class WallReader:
             merged.append([t0, t1, fam, lay, mapped])
         for t0, t1, fam, lay, mapped in merged:
             thick = t1 - t0
-            brick = forced_brick or mapped or (map_material(lay.names, self.table) if lay is not None and lay.names else None)
+            user_brick = forced_brick or mapped
+            brick = user_brick or (map_material(lay.names, self.table) if lay is not None and lay.names else None)
             choice, text = choose_masonry(thick, fam, self.catalog, self.knowledge, brick=brick)
+            if user_brick and user_brick in self.catalog.bricks and (choice is None or choice.brick != user_brick):
+                # a brick the user named (property set, material_map option) is laid as named
+                b = self.catalog.bricks[user_brick]
+                bond = props.get("bond") or min(("stretcher", "english"), key=lambda x: abs(bond_thickness(x, b) - thick))
+                choice = MasonryChoice(user_brick, bond, props.get("mortar") or "m4", props.get("bed_joint", 0.010),
+                                       props.get("head_joint", 0.010), thick, "named brick", fam or GENERIC_FAMILY)
+                text = f"brick {user_brick} named by the file or the material_map option"
             if choice is None:
                 if len(merged) == 1:
                     raise SkipWall("no unit fits", f"leaf {lay.label if lay else ''!r}: {text}")
@@ -448,7 +515,10 @@ class WallReader:
         for rel in getattr(wall, "HasOpenings", None) or []:
             op = rel.RelatedOpeningElement
             try:
-                pts = self.exact_corners(op)
+                try:
+                    pts = self.exact_corners(op)
+                except SkipWall as exc:
+                    raise _Skip(str(exc)) from None
                 if pts is None:
                     mesh = self.meshes.get(op.id())
                     if mesh is None:

@@ -140,11 +140,15 @@ def _clear_openings(lw, warnings: list[str]) -> None:
     layout bonds the junction there): half the other leaf, a joint and a lintel bearing."""
     if not lw.junctions or not lw.openings:
         return
+    inner = [(s - (t / 2 + lw.choice.head_joint), s + (t / 2 + lw.choice.head_joint)) for s, t in lw.junctions]
     zones = [(s - (t / 2 + lw.choice.head_joint + LINTEL_CLEAR), s + (t / 2 + lw.choice.head_joint + LINTEL_CLEAR))
              for s, t in lw.junctions]
     out = []
     for o in lw.openings:
         s0, s1 = o[0], o[1]
+        if not any(s0 < z1 and s1 > z0 for z0, z1 in inner):
+            out.append(o)  # clear of the junction itself: left as drawn
+            continue
         for z0, z1 in zones:
             if s0 < z1 and s1 > z0:
                 if z0 <= s0 and s1 <= z1:

@@ -112,6 +112,18 @@ def leaf_walls(leaf, catalog, used_ids: set[str], used_op_ids: set[str], warning
             "bed_joint": r(c.bed_joint), "head_joint": r(c.head_joint), "openings": merged,
             "source": leaf.guid,
         }
+        if c.rule == "plan defaults":  # the plan's defaults apply: the wall names no unit
+            for key in ("brick", "bond", "mortar", "bed_joint", "head_joint"):
+                w.pop(key)
+        elif c.rule in ("named brick", "Wallbuilder_Wall"):
+            # the file's own values: joints only where it gave them (else the plan defaults)
+            for key in ("bed_joint", "head_joint"):
+                if key not in leaf.props:
+                    w.pop(key)
+            if "mortar" not in leaf.props:
+                w.pop("mortar")
+            if "bond" not in leaf.props and c.rule == "named brick" and c.bond == "stretcher":
+                w.pop("bond")
         for key in ("head_joint_tolerance",):
             if key in leaf.props:
                 w[key] = r(leaf.props[key])

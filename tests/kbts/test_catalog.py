@@ -186,7 +186,7 @@ def test_materials_cli_load_and_list(tmp_path, cli) -> None:
     for _ in range(2):  # idempotent
         r = runner.invoke(cli, ["materials", "load", "--database-url", url])
         assert r.exit_code == 0, r.output
-        assert "5 bricks" in r.output
+        assert f"{len(Catalog.from_seed().bricks)} bricks" in r.output  # the seed grows (issue 14)
     r = runner.invoke(cli, ["materials", "list", "--kind", "bricks", "--database-url", url])
     assert r.exit_code == 0, r.output
     assert "de-nf-240x115x71" in r.output and "Mortar" not in r.output

@@ -174,9 +174,15 @@ def test_opening_across_two_walls_and_past_the_end(tmp_path):
     n1 = next(o for o in m.by_type("IfcOpeningElement") if o.Name == "N1")
     n1.ObjectPlacement.RelativePlacement.Location.Coordinates = (1.5, 0.0, 0.3)  # runs past A2's end
     doc, warnings = _reimport(m)
-    assert [len(w["openings"]) for w in doc["walls"]] == [0, 0]
-    assert any(f"#{d1.id()}" in x and "across two walls" in x for x in warnings), warnings
-    assert any(f"#{n1.id()}" in x and "beyond the end" in x for x in warnings), warnings
+    # issue 14: an opening is cut to each wall it voids instead of being dropped from both.
+    # D1 voids both walls but lies in A1 only: A1 keeps it, A2 (which it does not cut) ignores it
+    assert [o["id"] for o in doc["walls"][0]["openings"]] == ["D1"]
+    # N1 runs past A2's end: it is cut at the wall's end, with a warning
+    a2 = doc["walls"][1]
+    (n1_got,) = [o for o in a2["openings"] if o["id"] == "N1"]
+    length = float(np.hypot(a2["end"][0] - a2["start"][0], a2["end"][1] - a2["start"][1]))
+    assert n1_got["offset"] + n1_got["width"] <= length + TOL_POSITION
+    assert any(f"#{n1.id()}" in x and "past the end" in x for x in warnings), warnings
     parse_plan(doc)
 
 
@@ -222,7 +228,8 @@ def test_axis_on_a_face_is_moved_to_the_centre_by_the_layer_usage(tmp_path):
                                                for r in wall.Representation.Representations]
     for usage in m.by_type("IfcMaterialLayerSetUsage"):
         usage.OffsetFromReferenceLine = 0.0
-    doc, warnings = _reimport(m)
+    # the ends as drawn (junction rebuilding would move them to the corner of the new centre lines)
+    doc, warnings = _reimport(m, junctions=False)
     assert warnings == []
     for got, w in zip(doc["walls"], plan["walls"]):
         u, n, _ = make_cad.frame(w)
@@ -232,7 +239,7 @@ def test_axis_on_a_face_is_moved_to_the_centre_by_the_layer_usage(tmp_path):
     # without the usage, the body footprint gives the same centre line
     for rel in m.by_type("IfcRelAssociatesMaterial"):
         m.remove(rel)
-    doc2, _ = _reimport(m)
+    doc2, _ = _reimport(m, junctions=False)
     for a, b in zip(doc["walls"], doc2["walls"]):
         assert np.allclose(a["start"], b["start"], atol=TOL_POSITION) and a["thickness"] == b["thickness"]
 
@@ -259,6 +266,7 @@ def test_material_map_default_override_and_unmapped(tmp_path):
     m = _open(f)
     for mat in m.by_type("IfcMaterial"):
         mat.Name = "Unobtainium"
+        mat.Category = None  # a category ("brick") would classify it (issue 14)
     for ls in m.by_type("IfcMaterialLayerSet"):
         ls.LayerSetName = None
     doc, warnings = _reimport(m, defaults={"brick": "de-df-240x115x52"})
@@ -299,9 +307,10 @@ def test_walls_on_two_storeys(tmp_path):
     assert_same_walls(parse_plan(doc), want)
 
 
-def test_clipped_body_keeps_the_extrusion(tmp_path):
+def test_clipped_body_takes_the_real_solid(tmp_path):
     """A body clipped by a half space (IfcBooleanClippingResult, as BIM tools cut walls under
-    roofs) still gives the wall from its first operand; quantities give the height."""
+    roofs) is read from the geometry kernel (issue 14 §3): the footprint is the extrusion's,
+    the height the clipped solid's (before, the first operand's height was kept)."""
     m = _open(_write(tmp_path, _plan("m")))
     for wall in m.by_type("IfcWall"):
         body = next(r for r in wall.Representation.Representations if r.RepresentationIdentifier == "Body")
@@ -309,8 +318,13 @@ def test_clipped_body_keeps_the_extrusion(tmp_path):
         half = m.createIfcHalfSpaceSolid(plane, False)
         body.Items = [m.createIfcBooleanClippingResult("DIFFERENCE", body.Items[0], half)]
     doc, warnings = _reimport(m)
-    assert warnings == []
-    assert_same_walls(parse_plan(doc), parse_plan(read_plan_file(SOURCES["angled"]).plan))
+    assert all("cut to it" in x for x in warnings), warnings  # openings above the clip are cut
+    want = parse_plan(read_plan_file(SOURCES["angled"]).plan)
+    got = parse_plan(doc)
+    for g, w in zip(got.walls, want.walls):
+        assert abs(g.height - (0.8 - w.base_z)) <= TOL_POSITION, (g.id, g.height)
+        assert abs(g.thickness - w.thickness) <= TOL_POSITION
+        assert np.allclose(g.start, w.start, atol=TOL_POSITION) and np.allclose(g.end, w.end, atol=TOL_POSITION)
 
 
 def test_committed_cad_files_are_current(tmp_path):
