@@ -23,7 +23,7 @@ from kbts.importers.cad_common import CadImportError, ImportOptions
 from kbts.importers.ifc_parse import _unit_scale
 from kbts.importers.ifc_walls import WallReader
 from kbts.importers.junction_rebuild import rebuild_junctions
-from kbts.importers.plan_walls import leaf_walls, local_origin
+from kbts.importers.plan_walls import NoLintel, leaf_walls, local_origin
 
 log = logging.getLogger(__name__)
 
@@ -42,7 +42,7 @@ def _what_was_found(reader: WallReader) -> str:
         return f"{n} walls, none of them masonry: no masonry to lay"
     parts = [f"{k} {why}" for why, k in reasons.most_common()]
     if len(reasons) == 1:
-        why = next(iter(reasons))
+        why = next(iter(reasons)).replace("not masonry: ", "")
         return f"{n} wall{'s' if n != 1 else ''}, all {why}: no masonry to lay"
     return f"{n} walls ({', '.join(parts)}): no masonry to lay"
 
@@ -68,8 +68,14 @@ def read_walls(model, opts: ImportOptions, warnings: list[str]) -> tuple[list[di
     used_op: set[str] = set()
     walls: list[dict] = []
     per_wall = []
+    laid = []
     for lw in leaves:
-        ws = leaf_walls(lw, catalog, used_ids, used_op, warnings)
+        try:
+            ws = leaf_walls(lw, catalog, used_ids, used_op, warnings)
+        except NoLintel as exc:
+            reader.skip(lw.element, "no lintel spans an opening", f"leaf {lw.leaf_index + 1}: {exc}")
+            continue
+        laid.append(lw)
         for w in ws:
             per_wall.append({"id": w["id"], "source": lw.guid, "name": lw.name, "rule": lw.choice.rule,
                              "brick": lw.choice.brick, "bond": lw.choice.bond, "storey": lw.storey})
@@ -78,6 +84,9 @@ def read_walls(model, opts: ImportOptions, warnings: list[str]) -> tuple[list[di
     if shift is not None:
         warnings.append(f"the model lies {max(abs(shift[0]), abs(shift[1])) / 1e3:.0f} km from its origin: moved to a "
                         f"local origin; model coordinates = plan coordinates + ({shift[0]:.0f}, {shift[1]:.0f}, 0) m")
+    if not walls:
+        raise CadImportError(_refusal(reader), code="no_walls")
+    leaves = laid
     masonry_elements = {id(lw.element) for lw in leaves}
     storeys = Counter(w.get("storey") or "(none)" for w in walls)
     summary = {

@@ -11,7 +11,9 @@ meets within ``reach`` (the thicker build-up of the two walls):
 - inside it: a **T**: the end moves onto its centre line.
 
 An end that meets a leaf whose courses differ (another unit or bed joint) stops a joint short
-of that leaf's face instead (a butt joint): the layout does not bond those. Lengths [m].
+of that leaf's face instead (a butt joint): the layout does not bond those. Each leaf keeps
+the junctions on it (``junctions``: position along it, the other leaf's thickness) so its
+openings can be kept clear of them (:mod:`kbts.importers.plan_walls`). Lengths [m].
 """
 from __future__ import annotations
 
@@ -23,7 +25,6 @@ log = logging.getLogger(__name__)
 
 TOL_PERP = 0.035  # |cos| below this (2 degrees) is perpendicular [-]
 BUTT_GAP = 0.010  # [m] a butt joint: the end stops this far from the other leaf's face
-LINTEL_CLEAR = 0.45  # [m] room beside a junction for a lintel: its end bearing (up to 8 in) and its length step
 MIN_OVERLAP = 0.10  # [m] heights overlapping less than this are different storeys
 
 
@@ -130,41 +131,7 @@ def rebuild_junctions(leaves: list, warnings: list[str]) -> dict:
     for lw, x, partner in marks:
         sx = float((np.asarray(x) - lw.start) @ _unit(lw))
         lw.junctions.append((sx, partner))
-    for lw in leaves:
-        _clear_openings(lw, warnings)
     return counts
-
-
-def _clear_openings(lw, warnings: list[str]) -> None:
-    """Cut openings back so they and their lintels keep clear of the leaf's junctions (the
-    layout bonds the junction there): half the other leaf, a joint and a lintel bearing."""
-    if not lw.junctions or not lw.openings:
-        return
-    inner = [(s - (t / 2 + lw.choice.head_joint), s + (t / 2 + lw.choice.head_joint)) for s, t in lw.junctions]
-    zones = [(s - (t / 2 + lw.choice.head_joint + LINTEL_CLEAR), s + (t / 2 + lw.choice.head_joint + LINTEL_CLEAR))
-             for s, t in lw.junctions]
-    out = []
-    for o in lw.openings:
-        s0, s1 = o[0], o[1]
-        if not any(s0 < z1 and s1 > z0 for z0, z1 in inner):
-            out.append(o)  # clear of the junction itself: left as drawn
-            continue
-        for z0, z1 in zones:
-            if s0 < z1 and s1 > z0:
-                if z0 <= s0 and s1 <= z1:
-                    s0 = s1  # swallowed
-                elif s0 < z0 < s1 and (z0 - s0) >= (s1 - z1):
-                    s1 = z0
-                else:
-                    s0 = z1
-        if s1 - s0 < 0.2:
-            warnings.append(f"opening {o[5]!r} of {lw.guid} lies at a junction: dropped (the junction is bonded masonry)")
-            continue
-        if (s0, s1) != (o[0], o[1]):
-            warnings.append(f"opening {o[5]!r} of {lw.guid} runs into a junction: cut to "
-                            f"{s1 - s0:.3f} m so the junction and its lintel bearing stay masonry")
-        out.append((s0, s1, *o[2:]))
-    lw.openings = out
 
 
 def _move(lw, e: int, x: np.ndarray) -> None:

@@ -18,6 +18,7 @@ from kbts.importers.cad_common import r, unique_id
 
 FAR = 10_000.0  # [m] a model farther than this from the origin is moved to a local origin
 LEVEL = 0.02  # [m]
+LINTEL_MARGIN = 0.015  # [m] kept beyond a lintel's end: the layout may shift it by a joint
 MIN_SILL = 0.0
 
 
@@ -65,6 +66,69 @@ def _strips(leaf, brick, pitch: float) -> list[tuple[float, float, float]]:
     return [tuple(m) for m in merged]
 
 
+class NoLintel(Exception):
+    """An opening no catalogue lintel spans: the leaf cannot be laid."""
+
+
+def _overhang(catalog, width: float, thickness: float, brick, bed: float) -> float:
+    """How far the lintel the layout will choose for a clear ``width`` reaches past each side [m]."""
+    from kbts.openings import choose_lintel
+
+    lt = choose_lintel(catalog, width, thickness, brick.height, bed)
+    return max(lt.min_bearing, (lt.length - width) / 2) + LINTEL_MARGIN
+
+
+def fit_openings(leaf, length: float, catalog, brick, warnings: list[str]) -> list:
+    """The leaf's openings made buildable: each with its lintel clear of the junctions on the
+    leaf, of the wall's ends (a pier at least one bearing long) and of the next opening's
+    lintel (two openings whose lintels would share a pier too short for both become one)."""
+    c = leaf.choice
+    ops = sorted(leaf.openings)
+    zones = [(s - (t / 2 + c.head_joint), s + (t / 2 + c.head_joint)) for s, t in leaf.junctions]
+    zones += [(-1e9, 0.0), (length, 1e9)]
+    from kbts.errors import CatalogError
+
+    out = []
+    for o in ops:
+        s0, s1 = o[0], o[1]
+        try:
+            _overhang(catalog, s1 - s0, c.thickness, brick, c.bed_joint)
+        except CatalogError as exc:
+            raise NoLintel(f"opening {o[5]!r}: {exc.message}") from None
+        for _ in range(4):
+            ext = _overhang(catalog, s1 - s0, c.thickness, brick, c.bed_joint)
+            moved = False
+            for z0, z1 in zones:
+                if s0 - ext < z1 and s1 + ext > z0:
+                    if (s0 + s1) / 2 > (z0 + z1) / 2:
+                        s0, moved = max(s0, z1 + ext), True
+                    else:
+                        s1, moved = min(s1, z0 - ext), True
+            if not moved:
+                break
+        if s1 - s0 < 0.2:
+            warnings.append(f"opening {o[5]!r} of {leaf.guid}: no room for it and its lintel beside the wall's "
+                            "end or junction; left out (laid as masonry)")
+            continue
+        if abs(s0 - o[0]) > 1e-6 or abs(s1 - o[1]) > 1e-6:
+            warnings.append(f"opening {o[5]!r} of {leaf.guid}: cut to {s1 - s0:.3f} m (from {o[1] - o[0]:.3f} m) so "
+                            "its lintel bears on masonry clear of the wall's end and junctions")
+        out.append([s0, s1, *o[2:]])
+    merged: list = []
+    for o in out:
+        if merged:
+            p = merged[-1]
+            need = _overhang(catalog, p[1] - p[0], c.thickness, brick, c.bed_joint) + \
+                _overhang(catalog, o[1] - o[0], c.thickness, brick, c.bed_joint) + c.head_joint
+            if o[0] - p[1] < need:
+                warnings.append(f"openings {p[5]!r} and {o[5]!r} of {leaf.guid} are {max(0.0, o[0] - p[1]):.3f} m "
+                                "apart, too little for both lintels' bearings: laid as one opening")
+                merged[-1] = [p[0], max(p[1], o[1]), min(p[2], o[2]), max(p[3], o[3]), p[4], p[5]]
+                continue
+        merged.append(o)
+    return [tuple(o) for o in merged]
+
+
 def leaf_walls(leaf, catalog, used_ids: set[str], used_op_ids: set[str], warnings: list[str]) -> list[dict]:
     """The plan walls of one leaf (see the module docstring)."""
     c = leaf.choice
@@ -75,6 +139,14 @@ def leaf_walls(leaf, catalog, used_ids: set[str], used_op_ids: set[str], warning
     if length <= 0:
         return []
     u = u / length
+    leaf.openings = [o for o in leaf.openings if o[1] - o[0] >= 0.05 and o[3] > 0.05]
+    for _ in range(4):  # a merged opening has a longer lintel: fit again until nothing changes
+        before = list(leaf.openings)
+        if not before:
+            break
+        leaf.openings = fit_openings(leaf, length, catalog, brick, warnings)
+        if leaf.openings == before:
+            break
     strips = _strips(leaf, brick, pitch)
     base = leaf.name if leaf.leaf_index == 0 else f"{leaf.name} leaf {leaf.leaf_index + 1}"
     out = []
@@ -149,4 +221,4 @@ def local_origin(walls: list[dict]) -> list[float] | None:
     return [float(shift[0]), float(shift[1]), 0.0]
 
 
-__all__ = ["FAR", "leaf_walls", "local_origin"]
+__all__ = ["FAR", "NoLintel", "fit_openings", "leaf_walls", "local_origin"]
