@@ -1,7 +1,7 @@
 """Real building models in (issue 14): import and lay out every file in ../shared/realworld/cad/.
 
 Per file: walls in the file, masonry walls found, plan walls laid, skipped by reason, openings,
-bricks, laid masonry volume (bricks with their joints) against the masonry volume from the
+bricks, laid masonry volume (bricks and lintels with their joints) against the masonry volume from the
 geometry kernel, overlapping brick pairs, time. Files with no masonry print the refusal.
 Storeys are laid one after another (walls stacked on each other are not junctions).
 
@@ -21,7 +21,8 @@ REAL = ROOT.parent / "shared" / "realworld" / "cad"
 
 def _kernel_volume(path: Path, summary: dict) -> float:
     """Masonry volume from the geometry kernel, openings subtracted: each masonry wall's solid
-    times the share of its body that its masonry leaves take [m^3]."""
+    times the share of its body that its masonry leaves take [m^3]; and which walls have a
+    closed solid (the others' volume is undefined), and how many do not."""
     import ifcopenshell
 
     from kbts.importers.ifc_geometry import kernel_meshes
@@ -30,14 +31,16 @@ def _kernel_volume(path: Path, summary: dict) -> float:
     share = summary.get("masonry_share", {})
     els = [model.by_guid(g) for g in share]
     meshes = kernel_meshes(model, els, subtract_openings=True)
-    return sum(meshes[el.id()].volume * share[el.GlobalId] for el in els if el.id() in meshes)
+    closed = [el for el in els if el.id() in meshes and meshes[el.id()].closed]
+    vol = sum(meshes[el.id()].volume * share[el.GlobalId] for el in closed)
+    return vol, {el.GlobalId for el in closed}, len(els) - len(closed)
 
 
 def main(argv: list[str]) -> int:
     from kbts.catalog import Catalog
     from motion.errors import WallbuilderError as PlanError
     from kbts.importers import read_plan_file
-    from kbts.importers.layout_check import laid_volume, layout_by_storey, overlapping_pairs
+    from kbts.importers.layout_check import laid_volume, layout_by_storey, lintel_volume, overlapping_pairs
     from kbts.spec import check_plan, parse_plan
 
     files = [Path(a) for a in argv] or sorted(p for p in REAL.glob("*") if p.suffix.lower() in (".ifc", ".dxf"))
@@ -55,15 +58,19 @@ def main(argv: list[str]) -> int:
             check_plan(plan, catalog)
             layouts = layout_by_storey(plan, catalog)
             bricks = sum(len(lay.bricks) for _, lay in layouts)
-            vol = sum(laid_volume(lay.bricks, sub) for sub, lay in layouts)
+            vol = sum(laid_volume(lay.bricks, sub) + lintel_volume(lay, sub) for sub, lay in layouts)
             over = sum(overlapping_pairs(lay.bricks) for _, lay in layouts)
             dt = time.perf_counter() - t0
             s = res.summary
-            kern = _kernel_volume(f, s) if f.suffix.lower() == ".ifc" else float("nan")
+            kern, solid, n_open = _kernel_volume(f, s) if f.suffix.lower() == ".ifc" else (float("nan"), set(), 0)
+            if f.suffix.lower() == ".ifc":  # compare walls whose kernel body is a closed solid only
+                vol = sum(laid_volume(lay.bricks, sub, sources=solid) + lintel_volume(lay, sub, sources=solid)
+                          for sub, lay in layouts)
+            note = f" ({n_open} walls with an open surface body left out of the volumes)" if n_open else ""
             print(f"{f.name[:40]:40s} {s.get('walls_in_file', 0):5d} {s.get('masonry_walls', 0):4d} "
                   f"{s.get('walls', len(plan.walls)):4d} {s.get('openings', 0):4d} {bricks:7d} {vol:8.2f} {kern:8.2f} "
                   f"{vol / kern if kern == kern and kern > 0 else float('nan'):6.3f} {over:7d} {dt:6.2f}  "
-                  f"{s.get('skipped', {})}")
+                  f"{s.get('skipped', {})}{note}")
         except PlanError as exc:
             dt = time.perf_counter() - t0
             print(f"{f.name[:40]:40s} {'':5s} {'':4s} {'':4s} {'':4s} {'':7s} {'':8s} {'':8s} {'':6s} {'':7s} {dt:6.2f}  "

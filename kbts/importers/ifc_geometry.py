@@ -34,15 +34,36 @@ class Mesh:
         a, b, c = v[self.faces[:, 0]], v[self.faces[:, 1]], v[self.faces[:, 2]]
         return float(abs(np.einsum("ij,ij->i", a, np.cross(b, c)).sum()) / 6.0)
 
+    @property
+    def closed(self) -> bool:
+        """Whether every edge is shared by exactly two triangles (a solid, so ``volume`` holds)."""
+        if not len(self.faces):
+            return False
+        # weld coincident vertices first (the kernel splits them at normals)
+        key = np.round(self.verts / 1e-6).astype(np.int64)
+        _, inv = np.unique(key, axis=0, return_inverse=True)
+        f = inv.reshape(-1)[self.faces]
+        e = np.sort(np.vstack([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]]), axis=1)
+        e = e[e[:, 0] != e[:, 1]]
+        _, counts = np.unique(e, axis=0, return_counts=True)
+        return bool(np.all(counts == 2))
+
     def merged(self, other: "Mesh") -> "Mesh":
         return Mesh(np.vstack([self.verts, other.verts]), np.vstack([self.faces, other.faces + len(self.verts)]))
 
 
-def kernel_meshes(model, elements, *, subtract_openings: bool = False) -> dict[int, Mesh]:
-    """Meshes of ``elements`` by STEP id, from the geometry iterator in world coordinates.
+def kernel_meshes(model, elements, *, scale: float | None = None, subtract_openings: bool = False) -> dict[int, Mesh]:
+    """Meshes of ``elements`` by STEP id, from the geometry iterator in world coordinates [m].
 
+    The kernel is asked for file units (``convert-back-units``) and the result scaled by
+    ``scale`` (metres per file unit; default from ``ifcopenshell.util.unit``): its own unit
+    conversion misses the length unit of some files (e.g. buildingSMART's IFC4X3 samples).
     Elements the kernel cannot build are missing from the result (the caller says why).
     """
+    if scale is None:
+        import ifcopenshell.util.unit
+
+        scale = float(ifcopenshell.util.unit.calculate_unit_scale(model))
     import ifcopenshell.geom
 
     elements = list(elements)
@@ -51,6 +72,7 @@ def kernel_meshes(model, elements, *, subtract_openings: bool = False) -> dict[i
     s = ifcopenshell.geom.settings()
     s.set("use-world-coords", True)
     s.set("disable-opening-subtractions", not subtract_openings)
+    s.set("convert-back-units", True)
     out: dict[int, Mesh] = {}
     try:
         it = ifcopenshell.geom.iterator(s, model, max(1, min(2, multiprocessing.cpu_count())), include=elements)
@@ -61,7 +83,7 @@ def kernel_meshes(model, elements, *, subtract_openings: bool = False) -> dict[i
     while ok:
         sh = it.get()
         g = sh.geometry
-        v = np.asarray(g.verts, float).reshape(-1, 3)
+        v = np.asarray(g.verts, float).reshape(-1, 3) * scale
         f = np.asarray(g.faces, int).reshape(-1, 3)
         if len(f) and np.all(np.isfinite(v)):
             out[int(sh.id)] = Mesh(v, f)

@@ -218,7 +218,7 @@ class WallReader:
             names = sorted({(self.storey_of(el)[0] or "") for el in elements})
             raise CadImportError(f"no wall on storey {', '.join(sorted(storeys))}: the storeys are "
                                  + ", ".join(repr(n) for n in names), code="invalid_options", path="storeys")
-        self.meshes = kernel_meshes(self.model, need_kernel) if need_kernel else {}
+        self.meshes = kernel_meshes(self.model, need_kernel, scale=self.s) if need_kernel else {}
         out: list[LeafWall] = []
         for el, exact, storey, elev in plans:
             try:

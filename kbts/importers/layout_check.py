@@ -57,17 +57,38 @@ def overlapping_pairs(t, tol: float = TOL_OVERLAP) -> int:
     return int(np.count_nonzero(~sep))
 
 
-def laid_volume(t, plan) -> float:
+def laid_volume(t, plan, sources: set | None = None) -> float:
     """Volume of the bricks of ``t`` with their joints (head joint along, bed joint under),
-    joints from each brick's wall in ``plan`` [m^3]."""
+    joints from each brick's wall in ``plan`` [m^3]; only walls whose ``source`` is in
+    ``sources`` when given."""
     if not len(t):
         return 0.0
     bed = {w.id: w.bed_joint for w in plan.walls}
     head = {w.id: w.head_joint for w in plan.walls}
     walls = np.asarray(t.wall)
+    if sources is not None:
+        keep = {w.id for w in plan.walls if w.source in sources}
+        m = np.array([w in keep for w in walls], bool)
+        if not m.any():
+            return 0.0
+        walls = walls[m]
+        t = type("T", (), {k: np.asarray(getattr(t, k))[m] for k in ("along", "across", "height")})
     b = np.array([bed[w] for w in walls])
     j = np.array([head[w] for w in walls])
     return float(np.sum((np.asarray(t.along) + j) * np.asarray(t.across) * (np.asarray(t.height) + b)))
+
+
+def lintel_volume(layout, plan, sources: set | None = None) -> float:
+    """Volume of the layout's lintels with their bed joint [m^3] (they are part of the wall:
+    the kernel's solid holds them); only walls whose ``source`` is in ``sources`` when given."""
+    walls = {w.id: w for w in plan.walls}
+    out = 0.0
+    for lt in layout.lintels:
+        w = walls.get(lt.wall)
+        if w is None or (sources is not None and w.source not in sources):
+            continue
+        out += lt.length * lt.width * (lt.height + w.bed_joint)
+    return out
 
 
 def storey_groups(plan) -> list[tuple[str | None, list[int]]]:
@@ -89,4 +110,4 @@ def layout_by_storey(plan, catalog, options=None) -> list:
     return out
 
 
-__all__ = ["TOL_OVERLAP", "laid_volume", "layout_by_storey", "overlapping_pairs", "storey_groups"]
+__all__ = ["TOL_OVERLAP", "laid_volume", "lintel_volume", "layout_by_storey", "overlapping_pairs", "storey_groups"]
