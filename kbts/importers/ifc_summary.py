@@ -23,7 +23,7 @@ from kbts.importers.cad_common import CadImportError, ImportOptions
 from kbts.importers.ifc_parse import _unit_scale
 from kbts.importers.ifc_walls import WallReader
 from kbts.importers.junction_rebuild import rebuild_junctions
-from kbts.importers.plan_walls import NoLintel, leaf_walls, local_origin
+from kbts.importers.plan_walls import LeafNotLaid, leaf_walls, local_origin
 
 log = logging.getLogger(__name__)
 
@@ -72,8 +72,8 @@ def read_walls(model, opts: ImportOptions, warnings: list[str]) -> tuple[list[di
     for lw in leaves:
         try:
             ws = leaf_walls(lw, catalog, used_ids, used_op, warnings)
-        except NoLintel as exc:
-            reader.skip(lw.element, "no lintel spans an opening", f"leaf {lw.leaf_index + 1}: {exc}")
+        except LeafNotLaid as exc:
+            reader.skip(lw.element, exc.reason, f"leaf {lw.leaf_index + 1}: {exc}")
             continue
         laid.append(lw)
         for w in ws:

@@ -128,10 +128,77 @@ def rebuild_junctions(leaves: list, warnings: list[str]) -> dict:
                 _move(a, ei, x - out_i * (b.thickness / 2 + BUTT_GAP))
                 counts["butts"] += 1
         done.add((i, ei))
+    counts["oblique"] = separate_oblique(leaves, warnings)
     for lw, x, partner in marks:
         sx = float((np.asarray(x) - lw.start) @ _unit(lw))
         lw.junctions.append((sx, partner))
     return counts
+
+
+def _rect(lw) -> tuple[np.ndarray, np.ndarray, np.ndarray, float, float]:
+    u = _unit(lw)
+    return (lw.start + lw.end) / 2, u, np.array([-u[1], u[0]]), float(np.linalg.norm(lw.end - lw.start)) / 2, lw.thickness / 2
+
+
+def _overlap(a, b, gap: float) -> bool:
+    """Whether the plan rectangles of leaves a and b come closer than ``gap`` (SAT)."""
+    ca, ua, na, la, ha = _rect(a)
+    cb, ub, nb, lb, hb = _rect(b)
+    d = cb - ca
+    for ax in (ua, na, ub, nb):
+        ra = la * abs(ua @ ax) + ha * abs(na @ ax)
+        rb = lb * abs(ub @ ax) + hb * abs(nb @ ax)
+        if abs(d @ ax) >= ra + rb + gap - 1e-9:
+            return False
+    return True
+
+
+def separate_oblique(leaves: list, warnings: list[str]) -> int:
+    """Walls meeting at an angle the layout does not bond (neither square nor straight) are
+    butt-jointed: the wall whose end runs into the other is trimmed back until it stops a
+    joint short of the other's face. Returns the number of ends trimmed."""
+    n = 0
+    units = [_unit(lw) for lw in leaves]
+    for i, a in enumerate(leaves):
+        for j, b in enumerate(leaves):
+            if i == j or a.element is b.element or not _z_overlap(a, b):
+                continue
+            c = abs(float(units[i] @ units[j]))
+            if c <= TOL_PERP or c >= 1 - TOL_PERP or not _overlap(a, b, BUTT_GAP / 2):
+                continue
+            # which end of a runs into b: the one nearer b's centre line
+            v = units[j]
+            m = np.array([-v[1], v[0]])
+            lb = float(np.linalg.norm(b.end - b.start))
+            ends = []
+            for e_, q in ((0, a.start), (1, a.end)):
+                along = float((q - b.start) @ v)
+                perp = abs(float((q - b.start) @ m))
+                reach = b.thickness / 2 + a.thickness / max(1e-6, (1 - c * c) ** 0.5) + BUTT_GAP
+                if -a.thickness - BUTT_GAP <= along <= lb + a.thickness + BUTT_GAP and perp <= reach:
+                    ends.append((perp, e_))
+            if not ends:
+                continue  # a passes b with its middle: b's end is trimmed when b's turn comes
+            e = min(ends)[1]
+            p = a.start if e == 0 else a.end
+            back = a.end if e == 0 else a.start
+            d = units[i] if e == 1 else -units[i]
+            sgn = 1.0 if float((back - b.start) @ m) >= 0 else -1.0
+            na_ = np.array([-units[i][1], units[i][0]])
+            need = b.thickness / 2 + BUTT_GAP
+            t = max(need - float((p + k * a.thickness / 2 * na_ - b.start) @ m) * sgn for k in (-1, 1))
+            dm = abs(float(d @ m))
+            if t <= 0 or dm < 1e-6:
+                continue
+            shift = t / dm
+            if shift >= float(np.linalg.norm(a.end - a.start)) - 0.05:
+                continue
+            _move(a, e, p - d * shift)
+            n += 1
+            ang = float(np.degrees(np.arccos(min(1.0, c))))
+            warnings.append(f"{a.guid} meets {b.guid} at {ang:.0f} degrees: not bonded; butt-jointed "
+                            f"({shift:.3f} m off its end)")
+    return n
 
 
 def _move(lw, e: int, x: np.ndarray) -> None:

@@ -1,7 +1,7 @@
 """Checks of a laid-out import: overlapping bricks, laid masonry volume, storeys laid in turn.
 
-- :func:`overlapping_pairs`: brick pairs whose boxes (centre x, y, z, yaw, extents ``along``
-  x ``across`` x ``height``) interpenetrate by more than ``tol`` [m] (separating-axis test in
+- :func:`overlapping_pairs`: brick pairs whose boxes (centre x, y, z, the brick's own yaw,
+  extents along and across it, height) interpenetrate by more than ``tol`` [m] (separating-axis test in
   plan for bricks whose heights overlap).
 - :func:`laid_volume`: bricks with their bed and head joints [m^3], the masonry volume to
   compare with the geometry kernel's wall volume.
@@ -16,13 +16,6 @@ import numpy as np
 TOL_OVERLAP = 1e-3  # [m] penetration below this is touching, not overlapping
 
 
-def _corners(x, y, yaw, a, c):
-    u = np.stack([np.cos(yaw), np.sin(yaw)], axis=-1)
-    n = np.stack([-u[..., 1], u[..., 0]], axis=-1)
-    ctr = np.stack([x, y], axis=-1)
-    return u, n, ctr
-
-
 def overlapping_pairs(t, tol: float = TOL_OVERLAP) -> int:
     """Number of brick pairs of table ``t`` (:class:`kbts.layout.BrickTable`) that overlap."""
     n = len(t)
@@ -32,6 +25,9 @@ def overlapping_pairs(t, tol: float = TOL_OVERLAP) -> int:
 
     x, y, z = np.asarray(t.x), np.asarray(t.y), np.asarray(t.z)
     along, across, h, yaw = np.asarray(t.along), np.asarray(t.across), np.asarray(t.height), np.asarray(t.yaw)
+    header = np.asarray(getattr(t, "header", np.zeros(n, bool)), bool)
+    # yaw is the brick's own heading: a header is turned across its wall
+    along, across = np.where(header, across, along), np.where(header, along, across)
     rad = 0.5 * np.hypot(along, across)
     tree = cKDTree(np.c_[x, y, z])
     pairs = tree.query_pairs(r=float(2 * max(rad.max(), h.max())), output_type="ndarray")

@@ -66,8 +66,19 @@ def _strips(leaf, brick, pitch: float) -> list[tuple[float, float, float]]:
     return [tuple(m) for m in merged]
 
 
-class NoLintel(Exception):
+class LeafNotLaid(Exception):
+    """A leaf that cannot be laid: ``reason`` is the import table's category."""
+
+    def __init__(self, reason: str, message: str) -> None:
+        super().__init__(message)
+        self.reason = reason
+
+
+class NoLintel(LeafNotLaid):
     """An opening no catalogue lintel spans: the leaf cannot be laid."""
+
+    def __init__(self, message: str) -> None:
+        super().__init__("no lintel spans an opening", message)
 
 
 def _overhang(catalog, width: float, thickness: float, brick, bed: float) -> float:
@@ -136,8 +147,10 @@ def leaf_walls(leaf, catalog, used_ids: set[str], used_op_ids: set[str], warning
     pitch = brick.height + c.bed_joint
     u = (leaf.end - leaf.start)
     length = float(np.linalg.norm(u))
-    if length <= 0:
-        return []
+    unit = brick.width if c.bond == "header" else brick.length
+    if length < unit:
+        raise LeafNotLaid("shorter than one unit", f"{length:.3f} m long after its junctions, shorter than one "
+                          f"{c.brick} ({unit:.3f} m)")
     u = u / length
     leaf.openings = [o for o in leaf.openings if o[1] - o[0] >= 0.05 and o[3] > 0.05]
     for _ in range(4):  # a merged opening has a longer lintel: fit again until nothing changes
@@ -221,4 +234,4 @@ def local_origin(walls: list[dict]) -> list[float] | None:
     return [float(shift[0]), float(shift[1]), 0.0]
 
 
-__all__ = ["FAR", "NoLintel", "fit_openings", "leaf_walls", "local_origin"]
+__all__ = ["FAR", "LeafNotLaid", "NoLintel", "fit_openings", "leaf_walls", "local_origin"]
