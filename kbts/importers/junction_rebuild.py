@@ -4,7 +4,7 @@ BIM tools draw axes to faces, to the reference line of the build-up, or stop sho
 joins walls only where centre lines meet (within 1 mm). For each leaf end this finds a
 perpendicular leaf of another wall, of the same storey (their heights overlap: walls stacked
 on each other are not junctions) and with the same courses, whose centre line the end's line
-meets within ``reach`` (the thicker build-up of the two walls):
+meets within ``reach`` (the thicker build-up of the two walls beyond the other's face):
 
 - near that leaf's end too: an **L corner**: both ends move to the centre-line intersection
   (of a cavity wall's leaves, the k-th from the outside pairs with the k-th from the outside);
@@ -74,7 +74,8 @@ def rebuild_junctions(leaves: list, warnings: list[str]) -> dict:
                 x = _intersect(p, units[i], b.start, units[j])
                 if x is None:
                     continue
-                lim = max(reach[i], reach[j]) + 0.02
+                # within a wall's thickness of the other's face: its half thickness plus the thicker build-up
+                lim = max(reach[i], reach[j]) + max(a.body_thickness, b.body_thickness) / 2 + 0.02
                 di = float((x - p) @ out_i)
                 if abs(di) > lim:
                     continue
