@@ -9,6 +9,7 @@ material, a constituent set or a material list gives layers without thicknesses
 """
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from typing import Optional
 
@@ -90,4 +91,31 @@ def build_up(el, scale: float) -> tuple[list[Layer], str]:
     return [], "none"
 
 
-__all__ = ["Layer", "build_up"]
+#: layer abbreviations of Revit-style wall type names ("Wall-Ext_102Bwk-75Ins-100LBlk-12P":
+#: thickness in mm, then what the layer is), lower case -> a material name to classify
+NAME_ABBREVIATIONS = {
+    "bwk": "brickwork", "brk": "brick", "b": "brick", "blk": "concrete block", "lblk": "concrete block",
+    "dblk": "concrete block", "cmu": "concrete block", "ins": "insulation", "cav": "air cavity",
+    "air": "air space", "p": "plaster", "pl": "plaster", "pb": "plasterboard", "gyp": "gypsum board",
+    "std": "stud", "mstd": "metal stud", "tstd": "timber stud", "conc": "concrete", "c": "concrete",
+}
+_TOKEN = re.compile(r"(\d+(?:\.\d+)?)\s*([A-Za-z]+)")
+
+
+def layers_from_name(name: str | None) -> list[tuple[str, float]]:
+    """(material, thickness [m]) per layer of a Revit-style type name, exterior first, or []
+    when a token is not a known layer abbreviation (thicknesses in mm)."""
+    if not name:
+        return []
+    part = name.split(":")[-2] if name.count(":") >= 2 else name.split(":")[-1]
+    tokens = _TOKEN.findall(part.split("_", 1)[1] if "_" in part else part)
+    out = []
+    for num, abbr in tokens:
+        mat = NAME_ABBREVIATIONS.get(abbr.lower())
+        if mat is None:
+            return []
+        out.append((mat, float(num) * 1e-3))
+    return out if len(out) >= 2 else []
+
+
+__all__ = ["Layer", "NAME_ABBREVIATIONS", "build_up", "layers_from_name"]

@@ -36,7 +36,7 @@ import numpy as np
 
 from kbts.importers.cad_common import CadImportError, ImportOptions, map_material, material_table, r, unique_id
 from kbts.importers.ifc_geometry import Mesh, extents, kernel_meshes, top_profile
-from kbts.importers.ifc_materials import Layer, build_up
+from kbts.importers.ifc_materials import Layer, build_up, layers_from_name
 from kbts.importers.ifc_parse import (
     _BROKEN,
     TOL,
@@ -416,6 +416,22 @@ class WallReader:
                 mapped = map_material(lay.names, self.table) if self.opts.material_map else None
                 cls = classify_material(lay.names, self.knowledge)
                 classes.append((t0, t1, lay, cls, mapped))
+        elif kind == "list" and self.named_layers(el, body_w):
+            # thicknesses from a Revit-style type name; the first (exterior) layer on the left
+            named = self.named_layers(el, body_w)
+            scale = body_w / sum(t for _, t in named)
+            pos = body.t1
+            for mat, t in named:
+                t *= scale
+                lay = next((lay for lay in layers if classify_material(lay.names, self.knowledge) ==
+                            classify_material([mat], self.knowledge)), None)
+                names = lay.names if lay is not None else (mat,)
+                lay2 = Layer(tuple(names) + (mat,), t)
+                classes.append((pos - t, pos, lay2, classify_material(lay2.names, self.knowledge),
+                                map_material(lay2.names, self.table) if self.opts.material_map else None))
+                pos -= t
+            self.warn(el, "its materials have no thicknesses: the layers of its type name "
+                          + "-".join(f"{t * 1e3:g} {m}" for m, t in named) + " are used")
         else:
             # no thicknesses: the masonry material (the first one) fills the body
             cls_list = [(lay, classify_material(lay.names, self.knowledge)) for lay in layers]
@@ -493,6 +509,21 @@ class WallReader:
         if not out:
             raise SkipWall("no unit fits", "no masonry leaf of it can be laid with a catalogue unit")
         return out
+
+    def named_layers(self, el, body_w: float) -> list[tuple[str, float]]:
+        """Layers from the wall's type name (or its own), when their total matches the body."""
+        import ifcopenshell.util.element
+
+        try:
+            t = ifcopenshell.util.element.get_type(el)
+        except _BROKEN:
+            t = None
+        for name in ((t.Name if t is not None else None), getattr(el, "Name", None)):
+            named = layers_from_name(name)
+            total = sum(x for _, x in named)
+            if named and abs(total - body_w) <= 0.05 * body_w:
+                return named
+        return []
 
     def wallbuilder_pset(self, el) -> dict[str, Any]:
         import ifcopenshell.util.element

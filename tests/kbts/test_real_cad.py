@@ -1,0 +1,119 @@
+"""Issue 14 on real exports (``../shared/realworld/cad/``, skipped when absent): files that hold
+masonry give a layout with no overlapping bricks whose laid volume is within 5 % of the
+geometry kernel's; files without masonry are refused with a message that says what was found."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from kbts.catalog import Catalog
+from kbts.errors import PlanError
+from kbts.importers import read_plan_file
+from kbts.importers.layout_check import laid_volume, layout_by_storey, lintel_volume, overlapping_pairs
+from kbts.spec import check_plan, parse_plan
+
+REAL = Path(__file__).resolve().parents[2].parent / "shared" / "realworld" / "cad"
+TOL_VOLUME = 0.05  # [-] laid masonry (bricks, lintels, joints) against the kernel's solids
+
+pytestmark = pytest.mark.skipif(not REAL.is_dir(), reason=f"no real CAD files at {REAL}")
+
+
+@pytest.fixture(scope="module")
+def catalog() -> Catalog:
+    return Catalog.from_seed()
+
+
+def _kernel_volume(path: Path, summary: dict, plan) -> float:
+    """The masonry walls' kernel solids (their leaves' share) less the openings as imported
+    (the kernel's boolean subtraction takes seconds a wall: benchmarks/bench_cad.py does it)."""
+    import ifcopenshell
+
+    from kbts.importers.ifc_geometry import kernel_meshes
+
+    model = ifcopenshell.open(str(path))
+    share = summary["masonry_share"]
+    els = [model.by_guid(g) for g in share]
+    meshes = kernel_meshes(model, els)
+    assert all(meshes[el.id()].closed for el in els)
+    solid = sum(meshes[el.id()].volume * share[el.GlobalId] for el in els)
+    return solid - sum(o.width * (o.head - o.sill) * w.thickness for w in plan.walls for o in w.openings)
+
+
+@pytest.mark.parametrize("name,walls,masonry", [
+    ("webifc_AC20-FZK-Haus.ifc", 13, 13),
+    ("IfcOpenHouse_IFC4.ifc", 4, 4),
+    ("bs43_wall-with-opening-and-window.ifc", 1, 1),
+])
+def test_masonry_models_are_laid_without_overlaps_to_the_kernel_volume(catalog, name, walls, masonry):
+    path = REAL / name
+    if not path.exists():
+        pytest.skip(f"{name} is not there")
+    res = read_plan_file(path, catalog=catalog)
+    s = res.summary
+    assert (s["walls_in_file"], s["masonry_walls"]) == (walls, masonry)
+    plan = parse_plan(res.plan)
+    check_plan(plan, catalog)
+    assert all(w.source for w in plan.walls)
+    layouts = layout_by_storey(plan, catalog)
+    assert all(overlapping_pairs(lay.bricks) == 0 for _, lay in layouts)
+    laid = sum(laid_volume(lay.bricks, sub) + lintel_volume(lay, sub) for sub, lay in layouts)
+    kernel = _kernel_volume(path, s, plan)
+    assert abs(laid / kernel - 1) <= TOL_VOLUME, (laid, kernel)
+
+
+def test_fzk_haus_storeys_and_gables(catalog):
+    path = REAL / "webifc_AC20-FZK-Haus.ifc"
+    if not path.exists():
+        pytest.skip("FZK-Haus is not there")
+    res = read_plan_file(path, catalog=catalog)
+    assert set(res.summary["storeys"]) == {"Erdgeschoss", "Dachgeschoss"}
+    plan = parse_plan(res.plan)
+    upper = [w for w in plan.walls if w.storey == "Dachgeschoss"]
+    # the gables come in as stepped strips rising to the ridge, not as rectangles
+    assert len({round(w.height, 3) for w in upper}) > 3
+    assert min(w.base_z for w in upper) > 2.5
+    only = read_plan_file(path, catalog=catalog, storeys="Erdgeschoss")
+    assert {w["storey"] for w in only.plan["walls"]} == {"Erdgeschoss"}
+
+
+def test_brick_veneer_breps_and_curtain_walls(catalog):
+    path = REAL / "xbim_SampleHouse.ifc"
+    if not path.exists():
+        pytest.skip("SampleHouse is not there")
+    res = read_plan_file(path, catalog=catalog)
+    s = res.summary
+    assert s["masonry_walls"] == 3 and s["skipped"] == {"curtain wall": 2, "not masonry: stud framing": 2}
+    # the 102 mm brick veneer and the 100 mm block leaf, from the type name (the materials are a list)
+    assert {w["brick"] for w in s["plan_walls"]} == {"uk-215x102.5x65", "block-440x215x100"}
+    plan = parse_plan(res.plan)
+    assert all(overlapping_pairs(lay.bricks) == 0 for _, lay in layout_by_storey(plan, catalog))
+
+
+def test_cavity_walls_of_the_duplex_become_leaves(catalog):
+    path = REAL / "webifc_duplex.ifc"
+    if not path.exists():
+        pytest.skip("duplex is not there")
+    res = read_plan_file(path, catalog=catalog)
+    s = res.summary
+    assert s["skipped"].get("not masonry: stud framing", 0) >= 30
+    assert s["skipped"].get("not masonry: cast-in-place concrete", 0) >= 7
+    bricks = {w["brick"] for w in s["plan_walls"]}
+    assert {"us-modular-194x92x57", "us-cmu-397x194x194"} <= bricks
+    plan = parse_plan(res.plan)
+    check_plan(plan, catalog)
+    assert all(overlapping_pairs(lay.bricks) == 0 for _, lay in layout_by_storey(plan, catalog))
+
+
+@pytest.mark.parametrize("name,text", [
+    ("webifc_ISSUE_021_Mini_Project.ifc", "contains no walls"),
+    ("ios_large_offset.ifc", "5 walls, all stud framing: no masonry to lay"),
+    ("ios_revit2011_wall1.ifc", "no masonry to lay"),
+])
+def test_files_without_masonry_are_refused_clearly(name, text):
+    path = REAL / name
+    if not path.exists():
+        pytest.skip(f"{name} is not there")
+    with pytest.raises(PlanError) as ei:
+        read_plan_file(path)
+    assert ei.value.code == "no_walls" and text in ei.value.message
