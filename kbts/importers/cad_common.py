@@ -76,7 +76,7 @@ class ImportOptions:
     site: Mapping[str, Any] | None = None
     material_map: Any = None  # Mapping[str, str] | list[(pattern, brick)] | None
     # DXF
-    wall_layer: str = "WALLS"
+    wall_layer: str | None = None  # None: WALLS, else found by name (kbts.importers.dxf_layers)
     layer_thickness: Mapping[str, float] | None = None
     thickness: float = 0.1025  # [m] default wall thickness when a drawing gives none
     height: float = 2.4  # [m] default wall height when a drawing gives none
@@ -93,6 +93,7 @@ class ImportOptions:
     storeys: Any = None  # storey names to import (list, or one comma-separated string); None: all
     catalog: Any = None  # the kbts.catalog.Catalog units are chosen from (default: the seed files)
     junctions: bool = True  # rebuild junctions (extend/trim axes to where walls meet)
+    masonry: bool = True  # DXF: choose units and bonds, skip what cannot be laid (False: walls as drawn)
     # limits
     max_bytes: int = DEFAULT_MAX_BYTES
     max_entities: int = DEFAULT_MAX_ENTITIES
@@ -124,8 +125,9 @@ class ImportOptions:
                                  code="invalid_options", path="form")
         if "strict" in kwargs:
             kwargs["strict"] = _as_bool(kwargs["strict"], "strict")
-        if "junctions" in kwargs:
-            kwargs["junctions"] = _as_bool(kwargs["junctions"], "junctions")
+        for flag in ("junctions", "masonry"):
+            if flag in kwargs:
+                kwargs[flag] = _as_bool(kwargs[flag], flag)
         st = kwargs.get("storeys")
         if st is not None and not isinstance(st, (str, list, tuple)):
             raise CadImportError("option storeys must be a storey name or a list of names",

@@ -49,6 +49,7 @@ from typing import Any
 import numpy as np
 
 from kbts.importers import ImportResult
+from kbts.importers.dxf_layers import LINE_TYPES, find_wall_layer
 from kbts.importers.cad_common import (
     CadImportError,
     ImportOptions,
@@ -112,10 +113,17 @@ class _Drawing:
     inserts: list[_Insert] = field(default_factory=list)
     labels: list[_Label] = field(default_factory=list)
     scale: float = 0.001
+    layer: str = "WALLS"  # the wall layer read
 
 
 def read_dxf_bytes(data: bytes, filename: str = "plan.dxf", **options: Any) -> tuple[dict, list[str]]:
-    """Parse a DXF file's bytes into ``(plan document, warnings)``.
+    """Parse a DXF file's bytes into ``(plan document, warnings)`` (see :func:`read_dxf_full`)."""
+    doc, warnings, _ = read_dxf_full(data, filename, **options)
+    return doc, warnings
+
+
+def read_dxf_full(data: bytes, filename: str = "plan.dxf", **options: Any) -> tuple[dict, list[str], dict]:
+    """Parse a DXF file's bytes into ``(plan document, warnings, import summary)``.
 
     ``options``: see :class:`~kbts.importers.cad_common.ImportOptions` (``wall_layer``,
     ``layer_thickness``, ``thickness``, ``height``, ``base_z``, ``units``, ``form``,
@@ -146,15 +154,20 @@ def read_dxf_bytes(data: bytes, filename: str = "plan.dxf", **options: Any) -> t
     else:
         walls = _centre_form(drawing, opts, warnings, table)
     if not walls:
-        raise CadImportError(f"no usable wall on layer {opts.wall_layer!r}: "
+        raise CadImportError(f"no usable wall on layer {drawing.layer!r}: "
                              + ("; ".join(warnings[-5:]) or "no straight segments"), code="no_walls")
-    return plan_document(Path(filename).stem, walls, opts), warnings
+    summary: dict = {}
+    if opts.masonry:
+        from kbts.importers.dxf_masonry import dxf_masonry
+
+        walls, summary = dxf_masonry(walls, opts, warnings)
+    return plan_document(Path(filename).stem, walls, opts), warnings, summary
 
 
 def read_dxf(data: bytes, filename: str = "plan.dxf", **options: Any) -> ImportResult:
     """The ``kbts.importers`` reader for ``.dxf``: :func:`read_dxf_bytes` as an ImportResult."""
-    plan, warnings = read_dxf_bytes(data, filename, **options)
-    return ImportResult(plan=plan, warnings=warnings, source_format="dxf")
+    plan, warnings, summary = read_dxf_full(data, filename, **options)
+    return ImportResult(plan=plan, warnings=warnings, source_format="dxf", summary=summary)
 
 
 def read_dxf_file(path: Path | str, **options: Any) -> tuple[dict, list[str]]:
@@ -238,8 +251,25 @@ def _collect(doc, opts: ImportOptions, warnings: list[str]) -> _Drawing:
         if not opts.units:
             warnings.append(f"the drawing has no supported $INSUNITS ({code}); assuming millimetres")
     s = d.scale
-    layer = opts.wall_layer.upper()
     msp = doc.modelspace()
+    wall_layer = opts.wall_layer
+    if wall_layer is None:
+        counts: dict[str, int] = {}
+        for k, e in enumerate(msp):
+            if k > opts.max_entities:
+                break
+            try:
+                if e.dxftype() in LINE_TYPES:
+                    name = str(e.dxf.get("layer", "0"))
+                    counts[name] = counts.get(name, 0) + 1
+            except Exception:  # noqa: BLE001 - a damaged entity is reported in the main pass
+                continue
+        found = find_wall_layer(counts)
+        wall_layer = found[0] if found else "WALLS"
+        if found and found[1]:
+            warnings.append(found[1])
+    d.layer = wall_layer
+    layer = wall_layer.upper()
     n = 0
     layers_seen: set[str] = set()
     ignored: dict[str, int] = {}
@@ -282,7 +312,7 @@ def _collect(doc, opts: ImportOptions, warnings: list[str]) -> _Drawing:
             handle = getattr(getattr(e, "dxf", None), "handle", "?")
             warnings.append(f"entity {handle}: cannot be read ({type(exc).__name__}); skipped")
     if ignored:
-        warnings.append(f"entities on layer {opts.wall_layer} that are not walls were ignored: "
+        warnings.append(f"entities on layer {wall_layer} that are not walls were ignored: "
                         + ", ".join(f"{n} {t}" for t, n in sorted(ignored.items())))
     if on_layer == 0:
         try:
@@ -292,10 +322,11 @@ def _collect(doc, opts: ImportOptions, warnings: list[str]) -> _Drawing:
         names = sorted(declared | layers_seen)
         if layer in {x.upper() for x in declared}:
             raise CadImportError(
-                f"the wall layer {opts.wall_layer!r} is declared but holds no entities "
+                f"the wall layer {wall_layer!r} is declared but holds no entities "
                 f"({n} entities in the model space; is the file truncated?)", code="no_walls")
         raise CadImportError(
-            f"the drawing has no entities on the wall layer {opts.wall_layer!r}; its layers are: "
+            f"the drawing has no entities on the wall layer {wall_layer!r} and no layer is named as a wall layer; "
+            "its layers are: "
             + (", ".join(names) if names else "(none)")
             + ". Draw walls on that layer or pass the option wall_layer (CLI: --option wall_layer=NAME)", code="no_wall_layer")
     return d
@@ -427,6 +458,8 @@ def _wall_fields(xd: dict[str, str], table, scale: float = 1.0,
         brick = map_material([xd["material"]], table)
         if brick:
             out["brick"] = brick
+        else:
+            out["_material"] = xd["material"]  # classified by kbts.importers.dxf_masonry
     return out
 
 
@@ -500,6 +533,7 @@ def _centre_form(d: _Drawing, opts: ImportOptions, warnings: list[str], table) -
             base = f"{base}-{counter[seg.handle]}"
         wid = unique_id(base, used)
         walls.append(_wall_doc(wid, seg.a, seg.b, z, h, t, _wall_fields(xd, table, s, warnings, seg.handle)))
+        walls[-1]["source"] = str(seg.handle)
         u = (seg.b - seg.a) / length
         geo.append((seg.a, u, np.array([-u[1], u[0]]), length, t))
     if defaulted_t:
@@ -966,6 +1000,7 @@ class _FaceForm:
             doc = _wall_doc(wid, a, b, z, h, w.thickness,
                             _wall_fields(xd, self.table, s_, self.warnings, handle))
             doc["openings"] = self.openings(w, fw, wid, h, used_o)
+            doc["source"] = ",".join(sorted({str(sg.handle) for sg in w.segs}))[:200] or wid
             docs.append(doc)
         return docs
 

@@ -81,12 +81,16 @@ class NoLintel(LeafNotLaid):
         super().__init__("no lintel spans an opening", message)
 
 
-def _overhang(catalog, width: float, thickness: float, brick, bed: float) -> float:
-    """How far the lintel the layout will choose for a clear ``width`` reaches past each side [m]."""
+def _overhang(catalog, width: float, thickness: float, brick, bed: float, worst: bool = False) -> float:
+    """How far the lintel the layout will choose for a clear ``width`` reaches past a side [m]:
+    centred, or (``worst``) shifted as far as the layout may shift it to the bond's joints
+    (its spare length less one minimum bearing)."""
     from kbts.openings import choose_lintel
 
     lt = choose_lintel(catalog, width, thickness, brick.height, bed)
-    return max(lt.min_bearing, (lt.length - width) / 2) + LINTEL_MARGIN
+    spare = lt.length - width
+    ext = spare - lt.min_bearing if worst else spare / 2
+    return max(lt.min_bearing, ext) + LINTEL_MARGIN
 
 
 def fit_openings(leaf, length: float, catalog, brick, warnings: list[str]) -> list:
@@ -107,7 +111,7 @@ def fit_openings(leaf, length: float, catalog, brick, warnings: list[str]) -> li
         except CatalogError as exc:
             raise NoLintel(f"opening {o[5]!r}: {exc.message}") from None
         for _ in range(4):
-            ext = _overhang(catalog, s1 - s0, c.thickness, brick, c.bed_joint)
+            ext = _overhang(catalog, s1 - s0, c.thickness, brick, c.bed_joint, worst=True)
             moved = False
             for z0, z1 in zones:
                 if s0 - ext < z1 and s1 + ext > z0:
@@ -197,9 +201,10 @@ def leaf_walls(leaf, catalog, used_ids: set[str], used_op_ids: set[str], warning
             "bed_joint": r(c.bed_joint), "head_joint": r(c.head_joint), "openings": merged,
             "source": leaf.guid,
         }
-        if c.rule == "plan defaults":  # the plan's defaults apply: the wall names no unit
+        if c.rule == "plan defaults":  # the plan's defaults apply: the wall names only what the file gave
             for key in ("brick", "bond", "mortar", "bed_joint", "head_joint"):
-                w.pop(key)
+                if key not in leaf.props:
+                    w.pop(key)
         elif c.rule in ("named brick", "Wallbuilder_Wall"):
             # the file's own values: joints only where it gave them (else the plan defaults)
             for key in ("bed_joint", "head_joint"):

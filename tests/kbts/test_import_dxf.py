@@ -115,7 +115,7 @@ def test_units_from_insunits_and_unitless_drawings():
         doc = _doc(code)
         doc.modelspace().add_lwpolyline([(0, 0), (100, 0)], dxfattribs={"layer": "WALLS",
                                                                          "const_width": 1, "thickness": 10})
-        plan, _ = _read(doc)
+        plan, _ = _read(doc, masonry=False)  # the drawn thickness (1 unit) is no masonry leaf
         w = plan["walls"][0]
         assert abs(w["end"][0] - 100 * scale) < TOL_POSITION and abs(w["thickness"] - scale) < TOL_POSITION
     doc = _doc(0)
@@ -155,8 +155,11 @@ def test_missing_wall_layer_lists_the_layers_and_a_custom_layer_works():
     doc.layers.add("A-WALL")
     doc.modelspace().add_line((0, 0), (3, 0), dxfattribs={"layer": "A-WALL"})
     doc.layers.remove("WALLS")
+    # issue 14: without the option, a layer named as a wall layer is found (and said so)
+    plan, warnings = _read(doc)
+    assert plan["walls"][0]["end"] == [3.0, 0.0] and any("'A-WALL'" in x for x in warnings)
     with pytest.raises(PlanError) as ei:
-        _read(doc)
+        _read(doc, wall_layer="WALLS")
     assert ei.value.code == "no_wall_layer" and "A-WALL" in ei.value.message
     plan, _ = _read(doc, wall_layer="A-WALL")
     assert plan["walls"][0]["end"] == [3.0, 0.0]
@@ -236,16 +239,19 @@ def test_faces_closed_polylines_and_unlabelled_walls():
     assert (w[0]["thickness"], w[0]["height"]) == (0.1025, 0.9)
     assert w[1]["start"] == [0.1075, 1.0] and w[1]["end"] == [0.1075, 4.0]
     assert (w[1]["thickness"], w[1]["height"]) == (0.215, 1.8)
-    assert warnings == []
+    # issue 14: the 215 mm wall does not fit the default stretcher bond: the catalogue's rules
+    # lay it in English bond, and the drawing naming no material is said once
+    assert (w[1]["brick"], w[1]["bond"]) == ("uk-215x102.5x65", "english")
+    assert len(warnings) == 1 and "assumed masonry" in warnings[0]
 
 
 def test_form_can_be_forced():
     doc = _doc()
     msp = doc.modelspace()
     _faces(msp, (0, 0), (3, 0), 0.1)
-    plan, _ = _read(doc)
+    plan, _ = _read(doc, masonry=False)  # as drawn (the masonry step would lay it 102.5 mm thick)
     assert len(plan["walls"]) == 1 and plan["walls"][0]["thickness"] == pytest.approx(0.1)
-    plan, _ = _read(doc, form="centre")
+    plan, _ = _read(doc, form="centre", masonry=False)
     assert len(plan["walls"]) == 4  # every line taken as a centre line
     with pytest.raises(PlanError) as ei:
         _read(doc, form="sideways")
