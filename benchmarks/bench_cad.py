@@ -5,7 +5,8 @@ bricks, laid masonry volume (bricks and lintels with their joints) against the m
 geometry kernel, overlapping brick pairs, time. Files with no masonry print the refusal.
 Storeys are laid one after another (walls stacked on each other are not junctions).
 
-    PYTHONPATH=. .venv/bin/python benchmarks/bench_cad.py [FILE ...]
+    PYTHONPATH=. .venv/bin/python benchmarks/bench_cad.py [FILE ...]   # the real files, then 500 walls
+    PYTHONPATH=. .venv/bin/python benchmarks/bench_cad.py --large      # only the 500-wall timing
 """
 from __future__ import annotations
 
@@ -78,5 +79,83 @@ def main(argv: list[str]) -> int:
     return 0
 
 
+
+
+def grid_model(n_x: int, n_y: int, room: float = 3.0, height: float = 1.0) -> bytes:
+    """A synthetic IFC storey of n_x x n_y rooms of 115 mm clay walls (plain extrusions, a
+    door in every other wall): (n_x + 1) n_y + (n_y + 1) n_x walls, for the import timing."""
+    import math
+
+    import ifcopenshell.api
+    import ifcopenshell.api.project
+    import ifcopenshell.util.element
+
+    run = ifcopenshell.api.run
+    f = ifcopenshell.api.project.create_file(version="IFC4")
+    project = run("root.create_entity", f, ifc_class="IfcProject", name="grid")
+    run("unit.assign_unit", f, units=[run("unit.add_si_unit", f, unit_type="LENGTHUNIT")])
+    model = run("context.add_context", f, context_type="Model")
+    body = run("context.add_context", f, context_type="Model", context_identifier="Body", target_view="MODEL_VIEW", parent=model)
+    axis = run("context.add_context", f, context_type="Model", context_identifier="Axis", target_view="GRAPH_VIEW", parent=model)
+    site = run("root.create_entity", f, ifc_class="IfcSite", name="Site")
+    storey = run("root.create_entity", f, ifc_class="IfcBuildingStorey", name="EG")
+    run("aggregate.assign_object", f, products=[site], relating_object=project)
+    run("aggregate.assign_object", f, products=[storey], relating_object=site)
+    mat = run("material.add_material", f, name="Ziegel")
+    t = 0.115
+    k = 0
+    segs = [((i * room, j * room), ((i + 1) * room, j * room)) for j in range(n_y + 1) for i in range(n_x)]
+    segs += [((i * room, j * room), (i * room, (j + 1) * room)) for i in range(n_x + 1) for j in range(n_y)]
+    for a, b in segs:
+        k += 1
+        wall = run("root.create_entity", f, ifc_class="IfcWall", name=f"W{k}")
+        run("spatial.assign_container", f, products=[wall], relating_structure=storey)
+        yaw = math.atan2(b[1] - a[1], b[0] - a[0])
+        m = np.eye(4)
+        m[:2, :2] = [[math.cos(yaw), -math.sin(yaw)], [math.sin(yaw), math.cos(yaw)]]
+        m[:2, 3] = a
+        run("geometry.edit_object_placement", f, product=wall, matrix=m)
+        run("geometry.assign_representation", f, product=wall, representation=run(
+            "geometry.add_axis_representation", f, context=axis, axis=[(0.0, 0.0), (room, 0.0)]))
+        run("geometry.assign_representation", f, product=wall, representation=run(
+            "geometry.add_wall_representation", f, context=body, length=room, height=height, thickness=t, offset=-t / 2))
+        lset = run("material.add_material_set", f, name="115", set_type="IfcMaterialLayerSet")
+        layer = run("material.add_layer", f, layer_set=lset, material=mat)
+        run("material.edit_layer", f, layer=layer, attributes={"LayerThickness": t})
+        run("material.assign_material", f, products=[wall], type="IfcMaterialLayerSetUsage", material=lset)
+        ifcopenshell.util.element.get_material(wall).OffsetFromReferenceLine = -t / 2
+    return f.to_string().encode()
+
+
+def bench_large(n_x: int = 12, n_y: int = 20) -> None:
+    """Import and layout time of a synthetic model of about 500 walls, beside an anchor (the
+    layout of the same plan read back from its JSON document)."""
+    from kbts.catalog import Catalog
+    from kbts.importers import read_plan_bytes
+    from kbts.importers.layout_check import layout_by_storey, overlapping_pairs
+    from kbts.spec import check_plan, parse_plan
+
+    catalog = Catalog.from_seed()
+    data = grid_model(n_x, n_y)
+    t0 = time.perf_counter()
+    res = read_plan_bytes(data, "grid.ifc", catalog=catalog)
+    t1 = time.perf_counter()
+    plan = parse_plan(res.plan)
+    check_plan(plan, catalog)
+    layouts = layout_by_storey(plan, catalog)
+    t2 = time.perf_counter()
+    n_b = sum(len(lay.bricks) for _, lay in layouts)
+    over = sum(overlapping_pairs(lay.bricks) for _, lay in layouts)
+    print(f"synthetic {res.summary['walls_in_file']} walls: import {t1 - t0:.2f} s, layout {t2 - t1:.2f} s "
+          f"({n_b} bricks, {over} overlapping pairs), import/layout = {(t1 - t0) / (t2 - t1):.2f}")
+
+
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    args = sys.argv[1:]
+    if args[:1] == ["--large"]:
+        bench_large()
+        sys.exit(0)
+    code = main(args)
+    if not args:
+        bench_large()
+    sys.exit(code)

@@ -44,12 +44,42 @@ def _unit(lw) -> np.ndarray:
 
 def _intersect(p, u, q, v):
     """Point where line p + s u meets q + t v (2D), or None when parallel."""
-    m = np.array([[u[0], -v[0]], [u[1], -v[1]]])
-    det = np.linalg.det(m)
+    det = u[1] * v[0] - u[0] * v[1]
     if abs(det) < 1e-9:
         return None
-    s, _ = np.linalg.solve(m, q - p)
+    d = q - p
+    s = (d[1] * v[0] - d[0] * v[1]) / det
     return p + s * u
+
+
+def near_pairs(leaves: list, margin) -> list[tuple[int, int]]:
+    """Ordered pairs (i, j), i != j, of leaves whose plan bounding boxes, grown by
+    ``margin[i] + margin[j]`` [m], overlap and whose heights overlap (same storey)."""
+    n = len(leaves)
+    if n < 2:
+        return []
+    lo = np.array([np.minimum(lw.start, lw.end) for lw in leaves])
+    hi = np.array([np.maximum(lw.start, lw.end) for lw in leaves])
+    z0 = np.array([lw.base_z for lw in leaves])
+    z1 = z0 + np.array([lw.height for lw in leaves])
+    m = np.asarray(margin, float)
+    out = []
+    order = np.argsort(lo[:, 0])
+    for a in range(n):
+        i = order[a]
+        # sweep along x: candidates start before i's grown end
+        for b in range(a + 1, n):
+            j = order[b]
+            if lo[j, 0] > hi[i, 0] + m[i] + m[j]:
+                break
+            g = m[i] + m[j]
+            if lo[j, 1] > hi[i, 1] + g or lo[i, 1] > hi[j, 1] + g:
+                continue
+            if min(z1[i], z1[j]) - max(z0[i], z0[j]) <= MIN_OVERLAP:
+                continue
+            out.append((int(i), int(j)))
+            out.append((int(j), int(i)))
+    return out
 
 
 def rebuild_junctions(leaves: list, warnings: list[str]) -> dict:
@@ -62,42 +92,46 @@ def rebuild_junctions(leaves: list, warnings: list[str]) -> dict:
         return counts
     units = [_unit(lw) for lw in leaves]
     reach = [max(lw.body_thickness, lw.thickness) for lw in leaves]
+    pairs = near_pairs(leaves, [1.5 * r_ + 0.02 for r_ in reach])
+    siblings: dict[int, list] = {}
+    for lw in leaves:
+        siblings.setdefault(id(lw.element), []).append(lw)
     # candidates: (cost, i, ei, j, ej or -1, X)
     cands = []
-    for i, a in enumerate(leaves):
+    for i, j in pairs:
+        a, b = leaves[i], leaves[j]
+        if b.element is a.element or abs(float(units[i] @ units[j])) > TOL_PERP:
+            continue
         for ei in (0, 1):
             p = a.start if ei == 0 else a.end
             out_i = units[i] if ei == 1 else -units[i]
-            for j, b in enumerate(leaves):
-                if b.element is a.element or abs(float(units[i] @ units[j])) > TOL_PERP or not _z_overlap(a, b):
-                    continue
-                x = _intersect(p, units[i], b.start, units[j])
-                if x is None:
-                    continue
-                # within a wall's thickness of the other's face: its half thickness plus the thicker build-up
-                lim = max(reach[i], reach[j]) + max(a.body_thickness, b.body_thickness) / 2 + 0.02
-                di = float((x - p) @ out_i)
-                if abs(di) > lim:
-                    continue
-                lj = float(np.linalg.norm(b.end - b.start))
-                sj = float((x - b.start) @ units[j])
-                if sj < -lim or sj > lj + lim:
-                    continue
-                same = _key(a) == _key(b)
-                if sj < lim or sj > lj - lim:
-                    ej = 0 if sj < lj / 2 else 1
-                    q = b.start if ej == 0 else b.end
-                    out_j = units[j] if ej == 1 else -units[j]
-                    dj = float((x - q) @ out_j)
-                    # rank from the outside of the corner among each wall's leaves meeting here
-                    rank_i = sum(1 for k, c in enumerate(leaves) if c.element is a.element and k != i
-                                 and float((c.start - a.start) @ out_j) > 1e-6)
-                    rank_j = sum(1 for k, c in enumerate(leaves) if c.element is b.element and k != j
-                                 and float((c.start - b.start) @ out_i) > 1e-6)
-                    cost = abs(di) + abs(dj) + 10.0 * abs(rank_i - rank_j)
-                    cands.append((cost, i, ei, j, ej, x, same))
-                else:
-                    cands.append((abs(di) + 1.0, i, ei, j, -1, x, same))
+            x = _intersect(p, units[i], b.start, units[j])
+            if x is None:
+                continue
+            # within a wall's thickness of the other's face: its half thickness plus the thicker build-up
+            lim = max(reach[i], reach[j]) + max(a.body_thickness, b.body_thickness) / 2 + 0.02
+            di = float((x - p) @ out_i)
+            if abs(di) > lim:
+                continue
+            lj = float(np.linalg.norm(b.end - b.start))
+            sj = float((x - b.start) @ units[j])
+            if sj < -lim or sj > lj + lim:
+                continue
+            same = _key(a) == _key(b)
+            if sj < lim or sj > lj - lim:
+                ej = 0 if sj < lj / 2 else 1
+                q = b.start if ej == 0 else b.end
+                out_j = units[j] if ej == 1 else -units[j]
+                dj = float((x - q) @ out_j)
+                # rank from the outside of the corner among each wall's leaves meeting here
+                rank_i = sum(1 for k, c in enumerate(leaves) if c.element is a.element and k != i
+                             and float((c.start - a.start) @ out_j) > 1e-6)
+                rank_j = sum(1 for k, c in enumerate(leaves) if c.element is b.element and k != j
+                             and float((c.start - b.start) @ out_i) > 1e-6)
+                cost = abs(di) + abs(dj) + 10.0 * abs(rank_i - rank_j)
+                cands.append((cost, i, ei, j, ej, x, same))
+            else:
+                cands.append((abs(di) + 1.0, i, ei, j, -1, x, same))
     cands.sort(key=lambda c: (not c[6], c[0]))
     done: set = set()
     marks: list = []
@@ -160,45 +194,45 @@ def separate_oblique(leaves: list, warnings: list[str]) -> int:
     joint short of the other's face. Returns the number of ends trimmed."""
     n = 0
     units = [_unit(lw) for lw in leaves]
-    for i, a in enumerate(leaves):
-        for j, b in enumerate(leaves):
-            if i == j or a.element is b.element or not _z_overlap(a, b):
-                continue
-            c = abs(float(units[i] @ units[j]))
-            if c <= TOL_PERP or c >= 1 - TOL_PERP or not _overlap(a, b, BUTT_GAP / 2):
-                continue
-            # which end of a runs into b: the one nearer b's centre line
-            v = units[j]
-            m = np.array([-v[1], v[0]])
-            lb = float(np.linalg.norm(b.end - b.start))
-            ends = []
-            for e_, q in ((0, a.start), (1, a.end)):
-                along = float((q - b.start) @ v)
-                perp = abs(float((q - b.start) @ m))
-                reach = b.thickness / 2 + a.thickness / max(1e-6, (1 - c * c) ** 0.5) + BUTT_GAP
-                if -a.thickness - BUTT_GAP <= along <= lb + a.thickness + BUTT_GAP and perp <= reach:
-                    ends.append((perp, e_))
-            if not ends:
-                continue  # a passes b with its middle: b's end is trimmed when b's turn comes
-            e = min(ends)[1]
-            p = a.start if e == 0 else a.end
-            back = a.end if e == 0 else a.start
-            d = units[i] if e == 1 else -units[i]
-            sgn = 1.0 if float((back - b.start) @ m) >= 0 else -1.0
-            na_ = np.array([-units[i][1], units[i][0]])
-            need = b.thickness / 2 + BUTT_GAP
-            t = max(need - float((p + k * a.thickness / 2 * na_ - b.start) @ m) * sgn for k in (-1, 1))
-            dm = abs(float(d @ m))
-            if t <= 0 or dm < 1e-6:
-                continue
-            shift = t / dm
-            if shift >= float(np.linalg.norm(a.end - a.start)) - 0.05:
-                continue
-            _move(a, e, p - d * shift)
-            n += 1
-            ang = float(np.degrees(np.arccos(min(1.0, c))))
-            warnings.append(f"{a.guid} meets {b.guid} at {ang:.0f} degrees: not bonded; butt-jointed "
-                            f"({shift:.3f} m off its end)")
+    for i, j in near_pairs(leaves, [lw.thickness + BUTT_GAP for lw in leaves]):
+        a, b = leaves[i], leaves[j]
+        if a.element is b.element:
+            continue
+        c = abs(float(units[i] @ units[j]))
+        if c <= TOL_PERP or c >= 1 - TOL_PERP or not _overlap(a, b, BUTT_GAP / 2):
+            continue
+        # which end of a runs into b: the one nearer b's centre line
+        v = units[j]
+        m = np.array([-v[1], v[0]])
+        lb = float(np.linalg.norm(b.end - b.start))
+        ends = []
+        for e_, q in ((0, a.start), (1, a.end)):
+            along = float((q - b.start) @ v)
+            perp = abs(float((q - b.start) @ m))
+            reach = b.thickness / 2 + a.thickness / max(1e-6, (1 - c * c) ** 0.5) + BUTT_GAP
+            if -a.thickness - BUTT_GAP <= along <= lb + a.thickness + BUTT_GAP and perp <= reach:
+                ends.append((perp, e_))
+        if not ends:
+            continue  # a passes b with its middle: b's end is trimmed when b's turn comes
+        e = min(ends)[1]
+        p = a.start if e == 0 else a.end
+        back = a.end if e == 0 else a.start
+        d = units[i] if e == 1 else -units[i]
+        sgn = 1.0 if float((back - b.start) @ m) >= 0 else -1.0
+        na_ = np.array([-units[i][1], units[i][0]])
+        need = b.thickness / 2 + BUTT_GAP
+        t = max(need - float((p + k * a.thickness / 2 * na_ - b.start) @ m) * sgn for k in (-1, 1))
+        dm = abs(float(d @ m))
+        if t <= 0 or dm < 1e-6:
+            continue
+        shift = t / dm
+        if shift >= float(np.linalg.norm(a.end - a.start)) - 0.05:
+            continue
+        _move(a, e, p - d * shift)
+        n += 1
+        ang = float(np.degrees(np.arccos(min(1.0, c))))
+        warnings.append(f"{a.guid} meets {b.guid} at {ang:.0f} degrees: not bonded; butt-jointed "
+                        f"({shift:.3f} m off its end)")
     return n
 
 
