@@ -128,6 +128,10 @@ class ImportOptions:
         for flag in ("junctions", "masonry"):
             if flag in kwargs:
                 kwargs[flag] = _as_bool(kwargs[flag], flag)
+        cat = kwargs.get("catalog")
+        if cat is not None and not (hasattr(cat, "bricks") and hasattr(cat, "lintel_for")):
+            raise CadImportError("option catalog must be a kbts.catalog.Catalog (it cannot come from a file or a "
+                                 "request)", code="invalid_options", path="catalog")
         st = kwargs.get("storeys")
         if st is not None and not isinstance(st, (str, list, tuple)):
             raise CadImportError("option storeys must be a storey name or a list of names",
