@@ -261,6 +261,8 @@ def _collect(doc, opts: ImportOptions, warnings: list[str]) -> _Drawing:
                 _collect_polyline(d, e, warnings)
             elif etype in ("TEXT", "MTEXT"):
                 _collect_label(d, e, etype)
+            elif etype == "ARC" and _is_swing(e, s):
+                ignored["ARC (door swing)"] = ignored.get("ARC (door swing)", 0) + 1
             elif etype in ("ARC", "CIRCLE", "ELLIPSE", "SPLINE"):
                 warnings.append(f"{etype} {e.dxf.handle} on layer {elayer}: curved walls are "
                                 "not supported; skipped")
@@ -290,6 +292,17 @@ def _collect(doc, opts: ImportOptions, warnings: list[str]) -> _Drawing:
             + (", ".join(names) if names else "(none)")
             + ". Draw walls on that layer or pass the option wall_layer (CLI: --option wall_layer=NAME)", code="no_wall_layer")
     return d
+
+
+def _is_swing(e, s: float) -> bool:
+    """An ARC drawn as a door's swing: a quarter circle (80 to 100 degrees) of a door leaf's
+    radius (0.5 to 1.5 m)."""
+    try:
+        span = (float(e.dxf.end_angle) - float(e.dxf.start_angle)) % 360.0
+        radius = float(e.dxf.radius) * s
+    except (TypeError, ValueError, AttributeError):
+        return False
+    return 80.0 <= span <= 100.0 and 0.5 <= radius <= 1.5
 
 
 def _add_seg(d: _Drawing, a, b, e, z: float, width: float) -> None:

@@ -287,3 +287,39 @@ def test_cli_plan_prints_the_import_table_and_writes_it(tmp_path):
     assert doc["import"]["walls_in_file"] == 2 and doc["import"]["plan_walls"][0]["source"] == m.f.by_type("IfcWall")[0].GlobalId
     r = CliRunner().invoke(app, ["plan", str(p), "-q", "--strict"])
     assert r.exit_code == 2 and "strict" in r.output
+
+
+# ------------------------------------------------------------------ DXF as drawn by people
+
+def _dxf_bytes(doc) -> bytes:
+    import io
+
+    buf = io.StringIO()
+    doc.write(buf)
+    return buf.getvalue().encode()
+
+
+def test_dxf_wall_layer_by_name_swings_ignored_and_unfit_walls_skipped(catalog):
+    import ezdxf
+
+    from kbts.importers.dxf import read_dxf_full
+
+    doc = ezdxf.new("R2010")
+    doc.header["$INSUNITS"] = 4  # mm
+    doc.layers.add("A-WALL-EXT")
+    msp = doc.modelspace()
+    att = {"layer": "A-WALL-EXT"}
+    # a 240 mm wall drawn as its two faces, a 40 mm wall no unit fits, a door swing arc
+    msp.add_line((0, 0), (5000, 0), dxfattribs=att)
+    msp.add_line((0, 240), (5000, 240), dxfattribs=att)
+    msp.add_line((0, 2000), (3000, 2000), dxfattribs=att)
+    msp.add_line((0, 2060), (3000, 2060), dxfattribs=att)
+    msp.add_arc((1000, 240), 900, 0, 90, dxfattribs=att)
+    plan, warnings, summary = read_dxf_full(_dxf_bytes(doc), "t.dxf", catalog=catalog, height=1.0)
+    assert any("'A-WALL-EXT'" in w for w in warnings)
+    assert not any("curved" in w for w in warnings)  # the swing is not a curved wall
+    (w,) = plan["walls"]
+    assert (w["brick"], w["bond"], w["thickness"]) == ("de-nf-240x115x71", "english", 0.24)
+    assert summary["skipped"] == {"no unit fits": 1}
+    assert all(s["source"] for s in summary["skipped_walls"])
+    check_plan(parse_plan(plan), catalog)
