@@ -81,13 +81,17 @@ def kernel_meshes(model, elements, *, scale: float | None = None, subtract_openi
         log.info("geometry kernel failed on %d elements: %s", len(elements), exc)
         return out
     while ok:
-        sh = it.get()
-        g = sh.geometry
-        v = np.asarray(g.verts, float).reshape(-1, 3) * scale
-        f = np.asarray(g.faces, int).reshape(-1, 3)
-        if len(f) and np.all(np.isfinite(v)):
-            out[int(sh.id)] = Mesh(v, f)
-        ok = it.next()
+        try:
+            sh = it.get()
+            g = sh.geometry
+            v = np.asarray(g.verts, float).reshape(-1, 3) * scale
+            f = np.asarray(g.faces, int).reshape(-1, 3)
+            if len(f) and np.all(np.isfinite(v)):
+                out[int(sh.id)] = Mesh(v, f)
+            ok = it.next()
+        except (RuntimeError, ValueError, TypeError) as exc:  # the elements built so far are kept
+            log.info("geometry kernel stopped after %d elements: %s", len(out), exc)
+            break
     return out
 
 

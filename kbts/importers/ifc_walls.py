@@ -312,13 +312,24 @@ class WallReader:
         if exact is not None:
             return exact, None
         mesh = self.meshes.get(el.id())
+        exact_parts = []
         for part in self.parts(el):
             pm = self.meshes.get(part.id())
             if pm is not None:
                 mesh = pm if mesh is None else mesh.merged(pm)
-        if mesh is None:
+                continue
+            try:
+                corners = self.exact_corners(part)
+            except SkipWall:
+                corners = None
+            if corners is not None:
+                exact_parts.append(corners)
+        if mesh is None and not exact_parts:
             raise SkipWall("unreadable", "the geometry kernel gives no solid for its body")
-        return mesh.verts, mesh
+        if mesh is None:
+            return np.vstack(exact_parts), None
+        pts = np.vstack([mesh.verts, *exact_parts]) if exact_parts else mesh.verts
+        return pts, mesh
 
     def frame(self, el, pts: np.ndarray, mesh: Optional[Mesh], exact: bool) -> Body:
         m = _object_placement(el)
@@ -397,6 +408,12 @@ class WallReader:
     def leaves(self, el, body: Body, props: dict) -> list[tuple[float, float, MasonryChoice, str]]:
         """(t0, t1, choice, rule text) of each masonry leaf, t across the wall along ``n`` [m]."""
         layers, kind = build_up(el, self.s)
+        if kind == "none":
+            # a wall made of parts (IfcWallElementedCase, ArchiCAD composites): the parts' materials
+            for part in self.parts(el):
+                p_layers, p_kind = build_up(part, self.s)
+                layers += [Layer(lay.names) for lay in p_layers]
+            kind = "list" if layers else "none"
         body_w = body.t1 - body.t0
         placed: list[tuple[float, float, Layer]] = []
         if kind == "layers":

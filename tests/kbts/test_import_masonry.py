@@ -323,3 +323,22 @@ def test_dxf_wall_layer_by_name_swings_ignored_and_unfit_walls_skipped(catalog):
     assert summary["skipped"] == {"no unit fits": 1}
     assert all(s["source"] for s in summary["skipped_walls"])
     check_plan(parse_plan(plan), catalog)
+
+
+def test_wall_of_parts_takes_the_parts_geometry_and_materials(catalog):
+    """A wall without a body or material of its own, made of an aggregated part (as
+    IfcWallElementedCase and ArchiCAD composites are): the part's solid and material count."""
+    m = Model()
+    host = m.wall("Host", (0, 0), (4, 0), 2.5, [("Kalksandstein", 0.175)])
+    f, run = m.f, m.run
+    part = run("root.create_entity", f, ifc_class="IfcBuildingElementPart", name="KS leaf")
+    run("aggregate.assign_object", f, products=[part], relating_object=host)
+    part.ObjectPlacement = host.ObjectPlacement
+    part.Representation = host.Representation
+    for rel in list(f.by_type("IfcRelAssociatesMaterial")):
+        rel.RelatedObjects = [part]
+    host.Representation = f.createIfcProductDefinitionShape(None, None, [
+        r for r in part.Representation.Representations if r.RepresentationIdentifier == "Axis"])
+    doc, warnings, summary = _read(m)
+    (w,) = doc["walls"]
+    assert w["brick"] == "de-ks-6df-240x175x238" and abs(w["height"] - 2.5) <= TOL_M
