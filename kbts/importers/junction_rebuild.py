@@ -23,7 +23,8 @@ import numpy as np
 
 log = logging.getLogger(__name__)
 
-TOL_PERP = 0.035  # |cos| below this (2 degrees) is perpendicular [-]
+TOL_PERP = 2e-3  # |cos| below this is perpendicular, as the layout's junctions take it [-]
+TOL_NODE = 1e-3  # [m] ends this close are one junction, as the layout's
 BUTT_GAP = 0.010  # [m] a butt joint: the end stops this far from the other leaf's face
 MIN_OVERLAP = 0.10  # [m] heights overlapping less than this are different storeys
 
@@ -163,7 +164,12 @@ def rebuild_junctions(leaves: list, warnings: list[str]) -> dict:
                 _move(a, ei, x - out_i * (b.thickness / 2 + BUTT_GAP))
                 counts["butts"] += 1
         done.add((i, ei))
-    counts["oblique"] = separate_oblique(leaves, warnings)
+    counts["oblique"] = 0
+    for _ in range(3):  # a trim can uncover another overlap (three walls at a point)
+        k = separate_oblique(leaves, warnings)
+        counts["oblique"] += k
+        if not k:
+            break
     for lw, x, partner in marks:
         sx = float((np.asarray(x) - lw.start) @ _unit(lw))
         lw.junctions.append((sx, partner))
@@ -188,10 +194,30 @@ def _overlap(a, b, gap: float) -> bool:
     return True
 
 
+def _bonded(a, b, ua, ub) -> bool:
+    """Whether the layout bonds a and b where they meet: same courses, square, and an end of
+    one at an end of the other (a corner) or on its centre line (a T), within 1 mm."""
+    if _key(a) != _key(b) or abs(float(ua @ ub)) > TOL_PERP:
+        return False
+    for p in (a.start, a.end):
+        for q in (b.start, b.end):
+            if float(np.linalg.norm(p - q)) < TOL_NODE:
+                return True
+    for x, y, uy in ((a, b, ub), (b, a, ua)):
+        ly = float(np.linalg.norm(y.end - y.start))
+        ny = np.array([-uy[1], uy[0]])
+        for p in (x.start, x.end):
+            s_ = float((p - y.start) @ uy)
+            if -TOL_NODE <= s_ <= ly + TOL_NODE and abs(float((p - y.start) @ ny)) < TOL_NODE:
+                return True
+    return False
+
+
 def separate_oblique(leaves: list, warnings: list[str]) -> int:
-    """Walls meeting at an angle the layout does not bond (neither square nor straight) are
-    butt-jointed: the wall whose end runs into the other is trimmed back until it stops a
-    joint short of the other's face. Returns the number of ends trimmed."""
+    """Walls that overlap where the layout will not bond them (oblique, or square but of other
+    courses, or left over from another butt joint) are butt-jointed: the wall whose end runs
+    into the other is trimmed back, as little as clears the other's rectangle by a joint.
+    Returns the number of ends trimmed."""
     n = 0
     units = [_unit(lw) for lw in leaves]
     for i, j in near_pairs(leaves, [lw.thickness + BUTT_GAP for lw in leaves]):
@@ -199,7 +225,7 @@ def separate_oblique(leaves: list, warnings: list[str]) -> int:
         if a.element is b.element:
             continue
         c = abs(float(units[i] @ units[j]))
-        if c <= TOL_PERP or c >= 1 - TOL_PERP or not _overlap(a, b, BUTT_GAP / 2):
+        if c >= 1 - TOL_PERP or _bonded(a, b, units[i], units[j]) or not _overlap(a, b, BUTT_GAP / 2):
             continue
         # which end of a runs into b: the one nearer b's centre line
         v = units[j]
@@ -225,7 +251,15 @@ def separate_oblique(leaves: list, warnings: list[str]) -> int:
         dm = abs(float(d @ m))
         if t <= 0 or dm < 1e-6:
             continue
-        shift = t / dm
+        shift = t / dm  # clears b's whole strip; where b ends here (an L) less may do
+        p = np.array(p, float)
+        lo, hi = 0.0, shift
+        for _ in range(20):
+            mid = (lo + hi) / 2
+            _move(a, e, p - d * mid)
+            lo, hi = (mid, hi) if _overlap(a, b, BUTT_GAP) else (lo, mid)
+        _move(a, e, p)
+        shift = hi
         if shift >= float(np.linalg.norm(a.end - a.start)) - 0.05:
             continue
         _move(a, e, p - d * shift)
