@@ -342,3 +342,15 @@ def test_wall_of_parts_takes_the_parts_geometry_and_materials(catalog):
     doc, warnings, summary = _read(m)
     (w,) = doc["walls"]
     assert w["brick"] == "de-ks-6df-240x175x238" and abs(w["height"] - 2.5) <= TOL_M
+
+
+def test_oblique_junction_is_butt_jointed_without_overlaps(catalog):
+    m = Model()
+    m.wall("A", (0, 0), (4, 0), 1.0, [("Brick", 0.1025)])
+    m.wall("B", (4, 0), (4 + 3 * np.cos(np.radians(120)), 3 * np.sin(np.radians(120))), 1.0, [("Brick", 0.1025)])
+    doc, warnings, summary = _read(m)
+    assert summary["junctions"]["oblique"] == 1
+    assert any("not bonded; butt-jointed" in w for w in warnings)
+    plan = parse_plan(doc)
+    ((_, lay),) = layout_by_storey(plan, catalog)  # the layout would refuse the oblique corner
+    assert overlapping_pairs(lay.bricks) == 0
