@@ -652,3 +652,1326 @@ lintels:
   mass_kg: 32.6
   source: Steel angle lintel L3-1/2 x 3-1/2 x 5/16 in (ASTM A36, 7.2 lb/ft = 10.7 kg/m) for a 4 in nominal brick leaf; minimum
     bearing 4 in (102 mm) per IRC R606.10 / TMS 402
+- id: de-pc-300x238-1000
+  name: Precast concrete lintel 300 x 238 x 1000 mm
+  material: concrete
+  length_mm: 1000
+  height_mm: 238
+  width_mm: 300
+  min_bearing_mm: 115
+  mass_kg: 128.5
+  source: DIN EN 845-2 precast (Ziegel-U-Schale/Betonsturz) lintels 300 mm wide, one 25 cm course high; bearing 115 mm per DIN EN 1996-1-1/NA
+- id: de-pc-300x238-1250
+  name: Precast concrete lintel 300 x 238 x 1250 mm
+  material: concrete
+  length_mm: 1250
+  height_mm: 238
+  width_mm: 300
+  min_bearing_mm: 115
+  mass_kg: 160.7
+  source: DIN EN 845-2 precast (Ziegel-U-Schale/Betonsturz) lintels 300 mm wide, one 25 cm course high; bearing 115 mm per DIN EN 1996-1-1/NA
+- id: de-pc-300x238-1500
+  name: Precast concrete lintel 300 x 238 x 1500 mm
+  material: concrete
+  length_mm: 1500
+  height_mm: 238
+  width_mm: 300
+  min_bearing_mm: 115
+  mass_kg: 192.8
+  source: DIN EN 845-2 precast (Ziegel-U-Schale/Betonsturz) lintels 300 mm wide, one 25 cm course high; bearing 115 mm per DIN EN 1996-1-1/NA
+- id: de-pc-300x238-1750
+  name: Precast concrete lintel 300 x 238 x 1750 mm
+  material: concrete
+  length_mm: 1750
+  height_mm: 238
+  width_mm: 300
+  min_bearing_mm: 115
+  mass_kg: 224.9
+  source: DIN EN 845-2 precast (Ziegel-U-Schale/Betonsturz) lintels 300 mm wide, one 25 cm course high; bearing 115 mm per DIN EN 1996-1-1/NA
+- id: de-pc-300x238-2000
+  name: Precast concrete lintel 300 x 238 x 2000 mm
+  material: concrete
+  length_mm: 2000
+  height_mm: 238
+  width_mm: 300
+  min_bearing_mm: 115
+  mass_kg: 257.0
+  source: DIN EN 845-2 precast (Ziegel-U-Schale/Betonsturz) lintels 300 mm wide, one 25 cm course high; bearing 115 mm per DIN EN 1996-1-1/NA
+- id: de-pc-300x238-2250
+  name: Precast concrete lintel 300 x 238 x 2250 mm
+  material: concrete
+  length_mm: 2250
+  height_mm: 238
+  width_mm: 300
+  min_bearing_mm: 115
+  mass_kg: 289.2
+  source: DIN EN 845-2 precast (Ziegel-U-Schale/Betonsturz) lintels 300 mm wide, one 25 cm course high; bearing 115 mm per DIN EN 1996-1-1/NA
+- id: de-pc-300x238-2500
+  name: Precast concrete lintel 300 x 238 x 2500 mm
+  material: concrete
+  length_mm: 2500
+  height_mm: 238
+  width_mm: 300
+  min_bearing_mm: 115
+  mass_kg: 321.3
+  source: DIN EN 845-2 precast (Ziegel-U-Schale/Betonsturz) lintels 300 mm wide, one 25 cm course high; bearing 115 mm per DIN EN 1996-1-1/NA
+- id: de-pc-300x238-2750
+  name: Precast concrete lintel 300 x 238 x 2750 mm
+  material: concrete
+  length_mm: 2750
+  height_mm: 238
+  width_mm: 300
+  min_bearing_mm: 115
+  mass_kg: 353.4
+  source: DIN EN 845-2 precast (Ziegel-U-Schale/Betonsturz) lintels 300 mm wide, one 25 cm course high; bearing 115 mm per DIN EN 1996-1-1/NA
+- id: de-pc-300x238-3000
+  name: Precast concrete lintel 300 x 238 x 3000 mm
+  material: concrete
+  length_mm: 3000
+  height_mm: 238
+  width_mm: 300
+  min_bearing_mm: 115
+  mass_kg: 385.6
+  source: DIN EN 845-2 precast (Ziegel-U-Schale/Betonsturz) lintels 300 mm wide, one 25 cm course high; bearing 115 mm per DIN EN 1996-1-1/NA
+- id: de-pc-300x238-3250
+  name: Precast concrete lintel 300 x 238 x 3250 mm
+  material: concrete
+  length_mm: 3250
+  height_mm: 238
+  width_mm: 300
+  min_bearing_mm: 115
+  mass_kg: 417.7
+  source: DIN EN 845-2 precast (Ziegel-U-Schale/Betonsturz) lintels 300 mm wide, one 25 cm course high; bearing 115 mm per DIN EN 1996-1-1/NA
+- id: de-pc-300x238-3500
+  name: Precast concrete lintel 300 x 238 x 3500 mm
+  material: concrete
+  length_mm: 3500
+  height_mm: 238
+  width_mm: 300
+  min_bearing_mm: 115
+  mass_kg: 449.8
+  source: DIN EN 845-2 precast (Ziegel-U-Schale/Betonsturz) lintels 300 mm wide, one 25 cm course high; bearing 115 mm per DIN EN 1996-1-1/NA
+- id: de-pc-365x238-1000
+  name: Precast concrete lintel 365 x 238 x 1000 mm
+  material: concrete
+  length_mm: 1000
+  height_mm: 238
+  width_mm: 365
+  min_bearing_mm: 115
+  mass_kg: 156.4
+  source: DIN EN 845-2 precast lintels 365 mm wide, one 25 cm course high; bearing 115 mm
+- id: de-pc-365x238-1250
+  name: Precast concrete lintel 365 x 238 x 1250 mm
+  material: concrete
+  length_mm: 1250
+  height_mm: 238
+  width_mm: 365
+  min_bearing_mm: 115
+  mass_kg: 195.5
+  source: DIN EN 845-2 precast lintels 365 mm wide, one 25 cm course high; bearing 115 mm
+- id: de-pc-365x238-1500
+  name: Precast concrete lintel 365 x 238 x 1500 mm
+  material: concrete
+  length_mm: 1500
+  height_mm: 238
+  width_mm: 365
+  min_bearing_mm: 115
+  mass_kg: 234.5
+  source: DIN EN 845-2 precast lintels 365 mm wide, one 25 cm course high; bearing 115 mm
+- id: de-pc-365x238-1750
+  name: Precast concrete lintel 365 x 238 x 1750 mm
+  material: concrete
+  length_mm: 1750
+  height_mm: 238
+  width_mm: 365
+  min_bearing_mm: 115
+  mass_kg: 273.6
+  source: DIN EN 845-2 precast lintels 365 mm wide, one 25 cm course high; bearing 115 mm
+- id: de-pc-365x238-2000
+  name: Precast concrete lintel 365 x 238 x 2000 mm
+  material: concrete
+  length_mm: 2000
+  height_mm: 238
+  width_mm: 365
+  min_bearing_mm: 115
+  mass_kg: 312.7
+  source: DIN EN 845-2 precast lintels 365 mm wide, one 25 cm course high; bearing 115 mm
+- id: de-pc-365x238-2250
+  name: Precast concrete lintel 365 x 238 x 2250 mm
+  material: concrete
+  length_mm: 2250
+  height_mm: 238
+  width_mm: 365
+  min_bearing_mm: 115
+  mass_kg: 351.8
+  source: DIN EN 845-2 precast lintels 365 mm wide, one 25 cm course high; bearing 115 mm
+- id: de-pc-365x238-2500
+  name: Precast concrete lintel 365 x 238 x 2500 mm
+  material: concrete
+  length_mm: 2500
+  height_mm: 238
+  width_mm: 365
+  min_bearing_mm: 115
+  mass_kg: 390.9
+  source: DIN EN 845-2 precast lintels 365 mm wide, one 25 cm course high; bearing 115 mm
+- id: de-pc-365x238-2750
+  name: Precast concrete lintel 365 x 238 x 2750 mm
+  material: concrete
+  length_mm: 2750
+  height_mm: 238
+  width_mm: 365
+  min_bearing_mm: 115
+  mass_kg: 430.0
+  source: DIN EN 845-2 precast lintels 365 mm wide, one 25 cm course high; bearing 115 mm
+- id: de-pc-365x238-3000
+  name: Precast concrete lintel 365 x 238 x 3000 mm
+  material: concrete
+  length_mm: 3000
+  height_mm: 238
+  width_mm: 365
+  min_bearing_mm: 115
+  mass_kg: 469.1
+  source: DIN EN 845-2 precast lintels 365 mm wide, one 25 cm course high; bearing 115 mm
+- id: de-pc-365x238-3250
+  name: Precast concrete lintel 365 x 238 x 3250 mm
+  material: concrete
+  length_mm: 3250
+  height_mm: 238
+  width_mm: 365
+  min_bearing_mm: 115
+  mass_kg: 508.2
+  source: DIN EN 845-2 precast lintels 365 mm wide, one 25 cm course high; bearing 115 mm
+- id: de-pc-365x238-3500
+  name: Precast concrete lintel 365 x 238 x 3500 mm
+  material: concrete
+  length_mm: 3500
+  height_mm: 238
+  width_mm: 365
+  min_bearing_mm: 115
+  mass_kg: 547.3
+  source: DIN EN 845-2 precast lintels 365 mm wide, one 25 cm course high; bearing 115 mm
+- id: us-pc-143x194-1219
+  name: Precast concrete lintel 143 x 194 x 1219 mm
+  material: concrete
+  length_mm: 1219
+  height_mm: 194
+  width_mm: 143
+  min_bearing_mm: 203
+  mass_kg: 81.2
+  source: ASTM C1623 / precast concrete lintels for 6 in CMU (5 5/8 x 7 5/8 in), bearing 8 in (203 mm) per TMS 602
+- id: us-pc-143x194-1625
+  name: Precast concrete lintel 143 x 194 x 1625 mm
+  material: concrete
+  length_mm: 1625
+  height_mm: 194
+  width_mm: 143
+  min_bearing_mm: 203
+  mass_kg: 108.2
+  source: ASTM C1623 / precast concrete lintels for 6 in CMU (5 5/8 x 7 5/8 in), bearing 8 in (203 mm) per TMS 602
+- id: us-pc-143x194-2031
+  name: Precast concrete lintel 143 x 194 x 2031 mm
+  material: concrete
+  length_mm: 2031
+  height_mm: 194
+  width_mm: 143
+  min_bearing_mm: 203
+  mass_kg: 135.2
+  source: ASTM C1623 / precast concrete lintels for 6 in CMU (5 5/8 x 7 5/8 in), bearing 8 in (203 mm) per TMS 602
+- id: us-pc-143x194-2437
+  name: Precast concrete lintel 143 x 194 x 2437 mm
+  material: concrete
+  length_mm: 2437
+  height_mm: 194
+  width_mm: 143
+  min_bearing_mm: 203
+  mass_kg: 162.3
+  source: ASTM C1623 / precast concrete lintels for 6 in CMU (5 5/8 x 7 5/8 in), bearing 8 in (203 mm) per TMS 602
+- id: us-pc-143x194-2843
+  name: Precast concrete lintel 143 x 194 x 2843 mm
+  material: concrete
+  length_mm: 2843
+  height_mm: 194
+  width_mm: 143
+  min_bearing_mm: 203
+  mass_kg: 189.3
+  source: ASTM C1623 / precast concrete lintels for 6 in CMU (5 5/8 x 7 5/8 in), bearing 8 in (203 mm) per TMS 602
+- id: us-pc-143x194-3249
+  name: Precast concrete lintel 143 x 194 x 3249 mm
+  material: concrete
+  length_mm: 3249
+  height_mm: 194
+  width_mm: 143
+  min_bearing_mm: 203
+  mass_kg: 216.3
+  source: ASTM C1623 / precast concrete lintels for 6 in CMU (5 5/8 x 7 5/8 in), bearing 8 in (203 mm) per TMS 602
+- id: us-pc-194x194-1219
+  name: Precast concrete lintel 194 x 194 x 1219 mm
+  material: concrete
+  length_mm: 1219
+  height_mm: 194
+  width_mm: 194
+  min_bearing_mm: 203
+  mass_kg: 110.1
+  source: precast concrete lintels for 8 in CMU (7 5/8 x 7 5/8 in), bearing 8 in (203 mm) per TMS 602
+- id: us-pc-194x194-1625
+  name: Precast concrete lintel 194 x 194 x 1625 mm
+  material: concrete
+  length_mm: 1625
+  height_mm: 194
+  width_mm: 194
+  min_bearing_mm: 203
+  mass_kg: 146.8
+  source: precast concrete lintels for 8 in CMU (7 5/8 x 7 5/8 in), bearing 8 in (203 mm) per TMS 602
+- id: us-pc-194x194-2031
+  name: Precast concrete lintel 194 x 194 x 2031 mm
+  material: concrete
+  length_mm: 2031
+  height_mm: 194
+  width_mm: 194
+  min_bearing_mm: 203
+  mass_kg: 183.5
+  source: precast concrete lintels for 8 in CMU (7 5/8 x 7 5/8 in), bearing 8 in (203 mm) per TMS 602
+- id: us-pc-194x194-2437
+  name: Precast concrete lintel 194 x 194 x 2437 mm
+  material: concrete
+  length_mm: 2437
+  height_mm: 194
+  width_mm: 194
+  min_bearing_mm: 203
+  mass_kg: 220.1
+  source: precast concrete lintels for 8 in CMU (7 5/8 x 7 5/8 in), bearing 8 in (203 mm) per TMS 602
+- id: us-pc-194x194-2843
+  name: Precast concrete lintel 194 x 194 x 2843 mm
+  material: concrete
+  length_mm: 2843
+  height_mm: 194
+  width_mm: 194
+  min_bearing_mm: 203
+  mass_kg: 256.8
+  source: precast concrete lintels for 8 in CMU (7 5/8 x 7 5/8 in), bearing 8 in (203 mm) per TMS 602
+- id: us-pc-194x194-3249
+  name: Precast concrete lintel 194 x 194 x 3249 mm
+  material: concrete
+  length_mm: 3249
+  height_mm: 194
+  width_mm: 194
+  min_bearing_mm: 203
+  mass_kg: 293.5
+  source: precast concrete lintels for 8 in CMU (7 5/8 x 7 5/8 in), bearing 8 in (203 mm) per TMS 602
+- id: uk-pc-140x215-1000
+  name: Precast concrete lintel 140 x 215 x 1000 mm
+  material: concrete
+  length_mm: 1000
+  height_mm: 215
+  width_mm: 140
+  min_bearing_mm: 100
+  mass_kg: 72.2
+  source: BS EN 845-2 prestressed concrete lintels 140 x 215 mm for 140 mm blockwork, bearing 100 mm (150 mm over 1800 mm)
+- id: uk-pc-140x215-1250
+  name: Precast concrete lintel 140 x 215 x 1250 mm
+  material: concrete
+  length_mm: 1250
+  height_mm: 215
+  width_mm: 140
+  min_bearing_mm: 100
+  mass_kg: 90.3
+  source: BS EN 845-2 prestressed concrete lintels 140 x 215 mm for 140 mm blockwork, bearing 100 mm (150 mm over 1800 mm)
+- id: uk-pc-140x215-1500
+  name: Precast concrete lintel 140 x 215 x 1500 mm
+  material: concrete
+  length_mm: 1500
+  height_mm: 215
+  width_mm: 140
+  min_bearing_mm: 100
+  mass_kg: 108.4
+  source: BS EN 845-2 prestressed concrete lintels 140 x 215 mm for 140 mm blockwork, bearing 100 mm (150 mm over 1800 mm)
+- id: uk-pc-140x215-1750
+  name: Precast concrete lintel 140 x 215 x 1750 mm
+  material: concrete
+  length_mm: 1750
+  height_mm: 215
+  width_mm: 140
+  min_bearing_mm: 100
+  mass_kg: 126.4
+  source: BS EN 845-2 prestressed concrete lintels 140 x 215 mm for 140 mm blockwork, bearing 100 mm (150 mm over 1800 mm)
+- id: uk-pc-140x215-2000
+  name: Precast concrete lintel 140 x 215 x 2000 mm
+  material: concrete
+  length_mm: 2000
+  height_mm: 215
+  width_mm: 140
+  min_bearing_mm: 150
+  mass_kg: 144.5
+  source: BS EN 845-2 prestressed concrete lintels 140 x 215 mm for 140 mm blockwork, bearing 100 mm (150 mm over 1800 mm)
+- id: uk-pc-140x215-2250
+  name: Precast concrete lintel 140 x 215 x 2250 mm
+  material: concrete
+  length_mm: 2250
+  height_mm: 215
+  width_mm: 140
+  min_bearing_mm: 150
+  mass_kg: 162.5
+  source: BS EN 845-2 prestressed concrete lintels 140 x 215 mm for 140 mm blockwork, bearing 100 mm (150 mm over 1800 mm)
+- id: uk-pc-140x215-2500
+  name: Precast concrete lintel 140 x 215 x 2500 mm
+  material: concrete
+  length_mm: 2500
+  height_mm: 215
+  width_mm: 140
+  min_bearing_mm: 150
+  mass_kg: 180.6
+  source: BS EN 845-2 prestressed concrete lintels 140 x 215 mm for 140 mm blockwork, bearing 100 mm (150 mm over 1800 mm)
+- id: uk-pc-140x215-2750
+  name: Precast concrete lintel 140 x 215 x 2750 mm
+  material: concrete
+  length_mm: 2750
+  height_mm: 215
+  width_mm: 140
+  min_bearing_mm: 150
+  mass_kg: 198.7
+  source: BS EN 845-2 prestressed concrete lintels 140 x 215 mm for 140 mm blockwork, bearing 100 mm (150 mm over 1800 mm)
+- id: uk-pc-140x215-3000
+  name: Precast concrete lintel 140 x 215 x 3000 mm
+  material: concrete
+  length_mm: 3000
+  height_mm: 215
+  width_mm: 140
+  min_bearing_mm: 150
+  mass_kg: 216.7
+  source: BS EN 845-2 prestressed concrete lintels 140 x 215 mm for 140 mm blockwork, bearing 100 mm (150 mm over 1800 mm)
+- id: uk-pc-140x215-3250
+  name: Precast concrete lintel 140 x 215 x 3250 mm
+  material: concrete
+  length_mm: 3250
+  height_mm: 215
+  width_mm: 140
+  min_bearing_mm: 150
+  mass_kg: 234.8
+  source: BS EN 845-2 prestressed concrete lintels 140 x 215 mm for 140 mm blockwork, bearing 100 mm (150 mm over 1800 mm)
+- id: uk-pc-140x215-3500
+  name: Precast concrete lintel 140 x 215 x 3500 mm
+  material: concrete
+  length_mm: 3500
+  height_mm: 215
+  width_mm: 140
+  min_bearing_mm: 150
+  mass_kg: 252.8
+  source: BS EN 845-2 prestressed concrete lintels 140 x 215 mm for 140 mm blockwork, bearing 100 mm (150 mm over 1800 mm)
+- id: es-pc-190x190-1000
+  name: Precast concrete lintel 190 x 190 x 1000 mm
+  material: concrete
+  length_mm: 1000
+  height_mm: 190
+  width_mm: 190
+  min_bearing_mm: 150
+  mass_kg: 86.6
+  source: UNE-EN 845-2 cargadero de hormigón for 20 cm block walls, bearing 150 mm
+- id: es-pc-190x190-1250
+  name: Precast concrete lintel 190 x 190 x 1250 mm
+  material: concrete
+  length_mm: 1250
+  height_mm: 190
+  width_mm: 190
+  min_bearing_mm: 150
+  mass_kg: 108.3
+  source: UNE-EN 845-2 cargadero de hormigón for 20 cm block walls, bearing 150 mm
+- id: es-pc-190x190-1500
+  name: Precast concrete lintel 190 x 190 x 1500 mm
+  material: concrete
+  length_mm: 1500
+  height_mm: 190
+  width_mm: 190
+  min_bearing_mm: 150
+  mass_kg: 130.0
+  source: UNE-EN 845-2 cargadero de hormigón for 20 cm block walls, bearing 150 mm
+- id: es-pc-190x190-1750
+  name: Precast concrete lintel 190 x 190 x 1750 mm
+  material: concrete
+  length_mm: 1750
+  height_mm: 190
+  width_mm: 190
+  min_bearing_mm: 150
+  mass_kg: 151.6
+  source: UNE-EN 845-2 cargadero de hormigón for 20 cm block walls, bearing 150 mm
+- id: es-pc-190x190-2000
+  name: Precast concrete lintel 190 x 190 x 2000 mm
+  material: concrete
+  length_mm: 2000
+  height_mm: 190
+  width_mm: 190
+  min_bearing_mm: 150
+  mass_kg: 173.3
+  source: UNE-EN 845-2 cargadero de hormigón for 20 cm block walls, bearing 150 mm
+- id: es-pc-190x190-2250
+  name: Precast concrete lintel 190 x 190 x 2250 mm
+  material: concrete
+  length_mm: 2250
+  height_mm: 190
+  width_mm: 190
+  min_bearing_mm: 150
+  mass_kg: 194.9
+  source: UNE-EN 845-2 cargadero de hormigón for 20 cm block walls, bearing 150 mm
+- id: es-pc-190x190-2500
+  name: Precast concrete lintel 190 x 190 x 2500 mm
+  material: concrete
+  length_mm: 2500
+  height_mm: 190
+  width_mm: 190
+  min_bearing_mm: 150
+  mass_kg: 216.6
+  source: UNE-EN 845-2 cargadero de hormigón for 20 cm block walls, bearing 150 mm
+- id: es-pc-190x190-2750
+  name: Precast concrete lintel 190 x 190 x 2750 mm
+  material: concrete
+  length_mm: 2750
+  height_mm: 190
+  width_mm: 190
+  min_bearing_mm: 150
+  mass_kg: 238.3
+  source: UNE-EN 845-2 cargadero de hormigón for 20 cm block walls, bearing 150 mm
+- id: es-pc-190x190-3000
+  name: Precast concrete lintel 190 x 190 x 3000 mm
+  material: concrete
+  length_mm: 3000
+  height_mm: 190
+  width_mm: 190
+  min_bearing_mm: 150
+  mass_kg: 259.9
+  source: UNE-EN 845-2 cargadero de hormigón for 20 cm block walls, bearing 150 mm
+- id: es-pc-190x190-3250
+  name: Precast concrete lintel 190 x 190 x 3250 mm
+  material: concrete
+  length_mm: 3250
+  height_mm: 190
+  width_mm: 190
+  min_bearing_mm: 150
+  mass_kg: 281.6
+  source: UNE-EN 845-2 cargadero de hormigón for 20 cm block walls, bearing 150 mm
+- id: es-pc-190x190-3500
+  name: Precast concrete lintel 190 x 190 x 3500 mm
+  material: concrete
+  length_mm: 3500
+  height_mm: 190
+  width_mm: 190
+  min_bearing_mm: 150
+  mass_kg: 303.2
+  source: UNE-EN 845-2 cargadero de hormigón for 20 cm block walls, bearing 150 mm
+- id: uk-pc-100x65-3250
+  name: Precast concrete lintel 100 x 65 x 3250 mm (long span)
+  material: concrete
+  length_mm: 3250
+  height_mm: 65
+  width_mm: 100
+  min_bearing_mm: 150
+  mass_kg: 50.7
+  source: As uk-pc-100x65-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-100x65-3500
+  name: Precast concrete lintel 100 x 65 x 3500 mm (long span)
+  material: concrete
+  length_mm: 3500
+  height_mm: 65
+  width_mm: 100
+  min_bearing_mm: 150
+  mass_kg: 54.6
+  source: As uk-pc-100x65-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-100x65-3750
+  name: Precast concrete lintel 100 x 65 x 3750 mm (long span)
+  material: concrete
+  length_mm: 3750
+  height_mm: 65
+  width_mm: 100
+  min_bearing_mm: 150
+  mass_kg: 58.5
+  source: As uk-pc-100x65-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-100x65-4000
+  name: Precast concrete lintel 100 x 65 x 4000 mm (long span)
+  material: concrete
+  length_mm: 4000
+  height_mm: 65
+  width_mm: 100
+  min_bearing_mm: 150
+  mass_kg: 62.4
+  source: As uk-pc-100x65-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-100x65-4500
+  name: Precast concrete lintel 100 x 65 x 4500 mm (long span)
+  material: concrete
+  length_mm: 4500
+  height_mm: 65
+  width_mm: 100
+  min_bearing_mm: 150
+  mass_kg: 70.2
+  source: As uk-pc-100x65-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-100x65-5000
+  name: Precast concrete lintel 100 x 65 x 5000 mm (long span)
+  material: concrete
+  length_mm: 5000
+  height_mm: 65
+  width_mm: 100
+  min_bearing_mm: 150
+  mass_kg: 78.0
+  source: As uk-pc-100x65-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-100x65-5500
+  name: Precast concrete lintel 100 x 65 x 5500 mm (long span)
+  material: concrete
+  length_mm: 5500
+  height_mm: 65
+  width_mm: 100
+  min_bearing_mm: 150
+  mass_kg: 85.8
+  source: As uk-pc-100x65-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-100x65-6000
+  name: Precast concrete lintel 100 x 65 x 6000 mm (long span)
+  material: concrete
+  length_mm: 6000
+  height_mm: 65
+  width_mm: 100
+  min_bearing_mm: 150
+  mass_kg: 93.6
+  source: As uk-pc-100x65-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-100x215-3250
+  name: Precast concrete lintel 100 x 215 x 3250 mm (long span)
+  material: concrete
+  length_mm: 3250
+  height_mm: 215
+  width_mm: 100
+  min_bearing_mm: 150
+  mass_kg: 167.7
+  source: As uk-pc-100x215-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-100x215-3500
+  name: Precast concrete lintel 100 x 215 x 3500 mm (long span)
+  material: concrete
+  length_mm: 3500
+  height_mm: 215
+  width_mm: 100
+  min_bearing_mm: 150
+  mass_kg: 180.6
+  source: As uk-pc-100x215-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-100x215-3750
+  name: Precast concrete lintel 100 x 215 x 3750 mm (long span)
+  material: concrete
+  length_mm: 3750
+  height_mm: 215
+  width_mm: 100
+  min_bearing_mm: 150
+  mass_kg: 193.5
+  source: As uk-pc-100x215-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-100x215-4000
+  name: Precast concrete lintel 100 x 215 x 4000 mm (long span)
+  material: concrete
+  length_mm: 4000
+  height_mm: 215
+  width_mm: 100
+  min_bearing_mm: 150
+  mass_kg: 206.4
+  source: As uk-pc-100x215-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-100x215-4500
+  name: Precast concrete lintel 100 x 215 x 4500 mm (long span)
+  material: concrete
+  length_mm: 4500
+  height_mm: 215
+  width_mm: 100
+  min_bearing_mm: 150
+  mass_kg: 232.2
+  source: As uk-pc-100x215-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-100x215-5000
+  name: Precast concrete lintel 100 x 215 x 5000 mm (long span)
+  material: concrete
+  length_mm: 5000
+  height_mm: 215
+  width_mm: 100
+  min_bearing_mm: 150
+  mass_kg: 258.0
+  source: As uk-pc-100x215-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-100x215-5500
+  name: Precast concrete lintel 100 x 215 x 5500 mm (long span)
+  material: concrete
+  length_mm: 5500
+  height_mm: 215
+  width_mm: 100
+  min_bearing_mm: 150
+  mass_kg: 283.8
+  source: As uk-pc-100x215-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-100x215-6000
+  name: Precast concrete lintel 100 x 215 x 6000 mm (long span)
+  material: concrete
+  length_mm: 6000
+  height_mm: 215
+  width_mm: 100
+  min_bearing_mm: 150
+  mass_kg: 309.6
+  source: As uk-pc-100x215-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-115x71-3250
+  name: Precast concrete lintel 115 x 71 x 3250 mm (long span)
+  material: concrete
+  length_mm: 3250
+  height_mm: 71
+  width_mm: 115
+  min_bearing_mm: 150
+  mass_kg: 48.8
+  source: As de-flachsturz-115x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-115x71-3500
+  name: Precast concrete lintel 115 x 71 x 3500 mm (long span)
+  material: concrete
+  length_mm: 3500
+  height_mm: 71
+  width_mm: 115
+  min_bearing_mm: 150
+  mass_kg: 52.5
+  source: As de-flachsturz-115x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-115x71-3750
+  name: Precast concrete lintel 115 x 71 x 3750 mm (long span)
+  material: concrete
+  length_mm: 3750
+  height_mm: 71
+  width_mm: 115
+  min_bearing_mm: 150
+  mass_kg: 56.2
+  source: As de-flachsturz-115x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-115x71-4000
+  name: Precast concrete lintel 115 x 71 x 4000 mm (long span)
+  material: concrete
+  length_mm: 4000
+  height_mm: 71
+  width_mm: 115
+  min_bearing_mm: 150
+  mass_kg: 60.0
+  source: As de-flachsturz-115x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-115x71-4500
+  name: Precast concrete lintel 115 x 71 x 4500 mm (long span)
+  material: concrete
+  length_mm: 4500
+  height_mm: 71
+  width_mm: 115
+  min_bearing_mm: 150
+  mass_kg: 67.5
+  source: As de-flachsturz-115x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-115x71-5000
+  name: Precast concrete lintel 115 x 71 x 5000 mm (long span)
+  material: concrete
+  length_mm: 5000
+  height_mm: 71
+  width_mm: 115
+  min_bearing_mm: 150
+  mass_kg: 75.0
+  source: As de-flachsturz-115x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-115x71-5500
+  name: Precast concrete lintel 115 x 71 x 5500 mm (long span)
+  material: concrete
+  length_mm: 5500
+  height_mm: 71
+  width_mm: 115
+  min_bearing_mm: 150
+  mass_kg: 82.5
+  source: As de-flachsturz-115x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-115x71-6000
+  name: Precast concrete lintel 115 x 71 x 6000 mm (long span)
+  material: concrete
+  length_mm: 6000
+  height_mm: 71
+  width_mm: 115
+  min_bearing_mm: 150
+  mass_kg: 90.0
+  source: As de-flachsturz-115x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-140x215-3750
+  name: Precast concrete lintel 140 x 215 x 3750 mm (long span)
+  material: concrete
+  length_mm: 3750
+  height_mm: 215
+  width_mm: 140
+  min_bearing_mm: 150
+  mass_kg: 270.9
+  source: As uk-pc-140x215-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-140x215-4000
+  name: Precast concrete lintel 140 x 215 x 4000 mm (long span)
+  material: concrete
+  length_mm: 4000
+  height_mm: 215
+  width_mm: 140
+  min_bearing_mm: 150
+  mass_kg: 288.9
+  source: As uk-pc-140x215-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-140x215-4500
+  name: Precast concrete lintel 140 x 215 x 4500 mm (long span)
+  material: concrete
+  length_mm: 4500
+  height_mm: 215
+  width_mm: 140
+  min_bearing_mm: 150
+  mass_kg: 325.0
+  source: As uk-pc-140x215-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-140x215-5000
+  name: Precast concrete lintel 140 x 215 x 5000 mm (long span)
+  material: concrete
+  length_mm: 5000
+  height_mm: 215
+  width_mm: 140
+  min_bearing_mm: 150
+  mass_kg: 361.1
+  source: As uk-pc-140x215-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-140x215-5500
+  name: Precast concrete lintel 140 x 215 x 5500 mm (long span)
+  material: concrete
+  length_mm: 5500
+  height_mm: 215
+  width_mm: 140
+  min_bearing_mm: 150
+  mass_kg: 397.3
+  source: As uk-pc-140x215-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-140x215-6000
+  name: Precast concrete lintel 140 x 215 x 6000 mm (long span)
+  material: concrete
+  length_mm: 6000
+  height_mm: 215
+  width_mm: 140
+  min_bearing_mm: 150
+  mass_kg: 433.4
+  source: As uk-pc-140x215-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-143x194-3250
+  name: Precast concrete lintel 143 x 194 x 3250 mm (long span)
+  material: concrete
+  length_mm: 3250
+  height_mm: 194
+  width_mm: 143
+  min_bearing_mm: 203
+  mass_kg: 216.4
+  source: As us-pc-143x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-143x194-3500
+  name: Precast concrete lintel 143 x 194 x 3500 mm (long span)
+  material: concrete
+  length_mm: 3500
+  height_mm: 194
+  width_mm: 143
+  min_bearing_mm: 203
+  mass_kg: 233.0
+  source: As us-pc-143x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-143x194-3750
+  name: Precast concrete lintel 143 x 194 x 3750 mm (long span)
+  material: concrete
+  length_mm: 3750
+  height_mm: 194
+  width_mm: 143
+  min_bearing_mm: 203
+  mass_kg: 249.7
+  source: As us-pc-143x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-143x194-4000
+  name: Precast concrete lintel 143 x 194 x 4000 mm (long span)
+  material: concrete
+  length_mm: 4000
+  height_mm: 194
+  width_mm: 143
+  min_bearing_mm: 203
+  mass_kg: 266.3
+  source: As us-pc-143x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-143x194-4500
+  name: Precast concrete lintel 143 x 194 x 4500 mm (long span)
+  material: concrete
+  length_mm: 4500
+  height_mm: 194
+  width_mm: 143
+  min_bearing_mm: 203
+  mass_kg: 299.6
+  source: As us-pc-143x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-143x194-5000
+  name: Precast concrete lintel 143 x 194 x 5000 mm (long span)
+  material: concrete
+  length_mm: 5000
+  height_mm: 194
+  width_mm: 143
+  min_bearing_mm: 203
+  mass_kg: 332.9
+  source: As us-pc-143x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-143x194-5500
+  name: Precast concrete lintel 143 x 194 x 5500 mm (long span)
+  material: concrete
+  length_mm: 5500
+  height_mm: 194
+  width_mm: 143
+  min_bearing_mm: 203
+  mass_kg: 366.2
+  source: As us-pc-143x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-143x194-6000
+  name: Precast concrete lintel 143 x 194 x 6000 mm (long span)
+  material: concrete
+  length_mm: 6000
+  height_mm: 194
+  width_mm: 143
+  min_bearing_mm: 203
+  mass_kg: 399.4
+  source: As us-pc-143x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-175x71-3250
+  name: Precast concrete lintel 175 x 71 x 3250 mm (long span)
+  material: concrete
+  length_mm: 3250
+  height_mm: 71
+  width_mm: 175
+  min_bearing_mm: 150
+  mass_kg: 74.1
+  source: As de-flachsturz-175x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-175x71-3500
+  name: Precast concrete lintel 175 x 71 x 3500 mm (long span)
+  material: concrete
+  length_mm: 3500
+  height_mm: 71
+  width_mm: 175
+  min_bearing_mm: 150
+  mass_kg: 79.8
+  source: As de-flachsturz-175x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-175x71-3750
+  name: Precast concrete lintel 175 x 71 x 3750 mm (long span)
+  material: concrete
+  length_mm: 3750
+  height_mm: 71
+  width_mm: 175
+  min_bearing_mm: 150
+  mass_kg: 85.5
+  source: As de-flachsturz-175x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-175x71-4000
+  name: Precast concrete lintel 175 x 71 x 4000 mm (long span)
+  material: concrete
+  length_mm: 4000
+  height_mm: 71
+  width_mm: 175
+  min_bearing_mm: 150
+  mass_kg: 91.2
+  source: As de-flachsturz-175x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-175x71-4500
+  name: Precast concrete lintel 175 x 71 x 4500 mm (long span)
+  material: concrete
+  length_mm: 4500
+  height_mm: 71
+  width_mm: 175
+  min_bearing_mm: 150
+  mass_kg: 102.6
+  source: As de-flachsturz-175x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-175x71-5000
+  name: Precast concrete lintel 175 x 71 x 5000 mm (long span)
+  material: concrete
+  length_mm: 5000
+  height_mm: 71
+  width_mm: 175
+  min_bearing_mm: 150
+  mass_kg: 114.0
+  source: As de-flachsturz-175x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-175x71-5500
+  name: Precast concrete lintel 175 x 71 x 5500 mm (long span)
+  material: concrete
+  length_mm: 5500
+  height_mm: 71
+  width_mm: 175
+  min_bearing_mm: 150
+  mass_kg: 125.4
+  source: As de-flachsturz-175x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-175x71-6000
+  name: Precast concrete lintel 175 x 71 x 6000 mm (long span)
+  material: concrete
+  length_mm: 6000
+  height_mm: 71
+  width_mm: 175
+  min_bearing_mm: 150
+  mass_kg: 136.8
+  source: As de-flachsturz-175x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: es-pc-190x190-3750
+  name: Precast concrete lintel 190 x 190 x 3750 mm (long span)
+  material: concrete
+  length_mm: 3750
+  height_mm: 190
+  width_mm: 190
+  min_bearing_mm: 150
+  mass_kg: 324.9
+  source: As es-pc-190x190-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: es-pc-190x190-4000
+  name: Precast concrete lintel 190 x 190 x 4000 mm (long span)
+  material: concrete
+  length_mm: 4000
+  height_mm: 190
+  width_mm: 190
+  min_bearing_mm: 150
+  mass_kg: 346.5
+  source: As es-pc-190x190-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: es-pc-190x190-4500
+  name: Precast concrete lintel 190 x 190 x 4500 mm (long span)
+  material: concrete
+  length_mm: 4500
+  height_mm: 190
+  width_mm: 190
+  min_bearing_mm: 150
+  mass_kg: 389.8
+  source: As es-pc-190x190-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: es-pc-190x190-5000
+  name: Precast concrete lintel 190 x 190 x 5000 mm (long span)
+  material: concrete
+  length_mm: 5000
+  height_mm: 190
+  width_mm: 190
+  min_bearing_mm: 150
+  mass_kg: 433.1
+  source: As es-pc-190x190-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: es-pc-190x190-5500
+  name: Precast concrete lintel 190 x 190 x 5500 mm (long span)
+  material: concrete
+  length_mm: 5500
+  height_mm: 190
+  width_mm: 190
+  min_bearing_mm: 150
+  mass_kg: 476.5
+  source: As es-pc-190x190-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: es-pc-190x190-6000
+  name: Precast concrete lintel 190 x 190 x 6000 mm (long span)
+  material: concrete
+  length_mm: 6000
+  height_mm: 190
+  width_mm: 190
+  min_bearing_mm: 150
+  mass_kg: 519.8
+  source: As es-pc-190x190-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-194x194-3250
+  name: Precast concrete lintel 194 x 194 x 3250 mm (long span)
+  material: concrete
+  length_mm: 3250
+  height_mm: 194
+  width_mm: 194
+  min_bearing_mm: 203
+  mass_kg: 293.6
+  source: As us-pc-194x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-194x194-3500
+  name: Precast concrete lintel 194 x 194 x 3500 mm (long span)
+  material: concrete
+  length_mm: 3500
+  height_mm: 194
+  width_mm: 194
+  min_bearing_mm: 203
+  mass_kg: 316.2
+  source: As us-pc-194x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-194x194-3750
+  name: Precast concrete lintel 194 x 194 x 3750 mm (long span)
+  material: concrete
+  length_mm: 3750
+  height_mm: 194
+  width_mm: 194
+  min_bearing_mm: 203
+  mass_kg: 338.8
+  source: As us-pc-194x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-194x194-4000
+  name: Precast concrete lintel 194 x 194 x 4000 mm (long span)
+  material: concrete
+  length_mm: 4000
+  height_mm: 194
+  width_mm: 194
+  min_bearing_mm: 203
+  mass_kg: 361.3
+  source: As us-pc-194x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-194x194-4500
+  name: Precast concrete lintel 194 x 194 x 4500 mm (long span)
+  material: concrete
+  length_mm: 4500
+  height_mm: 194
+  width_mm: 194
+  min_bearing_mm: 203
+  mass_kg: 406.5
+  source: As us-pc-194x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-194x194-5000
+  name: Precast concrete lintel 194 x 194 x 5000 mm (long span)
+  material: concrete
+  length_mm: 5000
+  height_mm: 194
+  width_mm: 194
+  min_bearing_mm: 203
+  mass_kg: 451.7
+  source: As us-pc-194x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-194x194-5500
+  name: Precast concrete lintel 194 x 194 x 5500 mm (long span)
+  material: concrete
+  length_mm: 5500
+  height_mm: 194
+  width_mm: 194
+  min_bearing_mm: 203
+  mass_kg: 496.8
+  source: As us-pc-194x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: us-pc-194x194-6000
+  name: Precast concrete lintel 194 x 194 x 6000 mm (long span)
+  material: concrete
+  length_mm: 6000
+  height_mm: 194
+  width_mm: 194
+  min_bearing_mm: 203
+  mass_kg: 542.0
+  source: As us-pc-194x194-3249, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-215x65-2500
+  name: Precast concrete lintel 215 x 65 x 2500 mm (long span)
+  material: concrete
+  length_mm: 2500
+  height_mm: 65
+  width_mm: 215
+  min_bearing_mm: 150
+  mass_kg: 83.8
+  source: As uk-pc-215x65-2400, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-215x65-2750
+  name: Precast concrete lintel 215 x 65 x 2750 mm (long span)
+  material: concrete
+  length_mm: 2750
+  height_mm: 65
+  width_mm: 215
+  min_bearing_mm: 150
+  mass_kg: 92.1
+  source: As uk-pc-215x65-2400, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-215x65-3000
+  name: Precast concrete lintel 215 x 65 x 3000 mm (long span)
+  material: concrete
+  length_mm: 3000
+  height_mm: 65
+  width_mm: 215
+  min_bearing_mm: 150
+  mass_kg: 100.5
+  source: As uk-pc-215x65-2400, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-215x65-3250
+  name: Precast concrete lintel 215 x 65 x 3250 mm (long span)
+  material: concrete
+  length_mm: 3250
+  height_mm: 65
+  width_mm: 215
+  min_bearing_mm: 150
+  mass_kg: 108.9
+  source: As uk-pc-215x65-2400, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-215x65-3500
+  name: Precast concrete lintel 215 x 65 x 3500 mm (long span)
+  material: concrete
+  length_mm: 3500
+  height_mm: 65
+  width_mm: 215
+  min_bearing_mm: 150
+  mass_kg: 117.2
+  source: As uk-pc-215x65-2400, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-215x65-3750
+  name: Precast concrete lintel 215 x 65 x 3750 mm (long span)
+  material: concrete
+  length_mm: 3750
+  height_mm: 65
+  width_mm: 215
+  min_bearing_mm: 150
+  mass_kg: 125.6
+  source: As uk-pc-215x65-2400, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-215x65-4000
+  name: Precast concrete lintel 215 x 65 x 4000 mm (long span)
+  material: concrete
+  length_mm: 4000
+  height_mm: 65
+  width_mm: 215
+  min_bearing_mm: 150
+  mass_kg: 134.0
+  source: As uk-pc-215x65-2400, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-215x65-4500
+  name: Precast concrete lintel 215 x 65 x 4500 mm (long span)
+  material: concrete
+  length_mm: 4500
+  height_mm: 65
+  width_mm: 215
+  min_bearing_mm: 150
+  mass_kg: 150.8
+  source: As uk-pc-215x65-2400, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-215x65-5000
+  name: Precast concrete lintel 215 x 65 x 5000 mm (long span)
+  material: concrete
+  length_mm: 5000
+  height_mm: 65
+  width_mm: 215
+  min_bearing_mm: 150
+  mass_kg: 167.5
+  source: As uk-pc-215x65-2400, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-215x65-5500
+  name: Precast concrete lintel 215 x 65 x 5500 mm (long span)
+  material: concrete
+  length_mm: 5500
+  height_mm: 65
+  width_mm: 215
+  min_bearing_mm: 150
+  mass_kg: 184.3
+  source: As uk-pc-215x65-2400, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: uk-pc-215x65-6000
+  name: Precast concrete lintel 215 x 65 x 6000 mm (long span)
+  material: concrete
+  length_mm: 6000
+  height_mm: 65
+  width_mm: 215
+  min_bearing_mm: 150
+  mass_kg: 201.0
+  source: As uk-pc-215x65-2400, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-240x71-3250
+  name: Precast concrete lintel 240 x 71 x 3250 mm (long span)
+  material: concrete
+  length_mm: 3250
+  height_mm: 71
+  width_mm: 240
+  min_bearing_mm: 150
+  mass_kg: 101.7
+  source: As de-flachsturz-240x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-240x71-3500
+  name: Precast concrete lintel 240 x 71 x 3500 mm (long span)
+  material: concrete
+  length_mm: 3500
+  height_mm: 71
+  width_mm: 240
+  min_bearing_mm: 150
+  mass_kg: 109.5
+  source: As de-flachsturz-240x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-240x71-3750
+  name: Precast concrete lintel 240 x 71 x 3750 mm (long span)
+  material: concrete
+  length_mm: 3750
+  height_mm: 71
+  width_mm: 240
+  min_bearing_mm: 150
+  mass_kg: 117.4
+  source: As de-flachsturz-240x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-240x71-4000
+  name: Precast concrete lintel 240 x 71 x 4000 mm (long span)
+  material: concrete
+  length_mm: 4000
+  height_mm: 71
+  width_mm: 240
+  min_bearing_mm: 150
+  mass_kg: 125.2
+  source: As de-flachsturz-240x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-240x71-4500
+  name: Precast concrete lintel 240 x 71 x 4500 mm (long span)
+  material: concrete
+  length_mm: 4500
+  height_mm: 71
+  width_mm: 240
+  min_bearing_mm: 150
+  mass_kg: 140.8
+  source: As de-flachsturz-240x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-240x71-5000
+  name: Precast concrete lintel 240 x 71 x 5000 mm (long span)
+  material: concrete
+  length_mm: 5000
+  height_mm: 71
+  width_mm: 240
+  min_bearing_mm: 150
+  mass_kg: 156.5
+  source: As de-flachsturz-240x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-240x71-5500
+  name: Precast concrete lintel 240 x 71 x 5500 mm (long span)
+  material: concrete
+  length_mm: 5500
+  height_mm: 71
+  width_mm: 240
+  min_bearing_mm: 150
+  mass_kg: 172.2
+  source: As de-flachsturz-240x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-flachsturz-240x71-6000
+  name: Precast concrete lintel 240 x 71 x 6000 mm (long span)
+  material: concrete
+  length_mm: 6000
+  height_mm: 71
+  width_mm: 240
+  min_bearing_mm: 150
+  mass_kg: 187.8
+  source: As de-flachsturz-240x71-3000, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-pc-300x238-3750
+  name: Precast concrete lintel 300 x 238 x 3750 mm (long span)
+  material: concrete
+  length_mm: 3750
+  height_mm: 238
+  width_mm: 300
+  min_bearing_mm: 150
+  mass_kg: 481.9
+  source: As de-pc-300x238-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-pc-300x238-4000
+  name: Precast concrete lintel 300 x 238 x 4000 mm (long span)
+  material: concrete
+  length_mm: 4000
+  height_mm: 238
+  width_mm: 300
+  min_bearing_mm: 150
+  mass_kg: 514.1
+  source: As de-pc-300x238-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-pc-300x238-4500
+  name: Precast concrete lintel 300 x 238 x 4500 mm (long span)
+  material: concrete
+  length_mm: 4500
+  height_mm: 238
+  width_mm: 300
+  min_bearing_mm: 150
+  mass_kg: 578.3
+  source: As de-pc-300x238-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-pc-300x238-5000
+  name: Precast concrete lintel 300 x 238 x 5000 mm (long span)
+  material: concrete
+  length_mm: 5000
+  height_mm: 238
+  width_mm: 300
+  min_bearing_mm: 150
+  mass_kg: 642.6
+  source: As de-pc-300x238-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-pc-300x238-5500
+  name: Precast concrete lintel 300 x 238 x 5500 mm (long span)
+  material: concrete
+  length_mm: 5500
+  height_mm: 238
+  width_mm: 300
+  min_bearing_mm: 150
+  mass_kg: 706.8
+  source: As de-pc-300x238-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-pc-300x238-6000
+  name: Precast concrete lintel 300 x 238 x 6000 mm (long span)
+  material: concrete
+  length_mm: 6000
+  height_mm: 238
+  width_mm: 300
+  min_bearing_mm: 150
+  mass_kg: 771.1
+  source: As de-pc-300x238-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-pc-365x238-3750
+  name: Precast concrete lintel 365 x 238 x 3750 mm (long span)
+  material: concrete
+  length_mm: 3750
+  height_mm: 238
+  width_mm: 365
+  min_bearing_mm: 150
+  mass_kg: 586.4
+  source: As de-pc-365x238-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-pc-365x238-4000
+  name: Precast concrete lintel 365 x 238 x 4000 mm (long span)
+  material: concrete
+  length_mm: 4000
+  height_mm: 238
+  width_mm: 365
+  min_bearing_mm: 150
+  mass_kg: 625.5
+  source: As de-pc-365x238-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-pc-365x238-4500
+  name: Precast concrete lintel 365 x 238 x 4500 mm (long span)
+  material: concrete
+  length_mm: 4500
+  height_mm: 238
+  width_mm: 365
+  min_bearing_mm: 150
+  mass_kg: 703.7
+  source: As de-pc-365x238-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-pc-365x238-5000
+  name: Precast concrete lintel 365 x 238 x 5000 mm (long span)
+  material: concrete
+  length_mm: 5000
+  height_mm: 238
+  width_mm: 365
+  min_bearing_mm: 150
+  mass_kg: 781.9
+  source: As de-pc-365x238-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-pc-365x238-5500
+  name: Precast concrete lintel 365 x 238 x 5500 mm (long span)
+  material: concrete
+  length_mm: 5500
+  height_mm: 238
+  width_mm: 365
+  min_bearing_mm: 150
+  mass_kg: 860.0
+  source: As de-pc-365x238-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+- id: de-pc-365x238-6000
+  name: Precast concrete lintel 365 x 238 x 6000 mm (long span)
+  material: concrete
+  length_mm: 6000
+  height_mm: 238
+  width_mm: 365
+  min_bearing_mm: 150
+  mass_kg: 938.2
+  source: As de-pc-365x238-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
