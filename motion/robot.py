@@ -163,18 +163,29 @@ class GripperSpec:
     open_time: float  # [s]
 
 
+DRIVE_CONTROLS = ("vector", "v_f")
+
+
 @dataclass(frozen=True)
 class DriveSpec:
-    """Frequency-converter model parameters."""
+    """Frequency-converter model parameters (a speed drive; see :mod:`sim.drives`): ``control``
+    ``"vector"`` (sensorless vector control, slip compensated by a speed loop) or ``"v_f"``
+    (scalar V/f control, no speed feedback: the rotor slips under load); motor-side torque
+    limit [N m] (the V/f rated torque), synchronous speed at rated frequency [rad/s] (the speed
+    reference's full scale), rated slip [-], speed-loop bandwidth [Hz] (vector), dead time [s],
+    speed-reference resolution [bit] over +-rated speed and its update period [s]."""
 
     key: str
     name: str
+    control: str  # "vector" | "v_f"
     torque_limit: float  # [N m]
     current_limit: float  # [A]
+    rated_speed: float  # [rad/s] motor side
+    rated_slip: float  # [-]
     speed_loop_bandwidth: float  # [Hz]
     delay: float  # [s]
-    speed_ripple: float  # [-] relative
-    ripple_frequency: float  # [Hz]
+    reference_bits: int  # [bit]
+    reference_period: float  # [s]
 
 
 @dataclass(frozen=True)
@@ -368,11 +379,21 @@ def _drives(doc: dict) -> dict[str, DriveSpec]:
     for key in ("keb", "ls600", *(k for k in sec if k not in ("keb", "ls600"))):
         p = f"drives.{key}"
         d = _section(sec, key, "drives")
+        control = _str(d, "control", p)
+        if control not in DRIVE_CONTROLS:
+            _fail(f"{p}.control", f"must be one of {list(DRIVE_CONTROLS)}, got {control!r}")
+        slip = _num(d, "rated_slip", p, positive=True)
+        if slip >= 0.5:
+            _fail(f"{p}.rated_slip", f"must be < 0.5 (a fraction of the synchronous speed), got {slip}")
+        bits = _num(d, "reference_bits", p, positive=True)
+        if bits != int(bits) or not 4 <= bits <= 24:
+            _fail(f"{p}.reference_bits", f"must be a whole number of bits in 4..24, got {bits}")
         out[key] = DriveSpec(
-            key, _str(d, "name", p, default=key),
+            key, _str(d, "name", p, default=key), control,
             _num(d, "torque_limit", p, positive=True), _num(d, "current_limit", p, positive=True),
+            _num(d, "rated_speed", p, positive=True), slip,
             _num(d, "speed_loop_bandwidth", p, positive=True), _num(d, "delay", p, nonneg=True),
-            _num(d, "speed_ripple", p, nonneg=True), _num(d, "ripple_frequency", p, nonneg=True),
+            int(bits), _num(d, "reference_period", p, positive=True),
         )
     return out
 

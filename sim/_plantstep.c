@@ -3,7 +3,9 @@
  * Exactly what MujocoPlant.step(1) does in numpy (see sim/plant.py), in C, so that the control
  * core's compiled tick (motion/control/_servo.c) can call it through a function pointer:
  *
- *   ctrl_P = u * ripple[k - start];  ctrl_I = ctrl_P          (the drives' speed references)
+ *   every hold[j] ticks: held[j] = rint(u[j] * invq[j]) * q[j]   (the converters sample and
+ *                                                               quantise their references)
+ *   ctrl_P = held;  ctrl_I = held                                (the drives' speed references)
  *   while driving: the wheel kinematics -> the base's planar velocity (traction actuators)
  *   mj_step(m, d); k += 1
  *   z = P2 @ [qpos, 1]                                         (axis positions in counts, +-)
@@ -29,8 +31,9 @@ typedef struct {
     Py_ssize_t N, nq;
     const double *u;
     double *ctrl_p, *ctrl_i;        /* (N,) views of d->ctrl */
-    const double *rip;              /* (block, N) rows 1 + ripple */
-    int64_t rip_start, rip_block;
+    const double *q, *invq;         /* (N,) reference quantum [joint units/s] and 1/quantum */
+    const int64_t *hold;            /* (N,) reference update interval [ticks] */
+    double *held;                   /* (N,) the sampled references (shared with the Python plant) */
     int64_t k;                      /* plant tick */
     int driving;
     double *qpos, *qvel, *ctrl;     /* d->qpos, d->qvel, d->ctrl */
@@ -47,11 +50,14 @@ typedef struct {
 static int plant_step(void *vctx) {
     plant_ctx *c = (plant_ctx *)vctx;
     const Py_ssize_t N = c->N;
-    int64_t i = c->k - c->rip_start;
-    if (i < 0 || i >= c->rip_block) return 1;   /* the caller's budget was wrong */
-    const double *row = c->rip + i * N;
+    if (c->k < 0) return 1;                     /* not synced */
     for (Py_ssize_t j = 0; j < N; ++j) {
-        double v = c->u[j] * row[j];
+        if (c->k % c->hold[j] == 0) {
+            double t = c->u[j] * c->invq[j];
+            t = nearbyint(t);
+            c->held[j] = t * c->q[j];
+        }
+        double v = c->held[j];
         c->ctrl_p[j] = v;
         c->ctrl_i[j] = v;
     }
@@ -113,27 +119,27 @@ static PyObject *new_ctx(PyObject *self, PyObject *noargs) {
     return cap;
 }
 
-/* bind(ctx, mj_step, m, d, N, nq, u, ctrl_p, ctrl_i, rip, rip_block, qpos, qvel, ctrl,
+/* bind(ctx, mj_step, m, d, N, nq, u, ctrl_p, ctrl_i, (q, invq, hold, held), qpos, qvel, ctrl,
  *      (w1, w2, steer_q, yaw_q, t0, t1, t2), r, p1x, p1y, period, P2, qx, zf, enc, res, thr, sw)
  * Addresses (ints) of buffers the Python plant keeps alive; called again after every
  * recompile (new model and data). */
 static PyObject *bind(PyObject *self, PyObject *args) {
-    PyObject *cap, *o[17];
-    Py_ssize_t N, nq, rip_block, ix[7];
+    PyObject *cap, *o[20];
+    Py_ssize_t N, nq, ix[7];
     double r, p1x, p1y, period;
-    if (!PyArg_ParseTuple(args, "OOOOnnOOOOnOOO(nnnnnnn)ddddOOOOOOO", &cap, &o[0], &o[1], &o[2], &N, &nq,
-                          &o[3], &o[4], &o[5], &o[6], &rip_block, &o[7], &o[8], &o[9],
+    if (!PyArg_ParseTuple(args, "OOOOnnOOO(OOOO)OOO(nnnnnnn)ddddOOOOOOO", &cap, &o[0], &o[1], &o[2], &N, &nq,
+                          &o[3], &o[4], &o[5], &o[6], &o[17], &o[18], &o[19], &o[7], &o[8], &o[9],
                           &ix[0], &ix[1], &ix[2], &ix[3], &ix[4], &ix[5], &ix[6], &r, &p1x, &p1y, &period,
                           &o[10], &o[11], &o[12], &o[13], &o[14], &o[15], &o[16]))
         return NULL;
     plant_ctx *c = get(cap);
     if (!c) return NULL;
-    if (N <= 0 || nq <= 0 || rip_block <= 0) {
-        PyErr_SetString(PyExc_ValueError, "plant step: N, nq and the ripple block must be > 0");
+    if (N <= 0 || nq <= 0) {
+        PyErr_SetString(PyExc_ValueError, "plant step: N and nq must be > 0");
         return NULL;
     }
-    void *p[17];
-    for (int j = 0; j < 17; ++j) {
+    void *p[20];
+    for (int j = 0; j < 20; ++j) {
         p[j] = as_ptr(o[j]);
         if (PyErr_Occurred()) return NULL;
         if (!p[j]) {
@@ -144,7 +150,13 @@ static PyObject *bind(PyObject *self, PyObject *args) {
     c->mj_step = (mj_step_fn)p[0];
     c->m = p[1]; c->d = p[2];
     c->N = N; c->nq = nq;
-    c->u = p[3]; c->ctrl_p = p[4]; c->ctrl_i = p[5]; c->rip = p[6]; c->rip_block = rip_block;
+    c->u = p[3]; c->ctrl_p = p[4]; c->ctrl_i = p[5];
+    c->q = p[6]; c->invq = p[17]; c->hold = p[18]; c->held = p[19];
+    for (Py_ssize_t j = 0; j < N; ++j)
+        if (c->hold[j] <= 0) {
+            PyErr_SetString(PyExc_ValueError, "plant step: every reference hold must be >= 1 tick");
+            return NULL;
+        }
     c->qpos = p[7]; c->qvel = p[8]; c->ctrl = p[9];
     c->w1 = ix[0]; c->w2 = ix[1]; c->steer_q = ix[2]; c->yaw_q = ix[3];
     c->t0 = ix[4]; c->t1 = ix[5]; c->t2 = ix[6];
@@ -154,17 +166,17 @@ static PyObject *bind(PyObject *self, PyObject *args) {
     Py_RETURN_NONE;
 }
 
-/* sync(ctx, k, rip_start, driving, slip, drift, phi, inv2c, odo): the Python plant's state in */
+/* sync(ctx, k, driving, slip, drift, phi, inv2c, odo): the Python plant's state in */
 static PyObject *sync_state(PyObject *self, PyObject *args) {
     PyObject *cap;
-    long long k, start;
+    long long k;
     int driving;
     double slip, drift, phi, inv2c, odo;
-    if (!PyArg_ParseTuple(args, "OLLpddddd", &cap, &k, &start, &driving, &slip, &drift, &phi, &inv2c, &odo))
+    if (!PyArg_ParseTuple(args, "OLpddddd", &cap, &k, &driving, &slip, &drift, &phi, &inv2c, &odo))
         return NULL;
     plant_ctx *c = get(cap);
     if (!c) return NULL;
-    c->k = k; c->rip_start = start; c->driving = driving;
+    c->k = k; c->driving = driving;
     c->slip = slip; c->drift = drift; c->phi = phi; c->inv2c = inv2c; c->odo = odo;
     Py_RETURN_NONE;
 }

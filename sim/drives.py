@@ -2,33 +2,43 @@ r"""Frequency-converter (drive) models: the control core's speed command -> join
 
 The robot description's ``control`` section makes the control core's output a **speed
 reference** ``u`` [rad/s | m/s] per axis, as on the real machine, where the NI motion
-controller's analog output goes to a frequency converter that closes the speed loop. Each
-converter preset in ``drives`` (``keb``, ``ls600``) gives the parameters that matter::
+controller's analog output goes to a frequency converter. The converters are speed drives
+only: their internal position/PID (process) loops are off, as in the paper, and the position
+loop closes in the motion controller. What makes the two converter presets in ``drives``
+differ is their control, not an injected disturbance::
 
-    u(t) --[x (1 + ripple(t))]--[dead time: delay]--> w_ref
-    tau = clamp( kp (w_ref - qd) + ki integral(w_ref - qd) dt, -tau_max, +tau_max )   (PI speed loop)
-    kp = J_eff wb,  ki = kp wb / 4,  wb = 2 pi speed_loop_bandwidth   (the integral's corner at a
-                                                                        quarter of the bandwidth)
-    tau_max = torque_limit * gear_ratio   (revolute)  |  torque_limit * 2 pi / lead  (ball screw)
-    ripple(t) = sqrt(2) * speed_ripple * sin(2 pi ripple_frequency t + phi_axis)
+    u(t) --[sampled every reference_period, quantised to reference_bits]--> u_h
+         --[dead time: delay]--> w_ref
+    vector (KEB, sensorless vector control: the slip is estimated and compensated)
+        tau = kp (w_ref - qd) + ki integral(w_ref - qd) dt          (speed PI on the estimate)
+        kp = J_eff wb,  ki = kp wb / 4,  wb = 2 pi speed_loop_bandwidth
+    v_f (LS-600, scalar V/f control: the stator frequency follows the reference, no feedback)
+        tau = k_slip (w_ref - qd),  k_slip = n^2 torque_limit / (rated_slip rated_speed)
+                                    (the induction motor's torque-slip line near synchronous speed)
+    tau clamped to +-tau_max = torque_limit n;   n = gear_ratio (revolute) | 2 pi / lead (screw)
+    quantum = 2 rated_speed / 2^reference_bits / n   [joint units/s]
+
+So the V/f drive's speed drops by ``tau_load / k_slip`` under any load it carries (gravity, the
+payload's inertia while accelerating) and nothing in the converter takes it back: only the
+motion controller's position loop does, a position-loop time constant later. A heavier brick
+is more load, so more slip and a larger speed deviation ("can lead to problems when the robot
+is loaded with high payload"); the vector drive's integral supplies the load torque with no
+steady speed error. The LS-600's coarse (10-bit), slowly scanned (4 ms) reference adds a
+limit-cycle of one quantum at low speed. (``benchmarks/bench_drives.py`` prints the speed
+deviation of both against payload.)
 
 ``J_eff`` is the axis' effective inertia in the MuJoCo model, closed-chain constraints
 included and the other axes held (measured with unit-force probes and ``mj_forward``), the
-largest over a grid of the linkage's range (:func:`tuning_inertia`): the converter's speed
-loop is tuned to the axis it drives, as commissioning does. The KEB preset holds speed (high
-bandwidth, short delay, 0.5 % ripple); the LS-600 preset (low bandwidth, 6 ms, 6 % ripple at
-3 Hz) reaches the position, since the controller's position loop closes around it, but its
-speed fluctuates: the paper's figs. 7 and 8.
+largest over a grid of the linkage's range (:func:`tuning_inertia`): the vector drive's speed
+loop is tuned to the axis it drives, as commissioning does.
 
-The PI speed loop is the usual converter speed controller: its integral holds gravity loads
-(the levelling jacks carry the whole machine) with no steady speed error. Everything but the
-ripple runs inside MuJoCo (C), as two actuators per axis fed the same speed reference: the P
-part (gain ``kp``, bias ``-kp qd``: MuJoCo's implicit integrator treats it implicitly, so it is
-stable at any gain) and the I part (integrator dynamics, ``act`` = the integrated reference,
-gain ``ki``, bias ``-ki q``); the joint's ``actfrcrange`` clamps their sum to the torque limit,
-and MuJoCo 4's actuator ``delay`` (a ctrl history buffer) is the dead time. The ripple is one
-vectorised multiply per tick in :mod:`sim.plant`, from a table computed in blocks
-(:class:`RippleTable`).
+Everything but the reference sampling runs inside MuJoCo (C), as two actuators per axis fed
+the same speed reference: the P part (gain ``kp``, bias ``-kp qd``: MuJoCo's implicit
+integrator treats it implicitly, so it is stable at any gain) and the I part (integrator
+dynamics, ``act`` = the integrated reference, gain ``ki``, bias ``-ki q``; zero gain for V/f);
+the joint's ``actfrcrange`` clamps their sum to the torque limit, and MuJoCo 4's actuator
+``delay`` (a ctrl history buffer) is the dead time. The sample-and-quantise is a few
+vectorised operations per tick in :mod:`sim.plant` (and its compiled step).
 The converter's ``current_limit`` is not modelled separately: with no motor constant in the
 description, the torque limit is the binding limit.
 """
@@ -47,27 +57,32 @@ DRIVE_PRESETS = ("keb", "ls600")
 
 @dataclass(frozen=True)
 class AxisDrive:
-    """The drive of one axis, in joint units: ki [N m/rad | N/m], kp [N m s/rad | N s/m],
-    tau_max [N m | N], delay [s], ripple amplitude [-] (peak, relative), ripple frequency [Hz],
-    phase [rad]."""
+    """The drive of one axis, in joint units: ``control`` ("vector" | "v_f"), ki [N m/rad | N/m],
+    kp [N m s/rad | N s/m], tau_max [N m | N], delay [s], quantum [rad/s | m/s] (the speed
+    reference's resolution), hold [ticks] (its update interval)."""
 
     axis: str
     preset: str
+    control: str
     ki: float
     kp: float
     tau_max: float
     delay: float
-    ripple_amp: float
-    ripple_freq: float
-    phase: float
+    quantum: float
+    hold: int
+
+
+def motor_ratio(axis_spec) -> float:
+    """Motor radians per joint unit [rad/rad | rad/m]: the gear ratio, or 2 pi / lead."""
+    enc = axis_spec.encoder
+    if enc.lead is not None:
+        return 2.0 * math.pi / enc.lead
+    return float(enc.gear_ratio or 1.0)
 
 
 def joint_force_limit(drive, axis_spec) -> float:
     """Joint-side force/torque limit [N m | N] from the motor-side torque limit [N m]."""
-    enc = axis_spec.encoder
-    if enc.lead is not None:
-        return drive.torque_limit * 2.0 * math.pi / enc.lead
-    return drive.torque_limit * (enc.gear_ratio or 1.0)
+    return drive.torque_limit * motor_ratio(axis_spec)
 
 
 def preset_for(robot, axis_spec, override: str | None) -> str:
@@ -133,12 +148,15 @@ def holding_forces(sim_model) -> np.ndarray:
 
 
 def preload(sim_model) -> None:
-    """Start every drive's speed-loop integral at the force that holds its axis (a servo
-    enabled with the brakes on, so releasing them does not drop the arm)."""
+    """Start every vector drive's speed-loop integral at the force that holds its axis (a
+    servo enabled with the brakes on, so releasing them does not drop the arm). A V/f drive
+    has no integral: its axis sags at the slip speed until the motion controller's position
+    loop asks for the speed that holds it."""
     f = holding_forces(sim_model)
     ki = np.array([sim_model.model.actuator_gainprm[a, 0] for a in sim_model.actuator_i])
     sim_model.sync_drive_states()
-    sim_model.data.act[sim_model.act_adr] += f / ki
+    has_i = ki > 0
+    sim_model.data.act[sim_model.act_adr[has_i]] += f[has_i] / ki[has_i]
 
 
 def tuning_inertia(sim_model, n: int = 3) -> np.ndarray:
@@ -166,24 +184,35 @@ def tuning_inertia(sim_model, n: int = 3) -> np.ndarray:
     return J
 
 
+def slip_stiffness(drive, axis_spec) -> float:
+    """The V/f drive's joint-side torque per unit slip speed [N m s/rad | N s/m]: the motor's
+    torque-slip line ``torque_limit / (rated_slip rated_speed)`` (rated torque at rated slip)
+    reflected through the transmission (x n^2)."""
+    n = motor_ratio(axis_spec)
+    return drive.torque_limit / (drive.rated_slip * drive.rated_speed) * n * n
+
+
 def axis_drives(sim_model, override: str | None = None, seed: int = 0) -> list[AxisDrive]:
-    """The drive of every driven axis of ``sim_model`` (in its axis order)."""
+    """The drive of every driven axis of ``sim_model`` (in its axis order). ``seed`` is unused
+    (the drives are deterministic; kept for the plant's signature)."""
     robot = sim_model.robot
     J = tuning_inertia(sim_model)
-    rng = np.random.default_rng(seed)
+    dt = sim_model.timestep
     out = []
     for name, spec, j in zip(sim_model.axis_names, sim_model.axis_specs(), J):
         key = preset_for(robot, spec, override)
         dr = robot.drives[key]
+        if dr.control == "vector":
+            wb = 2.0 * math.pi * dr.speed_loop_bandwidth
+            kp, ki = float(j) * wb, float(j) * wb * wb / 4.0
+        else:  # v_f: no speed feedback, the slip line only
+            kp, ki = slip_stiffness(dr, spec), 0.0
         out.append(AxisDrive(
-            axis=name, preset=key,
-            kp=float(j) * 2.0 * math.pi * dr.speed_loop_bandwidth,
-            ki=float(j) * (2.0 * math.pi * dr.speed_loop_bandwidth) ** 2 / 4.0,
+            axis=name, preset=key, control=dr.control, kp=kp, ki=ki,
             tau_max=joint_force_limit(dr, spec),
             delay=dr.delay,
-            ripple_amp=math.sqrt(2.0) * dr.speed_ripple,
-            ripple_freq=dr.ripple_frequency,
-            phase=float(rng.uniform(0, 2 * math.pi)),
+            quantum=2.0 * dr.rated_speed / 2.0 ** dr.reference_bits / motor_ratio(spec),
+            hold=max(1, int(round(dr.reference_period / dt))),
         ))
     return out
 
@@ -195,26 +224,30 @@ def apply_drives(sim_model, drives: list[AxisDrive]) -> None:
     sim_model.recompile()
 
 
-class RippleTable:
-    """Per-tick speed-reference multipliers ``1 + ripple(t)`` (n_axes,), computed in blocks of
-    ``block`` ticks so the servo loop only indexes a row."""
+class ReferenceSampler:
+    """The converters' speed-reference input: every ``hold`` ticks an axis takes the command,
+    quantised to its ``quantum`` (round half to even), and holds it in between.
 
-    def __init__(self, drives: list[AxisDrive], dt: float, block: int = 2000) -> None:
-        self.amp = np.array([d.ripple_amp for d in drives])
-        self.w = 2.0 * math.pi * np.array([d.ripple_freq for d in drives])
-        self.phase = np.array([d.phase for d in drives])
-        self.dt = dt
-        self.block = block
-        self.start = -(10 ** 12)  # no block yet
-        self.rows = np.ones((block, len(drives)))
-        self.row_views = list(self.rows)  # one view per row: indexing a list makes no object
+    ``masks[k % period]`` (a list of (N,) bool rows, ``period`` the lcm of the holds) says which
+    axes sample at tick ``k``; ``held`` (N,) is the references the drives get."""
 
-    def block_at(self, tick: int) -> np.ndarray:
-        """The block of rows that contains ``tick``; row ``tick - start``."""
-        start = (tick // self.block) * self.block
-        if start != self.start:
-            t = (start + np.arange(self.block))[:, None] * self.dt
-            np.multiply(self.amp, np.sin(self.w * t + self.phase), out=self.rows)
-            self.rows += 1.0
-            self.start = start
-        return self.rows
+    def __init__(self, drives: list[AxisDrive]) -> None:
+        self.quantum = np.array([d.quantum for d in drives], dtype=float)
+        self.inv_quantum = 1.0 / self.quantum
+        self.hold = np.array([d.hold for d in drives], dtype=np.int64)
+        self.period = int(np.lcm.reduce(self.hold))
+        k = np.arange(self.period)[:, None]
+        self.mask_rows = np.ascontiguousarray(k % self.hold[None, :] == 0)
+        self.masks = list(self.mask_rows)
+        self.held = np.zeros(len(drives))
+        self.tmp = np.zeros(len(drives))
+
+    def sample(self, u: np.ndarray, k: int) -> np.ndarray:
+        """The held references after tick ``k``'s sampling of ``u`` (same arithmetic as the
+        compiled step: ``rint(u / q) q`` as ``rint(u * (1/q)) * q``)."""
+        t = self.tmp
+        np.multiply(u, self.inv_quantum, out=t)
+        np.rint(t, out=t)
+        np.multiply(t, self.quantum, out=t)
+        np.copyto(self.held, t, where=self.masks[k % self.period])
+        return self.held

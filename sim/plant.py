@@ -5,9 +5,10 @@ Per tick the plant does a fixed, small amount of numpy work on whole-machine arr
 the loop's overhead over bare ``mj_step``):
 
 - ``write_all_commands(u)``: the controller's 12 speed references (arm 5, vehicle 3,
-  levelling 4) are kept; ``step()`` writes ``u * (1 + ripple)`` into the drives' ``ctrl``
-  P parts (one multiply, :mod:`sim.drives`) and copies them to the I parts, MuJoCo applies the
-  dead time, the speed loop and the torque limit in C, and steps.
+  levelling 4) are kept; ``step()`` samples them as the converters do (each axis every
+  ``hold`` ticks, quantised to its reference resolution: :class:`sim.drives.ReferenceSampler`)
+  into the drives' ``ctrl`` P parts and copies them to the I parts; MuJoCo applies the dead
+  time, the speed loop (vector) or slip line (V/f) and the torque limit in C, and steps.
 - While the vehicle is driving (base unparked) it also maps the two driven wheels' speeds and
   the steering angle to the base's planar velocity (the paper's wheel kinematics, below) with a
   seeded slip, into the traction actuators.
@@ -43,10 +44,12 @@ import os
 import mujoco
 import numpy as np
 
-from sim.drives import RippleTable, apply_drives, axis_drives, preload
+from sim.drives import ReferenceSampler, apply_drives, axis_drives, preload
 from sim.errors import SimOptionsError
 from sim.model import SimModel
 from sim.sensors import Encoders, Inclinometers, Laser, LimitSwitches
+
+NATIVE_BUDGET = 1 << 30  # [ticks] the compiled step has no per-block state: no limit
 
 try:
     from sim import _plantstep
@@ -107,7 +110,7 @@ class MujocoPlant:
         self.drives = axis_drives(sim, drive, seed=seed)
         apply_drives(sim, self.drives)
         preload(sim)
-        self.ripple = RippleTable(self.drives, self.period)
+        self.sampler = ReferenceSampler(self.drives)
         axes = [a for g in control_spec.groups for a in g.axes]
         res = np.array([a.resolution for a in axes])
         off = self.rng.uniform(-encoder_offset_max, encoder_offset_max, self.N) if encoder_offsets else None
@@ -151,7 +154,7 @@ class MujocoPlant:
         act = np.concatenate([sim.actuator, sim.actuator_i])
         if not np.array_equal(act, np.arange(act[0], act[0] + len(act))):
             raise SimOptionsError("drive actuators must be contiguous")
-        # (2, N) view: row 0 the P parts, row 1 the I parts, both get u * (1 + ripple)
+        # (2, N) view: row 0 the P parts, row 1 the I parts, both get the sampled reference
         self._ctrl = self.d.ctrl[act[0]:act[0] + len(act)].reshape(2, self.N)
         self._trac = sim.traction
         self._qadr = sim.qpos_adr
@@ -276,17 +279,17 @@ class MujocoPlant:
     def _make_step(self):
         """The servo period as a closure over locals (the control core binds ``plant.step``
         once, so a recompile updates the closure's model views from ``self._ctx`` through
-        ``self._rebind_step``): ripple x command -> ctrl, traction while driving, mj_step, axis
+        ``self._rebind_step``): sampled command -> ctrl, traction while driving, mj_step, axis
         positions, encoders, switches."""
         ctx = self._ctx
-        rip = self.ripple
+        smp = self.sampler
         plant = self
         mj_step, multiply, dot, rint, less_equal = mujoco.mj_step, np.multiply, np.dot, np.rint, np.less_equal
         # the sensor buffers live as long as the plant (a recompile rebinds only the model views)
         enc, res = self.encoders.out, self.encoders.res
         qc, z, thr, sw = self._qc, self._z, self._thr, self.switches.out
 
-        rows, block = rip.row_views, rip.block
+        sample = smp.sample
 
         m = d = ctrl_p = ctrl_i = P2 = zf = qx = qx_head = qpos = None
 
@@ -299,14 +302,10 @@ class MujocoPlant:
             """Advance ``n`` servo periods with the commands held (the controller calls n = 1)."""
             k0 = plant._k
             for k in range(k0, k0 + n):
-                i = k - rip.start
-                if i >= block or i < 0:
-                    rip.block_at(k)
-                    i = k - rip.start
-                # u * (1 + ripple) into the P parts, copied to the I parts (a broadcasting
-                # ufunc into the (2, N) view costs ~0.2 us more than this)
-                multiply(plant.u, rows[i], ctrl_p)
-                ctrl_i[...] = ctrl_p
+                # the converters sample and quantise their references; P and I parts get them
+                h = sample(plant.u, k)
+                ctrl_p[...] = h
+                ctrl_i[...] = h
                 if plant.driving:
                     plant._traction()
                 mj_step(m, d)
@@ -343,10 +342,11 @@ class MujocoPlant:
         a = lambda x: int(x.ctypes.data)  # noqa: E731
         d = self.d
         nq = self._P2.shape[1] - 1
-        rip = self.ripple
+        smp = self.sampler
         _plantstep.bind(
             self._native, _mj_step_address(), int(self.m._address), int(d._address), self.N, nq,
-            a(self._native_u), a(self._ctrl[0]), a(self._ctrl[1]), a(rip.rows), rip.block,
+            a(self._native_u), a(self._ctrl[0]), a(self._ctrl[1]),
+            (a(smp.quantum), a(smp.inv_quantum), a(smp.hold), a(smp.held)),
             a(d.qpos), a(d.qvel), a(d.ctrl),
             (self._w1, self._w2, self._steer_q, self._yaw_q, self._t0, self._t1, self._t2),
             float(self._r), float(self._p1[0]), float(self._p1[1]), self.period,
@@ -354,18 +354,14 @@ class MujocoPlant:
             a(self._thr), a(self.switches.out))
 
     def native_budget(self) -> int:
-        """How many native steps may run from this tick (to the end of the drives' ripple block),
+        """How many native steps may run from this tick (any number: the step keeps no table),
         after copying this plant's tick and traction state into the native context; 0 when the
         controller's command array is not the one bound."""
         if self._native is None or self.u is not self._native_u:
             return 0
-        rip = self.ripple
-        k = self._k
-        if not (rip.start <= k < rip.start + rip.block):
-            rip.block_at(k)
-        _plantstep.sync(self._native, k, rip.start, self.driving, self._slip, self._drift, self._phi,
+        _plantstep.sync(self._native, self._k, self.driving, self._slip, self._drift, self._phi,
                         self._inv2c, self.odometry_distance)
-        return rip.start + rip.block - k
+        return NATIVE_BUDGET
 
     def native_done(self, n: int) -> None:
         """``n`` native steps ran: take the tick and traction state back."""

@@ -149,24 +149,32 @@ gripper:
   close_time: 0.4      # [s] open -> clamp
   open_time: 0.3       # [s]
 
-drives:                # frequency converter presets (the paper compares KEB and LS-600)
+drives:                # frequency converters as speed drives (the paper compares KEB and LS-600);
+                       # their internal position/PID loops are off: the position loop closes in
+                       # the motion controller (control below). Sources: data/robots/README.md.
   keb:
     name: KEB COMBIVERT F5
-    torque_limit: 12.0         # [N m] motor side
+    control: vector            # sensorless vector control: slip estimated and compensated (speed PI)
+    torque_limit: 12.0         # [N m] motor side (also the V/f rated torque)
     current_limit: 9.0         # [A]
-    speed_loop_bandwidth: 60.0 # [Hz]
+    rated_speed: 157.08        # [rad/s] motor synchronous speed at 50 Hz (4 poles): reference full scale
+    rated_slip: 0.04           # [-] the motor's slip at rated torque (compensated by vector control)
+    speed_loop_bandwidth: 60.0 # [Hz] vector control's speed loop on the estimated speed
     delay: 0.0015              # [s] command -> torque dead time
-    speed_ripple: 0.005        # [-] relative speed ripple (std / set speed)
-    ripple_frequency: 8.0      # [Hz]
+    reference_bits: 14         # [bit] speed reference resolution over +-rated_speed
+    reference_period: 0.001    # [s] the converter samples its speed reference this often
     rotor_inertia: 0.00025     # [kg m^2] the servo motor's rotor (reflected through the gear / screw; sim)
   ls600:
     name: LS 600
+    control: v_f               # V/f (scalar) control: no speed feedback, the rotor slips under load
     torque_limit: 12.0
     current_limit: 9.0
-    speed_loop_bandwidth: 15.0
+    rated_speed: 157.08
+    rated_slip: 0.04
+    speed_loop_bandwidth: 15.0 # [Hz] unused with v_f (no speed loop); kept for a vector-mode set-up
     delay: 0.006
-    speed_ripple: 0.06
-    ripple_frequency: 3.0
+    reference_bits: 10         # [bit] 10-bit analog input
+    reference_period: 0.004    # [s] analog input scanned every 4 ms
     rotor_inertia: 0.00025     # [kg m^2] same motors as with the KEB converters
 
 sensors:

@@ -30,7 +30,8 @@ def test_default_robot_loads_complete() -> None:
     assert x1 * x2 < 0 and y1 * y2 < 0  # diagonal
     assert r.leveling.positions.shape == (4, 2) and len(r.leveling.inclinometers) == 2
     assert set(r.drives) >= {"keb", "ls600"}
-    assert r.drives["ls600"].speed_ripple > r.drives["keb"].speed_ripple
+    assert r.drives["keb"].control == "vector" and r.drives["ls600"].control == "v_f"
+    assert r.drives["ls600"].reference_bits < r.drives["keb"].reference_bits
     assert r.control.servo_period == 0.001
     assert {g: len(v.axes) for g, v in r.control.groups.items()} == {"arm": 5, "vehicle": 3, "leveling": 4}
     assert r.sensors.laser.mount_height > 0
