@@ -100,13 +100,13 @@ def axis_jacobian(sim_model) -> np.ndarray:
     return sim_model.trn_V.copy()
 
 
-def _force_probes(sim_model, F: float = 10.0) -> tuple[np.ndarray, np.ndarray]:
+def _force_probes(sim_model, F: float = 10.0, G: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """``(a0 (nv,), B (nv, N))``: the joint accelerations where the machine stands, at rest with
     the drives passive (their gains and biases zeroed for the probe), and their change per unit
-    force on each driven axis, from probes of ``F`` [N m | N] with ``mj_forward`` on a copy of
-    the state."""
+    force on each driven axis (along the rows of ``G``, default the drives' coordinates), from
+    probes of ``F`` [N m | N] with ``mj_forward`` on a copy of the state."""
     model, data = sim_model.model, sim_model.data
-    G = sim_model.trn_V
+    G = sim_model.trn_V if G is None else G
     d = mujoco.MjData(model)
     d.qpos[:] = data.qpos
     d.act[:] = data.act
@@ -134,15 +134,26 @@ def effective_inertia(sim_model) -> np.ndarray:
     driven axes held (as their own speed loops hold them) and the passive linkage and the
     closed-chain constraints free: from unit-force probes (:func:`_force_probes`),
     ``A = d(axis acc)/d(axis force)`` (N, N) and ``J_i = (A^-1)_ii``."""
-    _, B = _force_probes(sim_model)
-    A = axis_jacobian(sim_model) @ B
+    J = _inertia_along(sim_model, sim_model.trn_V).copy()
+    if sim_model.transmissions:  # the speed loop drives motor and link: the sum, as if rigid
+        J_link = _inertia_along(sim_model, sim_model.hold_V)
+        for n in sim_model.transmissions:
+            i = sim_model.axis_names.index(n)
+            J[i] += J_link[i]
+    return J
+
+
+def _inertia_along(sim_model, G: np.ndarray) -> np.ndarray:
+    """``(A^-1)_ii`` with ``A = G d(qacc)/d(force along G)``: each row's effective inertia."""
+    _, B = _force_probes(sim_model, G=G)
+    A = G @ B
     return np.diag(np.linalg.inv(A))
 
 
 def holding_forces(sim_model) -> np.ndarray:
     """(N,) axis forces [N m | N] that hold the machine still where it stands (gravity and the
     closed chain): least squares ``qacc(f) = 0`` over all dofs, from unit-force probes."""
-    a0, B = _force_probes(sim_model)
+    a0, B = _force_probes(sim_model, G=sim_model.hold_V)
     f, *_ = np.linalg.lstsq(B, -a0, rcond=None)
     return f
 
@@ -153,10 +164,27 @@ def preload(sim_model) -> None:
     has no integral: its axis sags at the slip speed until the motion controller's position
     loop asks for the speed that holds it."""
     f = holding_forces(sim_model)
+    wind_up(sim_model, f)
     ki = np.array([sim_model.model.actuator_gainprm[a, 0] for a in sim_model.actuator_i])
     sim_model.sync_drive_states()
     has_i = ki > 0
     sim_model.data.act[sim_model.act_adr[has_i]] += f[has_i] / ki[has_i]
+
+
+def wind_up(sim_model, f: np.ndarray) -> None:
+    """Deflect every compliant transmission by the load ``f`` (N,) it carries [N m | N]: the
+    motor joint sits ``f / stiffness`` (plus half the backlash, on the loaded side) behind the
+    link, so the spring holds the link where it stands."""
+    d = sim_model.data
+    for k, name in zip(sim_model.motor_qpos, (n for n in sim_model.axis_names if n in sim_model.transmissions)):
+        i = sim_model.axis_names.index(name)
+        tr = sim_model.transmissions[name]
+        link = float(sim_model.P_link[i] @ d.qpos)
+        defl = f[i] / tr.stiffness
+        if defl != 0.0:
+            defl += math.copysign(0.5 * tr.backlash, defl)
+        d.qpos[k] = link + defl
+    mujoco.mj_forward(sim_model.model, d)
 
 
 def tuning_inertia(sim_model, n: int = 3) -> np.ndarray:

@@ -77,6 +77,7 @@ import numpy as np
 
 from motion.robot import Robot
 from sim.errors import ModelBuildError
+from sim.transmission import check_stable, transmissions
 
 log = logging.getLogger(__name__)
 
@@ -101,6 +102,14 @@ BRICK_RGBA = (0.72, 0.33, 0.22, 1.0)
 PALLET_RGBA = (0.55, 0.42, 0.25, 1.0)
 
 ARM_JOINTS = ("theta1", "d2", "d3", "theta4", "theta5")
+
+
+def _link_terms(axis: str) -> list[tuple[str, float]]:
+    """The arm axis' link-side coordinate as joint terms: its joint, or for theta4 the
+    transmission across the linkage ``theta4_link - 2 q(O) - 2 q(E)``."""
+    if axis == "theta4":
+        return [("theta4_link", 1.0), ("link_O", -2.0), ("link_E", -2.0)]
+    return [(axis, 1.0)]
 PASSIVE_JOINTS = ("link_O", "link_D", "link_E", "theta4_link")
 BASE_JOINTS = ("base_x", "base_y", "base_yaw")
 CHASSIS_JOINTS = ("lev_z", "lev_roll", "lev_pitch")
@@ -193,6 +202,8 @@ class SimModel:
         self.recompiles = 0
         self.on_recompile: list = []  # callbacks(sim_model) after a flush recompiled the model
         self.drive_params: dict = {}  # axis name -> sim.drives.AxisDrive (set by apply_drives)
+        # axis name -> sim.transmission.Transmission: compliant arm axes (motor joint + spring)
+        self.transmissions = transmissions(robot)
         try:
             self.spec = self._build_spec()
             self.model = self.spec.compile()
@@ -228,6 +239,10 @@ class SimModel:
                                            lev.speed, lev.a_max, lev.j_max, lev.encoder, lev.drive,
                                            lev.stroke_nominal))
         return out
+
+    def _drive_on_tendon(self, name: str) -> bool:
+        """The axis' drive acts on a tendon (the rigid theta4 transmission, the jacks)."""
+        return (name == "theta4" and name not in self.transmissions) or name.startswith("lev_")
 
     def reflected_inertia(self, axis_spec) -> float:
         """The motor rotor's inertia seen at the axis [kg m^2 | kg]: the description's
@@ -408,10 +423,30 @@ class SimModel:
         t.wrap_joint("link_E", -2.0)
         t.limited = mujoco.mjtLimited.mjLIMITED_TRUE
         t.range = [lim4[0] - MODEL_HARDSTOP_MARGIN, lim4[1] + MODEL_HARDSTOP_MARGIN]
-        # --- motor rotors reflected through the gears / screws (armature)
+        # --- motor rotors reflected through the gears / screws (armature); a compliant arm axis
+        # gets a motor joint of its own, tied to the link side by the transmission's spring,
+        # damper and dead band (sim.transmission)
+        arm_names = [a.name for a in r.arm_axes]
         for ax in self.axis_specs():
             arm_j = self.reflected_inertia(ax)
-            if ax.name == "theta4" or ax.name.startswith("lev_"):
+            tr = self.transmissions.get(ax.name)
+            if tr is not None:
+                check_stable(tr, arm_j, self.timestep, arm_names.index(ax.name))
+                mb = ch.add_body(name=f"motor_{ax.name}")
+                mb.mass = MODEL_SMALL_MASS
+                mb.inertia = [1e-6] * 3
+                mb.explicitinertial = True
+                mb.add_joint(name=f"motor_{ax.name}", axis=[0, 0, 1], armature=arm_j,
+                             type=mujoco.mjtJoint.mjJNT_SLIDE if ax.kind == "prismatic"
+                             else mujoco.mjtJoint.mjJNT_HINGE)
+                t = s.add_tendon(name=f"trans_{ax.name}")
+                for jn, c in _link_terms(ax.name):
+                    t.wrap_joint(jn, c)
+                t.wrap_joint(f"motor_{ax.name}", -1.0)
+                t.stiffness = [tr.stiffness, 0.0, 0.0]  # MuJoCo 4: polynomial coefficients, linear only
+                t.damping = [tr.damping, 0.0, 0.0]
+                t.springlength = [-0.5 * tr.backlash, 0.5 * tr.backlash]
+            elif ax.name == "theta4" or ax.name.startswith("lev_"):
                 s.tendon(ax.name).armature = arm_j
             else:
                 jnt = s.joint(ax.name)
@@ -430,7 +465,9 @@ class SimModel:
             for name in self.axis_names:
                 dr = self.drive_params.get(name)
                 a = s.add_actuator(name=f"drive_{name}" if part == "P" else f"drivei_{name}", target=name)
-                a.trntype = (mujoco.mjtTrn.mjTRN_TENDON if name == "theta4" or name.startswith("lev_")
+                if name in self.transmissions:
+                    a.target = f"motor_{name}"
+                a.trntype = (mujoco.mjtTrn.mjTRN_TENDON if self._drive_on_tendon(name)
                              else mujoco.mjtTrn.mjTRN_JOINT)
                 a.gaintype = mujoco.mjtGain.mjGAIN_FIXED
                 a.biastype = mujoco.mjtBias.mjBIAS_AFFINE
@@ -449,7 +486,8 @@ class SimModel:
             dr = self.drive_params.get(name)
             if dr is None:
                 continue
-            el = s.tendon(name) if name == "theta4" or name.startswith("lev_") else s.joint(name)
+            el = (s.tendon(name) if self._drive_on_tendon(name) else
+                  s.joint(f"motor_{name}" if name in self.transmissions else name))
             el.actfrclimited = mujoco.mjtLimited.mjLIMITED_TRUE
             el.actfrcrange = [-dr.tau_max, dr.tau_max]
 
@@ -568,9 +606,17 @@ class SimModel:
         lev = self.robot.leveling
         self.lev_positions = np.asarray(lev.positions, dtype=float)
         warp = self._warp_signs()
+        P_link = np.zeros((n_ax, m.nq))
+        V_link = np.zeros((n_ax, m.nv))
         for i, name in enumerate(names):
-            if name == "theta4":
-                terms = [("theta4_link", 1.0), ("link_O", -2.0), ("link_E", -2.0)]
+            if name in ARM_JOINTS:
+                for jn, c in _link_terms(name):
+                    P_link[i, qa(jn)] += c
+                    V_link[i, da(jn)] += c
+            if name in self.transmissions:  # the motor encoder and the drive see the motor side
+                terms = [(f"motor_{name}", 1.0)]
+            elif name == "theta4":
+                terms = _link_terms(name)
             elif name.startswith("lev_"):
                 j = [f"lev_{n}" for n in lev.names].index(name)
                 px, py = self.lev_positions[j]
@@ -581,15 +627,26 @@ class SimModel:
                 P[i, qa(jn)] += c
                 V[i, da(jn)] += c
         self.P, self.V = P, V
+        # link-side arm axis coordinates (rows of the arm axes; the others zero): P_link qpos -
+        # P qpos is each transmission's deflection
+        self.P_link = P_link
+        # the force directions that hold the machine: the link side where a transmission is
+        # compliant (its spring carries the load), else the drive's own coordinate
+        self.hold_V = V.copy()
+        for n in self.transmissions:
+            self.hold_V[names.index(n)] = V_link[names.index(n)]
+        self.motor_qpos = np.array([qa(f"motor_{n}") for n in ARM_JOINTS if n in self.transmissions], dtype=int)
+        self.motor_axis_idx = np.array([ARM_JOINTS.index(n) for n in ARM_JOINTS if n in self.transmissions],
+                                       dtype=int)
         # the drives' transmission coordinates (what each speed loop measures): the axes
         self.trn_P, self.trn_V = P, V
         if not hasattr(self, "offset"):
             self.offset = np.zeros(n_ax)
             self.offset[8:12] = lev.stroke_nominal
-        self.qpos_adr = np.array([qa("theta4_link" if n == "theta4" else
-                                     ("lev_z" if n.startswith("lev_") else n)) for n in names])
-        self.dof_adr = np.array([da("theta4_link" if n == "theta4" else
-                                    ("lev_z" if n.startswith("lev_") else n)) for n in names])
+        own = lambda n: (f"motor_{n}" if n in self.transmissions else "theta4_link" if n == "theta4"  # noqa: E731
+                         else "lev_z" if n.startswith("lev_") else n)
+        self.qpos_adr = np.array([qa(own(n)) for n in names])
+        self.dof_adr = np.array([da(own(n)) for n in names])
         self.actuator = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, f"drive_{n}")
                                   for n in names])
         self.actuator_i = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, f"drivei_{n}")
@@ -640,6 +697,7 @@ class SimModel:
         q = np.asarray(q, dtype=float)
         d.qpos[self.arm_qpos] = q[self.arm_qpos_idx]
         d.qpos[self.passive_qpos] = self.passive_from_arm(q)
+        d.qpos[self.motor_qpos] = q[self.motor_axis_idx]  # transmissions unwound
 
     def set_base(self, x: float, y: float, yaw: float, data: mujoco.MjData | None = None) -> None:
         """Set the planar base pose [m, m, rad] and the locks' constants to it."""

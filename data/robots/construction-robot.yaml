@@ -28,6 +28,7 @@ arm:
       encoder: {counts_per_rev: 8192, gear_ratio: 120.0}      # motor counts (x4), motor rev per joint rev
       drive: keb
       home: 0.0
+      transmission: {stiffness: 5.0e+5, damping: 1000.0, backlash: 2.0e-5}  # [N m/rad], [N m s/rad], [rad]: slewing gearbox
     - name: d2
       type: prismatic
       min: -0.32       # [m] vertical drive of C (x k = -1.60 m at G)
@@ -38,6 +39,7 @@ arm:
       encoder: {counts_per_rev: 8192, lead: 0.010}            # ball screw lead [m/rev]
       drive: keb
       home: 0.0
+      transmission: {stiffness: 1.0e+8, damping: 45000.0, backlash: 4.0e-6}  # [N/m], [N s/m], [m]: ball screw, nut and bearings
     - name: d3
       type: prismatic
       min: 0.08        # [m] horizontal drive of C (G radius 0.65 m)
@@ -48,6 +50,7 @@ arm:
       encoder: {counts_per_rev: 8192, lead: 0.010}
       drive: keb
       home: 0.20
+      transmission: {stiffness: 1.0e+8, damping: 28000.0, backlash: 4.0e-6}  # [N/m], [N s/m], [m]
     - name: theta4
       type: revolute
       min: 0.0         # [rad] wrist pitch; beta = 90deg - alpha1 + alpha2 + theta4
@@ -58,6 +61,7 @@ arm:
       encoder: {counts_per_rev: 8192, gear_ratio: 100.0}
       drive: ls600
       home: 2.4
+      transmission: {stiffness: 2.0e+5, damping: 110.0, backlash: 5.0e-5}  # [N m/rad], [N m s/rad], [rad]: pitch gearbox and belt across the linkage
     - name: theta5
       type: revolute
       min: -3.0543     # [rad] wrist roll -175 deg
@@ -68,6 +72,7 @@ arm:
       encoder: {counts_per_rev: 8192, gear_ratio: 80.0}
       drive: ls600
       home: 0.0
+      transmission: {stiffness: 3.0e+4, damping: 8.5, backlash: 1.0e-4}  # [N m/rad], [N m s/rad], [rad]: roll gearbox
   links:               # masses [kg], centre of mass along the link [m], inertia about the COM [kg m^2]
     - {name: column,     mass: 140.0, length: 1.30, com: 0.60, inertia: [22.0, 22.0, 6.0]}
     - {name: slide_d2,   mass: 35.0,  length: 0.40, com: 0.20, inertia: [0.8, 0.8, 0.5]}

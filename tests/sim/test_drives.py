@@ -16,8 +16,9 @@ from sim.plant import MujocoPlant
 
 TOL_POSITION = 5e-5  # [rad] both presets end within this of the target (0.1 mm at 2 m)
 MIN_DEV_RATIO = 2.0  # ls600 speed deviation over keb's, unloaded
-MIN_LOAD_GROWTH = 1.15  # ls600 deviation with a 25 kg brick over unloaded
-MAX_KEB_LOAD_GROWTH = 1.10  # keb's, the same
+MIN_LOAD_GROWTH = 1.3  # ls600 deviation with a 25 kg brick over unloaded
+MAX_KEB_SHARE = 0.3  # keb's growth from 0 to 25 kg over ls600's (the compliant transmission
+#                      rings a little more under a heavier brick with either drive)
 SPEED_WINDOW = 10  # [ticks] speed measured over 10 ms (a tachometer's window; one encoder
 #                    count of theta1 per tick would be 6 mrad/s of quantisation noise)
 BRICK = (0.30, 0.20, 0.20)  # [m] the held block's size
@@ -70,7 +71,7 @@ def test_ls600_speed_deviation_grows_with_payload_keb_does_not(robot):
     keb = [_move(robot, "keb", payload=m)[3] for m in (0.0, 25.0)]
     ls = [_move(robot, "ls600", payload=m)[3] for m in (0.0, 25.0)]
     assert ls[1] > MIN_LOAD_GROWTH * ls[0], ls
-    assert keb[1] < MAX_KEB_LOAD_GROWTH * keb[0], keb
+    assert keb[1] - keb[0] < MAX_KEB_SHARE * (ls[1] - ls[0]), (keb, ls)
     assert ls[1] > MIN_DEV_RATIO * keb[1], (keb, ls)
 
 
