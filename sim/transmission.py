@@ -29,7 +29,8 @@ from dataclasses import dataclass
 
 from sim.errors import ModelBuildError
 
-STABLE_OMEGA_DT = 1.2  # explicit spring: sqrt(k / J_motor) dt must stay below this (limit 2)
+STABLE_OMEGA_DT = 1.5  # explicit spring: sqrt(k / J_motor) dt must stay below this (limit 2;
+#                        the drive's implicit speed-loop damping on the motor keeps it clear)
 
 
 @dataclass(frozen=True)

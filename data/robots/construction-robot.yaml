@@ -39,7 +39,7 @@ arm:
       encoder: {counts_per_rev: 8192, lead: 0.010}            # ball screw lead [m/rev]
       drive: keb
       home: 0.0
-      transmission: {stiffness: 1.0e+8, damping: 45000.0, backlash: 4.0e-6}  # [N/m], [N s/m], [m]: ball screw, nut and bearings
+      transmission: {stiffness: 2.0e+8, damping: 63000.0, backlash: 4.0e-6}  # [N/m], [N s/m], [m]: ball screw, nut and bearings
     - name: d3
       type: prismatic
       min: 0.08        # [m] horizontal drive of C (G radius 0.65 m)
@@ -50,7 +50,7 @@ arm:
       encoder: {counts_per_rev: 8192, lead: 0.010}
       drive: keb
       home: 0.20
-      transmission: {stiffness: 1.0e+8, damping: 28000.0, backlash: 4.0e-6}  # [N/m], [N s/m], [m]
+      transmission: {stiffness: 2.0e+8, damping: 40000.0, backlash: 4.0e-6}  # [N/m], [N s/m], [m]
     - name: theta4
       type: revolute
       min: 0.0         # [rad] wrist pitch; beta = 90deg - alpha1 + alpha2 + theta4
@@ -61,7 +61,7 @@ arm:
       encoder: {counts_per_rev: 8192, gear_ratio: 100.0}
       drive: ls600
       home: 2.4
-      transmission: {stiffness: 2.0e+5, damping: 110.0, backlash: 5.0e-5}  # [N m/rad], [N m s/rad], [rad]: pitch gearbox and belt across the linkage
+      transmission: {stiffness: 5.0e+5, damping: 180.0, backlash: 5.0e-5}  # [N m/rad], [N m s/rad], [rad]: pitch gearbox and belt across the linkage
     - name: theta5
       type: revolute
       min: -3.0543     # [rad] wrist roll -175 deg

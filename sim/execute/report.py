@@ -17,7 +17,8 @@ SCHEMA = "wallbuilder/simulation@1"
 @dataclass
 class BrickRecord:
     """One brick of the run: placed or why not; errors [m] (placement in the site frame, the
-    arm's at the place pose, the worst path deviation on the linear phases), the offset of the
+    arm's against the place pose: worst and final over the settle window, sim.execute.settle; the
+    worst path deviation on the linear phases), the offset of the
     gripper at the pick [m], the placed pose (x, y, z, yaw), the cycle's duration [s]."""
 
     id: str
@@ -27,6 +28,7 @@ class BrickRecord:
     grip_offset: float | None = None
     error: float | None = None
     arm_error: float | None = None
+    arm_error_final: float | None = None
     time_s: float | None = None
     pose: tuple | None = None
     path_error: float | None = None
@@ -39,7 +41,8 @@ class BrickRecord:
         if self.grip_offset is not None:
             d["grip_offset_mm"] = _mm(self.grip_offset)
         if self.placed:
-            d.update(arm_error_mm=_mm(self.arm_error), time_s=round(self.time_s, 3),
+            d.update(arm_error_mm=_mm(self.arm_error), arm_error_final_mm=_mm(self.arm_error_final),
+                     time_s=round(self.time_s, 3),
                      pose=[round(float(v), 5) for v in self.pose])
         if self.path_error is not None:
             d["path_error_mm"] = _mm(self.path_error)
@@ -93,6 +96,7 @@ class Report:
         done = [r for r in self.bricks if r.path_error is not None]
         pe = _stats(self.placement_errors_mm)
         ae = _stats([r.arm_error * 1e3 for r in self.bricks if r.placed])
+        af = _stats([r.arm_error_final * 1e3 for r in self.bricks if r.placed and r.arm_error_final is not None])
         ct = _stats([r.cycle_time for r in done])
         mean_ct = ct[2]
         loc = [e * 1e3 for e in self.loc_errors]
@@ -101,7 +105,9 @@ class Report:
             "bricks_planned": planned,
             "bricks_placed": sum(1 for r in self.bricks if r.placed),
             "placement_error_mm": {"max": round(pe[0], 4), "p95": round(pe[1], 4), "mean": round(pe[2], 4)},
-            "arm_positioning_error_mm": {"max": round(ae[0], 4), "p95": round(ae[1], 4)},
+            # the worst over each placement's settle window, and where the window ended
+            "arm_positioning_error_mm": {"max": round(ae[0], 4), "p95": round(ae[1], 4),
+                                         "final_max": round(af[0], 4)},
             "path_error_mm": {"max": round(max((r.path_error * 1e3 for r in done), default=0.0), 4)},
             "cycle_time_s": {"mean": round(mean_ct, 3), "p95": round(ct[1], 3)},
             "bricks_per_hour": round(3600.0 / mean_ct, 1) if mean_ct > 0 else 0.0,

@@ -20,6 +20,7 @@ from motion.errors import MotionError, UnreachableError, WallbuilderError
 from motion.pickplace import BrickCycle, brick_cycle, tool_target
 from sim.execute.faults import emergency_stop, go_home
 from sim.execute.report import BrickRecord
+from sim.execute.settle import settle_errors
 
 MISSED_PICK = 0.01  # [m] gripper farther than this from the brick at the grip: missed
 IDLE_CHUNK = 40  # [ticks] run between events off the linear phases
@@ -164,7 +165,7 @@ def lay_brick(ex, pick: Pick, mortar: MortarPass | None, place: Place, T_base: n
             sim.place_static(pose, np.asarray(place.size, dtype=float))
             rec.placed, rec.pose, rec.time_s = True, tuple(float(v) for v in pose), plant.time
             rec.error = float(np.linalg.norm(pose[:3] - np.asarray(place.pose[:3])))
-            rec.arm_error = e_arm
+            rec.arm_error, rec.arm_error_final = settle_errors(ex, cyc, t0_tick, e_arm)
             if ex.clock.trace is not None:
                 ex.clock.trace.placed.append({"id": bid, "t": round(plant.time, 3),
                                               "pose": [round(float(v), 5) for v in pose]})

@@ -1,0 +1,35 @@
+"""The arm's positioning error over a placement's settle window, not at one instant.
+
+The window is the cycle's ``release`` dwell: the arm holds the place pose while the jaws open
+(and the transmission unloads as the brick leaves the gripper, so a compliant structure springs
+back and rings). The tool point is sampled every ``path_sample_ticks`` over the window against
+the planned place pose; the worst and the final sample are the brick's arm error. The brick
+phase calls :func:`settle_errors` once, at the release.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+
+def settle_errors(ex, cyc, t0_tick: int, first: float) -> tuple[float, float]:
+    """(worst, final) tool-point error [m] against ``cyc.poses["place"]`` over the release
+    dwell of ``cyc`` (started at plant tick ``t0_tick``), running the clock through it;
+    ``first`` [m] is the error measured at the release instant (counted in the worst)."""
+    rig, clock = ex.rig, ex.clock
+    plant, sim, g = rig.plant, rig.sim, rig.mc.group("arm")
+    dt = clock.period
+    target = cyc.poses["place"][:3, 3]
+    t_end = cyc.phase("release").t1
+    step = max(1, int(ex.opt.path_sample_ticks))
+    worst = final = float(first)
+    while g.busy:
+        left = int(math.floor((t_end - (plant.tick - t0_tick) * dt) / dt + 1e-9))
+        if left <= 0:
+            break
+        clock.ticks(min(step, left))
+        p = np.asarray(sim.tool_point_arm_xyz())
+        final = float(np.linalg.norm(p - target))
+        worst = max(worst, final)
+    return worst, final
