@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import copy
 import json
+import logging
 import os
 import sys
 import time
@@ -41,7 +42,7 @@ from motion.robot import load_robot, parse_robot  # noqa: E402
 from sim.run import SimOptions, simulate_plan  # noqa: E402
 
 BRICKS = int(os.environ.get("BENCH_PAPER_BRICKS", "3"))
-SCALES = [float(s) for s in os.environ.get("BENCH_PAPER_SCALES", "0.5,1,2,4").split(",")]
+SCALES = [float(s) for s in os.environ.get("BENCH_PAPER_SCALES", "0.5,1,2,3").split(",")]
 PAYLOADS = (0.0, 12.5, 25.0)  # [kg] for the converters' speed deviation
 ARM_GOAL_MM, PATH_GOAL_MM = 0.2, 1.0
 RULES_ACC, RULES_JERK = 0.5, CartesianLimits().j  # [m/s^2], [m/s^3] the default rules' linear phases
@@ -81,6 +82,7 @@ def converters(robot) -> None:
 
 
 def main() -> int:
+    logging.disable(logging.WARNING)  # the runs' fault logs (a sweep point may fault: it is printed)
     robot = load_robot()
     plan = parse_plan(json.loads((ROOT / "data" / "walls" / "garden-wall.json").read_text()))
     t = time.perf_counter()
@@ -94,10 +96,10 @@ def main() -> int:
             flag = "" if r["arm_max"] <= ARM_GOAL_MM and r["path"] <= PATH_GOAL_MM else "  (over a goal)"
             print(f"  {s:4.2f} {profile:9} {r['placed']:6d} {r['arm_max']:8.3f} {r['arm_final']:9.3f} "
                   f"{r['path']:8.3f} {r['cycle']:8.2f}{flag}{'  faults ' + str(r['faults']) if r['faults'] else ''}")
-    sc = sorted((r for r in rows if r["profile"] == "scurve"), key=lambda r: r["cycle"])
+    sc = sorted((r for r in rows if r["profile"] == "scurve" and r["placed"]), key=lambda r: r["cycle"])
     print("at the same cycle time (S-curve interpolated at each trapezoid run's cycle time):")
     ct = np.array([r["cycle"] for r in sc])
-    for r in (r for r in rows if r["profile"] == "trapezoid"):
+    for r in (r for r in rows if r["profile"] == "trapezoid" and r["placed"]):
         if not ct[0] <= r["cycle"] <= ct[-1]:
             print(f"  trapezoid s {r['s']:.2f}: cycle {r['cycle']:.2f} s outside the S-curve sweep's range")
             continue

@@ -11,7 +11,8 @@ Prints, side by side in one process:
    wall-clock second (target >= 50), arm_positioning_error_mm.max (<= 0.2),
    path_error_mm.max (<= 1.0), placement_error_mm.p95 (<= 2.0), bricks per hour;
 3. per-step cost with 1,000 placed bricks against 10 (target ratio <= 1.2);
-4. the converters: speed variation of ls600 over keb on the same move (figs. 7/8).
+4. the converters: speed deviation of ls600 (V/f) and keb (vector control) on the same move
+   (figs. 7/8; against payload: benchmarks/bench_paper.py).
 
 The machine is shared (2 cores, often loaded 3-8): per-tick figures are CPU time of this thread
 (``time.thread_time``), the minimum of several interleaved repeats; the whole-job realtime
@@ -189,7 +190,7 @@ def main() -> int:
           f"ratio {py / bare_py:.2f}; compiled/Python {ours / py:.2f}")
     core, over = split(robot)
     print(f"  Python tick split: control core tick (null plant) {core * 1e6:.1f} us, MuJoCo plant overhead over "
-          f"mj_step (drives' ripple, traction, axis map, encoders, switches) {over * 1e6:.1f} us")
+          f"mj_step (converters' reference sampling, traction, axis map, encoders, switches) {over * 1e6:.1f} us")
     t10, t1000, rc = wall_growth(robot)
     print(f"placed bricks: step {t10 * 1e6:.1f} us at 10, {t1000 * 1e6:.1f} us at 1000 "
           f"({rc} recompiles), ratio {t1000 / t10:.2f} (target <= 1.2)")

@@ -17,6 +17,8 @@ Kinematic tree (site frame: x, y on the floor, z up)::
          +- chassis     joints lev_z (slide z), lev_roll (hinge x), lev_pitch (hinge y)
              +- chassis_warp  slide z: the warp mode of the 4-point support (stiff, damped)
              |          the four jacks lev_* are fixed tendons over these four joints
+             +- motor_<axis>  hinge | slide: the motor side of each compliant arm axis (its
+             |          rotor's armature; tendon trans_<axis> = link side - motor side)
              +- column  hinge z: theta1 (arm base frame at platform.arm_base)
                  +- carriage  slide z: d2          +- link_OE  hinge -w at O (passive)
                      +- slider  slide u: d3            +- link_DC  hinge -w at D (passive)
@@ -56,9 +58,17 @@ Choices, and why:
   its pose in the gripper to the pallet brick's actual relative pose (so pick errors carry
   over) and its mass to the brick's; releasing records its world pose and sets the mass back to
   a negligible value. No free body, no contact: cheap and deterministic.
-* **Drives** (:mod:`sim.drives`): two actuators per axis (the converter's PI speed loop), the
-  motors' rotor inertia reflected through gear or screw as armature (it dominates the axes'
-  local inertia and keeps the stiff loops clear of the closed chain's soft constraints).
+* **Drives** (:mod:`sim.drives`): two actuators per axis (the converter's speed loop or V/f
+  slip line, P and I parts), the motors' rotor inertia reflected through gear or screw as
+  armature (it dominates the axes' local inertia and keeps the stiff loops clear of the closed
+  chain's soft constraints).
+* **Compliant transmissions** (:mod:`sim.transmission`): an arm axis with a ``transmission``
+  in the description gets a motor joint of its own (``motor_<axis>``, a slide or hinge on a
+  massless body on the chassis: only its armature, the reflected rotor, matters), where the
+  drive acts and the motor encoder reads (:attr:`SimModel.P`), tied to the link side
+  (:attr:`SimModel.P_link`: the joint, or theta4's tendon across the linkage) by the tendon
+  ``trans_<axis>`` with the transmission's stiffness, damping and dead band (backlash).
+  The tool point follows the link side: what winds up or rings there no encoder sees.
 * **Placed bricks do not slow the step**: a placed brick first goes into a pool of
   ``pool_size`` pre-allocated static boxes; :meth:`SimModel.flush` (between stations, or when
   the pool is full) merges the pool into one static mesh and recompiles from the spec (the

@@ -131,7 +131,7 @@ def drive_comparison(curves: dict, path: Path, axis_label: str = "theta1") -> Pa
     b.set_ylabel(f"{axis_label} speed [deg/s]")
     a.legend()
     b.legend()
-    fig.suptitle("converter presets: KEB holds speed, LS-600 ripples (paper figs. 7, 8)")
+    fig.suptitle("converter presets: KEB (vector) holds speed, LS-600 (V/f) deviates (paper figs. 7, 8)")
     fig.tight_layout()
     Path(path).parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=110)
