@@ -41,6 +41,10 @@ def test_builds_bricks_measured_against_the_plan(setup):
     assert all(b["placed"] and b["station"] == "S1" for b in doc["bricks"])
     assert 0 < doc["placement_error_mm"]["max"] < TOL_PLACEMENT_MM
     assert 0 < doc["arm_positioning_error_mm"]["max"] < TOL_ARM_MM
+    # the arm error is the worst over each placement's settle window; where it ended is no worse
+    assert doc["arm_positioning_error_mm"]["final_max"] <= doc["arm_positioning_error_mm"]["max"]
+    placed = [b for b in doc["bricks"] if b["placed"]]
+    assert placed and all(b["arm_error_final_mm"] <= b["arm_error_mm"] for b in placed)
     assert 0 < doc["path_error_mm"]["max"] < TOL_PATH_MM
     assert doc["cycle_time_s"]["mean"] > 0 and doc["bricks_per_hour"] == pytest.approx(
         3600 / doc["cycle_time_s"]["mean"], rel=1e-3)

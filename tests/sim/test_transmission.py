@@ -97,3 +97,29 @@ def test_rigid_description_still_builds(robot):
     q0 = plant.true_positions()[:5].copy()
     mc.run(0.5)
     np.testing.assert_allclose(plant.true_positions()[:5], q0, atol=1e-4)
+
+
+SWEEP_SCALE = 2.0  # [-] joint and linear acceleration / jerk limits x this
+MIN_PATH_GROWTH = 3.0  # [-] the harder trapezoid run's path error over the default run's
+
+
+def test_harder_moves_leave_the_structure_ringing(robot, monkeypatch):
+    """The paper: "small accelerations, or the structure vibrates". With the compliant arm a
+    trapezoid at twice the accelerations leaves a path error several times the default rules'
+    (S-curve, description limits), which stay within the paper's 1 mm / 0.2 mm."""
+    import json
+    from pathlib import Path
+
+    from kbts.spec import parse_plan
+
+    root = Path(__file__).resolve().parents[2]
+    monkeypatch.syspath_prepend(str(root / "benchmarks"))
+    import bench_paper  # the sweep's own run: scaled robot and linear limits
+
+    monkeypatch.setattr(bench_paper, "BRICKS", 1)
+    plan = parse_plan(json.loads((root / "data" / "walls" / "garden-wall.json").read_text()))
+    soft = bench_paper.run(robot, plan, 1.0, "scurve")
+    hard = bench_paper.run(robot, plan, SWEEP_SCALE, "trapezoid")
+    assert soft["placed"] == hard["placed"] == 1, (soft, hard)
+    assert soft["path"] < 1.0 and soft["arm_max"] < 0.2, soft
+    assert hard["path"] > MIN_PATH_GROWTH * soft["path"], (soft, hard)
