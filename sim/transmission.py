@@ -47,7 +47,7 @@ class Transmission:
 def _num(d: dict, key: str, path: str, positive: bool) -> float:
     p = f"{path}.{key}"
     if key not in d:
-        raise ModelBuildError(f"missing field", path=p)
+        raise ModelBuildError("missing field", path=p)
     v = d[key]
     if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(float(v)):
         raise ModelBuildError(f"must be a finite number, got {v!r}", path=p)
@@ -67,7 +67,7 @@ def transmissions(robot) -> dict[str, Transmission]:
             continue
         path = f"arm.joints[{i}].transmission"
         if not isinstance(t, dict):
-            raise ModelBuildError(f"must be a mapping", path=path)
+            raise ModelBuildError("must be a mapping", path=path)
         name = str(j.get("name"))
         out[name] = Transmission(name, _num(t, "stiffness", path, True), _num(t, "damping", path, False),
                                  _num(t, "backlash", path, False))

@@ -206,7 +206,7 @@ async function uploadFile(file, out, onStored) {
 function jobForm() {
   const plan = h("select", { id: "job-plan", required: true });
   const kind = h("select", { id: "job-kind" }, h("option", { value: "plan" }, "plan"), h("option", { value: "simulate" }, "simulate"));
-  const drive = h("select", { id: "job-drive" }, h("option", { value: "keb" }, "keb (holds speed)"), h("option", { value: "ls600" }, "ls600 (speed ripples)"));
+  const drive = h("select", { id: "job-drive" }, h("option", { value: "keb" }, "keb (vector control: holds speed)"), h("option", { value: "ls600" }, "ls600 (V/f: slips under load)"));
   const profile = h("select", { id: "job-profile" }, h("option", { value: "scurve" }, "S-curve"), h("option", { value: "trapezoid" }, "trapezoid"));
   const speed = h("input", { id: "job-speed", type: "number", min: "0.1", max: "1", step: "0.1", value: "1.0" });
   const limit = h("input", { id: "job-max-bricks", type: "number", min: "1", step: "1", placeholder: "all" });
