@@ -221,4 +221,16 @@ static PyMethodDef methods[] = {
 static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_plantstep",
                                     "The compiled servo period of sim.plant.MujocoPlant.", -1, methods};
 
-PyMODINIT_FUNC PyInit__plantstep(void) { return PyModule_Create(&module); }
+/* ABI: the bind() signature's version; sim/plant.py refuses a build of another one (a stale
+ * extension falls back to the Python step instead of failing inside bind). 2: the converters'
+ * reference sampling (q, invq, hold, held) replaced the ripple table. */
+#define PLANTSTEP_ABI 2
+
+PyMODINIT_FUNC PyInit__plantstep(void) {
+    PyObject *m = PyModule_Create(&module);
+    if (m && PyModule_AddIntConstant(m, "ABI", PLANTSTEP_ABI) < 0) {
+        Py_DECREF(m);
+        return NULL;
+    }
+    return m;
+}

@@ -38,6 +38,7 @@ from __future__ import annotations
 
 import ctypes
 import functools
+import logging
 import math
 import os
 
@@ -54,6 +55,12 @@ NATIVE_BUDGET = 1 << 30  # [ticks] the compiled step has no per-block state: no 
 try:
     from sim import _plantstep
 except ImportError:  # not built: the plant steps in numpy only
+    _plantstep = None
+PLANTSTEP_ABI = 2  # the compiled step's bind() signature this module calls
+if _plantstep is not None and getattr(_plantstep, "ABI", 1) != PLANTSTEP_ABI:
+    logging.getLogger(__name__).warning(
+        "sim._plantstep is a stale build (ABI %s, want %s): rebuild it (pip install -e .); the plant "
+        "steps in numpy", getattr(_plantstep, "ABI", 1), PLANTSTEP_ABI)
     _plantstep = None
 
 
