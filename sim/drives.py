@@ -24,7 +24,7 @@ motion controller's position loop does, a position-loop time constant later. A h
 is more load, so more slip and a larger speed deviation ("can lead to problems when the robot
 is loaded with high payload"); the vector drive's integral supplies the load torque with no
 steady speed error. The LS-600's coarse (10-bit), slowly scanned (4 ms) reference adds a
-limit-cycle of one quantum at low speed. (``benchmarks/bench_drives.py`` prints the speed
+limit-cycle of one quantum at low speed. (``benchmarks/bench_paper.py`` prints the speed
 deviation of both against payload.)
 
 ``J_eff`` is the axis' effective inertia in the MuJoCo model, closed-chain constraints
