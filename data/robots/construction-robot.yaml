@@ -28,6 +28,7 @@ arm:
       encoder: {counts_per_rev: 8192, gear_ratio: 120.0}      # motor counts (x4), motor rev per joint rev
       drive: keb
       home: 0.0
+      transmission: {stiffness: 5.0e+5, damping: 1000.0, backlash: 2.0e-5}  # [N m/rad], [N m s/rad], [rad]: slewing gearbox
     - name: d2
       type: prismatic
       min: -0.32       # [m] vertical drive of C (x k = -1.60 m at G)
@@ -38,6 +39,7 @@ arm:
       encoder: {counts_per_rev: 8192, lead: 0.010}            # ball screw lead [m/rev]
       drive: keb
       home: 0.0
+      transmission: {stiffness: 2.0e+8, damping: 63000.0, backlash: 4.0e-6}  # [N/m], [N s/m], [m]: ball screw, nut and bearings
     - name: d3
       type: prismatic
       min: 0.08        # [m] horizontal drive of C (G radius 0.65 m)
@@ -48,6 +50,7 @@ arm:
       encoder: {counts_per_rev: 8192, lead: 0.010}
       drive: keb
       home: 0.20
+      transmission: {stiffness: 2.0e+8, damping: 40000.0, backlash: 4.0e-6}  # [N/m], [N s/m], [m]
     - name: theta4
       type: revolute
       min: 0.0         # [rad] wrist pitch; beta = 90deg - alpha1 + alpha2 + theta4
@@ -58,6 +61,7 @@ arm:
       encoder: {counts_per_rev: 8192, gear_ratio: 100.0}
       drive: ls600
       home: 2.4
+      transmission: {stiffness: 5.0e+5, damping: 180.0, backlash: 5.0e-5}  # [N m/rad], [N m s/rad], [rad]: pitch gearbox and belt across the linkage
     - name: theta5
       type: revolute
       min: -3.0543     # [rad] wrist roll -175 deg
@@ -68,6 +72,7 @@ arm:
       encoder: {counts_per_rev: 8192, gear_ratio: 80.0}
       drive: ls600
       home: 0.0
+      transmission: {stiffness: 3.0e+4, damping: 8.5, backlash: 1.0e-4}  # [N m/rad], [N m s/rad], [rad]: roll gearbox
   links:               # masses [kg], centre of mass along the link [m], inertia about the COM [kg m^2]
     - {name: column,     mass: 140.0, length: 1.30, com: 0.60, inertia: [22.0, 22.0, 6.0]}
     - {name: slide_d2,   mass: 35.0,  length: 0.40, com: 0.20, inertia: [0.8, 0.8, 0.5]}
@@ -149,24 +154,32 @@ gripper:
   close_time: 0.4      # [s] open -> clamp
   open_time: 0.3       # [s]
 
-drives:                # frequency converter presets (the paper compares KEB and LS-600)
+drives:                # frequency converters as speed drives (the paper compares KEB and LS-600);
+                       # their internal position/PID loops are off: the position loop closes in
+                       # the motion controller (control below). Sources: data/robots/README.md.
   keb:
     name: KEB COMBIVERT F5
-    torque_limit: 12.0         # [N m] motor side
+    control: vector            # sensorless vector control: slip estimated and compensated (speed PI)
+    torque_limit: 12.0         # [N m] motor side (also the V/f rated torque)
     current_limit: 9.0         # [A]
-    speed_loop_bandwidth: 60.0 # [Hz]
+    rated_speed: 157.08        # [rad/s] motor synchronous speed at 50 Hz (4 poles): reference full scale
+    rated_slip: 0.04           # [-] the motor's slip at rated torque (compensated by vector control)
+    speed_loop_bandwidth: 60.0 # [Hz] vector control's speed loop on the estimated speed
     delay: 0.0015              # [s] command -> torque dead time
-    speed_ripple: 0.005        # [-] relative speed ripple (std / set speed)
-    ripple_frequency: 8.0      # [Hz]
+    reference_bits: 14         # [bit] speed reference resolution over +-rated_speed
+    reference_period: 0.001    # [s] the converter samples its speed reference this often
     rotor_inertia: 0.00025     # [kg m^2] the servo motor's rotor (reflected through the gear / screw; sim)
   ls600:
     name: LS 600
+    control: v_f               # V/f (scalar) control: no speed feedback, the rotor slips under load
     torque_limit: 12.0
     current_limit: 9.0
-    speed_loop_bandwidth: 15.0
+    rated_speed: 157.08
+    rated_slip: 0.04
+    speed_loop_bandwidth: 15.0 # [Hz] unused with v_f (no speed loop); kept for a vector-mode set-up
     delay: 0.006
-    speed_ripple: 0.06
-    ripple_frequency: 3.0
+    reference_bits: 10         # [bit] 10-bit analog input
+    reference_period: 0.004    # [s] analog input scanned every 4 ms
     rotor_inertia: 0.00025     # [kg m^2] same motors as with the KEB converters
 
 sensors:
