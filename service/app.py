@@ -18,6 +18,7 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from motion.errors import WallbuilderError
 from service import __version__
+from service.api.safejson import ClientJSONError, SafeJSONRoute
 from service.api.routes import health, jobs, materials, plans
 from service.errors import RateLimited, Unauthorized, http_status
 from service.security import KeyCache, TokenBucket
@@ -70,6 +71,9 @@ def install_error_handlers(app: FastAPI) -> None:
 
     @app.exception_handler(StarletteHTTPException)
     async def _http(request: Request, exc: StarletteHTTPException) -> JSONResponse:
+        if isinstance(exc, ClientJSONError):  # a JSON body refused by safejson.loads
+            e = exc.error
+            return JSONResponse(error_body(e.code, e.message, e.path), status_code=http_status(e))
         if exc.status_code == 400:  # FastAPI's "error parsing the body" (not UTF-8, not JSON)
             return JSONResponse(error_body("malformed_body", f"the request body could not be parsed: {exc.detail}",
                                            "$"), status_code=422)
@@ -141,11 +145,12 @@ def add_routes(app: FastAPI, router: APIRouter, prefix: str) -> None:
     for r in router.routes:
         if not isinstance(r, APIRoute):
             raise TypeError(f"unexpected route type {type(r).__name__}")
-        app.add_api_route(
+        app.router.add_api_route(
             prefix + r.path, r.endpoint, methods=sorted(r.methods), name=r.name, response_model=r.response_model,
             status_code=r.status_code, tags=r.tags, summary=r.summary, description=r.description,
             responses=r.responses, response_class=r.response_class, openapi_extra=r.openapi_extra,
             response_description=r.response_description, include_in_schema=r.include_in_schema,
+            route_class_override=SafeJSONRoute,
         )
 
 

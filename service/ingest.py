@@ -11,6 +11,7 @@ from typing import Any
 
 from motion.errors import WallbuilderError
 
+from service.api.safejson import first_nul
 from service.jobs.runner import load_inputs, optional_import
 from service.sandbox import parse_in_sandbox
 from service.settings import Settings
@@ -89,4 +90,9 @@ def check_import_options(options: Any) -> dict:
 
 def ingest_file(data: bytes, filename: str, settings: Settings, options: dict | None = None) -> Ingested:
     document, warnings, fmt = read_upload(data, filename, settings, options)
+    nul = first_nul(document)
+    if nul is not None:
+        from service.errors import InvalidRequest
+
+        raise InvalidRequest("text may not contain NUL (\\u0000) characters", code="nul_character", path=nul)
     return ingest_document(document, settings, warnings=warnings, source_format=fmt or "json")

@@ -75,7 +75,7 @@ class PlanDetail(PlanOut):
 class JobCreate(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
-    plan_id: str = Field(min_length=1, max_length=64)
+    plan_id: str = Field(min_length=1, max_length=64, pattern=r"^[^\x00]+$")
     kind: JobKind = "plan"
     options: dict[str, Any] = Field(default_factory=dict, description=(
         "`plots` (bool, default true: PNG artifacts), `site` (bool, default true: pallets, stations, routes and "

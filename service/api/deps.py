@@ -1,9 +1,9 @@
 """Request dependencies: settings, a DB session, the calling principal (Bearer key + rate limit)."""
 from __future__ import annotations
 
-from typing import Annotated, Iterator
+from typing import Annotated, Iterator, Optional
 
-from fastapi import Depends, Request
+from fastapi import Depends, Path, Query, Request
 from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 from sqlalchemy.orm import Session
 from starlette.concurrency import run_in_threadpool
@@ -79,3 +79,11 @@ def admin_principal(principal: Annotated[security.Principal, Depends(current_pri
 
 PrincipalDep = Annotated[security.Principal, Depends(current_principal)]
 AdminDep = Annotated[security.Principal, Depends(admin_principal)]
+
+
+# Path and query parameters as the database can store them: no NUL (PostgreSQL text cannot hold
+# one) and no longer than their column; a longer or NUL-bearing value is a 422 naming it.
+NO_NUL = r"^[^\x00]+$"
+IdPath = Annotated[str, Path(min_length=1, max_length=64, pattern=NO_NUL, description="an id")]
+NamePath = Annotated[str, Path(min_length=1, max_length=200, pattern=NO_NUL)]
+IdQuery = Annotated[Optional[str], Query(min_length=1, max_length=64, pattern=NO_NUL)]

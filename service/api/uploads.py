@@ -2,10 +2,11 @@
 declared type before any parser sees it."""
 from __future__ import annotations
 
-import json
+import re
 from pathlib import PurePath
 from typing import AsyncIterator
 
+from service.api import safejson
 from service.errors import InvalidRequest, PayloadTooLarge, UnsupportedMediaType
 
 # media types accepted for each plan file suffix (browsers often send octet-stream or nothing)
@@ -49,6 +50,22 @@ def base_media_type(value: str | None) -> str:
     return (value or "").split(";", 1)[0].strip().lower()
 
 
+MAX_FILENAME = 200  # characters kept of an uploaded file's name (the column holds 255)
+_UNSAFE_CHARS = re.compile(r"[\x00-\x1f\x7f<>:\"|?*]")
+
+
+def safe_filename(name: str | None) -> str:
+    """The base name of a client's file name, safe to store and show: no directories (``/`` or
+    ``\\``), no control characters (CR, LF, NUL) or characters Windows forbids, no leading dots,
+    at most :data:`MAX_FILENAME` characters (the suffix kept). Empty if nothing is left."""
+    base = re.split(r"[/\\]", name or "")[-1]
+    base = _UNSAFE_CHARS.sub("_", base).strip().lstrip(".").strip()
+    if len(base) > MAX_FILENAME:
+        suffix = PurePath(base).suffix[:16]
+        base = base[: MAX_FILENAME - len(suffix)] + suffix
+    return base
+
+
 def suffix_of(filename: str | None) -> str:
     if not filename:
         raise InvalidRequest("the uploaded file needs a file name ending in .json, .dxf or .ifc",
@@ -76,14 +93,9 @@ def check_content(data: bytes, suffix: str, declared: str) -> None:
 
 
 def parse_json_body(data: bytes) -> dict:
-    """A JSON request body as a dict; malformed JSON is a 422 naming the line and column."""
-    try:
-        doc = json.loads(data)
-    except UnicodeDecodeError:
-        raise InvalidRequest("the body is not UTF-8 text", code="malformed_json", path="$") from None
-    except json.JSONDecodeError as exc:
-        raise InvalidRequest(f"malformed JSON at line {exc.lineno} column {exc.colno}: {exc.msg}",
-                             code="malformed_json", path="$") from None
+    """A JSON request body as a dict; malformed, too deep or oversized JSON is a 422 naming the
+    line and column or the field (:func:`service.api.safejson.loads`)."""
+    doc = safejson.loads(data)
     if not isinstance(doc, dict):
         raise InvalidRequest("a plan document is a JSON object", code="invalid_plan", path="$")
     return doc

@@ -14,7 +14,7 @@ from sqlalchemy import bindparam, select
 from starlette.concurrency import run_in_threadpool
 
 from service import crud
-from service.api.deps import BEARER_OPENAPI, PrincipalDep, SessionDep, authenticate
+from service.api.deps import BEARER_OPENAPI, PrincipalDep, SessionDep, authenticate, IdPath, IdQuery, NamePath
 from service.db import get_engine
 from service.errors import InvalidRequest, NotAvailable, NotFound
 from service.jobs.runner import JOB_OPTIONS, sim_options
@@ -86,7 +86,7 @@ def list_jobs(
     principal: PrincipalDep,
     s: SessionDep,
     state: Optional[JobState] = None,
-    plan_id: Annotated[Optional[str], Query(max_length=64)] = None,
+    plan_id: IdQuery = None,
     limit: Annotated[int, Query(ge=1, le=200)] = 50,
     offset: Annotated[int, Query(ge=0, le=10**9)] = 0,
 ) -> Page[JobOut]:
@@ -99,7 +99,7 @@ def list_jobs(
 
 
 @router.get("/{job_id}", response_model=JobOut, responses=ERRORS, openapi_extra=BEARER_OPENAPI)
-async def get_job(job_id: str, request: Request) -> Response:
+async def get_job(job_id: IdPath, request: Request) -> Response:
     """The job's state, stage and progress (the hot path: no dependency tree, one indexed read
     in the threadpool, one serialisation)."""
     principal = await authenticate(request)
@@ -116,7 +116,7 @@ async def get_job(job_id: str, request: Request) -> Response:
 
 
 @router.post("/{job_id}/cancel", response_model=JobOut, responses={**ERRORS, 409: {"model": ErrorBody}})
-def cancel_job(job_id: str, principal: PrincipalDep, s: SessionDep) -> JobOut:
+def cancel_job(job_id: IdPath, principal: PrincipalDep, s: SessionDep) -> JobOut:
     """Cancel: a queued job at once, a running one at its next check (between stages and bricks)."""
     job = crud.cancel_job(s, principal.tenant_id, job_id)
     s.commit()
@@ -145,7 +145,7 @@ def _snapshot(url: str, tenant_id: str, job_id: str) -> dict | None:
 @router.get("/{job_id}/events", responses={**ERRORS, 200: {"content": {"text/event-stream": {}},
                                                            "description": "server-sent events"}},
             response_class=StreamingResponse)
-async def job_events(job_id: str, request: Request, principal: PrincipalDep) -> StreamingResponse:
+async def job_events(job_id: IdPath, request: Request, principal: PrincipalDep) -> StreamingResponse:
     """Server-sent events: ``event: job`` with the job's JSON whenever its state, stage or
     progress changes; the stream ends with ``event: end`` once the job is finished."""
     url = request.app.state.settings.database_url
@@ -178,7 +178,7 @@ async def job_events(job_id: str, request: Request, principal: PrincipalDep) -> 
 
 
 @router.get("/{job_id}/result", response_model=JobResult, responses={**ERRORS, 409: {"model": ErrorBody}})
-def job_result(job_id: str, principal: PrincipalDep, s: SessionDep) -> JobResult:
+def job_result(job_id: IdPath, principal: PrincipalDep, s: SessionDep) -> JobResult:
     """The job's output: ``plan`` (the ``wallbuilder plan`` document) and, for simulate jobs,
     ``simulation``. 409 until the job has succeeded."""
     return JobResult(**crud.get_result(s, principal.tenant_id, job_id))
@@ -190,14 +190,14 @@ def _artifact_out(job_id: str, a) -> ArtifactOut:
 
 
 @router.get("/{job_id}/artifacts", response_model=list[ArtifactOut], responses=ERRORS)
-def list_artifacts(job_id: str, principal: PrincipalDep, s: SessionDep) -> list[ArtifactOut]:
+def list_artifacts(job_id: IdPath, principal: PrincipalDep, s: SessionDep) -> list[ArtifactOut]:
     return [_artifact_out(job_id, a) for a in crud.list_artifacts(s, principal.tenant_id, job_id)]
 
 
 @router.get("/{job_id}/artifacts/{name}", responses={**ERRORS, 200: {
     "content": {"application/octet-stream": {}, "image/png": {}, "text/csv": {}, "application/json": {}},
     "description": "the file"}}, response_class=Response)
-def get_artifact(job_id: str, name: str, principal: PrincipalDep, s: SessionDep) -> Response:
+def get_artifact(job_id: IdPath, name: NamePath, principal: PrincipalDep, s: SessionDep) -> Response:
     a = crud.get_artifact(s, principal.tenant_id, job_id, name)
     return Response(content=a.content, media_type=a.media_type,
                     headers={"Content-Disposition": f'attachment; filename="{a.name}"'})

@@ -14,7 +14,7 @@ from fastapi import APIRouter, Body, Request, Response
 from pydantic import TypeAdapter, ValidationError
 from sqlalchemy import select
 
-from service.api.deps import AdminDep, PrincipalDep, SessionDep
+from service.api.deps import AdminDep, PrincipalDep, SessionDep, IdPath
 from service.errors import InvalidRequest, NotFound
 from service.jobs.runner import optional_import
 from service.schemas import ErrorBody, MaterialRecord
@@ -72,11 +72,24 @@ def _validate(kind: str, item_id: str, body: dict[str, Any]) -> dict[str, Any]:
         if isinstance(v, float) and (not math.isfinite(v) or v < 0):
             raise InvalidRequest(f"{key} must be a finite, non-negative number (SI units)", code="invalid_material",
                                  path=key)
+        if isinstance(v, str):
+            _check_text(row_cls, key, v)
     extra = set(body) - set(values)
     if extra:
         raise InvalidRequest(f"unknown field(s) {sorted(extra)} for {kind}", code="invalid_material",
                              path=sorted(extra)[0])
     return {k: v for k, v in values.items() if k in _columns(row_cls)}
+
+
+def _check_text(row_cls, key: str, value: str) -> None:
+    """A text field as its column can store it: no NUL, no longer than the column."""
+    if "\x00" in value:
+        raise InvalidRequest("text may not contain NUL (\\u0000) characters", code="invalid_material", path=key)
+    col = row_cls.__table__.columns.get(key)
+    limit = getattr(getattr(col, "type", None), "length", None)
+    if limit is not None and len(value) > limit:
+        raise InvalidRequest(f"{key} is {len(value)} characters long; at most {limit}", code="invalid_material",
+                             path=key)
 
 
 @router.get("", responses=ERRORS)
@@ -95,7 +108,7 @@ def list_materials(kind: Kind, principal: PrincipalDep, s: SessionDep) -> list[d
 
 
 @router.get("/{kind}/{item_id}", response_model=MaterialRecord, responses=ERRORS)
-def get_material(kind: Kind, item_id: str, principal: PrincipalDep, s: SessionDep) -> dict[str, Any]:
+def get_material(kind: Kind, item_id: IdPath, principal: PrincipalDep, s: SessionDep) -> dict[str, Any]:
     row_cls, _ = _tables()[kind.value]
     row = s.get(row_cls, item_id)
     if row is None:
@@ -105,7 +118,7 @@ def get_material(kind: Kind, item_id: str, principal: PrincipalDep, s: SessionDe
 
 @router.put("/{kind}/{item_id}", response_model=MaterialRecord,
             responses={**ERRORS, 403: {"model": ErrorBody}})
-def put_material(kind: Kind, item_id: str, principal: AdminDep, s: SessionDep, request: Request,
+def put_material(kind: Kind, item_id: IdPath, principal: AdminDep, s: SessionDep, request: Request,
                  body: dict[str, Any] = Body(..., description="the full record, SI units")) -> dict[str, Any]:
     """Create or replace a catalogue entry (admin key)."""
     row_cls, dc = _tables()[kind.value]
@@ -120,7 +133,7 @@ def put_material(kind: Kind, item_id: str, principal: AdminDep, s: SessionDep, r
 
 
 @router.delete("/{kind}/{item_id}", status_code=204, responses={**ERRORS, 403: {"model": ErrorBody}})
-def delete_material(kind: Kind, item_id: str, principal: AdminDep, s: SessionDep) -> Response:
+def delete_material(kind: Kind, item_id: IdPath, principal: AdminDep, s: SessionDep) -> Response:
     """Remove a catalogue entry (admin key). Plans that use it fail their catalogue check."""
     row_cls, _ = _tables()[kind.value]
     row = s.get(row_cls, item_id)

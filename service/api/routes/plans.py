@@ -1,7 +1,6 @@
 """``/v1/plans``: upload (JSON body or multipart ``file``), list, read, delete."""
 from __future__ import annotations
 
-import json
 from typing import Annotated
 
 from fastapi import APIRouter, Query, Request, Response
@@ -10,8 +9,8 @@ from starlette.datastructures import UploadFile
 from starlette.formparsers import MultiPartException, MultiPartParser
 
 from service import crud
-from service.api import uploads
-from service.api.deps import PrincipalDep, SessionDep
+from service.api import safejson, uploads
+from service.api.deps import PrincipalDep, SessionDep, IdPath
 from service.db import session_scope
 from service.errors import InvalidRequest, UnsupportedMediaType
 from service.ingest import Ingested, check_import_options, ingest_document, ingest_file
@@ -53,13 +52,9 @@ async def _read_multipart(request: Request, limit: int) -> tuple[bytes, str, str
             if not isinstance(options, str):
                 raise InvalidRequest("options is a form field holding a JSON object, not a file",
                                      code="invalid_options", path="options")
-            try:
-                options = json.loads(options)
-            except json.JSONDecodeError as exc:
-                raise InvalidRequest(f"options is not JSON: {exc.msg}", code="invalid_options",
-                                     path="options") from None
+            options = safejson.loads(options, where="options", code="invalid_options")
             options = check_import_options(options)
-        return data, part.filename or "", uploads.base_media_type(part.content_type), options
+        return data, uploads.safe_filename(part.filename), uploads.base_media_type(part.content_type), options
     finally:
         await form.close()
 
@@ -115,12 +110,12 @@ def list_plans(
 
 
 @router.get("/{plan_id}", response_model=PlanDetail, responses=ERRORS)
-def get_plan(plan_id: str, principal: PrincipalDep, s: SessionDep) -> PlanDetail:
+def get_plan(plan_id: IdPath, principal: PrincipalDep, s: SessionDep) -> PlanDetail:
     return plan_out(crud.get_plan(s, principal.tenant_id, plan_id, with_document=True), detail=True)
 
 
 @router.delete("/{plan_id}", status_code=204, responses={**ERRORS, 409: {"model": ErrorBody}})
-def delete_plan(plan_id: str, principal: PrincipalDep, s: SessionDep) -> Response:
+def delete_plan(plan_id: IdPath, principal: PrincipalDep, s: SessionDep) -> Response:
     """Delete a plan with its finished jobs and artifacts (409 while one of its jobs is queued or running)."""
     crud.delete_plan(s, principal.tenant_id, plan_id)
     s.commit()

@@ -1,0 +1,159 @@
+"""Hostile input from a client with a valid key: every one is a 4xx naming what was wrong,
+never a 500 (issue 19), on SQLite and PostgreSQL."""
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from tests.service.conftest import SMALL_PLAN, auth
+from tests.service.test_api import error_of, upload
+
+PLAN_BYTES = SMALL_PLAN.read_bytes()
+DEEP = 1000  # nesting levels of the hostile documents
+BIG_INT = "9" * 5000
+
+
+def deep_json(levels: int) -> str:
+    return "[" * levels + "]" * levels
+
+
+def post_json(api, path, text, key):
+    return api.post(path, content=text.encode(), headers={**auth(key), "Content-Type": "application/json"})
+
+
+# --- item 5: nesting depth and number size -------------------------------------------------------
+
+@pytest.mark.parametrize("path", ["/v1/plans", "/v1/jobs"])
+def test_deep_json_body_is_a_422(api, path):
+    r = post_json(api, path, deep_json(DEEP), api.key_a)
+    assert r.status_code == 422, r.text
+    assert error_of(r)["code"] == "json_too_deep"
+    # inside an otherwise valid request too
+    doc = {"plan_id": "x", "kind": "simulate", "options": {"params": json.loads(deep_json(200))}}
+    r = post_json(api, path, json.dumps(doc), api.key_a)
+    assert r.status_code == 422 and error_of(r)["code"] == "json_too_deep", r.text
+
+
+def test_deep_json_in_multipart_options_is_a_422(api):
+    r = api.post("/v1/plans", files={"file": ("a.json", PLAN_BYTES, "application/json")},
+                 data={"options": deep_json(DEEP)}, headers=auth(api.key_a))
+    assert r.status_code == 422, r.text
+    assert error_of(r) == {**error_of(r), "code": "json_too_deep", "path": "options"}
+
+
+def test_deep_json_into_materials_is_a_422(api):
+    r = api.put("/v1/materials/bricks/x", content=('{"a":' * DEEP + "1" + "}" * DEEP).encode(),
+                headers={**auth(api.admin), "Content-Type": "application/json"})
+    assert r.status_code == 422 and error_of(r)["code"] == "json_too_deep", r.text
+
+
+@pytest.mark.parametrize("path", ["/v1/plans", "/v1/jobs"])
+def test_huge_integer_is_a_422(api, path):
+    body = '{"plan_id": "x", "units": "m", "options": {"seed": %s}}' % BIG_INT
+    r = post_json(api, path, body, api.key_a)
+    assert r.status_code == 422, r.text
+    assert error_of(r)["code"] == "number_too_large"
+    r = api.post("/v1/plans", files={"file": ("a.json", PLAN_BYTES, "application/json")},
+                 data={"options": '{"thickness": %s}' % BIG_INT}, headers=auth(api.key_a))
+    assert r.status_code == 422 and error_of(r)["code"] == "number_too_large", r.text
+
+
+def test_nesting_depth_ignores_brackets_in_strings():
+    from service.api.safejson import nesting_depth
+
+    assert nesting_depth(b'{"a": "[[[[[[[[[[", "b": [1, [2]]}') == 3
+    assert nesting_depth(b'"\\"[[["') == 0
+    assert nesting_depth(deep_json(7).encode()) == 7
+    assert nesting_depth(b"17") == 0
+
+
+# --- item 4: what the database cannot store ----------------------------------------------------
+
+@pytest.mark.parametrize("path", ["/v1/plans/%00", "/v1/jobs/%00", "/v1/jobs/%00/result", "/v1/jobs/%00/artifacts",
+                                  "/v1/jobs?plan_id=%00", "/v1/materials/bricks/%00", "/v1/plans/a%00b"])
+def test_nul_in_path_or_query_is_a_422(api, path):
+    r = api.get(path, headers=auth(api.key_a))
+    assert r.status_code == 422, r.text
+    assert error_of(r)["path"].startswith(("path:", "query:")), r.text
+
+
+def test_nul_in_json_names_the_field(api):
+    r = api.post("/v1/jobs", json={"plan_id": "x\u0000"}, headers=auth(api.key_a))
+    assert r.status_code == 422 and error_of(r)["path"] == "plan_id", r.text
+    doc = json.loads(PLAN_BYTES)
+    doc["name"] = "evil\u0000name"
+    r = api.post("/v1/plans", json=doc, headers=auth(api.key_a))
+    assert r.status_code == 422, r.text
+    assert error_of(r) == {**error_of(r), "code": "nul_character", "path": "name"}
+    doc = json.loads(PLAN_BYTES)
+    doc["walls"][1]["openings"][0]["id"] = "w\u0000"
+    r = api.post("/v1/plans", json=doc, headers=auth(api.key_a))
+    assert r.status_code == 422 and error_of(r)["path"] == "walls[1].openings[0].id", r.text
+
+
+def test_nul_in_multipart_options_names_the_field(api):
+    r = api.post("/v1/plans", files={"file": ("a.json", PLAN_BYTES, "application/json")},
+                 data={"options": '{"wall_layer": "a\\u0000"}'}, headers=auth(api.key_a))
+    assert r.status_code == 422, r.text
+    assert error_of(r)["path"] == "options.wall_layer"
+
+
+def test_over_long_strings_are_422s(api):
+    r = api.post("/v1/plans", files={"file": ("a" * 300 + ".json", PLAN_BYTES, "application/json")},
+                 headers=auth(api.key_a))
+    assert r.status_code in (201, 422), r.text
+    if r.status_code == 201:
+        assert len(r.json()["filename"]) <= 255
+    else:
+        assert error_of(r)["path"] == "file"
+    r = api.put(f"/v1/materials/bricks/{'b' * 300}", json={"name": "x"}, headers=auth(api.admin))
+    assert r.status_code == 422 and error_of(r)["path"] == "path:item_id", r.text
+    r = api.get(f"/v1/materials/bricks/{'b' * 300}", headers=auth(api.key_a))
+    assert r.status_code in (404, 422), r.text
+    r = api.get(f"/v1/plans/{'p' * 300}", headers=auth(api.key_a))
+    assert r.status_code in (404, 422), r.text
+
+
+def test_material_text_fields_are_bounded_by_their_columns(api):
+    brick = api.get("/v1/materials/bricks", headers=auth(api.key_a)).json()[0]
+    r = api.put(f"/v1/materials/bricks/{brick['id']}", json={**brick, "name": "n" * 300}, headers=auth(api.admin))
+    assert r.status_code == 422 and error_of(r)["path"] == "name", r.text
+    r = api.put(f"/v1/materials/bricks/{brick['id']}", json={**brick, "name": "a\u0000"}, headers=auth(api.admin))
+    assert r.status_code == 422 and error_of(r)["path"] == "name", r.text
+
+
+@pytest.mark.parametrize("value", ["NaN", "Infinity", "-Infinity"])
+def test_nan_in_simulate_options_is_a_422_naming_it(api, value):
+    plan = upload(api, api.key_a)
+    body = '{"plan_id": "%s", "kind": "simulate", "options": {"range_noise": %s}}' % (plan["id"], value)
+    r = post_json(api, "/v1/jobs", body, api.key_a)
+    assert r.status_code == 422, r.text
+    assert error_of(r)["path"] == "options.range_noise"
+
+
+# --- item 11: file names -----------------------------------------------------------------------
+
+@pytest.mark.parametrize("given,stored", [("../../../../tmp/x.json", "x.json"), ("..\\..\\evil.json", "evil.json"),
+                                          ("a\r\nSet-Cookie: x.json", "a__Set-Cookie_ x.json"),
+                                          (".hidden.json", "hidden.json")])
+def test_multipart_file_names_keep_a_safe_base_name(api, given, stored):
+    r = api.post("/v1/plans", files={"file": (given, PLAN_BYTES, "application/json")}, headers=auth(api.key_a))
+    assert r.status_code == 201, r.text
+    assert r.json()["filename"] == stored
+
+
+def test_safe_filename_properties():
+    from hypothesis import given as hgiven, settings, strategies as st
+
+    from service.api.uploads import MAX_FILENAME, safe_filename
+
+    @settings(max_examples=200, deadline=None)
+    @hgiven(st.text(max_size=400))
+    def check(name):
+        out = safe_filename(name)
+        assert len(out) <= MAX_FILENAME
+        assert not set(out) & set("/\\\r\n\x00")
+        assert not out.startswith(".")
+
+    check()
