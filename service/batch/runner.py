@@ -25,6 +25,7 @@ from typing import Any, Callable
 from sqlalchemy import select
 
 from motion.errors import WallbuilderError
+from service.jobs.options import check_job_options
 from service.batch.site import SitePoint
 
 log = logging.getLogger(__name__)
@@ -89,6 +90,7 @@ def job_request(point: SitePoint) -> tuple[str, dict[str, Any]]:
         options["max_bricks"] = o.max_bricks
     if o.render_every:
         options["render_every"] = o.render_every
+    check_job_options("simulate", options)  # the API's model: what a site file asks, a job may run
     return "simulate", options
 
 

@@ -24,6 +24,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
 from motion.errors import WallbuilderError
+from service.jobs.options import MAX_COUNT, MAX_SEED
 
 SITE_SCHEMA = "wallbuilder/site@1"
 
@@ -44,10 +45,10 @@ class RunOptions(BaseModel):
     speed_scale: float = Field(1.0, gt=0.0, le=1.0, description="joint transfers at this fraction of the joint limits")
     range_noise_mm: float = Field(1.0, ge=0.0, le=100.0)
     bearing_noise_deg: float = Field(0.05, ge=0.0, le=10.0)
-    seed: int = 0
+    seed: int = Field(0, ge=0, le=MAX_SEED)
     simulate: bool = True
-    max_bricks: int | None = Field(None, ge=1, description="simulate only the first N bricks of the build order")
-    render_every: int = Field(1, ge=0, description="renders in the report: a frame every N bricks, at most 12 "
+    max_bricks: int | None = Field(None, ge=1, le=MAX_COUNT, description="simulate only the first N bricks of the build order")
+    render_every: int = Field(1, ge=0, le=MAX_COUNT, description="renders in the report: a frame every N bricks, at most 12 "
                               "spread over the build, with an OpenGL backend (0: none)")
 
 

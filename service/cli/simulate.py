@@ -9,6 +9,7 @@ otherwise it says so and carries on). Expected errors: one red line and exit sta
 """
 from __future__ import annotations
 
+import dataclasses
 import json
 from pathlib import Path
 from typing import List, Optional
@@ -64,7 +65,8 @@ def register(app: typer.Typer) -> None:
             from kbts.spec import check_plan, parse_plan
             from motion.robot import load_robot
             from service.cli.plan import _catalog
-            from sim.run import FaultSpec, SimOptions, run_simulation
+            from service.jobs.options import to_sim_options
+            from sim.run import SimOptions, run_simulation
 
             imported = read_plan_file(plan_file)
             for w in imported.warnings:
@@ -75,10 +77,13 @@ def register(app: typer.Typer) -> None:
             from service.settings import get_settings
 
             robot = load_robot(robot_file or get_settings().robot_path)
-            opts = SimOptions(drive=drive, seed=seed, range_noise=range_noise, max_bricks=max_bricks,
-                              bricks_per_station=bricks_per_station,
-                              faults=tuple(FaultSpec.parse(f) for f in fault), trace=trace is not None,
-                              series=plots is not None, render_every=render_every if writer else 0)
+            # the API's strict model, its bounds and messages (service.jobs.options)
+            given = {"drive": drive, "seed": seed, "range_noise": range_noise, "max_bricks": max_bricks,
+                     "bricks_per_station": bricks_per_station, "faults": list(fault), "trace": trace is not None,
+                     "series": plots is not None, "render_every": render_every if writer else 0}
+            opts = to_sim_options({k: v for k, v in given.items() if v is not None}, plots=plots is not None,
+                                  prefix="option")
+            opts = dataclasses.replace(opts, render_size=SimOptions.render_size)
             res = with_progress(console, "simulate", quiet,
                                 lambda **kw: run_simulation(plan, catalog, robot, opts, frame_hook=writer, **kw))
             doc = res.document

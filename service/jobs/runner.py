@@ -177,28 +177,9 @@ def sim_options(options: dict, *, plots: bool):
     unless given; ``render_every`` / ``render_size`` are checked by
     :func:`service.jobs.render.check_options` (a job's default size is smaller than the CLI's).
     """
-    import dataclasses
+    from service.jobs.options import to_sim_options  # one strict model per job kind
 
-    from service.errors import InvalidRequest
-    from service.jobs.render import check_options
-
-    sim_run = optional_import("sim.run", "simulation (sim.run)")
-    fields = {f.name for f in dataclasses.fields(sim_run.SimOptions)}
-    kw = {}
-    for key, value in options.items():
-        if key not in fields:
-            raise InvalidRequest(f"unknown simulation option {key!r} (known: {sorted(fields)})",
-                                 code="unknown_option", path=f"options.{key}")
-        kw[key] = value
-    kw.update(check_options(kw))
-    try:
-        if "faults" in kw:
-            kw["faults"] = tuple(sim_run.FaultSpec.parse(f) if isinstance(f, str) else sim_run.FaultSpec(**f)
-                                 for f in (kw["faults"] or []))
-        kw.setdefault("series", plots)
-        return sim_run.SimOptions(**kw)
-    except (TypeError, ValueError, AttributeError) as exc:
-        raise InvalidRequest(f"invalid simulation options: {exc}", code="invalid_option", path="options") from None
+    return to_sim_options(options, plots=plots)
 
 
 def simulation_output(plan, catalog, robot, options, progress=None, cancel=None, frame_hook=None):

@@ -135,12 +135,23 @@ def test_nan_in_simulate_options_is_a_422_naming_it(api, value):
 # --- item 11: file names -----------------------------------------------------------------------
 
 @pytest.mark.parametrize("given,stored", [("../../../../tmp/x.json", "x.json"), ("..\\..\\evil.json", "evil.json"),
-                                          ("a\r\nSet-Cookie: x.json", "a__Set-Cookie_ x.json"),
+                                          ("a:b|c.json", "a_b_c.json"),
                                           (".hidden.json", "hidden.json")])
 def test_multipart_file_names_keep_a_safe_base_name(api, given, stored):
     r = api.post("/v1/plans", files={"file": (given, PLAN_BYTES, "application/json")}, headers=auth(api.key_a))
     assert r.status_code == 201, r.text
     assert r.json()["filename"] == stored
+
+
+def test_crlf_in_a_raw_multipart_file_name_is_dropped(api):
+    boundary = "xYzZY"
+    body = (f"--{boundary}\r\nContent-Disposition: form-data; name=\"file\"; filename=\"a\rb\nc.json\"\r\n"
+            f"Content-Type: application/json\r\n\r\n").encode() + PLAN_BYTES + f"\r\n--{boundary}--\r\n".encode()
+    r = api.post("/v1/plans", content=body, headers={**auth(api.key_a),
+                                                      "Content-Type": f"multipart/form-data; boundary={boundary}"})
+    assert r.status_code in (201, 422), r.text
+    if r.status_code == 201:
+        assert not set(r.json()["filename"]) & set("\r\n")
 
 
 def test_safe_filename_properties():
@@ -157,3 +168,48 @@ def test_safe_filename_properties():
         assert not out.startswith(".")
 
     check()
+
+
+# --- item 6: job options checked at POST, one strict model per kind -----------------------------
+
+BAD_SIM_OPTIONS = [
+    ({"max_bricks": -1}, "options.max_bricks"), ({"drive": "warp"}, "options.drive"),
+    ({"series_decimate": 0}, "options.series_decimate"), ({"path_sample_ticks": 0}, "options.path_sample_ticks"),
+    ({"params": {"evil": 1}}, "options.params.evil"), ({"seed": -5}, "options.seed"),
+    ({"bricks_per_station": 0}, "options.bricks_per_station"), ({"seed": 2**80}, "options.seed"),
+    ({"home": "x"}, "options.home"), ({"encoder_offsets": {"d3": 1e300}}, "options.encoder_offsets"),
+    ({"trace": "yes"}, "options.trace"), ({"slip": 1e308}, "options.slip"), ({"seed": 1.5}, "options.seed"),
+    ({"max_bricks": True}, "options.max_bricks"), ({"faults": ["warp:axis=d3"]}, "options.faults[0]"),
+    ({"faults": [{"kind": "jam", "brick": -1}]}, "options.faults[0].brick"),
+    ({"params": {"approach_height": 0.01, "settle_height": 0.05}}, "options.params.settle_height"),
+    ({"render_size": [1, 1]}, "options.render_size"), ({"plots": 1}, "options.plots"),
+]
+
+
+@pytest.mark.parametrize("options,path", BAD_SIM_OPTIONS, ids=[p for _, p in BAD_SIM_OPTIONS])
+def test_bad_simulate_options_are_422_at_post(api, options, path):
+    plan = upload(api, api.key_a)
+    r = api.post("/v1/jobs", json={"plan_id": plan["id"], "kind": "simulate", "options": options},
+                 headers=auth(api.key_a))
+    assert r.status_code == 422, r.text
+    err = error_of(r)
+    assert err["path"] == path and err["code"] in ("invalid_option", "unknown_option"), err
+    assert api.get("/v1/jobs", headers=auth(api.key_a)).json()["total"] == 0  # no row was written
+
+
+def test_plan_jobs_take_only_plots_and_site(api):
+    plan = upload(api, api.key_a)
+    r = api.post("/v1/jobs", json={"plan_id": plan["id"], "options": {"seed": 1}}, headers=auth(api.key_a))
+    assert r.status_code == 422 and error_of(r) == {**error_of(r), "code": "unknown_option", "path": "options.seed"}
+    r = api.post("/v1/jobs", json={"plan_id": plan["id"], "options": {"site": "no"}}, headers=auth(api.key_a))
+    assert r.status_code == 422 and error_of(r)["path"] == "options.site"
+
+
+def test_good_simulate_options_build_sim_options():
+    from service.jobs.options import to_sim_options
+
+    opts = to_sim_options({"drive": "keb", "seed": 7, "range_noise": 0.002, "faults": ["jam:axis=d3,brick=2,at=3"],
+                           "params": {"transfer_speed": 0.5}, "render_every": 2, "max_bricks": 3}, plots=False)
+    assert opts.seed == 7 and opts.drive == "keb" and opts.series is False
+    assert opts.faults[0].axis == "d3" and opts.params == {"transfer_speed": 0.5}
+    assert opts.render_every == 2 and len(opts.render_size) == 2

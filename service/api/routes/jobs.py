@@ -3,7 +3,6 @@ result, artifacts."""
 from __future__ import annotations
 
 import asyncio
-import importlib.util
 import json
 import time
 from typing import Annotated, Optional
@@ -17,7 +16,7 @@ from service import crud
 from service.api.deps import BEARER_OPENAPI, PrincipalDep, SessionDep, authenticate, IdPath, IdQuery, NamePath
 from service.db import get_engine
 from service.errors import InvalidRequest, NotAvailable, NotFound
-from service.jobs.runner import JOB_OPTIONS, sim_options
+from service.jobs.options import check_job_options
 from service.jobs import store
 from service.models import TERMINAL_STATES, Job
 from service.schemas import ArtifactOut, ErrorBody, JobCreate, JobOut, JobResult, JobState, Page
@@ -57,16 +56,7 @@ def create_job(
     """Queue a job. The row is committed before the engine hears of it; the same
     ``Idempotency-Key`` with the same body returns the same job."""
     engine = request.app.state.engine
-    if body.kind == "plan":
-        unknown = sorted(set(body.options) - JOB_OPTIONS)
-        if unknown:
-            raise InvalidRequest(f"unknown option {unknown[0]!r} for a plan job (known: {sorted(JOB_OPTIONS)})",
-                                 code="unknown_option", path=f"options.{unknown[0]}")
-    for name in JOB_OPTIONS:
-        if not isinstance(body.options.get(name, True), bool):
-            raise InvalidRequest(f"options.{name} is true or false", code="invalid_option", path=f"options.{name}")
-    if body.kind == "simulate" and importlib.util.find_spec("sim.run") is not None:
-        sim_options({k: v for k, v in body.options.items() if k not in JOB_OPTIONS}, plots=True)
+    check_job_options(body.kind, body.options)  # 422 naming the option, before any row exists
     job, created = crud.create_job(s, principal.tenant_id, plan_id=body.plan_id, kind=body.kind,
                                    options=body.options, engine=engine.name, idempotency_key=idempotency_key)
     s.commit()
