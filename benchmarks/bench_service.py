@@ -8,6 +8,11 @@
    sees it (POST sent -> first GET that shows running or later). Target < 100 ms local.
 3. 100 concurrent ``room.json`` plan jobs: all must end ``succeeded``, none lost.
 
+4. Upload validation time against the number of openings of one wall (issue 19 item 1),
+   in-process: ``parse_json_body`` + ``ingest_document`` (parse, SI, checks, catalogue), beside
+   the anchor ``json.loads`` of the same body; up to a body near the 20 MB upload limit
+   (target < 2 s). ``--validation`` runs this part alone.
+
 Run: ``.venv/bin/python benchmarks/bench_service.py`` (about a minute). Uses a private SQLite
 database under a temp dir and a private Celery queue.
 """
@@ -299,8 +304,62 @@ def main() -> int:
     return 0 if ok else 1
 
 
+# --- upload validation against openings (issue 19 item 1) -----------------------------------------
+
+VALIDATION_OPENINGS = (1_000, 4_000, 16_000, 64_000)
+
+
+def openings_plan(n: int) -> bytes:
+    """One wall of ``n`` windows (0.6 m pitch) in mm, as a client would upload it."""
+    ops = [{"id": f"win-{i:06d}", "kind": "window", "offset": 500 + 600 * i, "width": 400, "sill": 900,
+            "head": 2000} for i in range(n)]
+    return json.dumps({"schema": "wallbuilder/plan@1", "name": f"{n} windows", "units": "mm",
+                       "defaults": {"brick": "uk-215x102.5x65", "mortar": "m4", "bond": "stretcher",
+                                    "thickness": 102.5},
+                       "walls": [{"id": "W", "start": [0, 0], "end": [600 * n + 1000, 0], "height": 2500,
+                                  "openings": ops}]}).encode()
+
+
+def validation_main() -> int:
+    from service.api.uploads import parse_json_body
+    from service.ingest import ingest_document
+    from service.settings import Settings
+
+    from kbts.catalog_db import seed_database
+    from service.migrate import upgrade
+
+    tmp = Path(tempfile.mkdtemp(prefix="wb-bench-val-"))
+    url = f"sqlite:///{tmp / 'v.db'}"
+    upgrade(url)
+    seed_database(url)
+    settings = Settings(database_url=url)
+    limit = settings.upload_limit_bytes
+    per_opening = len(openings_plan(1000)) / 1000
+    sizes = list(VALIDATION_OPENINGS) + [int(limit * 0.97 / per_opening)]
+    print(f"upload validation vs openings (one wall; anchor json.loads of the same body; limit {limit / 1e6:.0f} MB):")
+    rows = []
+    for n in sizes:
+        body = openings_plan(n)
+        t0 = time.perf_counter()
+        json.loads(body)
+        t_anchor = time.perf_counter() - t0
+        t0, c0 = time.perf_counter(), time.process_time()
+        ingest_document(parse_json_body(body), settings)
+        t, cpu = time.perf_counter() - t0, time.process_time() - c0
+        rows.append((n, t))
+        print(f"  {n:>7} openings  {len(body) / 1e6:6.2f} MB  validate {t:6.3f} s (cpu {cpu:6.3f} s)  "
+              f"json.loads {t_anchor:6.3f} s  ratio {t / t_anchor:5.1f}  {t / n * 1e6:5.2f} us/opening")
+    (n0, t0_), (n1, t1) = rows[0], rows[-1]
+    print(f"  growth: x{n1 / n0:.0f} openings -> x{t1 / t0_:.0f} time (linear would be x{n1 / n0:.0f}); "
+          f"largest body {t1:.2f} s (target < 2 s)")
+    shutil.rmtree(tmp, ignore_errors=True)
+    return 0
+
+
 if __name__ == "__main__":
     if len(sys.argv) > 1 and sys.argv[1] == "--load":
         load_main(sys.argv[2:])
+    elif len(sys.argv) > 1 and sys.argv[1] == "--validation":
+        sys.exit(validation_main())
     else:
         sys.exit(main())

@@ -25,8 +25,11 @@ near side, ``sill`` and ``head`` are heights above ``base_z``.
 """
 from __future__ import annotations
 
+import bisect
 import copy
 import difflib
+import heapq
+import json
 import math
 from typing import TYPE_CHECKING, Any, Iterable, Literal, Optional, get_args
 
@@ -227,9 +230,59 @@ def _scale_fields(d: Any, s: float, fields: Iterable[str]) -> None:
                 d[f] = _scale_value(d[f], s)
 
 
+def _copy_doc(doc: dict) -> dict:
+    """A deep copy of a plan document: through JSON (C speed, 10x ``deepcopy`` on big plans)
+    when it is plain JSON data, else ``copy.deepcopy``."""
+    try:
+        out = json.loads(json.dumps(doc))
+    except (TypeError, ValueError, RecursionError):
+        return copy.deepcopy(doc)
+    return out if isinstance(out, dict) else copy.deepcopy(doc)
+
+
+_OPENING_LENGTHS = ("offset", "width", "sill", "head")
+
+
+def _scale_openings(openings: list, s: float) -> None:
+    """``_scale_fields`` of every opening, in place, with a fast path for floats (plans hold
+    up to 10^5 openings)."""
+    for o in openings:
+        if not isinstance(o, dict):
+            continue
+        for f in _OPENING_LENGTHS:
+            v = o.get(f)
+            if v.__class__ is float or v.__class__ is int:
+                try:
+                    o[f] = v * s
+                except OverflowError:  # an integer too large for a float: validation says "finite"
+                    o[f] = math.inf
+            elif f in o:
+                o[f] = _scale_value(v, s)
+
+
+def _copy_walls(walls: Any) -> Any:
+    """Walls and their openings copied one level deep (the rest of each is scalars or is
+    replaced, never changed in place, by the scaling); anything else deep-copied."""
+    if not isinstance(walls, list):
+        return _copy_doc({"v": walls})["v"]
+    out = []
+    for w in walls:
+        if isinstance(w, dict):
+            w = {k: (_copy_doc({"v": v})["v"] if isinstance(v, (dict, list)) and k not in ("openings",)
+                     else v) for k, v in w.items()}
+            ops = w.get("openings")
+            if isinstance(ops, list):
+                w["openings"] = [dict(o) if isinstance(o, dict) else o for o in ops]
+        out.append(w)
+    return out
+
+
 def _to_si(doc: dict, s: float) -> dict:
     """A deep copy of ``doc`` with every length multiplied by ``s`` (unit -> metres)."""
-    doc = copy.deepcopy(doc)
+    walls = doc.get("walls")
+    doc = _copy_doc({k: v for k, v in doc.items() if k != "walls"})
+    if walls is not None:
+        doc["walls"] = _copy_walls(walls)
     _scale_fields(doc.get("defaults"), s, ("thickness", "bed_joint", "head_joint", "head_joint_tolerance"))
     site = doc.get("site")
     if isinstance(site, dict):
@@ -255,8 +308,7 @@ def _to_si(doc: dict, s: float) -> dict:
                     w[f] = _scale_point(w[f], s)
             _scale_fields(w, s, ("base_z", "height", "thickness", "bed_joint", "head_joint", "head_joint_tolerance"))
             if isinstance(w.get("openings"), list):
-                for o in w["openings"]:
-                    _scale_fields(o, s, ("offset", "width", "sill", "head"))
+                _scale_openings(w["openings"], s)
     pallets = doc.get("pallets")
     if isinstance(pallets, list):
         for p in pallets:
@@ -497,7 +549,12 @@ def check_structure(plan: WallPlan) -> None:
     Called by :func:`parse_plan`; call it yourself on a :class:`WallPlan` built in code.
     """
     u = plan.units
-    _check_magnitudes(plan.model_dump(by_alias=True, include={"defaults", "site", "walls", "pallets"}), u)
+    # Openings are most of a big plan: their numbers (all >= 0) are checked at once, and only if
+    # one is too large does the walk cover them too (to name the first, in document order).
+    big_opening = any(max(o.offset, o.width, o.sill, o.head) > MAX_COORD for w in plan.walls for o in w.openings)
+    exclude = None if big_opening else {"walls": {"__all__": {"openings"}}}
+    _check_magnitudes(plan.model_dump(by_alias=True, include={"defaults", "site", "walls", "pallets"},
+                                      exclude=exclude), u)
     _check_unique([w.id for w in plan.walls], "walls", what="wall id")
     if isinstance(plan.pallets, list):
         _check_unique([p.id for p in plan.pallets], "pallets", what="pallet id")
@@ -508,37 +565,105 @@ def check_structure(plan: WallPlan) -> None:
         if length <= TOL_LENGTH:
             raise PlanError(f"wall {w.id!r} has zero length: end equals start", code="zero_length_wall", path=f"{wp}.end")
         _check_unique([o.id for o in w.openings], f"{wp}.openings", what="opening id", where_text=f" in wall {w.id!r}")
+        rects = []  # (offset, end, sill, head) [m] of each opening
+        height = w.height
         for j, o in enumerate(w.openings):
+            off, sill, head = o.offset, o.sill, o.head
+            end = off + o.width
+            rects.append((off, end, sill, head))
+            if (off < length - TOL_LENGTH and end <= length + TOL_LENGTH and head > sill + TOL_LENGTH
+                    and head <= height + TOL_LENGTH and (sill <= TOL_LENGTH or o.kind != "door")):
+                continue  # the common case, without building the path
             op = f"{wp}.openings[{j}]"
-            if o.offset >= length - TOL_LENGTH:
+            if off >= length - TOL_LENGTH:
                 raise PlanError(
-                    f"opening {o.id!r} starts at {_fmt_len(o.offset, u)}, beyond the end of wall {w.id!r} "
+                    f"opening {o.id!r} starts at {_fmt_len(off, u)}, beyond the end of wall {w.id!r} "
                     f"({_fmt_len(length, u)} long)", code="opening_outside_wall", path=f"{op}.offset")
-            if o.end > length + TOL_LENGTH:
+            if end > length + TOL_LENGTH:
                 raise PlanError(
                     f"opening {o.id!r} runs past the end of wall {w.id!r}: offset + width = "
-                    f"{_fmt_len(o.end, u)} > wall length {_fmt_len(length, u)}",
+                    f"{_fmt_len(end, u)} > wall length {_fmt_len(length, u)}",
                     code="opening_outside_wall", path=f"{op}.width")
-            if o.kind == "door" and o.sill > TOL_LENGTH:
-                raise PlanError(f"door {o.id!r} must have sill 0 (got {_fmt_len(o.sill, u)})",
+            if o.kind == "door" and sill > TOL_LENGTH:
+                raise PlanError(f"door {o.id!r} must have sill 0 (got {_fmt_len(sill, u)})",
                                 code="invalid_value", path=f"{op}.sill")
-            if o.head <= o.sill + TOL_LENGTH:
+            if head <= sill + TOL_LENGTH:
                 raise PlanError(
-                    f"opening {o.id!r}: head {_fmt_len(o.head, u)} must be above sill {_fmt_len(o.sill, u)}",
+                    f"opening {o.id!r}: head {_fmt_len(head, u)} must be above sill {_fmt_len(sill, u)}",
                     code="invalid_dimension", path=f"{op}.head")
-            if o.head > w.height + TOL_LENGTH:
+            if head > height + TOL_LENGTH:
                 raise PlanError(
-                    f"opening {o.id!r} reaches {_fmt_len(o.head, u)}, above the height of wall {w.id!r} "
-                    f"({_fmt_len(w.height, u)})", code="opening_outside_wall", path=f"{op}.head")
-        for j, o in enumerate(w.openings):
-            for k in range(j):
-                p = w.openings[k]
-                horiz = min(o.end, p.end) - max(o.offset, p.offset)
-                vert = min(o.head, p.head) - max(o.sill, p.sill)
-                if horiz > TOL_LENGTH and vert > TOL_LENGTH:
-                    raise PlanError(
-                        f"opening {o.id!r} overlaps opening {p.id!r} ({wp}.openings[{k}]) by "
-                        f"{_fmt_len(horiz, u)} along the wall", code="opening_overlap", path=f"{wp}.openings[{j}].offset")
+                    f"opening {o.id!r} reaches {_fmt_len(head, u)}, above the height of wall {w.id!r} "
+                    f"({_fmt_len(height, u)})", code="opening_outside_wall", path=f"{op}.head")
+        _check_overlaps(w, wp, u, rects)
+
+
+def _overlap(a: tuple[float, float, float, float], b: tuple[float, float, float, float]) -> float:
+    """How far two openings ``(offset, end, sill, head)`` [m] overlap along the wall [m] if they
+    also overlap in height, each by more than :data:`TOL_LENGTH`; else 0."""
+    horiz = min(a[1], b[1]) - max(a[0], b[0])
+    vert = min(a[3], b[3]) - max(a[2], b[2])
+    return horiz if (horiz > TOL_LENGTH and vert > TOL_LENGTH) else 0.0
+
+
+def _first_overlap(rects: list[tuple[float, float, float, float]], n: int) -> tuple[int, int] | None:
+    """Some pair ``(j, k)`` of the first ``n`` rectangles ``(offset, end, sill, head)`` [m] that
+    overlap by more than :data:`TOL_LENGTH` both ways (``j > k``), or None. Every rectangle must be
+    taller than the tolerance (``head > sill + TOL_LENGTH``). O(n log n): a sweep along the
+    wall (by offset) keeping the rectangles that reach past the sweep line in a list sorted by
+    sill. Those all overlap each other along the wall, so (no overlap found yet) they overlap
+    each other by at most the tolerance in height, and every one is taller than the tolerance
+    (the head > sill check): none holds another, so sorted by sill they are sorted by head too,
+    and a newcomer overlaps one of them iff it overlaps the nearest one below its head.
+    """
+    order = sorted(range(n), key=lambda i: rects[i][0])
+    expiry: list[tuple[float, int]] = []  # (end, index) heap of the active rectangles
+    sills: list[tuple[float, int]] = []  # (sill, index) of the active rectangles, sorted
+    tol = TOL_LENGTH
+    for i in order:
+        off, end, sill, head = rects[i]
+        if end - off <= tol:  # narrower than the tolerance: overlaps nothing along the wall
+            continue
+        while expiry and expiry[0][0] - off <= tol:  # no longer overlapping along the wall
+            _, gone = heapq.heappop(expiry)
+            del sills[bisect.bisect_left(sills, (rects[gone][2], gone))]
+        pos = bisect.bisect_left(sills, (head - tol, -1))  # sills at or above head - tol: clear
+        if pos:
+            k = sills[pos - 1][1]
+            if _overlap(rects[i], rects[k]):  # (its head reaches above our sill)
+                return (max(i, k), min(i, k))
+        bisect.insort(sills, (sill, i))
+        heapq.heappush(expiry, (end, i))
+    return None
+
+
+def _check_overlaps(w: Wall, wp: str, u: str, rects: list[tuple[float, float, float, float]]) -> None:
+    """No two openings of wall ``w`` overlap (both along the wall and in height, beyond
+    :data:`TOL_LENGTH`). Near-linear; the error names the first opening (in the plan's order)
+    that overlaps an earlier one, and the first such earlier one, as a pairwise scan would."""
+    ops = w.openings
+    if len(ops) < 2:
+        return
+    found = _first_overlap(rects, len(rects))
+    if found is None:
+        return
+    # the shortest prefix holding an overlap ends with the opening to report (binary search;
+    # a pair found in a prefix bounds it: the prefix up to the pair's later opening has it too)
+    lo, hi, best = 2, found[0] + 1, found
+    while lo < hi:
+        mid = (lo + hi) // 2
+        pair = _first_overlap(rects, mid)
+        if pair is None:
+            lo = mid + 1
+        else:
+            hi, best = pair[0] + 1, pair
+    j = best[0]
+    k = next((k for k in range(j) if _overlap(rects[j], rects[k])), best[1])
+    o = ops[j]
+    raise PlanError(
+        f"opening {o.id!r} overlaps opening {ops[k].id!r} ({wp}.openings[{k}]) by "
+        f"{_fmt_len(_overlap(rects[j], rects[k]), u)} along the wall", code="opening_overlap",
+        path=f"{wp}.openings[{j}].offset")
 
 
 def did_you_mean(name: str, choices: Iterable[str]) -> str:

@@ -21,7 +21,7 @@ from starlette.requests import Request
 from service.errors import InvalidRequest
 
 MAX_DEPTH = 32  # arrays/objects nested in one document (a plan needs 5)
-MAX_INT_DIGITS = 40  # digits of one integer literal (2**128 has 39)
+MAX_INT_DIGITS = 40  # digits in a row in a number literal (2**128 has 39; a double needs 17)
 
 # a JSON string literal (escapes included); brackets inside strings are not nesting
 _STRING = re.compile(rb'"(?:[^"\\]|\\.)*"', re.S)
@@ -30,31 +30,66 @@ _OPEN[[ord("["), ord("{")]] = 1
 _OPEN[[ord("]"), ord("}")]] = -1
 
 
+def _string_quotes(a: np.ndarray, data: bytes) -> np.ndarray | None:
+    """Indices of the quotes that open or close JSON strings (sorted), or None when the text
+    has backslashes (an escaped quote needs the regex path)."""
+    if b"\\" in data:
+        return None
+    return np.flatnonzero(a == ord('"'))
+
+
+def _outside(positions: np.ndarray, quotes: np.ndarray) -> np.ndarray:
+    """Which of ``positions`` lie outside string literals (an even number of quotes before)."""
+    return np.searchsorted(quotes, positions) % 2 == 0
+
+
 def nesting_depth(data: bytes) -> int:
     """The deepest nesting of arrays and objects in the JSON text ``data`` (0 for a scalar),
-    without parsing it: string literals removed (one regex pass), then a cumulative sum over the
-    bracket bytes only (numpy). Linear in ``len(data)``."""
+    without parsing it: brackets inside string literals do not count. Vectorised (numpy):
+    linear in ``len(data)``, ~50 ms for 20 MB."""
     if not data:
         return 0
-    stripped = _STRING.sub(b'""', data) if b'"' in data else data
-    steps = _OPEN[np.frombuffer(stripped, np.uint8)]
-    nz = steps[steps != 0]
+    a = np.frombuffer(data, np.uint8)
+    steps = _OPEN[a]
+    where = np.flatnonzero(steps)
+    if where.size == 0:
+        return 0
+    quotes = _string_quotes(a, data)
+    if quotes is None:  # escapes: strip the strings with the regex
+        stripped = _STRING.sub(b'""', data)
+        steps = _OPEN[np.frombuffer(stripped, np.uint8)]
+        nz = steps[steps != 0]
+    else:
+        nz = steps[where[_outside(where, quotes)]] if quotes.size else steps[where]
     if nz.size == 0:
         return 0
     return int(np.cumsum(nz, dtype=np.int64).max())
 
 
-def _bounded_int(text: str) -> int:
-    digits = len(text.lstrip("-"))
-    if digits > MAX_INT_DIGITS:
-        raise _IntTooLong(digits)
-    return int(text)
+_LONG_RUN = re.compile(rb"[0-9]{%d,}" % (MAX_INT_DIGITS + 1))
 
 
-class _IntTooLong(Exception):
-    def __init__(self, digits: int) -> None:
-        super().__init__(digits)
-        self.digits = digits
+def longest_digit_run(data: bytes) -> int:
+    """The length of the longest run of digits outside string literals if it is longer than
+    :data:`MAX_INT_DIGITS`, else 0. Vectorised: the runs' starts and ends from the edges of
+    the digit mask."""
+    if not data:
+        return 0
+    a = np.frombuffer(data, np.uint8)
+    digit = np.empty(a.size + 2, np.int8)
+    digit[0] = digit[-1] = 0
+    np.less(a - np.uint8(48), 10, out=digit[1:-1], casting="unsafe")
+    edges = np.flatnonzero(np.diff(digit))  # alternately a run's start and its end
+    starts, ends = edges[0::2], edges[1::2]
+    long = (ends - starts) > MAX_INT_DIGITS
+    if not long.any():
+        return 0
+    quotes = _string_quotes(a, data)
+    if quotes is None:  # escapes: look again with the strings stripped
+        m = _LONG_RUN.search(_STRING.sub(b'""', data))
+        return 0 if m is None else len(m.group())
+    outside = _outside(starts[long], quotes)
+    return int((ends[long] - starts[long])[outside].max()) if outside.any() else 0
 
 
 def first_nul(obj: Any, path: str = "$") -> str | None:
@@ -95,16 +130,17 @@ def loads(data: bytes | str, *, where: str = "$", code: str = "malformed_json") 
     if depth > MAX_DEPTH:
         raise InvalidRequest(f"JSON nested {depth} deep; at most {MAX_DEPTH} levels are accepted",
                              code="json_too_deep", path=where)
+    digits = longest_digit_run(raw)  # of an integer, a fraction or an exponent
+    if digits:
+        raise InvalidRequest(f"a number of {digits} digits in a row; at most {MAX_INT_DIGITS} are accepted",
+                             code="number_too_large", path=where)
     try:
-        doc = json.loads(data, parse_int=_bounded_int)
+        doc = json.loads(data)
     except UnicodeDecodeError:
         raise InvalidRequest("the body is not UTF-8 text", code=code, path=where) from None
     except json.JSONDecodeError as exc:
         raise InvalidRequest(f"malformed JSON at line {exc.lineno} column {exc.colno}: {exc.msg}",
                              code=code, path=where) from None
-    except _IntTooLong as exc:
-        raise InvalidRequest(f"an integer of {exc.digits} digits; at most {MAX_INT_DIGITS} are accepted",
-                             code="number_too_large", path=where) from None
     except (RecursionError, ValueError) as exc:  # belt and braces: never a 500 from parsing
         raise InvalidRequest(f"the JSON could not be read: {type(exc).__name__}", code=code, path=where) from None
     if b"\\u0000" in raw or b"\\U0000" in raw:

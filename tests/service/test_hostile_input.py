@@ -213,3 +213,12 @@ def test_good_simulate_options_build_sim_options():
     assert opts.seed == 7 and opts.drive == "keb" and opts.series is False
     assert opts.faults[0].axis == "d3" and opts.params == {"transfer_speed": 0.5}
     assert opts.render_every == 2 and len(opts.render_size) == 2
+
+
+def test_nesting_depth_with_escapes_and_digit_runs():
+    from service.api.safejson import MAX_INT_DIGITS, longest_digit_run, nesting_depth
+
+    assert nesting_depth(b'{"a\\"[[": [[1]], "b": "\\\\"}') == 3
+    assert nesting_depth(b'["[", "]]]]", [[[]]]]') == 4
+    assert longest_digit_run(b'{"id": "%s"}' % (b"1" * 100)) == 0  # in a string: fine
+    assert longest_digit_run(b'{"n": %s}' % (b"1" * (MAX_INT_DIGITS + 5))) == MAX_INT_DIGITS + 5

@@ -1,6 +1,8 @@
 """``/v1/plans``: upload (JSON body or multipart ``file``), list, read, delete."""
 from __future__ import annotations
 
+import logging
+
 from typing import Annotated
 
 from fastapi import APIRouter, Query, Request, Response
@@ -17,6 +19,7 @@ from service.ingest import Ingested, check_import_options, ingest_document, inge
 from service.models import Plan
 from service.schemas import PLAN_UPLOAD_OPENAPI, ErrorBody, Page, PlanDetail, PlanOut
 
+log = logging.getLogger(__name__)
 router = APIRouter(prefix="/plans", tags=["plans"])
 
 ERRORS = {401: {"model": ErrorBody}, 404: {"model": ErrorBody}, 422: {"model": ErrorBody}, 429: {"model": ErrorBody}}
@@ -72,8 +75,9 @@ async def create_plan(request: Request, principal: PrincipalDep, response: Respo
     media = uploads.base_media_type(request.headers.get("content-type"))
     if media == "application/json" or media.endswith("+json"):
         body = await uploads.read_all(uploads.limited(request.stream(), limit))
-        document = uploads.parse_json_body(body)
-        ingested: Ingested = await run_in_threadpool(ingest_document, document, settings)
+        # parsing and validation (linear, ~1 s for a 20 MB plan) run off the event loop
+        ingested: Ingested = await run_in_threadpool(
+            lambda: ingest_document(uploads.parse_json_body(body), settings))
         filename = None
     elif media == "multipart/form-data":
         data, filename, declared, options = await _read_multipart(request, limit)
@@ -83,6 +87,10 @@ async def create_plan(request: Request, principal: PrincipalDep, response: Respo
     else:
         raise UnsupportedMediaType("send the plan as application/json or multipart/form-data (field 'file')",
                                    code="unsupported_media_type")
+
+    if await request.is_disconnected():  # the client gave up while we validated: store nothing
+        log.info("plan upload abandoned by the client before it was stored")
+        return Response(status_code=499)
 
     def store() -> PlanOut:
         with session_scope(settings.database_url) as s:
