@@ -9,13 +9,16 @@ from typing import AsyncIterator
 from service.api import safejson
 from service.errors import InvalidRequest, PayloadTooLarge, UnsupportedMediaType
 
-# media types accepted for each plan file suffix (browsers often send octet-stream or nothing)
+# media types accepted for each plan file suffix: the registered ones (IANA: application/json;
+# image/vnd.dxf; application/p21 for ISO 10303-21, which IFC files are, and what Python's
+# mimetypes -- so httpx and requests -- send for .ifc; model/step), the common unregistered
+# ones, and what browsers send when they do not know (octet-stream or nothing)
 ACCEPTED_TYPES: dict[str, set[str]] = {
     ".json": {"application/json", "text/json", "text/plain", "application/octet-stream", ""},
-    ".dxf": {"application/dxf", "image/vnd.dxf", "image/x-dxf", "application/x-dxf", "text/plain",
+    ".dxf": {"image/vnd.dxf", "application/dxf", "image/x-dxf", "application/x-dxf", "text/plain",
              "application/octet-stream", ""},
-    ".ifc": {"application/x-step", "application/ifc", "application/x-ifc", "model/ifc", "text/plain",
-             "application/octet-stream", ""},
+    ".ifc": {"application/p21", "model/step", "application/step", "application/x-step", "application/ifc",
+             "application/x-ifc", "model/ifc", "text/plain", "application/octet-stream", ""},
 }
 BINARY_DXF_SENTINEL = b"AutoCAD Binary DXF\r\n\x1a\x00"
 

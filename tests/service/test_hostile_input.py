@@ -222,3 +222,20 @@ def test_nesting_depth_with_escapes_and_digit_runs():
     assert nesting_depth(b'["[", "]]]]", [[[]]]]') == 4
     assert longest_digit_run(b'{"id": "%s"}' % (b"1" * 100)) == 0  # in a string: fine
     assert longest_digit_run(b'{"n": %s}' % (b"1" * (MAX_INT_DIGITS + 5))) == MAX_INT_DIGITS + 5
+
+
+# --- item 7: the registered media types of each format -------------------------------------------
+
+@pytest.mark.parametrize("name,ctype", [("angled.ifc", None), ("angled.ifc", "application/p21"),
+                                        ("angled.ifc", "model/step"), ("angled.dxf", None),
+                                        ("angled.dxf", "image/vnd.dxf")])
+def test_registered_types_are_accepted(api, name, ctype):
+    """``None``: the type Python clients send, from ``mimetypes`` (application/p21 for .ifc)."""
+    import mimetypes
+
+    from tests.service.conftest import DATA
+
+    ctype = ctype or mimetypes.guess_type(name)[0]
+    r = api.post("/v1/plans", files={"file": (name, (DATA / "cad" / name).read_bytes(), ctype)},
+                 headers=auth(api.key_a))
+    assert r.status_code == 201, r.text
