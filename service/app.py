@@ -126,6 +126,7 @@ def create_app(settings: Settings | None = None, *, start_engine: bool = True) -
     app.state.engine = None
     app.state.key_cache = KeyCache()
     app.state.rate_limiter = TokenBucket(settings.rate_limit_per_s, settings.rate_limit_burst)
+    app.state.auth_failures = TokenBucket(settings.auth_fail_per_s, settings.auth_fail_burst)
     install_error_handlers(app)
     for module in (jobs, plans, materials, health):  # the hot GET /v1/jobs/{id} matches first
         add_routes(app, module.router, "/v1")

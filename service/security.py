@@ -61,6 +61,28 @@ class TokenBucket:
             return (1.0 - tokens) / self.rate
 
 
+    def wait(self, key: str, now: float | None = None) -> float:
+        """The seconds until ``key`` has a token again (0 if it has one now); takes nothing."""
+        if self.rate <= 0:
+            return 0.0
+        now = time.monotonic() if now is None else now
+        with self._lock:
+            tokens, last = self._state.get(key, (self.burst, now))
+        tokens = min(self.burst, tokens + (now - last) * self.rate)
+        return 0.0 if tokens >= 1.0 else (1.0 - tokens) / self.rate
+
+    def __len__(self) -> int:
+        return len(self._state)
+
+    def forget_full(self, now: float | None = None) -> None:
+        """Drop the buckets that have refilled (keeps the table small under many addresses)."""
+        now = time.monotonic() if now is None else now
+        with self._lock:
+            for k, (tokens, last) in list(self._state.items()):
+                if tokens + (now - last) * self.rate >= self.burst:
+                    del self._state[k]
+
+
 class KeyCache:
     """A short-lived cache of key hash -> :class:`Principal`, sparing a DB lookup per request.
 

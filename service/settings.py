@@ -28,6 +28,10 @@ class Settings(BaseSettings):
     # --- service (owner: service helper) ---
     rate_limit_per_s: float = Field(default=50.0, validation_alias="WALLBUILDER_RATE_LIMIT")  # [1/s] per key; <= 0 disables
     rate_limit_burst: float = Field(default=200.0, validation_alias="WALLBUILDER_RATE_BURST")  # requests at once
+    # failed authentications (a key that is unknown or revoked) per client address: after
+    # ``auth_fail_burst`` of them, one more per 1/``auth_fail_per_s`` seconds; <= 0 disables
+    auth_fail_per_s: float = Field(default=1.0, validation_alias="WALLBUILDER_AUTH_FAIL_RATE")  # [1/s]
+    auth_fail_burst: float = Field(default=20.0, validation_alias="WALLBUILDER_AUTH_FAIL_BURST")
     celery_queue: str = Field(default="wallbuilder", validation_alias="WALLBUILDER_QUEUE")
     job_max_attempts: int = Field(default=3, validation_alias="WALLBUILDER_JOB_MAX_ATTEMPTS")
     heartbeat_s: float = Field(default=2.0, validation_alias="WALLBUILDER_HEARTBEAT")  # [s] runner heartbeat period

@@ -50,8 +50,17 @@ async def authenticate(request: Request) -> security.Principal:
     key_hash = security.hash_key(plain)
     principal = state.key_cache.get(key_hash)
     if principal is None:
+        # an address that keeps sending wrong keys is refused before the database is asked
+        client = request.client.host if request.client else "?"
+        wait = state.auth_failures.wait(client)
+        if wait > 0:
+            raise RateLimited("too many failed authentications from this address; wait before trying again",
+                              retry_after=wait, code="auth_rate_limited")
         principal = await run_in_threadpool(_lookup_key, state.settings.database_url, plain)
         if principal is None:
+            state.auth_failures.take(client)
+            if len(state.auth_failures) > 10_000:
+                state.auth_failures.forget_full()
             raise Unauthorized("unknown or revoked API key", code="invalid_api_key")
         state.key_cache.put(key_hash, principal)
     wait = state.rate_limiter.take(principal.key_id)

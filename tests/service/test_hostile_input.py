@@ -239,3 +239,36 @@ def test_registered_types_are_accepted(api, name, ctype):
     r = api.post("/v1/plans", files={"file": (name, (DATA / "cad" / name).read_bytes(), ctype)},
                  headers=auth(api.key_a))
     assert r.status_code == 201, r.text
+
+
+# --- item 9: failed authentications are rate-limited per client address ---------------------------
+
+def test_wrong_keys_are_rate_limited_per_address(db_url, settings_env):
+    from fastapi.testclient import TestClient
+
+    from service.app import create_app
+    from tests.service.conftest import make_key
+
+    burst = 5
+    settings = settings_env(db_url, WALLBUILDER_RATE_LIMIT="0", WALLBUILDER_AUTH_FAIL_BURST=str(burst),
+                            WALLBUILDER_AUTH_FAIL_RATE="0.01")
+    good = make_key(db_url, "ratelimit")
+    with TestClient(create_app(settings, start_engine=False), raise_server_exceptions=False) as c:
+        lookups = []
+        import service.api.deps as deps
+
+        real = deps._lookup_key
+        deps._lookup_key = lambda url, plain: lookups.append(plain) or real(url, plain)
+        try:
+            codes = [c.get("/v1/plans", headers=auth(f"wb_wrong{i}")).status_code for i in range(burst + 5)]
+        finally:
+            deps._lookup_key = real
+        assert codes == [401] * burst + [429] * 5, codes
+        assert len(lookups) == burst  # refused ones cost no database lookup
+        r = c.get("/v1/plans", headers=auth("wb_wrong"))
+        assert r.status_code == 429 and error_of(r)["code"] == "auth_rate_limited" and int(r.headers["retry-after"]) >= 1
+        # a good key already known to this process still works from the same address? it was never
+        # looked up here, so it waits too: the limit is on the address, before the lookup
+        assert c.get("/v1/plans", headers=auth(good)).status_code == 429
+    with TestClient(create_app(settings, start_engine=False), raise_server_exceptions=False) as c:
+        assert c.get("/v1/plans", headers=auth(good)).status_code == 200  # another process: own table
