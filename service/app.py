@@ -19,7 +19,7 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 from motion.errors import WallbuilderError
 from service import __version__
 from service.api.safejson import ClientJSONError, SafeJSONRoute
-from service.api.routes import health, jobs, materials, plans
+from service.api.routes import health, jobs, keys, materials, plans
 from service.errors import RateLimited, Unauthorized, http_status
 from service.security import KeyCache, TokenBucket
 from service.settings import Settings, get_settings
@@ -128,7 +128,7 @@ def create_app(settings: Settings | None = None, *, start_engine: bool = True) -
     app.state.rate_limiter = TokenBucket(settings.rate_limit_per_s, settings.rate_limit_burst)
     app.state.auth_failures = TokenBucket(settings.auth_fail_per_s, settings.auth_fail_burst)
     install_error_handlers(app)
-    for module in (jobs, plans, materials, health):  # the hot GET /v1/jobs/{id} matches first
+    for module in (jobs, plans, materials, keys, health):  # the hot GET /v1/jobs/{id} matches first
         add_routes(app, module.router, "/v1")
     from service.console import mount_console
 

@@ -52,6 +52,35 @@ def principal_for_key(s: Session, plain: str) -> security.Principal | None:
     return None if row is None else security.Principal(key_id=row.id, tenant_id=row.tenant_id, admin=row.admin)
 
 
+def list_api_keys(s: Session, tenant_name: str | None = None, *, tenant_id: str | None = None) -> list[tuple]:
+    """``(ApiKey, tenant name)`` rows, oldest first, of one tenant (by name or id) or all."""
+    q = select(ApiKey, Tenant.name).join(Tenant, Tenant.id == ApiKey.tenant_id).order_by(ApiKey.created_at, ApiKey.id)
+    if tenant_name is not None:
+        q = q.where(Tenant.name == tenant_name)
+    if tenant_id is not None:
+        q = q.where(ApiKey.tenant_id == tenant_id)
+    return [tuple(r) for r in s.execute(q).all()]
+
+
+def revoke_api_key(s: Session, ident: str, *, tenant_id: str | None = None) -> ApiKey:
+    """Revoke the key whose id, shown prefix (``wb_xxxxxxx``) or plain text is ``ident`` (of ``tenant_id``
+    only, if given). Revoking a revoked key is a no-op; an unknown or ambiguous one is an error."""
+    conds = [ApiKey.tenant_id == tenant_id] if tenant_id is not None else []
+    rows = s.scalars(select(ApiKey).where(ApiKey.id == ident, *conds)).all()
+    if not rows and ident.startswith(security.KEY_PREFIX):  # the whole key, or its shown prefix
+        by = ApiKey.key_hash == security.hash_key(ident) if len(ident) > 16 else ApiKey.prefix == ident
+        rows = s.scalars(select(ApiKey).where(by, *conds)).all()
+    if not rows:
+        raise NotFound(f"no API key {ident!r}", code="key_not_found", path="key_id")
+    if len(rows) > 1:
+        raise Conflict(f"{len(rows)} keys start with {ident!r}; give the key's id", code="key_ambiguous")
+    row = rows[0]
+    if row.revoked_at is None:
+        row.revoked_at = utcnow()
+        s.flush()
+    return row
+
+
 # --- plans ------------------------------------------------------------------------------
 
 def create_plan(

@@ -115,6 +115,20 @@ class JobResult(BaseModel):
                                   "or why there are none")
 
 
+class KeyOut(_Out):
+    id: str
+    prefix: str = Field(description="the key's first characters, as shown to its owner")
+    admin: bool
+    created_at: datetime
+    revoked_at: Optional[datetime] = None
+    links: dict[str, str] = {}
+
+    @field_serializer("revoked_at")
+    def _ser_revoked(self, t: datetime | None) -> str | None:
+        t = _utc(t)
+        return None if t is None else t.isoformat()
+
+
 class MaterialRecord(BaseModel):
     model_config = ConfigDict(extra="allow")
 

@@ -13,6 +13,7 @@ import time
 from dataclasses import dataclass
 
 KEY_PREFIX = "wb_"
+REVOKE_DELAY_S = 5.0  # [s] at most this long until a revoked key stops working in other processes
 
 
 def generate_key() -> str:
@@ -86,10 +87,12 @@ class TokenBucket:
 class KeyCache:
     """A short-lived cache of key hash -> :class:`Principal`, sparing a DB lookup per request.
 
-    ``ttl`` [s] bounds how long a revoked key keeps working in a running server.
+    ``ttl`` [s] bounds how long a key revoked elsewhere (the CLI, another server process) keeps
+    working in a running server; the process that revokes a key drops it at once
+    (:meth:`drop_key`).
     """
 
-    def __init__(self, ttl: float = 30.0, size: int = 10_000) -> None:
+    def __init__(self, ttl: float = REVOKE_DELAY_S, size: int = 10_000) -> None:
         self.ttl = ttl
         self.size = size
         self._data: dict[str, tuple[Principal, float]] = {}
@@ -106,6 +109,13 @@ class KeyCache:
             if len(self._data) >= self.size:
                 self._data.clear()
             self._data[key_hash] = (principal, time.monotonic() + self.ttl)
+
+    def drop_key(self, key_id: str) -> None:
+        """Forget every cached principal of API key ``key_id`` (revoked)."""
+        with self._lock:
+            for h, (p, _) in list(self._data.items()):
+                if p.key_id == key_id:
+                    del self._data[h]
 
     def clear(self) -> None:
         with self._lock:

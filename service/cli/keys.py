@@ -31,6 +31,45 @@ def create(
                         "Store it now: only its hash is kept.", highlight=False)
 
 
+@keys_app.command("list")
+def list_keys(tenant: str = typer.Option(None, "--tenant", help="only this tenant's keys")) -> None:
+    """List API keys: id, tenant, prefix, admin, created, revoked (never the keys themselves)."""
+    from rich.table import Table
+
+    from service import crud
+    from service.db import session_scope
+    from service.settings import get_settings
+
+    table = Table("id", "tenant", "prefix", "admin", "created (UTC)", "revoked (UTC)")
+    with session_scope(get_settings().database_url) as s:
+        for key, name in crud.list_api_keys(s, tenant):
+            table.add_row(key.id, name, key.prefix, "yes" if key.admin else "",
+                          f"{key.created_at:%Y-%m-%d %H:%M:%S}",
+                          f"{key.revoked_at:%Y-%m-%d %H:%M:%S}" if key.revoked_at else "")
+    Console(width=140).print(table)
+
+
+@keys_app.command("revoke")
+def revoke(key: str = typer.Argument(..., help="the key's id (from `keys list`) or its prefix, wb_xxxxxxx")) -> None:
+    """Revoke an API key. It stops working at once for new connections to a server that has
+    not seen it, and within REVOKE_DELAY_S (5 s) in running servers that have it cached."""
+    from motion.errors import WallbuilderError
+    from service import crud
+    from service.db import session_scope
+    from service.security import REVOKE_DELAY_S
+    from service.settings import get_settings
+
+    try:
+        with session_scope(get_settings().database_url) as s:
+            row = crud.revoke_api_key(s, key)
+            kid, prefix = row.id, row.prefix
+    except WallbuilderError as exc:
+        Console(stderr=True).print(f"[bold red]error[/]: {exc.message}", highlight=False)
+        raise typer.Exit(2)
+    Console().print(f"revoked key {kid} ({prefix}...); running servers drop it within {REVOKE_DELAY_S:g} s",
+                    highlight=False)
+
+
 @keys_app.command("dev")
 def dev() -> None:
     """On first start, create the development tenant and an admin key (kept in var/dev-api-key);

@@ -272,3 +272,44 @@ def test_wrong_keys_are_rate_limited_per_address(db_url, settings_env):
         assert c.get("/v1/plans", headers=auth(good)).status_code == 429
     with TestClient(create_app(settings, start_engine=False), raise_server_exceptions=False) as c:
         assert c.get("/v1/plans", headers=auth(good)).status_code == 200  # another process: own table
+
+
+# --- item 8: revoking keys -------------------------------------------------------------------------
+
+def test_admin_revokes_a_key_and_it_stops_at_once(api):
+    h = auth(api.admin)
+    assert api.get("/v1/plans", headers=auth(api.key_a)).status_code == 200  # cached now
+    keys = api.get("/v1/keys", headers=h).json()
+    assert {k["admin"] for k in keys} == {True, False} and all(k["revoked_at"] is None for k in keys)
+    target = next(k for k in keys if not k["admin"])
+    assert api.key_a.startswith(target["prefix"])
+    assert api.get("/v1/keys", headers=auth(api.key_a)).status_code == 403  # not an admin key
+    r = api.post(f"/v1/keys/{target['id']}/revoke", headers=h)
+    assert r.status_code == 200 and r.json()["revoked_at"] is not None, r.text
+    r = api.get("/v1/plans", headers=auth(api.key_a))
+    assert r.status_code == 401 and error_of(r)["code"] == "invalid_api_key"
+    assert api.post(f"/v1/keys/{target['id']}/revoke", headers=h).status_code == 200  # again: no-op
+    # another tenant's key is not this admin's to revoke (and is not told apart from no key)
+    other = next(k for k in api.get("/v1/keys", headers=h).json() if k["admin"])
+    assert api.post("/v1/keys/0123456789abcdef0123456789abcdef/revoke", headers=h).status_code == 404
+    assert other["revoked_at"] is None
+
+
+def test_cli_lists_and_revokes_keys(db_url, settings_env):
+    from typer.testing import CliRunner
+
+    from service import crud
+    from service.cli import app
+    from service.db import session_scope
+    from tests.service.conftest import make_key
+
+    settings_env(db_url)
+    plain = make_key(db_url, "cli-revoke")
+    runner = CliRunner()
+    out = runner.invoke(app, ["keys", "list", "--tenant", "cli-revoke"])
+    assert out.exit_code == 0 and plain[:10] in out.output, out.output
+    out = runner.invoke(app, ["keys", "revoke", plain[:10]])
+    assert out.exit_code == 0, out.output
+    with session_scope(db_url) as s:
+        assert crud.principal_for_key(s, plain) is None
+    assert runner.invoke(app, ["keys", "revoke", "wb_nosuchk"]).exit_code == 2
