@@ -37,6 +37,11 @@ class Settings(BaseSettings):
     heartbeat_s: float = Field(default=2.0, validation_alias="WALLBUILDER_HEARTBEAT")  # [s] runner heartbeat period
     stale_after_s: float = Field(default=30.0, validation_alias="WALLBUILDER_STALE_AFTER")  # [s] no heartbeat -> dead runner
     job_timeout_s: float = Field(default=6 * 3600.0, validation_alias="WALLBUILDER_JOB_TIMEOUT")  # [s] a running job past this fails
+    # every job process: address-space limit [B] (0: none); recycled after this many jobs (0:
+    # never) or once its peak resident memory passed this [B] (0: never)
+    job_memory_bytes: int = Field(default=6 * 1024**3, validation_alias="WALLBUILDER_JOB_MEMORY")
+    worker_max_jobs: int = Field(default=100, validation_alias="WALLBUILDER_WORKER_MAX_JOBS")
+    worker_max_rss_bytes: int = Field(default=1024**3, validation_alias="WALLBUILDER_WORKER_MAX_RSS")
     sandbox_timeout_s: float = Field(default=60.0, validation_alias="WALLBUILDER_SANDBOX_TIMEOUT")  # [s] CAD parse wall time
     sandbox_memory_bytes: int = Field(default=2 * 1024**3, validation_alias="WALLBUILDER_SANDBOX_MEMORY")  # [B] CAD parse address space
     telemetry: bool = Field(default=False, validation_alias="WALLBUILDER_TELEMETRY")  # FastAPI's OpenTelemetry

@@ -38,9 +38,11 @@ class Engine(Protocol):
 
 def make_engine(settings: Settings) -> Engine:
     if settings.engine == "local":
-        from service.jobs.local import LocalEngine
+        from service.jobs.local import LocalEngine, WorkerLimits
 
-        return LocalEngine(settings.database_url, settings.workers)
+        return LocalEngine(settings.database_url, settings.workers, max_attempts=settings.job_max_attempts,
+                           limits=WorkerLimits(settings.job_memory_bytes, settings.worker_max_jobs,
+                                               settings.worker_max_rss_bytes))
     if settings.engine == "celery":
         from service.jobs.celery_engine import CeleryEngine
 

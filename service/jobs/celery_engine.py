@@ -37,7 +37,18 @@ def make_celery(broker_url: str, queue: str) -> Celery:
         worker_send_task_events=False,
         broker_heartbeat=10,
         task_time_limit=get_settings().job_timeout_s + 60,  # [s] hard limit; the service fails the job first
+        # recycle a pool process after N jobs or once its resident memory passed the mark [KiB]
+        worker_max_tasks_per_child=get_settings().worker_max_jobs or None,
+        worker_max_memory_per_child=(get_settings().worker_max_rss_bytes // 1024) or None,
     )
+
+    from celery.signals import worker_process_init
+
+    @worker_process_init.connect(weak=False)
+    def _limit_memory(**_kw) -> None:  # each pool process under the job memory limit (RLIMIT_AS)
+        from service.jobs.local import _set_memory_limit
+
+        _set_memory_limit(get_settings().job_memory_bytes)
 
     @app.task(name=TASK_NAME, bind=True, acks_late=True, reject_on_worker_lost=True)
     def run_job_task(self, job_id: str, reclaim: bool = False) -> str:

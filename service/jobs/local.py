@@ -2,9 +2,16 @@
 
 Written on :mod:`multiprocessing` (``spawn``) rather than ``concurrent.futures``: a
 ``ProcessPoolExecutor`` whose worker dies marks the *whole* pool broken and fails every job in
-it, whereas here each worker is watched on its own: if its process dies, only the job it held
-is failed (``worker_crashed``) and a fresh worker takes its place. Each worker dies with the
-service (``PR_SET_PDEATHSIG``), so no job runs on unobserved. A worker picks a headless GL
+it, whereas here each worker is watched on its own: if its process dies, a fresh worker takes
+its place and only the job it held is affected: run again (``attempts`` + 1) up to
+``WALLBUILDER_JOB_MAX_ATTEMPTS``, then failed (``worker_crashed``). Each worker dies with the
+service (``PR_SET_PDEATHSIG``), so no job runs on unobserved.
+
+Each worker runs under an address-space limit (``RLIMIT_AS``, ``WALLBUILDER_JOB_MEMORY``), as
+the CAD sandbox does: a job that needs more fails alone (``memory_limit``) instead of taking the
+machine, and the service, with it. A worker is recycled (exits after its job; a fresh one is
+started) after ``WALLBUILDER_WORKER_MAX_JOBS`` jobs or once its peak resident memory passed
+``WALLBUILDER_WORKER_MAX_RSS``, so that one big job's peak is not kept for ever. A worker picks a headless GL
 backend for renders (``MUJOCO_GL``, :func:`service.jobs.render.prepare_process`) before it
 imports the pipeline.
 """
@@ -15,8 +22,10 @@ import ctypes
 import logging
 import multiprocessing as mp
 import os
+import resource
 import signal
 import threading
+from dataclasses import dataclass
 from multiprocessing.connection import Connection, wait
 
 from service.db import session_scope
@@ -33,15 +42,41 @@ def _die_with_parent() -> None:
         pass
 
 
-def _worker_main(conn: Connection, database_url: str) -> None:
-    """A pool process: receive job ids, run them, report back; exit on ``None`` or EOF."""
+@dataclass(frozen=True)
+class WorkerLimits:
+    """Per-process limits of a pool worker. ``memory_bytes``: address space (``RLIMIT_AS``),
+    0 for none; ``max_jobs``: jobs before the process is recycled (0: never);
+    ``max_rss_bytes``: peak resident memory after which it is recycled (0: never)."""
+
+    memory_bytes: int = 0
+    max_jobs: int = 0
+    max_rss_bytes: int = 0
+
+
+def _peak_rss_bytes() -> int:
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024  # Linux: KiB
+
+
+def _set_memory_limit(limit: int) -> None:
+    if limit > 0:
+        soft, hard = resource.getrlimit(resource.RLIMIT_AS)
+        if hard != resource.RLIM_INFINITY:
+            limit = min(limit, hard)
+        resource.setrlimit(resource.RLIMIT_AS, (limit, hard))
+
+
+def _worker_main(conn: Connection, database_url: str, limits: WorkerLimits = WorkerLimits()) -> None:
+    """A pool process: receive job ids, run them, report back; exit on ``None`` or EOF, or
+    (recycled) after a job once a limit of ``limits`` is reached."""
     _die_with_parent()
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    _set_memory_limit(limits.memory_bytes)
     from service.jobs.render import prepare_process
     from service.jobs.runner import run_job, warm_up
 
     prepare_process()  # the GL backend for renders, before warm_up imports mujoco
     warm_up()
+    done = 0
     while True:
         try:
             job_id = conn.recv()
@@ -54,17 +89,24 @@ def _worker_main(conn: Connection, database_url: str) -> None:
         except Exception as exc:  # run_job catches everything it expects; this is a last resort
             log.exception("job %s: runner error", job_id)
             outcome = f"runner error: {exc!r}"
+        done += 1
+        recycle = ((limits.max_jobs and done >= limits.max_jobs)
+                   or (limits.max_rss_bytes and _peak_rss_bytes() > limits.max_rss_bytes))
         try:
-            conn.send(("done", job_id, outcome))
+            conn.send(("done", job_id, outcome, bool(recycle)))
         except (BrokenPipeError, OSError):
+            return
+        if recycle:
+            log.info("job process %s recycled after %d job(s), peak RSS %.0f MiB", os.getpid(), done,
+                     _peak_rss_bytes() / 2**20)
             return
 
 
 class _Slot:
-    def __init__(self, ctx, database_url: str) -> None:
+    def __init__(self, ctx, database_url: str, limits: WorkerLimits) -> None:
         parent, child = ctx.Pipe()
         self.conn = parent
-        self.proc = ctx.Process(target=_worker_main, args=(child, database_url), daemon=True,
+        self.proc = ctx.Process(target=_worker_main, args=(child, database_url, limits), daemon=True,
                                 name="wallbuilder-job")
         self.proc.start()
         child.close()
@@ -77,9 +119,12 @@ class LocalEngine:
 
     name = "local"
 
-    def __init__(self, database_url: str, workers: int = 0) -> None:
+    def __init__(self, database_url: str, workers: int = 0, *, max_attempts: int = 3,
+                 limits: WorkerLimits = WorkerLimits()) -> None:
         self.database_url = database_url
         self.workers = workers or os.cpu_count() or 1
+        self.max_attempts = max_attempts
+        self.limits = limits
         self._ctx = mp.get_context("spawn")
         self._pending: collections.deque[str] = collections.deque()
         self._lock = threading.Lock()
@@ -90,7 +135,7 @@ class LocalEngine:
 
     # -- public -------------------------------------------------------------------------
     def start(self) -> None:
-        self._slots = [_Slot(self._ctx, self.database_url) for _ in range(self.workers)]
+        self._slots = [_Slot(self._ctx, self.database_url, self.limits) for _ in range(self.workers)]
         self._thread = threading.Thread(target=self._loop, name="wallbuilder-local-engine", daemon=True)
         self._thread.start()
 
@@ -167,9 +212,11 @@ class LocalEngine:
             for i, slot in enumerate(list(self._slots)):
                 if slot.conn in ready:
                     try:
-                        _, job_id, outcome = slot.conn.recv()
-                        log.debug("job %s: %s", job_id, outcome)
+                        msg = slot.conn.recv()
+                        log.debug("job %s: %s", msg[1], msg[2])
                         slot.job = None
+                        if len(msg) > 3 and msg[3]:  # the worker recycles itself: send it nothing more
+                            slot.dying = True
                     except (EOFError, OSError):
                         pass
                 if not slot.proc.is_alive() and not self._stopping:
@@ -180,11 +227,26 @@ class LocalEngine:
         code = slot.proc.exitcode
         if slot.job is not None:
             log.error("job process %s died (exit code %s) running job %s", slot.proc.pid, code, slot.job)
-            from service.jobs import store
-
-            with session_scope(self.database_url) as s:
-                store.fail_active(s, slot.job, {
-                    "code": "worker_crashed", "path": None,
-                    "message": f"the job's process died (exit code {code}); the job was not finished"})
+            if self._rerun(slot.job, code):
+                self.submit(slot.job)
         slot.conn.close()
-        self._slots[i] = _Slot(self._ctx, self.database_url)
+        self._slots[i] = _Slot(self._ctx, self.database_url, self.limits)
+
+    def _rerun(self, job_id: str, code: int | None) -> bool:
+        """After the process running ``job_id`` died: queue it again (True) while attempts
+        remain, else fail it (``worker_crashed``)."""
+        from service.jobs import store
+        from service.models import Job
+
+        with session_scope(self.database_url) as s:
+            job = s.get(Job, job_id)
+            if job is None or job.state != "running":
+                return False
+            if job.attempts < self.max_attempts:
+                return store.requeue(s, job_id, max_attempts=self.max_attempts,
+                                     reason=f"the job's process died (exit code {code})")
+            store.fail_active(s, job_id, {
+                "code": "worker_crashed", "path": None,
+                "message": f"the job's process died (exit code {code}) on each of {job.attempts} attempt(s) "
+                           f"(WALLBUILDER_JOB_MAX_ATTEMPTS); the job was not finished"})
+            return False

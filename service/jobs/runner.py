@@ -228,6 +228,10 @@ def run_job(job_id: str, database_url: str | None = None, *, redelivered: bool =
             return "failed"
         except store.Fenced:
             raise
+        except MemoryError as exc:  # the job process's address-space limit (WALLBUILDER_JOB_MEMORY)
+            _end(url, job_id, token, state="failed", error={"code": "memory_limit", "path": None, "message": (
+                f"the job needed more memory than its process may use: {exc}"[:500])})
+            return "failed"
         except Exception as exc:  # a bug in a stage: fail the job, keep the traceback in the log
             log.exception("job %s crashed", job_id)
             _end(url, job_id, token, state="failed",

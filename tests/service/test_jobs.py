@@ -130,7 +130,10 @@ def test_supervisor_requeues_or_fails_orphans(api, settings_env):
 
 
 def test_local_pool_survives_a_crashed_job_process(sqlite_url, settings_env):
-    """SIGKILL the pool process running a job: that job fails (worker_crashed), the pool goes on."""
+    """SIGKILL the pool process running a job: the job is run again by the replacement process
+    (attempt 2); killed again at the last attempt it fails (worker_crashed); the pool goes on.
+    (It failed at the first kill before issue 19 item 10: docs/api.md says a job whose worker
+    died is re-run.)"""
     from fastapi.testclient import TestClient
 
     from service.app import create_app
@@ -139,22 +142,25 @@ def test_local_pool_survives_a_crashed_job_process(sqlite_url, settings_env):
 
     settings = settings_env(sqlite_url, WALLBUILDER_JOB_STAGE_DELAY="3", WALLBUILDER_RATE_LIMIT="0")
     key = make_key(sqlite_url, "crash")
-    engine = LocalEngine(sqlite_url, workers=1)
+    engine = LocalEngine(sqlite_url, workers=1, max_attempts=2)
     engine.start()
     try:
         with TestClient(create_app(settings, start_engine=False)) as api:
             api.key_a = key
             _, job = _plan_and_job(api)
             engine.submit(job["id"])
-            deadline = time.monotonic() + 30
-            while api.get(f"/v1/jobs/{job['id']}", headers=auth(key)).json()["state"] != "running":
-                assert time.monotonic() < deadline
-                time.sleep(0.05)
-            os.kill(engine._slots[0].proc.pid, signal.SIGKILL)
+            deadline = time.monotonic() + 60
+            for attempt in (1, 2):
+                while (got := api.get(f"/v1/jobs/{job['id']}", headers=auth(key)).json())["attempts"] != attempt \
+                        or got["state"] != "running":
+                    assert time.monotonic() < deadline, got
+                    time.sleep(0.05)
+                os.kill(engine._slots[0].proc.pid, signal.SIGKILL)
             while (got := api.get(f"/v1/jobs/{job['id']}", headers=auth(key)).json())["state"] == "running":
                 assert time.monotonic() < deadline
                 time.sleep(0.05)
-            assert got["state"] == "failed" and got["error"]["code"] == "worker_crashed"
+            assert got["state"] == "failed" and got["error"]["code"] == "worker_crashed", got
+            assert got["attempts"] == 2
             _, job2 = _plan_and_job(api)  # the replacement process takes the next job
             engine.submit(job2["id"])
             while api.get(f"/v1/jobs/{job2['id']}", headers=auth(key)).json()["state"] != "running":
