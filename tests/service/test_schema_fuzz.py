@@ -19,15 +19,24 @@ from schemathesis.specs.openapi.checks import (
 from tests.service.conftest import SMALL_PLAN, LiveService, auth, make_key, prepare_database
 
 EXAMPLES_PER_OPERATION = 6
-TIME_BUDGET_S = 40.0  # [s] for the whole run
+TIME_BUDGET_S = 35.0  # [s] for the whole run, per database
 CHECKS = [not_a_server_error, status_code_conformance, content_type_conformance, response_schema_conformance]
 
 
-@pytest.fixture(scope="module")
-def live(tmp_path_factory):
+@pytest.fixture(scope="module", params=["sqlite", "postgresql"])
+def live(request, tmp_path_factory):
+    """The live service on each database, called with an admin key (so the catalogue's writes
+    and the key routes are fuzzed too). PostgreSQL refuses what SQLite stores (NUL characters,
+    strings longer than their column, NaN in JSON): issue 19 item 4."""
     tmp = tmp_path_factory.mktemp("fuzz")
-    url = prepare_database(f"sqlite:///{tmp / 'fuzz.db'}")
-    key = make_key(url, "fuzz", admin=True)
+    if request.param == "sqlite":
+        url = prepare_database(f"sqlite:///{tmp / 'fuzz.db'}")
+    else:
+        from tests.service.conftest import _prepared
+
+        url = _prepared.get("postgresql") or prepare_database(request.getfixturevalue("pg_schema_url"))
+        _prepared["postgresql"] = url
+    key = make_key(url, f"fuzz-{request.param}-{tmp.name}", admin=True)
     svc = LiveService(url, tmp, WALLBUILDER_WORKERS="1").start()
     with svc.client(key) as c:  # a plan and a job, so that some generated ids may exist
         plan = c.post("/v1/plans", files={"file": ("a.json", SMALL_PLAN.read_bytes(), "application/json")}).json()
