@@ -253,6 +253,30 @@ def cancel_job(s: Session, tenant_id: str, job_id: str) -> Job:
     return job
 
 
+RESULT_PARTS = ("kind", "plan", "simulation", "renders", "worker")
+
+
+def get_result_text(s: Session, tenant_id: str, job_id: str, part: str | None = None) -> str:
+    """A succeeded job's result (or one top-level ``part`` of it) as the JSON text the database
+    holds, never parsed into Python objects (a result can be hundreds of MB: parsed, it takes
+    several times that). The part is cut out by the database (SQLite ``json_extract``,
+    PostgreSQL ``->``)."""
+    from sqlalchemy import Text, cast, literal
+
+    job = get_job(s, tenant_id, job_id)
+    if job.state != "succeeded":
+        raise Conflict(f"job {job_id!r} is {job.state}; its result exists once it has succeeded",
+                       code="result_not_ready")
+    if part is None:
+        col = cast(Job.result, Text)
+    elif s.get_bind().dialect.name == "postgresql":
+        col = cast(Job.result.op("->")(literal(part)), Text)
+    else:  # SQLite: json_extract gives objects and arrays as JSON text (and strings bare)
+        col = func.json_quote(func.json_extract(cast(Job.result, Text), literal(f"$.{part}")))
+    text = s.scalar(select(col).where(Job.id == job.id))
+    return text if text is not None else ("{}" if part is None else "null")
+
+
 def get_result(s: Session, tenant_id: str, job_id: str) -> dict:
     job = get_job(s, tenant_id, job_id, with_result=True)
     if job.state != "succeeded":

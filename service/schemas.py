@@ -8,6 +8,7 @@ from pydantic import BaseModel, ConfigDict, Field, field_serializer
 
 JobState = Literal["queued", "running", "succeeded", "failed", "cancelled"]
 JobKind = Literal["plan", "simulate"]
+ResultPart = Literal["kind", "plan", "simulation", "renders", "worker"]
 T = TypeVar("T")
 
 

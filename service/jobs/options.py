@@ -92,7 +92,7 @@ class SimulateJobOptions(PlanJobOptions):
     home: StrictBool = True
     params: CycleOverrides = Field(default_factory=CycleOverrides)
     render_every: StrictInt = Field(0, ge=0, le=MAX_COUNT, description="a frame every N bricks (0: none)")
-    render_size: Optional[list[StrictInt]] = Field(None, description="[height, width] px")
+    render_size: Optional[Any] = Field(None, description="[height, width] px (checked by service.jobs.render)")
 
 
 MODELS: dict[str, type[PlanJobOptions]] = {"plan": PlanJobOptions, "simulate": SimulateJobOptions}
@@ -109,7 +109,10 @@ def _error(exc: ValidationError, prefix: str) -> InvalidRequest:
         return InvalidRequest(f"unknown option {path.removeprefix(prefix + '.')!r}", code="unknown_option", path=path)
     value = err.get("input")
     shown = repr(value)[:80] if not isinstance(value, (dict, list)) else type(value).__name__
-    return InvalidRequest(f"{err['msg']} (got {shown})", code="invalid_option", path=path)
+    name = path.rsplit(".", 1)[-1]
+    msg = err["msg"].replace("Input should", f"{name} should", 1) if err["msg"].startswith("Input") \
+        else f"{name}: {err['msg']}"
+    return InvalidRequest(f"{msg} (got {shown})", code="invalid_option", path=path)
 
 
 def check_job_options(kind: str, options: Any, *, prefix: str = "options") -> PlanJobOptions:

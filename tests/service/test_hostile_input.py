@@ -313,3 +313,25 @@ def test_cli_lists_and_revokes_keys(db_url, settings_env):
     with session_scope(db_url) as s:
         assert crud.principal_for_key(s, plain) is None
     assert runner.invoke(app, ["keys", "revoke", "wb_nosuchk"]).exit_code == 2
+
+
+# --- item 3: results streamed as stored, and by part -------------------------------------------
+
+def test_result_is_streamed_as_stored_and_by_part(api):
+    from service.jobs import run_job
+
+    plan = upload(api, api.key_a)
+    h = auth(api.key_a)
+    job = api.post("/v1/jobs", json={"plan_id": plan["id"], "options": {"plots": False, "site": False}},
+                   headers=h).json()
+    assert run_job(job["id"], api.url_db) == "succeeded"
+    whole = api.get(f"/v1/jobs/{job['id']}/result", headers=h)
+    assert whole.status_code == 200 and whole.headers["content-type"].startswith("application/json")
+    doc = whole.json()
+    assert doc["kind"] == "plan" and doc["plan"]["schema"] == "wallbuilder/layout@1"
+    assert api.get(f"/v1/jobs/{job['id']}/result?part=plan", headers=h).json() == doc["plan"]
+    assert api.get(f"/v1/jobs/{job['id']}/result?part=kind", headers=h).json() == "plan"
+    assert api.get(f"/v1/jobs/{job['id']}/result?part=simulation", headers=h).json() is None
+    r = api.get(f"/v1/jobs/{job['id']}/result?part=evil", headers=h)
+    assert r.status_code == 422 and error_of(r)["path"] == "query:part"
+    assert api.get(f"/v1/jobs/{job['id']}/result", headers=auth(api.key_b)).status_code == 404

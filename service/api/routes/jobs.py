@@ -19,7 +19,7 @@ from service.errors import InvalidRequest, NotAvailable, NotFound
 from service.jobs.options import check_job_options
 from service.jobs import store
 from service.models import TERMINAL_STATES, Job
-from service.schemas import ArtifactOut, ErrorBody, JobCreate, JobOut, JobResult, JobState, Page
+from service.schemas import ArtifactOut, ErrorBody, JobCreate, JobOut, JobResult, JobState, Page, ResultPart
 
 router = APIRouter(prefix="/jobs", tags=["jobs"])
 
@@ -167,11 +167,25 @@ async def job_events(job_id: IdPath, request: Request, principal: PrincipalDep) 
                              headers={"Cache-Control": "no-cache", "X-Accel-Buffering": "no"})
 
 
+RESULT_CHUNK = 1 << 20  # [characters] of result JSON per streamed chunk
+
+
 @router.get("/{job_id}/result", response_model=JobResult, responses={**ERRORS, 409: {"model": ErrorBody}})
-def job_result(job_id: IdPath, principal: PrincipalDep, s: SessionDep) -> JobResult:
+def job_result(job_id: IdPath, principal: PrincipalDep, s: SessionDep,
+               part: Annotated[Optional[ResultPart], Query(description=(
+                   "only this top-level field of the result, as its own JSON document"))] = None) -> Response:
     """The job's output: ``plan`` (the ``wallbuilder plan`` document) and, for simulate jobs,
-    ``simulation``. 409 until the job has succeeded."""
-    return JobResult(**crud.get_result(s, principal.tenant_id, job_id))
+    ``simulation`` and ``renders``; ``worker`` says which process ran it. 409 until the job
+    has succeeded. Streamed as stored (a big result is never parsed in the API process);
+    ``?part=plan`` (``simulation``, ``renders``, ...) returns that field alone."""
+    text = crud.get_result_text(s, principal.tenant_id, job_id, part)
+    s.close()  # the text is ours: free the connection before a long download
+
+    def chunks():
+        for i in range(0, len(text), RESULT_CHUNK):
+            yield text[i:i + RESULT_CHUNK].encode()
+
+    return StreamingResponse(chunks(), media_type="application/json")
 
 
 def _artifact_out(job_id: str, a) -> ArtifactOut:
