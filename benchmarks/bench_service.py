@@ -205,6 +205,7 @@ def main() -> int:
         key = crud.create_api_key(s, "bench")[1]
     queue = f"wbbench-{uuid.uuid4().hex[:6]}"
     env = {**os.environ, "DATABASE_URL": url, "WALLBUILDER_VAR_DIR": str(tmp), "WALLBUILDER_RATE_LIMIT": "0",
+           "WALLBUILDER_TENANT_MAX_JOBS": "0",
            "WALLBUILDER_QUEUE": queue, "WALLBUILDER_BROKER_URL": AMQP, "PYTHONUNBUFFERED": "1"}
     room = ROOM.read_bytes()
     print(f"service benchmark on {os.cpu_count()} cores (load average {os.getloadavg()[0]:.1f} at start: other "

@@ -15,7 +15,7 @@ from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import Session, undefer
 
 from service import security
-from service.errors import Conflict, InvalidRequest, NotFound
+from service.errors import Conflict, InvalidRequest, NotFound, RateLimited
 from service.models import TERMINAL_STATES, ApiKey, Artifact, Job, Plan, Tenant, utcnow
 
 ACTIVE_STATES = ("queued", "running")
@@ -158,11 +158,13 @@ def create_job(
     options: dict,
     engine: str,
     idempotency_key: str | None = None,
+    max_active: int = 0,
 ) -> tuple[Job, bool]:
     """Write a ``queued`` job row (committed by the caller before queueing).
 
     With ``idempotency_key``: the same key and body return the existing job (``created`` is
-    False); the same key with another body raises ``InvalidRequest`` (422).
+    False); the same key with another body raises ``InvalidRequest`` (422). With ``max_active``,
+    a tenant with that many queued or running jobs gets ``RateLimited`` (429 ``too_many_jobs``).
     """
     digest = request_hash({"plan_id": plan_id, "kind": kind, "options": options})
     if idempotency_key is not None:
@@ -170,6 +172,12 @@ def create_job(
         if existing is not None:
             return _same_request(existing, digest), False
     get_plan(s, tenant_id, plan_id)
+    if max_active:
+        active = s.scalar(select(func.count()).select_from(Job).where(
+            Job.tenant_id == tenant_id, Job.state.in_(ACTIVE_STATES))) or 0
+        if active >= max_active:
+            raise RateLimited(f"this tenant already has {active} queued or running jobs (at most {max_active}); "
+                              "wait for one to finish", retry_after=5.0, code="too_many_jobs")
     job = Job(
         tenant_id=tenant_id,
         plan_id=plan_id,

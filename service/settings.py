@@ -32,6 +32,8 @@ class Settings(BaseSettings):
     # ``auth_fail_burst`` of them, one more per 1/``auth_fail_per_s`` seconds; <= 0 disables
     auth_fail_per_s: float = Field(default=1.0, validation_alias="WALLBUILDER_AUTH_FAIL_RATE")  # [1/s]
     auth_fail_burst: float = Field(default=20.0, validation_alias="WALLBUILDER_AUTH_FAIL_BURST")
+    # per tenant: queued + running jobs at once (0: no limit); a POST past it is 429 too_many_jobs
+    tenant_max_active_jobs: int = Field(default=20, validation_alias="WALLBUILDER_TENANT_MAX_JOBS")
     celery_queue: str = Field(default="wallbuilder", validation_alias="WALLBUILDER_QUEUE")
     job_max_attempts: int = Field(default=3, validation_alias="WALLBUILDER_JOB_MAX_ATTEMPTS")
     heartbeat_s: float = Field(default=2.0, validation_alias="WALLBUILDER_HEARTBEAT")  # [s] runner heartbeat period

@@ -335,3 +335,24 @@ def test_result_is_streamed_as_stored_and_by_part(api):
     r = api.get(f"/v1/jobs/{job['id']}/result?part=evil", headers=h)
     assert r.status_code == 422 and error_of(r)["path"] == "query:part"
     assert api.get(f"/v1/jobs/{job['id']}/result", headers=auth(api.key_b)).status_code == 404
+
+
+def test_a_tenant_may_have_only_so_many_active_jobs(db_url, settings_env):
+    from fastapi.testclient import TestClient
+
+    from service.app import create_app
+    from tests.service.conftest import make_key
+
+    settings = settings_env(db_url, WALLBUILDER_RATE_LIMIT="0", WALLBUILDER_TENANT_MAX_JOBS="2")
+    key, other = make_key(db_url, "quota-a"), make_key(db_url, "quota-b")
+    with TestClient(create_app(settings, start_engine=False), raise_server_exceptions=False) as c:
+        plan = upload(c, key)
+        codes = [c.post("/v1/jobs", json={"plan_id": plan["id"]}, headers=auth(key)).status_code for _ in range(3)]
+        assert codes == [202, 202, 429]
+        r = c.post("/v1/jobs", json={"plan_id": plan["id"]}, headers=auth(key))
+        assert error_of(r)["code"] == "too_many_jobs" and "retry-after" in r.headers
+        first = c.get("/v1/jobs", headers=auth(key)).json()["items"][0]
+        c.post(f"/v1/jobs/{first['id']}/cancel", headers=auth(key))
+        assert c.post("/v1/jobs", json={"plan_id": plan["id"]}, headers=auth(key)).status_code == 202
+        plan_b = upload(c, other)  # other tenants are not affected
+        assert c.post("/v1/jobs", json={"plan_id": plan_b["id"]}, headers=auth(other)).status_code == 202
