@@ -12,6 +12,11 @@
    in-process: ``parse_json_body`` + ``ingest_document`` (parse, SI, checks, catalogue), beside
    the anchor ``json.loads`` of the same body; up to a body near the 20 MB upload limit
    (target < 2 s). ``--validation`` runs this part alone.
+5. API memory while serving the largest stored result (issue 19 item 3): a synthetic plan-job
+   result of ``WALLBUILDER_BENCH_RESULT_MB`` (default 150) MB of brick rows is downloaded
+   whole, then by ``?part=plan``, from a live service; the service's peak RSS beside the
+   anchor: what ``json.loads`` of the same text alone costs in a fresh process (the old route
+   parsed the stored JSON, then copied it twice). Target: under 500 MB. ``--result-memory``.
 
 Run: ``.venv/bin/python benchmarks/bench_service.py`` (about a minute). Uses a private SQLite
 database under a temp dir and a private Celery queue.
@@ -357,10 +362,92 @@ def validation_main() -> int:
     return 0
 
 
+# --- API memory while serving a big result (issue 19 item 3) --------------------------------------
+
+def _vm(pid: int, field: str) -> int:
+    """``VmHWM`` / ``VmRSS`` of a process [B]."""
+    for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+        if line.startswith(field + ":"):
+            return int(line.split()[1]) * 1024
+    return 0
+
+
+def big_result_text(mb: float) -> str:
+    """A plan-job result of about ``mb`` MB: a layout with brick rows like the real ones."""
+    row = ('{"id":"W-%07d","wall":"W","course":%d,"x":%.4f,"y":0.0,"z":%.4f,"yaw":0.0,"length":0.215,'
+           '"kind":"full","support":["W-0000001","W-0000002"]}')
+    one = len(row % (1, 1, 1.0, 1.0))
+    n = int(mb * 1e6 / (one + 1))
+    bricks = ",".join(row % (i, i // 1000, (i % 1000) * 0.225, (i // 1000) * 0.075) for i in range(n))
+    return ('{"kind":"plan","plan":{"schema":"wallbuilder/layout@1","bricks":[' + bricks +
+            ']},"worker":{"pid":1}}')
+
+
+def result_memory_main() -> int:
+    import httpx
+    from sqlalchemy import text as sql
+
+    from kbts.catalog_db import seed_database
+    from service import crud
+    from service.db import get_engine, session_scope
+    from service.migrate import upgrade
+
+    mb = float(os.environ.get("WALLBUILDER_BENCH_RESULT_MB", "150"))
+    tmp = Path(tempfile.mkdtemp(prefix="wb-bench-res-"))
+    url = f"sqlite:///{tmp / 'r.db'}"
+    upgrade(url)
+    seed_database(url)
+    with session_scope(url) as s:
+        key = crud.create_api_key(s, "bench")[1]
+        tenant = crud.principal_for_key(s, key).tenant_id
+        plan = crud.create_plan(s, tenant, document=json.loads(ROOM.read_bytes()), name="room", summary={},
+                                source_format="json", filename=None, warnings=[])
+        job, _ = crud.create_job(s, tenant, plan_id=plan.id, kind="plan", options={}, engine="local")
+        job_id = job.id
+    body = big_result_text(mb)
+    size = len(body)
+    with get_engine(url).begin() as conn:
+        conn.execute(sql("UPDATE jobs SET state='succeeded', result=:r WHERE id=:i"), {"r": body, "i": job_id})
+    del body
+    anchor = subprocess.run([sys.executable, "-c", (
+        "import json,sqlite3,sys,resource\n"
+        f"t=sqlite3.connect({str(tmp / 'r.db')!r}).execute('select result from jobs').fetchone()[0]\n"
+        "d=json.loads(t)\n"
+        "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss*1024)")], capture_output=True, text=True)
+    anchor_rss = int(anchor.stdout.strip() or 0)
+    env = {**os.environ, "DATABASE_URL": url, "WALLBUILDER_VAR_DIR": str(tmp), "WALLBUILDER_RATE_LIMIT": "0",
+           "WALLBUILDER_WORKERS": "1", "PYTHONUNBUFFERED": "1"}
+    svc = Service(env, tmp, "result")
+    try:
+        pid = svc.p.pid
+        idle = _vm(pid, "VmRSS")
+        print(f"API memory serving a {size / 1e6:.0f} MB result (SQLite): idle RSS {idle / 2**20:.0f} MiB")
+        with httpx.Client(base_url=svc.base, headers={"Authorization": f"Bearer {key}"}, timeout=600) as c:
+            for q in ("", "?part=plan"):
+                got, t0 = 0, time.perf_counter()
+                with c.stream("GET", f"/v1/jobs/{job_id}/result{q}") as r:
+                    for chunk in r.iter_bytes():
+                        got += len(chunk)
+                dt = time.perf_counter() - t0
+                hwm = _vm(pid, "VmHWM")
+                print(f"  GET result{q or ' (whole)':<11}  {got / 1e6:6.0f} MB in {dt:5.2f} s  peak RSS so far "
+                      f"{hwm / 2**20:5.0f} MiB (target < 500)")
+            t0 = time.perf_counter()
+            health = c.get("/v1/health").elapsed.total_seconds() * 1e3
+        print(f"  anchor: json.loads of the same text alone peaks at {anchor_rss / 2**20:.0f} MiB "
+              f"(ratio API peak / anchor {hwm / max(anchor_rss, 1):.2f}); /v1/health after: {health:.0f} ms")
+    finally:
+        svc.stop()
+        shutil.rmtree(tmp, ignore_errors=True)
+    return 0
+
+
 if __name__ == "__main__":
     if len(sys.argv) > 1 and sys.argv[1] == "--load":
         load_main(sys.argv[2:])
     elif len(sys.argv) > 1 and sys.argv[1] == "--validation":
         sys.exit(validation_main())
+    elif len(sys.argv) > 1 and sys.argv[1] == "--result-memory":
+        sys.exit(result_memory_main())
     else:
         sys.exit(main())

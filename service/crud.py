@@ -8,9 +8,9 @@ from __future__ import annotations
 
 import hashlib
 import json
-from typing import Any, Sequence
+from typing import Any, Iterator, Sequence
 
-from sqlalchemy import func, select, update
+from sqlalchemy import func, literal_column, select, update
 from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import Session, undefer
 
@@ -271,10 +271,7 @@ def get_result_text(s: Session, tenant_id: str, job_id: str, part: str | None = 
     PostgreSQL ``->``)."""
     from sqlalchemy import Text, cast, literal
 
-    job = get_job(s, tenant_id, job_id)
-    if job.state != "succeeded":
-        raise Conflict(f"job {job_id!r} is {job.state}; its result exists once it has succeeded",
-                       code="result_not_ready")
+    job = get_result_text_check(s, tenant_id, job_id)
     if part is None:
         col = cast(Job.result, Text)
     elif s.get_bind().dialect.name == "postgresql":
@@ -283,6 +280,65 @@ def get_result_text(s: Session, tenant_id: str, job_id: str, part: str | None = 
         col = func.json_quote(func.json_extract(cast(Job.result, Text), literal(f"$.{part}")))
     text = s.scalar(select(col).where(Job.id == job.id))
     return text if text is not None else ("{}" if part is None else "null")
+
+
+def stream_result(s: Session, tenant_id: str, job_id: str, part: str | None = None,
+                  chunk: int = 1 << 20) -> Iterator[bytes]:
+    """A succeeded job's result (or one ``part``) as chunks of its stored JSON. On SQLite it is
+    read from the row in ``chunk``-byte pieces (incremental blob I/O; a part is found by
+    :mod:`service.jsonscan`): the API holds one piece at a time. On PostgreSQL the database
+    cuts out the part and the text is fetched whole (:func:`get_result_text`).
+    Raises before the first chunk for an unknown or unfinished job."""
+    bind = s.get_bind()
+    if bind.dialect.name == "sqlite":
+        get_result_text_check(s, tenant_id, job_id)
+        rowid = s.scalar(select(literal_column("rowid")).select_from(Job).where(Job.id == job_id))
+        raw = bind.raw_connection()
+        try:
+            blob = raw.driver_connection.blobopen("jobs", "result", rowid, readonly=True)
+        except Exception:
+            raw.close()
+            raise
+        start, end = 0, len(blob)
+        if part is not None:  # find the member's bytes, one chunk in memory at a time
+            from service.jsonscan import find_member, member_spans
+
+            def read(a: int, b: int) -> bytes:
+                blob.seek(a)
+                return blob.read(b - a)
+
+            spans = member_spans(read(i, min(i + chunk, end)) for i in range(0, end, chunk))
+            span = find_member(spans, part, read)
+            start, end = span if span is not None else (0, 0)
+
+        def pieces() -> Iterator[bytes]:
+            try:
+                if start == end:
+                    yield b"null"
+                    return
+                blob.seek(start)
+                left = end - start
+                while left > 0:
+                    data = blob.read(min(chunk, left))
+                    if not data:
+                        return
+                    left -= len(data)
+                    yield data
+            finally:
+                blob.close()
+                raw.close()
+
+        return pieces()
+    text = get_result_text(s, tenant_id, job_id, part)
+    return (text[i:i + chunk].encode() for i in range(0, len(text), chunk))
+
+
+def get_result_text_check(s: Session, tenant_id: str, job_id: str) -> Job:
+    job = get_job(s, tenant_id, job_id)
+    if job.state != "succeeded":
+        raise Conflict(f"job {job_id!r} is {job.state}; its result exists once it has succeeded",
+                       code="result_not_ready")
+    return job
 
 
 def get_result(s: Session, tenant_id: str, job_id: str) -> dict:

@@ -168,7 +168,7 @@ async def job_events(job_id: IdPath, request: Request, principal: PrincipalDep) 
                              headers={"Cache-Control": "no-cache", "X-Accel-Buffering": "no"})
 
 
-RESULT_CHUNK = 1 << 20  # [characters] of result JSON per streamed chunk
+RESULT_CHUNK = 1 << 20  # [B] of result JSON per streamed chunk
 
 
 @router.get("/{job_id}/result", response_model=JobResult, responses={**ERRORS, 409: {"model": ErrorBody}})
@@ -179,14 +179,9 @@ def job_result(job_id: IdPath, principal: PrincipalDep, s: SessionDep,
     ``simulation`` and ``renders``; ``worker`` says which process ran it. 409 until the job
     has succeeded. Streamed as stored (a big result is never parsed in the API process);
     ``?part=plan`` (``simulation``, ``renders``, ...) returns that field alone."""
-    text = crud.get_result_text(s, principal.tenant_id, job_id, part)
-    s.close()  # the text is ours: free the connection before a long download
-
-    def chunks():
-        for i in range(0, len(text), RESULT_CHUNK):
-            yield text[i:i + RESULT_CHUNK].encode()
-
-    return StreamingResponse(chunks(), media_type="application/json")
+    chunks = crud.stream_result(s, principal.tenant_id, job_id, part, chunk=RESULT_CHUNK)
+    s.close()  # what is read is ours (or has its own connection): free the session's
+    return StreamingResponse(chunks, media_type="application/json")
 
 
 def _artifact_out(job_id: str, a) -> ArtifactOut:
