@@ -354,6 +354,34 @@ def list_artifacts(s: Session, tenant_id: str, job_id: str) -> Sequence[Artifact
     return s.scalars(select(Artifact).where(Artifact.job_id == job.id).order_by(Artifact.name)).all()
 
 
+def stream_artifact(s: Session, tenant_id: str, job_id: str, name: str,
+                    chunk: int = 1 << 20) -> tuple[Artifact, Iterator[bytes]]:
+    """An artifact's row (without its content loaded) and its content in chunks: on SQLite read
+    from the row piece by piece (incremental blob I/O), elsewhere fetched whole."""
+    job = get_job(s, tenant_id, job_id)
+    bind = s.get_bind()
+    if bind.dialect.name != "sqlite":
+        art = get_artifact(s, tenant_id, job_id, name)
+        content = art.content
+        return art, (content[i:i + chunk] for i in range(0, len(content), chunk))
+    row = s.execute(select(Artifact, literal_column("artifacts.rowid")).where(
+        Artifact.job_id == job.id, Artifact.name == name)).first()
+    if row is None:
+        raise NotFound(f"job {job_id!r} has no artifact {name!r}", code="artifact_not_found", path="name")
+    art, rowid = row
+    raw = bind.raw_connection()
+
+    def pieces() -> Iterator[bytes]:
+        try:
+            with raw.driver_connection.blobopen("artifacts", "content", rowid, readonly=True) as blob:
+                while data := blob.read(chunk):
+                    yield data
+        finally:
+            raw.close()
+
+    return art, pieces()
+
+
 def get_artifact(s: Session, tenant_id: str, job_id: str, name: str) -> Artifact:
     job = get_job(s, tenant_id, job_id)
     art = s.scalar(

@@ -198,6 +198,8 @@ def list_artifacts(job_id: IdPath, principal: PrincipalDep, s: SessionDep) -> li
     "content": {"application/octet-stream": {}, "image/png": {}, "text/csv": {}, "application/json": {}},
     "description": "the file"}}, response_class=Response)
 def get_artifact(job_id: IdPath, name: NamePath, principal: PrincipalDep, s: SessionDep) -> Response:
-    a = crud.get_artifact(s, principal.tenant_id, job_id, name)
-    return Response(content=a.content, media_type=a.media_type,
-                    headers={"Content-Disposition": f'attachment; filename="{a.name}"'})
+    a, chunks = crud.stream_artifact(s, principal.tenant_id, job_id, name)
+    headers = {"Content-Disposition": f'attachment; filename="{a.name}"', "Content-Length": str(a.size)}
+    media_type = a.media_type
+    s.close()
+    return StreamingResponse(chunks, media_type=media_type, headers=headers)
