@@ -93,7 +93,13 @@ def create_plan(
     source_format: str,
     filename: str | None,
     warnings: list[str],
+    max_stored_bytes: int = 0,
 ) -> Plan:
+    """A new plan row; with ``max_stored_bytes``, refused (``Conflict storage_quota_exceeded``)
+    if it would take the tenant's stored bytes past that."""
+    size = len(json.dumps(document, separators=(",", ":")))
+    if max_stored_bytes:
+        check_storage(s, tenant_id, max_stored_bytes, adding=size)
     plan = Plan(
         tenant_id=tenant_id,
         name=name,
@@ -102,10 +108,30 @@ def create_plan(
         source_format=source_format,
         filename=filename,
         warnings=list(warnings),
+        size_bytes=size,
     )
     s.add(plan)
     s.flush()
     return plan
+
+
+def stored_bytes(s: Session, tenant_id: str) -> int:
+    """What a tenant stores [B]: its plan documents, job results and artifacts."""
+    total = 0
+    for col, tcol in ((Plan.size_bytes, Plan.tenant_id), (Job.result_bytes, Job.tenant_id),
+                      (Artifact.size, Artifact.tenant_id)):
+        total += s.scalar(select(func.coalesce(func.sum(col), 0)).where(tcol == tenant_id)) or 0
+    return int(total)
+
+
+def check_storage(s: Session, tenant_id: str, limit: int, *, adding: int = 0) -> None:
+    """``Conflict storage_quota_exceeded`` if the tenant stores ``limit`` bytes or more (or
+    would, with ``adding`` more)."""
+    used = stored_bytes(s, tenant_id)
+    if used + adding > limit:
+        raise Conflict(f"this tenant stores {used / 1e6:.1f} MB of plans, results and artifacts; with "
+                       f"{adding / 1e6:.1f} MB more it would pass its quota of {limit / 1e6:.1f} MB: delete plans "
+                       "(with their jobs) first", code="storage_quota_exceeded")
 
 
 def get_plan(s: Session, tenant_id: str, plan_id: str, *, with_document: bool = False) -> Plan:
@@ -159,6 +185,7 @@ def create_job(
     engine: str,
     idempotency_key: str | None = None,
     max_active: int = 0,
+    max_stored_bytes: int = 0,
 ) -> tuple[Job, bool]:
     """Write a ``queued`` job row (committed by the caller before queueing).
 
@@ -172,6 +199,8 @@ def create_job(
         if existing is not None:
             return _same_request(existing, digest), False
     get_plan(s, tenant_id, plan_id)
+    if max_stored_bytes:
+        check_storage(s, tenant_id, max_stored_bytes)
     if max_active:
         active = s.scalar(select(func.count()).select_from(Job).where(
             Job.tenant_id == tenant_id, Job.state.in_(ACTIVE_STATES))) or 0

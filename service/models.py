@@ -12,6 +12,7 @@ from typing import Any, Optional
 
 from sqlalchemy import (
     JSON,
+    BigInteger,
     Boolean,
     DateTime,
     Float,
@@ -74,6 +75,7 @@ class Plan(Base):
     document: Mapped[dict[str, Any]] = deferred(mapped_column(JSON))
     summary: Mapped[dict[str, Any]] = mapped_column(JSON)
     warnings: Mapped[list[str]] = mapped_column(JSON, default=list)
+    size_bytes: Mapped[int] = mapped_column(BigInteger, default=0, server_default="0")  # [B] of the document's JSON
     created_at: Mapped[datetime] = mapped_column(default=utcnow)
 
     __table_args__ = (Index("ix_plans_tenant_created", "tenant_id", "created_at"),)
@@ -95,6 +97,7 @@ class Job(Base):
     progress: Mapped[float] = mapped_column(Float, default=0.0)
     error: Mapped[Optional[dict[str, Any]]] = mapped_column(JSON, default=None)
     result: Mapped[Optional[dict[str, Any]]] = deferred(mapped_column(JSON, default=None))
+    result_bytes: Mapped[int] = mapped_column(BigInteger, default=0, server_default="0")  # [B] of the result's JSON
     idempotency_key: Mapped[Optional[str]] = mapped_column(String(255), default=None)
     request_hash: Mapped[Optional[str]] = mapped_column(String(64), default=None)
     attempts: Mapped[int] = mapped_column(Integer, default=0)

@@ -34,6 +34,9 @@ class Settings(BaseSettings):
     auth_fail_burst: float = Field(default=20.0, validation_alias="WALLBUILDER_AUTH_FAIL_BURST")
     # per tenant: queued + running jobs at once (0: no limit); a POST past it is 429 too_many_jobs
     tenant_max_active_jobs: int = Field(default=20, validation_alias="WALLBUILDER_TENANT_MAX_JOBS")
+    # per tenant: bytes of stored plans, results and artifacts (0: no limit); past it, new plans
+    # and jobs are 409 storage_quota_exceeded
+    tenant_max_bytes: int = Field(default=10 * 1024**3, validation_alias="WALLBUILDER_TENANT_MAX_BYTES")
     celery_queue: str = Field(default="wallbuilder", validation_alias="WALLBUILDER_QUEUE")
     job_max_attempts: int = Field(default=3, validation_alias="WALLBUILDER_JOB_MAX_ATTEMPTS")
     heartbeat_s: float = Field(default=2.0, validation_alias="WALLBUILDER_HEARTBEAT")  # [s] runner heartbeat period

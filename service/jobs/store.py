@@ -6,6 +6,8 @@ presumed dead and the job re-queued) can no longer change the job: :class:`Fence
 """
 from __future__ import annotations
 
+import json
+
 import os
 import socket
 import uuid
@@ -101,7 +103,8 @@ def finish(s: Session, job_id: str, token: str, *, state: str, result: dict | No
                        size=len(content), content=content))
     values = dict(state=state, finished_at=utcnow(), error=error, run_token=None)
     if state == "succeeded":
-        values.update(progress=1.0, stage="done", result=result)
+        size = len(json.dumps(result, separators=(",", ":"))) if result is not None else 0
+        values.update(progress=1.0, stage="done", result=result, result_bytes=size)
     res = s.execute(update(Job).where(Job.id == job_id, Job.run_token == token, Job.state == "running").values(**values))
     if res.rowcount != 1:
         s.rollback()

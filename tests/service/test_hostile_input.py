@@ -356,3 +356,27 @@ def test_a_tenant_may_have_only_so_many_active_jobs(db_url, settings_env):
         assert c.post("/v1/jobs", json={"plan_id": plan["id"]}, headers=auth(key)).status_code == 202
         plan_b = upload(c, other)  # other tenants are not affected
         assert c.post("/v1/jobs", json={"plan_id": plan_b["id"]}, headers=auth(other)).status_code == 202
+
+
+def test_a_tenant_may_store_only_so_many_bytes(db_url, settings_env):
+    from fastapi.testclient import TestClient
+
+    from service import crud
+    from service.app import create_app
+    from service.db import session_scope
+    from service.security import hash_key
+    from tests.service.conftest import make_key
+
+    size = len(json.dumps(json.loads(PLAN_BYTES), separators=(",", ":")))
+    settings = settings_env(db_url, WALLBUILDER_RATE_LIMIT="0", WALLBUILDER_TENANT_MAX_BYTES=str(int(size * 2.5)))
+    key = make_key(db_url, f"store-{hash_key(str(id(settings)))[:6]}")
+    with TestClient(create_app(settings, start_engine=False), raise_server_exceptions=False) as c:
+        first = upload(c, key)
+        upload(c, key)
+        r = c.post("/v1/plans", content=PLAN_BYTES, headers={**auth(key), "Content-Type": "application/json"})
+        assert r.status_code == 409 and error_of(r)["code"] == "storage_quota_exceeded", r.text
+        with session_scope(db_url) as s:
+            tenant = crud.principal_for_key(s, key).tenant_id
+            assert crud.stored_bytes(s, tenant) == 2 * size
+        assert c.delete(f"/v1/plans/{first['id']}", headers=auth(key)).status_code == 204
+        upload(c, key)  # room again

@@ -55,3 +55,24 @@ def test_upgrade_after_materials_load_created_the_catalogue(tmp_path):
     seed_database(url)
     assert upgrade(url) == head()
     assert _diff(url) == []
+
+
+def test_0002_adds_stored_sizes_to_existing_rows(tmp_path):
+    """0001 -> 0002 on a database with a plan and a job: the rows stay, their sizes read 0."""
+    from service.migrate import current, head, upgrade
+    from service.db import get_engine
+
+    url = f"sqlite:///{tmp_path / 'sizes.db'}"
+    assert upgrade(url, "0001") == "0001"
+    with get_engine(url).begin() as conn:
+        conn.execute(text("INSERT INTO tenants (id, name, created_at) VALUES ('t', 't', '2026-01-01')"))
+        conn.execute(text("INSERT INTO plans (id, tenant_id, name, source_format, document, summary, warnings, "
+                          "created_at) VALUES ('p', 't', 'p', 'json', '{}', '{}', '[]', '2026-01-01')"))
+        conn.execute(text("INSERT INTO jobs (id, tenant_id, plan_id, kind, options, engine, state, progress, "
+                          "attempts, cancel_requested, created_at) VALUES ('j', 't', 'p', 'plan', '{}', 'local', "
+                          "'succeeded', 1.0, 1, 0, '2026-01-01')"))
+    assert upgrade(url) == head() == current(url)
+    with get_engine(url).connect() as conn:
+        assert conn.execute(text("SELECT size_bytes FROM plans WHERE id='p'")).scalar() == 0
+        assert conn.execute(text("SELECT result_bytes FROM jobs WHERE id='j'")).scalar() == 0
+    assert _diff(url) == []

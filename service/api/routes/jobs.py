@@ -59,7 +59,8 @@ def create_job(
     check_job_options(body.kind, body.options)  # 422 naming the option, before any row exists
     job, created = crud.create_job(s, principal.tenant_id, plan_id=body.plan_id, kind=body.kind,
                                    options=body.options, engine=engine.name, idempotency_key=idempotency_key,
-                                   max_active=request.app.state.settings.tenant_max_active_jobs)
+                                   max_active=request.app.state.settings.tenant_max_active_jobs,
+                                   max_stored_bytes=request.app.state.settings.tenant_max_bytes)
     s.commit()
     if created:
         try:

@@ -96,7 +96,8 @@ async def create_plan(request: Request, principal: PrincipalDep, response: Respo
         with session_scope(settings.database_url) as s:
             plan = crud.create_plan(s, principal.tenant_id, document=ingested.document, name=ingested.name,
                                     summary=ingested.summary, source_format=ingested.source_format,
-                                    filename=filename, warnings=ingested.warnings)
+                                    filename=filename, warnings=ingested.warnings,
+                                    max_stored_bytes=settings.tenant_max_bytes)
             return plan_out(plan)
 
     out = await run_in_threadpool(store)
