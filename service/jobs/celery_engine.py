@@ -46,9 +46,9 @@ def make_celery(broker_url: str, queue: str) -> Celery:
 
     @worker_process_init.connect(weak=False)
     def _limit_memory(**_kw) -> None:  # each pool process under the job memory limit (RLIMIT_AS)
-        from service.jobs.local import _set_memory_limit
+        from service.jobs.local import set_memory_limit
 
-        _set_memory_limit(get_settings().job_memory_bytes)
+        set_memory_limit(get_settings().job_memory_bytes)
 
     @app.task(name=TASK_NAME, bind=True, acks_late=True, reject_on_worker_lost=True)
     def run_job_task(self, job_id: str, reclaim: bool = False) -> str:

@@ -57,7 +57,8 @@ def _peak_rss_bytes() -> int:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024  # Linux: KiB
 
 
-def _set_memory_limit(limit: int) -> None:
+def set_memory_limit(limit: int) -> None:
+    """Limit this process's address space to ``limit`` bytes (RLIMIT_AS; 0: leave it)."""
     if limit > 0:
         soft, hard = resource.getrlimit(resource.RLIMIT_AS)
         if hard != resource.RLIM_INFINITY:
@@ -70,7 +71,7 @@ def _worker_main(conn: Connection, database_url: str, limits: WorkerLimits = Wor
     (recycled) after a job once a limit of ``limits`` is reached."""
     _die_with_parent()
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    _set_memory_limit(limits.memory_bytes)
+    set_memory_limit(limits.memory_bytes)
     from service.jobs.render import prepare_process
     from service.jobs.runner import run_job, warm_up
 

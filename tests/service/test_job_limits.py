@@ -15,9 +15,9 @@ ALLOC_BYTES = 2 * 1024**3  # [B] what it then asks for
 def _probe(q) -> None:
     import numpy as np
 
-    from service.jobs.local import _set_memory_limit
+    from service.jobs.local import set_memory_limit
 
-    _set_memory_limit(LIMIT_BYTES)
+    set_memory_limit(LIMIT_BYTES)
     try:
         np.ones(ALLOC_BYTES // 8)
         q.put("allocated")
