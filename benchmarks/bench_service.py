@@ -328,7 +328,7 @@ def openings_plan(n: int) -> bytes:
 
 def validation_main() -> int:
     from service.api.uploads import parse_json_body
-    from service.ingest import ingest_document
+    from service.ingest import bulk_allocation, ingest_document
     from service.settings import Settings
 
     from kbts.catalog_db import seed_database
@@ -350,7 +350,8 @@ def validation_main() -> int:
         json.loads(body)
         t_anchor = time.perf_counter() - t0
         t0, c0 = time.perf_counter(), time.process_time()
-        ingest_document(parse_json_body(body), settings)
+        with bulk_allocation():  # as the route does
+            ingest_document(parse_json_body(body), settings)
         t, cpu = time.perf_counter() - t0, time.process_time() - c0
         rows.append((n, t))
         print(f"  {n:>7} openings  {len(body) / 1e6:6.2f} MB  validate {t:6.3f} s (cpu {cpu:6.3f} s)  "

@@ -6,6 +6,9 @@ against the catalogue with ``kbts.spec.check_plan``; errors carry the field's JS
 """
 from __future__ import annotations
 
+import gc
+import threading
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -55,9 +58,36 @@ def summarise(plan) -> dict:
     }
 
 
+_gc_lock = threading.Lock()
+_gc_holders = 0
+_bulk_state = {"was_enabled": True}
+
+
+@contextmanager
+def bulk_allocation():
+    """No cyclic garbage collection while a big plan is validated: its hundreds of thousands
+    of small objects (none in cycles) would trigger a full collection every few thousand, a
+    quarter of the validation time. Process-wide (gc is), counted across threads, restored when
+    the last holder leaves; memory is still freed by reference counting meanwhile."""
+    global _gc_holders
+    with _gc_lock:
+        if _gc_holders == 0:
+            _bulk_state["was_enabled"] = gc.isenabled()
+            gc.disable()
+        _gc_holders += 1
+    try:
+        yield
+    finally:
+        with _gc_lock:
+            _gc_holders -= 1
+            if _gc_holders == 0 and _bulk_state["was_enabled"]:
+                gc.enable()
+
+
 def ingest_document(document: dict, settings: Settings, *, warnings: list[str] = (), source_format: str = "json",
                     ) -> Ingested:
-    plan, _catalog = load_inputs(document, settings.database_url)
+    with bulk_allocation():
+        plan, _catalog = load_inputs(document, settings.database_url)
     return Ingested(document=document, name=(plan.name or "unnamed")[:200], summary=summarise(plan),
                     warnings=list(warnings), source_format=source_format)
 

@@ -380,3 +380,22 @@ def test_a_tenant_may_store_only_so_many_bytes(db_url, settings_env):
             assert crud.stored_bytes(s, tenant) == 2 * size
         assert c.delete(f"/v1/plans/{first['id']}", headers=auth(key)).status_code == 204
         upload(c, key)  # room again
+
+
+def test_bulk_allocation_restores_the_collector_across_nested_holders():
+    import gc
+
+    from service.ingest import bulk_allocation
+
+    assert gc.isenabled()
+    with bulk_allocation():
+        with bulk_allocation():
+            assert not gc.isenabled()
+        assert not gc.isenabled()
+    assert gc.isenabled()
+    try:
+        with bulk_allocation():
+            raise ValueError("a failed validation")
+    except ValueError:
+        pass
+    assert gc.isenabled()

@@ -15,7 +15,7 @@ from service.api import safejson, uploads
 from service.api.deps import PrincipalDep, SessionDep, IdPath
 from service.db import session_scope
 from service.errors import InvalidRequest, UnsupportedMediaType
-from service.ingest import Ingested, check_import_options, ingest_document, ingest_file
+from service.ingest import Ingested, bulk_allocation, check_import_options, ingest_document, ingest_file
 from service.models import Plan
 from service.schemas import PLAN_UPLOAD_OPENAPI, ErrorBody, Page, PlanDetail, PlanOut
 
@@ -76,8 +76,11 @@ async def create_plan(request: Request, principal: PrincipalDep, response: Respo
     if media == "application/json" or media.endswith("+json"):
         body = await uploads.read_all(uploads.limited(request.stream(), limit))
         # parsing and validation (linear, ~1 s for a 20 MB plan) run off the event loop
-        ingested: Ingested = await run_in_threadpool(
-            lambda: ingest_document(uploads.parse_json_body(body), settings))
+        def parse_and_check() -> Ingested:
+            with bulk_allocation():
+                return ingest_document(uploads.parse_json_body(body), settings)
+
+        ingested: Ingested = await run_in_threadpool(parse_and_check)
         filename = None
     elif media == "multipart/form-data":
         data, filename, declared, options = await _read_multipart(request, limit)
