@@ -99,20 +99,20 @@ def test_nul_in_multipart_options_names_the_field(api):
     assert error_of(r)["path"] == "options.wall_layer"
 
 
-def test_over_long_strings_are_422s(api):
+def test_over_long_strings_are_422s_or_cut_to_fit(api):
+    from service.api.uploads import MAX_FILENAME
+
     r = api.post("/v1/plans", files={"file": ("a" * 300 + ".json", PLAN_BYTES, "application/json")},
                  headers=auth(api.key_a))
-    assert r.status_code in (201, 422), r.text
-    if r.status_code == 201:
-        assert len(r.json()["filename"]) <= 255
-    else:
-        assert error_of(r)["path"] == "file"
+    assert r.status_code == 201, r.text  # a file name is cut to fit, its suffix kept
+    assert len(r.json()["filename"]) == MAX_FILENAME and r.json()["filename"].endswith(".json")
     r = api.put(f"/v1/materials/bricks/{'b' * 300}", json={"name": "x"}, headers=auth(api.admin))
     assert r.status_code == 422 and error_of(r)["path"] == "path:item_id", r.text
-    r = api.get(f"/v1/materials/bricks/{'b' * 300}", headers=auth(api.key_a))
-    assert r.status_code in (404, 422), r.text
-    r = api.get(f"/v1/plans/{'p' * 300}", headers=auth(api.key_a))
-    assert r.status_code in (404, 422), r.text
+    for path in (f"/v1/materials/bricks/{'b' * 300}", f"/v1/plans/{'p' * 300}", f"/v1/jobs/{'j' * 300}",
+                 f"/v1/jobs?plan_id={'p' * 300}"):
+        r = api.get(path, headers=auth(api.key_a))
+        assert r.status_code == 422 and error_of(r)["path"] in ("path:item_id", "path:plan_id", "path:job_id",
+                                                                  "query:plan_id"), (path, r.text)
 
 
 def test_material_text_fields_are_bounded_by_their_columns(api):
