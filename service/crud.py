@@ -134,6 +134,30 @@ def check_storage(s: Session, tenant_id: str, limit: int, *, adding: int = 0) ->
                        "(with their jobs) first", code="storage_quota_exceeded")
 
 
+def stream_document(s: Session, tenant_id: str, plan_id: str, chunk: int = 1 << 20) -> tuple[Plan, Iterator[bytes]]:
+    """A plan row (document not loaded) and its stored document's JSON in chunks: on SQLite
+    read from the row piece by piece (incremental blob I/O), elsewhere fetched as one text."""
+    from sqlalchemy import Text, cast
+
+    plan = get_plan(s, tenant_id, plan_id)
+    bind = s.get_bind()
+    if bind.dialect.name != "sqlite":
+        text = s.scalar(select(cast(Plan.document, Text)).where(Plan.id == plan.id)) or "{}"
+        return plan, (text[i:i + chunk].encode() for i in range(0, len(text), chunk))
+    rowid = s.scalar(select(literal_column("rowid")).select_from(Plan).where(Plan.id == plan.id))
+    raw = bind.raw_connection()
+
+    def pieces() -> Iterator[bytes]:
+        try:
+            with raw.driver_connection.blobopen("plans", "document", rowid, readonly=True) as blob:
+                while data := blob.read(chunk):
+                    yield data
+        finally:
+            raw.close()
+
+    return plan, pieces()
+
+
 def get_plan(s: Session, tenant_id: str, plan_id: str, *, with_document: bool = False) -> Plan:
     q = select(Plan).where(Plan.id == plan_id, Plan.tenant_id == tenant_id)
     if with_document:

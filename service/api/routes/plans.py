@@ -1,11 +1,13 @@
 """``/v1/plans``: upload (JSON body or multipart ``file``), list, read, delete."""
 from __future__ import annotations
 
+import itertools
 import logging
 
 from typing import Annotated
 
 from fastapi import APIRouter, Query, Request, Response
+from fastapi.responses import StreamingResponse
 from starlette.concurrency import run_in_threadpool
 from starlette.datastructures import UploadFile
 from starlette.formparsers import MultiPartException, MultiPartParser
@@ -122,8 +124,12 @@ def list_plans(
 
 
 @router.get("/{plan_id}", response_model=PlanDetail, responses=ERRORS)
-def get_plan(plan_id: IdPath, principal: PrincipalDep, s: SessionDep) -> PlanDetail:
-    return plan_out(crud.get_plan(s, principal.tenant_id, plan_id, with_document=True), detail=True)
+def get_plan(plan_id: IdPath, principal: PrincipalDep, s: SessionDep) -> Response:
+    """The plan with its ``document`` as stored, streamed (a 20 MB plan is never parsed here)."""
+    plan, chunks = crud.stream_document(s, principal.tenant_id, plan_id)
+    head = plan_out(plan).model_dump_json()[:-1] + ',"document":'
+    s.close()
+    return StreamingResponse(itertools.chain([head.encode()], chunks, [b"}"]), media_type="application/json")
 
 
 @router.delete("/{plan_id}", status_code=204, responses={**ERRORS, 409: {"model": ErrorBody}})
