@@ -1,7 +1,7 @@
 """The options of each job kind, one strict pydantic model per kind, with bounds.
 
 Shared by the API (checked at ``POST /v1/jobs``, so a bad option is a 422 before a job row
-exists), the job runner (the same model builds ``sim.run.SimOptions``), the CLI's ``simulate``
+exists), the job runner (the same model builds ``sim.execute.SimOptions``), the CLI's ``simulate``
 and the batch site files. Strict: no string-to-number or number-to-bool coercion, no NaN or
 infinity, no unknown names. Errors are :class:`service.errors.InvalidRequest` naming
 ``options.<field>`` (``unknown_option`` for a name the kind does not have, ``invalid_option``
@@ -26,7 +26,7 @@ _STRICT = ConfigDict(extra="forbid", strict=True, allow_inf_nan=False, frozen=Tr
 
 
 class FaultOptions(BaseModel):
-    """One injected fault as an object (``sim.run.FaultSpec``); the CLI's string form
+    """One injected fault as an object (``sim.execute.FaultSpec``); the CLI's string form
     ``"jam:axis=d3,brick=2,at=3"`` is accepted too."""
 
     model_config = _STRICT
@@ -73,7 +73,7 @@ class PlanJobOptions(BaseModel):
 
 
 class SimulateJobOptions(PlanJobOptions):
-    """A simulate job's options: :class:`PlanJobOptions` and the ``sim.run.SimOptions`` fields."""
+    """A simulate job's options: :class:`PlanJobOptions` and the ``sim.execute.SimOptions`` fields."""
 
     drive: Optional[Literal["keb", "ls600"]] = Field(None, description="converter preset for every axis")
     seed: StrictInt = Field(0, ge=0, le=MAX_SEED)
@@ -169,13 +169,14 @@ def _sim_parts(opts: SimulateJobOptions, prefix: str) -> tuple[tuple, dict]:
 
 
 def _sim_run():
-    from service.jobs.runner import optional_import
+    """The simulation's options module (``sim.execute``: ``SimOptions``, ``FaultSpec``)."""
+    from sim import execute
 
-    return optional_import("sim.run", "simulation (sim.run)")
+    return execute
 
 
 def to_sim_options(options: dict, *, plots: bool, prefix: str = "options"):
-    """A simulate job's JSON options (without or with ``plots``/``site``) as ``sim.run.SimOptions``."""
+    """A simulate job's JSON options (without or with ``plots``/``site``) as ``sim.execute.SimOptions``."""
     opts = check_job_options("simulate", options, prefix=prefix)
     assert isinstance(opts, SimulateJobOptions)
     faults, render = _sim_parts(opts, prefix)
