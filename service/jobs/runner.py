@@ -174,28 +174,9 @@ def sim_options(options: dict, *, plots: bool):
     unless given; ``render_every`` / ``render_size`` are checked by
     :func:`service.jobs.render.check_options` (a job's default size is smaller than the CLI's).
     """
-    import dataclasses
+    from service.jobs.options import to_sim_options  # one strict model per job kind
 
-    from service.errors import InvalidRequest
-    from service.jobs.render import check_options
-    from sim.execute import FaultSpec, SimOptions
-
-    fields = {f.name for f in dataclasses.fields(SimOptions)}
-    kw = {}
-    for key, value in options.items():
-        if key not in fields:
-            raise InvalidRequest(f"unknown simulation option {key!r} (known: {sorted(fields)})",
-                                 code="unknown_option", path=f"options.{key}")
-        kw[key] = value
-    kw.update(check_options(kw))
-    try:
-        if "faults" in kw:
-            kw["faults"] = tuple(FaultSpec.parse(f) if isinstance(f, str) else FaultSpec(**f)
-                                 for f in (kw["faults"] or []))
-        kw.setdefault("series", plots)
-        return SimOptions(**kw)
-    except (TypeError, ValueError, AttributeError) as exc:
-        raise InvalidRequest(f"invalid simulation options: {exc}", code="invalid_option", path="options") from None
+    return to_sim_options(options, plots=plots)
 
 
 def simulation_output(program, robot, options, progress=None, cancel=None, frame_hook=None):
@@ -239,6 +220,10 @@ def run_job(job_id: str, database_url: str | None = None, *, redelivered: bool =
             return "failed"
         except store.Fenced:
             raise
+        except MemoryError as exc:  # the job process's address-space limit (WALLBUILDER_JOB_MEMORY)
+            _end(url, job_id, token, state="failed", error={"code": "memory_limit", "path": None, "message": (
+                f"the job needed more memory than its process may use: {exc}"[:500])})
+            return "failed"
         except Exception as exc:  # a bug in a stage: fail the job, keep the traceback in the log
             log.exception("job %s crashed", job_id)
             _end(url, job_id, token, state="failed",
