@@ -89,16 +89,37 @@ def get_plan(s: Session, tenant_id: str, plan_id: str, *, with_document: bool = 
     return plan
 
 
-def list_plans(s: Session, tenant_id: str, *, limit: int, offset: int) -> tuple[Sequence[Plan], int]:
-    where = Plan.tenant_id == tenant_id
-    total = s.scalar(select(func.count()).select_from(Plan).where(where)) or 0
+def list_plans(s: Session, tenant_id: str, *, limit: int, offset: int,
+               archived: bool = False) -> tuple[Sequence[Plan], int]:
+    """The tenant's plans, newest first: the live ones, or (``archived``) the archived ones."""
+    where = (Plan.tenant_id == tenant_id,
+             Plan.archived_at.is_not(None) if archived else Plan.archived_at.is_(None))
+    total = s.scalar(select(func.count()).select_from(Plan).where(*where)) or 0
     rows = s.scalars(
-        select(Plan).where(where).order_by(Plan.created_at.desc(), Plan.id).limit(limit).offset(offset)
+        select(Plan).where(*where).order_by(Plan.created_at.desc(), Plan.id).limit(limit).offset(offset)
     ).all()
     return rows, total
 
 
-def delete_plan(s: Session, tenant_id: str, plan_id: str) -> None:
+def plan_usage(s: Session, plan_id: str) -> dict[str, int]:
+    """What a plan's deletion concerns: its jobs, those with a result (succeeded), their artifacts."""
+    jobs = s.scalar(select(func.count()).select_from(Job).where(Job.plan_id == plan_id)) or 0
+    results = s.scalar(select(func.count()).select_from(Job).where(
+        Job.plan_id == plan_id, Job.state == "succeeded")) or 0
+    artifacts = s.scalar(select(func.count()).select_from(Artifact).where(
+        Artifact.job_id.in_(select(Job.id).where(Job.plan_id == plan_id)))) or 0
+    return {"jobs": jobs, "results": results, "artifacts": artifacts}
+
+
+def delete_plan(s: Session, tenant_id: str, plan_id: str) -> dict[str, Any]:
+    """Delete a plan, or archive it when it has jobs.
+
+    A plan without jobs is deleted. A plan with (finished) jobs is archived: hidden from
+    :func:`list_plans`, no new jobs, but it and its jobs, results and artifacts stay readable,
+    so job links keep working. Returns ``{"outcome": "deleted" | "archived", "jobs",
+    "results", "artifacts"}`` (the counts kept). Raises ``Conflict`` (``plan_in_use``) while a
+    job of the plan is queued or running.
+    """
     plan = get_plan(s, tenant_id, plan_id)
     active = s.scalar(
         select(func.count()).select_from(Job).where(Job.plan_id == plan.id, Job.state.in_(ACTIVE_STATES))
@@ -106,11 +127,15 @@ def delete_plan(s: Session, tenant_id: str, plan_id: str) -> None:
     if active:
         raise Conflict(f"plan {plan_id!r} has {active} queued or running job(s); cancel them first",
                        code="plan_in_use")
-    job_ids = select(Job.id).where(Job.plan_id == plan.id)
-    s.query(Artifact).filter(Artifact.job_id.in_(job_ids)).delete(synchronize_session=False)
-    s.query(Job).filter(Job.plan_id == plan.id).delete(synchronize_session=False)
+    usage = plan_usage(s, plan.id)
+    if usage["jobs"]:
+        if plan.archived_at is None:
+            plan.archived_at = utcnow()
+        s.flush()
+        return {"outcome": "archived", **usage}
     s.delete(plan)
     s.flush()
+    return {"outcome": "deleted", **usage}
 
 
 # --- jobs -------------------------------------------------------------------------------
@@ -140,7 +165,9 @@ def create_job(
         existing = _job_by_key(s, tenant_id, idempotency_key)
         if existing is not None:
             return _same_request(existing, digest), False
-    get_plan(s, tenant_id, plan_id)
+    if get_plan(s, tenant_id, plan_id).archived_at is not None:
+        raise Conflict(f"plan {plan_id!r} is archived (deleted with its jobs kept); upload it again to run it",
+                       code="plan_archived", path="plan_id")
     job = Job(
         tenant_id=tenant_id,
         plan_id=plan_id,

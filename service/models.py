@@ -75,6 +75,8 @@ class Plan(Base):
     summary: Mapped[dict[str, Any]] = mapped_column(JSON)
     warnings: Mapped[list[str]] = mapped_column(JSON, default=list)
     created_at: Mapped[datetime] = mapped_column(default=utcnow)
+    # set when a plan with jobs is deleted: hidden from the list, its jobs and results stay readable
+    archived_at: Mapped[Optional[datetime]] = mapped_column(default=None)
 
     __table_args__ = (Index("ix_plans_tenant_created", "tenant_id", "created_at"),)
 

@@ -51,7 +51,7 @@ class Page(BaseModel, Generic[T]):
 class _Out(BaseModel):
     model_config = ConfigDict(from_attributes=True)
 
-    @field_serializer("created_at", "started_at", "finished_at", check_fields=False)
+    @field_serializer("created_at", "started_at", "finished_at", "archived_at", check_fields=False)
     def _ser_time(self, t: datetime | None) -> str | None:
         t = _utc(t)
         return None if t is None else t.isoformat()
@@ -65,7 +65,20 @@ class PlanOut(_Out):
     summary: dict[str, Any]
     warnings: list[str] = []
     created_at: datetime
+    archived_at: Optional[datetime] = Field(default=None, description=(
+        "set when the plan was deleted while it had jobs: it is hidden from the list and takes no "
+        "new jobs, its jobs and results stay readable"))
     links: dict[str, str] = {}
+
+
+class PlanDeleted(BaseModel):
+    id: str
+    outcome: Literal["deleted", "archived"] = Field(description=(
+        "`deleted`: the plan had no jobs and is gone; `archived`: it had jobs, which are kept "
+        "with their results and artifacts (the plan is hidden from the list)"))
+    jobs: int = Field(description="the plan's jobs (kept when archived)")
+    results: int = Field(description="of them, the succeeded jobs with a result")
+    artifacts: int = Field(description="the artifacts of those jobs (kept when archived)")
 
 
 class PlanDetail(PlanOut):

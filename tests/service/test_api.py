@@ -179,8 +179,21 @@ def test_job_fields_filters_cancel_and_result_409(api):
     events = api.get(f"/v1/jobs/{job['id']}/events", headers=h)
     assert events.headers["content-type"].startswith("text/event-stream")
     assert "event: job" in events.text and "event: end" in events.text
-    assert api.delete(f"/v1/plans/{plan['id']}", headers=h).status_code == 204
-    assert api.get(f"/v1/jobs/{job['id']}", headers=h).status_code == 404
+    # a plan with a (finished) job is archived, not erased: the job stays readable (issue 16)
+    r = api.delete(f"/v1/plans/{plan['id']}", headers=h)
+    assert r.status_code == 200 and r.json() == {"id": plan["id"], "outcome": "archived", "jobs": 1,
+                                                 "results": 0, "artifacts": 0}
+    assert api.get(f"/v1/jobs/{job['id']}", headers=h).status_code == 200
+    assert api.get(f"/v1/plans/{plan['id']}", headers=h).json()["archived_at"] is not None
+    assert plan["id"] not in {p["id"] for p in api.get("/v1/plans", headers=h).json()["items"]}
+    assert plan["id"] in {p["id"] for p in api.get("/v1/plans?archived=true", headers=h).json()["items"]}
+    r = api.post("/v1/jobs", json={"plan_id": plan["id"]}, headers=h)
+    assert r.status_code == 409 and error_of(r)["code"] == "plan_archived"
+    # a plan without jobs is deleted
+    bare = upload(api, api.key_a)
+    r = api.delete(f"/v1/plans/{bare['id']}", headers=h)
+    assert r.status_code == 200 and r.json()["outcome"] == "deleted"
+    assert api.get(f"/v1/plans/{bare['id']}", headers=h).status_code == 404
 
 
 def test_unknown_ids_are_404(api):

@@ -16,7 +16,7 @@ from service.db import session_scope
 from service.errors import InvalidRequest, UnsupportedMediaType
 from service.ingest import Ingested, check_import_options, ingest_document, ingest_file
 from service.models import Plan
-from service.schemas import PLAN_UPLOAD_OPENAPI, ErrorBody, Page, PlanDetail, PlanOut
+from service.schemas import PLAN_UPLOAD_OPENAPI, ErrorBody, Page, PlanDeleted, PlanDetail, PlanOut
 
 router = APIRouter(prefix="/plans", tags=["plans"])
 
@@ -30,7 +30,7 @@ def plan_links(plan_id: str) -> dict[str, str]:
 
 def plan_out(plan: Plan, detail: bool = False) -> PlanOut:
     cls = PlanDetail if detail else PlanOut
-    data = {c: getattr(plan, c) for c in ("id", "name", "source_format", "filename", "summary", "warnings", "created_at")}
+    data = {c: getattr(plan, c) for c in ("id", "name", "source_format", "filename", "summary", "warnings", "created_at", "archived_at")}
     if detail:
         data["document"] = plan.document
     return cls(**data, links=plan_links(plan.id))
@@ -108,9 +108,12 @@ def list_plans(
     s: SessionDep,
     limit: Annotated[int, Query(ge=1, le=200)] = 50,
     offset: Annotated[int, Query(ge=0, le=10**9)] = 0,
+    archived: bool = False,
 ) -> Page[PlanOut]:
-    rows, total = crud.list_plans(s, principal.tenant_id, limit=limit, offset=offset)
-    nxt = f"/v1/plans?limit={limit}&offset={offset + limit}" if offset + limit < total else None
+    """The plans, newest first; ``archived=true``: the archived ones (deleted with their jobs kept)."""
+    rows, total = crud.list_plans(s, principal.tenant_id, limit=limit, offset=offset, archived=archived)
+    extra = "&archived=true" if archived else ""
+    nxt = f"/v1/plans?limit={limit}&offset={offset + limit}{extra}" if offset + limit < total else None
     return Page[PlanOut](items=[plan_out(p) for p in rows], total=total, limit=limit, offset=offset, next=nxt)
 
 
@@ -119,9 +122,12 @@ def get_plan(plan_id: str, principal: PrincipalDep, s: SessionDep) -> PlanDetail
     return plan_out(crud.get_plan(s, principal.tenant_id, plan_id, with_document=True), detail=True)
 
 
-@router.delete("/{plan_id}", status_code=204, responses={**ERRORS, 409: {"model": ErrorBody}})
-def delete_plan(plan_id: str, principal: PrincipalDep, s: SessionDep) -> Response:
-    """Delete a plan with its finished jobs and artifacts (409 while one of its jobs is queued or running)."""
-    crud.delete_plan(s, principal.tenant_id, plan_id)
+@router.delete("/{plan_id}", response_model=PlanDeleted, responses={**ERRORS, 409: {"model": ErrorBody}})
+def delete_plan(plan_id: str, principal: PrincipalDep, s: SessionDep) -> PlanDeleted:
+    """Delete a plan. A plan without jobs is deleted (``outcome: deleted``); a plan with jobs is
+    archived (``outcome: archived``): hidden from the list, no new jobs, while it and its jobs,
+    results and artifacts stay readable. 409 ``plan_in_use`` while one of its jobs is queued or
+    running."""
+    out = crud.delete_plan(s, principal.tenant_id, plan_id)
     s.commit()
-    return Response(status_code=204)
+    return PlanDeleted(id=plan_id, **out)
