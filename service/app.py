@@ -14,11 +14,12 @@ from fastapi import APIRouter, FastAPI, Request
 from fastapi.routing import APIRoute
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
+from starlette.middleware.gzip import GZipMiddleware
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from motion.errors import WallbuilderError
 from service import __version__
-from service.api.routes import health, jobs, materials, plans
+from service.api.routes import health, jobs, materials, plans, robot
 from service.errors import RateLimited, Unauthorized, http_status
 from service.security import KeyCache, TokenBucket
 from service.settings import Settings, get_settings
@@ -123,7 +124,10 @@ def create_app(settings: Settings | None = None, *, start_engine: bool = True) -
     app.state.key_cache = KeyCache()
     app.state.rate_limiter = TokenBucket(settings.rate_limit_per_s, settings.rate_limit_burst)
     install_error_handlers(app)
-    for module in (jobs, plans, materials, health):  # the hot GET /v1/jobs/{id} matches first
+    # compress what is worth it (result JSON, traces, the console's scripts); event streams and
+    # PNGs are excluded by Starlette, small answers (the job poll) stay as they are
+    app.add_middleware(GZipMiddleware, minimum_size=1024, compresslevel=6)
+    for module in (jobs, plans, materials, health, robot):  # the hot GET /v1/jobs/{id} matches first
         add_routes(app, module.router, "/v1")
     from service.console import mount_console
 

@@ -38,6 +38,8 @@ class Health(BaseModel):
     database: ComponentHealth
     engine: ComponentHealth
     pipeline: dict[str, bool] = Field(description="which pipeline stages this installation has")
+    job_max_attempts: int = Field(default=3, description="how often a job is run before it fails (a lost worker's "
+                                                          "job is run again)")
 
 
 class Page(BaseModel, Generic[T]):

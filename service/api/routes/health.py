@@ -51,4 +51,5 @@ def health(request: Request) -> Health:
         engine=eng,
         pipeline={**{name: _has(mod) for name, mod in PIPELINE_MODULES.items()},
                   "compiled_servo_tick": all(_has(m) for m in COMPILED_TICK_MODULES)},
+        job_max_attempts=state.settings.job_max_attempts,
     )
