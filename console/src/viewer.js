@@ -295,7 +295,7 @@ export function createViewer(canvas, replay) {
 
   const views = {
     site: () => look([cx, cy, 0.6], [span * 0.75, -span * 0.95, span * 0.75]),
-    station: () => { const p = state.pose; look([p[0], p[1], 1.0], [3.2 * Math.cos(p[2] - 2.2), 3.2 * Math.sin(p[2] - 2.2), 2.6]); },
+    station: () => { const p = state.pose; look([p[0], p[1], 1.5], [4.6 * Math.cos(p[2] - 2.2), 4.6 * Math.sin(p[2] - 2.2), 2.4]); },
     arm: () => {
       const P = markers.P ? markers.P.getWorldPosition(new Vector3()) : toThree([state.pose[0], state.pose[1], 1]);
       const site = world.worldToLocal(P.clone());

@@ -8,7 +8,9 @@ of a wrong key and of a malformed upload.
 from __future__ import annotations
 
 import json
+import math
 import os
+import re
 import shutil
 from pathlib import Path
 
@@ -184,8 +186,11 @@ def test_simulate_job_shows_simulation_kpis_and_timed_replay(browser, live, tmp_
         names = {a["name"] for a in c.get(f"/v1/jobs/{job_id}/artifacts").json()}
     assert sim["bricks_placed"] == 2 and "trace.json" in names
     section = page.locator("section", has=page.locator("h2", has_text="Renders"))
+    section.wait_for()
     if renders["status"] == "rendered":           # an OpenGL backend on this machine
+        section.scroll_into_view_if_needed()      # the pictures load when scrolled to
         section.locator("img").first.wait_for()
+        page.wait_for_function(f"document.querySelectorAll('#renders img').length == {len(renders['frames'])}")
         assert section.locator("img").count() == len(renders["frames"]) >= 1
         assert "after brick W1-c01-00" in section.locator("figcaption").first.inner_text()
     else:
@@ -201,9 +206,85 @@ def test_simulate_job_shows_simulation_kpis_and_timed_replay(browser, live, tmp_
     assert int(label.get_attribute("data-placed")) == 0
     page.locator("#replay-scrub").fill("1000")
     assert int(label.get_attribute("data-placed")) == 2
-    assert " s of " in label.inner_text()  # timed by the simulation, not by build steps
+    assert re.search(r"\d+:\d\d:\d\d of \d+:\d\d:\d\d simulated", label.inner_text())  # h:mm:ss, simulated time
+    with httpx.Client(base_url=live.base, headers={"Authorization": f"Bearer {live.key}"}) as c:
+        trace = c.get(f"/v1/jobs/{job_id}/artifacts/trace.json").json()
+    _replay_arm_follows_the_trace(page, trace, job_id)
+    # Play at the end starts again from the beginning
+    page.locator("#replay-scrub").fill("1000")
+    page.locator("#replay-speed").select_option("1")
+    page.locator("#replay-play").click()
+    page.wait_for_function("Number(document.querySelector('#replay-label').dataset.time) < 1")
+    page.locator("#replay-play").click()  # pause
+    assert page.locator("#replay-play").inner_text() == "Play"
     page.set_viewport_size({"width": 1024, "height": 768})  # a tablet
     ARTIFACTS.mkdir(exist_ok=True)
     page.screenshot(path=str(ARTIFACTS / "console-simulation-tablet.png"), full_page=True)
     assert not page.errors, page.errors
     page.close()
+
+
+LINK_TOL_M = 1e-3  # [m] the drawn arm's joint points against the kinematics of the trace's joints
+ARM_PIXELS_MIN = 0.5  # [-] share of the sampled pixels along the drawn link E-G that are arm-coloured
+
+
+def _trace_state(trace: dict, t: float) -> tuple[list[float], list[float]]:
+    """Platform pose (x, y, yaw, lift) and joints q at time t, interpolated as the viewer does."""
+    col = {c: i for i, c in enumerate(trace["columns"])}
+    frames = trace["frames"]
+    times = [f[col["t"]] for f in frames]
+    i = max(0, min(len(times) - 2, next((k for k in range(len(times)) if times[k] > t), len(times)) - 1))
+    f = 0.0 if times[i + 1] == times[i] else min(1.0, max(0.0, (t - times[i]) / (times[i + 1] - times[i])))
+    lerp = lambda name: frames[i][col[name]] + (frames[i + 1][col[name]] - frames[i][col[name]]) * f  # noqa: E731
+    q = [lerp(n) for n in ("theta1", "d2", "d3", "theta4", "theta5")]
+    lev = [lerp(n) for n in ("lev_fl", "lev_fr", "lev_rl", "lev_rr")]
+    return [lerp("x"), lerp("y"), lerp("yaw"), sum(lev) / 4], q
+
+
+def _replay_arm_follows_the_trace(page, trace: dict, job_id: str) -> None:
+    """The replay's arm at a time of the trace: its joint points (read back from the scene graph)
+    are motion.arm's linkage points of the trace's joints there, and the screenshot shows the
+    arm's colour along the drawn link E-G."""
+    import numpy as np
+    from PIL import Image
+
+    from motion.robot import load_robot
+
+    robot = load_robot()
+    page.locator("#replay-scrub").fill("400")
+    t = float(page.eval_on_selector("#replay-label", "e => e.dataset.time"))
+    pose, q = _trace_state(trace, t)
+    x, y, yaw, mean_stroke = pose
+    bx, by, bz, byaw = robot.platform.arm_base
+    lift = mean_stroke - robot.leveling.stroke_nominal
+    cy, sy = math.cos(yaw), math.sin(yaw)
+    base = np.array([x + cy * bx - sy * by, y + sy * bx + cy * by, bz + lift])
+    c, s_ = math.cos(yaw + byaw), math.sin(yaw + byaw)
+    R = np.array([[c, -s_, 0.0], [s_, c, 0.0], [0.0, 0.0, 1.0]])
+    expected = {k: base + R @ v for k, v in robot.arm.linkage_points(q).items()}
+    shown = page.evaluate("document.querySelector('#replay-canvas').viewer.linkPoints()")
+    for k, v in expected.items():
+        assert np.linalg.norm(np.array(shown[k]) - v) < LINK_TOL_M, (k, shown[k], v.tolist())
+    canvas = page.locator("#replay-canvas")
+    ARTIFACTS.mkdir(exist_ok=True)
+    page.get_by_role("button", name="Arm close-up").click()
+    canvas.screenshot(path=str(ARTIFACTS / "console-replay-arm.png"))
+    page.get_by_role("button", name="Station").click()  # the whole arm in view
+    shot = ARTIFACTS / "console-replay-station.png"
+    canvas.screenshot(path=str(shot))
+    img = np.asarray(Image.open(shot).convert("RGB")).astype(int)
+    box = canvas.bounding_box()
+    sx, sy_ = img.shape[1] / box["width"], img.shape[0] / box["height"]
+    hits = n = 0
+    seen = []
+    for f in np.linspace(0.5, 0.95, 7):  # along the link E-G, as projected by the viewer's camera
+        p = (expected["E"] + f * (expected["G"] - expected["E"])).tolist()
+        u, v = page.evaluate("p => document.querySelector('#replay-canvas').viewer.project(p)", p)
+        if not (0 <= u < box["width"] and 0 <= v < box["height"]):
+            continue
+        n += 1
+        patch = img[max(0, int(v * sy_) - 2):int(v * sy_) + 3, max(0, int(u * sx) - 2):int(u * sx) + 3].reshape(-1, 3)
+        r, g, b = patch.T
+        seen.append((round(u), round(v), patch.mean(axis=0).round().tolist()))
+        hits += bool(np.any((r > 90) & (r > 1.25 * g) & (r < 1.9 * g) & (b < 0.45 * g)))  # the arm's orange (0xf29a1a), lit or shaded
+    assert n >= 3 and hits / n >= ARM_PIXELS_MIN, (hits, n, seen, img.shape, box)
