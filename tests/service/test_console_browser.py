@@ -150,6 +150,8 @@ def test_malformed_upload_shows_the_error_at_its_field(browser, live, tmp_path) 
     assert note.get_attribute("data-error-path") == f"walls[1].openings[{n}].width"
     marked = page.locator("pre.doc span.bad").inner_text()
     assert '"width": -5' in marked
+    # the message names the wall and the opening beside the path
+    assert f"wall {doc['walls'][1]['id']}, opening BAD: walls[1].openings[{n}].width" in page.get_by_role("alert").first.inner_text()
     garbage = tmp_path / "garbage.json"
     garbage.write_text("{not json")
     page.set_input_files("#plan-file", str(garbage))
@@ -200,6 +202,9 @@ def test_simulate_job_shows_simulation_kpis_and_timed_replay(browser, live, tmp_
                        ("bricks_per_hour", sim["bricks_per_hour"])]:
         shown = page.eval_on_selector(f"[data-kpi='simulation.{key}']", "e => Number(e.dataset.value)")
         assert shown == pytest.approx(value), key
+    # the elevation shows what the simulation placed and what is left
+    elev = page.locator("#elev-label").inner_text()
+    assert f"the simulation placed 2 of {len(res['plan']['bricks'])} bricks" in elev, elev
     page.wait_for_selector("#replay-scrub")
     label = page.locator("#replay-label")
     page.locator("#replay-scrub").fill("0")

@@ -140,7 +140,34 @@ def test_downloads_and_accessibility(browser, live, tmp_path) -> None:
     page.locator("#plots img").first.wait_for()
     assert ".png" not in page.locator("#plots figcaption").first.inner_text()
     assert page.locator("#plots figure a").first.get_attribute("target") == "_blank"
+    # the plan job's replay: the robot at each brick's station, the arm's tool point at the
+    # brick's place pose when it is placed (inverse kinematics in the browser, motion.arm's model)
+    viewer = "document.querySelector('#replay-canvas').viewer"
+    assert page.evaluate(f"{viewer}.hasRobot")
+    bricks = sorted(result["plan"]["bricks"], key=lambda b: b["seq"])
+    for k in (0, len(bricks) // 2):
+        p = page.evaluate(f"k => {{ {viewer}.setTime(k + 0.5); return {viewer}.linkPoints().P; }}", k)
+        b = bricks[k]
+        assert abs(p[0] - b["x"]) < 1e-3 and abs(p[1] - b["y"]) < 1e-3 and abs(p[2] - b["z"]) < 1e-3, (k, p, b)
+        assert page.evaluate(f"{viewer}.hand") == k  # the brick is in the gripper
+    # the 3D view from the keyboard: focus it, 3 = arm close-up, 0 = reset
+    page.locator("#replay-canvas").focus()
+    page.keyboard.press("3")
+    assert page.locator("[data-view=arm]").get_attribute("aria-pressed") == "true"
+    page.keyboard.press("0")
+    assert page.locator("[data-view=site]").get_attribute("aria-pressed") == "true"
     violations = _axe(page)
     assert violations == [], violations
     assert not page.errors, page.errors
+    page.close()
+
+
+def test_job_form_hides_simulation_fields_for_a_plan_job(browser, live) -> None:
+    page = _page(browser)
+    _sign_in(page, live.base, live.key)
+    page.wait_for_selector("text=Upload a plan")
+    page.get_by_label("Kind").select_option("plan")
+    assert not page.locator("#job-drive").is_visible() and not page.locator("#job-max-bricks").is_visible()
+    page.get_by_label("Kind").select_option("simulate")
+    assert page.locator("#job-drive").is_visible() and page.locator("#job-max-bricks").is_visible()
     page.close()
