@@ -96,6 +96,27 @@ def _remember(ok: bool, why: str) -> tuple[bool, str]:
     return ok, why
 
 
+RENDER_AMBIENT = (0.25, 0.25, 0.25)  # [-] head light of the renders
+RENDER_DIFFUSE = (0.35, 0.35, 0.35)
+SKY_TOP = (0.62, 0.75, 0.88)  # [-] RGB of the sky at the top of a frame
+SKY_HORIZON = (0.88, 0.89, 0.88)  # [-] and at its bottom
+
+
+def _with_sky(img, depth):
+    """``img`` (h, w, 3) uint8 with a vertical sky gradient where ``depth`` (h, w) [m] is at the
+    far plane (nothing drawn)."""
+    import numpy as np
+
+    far = depth >= float(depth.max()) * 0.999
+    if depth.max() <= 0 or not far.any():
+        return img
+    t = np.linspace(0.0, 1.0, img.shape[0])[:, None, None]
+    sky = ((1 - t) * np.array(SKY_TOP) + t * np.array(SKY_HORIZON)) * 255.0
+    out = img.copy()
+    out[far] = np.broadcast_to(sky, img.shape)[far].astype(np.uint8)
+    return out
+
+
 def png_bytes(img) -> bytes:
     """An ``(h, w, 3)`` uint8 image as PNG bytes."""
     import matplotlib.image as mpimg
@@ -130,8 +151,35 @@ class FrameWriter:
             g.offwidth = max(int(g.offwidth), self.size[1])
             self._renderer = mujoco.Renderer(sim.model, self.size[0], self.size[1])
             self._model = sim.model
-        self._renderer.update_scene(sim.data, self.camera(sim))
-        return self._renderer.render()
+            self._light(sim.model)
+        self._renderer.update_scene(sim.data, self.camera(sim), scene_option=self._options())
+        img = self._renderer.render()
+        # the background: MuJoCo clears to black where nothing is drawn; those pixels (at the
+        # far plane of the depth buffer) get a sky, light at the top, neutral at the horizon
+        self._renderer.enable_depth_rendering()
+        try:
+            depth = self._renderer.render()
+        finally:
+            self._renderer.disable_depth_rendering()
+        return _with_sky(img, depth)
+
+    @staticmethod
+    def _options():
+        """Every geom group drawn (the floor is in group 3, kept out of the laser's ray casts)."""
+        import mujoco
+
+        opt = mujoco.MjvOption()
+        opt.geomgroup[:] = 1
+        return opt
+
+    @staticmethod
+    def _light(model) -> None:
+        """A head light (ambient + diffuse) beside the model's sun, and no shadows (the sun
+        straight down speckled the floor with shadow acne): the work's sides stay readable."""
+        hl = model.vis.headlight
+        hl.ambient[:] = RENDER_AMBIENT
+        hl.diffuse[:] = RENDER_DIFFUSE
+        model.light_castshadow[:] = 0  # the sun straight down speckles the floor with shadow acne
 
     @staticmethod
     def camera(sim):
@@ -151,8 +199,9 @@ class FrameWriter:
         dx, dy = float(tool[0] - base[0]), float(tool[1] - base[1])
         reach = math.hypot(dx, dy)
         heading = math.degrees(math.atan2(dy, dx)) if reach > 0.05 else math.degrees(float(base[2]))
-        cam.lookat[:] = ((base[0] + tool[0]) / 2, (base[1] + tool[1]) / 2, 0.5)
-        cam.distance, cam.azimuth, cam.elevation = 4.5 + reach, heading + 90.0, -30.0
+        # the station: platform, arm up to its linkage top (~3 m) and the brick being placed
+        cam.lookat[:] = ((base[0] + tool[0]) / 2, (base[1] + tool[1]) / 2, 1.1)
+        cam.distance, cam.azimuth, cam.elevation = 5.5 + 0.8 * reach, heading + 70.0, -20.0
         return cam
 
     def __call__(self, sim, label: str = "") -> Path:
