@@ -1,7 +1,9 @@
 """Elevation drawings of a layout (matplotlib): one panel per wall, seen from its left side.
 
 Each brick of the wall's face is drawn as a rectangle coloured by kind and labelled with its
-build-order number ``seq``; openings are dashed outlines, lintels hatched grey. The horizontal
+build-order number ``seq``; openings are dashed outlines with their sill and head heights,
+lintels hatched grey; the wall's length and top are dimensioned, and every panel has the same
+scale (the longest wall's length across). The horizontal
 axis is the distance from the wall's start [m] (bricks that reach past a corner show at negative
 distances or beyond the length), the vertical axis the height above the site origin [m].
 """
@@ -112,8 +114,20 @@ def plot_elevations(layout, path: Path | str | None = None, walls: list[str] | N
             ax.add_patch(Rectangle((a[0], lt.z - lt.height / 2), a[1] - a[0], lt.height, facecolor="#9e9e9e",
                                    edgecolor="#333333", hatch="///", linewidth=0.4))
             ax.text((a[0] + a[1]) / 2, lt.z, f"{lt.seq}", ha="center", va="center", fontsize=4)
-        ax.set_xlim(-0.3, (w.s1 - w.s0) + 0.3)
-        ax.set_ylim(w.base_z - 0.1, w.base_z + max(w.built_height, w.height) + 0.2)
+        length = w.s1 - w.s0
+        for oid, off, width, sill, head in w.openings:  # sill and head heights beside the opening
+            ax.text(off + 0.03, w.base_z + sill + 0.02, f"sill {sill:.3f} m", fontsize=5, va="bottom", color="#1f3b73")
+            ax.text(off + 0.03, w.base_z + head - 0.02, f"head {head:.3f} m", fontsize=5, va="top", color="#1f3b73")
+        top = w.base_z + max(w.built_height, w.height)
+        ax.annotate("", (0, w.base_z - 0.06), (length, w.base_z - 0.06),
+                    arrowprops={"arrowstyle": "<->", "lw": 0.6, "shrinkA": 0, "shrinkB": 0})
+        ax.text(length / 2, w.base_z - 0.08, f"{length:.3f} m", ha="center", va="top", fontsize=6)
+        ax.annotate("", (length + 0.12, w.base_z), (length + 0.12, top),
+                    arrowprops={"arrowstyle": "<->", "lw": 0.6, "shrinkA": 0, "shrinkB": 0})
+        ax.text(length + 0.15, (w.base_z + top) / 2, f"top {top - w.base_z:.3f} m", rotation=90, va="center", fontsize=6)
+        # one scale for every wall of the plan: the same horizontal extent in each panel
+        ax.set_xlim(-0.3, span + 0.1)
+        ax.set_ylim(w.base_z - 0.2, w.base_z + max(w.built_height, w.height) + 0.2)
         ax.set_aspect("equal")
         ax.set_title(f"wall {w.id}: {w.s1 - w.s0:.3f} m long, {w.courses} courses, built height "
                      f"{w.built_height:.3f} m", fontsize=8)
