@@ -36,7 +36,8 @@ def bricks_csv(bricks: list[dict]) -> bytes:
 
 
 def layout_png(bricks: list[dict], title: str) -> bytes:
-    """Plan view of the placed bricks (site frame, metres), coloured by course."""
+    """Plan view of the placed bricks (site frame, metres), coloured by wall (seen from above
+    only the top course shows, so a colour per course was one colour)."""
     import matplotlib
     import numpy as np
 
@@ -48,7 +49,8 @@ def layout_png(bricks: list[dict], title: str) -> bytes:
     num = lambda key, default: np.array([float(b.get(key, default) or default) for b in bricks])  # noqa: E731
     x, y, yaw = num("x", 0.0), num("y", 0.0), num("yaw", 0.0)
     half_l, half_w = num("length", 0.2) / 2, num("width", 0.1) / 2
-    course = np.array([int(b.get("course", 0) or 0) for b in bricks])
+    walls = [str(b.get("wall", "")) for b in bricks]
+    names = sorted(set(walls))
     c, s = np.cos(yaw), np.sin(yaw)
     corners = np.empty((n, 4, 2))
     for k, (sx, sy) in enumerate(((-1, -1), (1, -1), (1, 1), (-1, 1))):
@@ -57,16 +59,22 @@ def layout_png(bricks: list[dict], title: str) -> bytes:
         corners[:, k, 1] = y + s * dx + c * dy
     fig = Figure(figsize=(7, 6), dpi=100)
     ax = fig.add_subplot(1, 1, 1)
-    coll = PolyCollection(corners, array=course, cmap="viridis", edgecolors="k", linewidths=0.2)
+    from matplotlib import colormaps
+    from matplotlib.patches import Patch
+
+    palette = colormaps["tab10"] if len(names) <= 10 else colormaps["tab20"]
+    colour = {w: palette(i % palette.N) for i, w in enumerate(names)}
+    coll = PolyCollection(corners, facecolors=[colour[w] for w in walls], edgecolors="k", linewidths=0.2)
     ax.add_collection(coll)
     ax.autoscale_view()
     ax.set_aspect("equal")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
-    fig.colorbar(coll, ax=ax, label="course")
+    ax.legend(handles=[Patch(facecolor=colour[w], edgecolor="k", label=f"wall {w}") for w in names[:20]],
+              loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7)
     ax.set_title(f"{title}: {n} bricks, plan view")
     buf = io.BytesIO()
-    fig.savefig(buf, format="png")
+    fig.savefig(buf, format="png", bbox_inches="tight")
     return buf.getvalue()
 
 

@@ -102,7 +102,7 @@ function kpiTable(result) {
 }
 
 const CAPTIONS = {
-  "layout.png": "Brick layout in plan view, by build order", "elevation.png": "Wall elevations", "site.png": "Site plan: pallets, stations and routes",
+  "layout.png": "Brick layout in plan view, by wall", "elevation.png": "Wall elevations", "site.png": "Site plan: pallets, stations and routes",
   "axes_arm.png": "Arm axis positions and speeds", "axes_arm_start.png": "Arm axis positions and speeds, the first minutes at the full rate",
   "axes_vehicle.png": "Vehicle axis positions and speeds", "axes_leveling.png": "Levelling jack positions and speeds",
   "following_error.png": "Following error of the arm axes", "placement_error.png": "Placement error of the bricks [mm]",

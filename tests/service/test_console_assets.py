@@ -64,3 +64,19 @@ def test_robot_geometry_is_the_robot_description(client) -> None:
     assert np.allclose([[j["min"], j["max"]] for j in arm["joints"]], r.arm.joint_limits, atol=ROBOT_TOL_M)
     assert np.allclose(g["platform"]["arm_base"], r.platform.arm_base, atol=ROBOT_TOL_M)
     assert len(g["platform"]["wheels"]) == len(r.platform.wheels)
+
+
+def test_layout_png_has_a_colour_per_wall() -> None:
+    """Seen from above only the top course shows: colouring by course drew one colour."""
+    import io
+
+    from PIL import Image
+
+    from service.jobs.artifacts import layout_png
+
+    bricks = [{"id": f"{w}{i}", "wall": w, "course": c, "x": x0 + 0.22 * i, "y": y0, "yaw": 0.0, "length": 0.215,
+               "width": 0.1025} for w, x0, y0 in (("A", 0.0, 0.0), ("B", 0.0, 1.0)) for i in range(6) for c in (1, 2)]
+    img = np.asarray(Image.open(io.BytesIO(layout_png(bricks, "two walls"))).convert("RGB")).reshape(-1, 3).astype(int)
+    saturated = img[(img.max(axis=1) - img.min(axis=1)) > 80]  # not black, white or grey
+    hues = {tuple((c // 32).tolist()) for c in saturated}
+    assert len(hues) >= 2, hues
