@@ -42,14 +42,25 @@ function progressText(j) {
   return `${pct}, ${hms(e)} elapsed${eta !== null ? `, about ${hms(eta)} left` : ""}`;
 }
 
-function jobRow(job) {
+// A finished job's result in a few words, from its small report.json (not the whole result).
+function reportSummary(r) {
+  const sim = r.simulation;
+  if (sim) return `${sim.bricks_placed} of ${r.bricks} bricks placed, max error ${fmt(sim.placement_error_mm?.max, 2)} mm, ${fmt(sim.bricks_per_hour, 0)} bricks/h`;
+  return `${r.bricks} bricks, ${r.lintels} lintels`;
+}
+
+function jobRow(job, withSummary = false) {
   const row = h("tr", { "data-job": job.id });
   const name = h("td", { class: "plan-name" }, job.plan_id.slice(0, 8));
   planName(job.plan_id).then((n) => { name.textContent = n; });
+  const result = h("td", { class: "result" }, "");
+  if (withSummary && job.state === "succeeded") {
+    api(`/v1/jobs/${job.id}/artifacts/report.json`).then((r) => { result.textContent = reportSummary(r); }).catch(() => {});
+  }
   const fill = (j) => row.replaceChildren(
     h("td", {}, h("a", { href: `#/jobs/${j.id}` }, `${j.kind} ${j.id.slice(0, 8)}`)), name, h("td", {}, stateCell(j)),
     h("td", {}, stageText(j.stage)), h("td", {}, h("progress", { max: "1", value: String(j.progress), "aria-label": `progress of job ${j.id}` }), ` ${Math.round(j.progress * 100)}%`),
-    h("td", { class: "num" }, hms(duration(j))), h("td", {}, when(j.created_at)), h("td", {}, cancelButton(j, fill) || ""));
+    h("td", { class: "num" }, hms(duration(j))), result, h("td", {}, when(j.created_at)), h("td", {}, cancelButton(j, fill) || ""));
   fill(job);
   row.update = fill;
   return row;
@@ -59,10 +70,10 @@ export async function renderJobs(planId = null) {
   let page;
   const q = planId ? `&plan_id=${encodeURIComponent(planId)}` : "";
   try { page = await api(`/v1/jobs?limit=100${q}`); } catch (err) { setPage("Jobs", errorBox(err)); return; }
-  const rows = page.items.map(jobRow);
+  const rows = page.items.map((j, i) => jobRow(j, i < 30));
   const title = planId ? `Jobs of plan “${await planName(planId)}”` : "Jobs";
   setPage(title, h("section", { class: "card" }, page.items.length ? h("table", { "aria-label": "jobs" },
-    h("thead", {}, h("tr", {}, ["Job", "Plan", "State", "Stage", "Progress", "Duration", "Created", "Actions"].map((t) => h("th", { scope: "col" }, t)))),
+    h("thead", {}, h("tr", {}, ["Job", "Plan", "State", "Stage", "Progress", "Duration", "Result", "Created", "Actions"].map((t) => h("th", { scope: "col" }, t)))),
     h("tbody", {}, rows)) : h("p", { class: "muted" }, "No jobs yet: start one from the plans page.")));
   page.items.filter((j) => !TERMINAL.has(j.state)).slice(0, 8).forEach((j) => {
     const row = rows[page.items.indexOf(j)];

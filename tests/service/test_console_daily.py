@@ -9,6 +9,7 @@ The simulation replay (the arm against the trace's joints, Play from the end) is
 from __future__ import annotations
 
 import json
+import re
 
 import httpx
 import pytest
@@ -47,7 +48,14 @@ def test_delete_asks_keeps_results_and_deep_link_survives_sign_in(browser, live)
     page.get_by_role("button", name="Sign in").click()
     page.wait_for_selector("[data-state=succeeded]")
     assert job["id"][:8] in page.locator("h1").inner_text()
-    assert used["name"] in page.locator("h1").inner_text()  # the plan's name, not only its id
+    page.locator("h1", has_text=used["name"]).wait_for()  # the plan's name, not only its id
+
+    # the jobs list: the plan's name, the job's kind, duration and a result summary
+    page.goto(f"{live.base}/#/jobs")
+    jrow = page.locator(f"tr[data-job='{job['id']}']")
+    page.wait_for_function(f"document.querySelector(\"tr[data-job='{job['id']}'] td.result\")?.textContent.includes('bricks')")
+    assert used["name"] in jrow.inner_text() and "plan" in jrow.inner_text()
+    assert re.search(r"\d+:\d\d:\d\d", jrow.inner_text())
 
     page.goto(f"{live.base}/#/plans")
     row = page.locator(f"tr[data-plan='{used['id']}']")
