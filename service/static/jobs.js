@@ -166,7 +166,7 @@ export async function renderJob(id) {
   let job;
   try { job = await api(`/v1/jobs/${id}`); } catch (err) { setPage("Job", errorBox(err)); return; }
   const head = h("div", { class: "card", id: "job-head" });
-  const status = h("div", { "aria-live": "polite" });
+  const status = h("div", { "aria-live": "polite", class: "sr-only" });
   const body = h("div", {});
   let pname = job.plan_id.slice(0, 8), lost = false, maxAttempts = connection.health?.job_max_attempts ?? 3, summaryText = "";
   const fillHead = (j) => {
