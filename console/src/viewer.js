@@ -324,6 +324,8 @@ export function createViewer(canvas, replay) {
     setTime, duration, placedAt, remainingAt, render, view, get viewName() { return viewName; },
     get time() { return current; }, get joints() { return state.q; }, get hand() { return state.hand; },
     brickCount: bricks.length, hasRobot: !!robotGeo,
+    /** When brick ``id`` is placed [s or steps], or null (never placed / unknown). */
+    brickTime(id) { const b = bricks.find((x) => x.id === id); return b && Number.isFinite(b.t) ? b.t : null; },
     /** The arm's points O..P in the site frame [m], read back from the scene graph. */
     linkPoints() {
       const out = {};

@@ -65,11 +65,10 @@ function showBrick(id, out) {
   }
   const canvas = document.getElementById("replay-canvas");
   if (canvas && canvas.viewer) {
-    const v = canvas.viewer, bricks = out.bricks || [];
-    const i = bricks.findIndex((x) => x.id === id);
-    const scrub = document.getElementById("replay-scrub");
-    const t = v.brickTime ? v.brickTime(id) : null;
-    if (scrub && i >= 0) { scrub.value = String(((t ?? (i + 0.5)) / (v.duration || 1)) * 1000); scrub.dispatchEvent(new Event("input")); }
+    const v = canvas.viewer, scrub = document.getElementById("replay-scrub");
+    const t = v.brickTime(id);
+    // just after it is placed (1 ms or a thousandth of a step: the slider rounds)
+    if (scrub && t !== null) { scrub.value = String((Math.min(t + 1e-3, v.duration) / (v.duration || 1)) * 1000); scrub.dispatchEvent(new Event("input")); }
   }
   document.getElementById("elevations")?.scrollIntoView({ behavior: "smooth", block: "start" });
 }

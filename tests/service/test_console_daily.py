@@ -143,6 +143,15 @@ def test_downloads_and_accessibility(browser, live, tmp_path) -> None:
     page.locator("#program-station").select_option(station)
     assert page.locator("#program tbody tr").count() == n_tasks
     assert " mm" in page.locator("#program tbody").inner_text() and "°" in page.locator("#program tbody").inner_text()
+    # a brick of the program shows in the elevation (its wall, built up to it) and in the replay (placed)
+    task = next(t for t in result["plan"]["program"] if t.get("station") == station and t["task"] == "place")
+    brick = next(b for b in result["plan"]["bricks"] if b["id"] == task["brick"])
+    page.locator(f"#program button[data-brick='{brick['id']}']").first.click()
+    assert page.locator("#elev-wall").input_value() == brick["wall"]
+    assert page.locator("#elev-seq").input_value() == str(brick["seq"] + 1)
+    assert page.locator(f"svg [data-brick='{brick['id']}']").get_attribute("class") == "hl"
+    placed = int(page.eval_on_selector("#replay-label", "e => e.dataset.placed"))
+    assert placed == 1 + sum(1 for b in result["plan"]["bricks"] if b["seq"] < brick["seq"])
     # plots: captions in words, a click opens the picture full size
     page.locator("#plots figure").first.scroll_into_view_if_needed()  # plots load when scrolled to
     page.locator("#plots img").first.wait_for()
