@@ -88,7 +88,7 @@ const DESCRIBE = { "report.json": "report (JSON)", "bricks.csv": "brick placemen
 
 /** Download buttons: the result JSON, the program and every file of the job that is not a picture. */
 export function downloads(job, result, artifacts) {
-  const size = (n) => (n > 1e6 ? `${fmt(n / 1e6, 1)} MB` : `${fmt(n / 1e3, 0)} kB`);
+  const size = (n) => (n > 1e6 ? `${fmt(n / 1e6, 1)} MB` : `${fmt(n / 1e3, n < 1e4 ? 1 : 0)} kB`);
   const items = [h("li", {}, h("button", { type: "button", class: "link", "data-download": "result.json", onclick: () => download(`/v1/jobs/${job.id}/result`, `result-${job.id.slice(0, 8)}.json`) }, "result (JSON)"))];
   if ((result.plan || {}).program) {
     items.push(h("li", {}, h("button", { type: "button", class: "link", "data-download": "program.json", onclick: () => {
