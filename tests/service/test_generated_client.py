@@ -60,7 +60,7 @@ def test_operation_ids_are_resource_action(live):
     assert len(ids) == len(set(ids))
     for op_id in ids:
         resource, _, action = op_id.partition("-")
-        assert resource in {"plans", "jobs", "materials", "health"} and action and "v1" not in action, op_id
+        assert resource in {"plans", "jobs", "materials", "health", "robot"} and action and "v1" not in action, op_id
     for ops in spec["paths"].values():  # one request content type per operation (generators need it)
         for op in ops.values():
             assert len(op.get("requestBody", {}).get("content", {})) <= 1, op["operationId"]
