@@ -77,6 +77,8 @@ class Plan(Base):
     warnings: Mapped[list[str]] = mapped_column(JSON, default=list)
     size_bytes: Mapped[int] = mapped_column(BigInteger, default=0, server_default="0")  # [B] of the document's JSON
     created_at: Mapped[datetime] = mapped_column(default=utcnow)
+    # set when a plan with jobs is deleted: hidden from the list, its jobs and results stay readable
+    archived_at: Mapped[Optional[datetime]] = mapped_column(default=None)
 
     __table_args__ = (Index("ix_plans_tenant_created", "tenant_id", "created_at"),)
 
