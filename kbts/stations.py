@@ -1,0 +1,283 @@
+"""Vehicle stations: candidates beside the walls, the lower bound, and the choice of stops
+keeping the build order (:mod:`kbts.site` §2, §4). Frames: site frame [m, rad]."""
+from __future__ import annotations
+
+import logging
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from kbts.reach import MAX_REACH_PREFILTER, _local, arm_base_pose
+from kbts.site_types import SiteError
+from kbts.site_world import WALL_MARGIN, connected_to
+from motion.progress import check_cancel, report
+from motion.site_map import Footprint
+
+log = logging.getLogger(__name__)
+
+STATION_GAPS = (0.05, 0.25, 0.45)  # [m] vehicle side to the wall's margin
+ALONG_STEP = 0.25  # [m] candidate spacing along a wall
+CANDIDATE_HEADINGS = (0.0, math.pi, math.pi / 4, -math.pi / 4)  # [rad] vehicle yaw relative to the wall
+NEAR_BEST = 1.0  # stops laying at least this share of the best count are ties (the nearest wins); measured: 0.98 gave 47 stops on house.json, 1.0 gives 35
+
+
+@dataclass
+class _Candidates:
+    poses: np.ndarray  # (M, 3)
+    side: np.ndarray  # (M,) +1: the wall is on the vehicle's left, -1: right
+    wall: np.ndarray  # (M,) wall index
+
+
+def _candidates(plan, footprint: Footprint) -> _Candidates:
+    poses, side, wall = [], [], []
+    hl = footprint.length / 2
+    for wi, w in enumerate(plan.walls):
+        ux, uy = w.direction
+        nx, ny = -uy, ux
+        n_along = int(math.floor((w.length + 2 * hl) / ALONG_STEP)) + 1
+        along = np.linspace(-hl, w.length + hl, max(n_along, 2))
+        for sgn in (1.0, -1.0):  # wall side: +1 vehicle on the wall's left (normal side)
+            for gap in STATION_GAPS:
+                off = w.thickness / 2 + WALL_MARGIN + gap + footprint.width / 2
+                cx = w.start[0] + along * ux + sgn * off * nx
+                cy = w.start[1] + along * uy + sgn * off * ny
+                for heading in CANDIDATE_HEADINGS:
+                    yaw = math.remainder(w.yaw + heading, 2 * math.pi)
+                    # which side of the vehicle is the wall on: left when (wall - vehicle) . left > 0
+                    left = (-math.sin(yaw), math.cos(yaw))
+                    wall_side = 1.0 if (-sgn * nx) * left[0] + (-sgn * ny) * left[1] > 0 else -1.0
+                    poses.append(np.c_[cx, cy, np.full(len(cx), yaw)])
+                    side.append(np.full(len(cx), wall_side))
+                    wall.append(np.full(len(cx), wi))
+    return _Candidates(np.vstack(poses), np.concatenate(side), np.concatenate(wall))
+
+
+def _lower_bound(plan, layout, reach: np.ndarray) -> tuple[int, float]:
+    """(stations lower bound, longest stretch [m] one stop covers)."""
+    b = layout.bricks
+    walls = {w.id: w for w in plan.walls}
+    # along-wall coordinate of each brick centre
+    along = np.empty(len(b))
+    for wid, w in walls.items():
+        m = b.wall == wid
+        ux, uy = w.direction
+        along[m] = (b.x[m] - w.start[0]) * ux + (b.y[m] - w.start[1]) * uy
+    stretch = 0.0
+    for row in reach:
+        idx = np.flatnonzero(row)
+        if len(idx) == 0:
+            continue
+        for wid in np.unique(b.wall[idx]):
+            a = along[idx[b.wall[idx] == wid]]
+            stretch = max(stretch, float(a.max() - a.min()))
+    total = sum(w.length for w in plan.walls)
+    if stretch <= 0:
+        return len(plan.walls), stretch
+    return int(math.ceil(total / stretch - 1e-9)), stretch
+
+
+def _unreachable_error(layout, arm, platform, cands: _Candidates, poses: np.ndarray, idx: np.ndarray) -> SiteError:
+    b = layout.bricks
+    base = arm_base_pose(platform, cands.poses)
+    lines = []
+    for i in idx[:20]:
+        d = np.hypot(base[:, 0] - poses[i, 0], base[:, 1] - poses[i, 1])
+        k = int(np.argmin(d)) if len(d) else -1
+        if k < 0:
+            lines.append(f"{b.id[i]}: no collision-free station")
+            continue
+        dz = poses[i, 2] - base[k, 2]
+        why = []
+        if d[k] > MAX_REACH_PREFILTER:
+            why.append(f"nearest free station's arm axis {d[k]:.2f} m away")
+        T = arm.brick_tool_pose(*_local(base[k], poses[i]))
+        reason = arm.unreachable_reason(T)
+        why.append(f"from the nearest station ({cands.poses[k][0]:.2f}, {cands.poses[k][1]:.2f}) m: "
+                   f"{reason or 'pallet slot out of reach'} (height {dz:+.2f} m above the arm base)")
+        lines.append(f"{b.id[i]}: " + "; ".join(why))
+    more = f" (and {len(idx) - 20} more)" if len(idx) > 20 else ""
+    return SiteError(f"{len(idx)} brick(s) cannot be reached from any station: " + " | ".join(lines) + more,
+                     code="unreachable_bricks")
+
+
+
+def _support_matrix(layout):
+    """Sparse S (items x items), S[i, s] = 1 when item s supports item i (items: bricks, then
+    lintels), and the support count per item."""
+    from scipy.sparse import csr_matrix
+
+    b = layout.bricks
+    n = len(b)
+    items = n + len(layout.lintels)
+    rows = np.repeat(np.arange(n), np.diff(b.support_ptr))
+    cols = b.support_idx.astype(np.int64)
+    lrows = [n + li for li, lt in enumerate(layout.lintels) for _ in lt.supports]
+    lcols = [s_ for lt in layout.lintels for s_ in lt.supports]
+    rr = np.r_[rows, np.asarray(lrows, np.int64)]
+    cc = np.r_[cols, np.asarray(lcols, np.int64)]
+    sup = csr_matrix((np.ones(len(rr), np.float32), (rr, cc)), shape=(items, items))
+    return sup, np.asarray(sup.sum(axis=1)).ravel()
+
+
+def _remove_now(dep, reach_items: np.ndarray, present: np.ndarray) -> np.ndarray:
+    """(C, items) what each of C stops could take away now in the reverse (unbuilding) view:
+    reachable, present, and every item it supports gone before or at the stop (fixpoint).
+
+    Works on the items some stop can reach (dependents outside them count as standing), in
+    items x stops layout so the sparse product needs no transposes."""
+    r_any = (reach_items & present[None]).any(axis=0)
+    cols = np.flatnonzero(r_any)
+    out = np.zeros(reach_items.shape, bool)
+    if len(cols) == 0:
+        return out
+    others = np.flatnonzero(present & ~r_any)
+    dep_cols = dep[cols]
+    fixed_left = np.asarray(dep_cols[:, others].sum(axis=1)).ravel() if len(others) else np.zeros(len(cols))
+    blocked = fixed_left > 0.5  # something the stops cannot reach still rests on it
+    sub = dep_cols[:, cols].tocsr()
+    r = (reach_items[:, cols] & present[cols][None]).T.copy()  # (items', C)
+    r[blocked] = False
+    gone = np.zeros_like(r)
+    still = np.broadcast_to(present[cols][:, None], r.shape).astype(np.float32)
+    while True:
+        dep_left = sub @ still  # (items', C) dependents still standing
+        nxt = r & ~gone & (dep_left < 0.5)
+        if not nxt.any():
+            break
+        gone |= nxt
+        still[nxt] = 0.0
+    out[:, cols] = gone.T
+    return out
+
+
+def _plan_stations(layout, reach: np.ndarray, poses: np.ndarray, ref: np.ndarray, world_at,
+                   cancel=None, progress=None, top_k: int = 300) -> tuple[list[int], list[np.ndarray], dict[int, list[int]]]:
+    """Choose the stops by planning the build backwards, as unbuilding the finished walls.
+
+    Start from every brick laid and the vehicle on the open site (``ref``). Each step picks the
+    stop that is free and drivable from the open site in the world as it stands
+    (``world_at(present)``: the walls still standing) and can take away the most bricks now
+    (reachable, and every brick or lintel resting on them already gone); among those laying at
+    least ``NEAR_BEST`` of the best, the nearest to the previous pick. Reversed, this is the build: at every stop
+    the walls are lower than in the world the stop was chosen in, so (obstacles only grow)
+    each stop is reachable from the open site when the vehicle drives there and after its
+    bricks are laid; the vehicle never walls itself in, and the build order is kept (a brick's
+    supports are laid at an earlier stop or earlier at the same one). Fewest stops first
+    (greedy), then driving distance (nearest). Returns (candidate index per stop, brick indices
+    per stop in build order, stop -> lintel indices), in build order."""
+    b = layout.bricks
+    n = len(b)
+    sup, _ = _support_matrix(layout)
+    dep = sup.T.tocsr()  # dep[s, i] = 1 when s supports i
+    items = sup.shape[0]
+    present = np.ones(items, bool)
+    prev = None
+    order: list[int] = []
+    sets: list[np.ndarray] = []
+    lints: list[list[int]] = []
+    while present[:n].any():
+        check_cancel(cancel, "station selection")
+        report(progress, "site: stations", int((~present[:n]).sum()), n)
+        world = world_at(present[:n])
+        upper = (reach & present[None, :n]).sum(axis=1)
+        cand = np.flatnonzero(upper > 0)
+        if len(cand):
+            free, _ = world.is_free_batch(poses[cand], with_clearance=False)
+            cand = cand[free]
+        if len(cand):
+            cand = cand[connected_to(world, ref, poses[cand])]
+        if len(cand) == 0:
+            break
+        cand = cand[np.argsort(-upper[cand], kind="stable")[:top_k]]
+        r_items = np.zeros((len(cand), items), bool)
+        r_items[:, :n] = reach[cand]
+        r_items[:, n:] = True  # lintels go with the last brick they rest on
+        gone = _remove_now(dep, r_items, present)
+        gain = gone[:, :n].sum(axis=1)
+        best = gain.max()
+        if best == 0:
+            break
+        top = np.flatnonzero(gain >= NEAR_BEST * best)
+        if prev is not None:
+            d = np.hypot(poses[cand[top], 0] - prev[0], poses[cand[top], 1] - prev[1])
+            j = int(top[int(np.argmin(d))])
+        else:
+            j = int(top[int(np.argmax(gain[top]))])
+        c = int(cand[j])
+        log.debug("unbuilding: stop at %s takes %d bricks", np.round(poses[c], 2).tolist(), int(gain[j]))
+        order.append(c)
+        sets.append(np.flatnonzero(gone[j, :n]))
+        lints.append(np.flatnonzero(gone[j, n:]).tolist())
+        present &= ~gone[j]
+        prev = poses[c]
+    if present[:n].any():
+        stuck = b.id[present[:n]][:20]
+        raise SiteError(f"{int(present[:n].sum())} brick(s) cannot be laid from any station the vehicle can "
+                        "drive to while keeping the build order: " + ", ".join(map(str, stuck)),
+                        code="unreachable_bricks")
+    order.reverse()
+    sets.reverse()
+    lints.reverse()
+    order, sets, lints = _absorb_small_stops(dep, n, reach, order, sets, lints)
+    return order, sets, {k: v for k, v in enumerate(lints) if v}
+
+
+def _absorb_small_stops(dep, n: int, reach: np.ndarray, order: list[int], sets: list[np.ndarray],
+                        lints: list[list[int]], small: float = 0.5, horizon: int = 12):
+    """Fold stops that lay few bricks (under ``small`` of the largest) into one of the next
+    ``horizon`` stops, moving along whatever rests on them and is laid in between, when the
+    receiving stop reaches all of it. Laying bricks later keeps every guarantee of
+    :func:`_plan_stations`: the world at the stops in between only gets smaller (the vehicle
+    still gets through) and is unchanged from the receiving stop on; the build order holds
+    (within a stop bricks go in build order)."""
+    biggest = max((len(x) for x in sets), default=0)
+    k = 0
+    while k < len(order):
+        if len(sets[k]) >= small * biggest or len(order) == 1:
+            k += 1
+            continue
+        stop_of = np.full(dep.shape[0], -1, int)
+        for j, (bs, ls) in enumerate(zip(sets, lints)):
+            stop_of[bs] = j
+            stop_of[np.asarray(ls, int) + n] = j
+        done = False
+        for j in range(k + 1, min(k + 1 + horizon, len(order))):
+            moving = set(np.r_[sets[k], np.asarray(lints[k], int) + n].astype(int).tolist())
+            frontier = list(moving)
+            ok = True
+            while frontier and ok:
+                item = frontier.pop()
+                for d in dep[item].indices:
+                    sd = stop_of[d]
+                    if k < sd < j and d not in moving:
+                        moving.add(int(d))
+                        frontier.append(int(d))
+            mv = np.array(sorted(moving), int)
+            bricks_mv = mv[mv < n]
+            if not reach[order[j]][bricks_mv].all():
+                continue
+            for jj in range(k, j):
+                sets[jj] = np.setdiff1d(sets[jj], bricks_mv)
+                lints[jj] = [x for x in lints[jj] if x + n not in moving]
+            sets[j] = np.union1d(sets[j], bricks_mv)
+            lints[j] = sorted(set(lints[j]) | {int(x) - n for x in mv[mv >= n]})
+            keep = [jj for jj in range(len(order)) if len(sets[jj]) or lints[jj]]
+            order = [order[jj] for jj in keep]
+            sets = [sets[jj] for jj in keep]
+            lints = [lints[jj] for jj in keep]
+            done = True
+            break
+        if not done:
+            k += 1
+    return order, sets, lints
+
+
+
+def _outside_reference(plan, cands: _Candidates) -> np.ndarray:
+    """Without a given start, stations must be reachable from the open site: the candidate
+    farthest from the centroid of the walls' midpoints is taken to be outside."""
+    mids = np.array([[(w.start[0] + w.end[0]) / 2, (w.start[1] + w.end[1]) / 2] for w in plan.walls])
+    c = mids.mean(axis=0)
+    return cands.poses[int(np.argmax(np.linalg.norm(cands.poses[:, :2] - c, axis=1)))]
+
