@@ -8,11 +8,15 @@ joint inside its limits by the margins a stop within the platform's stop toleran
 """
 from __future__ import annotations
 
+import itertools
 import math
 
 import numpy as np
+from scipy.sparse import csr_matrix
+from scipy.spatial import cKDTree
 
 MAX_REACH_PREFILTER = 2.6  # [m] bricks farther than this from the arm axis are not tried
+PAIR_CHUNK = 200_000  # pre-filtered (station, pose) pairs per batch-IK call (~30 MB of temporaries)
 
 
 def arm_base_pose(platform, stations: np.ndarray) -> np.ndarray:
@@ -82,25 +86,78 @@ def reach_pairs(arm, platform, stations: np.ndarray, poses: np.ndarray,
     return ok
 
 
-def reach_matrix(arm, platform, stations: np.ndarray, poses: np.ndarray) -> np.ndarray:
-    """(M, N) bool: pose n reachable from station m (pre-filtered by horizontal distance)."""
+def reach_pair_count(platform, stations: np.ndarray, poses: np.ndarray) -> int:
+    """How many (station, pose) pairs pass the horizontal pre-filter (pose within
+    ``MAX_REACH_PREFILTER`` of the arm axis): the work and, bounded above, the memory of
+    :func:`reach_sets`. Counted with a k-d tree, nothing per pair is allocated."""
+    if len(stations) == 0 or len(poses) == 0:
+        return 0
     base = arm_base_pose(platform, stations)
-    out = np.zeros((len(stations), len(poses)), bool)
-    # candidates in row blocks of ~2 M pairs: the (rows, N) distance temporaries stay ~16 MB
-    # (all candidates x all bricks of a house at once were ~2 GB)
-    rows = max(1, 2_000_000 // max(1, len(poses)))
-    chunk = 200_000
-    r2 = MAX_REACH_PREFILTER ** 2
-    for m0 in range(0, len(stations), rows):
-        b = base[m0:m0 + rows]
-        dx = poses[None, :, 0] - b[:, None, 0]
-        dy = poses[None, :, 1] - b[:, None, 1]
-        si, pi = np.nonzero(dx * dx + dy * dy <= r2)
-        si += m0
-        for k in range(0, len(si), chunk):
-            ok = reach_pairs(arm, platform, stations, poses, si[k:k + chunk], pi[k:k + chunk])
-            out[si[k:k + chunk][ok], pi[k:k + chunk][ok]] = True
+    tree = cKDTree(np.asarray(poses, float)[:, :2])
+    return int(np.sum(tree.query_ball_point(base[:, :2], MAX_REACH_PREFILTER, return_length=True)))
+
+
+# [bytes] peak-memory model of site planning, fitted to benchmarks/bench_site.py's long walls
+MEMORY_BASE = 150 * 1024 ** 2  # interpreter, catalogue, robot, layout of a small plan
+MEMORY_PER_BRICK = 8_000  # layout tables, supports, per-stop state, program
+MEMORY_PER_PAIR = 12  # reach pairs kept (int32 index + bool) and the per-block IK temporaries
+MEMORY_PER_CANDIDATE = 200
+
+
+def estimate_peak_memory(n_bricks: int, n_candidates: int, pairs: int) -> int:
+    """[bytes] the peak memory site planning is expected to need (``MEMORY_*`` model)."""
+    return int(MEMORY_BASE + MEMORY_PER_BRICK * n_bricks + MEMORY_PER_CANDIDATE * n_candidates
+               + MEMORY_PER_PAIR * pairs)
+
+
+def reach_sets(arm, platform, stations: np.ndarray, poses: np.ndarray) -> csr_matrix:
+    """Sparse (M, N) bool CSR: pose n (rows of (N, 4) x, y, z, yaw, site frame) reachable from
+    station m (rows of (M, 3) x, y, yaw) inside the stop-tolerance margins.
+
+    Near-linear in the wall: a k-d tree over the poses' (x, y) gives each station the poses
+    within ``MAX_REACH_PREFILTER`` of its arm axis (a few hundred bricks on any wall, however
+    long), only those pairs go through the batch IK, and only the reachable ones are stored
+    (int32 column indices). The dense M x N matrix this replaces grew with the wall length
+    squared (issue 19 §2: 4.2 GB at 600 m)."""
+    m, n = len(stations), len(poses)
+    if m == 0 or n == 0:
+        return csr_matrix((m, n), dtype=bool)
+    poses = np.asarray(poses, float)
+    base = arm_base_pose(platform, stations)
+    tree = cKDTree(poses[:, :2])
+    counts = tree.query_ball_point(base[:, :2], MAX_REACH_PREFILTER, return_length=True)
+    rows_out, cols_out = [], []
+    m0 = 0
+    while m0 < m:  # station blocks of about PAIR_CHUNK pre-filtered pairs
+        csum = np.cumsum(counts[m0:])
+        m1 = m0 + max(1, int(np.searchsorted(csum, PAIR_CHUNK, side="right")))
+        lists = tree.query_ball_point(base[m0:m1, :2], MAX_REACH_PREFILTER)
+        lens = counts[m0:m1]
+        si = np.repeat(np.arange(m0, m1, dtype=np.int64), lens)
+        pi = np.fromiter(itertools.chain.from_iterable(lists), np.int64, int(lens.sum()))
+        ok = reach_pairs(arm, platform, stations, poses, si, pi)
+        rows_out.append(si[ok].astype(np.int32))
+        cols_out.append(pi[ok].astype(np.int32))
+        m0 = m1
+    rows = np.concatenate(rows_out)
+    cols = np.concatenate(cols_out)
+    # CSR directly from the row-sorted pairs (no COO copy): indptr from the row counts
+    indptr = np.zeros(m + 1, np.int64)
+    np.cumsum(np.bincount(rows, minlength=m), out=indptr[1:])
+    out = csr_matrix((np.ones(len(cols), bool), cols, indptr), shape=(m, n))
+    out.sort_indices()
     return out
+
+
+def reach_matrix(arm, platform, stations: np.ndarray, poses: np.ndarray) -> np.ndarray:
+    """(M, N) dense bool of :func:`reach_sets`, for small M x N (one stop against a pallet's
+    slots)."""
+    return reach_sets(arm, platform, stations, poses).toarray()
+
+
+def reach_row(reach: csr_matrix, m: int) -> np.ndarray:
+    """Column indices (sorted) reachable from row m of a :func:`reach_sets` matrix."""
+    return reach.indices[reach.indptr[m]:reach.indptr[m + 1]]
 
 
 def _local(base: np.ndarray, pose: np.ndarray) -> tuple[float, float, float, float]:

@@ -43,19 +43,25 @@ covers (the largest along-wall extent of the bricks any candidate reaches).
 from __future__ import annotations
 
 import logging
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Sequence
 
 import numpy as np
 import shapely
+from scipy.sparse import csr_matrix
 
 from kbts.pallet_place import PALLET_GAP, _place_pallet, validate_pallets
-from kbts.reach import arm_base_pose, reach_margins, reach_matrix, reach_pairs  # noqa: F401 (re-exported)
+from kbts.reach import (arm_base_pose, estimate_peak_memory, reach_margins, reach_matrix,  # noqa: F401
+                        reach_pair_count, reach_pairs, reach_sets)
+from kbts.site_localization import (MIN_REFLECTORS, Localiser, gdop_limit, post_candidates, propose_posts)
+from kbts.site_options import SiteOptions
 from kbts.site_types import Pick, SiteError, Station
-from kbts.site_world import WALL_MARGIN, built_walls, connected_to, static_objects, wall_footprint  # noqa: F401
+from kbts.site_world import (WALL_MARGIN, built_walls, connected_to, static_objects,  # noqa: F401
+                             wall_footprint, wall_occluders)
 from kbts.stack import PlacedPallet, StackState, slot_poses
 from kbts.stations import (_Candidates, _candidates, _lower_bound, _outside_reference, _plan_stations,
                            _unreachable_error)
+from motion.localization import Occluder
 from motion.progress import check_cancel, report
 from motion.route import Route, RouteError, plan_route
 from motion.site_map import Footprint, SiteMap, SiteObject, box_corners, pallet_object  # noqa: F401
@@ -81,6 +87,16 @@ class SitePlan:
     pallet_replaces: dict[str, str] = field(default_factory=dict)
     pallets_at_stop: list[str] = field(default_factory=list)
     pallet_moved_from: dict[str, str] = field(default_factory=dict)
+    reflectors: np.ndarray | None = None  # (R, 3) [m] the plan's reflectors, then the proposed posts
+    reflector_posts: np.ndarray | None = None  # (K, 3) [m] the proposed posts (the last K of reflectors)
+    localisation: list[dict] = field(default_factory=list)  # per station, on arrival (walls as then built)
+    gdop_limit: float | None = None  # [-] from the error budget; None: localisation not checked
+    options: SiteOptions = field(default_factory=SiteOptions)
+
+    @property
+    def stations_localising(self) -> int:
+        """Stops where at least 3 reflectors are visible with a GDOP within the limit."""
+        return sum(1 for d in self.localisation if d.get("ok"))
 
     def to_json(self) -> dict:
         """``pallets``, ``stations``, ``routes`` of the plan output (issue 4 §7)."""
@@ -98,15 +114,26 @@ class SitePlan:
             **({"start": list(self.start)} if self.start is not None else {}),
             "site_summary": {"stations": len(self.stations), "lower_bound": self.lower_bound,
                              "stretch_per_station": self.stretch,
-                             "driving_length": float(sum(r.length for r in self.routes))},
+                             "driving_length": float(sum(r.length for r in self.routes)),
+                             **({"stations_localising": self.stations_localising, "gdop_limit": self.gdop_limit}
+                                if self.gdop_limit is not None else {}),
+                             "reflector_posts": 0 if self.reflector_posts is None else len(self.reflector_posts)},
+            **({"reflector_posts": [{"id": f"R{len(self.reflectors) - len(self.reflector_posts) + i + 1}",
+                                     "x": float(x), "y": float(y), "z": float(z),
+                                     "set_up": "a reflector post, beam height, before the build starts"}
+                                    for i, (x, y, z) in enumerate(self.reflector_posts)]}
+               if self.reflector_posts is not None and len(self.reflector_posts) else {}),
+            "station_localisation": [{"station": s.id, **d} for s, d in zip(self.stations, self.localisation)],
         }
 
 
 
 # ------------------------------------------------------------------------------ main
 def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
-                   route_time_limit: float = 0.25) -> SitePlan:
-    """Pallets, stations, laying order and routes for a laid-out plan (module docstring)."""
+                   route_time_limit: float = 0.25, options: SiteOptions | dict | None = None) -> SitePlan:
+    """Pallets, stations, laying order and routes for a laid-out plan (module docstring);
+    ``options``: :class:`kbts.site_options.SiteOptions` (or its dict)."""
+    opts = SiteOptions.from_dict(options)
     b = layout.bricks
     n = len(b)
     arm, platform = robot.arm, robot.platform
@@ -144,31 +171,63 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
     cands = _Candidates(cands.poses[free], cands.side[free], cands.wall[free])
     if len(cands.poses) == 0:
         raise SiteError("no collision-free vehicle station beside any wall", code="no_stations")
-    reach = reach_matrix(arm, platform, cands.poses, poses)
+    pairs = reach_pair_count(platform, cands.poses, poses)
+    need = estimate_peak_memory(n, len(cands.poses), pairs)
+    if need > opts.memory_limit:
+        raise SiteError(f"site planning of {n} bricks from {len(cands.poses)} candidate stops would need about "
+                        f"{need / 1024 ** 3:.1f} GB, over the limit of {opts.memory_limit / 1024 ** 3:.1f} GB "
+                        "(options.site.memory_limit): split the plan into shorter walls or plan without the site",
+                        code="site_too_large", path="options.site.memory_limit")
+    reach = reach_sets(arm, platform, cands.poses, poses)
     if given:
         # a candidate serves a brick type only when it reaches every slot of a given pallet of it
         serves = np.zeros((len(cands.poses), len(given_pallets)), bool)
         for k, p in enumerate(given_pallets):
             slots = slot_poses(p, brick_h[p.brick], np.arange(p.capacity))
-            serves[:, k] = reach_matrix(arm, platform, cands.poses, slots).all(axis=1)
+            serves[:, k] = reach_sets(arm, platform, cands.poses, slots).getnnz(axis=1) == p.capacity
+        coo = reach.tocoo()
+        keep = np.ones(coo.nnz, bool)
         for t in brick_types:
             ok_t = serves[:, [k for k, p in enumerate(given_pallets) if p.brick == t]].any(axis=1)
-            cols = b.brick == t
-            reach[np.ix_(~ok_t, cols)] = False
+            keep &= ~((b.brick[coo.col] == t) & ~ok_t[coo.row])
             if not np.any(ok_t):
                 raise SiteError(f"no station reaches a whole given pallet of brick {t} and its bricks",
                                 code="pallet_out_of_reach", path="pallets")
+        reach = csr_matrix((coo.data[keep], (coo.row[keep], coo.col[keep])), shape=reach.shape)
     lower, stretch = _lower_bound(plan, layout, reach)
-    must = np.ones(n, bool)
-    uncovered = ~reach.any(axis=0)
+    uncovered = reach.getnnz(axis=0) == 0
     if uncovered.any():
         raise _unreachable_error(layout, arm, platform, cands, poses, np.flatnonzero(uncovered))
 
     # stations: cover, connectivity, order ------------------------------------------------
     report(progress, "site: stations", 2, 5)
     ref = _outside_reference(plan, cands)
-    seq_stations, lay_sets, lintel_at = _plan_stations(layout, reach, cands.poses, ref, world_at,
-                                                       cancel, progress)
+    loc, posts = _localiser(plan, layout, robot, opts, cands, reach, warnings)
+
+    def admissible(world, present: np.ndarray, sel: np.ndarray) -> np.ndarray:
+        """Stops that localise with the walls standing in the unbuilding (conservative: the
+        stop's own bricks are counted as built when the vehicle arrives)."""
+        return loc.admissible(cands.poses[sel], wall_occluders(plan, layout, present))
+
+    try:
+        seq_stations, lay_sets, lintel_at = _plan_stations(
+            layout, reach, cands.poses, ref, world_at, admissible=admissible if loc is not None else None,
+            cancel=cancel, progress=progress)
+    except SiteError as exc:
+        if loc is None or exc.code != "unreachable_bricks":
+            raise
+        hint = ""
+        if opts.reflectors == "given":
+            more, left = propose_posts(loc, cands.poses, reach, wall_occluders(plan, layout, np.ones(n, bool)),
+                                       post_candidates(plan, loc.mount[2]))
+            if len(more):
+                hint = (f"; with these {len(more)} reflector posts (x, y, z m) it would"
+                        + (f" (but for {left} bricks)" if left else "") + ": "
+                        + ", ".join(f"({x:.2f}, {y:.2f}, {z:.2f})" for x, y, z in more)
+                        + " (or use the site option reflectors: \"auto\")")
+        raise SiteError(exc.message + f" (every stop must see {MIN_REFLECTORS} reflectors with a GDOP under "
+                        f"{loc.limit:.2f}, the error budget's limit){hint}", code="stations_cannot_localise",
+                        path="site.reflectors") from None
     st_poses = cands.poses[seq_stations]
     st_side = cands.side[seq_stations]
 
@@ -189,11 +248,14 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
     first_visit: dict[int, str] = {}
     stops = ([start] if start is not None else []) + list(st_poses)
     off = 1 if start is not None else 0  # stop k is stops[k + off]
-    laid_before = []
-    acc = np.zeros(n, bool)
-    for got in lay_sets:
-        laid_before.append(acc.copy())
-        acc[got] = True
+    stop_of = np.full(n, len(lay_sets), np.int64)  # the stop that lays each brick
+    for k, got in enumerate(lay_sets):
+        stop_of[got] = k
+
+    def laid_before(k: int) -> np.ndarray:
+        """(n,) bool: laid before stop k (one (n,) array at a time, not one per stop)."""
+        return stop_of < k
+    acc = np.ones(n, bool)
 
     at_stop: set[str] = set()  # set down and taken away while the vehicle stands at its stop
 
@@ -219,7 +281,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
             return True
         a, c = stops[k_from + off], stops[k_to + off]
         present = {p.id: p for p in alive(max(k_from, 0)) + alive(k_to) + extra}
-        world = world_at(laid_before[k_to], objs(present.values()))
+        world = world_at(laid_before(k_to), objs(present.values()))
         return (not world.collides(*a) and not world.collides(*c)
                 and bool(connected_to(world, a, np.array([c]))[0]))
 
@@ -323,7 +385,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
         if np.allclose(a, pose):
             continue
         present = {p.id: p for p in alive(max(k - 1, 0)) + alive(k)}
-        world = world_at(laid_before[k], objs(present.values()))
+        world = world_at(laid_before(k), objs(present.values()))
         try:
             routes.append(plan_route(world, a, pose, from_id="start" if k == 0 else stations[k - 1].id,
                                      to_id=st_.id, time_limit=route_time_limit))
@@ -331,12 +393,48 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
             raise SiteError(exc.message, code=exc.code, path="site") from None
     world = world_at(acc, objs(alive(len(stations) - 1)))
     report(progress, "site: done", 5, 5)
+    localisation: list[dict] = []
+    if loc is not None:
+        for k, st_ in enumerate(stations):
+            nv, g = loc.quality(np.array([[st_.x, st_.y, st_.yaw]]), wall_occluders(plan, layout, laid_before(k)))
+            ok = bool(nv[0] >= MIN_REFLECTORS and g[0] <= loc.limit)
+            localisation.append({"visible": int(nv[0]), "gdop": float(g[0]) if np.isfinite(g[0]) else None,
+                                 "ok": ok})
     return SitePlan(pallets, pallet_bricks, stations, picks, routes,
                     None if start is None else tuple(map(float, start)), lower, stretch, world,
                     lintel_station, warnings, {pid: (stations[a].id, stations[b_].id) for pid, (a, b_) in life.items()},
-                    replaces, sorted(at_stop), moved_from)
+                    replaces, sorted(at_stop), moved_from,
+                    reflectors=None if loc is None else loc.reflectors, reflector_posts=posts,
+                    localisation=localisation, gdop_limit=None if loc is None else loc.limit, options=opts)
 
 
+
+
+def _localiser(plan, layout, robot, opts: SiteOptions, cands, reach, warnings: list[str]):
+    """(:class:`kbts.site_localization.Localiser` or None, proposed posts (K, 3) [m]) for the
+    site options: the plan's reflectors, plus posts when ``reflectors`` is "auto" and they
+    cannot localise a stop for every brick (against the finished walls)."""
+    refl = np.asarray(plan.site.reflectors, float).reshape(-1, 3) if plan.site.reflectors else np.zeros((0, 3))
+    posts = np.zeros((0, 3))
+    if opts.reflectors == "off" or (len(refl) == 0 and opts.reflectors == "given"):
+        if opts.reflectors != "off":
+            warnings.append("the plan gives no reflectors: stops are not checked for localisation")
+        return None, posts
+    laser = robot.sensors.laser
+    range_std = opts.laser_range_noise or laser.range_noise_std
+    fixed = tuple(Occluder(o.id, np.asarray(o.polygon, float), o.height) for o in plan.site.obstacles)
+    loc = Localiser(refl, tuple(float(v) for v in laser.mount), float(laser.max_range), fixed,
+                    gdop_limit(opts, range_std))
+    if opts.reflectors == "auto":
+        final = wall_occluders(plan, layout, np.ones(len(layout.bricks), bool))
+        posts, left = propose_posts(loc, cands.poses, reach, final, post_candidates(plan, loc.mount[2]))
+        if len(posts):
+            loc = replace(loc, reflectors=np.r_[refl, posts])
+            warnings.append(f"{len(posts)} reflector post(s) proposed (reflector_posts) so that every stop "
+                            f"localises (GDOP limit {loc.limit:.2f} from the error budget)")
+        if left:
+            log.info("%d bricks are not reachable from a stop that localises even with the proposed posts", left)
+    return loc, posts
 
 
 __all__ = ["Pick", "SiteError", "SitePlan", "Station", "plan_site_work", "reach_matrix", "reach_pairs",

@@ -102,3 +102,11 @@ def built_walls(plan, layout, laid: np.ndarray, margin: float = WALL_MARGIN) -> 
             out.append(wall_object(w.id if k == 0 else f"{w.id}#{k + 1}", p0, p1, w.thickness, margin, top))
     return out
 
+
+
+def wall_occluders(plan, layout, laid: np.ndarray) -> list:
+    """The walls as built (``laid`` bricks) as laser occluders (:class:`motion.localization.Occluder`:
+    footprint without margin, built height [m])."""
+    from motion.localization import Occluder
+
+    return [Occluder(o.id, np.asarray(o.polygon, float), o.height) for o in built_walls(plan, layout, laid, margin=0.0)]

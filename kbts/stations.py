@@ -8,7 +8,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from kbts.reach import MAX_REACH_PREFILTER, _local, arm_base_pose
+from kbts.reach import MAX_REACH_PREFILTER, _local, arm_base_pose, reach_row
 from kbts.site_types import SiteError
 from kbts.site_world import WALL_MARGIN, connected_to
 from motion.progress import check_cancel, report
@@ -53,24 +53,28 @@ def _candidates(plan, footprint: Footprint) -> _Candidates:
     return _Candidates(np.vstack(poses), np.concatenate(side), np.concatenate(wall))
 
 
-def _lower_bound(plan, layout, reach: np.ndarray) -> tuple[int, float]:
-    """(stations lower bound, longest stretch [m] one stop covers)."""
+def _lower_bound(plan, layout, reach) -> tuple[int, float]:
+    """(stations lower bound, longest stretch [m] one stop covers); ``reach`` sparse (M, N)."""
     b = layout.bricks
     walls = {w.id: w for w in plan.walls}
     # along-wall coordinate of each brick centre
     along = np.empty(len(b))
-    for wid, w in walls.items():
+    wall_ix = np.zeros(len(b), np.int64)
+    for k, (wid, w) in enumerate(walls.items()):
         m = b.wall == wid
         ux, uy = w.direction
         along[m] = (b.x[m] - w.start[0]) * ux + (b.y[m] - w.start[1]) * uy
+        wall_ix[m] = k
+    coo = reach.tocoo()
     stretch = 0.0
-    for row in reach:
-        idx = np.flatnonzero(row)
-        if len(idx) == 0:
-            continue
-        for wid in np.unique(b.wall[idx]):
-            a = along[idx[b.wall[idx] == wid]]
-            stretch = max(stretch, float(a.max() - a.min()))
+    if coo.nnz:
+        key = coo.row.astype(np.int64) * len(walls) + wall_ix[coo.col]
+        a = along[coo.col]
+        order = np.lexsort((a, key))
+        key, a = key[order], a[order]
+        starts = np.r_[0, np.flatnonzero(np.diff(key)) + 1]
+        ends = np.r_[starts[1:], len(key)] - 1
+        stretch = float(np.max(a[ends] - a[starts]))
     total = sum(w.length for w in plan.walls)
     if stretch <= 0:
         return len(plan.walls), stretch
@@ -120,58 +124,76 @@ def _support_matrix(layout):
     return sup, np.asarray(sup.sum(axis=1)).ravel()
 
 
-def _remove_now(dep, reach_items: np.ndarray, present: np.ndarray) -> np.ndarray:
-    """(C, items) what each of C stops could take away now in the reverse (unbuilding) view:
-    reachable, present, and every item it supports gone before or at the stop (fixpoint).
+def _remove_now(dep, reach_rows, present: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """What each of C stops could take away now in the reverse (unbuilding) view: reachable,
+    present, and every item it supports gone before or at the stop (fixpoint). Items: bricks
+    0..n-1, then lintels (which go with the last brick they rest on: every stop "reaches"
+    them).
 
-    Works on the items some stop can reach (dependents outside them count as standing), in
-    items x stops layout so the sparse product needs no transposes."""
-    r_any = (reach_items & present[None]).any(axis=0)
-    cols = np.flatnonzero(r_any)
-    out = np.zeros(reach_items.shape, bool)
+    ``reach_rows``: sparse (C, n) brick reach of the C stops. Works only on the items some stop
+    can reach (dependents outside them count as standing), so the dense work is C x (bricks
+    near the stops), not C x bricks. Returns (cols (K,) item indices, gone (K, C) bool)."""
+    c = reach_rows.shape[0]
+    bcols = np.unique(reach_rows.indices)
+    bcols = bcols[present[bcols]]
+    lcols = n + np.flatnonzero(present[n:])
+    cols = np.r_[bcols, lcols].astype(np.int64)
     if len(cols) == 0:
-        return out
-    others = np.flatnonzero(present & ~r_any)
+        return cols, np.zeros((0, c), bool)
+    r = np.ones((len(cols), c), bool)
+    r[:len(bcols)] = reach_rows[:, bcols].T.toarray()
+    others = present.copy()
+    others[cols] = False
     dep_cols = dep[cols]
-    fixed_left = np.asarray(dep_cols[:, others].sum(axis=1)).ravel() if len(others) else np.zeros(len(cols))
-    blocked = fixed_left > 0.5  # something the stops cannot reach still rests on it
+    fixed_left = dep_cols @ others.astype(np.float32) if others.any() else np.zeros(len(cols))
+    r[np.asarray(fixed_left).ravel() > 0.5] = False  # something the stops cannot reach still rests on it
     sub = dep_cols[:, cols].tocsr()
-    r = (reach_items[:, cols] & present[cols][None]).T.copy()  # (items', C)
-    r[blocked] = False
     gone = np.zeros_like(r)
-    still = np.broadcast_to(present[cols][:, None], r.shape).astype(np.float32)
+    still = np.ones(r.shape, np.float32)
     while True:
-        dep_left = sub @ still  # (items', C) dependents still standing
+        dep_left = sub @ still  # (K, C) dependents still standing
         nxt = r & ~gone & (dep_left < 0.5)
         if not nxt.any():
             break
         gone |= nxt
         still[nxt] = 0.0
-    out[:, cols] = gone.T
-    return out
+    return cols, gone
 
 
-def _plan_stations(layout, reach: np.ndarray, poses: np.ndarray, ref: np.ndarray, world_at,
+ADMISSIBLE_BLOCK = 2000  # candidates checked (free, drivable, localising) per call, best first
+
+
+def _plan_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, admissible=None,
                    cancel=None, progress=None, top_k: int = 300) -> tuple[list[int], list[np.ndarray], dict[int, list[int]]]:
     """Choose the stops by planning the build backwards, as unbuilding the finished walls.
 
     Start from every brick laid and the vehicle on the open site (``ref``). Each step picks the
     stop that is free and drivable from the open site in the world as it stands
-    (``world_at(present)``: the walls still standing) and can take away the most bricks now
-    (reachable, and every brick or lintel resting on them already gone); among those laying at
-    least ``NEAR_BEST`` of the best, the nearest to the previous pick. Reversed, this is the build: at every stop
-    the walls are lower than in the world the stop was chosen in, so (obstacles only grow)
-    each stop is reachable from the open site when the vehicle drives there and after its
-    bricks are laid; the vehicle never walls itself in, and the build order is kept (a brick's
-    supports are laid at an earlier stop or earlier at the same one). Fewest stops first
-    (greedy), then driving distance (nearest). Returns (candidate index per stop, brick indices
-    per stop in build order, stop -> lintel indices), in build order."""
+    (``world_at(present)``: the walls still standing), passes ``admissible(world, present,
+    cands) -> (C,) bool`` (e.g. it localises; see :mod:`kbts.site_localization`), and can take
+    away the most bricks now (reachable, and every brick or lintel resting on them already
+    gone); among those laying at least ``NEAR_BEST`` of the best, the nearest to the previous
+    pick. Reversed, this is the build: at every stop the walls are lower than in the world the
+    stop was chosen in, so (obstacles only grow) each stop is reachable from the open site when
+    the vehicle drives there and after its bricks are laid; the vehicle never walls itself in,
+    and the build order is kept (a brick's supports are laid at an earlier stop or earlier at
+    the same one). Fewest stops first (greedy), then driving distance (nearest).
+
+    ``reach``: sparse (M, n) CSR (:func:`kbts.reach.reach_sets`). Freedom, drivability and
+    ``admissible`` are monotone in the unbuilding (the world only shrinks: fewer obstacles,
+    fewer occluders), so a candidate found admissible stays so and is not checked again;
+    candidates are checked best first until ``top_k`` admissible ones are found, so a long
+    wall costs a few thousand checks per stop, not all candidates.
+
+    Returns (candidate index per stop, brick indices per stop in build order, stop -> lintel
+    indices), in build order."""
     b = layout.bricks
     n = len(b)
     sup, _ = _support_matrix(layout)
     dep = sup.T.tocsr()  # dep[s, i] = 1 when s supports i
     items = sup.shape[0]
     present = np.ones(items, bool)
+    known = np.zeros(len(poses), bool)  # admissible in the world now (and so from now on)
     prev = None
     order: list[int] = []
     sets: list[np.ndarray] = []
@@ -179,22 +201,36 @@ def _plan_stations(layout, reach: np.ndarray, poses: np.ndarray, ref: np.ndarray
     while present[:n].any():
         check_cancel(cancel, "station selection")
         report(progress, "site: stations", int((~present[:n]).sum()), n)
-        world = world_at(present[:n])
-        upper = (reach & present[None, :n]).sum(axis=1)
-        cand = np.flatnonzero(upper > 0)
-        if len(cand):
-            free, _ = world.is_free_batch(poses[cand], with_clearance=False)
-            cand = cand[free]
-        if len(cand):
-            cand = cand[connected_to(world, ref, poses[cand])]
+        upper = reach @ present[:n].astype(np.float32)
+        ranked = np.flatnonzero(upper > 0.5)
+        ranked = ranked[np.argsort(-upper[ranked], kind="stable")]
+        world = None
+        chosen: list[np.ndarray] = []
+        got = 0
+        for k0 in range(0, len(ranked), ADMISSIBLE_BLOCK):
+            block = ranked[k0:k0 + ADMISSIBLE_BLOCK]
+            unk = block[~known[block]]
+            if len(unk):
+                if world is None:
+                    world = world_at(present[:n])
+                ok, _ = world.is_free_batch(poses[unk], with_clearance=False)
+                sel = unk[ok]
+                if len(sel):
+                    sel = sel[connected_to(world, ref, poses[sel])]
+                if len(sel) and admissible is not None:
+                    sel = sel[admissible(world, present[:n], sel)]
+                known[sel] = True
+            hit = block[known[block]]
+            chosen.append(hit)
+            got += len(hit)
+            if got >= top_k:
+                break
+        cand = np.concatenate(chosen)[:top_k] if chosen else np.zeros(0, np.int64)
         if len(cand) == 0:
             break
-        cand = cand[np.argsort(-upper[cand], kind="stable")[:top_k]]
-        r_items = np.zeros((len(cand), items), bool)
-        r_items[:, :n] = reach[cand]
-        r_items[:, n:] = True  # lintels go with the last brick they rest on
-        gone = _remove_now(dep, r_items, present)
-        gain = gone[:, :n].sum(axis=1)
+        cols, gone = _remove_now(dep, reach[cand], present, n)
+        is_brick = cols < n
+        gain = gone[is_brick].sum(axis=0)
         best = gain.max()
         if best == 0:
             break
@@ -206,16 +242,17 @@ def _plan_stations(layout, reach: np.ndarray, poses: np.ndarray, ref: np.ndarray
             j = int(top[int(np.argmax(gain[top]))])
         c = int(cand[j])
         log.debug("unbuilding: stop at %s takes %d bricks", np.round(poses[c], 2).tolist(), int(gain[j]))
+        taken = cols[gone[:, j]]
         order.append(c)
-        sets.append(np.flatnonzero(gone[j, :n]))
-        lints.append(np.flatnonzero(gone[j, n:]).tolist())
-        present &= ~gone[j]
+        sets.append(np.sort(taken[taken < n]))
+        lints.append(sorted((taken[taken >= n] - n).tolist()))
+        present[taken] = False
         prev = poses[c]
     if present[:n].any():
         stuck = b.id[present[:n]][:20]
         raise SiteError(f"{int(present[:n].sum())} brick(s) cannot be laid from any station the vehicle can "
-                        "drive to while keeping the build order: " + ", ".join(map(str, stuck)),
-                        code="unreachable_bricks")
+                        "drive to while keeping the build order" + (" and localise at" if admissible else "")
+                        + ": " + ", ".join(map(str, stuck)), code="unreachable_bricks")
     order.reverse()
     sets.reverse()
     lints.reverse()
@@ -223,7 +260,7 @@ def _plan_stations(layout, reach: np.ndarray, poses: np.ndarray, ref: np.ndarray
     return order, sets, {k: v for k, v in enumerate(lints) if v}
 
 
-def _absorb_small_stops(dep, n: int, reach: np.ndarray, order: list[int], sets: list[np.ndarray],
+def _absorb_small_stops(dep, n: int, reach, order: list[int], sets: list[np.ndarray],
                         lints: list[list[int]], small: float = 0.5, horizon: int = 12):
     """Fold stops that lay few bricks (under ``small`` of the largest) into one of the next
     ``horizon`` stops, moving along whatever rests on them and is laid in between, when the
@@ -248,14 +285,14 @@ def _absorb_small_stops(dep, n: int, reach: np.ndarray, order: list[int], sets: 
             ok = True
             while frontier and ok:
                 item = frontier.pop()
-                for d in dep[item].indices:
+                for d in dep.indices[dep.indptr[item]:dep.indptr[item + 1]]:
                     sd = stop_of[d]
                     if k < sd < j and d not in moving:
                         moving.add(int(d))
                         frontier.append(int(d))
             mv = np.array(sorted(moving), int)
             bricks_mv = mv[mv < n]
-            if not reach[order[j]][bricks_mv].all():
+            if not np.isin(bricks_mv, reach_row(reach, order[j]), assume_unique=True).all():
                 continue
             for jj in range(k, j):
                 sets[jj] = np.setdiff1d(sets[jj], bricks_mv)

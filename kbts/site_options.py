@@ -1,0 +1,100 @@
+"""Options of site planning (``plan_site_work(..., options=)``): reflectors, the placement
+error budget, the laser, the work calendar, the memory limit. Units: SI ([m], [h], [bytes]).
+
+A plain frozen dataclass (no pydantic below the boundary): :meth:`SiteOptions.from_dict`
+checks a dict as the service or a batch site file would give it and names the bad field
+(``options.site.<name>``) in a :class:`kbts.site_types.SiteError`.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, fields
+
+from kbts.site_types import SiteError
+
+DEFAULT_MEMORY_LIMIT = 2 * 1024 ** 3  # [bytes] estimated peak of site planning; larger plans are refused
+
+
+@dataclass(frozen=True)
+class SiteOptions:
+    """``reflectors``: ``"auto"`` (default) keeps the plan's reflectors and proposes posts
+    where they cannot localise every stop (listed for the crew in the output); ``"given"``
+    uses the plan's only and refuses a plan they cannot localise (the error lists the posts
+    that would); ``"off"`` does not check localisation when choosing stops (as before issue 17;
+    the program still reports stops that cannot localise).
+
+    Error budget of a brick's placement (p95 radial ``placement_tolerance`` [m]) shared in
+    variance by localisation, levelling, the arm and the grip (shares sum to 1):
+    :mod:`kbts.site_localization` derives the GDOP limit of a stop from the localisation share,
+    the laser's range noise (``laser_range_noise`` [m]; None: the robot's) and the sweeps
+    averaged at a stop (``localise_sweeps``).
+
+    Work calendar: ``hours_per_day`` [h] of robot work and ``days_per_week`` [d] (the build's
+    days in the summary; the masonry lift-per-day rule caps the courses a wall rises a day).
+
+    ``memory_limit`` [bytes]: site planning refuses, before it starts, a plan whose estimated
+    peak memory exceeds it (``site_too_large``)."""
+
+    reflectors: str = "auto"
+    placement_tolerance: float = 0.002
+    share_localisation: float = 0.5
+    share_levelling: float = 0.1
+    share_arm: float = 0.2
+    share_grip: float = 0.2
+    laser_range_noise: float | None = None
+    localise_sweeps: int = 20
+    hours_per_day: float = 8.0
+    days_per_week: int = 5
+    memory_limit: int = DEFAULT_MEMORY_LIMIT
+
+    def __post_init__(self) -> None:
+        def bad(name: str, why: str) -> SiteError:
+            return SiteError(f"site option {name}: {why}", code="bad_site_option", path=f"options.site.{name}")
+
+        if self.reflectors not in ("auto", "given", "off"):
+            raise bad("reflectors", f"must be 'auto', 'given' or 'off', not {self.reflectors!r}")
+        for name in ("placement_tolerance", "hours_per_day"):
+            v = getattr(self, name)
+            if not isinstance(v, (int, float)) or isinstance(v, bool) or not math.isfinite(v) or v <= 0:
+                raise bad(name, f"must be a positive finite number, not {v!r}")
+        if self.hours_per_day > 24:
+            raise bad("hours_per_day", f"{self.hours_per_day} h is more than a day")
+        shares = ("share_localisation", "share_levelling", "share_arm", "share_grip")
+        for name in shares:
+            v = getattr(self, name)
+            if not isinstance(v, (int, float)) or isinstance(v, bool) or not (0 <= v <= 1):
+                raise bad(name, f"must be a number in [0, 1], not {v!r}")
+        total = sum(getattr(self, s) for s in shares)
+        if abs(total - 1.0) > 1e-6:
+            changed = [s for s in shares if getattr(self, s) != getattr(SiteOptions, s)] or ["share_localisation"]
+            raise bad(changed[0], f"the error budget's shares ({', '.join(shares)}) sum to {total:.3f}, not 1")
+        if self.share_localisation <= 0:
+            raise bad("share_localisation", "localisation needs a share of the budget above 0")
+        v = self.laser_range_noise
+        if v is not None and (isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v)
+                              or v <= 0 or v > 1):
+            raise bad("laser_range_noise", f"must be a range noise in (0, 1] m, not {v!r}")
+        for name, lo, hi in (("localise_sweeps", 1, 10_000), ("days_per_week", 1, 7),
+                             ("memory_limit", 64 * 1024 ** 2, 2 ** 50)):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, int) or not (lo <= v <= hi):
+                raise bad(name, f"must be an integer in [{lo}, {hi}], not {v!r}")
+
+    @classmethod
+    def from_dict(cls, d: dict | None) -> "SiteOptions":
+        """From a JSON object; unknown keys are an error naming them."""
+        if d is None:
+            return cls()
+        if isinstance(d, SiteOptions):
+            return d
+        if not isinstance(d, dict):
+            raise SiteError("site options must be an object", code="bad_site_option", path="options.site")
+        known = {f.name for f in fields(cls)}
+        for k in d:
+            if k not in known:
+                raise SiteError(f"unknown site option {k!r} (known: {', '.join(sorted(known))})",
+                                code="bad_site_option", path=f"options.site.{k}")
+        return cls(**d)
+
+    def to_json(self) -> dict:
+        return {f.name: getattr(self, f.name) for f in fields(self)}
