@@ -126,7 +126,8 @@ def reach_sets(arm, platform, stations: np.ndarray, poses: np.ndarray) -> csr_ma
     base = arm_base_pose(platform, stations)
     tree = cKDTree(poses[:, :2])
     counts = tree.query_ball_point(base[:, :2], MAX_REACH_PREFILTER, return_length=True)
-    rows_out, cols_out = [], []
+    row_counts = np.zeros(m, np.int64)
+    cols_out = []
     m0 = 0
     while m0 < m:  # station blocks of about PAIR_CHUNK pre-filtered pairs
         csum = np.cumsum(counts[m0:])
@@ -136,14 +137,14 @@ def reach_sets(arm, platform, stations: np.ndarray, poses: np.ndarray) -> csr_ma
         si = np.repeat(np.arange(m0, m1, dtype=np.int64), lens)
         pi = np.fromiter(itertools.chain.from_iterable(lists), np.int64, int(lens.sum()))
         ok = reach_pairs(arm, platform, stations, poses, si, pi)
-        rows_out.append(si[ok].astype(np.int32))
-        cols_out.append(pi[ok].astype(np.int32))
+        row_counts[m0:m1] = np.bincount(si[ok] - m0, minlength=m1 - m0)
+        cols_out.append(pi[ok].astype(np.int32))  # row-major already: si is sorted
         m0 = m1
-    rows = np.concatenate(rows_out)
-    cols = np.concatenate(cols_out)
-    # CSR directly from the row-sorted pairs (no COO copy): indptr from the row counts
+    # CSR directly from the row-sorted pairs: indptr from the row counts, no row array kept
     indptr = np.zeros(m + 1, np.int64)
-    np.cumsum(np.bincount(rows, minlength=m), out=indptr[1:])
+    np.cumsum(row_counts, out=indptr[1:])
+    cols = np.concatenate(cols_out)
+    del cols_out
     out = csr_matrix((np.ones(len(cols), bool), cols, indptr), shape=(m, n))
     out.sort_indices()
     return out

@@ -55,12 +55,13 @@ from kbts.reach import (arm_base_pose, estimate_peak_memory, reach_margins, reac
                         reach_pair_count, reach_pairs, reach_sets)
 from kbts.site_localization import (MIN_REFLECTORS, Localiser, gdop_limit, post_candidates, propose_posts)
 from kbts.site_options import SiteOptions
+from kbts.site_schedule import plan_schedule
 from kbts.site_types import Pick, SiteError, Station
 from kbts.site_world import (WALL_MARGIN, built_walls, connected_to, static_objects,  # noqa: F401
                              wall_footprint, wall_occluders)
 from kbts.stack import PlacedPallet, StackState, slot_poses
 from kbts.stations import (_Candidates, _candidates, _lower_bound, _outside_reference, _plan_stations,
-                           _unreachable_error)
+                           _unreachable_error, cover_lower_bound, optimise_stations)
 from motion.localization import Occluder
 from motion.progress import check_cancel, report
 from motion.route import Route, RouteError, plan_route
@@ -92,6 +93,8 @@ class SitePlan:
     localisation: list[dict] = field(default_factory=list)  # per station, on arrival (walls as then built)
     gdop_limit: float | None = None  # [-] from the error budget; None: localisation not checked
     options: SiteOptions = field(default_factory=SiteOptions)
+    search: dict = field(default_factory=dict)  # greedy vs searched stations, the bound and how
+    schedule: dict = field(default_factory=dict)  # robot hours and days (kbts.site_schedule)
 
     @property
     def stations_localising(self) -> int:
@@ -117,7 +120,9 @@ class SitePlan:
                              "driving_length": float(sum(r.length for r in self.routes)),
                              **({"stations_localising": self.stations_localising, "gdop_limit": self.gdop_limit}
                                 if self.gdop_limit is not None else {}),
-                             "reflector_posts": 0 if self.reflector_posts is None else len(self.reflector_posts)},
+                             "reflector_posts": 0 if self.reflector_posts is None else len(self.reflector_posts),
+                             **({"station_search": self.search} if self.search else {}),
+                             **({"schedule": self.schedule} if self.schedule else {})},
             **({"reflector_posts": [{"id": f"R{len(self.reflectors) - len(self.reflector_posts) + i + 1}",
                                      "x": float(x), "y": float(y), "z": float(z),
                                      "set_up": "a reflector post, beam height, before the build starts"}
@@ -209,10 +214,10 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
         stop's own bricks are counted as built when the vehicle arrives)."""
         return loc.admissible(cands.poses[sel], wall_occluders(plan, layout, present))
 
+    adm = admissible if loc is not None else None
     try:
-        seq_stations, lay_sets, lintel_at = _plan_stations(
-            layout, reach, cands.poses, ref, world_at, admissible=admissible if loc is not None else None,
-            cancel=cancel, progress=progress)
+        greedy = _plan_stations(layout, reach, cands.poses, ref, world_at, admissible=adm, cancel=cancel,
+                                progress=progress)
     except SiteError as exc:
         if loc is None or exc.code != "unreachable_bricks":
             raise
@@ -228,6 +233,19 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
         raise SiteError(exc.message + f" (every stop must see {MIN_REFLECTORS} reflectors with a GDOP under "
                         f"{loc.limit:.2f}, the error budget's limit){hint}", code="stations_cannot_localise",
                         path="site.reflectors") from None
+    lower_stretch = lower
+    lower, bound_how = cover_lower_bound(reach, opts.bound_seconds)
+    report(progress, "site: stations (optimising)", 2, 5)
+    if opts.optimise_seconds > 0 and len(greedy[0]) > lower:
+        best, tried = optimise_stations(layout, reach, cands.poses, ref, world_at, adm, greedy,
+                                        opts.optimise_seconds, lower, cancel)
+    else:
+        best, tried = greedy, 0
+    seq_stations, lay_sets, lintel_at = best
+    search = {"greedy_stations": len(greedy[0]), "stations": len(seq_stations), "repairs_tried": tried,
+              "lower_bound": lower, "lower_bound_by": bound_how, "wall_over_stretch": lower_stretch}
+    log.info("stations: greedy %d, after the search %d (%d repairs), lower bound %d (%s)",
+             len(greedy[0]), len(seq_stations), tried, lower, bound_how)
     st_poses = cands.poses[seq_stations]
     st_side = cands.side[seq_stations]
 
@@ -400,12 +418,15 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
             ok = bool(nv[0] >= MIN_REFLECTORS and g[0] <= loc.limit)
             localisation.append({"visible": int(nv[0]), "gdop": float(g[0]) if np.isfinite(g[0]) else None,
                                  "ok": ok})
-    return SitePlan(pallets, pallet_bricks, stations, picks, routes,
+    out = SitePlan(pallets, pallet_bricks, stations, picks, routes,
                     None if start is None else tuple(map(float, start)), lower, stretch, world,
                     lintel_station, warnings, {pid: (stations[a].id, stations[b_].id) for pid, (a, b_) in life.items()},
                     replaces, sorted(at_stop), moved_from,
                     reflectors=None if loc is None else loc.reflectors, reflector_posts=posts,
-                    localisation=localisation, gdop_limit=None if loc is None else loc.limit, options=opts)
+                    localisation=localisation, gdop_limit=None if loc is None else loc.limit, options=opts,
+                    search=search)
+    out.schedule = plan_schedule(plan, layout, out, robot, opts)
+    return out
 
 
 

@@ -30,7 +30,11 @@ class SiteOptions:
     averaged at a stop (``localise_sweeps``).
 
     Work calendar: ``hours_per_day`` [h] of robot work and ``days_per_week`` [d] (the build's
-    days in the summary; the masonry lift-per-day rule caps the courses a wall rises a day).
+    days in the summary, :mod:`kbts.site_schedule`); ``lift_per_day`` [m] the masonry rule of how
+    high a wall may rise in a day (fresh mortar; 1.5 m until the catalogue carries the rule).
+
+    ``optimise_seconds`` [s]: time for the search over the greedy stations (0: greedy only);
+    ``bound_seconds`` [s]: time for the set-cover MILP of the lower bound.
 
     ``memory_limit`` [bytes]: site planning refuses, before it starts, a plan whose estimated
     peak memory exceeds it (``site_too_large``)."""
@@ -45,7 +49,10 @@ class SiteOptions:
     localise_sweeps: int = 20
     hours_per_day: float = 8.0
     days_per_week: int = 5
+    lift_per_day: float = 1.5
     memory_limit: int = DEFAULT_MEMORY_LIMIT
+    optimise_seconds: float = 30.0
+    bound_seconds: float = 10.0
 
     def __post_init__(self) -> None:
         def bad(name: str, why: str) -> SiteError:
@@ -53,7 +60,11 @@ class SiteOptions:
 
         if self.reflectors not in ("auto", "given", "off"):
             raise bad("reflectors", f"must be 'auto', 'given' or 'off', not {self.reflectors!r}")
-        for name in ("placement_tolerance", "hours_per_day"):
+        for name in ("optimise_seconds", "bound_seconds"):
+            v = getattr(self, name)
+            if not isinstance(v, (int, float)) or isinstance(v, bool) or not math.isfinite(v) or not 0 <= v <= 3600:
+                raise bad(name, f"must be a number of seconds in [0, 3600], not {v!r}")
+        for name in ("placement_tolerance", "hours_per_day", "lift_per_day"):
             v = getattr(self, name)
             if not isinstance(v, (int, float)) or isinstance(v, bool) or not math.isfinite(v) or v <= 0:
                 raise bad(name, f"must be a positive finite number, not {v!r}")

@@ -5,6 +5,7 @@ from __future__ import annotations
 import logging
 import math
 from dataclasses import dataclass
+from typing import Sequence
 
 import numpy as np
 
@@ -65,16 +66,19 @@ def _lower_bound(plan, layout, reach) -> tuple[int, float]:
         ux, uy = w.direction
         along[m] = (b.x[m] - w.start[0]) * ux + (b.y[m] - w.start[1]) * uy
         wall_ix[m] = k
-    coo = reach.tocoo()
     stretch = 0.0
-    if coo.nnz:
+    rows = 20_000  # row blocks: the per-pair temporaries stay a few tens of MB on any wall
+    for r0 in range(0, reach.shape[0], rows):
+        coo = reach[r0:r0 + rows].tocoo()
+        if coo.nnz == 0:
+            continue
         key = coo.row.astype(np.int64) * len(walls) + wall_ix[coo.col]
         a = along[coo.col]
         order = np.lexsort((a, key))
         key, a = key[order], a[order]
         starts = np.r_[0, np.flatnonzero(np.diff(key)) + 1]
         ends = np.r_[starts[1:], len(key)] - 1
-        stretch = float(np.max(a[ends] - a[starts]))
+        stretch = max(stretch, float(np.max(a[ends] - a[starts])))
     total = sum(w.length for w in plan.walls)
     if stretch <= 0:
         return len(plan.walls), stretch
@@ -164,7 +168,7 @@ ADMISSIBLE_BLOCK = 2000  # candidates checked (free, drivable, localising) per c
 
 
 def _plan_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, admissible=None,
-                   cancel=None, progress=None, top_k: int = 300) -> tuple[list[int], list[np.ndarray], dict[int, list[int]]]:
+                   cancel=None, progress=None, top_k: int = 300, pool: np.ndarray | None = None) -> tuple[list[int], list[np.ndarray], dict[int, list[int]]]:
     """Choose the stops by planning the build backwards, as unbuilding the finished walls.
 
     Start from every brick laid and the vehicle on the open site (``ref``). Each step picks the
@@ -185,6 +189,9 @@ def _plan_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, 
     candidates are checked best first until ``top_k`` admissible ones are found, so a long
     wall costs a few thousand checks per stop, not all candidates.
 
+    ``pool`` ((M,) bool): choose among these candidates while one of them can take bricks
+    away, any other only when none can (the repair step of :func:`optimise_stations`).
+
     Returns (candidate index per stop, brick indices per stop in build order, stop -> lintel
     indices), in build order."""
     b = layout.bricks
@@ -198,12 +205,9 @@ def _plan_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, 
     order: list[int] = []
     sets: list[np.ndarray] = []
     lints: list[list[int]] = []
-    while present[:n].any():
-        check_cancel(cancel, "station selection")
-        report(progress, "site: stations", int((~present[:n]).sum()), n)
-        upper = reach @ present[:n].astype(np.float32)
-        ranked = np.flatnonzero(upper > 0.5)
-        ranked = ranked[np.argsort(-upper[ranked], kind="stable")]
+    def best_of(ranked: np.ndarray):
+        """(chosen stop index j, candidates, item columns, gone (K, C), gains) for the ranked
+        candidate indices, or None when none is admissible or can take anything away."""
         world = None
         chosen: list[np.ndarray] = []
         got = 0
@@ -227,19 +231,32 @@ def _plan_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, 
                 break
         cand = np.concatenate(chosen)[:top_k] if chosen else np.zeros(0, np.int64)
         if len(cand) == 0:
-            break
+            return None
         cols, gone = _remove_now(dep, reach[cand], present, n)
-        is_brick = cols < n
-        gain = gone[is_brick].sum(axis=0)
+        gain = gone[cols < n].sum(axis=0)
         best = gain.max()
         if best == 0:
-            break
+            return None
         top = np.flatnonzero(gain >= NEAR_BEST * best)
         if prev is not None:
             d = np.hypot(poses[cand[top], 0] - prev[0], poses[cand[top], 1] - prev[1])
             j = int(top[int(np.argmin(d))])
         else:
             j = int(top[int(np.argmax(gain[top]))])
+        return j, cand, cols, gone, gain
+
+    while present[:n].any():
+        check_cancel(cancel, "station selection")
+        report(progress, "site: stations", int((~present[:n]).sum()), n)
+        upper = reach @ present[:n].astype(np.float32)
+        ranked = np.flatnonzero(upper > 0.5)
+        ranked = ranked[np.argsort(-upper[ranked], kind="stable")]
+        pick = best_of(ranked[pool[ranked]]) if pool is not None else None
+        if pick is None:  # no pool stop can take anything away now: any stop (the repair)
+            pick = best_of(ranked)
+        if pick is None:
+            break
+        j, cand, cols, gone, gain = pick
         c = int(cand[j])
         log.debug("unbuilding: stop at %s takes %d bricks", np.round(poses[c], 2).tolist(), int(gain[j]))
         taken = cols[gone[:, j]]
@@ -318,3 +335,104 @@ def _outside_reference(plan, cands: _Candidates) -> np.ndarray:
     c = mids.mean(axis=0)
     return cands.poses[int(np.argmax(np.linalg.norm(cands.poses[:, :2] - c, axis=1)))]
 
+
+
+def _drive_length(poses: np.ndarray, order: Sequence[int]) -> float:
+    """[m] straight-line length through the stops in order (the route's proxy)."""
+    p = poses[np.asarray(order, int), :2]
+    return float(np.sum(np.hypot(*np.diff(p, axis=0).T))) if len(p) > 1 else 0.0
+
+
+def optimise_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, admissible, first,
+                      time_budget: float, lower: int = 0, cancel=None):
+    """Stations chosen as a whole: a large-neighbourhood search over the greedy solution.
+
+    Why LNS and not a MILP: the build order (a brick after the bricks and lintels it rests on,
+    bonded corners), the vehicle's access (never walled in: the world changes as the walls
+    rise) and localisation (reflectors hidden as the walls rise) make the exact model
+    time-indexed (stop k x candidate x brick) and far too large for a house in a minute; the
+    unbuilding of :func:`_plan_stations` keeps all of them exactly. So the search works on
+    which stops may be used: destroy = drop one stop of the incumbent from the pool of stops
+    (fewest bricks first: those are the ones another stop can most likely absorb), repair =
+    rerun the unbuilding restricted to the pool, falling back to any candidate only where no
+    pool stop can take bricks away. A result is kept when it has fewer stops, or as many and a
+    shorter drive; the search stops at the lower bound, when a round improves nothing, or
+    after ``time_budget`` [s]. The MILP (HiGHS) gives the honest lower bound instead
+    (:func:`cover_lower_bound`).
+
+    ``first``: (order, sets, lintels dict) of the greedy. Returns the best (same form) and the
+    number of repairs tried."""
+    import time
+
+    t_end = time.monotonic() + time_budget
+    best = first
+    best_key = (len(first[0]), _drive_length(poses, first[0]))
+    tried = 0
+    improved = True
+    while improved and time.monotonic() < t_end and best_key[0] > lower:
+        improved = False
+        order, sets = best[0], best[1]
+        uses = {}
+        for c, s_ in zip(order, sets):
+            uses[c] = uses.get(c, 0) + len(s_)
+        for c in sorted(uses, key=lambda c: (uses[c], c)):
+            if time.monotonic() >= t_end:
+                break
+            check_cancel(cancel, "station optimisation")
+            pool = np.zeros(len(poses), bool)
+            pool[list(uses)] = True
+            pool[c] = False
+            tried += 1
+            try:
+                sol = _plan_stations(layout, reach, poses, ref, world_at, admissible=admissible, pool=pool)
+            except SiteError:
+                continue
+            key = (len(sol[0]), _drive_length(poses, sol[0]))
+            if key < best_key:
+                log.debug("LNS: dropping candidate %d gives %d stops (was %d)", c, key[0], best_key[0])
+                best, best_key = sol, key
+                improved = True
+                break
+    return best, tried
+
+
+def packing_lower_bound(reach) -> int:
+    """A valid lower bound on the stops: bricks no two of which any one candidate reaches
+    (each needs a stop of its own), chosen greedily, rarest-reached first."""
+    rt = reach.T.tocsr()
+    counts = np.diff(rt.indptr)
+    used = np.zeros(reach.shape[0], bool)
+    k = 0
+    for i in np.argsort(counts, kind="stable"):
+        cs = rt.indices[rt.indptr[i]:rt.indptr[i + 1]]
+        if len(cs) and not used[cs].any():
+            used[cs] = True
+            k += 1
+    return k
+
+
+MILP_MAX_NNZ = 4_000_000  # reach pairs above which the set-cover MILP is not tried (packing bound only)
+
+
+def cover_lower_bound(reach, time_limit: float = 10.0) -> tuple[int, str]:
+    """(lower bound on the number of stops, how it was found), honest whatever the build order:
+    every plan's stops, as a set, cover every brick, so the minimum set cover of the bricks by
+    the candidates' reach (a MILP, ``scipy.optimize.milp`` with HiGHS, within ``time_limit`` [s]:
+    its dual bound) bounds every plan from below; the build order and access only add stops.
+    The brick packing (:func:`packing_lower_bound`) is a bound too; the larger is returned."""
+    from scipy.optimize import Bounds, LinearConstraint, milp
+
+    pack = packing_lower_bound(reach)
+    if reach.nnz > MILP_MAX_NNZ:
+        return pack, "packing"
+    cols = np.flatnonzero(reach.getnnz(axis=1) > 0)
+    a = reach[cols].T.tocsr().astype(np.float64)
+    res = milp(c=np.ones(len(cols)), constraints=LinearConstraint(a, lb=1.0, ub=np.inf),
+               integrality=np.ones(len(cols)), bounds=Bounds(0.0, 1.0),
+               options={"time_limit": float(time_limit), "disp": False})
+    dual = getattr(res, "mip_dual_bound", None)
+    if res.status == 0 and res.fun is not None:
+        return max(pack, int(round(res.fun))), "set cover (optimal)"
+    if dual is not None and np.isfinite(dual):
+        return max(pack, int(math.ceil(dual - 1e-6))), "set cover (dual bound)"
+    return pack, "packing"

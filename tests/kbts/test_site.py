@@ -127,7 +127,9 @@ def test_bricks_and_slots_reachable_by_the_arm_from_their_station(case, request)
 def test_station_count_against_lower_bound(case, request):
     plan, layout, sp = request.getfixturevalue(case)
     total = sum(w.length for w in plan.walls)
-    assert sp.lower_bound == math.ceil(total / sp.stretch - 1e-9)
+    # the old estimate (wall length / longest stretch) is kept for reference; the bound is the
+    # set cover of the bricks by the candidates' reach (a stop at a corner covers two walls)
+    assert sp.search["wall_over_stretch"] == math.ceil(total / sp.stretch - 1e-9)
     assert sp.lower_bound <= len({(s.x, s.y, s.yaw) for s in sp.stations})
     assert len(sp.stations) <= 3 * sp.lower_bound
     if case == "garden":  # one straight wall: the bound is met

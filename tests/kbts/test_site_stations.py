@@ -1,0 +1,79 @@
+"""Stations chosen as a whole (issue 17 §1): the search over the greedy finds the optimum where
+the greedy does not, and the lower bound is a bound (no plan beats it)."""
+from __future__ import annotations
+
+import numpy as np
+from scipy.sparse import csr_matrix
+
+from kbts.catalog import Catalog
+from kbts.layout import layout_plan
+from kbts.spec import check_plan, parse_plan
+from kbts.stations import _plan_stations, cover_lower_bound, optimise_stations, packing_lower_bound
+from motion.site_map import Footprint, SiteMap
+
+CAT = Catalog.from_seed()
+
+
+def _greedy_trap():
+    """A 10 m wall, 0.6 m high, and three stops: A reaches x <= 5.5 m, B x >= 4.3 m, C the
+    middle 1.5-8.5 m. Unbuilding, C takes the most first (its stretch is the longest) and then
+    A and B are both still needed: 3 stops. A then B lay it all (A's bricks rack back to 4.5 m
+    at the bottom course, within B's reach): 2 stops, and no single stop reaches every brick,
+    so 2 is the optimum."""
+    doc = {"schema": "wallbuilder/plan@1", "units": "mm", "name": "trap",
+           "defaults": {"brick": "uk-215x102.5x65", "mortar": "m4", "thickness": 102.5},
+           "walls": [{"id": "A", "start": [0, 0], "end": [10000, 0], "height": 600}]}
+    plan = parse_plan(doc)
+    check_plan(plan, CAT)
+    layout = layout_plan(plan, CAT)
+    x = layout.bricks.x
+    reach = csr_matrix(np.array([x <= 5.5, x >= 4.3, (x >= 1.5) & (x <= 8.5)]))
+    poses = np.array([[2.75, -1.5, 0.0], [7.2, -1.5, 0.0], [5.0, -1.5, 0.0]])
+    world = SiteMap([], Footprint(1.6, 1.0), boundary=[(-5, -5), (15, -5), (15, 5), (-5, 5)])
+    return layout, reach, poses, np.array([5.0, -4.0, 0.0]), (lambda laid, extra=(): world)
+
+
+def _check_plan_valid(layout, reach, order, sets):
+    b = layout.bricks
+    n = len(b)
+    pos = np.full(n, -1)
+    k = 0
+    for c, s in zip(order, sets):
+        assert reach[c].toarray()[0][s].all()  # every brick from a stop that reaches it
+        pos[s] = np.arange(k, k + len(s))
+        k += len(s)
+    assert (pos >= 0).all() and len(np.unique(pos)) == n
+    for i in range(n):
+        for s in b.supports_of(i):
+            if s < n:
+                assert pos[s] < pos[i]
+
+
+def test_the_search_finds_the_optimum_where_the_greedy_does_not():
+    layout, reach, poses, ref, world_at = _greedy_trap()
+    greedy = _plan_stations(layout, reach, poses, ref, world_at)
+    assert len(greedy[0]) == 3 and 2 in greedy[0]  # the trap works: C, then A and B
+    best, tried = optimise_stations(layout, reach, poses, ref, world_at, None, greedy, time_budget=30.0)
+    lower, how = cover_lower_bound(reach)
+    assert lower == 2 and how == "set cover (optimal)"
+    assert len(best[0]) == lower
+    assert sorted(best[0]) == [0, 1]
+    _check_plan_valid(layout, reach, best[0], best[1])
+
+
+def test_bounds_never_exceed_a_feasible_plan():
+    layout, reach, poses, ref, world_at = _greedy_trap()
+    assert packing_lower_bound(reach) <= 2
+    rng = np.random.default_rng(5)
+    for _ in range(20):  # random reach sets: the bound is at most any cover's size
+        r = rng.random((8, 40)) < 0.3
+        r[rng.integers(0, 8, 40), np.arange(40)] = True
+        lb, _ = cover_lower_bound(csr_matrix(r))
+        assert packing_lower_bound(csr_matrix(r)) <= lb
+        # a greedy cover is a cover: never below the bound
+        left, used = np.ones(40, bool), 0
+        while left.any():
+            c = int(np.argmax((r & left).sum(axis=1)))
+            left &= ~r[c]
+            used += 1
+        assert lb <= used
