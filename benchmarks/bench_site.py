@@ -5,8 +5,15 @@
    (:mod:`motion.visibility`), for the default pipeline (OMPL RRTConnect + simplification +
    visibility shortcut, all FCL-checked) and for OMPL alone (``refine="none"``).
    Targets: median < 50 ms with 50 pallets; length within 2 % of the optimum.
-2. Stations for ``data/walls/house.json`` over the lower bound (wall length / longest stretch).
-3. Localisation error (95th percentile) with 1 mm range noise: target < 2 mm.
+2. Localisation error (95th percentile) with 1 mm range noise: target < 2 mm.
+3. Site plans of the example sites (garden, room, house, crowded yard; issue 17 "Measured"):
+   stations against the lower bound (set cover, HiGHS) and the greedy's, driving length,
+   planning time, stops that localise, reflector posts proposed, arm collision checks, robot
+   hours and days. Targets: house <= 1.3 x the bound (<= 22), room at the bound, < 60 s each.
+4. Peak memory of site planning against wall length (issue 19 §2), one process per length:
+   near-linear; a 1 km wall under 2 GB. ``--lengths 75,150,300,600,1000`` for the long run.
+
+``--only examples,memory`` runs a part; ``--sites``, ``--lengths`` choose the cases.
 """
 from __future__ import annotations
 
@@ -105,26 +112,100 @@ def _legs(route):
     return out
 
 
-def bench_house() -> None:
+def _load(path: Path):
     from kbts.catalog import Catalog
     from kbts.layout import layout_plan
-    from kbts.site import plan_site_work
     from kbts.spec import check_plan, parse_plan
 
     cat = Catalog.from_seed()
+    plan = parse_plan(json.loads(path.read_text()))
+    check_plan(plan, cat)
+    return cat, plan, layout_plan(plan, cat)
+
+
+def bench_examples(names: list[str]) -> None:
+    """Issue 17's figures for each example site (data/sites/<name>.json): stations against the
+    lower bound (and the greedy's), driving length, planning time, stops that localise,
+    reflector posts proposed, collision checks, robot hours and days."""
+    from kbts.site import plan_site_work
+
     robot = load_robot()
-    for name in ("garden-wall", "room", "house"):
-        plan = parse_plan(json.loads((ROOT / "data" / "walls" / f"{name}.json").read_text()))
-        check_plan(plan, cat)
-        layout = layout_plan(plan, cat)
+    print("site plans (default site options: reflectors auto, 2 mm placement budget, laser noise of the robot "
+          f"{robot.sensors.laser.range_noise_std * 1e3:.0f} mm, 20 sweeps; search 30 s):")
+    print(f"{'site':>13} {'bricks':>6} {'stops':>5} {'greedy':>6} {'bound':>5} {'ratio':>5} {'bound by':>28} "
+          f"{'drive m':>7} {'plan s':>6} {'localise':>8} {'posts':>5} {'collision':>13} {'robot h':>7} {'days':>4}")
+    for name in names:
+        site = json.loads((ROOT / "data" / "sites" / f"{name}.json").read_text())
+        cat, plan, layout = _load((ROOT / "data" / "sites" / site["plans"][0]).resolve())
         t0 = time.perf_counter()
         sp = plan_site_work(plan, layout, cat, robot)
         dt = time.perf_counter() - t0
-        print(f"stations {name}.json: {len(sp.stations)} stations, lower bound {sp.lower_bound} "
-              f"(wall {sum(w.length for w in plan.walls):.1f} m / stretch {sp.stretch:.2f} m), "
-              f"ratio {len(sp.stations) / max(sp.lower_bound, 1):.2f}; {len(layout.bricks)} bricks, "
-              f"{len(sp.pallets)} pallet placements, driving {sum(r.length for r in sp.routes):.1f} m, "
-              f"planned in {dt:.1f} s")
+        se, sc = sp.search, sp.schedule
+        print(f"{name:>13} {len(layout.bricks):>6} {len(sp.stations):>5} {se['greedy_stations']:>6} "
+              f"{sp.lower_bound:>5} {len(sp.stations) / max(sp.lower_bound, 1):>5.2f} {se['lower_bound_by']:>28} "
+              f"{sum(r.length for r in sp.routes):>7.1f} {dt:>6.1f} "
+              f"{sp.stations_localising:>3}/{len(sp.stations):<4} {len(sp.reflector_posts):>5} "
+              f"{'not checked':>13} {sc['robot_hours']:>7.1f} {sc['build_days']:>4}")
+    print("  collision: the FCL arm check of issue 17 §3 is not implemented yet (0 cycles checked)")
+
+
+def _long_wall_doc(length: float) -> dict:
+    d = json.loads((ROOT / "data" / "sites" / "plans" / "long-wall.json").read_text())
+    mm = length * 1000.0
+    d["walls"][0]["end"] = [mm, 0]
+    d["site"]["boundary"] = [[-4000, -5000], [mm + 4000, -5000], [mm + 4000, 5000], [-4000, 5000]]
+    d["site"]["reflectors"] = [[x, y, 500] for x in range(-3000, int(mm) + 3001, 10000) for y in (-4000, 4500)]
+    return d
+
+
+def _child_long_wall(length: float) -> None:
+    """One long-wall plan in this (child) process: JSON line with the peak RSS."""
+    import resource
+
+    from kbts.catalog import Catalog
+    from kbts.layout import layout_plan
+    from kbts.reach import estimate_peak_memory, reach_pair_count
+    from kbts.site import plan_site_work
+    from kbts.spec import check_plan, parse_plan
+    from kbts.stations import _candidates
+    from motion.site_map import Footprint
+
+    cat = Catalog.from_seed()
+    robot = load_robot()
+    plan = parse_plan(_long_wall_doc(length))
+    check_plan(plan, cat)
+    layout = layout_plan(plan, cat)
+    before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+    b = layout.bricks
+    cands = _candidates(plan, Footprint(robot.platform.length, robot.platform.width)).poses
+    est = estimate_peak_memory(len(b), len(cands), reach_pair_count(robot.platform, cands,
+                                                                    np.c_[b.x, b.y, b.z, b.yaw]))
+    t0 = time.perf_counter()
+    sp = plan_site_work(plan, layout, cat, robot, options={"optimise_seconds": 0.0})
+    dt = time.perf_counter() - t0
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+    print(json.dumps({"length": length, "bricks": len(b), "stations": len(sp.stations), "bound": sp.lower_bound,
+                      "time_s": dt, "peak_b": peak, "layout_b": before, "estimate_b": est}))
+
+
+def bench_memory(lengths: list[float]) -> None:
+    """Peak memory of site planning against wall length (issue 19 §2), each in its own process."""
+    import subprocess
+
+    print("site planning memory against wall length (one straight 1.05 m wall, reflectors every 10 m; "
+          "search off): peak RSS of the whole process")
+    print(f"{'length m':>8} {'bricks':>7} {'stops':>5} {'bound':>5} {'plan s':>7} {'peak MB':>8} {'layout MB':>9} "
+          f"{'estimate MB':>11} {'peak MB/100 m':>13}")
+    for length in lengths:
+        out = subprocess.run([sys.executable, __file__, "--child-long-wall", str(length)], capture_output=True,
+                             text=True, check=True, env={**__import__("os").environ, "PYTHONPATH": str(ROOT)})
+        r = json.loads(out.stdout.strip().splitlines()[-1])
+        mb = 1024 ** 2
+        print(f"{length:>8.0f} {r['bricks']:>7} {r['stations']:>5} {r['bound']:>5} {r['time_s']:>7.1f} "
+              f"{r['peak_b'] / mb:>8.0f} {r['layout_b'] / mb:>9.0f} {r['estimate_b'] / mb:>11.0f} "
+              f"{100 * r['peak_b'] / mb / length:>13.1f}")
+    print("  target: a 1 km wall plans with site under 2 GB, or is refused up front (site_too_large); "
+          "before issue 19 §2: 0.9 GB at 150 m, 1.6 GB at 300 m, 4.2 GB at 600 m")
 
 
 def bench_localization() -> None:
@@ -168,11 +249,29 @@ def bench_localization() -> None:
 
 
 def main() -> int:
+    import argparse
+
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--only", default="routes,localisation,examples,memory",
+                    help="comma list of: routes, localisation, examples, memory")
+    ap.add_argument("--sites", default="garden,room,house,crowded-yard")
+    ap.add_argument("--lengths", default="75,150,300", help="long-wall lengths [m] for the memory run")
+    ap.add_argument("--child-long-wall", type=float, help=argparse.SUPPRESS)
+    args = ap.parse_args()
+    if args.child_long_wall is not None:
+        _child_long_wall(args.child_long_wall)
+        return 0
     t0 = time.perf_counter()
     robot = load_robot()
-    bench_routes(Footprint(robot.platform.length, robot.platform.width))
-    bench_localization()
-    bench_house()
+    only = set(args.only.split(","))
+    if "routes" in only:
+        bench_routes(Footprint(robot.platform.length, robot.platform.width))
+    if "localisation" in only:
+        bench_localization()
+    if "examples" in only:
+        bench_examples(args.sites.split(","))
+    if "memory" in only:
+        bench_memory([float(v) for v in args.lengths.split(",")])
     print(f"bench_site total {time.perf_counter() - t0:.1f} s")
     return 0
 

@@ -1,4 +1,5 @@
-"""Site planning: pallets, vehicle stations, laying order per station, routes (issue 4 §2-4).
+"""Site planning: pallets, vehicle stations, laying order per station, routes (issue 4 §2-4,
+issue 17, issue 19 §2).
 
 Input: a validated plan, its layout (bricks in build order with their supports), the catalogue
 and the robot. Output: a :class:`SitePlan`.
@@ -19,15 +20,22 @@ and the robot. Output: a :class:`SitePlan`.
    tolerance needs (:func:`reach_margins`: the vehicle never stops exactly on its pose);
    a brick is symmetric, so the yaw (or yaw + pi) with the smaller wrist roll is used. With a
    given pallet list a candidate serves a brick type only if it also reaches every slot of a
-   given pallet of that type (auto pallets are placed beside the station, see 5).
-4. **Stations** (:func:`_plan_stations`): the build planned backwards as unbuilding the
+   given pallet of that type (auto pallets are placed beside the station, see 5). Reach is
+   a sparse matrix of the (stop, brick) pairs within ``MAX_REACH_PREFILTER`` of the arm axis,
+   found with a k-d tree (:func:`kbts.reach.reach_sets`): memory and time near-linear in the
+   bricks; a plan whose estimated peak exceeds ``options.memory_limit`` is refused first.
+4. **Stations** (:mod:`kbts.stations`): the build planned backwards as unbuilding the
    finished walls, with the vehicle on the open site: each step the stop, free and drivable
    in the world as it then stands (walls as built, :func:`built_walls`), that takes away the
    most bricks (those nothing rests on any more); ties (``NEAR_BEST``) to the nearest. Reversed,
    this keeps the build order and never walls the vehicle in (obstacles only grow during the
    build, so a stop reachable in the taller world is reachable when the vehicle goes there).
    Fewest stops first (greedy), then driving distance (nearest). Lintels are set at the stop
-   that lays their last support.
+   that lays their last support. A stop must also localise (:mod:`kbts.site_localization`:
+   >= 3 reflectors visible past the walls standing then, GDOP within the error budget's
+   limit), with reflector posts proposed where the plan's do not suffice
+   (``options.reflectors``). Then a large-neighbourhood search over the greedy's stops
+   (:func:`kbts.stations.optimise_stations`, ``options.optimise_seconds``).
 5. **Pallets** (``"auto"``): when a stop needs bricks of a type and no pallet of that type with
    bricks left is reachable, a full pallet is put beside the vehicle on the side away from the
    wall (or in front / behind), at the first spot whose every slot the arm reaches from that
@@ -37,8 +45,18 @@ and the robot. Output: a :class:`SitePlan`.
 6. **Routes** (:func:`motion.route.plan_route`) from the start (``site.start``; none when it is
    not given: the vehicle starts at the first stop) through the stops, around pallets too.
 
-Lower bound on the stop count: total wall length over the longest stretch of wall one stop
-covers (the largest along-wall extent of the bricks any candidate reaches).
+7. **Schedule** (:mod:`kbts.site_schedule`): robot hours and days on the work calendar.
+
+Lower bound on the stop count (:func:`kbts.stations.cover_lower_bound`): the minimum set cover
+of the bricks by the candidates' reach (HiGHS MILP, its dual bound when time runs out), or a
+brick packing: no plan can beat it, whatever the build order. ``station_search`` in the summary
+also gives the old estimate, total wall length over the longest stretch one stop covers
+(``wall_over_stretch``), which a stop at a corner can beat.
+
+Outputs for the program (kbts/program.py reads ``plan.site.reflectors`` today): the
+reflectors a stop was checked against are ``SitePlan.reflectors`` (the plan's, then the
+proposed posts ``SitePlan.reflector_posts``), each stop's check on arrival is
+``SitePlan.localisation``, and each stop's work day is ``SitePlan.schedule["station_day"]``.
 """
 from __future__ import annotations
 
@@ -50,6 +68,7 @@ import numpy as np
 import shapely
 from scipy.sparse import csr_matrix
 
+from kbts.arm_collision import check_place_moves
 from kbts.pallet_place import PALLET_GAP, _place_pallet, validate_pallets
 from kbts.reach import (arm_base_pose, estimate_peak_memory, reach_margins, reach_matrix,  # noqa: F401
                         reach_pair_count, reach_pairs, reach_sets)
@@ -95,6 +114,8 @@ class SitePlan:
     options: SiteOptions = field(default_factory=SiteOptions)
     search: dict = field(default_factory=dict)  # greedy vs searched stations, the bound and how
     schedule: dict = field(default_factory=dict)  # robot hours and days (kbts.site_schedule)
+    collisions: list = field(default_factory=list)  # kbts.arm_collision.Collision per brick that touches
+    collision_checks: int = 0  # place-move samples checked with FCL (0: not checked)
 
     @property
     def stations_localising(self) -> int:
@@ -122,7 +143,10 @@ class SitePlan:
                                 if self.gdop_limit is not None else {}),
                              "reflector_posts": 0 if self.reflector_posts is None else len(self.reflector_posts),
                              **({"station_search": self.search} if self.search else {}),
-                             **({"schedule": self.schedule} if self.schedule else {})},
+                             **({"schedule": self.schedule} if self.schedule else {}),
+                             "arm_collision": {"samples_checked": self.collision_checks,
+                                               "bricks_colliding": len(self.collisions)}},
+            **({"arm_collisions": [c.to_json() for c in self.collisions]} if self.collisions else {}),
             **({"reflector_posts": [{"id": f"R{len(self.reflectors) - len(self.reflector_posts) + i + 1}",
                                      "x": float(x), "y": float(y), "z": float(z),
                                      "set_up": "a reflector post, beam height, before the build starts"}
@@ -426,6 +450,18 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
                     localisation=localisation, gdop_limit=None if loc is None else loc.limit, options=opts,
                     search=search)
     out.schedule = plan_schedule(plan, layout, out, robot, opts)
+    if opts.collisions != "off":
+        check_cancel(cancel, "arm collision check")
+        report(progress, "site: arm collision check", 5, 5)
+        out.collisions, out.collision_checks = check_place_moves(plan, layout, out, robot, catalog)
+        if out.collisions:
+            names = ", ".join(f"{c.brick} ({c.station}: {c.with_})" for c in out.collisions[:10])
+            more = f" and {len(out.collisions) - 10} more" if len(out.collisions) > 10 else ""
+            if opts.collisions == "error":
+                raise SiteError(f"{len(out.collisions)} brick(s) cannot be placed without the arm touching what "
+                                f"is built, a pallet or the vehicle: {names}{more}", code="arm_collision")
+            warnings.append(f"{len(out.collisions)} brick(s) placed with the arm touching what is built, a pallet "
+                            f"or the vehicle: {names}{more}")
     return out
 
 

@@ -36,6 +36,11 @@ class SiteOptions:
     ``optimise_seconds`` [s]: time for the search over the greedy stations (0: greedy only);
     ``bound_seconds`` [s]: time for the set-cover MILP of the lower bound.
 
+    ``collisions``: the FCL check of every brick's place move against what is built, the
+    pallets and the vehicle (:mod:`kbts.arm_collision`): ``"warn"`` (default) lists the bricks
+    in the warnings and the summary, ``"error"`` refuses the plan naming them
+    (``arm_collision``), ``"off"`` skips it.
+
     ``memory_limit`` [bytes]: site planning refuses, before it starts, a plan whose estimated
     peak memory exceeds it (``site_too_large``)."""
 
@@ -52,12 +57,15 @@ class SiteOptions:
     lift_per_day: float = 1.5
     memory_limit: int = DEFAULT_MEMORY_LIMIT
     optimise_seconds: float = 30.0
+    collisions: str = "warn"
     bound_seconds: float = 10.0
 
     def __post_init__(self) -> None:
         def bad(name: str, why: str) -> SiteError:
             return SiteError(f"site option {name}: {why}", code="bad_site_option", path=f"options.site.{name}")
 
+        if self.collisions not in ("warn", "error", "off"):
+            raise bad("collisions", f"must be 'warn', 'error' or 'off', not {self.collisions!r}")
         if self.reflectors not in ("auto", "given", "off"):
             raise bad("reflectors", f"must be 'auto', 'given' or 'off', not {self.reflectors!r}")
         for name in ("optimise_seconds", "bound_seconds"):

@@ -423,16 +423,24 @@ def cover_lower_bound(reach, time_limit: float = 10.0) -> tuple[int, str]:
     from scipy.optimize import Bounds, LinearConstraint, milp
 
     pack = packing_lower_bound(reach)
+    rt = reach.T.tocsr()  # (bricks, candidates)
+    what = "set cover"
     if reach.nnz > MILP_MAX_NNZ:
-        return pack, "packing"
-    cols = np.flatnonzero(reach.getnnz(axis=1) > 0)
-    a = reach[cols].T.tocsr().astype(np.float64)
+        # covering a subset of the bricks needs no more stops than covering all: every k-th brick
+        # (in build order: spread over the walls and courses) keeps the MILP small and the bound valid
+        k = int(math.ceil(reach.nnz / MILP_MAX_NNZ))
+        rt = rt[::k]
+        what = f"set cover of every {k}th brick"
+    cols = np.flatnonzero(rt.getnnz(axis=0) > 0)
+    a = rt[:, cols].tocsr().astype(np.float64)
     res = milp(c=np.ones(len(cols)), constraints=LinearConstraint(a, lb=1.0, ub=np.inf),
                integrality=np.ones(len(cols)), bounds=Bounds(0.0, 1.0),
                options={"time_limit": float(time_limit), "disp": False})
     dual = getattr(res, "mip_dual_bound", None)
     if res.status == 0 and res.fun is not None:
-        return max(pack, int(round(res.fun))), "set cover (optimal)"
-    if dual is not None and np.isfinite(dual):
-        return max(pack, int(math.ceil(dual - 1e-6))), "set cover (dual bound)"
-    return pack, "packing"
+        got, how = int(round(res.fun)), f"{what} (optimal)"
+    elif dual is not None and np.isfinite(dual):
+        got, how = int(math.ceil(dual - 1e-6)), f"{what} (dual bound)"
+    else:
+        return pack, "packing"
+    return (got, how) if got >= pack else (pack, "packing")

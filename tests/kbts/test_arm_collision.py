@@ -1,0 +1,84 @@
+"""The arm never touches what is built (issue 17 §3): a brick that can only be reached over a
+built wall is reported, naming the brick, the part of the arm and what it touches; the same
+brick laid before the wall rises is not."""
+from __future__ import annotations
+
+import json
+from types import SimpleNamespace
+
+import pytest
+
+from kbts.arm_collision import check_place_moves
+from kbts.catalog import Catalog
+from kbts.layout import layout_plan
+from kbts.site import SiteError, plan_site_work
+from kbts.site_types import Station
+from kbts.spec import check_plan, parse_plan
+from motion.robot import load_robot
+
+CAT = Catalog.from_seed()
+ROBOT = load_robot()
+
+
+@pytest.fixture(scope="module")
+def two_walls():
+    """Wall A, 2.4 m high (taller than the arm passes over it: its link O-E crosses the wall
+    line about 1.9 m up), and 0.35 m behind it a low wall B; the vehicle stands in front of A."""
+    doc = {"schema": "wallbuilder/plan@1", "units": "mm", "name": "over",
+           "defaults": {"brick": "uk-215x102.5x65", "mortar": "m4", "thickness": 102.5},
+           "walls": [{"id": "A", "start": [0, 0], "end": [2000, 0], "height": 2400},
+                     {"id": "B", "start": [0, 350], "end": [2000, 350], "height": 150}]}
+    plan = parse_plan(doc)
+    check_plan(plan, CAT)
+    return plan, layout_plan(plan, CAT)
+
+
+def _site(stations):
+    return SimpleNamespace(stations=stations, pallets=[], pallet_life={})
+
+
+def test_a_brick_reached_over_a_built_wall_is_reported(two_walls):
+    plan, layout = two_walls
+    b = layout.bricks
+    a_ids = tuple(str(i) for i, w in zip(b.id, b.wall) if w == "A")
+    b_ids = tuple(str(i) for i, w in zip(b.id, b.wall) if w == "B")
+    pose = dict(x=1.0, y=-0.95, yaw=0.0)
+    # wall A all the way up first, then B's courses from the same stop: the arm reaches down
+    # behind A
+    late = _site([Station("S1", **pose, bricks=a_ids, pallets=()), Station("S2", **pose, bricks=b_ids, pallets=())])
+    col, checked = check_place_moves(plan, layout, late, ROBOT, CAT)
+    assert checked > 0
+    hit = {c.brick for c in col}
+    assert hit and hit <= set(b_ids)  # only B's bricks, behind the built wall
+    assert all("brick A-" in c.with_ for c in col)
+    # B first, then A: nothing stands in the way
+    early = _site([Station("S1", **pose, bricks=b_ids, pallets=()), Station("S2", **pose, bricks=a_ids, pallets=())])
+    col2, _ = check_place_moves(plan, layout, early, ROBOT, CAT)
+    assert not any(c.brick in b_ids for c in col2)
+
+
+def test_the_garden_plan_is_checked_and_clear(data_dir):
+    plan = parse_plan(json.loads((data_dir / "walls" / "garden-wall.json").read_text()))
+    check_plan(plan, CAT)
+    layout = layout_plan(plan, CAT)
+    sp = plan_site_work(plan, layout, CAT, ROBOT, options={"optimise_seconds": 0, "collisions": "error"})
+    assert sp.collision_checks >= len(layout.bricks)
+    assert sp.collisions == []
+    assert sp.to_json()["site_summary"]["arm_collision"] == {"samples_checked": sp.collision_checks,
+                                                             "bricks_colliding": 0}
+
+
+def test_collisions_as_errors_name_the_brick(two_walls, monkeypatch):
+    plan, layout = two_walls
+    import kbts.site as site
+
+    def fake(plan_, layout_, sp, robot, catalog):
+        from kbts.arm_collision import Collision
+        return [Collision(sp.stations[0].bricks[0], sp.stations[0].id, "link E-G touches brick X", 0.0)], 1
+
+    monkeypatch.setattr(site, "check_place_moves", fake)
+    with pytest.raises(SiteError) as exc:
+        plan_site_work(plan, layout, CAT, ROBOT, options={"optimise_seconds": 0, "collisions": "error",
+                                                          "reflectors": "off"})
+    assert exc.value.code == "arm_collision"
+    assert "link E-G touches brick X" in exc.value.message
