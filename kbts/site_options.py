@@ -56,9 +56,9 @@ class SiteOptions:
     days_per_week: int = 5
     lift_per_day: float = 1.5
     memory_limit: int = DEFAULT_MEMORY_LIMIT
-    optimise_seconds: float = 30.0
+    optimise_seconds: float = 15.0
     collisions: str = "warn"
-    bound_seconds: float = 10.0
+    bound_seconds: float = 5.0
 
     def __post_init__(self) -> None:
         def bad(name: str, why: str) -> SiteError:

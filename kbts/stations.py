@@ -411,7 +411,7 @@ def packing_lower_bound(reach) -> int:
     return k
 
 
-MILP_MAX_NNZ = 4_000_000  # reach pairs above which the set-cover MILP is not tried (packing bound only)
+MILP_MAX_BRICKS = 300  # bricks in the set-cover MILP of the bound (a subset above it: still a bound)
 
 
 def cover_lower_bound(reach, time_limit: float = 10.0) -> tuple[int, str]:
@@ -425,16 +425,22 @@ def cover_lower_bound(reach, time_limit: float = 10.0) -> tuple[int, str]:
     pack = packing_lower_bound(reach)
     rt = reach.T.tocsr()  # (bricks, candidates)
     what = "set cover"
-    if reach.nnz > MILP_MAX_NNZ:
+    if rt.shape[0] > MILP_MAX_BRICKS:
         # covering a subset of the bricks needs no more stops than covering all: every k-th brick
-        # (in build order: spread over the walls and courses) keeps the MILP small and the bound valid
-        k = int(math.ceil(reach.nnz / MILP_MAX_NNZ))
+        # (in build order: spread over the walls and courses) keeps the MILP small (a house's
+        # 10,900 bricks x 9,000 candidates did not finish its root LP in 30 s) and the bound valid
+        k = int(math.ceil(rt.shape[0] / MILP_MAX_BRICKS))
         rt = rt[::k]
-        what = f"set cover of every {k}th brick"
+        what = f"set cover of 1 in {k} bricks"
     cols = np.flatnonzero(rt.getnnz(axis=0) > 0)
-    a = rt[:, cols].tocsr().astype(np.float64)
-    res = milp(c=np.ones(len(cols)), constraints=LinearConstraint(a, lb=1.0, ub=np.inf),
-               integrality=np.ones(len(cols)), bounds=Bounds(0.0, 1.0),
+    a = rt[:, cols].tocsc()
+    # identical candidate columns are one variable (the optimum is the same)
+    first: dict[bytes, int] = {}
+    for j in range(a.shape[1]):
+        first.setdefault(a.indices[a.indptr[j]:a.indptr[j + 1]].tobytes(), j)
+    a = a[:, np.array(sorted(first.values()), int)].tocsr().astype(np.float64)
+    res = milp(c=np.ones(a.shape[1]), constraints=LinearConstraint(a, lb=1.0, ub=np.inf),
+               integrality=np.ones(a.shape[1]), bounds=Bounds(0.0, 1.0),
                options={"time_limit": float(time_limit), "disp": False})
     dual = getattr(res, "mip_dual_bound", None)
     if res.status == 0 and res.fun is not None:

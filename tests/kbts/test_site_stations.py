@@ -55,7 +55,7 @@ def test_the_search_finds_the_optimum_where_the_greedy_does_not():
     assert len(greedy[0]) == 3 and 2 in greedy[0]  # the trap works: C, then A and B
     best, tried = optimise_stations(layout, reach, poses, ref, world_at, None, greedy, time_budget=30.0)
     lower, how = cover_lower_bound(reach)
-    assert lower == 2 and how == "set cover (optimal)"
+    assert lower == 2 and how.startswith("set cover") and how.endswith("(optimal)")
     assert len(best[0]) == lower
     assert sorted(best[0]) == [0, 1]
     _check_plan_valid(layout, reach, best[0], best[1])
