@@ -109,20 +109,6 @@ class _World:
                 out.append((b_, a))
         return out
 
-    def first_hit(self, probe: fcl.CollisionObject, probe_geom) -> str | None:
-        """The name of something the probe touches, or None."""
-        if not self.keep:
-            return None
-        data = fcl.CollisionData(request=fcl.CollisionRequest(num_max_contacts=1, enable_contact=True))
-        self.manager.collide(probe, data, fcl.defaultCollisionCallback)
-        if not data.result.is_collision:
-            return None
-        for c in data.result.contacts:
-            for g in (c.o1, c.o2):
-                if g is not probe_geom and id(g) in self.names:
-                    return self.names[id(g)]
-        return "?"
-
 
 def check_place_moves(plan, layout, site_plan, robot, catalog) -> tuple[list[Collision], int]:
     """(collisions, place-move samples checked) for every brick of ``site_plan`` (module

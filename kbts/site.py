@@ -494,6 +494,7 @@ def _localiser(plan, layout, robot, opts: SiteOptions, cands, reach, warnings: l
     return loc, posts
 
 
-__all__ = ["Pick", "SiteError", "SitePlan", "Station", "plan_site_work", "reach_matrix", "reach_pairs",
-           "static_objects", "validate_pallets", "wall_footprint", "arm_base_pose", "box_corners"]
+__all__ = ["Pick", "SiteError", "SiteOptions", "SitePlan", "Station", "plan_site_work", "reach_matrix", "reach_pairs",
+           "reach_sets", "static_objects", "validate_pallets", "wall_footprint", "arm_base_pose", "box_corners",
+           "built_walls", "connected_to"]
 

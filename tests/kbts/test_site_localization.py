@@ -23,6 +23,7 @@ CAT = Catalog.from_seed()
 ROBOT = load_robot()
 LASER = ROBOT.sensors.laser
 TOL_GDOP = 1e-9  # [-]
+FAST = {"optimise_seconds": 0, "collisions": "off"}  # what these tests do not look at
 
 
 def _plan(doc):
@@ -65,7 +66,7 @@ def two_sided():
 
 def test_a_stop_with_two_visible_reflectors_is_never_chosen(two_sided):
     plan, layout = two_sided
-    opts = {"reflectors": "given", "laser_range_noise": 0.001}
+    opts = {"reflectors": "given", "laser_range_noise": 0.001, **FAST}
     sp = plan_site_work(plan, layout, CAT, ROBOT, options=opts)
     seen = _visible_on_arrival(plan, layout, sp)
     refl = np.asarray(plan.site.reflectors, float)
@@ -87,7 +88,7 @@ def test_given_reflectors_that_cannot_localise_are_an_error_with_posts_to_set_up
     doc["site"]["reflectors"] = doc["site"]["reflectors"][3:]  # only the two north ones
     plan = _plan(doc)
     with pytest.raises(SiteError) as exc:
-        plan_site_work(plan, layout, CAT, ROBOT, options={"reflectors": "given"})
+        plan_site_work(plan, layout, CAT, ROBOT, options={"reflectors": "given", **FAST})
     assert exc.value.code == "stations_cannot_localise"
     assert exc.value.path == "site.reflectors"
     assert "reflector posts" in exc.value.message
@@ -98,7 +99,7 @@ def test_auto_reflectors_make_every_stop_localise(two_sided):
     doc["site"]["reflectors"] = doc["site"]["reflectors"][3:]
     plan = _plan(doc)
     layout = layout_plan(plan, CAT)
-    sp = plan_site_work(plan, layout, CAT, ROBOT, options={"reflectors": "auto", "laser_range_noise": 0.001})
+    sp = plan_site_work(plan, layout, CAT, ROBOT, options={"reflectors": "auto", "laser_range_noise": 0.001, **FAST})
     assert len(sp.reflector_posts) >= 1
     assert sp.stations_localising == len(sp.stations)
     out = sp.to_json()
@@ -144,6 +145,6 @@ def test_batch_visibility_and_gdop_equal_the_scalar_ones():
 def test_room_stations_all_localise_with_proposed_posts(data_dir):
     plan = _plan(json.loads((data_dir / "walls" / "room.json").read_text()))
     layout = layout_plan(plan, CAT)
-    sp = plan_site_work(plan, layout, CAT, ROBOT)
+    sp = plan_site_work(plan, layout, CAT, ROBOT, options=FAST)
     assert sp.stations_localising == len(sp.stations)
     assert all(d["visible"] >= 3 for d in sp.localisation)
