@@ -127,13 +127,15 @@ def bench_examples(names: list[str]) -> None:
     """Issue 17's figures for each example site (data/sites/<name>.json): stations against the
     lower bound (and the greedy's), driving length, planning time, stops that localise,
     reflector posts proposed, collision checks, robot hours and days."""
-    from kbts.site import plan_site_work
+    from kbts.site import SiteOptions, plan_site_work
 
     robot = load_robot()
-    print("site plans (default site options: reflectors auto, 2 mm placement budget, laser noise of the robot "
-          f"{robot.sensors.laser.range_noise_std * 1e3:.0f} mm, 20 sweeps; search 30 s):")
-    print(f"{'site':>13} {'bricks':>6} {'stops':>5} {'greedy':>6} {'bound':>5} {'ratio':>5} {'bound by':>28} "
-          f"{'drive m':>7} {'plan s':>6} {'localise':>8} {'posts':>5} {'collision':>13} {'robot h':>7} {'days':>4}")
+    o = SiteOptions()
+    print(f"site plans (default site options: reflectors {o.reflectors}, {o.placement_tolerance * 1e3:.0f} mm placement "
+          f"budget, laser noise of the robot {robot.sensors.laser.range_noise_std * 1e3:.0f} mm, {o.localise_sweeps} "
+          f"sweeps; search {o.optimise_seconds:.0f} s, bound MILP {o.bound_seconds:.0f} s; collisions {o.collisions}):")
+    print(f"{'site':>13} {'bricks':>6} {'stops':>5} {'greedy':>6} {'bound':>5} {'ratio':>5} {'bound by':>38} "
+          f"{'drive m':>7} {'plan s':>6} {'localise':>8} {'posts':>5} {'checked':>7} {'collide':>7} {'robot h':>7} {'days':>4}")
     for name in names:
         site = json.loads((ROOT / "data" / "sites" / f"{name}.json").read_text())
         cat, plan, layout = _load((ROOT / "data" / "sites" / site["plans"][0]).resolve())
@@ -142,11 +144,12 @@ def bench_examples(names: list[str]) -> None:
         dt = time.perf_counter() - t0
         se, sc = sp.search, sp.schedule
         print(f"{name:>13} {len(layout.bricks):>6} {len(sp.stations):>5} {se['greedy_stations']:>6} "
-              f"{sp.lower_bound:>5} {len(sp.stations) / max(sp.lower_bound, 1):>5.2f} {se['lower_bound_by']:>28} "
+              f"{sp.lower_bound:>5} {len(sp.stations) / max(sp.lower_bound, 1):>5.2f} {se['lower_bound_by']:>38} "
               f"{sum(r.length for r in sp.routes):>7.1f} {dt:>6.1f} "
               f"{sp.stations_localising:>3}/{len(sp.stations):<4} {len(sp.reflector_posts):>5} "
-              f"{'not checked':>13} {sc['robot_hours']:>7.1f} {sc['build_days']:>4}")
-    print("  collision: the FCL arm check of issue 17 §3 is not implemented yet (0 cycles checked)")
+              f"{sp.collision_checks:>7} {len(sp.collisions):>7} {sc['robot_hours']:>7.1f} {sc['build_days']:>4}")
+    print("  checked: place-move samples checked with FCL (4 per brick: the approach line; the joint transfers are "
+          "not checked); collide: bricks whose place move touches something built, a pallet or the vehicle")
 
 
 def _long_wall_doc(length: float) -> dict:
