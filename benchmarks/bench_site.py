@@ -133,7 +133,7 @@ def bench_examples(names: list[str]) -> None:
     o = SiteOptions()
     print(f"site plans (default site options: reflectors {o.reflectors}, {o.placement_tolerance * 1e3:.0f} mm placement "
           f"budget, laser noise of the robot {robot.sensors.laser.range_noise_std * 1e3:.0f} mm, {o.localise_sweeps} "
-          f"sweeps; search {o.optimise_seconds:.0f} s, bound MILP {o.bound_seconds:.0f} s; collisions {o.collisions}):")
+          f"sweeps; search {o.optimise_repairs} repairs or {o.optimise_seconds:.0f} s, bound MILP {o.bound_seconds:.0f} s; collisions {o.collisions}):")
     print(f"{'site':>13} {'bricks':>6} {'stops':>5} {'greedy':>6} {'bound':>5} {'ratio':>5} {'bound by':>38} "
           f"{'drive m':>7} {'plan s':>6} {'localise':>8} {'posts':>5} {'checked':>7} {'collide':>7} {'robot h':>7} {'days':>4}")
     for name in names:

@@ -260,9 +260,9 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
     lower_stretch = lower
     lower, bound_how = cover_lower_bound(reach, opts.bound_seconds)
     report(progress, "site: stations (optimising)", 2, 5)
-    if opts.optimise_seconds > 0 and len(greedy[0]) > lower:
+    if opts.optimise_seconds > 0 and opts.optimise_repairs > 0 and len(greedy[0]) > lower:
         best, tried = optimise_stations(layout, reach, cands.poses, ref, world_at, adm, greedy,
-                                        opts.optimise_seconds, lower, cancel)
+                                        opts.optimise_seconds, lower, cancel, max_repairs=opts.optimise_repairs)
     else:
         best, tried = greedy, 0
     seq_stations, lay_sets, lintel_at = best

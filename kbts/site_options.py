@@ -33,7 +33,10 @@ class SiteOptions:
     days in the summary, :mod:`kbts.site_schedule`); ``lift_per_day`` [m] the masonry rule of how
     high a wall may rise in a day (fresh mortar; 1.5 m until the catalogue carries the rule).
 
-    ``optimise_seconds`` [s]: time for the search over the greedy stations (0: greedy only);
+    ``optimise_repairs``: how many repairs the search over the greedy stations tries (0:
+    greedy only; a count, so that the same plan gives the same stations on any machine), and
+    ``optimise_seconds`` [s] a cap on its time for large plans (where it bites, the result
+    depends on the machine's speed);
     ``bound_seconds`` [s]: time for the set-cover MILP of the lower bound.
 
     ``collisions``: the FCL check of every brick's place move against what is built, the
@@ -56,7 +59,8 @@ class SiteOptions:
     days_per_week: int = 5
     lift_per_day: float = 1.5
     memory_limit: int = DEFAULT_MEMORY_LIMIT
-    optimise_seconds: float = 15.0
+    optimise_seconds: float = 30.0
+    optimise_repairs: int = 24
     collisions: str = "warn"
     bound_seconds: float = 5.0
 
@@ -93,7 +97,7 @@ class SiteOptions:
         if v is not None and (isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v)
                               or v <= 0 or v > 1):
             raise bad("laser_range_noise", f"must be a range noise in (0, 1] m, not {v!r}")
-        for name, lo, hi in (("localise_sweeps", 1, 10_000), ("days_per_week", 1, 7),
+        for name, lo, hi in (("localise_sweeps", 1, 10_000), ("days_per_week", 1, 7), ("optimise_repairs", 0, 10_000),
                              ("memory_limit", 64 * 1024 ** 2, 2 ** 50)):
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, int) or not (lo <= v <= hi):

@@ -344,7 +344,7 @@ def _drive_length(poses: np.ndarray, order: Sequence[int]) -> float:
 
 
 def optimise_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, admissible, first,
-                      time_budget: float, lower: int = 0, cancel=None):
+                      time_budget: float, lower: int = 0, cancel=None, max_repairs: int = 10_000):
     """Stations chosen as a whole: a large-neighbourhood search over the greedy solution.
 
     Why LNS and not a MILP: the build order (a brick after the bricks and lintels it rests on,
@@ -356,8 +356,8 @@ def optimise_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_a
     (fewest bricks first: those are the ones another stop can most likely absorb), repair =
     rerun the unbuilding restricted to the pool, falling back to any candidate only where no
     pool stop can take bricks away. A result is kept when it has fewer stops, or as many and a
-    shorter drive; the search stops at the lower bound, when a round improves nothing, or
-    after ``time_budget`` [s]. The MILP (HiGHS) gives the honest lower bound instead
+    shorter drive; the search stops at the lower bound, when a round improves nothing, after
+    ``max_repairs`` repairs or after ``time_budget`` [s]. The MILP (HiGHS) gives the honest lower bound instead
     (:func:`cover_lower_bound`).
 
     ``first``: (order, sets, lintels dict) of the greedy. Returns the best (same form) and the
@@ -369,14 +369,14 @@ def optimise_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_a
     best_key = (len(first[0]), _drive_length(poses, first[0]))
     tried = 0
     improved = True
-    while improved and time.monotonic() < t_end and best_key[0] > lower:
+    while improved and time.monotonic() < t_end and best_key[0] > lower and tried < max_repairs:
         improved = False
         order, sets = best[0], best[1]
         uses = {}
         for c, s_ in zip(order, sets):
             uses[c] = uses.get(c, 0) + len(s_)
         for c in sorted(uses, key=lambda c: (uses[c], c)):
-            if time.monotonic() >= t_end:
+            if time.monotonic() >= t_end or tried >= max_repairs:
                 break
             check_cancel(cancel, "station optimisation")
             pool = np.zeros(len(poses), bool)
