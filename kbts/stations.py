@@ -110,9 +110,35 @@ def _unreachable_error(layout, arm, platform, cands: _Candidates, poses: np.ndar
 
 
 
+def _under_lintels(layout) -> tuple[np.ndarray, np.ndarray]:
+    """(lintel item indices, brick indices): every brick of the lintel's wall below it within
+    its length, i.e. the sill and the courses under the opening, and its bearings' columns.
+
+    They are laid before the lintel (and so before the wall above its head), so that the arm
+    never reaches through an opening under built masonry to lay a sill brick (issue 17 §3:
+    in the house, sill bricks were laid after the wall over the window head)."""
+    b = layout.bricks
+    n = len(b)
+    rows, cols = [], []
+    for li, lt in enumerate(layout.lintels):
+        m = np.flatnonzero(b.wall == lt.wall)
+        if len(m) == 0:
+            continue
+        c, s_ = math.cos(lt.yaw), math.sin(lt.yaw)
+        dx, dy = b.x[m] - lt.x, b.y[m] - lt.y
+        along = dx * c + dy * s_
+        below = m[(np.abs(along) < lt.length / 2) & (b.z[m] + b.height[m] / 2 <= lt.z - lt.height / 2 + 1e-6)]
+        rows.append(np.full(len(below), n + li, np.int64))
+        cols.append(below.astype(np.int64))
+    if not rows:
+        return np.zeros(0, np.int64), np.zeros(0, np.int64)
+    return np.concatenate(rows), np.concatenate(cols)
+
+
 def _support_matrix(layout):
-    """Sparse S (items x items), S[i, s] = 1 when item s supports item i (items: bricks, then
-    lintels), and the support count per item."""
+    """Sparse S (items x items), S[i, s] = 1 when item s must be laid before item i (items:
+    bricks, then lintels): s supports i, or s lies under lintel i (:func:`_under_lintels`);
+    and the count per item."""
     from scipy.sparse import csr_matrix
 
     b = layout.bricks
@@ -122,9 +148,11 @@ def _support_matrix(layout):
     cols = b.support_idx.astype(np.int64)
     lrows = [n + li for li, lt in enumerate(layout.lintels) for _ in lt.supports]
     lcols = [s_ for lt in layout.lintels for s_ in lt.supports]
-    rr = np.r_[rows, np.asarray(lrows, np.int64)]
-    cc = np.r_[cols, np.asarray(lcols, np.int64)]
+    urows, ucols = _under_lintels(layout)
+    rr = np.r_[rows, np.asarray(lrows, np.int64), urows]
+    cc = np.r_[cols, np.asarray(lcols, np.int64), ucols]
     sup = csr_matrix((np.ones(len(rr), np.float32), (rr, cc)), shape=(items, items))
+    sup.data[:] = 1.0  # duplicates (a bearing brick both supports and lies under) count once
     return sup, np.asarray(sup.sum(axis=1)).ravel()
 
 

@@ -82,3 +82,24 @@ def test_collisions_as_errors_name_the_brick(two_walls, monkeypatch):
                                                           "reflectors": "off"})
     assert exc.value.code == "arm_collision"
     assert "link E-G touches brick X" in exc.value.message
+
+
+def test_sills_are_laid_before_the_lintel_over_them(data_dir):
+    """Room (a door, two windows): every brick under a lintel is laid at a stop no later than
+    the lintel's, so the arm never reaches through an opening under built masonry; the room's
+    place moves are then clear."""
+    from kbts.stations import _under_lintels
+
+    plan = parse_plan(json.loads((data_dir / "walls" / "room.json").read_text()))
+    check_plan(plan, CAT)
+    layout = layout_plan(plan, CAT)
+    sp = plan_site_work(plan, layout, CAT, ROBOT, options={"optimise_seconds": 0})
+    stop = {bid: k for k, st in enumerate(sp.stations) for bid in st.bricks}
+    lintel_stop = {lid: k for k, st in enumerate(sp.stations) for lid in st.lintels}
+    rows, cols = _under_lintels(layout)
+    n = len(layout.bricks)
+    assert len(rows) > 0
+    for li, bi in zip(rows, cols):
+        lt = layout.lintels[li - n]
+        assert stop[str(layout.bricks.id[bi])] <= lintel_stop[lt.id]
+    assert sp.collision_checks > 0 and sp.collisions == []
