@@ -88,6 +88,8 @@ from motion.site_map import Footprint, SiteMap, SiteObject, box_corners, pallet_
 
 log = logging.getLogger(__name__)
 
+COLLISION_REPLANS = 2  # rounds of planning again around bricks whose place move collides
+
 @dataclass
 class SitePlan:
     """What :func:`plan_site_work` returns."""
@@ -116,6 +118,7 @@ class SitePlan:
     schedule: dict = field(default_factory=dict)  # robot hours and days (kbts.site_schedule)
     collisions: list = field(default_factory=list)  # kbts.arm_collision.Collision per brick that touches
     collision_checks: int = 0  # place-move samples checked with FCL (0: not checked)
+    station_candidates: list = field(default_factory=list)  # candidate index of each station (internal)
 
     @property
     def stations_localising(self) -> int:
@@ -239,229 +242,256 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
         return loc.admissible(cands.poses[sel], wall_occluders(plan, layout, present))
 
     adm = admissible if loc is not None else None
-    try:
-        greedy = _plan_stations(layout, reach, cands.poses, ref, world_at, admissible=adm, cancel=cancel,
-                                progress=progress)
-    except SiteError as exc:
-        if loc is None or exc.code != "unreachable_bricks":
-            raise
-        hint = ""
-        if opts.reflectors == "given":
-            more, left = propose_posts(loc, cands.poses, reach, wall_occluders(plan, layout, np.ones(n, bool)),
-                                       post_candidates(plan, loc.mount[2]))
-            if len(more):
-                hint = (f"; with these {len(more)} reflector posts (x, y, z m) it would"
-                        + (f" (but for {left} bricks)" if left else "") + ": "
-                        + ", ".join(f"({x:.2f}, {y:.2f}, {z:.2f})" for x, y, z in more)
-                        + " (or use the site option reflectors: \"auto\")")
-        raise SiteError(exc.message + f" (every stop must see {MIN_REFLECTORS} reflectors with a GDOP under "
-                        f"{loc.limit:.2f}, the error budget's limit){hint}", code="stations_cannot_localise",
-                        path="site.reflectors") from None
     lower_stretch = lower
     lower, bound_how = cover_lower_bound(reach, opts.bound_seconds)
-    report(progress, "site: stations (optimising)", 2, 5)
-    if opts.optimise_seconds > 0 and opts.optimise_repairs > 0 and len(greedy[0]) > lower:
-        best, tried = optimise_stations(layout, reach, cands.poses, ref, world_at, adm, greedy,
-                                        opts.optimise_seconds, lower, cancel, max_repairs=opts.optimise_repairs)
-    else:
-        best, tried = greedy, 0
-    seq_stations, lay_sets, lintel_at = best
-    search = {"greedy_stations": len(greedy[0]), "stations": len(seq_stations), "repairs_tried": tried,
-              "lower_bound": lower, "lower_bound_by": bound_how, "wall_over_stretch": lower_stretch}
-    log.info("stations: greedy %d, after the search %d (%d repairs), lower bound %d (%s)",
-             len(greedy[0]), len(seq_stations), tried, lower, bound_how)
-    st_poses = cands.poses[seq_stations]
-    st_side = cands.side[seq_stations]
+    base_warnings = list(warnings)
 
-    # pallets and slots along the laying order --------------------------------------------
-    report(progress, "site: pallets", 3, 5)
-    log.debug("stations in order: %s", np.round(st_poses, 2).tolist())
-    pallets: list[PlacedPallet] = list(given_pallets)
-    stock = StackState({p.id: p for p in pallets})
-    pallet_bricks: dict[str, list[str]] = {p.id: [] for p in pallets}
-    # auto pallets live from the stop they are set for to the last stop that picks from them
-    life: dict[str, list[int]] = {p.id: [0, len(st_poses) - 1] for p in given_pallets}
-    slot_reach: dict[tuple[int, str], np.ndarray] = {}
-    replaces: dict[str, str] = {}  # a pallet set on the spot of an emptied one
-    replaced: set[str] = set()
-    moved_from: dict[str, str] = {}  # a placement continuing a pallet taken away part-used
-    picks: list[Pick] = []
-    stations: list[Station] = []
-    first_visit: dict[int, str] = {}
-    stops = ([start] if start is not None else []) + list(st_poses)
-    off = 1 if start is not None else 0  # stop k is stops[k + off]
-    stop_of = np.full(n, len(lay_sets), np.int64)  # the stop that lays each brick
-    for k, got in enumerate(lay_sets):
-        stop_of[got] = k
-
-    def laid_before(k: int) -> np.ndarray:
-        """(n,) bool: laid before stop k (one (n,) array at a time, not one per stop)."""
-        return stop_of < k
-    acc = np.ones(n, bool)
-
-    at_stop: set[str] = set()  # set down and taken away while the vehicle stands at its stop
-
-    def alive(k: int, all_: bool = False) -> list[PlacedPallet]:
-        """Pallets on site around stop k (for driving: without those set down at the stop)."""
-        return [p for p in pallets if life[p.id][0] <= k <= life[p.id][1] and (all_ or p.id not in at_stop)]
-
-    def objs(ps) -> list[SiteObject]:
-        return [pallet_object(p.id, p.x, p.y, p.yaw, p.type.length, p.type.width) for p in ps
-                if p not in given_pallets]
-
-    def reachable_slots(k: int, p: PlacedPallet) -> np.ndarray:
-        key = (k, p.id)
-        if key not in slot_reach:
-            slots = slot_poses(p, brick_h[p.brick], np.arange(p.capacity))
-            slot_reach[key] = reach_matrix(arm, platform, st_poses[k:k + 1], slots)[0]
-        return slot_reach[key]
-
-    def drive_ok(k_from: int, k_to: int, extra: list[PlacedPallet]) -> bool:
-        """Can the vehicle drive stop k_from -> k_to (k_from -1: the start) with the pallets
-        alive then, plus ``extra``?"""
-        if k_from < 0 and start is None:
-            return True
-        a, c = stops[k_from + off], stops[k_to + off]
-        present = {p.id: p for p in alive(max(k_from, 0)) + alive(k_to) + extra}
-        world = world_at(laid_before(k_to), objs(present.values()))
-        return (not world.collides(*a) and not world.collides(*c)
-                and bool(connected_to(world, a, np.array([c]))[0]))
-
-    def continue_leftover(p: PlacedPallet, k: int) -> None:
-        """The crew brings what is left on a pallet taken away earlier rather than a full one."""
-        for q in pallets:
-            if (q is not p and q.brick == p.brick and q not in given_pallets and life[q.id][1] < k
-                    and q.type.id == p.type.id and 0 < stock.remaining(q.id) < q.capacity):
-                stock.transfer(q.id, p.id)
-                moved_from[p.id] = q.id
-                return
-
-    def pallet_for(k: int, t: str) -> PlacedPallet:
-        for p in pallets:
-            if p.brick != t or stock.remaining(p.id) <= 0 or not reachable_slots(k, p)[stock.peek(p.id)]:
-                continue
-            if life[p.id][1] >= k:
-                return p
-            if life[p.id][1] == k - 1 and p not in given_pallets and p.id not in at_stop:
-                # keep it one stop longer if the vehicle can stand and drive there with it
-                poly = shapely.Polygon(p.footprint())
-                if not poly.intersects(shapely.Polygon(footprint.corners(*st_poses[k])).buffer(0.9 * PALLET_GAP)) \
-                        and (k + 1 >= len(st_poses) or drive_ok(k, k + 1, [p])):
-                    life[p.id][1] = k
-                    return p
-        if given:
-            raise SiteError(f"station at ({st_poses[k][0]:.2f}, {st_poses[k][1]:.2f}) m needs brick {t} but no "
-                            f"given pallet of it with bricks left is within reach", code="pallets_exhausted",
-                            path="pallets")
-
-        # an emptied pallet at this stop is swapped for a full one on the same spot
-        for p in reversed(pallets):
-            if (p.brick == t and life[p.id][1] == k and stock.remaining(p.id) == 0 and p not in given_pallets
-                    and p.id not in replaced):
-                q = PlacedPallet(f"P{len(pallets) + 1}", p.type, t, p.x, p.y, p.yaw)
-                replaced.add(p.id)
-                if not reachable_slots(k, q).all():
-                    continue
-                pallets.append(q)
-                life[q.id] = [k, k]
-                stock.pallets[q.id] = q
-                pallet_bricks[q.id] = []
-                replaces[q.id] = p.id
-                if p.id in at_stop:
-                    at_stop.add(q.id)
-                continue_leftover(q, k)
-                return q
-
-        def drivable(cand: PlacedPallet) -> bool:
-            return drive_ok(k - 1, k, [cand]) and (k + 1 >= len(st_poses) or drive_ok(k, k + 1, [cand]))
-
-        p, stays = _place_pallet(k, t, catalog, st_poses, st_side, footprint, base_map, alive(k, True), arm,
-                                 platform, brick_h[t], len(pallets) + 1, drivable)
-        pallets.append(p)
-        life[p.id] = [k, k]
-        if not stays:
-            at_stop.add(p.id)
-        stock.pallets[p.id] = p
-        pallet_bricks[p.id] = []
-        continue_leftover(p, k)
-        return p
-
-    lintel_station: dict[str, str] = {}
-    for k, (cidx, got) in enumerate(zip(seq_stations, lay_sets)):
-        check_cancel(cancel, "site planning")
-        report(progress, "site: pallets", k, len(st_poses))
-        sid = f"S{k + 1}"
-        used: list[str] = []
-        for i in got:  # in build order
-            t = str(b.brick[i])
-            p = pallet_for(k, t)
-            slot = stock.take(p.id)
-            pose = slot_poses(p, brick_h[t], slot)[0]
-            if p.id not in used:
-                used.append(p.id)
-            pallet_bricks[p.id].append(str(b.id[i]))
-            picks.append(Pick(int(i), str(b.id[i]), sid, p.id, int(slot), tuple(float(v) for v in pose)))
-        lints = tuple(layout.lintels[li].id for li in lintel_at.get(k, []))
-        for lid in lints:
-            lintel_station[lid] = sid
-        stations.append(Station(sid, float(st_poses[k][0]), float(st_poses[k][1]), float(st_poses[k][2]),
-                                tuple(str(b.id[i]) for i in got), tuple(used), lints,
-                                first_visit.get(int(cidx))))
-        first_visit.setdefault(int(cidx), sid)
-    if any(s_.revisit_of for s_ in stations):
-        warnings.append(f"{sum(1 for s_ in stations if s_.revisit_of)} station(s) revisited to keep the build order")
-    left = {p.id: stock.remaining(p.id) for p in pallets if stock.remaining(p.id) and p not in given_pallets}
-    if left:
-        warnings.append(f"{len(left)} pallet(s) end with bricks left ({sum(left.values())} bricks)")
-
-    # routes -----------------------------------------------------------------------------
-    report(progress, "site: routes", 4, 5)
-    routes: list[Route] = []
-    for k, st_ in enumerate(stations):
-        check_cancel(cancel, "route planning")
-        report(progress, "site: routes", k, len(stations))
-        if k == 0 and start is None:
-            continue
-        a = stops[k - 1 + off]
-        pose = np.array([st_.x, st_.y, st_.yaw])
-        if np.allclose(a, pose):
-            continue
-        present = {p.id: p for p in alive(max(k - 1, 0)) + alive(k)}
-        world = world_at(laid_before(k), objs(present.values()))
+    def attempt(reach) -> SitePlan:
+        """Stations, pallets, routes and checks with this reach (see the module docstring)."""
+        warnings = list(base_warnings)
         try:
-            routes.append(plan_route(world, a, pose, from_id="start" if k == 0 else stations[k - 1].id,
-                                     to_id=st_.id, time_limit=route_time_limit))
-        except RouteError as exc:
-            raise SiteError(exc.message, code=exc.code, path="site") from None
-    world = world_at(acc, objs(alive(len(stations) - 1)))
-    report(progress, "site: done", 5, 5)
-    localisation: list[dict] = []
-    if loc is not None:
+            greedy = _plan_stations(layout, reach, cands.poses, ref, world_at, admissible=adm, cancel=cancel,
+                                    progress=progress)
+        except SiteError as exc:
+            if loc is None or exc.code != "unreachable_bricks":
+                raise
+            hint = ""
+            if opts.reflectors == "given":
+                more, left = propose_posts(loc, cands.poses, reach, wall_occluders(plan, layout, np.ones(n, bool)),
+                                           post_candidates(plan, loc.mount[2]))
+                if len(more):
+                    hint = (f"; with these {len(more)} reflector posts (x, y, z m) it would"
+                            + (f" (but for {left} bricks)" if left else "") + ": "
+                            + ", ".join(f"({x:.2f}, {y:.2f}, {z:.2f})" for x, y, z in more)
+                            + " (or use the site option reflectors: \"auto\")")
+            raise SiteError(exc.message + f" (every stop must see {MIN_REFLECTORS} reflectors with a GDOP under "
+                            f"{loc.limit:.2f}, the error budget's limit){hint}", code="stations_cannot_localise",
+                            path="site.reflectors") from None
+        report(progress, "site: stations (optimising)", 2, 5)
+        if opts.optimise_seconds > 0 and opts.optimise_repairs > 0 and len(greedy[0]) > lower:
+            best, tried = optimise_stations(layout, reach, cands.poses, ref, world_at, adm, greedy,
+                                            opts.optimise_seconds, lower, cancel, max_repairs=opts.optimise_repairs)
+        else:
+            best, tried = greedy, 0
+        seq_stations, lay_sets, lintel_at = best
+        search = {"greedy_stations": len(greedy[0]), "stations": len(seq_stations), "repairs_tried": tried,
+                  "lower_bound": lower, "lower_bound_by": bound_how, "wall_over_stretch": lower_stretch}
+        log.info("stations: greedy %d, after the search %d (%d repairs), lower bound %d (%s)",
+                 len(greedy[0]), len(seq_stations), tried, lower, bound_how)
+        st_poses = cands.poses[seq_stations]
+        st_side = cands.side[seq_stations]
+
+        # pallets and slots along the laying order --------------------------------------------
+        report(progress, "site: pallets", 3, 5)
+        log.debug("stations in order: %s", np.round(st_poses, 2).tolist())
+        pallets: list[PlacedPallet] = list(given_pallets)
+        stock = StackState({p.id: p for p in pallets})
+        pallet_bricks: dict[str, list[str]] = {p.id: [] for p in pallets}
+        # auto pallets live from the stop they are set for to the last stop that picks from them
+        life: dict[str, list[int]] = {p.id: [0, len(st_poses) - 1] for p in given_pallets}
+        slot_reach: dict[tuple[int, str], np.ndarray] = {}
+        replaces: dict[str, str] = {}  # a pallet set on the spot of an emptied one
+        replaced: set[str] = set()
+        moved_from: dict[str, str] = {}  # a placement continuing a pallet taken away part-used
+        picks: list[Pick] = []
+        stations: list[Station] = []
+        first_visit: dict[int, str] = {}
+        stops = ([start] if start is not None else []) + list(st_poses)
+        off = 1 if start is not None else 0  # stop k is stops[k + off]
+        stop_of = np.full(n, len(lay_sets), np.int64)  # the stop that lays each brick
+        for k, got in enumerate(lay_sets):
+            stop_of[got] = k
+
+        def laid_before(k: int) -> np.ndarray:
+            """(n,) bool: laid before stop k (one (n,) array at a time, not one per stop)."""
+            return stop_of < k
+        acc = np.ones(n, bool)
+
+        at_stop: set[str] = set()  # set down and taken away while the vehicle stands at its stop
+
+        def alive(k: int, all_: bool = False) -> list[PlacedPallet]:
+            """Pallets on site around stop k (for driving: without those set down at the stop)."""
+            return [p for p in pallets if life[p.id][0] <= k <= life[p.id][1] and (all_ or p.id not in at_stop)]
+
+        def objs(ps) -> list[SiteObject]:
+            return [pallet_object(p.id, p.x, p.y, p.yaw, p.type.length, p.type.width) for p in ps
+                    if p not in given_pallets]
+
+        def reachable_slots(k: int, p: PlacedPallet) -> np.ndarray:
+            key = (k, p.id)
+            if key not in slot_reach:
+                slots = slot_poses(p, brick_h[p.brick], np.arange(p.capacity))
+                slot_reach[key] = reach_matrix(arm, platform, st_poses[k:k + 1], slots)[0]
+            return slot_reach[key]
+
+        def drive_ok(k_from: int, k_to: int, extra: list[PlacedPallet]) -> bool:
+            """Can the vehicle drive stop k_from -> k_to (k_from -1: the start) with the pallets
+            alive then, plus ``extra``?"""
+            if k_from < 0 and start is None:
+                return True
+            a, c = stops[k_from + off], stops[k_to + off]
+            present = {p.id: p for p in alive(max(k_from, 0)) + alive(k_to) + extra}
+            world = world_at(laid_before(k_to), objs(present.values()))
+            return (not world.collides(*a) and not world.collides(*c)
+                    and bool(connected_to(world, a, np.array([c]))[0]))
+
+        def continue_leftover(p: PlacedPallet, k: int) -> None:
+            """The crew brings what is left on a pallet taken away earlier rather than a full one."""
+            for q in pallets:
+                if (q is not p and q.brick == p.brick and q not in given_pallets and life[q.id][1] < k
+                        and q.type.id == p.type.id and 0 < stock.remaining(q.id) < q.capacity):
+                    stock.transfer(q.id, p.id)
+                    moved_from[p.id] = q.id
+                    return
+
+        def pallet_for(k: int, t: str) -> PlacedPallet:
+            for p in pallets:
+                if p.brick != t or stock.remaining(p.id) <= 0 or not reachable_slots(k, p)[stock.peek(p.id)]:
+                    continue
+                if life[p.id][1] >= k:
+                    return p
+                if life[p.id][1] == k - 1 and p not in given_pallets and p.id not in at_stop:
+                    # keep it one stop longer if the vehicle can stand and drive there with it
+                    poly = shapely.Polygon(p.footprint())
+                    if not poly.intersects(shapely.Polygon(footprint.corners(*st_poses[k])).buffer(0.9 * PALLET_GAP)) \
+                            and (k + 1 >= len(st_poses) or drive_ok(k, k + 1, [p])):
+                        life[p.id][1] = k
+                        return p
+            if given:
+                raise SiteError(f"station at ({st_poses[k][0]:.2f}, {st_poses[k][1]:.2f}) m needs brick {t} but no "
+                                f"given pallet of it with bricks left is within reach", code="pallets_exhausted",
+                                path="pallets")
+
+            # an emptied pallet at this stop is swapped for a full one on the same spot
+            for p in reversed(pallets):
+                if (p.brick == t and life[p.id][1] == k and stock.remaining(p.id) == 0 and p not in given_pallets
+                        and p.id not in replaced):
+                    q = PlacedPallet(f"P{len(pallets) + 1}", p.type, t, p.x, p.y, p.yaw)
+                    replaced.add(p.id)
+                    if not reachable_slots(k, q).all():
+                        continue
+                    pallets.append(q)
+                    life[q.id] = [k, k]
+                    stock.pallets[q.id] = q
+                    pallet_bricks[q.id] = []
+                    replaces[q.id] = p.id
+                    if p.id in at_stop:
+                        at_stop.add(q.id)
+                    continue_leftover(q, k)
+                    return q
+
+            def drivable(cand: PlacedPallet) -> bool:
+                return drive_ok(k - 1, k, [cand]) and (k + 1 >= len(st_poses) or drive_ok(k, k + 1, [cand]))
+
+            p, stays = _place_pallet(k, t, catalog, st_poses, st_side, footprint, base_map, alive(k, True), arm,
+                                     platform, brick_h[t], len(pallets) + 1, drivable)
+            pallets.append(p)
+            life[p.id] = [k, k]
+            if not stays:
+                at_stop.add(p.id)
+            stock.pallets[p.id] = p
+            pallet_bricks[p.id] = []
+            continue_leftover(p, k)
+            return p
+
+        lintel_station: dict[str, str] = {}
+        for k, (cidx, got) in enumerate(zip(seq_stations, lay_sets)):
+            check_cancel(cancel, "site planning")
+            report(progress, "site: pallets", k, len(st_poses))
+            sid = f"S{k + 1}"
+            used: list[str] = []
+            for i in got:  # in build order
+                t = str(b.brick[i])
+                p = pallet_for(k, t)
+                slot = stock.take(p.id)
+                pose = slot_poses(p, brick_h[t], slot)[0]
+                if p.id not in used:
+                    used.append(p.id)
+                pallet_bricks[p.id].append(str(b.id[i]))
+                picks.append(Pick(int(i), str(b.id[i]), sid, p.id, int(slot), tuple(float(v) for v in pose)))
+            lints = tuple(layout.lintels[li].id for li in lintel_at.get(k, []))
+            for lid in lints:
+                lintel_station[lid] = sid
+            stations.append(Station(sid, float(st_poses[k][0]), float(st_poses[k][1]), float(st_poses[k][2]),
+                                    tuple(str(b.id[i]) for i in got), tuple(used), lints,
+                                    first_visit.get(int(cidx))))
+            first_visit.setdefault(int(cidx), sid)
+        if any(s_.revisit_of for s_ in stations):
+            warnings.append(f"{sum(1 for s_ in stations if s_.revisit_of)} station(s) revisited to keep the build order")
+        left = {p.id: stock.remaining(p.id) for p in pallets if stock.remaining(p.id) and p not in given_pallets}
+        if left:
+            warnings.append(f"{len(left)} pallet(s) end with bricks left ({sum(left.values())} bricks)")
+
+        # routes -----------------------------------------------------------------------------
+        report(progress, "site: routes", 4, 5)
+        routes: list[Route] = []
         for k, st_ in enumerate(stations):
-            nv, g = loc.quality(np.array([[st_.x, st_.y, st_.yaw]]), wall_occluders(plan, layout, laid_before(k)))
-            ok = bool(nv[0] >= MIN_REFLECTORS and g[0] <= loc.limit)
-            localisation.append({"visible": int(nv[0]), "gdop": float(g[0]) if np.isfinite(g[0]) else None,
-                                 "ok": ok})
-    out = SitePlan(pallets, pallet_bricks, stations, picks, routes,
-                    None if start is None else tuple(map(float, start)), lower, stretch, world,
-                    lintel_station, warnings, {pid: (stations[a].id, stations[b_].id) for pid, (a, b_) in life.items()},
-                    replaces, sorted(at_stop), moved_from,
-                    reflectors=None if loc is None else loc.reflectors, reflector_posts=posts,
-                    localisation=localisation, gdop_limit=None if loc is None else loc.limit, options=opts,
-                    search=search)
-    out.schedule = plan_schedule(plan, layout, out, robot, opts)
-    if opts.collisions != "off":
-        check_cancel(cancel, "arm collision check")
-        report(progress, "site: arm collision check", 5, 5)
-        out.collisions, out.collision_checks = check_place_moves(plan, layout, out, robot, catalog)
-        if out.collisions:
-            names = ", ".join(f"{c.brick} ({c.station}: {c.with_})" for c in out.collisions[:10])
-            more = f" and {len(out.collisions) - 10} more" if len(out.collisions) > 10 else ""
-            if opts.collisions == "error":
-                raise SiteError(f"{len(out.collisions)} brick(s) cannot be placed without the arm touching what "
-                                f"is built, a pallet or the vehicle: {names}{more}", code="arm_collision")
-            warnings.append(f"{len(out.collisions)} brick(s) placed with the arm touching what is built, a pallet "
-                            f"or the vehicle: {names}{more}")
+            check_cancel(cancel, "route planning")
+            report(progress, "site: routes", k, len(stations))
+            if k == 0 and start is None:
+                continue
+            a = stops[k - 1 + off]
+            pose = np.array([st_.x, st_.y, st_.yaw])
+            if np.allclose(a, pose):
+                continue
+            present = {p.id: p for p in alive(max(k - 1, 0)) + alive(k)}
+            world = world_at(laid_before(k), objs(present.values()))
+            try:
+                routes.append(plan_route(world, a, pose, from_id="start" if k == 0 else stations[k - 1].id,
+                                         to_id=st_.id, time_limit=route_time_limit))
+            except RouteError as exc:
+                raise SiteError(exc.message, code=exc.code, path="site") from None
+        world = world_at(acc, objs(alive(len(stations) - 1)))
+        report(progress, "site: done", 5, 5)
+        localisation: list[dict] = []
+        if loc is not None:
+            for k, st_ in enumerate(stations):
+                nv, g = loc.quality(np.array([[st_.x, st_.y, st_.yaw]]), wall_occluders(plan, layout, laid_before(k)))
+                ok = bool(nv[0] >= MIN_REFLECTORS and g[0] <= loc.limit)
+                localisation.append({"visible": int(nv[0]), "gdop": float(g[0]) if np.isfinite(g[0]) else None,
+                                     "ok": ok})
+        out = SitePlan(pallets, pallet_bricks, stations, picks, routes,
+                        None if start is None else tuple(map(float, start)), lower, stretch, world,
+                        lintel_station, warnings, {pid: (stations[a].id, stations[b_].id) for pid, (a, b_) in life.items()},
+                        replaces, sorted(at_stop), moved_from,
+                        reflectors=None if loc is None else loc.reflectors, reflector_posts=posts,
+                        localisation=localisation, gdop_limit=None if loc is None else loc.limit, options=opts,
+                        search=search)
+        out.station_candidates = [int(c) for c in seq_stations]
+        out.schedule = plan_schedule(plan, layout, out, robot, opts)
+        if opts.collisions != "off":
+            check_cancel(cancel, "arm collision check")
+            report(progress, "site: arm collision check", 5, 5)
+            out.collisions, out.collision_checks = check_place_moves(plan, layout, out, robot, catalog)
+        return out
+
+    # a brick whose place move collides is planned again without that stop reaching it (the
+    # world it is laid into changes with the stations, so up to COLLISION_REPLANS rounds)
+    index = {str(bid): i for i, bid in enumerate(b.id)}
+    for round_ in range(COLLISION_REPLANS + 1):
+        out = attempt(reach)
+        if not out.collisions or round_ == COLLISION_REPLANS:
+            break
+        cand_of = dict(zip((st.id for st in out.stations), out.station_candidates))
+        bad = {(cand_of[c.station], index[c.brick]) for c in out.collisions}
+        coo = reach.tocoo()
+        bad_keys = np.array([r * n + c for r, c in bad], np.int64)
+        drop = np.isin(coo.row.astype(np.int64) * n + coo.col, bad_keys)
+        left = np.bincount(coo.col[~drop], minlength=n)
+        if (left == 0).any():
+            break  # some brick has no other stop: report it
+        log.info("arm collisions at %d bricks: planning again without those stops reaching them", len(bad))
+        reach = csr_matrix((coo.data[~drop], (coo.row[~drop], coo.col[~drop])), shape=reach.shape)
+    warnings = out.warnings
+    if out.collisions:
+        names = ", ".join(f"{c.brick} ({c.station}: {c.with_})" for c in out.collisions[:10])
+        more = f" and {len(out.collisions) - 10} more" if len(out.collisions) > 10 else ""
+        if opts.collisions == "error":
+            raise SiteError(f"{len(out.collisions)} brick(s) cannot be placed without the arm touching what "
+                            f"is built, a pallet or the vehicle: {names}{more}", code="arm_collision")
+        warnings.append(f"{len(out.collisions)} brick(s) placed with the arm touching what is built, a pallet "
+                        f"or the vehicle: {names}{more}")
+    out.search["collision_replans"] = round_
     return out
 
 
