@@ -103,3 +103,30 @@ def test_sills_are_laid_before_the_lintel_over_them(data_dir):
         lt = layout.lintels[li - n]
         assert stop[str(layout.bricks.id[bi])] <= lintel_stop[lt.id]
     assert sp.collision_checks > 0 and sp.collisions == []
+
+
+def test_a_colliding_brick_is_planned_again_from_another_stop(data_dir, monkeypatch):
+    """The planner avoids what the check reports: the brick is laid from another stop."""
+    import kbts.site as site
+    from kbts.arm_collision import Collision
+
+    plan = parse_plan(json.loads((data_dir / "walls" / "garden-wall.json").read_text()))
+    check_plan(plan, CAT)
+    layout = layout_plan(plan, CAT)
+    first: dict = {}
+
+    def fake(plan_, layout_, sp, robot, catalog):
+        by_brick = {bid: (st.id, c) for st, c in zip(sp.stations, sp.station_candidates) for bid in st.bricks}
+        target = str(layout.bricks.id[len(layout.bricks) // 2])
+        sid, cand = by_brick[target]
+        first.setdefault("cand", cand)
+        hits = [Collision(target, sid, "gripper touches brick Y", 0.0)] if cand == first["cand"] else []
+        return hits, len(by_brick)
+
+    monkeypatch.setattr(site, "check_place_moves", fake)
+    sp = plan_site_work(plan, layout, CAT, ROBOT, options={"optimise_seconds": 0, "reflectors": "off"})
+    assert sp.collisions == []
+    assert sp.search["collision_replans"] >= 1
+    target = str(layout.bricks.id[len(layout.bricks) // 2])
+    st = next(k for k, s in enumerate(sp.stations) if target in s.bricks)
+    assert sp.station_candidates[st] != first["cand"]
