@@ -184,7 +184,7 @@ def _child_long_wall(length: float) -> None:
     est = estimate_peak_memory(len(b), len(cands), reach_pair_count(robot.platform, cands,
                                                                     np.c_[b.x, b.y, b.z, b.yaw]))
     t0 = time.perf_counter()
-    sp = plan_site_work(plan, layout, cat, robot, options={"optimise_seconds": 0.0})
+    sp = plan_site_work(plan, layout, cat, robot, options={"optimise_seconds": 0.0, "collisions": "off"})
     dt = time.perf_counter() - t0
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
     print(json.dumps({"length": length, "bricks": len(b), "stations": len(sp.stations), "bound": sp.lower_bound,
@@ -196,7 +196,7 @@ def bench_memory(lengths: list[float]) -> None:
     import subprocess
 
     print("site planning memory against wall length (one straight 1.05 m wall, reflectors every 10 m; "
-          "search off): peak RSS of the whole process")
+          "search and arm collision check off): peak RSS of the whole process")
     print(f"{'length m':>8} {'bricks':>7} {'stops':>5} {'bound':>5} {'plan s':>7} {'peak MB':>8} {'layout MB':>9} "
           f"{'estimate MB':>11} {'peak MB/100 m':>13}")
     for length in lengths:

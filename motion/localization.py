@@ -257,7 +257,8 @@ def visible_batch(laser_xy: np.ndarray, reflectors: np.ndarray, mount_z: float,
     A beam (shortened by ``BEAM_END_GAP`` at the reflector) is blocked when it crosses (or
     touches) an edge of an occluder taller than the beam (the lower of ``mount_z`` and the
     reflector's height); laser and reflectors stand outside the occluders, so crossing an edge
-    is the same as entering the polygon. Work in blocks of about ``chunk`` beam-edge pairs."""
+    is the same as entering the polygon. Works in row blocks of about ``chunk`` beam-edge
+    pairs, so memory stays bounded for any M (a 1 km wall has ~100,000 candidate stops)."""
     lp = np.atleast_2d(np.asarray(laser_xy, float))[:, :2]
     refl = np.atleast_2d(np.asarray(reflectors, float))
     m, r = len(lp), len(refl)
@@ -265,45 +266,50 @@ def visible_batch(laser_xy: np.ndarray, reflectors: np.ndarray, mount_z: float,
         return np.zeros((m, r), bool)
     rz = refl[:, 2] if refl.shape[1] > 2 else np.full(r, mount_z)
     beam_z = np.minimum(mount_z, rz)  # (R,)
-    d = refl[None, :, :2] - lp[:, None, :]  # (M, R, 2)
-    dist = np.linalg.norm(d, axis=2)
-    vis = dist <= max_range
     edges, heights = occluder_edges(occluders)
-    if len(edges) == 0:
-        return vis
-    u = d / np.maximum(dist, 1e-12)[..., None]
-    end = refl[None, :, :2] - u * np.minimum(BEAM_END_GAP, dist / 2)[..., None]  # (M, R, 2)
-    tall = heights[None, :] > beam_z[:, None]  # (R, E) edges that block a beam at that height
     a, b = edges[:, 0], edges[:, 1]  # (E, 2)
     ab = b - a
-    rows = max(1, chunk // max(1, r * len(edges)))
+    tall = heights[None, :] > beam_z[:, None]  # (R, E) edges that block a beam at that height
+    vis = np.zeros((m, r), bool)
+    rows = max(1, chunk // max(1, r * max(len(edges), 1)))
     for m0 in range(0, m, rows):
-        p = lp[m0:m0 + rows, None, None, :]  # (m', 1, 1, 2)
-        q = end[m0:m0 + rows, :, None, :]  # (m', R, 1, 2)
-        pq = q - p
-        o1 = pq[..., 0] * (a[:, 1] - p[..., 1]) - pq[..., 1] * (a[:, 0] - p[..., 0])
-        o2 = pq[..., 0] * (b[:, 1] - p[..., 1]) - pq[..., 1] * (b[:, 0] - p[..., 0])
-        o3 = ab[:, 0] * (p[..., 1] - a[:, 1]) - ab[:, 1] * (p[..., 0] - a[:, 0])
-        o4 = ab[:, 0] * (q[..., 1] - a[:, 1]) - ab[:, 1] * (q[..., 0] - a[:, 0])
-        cross = (o1 * o2 <= 0) & (o3 * o4 <= 0) & tall[None]  # (m', R, E)
-        vis[m0:m0 + rows] &= ~cross.any(axis=2)
+        p0 = lp[m0:m0 + rows]
+        d = refl[None, :, :2] - p0[:, None, :]  # (m', R, 2)
+        dist = np.linalg.norm(d, axis=2)
+        v = dist <= max_range
+        if len(edges):
+            u = d / np.maximum(dist, 1e-12)[..., None]
+            q = (refl[None, :, :2] - u * np.minimum(BEAM_END_GAP, dist / 2)[..., None])[:, :, None, :]  # (m', R, 1, 2)
+            p = p0[:, None, None, :]  # (m', 1, 1, 2)
+            pq = q - p
+            o1 = pq[..., 0] * (a[:, 1] - p[..., 1]) - pq[..., 1] * (a[:, 0] - p[..., 0])
+            o2 = pq[..., 0] * (b[:, 1] - p[..., 1]) - pq[..., 1] * (b[:, 0] - p[..., 0])
+            o3 = ab[:, 0] * (p[..., 1] - a[:, 1]) - ab[:, 1] * (p[..., 0] - a[:, 0])
+            o4 = ab[:, 0] * (q[..., 1] - a[:, 1]) - ab[:, 1] * (q[..., 0] - a[:, 0])
+            cross = (o1 * o2 <= 0) & (o3 * o4 <= 0) & tall[None]  # (m', R, E)
+            v &= ~cross.any(axis=2)
+        vis[m0:m0 + rows] = v
     return vis
 
 
-def gdop_batch(laser_xy: np.ndarray, reflectors: np.ndarray, visible: np.ndarray) -> np.ndarray:
+def gdop_batch(laser_xy: np.ndarray, reflectors: np.ndarray, visible: np.ndarray,
+               chunk: int = 2_000_000) -> np.ndarray:
     """(M,) range-only GDOP [-] (:func:`gdop`) at M laser positions (x, y) [m] from the
     reflectors each sees (``visible`` (M, R) bool); inf with fewer than 3 or a singular
-    geometry."""
+    geometry. Row blocks of about ``chunk`` position-reflector pairs."""
     lp = np.atleast_2d(np.asarray(laser_xy, float))[:, :2]
     refl = np.atleast_2d(np.asarray(reflectors, float))[:, :2]
-    d = refl[None, :, :] - lp[:, None, :]
-    h = d / np.maximum(np.linalg.norm(d, axis=2, keepdims=True), 1e-12)
-    w = np.asarray(visible, float)
-    sxx = np.einsum("mr,mr->m", w, h[..., 0] ** 2)
-    syy = np.einsum("mr,mr->m", w, h[..., 1] ** 2)
-    sxy = np.einsum("mr,mr->m", w, h[..., 0] * h[..., 1])
-    det = sxx * syy - sxy ** 2
     out = np.full(len(lp), math.inf)
-    ok = (w.sum(axis=1) >= 3) & (det > 1e-12 * np.maximum(sxx + syy, 1e-300) ** 2)
-    out[ok] = np.sqrt((sxx[ok] + syy[ok]) / det[ok])
+    rows = max(1, chunk // max(1, len(refl)))
+    for m0 in range(0, len(lp), rows):
+        d = refl[None, :, :] - lp[m0:m0 + rows, None, :]
+        h = d / np.maximum(np.linalg.norm(d, axis=2, keepdims=True), 1e-12)
+        w = np.asarray(visible[m0:m0 + rows], float)
+        sxx = np.einsum("mr,mr->m", w, h[..., 0] ** 2)
+        syy = np.einsum("mr,mr->m", w, h[..., 1] ** 2)
+        sxy = np.einsum("mr,mr->m", w, h[..., 0] * h[..., 1])
+        det = sxx * syy - sxy ** 2
+        ok = (w.sum(axis=1) >= 3) & (det > 1e-12 * np.maximum(sxx + syy, 1e-300) ** 2)
+        blk = out[m0:m0 + rows]
+        blk[ok] = np.sqrt((sxx[ok] + syy[ok]) / det[ok])
     return out
