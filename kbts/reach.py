@@ -97,9 +97,10 @@ def reach_pair_count(platform, stations: np.ndarray, poses: np.ndarray) -> int:
     return int(np.sum(tree.query_ball_point(base[:, :2], MAX_REACH_PREFILTER, return_length=True)))
 
 
-# [bytes] peak-memory model of site planning, fitted to benchmarks/bench_site.py's long walls
-MEMORY_BASE = 150 * 1024 ** 2  # interpreter, catalogue, robot, layout of a small plan
-MEMORY_PER_BRICK = 8_000  # layout tables, supports, per-stop state, program
+# [bytes] peak-memory model of site planning (whole process), fitted above benchmarks/bench_site.py's
+# long walls: 232, 333, 445 MB measured at 75, 150, 300 m (4669, 9345, 18669 bricks)
+MEMORY_BASE = 170 * 1024 ** 2  # interpreter, catalogue, robot, layout of a small plan
+MEMORY_PER_BRICK = 13_000  # layout tables, supports, per-stop state, routes
 MEMORY_PER_PAIR = 12  # reach pairs kept (int32 index + bool) and the per-block IK temporaries
 MEMORY_PER_CANDIDATE = 200
 
