@@ -1,0 +1,480 @@
+"""Vehicle stations: candidates beside the walls, the lower bound, and the choice of stops
+keeping the build order (:mod:`kbts.site` §2, §4). Frames: site frame [m, rad]."""
+from __future__ import annotations
+
+import logging
+import math
+from dataclasses import dataclass
+from typing import Sequence
+
+import numpy as np
+
+from kbts.reach import MAX_REACH_PREFILTER, _local, arm_base_pose, reach_row
+from kbts.site_types import SiteError
+from kbts.site_world import WALL_MARGIN, connected_to
+from motion.progress import check_cancel, report
+from motion.site_map import Footprint
+
+log = logging.getLogger(__name__)
+
+STATION_GAPS = (0.05, 0.25, 0.45)  # [m] vehicle side to the wall's margin
+ALONG_STEP = 0.25  # [m] candidate spacing along a wall
+CANDIDATE_HEADINGS = (0.0, math.pi, math.pi / 4, -math.pi / 4)  # [rad] vehicle yaw relative to the wall
+NEAR_BEST = 1.0  # stops laying at least this share of the best count are ties (the nearest wins); measured: 0.98 gave 47 stops on house.json, 1.0 gives 35
+
+
+@dataclass
+class _Candidates:
+    poses: np.ndarray  # (M, 3)
+    side: np.ndarray  # (M,) +1: the wall is on the vehicle's left, -1: right
+    wall: np.ndarray  # (M,) wall index
+
+
+def _candidates(plan, footprint: Footprint) -> _Candidates:
+    poses, side, wall = [], [], []
+    hl = footprint.length / 2
+    for wi, w in enumerate(plan.walls):
+        ux, uy = w.direction
+        nx, ny = -uy, ux
+        n_along = int(math.floor((w.length + 2 * hl) / ALONG_STEP)) + 1
+        along = np.linspace(-hl, w.length + hl, max(n_along, 2))
+        for sgn in (1.0, -1.0):  # wall side: +1 vehicle on the wall's left (normal side)
+            for gap in STATION_GAPS:
+                off = w.thickness / 2 + WALL_MARGIN + gap + footprint.width / 2
+                cx = w.start[0] + along * ux + sgn * off * nx
+                cy = w.start[1] + along * uy + sgn * off * ny
+                for heading in CANDIDATE_HEADINGS:
+                    yaw = math.remainder(w.yaw + heading, 2 * math.pi)
+                    # which side of the vehicle is the wall on: left when (wall - vehicle) . left > 0
+                    left = (-math.sin(yaw), math.cos(yaw))
+                    wall_side = 1.0 if (-sgn * nx) * left[0] + (-sgn * ny) * left[1] > 0 else -1.0
+                    poses.append(np.c_[cx, cy, np.full(len(cx), yaw)])
+                    side.append(np.full(len(cx), wall_side))
+                    wall.append(np.full(len(cx), wi))
+    return _Candidates(np.vstack(poses), np.concatenate(side), np.concatenate(wall))
+
+
+def _lower_bound(plan, layout, reach) -> tuple[int, float]:
+    """(stations lower bound, longest stretch [m] one stop covers); ``reach`` sparse (M, N)."""
+    b = layout.bricks
+    walls = {w.id: w for w in plan.walls}
+    # along-wall coordinate of each brick centre
+    along = np.empty(len(b))
+    wall_ix = np.zeros(len(b), np.int64)
+    for k, (wid, w) in enumerate(walls.items()):
+        m = b.wall == wid
+        ux, uy = w.direction
+        along[m] = (b.x[m] - w.start[0]) * ux + (b.y[m] - w.start[1]) * uy
+        wall_ix[m] = k
+    stretch = 0.0
+    rows = 20_000  # row blocks: the per-pair temporaries stay a few tens of MB on any wall
+    for r0 in range(0, reach.shape[0], rows):
+        coo = reach[r0:r0 + rows].tocoo()
+        if coo.nnz == 0:
+            continue
+        key = coo.row.astype(np.int64) * len(walls) + wall_ix[coo.col]
+        a = along[coo.col]
+        order = np.lexsort((a, key))
+        key, a = key[order], a[order]
+        starts = np.r_[0, np.flatnonzero(np.diff(key)) + 1]
+        ends = np.r_[starts[1:], len(key)] - 1
+        stretch = max(stretch, float(np.max(a[ends] - a[starts])))
+    total = sum(w.length for w in plan.walls)
+    if stretch <= 0:
+        return len(plan.walls), stretch
+    return int(math.ceil(total / stretch - 1e-9)), stretch
+
+
+def _unreachable_error(layout, arm, platform, cands: _Candidates, poses: np.ndarray, idx: np.ndarray) -> SiteError:
+    b = layout.bricks
+    base = arm_base_pose(platform, cands.poses)
+    lines = []
+    for i in idx[:20]:
+        d = np.hypot(base[:, 0] - poses[i, 0], base[:, 1] - poses[i, 1])
+        k = int(np.argmin(d)) if len(d) else -1
+        if k < 0:
+            lines.append(f"{b.id[i]}: no collision-free station")
+            continue
+        dz = poses[i, 2] - base[k, 2]
+        why = []
+        if d[k] > MAX_REACH_PREFILTER:
+            why.append(f"nearest free station's arm axis {d[k]:.2f} m away")
+        T = arm.brick_tool_pose(*_local(base[k], poses[i]))
+        reason = arm.unreachable_reason(T)
+        why.append(f"from the nearest station ({cands.poses[k][0]:.2f}, {cands.poses[k][1]:.2f}) m: "
+                   f"{reason or 'pallet slot out of reach'} (height {dz:+.2f} m above the arm base)")
+        lines.append(f"{b.id[i]}: " + "; ".join(why))
+    more = f" (and {len(idx) - 20} more)" if len(idx) > 20 else ""
+    return SiteError(f"{len(idx)} brick(s) cannot be reached from any station: " + " | ".join(lines) + more,
+                     code="unreachable_bricks")
+
+
+
+def _under_lintels(layout) -> tuple[np.ndarray, np.ndarray]:
+    """(lintel item indices, brick indices): every brick of the lintel's wall below it within
+    its length, i.e. the sill and the courses under the opening, and its bearings' columns.
+
+    They are laid before the lintel (and so before the wall above its head), so that the arm
+    never reaches through an opening under built masonry to lay a sill brick (issue 17 §3:
+    in the house, sill bricks were laid after the wall over the window head)."""
+    b = layout.bricks
+    n = len(b)
+    rows, cols = [], []
+    for li, lt in enumerate(layout.lintels):
+        m = np.flatnonzero(b.wall == lt.wall)
+        if len(m) == 0:
+            continue
+        c, s_ = math.cos(lt.yaw), math.sin(lt.yaw)
+        dx, dy = b.x[m] - lt.x, b.y[m] - lt.y
+        along = dx * c + dy * s_
+        below = m[(np.abs(along) < lt.length / 2) & (b.z[m] + b.height[m] / 2 <= lt.z - lt.height / 2 + 1e-6)]
+        rows.append(np.full(len(below), n + li, np.int64))
+        cols.append(below.astype(np.int64))
+    if not rows:
+        return np.zeros(0, np.int64), np.zeros(0, np.int64)
+    return np.concatenate(rows), np.concatenate(cols)
+
+
+def _support_matrix(layout):
+    """Sparse S (items x items), S[i, s] = 1 when item s must be laid before item i (items:
+    bricks, then lintels): s supports i, or s lies under lintel i (:func:`_under_lintels`);
+    and the count per item."""
+    from scipy.sparse import csr_matrix
+
+    b = layout.bricks
+    n = len(b)
+    items = n + len(layout.lintels)
+    rows = np.repeat(np.arange(n), np.diff(b.support_ptr))
+    cols = b.support_idx.astype(np.int64)
+    lrows = [n + li for li, lt in enumerate(layout.lintels) for _ in lt.supports]
+    lcols = [s_ for lt in layout.lintels for s_ in lt.supports]
+    urows, ucols = _under_lintels(layout)
+    rr = np.r_[rows, np.asarray(lrows, np.int64), urows]
+    cc = np.r_[cols, np.asarray(lcols, np.int64), ucols]
+    sup = csr_matrix((np.ones(len(rr), np.float32), (rr, cc)), shape=(items, items))
+    sup.data[:] = 1.0  # duplicates (a bearing brick both supports and lies under) count once
+    return sup, np.asarray(sup.sum(axis=1)).ravel()
+
+
+def _remove_now(dep, reach_rows, present: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """What each of C stops could take away now in the reverse (unbuilding) view: reachable,
+    present, and every item it supports gone before or at the stop (fixpoint). Items: bricks
+    0..n-1, then lintels (which go with the last brick they rest on: every stop "reaches"
+    them).
+
+    ``reach_rows``: sparse (C, n) brick reach of the C stops. Works only on the items some stop
+    can reach (dependents outside them count as standing), so the dense work is C x (bricks
+    near the stops), not C x bricks. Returns (cols (K,) item indices, gone (K, C) bool)."""
+    c = reach_rows.shape[0]
+    bcols = np.unique(reach_rows.indices)
+    bcols = bcols[present[bcols]]
+    lcols = n + np.flatnonzero(present[n:])
+    cols = np.r_[bcols, lcols].astype(np.int64)
+    if len(cols) == 0:
+        return cols, np.zeros((0, c), bool)
+    r = np.ones((len(cols), c), bool)
+    r[:len(bcols)] = reach_rows[:, bcols].T.toarray()
+    others = present.copy()
+    others[cols] = False
+    dep_cols = dep[cols]
+    fixed_left = dep_cols @ others.astype(np.float32) if others.any() else np.zeros(len(cols))
+    r[np.asarray(fixed_left).ravel() > 0.5] = False  # something the stops cannot reach still rests on it
+    sub = dep_cols[:, cols].tocsr()
+    gone = np.zeros_like(r)
+    still = np.ones(r.shape, np.float32)
+    while True:
+        dep_left = sub @ still  # (K, C) dependents still standing
+        nxt = r & ~gone & (dep_left < 0.5)
+        if not nxt.any():
+            break
+        gone |= nxt
+        still[nxt] = 0.0
+    return cols, gone
+
+
+ADMISSIBLE_BLOCK = 2000  # candidates checked (free, drivable, localising) per call, best first
+
+
+def _plan_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, admissible=None,
+                   cancel=None, progress=None, top_k: int = 300, pool: np.ndarray | None = None) -> tuple[list[int], list[np.ndarray], dict[int, list[int]]]:
+    """Choose the stops by planning the build backwards, as unbuilding the finished walls.
+
+    Start from every brick laid and the vehicle on the open site (``ref``). Each step picks the
+    stop that is free and drivable from the open site in the world as it stands
+    (``world_at(present)``: the walls still standing), passes ``admissible(world, present,
+    cands) -> (C,) bool`` (e.g. it localises; see :mod:`kbts.site_localization`), and can take
+    away the most bricks now (reachable, and every brick or lintel resting on them already
+    gone); among those laying at least ``NEAR_BEST`` of the best, the nearest to the previous
+    pick. Reversed, this is the build: at every stop the walls are lower than in the world the
+    stop was chosen in, so (obstacles only grow) each stop is reachable from the open site when
+    the vehicle drives there and after its bricks are laid; the vehicle never walls itself in,
+    and the build order is kept (a brick's supports are laid at an earlier stop or earlier at
+    the same one). Fewest stops first (greedy), then driving distance (nearest).
+
+    ``reach``: sparse (M, n) CSR (:func:`kbts.reach.reach_sets`). Freedom, drivability and
+    ``admissible`` are monotone in the unbuilding (the world only shrinks: fewer obstacles,
+    fewer occluders), so a candidate found admissible stays so and is not checked again;
+    candidates are checked best first until ``top_k`` admissible ones are found, so a long
+    wall costs a few thousand checks per stop, not all candidates.
+
+    ``pool`` ((M,) bool): choose among these candidates while one of them can take bricks
+    away, any other only when none can (the repair step of :func:`optimise_stations`).
+
+    Returns (candidate index per stop, brick indices per stop in build order, stop -> lintel
+    indices), in build order."""
+    b = layout.bricks
+    n = len(b)
+    sup, _ = _support_matrix(layout)
+    dep = sup.T.tocsr()  # dep[s, i] = 1 when s supports i
+    items = sup.shape[0]
+    present = np.ones(items, bool)
+    known = np.zeros(len(poses), bool)  # admissible in the world now (and so from now on)
+    prev = None
+    order: list[int] = []
+    sets: list[np.ndarray] = []
+    lints: list[list[int]] = []
+    def best_of(ranked: np.ndarray):
+        """(chosen stop index j, candidates, item columns, gone (K, C), gains) for the ranked
+        candidate indices, or None when none is admissible or can take anything away."""
+        world = None
+        chosen: list[np.ndarray] = []
+        got = 0
+        for k0 in range(0, len(ranked), ADMISSIBLE_BLOCK):
+            block = ranked[k0:k0 + ADMISSIBLE_BLOCK]
+            unk = block[~known[block]]
+            if len(unk):
+                if world is None:
+                    world = world_at(present[:n])
+                ok, _ = world.is_free_batch(poses[unk], with_clearance=False)
+                sel = unk[ok]
+                if len(sel):
+                    sel = sel[connected_to(world, ref, poses[sel])]
+                if len(sel) and admissible is not None:
+                    sel = sel[admissible(world, present[:n], sel)]
+                known[sel] = True
+            hit = block[known[block]]
+            chosen.append(hit)
+            got += len(hit)
+            if got >= top_k:
+                break
+        cand = np.concatenate(chosen)[:top_k] if chosen else np.zeros(0, np.int64)
+        if len(cand) == 0:
+            return None
+        cols, gone = _remove_now(dep, reach[cand], present, n)
+        gain = gone[cols < n].sum(axis=0)
+        best = gain.max()
+        if best == 0:
+            return None
+        top = np.flatnonzero(gain >= NEAR_BEST * best)
+        if prev is not None:
+            d = np.hypot(poses[cand[top], 0] - prev[0], poses[cand[top], 1] - prev[1])
+            j = int(top[int(np.argmin(d))])
+        else:
+            j = int(top[int(np.argmax(gain[top]))])
+        return j, cand, cols, gone, gain
+
+    while present[:n].any():
+        check_cancel(cancel, "station selection")
+        report(progress, "site: stations", int((~present[:n]).sum()), n)
+        upper = reach @ present[:n].astype(np.float32)
+        ranked = np.flatnonzero(upper > 0.5)
+        ranked = ranked[np.argsort(-upper[ranked], kind="stable")]
+        pick = best_of(ranked[pool[ranked]]) if pool is not None else None
+        if pick is None:  # no pool stop can take anything away now: any stop (the repair)
+            pick = best_of(ranked)
+        if pick is None:
+            break
+        j, cand, cols, gone, gain = pick
+        c = int(cand[j])
+        log.debug("unbuilding: stop at %s takes %d bricks", np.round(poses[c], 2).tolist(), int(gain[j]))
+        taken = cols[gone[:, j]]
+        order.append(c)
+        sets.append(np.sort(taken[taken < n]))
+        lints.append(sorted((taken[taken >= n] - n).tolist()))
+        present[taken] = False
+        prev = poses[c]
+    if present[:n].any():
+        stuck = b.id[present[:n]][:20]
+        raise SiteError(f"{int(present[:n].sum())} brick(s) cannot be laid from any station the vehicle can "
+                        "drive to while keeping the build order" + (" and localise at" if admissible else "")
+                        + ": " + ", ".join(map(str, stuck)), code="unreachable_bricks")
+    order.reverse()
+    sets.reverse()
+    lints.reverse()
+    order, sets, lints = _absorb_small_stops(dep, n, reach, order, sets, lints)
+    return order, sets, {k: v for k, v in enumerate(lints) if v}
+
+
+def _absorb_small_stops(dep, n: int, reach, order: list[int], sets: list[np.ndarray],
+                        lints: list[list[int]], small: float = 0.5, horizon: int = 12):
+    """Fold stops that lay few bricks (under ``small`` of the largest) into one of the next
+    ``horizon`` stops, moving along whatever rests on them and is laid in between, when the
+    receiving stop reaches all of it. Laying bricks later keeps every guarantee of
+    :func:`_plan_stations`: the world at the stops in between only gets smaller (the vehicle
+    still gets through) and is unchanged from the receiving stop on; the build order holds
+    (within a stop bricks go in build order)."""
+    biggest = max((len(x) for x in sets), default=0)
+    k = 0
+    while k < len(order):
+        if len(sets[k]) >= small * biggest or len(order) == 1:
+            k += 1
+            continue
+        stop_of = np.full(dep.shape[0], -1, int)
+        for j, (bs, ls) in enumerate(zip(sets, lints)):
+            stop_of[bs] = j
+            stop_of[np.asarray(ls, int) + n] = j
+        done = False
+        for j in range(k + 1, min(k + 1 + horizon, len(order))):
+            moving = set(np.r_[sets[k], np.asarray(lints[k], int) + n].astype(int).tolist())
+            frontier = list(moving)
+            ok = True
+            while frontier and ok:
+                item = frontier.pop()
+                for d in dep.indices[dep.indptr[item]:dep.indptr[item + 1]]:
+                    sd = stop_of[d]
+                    if k < sd < j and d not in moving:
+                        moving.add(int(d))
+                        frontier.append(int(d))
+            mv = np.array(sorted(moving), int)
+            bricks_mv = mv[mv < n]
+            if not np.isin(bricks_mv, reach_row(reach, order[j]), assume_unique=True).all():
+                continue
+            for jj in range(k, j):
+                sets[jj] = np.setdiff1d(sets[jj], bricks_mv)
+                lints[jj] = [x for x in lints[jj] if x + n not in moving]
+            sets[j] = np.union1d(sets[j], bricks_mv)
+            lints[j] = sorted(set(lints[j]) | {int(x) - n for x in mv[mv >= n]})
+            keep = [jj for jj in range(len(order)) if len(sets[jj]) or lints[jj]]
+            order = [order[jj] for jj in keep]
+            sets = [sets[jj] for jj in keep]
+            lints = [lints[jj] for jj in keep]
+            done = True
+            break
+        if not done:
+            k += 1
+    return order, sets, lints
+
+
+
+def _outside_reference(plan, cands: _Candidates) -> np.ndarray:
+    """Without a given start, stations must be reachable from the open site: the candidate
+    farthest from the centroid of the walls' midpoints is taken to be outside."""
+    mids = np.array([[(w.start[0] + w.end[0]) / 2, (w.start[1] + w.end[1]) / 2] for w in plan.walls])
+    c = mids.mean(axis=0)
+    return cands.poses[int(np.argmax(np.linalg.norm(cands.poses[:, :2] - c, axis=1)))]
+
+
+
+def _drive_length(poses: np.ndarray, order: Sequence[int]) -> float:
+    """[m] straight-line length through the stops in order (the route's proxy)."""
+    p = poses[np.asarray(order, int), :2]
+    return float(np.sum(np.hypot(*np.diff(p, axis=0).T))) if len(p) > 1 else 0.0
+
+
+def optimise_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, admissible, first,
+                      time_budget: float, lower: int = 0, cancel=None, max_repairs: int = 10_000):
+    """Stations chosen as a whole: a large-neighbourhood search over the greedy solution.
+
+    Why LNS and not a MILP: the build order (a brick after the bricks and lintels it rests on,
+    bonded corners), the vehicle's access (never walled in: the world changes as the walls
+    rise) and localisation (reflectors hidden as the walls rise) make the exact model
+    time-indexed (stop k x candidate x brick) and far too large for a house in a minute; the
+    unbuilding of :func:`_plan_stations` keeps all of them exactly. So the search works on
+    which stops may be used: destroy = drop one stop of the incumbent from the pool of stops
+    (fewest bricks first: those are the ones another stop can most likely absorb), repair =
+    rerun the unbuilding restricted to the pool, falling back to any candidate only where no
+    pool stop can take bricks away. A result is kept when it has fewer stops, or as many and a
+    shorter drive; the search stops at the lower bound, when a round improves nothing, after
+    ``max_repairs`` repairs or after ``time_budget`` [s]. The MILP (HiGHS) gives the honest lower bound instead
+    (:func:`cover_lower_bound`).
+
+    ``first``: (order, sets, lintels dict) of the greedy. Returns the best (same form) and the
+    number of repairs tried."""
+    import time
+
+    t_end = time.monotonic() + time_budget
+    best = first
+    best_key = (len(first[0]), _drive_length(poses, first[0]))
+    tried = 0
+    improved = True
+    while improved and time.monotonic() < t_end and best_key[0] > lower and tried < max_repairs:
+        improved = False
+        order, sets = best[0], best[1]
+        uses = {}
+        for c, s_ in zip(order, sets):
+            uses[c] = uses.get(c, 0) + len(s_)
+        for c in sorted(uses, key=lambda c: (uses[c], c)):
+            if time.monotonic() >= t_end or tried >= max_repairs:
+                break
+            check_cancel(cancel, "station optimisation")
+            pool = np.zeros(len(poses), bool)
+            pool[list(uses)] = True
+            pool[c] = False
+            tried += 1
+            try:
+                sol = _plan_stations(layout, reach, poses, ref, world_at, admissible=admissible, pool=pool)
+            except SiteError:
+                continue
+            key = (len(sol[0]), _drive_length(poses, sol[0]))
+            if key < best_key:
+                log.debug("LNS: dropping candidate %d gives %d stops (was %d)", c, key[0], best_key[0])
+                best, best_key = sol, key
+                improved = True
+                break
+    return best, tried
+
+
+def packing_lower_bound(reach) -> int:
+    """A valid lower bound on the stops: bricks no two of which any one candidate reaches
+    (each needs a stop of its own), chosen greedily, rarest-reached first."""
+    rt = reach.T.tocsr()
+    counts = np.diff(rt.indptr)
+    used = np.zeros(reach.shape[0], bool)
+    k = 0
+    for i in np.argsort(counts, kind="stable"):
+        cs = rt.indices[rt.indptr[i]:rt.indptr[i + 1]]
+        if len(cs) and not used[cs].any():
+            used[cs] = True
+            k += 1
+    return k
+
+
+MILP_MAX_BRICKS = 300  # bricks in the set-cover MILP of the bound (a subset above it: still a bound)
+
+
+def cover_lower_bound(reach, time_limit: float = 10.0) -> tuple[int, str]:
+    """(lower bound on the number of stops, how it was found), honest whatever the build order:
+    every plan's stops, as a set, cover every brick, so the minimum set cover of the bricks by
+    the candidates' reach (a MILP, ``scipy.optimize.milp`` with HiGHS, within ``time_limit`` [s]:
+    its dual bound) bounds every plan from below; the build order and access only add stops.
+    The brick packing (:func:`packing_lower_bound`) is a bound too; the larger is returned."""
+    from scipy.optimize import Bounds, LinearConstraint, milp
+
+    pack = packing_lower_bound(reach)
+    rt = reach.T.tocsr()  # (bricks, candidates)
+    what = "set cover"
+    if rt.shape[0] > MILP_MAX_BRICKS:
+        # covering a subset of the bricks needs no more stops than covering all: every k-th brick
+        # (in build order: spread over the walls and courses) keeps the MILP small (a house's
+        # 10,900 bricks x 9,000 candidates did not finish its root LP in 30 s) and the bound valid
+        k = int(math.ceil(rt.shape[0] / MILP_MAX_BRICKS))
+        rt = rt[::k]
+        what = f"set cover of 1 in {k} bricks"
+    cols = np.flatnonzero(rt.getnnz(axis=0) > 0)
+    a = rt[:, cols].tocsc()
+    # identical candidate columns are one variable (the optimum is the same)
+    first: dict[bytes, int] = {}
+    for j in range(a.shape[1]):
+        first.setdefault(a.indices[a.indptr[j]:a.indptr[j + 1]].tobytes(), j)
+    a = a[:, np.array(sorted(first.values()), int)].tocsr().astype(np.float64)
+    res = milp(c=np.ones(a.shape[1]), constraints=LinearConstraint(a, lb=1.0, ub=np.inf),
+               integrality=np.ones(a.shape[1]), bounds=Bounds(0.0, 1.0),
+               options={"time_limit": float(time_limit), "disp": False})
+    dual = getattr(res, "mip_dual_bound", None)
+    if res.status == 0 and res.fun is not None:
+        got, how = int(round(res.fun)), f"{what} (optimal)"
+    elif dual is not None and np.isfinite(dual):
+        got, how = int(math.ceil(dual - 1e-6)), f"{what} (dual bound)"
+    else:
+        return pack, "packing"
+    return (got, how) if got >= pack else (pack, "packing")
