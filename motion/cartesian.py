@@ -264,3 +264,116 @@ def path_deviation(arm: Arm, traj: JointTrajectory, sp: SupportPoints) -> dict[s
     cosang = np.clip((np.trace(Rerr, axis1=1, axis2=2) - 1.0) / 2.0, -1.0, 1.0)
     return {"line": float(line.max()), "tracking": float(tracking.max()),
             "orientation": float(np.arccos(cosang).max())}
+
+
+# ------------------------------------------------------------------ lines with moving ends
+def path_rate(arm: Arm, q: np.ndarray, xd: np.ndarray) -> np.ndarray:
+    """Joint rates (5,) that give the tool twist ``xd`` (6,) [m/s; rad/s] at ``q``
+    (least squares through the geometric Jacobian)."""
+    J = arm.jacobian(q)
+    return np.linalg.solve(J.T @ J, J.T @ np.asarray(xd, dtype=float))
+
+
+def contour_between(t_support: np.ndarray, q_support: np.ndarray, qd0, qd1, dt: float = DEFAULT_DT,
+                    kind: str = "contour") -> JointTrajectory:
+    """Cubic spline through joint support points with the end velocities ``qd0``, ``qd1``
+    (5,) [/s] (the clamped spline of :func:`contour` when both are zero), sampled at dt."""
+    cs = CubicSpline(np.asarray(t_support, float), np.asarray(q_support, float), axis=0,
+                     bc_type=((1, np.asarray(qd0, float)), (1, np.asarray(qd1, float))))
+    t = sample_times(float(t_support[-1]), dt)
+    q, qd, qdd = cs(t), cs(t, 1), cs(t, 2)
+    q[-1], qd[0], qd[-1] = q_support[-1], qd0, qd1
+    return JointTrajectory(t, q, qd, qdd, kind=kind)
+
+
+def stopping_distance(v: float, a: float, j: float) -> float:
+    """[m] the shortest jerk-limited stop from speed ``v`` [m/s] at zero acceleration under
+    acceleration ``a`` [m/s^2] and jerk ``j`` [m/s^3] (also the shortest start to ``v``)."""
+    if v <= a * a / j:
+        return v * math.sqrt(v / j)
+    return 0.5 * v * (v / a + a / j)
+
+
+def reachable_speed(length: float, a: float, j: float) -> float:
+    """[m/s] the highest speed from which a jerk-limited stop fits in ``length`` [m]."""
+    lo, hi = 0.0, 1.0
+    while stopping_distance(hi, a, j) < length:
+        hi *= 2.0
+    for _ in range(50):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if stopping_distance(mid, a, j) <= length else (lo, mid)
+    return lo
+
+
+def moving_line(arm: Arm, T0, T1, v0: float, v1: float, limits: CartesianLimits, *, q0=None,
+                method: str = "rmrc", support_dt: float = DEFAULT_SUPPORT_DT, dt: float = DEFAULT_DT,
+                settle: tuple[float, float, CartesianLimits] | None = None) -> tuple[CartesianMove, float]:
+    """A straight line T0 -> T1 (translation; the orientation is T0's) entered at tool speed
+    ``v0`` and left at ``v1`` [m/s] (0: at rest), speed along the line at most ``limits.v``,
+    acceleration ``limits.a``, jerk ``limits.j`` (a jerk-limited 1-axis ruckig profile of the
+    arc length). ``settle`` = (length [m], speed [m/s], limits): the line's last ``length``
+    runs at that speed (it is reached at the start of the stretch, with zero acceleration there)
+    and ends at ``v1`` under those limits: one profile, one spline, continuous in acceleration.
+
+    Support points every ``support_dt`` are converted by RMRC (the paper's drift-corrected form;
+    ``method="ik"``: closed form) and joined by a cubic spline whose end velocities are the
+    joint rates of the end speeds, so the move can be chained into blended joint segments.
+    Slowed uniformly (end speeds too) until the joint v/a limits hold. Returns the move and the
+    time [s] at which the settle stretch begins (the duration without ``settle``)."""
+    from motion.blend import State, segment  # noqa: PLC0415 (blend imports profiles only)
+
+    T0 = np.asarray(T0, dtype=float)
+    T1 = np.asarray(T1, dtype=float).copy()
+    T1[:3, :3] = T0[:3, :3]
+    d = T1[:3, 3] - T0[:3, 3]
+    L = float(np.linalg.norm(d))
+    if L < 1e-9:
+        raise ProfileError("a moving line needs a length > 0", path="line")
+    e = d / L
+    scale = 1.0
+    for _ in range(MAX_RETIME + 2):
+        c = scale
+
+        def piece(s0, s1, va, vb, lim):
+            vm = max(lim.v, va, vb) / c
+            return segment(State(np.array([s0]), np.array([va / c]), np.zeros(1)),
+                           State(np.array([s1]), np.array([vb / c]), np.zeros(1)),
+                           [vm], [lim.a / c ** 2], [lim.j / c ** 3], dt=support_dt)
+
+        if settle is not None and 0 < settle[0] < L:
+            ls, vs, lim_s = settle
+            a_part = piece(0.0, L - ls, v0, vs, limits)
+            b_part = piece(L - ls, L, vs, v1, lim_s)
+            t_settle = a_part.duration
+            ts = np.concatenate([a_part.t, b_part.t[1:] + t_settle])
+            sv = np.concatenate([a_part.q[:, 0], b_part.q[1:, 0]])
+        else:
+            one = piece(0.0, L, v0, v1, limits)
+            ts, sv = one.t, one.q[:, 0]
+            t_settle = one.duration
+        if float(sv.min()) < -1e-7 or float(sv.max()) > L + 1e-7 or np.any(np.diff(sv) < -1e-9):
+            raise ProfileError("the line's end speeds cannot be reached in its length without overshoot",
+                               path="line")
+        u = np.clip(sv / L, 0.0, 1.0)
+        short = np.flatnonzero(np.diff(ts) < 0.5 * support_dt)  # no sliver intervals for the spline
+        keep = np.ones(len(ts), dtype=bool)
+        keep[short] = False
+        keep[0] = keep[-1] = True
+        ts, u = ts[keep], u[keep]
+        u[-1] = 1.0
+        Ts = interpolate_poses(T0, T1, u)
+        sp = SupportPoints(ts, u, Ts, T0, T1)
+        qs = to_joints_ik(arm, sp) if method == "ik" else to_joints_rmrc(arm, sp, q0)
+        if q0 is not None and method == "ik":
+            q0a = np.asarray(q0, dtype=float)
+            for i in (0, 4):
+                qs[:, i] += 2 * math.pi * np.round((q0a[i] - qs[0, i]) / (2 * math.pi))
+        tw0 = np.concatenate([e * v0 / c, np.zeros(3)])
+        tw1 = np.concatenate([e * v1 / c, np.zeros(3)])
+        tr = contour_between(sp.t, qs, path_rate(arm, qs[0], tw0), path_rate(arm, qs[-1], tw1), dt,
+                             kind=f"linear/{method}")
+        ratio = max(float(np.max(np.abs(tr.qd) / arm.v_max)), math.sqrt(float(np.max(np.abs(tr.qdd) / arm.a_max))))
+        if ratio <= 1.0:
+            return CartesianMove(sp, qs, tr, method, scale), t_settle
+        scale *= ratio * 1.02
+    raise ProfileError("could not time the line within the joint limits")

@@ -37,6 +37,7 @@ from motion.angles import wrap_angle
 from motion.arm import Arm
 from motion.cartesian import CartesianLimits, linear_move
 from motion.errors import UnreachableError
+from motion.gear import gear_trajectory
 from motion.profiles import (
     DEFAULT_DT,
     JointTrajectory,
@@ -47,6 +48,7 @@ from motion.profiles import (
     sample_times,
 )
 
+TRANSFER_METHODS = ("ptp", "gear", "blend")
 PHASES = ("return", "pick_approach", "grip", "pick_retract", "transfer", "mortar_pass",
           "transfer_place", "place_approach", "placement", "release", "place_retract")
 KINDS = {"return": "joint", "pick_approach": "linear", "grip": "dwell", "pick_retract": "linear",
@@ -76,6 +78,13 @@ class CycleParams:
     transfer_speed: float = 1.0  # [-] fraction of the joint velocity limits for joint transfers (0, 1]
     transfer_acceleration: float | None = None  # [-] of the joint acceleration limits (None: transfer_speed^2)
     transfer_profile: str = "scurve"  # "scurve" | "trapezoid"
+    # how the joint transfers run (technology rule trajectory_transfer): "ptp" the phase-
+    # synchronised profile from rest to rest, "gear" the paper's electronic gear (motion.gear),
+    # "blend" one jerk-limited motion through via points that stops only at the grip, the
+    # placement and the release (motion.cycle_blend)
+    transfer_method: str = "ptp"
+    clearance_band: float | None = None  # [m] straight vertical lines above pick and place when blending (None: approach_height)
+    grip_overlap: float = 0.0  # [m] the gripper starts closing this far above the pick (blending)
     grip_time: float = 0.4  # [s]
     release_time: float = 0.3  # [s]
     symmetric_brick: bool = True  # flip poses by pi about the vertical to minimise |theta5|
@@ -128,6 +137,19 @@ class CycleParams:
                 raise ProfileError(f"{name} must be 3 finite numbers [m]", path=name)
         if self.transfer_profile not in ("scurve", "trapezoid"):
             raise ProfileError("transfer_profile must be scurve or trapezoid", path="transfer_profile")
+        if self.transfer_method not in TRANSFER_METHODS:
+            raise ProfileError(f"transfer_method must be one of {', '.join(TRANSFER_METHODS)}", path="transfer_method")
+        if self.clearance_band is not None and not (_finite(self.clearance_band)
+                                                    and self.settle_height < self.clearance_band <= self.approach_height):
+            raise ProfileError("clearance_band must be above settle_height and at most approach_height",
+                               path="clearance_band")
+        if not (_finite(self.grip_overlap) and self.grip_overlap >= 0):
+            raise ProfileError("grip_overlap must be >= 0 and finite", path="grip_overlap")
+
+    @property
+    def band(self) -> float:
+        """[m] height of the straight lines above pick and place when blending."""
+        return self.approach_height if self.clearance_band is None else self.clearance_band
 
 
 def tool_target(pose, offset) -> tuple[float, float, float, float]:
@@ -152,6 +174,7 @@ class Phase:
     t0: float  # [s]
     t1: float  # [s]
     kind: str  # "linear" | "joint" | "dwell"
+    method: str = ""  # what ran: "linear" (RMRC + cubic spline), "ptp", "gear", "blend", "dwell"
 
     @property
     def duration(self) -> float:
@@ -180,6 +203,10 @@ class BrickCycle:
     def breakdown(self) -> dict[str, float]:
         """Phase name -> duration [s]."""
         return {p.name: p.duration for p in self.phases}
+
+    def methods(self) -> dict[str, str]:
+        """Phase name -> the trajectory method that ran it."""
+        return {p.name: p.method for p in self.phases}
 
 
 def _lift(T: np.ndarray, dz: float) -> np.ndarray:
@@ -260,33 +287,41 @@ def brick_cycle(arm: Arm, pick_T, place_T, params: CycleParams = CycleParams(), 
     if params.mortar:
         poses["mortar_start"], poses["mortar_end"] = _mortar_poses(arm, params)
     sd, dt = params.support_dt, params.dt
-    parts: list[tuple[str, JointTrajectory]] = []
-    gripped: list[bool] = []
+    if params.transfer_method == "blend":
+        from motion.cycle_blend import blended_parts  # noqa: PLC0415 (it imports this module's users only)
+
+        band = params.band
+        for k, base_T, dz in (("pick_above", pick, band), ("pick_retract", pick, band),
+                              ("place_above", place, band), ("place_retract", place, band)):
+            poses[k] = _lift(base_T, dz)
+        return _assemble(blended_parts(arm, poses, params, start_q), poses, dt)
+    parts: list[tuple[str, JointTrajectory, bool, str]] = []
 
     sv, sa, sj = params.transfer_scales
     ret = params.retract_limits
 
     def joint(name: str, qa: np.ndarray, qb: np.ndarray, holding: bool) -> None:
-        tr = ptp(qa, qb, arm.v_max * sv, arm.a_max * sa, arm.j_max * sj,
-                 kind=params.transfer_profile, sync="phase", dt=dt)
-        parts.append((name, tr))
-        gripped.append(holding)
+        if params.transfer_method == "gear":
+            kind = "trapezoid" if params.transfer_profile == "trapezoid" else "scurve"
+            tr = gear_trajectory(qa, qb, arm.resolution, arm.v_max * sv, arm.a_max * sa, arm.j_max * sj,
+                                 kind=kind, dt=dt)
+        else:
+            tr = ptp(qa, qb, arm.v_max * sv, arm.a_max * sa, arm.j_max * sj,
+                     kind=params.transfer_profile, sync="phase", dt=dt)
+        parts.append((name, tr, holding, params.transfer_method))
 
     def line(name: str, Ta: np.ndarray, Tb: np.ndarray, limits: CartesianLimits, q0, holding: bool) -> np.ndarray:
-        mv = linear_move(arm, Ta, Tb, limits, method="ik", q0=q0, support_dt=sd, dt=dt)
-        parts.append((name, mv.trajectory))
-        gripped.append(holding)
+        # the paper's trajectory planner: RMRC support points, cubic spline (contouring)
+        mv = linear_move(arm, Ta, Tb, limits, method="rmrc", q0=q0, support_dt=sd, dt=dt)
+        parts.append((name, mv.trajectory, holding, "linear"))
         return mv.trajectory.q[-1]
 
     # theta1 and theta5 ranges are narrower than 2 pi, so every pose has one joint solution
     q_pick_above = arm.inverse(poses["pick_above"])
     if start_q is not None:
-        q_start = np.asarray(start_q, dtype=float)
-        q_pick_above = q_pick_above
-        joint("return", q_start, q_pick_above, False)
+        joint("return", np.asarray(start_q, dtype=float), q_pick_above, False)
     q = line("pick_approach", poses["pick_above"], pick, lin, q_pick_above, False)
-    parts.append(("grip", _dwell(q, params.grip_time, dt)))
-    gripped.append(True)
+    parts.append(("grip", _dwell(q, params.grip_time, dt), True, "dwell"))
     q = line("pick_retract", pick, poses["pick_retract"], ret, q, True)
     if params.mortar:
         q_ms = arm.inverse(poses["mortar_start"])
@@ -297,19 +332,22 @@ def brick_cycle(arm: Arm, pick_T, place_T, params: CycleParams = CycleParams(), 
     q = line("place_approach", poses["place_above"], poses["place_settle"], lin, q_pa, True)
     if params.settle_height > 0:
         q = line("placement", poses["place_settle"], place, slow, q, True)
-    parts.append(("release", _dwell(q, params.release_time, dt)))
-    gripped.append(False)
+    parts.append(("release", _dwell(q, params.release_time, dt), False, "dwell"))
     line("place_retract", place, poses["place_retract"], ret, q, False)
+    return _assemble(parts, poses, dt)
 
-    traj = concatenate([p for _, p in parts], dt, kind="brick_cycle")
+
+def _assemble(parts: list, poses: dict, dt: float) -> BrickCycle:
+    """One BrickCycle from its parts (name, trajectory, holding, method) in order."""
+    traj = concatenate([p for _, p, _, _ in parts], dt, kind="brick_cycle")
     phases, grip = [], np.zeros(len(traj.t), dtype=bool)
     t0, i0 = 0.0, 0
-    for k, ((name, p), holding) in enumerate(zip(parts, gripped)):
+    for k, (name, p, holding, method) in enumerate(parts):
         t1 = t0 + p.duration
         n = len(p) - (0 if k == 0 else 1)
         grip[i0:i0 + n] = holding
         i0 += n
-        phases.append(Phase(name, t0, t1, KINDS[name]))
+        phases.append(Phase(name, t0, t1, KINDS[name], method))
         t0 = t1
     return BrickCycle(traj.t, traj.q, traj.qd, traj.qdd, tuple(phases), grip, poses)
 
