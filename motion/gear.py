@@ -4,15 +4,17 @@ The paper's steps (section 4; its equation 4 is garbled, this is the consistent 
 
 1. Start from two trained joint configurations, initial ``p_i`` and final ``p_f`` (5,).
 2. Path differences ``delta = p_f - p_i`` per axis.
-3. The master axis (MA) is the axis with the largest path difference. Radians and metres do not
-   compare, so the difference is measured where the motion controller sees it: in encoder
-   counts, ``delta / resolution``.
-4. The gear array ``GA = counts_i / counts_MA``: 1 for the master, in [-1, 1] for the slaves
-   (a slave with as many counts as the master also gets +-1).
+3. Eq. 3: the master axis (MA) is the axis with the largest path difference,
+   ``max(theta1_delta, d2_delta, d3_delta, theta4_delta, theta5_delta)`` in magnitude, as the
+   paper writes it: the differences in their joint units (rad and m side by side), not in
+   encoder counts.
+4. The gear array ``GA = delta_i / delta_MA``: 1 for the master, in [-1, 1] for the slaves.
 5. Eq. 4: the master advances in increments of ``delta_MA / n`` with ``n = |delta_MA| / res_MA``
-   (one motor count), ``MA_pos = MA_pos + delta_MA / n``; every slave follows
-   ``SA_pos = SA_0 + (MA_pos - MA_0) * GA`` (in counts, rounded to whole counts), until the
-   remaining difference to ``p_f`` is below one count; the last command is ``p_f`` itself.
+   (one motor count of the master), ``MA_pos = MA_pos + delta_MA / n``; every slave follows
+   ``SA_pos = SA_0 + (MA_pos - MA_0) * GA`` (rounded to whole counts of its own encoder; the
+   paper's slaves have at least the master's resolution, so a slave may step more than one of
+   its counts per master count), until the remaining difference to ``p_f`` is below one count;
+   the last command is ``p_f`` itself.
 
 :func:`gear_path` is that geometric sequence (one row per master count, vectorised).
 :func:`gear_trajectory` drives the master count along a 1-axis profile (trapezoid or S-curve
@@ -34,7 +36,8 @@ MAX_STEPS = 10_000_000  # master encoder counts in one geared move (gear_path ho
 @dataclass(frozen=True, eq=False)
 class GearPlan:
     """Steps 2-4: ``delta`` (n,) [joint units], ``counts`` (n,) path in encoder counts (float),
-    ``master`` index, ``gear`` (n,) ratios (master 1), ``n_steps`` master increments."""
+    ``master`` index (largest |delta|, eq. 3), ``gear`` (n,) ratios delta_i / delta_MA (master 1),
+    ``n_steps`` master increments (master encoder counts)."""
 
     p_i: np.ndarray
     p_f: np.ndarray
@@ -60,9 +63,10 @@ def gear_plan(p_i, p_f, resolution) -> GearPlan:
         raise ProfileError("positions must be finite")
     delta = p_f - p_i
     counts = delta / res
-    master = int(np.argmax(np.abs(counts)))
+    master = int(np.argmax(np.abs(delta)))  # eq. 3: the largest path difference
+    dm = delta[master]
     cm = counts[master]
-    gear = counts / cm if cm != 0 else np.zeros_like(counts)
+    gear = delta / dm if dm != 0 else np.zeros_like(delta)
     gear[master] = 1.0
     if abs(cm) > MAX_STEPS:
         raise ProfileError(f"the move is {abs(cm):.3g} encoder counts of axis {master}, more than {MAX_STEPS:,}")
@@ -81,7 +85,8 @@ def gear_path(gp: GearPlan) -> np.ndarray:
 def _geared(gp: GearPlan, master_counts: np.ndarray, snap: bool = True) -> np.ndarray:
     """Positions (len, n) for master offsets [counts] (signed, integer-valued); with ``snap``
     the positions at the end of the master path are the exact target p_f."""
-    slave_counts = np.rint(master_counts[:, None] * gp.gear[None, :])
+    master_move = master_counts * gp.resolution[gp.master]  # [master joint units]
+    slave_counts = np.rint(master_move[:, None] * gp.gear[None, :] / gp.resolution[None, :])
     q = gp.p_i[None, :] + slave_counts * gp.resolution[None, :]
     if snap:
         q[np.abs(master_counts) >= gp.n_steps] = gp.p_f  # remaining difference below one count
@@ -101,8 +106,8 @@ def gear_trajectory(p_i, p_f, resolution, v_max, a_max, j_max=None, *, kind: str
         return JointTrajectory(t, gp.p_f[None].copy(), np.zeros((1, n)), np.zeros((1, n)), kind="gear")
     v = np.broadcast_to(np.asarray(v_max, float), (n,))
     a = np.broadcast_to(np.asarray(a_max, float), (n,))
-    # path parameter in master counts: c in [0, n_steps]; axis i moves gear_i * res_i per count
-    per_count = np.abs(gp.gear) * gp.resolution
+    # path parameter in master counts: c in [0, n_steps]; axis i moves gear_i * res_MA per count
+    per_count = np.abs(gp.gear) * gp.resolution[gp.master]
     mv = per_count > 0
     cv = float(np.min(v[mv] / per_count[mv]))
     ca = float(np.min(a[mv] / per_count[mv]))
@@ -117,5 +122,5 @@ def gear_trajectory(p_i, p_f, resolution, v_max, a_max, j_max=None, *, kind: str
     c, cd, cdd = prof.evaluate(t)
     sgn = np.sign(gp.counts[gp.master])
     q = _geared(gp, sgn * np.rint(c[:, 0]))
-    rate = sgn * gp.gear * gp.resolution  # joint units per master count
+    rate = sgn * gp.gear * gp.resolution[gp.master]  # joint units per master count
     return JointTrajectory(t, q, cd * rate[None, :], cdd * rate[None, :], kind=f"gear/{kind}")

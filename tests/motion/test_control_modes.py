@@ -12,7 +12,7 @@ from motion.profiles import ptp
 from tests.motion.control_rig import ARM_HOME, robot, setup  # noqa: F401 (robot is a fixture)
 
 TOL_SUPPORT = 1e-4         # [rad | m] executed path through every contour support point
-TOL_LINE = 2e-5            # [-] gear path: deviation from the joint line relative to its length
+TOL_LINE = 3e-5            # [-] gear path: deviation from the joint line relative to its length (the eq.-3 master may have the coarsest encoder: its whole counts ripple the slaves)
 LIMIT_SLACK = 1.0 + 1e-6   # samples may touch the limits, never exceed them
 
 
@@ -105,7 +105,10 @@ def test_gear_move_is_straight_in_joint_space(robot):
     # reference: on the line (to the encoder counts), the master axis advancing monotonically
     s = (tr["q_ref"] - p_i) @ d / (d @ d)
     off_ref = tr["q_ref"] - (p_i + s[:, None] * d)
-    assert np.all(np.abs(off_ref) <= 2 * res_ + 1e-12)
+    # to the counts: a slave's own, or the eq.-3 master's whole counts geared onto it
+    m = int(np.argmax(np.abs(d)))
+    quant = np.maximum(res_, np.abs(d / d[m]) * res_[m])
+    assert np.all(np.abs(off_ref) <= 2 * quant + 1e-12)
     assert np.all(np.diff(s) >= -1e-12)
     # executed: straight within a tiny fraction of the path
     s_q = (tr["q"] - p_i) @ d / (d @ d)

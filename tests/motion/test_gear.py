@@ -38,12 +38,14 @@ def test_gear_array_and_straight_path(move) -> None:
     s = (path[:, gp.master] - p_i[gp.master]) / d[gp.master] if d[gp.master] else np.zeros(len(path))
     line = p_i + s[:, None] * d
     assert np.all(np.abs(path - line) <= RES * (1 + 1e-9))
-    # the master moves exactly one count per increment, slaves at most one
+    # the master moves exactly one count per increment; a slave |GA_i| res_MA of its joint
+    # units, i.e. that many of its own counts rounded (eq. 4)
     steps = np.abs(np.diff(path[:-1], axis=0)) / RES
     assert np.allclose(steps[:, gp.master], 1.0)
-    assert np.all(steps <= 1.0 + 1e-6)
-    # after the n master increments every axis is within one count of p_f (then p_f is commanded)
-    assert np.all(np.abs(path[-2] - p_f) <= RES * (1 + 1e-9))
+    assert np.all(steps <= np.abs(gp.gear) * RES[gp.master] / RES + 1.0 + 1e-6)
+    # after the n master increments every axis is within one count of p_f, its own or one
+    # master count along the line (then p_f is commanded)
+    assert np.all(np.abs(path[-2] - p_f) <= np.maximum(RES, np.abs(gp.gear) * RES[gp.master]) * (1 + 1e-9))
     assert len(path) == gp.n_steps + 2
 
 
@@ -60,8 +62,12 @@ def test_gear_trajectory_agrees_with_phase_sync_profile(move, kind) -> None:
     n = min(len(g), len(ref))
     # same path: each gear sample lies within ~one count of the profile's line at that time
     # (plus the small time-scale difference from the rounding)
+    # (the master's whole counts quantise the slaves by |GA_i| res_MA as well: eq. 3's master
+    # may have a coarser encoder than a slave)
     v_err = np.abs(ref.qd[:n]) * abs(g.duration - ref.duration)
-    assert np.all(np.abs(g.q[:n] - ref.q[:n]) <= 1.5 * RES + v_err + 1e-12)
+    gp = gear_plan(p_i, p_f, RES)
+    quant = np.maximum(RES, np.abs(gp.gear) * RES[gp.master])
+    assert np.all(np.abs(g.q[:n] - ref.q[:n]) <= 1.5 * quant + v_err + 1e-12)
 
 
 def test_zero_move() -> None:
@@ -82,3 +88,29 @@ from motion.profiles import ProfileError  # noqa: E402
 def test_bad_gear_moves_are_profile_errors(p_i, p_f, res) -> None:
     with pytest.raises(ProfileError):
         gear_trajectory(p_i, p_f, res, [1.0, 1.0], [1.0, 1.0])
+
+
+@SETTINGS
+@given(moves())
+def test_master_is_the_largest_path_difference(move) -> None:
+    """The paper's eq. 3: the master is the axis of the largest path difference (joint units as
+    the paper writes them, not encoder counts); its gear ratio 1, the others delta_i/delta_MA."""
+    p_i, p_f = move
+    gp = gear_plan(p_i, p_f, RES)
+    d = p_f - p_i
+    assert abs(d[gp.master]) >= np.max(np.abs(d)) - 1e-15
+    if abs(d[gp.master]) > 0:
+        assert np.allclose(gp.gear, d / d[gp.master], rtol=1e-12, atol=1e-15)
+
+
+def test_master_choice_differs_from_counts() -> None:
+    """A move where the counts and the path differences pick different masters: the paper's
+    choice (eq. 3) wins. theta1 moves 0.05 rad, d2 0.04 m: d2 has more counts when its
+    resolution is finer, theta1 has the larger path difference."""
+    res = np.array([1e-4, 1e-6, 1e-6, 1e-4, 1e-4])  # [rad | m per count]
+    p_i = np.zeros(5)
+    p_f = np.array([0.05, 0.04, 0.0, 0.0, 0.0])
+    gp = gear_plan(p_i, p_f, res)
+    assert int(np.argmax(np.abs(gp.counts))) == 1  # counts would choose d2
+    assert gp.master == 0
+    assert np.isclose(gp.gear[1], 0.8)
