@@ -44,18 +44,22 @@ from motion.route import Route
 LOCALIZE_TIME = 2.0  # [s] standing still at a stop for the auto-locating procedure
 
 PICK_PARAMS = ("gripper_opening", "gripper_force", "pick_offset", "approach_height", "approach_speed",
+               "clearance_band", "grip_overlap",
                "retract_height", "retract_speed", "cartesian_acceleration", "payload_mass",
                "trajectory_transfer", "trajectory_approach", "trajectory_retract", "transfer_speed_fraction",
                "transfer_acceleration_fraction")
 MORTAR_PARAMS = ("mortar_pass_length", "mortar_pass_speed", "mortar_open_time", "trajectory_mortar",
                  "cartesian_acceleration")
 PLACE_PARAMS = ("place_offset", "approach_height", "approach_speed", "place_distance", "place_speed",
+                "clearance_band",
                 "retract_height", "retract_speed", "cartesian_acceleration", "trajectory_transfer",
                 "trajectory_approach", "trajectory_place", "trajectory_retract", "transfer_speed_fraction",
                 "transfer_acceleration_fraction", "gripper_opening")
-# the trajectory type of each phase the brick cycle (motion.pickplace) runs
-CYCLE_TRAJECTORIES = {"transfer": "joint", "mortar": "linear", "approach": "linear", "place": "linear",
-                      "retract": "linear"}
+# the trajectory types each phase of the brick cycle (motion.pickplace) can run, and the
+# CycleParams.transfer_method of the transfer's
+CYCLE_TRAJECTORIES = {"transfer": ("ptp", "gear", "blend", "joint"), "mortar": ("linear",),
+                      "approach": ("linear",), "place": ("linear",), "retract": ("linear",)}
+TRANSFER_METHOD = {"joint": "ptp", "ptp": "ptp", "gear": "gear", "blend": "blend"}
 
 Pose = tuple[float, float, float, float]
 
@@ -69,11 +73,11 @@ def cycle_params(tp: TechnologyParameters, base: CycleParams = CycleParams()) ->
     rule sets (mortar station, dwell times, jerk) stays ``base``'s. Raises
     :class:`kbts.errors.RuleError` naming the rule when it asks for a trajectory type the
     cycle does not run."""
-    for phase, kind in CYCLE_TRAJECTORIES.items():
+    for phase, kinds in CYCLE_TRAJECTORIES.items():
         p = getattr(tp, f"trajectory_{phase}")
-        if p.value != kind:
+        if p.value not in kinds:
             raise RuleError(f"rule {p.rule!r} sets trajectory_{phase} = {p.value!r}: the brick cycle runs its "
-                            f"{phase} phase as {kind!r}", code="trajectory_unsupported",
+                            f"{phase} phase as {' or '.join(repr(k) for k in kinds)}", code="trajectory_unsupported",
                             path=f"rules.{p.rule}.trajectory_{phase}")
     lin = base.linear
     acc = float(tp.cartesian_acceleration.value)
@@ -88,8 +92,21 @@ def cycle_params(tp: TechnologyParameters, base: CycleParams = CycleParams()) ->
                    mortar_speed=float(tp.mortar_pass_speed.value),
                    transfer_speed=float(tp.transfer_speed_fraction.value),
                    transfer_acceleration=float(tp.transfer_acceleration_fraction.value),
+                   transfer_method=TRANSFER_METHOD[tp.trajectory_transfer.value],
+                   clearance_band=_band(tp),
+                   grip_overlap=float(tp.grip_overlap.value),
                    pick_offset=tuple(float(v) for v in tp.pick_offset.value),
                    place_offset=tuple(float(v) for v in tp.place_offset.value))
+
+
+def _band(tp: TechnologyParameters) -> float | None:
+    """The clearance band [m], at most the approach height (a rule for higher approaches, e.g.
+    heavy blocks, keeps its straight approach), above the settle stretch."""
+    b = tp.clearance_band.value
+    if b is None:
+        return None
+    b = min(float(b), float(tp.approach_height.value), float(tp.retract_height.value))
+    return b if b > float(tp.place_distance.value) else None
 
 
 @dataclass(frozen=True)

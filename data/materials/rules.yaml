@@ -14,7 +14,7 @@ rules:
       placement are linear Cartesian paths (contouring). Approach/retract heights and speeds
       are assumed engineering values for a 0.2 mm-precise arm (paper §4).
     parameters:
-      trajectory_transfer: joint
+      trajectory_transfer: blend
       trajectory_mortar: linear
       trajectory_approach: linear
       trajectory_place: linear
@@ -29,6 +29,20 @@ rules:
       transfer_speed_fraction: 0.8 # of each joint's velocity limit, before payload scaling
       pick_offset: [0.0, 0.0, 0.0] # tool point relative to the brick centre, brick frame [m]
       place_offset: [0.0, 0.0, 0.0]
+  - id: blended-cycle
+    name: Stop only where the work needs rest
+    source: >-
+      Issue 18: only the grip, the placement into the mortar and the release need the arm at
+      rest; the transfers blend through the ends of the straight lines (paper Fig. 7, blending
+      moves). The straight lines are kept where the gripper is near the pallet or the wall: a
+      clearance band of 80 mm above pick and place, a 65 mm course plus 15 mm (the gripper
+      clearance of gripper-clearance) so the held brick clears the laid neighbours and the
+      pallet's bricks before it moves sideways (assumed). The jaws start closing in the last
+      5 mm of the descent (about a tenth of the 0.4 s grip at the approach's end speed; assumed
+      from pneumatic grippers' closing stroke).
+    parameters:
+      clearance_band: 0.08         # [m]
+      grip_overlap: 0.005          # [m]
   - id: gripper-clearance
     name: Gripper opens wider than the brick
     source: >-
@@ -109,6 +123,7 @@ rules:
     parameters:
       approach_height: 0.15
       retract_height: 0.15
+      clearance_band: 0.15         # the whole approach stays straight beside a 215 mm course
       place_speed: 0.01
       gripper_clearance: 0.020
   - id: block-thin-bed

@@ -37,7 +37,10 @@ from kbts.catalog.types import Catalog, TechnologyRule
 from kbts.errors import RuleError, did_you_mean
 
 G = 9.81  # [m/s^2]
-TRAJECTORY_TYPES = ("joint", "linear")
+# ptp: the phase-synchronised profile from rest to rest ("joint" is its older name); gear: the
+# paper's electronic gear; blend: jerk-limited motion through via points, stopping only where the
+# work needs rest (joint transfers only); linear: RMRC support points into the contour spline
+TRAJECTORY_TYPES = ("ptp", "gear", "blend", "linear", "joint")
 PHASES = ("transfer", "mortar", "approach", "place", "retract")
 
 # name -> (unit, check) for parameters a rule may set
@@ -54,6 +57,8 @@ _PARAM_SPECS: dict[str, tuple[str, str]] = {
     "pick_offset": ("m", "vec3"),
     "place_offset": ("m", "vec3"),
     "gripper_clearance": ("m", "nonneg"),
+    "clearance_band": ("m", "positive"),
+    "grip_overlap": ("m", "nonneg"),
     "grip_friction_coefficient": ("", "positive"),
     "grip_safety_factor": ("", "at_least_one"),
     "payload_reference_mass": ("kg", "positive"),
@@ -117,7 +122,9 @@ class TechnologyParameters:
     mortar_pass_length: Param  # [m]
     mortar_pass_speed: Param  # [m/s]
     mortar_open_time: Param  # [s] longest time between mortar and placement
-    trajectory_transfer: Param  # "joint" | "linear"
+    clearance_band: Param  # [m] straight lines above pick and place when blending (None: approach_height)
+    grip_overlap: Param  # [m] the gripper starts closing this far above the pick
+    trajectory_transfer: Param  # "ptp" | "gear" | "blend" ("joint" = "ptp")
     trajectory_mortar: Param
     trajectory_approach: Param
     trajectory_place: Param
@@ -128,7 +135,7 @@ class TechnologyParameters:
         return {f.name: getattr(self, f.name) for f in fields(self) if f.name not in ("brick", "mortar")}
 
     def trajectory(self, phase: str) -> str:
-        """The trajectory type ("joint" or "linear") of a phase (one of :data:`PHASES`)."""
+        """The trajectory type (one of :data:`TRAJECTORY_TYPES`) of a phase (one of :data:`PHASES`)."""
         return getattr(self, f"trajectory_{phase}").value
 
     def rules_used(self) -> list[str]:
@@ -251,6 +258,11 @@ def resolve_rules(catalog: Catalog, brick_id: str, mortar_id: str) -> Technology
         v, rid = need(name)
         return Param(v, rid, _PARAM_SPECS[name][0])
 
+    def optional(name: str, default: Any) -> Param:
+        if name in sel:
+            return base(name)
+        return Param(default, "default", _PARAM_SPECS[name][0])
+
     m = brick.mass
     payload = Param(m, brick_ref, "kg")
 
@@ -319,6 +331,8 @@ def resolve_rules(catalog: Catalog, brick_id: str, mortar_id: str) -> Technology
         mortar_pass_length=pass_len,
         mortar_pass_speed=base("mortar_pass_speed"),
         mortar_open_time=open_time,
+        clearance_band=optional("clearance_band", None),
+        grip_overlap=optional("grip_overlap", 0.0),
         **{f"trajectory_{p}": base(f"trajectory_{p}") for p in PHASES},
     )
 

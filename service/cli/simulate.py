@@ -135,14 +135,26 @@ def _summary(console: Console, doc: dict) -> None:
         ("arm positioning error [mm] max / p95", f"{ae['max']:.3f} / {ae['p95']:.3f}"),
         ("path error [mm] max", f"{doc['path_error_mm']['max']:.3f}"),
         ("cycle time [s] mean / p95", f"{doc['cycle_time_s']['mean']:.2f} / {doc['cycle_time_s']['p95']:.2f}"),
-        ("bricks per hour", f"{doc['bricks_per_hour']:.0f}"),
+        ("bricks per hour (cycles / whole run)", f"{doc['bricks_per_hour']:.0f} / "
+                                                  f"{doc.get('bricks_per_hour_overall', 0):.0f}"),
         ("simulated / wall time [s]", f"{doc['sim_time_s']:.1f} / {doc['wall_time_s']:.1f}"),
         ("realtime factor", f"{doc['realtime_factor']:.1f}"),
         ("drive", str(doc.get("drive"))),
     ]
+    bound = doc.get("cycle_bound_s") or {}
+    if bound:
+        rows.insert(5, ("time-optimal bound [s] mean / cycle ratio", f"{bound['mean']:.2f} / {bound['cycle_ratio']:.3f}"))
     for r in rows:
         t.add_row(escape(r[0]), r[1])
     console.print(t)
+    phases = doc.get("cycle_phases") or {}
+    if phases:
+        pt = Table(title="Brick cycle: where the time goes")
+        for col, just in (("phase", "left"), ("mean [s]", "right"), ("share", "right"), ("method", "left")):
+            pt.add_column(col, justify=just)
+        for name, ph in phases.items():
+            pt.add_row(name, f"{ph['mean_s']:.2f}", f"{100 * ph['share']:.0f} %", ph["method"])
+        console.print(pt)
     for f in doc["faults"]:
         console.print(f"[red]fault[/] {f['kind']}: {f['message']}", highlight=False)
     for w in doc.get("warnings", []):

@@ -31,6 +31,8 @@ class BrickRecord:
     pose: tuple | None = None
     path_error: float | None = None
     cycle_time: float | None = None
+    phases: dict | None = None  # phase name -> (duration [s], trajectory method) as run
+    cycle_bound: float | None = None  # [s] time-optimal duration of the cycle's path (motion.cycle_bound)
 
     def to_json(self) -> dict:
         d = {"id": self.id, "placed": self.placed, "error_mm": _mm(self.error), "station": self.station}
@@ -43,7 +45,22 @@ class BrickRecord:
                      pose=[round(float(v), 5) for v in self.pose])
         if self.path_error is not None:
             d["path_error_mm"] = _mm(self.path_error)
+        if self.cycle_time is not None:
+            d["cycle_time_s"] = round(self.cycle_time, 3)
+        if self.phases:
+            d["phases"] = {k: {"duration_s": round(v[0], 3), "method": v[1]} for k, v in self.phases.items()}
+        if self.cycle_bound is not None:
+            d["cycle_bound_s"] = round(self.cycle_bound, 3)
         return d
+
+
+def _bound_stats(done: Sequence[BrickRecord], mean_ct: float) -> dict:
+    """The time-optimal bound's mean [s] and the mean cycle's ratio to it."""
+    b = [r.cycle_bound for r in done if r.cycle_bound]
+    if not b:
+        return {}
+    mb = float(np.mean(b))
+    return {"mean": round(mb, 3), "cycle_ratio": round(mean_ct / mb, 3) if mb > 0 else 0.0}
 
 
 def _mm(v: float | None) -> float | None:
@@ -56,6 +73,28 @@ def _stats(values: Sequence[float]) -> tuple[float, float, float]:
     if len(v) == 0:
         return 0.0, 0.0, 0.0
     return float(v.max()), float(np.percentile(v, 95)), float(v.mean())
+
+
+def phase_breakdown(records: Sequence[BrickRecord]) -> dict:
+    """Mean duration [s] of each phase over the completed cycles, its share of the mean cycle
+    and the trajectory method(s) that ran it, in cycle order."""
+    done = [r for r in records if r.phases and r.path_error is not None]
+    if not done:
+        return {}
+    names: list[str] = []
+    for r in done:
+        for k in r.phases:
+            if k not in names:
+                names.append(k)
+    total = float(np.mean([sum(v[0] for v in r.phases.values()) for r in done]))
+    out = {}
+    for k in names:
+        ds = [r.phases[k][0] if k in r.phases else 0.0 for r in done]
+        methods = sorted({r.phases[k][1] for r in done if k in r.phases})
+        mean = float(np.mean(ds))
+        out[k] = {"mean_s": round(mean, 3), "share": round(mean / total, 3) if total > 0 else 0.0,
+                  "method": "/".join(methods)}
+    return out
 
 
 @dataclass
@@ -105,6 +144,12 @@ class Report:
             "path_error_mm": {"max": round(max((r.path_error * 1e3 for r in done), default=0.0), 4)},
             "cycle_time_s": {"mean": round(mean_ct, 3), "p95": round(ct[1], 3)},
             "bricks_per_hour": round(3600.0 / mean_ct, 1) if mean_ct > 0 else 0.0,
+            # the whole run's rate: placed bricks over the simulated time (drives, homing,
+            # localisation and levelling included)
+            "bricks_per_hour_overall": round(3600.0 * sum(1 for r in self.bricks if r.placed) / sim_time, 1)
+            if sim_time > 0 else 0.0,
+            "cycle_phases": phase_breakdown(self.bricks),
+            "cycle_bound_s": _bound_stats(done, mean_ct),
             "sim_time_s": round(sim_time, 3),
             "wall_time_s": round(loop_wall, 3),
             "realtime_factor": round(sim_time / loop_wall, 2) if loop_wall > 0 else 0.0,

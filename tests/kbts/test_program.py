@@ -87,7 +87,7 @@ def test_every_parameter_names_its_rule(out):
             assert p["value"] == (list(expected) if isinstance(expected, tuple) else expected)
     assert seen == 3 * len(d["bricks"])
     place = next(t for t in d["program"] if t["task"] == "place")
-    assert task_parameters(d, place)["trajectory_place"]["value"] in ("linear", "joint")
+    assert task_parameters(d, place)["trajectory_place"]["value"] in ("linear", "joint", "ptp", "gear", "blend")
     mortar = next(t for t in d["program"] if t["task"] == "mortar")
     assert task_parameters(d, mortar)["mortar_open_time"]["unit"] == "s"
 

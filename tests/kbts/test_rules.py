@@ -67,7 +67,7 @@ def test_brick_rule_beats_mortar_rule(cat: Catalog) -> None:
 
 def test_trajectory_types_per_phase(cat: Catalog) -> None:
     p = resolve_rules(cat, UK, "m4")
-    assert p.trajectory("transfer") == "joint"
+    assert p.trajectory("transfer") == "blend"  # motion-default: blended transfers (issue 18)
     for phase in ("mortar", "approach", "place", "retract"):
         assert p.trajectory(phase) == "linear"
     assert set(PHASES) == {"transfer", "mortar", "approach", "place", "retract"}
@@ -151,7 +151,7 @@ def test_missing_rule_is_an_error(cat: Catalog) -> None:
     ({"aproach_height": 0.1}, "did you mean 'approach_height'"),
     ({"approach_height": -0.1}, "positive"),
     ({"approach_height": "high"}, "finite number"),
-    ({"trajectory_place": "spline"}, "'joint' or 'linear'"),
+    ({"trajectory_place": "spline"}, "'gear' or 'blend' or 'linear'"),
     ({"pick_offset": [0, 0]}, "3 numbers"),
     ({"transfer_speed_fraction": 1.5}, r"\(0, 1\]"),
 ])

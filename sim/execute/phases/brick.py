@@ -17,6 +17,7 @@ import numpy as np
 from kbts.program import MortarPass, Pick, Place
 from motion.arm import Arm
 from motion.errors import MotionError, UnreachableError, WallbuilderError
+from motion.cycle_bound import cycle_bound
 from motion.pickplace import BrickCycle, brick_cycle, tool_target
 from sim.execute.faults import emergency_stop, go_home
 from sim.execute.report import BrickRecord
@@ -71,12 +72,18 @@ def _lines(cyc: BrickCycle) -> list[tuple]:
     return out
 
 
-def plan_cycle(ex, pick: Pick, place: Place, T_base: np.ndarray) -> BrickCycle:
-    """The brick's cycle in the arm base frame ``T_base`` (4, 4), site frame, from the program's
-    parameters (and the options' overrides). Raises UnreachableError / MotionError."""
+def plan_params(ex, place: Place):
+    """The cycle parameters of the place task, with the options' overrides."""
     params = place.parameters.cycle
     if ex.opt.params:
         params = replace(params, **ex.opt.params)
+    return params
+
+
+def plan_cycle(ex, pick: Pick, place: Place, T_base: np.ndarray) -> BrickCycle:
+    """The brick's cycle in the arm base frame ``T_base`` (4, 4), site frame, from the program's
+    parameters (and the options' overrides). Raises UnreachableError / MotionError."""
+    params = plan_params(ex, place)
     Tinv = np.linalg.inv(T_base)
     base_yaw = math.atan2(T_base[1, 0], T_base[0, 0])
 
@@ -190,4 +197,6 @@ def lay_brick(ex, pick: Pick, mortar: MortarPass | None, place: Place, T_base: n
         return rec
     rec.path_error = worst_path
     rec.cycle_time = cyc.duration
+    rec.phases = {p.name: (p.duration, p.method) for p in cyc.phases}
+    rec.cycle_bound = cycle_bound(ex.robot.arm, cyc, plan_params(ex, place))
     return rec
