@@ -271,6 +271,40 @@ def bench_cycles() -> None:
     dt_full = (time.perf_counter() - t0) / len(idx)
     line("sampled brick_cycle (1 kHz) per brick", f"{dt_full * 1e3:.1f} ms",
          f"max |batch - sampled| duration {max(diffs):.2e} s over {len(diffs)} bricks")
+    bench_blend(pick_T, place_T, idx)
+
+
+def bench_blend(pick_T, place_T, idx) -> None:
+    """Stopping at every phase (ptp transfers) against the blended cycle, with the technology
+    rules' parameters for a standard brick in M4, chained over a sample of the house's bricks;
+    the time-optimal bound of each cycle's own path beside it."""
+    from dataclasses import replace
+
+    from kbts.catalog import Catalog
+    from kbts.catalog.rules import resolve_rules
+    from kbts.program import cycle_params
+    from motion.cycle_bound import cycle_bound
+
+    rules = cycle_params(resolve_rules(Catalog.from_seed(), "uk-215x102.5x65", "m4"))
+    print(f"  blended cycles: {len(idx)} chained bricks of the house, the rules' parameters (uk brick, m4)")
+    for label, p in (("before: ptp transfers, stop at every phase", replace(rules, transfer_method="ptp")),
+                     ("after: blended (the rules)", rules)):
+        q_prev, dur, bound, phases, t_plan = ARM.home, [], [], {}, 0.0
+        for i in idx:
+            t0 = time.perf_counter()
+            c = brick_cycle(ARM, pick_T[i], place_T[i], p, start_q=q_prev)
+            t_plan += time.perf_counter() - t0
+            q_prev = c.q[-1]
+            dur.append(c.duration)
+            bound.append(cycle_bound(ARM, c, p))
+            for k, v in c.breakdown().items():
+                phases.setdefault(k, []).append(v)
+        d, b = np.array(dur), np.array(bound)
+        line(f"{label}: cycle mean / p95", f"{d.mean():.2f} / {np.percentile(d, 95):.2f} s",
+             f"{3600 / d.mean():.0f} bricks/h (target >= 300)")
+        line("    time-optimal bound mean, cycle / bound", f"{b.mean():.2f} s, {d.mean() / b.mean():.3f}",
+             f"(target <= 1.15); planning {t_plan / len(idx) * 1e3:.0f} ms per brick")
+        print("    phases [s]: " + ", ".join(f"{k} {np.mean(v):.2f}" for k, v in phases.items()))
 
 
 def main() -> int:

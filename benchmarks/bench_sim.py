@@ -178,23 +178,9 @@ def drives(robot) -> tuple[float, float]:
     return _move(robot, "keb")[3], _move(robot, "ls600")[3]
 
 
-def main() -> int:
-    robot = load_robot()
-    ours, bare = per_tick(robot)
-    print(f"per tick: our loop (control core 1 kHz + plant, compiled tick) {ours * 1e6:.1f} us, bare "
-          f"mj_step(nstep) {bare * 1e6:.1f} us, ratio {ours / bare:.2f} (target <= 2.0); loop-only RTF "
-          f"{1e-3 / ours:.0f}")
-    py, bare_py = per_tick(robot, native=False)
-    print(f"  the same with the Python tick (WALLBUILDER_NATIVE_TICK=0): {py * 1e6:.1f} us vs {bare_py * 1e6:.1f} us, "
-          f"ratio {py / bare_py:.2f}; compiled/Python {ours / py:.2f}")
-    core, over = split(robot)
-    print(f"  Python tick split: control core tick (null plant) {core * 1e6:.1f} us, MuJoCo plant overhead over "
-          f"mj_step (drives' ripple, traction, axis map, encoders, switches) {over * 1e6:.1f} us")
-    t10, t1000, rc = wall_growth(robot)
-    print(f"placed bricks: step {t10 * 1e6:.1f} us at 10, {t1000 * 1e6:.1f} us at 1000 "
-          f"({rc} recompiles), ratio {t1000 / t10:.2f} (target <= 1.2)")
-    plan = parse_plan(json.loads((ROOT / "data" / "walls" / "garden-wall.json").read_text()))
-    opts = SimOptions(drive="keb", range_noise=0.001, max_bricks=BRICKS, seed=0)
+def _job(robot, plan, over: dict) -> None:
+    """The garden wall's first BRICKS bricks with the cycle parameters ``over`` overridden."""
+    opts = SimOptions(drive="keb", range_noise=0.001, max_bricks=BRICKS, seed=0, params=over)
     t, c = time.perf_counter(), CLOCK()
     doc = simulate_plan(plan, Catalog.from_seed(), robot, opts)
     wall, cpu = time.perf_counter() - t, CLOCK() - c
@@ -214,9 +200,39 @@ def main() -> int:
     print(f"  localisation error mm: mean {doc['localisation_error_mm']['mean']:.3f}, "
           f"max {doc['localisation_error_mm']['max']:.3f}")
     print(f"  cycle time {doc['cycle_time_s']['mean']:.2f} s mean, {doc['cycle_time_s']['p95']:.2f} s p95: "
-          f"{doc['bricks_per_hour']:.0f} bricks per hour (the technology rules' parameters)")
+          f"{doc['bricks_per_hour']:.0f} bricks per hour of cycles (target >= 300); the whole run "
+          f"{doc['bricks_per_hour_overall']:.0f} per hour (homing, drives, localisation, levelling)")
+    b = doc.get("cycle_bound_s") or {}
+    if b:
+        print(f"  time-optimal bound of the cycles' paths {b['mean']:.2f} s mean: cycle / bound {b['cycle_ratio']:.3f} "
+              f"(target <= 1.15)")
+    print("  phases [s]: " + ", ".join(f"{k} {v['mean_s']:.2f} ({v['method']})" for k, v in doc["cycle_phases"].items()))
     if doc["faults"]:
         print("  faults:", [f["kind"] for f in doc["faults"]])
+
+
+def main() -> int:
+    robot = load_robot()
+    ours, bare = per_tick(robot)
+    print(f"per tick: our loop (control core 1 kHz + plant, compiled tick) {ours * 1e6:.1f} us, bare "
+          f"mj_step(nstep) {bare * 1e6:.1f} us, ratio {ours / bare:.2f} (target <= 2.0); loop-only RTF "
+          f"{1e-3 / ours:.0f}")
+    py, bare_py = per_tick(robot, native=False)
+    print(f"  the same with the Python tick (WALLBUILDER_NATIVE_TICK=0): {py * 1e6:.1f} us vs {bare_py * 1e6:.1f} us, "
+          f"ratio {py / bare_py:.2f}; compiled/Python {ours / py:.2f}")
+    core, over = split(robot)
+    print(f"  Python tick split: control core tick (null plant) {core * 1e6:.1f} us, MuJoCo plant overhead over "
+          f"mj_step (drives' ripple, traction, axis map, encoders, switches) {over * 1e6:.1f} us")
+    t10, t1000, rc = wall_growth(robot)
+    print(f"placed bricks: step {t10 * 1e6:.1f} us at 10, {t1000 * 1e6:.1f} us at 1000 "
+          f"({rc} recompiles), ratio {t1000 / t10:.2f} (target <= 1.2)")
+    plan = parse_plan(json.loads((ROOT / "data" / "walls" / "garden-wall.json").read_text()))
+    # before: every phase from rest to rest (ptp transfers, issue 18's starting point); after:
+    # the technology rules as they are (blended transfers)
+    for label, over in (("transfers ptp, stopping at every phase (before)", {"transfer_method": "ptp"}),
+                        ("the technology rules: blended transfers (after)", {})):
+        print(f"== {label}")
+        _job(robot, plan, over)
     keb, ls = drives(robot)
     print(f"converters (theta1 0.8 rad move): speed deviation std keb {keb * 1e3:.2f} mrad/s, "
           f"ls600 {ls * 1e3:.2f} mrad/s, ratio {ls / keb:.1f}")
