@@ -39,8 +39,11 @@ def _edited_catalog(tmp_path, data_dir) -> Catalog:
 
 def _run(plan, catalog, robot):
     program = plan_program(plan, catalog, robot).program
+    # transfers from rest to rest (ptp): the approach line then spans the whole approach
+    # height and the cycle takes the closed-form cycle_times (blended cycles: tests/motion/test_blend.py)
     res = run_simulation(program, robot, SimOptions(drive="keb", max_bricks=N_BRICKS, home=False,
-                                                    encoder_offsets=False, range_noise=0.001, trace=True))
+                                                    encoder_offsets=False, range_noise=0.001, trace=True,
+                                                    params={"transfer_method": "ptp"}))
     assert res.document["bricks_placed"] == N_BRICKS, res.document["bricks"]
     return program, res
 
