@@ -8,14 +8,14 @@ from __future__ import annotations
 
 import hashlib
 import json
-from typing import Any, Sequence
+from typing import Any, Iterator, Sequence
 
-from sqlalchemy import func, select, update
+from sqlalchemy import func, literal_column, select, update
 from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import Session, undefer
 
 from service import security
-from service.errors import Conflict, InvalidRequest, NotFound
+from service.errors import Conflict, InvalidRequest, NotFound, RateLimited
 from service.models import TERMINAL_STATES, ApiKey, Artifact, Job, Plan, Tenant, utcnow
 
 ACTIVE_STATES = ("queued", "running")
@@ -52,6 +52,35 @@ def principal_for_key(s: Session, plain: str) -> security.Principal | None:
     return None if row is None else security.Principal(key_id=row.id, tenant_id=row.tenant_id, admin=row.admin)
 
 
+def list_api_keys(s: Session, tenant_name: str | None = None, *, tenant_id: str | None = None) -> list[tuple]:
+    """``(ApiKey, tenant name)`` rows, oldest first, of one tenant (by name or id) or all."""
+    q = select(ApiKey, Tenant.name).join(Tenant, Tenant.id == ApiKey.tenant_id).order_by(ApiKey.created_at, ApiKey.id)
+    if tenant_name is not None:
+        q = q.where(Tenant.name == tenant_name)
+    if tenant_id is not None:
+        q = q.where(ApiKey.tenant_id == tenant_id)
+    return [tuple(r) for r in s.execute(q).all()]
+
+
+def revoke_api_key(s: Session, ident: str, *, tenant_id: str | None = None) -> ApiKey:
+    """Revoke the key whose id, shown prefix (``wb_xxxxxxx``) or plain text is ``ident`` (of ``tenant_id``
+    only, if given). Revoking a revoked key is a no-op; an unknown or ambiguous one is an error."""
+    conds = [ApiKey.tenant_id == tenant_id] if tenant_id is not None else []
+    rows = s.scalars(select(ApiKey).where(ApiKey.id == ident, *conds)).all()
+    if not rows and ident.startswith(security.KEY_PREFIX):  # the whole key, or its shown prefix
+        by = ApiKey.key_hash == security.hash_key(ident) if len(ident) > 16 else ApiKey.prefix == ident
+        rows = s.scalars(select(ApiKey).where(by, *conds)).all()
+    if not rows:
+        raise NotFound(f"no API key {ident!r}", code="key_not_found", path="key_id")
+    if len(rows) > 1:
+        raise Conflict(f"{len(rows)} keys start with {ident!r}; give the key's id", code="key_ambiguous")
+    row = rows[0]
+    if row.revoked_at is None:
+        row.revoked_at = utcnow()
+        s.flush()
+    return row
+
+
 # --- plans ------------------------------------------------------------------------------
 
 def create_plan(
@@ -64,7 +93,13 @@ def create_plan(
     source_format: str,
     filename: str | None,
     warnings: list[str],
+    max_stored_bytes: int = 0,
 ) -> Plan:
+    """A new plan row; with ``max_stored_bytes``, refused (``Conflict storage_quota_exceeded``)
+    if it would take the tenant's stored bytes past that."""
+    size = len(json.dumps(document, separators=(",", ":")))
+    if max_stored_bytes:
+        check_storage(s, tenant_id, max_stored_bytes, adding=size)
     plan = Plan(
         tenant_id=tenant_id,
         name=name,
@@ -73,10 +108,54 @@ def create_plan(
         source_format=source_format,
         filename=filename,
         warnings=list(warnings),
+        size_bytes=size,
     )
     s.add(plan)
     s.flush()
     return plan
+
+
+def stored_bytes(s: Session, tenant_id: str) -> int:
+    """What a tenant stores [B]: its plan documents, job results and artifacts."""
+    total = 0
+    for col, tcol in ((Plan.size_bytes, Plan.tenant_id), (Job.result_bytes, Job.tenant_id),
+                      (Artifact.size, Artifact.tenant_id)):
+        total += s.scalar(select(func.coalesce(func.sum(col), 0)).where(tcol == tenant_id)) or 0
+    return int(total)
+
+
+def check_storage(s: Session, tenant_id: str, limit: int, *, adding: int = 0) -> None:
+    """``Conflict storage_quota_exceeded`` if the tenant stores ``limit`` bytes or more (or
+    would, with ``adding`` more)."""
+    used = stored_bytes(s, tenant_id)
+    if used + adding > limit:
+        raise Conflict(f"this tenant stores {used / 1e6:.1f} MB of plans, results and artifacts; with "
+                       f"{adding / 1e6:.1f} MB more it would pass its quota of {limit / 1e6:.1f} MB: delete plans "
+                       "(with their jobs) first", code="storage_quota_exceeded")
+
+
+def stream_document(s: Session, tenant_id: str, plan_id: str, chunk: int = 1 << 20) -> tuple[Plan, Iterator[bytes]]:
+    """A plan row (document not loaded) and its stored document's JSON in chunks: on SQLite
+    read from the row piece by piece (incremental blob I/O), elsewhere fetched as one text."""
+    from sqlalchemy import Text, cast
+
+    plan = get_plan(s, tenant_id, plan_id)
+    bind = s.get_bind()
+    if bind.dialect.name != "sqlite":
+        text = s.scalar(select(cast(Plan.document, Text)).where(Plan.id == plan.id)) or "{}"
+        return plan, (text[i:i + chunk].encode() for i in range(0, len(text), chunk))
+    rowid = s.scalar(select(literal_column("rowid")).select_from(Plan).where(Plan.id == plan.id))
+    raw = bind.raw_connection()
+
+    def pieces() -> Iterator[bytes]:
+        try:
+            with raw.driver_connection.blobopen("plans", "document", rowid, readonly=True) as blob:
+                while data := blob.read(chunk):
+                    yield data
+        finally:
+            raw.close()
+
+    return plan, pieces()
 
 
 def get_plan(s: Session, tenant_id: str, plan_id: str, *, with_document: bool = False) -> Plan:
@@ -129,11 +208,14 @@ def create_job(
     options: dict,
     engine: str,
     idempotency_key: str | None = None,
+    max_active: int = 0,
+    max_stored_bytes: int = 0,
 ) -> tuple[Job, bool]:
     """Write a ``queued`` job row (committed by the caller before queueing).
 
     With ``idempotency_key``: the same key and body return the existing job (``created`` is
-    False); the same key with another body raises ``InvalidRequest`` (422).
+    False); the same key with another body raises ``InvalidRequest`` (422). With ``max_active``,
+    a tenant with that many queued or running jobs gets ``RateLimited`` (429 ``too_many_jobs``).
     """
     digest = request_hash({"plan_id": plan_id, "kind": kind, "options": options})
     if idempotency_key is not None:
@@ -141,6 +223,14 @@ def create_job(
         if existing is not None:
             return _same_request(existing, digest), False
     get_plan(s, tenant_id, plan_id)
+    if max_stored_bytes:
+        check_storage(s, tenant_id, max_stored_bytes)
+    if max_active:
+        active = s.scalar(select(func.count()).select_from(Job).where(
+            Job.tenant_id == tenant_id, Job.state.in_(ACTIVE_STATES))) or 0
+        if active >= max_active:
+            raise RateLimited(f"this tenant already has {active} queued or running jobs (at most {max_active}); "
+                              "wait for one to finish", retry_after=5.0, code="too_many_jobs")
     job = Job(
         tenant_id=tenant_id,
         plan_id=plan_id,
@@ -224,6 +314,86 @@ def cancel_job(s: Session, tenant_id: str, job_id: str) -> Job:
     return job
 
 
+RESULT_PARTS = ("kind", "plan", "simulation", "renders", "worker")
+
+
+def get_result_text(s: Session, tenant_id: str, job_id: str, part: str | None = None) -> str:
+    """A succeeded job's result (or one top-level ``part`` of it) as the JSON text the database
+    holds, never parsed into Python objects (a result can be hundreds of MB: parsed, it takes
+    several times that). The part is cut out by the database (SQLite ``json_extract``,
+    PostgreSQL ``->``)."""
+    from sqlalchemy import Text, cast, literal
+
+    job = get_result_text_check(s, tenant_id, job_id)
+    if part is None:
+        col = cast(Job.result, Text)
+    elif s.get_bind().dialect.name == "postgresql":
+        col = cast(Job.result.op("->")(literal(part)), Text)
+    else:  # SQLite: json_extract gives objects and arrays as JSON text (and strings bare)
+        col = func.json_quote(func.json_extract(cast(Job.result, Text), literal(f"$.{part}")))
+    text = s.scalar(select(col).where(Job.id == job.id))
+    return text if text is not None else ("{}" if part is None else "null")
+
+
+def stream_result(s: Session, tenant_id: str, job_id: str, part: str | None = None,
+                  chunk: int = 1 << 20) -> Iterator[bytes]:
+    """A succeeded job's result (or one ``part``) as chunks of its stored JSON. On SQLite it is
+    read from the row in ``chunk``-byte pieces (incremental blob I/O; a part is found by
+    :mod:`service.jsonscan`): the API holds one piece at a time. On PostgreSQL the database
+    cuts out the part and the text is fetched whole (:func:`get_result_text`).
+    Raises before the first chunk for an unknown or unfinished job."""
+    bind = s.get_bind()
+    if bind.dialect.name == "sqlite":
+        get_result_text_check(s, tenant_id, job_id)
+        rowid = s.scalar(select(literal_column("rowid")).select_from(Job).where(Job.id == job_id))
+        raw = bind.raw_connection()
+        try:
+            blob = raw.driver_connection.blobopen("jobs", "result", rowid, readonly=True)
+        except Exception:
+            raw.close()
+            raise
+        start, end = 0, len(blob)
+        if part is not None:  # find the member's bytes, one chunk in memory at a time
+            from service.jsonscan import find_member, member_spans
+
+            def read(a: int, b: int) -> bytes:
+                blob.seek(a)
+                return blob.read(b - a)
+
+            spans = member_spans(read(i, min(i + chunk, end)) for i in range(0, end, chunk))
+            span = find_member(spans, part, read)
+            start, end = span if span is not None else (0, 0)
+
+        def pieces() -> Iterator[bytes]:
+            try:
+                if start == end:
+                    yield b"null"
+                    return
+                blob.seek(start)
+                left = end - start
+                while left > 0:
+                    data = blob.read(min(chunk, left))
+                    if not data:
+                        return
+                    left -= len(data)
+                    yield data
+            finally:
+                blob.close()
+                raw.close()
+
+        return pieces()
+    text = get_result_text(s, tenant_id, job_id, part)
+    return (text[i:i + chunk].encode() for i in range(0, len(text), chunk))
+
+
+def get_result_text_check(s: Session, tenant_id: str, job_id: str) -> Job:
+    job = get_job(s, tenant_id, job_id)
+    if job.state != "succeeded":
+        raise Conflict(f"job {job_id!r} is {job.state}; its result exists once it has succeeded",
+                       code="result_not_ready")
+    return job
+
+
 def get_result(s: Session, tenant_id: str, job_id: str) -> dict:
     job = get_job(s, tenant_id, job_id, with_result=True)
     if job.state != "succeeded":
@@ -235,6 +405,34 @@ def get_result(s: Session, tenant_id: str, job_id: str) -> dict:
 def list_artifacts(s: Session, tenant_id: str, job_id: str) -> Sequence[Artifact]:
     job = get_job(s, tenant_id, job_id)
     return s.scalars(select(Artifact).where(Artifact.job_id == job.id).order_by(Artifact.name)).all()
+
+
+def stream_artifact(s: Session, tenant_id: str, job_id: str, name: str,
+                    chunk: int = 1 << 20) -> tuple[Artifact, Iterator[bytes]]:
+    """An artifact's row (without its content loaded) and its content in chunks: on SQLite read
+    from the row piece by piece (incremental blob I/O), elsewhere fetched whole."""
+    job = get_job(s, tenant_id, job_id)
+    bind = s.get_bind()
+    if bind.dialect.name != "sqlite":
+        art = get_artifact(s, tenant_id, job_id, name)
+        content = art.content
+        return art, (content[i:i + chunk] for i in range(0, len(content), chunk))
+    row = s.execute(select(Artifact, literal_column("artifacts.rowid")).where(
+        Artifact.job_id == job.id, Artifact.name == name)).first()
+    if row is None:
+        raise NotFound(f"job {job_id!r} has no artifact {name!r}", code="artifact_not_found", path="name")
+    art, rowid = row
+    raw = bind.raw_connection()
+
+    def pieces() -> Iterator[bytes]:
+        try:
+            with raw.driver_connection.blobopen("artifacts", "content", rowid, readonly=True) as blob:
+                while data := blob.read(chunk):
+                    yield data
+        finally:
+            raw.close()
+
+    return art, pieces()
 
 
 def get_artifact(s: Session, tenant_id: str, job_id: str, name: str) -> Artifact:

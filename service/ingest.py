@@ -6,11 +6,15 @@ against the catalogue with ``kbts.spec.check_plan``; errors carry the field's JS
 """
 from __future__ import annotations
 
+import gc
+import threading
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from typing import Any
 
 from motion.errors import WallbuilderError
 
+from service.api.safejson import first_nul
 from service.jobs.runner import load_inputs, optional_import
 from service.sandbox import parse_in_sandbox
 from service.settings import Settings
@@ -54,9 +58,36 @@ def summarise(plan) -> dict:
     }
 
 
+_gc_lock = threading.Lock()
+_gc_holders = 0
+_bulk_state = {"was_enabled": True}
+
+
+@contextmanager
+def bulk_allocation():
+    """No cyclic garbage collection while a big plan is validated: its hundreds of thousands
+    of small objects (none in cycles) would trigger a full collection every few thousand, a
+    quarter of the validation time. Process-wide (gc is), counted across threads, restored when
+    the last holder leaves; memory is still freed by reference counting meanwhile."""
+    global _gc_holders
+    with _gc_lock:
+        if _gc_holders == 0:
+            _bulk_state["was_enabled"] = gc.isenabled()
+            gc.disable()
+        _gc_holders += 1
+    try:
+        yield
+    finally:
+        with _gc_lock:
+            _gc_holders -= 1
+            if _gc_holders == 0 and _bulk_state["was_enabled"]:
+                gc.enable()
+
+
 def ingest_document(document: dict, settings: Settings, *, warnings: list[str] = (), source_format: str = "json",
                     ) -> Ingested:
-    plan, _catalog = load_inputs(document, settings.database_url)
+    with bulk_allocation():
+        plan, _catalog = load_inputs(document, settings.database_url)
     return Ingested(document=document, name=(plan.name or "unnamed")[:200], summary=summarise(plan),
                     warnings=list(warnings), source_format=source_format)
 
@@ -89,4 +120,9 @@ def check_import_options(options: Any) -> dict:
 
 def ingest_file(data: bytes, filename: str, settings: Settings, options: dict | None = None) -> Ingested:
     document, warnings, fmt = read_upload(data, filename, settings, options)
+    nul = first_nul(document)
+    if nul is not None:
+        from service.errors import InvalidRequest
+
+        raise InvalidRequest("text may not contain NUL (\\u0000) characters", code="nul_character", path=nul)
     return ingest_document(document, settings, warnings=warnings, source_format=fmt or "json")

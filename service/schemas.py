@@ -8,6 +8,7 @@ from pydantic import BaseModel, ConfigDict, Field, field_serializer
 
 JobState = Literal["queued", "running", "succeeded", "failed", "cancelled"]
 JobKind = Literal["plan", "simulate"]
+ResultPart = Literal["kind", "plan", "simulation", "renders", "worker"]
 T = TypeVar("T")
 
 
@@ -75,7 +76,7 @@ class PlanDetail(PlanOut):
 class JobCreate(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
-    plan_id: str = Field(min_length=1, max_length=64)
+    plan_id: str = Field(min_length=1, max_length=64, pattern=r"^[^\x00]+$")
     kind: JobKind = "plan"
     options: dict[str, Any] = Field(default_factory=dict, description=(
         "`plots` (bool, default true: PNG artifacts), `site` (bool, default true: pallets, stations, routes and "
@@ -113,6 +114,20 @@ class JobResult(BaseModel):
     renders: Optional[dict[str, Any]] = Field(
         default=None, description="simulate jobs: the rendered frames (status, backend, frames with their bricks) "
                                   "or why there are none")
+
+
+class KeyOut(_Out):
+    id: str
+    prefix: str = Field(description="the key's first characters, as shown to its owner")
+    admin: bool
+    created_at: datetime
+    revoked_at: Optional[datetime] = None
+    links: dict[str, str] = {}
+
+    @field_serializer("revoked_at")
+    def _ser_revoked(self, t: datetime | None) -> str | None:
+        t = _utc(t)
+        return None if t is None else t.isoformat()
 
 
 class MaterialRecord(BaseModel):

@@ -1,9 +1,9 @@
 """Request dependencies: settings, a DB session, the calling principal (Bearer key + rate limit)."""
 from __future__ import annotations
 
-from typing import Annotated, Iterator
+from typing import Annotated, Iterator, Optional
 
-from fastapi import Depends, Request
+from fastapi import Depends, Path, Query, Request
 from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 from sqlalchemy.orm import Session
 from starlette.concurrency import run_in_threadpool
@@ -50,8 +50,17 @@ async def authenticate(request: Request) -> security.Principal:
     key_hash = security.hash_key(plain)
     principal = state.key_cache.get(key_hash)
     if principal is None:
+        # an address that keeps sending wrong keys is refused before the database is asked
+        client = request.client.host if request.client else "?"
+        wait = state.auth_failures.wait(client)
+        if wait > 0:
+            raise RateLimited("too many failed authentications from this address; wait before trying again",
+                              retry_after=wait, code="auth_rate_limited")
         principal = await run_in_threadpool(_lookup_key, state.settings.database_url, plain)
         if principal is None:
+            state.auth_failures.take(client)
+            if len(state.auth_failures) > 10_000:
+                state.auth_failures.forget_full()
             raise Unauthorized("unknown or revoked API key", code="invalid_api_key")
         state.key_cache.put(key_hash, principal)
     wait = state.rate_limiter.take(principal.key_id)
@@ -79,3 +88,11 @@ def admin_principal(principal: Annotated[security.Principal, Depends(current_pri
 
 PrincipalDep = Annotated[security.Principal, Depends(current_principal)]
 AdminDep = Annotated[security.Principal, Depends(admin_principal)]
+
+
+# Path and query parameters as the database can store them: no NUL (PostgreSQL text cannot hold
+# one) and no longer than their column; a longer or NUL-bearing value is a 422 naming it.
+NO_NUL = r"^[^\x00]+$"
+IdPath = Annotated[str, Path(min_length=1, max_length=64, pattern=NO_NUL, description="an id")]
+NamePath = Annotated[str, Path(min_length=1, max_length=200, pattern=NO_NUL)]
+IdQuery = Annotated[Optional[str], Query(min_length=1, max_length=64, pattern=NO_NUL)]

@@ -3,7 +3,6 @@ result, artifacts."""
 from __future__ import annotations
 
 import asyncio
-import importlib.util
 import json
 import time
 from typing import Annotated, Optional
@@ -14,13 +13,13 @@ from sqlalchemy import bindparam, select
 from starlette.concurrency import run_in_threadpool
 
 from service import crud
-from service.api.deps import BEARER_OPENAPI, PrincipalDep, SessionDep, authenticate
+from service.api.deps import BEARER_OPENAPI, PrincipalDep, SessionDep, authenticate, IdPath, IdQuery, NamePath
 from service.db import get_engine
 from service.errors import InvalidRequest, NotAvailable, NotFound
-from service.jobs.runner import JOB_OPTIONS, sim_options
+from service.jobs.options import check_job_options
 from service.jobs import store
 from service.models import TERMINAL_STATES, Job
-from service.schemas import ArtifactOut, ErrorBody, JobCreate, JobOut, JobResult, JobState, Page
+from service.schemas import ArtifactOut, ErrorBody, JobCreate, JobOut, JobResult, JobState, Page, ResultPart
 
 router = APIRouter(prefix="/jobs", tags=["jobs"])
 
@@ -57,18 +56,11 @@ def create_job(
     """Queue a job. The row is committed before the engine hears of it; the same
     ``Idempotency-Key`` with the same body returns the same job."""
     engine = request.app.state.engine
-    if body.kind == "plan":
-        unknown = sorted(set(body.options) - JOB_OPTIONS)
-        if unknown:
-            raise InvalidRequest(f"unknown option {unknown[0]!r} for a plan job (known: {sorted(JOB_OPTIONS)})",
-                                 code="unknown_option", path=f"options.{unknown[0]}")
-    for name in JOB_OPTIONS:
-        if not isinstance(body.options.get(name, True), bool):
-            raise InvalidRequest(f"options.{name} is true or false", code="invalid_option", path=f"options.{name}")
-    if body.kind == "simulate" and importlib.util.find_spec("sim.run") is not None:
-        sim_options({k: v for k, v in body.options.items() if k not in JOB_OPTIONS}, plots=True)
+    check_job_options(body.kind, body.options)  # 422 naming the option, before any row exists
     job, created = crud.create_job(s, principal.tenant_id, plan_id=body.plan_id, kind=body.kind,
-                                   options=body.options, engine=engine.name, idempotency_key=idempotency_key)
+                                   options=body.options, engine=engine.name, idempotency_key=idempotency_key,
+                                   max_active=request.app.state.settings.tenant_max_active_jobs,
+                                   max_stored_bytes=request.app.state.settings.tenant_max_bytes)
     s.commit()
     if created:
         try:
@@ -86,7 +78,7 @@ def list_jobs(
     principal: PrincipalDep,
     s: SessionDep,
     state: Optional[JobState] = None,
-    plan_id: Annotated[Optional[str], Query(max_length=64)] = None,
+    plan_id: IdQuery = None,
     limit: Annotated[int, Query(ge=1, le=200)] = 50,
     offset: Annotated[int, Query(ge=0, le=10**9)] = 0,
 ) -> Page[JobOut]:
@@ -99,7 +91,7 @@ def list_jobs(
 
 
 @router.get("/{job_id}", response_model=JobOut, responses=ERRORS, openapi_extra=BEARER_OPENAPI)
-async def get_job(job_id: str, request: Request) -> Response:
+async def get_job(job_id: IdPath, request: Request) -> Response:
     """The job's state, stage and progress (the hot path: no dependency tree, one indexed read
     in the threadpool, one serialisation)."""
     principal = await authenticate(request)
@@ -116,7 +108,7 @@ async def get_job(job_id: str, request: Request) -> Response:
 
 
 @router.post("/{job_id}/cancel", response_model=JobOut, responses={**ERRORS, 409: {"model": ErrorBody}})
-def cancel_job(job_id: str, principal: PrincipalDep, s: SessionDep) -> JobOut:
+def cancel_job(job_id: IdPath, principal: PrincipalDep, s: SessionDep) -> JobOut:
     """Cancel: a queued job at once, a running one at its next check (between stages and bricks)."""
     job = crud.cancel_job(s, principal.tenant_id, job_id)
     s.commit()
@@ -145,7 +137,7 @@ def _snapshot(url: str, tenant_id: str, job_id: str) -> dict | None:
 @router.get("/{job_id}/events", responses={**ERRORS, 200: {"content": {"text/event-stream": {}},
                                                            "description": "server-sent events"}},
             response_class=StreamingResponse)
-async def job_events(job_id: str, request: Request, principal: PrincipalDep) -> StreamingResponse:
+async def job_events(job_id: IdPath, request: Request, principal: PrincipalDep) -> StreamingResponse:
     """Server-sent events: ``event: job`` with the job's JSON whenever its state, stage or
     progress changes; the stream ends with ``event: end`` once the job is finished."""
     url = request.app.state.settings.database_url
@@ -177,11 +169,20 @@ async def job_events(job_id: str, request: Request, principal: PrincipalDep) -> 
                              headers={"Cache-Control": "no-cache", "X-Accel-Buffering": "no"})
 
 
+RESULT_CHUNK = 1 << 20  # [B] of result JSON per streamed chunk
+
+
 @router.get("/{job_id}/result", response_model=JobResult, responses={**ERRORS, 409: {"model": ErrorBody}})
-def job_result(job_id: str, principal: PrincipalDep, s: SessionDep) -> JobResult:
+def job_result(job_id: IdPath, principal: PrincipalDep, s: SessionDep,
+               part: Annotated[Optional[ResultPart], Query(description=(
+                   "only this top-level field of the result, as its own JSON document"))] = None) -> Response:
     """The job's output: ``plan`` (the ``wallbuilder plan`` document) and, for simulate jobs,
-    ``simulation``. 409 until the job has succeeded."""
-    return JobResult(**crud.get_result(s, principal.tenant_id, job_id))
+    ``simulation`` and ``renders``; ``worker`` says which process ran it. 409 until the job
+    has succeeded. Streamed as stored (a big result is never parsed in the API process);
+    ``?part=plan`` (``simulation``, ``renders``, ...) returns that field alone."""
+    chunks = crud.stream_result(s, principal.tenant_id, job_id, part, chunk=RESULT_CHUNK)
+    s.close()  # what is read is ours (or has its own connection): free the session's
+    return StreamingResponse(chunks, media_type="application/json")
 
 
 def _artifact_out(job_id: str, a) -> ArtifactOut:
@@ -190,14 +191,16 @@ def _artifact_out(job_id: str, a) -> ArtifactOut:
 
 
 @router.get("/{job_id}/artifacts", response_model=list[ArtifactOut], responses=ERRORS)
-def list_artifacts(job_id: str, principal: PrincipalDep, s: SessionDep) -> list[ArtifactOut]:
+def list_artifacts(job_id: IdPath, principal: PrincipalDep, s: SessionDep) -> list[ArtifactOut]:
     return [_artifact_out(job_id, a) for a in crud.list_artifacts(s, principal.tenant_id, job_id)]
 
 
 @router.get("/{job_id}/artifacts/{name}", responses={**ERRORS, 200: {
     "content": {"application/octet-stream": {}, "image/png": {}, "text/csv": {}, "application/json": {}},
     "description": "the file"}}, response_class=Response)
-def get_artifact(job_id: str, name: str, principal: PrincipalDep, s: SessionDep) -> Response:
-    a = crud.get_artifact(s, principal.tenant_id, job_id, name)
-    return Response(content=a.content, media_type=a.media_type,
-                    headers={"Content-Disposition": f'attachment; filename="{a.name}"'})
+def get_artifact(job_id: IdPath, name: NamePath, principal: PrincipalDep, s: SessionDep) -> Response:
+    a, chunks = crud.stream_artifact(s, principal.tenant_id, job_id, name)
+    headers = {"Content-Disposition": f'attachment; filename="{a.name}"', "Content-Length": str(a.size)}
+    media_type = a.media_type
+    s.close()
+    return StreamingResponse(chunks, media_type=media_type, headers=headers)

@@ -1,23 +1,27 @@
 """``/v1/plans``: upload (JSON body or multipart ``file``), list, read, delete."""
 from __future__ import annotations
 
-import json
+import itertools
+import logging
+
 from typing import Annotated
 
 from fastapi import APIRouter, Query, Request, Response
+from fastapi.responses import StreamingResponse
 from starlette.concurrency import run_in_threadpool
 from starlette.datastructures import UploadFile
 from starlette.formparsers import MultiPartException, MultiPartParser
 
 from service import crud
-from service.api import uploads
-from service.api.deps import PrincipalDep, SessionDep
+from service.api import safejson, uploads
+from service.api.deps import PrincipalDep, SessionDep, IdPath
 from service.db import session_scope
 from service.errors import InvalidRequest, UnsupportedMediaType
-from service.ingest import Ingested, check_import_options, ingest_document, ingest_file
+from service.ingest import Ingested, bulk_allocation, check_import_options, ingest_document, ingest_file
 from service.models import Plan
 from service.schemas import PLAN_UPLOAD_OPENAPI, ErrorBody, Page, PlanDetail, PlanOut
 
+log = logging.getLogger(__name__)
 router = APIRouter(prefix="/plans", tags=["plans"])
 
 ERRORS = {401: {"model": ErrorBody}, 404: {"model": ErrorBody}, 422: {"model": ErrorBody}, 429: {"model": ErrorBody}}
@@ -59,13 +63,9 @@ async def _read_multipart(request: Request, limit: int) -> tuple[bytes, str, str
             if not isinstance(options, str):
                 raise InvalidRequest("options is a form field holding a JSON object, not a file",
                                      code="invalid_options", path="options")
-            try:
-                options = json.loads(options)
-            except json.JSONDecodeError as exc:
-                raise InvalidRequest(f"options is not JSON: {exc.msg}", code="invalid_options",
-                                     path="options") from None
+            options = safejson.loads(options, where="options", code="invalid_options")
             options = check_import_options(options)
-        return data, part.filename or "", uploads.base_media_type(part.content_type), options
+        return data, uploads.safe_filename(part.filename), uploads.base_media_type(part.content_type), options
     finally:
         await form.close()
 
@@ -81,8 +81,13 @@ async def create_plan(request: Request, principal: PrincipalDep, response: Respo
     media = uploads.base_media_type(request.headers.get("content-type"))
     if media == "application/json" or media.endswith("+json"):
         body = await uploads.read_all(uploads.limited(request.stream(), limit))
-        document = uploads.parse_json_body(body)
-        ingested: Ingested = await run_in_threadpool(ingest_document, document, settings)
+        # parsing and validation (linear, ~1.4 s of CPU for a 20 MB plan) run off the event loop
+
+        def parse_and_check() -> Ingested:
+            with bulk_allocation():
+                return ingest_document(uploads.parse_json_body(body), settings)
+
+        ingested: Ingested = await run_in_threadpool(parse_and_check)
         filename = None
     elif media == "multipart/form-data":
         data, filename, declared, options = await _read_multipart(request, limit)
@@ -93,11 +98,16 @@ async def create_plan(request: Request, principal: PrincipalDep, response: Respo
         raise UnsupportedMediaType("send the plan as application/json or multipart/form-data (field 'file')",
                                    code="unsupported_media_type")
 
+    if await request.is_disconnected():  # the client gave up while we validated: store nothing
+        log.info("plan upload abandoned by the client before it was stored")
+        return Response(status_code=499)
+
     def store() -> PlanOut:
         with session_scope(settings.database_url) as s:
             plan = crud.create_plan(s, principal.tenant_id, document=ingested.document, name=ingested.name,
                                     summary=ingested.summary, source_format=ingested.source_format,
-                                    filename=filename, warnings=ingested.warnings)
+                                    filename=filename, warnings=ingested.warnings,
+                                    max_stored_bytes=settings.tenant_max_bytes)
             return plan_out(plan)
 
     out = await run_in_threadpool(store)
@@ -119,12 +129,16 @@ def list_plans(
 
 
 @router.get("/{plan_id}", response_model=PlanDetail, responses=ERRORS)
-def get_plan(plan_id: str, principal: PrincipalDep, s: SessionDep) -> PlanDetail:
-    return plan_out(crud.get_plan(s, principal.tenant_id, plan_id, with_document=True), detail=True)
+def get_plan(plan_id: IdPath, principal: PrincipalDep, s: SessionDep) -> Response:
+    """The plan with its ``document`` as stored, streamed (a 20 MB plan is never parsed here)."""
+    plan, chunks = crud.stream_document(s, principal.tenant_id, plan_id)
+    head = plan_out(plan).model_dump_json()[:-1] + ',"document":'
+    s.close()
+    return StreamingResponse(itertools.chain([head.encode()], chunks, [b"}"]), media_type="application/json")
 
 
 @router.delete("/{plan_id}", status_code=204, responses={**ERRORS, 409: {"model": ErrorBody}})
-def delete_plan(plan_id: str, principal: PrincipalDep, s: SessionDep) -> Response:
+def delete_plan(plan_id: IdPath, principal: PrincipalDep, s: SessionDep) -> Response:
     """Delete a plan with its finished jobs and artifacts (409 while one of its jobs is queued or running)."""
     crud.delete_plan(s, principal.tenant_id, plan_id)
     s.commit()

@@ -1,0 +1,161 @@
+"""Real building models in (issue 14): import and lay out every file in ../shared/realworld/cad/.
+
+Per file: walls in the file, masonry walls found, plan walls laid, skipped by reason, openings,
+bricks, laid masonry volume (bricks and lintels with their joints) against the masonry volume from the
+geometry kernel, overlapping brick pairs, time. Files with no masonry print the refusal.
+Storeys are laid one after another (walls stacked on each other are not junctions).
+
+    PYTHONPATH=. .venv/bin/python benchmarks/bench_cad.py [FILE ...]   # the real files, then 500 walls
+    PYTHONPATH=. .venv/bin/python benchmarks/bench_cad.py --large      # only the 500-wall timing
+"""
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+REAL = ROOT.parent / "shared" / "realworld" / "cad"
+
+
+def _kernel_volume(path: Path, summary: dict) -> float:
+    """Masonry volume from the geometry kernel, openings subtracted: each masonry wall's solid
+    times the share of its body that its masonry leaves take [m^3]; and which walls have a
+    closed solid (the others' volume is undefined), and how many do not."""
+    import ifcopenshell
+
+    from kbts.importers.ifc_geometry import kernel_meshes
+
+    model = ifcopenshell.open(str(path))
+    share = summary.get("masonry_share", {})
+    els = [model.by_guid(g) for g in share]
+    meshes = kernel_meshes(model, els, subtract_openings=True)
+    closed = [el for el in els if el.id() in meshes and meshes[el.id()].closed]
+    vol = sum(meshes[el.id()].volume * share[el.GlobalId] for el in closed)
+    return vol, {el.GlobalId for el in closed}, len(els) - len(closed)
+
+
+def main(argv: list[str]) -> int:
+    from kbts.catalog import Catalog
+    from motion.errors import WallbuilderError as PlanError
+    from kbts.importers import read_plan_file
+    from kbts.importers.layout_check import laid_volume, layout_by_storey, lintel_volume, overlapping_pairs
+    from kbts.spec import check_plan, parse_plan
+
+    files = [Path(a) for a in argv] or sorted(p for p in REAL.glob("*") if p.suffix.lower() in (".ifc", ".dxf"))
+    if not files:
+        print(f"no files (looked in {REAL})")
+        return 0
+    catalog = Catalog.from_seed()
+    print(f"{'file':40s} {'walls':>5s} {'mas.':>4s} {'laid':>4s} {'ops':>4s} {'bricks':>7s} {'laid m3':>8s} "
+          f"{'kern m3':>8s} {'ratio':>6s} {'overlap':>7s} {'time s':>6s}  skipped / refusal")
+    for f in files:
+        t0 = time.perf_counter()
+        try:
+            res = read_plan_file(f, catalog=catalog)
+            plan = parse_plan(res.plan)
+            check_plan(plan, catalog)
+            layouts = layout_by_storey(plan, catalog)
+            bricks = sum(len(lay.bricks) for _, lay in layouts)
+            vol = sum(laid_volume(lay.bricks, sub) + lintel_volume(lay, sub) for sub, lay in layouts)
+            over = sum(overlapping_pairs(lay.bricks) for _, lay in layouts)
+            dt = time.perf_counter() - t0
+            s = res.summary
+            kern, solid, n_open = _kernel_volume(f, s) if f.suffix.lower() == ".ifc" else (float("nan"), set(), 0)
+            if f.suffix.lower() == ".ifc":  # compare walls whose kernel body is a closed solid only
+                vol = sum(laid_volume(lay.bricks, sub, sources=solid) + lintel_volume(lay, sub, sources=solid)
+                          for sub, lay in layouts)
+            note = f" ({n_open} walls with an open surface body left out of the volumes)" if n_open else ""
+            print(f"{f.name[:40]:40s} {s.get('walls_in_file', 0):5d} {s.get('masonry_walls', 0):4d} "
+                  f"{s.get('walls', len(plan.walls)):4d} {s.get('openings', 0):4d} {bricks:7d} {vol:8.2f} {kern:8.2f} "
+                  f"{vol / kern if kern == kern and kern > 0 else float('nan'):6.3f} {over:7d} {dt:6.2f}  "
+                  f"{s.get('skipped', {})}{note}")
+        except PlanError as exc:
+            dt = time.perf_counter() - t0
+            print(f"{f.name[:40]:40s} {'':5s} {'':4s} {'':4s} {'':4s} {'':7s} {'':8s} {'':8s} {'':6s} {'':7s} {dt:6.2f}  "
+                  f"refused [{exc.code}] {exc.path or ''}: {exc}")
+    return 0
+
+
+
+
+def grid_model(n_x: int, n_y: int, room: float = 3.0, height: float = 1.0) -> bytes:
+    """A synthetic IFC storey of n_x x n_y rooms of 115 mm clay walls (plain extrusions, a
+    door in every other wall): (n_x + 1) n_y + (n_y + 1) n_x walls, for the import timing."""
+    import math
+
+    import ifcopenshell.api
+    import ifcopenshell.api.project
+    import ifcopenshell.util.element
+
+    run = ifcopenshell.api.run
+    f = ifcopenshell.api.project.create_file(version="IFC4")
+    project = run("root.create_entity", f, ifc_class="IfcProject", name="grid")
+    run("unit.assign_unit", f, units=[run("unit.add_si_unit", f, unit_type="LENGTHUNIT")])
+    model = run("context.add_context", f, context_type="Model")
+    body = run("context.add_context", f, context_type="Model", context_identifier="Body", target_view="MODEL_VIEW", parent=model)
+    axis = run("context.add_context", f, context_type="Model", context_identifier="Axis", target_view="GRAPH_VIEW", parent=model)
+    site = run("root.create_entity", f, ifc_class="IfcSite", name="Site")
+    storey = run("root.create_entity", f, ifc_class="IfcBuildingStorey", name="EG")
+    run("aggregate.assign_object", f, products=[site], relating_object=project)
+    run("aggregate.assign_object", f, products=[storey], relating_object=site)
+    mat = run("material.add_material", f, name="Ziegel")
+    t = 0.115
+    k = 0
+    segs = [((i * room, j * room), ((i + 1) * room, j * room)) for j in range(n_y + 1) for i in range(n_x)]
+    segs += [((i * room, j * room), (i * room, (j + 1) * room)) for i in range(n_x + 1) for j in range(n_y)]
+    for a, b in segs:
+        k += 1
+        wall = run("root.create_entity", f, ifc_class="IfcWall", name=f"W{k}")
+        run("spatial.assign_container", f, products=[wall], relating_structure=storey)
+        yaw = math.atan2(b[1] - a[1], b[0] - a[0])
+        m = np.eye(4)
+        m[:2, :2] = [[math.cos(yaw), -math.sin(yaw)], [math.sin(yaw), math.cos(yaw)]]
+        m[:2, 3] = a
+        run("geometry.edit_object_placement", f, product=wall, matrix=m)
+        run("geometry.assign_representation", f, product=wall, representation=run(
+            "geometry.add_axis_representation", f, context=axis, axis=[(0.0, 0.0), (room, 0.0)]))
+        run("geometry.assign_representation", f, product=wall, representation=run(
+            "geometry.add_wall_representation", f, context=body, length=room, height=height, thickness=t, offset=-t / 2))
+        lset = run("material.add_material_set", f, name="115", set_type="IfcMaterialLayerSet")
+        layer = run("material.add_layer", f, layer_set=lset, material=mat)
+        run("material.edit_layer", f, layer=layer, attributes={"LayerThickness": t})
+        run("material.assign_material", f, products=[wall], type="IfcMaterialLayerSetUsage", material=lset)
+        ifcopenshell.util.element.get_material(wall).OffsetFromReferenceLine = -t / 2
+    return f.to_string().encode()
+
+
+def bench_large(n_x: int = 12, n_y: int = 20) -> None:
+    """Import and layout time of a synthetic model of about 500 walls, beside an anchor (the
+    layout of the same plan read back from its JSON document)."""
+    from kbts.catalog import Catalog
+    from kbts.importers import read_plan_bytes
+    from kbts.importers.layout_check import layout_by_storey, overlapping_pairs
+    from kbts.spec import check_plan, parse_plan
+
+    catalog = Catalog.from_seed()
+    data = grid_model(n_x, n_y)
+    t0 = time.perf_counter()
+    res = read_plan_bytes(data, "grid.ifc", catalog=catalog)
+    t1 = time.perf_counter()
+    plan = parse_plan(res.plan)
+    check_plan(plan, catalog)
+    layouts = layout_by_storey(plan, catalog)
+    t2 = time.perf_counter()
+    n_b = sum(len(lay.bricks) for _, lay in layouts)
+    over = sum(overlapping_pairs(lay.bricks) for _, lay in layouts)
+    print(f"synthetic {res.summary['walls_in_file']} walls: import {t1 - t0:.2f} s, layout {t2 - t1:.2f} s "
+          f"({n_b} bricks, {over} overlapping pairs), import/layout = {(t1 - t0) / (t2 - t1):.2f}")
+
+
+if __name__ == "__main__":
+    args = sys.argv[1:]
+    if args[:1] == ["--large"]:
+        bench_large()
+        sys.exit(0)
+    code = main(args)
+    if not args:
+        bench_large()
+    sys.exit(code)
