@@ -153,8 +153,15 @@ def test_program_cycles_follow_the_documents_parameter_sets(program, robot):
 
     from kbts.program_trajectories import program_cycles
 
-    doc, cycles, _ = program
+    doc, _, _ = program
     key = next(t["parameters"] for t in doc["program"] if t["task"] == "place").split("#")[0]
+    # transfers from rest to rest (ptp), so that the whole approach height is a straight line
+    # (a blended cycle's lines span its clearance band only: tests/motion/test_blend.py)
+    doc = copy.deepcopy(doc)
+    for phase in doc["parameter_sets"][key].values():
+        if "trajectory_transfer" in phase:
+            phase["trajectory_transfer"]["value"] = "ptp"
+    cycles, _ = program_cycles(doc, robot, max_cycles=1)
     edited = copy.deepcopy(doc)
     for phase in edited["parameter_sets"][key].values():
         if "approach_height" in phase:
