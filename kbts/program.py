@@ -44,18 +44,22 @@ from motion.route import Route
 LOCALIZE_TIME = 2.0  # [s] standing still at a stop for the auto-locating procedure
 
 PICK_PARAMS = ("gripper_opening", "gripper_force", "pick_offset", "approach_height", "approach_speed",
+               "clearance_band", "grip_overlap",
                "retract_height", "retract_speed", "cartesian_acceleration", "payload_mass",
                "trajectory_transfer", "trajectory_approach", "trajectory_retract", "transfer_speed_fraction",
                "transfer_acceleration_fraction")
 MORTAR_PARAMS = ("mortar_pass_length", "mortar_pass_speed", "mortar_open_time", "trajectory_mortar",
                  "cartesian_acceleration")
 PLACE_PARAMS = ("place_offset", "approach_height", "approach_speed", "place_distance", "place_speed",
+                "clearance_band",
                 "retract_height", "retract_speed", "cartesian_acceleration", "trajectory_transfer",
                 "trajectory_approach", "trajectory_place", "trajectory_retract", "transfer_speed_fraction",
                 "transfer_acceleration_fraction", "gripper_opening")
-# the trajectory type of each phase the brick cycle (motion.pickplace) runs
-CYCLE_TRAJECTORIES = {"transfer": "joint", "mortar": "linear", "approach": "linear", "place": "linear",
-                      "retract": "linear"}
+# the trajectory types each phase of the brick cycle (motion.pickplace) can run, and the
+# CycleParams.transfer_method of the transfer's
+CYCLE_TRAJECTORIES = {"transfer": ("ptp", "gear", "blend", "joint"), "mortar": ("linear",),
+                      "approach": ("linear",), "place": ("linear",), "retract": ("linear",)}
+TRANSFER_METHOD = {"joint": "ptp", "ptp": "ptp", "gear": "gear", "blend": "blend"}
 
 Pose = tuple[float, float, float, float]
 
@@ -66,6 +70,8 @@ CYCLE_RULE_PARAMS = ("approach_height", "retract_height", "approach_speed", "ret
                      "place_speed", "cartesian_acceleration", "transfer_speed_fraction",
                      "transfer_acceleration_fraction", "mortar_pass_length", "mortar_pass_speed", "pick_offset",
                      "place_offset", *(f"trajectory_{p}" for p in CYCLE_TRAJECTORIES))
+# ... and what it takes when a rule sets it (else these defaults; documents written before them)
+CYCLE_OPTIONAL = {"clearance_band": None, "grip_overlap": 0.0}
 
 
 def cycle_params(tp: TechnologyParameters, base: CycleParams = CycleParams()) -> CycleParams:
@@ -76,7 +82,8 @@ def cycle_params(tp: TechnologyParameters, base: CycleParams = CycleParams()) ->
     offsets [m]. What no rule sets (mortar station, dwell times, jerk) stays ``base``'s. Raises
     :class:`kbts.errors.RuleError` naming the rule when it asks for a trajectory type the
     cycle does not run."""
-    return _cycle_params({k: (getattr(tp, k).value, getattr(tp, k).rule) for k in CYCLE_RULE_PARAMS}, base)
+    return _cycle_params({k: (getattr(tp, k).value, getattr(tp, k).rule)
+                          for k in (*CYCLE_RULE_PARAMS, *CYCLE_OPTIONAL)}, base)
 
 
 def cycle_params_of(parameter_set: dict, base: CycleParams = CycleParams()) -> CycleParams:
@@ -96,13 +103,13 @@ def cycle_params_of(parameter_set: dict, base: CycleParams = CycleParams()) -> C
 
 def _cycle_params(v: dict, base: CycleParams) -> CycleParams:
     """From ``{name: (value, rule)}`` of :data:`CYCLE_RULE_PARAMS`."""
-    for phase, kind in CYCLE_TRAJECTORIES.items():
+    for phase, kinds in CYCLE_TRAJECTORIES.items():
         value, rule = v[f"trajectory_{phase}"]
-        if value != kind:
+        if value not in kinds:
             raise RuleError(f"rule {rule!r} sets trajectory_{phase} = {value!r}: the brick cycle runs its "
-                            f"{phase} phase as {kind!r}", code="trajectory_unsupported",
+                            f"{phase} phase as {' or '.join(repr(k) for k in kinds)}", code="trajectory_unsupported",
                             path=f"rules.{rule}.trajectory_{phase}")
-    x = {k: val for k, (val, _) in v.items()}
+    x = {**CYCLE_OPTIONAL, **{k: val for k, (val, _) in v.items()}}
     lin = base.linear
     acc = float(x["cartesian_acceleration"])
     approach = CartesianLimits(v=float(x["approach_speed"]), a=acc, j=lin.j, omega=lin.omega, alpha=lin.alpha,
@@ -114,8 +121,20 @@ def _cycle_params(v: dict, base: CycleParams) -> CycleParams:
                    placement_speed=float(x["place_speed"]), mortar_pass_length=float(x["mortar_pass_length"]),
                    mortar_speed=float(x["mortar_pass_speed"]), transfer_speed=float(x["transfer_speed_fraction"]),
                    transfer_acceleration=float(x["transfer_acceleration_fraction"]),
+                   transfer_method=TRANSFER_METHOD[x["trajectory_transfer"]],
+                   clearance_band=_band(x), grip_overlap=float(x["grip_overlap"]),
                    pick_offset=tuple(float(c) for c in x["pick_offset"]),
                    place_offset=tuple(float(c) for c in x["place_offset"]))
+
+
+def _band(x: dict) -> float | None:
+    """The clearance band [m] from the parameter values ``x``: at most the approach and retract
+    heights, above the settle stretch (None: the whole approach height)."""
+    b = x.get("clearance_band")
+    if b is None:
+        return None
+    b = min(float(b), float(x["approach_height"]), float(x["retract_height"]))
+    return b if b > float(x["place_distance"]) else None
 
 
 @dataclass(frozen=True)
