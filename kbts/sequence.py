@@ -13,9 +13,12 @@ O(n log n) overall.
 """
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from kbts.junctions import Junctions
+from kbts.layout_model import BrickTable
 
 EPS_OVERLAP = 1e-6  # 1 um: overlaps smaller than this do not support [m]
 LEVEL_STRIDE = 1.0e4  # separates courses in the sort key; larger than any run [m]
@@ -143,10 +146,6 @@ def build_sequence(cols: dict, lintels: list, junc: Junctions):
 
     Returns (BrickTable in build order, lintels with ``seq`` and ``supports`` (brick row
     indices of the returned table))."""
-    from dataclasses import replace
-
-    from kbts.layout import BrickTable
-
     n = len(cols["z"])
     seq = _order(cols, lintels)
     perm = np.argsort(seq[:n], kind="stable")  # bricks in build order

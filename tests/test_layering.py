@@ -53,10 +53,12 @@ def _package_imports(path: Path, package: str) -> set[str]:
         elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module \
                 and (node.module == package or node.module.startswith(package + ".")):
             out.add(node.module)
+            # ``from kbts import bond``: the names may be modules of the package
+            out.update(f"{node.module}.{a.name}" for a in node.names)
     return out
 
 
-@pytest.mark.parametrize("package", ["kbts.catalog"])
+@pytest.mark.parametrize("package", ["kbts.catalog", "kbts"])
 def test_no_import_circles_inside(package: str) -> None:
     """Inside a package the modules import one way (a deferred import is still a circle)."""
     folder = ROOT.joinpath(*package.split("."))

@@ -1,0 +1,342 @@
+"""A run's laying context: its bond, joints, courses, end conditions and grid anchors.
+
+A run (:mod:`kbts.junctions`) is laid on one bond grid anchored at ``g0`` (a head-joint centre
+[m] along the run); at a bonded end the grid is anchored so that the quoin is whole, and a run
+bonded at both ends keeps a second grid ``g1`` from the far end, the two meeting at ``cut_at``.
+:func:`end_adjust` says how far each course runs past a run end (corners, T-junctions, English
+corners); :func:`course_extent` gives each course's present intervals. Frames: a run's
+coordinate ``s`` along its axis [m]; course k (1 = lowest).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from kbts import bond as bondmod
+from kbts.errors import LayoutError
+from kbts.junctions import Junctions, Run
+from kbts.layout_model import LayoutOptions
+from kbts.openings import OpeningSpan
+
+EPS = 1e-7  # [m]
+TOL_LEN = 1e-6  # 1 um [m]
+
+
+# --------------------------------------------------------------------------------------------
+@dataclass
+class RunCtx:
+    index: int
+    run: Run
+    bond: str
+    brick_id: str
+    l: float
+    w: float
+    h: float
+    bed: float
+    j: float  # adjusted head joint [m]
+    j_nominal: float
+    thickness: float
+    base_z: float
+    min_cut: float  # fraction of l
+    wall_courses: list[int]
+    end_courses: list[int]  # courses of the partner at each end (0: no partner)
+    tee_courses: list = field(default_factory=list)  # courses of each T-junction's stem
+    g0: float = 0.0
+    g1: float | None = None  # grid anchor of the far end when both ends are bonded [m]
+    cut_at: float = 0.0  # where the two grids meet [m]
+    n_courses: int = 0
+    courses: list = field(default_factory=list)  # per course: list of (a, b, fa, fb)
+    fixed: list = field(default_factory=list)  # per course: fixed joint centres (sorted)
+    pieces: list = field(default_factory=list)  # per course: (starts, ends, elems(str array))
+
+    shift: int = 0  # course-type offset of the bond (English corners: the two walls differ)
+    english_ends: tuple = (None, None)  # per end: index of the outer leaf at an English corner
+
+    def pattern(self, k: int) -> bondmod.CoursePattern:
+        return bondmod.course_pattern(self.bond, k + self.shift, self.l, self.w, self.j)
+
+    def per_leaf(self, k: int) -> bool:
+        """Course k's leaves end differently (a stretcher course at an English corner)."""
+        english = any(e is not None and e >= 0 for e in self.english_ends) or \
+            any(getattr(t, "english_leaf", None) is not None for t in self.run.tees)
+        return english and self.pattern(k).elements == ("S",)
+
+
+def course_pitch(w, b) -> float:
+    return b.height + w.bed_joint
+
+
+def n_courses(w, b) -> int:
+    return max(1, int(math.floor(w.height / course_pitch(w, b) + 0.5 + 1e-9)))
+
+
+def end_adjust(ctx: RunCtx, e: int, k: int, leaf: int | None = None) -> tuple[float, bool]:
+    """(how far the course extends beyond run end e [m], whether the end is a fixed joint).
+
+    At an English-bond corner of one-brick walls the wall showing stretchers passes through
+    with its outer leaf only (its inner leaf stops at the other wall's inner face) and the other
+    wall's header course runs on to that outer leaf: its first piece is the queen closer."""
+    end = ctx.run.ends[e]
+    if end.kind == "free":
+        return 0.0, False
+    through = ((k % 2 == 1) == end.through_odd) or k > ctx.end_courses[e]
+    outer = ctx.english_ends[e]
+    if outer == -1:  # an English stem end
+        if k > ctx.end_courses[e]:
+            return end.partner_thickness / 2, False
+        if ctx.pattern(k).elements == ("H",):
+            return end.partner_thickness / 2 - ctx.w - ctx.j, True
+        return -(end.partner_thickness / 2 + ctx.j), True
+    if outer is not None and k <= ctx.end_courses[e]:
+        if through:
+            if leaf is None or leaf == outer:
+                return end.partner_thickness / 2, False
+            return -(end.partner_thickness / 2 + ctx.j), True
+        return end.partner_thickness / 2 - ctx.w - ctx.j, True
+    if through:
+        return end.partner_thickness / 2, False
+    return -(end.partner_thickness / 2 + ctx.j), True
+
+
+def present(ctx: RunCtx, k: int) -> list[tuple[float, float]]:
+    out: list[list[float]] = []
+    for rw, n in zip(ctx.run.walls, ctx.wall_courses):
+        if n < k:
+            continue
+        if out and abs(out[-1][1] - rw.s0) < TOL_LEN:
+            out[-1][1] = rw.s1
+        else:
+            out.append([rw.s0, rw.s1])
+    return [(a, b) for a, b in out]
+
+
+def opening_spans(plan, ctx: RunCtx) -> list[OpeningSpan]:
+    spans = []
+    for rw in ctx.run.walls:
+        w = plan.walls[rw.index]
+        for oi, o in enumerate(w.openings):
+            if rw.reversed:
+                s0, s1 = rw.s1 - o.offset - o.width, rw.s1 - o.offset
+            else:
+                s0, s1 = rw.s0 + o.offset, rw.s0 + o.offset + o.width
+            spans.append(OpeningSpan(rw.index, oi, o.id, round(s0, 9), round(s1, 9), round(o.sill, 9),
+                                     round(o.head, 9)))
+    return spans
+
+
+def check_clear(ctx: RunCtx, op: OpeningSpan, s0: float, s1: float, what: str, plan) -> None:
+    """An opening (or its lintel) must keep clear of corners and T-junctions of the run."""
+    path = f"walls[{op.wall_index}].openings[{op.opening_index}].offset"
+    wid = plan.walls[op.wall_index].id
+    zones = []
+    for e, end in enumerate(ctx.run.ends):
+        if end.kind != "free":
+            edge = 0.0 if e == 0 else ctx.run.length
+            half = end.partner_thickness / 2 + ctx.j
+            zones.append((edge - half, edge + half))
+    for t in ctx.run.tees:
+        half = t.stem_thickness / 2 + ctx.j
+        zones.append((t.s - half, t.s + half))
+    for z0, z1 in zones:
+        if s0 < z1 - EPS and s1 > z0 + EPS:
+            raise LayoutError(
+                f"{what} of opening {op.id!r} in wall {wid!r} runs into a junction with another wall "
+                f"(it must keep {1e3 * (z1 - z0) / 2:.0f} mm clear of the junction's centre line)",
+                code="opening_at_junction", path=path)
+
+
+def english_corners(plan, junc: Junctions) -> tuple[dict[int, int], dict[tuple[int, int], int]]:
+    """English-bond corners of one-brick walls: the two walls must show stretchers and headers
+    in opposite courses, so each run gets a course-type shift (0 or 1, two-colouring the corner
+    graph) and passes through in the courses it shows stretchers; and, per corner end, the
+    index of its outer leaf (the one away from the other wall)."""
+    def english(r: int) -> bool:
+        w = plan.walls[junc.runs[r].walls[0].index]
+        return w.bond == "english"
+
+    shifts: dict[int, int] = {}
+    outer: dict[tuple[int, int], int] = {}
+    for r, run in enumerate(junc.runs):
+        if not english(r):
+            continue
+        for e, end in enumerate(run.ends):
+            if end.kind != "corner" or not english(end.partner):
+                continue
+            if r not in shifts:
+                shifts[r] = 1 - shifts[end.partner] if end.partner in shifts else 0
+            if end.partner not in shifts:
+                shifts[end.partner] = 1 - shifts[r]
+            p = junc.runs[end.partner]
+            here = run.origin if e == 0 else run.origin + run.u * run.length
+            into = p.u if np.linalg.norm(p.origin - here) < 1e-3 else -p.u
+            outer[(r, e)] = 0 if float(into @ run.n) > 0 else 1
+    for (r, e), _ in outer.items():
+        end = junc.runs[r].ends[e]
+        end.through_odd = shifts[r] == 0  # odd courses show stretchers when not shifted
+    # T-junctions of one-brick English walls: the stem shows headers where the through wall
+    # shows stretchers; its header course runs on to the through wall's far leaf, whose near
+    # leaf leaves a gap for it; its stretcher course stops at the through wall's face
+    for q, run in enumerate(junc.runs):
+        if not english(q):
+            continue
+        for t in run.tees:
+            if t.crossing or not english(t.stem):
+                continue
+            shifts.setdefault(q, 0)
+            shifts.setdefault(t.stem, 1 - shifts[q])
+            srun = junc.runs[t.stem]
+            e = next(i for i, en in enumerate(srun.ends) if en.kind == "stem" and en.partner == q)
+            outer[(t.stem, e)] = -1  # marks an English stem end
+            here = run.origin + run.u * t.s
+            into = srun.u if np.linalg.norm(srun.origin - here) < 1e-3 else -srun.u
+            t.english_leaf = 1 if float(into @ run.n) > 0 else 0  # the through wall's near leaf
+    return shifts, outer
+
+
+def make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions,
+              shifts: dict | None = None, outer: dict | None = None,
+              joints: dict[str, tuple[float, float]] | None = None) -> RunCtx:
+    run = junc.runs[r]
+    first = plan.walls[run.walls[0].index]
+    b = bricks[run.walls[0].index]
+    wall_courses = [n_courses(plan.walls[rw.index], bricks[rw.index]) for rw in run.walls]
+    end_courses = []
+    for e, end in enumerate(run.ends):
+        if end.kind == "free":
+            end_courses.append(0)
+            continue
+        prun = junc.runs[end.partner]
+        if end.kind == "corner":
+            # the partner's wall at the end that meets us
+            here = run.origin if e == 0 else run.origin + run.u * run.length
+            d0 = np.linalg.norm(prun.origin - here)
+            rw = prun.walls[0] if d0 < 1e-3 else prun.walls[-1]
+        else:
+            here = run.origin if e == 0 else run.origin + run.u * run.length
+            s = float((here - prun.origin) @ prun.u)
+            rw = next((m for m in prun.walls if m.s0 - 1e-3 <= s <= m.s1 + 1e-3), prun.walls[0])
+        end_courses.append(n_courses(plan.walls[rw.index], bricks[rw.index]))
+    mcf = options.min_cut_fraction if options.min_cut_fraction is not None else b.min_cut_fraction
+    ctx = RunCtx(r, run, first.bond, b.id, b.length, b.width, b.height, first.bed_joint,
+                  first.head_joint, first.head_joint, first.thickness, first.base_z, mcf,
+                  wall_courses, end_courses)
+    ctx.n_courses = max(wall_courses)
+    ctx.shift = (shifts or {}).get(r, 0)
+    ctx.english_ends = tuple((outer or {}).get((r, e)) for e in (0, 1))
+    for t in run.tees:
+        srun = junc.runs[t.stem]
+        point = run.origin + t.s * run.u
+        s_other = float((point - srun.origin) @ srun.u)
+        rw = next((m for m in srun.walls if m.s0 - 1e-3 <= s_other <= m.s1 + 1e-3), srun.walls[0])
+        ctx.tee_courses.append(n_courses(plan.walls[rw.index], bricks[rw.index]))
+    adjust_joint(ctx, first.head_joint_tolerance, *(joints or {}).get(first.mortar, (0.0, math.inf)))
+    ctx.g0 = round(anchor(ctx), 9)
+    ends = run.ends
+    if ends[0].kind != "free" and ends[1].kind != "free":
+        # bonded at both ends: each end keeps its own grid (whole quoins, half-brick laps at
+        # the junction) and the two grids meet at one column, inside an opening if there is
+        # one (the sill and lintel courses take the cut), else mid-run
+        k = 1 if ends[1].through_odd else 2
+        ctx.g1 = round(run.length + ends[1].partner_thickness / 2 + ctx.j / 2 - ctx.pattern(k).phase, 9)
+        spans = opening_spans(plan, ctx)
+        if spans:
+            widest = max(spans, key=lambda o: round(o.s1 - o.s0, 6))  # ties: the first (robust to noise)
+            ctx.cut_at = (widest.s0 + widest.s1) / 2
+        else:
+            ctx.cut_at = run.length / 2
+    return ctx
+
+
+def choose_tee_parity(junc: Junctions, ctxs: list[RunCtx]) -> bool:
+    """Let each stem pass through the other wall in the courses whose bond grid has a head
+    joint nearest the stem's centre line, so the bricks beside the gap are three-quarter bats
+    rather than short cuts. Returns whether anything changed."""
+    changed = False
+    for q, ctx in enumerate(ctxs):
+        for t in ctx.run.tees:
+            if getattr(t, "english_leaf", None) is not None:
+                continue  # set by the English bond's course types
+            dist = []
+            for k in (1, 2):
+                g, _ = bondmod.grid_joints(ctx.pattern(k), ctx.g0, t.s - 1.0, t.s + 1.0)
+                dist.append(float(np.min(np.abs(g - t.s))) if len(g) else np.inf)
+            if t.crossing:
+                if t.stem < q:
+                    continue  # the crossing's parity is chosen with the lower-numbered run
+                # both runs leave gaps, in opposite courses: suit both grids as well as can be
+                other = ctxs[t.stem]
+                t2 = next(x for x in other.run.tees if x.crossing and x.stem == q)
+                d2 = []
+                for k in (1, 2):
+                    g, _ = bondmod.grid_joints(other.pattern(k), other.g0, t2.s - 1.0, t2.s + 1.0)
+                    d2.append(float(np.min(np.abs(g - t2.s))) if len(g) else np.inf)
+                dist = [dist[0] + d2[1], dist[1] + d2[0]]
+            odd = dist[0] <= dist[1] + 1e-9
+            if odd != t.stem_through_odd:
+                changed = True
+                t.stem_through_odd = odd
+                if t.crossing:
+                    for t2 in junc.runs[t.stem].tees:
+                        if t2.crossing and t2.stem == q:
+                            t2.stem_through_odd = not odd
+                    continue
+                for e in junc.runs[t.stem].ends:
+                    if e.kind == "stem" and e.partner == q:
+                        e.through_odd = odd
+    return changed
+
+
+def course_extent(ctx: RunCtx, k: int, leaf: int | None = None):
+    """Present intervals of course k (of one leaf, or all) with the run's end conditions:
+    (a, b, fa, fb) list."""
+    out = []
+    for a, b in present(ctx, k):
+        fa = fb = False
+        if abs(a) < TOL_LEN:
+            d, fa = end_adjust(ctx, 0, k, leaf)
+            a = -d
+        if abs(b - ctx.run.length) < TOL_LEN:
+            d, fb = end_adjust(ctx, 1, k, leaf)
+            b = b + d
+        out.append((a, b, fa, fb))
+    return out
+
+
+def adjust_joint(ctx: RunCtx, tol: float, lo: float = 0.0, hi: float = math.inf) -> None:
+    """Head-joint adjustment within tolerance ``tol`` [m] so that course 1 is a whole number of
+    units, and only to a joint inside the mortar's range [lo, hi] [m] (a short wall with a large
+    tolerance could otherwise get a 120 mm perpend)."""
+    pat = bondmod.course_pattern(ctx.bond, 1, ctx.l, ctx.w, ctx.j)
+    if not pat.single or tol <= 0:
+        return
+    if any(e.kind != "free" for e in ctx.run.ends) or ctx.run.tees:
+        # at junctions the courses' extents differ by the other wall's thickness: keep the
+        # nominal joint, on which a half-brick return gives the half-brick lap exactly
+        return
+    ext = course_extent(ctx, 1)
+    if len(ext) != 1:
+        return
+    a, b, _, _ = ext[0]
+    length = b - a
+    unit = pat.alongs[0]
+    n = int(round((length + ctx.j) / (unit + ctx.j)))
+    if n < 2:
+        return
+    j2 = (length - n * unit) / (n - 1)
+    if abs(j2 - ctx.j) <= tol + 1e-9 and j2 > 0 and lo - 1e-9 <= j2 <= hi + 1e-9:
+        ctx.j = j2
+
+
+def anchor(ctx: RunCtx) -> float:
+    """The grid anchor g0 (a head-joint centre) of the run [m]."""
+    j = ctx.j
+    ends = ctx.run.ends
+    if ends[0].kind != "free":
+        k = 1 if ends[0].through_odd else 2
+        return -ends[0].partner_thickness / 2 - j / 2 - ctx.pattern(k).phase
+    if ends[1].kind != "free":
+        k = 1 if ends[1].through_odd else 2
+        return ctx.run.length + ends[1].partner_thickness / 2 + j / 2 - ctx.pattern(k).phase
+    return -j / 2
