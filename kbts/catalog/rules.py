@@ -70,8 +70,21 @@ _PARAM_SPECS: dict[str, tuple[str, str]] = {
     "mortar_open_time": ("s", "positive"),
     "speed_scale": ("", "fraction"),
     "acceleration_scale": ("", "fraction"),
+    # masonry rules the layout applies and names (data/materials/masonry_rules.yaml)
+    "min_cut_length": ("m", "nonneg"),
+    "gauge_bed_joint_min": ("m", "positive"),
+    "gauge_bed_joint_max": ("m", "positive"),
+    "lap_height_fraction": ("", "nonneg"),
+    "lap_min_length": ("m", "nonneg"),
+    "lift_per_day": ("m", "positive"),
+    "movement_joint_spacing": ("m", "positive"),
+    "slenderness_limit": ("", "positive"),
+    "free_standing_effective_height_factor": ("", "positive"),
 }
 PARAMETER_NAMES: tuple[str, ...] = tuple(_PARAM_SPECS)
+MASONRY_PARAMETERS: tuple[str, ...] = (
+    "min_cut_length", "gauge_bed_joint_min", "gauge_bed_joint_max", "lap_height_fraction", "lap_min_length",
+    "lift_per_day", "movement_joint_spacing", "slenderness_limit", "free_standing_effective_height_factor")
 
 
 @dataclass(frozen=True)
@@ -323,6 +336,64 @@ def resolve_rules(catalog: Catalog, brick_id: str, mortar_id: str) -> Technology
     )
 
 
+@dataclass(frozen=True)
+class MasonryRules:
+    """The masonry (trade) rules for one brick type in one mortar, each a :class:`Param` or
+    None when no rule of the catalogue sets it (then the layout does not apply it).
+
+    min_cut_length: no piece shorter than this is laid [m] (beside the brick type's own
+    ``min_cut_fraction``); gauge_bed_joint_min / _max: the range bed joints may take to bring
+    sills and heads onto course lines [m]; lap_height_fraction and lap_min_length: EN 1996-1-1
+    8.1.4, units overlap by max(fraction x unit height, length) [-, m]; lift_per_day: the
+    height of wall built in one day [m]; movement_joint_spacing: the longest wall without a
+    movement joint [m]; slenderness_limit: the largest effective height over thickness [-],
+    with free_standing_effective_height_factor: effective height over height of a wall free at
+    its top and ends [-]."""
+
+    brick: str
+    mortar: str
+    min_cut_length: Param | None = None
+    gauge_bed_joint_min: Param | None = None
+    gauge_bed_joint_max: Param | None = None
+    lap_height_fraction: Param | None = None
+    lap_min_length: Param | None = None
+    lift_per_day: Param | None = None
+    movement_joint_spacing: Param | None = None
+    slenderness_limit: Param | None = None
+    free_standing_effective_height_factor: Param | None = None
+
+    def value(self, name: str, default: float) -> float:
+        p = getattr(self, name)
+        return default if p is None else float(p.value)
+
+    def lap_min(self, unit_height: float) -> tuple[float, str | None]:
+        """(the least lap between perpends of consecutive courses [m], the rule's id) for units
+        ``unit_height`` high [m]; (0, None) when no rule sets it."""
+        f, m = self.lap_height_fraction, self.lap_min_length
+        if f is None and m is None:
+            return 0.0, None
+        v = max(self.value("lap_height_fraction", 0.0) * unit_height, self.value("lap_min_length", 0.0))
+        rid = (f or m).rule if (f is None or m is None or f.rule == m.rule) else f"{f.rule}+{m.rule}"
+        return v, rid
+
+    def rules_used(self) -> list[str]:
+        return sorted({getattr(self, n).rule for n in MASONRY_PARAMETERS if getattr(self, n) is not None})
+
+
+def resolve_masonry(catalog: Catalog, brick_id: str, mortar_id: str) -> MasonryRules:
+    """The :class:`MasonryRules` for laying ``brick_id`` in ``mortar_id`` (most specific rule
+    wins, as for :func:`resolve_rules`); unknown brick or mortar ids resolve the rules that
+    apply to any."""
+    sel = _select(catalog, brick_id, mortar_id)
+    params = {n: Param(sel[n][0], sel[n][1], _PARAM_SPECS[n][0]) for n in MASONRY_PARAMETERS if n in sel}
+    out = MasonryRules(brick_id, mortar_id, **params)
+    lo, hi = out.gauge_bed_joint_min, out.gauge_bed_joint_max
+    if lo is not None and hi is not None and lo.value > hi.value:
+        raise RuleError(f"rules {lo.rule!r} / {hi.rule!r}: gauge_bed_joint_min {lo.value} m exceeds gauge_bed_joint_max "
+                        f"{hi.value} m", code="rule_invalid_value", path=f"rules.{hi.rule}.parameters.gauge_bed_joint_max")
+    return out
+
+
 class RuleResolver:
     """:func:`resolve_rules` with a cache per (brick, mortar), for programs of many bricks."""
 
@@ -338,5 +409,5 @@ class RuleResolver:
         return hit
 
 
-__all__ = ["PARAMETER_NAMES", "PHASES", "Param", "RuleResolver", "TechnologyParameters", "resolve_rules",
+__all__ = ["MASONRY_PARAMETERS", "MasonryRules", "PARAMETER_NAMES", "PHASES", "Param", "resolve_masonry", "RuleResolver", "TechnologyParameters", "resolve_rules",
            "validate_rule", "validate_rules"]

@@ -1,0 +1,65 @@
+# Masonry (trade) rules the layout applies and names in its warnings and output, beside the
+# program's technology rules in rules.yaml (same format: applies_to {brick, mortar}, the most
+# specific rule wins, then the higher priority). Values are SI: m, or ratios [-].
+# kbts.catalog.rules.resolve_masonry reads them; a parameter no rule sets is not applied.
+rules:
+  - id: masonry-min-cut
+    name: No piece shorter than 40 mm
+    source: >-
+      Site practice: a piece shorter than about 40 mm cannot be cut cleanly or bedded and
+      breaks on laying. Applies beside each brick type's own min_cut_fraction (bricks.yaml,
+      a quarter of the length); the larger of the two holds, except that a header course may
+      start with a queen closer (half the brick's width).
+    parameters:
+      min_cut_length: 0.040          # [m]
+  - id: masonry-gauge
+    name: Bed joints 8 to 12 mm to keep gauge
+    source: >-
+      EN 1996-1-1 8.1.5 allows 6 to 15 mm joints in general-purpose mortar; a gauge rod sets
+      the courses out with bed joints kept within 10 +/- 2 mm (BS 8000-3 / PD 6697 practice:
+      gauge of four courses of 65 mm bricks = 300 mm with 10 mm joints), so that sills and
+      heads land on course lines.
+    parameters:
+      gauge_bed_joint_min: 0.008     # [m]
+      gauge_bed_joint_max: 0.012     # [m]
+  - id: en1996-lap
+    name: Units overlap by 0.4 x unit height or 40 mm (EN 1996-1-1 8.1.4)
+    source: >-
+      EN 1996-1-1:2005+A1:2012, 8.1.4.1(1): masonry units in a wall overlap on alternate
+      courses by 0.4 times the unit height or 40 mm, whichever is the greater.
+    parameters:
+      lap_height_fraction: 0.4
+      lap_min_length: 0.040          # [m]
+  - id: masonry-lift
+    name: At most 1.5 m of wall height a day
+    source: >-
+      Site practice for cement-lime mortar (BS 8000-3 / PD 6697 guidance): lay no more than
+      about 1.5 m of height of a wall in one day, so the fresh mortar below is not squeezed
+      out; the work is racked back at the ends of a day's lift.
+    parameters:
+      lift_per_day: 1.5              # [m]
+  - id: movement-joints-clay
+    name: Movement joints in clay brickwork at most 12 m apart
+    source: >-
+      PD 6697:2019 / BS EN 1996-2 guidance: vertical movement joints in clay brickwork at
+      10 to 12 m spacing (up to 15 m), the first no more than half that from a corner.
+    parameters:
+      movement_joint_spacing: 12.0   # [m]
+  - id: movement-joints-block
+    name: Movement joints in concrete blockwork at most 6 m apart
+    applies_to: {brick: block-440x215x100}
+    source: >-
+      PD 6697:2019 / BS EN 1996-2 guidance: concrete block masonry shrinks; vertical movement
+      joints at about 6 m spacing.
+    parameters:
+      movement_joint_spacing: 6.0    # [m]
+  - id: free-standing-slenderness
+    name: Free-standing walls limited to effective height over thickness 27
+    source: >-
+      EN 1996-1-1 5.5.1.4: the slenderness ratio hef/tef of a masonry wall should not exceed
+      27; a wall free at its top and ends stands as a cantilever, hef = 2 h (EN 1996-1-1 5.5.1.2
+      for walls free along an edge). Exposed sites need lower limits (national guidance on
+      free-standing walls by wind zone): give a lower value here for them.
+    parameters:
+      slenderness_limit: 27.0
+      free_standing_effective_height_factor: 2.0
