@@ -12,8 +12,8 @@ Walls are centre lines (``start`` -> ``end``) with a thickness. Where walls shar
 - a run end meeting another run's interior (at a shared point of two collinear walls, or on a
   wall's centre line) perpendicularly forms a **T-junction**: in alternate courses the stem
   passes through the other wall (which leaves a gap for it) or stops at its face;
-- two runs crossing at right angles (four walls at a point, or a run through another's
-  interior) pass through in turns, each leaving a gap for the other in alternate courses.
+- two runs crossing at right angles (four walls at a point, a run through another's
+  interior, or two walls through each other's interiors) pass through in turns, each leaving a gap for the other in alternate courses.
 
 One-brick English-bond walls meeting at a corner or a T show stretchers and headers in
 opposite courses. At a corner the stretcher course passes through with its outer leaf and the
@@ -28,7 +28,10 @@ are laid without overlaps and fully supported, but their perpends may come close
 quarter brick; every such place is reported in the layout's warnings.
 
 Anything else (oblique junctions, more than two runs at a point) is refused with a
-:class:`kbts.errors.LayoutError` naming the wall. Frames: site frame, x, y on the floor [m].
+:class:`kbts.errors.LayoutError` naming the wall; so are walls whose footprints run into each
+other anywhere but at one of these junctions (:func:`check_footprints`: crossing without a
+shared point, butting off the other's centre line, overlapping on one line), naming both walls
+and the point. Frames: site frame, x, y on the floor [m].
 A run's coordinate ``s`` runs along its axis ``u`` from ``origin`` [m]; ``n`` is the left normal.
 """
 from __future__ import annotations
@@ -36,6 +39,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
+import shapely
 
 from kbts.errors import LayoutError
 
@@ -291,6 +295,7 @@ def find_junctions(walls: list[WallGeom]) -> Junctions:
         raise LayoutError(
             f"junction of walls {', '.join(map(repr, ids))} is not supported: only straight continuations, "
             "right-angled corners and T-junctions are bonded", code="junction_unsupported", path=path(members[-1]))
+    _interior_crossings(walls, runs, wall_run)
     # corner parity: greedy two-colouring so that most runs pass through on the same courses
     for ra, ea, rb, eb, _ in corners:
         pa, pb = parity.get(ra), parity.get(rb)
@@ -317,6 +322,29 @@ def find_junctions(walls: list[WallGeom]) -> Junctions:
             t.stem_through_odd = next(e.through_odd for e in runs[t.stem].ends
                                       if e.kind == "stem" and e.partner == q)
     return Junctions(runs, wall_run)
+
+
+def _interior_crossings(walls: list[WallGeom], runs: list[Run], wall_run: list[int]) -> None:
+    """Walls whose centre lines cross at a right angle strictly inside both (no shared point)
+    cross as runs do at a shared point (:func:`_add_cross`). Oblique ones are left to
+    :func:`check_footprints`, which refuses them. Candidates from a shapely STRtree."""
+    if len(walls) < 2:
+        return
+    lines = [shapely.LineString([w.start, w.end]) for w in walls]
+    tree = shapely.STRtree(lines)
+    for i, k in zip(*tree.query(lines, predicate="crosses")):
+        if i >= k or wall_run[i] == wall_run[k]:
+            continue
+        hit = lines[i].intersection(lines[k])
+        if hit.geom_type != "Point":
+            continue
+        p = np.array([hit.x, hit.y])
+        if min(np.linalg.norm(p - np.asarray(q, float)) for w in (walls[i], walls[k]) for q in (w.start, w.end)) < TOL_NODE:
+            continue  # at an end point: a node, handled with the junctions
+        if abs(float(_unit(walls[i]) @ _unit(walls[k]))) > TOL_ANGLE:
+            continue
+        _check_courses(walls[i], walls[k], f"walls[{walls[k].index}]")
+        _add_cross(runs, wall_run[i], wall_run[k], p)
 
 
 def _snap(s: float) -> float:
@@ -374,6 +402,17 @@ def _interior_hit(lines: _Lines, i: int, p: np.ndarray, exclude: set[int] = froz
 
 
 def _check_perp(walls, a, b, da, db, path) -> None:
+    if abs(float(da @ db)) > 1 - TOL_ANGLE:
+        wa, wb = walls[a // 2], walls[b // 2]
+        u = _unit(wa)
+        sb = sorted(float(np.subtract(p, wa.start) @ u) for p in (wb.start, wb.end))
+        la = float(np.linalg.norm(np.subtract(wa.end, wa.start)))
+        lo, hi = max(0.0, sb[0]), min(la, sb[1])
+        p0, p1 = np.add(wa.start, lo * u) * 1e3, np.add(wa.start, hi * u) * 1e3
+        raise LayoutError(
+            f"walls {wa.id!r} and {wb.id!r} lie on one line and overlap from ({p0[0]:.0f}, {p0[1]:.0f}) to "
+            f"({p1[0]:.0f}, {p1[1]:.0f}) mm: a wall may continue another only from its end point",
+            code="walls_overlap", path=path)
     if abs(float(da @ db)) > TOL_ANGLE:
         ang = float(np.degrees(np.arccos(np.clip(abs(float(da @ db)), 0, 1))))
         raise LayoutError(
@@ -386,3 +425,85 @@ def _check_courses(wa: WallGeom, wb: WallGeom, path: str) -> None:
         raise LayoutError(
             f"walls {wa.id!r} and {wb.id!r} meet but their courses differ (base, brick height or bed joint), "
             "so they cannot be bonded", code="junction_mismatch", path=path)
+
+
+TOL_FOOTPRINT = 5e-4  # 0.5 mm: footprints that only touch (faces in contact) do not collide [m]
+
+
+def check_footprints(walls: list[WallGeom], junc: Junctions) -> None:
+    """Refuse walls whose footprints (centre line +- half the thickness, end to end) intersect
+    anywhere but at a junction that bonds them: raises :class:`LayoutError` ``walls_cross``
+    naming both walls and the point [mm, site frame]. Candidate pairs come from a shapely
+    STRtree (n log n); each pair bonded by a junction (the same run, a corner, a T or a
+    crossing) may overlap only within the junction's square."""
+    if len(walls) < 2:
+        return
+    polys = [shapely.LineString([w.start, w.end]).buffer(max(w.thickness / 2 - TOL_FOOTPRINT, 1e-6), cap_style="flat")
+             for w in walls]
+    tree = shapely.STRtree(polys)
+    pairs = tree.query(polys, predicate="intersects")
+    for i, k in zip(*pairs):
+        if i >= k:
+            continue
+        wi, wk = walls[i], walls[k]
+        inter = polys[i].intersection(polys[k])
+        if inter.area < 1e-9:
+            continue
+        ri, rk = junc.wall_run[i], junc.wall_run[k]
+        if ri == rk:
+            continue  # chained end to end in one run
+        if rk in junc.partners(ri):
+            # bonded: the overlap must be the junction's own square (around the meeting point)
+            meet = _meeting_point(wi, wk)
+            reach = (wi.thickness + wk.thickness) / 2 + TOL_NODE
+            if meet is not None and shapely.Point(meet).buffer(reach * 1.5).contains(inter):
+                continue
+        _refuse_crossing(wi, wk, inter)
+
+
+def _meeting_point(a: WallGeom, b: WallGeom) -> np.ndarray | None:
+    """Where the centre lines of a and b (as infinite lines) meet [m]; None if parallel."""
+    pa, pb = np.asarray(a.start, float), np.asarray(b.start, float)
+    da, db = np.subtract(a.end, a.start), np.subtract(b.end, b.start)
+    den = da[0] * db[1] - da[1] * db[0]
+    if abs(den) < 1e-12:
+        return None
+    t = ((pb[0] - pa[0]) * db[1] - (pb[1] - pa[1]) * db[0]) / den
+    return pa + t * da
+
+
+def _cross2(u, v) -> float:
+    """z of the cross product of two plane vectors [m]."""
+    return float(u[0] * v[1] - u[1] * v[0])
+
+
+def _refuse_crossing(a: WallGeom, b: WallGeom, inter) -> None:
+    ua, ub = _unit(a), _unit(b)
+    cos = abs(float(ua @ ub))
+    c = inter.centroid
+    pt = f"({c.x * 1e3:.0f}, {c.y * 1e3:.0f}) mm"
+    path = f"walls[{b.index}]"
+    if cos > 1 - TOL_ANGLE:
+        off = abs(_cross2(ua, np.subtract(b.start, a.start)))
+        what = "lie on one line and overlap" if off < TOL_NODE else f"overlap side by side ({off * 1e3:.0f} mm apart)"
+        raise LayoutError(f"walls {a.id!r} and {b.id!r} {what} around {pt}: walls may not share masonry",
+                          code="walls_overlap", path=path)
+    ang = float(np.degrees(np.arccos(np.clip(cos, 0.0, 1.0))))
+    # an end of one wall inside the other's footprint: it butts against it off its centre line
+    for w, other in ((b, a), (a, b)):
+        for end, name in ((w.start, "start"), (w.end, "end")):
+            rel = np.subtract(end, other.start)
+            u = _unit(other)
+            s = float(rel @ u)
+            off = abs(_cross2(u, rel))
+            length = float(np.linalg.norm(np.subtract(other.end, other.start)))
+            if -TOL_NODE <= s <= length + TOL_NODE and off < other.thickness / 2:
+                raise LayoutError(
+                    f"wall {w.id!r} ends ({name}) inside wall {other.id!r} at ({end[0] * 1e3:.0f}, {end[1] * 1e3:.0f}) mm, "
+                    f"{off * 1e3:.0f} mm off its centre line and at {ang:.1f} degrees to it: a junction needs the wall's "
+                    "end on the other's centre line (or end point), at a right angle",
+                    code="walls_cross", path=f"walls[{w.index}].{name}")
+    raise LayoutError(
+        f"walls {a.id!r} and {b.id!r} cross at {pt} at {ang:.1f} degrees without a junction: walls that cross must "
+        "meet at right angles with their centre lines through one point, or be split there", code="walls_cross",
+        path=path)

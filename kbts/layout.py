@@ -33,7 +33,7 @@ import numpy as np
 
 from kbts.courses import fill_run, plan_courses
 from kbts.errors import CatalogError, LayoutError
-from kbts.junctions import WallGeom, find_junctions
+from kbts.junctions import WallGeom, check_footprints, find_junctions
 from kbts.layout_model import BrickTable, Layout, LayoutOptions, Lintel, WallInfo
 from kbts.layout_tables import bricks_table, count_quantities, placed_lintels, wall_infos
 from kbts.openings import LintelPlacement
@@ -90,6 +90,7 @@ def layout_plan(plan, catalog, progress=None, cancel=None, options: LayoutOption
     geoms, bricks = _wall_geoms(plan, catalog)
     _check_size(plan, bricks, options.max_bricks)
     junc = find_junctions(geoms)
+    check_footprints(geoms, junc)
     shifts, outer = english_corners(plan, junc)
     # head-joint range of each mortar [m]: the joint adjustment stays inside it
     joints = {m.id: (m.head_joint_min, m.head_joint_max) for m in catalog.mortars.values()}
