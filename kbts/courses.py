@@ -6,13 +6,15 @@ from the bond grid (:mod:`kbts.fill`) and repairs what the grid cannot guarantee
 """
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from kbts import bond as bondmod
 from kbts.errors import CatalogError, LayoutError
 from kbts.fill import fill_segment, repair
 from kbts.layout_model import LayoutOptions
-from kbts.openings import LintelPlacement, blocked_courses, choose_lintel, lintel_course, lintel_slots, place_lintel
+from kbts.openings import LintelPlacement, OpeningSpan, blocked_courses, choose_lintel, lintel_course, lintel_slots, place_lintel
 from kbts.run_context import EPS, RunCtx, check_clear, course_extent, opening_spans
 
 
@@ -32,45 +34,130 @@ def subtract(a: float, b: float, fa: bool, fb: bool, blocked: list[tuple[float, 
     return segs
 
 
+def _lintel_pmin(ctx: RunCtx, kl: int) -> float:
+    return min(bondmod.min_piece(e, ctx.l, ctx.w, ctx.j, ctx.min_cut) for e in ctx.pattern(kl).elements)
+
+
+def _choose(catalog, ctx: RunCtx, op: OpeningSpan, path: str):
+    try:
+        return choose_lintel(catalog, op.s1 - op.s0, ctx.thickness, ctx.h, ctx.bed)
+    except CatalogError as exc:
+        raise LayoutError(exc.message, code="no_lintel", path=path) from None
+
+
+def _place_one(ctx: RunCtx, op: OpeningSpan, lt, kl: int, options: LayoutOptions, wall_id: str,
+               lo: float, hi: float) -> LintelPlacement | None:
+    nc = lintel_slots(lt.height, ctx.h, ctx.bed)
+    near, own = [], []
+    for k in range(kl - 1, kl + nc + 1):
+        if 1 <= k <= ctx.n_courses:
+            g, _ = bondmod.grid_joints(ctx.pattern(k), ctx.g0, op.s0 - lt.length, op.s1 + lt.length)
+            if k == kl - 1:
+                near.append(g[(g < op.s0) | (g > op.s1)])
+            elif k == kl + nc:
+                near.append(g)
+            else:
+                own.append(g)
+    joints = np.sort(np.concatenate(near)) if near else np.empty(0)
+    return place_lintel(op, lt, ctx.h, ctx.bed, f"{wall_id}-L-{op.id}", joints, ctx.j,
+                        options.perpend_lap_fraction * ctx.l, own, _lintel_pmin(ctx, kl), lo=lo, hi=hi)
+
+
+def _place_lintels(plan, catalog, ctx: RunCtx, tops: list, options: LayoutOptions) -> list[LintelPlacement]:
+    """Lintels over the openings ``tops`` [(span, lintel course)] of one run, in order along it.
+
+    Lintels in the same courses never overlap: each keeps a joint, a piece no shorter than the
+    minimum cut and another joint from its neighbour. Where the pier between two openings is
+    too narrow for that (two bearings, the piece and two joints), one lintel spans both
+    openings (the shortest catalogue lintel that covers both with its bearing at each end);
+    if the openings' lintels sit in different courses, or no lintel is long enough, the plan is
+    refused naming the pier (``lintel_pier``)."""
+    tops = sorted(tops, key=lambda t: (round(t[0].s0, 9), round(t[0].s1, 9)))
+    groups: list[list] = []  # [span, kl, members]
+    for op, kl in tops:
+        groups.append([op, kl, [op]])
+    placed: list[LintelPlacement] = []
+    i = 0
+    while i < len(groups):
+        op, kl, members = groups[i]
+        w = plan.walls[op.wall_index]
+        path = f"walls[{op.wall_index}].openings[{op.opening_index}].width"
+        lt = _choose(catalog, ctx, op, path)
+        lo = -np.inf
+        prev = placed[-1] if placed else None
+        if prev is not None and _shares_courses(prev, kl, lt, ctx):
+            lo = prev.s1 + 2 * ctx.j + _lintel_pmin(ctx, kl)
+        hi = np.inf
+        if i + 1 < len(groups):
+            nop, nkl, _ = groups[i + 1]
+            nlt = _choose(catalog, ctx, nop, f"walls[{nop.wall_index}].openings[{nop.opening_index}].width")
+            if abs(nkl - kl) < max(lintel_slots(lt.height, ctx.h, ctx.bed), lintel_slots(nlt.height, ctx.h, ctx.bed)):
+                hi = nop.s0 - nlt.min_bearing - 2 * ctx.j - _lintel_pmin(ctx, nkl)
+        lp = _place_one(ctx, op, lt, kl, options, w.id, lo, hi)
+        if lp is None:
+            # merge with the neighbour it cannot share the pier with (the previous one first)
+            j = i - 1 if prev is not None and lo > op.s0 - lt.min_bearing - 1e-9 else i + 1
+            a, b = sorted((i, j))
+            if j < 0 or j >= len(groups):
+                raise LayoutError(f"lintel of opening {op.id!r} in wall {w.id!r} does not fit between its neighbours",
+                                  code="lintel_pier", path=path)
+            ga, gb = groups[a], groups[b]
+            wa = plan.walls[ga[0].wall_index]
+            pier = gb[0].s0 - ga[0].s1
+            names = f"openings {ga[0].id!r} and {gb[0].id!r} of wall {wa.id!r}"
+            if ga[1] != gb[1]:
+                raise LayoutError(
+                    f"the pier between {names} is {pier * 1e3:.0f} mm wide, too narrow for two lintel bearings, and "
+                    "their heads are in different courses, so one lintel cannot span both: widen the pier or align "
+                    "the heads", code="lintel_pier", path=f"walls[{gb[0].wall_index}].openings[{gb[0].opening_index}].offset")
+            span = OpeningSpan(ga[0].wall_index, ga[0].opening_index, f"{ga[0].id}+{gb[0].id}", ga[0].s0, gb[0].s1,
+                               min(ga[0].sill, gb[0].sill), max(ga[0].head, gb[0].head))
+            try:
+                choose_lintel(catalog, span.s1 - span.s0, ctx.thickness, ctx.h, ctx.bed)
+            except CatalogError as exc:
+                raise LayoutError(
+                    f"the pier between {names} is {pier * 1e3:.0f} mm wide, too narrow for two lintel bearings, and "
+                    f"one lintel over both would span {(span.s1 - span.s0) * 1e3:.0f} mm: {exc.message}",
+                    code="lintel_pier", path=f"walls[{gb[0].wall_index}].openings[{gb[0].opening_index}].offset") from None
+            groups[a:b + 1] = [[span, ga[1], ga[2] + gb[2]]]
+            if a < i:
+                placed.pop()
+            i = a
+            continue
+        placed.append(replace(lp, openings=tuple(m.id for m in members)))
+        i += 1
+    return placed
+
+
+def _shares_courses(prev: LintelPlacement, kl: int, lt, ctx: RunCtx) -> bool:
+    nc = lintel_slots(lt.height, ctx.h, ctx.bed)
+    return prev.course <= kl + nc - 1 and kl <= prev.course + prev.courses - 1
+
+
 def plan_courses(plan, catalog, ctx: RunCtx, warnings: list[str], options: LayoutOptions) -> list[LintelPlacement]:
     """Segments of every course of the run (openings, lintels, T-junction gaps cut out)."""
     spans = opening_spans(plan, ctx)
     lintels: list[LintelPlacement] = []
     blocked: list[list] = [[] for _ in range(ctx.n_courses + 2)]
+    tops = []  # (opening, lintel course) of the openings that get a lintel, along the run
     for op in spans:
         check_clear(ctx, op, op.s0, op.s1, "the side", plan)
         for k in blocked_courses(op.sill, op.head, ctx.h, ctx.bed, ctx.n_courses):
             blocked[k].append((op.s0, op.s1, False))
-        wall = plan.walls[op.wall_index]
-        path = f"walls[{op.wall_index}].openings[{op.opening_index}]"
         kl = lintel_course(op.head, ctx.h, ctx.bed)
         if kl > ctx.n_courses:
+            wall = plan.walls[op.wall_index]
             warnings.append(f"opening {op.id!r} of wall {wall.id!r} reaches the top of the wall: no lintel")
             continue
-        try:
-            lt = choose_lintel(catalog, op.s1 - op.s0, ctx.thickness, ctx.h, ctx.bed)
-        except CatalogError as exc:
-            raise LayoutError(exc.message, code="no_lintel", path=f"{path}.width") from None
-        nc = lintel_slots(lt.height, ctx.h, ctx.bed)
-        near, own = [], []
-        for k in range(kl - 1, kl + nc + 1):
-            if 1 <= k <= ctx.n_courses:
-                g, _ = bondmod.grid_joints(ctx.pattern(k), ctx.g0, op.s0 - lt.length, op.s1 + lt.length)
-                if k == kl - 1:
-                    near.append(g[(g < op.s0) | (g > op.s1)])
-                elif k == kl + nc:
-                    near.append(g)
-                else:
-                    own.append(g)
-        joints = np.sort(np.concatenate(near)) if near else np.empty(0)
-        pmin = min(bondmod.min_piece(e, ctx.l, ctx.w, ctx.j, ctx.min_cut) for e in ctx.pattern(kl).elements)
-        lp = place_lintel(op, lt, ctx.h, ctx.bed, f"{wall.id}-L-{op.id}", joints, ctx.j,
-                          options.perpend_lap_fraction * ctx.l, own, pmin)
+        tops.append((op, kl))
+    for lp in _place_lintels(plan, catalog, ctx, tops, options):
+        op = lp.opening
+        wall = plan.walls[op.wall_index]
         check_clear(ctx, op, lp.s0, lp.s1, "the lintel", plan)
-        if kl + lp.courses - 1 > ctx.n_courses:
+        if lp.course + lp.courses - 1 > ctx.n_courses:
             warnings.append(f"lintel of opening {op.id!r} in wall {wall.id!r} rises above the built height")
         lintels.append(lp)
-        for k in range(kl, min(ctx.n_courses, kl + lp.courses - 1) + 1):
+        for k in range(lp.course, min(ctx.n_courses, lp.course + lp.courses - 1) + 1):
             # bricks stop a joint short of the lintel; that joint is not a brick perpend
             blocked[k].append((lp.s0 - ctx.j, lp.s1 + ctx.j, False))
     # lintel bearings must rest on masonry of the course below
@@ -88,6 +175,20 @@ def plan_courses(plan, catalog, ctx: RunCtx, warnings: list[str], options: Layou
                 ok = False
         if not ok:
             op = lp.opening
+            reach = {o: (lq.s0, lq.s1) for lq in lintels for o in lq.openings}
+            nb = [o for o in spans if o.id not in lp.openings
+                  and min(o.s0, reach.get(o.id, (o.s0, o.s1))[0]) < lp.s1
+                  and max(o.s1, reach.get(o.id, (o.s0, o.s1))[1]) > lp.s0]
+            if nb:
+                o = nb[0]
+                a, b = (o, op) if o.s0 < op.s0 else (op, o)
+                wid = plan.walls[op.wall_index].id
+                raise LayoutError(
+                    f"the pier between openings {a.id!r} and {b.id!r} of wall {wid!r} is {(b.s0 - a.s1) * 1e3:.0f} mm "
+                    f"wide, too narrow for the bearing of lintel {lp.type.id!r} over {op.id!r} "
+                    f"({lp.type.min_bearing * 1e3:.0f} mm), and the heads are in different courses, so one lintel "
+                    "cannot span both: widen the pier or align the heads", code="lintel_pier",
+                    path=f"walls[{b.wall_index}].openings[{b.opening_index}].offset")
             raise LayoutError(
                 f"lintel {lp.type.id!r} over opening {op.id!r} needs {lp.bearing * 1e3:.0f} mm of bearing on each "
                 "side but the masonry beside the opening is shorter", code="lintel_bearing",

@@ -15,7 +15,8 @@ Bricks are listed in build order. ``length`` is the piece's own length [m] (a he
 brick's length; ``along`` is its extent along the wall). Extra fields beyond the contract:
 ``along``, ``width`` (extent across the wall), ``height``, ``orientation``
 ("stretcher"|"header") on bricks; ``type``, ``width``, ``height``, ``mass``, ``course``,
-``bearing``, ``supports`` on lintels; ``lintels``, ``cuts`` and ``mass_breakdown_kg`` in
+``bearing``, ``supports``, ``openings`` (the openings it spans: one, or several where a pier
+between them is too narrow for two bearings) on lintels; ``lintels``, ``cuts`` and ``mass_breakdown_kg`` in
 quantities; ``walls`` (courses per wall). Coordinates are rounded to 0.1 um.
 """
 from __future__ import annotations
@@ -57,7 +58,7 @@ def layout_to_json(layout) -> dict:
          "x": round(lt.x, DIGITS), "y": round(lt.y, DIGITS), "z": round(lt.z, DIGITS), "yaw": round(lt.yaw, 9),
          "seq": lt.seq, "type": lt.type, "width": round(lt.width, DIGITS), "height": round(lt.height, DIGITS),
          "mass": lt.mass, "course": lt.course, "bearing": round(lt.bearing, DIGITS),
-         "supports": [str(t.id[b]) for b in lt.supports]}
+         "supports": [str(t.id[b]) for b in lt.supports], "openings": list(lt.openings)}
         for lt in layout.lintels
     ]
     return {

@@ -111,6 +111,7 @@ class Lintel:
     bearing: float
     seq: int = 0
     supports: tuple[int, ...] = ()
+    openings: tuple[str, ...] = ()  # the openings it spans (several where a pier is too narrow)
 
 
 @dataclass(frozen=True)

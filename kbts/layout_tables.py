@@ -118,7 +118,8 @@ def placed_lintels(plan, ctxs: list[RunCtx], placements: list[LintelPlacement]) 
             id=lp.id, wall=plan.walls[lp.wall_index].id, wall_index=lp.wall_index, opening=lp.opening.id,
             type=lp.type.id, run=ctx.index, length=lp.type.length, width=lp.type.width, height=lp.type.height,
             mass=lp.type.mass, x=float(xy[0]), y=float(xy[1]), z=zb + lp.type.height / 2, yaw=run.yaw,
-            s0=lp.s0, s1=lp.s1, course=lp.course, courses=lp.courses, bearing=lp.bearing))
+            s0=lp.s0, s1=lp.s1, course=lp.course, courses=lp.courses, bearing=lp.bearing,
+            openings=lp.openings or (lp.opening.id,)))
     return out
 
 

@@ -49,6 +49,7 @@ class LintelPlacement:
     course: int
     courses: int
     bearing: float
+    openings: tuple[str, ...] = ()  # ids of the openings it spans (one, or several over narrow piers)
 
 
 def blocked_courses(sill: float, head: float, h: float, bed: float, n: int) -> range:
@@ -98,7 +99,8 @@ def choose_lintel(catalog, span: float, width: float, h: float, bed: float) -> L
 
 def place_lintel(op: OpeningSpan, lintel: LintelType, h: float, bed: float, lintel_id: str,
                  joints: np.ndarray | None = None, j: float = 0.0, q: float = 0.0,
-                 own: list[np.ndarray] | None = None, pmin: float = 0.0) -> LintelPlacement:
+                 own: list[np.ndarray] | None = None, pmin: float = 0.0,
+                 lo: float = -np.inf, hi: float = np.inf) -> LintelPlacement | None:
     """Place ``lintel`` over ``op`` with at least ``min_bearing`` on both sides.
 
     Centred, unless the bond grid is given: ``joints`` (sorted head-joint positions of the
@@ -106,11 +108,17 @@ def place_lintel(op: OpeningSpan, lintel: LintelType, h: float, bed: float, lint
     sits in). Then the bearing on each side is chosen so that the joint at each lintel end
     keeps at least ``q`` from ``joints`` and leaves the bricks beside it in its own courses
     either whole (the end joint on the grid) or no shorter than ``pmin``; among the placements
-    that do, the most central wins."""
+    that do, the most central wins. ``lo`` / ``hi``: the lintel stays within [lo, hi] [m]
+    (its neighbours); None when it cannot."""
     spare = lintel.length - (op.s1 - op.s0)
-    left = spare / 2
-    if joints is not None and spare - 2 * lintel.min_bearing > 1e-4:
-        cand = np.arange(lintel.min_bearing, spare - lintel.min_bearing + 1e-9, 5e-4)
+    # left bearing: at least min_bearing each side, ends within [lo, hi]
+    b_lo = max(lintel.min_bearing, op.s1 + spare - hi)
+    b_hi = min(spare - lintel.min_bearing, op.s0 - lo)
+    if b_lo > b_hi + 1e-9:
+        return None
+    left = min(max(spare / 2, b_lo), b_hi)
+    if joints is not None and b_hi - b_lo > 1e-4:
+        cand = np.arange(b_lo, b_hi + 1e-9, 5e-4)
         yl = op.s0 - cand - j / 2
         yr = op.s1 + (spare - cand) + j / 2
         score = np.zeros(len(cand))
@@ -133,7 +141,7 @@ def place_lintel(op: OpeningSpan, lintel: LintelType, h: float, bed: float, lint
         id=lintel_id, wall_index=op.wall_index, opening=op, type=lintel,
         s0=op.s0 - left, s1=op.s1 + (spare - left),
         course=lintel_course(op.head, h, bed), courses=lintel_slots(lintel.height, h, bed),
-        bearing=min(left, spare - left))
+        bearing=min(left, spare - left), openings=(op.id,))
 
 
 def _dist_side(x: np.ndarray, pts: np.ndarray, side: float) -> np.ndarray:

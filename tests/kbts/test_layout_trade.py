@@ -123,3 +123,49 @@ def test_walls_never_share_masonry(doc):
         assert exc.code and "walls[" in (exc.path or "")
         return
     assert not footprints_overlap(layout)
+
+
+# -- defect 2: two lintels in one place ----------------------------------------------------------
+def _lintel_overlaps(layout):
+    out = []
+    ls = layout.lintels
+    for i, a in enumerate(ls):
+        for b in ls[i + 1:]:
+            if a.run != b.run:
+                continue
+            same_courses = a.course <= b.course + b.courses - 1 and b.course <= a.course + a.courses - 1
+            if same_courses and min(a.s1, b.s1) - max(a.s0, b.s0) > TOL_LEN:
+                out.append((a.id, b.id))
+    return out
+
+
+def test_issue_plan_two_windows_on_a_narrow_pier_get_one_lintel():
+    plan, layout = lay(json.loads(PLAN_LINTELS))
+    assert not _lintel_overlaps(layout)
+    assert len(layout.lintels) == 1
+    lt = layout.lintels[0]
+    assert lt.openings == ("O1", "O2")
+    lt_type = catalog().lintel(lt.type)
+    # bearing at both ends of the span from O1's left reveal to O2's right reveal
+    assert lt.s0 <= 0.890 - lt_type.min_bearing + TOL_LEN and lt.s1 >= 2.960 + lt_type.min_bearing - TOL_LEN
+    check_no_overlap(plan, layout)
+
+
+@pytest.mark.parametrize("offset2", [2150, 2400, 3000])
+def test_openings_on_wider_piers_keep_their_own_lintels_apart(offset2):
+    doc = json.loads(PLAN_LINTELS)
+    doc["walls"][0]["openings"][1]["offset"] = offset2
+    doc["walls"][0]["end"] = [max(4490, offset2 + 910 + 900), 0]
+    plan, layout = lay(doc)
+    assert len(layout.lintels) == 2 and not _lintel_overlaps(layout)
+    a, b = sorted(layout.lintels, key=lambda x: x.s0)
+    assert b.s0 - a.s1 >= 2 * 0.010 + 0.25 * 0.440 - TOL_LEN  # two joints and a minimum cut between them
+    check_no_overlap(plan, layout)
+
+
+def test_narrow_pier_with_heads_in_different_courses_is_refused_naming_the_pier():
+    doc = json.loads(PLAN_LINTELS)
+    doc["walls"][0]["openings"][1]["head"] = 1800
+    with pytest.raises(LayoutError) as e:
+        lay(doc)
+    assert e.value.code == "lintel_pier" and "'O1' and 'O2'" in e.value.message and "250 mm" in e.value.message
