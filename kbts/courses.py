@@ -12,7 +12,7 @@ import numpy as np
 
 from kbts import bond as bondmod
 from kbts.errors import CatalogError, LayoutError
-from kbts.fill import fill_segment, repair
+from kbts.fill import closer_inside, fill_segment, repair
 from kbts.layout_model import LayoutOptions
 from kbts.openings import LintelPlacement, OpeningSpan, blocked_courses, choose_lintel, lintel_course, lintel_slots, place_lintel
 from kbts.run_context import EPS, RunCtx, check_clear, course_extent, opening_spans
@@ -218,11 +218,20 @@ def plan_courses(plan, catalog, ctx: RunCtx, warnings: list[str], options: Layou
 
 
 def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> None:
+    """Fill every course segment of the run from the bond grid and repair it.
+
+    No piece shorter than the minimum cut is laid: where the repair cannot also keep the
+    perpends a quarter brick (``perpend_lap_fraction``) from those of the course below, it
+    tries again keeping the EN 1996-1-1 lap (``ctx.lap_min``), then keeping only the piece
+    lengths; each relaxation is a warning (the lap check names the laps that result). At stop
+    ends (free wall ends, reveals) a header course starts with a header and its queen closer
+    next to it (:func:`kbts.fill.closer_inside`)."""
     q = options.perpend_lap_fraction * ctx.l
     below = np.empty(0)
     for k in range(1, ctx.n_courses + 1):
         pat = ctx.pattern(k)
-        bounds = {i: (bondmod.min_piece(e, ctx.l, ctx.w, ctx.j, ctx.min_cut), bondmod.max_piece(e, ctx.l, ctx.w))
+        bounds = {i: (max(bondmod.min_piece(e, ctx.l, ctx.w, ctx.j, ctx.min_cut), ctx.min_cut_length),
+                      bondmod.max_piece(e, ctx.l, ctx.w))
                   for i, e in enumerate(pat.elements)}
         repair_el = 0 if pat.single else pat.elements.index("S")
         above_fixed = ctx.fixed[k] if k < ctx.n_courses else np.empty(0)
@@ -230,24 +239,47 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
         qq = q if pat.staggered else 0.0
         course_pieces = []
         joints = [ctx.fixed[k - 1]]
+        h_el = pat.elements.index("H") if "H" in pat.elements else None
         for a, b, fa, fb, leaf in ctx.courses[k - 1]:
             length = b - a
             pmin = min(bd[0] for bd in bounds.values())
             if length < pmin - EPS:
                 if length > 1e-4:
                     wid = wall_at(plan, ctx, (a + b) / 2)
-                    warnings.append(f"wall {wid!r} course {k}: {length * 1e3:.0f} mm gap too short for a brick, left open")
+                    warnings.append(f"wall {wid!r} course {k}: {length * 1e3:.0f} mm gap too short for a brick "
+                                    f"(minimum cut {pmin * 1e3:.0f} mm), left open")
                 continue
             st, en, el = fill_segment(a, b, pat, ctx.g0, ctx.j, ctx.g1, ctx.cut_at)
             st, en, el, bad = repair(st, en, el, bounds, repair_el, forb, qq, ctx.j)
-            for s in bad:
-                wid = wall_at(plan, ctx, s)
-                warnings.append(f"wall {wid!r} course {k}: bond rule not met near {s:.3f} m along the run "
+            for q2, what in ((min(ctx.lap_min, qq), "the EN 1996-1-1 lap"), (0.0, "no lap")):
+                if not bad or q2 >= qq:
+                    continue
+                st2, en2, el2, bad2 = repair(st, en, el, bounds, repair_el, forb, q2, ctx.j)
+                if len(bad2) < len(bad) or not _short(st2, en2, el2, bounds):
+                    for s_ in bad:
+                        wid = wall_at(plan, ctx, s_)
+                        warnings.append(f"wall {wid!r} course {k}: perpends less than a quarter brick apart near "
+                                        f"{s_:.3f} m along the run (kept the minimum cut and {what})")
+                    st, en, el, bad = st2, en2, el2, []
+                    break
+            for s_ in bad:
+                wid = wall_at(plan, ctx, s_)
+                warnings.append(f"wall {wid!r} course {k}: bond rule not met near {s_:.3f} m along the run "
                                 "(a cut shorter than allowed or perpends less than a quarter brick apart)")
+            if h_el is not None:
+                st, en, el = closer_inside(st, en, el, h_el, ctx.w, ctx.j, forb, qq, not fa, not fb)
             course_pieces.append((st, en, el, leaf))
             joints.append((en[:-1] + st[1:]) / 2)
         ctx.pieces.append((course_pieces, pat))
         below = np.unique(np.round(np.concatenate(joints), 9)) if joints else np.empty(0)
+
+
+def _short(st, en, el, bounds) -> bool:
+    """Any piece outside its length bounds."""
+    lo = np.array([bounds[int(e)][0] for e in el])
+    hi = np.array([bounds[int(e)][1] for e in el])
+    ln = en - st
+    return bool(np.any((ln < lo - EPS) | (ln > hi + EPS)))
 
 
 def wall_at(plan, ctx: RunCtx, s: float) -> str:

@@ -169,3 +169,37 @@ def repair(starts, ends, elems, bounds, repair_elem, forb, q, j, max_iter: int =
             unresolved.append(float(starts[i0]))
             skip_upto = float(starts[i0])
     return starts, ends, elems, unresolved
+
+
+TOL_CLOSER = 1.5e-3  # 1.5 mm: a piece this close to a queen closer or a header is one [m]
+
+
+def closer_inside(starts, ends, elems, h_elem: int, w: float, j: float, forb: np.ndarray, q: float,
+                  at_start: bool, at_end: bool):
+    """At a stop end, a header course starts with a header and the queen closer next to it
+    (not the closer at the arris): where the end piece is a closer ((w - j) / 2 along the
+    wall) and the next one a whole header (w), swap them, if the joint that moves keeps ``q``
+    from every ``forb`` position [m]. ``at_start`` / ``at_end``: which ends are stop ends."""
+    closer = (w - j) / 2
+    lens = ends - starts
+    n = len(starts)
+    if n < 2:
+        return starts, ends, elems
+
+    def is_(i, v):
+        return abs(lens[i] - v) <= TOL_CLOSER
+
+    st, en, el = starts.copy(), ends.copy(), elems.copy()
+    if at_start and is_(0, closer) and is_(1, w) and el[1] == h_elem:
+        y = st[0] + w + j / 2  # the joint between header and closer
+        if not len(forb) or _dist(np.array([y]), forb)[0] >= q - EPS:
+            en[0] = st[0] + w
+            st[1] = en[0] + j
+            el[0], el[1] = h_elem, h_elem
+    if at_end and is_(n - 1, closer) and is_(n - 2, w) and el[n - 2] == h_elem:
+        y = en[n - 1] - w - j / 2
+        if not len(forb) or _dist(np.array([y]), forb)[0] >= q - EPS:
+            st[n - 1] = en[n - 1] - w
+            en[n - 2] = st[n - 1] - j
+            el[n - 1], el[n - 2] = h_elem, h_elem
+    return st, en, el

@@ -27,10 +27,12 @@ and every place that breaks a rule is listed in ``Layout.warnings``.
 """
 from __future__ import annotations
 
+import functools
 import logging
 
 import numpy as np
 
+from kbts.catalog.rules import resolve_masonry
 from kbts.courses import fill_run, plan_courses
 from kbts.errors import CatalogError, LayoutError
 from kbts.junctions import WallGeom, check_footprints, find_junctions
@@ -94,11 +96,12 @@ def layout_plan(plan, catalog, progress=None, cancel=None, options: LayoutOption
     shifts, outer = english_corners(plan, junc)
     # head-joint range of each mortar [m]: the joint adjustment stays inside it
     joints = {m.id: (m.head_joint_min, m.head_joint_max) for m in catalog.mortars.values()}
-    ctxs = [make_ctx(plan, bricks, junc, r, options, shifts, outer, joints) for r in range(len(junc.runs))]
+    masonry = functools.lru_cache(maxsize=None)(lambda b, m: resolve_masonry(catalog, b, m))
+    ctxs = [make_ctx(plan, bricks, junc, r, options, shifts, outer, joints, masonry) for r in range(len(junc.runs))]
     for _ in range(3):  # stems' anchors depend on the runs they meet: settle in a few passes
         if not choose_tee_parity(junc, ctxs):
             break
-        ctxs = [make_ctx(plan, bricks, junc, r, options, shifts, outer, joints) for r in range(len(junc.runs))]
+        ctxs = [make_ctx(plan, bricks, junc, r, options, shifts, outer, joints, masonry) for r in range(len(junc.runs))]
     lintels: list[LintelPlacement] = []
     for r, ctx in enumerate(ctxs):
         check_cancel(cancel, "layout")

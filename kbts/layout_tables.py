@@ -138,7 +138,9 @@ def wall_infos(plan, bricks, junc: Junctions) -> list[WallInfo]:
 
 
 def count_quantities(plan, catalog, t: BrickTable, lintels: list[Lintel], ctxs: list[RunCtx]) -> dict:
-    """Counts by brick type and kind, cut lengths, mortar volume [m^3] and mass [kg]."""
+    """Counts by brick type and kind, cuts (``lengths_mm``: the length along the wall each is cut
+    to; ``sizes_mm``: "long side x short side" of each piece as cut), mortar volume [m^3] and
+    mass [kg]."""
     bricks: dict[str, dict[str, int]] = {}
     mass = 0.0
     mortar = 0.0
@@ -173,13 +175,22 @@ def count_quantities(plan, catalog, t: BrickTable, lintels: list[Lintel], ctxs: 
         lintel_counts[lt.type] = lintel_counts.get(lt.type, 0) + 1
         mass += lt.mass
     cut = t.kind == bondmod.KIND_CODE["cut"]
-    lens_mm = np.round(t.length[cut] * 1e3, 1)
+    # a cut piece's size as cut: its long side and its short side (a header cut lengthwise keeps
+    # the brick's length and is as wide as it runs along the wall) [mm]
+    lens_mm = np.round(t.along[cut] * 1e3, 1)
     uniq, cnt = np.unique(lens_mm, return_counts=True)
+    long_mm = np.round(np.where(t.header[cut], t.length[cut], t.along[cut]) * 1e3, 1)
+    short_mm = np.round(np.where(t.header[cut], t.along[cut], t.across[cut]) * 1e3, 1)
+    sizes: dict[str, int] = {}
+    for a, b in zip(long_mm.tolist(), short_mm.tolist()):
+        key = f"{a:g} x {b:g}"
+        sizes[key] = sizes.get(key, 0) + 1
     brick_mass = mass - sum(lt.mass for lt in lintels)
     return {
         "bricks": bricks,
         "lintels": lintel_counts,
-        "cuts": {"count": int(cut.sum()), "lengths_mm": {f"{u:g}": int(c) for u, c in zip(uniq, cnt)}},
+        "cuts": {"count": int(cut.sum()), "lengths_mm": {f"{u:g}": int(c) for u, c in zip(uniq, cnt)},
+                 "sizes_mm": dict(sorted(sizes.items()))},
         "mortar_m3": round(mortar, 6),
         "mass_kg": round(mass + mortar * rho, 3),
         "mass_breakdown_kg": {"bricks": round(brick_mass, 3), "lintels": round(sum(lt.mass for lt in lintels), 3),

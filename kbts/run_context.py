@@ -16,6 +16,7 @@ import numpy as np
 
 from kbts import bond as bondmod
 from kbts.errors import LayoutError
+from kbts.fill import fill_segment
 from kbts.junctions import Junctions, Run
 from kbts.layout_model import LayoutOptions
 from kbts.openings import OpeningSpan
@@ -51,6 +52,9 @@ class RunCtx:
     fixed: list = field(default_factory=list)  # per course: fixed joint centres (sorted)
     pieces: list = field(default_factory=list)  # per course: (starts, ends, elems(str array))
 
+    min_cut_length: float = 0.0  # the masonry rule's shortest piece [m]
+    lap_min: float = 0.0  # EN 1996-1-1 8.1.4 lap between perpends of consecutive courses [m]
+    rules: object = None  # kbts.catalog.rules.MasonryRules of the run's brick and mortar
     shift: int = 0  # course-type offset of the bond (English corners: the two walls differ)
     english_ends: tuple = (None, None)  # per end: index of the outer leaf at an English corner
 
@@ -197,7 +201,9 @@ def english_corners(plan, junc: Junctions) -> tuple[dict[int, int], dict[tuple[i
 
 def make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions,
               shifts: dict | None = None, outer: dict | None = None,
-              joints: dict[str, tuple[float, float]] | None = None) -> RunCtx:
+              joints: dict[str, tuple[float, float]] | None = None, masonry=None) -> RunCtx:
+    """The context of run ``r``; ``masonry(brick_id, mortar_id)`` gives the
+    :class:`kbts.catalog.rules.MasonryRules` (None: no masonry rules)."""
     run = junc.runs[r]
     first = plan.walls[run.walls[0].index]
     b = bricks[run.walls[0].index]
@@ -223,6 +229,10 @@ def make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions,
                   first.head_joint, first.head_joint, first.thickness, first.base_z, mcf,
                   wall_courses, end_courses)
     ctx.n_courses = max(wall_courses)
+    if masonry is not None:
+        ctx.rules = masonry(first.brick, first.mortar)
+        ctx.min_cut_length = ctx.rules.value("min_cut_length", 0.0)
+        ctx.lap_min = ctx.rules.lap_min(b.height)[0]
     ctx.shift = (shifts or {}).get(r, 0)
     ctx.english_ends = tuple((outer or {}).get((r, e)) for e in (0, 1))
     for t in run.tees:
@@ -240,6 +250,13 @@ def make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions,
         # one (the sill and lintel courses take the cut), else mid-run
         k = 1 if ends[1].through_odd else 2
         ctx.g1 = round(run.length + ends[1].partner_thickness / 2 + ctx.j / 2 - ctx.pattern(k).phase, 9)
+    elif ends[0].kind == "free" and ends[1].kind == "free" and not run.tees and not _ends_whole(ctx):
+        # free at both ends: the far end mirrors the start (a stopped end the bond's own way,
+        # whole units and standard bats), and an off-module length is taken up by one cut per
+        # course where the two grids meet, instead of short cuts at the far end
+        pat = ctx.pattern(1)
+        ctx.g1 = round(run.length + ctx.j / 2 - pat.phase - (pat.period - pat.alongs[-1] - ctx.j), 9)
+    if ctx.g1 is not None:
         spans = opening_spans(plan, ctx)
         if spans:
             widest = max(spans, key=lambda o: round(o.s1 - o.s0, 6))  # ties: the first (robust to noise)
@@ -247,6 +264,19 @@ def make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions,
         else:
             ctx.cut_at = run.length / 2
     return ctx
+
+
+def _ends_whole(ctx: RunCtx) -> bool:
+    """Whether the grid from the start leaves a standard unit (whole, half or three-quarter
+    bat, header, queen closer) at the far end of courses 1 and 2 (then it needs no mirror)."""
+    l, w, j = ctx.l, ctx.w, ctx.j
+    std = np.array([l, w, (w - j) / 2, bondmod.fraction_length(0.5, l, j), bondmod.fraction_length(0.75, l, j)])
+    for k in (1, 2):
+        for a, b, _, _ in course_extent(ctx, k):
+            st, en, _ = fill_segment(a, b, ctx.pattern(k), ctx.g0, j)
+            if np.min(np.abs(std - (en[-1] - st[-1]))) > bondmod.TOL_KIND:
+                return False
+    return True
 
 
 def choose_tee_parity(junc: Junctions, ctxs: list[RunCtx]) -> bool:

@@ -45,12 +45,13 @@ def test_course_heights_and_built_height():
 
 def test_english_bond_alternates_stretcher_and_header_courses():
     # 10 bricks = 2240 mm, one brick (215 mm) thick: stretcher courses have two leaves of 10;
-    # header courses start and end with a queen closer (46.25 mm) and hold 19 headers:
+    # header courses start and end with a header and a queen closer (46.25 mm) next to it
+    # (issue 15: the closer goes beside the quoin header, not at the arris) and hold 19 headers:
     # 2240 = 2 * 46.25 + 19 * 102.5 + 20 * 10
     plan, layout = lay(_plan([wall(2240)], bond="english"))
     check_all(plan, layout)
     assert kinds(layout, 1) == ["full"] * 20
-    assert kinds(layout, 2) == ["quarter"] + ["header"] * 19 + ["quarter"]
+    assert kinds(layout, 2) == ["header", "quarter"] + ["header"] * 17 + ["quarter", "header"]
     t = layout.bricks
     assert np.all(t.header[t.course == 2]) and not np.any(t.header[t.course == 1])
     assert np.allclose(np.abs(np.sin(t.yaw[t.course == 2])), 1.0)  # laid across the wall
