@@ -240,6 +240,11 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
         course_pieces = []
         joints = [ctx.fixed[k - 1]]
         h_el = pat.elements.index("H") if "H" in pat.elements else None
+        # standard units of the repaired element: whole, half and three-quarter bats, or closers
+        if pat.elements[repair_el] == "S":
+            std = np.array([ctx.l, bondmod.fraction_length(0.5, ctx.l, ctx.j), bondmod.fraction_length(0.75, ctx.l, ctx.j)])
+        else:
+            std = np.array([ctx.w, (ctx.w - ctx.j) / 2])
         for a, b, fa, fb, leaf in ctx.courses[k - 1]:
             length = b - a
             pmin = min(bd[0] for bd in bounds.values())
@@ -250,11 +255,16 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
                                     f"(minimum cut {pmin * 1e3:.0f} mm), left open")
                 continue
             st, en, el = fill_segment(a, b, pat, ctx.g0, ctx.j, ctx.g1, ctx.cut_at)
-            st, en, el, bad = repair(st, en, el, bounds, repair_el, forb, qq, ctx.j)
+            if h_el is not None:
+                # a piece a queen closer long at a segment end is a closer (a header cut lengthwise)
+                for i in {0, len(st) - 1}:
+                    if abs(en[i] - st[i] - (ctx.w - ctx.j) / 2) <= bondmod.TOL_KIND:
+                        el[i] = h_el
+            st, en, el, bad = repair(st, en, el, bounds, repair_el, forb, qq, ctx.j, std=std)
             for q2, what in ((min(ctx.lap_min, qq), "the EN 1996-1-1 lap"), (0.0, "no lap")):
                 if not bad or q2 >= qq:
                     continue
-                st2, en2, el2, bad2 = repair(st, en, el, bounds, repair_el, forb, q2, ctx.j)
+                st2, en2, el2, bad2 = repair(st, en, el, bounds, repair_el, forb, q2, ctx.j, std=std)
                 if len(bad2) < len(bad) or not _short(st2, en2, el2, bounds):
                     for s_ in bad:
                         wid = wall_at(plan, ctx, s_)

@@ -27,6 +27,8 @@ from kbts.bond import CoursePattern, grid_joints
 EPS = 1e-7  # [m]
 RES = 1e-3  # 1 mm lattice for repairs [m]
 W_LENGTH = 0.01  # preference for long pieces vs clearance in the repair score [m per full piece]
+W_STANDARD = 0.03  # preference for a standard unit (whole, half, three-quarter, closer) over a cut [m]
+TOL_STANDARD = 1.0e-3  # 1 mm: a piece this close to a standard length is one (the lattice is 1 mm) [m]
 
 
 def fill_segment(a: float, b: float, pattern: CoursePattern, g0: float, j: float,
@@ -58,10 +60,19 @@ def _dist(x: np.ndarray, forb: np.ndarray) -> np.ndarray:
     return np.minimum(np.abs(x - left), np.abs(right - x))
 
 
+def _standard(length: np.ndarray, std: np.ndarray) -> np.ndarray:
+    """1.0 where a piece ``length`` [m] is within TOL_STANDARD of one of ``std`` [m], else 0."""
+    if len(std) == 0:
+        return np.zeros(np.shape(length))
+    return (np.min(np.abs(np.asarray(length)[..., None] - std), axis=-1) <= TOL_STANDARD).astype(float)
+
+
 def resplit(x0: float, x1: float, n: int, pmin: float, pmax: float, j: float,
-            forb: np.ndarray, q: float) -> np.ndarray | None:
+            forb: np.ndarray, q: float, std: np.ndarray = np.empty(0)) -> np.ndarray | None:
     """Joint centres (n-1,) that split ``[x0, x1]`` into n pieces of length in [pmin, pmax],
-    each joint at least ``q`` from every ``forb`` position (sorted) [m]; None if impossible."""
+    each joint at least ``q`` from every ``forb`` position (sorted) [m]; None if impossible.
+    Among the feasible splits, standard pieces (lengths ``std`` [m]: whole, half and
+    three-quarter bats, closers) are preferred to cuts."""
     total = x1 - x0
     if n == 1:
         return np.empty(0) if pmin - EPS <= total <= pmax + EPS else None
@@ -81,10 +92,11 @@ def resplit(x0: float, x1: float, n: int, pmin: float, pmax: float, j: float,
         return None
     # V[i][x]: best score of joints 1..i with joint i at X[x]
     first_len = X - j / 2 - x0
-    V = np.where(first_len <= pmax + EPS, score + W_LENGTH * first_len / pmax, -np.inf)
+    V = np.where(first_len <= pmax + EPS, score + W_LENGTH * first_len / pmax + W_STANDARD * _standard(first_len, std),
+                 -np.inf)
     back = []
     offs = np.arange(lo_k, hi_k + 1)
-    bonus = W_LENGTH * (offs * RES - j) / pmax
+    bonus = W_LENGTH * (offs * RES - j) / pmax + W_STANDARD * _standard(offs * RES - j, std)
     for _ in range(n - 2):
         padded = np.concatenate((np.full(hi_k, -np.inf), V))
         # candidate predecessor of x at x - off: padded index x + hi_k - off
@@ -96,7 +108,8 @@ def resplit(x0: float, x1: float, n: int, pmin: float, pmax: float, j: float,
         back.append(np.arange(m) - offs[best])
         V = score + val
     last_len = x1 - (X + j / 2)
-    final = np.where((last_len >= pmin - EPS) & (last_len <= pmax + EPS), V + W_LENGTH * last_len / pmax, -np.inf)
+    final = np.where((last_len >= pmin - EPS) & (last_len <= pmax + EPS),
+                     V + W_LENGTH * last_len / pmax + W_STANDARD * _standard(last_len, std), -np.inf)
     x = int(np.argmax(final))
     if not np.isfinite(final[x]):
         return None
@@ -132,8 +145,10 @@ def _bound_arrays(bounds: dict) -> tuple[np.ndarray, np.ndarray]:
 GROWTH = ((0, 0), (0, 1), (1, 0), (1, 1), (0, 2), (2, 0), (2, 2), (3, 3))
 
 
-def repair(starts, ends, elems, bounds, repair_elem, forb, q, j, max_iter: int = 64):
-    """Fix :func:`violations` by re-splitting windows (see the module docstring).
+def repair(starts, ends, elems, bounds, repair_elem, forb, q, j, max_iter: int = 64, std: np.ndarray = np.empty(0)):
+    """Fix :func:`violations` by re-splitting windows (see the module docstring): the smallest
+    window that can be fixed, split into the number of pieces that leaves the fewest cuts
+    (pieces not within TOL_STANDARD of ``std`` [m]).
 
     Returns (starts, ends, elems, unresolved) with ``unresolved`` the positions [m] of rule
     breaks that no window could fix."""
@@ -150,20 +165,25 @@ def repair(starts, ends, elems, bounds, repair_elem, forb, q, j, max_iter: int =
         for gl, gr in GROWTH:
             w0, w1 = max(0, i0 - gl), min(npieces - 1, i1 + gr)
             wcount = w1 - w0 + 1
+            best = None
             for n in (wcount, wcount + 1, wcount - 1, wcount + 2):
                 if n < 1:
                     continue
-                ys = resplit(starts[w0], ends[w1], n, pmin, pmax, j, forb, q)
+                ys = resplit(starts[w0], ends[w1], n, pmin, pmax, j, forb, q, std)
                 if ys is None:
                     continue
+                bounds_ = np.concatenate(([starts[w0]], ys + j / 2)), np.concatenate((ys - j / 2, [ends[w1]]))
+                cuts = int(np.sum(1.0 - _standard(bounds_[1] - bounds_[0], std)))
+                if best is None or cuts < best[0]:
+                    best = (cuts, n, ys)
+            if best is not None:
+                _, n, ys = best
                 ns = np.concatenate(([starts[w0]], ys + j / 2))
                 ne = np.concatenate((ys - j / 2, [ends[w1]]))
                 starts = np.concatenate((starts[:w0], ns, starts[w1 + 1:]))
                 ends = np.concatenate((ends[:w0], ne, ends[w1 + 1:]))
                 elems = np.concatenate((elems[:w0], np.full(n, repair_elem, dtype=elems.dtype), elems[w1 + 1:]))
                 done = True
-                break
-            if done:
                 break
         if not done:
             unresolved.append(float(starts[i0]))

@@ -270,11 +270,17 @@ def _ends_whole(ctx: RunCtx) -> bool:
     """Whether the grid from the start leaves a standard unit (whole, half or three-quarter
     bat, header, queen closer) at the far end of courses 1 and 2 (then it needs no mirror)."""
     l, w, j = ctx.l, ctx.w, ctx.j
-    std = np.array([l, w, (w - j) / 2, bondmod.fraction_length(0.5, l, j), bondmod.fraction_length(0.75, l, j)])
+    std = {"S": np.array([l, bondmod.fraction_length(0.5, l, j), bondmod.fraction_length(0.75, l, j)]),
+           "H": np.array([w, (w - j) / 2])}
     for k in (1, 2):
+        pat = ctx.pattern(k)
         for a, b, _, _ in course_extent(ctx, k):
-            st, en, _ = fill_segment(a, b, ctx.pattern(k), ctx.g0, j)
-            if np.min(np.abs(std - (en[-1] - st[-1]))) > bondmod.TOL_KIND:
+            st, en, el = fill_segment(a, b, pat, ctx.g0, j)
+            last = en[-1] - st[-1]
+            ok = np.min(np.abs(std[pat.elements[int(el[-1])]] - last)) <= bondmod.TOL_KIND
+            # a queen closer ends a course of a bond with headers whatever the grid's element
+            ok |= "H" in pat.elements and abs(last - (w - j) / 2) <= bondmod.TOL_KIND
+            if not ok:
                 return False
     return True
 

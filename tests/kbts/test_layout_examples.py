@@ -134,7 +134,7 @@ def test_house(house):
     assert s_counts[29] == 38
     assert counts(layout, "S")["three_quarter"] == 4 * 18
     # regression values of the whole house (the hand checks above bound them)
-    assert counts(layout)["total"] == 10885
+    assert counts(layout)["total"] == 10871  # 10885 before issue 15: repairs now leave fewer, standard pieces
     assert list(layout.built_height.values()) == pytest.approx([2.7] * 10)  # 36 courses * 75 mm
 
 

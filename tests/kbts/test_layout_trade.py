@@ -169,3 +169,74 @@ def test_narrow_pier_with_heads_in_different_courses_is_refused_naming_the_pier(
     with pytest.raises(LayoutError) as e:
         lay(doc)
     assert e.value.code == "lintel_pier" and "'O1' and 'O2'" in e.value.message and "250 mm" in e.value.message
+
+
+# -- defects 4, 5, 8: slivers, closers, cuts -----------------------------------------------------
+L_BRICK, W_BRICK, J = 0.215, 0.1025, 0.010  # [m]
+CLOSER = (W_BRICK - J) / 2  # queen closer along the wall [m]
+
+
+def _min_piece(layout):
+    """Shortest piece along its wall [m], and the shortest stretcher piece [m]."""
+    t = layout.bricks
+    return float(t.along.min()), float(t.along[~t.header].min()) if np.any(~t.header) else np.inf
+
+
+def _course(layout, k, leaf_side=True):
+    t = layout.bricks
+    sel = (t.course == k) & ((t.o0 < 1e-4) if leaf_side else True)
+    o = np.argsort(t.s0[sel])
+    return t.along[sel][o], t.kind_name[sel][o]
+
+
+def test_issue_plan_english_wall_with_door_has_no_slivers():
+    plan, layout = lay(json.loads(PLAN_SLIVERS))
+    shortest, shortest_stretcher = _min_piece(layout)
+    assert shortest >= CLOSER - TOL_LEN  # nothing shorter than a queen closer (46.25 mm), not 8.75 mm
+    assert shortest_stretcher >= 0.25 * L_BRICK - TOL_LEN
+    assert not [w for w in layout.warnings if "bond rule not met" in w]
+    # the cut list gives the real size: header cuts are a brick long and as wide as cut
+    sizes = layout.quantities["cuts"]["sizes_mm"]
+    for key in sizes:
+        long_, short = (float(v) for v in key.split(" x "))
+        assert long_ >= short and short >= 40.0
+    assert all(float(k) < 215 for k in layout.quantities["cuts"]["lengths_mm"])  # "215" read before
+
+
+@pytest.mark.parametrize("bond,length", [("english", 2240), ("english", 3000), ("flemish", 1002.5),
+                                         ("flemish", 1227.5), ("header", 1115)])
+def test_header_courses_start_with_a_header_and_put_the_closer_next_to_it(bond, length):
+    plan, layout = lay(_doc([{"id": "W", "start": [0, 0], "end": [length, 0], "height": 300}],
+                            thickness=215 if bond != "header" else 215, bond=bond))
+    for k in (1, 2, 3, 4):
+        along, kinds = _course(layout, k)
+        for a0, a1 in ((along[0], along[1]), (along[-1], along[-2])):
+            if abs(a0 - CLOSER) < TOL_LEN:  # a closer at the arris ...
+                assert bond == "header" and k % 2 == 0  # ... only where header bond laps a header below
+            if abs(a1 - CLOSER) < TOL_LEN and bond != "header":
+                assert abs(a0 - W_BRICK) < TOL_LEN  # header, then closer
+
+
+def test_issue_stretcher_wall_2070_mm_needs_no_more_than_one_cut_a_course():
+    # 2070 mm = 9 bricks and 45 mm: the bond takes it up in the middle with half and three-quarter
+    # bats (within the kinds' 1.5 mm); before, odd courses ended with a 53.75 mm bat and a 206 mm cut
+    plan, layout = lay(_doc([{"id": "W", "start": [0, 0], "end": [2070, 0], "height": 675}]))
+    n_courses = int(layout.bricks.course.max())
+    assert layout.quantities["cuts"]["count"] <= n_courses
+    t = layout.bricks
+    for k in range(1, n_courses + 1):
+        assert np.sum((t.course == k) & (t.kind_name == "cut")) <= 1
+    _, shortest = _min_piece(layout)
+    assert shortest >= 0.5 * (L_BRICK - J) - 2e-3  # halves at the ends, no minimum-length bats
+    along, kinds = _course(layout, 1)
+    assert kinds[0] == "full" and kinds[-1] == "full"  # whole units at both stopped ends
+    along, kinds = _course(layout, 2)
+    assert kinds[0] == "half" and kinds[-1] == "half"
+
+
+@pytest.mark.parametrize("length", [900, 1000, 1337.5, 2100])
+def test_narrow_piers_and_short_walls_use_whole_and_half_units(length):
+    plan, layout = lay(_doc([{"id": "W", "start": [0, 0], "end": [length, 0], "height": 450}]))
+    t = layout.bricks
+    for k in (1, 2):
+        assert np.sum((t.course == k) & (t.kind_name == "cut")) <= 1
