@@ -235,7 +235,20 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
                   for i, e in enumerate(pat.elements)}
         repair_el = 0 if pat.single else pat.elements.index("S")
         above_fixed = ctx.fixed[k] if k < ctx.n_courses else np.empty(0)
-        forb = np.sort(np.concatenate((below, above_fixed))) if pat.staggered else np.empty(0)
+        # the faces of the courses above and below at reveals, lintel ends and gaps are perpends too
+        # (they need only the EN 1996-1-1 lap: the quarter-brick bond rule is for joints)
+        faces = [_faces_over(ctx.courses[kk - 1], ctx.courses[k - 1], ctx.j)
+                 for kk in (k - 1, k + 1) if 1 <= kk <= ctx.n_courses]
+        forb, reach = np.empty(0), np.empty(0)
+        if pat.staggered:
+            pos = np.concatenate((below, above_fixed, *faces))
+            rch = np.concatenate((np.full(len(below) + len(above_fixed), q), np.full(sum(map(len, faces)),
+                                                                                      min(q, ctx.lap_min or q))))
+            pos = np.round(pos, 9)
+            o = np.lexsort((-rch, pos))  # per position the largest reach first
+            pos, rch = pos[o], rch[o]
+            keep = np.concatenate(([True], pos[1:] != pos[:-1])) if len(pos) else np.empty(0, bool)
+            forb, reach = pos[keep], rch[keep]
         qq = q if pat.staggered else 0.0
         course_pieces = []
         joints = [ctx.fixed[k - 1]]
@@ -260,11 +273,11 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
                 for i in {0, len(st) - 1}:
                     if abs(en[i] - st[i] - (ctx.w - ctx.j) / 2) <= bondmod.TOL_KIND:
                         el[i] = h_el
-            st, en, el, bad = repair(st, en, el, bounds, repair_el, forb, qq, ctx.j, std=std)
+            st, en, el, bad = repair(st, en, el, bounds, repair_el, forb, qq, ctx.j, std=std, reach=reach)
             for q2, what in ((min(ctx.lap_min, qq), "the EN 1996-1-1 lap"), (0.0, "no lap")):
                 if not bad or q2 >= qq:
                     continue
-                st2, en2, el2, bad2 = repair(st, en, el, bounds, repair_el, forb, q2, ctx.j, std=std)
+                st2, en2, el2, bad2 = repair(st, en, el, bounds, repair_el, forb, q2, ctx.j, std=std, reach=reach)
                 if len(bad2) < len(bad) or not _short(st2, en2, el2, bounds):
                     for s_ in bad:
                         wid = wall_at(plan, ctx, s_)
@@ -277,11 +290,25 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
                 warnings.append(f"wall {wid!r} course {k}: bond rule not met near {s_:.3f} m along the run "
                                 "(a cut shorter than allowed or perpends less than a quarter brick apart)")
             if h_el is not None:
-                st, en, el = closer_inside(st, en, el, h_el, ctx.w, ctx.j, forb, qq, not fa, not fb)
+                st, en, el = closer_inside(st, en, el, h_el, ctx.w, ctx.j, forb, qq, not fa, not fb, reach)
             course_pieces.append((st, en, el, leaf))
             joints.append((en[:-1] + st[1:]) / 2)
         ctx.pieces.append((course_pieces, pat))
         below = np.unique(np.round(np.concatenate(joints), 9)) if joints else np.empty(0)
+
+
+def _faces_over(other: list, mine: list, j: float) -> np.ndarray:
+    """Free segment ends of another course (reveals, lintel ends [m]) that lie inside one of
+    this course's segments, clear of its ends: this course passes over them, so its joints
+    must lap them as they lap perpends."""
+    # a segment end is a brick face; the perpend it makes (beside a lintel) is half a joint out
+    x = np.array([sg[0] - j / 2 for sg in other if not sg[2]] + [sg[1] + j / 2 for sg in other if not sg[3]])
+    if not len(x) or not mine:
+        return np.empty(0)
+    a = np.array([sg[0] for sg in mine])
+    b = np.array([sg[1] for sg in mine])
+    inside = np.any((x[:, None] > a[None, :] + 2 * j) & (x[:, None] < b[None, :] - 2 * j), axis=1)
+    return x[inside]
 
 
 def _short(st, en, el, bounds) -> bool:

@@ -67,12 +67,31 @@ def _standard(length: np.ndarray, std: np.ndarray) -> np.ndarray:
     return (np.min(np.abs(np.asarray(length)[..., None] - std), axis=-1) <= TOL_STANDARD).astype(float)
 
 
+def _clear(x: np.ndarray, forb: np.ndarray, reach: np.ndarray) -> np.ndarray:
+    """How far each x is beyond the reach of every forbidden position: min over f of
+    |x - f| - reach_f [m] (the nearest two on each side; inf with none)."""
+    if len(forb) == 0:
+        return np.full(np.shape(x), np.inf)
+    i = np.searchsorted(forb, x)
+    out = np.full(np.shape(x), np.inf)
+    for o in (-2, -1, 0, 1):
+        k = np.clip(i + o, 0, len(forb) - 1)
+        out = np.minimum(out, np.abs(x - forb[k]) - reach[k])
+    return out
+
+
+def _reach(forb: np.ndarray, q: float, reach: np.ndarray | None) -> np.ndarray:
+    return np.full(len(forb), q) if reach is None else np.minimum(reach, q)
+
+
 def resplit(x0: float, x1: float, n: int, pmin: float, pmax: float, j: float,
-            forb: np.ndarray, q: float, std: np.ndarray = np.empty(0)) -> np.ndarray | None:
+            forb: np.ndarray, q: float, std: np.ndarray = np.empty(0),
+            reach: np.ndarray | None = None) -> np.ndarray | None:
     """Joint centres (n-1,) that split ``[x0, x1]`` into n pieces of length in [pmin, pmax],
     each joint at least ``q`` from every ``forb`` position (sorted) [m]; None if impossible.
     Among the feasible splits, standard pieces (lengths ``std`` [m]: whole, half and
-    three-quarter bats, closers) are preferred to cuts."""
+    three-quarter bats, closers) are preferred to cuts. ``reach``: each forbidden position's
+    own clearance [m] (at most ``q``; None: ``q`` for all)."""
     total = x1 - x0
     if n == 1:
         return np.empty(0) if pmin - EPS <= total <= pmax + EPS else None
@@ -84,8 +103,8 @@ def resplit(x0: float, x1: float, n: int, pmin: float, pmax: float, j: float,
         return None
     m = int(np.floor((hi_x - lo_x) / RES + 1e-6)) + 1
     X = lo_x + RES * np.arange(m)
-    d = _dist(X, forb)
-    score = np.where(d >= q - EPS, np.minimum(d, q + 0.02), -np.inf)
+    c = _clear(X, forb, _reach(forb, q, reach))
+    score = np.where(c >= -EPS, np.minimum(c, 0.02) + q, -np.inf)
     lo_k = int(np.ceil((pmin + j) / RES - 1e-6))
     hi_k = int(np.floor((pmax + j) / RES + 1e-6))
     if hi_k < lo_k:
@@ -120,7 +139,7 @@ def resplit(x0: float, x1: float, n: int, pmin: float, pmax: float, j: float,
     return X[np.array(out[::-1])]
 
 
-def violations(starts, ends, elems, bounds, forb, q, j) -> list[tuple[int, int]]:
+def violations(starts, ends, elems, bounds, forb, q, j, reach: np.ndarray | None = None) -> list[tuple[int, int]]:
     """Windows (first piece, last piece) that break a rule: a piece out of its length bounds
     (``bounds[elem] = (pmin, pmax)``) or a joint within ``q`` of a forbidden position."""
     out = []
@@ -130,7 +149,7 @@ def violations(starts, ends, elems, bounds, forb, q, j) -> list[tuple[int, int]]
     out.extend((int(i), int(i)) for i in bad)
     if q > 0 and len(starts) > 1 and len(forb):
         y = (ends[:-1] + starts[1:]) / 2
-        badj = np.flatnonzero(_dist(y, forb) < q - EPS)
+        badj = np.flatnonzero(_clear(y, forb, _reach(forb, q, reach)) < -EPS)
         out.extend((int(i), int(i) + 1) for i in badj)
     return sorted(out) if len(out) > 1 else out
 
@@ -145,7 +164,8 @@ def _bound_arrays(bounds: dict) -> tuple[np.ndarray, np.ndarray]:
 GROWTH = ((0, 0), (0, 1), (1, 0), (1, 1), (0, 2), (2, 0), (2, 2), (3, 3))
 
 
-def repair(starts, ends, elems, bounds, repair_elem, forb, q, j, max_iter: int = 64, std: np.ndarray = np.empty(0)):
+def repair(starts, ends, elems, bounds, repair_elem, forb, q, j, max_iter: int = 64, std: np.ndarray = np.empty(0),
+           reach: np.ndarray | None = None):
     """Fix :func:`violations` by re-splitting windows (see the module docstring): the smallest
     window that can be fixed, split into the number of pieces that leaves the fewest cuts
     (pieces not within TOL_STANDARD of ``std`` [m]).
@@ -156,7 +176,7 @@ def repair(starts, ends, elems, bounds, repair_elem, forb, q, j, max_iter: int =
     pmin, pmax = bounds[repair_elem]
     skip_upto = -np.inf
     for _ in range(max_iter):
-        viol = [v for v in violations(starts, ends, elems, bounds, forb, q, j) if starts[v[0]] > skip_upto]
+        viol = [v for v in violations(starts, ends, elems, bounds, forb, q, j, reach) if starts[v[0]] > skip_upto]
         if not viol:
             break
         i0, i1 = viol[0]
@@ -169,7 +189,7 @@ def repair(starts, ends, elems, bounds, repair_elem, forb, q, j, max_iter: int =
             for n in (wcount, wcount + 1, wcount - 1, wcount + 2):
                 if n < 1:
                     continue
-                ys = resplit(starts[w0], ends[w1], n, pmin, pmax, j, forb, q, std)
+                ys = resplit(starts[w0], ends[w1], n, pmin, pmax, j, forb, q, std, reach)
                 if ys is None:
                     continue
                 bounds_ = np.concatenate(([starts[w0]], ys + j / 2)), np.concatenate((ys - j / 2, [ends[w1]]))
@@ -195,7 +215,7 @@ TOL_CLOSER = 1.5e-3  # 1.5 mm: a piece this close to a queen closer or a header 
 
 
 def closer_inside(starts, ends, elems, h_elem: int, w: float, j: float, forb: np.ndarray, q: float,
-                  at_start: bool, at_end: bool):
+                  at_start: bool, at_end: bool, reach: np.ndarray | None = None):
     """At a stop end, a header course starts with a header and the queen closer next to it
     (not the closer at the arris): where the end piece is a closer ((w - j) / 2 along the
     wall) and the next one a whole header (w), swap them, if the joint that moves keeps ``q``
@@ -212,13 +232,13 @@ def closer_inside(starts, ends, elems, h_elem: int, w: float, j: float, forb: np
     st, en, el = starts.copy(), ends.copy(), elems.copy()
     if at_start and is_(0, closer) and is_(1, w) and el[1] == h_elem:
         y = st[0] + w + j / 2  # the joint between header and closer
-        if not len(forb) or _dist(np.array([y]), forb)[0] >= q - EPS:
+        if _clear(np.array([y]), forb, _reach(forb, q, reach))[0] >= -EPS:
             en[0] = st[0] + w
             st[1] = en[0] + j
             el[0], el[1] = h_elem, h_elem
     if at_end and is_(n - 1, closer) and is_(n - 2, w) and el[n - 2] == h_elem:
         y = en[n - 1] - w - j / 2
-        if not len(forb) or _dist(np.array([y]), forb)[0] >= q - EPS:
+        if _clear(np.array([y]), forb, _reach(forb, q, reach))[0] >= -EPS:
             st[n - 1] = en[n - 1] - w
             en[n - 2] = st[n - 1] - j
             el[n - 1], el[n - 2] = h_elem, h_elem

@@ -88,8 +88,12 @@ def test_room(room):
     # ones 4 plus 2 halves: -8 * 5 - 8 * 4 = -72; its 1500 lintel (bearing 262.5 / 102.5) in odd
     # course 29 displaces 6 bricks and cuts 1 to 55 mm: -6.  N2 in N likewise: -72 and -6.
     # Total 2176 - 102 - 78 - 78 = 1918; halves 28 + 16 + 16 = 60; cuts 2 + 1 + 1 = 4.
-    assert counts(layout) == {"full": 1854, "half": 60, "three_quarter": 0, "quarter": 0, "header": 0, "cut": 4,
-                              "total": 1918}
+    # Issue 15: E's course 12, the sill course under N1, had a joint 5 mm from each reveal (the
+    # jamb bricks of course 13 lapped it by 5 mm); it keeps the EN 1996-1-1 lap (40 mm) now, with
+    # a three-quarter bat on each side of both joints and a half between: 4 full bricks become
+    # 4 three-quarter bats and 2 halves (+2 pieces).
+    assert counts(layout) == {"full": 1850, "half": 62, "three_quarter": 4, "quarter": 0, "header": 0, "cut": 4,
+                              "total": 1920}
     for k in (1, 30, 31, 32):
         assert counts(layout, course=k)["total"] == 68 - (4 if k == 1 else 0)
     bearings = {lt.opening: (round(lt.s0, 6), round(lt.s1, 6), lt.type) for lt in layout.lintels}
@@ -134,7 +138,9 @@ def test_house(house):
     assert s_counts[29] == 38
     assert counts(layout, "S")["three_quarter"] == 4 * 18
     # regression values of the whole house (the hand checks above bound them)
-    assert counts(layout)["total"] == 10871  # 10885 before issue 15: repairs now leave fewer, standard pieces
+    # 10885 before issue 15: repairs now leave fewer pieces, standard bats rather than cuts, and
+    # sill courses keep the EN 1996-1-1 lap from the reveals above them
+    assert counts(layout)["total"] == 10879
     assert list(layout.built_height.values()) == pytest.approx([2.7] * 10)  # 36 courses * 75 mm
 
 

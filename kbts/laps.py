@@ -1,0 +1,114 @@
+"""Perpend laps between consecutive courses, checked against EN 1996-1-1 8.1.4.
+
+EN 1996-1-1 8.1.4.1: units in a wall overlap those of the course below by at least
+max(0.4 x unit height, 40 mm) (catalogue rule ``en1996-lap``, :class:`kbts.catalog.rules.MasonryRules`).
+Measured here from the laid units alone, in each run's frame (``s`` along the run [m]): in each
+course and band across the wall (a leaf, or the whole wall for headers and lintels), the
+*perpends* are the joint centres between neighbouring units and the faces of units at stop ends
+and reveals; each perpend's lap is its distance to the nearest perpend of the course below,
+counted only where the course below is solid under it (a stop end over a stop end is not a lap).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+TOL_BAND = 1e-3  # 1 mm: units whose centres across the wall are this close form one band [m]
+
+
+@dataclass(frozen=True)
+class LapReport:
+    """Per measured perpend: run, course, position along the run s [m], lap [m]."""
+
+    run: np.ndarray
+    course: np.ndarray
+    s: np.ndarray
+    lap: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.lap)
+
+    @property
+    def min(self) -> float:
+        """The smallest lap [m] (inf when there is none to measure)."""
+        return float(self.lap.min()) if len(self.lap) else float("inf")
+
+
+def _units(table, lintels) -> np.ndarray:
+    """Rows (run, course, s0, s1, o0, o1) of bricks and of each course slot of a lintel [m]."""
+    rows = [np.column_stack((table.run, table.course, table.s0, table.s1, table.o0, table.o1)).astype(float)]
+    for lt in lintels:
+        for k in range(lt.course, lt.course + lt.courses):
+            rows.append(np.array([[lt.run, k, lt.s0, lt.s1, -lt.width / 2, lt.width / 2]], dtype=float))
+    return np.concatenate(rows) if rows else np.empty((0, 6))
+
+
+def _perpends(s0: np.ndarray, s1: np.ndarray, joint_gap: float) -> tuple[np.ndarray, np.ndarray]:
+    """(joint centres, faces) of a row of units sorted by s0 [m]: neighbours closer than
+    ``joint_gap`` share a joint, the others leave faces (stop ends, reveals, junction gaps)."""
+    gap = s0[1:] - s1[:-1]
+    joint = gap < joint_gap
+    centres = (s1[:-1][joint] + s0[1:][joint]) / 2
+    faces = np.concatenate(([s0[0]], s1[:-1][~joint], s0[1:][~joint], [s1[-1]]))
+    return centres, faces
+
+
+def measure_laps(table, lintels, joint: float) -> LapReport:
+    """Laps of every perpend of ``table`` (a :class:`kbts.layout_model.BrickTable`) and
+    ``lintels`` whose course below is solid under it; ``joint``: the head joint [m]."""
+    u = _units(table, lintels)
+    out_r, out_k, out_s, out_l = [], [], [], []
+    if not len(u):
+        return LapReport(*(np.empty(0) for _ in range(4)))
+    order = np.lexsort((u[:, 2], u[:, 1], u[:, 0]))
+    u = u[order]
+    key = u[:, 0] * 1e4 + u[:, 1]
+    starts = np.flatnonzero(np.concatenate(([True], key[1:] != key[:-1])))
+    ends = np.concatenate((starts[1:], [len(u)]))
+    groups = {(int(u[a, 0]), int(u[a, 1])): (a, b) for a, b in zip(starts, ends)}
+    jg = 3 * joint
+    for (r, k), (a, b) in groups.items():
+        if k <= 1 or (r, k - 1) not in groups:
+            continue
+        cur = u[a:b]
+        ba, bb = groups[(r, k - 1)]
+        below = u[ba:bb]
+        oc = (cur[:, 4] + cur[:, 5]) / 2
+        for band in np.unique(np.round(oc / TOL_BAND)):
+            sel = np.abs(oc / TOL_BAND - band) < 0.5 + 1e-9
+            c = cur[sel]
+            lo, hi = c[:, 4].min(), c[:, 5].max()
+            bsel = (below[:, 4] < hi - TOL_BAND) & (below[:, 5] > lo + TOL_BAND)
+            if not np.any(bsel):
+                continue
+            bl = below[bsel]
+            bl = bl[np.argsort(bl[:, 2])]
+            pc, pf = _perpends(c[:, 2], c[:, 3], jg)
+            # a unit spanning a neighbour band row may appear twice (two leaves below): merge them
+            bc, bf = _perpends(bl[:, 2], bl[:, 3], jg)
+            bc = np.unique(np.round(bc, 9))
+            pts = np.concatenate((pc, pf))
+            if not len(pts) or not len(bc):
+                continue
+            # solid below: inside a unit (clear of its ends by a joint) or at a joint of the course below
+            inside = np.zeros(len(pts), bool)
+            i = np.searchsorted(bl[:, 2], pts) - 1
+            ok = i >= 0
+            ii = np.clip(i, 0, len(bl) - 1)
+            inside[ok] = (bl[ii, 2][ok] < pts[ok] - joint) & (bl[ii, 3][ok] > pts[ok] + joint)
+            j = np.searchsorted(bc, pts)
+            d = np.minimum(np.abs(pts - bc[np.clip(j - 1, 0, len(bc) - 1)]), np.abs(bc[np.clip(j, 0, len(bc) - 1)] - pts))
+            solid = inside | (d < 2 * joint)
+            if len(bf):
+                fj = np.searchsorted(np.sort(bf), pts)
+                sbf = np.sort(bf)
+                fd = np.minimum(np.abs(pts - sbf[np.clip(fj - 1, 0, len(sbf) - 1)]), np.abs(sbf[np.clip(fj, 0, len(sbf) - 1)] - pts))
+                solid &= fd >= joint  # a stop end over a stop end
+            if np.any(solid):
+                out_r.append(np.full(int(solid.sum()), r))
+                out_k.append(np.full(int(solid.sum()), k))
+                out_s.append(pts[solid])
+                out_l.append(d[solid])
+    cat = (lambda x: np.concatenate(x) if x else np.empty(0))  # noqa: E731
+    return LapReport(cat(out_r).astype(np.int64), cat(out_k).astype(np.int64), cat(out_s), cat(out_l))
