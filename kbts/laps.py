@@ -83,20 +83,23 @@ def measure_laps(table, lintels, joint: float) -> LapReport:
             if not np.any(bsel):
                 continue
             bl = below[bsel]
-            bl = bl[np.argsort(bl[:, 2])]
+            # perpends of the course below, band by band (two leaves of stretchers under headers)
+            boc = np.round((bl[:, 4] + bl[:, 5]) / 2 / TOL_BAND)
+            bcs, bfs = [], []
+            for bb in np.unique(boc):
+                row = bl[boc == bb]
+                row = row[np.argsort(row[:, 2])]
+                x, y = _perpends(row[:, 2], row[:, 3], jg)
+                bcs.append(x)
+                bfs.append(y)
+            bc = np.unique(np.round(np.concatenate(bcs), 9))
+            bf = np.concatenate(bfs)
             pc, pf = _perpends(c[:, 2], c[:, 3], jg)
-            # a unit spanning a neighbour band row may appear twice (two leaves below): merge them
-            bc, bf = _perpends(bl[:, 2], bl[:, 3], jg)
-            bc = np.unique(np.round(bc, 9))
             pts = np.concatenate((pc, pf))
             if not len(pts) or not len(bc):
                 continue
             # solid below: inside a unit (clear of its ends by a joint) or at a joint of the course below
-            inside = np.zeros(len(pts), bool)
-            i = np.searchsorted(bl[:, 2], pts) - 1
-            ok = i >= 0
-            ii = np.clip(i, 0, len(bl) - 1)
-            inside[ok] = (bl[ii, 2][ok] < pts[ok] - joint) & (bl[ii, 3][ok] > pts[ok] + joint)
+            inside = np.any((bl[None, :, 2] < pts[:, None] - joint) & (bl[None, :, 3] > pts[:, None] + joint), axis=1)
             j = np.searchsorted(bc, pts)
             d = np.minimum(np.abs(pts - bc[np.clip(j - 1, 0, len(bc) - 1)]), np.abs(bc[np.clip(j, 0, len(bc) - 1)] - pts))
             solid = inside | (d < 2 * joint)

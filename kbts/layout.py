@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import functools
 import logging
+from dataclasses import replace
 
 import numpy as np
 
@@ -38,6 +39,7 @@ from kbts.errors import CatalogError, LayoutError
 from kbts.junctions import WallGeom, check_footprints, find_junctions
 from kbts.layout_model import BrickTable, Layout, LayoutOptions, Lintel, WallInfo
 from kbts.layout_tables import bricks_table, count_quantities, placed_lintels, wall_infos
+from kbts.masonry_checks import built_openings, check_laps, lifts, movement_joints, slenderness
 from kbts.openings import LintelPlacement
 from kbts.run_context import choose_tee_parity, course_pitch, english_corners, make_ctx, n_courses
 from kbts.sequence import build_sequence
@@ -124,8 +126,15 @@ def layout_plan(plan, catalog, progress=None, cancel=None, options: LayoutOption
     for w in plan.walls:
         if w.id not in laid:
             warnings.append(f"wall {w.id!r} has no bricks (its openings, or the walls it joins, take all of it)")
+    masonry = {"rules": sorted({rid for c in ctxs if c.rules is not None for rid in c.rules.rules_used()})}
+    masonry.update(check_laps(plan, ctxs, bricks_t, lint, warnings))
+    masonry["openings"] = built_openings(plan, ctxs, warnings)
+    lift, masonry["lift"] = lifts(bricks_t, ctxs)
+    bricks_t = replace(bricks_t, lift=lift)
+    masonry["movement_joints"] = movement_joints(plan, ctxs, warnings)
+    masonry["slenderness"] = slenderness(plan, ctxs, junc, warnings)
     walls = wall_infos(plan, bricks, junc)
     built = {w.id: round(w.built_height, 6) for w in walls}
     quantities = count_quantities(plan, catalog, bricks_t, lint, ctxs)
     log.info("laid out %d bricks and %d lintels in %d walls", len(bricks_t), len(lint), len(plan.walls))
-    return Layout(bricks_t, lint, quantities, built, warnings, walls, junc.runs, plan.name)
+    return Layout(bricks_t, lint, quantities, built, warnings, walls, junc.runs, plan.name, masonry)

@@ -17,7 +17,11 @@ brick's length; ``along`` is its extent along the wall). Extra fields beyond the
 ("stretcher"|"header") on bricks; ``type``, ``width``, ``height``, ``mass``, ``course``,
 ``bearing``, ``supports``, ``openings`` (the openings it spans: one, or several where a pier
 between them is too narrow for two bearings) on lintels; ``lintels``, ``cuts`` and ``mass_breakdown_kg`` in
-quantities; ``walls`` (courses per wall). Coordinates are rounded to 0.1 um.
+quantities; ``walls`` (courses per wall); ``lift`` (the day's lift, 1 = first) on bricks;
+``masonry``: the masonry rules applied (``rules``), the smallest perpend lap and the EN 1996-1-1
+minimum (``min_lap_mm``, ``lap_required_mm``, ``lap_rule``), each opening's drawn and built
+sill and head (``openings``, [m] above the wall's base), the lift rule (``lift``), where
+movement joints belong (``movement_joints``) and slender free-standing walls (``slenderness``). Coordinates are rounded to 0.1 um.
 """
 from __future__ import annotations
 
@@ -43,6 +47,7 @@ def layout_to_json(layout) -> dict:
     x, y, z, yaw = r(t.x), r(t.y), r(t.z), np.round(t.yaw, 9).tolist()
     ids, walls, bricks_, courses, seq = t.id.tolist(), t.wall.tolist(), t.brick.tolist(), t.course.tolist(), t.seq.tolist()
     hdr = t.header.tolist()
+    lift = t.lift.tolist() if t.lift is not None else [1] * n
     ptr = t.support_ptr.tolist()
     sup_ids = item_ids[t.support_idx].tolist() if len(t.support_idx) else []
     bricks = [
@@ -50,7 +55,7 @@ def layout_to_json(layout) -> dict:
          "length": length[i], "x": x[i], "y": y[i], "z": z[i], "yaw": yaw[i], "seq": seq[i],
          "supports": sup_ids[ptr[i]:ptr[i + 1]],
          "along": along[i], "width": across[i], "height": height[i],
-         "orientation": "header" if hdr[i] else "stretcher"}
+         "orientation": "header" if hdr[i] else "stretcher", "lift": lift[i]}
         for i in range(n)
     ]
     lintels = [
@@ -71,6 +76,7 @@ def layout_to_json(layout) -> dict:
         "built_height": dict(layout.built_height),
         "walls": [{"id": w.id, "courses": w.courses, "height": round(w.height, DIGITS),
                    "built_height": round(w.built_height, DIGITS)} for w in layout.walls],
+        "masonry": dict(layout.masonry),
         "warnings": list(layout.warnings),
     }
 

@@ -66,6 +66,7 @@ class BrickTable:
     support_ptr: np.ndarray
     support_idx: np.ndarray
     support_fraction: np.ndarray
+    lift: np.ndarray | None = None  # int: the day's lift each brick belongs to (1 = first), rule lift_per_day
 
     def __len__(self) -> int:
         return len(self.id)
@@ -153,6 +154,7 @@ class Layout:
     walls: list[WallInfo] = field(default_factory=list)
     runs: list[Run] = field(default_factory=list)
     name: str = ""
+    masonry: dict = field(default_factory=dict)  # the masonry rules checked (kbts.masonry_checks)
 
     def to_json(self) -> dict:
         return layout_to_json(self)

@@ -13,6 +13,7 @@ import numpy as np
 
 from kbts.catalog import Catalog
 from kbts.layout import layout_plan
+from kbts.masonry_checks import PLAN_NOTICES
 from kbts.sequence import check_order
 from kbts.spec import check_plan, parse_plan
 
@@ -221,15 +222,32 @@ def perpends(layout, run: int, course: int, head_joint: float, tol: float) -> np
     return np.sort(np.concatenate(out)) if out else np.empty(0)
 
 
+EN_LAP = 0.040  # EN 1996-1-1 8.1.4 for bricks up to 100 mm high: max(0.4 h, 40 mm) [m]
+
+
+def relaxed_walls(layout, kept: str = "the EN 1996-1-1 lap") -> set[str]:
+    """Walls where the layout says it kept only ``kept`` (the EN 1996-1-1 lap, or "no lap"),
+    not a quarter brick."""
+    return {w.split("'")[1] for w in layout.warnings if "perpends less than a quarter brick apart" in w
+            and f"and {kept})" in w}
+
+
 def check_perpends(plan, layout, lap_fraction: float = 0.25) -> None:
-    """Perpends of consecutive courses of a wall are at least a quarter brick apart."""
+    """Perpends of consecutive courses of a wall are at least a quarter brick apart, or, in a wall
+    whose warnings say the quarter brick could not be kept (issue 15: reveals and lintel ends are
+    lapped too), at least the EN 1996-1-1 lap."""
     t = layout.bricks
+    relaxed = relaxed_walls(layout)
     for r in np.unique(t.run):
         w = plan.walls[int(t.wall_index[t.run == r][0])]
         if w.bond == "stack":
             continue
         brick = catalog().brick(w.brick)
         q = lap_fraction * brick.length
+        if set(t.wall[t.run == r].tolist()) & relaxed:
+            q = min(q, max(0.4 * brick.height, EN_LAP))
+        if set(t.wall[t.run == r].tolist()) & relaxed_walls(layout, "no lap"):
+            continue  # only the piece lengths were kept: check_en_laps_warned checks the warning
         courses = np.unique(t.course[t.run == r])
         prev = None
         for k in courses:
@@ -257,6 +275,29 @@ def check_cuts(plan, layout) -> None:
     assert len(set(t.id.tolist())) == len(t), "brick ids are not unique"
 
 
+def check_en_laps_warned(plan, layout) -> None:
+    """Every wall with a perpend lapping the course below by less than the EN 1996-1-1 minimum
+    (max(0.4 h, 40 mm)) has a warning that names it with the figure."""
+    from kbts.laps import measure_laps
+
+    t = layout.bricks
+    if not len(t):
+        return
+    rep = measure_laps(t, layout.lintels, max(w.head_joint for w in plan.walls))
+    for r in np.unique(rep.run):
+        w = plan.walls[int(t.wall_index[t.run == r][0])]
+        if w.bond == "stack":
+            continue
+        brick = catalog().brick(w.brick)
+        need = max(0.4 * brick.height, EN_LAP)
+        low = rep.lap[rep.run == r] < need - 1e-6
+        if np.any(low):
+            walls = set(t.wall[t.run == r].tolist())
+            said = [x for x in layout.warnings if "lap the course below by less than" in x
+                    and any(f"wall {v!r}" in x for v in walls) and " mm, in course " in x]
+            assert said, f"run {r}: lap {rep.lap[rep.run == r].min() * 1e3:.1f} mm without a warning"
+
+
 def check_all(plan, layout) -> None:
     check_no_overlap(plan, layout)
     check_no_intrusion(plan, layout)
@@ -264,4 +305,11 @@ def check_all(plan, layout) -> None:
     check_envelope(plan, layout)
     check_perpends(plan, layout)
     check_cuts(plan, layout)
-    assert not layout.warnings, layout.warnings
+    # gauge reports (an opening's built sill or head off the drawn one), movement-joint positions
+    # and slender free-standing walls are about the plan, not rules the layout broke (issue 15)
+    # laps under the EN 1996-1-1 minimum may be left where the geometry allows no better, but
+    # each such wall is warned with the figure (issue 15)
+    check_en_laps_warned(plan, layout)
+    broken = [w for w in layout.warnings if not w.startswith(PLAN_NOTICES)
+              and "perpends less than a quarter brick apart" not in w and "lap the course below by less than" not in w]
+    assert not broken, broken

@@ -45,7 +45,7 @@ def test_plan_garden_wall_writes_layout_and_plot(tmp_path, db_url):
 def test_plan_room_reports_cuts_and_lintels(db_url):
     result, text = _run(["plan", str(WALLS / "room.json"), "--database-url", db_url, "-q"])
     assert result.exit_code == 0, text
-    assert "1918 bricks" in text and "3 lintels" in text
+    assert "1920 bricks" in text and "3 lintels" in text
     assert "cuts: 4" in text and "uk-pc-100x65-1500 x 2" in text
 
 
@@ -86,8 +86,8 @@ def test_console_script_end_to_end(tmp_path):
     p = subprocess.run([str(exe), "plan", str(WALLS / "house.json"), "-o", str(out), "-q"], capture_output=True,
                        text=True, env=env, timeout=120)
     assert p.returncode == 0, p.stderr
-    assert "10885 bricks" in p.stdout
-    assert len(json.loads(out.read_text())["bricks"]) == 10885
+    assert "10879 bricks" in p.stdout
+    assert len(json.loads(out.read_text())["bricks"]) == 10879
     bad = tmp_path / "bad.json"
     bad.write_text(json.dumps({"units": "mm", "walls": [{"id": "W", "start": [0, 0], "end": [0, 0], "height": 500,
                                                            "thickness": 102.5, "brick": "uk-215x102.5x65",

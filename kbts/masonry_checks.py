@@ -1,0 +1,161 @@
+"""The masonry rules checked on a finished layout, each named by its catalogue rule
+(:class:`kbts.catalog.rules.MasonryRules`, ``data/materials/masonry_rules.yaml``):
+
+- laps: every perpend laps the course below by the EN 1996-1-1 8.1.4 minimum
+  (:mod:`kbts.laps`), or a warning gives the figure, the course and the place;
+- gauge: each opening's built sill and head (the course lines it lands on) beside the drawn
+  ones; a warning with the difference where they differ;
+- lift per day: each brick's lift (day of work, 1 = first) from the height of its top;
+- movement joints: a run longer than the rule's spacing gets a warning with the positions the
+  joints belong at;
+- slenderness: a free-standing wall (free at both ends, no junctions) whose effective height
+  over thickness exceeds the limit gets a warning (add piers or thicken it).
+
+All lengths [m] inside; messages in mm. The results go into ``Layout.masonry`` and its
+``warnings``; warnings about the plan rather than the layout start with one of
+:data:`PLAN_NOTICES` ("gauge: ", "movement joints: ", "slenderness: ").
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from kbts.laps import measure_laps
+from kbts.openings import blocked_courses, lintel_course
+
+PLAN_NOTICES = ("gauge: ", "movement joints: ", "slenderness: ")
+TOL_GAUGE = 1e-3  # 1 mm: a built sill or head this close to the drawn one is on it [m]
+
+
+def _wall_at(ctx, s: float) -> int:
+    for rw in ctx.run.walls:
+        if s <= rw.s1 + 1e-7:
+            return rw.index
+    return ctx.run.walls[-1].index
+
+
+def check_laps(plan, ctxs, table, lintels, warnings: list[str]) -> dict:
+    """Laps of the layout against each run's EN 1996-1-1 minimum; warnings per wall."""
+    joint = max((c.j for c in ctxs), default=0.01)
+    rep = measure_laps(table, lintels, joint)
+    required = {}
+    worst: dict[int, list] = {}
+    for ctx in ctxs:
+        if ctx.rules is None or not ctx.pattern(1).staggered:
+            continue  # stack bond lines its perpends up by design
+        need, rid = ctx.rules.lap_min(ctx.h)
+        if rid is None:
+            continue
+        required[ctx.index] = (need, rid)
+        sel = (rep.run == ctx.index) & (rep.lap < need - 1e-6)
+        for i in np.flatnonzero(sel):
+            wi = _wall_at(ctx, float(rep.s[i]))
+            w = worst.setdefault(wi, [0, np.inf, 0, 0.0, need, rid])
+            w[0] += 1
+            if rep.lap[i] < w[1]:
+                w[1], w[2], w[3] = float(rep.lap[i]), int(rep.course[i]), float(rep.s[i])
+    for wi, (n, lap, k, s, need, rid) in sorted(worst.items()):
+        warnings.append(
+            f"wall {plan.walls[wi].id!r}: {n} perpend(s) lap the course below by less than {need * 1e3:.0f} mm "
+            f"(rule {rid}, EN 1996-1-1 8.1.4); the smallest, {lap * 1e3:.1f} mm, in course {k} at {s:.3f} m along its run")
+    needs = [v[0] for v in required.values()]
+    return {"min_lap_mm": None if not len(rep) else round(rep.min * 1e3, 1),
+            "lap_required_mm": round(max(needs) * 1e3, 1) if needs else None,
+            "lap_rule": sorted({v[1] for v in required.values()})}
+
+
+def built_openings(plan, ctxs, warnings: list[str]) -> list[dict]:
+    """Each opening as built (sill: top of the course under it; head: underside of its lintel
+    course, above ``base_z`` [m]) beside the drawn one; a warning where they differ."""
+    by_wall = {rw.index: ctx for ctx in ctxs for rw in ctx.run.walls}
+    out = []
+    for wi, w in enumerate(plan.walls):
+        ctx = by_wall.get(wi)
+        if ctx is None:
+            continue
+        c = ctx.h + ctx.bed
+        for o in w.openings:
+            rng = blocked_courses(o.sill, o.head, ctx.h, ctx.bed, ctx.n_courses)
+            sill = (rng.start - 1) * c if len(rng) else o.sill
+            kl = lintel_course(o.head, ctx.h, ctx.bed)
+            head = ctx.bed + (kl - 1) * c if kl <= ctx.n_courses else min(o.head, ctx.n_courses * c)
+            d_sill, d_head = sill - o.sill, head - o.head
+            out.append({"wall": w.id, "opening": o.id, "sill": round(o.sill, 6), "head": round(o.head, 6),
+                        "built_sill": round(sill, 6), "built_head": round(head, 6)})
+            if abs(d_sill) > TOL_GAUGE or abs(d_head) > TOL_GAUGE:
+                rule = ""
+                if ctx.rules is not None and ctx.rules.gauge_bed_joint_min is not None:
+                    g = ctx.rules
+                    rule = (f"; the courses ({c * 1e3:.0f} mm) were not set out to it (rule {g.gauge_bed_joint_min.rule}: "
+                            f"bed joints {g.value('gauge_bed_joint_min', 0) * 1e3:.0f} to "
+                            f"{g.value('gauge_bed_joint_max', 0) * 1e3:.0f} mm)")
+                warnings.append(
+                    f"gauge: opening {o.id!r} of wall {w.id!r} is built {sill * 1e3:.0f} to {head * 1e3:.0f} mm, drawn "
+                    f"{o.sill * 1e3:.0f} to {o.head * 1e3:.0f} mm (sill {d_sill * 1e3:+.0f} mm, head {d_head * 1e3:+.0f} mm)"
+                    f"{rule}")
+    return out
+
+
+def lifts(table, ctxs) -> tuple[np.ndarray, dict]:
+    """Per brick its lift (1 = the first day's work), from the height of its top above the
+    wall's base and the run's ``lift_per_day`` rule; and ``{"rule", "lift_per_day_m"}``."""
+    lift = np.ones(len(table), dtype=np.int64)
+    info = {}
+    for ctx in ctxs:
+        if ctx.rules is None or ctx.rules.lift_per_day is None:
+            continue
+        per = float(ctx.rules.lift_per_day.value)
+        sel = table.run == ctx.index
+        top = table.z[sel] + table.height[sel] / 2 - ctx.base_z
+        lift[sel] = np.maximum(1, np.ceil(top / per - 1e-9)).astype(np.int64)
+        info = {"rule": ctx.rules.lift_per_day.rule, "lift_per_day_m": per}
+    return lift, info
+
+
+def movement_joints(plan, ctxs, warnings: list[str]) -> list[dict]:
+    """Runs longer than the movement-joint spacing: where joints belong (even spacing)."""
+    out = []
+    for ctx in ctxs:
+        r = ctx.rules
+        if r is None or r.movement_joint_spacing is None:
+            continue
+        spacing = float(r.movement_joint_spacing.value)
+        length = ctx.run.length
+        if length <= spacing + 1e-9:
+            continue
+        n = math.ceil(length / spacing) - 1
+        at = [round(length * (i + 1) / (n + 1), 3) for i in range(n)]
+        ids = [plan.walls[rw.index].id for rw in ctx.run.walls]
+        out.append({"walls": ids, "length": round(length, 6), "spacing": spacing, "at": at,
+                    "rule": r.movement_joint_spacing.rule})
+        warnings.append(
+            f"movement joints: wall {', '.join(map(repr, ids))} runs {length:.2f} m without a movement joint, more than "
+            f"{spacing:g} m (rule {r.movement_joint_spacing.rule}); {n} joint(s) belong at about "
+            f"{', '.join(f'{a:.2f}' for a in at)} m along it (not laid: the layout bonds through)")
+    return out
+
+
+def slenderness(plan, ctxs, junc, warnings: list[str]) -> list[dict]:
+    """Free-standing walls (runs free at both ends, with no junction) against the slenderness
+    limit: factor * height / thickness."""
+    out = []
+    for ctx in ctxs:
+        r = ctx.rules
+        if r is None or r.slenderness_limit is None:
+            continue
+        run = ctx.run
+        if any(e.kind != "free" for e in run.ends) or run.tees or junc.partners(ctx.index):
+            continue
+        factor = r.value("free_standing_effective_height_factor", 1.0)
+        limit = float(r.slenderness_limit.value)
+        for rw in run.walls:
+            w = plan.walls[rw.index]
+            ratio = factor * w.height / w.thickness
+            if ratio > limit + 1e-9:
+                out.append({"wall": w.id, "ratio": round(ratio, 2), "limit": limit, "rule": r.slenderness_limit.rule})
+                warnings.append(
+                    f"slenderness: wall {w.id!r} stands free: effective height {factor:g} x {w.height * 1e3:.0f} mm over thickness "
+                    f"{w.thickness * 1e3:.1f} mm is {ratio:.1f}, above {limit:g} (rule {r.slenderness_limit.rule}): "
+                    "add piers, thicken it or lower it")
+    return out
