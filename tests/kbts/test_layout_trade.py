@@ -240,3 +240,85 @@ def test_narrow_piers_and_short_walls_use_whole_and_half_units(length):
     t = layout.bricks
     for k in (1, 2):
         assert np.sum((t.course == k) & (t.kind_name == "cut")) <= 1
+
+
+# -- defect 6, 7 and the rules beyond the defects -------------------------------------------------
+def test_issue_window_off_the_course_lines_is_reported_with_its_built_sill_and_head():
+    # drawn 800 to 1800 mm; 75 mm courses put the sill on 750 and the lintel's soffit on 1810
+    doc = _doc([{"id": "W", "start": [0, 0], "end": [3365, 0], "height": 2400,
+                 "openings": [{"id": "O", "offset": 1000, "width": 910, "sill": 800, "head": 1800}]}])
+    plan, layout = lay(doc)
+    built = {o["opening"]: o for o in layout.to_json()["masonry"]["openings"]}["O"]
+    assert built["sill"] == pytest.approx(0.8) and built["head"] == pytest.approx(1.8)
+    assert built["built_sill"] == pytest.approx(0.75) and built["built_head"] == pytest.approx(1.81)
+    gauge = [w for w in layout.warnings if w.startswith("gauge:")]
+    assert len(gauge) == 1 and "sill -50 mm" in gauge[0] and "head +10 mm" in gauge[0] and "masonry-gauge" in gauge[0]
+
+
+def test_lap_rule_is_named_and_met_in_the_examples():
+    from test_layout_invariants import load_example
+
+    for name in ("room.json", "house.json"):
+        plan, layout = lay(load_example(name))
+        m = layout.masonry
+        assert m["lap_rule"] == ["en1996-lap"] and m["lap_required_mm"] == pytest.approx(40.0)
+        assert m["min_lap_mm"] >= 40.0  # 5 mm at the reveals of the sill courses before issue 15
+        assert not [w for w in layout.warnings if "lap the course below" in w]
+
+
+def test_lift_per_day_movement_joints_and_slenderness_are_named_rules():
+    doc = _doc([{"id": "LONG", "start": [0, 0], "end": [13000, 0], "height": 600},
+                {"id": "TALL", "start": [0, 3000], "end": [2000, 3000], "height": 1800}])
+    plan, layout = lay(doc)
+    m = layout.masonry
+    assert m["movement_joints"][0]["walls"] == ["LONG"] and m["movement_joints"][0]["rule"] == "movement-joints-clay"
+    assert m["movement_joints"][0]["at"] == [pytest.approx(6.5)]
+    assert [s["wall"] for s in m["slenderness"]] == ["TALL"]  # 2 x 1800 / 102.5 = 35 > 27
+    assert any(w.startswith("slenderness: wall 'TALL'") and "free-standing-slenderness" in w for w in layout.warnings)
+    t = layout.bricks
+    top = t.z + t.height / 2
+    assert m["lift"] == {"rule": "masonry-lift", "lift_per_day_m": 1.5}
+    assert set(t.lift[t.wall == "LONG"].tolist()) == {1}
+    assert np.all(t.lift[(t.wall == "TALL") & (top > 1.5 + 1e-6)] == 2)
+    assert np.all(t.lift[(t.wall == "TALL") & (top <= 1.5)] == 1)
+    assert {b["lift"] for b in layout.to_json()["bricks"]} == {1, 2}
+
+
+@st.composite
+def walls_with_openings(draw):
+    """A free wall in any bond with one or two openings anywhere (off the module, off gauge)."""
+    bond = draw(st.sampled_from(["stretcher", "english", "flemish", "header"]))
+    length = draw(st.floats(1500, 6000))
+    height = draw(st.floats(600, 2400))
+    ops, x = [], draw(st.floats(300, 900))
+    for i in range(draw(st.integers(0, 2))):
+        w = draw(st.floats(400, 1200))
+        if x + w > length - 300:
+            break
+        sill = draw(st.sampled_from([0.0, draw(st.floats(0, height / 2))]))
+        head = min(height, sill + draw(st.floats(300, 1500)))
+        ops.append({"id": f"O{i}", "offset": x, "width": w, "sill": sill, "head": head})
+        x += w + draw(st.floats(150, 900))
+    return _doc([{"id": "W", "start": [0, 0], "end": [length, 0], "height": height, "openings": ops}],
+                thickness=102.5 if bond == "stretcher" else 215, bond=bond)
+
+
+@settings(max_examples=40, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
+@given(walls_with_openings())
+def test_no_piece_under_the_minimum_cut_and_laps_met_or_warned(doc):
+    from test_layout_invariants import check_en_laps_warned, check_supported
+
+    try:
+        plan, layout = lay(doc)
+    except (PlanError, LayoutError):
+        return
+    t = layout.bricks
+    b = catalog().brick("uk-215x102.5x65")
+    closer = (b.width - 0.012) / 2  # a queen closer with the head joint adjusted up to 12 mm
+    stretchers = ~t.header
+    assert np.all(t.along[stretchers] >= b.min_cut_fraction * b.length - TOL_LEN)
+    assert np.all(t.along[t.header] >= min(b.min_cut_fraction * b.length, closer) - TOL_LEN)
+    assert np.all(t.along >= 0.040 - TOL_LEN)  # rule masonry-min-cut
+    check_no_overlap(plan, layout)
+    check_supported(plan, layout)
+    check_en_laps_warned(plan, layout)
