@@ -244,10 +244,8 @@ def check_perpends(plan, layout, lap_fraction: float = 0.25) -> None:
             continue
         brick = catalog().brick(w.brick)
         q = lap_fraction * brick.length
-        if set(t.wall[t.run == r].tolist()) & relaxed:
-            q = min(q, max(0.4 * brick.height, EN_LAP))
-        if set(t.wall[t.run == r].tolist()) & relaxed_walls(layout, "no lap"):
-            continue  # only the piece lengths were kept: check_en_laps_warned checks the warning
+        if set(t.wall[t.run == r].tolist()) & (relaxed | relaxed_walls(layout, "no lap")):
+            continue  # the layout says it could not keep a quarter brick: check_en_laps_warned checks the EN lap
         courses = np.unique(t.course[t.run == r])
         prev = None
         for k in courses:
