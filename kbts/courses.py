@@ -1,0 +1,326 @@
+"""Courses of a run: segments between ends, openings, lintels and junction gaps, then filled.
+
+:func:`plan_courses` places each opening's lintel and cuts every course of the run into
+segments (a, b, fixed_a, fixed_b, leaf) [m along the run]; :func:`fill_run` fills each segment
+from the bond grid (:mod:`kbts.fill`) and repairs what the grid cannot guarantee.
+"""
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+
+from kbts import bond as bondmod
+from kbts.errors import CatalogError, LayoutError
+from kbts.fill import closer_inside, fill_segment, repair
+from kbts.layout_model import LayoutOptions
+from kbts.openings import LintelPlacement, OpeningSpan, blocked_courses, choose_lintel, lintel_course, lintel_slots, place_lintel
+from kbts.run_context import EPS, RunCtx, check_clear, course_extent, opening_spans
+
+
+def subtract(a: float, b: float, fa: bool, fb: bool, blocked: list[tuple[float, float, bool]]):
+    """[a, b] minus blocked intervals (b0, b1, fixed) -> segments (a, b, fa, fb)."""
+    segs = []
+    cur, fcur = a, fa
+    for b0, b1, fixed in sorted(blocked):
+        if b1 <= cur + EPS or b0 >= b - EPS:
+            continue
+        if b0 > cur + EPS:
+            segs.append((cur, b0, fcur, fixed))
+        if b1 > cur:
+            cur, fcur = b1, fixed
+    if b > cur + EPS:
+        segs.append((cur, b, fcur, fb))
+    return segs
+
+
+def _lintel_pmin(ctx: RunCtx, kl: int) -> float:
+    return min(bondmod.min_piece(e, ctx.l, ctx.w, ctx.j, ctx.min_cut) for e in ctx.pattern(kl).elements)
+
+
+def _choose(catalog, ctx: RunCtx, op: OpeningSpan, path: str):
+    try:
+        return choose_lintel(catalog, op.s1 - op.s0, ctx.thickness, ctx.h, ctx.bed)
+    except CatalogError as exc:
+        raise LayoutError(exc.message, code="no_lintel", path=path) from None
+
+
+def _place_one(ctx: RunCtx, op: OpeningSpan, lt, kl: int, options: LayoutOptions, wall_id: str,
+               lo: float, hi: float) -> LintelPlacement | None:
+    nc = lintel_slots(lt.height, ctx.h, ctx.bed)
+    near, own = [], []
+    for k in range(kl - 1, kl + nc + 1):
+        if 1 <= k <= ctx.n_courses:
+            g, _ = bondmod.grid_joints(ctx.pattern(k), ctx.g0, op.s0 - lt.length, op.s1 + lt.length)
+            if k == kl - 1:
+                near.append(g[(g < op.s0) | (g > op.s1)])
+            elif k == kl + nc:
+                near.append(g)
+            else:
+                own.append(g)
+    joints = np.sort(np.concatenate(near)) if near else np.empty(0)
+    return place_lintel(op, lt, ctx.h, ctx.bed, f"{wall_id}-L-{op.id}", joints, ctx.j,
+                        options.perpend_lap_fraction * ctx.l, own, _lintel_pmin(ctx, kl), lo=lo, hi=hi)
+
+
+def _place_lintels(plan, catalog, ctx: RunCtx, tops: list, options: LayoutOptions) -> list[LintelPlacement]:
+    """Lintels over the openings ``tops`` [(span, lintel course)] of one run, in order along it.
+
+    Lintels in the same courses never overlap: each keeps a joint, a piece no shorter than the
+    minimum cut and another joint from its neighbour. Where the pier between two openings is
+    too narrow for that (two bearings, the piece and two joints), one lintel spans both
+    openings (the shortest catalogue lintel that covers both with its bearing at each end);
+    if the openings' lintels sit in different courses, or no lintel is long enough, the plan is
+    refused naming the pier (``lintel_pier``)."""
+    tops = sorted(tops, key=lambda t: (round(t[0].s0, 9), round(t[0].s1, 9)))
+    groups: list[list] = []  # [span, kl, members]
+    for op, kl in tops:
+        groups.append([op, kl, [op]])
+    placed: list[LintelPlacement] = []
+    i = 0
+    while i < len(groups):
+        op, kl, members = groups[i]
+        w = plan.walls[op.wall_index]
+        path = f"walls[{op.wall_index}].openings[{op.opening_index}].width"
+        lt = _choose(catalog, ctx, op, path)
+        lo = -np.inf
+        prev = placed[-1] if placed else None
+        if prev is not None and _shares_courses(prev, kl, lt, ctx):
+            lo = prev.s1 + 2 * ctx.j + _lintel_pmin(ctx, kl)
+        hi = np.inf
+        if i + 1 < len(groups):
+            nop, nkl, _ = groups[i + 1]
+            nlt = _choose(catalog, ctx, nop, f"walls[{nop.wall_index}].openings[{nop.opening_index}].width")
+            if abs(nkl - kl) < max(lintel_slots(lt.height, ctx.h, ctx.bed), lintel_slots(nlt.height, ctx.h, ctx.bed)):
+                hi = nop.s0 - nlt.min_bearing - 2 * ctx.j - _lintel_pmin(ctx, nkl)
+        lp = _place_one(ctx, op, lt, kl, options, w.id, lo, hi)
+        if lp is None:
+            # merge with the neighbour it cannot share the pier with (the previous one first)
+            j = i - 1 if prev is not None and lo > op.s0 - lt.min_bearing - 1e-9 else i + 1
+            a, b = sorted((i, j))
+            if j < 0 or j >= len(groups):
+                raise LayoutError(f"lintel of opening {op.id!r} in wall {w.id!r} does not fit between its neighbours",
+                                  code="lintel_pier", path=path)
+            ga, gb = groups[a], groups[b]
+            wa = plan.walls[ga[0].wall_index]
+            pier = gb[0].s0 - ga[0].s1
+            names = f"openings {ga[0].id!r} and {gb[0].id!r} of wall {wa.id!r}"
+            if ga[1] != gb[1]:
+                raise LayoutError(
+                    f"the pier between {names} is {pier * 1e3:.0f} mm wide, too narrow for two lintel bearings, and "
+                    "their heads are in different courses, so one lintel cannot span both: widen the pier or align "
+                    "the heads", code="lintel_pier", path=f"walls[{gb[0].wall_index}].openings[{gb[0].opening_index}].offset")
+            span = OpeningSpan(ga[0].wall_index, ga[0].opening_index, f"{ga[0].id}+{gb[0].id}", ga[0].s0, gb[0].s1,
+                               min(ga[0].sill, gb[0].sill), max(ga[0].head, gb[0].head))
+            try:
+                choose_lintel(catalog, span.s1 - span.s0, ctx.thickness, ctx.h, ctx.bed)
+            except CatalogError as exc:
+                raise LayoutError(
+                    f"the pier between {names} is {pier * 1e3:.0f} mm wide, too narrow for two lintel bearings, and "
+                    f"one lintel over both would span {(span.s1 - span.s0) * 1e3:.0f} mm: {exc.message}",
+                    code="lintel_pier", path=f"walls[{gb[0].wall_index}].openings[{gb[0].opening_index}].offset") from None
+            groups[a:b + 1] = [[span, ga[1], ga[2] + gb[2]]]
+            if a < i:
+                placed.pop()
+            i = a
+            continue
+        placed.append(replace(lp, openings=tuple(m.id for m in members)))
+        i += 1
+    return placed
+
+
+def _shares_courses(prev: LintelPlacement, kl: int, lt, ctx: RunCtx) -> bool:
+    nc = lintel_slots(lt.height, ctx.h, ctx.bed)
+    return prev.course <= kl + nc - 1 and kl <= prev.course + prev.courses - 1
+
+
+def plan_courses(plan, catalog, ctx: RunCtx, warnings: list[str], options: LayoutOptions) -> list[LintelPlacement]:
+    """Segments of every course of the run (openings, lintels, T-junction gaps cut out)."""
+    spans = opening_spans(plan, ctx)
+    lintels: list[LintelPlacement] = []
+    blocked: list[list] = [[] for _ in range(ctx.n_courses + 2)]
+    tops = []  # (opening, lintel course) of the openings that get a lintel, along the run
+    for op in spans:
+        check_clear(ctx, op, op.s0, op.s1, "the side", plan)
+        for k in blocked_courses(op.sill, op.head, ctx.h, ctx.bed, ctx.n_courses):
+            blocked[k].append((op.s0, op.s1, False))
+        kl = lintel_course(op.head, ctx.h, ctx.bed)
+        if kl > ctx.n_courses:
+            wall = plan.walls[op.wall_index]
+            warnings.append(f"opening {op.id!r} of wall {wall.id!r} reaches the top of the wall: no lintel")
+            continue
+        tops.append((op, kl))
+    for lp in _place_lintels(plan, catalog, ctx, tops, options):
+        op = lp.opening
+        wall = plan.walls[op.wall_index]
+        check_clear(ctx, op, lp.s0, lp.s1, "the lintel", plan)
+        if lp.course + lp.courses - 1 > ctx.n_courses:
+            warnings.append(f"lintel of opening {op.id!r} in wall {wall.id!r} rises above the built height")
+        lintels.append(lp)
+        for k in range(lp.course, min(ctx.n_courses, lp.course + lp.courses - 1) + 1):
+            # bricks stop a joint short of the lintel; that joint is not a brick perpend
+            blocked[k].append((lp.s0 - ctx.j, lp.s1 + ctx.j, False))
+    # lintel bearings must rest on masonry of the course below
+    for lp in lintels:
+        k = lp.course - 1
+        if k < 1:
+            continue
+        ext = course_extent(ctx, k)
+        ok = any(a - EPS <= lp.s0 and lp.s1 <= b + EPS for a, b, _, _ in ext)  # (a, b, fa, fb)
+        op = lp.opening
+        for b0, b1, _ in blocked[k]:
+            if abs(b0 - op.s0) < EPS and abs(b1 - op.s1) < EPS:
+                continue  # the opening itself
+            if (b1 > lp.s0 + EPS and b0 < op.s0 - EPS) or (b0 < lp.s1 - EPS and b1 > op.s1 + EPS):
+                ok = False
+        if not ok:
+            op = lp.opening
+            reach = {o: (lq.s0, lq.s1) for lq in lintels for o in lq.openings}
+            nb = [o for o in spans if o.id not in lp.openings
+                  and min(o.s0, reach.get(o.id, (o.s0, o.s1))[0]) < lp.s1
+                  and max(o.s1, reach.get(o.id, (o.s0, o.s1))[1]) > lp.s0]
+            if nb:
+                o = nb[0]
+                a, b = (o, op) if o.s0 < op.s0 else (op, o)
+                wid = plan.walls[op.wall_index].id
+                raise LayoutError(
+                    f"the pier between openings {a.id!r} and {b.id!r} of wall {wid!r} is {(b.s0 - a.s1) * 1e3:.0f} mm "
+                    f"wide, too narrow for the bearing of lintel {lp.type.id!r} over {op.id!r} "
+                    f"({lp.type.min_bearing * 1e3:.0f} mm), and the heads are in different courses, so one lintel "
+                    "cannot span both: widen the pier or align the heads", code="lintel_pier",
+                    path=f"walls[{b.wall_index}].openings[{b.opening_index}].offset")
+            raise LayoutError(
+                f"lintel {lp.type.id!r} over opening {op.id!r} needs {lp.bearing * 1e3:.0f} mm of bearing on each "
+                "side but the masonry beside the opening is shorter", code="lintel_bearing",
+                path=f"walls[{op.wall_index}].openings[{op.opening_index}].offset")
+    for k in range(1, ctx.n_courses + 1):
+        bl = list(blocked[k])
+        leaf_bl: dict[int, list] = {0: [], 1: []}
+        for ti, t in enumerate(ctx.run.tees):
+            if k > ctx.tee_courses[ti]:
+                continue
+            half = t.stem_thickness / 2 + ctx.j
+            near = getattr(t, "english_leaf", None)
+            if near is not None:
+                if ctx.pattern(k).elements == ("S",):
+                    leaf_bl[near].append((t.s - half, t.s + half, True))
+            elif (k % 2 == 1) == t.stem_through_odd:
+                bl.append((t.s - half, t.s + half, True))
+        segs = []
+        for leaf in ((0, 1) if ctx.per_leaf(k) else (None,)):
+            blk = bl + (leaf_bl[leaf] if leaf is not None else [])
+            for a, b, fa, fb in course_extent(ctx, k, leaf):
+                segs.extend((*sg, leaf) for sg in subtract(a, b, fa, fb, blk))
+        ctx.courses.append(segs)
+        fixed = [sg[0] - ctx.j / 2 for sg in segs if sg[2]] + [sg[1] + ctx.j / 2 for sg in segs if sg[3]]
+        ctx.fixed.append(np.unique(np.round(np.array(fixed), 9)))
+    return lintels
+
+
+def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> None:
+    """Fill every course segment of the run from the bond grid and repair it.
+
+    No piece shorter than the minimum cut is laid: where the repair cannot also keep the
+    perpends a quarter brick (``perpend_lap_fraction``) from those of the course below, it
+    tries again keeping the EN 1996-1-1 lap (``ctx.lap_min``), then keeping only the piece
+    lengths; each relaxation is a warning (the lap check names the laps that result). At stop
+    ends (free wall ends, reveals) a header course starts with a header and its queen closer
+    next to it (:func:`kbts.fill.closer_inside`)."""
+    q = options.perpend_lap_fraction * ctx.l
+    below = np.empty(0)
+    for k in range(1, ctx.n_courses + 1):
+        pat = ctx.pattern(k)
+        bounds = {i: (max(bondmod.min_piece(e, ctx.l, ctx.w, ctx.j, ctx.min_cut), ctx.min_cut_length),
+                      bondmod.max_piece(e, ctx.l, ctx.w))
+                  for i, e in enumerate(pat.elements)}
+        repair_el = 0 if pat.single else pat.elements.index("S")
+        above_fixed = ctx.fixed[k] if k < ctx.n_courses else np.empty(0)
+        # the faces of the courses above and below at reveals, lintel ends and gaps are perpends too
+        # (they need only the EN 1996-1-1 lap: the quarter-brick bond rule is for joints)
+        faces = [_faces_over(ctx.courses[kk - 1], ctx.courses[k - 1], ctx.j)
+                 for kk in (k - 1, k + 1) if 1 <= kk <= ctx.n_courses]
+        forb, reach = np.empty(0), np.empty(0)
+        if pat.staggered:
+            pos = np.concatenate((below, above_fixed, *faces))
+            rch = np.concatenate((np.full(len(below) + len(above_fixed), q), np.full(sum(map(len, faces)),
+                                                                                      min(q, ctx.lap_min or q))))
+            pos = np.round(pos, 9)
+            o = np.lexsort((-rch, pos))  # per position the largest reach first
+            pos, rch = pos[o], rch[o]
+            keep = np.concatenate(([True], pos[1:] != pos[:-1])) if len(pos) else np.empty(0, bool)
+            forb, reach = pos[keep], rch[keep]
+        qq = q if pat.staggered else 0.0
+        course_pieces = []
+        joints = [ctx.fixed[k - 1]]
+        h_el = pat.elements.index("H") if "H" in pat.elements else None
+        # standard units of the repaired element: whole, half and three-quarter bats, or closers
+        if pat.elements[repair_el] == "S":
+            std = np.array([ctx.l, bondmod.fraction_length(0.5, ctx.l, ctx.j), bondmod.fraction_length(0.75, ctx.l, ctx.j)])
+        else:
+            std = np.array([ctx.w, (ctx.w - ctx.j) / 2])
+        for a, b, fa, fb, leaf in ctx.courses[k - 1]:
+            length = b - a
+            pmin = min(bd[0] for bd in bounds.values())
+            if length < pmin - EPS:
+                if length > 1e-4:
+                    wid = wall_at(plan, ctx, (a + b) / 2)
+                    warnings.append(f"wall {wid!r} course {k}: {length * 1e3:.0f} mm gap too short for a brick "
+                                    f"(minimum cut {pmin * 1e3:.0f} mm), left open")
+                continue
+            st, en, el = fill_segment(a, b, pat, ctx.g0, ctx.j, ctx.g1, ctx.cut_at)
+            if h_el is not None:
+                # a piece a queen closer long at a segment end is a closer (a header cut lengthwise)
+                for i in {0, len(st) - 1}:
+                    if abs(en[i] - st[i] - (ctx.w - ctx.j) / 2) <= bondmod.TOL_KIND:
+                        el[i] = h_el
+            st, en, el, bad = repair(st, en, el, bounds, repair_el, forb, qq, ctx.j, std=std, reach=reach)
+            for q2, what in ((min(ctx.lap_min, qq), "the EN 1996-1-1 lap"), (0.0, "no lap")):
+                if not bad or q2 >= qq:
+                    continue
+                st2, en2, el2, bad2 = repair(st, en, el, bounds, repair_el, forb, q2, ctx.j, std=std, reach=reach)
+                if len(bad2) < len(bad) or not _short(st2, en2, el2, bounds):
+                    for s_ in bad:
+                        wid = wall_at(plan, ctx, s_)
+                        warnings.append(f"wall {wid!r} course {k}: perpends less than a quarter brick apart near "
+                                        f"{s_:.3f} m along the run (kept the minimum cut and {what})")
+                    st, en, el, bad = st2, en2, el2, []
+                    break
+            for s_ in bad:
+                wid = wall_at(plan, ctx, s_)
+                warnings.append(f"wall {wid!r} course {k}: bond rule not met near {s_:.3f} m along the run "
+                                "(a cut shorter than allowed or perpends less than a quarter brick apart)")
+            if h_el is not None:
+                st, en, el = closer_inside(st, en, el, h_el, ctx.w, ctx.j, forb, qq, not fa, not fb, reach)
+            course_pieces.append((st, en, el, leaf))
+            joints.append((en[:-1] + st[1:]) / 2)
+        ctx.pieces.append((course_pieces, pat))
+        below = np.unique(np.round(np.concatenate(joints), 9)) if joints else np.empty(0)
+
+
+def _faces_over(other: list, mine: list, j: float) -> np.ndarray:
+    """Free segment ends of another course (reveals, lintel ends [m]) that lie inside one of
+    this course's segments, clear of its ends: this course passes over them, so its joints
+    must lap them as they lap perpends."""
+    # a segment end is a brick face; the perpend it makes (beside a lintel) is half a joint out
+    x = np.array([sg[0] - j / 2 for sg in other if not sg[2]] + [sg[1] + j / 2 for sg in other if not sg[3]])
+    if not len(x) or not mine:
+        return np.empty(0)
+    a = np.array([sg[0] for sg in mine])
+    b = np.array([sg[1] for sg in mine])
+    inside = np.any((x[:, None] > a[None, :] + 2 * j) & (x[:, None] < b[None, :] - 2 * j), axis=1)
+    return x[inside]
+
+
+def _short(st, en, el, bounds) -> bool:
+    """Any piece outside its length bounds."""
+    lo = np.array([bounds[int(e)][0] for e in el])
+    hi = np.array([bounds[int(e)][1] for e in el])
+    ln = en - st
+    return bool(np.any((ln < lo - EPS) | (ln > hi + EPS)))
+
+
+def wall_at(plan, ctx: RunCtx, s: float) -> str:
+    for rw in ctx.run.walls:
+        if s <= rw.s1 + EPS:
+            return plan.walls[rw.index].id
+    return plan.walls[ctx.run.walls[-1].index].id

@@ -1,0 +1,324 @@
+"""Issue 15: rules of the trade a site engineer checks (lintels, junctions, cuts, gauge, laps).
+
+The three plans of the issue are used verbatim; the rest are hand-made for one rule each, plus
+property tests over random plans (no overlaps across walls, no piece under the minimum cut,
+EN 1996-1-1 laps met or warned with the figure)."""
+from __future__ import annotations
+
+import json
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import shapely
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from test_layout_invariants import catalog, check_no_overlap, lay  # noqa: E402
+
+from kbts.errors import LayoutError, PlanError  # noqa: E402
+
+TOL_LEN = 1e-4  # 0.1 mm [m]
+TOL_AREA = 1e-8  # 0.01 cm^2 [m^2]
+
+PLAN_LINTELS = '{"units":"mm","defaults":{"brick":"block-440x215x100","mortar":"m4","thickness":100},"walls":[{"id":"W1","start":[0,0],"end":[4490,0],"height":2250,"openings":[{"id":"O1","offset":890,"width":910,"sill":900,"head":2025},{"id":"O2","offset":2050,"width":910,"sill":900,"head":2025}]}]}'  # noqa: E501
+PLAN_CROSSING = '{"units":"mm","defaults":{"brick":"uk-215x102.5x65","mortar":"m4","thickness":102.5},"walls":[{"id":"W1","start":[0,0],"end":[3000,0],"height":450},{"id":"W2","start":[1000,-1000],"end":[2250,1165.064],"height":450}]}'  # noqa: E501
+PLAN_SLIVERS = '{"units":"mm","defaults":{"brick":"uk-215x102.5x65","mortar":"m4","thickness":215,"bond":"english"},"walls":[{"id":"W1","start":[0,0],"end":[3000,0],"height":1200,"openings":[{"id":"D1","kind":"door","offset":1050,"width":900,"head":900}]}]}'  # noqa: E501
+
+
+def _doc(walls, brick="uk-215x102.5x65", thickness=102.5, bond="stretcher"):
+    return {"units": "mm", "defaults": {"brick": brick, "mortar": "m4", "thickness": thickness, "bond": bond},
+            "walls": walls}
+
+
+def footprints_overlap(layout) -> list[tuple[str, str]]:
+    """Pairs of bricks of different walls whose boxes intersect (any orientation), by course
+    height: each brick's plan rectangle from its centre, yaw and extents."""
+    t = layout.bricks
+    out = []
+    ext = np.where(t.header, t.across, t.along), np.where(t.header, t.along, t.across)
+    c, s = np.cos(t.yaw), np.sin(t.yaw)
+    for z in np.unique(np.round(t.z, 5)):
+        idx = np.flatnonzero(np.abs(t.z - z) < 1e-6)
+        polys = []
+        for i in idx:
+            hx, hy = ext[0][i] / 2, ext[1][i] / 2
+            pts = [(t.x[i] + c[i] * a - s[i] * b, t.y[i] + s[i] * a + c[i] * b)
+                   for a, b in ((-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy))]
+            polys.append(shapely.Polygon(pts))
+        tree = shapely.STRtree(polys)
+        for a, b in zip(*tree.query(polys, predicate="intersects")):
+            if a < b and t.wall[idx[a]] != t.wall[idx[b]] and polys[a].intersection(polys[b]).area > TOL_AREA:
+                out.append((t.id[idx[a]], t.id[idx[b]]))
+    return out
+
+
+# -- defect 3: walls that cross or butt without a shared point ------------------------------------
+def test_issue_plan_crossing_at_60_degrees_is_refused_naming_both_walls_and_the_point():
+    with pytest.raises(LayoutError) as e:
+        lay(json.loads(PLAN_CROSSING))
+    msg = e.value.message
+    assert e.value.code == "walls_cross"
+    assert "'W1'" in msg and "'W2'" in msg and "(1577, 0) mm" in msg and "60.0 degrees" in msg
+
+
+def test_wall_butting_40_mm_off_the_centre_line_is_refused():
+    doc = json.loads(PLAN_CROSSING)
+    doc["walls"][1].update(start=[1000, 40], end=[1000, 2000])
+    with pytest.raises(LayoutError) as e:
+        lay(doc)
+    assert e.value.code == "walls_cross" and e.value.path == "walls[1].start"
+    assert "40 mm off its centre line" in e.value.message and "'W1'" in e.value.message
+
+
+def test_collinear_overlap_is_reported_as_an_overlap_not_an_angle():
+    doc = json.loads(PLAN_CROSSING)
+    doc["walls"][1].update(start=[2000, 0], end=[5000, 0])
+    with pytest.raises(LayoutError) as e:
+        lay(doc)
+    assert e.value.code == "walls_overlap" and "degrees" not in e.value.message
+    assert "from (2000, 0) to (3000, 0) mm" in e.value.message
+
+
+def test_parallel_walls_sharing_masonry_are_refused():
+    doc = json.loads(PLAN_CROSSING)
+    doc["walls"][1].update(start=[1000, 60], end=[5000, 60])
+    with pytest.raises(LayoutError) as e:
+        lay(doc)
+    assert e.value.code == "walls_overlap" and "60 mm apart" in e.value.message
+
+
+def test_square_crossing_without_a_shared_point_still_bonds():
+    # a wall through another's interior at a right angle: a crossing the layout bonds
+    plan, layout = lay(_doc([{"id": "A", "start": [0, 0], "end": [3000, 0], "height": 450},
+                             {"id": "B", "start": [1500, -1000], "end": [1500, 1000], "height": 450}]))
+    assert not footprints_overlap(layout)
+
+
+@st.composite
+def two_walls(draw):
+    """Two walls placed at random: crossing, butting, apart, at any angle, or on one line."""
+    L1 = draw(st.floats(1000, 4000))
+    ang = draw(st.sampled_from([0.0, 90.0, 60.0, 45.0, 180.0, draw(st.floats(0, 180))]))
+    x0 = draw(st.floats(-500, L1 + 500))
+    y0 = draw(st.sampled_from([0.0, 40.0, -300.0, draw(st.floats(-1500, 1500))]))
+    L2 = draw(st.floats(800, 3000))
+    a = math.radians(ang)
+    end = [x0 + L2 * math.cos(a), y0 + L2 * math.sin(a)]
+    return _doc([{"id": "A", "start": [0, 0], "end": [L1, 0], "height": 300},
+                 {"id": "B", "start": [x0, y0], "end": end, "height": 300}])
+
+
+@settings(max_examples=60, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
+@given(two_walls())
+def test_walls_never_share_masonry(doc):
+    try:
+        plan, layout = lay(doc)
+    except PlanError:
+        return
+    except LayoutError as exc:
+        assert exc.code and "walls[" in (exc.path or "")
+        return
+    assert not footprints_overlap(layout)
+
+
+# -- defect 2: two lintels in one place ----------------------------------------------------------
+def _lintel_overlaps(layout):
+    out = []
+    ls = layout.lintels
+    for i, a in enumerate(ls):
+        for b in ls[i + 1:]:
+            if a.run != b.run:
+                continue
+            same_courses = a.course <= b.course + b.courses - 1 and b.course <= a.course + a.courses - 1
+            if same_courses and min(a.s1, b.s1) - max(a.s0, b.s0) > TOL_LEN:
+                out.append((a.id, b.id))
+    return out
+
+
+def test_issue_plan_two_windows_on_a_narrow_pier_get_one_lintel():
+    plan, layout = lay(json.loads(PLAN_LINTELS))
+    assert not _lintel_overlaps(layout)
+    assert len(layout.lintels) == 1
+    lt = layout.lintels[0]
+    assert lt.openings == ("O1", "O2")
+    lt_type = catalog().lintel(lt.type)
+    # bearing at both ends of the span from O1's left reveal to O2's right reveal
+    assert lt.s0 <= 0.890 - lt_type.min_bearing + TOL_LEN and lt.s1 >= 2.960 + lt_type.min_bearing - TOL_LEN
+    check_no_overlap(plan, layout)
+
+
+@pytest.mark.parametrize("offset2", [2150, 2400, 3000])
+def test_openings_on_wider_piers_keep_their_own_lintels_apart(offset2):
+    doc = json.loads(PLAN_LINTELS)
+    doc["walls"][0]["openings"][1]["offset"] = offset2
+    doc["walls"][0]["end"] = [max(4490, offset2 + 910 + 900), 0]
+    plan, layout = lay(doc)
+    assert len(layout.lintels) == 2 and not _lintel_overlaps(layout)
+    a, b = sorted(layout.lintels, key=lambda x: x.s0)
+    assert b.s0 - a.s1 >= 2 * 0.010 + 0.25 * 0.440 - TOL_LEN  # two joints and a minimum cut between them
+    check_no_overlap(plan, layout)
+
+
+def test_narrow_pier_with_heads_in_different_courses_is_refused_naming_the_pier():
+    doc = json.loads(PLAN_LINTELS)
+    doc["walls"][0]["openings"][1]["head"] = 1800
+    with pytest.raises(LayoutError) as e:
+        lay(doc)
+    assert e.value.code == "lintel_pier" and "'O1' and 'O2'" in e.value.message and "250 mm" in e.value.message
+
+
+# -- defects 4, 5, 8: slivers, closers, cuts -----------------------------------------------------
+L_BRICK, W_BRICK, J = 0.215, 0.1025, 0.010  # [m]
+CLOSER = (W_BRICK - J) / 2  # queen closer along the wall [m]
+
+
+def _min_piece(layout):
+    """Shortest piece along its wall [m], and the shortest stretcher piece [m]."""
+    t = layout.bricks
+    return float(t.along.min()), float(t.along[~t.header].min()) if np.any(~t.header) else np.inf
+
+
+def _course(layout, k, leaf_side=True):
+    t = layout.bricks
+    sel = (t.course == k) & ((t.o0 < 1e-4) if leaf_side else True)
+    o = np.argsort(t.s0[sel])
+    return t.along[sel][o], t.kind_name[sel][o]
+
+
+def test_issue_plan_english_wall_with_door_has_no_slivers():
+    plan, layout = lay(json.loads(PLAN_SLIVERS))
+    shortest, shortest_stretcher = _min_piece(layout)
+    assert shortest >= CLOSER - TOL_LEN  # nothing shorter than a queen closer (46.25 mm), not 8.75 mm
+    assert shortest_stretcher >= 0.25 * L_BRICK - TOL_LEN
+    assert not [w for w in layout.warnings if "bond rule not met" in w]
+    # the cut list gives the real size: header cuts are a brick long and as wide as cut
+    sizes = layout.quantities["cuts"]["sizes_mm"]
+    for key in sizes:
+        long_, short = (float(v) for v in key.split(" x "))
+        assert long_ >= short and short >= 40.0
+    assert all(float(k) < 215 for k in layout.quantities["cuts"]["lengths_mm"])  # "215" read before
+
+
+@pytest.mark.parametrize("bond,length", [("english", 2240), ("english", 3000), ("flemish", 1002.5),
+                                         ("flemish", 1227.5), ("header", 1115)])
+def test_header_courses_start_with_a_header_and_put_the_closer_next_to_it(bond, length):
+    plan, layout = lay(_doc([{"id": "W", "start": [0, 0], "end": [length, 0], "height": 300}],
+                            thickness=215 if bond != "header" else 215, bond=bond))
+    for k in (1, 2, 3, 4):
+        along, kinds = _course(layout, k)
+        for a0, a1 in ((along[0], along[1]), (along[-1], along[-2])):
+            if abs(a0 - CLOSER) < TOL_LEN:  # a closer at the arris ...
+                assert bond == "header" and k % 2 == 0  # ... only where header bond laps a header below
+            if abs(a1 - CLOSER) < TOL_LEN and bond != "header":
+                assert abs(a0 - W_BRICK) < TOL_LEN  # header, then closer
+
+
+def test_issue_stretcher_wall_2070_mm_needs_no_more_than_one_cut_a_course():
+    # 2070 mm = 9 bricks and 45 mm: the bond takes it up in the middle with half and three-quarter
+    # bats (within the kinds' 1.5 mm); before, odd courses ended with a 53.75 mm bat and a 206 mm cut
+    plan, layout = lay(_doc([{"id": "W", "start": [0, 0], "end": [2070, 0], "height": 675}]))
+    n_courses = int(layout.bricks.course.max())
+    assert layout.quantities["cuts"]["count"] <= n_courses
+    t = layout.bricks
+    for k in range(1, n_courses + 1):
+        assert np.sum((t.course == k) & (t.kind_name == "cut")) <= 1
+    _, shortest = _min_piece(layout)
+    assert shortest >= 0.5 * (L_BRICK - J) - 2e-3  # halves at the ends, no minimum-length bats
+    along, kinds = _course(layout, 1)
+    assert kinds[0] == "full" and kinds[-1] == "full"  # whole units at both stopped ends
+    along, kinds = _course(layout, 2)
+    assert kinds[0] == "half" and kinds[-1] == "half"
+
+
+@pytest.mark.parametrize("length", [900, 1000, 1337.5, 2100])
+def test_narrow_piers_and_short_walls_use_whole_and_half_units(length):
+    plan, layout = lay(_doc([{"id": "W", "start": [0, 0], "end": [length, 0], "height": 450}]))
+    t = layout.bricks
+    for k in (1, 2):
+        assert np.sum((t.course == k) & (t.kind_name == "cut")) <= 1
+
+
+# -- defect 6, 7 and the rules beyond the defects -------------------------------------------------
+def test_issue_window_off_the_course_lines_is_reported_with_its_built_sill_and_head():
+    # drawn 800 to 1800 mm; 75 mm courses put the sill on 750 and the lintel's soffit on 1810
+    doc = _doc([{"id": "W", "start": [0, 0], "end": [3365, 0], "height": 2400,
+                 "openings": [{"id": "O", "offset": 1000, "width": 910, "sill": 800, "head": 1800}]}])
+    plan, layout = lay(doc)
+    built = {o["opening"]: o for o in layout.to_json()["masonry"]["openings"]}["O"]
+    assert built["sill"] == pytest.approx(0.8) and built["head"] == pytest.approx(1.8)
+    assert built["built_sill"] == pytest.approx(0.75) and built["built_head"] == pytest.approx(1.81)
+    gauge = [w for w in layout.warnings if w.startswith("gauge:")]
+    assert len(gauge) == 1 and "sill -50 mm" in gauge[0] and "head +10 mm" in gauge[0] and "masonry-gauge" in gauge[0]
+
+
+def test_lap_rule_is_named_and_met_in_the_examples():
+    from test_layout_invariants import load_example
+
+    for name in ("room.json", "house.json"):
+        plan, layout = lay(load_example(name))
+        m = layout.masonry
+        assert m["lap_rule"] == ["en1996-lap"] and m["lap_required_mm"] == pytest.approx(40.0)
+        assert m["min_lap_mm"] >= 40.0  # 5 mm at the reveals of the sill courses before issue 15
+        assert not [w for w in layout.warnings if "lap the course below" in w]
+
+
+def test_lift_per_day_movement_joints_and_slenderness_are_named_rules():
+    doc = _doc([{"id": "LONG", "start": [0, 0], "end": [13000, 0], "height": 600},
+                {"id": "TALL", "start": [0, 3000], "end": [2000, 3000], "height": 1800}])
+    plan, layout = lay(doc)
+    m = layout.masonry
+    assert m["movement_joints"][0]["walls"] == ["LONG"] and m["movement_joints"][0]["rule"] == "movement-joints-clay"
+    assert m["movement_joints"][0]["at"] == [pytest.approx(6.5)]
+    assert [s["wall"] for s in m["slenderness"]] == ["TALL"]  # 2 x 1800 / 102.5 = 35 > 27
+    assert any(w.startswith("slenderness: wall 'TALL'") and "free-standing-slenderness" in w for w in layout.warnings)
+    t = layout.bricks
+    top = t.z + t.height / 2
+    assert m["lift"] == {"rule": "masonry-lift", "lift_per_day_m": 1.5}
+    assert set(t.lift[t.wall == "LONG"].tolist()) == {1}
+    assert np.all(t.lift[(t.wall == "TALL") & (top > 1.5 + 1e-6)] == 2)
+    assert np.all(t.lift[(t.wall == "TALL") & (top <= 1.5)] == 1)
+    assert {b["lift"] for b in layout.to_json()["bricks"]} == {1, 2}
+
+
+@st.composite
+def walls_with_openings(draw):
+    """A free wall in any bond with one or two openings anywhere (off the module, off gauge)."""
+    bond = draw(st.sampled_from(["stretcher", "english", "flemish", "header"]))
+    length = draw(st.floats(1500, 6000))
+    height = draw(st.floats(600, 2400))
+    ops, x = [], draw(st.floats(300, 900))
+    for i in range(draw(st.integers(0, 2))):
+        w = draw(st.floats(400, 1200))
+        if x + w > length - 300:
+            break
+        sill = draw(st.sampled_from([0.0, draw(st.floats(0, height / 2))]))
+        head = min(height, sill + draw(st.floats(300, 1500)))
+        ops.append({"id": f"O{i}", "offset": x, "width": w, "sill": sill, "head": head})
+        x += w + draw(st.floats(150, 900))
+    return _doc([{"id": "W", "start": [0, 0], "end": [length, 0], "height": height, "openings": ops}],
+                thickness=102.5 if bond == "stretcher" else 215, bond=bond)
+
+
+@settings(max_examples=40, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
+@given(walls_with_openings())
+def test_no_piece_under_the_minimum_cut_and_laps_met_or_warned(doc):
+    from test_layout_invariants import check_en_laps_warned, check_supported
+
+    try:
+        plan, layout = lay(doc)
+    except (PlanError, LayoutError):
+        return
+    t = layout.bricks
+    b = catalog().brick("uk-215x102.5x65")
+    closer = (b.width - 0.012) / 2  # a queen closer with the head joint adjusted up to 12 mm
+    stretchers = ~t.header
+    assert np.all(t.along[stretchers] >= b.min_cut_fraction * b.length - TOL_LEN)
+    assert np.all(t.along[t.header] >= min(b.min_cut_fraction * b.length, closer) - TOL_LEN)
+    assert np.all(t.along >= 0.040 - TOL_LEN)  # rule masonry-min-cut
+    check_no_overlap(plan, layout)
+    check_supported(plan, layout)
+    check_en_laps_warned(plan, layout)
