@@ -107,7 +107,7 @@ def _parse(doc: Any, where: str) -> MasonryKnowledge:
         else:
             raise CatalogError(f"{where}: materials[{i}] needs family or not_masonry", code="catalog_seed")
     rules = []
-    for i, r in enumerate(doc.get("rules") or []):
+    for i, r in enumerate(doc.get("leaf_rules") or []):
         try:
             rules.append(MasonryRule(
                 id=str(r["id"]), name=str(r.get("name", r["id"])), family=str(r["family"]),
@@ -116,7 +116,7 @@ def _parse(doc: Any, where: str) -> MasonryKnowledge:
                 head_joint=float(r.get("head_joint_mm", 10)) * MM, priority=int(r.get("priority", 0)),
                 source=str(r.get("source", ""))))
         except (KeyError, TypeError, ValueError) as exc:
-            raise CatalogError(f"{where}: rules[{i}] is malformed ({exc})", code="catalog_seed") from None
+            raise CatalogError(f"{where}: leaf_rules[{i}] is malformed ({exc})", code="catalog_seed") from None
     return MasonryKnowledge(tuple(mats), tuple(rules), str(doc.get("default_family", "clay")),
                             float(doc.get("fit_tolerance_mm", 10)) * MM, float(doc.get("fit_tolerance_fraction", 0.05)))
 

@@ -1,6 +1,7 @@
 # Masonry from a wall's build-up (issue 14): which material layers are masonry, and which
 # catalogue unit and bond lay a masonry leaf of a given thickness. Read by
-# kbts.masonry_choice (not a catalogue kind: kbts.catalog.seed skips these sections).
+# kbts.masonry_choice (not a catalogue kind: kbts.catalog.seed skips these sections, so the leaf rules are
+# `leaf_rules`, not `rules`, which would make them technology rules).
 #
 # materials: shell patterns (fnmatch, case-insensitive, whole name) over the material names,
 # categories and layer-set names BIM tools write, in file order: the first match wins, so
@@ -8,7 +9,7 @@
 # cast-in-place concrete). A row is either {family: F} (masonry of family F) or
 # {not_masonry: WHY} (a layer to skip, WHY said in the warning).
 #
-# rules: a leaf of family F, thickness_mm within the fit tolerance, is laid with brick B in
+# leaf_rules: a leaf of family F, thickness_mm within the fit tolerance, is laid with brick B in
 # bond X on mortar M with the given joints. Of the rules that fit, the one with the closest
 # thickness wins, then the higher priority. A leaf of family "masonry" (a generic name) or
 # with no material takes the default family's rules first, then any family's.
@@ -131,7 +132,7 @@ materials:
   - {pattern: "*stone*", not_masonry: natural stone}
   - {pattern: "*naturstein*", not_masonry: natural stone}
 
-rules:
+leaf_rules:
   # Germany, DIN 105 / DIN V 106 / DIN V 18151, module 1/8 m: 10 mm perpends, 12 mm beds
   - {id: de-clay-115-nf-stretcher, name: "115 mm clay leaf: NF in stretcher bond", family: clay, thickness_mm: 115,
      brick: de-nf-240x115x71, bond: stretcher, mortar: m4, bed_joint_mm: 12, head_joint_mm: 10, priority: 10,
