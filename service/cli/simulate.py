@@ -84,8 +84,11 @@ def register(app: typer.Typer) -> None:
             given = {"drive": drive, "seed": seed, "range_noise": range_noise, "max_bricks": max_bricks,
                      "bricks_per_station": bricks_per_station, "faults": list(fault), "trace": trace is not None,
                      "series": plots is not None or trajectories is not None, "render_every": render_every if writer else 0}
-            opts = to_sim_options({k: v for k, v in given.items() if v is not None}, plots=plots is not None,
-                                  prefix="option")
+            try:
+                opts = to_sim_options({k: v for k, v in given.items() if v is not None}, plots=plots is not None,
+                                      prefix="option")
+            except WallbuilderError as exc:  # name the option as this command spells it
+                raise type(exc)(exc.message, code=exc.code, path=_cli_option(exc.path)) from None
             opts = dataclasses.replace(opts, render_size=SimOptions.render_size)
             res = with_progress(console, "simulate", quiet,
                                 lambda **kw: run_simulation(plan_program(plan, catalog, robot, **kw).program, robot, opts,
@@ -163,3 +166,19 @@ def _summary(console: Console, doc: dict) -> None:
         console.print(f"[red]fault[/] {f['kind']}: {f['message']}", highlight=False)
     for w in doc.get("warnings", []):
         console.print(f"[yellow]warning[/]: {w}", highlight=False)
+
+
+#: the job option each of this command's flags sets (service.jobs.options), for error paths
+CLI_FLAGS = {"drive": "--drive", "seed": "--seed", "range_noise": "--range-noise", "max_bricks": "--max-bricks",
+             "bricks_per_station": "--bricks-per-station", "faults": "--fault", "trace": "--trace",
+             "series": "--plots", "render_every": "--render-every"}
+
+
+def _cli_option(path: str | None) -> str | None:
+    """``option.range_noise`` -> ``--range-noise``; ``option.faults[1]`` -> ``--fault[1]``."""
+    if not path or not path.startswith("option."):
+        return path
+    rest = path.removeprefix("option.")
+    name, sep, tail = rest.partition("[") if "[" in rest.split(".")[0] else rest.partition(".")
+    flag = CLI_FLAGS.get(name)
+    return path if flag is None else flag + (sep + tail if sep == "[" else (f".{tail}" if tail else ""))

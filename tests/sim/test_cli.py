@@ -24,6 +24,9 @@ def test_simulate_writes_document_plots_and_trace(tmp_path, data_dir):
 def test_simulate_bad_options_exit_2(data_dir):
     plan = str(data_dir / "walls" / "garden-wall.json")
     r = CliRunner().invoke(app, ["simulate", plan, "--drive", "bogus", "-q"])
-    assert r.exit_code == 2 and "unknown drive preset" in r.output
+    # the message names the option as this command spells it (the API says options.drive)
+    assert r.exit_code == 2 and "--drive" in r.output and "keb" in r.output and "option." not in r.output
+    r = CliRunner().invoke(app, ["simulate", plan, "--range-noise", "-1", "-q"])
+    assert r.exit_code == 2 and "--range-noise" in r.output
     r = CliRunner().invoke(app, ["simulate", plan, "--fault", "jam:brick=1", "-q"])
     assert r.exit_code == 2 and "names the axis" in r.output
