@@ -218,7 +218,7 @@ def _real(v: float) -> str:
 
 
 def _str(v: str) -> str:
-    """A STEP string: quotes doubled, backslashes doubled, non-ASCII as \X2\ hex."""
+    r"""A STEP string: quotes doubled, backslashes doubled, non-ASCII as \X2\ hex."""
     v = str(v)
     if _STEP_PLAIN.match(v):
         return "'" + v + "'"

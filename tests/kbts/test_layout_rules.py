@@ -146,8 +146,12 @@ def test_opening_into_a_junction_is_refused():
 
 
 def test_no_lintel_long_enough_is_an_error_with_the_path():
-    w = wall(9000, 2400, openings=[{"id": "BIG", "kind": "opening", "offset": 1000, "width": 5000, "sill": 0,
-                                    "head": 2000}])
+    from kbts.catalog import Catalog
+
+    longest = max(lt.length for lt in Catalog.from_seed().lintels.values())  # [m]
+    width = round(longest * 1000) + 500  # [mm] wider than any catalogue lintel spans
+    w = wall(width + 2000, 2400, openings=[{"id": "BIG", "kind": "opening", "offset": 1000, "width": width, "sill": 0,
+                                            "head": 2000}])
     with pytest.raises(LayoutError) as e:
         lay(_plan([w]))
     assert e.value.path == "walls[0].openings[0].width" and "lintel" in e.value.message

@@ -378,7 +378,8 @@ def test_a_tenant_may_store_only_so_many_bytes(db_url, settings_env):
         with session_scope(db_url) as s:
             tenant = crud.principal_for_key(s, key).tenant_id
             assert crud.stored_bytes(s, tenant) == 2 * size
-        assert c.delete(f"/v1/plans/{first['id']}", headers=auth(key)).status_code == 204
+        gone = c.delete(f"/v1/plans/{first['id']}", headers=auth(key))
+        assert gone.status_code == 200 and gone.json()["outcome"] == "deleted", gone.text  # no jobs: deleted
         upload(c, key)  # room again
 
 
