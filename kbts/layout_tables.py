@@ -14,6 +14,7 @@ from kbts.junctions import Junctions
 from kbts.layout_model import BrickTable, Lintel, WallInfo
 from kbts.openings import LintelPlacement
 from kbts.run_context import EPS, RunCtx, course_pitch, n_courses
+from motion.angles import wrap_angle
 
 
 def bricks_table(plan, ctxs: list[RunCtx], junc: Junctions) -> dict:
@@ -48,7 +49,7 @@ def bricks_table(plan, ctxs: list[RunCtx], junc: Junctions) -> dict:
         sc = (s0 + s1) / 2
         along = s1 - s0
         yaw = run.yaw + np.where(hdr, np.pi / 2, 0.0)
-        yaw = (yaw + np.pi) % (2 * np.pi) - np.pi
+        yaw = wrap_angle(yaw)
         bounds = np.array([rw.s1 for rw in run.walls])
         wpos = np.minimum(np.searchsorted(bounds, sc - EPS), len(run.walls) - 1)
         widx = np.array([rw.index for rw in run.walls])[wpos]

@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from kbts.errors import KbtsError
+from motion.angles import wrap_angle
 
 
 class StackError(KbtsError):
@@ -85,7 +86,7 @@ def slot_poses(pallet: PlacedPallet, brick_height: float, n: np.ndarray | int) -
     c, s = math.cos(pallet.yaw), math.sin(pallet.yaw)
     x = pallet.x + c * loc[:, 0] - s * loc[:, 1]
     y = pallet.y + s * loc[:, 0] + c * loc[:, 1]
-    yaw = (loc[:, 3] + pallet.yaw + math.pi) % (2 * math.pi) - math.pi
+    yaw = wrap_angle(loc[:, 3] + pallet.yaw)
     return np.c_[x, y, loc[:, 2], yaw]
 
 

@@ -33,6 +33,7 @@ import numpy as np
 import shapely
 from scipy.optimize import least_squares
 
+from motion.angles import wrap_angle
 from motion.errors import MotionError
 
 COLLINEAR_TOL = 0.02  # [-] smallest/largest singular value of the centred reflector layout
@@ -106,8 +107,6 @@ class PoseEstimate:
         return np.sqrt(np.diag(self.covariance))
 
 
-def _wrap(a):
-    return (np.asarray(a) + np.pi) % (2 * np.pi) - np.pi
 
 
 def laser_position(pose: Sequence[float], mount: Sequence[float]) -> np.ndarray:
@@ -155,7 +154,7 @@ def simulate_scan(pose: Sequence[float], reflectors: np.ndarray, mount: Sequence
     lp = laser_position(pose, mount)
     diff = refl[idx, :2] - lp
     ranges = np.linalg.norm(diff, axis=1) + rng.normal(0.0, range_std, len(idx)) * (range_std > 0)
-    bearings = _wrap(np.arctan2(diff[:, 1], diff[:, 0]) - pose[2]
+    bearings = wrap_angle(np.arctan2(diff[:, 1], diff[:, 0]) - pose[2]
                      + rng.normal(0.0, bearing_std, len(idx)) * (bearing_std > 0))
     return LaserScan(idx, ranges, bearings)
 
@@ -215,7 +214,7 @@ def localize(scan: LaserScan, reflectors: np.ndarray, mount: Sequence[float], *,
         lx, ly = p[0] + c * mx - s * my, p[1] + s * mx + c * my
         dx, dy = refl[:, 0] - lx, refl[:, 1] - ly
         rr = (np.hypot(dx, dy) - ranges) / range_std
-        rb = _wrap(np.arctan2(dy, dx) - p[2] - bearings) / bearing_std
+        rb = wrap_angle(np.arctan2(dy, dx) - p[2] - bearings) / bearing_std
         return np.r_[rr, rb]
 
     sol = least_squares(residuals, x0, method="lm", x_scale=[1.0, 1.0, 1.0])
@@ -224,7 +223,7 @@ def localize(scan: LaserScan, reflectors: np.ndarray, mount: Sequence[float], *,
     if np.linalg.cond(jtj) > 1e14:
         raise LocalizationError("the pose is not observable from these reflectors", code="poor_geometry")
     cov = np.linalg.inv(jtj)
-    pose = np.array([sol.x[0], sol.x[1], float(_wrap(sol.x[2]))])
+    pose = np.array([sol.x[0], sol.x[1], float(wrap_angle(sol.x[2]))])
     g = gdop(laser_position(pose, mount), refl)
     if g > max_gdop:
         raise LocalizationError(f"geometric dilution of precision {g:.1f} exceeds {max_gdop:.1f}",

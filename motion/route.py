@@ -46,8 +46,9 @@ from typing import Sequence
 
 import numpy as np
 
+from motion.angles import wrap_angle
 from motion.errors import MotionError
-from motion.site_map import SiteMap, wrap_angle
+from motion.site_map import SiteMap
 
 log = logging.getLogger(__name__)
 

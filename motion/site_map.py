@@ -46,6 +46,7 @@ import numpy as np
 import shapely
 from shapely.geometry import Polygon, box as shapely_box
 
+from motion.angles import wrap_angle
 from motion.errors import MotionError
 
 log = logging.getLogger(__name__)
@@ -430,7 +431,3 @@ class SiteMap:
         return best.object_id
 
 
-def wrap_angle(a: float | np.ndarray) -> float | np.ndarray:
-    """Angle(s) [rad] wrapped to [-pi, pi)."""
-    return (np.asarray(a) + np.pi) % (2 * np.pi) - np.pi if isinstance(a, np.ndarray) else \
-        (a + math.pi) % (2 * math.pi) - math.pi
