@@ -60,7 +60,9 @@ def scaled_robot(robot, s: float):
 def run(robot, plan, s: float, profile: str) -> dict:
     lin = CartesianLimits(a=RULES_ACC * s, j=RULES_JERK * s)
     opts = SimOptions(max_bricks=BRICKS, seed=0, range_noise=0.001,
-                      params={"transfer_profile": profile,
+                      # the paper compares point-to-point transfer profiles: blended transfers
+                      # (the default rule) are jerk-limited whatever the profile says
+                      params={"transfer_method": "ptp", "transfer_profile": profile,
                               "linear": CartesianLimits(v=0.10, a=lin.a, j=lin.j),
                               "retract": CartesianLimits(v=0.20, a=lin.a, j=lin.j)})
     doc = simulate_plan(plan, Catalog.from_seed(), scaled_robot(robot, s), opts)

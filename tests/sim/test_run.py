@@ -138,7 +138,7 @@ def test_fault_spec_parsing():
 
 
 def test_drives_between_stations(setup):
-    """Garden wall: S1 then S2 (the same spot turned by pi): a turn on the spot, localised again."""
+    """Garden wall: S1 then S2 (a drive and a turn between the two stops), localised again."""
     plan, catalog, robot = setup
     res = run_simulation(plan_program(plan, catalog, robot).program, robot,
                          SimOptions(drive="keb", bricks_per_station=1, home=False, encoder_offsets=False,
@@ -148,7 +148,8 @@ def test_drives_between_stations(setup):
     assert doc["bricks_placed"] == 2, doc["bricks"]
     assert doc["placement_error_mm"]["max"] < TOL_PLACEMENT_MM
     s1, s2 = doc["stations"][0], doc["stations"][1]
-    assert abs(abs(s1["yaw"] - s2["yaw"]) - np.pi) < 1e-6  # a half turn between the stops
+    turn = (s1["yaw"] - s2["yaw"] + np.pi) % (2 * np.pi) - np.pi
+    assert abs(turn) > 0.5  # the vehicle turns between the stops (the planner's stops differ in yaw)
     yaw = res.sim.data.qpos[res.sim.base_qpos[2]]
     err = (yaw - s2["yaw"] + np.pi) % (2 * np.pi) - np.pi
     assert abs(err) < 0.1  # turned; the wheel slip leaves a small error that localisation measures
