@@ -145,17 +145,7 @@ def stream_document(s: Session, tenant_id: str, plan_id: str, chunk: int = 1 << 
         text = s.scalar(select(cast(Plan.document, Text)).where(Plan.id == plan.id)) or "{}"
         return plan, (text[i:i + chunk].encode() for i in range(0, len(text), chunk))
     rowid = s.scalar(select(literal_column("rowid")).select_from(Plan).where(Plan.id == plan.id))
-    raw = bind.raw_connection()
-
-    def pieces() -> Iterator[bytes]:
-        try:
-            with raw.driver_connection.blobopen("plans", "document", rowid, readonly=True) as blob:
-                while data := blob.read(chunk):
-                    yield data
-        finally:
-            raw.close()
-
-    return plan, pieces()
+    return plan, _sqlite_blob(bind, "plans", "document", rowid, chunk)
 
 
 def get_plan(s: Session, tenant_id: str, plan_id: str, *, with_document: bool = False) -> Plan:
@@ -449,17 +439,7 @@ def stream_artifact(s: Session, tenant_id: str, job_id: str, name: str,
     if row is None:
         raise NotFound(f"job {job_id!r} has no artifact {name!r}", code="artifact_not_found", path="name")
     art, rowid = row
-    raw = bind.raw_connection()
-
-    def pieces() -> Iterator[bytes]:
-        try:
-            with raw.driver_connection.blobopen("artifacts", "content", rowid, readonly=True) as blob:
-                while data := blob.read(chunk):
-                    yield data
-        finally:
-            raw.close()
-
-    return art, pieces()
+    return art, _sqlite_blob(bind, "artifacts", "content", rowid, chunk)
 
 
 def get_artifact(s: Session, tenant_id: str, job_id: str, name: str) -> Artifact:
@@ -470,3 +450,15 @@ def get_artifact(s: Session, tenant_id: str, job_id: str, name: str) -> Artifact
     if art is None:
         raise NotFound(f"job {job_id!r} has no artifact {name!r}", code="artifact_not_found", path="name")
     return art
+
+
+def _sqlite_blob(bind, table: str, column: str, rowid: int, chunk: int) -> Iterator[bytes]:
+    """``table.column`` of row ``rowid`` read from SQLite in ``chunk``-byte pieces through its
+    own raw connection (closed when the pieces are consumed or dropped)."""
+    raw = bind.raw_connection()
+    try:
+        with raw.driver_connection.blobopen(table, column, rowid, readonly=True) as blob:
+            while data := blob.read(chunk):
+                yield data
+    finally:
+        raw.close()

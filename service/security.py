@@ -53,8 +53,7 @@ class TokenBucket:
             return 0.0
         now = time.monotonic() if now is None else now
         with self._lock:
-            tokens, last = self._state.get(key, (self.burst, now))
-            tokens = min(self.burst, tokens + (now - last) * self.rate)
+            tokens = self._tokens(key, now)
             if tokens >= 1.0:
                 self._state[key] = (tokens - 1.0, now)
                 return 0.0
@@ -68,9 +67,13 @@ class TokenBucket:
             return 0.0
         now = time.monotonic() if now is None else now
         with self._lock:
-            tokens, last = self._state.get(key, (self.burst, now))
-        tokens = min(self.burst, tokens + (now - last) * self.rate)
+            tokens = self._tokens(key, now)
         return 0.0 if tokens >= 1.0 else (1.0 - tokens) / self.rate
+
+    def _tokens(self, key: str, now: float) -> float:
+        """``key``'s tokens at ``now``: what it had, refilled at ``rate`` up to ``burst`` (lock held)."""
+        tokens, last = self._state.get(key, (self.burst, now))
+        return min(self.burst, tokens + (now - last) * self.rate)
 
     def __len__(self) -> int:
         return len(self._state)
