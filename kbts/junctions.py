@@ -27,6 +27,10 @@ Limits: junctions of header-bond walls, and English T-junctions or openings off 
 are laid without overlaps and fully supported, but their perpends may come closer than a
 quarter brick; every such place is reported in the layout's warnings.
 
+Walls whose vertical extents (``z0`` .. ``z1``: base to base + height) do not overlap by more
+than :data:`TOL_NODE` never meet: a wall standing on another (the next storey's) is neither a
+junction nor a footprint clash.
+
 Anything else (oblique junctions, more than two runs at a point) is refused with a
 :class:`kbts.errors.LayoutError` naming the wall; so are walls whose footprints run into each
 other anywhere but at one of these junctions (:func:`check_footprints`: crossing without a
@@ -50,7 +54,8 @@ TOL_ANGLE = 2e-3  # |cos| below this is perpendicular, above 1 - this is colline
 @dataclass(frozen=True)
 class WallGeom:
     """What junction finding needs of a wall. start, end, thickness [m]; key: walls with equal
-    keys may be laid as one run; course_key: walls with equal course keys may be bonded."""
+    keys may be laid as one run; course_key: walls with equal course keys may be bonded;
+    z0, z1: its vertical extent [m] (walls whose extents do not overlap never meet)."""
 
     index: int
     id: str
@@ -59,6 +64,13 @@ class WallGeom:
     thickness: float
     key: tuple
     course_key: tuple
+    z0: float = -np.inf
+    z1: float = np.inf
+
+
+def _stacked(a: WallGeom, b: WallGeom) -> bool:
+    """True when walls a and b do not overlap vertically (one stands on the other, or apart)."""
+    return min(a.z1, b.z1) - max(a.z0, b.z0) <= TOL_NODE
 
 
 @dataclass(frozen=True)
@@ -160,12 +172,16 @@ def find_junctions(walls: list[WallGeom]) -> Junctions:
     pts = np.array([[w.start, w.end] for w in walls], dtype=float).reshape(2 * n, 2)
     # leaving direction of each wall end: from the end point into the wall [-]
     dirs = np.array([[_unit(w), -_unit(w)] for w in walls]).reshape(2 * n, 2)
+    # vertical extent of each wall end's wall [m]: ends of walls that do not overlap in height never meet
+    z0 = np.repeat([w.z0 for w in walls], 2).astype(float)
+    z1 = np.repeat([w.z1 for w in walls], 2).astype(float)
     node = -np.ones(2 * n, dtype=int)
     nodes: list[list[int]] = []
     for a in range(2 * n):
         if node[a] >= 0:
             continue
-        close = np.flatnonzero(np.linalg.norm(pts - pts[a], axis=1) < TOL_NODE)
+        close = np.flatnonzero((np.linalg.norm(pts - pts[a], axis=1) < TOL_NODE)
+                               & (np.minimum(z1, z1[a]) - np.maximum(z0, z0[a]) > TOL_NODE))
         for b in close:
             if node[b] < 0:
                 node[b] = len(nodes)
@@ -333,7 +349,7 @@ def _interior_crossings(walls: list[WallGeom], runs: list[Run], wall_run: list[i
     lines = [shapely.LineString([w.start, w.end]) for w in walls]
     tree = shapely.STRtree(lines)
     for i, k in zip(*tree.query(lines, predicate="crosses")):
-        if i >= k or wall_run[i] == wall_run[k]:
+        if i >= k or wall_run[i] == wall_run[k] or _stacked(walls[i], walls[k]):
             continue
         hit = lines[i].intersection(lines[k])
         if hit.geom_type != "Point":
@@ -369,25 +385,28 @@ def _add_cross(runs: list[Run], ra: int, rb: int, p: np.ndarray) -> None:
 @dataclass(frozen=True)
 class _Lines:
     """Centre lines of all walls as arrays, for point queries: start a (n, 2) [m], unit
-    direction u (n, 2) [-], length (n,) [m], plan index (n,)."""
+    direction u (n, 2) [-], length (n,) [m], plan index (n,), vertical extent z0, z1 (n,) [m]."""
 
     a: np.ndarray
     u: np.ndarray
     length: np.ndarray
     index: np.ndarray
+    z0: np.ndarray
+    z1: np.ndarray
 
     @classmethod
     def of(cls, walls: list[WallGeom]) -> "_Lines":
         a = np.array([w.start for w in walls], dtype=float).reshape(-1, 2)
         d = np.array([w.end for w in walls], dtype=float).reshape(-1, 2) - a
         length = np.linalg.norm(d, axis=1)
-        return cls(a, d / length[:, None], length, np.array([w.index for w in walls], dtype=int))
+        return cls(a, d / length[:, None], length, np.array([w.index for w in walls], dtype=int),
+                   np.array([w.z0 for w in walls], dtype=float), np.array([w.z1 for w in walls], dtype=float))
 
 
 def _interior_hit(lines: _Lines, i: int, p: np.ndarray, exclude: set[int] = frozenset()) -> int | None:
     """Position of the first wall (other than wall ``i`` and the positions in ``exclude``)
     whose centre line passes through point ``p`` (2,) [m] strictly between its ends (more than
-    :data:`TOL_NODE` from both), or None. Vectorised over the walls: the per-wall loop it
+    :data:`TOL_NODE` from both) and whose height overlaps wall ``i``'s, or None. Vectorised over the walls: the per-wall loop it
     replaces (with a list search inside) made find_junctions cubic in the number of walls."""
     rel = np.asarray(p, dtype=float) - lines.a
     u = lines.u
@@ -395,6 +414,7 @@ def _interior_hit(lines: _Lines, i: int, p: np.ndarray, exclude: set[int] = froz
     off = np.abs(rel[:, 1] * u[:, 0] - rel[:, 0] * u[:, 1])
     ok = (TOL_NODE < s) & (s < lines.length - TOL_NODE) & (off < TOL_NODE)
     ok &= lines.index != lines.index[i]
+    ok &= np.minimum(lines.z1, lines.z1[i]) - np.maximum(lines.z0, lines.z0[i]) > TOL_NODE
     if exclude:
         ok[list(exclude)] = False
     hits = np.flatnonzero(ok)
@@ -434,7 +454,7 @@ def check_footprints(walls: list[WallGeom], junc: Junctions) -> None:
     """Refuse walls whose footprints (centre line +- half the thickness, end to end) intersect
     anywhere but at a junction that bonds them: raises :class:`LayoutError` ``walls_cross``
     naming both walls and the point [mm, site frame]. Candidate pairs come from a shapely
-    STRtree (n log n); each pair bonded by a junction (the same run, a corner, a T or a
+    STRtree (n log n); walls that do not overlap in height are never a clash; each pair bonded by a junction (the same run, a corner, a T or a
     crossing) may overlap only within the junction's square."""
     if len(walls) < 2:
         return
@@ -446,6 +466,8 @@ def check_footprints(walls: list[WallGeom], junc: Junctions) -> None:
         if i >= k:
             continue
         wi, wk = walls[i], walls[k]
+        if _stacked(wi, wk):
+            continue  # one stands on the other (successive storeys)
         inter = polys[i].intersection(polys[k])
         if inter.area < 1e-9:
             continue

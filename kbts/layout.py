@@ -61,7 +61,8 @@ def _wall_geoms(plan, catalog) -> tuple[list[WallGeom], list]:
         key = (w.brick, w.bond, round(w.thickness, 6), round(w.base_z, 6), round(w.bed_joint, 6),
                round(w.head_joint, 6), round(w.head_joint_tolerance, 6), round(course_pitch(w, b) * 1e6))
         geoms.append(WallGeom(i, w.id, tuple(w.start), tuple(w.end), w.thickness, key,
-                              (round(w.base_z, 6), round(b.height, 6), round(w.bed_joint, 6))))
+                              (round(w.base_z, 6), round(b.height, 6), round(w.bed_joint, 6)),
+                              w.base_z, w.base_z + w.height))
     return geoms, bricks
 
 
