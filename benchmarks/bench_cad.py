@@ -3,7 +3,10 @@
 Per file: walls in the file, masonry walls found, plan walls laid, skipped by reason, openings,
 bricks, laid masonry volume (bricks and lintels with their joints) against the masonry volume from the
 geometry kernel, overlapping brick pairs, time. Files with no masonry print the refusal.
-Storeys are laid one after another (walls stacked on each other are not junctions).
+All storeys are laid as one plan, bottom up, by the pipeline the CLI and the service run
+(:func:`kbts.pipeline.run_plan`): walls stacked on each other are not junctions, and a wall
+another stands on keeps the whole courses under it (the strip left to fill is printed as
+``unlaid m3``: it is in the kernel's volume and not in the laid one).
 
     PYTHONPATH=. .venv/bin/python benchmarks/bench_cad.py [FILE ...]   # the real files, then 500 walls
     PYTHONPATH=. .venv/bin/python benchmarks/bench_cad.py --large      # only the 500-wall timing
@@ -41,7 +44,8 @@ def main(argv: list[str]) -> int:
     from kbts.catalog import Catalog
     from motion.errors import WallbuilderError as PlanError
     from kbts.importers import read_plan_file
-    from kbts.importers.layout_check import laid_volume, layout_by_storey, lintel_volume, overlapping_pairs
+    from kbts.importers.layout_check import laid_volume, lintel_volume, overlapping_pairs
+    from kbts.pipeline import run_plan
     from kbts.spec import check_plan, parse_plan
 
     files = [Path(a) for a in argv] or sorted(p for p in REAL.glob("*") if p.suffix.lower() in (".ifc", ".dxf"))
@@ -57,16 +61,16 @@ def main(argv: list[str]) -> int:
             res = read_plan_file(f, catalog=catalog)
             plan = parse_plan(res.plan)
             check_plan(plan, catalog)
-            layouts = layout_by_storey(plan, catalog)
-            bricks = sum(len(lay.bricks) for _, lay in layouts)
-            vol = sum(laid_volume(lay.bricks, sub) + lintel_volume(lay, sub) for sub, lay in layouts)
-            over = sum(overlapping_pairs(lay.bricks) for _, lay in layouts)
+            out = run_plan(plan, catalog)
+            lay, sub = out.layout, out.plan
+            bricks = len(lay.bricks)
+            vol = laid_volume(lay.bricks, sub) + lintel_volume(lay, sub)
+            over = overlapping_pairs(lay.bricks)
             dt = time.perf_counter() - t0
             s = res.summary
             kern, solid, n_open = _kernel_volume(f, s) if f.suffix.lower() == ".ifc" else (float("nan"), set(), 0)
             if f.suffix.lower() == ".ifc":  # compare walls whose kernel body is a closed solid only
-                vol = sum(laid_volume(lay.bricks, sub, sources=solid) + lintel_volume(lay, sub, sources=solid)
-                          for sub, lay in layouts)
+                vol = laid_volume(lay.bricks, sub, sources=solid) + lintel_volume(lay, sub, sources=solid)
             note = f" ({n_open} walls with an open surface body left out of the volumes)" if n_open else ""
             print(f"{f.name[:40]:40s} {s.get('walls_in_file', 0):5d} {s.get('masonry_walls', 0):4d} "
                   f"{s.get('walls', len(plan.walls)):4d} {s.get('openings', 0):4d} {bricks:7d} {vol:8.2f} {kern:8.2f} "
@@ -132,7 +136,8 @@ def bench_large(n_x: int = 12, n_y: int = 20) -> None:
     layout of the same plan read back from its JSON document)."""
     from kbts.catalog import Catalog
     from kbts.importers import read_plan_bytes
-    from kbts.importers.layout_check import layout_by_storey, overlapping_pairs
+    from kbts.importers.layout_check import overlapping_pairs
+    from kbts.pipeline import run_plan
     from kbts.spec import check_plan, parse_plan
 
     catalog = Catalog.from_seed()
@@ -142,10 +147,10 @@ def bench_large(n_x: int = 12, n_y: int = 20) -> None:
     t1 = time.perf_counter()
     plan = parse_plan(res.plan)
     check_plan(plan, catalog)
-    layouts = layout_by_storey(plan, catalog)
+    lay = run_plan(plan, catalog).layout
     t2 = time.perf_counter()
-    n_b = sum(len(lay.bricks) for _, lay in layouts)
-    over = sum(overlapping_pairs(lay.bricks) for _, lay in layouts)
+    n_b = len(lay.bricks)
+    over = overlapping_pairs(lay.bricks)
     print(f"synthetic {res.summary['walls_in_file']} walls: import {t1 - t0:.2f} s, layout {t2 - t1:.2f} s "
           f"({n_b} bricks, {over} overlapping pairs), import/layout = {(t1 - t0) / (t2 - t1):.2f}")
 

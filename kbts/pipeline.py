@@ -7,6 +7,12 @@ robot program to the same document when a ``robot`` is given. :func:`run_plan` r
 :class:`kbts.layout.Layout`, the site plan and the typed :class:`kbts.program.Program` as well,
 for callers that also print, plot or simulate it (the simulator runs that program: the site is
 planned once).
+
+Storeys: a plan whose walls stand on each other (the storeys of a CAD import) is laid as one
+plan, bottom up (:mod:`kbts.storeys`): walls that another stands on keep the whole courses
+below it, each wall of the document keeps its ``storey``, and the document lists the
+``storeys`` bottom up. With a robot, the site planner is given the whole plan: it judges what the
+robot can reach (select storeys with the ``storeys`` import option, ``--storey`` in the CLI).
 """
 from __future__ import annotations
 
@@ -14,6 +20,7 @@ import logging
 from dataclasses import dataclass
 
 from kbts.layout import Layout, LayoutOptions, layout_plan
+from kbts.storeys import cap_stacked, storey_groups, storeys_doc
 from motion.progress import Cancel, Progress, check_cancel
 
 log = logging.getLogger(__name__)
@@ -27,14 +34,25 @@ class PlanOutput:
     document: dict
     site: object = None  # kbts.site.SitePlan when a robot was given
     program: object = None  # kbts.program.Program when a robot was given
+    plan: object = None  # the kbts.spec.WallPlan laid (stacked walls cut to whole courses)
 
 
 def run_plan(plan, catalog, robot=None, progress: Progress | None = None, cancel: Cancel | None = None,
              options: LayoutOptions | None = None) -> PlanOutput:
-    """Lay out ``plan`` (:class:`kbts.spec.WallPlan`, already checked against ``catalog``)."""
+    """Lay out ``plan`` (:class:`kbts.spec.WallPlan`, already checked against ``catalog``), all
+    its storeys bottom up (see the module docstring)."""
+    groups = storey_groups(plan)
+    plan, stack_warnings = cap_stacked(plan, catalog)
     layout = layout_plan(plan, catalog, progress=progress, cancel=cancel, options=options)
+    if stack_warnings:
+        layout.warnings[:0] = stack_warnings
     check_cancel(cancel, "plan")
     document = layout.to_json()
+    storey = {w.id: w.storey for w in plan.walls}
+    for w in document["walls"]:
+        w["storey"] = storey.get(w["id"])
+    if len(groups) > 1 or groups[0][0] is not None:
+        document["storeys"] = storeys_doc(plan, layout)
     site = program = None
     if robot is not None:  # pallets, stations, routes, program (issue 4 §7)
         from kbts.program import build_program
@@ -45,7 +63,7 @@ def run_plan(plan, catalog, robot=None, progress: Progress | None = None, cancel
         program = build_program(plan, layout, site, catalog, robot)
         document.update(program.to_json())
         document["warnings"] = list(document.get("warnings", [])) + site.warnings + list(program.warnings)
-    return PlanOutput(layout, document, site, program)
+    return PlanOutput(layout, document, site, program, plan)
 
 
 def plan_site(plan, catalog, robot=None, progress: Progress | None = None, cancel: Cancel | None = None) -> dict:

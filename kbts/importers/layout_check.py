@@ -1,13 +1,12 @@
-"""Checks of a laid-out import: overlapping bricks, laid masonry volume, storeys laid in turn.
+"""Checks of a laid-out import: overlapping bricks, laid masonry volume.
 
 - :func:`overlapping_pairs`: brick pairs whose boxes (centre x, y, z, the brick's own yaw,
   extents along and across it, height) interpenetrate by more than ``tol`` [m] (separating-axis test in
   plan for bricks whose heights overlap).
 - :func:`laid_volume`: bricks with their bed and head joints [m^3], the masonry volume to
   compare with the geometry kernel's wall volume.
-- :func:`layout_by_storey`: the layout of each storey's walls, bottom up. The layout's
-  junction finder works in plan, so walls of successive storeys standing on each other would
-  read as junctions; laying each storey by itself keeps them apart.
+
+Storeys are laid as one plan (:mod:`kbts.storeys`, :func:`kbts.pipeline.run_plan`).
 """
 from __future__ import annotations
 
@@ -87,23 +86,4 @@ def lintel_volume(layout, plan, sources: set | None = None) -> float:
     return out
 
 
-def storey_groups(plan) -> list[tuple[str | None, list[int]]]:
-    """Wall indices of each storey, bottom up (walls without a storey form one group)."""
-    groups: dict = {}
-    for i, w in enumerate(plan.walls):
-        groups.setdefault(w.storey, []).append(i)
-    return sorted(groups.items(), key=lambda kv: min(plan.walls[i].base_z for i in kv[1]))
-
-
-def layout_by_storey(plan, catalog, options=None) -> list:
-    """[(storey plan, layout)] for each storey, bottom up (see the module docstring)."""
-    from kbts.layout import layout_plan
-
-    out = []
-    for _, idx in storey_groups(plan):
-        sub = plan.model_copy(update={"walls": [plan.walls[i] for i in idx]})
-        out.append((sub, layout_plan(sub, catalog, options=options)))
-    return out
-
-
-__all__ = ["TOL_OVERLAP", "laid_volume", "lintel_volume", "layout_by_storey", "overlapping_pairs", "storey_groups"]
+__all__ = ["TOL_OVERLAP", "laid_volume", "lintel_volume", "overlapping_pairs"]

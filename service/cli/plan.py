@@ -47,14 +47,16 @@ def _summary(console: Console, plan, layout, elapsed: float, source: str) -> Non
                   f"{len(layout.lintels)} lintels, laid out in {elapsed * 1e3:.0f} ms (catalogue: {source})",
                   highlight=False)
     walls = Table(title="Walls")
-    for c in ("wall", "length [m]", "thickness [mm]", "bond", "courses", "height [m]", "built [m]", "bricks", "openings"):
-        walls.add_column(escape(c), justify="right" if c not in ("wall", "bond") else "left")
+    storeys = any(w.storey is not None for w in plan.walls)
+    for c in ("wall", *(("storey",) if storeys else ()), "length [m]", "thickness [mm]", "bond", "courses", "height [m]",
+              "built [m]", "bricks", "openings"):
+        walls.add_column(escape(c), justify="right" if c not in ("wall", "storey", "bond") else "left")
     counts = {}
     if len(t):
         ids, n = np.unique(t.wall, return_counts=True)
         counts = dict(zip(ids.tolist(), n.tolist()))
     for w, info in zip(plan.walls, layout.walls):
-        walls.add_row(escape(w.id), f"{w.length:.3f}", f"{w.thickness * 1e3:g}", w.bond, str(info.courses),
+        walls.add_row(escape(w.id), *((escape(str(w.storey or "")),) if storeys else ()), f"{w.length:.3f}", f"{w.thickness * 1e3:g}", w.bond, str(info.courses),
                       f"{w.height:.3f}", f"{info.built_height:.3f}", str(counts.get(w.id, 0)), str(len(w.openings)))
     console.print(walls)
     q = layout.quantities
@@ -159,44 +161,38 @@ def _import_table(console: Console, summary: dict) -> None:
                       highlight=False)
 
 
-def _add(a, b):
-    """Sum two quantity trees (numbers added, dicts merged key by key)."""
-    if isinstance(a, dict) and isinstance(b, dict):
-        return {k: _add(a.get(k), b.get(k)) if k in a and k in b else (a[k] if k in a else b[k]) for k in {**a, **b}}
-    if isinstance(a, (int, float)) and isinstance(b, (int, float)) and not isinstance(a, bool):
-        return a + b
-    return a
+def plot_storeys(out, path: Path) -> list[Path]:
+    """Draw the wall elevations of ``out`` (a :class:`kbts.pipeline.PlanOutput`): one figure per
+    storey, bottom up, titled with the storey. One storey: ``path`` itself; several: ``path``
+    with the storey's number and name before the suffix (``elev.png`` -> ``elev.1-Erdgeschoss.png``,
+    ``elev.2-Dachgeschoss.png``). Returns the files written."""
+    import re
 
+    import matplotlib
 
-def _merge_storeys(docs):
-    """One output of the storeys laid in turn: bricks and lintels in storey order (build order
-    continues from storey to storey), quantities added, and a ``storeys`` list."""
-    from kbts.pipeline import PlanOutput
+    matplotlib.use("Agg", force=False)
+    import matplotlib.pyplot as plt
 
-    doc: dict = {}
-    seq0 = 0
-    storeys = []
-    for name, o in docs:
-        d = o.document
-        if not doc:
-            doc = {k: v for k, v in d.items()}
-            doc["bricks"], doc["lintels"], doc["walls"], doc["warnings"] = [], [], [], []
-            doc["built_height"] = {}
-            doc["quantities"] = None
-        last = seq0
-        for item in d["bricks"] + d["lintels"]:
-            item["seq"] += seq0
-            last = max(last, item["seq"] + 1)
-        doc["bricks"] += d["bricks"]
-        doc["lintels"] += d["lintels"]
-        doc["walls"] += d["walls"]
-        doc["warnings"] += [f"storey {name}: {w}" for w in d["warnings"]]
-        doc["built_height"].update(d["built_height"])
-        doc["quantities"] = d["quantities"] if doc["quantities"] is None else _add(doc["quantities"], d["quantities"])
-        storeys.append({"name": name, "walls": len(d["walls"]), "bricks": len(d["bricks"])})
-        seq0 = last
-    doc["storeys"] = storeys
-    return PlanOutput(docs[-1][1].layout, doc, None)
+    from kbts.plot import plot_elevations
+    from kbts.storeys import storey_groups
+
+    plan = out.plan
+    groups = storey_groups(plan)
+    written = []
+    for k, (name, idx) in enumerate(groups, 1):
+        if len(groups) == 1:
+            target = path
+        else:
+            slug = re.sub(r"[^A-Za-z0-9._-]+", "_", str(name))[:40].strip("_") or "storey"
+            target = path.with_name(f"{path.stem}.{k}-{slug}{path.suffix}")
+        fig = plot_elevations(out.layout, None, walls=[plan.walls[i].id for i in idx])
+        if name is not None:
+            fig.suptitle(f"storey {name} (base {min(plan.walls[i].base_z for i in idx):.3f} m)", fontsize=9, x=0.07,
+                         ha="left")
+        fig.savefig(target, dpi=150)
+        plt.close(fig)
+        written.append(target)
+    return written
 
 
 def register(app: typer.Typer) -> None:
@@ -204,7 +200,8 @@ def register(app: typer.Typer) -> None:
     def plan_cmd(
         plan_file: Path = typer.Argument(..., metavar="PLAN", help="Wall plan (.json, .dxf or .ifc)."),
         output: Optional[Path] = typer.Option(None, "-o", "--output", help="Write the layout document (JSON) here."),
-        plot: Optional[Path] = typer.Option(None, "--plot", help="Draw the wall elevations (PNG, SVG or PDF) here."),
+        plot: Optional[Path] = typer.Option(None, "--plot", help="Draw the wall elevations (PNG, SVG or PDF) here: "
+                                            "one file per storey when there are several (NAME.1-STOREY.png, ...)."),
         site: bool = typer.Option(False, "--site", help="Also plan pallets, stations, routes and the robot program."),
         plot_site: Optional[Path] = typer.Option(None, "--plot-site",
                                                  help="Draw the site plan (implies --site) here (PNG, SVG or PDF)."),
@@ -247,31 +244,12 @@ def register(app: typer.Typer) -> None:
                 from motion.robot import load_robot
 
                 robot = load_robot(robot_file)
-            from kbts.importers.layout_check import storey_groups
-
-            groups = storey_groups(plan)
-            if len(groups) > 1:
-                if robot is not None:
-                    from kbts.errors import ImportError_
-
-                    raise ImportError_("--site plans one storey at a time: pass --storey NAME (storeys: "
-                                       + ", ".join(repr(g[0]) for g in groups) + ")", code="invalid_options")
-                # storeys bottom up, each laid by itself: walls standing on each other are not junctions
-                docs = []
-                for name, idx in groups:
-                    sub = plan.model_copy(update={"walls": [plan.walls[i] for i in idx]})
-                    t0 = time.perf_counter()
-                    o = with_progress(console, f"layout {name}", quiet,
-                                      lambda sub=sub, **kw: run_plan(sub, catalog, robot=None, **kw))
-                    console.print(f"[bold]storey {escape(str(name))}[/]", highlight=False)
-                    _summary(console, sub, o.layout, time.perf_counter() - t0, source)
-                    docs.append((name, o))
-                out = _merge_storeys(docs)
-            else:
-                t0 = time.perf_counter()
-                out = with_progress(console, "layout", quiet, lambda **kw: run_plan(plan, catalog, robot=robot, **kw))
-                elapsed = time.perf_counter() - t0
-                _summary(console, plan, out.layout, elapsed, source)
+            t0 = time.perf_counter()  # every storey in one plan, bottom up (kbts.pipeline)
+            out = with_progress(console, "layout", quiet, lambda **kw: run_plan(plan, catalog, robot=robot, **kw))
+            _summary(console, out.plan, out.layout, time.perf_counter() - t0, source)
+            for st in out.document.get("storeys") or []:
+                console.print(f"storey {escape(str(st['name']))}: base {st['base_z']:.3f} m, {len(st['walls'])} walls, "
+                              f"{st['bricks']} bricks", highlight=False)
             if out.site is not None:
                 sp = out.site
                 console.print(f"site: {len(sp.stations)} stations (lower bound {sp.lower_bound}), "
@@ -293,10 +271,8 @@ def register(app: typer.Typer) -> None:
                 write_layout_ifc(out.document, ifc_out, source=source, plan=plan)
                 console.print(f"wrote {escape(str(ifc_out))}", highlight=False)
             if plot is not None:
-                from kbts.plot import plot_elevations
-
-                plot_elevations(out.layout, plot)
-                console.print(f"wrote {escape(str(plot))}", highlight=False)
+                for path in plot_storeys(out, plot):
+                    console.print(f"wrote {escape(str(path))}", highlight=False)
             if plot_site is not None:
                 from kbts.site_plot import plot_site as draw_site
 

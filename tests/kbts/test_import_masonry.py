@@ -9,7 +9,8 @@ from tests.kbts.ifc_models import Model
 from kbts.catalog import Catalog
 from kbts.errors import PlanError
 from kbts.importers.ifc import read_ifc_full
-from kbts.importers.layout_check import laid_volume, layout_by_storey, lintel_volume, overlapping_pairs
+from kbts.importers.layout_check import laid_volume, lintel_volume, overlapping_pairs
+from kbts.pipeline import run_plan
 from kbts.masonry_choice import choose_masonry, classify_material
 from kbts.spec import check_plan, parse_plan
 
@@ -168,7 +169,7 @@ def test_axes_drawn_to_the_outer_faces_are_rebuilt_to_the_corner(catalog):
     assert np.allclose(ends["S"][0], (t / 2, t / 2), atol=TOL_M) and np.allclose(ends["S"][1], (5 - t / 2, t / 2), atol=TOL_M)
     plan = parse_plan(doc)
     check_plan(plan, catalog)
-    ((_, lay),) = layout_by_storey(plan, catalog)
+    lay = run_plan(plan, catalog).layout
     assert overlapping_pairs(lay.bricks) == 0
     # every brick of the ring sits inside the outer rectangle
     assert lay.bricks.x.min() >= -1e-6 and lay.bricks.x.max() <= 5 + 1e-6
@@ -183,7 +184,7 @@ def test_stem_short_of_the_wall_is_extended_to_a_tee(catalog):
     assert summary["junctions"]["tees"] == 1
     assert abs(stem["start"][1]) <= TOL_M
     plan = parse_plan(doc)
-    ((_, lay),) = layout_by_storey(plan, catalog)
+    lay = run_plan(plan, catalog).layout
     assert overlapping_pairs(lay.bricks) == 0
 
 
@@ -198,9 +199,9 @@ def test_stacked_storeys_are_not_junctions(catalog):
     plan = parse_plan(doc)
     assert [w.storey for w in plan.walls] == ["EG", "EG", "OG", "OG"]
     assert {w.base_z for w in plan.walls if w.storey == "OG"} == {2.5}
-    layouts = layout_by_storey(plan, catalog)
-    assert [len(sub.walls) for sub, _ in layouts] == [2, 2]
-    assert all(overlapping_pairs(lay.bricks) == 0 for _, lay in layouts)
+    out = run_plan(plan, catalog)  # both storeys in one plan, bottom up
+    assert [(st["name"], len(st["walls"])) for st in out.document["storeys"]] == [("EG", 2), ("OG", 2)]
+    assert overlapping_pairs(out.layout.bricks) == 0
     doc2, _, _ = _read(m, storeys=["OG"])
     assert {w["storey"] for w in doc2["walls"]} == {"OG"}
     with pytest.raises(PlanError) as ei:
@@ -227,7 +228,8 @@ def test_gable_courses_end_where_the_solid_ends(catalog):
     assert len(heights) > 3 and max(heights) > 3.0 and min(heights) < 2.0
     plan = parse_plan(doc)
     check_plan(plan, catalog)
-    ((sub, lay),) = layout_by_storey(plan, catalog)
+    out = run_plan(plan, catalog)
+    sub, lay = out.plan, out.layout
     assert overlapping_pairs(lay.bricks) == 0
     solid = 0.1025 * (6.0 * 4.0 - 2 * 0.5 * 3.0 * 2.25)  # the rectangle less two roof triangles
     got = laid_volume(lay.bricks, sub) + lintel_volume(lay, sub)

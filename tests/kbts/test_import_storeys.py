@@ -59,3 +59,69 @@ def test_layout_lays_stacked_storeys_in_one_plan(catalog):
     assert overlapping_pairs(lay.bricks) == 0
     kinds = sorted(e.kind for r in lay.runs for e in r.ends)
     assert kinds.count("corner") == 4  # one corner per storey, none between them
+
+
+def two_storey_ifc() -> bytes:
+    """Two storeys of an L of 102.5 mm brick walls, 1.02 m high: 14 courses of 75 mm would end
+    at 1.05 m, 30 mm into the storey above, so the lower walls keep 13."""
+    from tests.kbts.ifc_models import Model
+
+    m = Model()
+    for st, z in (("EG", 0.0), ("OG", 1.02)):
+        m.wall(f"S-{st}", (0, 0), (3, 0), 1.02, [("Brick", 0.1025)], storey=st, z=z)
+        m.wall(f"E-{st}", (3, 0), (3, 2), 1.02, [("Brick", 0.1025)], storey=st, z=z)
+    return m.bytes()
+
+
+def test_two_storey_ifc_is_laid_in_one_plan_bottom_up(catalog):
+    import numpy as np
+
+    from kbts.importers import read_plan_bytes
+    from kbts.pipeline import run_plan
+
+    res = read_plan_bytes(two_storey_ifc(), "two.ifc", catalog=catalog)
+    plan = parse_plan(res.plan)
+    check_plan(plan, catalog)
+    out = run_plan(plan, catalog)
+    doc, t = out.document, out.layout.bricks
+    assert overlapping_pairs(t) == 0
+    assert [(s["name"], s["base_z"], len(s["walls"])) for s in doc["storeys"]] == [("EG", 0.0, 2), ("OG", 1.02, 2)]
+    assert {w["id"]: w["storey"] for w in doc["walls"]} == {w.id: w.storey for w in plan.walls}
+    assert sum(s["bricks"] for s in doc["storeys"]) == len(t)
+    # the lower walls stop under the upper ones: 13 courses (0.975 m), and it is said
+    low = {w["id"]: w for w in doc["walls"] if w["storey"] == "EG"}
+    assert all(w["courses"] == 13 for w in low.values())
+    assert sum("left to fill" in w for w in doc["warnings"]) == 2
+    # bottom up: every brick of the lower storey is built before any of the upper one
+    storey_of = {w.id: w.storey for w in plan.walls}
+    seq_eg = [int(s) for s, w in zip(t.seq, t.wall) if storey_of[w] == "EG"]
+    seq_og = [int(s) for s, w in zip(t.seq, t.wall) if storey_of[w] == "OG"]
+    assert max(seq_eg) < min(seq_og)
+    top_eg = max(float(z + h / 2) for z, h, w in zip(t.z, t.height, t.wall) if storey_of[w] == "EG")
+    assert top_eg <= 1.02 + 1e-9
+    assert np.isclose(min(float(z - h / 2) for z, h, w in zip(t.z, t.height, t.wall) if storey_of[w] == "OG"), 1.02 + 0.01)
+
+
+def test_cli_lays_every_storey_and_plots_one_figure_each(tmp_path):
+    import json
+
+    from typer.testing import CliRunner
+
+    from service.cli import app
+
+    p = tmp_path / "two.ifc"
+    p.write_bytes(two_storey_ifc())
+    out, plot = tmp_path / "layout.json", tmp_path / "elev.png"
+    r = CliRunner().invoke(app, ["plan", str(p), "-q", "-o", str(out), "--plot", str(plot),
+                                 "--database-url", f"sqlite:///{tmp_path / 'none.db'}"])
+    assert r.exit_code == 0, r.output
+    assert "storey EG: base 0.000 m, 2 walls" in r.output and "storey OG: base 1.020 m, 2 walls" in r.output
+    written = sorted(q.name for q in tmp_path.glob("elev*.png"))
+    assert written == ["elev.1-EG.png", "elev.2-OG.png"]
+    assert all((tmp_path / n).stat().st_size > 1000 for n in written)
+    doc = json.loads(out.read_text())
+    assert [s["name"] for s in doc["storeys"]] == ["EG", "OG"] and doc["import"]["storeys"] == {"EG": 2, "OG": 2}
+    r = CliRunner().invoke(app, ["plan", str(p), "-q", "--plot", str(tmp_path / "og.png"), "--storey", "OG",
+                                 "--database-url", f"sqlite:///{tmp_path / 'none.db'}"])
+    assert r.exit_code == 0, r.output
+    assert (tmp_path / "og.png").exists()  # one storey: the file as named

@@ -10,7 +10,8 @@ import pytest
 from kbts.catalog import Catalog
 from kbts.errors import PlanError
 from kbts.importers import read_plan_file
-from kbts.importers.layout_check import laid_volume, layout_by_storey, lintel_volume, overlapping_pairs
+from kbts.importers.layout_check import laid_volume, lintel_volume, overlapping_pairs
+from kbts.pipeline import run_plan
 from kbts.spec import check_plan, parse_plan
 
 REAL = Path(__file__).resolve().parents[2].parent / "shared" / "realworld" / "cad"
@@ -55,9 +56,10 @@ def test_masonry_models_are_laid_without_overlaps_to_the_kernel_volume(catalog, 
     plan = parse_plan(res.plan)
     check_plan(plan, catalog)
     assert all(w.source for w in plan.walls)
-    layouts = layout_by_storey(plan, catalog)
-    assert all(overlapping_pairs(lay.bricks) == 0 for _, lay in layouts)
-    laid = sum(laid_volume(lay.bricks, sub) + lintel_volume(lay, sub) for sub, lay in layouts)
+    out = run_plan(plan, catalog)  # every storey in one plan, as the CLI and the job runner lay it
+    lay, sub = out.layout, out.plan
+    assert overlapping_pairs(lay.bricks) == 0
+    laid = laid_volume(lay.bricks, sub) + lintel_volume(lay, sub)
     kernel = _kernel_volume(path, s, plan)
     assert abs(laid / kernel - 1) <= TOL_VOLUME, (laid, kernel)
 
@@ -87,7 +89,7 @@ def test_brick_veneer_breps_and_curtain_walls(catalog):
     # the 102 mm brick veneer and the 100 mm block leaf, from the type name (the materials are a list)
     assert {w["brick"] for w in s["plan_walls"]} == {"uk-215x102.5x65", "block-440x215x100"}
     plan = parse_plan(res.plan)
-    assert all(overlapping_pairs(lay.bricks) == 0 for _, lay in layout_by_storey(plan, catalog))
+    assert overlapping_pairs(run_plan(plan, catalog).layout.bricks) == 0
 
 
 def test_cavity_walls_of_the_duplex_become_leaves(catalog):
@@ -102,7 +104,7 @@ def test_cavity_walls_of_the_duplex_become_leaves(catalog):
     assert {"us-modular-194x92x57", "us-cmu-397x194x194"} <= bricks
     plan = parse_plan(res.plan)
     check_plan(plan, catalog)
-    assert all(overlapping_pairs(lay.bricks) == 0 for _, lay in layout_by_storey(plan, catalog))
+    assert overlapping_pairs(run_plan(plan, catalog).layout.bricks) == 0
 
 
 @pytest.mark.parametrize("name,text", [
