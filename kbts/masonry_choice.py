@@ -16,6 +16,13 @@ The knowledge is data, ``data/materials/masonry.yaml``:
 
 A leaf of the generic family (``"masonry"``) or of unknown material takes the default family's
 rules first (``default_family``), then any family's. Lengths in metres.
+
+Units the catalogue holds that no leaf rule names (a brick an administrator added to the
+service's materials) are laid too: :func:`catalogue_rules` gives each a stretcher-bond rule at
+its width (and an English-bond rule at its length when it is of brick format, length = two
+widths and a joint), of the family its name reads as (the ``materials`` table), else the
+default family; they rank below the file's rules at the same fit, and are named
+``catalogue:<brick id>:<bond>``.
 """
 from __future__ import annotations
 
@@ -152,6 +159,33 @@ def bond_thickness(bond: str, brick) -> float:
     return brick.length if bond in ("english", "flemish", "header") else brick.width
 
 
+CATALOGUE_PRIORITY = -100  # below every leaf rule of the file
+TOL_FORMAT = 0.005  # [m] length - (2 widths + joint) of a brick-format unit
+
+
+def catalogue_rules(catalog, knowledge: MasonryKnowledge | None = None) -> tuple[MasonryRule, ...]:
+    """Leaf rules for the catalogue's units that no leaf rule of ``knowledge`` names (see the
+    module docstring)."""
+    k = knowledge or load_knowledge()
+    named = {r.brick for r in k.rules}
+    mortar = "m4" if "m4" in catalog.mortars else (sorted(catalog.mortars)[0] if catalog.mortars else "m4")
+    out = []
+    for b in sorted(catalog.bricks.values(), key=lambda b: b.id):
+        if b.id in named:
+            continue
+        cls = classify_material([b.name, b.id], k)
+        if cls is not None and not cls.masonry:
+            continue
+        fam = cls.family if cls is not None and cls.family != GENERIC else k.default_family
+        bonds = [("stretcher", b.width)]
+        if abs(b.length - (2 * b.width + 0.010)) <= TOL_FORMAT:
+            bonds.append(("english", b.length))
+        for bond, t in bonds:
+            out.append(MasonryRule(f"catalogue:{b.id}:{bond}", f"{b.name}, {bond} bond (catalogue unit)", fam, t, b.id,
+                                   bond, mortar, 0.010, 0.010, CATALOGUE_PRIORITY, b.source))
+    return tuple(out)
+
+
 def choose_masonry(thickness: float, family: str | None, catalog, knowledge: MasonryKnowledge | None = None,
                    brick: str | None = None) -> tuple[MasonryChoice | None, str]:
     """The unit and bond for a leaf ``thickness`` [m] of ``family`` (None or ``"masonry"``:
@@ -163,7 +197,8 @@ def choose_masonry(thickness: float, family: str | None, catalog, knowledge: Mas
     """
     k = knowledge or load_knowledge()
     tol = k.tolerance(thickness)
-    fits = [r for r in k.rules if r.brick in catalog.bricks and abs(r.thickness - thickness) <= tol + 1e-9]
+    rules = k.rules + catalogue_rules(catalog, k)
+    fits = [r for r in rules if r.brick in catalog.bricks and abs(r.thickness - thickness) <= tol + 1e-9]
     if brick is not None:
         own = [r for r in fits if r.brick == brick]
         if own:
@@ -185,7 +220,7 @@ def choose_masonry(thickness: float, family: str | None, catalog, knowledge: Mas
         cands = fits if generic else []
     if not cands:
         fam_text = f"{family} " if family and not generic else ""
-        near = sorted({round(r.thickness * 1e3, 1) for r in k.rules if r.brick in catalog.bricks
+        near = sorted({round(r.thickness * 1e3, 1) for r in rules if r.brick in catalog.bricks
                        and (generic or r.family == family)})
         return None, (f"no catalogue unit lays a {fam_text}leaf {thickness * 1e3:.1f} mm thick "
                       f"(rules for {', '.join(f'{t:g}' for t in near) or 'no'} mm)")
@@ -198,4 +233,4 @@ def choose_masonry(thickness: float, family: str | None, catalog, knowledge: Mas
 
 
 __all__ = ["MaterialClass", "MasonryChoice", "MasonryKnowledge", "MasonryRule", "bond_thickness",
-           "choose_masonry", "classify_material", "load_knowledge"]
+           "catalogue_rules", "choose_masonry", "classify_material", "load_knowledge"]

@@ -35,13 +35,26 @@ def read_upload(data: bytes, filename: str, settings: Settings,
                 options: dict | None = None) -> tuple[dict, list[str], str]:
     """``(plan document, warnings, source format)`` from a file's bytes; ``options`` are the
     importer's (``kbts.importers.cad_common.ImportOptions``, checked by :func:`check_import_options`)."""
-    if filename.lower().endswith(SANDBOXED):
+    if filename.lower().endswith(SANDBOXED):  # masonry is chosen from the service's own catalogue
         res = parse_in_sandbox(data, filename, timeout_s=settings.sandbox_timeout_s,
-                               memory_bytes=settings.sandbox_memory_bytes, options=options)
+                               memory_bytes=settings.sandbox_memory_bytes, options=options,
+                               catalog=service_catalog(settings))
         return res.plan, res.warnings, res.source_format
     importers = optional_import("kbts.importers", "plan import (kbts.importers)")
     res = importers.read_plan_bytes(data, filename, **(options or {}))
     return res.plan, list(res.warnings), res.source_format
+
+
+def service_catalog(settings: Settings):
+    """The catalogue in the service's database (what an admin added included), for the CAD
+    importers' masonry choice; None (the importers use the seed files) when it is not loaded."""
+    from kbts.catalog import load_catalog
+    from kbts.errors import CatalogError
+
+    try:
+        return load_catalog(settings.database_url)
+    except CatalogError:
+        return None
 
 
 def summarise(plan) -> dict:

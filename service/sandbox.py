@@ -5,6 +5,8 @@ stdin; the child sets ``RLIMIT_AS`` (address space) and ``RLIMIT_CPU`` before im
 parsers, calls ``kbts.importers.read_plan_bytes`` and writes one JSON object to stdout:
 ``{"ok": true, "plan", "warnings", "source_format"}`` or ``{"ok": false, "error": {...}}``.
 A parser that hangs, explodes in memory or crashes costs the child, never the service.
+With ``catalog`` (the service's own materials), its entries go first on stdin as one JSON
+line (:mod:`kbts.importers.catalog_json`) and the importer chooses masonry from them.
 """
 from __future__ import annotations
 
@@ -50,6 +52,7 @@ def parse_in_sandbox(
     memory_bytes: int = 2 * 1024**3,
     target: str = DEFAULT_TARGET,
     options: dict | None = None,
+    catalog=None,
 ) -> SandboxResult:
     """Run ``target(data, filename)`` (default ``kbts.importers.read_plan_bytes``) in a limited child.
 
@@ -57,6 +60,11 @@ def parse_in_sandbox(
     importer's own error (re-created as a ``SandboxError`` with its code, message and path).
     """
     cmd = [sys.executable, "-m", "service.sandbox", target, filename, json.dumps(options or {})]
+    if catalog is not None:  # the service's catalogue, one JSON line before the file's bytes
+        from kbts.importers.catalog_json import catalog_to_json
+
+        cmd.append("catalog")
+        data = json.dumps(catalog_to_json(catalog), separators=(",", ":")).encode() + b"\n" + bytes(data)
     try:
         proc = subprocess.run(cmd, input=data, capture_output=True, timeout=timeout_s,
                               preexec_fn=_limits(memory_bytes, timeout_s), env={**os.environ, "PYTHONUNBUFFERED": "1"})
@@ -88,15 +96,23 @@ def parse_in_sandbox(
                          source_format=reply.get("source_format", ""))
 
 
-def _child(target: str, filename: str, options_json: str = "{}") -> int:
-    """The child's side: read stdin, parse (with the importer options), print one JSON line."""
+def _child(target: str, filename: str, options_json: str = "{}", catalog: str = "") -> int:
+    """The child's side: read stdin (the catalogue's JSON line first when ``catalog``), parse
+    (with the importer options), print one JSON line."""
     import importlib
 
-    data = sys.stdin.buffer.read()
+    stdin = sys.stdin.buffer
+    cat_line = stdin.readline() if catalog == "catalog" else None
+    data = stdin.read()
     mod_name, func_name = target.split(":")
     try:
+        options = json.loads(options_json)
+        if cat_line is not None:
+            from kbts.importers.catalog_json import catalog_from_json
+
+            options["catalog"] = catalog_from_json(json.loads(cat_line))
         func = getattr(importlib.import_module(mod_name), func_name)
-        res = func(data, filename, **json.loads(options_json))
+        res = func(data, filename, **options)
         reply = {"ok": True, "plan": res.plan, "warnings": list(res.warnings), "source_format": res.source_format}
     except MemoryError:
         sys.stderr.write("MemoryError\n")
@@ -116,4 +132,4 @@ def _child(target: str, filename: str, options_json: str = "{}") -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(_child(*sys.argv[1:4]))
+    sys.exit(_child(*sys.argv[1:5]))

@@ -354,5 +354,25 @@ def test_oblique_junction_is_butt_jointed_without_overlaps(catalog):
     assert summary["junctions"]["oblique"] == 1
     assert any("not bonded; butt-jointed" in w for w in warnings)
     plan = parse_plan(doc)
-    ((_, lay),) = layout_by_storey(plan, catalog)  # the layout would refuse the oblique corner
+    lay = run_plan(plan, catalog).layout  # the layout would refuse the oblique corner
     assert overlapping_pairs(lay.bricks) == 0
+
+
+def test_a_catalogue_unit_no_rule_names_is_chosen_by_its_width(catalog):
+    """A unit added to the catalogue (an admin's) lays leaves of its width, of the family its
+    name reads as, below the file's rules at the same fit; the catalogue travels as JSON."""
+    import dataclasses
+    import json
+
+    from kbts.importers.catalog_json import catalog_from_json, catalog_to_json
+
+    assert choose_masonry(0.150, "calcium-silicate", catalog)[0] is None
+    ks = dataclasses.replace(catalog.bricks["de-ks-6df-240x175x238"], id="ks-150", name="Kalksandstein KS 150",
+                             width=0.150)
+    cat = dataclasses.replace(catalog, bricks={**catalog.bricks, "ks-150": ks})
+    cat = catalog_from_json(json.loads(json.dumps(catalog_to_json(cat))))
+    choice, why = choose_masonry(0.150, "calcium-silicate", cat)
+    assert (choice.brick, choice.bond, choice.rule) == ("ks-150", "stretcher", "catalogue:ks-150:stretcher"), why
+    assert choose_masonry(0.150, "clay", cat)[0] is None  # not a clay unit
+    # at a thickness a file rule lays, the file's rule wins
+    assert choose_masonry(0.175, "calcium-silicate", cat)[0].rule == "de-ks-175-6df-stretcher"
