@@ -40,6 +40,47 @@ def _kernel_volume(path: Path, summary: dict) -> float:
     return vol, {el.GlobalId for el in closed}, len(els) - len(closed)
 
 
+def surface_checks(path: Path, summary: dict, plan) -> list[str]:
+    """For each masonry wall whose body is a surface model or a B-rep (its kernel volume is
+    summed over faces the kernel may give in any winding: made consistent first, see
+    kbts.importers.ifc_geometry.consistent_winding), the kernel's volume beside an independent
+    figure: the body's thickness across the wall (the mesh's extent along the wall's normal)
+    times its elevation area (the faces projected on the wall plane, both sides, halved) [m^3]."""
+    import ifcopenshell
+
+    from kbts.importers.ifc_geometry import kernel_meshes
+
+    model = ifcopenshell.open(str(path))
+    walls = {w.id: w for w in plan.walls}
+    normal = {}
+    for pw in summary.get("plan_walls") or []:
+        w = walls.get(pw["id"])
+        if w is not None and w.length > 0:
+            d = np.subtract(w.end, w.start) / w.length
+            normal.setdefault(pw["source"], np.array([-d[1], d[0], 0.0]))
+    els = []
+    for g in summary.get("masonry_share", {}):
+        el = model.by_guid(g)
+        body = [r for r in (el.Representation.Representations if el.Representation else [])
+                if r.RepresentationIdentifier == "Body"]
+        if body and body[0].RepresentationType in ("SurfaceModel", "Brep", "AdvancedBrep") and g in normal:
+            els.append(el)
+    meshes = kernel_meshes(model, els)
+    out = []
+    for el in els:
+        m = meshes.get(el.id())
+        if m is None:
+            continue
+        nrm = normal[el.GlobalId]
+        a, b, c = (m.verts[m.faces[:, k]] for k in range(3))
+        area = 0.5 * np.abs(np.cross(b - a, c - a) @ nrm).sum() / 2
+        thick = float(np.ptp(m.verts @ nrm))
+        out.append(f"  {el.Name[:48]}: {el.Representation.Representations[-1].RepresentationType} body, kernel "
+                   f"{m.volume:.2f} m3 (faces wound consistently), thickness {thick:.3f} m x elevation {area:.2f} m2 "
+                   f"= {thick * area:.2f} m3")
+    return out
+
+
 def main(argv: list[str]) -> int:
     from kbts.catalog import Catalog
     from motion.errors import WallbuilderError as PlanError
@@ -76,6 +117,9 @@ def main(argv: list[str]) -> int:
                   f"{s.get('walls', len(plan.walls)):4d} {s.get('openings', 0):4d} {bricks:7d} {vol:8.2f} {kern:8.2f} "
                   f"{vol / kern if kern == kern and kern > 0 else float('nan'):6.3f} {over:7d} {dt:6.2f}  "
                   f"{s.get('skipped', {})}{note}")
+            if f.suffix.lower() == ".ifc":
+                for line in surface_checks(f, s, plan):
+                    print(line)
         except PlanError as exc:
             dt = time.perf_counter() - t0
             print(f"{f.name[:40]:40s} {'':5s} {'':4s} {'':4s} {'':4s} {'':7s} {'':8s} {'':8s} {'':6s} {'':7s} {dt:6.2f}  "

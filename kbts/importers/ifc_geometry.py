@@ -27,11 +27,14 @@ class Mesh:
 
     @property
     def volume(self) -> float:
-        """Enclosed volume [m^3] (divergence theorem; the mesh is closed and outward-oriented)."""
+        """Enclosed volume [m^3] (divergence theorem over the faces turned to one consistent
+        winding: a surface-model body's faces come from the kernel in any orientation, and
+        summed as they are they cancel: the duplex's party wall read 9.0 m^3 of its 25.8)."""
         if not len(self.faces):
             return 0.0
         v = self.verts - self.verts.mean(axis=0)
-        a, b, c = v[self.faces[:, 0]], v[self.faces[:, 1]], v[self.faces[:, 2]]
+        f = consistent_winding(self.verts, self.faces)
+        a, b, c = v[f[:, 0]], v[f[:, 1]], v[f[:, 2]]
         return float(abs(np.einsum("ij,ij->i", a, np.cross(b, c)).sum()) / 6.0)
 
     @property
@@ -39,10 +42,7 @@ class Mesh:
         """Whether every edge is shared by exactly two triangles (a solid, so ``volume`` holds)."""
         if not len(self.faces):
             return False
-        # weld coincident vertices first (the kernel splits them at normals)
-        key = np.round(self.verts / 1e-6).astype(np.int64)
-        _, inv = np.unique(key, axis=0, return_inverse=True)
-        f = inv.reshape(-1)[self.faces]
+        f = _welded(self.verts, self.faces)  # the kernel splits vertices at normals
         e = np.sort(np.vstack([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]]), axis=1)
         e = e[e[:, 0] != e[:, 1]]
         _, counts = np.unique(e, axis=0, return_counts=True)
@@ -50,6 +50,50 @@ class Mesh:
 
     def merged(self, other: "Mesh") -> "Mesh":
         return Mesh(np.vstack([self.verts, other.verts]), np.vstack([self.faces, other.faces + len(self.verts)]))
+
+
+def _welded(verts: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """Faces over welded vertices (coincident ones, to 1 um, made one: the kernel splits them)."""
+    key = np.round(verts / 1e-6).astype(np.int64)
+    _, inv = np.unique(key, axis=0, return_inverse=True)
+    return inv.reshape(-1)[faces]
+
+
+def consistent_winding(verts: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """``faces`` with some flipped so that every edge shared by two faces is run in opposite
+    directions by them (one orientation per connected piece; breadth first over shared edges).
+    Faces of an edge shared by more than two are left as they come."""
+    f = _welded(verts, faces)
+    n = len(f)
+    edges = np.vstack([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]])  # edge k of face i at row k*n + i
+    key = np.sort(edges, axis=1)
+    _, eid, counts = np.unique(key, axis=0, return_inverse=True, return_counts=True)
+    eid = eid.reshape(-1)
+    pairs: dict[int, list[int]] = {}
+    for row in np.flatnonzero(counts[eid] == 2):
+        pairs.setdefault(int(eid[row]), []).append(int(row))
+    nbr: list[list[tuple[int, bool]]] = [[] for _ in range(n)]
+    for r0, r1 in pairs.values():
+        same = bool(edges[r0, 0] == edges[r1, 0])  # both faces run the edge the same way
+        nbr[r0 % n].append((r1 % n, same))
+        nbr[r1 % n].append((r0 % n, same))
+    flip = np.zeros(n, bool)
+    seen = np.zeros(n, bool)
+    for start in range(n):
+        if seen[start]:
+            continue
+        seen[start] = True
+        stack = [start]
+        while stack:
+            i = stack.pop()
+            for k, same in nbr[i]:
+                if not seen[k]:
+                    seen[k] = True
+                    flip[k] = flip[i] ^ same
+                    stack.append(k)
+    out = faces.copy()
+    out[flip] = out[flip][:, ::-1]
+    return out
 
 
 def kernel_meshes(model, elements, *, scale: float | None = None, subtract_openings: bool = False) -> dict[int, Mesh]:

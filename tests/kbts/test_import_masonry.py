@@ -376,3 +376,18 @@ def test_a_catalogue_unit_no_rule_names_is_chosen_by_its_width(catalog):
     assert choose_masonry(0.150, "clay", cat)[0] is None  # not a clay unit
     # at a thickness a file rule lays, the file's rule wins
     assert choose_masonry(0.175, "calcium-silicate", cat)[0].rule == "de-ks-175-6df-stretcher"
+
+
+def test_kernel_volume_of_faces_wound_either_way():
+    """A surface-model body's faces come in any winding (the duplex's party wall summed to 9.0
+    of its 25.8 m^3): the volume is taken over faces turned to one consistent winding."""
+    from kbts.importers.ifc_geometry import Mesh
+
+    v = np.array([[x, y, z] for x in (0, 2.0) for y in (0, 0.3) for z in (0, 1.5)], float)
+    quads = [(0, 1, 3, 2), (4, 6, 7, 5), (0, 4, 5, 1), (2, 3, 7, 6), (0, 2, 6, 4), (1, 5, 7, 3)]
+    tris = np.array([t for a, b, c, d in quads for t in ((a, b, c), (a, c, d))])
+    rng = np.random.default_rng(3)
+    flip = rng.random(len(tris)) < 0.5
+    tris[flip] = tris[flip][:, ::-1]
+    m = Mesh(v, tris)
+    assert m.closed and abs(m.volume - 2.0 * 0.3 * 1.5) < 1e-9

@@ -45,6 +45,7 @@ def _kernel_volume(path: Path, summary: dict, plan) -> float:
     ("webifc_AC20-FZK-Haus.ifc", 13, 13),
     ("IfcOpenHouse_IFC4.ifc", 4, 4),
     ("bs43_wall-with-opening-and-window.ifc", 1, 1),
+    ("webifc_duplex.ifc", 57, 16),  # its party wall's surface-model body: faces wound either way
 ])
 def test_masonry_models_are_laid_without_overlaps_to_the_kernel_volume(catalog, name, walls, masonry):
     path = REAL / name
@@ -102,9 +103,7 @@ def test_cavity_walls_of_the_duplex_become_leaves(catalog):
     assert s["skipped"].get("not masonry: cast-in-place concrete", 0) >= 7
     bricks = {w["brick"] for w in s["plan_walls"]}
     assert {"us-modular-194x92x57", "us-cmu-397x194x194"} <= bricks
-    plan = parse_plan(res.plan)
-    check_plan(plan, catalog)
-    assert overlapping_pairs(run_plan(plan, catalog).layout.bricks) == 0
+    check_plan(parse_plan(res.plan), catalog)  # laid without overlaps: the volume test above
 
 
 @pytest.mark.parametrize("name,text", [
