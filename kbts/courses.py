@@ -277,14 +277,18 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
             for q2, what in ((min(ctx.lap_min, qq), "the EN 1996-1-1 lap"), (0.0, "no lap")):
                 if not bad or q2 >= qq:
                     continue
+                # relax from what the stricter level left; a level that fixes only some places
+                # is kept and the next level tries the rest (a short piece is never kept because
+                # some other place of the segment was fixed)
                 st2, en2, el2, bad2 = repair(st, en, el, bounds, repair_el, forb, q2, ctx.j, std=std, reach=reach)
                 if len(bad2) < len(bad) or not _short(st2, en2, el2, bounds):
                     for s_ in bad:
+                        if any(abs(s_ - b2) < 1e-3 for b2 in bad2):
+                            continue
                         wid = wall_at(plan, ctx, s_)
                         warnings.append(f"wall {wid!r} course {k}: perpends less than a quarter brick apart near "
                                         f"{s_:.3f} m along the run (kept the minimum cut and {what})")
-                    st, en, el, bad = st2, en2, el2, []
-                    break
+                    st, en, el, bad = st2, en2, el2, bad2
             for s_ in bad:
                 wid = wall_at(plan, ctx, s_)
                 warnings.append(f"wall {wid!r} course {k}: bond rule not met near {s_:.3f} m along the run "

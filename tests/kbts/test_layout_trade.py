@@ -284,6 +284,21 @@ def test_lift_per_day_movement_joints_and_slenderness_are_named_rules():
     assert {b["lift"] for b in layout.to_json()["bricks"]} == {1, 2}
 
 
+def test_header_bond_pier_between_two_openings_has_no_sliver():
+    # the property test's counterexample: where the EN-lap relaxation fixed one place of a
+    # segment but not the reveal's, the 21.8 mm header piece at the reveal was kept (and
+    # reported as "kept the minimum cut"); the no-lap relaxation now gets its turn
+    doc = _doc([{"id": "W", "start": [0, 0], "end": [5057, 0], "height": 600,
+                 "openings": [{"id": "O0", "offset": 300, "width": 400, "sill": 0, "head": 300},
+                              {"id": "O1", "offset": 1213, "width": 400, "sill": 0, "head": 300}]}],
+               thickness=215, bond="header")
+    plan, layout = lay(doc)
+    t = layout.bricks
+    assert np.all(t.along >= (0.1025 - 0.010) / 2 - TOL_LEN)  # a queen closer is the shortest header piece
+    assert not [w for w in layout.warnings if "bond rule not met" in w]
+    check_no_overlap(plan, layout)
+
+
 @st.composite
 def walls_with_openings(draw):
     """A free wall in any bond with one or two openings anywhere (off the module, off gauge)."""
@@ -303,11 +318,6 @@ def walls_with_openings(draw):
                 thickness=102.5 if bond == "stretcher" else 215, bond=bond)
 
 
-@pytest.mark.xfail(strict=False, reason=(
-    "known defect (masonry issue): a header-bond wall 5057 mm x 600 mm with openings keeps a header piece "
-    "under the minimum cut; reproduce with @reproduce_failure('6.177.1', "
-    "b'AXicc2TWcNh8kAEENByaDkAZRRCGI5OGQyUDRIwBChwR0hoODRxQBl5VSRAGAD6QDeo='). Hypothesis reaches it only "
-    "in some test orders, so the property is not yet a guarantee"))
 @settings(max_examples=40, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
 @given(walls_with_openings())
 def test_no_piece_under_the_minimum_cut_and_laps_met_or_warned(doc):
