@@ -15,7 +15,7 @@ from kbts.errors import CatalogError, LayoutError
 from kbts.fill import closer_inside, fill_segment, repair
 from kbts.layout_model import LayoutOptions
 from kbts.openings import LintelPlacement, OpeningSpan, blocked_courses, choose_lintel, lintel_course, lintel_slots, place_lintel
-from kbts.run_context import EPS, RunCtx, check_clear, course_extent, opening_spans
+from kbts.run_context import EPS, RunCtx, check_clear, course_extent, opening_spans, quoin_split
 
 
 def subtract(a: float, b: float, fa: bool, fb: bool, blocked: list[tuple[float, float, bool]]):
@@ -211,6 +211,7 @@ def plan_courses(plan, catalog, ctx: RunCtx, warnings: list[str], options: Layou
             blk = bl + (leaf_bl[leaf] if leaf is not None else [])
             for a, b, fa, fb in course_extent(ctx, k, leaf):
                 segs.extend((*sg, leaf) for sg in subtract(a, b, fa, fb, blk))
+        segs = quoin_split(ctx, k, segs)
         ctx.courses.append(segs)
         fixed = [sg[0] - ctx.j / 2 for sg in segs if sg[2]] + [sg[1] + ctx.j / 2 for sg in segs if sg[3]]
         ctx.fixed.append(np.unique(np.round(np.array(fixed), 9)))

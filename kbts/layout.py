@@ -95,7 +95,7 @@ def layout_plan(plan, catalog, progress=None, cancel=None, options: LayoutOption
     _check_size(plan, bricks, options.max_bricks)
     junc = find_junctions(geoms)
     check_footprints(geoms, junc)
-    shifts, outer = english_corners(plan, junc)
+    shifts, outer = english_corners(plan, junc, bricks)
     # head-joint range of each mortar [m]: the joint adjustment stays inside it
     joints = {m.id: (m.head_joint_min, m.head_joint_max) for m in catalog.mortars.values()}
     masonry = functools.lru_cache(maxsize=None)(lambda b, m: resolve_masonry(catalog, b, m))

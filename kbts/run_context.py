@@ -151,11 +151,18 @@ def check_clear(ctx: RunCtx, op: OpeningSpan, s0: float, s1: float, what: str, p
                 code="opening_at_junction", path=path)
 
 
-def english_corners(plan, junc: Junctions) -> tuple[dict[int, int], dict[tuple[int, int], int]]:
+def english_corners(plan, junc: Junctions, bricks: list | None = None) -> tuple[dict[int, int], dict[tuple[int, int], int]]:
     """English-bond corners of one-brick walls: the two walls must show stretchers and headers
     in opposite courses, so each run gets a course-type shift (0 or 1, two-colouring the corner
     graph) and passes through in the courses it shows stretchers; and, per corner end, the
-    index of its outer leaf (the one away from the other wall)."""
+    index of its outer leaf (the one away from the other wall).
+
+    Flemish-bond corners of one-brick walls (``bricks``: each wall's brick type, to tell a
+    one-brick wall) are set out the same way, each wall in the courses it passes through: its
+    outer leaf runs on to the other wall's outer face with a whole stretcher, the quoin (its end
+    is the quoin header on the other face), and its inner leaf stops at the other wall's inner
+    face; the other wall starts after the quoin with a queen closer (header, then closer), so no
+    perpend runs straight up the face beside the arris (:func:`quoin_split`)."""
     def english(r: int) -> bool:
         w = plan.walls[junc.runs[r].walls[0].index]
         return w.bond == "english"
@@ -196,7 +203,51 @@ def english_corners(plan, junc: Junctions) -> tuple[dict[int, int], dict[tuple[i
             here = run.origin + run.u * t.s
             into = srun.u if np.linalg.norm(srun.origin - here) < 1e-3 else -srun.u
             t.english_leaf = 1 if float(into @ run.n) > 0 else 0  # the through wall's near leaf
+    if bricks is not None:
+        for r, run in enumerate(junc.runs):
+            if not _one_brick_flemish(plan, junc, bricks, r):
+                continue
+            for e, end in enumerate(run.ends):
+                if end.kind != "corner" or not _one_brick_flemish(plan, junc, bricks, end.partner):
+                    continue
+                p = junc.runs[end.partner]
+                here = run.origin if e == 0 else run.origin + run.u * run.length
+                into = p.u if np.linalg.norm(p.origin - here) < 1e-3 else -p.u
+                outer[(r, e)] = 0 if float(into @ run.n) > 0 else 1
     return shifts, outer
+
+
+def _one_brick_flemish(plan, junc: Junctions, bricks: list, r: int) -> bool:
+    """Run r is a Flemish-bond wall one brick thick (two leaves, thickness a brick's length)."""
+    i = junc.runs[r].walls[0].index
+    w, b = plan.walls[i], bricks[i]
+    return w.bond == "flemish" and abs(w.thickness - b.length) <= 2e-3 and \
+        len(bondmod.leaves(w.thickness, b.width, w.head_joint)[0]) == 2
+
+
+def quoin_split(ctx: RunCtx, k: int, segs: list) -> list:
+    """Course k's segments (a, b, fa, fb, leaf) with the quoin of each Flemish corner end the run
+    passes through in course k cut off onto the outer leaf: a whole stretcher from the other
+    wall's outer face to its inner face [m along the run], the rest of the course starting a
+    joint beyond it (see :func:`english_corners`)."""
+    if ctx.bond != "flemish":
+        return segs
+    for e, end in enumerate(ctx.run.ends):
+        outer = ctx.english_ends[e]
+        if outer is None or outer < 0 or k > ctx.end_courses[e] or (k % 2 == 1) != end.through_odd:
+            continue
+        pt = end.partner_thickness
+        edge = -pt / 2 if e == 0 else ctx.run.length + pt / 2
+        out = []
+        for a, b, fa, fb, leaf in segs:
+            if leaf is None and e == 0 and abs(a - edge) < TOL_LEN and b - a > pt + ctx.j + EPS:
+                out += [(a, a + pt, fa, True, outer), (a + pt + ctx.j, b, True, fb, None)]
+            elif leaf is None and e == 1 and abs(b - edge) < TOL_LEN and b - a > pt + ctx.j + EPS:
+                out += [(a, b - pt - ctx.j, fa, True, None), (b - pt, b, True, fb, outer)]
+            else:
+                out.append((a, b, fa, fb, leaf))
+        segs = out
+    return segs
 
 
 def make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions,
