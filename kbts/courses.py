@@ -15,7 +15,7 @@ from kbts.errors import CatalogError, LayoutError
 from kbts.fill import closer_inside, fill_segment, repair
 from kbts.layout_model import LayoutOptions
 from kbts.openings import LintelPlacement, OpeningSpan, blocked_courses, choose_lintel, lintel_course, lintel_slots, place_lintel
-from kbts.run_context import EPS, RunCtx, check_clear, course_extent, opening_spans
+from kbts.run_context import EPS, RunCtx, check_clear, course_extent, opening_spans, quoin_split
 
 
 def subtract(a: float, b: float, fa: bool, fb: bool, blocked: list[tuple[float, float, bool]]):
@@ -211,6 +211,7 @@ def plan_courses(plan, catalog, ctx: RunCtx, warnings: list[str], options: Layou
             blk = bl + (leaf_bl[leaf] if leaf is not None else [])
             for a, b, fa, fb in course_extent(ctx, k, leaf):
                 segs.extend((*sg, leaf) for sg in subtract(a, b, fa, fb, blk))
+        segs = quoin_split(ctx, k, segs)
         ctx.courses.append(segs)
         fixed = [sg[0] - ctx.j / 2 for sg in segs if sg[2]] + [sg[1] + ctx.j / 2 for sg in segs if sg[3]]
         ctx.fixed.append(np.unique(np.round(np.array(fixed), 9)))
@@ -277,14 +278,18 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
             for q2, what in ((min(ctx.lap_min, qq), "the EN 1996-1-1 lap"), (0.0, "no lap")):
                 if not bad or q2 >= qq:
                     continue
+                # relax from what the stricter level left; a level that fixes only some places
+                # is kept and the next level tries the rest (a short piece is never kept because
+                # some other place of the segment was fixed)
                 st2, en2, el2, bad2 = repair(st, en, el, bounds, repair_el, forb, q2, ctx.j, std=std, reach=reach)
                 if len(bad2) < len(bad) or not _short(st2, en2, el2, bounds):
                     for s_ in bad:
+                        if any(abs(s_ - b2) < 1e-3 for b2 in bad2):
+                            continue
                         wid = wall_at(plan, ctx, s_)
                         warnings.append(f"wall {wid!r} course {k}: perpends less than a quarter brick apart near "
                                         f"{s_:.3f} m along the run (kept the minimum cut and {what})")
-                    st, en, el, bad = st2, en2, el2, []
-                    break
+                    st, en, el, bad = st2, en2, el2, bad2
             for s_ in bad:
                 wid = wall_at(plan, ctx, s_)
                 warnings.append(f"wall {wid!r} course {k}: bond rule not met near {s_:.3f} m along the run "
