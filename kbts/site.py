@@ -76,7 +76,7 @@ from kbts.site_localization import (MIN_REFLECTORS, Localiser, gdop_limit, post_
 from kbts.site_options import SiteOptions
 from kbts.site_schedule import plan_schedule
 from kbts.site_types import Pick, SiteError, Station
-from kbts.site_world import (WALL_MARGIN, built_walls, connected_to, static_objects,  # noqa: F401
+from kbts.site_world import (WALL_MARGIN, built_walls, connected_to, drivable, static_objects,  # noqa: F401
                              wall_footprint, wall_occluders)
 from kbts.stack import PlacedPallet, StackState, slot_poses
 from kbts.stations import (_Candidates, _candidates, _lower_bound, _outside_reference, _plan_stations,
@@ -332,8 +332,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
             a, c = stops[k_from + off], stops[k_to + off]
             present = {p.id: p for p in alive(max(k_from, 0)) + alive(k_to) + extra}
             world = world_at(laid_before(k_to), objs(present.values()))
-            return (not world.collides(*a) and not world.collides(*c)
-                    and bool(connected_to(world, a, np.array([c]))[0]))
+            return drivable(world, a, c, ref)
 
         def continue_leftover(p: PlacedPallet, k: int) -> None:
             """The crew brings what is left on a pallet taken away earlier rather than a full one."""
@@ -438,7 +437,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
             world = world_at(laid_before(k), objs(present.values()))
             try:
                 routes.append(plan_route(world, a, pose, from_id="start" if k == 0 else stations[k - 1].id,
-                                         to_id=st_.id, time_limit=route_time_limit))
+                                         to_id=st_.id, time_limit=route_time_limit, via_yaws=(float(ref[2]),)))
             except RouteError as exc:
                 raise SiteError(exc.message, code=exc.code, path="site") from None
         world = world_at(acc, objs(alive(len(stations) - 1)))

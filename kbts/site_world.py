@@ -41,10 +41,16 @@ def connected_to(site: SiteMap, ref: np.ndarray, poses: np.ndarray) -> np.ndarra
     """(M,) bool: can the vehicle drive from ``ref`` (x, y, yaw) to each pose (x, y, yaw)?
 
     Straight drives keep the yaw, turns happen on the spot. At a fixed yaw the free
-    configuration space is the plane minus the C-obstacles of :mod:`motion.visibility`; a pose
-    at the same yaw (mod pi: the footprint is symmetric) is reachable when it lies in ref's
-    component; at another yaw, when its component and ref's share a point where a turn on the
-    spot is free (the footprint's circumscribed disc touches nothing: conservative)."""
+    configuration space is the plane minus the C-obstacles of :mod:`motion.visibility` (the
+    same at yaw + pi: the footprint is symmetric). A pose at ref's yaw (mod 2 pi) is reachable
+    when it lies in ref's component. Any other pose, the half turn included (the arm sits off
+    the vehicle's centre: yaw + pi is another stop), needs a turn on the spot: reachable when
+    its component at its yaw and ref's share a point of :func:`motion.route.turn_free_zone`
+    (the footprint's circumscribed disc touches nothing: conservative, and the zone
+    :func:`motion.route.plan_route` turns in, so what this calls reachable the route planner
+    can drive)."""
+    from motion.route import turn_free_zone
+
     out = np.zeros(len(poses), bool)
     if len(poses) == 0:
         return out
@@ -55,24 +61,37 @@ def connected_to(site: SiteMap, ref: np.ndarray, poses: np.ndarray) -> np.ndarra
     comp_ref = next((g for g in _free_components(site, ref_yaw, frame) if g.covers(pt)), None)
     if comp_ref is None:
         return out
-    rot_zone = None
+    same = np.abs(np.remainder(poses[:, 2] - ref_yaw + math.pi, 2 * math.pi) - math.pi) < 1e-9
+    if same.any():
+        out[same] = shapely.contains_xy(comp_ref, poses[same, 0], poses[same, 1])
+    if same.all():
+        return out
+    rot_zone = comp_ref.intersection(turn_free_zone(site))
+    if rot_zone.is_empty:
+        return out
     keys = np.round(np.remainder(poses[:, 2], math.pi), 9)
-    for key in np.unique(keys):
-        m = keys == key
+    for key in np.unique(keys[~same]):
+        m = (keys == key) & ~same
         yaw = float(poses[np.flatnonzero(m)[0], 2])
-        if abs(math.remainder(yaw - ref_yaw, math.pi)) < 1e-9:
-            good = [comp_ref]
-        else:
-            if rot_zone is None:
-                raw = shapely.union_all([shapely.Polygon(pc.polygon) for pc in site.pieces])
-                rot_free = frame.difference(raw.buffer(site.footprint.radius)) if not raw.is_empty else frame
-                rot_zone = comp_ref.intersection(rot_free)
-            if rot_zone.is_empty:
-                continue
-            good = [g for g in _free_components(site, yaw, frame) if g.intersects(rot_zone)]
-        for g in good:
-            out[m] |= shapely.contains_xy(g, poses[m, 0], poses[m, 1])
+        comps = [comp_ref] if abs(math.remainder(yaw - ref_yaw, math.pi)) < 1e-9 else \
+            _free_components(site, yaw, frame)
+        for g in comps:
+            if g.intersects(rot_zone):
+                out[m] |= shapely.contains_xy(g, poses[m, 0], poses[m, 1])
     return out
+
+
+def drivable(site: SiteMap, a: np.ndarray, c: np.ndarray, ref: np.ndarray | None = None) -> bool:
+    """Can the vehicle drive from pose a to pose c (x, y, yaw)? Directly (at most one turn,
+    :func:`connected_to`), or, given the open site's ``ref`` pose, by way of ref's free
+    component: both connected to ref (two turns, at ref's yaw in between; what
+    :func:`motion.route.plan_route` tries with ``via_yaws=(ref yaw,)``)."""
+    a, c = np.asarray(a, float), np.asarray(c, float)
+    if site.collides(*a) or site.collides(*c):
+        return False
+    if bool(connected_to(site, a, c[None])[0]):
+        return True
+    return ref is not None and bool(connected_to(site, np.asarray(ref, float), np.array([a, c])).all())
 
 
 def built_walls(plan, layout, laid: np.ndarray, margin: float = WALL_MARGIN) -> list[SiteObject]:
@@ -81,6 +100,7 @@ def built_walls(plan, layout, laid: np.ndarray, margin: float = WALL_MARGIN) -> 
     ``<id>#2``, ...). Unbuilt stretches are free for the vehicle."""
     b = layout.bricks
     out: list[SiteObject] = []
+    laid = np.asarray(laid, bool)
     for w in plan.walls:
         m = laid & (b.wall == w.id)
         if not m.any():
@@ -88,17 +108,16 @@ def built_walls(plan, layout, laid: np.ndarray, margin: float = WALL_MARGIN) -> 
         ux, uy = w.direction
         a = (b.x[m] - w.start[0]) * ux + (b.y[m] - w.start[1]) * uy
         half = np.maximum(b.along[m], b.across[m]) / 2
-        iv = sorted(zip(a - half, a + half))
-        merged = [list(iv[0])]
-        for lo, hi in iv[1:]:
-            if lo <= merged[-1][1] + 1e-3:
-                merged[-1][1] = max(merged[-1][1], hi)
-            else:
-                merged.append([lo, hi])
+        order = np.argsort(a - half, kind="stable")
+        lo, hi = (a - half)[order], (a + half)[order]
+        reach = np.maximum.accumulate(hi)  # the merged interval's end so far
+        new = np.r_[True, lo[1:] > reach[:-1] + 1e-3]  # a gap before this one: a new interval
+        starts = np.flatnonzero(new)
+        ends = np.r_[starts[1:], len(lo)] - 1
         top = float(np.max(b.z[m] + b.height[m] / 2))  # [m] as built so far
-        for k, (lo, hi) in enumerate(merged):
-            p0 = (w.start[0] + ux * lo, w.start[1] + uy * lo)
-            p1 = (w.start[0] + ux * hi, w.start[1] + uy * hi)
+        for k, (lo_k, hi_k) in enumerate(zip(lo[starts], reach[ends])):
+            p0 = (w.start[0] + ux * lo_k, w.start[1] + uy * lo_k)
+            p1 = (w.start[0] + ux * hi_k, w.start[1] + uy * hi_k)
             out.append(wall_object(w.id if k == 0 else f"{w.id}#{k + 1}", p0, p1, w.thickness, margin, top))
     return out
 

@@ -361,7 +361,8 @@ def _plan_leg(site: SiteMap, a: np.ndarray, b: np.ndarray, yaw: float, time_limi
 
 def plan_route(site: SiteMap, start: Sequence[float], goal: Sequence[float], *,
                from_id: str = "start", to_id: str = "goal", time_limit: float = 0.25,
-               restarts: int = 0, refine: str = "visibility", seed: int | None = 0) -> Route:
+               restarts: int = 0, refine: str = "visibility", seed: int | None = 0,
+               via_yaws: Sequence[float] = ()) -> Route:
     """Plan a route from ``start`` to ``goal`` poses (x [m], y [m], yaw [rad]).
 
     The turn (when the yaws differ) is made at the start, else at the goal, else (both too
@@ -372,6 +373,9 @@ def plan_route(site: SiteMap, start: Sequence[float], goal: Sequence[float], *,
     classes). ``refine``: "none" (OMPL's simplified path as is), "tighten" (plus our FCL-only
     string pulling) or "visibility" (default: plus the visibility-graph shortcut, see the
     module docstring; accepted only when every segment passes the exact FCL swept check).
+    ``via_yaws``: travel yaws [rad] tried first for a route with two turns (the site planner
+    passes its open-site reference's yaw: every stop it picks is connected to that pose, so a
+    drive at its yaw joins any two of them, :func:`kbts.site_world.drivable`).
     Raises :class:`RouteError` (``route_infeasible`` with the blocking object ids, or
     ``pose_in_collision`` when a station itself collides)."""
     if refine not in ("none", "tighten", "visibility"):
@@ -408,7 +412,7 @@ def plan_route(site: SiteMap, start: Sequence[float], goal: Sequence[float], *,
     if not options and turning:
         options += _intermediate_turn(site, s, g, time_limit, restarts, refine, seed, stats, free)
     if not options:
-        options += _two_turns(site, s, g, time_limit, restarts, refine, seed, stats, free)
+        options += _two_turns(site, s, g, time_limit, restarts, refine, seed, stats, free, via_yaws)
     if not options:
         blocking = rot_blockers + [b for b in _find_blocking(site, s, g, [yg, ys]) if b not in rot_blockers]
         raise RouteError(f"no collision-free route from {from_id} to {to_id}: blocked by "
@@ -446,7 +450,7 @@ class _FreeSpace:
 
     def turn_free(self):
         if self._rot is None:
-            self._rot = _turn_free_zone(self.site)
+            self._rot = turn_free_zone(self.site)
         return self._rot
 
 
@@ -523,8 +527,10 @@ def _components(site: SiteMap, yaw: float) -> list:
     return [c for c in getattr(free, "geoms", [free]) if c.area > 0]
 
 
-def _turn_free_zone(site: SiteMap):
-    """Points where a turn on the spot is free (circumscribed disc clear; conservative)."""
+def turn_free_zone(site: SiteMap):
+    """Points (a shapely geometry) where a turn on the spot is free: the footprint's
+    circumscribed disc, 1 cm larger, touches nothing (conservative). The zone this module's
+    turns are planned in (and :func:`kbts.site_world.connected_to` counts on)."""
     import shapely
 
     raw = shapely.union_all([shapely.Polygon(pc.polygon) for pc in site.pieces])
@@ -533,9 +539,11 @@ def _turn_free_zone(site: SiteMap):
 
 
 def _two_turns(site: SiteMap, s: np.ndarray, g: np.ndarray, time_limit: float, restarts: int,
-               refine: str, seed: int | None, stats: dict, free: "_FreeSpace | None" = None) -> list:
+               refine: str, seed: int | None, stats: dict, free: "_FreeSpace | None" = None,
+               via_yaws: Sequence[float] = ()) -> list:
     """Routes with two turns: s's yaw -> an intermediate yaw psi at X1, psi -> g's yaw at X2
-    (when no single turn point connects s's and g's free components)."""
+    (when no single turn point connects s's and g's free components); psi from ``via_yaws``
+    first, then a few fixed ones."""
     import shapely
     from shapely.ops import nearest_points
 
@@ -550,7 +558,7 @@ def _two_turns(site: SiteMap, s: np.ndarray, g: np.ndarray, time_limit: float, r
     if z1.is_empty or z2.is_empty:
         return []
     out = []
-    for psi in (ys + math.pi / 2, yg + math.pi / 2, 0.0, math.pi / 2, math.pi / 4, -math.pi / 4):
+    for psi in (*via_yaws, ys + math.pi / 2, yg + math.pi / 2, 0.0, math.pi / 2, math.pi / 4, -math.pi / 4):
         psi = float(wrap_angle(psi))
         for comp in free.components(psi):
             a1, a2 = comp.intersection(z1), comp.intersection(z2)

@@ -12,7 +12,6 @@ from kbts.catalog import Catalog
 from kbts.pipeline import plan_site, run_plan
 from kbts.catalog.rules import resolve_rules
 from kbts.program import Place, SetLintel, lintel_positions, task_parameters
-from kbts.site_types import SiteError
 from kbts.spec import check_plan, parse_plan
 from motion.pickplace import CycleParams
 from motion.robot import load_robot
@@ -162,9 +161,6 @@ def test_every_task_comes_after_its_supports_room(data_dir):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(raises=SiteError, strict=False,
-                   reason="known defect (site issue): with the masonry rules' house layout the site planner "
-                          "finds no route from S14 to S15 (blocked by SPINE); the order check runs once it plans")
 def test_every_task_comes_after_its_supports_house(data_dir):
     """Issue 15 defect 1: 108 bricks of the house laid on lintels before they were set."""
     o = _example(data_dir, "house")
