@@ -34,7 +34,7 @@ from scipy.spatial.transform import Rotation, Slerp
 
 from motion.arm import Arm
 from motion.errors import UnreachableError
-from motion.profiles import DEFAULT_DT, JointTrajectory, Profile, ProfileError, plan, sample_times
+from motion.profiles import DEFAULT_DT, JointTrajectory, Profile, ProfileError, SplineSupport, plan, sample_times
 
 DEFAULT_SUPPORT_DT = 0.01  # [s] support-point interval (100 points per second of motion)
 MAX_RETIME = 4  # slow-down iterations when a joint limit would be exceeded
@@ -211,7 +211,8 @@ def contour(t_support: np.ndarray, q_support: np.ndarray, dt: float = DEFAULT_DT
     qd = cs(t, 1)
     qdd = cs(t, 2)
     qd[-1] = 0.0
-    return JointTrajectory(t, q, qd, qdd, kind=kind)
+    z = np.zeros(q_support.shape[1])
+    return JointTrajectory(t, q, qd, qdd, kind=kind, support=SplineSupport(t_support, q_support, z, z.copy()))
 
 
 def linear_move(arm: Arm, T0, T1, limits: CartesianLimits = CartesianLimits(), *, method: str = "ik",
@@ -278,12 +279,13 @@ def contour_between(t_support: np.ndarray, q_support: np.ndarray, qd0, qd1, dt: 
                     kind: str = "contour") -> JointTrajectory:
     """Cubic spline through joint support points with the end velocities ``qd0``, ``qd1``
     (5,) [/s] (the clamped spline of :func:`contour` when both are zero), sampled at dt."""
-    cs = CubicSpline(np.asarray(t_support, float), np.asarray(q_support, float), axis=0,
-                     bc_type=((1, np.asarray(qd0, float)), (1, np.asarray(qd1, float))))
+    sup = SplineSupport(np.asarray(t_support, float), np.asarray(q_support, float), np.asarray(qd0, float),
+                        np.asarray(qd1, float))
+    cs = sup.spline()
     t = sample_times(float(t_support[-1]), dt)
     q, qd, qdd = cs(t), cs(t, 1), cs(t, 2)
     q[-1], qd[0], qd[-1] = q_support[-1], qd0, qd1
-    return JointTrajectory(t, q, qd, qdd, kind=kind)
+    return JointTrajectory(t, q, qd, qdd, kind=kind, support=sup)
 
 
 def stopping_distance(v: float, a: float, j: float) -> float:

@@ -138,10 +138,7 @@ def _build(arm: Arm, poses: dict, params, start_q, f: float) -> list:
     if settle > 0:
         k = int(round(t_settle / dt))
         k = min(max(k, 1), len(place_in.t) - 2)
-        a_part = JointTrajectory(place_in.t[:k + 1], place_in.q[:k + 1], place_in.qd[:k + 1], place_in.qdd[:k + 1],
-                                 kind=place_in.kind)
-        b_part = JointTrajectory(place_in.t[k:] - place_in.t[k], place_in.q[k:], place_in.qd[k:], place_in.qdd[k:],
-                                 kind=place_in.kind)
+        a_part, b_part = place_in.split(k)  # each keeps its support points (the contour buffer's input)
         parts.append(("place_approach", a_part, True, "linear"))
         parts.append(("placement", b_part, True, "linear"))
     else:

@@ -36,6 +36,8 @@ import numpy as np
 from motion.angles import wrap_angle
 from motion.arm import Arm
 from motion.cartesian import CartesianLimits, linear_move
+from motion.contour_program import TransferLimits
+from motion.contour_program import program as cycle_program
 from motion.errors import UnreachableError
 from motion.gear import gear_trajectory
 from motion.profiles import (
@@ -192,6 +194,9 @@ class BrickCycle:
     phases: tuple[Phase, ...]
     gripper: np.ndarray  # (N,) bool: closed on a brick
     poses: dict  # name -> (4, 4) key tool poses used
+    # what the controller is loaded with: per phase its contour-buffer segment, relative to the
+    # phase's start (motion.contour_program; RMRC support points for the lines)
+    program: tuple = ()
 
     @property
     def duration(self) -> float:
@@ -294,7 +299,7 @@ def brick_cycle(arm: Arm, pick_T, place_T, params: CycleParams = CycleParams(), 
         for k, base_T, dz in (("pick_above", pick, band), ("pick_retract", pick, band),
                               ("place_above", place, band), ("place_retract", place, band)):
             poses[k] = _lift(base_T, dz)
-        return _assemble(blended_parts(arm, poses, params, start_q), poses, dt)
+        return _assemble(blended_parts(arm, poses, params, start_q), poses, dt, _transfer_limits(arm, params))
     parts: list[tuple[str, JointTrajectory, bool, str]] = []
 
     sv, sa, sj = params.transfer_scales
@@ -334,11 +339,17 @@ def brick_cycle(arm: Arm, pick_T, place_T, params: CycleParams = CycleParams(), 
         q = line("placement", poses["place_settle"], place, slow, q, True)
     parts.append(("release", _dwell(q, params.release_time, dt), False, "dwell"))
     line("place_retract", place, poses["place_retract"], ret, q, False)
-    return _assemble(parts, poses, dt)
+    return _assemble(parts, poses, dt, _transfer_limits(arm, params))
 
 
-def _assemble(parts: list, poses: dict, dt: float) -> BrickCycle:
-    """One BrickCycle from its parts (name, trajectory, holding, method) in order."""
+def _transfer_limits(arm: Arm, params: CycleParams) -> TransferLimits:
+    sv, sa, sj = params.transfer_scales
+    return TransferLimits(arm.v_max * sv, arm.a_max * sa, arm.j_max * sj, params.transfer_profile, arm.resolution)
+
+
+def _assemble(parts: list, poses: dict, dt: float, lim: TransferLimits | None = None) -> BrickCycle:
+    """One BrickCycle from its parts (name, trajectory, holding, method) in order (and, with
+    the transfers' limits ``lim``, the controller's program of them)."""
     traj = concatenate([p for _, p, _, _ in parts], dt, kind="brick_cycle")
     phases, grip = [], np.zeros(len(traj.t), dtype=bool)
     t0, i0 = 0.0, 0
@@ -349,7 +360,8 @@ def _assemble(parts: list, poses: dict, dt: float) -> BrickCycle:
         i0 += n
         phases.append(Phase(name, t0, t1, KINDS[name], method))
         t0 = t1
-    return BrickCycle(traj.t, traj.q, traj.qd, traj.qdd, tuple(phases), grip, poses)
+    prog = () if lim is None else cycle_program(parts, lim)
+    return BrickCycle(traj.t, traj.q, traj.qd, traj.qdd, tuple(phases), grip, poses, prog)
 
 
 # ---------------------------------------------------------------------------- batch timing

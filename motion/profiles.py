@@ -56,6 +56,7 @@ class JointTrajectory:
     qd: np.ndarray
     qdd: np.ndarray
     kind: str = ""
+    support: "SplineSupport | None" = None  # the support points it was interpolated from, if any
 
     @property
     def duration(self) -> float:
@@ -67,6 +68,52 @@ class JointTrajectory:
 
     def __len__(self) -> int:
         return len(self.t)
+
+    def split(self, k: int) -> tuple["JointTrajectory", "JointTrajectory"]:
+        """The samples up to ``k`` and from ``k`` (the second from t = 0), each keeping the
+        part of the support that interpolates it (:meth:`SplineSupport.window`)."""
+        k = int(k)
+        if not 0 < k < len(self.t) - 1:
+            raise ProfileError(f"split index {k} outside 1..{len(self.t) - 2}", path="split")
+        tk = float(self.t[k])
+        sa = sb = None
+        if self.support is not None:
+            sa, sb = self.support.window(0.0, tk), self.support.window(tk, self.duration)
+        a = JointTrajectory(self.t[:k + 1], self.q[:k + 1], self.qd[:k + 1], self.qdd[:k + 1], self.kind, sa)
+        b = JointTrajectory(self.t[k:] - tk, self.q[k:], self.qd[k:], self.qdd[k:], self.kind, sb)
+        return a, b
+
+
+@dataclass(frozen=True, eq=False)
+class SplineSupport:
+    """A cubic spline by its definition: support times ``t`` (M,) [s] from 0, joint support
+    points ``q`` (M, n) [rad | m] and the end velocities ``qd0``, ``qd1`` (n,) [/s] (zero:
+    clamped at rest). What a contour buffer takes (relative to ``q[0]``) to interpolate it."""
+
+    t: np.ndarray
+    q: np.ndarray
+    qd0: np.ndarray
+    qd1: np.ndarray
+
+    def spline(self):
+        """The scipy ``CubicSpline`` it defines."""
+        from scipy.interpolate import CubicSpline  # noqa: PLC0415 (profiles needs no scipy otherwise)
+
+        return CubicSpline(self.t, self.q, axis=0, bc_type=((1, self.qd0), (1, self.qd1)))
+
+    def window(self, t0: float, t1: float) -> "SplineSupport":
+        """The support of the same curve restricted to [t0, t1] [s] (times from t0): the knots
+        inside, the ends evaluated on the spline, the end velocities its derivative there. A
+        clamped cubic spline is unique, so the window's spline is the restriction exactly."""
+        cs = self.spline()
+        inner = (self.t > t0 + 1e-9) & (self.t < t1 - 1e-9)
+        t = np.concatenate([[t0], self.t[inner], [t1]])
+        q = cs(t)
+        if t0 <= self.t[0] + 1e-12:
+            q[0] = self.q[0]
+        if t1 >= self.t[-1] - 1e-12:
+            q[-1] = self.q[-1]
+        return SplineSupport(t - t0, q, cs(t0, 1), cs(t1, 1))
 
 
 @dataclass(frozen=True, eq=False)

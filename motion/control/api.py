@@ -32,6 +32,7 @@ Commands (all raise :mod:`motion.control.errors` subclasses when refused, never 
 - ``load_trajectory(group, traj | MoveRequest, *, t=, q=, qd=, qdd=, check_limits=True,
   start_tolerance=None) -> duration``: must start at the current reference.
 - ``load_contour(group, points, times=None, v_max=, a_max=) -> duration``;
+  ``load_program(group, segments) -> spans``: the contour buffer of joined segments;
   ``load_gear_move(group, target, profile="trapezoid", v_max=, a_max=, j_max=) -> duration``.
 - ``load_breakpoint(group, axes=None, speed=, direction=, fine_speed=)`` / ``home(group, axes=None)``
 - ``jog(group, velocity)``: velocity mode, brakes to stop at the soft limits; end it with stop().
@@ -63,6 +64,7 @@ from motion.control.group import (BUSY_STATES, ESTOP, HOMING, IDLE, MOVING, STOP
                                   AxisGroup, BufferedRef, VelocityRef)
 from motion.control.monitor import Fault, Monitor, check_soft_limits
 from motion.control import reference as refgen
+from motion.control.program import program_buffer
 from motion.control.servo import INTEG, QREF, VREF, E, ServoBank
 from motion.control.state import PlantIO, ServoState
 from motion.progress import Cancel, check_cancel
@@ -583,10 +585,24 @@ class MotionController:
         self._set_pending(g, buf, "contour")
         return (buf.shape[0] - 1) * self.period
 
+    def load_program(self, group: str, segments) -> tuple:
+        """The contour buffer (:mod:`motion.control.program`): a chain of segments (support
+        points relative to each segment's start, blends, PTP, gear, dwell), each continuing
+        from the state the previous one ends in, interpolated here under the axes' speed and
+        acceleration limits. Returns the segments' :class:`~motion.control.program.Span` s
+        (times [s] from the start, as they will run)."""
+        g = self._loadable(group)
+        start = self.servo.X[QREF, g.sl].copy()
+        buf, spans = program_buffer(start, segments, g.v_max, g.a_max, self.period,
+                                    resolution=g.spec.column("resolution"))
+        self._set_pending(g, buf, "program")
+        return spans
+
     def load_gear_move(self, group: str, target, *, profile: str = "trapezoid", v_max=None, a_max=None,
                        j_max=None) -> float:
-        """Electronic gear to ``target`` (n,): master = largest path difference, slaves geared
-        by the ratio array (straight line in joint space). Returns the duration [s]."""
+        """Electronic gear to ``target`` (n,): master = the largest path difference in joint
+        units (the paper's eq. 3), slaves geared by the ratio array (straight line in joint
+        space). Returns the duration [s]."""
         g = self._loadable(group)
         v, a, j = self._limits(g, v_max, a_max, j_max)
         tgt = _per_axis(g, target, "target")

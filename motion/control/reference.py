@@ -14,8 +14,11 @@ cost per tick does not depend on the mode. Builders:
   cycle; resampled onto the servo grid when its spacing differs.
 - :func:`contour_buffer` - the paper's contouring mode: joint support points relative to the
   start point, a cubic spline through them, time-scaled so that the v and a limits hold.
-- :func:`gear_buffer` - the paper's electronic gear (section 4, steps 1-5, eq. 4), from
-  :func:`motion.gear.gear_trajectory`.
+- :func:`gear_buffer` - the paper's electronic gear (section 4, steps 1-5, eq. 3 master,
+  eq. 4 increments), from :func:`motion.gear.gear_trajectory`.
+
+A chain of such motions joined without stopping (the brick cycle) is a program of segments:
+:mod:`motion.control.program`.
 """
 from __future__ import annotations
 
@@ -256,10 +259,12 @@ def contour_buffer(points, v_max, a_max, period: float, times=None, start=None) 
 def gear_buffer(start, target, v_max, a_max, j_max, resolution, period: float,
                 kind: str = "trapezoid") -> np.ndarray:
     """The paper's electronic gear (section 4, eq. 4) as a buffer (K, 3, n), from
-    :func:`motion.gear.gear_trajectory`: master = the axis with the largest path difference (in
-    encoder counts), slaves geared by the ratio array, the master advancing in whole encoder
-    counts along a 1-axis ``kind`` profile whose limits keep every slave inside its own; the
-    reference lies on the straight joint-space line and ends exactly at the target."""
+    :func:`motion.gear.gear_trajectory`: master = the axis with the largest path difference in
+    its joint units (eq. 3, rad and m side by side as the paper writes it, not encoder counts),
+    slaves geared by the ratio array delta_i / delta_MA, the master advancing in whole counts of
+    its own encoder along a 1-axis ``kind`` profile whose limits keep every slave inside its own,
+    each slave rounded to whole counts of its encoder; the reference lies on the straight
+    joint-space line (to the counts) and ends exactly at the target."""
     from motion.gear import gear_trajectory
     from motion.profiles import ProfileError
 

@@ -13,15 +13,17 @@ import math
 import numpy as np
 
 
-def settle_errors(ex, cyc, t0_tick: int, first: float) -> tuple[float, float]:
+def settle_errors(ex, cyc, t0_tick: int, first: float, t_end: float | None = None) -> tuple[float, float]:
     """(worst, final) tool-point error [m] against ``cyc.poses["place"]`` over the release
-    dwell of ``cyc`` (started at plant tick ``t0_tick``), running the clock through it;
+    dwell of ``cyc`` (started at plant tick ``t0_tick``; it ends at ``t_end`` [s] into the
+    cycle as the controller runs it, default the plan's), running the clock through it;
     ``first`` [m] is the error measured at the release instant (counted in the worst)."""
     rig, clock = ex.rig, ex.clock
     plant, sim, g = rig.plant, rig.sim, rig.mc.group("arm")
     dt = clock.period
     target = cyc.poses["place"][:3, 3]
-    t_end = cyc.phase("release").t1
+    if t_end is None:
+        t_end = cyc.phase("release").t1
     step = max(1, int(ex.opt.path_sample_ticks))
     worst = final = float(first)
     while g.busy:

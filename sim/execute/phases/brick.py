@@ -4,8 +4,12 @@ faults) and the path sampling on the linear phases.
 The cycle (:func:`motion.pickplace.brick_cycle`: pick, mortar pass, place, release) is built
 from the :class:`kbts.program.ParameterSet` the program's tasks carry (the technology rules'
 heights, speeds, accelerations and tool offsets), with the tool poses taken from the measured
-arm base, and loaded into the arm group as one trajectory. Grasp and release happen at the
-cycle's grip and release phases; the placed brick becomes static geometry.
+arm base, and loaded into the arm group the paper's way: as a contour buffer of segments
+relative to each phase's start (:meth:`motion.control.MotionController.load_program`: RMRC
+support points for the lines, interpolated by cubic splines in the controller, joined to the
+blended or point-to-point transfers without stopping where the cycle does not stop). The phase
+times, the events and the per-phase method reported are the controller's (its spans). Grasp and
+release happen at the grip and release phases; the placed brick becomes static geometry.
 """
 from __future__ import annotations
 
@@ -59,8 +63,9 @@ def seg_distance_xyz(p: tuple, a: tuple, ab: tuple, L2: float) -> float:
     return math.sqrt(rx * rx + ry * ry + rz * rz)
 
 
-def _lines(cyc: BrickCycle) -> list[tuple]:
-    """(t0, t1 [s], start (3,), -, b - a (3,), |b - a|^2) of the cycle's linear phases."""
+def _lines(cyc: BrickCycle, spans: dict) -> list[tuple]:
+    """(t0, t1 [s], start (3,), -, b - a (3,), |b - a|^2) of the cycle's linear phases, timed
+    as the controller runs them (``spans``: name -> (t0, t1, method))."""
     out = []
     for ph in cyc.phases:
         if ph.kind != "linear":
@@ -69,8 +74,19 @@ def _lines(cyc: BrickCycle) -> list[tuple]:
         if a in cyc.poses and b in cyc.poses:
             pa, pb = cyc.poses[a][:3, 3], cyc.poses[b][:3, 3]
             ab = pb - pa
-            out.append((ph.t0, ph.t1, tuple(pa.tolist()), tuple(pb.tolist()), tuple(ab.tolist()), float(ab @ ab)))
+            t0, t1, _ = spans[ph.name]
+            out.append((t0, t1, tuple(pa.tolist()), tuple(pb.tolist()), tuple(ab.tolist()), float(ab @ ab)))
     return out
+
+
+def load_cycle(mc, cyc: BrickCycle) -> dict:
+    """Load the cycle into the arm group: its contour-buffer program (the cycle's plan
+    without one: its samples). Returns phase name -> (t0, t1 [s], method) as the controller
+    will run it."""
+    if cyc.program:
+        return {sp.name: (sp.t0, sp.t1, sp.method) for sp in mc.load_program("arm", cyc.program)}
+    mc.load_trajectory("arm", cyc)
+    return {p.name: (p.t0, p.t1, p.method) for p in cyc.phases}
 
 
 def plan_params(ex, place: Place):
@@ -112,16 +128,16 @@ def lay_brick(ex, pick: Pick, mortar: MortarPass | None, place: Place, T_base: n
     n = ex.brick_counter
     ex.brick_counter += 1
     try:
-        mc.load_trajectory("arm", cyc)
+        spans = load_cycle(mc, cyc)
     except WallbuilderError as exc:
         rec.reason = f"trajectory refused: {exc.message}"
         return rec
     mc.start("arm")
     dt = clock.period
     faults = ex.faults.cycle_events(n)
-    events = sorted([(cyc.phase("grip").t0, "grip", None), (cyc.phase("release").t0, "release", None)] + faults,
+    events = sorted([(spans["grip"][0], "grip", None), (spans["release"][0], "release", None)] + faults,
                     key=lambda e: (e[0], e[1]))
-    lines = _lines(cyc)
+    lines = _lines(cyc, spans)
     pi = rig.pallet_index(pick.pallet)
     t0_tick = plant.tick
     g = mc.group("arm")
@@ -172,7 +188,7 @@ def lay_brick(ex, pick: Pick, mortar: MortarPass | None, place: Place, T_base: n
             sim.place_static(pose, np.asarray(place.size, dtype=float))
             rec.placed, rec.pose, rec.time_s = True, tuple(float(v) for v in pose), plant.time
             rec.error = float(np.linalg.norm(pose[:3] - np.asarray(place.pose[:3])))
-            rec.arm_error, rec.arm_error_final = settle_errors(ex, cyc, t0_tick, e_arm)
+            rec.arm_error, rec.arm_error_final = settle_errors(ex, cyc, t0_tick, e_arm, spans["release"][1])
             if ex.clock.trace is not None:
                 ex.clock.trace.placed.append({"id": bid, "t": round(plant.time, 3),
                                               "pose": [round(float(v), 5) for v in pose]})
@@ -197,7 +213,7 @@ def lay_brick(ex, pick: Pick, mortar: MortarPass | None, place: Place, T_base: n
         ex.stopped = True
         return rec
     rec.path_error = worst_path
-    rec.cycle_time = cyc.duration
-    rec.phases = {p.name: (p.duration, p.method) for p in cyc.phases}
+    rec.cycle_time = max(t1 for _, t1, _ in spans.values())
+    rec.phases = {name: (t1 - t0, method) for name, (t0, t1, method) in spans.items()}
     rec.cycle_bound = cycle_bound(ex.robot.arm, cyc, plan_params(ex, place))
     return rec

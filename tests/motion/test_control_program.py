@@ -1,0 +1,153 @@
+"""The contour buffer (motion.control.program): a brick cycle goes to the controller as
+segments relative to each phase's start (RMRC support points for the lines, blends / PTP for
+the transfers), interpolated in the controller; joined segments do not stop."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from motion.control import TrajectoryError
+from motion.control.program import PTP, Blend, Contour, Dwell, program_buffer
+from motion.pickplace import CycleParams, brick_cycle
+from motion.profiles import SplineSupport
+from tests.motion.control_rig import robot, setup  # noqa: F401 (robot is a fixture)
+
+TOL_LINE = 5e-5  # [m] the servo reference's tool point off the ideal line on the linear phases
+TOL_PLAN = 1e-6  # [rad | m] the controller's interpolation against the planned cycle
+MOVING = 1e-3  # [rad/s | m/s] reference speed norm that counts as moving
+
+
+def _pose(arm, r, phi, z, yaw):
+    return arm.brick_tool_pose(r * math.cos(phi), r * math.sin(phi), z, yaw)
+
+
+def _cycle(robot, mc, method):
+    arm = robot.arm
+    return brick_cycle(arm, _pose(arm, 1.1, -0.9, 0.1, 0.3), _pose(arm, 1.7, 0.4, 1.2, 1.0),
+                       CycleParams(transfer_method=method), start_q=mc.reference("arm"))
+
+
+def _line_distance(P, a, b):
+    ab = b - a
+    s = np.clip((P - a) @ ab / (ab @ ab), 0.0, 1.0)
+    return np.linalg.norm(P - (a + s[:, None] * ab), axis=1)
+
+
+ENDS = {"pick_approach": ("pick_above", "pick"), "pick_retract": ("pick", "pick_retract"),
+        "mortar_pass": ("mortar_start", "mortar_end"), "place_approach": ("place_above", "place_settle"),
+        "placement": ("place_settle", "place"), "place_retract": ("place", "place_retract")}
+
+
+@pytest.mark.parametrize("method", ["blend", "ptp"])
+def test_brick_cycle_runs_from_the_contour_buffer_on_the_lines(robot, method):
+    spec, plant, mc = setup(robot)
+    cyc = _cycle(robot, mc, method)
+    # what goes in is the program (support points for the lines), not the cycle's samples
+    lines = [s for s in cyc.program if s.method == "linear"]
+    assert lines and all(isinstance(s, Contour) for s in lines)
+    assert all(np.allclose(s.points[0], 0.0) and len(s.times) < 0.2 * cyc.duration / mc.period for s in lines)
+    assert {s.method for s in cyc.program if s.name.startswith(("transfer", "return"))} == {method}
+    mc.enable_trace()
+    spans = mc.load_program("arm", cyc.program)
+    assert [s.name for s in spans] == [p.name for p in cyc.phases]
+    assert [s.method for s in spans] == [p.method for p in cyc.phases]
+    for s, p in zip(spans, cyc.phases):
+        assert s.t0 == pytest.approx(p.t0, abs=1e-9) and s.t1 == pytest.approx(p.t1, abs=1e-9)
+    t_start = mc.time
+    mc.start("arm")
+    res = mc.wait("arm", timeout=cyc.duration + 3)
+    assert res.ok, res
+    tr = mc.trace("arm")
+    t = tr["t"] - t_start                   # row k of the buffer is the reference of the tick at k periods
+    # the controller's interpolation is the planned cycle
+    k = (t >= 0) & (t <= cyc.duration)
+    qi = np.stack([np.interp(t[k], cyc.t, cyc.q[:, d]) for d in range(5)], axis=1)
+    assert np.abs(tr["q_ref"][k] - qi).max() < TOL_PLAN
+    # RMRC support points + the controller's spline: on the line in the servo reference
+    arm = robot.arm
+    for s in spans:
+        if s.name not in ENDS:
+            continue
+        a, b = (cyc.poses[n][:3, 3] for n in ENDS[s.name])
+        kk = (t >= s.t0) & (t <= s.t1)
+        P = arm.forward_batch(tr["q_ref"][kk])[:, :3, 3]
+        assert _line_distance(P, a, b).max() < TOL_LINE, s.name
+
+
+def test_blended_cycle_does_not_stop_between_its_segments(robot):
+    spec, plant, mc = setup(robot)
+    cyc = _cycle(robot, mc, "blend")
+    buf, spans = program_buffer(mc.reference("arm"), cyc.program, spec.group("arm").column("v_max"),
+                                spec.group("arm").column("a_max"), mc.period)
+    sp = {s.name: s for s in spans}
+    t = np.arange(buf.shape[0]) * mc.period
+    # transfer -> mortar pass -> transfer_place -> place_approach -> placement: one motion
+    k = (t > sp["transfer"].t0 + 0.05) & (t < sp["placement"].t1 - 0.05)
+    assert np.linalg.norm(buf[k, 1], axis=1).min() > MOVING
+    # velocity continuous at every join (no jump of more than a tick's acceleration)
+    dv = np.abs(np.diff(buf[:, 1], axis=0))
+    assert np.all(dv <= spec.group("arm").column("a_max") * mc.period * 1.05 + 1e-12)
+
+
+def test_multi_segment_program_joins_without_stopping(robot):
+    spec, plant, mc = setup(robot)
+    arm = spec.group("arm")
+    v, a, j = arm.column("v_max"), arm.column("a_max"), arm.column("j_max")
+    ve = np.array([0.05, 0.0, 0.02, 0.0, 0.0])
+    segs = [Contour("out", np.array([[0, 0, 0, 0, 0], [0.01, 0, 0.004, 0, 0], [0.04, 0, 0.015, 0, 0]]),
+                    np.array([0.0, 0.6, 1.2]), v_end=ve),
+            Blend("via", np.array([0.2, 0.0, 0.05, -0.1, 0.1]), ve, np.zeros(5), v, a, j),
+            Contour("in", np.array([[0.05, 0, 0.02, 0, 0], [0.08, 0, 0.03, 0, 0]]), np.array([1.0, 1.8])),
+            Dwell("hold", 0.2),
+            PTP("back", np.array([-0.1, 0.0, -0.03, 0.05, -0.05]), v, a, j, "trapezoid")]
+    mc.enable_trace()
+    q0 = mc.reference("arm")
+    spans = mc.load_program("arm", segs)
+    assert [s.method for s in spans] == ["contour", "blend", "contour", "dwell", "ptp"]
+    t_start = mc.time
+    mc.start("arm")
+    assert mc.wait("arm", timeout=spans[-1].t1 + 3).ok
+    tr = mc.trace("arm")
+    t = tr["t"] - t_start
+    k = (t > 0.3) & (t < spans[2].t1 - 0.3)
+    assert np.linalg.norm(tr["qd_ref"][k], axis=1).min() > MOVING       # through both joins
+    # relative segments add up: the end is the sum of the displacements
+    total = np.array([0.04, 0, 0.015, 0, 0]) + segs[1].delta + np.array([0.08, 0, 0.03, 0, 0]) + segs[4].delta
+    assert np.allclose(mc.reference("arm"), q0 + total, atol=1e-12)
+
+
+def test_program_refusals_name_the_segment(robot):
+    spec, plant, mc = setup(robot)
+    arm = spec.group("arm")
+    v, a, j = arm.column("v_max"), arm.column("a_max"), arm.column("j_max")
+    moving = Contour("c", np.array([[0.02, 0, 0, 0, 0]]), np.array([0.5]), v_end=[0.05, 0, 0, 0, 0])
+    with pytest.raises(TrajectoryError) as ei:
+        mc.load_program("arm", [moving, PTP("p", np.zeros(5), v, a, j)])
+    assert ei.value.code == "segment_join" and "(p)" in ei.value.path
+    with pytest.raises(TrajectoryError) as ei:
+        mc.load_program("arm", [moving])
+    assert ei.value.code == "segment_join"
+    with pytest.raises(TrajectoryError) as ei:           # 0.5 rad in 0.1 s is too fast for theta1
+        mc.load_program("arm", [Contour("fast", np.array([[0.5, 0, 0, 0, 0]]), np.array([0.1]))])
+    assert ei.value.code in ("velocity_limit", "acceleration_limit") and "fast" in ei.value.path
+    with pytest.raises(TrajectoryError) as ei:
+        mc.load_program("arm", [moving, Contour("d", np.array([[0.01, 0, 0, 0, 0]]), np.array([0.3]),
+                                                v_start=np.zeros(5))])
+    assert ei.value.code == "segment_join"
+    with pytest.raises(TrajectoryError):
+        mc.load_program("arm", [])
+    assert mc.group("arm").pending is None
+
+
+def test_spline_window_is_the_restriction():
+    rng = np.random.default_rng(3)
+    t = np.cumsum(np.r_[0.0, rng.uniform(0.05, 0.2, 12)])
+    sup = SplineSupport(t, rng.normal(size=(13, 2)), np.array([0.3, -0.1]), np.array([0.0, 0.2]))
+    cs = sup.spline()
+    for t0, t1 in ((0.0, 0.7), (0.7, t[-1]), (t[3], t[8]), (0.33, 0.91)):
+        w = sup.window(t0, t1).spline()
+        tt = np.linspace(t0, t1, 50)
+        assert np.allclose(w(tt - t0), cs(tt), atol=1e-10)
+        assert np.allclose(w(tt - t0, 1), cs(tt, 1), atol=1e-8)
