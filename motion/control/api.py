@@ -48,131 +48,37 @@ Commands (all raise :mod:`motion.control.errors` subclasses when refused, never 
 The tick (read encoders and switches, advance references, PID + feed-forward for all N axes,
 monitor, write commands, step the plant) is a fixed sequence of ~15 numpy calls on
 preallocated arrays, independent of the mode (see ``benchmarks/bench_control.py``).
+
+Where the parts live: the controller core here (groups, plant binding, the tick, configure,
+start / wait / stop / estop / reset, status); the ``load_*`` commands in
+:mod:`motion.control.loading`; the monitor's reactions in :mod:`motion.control.reactions`; the
+trace in :mod:`motion.control.trace`; the answer types in :mod:`motion.control.results`.
 """
 from __future__ import annotations
 
 import logging
 import math
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from typing import Any, Sequence
 
 import numpy as np
 
-from motion.control.config import AxisSpec, ControlSpec, GroupSpec, control_spec_from_robot
-from motion.control.errors import ControlConfigError, StateError, TrajectoryError
-from motion.control.group import (BUSY_STATES, ESTOP, HOMING, IDLE, MOVING, STOPPED_FAULT, STOPPING,
-                                  AxisGroup, BufferedRef, VelocityRef)
-from motion.control.monitor import Fault, Monitor, check_soft_limits
-from motion.control import reference as refgen
-from motion.control.program import program_buffer
-from motion.control.servo import INTEG, QREF, VREF, E, ServoBank
+from motion.control.config import AxisSpec, GroupSpec, control_spec_from_robot
+from motion.control.errors import ControlConfigError, StateError
+from motion.control.group import ESTOP, IDLE, STOPPED_FAULT, STOPPING, AxisGroup, BufferedRef
+from motion.control.loading import MotionLoading, _per_axis  # noqa: F401 (_per_axis: re-exported)
+from motion.control.monitor import Fault, Monitor
+from motion.control.reactions import FaultReactions
+from motion.control.results import GroupStatus, MoveRequest, WaitResult  # noqa: F401 (re-exported)
+from motion.control.servo import QREF, VREF, E, ServoBank
 from motion.control.state import PlantIO, ServoState
+from motion.control.trace import TraceRecording, _Trace  # noqa: F401 (re-exported)
 from motion.progress import Cancel, check_cancel
 
 log = logging.getLogger(__name__)
 
 
-@dataclass(frozen=True)
-class MoveRequest:
-    """A profile request for :meth:`MotionController.load_trajectory`: point-to-point to
-    ``target`` (n,) [rad | m]; limits default to the axes' (scalars or (n,))."""
-
-    target: Sequence[float]
-    profile: str = "scurve"
-    v_max: Any = None
-    a_max: Any = None
-    j_max: Any = None
-    duration: float | None = None
-
-
-@dataclass(frozen=True)
-class WaitResult:
-    """Outcome of :meth:`MotionController.wait`. ``reason``: done | fault | estop | timeout."""
-
-    ok: bool
-    reason: str
-    time: float                    # plant time at return [s]
-    ticks: int                     # ticks run by this wait
-    states: dict[str, str]
-    faults: tuple[Fault, ...] = ()
-
-
-@dataclass(frozen=True)
-class GroupStatus:
-    """Snapshot of a group. Arrays (n,) in joint units [rad | m], velocities per second."""
-
-    group: str
-    state: str
-    mode: str | None
-    time: float
-    axes: tuple[str, ...]
-    position: np.ndarray
-    velocity: np.ndarray
-    reference: np.ndarray
-    reference_velocity: np.ndarray
-    following_error: np.ndarray
-    max_following_error: np.ndarray    # max |e| per axis since the group's last start
-    command: np.ndarray
-    in_position: bool
-    homed: np.ndarray
-    progress: float                    # 0..1 of the buffered reference (1 when idle)
-    loaded: str | None                 # mode of a loaded, not yet started motion
-    faults: tuple[Fault, ...]
-
-    def to_dict(self) -> dict:
-        d = {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in self.__dict__.items()}
-        d["faults"] = [f.to_dict() for f in self.faults]
-        return d
-
-
-class _Trace:
-    """Preallocated rows of every ``decimate``-th tick. ``thin``: when full, keep every other row
-    after the first ``head`` rows and double ``decimate`` (a whole long job at a coarser, uniform
-    rate, in bounded memory, its beginning at the full rate); otherwise recording stops when
-    full. ``tick0``: the controller tick of row 0."""
-
-    def __init__(self, N: int, decimate: int, capacity: int, tick0: int = 0, thin: bool = False,
-                 head: int = 0) -> None:
-        self.decimate = max(1, int(decimate))
-        self.cap = int(capacity)
-        self.thin = bool(thin) and self.cap >= 2
-        self.head = max(0, min(int(head), self.cap // 2))
-        self.tick0 = -(-int(tick0) // self.decimate) * self.decimate  # the first multiple of decimate
-        self.tail_tick0 = self.tick0 + self.head * self.decimate     # the tick of row ``head``
-        self.thinned = False
-        self.count = 0
-        self.t = np.zeros(self.cap)
-        self.q = np.zeros((self.cap, N))
-        self.qd = np.zeros((self.cap, N))
-        self.q_ref = np.zeros((self.cap, N))
-        self.qd_ref = np.zeros((self.cap, N))
-        self.e = np.zeros((self.cap, N))
-        self.u = np.zeros((self.cap, N))
-
-    @property
-    def arrays(self) -> tuple[np.ndarray, ...]:
-        return self.t, self.q, self.qd, self.q_ref, self.qd_ref, self.e, self.u
-
-    @property
-    def full_rate_rows(self) -> int:
-        """Leading rows at the first rate (all of them until the trace was thinned)."""
-        return min(self.head, self.count) if self.thinned else self.count
-
-    def halve(self) -> None:
-        """Keep the head and, after it, the rows at multiples of 2 decimate (in place); double
-        decimate."""
-        h = min(self.head, self.count)
-        start = (self.tail_tick0 // self.decimate) % 2   # row h at an odd multiple: keep from h + 1
-        keep = np.arange(h + start, self.count, 2)
-        for a in self.arrays:
-            a[h:h + len(keep)] = a[keep]
-        self.count = h + len(keep)
-        self.tail_tick0 += start * self.decimate
-        self.decimate *= 2
-        self.thinned = True
-
-
-class MotionController:
+class MotionController(MotionLoading, FaultReactions, TraceRecording):
     """The control core: groups, servo, monitor and the command API (see the module docstring)."""
 
     def __init__(self, spec: Any, plant, period: float | None = None,
@@ -348,83 +254,6 @@ class MotionController:
 
         return tick
 
-    def _record(self, tr: _Trace, u: np.ndarray) -> None:
-        if self.state.ticks % tr.decimate:
-            return
-        if tr.count >= tr.cap:
-            if not tr.thin:
-                return
-            self._thin_trace()
-            if self.state.ticks % tr.decimate:
-                return
-        i = tr.count
-        X = self.servo.X
-        tr.t[i] = self.time
-        tr.q[i] = self.pos
-        np.subtract(self.pos, self.pos_prev, out=tr.qd[i])
-        tr.qd[i] /= self.period
-        tr.q_ref[i] = X[QREF]
-        tr.qd_ref[i] = X[VREF]
-        tr.e[i] = X[E]
-        tr.u[i] = u
-        tr.count = i + 1
-
-    # ------------------------------------------------------------------ monitoring reactions
-    def on_fault(self, fault: Fault) -> Fault:
-        """(:class:`ServoEvents`) record a fault."""
-        log.warning("fault %s: %s", fault.code, fault.message)
-        return self.monitor.record(fault)
-
-    def _group_of(self, col: int) -> tuple[AxisGroup, int]:
-        for g in self.groups.values():
-            if g.sl.start <= col < g.sl.stop:
-                return g, col - g.sl.start
-        raise IndexError(col)
-
-    def _on_following_error(self) -> None:
-        mon = self.monitor
-        for col in mon.following_trips():
-            g, i = self._group_of(int(col))
-            ax = g.spec.axes[i]
-            self.on_fault(Fault("following_error", g.name, ax.name, i, self.time, float(self.servo.X[E, col]),
-                              float(mon.fe_limit[col]),
-                              f"{g.name}.{ax.name}: following error {self.servo.X[E, col]:.6g} exceeds "
-                              f"{mon.fe_limit[col]:.6g}"))
-            mon.fe_eff[col] = math.inf          # suspended on this axis until reset
-            if not np.isfinite(self.pos[col]):   # no position: cut this axis' drive (category 0)
-                dead = {int(col)} | (set() if self.state.dead_cols is None else set(self.state.dead_cols.tolist()))
-                self.state.dead_cols = np.array(sorted(dead), dtype=int)
-                self.servo.X[INTEG, col] = 0.0
-            if g.state in (IDLE, MOVING, HOMING):
-                g.begin_stop(g.decel, ESTOP if mon.estop_latched else STOPPED_FAULT)
-            elif g.state == STOPPING and g._next_state == IDLE:
-                g._next_state = STOPPED_FAULT
-
-    def _on_switches(self, sw: np.ndarray) -> None:
-        mon = self.monitor
-        for col, side in mon.new_switches(sw, self.pos):
-            g, i = self._group_of(int(col))
-            ax = g.spec.axes[i]
-            self.on_fault(Fault("hard_limit", g.name, ax.name, i, self.time, float(self.pos[col]), None,
-                              f"{g.name}.{ax.name}: {'lower' if side == 0 else 'upper'} limit switch"))
-            mon.latch_switch(int(col), int(side), float(self.pos[col]))
-            if g.state in BUSY_STATES or g.state == IDLE:
-                g.begin_stop(g.edecel, ESTOP if mon.estop_latched else STOPPED_FAULT)
-
-    def on_hold_tripped(self, g: AxisGroup) -> None:
-        """(:class:`ServoEvents`) entering stopped_fault: axes whose monitoring tripped hold where they stand."""
-        cols = g.cols[~np.isfinite(self.monitor.fe_eff[g.sl])]
-        if cols.size:
-            self.servo.reset_axes(cols, self.pos)
-
-    def on_zero_shift(self, g: AxisGroup, i: int, delta: float) -> None:
-        """(:class:`ServoEvents`) new encoder zero of axis i: positions and references shift by -delta (bumpless)."""
-        col = g.cols[i]
-        self.offset[col] += delta
-        self.pos[col] -= delta
-        self.pos_prev[col] -= delta
-        self.servo.shift(col, delta)
-
     # ------------------------------------------------------------------ helpers
     @property
     def time(self) -> float:
@@ -463,18 +292,6 @@ class MotionController:
             raise StateError(f"group {name} is {g.state}: loads need idle", path=name)
         return g
 
-    def _limits(self, g: AxisGroup, v_max, a_max, j_max) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        def pick(x, d, name):
-            if x is None:
-                return d.copy()
-            return np.minimum(_per_axis(g, x, name), d)
-        return pick(v_max, g.v_max, "v_max"), pick(a_max, g.a_max, "a_max"), pick(j_max, g.j_max, "j_max")
-
-    def _set_pending(self, g: AxisGroup, buf: np.ndarray, mode: str, check_soft: bool = True) -> None:
-        if check_soft:
-            check_soft_limits(g.spec, buf[:, 0])
-        g.pending = (mode, BufferedRef(buf, mode))
-
     def reference(self, group: str) -> np.ndarray:
         """(n,) current position reference of the group [rad | m]."""
         g = self.group(group)
@@ -512,148 +329,6 @@ class MotionController:
         self.monitor.fe_limit[c] = fe
         self.monitor.fe_eff[c] = np.where(np.isfinite(self.monitor.fe_eff[c]), fe, np.inf)
         return spec
-
-    # ------------------------------------------------------------------ loading motions
-    def load_move(self, group: str, target, *, profile: str = "scurve", v_max=None, a_max=None,
-                  j_max=None, duration: float | None = None, sync: str = "phase") -> float:
-        """Coordinated vector move from the current reference to ``target`` (n,) [rad | m]:
-        ``profile`` "scurve" | "trapezoid"; ``sync`` "phase" (a straight joint-space line, every
-        axis on the same normalised profile) or "time" (finish together); limits default to (and
-        are capped at) the axes'; ``duration`` [s] stretches the move. Returns its duration [s]."""
-        g = self._loadable(group)
-        v, a, j = self._limits(g, v_max, a_max, j_max)
-        tgt = _per_axis(g, target, "target")
-        check_soft_limits(g.spec, tgt[None, :])
-        start = self.servo.X[QREF, g.sl].copy()
-        buf = refgen.profile_buffer(start, tgt, v, a, j, self.period, kind=profile, duration=duration, sync=sync)
-        # a phase-synchronised move is a straight line (monotonic path parameter): the target
-        # check covers it, and a move from outside back inside the limits is allowed
-        self._set_pending(g, buf, "move", check_soft=(sync != "phase"))
-        return (buf.shape[0] - 1) * self.period
-
-    def load_trajectory(self, group: str, traj: Any = None, *, t=None, q=None, qd=None, qdd=None,
-                        check_limits: bool = True, start_tolerance: float | None = None) -> float:
-        """Load a sampled joint trajectory: ``traj`` with attributes ``t, q, qd, qdd`` (e.g. a
-        ``BrickCycle``) or the arrays by keyword ((K,) [s], (K, n) [rad | m], [/s], [/s^2]), or a
-        :class:`MoveRequest` (profile request). It must start at the current reference (within
-        ``start_tolerance`` [rad | m], default 10 encoder counts), stay inside the soft limits
-        and (``check_limits``) within 105 % of the axes' v/a limits. Returns the duration [s]."""
-        if isinstance(traj, MoveRequest):
-            return self.load_move(group, traj.target, profile=traj.profile, v_max=traj.v_max,
-                                  a_max=traj.a_max, j_max=traj.j_max, duration=traj.duration)
-        g = self._loadable(group)
-        if traj is not None:
-            t = getattr(traj, "t", t)
-            q = getattr(traj, "q")
-            qd = getattr(traj, "qd", qd)
-            qdd = getattr(traj, "qdd", qdd)
-        if q is None:
-            raise TrajectoryError("no trajectory given (traj or q=...)", path=group)
-        q = np.asarray(q, dtype=float)
-        if q.ndim == 1 and g.n == 1:
-            q = q[:, None]
-        if q.ndim != 2 or q.shape[1] != g.n:
-            raise TrajectoryError(f"q must be (K, {g.n}) for group {group}, got {q.shape}", path=group)
-        buf = refgen.trajectory_buffer(q, qd, qdd, t, self.period)
-        tol = np.full(g.n, start_tolerance) if start_tolerance is not None else 10.0 * g.spec.column("resolution")
-        gap = np.abs(buf[0, 0] - self.servo.X[QREF, g.sl])
-        if np.any(gap > tol):
-            i = int(np.argmax(gap - tol))
-            raise TrajectoryError(f"trajectory starts {gap[i]:.6g} from the "
-                                  f"current reference (tolerance {tol[i]:.3g}); load a move there first",
-                                  code="trajectory_start_mismatch", path=f"{group}.{g.spec.axes[i].name}")
-        if check_limits:
-            bad = refgen.check_buffer_limits(buf, g.v_max, g.a_max)
-            if bad is not None:
-                i, kind, val, lim = bad
-                raise TrajectoryError(f"{kind} {val:.6g} exceeds the limit {lim:.6g}",
-                                      code=f"{kind}_limit", path=f"{group}.{g.spec.axes[i].name}")
-        self._set_pending(g, buf, "trajectory")
-        return (buf.shape[0] - 1) * self.period
-
-    def load_contour(self, group: str, points, *, times=None, v_max=None, a_max=None) -> float:
-        """Contouring: ``points`` (M, n) joint support points relative to the current reference
-        [rad | m]; cubic-spline interpolation, time-scaled so that ``v_max``/``a_max`` (default the
-        axes' limits) hold; ``times`` (M,) [s] optional timing of the points. Returns the duration."""
-        g = self._loadable(group)
-        v, a, _ = self._limits(g, v_max, a_max, None)
-        P = np.asarray(points, dtype=float)
-        if P.ndim != 2 or P.shape[1] != g.n:
-            raise TrajectoryError(f"contour points must be (M, {g.n}), got {P.shape}", path=group)
-        start = self.servo.X[QREF, g.sl].copy()
-        buf = refgen.contour_buffer(P, v, a, self.period, times=times, start=start)
-        self._set_pending(g, buf, "contour")
-        return (buf.shape[0] - 1) * self.period
-
-    def load_program(self, group: str, segments) -> tuple:
-        """The contour buffer (:mod:`motion.control.program`): a chain of segments (support
-        points relative to each segment's start, blends, PTP, gear, dwell), each continuing
-        from the state the previous one ends in, interpolated here under the axes' speed and
-        acceleration limits. Returns the segments' :class:`~motion.control.program.Span` s
-        (times [s] from the start, as they will run)."""
-        g = self._loadable(group)
-        start = self.servo.X[QREF, g.sl].copy()
-        buf, spans = program_buffer(start, segments, g.v_max, g.a_max, self.period,
-                                    resolution=g.spec.column("resolution"))
-        self._set_pending(g, buf, "program")
-        return spans
-
-    def load_gear_move(self, group: str, target, *, profile: str = "trapezoid", v_max=None, a_max=None,
-                       j_max=None) -> float:
-        """Electronic gear to ``target`` (n,): master = the largest path difference in joint
-        units (the paper's eq. 3), slaves geared by the ratio array (straight line in joint
-        space). Returns the duration [s]."""
-        g = self._loadable(group)
-        v, a, j = self._limits(g, v_max, a_max, j_max)
-        tgt = _per_axis(g, target, "target")
-        check_soft_limits(g.spec, tgt[None, :])
-        start = self.servo.X[QREF, g.sl].copy()
-        buf = refgen.gear_buffer(start, tgt, v, a, j, g.spec.column("resolution"), self.period, kind=profile)
-        self._set_pending(g, buf, "gear", check_soft=False)     # a straight line: the target check covers it
-        return (buf.shape[0] - 1) * self.period
-
-    def load_breakpoint(self, group: str, axes: Sequence[int] | None = None, *, speed=None,
-                        direction=None, fine_speed=None) -> None:
-        """Breakpoint (homing) move for ``axes`` (indices, default all): drive toward the limit
-        switch (``direction`` -1 lower / +1 upper, default from ``home_switch``) at ``speed``
-        [unit/s] (default ``home_speed`` or v_max/4) until it trips, stop, back off, re-approach
-        at ``fine_speed`` (default speed/10; ``False``: one pass only), set the axis zero so that
-        the switch is at ``switch_position``, and back off by ``home_backoff``. Zero accuracy:
-        ``fine_speed * period / 2`` plus the switch's repeatability."""
-        g = self._loadable(group)
-        if axes is None:
-            idx = np.arange(g.n)
-        else:
-            try:
-                idx = np.asarray(list(axes), dtype=int)
-            except (TypeError, ValueError):
-                raise TrajectoryError(f"axes must be axis indices, got {axes!r}", path=f"{group}.axes") from None
-            if idx.size and (idx.min() < 0 or idx.max() >= g.n):
-                raise TrajectoryError(f"axis indices must be in 0..{g.n - 1}, got {idx.tolist()}", path=f"{group}.axes")
-        sp = np.array([a.home_speed if a.home_speed is not None else a.v_max / 4 for a in g.spec.axes])
-        if speed is not None:
-            sp = _per_axis(g, speed, "speed", positive=True)
-        dr = np.array([1.0 if a.home_switch == "upper" else -1.0 for a in g.spec.axes])
-        if direction is not None:
-            dr = np.sign(_per_axis(g, direction, "direction"))
-        fine = None
-        if fine_speed is not False:
-            fine = sp / 10.0 if fine_speed is None else _per_axis(g, fine_speed, "fine_speed", positive=True)
-        g.pending = ("home", (idx, sp, dr, fine))
-
-    def home(self, group: str, axes: Sequence[int] | None = None, **kw: Any) -> None:
-        """``load_breakpoint`` and ``start``; then ``wait(group)``."""
-        self.load_breakpoint(group, axes, **kw)
-        self.start(group)
-
-    def jog(self, group: str, velocity) -> None:
-        """Velocity mode: ramp each axis to ``velocity`` (n,) [unit/s] at a_max; it brakes to stop at
-        the soft limits. Ends with :meth:`stop`."""
-        g = self._loadable(group)
-        v = _per_axis(g, velocity, "velocity")
-        r = VelocityRef(self.servo.X[QREF, g.sl].copy(), g.a_max.copy(), "jog")
-        r.v_target[:] = np.clip(v, -g.v_max, g.v_max)
-        g.activate(r, "jog")
 
     # ------------------------------------------------------------------ start / wait / stop
     def start(self, *groups: str) -> None:
@@ -820,68 +495,3 @@ class MotionController:
             command=self.servo.u[sl].copy(), in_position=bool(g.in_position), homed=g.homed.copy(),
             progress=float(prog), loaded=None if g.pending is None else g.pending[0],
             faults=tuple(f for f in self.monitor.faults if f.group in (g.name, "*")))
-
-    def enable_trace(self, decimate: int = 1, capacity: int = 200_000, thin: bool = False,
-                     head: int = 0) -> None:
-        """Record every ``decimate``-th tick (t, q, qd, q_ref, qd_ref, e, u for all N axes) into
-        preallocated arrays of ``capacity`` rows; costs ~1 us per recorded tick (a few ns in the
-        compiled tick). When the rows are full, recording stops, or with ``thin`` every other
-        row after the first ``head`` (at most capacity / 2) is dropped and ``decimate`` doubles,
-        as often as needed: a job of any length is recorded whole at a uniform rate in at most
-        ``capacity`` rows, its first ``head`` rows at the full rate
-        (:attr:`trace_full_rate_rows`)."""
-        if int(decimate) < 1 or int(capacity) < 1 or int(head) < 0:
-            raise ControlConfigError(f"decimate and capacity must be >= 1 and head >= 0, got {decimate}, "
-                                     f"{capacity} and {head}",
-                                     path="decimate" if int(decimate) < 1 else "capacity" if int(capacity) < 1
-                                     else "head")
-        self.state.trace = _Trace(self.N, int(decimate), int(capacity), tick0=self.state.ticks, thin=thin, head=int(head))
-        if self._native is not None:
-            self._native.bind()
-
-    def _thin_trace(self) -> None:
-        self.state.trace.halve()
-        if self._native is not None:
-            self._native.bind()
-
-    @property
-    def trace_full_rate_rows(self) -> int:
-        """Leading rows of :meth:`trace` at the first rate (all of them unless it was thinned)."""
-        if self.state.trace is None:
-            raise StateError("trace not enabled (enable_trace first)", code="no_trace")
-        return self.state.trace.full_rate_rows
-
-    @property
-    def trace_decimate(self) -> int:
-        """Ticks between recorded rows now (doubles each time a thinning trace fills)."""
-        if self.state.trace is None:
-            raise StateError("trace not enabled (enable_trace first)", code="no_trace")
-        return self.state.trace.decimate
-
-    def trace(self, group: str | None = None) -> dict[str, np.ndarray]:
-        """The recorded samples: ``t`` (k,) [s] and ``q`` (measured), ``qd`` (measured, encoder
-        difference), ``q_ref, qd_ref, e`` (following error), ``u`` (command), each (k, n) for the
-        group's columns (all N axes without a group)."""
-        tr = self.state.trace
-        if tr is None:
-            raise StateError("trace not enabled (enable_trace first)", code="no_trace")
-        c = slice(None) if group is None else self.group(group).sl
-        k = tr.count
-        return {"t": tr.t[:k].copy(), "q": tr.q[:k, c].copy(), "qd": tr.qd[:k, c].copy(),
-                "q_ref": tr.q_ref[:k, c].copy(),
-                "qd_ref": tr.qd_ref[:k, c].copy(), "e": tr.e[:k, c].copy(), "u": tr.u[:k, c].copy()}
-
-
-def _per_axis(g: AxisGroup, x: Any, name: str, *, positive: bool = False) -> np.ndarray:
-    """``x`` as (n,) finite floats for group ``g`` (a scalar applies to every axis); a
-    :class:`TrajectoryError` naming ``group.name`` otherwise (a NaN jog velocity reached the
-    servo; a wrong length was a numpy broadcast error)."""
-    try:
-        v = np.broadcast_to(np.asarray(x, dtype=float), (g.n,)).copy()
-    except (TypeError, ValueError):
-        raise TrajectoryError(f"{name} must be a number or {g.n} numbers for group {g.name}, got {x!r}"[:200],
-                              path=f"{g.name}.{name}") from None
-    if not np.all(np.isfinite(v)) or (positive and not np.all(v > 0)):
-        raise TrajectoryError(f"{name} must be {'> 0 and ' if positive else ''}finite, got {v.tolist()}",
-                              path=f"{g.name}.{name}")
-    return v

@@ -36,7 +36,7 @@ class ServoState:
     gen: int = 0  # bumped on every group state change
     drives_off: bool = False  # the emergency stop cut every drive
     dead_cols: np.ndarray | None = None  # axes with no valid position: no drive command
-    trace: Any = None  # the controller's trace (motion.control.api._Trace) or None
+    trace: Any = None  # the controller's trace (motion.control.trace._Trace) or None
 
     @property
     def N(self) -> int:
