@@ -9,8 +9,13 @@ every arm joint's acceleration and jerk limit and the linear phases' acceleratio
 scaled by ``s``, for the S-curve and the trapezoid joint transfers, and prints per run:
 
 - arm positioning error [mm] over the placement's settle window: max (worst sample) and final,
-- path error [mm] on the linear phases (max),
-- the mean cycle time [s] and the transfer profile.
+  and its dynamic part (the vibration: the worst distance of the window's samples from where it
+  ends; the static part, homing zeros and gravity sag times the linkage, does not depend on the
+  acceleration and hides it in the max),
+- path error [mm] on the linear phases (max) and its dynamic part (each line's deviation
+  vectors against their median: the line's static offset removed),
+- the mean cycle time [s] and the transfer profile; and once, the trajectory method the
+  controller ran per phase (its contour-buffer program's spans).
 
 Then, at the same cycle time, the S-curve's errors against the trapezoid's (linear
 interpolation of the S-curve sweep at each trapezoid run's cycle time). ``s = 1`` is the
@@ -68,8 +73,10 @@ def run(robot, plan, s: float, profile: str) -> dict:
     doc = simulate_plan(plan, Catalog.from_seed(), scaled_robot(robot, s), opts)
     ae = doc["arm_positioning_error_mm"]
     return {"s": s, "profile": profile, "placed": doc["bricks_placed"], "arm_max": ae["max"],
-            "arm_final": ae["final_max"], "path": doc["path_error_mm"]["max"],
-            "cycle": doc["cycle_time_s"]["mean"], "faults": [f["kind"] for f in doc["faults"]]}
+            "arm_final": ae["final_max"], "arm_dyn": ae["dynamic_max"], "path": doc["path_error_mm"]["max"],
+            "path_dyn": doc["path_error_mm"]["dynamic_max"],
+            "cycle": doc["cycle_time_s"]["mean"], "faults": [f["kind"] for f in doc["faults"]],
+            "methods": {k: v["method"] for k, v in doc["cycle_phases"].items()}}
 
 
 def converters(robot) -> None:
@@ -90,14 +97,16 @@ def main() -> int:
     t = time.perf_counter()
     rows = []
     print(f"acceleration sweep, garden-wall.json first {BRICKS} bricks (joint a/j limits and linear a/j x s):")
-    print(f"  {'s':>4} {'profile':9} {'placed':>6} {'arm max':>8} {'arm final':>9} {'path max':>8} {'cycle s':>8}")
+    print(f"  {'s':>4} {'profile':9} {'placed':>6} {'arm max':>8} {'arm final':>9} {'arm dyn':>8} {'path max':>8} "
+          f"{'path dyn':>8} {'cycle s':>8}   [mm; dyn = without the static offset]")
     for s in SCALES:
         for profile in ("scurve", "trapezoid"):
             r = run(robot, plan, s, profile)
             rows.append(r)
             flag = "" if r["arm_max"] <= ARM_GOAL_MM and r["path"] <= PATH_GOAL_MM else "  (over a goal)"
             print(f"  {s:4.2f} {profile:9} {r['placed']:6d} {r['arm_max']:8.3f} {r['arm_final']:9.3f} "
-                  f"{r['path']:8.3f} {r['cycle']:8.2f}{flag}{'  faults ' + str(r['faults']) if r['faults'] else ''}")
+                  f"{r['arm_dyn']:8.4f} {r['path']:8.3f} {r['path_dyn']:8.3f} {r['cycle']:8.2f}{flag}"
+                  f"{'  faults ' + str(r['faults']) if r['faults'] else ''}")
     sc = sorted((r for r in rows if r["profile"] == "scurve" and r["placed"]), key=lambda r: r["cycle"])
     print("at the same cycle time (S-curve interpolated at each trapezoid run's cycle time):")
     ct = np.array([r["cycle"] for r in sc])
@@ -105,10 +114,18 @@ def main() -> int:
         if not ct[0] <= r["cycle"] <= ct[-1]:
             print(f"  trapezoid s {r['s']:.2f}: cycle {r['cycle']:.2f} s outside the S-curve sweep's range")
             continue
-        a = float(np.interp(r["cycle"], ct, [x["arm_max"] for x in sc]))
-        p = float(np.interp(r["cycle"], ct, [x["path"] for x in sc]))
-        print(f"  cycle {r['cycle']:.2f} s: arm max trapezoid {r['arm_max']:.3f} vs S-curve {a:.3f} mm, "
-              f"path trapezoid {r['path']:.3f} vs S-curve {p:.3f} mm")
+        a, ad, p, pd = (float(np.interp(r["cycle"], ct, [x[k] for x in sc]))
+                        for k in ("arm_max", "arm_dyn", "path", "path_dyn"))
+        print(f"  cycle {r['cycle']:.2f} s: arm max trapezoid {r['arm_max']:.3f} vs S-curve {a:.3f} mm "
+              f"(dynamic {r['arm_dyn']:.4f} vs {ad:.4f}), path trapezoid {r['path']:.3f} vs S-curve {p:.3f} mm "
+              f"(dynamic {r['path_dyn']:.3f} vs {pd:.3f})")
+    for profile in ("scurve", "trapezoid"):
+        sw = sorted((r for r in rows if r["profile"] == profile and r["placed"]), key=lambda r: r["s"])
+        if len(sw) > 1:
+            print(f"  {profile}: from s {sw[0]['s']:.2f} to {sw[-1]['s']:.2f} arm dynamic {sw[0]['arm_dyn']:.4f} -> "
+                  f"{sw[-1]['arm_dyn']:.4f} mm, path dynamic {sw[0]['path_dyn']:.3f} -> {sw[-1]['path_dyn']:.3f} mm")
+    if rows:
+        print("methods the controller ran per phase:", ", ".join(f"{k} {v}" for k, v in rows[0]["methods"].items()))
     base = [r for r in rows if r["s"] == 1.0 and r["profile"] == "scurve"]
     if base:
         b = base[0]

@@ -29,9 +29,11 @@ class BrickRecord:
     error: float | None = None
     arm_error: float | None = None
     arm_error_final: float | None = None
+    arm_dynamic: float | None = None  # [m] the settle window's vibration: worst distance from where it ends
     time_s: float | None = None
     pose: tuple | None = None
     path_error: float | None = None
+    path_dynamic: float | None = None  # [m] the path error without each line's static offset (its median)
     cycle_time: float | None = None
     phases: dict | None = None  # phase name -> (duration [s], trajectory method) as run
     cycle_bound: float | None = None  # [s] time-optimal duration of the cycle's path (motion.cycle_bound)
@@ -46,8 +48,12 @@ class BrickRecord:
             d.update(arm_error_mm=_mm(self.arm_error), arm_error_final_mm=_mm(self.arm_error_final),
                      time_s=round(self.time_s, 3),
                      pose=[round(float(v), 5) for v in self.pose])
+        if self.placed and self.arm_dynamic is not None:
+            d["arm_dynamic_mm"] = _mm(self.arm_dynamic)
         if self.path_error is not None:
             d["path_error_mm"] = _mm(self.path_error)
+        if self.path_dynamic is not None:
+            d["path_dynamic_mm"] = _mm(self.path_dynamic)
         if self.cycle_time is not None:
             d["cycle_time_s"] = round(self.cycle_time, 3)
         if self.phases:
@@ -136,6 +142,7 @@ class Report:
         pe = _stats(self.placement_errors_mm)
         ae = _stats([r.arm_error * 1e3 for r in self.bricks if r.placed])
         af = _stats([r.arm_error_final * 1e3 for r in self.bricks if r.placed and r.arm_error_final is not None])
+        ad = _stats([r.arm_dynamic * 1e3 for r in self.bricks if r.placed and r.arm_dynamic is not None])
         ct = _stats([r.cycle_time for r in done])
         mean_ct = ct[2]
         loc = [e * 1e3 for e in self.loc_errors]
@@ -144,10 +151,14 @@ class Report:
             "bricks_planned": planned,
             "bricks_placed": sum(1 for r in self.bricks if r.placed),
             "placement_error_mm": {"max": round(pe[0], 4), "p95": round(pe[1], 4), "mean": round(pe[2], 4)},
-            # the worst over each placement's settle window, and where the window ended
+            # the worst over each placement's settle window, where the window ended, and its
+            # dynamic part (the vibration: the worst distance from where the window ended)
             "arm_positioning_error_mm": {"max": round(ae[0], 4), "p95": round(ae[1], 4),
-                                         "final_max": round(af[0], 4)},
-            "path_error_mm": {"max": round(max((r.path_error * 1e3 for r in done), default=0.0), 4)},
+                                         "final_max": round(af[0], 4), "dynamic_max": round(ad[0], 4)},
+            # the worst deviation from the lines, and without each line's static offset
+            "path_error_mm": {"max": round(max((r.path_error * 1e3 for r in done), default=0.0), 4),
+                              "dynamic_max": round(max((r.path_dynamic * 1e3 for r in done
+                                                        if r.path_dynamic is not None), default=0.0), 4)},
             "cycle_time_s": {"mean": round(mean_ct, 3), "p95": round(ct[1], 3)},
             "bricks_per_hour": round(3600.0 / mean_ct, 1) if mean_ct > 0 else 0.0,
             # the whole run's rate: placed bricks over the simulated time (drives, homing,

@@ -45,6 +45,13 @@ def test_builds_bricks_measured_against_the_plan(setup):
     assert doc["arm_positioning_error_mm"]["final_max"] <= doc["arm_positioning_error_mm"]["max"]
     placed = [b for b in doc["bricks"] if b["placed"]]
     assert placed and all(b["arm_error_final_mm"] <= b["arm_error_mm"] for b in placed)
+    # the dynamic parts (vibration without the static offset) are measured, and bounded by twice the worst
+    ae = doc["arm_positioning_error_mm"]
+    assert 0 < ae["dynamic_max"] <= 2 * ae["max"]
+    assert 0 < doc["path_error_mm"]["dynamic_max"] <= 2 * doc["path_error_mm"]["max"]
+    assert all(0 < b["arm_dynamic_mm"] and 0 < b["path_dynamic_mm"] for b in placed)
+    # the controller ran the cycle from its contour buffer: the phases and methods are its spans
+    assert {b["phases"]["mortar_pass"]["method"] for b in placed} == {"linear"}
     assert 0 < doc["path_error_mm"]["max"] < TOL_PATH_MM
     assert doc["cycle_time_s"]["mean"] > 0 and doc["bricks_per_hour"] == pytest.approx(
         3600 / doc["cycle_time_s"]["mean"], rel=1e-3)
@@ -166,6 +173,19 @@ def test_scalar_segment_distance_matches_the_vector_one():
         ab = b - a
         got = _seg_distance_xyz(tuple(p), tuple(a), tuple(ab), float(ab @ ab))
         assert got == pytest.approx(_seg_distance(p, a, b), abs=1e-12)
+
+
+def test_dynamic_part_removes_each_lines_static_offset():
+    from sim.execute.phases.brick import dynamic_part
+
+    t = np.linspace(0.0, 1.0, 101)
+    ring = 2e-5 * np.sin(2 * np.pi * 7 * t)            # 20 um of vibration
+    line1 = np.stack([1.5e-4 + ring, np.full_like(t, -1e-4), np.zeros_like(t)], axis=1)  # on a 0.18 mm offset
+    line2 = np.stack([np.zeros_like(t), 5e-5 + 0.5 * ring, np.zeros_like(t)], axis=1)
+    d = dynamic_part({0.0: [tuple(r) for r in line1], 2.0: [tuple(r) for r in line2]})
+    assert d == pytest.approx(2e-5, rel=0.05)
+    assert np.linalg.norm(line1, axis=1).max() > 9 * d       # the static offset dominates the path error
+    assert dynamic_part({}) == 0.0 and dynamic_part({0.0: [(1e-4, 0.0, 0.0)]}) == 0.0
 
 
 def test_stops_are_corrected_to_the_stop_tolerance(data_dir):

@@ -54,13 +54,31 @@ def seg_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray, ab: np.ndarray | N
     return float(np.linalg.norm(p - (a + t * ab)))
 
 
+def seg_offset_xyz(p: tuple, a: tuple, ab: tuple, L2: float) -> tuple[float, float, float]:
+    """The vector [m] from the nearest point of the segment a-b to ``p``, in scalar arithmetic
+    (``p``, ``a``, ``ab = b - a``: three floats each [m]; ``L2 = |ab|^2``)."""
+    dx, dy, dz = p[0] - a[0], p[1] - a[1], p[2] - a[2]
+    t = 0.0 if L2 < 1e-18 else min(1.0, max(0.0, (dx * ab[0] + dy * ab[1] + dz * ab[2]) / L2))
+    return dx - t * ab[0], dy - t * ab[1], dz - t * ab[2]
+
+
 def seg_distance_xyz(p: tuple, a: tuple, ab: tuple, L2: float) -> float:
     """:func:`seg_distance` in scalar arithmetic for the path sampling (``p``, ``a``, ``ab =
     b - a``: three floats each [m]; ``L2 = |ab|^2``)."""
-    dx, dy, dz = p[0] - a[0], p[1] - a[1], p[2] - a[2]
-    t = 0.0 if L2 < 1e-18 else min(1.0, max(0.0, (dx * ab[0] + dy * ab[1] + dz * ab[2]) / L2))
-    rx, ry, rz = dx - t * ab[0], dy - t * ab[1], dz - t * ab[2]
+    rx, ry, rz = seg_offset_xyz(p, a, ab, L2)
     return math.sqrt(rx * rx + ry * ry + rz * rz)
+
+
+def dynamic_part(offsets: dict) -> float:
+    """[m] the path error without its static offset: per line the worst distance of the
+    deviation vectors (``offsets``: line -> [(rx, ry, rz)]) from their median (the offset the
+    homing and the gravity sag give the whole line), the worst line's."""
+    worst = 0.0
+    for rs in offsets.values():
+        if len(rs) > 1:
+            R = np.asarray(rs)
+            worst = max(worst, float(np.linalg.norm(R - np.median(R, axis=0), axis=1).max()))
+    return worst
 
 
 def _lines(cyc: BrickCycle, spans: dict) -> list[tuple]:
@@ -144,6 +162,7 @@ def lay_brick(ex, pick: Pick, mortar: MortarPass | None, place: Place, T_base: n
     held = False
     sample = ex.opt.path_sample_ticks
     worst_path = 0.0
+    offsets: dict[float, list] = {}  # line start [s] -> the tool point's deviation vectors on it
     jammed = any(kind == "jam" for _, kind, _ in faults)
     for t_ev, what, spec in events + [(math.inf, "end", None)]:
         # run to the event, sampling the path on linear phases
@@ -162,8 +181,9 @@ def lay_brick(ex, pick: Pick, mortar: MortarPass | None, place: Place, T_base: n
                     n_run = max(1, min(n_run, int(math.ceil((nxt - t_now) / dt))))
             clock.ticks(n_run)
             if line is not None:
-                p = sim.tool_point_arm_xyz()
-                worst_path = max(worst_path, seg_distance_xyz(p, line[2], line[4], line[5]))
+                r = seg_offset_xyz(sim.tool_point_arm_xyz(), line[2], line[4], line[5])
+                offsets.setdefault(line[0], []).append(r)
+                worst_path = max(worst_path, math.sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]))
         if not g.busy and what != "end":
             break
         if what == "grip":
@@ -188,7 +208,8 @@ def lay_brick(ex, pick: Pick, mortar: MortarPass | None, place: Place, T_base: n
             sim.place_static(pose, np.asarray(place.size, dtype=float))
             rec.placed, rec.pose, rec.time_s = True, tuple(float(v) for v in pose), plant.time
             rec.error = float(np.linalg.norm(pose[:3] - np.asarray(place.pose[:3])))
-            rec.arm_error, rec.arm_error_final = settle_errors(ex, cyc, t0_tick, e_arm, spans["release"][1])
+            rec.arm_error, rec.arm_error_final, rec.arm_dynamic = settle_errors(ex, cyc, t0_tick, e_arm,
+                                                                                spans["release"][1])
             if ex.clock.trace is not None:
                 ex.clock.trace.placed.append({"id": bid, "t": round(plant.time, 3),
                                               "pose": [round(float(v), 5) for v in pose]})
@@ -213,6 +234,7 @@ def lay_brick(ex, pick: Pick, mortar: MortarPass | None, place: Place, T_base: n
         ex.stopped = True
         return rec
     rec.path_error = worst_path
+    rec.path_dynamic = dynamic_part(offsets)
     rec.cycle_time = max(t1 for _, t1, _ in spans.values())
     rec.phases = {name: (t1 - t0, method) for name, (t0, t1, method) in spans.items()}
     rec.cycle_bound = cycle_bound(ex.robot.arm, cyc, plan_params(ex, place))
