@@ -117,9 +117,12 @@ def gear_trajectory(p_i, p_f, resolution, v_max, a_max, j_max=None, *, kind: str
             raise ProfileError("an S-curve gear move needs j_max")
         jj = np.broadcast_to(np.asarray(j_max, float), (n,))
         cj = float(np.min(jj[mv] / per_count[mv]))
-    prof = plan([0.0], [float(gp.n_steps)], [cv], [ca], None if cj is None else [cj], kind=kind, sync="time")
+    # planned on the normalised path u = c / n_steps in [0, 1]: ruckig's jerk-limited solver
+    # fails on hundreds of thousands of counts at jerks of ~1e6 counts/s^3 (the S-curve gear)
+    N = float(gp.n_steps)
+    prof = plan([0.0], [1.0], [cv / N], [ca / N], None if cj is None else [cj / N], kind=kind, sync="time")
     t = sample_times(prof.duration, dt)
-    c, cd, cdd = prof.evaluate(t)
+    c, cd, cdd = (x * N for x in prof.evaluate(t))
     sgn = np.sign(gp.counts[gp.master])
     q = _geared(gp, sgn * np.rint(c[:, 0]))
     rate = sgn * gp.gear * gp.resolution[gp.master]  # joint units per master count

@@ -40,7 +40,7 @@ ENDS = {"pick_approach": ("pick_above", "pick"), "pick_retract": ("pick", "pick_
         "placement": ("place_settle", "place"), "place_retract": ("place", "place_retract")}
 
 
-@pytest.mark.parametrize("method", ["blend", "ptp"])
+@pytest.mark.parametrize("method", ["blend", "ptp", "gear"])
 def test_brick_cycle_runs_from_the_contour_buffer_on_the_lines(robot, method):
     spec, plant, mc = setup(robot)
     cyc = _cycle(robot, mc, method)
@@ -53,8 +53,10 @@ def test_brick_cycle_runs_from_the_contour_buffer_on_the_lines(robot, method):
     spans = mc.load_program("arm", cyc.program)
     assert [s.name for s in spans] == [p.name for p in cyc.phases]
     assert [s.method for s in spans] == [p.method for p in cyc.phases]
+    # a gear segment starts on the next servo tick (it steps whole counts per tick): 3 of them
+    tol = 3 * mc.period if method == "gear" else 1e-9
     for s, p in zip(spans, cyc.phases):
-        assert s.t0 == pytest.approx(p.t0, abs=1e-9) and s.t1 == pytest.approx(p.t1, abs=1e-9)
+        assert s.t0 == pytest.approx(p.t0, abs=tol) and s.t1 == pytest.approx(p.t1, abs=tol)
     t_start = mc.time
     mc.start("arm")
     res = mc.wait("arm", timeout=cyc.duration + 3)
@@ -62,9 +64,10 @@ def test_brick_cycle_runs_from_the_contour_buffer_on_the_lines(robot, method):
     tr = mc.trace("arm")
     t = tr["t"] - t_start                   # row k of the buffer is the reference of the tick at k periods
     # the controller's interpolation is the planned cycle
-    k = (t >= 0) & (t <= cyc.duration)
-    qi = np.stack([np.interp(t[k], cyc.t, cyc.q[:, d]) for d in range(5)], axis=1)
-    assert np.abs(tr["q_ref"][k] - qi).max() < TOL_PLAN
+    if method != "gear":
+        k = (t >= 0) & (t <= cyc.duration)
+        qi = np.stack([np.interp(t[k], cyc.t, cyc.q[:, d]) for d in range(5)], axis=1)
+        assert np.abs(tr["q_ref"][k] - qi).max() < TOL_PLAN
     # RMRC support points + the controller's spline: on the line in the servo reference
     arm = robot.arm
     for s in spans:

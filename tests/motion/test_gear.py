@@ -70,6 +70,26 @@ def test_gear_trajectory_agrees_with_phase_sync_profile(move, kind) -> None:
     assert np.all(np.abs(g.q[:n] - ref.q[:n]) <= 1.5 * quant + v_err + 1e-12)
 
 
+def test_long_scurve_gear_move_plans() -> None:
+    # a transfer of the brick cycle: ~240,000 master counts; ruckig's jerk-limited solver
+    # refused it when planned in counts (the gear rule with the default S-curve profile failed)
+    import math
+
+    from motion.pickplace import CycleParams, brick_cycle
+
+    def pose(r, phi, z, yaw):
+        return ARM.brick_tool_pose(r * math.cos(phi), r * math.sin(phi), z, yaw)
+
+    cyc = brick_cycle(ARM, pose(1.1, -0.9, 0.1, 0.3), pose(1.7, 0.4, 1.2, 1.0), CycleParams(transfer_method="ptp"))
+    ph = cyc.phase("transfer")                             # pick retract -> mortar start
+    p_i, p_f = (cyc.q[int(np.argmin(np.abs(cyc.t - x)))] for x in (ph.t0, ph.t1))
+    g = gear_trajectory(p_i, p_f, RES, ARM.v_max, ARM.a_max, ARM.j_max, kind="scurve")
+    assert gear_plan(p_i, p_f, RES).n_steps > 100_000
+    assert np.array_equal(g.q[-1], p_f) and check_limits(g, ARM.v_max, ARM.a_max * (1 + 1e-6)) == []
+    ref = ptp(p_i, p_f, ARM.v_max, ARM.a_max, ARM.j_max, kind="scurve", sync="phase")
+    assert abs(g.duration - ref.duration) <= 0.01 * ref.duration + 2e-3
+
+
 def test_zero_move() -> None:
     g = gear_trajectory(ARM.home, ARM.home, RES, ARM.v_max, ARM.a_max)
     assert len(g) == 1 and np.array_equal(g.q[0], ARM.home)
