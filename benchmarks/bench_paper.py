@@ -14,6 +14,9 @@ scaled by ``s``, for the S-curve and the trapezoid joint transfers, and prints p
   acceleration and hides it in the max),
 - path error [mm] on the linear phases (max) and its dynamic part (each line's deviation
   vectors against their median: the line's static offset removed),
+- the transmissions' wind-up on the transfers [mm] (tool point against the forward kinematics of
+  the motor sides, each transfer's median removed): the structure's deflection under the
+  accelerations, which no encoder sees,
 - the mean cycle time [s] and the transfer profile; and once, the trajectory method the
   controller ran per phase (its contour-buffer program's spans).
 
@@ -74,7 +77,7 @@ def run(robot, plan, s: float, profile: str) -> dict:
     ae = doc["arm_positioning_error_mm"]
     return {"s": s, "profile": profile, "placed": doc["bricks_placed"], "arm_max": ae["max"],
             "arm_final": ae["final_max"], "arm_dyn": ae["dynamic_max"], "path": doc["path_error_mm"]["max"],
-            "path_dyn": doc["path_error_mm"]["dynamic_max"],
+            "path_dyn": doc["path_error_mm"]["dynamic_max"], "windup": doc["transfer_windup_mm"]["max"],
             "cycle": doc["cycle_time_s"]["mean"], "faults": [f["kind"] for f in doc["faults"]],
             "methods": {k: v["method"] for k, v in doc["cycle_phases"].items()}}
 
@@ -98,14 +101,14 @@ def main() -> int:
     rows = []
     print(f"acceleration sweep, garden-wall.json first {BRICKS} bricks (joint a/j limits and linear a/j x s):")
     print(f"  {'s':>4} {'profile':9} {'placed':>6} {'arm max':>8} {'arm final':>9} {'arm dyn':>8} {'path max':>8} "
-          f"{'path dyn':>8} {'cycle s':>8}   [mm; dyn = without the static offset]")
+          f"{'path dyn':>8} {'windup':>7} {'cycle s':>8}   [mm; dyn = without the static offset]")
     for s in SCALES:
         for profile in ("scurve", "trapezoid"):
             r = run(robot, plan, s, profile)
             rows.append(r)
             flag = "" if r["arm_max"] <= ARM_GOAL_MM and r["path"] <= PATH_GOAL_MM else "  (over a goal)"
             print(f"  {s:4.2f} {profile:9} {r['placed']:6d} {r['arm_max']:8.3f} {r['arm_final']:9.3f} "
-                  f"{r['arm_dyn']:8.4f} {r['path']:8.3f} {r['path_dyn']:8.3f} {r['cycle']:8.2f}{flag}"
+                  f"{r['arm_dyn']:8.4f} {r['path']:8.3f} {r['path_dyn']:8.3f} {r['windup']:7.3f} {r['cycle']:8.2f}{flag}"
                   f"{'  faults ' + str(r['faults']) if r['faults'] else ''}")
     sc = sorted((r for r in rows if r["profile"] == "scurve" and r["placed"]), key=lambda r: r["cycle"])
     print("at the same cycle time (S-curve interpolated at each trapezoid run's cycle time):")
@@ -123,7 +126,8 @@ def main() -> int:
         sw = sorted((r for r in rows if r["profile"] == profile and r["placed"]), key=lambda r: r["s"])
         if len(sw) > 1:
             print(f"  {profile}: from s {sw[0]['s']:.2f} to {sw[-1]['s']:.2f} arm dynamic {sw[0]['arm_dyn']:.4f} -> "
-                  f"{sw[-1]['arm_dyn']:.4f} mm, path dynamic {sw[0]['path_dyn']:.3f} -> {sw[-1]['path_dyn']:.3f} mm")
+                  f"{sw[-1]['arm_dyn']:.4f} mm, path dynamic {sw[0]['path_dyn']:.3f} -> {sw[-1]['path_dyn']:.3f} mm, "
+                  f"transfer wind-up {sw[0]['windup']:.3f} -> {sw[-1]['windup']:.3f} mm")
     if rows:
         print("methods the controller ran per phase:", ", ".join(f"{k} {v}" for k, v in rows[0]["methods"].items()))
     base = [r for r in rows if r["s"] == 1.0 and r["profile"] == "scurve"]

@@ -34,6 +34,7 @@ class BrickRecord:
     pose: tuple | None = None
     path_error: float | None = None
     path_dynamic: float | None = None  # [m] the path error without each line's static offset (its median)
+    windup: float | None = None  # [m] the transmissions' dynamic deflection at the tool on the transfers
     cycle_time: float | None = None
     phases: dict | None = None  # phase name -> (duration [s], trajectory method) as run
     cycle_bound: float | None = None  # [s] time-optimal duration of the cycle's path (motion.cycle_bound)
@@ -54,6 +55,8 @@ class BrickRecord:
             d["path_error_mm"] = _mm(self.path_error)
         if self.path_dynamic is not None:
             d["path_dynamic_mm"] = _mm(self.path_dynamic)
+        if self.windup is not None:
+            d["transfer_windup_mm"] = _mm(self.windup)
         if self.cycle_time is not None:
             d["cycle_time_s"] = round(self.cycle_time, 3)
         if self.phases:
@@ -159,6 +162,10 @@ class Report:
             "path_error_mm": {"max": round(max((r.path_error * 1e3 for r in done), default=0.0), 4),
                               "dynamic_max": round(max((r.path_dynamic * 1e3 for r in done
                                                         if r.path_dynamic is not None), default=0.0), 4)},
+            # the transmissions wound up by the transfers' accelerations, seen at the tool (tool
+            # point against the forward kinematics of the motor sides), each transfer's median removed
+            "transfer_windup_mm": {"max": round(max((r.windup * 1e3 for r in done if r.windup is not None),
+                                                    default=0.0), 4)},
             "cycle_time_s": {"mean": round(mean_ct, 3), "p95": round(ct[1], 3)},
             "bricks_per_hour": round(3600.0 / mean_ct, 1) if mean_ct > 0 else 0.0,
             # the whole run's rate: placed bricks over the simulated time (drives, homing,

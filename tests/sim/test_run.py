@@ -50,6 +50,8 @@ def test_builds_bricks_measured_against_the_plan(setup):
     assert 0 < ae["dynamic_max"] <= 2 * ae["max"]
     assert 0 < doc["path_error_mm"]["dynamic_max"] <= 2 * doc["path_error_mm"]["max"]
     assert all(0 < b["arm_dynamic_mm"] and 0 < b["path_dynamic_mm"] for b in placed)
+    # the transfers wind the compliant transmissions up: the tool leaves the motor sides' kinematics
+    assert 0 < doc["transfer_windup_mm"]["max"] < 10 and all(b["transfer_windup_mm"] > 0 for b in placed)
     # the controller ran the cycle from its contour buffer: the phases and methods are its spans
     assert {b["phases"]["mortar_pass"]["method"] for b in placed} == {"linear"}
     assert 0 < doc["path_error_mm"]["max"] < TOL_PATH_MM

@@ -163,6 +163,11 @@ def lay_brick(ex, pick: Pick, mortar: MortarPass | None, place: Place, T_base: n
     sample = ex.opt.path_sample_ticks
     worst_path = 0.0
     offsets: dict[float, list] = {}  # line start [s] -> the tool point's deviation vectors on it
+    # transfers (moving, not on a line): phase start [s] -> the transmissions' deflection seen at
+    # the tool, tool point - FK(motor-side positions), every IDLE_CHUNK ticks
+    moves = [(t0, t1) for t0, t1, m in spans.values() if m in ("blend", "ptp", "gear")]
+    windup: dict[float, list] = {}
+    fk = ex.robot.arm.forward
     jammed = any(kind == "jam" for _, kind, _ in faults)
     for t_ev, what, spec in events + [(math.inf, "end", None)]:
         # run to the event, sampling the path on linear phases
@@ -180,6 +185,12 @@ def lay_brick(ex, pick: Pick, mortar: MortarPass | None, place: Place, T_base: n
                 if nxt < math.inf:
                     n_run = max(1, min(n_run, int(math.ceil((nxt - t_now) / dt))))
             clock.ticks(n_run)
+            if line is None:
+                mv = next((m for m in moves if m[0] <= t_now < m[1]), None)
+                if mv is not None:
+                    p = sim.tool_point_arm_xyz()
+                    q = fk(plant.true_positions()[:5])[:3, 3]
+                    windup.setdefault(mv[0], []).append((p[0] - q[0], p[1] - q[1], p[2] - q[2]))
             if line is not None:
                 r = seg_offset_xyz(sim.tool_point_arm_xyz(), line[2], line[4], line[5])
                 offsets.setdefault(line[0], []).append(r)
@@ -235,6 +246,7 @@ def lay_brick(ex, pick: Pick, mortar: MortarPass | None, place: Place, T_base: n
         return rec
     rec.path_error = worst_path
     rec.path_dynamic = dynamic_part(offsets)
+    rec.windup = dynamic_part(windup)
     rec.cycle_time = max(t1 for _, t1, _ in spans.values())
     rec.phases = {name: (t1 - t0, method) for name, (t0, t1, method) in spans.items()}
     rec.cycle_bound = cycle_bound(ex.robot.arm, cyc, plan_params(ex, place))
