@@ -3,21 +3,31 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import shapely
 
+from kbts.applicator import RULE_PALLET, RULE_PALLET_REACH, StationEstimate, to_arm_frame
 from kbts.errors import CatalogError
-from kbts.reach import reach_matrix
+from kbts.reach import arm_base_pose, reach_matrix
 from kbts.site_types import SiteError
 from kbts.site_world import wall_footprint
-from kbts.stack import PlacedPallet, slot_poses
+from kbts.stack import PlacedPallet, layer_height, slot_poses
+from motion.cycle_estimate import brick_joints
 from motion.site_map import Footprint, SiteMap
 
 PALLET_GAP = 0.10  # [m] vehicle side to pallet deck; also pallet to pallet
 PALLET_SIDE_GAPS = (PALLET_GAP, 0.30, 0.50)  # [m] tried vehicle side -> pallet deck gaps
 PALLET_RINGS = (1.1, 1.3, 1.5, 1.7)  # [m] further pallet spots: centre distance from the arm axis
 PALLET_RING_DIRECTIONS = 24
+PALLET_END_SHIFTS = (0.0, 0.2, 0.4, -0.2)  # [m] spots ahead of / behind the vehicle, towards the wall side (+)
+# the arm against a candidate pallet (arm_clear_of)
+ARM_CHECK_SAMPLES = 24  # bricks of the station checked
+APPROACH_CHECK = 0.10  # [m] also checked this far above each place pose
+ARM_POINT_STEP = 0.05  # [m] points along the links
+ARM_CLEARANCE = 0.06  # [m] link radius (kbts.arm_collision's 0.04) and a margin
+HELD_CLEARANCE = 0.15  # [m] the held brick about its centre
 
 
 def _pallet_type_for(catalog, brick_id: str):
@@ -75,21 +85,11 @@ def validate_pallets(plan, catalog, brick_types: set[str]) -> list[PlacedPallet]
 
 
 
-def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint: Footprint,
-                  base_map: SiteMap, pallets: list[PlacedPallet], arm, platform,
-                  brick_height: float, number: int, drivable=None) -> tuple[PlacedPallet, bool]:
-    """A new full pallet of ``brick_type`` beside station k (see the module docstring):
-    inside the boundary, off every wall footprint (with margin) and obstacle, ``PALLET_GAP``
-    from the pallets then on site and from the vehicle at stop k, every slot within the arm's
-    reach from stop k, and ``drivable(pallet)`` (the drives into and out of stop k stay
-    possible with it). Returns (pallet, True); when only the last condition fails everywhere,
-    (pallet, False): it is set down after the vehicle has arrived and taken away before it
-    leaves (the crew brings it; e.g. inside a room)."""
-    ptype = _pallet_type_for(catalog, brick_type)
-    x, y, yaw = st_poses[k]
-    side = -st_side[k]  # away from the wall
-    c, s = math.cos(yaw), math.sin(yaw)
-    ax = platform.arm_base[0]
+def _spots(ptype, st_side_k: float, footprint: Footprint, ax: float) -> list[tuple[float, float, float]]:
+    """Candidate pallet spots (along, lateral [m], yaw [rad]) in the vehicle frame: beside the
+    vehicle away from the wall, in front of and behind it (also shifted towards the wall side,
+    next to the work), then rings about the arm axis."""
+    side = -st_side_k  # away from the wall
     spots = []
     for pyaw in (0.0, math.pi / 2):
         half_w = (ptype.width if pyaw == 0.0 else ptype.length) / 2
@@ -98,30 +98,119 @@ def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint
             lateral = side * (footprint.width / 2 + gap + half_w)
             for along in (ax, ax - half_l, ax + half_l, ax - 2 * half_l, ax + 2 * half_l):
                 spots.append((along, lateral, pyaw))
-        # in front of / behind the vehicle
+        # in front of / behind the vehicle, centred and shifted to either side
         for sign in (1.0, -1.0):
-            spots.append((sign * (footprint.length / 2 + PALLET_GAP + half_l), 0.0, pyaw))
+            for gap in (PALLET_GAP, PALLET_GAP + 0.2):
+                for shift in PALLET_END_SHIFTS:
+                    spots.append((sign * (footprint.length / 2 + gap + half_l), shift * st_side_k, pyaw))
     # then anywhere around the arm: rings about the arm axis, radial and tangential
     for r in PALLET_RINGS:
         for kk in range(PALLET_RING_DIRECTIONS):
             phi = 2 * math.pi * kk / PALLET_RING_DIRECTIONS
             for pyaw in (phi, phi + math.pi / 2):
                 spots.append((ax + r * math.cos(phi), r * math.sin(phi), pyaw))
+    return spots
+
+
+def arm_points(arm, platform, station, work: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Where the arm is while it places the bricks ``work`` ((N, 4) site frame; up to
+    :data:`ARM_CHECK_SAMPLES` of them, evenly spread) from the vehicle at ``station``, at each
+    place pose and the top of its approach: (points along its links, wrist and gripper every
+    ``ARM_POINT_STEP`` (M, 3), the held brick's centres (K, 3)), site frame [m]."""
+    if len(work) == 0:
+        return np.zeros((0, 3)), np.zeros((0, 3))
+    k = np.unique(np.linspace(0, len(work) - 1, min(len(work), ARM_CHECK_SAMPLES)).round().astype(int))
+    loc = to_arm_frame(platform, station, work[k])
+    loc = np.r_[loc, loc + np.array([0.0, 0.0, APPROACH_CHECK, 0.0])]
+    q, ok = brick_joints(arm, loc)
+    links, held = [], []
+    for qq in q[ok]:
+        pts = arm.linkage_points(qq)
+        for a, b in ((pts["O"], pts["E"]), (pts["E"], pts["G"]), (pts["C"], pts["F"]), (pts["G"], pts["H"]),
+                     (pts["H"], pts["P"])):
+            n = max(2, int(np.linalg.norm(b - a) / ARM_POINT_STEP) + 1)
+            links.append(a + np.linspace(0.0, 1.0, n)[:, None] * (b - a))
+        held.append(pts["P"][None])
+    base = arm_base_pose(platform, np.asarray(station, float)[None])[0]
+    cb, sb = math.cos(base[3]), math.sin(base[3])
+
+    def site(P):
+        return np.c_[base[0] + cb * P[:, 0] - sb * P[:, 1], base[1] + sb * P[:, 0] + cb * P[:, 1], P[:, 2] + base[2]]
+    if not links:
+        return np.zeros((0, 3)), np.zeros((0, 3))
+    return site(np.concatenate(links)), site(np.concatenate(held))
+
+
+def arm_clear_of(points: tuple[np.ndarray, np.ndarray], pallet: PlacedPallet, stack_height: float) -> bool:
+    """True when the arm at ``points`` (:func:`arm_points`) keeps clear of the pallet's deck and
+    full stack (a box ``stack_height`` [m] tall): its links ``ARM_CLEARANCE`` from the box, the
+    held brick's centre ``HELD_CLEARANCE``. The FCL check of the whole plan
+    (:mod:`kbts.arm_collision`) follows; this keeps a pallet out of the arm's way so that check
+    need not move stations."""
+    cp, sp = math.cos(pallet.yaw), math.sin(pallet.yaw)
+    hx, hy = pallet.type.length / 2, pallet.type.width / 2
+    for P, margin in zip(points, (ARM_CLEARANCE, HELD_CLEARANCE)):
+        x, y = P[:, 0] - pallet.x, P[:, 1] - pallet.y
+        u, v = cp * x + sp * y, -sp * x + cp * y
+        if np.any((np.abs(u) < hx + margin) & (np.abs(v) < hy + margin) & (P[:, 2] < stack_height + margin)):
+            return False
+    return True
+
+
+def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint: Footprint,
+                  base_map: SiteMap, pallets: list[PlacedPallet], arm, platform,
+                  brick_height: float, number: int, drivable=None, work: np.ndarray | None = None,
+                  robot=None) -> tuple[PlacedPallet, bool]:
+    """A new full pallet of ``brick_type`` beside station k (see the module docstring):
+    inside the boundary, off every wall footprint (with margin) and obstacle, ``PALLET_GAP``
+    from the pallets then on site and from the vehicle at stop k, every slot within the arm's
+    reach from stop k, and ``drivable(pallet)`` (the drives into and out of stop k stay
+    possible with it). With ``work`` (the (N, 4) site-frame poses of the bricks stop k lays
+    from it) and ``robot``, also clear of the arm placing them (:func:`arm_clear_of`), and of
+    the admissible spots the one with the shortest estimated transfers
+    (:data:`kbts.applicator.RULE_PALLET`: pallet, applicator mount and wall close together
+    around the column); without, the first admissible spot (:data:`RULE_PALLET_REACH`).
+    Returns (pallet, True); when only the drive condition fails everywhere, (pallet, False): it
+    is set down after the vehicle has arrived and taken away before it leaves (the crew brings
+    it; e.g. inside a room)."""
+    ptype = _pallet_type_for(catalog, brick_type)
+    x, y, yaw = st_poses[k]
+    c, s = math.cos(yaw), math.sin(yaw)
+    spots = _spots(ptype, float(st_side[k]), footprint, platform.arm_base[0])
     boundary = shapely.Polygon(base_map.boundary) if base_map.boundary is not None else None
     others = [shapely.Polygon(p.footprint()).buffer(0.9 * PALLET_GAP) for p in pallets]
     statics = [shapely.Polygon(o.polygon) for o in base_map.objects.values() if o.kind != "boundary"]
     here = shapely.Polygon(footprint.corners(x, y, yaw)).buffer(0.9 * PALLET_GAP)
+    weigh = work is not None and robot is not None and len(work) > 0
+    stack_h = ptype.height + ptype.layers * layer_height(ptype, brick_height)
+    if weigh:
+        est = StationEstimate(robot, st_poses[k], work)
+        kw = est.index
+        arm_at = arm_points(arm, platform, st_poses[k], work)
+
+    per_layer = ptype.rows * ptype.columns
+    corners = np.unique([layer * per_layer + i for layer in (0, ptype.layers - 1)
+                         for i in (0, ptype.columns - 1, per_layer - ptype.columns, per_layer - 1)])
+
+    def _corners_ok(cand: PlacedPallet) -> bool:
+        # the stack's corner slots: most spots out of reach fail there (all slots: _slots_ok)
+        return bool(reach_matrix(arm, platform, st_poses[k:k + 1], slot_poses(cand, brick_height, corners))[0].all())
 
     def _slots_ok(cand: PlacedPallet) -> bool:
         slots = slot_poses(cand, brick_height, np.arange(cand.capacity))
         return bool(reach_matrix(arm, platform, st_poses[k:k + 1], slots)[0].all())
 
     why: dict[str, int] = {}
-    fallback = None
+    admissible: list[tuple[float, int, PlacedPallet, str]] = []  # (cost, order, pallet, mount) before the drive check
+    seen: set[tuple[int, int, int]] = set()
     for along, lateral, pyaw in spots:
         px, py = x + c * along - s * lateral, y + s * along + c * lateral
-        cand = PlacedPallet(f"P{number}", ptype, brick_type, float(px), float(py),
-                            float(math.remainder(yaw + pyaw, 2 * math.pi)))
+        pyaw_site = float(math.remainder(yaw + pyaw, 2 * math.pi))
+        key = (round(px * 100), round(py * 100), round(math.remainder(pyaw_site, math.pi) * 100))
+        if key in seen:
+            continue
+        seen.add(key)
+        cand = PlacedPallet(f"P{number}", ptype, brick_type, float(px), float(py), pyaw_site)
         poly = shapely.Polygon(cand.footprint())
         reason = None
         if boundary is not None and not boundary.contains(poly):
@@ -132,17 +221,47 @@ def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint
             reason = "on another pallet"
         elif poly.intersects(here):
             reason = "on the station"
-        elif not _slots_ok(cand):
+        elif not _corners_ok(cand) or (not weigh and not _slots_ok(cand)):
             reason = "slots out of reach"
-        elif drivable is not None and not drivable(cand):
-            reason = "blocking a drive between stations"
-            if fallback is None:
-                fallback = cand
-        if reason is None:
-            return cand, True
-        why[reason] = why.get(reason, 0) + 1
-    if fallback is not None:
-        return fallback, False
-    raise SiteError(f"no free spot for a pallet of {brick_type} within reach of the station at "
-                    f"({x:.2f}, {y:.2f}) m; tried {len(spots)} spots: "
-                    + ", ".join(f"{v} {k}" for k, v in why.items()), code="no_pallet_spot")
+        elif weigh and not arm_clear_of(arm_at, cand, stack_h):
+            reason = "in the arm's way"
+        if reason is not None:
+            why[reason] = why.get(reason, 0) + 1
+            continue
+        if not weigh:  # the reach-only rule: the first admissible spot the drives allow
+            if drivable is None or drivable(cand):
+                return replace(cand, rule=RULE_PALLET_REACH), True
+            why["blocking a drive between stations"] = why.get("blocking a drive between stations", 0) + 1
+            admissible.append((0.0, len(admissible), cand, ""))
+            continue
+        picks = slot_poses(cand, brick_height, np.minimum(kw, cand.capacity - 1))
+        cost, mount = est.best(picks)
+        admissible.append((cost, len(admissible), cand, mount))
+    if not admissible:
+        raise SiteError(f"no free spot for a pallet of {brick_type} within reach of the station at "
+                        f"({x:.2f}, {y:.2f}) m; tried {len(spots)} spots: "
+                        + ", ".join(f"{v} {k}" for k, v in why.items()), code="no_pallet_spot")
+    if not weigh:
+        return replace(admissible[0][2], rule=RULE_PALLET_REACH), False
+    first = admissible[0]  # where the reach-only rule would have looked first
+    ranked = sorted(admissible, key=lambda a: (a[0], a[1]))
+    blocked = None
+    for cost, _, cand, mount in ranked:  # every slot's reach and the drives are the costly checks: best first
+        if not _slots_ok(cand):
+            why["slots out of reach"] = why.get("slots out of reach", 0) + 1
+            continue
+        if drivable is None or drivable(cand):
+            return replace(cand, rule=RULE_PALLET, note=_note(cost, mount, first[0], len(admissible))), True
+        if blocked is None:
+            blocked = (cost, cand, mount)
+    if blocked is None:
+        raise SiteError(f"no free spot for a pallet of {brick_type} within reach of the station at "
+                        f"({x:.2f}, {y:.2f}) m; tried {len(spots)} spots: "
+                        + ", ".join(f"{v} {k}" for k, v in why.items()), code="no_pallet_spot")
+    cost, cand, mount = blocked
+    return replace(cand, rule=RULE_PALLET, note=_note(cost, mount, first[0], len(admissible))), False
+
+
+def _note(cost: float, mount: str, first: float, n: int) -> str:
+    return (f"estimated transfers {cost:.1f} s per brick with the mortar applicator on mount {mount}, the "
+            f"shortest of {n} admissible spots (the first spot in reach: {first:.1f} s)")

@@ -239,17 +239,23 @@ class Pick:
 
 @dataclass(frozen=True)
 class MortarPass:
-    """Pass the held brick's bed face over the mortar applicator."""
+    """Pass the held brick's bed face over the mortar applicator, clamped on the deck mount
+    ``applicator`` names (:class:`kbts.applicator.MountChoice`: the mount, its pose in the arm
+    base frame and the rule that chose it; None: the cycle parameters' ``mortar_station``)."""
 
     station: str
     brick: str
     mortar: str
     parameters: ParameterSet
+    applicator: object = None  # kbts.applicator.MountChoice | None
     task = "mortar"
 
     def to_json(self) -> dict:
-        return {"station": self.station, "task": "mortar", "brick": self.brick, "mortar": self.mortar,
-                "parameters": f"{self.parameters.key}#mortar_pass"}
+        d = {"station": self.station, "task": "mortar", "brick": self.brick, "mortar": self.mortar,
+             "parameters": f"{self.parameters.key}#mortar_pass"}
+        if self.applicator is not None:
+            d["applicator"] = {"mount": self.applicator.name, "rule": self.applicator.rule}
+        return d
 
 
 @dataclass(frozen=True)
@@ -333,6 +339,8 @@ class Program:
     site: SiteScene
     parameter_sets: dict = field(default_factory=dict)
     warnings: tuple[str, ...] = ()
+    applicators: tuple[dict, ...] = ()  # per station: the mortar applicator mount and the rule that chose it
+
 
     @cached_property
     def _by_station(self) -> dict[str, tuple[Task, ...]]:
@@ -358,7 +366,8 @@ class Program:
     def to_json(self) -> dict:
         """The plan output's ``program`` (task list) and ``parameter_sets``."""
         return {"program": [t.to_json() for t in self.tasks],
-                "parameter_sets": {k: s.to_json() for k, s in self.parameter_sets.items()}}
+                "parameter_sets": {k: s.to_json() for k, s in self.parameter_sets.items()},
+                **({"mortar_applicator": list(self.applicators)} if self.applicators else {})}
 
 
 # ----------------------------------------------------------------------------- generation
@@ -452,6 +461,7 @@ def build_program(plan, layout, site_plan, catalog, robot) -> Program:
     warnings: list[str] = []
     sets: dict[str, ParameterSet] = {}
     lintels = {lt.id: lt for lt in layout.lintels}
+    applicators: list[dict] = []
     for k, st in enumerate(site_plan.stations):
         pose = (st.x, st.y, st.yaw)
         occluders = obstacles + _occluders_at(plan, layout, site_plan, laid, k, order)
@@ -471,9 +481,8 @@ def build_program(plan, layout, site_plan, catalog, robot) -> Program:
                                        lt.mass, tuple(str(b.id[i]) for i in lt.supports)))
 
         set_lintels(0)
-        for n, bid in enumerate(st.bricks, start=1):
-            i = index_of[bid]
-            pk = picks[i]
+
+        def params_of(i: int) -> ParameterSet:
             wall = walls[str(b.wall[i])]
             brick = str(b.brick[i])
             key = f"{brick}/{wall.mortar}"
@@ -481,14 +490,42 @@ def build_program(plan, layout, site_plan, catalog, robot) -> Program:
             if ps is None:
                 tp = rules(brick, wall.mortar)
                 ps = sets[key] = ParameterSet(key, tp, cycle_params(tp))
+            return ps
+        mount = _mount(robot, st, [picks[index_of[bid]] for bid in st.bricks], b, [index_of[bid] for bid in st.bricks],
+                       params_of)
+        if mount is not None:
+            applicators.append({"station": st.id, **mount.to_json()})
+        for n, bid in enumerate(st.bricks, start=1):
+            i = index_of[bid]
+            pk = picks[i]
+            wall = walls[str(b.wall[i])]
+            brick = str(b.brick[i])
+            ps = params_of(i)
             bt = catalog.brick(brick)
             tasks.append(Pick(st.id, bid, pk.pallet, int(pk.slot), tuple(float(v) for v in pk.pick_pose), ps))
-            tasks.append(MortarPass(st.id, bid, wall.mortar, ps))
+            tasks.append(MortarPass(st.id, bid, wall.mortar, ps, mount))
             tasks.append(Place(st.id, bid, brick, (float(b.x[i]), float(b.y[i]), float(b.z[i]), float(b.yaw[i])),
                                (float(b.length[i]), bt.width, bt.height), bt.mass, ps))
             laid[i] = True
             set_lintels(n)
-    return Program(tuple(tasks), _pallets(site_plan, catalog), scene, sets, tuple(warnings))
+    return Program(tuple(tasks), _pallets(site_plan, catalog), scene, sets, tuple(warnings), tuple(applicators))
+
+
+def _mount(robot, st, picks, b, idx, params_of):
+    """The station's mortar applicator mount (:func:`kbts.applicator.choose_mount`), weighed with
+    the first brick's cycle parameters (pass length, clearance band, transfer fractions); None
+    without bricks or without a mortar pass."""
+    from kbts.applicator import choose_mount
+
+    if not idx:
+        return None
+    cyc = params_of(idx[0]).cycle
+    if not cyc.mortar:
+        return None
+    places = np.c_[b.x[idx], b.y[idx], b.z[idx], b.yaw[idx]].astype(float)
+    pk = np.array([p.pick_pose for p in picks], float)
+    return choose_mount(robot, (st.x, st.y, st.yaw), pk, places, cyc.mortar_pass_length, cyc.band,
+                        cyc.transfer_scales)
 
 
 def task_parameters(document: dict, task: dict) -> dict:

@@ -37,11 +37,14 @@ and the robot. Output: a :class:`SitePlan`.
    (``options.reflectors``). Then a large-neighbourhood search over the greedy's stops
    (:func:`kbts.stations.optimise_stations`, ``options.optimise_seconds``).
 5. **Pallets** (``"auto"``): when a stop needs bricks of a type and no pallet of that type with
-   bricks left is reachable, a full pallet is put beside the vehicle on the side away from the
-   wall (or in front / behind), at the first spot whose every slot the arm reaches from that
-   stop and whose deck overlaps no wall (with margin), obstacle, other pallet, station
-   footprint or driving corridor (the straight drives between consecutive stops). Depletion:
-   slots are taken top layer first (:mod:`kbts.stack`).
+   bricks left is reachable, a full pallet is put beside the vehicle, in front of or behind it
+   or around the arm, at the spot whose every slot the arm reaches from that stop, whose deck
+   overlaps no wall (with margin), obstacle, other pallet, station footprint or driving
+   corridor (the straight drives between consecutive stops) and is clear of the arm placing the
+   stop's bricks, with the shortest estimated transfers to the mortar applicator and the wall
+   (rule ``pallet-spot-shortest-transfers``, :mod:`kbts.pallet_place`, :mod:`kbts.applicator`;
+   named in the output's ``placed_by``). Depletion: slots are taken top layer first
+   (:mod:`kbts.stack`).
 6. **Routes** (:func:`motion.route.plan_route`) from the start (``site.start``; none when it is
    not given: the vehicle starts at the first stop) through the stops, around pallets too.
 
@@ -131,6 +134,7 @@ class SitePlan:
             "pallets": [{"id": p.id, "type": p.type.id, "brick": p.brick, "x": p.x, "y": p.y, "yaw": p.yaw,
                          "bricks": self.pallet_bricks.get(p.id, []),
                          "on_site": list(self.pallet_life.get(p.id, ())),
+                         **({"placed_by": {"rule": p.rule, **({"why": p.note} if p.note else {})}} if p.rule else {}),
                          **({"replaces": self.pallet_replaces[p.id]} if p.id in self.pallet_replaces else {}),
                          **({"set_down": "while the vehicle stands at its stop"} if p.id in self.pallets_at_stop
                             else {}),
@@ -366,7 +370,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
             for p in reversed(pallets):
                 if (p.brick == t and life[p.id][1] == k and stock.remaining(p.id) == 0 and p not in given_pallets
                         and p.id not in replaced):
-                    q = PlacedPallet(f"P{len(pallets) + 1}", p.type, t, p.x, p.y, p.yaw)
+                    q = PlacedPallet(f"P{len(pallets) + 1}", p.type, t, p.x, p.y, p.yaw, p.rule, p.note)
                     replaced.add(p.id)
                     if not reachable_slots(k, q).all():
                         continue
@@ -383,8 +387,9 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
             def drivable(cand: PlacedPallet) -> bool:
                 return drive_ok(k - 1, k, [cand]) and (k + 1 >= len(st_poses) or drive_ok(k, k + 1, [cand]))
 
+            work = poses[[i for i in lay_sets[k] if str(b.brick[i]) == t]]  # weighs the spots (issue 18)
             p, stays = _place_pallet(k, t, catalog, st_poses, st_side, footprint, base_map, alive(k, True), arm,
-                                     platform, brick_h[t], len(pallets) + 1, drivable)
+                                     platform, brick_h[t], len(pallets) + 1, drivable, work=work, robot=robot)
             pallets.append(p)
             life[p.id] = [k, k]
             if not stays:

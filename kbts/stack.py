@@ -34,7 +34,8 @@ class StackError(KbtsError):
 @dataclass(frozen=True)
 class PlacedPallet:
     """A pallet on site: id, catalogue type (PalletType), brick type id, centre (x, y) [m],
-    yaw [rad]."""
+    yaw [rad]; for an auto pallet the KBTS rule that chose its spot and why
+    (:mod:`kbts.pallet_place`)."""
 
     id: str
     type: object  # kbts.catalog.PalletType
@@ -42,6 +43,8 @@ class PlacedPallet:
     x: float
     y: float
     yaw: float
+    rule: str | None = None  # e.g. "pallet-spot-shortest-transfers" (None: given in the plan)
+    note: str | None = None
 
     @property
     def capacity(self) -> int:

@@ -17,6 +17,7 @@ import yaml
 
 from motion.arm import JOINT_NAMES, Arm
 from motion.errors import RobotDescriptionError
+from motion.robot_applicator import DEFAULT_MOUNT, MortarApplicatorSpec, parse_mortar_applicator
 
 DEFAULT_PATH = Path(__file__).resolve().parents[1] / "data" / "robots" / "construction-robot.yaml"
 
@@ -146,6 +147,7 @@ class LevelingSpec:
     drive: str
     inclinometers: tuple[InclinometerSpec, ...]
     tolerance: float  # [rad]
+    arm_may_move: bool = False  # the arm may move while the jacks run (arm_moves_while_levelling)
 
 
 @dataclass(frozen=True)
@@ -266,6 +268,8 @@ class Robot:
     control: ControlSpec
     raw: dict = field(repr=False)
     source: Path | None = None
+    mortar_applicator: MortarApplicatorSpec = field(
+        default_factory=lambda: MortarApplicatorSpec({"right": DEFAULT_MOUNT}, "right"))
 
     def drive(self, key: str) -> DriveSpec:
         """The drive preset ``key`` (``keb``, ``ls600``; KeyError if none)."""
@@ -554,7 +558,15 @@ def _leveling(doc: dict, drives: dict) -> LevelingSpec:
         names, positions, smin, smax, snom, _num(lv, "speed", p0, positive=True),
         _num(lv, "a_max", p0, positive=True), _num(lv, "j_max", p0, positive=True),
         _encoder(lv, p0), drive, tuple(incs), _num(lv, "tolerance", p0, positive=True),
+        _flag(lv, "arm_moves_while_levelling", p0),
     )
+
+
+def _flag(d: dict, key: str, path: str) -> bool:
+    v = d.get(key, False)
+    if not isinstance(v, bool):
+        _fail(f"{path}.{key}", f"must be true or false, got {v!r}")
+    return v
 
 
 def _gripper(doc: dict) -> GripperSpec:
@@ -623,6 +635,7 @@ def parse_robot(doc: Any, source: Path | None = None) -> Robot:
         name=name, arm=arm, arm_axes=axes, arm_links=links, payload_max=payload,
         platform=_platform(doc, drives), leveling=_leveling(doc, drives), gripper=_gripper(doc),
         drives=drives, sensors=_sensors(doc), control=_control(doc), raw=doc, source=source,
+        mortar_applicator=parse_mortar_applicator(doc),
     )
     if tuple(robot.control.groups["arm"].axes) != JOINT_NAMES:
         _fail("control.groups.arm.axes", f"must be {list(JOINT_NAMES)}")

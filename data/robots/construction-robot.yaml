@@ -143,6 +143,18 @@ leveling:
     - {name: incl_x, axis: x, position: [0.0, 0.0, 0.30]}
     - {name: incl_y, axis: y, position: [0.0, 0.0, 0.30]}
   tolerance: 0.0005    # [rad] levelled when |roll|, |pitch| below this
+  arm_moves_while_levelling: true  # the arm may start its first move while the jacks run (the
+                       # deck's tilt is measured again, arm at rest, before levelling is done)
+
+mortar_applicator:     # the nozzle the held brick's bed face passes over; it clamps onto one of
+                       # these deck mounts (platform frame): the held brick's centre at mid-pass
+                       # (x, y, z [m]) and the pass direction (yaw [rad])
+  mounts:
+    right:       [0.10, -0.75, 0.75, 0.0]     # beside the deck, right (0.78 m from the column)
+    left:        [0.10, 0.75, 0.75, 0.0]
+    front_right: [0.87, -0.63, 0.75, 0.733]   # front corners, pass across the radius (0.85 m)
+    front_left:  [0.87, 0.63, 0.75, -0.733]
+  default: right
 
 gripper:
   opening_min: 0.05    # [m] jaw opening range

@@ -73,18 +73,21 @@ def _lines(cyc: BrickCycle) -> list[tuple]:
     return out
 
 
-def plan_params(ex, place: Place):
-    """The cycle parameters of the place task, with the options' overrides."""
+def plan_params(ex, place: Place, mortar: MortarPass | None = None):
+    """The cycle parameters of the place task, the applicator where the mortar task's mount
+    puts it, then the options' overrides."""
     params = place.parameters.cycle
+    if mortar is not None and mortar.applicator is not None:
+        params = replace(params, mortar_station=tuple(mortar.applicator.station))
     if ex.opt.params:
         params = replace(params, **ex.opt.params)
     return params
 
 
-def plan_cycle(ex, pick: Pick, place: Place, T_base: np.ndarray) -> BrickCycle:
+def plan_cycle(ex, pick: Pick, place: Place, T_base: np.ndarray, mortar: MortarPass | None = None) -> BrickCycle:
     """The brick's cycle in the arm base frame ``T_base`` (4, 4), site frame, from the program's
     parameters (and the options' overrides). Raises UnreachableError / MotionError."""
-    params = plan_params(ex, place)
+    params = plan_params(ex, place, mortar)
     Tinv = np.linalg.inv(T_base)
     base_yaw = math.atan2(T_base[1, 0], T_base[0, 0])
 
@@ -105,7 +108,7 @@ def lay_brick(ex, pick: Pick, mortar: MortarPass | None, place: Place, T_base: n
     bid, sid = place.brick, place.station
     rec = ex.report.brick(bid, sid)
     try:
-        cyc = plan_cycle(ex, pick, place, T_base)
+        cyc = plan_cycle(ex, pick, place, T_base, mortar)
     except (UnreachableError, MotionError) as exc:
         rec.reason = f"not planned: {exc.message}"
         return rec
@@ -199,5 +202,5 @@ def lay_brick(ex, pick: Pick, mortar: MortarPass | None, place: Place, T_base: n
     rec.path_error = worst_path
     rec.cycle_time = cyc.duration
     rec.phases = {p.name: (p.duration, p.method) for p in cyc.phases}
-    rec.cycle_bound = cycle_bound(ex.robot.arm, cyc, plan_params(ex, place))
+    rec.cycle_bound = cycle_bound(ex.robot.arm, cyc, plan_params(ex, place, mortar))
     return rec

@@ -1,0 +1,132 @@
+"""Where the mortar applicator sits at a station, and what a layout costs in transfers
+(issue 18, item 3; the KBTS's site rules).
+
+A brick cycle swings the arm three times: from the pallet to the applicator, from the applicator
+to the wall, and back to the pallet (:mod:`motion.cycle_estimate`). The slew theta1 is the
+slowest joint over the angles these swings cover, so the cycle is shortest when pallet,
+applicator and wall lie close together around the column, the applicator between the other two.
+
+Two choices are made here, each named by the rule that makes it (in the plan output):
+
+- :data:`RULE_MOUNT` (``applicator-mount-shortest-transfers``): the applicator clamps onto the
+  deck mount (robot description ``mortar_applicator.mounts``) with the shortest estimated
+  transfers for the station's picks and places (:func:`choose_mount`);
+- :data:`RULE_PALLET` (``pallet-spot-shortest-transfers``, :mod:`kbts.pallet_place`): a pallet
+  is set down at the admissible spot (in reach, clear of the walls, obstacles, other pallets,
+  the vehicle, the drives and the arm's working plane) with the shortest estimated transfers
+  (:class:`StationEstimate`) for the station's bricks.
+
+Frames: poses (x, y, z, yaw) [m, rad] in the site frame; stations (x, y, yaw) of the vehicle.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from kbts.reach import arm_base_pose
+from motion.cycle_estimate import leg_times, line_top_joints, mortar_joints
+
+RULE_MOUNT = "applicator-mount-shortest-transfers"
+RULE_PALLET = "pallet-spot-shortest-transfers"
+RULE_PALLET_REACH = "pallet-spot-first-in-reach"  # no bricks to weigh spots by: the first admissible spot
+# what the estimates assume when the technology rules are not known yet (site planning)
+EST_BAND = 0.10  # [m] lines above pick and place
+EST_PASS = 0.25  # [m] mortar pass length
+MAX_SAMPLES = 24  # bricks of a station the estimate weighs (evenly spread)
+
+
+@dataclass(frozen=True)
+class MountChoice:
+    """A station's applicator mount: its ``name``, ``station`` (x, y, z, yaw) in the arm base
+    frame (:attr:`motion.pickplace.CycleParams.mortar_station`), the estimated transfers per
+    brick [s] with it and with the description's default mount, and the rule."""
+
+    name: str
+    station: tuple[float, float, float, float]
+    transfers_s: float
+    default_transfers_s: float
+    rule: str = RULE_MOUNT
+
+    def to_json(self) -> dict:
+        return {"mount": self.name, "station_arm_frame": [round(v, 4) for v in self.station],
+                "estimated_transfers_s": round(self.transfers_s, 3),
+                "default_mount_transfers_s": round(self.default_transfers_s, 3), "rule": self.rule}
+
+
+def to_arm_frame(platform, station, poses) -> np.ndarray:
+    """(N, 4) site-frame poses in the arm base frame of the vehicle at ``station`` (x, y, yaw)."""
+    base = arm_base_pose(platform, np.asarray(station, float)[None])[0]
+    p = np.atleast_2d(np.asarray(poses, float))
+    c, s = math.cos(base[3]), math.sin(base[3])
+    dx, dy = p[:, 0] - base[0], p[:, 1] - base[1]
+    return np.c_[c * dx + s * dy, -s * dx + c * dy, p[:, 2] - base[2], p[:, 3] - base[3]]
+
+
+def _sample(n: int) -> np.ndarray:
+    return np.unique(np.linspace(0, n - 1, min(n, MAX_SAMPLES)).round().astype(int)) if n else np.zeros(0, int)
+
+
+class StationEstimate:
+    """The estimated transfers of a station's cycles (:mod:`motion.cycle_estimate`) for the
+    bricks ``places`` ((N, 4) site frame, up to :data:`MAX_SAMPLES` of them evenly spread) from
+    the vehicle at ``station``, per applicator mount, for candidate picks: the places' and the
+    mounts' joints are solved once."""
+
+    def __init__(self, robot, station, places, pass_length: float = EST_PASS, band: float = EST_BAND,
+                 scales=(1.0, 1.0, 1.0)) -> None:
+        arm, platform, app = robot.arm, robot.platform, robot.mortar_applicator
+        self.robot, self.station, self.band, self.scales = robot, station, band, scales
+        self.index = _sample(len(places))
+        self.ql, self.okl = line_top_joints(arm, to_arm_frame(platform, station, np.asarray(places, float)[self.index]),
+                                            band)
+        self.mounts = {name: mortar_joints(arm, app.in_arm_frame(name, platform.arm_base), pass_length)
+                       for name in app.mounts}
+
+    def costs(self, picks) -> dict[str, float]:
+        """Mount name -> mean transfers per brick [s] (inf: not reachable) for ``picks`` (the
+        pick of each sampled brick, (len(index), 4) site frame)."""
+        arm = self.robot.arm
+        qp, okp = line_top_joints(arm, to_arm_frame(self.robot.platform, self.station, picks), self.band)
+        names = [n for n, m in self.mounts.items() if m is not None]
+        out = {n: math.inf for n in self.mounts}
+        if not names or not (okp & self.okl).all():
+            return out
+        n = len(qp)
+        # every leg of every mount in one batch: return, then per mount transfer and transfer_place
+        qa = [self.ql] + [x for nm in names for x in (qp, np.broadcast_to(self.mounts[nm][1], qp.shape))]
+        qb = [qp] + [x for nm in names for x in (np.broadcast_to(self.mounts[nm][0], qp.shape), self.ql)]
+        t = leg_times(arm, np.concatenate(qa), np.concatenate(qb), self.scales).reshape(-1, n)
+        ret = t[0]
+        for i, nm in enumerate(names):
+            out[nm] = float(np.mean(ret + t[1 + 2 * i] + t[2 + 2 * i]))
+        return out
+
+    def best(self, picks) -> tuple[float, str]:
+        """(the least mean transfers per brick [s], its mount; the default mount on ties)."""
+        costs = self.costs(picks)
+        default = self.robot.mortar_applicator.default
+        name = min(costs, key=lambda n: (costs[n], n != default))
+        return costs[name], name
+
+
+def mount_costs(robot, station, picks, places, pass_length: float = EST_PASS, band: float = EST_BAND,
+                scales=(1.0, 1.0, 1.0)) -> dict[str, float]:
+    """Mount name -> estimated mean transfers per brick [s] (inf: not reachable) for the cycles
+    ``picks[i]`` -> ``places[i]`` ((N, 4) site frame) from the vehicle at ``station``."""
+    est = StationEstimate(robot, station, places, pass_length, band, scales)
+    return est.costs(np.asarray(picks, float)[est.index])
+
+
+def choose_mount(robot, station, picks, places, pass_length: float, band: float, scales) -> MountChoice:
+    """The applicator mount for a station's cycles (:data:`RULE_MOUNT`); the default mount
+    when none is reachable or there are no bricks."""
+    app, platform = robot.mortar_applicator, robot.platform
+    if len(places) == 0:
+        return MountChoice(app.default, app.in_arm_frame(app.default, platform.arm_base), 0.0, 0.0)
+    costs = mount_costs(robot, station, picks, places, pass_length, band, scales)
+    name = min(costs, key=lambda n: (costs[n], n != app.default))
+    if not math.isfinite(costs[name]):
+        name = app.default
+    return MountChoice(name, app.in_arm_frame(name, platform.arm_base), costs[name], costs[app.default])

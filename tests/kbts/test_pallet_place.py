@@ -1,0 +1,132 @@
+"""Pallets and the mortar applicator placed for time (issue 18, item 3): a pallet spot among
+the admissible ones with the shortest estimated transfers, the applicator on the deck mount
+between pallet and wall, each named by its rule; every validity check of the reach-only
+placement still holds."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import shapely
+
+import kbts.site as site_mod
+from kbts.applicator import RULE_MOUNT, RULE_PALLET, RULE_PALLET_REACH, choose_mount, mount_costs, to_arm_frame
+from kbts.catalog import Catalog
+from kbts.layout import layout_plan
+from kbts.program import MortarPass, build_program
+from kbts.reach import reach_matrix
+from kbts.site import plan_site_work, wall_footprint
+from kbts.spec import check_plan, parse_plan
+from kbts.stack import slot_poses
+from motion.robot import load_robot
+
+CAT = Catalog.from_seed()
+ROBOT = load_robot()
+
+
+def _small_wall():
+    doc = {"schema": "wallbuilder/plan@1", "units": "mm", "name": "short",
+           "defaults": {"brick": "uk-215x102.5x65", "mortar": "m4", "thickness": 102.5},
+           "site": {"boundary": [[-3000, -3000], [5000, -3000], [5000, 3000], [-3000, 3000]],
+                    "reflectors": [[-2000, -2000, 500], [4000, -2000, 500], [1000, 2500, 500]]},
+           "walls": [{"id": "W", "start": [0, 0], "end": [1800, 0], "height": 300}]}
+    plan = parse_plan(doc)
+    check_plan(plan, CAT)
+    return plan, layout_plan(plan, CAT)
+
+
+def _swing(sp, layout) -> float:
+    """Mean slew [rad] between a brick's pick and its place about the arm axis of its station."""
+    b = layout.bricks
+    picks = {p.brick: p for p in sp.picks}
+    out = []
+    for st in sp.stations:
+        for bid in st.bricks:
+            i = int(np.flatnonzero(b.id == bid)[0])
+            pk = to_arm_frame(ROBOT.platform, (st.x, st.y, st.yaw), [picks[bid].pick_pose])[0]
+            pl = to_arm_frame(ROBOT.platform, (st.x, st.y, st.yaw), [[b.x[i], b.y[i], b.z[i], b.yaw[i]]])[0]
+            out.append(abs(math.remainder(math.atan2(pk[1], pk[0]) - math.atan2(pl[1], pl[0]), 2 * math.pi)))
+    return float(np.mean(out))
+
+
+def _transfers(sp, layout) -> float:
+    """Estimated transfers per brick [s] with each station's best applicator mount."""
+    b = layout.bricks
+    picks = {p.brick: p for p in sp.picks}
+    tot = []
+    for st in sp.stations:
+        idx = [int(np.flatnonzero(b.id == bid)[0]) for bid in st.bricks]
+        pk = np.array([picks[bid].pick_pose for bid in st.bricks])
+        pl = np.c_[b.x[idx], b.y[idx], b.z[idx], b.yaw[idx]]
+        tot.append(min(mount_costs(ROBOT, (st.x, st.y, st.yaw), pk, pl).values()))
+    return float(np.mean(tot))
+
+
+@pytest.fixture(scope="module")
+def both():
+    plan, layout = _small_wall()
+    timed = plan_site_work(plan, layout, CAT, ROBOT)
+    orig = site_mod._place_pallet
+
+    def reach_only(*a, work=None, robot=None, **kw):
+        return orig(*a, **kw)
+    mp = pytest.MonkeyPatch()
+    mp.setattr(site_mod, "_place_pallet", reach_only)
+    try:
+        reach = plan_site_work(plan, layout, CAT, ROBOT)
+    finally:
+        mp.undo()
+    return plan, layout, timed, reach
+
+
+def test_pallet_spot_shortens_the_swing_and_the_transfers(both):
+    plan, layout, timed, reach = both
+    assert [p.rule for p in timed.pallets] == [RULE_PALLET] * len(timed.pallets)
+    assert [p.rule for p in reach.pallets] == [RULE_PALLET_REACH] * len(reach.pallets)
+    assert _swing(timed, layout) < 0.6 * _swing(reach, layout)
+    assert _transfers(timed, layout) < _transfers(reach, layout) - 1.0
+    d = timed.to_json()["pallets"][0]["placed_by"]
+    assert d["rule"] == RULE_PALLET and "estimated transfers" in d["why"]
+
+
+def test_the_timed_pallet_keeps_every_validity_check(both):
+    plan, layout, timed, _ = both
+    walls = [shapely.Polygon(wall_footprint(w, 0.0).polygon) for w in plan.walls]
+    boundary = shapely.Polygon(plan.site.boundary)
+    for p in timed.pallets:
+        poly = shapely.Polygon(p.footprint())
+        assert boundary.contains(poly)
+        assert all(poly.intersection(w).area < 1e-9 for w in walls)
+        first = next(s for s in timed.stations if s.id == timed.pallet_life[p.id][0])
+        slots = slot_poses(p, CAT.brick(p.brick).height, np.arange(p.capacity))
+        assert reach_matrix(ROBOT.arm, ROBOT.platform, np.array([[first.x, first.y, first.yaw]]), slots)[0].all()
+        for s in timed.stations:  # off the vehicle
+            assert not poly.intersects(shapely.Polygon(site_mod.Footprint(ROBOT.platform.length, ROBOT.platform.width)
+                                                       .corners(s.x, s.y, s.yaw)))
+    assert not timed.collisions  # the arm placing the bricks keeps clear of the pallet
+
+
+def test_applicator_mount_between_pallet_and_wall(both):
+    plan, layout, timed, _ = both
+    prog = build_program(plan, layout, timed, CAT, ROBOT)
+    mortars = [t for t in prog.tasks if isinstance(t, MortarPass)]
+    assert mortars and all(t.applicator is not None and t.applicator.rule == RULE_MOUNT for t in mortars)
+    for a in prog.applicators:
+        assert a["estimated_transfers_s"] <= a["default_mount_transfers_s"] + 1e-9
+    doc = prog.to_json()
+    assert doc["mortar_applicator"][0]["rule"] == RULE_MOUNT
+    assert next(t for t in doc["program"] if t["task"] == "mortar")["applicator"]["rule"] == RULE_MOUNT
+
+
+def test_choose_mount_on_the_wall_side():
+    """A wall on the vehicle's left, the picks ahead: the applicator goes on a left mount, and a
+    wall on the right puts it on a right one."""
+    st = (0.0, 0.0, 0.0)
+    ax = ROBOT.platform.arm_base[0]
+    picks = np.array([[ax + 1.4, 0.0, 0.8, 0.0]] * 6)
+    for side in (1.0, -1.0):
+        places = np.array([[ax + x, side * 0.85, 0.05, 0.0] for x in np.linspace(-0.4, 1.2, 6)])
+        ch = choose_mount(ROBOT, st, picks, places, 0.215, 0.08, (0.8, 1.0, 0.512))
+        assert math.copysign(1.0, ch.station[1]) == side, ch
+        assert ch.transfers_s < ch.default_transfers_s or ch.name == ROBOT.mortar_applicator.default
