@@ -19,6 +19,7 @@ from __future__ import annotations
 import logging
 from dataclasses import dataclass
 
+from kbts.errors import KbtsError
 from kbts.layout import Layout, LayoutOptions, layout_plan
 from kbts.storeys import cap_stacked, storey_groups, storeys_doc
 from motion.progress import Cancel, Progress, check_cancel
@@ -58,7 +59,15 @@ def run_plan(plan, catalog, robot=None, progress: Progress | None = None, cancel
         from kbts.program import build_program
         from kbts.site import plan_site_work
 
-        site = plan_site_work(plan, layout, catalog, robot, progress=progress, cancel=cancel)
+        try:
+            site = plan_site_work(plan, layout, catalog, robot, progress=progress, cancel=cancel)
+        except KbtsError as exc:
+            if exc.code != "unreachable_bricks" or len(groups) < 2:
+                raise
+            names = ", ".join(repr(g[0]) for g in groups)
+            raise type(exc)(f"{exc.message} (the plan has {len(groups)} storeys, {names}, and the robot stands on the "
+                            "site's ground: select storeys with the storeys import option, wallbuilder plan --storey "
+                            "NAME)", code=exc.code, path=exc.path) from None
         document.update(site.to_json())
         program = build_program(plan, layout, site, catalog, robot)
         document.update(program.to_json())

@@ -125,3 +125,20 @@ def test_cli_lays_every_storey_and_plots_one_figure_each(tmp_path):
                                  "--database-url", f"sqlite:///{tmp_path / 'none.db'}"])
     assert r.exit_code == 0, r.output
     assert (tmp_path / "og.png").exists()  # one storey: the file as named
+
+
+def test_an_upper_storey_out_of_the_robots_reach_is_refused_naming_the_storeys(catalog):
+    from kbts.errors import KbtsError
+    from kbts.pipeline import run_plan
+    from motion.robot import load_robot
+
+    doc = _two_storeys(h=0.45, z=4.0)  # the upper storey stands 4 m up, on walls of its own
+    doc["walls"] = [w for w in doc["walls"] if w["storey"] == "EG"] + [
+        {**w, "start": [x + 6.0 for x in w["start"]], "end": [x + 6.0 for x in w["end"]]}
+        for w in doc["walls"] if w["storey"] == "OG"]
+    plan = parse_plan(doc)
+    check_plan(plan, catalog)
+    with pytest.raises(KbtsError) as ei:
+        run_plan(plan, catalog, robot=load_robot())
+    assert ei.value.code == "unreachable_bricks"
+    assert "2 storeys, 'EG', 'OG'" in ei.value.message and "--storey" in ei.value.message
