@@ -14,7 +14,7 @@ from kbts import bond as bondmod
 from kbts.errors import CatalogError, LayoutError
 from kbts.fill import closer_inside, fill_segment, repair
 from kbts.layout_model import LayoutOptions
-from kbts.openings import LintelPlacement, OpeningSpan, blocked_courses, choose_lintel, lintel_course, lintel_slots, place_lintel
+from kbts.openings import LintelPlacement, OpeningSpan, choose_lintel, lintel_slots, place_lintel
 from kbts.run_context import EPS, RunCtx, check_clear, course_extent, opening_spans, quoin_split
 
 
@@ -59,7 +59,7 @@ def _place_one(ctx: RunCtx, op: OpeningSpan, lt, kl: int, options: LayoutOptions
             else:
                 own.append(g)
     joints = np.sort(np.concatenate(near)) if near else np.empty(0)
-    return place_lintel(op, lt, ctx.h, ctx.bed, f"{wall_id}-L-{op.id}", joints, ctx.j,
+    return place_lintel(op, lt, kl, ctx.h, ctx.bed, f"{wall_id}-L-{op.id}", joints, ctx.j,
                         options.perpend_lap_fraction * ctx.l, own, _lintel_pmin(ctx, kl), lo=lo, hi=hi)
 
 
@@ -142,9 +142,9 @@ def plan_courses(plan, catalog, ctx: RunCtx, warnings: list[str], options: Layou
     tops = []  # (opening, lintel course) of the openings that get a lintel, along the run
     for op in spans:
         check_clear(ctx, op, op.s0, op.s1, "the side", plan)
-        for k in blocked_courses(op.sill, op.head, ctx.h, ctx.bed, ctx.n_courses):
+        for k in ctx.levels.blocked(op.sill, op.head, ctx.n_courses):
             blocked[k].append((op.s0, op.s1, False))
-        kl = lintel_course(op.head, ctx.h, ctx.bed)
+        kl = ctx.levels.lintel_course(op.head)
         if kl > ctx.n_courses:
             wall = plan.walls[op.wall_index]
             warnings.append(f"opening {op.id!r} of wall {wall.id!r} reaches the top of the wall: no lintel")

@@ -36,6 +36,7 @@ import numpy as np
 from kbts.catalog.rules import resolve_masonry
 from kbts.courses import fill_run, plan_courses
 from kbts.errors import CatalogError, LayoutError
+from kbts.gauge import plan_levels
 from kbts.junctions import WallGeom, check_footprints, find_junctions
 from kbts.layout_model import BrickTable, Layout, LayoutOptions, Lintel, WallInfo
 from kbts.layout_tables import bricks_table, count_quantities, placed_lintels, wall_infos
@@ -99,11 +100,12 @@ def layout_plan(plan, catalog, progress=None, cancel=None, options: LayoutOption
     # head-joint range of each mortar [m]: the joint adjustment stays inside it
     joints = {m.id: (m.head_joint_min, m.head_joint_max) for m in catalog.mortars.values()}
     masonry = functools.lru_cache(maxsize=None)(lambda b, m: resolve_masonry(catalog, b, m))
-    ctxs = [make_ctx(plan, bricks, junc, r, options, shifts, outer, joints, masonry) for r in range(len(junc.runs))]
+    levels, gauge_info = plan_levels(plan, catalog, bricks, junc, masonry, n_courses)
+    ctxs = [make_ctx(plan, bricks, junc, r, options, shifts, outer, joints, masonry, levels) for r in range(len(junc.runs))]
     for _ in range(3):  # stems' anchors depend on the runs they meet: settle in a few passes
         if not choose_tee_parity(junc, ctxs):
             break
-        ctxs = [make_ctx(plan, bricks, junc, r, options, shifts, outer, joints, masonry) for r in range(len(junc.runs))]
+        ctxs = [make_ctx(plan, bricks, junc, r, options, shifts, outer, joints, masonry, levels) for r in range(len(junc.runs))]
     lintels: list[LintelPlacement] = []
     for r, ctx in enumerate(ctxs):
         check_cancel(cancel, "layout")
@@ -129,11 +131,12 @@ def layout_plan(plan, catalog, progress=None, cancel=None, options: LayoutOption
     masonry = {"rules": sorted({rid for c in ctxs if c.rules is not None for rid in c.rules.rules_used()})}
     masonry.update(check_laps(plan, ctxs, bricks_t, lint, warnings))
     masonry["openings"] = built_openings(plan, ctxs, warnings)
+    masonry["gauge"] = gauge_info
     lift, masonry["lift"] = lifts(bricks_t, ctxs)
     bricks_t = replace(bricks_t, lift=lift)
     masonry["movement_joints"] = movement_joints(plan, ctxs, warnings)
     masonry["slenderness"] = slenderness(plan, ctxs, junc, warnings)
-    walls = wall_infos(plan, bricks, junc)
+    walls = wall_infos(plan, bricks, junc, ctxs)
     built = {w.id: round(w.built_height, 6) for w in walls}
     quantities = count_quantities(plan, catalog, bricks_t, lint, ctxs)
     log.info("laid out %d bricks and %d lintels in %d walls", len(bricks_t), len(lint), len(plan.walls))

@@ -62,7 +62,7 @@ def bricks_table(plan, ctxs: list[RunCtx], junc: Junctions) -> dict:
         cols["header"].append(hdr)
         cols["x"].append(run.origin[0] + sc * run.u[0] + oc * run.n[0])
         cols["y"].append(run.origin[1] + sc * run.u[1] + oc * run.n[1])
-        cols["z"].append(ctx.base_z + ctx.bed + (course - 1) * (ctx.h + ctx.bed) + ctx.h / 2)
+        cols["z"].append(ctx.base_z + ctx.levels.under(course) + ctx.h / 2)
         cols["yaw"].append(yaw)
         cols["wall_index"].append(widx)
         cols["brick"].append(np.full(n, ctx.brick_id, dtype=object))
@@ -71,7 +71,7 @@ def bricks_table(plan, ctxs: list[RunCtx], junc: Junctions) -> dict:
         cols["across"].append(2 * half_across)
         cols["kind"].append(bondmod.classify(along, hdr, ctx.l, ctx.w, ctx.j_nominal))
         cols["height"].append(np.full(n, ctx.h))
-        cols["bed"].append(np.full(n, ctx.bed))
+        cols["bed"].append(ctx.levels.bed_under(course))
     out = {}
     for k, v in cols.items():
         out[k] = np.concatenate(v) if v else np.empty(0)
@@ -114,7 +114,7 @@ def placed_lintels(plan, ctxs: list[RunCtx], placements: list[LintelPlacement]) 
         run = ctx.run
         sc = (lp.s0 + lp.s1) / 2
         xy = run.origin + sc * run.u
-        zb = ctx.base_z + ctx.bed + (lp.course - 1) * (ctx.h + ctx.bed)
+        zb = ctx.base_z + ctx.levels.under(lp.course)
         out.append(Lintel(
             id=lp.id, wall=plan.walls[lp.wall_index].id, wall_index=lp.wall_index, opening=lp.opening.id,
             type=lp.type.id, run=ctx.index, length=lp.type.length, width=lp.type.width, height=lp.type.height,
@@ -124,7 +124,9 @@ def placed_lintels(plan, ctxs: list[RunCtx], placements: list[LintelPlacement]) 
     return out
 
 
-def wall_infos(plan, bricks, junc: Junctions) -> list[WallInfo]:
+def wall_infos(plan, bricks, junc: Junctions, ctxs: list[RunCtx] | None = None) -> list[WallInfo]:
+    """Each wall as laid; its built height is the top of its last course on the run's levels."""
+    by_run = {c.index: c for c in ctxs or []}
     out = []
     for i, w in enumerate(plan.walls):
         b = bricks[i]
@@ -132,7 +134,8 @@ def wall_infos(plan, bricks, junc: Junctions) -> list[WallInfo]:
         rw = next(m for m in junc.runs[r].walls if m.index == i)
         n = n_courses(w, b)
         out.append(WallInfo(
-            w.id, i, r, rw.s0, rw.s1, rw.reversed, w.base_z, w.height, n * course_pitch(w, b), w.thickness, n,
+            w.id, i, r, rw.s0, rw.s1, rw.reversed, w.base_z, w.height,
+            by_run[r].levels.top(n) if r in by_run else n * course_pitch(w, b), w.thickness, n,
             b.height, w.bed_joint, w.head_joint,
             tuple((o.id, o.offset, o.width, o.sill, o.head) for o in w.openings)))
     return out

@@ -3,8 +3,9 @@
 
 - laps: every perpend laps the course below by the EN 1996-1-1 8.1.4 minimum
   (:mod:`kbts.laps`), or a warning gives the figure, the course and the place;
-- gauge: each opening's built sill and head (the course lines it lands on) beside the drawn
-  ones; a warning with the difference where they differ;
+- gauge: each opening's built sill and head (the course lines it lands on, as the gauge rod of
+  :mod:`kbts.gauge` set them out) beside the drawn ones; a warning with the difference where
+  no bed joint in the rule's range could bring them together;
 - lift per day: each brick's lift (day of work, 1 = first) from the height of its top;
 - movement joints: a run longer than the rule's spacing gets a warning with the positions the
   joints belong at;
@@ -22,7 +23,6 @@ import math
 import numpy as np
 
 from kbts.laps import measure_laps
-from kbts.openings import blocked_courses, lintel_course
 
 PLAN_NOTICES = ("gauge: ", "movement joints: ", "slenderness: ")
 TOL_GAUGE = 1e-3  # 1 mm: a built sill or head this close to the drawn one is on it [m]
@@ -67,19 +67,20 @@ def check_laps(plan, ctxs, table, lintels, warnings: list[str]) -> dict:
 
 def built_openings(plan, ctxs, warnings: list[str]) -> list[dict]:
     """Each opening as built (sill: top of the course under it; head: underside of its lintel
-    course, above ``base_z`` [m]) beside the drawn one; a warning where they differ."""
+    course, above ``base_z`` [m]) beside the drawn one; a warning with the difference where the
+    gauge rod (:mod:`kbts.gauge`) could not bring them onto course lines."""
     by_wall = {rw.index: ctx for ctx in ctxs for rw in ctx.run.walls}
     out = []
     for wi, w in enumerate(plan.walls):
         ctx = by_wall.get(wi)
         if ctx is None:
             continue
-        c = ctx.h + ctx.bed
+        lv = ctx.levels
         for o in w.openings:
-            rng = blocked_courses(o.sill, o.head, ctx.h, ctx.bed, ctx.n_courses)
-            sill = (rng.start - 1) * c if len(rng) else o.sill
-            kl = lintel_course(o.head, ctx.h, ctx.bed)
-            head = ctx.bed + (kl - 1) * c if kl <= ctx.n_courses else min(o.head, ctx.n_courses * c)
+            rng = lv.blocked(o.sill, o.head, ctx.n_courses)
+            sill = lv.top(rng.start - 1) if len(rng) else o.sill
+            kl = lv.lintel_course(o.head)
+            head = lv.under(kl) if kl <= ctx.n_courses else min(o.head, lv.top(ctx.n_courses))
             d_sill, d_head = sill - o.sill, head - o.head
             out.append({"wall": w.id, "opening": o.id, "sill": round(o.sill, 6), "head": round(o.head, 6),
                         "built_sill": round(sill, 6), "built_head": round(head, 6)})
@@ -87,9 +88,9 @@ def built_openings(plan, ctxs, warnings: list[str]) -> list[dict]:
                 rule = ""
                 if ctx.rules is not None and ctx.rules.gauge_bed_joint_min is not None:
                     g = ctx.rules
-                    rule = (f"; the courses ({c * 1e3:.0f} mm) were not set out to it (rule {g.gauge_bed_joint_min.rule}: "
-                            f"bed joints {g.value('gauge_bed_joint_min', 0) * 1e3:.0f} to "
-                            f"{g.value('gauge_bed_joint_max', 0) * 1e3:.0f} mm)")
+                    rule = (f"; no bed joint within {g.value('gauge_bed_joint_min', 0) * 1e3:.0f} to "
+                            f"{g.value('gauge_bed_joint_max', 0) * 1e3:.0f} mm brings it onto a course line of "
+                            f"{ctx.h * 1e3:.0f} mm units (rule {g.gauge_bed_joint_min.rule})")
                 warnings.append(
                     f"gauge: opening {o.id!r} of wall {w.id!r} is built {sill * 1e3:.0f} to {head * 1e3:.0f} mm, drawn "
                     f"{o.sill * 1e3:.0f} to {o.head * 1e3:.0f} mm (sill {d_sill * 1e3:+.0f} mm, head {d_head * 1e3:+.0f} mm)"

@@ -97,11 +97,12 @@ def choose_lintel(catalog, span: float, width: float, h: float, bed: float) -> L
                                       lt.material != "concrete", lt.id))
 
 
-def place_lintel(op: OpeningSpan, lintel: LintelType, h: float, bed: float, lintel_id: str,
+def place_lintel(op: OpeningSpan, lintel: LintelType, course: int, h: float, bed: float, lintel_id: str,
                  joints: np.ndarray | None = None, j: float = 0.0, q: float = 0.0,
                  own: list[np.ndarray] | None = None, pmin: float = 0.0,
                  lo: float = -np.inf, hi: float = np.inf) -> LintelPlacement | None:
-    """Place ``lintel`` over ``op`` with at least ``min_bearing`` on both sides.
+    """Place ``lintel`` over ``op``, in course slot ``course`` (its first), with at least
+    ``min_bearing`` on both sides.
 
     Centred, unless the bond grid is given: ``joints`` (sorted head-joint positions of the
     courses just below and above the lintel [m]) and ``own`` (those of each course the lintel
@@ -140,7 +141,7 @@ def place_lintel(op: OpeningSpan, lintel: LintelType, h: float, bed: float, lint
     return LintelPlacement(
         id=lintel_id, wall_index=op.wall_index, opening=op, type=lintel,
         s0=op.s0 - left, s1=op.s1 + (spare - left),
-        course=lintel_course(op.head, h, bed), courses=lintel_slots(lintel.height, h, bed),
+        course=course, courses=lintel_slots(lintel.height, h, bed),
         bearing=min(left, spare - left), openings=(op.id,))
 
 

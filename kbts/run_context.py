@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from kbts import bond as bondmod
+from kbts import gauge
 from kbts.errors import LayoutError
 from kbts.fill import fill_segment
 from kbts.junctions import Junctions, Run
@@ -57,6 +58,7 @@ class RunCtx:
     rules: object = None  # kbts.catalog.rules.MasonryRules of the run's brick and mortar
     shift: int = 0  # course-type offset of the bond (English corners: the two walls differ)
     english_ends: tuple = (None, None)  # per end: index of the outer leaf at an English corner
+    levels: object = None  # kbts.gauge.CourseLevels: each course's underside above base_z [m]
 
     def pattern(self, k: int) -> bondmod.CoursePattern:
         return bondmod.course_pattern(self.bond, k + self.shift, self.l, self.w, self.j)
@@ -252,7 +254,7 @@ def quoin_split(ctx: RunCtx, k: int, segs: list) -> list:
 
 def make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions,
               shifts: dict | None = None, outer: dict | None = None,
-              joints: dict[str, tuple[float, float]] | None = None, masonry=None) -> RunCtx:
+              joints: dict[str, tuple[float, float]] | None = None, masonry=None, levels=None) -> RunCtx:
     """The context of run ``r``; ``masonry(brick_id, mortar_id)`` gives the
     :class:`kbts.catalog.rules.MasonryRules` (None: no masonry rules)."""
     run = junc.runs[r]
@@ -280,6 +282,7 @@ def make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions,
                   first.head_joint, first.head_joint, first.thickness, first.base_z, mcf,
                   wall_courses, end_courses)
     ctx.n_courses = max(wall_courses)
+    ctx.levels = (levels or {}).get(r) or gauge.uniform(ctx.n_courses, ctx.h, ctx.bed)
     if masonry is not None:
         ctx.rules = masonry(first.brick, first.mortar)
         ctx.min_cut_length = ctx.rules.value("min_cut_length", 0.0)

@@ -105,7 +105,11 @@ def test_room(room):
     assert all(lt.course == 29 for lt in layout.lintels)  # (2100 - 10) / 75 = 27.9 -> slot 29
     assert counts(layout, "S", 29) == {"full": 14, "half": 0, "three_quarter": 0, "quarter": 0, "header": 0,
                                        "cut": 2, "total": 16}
-    assert list(layout.built_height.values()) == pytest.approx([2.4] * 4)  # 32 courses * 75 mm
+    # the gauge rod puts the sills (900 mm, 12 courses of 10 mm joints) and heads (2100 mm, 17 more of
+    # 9.41 mm; 2110 mm before) on course lines; the 3 courses above the lintels then reach 2396 mm
+    # at the range's 12 mm joints (32 courses * 75 mm = 2400 mm before)
+    assert [o["built_head"] for o in layout.masonry["openings"]] == pytest.approx([2.1] * 3, abs=1e-6)
+    assert list(layout.built_height.values()) == pytest.approx([2.396] * 4, abs=1e-6)
 
 
 def test_house(house):

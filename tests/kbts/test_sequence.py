@@ -45,7 +45,8 @@ def test_supports_are_the_items_directly_below(room):
         for s in t.supports_of(i):
             if s < n:
                 assert t.course[s] == t.course[i] - 1
-                assert abs(t.z[i] - t.z[s] - 0.075) < 1e-9  # one course (65 + 10 mm) lower
+                # one course lower: 65 mm and a bed joint the gauge rod kept within 8 to 12 mm
+                assert 0.065 + 0.008 - 1e-9 <= t.z[i] - t.z[s] <= 0.065 + 0.012 + 1e-9
             else:
                 lt = layout.lintels[s - n]
                 assert lt.course + lt.courses == t.course[i]
