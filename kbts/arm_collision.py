@@ -110,80 +110,145 @@ class _World:
         return out
 
 
+class _Prober:
+    """The place move of one brick from one stop as FCL probes (module docstring)."""
+
+    def __init__(self, plan, layout, robot) -> None:
+        self.b = layout.bricks
+        self.arm, self.platform = robot.arm, robot.platform
+        self.iarm = reach_arm(self.arm, self.platform)
+        self.deck_z = float(self.platform.arm_base[2]) - DECK_GAP
+        self.wall_yaw = {w.id: float(w.yaw) for w in plan.walls}
+
+    def size(self, i: int) -> tuple[float, float, float]:
+        b = self.b
+        return (float(b.along[i]) - 2 * CLEARANCE, float(b.across[i]) - 2 * CLEARANCE,
+                float(b.height[i]) - 2 * CLEARANCE)
+
+    def brick_box(self, i: int):
+        b = self.b
+        return _box(self.size(i), (b.x[i], b.y[i], b.z[i]), self.wall_yaw[str(b.wall[i])])
+
+    def vehicle(self, pose) -> tuple:
+        return _box((self.platform.length, self.platform.width, self.deck_z), (pose[0], pose[1], self.deck_z / 2),
+                    pose[2])
+
+    def probes(self, pose, i: int) -> tuple["_World", dict, int]:
+        """(probes, geometry id -> (part, height [m]), samples) of brick i's place move from
+        the vehicle pose (x, y, yaw)."""
+        b, arm = self.b, self.arm
+        base = arm_base_pose(self.platform, np.array([pose], float))[0]
+        c, s = math.cos(base[3]), math.sin(base[3])
+        rot = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+        dx, dy = float(b.x[i] - base[0]), float(b.y[i] - base[1])
+        lx, ly = c * dx + s * dy, -s * dx + c * dy
+        lz = float(b.z[i] - base[2])
+        lyaw = arm.brick_yaw_for(lx, ly, float(b.yaw[i] - base[3]))
+        T = arm.brick_tool_pose_batch(np.array([[lx, ly, lz + h, lyaw] for h in SAMPLES]))
+        q, ok = self.iarm.inverse_batch(T)
+        size = self.size(i)
+        probes = _World()
+        part_of: dict[int, tuple[str, float]] = {}
+        n = 0
+        for h, qq, good in zip(SAMPLES, q, ok):
+            if not good:
+                continue
+            n += 1
+            pts = arm.linkage_points(qq)
+            w = {k: rot @ v + base[:3] for k, v in pts.items()}
+            top = w["P"] + np.array([0.0, 0.0, size[2] / 2 + CLEARANCE + GRIPPER_RADIUS])
+            for (obj, geom), part in ((_capsule(w["O"], w["E"], LINK_RADIUS), "link O-E"),
+                                      (_capsule(w["E"], w["G"], LINK_RADIUS), "link E-G"),
+                                      (_capsule(w["C"], w["F"], LINK_RADIUS), "link C-F"),
+                                      (_capsule(w["G"], w["H"], LINK_RADIUS), "wrist"),
+                                      (_capsule(w["H"], top, GRIPPER_RADIUS), "gripper"),
+                                      (_box(size, (b.x[i], b.y[i], b.z[i] + h), self.wall_yaw[str(b.wall[i])]),
+                                       "held brick")):
+                probes.add(obj, geom, part)
+                part_of[id(geom)] = (part, float(h))
+        return probes, part_of, n
+
+    @staticmethod
+    def first_hit(probes: "_World", part_of: dict, worlds) -> tuple[str, float] | None:
+        """(what touches what, height [m]) of the first contact with any of ``worlds``, or None."""
+        for world in worlds:
+            for g_probe, g_world in probes.hits(world, limit=8):
+                part, h = part_of[g_probe]
+                what = world.names[g_world]
+                if part == "link O-E" and what == "vehicle":  # the column stands on the deck
+                    continue
+                return f"{part} touches {what}", h
+        return None
+
+
 def check_place_moves(plan, layout, site_plan, robot, catalog) -> tuple[list[Collision], int]:
     """(collisions, place-move samples checked) for every brick of ``site_plan`` (module
     docstring), in build order."""
     b = layout.bricks
-    arm, platform = robot.arm, robot.platform
     index = {str(bid): i for i, bid in enumerate(b.id)}
     lintels = {lt.id: lt for lt in layout.lintels}
+    pr = _Prober(plan, layout, robot)
     built = _World()
     collisions: list[Collision] = []
     checked = 0
-    iarm = reach_arm(arm, platform)
-    deck_z = float(platform.arm_base[2]) - DECK_GAP
     order = {st.id: k for k, st in enumerate(site_plan.stations)}
-    wall_yaw = {w.id: float(w.yaw) for w in plan.walls}
     for k, st in enumerate(site_plan.stations):
         idx = np.array([index[bid] for bid in st.bricks], int)
-        # what stands around the stop: the vehicle and the pallets on site then
-        local = _World()
-        local.add(*_box((platform.length, platform.width, deck_z), (st.x, st.y, deck_z / 2), st.yaw), "vehicle")
-        for p in site_plan.pallets:
-            first, last = site_plan.pallet_life.get(p.id, (None, None))
-            if first is None or not (order[first] <= k <= order[last]):
-                continue
-            h = p.type.height + p.type.layers * catalog.brick(p.brick).height
-            local.add(*_box((p.type.length, p.type.width, h), (p.x, p.y, h / 2), p.yaw), f"pallet {p.id}")
+        local = _local_world(pr, site_plan, catalog, order, k, (st.x, st.y, st.yaw))
         if len(idx) == 0:
             continue
-        base = arm_base_pose(platform, np.array([[st.x, st.y, st.yaw]]))[0]
-        c, s = math.cos(base[3]), math.sin(base[3])
-        rot = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
         for i in idx:
-            bid = str(b.id[i])
-            dx, dy = float(b.x[i] - base[0]), float(b.y[i] - base[1])
-            lx, ly = c * dx + s * dy, -s * dx + c * dy
-            lz = float(b.z[i] - base[2])
-            lyaw = arm.brick_yaw_for(lx, ly, float(b.yaw[i] - base[3]))
-            T = arm.brick_tool_pose_batch(np.array([[lx, ly, lz + h, lyaw] for h in SAMPLES]))
-            q, ok = iarm.inverse_batch(T)
-            size = (float(b.along[i]) - 2 * CLEARANCE, float(b.across[i]) - 2 * CLEARANCE,
-                    float(b.height[i]) - 2 * CLEARANCE)
-            probes = _World()
-            part_of: dict[int, tuple[str, float]] = {}
-            for h, qq, good in zip(SAMPLES, q, ok):
-                if not good:
-                    continue
-                checked += 1
-                pts = arm.linkage_points(qq)
-                w = {n: rot @ v + base[:3] for n, v in pts.items()}
-                top = w["P"] + np.array([0.0, 0.0, size[2] / 2 + CLEARANCE + GRIPPER_RADIUS])
-                for (obj, geom), part in ((_capsule(w["O"], w["E"], LINK_RADIUS), "link O-E"),
-                                          (_capsule(w["E"], w["G"], LINK_RADIUS), "link E-G"),
-                                          (_capsule(w["C"], w["F"], LINK_RADIUS), "link C-F"),
-                                          (_capsule(w["G"], w["H"], LINK_RADIUS), "wrist"),
-                                          (_capsule(w["H"], top, GRIPPER_RADIUS), "gripper"),
-                                          (_box(size, (b.x[i], b.y[i], b.z[i] + h), wall_yaw[str(b.wall[i])]),
-                                           "held brick")):
-                    probes.add(obj, geom, part)
-                    part_of[id(geom)] = (part, float(h))
-            hit = None
-            for world in (built, local):
-                for g_probe, g_world in probes.hits(world, limit=8):
-                    part, h = part_of[g_probe]
-                    what = world.names[g_world]
-                    if part == "link O-E" and what == "vehicle":  # the column stands on the deck
-                        continue
-                    hit = Collision(bid, st.id, f"{part} touches {what}", h)
-                    break
-                if hit:
-                    break
+            probes, part_of, n = pr.probes((st.x, st.y, st.yaw), int(i))
+            checked += n
+            hit = pr.first_hit(probes, part_of, (built, local))
             if hit:
-                collisions.append(hit)
-            built.add(*_box(size, (b.x[i], b.y[i], b.z[i]), wall_yaw[str(b.wall[i])]), f"brick {bid}")
+                collisions.append(Collision(str(b.id[i]), st.id, hit[0], hit[1]))
+            built.add(*pr.brick_box(int(i)), f"brick {b.id[i]}")
         for lid in st.lintels:
-            lt = lintels[lid]
-            built.add(*_box((lt.length - 2 * CLEARANCE, lt.width - 2 * CLEARANCE, lt.height - 2 * CLEARANCE),
-                           (lt.x, lt.y, lt.z), lt.yaw), f"lintel {lid}")
+            built.add(*_lintel_box(lintels[lid]), f"lintel {lid}")
     return collisions, checked
+
+
+def _lintel_box(lt):
+    return _box((lt.length - 2 * CLEARANCE, lt.width - 2 * CLEARANCE, lt.height - 2 * CLEARANCE),
+                (lt.x, lt.y, lt.z), lt.yaw)
+
+
+def _local_world(pr: _Prober, site_plan, catalog, order: dict, k: int, pose) -> "_World":
+    """What stands around stop k besides the masonry: the vehicle and the pallets on site then."""
+    local = _World()
+    local.add(*pr.vehicle(pose), "vehicle")
+    for p in site_plan.pallets:
+        first, last = site_plan.pallet_life.get(p.id, (None, None))
+        if first is None or not (order[first] <= k <= order[last]):
+            continue
+        h = p.type.height + p.type.layers * catalog.brick(p.brick).height
+        local.add(*_box((p.type.length, p.type.width, h), (p.x, p.y, h / 2), p.yaw), f"pallet {p.id}")
+    return local
+
+
+NEAR = 4.5  # [m] built bricks farther than this from the arm base cannot touch the arm (probe_brick)
+
+
+def probe_brick(plan, layout, robot, pose, i: int, built: np.ndarray, lintels_set: np.ndarray,
+                local: "_World | None" = None, prober: "_Prober | None" = None) -> tuple[str, float] | None:
+    """Brick i's place move from vehicle ``pose`` (x, y, yaw) against the bricks ``built``
+    ((n,) bool), the lintels ``lintels_set`` ((L,) bool) and ``local`` (the vehicle, pallets:
+    :func:`_local_world`; None: the vehicle alone). Only what lies within ``NEAR`` of the arm
+    base is built into the FCL world. Returns (what touches what, height [m]) or None."""
+    pr = prober or _Prober(plan, layout, robot)
+    b = layout.bricks
+    base = arm_base_pose(pr.platform, np.array([pose], float))[0]
+    world = _World()
+    near = np.flatnonzero(built & (np.hypot(b.x - base[0], b.y - base[1]) < NEAR))
+    for j in near:
+        world.add(*pr.brick_box(int(j)), f"brick {b.id[j]}")
+    for li in np.flatnonzero(lintels_set):
+        lt = layout.lintels[li]
+        if math.hypot(lt.x - base[0], lt.y - base[1]) < NEAR + lt.length / 2:
+            world.add(*_lintel_box(lt), f"lintel {lt.id}")
+    if local is None:
+        local = _World()
+        local.add(*pr.vehicle(pose), "vehicle")
+    probes, part_of, _ = pr.probes(pose, int(i))
+    return pr.first_hit(probes, part_of, (world, local))

@@ -412,8 +412,16 @@ def _pallets(site_plan, catalog) -> tuple[PalletLoad, ...]:
 
 
 def _scene(plan, site_plan) -> SiteScene:
+    """The site as the robot meets it. Reflectors: those the site plan checked its stops
+    against (the plan's, then the posts it proposed for the crew to set up:
+    ``SitePlan.reflectors``), so the program's and the simulator's localisation see what the
+    planner validated; the plan's own when the site plan did not check localisation."""
     s = plan.site
-    refl = np.asarray(s.reflectors, float).reshape(-1, 3) if s.reflectors else np.zeros((0, 3))
+    checked = getattr(site_plan, "reflectors", None)
+    if checked is not None:
+        refl = np.asarray(checked, float).reshape(-1, 3)
+    else:
+        refl = np.asarray(s.reflectors, float).reshape(-1, 3) if s.reflectors else np.zeros((0, 3))
     obstacles = tuple((tuple((float(x), float(y)) for x, y in o.polygon), float(o.height)) for o in (s.obstacles or []))
     boundary = np.asarray(s.boundary, float) if s.boundary else None
     start = tuple(float(v) for v in site_plan.start) if site_plan.start is not None else None

@@ -53,7 +53,7 @@ brick packing: no plan can beat it, whatever the build order. ``station_search``
 also gives the old estimate, total wall length over the longest stretch one stop covers
 (``wall_over_stretch``), which a stop at a corner can beat.
 
-Outputs for the program (kbts/program.py reads ``plan.site.reflectors`` today): the
+Outputs for the program (:func:`kbts.program.build_program` and so the simulator use them): the
 reflectors a stop was checked against are ``SitePlan.reflectors`` (the plan's, then the
 proposed posts ``SitePlan.reflector_posts``), each stop's check on arrival is
 ``SitePlan.localisation``, and each stop's work day is ``SitePlan.schedule["station_day"]``.
@@ -61,6 +61,7 @@ proposed posts ``SitePlan.reflector_posts``), each stop's check on arrival is
 from __future__ import annotations
 
 import logging
+import time
 from dataclasses import dataclass, field, replace
 from typing import Sequence
 
@@ -74,6 +75,7 @@ from kbts.reach import (arm_base_pose, estimate_peak_memory, reach_margins, reac
                         reach_pair_count, reach_pairs, reach_sets)
 from kbts.site_localization import (MIN_REFLECTORS, Localiser, gdop_limit, post_candidates, propose_posts)
 from kbts.site_options import SiteOptions
+from kbts.site_repair import repair_collisions
 from kbts.site_schedule import plan_schedule
 from kbts.site_types import Pick, SiteError, Station
 from kbts.site_world import (WALL_MARGIN, built_walls, connected_to, drivable, static_objects,  # noqa: F401
@@ -88,7 +90,7 @@ from motion.site_map import Footprint, SiteMap, SiteObject, box_corners, pallet_
 
 log = logging.getLogger(__name__)
 
-COLLISION_REPLANS = 2  # rounds of planning again around bricks whose place move collides
+COLLISION_REPAIRS = 3  # rounds of moving bricks whose place move collides to another stop
 
 @dataclass
 class SitePlan:
@@ -198,6 +200,8 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
     # candidates --------------------------------------------------------------------------
     report(progress, "site: candidate stations", 1, 5)
     check_cancel(cancel, "site planning")
+    phase: dict[str, float] = {}  # [s] wall time per phase (search["seconds"])
+    t0 = time.perf_counter()
     cands = _candidates(plan, footprint)
     free, _ = open_map.is_free_batch(cands.poses, with_clearance=False)
     cands = _Candidates(cands.poses[free], cands.side[free], cands.wall[free])
@@ -210,6 +214,8 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
                         f"{need / 1024 ** 3:.1f} GB, over the limit of {opts.memory_limit / 1024 ** 3:.1f} GB "
                         "(options.site.memory_limit): split the plan into shorter walls or plan without the site",
                         code="site_too_large", path="options.site.memory_limit")
+    phase["candidates"] = time.perf_counter() - t0
+    t0 = time.perf_counter()
     reach = reach_sets(arm, platform, cands.poses, poses)
     if given:
         # a candidate serves a brick type only when it reaches every slot of a given pallet of it
@@ -232,9 +238,12 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
         raise _unreachable_error(layout, arm, platform, cands, poses, np.flatnonzero(uncovered))
 
     # stations: cover, connectivity, order ------------------------------------------------
+    phase["reach"] = time.perf_counter() - t0
     report(progress, "site: stations", 2, 5)
     ref = _outside_reference(plan, cands)
+    t0 = time.perf_counter()
     loc, posts = _localiser(plan, layout, robot, opts, cands, reach, warnings)
+    phase["reflectors"] = time.perf_counter() - t0
 
     def admissible(world, present: np.ndarray, sel: np.ndarray) -> np.ndarray:
         """Stops that localise with the walls standing in the unbuilding (conservative: the
@@ -243,12 +252,15 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
 
     adm = admissible if loc is not None else None
     lower_stretch = lower
+    t0 = time.perf_counter()
     lower, bound_how = cover_lower_bound(reach, opts.bound_seconds)
+    phase["bound"] = time.perf_counter() - t0
     base_warnings = list(warnings)
 
-    def attempt(reach) -> SitePlan:
-        """Stations, pallets, routes and checks with this reach (see the module docstring)."""
-        warnings = list(base_warnings)
+    def choose(reach) -> tuple[list[int], list[np.ndarray], dict[int, list[int]], dict]:
+        """Stations (greedy, then the search): (candidate per stop, bricks per stop, stop ->
+        lintels, the search's figures)."""
+        t0 = time.perf_counter()
         try:
             greedy = _plan_stations(layout, reach, cands.poses, ref, world_at, admissible=adm, cancel=cancel,
                                     progress=progress)
@@ -267,17 +279,26 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
             raise SiteError(exc.message + f" (every stop must see {MIN_REFLECTORS} reflectors with a GDOP under "
                             f"{loc.limit:.2f}, the error budget's limit){hint}", code="stations_cannot_localise",
                             path="site.reflectors") from None
+        phase["stations"] = time.perf_counter() - t0
+        t0 = time.perf_counter()
         report(progress, "site: stations (optimising)", 2, 5)
         if opts.optimise_seconds > 0 and opts.optimise_repairs > 0 and len(greedy[0]) > lower:
             best, tried = optimise_stations(layout, reach, cands.poses, ref, world_at, adm, greedy,
                                             opts.optimise_seconds, lower, cancel, max_repairs=opts.optimise_repairs)
         else:
             best, tried = greedy, 0
-        seq_stations, lay_sets, lintel_at = best
-        search = {"greedy_stations": len(greedy[0]), "stations": len(seq_stations), "repairs_tried": tried,
+        phase["optimise"] = time.perf_counter() - t0
+        search = {"greedy_stations": len(greedy[0]), "stations": len(best[0]), "repairs_tried": tried,
                   "lower_bound": lower, "lower_bound_by": bound_how, "wall_over_stretch": lower_stretch}
         log.info("stations: greedy %d, after the search %d (%d repairs), lower bound %d (%s)",
-                 len(greedy[0]), len(seq_stations), tried, lower, bound_how)
+                 len(greedy[0]), len(best[0]), tried, lower, bound_how)
+        return best[0], best[1], best[2], search
+
+    def build(seq_stations, lay_sets, lintel_at, search) -> SitePlan:
+        """Pallets, picks, routes and checks for these stops (see the module docstring)."""
+        warnings = list(base_warnings)
+        search = dict(search, stations=len(seq_stations))
+        t_build = time.perf_counter()
         st_poses = cands.poses[seq_stations]
         st_side = cands.side[seq_stations]
 
@@ -458,29 +479,58 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
                         search=search)
         out.station_candidates = [int(c) for c in seq_stations]
         out.schedule = plan_schedule(plan, layout, out, robot, opts)
+        phase["pallets_routes"] = phase.get("pallets_routes", 0.0) + time.perf_counter() - t_build
         if opts.collisions != "off":
+            t0 = time.perf_counter()
             check_cancel(cancel, "arm collision check")
             report(progress, "site: arm collision check", 5, 5)
             out.collisions, out.collision_checks = check_place_moves(plan, layout, out, robot, catalog)
+            phase["collisions"] = phase.get("collisions", 0.0) + time.perf_counter() - t0
         return out
 
-    # a brick whose place move collides is planned again without that stop reaching it (the
-    # world it is laid into changes with the stations, so up to COLLISION_REPLANS rounds)
+    seq, sets, lintel_at, search = choose(reach)
+    out = build(seq, sets, lintel_at, search)
+    # a brick whose place move collides is moved (with what must move along) to another stop it
+    # is clear from (kbts.site_repair), and the plan is rebuilt: up to COLLISION_REPAIRS rounds
     index = {str(bid): i for i, bid in enumerate(b.id)}
-    for round_ in range(COLLISION_REPLANS + 1):
-        out = attempt(reach)
-        if not out.collisions or round_ == COLLISION_REPLANS:
-            break
-        cand_of = dict(zip((st.id for st in out.stations), out.station_candidates))
-        bad = {(cand_of[c.station], index[c.brick]) for c in out.collisions}
+    bad_pairs: set[tuple[int, int]] = set()
+    rounds, moved = 0, 0
+    prober = None
+    while out.collisions and rounds < COLLISION_REPAIRS:
+        t0 = time.perf_counter()
+        rounds += 1
+        k_of = {st.id: k for k, st in enumerate(out.stations)}
+        colliding = sorted(((k_of[c.station], index[c.brick]) for c in out.collisions), key=lambda t: t[1])
+        bad_pairs |= {(out.station_candidates[k], i) for k, i in colliding}
         coo = reach.tocoo()
-        bad_keys = np.array([r * n + c for r, c in bad], np.int64)
+        bad_keys = np.array([r * n + c for r, c in bad_pairs], np.int64)
         drop = np.isin(coo.row.astype(np.int64) * n + coo.col, bad_keys)
-        left = np.bincount(coo.col[~drop], minlength=n)
-        if (left == 0).any():
-            break  # some brick has no other stop: report it
-        log.info("arm collisions at %d bricks: planning again without those stops reaching them", len(bad))
-        reach = csr_matrix((coo.data[~drop], (coo.row[~drop], coo.col[~drop])), shape=reach.shape)
+        reach_ok = csr_matrix((coo.data[~drop], (coo.row[~drop], coo.col[~drop])), shape=reach.shape)
+        order_ids = {st.id: k for k, st in enumerate(out.stations)}
+        from kbts.arm_collision import _local_world, _Prober, probe_brick
+
+        prober = prober or _Prober(plan, layout, robot)
+
+        def probe(pose, i, built, lset, j, _out=out):
+            local = _local_world(prober, _out, catalog, order_ids, j, pose)
+            return probe_brick(plan, layout, robot, pose, i, built, lset, local, prober)
+
+        def stop_ok(c, laid):
+            pose = cands.poses[c]
+            world = world_at(laid)
+            if world.collides(*pose) or not connected_to(world, ref, pose[None])[0]:
+                return False
+            return adm is None or bool(adm(world, laid, np.array([c]))[0])
+
+        seq, sets, lintel_at, stuck = repair_collisions(layout, reach_ok, cands.poses, list(seq), sets, lintel_at,
+                                                        colliding, probe, stop_ok)
+        phase["collision_repair"] = phase.get("collision_repair", 0.0) + time.perf_counter() - t0
+        moved += len(colliding) - len(stuck)
+        log.info("arm collisions at %d bricks: %d moved to another stop, %d not", len(colliding),
+                 len(colliding) - len(stuck), len(stuck))
+        if len(stuck) == len(colliding):
+            break  # nothing could move: report them
+        out = build(seq, sets, lintel_at, search)
     warnings = out.warnings
     if out.collisions:
         names = ", ".join(f"{c.brick} ({c.station}: {c.with_})" for c in out.collisions[:10])
@@ -490,7 +540,9 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
                             f"is built, a pallet or the vehicle: {names}{more}", code="arm_collision")
         warnings.append(f"{len(out.collisions)} brick(s) placed with the arm touching what is built, a pallet "
                         f"or the vehicle: {names}{more}")
-    out.search["collision_replans"] = round_
+    out.search["collision_repairs"] = rounds
+    out.search["bricks_moved"] = moved
+    out.search["seconds"] = {k: round(v, 2) for k, v in phase.items()}
     return out
 
 

@@ -126,7 +126,7 @@ def test_a_colliding_brick_is_planned_again_from_another_stop(data_dir, monkeypa
     monkeypatch.setattr(site, "check_place_moves", fake)
     sp = plan_site_work(plan, layout, CAT, ROBOT, options={"optimise_seconds": 0, "reflectors": "off"})
     assert sp.collisions == []
-    assert sp.search["collision_replans"] >= 1
+    assert sp.search["collision_repairs"] >= 1 and sp.search["bricks_moved"] >= 1
     target = str(layout.bricks.id[len(layout.bricks) // 2])
     st = next(k for k, s in enumerate(sp.stations) if target in s.bricks)
     assert sp.station_candidates[st] != first["cand"]

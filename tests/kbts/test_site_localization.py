@@ -148,3 +148,23 @@ def test_room_stations_all_localise_with_proposed_posts(data_dir):
     sp = plan_site_work(plan, layout, CAT, ROBOT, options=FAST)
     assert sp.stations_localising == len(sp.stations)
     assert all(d["visible"] >= 3 for d in sp.localisation)
+
+
+def test_the_program_localises_with_the_posts_the_plan_proposed(two_sided):
+    """The program (and so the simulator, which reads its scene) uses the reflectors the plan
+    checked its stops against: the plan's and the proposed posts. With the plan's two alone,
+    every stop would see at most two."""
+    from kbts.program import Localize, build_program
+
+    doc = _two_sided_doc()
+    doc["site"]["reflectors"] = doc["site"]["reflectors"][3:]
+    plan = _plan(doc)
+    layout = layout_plan(plan, CAT)
+    sp = plan_site_work(plan, layout, CAT, ROBOT, options={"reflectors": "auto", "laser_range_noise": 0.001, **FAST})
+    assert len(sp.reflector_posts) >= 1
+    prog = build_program(plan, layout, sp, CAT, ROBOT)
+    assert np.allclose(prog.site.reflectors, sp.reflectors)
+    assert len(prog.site.reflectors) == 2 + len(sp.reflector_posts)
+    loc = [t for t in prog.tasks if isinstance(t, Localize)]
+    assert loc and all(len(t.reflectors) >= 3 for t in loc)
+    assert any(max(t.reflectors) >= 2 for t in loc)  # a proposed post is among those seen

@@ -1,0 +1,83 @@
+"""Local repair of arm collisions (kbts.site_repair): a colliding brick moves, with what must
+move along, to another stop it is clear from; the build order holds; stops that cannot take it
+are not used; a new stop is inserted when no stop of the plan will do."""
+from __future__ import annotations
+
+import numpy as np
+from scipy.sparse import csr_matrix
+
+from kbts.site_repair import repair_collisions
+from tests.kbts.test_site_stations import _check_plan_valid, _greedy_trap
+
+
+def _two_stop_plan():
+    layout, reach, poses, ref, world_at = _greedy_trap()
+    from kbts.stations import _plan_stations, optimise_stations
+
+    greedy = _plan_stations(layout, reach, poses, ref, world_at)
+    best, _ = optimise_stations(layout, reach, poses, ref, world_at, None, greedy, time_budget=30.0)
+    return layout, reach, poses, best
+
+
+def test_a_colliding_brick_moves_to_a_stop_it_is_clear_from_and_the_order_holds():
+    layout, reach, poses, (order, sets, lintel_at) = _two_stop_plan()
+    assert len(order) == 2
+    b = layout.bricks
+    x = b.x
+    # a brick of the first stop that the second stop reaches too (4.3 m <= x <= 5.5 m), low down
+    k0 = 0
+    mine = sets[k0]
+    shared = mine[(x[mine] >= 4.6) & (x[mine] <= 5.3)]
+    i = int(shared[np.argmin(b.z[shared])])
+    probed = []
+
+    def probe(pose, brick, built, lset, j):
+        probed.append((brick, j))
+        assert not built[brick]  # the brick itself is not yet built when it is laid
+        return "link E-G touches brick X" if (brick == i and j == k0) else None
+
+    reach_ok = reach.tolil()
+    reach_ok[order[k0], i] = False  # the pair found to collide
+    new_order, new_sets, _, stuck = repair_collisions(layout, reach_ok.tocsr(), poses, list(order), list(sets),
+                                                      dict(lintel_at), [(k0, i)], probe,
+                                                      stop_ok=lambda c, laid: True)
+    assert stuck == []
+    assert probed and probed[0][0] == i and probed[0][1] != k0
+    where = next(k for k, s in enumerate(new_sets) if i in s)
+    assert new_order[where] != order[k0]
+    _check_plan_valid(layout, reach, new_order, new_sets)
+    assert sum(len(s) for s in new_sets) == len(b)
+
+
+def test_a_brick_no_stop_takes_clear_is_reported_not_moved():
+    layout, reach, poses, (order, sets, lintel_at) = _two_stop_plan()
+    i = int(sets[0][0])
+    new_order, new_sets, _, stuck = repair_collisions(layout, reach, poses, list(order), list(sets), dict(lintel_at),
+                                                      [(0, i)], lambda *a: "gripper touches pallet P1",
+                                                      stop_ok=lambda c, laid: True)
+    assert stuck == [i]
+    assert [list(s) for s in new_sets] == [list(s) for s in sets]
+
+
+def test_a_new_stop_is_inserted_when_no_stop_of_the_plan_will_do():
+    """Only a third candidate, not in the plan, is clear: the brick (and what rests on it at its
+    stop) is laid from a new stop right after its own, and the order holds."""
+    layout, reach, poses, (order, sets, lintel_at) = _two_stop_plan()
+    b = layout.bricks
+    extra = np.ones((1, reach.shape[1]), bool)  # a candidate reaching every brick
+    reach3 = csr_matrix(np.vstack([reach.toarray(), extra]))
+    poses3 = np.vstack([poses, [[5.0, -2.5, 0.0]]])
+    new_c = reach3.shape[0] - 1
+    k0 = 0
+    i = int(sets[k0][np.argmax(b.z[sets[k0]])])  # a top brick: nothing rests on it
+
+    def probe(pose, brick, built, lset, j):
+        return None if np.allclose(pose, poses3[new_c]) else "wrist touches brick Z"
+
+    new_order, new_sets, _, stuck = repair_collisions(layout, reach3, poses3, list(order), list(sets),
+                                                      dict(lintel_at), [(k0, i)], probe,
+                                                      stop_ok=lambda c, laid: True)
+    assert stuck == []
+    assert new_order == [order[0], new_c, order[1]]
+    assert list(new_sets[1]) == [i]
+    _check_plan_valid(layout, reach3, new_order, new_sets)
