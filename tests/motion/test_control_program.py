@@ -154,3 +154,47 @@ def test_spline_window_is_the_restriction():
         tt = np.linspace(t0, t1, 50)
         assert np.allclose(w(tt - t0), cs(tt), atol=1e-10)
         assert np.allclose(w(tt - t0, 1), cs(tt, 1), atol=1e-8)
+
+
+from hypothesis import event, given, settings, strategies as st  # noqa: E402
+
+V = np.array([0.5, 0.12, 0.12, 1.0, 1.5])     # [rad/s | m/s] the arm's limits (description)
+A = np.array([0.7, 0.15, 0.15, 1.5, 2.0])
+J = np.array([3.5, 1.0, 1.0, 8.0, 10.0])
+
+
+@settings(max_examples=25, deadline=None, derandomize=True)
+@given(st.lists(st.tuples(st.sampled_from(["contour", "blend", "dwell"]),
+                          st.lists(st.floats(-1, 1), min_size=5, max_size=5),
+                          st.floats(0.0, 0.6), st.floats(0.5, 3.0)), min_size=1, max_size=4))
+def test_any_program_is_continuous_within_limits_or_refused(segs):
+    """A program of random segments is either refused naming a segment, or its reference is
+    continuous in position and velocity at every tick and within 105 % of the v / a limits."""
+    program, moving = [], False
+    for i, (kind, d, f, T) in enumerate(segs):
+        d = np.array(d) * np.array([0.2, 0.04, 0.04, 0.2, 0.2])
+        last = i == len(segs) - 1
+        ve = np.zeros(5) if last else f * 0.3 * V * np.sign(d)
+        if kind == "contour":
+            program.append(Contour(f"c{i}", np.array([0.5 * d, d]), np.array([0.5 * T, T]), v_end=ve))
+        elif kind == "blend":
+            program.append(Blend(f"b{i}", d, ve, np.zeros(5), V, A, J))
+        else:
+            program.append(Dwell(f"d{i}", 0.1 * T))
+        moving = bool(np.any(ve))
+    assert not moving
+    period = 0.001
+    try:
+        buf, spans = program_buffer(np.zeros(5), program, V, A, period)
+    except TrajectoryError as exc:
+        assert exc.path.startswith("segments[") or exc.path in ("v_max", "a_max")
+        event(f"refused: {exc.code}")
+        return
+    event("accepted")
+    assert [s.name for s in spans] == [s.name for s in program]
+    assert all(a.t1 == pytest.approx(b.t0, abs=1e-12) for a, b in zip(spans, spans[1:]))
+    assert np.all(np.abs(buf[:, 1]) <= 1.05 * V + 1e-12) and np.all(np.abs(buf[:, 2]) <= 1.05 * A + 1e-12)
+    # continuity: a tick's change of position / velocity is what the limits allow in a period
+    assert np.all(np.abs(np.diff(buf[:, 0], axis=0)) <= 1.05 * V * period + 1e-12)
+    assert np.all(np.abs(np.diff(buf[:, 1], axis=0)) <= 1.05 * A * period + 1e-9)
+    assert np.allclose(buf[-1, 1], 0.0) and np.allclose(buf[0, 0], 0.0)
