@@ -82,7 +82,8 @@ class Execution:
                 break
             prev = sid
             self.rig.use_pallets(sid)
-            T_base = set_up(self, stop, next((t for t in tasks if isinstance(t, Level)), None))
+            T_base = set_up(self, stop, next((t for t in tasks if isinstance(t, Level)), None),
+                            next((t for t in tasks if isinstance(t, Pick)), None))
             if T_base is None:
                 for t in tasks:
                     if isinstance(t, Place):

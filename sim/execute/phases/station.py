@@ -1,13 +1,27 @@
 """A station's set-up: park on the local floor, localise from the laser ranges (the program's
 number of sweeps stacked into one fit), fine positioning, level from the inclinometers, and
-localise again; the result is the estimated arm base pose the bricks are placed from."""
+localise again; the result is the estimated arm base pose the bricks are placed from.
+
+Where the robot description allows it (``leveling.arm_moves_while_levelling``), the arm moves
+towards its first pick while the jacks make their first pass (issue 18, item 2): to
+``PRE_LIFT`` above the top of the first pick's clearance band, as the pose estimate before
+levelling puts it (the brick cycle's return then only corrects the last centimetres). It does
+so when that gains time: when the pass hides more of the move than ``PREMOVE_COST`` (on a
+nearly level floor the jacks take well under a second and the arm waits, as before). The arm
+moving shakes the deck, so levelling is finished only with the arm at rest: the last pass
+starts after the arm has stopped and ``ARM_SETTLE`` has passed, and its inclinometer reading is
+the one the deck is levelled to. ``ex.report.stop_offsets[station]["arm_premove_s"]`` records
+the time the pre-move took."""
 from __future__ import annotations
 
 import math
 
 import numpy as np
 
-from kbts.program import Level, Localize
+from kbts.program import Level, Localize, Pick
+from motion.cycle_estimate import brick_joints, leg_times
+from motion.errors import WallbuilderError
+from motion.pickplace import tool_target
 from motion.leveling import LevelingError, LevelingGeometry, level_strokes
 from motion.localization import LaserScan, LocalizationError, localize
 from sim.execute.clock import Wait
@@ -16,6 +30,10 @@ from sim.execute.phases.drive import fine_position
 FLOOR_SETTLE = 0.2  # [s] standing after the floor changes under the wheels
 LEVEL_PASSES = 2  # levelling moves (the second takes out what the first left)
 LEVEL_TIMEOUT = 60.0  # [s]
+PRE_LIFT = 0.03  # [m] the pre-move's target above the first pick's band (the pose estimate moves by levelling)
+PREMOVE_COST = 1.0  # [s] what pre-moving costs the first cycle: a stop above the pick line, ARM_SETTLE
+ARM_SETTLE = 0.2  # [s] the arm at rest before the last levelling pass reads the inclinometers
+ARM_TIMEOUT = 30.0  # [s]
 
 
 def pose_matrix(x: float, y: float, z: float, yaw: float) -> np.ndarray:
@@ -55,8 +73,46 @@ def localise(ex, stop: Localize) -> bool:
     return True
 
 
-def set_up(ex, stop: Localize, level: Level | None) -> np.ndarray | None:
-    """Park, take the floor, localise, correct the stop, level and localise again; the
+def premove_target(ex, pick: Pick) -> np.ndarray | None:
+    """The arm's joints (5,) ``PRE_LIFT`` above the top of the first pick's clearance band, from
+    the current pose estimate (deck at the nominal stroke); None when the arm does not reach it."""
+    params = pick.parameters.cycle
+    x, y, yaw = ex.belief
+    T_base = pose_matrix(x, y, 0.0, yaw) @ ex.robot.platform.arm_base_matrix
+    p = np.linalg.inv(T_base) @ np.array([*tool_target(pick.pose, params.pick_offset)[:3], 1.0])
+    base_yaw = math.atan2(T_base[1, 0], T_base[0, 0])
+    q, ok = brick_joints(ex.robot.arm, [[p[0], p[1], p[2] + params.band + PRE_LIFT, pick.pose[3] - base_yaw]])
+    return q[0] if ok[0] else None
+
+
+def _premove(ex, pick: Pick | None, level_s: float) -> bool:
+    """Start the arm towards the first pick (module docstring) when the description allows it
+    and it gains: the part of the move the first levelling pass (``level_s`` [s]) hides must
+    outweigh ``PREMOVE_COST`` (stopping above the pick rather than blending into its line, and
+    settling before the last pass). True when the arm moves."""
+    if pick is None or not ex.robot.leveling.arm_may_move:
+        return False
+    q = premove_target(ex, pick)
+    if q is None:
+        return False
+    arm = ex.robot.arm
+    sv, sa, sj = pick.parameters.cycle.transfer_scales
+    mc = ex.rig.mc
+    here = mc.reference("arm")
+    t_move = float(leg_times(arm, here[None], q[None], (sv, sa, sj))[0])
+    if min(t_move, level_s) <= PREMOVE_COST:
+        return False
+    try:
+        mc.load_move("arm", q, v_max=arm.v_max * sv, a_max=arm.a_max * sa, j_max=arm.j_max * sj, sync="time")
+    except WallbuilderError:
+        return False
+    mc.start("arm")
+    return True
+
+
+def set_up(ex, stop: Localize, level: Level | None, first_pick: Pick | None = None) -> np.ndarray | None:
+    """Park, take the floor, localise, correct the stop, level (the arm moving towards
+    ``first_pick`` meanwhile, where the description allows it) and localise again; the
     estimated arm base (4, 4) in the site frame, or None (fault recorded)."""
     sid = stop.station
     ex.faults.before_station(ex, sid)
@@ -69,23 +125,42 @@ def set_up(ex, stop: Localize, level: Level | None) -> np.ndarray | None:
         return None
     mc, plant = ex.rig.mc, ex.rig.plant
     geom = LevelingGeometry.from_spec(ex.robot.leveling)
-    for _ in range(LEVEL_PASSES):
+    moving = False
+    t_pre = plant.time
+    for k in range(LEVEL_PASSES):
+        if moving and k == LEVEL_PASSES - 1:  # the last pass reads a deck the arm does not shake
+            if ex.clock.wait("arm", ARM_TIMEOUT) is not Wait.DONE:
+                ex.fault("levelling", f"station {sid}: the arm's move to the first pick stopped", sid, control=True)
+                return None
+            ex.report.stop_offsets.setdefault(sid, {})["arm_premove_s"] = round(plant.time - t_pre, 3)
+            ex.clock.run_for(ARM_SETTLE)
+            moving = False
+        still = not mc.group("arm").busy
         incl = plant.read_inclinometers()
         try:
             target = level_strokes(geom, float(incl[0]), float(incl[1]), current=mc.positions("leveling"))
         except LevelingError as exc:
             ex.fault("levelling", f"station {sid}: {exc.message}", sid)
             return None
-        mc.load_move("leveling", target)
+        level_s = mc.load_move("leveling", target)
+        if k == 0 and LEVEL_PASSES > 1:
+            moving = _premove(ex, first_pick, level_s)
         mc.start("leveling")
         if ex.clock.wait("leveling", LEVEL_TIMEOUT) is not Wait.DONE:
             ex.fault("levelling", f"station {sid}: levelling move stopped", sid, control=True)
             return None
+    if moving and ex.clock.wait("arm", ARM_TIMEOUT) is not Wait.DONE:  # (a single pass)
+        ex.fault("levelling", f"station {sid}: the arm's move to the first pick stopped", sid, control=True)
+        return None
+    ex.report.stop_offsets.setdefault(sid, {})["levelling_s"] = round(plant.time - t_pre, 3)
     # again, level: a tilted platform moves the scanner ~1 mm per mrad (mount height 1 m)
     if not localise(ex, stop):
         return None
     strokes = mc.positions("leveling")
     incl = plant.read_inclinometers()
+    rec = ex.report.stop_offsets.setdefault(sid, {})
+    rec["level_tilt_mrad"] = round(float(np.max(np.abs(incl))) * 1e3, 4)
+    rec["arm_still_when_levelled"] = bool(still)
     x, y, yaw = ex.belief
     z = float(np.mean(strokes)) - ex.robot.leveling.stroke_nominal
     T = pose_matrix(x, y, z, yaw)
