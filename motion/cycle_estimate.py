@@ -81,3 +81,46 @@ def transfer_times_q(arm: Arm, qp: np.ndarray, ql: np.ndarray, mortar, scales=(1
     if mortar is None:
         return t + leg_times(arm, qp, ql, scales)
     return t + leg_times(arm, qp, mortar[0], scales) + leg_times(arm, mortar[1], ql, scales)
+
+
+CALIBRATION_BRICKS = 3  # blended cycles built to calibrate blended_cycle_times
+
+
+def blended_cycle_times(arm: Arm, pick_T, place_T, params, start_q=None, chain: bool = False):
+    """:func:`motion.pickplace.cycle_times` of blended cycles (``params.transfer_method ==
+    "blend"``), which stop only at the grip, the placement and the release.
+
+    The stop-at-every-phase durations (rest-to-rest lines of the clearance band, PTP transfers
+    between the band tops) are computed for every brick in closed form, then scaled phase by
+    phase by what blending saves on ``CALIBRATION_BRICKS`` bricks (evenly spread over the
+    reachable ones) whose blended cycle (:mod:`motion.cycle_blend`) is built and measured: an
+    estimate (a few per cent, ``tests/motion/test_cycle_estimate.py``), not a bound."""
+    from dataclasses import replace
+
+    from motion.pickplace import CycleTimes, _choose, _lift, brick_cycle, cycle_times
+
+    band = params.band
+    stops = replace(params, transfer_method="ptp", approach_height=band, retract_height=band,
+                    clearance_band=None)
+    ct = cycle_times(arm, pick_T, place_T, stops, start_q=start_q, chain=chain)
+    pick_T = np.asarray(pick_T, float).reshape(-1, 4, 4)
+    place_T = np.asarray(place_T, float).reshape(-1, 4, 4)
+    good = np.flatnonzero(ct.ok)
+    if good.size == 0:
+        return ct
+    sample = np.unique(np.linspace(0, good.size - 1, min(good.size, CALIBRATION_BRICKS)).round().astype(int))
+    blended: dict[str, float] = {}
+    stopped: dict[str, float] = {}
+    for i in good[sample]:
+        if chain and i > 0:
+            q0 = arm.inverse(_lift(_choose(arm, place_T[i - 1], params, (band,)), band))
+        else:
+            q0 = None if start_q is None else np.asarray(start_q, float)
+        cyc = brick_cycle(arm, pick_T[i], place_T[i], params, start_q=q0)
+        for name, d in cyc.breakdown().items():
+            if name in ct.phases:
+                blended[name] = blended.get(name, 0.0) + d
+                stopped[name] = stopped.get(name, 0.0) + float(ct.phases[name][i])
+    phases = {k: v * (blended[k] / stopped[k] if stopped.get(k, 0.0) > 0 else 1.0) for k, v in ct.phases.items()}
+    total = np.sum(np.stack(list(phases.values())), axis=0)
+    return CycleTimes(total, phases, ct.ok, ct.reason)

@@ -430,9 +430,15 @@ def cycle_times(arm: Arm, pick_T, place_T, params: CycleParams = CycleParams(), 
     to the first pick; with ``chain`` every later cycle returns from the previous cycle's end
     (bricks laid in sequence). Agrees with :func:`brick_cycle`'s phases to the servo period
     (the sampled trajectory rounds each phase up to whole periods) as long as no linear move
-    has to be slowed for the joint limits (cycle_times does not check that).
+    has to be slowed for the joint limits (cycle_times does not check that). Blended cycles
+    (``transfer_method`` "blend") do not stop between the grip, the placement and the release:
+    their times come from :func:`motion.cycle_estimate.blended_cycle_times`.
     """
     params.validate()
+    if params.transfer_method == "blend":
+        from motion.cycle_estimate import blended_cycle_times  # noqa: PLC0415
+
+        return blended_cycle_times(arm, pick_T, place_T, params, start_q=start_q, chain=chain)
     pick_T = np.asarray(pick_T, dtype=float).reshape(-1, 4, 4)
     place_T = np.asarray(place_T, dtype=float).reshape(-1, 4, 4)
     N = pick_T.shape[0]

@@ -4,12 +4,13 @@ from __future__ import annotations
 
 import json
 import shutil
+from dataclasses import replace
 
 import numpy as np
 import pytest
 
 from kbts.catalog import Catalog
-from kbts.program import Localize, Pick, Place
+from kbts.program import Localize, MortarPass, Pick, Place
 from kbts.spec import parse_plan
 from motion.pickplace import cycle_times
 from motion.robot import load_robot
@@ -83,7 +84,10 @@ def _expected_cycles(program, robot) -> np.ndarray:
     q0 = Rig.build(program, program, robot, opts).mc.reference("arm").copy()
     pick_T = np.stack([in_arm(picks[p.brick].pose) for p in places])
     place_T = np.stack([in_arm(p.pose) for p in places])
-    ct = cycle_times(arm, pick_T, place_T, places[0].parameters.cycle, start_q=q0, chain=True)
+    # what the run executes: the ptp override of _run, the applicator on the station's mount
+    mortar = next(t for t in program.tasks if isinstance(t, MortarPass))
+    params = replace(places[0].parameters.cycle, transfer_method="ptp", mortar_station=mortar.applicator.station)
+    ct = cycle_times(arm, pick_T, place_T, params, start_q=q0, chain=True)
     assert ct.ok.all()
     return ct.duration
 
