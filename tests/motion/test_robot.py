@@ -117,3 +117,31 @@ def test_unreadable_and_invalid_yaml(tmp_path) -> None:
         p.write_text(text)
         with pytest.raises(RobotDescriptionError):
             load_robot(p)
+
+
+def test_mortar_applicator_mounts(doc: dict) -> None:
+    """The applicator's deck mounts (issue 18): the default is the brick cycle's long-standing
+    mortar station; a description without the section has that one mount; bad mounts name the
+    field."""
+    from motion.pickplace import CycleParams
+
+    r = parse_robot(copy.deepcopy(doc))
+    app = r.mortar_applicator
+    assert set(app.mounts) >= {"right", "left", "front_left", "front_right"}
+    assert np.allclose(app.in_arm_frame(app.default, r.platform.arm_base), CycleParams().mortar_station)
+    assert r.leveling.arm_may_move is True
+    bare = copy.deepcopy(doc)
+    del bare["mortar_applicator"]
+    bare["leveling"].pop("arm_moves_while_levelling")
+    r0 = parse_robot(bare)
+    assert list(r0.mortar_applicator.mounts) == ["right"] and r0.leveling.arm_may_move is False
+    for mutate, path in ((lambda d: d["mortar_applicator"].update(default="top"), "mortar_applicator.default"),
+                         (lambda d: d["mortar_applicator"]["mounts"].update(left=[0.1, 0.7]),
+                          "mortar_applicator.mounts.left"),
+                         (lambda d: d["leveling"].update(arm_moves_while_levelling="yes"),
+                          "leveling.arm_moves_while_levelling")):
+        bad = copy.deepcopy(doc)
+        mutate(bad)
+        with pytest.raises(RobotDescriptionError) as info:
+            parse_robot(bad)
+        assert info.value.path == path
