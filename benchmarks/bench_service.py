@@ -13,10 +13,12 @@
    the anchor ``json.loads`` of the same body; up to a body near the 20 MB upload limit
    (target < 2 s). ``--validation`` runs this part alone.
 5. API memory while serving the largest stored result (issue 19 item 3): a synthetic plan-job
-   result of ``WALLBUILDER_BENCH_RESULT_MB`` (default 150) MB of brick rows is downloaded
-   whole, then by ``?part=plan``, from a live service; the service's peak RSS beside the
-   anchor: what ``json.loads`` of the same text alone costs in a fresh process (the old route
-   parsed the stored JSON, then copied it twice). Target: under 500 MB. ``--result-memory``.
+   result of ``WALLBUILDER_BENCH_RESULT_MB`` (default 150) MB of brick rows and an artifact half
+   that size, stored as the job runner stores them, are downloaded by 1 and 4 clients at once
+   (whole, ``?part=plan``, the artifact) from a live service while another client pings
+   ``/v1/health`` every 0.2 s; printed: the service's peak RSS in each phase and the health
+   latency p50/max. ``WALLBUILDER_BENCH_DB=postgresql`` runs it on PostgreSQL
+   (``WALLBUILDER_TEST_PG``, a private schema). Target: under 500 MB. ``--result-memory``.
 
 Run: ``.venv/bin/python benchmarks/bench_service.py`` (about a minute). Uses a private SQLite
 database under a temp dir and a private Celery queue.
@@ -331,7 +333,7 @@ def validation_main() -> int:
     from service.ingest import bulk_allocation, ingest_document
     from service.settings import Settings
 
-    from kbts.catalog_db import seed_database
+    from kbts.catalog.db import seed_database
     from service.migrate import upgrade
 
     tmp = Path(tempfile.mkdtemp(prefix="wb-bench-val-"))
@@ -384,61 +386,149 @@ def big_result_text(mb: float) -> str:
             ']},"worker":{"pid":1}}')
 
 
-def result_memory_main() -> int:
-    import httpx
-    from sqlalchemy import text as sql
+def _pg_schema_url(base: str) -> tuple[str, callable]:
+    """A fresh schema on the PostgreSQL at ``base`` and a function that drops it."""
+    import psycopg
 
-    from kbts.catalog_db import seed_database
+    raw = base.replace("postgresql+psycopg://", "postgresql://")
+    schema = f"wbbench_{uuid.uuid4().hex[:8]}"
+    with psycopg.connect(raw, autocommit=True) as conn:
+        conn.execute(f'CREATE SCHEMA "{schema}"')
+
+    def drop() -> None:
+        from service.db import dispose_all
+
+        dispose_all()
+        with psycopg.connect(raw, autocommit=True) as conn:
+            conn.execute(f'DROP SCHEMA "{schema}" CASCADE')
+
+    return f"{base}?options=-csearch_path%3D{schema}", drop
+
+
+def _store_big(url: str, job_id: str, tenant: str, body: str, csv_bytes: bytes) -> None:
+    """Make the job succeeded with ``body`` as its result and ``csv_bytes`` as ``bricks.csv``,
+    the way the job runner stores them."""
+    from service.db import session_scope
+    from service.jobs import store
+
+    with session_scope(url) as s:
+        token, why = store.claim(s, job_id, max_attempts=3, reclaim_after_s=None)
+        assert token, why
+    with session_scope(url) as s:
+        store.finish(s, job_id, token, state="succeeded", result_json=body.encode(),
+                     artifacts=[("bricks.csv", "text/csv", csv_bytes)])
+
+
+def _fetch_all(base: str, key: str, paths: list[str]) -> float:
+    """Download every path at once (one client each, streamed); the wall time [s]."""
+    import threading
+
+    import httpx
+
+    got: list[int] = []
+
+    def one(path: str) -> None:
+        n = 0
+        with httpx.Client(base_url=base, headers={"Authorization": f"Bearer {key}"}, timeout=900) as c:
+            with c.stream("GET", path) as r:
+                r.raise_for_status()
+                for chunk in r.iter_bytes():
+                    n += len(chunk)
+        got.append(n)
+
+    t0 = time.perf_counter()
+    threads = [threading.Thread(target=one, args=(p,)) for p in paths]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    return time.perf_counter() - t0, got
+
+
+def result_memory_main() -> int:
+    """API peak RSS and ``/v1/health`` latency while 1 and 4 clients download a big result,
+    one part of it and a big artifact, on SQLite or PostgreSQL (``WALLBUILDER_BENCH_DB``)."""
+    import threading
+
+    import httpx
+
+    from kbts.catalog.db import seed_database
     from service import crud
-    from service.db import get_engine, session_scope
+    from service.db import dispose_all, session_scope
     from service.migrate import upgrade
 
     mb = float(os.environ.get("WALLBUILDER_BENCH_RESULT_MB", "150"))
+    backend = os.environ.get("WALLBUILDER_BENCH_DB", "sqlite")
     tmp = Path(tempfile.mkdtemp(prefix="wb-bench-res-"))
-    url = f"sqlite:///{tmp / 'r.db'}"
-    upgrade(url)
-    seed_database(url)
-    with session_scope(url) as s:
-        key = crud.create_api_key(s, "bench")[1]
-        tenant = crud.principal_for_key(s, key).tenant_id
-        plan = crud.create_plan(s, tenant, document=json.loads(ROOM.read_bytes()), name="room", summary={},
-                                source_format="json", filename=None, warnings=[])
-        job, _ = crud.create_job(s, tenant, plan_id=plan.id, kind="plan", options={}, engine="local")
-        job_id = job.id
-    body = big_result_text(mb)
-    size = len(body)
-    with get_engine(url).begin() as conn:
-        conn.execute(sql("UPDATE jobs SET state='succeeded', result=:r WHERE id=:i"), {"r": body, "i": job_id})
-    del body
-    anchor = subprocess.run([sys.executable, "-c", (
-        "import json,sqlite3,sys,resource\n"
-        f"t=sqlite3.connect({str(tmp / 'r.db')!r}).execute('select result from jobs').fetchone()[0]\n"
-        "d=json.loads(t)\n"
-        "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss*1024)")], capture_output=True, text=True)
-    anchor_rss = int(anchor.stdout.strip() or 0)
-    env = {**os.environ, "DATABASE_URL": url, "WALLBUILDER_VAR_DIR": str(tmp), "WALLBUILDER_RATE_LIMIT": "0",
-           "WALLBUILDER_WORKERS": "1", "PYTHONUNBUFFERED": "1"}
-    svc = Service(env, tmp, "result")
+    drop = None
+    if backend.startswith("postgres"):
+        url, drop = _pg_schema_url(os.environ.get("WALLBUILDER_TEST_PG",
+                                                  "postgresql+psycopg://postgres@127.0.0.1:5432/test"))
+    else:
+        url = f"sqlite:///{tmp / 'r.db'}"
     try:
-        pid = svc.p.pid
-        idle = _vm(pid, "VmRSS")
-        print(f"API memory serving a {size / 1e6:.0f} MB result (SQLite): idle RSS {idle / 2**20:.0f} MiB")
-        with httpx.Client(base_url=svc.base, headers={"Authorization": f"Bearer {key}"}, timeout=600) as c:
-            for q in ("", "?part=plan"):
-                got, t0 = 0, time.perf_counter()
-                with c.stream("GET", f"/v1/jobs/{job_id}/result{q}") as r:
-                    for chunk in r.iter_bytes():
-                        got += len(chunk)
-                dt = time.perf_counter() - t0
+        upgrade(url)
+        seed_database(url)
+        with session_scope(url) as s:
+            key = crud.create_api_key(s, "bench")[1]
+            tenant = crud.principal_for_key(s, key).tenant_id
+            plan = crud.create_plan(s, tenant, document=json.loads(ROOM.read_bytes()), name="room", summary={},
+                                    source_format="json", filename=None, warnings=[])
+            job, _ = crud.create_job(s, tenant, plan_id=plan.id, kind="plan", options={}, engine="local")
+            job_id = job.id
+        body = big_result_text(mb)
+        size = len(body)
+        csv_bytes = body[: size // 2].encode()  # an artifact half the result's size
+        t0 = time.perf_counter()
+        _store_big(url, job_id, tenant, body, csv_bytes)
+        t_store = time.perf_counter() - t0
+        del body
+        dispose_all()
+        env = {**os.environ, "DATABASE_URL": url, "WALLBUILDER_VAR_DIR": str(tmp), "WALLBUILDER_RATE_LIMIT": "0",
+               "WALLBUILDER_WORKERS": "1", "PYTHONUNBUFFERED": "1", "WALLBUILDER_TENANT_MAX_BYTES": str(10**12)}
+        svc = Service(env, tmp, "result")
+        try:
+            pid = svc.p.pid
+            idle = _vm(pid, "VmRSS")
+            print(f"API memory serving a {size / 1e6:.0f} MB result and a {len(csv_bytes) / 1e6:.0f} MB artifact "
+                  f"({backend}; stored in {t_store:.1f} s): idle RSS {idle / 2**20:.0f} MiB")
+            lat: list[float] = []
+            stop = threading.Event()
+
+            def ping() -> None:
+                with httpx.Client(base_url=svc.base, timeout=120) as hc:
+                    while not stop.is_set():
+                        t = time.perf_counter()
+                        hc.get("/v1/health")
+                        lat.append(time.perf_counter() - t)
+                        stop.wait(0.2)
+
+            res = f"/v1/jobs/{job_id}/result"
+            art = f"/v1/jobs/{job_id}/artifacts/bricks.csv"
+            for label, paths in (("result, 1 client", [res]), ("result, 4 clients", [res] * 4),
+                                 ("result?part=plan, 1 client", [res + "?part=plan"]),
+                                 ("bricks.csv, 1 client", [art]), ("bricks.csv, 4 clients", [art] * 4)):
+                lat.clear()
+                stop.clear()
+                try:  # reset the peak (VmHWM) so each row shows its own
+                    Path(f"/proc/{pid}/clear_refs").write_text("5")
+                except OSError:
+                    pass
+                pinger = threading.Thread(target=ping)
+                pinger.start()
+                dt, got = _fetch_all(svc.base, key, paths)
+                stop.set()
+                pinger.join()
                 hwm = _vm(pid, "VmHWM")
-                print(f"  GET result{q or ' (whole)':<11}  {got / 1e6:6.0f} MB in {dt:5.2f} s  peak RSS so far "
-                      f"{hwm / 2**20:5.0f} MiB (target < 500)")
-            t0 = time.perf_counter()
-            health = c.get("/v1/health").elapsed.total_seconds() * 1e3
-        print(f"  anchor: json.loads of the same text alone peaks at {anchor_rss / 2**20:.0f} MiB "
-              f"(ratio API peak / anchor {hwm / max(anchor_rss, 1):.2f}); /v1/health after: {health:.0f} ms")
+                lat_ms = sorted(x * 1e3 for x in lat) or [float("nan")]
+                print(f"  {label:<28} {sum(got) / 1e6:6.0f} MB in {dt:6.2f} s  API peak RSS "
+                      f"{hwm / 2**20:5.0f} MiB (target < 500)  /v1/health p50 {lat_ms[len(lat_ms) // 2]:5.0f} ms "
+                      f"max {lat_ms[-1]:5.0f} ms ({len(lat)} pings)")
+        finally:
+            svc.stop()
     finally:
-        svc.stop()
+        if drop is not None:
+            drop()
         shutil.rmtree(tmp, ignore_errors=True)
     return 0
 

@@ -14,7 +14,7 @@ from sqlalchemy import func, literal_column, select, update
 from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import Session, undefer
 
-from service import security
+from service import chunks, security
 from service.errors import Conflict, InvalidRequest, NotFound, RateLimited
 from service.models import TERMINAL_STATES, ApiKey, Artifact, Job, Plan, Tenant, utcnow
 
@@ -354,53 +354,23 @@ def get_result_text(s: Session, tenant_id: str, job_id: str, part: str | None = 
 
 def stream_result(s: Session, tenant_id: str, job_id: str, part: str | None = None,
                   chunk: int = 1 << 20) -> Iterator[bytes]:
-    """A succeeded job's result (or one ``part``) as chunks of its stored JSON. On SQLite it is
-    read from the row in ``chunk``-byte pieces (incremental blob I/O; a part is found by
-    :mod:`service.jsonscan`): the API holds one piece at a time. On PostgreSQL the database
-    cuts out the part and the text is fetched whole (:func:`get_result_text`).
-    Raises before the first chunk for an unknown or unfinished job."""
-    bind = s.get_bind()
-    if bind.dialect.name == "sqlite":
-        get_result_text_check(s, tenant_id, job_id)
-        rowid = s.scalar(select(literal_column("rowid")).select_from(Job).where(Job.id == job_id))
-        raw = bind.raw_connection()
-        try:
-            blob = raw.driver_connection.blobopen("jobs", "result", rowid, readonly=True)
-        except Exception:
-            raw.close()
-            raise
-        start, end = 0, len(blob)
-        if part is not None:  # find the member's bytes, one chunk in memory at a time
-            from service.jsonscan import find_member, member_spans
-
-            def read(a: int, b: int) -> bytes:
-                blob.seek(a)
-                return blob.read(b - a)
-
-            spans = member_spans(read(i, min(i + chunk, end)) for i in range(0, end, chunk))
-            span = find_member(spans, part, read)
-            start, end = span if span is not None else (0, 0)
-
-        def pieces() -> Iterator[bytes]:
-            try:
-                if start == end:
-                    yield b"null"
-                    return
-                blob.seek(start)
-                left = end - start
-                while left > 0:
-                    data = blob.read(min(chunk, left))
-                    if not data:
-                        return
-                    left -= len(data)
-                    yield data
-            finally:
-                blob.close()
-                raw.close()
-
-        return pieces()
-    text = get_result_text(s, tenant_id, job_id, part)
-    return (text[i:i + chunk].encode() for i in range(0, len(text), chunk))
+    """A succeeded job's result (or one top-level ``part``) as pieces of its stored JSON, read
+    from its chunk rows one at a time (:mod:`service.chunks`, on every database): the API holds
+    one chunk per client, never the document. A part is the byte range recorded when the
+    result was stored (``jobs.result_parts``); an absent part is ``null``. A result stored
+    before migration 0004 by an older worker is read from ``jobs.result`` whole
+    (:func:`get_result_text`). Raises before the first piece for an unknown or unfinished job."""
+    job = get_result_text_check(s, tenant_id, job_id)
+    if job.result_parts is None:
+        text = get_result_text(s, tenant_id, job_id, part)
+        return (text[i:i + chunk].encode() for i in range(0, len(text), chunk))
+    start, end = 0, None
+    if part is not None:
+        span = job.result_parts.get(part)
+        if span is None:
+            return iter([b"null"])
+        start, end = int(span[0]), int(span[1])
+    return chunks.read(s.get_bind(), job.id, chunks.RESULT, start, end)
 
 
 def get_result_text_check(s: Session, tenant_id: str, job_id: str) -> Job:
@@ -412,11 +382,8 @@ def get_result_text_check(s: Session, tenant_id: str, job_id: str) -> Job:
 
 
 def get_result(s: Session, tenant_id: str, job_id: str) -> dict:
-    job = get_job(s, tenant_id, job_id, with_result=True)
-    if job.state != "succeeded":
-        raise Conflict(f"job {job_id!r} is {job.state}; its result exists once it has succeeded",
-                       code="result_not_ready")
-    return job.result or {}
+    """A succeeded job's result, parsed (for the batch runner; the API never parses one)."""
+    return json.loads(b"".join(stream_result(s, tenant_id, job_id)) or b"{}")
 
 
 def list_artifacts(s: Session, tenant_id: str, job_id: str) -> Sequence[Artifact]:
@@ -426,30 +393,24 @@ def list_artifacts(s: Session, tenant_id: str, job_id: str) -> Sequence[Artifact
 
 def stream_artifact(s: Session, tenant_id: str, job_id: str, name: str,
                     chunk: int = 1 << 20) -> tuple[Artifact, Iterator[bytes]]:
-    """An artifact's row (without its content loaded) and its content in chunks: on SQLite read
-    from the row piece by piece (incremental blob I/O), elsewhere fetched whole."""
+    """An artifact's row (without its content loaded) and its content, read from its chunk rows
+    one at a time (:mod:`service.chunks`); one stored before migration 0004 by an older worker
+    is read from ``artifacts.content`` whole."""
     job = get_job(s, tenant_id, job_id)
-    bind = s.get_bind()
-    if bind.dialect.name != "sqlite":
-        art = get_artifact(s, tenant_id, job_id, name)
-        content = art.content
-        return art, (content[i:i + chunk] for i in range(0, len(content), chunk))
-    row = s.execute(select(Artifact, literal_column("artifacts.rowid")).where(
-        Artifact.job_id == job.id, Artifact.name == name)).first()
-    if row is None:
-        raise NotFound(f"job {job_id!r} has no artifact {name!r}", code="artifact_not_found", path="name")
-    art, rowid = row
-    return art, _sqlite_blob(bind, "artifacts", "content", rowid, chunk)
-
-
-def get_artifact(s: Session, tenant_id: str, job_id: str, name: str) -> Artifact:
-    job = get_job(s, tenant_id, job_id)
-    art = s.scalar(
-        select(Artifact).options(undefer(Artifact.content)).where(Artifact.job_id == job.id, Artifact.name == name)
-    )
+    art = s.scalar(select(Artifact).where(Artifact.job_id == job.id, Artifact.name == name))
     if art is None:
         raise NotFound(f"job {job_id!r} has no artifact {name!r}", code="artifact_not_found", path="name")
-    return art
+    bind = s.get_bind()
+    plan = chunks.layout(s, job.id, name)
+    if not plan and art.size:
+        content = s.scalar(select(Artifact.content).where(Artifact.id == art.id)) or b""
+        return art, (content[i:i + chunk] for i in range(0, len(content), chunk))
+    return art, chunks.read(bind, job.id, name, plan=plan)
+
+
+def artifact_bytes(s: Session, tenant_id: str, job_id: str, name: str) -> bytes:
+    """An artifact's whole content (for the batch runner's copies)."""
+    return b"".join(stream_artifact(s, tenant_id, job_id, name)[1])
 
 
 def _sqlite_blob(bind, table: str, column: str, rowid: int, chunk: int) -> Iterator[bytes]:

@@ -1,6 +1,7 @@
 """The service's tables: tenants, API keys, plans, jobs, artifacts (SQLAlchemy 2.0).
 
-Every plan, job and artifact carries ``tenant_id``; every query filters on it (``service.crud``).
+Every plan, job and artifact carries ``tenant_id``; every query filters on it (``service.crud``);
+a job's stored chunks (``job_chunks``) are read only through their job.
 The materials catalogue has its own tables on ``kbts.catalog.db``'s metadata; Alembic
 (``service/migrations``) manages both.
 """
@@ -98,7 +99,11 @@ class Job(Base):
     stage: Mapped[Optional[str]] = mapped_column(String(64), default=None)
     progress: Mapped[float] = mapped_column(Float, default=0.0)
     error: Mapped[Optional[dict[str, Any]]] = mapped_column(JSON, default=None)
+    # the result is stored in ``job_chunks`` (service.chunks); this column holds only results
+    # written before migration 0004 by an older worker, read whole
     result: Mapped[Optional[dict[str, Any]]] = deferred(mapped_column(JSON, default=None))
+    # {"plan": [start, end], ...}: byte range of each top-level member in the stored result
+    result_parts: Mapped[Optional[dict[str, Any]]] = mapped_column(JSON, default=None)
     result_bytes: Mapped[int] = mapped_column(BigInteger, default=0, server_default="0")  # [B] of the result's JSON
     idempotency_key: Mapped[Optional[str]] = mapped_column(String(255), default=None)
     request_hash: Mapped[Optional[str]] = mapped_column(String(64), default=None)
@@ -127,7 +132,23 @@ class Artifact(Base):
     name: Mapped[str] = mapped_column(String(200))
     media_type: Mapped[str] = mapped_column(String(100))
     size: Mapped[int] = mapped_column(Integer)
+    # the content is stored in ``job_chunks`` under the artifact's name (service.chunks); this
+    # column is empty but for artifacts written before migration 0004 by an older worker
     content: Mapped[bytes] = deferred(mapped_column(LargeBinary))
     created_at: Mapped[datetime] = mapped_column(default=utcnow)
 
     __table_args__ = (UniqueConstraint("job_id", "name", name="uq_artifacts_job_name"),)
+
+
+class Chunk(Base):
+    """One piece (at most ``service.chunks.CHUNK`` bytes) of a job's stored result (``name``
+    ``""``) or of one of its artifacts (``name`` the artifact's); ``start`` [B] its offset in the
+    whole. Read only through its job, whose row carries the tenant."""
+
+    __tablename__ = "job_chunks"
+
+    job_id: Mapped[str] = mapped_column(ForeignKey("jobs.id", ondelete="CASCADE"), primary_key=True)
+    name: Mapped[str] = mapped_column(String(200), primary_key=True)
+    seq: Mapped[int] = mapped_column(Integer, primary_key=True)
+    start: Mapped[int] = mapped_column(BigInteger)
+    data: Mapped[bytes] = mapped_column(LargeBinary)

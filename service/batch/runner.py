@@ -179,7 +179,7 @@ def _plot_images(s, tenant_id: str, job_id: str) -> list[tuple[str, bytes]]:
     out = []
     for art in crud.list_artifacts(s, tenant_id, job_id):
         if art.media_type == "image/png":
-            out.append((art.name, crud.get_artifact(s, tenant_id, job_id, art.name).content))
+            out.append((art.name, crud.artifact_bytes(s, tenant_id, job_id, art.name)))
     return out
 
 

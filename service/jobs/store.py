@@ -6,16 +6,15 @@ presumed dead and the job re-queued) can no longer change the job: :class:`Fence
 """
 from __future__ import annotations
 
-import json
-
 import os
 import socket
 import uuid
 from datetime import datetime, timedelta, timezone
 
-from sqlalchemy import or_, select, update
+from sqlalchemy import null, or_, select, update
 from sqlalchemy.orm import Session
 
+from service import chunks
 from service.models import TERMINAL_STATES, Artifact, Job, Plan, utcnow
 
 
@@ -92,19 +91,31 @@ def load_plan_document(s: Session, job_id: str) -> tuple[Job, dict]:
 
 
 def finish(s: Session, job_id: str, token: str, *, state: str, result: dict | None = None,
-           error: dict | None = None, artifacts: list[tuple[str, str, bytes]] = ()) -> None:
-    """End the job (succeeded / failed / cancelled) with its result, error and artifacts, atomically."""
+           result_json: bytes | None = None, error: dict | None = None,
+           artifacts: list[tuple[str, str, bytes]] = ()) -> None:
+    """End the job (succeeded / failed / cancelled) with its result, error and artifacts, atomically.
+
+    The result (a document, or ``result_json``: its JSON text already serialised) and each
+    artifact are stored as chunk rows (:mod:`service.chunks`), never as one column value.
+    """
     job = s.get(Job, job_id)
     if job is None or job.run_token != token or job.state != "running":
         raise Fenced(job_id)
     s.query(Artifact).filter(Artifact.job_id == job_id).delete(synchronize_session=False)
+    chunks.remove(s, job_id)
     for name, media_type, content in artifacts:
         s.add(Artifact(tenant_id=job.tenant_id, job_id=job_id, name=name, media_type=media_type,
-                       size=len(content), content=content))
+                       size=len(content), content=b""))
+        chunks.write(s, job_id, name, [content])
     values = dict(state=state, finished_at=utcnow(), error=error, run_token=None)
     if state == "succeeded":
-        size = len(json.dumps(result, separators=(",", ":"))) if result is not None else 0
-        values.update(progress=1.0, stage="done", result=result, result_bytes=size)
+        if result_json is not None:
+            size = chunks.write(s, job_id, chunks.RESULT, [result_json])
+            parts = chunks.parts_of(chunks.regroup([result_json]), lambda a, b: result_json[a:b])
+        else:
+            pieces, parts = chunks.result_pieces(result if result is not None else {})
+            size = chunks.write(s, job_id, chunks.RESULT, pieces)
+        values.update(progress=1.0, stage="done", result=null(), result_parts=parts, result_bytes=size)
     res = s.execute(update(Job).where(Job.id == job_id, Job.run_token == token, Job.state == "running").values(**values))
     if res.rowcount != 1:
         s.rollback()
