@@ -1,7 +1,10 @@
-"""Schemathesis against the live service's /openapi.json, bounded in examples and time:
-no 5xx anywhere, responses (status, content type, body) conform to the schema."""
+"""Schemathesis against the live service's /openapi.json, bounded by a count of examples (not by
+the clock, so a loaded machine tests the same cases as a quiet one): every operation, positive
+and negative cases, no 5xx anywhere, responses (status, content type, body) conform to the
+schema. WALLBUILDER_FUZZ_EXAMPLES raises the count for a longer exploratory run."""
 from __future__ import annotations
 
+import os
 import time
 
 import pytest
@@ -18,8 +21,7 @@ from schemathesis.specs.openapi.checks import (
 
 from tests.service.conftest import SMALL_PLAN, LiveService, auth, make_key, prepare_database
 
-EXAMPLES_PER_OPERATION = 6
-TIME_BUDGET_S = 35.0  # [s] for the whole run, per database
+EXAMPLES_PER_OPERATION = int(os.environ.get("WALLBUILDER_FUZZ_EXAMPLES", "3"))
 CHECKS = [not_a_server_error, status_code_conformance, content_type_conformance, response_schema_conformance]
 
 
@@ -48,12 +50,10 @@ def live(request, tmp_path_factory):
 def test_openapi_fuzz_no_5xx_and_conformant(live):
     svc, key = live
     schema = schemathesis.openapi.from_url(f"{svc.base}/openapi.json")
-    deadline = time.monotonic() + TIME_BUDGET_S
+    start = time.monotonic()
     tested, failures = [], []
     for result in schema.get_all_operations():
         op = result.ok()
-        if time.monotonic() > deadline:
-            break
         if op.path.endswith("/events"):
             continue  # a stream of a live job; covered by test_live / test_api
 
@@ -72,6 +72,6 @@ def test_openapi_fuzz_no_5xx_and_conformant(live):
             except Exception as exc:  # collect every operation's failure, report them together
                 failures.append(f"{mode.value} {op.method.upper()} {op.path}: {str(exc)[:1500]}")
         tested.append(f"{op.method.upper()} {op.path}")
-    print(f"schemathesis: {len(tested)} operations, {time.monotonic() - deadline + TIME_BUDGET_S:.1f} s")
-    assert len(tested) >= 10, tested
+    print(f"schemathesis: {len(tested)} operations x {EXAMPLES_PER_OPERATION} examples, {time.monotonic() - start:.1f} s")
+    assert len(tested) >= 20, tested  # every operation of the API but the event streams
     assert not failures, "\n\n".join(failures)
