@@ -95,7 +95,7 @@ def main(argv: list[str]) -> int:
         return 0
     catalog = Catalog.from_seed()
     print(f"{'file':40s} {'walls':>5s} {'mas.':>4s} {'laid':>4s} {'ops':>4s} {'bricks':>7s} {'laid m3':>8s} "
-          f"{'kern m3':>8s} {'ratio':>6s} {'overlap':>7s} {'time s':>6s}  skipped / refusal")
+          f"{'kern m3':>8s} {'ratio':>6s} {'unlaid':>6s} {'overlap':>7s} {'time s':>6s}  skipped / refusal")
     for f in files:
         t0 = time.perf_counter()
         try:
@@ -113,16 +113,19 @@ def main(argv: list[str]) -> int:
             if f.suffix.lower() == ".ifc":  # compare walls whose kernel body is a closed solid only
                 vol = laid_volume(lay.bricks, sub, sources=solid) + lintel_volume(lay, sub, sources=solid)
             note = f" ({n_open} walls with an open surface body left out of the volumes)" if n_open else ""
+            # the strips under walls standing on walls, left to fill (kbts.storeys.cap_stacked)
+            unlaid = sum((w0.height - w1.height) * w1.length * w1.thickness for w0, w1 in zip(plan.walls, sub.walls)
+                         if w0.height > w1.height and (f.suffix.lower() != ".ifc" or w1.source in solid))
             print(f"{f.name[:40]:40s} {s.get('walls_in_file', 0):5d} {s.get('masonry_walls', 0):4d} "
                   f"{s.get('walls', len(plan.walls)):4d} {s.get('openings', 0):4d} {bricks:7d} {vol:8.2f} {kern:8.2f} "
-                  f"{vol / kern if kern == kern and kern > 0 else float('nan'):6.3f} {over:7d} {dt:6.2f}  "
+                  f"{vol / kern if kern == kern and kern > 0 else float('nan'):6.3f} {unlaid:6.2f} {over:7d} {dt:6.2f}  "
                   f"{s.get('skipped', {})}{note}")
             if f.suffix.lower() == ".ifc":
                 for line in surface_checks(f, s, plan):
                     print(line)
         except PlanError as exc:
             dt = time.perf_counter() - t0
-            print(f"{f.name[:40]:40s} {'':5s} {'':4s} {'':4s} {'':4s} {'':7s} {'':8s} {'':8s} {'':6s} {'':7s} {dt:6.2f}  "
+            print(f"{f.name[:40]:40s} {'':5s} {'':4s} {'':4s} {'':4s} {'':7s} {'':8s} {'':8s} {'':6s} {'':6s} {'':7s} {dt:6.2f}  "
                   f"refused [{exc.code}] {exc.path or ''}: {exc}")
     return 0
 

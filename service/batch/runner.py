@@ -109,7 +109,7 @@ def _plan_entry(path: Path, catalog) -> tuple[dict[str, Any], dict[str, Any]]:
     from kbts.importers import read_plan_file
     from kbts.spec import check_plan, parse_plan
 
-    imported = read_plan_file(path)
+    imported = read_plan_file(path, catalog=catalog)  # CAD units from the service's catalogue
     plan = parse_plan(imported.plan)
     check_plan(plan, catalog)
     walls = []

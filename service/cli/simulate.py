@@ -71,11 +71,11 @@ def register(app: typer.Typer) -> None:
             from service.jobs.options import to_sim_options
             from sim.run import SimOptions, plan_program, run_simulation
 
-            imported = read_plan_file(plan_file)
+            catalog, source = _catalog(database_url, console)
+            imported = read_plan_file(plan_file, catalog=catalog)  # CAD units from this catalogue
             for w in imported.warnings:
                 console.print(f"[yellow]warning[/]: {plan_file}: {w}", highlight=False)
             plan = parse_plan(imported.plan)
-            catalog, source = _catalog(database_url, console)
             check_plan(plan, catalog)
             from service.settings import get_settings
 
