@@ -142,3 +142,37 @@ def test_an_upper_storey_out_of_the_robots_reach_is_refused_naming_the_storeys(c
         run_plan(plan, catalog, robot=load_robot())
     assert ei.value.code == "unreachable_bricks"
     assert "2 storeys, 'EG', 'OG'" in ei.value.message and "--storey" in ei.value.message
+
+
+def test_a_storey_laid_on_another_is_laid_as_it_is_alone(catalog):
+    """The room example and a copy standing on it (2.4 m up: 32 courses of 75 mm): the upper
+    copy's bricks are the room's own, raised by 2.4 m, and built after all of the room's."""
+    import copy
+    import json
+    from pathlib import Path
+
+    import numpy as np
+
+    doc = json.loads((Path(__file__).resolve().parents[2] / "data" / "walls" / "room.json").read_text())
+    alone = layout_plan(parse_plan(doc), catalog).bricks
+    up = copy.deepcopy(doc)
+    for w in up["walls"]:
+        w["id"] += "-up"
+        w["base_z"] = 2400.0
+        for o in w.get("openings", []):
+            o["id"] += "-up"
+    both = copy.deepcopy(doc)
+    both["walls"] += up["walls"]
+    plan = parse_plan(both)
+    check_plan(plan, catalog)
+    t = layout_plan(plan, catalog).bricks
+    upper = np.array([w.endswith("-up") for w in t.wall])
+    assert len(t) == 2 * len(alone) and upper.sum() == len(alone)
+    key = lambda x, y, z, yaw: np.lexsort((np.round(yaw, 6), np.round(z, 6), np.round(y, 6), np.round(x, 6)))  # noqa: E731
+    a = key(alone.x, alone.y, alone.z, alone.yaw)
+    b = key(t.x[upper], t.y[upper], t.z[upper], t.yaw[upper])
+    for col in ("x", "y", "yaw", "along", "across"):
+        assert np.allclose(np.asarray(getattr(alone, col))[a], np.asarray(getattr(t, col))[upper][b], atol=1e-9), col
+    assert np.allclose(np.asarray(alone.z)[a] + 2.4, np.asarray(t.z)[upper][b], atol=1e-9)
+    assert t.seq[~upper].max() < t.seq[upper].min()
+    assert overlapping_pairs(t) == 0
