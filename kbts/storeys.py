@@ -79,9 +79,13 @@ def cap_stacked(plan, catalog):
             continue  # not even one course fits under it: left to the layout's checks
         h = n * pitch[i]
         new[i] = w.model_copy(update={"height": h})
+        # openings with no whole course left above them for a lintel
+        bare = [o.id for o in w.openings if o.head > h - pitch[i] + 1e-9]
         warnings.append(
             f"wall {w.id!r}: {n} courses ({h:.3f} m) under wall {above!r} standing on it at {z - w.base_z:.3f} m "
-            f"above its base; {z - w.base_z - h:.3f} m left to fill (levelling course or bearing, not laid)")
+            f"above its base; {z - w.base_z - h:.3f} m left to fill (levelling course or bearing, not laid)"
+            + (f"; no course is left above opening(s) {', '.join(map(repr, bare))} for a lintel: it belongs in "
+               "that strip" if bare else ""))
     return plan.model_copy(update={"walls": new}), warnings
 
 

@@ -176,3 +176,17 @@ def test_a_storey_laid_on_another_is_laid_as_it_is_alone(catalog):
     assert np.allclose(np.asarray(alone.z)[a] + 2.4, np.asarray(t.z)[upper][b], atol=1e-9)
     assert t.seq[~upper].max() < t.seq[upper].min()
     assert overlapping_pairs(t) == 0
+
+
+def test_a_wall_under_another_keeps_the_whole_courses_below_it(catalog):
+    from kbts.storeys import cap_stacked
+
+    doc = _two_storeys(h=1.02, z=1.02)
+    doc["walls"][0]["openings"] = [{"id": "D", "kind": "door", "offset": 0.5, "width": 0.9, "sill": 0.0, "head": 0.95}]
+    plan = parse_plan(doc)
+    capped, warnings = cap_stacked(plan, catalog)
+    assert [round(w.height, 6) for w in capped.walls] == [0.975, 0.975, 1.02, 1.02]  # 13 courses of 75 mm
+    assert len(warnings) == 2 and all("0.045 m left to fill" in w for w in warnings)
+    assert "'D' for a lintel" in warnings[0] and "lintel" not in warnings[1]
+    same, none = cap_stacked(parse_plan(_two_storeys(h=0.975, z=0.975)), catalog)
+    assert none == [] and [w.height for w in same.walls] == [0.975] * 4
