@@ -60,6 +60,12 @@ def test_masonry_models_are_laid_without_overlaps_to_the_kernel_volume(catalog, 
     out = run_plan(plan, catalog)  # every storey in one plan, as the CLI and the job runner lay it
     lay, sub = out.layout, out.plan
     assert overlapping_pairs(lay.bricks) == 0
+    # storeys bottom up, each built after the one below it
+    storeys = out.document.get("storeys") or []
+    assert [st["base_z"] for st in storeys] == sorted(st["base_z"] for st in storeys)
+    storey_of = {w.id: w.storey for w in sub.walls}
+    seqs = [[int(q) for q, w in zip(lay.bricks.seq, lay.bricks.wall) if storey_of[w] == st["name"]] for st in storeys]
+    assert all(max(lo) < min(hi) for lo, hi in zip(seqs, seqs[1:]) if lo and hi)
     laid = laid_volume(lay.bricks, sub) + lintel_volume(lay, sub)
     kernel = _kernel_volume(path, s, plan)
     assert abs(laid / kernel - 1) <= TOL_VOLUME, (laid, kernel)
