@@ -16,11 +16,13 @@ planner's ``stations`` when it ran) and writes:
   its planned masonry).
 
 With ``source`` (the IFC file the plan was imported from) the units go **into a copy of that
-model**: each layout wall is found again by the id the importer gave it (the ``IfcWall``'s
-``Name``, ``W<step id>`` without one, ``Name-2``... for repeated names, in file order), and
+model**: each layout wall is found again by the element it came from (the plan wall's
+``source``, the IfcWall's GlobalId: the leaves of a cavity wall and the strips of a gable all go
+under their wall), else by the id the importer gave it (the ``IfcWall``'s ``Name``,
+``W<step id>`` without one, ``Name-2``... for repeated names, in file order), and
 positions are written in the file's length unit (the site frame of the import is the frame of
 the outermost placement, so absolute placements need no other transform). A wall that cannot
-be found gets a new ``IfcWall`` (a warning in the log). Without ``source`` a new IFC4 file is
+be found gets a new ``IfcWall`` in the storey of the plan wall's name (a warning in the log). Without ``source`` a new IFC4 file is
 made: project (metres), site, building, storey, one ``IfcWall`` per wall (with its ``Axis``
 polyline when the plan is given) and the units under them.
 
@@ -172,14 +174,26 @@ def _new_model(name: str) -> ifcopenshell.file:
     return f
 
 
-def _match_walls(model: ifcopenshell.file, wall_ids) -> dict[str, Any]:
-    """Layout wall id -> the source IfcWall, by the importer's naming (see the module docstring)."""
+def _match_walls(model: ifcopenshell.file, wall_ids, plan=None) -> dict[str, Any]:
+    """Layout wall id -> the source IfcWall: by the plan wall's ``source`` GlobalId, else by the
+    importer's naming (see the module docstring)."""
+    out: dict[str, Any] = {}
+    if plan is not None:
+        for pw in plan.walls:
+            if pw.source:
+                try:
+                    el = model.by_guid(pw.source)
+                except RuntimeError:  # not a GlobalId of this model (a DXF handle, another file)
+                    continue
+                if el is not None and el.is_a("IfcWall"):
+                    out[pw.id] = el
     elements = list(model.by_type("IfcWall"))
     by_name: dict[str, list] = defaultdict(list)
     for el in elements:
         by_name[str(el.Name or f"W{el.id()}").strip() or "W"].append(el)
-    out: dict[str, Any] = {}
     for wid in wall_ids:
+        if wid in out:
+            continue
         base, k = wid, 1
         head, sep, tail = wid.rpartition("-")
         if wid not in by_name and sep and tail.isdigit() and head in by_name:
@@ -277,14 +291,16 @@ def layout_ifc(document: dict, source: bytes | None = None, plan=None) -> str:
         for uid in list(st.get("bricks", [])) + list(st.get("lintels", [])):
             station_of.setdefault(uid, st["id"])
     wall_ids = list(dict.fromkeys([b["wall"] for b in bricks] + [lt["wall"] for lt in lintels]))
-    walls = _match_walls(model, wall_ids) if source is not None else {}
+    walls = _match_walls(model, wall_ids, plan) if source is not None else {}
     geometry = {pw.id: (tuple(pw.start), tuple(pw.end), pw.base_z) for pw in plan.walls} if plan is not None else {}
     storey = _storey(model)
+    storeys = {str(st.Name): st for st in model.by_type("IfcBuildingStorey") if st.Name}
+    storey_of = {pw.id: pw.storey for pw in plan.walls} if plan is not None else {}
     for wid in wall_ids:
         if wid not in walls:
             if source is not None:
                 log.warning("IFC export: wall %r is not in the source model; a new IfcWall holds its units", wid)
-            walls[wid] = w.wall(wid, geometry.get(wid), storey)
+            walls[wid] = w.wall(wid, geometry.get(wid), storeys.get(storey_of.get(wid) or "", storey))
 
     # what the units share, through ifcopenshell (few entities): directions, shapes, properties
     units = []  # (ifc class, object type, predefined, unit doc, (dx, dy, dz), {prop: (kind, value)})

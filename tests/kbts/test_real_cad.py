@@ -84,6 +84,21 @@ def test_fzk_haus_storeys_and_gables(catalog):
     assert min(w.base_z for w in upper) > 2.5
     only = read_plan_file(path, catalog=catalog, storeys="Erdgeschoss")
     assert {w["storey"] for w in only.plan["walls"]} == {"Erdgeschoss"}
+    # exported into a copy of the model, each storey's units go under its own walls (by GlobalId:
+    # the gables' strips under their gable), in their storeys
+    import ifcopenshell
+    import ifcopenshell.util.element as ue
+
+    from kbts.export_ifc import layout_ifc
+
+    out = run_plan(plan, catalog)
+    model = ifcopenshell.file.from_string(layout_ifc(out.document, source=path.read_bytes(), plan=out.plan))
+    assert len(model.by_type("IfcWall")) == 13  # no new walls
+    per_storey: dict = {}
+    for part in model.by_type("IfcBuildingElementPart"):
+        st = ue.get_container(ue.get_aggregate(part))
+        per_storey[st.Name] = per_storey.get(st.Name, 0) + 1
+    assert per_storey == {st["name"]: st["bricks"] for st in out.document["storeys"]}
 
 
 def test_brick_veneer_breps_and_curtain_walls(catalog):
