@@ -41,6 +41,10 @@ def _units(layout):
 def min_lap(layout, joint: float = 0.010) -> float:
     """Smallest perpend lap of the layout [m] (see the module docstring); inf if none."""
     u = _units(layout)
+    gaps: dict[int, list] = {}
+    for m in layout.masonry.get("movement_joints", []):
+        if m.get("laid"):
+            gaps.setdefault(m["run"], []).extend((a, m["width"]) for a in m["at"])
     best = np.inf
     for r in np.unique(u[:, 0]):
         ur = u[u[:, 0] == r]
@@ -65,6 +69,8 @@ def min_lap(layout, joint: float = 0.010) -> float:
                 bj = (b1[:-1] + b0[1:])[bgap < 3 * joint] / 2
                 bfaces = np.concatenate((b1[:-1][bgap >= 3 * joint], b0[1:][bgap >= 3 * joint], [b0[0], b1[-1]]))
                 for p in pts:
+                    if any(abs(p - a) < w / 2 + joint for a, w in gaps.get(int(r), [])):
+                        continue  # a movement joint: a straight joint by design
                     solid = np.any((b0 < p - joint) & (b1 > p + joint)) or np.any(np.abs(bj - p) < 2 * joint)
                     if not solid:
                         continue

@@ -14,6 +14,7 @@ from kbts import bond as bondmod
 from kbts.errors import CatalogError, LayoutError
 from kbts.fill import closer_inside, fill_segment, repair
 from kbts.layout_model import LayoutOptions
+from kbts.movement import ease_ends, place_joints
 from kbts.openings import LintelPlacement, OpeningSpan, choose_lintel, lintel_slots, place_lintel
 from kbts.run_context import EPS, RunCtx, check_clear, course_extent, opening_spans, quoin_split
 
@@ -193,8 +194,10 @@ def plan_courses(plan, catalog, ctx: RunCtx, warnings: list[str], options: Layou
                 f"lintel {lp.type.id!r} over opening {op.id!r} needs {lp.bearing * 1e3:.0f} mm of bearing on each "
                 "side but the masonry beside the opening is shorter", code="lintel_bearing",
                 path=f"walls[{op.wall_index}].openings[{op.opening_index}].offset")
+    ids = ", ".join(plan.walls[rw.index].id for rw in ctx.run.walls)
+    ctx.movement = place_joints(ctx, spans, lintels, warnings, ids)
     for k in range(1, ctx.n_courses + 1):
-        bl = list(blocked[k])
+        bl = list(blocked[k]) + [(mj.s0, mj.s1, False) for mj in ctx.movement]
         leaf_bl: dict[int, list] = {0: [], 1: []}
         for ti, t in enumerate(ctx.run.tees):
             if k > ctx.tee_courses[ti]:
@@ -229,6 +232,9 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
     next to it (:func:`kbts.fill.closer_inside`)."""
     q = options.perpend_lap_fraction * ctx.l
     below = np.empty(0)
+    spans = opening_spans(plan, ctx)
+    reveals = (np.array([o.s1 for o in spans]), np.array([o.s0 for o in spans]))  # piers' left, right reveals
+    reveal_cache: dict = {}
     for k in range(1, ctx.n_courses + 1):
         pat = ctx.pattern(k)
         bounds = {i: (max(bondmod.min_piece(e, ctx.l, ctx.w, ctx.j, ctx.min_cut), ctx.min_cut_length),
@@ -268,7 +274,14 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
                     warnings.append(f"wall {wid!r} course {k}: {length * 1e3:.0f} mm gap too short for a brick "
                                     f"(minimum cut {pmin * 1e3:.0f} mm), left open")
                 continue
-            st, en, el = fill_segment(a, b, pat, ctx.g0, ctx.j, ctx.g1, ctx.cut_at)
+            key = (round(a, 9), round(b, 9), fa, fb)  # the same pier recurs course after course
+            if key not in reveal_cache:
+                reveal_cache[key] = reveal_grids(ctx, a, b, fa, fb, reveals)
+            grids = reveal_cache[key]
+            if grids is None:
+                st, en, el = fill_segment(a, b, pat, ctx.g0, ctx.j, ctx.g1, ctx.cut_at)
+            else:
+                st, en, el = fill_segment(a, b, pat, grids[0], ctx.j, grids[1], grids[2])
             if h_el is not None:
                 # a piece a queen closer long at a segment end is a closer (a header cut lengthwise)
                 for i in {0, len(st) - 1}:
@@ -296,10 +309,46 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
                                 "(a cut shorter than allowed or perpends less than a quarter brick apart)")
             if h_el is not None:
                 st, en, el = closer_inside(st, en, el, h_el, ctx.w, ctx.j, forb, qq, not fa, not fb, reach)
+            st, en = ease_ends(st, en, a, b, ctx, np.concatenate((std, [ctx.w, (ctx.w - ctx.j) / 2])), bondmod.TOL_KIND)
             course_pieces.append((st, en, el, leaf))
             joints.append((en[:-1] + st[1:]) / 2)
         ctx.pieces.append((course_pieces, pat))
         below = np.unique(np.round(np.concatenate(joints), 9)) if joints else np.empty(0)
+
+
+def reveal_grids(ctx: RunCtx, a: float, b: float, fa: bool, fb: bool, reveals) -> tuple | None:
+    """The bond grids of a segment [a, b] that ends at an opening's reveal: a reveal is a stop
+    end, so the grid there is anchored as at a free wall end (the start's grid at a left
+    reveal, its mirror at a right one) and the other end keeps the run's grid; the two meet in
+    the middle of the segment, where the one cut of the course goes, instead of a short piece
+    at the reveal. (left anchor, right anchor, where they meet) [m], or None: the run's grids
+    (no reveal, the reveal already on the run's grid, or the run's own two grids meet inside
+    the segment)."""
+    left = not fa and len(reveals[0]) and np.any(np.abs(reveals[0] - a) < 1e-7)
+    right = not fb and len(reveals[1]) and np.any(np.abs(reveals[1] - b) < 1e-7)
+    if not (left or right):
+        return None
+    if ctx.g1 is not None and a - EPS <= ctx.cut_at <= b + EPS:
+        return None
+    run_g = ctx.g0 if ctx.g1 is None or b <= ctx.cut_at + EPS else ctx.g1
+    # anchors hold for every course (as the run's do): a free start's is a joint half a joint
+    # before it; a free end's mirrors it (as for a run free at both ends)
+    p1 = ctx.pattern(1)
+    gl = a - ctx.j / 2 if left else run_g
+    gr = b + ctx.j / 2 - p1.phase - (p1.period - p1.alongs[-1] - ctx.j) if right else run_g
+    if all(_std_end(ctx, ctx.pattern(k), a, b, run_g, left, right) for k in (1, 2)):
+        return None  # the run's grid already stops at the reveal with standard units
+    return gl, gr, (a + b) / 2
+
+
+def _std_end(ctx: RunCtx, pat, a: float, b: float, g: float, left: bool, right: bool) -> bool:
+    """Whether grid ``g`` leaves standard units (whole, half or three-quarter bats, headers,
+    queen closers) at the reveal ends of [a, b] in a course of pattern ``pat``."""
+    l, w, j = ctx.l, ctx.w, ctx.j
+    std = np.array([l, bondmod.fraction_length(0.5, l, j), bondmod.fraction_length(0.75, l, j), w, (w - j) / 2])
+    st, en, _ = fill_segment(a, b, pat, g, j)
+    ends = ([en[0] - st[0]] if left else []) + ([en[-1] - st[-1]] if right else [])
+    return all(np.min(np.abs(std - x)) <= bondmod.TOL_KIND for x in ends)
 
 
 def _faces_over(other: list, mine: list, j: float) -> np.ndarray:

@@ -54,9 +54,10 @@ def _perpends(s0: np.ndarray, s1: np.ndarray, joint_gap: float) -> tuple[np.ndar
     return centres, faces
 
 
-def measure_laps(table, lintels, joint: float) -> LapReport:
+def measure_laps(table, lintels, joint: float, skip: list[tuple[int, float, float]] | None = None) -> LapReport:
     """Laps of every perpend of ``table`` (a :class:`kbts.layout_model.BrickTable`) and
-    ``lintels`` whose course below is solid under it; ``joint``: the head joint [m]."""
+    ``lintels`` whose course below is solid under it; ``joint``: the head joint [m].
+    ``skip``: (run, s0, s1) stretches not measured (movement joints: a straight joint by design)."""
     u = _units(table, lintels)
     out_r, out_k, out_s, out_l = [], [], [], []
     if not len(u):
@@ -114,4 +115,10 @@ def measure_laps(table, lintels, joint: float) -> LapReport:
                 out_s.append(pts[solid])
                 out_l.append(d[solid])
     cat = (lambda x: np.concatenate(x) if x else np.empty(0))  # noqa: E731
-    return LapReport(cat(out_r).astype(np.int64), cat(out_k).astype(np.int64), cat(out_s), cat(out_l))
+    rep = LapReport(cat(out_r).astype(np.int64), cat(out_k).astype(np.int64), cat(out_s), cat(out_l))
+    if skip and len(rep):
+        keep = np.ones(len(rep), bool)
+        for r, s0, s1 in skip:
+            keep &= ~((rep.run == r) & (rep.s > s0 - joint) & (rep.s < s1 + joint))
+        rep = LapReport(rep.run[keep], rep.course[keep], rep.s[keep], rep.lap[keep])
+    return rep

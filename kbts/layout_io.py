@@ -20,8 +20,10 @@ between them is too narrow for two bearings) on lintels; ``lintels``, ``cuts`` a
 quantities; ``walls`` (courses per wall); ``lift`` (the day's lift, 1 = first) on bricks;
 ``masonry``: the masonry rules applied (``rules``), the smallest perpend lap and the EN 1996-1-1
 minimum (``min_lap_mm``, ``lap_required_mm``, ``lap_rule``), each opening's drawn and built
-sill and head (``openings``, [m] above the wall's base), the lift rule (``lift``), where
-movement joints belong (``movement_joints``) and slender free-standing walls (``slenderness``). Coordinates are rounded to 0.1 um.
+sill and head (``openings``, [m] above the wall's base), the gauge rod's bed-joint range per
+group of bonded walls (``gauge``), the lift rule (``lift``), the movement joints laid
+(``movement_joints``: ``at`` [m along the run], ``width`` [m], ``laid``) and slender
+free-standing walls (``slenderness``). Coordinates are rounded to 0.1 um.
 """
 from __future__ import annotations
 

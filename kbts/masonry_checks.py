@@ -7,8 +7,8 @@
   :mod:`kbts.gauge` set them out) beside the drawn ones; a warning with the difference where
   no bed joint in the rule's range could bring them together;
 - lift per day: each brick's lift (day of work, 1 = first) from the height of its top;
-- movement joints: a run longer than the rule's spacing gets a warning with the positions the
-  joints belong at;
+- movement joints: a run longer than the rule's spacing gets joints laid through its courses
+  (:mod:`kbts.movement`), reported with their positions;
 - slenderness: a free-standing wall (free at both ends, no junctions) whose effective height
   over thickness exceeds the limit gets a warning (add piers or thicken it).
 
@@ -38,7 +38,7 @@ def _wall_at(ctx, s: float) -> int:
 def check_laps(plan, ctxs, table, lintels, warnings: list[str]) -> dict:
     """Laps of the layout against each run's EN 1996-1-1 minimum; warnings per wall."""
     joint = max((c.j for c in ctxs), default=0.01)
-    rep = measure_laps(table, lintels, joint)
+    rep = measure_laps(table, lintels, joint, [(c.index, mj.s0, mj.s1) for c in ctxs for mj in c.movement])
     required = {}
     worst: dict[int, list] = {}
     for ctx in ctxs:
@@ -115,7 +115,8 @@ def lifts(table, ctxs) -> tuple[np.ndarray, dict]:
 
 
 def movement_joints(plan, ctxs, warnings: list[str]) -> list[dict]:
-    """Runs longer than the movement-joint spacing: where joints belong (even spacing)."""
+    """Runs longer than the movement-joint spacing: the joints laid (:mod:`kbts.movement`), or,
+    where the rule gives no joint width, where they belong (even spacing, with a warning)."""
     out = []
     for ctx in ctxs:
         r = ctx.rules
@@ -125,15 +126,20 @@ def movement_joints(plan, ctxs, warnings: list[str]) -> list[dict]:
         length = ctx.run.length
         if length <= spacing + 1e-9:
             continue
+        ids = [plan.walls[rw.index].id for rw in ctx.run.walls]
+        if r.movement_joint_width is not None:
+            out.append({"walls": ids, "run": ctx.index, "length": round(length, 6), "spacing": spacing,
+                        "at": [round(mj.s, 4) for mj in ctx.movement], "width": float(r.movement_joint_width.value),
+                        "laid": True, "rule": r.movement_joint_spacing.rule})
+            continue
         n = math.ceil(length / spacing) - 1
         at = [round(length * (i + 1) / (n + 1), 3) for i in range(n)]
-        ids = [plan.walls[rw.index].id for rw in ctx.run.walls]
-        out.append({"walls": ids, "length": round(length, 6), "spacing": spacing, "at": at,
+        out.append({"walls": ids, "length": round(length, 6), "spacing": spacing, "at": at, "laid": False,
                     "rule": r.movement_joint_spacing.rule})
         warnings.append(
             f"movement joints: wall {', '.join(map(repr, ids))} runs {length:.2f} m without a movement joint, more than "
             f"{spacing:g} m (rule {r.movement_joint_spacing.rule}); {n} joint(s) belong at about "
-            f"{', '.join(f'{a:.2f}' for a in at)} m along it (not laid: the layout bonds through)")
+            f"{', '.join(f'{a:.2f}' for a in at)} m along it (not laid: the rule gives no joint width)")
     return out
 
 

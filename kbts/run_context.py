@@ -59,6 +59,8 @@ class RunCtx:
     shift: int = 0  # course-type offset of the bond (English corners: the two walls differ)
     english_ends: tuple = (None, None)  # per end: index of the outer leaf at an English corner
     levels: object = None  # kbts.gauge.CourseLevels: each course's underside above base_z [m]
+    movement: list = field(default_factory=list)  # kbts.movement.MovementJoint laid in the run
+    head_range: tuple = (0.0, math.inf)  # head joints may take: the mortar's range within the wall's tolerance [m]
 
     def pattern(self, k: int) -> bondmod.CoursePattern:
         return bondmod.course_pattern(self.bond, k + self.shift, self.l, self.w, self.j)
@@ -295,7 +297,13 @@ def make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions,
         s_other = float((point - srun.origin) @ srun.u)
         rw = next((m for m in srun.walls if m.s0 - 1e-3 <= s_other <= m.s1 + 1e-3), srun.walls[0])
         ctx.tee_courses.append(n_courses(plan.walls[rw.index], bricks[rw.index]))
-    adjust_joint(ctx, first.head_joint_tolerance, *(joints or {}).get(first.mortar, (0.0, math.inf)))
+    mortar_lo, mortar_hi = (joints or {}).get(first.mortar, (0.0, math.inf))
+    ctx.head_range = (max(mortar_lo, first.head_joint - first.head_joint_tolerance),
+                      min(mortar_hi, first.head_joint + first.head_joint_tolerance))
+    if not _has_movement_joints(ctx):
+        # (a run with movement joints keeps the nominal joint: the units beside each gap take
+        # up the gap's excess over a joint from the joints behind them, kbts.movement)
+        adjust_joint(ctx, first.head_joint_tolerance, mortar_lo, mortar_hi)
     ctx.g0 = round(anchor(ctx), 9)
     ends = run.ends
     if ends[0].kind != "free" and ends[1].kind != "free":
@@ -318,6 +326,12 @@ def make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions,
         else:
             ctx.cut_at = run.length / 2
     return ctx
+
+
+def _has_movement_joints(ctx: RunCtx) -> bool:
+    r = ctx.rules
+    return r is not None and r.movement_joint_spacing is not None and r.movement_joint_width is not None and \
+        ctx.run.length > float(r.movement_joint_spacing.value) + 1e-9
 
 
 def _ends_whole(ctx: RunCtx) -> bool:

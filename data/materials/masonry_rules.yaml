@@ -39,20 +39,24 @@ rules:
     parameters:
       lift_per_day: 1.5              # [m]
   - id: movement-joints-clay
-    name: Movement joints in clay brickwork at most 12 m apart
+    name: Movement joints in clay brickwork at most 12 m apart, 16 mm wide
     source: >-
       PD 6697:2019 / BS EN 1996-2 guidance: vertical movement joints in clay brickwork at
-      10 to 12 m spacing (up to 15 m), the first no more than half that from a corner.
+      10 to 12 m spacing (up to 15 m), the first no more than half that from a corner; the
+      joint's width in mm about 1.3 times the spacing in m (16 mm at 12 m), left open through
+      every course for a compressible filler and sealant.
     parameters:
       movement_joint_spacing: 12.0   # [m]
+      movement_joint_width: 0.016    # [m]
   - id: movement-joints-block
     name: Movement joints in concrete blockwork at most 6 m apart
     applies_to: {brick: block-440x215x100}
     source: >-
       PD 6697:2019 / BS EN 1996-2 guidance: concrete block masonry shrinks; vertical movement
-      joints at about 6 m spacing.
+      joints at about 6 m spacing, 10 mm wide.
     parameters:
       movement_joint_spacing: 6.0    # [m]
+      movement_joint_width: 0.010    # [m]
   - id: free-standing-slenderness
     name: Free-standing walls limited to effective height over thickness 27
     source: >-

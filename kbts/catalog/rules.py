@@ -83,13 +83,14 @@ _PARAM_SPECS: dict[str, tuple[str, str]] = {
     "lap_min_length": ("m", "nonneg"),
     "lift_per_day": ("m", "positive"),
     "movement_joint_spacing": ("m", "positive"),
+    "movement_joint_width": ("m", "positive"),
     "slenderness_limit": ("", "positive"),
     "free_standing_effective_height_factor": ("", "positive"),
 }
 PARAMETER_NAMES: tuple[str, ...] = tuple(_PARAM_SPECS)
 MASONRY_PARAMETERS: tuple[str, ...] = (
     "min_cut_length", "gauge_bed_joint_min", "gauge_bed_joint_max", "lap_height_fraction", "lap_min_length",
-    "lift_per_day", "movement_joint_spacing", "slenderness_limit", "free_standing_effective_height_factor")
+    "lift_per_day", "movement_joint_spacing", "movement_joint_width", "slenderness_limit", "free_standing_effective_height_factor")
 
 
 @dataclass(frozen=True)
@@ -360,7 +361,7 @@ class MasonryRules:
     sills and heads onto course lines [m]; lap_height_fraction and lap_min_length: EN 1996-1-1
     8.1.4, units overlap by max(fraction x unit height, length) [-, m]; lift_per_day: the
     height of wall built in one day [m]; movement_joint_spacing: the longest wall without a
-    movement joint [m]; slenderness_limit: the largest effective height over thickness [-],
+    movement joint [m], movement_joint_width: the gap such a joint leaves [m]; slenderness_limit: the largest effective height over thickness [-],
     with free_standing_effective_height_factor: effective height over height of a wall free at
     its top and ends [-]."""
 
@@ -373,6 +374,7 @@ class MasonryRules:
     lap_min_length: Param | None = None
     lift_per_day: Param | None = None
     movement_joint_spacing: Param | None = None
+    movement_joint_width: Param | None = None
     slenderness_limit: Param | None = None
     free_standing_effective_height_factor: Param | None = None
 

@@ -133,18 +133,22 @@ def test_house(house):
     # three-quarter bats each and no change in count. Odd courses 1-11 lose 5 to the door (51),
     # 13-27 another 2 * 5 to the windows (41), 31-35 none (56); even courses lose 4 to the door
     # 2-12 (51), 12 in 14-28 (43), none in 30-36 (55): 6*51 + 8*41 + 3*56 + 6*51 + 8*43 + 4*55 = 1672.
+    # At 12.49 m S is longer than the 12 m of rule movement-joints-clay: its movement joint, on a
+    # perpend of the odd courses, splits a brick of each even course into two halves (+18): 1690.
     s_counts = {k: counts(layout, "S", k)["total"] for k in range(1, 37)}
-    assert sum(v for k, v in s_counts.items() if k != 29) == 1672
+    assert sum(v for k, v in s_counts.items() if k != 29) == 1690
     assert s_counts[1] == 51 and s_counts[13] == 41 and s_counts[31] == 56
-    assert s_counts[2] == 51 and s_counts[14] == 43 and s_counts[30] == 55
+    assert s_counts[2] == 52 and s_counts[14] == 44 and s_counts[30] == 56
+    assert [m["walls"] for m in layout.masonry["movement_joints"]] == [["S"], ["N"], ["SPINE"]]
     # course 29 holds the three 1500 mm lintels: each with its joints (1.52 m = 6.76 modules)
     # displaces 6 bricks: 56 - 18 = 38
     assert s_counts[29] == 38
     assert counts(layout, "S")["three_quarter"] == 4 * 18
     # regression values of the whole house (the hand checks above bound them)
     # 10885 before issue 15: repairs now leave fewer pieces, standard bats rather than cuts, and
-    # sill courses keep the EN 1996-1-1 lap from the reveals above them
-    assert counts(layout)["total"] == 10879
+    # sill courses keep the EN 1996-1-1 lap from the reveals above them; 10879 before the movement
+    # joints of S, N and SPINE were laid (18 halves each)
+    assert counts(layout)["total"] == 10933
     assert list(layout.built_height.values()) == pytest.approx([2.7] * 10)  # 36 courses * 75 mm
 
 

@@ -281,7 +281,9 @@ def check_en_laps_warned(plan, layout) -> None:
     t = layout.bricks
     if not len(t):
         return
-    rep = measure_laps(t, layout.lintels, max(w.head_joint for w in plan.walls))
+    skip = [(m["run"], a - m["width"] / 2, a + m["width"] / 2) for m in layout.masonry.get("movement_joints", [])
+            if m.get("laid") for a in m["at"]]  # a movement joint is a straight joint by design
+    rep = measure_laps(t, layout.lintels, max(w.head_joint for w in plan.walls), skip)
     for r in np.unique(rep.run):
         w = plan.walls[int(t.wall_index[t.run == r][0])]
         if w.bond == "stack":

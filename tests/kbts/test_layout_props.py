@@ -187,13 +187,19 @@ def test_plain_wall_uses_59_3_bricks_per_square_metre(length, height, yaw):
     per_m2 = equivalents / area
     assert per_m2 == pytest.approx(1 / MODULE_UK, rel=0.01)  # edge effect: (L + j) / L < 0.2 %
     assert 1 / MODULE_UK * 0.98 < len(t) / area < 1 / MODULE_UK * 1.04
-    # every course fills the wall end to end: pieces plus joints = the length
+    # every course fills the wall end to end: pieces plus joints = the length; past 12 m the
+    # movement joints (rule movement-joints-clay) are 16 mm gaps through every course
+    mj = [a for m in layout.masonry["movement_joints"] for a in m["at"]]
+    assert len(mj) == max(0, math.ceil(length / 12000) - 1)
     for k in np.unique(t.course):
         sel = t.course == k
         n = int(sel.sum())
-        gaps = np.sort(t.s0[sel])[1:] - np.sort(t.s1[sel])[:-1]
+        s1, s0 = np.sort(t.s1[sel])[:-1], np.sort(t.s0[sel])[1:]
+        gaps = s0 - s1
         assert np.sum(t.along[sel]) + np.sum(gaps) == pytest.approx(length / 1000, abs=1e-6)
-        assert np.all(np.abs(gaps - 0.010) <= 0.002 + 1e-9)  # head joints within tolerance
+        at_mj = np.array([any(a - 1e-6 <= x <= b + 1e-6 for x in mj) for a, b in zip(s1, s0)], dtype=bool)
+        assert np.all(np.abs(gaps[~at_mj] - 0.010) <= 0.002 + 1e-9)  # head joints within tolerance
+        assert np.allclose(gaps[at_mj], 0.016) and int(at_mj.sum()) == len(mj)
         assert n >= 1
 
 

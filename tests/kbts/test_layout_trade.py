@@ -330,7 +330,8 @@ def test_lift_per_day_movement_joints_and_slenderness_are_named_rules():
     plan, layout = lay(doc)
     m = layout.masonry
     assert m["movement_joints"][0]["walls"] == ["LONG"] and m["movement_joints"][0]["rule"] == "movement-joints-clay"
-    assert m["movement_joints"][0]["at"] == [pytest.approx(6.5)]
+    assert m["movement_joints"][0]["at"] == [pytest.approx(6.5, abs=0.25)]  # on a perpend of course 1
+    assert m["movement_joints"][0]["laid"] is True
     assert [s["wall"] for s in m["slenderness"]] == ["TALL"]  # 2 x 1800 / 102.5 = 35 > 27
     assert any(w.startswith("slenderness: wall 'TALL'") and "free-standing-slenderness" in w for w in layout.warnings)
     t = layout.bricks
@@ -466,3 +467,76 @@ def test_flemish_corner_has_a_quoin_and_a_closer_not_a_straight_joint(closed):
                 assert laps.min() >= 0.040, (axis, k, laps.min())
             prev = joints
         assert starts == {102.5, 215.0}  # alternating
+
+
+# -- movement joints laid ------------------------------------------------------------------------
+@pytest.mark.parametrize("brick,thickness,length,width,rule", [
+    ("uk-215x102.5x65", 102.5, 13000, 0.016, "movement-joints-clay"),
+    ("uk-215x102.5x65", 102.5, 26000, 0.016, "movement-joints-clay"),
+    ("block-440x215x100", 100, 7000, 0.010, "movement-joints-block")])
+def test_movement_joints_are_laid_through_every_course_with_whole_units_each_side(brick, thickness, length, width, rule):
+    # before: only a warning with where the joints belong ("not laid: the layout bonds through")
+    doc = _doc([{"id": "W", "start": [0, 0], "end": [length, 0], "height": 900,
+                 "openings": [{"id": "O", "offset": length / 2 - 700, "width": 900, "sill": 300, "head": 700}]}],
+               brick=brick, thickness=thickness)
+    plan, layout = lay(doc)
+    mj = layout.masonry["movement_joints"][0]
+    spacing = 12.0 if "clay" in rule else 6.0
+    assert mj["laid"] and mj["rule"] == rule and mj["width"] == pytest.approx(width)
+    assert len(mj["at"]) == math.ceil(length / 1e3 / spacing) - 1
+    assert not [w for w in layout.warnings if w.startswith("movement joints:")]
+    t = layout.bricks
+    n = int(t.course.max())
+    ops = [(o.offset, o.offset + o.width) for o in plan.walls[0].openings]
+    for s in mj["at"]:
+        assert all(s < a - 0.2 or s > b + 0.2 for a, b in ops)  # clear of the opening and its lintel
+        for lt in layout.lintels:
+            assert s < lt.s0 or s > lt.s1
+        for k in range(1, n + 1):
+            sel = t.course == k
+            left = np.flatnonzero(sel & (t.s1 <= s + 1e-9))
+            right = np.flatnonzero(sel & (t.s0 >= s - 1e-9))
+            assert len(left) + len(right) == int(sel.sum())  # no unit bridges the joint
+            a_, b_ = left[np.argmax(t.s1[left])], right[np.argmin(t.s0[right])]
+            assert t.s0[b_] - t.s1[a_] == pytest.approx(width, abs=1e-6)  # the gap, in every course
+            assert t.kind_name[a_] != "cut" and t.kind_name[b_] != "cut"  # whole units or standard bats
+    check_no_overlap(plan, layout)
+    from test_layout_invariants import check_en_laps_warned, check_supported
+
+    check_supported(plan, layout)
+    check_en_laps_warned(plan, layout)
+    assert not [w for w in layout.warnings if "lap the course below" in w]
+
+
+# -- defect 5: reveals are stop ends --------------------------------------------------------------
+@pytest.mark.parametrize("bond", ["english", "flemish"])
+def test_reveals_are_stop_ends_header_then_closer_cut_in_the_pier(bond):
+    # before: the run's grid ran into the reveals of the off-module door, leaving a 150 mm cut
+    # stretcher and a 93.8 mm cut header at each reveal; now each reveal is set out as a stop end
+    # (whole stretcher; header with the queen closer next to it) and the pier takes the cut
+    doc = json.loads(PLAN_SLIVERS)
+    doc["defaults"]["bond"] = bond
+    plan, layout = lay(doc)
+    t = layout.bricks
+    n = int(t.course.max())
+    rev = {1.050: -1, 1.950: +1}  # reveal -> direction into the pier (-1: the pier is to its left)
+    lintel = {k for lt in layout.lintels for k in range(lt.course, lt.course + lt.courses)}
+    # (the course under the lintel must also lap the lintel's ends: there the closer may stay at
+    # the arris, a known limit)
+    blocked = [k for k in range(1, n + 1) if k not in lintel and k + 1 not in lintel
+               and not np.any((t.course == k) & (t.s0 < 1.5) & (t.s1 > 1.5))]
+    assert blocked
+    for k in blocked:
+        sel = np.flatnonzero((t.course == k) & (t.o0 < 1e-4))
+        for r, d in rev.items():
+            side = sel[(t.s1[sel] <= r + 1e-6)] if d < 0 else sel[(t.s0[sel] >= r - 1e-6)]
+            o = np.argsort(-t.s1[side] if d < 0 else t.s0[side])
+            first, second = side[o[0]], side[o[1]]
+            assert abs((t.s1[first] if d < 0 else t.s0[first]) - r) < 1e-6
+            if t.header[first]:
+                assert t.along[first] == pytest.approx(W_BRICK, abs=1e-4), (k, r)  # the header at the arris ...
+                assert t.along[second] == pytest.approx(CLOSER, abs=2e-3)  # ... the closer next to it
+            else:
+                assert t.kind_name[first] in ("full", "three_quarter")
+    check_no_overlap(plan, layout)
+    assert _min_piece(layout)[0] >= CLOSER - TOL_LEN

@@ -86,8 +86,8 @@ def test_console_script_end_to_end(tmp_path):
     p = subprocess.run([str(exe), "plan", str(WALLS / "house.json"), "-o", str(out), "-q"], capture_output=True,
                        text=True, env=env, timeout=120)
     assert p.returncode == 0, p.stderr
-    assert "10879 bricks" in p.stdout
-    assert len(json.loads(out.read_text())["bricks"]) == 10879
+    assert "10933 bricks" in p.stdout
+    assert len(json.loads(out.read_text())["bricks"]) == 10933
     bad = tmp_path / "bad.json"
     bad.write_text(json.dumps({"units": "mm", "walls": [{"id": "W", "start": [0, 0], "end": [0, 0], "height": 500,
                                                            "thickness": 102.5, "brick": "uk-215x102.5x65",
