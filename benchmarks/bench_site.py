@@ -135,21 +135,31 @@ def bench_examples(names: list[str]) -> None:
           f"budget, laser noise of the robot {robot.sensors.laser.range_noise_std * 1e3:.0f} mm, {o.localise_sweeps} "
           f"sweeps; search {o.optimise_repairs} repairs or {o.optimise_seconds:.0f} s, bound MILP {o.bound_seconds:.0f} s; collisions {o.collisions}):")
     print(f"{'site':>13} {'bricks':>6} {'stops':>5} {'greedy':>6} {'bound':>5} {'ratio':>5} {'bound by':>38} "
-          f"{'drive m':>7} {'plan s':>6} {'localise':>8} {'posts':>5} {'checked':>7} {'collide':>7} {'robot h':>7} {'days':>4}")
+          f"{'drive m':>7} {'plan s':>6} {'cpu s':>6} {'localise':>8} {'posts':>5} {'checked':>7} {'collide':>7} "
+          f"{'moved':>5} {'robot h':>7} {'days':>4}")
+    phases = {}
     for name in names:
         site = json.loads((ROOT / "data" / "sites" / f"{name}.json").read_text())
         cat, plan, layout = _load((ROOT / "data" / "sites" / site["plans"][0]).resolve())
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         sp = plan_site_work(plan, layout, cat, robot)
-        dt = time.perf_counter() - t0
+        dt, dc = time.perf_counter() - t0, time.process_time() - c0
         se, sc = sp.search, sp.schedule
+        phases[name] = se.get("seconds", {})
         print(f"{name:>13} {len(layout.bricks):>6} {len(sp.stations):>5} {se['greedy_stations']:>6} "
               f"{sp.lower_bound:>5} {len(sp.stations) / max(sp.lower_bound, 1):>5.2f} {se['lower_bound_by']:>38} "
-              f"{sum(r.length for r in sp.routes):>7.1f} {dt:>6.1f} "
+              f"{sum(r.length for r in sp.routes):>7.1f} {dt:>6.1f} {dc:>6.1f} "
               f"{sp.stations_localising:>3}/{len(sp.stations):<4} {len(sp.reflector_posts):>5} "
-              f"{sp.collision_checks:>7} {len(sp.collisions):>7} {sc['robot_hours']:>7.1f} {sc['build_days']:>4}")
+              f"{sp.collision_checks:>7} {len(sp.collisions):>7} {se.get('bricks_moved', 0):>5} "
+              f"{sc['robot_hours']:>7.1f} {sc['build_days']:>4}", flush=True)
     print("  checked: place-move samples checked with FCL (4 per brick: the approach line; the joint transfers are "
-          "not checked); collide: bricks whose place move touches something built, a pallet or the vehicle")
+          "not checked); collide: bricks whose place move still touches something built, a pallet or the vehicle; "
+          "moved: colliding bricks the local repair moved to another (or a new) stop; plan s: wall time, cpu s: "
+          "this process's CPU time (on a shared machine the wall time includes waiting)")
+    keys = sorted({k for v in phases.values() for k in v})
+    print("  wall seconds per phase: " + ", ".join(keys))
+    for name, v in phases.items():
+        print(f"  {name:>13}: " + " ".join(f"{v.get(k, 0.0):6.1f}" for k in keys))
 
 
 def _long_wall_doc(length: float) -> dict:

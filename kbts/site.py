@@ -522,8 +522,10 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
                 return False
             return adm is None or bool(adm(world, laid, np.array([c]))[0])
 
+        blockers = {index[c.brick]: index.get(c.with_.split(" touches brick ", 1)[1])
+                    for c in out.collisions if " touches brick " in c.with_}
         seq, sets, lintel_at, stuck = repair_collisions(layout, reach_ok, cands.poses, list(seq), sets, lintel_at,
-                                                        colliding, probe, stop_ok)
+                                                        colliding, probe, stop_ok, blockers)
         phase["collision_repair"] = phase.get("collision_repair", 0.0) + time.perf_counter() - t0
         moved += len(colliding) - len(stuck)
         log.info("arm collisions at %d bricks: %d moved to another stop, %d not", len(colliding),

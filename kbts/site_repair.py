@@ -8,6 +8,9 @@ Moves keep every guarantee of :func:`kbts.stations._plan_stations`:
   lintels) that is laid from stop k up to j go to stop j; nothing it rests on moves, so its
   supports are still laid before it; the walls at the stops in between only lose bricks, so the
   vehicle still drives there and localises (both only get easier as the world shrinks).
+* **The brick it touches, later**: when the brick cannot move, the built brick its arm touches
+  (and what rests on it up to there) goes to a stop after the colliding brick's, if one reaches
+  it and lays it clear (laying later: the worlds in between only shrink).
 * **A new stop** right after stop k, when no stop of the plan will do: the brick and what rests
   on it at stop k go there; the new stop must be free, connected to the open site and
   localising in the world as built by stop k (taller than when the vehicle arrives: conservative).
@@ -23,6 +26,7 @@ rebuilt (pallets, routes, the full collision check) by the caller. Frames: site 
 from __future__ import annotations
 
 import logging
+import math
 
 import numpy as np
 
@@ -30,6 +34,7 @@ log = logging.getLogger(__name__)
 
 MAX_MOVE = 400  # items moved with one brick at most (a larger closure is not a local repair)
 NEW_STOP_TRIES = 24  # candidates (nearest first) tried for a new stop when no stop of the plan will do
+SPREAD = 0.5  # [m] candidates tried for a new stop are this far apart (or differ in heading)
 HORIZON = 12  # stops before or after its own a brick may move to
 
 
@@ -61,7 +66,7 @@ def _closure(graph, stop: np.ndarray, start: int, lo: int, hi: int, i_limit: int
 
 def repair_collisions(layout, reach_ok, poses: np.ndarray, order: list[int], sets: list[np.ndarray],
                       lintel_at: dict[int, list[int]], colliding: list[tuple[int, int]], probe,
-                      stop_ok=None) -> tuple[list[int], list[np.ndarray], dict[int, list[int]], list[int]]:
+                      stop_ok=None, blockers: dict[int, int] | None = None) -> tuple[list[int], list[np.ndarray], dict[int, list[int]], list[int]]:
     """Move each colliding brick (``colliding``: (stop k, brick index), in build order) to a
     stop of ``order`` it is clear from (module docstring).
 
@@ -131,6 +136,9 @@ def repair_collisions(layout, reach_ok, poses: np.ndarray, order: list[int], set
             log.debug("collision repair: brick %s (and %d more) from stop %d to %d", b.id[i], len(mv) - 1, k, j)
             done = True
             break
+        if not done and blockers and blockers.get(int(i)) is not None:
+            done = _blocker_later(b, n, reach_ok, poses, order, sets, lints, stop, dep, i, k, int(blockers[int(i)]),
+                                  probe)
         if not done and stop_ok is not None:
             done = _new_stop(b, n, reach_ok, poses, order, sets, lints, stop, dep, i, k, probe, stop_ok)
         if not done:
@@ -163,7 +171,16 @@ def _new_stop(b, n: int, reach_ok, poses, order, sets, lints, stop, dep, i: int,
     built = (new_stop[:n] <= k) | ((new_stop[:n] == k + 1) & (np.arange(n) < i))
     lset = new_stop[n:] <= k
     laid_at_arrival = stop[:n] <= k  # conservative: the moved bricks counted as built
-    for c in full[:NEW_STOP_TRIES]:
+    tried: list[int] = []
+    for c in full:
+        if len(tried) >= NEW_STOP_TRIES:
+            break
+        p = poses[c]
+        # spread the tries: a candidate next to one tried (0.5 m, same heading) moves the arm alike
+        if any(math.hypot(*(poses[t, :2] - p[:2])) < SPREAD and abs(math.remainder(poses[t, 2] - p[2], 2 * math.pi))
+               < 0.1 for t in tried):
+            continue
+        tried.append(int(c))
         if probe(poses[c], int(i), built, lset, k + 1) is not None:
             continue
         if not stop_ok(int(c), laid_at_arrival):
@@ -174,5 +191,41 @@ def _new_stop(b, n: int, reach_ok, poses, order, sets, lints, stop, dep, i: int,
         sets.insert(k + 1, bricks_mv)
         lints.insert(k + 1, sorted(int(x) - n for x in mv[mv >= n]))
         log.debug("collision repair: brick %s (and %d more) from stop %d to a new stop", b.id[i], len(mv) - 1, k)
+        return True
+    return False
+
+
+def _blocker_later(b, n: int, reach_ok, poses, order, sets, lints, stop, dep, i: int, k: int, x: int, probe) -> bool:
+    """Move the built brick x that brick i's place move touches (and what rests on it, up to
+    the receiving stop) to a stop j after k from which it is clear, so that i is laid first;
+    in place. True when done."""
+    kx = int(stop[x])
+    if kx < 0 or kx > k:
+        return False
+    for j in range(k + 1, min(len(order), k + 1 + HORIZON)):
+        moving = _closure(dep, stop, x, kx, j - 1)
+        if moving is None or i in moving:
+            return False
+        mv = np.array(sorted(moving), np.int64)
+        bricks_mv = mv[mv < n]
+        c = order[j]
+        row = reach_ok.indices[reach_ok.indptr[c]:reach_ok.indptr[c + 1]]
+        if not np.isin(bricks_mv, row).all():
+            continue
+        new_stop = stop.copy()
+        new_stop[mv] = j
+        built_i = (new_stop[:n] < k) | ((new_stop[:n] == k) & (np.arange(n) < i))
+        if probe(poses[order[k]], int(i), built_i, new_stop[n:] < k, k) is not None:
+            return False  # something else is in the way too
+        built_x = (new_stop[:n] < j) | ((new_stop[:n] == j) & (np.arange(n) < x))
+        if probe(poses[c], int(x), built_x, new_stop[n:] < j, j) is not None:
+            continue
+        for s_ in set(stop[mv].tolist()):
+            sets[s_] = np.setdiff1d(sets[s_], bricks_mv)
+            lints[s_] = [v for v in lints[s_] if v + n not in moving]
+        sets[j] = np.union1d(sets[j], bricks_mv)
+        lints[j] = sorted(set(lints[j]) | {int(v) - n for v in mv[mv >= n]})
+        log.debug("collision repair: brick %s (and %d more) that %s touches from stop %d to %d", b.id[x],
+                  len(mv) - 1, b.id[i], kx, j)
         return True
     return False

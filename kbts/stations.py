@@ -193,6 +193,7 @@ def _remove_now(dep, reach_rows, present: np.ndarray, n: int) -> tuple[np.ndarra
 
 
 ADMISSIBLE_BLOCK = 2000  # candidates checked (free, drivable, localising) per call, best first
+EVAL_CHUNK = 48  # candidates whose gain is computed at once (then the rest is pruned by its bound)
 
 
 def _plan_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, admissible=None,
@@ -233,14 +234,23 @@ def _plan_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, 
     order: list[int] = []
     sets: list[np.ndarray] = []
     lints: list[list[int]] = []
-    def best_of(ranked: np.ndarray):
-        """(chosen stop index j, candidates, item columns, gone (K, C), gains) for the ranked
-        candidate indices, or None when none is admissible or can take anything away."""
+    def best_of(ranked: np.ndarray, upper: np.ndarray):
+        """(chosen candidate, the items it takes away, how many bricks) among the first
+        ``top_k`` admissible of the ranked candidate indices, or None when none is admissible
+        or can take anything away. ``upper`` (per candidate: the present bricks it reaches)
+        bounds a candidate's gain, and ``ranked`` is sorted by it: candidates are evaluated in
+        chunks, and once the best gain exceeds the next bound the rest cannot win (the same
+        choice as evaluating all of them, for a fraction of the work)."""
         world = None
-        chosen: list[np.ndarray] = []
-        got = 0
-        for k0 in range(0, len(ranked), ADMISSIBLE_BLOCK):
-            block = ranked[k0:k0 + ADMISSIBLE_BLOCK]
+        results = []
+        best = 0
+        counted = 0
+        pos = 0
+        while pos < len(ranked) and counted < top_k:
+            if best > 0 and upper[ranked[pos]] < NEAR_BEST * best:
+                break
+            block = ranked[pos:pos + ADMISSIBLE_BLOCK]
+            pos += len(block)
             unk = block[~known[block]]
             if len(unk):
                 if world is None:
@@ -253,25 +263,36 @@ def _plan_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, 
                     sel = sel[admissible(world, present[:n], sel)]
                 known[sel] = True
             hit = block[known[block]]
-            chosen.append(hit)
-            got += len(hit)
-            if got >= top_k:
+            for h0 in range(0, len(hit), EVAL_CHUNK):
+                ch = hit[h0:h0 + EVAL_CHUNK][:top_k - counted]
+                counted += len(ch)
+                if best > 0:
+                    ch = ch[upper[ch] >= NEAR_BEST * best]
+                if len(ch) == 0:
+                    break
+                cols, gone = _remove_now(dep, reach[ch], present, n)
+                gain = gone[cols < n].sum(axis=0)
+                results.append((ch, cols, gone, gain))
+                best = max(best, int(gain.max()))
+                if counted >= top_k:
+                    break
+            if best > 0 and counted < top_k and pos < len(ranked) and upper[ranked[pos]] < NEAR_BEST * best:
                 break
-        cand = np.concatenate(chosen)[:top_k] if chosen else np.zeros(0, np.int64)
-        if len(cand) == 0:
-            return None
-        cols, gone = _remove_now(dep, reach[cand], present, n)
-        gain = gone[cols < n].sum(axis=0)
-        best = gain.max()
         if best == 0:
             return None
+        cand = np.concatenate([r[0] for r in results])
+        gain = np.concatenate([r[3] for r in results])
         top = np.flatnonzero(gain >= NEAR_BEST * best)
         if prev is not None:
             d = np.hypot(poses[cand[top], 0] - prev[0], poses[cand[top], 1] - prev[1])
             j = int(top[int(np.argmin(d))])
         else:
             j = int(top[int(np.argmax(gain[top]))])
-        return j, cand, cols, gone, gain
+        for ch, cols, gone, g in results:  # the chosen one's chunk
+            if j < len(ch):
+                return int(ch[j]), cols[gone[:, j]], int(g[j])
+            j -= len(ch)
+        raise AssertionError("unreachable")
 
     while present[:n].any():
         check_cancel(cancel, "station selection")
@@ -279,15 +300,13 @@ def _plan_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, 
         upper = reach @ present[:n].astype(np.float32)
         ranked = np.flatnonzero(upper > 0.5)
         ranked = ranked[np.argsort(-upper[ranked], kind="stable")]
-        pick = best_of(ranked[pool[ranked]]) if pool is not None else None
+        pick = best_of(ranked[pool[ranked]], upper) if pool is not None else None
         if pick is None:  # no pool stop can take anything away now: any stop (the repair)
-            pick = best_of(ranked)
+            pick = best_of(ranked, upper)
         if pick is None:
             break
-        j, cand, cols, gone, gain = pick
-        c = int(cand[j])
-        log.debug("unbuilding: stop at %s takes %d bricks", np.round(poses[c], 2).tolist(), int(gain[j]))
-        taken = cols[gone[:, j]]
+        c, taken, got = pick
+        log.debug("unbuilding: stop at %s takes %d bricks", np.round(poses[c], 2).tolist(), got)
         order.append(c)
         sets.append(np.sort(taken[taken < n]))
         lints.append(sorted((taken[taken >= n] - n).tolist()))
@@ -302,6 +321,7 @@ def _plan_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, 
     sets.reverse()
     lints.reverse()
     order, sets, lints = _absorb_small_stops(dep, n, reach, order, sets, lints)
+    order, sets, lints = _spread_stops(dep, n, reach, order, sets, lints)
     return order, sets, {k: v for k, v in enumerate(lints) if v}
 
 
@@ -354,6 +374,77 @@ def _absorb_small_stops(dep, n: int, reach, order: list[int], sets: list[np.ndar
             k += 1
     return order, sets, lints
 
+
+
+def _spread_stops(dep, n: int, reach, order: list[int], sets: list[np.ndarray], lints: list[list[int]],
+                  horizon: int = 12):
+    """Empty whole stops by laying each of their items (bricks and lintels) at one of the next
+    ``horizon`` stops instead, not necessarily the same one for all (what
+    :func:`_absorb_small_stops` cannot: it needs one stop reaching all of them). Stops are tried
+    smallest first, until none can be emptied.
+
+    An item moves to a later stop j that reaches it (a lintel: any stop) and comes no later
+    than the first stop laying something that rests on it; the items of a stop go in reverse
+    build order (what rests on an item first), so nothing resting on an item is laid before it,
+    and nothing an item rests on moves. Laying items later keeps every guarantee of
+    :func:`_plan_stations` (the worlds in between only shrink; see :func:`_absorb_small_stops`)."""
+    items_n = dep.shape[0]
+    sup_t = dep.T.tocsr()  # sup_t[i, s] = 1 when s supports i
+    changed = True
+    while changed and len(order) > 1:
+        changed = False
+        stop_of = np.full(items_n, -1, np.int64)
+        for j, (bs, ls) in enumerate(zip(sets, lints)):
+            stop_of[bs] = j
+            stop_of[np.asarray(ls, np.int64) + n] = j
+        for k in sorted(range(len(order) - 1), key=lambda k: (len(sets[k]) + len(lints[k]), k)):
+            items = np.r_[sets[k], np.asarray(lints[k], np.int64) + n].astype(np.int64)
+            hi = min(len(order) - 1, k + horizon)
+            after = order[k + 1:hi + 1]
+            if len(items) == 0 or not after:
+                continue
+            bricks = items[items < n]
+            rk = np.ones((len(after), len(items)), bool)
+            rk[:, :len(bricks)] = reach[after][:, bricks].toarray() if len(bricks) else rk[:, :0]
+            col = {int(it): c for c, it in enumerate(items)}
+            # reverse build order within the stop: an item once everything resting on it here is placed
+            here = set(col)
+            pending = {it: sum(1 for d in dep.indices[dep.indptr[it]:dep.indptr[it + 1]] if int(d) in here)
+                       for it in here}
+            ready = sorted((it for it, c in pending.items() if c == 0), reverse=True)
+            new_stop: dict[int, int] = {}
+            ok = True
+            while ready:
+                it = ready.pop()
+                ds = dep.indices[dep.indptr[it]:dep.indptr[it + 1]]
+                limit = hi
+                for d in ds:
+                    sd = new_stop.get(int(d), int(stop_of[d]))
+                    if sd >= 0:
+                        limit = min(limit, sd)
+                cand = [j for j in range(k + 1, limit + 1) if rk[j - k - 1, col[it]]]
+                if not cand:
+                    ok = False
+                    break
+                new_stop[it] = cand[0]
+                for s_ in sup_t.indices[sup_t.indptr[it]:sup_t.indptr[it + 1]]:
+                    s_ = int(s_)
+                    if s_ in pending:
+                        pending[s_] -= 1
+                        if pending[s_] == 0:
+                            ready.append(s_)
+                ready.sort(reverse=True)
+            if not ok or len(new_stop) != len(items):
+                continue
+            for it, j in new_stop.items():
+                if it < n:
+                    sets[j] = np.union1d(sets[j], [it])
+                else:
+                    lints[j] = sorted(set(lints[j]) | {it - n})
+            del order[k], sets[k], lints[k]
+            changed = True
+            break
+    return order, sets, lints
 
 
 def _outside_reference(plan, cands: _Candidates) -> np.ndarray:
@@ -454,12 +545,18 @@ def cover_lower_bound(reach, time_limit: float = 10.0) -> tuple[int, str]:
     rt = reach.T.tocsr()  # (bricks, candidates)
     what = "set cover"
     if rt.shape[0] > MILP_MAX_BRICKS:
-        # covering a subset of the bricks needs no more stops than covering all: every k-th brick
-        # (in build order: spread over the walls and courses) keeps the MILP small (a house's
-        # 10,900 bricks x 9,000 candidates did not finish its root LP in 30 s) and the bound valid
-        k = int(math.ceil(rt.shape[0] / MILP_MAX_BRICKS))
-        rt = rt[::k]
-        what = f"set cover of 1 in {k} bricks"
+        # covering a subset of the bricks needs no more stops than covering all: the bricks the
+        # fewest candidates reach (corners, ends, the courses at the arm's limits: they decide
+        # the cover) and every k-th of the rest (in build order: spread over the walls and
+        # courses) keep the MILP small (a house's 10,900 bricks x 9,000 candidates did not
+        # finish its root LP in 30 s) and the bound valid. House: 10 stops, optimal in 2 s;
+        # every 37th brick alone: a dual bound of 10 after 8 s.
+        counts = np.diff(rt.indptr)
+        rare = np.argsort(counts, kind="stable")[:MILP_MAX_BRICKS // 2]
+        k = int(math.ceil(rt.shape[0] / (MILP_MAX_BRICKS - len(rare))))
+        rows = np.union1d(rare, np.arange(0, rt.shape[0], k))
+        rt = rt[rows]
+        what = f"set cover of {len(rows)} of {reach.shape[1]} bricks"
     cols = np.flatnonzero(rt.getnnz(axis=0) > 0)
     a = rt[:, cols].tocsc()
     # identical candidate columns are one variable (the optimum is the same)

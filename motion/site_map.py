@@ -49,6 +49,7 @@ from shapely.geometry import Polygon, box as shapely_box
 from motion.angles import wrap_angle
 from motion.errors import MotionError
 
+BATCH_MIN = 16  # poses from which is_free_batch (without clearance) tests them at once in shapely
 log = logging.getLogger(__name__)
 
 Z_LOW, Z_HIGH = 0.0, 1.0  # [m] extrusion of every 2-D piece (the plan view is what matters)
@@ -348,11 +349,34 @@ class SiteMap:
         poses = np.atleast_2d(np.asarray(poses, float))
         ok = np.zeros(len(poses), bool)
         clr = np.full(len(poses), np.nan)
+        if not with_clearance and len(poses) >= BATCH_MIN:
+            return ~self.collides_batch(poses), clr
         for i, (x, y, yaw) in enumerate(poses):
             ok[i] = not self.collides(x, y, yaw)
             if with_clearance:
                 clr[i] = max(self.clearance(x, y, yaw), 0.0) if ok[i] else 0.0
         return ok, clr
+
+    def collides_batch(self, poses: np.ndarray) -> np.ndarray:
+        """(N,) bool: :meth:`collides` for (N, 3) poses at once: the footprints' rectangles
+        against the objects' convex pieces (the polygons FCL's prisms are built from) in a
+        shapely STRtree. The same test in the plane as FCL's; only exact touching (measure
+        zero) may differ."""
+        poses = np.atleast_2d(np.asarray(poses, float))
+        if len(poses) == 0 or not self.pieces:
+            return np.zeros(len(poses), bool)
+        if getattr(self, "_tree", None) is None:
+            self._tree = shapely.STRtree([Polygon(pc.polygon) for pc in self.pieces])
+        hl, hw = self.footprint.half_extents
+        c, s_ = np.cos(poses[:, 2]), np.sin(poses[:, 2])
+        loc = np.array([(hl, hw), (-hl, hw), (-hl, -hw), (hl, -hw)])
+        cx = poses[:, 0, None] + c[:, None] * loc[None, :, 0] - s_[:, None] * loc[None, :, 1]
+        cy = poses[:, 1, None] + s_[:, None] * loc[None, :, 0] + c[:, None] * loc[None, :, 1]
+        rects = shapely.polygons(np.stack([cx, cy], axis=2))
+        hit = np.zeros(len(poses), bool)
+        pairs = self._tree.query(rects, predicate="intersects")
+        hit[pairs[0]] = True
+        return hit
 
     def _swept(self, p: Sequence[float], q: Sequence[float], yaw: float) -> fcl.CollisionObject:
         """FCL object of the area the footprint sweeps translating p -> q at ``yaw``.

@@ -103,3 +103,19 @@ def test_what_is_called_drivable_is_driven():
                 plan_route(site, a, c, via_yaws=(float(ref[2]),))  # raises if it cannot
                 driven += 1
     assert said >= 10 and driven == said
+
+
+def test_batch_collisions_equal_the_fcl_ones():
+    """SiteMap.collides_batch (shapely, all poses at once: the stations' freedom checks) says
+    what SiteMap.collides (FCL, one pose) says."""
+    from motion.site_map import wall_object
+
+    rng = np.random.default_rng(1)
+    objs = [pallet_object(f"P{i}", *rng.uniform(0, 20, 2), rng.uniform(0, math.pi), 1.2, 0.8) for i in range(30)]
+    objs.append(wall_object("W", (2, 2), (15, 9), 0.1025, 0.1, 2.0))
+    site = SiteMap(objs, FP, boundary=[(-2, -2), (22, -2), (22, 22), (-2, 22)])
+    poses = np.c_[rng.uniform(-3, 23, (1500, 2)), rng.uniform(-math.pi, math.pi, 1500)]
+    one = np.array([site.collides(*p) for p in poses])
+    assert 0.2 < one.mean() < 0.8
+    assert np.array_equal(site.collides_batch(poses), one)
+    assert np.array_equal(site.is_free_batch(poses, with_clearance=False)[0], ~one)

@@ -81,3 +81,30 @@ def test_a_new_stop_is_inserted_when_no_stop_of_the_plan_will_do():
     assert new_order == [order[0], new_c, order[1]]
     assert list(new_sets[1]) == [i]
     _check_plan_valid(layout, reach3, new_order, new_sets)
+
+
+def test_the_brick_it_touches_is_laid_later_when_the_brick_cannot_move():
+    """The greedy's three stops; brick i (stop 1) touches built brick x (stop 0) and is clear
+    from nowhere else: x and what rests on it at stops 0 and 1 go to stop 2, after i."""
+    layout, reach, poses, ref, world_at = _greedy_trap()
+    from kbts.stations import _plan_stations
+
+    order, sets, lintel_at = _plan_stations(layout, reach, poses, ref, world_at)
+    assert len(order) == 3
+    b = layout.bricks
+    wide = reach.toarray()
+    wide[order[2]] = True  # stop 2 reaches everything (so what moves with x is reachable)
+    reach = csr_matrix(wide)
+    x = int(sets[0][np.argmax(b.x[sets[0]])])  # the end of stop 0's stretch
+    i = int(sets[1][0])
+
+    def probe(pose, brick, built, lset, j):
+        if brick == i:
+            return "link C-F touches brick X" if (j != 1 or built[x]) else None
+        return None
+
+    new_order, new_sets, _, stuck = repair_collisions(layout, reach, poses, list(order), list(sets), dict(lintel_at),
+                                                      [(1, i)], probe, stop_ok=None, blockers={i: x})
+    assert stuck == []
+    assert x in new_sets[2] and x not in new_sets[0] and i in new_sets[1]
+    _check_plan_valid(layout, reach, new_order, new_sets)

@@ -77,3 +77,20 @@ def test_bounds_never_exceed_a_feasible_plan():
             left &= ~r[c]
             used += 1
         assert lb <= used
+
+
+def test_the_bound_on_a_subset_of_the_bricks_is_still_a_bound():
+    """Above MILP_MAX_BRICKS the cover is solved for the rarest-reached bricks and a spread of
+    the rest: never more than a feasible cover of all of them, and it keeps the rare ones (a
+    brick one stop alone reaches forces that stop)."""
+    from kbts.stations import MILP_MAX_BRICKS
+
+    rng = np.random.default_rng(11)
+    n_b, n_c = 3 * MILP_MAX_BRICKS, 30
+    r = rng.random((n_c, n_b)) < 0.2
+    r[rng.integers(0, n_c, n_b), np.arange(n_b)] = True
+    loners = np.arange(n_c) * 7 + 3  # brick 7c + 3 is reached by stop c alone: all 30 are needed
+    r[:, loners] = False
+    r[np.arange(n_c), loners] = True
+    lb, how = cover_lower_bound(csr_matrix(r))
+    assert "of" in how and lb == n_c
