@@ -321,7 +321,6 @@ def _plan_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, 
     sets.reverse()
     lints.reverse()
     order, sets, lints = _absorb_small_stops(dep, n, reach, order, sets, lints)
-    order, sets, lints = _spread_stops(dep, n, reach, order, sets, lints)
     return order, sets, {k: v for k, v in enumerate(lints) if v}
 
 
@@ -374,77 +373,6 @@ def _absorb_small_stops(dep, n: int, reach, order: list[int], sets: list[np.ndar
             k += 1
     return order, sets, lints
 
-
-
-def _spread_stops(dep, n: int, reach, order: list[int], sets: list[np.ndarray], lints: list[list[int]],
-                  horizon: int = 12):
-    """Empty whole stops by laying each of their items (bricks and lintels) at one of the next
-    ``horizon`` stops instead, not necessarily the same one for all (what
-    :func:`_absorb_small_stops` cannot: it needs one stop reaching all of them). Stops are tried
-    smallest first, until none can be emptied.
-
-    An item moves to a later stop j that reaches it (a lintel: any stop) and comes no later
-    than the first stop laying something that rests on it; the items of a stop go in reverse
-    build order (what rests on an item first), so nothing resting on an item is laid before it,
-    and nothing an item rests on moves. Laying items later keeps every guarantee of
-    :func:`_plan_stations` (the worlds in between only shrink; see :func:`_absorb_small_stops`)."""
-    items_n = dep.shape[0]
-    sup_t = dep.T.tocsr()  # sup_t[i, s] = 1 when s supports i
-    changed = True
-    while changed and len(order) > 1:
-        changed = False
-        stop_of = np.full(items_n, -1, np.int64)
-        for j, (bs, ls) in enumerate(zip(sets, lints)):
-            stop_of[bs] = j
-            stop_of[np.asarray(ls, np.int64) + n] = j
-        for k in sorted(range(len(order) - 1), key=lambda k: (len(sets[k]) + len(lints[k]), k)):
-            items = np.r_[sets[k], np.asarray(lints[k], np.int64) + n].astype(np.int64)
-            hi = min(len(order) - 1, k + horizon)
-            after = order[k + 1:hi + 1]
-            if len(items) == 0 or not after:
-                continue
-            bricks = items[items < n]
-            rk = np.ones((len(after), len(items)), bool)
-            rk[:, :len(bricks)] = reach[after][:, bricks].toarray() if len(bricks) else rk[:, :0]
-            col = {int(it): c for c, it in enumerate(items)}
-            # reverse build order within the stop: an item once everything resting on it here is placed
-            here = set(col)
-            pending = {it: sum(1 for d in dep.indices[dep.indptr[it]:dep.indptr[it + 1]] if int(d) in here)
-                       for it in here}
-            ready = sorted((it for it, c in pending.items() if c == 0), reverse=True)
-            new_stop: dict[int, int] = {}
-            ok = True
-            while ready:
-                it = ready.pop()
-                ds = dep.indices[dep.indptr[it]:dep.indptr[it + 1]]
-                limit = hi
-                for d in ds:
-                    sd = new_stop.get(int(d), int(stop_of[d]))
-                    if sd >= 0:
-                        limit = min(limit, sd)
-                cand = [j for j in range(k + 1, limit + 1) if rk[j - k - 1, col[it]]]
-                if not cand:
-                    ok = False
-                    break
-                new_stop[it] = cand[0]
-                for s_ in sup_t.indices[sup_t.indptr[it]:sup_t.indptr[it + 1]]:
-                    s_ = int(s_)
-                    if s_ in pending:
-                        pending[s_] -= 1
-                        if pending[s_] == 0:
-                            ready.append(s_)
-                ready.sort(reverse=True)
-            if not ok or len(new_stop) != len(items):
-                continue
-            for it, j in new_stop.items():
-                if it < n:
-                    sets[j] = np.union1d(sets[j], [it])
-                else:
-                    lints[j] = sorted(set(lints[j]) | {it - n})
-            del order[k], sets[k], lints[k]
-            changed = True
-            break
-    return order, sets, lints
 
 
 def _outside_reference(plan, cands: _Candidates) -> np.ndarray:

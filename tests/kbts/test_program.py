@@ -161,6 +161,7 @@ def test_every_task_comes_after_its_supports_room(data_dir):
 
 
 @pytest.mark.slow
+@pytest.mark.timeout(1200)  # the house's whole site plan: a few minutes on a loaded machine
 def test_every_task_comes_after_its_supports_house(data_dir):
     """Issue 15 defect 1: 108 bricks of the house laid on lintels before they were set."""
     o = _example(data_dir, "house")
