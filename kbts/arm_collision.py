@@ -150,12 +150,15 @@ class _Prober:
         probes = _World()
         part_of: dict[int, tuple[str, float]] = {}
         n = 0
+        self.extent = [np.array([b.x[i], b.y[i], b.z[i]], float)] * 2  # (lo, hi) [m] of the probes' points
         for h, qq, good in zip(SAMPLES, q, ok):
             if not good:
                 continue
             n += 1
             pts = arm.linkage_points(qq)
             w = {k: rot @ v + base[:3] for k, v in pts.items()}
+            allp = np.array(list(w.values()))
+            self.extent = [np.minimum(self.extent[0], allp.min(axis=0)), np.maximum(self.extent[1], allp.max(axis=0))]
             top = w["P"] + np.array([0.0, 0.0, size[2] / 2 + CLEARANCE + GRIPPER_RADIUS])
             for (obj, geom), part in ((_capsule(w["O"], w["E"], LINK_RADIUS), "link O-E"),
                                       (_capsule(w["E"], w["G"], LINK_RADIUS), "link E-G"),
@@ -227,28 +230,35 @@ def _local_world(pr: _Prober, site_plan, catalog, order: dict, k: int, pose) -> 
     return local
 
 
-NEAR = 4.5  # [m] built bricks farther than this from the arm base cannot touch the arm (probe_brick)
+PROBE_MARGIN = 0.25  # [m] beyond the probes' points: gripper radius 0.05 + half a held brick's diagonal 0.12 + slack
 
 
 def probe_brick(plan, layout, robot, pose, i: int, built: np.ndarray, lintels_set: np.ndarray,
                 local: "_World | None" = None, prober: "_Prober | None" = None) -> tuple[str, float] | None:
     """Brick i's place move from vehicle ``pose`` (x, y, yaw) against the bricks ``built``
     ((n,) bool), the lintels ``lintels_set`` ((L,) bool) and ``local`` (the vehicle, pallets:
-    :func:`_local_world`; None: the vehicle alone). Only what lies within ``NEAR`` of the arm
-    base is built into the FCL world. Returns (what touches what, height [m]) or None."""
+    :func:`_local_world`; None: the vehicle alone). Only the bricks and lintels near the
+    probes (their points' box grown by ``PROBE_MARGIN`` and a brick's half diagonal) are built
+    into the FCL world. Returns (what touches what, height [m]) or None."""
     pr = prober or _Prober(plan, layout, robot)
     b = layout.bricks
-    base = arm_base_pose(pr.platform, np.array([pose], float))[0]
+    probes, part_of, _ = pr.probes(pose, int(i))
+    # only what lies near the probes can touch them: their points' box, grown by the largest
+    # reach of a probe beyond its points (the gripper's radius, half a held brick) and of a
+    # brick beyond its centre
+    lo, hi = pr.extent
+    m = PROBE_MARGIN + 0.5 * float(np.max(np.hypot(b.along, b.across)))
+    near = np.flatnonzero(built & (b.x >= lo[0] - m) & (b.x <= hi[0] + m) & (b.y >= lo[1] - m) & (b.y <= hi[1] + m)
+                          & (b.z >= lo[2] - m) & (b.z <= hi[2] + m))
     world = _World()
-    near = np.flatnonzero(built & (np.hypot(b.x - base[0], b.y - base[1]) < NEAR))
     for j in near:
         world.add(*pr.brick_box(int(j)), f"brick {b.id[j]}")
     for li in np.flatnonzero(lintels_set):
         lt = layout.lintels[li]
-        if math.hypot(lt.x - base[0], lt.y - base[1]) < NEAR + lt.length / 2:
+        r = m + 0.5 * math.hypot(lt.length, lt.width) + lt.height
+        if lo[0] - r <= lt.x <= hi[0] + r and lo[1] - r <= lt.y <= hi[1] + r and lo[2] - r <= lt.z <= hi[2] + r:
             world.add(*_lintel_box(lt), f"lintel {lt.id}")
     if local is None:
         local = _World()
         local.add(*pr.vehicle(pose), "vehicle")
-    probes, part_of, _ = pr.probes(pose, int(i))
     return pr.first_hit(probes, part_of, (world, local))

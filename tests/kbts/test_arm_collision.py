@@ -130,3 +130,28 @@ def test_a_colliding_brick_is_planned_again_from_another_stop(data_dir, monkeypa
     target = str(layout.bricks.id[len(layout.bricks) // 2])
     st = next(k for k, s in enumerate(sp.stations) if target in s.bricks)
     assert sp.station_candidates[st] != first["cand"]
+
+
+def test_one_brick_probe_agrees_with_the_whole_check(two_walls):
+    """kbts.arm_collision.probe_brick (the local repair's check: only what is near the probes is
+    built into the FCL world) finds the same colliding bricks as check_place_moves."""
+    import numpy as np
+
+    from kbts.arm_collision import probe_brick
+
+    plan, layout = two_walls
+    b = layout.bricks
+    a_ids = tuple(str(i) for i, w in zip(b.id, b.wall) if w == "A")
+    b_ids = tuple(str(i) for i, w in zip(b.id, b.wall) if w == "B")
+    pose = dict(x=1.0, y=-0.95, yaw=0.0)
+    late = _site([Station("S1", **pose, bricks=a_ids, pallets=()), Station("S2", **pose, bricks=b_ids, pallets=())])
+    col, _ = check_place_moves(plan, layout, late, ROBOT, CAT)
+    index = {str(x): k for k, x in enumerate(b.id)}
+    built = np.zeros(len(b), bool)
+    hit = set()
+    for bid in a_ids + b_ids:
+        i = index[bid]
+        if probe_brick(plan, layout, ROBOT, (1.0, -0.95, 0.0), i, built, np.zeros(len(layout.lintels), bool)):
+            hit.add(bid)
+        built[i] = True
+    assert hit and hit == {c.brick for c in col}
