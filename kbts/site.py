@@ -46,10 +46,21 @@ and the robot. Output: a :class:`SitePlan`.
    not given: the vehicle starts at the first stop) through the stops, around pallets too.
 
 7. **Schedule** (:mod:`kbts.site_schedule`): robot hours and days on the work calendar.
+8. **Arm collisions** (:mod:`kbts.arm_collision`): every brick's place move checked with FCL
+   against what is built, the pallets and the vehicle; a colliding brick is moved locally
+   (:mod:`kbts.site_repair`: to another stop of the plan, the brick it touches laid later, or a
+   new stop after its own), and pallets, routes and the check are redone, up to
+   ``COLLISION_REPAIRS`` rounds; what still collides is a warning or (``collisions: "error"``)
+   an error naming the bricks. ``station_search.seconds``: wall time per phase.
 
 Lower bound on the stop count (:func:`kbts.stations.cover_lower_bound`): the minimum set cover
-of the bricks by the candidates' reach (HiGHS MILP, its dual bound when time runs out), or a
-brick packing: no plan can beat it, whatever the build order. ``station_search`` in the summary
+of the bricks by the candidates' reach (HiGHS MILP, its dual bound when time runs out; above
+``MILP_MAX_BRICKS`` of the rarest-reached bricks and a spread of the rest, still a bound), or a
+brick packing: no plan can beat it, whatever the build order. It ignores the build order, the
+vehicle's access and localisation (what the plan must keep), so it is honest but not tight where
+those bind: the room's bound is 2 (two stops inside the room reach every brick), its plan has 7:
+a stop inside is admissible only while a gap in the walls still lets the vehicle out (and its
+door, 0.91 m, is narrower than the vehicle). ``station_search`` in the summary
 also gives the old estimate, total wall length over the longest stretch one stop covers
 (``wall_over_stretch``), which a stop at a corner can beat.
 
