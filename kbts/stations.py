@@ -193,6 +193,7 @@ def _remove_now(dep, reach_rows, present: np.ndarray, n: int) -> tuple[np.ndarra
 
 
 ADMISSIBLE_BLOCK = 2000  # candidates checked (free, drivable, localising) per call, best first
+EVAL_CHUNK = 48  # candidates whose gain is computed at once (then the rest is pruned by its bound)
 
 
 def _plan_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, admissible=None,
@@ -233,14 +234,23 @@ def _plan_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, 
     order: list[int] = []
     sets: list[np.ndarray] = []
     lints: list[list[int]] = []
-    def best_of(ranked: np.ndarray):
-        """(chosen stop index j, candidates, item columns, gone (K, C), gains) for the ranked
-        candidate indices, or None when none is admissible or can take anything away."""
+    def best_of(ranked: np.ndarray, upper: np.ndarray):
+        """(chosen candidate, the items it takes away, how many bricks) among the first
+        ``top_k`` admissible of the ranked candidate indices, or None when none is admissible
+        or can take anything away. ``upper`` (per candidate: the present bricks it reaches)
+        bounds a candidate's gain, and ``ranked`` is sorted by it: candidates are evaluated in
+        chunks, and once the best gain exceeds the next bound the rest cannot win (the same
+        choice as evaluating all of them, for a fraction of the work)."""
         world = None
-        chosen: list[np.ndarray] = []
-        got = 0
-        for k0 in range(0, len(ranked), ADMISSIBLE_BLOCK):
-            block = ranked[k0:k0 + ADMISSIBLE_BLOCK]
+        results = []
+        best = 0
+        counted = 0
+        pos = 0
+        while pos < len(ranked) and counted < top_k:
+            if best > 0 and upper[ranked[pos]] < NEAR_BEST * best:
+                break
+            block = ranked[pos:pos + ADMISSIBLE_BLOCK]
+            pos += len(block)
             unk = block[~known[block]]
             if len(unk):
                 if world is None:
@@ -253,25 +263,36 @@ def _plan_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, 
                     sel = sel[admissible(world, present[:n], sel)]
                 known[sel] = True
             hit = block[known[block]]
-            chosen.append(hit)
-            got += len(hit)
-            if got >= top_k:
+            for h0 in range(0, len(hit), EVAL_CHUNK):
+                ch = hit[h0:h0 + EVAL_CHUNK][:top_k - counted]
+                counted += len(ch)
+                if best > 0:
+                    ch = ch[upper[ch] >= NEAR_BEST * best]
+                if len(ch) == 0:
+                    break
+                cols, gone = _remove_now(dep, reach[ch], present, n)
+                gain = gone[cols < n].sum(axis=0)
+                results.append((ch, cols, gone, gain))
+                best = max(best, int(gain.max()))
+                if counted >= top_k:
+                    break
+            if best > 0 and counted < top_k and pos < len(ranked) and upper[ranked[pos]] < NEAR_BEST * best:
                 break
-        cand = np.concatenate(chosen)[:top_k] if chosen else np.zeros(0, np.int64)
-        if len(cand) == 0:
-            return None
-        cols, gone = _remove_now(dep, reach[cand], present, n)
-        gain = gone[cols < n].sum(axis=0)
-        best = gain.max()
         if best == 0:
             return None
+        cand = np.concatenate([r[0] for r in results])
+        gain = np.concatenate([r[3] for r in results])
         top = np.flatnonzero(gain >= NEAR_BEST * best)
         if prev is not None:
             d = np.hypot(poses[cand[top], 0] - prev[0], poses[cand[top], 1] - prev[1])
             j = int(top[int(np.argmin(d))])
         else:
             j = int(top[int(np.argmax(gain[top]))])
-        return j, cand, cols, gone, gain
+        for ch, cols, gone, g in results:  # the chosen one's chunk
+            if j < len(ch):
+                return int(ch[j]), cols[gone[:, j]], int(g[j])
+            j -= len(ch)
+        raise AssertionError("unreachable")
 
     while present[:n].any():
         check_cancel(cancel, "station selection")
@@ -279,15 +300,13 @@ def _plan_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, 
         upper = reach @ present[:n].astype(np.float32)
         ranked = np.flatnonzero(upper > 0.5)
         ranked = ranked[np.argsort(-upper[ranked], kind="stable")]
-        pick = best_of(ranked[pool[ranked]]) if pool is not None else None
+        pick = best_of(ranked[pool[ranked]], upper) if pool is not None else None
         if pick is None:  # no pool stop can take anything away now: any stop (the repair)
-            pick = best_of(ranked)
+            pick = best_of(ranked, upper)
         if pick is None:
             break
-        j, cand, cols, gone, gain = pick
-        c = int(cand[j])
-        log.debug("unbuilding: stop at %s takes %d bricks", np.round(poses[c], 2).tolist(), int(gain[j]))
-        taken = cols[gone[:, j]]
+        c, taken, got = pick
+        log.debug("unbuilding: stop at %s takes %d bricks", np.round(poses[c], 2).tolist(), got)
         order.append(c)
         sets.append(np.sort(taken[taken < n]))
         lints.append(sorted((taken[taken >= n] - n).tolist()))
@@ -454,12 +473,18 @@ def cover_lower_bound(reach, time_limit: float = 10.0) -> tuple[int, str]:
     rt = reach.T.tocsr()  # (bricks, candidates)
     what = "set cover"
     if rt.shape[0] > MILP_MAX_BRICKS:
-        # covering a subset of the bricks needs no more stops than covering all: every k-th brick
-        # (in build order: spread over the walls and courses) keeps the MILP small (a house's
-        # 10,900 bricks x 9,000 candidates did not finish its root LP in 30 s) and the bound valid
-        k = int(math.ceil(rt.shape[0] / MILP_MAX_BRICKS))
-        rt = rt[::k]
-        what = f"set cover of 1 in {k} bricks"
+        # covering a subset of the bricks needs no more stops than covering all: the bricks the
+        # fewest candidates reach (corners, ends, the courses at the arm's limits: they decide
+        # the cover) and every k-th of the rest (in build order: spread over the walls and
+        # courses) keep the MILP small (a house's 10,900 bricks x 9,000 candidates did not
+        # finish its root LP in 30 s) and the bound valid. House: 10 stops, optimal in 2 s;
+        # every 37th brick alone: a dual bound of 10 after 8 s.
+        counts = np.diff(rt.indptr)
+        rare = np.argsort(counts, kind="stable")[:MILP_MAX_BRICKS // 2]
+        k = int(math.ceil(rt.shape[0] / (MILP_MAX_BRICKS - len(rare))))
+        rows = np.union1d(rare, np.arange(0, rt.shape[0], k))
+        rt = rt[rows]
+        what = f"set cover of {len(rows)} of {reach.shape[1]} bricks"
     cols = np.flatnonzero(rt.getnnz(axis=0) > 0)
     a = rt[:, cols].tocsc()
     # identical candidate columns are one variable (the optimum is the same)
