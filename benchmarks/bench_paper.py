@@ -108,7 +108,8 @@ def main() -> int:
             rows.append(r)
             flag = "" if r["arm_max"] <= ARM_GOAL_MM and r["path"] <= PATH_GOAL_MM else "  (over a goal)"
             print(f"  {s:4.2f} {profile:9} {r['placed']:6d} {r['arm_max']:8.3f} {r['arm_final']:9.3f} "
-                  f"{r['arm_dyn']:8.4f} {r['path']:8.3f} {r['path_dyn']:8.3f} {r['windup']:7.3f} {r['cycle']:8.2f}{flag}"
+                  f"{r['arm_dyn']:8.4f} {r['path']:8.3f} {r['path_dyn']:8.3f} {r['windup']:7.3f} "
+                  f"{r['cycle']:8.2f}{flag}"
                   f"{'  faults ' + str(r['faults']) if r['faults'] else ''}")
     sc = sorted((r for r in rows if r["profile"] == "scurve" and r["placed"]), key=lambda r: r["cycle"])
     print("at the same cycle time (S-curve interpolated at each trapezoid run's cycle time):")

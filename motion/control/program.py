@@ -299,7 +299,8 @@ def _gear(seg: Gear, st: _State, n: int, v_max, a_max, resolution, period: float
 def _dwell(seg: Dwell, st: _State, n: int, path: str) -> _Piece:
     d = float(seg.duration)
     if not (math.isfinite(d) and d >= 0):
-        raise TrajectoryError(f"dwell duration must be >= 0 and finite [s], got {seg.duration}", path=f"{path}.duration")
+        raise TrajectoryError(f"dwell duration must be >= 0 and finite [s], got {seg.duration}",
+                              path=f"{path}.duration")
     q = st.q.copy()
     z = np.zeros(n)
 
