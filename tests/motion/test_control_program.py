@@ -198,3 +198,16 @@ def test_any_program_is_continuous_within_limits_or_refused(segs):
     assert np.all(np.abs(np.diff(buf[:, 0], axis=0)) <= 1.05 * V * period + 1e-12)
     assert np.all(np.abs(np.diff(buf[:, 1], axis=0)) <= 1.05 * A * period + 1e-9)
     assert np.allclose(buf[-1, 1], 0.0) and np.allclose(buf[0, 0], 0.0)
+
+
+def test_a_part_without_support_points_goes_in_through_its_samples():
+    from motion.contour_program import TransferLimits, part_segment
+    from motion.profiles import ptp
+
+    q0, q1 = np.zeros(5), np.array([0.3, 0.05, -0.04, 0.2, -0.3])
+    tr = ptp(q0, q1, V, A, J)                               # sampled, no support: e.g. a new part kind
+    seg = part_segment("other", tr, "other", TransferLimits(V, A, J))
+    assert isinstance(seg, Contour) and len(seg.times) < len(tr.t) / 5
+    buf, spans = program_buffer(q0, [seg], V, A, 0.001)
+    assert spans[0].method == "other" and spans[0].t1 == pytest.approx(tr.duration, abs=1e-9)
+    assert np.abs(buf[:, 0] - tr.q[:len(buf)]).max() < 1e-6
