@@ -33,6 +33,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from kbts.brick_estimate import check_size, estimate_bricks  # noqa: F401 (re-exported)
 from kbts.catalog.rules import resolve_masonry
 from kbts.courses import fill_run, plan_courses
 from kbts.errors import CatalogError, LayoutError
@@ -65,25 +66,6 @@ def _wall_geoms(plan, catalog) -> tuple[list[WallGeom], list]:
     return geoms, bricks
 
 
-def estimate_bricks(w, b) -> float:
-    """Bricks of type ``b`` in wall ``w`` by volume (wall length x thickness x courses over a
-    brick's bed area with its joints, plus one a course), ignoring openings: an estimate [-]."""
-    per_course = w.length * w.thickness / ((b.length + w.head_joint) * (b.width + w.head_joint))
-    return (per_course + 1.0) * n_courses(w, b)
-
-
-def _check_size(plan, bricks: list, max_bricks: int) -> None:
-    est = [estimate_bricks(w, b) for w, b in zip(plan.walls, bricks)]
-    total = sum(est)
-    if total > max_bricks:
-        i = max(range(len(est)), key=est.__getitem__)
-        w = plan.walls[i]
-        raise LayoutError(
-            f"the plan needs about {total:,.0f} bricks, more than the limit of {max_bricks:,} "
-            f"(wall {w.id!r}, {w.length:.6g} m long and {w.height:.6g} m high, about {est[i]:,.0f}); "
-            "split it into several plans", code="plan_too_large", path=f"walls[{i}]")
-
-
 def layout_plan(plan, catalog, progress=None, cancel=None, options: LayoutOptions | None = None) -> Layout:
     """Lay out every wall of ``plan`` (a :class:`kbts.spec.WallPlan`) with bricks and lintels of
     ``catalog``. Raises :class:`kbts.errors.LayoutError` (with the plan path) for plans that are
@@ -92,7 +74,7 @@ def layout_plan(plan, catalog, progress=None, cancel=None, options: LayoutOption
     warnings: list[str] = []
     report(progress, "layout: junctions", 0, 0)
     geoms, bricks = _wall_geoms(plan, catalog)
-    _check_size(plan, bricks, options.max_bricks)
+    check_size(plan, catalog, bricks, options.max_bricks)
     junc = find_junctions(geoms)
     check_footprints(geoms, junc)
     shifts, outer = english_corners(plan, junc)

@@ -1,0 +1,93 @@
+"""The brick estimate behind the 1M-brick cap (kbts.brick_estimate) against real layouts of small
+plans, and the cap itself on the issue's 20 km wall (issue 19 item 3)."""
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from test_layout_invariants import DATA, catalog  # noqa: E402
+from test_layout_props import _plan  # noqa: E402
+
+from kbts.brick_estimate import estimate_plan  # noqa: E402
+from kbts.errors import LayoutError  # noqa: E402
+from kbts.layout import layout_plan  # noqa: E402
+from kbts.spec import check_plan, parse_plan  # noqa: E402
+
+OPENINGS = [{"id": "D", "kind": "door", "offset": 800, "width": 900, "sill": 0, "head": 2000},
+            {"id": "W1", "kind": "window", "offset": 3000, "width": 1200, "sill": 900, "head": 2100}]
+
+
+def _wall(length, height, openings=()):
+    return {"id": "W", "start": [0, 0], "end": [length, 0], "height": height, "openings": list(openings)}
+
+
+def _compare(doc) -> tuple[int, float]:
+    cat = catalog()
+    plan = parse_plan(doc)
+    check_plan(plan, cat)
+    est = sum(estimate_plan(plan, cat, [cat.brick(w.brick) for w in plan.walls]))
+    return len(layout_plan(plan, cat).bricks), est
+
+
+CASES = [
+    # (bond, wall length [mm], height [mm], openings, relative tolerance)
+    ("stretcher", 4490, 900, False, 0.01), ("stretcher", 7013, 900, False, 0.01),
+    ("stretcher", 6000, 2600, True, 0.015), ("stretcher", 9370, 2600, True, 0.01),
+    ("header", 4490, 900, False, 0.01), ("header", 12345, 900, False, 0.01),
+    ("header", 6000, 2600, True, 0.01), ("header", 9370, 2600, True, 0.01),
+    ("flemish", 4490, 900, False, 0.01), ("flemish", 12345, 900, False, 0.01),
+    ("flemish", 2240, 900, False, 0.015), ("flemish", 6000, 2600, True, 0.01),
+    ("flemish", 9370, 2600, True, 0.01), ("flemish", 7013, 900, False, 0.03),
+    ("english", 2240, 900, False, 0.01), ("english", 4490, 2400, False, 0.01),
+]
+
+
+@pytest.mark.parametrize("bond, length, height, with_openings, tol", CASES)
+def test_estimate_is_close_to_the_laid_count(bond, length, height, with_openings, tol):
+    laid, est = _compare(_plan([_wall(length, height, OPENINGS if with_openings else ())], bond=bond))
+    assert est == pytest.approx(laid, rel=tol), (laid, est)
+
+
+@pytest.mark.xfail(reason="off its module, English bond's header courses get a queen closer every two or three "
+                          "headers (12.345 m: 87 headers and 45 closers a course), which the estimate does not "
+                          "model: a masonry layout question for issue 15", strict=False)
+@pytest.mark.parametrize("length, with_openings", [(7013, False), (12345, False), (9370, True)])
+def test_estimate_of_english_bond_off_its_module(length, with_openings):
+    laid, est = _compare(_plan([_wall(length, 2600 if with_openings else 900, OPENINGS if with_openings else ())],
+                               bond="english"))
+    assert est == pytest.approx(laid, rel=0.01), (laid, est)
+
+
+@pytest.mark.parametrize("name, tol", [("garden-wall.json", 0.01), ("room.json", 0.025), ("house.json", 0.03)])
+def test_estimate_of_the_example_plans(name, tol):
+    """Walls meeting at corners and tees, with doors and windows."""
+    laid, est = _compare(json.loads((DATA / "walls" / name).read_text()))
+    assert est == pytest.approx(laid, rel=tol), (laid, est)
+
+
+def test_the_cap_refuses_the_issues_20_km_wall():
+    """20 km x 0.9 m of stretcher bond laid 1,066,674 bricks under a 1,000,000 cap (the old
+    estimate was 10 % low); the estimate now counts it within a brick a course, without
+    laying it, and the plan is refused before the layout starts."""
+    cat = catalog()
+    plan = parse_plan(_plan([_wall(20_000_000, 900)]))
+    (est,) = estimate_plan(plan, cat, [cat.brick(plan.walls[0].brick)])
+    # 12 courses of (20 m + j) / (l + j) stretchers, half a brick more a course
+    per_course = (20_000 + 0.010) / 0.225
+    assert est == pytest.approx(12 * per_course + 6, abs=12)
+    assert est > 1_000_000
+    with pytest.raises(LayoutError) as e:
+        layout_plan(plan, cat)
+    assert e.value.code == "plan_too_large" and "1,066," in e.value.message
+
+
+def test_estimate_of_a_very_tall_wall_is_computed_by_bands():
+    """13 million courses with a door: a handful of bands of like courses, not a loop over each."""
+    cat = catalog()
+    plan = parse_plan(_plan([_wall(4490, 1_000_000_000, OPENINGS[:1])]))
+    (est,) = estimate_plan(plan, cat, [cat.brick(plan.walls[0].brick)])
+    assert est == pytest.approx(13_333_333 * 20.5, rel=0.01)  # 20 bricks in odd courses, 19 and two halves in even
