@@ -30,8 +30,9 @@ class PlanOutput:
 
 
 def run_plan(plan, catalog, robot=None, progress: Progress | None = None, cancel: Cancel | None = None,
-             options: LayoutOptions | None = None) -> PlanOutput:
-    """Lay out ``plan`` (:class:`kbts.spec.WallPlan`, already checked against ``catalog``)."""
+             options: LayoutOptions | None = None, site_options=None) -> PlanOutput:
+    """Lay out ``plan`` (:class:`kbts.spec.WallPlan`, already checked against ``catalog``);
+    ``site_options``: the site planner's (:class:`kbts.site_options.SiteOptions` or its dict)."""
     layout = layout_plan(plan, catalog, progress=progress, cancel=cancel, options=options)
     check_cancel(cancel, "plan")
     document = layout.to_json()
@@ -40,7 +41,7 @@ def run_plan(plan, catalog, robot=None, progress: Progress | None = None, cancel
         from kbts.program import build_program
         from kbts.site import plan_site_work
 
-        site = plan_site_work(plan, layout, catalog, robot, progress=progress, cancel=cancel)
+        site = plan_site_work(plan, layout, catalog, robot, progress=progress, cancel=cancel, options=site_options)
         document.update(site.to_json())
         program = build_program(plan, layout, site, catalog, robot)
         document.update(program.to_json())

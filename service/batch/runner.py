@@ -79,9 +79,11 @@ def job_request(point: SitePoint) -> tuple[str, dict[str, Any]]:
     fields: noise in SI units; the profile type and speed scale apply to the joint transfers;
     ``render_every`` asks the job for a few PNG frames, :mod:`service.jobs.render`)."""
     o = point.options
+    site = {"site": dict(o.site)} if o.site is not None else {}  # the site planner's options
     if not o.simulate:
-        return "plan", {}
-    options: dict[str, Any] = {
+        check_job_options("plan", site)
+        return "plan", site
+    options: dict[str, Any] = {**site,
         "drive": o.drive, "seed": o.seed,
         "range_noise": o.range_noise_mm / 1000.0, "bearing_noise": math.radians(o.bearing_noise_deg),
         "params": {"transfer_profile": o.profile, "transfer_speed": o.speed_scale},

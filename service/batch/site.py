@@ -50,6 +50,21 @@ class RunOptions(BaseModel):
     max_bricks: int | None = Field(None, ge=1, le=MAX_COUNT, description="simulate only the first N bricks of the build order")
     render_every: int = Field(1, ge=0, le=MAX_COUNT, description="renders in the report: a frame every N bricks, at most 12 "
                               "spread over the build, with an OpenGL backend (0: none)")
+    site: dict[str, Any] | None = Field(None, description="the site planner's options, as a job's options.site "
+                                           "(service.jobs.options.SitePlanningOptions: reflectors, work calendar, ...)")
+
+    @field_validator("site")
+    @classmethod
+    def _site_options(cls, v):
+        """Checked by the API's model (a site file asks only what a job may run)."""
+        if v is not None:
+            from service.jobs.options import check_job_options
+
+            try:
+                check_job_options("plan", {"site": v})
+            except WallbuilderError as exc:
+                raise ValueError(f"{exc.path}: {exc.message}") from None
+        return v
 
 
 class SiteFile(BaseModel):

@@ -15,6 +15,7 @@ from typing import Any, Literal, Optional, Union
 
 from pydantic import BaseModel, ConfigDict, Field, StrictBool, StrictInt, ValidationError
 
+from kbts.site_options import SiteOptions
 from service.errors import InvalidRequest
 
 MAX_SEED = 2**63 - 1  # seeds fit a signed 64-bit integer (numpy, PostgreSQL bigint)
@@ -63,13 +64,48 @@ class CycleOverrides(BaseModel):
     dt: float = Field(None, ge=1e-4, le=0.1, description="[s] servo period")
 
 
+_SITE = SiteOptions()  # the site planner's defaults (kbts.site_options), not repeated here
+
+
+class SitePlanningOptions(BaseModel):
+    """The site planner's options (:class:`kbts.site_options.SiteOptions`, whose docstring
+    explains each): reflectors, the placement error budget, the laser, the work calendar, the
+    station search, the collision check and the memory limit. SI units."""
+
+    model_config = _STRICT
+
+    reflectors: Literal["auto", "given", "off"] = Field(
+        _SITE.reflectors, description="auto: propose reflector posts where stops cannot localise; given: the "
+                                      "plan's only (refuse otherwise); off: do not check localisation")
+    placement_tolerance: float = Field(_SITE.placement_tolerance, gt=0.0, le=1.0,
+                                       description="[m] p95 radial placement error budget")
+    share_localisation: float = Field(_SITE.share_localisation, gt=0.0, le=1.0, description="[-] of the budget")
+    share_levelling: float = Field(_SITE.share_levelling, ge=0.0, le=1.0, description="[-] of the budget")
+    share_arm: float = Field(_SITE.share_arm, ge=0.0, le=1.0, description="[-] of the budget")
+    share_grip: float = Field(_SITE.share_grip, ge=0.0, le=1.0, description="[-] of the budget")
+    laser_range_noise: Optional[float] = Field(_SITE.laser_range_noise, gt=0.0, le=1.0,
+                                               description="[m] std (None: the robot's)")
+    localise_sweeps: StrictInt = Field(_SITE.localise_sweeps, ge=1, le=10_000, description="laser sweeps averaged a stop")
+    hours_per_day: float = Field(_SITE.hours_per_day, gt=0.0, le=24.0, description="[h] of robot work a day")
+    days_per_week: StrictInt = Field(_SITE.days_per_week, ge=1, le=7, description="[d] working days a week")
+    lift_per_day: float = Field(_SITE.lift_per_day, gt=0.0, le=100.0, description="[m] a wall may rise in a day")
+    memory_limit: StrictInt = Field(_SITE.memory_limit, ge=64 * 1024**2, le=2**50,
+                                    description="[B] refuse a plan whose site planning would need more")
+    optimise_seconds: float = Field(_SITE.optimise_seconds, ge=0.0, le=3600.0, description="[s] station search cap")
+    optimise_repairs: StrictInt = Field(_SITE.optimise_repairs, ge=0, le=10_000, description="station repairs tried")
+    collisions: Literal["warn", "error", "off"] = Field(_SITE.collisions, description="the arm's collision check")
+    bound_seconds: float = Field(_SITE.bound_seconds, ge=0.0, le=3600.0, description="[s] for the lower bound")
+
+
 class PlanJobOptions(BaseModel):
     """Options of every job kind."""
 
     model_config = _STRICT
 
     plots: StrictBool = Field(True, description="draw the PNG artifacts")
-    site: StrictBool = Field(True, description="pallets, stations, routes and the robot program in the plan output")
+    site: Union[StrictBool, SitePlanningOptions] = Field(
+        True, description="pallets, stations, routes and the robot program in the plan output (an object: "
+                          "with these site planning options)")
 
 
 class SimulateJobOptions(PlanJobOptions):
@@ -99,9 +135,17 @@ MODELS: dict[str, type[PlanJobOptions]] = {"plan": PlanJobOptions, "simulate": S
 
 
 def _error(exc: ValidationError, prefix: str) -> InvalidRequest:
-    err = exc.errors()[0]
+    errs = exc.errors()
+    err = errs[0]
+    if err["loc"][:1] == ("site",):  # true/false or an object: name the object's field if there is one
+        site_errs = [e for e in errs if e["loc"][:1] == ("site",)]
+        err = max(site_errs, key=lambda e: len(e["loc"]))
+        if len(err["loc"]) <= 2 and err["type"] != "extra_forbidden":
+            return InvalidRequest(f"site should be true, false or an object of site planning options "
+                                  f"(got {type(err.get('input')).__name__})", code="invalid_option",
+                                  path=f"{prefix}.site")
     loc = [p for p in err["loc"] if not (isinstance(p, str) and (p.startswith(("function-", "literal[")) or
-                                                             p in ("FaultOptions", "str")))]
+                                                             p in ("FaultOptions", "str", "SitePlanningOptions", "bool")))]
     path = prefix
     for p in loc:
         path += f"[{p}]" if isinstance(p, int) else f".{p}"
@@ -126,9 +170,25 @@ def check_job_options(kind: str, options: Any, *, prefix: str = "options") -> Pl
         opts = model.model_validate(options)
     except ValidationError as exc:
         raise _error(exc, prefix) from None
+    if isinstance(opts.site, SitePlanningOptions):
+        site_options(opts, prefix)  # the checks across fields (the budget's shares sum to 1)
     if isinstance(opts, SimulateJobOptions):
         _sim_parts(opts, prefix)  # the fault strings and the render size, at once
     return opts
+
+
+def site_options(opts: PlanJobOptions, prefix: str = "options") -> SiteOptions | None:
+    """The :class:`kbts.site_options.SiteOptions` of validated job options (None: the
+    defaults), or ``InvalidRequest`` naming the option."""
+    if not isinstance(opts.site, SitePlanningOptions):
+        return None
+    from kbts.site_types import SiteError
+
+    try:
+        return SiteOptions(**opts.site.model_dump())
+    except SiteError as exc:
+        path = (exc.path or "options.site").replace("options", prefix, 1)
+        raise InvalidRequest(exc.message, code="invalid_option", path=path) from None
 
 
 def _sim_parts(opts: SimulateJobOptions, prefix: str) -> tuple[tuple, dict]:

@@ -157,13 +157,14 @@ def load_robot(robot_path) -> Any:
     return load(robot_path)
 
 
-def plan_output(plan, catalog, robot, progress=None, cancel=None):
+def plan_output(plan, catalog, robot, progress=None, cancel=None, site_options=None):
     """The :class:`kbts.pipeline.PlanOutput` of ``plan`` as the CLI computes it (with a robot:
     ``wallbuilder plan --site``): the document, the layout and site plan (for the plots) and the
-    robot program (what a simulate job runs)."""
+    robot program (what a simulate job runs); ``site_options``: the site planner's
+    (:class:`kbts.site_options.SiteOptions`, None: its defaults)."""
     from kbts.pipeline import run_plan
 
-    return run_plan(plan, catalog, robot=robot, progress=progress, cancel=cancel)
+    return run_plan(plan, catalog, robot=robot, progress=progress, cancel=cancel, site_options=site_options)
 
 
 def sim_options(options: dict, *, plots: bool):
@@ -251,8 +252,11 @@ def _pipeline(ctx: _Context, kind: str, options: dict, document: dict, url: str,
     from service.jobs import artifacts as artifacts_mod
     from service.jobs import render as render_mod
 
+    from service.jobs.options import check_job_options, site_options
+
     plots = bool(options.get("plots", True))
-    site = bool(options.get("site", True))
+    site = options.get("site", True) is not False  # true or an object of site planning options
+    site_opts = site_options(check_job_options(kind, options)) if site else None
     series = trace = frames = None
 
     ctx.stage("load")
@@ -266,7 +270,8 @@ def _pipeline(ctx: _Context, kind: str, options: dict, document: dict, url: str,
     if delay:
         ctx.delay(delay)
     # planned once: a simulate job runs the program this writes
-    out = plan_output(plan, catalog, robot if (site or kind == "simulate") else None, ctx.progress, ctx.cancel)
+    out = plan_output(plan, catalog, robot if (site or kind == "simulate") else None, ctx.progress, ctx.cancel,
+                      site_options=site_opts)
     layout, site_plan = out.layout, (out.site if site else None)
     result: dict[str, Any] = {"kind": kind, "plan": out.document if site else out.layout.to_json()}
     ctx.check_cancel("plan")

@@ -1,0 +1,97 @@
+"""The site planner's options in the plan job's strict options model (issue 19; kbts.site_options):
+checked at POST with 422 naming the field, shared by the batch site files, and reaching the
+site planner of a running job."""
+from __future__ import annotations
+
+import pytest
+
+from tests.service.conftest import SMALL_PLAN, auth
+
+
+@pytest.mark.parametrize("site, path", [
+    ({"hours_per_day": 30}, "options.site.hours_per_day"),
+    ({"hours_per_day": "8"}, "options.site.hours_per_day"),  # strict: no string to number
+    ({"days_per_week": 8}, "options.site.days_per_week"),
+    ({"days_per_week": 5.5}, "options.site.days_per_week"),
+    ({"reflectors": "maybe"}, "options.site.reflectors"),
+    ({"collisions": "ignore"}, "options.site.collisions"),
+    ({"memory_limit": 10}, "options.site.memory_limit"),
+    ({"placement_tolerance": float("nan")}, "options.site.placement_tolerance"),
+    ({"share_arm": 0.5}, "options.site.share_arm"),  # the shares no longer sum to 1
+    ({"warp": 1}, "options.site.warp"),
+    ("yes", "options.site"),
+    ([], "options.site"),
+])
+def test_bad_site_options_are_refused_naming_the_field(site, path):
+    from service.errors import InvalidRequest
+    from service.jobs.options import check_job_options
+
+    for kind in ("plan", "simulate"):
+        with pytest.raises(InvalidRequest) as e:
+            check_job_options(kind, {"site": site})
+        assert e.value.path == path, (e.value.path, e.value.message)
+        assert e.value.code in ("invalid_option", "unknown_option")
+
+
+def test_site_options_become_the_planners_options():
+    from kbts.site_options import SiteOptions
+    from service.jobs.options import check_job_options, site_options
+
+    opts = check_job_options("plan", {"site": {"reflectors": "auto", "hours_per_day": 6, "days_per_week": 4,
+                                               "share_arm": 0.1, "share_grip": 0.3}})
+    got = site_options(opts)
+    assert got == SiteOptions(reflectors="auto", hours_per_day=6.0, days_per_week=4, share_arm=0.1, share_grip=0.3)
+    assert site_options(check_job_options("plan", {"site": True})) is None
+    assert site_options(check_job_options("plan", {})) is None
+    assert site_options(check_job_options("plan", {"site": {}})) == SiteOptions()
+
+
+def test_api_refuses_bad_site_options_with_422(api):
+    h = auth(api.key_a)
+    plan = api.post("/v1/plans", content=SMALL_PLAN.read_bytes(), headers={**h, "Content-Type": "application/json"}).json()
+    r = api.post("/v1/jobs", json={"plan_id": plan["id"], "kind": "plan", "options": {"site": {"days_per_week": 9}}},
+                 headers=h)
+    assert r.status_code == 422, r.text
+    assert r.json()["error"]["path"] == "options.site.days_per_week"
+
+
+def test_a_plan_job_plans_the_site_with_its_options(api, monkeypatch):
+    """The work calendar given in the job's options is the one the site planner used."""
+    import kbts.site
+    from service.jobs import run_job
+
+    seen = []
+    plan_site_work = kbts.site.plan_site_work
+
+    def recording(*a, **kw):
+        seen.append(kw.get("options"))
+        return plan_site_work(*a, **kw)
+
+    monkeypatch.setattr(kbts.site, "plan_site_work", recording)
+    h = auth(api.key_a)
+    plan = api.post("/v1/plans", content=SMALL_PLAN.read_bytes(), headers={**h, "Content-Type": "application/json"}).json()
+    job = api.post("/v1/jobs", json={"plan_id": plan["id"], "kind": "plan", "options": {
+        "plots": False, "site": {"hours_per_day": 3.5, "days_per_week": 2, "collisions": "off"}}}, headers=h).json()
+    assert run_job(job["id"], api.url_db) == "succeeded"
+    assert len(seen) == 1 and seen[0].hours_per_day == 3.5 and seen[0].collisions == "off"
+    doc = api.get(f"/v1/jobs/{job['id']}/result?part=plan", headers=h).json()
+    schedule = doc["site_summary"]["schedule"]
+    assert (schedule["hours_per_day"], schedule["days_per_week"]) == (3.5, 2)
+    assert doc["site_summary"]["arm_collision"]["samples_checked"] == 0  # the check was off
+
+
+def test_batch_site_files_take_the_same_site_options():
+    from types import SimpleNamespace
+
+    from pydantic import ValidationError
+
+    from service.batch.runner import job_request
+    from service.batch.site import RunOptions
+
+    kind, options = job_request(SimpleNamespace(options=RunOptions(simulate=False, site={"days_per_week": 6})))
+    assert (kind, options) == ("plan", {"site": {"days_per_week": 6}})
+    kind, options = job_request(SimpleNamespace(options=RunOptions(site={"reflectors": "given"})))
+    assert kind == "simulate" and options["site"] == {"reflectors": "given"}
+    with pytest.raises(ValidationError) as e:
+        RunOptions(site={"days_per_week": 0})
+    assert "options.site.days_per_week" in str(e.value)
