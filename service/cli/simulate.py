@@ -44,6 +44,9 @@ def register(app: typer.Typer) -> None:
         range_noise: Optional[float] = typer.Option(None, "--range-noise", help="Laser range noise std [m]."),
         fault: List[str] = typer.Option([], "--fault", help="Inject a fault: jam:axis=d3,brick=2,at=3 | "
                                         "lost_reflector:reflector=0[,station=S2] | estop:brick=1,at=4"),
+        site_option: List[str] = typer.Option([], "--site-option", help="A site planner option NAME=VALUE "
+                                              "(a job's options.site, docs/api.md: hours_per_day=6, "
+                                              "reflectors=given, ...); repeatable."),
         database_url: Optional[str] = typer.Option(None, "--database-url", help="Overrides DATABASE_URL."),
         robot_file: Optional[Path] = typer.Option(None, "--robot", help="Robot description (default: "
                                                   "WALLBUILDER_ROBOT, else the repo's)."),
@@ -68,8 +71,9 @@ def register(app: typer.Typer) -> None:
             from kbts.spec import check_plan, parse_plan
             from motion.robot import load_robot
             from service.cli.plan import _catalog
-            from service.jobs.options import to_sim_options
-            from sim.run import SimOptions, plan_program, run_simulation
+            from kbts.pipeline import run_plan
+            from service.jobs.options import check_job_options, site_options, to_sim_options
+            from sim.run import SimOptions, run_simulation
 
             imported = read_plan_file(plan_file)
             for w in imported.warnings:
@@ -81,17 +85,20 @@ def register(app: typer.Typer) -> None:
 
             robot = load_robot(robot_file or get_settings().robot_path)
             # the API's strict model, its bounds and messages (service.jobs.options)
-            given = {"drive": drive, "seed": seed, "range_noise": range_noise, "max_bricks": max_bricks,
+            site = parse_site_options(site_option) if site_option else None
+            given = {"site": site, "drive": drive, "seed": seed, "range_noise": range_noise, "max_bricks": max_bricks,
                      "bricks_per_station": bricks_per_station, "faults": list(fault), "trace": trace is not None,
                      "series": plots is not None or trajectories is not None, "render_every": render_every if writer else 0}
             try:
-                opts = to_sim_options({k: v for k, v in given.items() if v is not None}, plots=plots is not None,
-                                      prefix="option")
+                job_opts = {k: v for k, v in given.items() if v is not None}
+                opts = to_sim_options(job_opts, plots=plots is not None, prefix="option")
+                planner = site_options(check_job_options("simulate", job_opts, prefix="option"), prefix="option")
             except WallbuilderError as exc:  # name the option as this command spells it
                 raise type(exc)(exc.message, code=exc.code, path=_cli_option(exc.path)) from None
             opts = dataclasses.replace(opts, render_size=SimOptions.render_size)
             res = with_progress(console, "simulate", quiet,
-                                lambda **kw: run_simulation(plan_program(plan, catalog, robot, **kw).program, robot, opts,
+                                lambda **kw: run_simulation(run_plan(plan, catalog, robot=robot, site_options=planner,
+                                                                     **kw).program, robot, opts,
                                                            frame_hook=writer, **kw))
             doc = res.document
             _summary(console, doc)
@@ -171,7 +178,28 @@ def _summary(console: Console, doc: dict) -> None:
 #: the job option each of this command's flags sets (service.jobs.options), for error paths
 CLI_FLAGS = {"drive": "--drive", "seed": "--seed", "range_noise": "--range-noise", "max_bricks": "--max-bricks",
              "bricks_per_station": "--bricks-per-station", "faults": "--fault", "trace": "--trace",
-             "series": "--plots", "render_every": "--render-every"}
+             "series": "--plots", "render_every": "--render-every", "site": "--site-option"}
+
+
+def parse_site_options(items: list[str]) -> dict:
+    """``["hours_per_day=6", "reflectors=given"]`` -> ``{"hours_per_day": 6, "reflectors": "given"}``:
+    each value read as JSON (a number, true/false, null), else kept as a string; the strict
+    job options model then checks them (``--site-option.hours_per_day`` in its errors)."""
+    import json as _json
+
+    from service.errors import InvalidRequest
+
+    out: dict = {}
+    for item in items:
+        name, eq, value = item.partition("=")
+        if not eq or not name.strip():
+            raise InvalidRequest(f"--site-option takes NAME=VALUE, not {item!r}", code="invalid_option",
+                                 path="--site-option")
+        try:
+            out[name.strip()] = _json.loads(value)
+        except ValueError:
+            out[name.strip()] = value
+    return out
 
 
 def _cli_option(path: str | None) -> str | None:

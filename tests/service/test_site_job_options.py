@@ -95,3 +95,30 @@ def test_batch_site_files_take_the_same_site_options():
     with pytest.raises(ValidationError) as e:
         RunOptions(site={"days_per_week": 0})
     assert "options.site.days_per_week" in str(e.value)
+
+
+def test_cli_simulate_takes_site_options(monkeypatch, tmp_path):
+    """``wallbuilder simulate --site-option NAME=VALUE``: the same model, errors naming the flag."""
+    from typer.testing import CliRunner
+
+    import kbts.site
+    from service.cli import app
+    from tests.service.conftest import DATA
+
+    plan = str(DATA / "walls" / "garden-wall.json")
+    r = CliRunner().invoke(app, ["simulate", plan, "--site-option", "days_per_week=9", "-q"])
+    assert r.exit_code == 2 and "--site-option.days_per_week" in r.output, r.output
+    r = CliRunner().invoke(app, ["simulate", plan, "--site-option", "hours", "-q"])
+    assert r.exit_code == 2 and "NAME=VALUE" in r.output, r.output
+    seen = []
+    plan_site_work = kbts.site.plan_site_work
+
+    def recording(*a, **kw):
+        seen.append(kw.get("options"))
+        return plan_site_work(*a, **kw)
+
+    monkeypatch.setattr(kbts.site, "plan_site_work", recording)
+    r = CliRunner().invoke(app, ["simulate", plan, "--max-bricks", "1", "--site-option", "hours_per_day=5.5",
+                                 "--site-option", "collisions=off", "-q", "-o", str(tmp_path / "sim.json")])
+    assert r.exit_code == 0, r.output
+    assert seen and seen[0].hours_per_day == 5.5 and seen[0].collisions == "off"
