@@ -11,12 +11,9 @@ Run: ``.venv/bin/python benchmarks/bench_metrics.py`` (about 20 s).
 """
 from __future__ import annotations
 
-import json
 import os
 import statistics
-import subprocess
 import sys
-import tempfile
 import time
 from pathlib import Path
 
@@ -24,7 +21,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
-from bench_service import ROOM, Service, wait_all  # noqa: E402
+from bench_service import ROOM, Service, bench_database, load_result, start_load, wait_all  # noqa: E402
 
 JOBS = 200  # jobs in the database (queued, running, finished) when the scrapes run
 LOAD_S = 8.0  # [s]
@@ -40,17 +37,7 @@ def q(xs, p):
 def main() -> int:
     import httpx
 
-    from kbts.catalog.db import seed_database
-    from service import crud
-    from service.db import session_scope
-    from service.migrate import upgrade
-
-    tmp = Path(tempfile.mkdtemp(prefix="wb-bench-metrics-"))
-    url = f"sqlite:///{tmp / 'bench.db'}"
-    upgrade(url)
-    seed_database(url)
-    with session_scope(url) as s:
-        key = crud.create_api_key(s, "bench")[1]
+    tmp, url, key = bench_database("wb-bench-metrics-")
     env = {**os.environ, "DATABASE_URL": url, "WALLBUILDER_VAR_DIR": str(tmp), "WALLBUILDER_RATE_LIMIT": "0",
            "WALLBUILDER_ENGINE": "local", "PYTHONUNBUFFERED": "1"}
     print(f"/metrics benchmark on {os.cpu_count()} cores (load average {os.getloadavg()[0]:.1f} at start)")
@@ -62,9 +49,7 @@ def main() -> int:
             wait_all(c, [first["id"]], 60)
             for _ in range(JOBS):
                 c.post("/v1/jobs", json={"plan_id": plan_id, "options": {"plots": False, "site": False}})
-            load = subprocess.Popen([sys.executable, str(ROOT / "benchmarks" / "bench_service.py"), "--load", "127.0.0.1",
-                                     str(svc.port), f"/v1/jobs/{first['id']}", key, str(LOAD_S), str(LOAD_CONNECTIONS)],
-                                    stdout=subprocess.PIPE, cwd=ROOT)
+            load = start_load(svc.port, f"/v1/jobs/{first['id']}", key, LOAD_S, LOAD_CONNECTIONS)
             time.sleep(0.5)
             scrape, anchor, size = [], [], 0
             stop = time.perf_counter() + LOAD_S - 1.0
@@ -78,8 +63,7 @@ def main() -> int:
                 c.get(f"/v1/jobs/{first['id']}")
                 anchor.append(time.perf_counter() - t0)
                 time.sleep(SCRAPE_EVERY_S)
-            out, _ = load.communicate(timeout=LOAD_S + 60)
-            lr = json.loads(out.decode().strip().splitlines()[-1])
+            lr = load_result(load, LOAD_S + 60)
             jobs = sum(float(line.rsplit(" ", 1)[1]) for line in r.text.splitlines()
                        if line.startswith("wallbuilder_jobs{"))
         p50, a50 = statistics.median(scrape) * 1e3, statistics.median(anchor) * 1e3

@@ -107,6 +107,36 @@ def load_main(argv: list[str]) -> None:
     print(json.dumps(asyncio.run(_load(host, port, path, key, duration, conns))))
 
 
+def start_load(port: int, path: str, key: str, duration: float, conns: int) -> subprocess.Popen:
+    """The load process (:func:`load_main`) against ``GET path`` on 127.0.0.1:``port``, started;
+    its figures come from :func:`load_result`. Shared by bench_metrics.py."""
+    return subprocess.Popen([sys.executable, str(Path(__file__).resolve()), "--load", "127.0.0.1", str(port), path,
+                             key, str(duration), str(conns)], stdout=subprocess.PIPE, cwd=ROOT)
+
+
+def load_result(proc: subprocess.Popen, timeout: float) -> dict:
+    """The load process's figures: requests, rps, p50_ms, p99_ms, max_ms, non200, io."""
+    out, _ = proc.communicate(timeout=timeout)
+    return json.loads(out.decode().strip().splitlines()[-1])
+
+
+def bench_database(prefix: str) -> tuple[Path, str, str]:
+    """A private temp dir, a migrated and seeded SQLite database in it, and an API key:
+    ``(tmp, url, key)``. Shared by bench_metrics.py."""
+    from kbts.catalog.db import seed_database
+    from service import crud
+    from service.db import session_scope
+    from service.migrate import upgrade
+
+    tmp = Path(tempfile.mkdtemp(prefix=prefix))
+    url = f"sqlite:///{tmp / 'bench.db'}"
+    upgrade(url)
+    seed_database(url)
+    with session_scope(url) as s:
+        key = crud.create_api_key(s, "bench")[1]
+    return tmp, url, key
+
+
 # --- orchestration -------------------------------------------------------------------------
 
 def free_port() -> int:
@@ -199,17 +229,7 @@ def post_to_running(c, plan_id: str, n: int) -> dict:
 def main() -> int:
     import httpx
 
-    from kbts.catalog.db import seed_database
-    from service import crud
-    from service.db import session_scope
-    from service.migrate import upgrade
-
-    tmp = Path(tempfile.mkdtemp(prefix="wb-bench-"))
-    url = f"sqlite:///{tmp / 'bench.db'}"
-    upgrade(url)
-    seed_database(url)
-    with session_scope(url) as s:
-        key = crud.create_api_key(s, "bench")[1]
+    tmp, url, key = bench_database("wb-bench-")
     queue = f"wbbench-{uuid.uuid4().hex[:6]}"
     env = {**os.environ, "DATABASE_URL": url, "WALLBUILDER_VAR_DIR": str(tmp), "WALLBUILDER_RATE_LIMIT": "0",
            "WALLBUILDER_TENANT_MAX_JOBS": "0",
@@ -229,10 +249,8 @@ def main() -> int:
                   + (f" ({first_done['error']['code']}: {first_done['error']['message']})" if first_done["error"] else ""))
 
             # 1. GET /v1/jobs/{id} throughput from a separate load process
-            out = subprocess.run([sys.executable, __file__, "--load", "127.0.0.1", str(svc.port),
-                                  f"/v1/jobs/{first['id']}", key, str(GET_DURATION_S), str(GET_CONNECTIONS)],
-                                 capture_output=True, timeout=GET_DURATION_S + 60, cwd=ROOT)
-            r = json.loads(out.stdout.decode().strip().splitlines()[-1])
+            r = load_result(start_load(svc.port, f"/v1/jobs/{first['id']}", key, GET_DURATION_S, GET_CONNECTIONS),
+                            GET_DURATION_S + 60)
             print(f"GET /v1/jobs/{{id}}: {r['rps']:.0f} req/s (target >= 1500, ratio {r['rps'] / 1500:.2f}), "
                   f"p50 {r['p50_ms']:.2f} ms, p99 {r['p99_ms']:.2f} ms (target < 20, ratio {r['p99_ms'] / 20:.2f}), "
                   f"max {r['max_ms']:.1f} ms; {r['requests']} requests over {GET_CONNECTIONS} connections, "
