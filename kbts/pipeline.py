@@ -39,9 +39,10 @@ class PlanOutput:
 
 
 def run_plan(plan, catalog, robot=None, progress: Progress | None = None, cancel: Cancel | None = None,
-             options: LayoutOptions | None = None) -> PlanOutput:
+             options: LayoutOptions | None = None, site_options=None) -> PlanOutput:
     """Lay out ``plan`` (:class:`kbts.spec.WallPlan`, already checked against ``catalog``), all
-    its storeys bottom up (see the module docstring)."""
+    its storeys bottom up (see the module docstring); ``site_options``: the site planner's
+    (:class:`kbts.site_options.SiteOptions` or its dict)."""
     groups = storey_groups(plan)
     plan, stack_warnings = cap_stacked(plan, catalog)
     layout = layout_plan(plan, catalog, progress=progress, cancel=cancel, options=options)
@@ -60,7 +61,7 @@ def run_plan(plan, catalog, robot=None, progress: Progress | None = None, cancel
         from kbts.site import plan_site_work
 
         try:
-            site = plan_site_work(plan, layout, catalog, robot, progress=progress, cancel=cancel)
+            site = plan_site_work(plan, layout, catalog, robot, progress=progress, cancel=cancel, options=site_options)
         except KbtsError as exc:
             if exc.code != "unreachable_bricks" or len(groups) < 2:
                 raise
