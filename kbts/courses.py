@@ -232,9 +232,6 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
     next to it (:func:`kbts.fill.closer_inside`)."""
     q = options.perpend_lap_fraction * ctx.l
     below = np.empty(0)
-    spans = opening_spans(plan, ctx)
-    reveals = (np.array([o.s1 for o in spans]), np.array([o.s0 for o in spans]))  # piers' left, right reveals
-    reveal_cache: dict = {}
     for k in range(1, ctx.n_courses + 1):
         pat = ctx.pattern(k)
         bounds = {i: (max(bondmod.min_piece(e, ctx.l, ctx.w, ctx.j, ctx.min_cut), ctx.min_cut_length),
@@ -274,14 +271,7 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
                     warnings.append(f"wall {wid!r} course {k}: {length * 1e3:.0f} mm gap too short for a brick "
                                     f"(minimum cut {pmin * 1e3:.0f} mm), left open")
                 continue
-            key = (round(a, 9), round(b, 9), fa, fb)  # the same pier recurs course after course
-            if key not in reveal_cache:
-                reveal_cache[key] = reveal_grids(ctx, a, b, fa, fb, reveals)
-            grids = reveal_cache[key]
-            if grids is None:
-                st, en, el = fill_segment(a, b, pat, ctx.g0, ctx.j, ctx.g1, ctx.cut_at)
-            else:
-                st, en, el = fill_segment(a, b, pat, grids[0], ctx.j, grids[1], grids[2])
+            st, en, el = fill_segment(a, b, pat, ctx.g0, ctx.j, ctx.g1, ctx.cut_at)
             if h_el is not None:
                 # a piece a queen closer long at a segment end is a closer (a header cut lengthwise)
                 for i in {0, len(st) - 1}:
@@ -314,41 +304,6 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
             joints.append((en[:-1] + st[1:]) / 2)
         ctx.pieces.append((course_pieces, pat))
         below = np.unique(np.round(np.concatenate(joints), 9)) if joints else np.empty(0)
-
-
-def reveal_grids(ctx: RunCtx, a: float, b: float, fa: bool, fb: bool, reveals) -> tuple | None:
-    """The bond grids of a segment [a, b] that ends at an opening's reveal: a reveal is a stop
-    end, so the grid there is anchored as at a free wall end (the start's grid at a left
-    reveal, its mirror at a right one) and the other end keeps the run's grid; the two meet in
-    the middle of the segment, where the one cut of the course goes, instead of a short piece
-    at the reveal. (left anchor, right anchor, where they meet) [m], or None: the run's grids
-    (no reveal, the reveal already on the run's grid, or the run's own two grids meet inside
-    the segment)."""
-    left = not fa and len(reveals[0]) and np.any(np.abs(reveals[0] - a) < 1e-7)
-    right = not fb and len(reveals[1]) and np.any(np.abs(reveals[1] - b) < 1e-7)
-    if not (left or right):
-        return None
-    if ctx.g1 is not None and a - EPS <= ctx.cut_at <= b + EPS:
-        return None
-    run_g = ctx.g0 if ctx.g1 is None or b <= ctx.cut_at + EPS else ctx.g1
-    # anchors hold for every course (as the run's do): a free start's is a joint half a joint
-    # before it; a free end's mirrors it (as for a run free at both ends)
-    p1 = ctx.pattern(1)
-    gl = a - ctx.j / 2 if left else run_g
-    gr = b + ctx.j / 2 - p1.phase - (p1.period - p1.alongs[-1] - ctx.j) if right else run_g
-    if all(_std_end(ctx, ctx.pattern(k), a, b, run_g, left, right) for k in (1, 2)):
-        return None  # the run's grid already stops at the reveal with standard units
-    return gl, gr, (a + b) / 2
-
-
-def _std_end(ctx: RunCtx, pat, a: float, b: float, g: float, left: bool, right: bool) -> bool:
-    """Whether grid ``g`` leaves standard units (whole, half or three-quarter bats, headers,
-    queen closers) at the reveal ends of [a, b] in a course of pattern ``pat``."""
-    l, w, j = ctx.l, ctx.w, ctx.j
-    std = np.array([l, bondmod.fraction_length(0.5, l, j), bondmod.fraction_length(0.75, l, j), w, (w - j) / 2])
-    st, en, _ = fill_segment(a, b, pat, g, j)
-    ends = ([en[0] - st[0]] if left else []) + ([en[-1] - st[-1]] if right else [])
-    return all(np.min(np.abs(std - x)) <= bondmod.TOL_KIND for x in ends)
 
 
 def _faces_over(other: list, mine: list, j: float) -> np.ndarray:

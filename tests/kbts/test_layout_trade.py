@@ -41,8 +41,9 @@ def footprints_overlap(layout) -> list[tuple[str, str]]:
     out = []
     ext = np.where(t.header, t.across, t.along), np.where(t.header, t.along, t.across)
     c, s = np.cos(t.yaw), np.sin(t.yaw)
-    for z in np.unique(np.round(t.z, 5)):
-        idx = np.flatnonzero(np.abs(t.z - z) < 1e-6)
+    zr = np.round(t.z, 5)  # course levels (the gauge rod's are not whole mm)
+    for z in np.unique(zr):
+        idx = np.flatnonzero(zr == z)
         polys = []
         for i in idx:
             hx, hy = ext[0][i] / 2, ext[1][i] / 2
@@ -506,37 +507,3 @@ def test_movement_joints_are_laid_through_every_course_with_whole_units_each_sid
     check_supported(plan, layout)
     check_en_laps_warned(plan, layout)
     assert not [w for w in layout.warnings if "lap the course below" in w]
-
-
-# -- defect 5: reveals are stop ends --------------------------------------------------------------
-@pytest.mark.parametrize("bond", ["english", "flemish"])
-def test_reveals_are_stop_ends_header_then_closer_cut_in_the_pier(bond):
-    # before: the run's grid ran into the reveals of the off-module door, leaving a 150 mm cut
-    # stretcher and a 93.8 mm cut header at each reveal; now each reveal is set out as a stop end
-    # (whole stretcher; header with the queen closer next to it) and the pier takes the cut
-    doc = json.loads(PLAN_SLIVERS)
-    doc["defaults"]["bond"] = bond
-    plan, layout = lay(doc)
-    t = layout.bricks
-    n = int(t.course.max())
-    rev = {1.050: -1, 1.950: +1}  # reveal -> direction into the pier (-1: the pier is to its left)
-    lintel = {k for lt in layout.lintels for k in range(lt.course, lt.course + lt.courses)}
-    # (the course under the lintel must also lap the lintel's ends: there the closer may stay at
-    # the arris, a known limit)
-    blocked = [k for k in range(1, n + 1) if k not in lintel and k + 1 not in lintel
-               and not np.any((t.course == k) & (t.s0 < 1.5) & (t.s1 > 1.5))]
-    assert blocked
-    for k in blocked:
-        sel = np.flatnonzero((t.course == k) & (t.o0 < 1e-4))
-        for r, d in rev.items():
-            side = sel[(t.s1[sel] <= r + 1e-6)] if d < 0 else sel[(t.s0[sel] >= r - 1e-6)]
-            o = np.argsort(-t.s1[side] if d < 0 else t.s0[side])
-            first, second = side[o[0]], side[o[1]]
-            assert abs((t.s1[first] if d < 0 else t.s0[first]) - r) < 1e-6
-            if t.header[first]:
-                assert t.along[first] == pytest.approx(W_BRICK, abs=1e-4), (k, r)  # the header at the arris ...
-                assert t.along[second] == pytest.approx(CLOSER, abs=2e-3)  # ... the closer next to it
-            else:
-                assert t.kind_name[first] in ("full", "three_quarter")
-    check_no_overlap(plan, layout)
-    assert _min_piece(layout)[0] >= CLOSER - TOL_LEN
