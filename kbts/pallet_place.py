@@ -31,7 +31,7 @@ PALLET_RINGS = (1.1, 1.3, 1.5, 1.7)  # [m] further pallet spots: centre distance
 PALLET_RING_DIRECTIONS = 24
 PALLET_END_SHIFTS = (0.0, 0.2, 0.4, -0.2)  # [m] spots ahead of / behind the vehicle, towards the wall side (+)
 # the arm against a candidate pallet (arm_clear_of)
-ARM_CHECK_SAMPLES = 24  # bricks of the station checked
+ARM_CHECK_SAMPLES = 400  # bricks of the station checked (evenly spread when more; a sample misses the far first course)
 APPROACH_CHECK = 0.10  # [m] also checked this far above each place pose
 ARM_POINT_STEP = 0.05  # [m] points along the links
 ARM_CLEARANCE = 0.06  # [m] link radius (kbts.arm_collision's 0.04) and a margin

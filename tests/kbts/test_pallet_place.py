@@ -130,3 +130,24 @@ def test_choose_mount_on_the_wall_side():
         ch = choose_mount(ROBOT, st, picks, places, 0.215, 0.08, (0.8, 1.0, 0.512))
         assert math.copysign(1.0, ch.station[1]) == side, ch
         assert ch.transfers_s < ch.default_transfers_s or ch.name == ROBOT.mortar_applicator.default
+
+
+def test_a_pallet_under_the_arm_reaching_the_first_course_is_not_clear():
+    """The arm reaching a first-course brick 2 m ahead comes down low over the ground before it:
+    a full pallet there is in the way of its links (held brick aside), the same pallet nearer
+    the column or behind the vehicle is not."""
+    from kbts.pallet_place import arm_clear_of, arm_points
+    from kbts.stack import PlacedPallet
+
+    ptype = CAT.pallet("euro-1200x800")
+    ax = ROBOT.platform.arm_base[0]
+    work = np.array([[ax + 2.0, 0.0, 0.0325, 0.0]])
+    links, held = arm_points(ROBOT.arm, ROBOT.platform, (0.0, 0.0, 0.0), work)
+    assert len(links) and len(held) == 2  # at the place pose and above it
+    h = ptype.height + ptype.layers * 0.065
+
+    def clear(x):
+        return arm_clear_of((links, held[:0]), PlacedPallet("A", ptype, "uk-215x102.5x65", x, 0.0, 0.0), h)
+    assert not clear(ax + 1.4)  # deck 0.8 .. 2.0 m ahead of the column, under the link E-G
+    assert clear(ax + 1.0) and clear(-1.6)
+    assert not arm_clear_of((links, held), PlacedPallet("B", ptype, "uk-215x102.5x65", ax + 1.9, 0.0, 0.0), h)
