@@ -211,6 +211,7 @@ def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint
     why: dict[str, int] = {}
     admissible: list[tuple[float, int, PlacedPallet, str]] = []  # (cost, order, pallet, mount) before the drive check
     seen: set[tuple[int, int, int]] = set()
+    geometric: list[PlacedPallet] = []  # clear of everything, slots not yet checked (weighed spots)
     for along, lateral, pyaw in spots:
         px, py = x + c * along - s * lateral, y + s * along + c * lateral
         pyaw_site = float(math.remainder(yaw + pyaw, 2 * math.pi))
@@ -229,10 +230,10 @@ def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint
             reason = "on another pallet"
         elif poly.intersects(here):
             reason = "on the station"
-        elif not _corners_ok(cand) or (not weigh and not _slots_ok(cand)):
-            reason = "slots out of reach"
         elif weigh and not arm_clear_of(arm_at, cand, stack_h):
             reason = "in the arm's way"
+        elif not weigh and not (_corners_ok(cand) and _slots_ok(cand)):
+            reason = "slots out of reach"
         if reason is not None:
             why[reason] = why.get(reason, 0) + 1
             continue
@@ -242,9 +243,16 @@ def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint
             why["blocking a drive between stations"] = why.get("blocking a drive between stations", 0) + 1
             admissible.append((0.0, len(admissible), cand, ""))
             continue
-        picks = slot_poses(cand, brick_height, np.minimum(kw, cand.capacity - 1))
-        cost, mount = est.best(picks)
-        admissible.append((cost, len(admissible), cand, mount))
+        geometric.append(cand)
+    if weigh and geometric:  # the stacks' corner slots in reach (one batch), then the estimate
+        ok = reach_matrix(arm, platform, st_poses[k:k + 1],
+                          np.concatenate([slot_poses(cd, brick_height, corners) for cd in geometric]))[0]
+        for cand, good in zip(geometric, ok.reshape(len(geometric), len(corners)).all(axis=1)):
+            if not good:
+                why["slots out of reach"] = why.get("slots out of reach", 0) + 1
+                continue
+            cost, mount = est.best(slot_poses(cand, brick_height, np.minimum(kw, cand.capacity - 1)))
+            admissible.append((cost, len(admissible), cand, mount))
     if not admissible:
         raise SiteError(f"no free spot for a pallet of {brick_type} within reach of the station at "
                         f"({x:.2f}, {y:.2f}) m; tried {len(spots)} spots: "
