@@ -151,3 +151,22 @@ def test_a_pallet_under_the_arm_reaching_the_first_course_is_not_clear():
     assert not clear(ax + 1.4)  # deck 0.8 .. 2.0 m ahead of the column, under the link E-G
     assert clear(ax + 1.0) and clear(-1.6)
     assert not arm_clear_of((links, held), PlacedPallet("B", ptype, "uk-215x102.5x65", ax + 1.9, 0.0, 0.0), h)
+
+
+def test_the_simulated_cycle_passes_over_the_stations_mount(both):
+    """The executor builds each cycle with the applicator where the mortar task's mount puts it
+    (a job's own mortar_station override still wins)."""
+    from types import SimpleNamespace
+
+    from kbts.program import Place
+    from sim.execute.phases.brick import plan_params
+
+    plan, layout, timed, _ = both
+    prog = build_program(plan, layout, timed, CAT, ROBOT)
+    mortar = next(t for t in prog.tasks if isinstance(t, MortarPass))
+    place = next(t for t in prog.tasks if isinstance(t, Place))
+    ex = SimpleNamespace(opt=SimpleNamespace(params=None))
+    assert plan_params(ex, place, mortar).mortar_station == pytest.approx(mortar.applicator.station)
+    assert plan_params(ex, place).mortar_station == place.parameters.cycle.mortar_station
+    ex.opt.params = {"mortar_station": (-0.2, -0.75, 0.2, 0.0)}
+    assert plan_params(ex, place, mortar).mortar_station == (-0.2, -0.75, 0.2, 0.0)
