@@ -256,7 +256,8 @@ def _pipeline(ctx: _Context, kind: str, options: dict, document: dict, url: str,
 
     plots = bool(options.get("plots", True))
     site = options.get("site", True) is not False  # true or an object of site planning options
-    site_opts = site_options(check_job_options(kind, options)) if site else None
+    # an object: the site planner's options (checked at POST; checked again here, naming the field)
+    site_opts = site_options(check_job_options(kind, options)) if isinstance(options.get("site"), dict) else None
     series = trace = frames = None
 
     ctx.stage("load")
