@@ -272,9 +272,10 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
         """Stations (greedy, then the search): (candidate per stop, bricks per stop, stop ->
         lintels, the search's figures)."""
         t0 = time.perf_counter()
+        trace: list = []
         try:
             greedy = _plan_stations(layout, reach, cands.poses, ref, world_at, admissible=adm, cancel=cancel,
-                                    progress=progress)
+                                    progress=progress, trace=trace)
         except SiteError as exc:
             if loc is None or exc.code != "unreachable_bricks":
                 raise
@@ -294,7 +295,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
         t0 = time.perf_counter()
         report(progress, "site: stations (optimising)", 2, 5)
         if opts.optimise_seconds > 0 and opts.optimise_repairs > 0 and len(greedy[0]) > lower:
-            best, tried = optimise_stations(layout, reach, cands.poses, ref, world_at, adm, greedy,
+            best, tried = optimise_stations(layout, reach, cands.poses, ref, world_at, adm, (*greedy, trace),
                                             opts.optimise_seconds, lower, cancel, max_repairs=opts.optimise_repairs)
         else:
             best, tried = greedy, 0

@@ -197,7 +197,9 @@ EVAL_CHUNK = 48  # candidates whose gain is computed at once (then the rest is p
 
 
 def _plan_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, admissible=None,
-                   cancel=None, progress=None, top_k: int = 300, pool: np.ndarray | None = None) -> tuple[list[int], list[np.ndarray], dict[int, list[int]]]:
+                   cancel=None, progress=None, top_k: int = 300, pool: np.ndarray | None = None,
+                   trace: list | None = None, replay: tuple[list, int] | None = None
+                   ) -> tuple[list[int], list[np.ndarray], dict[int, list[int]]]:
     """Choose the stops by planning the build backwards, as unbuilding the finished walls.
 
     Start from every brick laid and the vehicle on the open site (``ref``). Each step picks the
@@ -221,6 +223,11 @@ def _plan_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, 
     ``pool`` ((M,) bool): choose among these candidates while one of them can take bricks
     away, any other only when none can (the repair step of :func:`optimise_stations`).
 
+    ``trace``: a list the unbuilding's steps are appended to, (candidate, items taken, the
+    candidates known admissible then), in unbuilding order; ``replay`` (a trace, m): start
+    from its first m steps instead of choosing them again (the search's repair: the steps
+    before the dropped stop was chosen stay as they were).
+
     Returns (candidate index per stop, brick indices per stop in build order, stop -> lintel
     indices), in build order."""
     b = layout.bricks
@@ -234,6 +241,18 @@ def _plan_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, 
     order: list[int] = []
     sets: list[np.ndarray] = []
     lints: list[list[int]] = []
+    if replay is not None:
+        steps, upto = replay
+        for c, taken, known_then in steps[:upto]:
+            order.append(int(c))
+            sets.append(np.sort(taken[taken < n]))
+            lints.append(sorted((taken[taken >= n] - n).tolist()))
+            present[taken] = False
+            prev = poses[c]
+            if trace is not None:
+                trace.append((c, taken, known_then))
+        if upto:
+            known |= steps[upto - 1][2]
     def best_of(ranked: np.ndarray, upper: np.ndarray):
         """(chosen candidate, the items it takes away, how many bricks) among the first
         ``top_k`` admissible of the ranked candidate indices, or None when none is admissible
@@ -312,6 +331,8 @@ def _plan_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, 
         lints.append(sorted((taken[taken >= n] - n).tolist()))
         present[taken] = False
         prev = poses[c]
+        if trace is not None:
+            trace.append((c, taken, known.copy()))
     if present[:n].any():
         stuck = b.id[present[:n]][:20]
         raise SiteError(f"{int(present[:n].sum())} brick(s) cannot be laid from any station the vehicle can "
@@ -407,12 +428,16 @@ def optimise_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_a
     ``max_repairs`` repairs or after ``time_budget`` [s]. The MILP (HiGHS) gives the honest lower bound instead
     (:func:`cover_lower_bound`).
 
-    ``first``: (order, sets, lintels dict) of the greedy. Returns the best (same form) and the
-    number of repairs tried."""
+    ``first``: (order, sets, lintels dict) of the greedy, and optionally its unbuilding trace
+    (:func:`_plan_stations` ``trace``): then a repair replays the unbuilding up to where the
+    dropped stop was first chosen and only plans the rest again (the fewest-brick stops, tried
+    first, come last in the unbuilding: a repair is then a few steps, not all of them).
+    Returns the best (order, sets, lintels dict) and the number of repairs tried."""
     import time
 
     t_end = time.monotonic() + time_budget
-    best = first
+    best = first[:3]
+    best_trace = first[3] if len(first) > 3 else None
     best_key = (len(first[0]), _drive_length(poses, first[0]))
     tried = 0
     improved = True
@@ -430,14 +455,20 @@ def optimise_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_a
             pool[list(uses)] = True
             pool[c] = False
             tried += 1
+            replay = None
+            if best_trace is not None:  # the unbuilding up to where c was first chosen stays
+                upto = next((k for k, st in enumerate(best_trace) if st[0] == c), None)
+                replay = None if upto is None else (best_trace, upto)
+            tr: list = []
             try:
-                sol = _plan_stations(layout, reach, poses, ref, world_at, admissible=admissible, pool=pool)
+                sol = _plan_stations(layout, reach, poses, ref, world_at, admissible=admissible, pool=pool,
+                                     trace=tr, replay=replay)
             except SiteError:
                 continue
             key = (len(sol[0]), _drive_length(poses, sol[0]))
             if key < best_key:
                 log.debug("LNS: dropping candidate %d gives %d stops (was %d)", c, key[0], best_key[0])
-                best, best_key = sol, key
+                best, best_key, best_trace = sol, key, tr
                 improved = True
                 break
     return best, tried

@@ -94,3 +94,15 @@ def test_the_bound_on_a_subset_of_the_bricks_is_still_a_bound():
     r[np.arange(n_c), loners] = True
     lb, how = cover_lower_bound(csr_matrix(r))
     assert "of" in how and lb == n_c
+
+
+def test_the_search_replaying_the_unbuilding_finds_the_optimum_too():
+    """With the greedy's unbuilding trace the search's repairs replay the steps before the
+    dropped stop instead of planning them again: the same optimum, a valid plan."""
+    layout, reach, poses, ref, world_at = _greedy_trap()
+    trace: list = []
+    greedy = _plan_stations(layout, reach, poses, ref, world_at, trace=trace)
+    assert [int(t[0]) for t in trace][::-1] == [int(c) for c in greedy[0]]  # unbuilding order
+    best, tried = optimise_stations(layout, reach, poses, ref, world_at, None, (*greedy, trace), time_budget=30.0)
+    assert sorted(best[0]) == [0, 1] and tried >= 1
+    _check_plan_valid(layout, reach, best[0], best[1])
