@@ -195,6 +195,21 @@ def plot_storeys(out, path: Path) -> list[Path]:
     return written
 
 
+def _site_planner_options(items: list[str]):
+    """``--site-option NAME=VALUE`` items -> :class:`kbts.site_options.SiteOptions`, checked by the
+    plan job's strict model (errors name ``--site-option.NAME``, as ``simulate`` does)."""
+    from service.cli.simulate import parse_site_options
+    from motion.errors import WallbuilderError
+    from service.jobs.options import check_job_options, site_options
+
+    try:
+        return site_options(check_job_options("plan", {"site": parse_site_options(items)}, prefix="option"),
+                            prefix="option")
+    except WallbuilderError as exc:
+        path = exc.path.replace("option.site", "--site-option", 1) if exc.path else exc.path
+        raise type(exc)(exc.message, code=exc.code, path=path) from None
+
+
 def register(app: typer.Typer) -> None:
     @app.command("plan")
     def plan_cmd(
@@ -216,6 +231,9 @@ def register(app: typer.Typer) -> None:
                                                     help="Importer options from a JSON or YAML file."),
         strict: bool = typer.Option(False, "--strict", help="Refuse the file on the first element that would be skipped."),
         storey: list[str] = typer.Option([], "--storey", metavar="NAME", help="Plan only this storey; repeatable."),
+        site_option: list[str] = typer.Option([], "--site-option", metavar="NAME=VALUE",
+                                              help="A site planner option (a job's options.site, docs/api.md: "
+                                              "hours_per_day=6, reflectors=given, ...); implies --site; repeatable."),
     ) -> None:
         """Lay out a wall plan: bricks, lintels, build order; print a summary."""
         from kbts.importers import read_plan_file
@@ -239,13 +257,16 @@ def register(app: typer.Typer) -> None:
             _import_table(console, imported.summary)
             plan = parse_plan(imported.plan)
             check_plan(plan, catalog)
-            robot = None
-            if site or plot_site is not None:
+            robot = planner = None
+            if site_option:
+                planner = _site_planner_options(site_option)
+            if site or plot_site is not None or site_option:
                 from motion.robot import load_robot
 
                 robot = load_robot(robot_file)
             t0 = time.perf_counter()  # every storey in one plan, bottom up (kbts.pipeline)
-            out = with_progress(console, "layout", quiet, lambda **kw: run_plan(plan, catalog, robot=robot, **kw))
+            out = with_progress(console, "layout", quiet,
+                                lambda **kw: run_plan(plan, catalog, robot=robot, site_options=planner, **kw))
             _summary(console, out.plan, out.layout, time.perf_counter() - t0, source)
             for st in out.document.get("storeys") or []:
                 console.print(f"storey {escape(str(st['name']))}: base {st['base_z']:.3f} m, {len(st['walls'])} walls, "

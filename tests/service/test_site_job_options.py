@@ -122,3 +122,25 @@ def test_cli_simulate_takes_site_options(monkeypatch, tmp_path):
                                  "--site-option", "collisions=off", "-q", "-o", str(tmp_path / "sim.json")])
     assert r.exit_code == 0, r.output
     assert seen and seen[0].hours_per_day == 5.5 and seen[0].collisions == "off"
+
+
+def test_cli_plan_takes_site_options(tmp_path):
+    """``wallbuilder plan --site-option NAME=VALUE`` plans the site with them (it implies --site);
+    bad values name the flag as this command spells it."""
+    import json
+
+    from typer.testing import CliRunner
+
+    from service.cli import app
+    from tests.service.conftest import DATA
+
+    plan = str(DATA / "walls" / "garden-wall.json")
+    r = CliRunner().invoke(app, ["plan", plan, "--site-option", "hours_per_day=30", "-q"])
+    assert r.exit_code == 2 and "--site-option.hours_per_day" in r.output, r.output
+    r = CliRunner().invoke(app, ["plan", plan, "--site-option", "bogus=1", "-q"])
+    assert r.exit_code == 2 and "--site-option.bogus" in r.output, r.output
+    out = tmp_path / "plan.json"
+    r = CliRunner().invoke(app, ["plan", plan, "--site-option", "hours_per_day=4", "-q", "-o", str(out)])
+    assert r.exit_code == 0, r.output
+    schedule = json.loads(out.read_text())["site_summary"]["schedule"]
+    assert schedule["hours_per_day"] == 4.0
