@@ -44,10 +44,23 @@ def run_migrations_online() -> None:
 
 
 def _run(connection) -> None:
+    sqlite = connection.dialect.name == "sqlite"
+    if sqlite:
+        # SQLite's batch mode rebuilds a table (copy, drop, rename) to alter it; with the
+        # service's PRAGMA foreign_keys=ON the drop cascades (ON DELETE CASCADE) and a
+        # migration of `plans` would delete every job and artifact. Off while migrating (the
+        # pragma only takes effect outside a transaction, so before the first statement),
+        # checked after, and back on when the connection returns to its pool (service.db).
+        connection.exec_driver_sql("PRAGMA foreign_keys=OFF")
+        connection.info["foreign_keys_off"] = True
     context.configure(connection=connection, target_metadata=target_metadata,
-                      render_as_batch=connection.dialect.name == "sqlite", compare_type=True)
+                      render_as_batch=sqlite, compare_type=True)
     with context.begin_transaction():
         context.run_migrations()
+    if sqlite:
+        broken = connection.exec_driver_sql("PRAGMA foreign_key_check").fetchall()
+        if broken:
+            raise RuntimeError(f"migration left rows whose foreign keys do not resolve: {broken[:5]}")
 
 
 if context.is_offline_mode():

@@ -76,3 +76,43 @@ def test_0002_adds_stored_sizes_to_existing_rows(tmp_path):
         assert conn.execute(text("SELECT size_bytes FROM plans WHERE id='p'")).scalar() == 0
         assert conn.execute(text("SELECT result_bytes FROM jobs WHERE id='j'")).scalar() == 0
     assert _diff(url) == []
+
+
+def test_downgrades_keep_every_row_and_foreign_keys_stay_on(tmp_path):
+    """head -> 0001 on SQLite with a plan, a job and an artifact: batch mode rebuilds `plans`
+    and `jobs`, which with the service's PRAGMA foreign_keys=ON cascaded and deleted the job and
+    its artifact (0003 -> 0002); no row is lost now, and the pooled connection enforces
+    foreign keys again afterwards."""
+    from alembic import command
+
+    from service.db import get_engine
+    from service.migrate import alembic_config, upgrade
+
+    url = f"sqlite:///{tmp_path / 'down.db'}"
+    assert upgrade(url, "0001") == "0001"
+    with get_engine(url).begin() as conn:
+        conn.execute(text("INSERT INTO tenants (id, name, created_at) VALUES ('t', 't', '2026-01-01')"))
+        conn.execute(text("INSERT INTO plans (id, tenant_id, name, source_format, document, summary, warnings, "
+                          "created_at) VALUES ('p', 't', 'p', 'json', '{}', '{}', '[]', '2026-01-01')"))
+        conn.execute(text("INSERT INTO jobs (id, tenant_id, plan_id, kind, options, engine, state, progress, "
+                          "attempts, cancel_requested, created_at) VALUES ('j', 't', 'p', 'plan', '{}', 'local', "
+                          "'succeeded', 1.0, 1, 0, '2026-01-01')"))
+        conn.execute(text("INSERT INTO artifacts (id, tenant_id, job_id, name, media_type, size, content, "
+                          "created_at) VALUES ('a', 't', 'j', 'x.bin', 'application/octet-stream', 3, X'010203', "
+                          "'2026-01-01')"))
+    upgrade(url)
+
+    def counts():
+        with get_engine(url).connect() as conn:
+            return [conn.execute(text(f"SELECT count(*) FROM {t}")).scalar() for t in ("plans", "jobs", "artifacts")]
+
+    for rev in ("0003", "0002", "0001"):
+        cfg = alembic_config(url)
+        with get_engine(url).begin() as conn:
+            cfg.attributes["connection"] = conn
+            command.downgrade(cfg, rev)
+        assert counts() == [1, 1, 1], rev
+    with get_engine(url).connect() as conn:
+        assert conn.exec_driver_sql("PRAGMA foreign_keys").scalar() == 1
+    upgrade(url)
+    assert counts() == [1, 1, 1]
