@@ -7,6 +7,7 @@ and its own Celery queue, so concurrent runs do not collide.
 """
 from __future__ import annotations
 
+import contextlib
 import os
 import signal
 import socket
@@ -54,9 +55,10 @@ def free_port() -> int:
 
 # --- databases ------------------------------------------------------------------------------
 
-@pytest.fixture(scope="session")
-def pg_schema_url():
-    """A fresh PostgreSQL schema for this test run (dropped at the end)."""
+@contextlib.contextmanager
+def pg_schema(schema: str):
+    """A database URL on a new PostgreSQL schema ``schema``, dropped (with the process's
+    engines) afterwards; skips, or fails under WALLBUILDER_REQUIRE_SERVICES, without PostgreSQL."""
     import psycopg
 
     raw = PG_BASE.replace("postgresql+psycopg://", "postgresql://")
@@ -64,7 +66,6 @@ def pg_schema_url():
         conn = psycopg.connect(raw, connect_timeout=3, autocommit=True)
     except Exception as exc:  # noqa: BLE001
         need_service("PostgreSQL", False, f"{PG_BASE}: {exc}")
-    schema = f"wbtest_{RUN_ID}"
     conn.execute(f'CREATE SCHEMA "{schema}"')
     try:
         yield f"{PG_BASE}?options=-csearch_path%3D{schema}"
@@ -74,6 +75,33 @@ def pg_schema_url():
         dispose_all()
         conn.execute(f'DROP SCHEMA "{schema}" CASCADE')
         conn.close()
+
+
+@pytest.fixture(scope="session")
+def pg_schema_url():
+    """A fresh PostgreSQL schema for this test run (dropped at the end)."""
+    with pg_schema(f"wbtest_{RUN_ID}") as url:
+        yield url
+
+
+def insert_job_rows(conn, *, result: str | None = None, artifact: bytes | None = None) -> None:
+    """Raw rows for migration tests (tables as any revision since 0001 has them): tenant 't',
+    plan 'p', succeeded plan job 'j' (with ``result``, JSON text, when given) and, when given,
+    artifact 'a' named x.bin holding ``artifact``."""
+    from sqlalchemy import text
+
+    pg = conn.dialect.name == "postgresql"
+    conn.execute(text("INSERT INTO tenants (id, name, created_at) VALUES ('t', 't', '2026-01-01')"))
+    conn.execute(text("INSERT INTO plans (id, tenant_id, name, source_format, document, summary, warnings, "
+                      "created_at) VALUES ('p', 't', 'p', 'json', '{}', '{}', '[]', '2026-01-01')"))
+    cols, vals = ("", "") if result is None else (", result", ", CAST(:r AS JSON)" if pg else ", :r")
+    conn.execute(text("INSERT INTO jobs (id, tenant_id, plan_id, kind, options, engine, state, progress, "
+                      f"attempts, cancel_requested, created_at{cols}) VALUES ('j', 't', 'p', 'plan', '{{}}', "
+                      f"'local', 'succeeded', 1.0, 1, false, '2026-01-01'{vals})"), {"r": result})
+    if artifact is not None:
+        conn.execute(text("INSERT INTO artifacts (id, tenant_id, job_id, name, media_type, size, content, "
+                          "created_at) VALUES ('a', 't', 'j', 'x.bin', 'application/octet-stream', :n, :c, "
+                          "'2026-01-01')"), {"n": len(artifact), "c": artifact})
 
 
 def prepare_database(url: str) -> str:

@@ -9,7 +9,7 @@ from alembic.autogenerate import compare_metadata
 from alembic.runtime.migration import MigrationContext
 from sqlalchemy import text
 
-from tests.service.conftest import ROOT, wallbuilder_cmd
+from tests.service.conftest import ROOT, insert_job_rows, wallbuilder_cmd
 
 
 def _diff(url: str) -> list:
@@ -65,12 +65,7 @@ def test_0002_adds_stored_sizes_to_existing_rows(tmp_path):
     url = f"sqlite:///{tmp_path / 'sizes.db'}"
     assert upgrade(url, "0001") == "0001"
     with get_engine(url).begin() as conn:
-        conn.execute(text("INSERT INTO tenants (id, name, created_at) VALUES ('t', 't', '2026-01-01')"))
-        conn.execute(text("INSERT INTO plans (id, tenant_id, name, source_format, document, summary, warnings, "
-                          "created_at) VALUES ('p', 't', 'p', 'json', '{}', '{}', '[]', '2026-01-01')"))
-        conn.execute(text("INSERT INTO jobs (id, tenant_id, plan_id, kind, options, engine, state, progress, "
-                          "attempts, cancel_requested, created_at) VALUES ('j', 't', 'p', 'plan', '{}', 'local', "
-                          "'succeeded', 1.0, 1, 0, '2026-01-01')"))
+        insert_job_rows(conn)
     assert upgrade(url) == head() == current(url)
     with get_engine(url).connect() as conn:
         assert conn.execute(text("SELECT size_bytes FROM plans WHERE id='p'")).scalar() == 0
@@ -91,15 +86,7 @@ def test_downgrades_keep_every_row_and_foreign_keys_stay_on(tmp_path):
     url = f"sqlite:///{tmp_path / 'down.db'}"
     assert upgrade(url, "0001") == "0001"
     with get_engine(url).begin() as conn:
-        conn.execute(text("INSERT INTO tenants (id, name, created_at) VALUES ('t', 't', '2026-01-01')"))
-        conn.execute(text("INSERT INTO plans (id, tenant_id, name, source_format, document, summary, warnings, "
-                          "created_at) VALUES ('p', 't', 'p', 'json', '{}', '{}', '[]', '2026-01-01')"))
-        conn.execute(text("INSERT INTO jobs (id, tenant_id, plan_id, kind, options, engine, state, progress, "
-                          "attempts, cancel_requested, created_at) VALUES ('j', 't', 'p', 'plan', '{}', 'local', "
-                          "'succeeded', 1.0, 1, 0, '2026-01-01')"))
-        conn.execute(text("INSERT INTO artifacts (id, tenant_id, job_id, name, media_type, size, content, "
-                          "created_at) VALUES ('a', 't', 'j', 'x.bin', 'application/octet-stream', 3, X'010203', "
-                          "'2026-01-01')"))
+        insert_job_rows(conn, artifact=b"\x01\x02\x03")
     upgrade(url)
 
     def counts():

@@ -9,7 +9,7 @@ import pytest
 from hypothesis import given, settings as hsettings, strategies as st
 from sqlalchemy import text
 
-from tests.service.conftest import PG_BASE, need_service
+from tests.service.conftest import insert_job_rows, pg_schema
 
 
 def test_regroup_cuts_exact_chunks():
@@ -124,23 +124,8 @@ def empty_db(request, tmp_path):
     if request.param == "sqlite":
         yield f"sqlite:///{tmp_path / 'm.db'}"
         return
-    import psycopg
-
-    raw = PG_BASE.replace("postgresql+psycopg://", "postgresql://")
-    try:
-        conn = psycopg.connect(raw, connect_timeout=3, autocommit=True)
-    except Exception as exc:  # noqa: BLE001
-        need_service("PostgreSQL", False, f"{PG_BASE}: {exc}")
-    schema = f"wbmig_{uuid.uuid4().hex[:10]}"
-    conn.execute(f'CREATE SCHEMA "{schema}"')
-    try:
-        yield f"{PG_BASE}?options=-csearch_path%3D{schema}"
-    finally:
-        from service.db import dispose_all
-
-        dispose_all()
-        conn.execute(f'DROP SCHEMA "{schema}" CASCADE')
-        conn.close()
+    with pg_schema(f"wbmig_{uuid.uuid4().hex[:10]}") as url:
+        yield url
 
 
 def test_0004_moves_results_and_artifacts_into_chunks_and_back(empty_db):
@@ -159,17 +144,8 @@ def test_0004_moves_results_and_artifacts_into_chunks_and_back(empty_db):
     result = {"kind": "plan", "plan": {"bricks": [{"id": f"b{i}", "x": i / 7} for i in range(40_000)]}, "worker": {"pid": 9}}
     result_text = json.dumps(result)  # what SQLAlchemy's JSON type wrote (with spaces)
     content = bytes(range(256)) * 9000  # 2.3 MB, binary
-    cast = "CAST(:r AS JSON)" if pg else ":r"
     with get_engine(url).begin() as conn:
-        conn.execute(text("INSERT INTO tenants (id, name, created_at) VALUES ('t', 't', '2026-01-01')"))
-        conn.execute(text("INSERT INTO plans (id, tenant_id, name, source_format, document, summary, warnings, "
-                          "created_at) VALUES ('p', 't', 'p', 'json', '{}', '{}', '[]', '2026-01-01')"))
-        conn.execute(text("INSERT INTO jobs (id, tenant_id, plan_id, kind, options, engine, state, progress, "
-                          "attempts, cancel_requested, created_at, result) VALUES ('j', 't', 'p', 'plan', '{}', "
-                          f"'local', 'succeeded', 1.0, 1, false, '2026-01-01', {cast})"), {"r": result_text})
-        conn.execute(text("INSERT INTO artifacts (id, tenant_id, job_id, name, media_type, size, content, "
-                          "created_at) VALUES ('a', 't', 'j', 'x.bin', 'application/octet-stream', :n, :c, "
-                          "'2026-01-01')"), {"n": len(content), "c": content})
+        insert_job_rows(conn, result=result_text, artifact=content)
     assert upgrade(url) == head() == current(url)
     with session_scope(url) as s:
         assert s.query(Chunk).filter(Chunk.job_id == "j", Chunk.name == "").count() >= 2
