@@ -4,28 +4,39 @@ size cap (``LayoutOptions.max_bricks``, 1,000,000 by default).
 Per wall and band of like courses (the layout's course count, :func:`kbts.run_context.n_courses`;
 a band changes only where an opening or a lintel starts or ends, so the cost does not grow
 with the height), the course's masonry is the wall's centre-line length [m] less what its
-openings and their lintels take (:func:`kbts.openings.blocked_courses`, the catalogue lintel
-over each opening with a joint either side). A segment ``s`` metres long in the course's bond
-pattern (:func:`kbts.bond.course_pattern`: ``c`` pieces per period ``p`` [m]) holds
-``(s + j) * c / p`` pieces, plus the part piece its phase leaves at a free wall end, half a
-piece (a cut) at an end beside an opening or lintel, and half a piece where the grids laid
-from both ends meet in a wall off its module; a stretcher piece is one brick per leaf
-(:func:`kbts.bond.leaves`), a header one brick through the wall. The head joint is adjusted
-as the layout adjusts it. At a corner the bond turns with whole quoins (no part piece).
+openings and their lintels take, on the course lines the gauge rod sets out
+(:func:`kbts.gauge.group_levels`, the layout's own: sills and heads moved onto course lines
+with bed joints in the masonry-gauge range; walls meeting at corners share one rod), the
+catalogue lintel over each opening with a joint either side. A segment ``s`` metres long in
+the course's bond pattern (:func:`kbts.bond.course_pattern`: ``c`` pieces per period ``p``
+[m]) holds ``(s + j) * c / p`` pieces, plus the part piece its phase leaves at a free wall
+end, half a piece (a cut) at an end beside an opening or lintel, and half a piece where the
+grids laid from both ends meet in a wall off its module; a stretcher piece is one brick per
+leaf (:func:`kbts.bond.leaves`), a header one brick through the wall. The head joint is
+adjusted as the layout adjusts it (not in a wall with movement joints). At a corner the bond
+turns with whole quoins (no part piece). A wall longer than the masonry rules' movement-joint
+spacing gets the layout's ``ceil(length / spacing) - 1`` joints (:mod:`kbts.movement`, all
+assumed laid): each on a perpend of course 1, its gap in place of a head joint, and one piece
+more (two bats) in every course whose grid is shifted from course 1's.
 
 Measured against real layouts (``tests/kbts/test_brick_estimate.py``): stretcher and header
-bond exact without openings and within 1.2 % with them; Flemish within 1.2 % (2.8 % for one
-off-module length); English exact on its module, but 3-18 % low off it, where the layout puts
-a queen closer every two or three headers (not modelled); the example plans with corners and
-tees within 2.4 %.
+bond exact without openings and within 0.7 % with them; Flemish within 1.2 % (2.8 % for one
+off-module length); English exact on its module, but 6-18 % low off it, where the layout puts
+a queen closer every two or three headers (not modelled); walls with movement joints (12.3 to
+61 m) within 0.5 %; the example plans with corners and tees within 2.3 % (tees are not
+modelled). Cost: a few milliseconds for a 20 km wall, whatever its height.
 """
 from __future__ import annotations
+
+import math
 
 import numpy as np
 
 from kbts import bond as bondmod
+from kbts import gauge
+from kbts.catalog.rules import resolve_masonry
 from kbts.errors import CatalogError, LayoutError
-from kbts.openings import blocked_courses, choose_lintel, lintel_course, lintel_slots
+from kbts.openings import choose_lintel, lintel_slots
 from kbts.run_context import n_courses
 
 # [-] pieces a segment holds beyond its length's share of the pattern at an end beside an
@@ -47,11 +58,26 @@ def _segments(a: float, b: float, blocked: list[tuple[float, float]]) -> list[tu
     return out
 
 
-def head_joint(w, b) -> float:
+def movement_joints(w, rules) -> tuple[int, float]:
+    """(how many movement joints, their width [m]) wall ``w`` gets under ``rules`` (a
+    :class:`kbts.catalog.rules.MasonryRules` or None), as :func:`kbts.movement.place_joints`
+    sets them: ``ceil(length / spacing) - 1`` beyond the rule's spacing (assumed all laid)."""
+    if rules is None or rules.movement_joint_spacing is None or rules.movement_joint_width is None:
+        return 0, 0.0
+    spacing = float(rules.movement_joint_spacing.value)
+    if w.length <= spacing + 1e-9:
+        return 0, 0.0
+    return math.ceil(w.length / spacing) - 1, float(rules.movement_joint_width.value)
+
+
+def head_joint(w, b, movement: bool = False) -> float:
     """The head joint [m] a free-standing single-pattern wall is laid with: the nominal one, or
     the one within ``head_joint_tolerance`` that makes its length a whole number of bricks
-    (as :func:`kbts.run_context.adjust_joint` does; walls in junctions keep the nominal)."""
+    (as :func:`kbts.run_context.adjust_joint` does; walls in junctions, and walls with
+    ``movement`` joints, keep the nominal)."""
     j, tol = w.head_joint, w.head_joint_tolerance
+    if movement:
+        return j
     pat = bondmod.course_pattern(w.bond, 1, b.length, b.width, j)
     if not pat.single or tol <= 0:
         return j
@@ -63,24 +89,35 @@ def head_joint(w, b) -> float:
     return j2 if abs(j2 - j) <= tol + 1e-9 and j2 > 0 else j
 
 
-def estimate_bricks(w, b, catalog=None, joined: tuple[bool, bool] = (False, False)) -> float:
+def estimate_bricks(w, b, catalog=None, joined: tuple[bool, bool] = (False, False), levels=None,
+                    rules=None) -> float:
     """Bricks of type ``b`` (a catalogue brick: length, width, height [m]) wall ``w`` (a
     :class:`kbts.spec.Wall`) will take, its openings and (with ``catalog``) their lintels
     taken out [-]. ``joined``: whether its start and end meet another wall (a corner: the bond
-    turns it with whole quoins, no part piece)."""
+    turns it with whole quoins, no part piece). ``levels``: the gauge rod's course lines
+    (:class:`kbts.gauge.CourseLevels`, shared with the walls bonded to it; by default, with
+    ``catalog``, the wall's own rod); ``rules``: its masonry rules (by default resolved from
+    ``catalog``)."""
     n = n_courses(w, b)
     h, bed = b.height, w.bed_joint
     length = w.length
-    j = w.head_joint if any(joined) else head_joint(w, b)
+    if catalog is not None and rules is None:
+        rules = resolve_masonry(catalog, w.brick, w.mortar)
+    if levels is None:
+        levels = gauge.group_levels([w], [b], catalog, rules if catalog is not None else None, n_courses,
+                                    marks_only=True)[0]
+    n_mj, mj_width = movement_joints(w, rules)
+    j = w.head_joint if any(joined) else head_joint(w, b, movement=n_mj > 0)
     nl = len(bondmod.leaves(w.thickness, b.width, j)[0])
-    # what each opening and its lintel take out: (first course, last course, along interval)
+    # what each opening and its lintel take out: (first course, last course, along interval),
+    # on the course lines the gauge rod sets out
     takes: list[tuple[int, int, tuple[float, float]]] = []
     for op in w.openings:
         s0, s1 = op.offset, op.offset + op.width
-        rows = blocked_courses(op.sill, op.head, h, bed, n)
+        rows = levels.blocked(op.sill, op.head, n)
         if len(rows):
             takes.append((rows.start, rows.stop - 1, (s0, s1)))
-        kl = lintel_course(op.head, h, bed)
+        kl = levels.lintel_course(op.head)
         if catalog is None or kl > n:
             continue
         try:
@@ -99,12 +136,13 @@ def estimate_bricks(w, b, catalog=None, joined: tuple[bool, bool] = (False, Fals
             first = lo if lo % 2 == parity else lo + 1
             count = len(range(first, hi, 2))
             if count:
-                total += count * _course(w, b, j, nl, length, first, blocked, joined)
+                total += count * _course(w, b, j, nl, length, first, blocked, joined, (n_mj, mj_width))
     return total
 
 
-def _course(w, b, j: float, nl: int, length: float, k: int, blocked, joined) -> float:
-    """Bricks in course ``k`` of wall ``w`` with the ``blocked`` intervals [m] taken out."""
+def _course(w, b, j: float, nl: int, length: float, k: int, blocked, joined, movement=(0, 0.0)) -> float:
+    """Bricks in course ``k`` of wall ``w`` with the ``blocked`` intervals [m] taken out and
+    ``movement`` = (count, width [m]) movement joints through it."""
     pat = bondmod.course_pattern(w.bond, k, b.length, b.width, j)
     per_period = sum(nl if e == "S" else 1 for e in pat.elements)
     per_m, per_piece = per_period / pat.period, per_period / len(pat.elements)
@@ -123,35 +161,81 @@ def _course(w, b, j: float, nl: int, length: float, k: int, blocked, joined) -> 
         total += (s1 - s0 + j) * per_m + ends * per_piece
     if len(segs) == 1 and segs[0] == (0.0, length) and off_module and not any(joined):
         total += CUT_END * per_piece  # where the grids laid from both ends meet
+    n_mj, width = movement
+    if n_mj:
+        # each joint sits on a perpend of course 1 (kbts.movement.place_joints), its gap in
+        # place of a head joint; a course whose grid is shifted from course 1's has a unit
+        # across it instead, laid as two bats, one piece more
+        p1 = bondmod.course_pattern(w.bond, 1, b.length, b.width, j)
+        same = p1.elements == pat.elements and abs((pat.phase - p1.phase) % pat.period) < 1e-9
+        total += n_mj * ((0.0 if same else per_piece) - (width - j) * per_m)
     return total
 
 
-def joined_ends(plan) -> list[tuple[bool, bool]]:
-    """For each wall, whether its start and its end lie within its thickness of another wall's
+def _contacts(plan) -> list[tuple[int, int, int]]:
+    """(wall, end 0/1, other wall) for every wall end within its thickness of another wall's
     start or end (a corner) [-]; found with a k-d tree, near-linear in the walls."""
-    from scipy.spatial import cKDTree
-
     walls = plan.walls
     if len(walls) < 2:
-        return [(False, False)] * len(walls)
+        return []
+    from scipy.spatial import cKDTree  # (imported only for plans of several walls: it takes a while)
+
     pts = np.array([p for w in walls for p in (w.start, w.end)], dtype=float)
     reach = np.repeat([w.thickness for w in walls], 2)
     tree = cKDTree(pts)
     out = []
-    for i in range(len(walls)):
-        flags = []
-        for e in (0, 1):
-            k = 2 * i + e
-            near = tree.query_ball_point(pts[k], r=float(reach[k]))
-            flags.append(any(m // 2 != i for m in near))
-        out.append((flags[0], flags[1]))
+    for k in range(len(pts)):
+        for m in tree.query_ball_point(pts[k], r=float(reach[k])):
+            if m // 2 != k // 2:
+                out.append((k // 2, k % 2, m // 2))
     return out
 
 
+def joined_ends(plan, contacts=None) -> list[tuple[bool, bool]]:
+    """For each wall, whether its start and its end lie within its thickness of another wall's
+    start or end (a corner) [-] (``contacts``: :func:`_contacts`, found if not given)."""
+    flags = [[False, False] for _ in plan.walls]
+    for i, e, _ in (_contacts(plan) if contacts is None else contacts):
+        flags[i][e] = True
+    return [(a, b) for a, b in flags]
+
+
 def estimate_plan(plan, catalog, bricks: list) -> list[float]:
-    """:func:`estimate_bricks` of every wall of ``plan`` (``bricks``: their catalogue bricks)."""
-    joined = joined_ends(plan)
-    return [estimate_bricks(w, b, catalog, jn) for w, b, jn in zip(plan.walls, bricks, joined)]
+    """:func:`estimate_bricks` of every wall of ``plan`` (``bricks``: their catalogue bricks);
+    walls meeting at corners share one gauge rod (:func:`kbts.gauge.group_levels`), as the
+    layout's bonded walls do."""
+    contacts = _contacts(plan)
+    joined = joined_ends(plan, contacts)
+    group = list(range(len(plan.walls)))
+
+    def find(r: int) -> int:
+        while group[r] != r:
+            group[r] = group[group[r]]
+            r = group[r]
+        return r
+
+    for i, _, m in contacts:
+        a, b = find(i), find(m)
+        if a != b:
+            group[max(a, b)] = min(a, b)
+    members: dict[int, list[int]] = {}
+    for i in range(len(plan.walls)):
+        members.setdefault(find(i), []).append(i)
+    rules_of: dict[tuple[str, str], object] = {}
+    est = [0.0] * len(plan.walls)
+    for idx in members.values():
+        walls, bs = [plan.walls[i] for i in idx], [bricks[i] for i in idx]
+        key = (walls[0].brick, walls[0].mortar)
+        if key not in rules_of:
+            rules_of[key] = resolve_masonry(catalog, *key)
+        levels, _ = gauge.group_levels(walls, bs, catalog, rules_of[key], n_courses, marks_only=True)
+        for i in idx:
+            w = plan.walls[i]
+            k = (w.brick, w.mortar)
+            if k not in rules_of:
+                rules_of[k] = resolve_masonry(catalog, *k)
+            est[i] = estimate_bricks(w, bricks[i], catalog, joined[i], levels, rules_of[k])
+    return est
 
 
 def check_size(plan, catalog, bricks: list, max_bricks: int) -> None:

@@ -183,9 +183,6 @@ def plan_levels(plan, catalog, bricks: list, junc, masonry, n_courses) -> tuple[
 
     ``masonry(brick_id, mortar_id)`` gives the :class:`kbts.catalog.rules.MasonryRules` (or
     None: no gauge rule); ``n_courses(wall, brick)`` the number of courses of a wall."""
-    from kbts.errors import CatalogError
-    from kbts.openings import choose_lintel, lintel_slots
-
     runs = junc.runs
     group = list(range(len(runs)))
 
@@ -207,39 +204,64 @@ def plan_levels(plan, catalog, bricks: list, junc, masonry, n_courses) -> tuple[
     info: list[dict] = []
     for rs in members.values():
         idx = [rw.index for r in rs for rw in runs[r].walls]
-        w0, b0 = plan.walls[idx[0]], bricks[idx[0]]
-        n = max(n_courses(plan.walls[i], bricks[i]) for i in idx)
-        h, bed = b0.height, w0.bed_joint
+        walls, bs = [plan.walls[i] for i in idx], [bricks[i] for i in idx]
+        w0 = walls[0]
         rules = masonry(w0.brick, w0.mortar) if masonry is not None else None
-        lo = rules.gauge_bed_joint_min if rules is not None else None
-        hi = rules.gauge_bed_joint_max if rules is not None else None
-        marks: list[Mark] = []
-        if lo is not None and hi is not None and float(lo.value) <= bed <= float(hi.value):
-            for i in idx:
-                w = plan.walls[i]
-                for o in w.openings:
-                    if o.sill > EPS:
-                        marks.append(Mark(o.sill - h))
-                    if o.head < w.height - EPS:
-                        try:
-                            lt = choose_lintel(catalog, o.width, w.thickness, h, bed)
-                            slots = lintel_slots(lt.height, h, bed)
-                        except CatalogError:
-                            slots = 1  # the layout refuses the opening, naming it
-                        marks.append(Mark(o.head, slots, side=-1))
-        if marks:
-            tops: dict[int, list[float]] = {}
-            for i in idx:  # the tops of the walls, on the courses they have (walls of one course
-                w = plan.walls[i]  # count but different heights: their mean)
-                tops.setdefault(n_courses(w, bricks[i]), []).append(w.height)
-            marks.extend(Mark(float(np.mean(v)) - h, side=0, course=k) for k, v in tops.items())
-            lv = set_out(n, h, bed, float(lo.value), float(hi.value), marks)
+        lv, rule = group_levels(walls, bs, catalog, rules, n_courses)
+        if rule is not None:
             bmin, bmax = lv.bed_range()
-            info.append({"walls": sorted(plan.walls[i].id for i in idx), "rule": lo.rule if lo.rule == hi.rule
-                         else f"{lo.rule}+{hi.rule}", "bed_joint_min_mm": round(bmin * 1e3, 2),
-                         "bed_joint_max_mm": round(bmax * 1e3, 2)})
-        else:
-            lv = uniform(n, h, bed)
+            info.append({"walls": sorted(w.id for w in walls), "rule": rule,
+                         "bed_joint_min_mm": round(bmin * 1e3, 2), "bed_joint_max_mm": round(bmax * 1e3, 2)})
         for r in rs:
             levels[r] = lv
     return levels, info
+
+
+# [-] courses between the highest course wanted and the walls' tops beyond which the tops cannot
+# move a course line below (their courses' joints can take up any difference within the range)
+TOP_FAR = 200
+
+
+def group_levels(walls, bricks: list, catalog, rules, n_courses, marks_only: bool = False) -> tuple[CourseLevels, str | None]:
+    """Course levels shared by bonded ``walls`` (their catalogue ``bricks``; ``rules`` the
+    :class:`kbts.catalog.rules.MasonryRules` of the first, or None) and the rule that set them
+    out (None: every joint nominal, no gauge rule or no marks).
+
+    ``n_courses(wall, brick)``: the number of courses of a wall. ``marks_only``: only the course
+    lines at the openings are wanted (:mod:`kbts.brick_estimate`): where the walls' tops are more
+    than :data:`TOP_FAR` courses above every mark, the rod is set out to there only, without the
+    tops (which that far cannot move a course line below), so the cost does not grow with the
+    height; courses above continue at the nominal pitch (:meth:`CourseLevels.under`)."""
+    from kbts.errors import CatalogError
+    from kbts.openings import choose_lintel, lintel_slots
+
+    w0, b0 = walls[0], bricks[0]
+    n = max(n_courses(w, b) for w, b in zip(walls, bricks))
+    h, bed = b0.height, w0.bed_joint
+    lo = rules.gauge_bed_joint_min if rules is not None else None
+    hi = rules.gauge_bed_joint_max if rules is not None else None
+    marks: list[Mark] = []
+    if lo is not None and hi is not None and float(lo.value) <= bed <= float(hi.value):
+        for w in walls:
+            for o in w.openings:
+                if o.sill > EPS:
+                    marks.append(Mark(o.sill - h))
+                if o.head < w.height - EPS:
+                    try:
+                        lt = choose_lintel(catalog, o.width, w.thickness, h, bed)
+                        slots = lintel_slots(lt.height, h, bed)
+                    except CatalogError:
+                        slots = 1  # the layout refuses the opening, naming it
+                    marks.append(Mark(o.head, slots, side=-1))
+    if not marks:
+        return uniform(1 if marks_only else n, h, bed), None
+    high = max(math.ceil(mk.level / (h + bed)) + mk.slots + 1 for mk in marks)
+    if marks_only and n > high + TOP_FAR:
+        n = high + TOP_FAR
+    else:
+        tops: dict[int, list[float]] = {}
+        for w, b in zip(walls, bricks):  # the tops of the walls, on the courses they have (walls of one course
+            tops.setdefault(n_courses(w, b), []).append(w.height)  # count but different heights: their mean)
+        marks.extend(Mark(float(np.mean(v)) - h, side=0, course=k) for k, v in tops.items())
+    lv = set_out(n, h, bed, float(lo.value), float(hi.value), marks)
+    return lv, (lo.rule if lo.rule == hi.rule else f"{lo.rule}+{hi.rule}")

@@ -43,6 +43,8 @@ CASES = [
     ("flemish", 2240, 900, False, 0.015), ("flemish", 6000, 2600, True, 0.01),
     ("flemish", 9370, 2600, True, 0.01), ("flemish", 7013, 900, False, 0.03),
     ("english", 2240, 900, False, 0.01), ("english", 4490, 2400, False, 0.01),
+    # a movement joint (clay: 12 m) through every course, the head joint kept nominal
+    ("english", 12345, 900, False, 0.01),
 ]
 
 
@@ -53,9 +55,10 @@ def test_estimate_is_close_to_the_laid_count(bond, length, height, with_openings
 
 
 @pytest.mark.xfail(reason="off its module, English bond's header courses get a queen closer every two or three "
-                          "headers (12.345 m: 87 headers and 45 closers a course), which the estimate does not "
-                          "model: a masonry layout question for issue 15", strict=False)
-@pytest.mark.parametrize("length, with_openings", [(7013, False), (12345, False), (9370, True)])
+                          "headers (7.013 m: 43 headers, 18 queen closers and 10 cut headers a header course, "
+                          "62 headers on its module), which the estimate does not model: a masonry layout "
+                          "question for issue 15", strict=False)
+@pytest.mark.parametrize("length, with_openings", [(7013, False), (9370, True)])
 def test_estimate_of_english_bond_off_its_module(length, with_openings):
     laid, est = _compare(_plan([_wall(length, 2600 if with_openings else 900, OPENINGS if with_openings else ())],
                                bond="english"))
@@ -69,20 +72,41 @@ def test_estimate_of_the_example_plans(name, tol):
     assert est == pytest.approx(laid, rel=tol), (laid, est)
 
 
+def test_estimate_counts_movement_joints():
+    """30 m of clay: two movement joints on course 1's perpends, each splitting a stretcher of
+    every shifted course into two bats; the head joint stays nominal (no adjustment to a whole
+    number of bricks). Without them the estimate was 1.5 % low."""
+    laid, est = _compare(_plan([_wall(30_000, 900)]))
+    assert est == pytest.approx(laid, rel=0.01), (laid, est)
+
+
+def test_estimate_follows_the_gauge_rods_course_lines():
+    """Two storeys of windows whose sills and heads are off the nominal course lines: the
+    gauge rod moves each onto a course line (a course more under each lintel than nominal
+    joints would give); counted on the nominal lines the estimate was 2.1 % low."""
+    wins = [{"id": f"W{i}", "kind": "window", "offset": off, "width": 1500, "sill": sill, "head": sill + 1200}
+            for i, (off, sill) in enumerate([(600, 930), (3300, 930), (600, 3630), (3300, 3630)])]
+    laid, est = _compare(_plan([_wall(6000, 5400, wins)]))
+    assert est == pytest.approx(laid, rel=0.01), (laid, est)
+
+
 def test_the_cap_refuses_the_issues_20_km_wall():
-    """20 km x 0.9 m of stretcher bond laid 1,066,674 bricks under a 1,000,000 cap (the old
-    estimate was 10 % low); the estimate now counts it within a brick a course, without
-    laying it, and the plan is refused before the layout starts."""
+    """20 km x 0.9 m of stretcher bond (1,066,674 bricks before movement joints, under a
+    1,000,000 cap; the first estimate was 10 % low) is counted within a brick a course, movement
+    joints included, without laying it, and the plan is refused before the layout starts."""
     cat = catalog()
     plan = parse_plan(_plan([_wall(20_000_000, 900)]))
     (est,) = estimate_plan(plan, cat, [cat.brick(plan.walls[0].brick)])
-    # 12 courses of (20 m + j) / (l + j) stretchers, half a brick more a course
+    # 12 courses of (20 m + j) / (l + j) stretchers, half a brick more a course; a 16 mm
+    # movement joint every 12 m (1666), in place of a 10 mm head joint, a stretcher of each of
+    # the 6 shifted courses laid as two bats
     per_course = (20_000 + 0.010) / 0.225
-    assert est == pytest.approx(12 * per_course + 6, abs=12)
+    joints = 1666 * (6 - 12 * (0.016 - 0.010) / 0.225)
+    assert est == pytest.approx(12 * per_course + 6 + joints, abs=12)
     assert est > 1_000_000
     with pytest.raises(LayoutError) as e:
         layout_plan(plan, cat)
-    assert e.value.code == "plan_too_large" and "1,066," in e.value.message
+    assert e.value.code == "plan_too_large" and "1,076," in e.value.message
 
 
 def test_estimate_of_a_very_tall_wall_is_computed_by_bands():
