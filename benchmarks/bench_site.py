@@ -145,7 +145,7 @@ def bench_examples(names: list[str]) -> None:
         sp = plan_site_work(plan, layout, cat, robot)
         dt, dc = time.perf_counter() - t0, time.process_time() - c0
         se, sc = sp.search, sp.schedule
-        phases[name] = se.get("seconds", {})
+        phases[name] = se.get("phase_time_s", {})
         print(f"{name:>13} {len(layout.bricks):>6} {len(sp.stations):>5} {se['greedy_stations']:>6} "
               f"{sp.lower_bound:>5} {len(sp.stations) / max(sp.lower_bound, 1):>5.2f} {se['lower_bound_by']:>38} "
               f"{sum(r.length for r in sp.routes):>7.1f} {dt:>6.1f} {dc:>6.1f} "

@@ -215,7 +215,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
     # candidates --------------------------------------------------------------------------
     report(progress, "site: candidate stations", 1, 5)
     check_cancel(cancel, "site planning")
-    phase: dict[str, float] = {}  # [s] wall time per phase (search["seconds"])
+    phase: dict[str, float] = {}  # [s] wall time per phase (search["phase_time_s"])
     t0 = time.perf_counter()
     cands = _candidates(plan, footprint)
     free, _ = open_map.is_free_batch(cands.poses, with_clearance=False)
@@ -561,7 +561,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
                         f"or the vehicle: {names}{more}")
     out.search["collision_repairs"] = rounds
     out.search["bricks_moved"] = moved
-    out.search["seconds"] = {k: round(v, 2) for k, v in phase.items()}
+    out.search["phase_time_s"] = {k: round(v, 2) for k, v in phase.items()}
     return out
 
 

@@ -111,8 +111,10 @@ def test_jammed_axis_stops_the_group_and_keeps_the_record(setup):
 
 def test_lost_reflector_refuses_the_station(setup):
     plan, catalog, robot = setup
+    # the garden's three reflectors and the post the planner proposed: two lost leave two
     opts = SimOptions(drive="keb", max_bricks=1, home=False, encoder_offsets=False,
-                      faults=(FaultSpec("lost_reflector", reflector=2, station="S1"),))
+                      faults=(FaultSpec("lost_reflector", reflector=2, station="S1"),
+                              FaultSpec("lost_reflector", reflector=3, station="S1")))
     doc = simulate_plan(plan, catalog, robot, opts)
     assert doc["bricks_placed"] == 0
     refused = [f for f in doc["faults"] if f["kind"] == "localisation_refused"]
