@@ -22,6 +22,28 @@ settings.register_profile("explore", deadline=None, max_examples=500,
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "wallbuilder"))
 
 
+def _no_local_constants() -> None:
+    """Hypothesis (>= 6.13x) mixes into its draws (p = 0.05-0.15 per draw) the literals of every
+    project module imported so far (``providers._get_local_constants``). Which modules are
+    imported depends on which tests were collected and ran before, so even a derandomised test
+    drew other examples in a long run than alone (the bonded-corner rooms property failed only
+    after other modules). Pin that pool empty: a seeded test then draws the same examples in any
+    order and any selection (Hypothesis' own built-in constants still apply)."""
+    try:
+        from hypothesis.internal.conjecture import providers
+        from hypothesis.internal.constants_ast import Constants
+    except ImportError:  # pragma: no cover - an older Hypothesis has no local constants
+        return
+    if hasattr(providers, "_get_local_constants"):
+        empty = Constants()
+        providers._get_local_constants = lambda: empty
+        providers.CONSTANTS_CACHE.cache.clear()
+
+
+if settings().derandomize:
+    _no_local_constants()
+
+
 @pytest.fixture(scope="session")
 def root() -> Path:
     return ROOT
