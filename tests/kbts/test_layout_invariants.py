@@ -19,6 +19,8 @@ from kbts.spec import check_plan, parse_plan
 
 TOL_GEOM = 1e-6  # 1 um: slack for float geometry [m]
 TOL_AREA = 1e-9  # [m^2]
+TOL_OPENING = 5e-3  # masonry-gauge rule: a sill course or a lintel may end this far into an opening [m]
+TOL_WARN = 1e-3  # past this the layout warns that the opening is built off its drawing [m]
 DATA = Path(__file__).resolve().parents[2] / "data"
 _CATALOG = None
 
@@ -115,9 +117,27 @@ def opening_boxes(plan):
 
 
 def check_no_intrusion(plan, layout) -> None:
+    """Nothing in an opening. Where no bed joint in the gauge range brings a sill or head onto a
+    course line, the masonry-gauge rule lets the course under the opening end up to
+    ``TOL_OPENING`` above the drawn sill, or the lintel start up to that below the drawn head,
+    and reports the opening as built (``masonry.openings``, and a warning past 1 mm): checked
+    here are that bound, that warning, and that nothing enters the opening as built."""
     B = boxes(layout)
     L = lintel_boxes(layout)
+    built = {(o["wall"], o["opening"]): o for o in layout.masonry["openings"]}
+    base = {w.id: w.base_z for w in plan.walls}
     for wid, oid, box in opening_boxes(plan):
+        o = built[(wid, oid)]
+        into_sill = o["built_sill"] - o["sill"]  # > 0: the course below ends inside the opening [m]
+        into_head = o["head"] - o["built_head"]  # > 0: the lintel starts inside the opening [m]
+        for name, d in (("sill", into_sill), ("head", into_head)):
+            assert d <= TOL_OPENING + TOL_GEOM, f"opening {oid} of wall {wid} is built {d * 1e3:.1f} mm into its {name}"
+            if d > TOL_WARN + TOL_GEOM:
+                assert any(f"opening {oid!r} of wall {wid!r} is built" in m for m in layout.warnings), \
+                    f"opening {oid} of wall {wid} is built {d * 1e3:.1f} mm into its {name} with no warning"
+        box = list(box)
+        box[4] = base[wid] + max(o["sill"], o["built_sill"])
+        box[5] = base[wid] + min(o["head"], o["built_head"])
         ob = np.array([box])
         for what, X in (("brick", B), ("lintel", L)):
             if not len(X):

@@ -156,6 +156,35 @@ def test_rooms_with_bonded_corners_obey_the_rules(doc):
     check_all(plan, layout)
 
 
+def _room_plan(brick, X, Y, H, wall, opening):
+    """A bonded-corner room (as ``rooms`` draws) with one opening in wall ``wall``."""
+    pts = [(0, 0), (X, 0), (X, Y), (0, Y)]
+    walls = [{"id": f"R{i}", "start": list(pts[i]), "end": list(pts[(i + 1) % 4]), "height": H,
+              "openings": [opening] if i == wall else []} for i in range(4)]
+    return _plan(walls, brick)
+
+
+@pytest.mark.parametrize("X, Y, H, wall, opening, into", [
+    # no bed joint of 8-12 mm meets these 71 mm courses: the course under the window ends 4 mm
+    # above its sill (found in a long run, the pool of drawn constants then depending on order)
+    (1400.0, 1700.0, 1041.0, 3, {"id": "R3O0", "kind": "window", "offset": 650.0, "width": 400.0,
+                                 "sill": 391.0, "head": 691.0}, ("sill", 4.0)),
+    # ... and the lintel starts 1 mm below the head (found once the pool was pinned)
+    (1700.0, 1400.0, 1027.0, 0, {"id": "R0O0", "kind": "window", "offset": 650.0, "width": 400.0,
+                                 "sill": 150.0, "head": 677.0}, ("head", -1.0)),
+])
+def test_openings_off_the_gauge_are_built_within_its_tolerance_and_reported(X, Y, H, wall, opening, into):
+    """The masonry-gauge rule may end a course up to 5 mm into an opening where no joint in its
+    range meets the drawn sill or head; the layout reports the opening as built and nothing
+    enters it as built (these plans once failed the property test's drawn-opening check)."""
+    plan, layout = lay(_room_plan("de-nf-240x115x71", X, Y, H, wall, opening))
+    check_all(plan, layout)
+    o = next(m for m in layout.masonry["openings"] if m["opening"] == opening["id"])
+    name, d = into
+    assert (o["built_" + name] - o[name]) * 1e3 == pytest.approx(d, abs=0.5)
+    assert any(f"opening {opening['id']!r} of wall 'R{wall}' is built" in m for m in layout.warnings)
+
+
 @settings(**(SETTINGS | {"max_examples": 10}))
 @given(english_rooms())
 def test_english_bond_rooms_obey_the_rules(doc):
