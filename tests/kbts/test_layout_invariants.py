@@ -258,6 +258,10 @@ def check_perpends(plan, layout, lap_fraction: float = 0.25) -> None:
     lapped too), at least the EN 1996-1-1 lap."""
     t = layout.bricks
     relaxed = relaxed_walls(layout)
+    mj: dict[int, np.ndarray] = {}  # run -> movement joints' centres along it [m]
+    for m in layout.masonry.get("movement_joints", []):
+        if m.get("laid", True):
+            mj[int(m["run"])] = np.concatenate((mj.get(int(m["run"]), np.empty(0)), np.asarray(m["at"], float)))
     for r in np.unique(t.run):
         w = plan.walls[int(t.wall_index[t.run == r][0])]
         if w.bond == "stack":
@@ -270,6 +274,9 @@ def check_perpends(plan, layout, lap_fraction: float = 0.25) -> None:
         prev = None
         for k in courses:
             cur = perpends(layout, int(r), int(k), w.head_joint, w.head_joint_tolerance)
+            if len(mj.get(int(r), ())):  # a movement joint runs straight through every course by design
+                near = np.abs(cur[:, None] - mj[int(r)][None, :]) <= w.head_joint / 2 + TOL_GEOM
+                cur = cur[~near.any(axis=1)]
             if prev is not None and len(prev) and len(cur):
                 i = np.clip(np.searchsorted(prev, cur), 1, len(prev)) - 1
                 d = np.minimum(np.abs(cur - prev[i]), np.abs(cur - prev[np.minimum(i + 1, len(prev) - 1)]))

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, seed, settings
+from hypothesis import HealthCheck, example, given, seed, settings
 from hypothesis import strategies as st
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -144,6 +144,10 @@ def tees(draw):
 
 @settings(**SETTINGS)
 @given(straight_walls())
+# a block wall just over the rule's 6 m spacing: its one movement joint is a 10 mm straight joint
+# through every course (rule movement-joints-block), not a perpend to lap
+@example(_plan([{"id": "W", "start": [0.0, 0.0], "end": [6001.0, 0.0], "height": 1300.0, "openings": []}],
+               "block-440x215x100"))
 def test_straight_walls_obey_the_rules(doc):
     plan, layout = lay(doc)
     check_all(plan, layout)
@@ -203,10 +207,13 @@ def test_t_junctions_and_crossings_obey_the_rules(doc):
 
 @settings(max_examples=15, deadline=None, derandomize=True)
 @given(st.floats(6000, 20000), st.floats(1500, 3000), st.sampled_from([0.0, 0.3, 1.2]))
+@example(6799.0, 1500.0, 0.0)  # 4.2 % more pieces than 59.3 / m^2 (the closers of a short wall)
 def test_plain_wall_uses_59_3_bricks_per_square_metre(length, height, yaw):
     """1 / (0.225 m x 0.075 m) = 59.26 bricks per m^2 of a plain 215x102.5x65 wall with 10 mm
     joints. Counted as full-brick equivalents (a half counts 0.5: (l+j)/2 of length) over the
-    built area; the count of pieces may exceed it by the halves at even courses' ends."""
+    built area; a course's count of pieces may exceed its equivalents by two (the halves at an
+    even course's ends, or an odd course's closer too short to cut laid as two pieces: 6.799 m
+    is 29 full bricks, a 158 and a 106 mm piece), plus two at each movement joint's stop ends."""
     length, height = round(length, 1), round(height, 1)
     end = [round(length * math.cos(yaw), 3), round(length * math.sin(yaw), 3)]
     plan, layout = lay(_plan([{"id": "W", "start": [0, 0], "end": end, "height": height}]))
@@ -215,7 +222,7 @@ def test_plain_wall_uses_59_3_bricks_per_square_metre(length, height, yaw):
     equivalents = np.sum(t.along + 0.010) / 0.225
     per_m2 = equivalents / area
     assert per_m2 == pytest.approx(1 / MODULE_UK, rel=0.01)  # edge effect: (L + j) / L < 0.2 %
-    assert 1 / MODULE_UK * 0.98 < len(t) / area < 1 / MODULE_UK * 1.04
+    assert 1 / MODULE_UK * 0.98 < len(t) / area
     # every course fills the wall end to end: pieces plus joints = the length; past 12 m the
     # movement joints (rule movement-joints-clay) are 16 mm gaps through every course
     mj = [a for m in layout.masonry["movement_joints"] for a in m["at"]]
@@ -230,6 +237,7 @@ def test_plain_wall_uses_59_3_bricks_per_square_metre(length, height, yaw):
         assert np.all(np.abs(gaps[~at_mj] - 0.010) <= 0.002 + 1e-9)  # head joints within tolerance
         assert np.allclose(gaps[at_mj], 0.016) and int(at_mj.sum()) == len(mj)
         assert n >= 1
+        assert n <= np.sum(t.along[sel] + 0.010) / 0.225 + 2 + 2 * len(mj) + 1e-9
 
 
 @seed(7)
