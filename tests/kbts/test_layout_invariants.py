@@ -19,6 +19,8 @@ from kbts.spec import check_plan, parse_plan
 
 TOL_GEOM = 1e-6  # 1 um: slack for float geometry [m]
 TOL_AREA = 1e-9  # [m^2]
+TOL_OPENING = 5e-3  # masonry-gauge rule: a sill course or a lintel may end this far into an opening [m]
+TOL_WARN = 1e-3  # past this the layout warns that the opening is built off its drawing [m]
 DATA = Path(__file__).resolve().parents[2] / "data"
 _CATALOG = None
 
@@ -115,9 +117,27 @@ def opening_boxes(plan):
 
 
 def check_no_intrusion(plan, layout) -> None:
+    """Nothing in an opening. Where no bed joint in the gauge range brings a sill or head onto a
+    course line, the masonry-gauge rule lets the course under the opening end up to
+    ``TOL_OPENING`` above the drawn sill, or the lintel start up to that below the drawn head,
+    and reports the opening as built (``masonry.openings``, and a warning past 1 mm): checked
+    here are that bound, that warning, and that nothing enters the opening as built."""
     B = boxes(layout)
     L = lintel_boxes(layout)
+    built = {(o["wall"], o["opening"]): o for o in layout.masonry["openings"]}
+    base = {w.id: w.base_z for w in plan.walls}
     for wid, oid, box in opening_boxes(plan):
+        o = built[(wid, oid)]
+        into_sill = o["built_sill"] - o["sill"]  # > 0: the course below ends inside the opening [m]
+        into_head = o["head"] - o["built_head"]  # > 0: the lintel starts inside the opening [m]
+        for name, d in (("sill", into_sill), ("head", into_head)):
+            assert d <= TOL_OPENING + TOL_GEOM, f"opening {oid} of wall {wid} is built {d * 1e3:.1f} mm into its {name}"
+            if d > TOL_WARN + TOL_GEOM:
+                assert any(f"opening {oid!r} of wall {wid!r} is built" in m for m in layout.warnings), \
+                    f"opening {oid} of wall {wid} is built {d * 1e3:.1f} mm into its {name} with no warning"
+        box = list(box)
+        box[4] = base[wid] + max(o["sill"], o["built_sill"])
+        box[5] = base[wid] + min(o["head"], o["built_head"])
         ob = np.array([box])
         for what, X in (("brick", B), ("lintel", L)):
             if not len(X):
@@ -238,6 +258,10 @@ def check_perpends(plan, layout, lap_fraction: float = 0.25) -> None:
     lapped too), at least the EN 1996-1-1 lap."""
     t = layout.bricks
     relaxed = relaxed_walls(layout)
+    mj: dict[int, np.ndarray] = {}  # run -> movement joints' centres along it [m]
+    for m in layout.masonry.get("movement_joints", []):
+        if m.get("laid", True):
+            mj[int(m["run"])] = np.concatenate((mj.get(int(m["run"]), np.empty(0)), np.asarray(m["at"], float)))
     for r in np.unique(t.run):
         w = plan.walls[int(t.wall_index[t.run == r][0])]
         if w.bond == "stack":
@@ -250,6 +274,9 @@ def check_perpends(plan, layout, lap_fraction: float = 0.25) -> None:
         prev = None
         for k in courses:
             cur = perpends(layout, int(r), int(k), w.head_joint, w.head_joint_tolerance)
+            if len(mj.get(int(r), ())):  # a movement joint runs straight through every course by design
+                near = np.abs(cur[:, None] - mj[int(r)][None, :]) <= w.head_joint / 2 + TOL_GEOM
+                cur = cur[~near.any(axis=1)]
             if prev is not None and len(prev) and len(cur):
                 i = np.clip(np.searchsorted(prev, cur), 1, len(prev)) - 1
                 d = np.minimum(np.abs(cur - prev[i]), np.abs(cur - prev[np.minimum(i + 1, len(prev) - 1)]))
