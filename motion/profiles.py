@@ -302,8 +302,8 @@ def trapezoid_line(q0, q1, v_max, a_max) -> Profile:
     d = q1 - q0
     ad = np.abs(d)
     moving = ad > 0
-    if not moving.any():
-        return plan(q0, q1, v_max, a_max, kind="trapezoid")
+    if float(ad.max(initial=0.0)) <= MIN_MOVE:  # as plan(): no meaningful move takes no time
+        return plan(q0, q1, v_max, a_max, kind="trapezoid", sync="phase")
     v = _limits("v_max", v_max, n)
     a = _limits("a_max", a_max, n)
     # path parameter s in [0, 1]: s' <= min(v/|d|), s'' <= min(a/|d|)
