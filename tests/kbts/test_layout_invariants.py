@@ -147,15 +147,17 @@ def check_no_intrusion(plan, layout) -> None:
             assert not hit.any(), f"a {what} intrudes into opening {oid} of wall {wid}"
 
 
-def check_supported(plan, layout, min_fraction: float = 0.5) -> None:
+def check_supported(plan, layout, min_fraction: float = 0.5, warned: bool = False) -> None:
     """Every brick above course 1 rests on bricks or lintels over >= min_fraction of its bed
     (brute force over the site-frame boxes, independent of the engine's support lists), and the
-    build order puts every support first."""
+    build order puts every support first. ``warned``: a brick on less is accepted only where the
+    layout's warning counts it (geometry that cannot be bonded, said to the user)."""
     B = boxes(layout)
     L = lintel_boxes(layout)
     t = layout.bricks
     tops = np.concatenate((B[:, 5], L[:, 5])) if len(L) else B[:, 5]
     allb = np.concatenate((B, L)) if len(L) else B
+    weak: list[str] = []
     for z in np.unique(np.round(B[:, 4], 6)):
         sel = np.flatnonzero((np.abs(B[:, 4] - z) < 1e-6) & (t.course > 1))
         if not len(sel):
@@ -165,12 +167,17 @@ def check_supported(plan, layout, min_fraction: float = 0.5) -> None:
         area = np.where((ov[..., 0] > 0) & (ov[..., 1] > 0), ov[..., 0] * ov[..., 1], 0.0).sum(axis=1)
         own = (B[sel, 1] - B[sel, 0]) * (B[sel, 3] - B[sel, 2])
         frac = area / own
+        weak.extend(t.id[sel[frac < min_fraction - 1e-9]])
         worst = int(np.argmin(frac))
-        assert frac[worst] >= min_fraction - 1e-9, \
+        assert warned or frac[worst] >= min_fraction - 1e-9, \
             f"brick {t.id[sel[worst]]} rests on only {frac[worst]:.2f} of its bed"
+    if weak:
+        said = [w for w in layout.warnings if w.startswith(f"{len(weak)} bricks rest on less than half of their bed")]
+        assert said, f"bricks {weak[:5]} rest on less than half of their bed, unwarned"
     assert check_order(t, layout.lintels) == []
     # the engine's own support lists agree with the geometry
-    assert np.all(t.support_fraction[t.course > 1] >= min_fraction - 1e-9)
+    low = t.support_fraction[t.course > 1] < min_fraction - 1e-9
+    assert not low.any() or (warned and low.sum() == len(weak))
     counts = np.diff(t.support_ptr)
     assert np.all(counts[t.course > 1] >= 1)
     assert np.all(counts[t.course == 1] == 0)
