@@ -40,7 +40,9 @@ def test_batch_on_celery_workers_matches_local(tmp_path: Path, pg_schema_url, ra
     assert local.returncode == 0, local.stdout + local.stderr
     on_celery = json.loads((tmp_path / "celery" / "celery-wall" / "result.json").read_text())
     on_local = json.loads((tmp_path / "local" / "celery-wall" / "result.json").read_text())
-    assert on_celery["plans"][0]["plan_output"] == on_local["plans"][0]["plan_output"]
+    from tests.service.test_live import comparable  # without the wall-clock fields
+
+    assert comparable(on_celery["plans"][0]["plan_output"]) == comparable(on_local["plans"][0]["plan_output"])
     assert on_celery["kpis"]["bricks_planned"] == on_local["kpis"]["bricks_planned"] > 0
 
 
