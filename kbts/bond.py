@@ -54,6 +54,7 @@ class CoursePattern:
     period: float
     phase: float
     staggered: bool = True
+    joint: float = 0.0  # the head joint between this course's units [m]
 
     @property
     def single(self) -> bool:
@@ -67,12 +68,24 @@ def _pattern(elements: tuple[str, ...], alongs: tuple[float, ...], j: float, pha
     for a in alongs[:-1]:
         offsets.append(offsets[-1] + a + j)
     period = sum(alongs) + j * len(alongs)
-    return CoursePattern(elements, alongs, tuple(offsets), period, phase % period, staggered)
+    return CoursePattern(elements, alongs, tuple(offsets), period, phase % period, staggered, j)
 
 
-def course_pattern(bond: str, course: int, length: float, width: float, joint: float) -> CoursePattern:
+def english_header_joint(length: float, width: float, joint: float) -> float:
+    """The head joint of an English-bond header course that keeps two headers to one
+    stretcher: ``2 (w + jh) = l + j``, i.e. ``jh = (l + j) / 2 - w`` [m]. With the nominal
+    joint of a modular brick (215 = 2 x 102.5 + 10) it is the stretchers' joint; where the
+    stretcher courses' joints are adjusted to fit the wall, the header courses take half the
+    adjustment, so their perpends stay a quarter brick from the stretchers' all along the wall
+    (one joint for both gave a queen closer every two or three headers off the module)."""
+    return (length + joint) / 2 - width
+
+
+def course_pattern(bond: str, course: int, length: float, width: float, joint: float,
+                   header_joint: float | None = None) -> CoursePattern:
     """The pattern of ``course`` (1-based) for ``bond`` with bricks ``length`` x ``width`` [m]
-    and head joint ``joint`` [m]."""
+    and head joint ``joint`` [m]; ``header_joint``: the head joint of English bond's header
+    courses (None: ``joint``; see :func:`english_header_joint`)."""
     l, w, j = length, width, joint
     odd = course % 2 == 1
     m = l + j
@@ -83,7 +96,8 @@ def course_pattern(bond: str, course: int, length: float, width: float, joint: f
     if bond == "header":
         return _pattern(("H",), (w,), j, 0.0 if odd else (w + j) / 2)
     if bond == "english":
-        return _pattern(("S",), (l,), j, 0.0) if odd else _pattern(("H",), (w,), j, m / 4)
+        jh = j if header_joint is None else header_joint
+        return _pattern(("S",), (l,), j, 0.0) if odd else _pattern(("H",), (w,), jh, m / 4)
     if bond == "flemish":
         p = l + w + 2 * j
         return _pattern(("S", "H"), (l, w), j, 0.0 if odd else p / 2)

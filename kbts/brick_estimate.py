@@ -140,10 +140,20 @@ def estimate_bricks(w, b, catalog=None, joined: tuple[bool, bool] = (False, Fals
     return total
 
 
+def header_joint(w, b, j: float) -> float | None:
+    """English bond's header-course joint [m] for stretcher joints ``j`` (as
+    :meth:`kbts.run_context.RunCtx.header_joint`: :func:`kbts.bond.english_header_joint` where
+    it is within the wall's ``head_joint_tolerance``), None otherwise."""
+    if w.bond != "english":
+        return None
+    jh = bondmod.english_header_joint(b.length, b.width, j)
+    return jh if abs(jh - w.head_joint) <= w.head_joint_tolerance + 1e-9 and jh > 0 else None
+
+
 def _course(w, b, j: float, nl: int, length: float, k: int, blocked, joined, movement=(0, 0.0)) -> float:
     """Bricks in course ``k`` of wall ``w`` with the ``blocked`` intervals [m] taken out and
     ``movement`` = (count, width [m]) movement joints through it."""
-    pat = bondmod.course_pattern(w.bond, k, b.length, b.width, j)
+    pat = bondmod.course_pattern(w.bond, k, b.length, b.width, j, header_joint(w, b, j))
     per_period = sum(nl if e == "S" else 1 for e in pat.elements)
     per_m, per_piece = per_period / pat.period, per_period / len(pat.elements)
     unit = pat.period / len(pat.elements)
@@ -152,13 +162,14 @@ def _course(w, b, j: float, nl: int, length: float, k: int, blocked, joined, mov
     # a corner the bond turns with whole quoins
     free_end = (pat.phase % unit) / unit
     at_end = (0.0 if joined[0] else free_end, 0.0 if joined[1] else free_end)
-    module = (length + j) / unit
+    jc = pat.joint  # this course's head joint
+    module = (length + jc) / unit
     off_module = abs(module - round(module)) > 1e-6
     segs = _segments(0.0, length, blocked)
     total = 0.0
     for s0, s1 in segs:
         ends = sum(at_end[i] if abs(x - e) < 1e-9 else CUT_END for i, (x, e) in enumerate(((s0, 0.0), (s1, length))))
-        total += (s1 - s0 + j) * per_m + ends * per_piece
+        total += (s1 - s0 + jc) * per_m + ends * per_piece
     if len(segs) == 1 and segs[0] == (0.0, length) and off_module and not any(joined):
         total += CUT_END * per_piece  # where the grids laid from both ends meet
     n_mj, width = movement
@@ -168,7 +179,7 @@ def _course(w, b, j: float, nl: int, length: float, k: int, blocked, joined, mov
         # across it instead, laid as two bats, one piece more
         p1 = bondmod.course_pattern(w.bond, 1, b.length, b.width, j)
         same = p1.elements == pat.elements and abs((pat.phase - p1.phase) % pat.period) < 1e-9
-        total += n_mj * ((0.0 if same else per_piece) - (width - j) * per_m)
+        total += n_mj * ((0.0 if same else per_piece) - (width - jc) * per_m)
     return total
 
 

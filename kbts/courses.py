@@ -36,7 +36,11 @@ def subtract(a: float, b: float, fa: bool, fb: bool, blocked: list[tuple[float, 
 
 
 def _lintel_pmin(ctx: RunCtx, kl: int) -> float:
-    return min(bondmod.min_piece(e, ctx.l, ctx.w, ctx.j, ctx.min_cut) for e in ctx.pattern(kl).elements)
+    # the shortest piece the fill lays beside it: of a mixed course's repair element (Flemish
+    # cuts are stretchers; a 48 mm piece there was under the minimum cut), never under the rule
+    pat = ctx.pattern(kl)
+    e = pat.elements[0] if pat.single else "S"
+    return max(bondmod.min_piece(e, ctx.l, ctx.w, pat.joint, ctx.min_cut), ctx.min_cut_length)
 
 
 def _choose(catalog, ctx: RunCtx, op: OpeningSpan, path: str):
@@ -47,7 +51,7 @@ def _choose(catalog, ctx: RunCtx, op: OpeningSpan, path: str):
 
 
 def _place_one(ctx: RunCtx, op: OpeningSpan, lt, kl: int, options: LayoutOptions, wall_id: str,
-               lo: float, hi: float) -> LintelPlacement | None:
+               lo: float, hi: float, blocked: list | None = None) -> LintelPlacement | None:
     nc = lintel_slots(lt.height, ctx.h, ctx.bed)
     near, own = [], []
     for k in range(kl - 1, kl + nc + 1):
@@ -58,13 +62,19 @@ def _place_one(ctx: RunCtx, op: OpeningSpan, lt, kl: int, options: LayoutOptions
             elif k == kl + nc:
                 near.append(g)
             else:
-                own.append(g)
+                # the course's ends (wall ends, other openings' reveals) bound the piece beside
+                # the lintel as a joint would: a brick face at b is a joint centre half a joint out
+                ends = [(a, b) for a, b, _, _ in course_extent(ctx, k)]
+                ends += [(b1, b0) for b0, b1, _ in (blocked[k] if blocked is not None else [])]
+                stops = [x for a, b in ends for x in (a - ctx.j / 2, b + ctx.j / 2)]
+                own.append(np.sort(np.concatenate((g, stops))))
     joints = np.sort(np.concatenate(near)) if near else np.empty(0)
     return place_lintel(op, lt, kl, ctx.h, ctx.bed, f"{wall_id}-L-{op.id}", joints, ctx.j,
                         options.perpend_lap_fraction * ctx.l, own, _lintel_pmin(ctx, kl), lo=lo, hi=hi)
 
 
-def _place_lintels(plan, catalog, ctx: RunCtx, tops: list, options: LayoutOptions) -> list[LintelPlacement]:
+def _place_lintels(plan, catalog, ctx: RunCtx, tops: list, options: LayoutOptions,
+                   blocked: list | None = None) -> list[LintelPlacement]:
     """Lintels over the openings ``tops`` [(span, lintel course)] of one run, in order along it.
 
     Lintels in the same courses never overlap: each keeps a joint, a piece no shorter than the
@@ -94,7 +104,7 @@ def _place_lintels(plan, catalog, ctx: RunCtx, tops: list, options: LayoutOption
             nlt = _choose(catalog, ctx, nop, f"walls[{nop.wall_index}].openings[{nop.opening_index}].width")
             if abs(nkl - kl) < max(lintel_slots(lt.height, ctx.h, ctx.bed), lintel_slots(nlt.height, ctx.h, ctx.bed)):
                 hi = nop.s0 - nlt.min_bearing - 2 * ctx.j - _lintel_pmin(ctx, nkl)
-        lp = _place_one(ctx, op, lt, kl, options, w.id, lo, hi)
+        lp = _place_one(ctx, op, lt, kl, options, w.id, lo, hi, blocked)
         if lp is None:
             # merge with the neighbour it cannot share the pier with (the previous one first)
             j = i - 1 if prev is not None and lo > op.s0 - lt.min_bearing - 1e-9 else i + 1
@@ -151,7 +161,7 @@ def plan_courses(plan, catalog, ctx: RunCtx, warnings: list[str], options: Layou
             warnings.append(f"opening {op.id!r} of wall {wall.id!r} reaches the top of the wall: no lintel")
             continue
         tops.append((op, kl))
-    for lp in _place_lintels(plan, catalog, ctx, tops, options):
+    for lp in _place_lintels(plan, catalog, ctx, tops, options, blocked):
         op = lp.opening
         wall = plan.walls[op.wall_index]
         check_clear(ctx, op, lp.s0, lp.s1, "the lintel", plan)
@@ -234,7 +244,8 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
     below = np.empty(0)
     for k in range(1, ctx.n_courses + 1):
         pat = ctx.pattern(k)
-        bounds = {i: (max(bondmod.min_piece(e, ctx.l, ctx.w, ctx.j, ctx.min_cut), ctx.min_cut_length),
+        j = pat.joint  # the course's head joint (English header courses: kbts.bond.english_header_joint)
+        bounds = {i: (max(bondmod.min_piece(e, ctx.l, ctx.w, j, ctx.min_cut), ctx.min_cut_length),
                       bondmod.max_piece(e, ctx.l, ctx.w))
                   for i, e in enumerate(pat.elements)}
         repair_el = 0 if pat.single else pat.elements.index("S")
@@ -261,7 +272,7 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
         if pat.elements[repair_el] == "S":
             std = np.array([ctx.l, bondmod.fraction_length(0.5, ctx.l, ctx.j), bondmod.fraction_length(0.75, ctx.l, ctx.j)])
         else:
-            std = np.array([ctx.w, (ctx.w - ctx.j) / 2])
+            std = np.array([ctx.w, (ctx.w - j) / 2])
         for a, b, fa, fb, leaf in ctx.courses[k - 1]:
             length = b - a
             pmin = min(bd[0] for bd in bounds.values())
@@ -271,20 +282,20 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
                     warnings.append(f"wall {wid!r} course {k}: {length * 1e3:.0f} mm gap too short for a brick "
                                     f"(minimum cut {pmin * 1e3:.0f} mm), left open")
                 continue
-            st, en, el = fill_segment(a, b, pat, ctx.g0, ctx.j, ctx.g1, ctx.cut_at)
+            st, en, el = fill_segment(a, b, pat, ctx.g0, j, ctx.g1, ctx.cut_at)
             if h_el is not None:
                 # a piece a queen closer long at a segment end is a closer (a header cut lengthwise)
                 for i in {0, len(st) - 1}:
-                    if abs(en[i] - st[i] - (ctx.w - ctx.j) / 2) <= bondmod.TOL_KIND:
+                    if abs(en[i] - st[i] - (ctx.w - j) / 2) <= bondmod.TOL_KIND:
                         el[i] = h_el
-            st, en, el, bad = repair(st, en, el, bounds, repair_el, forb, qq, ctx.j, std=std, reach=reach)
+            st, en, el, bad = repair(st, en, el, bounds, repair_el, forb, qq, j, std=std, reach=reach)
             for q2, what in ((min(ctx.lap_min, qq), "the EN 1996-1-1 lap"), (0.0, "no lap")):
                 if not bad or q2 >= qq:
                     continue
                 # relax from what the stricter level left; a level that fixes only some places
                 # is kept and the next level tries the rest (a short piece is never kept because
                 # some other place of the segment was fixed)
-                st2, en2, el2, bad2 = repair(st, en, el, bounds, repair_el, forb, q2, ctx.j, std=std, reach=reach)
+                st2, en2, el2, bad2 = repair(st, en, el, bounds, repair_el, forb, q2, j, std=std, reach=reach)
                 if len(bad2) < len(bad) or not _short(st2, en2, el2, bounds):
                     for s_ in bad:
                         if any(abs(s_ - b2) < 1e-3 for b2 in bad2):
@@ -298,8 +309,8 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
                 warnings.append(f"wall {wid!r} course {k}: bond rule not met near {s_:.3f} m along the run "
                                 "(a cut shorter than allowed or perpends less than a quarter brick apart)")
             if h_el is not None:
-                st, en, el = closer_inside(st, en, el, h_el, ctx.w, ctx.j, forb, qq, not fa, not fb, reach)
-            st, en = ease_ends(st, en, a, b, ctx, np.concatenate((std, [ctx.w, (ctx.w - ctx.j) / 2])), bondmod.TOL_KIND)
+                st, en, el = closer_inside(st, en, el, h_el, ctx.w, j, forb, qq, not fa, not fb, reach)
+            st, en = ease_ends(st, en, a, b, ctx, np.concatenate((std, [ctx.w, (ctx.w - j) / 2])), bondmod.TOL_KIND)
             course_pieces.append((st, en, el, leaf))
             joints.append((en[:-1] + st[1:]) / 2)
         ctx.pieces.append((course_pieces, pat))

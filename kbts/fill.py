@@ -230,13 +230,17 @@ def closer_inside(starts, ends, elems, h_elem: int, w: float, j: float, forb: np
         return abs(lens[i] - v) <= TOL_CLOSER
 
     st, en, el = starts.copy(), ends.copy(), elems.copy()
+    swapped = False
     if at_start and is_(0, closer) and is_(1, w) and el[1] == h_elem:
         y = st[0] + w + j / 2  # the joint between header and closer
         if _clear(np.array([y]), forb, _reach(forb, q, reach))[0] >= -EPS:
             en[0] = st[0] + w
             st[1] = en[0] + j
             el[0], el[1] = h_elem, h_elem
-    if at_end and is_(n - 1, closer) and is_(n - 2, w) and el[n - 2] == h_elem:
+            swapped = True
+    # (closer, header, closer): the header can go to one end only (swapping it at both ends
+    # laid a piece of negative length over its neighbours)
+    if at_end and not (swapped and n - 2 <= 1) and is_(n - 1, closer) and is_(n - 2, w) and el[n - 2] == h_elem:
         y = en[n - 1] - w - j / 2
         if _clear(np.array([y]), forb, _reach(forb, q, reach))[0] >= -EPS:
             st[n - 1] = en[n - 1] - w

@@ -63,7 +63,16 @@ class RunCtx:
     head_range: tuple = (0.0, math.inf)  # head joints may take: the mortar's range within the wall's tolerance [m]
 
     def pattern(self, k: int) -> bondmod.CoursePattern:
-        return bondmod.course_pattern(self.bond, k + self.shift, self.l, self.w, self.j)
+        return bondmod.course_pattern(self.bond, k + self.shift, self.l, self.w, self.j, self.header_joint())
+
+    def header_joint(self) -> float | None:
+        """English bond's header-course joint (:func:`kbts.bond.english_header_joint`) where it
+        is in the head-joint range [m]; None (the stretchers' joint) otherwise."""
+        if self.bond != "english":
+            return None
+        jh = bondmod.english_header_joint(self.l, self.w, self.j)
+        lo, hi = self.head_range
+        return jh if lo - 1e-9 <= jh <= hi + 1e-9 else None
 
     def per_leaf(self, k: int) -> bool:
         """Course k's leaves end differently (a stretcher course at an English corner)."""

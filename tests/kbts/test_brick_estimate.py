@@ -54,12 +54,13 @@ def test_estimate_is_close_to_the_laid_count(bond, length, height, with_openings
     assert est == pytest.approx(laid, rel=tol), (laid, est)
 
 
-@pytest.mark.xfail(reason="off its module, English bond's header courses get a queen closer every two or three "
-                          "headers (7.013 m: 43 headers, 18 queen closers and 10 cut headers a header course, "
-                          "62 headers on its module), which the estimate does not model: a masonry layout "
-                          "question for issue 15", strict=False)
 @pytest.mark.parametrize("length, with_openings", [(7013, False), (9370, True)])
 def test_estimate_of_english_bond_off_its_module(length, with_openings):
+    """Off its module (the stretchers' joint adjusted to fit), English bond's header courses
+    got a queen closer every two or three headers (7.013 m: 43 headers, 18 closers and 10 cut
+    headers a header course; laid 798 vs 750 estimated, 9.37 m with openings 3169 vs 2615).
+    The header courses now take the joint that keeps two headers to a stretcher
+    (kbts.bond.english_header_joint), in the layout and the estimate alike."""
     laid, est = _compare(_plan([_wall(length, 2600 if with_openings else 900, OPENINGS if with_openings else ())],
                                bond="english"))
     assert est == pytest.approx(laid, rel=0.01), (laid, est)

@@ -378,10 +378,6 @@ def walls_with_openings(draw):
                 thickness=102.5 if bond == "stretcher" else 215, bond=bond)
 
 
-@pytest.mark.xfail(strict=False, reason="known defects (masonry issue), found once the draws no longer depend on "
-                   "test order: short English-bond piers beside openings are laid with gaps left open, a header "
-                   "on less than half its bed (test_short_english_pier_beside_a_door_is_bonded_without_holes) "
-                   "and, in other draws, a header piece under the minimum cut; each is warned to the user")
 @settings(max_examples=40, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
 @given(walls_with_openings())
 def test_no_piece_under_the_minimum_cut_and_laps_met_or_warned(doc):
@@ -411,12 +407,12 @@ def test_no_piece_under_the_minimum_cut_and_laps_met_or_warned(doc):
                        f"built {o['built_sill'] * 1e3:.0f} to {o['built_head'] * 1e3:.0f} mm" in w for w in layout.warnings)
 
 
-@pytest.mark.xfail(strict=True, reason="known defect (masonry issue): a 357 mm English-bond pier between a "
-                   "401 mm door and the wall end is laid with a 41 mm gap left open in course 5, a header of "
-                   "course 6 on 0.495 of its bed and perpends under a quarter brick apart (all warned)")
 def test_short_english_pier_beside_a_door_is_bonded_without_holes():
     """Found by the property above once its draws no longer depend on test order: the wall is
-    1509 mm, the door 751-1152 mm; each shortfall is warned, none should be needed."""
+    1509 mm, the door 751-1152 mm. The lintel was shifted so its end joints cleared the grid
+    but it ended 41 mm short of the wall end: a gap too short for a brick left open in course
+    5 and a header of course 6 on 0.495 of its bed. The lintel now treats the course's ends as
+    joints (the piece beside it whole, flush, or no shorter than the minimum cut)."""
     from test_layout_invariants import check_supported
 
     doc = {"units": "mm", "defaults": {"brick": "uk-215x102.5x65", "mortar": "m4", "thickness": 215,
@@ -424,8 +420,106 @@ def test_short_english_pier_beside_a_door_is_bonded_without_holes():
            "walls": [{"id": "W", "start": [0, 0], "end": [1509.0, 0], "height": 600.0,
                       "openings": [{"id": "O0", "offset": 751.0, "width": 401.0, "sill": 0.0, "head": 300.0}]}]}
     plan, layout = lay(doc)
-    assert not [w for w in layout.warnings if "left open" in w]
+    assert not [w for w in layout.warnings if "left open" in w or "less than half of their bed" in w]
     check_supported(plan, layout)
+    t = layout.bricks
+    lt = layout.lintels[0]
+    beside = (t.course == lt.course) & (t.s0 > lt.s1)
+    assert np.any(beside) and np.isclose(t.s1[beside].max(), 1.509, atol=TOL_LEN)  # course 5 reaches the end
+
+
+# the trade property's counterexamples (English bond, the stretchers' head joint adjusted to
+# 11.7 mm to fit 5657 mm): header pieces of 45.0 mm, under a queen closer of that joint
+PROPERTY_ENGLISH = [
+    {"end": 5656.866940355821, "height": 1169.128361781501,
+     "openings": [{"id": "O0", "offset": 594.5367045154171, "width": 448.0357184964952, "sill": 299.0015387317834,
+                   "head": 631.2575670217362}]},
+    {"end": 5656.866940355821, "height": 1169.128361781501,
+     "openings": [{"id": "O0", "offset": 400.0, "width": 400.0, "sill": 0.0, "head": 747.8217468780051}]},
+]
+
+
+@pytest.mark.parametrize("case", PROPERTY_ENGLISH)
+def test_english_property_counterexamples_have_no_piece_under_the_minimum_cut(case):
+    doc = _doc([{"id": "W", "start": [0, 0], "end": [case["end"], 0], "height": case["height"],
+                 "openings": case["openings"]}], thickness=215, bond="english")
+    plan, layout = lay(doc)
+    t = layout.bricks
+    assert np.all(t.along[t.header] >= (W_BRICK - 0.012) / 2 - TOL_LEN)  # a queen closer at the widest joint
+    assert np.all(t.along[~t.header] >= 0.25 * L_BRICK - TOL_LEN)
+    assert not [w for w in layout.warnings if "bond rule not met" in w or "left open" in w]
+    check_no_overlap(plan, layout)
+
+
+def test_flemish_pier_of_closer_header_closer_is_not_swapped_twice():
+    """The trade property's counterexample: a 215 mm Flemish header-course segment between a
+    lintel end and the wall end is closer, header, closer; the stop-end swap (header first,
+    closer next to it) moved the one header to both ends and laid a piece of -10 mm over
+    its neighbours (a brick on 0.47 of its bed above)."""
+    doc = _doc([{"id": "W", "start": [0, 0], "end": [3107.4821397768183, 0], "height": 1388.6882633218295,
+                 "openings": [{"id": "O0", "offset": 455.9291519000341, "width": 532.018093410901, "sill": 0.0,
+                               "head": 1154.2542037713974},
+                              {"id": "O1", "offset": 1523.331441320154, "width": 1196.4677782249014, "sill": 0.0,
+                               "head": 393.9127472657863}]}], thickness=215, bond="flemish")
+    from test_layout_invariants import check_supported
+
+    plan, layout = lay(doc)
+    t = layout.bricks
+    assert np.all(t.s1 - t.s0 >= CLOSER - TOL_LEN)
+    check_no_overlap(plan, layout)
+    check_supported(plan, layout)
+    assert not [w for w in layout.warnings if "less than half of their bed" in w]
+
+
+def test_flemish_lintel_beside_a_tall_opening_leaves_no_short_stretcher():
+    """Found by the trade property's strategy with more draws: the lintel over O0 ended 58 mm
+    from the reveal of the taller O1 in its own course, which the lintel did not see (it kept
+    clear of the wall ends only) and judged by a header's minimum (a queen closer), while the
+    Flemish fill cuts stretchers: a 48.1 mm stretcher was laid (minimum 53.75 mm)."""
+    doc = _doc([{"id": "W", "start": [0, 0], "end": [5564.885659854597, 0], "height": 1565.5445206497939,
+                 "openings": [{"id": "O0", "offset": 733.7498563195459, "width": 883.795146403404, "sill": 0.0,
+                               "head": 799.8394492351044},
+                              {"id": "O1", "offset": 1847.8809213932796, "width": 587.2739849402282, "sill": 0.0,
+                               "head": 1223.9829320965378}]}], thickness=215, bond="flemish")
+    plan, layout = lay(doc)
+    t = layout.bricks
+    assert np.all(t.along[~t.header] >= 0.25 * L_BRICK - TOL_LEN)
+    assert np.all(t.along[t.header] >= CLOSER - TOL_LEN)
+    assert not [w for w in layout.warnings if "bond rule not met" in w]
+    check_no_overlap(plan, layout)
+
+
+def _header_joints(layout, k):
+    """Head joints between neighbouring pieces of course k on the leaf at o0 < 0 [m]."""
+    t = layout.bricks
+    sel = (t.course == k) & (t.o0 < 0)
+    o = np.argsort(t.s0[sel])
+    return t.s0[sel][o][1:] - t.s1[sel][o][:-1]
+
+
+@pytest.mark.parametrize("length", [7013, 5657, 2706.5])
+def test_english_bond_off_its_module_has_closers_only_at_the_ends(length):
+    """7013 mm takes 31 stretchers with 11.6 mm joints; with the same joints 2 headers
+    (2 x 114.1) outran a stretcher (226.6) by 1.6 mm, so the header courses' perpends drifted
+    into the stretchers' and got a queen closer every 2-3 headers (43 headers, 18 closers and
+    10 cut headers a course). A bricklayer keeps two headers to a stretcher: the header courses
+    take joints of (215 + 11.6) / 2 - 102.5 = 10.8 mm, closers at the stop ends only."""
+    plan, layout = lay(_doc([{"id": "W", "start": [0, 0], "end": [length, 0], "height": 900}],
+                            thickness=215, bond="english"))
+    t = layout.bricks
+    n = int(t.course.max())
+    for k in range(1, n + 1):
+        along, kinds = _course(layout, k, leaf_side=False)
+        if k % 2 == 1:
+            assert set(kinds) <= {"full", "half", "three_quarter"}  # whole stretchers (the joint adjusted)
+            continue
+        assert list(kinds).count("quarter") == 2 and kinds[1] == "quarter" and kinds[-2] == "quarter"
+        assert set(kinds[2:-2]) == {"header"} and kinds[0] == "header" and kinds[-1] == "header"
+        jh = _header_joints(layout, k)
+        assert np.all((jh >= 0.008 - 1e-9) & (jh <= 0.012 + 1e-9))  # the mortar's range
+    assert layout.quantities["cuts"]["count"] == 0
+    assert layout.masonry["min_lap_mm"] >= 0.25 * L_BRICK * 1e3 - 0.1  # a quarter brick everywhere
+    assert not layout.warnings
 
 
 # -- defect 5: Flemish-bond quoins ---------------------------------------------------------------
