@@ -29,7 +29,6 @@ from __future__ import annotations
 
 import functools
 import logging
-from dataclasses import replace
 
 import numpy as np
 
@@ -41,7 +40,7 @@ from kbts.gauge import plan_levels
 from kbts.junctions import WallGeom, check_footprints, find_junctions
 from kbts.layout_model import BrickTable, Layout, LayoutOptions, Lintel, WallInfo
 from kbts.layout_tables import bricks_table, count_quantities, placed_lintels, wall_infos
-from kbts.masonry_checks import built_openings, check_laps, lifts, movement_joints, slenderness
+from kbts.masonry_checks import built_openings, check_laps, lift_days, lifts, movement_joints, slenderness
 from kbts.openings import LintelPlacement
 from kbts.run_context import choose_tee_parity, course_pitch, english_corners, make_ctx, n_courses
 from kbts.sequence import build_sequence
@@ -102,7 +101,11 @@ def layout_plan(plan, catalog, progress=None, cancel=None, options: LayoutOption
     table_cols = bricks_table(plan, ctxs, junc)
     lint = placed_lintels(plan, ctxs, lintels)
     report(progress, "layout: sequence", 0, 1)
-    bricks_t, lint = build_sequence(table_cols, lint, junc)
+    item_run = np.concatenate((np.asarray(table_cols["run"]), [lt.run for lt in lint])).astype(np.int64)
+    z = np.concatenate((table_cols["z"], [lt.z for lt in lint]))
+    half = np.concatenate((table_cols["height"], [lt.height for lt in lint])) / 2
+    item_lift, lift_info = lifts(item_run, z - half, z + half, ctxs)
+    bricks_t, lint = build_sequence(table_cols, lint, junc, item_lift)
     report(progress, "layout: sequence", 1, 1)
     weak = np.flatnonzero((bricks_t.course > 1) & (bricks_t.support_fraction < 0.5 - 1e-9))
     if len(weak):
@@ -115,8 +118,7 @@ def layout_plan(plan, catalog, progress=None, cancel=None, options: LayoutOption
     masonry.update(check_laps(plan, ctxs, bricks_t, lint, warnings))
     masonry["openings"] = built_openings(plan, ctxs, warnings)
     masonry["gauge"] = gauge_info
-    lift, masonry["lift"] = lifts(bricks_t, ctxs)
-    bricks_t = replace(bricks_t, lift=lift)
+    masonry["lift"] = {**lift_info, "days": lift_days(bricks_t, lint)} if lift_info else {}
     masonry["movement_joints"] = movement_joints(plan, ctxs, warnings)
     masonry["slenderness"] = slenderness(plan, ctxs, junc, warnings)
     walls = wall_infos(plan, bricks, junc, ctxs)

@@ -17,11 +17,14 @@ brick's length; ``along`` is its extent along the wall). Extra fields beyond the
 ("stretcher"|"header") on bricks; ``type``, ``width``, ``height``, ``mass``, ``course``,
 ``bearing``, ``supports``, ``openings`` (the openings it spans: one, or several where a pier
 between them is too narrow for two bearings) on lintels; ``lintels``, ``cuts`` and ``mass_breakdown_kg`` in
-quantities; ``walls`` (courses per wall); ``lift`` (the day's lift, 1 = first) on bricks;
+quantities; ``walls`` (courses per wall); ``lift`` (the day's lift, 1 = first) on bricks and
+lintels (the build order lays lift by lift);
 ``masonry``: the masonry rules applied (``rules``), the smallest perpend lap and the EN 1996-1-1
 minimum (``min_lap_mm``, ``lap_required_mm``, ``lap_rule``), each opening's drawn and built
 sill and head (``openings``, [m] above the wall's base), the gauge rod's bed-joint range per
-group of bonded walls (``gauge``), the lift rule (``lift``), the movement joints laid
+group of bonded walls (``gauge``), the lift rule and the day boundaries of the build order
+(``lift``: ``rule``, ``lift_per_day_m``, ``days`` with each lift's ``first_seq``, ``last_seq``,
+``bricks``, ``lintels``, ``top_z_m``), the movement joints laid
 (``movement_joints``: ``at`` [m along the run], ``width`` [m], ``laid``) and slender
 free-standing walls (``slenderness``). Coordinates are rounded to 0.1 um.
 """
@@ -65,7 +68,7 @@ def layout_to_json(layout) -> dict:
          "x": round(lt.x, DIGITS), "y": round(lt.y, DIGITS), "z": round(lt.z, DIGITS), "yaw": round(lt.yaw, 9),
          "seq": lt.seq, "type": lt.type, "width": round(lt.width, DIGITS), "height": round(lt.height, DIGITS),
          "mass": lt.mass, "course": lt.course, "bearing": round(lt.bearing, DIGITS),
-         "supports": [str(t.id[b]) for b in lt.supports], "openings": list(lt.openings)}
+         "supports": [str(t.id[b]) for b in lt.supports], "openings": list(lt.openings), "lift": lt.lift}
         for lt in layout.lintels
     ]
     return {

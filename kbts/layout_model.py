@@ -113,6 +113,7 @@ class Lintel:
     seq: int = 0
     supports: tuple[int, ...] = ()
     openings: tuple[str, ...] = ()  # the openings it spans (several where a pier is too narrow)
+    lift: int = 1  # the day's lift it is set in (1 = first), rule lift_per_day
 
 
 @dataclass(frozen=True)

@@ -6,7 +6,8 @@
 - gauge: each opening's built sill and head (the course lines it lands on, as the gauge rod of
   :mod:`kbts.gauge` set them out) beside the drawn ones; a warning with the difference where
   no bed joint in the rule's range could bring them together;
-- lift per day: each brick's lift (day of work, 1 = first) from the height of its top;
+- lift per day: each brick's and lintel's lift (day of work, 1 = first) from the height of its
+  top, the build order laid lift by lift, and the day boundaries of the order;
 - movement joints: a run longer than the rule's spacing gets joints laid through its courses
   (:mod:`kbts.movement`), reported with their positions;
 - slenderness: a free-standing wall (free at both ends, no junctions) whose effective height
@@ -98,20 +99,50 @@ def built_openings(plan, ctxs, warnings: list[str]) -> list[dict]:
     return out
 
 
-def lifts(table, ctxs) -> tuple[np.ndarray, dict]:
-    """Per brick its lift (1 = the first day's work), from the height of its top above the
-    wall's base and the run's ``lift_per_day`` rule; and ``{"rule", "lift_per_day_m"}``."""
-    lift = np.ones(len(table), dtype=np.int64)
+def lifts(run: np.ndarray, bottom: np.ndarray, top: np.ndarray, ctxs) -> tuple[np.ndarray, dict]:
+    """Per item (bricks, then lintels: their ``run``, the height of their underside and top in
+    the site frame [m]) its day's lift (1 = the first day's work) under each run's
+    ``lift_per_day`` rule, so no day lays more than the rule's height of any wall: each day ends
+    at the highest course top within the rule's height of the previous day's (the gauge rod's
+    course lines; fixed bands of the rule's height let a day lay 1.507 m). A run standing on a
+    higher base (an upper storey) starts after the days of everything below its base. Returns (lifts, ``{"rule", "lift_per_day_m"}``);
+    without the rule every item is lift 1. :func:`kbts.sequence.build_sequence` orders the build
+    by lift first, then keeps every item after its supports."""
+    lift = np.ones(len(run), dtype=np.int64)
     info = {}
-    for ctx in ctxs:
+    for ctx in sorted(ctxs, key=lambda c: c.base_z):
         if ctx.rules is None or ctx.rules.lift_per_day is None:
             continue
         per = float(ctx.rules.lift_per_day.value)
-        sel = table.run == ctx.index
-        top = table.z[sel] + table.height[sel] / 2 - ctx.base_z
-        lift[sel] = np.maximum(1, np.ceil(top / per - 1e-9)).astype(np.int64)
+        sel = np.flatnonzero(run == ctx.index)
+        below = (run != ctx.index) & (bottom < ctx.base_z - 1e-6)
+        offset = int(lift[below].max()) if np.any(below) else 0
+        levels = np.unique(np.round(top[sel], 6))
+        day, start = np.empty(len(levels), dtype=np.int64), ctx.base_z
+        d, prev = 1, ctx.base_z
+        for i, lv in enumerate(levels):  # a new day where this level would take the day past the rule
+            if lv - start > per + 1e-9 and prev > start:
+                d, start = d + 1, prev
+            day[i], prev = d, lv
+        lift[sel] = offset + day[np.searchsorted(levels, np.round(top[sel], 6))]
         info = {"rule": ctx.rules.lift_per_day.rule, "lift_per_day_m": per}
     return lift, info
+
+
+def lift_days(table, lintels) -> list[dict]:
+    """The day boundaries of the build order: per lift, the first and last ``seq``, the bricks
+    and lintels laid and the top reached (site frame [m])."""
+    days = []
+    lt_lift = np.array([lt.lift for lt in lintels], dtype=np.int64)
+    lt_seq = np.array([lt.seq for lt in lintels], dtype=np.int64)
+    lt_top = np.array([lt.z + lt.height / 2 for lt in lintels])
+    for d in np.unique(np.concatenate((table.lift, lt_lift))).tolist():
+        sb, sl = table.lift == d, lt_lift == d
+        seqs = np.concatenate((table.seq[sb], lt_seq[sl]))
+        tops = np.concatenate((table.z[sb] + table.height[sb] / 2, lt_top[sl]))
+        days.append({"lift": int(d), "first_seq": int(seqs.min()), "last_seq": int(seqs.max()),
+                     "bricks": int(sb.sum()), "lintels": int(sl.sum()), "top_z_m": round(float(tops.max()), 6)})
+    return days
 
 
 def movement_joints(plan, ctxs, warnings: list[str]) -> list[dict]:

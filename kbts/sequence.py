@@ -2,9 +2,12 @@
 
 Every brick above course 1 rests on the bricks (of its own wall and of the walls bonded to it
 at corners and T-junctions) and lintels directly under it; each lintel rests on the bricks under
-its bearings. The build order sorts all items by the height of their underside (then by run and
-position along it), so every item comes after everything that supports it: a supporter's top
-is below the supported item's underside, hence so is its own underside.
+its bearings. The build order sorts all items by their day's lift (the masonry rule
+``lift_per_day``, :func:`kbts.masonry_checks.lifts`), then by the height of their underside (then
+by run and position along it), so every item comes after everything that supports it: a
+supporter's top is below the supported item's underside, hence so is its own underside, and a
+supporter is never in a later lift (lifts are raised along the supports where walls on
+different bases are bonded).
 
 Supports are found without pairwise search: per run, candidates (in the run's frame, partner
 walls' bricks rotated into it) are sorted by (course, start along the run) and each brick looks
@@ -24,14 +27,16 @@ EPS_OVERLAP = 1e-6  # 1 um: overlaps smaller than this do not support [m]
 LEVEL_STRIDE = 1.0e4  # separates courses in the sort key; larger than any run [m]
 
 
-def _order(cols: dict, lintels: list) -> np.ndarray:
-    """Ranks (seq) of bricks (first) and lintels (after) in build order."""
+def _order(cols: dict, lintels: list, lift: np.ndarray | None = None) -> np.ndarray:
+    """Ranks (seq) of bricks (first) and lintels (after) in build order: by ``lift`` (the day's
+    work, per item; None: one), then by the height of the underside."""
     zb = np.concatenate((cols["z"] - cols["height"] / 2, [lt.z - lt.height / 2 for lt in lintels]))
     flag = np.concatenate((np.ones(len(cols["z"])), np.zeros(len(lintels))))
     run = np.concatenate((cols["run"], [lt.run for lt in lintels])).astype(float)
     sc = np.concatenate(((cols["s0"] + cols["s1"]) / 2, [(lt.s0 + lt.s1) / 2 for lt in lintels]))
     oc = np.concatenate(((cols["o0"] + cols["o1"]) / 2, np.zeros(len(lintels))))
-    order = np.lexsort((oc, sc, run, flag, np.round(zb, 5)))
+    day = np.ones(len(zb)) if lift is None else np.asarray(lift, dtype=float)
+    order = np.lexsort((oc, sc, run, flag, np.round(zb, 5), day))
     seq = np.empty(len(order), dtype=np.int64)
     seq[order] = np.arange(len(order))
     return seq
@@ -141,24 +146,60 @@ def supports(cols: dict, lintels: list, junc: Junctions):
     return ptr, pc.astype(np.int64), np.minimum(frac, 1.0), lint_sup
 
 
-def build_sequence(cols: dict, lintels: list, junc: Junctions):
-    """Order bricks and lintels for building and find what supports each.
+def _settle_lifts(item_lift: np.ndarray, ptr: np.ndarray, idx: np.ndarray, lint_sup: list, n: int) -> np.ndarray:
+    """Lifts (bricks, then lintels) raised until no item's lift is below one of its supports'
+    (walls on different bases bonded together); at most one pass per course in practice."""
+    owner = np.repeat(np.arange(n), np.diff(ptr))
+    cur = item_lift.copy()
+    for _ in range(len(cur) + 1):
+        new = cur.copy()
+        if len(idx):
+            np.maximum.at(new, owner, cur[idx])
+        for i, sup in enumerate(lint_sup):
+            if sup:
+                new[n + i] = max(new[n + i], int(cur[list(sup)].max()))
+        if np.array_equal(new, cur):
+            break
+        cur = new
+    return cur
 
-    Returns (BrickTable in build order, lintels with ``seq`` and ``supports`` (brick row
-    indices of the returned table))."""
+
+def _ordered(cols: dict, lintels: list, junc: Junctions, lift):
     n = len(cols["z"])
-    seq = _order(cols, lintels)
+    seq = _order(cols, lintels, lift)
     perm = np.argsort(seq[:n], kind="stable")  # bricks in build order
     cols = {k: (v[perm] if isinstance(v, np.ndarray) and len(v) == n else v) for k, v in cols.items()}
+    return seq, perm, cols, supports(cols, lintels, junc)
+
+
+def build_sequence(cols: dict, lintels: list, junc: Junctions, lift: np.ndarray | None = None):
+    """Order bricks and lintels for building and find what supports each.
+
+    ``lift``: per item (bricks in ``cols`` order, then lintels) its day's lift
+    (:func:`kbts.masonry_checks.lifts`); the order lays lift by lift, each by height, and an
+    item is never in an earlier lift than what it rests on (its lift is raised if need be).
+    Returns (BrickTable in build order with ``lift``, lintels with ``seq``, ``supports`` (brick
+    row indices of the returned table) and ``lift``)."""
+    n = len(cols["z"])
+    item_lift = np.ones(n + len(lintels), dtype=np.int64) if lift is None else np.asarray(lift, dtype=np.int64)
+    seq, perm, pcols, (ptr, idx, frac, lint_sup) = _ordered(cols, lintels, junc, item_lift)
+    mine = np.concatenate((item_lift[:n][perm], item_lift[n:]))  # in the ordered numbering
+    settled = _settle_lifts(mine, ptr, idx, lint_sup, n)
+    if not np.array_equal(settled, mine):
+        item_lift = item_lift.copy()
+        item_lift[perm] = settled[:n]
+        item_lift[n:] = settled[n:]
+        seq, perm, pcols, (ptr, idx, frac, lint_sup) = _ordered(cols, lintels, junc, item_lift)
+    cols = pcols
     bseq = seq[:n][perm]
-    ptr, idx, frac, lint_sup = supports(cols, lintels, junc)
     table = BrickTable(
         id=cols["id"], wall=cols["wall"], wall_index=cols["wall_index"], run=cols["run"], course=cols["course"],
         kind=cols["kind"], brick=cols["brick"], length=cols["length"], along=cols["along"], across=cols["across"],
         header=cols["header"], s0=cols["s0"], s1=cols["s1"], o0=cols["o0"], o1=cols["o1"], x=cols["x"],
         y=cols["y"], z=cols["z"], yaw=cols["yaw"], height=cols["height"], seq=bseq, support_ptr=ptr,
-        support_idx=idx, support_fraction=frac)
-    out_l = [replace(lt, seq=int(seq[n + i]), supports=lint_sup[i]) for i, lt in enumerate(lintels)]
+        support_idx=idx, support_fraction=frac, lift=item_lift[:n][perm])
+    out_l = [replace(lt, seq=int(seq[n + i]), supports=lint_sup[i], lift=int(item_lift[n + i]))
+             for i, lt in enumerate(lintels)]
     return table, out_l
 
 
