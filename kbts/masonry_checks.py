@@ -105,9 +105,10 @@ def lifts(run: np.ndarray, bottom: np.ndarray, top: np.ndarray, ctxs) -> tuple[n
     ``lift_per_day`` rule, so no day lays more than the rule's height of any wall: each day ends
     at the highest course top within the rule's height of the previous day's (the gauge rod's
     course lines; fixed bands of the rule's height let a day lay 1.507 m). A run standing on a
-    higher base (an upper storey) starts after the days of everything below its base. Returns (lifts, ``{"rule", "lift_per_day_m"}``);
-    without the rule every item is lift 1. :func:`kbts.sequence.build_sequence` orders the build
-    by lift first, then keeps every item after its supports."""
+    higher base (an upper storey) starts after the days of everything below its base. Returns
+    (lifts, ``{"rule", "lift_per_day_m"}``); without the rule every item is lift 1.
+    :func:`kbts.sequence.build_sequence` orders the build by lift first, then keeps every item
+    after its supports."""
     lift = np.ones(len(run), dtype=np.int64)
     info = {}
     for ctx in sorted(ctxs, key=lambda c: c.base_z):
