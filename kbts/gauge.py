@@ -261,7 +261,9 @@ def group_levels(walls, bricks: list, catalog, rules, n_courses, marks_only: boo
     else:
         tops: dict[int, list[float]] = {}
         for w, b in zip(walls, bricks):  # the tops of the walls, on the courses they have (walls of one course
-            tops.setdefault(n_courses(w, b), []).append(w.height)  # count but different heights: their mean)
+            if getattr(w, "courses", None) is not None:  # count but different heights: their mean), but not
+                continue  # a levelled wall's: its levelling course takes up its top (kbts.levelling)
+            tops.setdefault(n_courses(w, b), []).append(w.height)
         marks.extend(Mark(float(np.mean(v)) - h, side=0, course=k) for k, v in tops.items())
     lv = set_out(n, h, bed, float(lo.value), float(hi.value), marks)
     return lv, (lo.rule if lo.rule == hi.rule else f"{lo.rule}+{hi.rule}")

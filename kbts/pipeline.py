@@ -10,7 +10,8 @@ planned once).
 
 Storeys: a plan whose walls stand on each other (the storeys of a CAD import) is laid as one
 plan, bottom up (:mod:`kbts.storeys`): walls that another stands on keep the whole courses
-below it, each wall of the document keeps its ``storey``, and the document lists the
+below it and are finished with a levelling course of units cut to height that reaches it
+(:mod:`kbts.levelling`), each wall of the document keeps its ``storey``, and the document lists the
 ``storeys`` bottom up. With a robot, the site planner is given the whole plan: it judges what the
 robot can reach (select storeys with the ``storeys`` import option, ``--storey`` in the CLI).
 """
@@ -21,6 +22,7 @@ from dataclasses import dataclass
 
 from kbts.errors import KbtsError
 from kbts.layout import Layout, LayoutOptions, layout_plan
+from kbts.levelling import apply as apply_levelling
 from kbts.storeys import cap_stacked, storey_groups, storeys_doc
 from motion.progress import Cancel, Progress, check_cancel
 
@@ -35,7 +37,7 @@ class PlanOutput:
     document: dict
     site: object = None  # kbts.site.SitePlan when a robot was given
     program: object = None  # kbts.program.Program when a robot was given
-    plan: object = None  # the kbts.spec.WallPlan laid (stacked walls cut to whole courses)
+    plan: object = None  # the kbts.spec.WallPlan laid (stacked walls cut to whole courses and their levelling course)
 
 
 def run_plan(plan, catalog, robot=None, progress: Progress | None = None, cancel: Cancel | None = None,
@@ -44,8 +46,12 @@ def run_plan(plan, catalog, robot=None, progress: Progress | None = None, cancel
     its storeys bottom up (see the module docstring); ``site_options``: the site planner's
     (:class:`kbts.site_options.SiteOptions` or its dict)."""
     groups = storey_groups(plan)
-    plan, stack_warnings = cap_stacked(plan, catalog)
+    plan, stack_warnings, levelling = cap_stacked(plan, catalog)
     layout = layout_plan(plan, catalog, progress=progress, cancel=cancel, options=options)
+    layout, level_warnings = apply_levelling(layout, plan, levelling, catalog)
+    stack_warnings = stack_warnings + level_warnings
+    if levelling:  # the laid plan's walls end where their levelling course does
+        plan = plan.model_copy(update={"walls": [w.plain() if hasattr(w, "plain") else w for w in plan.walls]})
     if stack_warnings:
         layout.warnings[:0] = stack_warnings
     check_cancel(cancel, "plan")

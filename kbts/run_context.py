@@ -77,6 +77,11 @@ def course_pitch(w, b) -> float:
 
 
 def n_courses(w, b) -> int:
+    """The wall's height over the course pitch, rounded; a wall finished with a levelling course
+    (:class:`kbts.levelling.LevelledWall`) has the count it was given."""
+    fixed = getattr(w, "courses", None)
+    if fixed is not None:
+        return fixed
     return max(1, int(math.floor(w.height / course_pitch(w, b) + 0.5 + 1e-9)))
 
 

@@ -10,8 +10,10 @@ needs beyond that:
   its last course may end up to half a course above its drawn top. Where another wall stands on
   it (their footprints overlap in plan and the upper wall's base lies inside the lower wall's
   courses), that would put bricks of both into the same space: the lower wall is laid with the
-  whole courses that fit under the upper wall's base, and a warning says how much is left to
-  fill (a levelling course or the slab's bearing, which the layout does not lay).
+  whole courses that fit under the upper wall's base and, where the catalogue's rule
+  ``levelling-course`` applies, a levelling course of units cut to height that reaches it
+  (:mod:`kbts.levelling`); without that rule, or where no cut unit fits, a warning says how
+  much is left to fill.
 - :func:`storey_groups` and :func:`storeys_doc`: each storey's walls, bottom up, for the output
   document (``walls[i].storey`` and ``storeys``), the plots and the summaries.
 
@@ -47,13 +49,18 @@ def _courses(height: float, pitch: float) -> int:
 
 
 def cap_stacked(plan, catalog):
-    """``(plan, warnings)``: ``plan`` with each wall that another wall stands on cut to the whole
-    courses below that wall's base (see the module docstring); the same plan object when none
-    is. Walls whose base lies below the lower wall's first course cannot be stacked: left as
-    they are (the layout judges them)."""
+    """``(plan, warnings, levelling)``: ``plan`` with each wall that another wall stands on cut
+    to the whole courses below that wall's base, plus the course(s) its levelling course takes
+    (``levelling``: the :class:`kbts.levelling.Levelling` of each, for
+    :func:`kbts.levelling.apply` after the layout); see the module docstring. The same plan
+    object when no wall stands on another. Walls whose base lies below the lower wall's first
+    course cannot be stacked: left as they are (the layout judges them)."""
+    from kbts.catalog.rules import resolve_masonry
+    from kbts.levelling import LevelledWall, Levelling, choose
+
     walls = plan.walls
     if len(walls) < 2:
-        return plan, []
+        return plan, [], []
     pitch = [_pitch(w, catalog) for w in walls]
     top = [w.base_z + _courses(w.height, p) * p for w, p in zip(walls, pitch)]
     polys = [shapely.LineString([w.start, w.end]).buffer(w.thickness / 2, cap_style="flat") if w.length > 0
@@ -62,19 +69,33 @@ def cap_stacked(plan, catalog):
     lid: dict[int, tuple[float, str]] = {}  # lower wall -> (lowest base standing on it, that wall's id)
     for i, k in zip(*tree.query(polys, predicate="intersects")):
         lo, up = walls[i], walls[k]
-        if i == k or not (lo.base_z + TOL_Z < up.base_z < top[i] - TOL_Z):
+        # the upper wall stands in the lower's courses, or on its drawn top above its last whole course
+        if i == k or not (lo.base_z + TOL_Z < up.base_z < max(top[i] - TOL_Z, lo.base_z + lo.height + TOL_Z)):
             continue
         if polys[i].intersection(polys[k]).area < MIN_AREA:
             continue
         if i not in lid or up.base_z < lid[i][0]:
             lid[i] = (up.base_z, up.id)
     if not lid:
-        return plan, []
+        return plan, [], []
     warnings = []
+    levelling = []
     new = list(walls)
     for i, (z, above) in sorted(lid.items()):
         w = walls[i]
-        n = int(math.floor((z - w.base_z) / pitch[i] + 1e-9))
+        rel = z - w.base_z
+        n = int(math.floor(rel / pitch[i] + 1e-9))
+        if rel - n * pitch[i] < TOL_Z:
+            continue  # whole courses reach it
+        rule = resolve_masonry(catalog, w.brick, w.mortar).levelling_course_min_height
+        b = catalog.brick(w.brick)
+        pick = choose(rel, pitch[i], b.height, w.bed_joint, float(rule.value)) if rule is not None else None
+        lintel = _lintel_in(w, b, catalog, pitch[i], pick[0][0]) if pick is not None else None
+        if pick is not None and lintel is None:
+            courses, unit = pick
+            levelling.append(Levelling(w.id, rel, courses, unit, rule.rule, above))
+            new[i] = LevelledWall(**w.model_copy(update={"height": rel}).model_dump(), courses=courses[-1])
+            continue
         if n < 1:
             continue  # not even one course fits under it: left to the layout's checks
         h = n * pitch[i]
@@ -82,11 +103,35 @@ def cap_stacked(plan, catalog):
         # openings with no whole course left above them for a lintel
         bare = [o.id for o in w.openings if o.head > h - pitch[i] + 1e-9]
         warnings.append(
-            f"wall {w.id!r}: {n} courses ({h:.3f} m) under wall {above!r} standing on it at {z - w.base_z:.3f} m "
-            f"above its base; {z - w.base_z - h:.3f} m left to fill (levelling course or bearing, not laid)"
+            f"wall {w.id!r}: {n} courses ({h:.3f} m) under wall {above!r} standing on it at {rel:.3f} m "
+            f"above its base; {rel - h:.3f} m left to fill ("
+            + ("no levelling-course rule in the catalogue" if rule is None else
+               "no unit cut to height fits" if pick is None else
+               f"the lintel over opening {lintel!r} would take the levelling course")
+            + ", not laid)"
             + (f"; no course is left above opening(s) {', '.join(map(repr, bare))} for a lintel: it belongs in "
                "that strip" if bare else ""))
-    return plan.model_copy(update={"walls": new}), warnings
+    return plan.model_copy(update={"walls": new}), warnings, levelling
+
+
+def _lintel_in(w, b, catalog, pitch: float, first: int) -> str | None:
+    """The first opening of ``w`` whose lintel takes a course from ``first`` up (on nominal
+    course levels, as :func:`kbts.gauge.group_levels` places them; a lintel the catalogue lacks
+    is the layout's to refuse), else None."""
+    from kbts.errors import CatalogError
+    from kbts.openings import choose_lintel, lintel_slots
+
+    for o in w.openings:
+        if o.head >= w.height - 1e-9:
+            continue
+        try:
+            lt = choose_lintel(catalog, o.width, w.thickness, b.height, w.bed_joint)
+        except CatalogError:
+            continue
+        kl = max(1, math.ceil((o.head - 5e-3 - w.bed_joint) / pitch - 1e-6) + 1)
+        if kl + lintel_slots(lt.height, b.height, w.bed_joint) - 1 >= first:
+            return o.id
+    return None
 
 
 def storeys_doc(plan, layout) -> list[dict]:

@@ -67,3 +67,13 @@ rules:
     parameters:
       slenderness_limit: 27.0
       free_standing_effective_height_factor: 2.0
+  - id: levelling-course
+    name: A levelling course of units cut to height where whole courses do not reach the storey above
+    source: >-
+      Site practice (DIN EN 1996-2 / DIN 4172 Massordnung im Hochbau: storey heights are set out in
+      courses; where a storey height is not whole courses, the last course under the slab is a
+      levelling course, Ausgleichsschicht, of units cut to height): the wall reaches the slab or
+      the wall standing on it. No unit is cut lower than 40 mm (it cannot be cut cleanly or
+      bedded): where the strip left is thinner, the last two courses share it, both cut.
+    parameters:
+      levelling_course_min_height: 0.040   # [m]

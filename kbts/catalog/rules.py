@@ -86,11 +86,13 @@ _PARAM_SPECS: dict[str, tuple[str, str]] = {
     "movement_joint_width": ("m", "positive"),
     "slenderness_limit": ("", "positive"),
     "free_standing_effective_height_factor": ("", "positive"),
+    "levelling_course_min_height": ("m", "positive"),
 }
 PARAMETER_NAMES: tuple[str, ...] = tuple(_PARAM_SPECS)
 MASONRY_PARAMETERS: tuple[str, ...] = (
     "min_cut_length", "gauge_bed_joint_min", "gauge_bed_joint_max", "lap_height_fraction", "lap_min_length",
-    "lift_per_day", "movement_joint_spacing", "movement_joint_width", "slenderness_limit", "free_standing_effective_height_factor")
+    "lift_per_day", "movement_joint_spacing", "movement_joint_width", "slenderness_limit", "free_standing_effective_height_factor",
+    "levelling_course_min_height")
 
 
 @dataclass(frozen=True)
@@ -363,7 +365,9 @@ class MasonryRules:
     height of wall built in one day [m]; movement_joint_spacing: the longest wall without a
     movement joint [m], movement_joint_width: the gap such a joint leaves [m]; slenderness_limit: the largest effective height over thickness [-],
     with free_standing_effective_height_factor: effective height over height of a wall free at
-    its top and ends [-]."""
+    its top and ends [-]; levelling_course_min_height: a wall whose whole courses stop short of
+    a wall or storey standing on it is finished with a levelling course of units cut to height
+    (:mod:`kbts.levelling`), no unit cut lower than this [m]."""
 
     brick: str
     mortar: str
@@ -377,6 +381,7 @@ class MasonryRules:
     movement_joint_width: Param | None = None
     slenderness_limit: Param | None = None
     free_standing_effective_height_factor: Param | None = None
+    levelling_course_min_height: Param | None = None
 
     def value(self, name: str, default: float) -> float:
         p = getattr(self, name)

@@ -88,10 +88,18 @@ def test_two_storey_ifc_is_laid_in_one_plan_bottom_up(catalog):
     assert [(s["name"], s["base_z"], len(s["walls"])) for s in doc["storeys"]] == [("EG", 0.0, 2), ("OG", 1.02, 2)]
     assert {w["id"]: w["storey"] for w in doc["walls"]} == {w.id: w.storey for w in plan.walls}
     assert sum(s["bricks"] for s in doc["storeys"]) == len(t)
-    # the lower walls stop under the upper ones: 13 courses (0.975 m), and it is said
+    # the lower walls reach the upper ones: 13 whole courses (0.975 m) leave 45 mm, too thin
+    # for a unit cut to height (35 mm under a 10 mm joint, below the rule's 40 mm), so the last
+    # two courses share the last 120 mm (two 50 mm units, each under its joint)
     low = {w["id"]: w for w in doc["walls"] if w["storey"] == "EG"}
-    assert all(w["courses"] == 13 for w in low.values())
-    assert sum("left to fill" in w for w in doc["warnings"]) == 2
+    assert all(w["courses"] == 14 for w in low.values())
+    assert all(abs(w["built_height"] - 1.02) < 1e-9 for w in low.values())
+    assert not any("left to fill" in w for w in doc["warnings"])
+    lev = doc["masonry"]["levelling"]
+    assert sorted(r["wall"] for r in lev) == sorted(low) and all(r["rule"] == "levelling-course" for r in lev)
+    assert all(r["courses"] == [13, 14] and np.allclose(r["unit_height_mm"], [50.0, 50.0]) for r in lev)
+    cut = doc["quantities"]["cuts"]["heights_mm"]
+    assert set(cut) == {"50"} and cut["50"] == sum(r["units"] for r in lev)
     # bottom up: every brick of the lower storey is built before any of the upper one
     storey_of = {w.id: w.storey for w in plan.walls}
     seq_eg = [int(s) for s, w in zip(t.seq, t.wall) if storey_of[w] == "EG"]
@@ -184,9 +192,87 @@ def test_a_wall_under_another_keeps_the_whole_courses_below_it(catalog):
     doc = _two_storeys(h=1.02, z=1.02)
     doc["walls"][0]["openings"] = [{"id": "D", "kind": "door", "offset": 0.5, "width": 0.9, "sill": 0.0, "head": 0.95}]
     plan = parse_plan(doc)
-    capped, warnings = cap_stacked(plan, catalog)
+    # without the levelling-course rule: the whole courses below, the strip warned
+    from dataclasses import replace
+
+    bare = replace(catalog, rules={k: r for k, r in catalog.rules.items() if k != "levelling-course"})
+    capped, warnings, levelling = cap_stacked(plan, bare)
+    assert levelling == []
     assert [round(w.height, 6) for w in capped.walls] == [0.975, 0.975, 1.02, 1.02]  # 13 courses of 75 mm
     assert len(warnings) == 2 and all("0.045 m left to fill" in w for w in warnings)
     assert "'D' for a lintel" in warnings[0] and "lintel" not in warnings[1]
-    same, none = cap_stacked(parse_plan(_two_storeys(h=0.975, z=0.975)), catalog)
-    assert none == [] and [w.height for w in same.walls] == [0.975] * 4
+    # with it: the lower walls reach 1.02 m, the last two courses cut to 50 mm, except where
+    # the door's lintel would sit in them (kept to whole courses, said why)
+    capped, warnings, levelling = cap_stacked(plan, catalog)
+    assert len(warnings) == 1 and "'S-EG'" in warnings[0] and "lintel over opening 'D'" in warnings[0]
+    assert [lv.wall for lv in levelling] == ["E-EG"]
+    assert levelling[0].courses == (13, 14) and abs(levelling[0].unit - 0.05) < 1e-9
+    assert [round(w.height, 6) for w in capped.walls] == [0.975, 1.02, 1.02, 1.02]
+    capped, warnings, levelling = cap_stacked(parse_plan(_two_storeys(h=1.02, z=1.02)), catalog)
+    assert warnings == [] and [lv.wall for lv in levelling] == ["S-EG", "E-EG"]
+    same, none, lev = cap_stacked(parse_plan(_two_storeys(h=0.975, z=0.975)), catalog)
+    assert none == [] and lev == [] and [w.height for w in same.walls] == [0.975] * 4
+
+
+def test_choose_levelling_reaches_any_top():
+    from hypothesis import given, settings
+    from hypothesis import strategies as st
+
+    from kbts.levelling import choose
+
+    @settings(max_examples=200, deadline=None)
+    @given(top=st.floats(0.05, 4.0), h=st.floats(0.05, 0.3), bed=st.floats(0.0, 0.015), mn=st.floats(0.01, 0.06))
+    def prop(top, h, bed, mn):
+        pitch = h + bed
+        pick = choose(top, pitch, h, bed, mn)
+        n = int(top / pitch + 1e-9)
+        strip = top - n * pitch
+        if pick is None:  # whole courses, or a wall too low for units of mn cut to its height
+            assert strip < 1e-6 or top / (n + 1) - bed < mn + 1e-9
+            return
+        courses, unit = pick
+        assert mn - 1e-9 <= unit <= h + 1e-9 and courses[-1] == n + 1 and courses[0] >= 1
+        assert list(courses) == list(range(courses[0], n + 2))
+        whole = courses[0] - 1
+        # the whole courses and the cut ones (each on its bed joint) end at the top
+        assert abs(whole * pitch + len(courses) * (bed + unit) - top) < 1e-9
+        if len(courses) > 1:  # the fewest courses cut: one fewer would need units below mn
+            k = len(courses) - 1
+            assert ((k - 1) * pitch + strip) / k - bed < mn + 1e-9
+    prop()
+
+
+@pytest.mark.parametrize("storey", [2.7, 2.62, 2.51, 2.875])
+def test_lower_storey_reaches_the_upper_one_at_any_storey_height(catalog, storey):
+    """A house of two storeys of 240 mm block walls (an L, a corner window under the upper
+    storey), at storey heights that are not whole courses: the lower walls end on the upper
+    storey's base, with no overlapping units, the cut units in the cut list."""
+    import numpy as np
+
+    from kbts.importers import read_plan_bytes
+    from kbts.pipeline import run_plan
+    from tests.kbts.ifc_models import Model
+
+    m = Model()
+    for st, z in (("EG", 0.0), ("OG", storey)):
+        m.wall(f"S-{st}", (0, 0), (5, 0), storey, [("Ziegel", 0.24)], storey=st, z=z)
+        m.wall(f"E-{st}", (5, 0), (5, 4), storey, [("Ziegel", 0.24)], storey=st, z=z)
+    res = read_plan_bytes(m.bytes(), "house.ifc", catalog=catalog)
+    plan = parse_plan(res.plan)
+    check_plan(plan, catalog)
+    out = run_plan(plan, catalog)
+    t, doc = out.layout.bricks, out.document
+    assert overlapping_pairs(t) == 0
+    low = np.array([w.endswith("-EG") for w in t.wall])
+    top = np.asarray(t.z) + np.asarray(t.height) / 2
+    assert abs(float(top[low].max()) - storey) < 1e-6  # reaches the upper storey's base
+    assert float(np.min(np.asarray(t.z)[~low] - np.asarray(t.height)[~low] / 2)) >= storey - 1e-9
+    lev = doc["masonry"]["levelling"]
+    assert sorted(r["wall"] for r in lev) == ["E-EG", "S-EG"]
+    assert sum(doc["quantities"]["cuts"]["heights_mm"].values()) == sum(r["units"] for r in lev)
+    # every unit of the lower walls is whole height except those of the levelling course(s)
+    courses = {r["wall"]: set(r["courses"]) for r in lev}
+    cut = np.array([c in courses.get(w, ()) for w, c in zip(t.wall, t.course)])
+    h = np.asarray(t.height)
+    assert np.allclose(h[low & ~cut], h[~low].max()) and np.all(h[low & cut] < h[~low].max())
+    assert all(w["built_height"] == pytest.approx(storey) for w in doc["walls"] if w["storey"] == "EG")

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from kbts.catalog import Catalog
@@ -92,6 +93,20 @@ def test_fzk_haus_storeys_and_gables(catalog):
     from kbts.export_ifc import layout_ifc
 
     out = run_plan(plan, catalog)
+    # the 2.7 m storey is not whole 250 mm courses: the outer walls under the upper storey end
+    # on it with a levelling course of units cut to 188 mm (200 mm where the gauge rod set the
+    # joints below at 10 mm), in the cut list; the one whose terrace door's lintel would sit in
+    # that course keeps its whole courses, and says so
+    lev = {r["wall"]: r for r in out.document["masonry"]["levelling"]}
+    assert set(lev) == {"Wand-Ext-ERDG-1", "Wand-Ext-ERDG-2", "Wand-Ext-ERDG-3"}
+    assert all(r["courses"] == [11] and r["rule"] == "levelling-course" and abs(r["top"] - 2.7) < 1e-9
+               and all(150 < u < 238 for u in r["unit_height_mm"]) for r in lev.values())
+    assert sum(out.document["quantities"]["cuts"]["heights_mm"].values()) == sum(r["units"] for r in lev.values())
+    assert any("'Wand-Ext-ERDG-4'" in w and "lintel over opening 'Terrassentuer'" in w for w in out.document["warnings"])
+    t = out.layout.bricks
+    low = np.isin(t.wall, list(lev))
+    assert abs(float(np.max(t.z[low] + t.height[low] / 2)) - 2.7) < 1e-9
+    assert overlapping_pairs(t) == 0
     model = ifcopenshell.file.from_string(layout_ifc(out.document, source=path.read_bytes(), plan=out.plan))
     assert len(model.by_type("IfcWall")) == 13  # no new walls
     per_storey: dict = {}
