@@ -84,9 +84,36 @@ def _reach(forb: np.ndarray, q: float, reach: np.ndarray | None) -> np.ndarray:
     return np.full(len(forb), q) if reach is None else np.minimum(reach, q)
 
 
+_RESPLIT_CACHE: dict = {}
+_RESPLIT_CACHE_MAX = 50_000  # entries (each a few hundred bytes); cleared when full
+
+
 def resplit(x0: float, x1: float, n: int, pmin: float, pmax: float, j: float,
             forb: np.ndarray, q: float, std: np.ndarray = np.empty(0),
             reach: np.ndarray | None = None) -> np.ndarray | None:
+    """:func:`_resplit`, memoised: the repair asks the same question again and again (the same
+    window of the same course pattern over the same joints below, course after course and
+    window size after window size), and the answer is a pure function of the question. The key
+    holds the arguments exactly and only the forbidden positions the answer can depend on
+    (those from two before ``x0`` to two after ``x1``: :func:`_clear` looks no further), so a
+    cached answer is the very one a fresh call gives."""
+    forb = np.asarray(forb, dtype=float)
+    rch = _reach(forb, q, reach)
+    a = max(0, int(np.searchsorted(forb, x0)) - 2)
+    b = min(len(forb), int(np.searchsorted(forb, x1)) + 2)
+    fl, rl = forb[a:b], rch[a:b]
+    key = (x0, x1, n, pmin, pmax, j, q, fl.tobytes(), rl.tobytes(), np.asarray(std, dtype=float).tobytes())
+    hit = _RESPLIT_CACHE.get(key, False)
+    if hit is False:
+        if len(_RESPLIT_CACHE) >= _RESPLIT_CACHE_MAX:
+            _RESPLIT_CACHE.clear()
+        hit = _RESPLIT_CACHE[key] = _resplit(x0, x1, n, pmin, pmax, j, fl, q, std, rl)
+    return None if hit is None else hit.copy()
+
+
+def _resplit(x0: float, x1: float, n: int, pmin: float, pmax: float, j: float,
+             forb: np.ndarray, q: float, std: np.ndarray = np.empty(0),
+             reach: np.ndarray | None = None) -> np.ndarray | None:
     """Joint centres (n-1,) that split ``[x0, x1]`` into n pieces of length in [pmin, pmax],
     each joint at least ``q`` from every ``forb`` position (sorted) [m]; None if impossible.
     Among the feasible splits, standard pieces (lengths ``std`` [m]: whole, half and
@@ -196,6 +223,8 @@ def repair(starts, ends, elems, bounds, repair_elem, forb, q, j, max_iter: int =
                 cuts = int(np.sum(1.0 - _standard(bounds_[1] - bounds_[0], std)))
                 if best is None or cuts < best[0]:
                     best = (cuts, n, ys)
+                    if cuts == 0:
+                        break  # none can have fewer: the rest would not be chosen
             if best is not None:
                 _, n, ys = best
                 ns = np.concatenate(([starts[w0]], ys + j / 2))
