@@ -75,8 +75,8 @@ def _clear(x: np.ndarray, forb: np.ndarray, reach: np.ndarray) -> np.ndarray:
     i = np.searchsorted(forb, x)
     out = np.full(np.shape(x), np.inf)
     for o in (-2, -1, 0, 1):
-        k = np.clip(i + o, 0, len(forb) - 1)
-        out = np.minimum(out, np.abs(x - forb[k]) - reach[k])
+        k = i + o  # clipped to the array by take (as np.clip, without its overhead on short arrays)
+        out = np.minimum(out, np.abs(x - forb.take(k, mode="clip")) - reach.take(k, mode="clip"))
     return out
 
 
