@@ -59,8 +59,8 @@ def cap_stacked(plan, catalog):
     from kbts.levelling import LevelledWall, Levelling, choose
 
     walls = plan.walls
-    if len(walls) < 2:
-        return plan, [], []
+    if len(walls) < 2 or max(w.base_z for w in walls) - min(w.base_z for w in walls) <= TOL_Z:
+        return plan, [], []  # one level: no wall can stand on another
     pitch = [_pitch(w, catalog) for w in walls]
     top = [w.base_z + _courses(w.height, p) * p for w, p in zip(walls, pitch)]
     polys = [shapely.LineString([w.start, w.end]).buffer(w.thickness / 2, cap_style="flat") if w.length > 0

@@ -125,9 +125,9 @@ def rebuild_junctions(leaves: list, warnings: list[str]) -> dict:
                 out_j = units[j] if ej == 1 else -units[j]
                 dj = float((x - q) @ out_j)
                 # rank from the outside of the corner among each wall's leaves meeting here
-                rank_i = sum(1 for k, c in enumerate(leaves) if c.element is a.element and k != i
+                rank_i = sum(1 for c in siblings[id(a.element)] if c is not a
                              and float((c.start - a.start) @ out_j) > 1e-6)
-                rank_j = sum(1 for k, c in enumerate(leaves) if c.element is b.element and k != j
+                rank_j = sum(1 for c in siblings[id(b.element)] if c is not b
                              and float((c.start - b.start) @ out_i) > 1e-6)
                 cost = abs(di) + abs(dj) + 10.0 * abs(rank_i - rank_j)
                 cands.append((cost, i, ei, j, ej, x, same))
