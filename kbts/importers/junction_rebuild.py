@@ -227,20 +227,20 @@ def separate_oblique(leaves: list, warnings: list[str]) -> int:
         c = abs(float(units[i] @ units[j]))
         if c >= 1 - TOL_PERP or _bonded(a, b, units[i], units[j]) or not _overlap(a, b, BUTT_GAP / 2):
             continue
-        # which end of a runs into b: the one nearer b's centre line
+        e = _end_into(a, b, units[j], c)
+        if e is None:
+            continue  # a passes b with its middle: b's end is trimmed when b's turn comes
+        # an oblique L (an end of each at the same place): the longer wall is the one cut back,
+        # so a short wall between two others keeps its length (cut back at both ends it could
+        # end up shorter than one unit and be lost)
+        eb = _end_into(b, a, units[i], c)
+        if eb is not None and _length(b) > _length(a) + 1e-9:
+            pa = a.start if e == 0 else a.end
+            pb = b.start if eb == 0 else b.end
+            if float(np.linalg.norm(pa - pb)) <= a.thickness + b.thickness + BUTT_GAP:
+                i, j, a, b, e = j, i, b, a, eb
         v = units[j]
         m = np.array([-v[1], v[0]])
-        lb = float(np.linalg.norm(b.end - b.start))
-        ends = []
-        for e_, q in ((0, a.start), (1, a.end)):
-            along = float((q - b.start) @ v)
-            perp = abs(float((q - b.start) @ m))
-            reach = b.thickness / 2 + a.thickness / max(1e-6, (1 - c * c) ** 0.5) + BUTT_GAP
-            if -a.thickness - BUTT_GAP <= along <= lb + a.thickness + BUTT_GAP and perp <= reach:
-                ends.append((perp, e_))
-        if not ends:
-            continue  # a passes b with its middle: b's end is trimmed when b's turn comes
-        e = min(ends)[1]
         p = a.start if e == 0 else a.end
         back = a.end if e == 0 else a.start
         d = units[i] if e == 1 else -units[i]
@@ -268,6 +268,26 @@ def separate_oblique(leaves: list, warnings: list[str]) -> int:
         warnings.append(f"{a.guid} meets {b.guid} at {ang:.0f} degrees: not bonded; butt-jointed "
                         f"({shift:.3f} m off its end)")
     return n
+
+
+def _length(lw) -> float:
+    return float(np.linalg.norm(lw.end - lw.start))
+
+
+def _end_into(a, b, ub: np.ndarray, c: float) -> int | None:
+    """The end of a (0 start, 1 end) that runs into b (``ub`` b's unit axis, ``c`` |cos| of
+    the angle between them): of the ends within reach of b's strip, the one nearer b's centre
+    line; None when a passes b with its middle."""
+    m = np.array([-ub[1], ub[0]])
+    lb = _length(b)
+    ends = []
+    for e_, q in ((0, a.start), (1, a.end)):
+        along = float((q - b.start) @ ub)
+        perp = abs(float((q - b.start) @ m))
+        reach = b.thickness / 2 + a.thickness / max(1e-6, (1 - c * c) ** 0.5) + BUTT_GAP
+        if -a.thickness - BUTT_GAP <= along <= lb + a.thickness + BUTT_GAP and perp <= reach:
+            ends.append((perp, e_))
+    return min(ends)[1] if ends else None
 
 
 def _move(lw, e: int, x: np.ndarray) -> None:

@@ -22,6 +22,9 @@ LINTEL_MARGIN = 0.015  # [m] kept beyond a lintel's end: the layout may shift it
 MIN_SILL = 0.0
 
 
+# bonds whose walls are one brick length thick (a stub of them can be laid in headers)
+THROUGH_BONDS = ("english", "flemish")
+
 def _courses(h: float, pitch: float) -> int:
     return int(math.floor(h / pitch + 0.5 + 1e-9))
 
@@ -151,7 +154,14 @@ def leaf_walls(leaf, catalog, used_ids: set[str], used_op_ids: set[str], warning
     pitch = brick.height + c.bed_joint
     u = (leaf.end - leaf.start)
     length = float(np.linalg.norm(u))
-    unit = brick.width if c.bond == "header" else brick.length
+    bond = c.bond
+    unit = brick.width if bond == "header" else brick.length
+    if length < unit and bond in THROUGH_BONDS and length >= brick.width:
+        # a one-brick wall shorter than a stretcher (a stub between walls it butts into): laid
+        # in headers, each through the wall, and cut headers, as a bricklayer lays a short pier
+        warnings.append(f"{leaf.guid}: {length:.3f} m long after its junctions, shorter than one {c.brick} "
+                        f"stretcher ({unit:.3f} m): laid in header bond instead of {bond} (rule short-wall-headers)")
+        bond, unit = "header", brick.width
     if length < unit:
         raise LeafNotLaid("shorter than one unit", f"{length:.3f} m long after its junctions, shorter than one "
                           f"{c.brick} ({unit:.3f} m)")
@@ -197,13 +207,13 @@ def leaf_walls(leaf, catalog, used_ids: set[str], used_op_ids: set[str], warning
             merged.append(o)
         w: dict[str, Any] = {
             "id": wid, "start": [r(a[0]), r(a[1])], "end": [r(b[0]), r(b[1])], "base_z": r(leaf.base_z),
-            "height": r(h), "thickness": r(c.thickness), "brick": c.brick, "bond": c.bond, "mortar": c.mortar,
+            "height": r(h), "thickness": r(c.thickness), "brick": c.brick, "bond": bond, "mortar": c.mortar,
             "bed_joint": r(c.bed_joint), "head_joint": r(c.head_joint), "openings": merged,
             "source": leaf.guid,
         }
         if c.rule == "plan defaults":  # the plan's defaults apply: the wall names only what the file gave
             for key in ("brick", "bond", "mortar", "bed_joint", "head_joint"):
-                if key not in leaf.props:
+                if key not in leaf.props and not (key == "bond" and bond != c.bond):
                     w.pop(key)
         elif c.rule in ("named brick", "Wallbuilder_Wall"):
             # the file's own values: joints only where it gave them (else the plan defaults)
@@ -212,7 +222,7 @@ def leaf_walls(leaf, catalog, used_ids: set[str], used_op_ids: set[str], warning
                     w.pop(key)
             if "mortar" not in leaf.props:
                 w.pop("mortar")
-            if "bond" not in leaf.props and c.rule == "named brick" and c.bond == "stretcher":
+            if "bond" not in leaf.props and c.rule == "named brick" and bond == "stretcher":
                 w.pop("bond")
         for key in ("head_joint_tolerance",):
             if key in leaf.props:

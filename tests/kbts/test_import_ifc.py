@@ -376,3 +376,47 @@ def test_committed_cad_files_are_current(tmp_path):
             if why:
                 stale[f"{n}{suffix}"] = why
     assert not stale, f"stale CAD files {stale}: run .venv/bin/python data/cad/make_cad.py"
+
+
+def _oblique_l_and_stub() -> bytes:
+    """A 3 m one-brick wall with a 0.5 m wall meeting its end at 60 degrees (an oblique L: not
+    bonded, butt-jointed), drawn first, and a lone 0.2 m stub."""
+    import math
+
+    from tests.kbts.ifc_models import Model
+
+    m = Model()
+    a = math.radians(60)
+    m.wall("B", (-0.5 * math.cos(a), 0.5 * math.sin(a)), (0, 0), 1.0, [("Ziegel", 0.24)])
+    m.wall("A", (0, 0), (3, 0), 1.0, [("Ziegel", 0.24)])
+    m.wall("S", (0, 3), (0.2, 3), 1.0, [("Ziegel", 0.24)])
+    return m.bytes()
+
+
+def test_an_oblique_l_cuts_back_the_longer_wall_and_a_stub_is_laid_in_headers():
+    import numpy as np
+
+    from kbts.catalog import Catalog
+    from kbts.importers import read_plan_bytes
+    from kbts.importers.layout_check import overlapping_pairs
+    from kbts.pipeline import run_plan
+    from kbts.spec import check_plan, parse_plan
+
+    catalog = Catalog.from_seed()
+    res = read_plan_bytes(_oblique_l_and_stub(), "l.ifc", catalog=catalog)
+    plan = parse_plan(res.plan)
+    check_plan(plan, catalog)
+    walls = {w.id: w for w in plan.walls}
+    assert set(walls) == {"A", "B", "S"} and res.summary["skipped"] == {}
+    # the short wall keeps its length, the long one is cut back to clear it
+    assert abs(walls["B"].length - 0.5) < 1e-6 and 2.8 < walls["A"].length < 3.0 - 0.05
+    # the stub, shorter than one stretcher, is laid in headers (through the wall) and cut headers
+    assert walls["S"].bond == "header" and walls["A"].bond == walls["B"].bond == "english"
+    assert any("rule short-wall-headers" in w for w in res.warnings)
+    t = run_plan(plan, catalog).layout.bricks
+    assert overlapping_pairs(t) == 0
+    s = np.asarray(t.wall) == "S"
+    assert s.any() and np.all(np.asarray(t.header)[s])
+    for k in np.unique(np.asarray(t.course)[s]):  # each course fills the stub's length
+        c = s & (np.asarray(t.course) == k)
+        assert abs(float(np.sum(np.asarray(t.along)[c])) + (c.sum() - 1) * walls["S"].head_joint - 0.2) < 3e-3
