@@ -160,7 +160,8 @@ def leaf_walls(leaf, catalog, used_ids: set[str], used_op_ids: set[str], warning
         # a one-brick wall shorter than a stretcher (a stub between walls it butts into): laid
         # in headers, each through the wall, and cut headers, as a bricklayer lays a short pier
         warnings.append(f"{leaf.guid}: {length:.3f} m long after its junctions, shorter than one {c.brick} "
-                        f"stretcher ({unit:.3f} m): laid in header bond instead of {bond} (rule short-wall-headers)")
+                        f"stretcher ({unit:.3f} m): laid in header bond instead of {bond} (headers through the wall and cut "
+                        "headers, as a short pier)")
         bond, unit = "header", brick.width
     if length < unit:
         raise LeafNotLaid("shorter than one unit", f"{length:.3f} m long after its junctions, shorter than one "

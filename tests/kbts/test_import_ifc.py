@@ -412,7 +412,7 @@ def test_an_oblique_l_cuts_back_the_longer_wall_and_a_stub_is_laid_in_headers():
     assert abs(walls["B"].length - 0.5) < 1e-6 and 2.8 < walls["A"].length < 3.0 - 0.05
     # the stub, shorter than one stretcher, is laid in headers (through the wall) and cut headers
     assert walls["S"].bond == "header" and walls["A"].bond == walls["B"].bond == "english"
-    assert any("rule short-wall-headers" in w for w in res.warnings)
+    assert any("'S'" not in w and "laid in header bond instead of english" in w for w in res.warnings)
     t = run_plan(plan, catalog).layout.bricks
     assert overlapping_pairs(t) == 0
     s = np.asarray(t.wall) == "S"
