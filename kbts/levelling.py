@@ -53,6 +53,7 @@ class Levelling:
     unit: float
     rule: str
     above: str
+    min_height: float = 0.0  # [m] the rule's lowest cut unit
 
     @property
     def n_courses(self) -> int:
@@ -82,9 +83,10 @@ def apply(layout, plan, levelling: list[Levelling], catalog):
     """``(layout, warnings)``: ``layout`` with the units of each levelling's courses cut to
     reach its top (z and height of those bricks), the built heights, the quantities (mass,
     mortar, ``cuts.count`` and ``cuts.heights_mm``) and ``masonry.levelling`` and
-    ``masonry.rules`` updated. A lintel that reaches into a levelled course is not cut: the
-    wall is then left with its whole courses and warned (the lintel belongs under the
-    levelling course)."""
+    ``masonry.rules`` updated. Where the layout's gauge rod set the courses below higher than
+    planned, more of the top courses share the height left (so no unit is cut below the rule's
+    minimum). A lintel that reaches into a levelled course is not cut: the wall is then left
+    with its whole courses and warned (the lintel belongs under the levelling course)."""
     if not levelling:
         return layout, []
     t = layout.bricks
@@ -101,21 +103,38 @@ def apply(layout, plan, levelling: list[Levelling], catalog):
     d_mass = d_mortar = 0.0
     for lv in levelling:
         w = walls[lv.wall]
-        blocked = [lt.id for lt in layout.lintels if lt.wall == lv.wall and lt.course + lt.courses - 1 >= lv.courses[0]]
-        if blocked:
-            warnings.append(f"wall {lv.wall!r}: lintel(s) {', '.join(map(repr, blocked))} reach into the levelling "
-                            f"course {lv.courses[0]} under wall {lv.above!r}: not levelled (the lintel belongs under it)")
-            continue
-        sel = [np.flatnonzero((wall == lv.wall) & (course == k)) for k in lv.courses]
-        if not any(len(s) for s in sel):
-            continue
         top = w.base_z + lv.top
-        first = sel[0] if len(sel[0]) else sel[-1]
-        under = float(np.min(z[first] - hgt[first] / 2))  # underside of the first levelled course
-        k = len(lv.courses)
-        u = (top - under - (k - 1) * w.bed_joint) / k  # each unit, each course above the first on its joint
-        heights = [u] * k
-        unders = [under + c * (u + w.bed_joint) for c in range(k)]
+        h_unit = catalog.brick(w.brick).height
+        # the courses cut as planned, or more of the top ones where the gauge rod set the
+        # courses below higher than planned (each unit at least the rule's minimum): from where
+        # the layout put the first of them
+        pick = None
+        for k in range(len(lv.courses), lv.n_courses + 1):
+            ks = list(range(lv.n_courses - k + 1, lv.n_courses + 1))
+            first = np.flatnonzero((wall == lv.wall) & (course == ks[0]))
+            if not len(first):
+                break
+            under = float(np.min(z[first] - hgt[first] / 2))
+            u = (top - under - (k - 1) * w.bed_joint) / k  # each unit, each course above the first on its joint
+            if u > h_unit + 1e-9:
+                break  # the courses end lower than planned: whole units leave a gap (warned)
+            if u >= lv.min_height - 1e-9:
+                pick = (ks, u, under)
+                break
+        if pick is None:
+            warnings.append(f"wall {lv.wall!r}: its courses as laid leave no levelling course of units "
+                            f"{lv.min_height * 1e3:.0f} mm to {h_unit * 1e3:.0f} mm high under wall {lv.above!r}: "
+                            "its top courses are laid whole")
+            continue
+        ks, u, under = pick
+        blocked = [lt.id for lt in layout.lintels if lt.wall == lv.wall and lt.course + lt.courses - 1 >= ks[0]]
+        if blocked:  # (cap_stacked leaves such walls whole; the gauge rod can move a lintel up a course)
+            warnings.append(f"wall {lv.wall!r}: lintel(s) {', '.join(map(repr, blocked))} reach into the levelling "
+                            f"course {ks[0]} under wall {lv.above!r}: not levelled (the lintel belongs under it)")
+            continue
+        sel = [np.flatnonzero((wall == lv.wall) & (course == k)) for k in ks]
+        heights = [u] * len(ks)
+        unders = [under + c * (u + w.bed_joint) for c in range(len(ks))]
         b = catalog.brick(w.brick)
         sizes = []
         for s, hn, zb in zip(sel, heights, unders):
@@ -132,7 +151,7 @@ def apply(layout, plan, levelling: list[Levelling], catalog):
             n_cut += int(np.sum(np.asarray(t.kind)[s] != _cut_code()))  # a unit cut in length is on the list already
             sizes.append(round(hn * 1e3, 1))
         built[lv.wall] = round(lv.top, 6)
-        report.append({"wall": lv.wall, "above": lv.above, "rule": lv.rule, "courses": list(lv.courses),
+        report.append({"wall": lv.wall, "above": lv.above, "rule": lv.rule, "courses": ks,
                        "unit_height_mm": sizes, "units": int(sum(len(s) for s in sel)), "top": round(lv.top, 6)})
     if not report:
         return layout, warnings

@@ -93,7 +93,7 @@ def cap_stacked(plan, catalog):
         lintel = _lintel_in(w, b, catalog, pitch[i], pick[0][0]) if pick is not None else None
         if pick is not None and lintel is None:
             courses, unit = pick
-            levelling.append(Levelling(w.id, rel, courses, unit, rule.rule, above))
+            levelling.append(Levelling(w.id, rel, courses, unit, rule.rule, above, float(rule.value)))
             new[i] = LevelledWall(**w.model_copy(update={"height": rel}).model_dump(), courses=courses[-1])
             continue
         if n < 1:

@@ -61,6 +61,13 @@ def test_masonry_models_are_laid_without_overlaps_to_the_kernel_volume(catalog, 
     out = run_plan(plan, catalog)  # every storey in one plan, as the CLI and the job runner lay it
     lay, sub = out.layout, out.plan
     assert overlapping_pairs(lay.bricks) == 0
+    # levelling courses (storeys that are not whole courses): no unit cut below the rule's least
+    # height, none above a whole unit
+    lowest = catalog.rules["levelling-course"].parameters["levelling_course_min_height"]
+    for r in lay.masonry.get("levelling", []):
+        sel = np.isin(lay.bricks.course, r["courses"]) & (lay.bricks.wall == r["wall"])
+        full = catalog.brick(next(w.brick for w in sub.walls if w.id == r["wall"])).height
+        assert np.all((lay.bricks.height[sel] >= lowest - 1e-9) & (lay.bricks.height[sel] < full)), r
     # storeys bottom up, each built after the one below it
     storeys = out.document.get("storeys") or []
     assert [st["base_z"] for st in storeys] == sorted(st["base_z"] for st in storeys)
