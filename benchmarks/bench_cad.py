@@ -5,8 +5,10 @@ bricks, laid masonry volume (bricks and lintels with their joints) against the m
 geometry kernel, overlapping brick pairs, time. Files with no masonry print the refusal.
 All storeys are laid as one plan, bottom up, by the pipeline the CLI and the service run
 (:func:`kbts.pipeline.run_plan`): walls stacked on each other are not junctions, and a wall
-another stands on keeps the whole courses under it (the strip left to fill is printed as
-``unlaid m3``: it is in the kernel's volume and not in the laid one).
+another stands on reaches it with a levelling course of units cut to height
+(:mod:`kbts.levelling`); where it cannot (a lintel in that course), it keeps the whole courses
+under it and the strip left to fill is printed as ``unlaid m3`` (in the kernel's volume and not
+in the laid one).
 
     PYTHONPATH=. .venv/bin/python benchmarks/bench_cad.py [FILE ...]   # the real files, then 500 walls
     PYTHONPATH=. .venv/bin/python benchmarks/bench_cad.py --large      # only the 500-wall timing
@@ -113,7 +115,7 @@ def main(argv: list[str]) -> int:
             if f.suffix.lower() == ".ifc":  # compare walls whose kernel body is a closed solid only
                 vol = laid_volume(lay.bricks, sub, sources=solid) + lintel_volume(lay, sub, sources=solid)
             note = f" ({n_open} walls with an open surface body left out of the volumes)" if n_open else ""
-            # the strips under walls standing on walls, left to fill (kbts.storeys.cap_stacked)
+            # the strips under walls standing on walls left to fill (kbts.storeys.cap_stacked: no levelling course)
             unlaid = sum((w0.height - w1.height) * w1.length * w1.thickness for w0, w1 in zip(plan.walls, sub.walls)
                          if w0.height > w1.height and (f.suffix.lower() != ".ifc" or w1.source in solid))
             print(f"{f.name[:40]:40s} {s.get('walls_in_file', 0):5d} {s.get('masonry_walls', 0):4d} "
