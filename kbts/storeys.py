@@ -90,11 +90,19 @@ def cap_stacked(plan, catalog):
         rule = resolve_masonry(catalog, w.brick, w.mortar).levelling_course_min_height
         b = catalog.brick(w.brick)
         pick = choose(rel, pitch[i], b.height, w.bed_joint, float(rule.value)) if rule is not None else None
-        lintel = _lintel_in(w, b, catalog, pitch[i], pick[0][0]) if pick is not None else None
-        if pick is not None and lintel is None:
+        if pick is not None:
             courses, unit = pick
+            # an opening whose lintel would sit in the levelling course is left open up to the
+            # wall's top (no lintel: what stands on it needs the slab or a beam over it)
+            clash = _lintels_in(w, b, catalog, pitch[i], courses[0])
+            ops = [o.model_copy(update={"head": rel}) if o.id in clash else o for o in w.openings]
+            if clash:
+                warnings.append(
+                    f"wall {w.id!r}: the lintel over opening(s) {', '.join(map(repr, clash))} would sit in the levelling "
+                    f"course under wall {above!r}: left open up to the wall's top ({rel:.3f} m above its base), no lintel; "
+                    f"wall {above!r} needs the slab or a beam to span it")
             levelling.append(Levelling(w.id, rel, courses, unit, rule.rule, above, float(rule.value)))
-            new[i] = LevelledWall(**w.model_copy(update={"height": rel}).model_dump(), courses=courses[-1])
+            new[i] = LevelledWall(**w.model_copy(update={"height": rel, "openings": ops}).model_dump(), courses=courses[-1])
             continue
         if n < 1:
             continue  # not even one course fits under it: left to the layout's checks
@@ -105,19 +113,18 @@ def cap_stacked(plan, catalog):
         warnings.append(
             f"wall {w.id!r}: {n} courses ({h:.3f} m) under wall {above!r} standing on it at {rel:.3f} m "
             f"above its base; {rel - h:.3f} m left to fill ("
-            + ("no levelling-course rule in the catalogue" if rule is None else
-               "no unit cut to height fits" if pick is None else
-               f"the lintel over opening {lintel!r} would take the levelling course")
+            + ("no levelling-course rule in the catalogue" if rule is None else "no unit cut to height fits")
             + ", not laid)"
             + (f"; no course is left above opening(s) {', '.join(map(repr, bare))} for a lintel: it belongs in "
                "that strip" if bare else ""))
     return plan.model_copy(update={"walls": new}), warnings, levelling
 
 
-def _lintel_in(w, b, catalog, pitch: float, first: int) -> str | None:
-    """The first opening of ``w`` whose lintel takes a course from ``first`` up (on nominal
-    course levels, as :func:`kbts.gauge.group_levels` places them; a lintel the catalogue lacks
-    is the layout's to refuse), else None."""
+def _lintels_in(w, b, catalog, pitch: float, first: int) -> list[str]:
+    """The openings of ``w`` whose lintel takes a course from ``first`` up (on nominal course
+    levels, as :func:`kbts.gauge.group_levels` places them; a lintel the catalogue lacks is the
+    layout's to refuse)."""
+    out = []
     from kbts.errors import CatalogError
     from kbts.openings import choose_lintel, lintel_slots
 
@@ -130,8 +137,8 @@ def _lintel_in(w, b, catalog, pitch: float, first: int) -> str | None:
             continue
         kl = max(1, math.ceil((o.head - 5e-3 - w.bed_joint) / pitch - 1e-6) + 1)
         if kl + lintel_slots(lt.height, b.height, w.bed_joint) - 1 >= first:
-            return o.id
-    return None
+            out.append(o.id)
+    return out
 
 
 def storeys_doc(plan, layout) -> list[dict]:

@@ -201,13 +201,20 @@ def test_a_wall_under_another_keeps_the_whole_courses_below_it(catalog):
     assert [round(w.height, 6) for w in capped.walls] == [0.975, 0.975, 1.02, 1.02]  # 13 courses of 75 mm
     assert len(warnings) == 2 and all("0.045 m left to fill" in w for w in warnings)
     assert "'D' for a lintel" in warnings[0] and "lintel" not in warnings[1]
-    # with it: the lower walls reach 1.02 m, the last two courses cut to 50 mm, except where
-    # the door's lintel would sit in them (kept to whole courses, said why)
+    # with it: the lower walls reach 1.02 m, the last two courses cut to 50 mm; the door's
+    # lintel would sit in them, so the door is left open to the top (no lintel), said so
     capped, warnings, levelling = cap_stacked(plan, catalog)
-    assert len(warnings) == 1 and "'S-EG'" in warnings[0] and "lintel over opening 'D'" in warnings[0]
-    assert [lv.wall for lv in levelling] == ["E-EG"]
-    assert levelling[0].courses == (13, 14) and abs(levelling[0].unit - 0.05) < 1e-9
-    assert [round(w.height, 6) for w in capped.walls] == [0.975, 1.02, 1.02, 1.02]
+    assert len(warnings) == 1 and "'S-EG'" in warnings[0] and "lintel over opening(s) 'D'" in warnings[0]
+    assert [lv.wall for lv in levelling] == ["S-EG", "E-EG"]
+    assert all(lv.courses == (13, 14) and abs(lv.unit - 0.05) < 1e-9 for lv in levelling)
+    assert [round(w.height, 6) for w in capped.walls] == [1.02] * 4
+    assert capped.walls[0].openings[0].head == pytest.approx(1.02) and plan.walls[0].openings[0].head == 0.95
+    from kbts.pipeline import run_plan
+
+    check_plan(plan, catalog)
+    out = run_plan(plan, catalog)
+    assert overlapping_pairs(out.layout.bricks) == 0 and not out.layout.lintels
+    assert any("'D'" in w and "no lintel" in w for w in out.layout.warnings)
     capped, warnings, levelling = cap_stacked(parse_plan(_two_storeys(h=1.02, z=1.02)), catalog)
     assert warnings == [] and [lv.wall for lv in levelling] == ["S-EG", "E-EG"]
     same, none, lev = cap_stacked(parse_plan(_two_storeys(h=0.975, z=0.975)), catalog)

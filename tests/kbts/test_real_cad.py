@@ -102,14 +102,15 @@ def test_fzk_haus_storeys_and_gables(catalog):
     out = run_plan(plan, catalog)
     # the 2.7 m storey is not whole 250 mm courses: the outer walls under the upper storey end
     # on it with a levelling course of units cut to 188 mm (200 mm where the gauge rod set the
-    # joints below at 10 mm), in the cut list; the one whose terrace door's lintel would sit in
-    # that course keeps its whole courses, and says so
+    # joints below at 10 mm), in the cut list; the terrace door's lintel would sit in that
+    # course: the door is left open to the top, and it says so
     lev = {r["wall"]: r for r in out.document["masonry"]["levelling"]}
-    assert set(lev) == {"Wand-Ext-ERDG-1", "Wand-Ext-ERDG-2", "Wand-Ext-ERDG-3"}
+    assert set(lev) == {"Wand-Ext-ERDG-1", "Wand-Ext-ERDG-2", "Wand-Ext-ERDG-3", "Wand-Ext-ERDG-4"}
     assert all(r["courses"] == [11] and r["rule"] == "levelling-course" and abs(r["top"] - 2.7) < 1e-9
                and all(150 < u < 238 for u in r["unit_height_mm"]) for r in lev.values())
     assert sum(out.document["quantities"]["cuts"]["heights_mm"].values()) == sum(r["units"] for r in lev.values())
-    assert any("'Wand-Ext-ERDG-4'" in w and "lintel over opening 'Terrassentuer'" in w for w in out.document["warnings"])
+    assert any("'Wand-Ext-ERDG-4'" in w and "lintel over opening(s) 'Terrassentuer'" in w and "no lintel" in w
+               for w in out.document["warnings"])
     t = out.layout.bricks
     low = np.isin(t.wall, list(lev))
     assert abs(float(np.max(t.z[low] + t.height[low] / 2)) - 2.7) < 1e-9
