@@ -148,6 +148,7 @@ class WallReader:
         self.skipped_walls: list[dict] = []
         self.n_walls = 0
         self.meshes: dict[int, Mesh] = {}
+        self._placements: dict[int, np.ndarray] = {}  # entity id -> its object placement (file units)
         self._warned_storeys: set[int] = set()
 
     def warn(self, el, message: str) -> None:
@@ -232,6 +233,15 @@ class WallReader:
         return out
 
     # ------------------------------------------------------------------ helpers
+    def placement(self, el) -> np.ndarray:
+        """:func:`_object_placement` of ``el``, once per element (each wall's is needed for its
+        corners and its frame, each storey's for every wall on it)."""
+        key = el.id()
+        m = self._placements.get(key)
+        if m is None:
+            m = self._placements[key] = _object_placement(el)
+        return m.copy()
+
     def storey_of(self, el) -> tuple[Optional[str], float]:
         import ifcopenshell.util.element
 
@@ -241,7 +251,7 @@ class WallReader:
                 c = ifcopenshell.util.element.get_aggregate(c)
             if c is None:
                 return None, 0.0
-            z = _object_placement(c)[2, 3] * self.s
+            z = self.placement(c)[2, 3] * self.s
             return (c.Name or c.LongName or f"#{c.id()}"), float(z if abs(z) > TOL else float(c.Elevation or 0.0) * self.s)
         except (_Skip, *_BROKEN):
             return None, 0.0
@@ -254,7 +264,7 @@ class WallReader:
             c = ifcopenshell.util.element.get_container(el)
             if c is None or not c.is_a("IfcBuildingStorey") or c.Elevation is None:
                 return 0.0
-            z_pl = _object_placement(c)[2, 3] * self.s
+            z_pl = self.placement(c)[2, 3] * self.s
             elev = float(c.Elevation) * self.s
         except (_Skip, *_BROKEN):
             return 0.0
@@ -276,7 +286,7 @@ class WallReader:
         geometry kernel builds it). Raises SkipWall for a broken placement or body, which the
         kernel is not given (a hostile file must not reach native code)."""
         try:
-            m = _object_placement(el)
+            m = self.placement(el)
         except (_Skip, *_BROKEN) as exc:
             raise SkipWall("unreadable", f"its placement cannot be read ({exc})") from None
         body = _representation(el, "Body")
@@ -332,7 +342,7 @@ class WallReader:
         return pts, mesh
 
     def frame(self, el, pts: np.ndarray, mesh: Optional[Mesh], exact: bool) -> Body:
-        m = _object_placement(el)
+        m = self.placement(el)
         rot = m[:3, :3]
         if abs(rot[2, 2]) < 1 - 1e-6:
             raise SkipWall("unreadable", "its placement is tilted (local z is not vertical)")
