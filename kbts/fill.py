@@ -85,7 +85,7 @@ def _reach(forb: np.ndarray, q: float, reach: np.ndarray | None) -> np.ndarray:
 
 
 _RESPLIT_CACHE: dict = {}
-_RESPLIT_CACHE_MAX = 50_000  # entries (each a few hundred bytes); cleared when full
+_RESPLIT_CACHE_MAX = 20_000  # entries (each under a kilobyte: tens of joints); cleared when full
 
 
 def resplit(x0: float, x1: float, n: int, pmin: float, pmax: float, j: float,
