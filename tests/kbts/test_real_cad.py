@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from kbts.catalog import Catalog
@@ -60,6 +61,13 @@ def test_masonry_models_are_laid_without_overlaps_to_the_kernel_volume(catalog, 
     out = run_plan(plan, catalog)  # every storey in one plan, as the CLI and the job runner lay it
     lay, sub = out.layout, out.plan
     assert overlapping_pairs(lay.bricks) == 0
+    # levelling courses (storeys that are not whole courses): no unit cut below the rule's least
+    # height, none above a whole unit
+    lowest = catalog.rules["levelling-course"].parameters["levelling_course_min_height"]
+    for r in lay.masonry.get("levelling", []):
+        sel = np.isin(lay.bricks.course, r["courses"]) & (lay.bricks.wall == r["wall"])
+        full = catalog.brick(next(w.brick for w in sub.walls if w.id == r["wall"])).height
+        assert np.all((lay.bricks.height[sel] >= lowest - 1e-9) & (lay.bricks.height[sel] < full)), r
     # storeys bottom up, each built after the one below it
     storeys = out.document.get("storeys") or []
     assert [st["base_z"] for st in storeys] == sorted(st["base_z"] for st in storeys)
@@ -92,6 +100,21 @@ def test_fzk_haus_storeys_and_gables(catalog):
     from kbts.export_ifc import layout_ifc
 
     out = run_plan(plan, catalog)
+    # the 2.7 m storey is not whole 250 mm courses: the outer walls under the upper storey end
+    # on it with a levelling course of units cut to 188 mm (200 mm where the gauge rod set the
+    # joints below at 10 mm), in the cut list; the terrace door's lintel would sit in that
+    # course: the door is left open to the top, and it says so
+    lev = {r["wall"]: r for r in out.document["masonry"]["levelling"]}
+    assert set(lev) == {"Wand-Ext-ERDG-1", "Wand-Ext-ERDG-2", "Wand-Ext-ERDG-3", "Wand-Ext-ERDG-4"}
+    assert all(r["courses"] == [11] and r["rule"] == "levelling-course" and abs(r["top"] - 2.7) < 1e-9
+               and all(150 < u < 238 for u in r["unit_height_mm"]) for r in lev.values())
+    assert sum(out.document["quantities"]["cuts"]["heights_mm"].values()) == sum(r["units"] for r in lev.values())
+    assert any("'Wand-Ext-ERDG-4'" in w and "lintel over opening(s) 'Terrassentuer'" in w and "no lintel" in w
+               for w in out.document["warnings"])
+    t = out.layout.bricks
+    low = np.isin(t.wall, list(lev))
+    assert abs(float(np.max(t.z[low] + t.height[low] / 2)) - 2.7) < 1e-9
+    assert overlapping_pairs(t) == 0
     model = ifcopenshell.file.from_string(layout_ifc(out.document, source=path.read_bytes(), plan=out.plan))
     assert len(model.by_type("IfcWall")) == 13  # no new walls
     per_storey: dict = {}
@@ -139,3 +162,21 @@ def test_files_without_masonry_are_refused_clearly(name, text):
     with pytest.raises(PlanError) as ei:
         read_plan_file(path)
     assert ei.value.code == "no_walls" and text in ei.value.message
+
+
+def test_acad2010_short_wall_between_oblique_walls_is_laid(catalog):
+    """AutoCAD Architecture's 'A' of mitred walls: the 0.547 m crossbar between two oblique
+    legs is 0.17 m long once butt-jointed to their faces, shorter than a stretcher: laid in
+    headers, not dropped; every wall laid, no overlaps."""
+    path = REAL / "ios_acad2010_walls.ifc"
+    if not path.exists():
+        pytest.skip("acad2010_walls is not there")
+    res = read_plan_file(path, catalog=catalog)
+    assert res.summary["skipped"] == {} and res.summary["walls"] == 8
+    plan = parse_plan(res.plan)
+    check_plan(plan, catalog)
+    bar = [w for w in plan.walls if w.source == "2lhtGwcJ83HG00000000H4"]
+    assert len(bar) == 1 and bar[0].bond == "header" and 0.1 < bar[0].length < 0.24
+    out = run_plan(plan, catalog)
+    assert overlapping_pairs(out.layout.bricks) == 0
+    assert {w.id for w in plan.walls} == set(np.unique(out.layout.bricks.wall).tolist())
