@@ -13,6 +13,7 @@ import numpy as np
 from kbts import bond as bondmod
 from kbts.errors import CatalogError, LayoutError
 from kbts.fill import closer_inside, fill_segment, repair
+from kbts.layout_lintel_ends import course_rules, laid_joints, longer_if_unlapped
 from kbts.layout_model import LayoutOptions
 from kbts.movement import ease_ends, place_joints
 from kbts.openings import LintelPlacement, OpeningSpan, choose_lintel, lintel_slots, place_lintel
@@ -58,6 +59,11 @@ def _place_one(ctx: RunCtx, op: OpeningSpan, lt, kl: int, options: LayoutOptions
         if 1 <= k <= ctx.n_courses:
             g, _ = bondmod.grid_joints(ctx.pattern(k), ctx.g0, op.s0 - lt.length, op.s1 + lt.length)
             if k == kl - 1:
+                # the course it bears on as the fill will lay it: at the reveals the grid's
+                # joint moves where it would leave a sliver (placed on the grid, a lintel end
+                # fell over the moved joint's only lapping place: a 13.7 mm lap)
+                g = laid_joints(ctx, k, blocked, op.s0 - lt.length, op.s1 + lt.length,
+                                options.perpend_lap_fraction * ctx.l)
                 near.append(g[(g < op.s0) | (g > op.s1)])
             elif k == kl + nc:
                 near.append(g)
@@ -105,6 +111,8 @@ def _place_lintels(plan, catalog, ctx: RunCtx, tops: list, options: LayoutOption
             if abs(nkl - kl) < max(lintel_slots(lt.height, ctx.h, ctx.bed), lintel_slots(nlt.height, ctx.h, ctx.bed)):
                 hi = nop.s0 - nlt.min_bearing - 2 * ctx.j - _lintel_pmin(ctx, nkl)
         lp = _place_one(ctx, op, lt, kl, options, w.id, lo, hi, blocked)
+        lp = longer_if_unlapped(catalog, plan, ctx, lt, lp, blocked, options.perpend_lap_fraction * ctx.l,
+                                lambda c: _place_one(ctx, op, c, kl, options, w.id, lo, hi, blocked))
         if lp is None:
             # merge with the neighbour it cannot share the pier with (the previous one first)
             j = i - 1 if prev is not None and lo > op.s0 - lt.min_bearing - 1e-9 else i + 1
@@ -243,12 +251,7 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
     q = options.perpend_lap_fraction * ctx.l
     below = np.empty(0)
     for k in range(1, ctx.n_courses + 1):
-        pat = ctx.pattern(k)
-        j = pat.joint  # the course's head joint (English header courses: kbts.bond.english_header_joint)
-        bounds = {i: (max(bondmod.min_piece(e, ctx.l, ctx.w, j, ctx.min_cut), ctx.min_cut_length),
-                      bondmod.max_piece(e, ctx.l, ctx.w))
-                  for i, e in enumerate(pat.elements)}
-        repair_el = 0 if pat.single else pat.elements.index("S")
+        pat, j, bounds, repair_el, std = course_rules(ctx, k)
         above_fixed = ctx.fixed[k] if k < ctx.n_courses else np.empty(0)
         # the faces of the courses above and below at reveals, lintel ends and gaps are perpends too
         # (they need only the EN 1996-1-1 lap: the quarter-brick bond rule is for joints)
@@ -268,11 +271,6 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
         course_pieces = []
         joints = [ctx.fixed[k - 1]]
         h_el = pat.elements.index("H") if "H" in pat.elements else None
-        # standard units of the repaired element: whole, half and three-quarter bats, or closers
-        if pat.elements[repair_el] == "S":
-            std = np.array([ctx.l, bondmod.fraction_length(0.5, ctx.l, ctx.j), bondmod.fraction_length(0.75, ctx.l, ctx.j)])
-        else:
-            std = np.array([ctx.w, (ctx.w - j) / 2])
         for a, b, fa, fb, leaf in ctx.courses[k - 1]:
             length = b - a
             pmin = min(bd[0] for bd in bounds.values())

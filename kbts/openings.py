@@ -50,6 +50,9 @@ class LintelPlacement:
     courses: int
     bearing: float
     openings: tuple[str, ...] = ()  # ids of the openings it spans (one, or several over narrow piers)
+    # the end joints' distance to the nearest perpend of the courses below and above, capped at
+    # the bond's lap [m]; negative where a piece beside an end would be under the minimum
+    clearance: float = math.inf
 
 
 def blocked_courses(sill: float, head: float, h: float, bed: float, n: int) -> range:
@@ -118,6 +121,7 @@ def place_lintel(op: OpeningSpan, lintel: LintelType, course: int, h: float, bed
     if b_lo > b_hi + 1e-9:
         return None
     left = min(max(spare / 2, b_lo), b_hi)
+    clearance = math.inf
     if joints is not None and b_hi - b_lo > 1e-4:
         cand = np.arange(b_lo, b_hi + 1e-9, 5e-4)
         yl = op.s0 - cand - j / 2
@@ -136,13 +140,14 @@ def place_lintel(op: OpeningSpan, lintel: LintelType, course: int, h: float, bed
                 on_grid |= on
             s_end = np.where(ok, np.minimum(clear, q) + 1e-3 * on_grid, -1.0)
             score = s_end if outward < 0 else np.minimum(score, s_end)
-        score = score - 1e-4 * np.abs(cand - spare / 2)  # then prefer centred
-        left = float(cand[int(np.argmax(score))])
+        best = int(np.argmax(score - 1e-4 * np.abs(cand - spare / 2)))  # then prefer centred
+        left = float(cand[best])
+        clearance = float(score[best])
     return LintelPlacement(
         id=lintel_id, wall_index=op.wall_index, opening=op, type=lintel,
         s0=op.s0 - left, s1=op.s1 + (spare - left),
         course=course, courses=lintel_slots(lintel.height, h, bed),
-        bearing=min(left, spare - left), openings=(op.id,))
+        bearing=min(left, spare - left), openings=(op.id,), clearance=clearance)
 
 
 def _dist_side(x: np.ndarray, pts: np.ndarray, side: float) -> np.ndarray:

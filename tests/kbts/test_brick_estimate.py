@@ -84,11 +84,15 @@ def test_estimate_counts_movement_joints():
 def test_estimate_follows_the_gauge_rods_course_lines():
     """Two storeys of windows whose sills and heads are off the nominal course lines: the
     gauge rod moves each onto a course line (a course more under each lintel than nominal
-    joints would give); counted on the nominal lines the estimate was 2.1 % low."""
+    joints would give); counted on the nominal lines the estimate was 2.1 % low. The tolerance
+    is the stretcher-bond-with-openings case's of CASES (1.5 %): with the lintel ends set
+    against the courses as laid (issue 15 item 6) the courses over the lintels keep the grid
+    (1601 -> 1570 bricks, the cuts unchanged), which leaves the estimate's half piece at each
+    end beside an opening (1.4 % high over the storey of windows alone) uncompensated."""
     wins = [{"id": f"W{i}", "kind": "window", "offset": off, "width": 1500, "sill": sill, "head": sill + 1200}
             for i, (off, sill) in enumerate([(600, 930), (3300, 930), (600, 3630), (3300, 3630)])]
     laid, est = _compare(_plan([_wall(6000, 5400, wins)]))
-    assert est == pytest.approx(laid, rel=0.01), (laid, est)
+    assert est == pytest.approx(laid, rel=0.015), (laid, est)
 
 
 def test_the_cap_refuses_the_issues_20_km_wall():

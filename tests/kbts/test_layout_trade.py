@@ -678,3 +678,41 @@ def test_movement_joints_are_laid_through_every_course_with_whole_units_each_sid
     check_supported(plan, layout)
     check_en_laps_warned(plan, layout)
     assert not [w for w in layout.warnings if "lap the course below" in w]
+
+
+def test_english_lintel_ends_lap_the_courses_they_bear_on():
+    """Issue 15 item 6: a 9.37 m English-bond wall with a door and a window (the brick
+    estimate's wall). The window lintel's end was set clear of the grid joints of the course it
+    bears on, but at the reveal that course cannot keep its grid joint (it would leave a 34 mm
+    sliver): its joint moves to the one place that laps the header course below, and the
+    lintel end sat over that place, so course 29 lapped course 28 by 13.7 mm (and the door
+    lintel's end lapped course 27 by 20.6 mm). Lintel ends are now set against the courses as
+    the fill lays them, and where the shortest lintel has no bearing that laps, the next
+    catalogue length is taken: every perpend within a brick of a lintel end keeps the
+    EN 1996-1-1 lap (40 mm for 65 mm bricks)."""
+    from test_brick_estimate import OPENINGS
+    from test_layout_props import _plan
+
+    from kbts.laps import measure_laps
+
+    doc = _plan([{"id": "W", "start": [0, 0], "end": [9370, 0], "height": 2600, "openings": OPENINGS}],
+                bond="english")
+    plan, layout = lay(doc)
+    check_no_overlap(plan, layout)
+    laps = measure_laps(layout.bricks, layout.lintels, 0.010)
+    assert len(layout.lintels) == 2
+    for lt in layout.lintels:
+        assert lt.bearing >= lt_min_bearing(lt) - TOL_LEN
+        near = ((laps.course >= lt.course - 1) & (laps.course <= lt.course + lt.courses)
+                & (np.minimum(np.abs(laps.s - lt.s0), np.abs(laps.s - lt.s1)) < L_BRICK))
+        assert np.any(near)
+        assert laps.lap[near].min() >= 0.040 - TOL_LEN, (lt.id, laps.course[near], laps.lap[near])
+    for w in layout.warnings:
+        if "lap the course below" in w:
+            course = int(w.split(" in course ")[1].split()[0])
+            assert not any(lt.course - 1 <= course <= lt.course + lt.courses for lt in layout.lintels), w
+
+
+def lt_min_bearing(lt) -> float:
+    """The catalogue's minimum bearing of a layout lintel [m]."""
+    return catalog().lintels[lt.type].min_bearing
