@@ -29,17 +29,15 @@ The exact optimum (:mod:`motion.visibility`) is used only to measure (tests, ben
 when OMPL finds nothing, to decide whether the route is really infeasible and which obstacle
 blocks it (removing it reconnects start and goal).
 
-OMPL logs to stderr; its level is set to none on import of this module. At interpreter exit the
-nanobind bindings print "leaked ..." reference warnings (harmless, upstream); once OMPL has run,
-an exit handler sends them to /dev/null (WALLBUILDER_SHOW_LEAKS=1 keeps them).
+Modules: the constant-yaw legs (OMPL, tighten, the visibility shortcut) are in
+:mod:`motion.route_legs`, the turns (turn zones, free components, routes with one or two
+intermediate turns) in :mod:`motion.route_turns`; this module joins them into a route. Their
+names are re-exported here (every ``from motion.route import ...`` keeps working).
 """
 from __future__ import annotations
 
-import atexit
 import logging
 import math
-import os
-import sys
 import time
 from dataclasses import dataclass, field
 from typing import Sequence
@@ -48,45 +46,14 @@ import numpy as np
 
 from motion.angles import wrap_angle
 from motion.errors import MotionError
+from motion.route_legs import (FREE_SPACE_PRECHECK, TIGHTEN_TOL, VIS_PAD, _ompl_plan, _plan_leg,  # noqa: F401
+                               _silence_nanobind_leak_report, path_free, polyline_length, tighten)
+from motion.route_turns import (TURN_DIRECTIONS, TURN_RADII, _components, _frame, _FreeSpace,  # noqa: F401
+                                _intermediate_turn, _two_turns, turn_free_zone, turn_zone)
 from motion.site_map import SiteMap
 
 log = logging.getLogger(__name__)
 
-try:  # OMPL is a hard dependency, imported lazily-safe for a clean error message
-    import ompl.base as ob
-    import ompl.geometric as og
-    import ompl.util as ou
-
-    ou.setLogLevel(ou.LOG_NONE)
-except ImportError as exc:  # pragma: no cover - dependency missing
-    ob = og = ou = None
-    _OMPL_ERROR = exc
-
-_QUIET_EXIT = False
-
-
-def _silence_nanobind_leak_report() -> None:
-    """At interpreter exit the OMPL (nanobind) bindings print "leaked ..." reference warnings
-    (harmless, upstream; see NOTES.md). Once OMPL has been used, an exit handler flushes
-    stderr and points it at /dev/null, so users do not see them. Set WALLBUILDER_SHOW_LEAKS=1
-    to keep them."""
-    global _QUIET_EXIT
-    if _QUIET_EXIT or os.environ.get("WALLBUILDER_SHOW_LEAKS"):
-        return
-    _QUIET_EXIT = True
-
-    def _quiet() -> None:
-        try:
-            sys.stderr.flush()
-            devnull = os.open(os.devnull, os.O_WRONLY)
-            os.dup2(devnull, 2)
-        except OSError:  # pragma: no cover
-            pass
-
-    atexit.register(_quiet)
-
-
-TIGHTEN_TOL = 1e-3  # [m] bisection resolution of a vertex move in tighten()
 MIN_SEGMENT = 1e-6  # [m] shorter drives are dropped
 
 
@@ -180,123 +147,6 @@ class Route:
                           for s in self.steps]}
 
 
-def polyline_length(points: np.ndarray) -> float:
-    """Length [m] of a (K, 2) polyline."""
-    p = np.asarray(points, float)
-    return float(np.sum(np.linalg.norm(np.diff(p, axis=0), axis=1))) if len(p) > 1 else 0.0
-
-
-def path_free(site: SiteMap, points: np.ndarray, yaw: float) -> bool:
-    """Every straight drive of the polyline is free (exact swept check)."""
-    return all(site.segment_free(a, b, yaw) for a, b in zip(points[:-1], points[1:]))
-
-
-def tighten(site: SiteMap, points: np.ndarray, yaw: float, passes: int = 6,
-            tol: float = TIGHTEN_TOL) -> np.ndarray:
-    """String-pull a free polyline (K, 2) [m] at constant ``yaw``: repeatedly drop vertices
-    whose neighbours see each other, and move each interior vertex towards the chord of its
-    neighbours by bisection (resolution ``tol`` [m]), keeping every segment free by the exact
-    FCL swept check. Never lengthens the path; returns a new (K', 2) array."""
-    pts = [np.asarray(p, float) for p in points]
-    for _ in range(passes):
-        moved = 0.0
-        i = 1
-        while i < len(pts) - 1:  # vertex removal
-            if site.segment_free(pts[i - 1], pts[i + 1], yaw):
-                moved += np.linalg.norm(pts[i] - pts[i - 1]) + np.linalg.norm(pts[i + 1] - pts[i]) \
-                    - np.linalg.norm(pts[i + 1] - pts[i - 1])
-                del pts[i]
-            else:
-                i += 1
-        for i in range(1, len(pts) - 1):
-            a, v, c = pts[i - 1], pts[i], pts[i + 1]
-            ac = c - a
-            den = float(ac @ ac)
-            if den <= 0:
-                continue
-            target = a + ac * np.clip(((v - a) @ ac) / den, 0.0, 1.0)
-            span = float(np.linalg.norm(target - v))
-            if span <= tol:
-                continue
-            lo, hi = 0.0, 1.0  # lo: known free fraction
-            while (hi - lo) * span > tol:
-                mid = 0.5 * (lo + hi)
-                w = v + mid * (target - v)
-                if site.segment_free(a, w, yaw) and site.segment_free(w, c, yaw):
-                    lo = mid
-                else:
-                    hi = mid
-            if lo > 0:
-                w = v + lo * (target - v)
-                moved += (np.linalg.norm(v - a) + np.linalg.norm(c - v)) - \
-                    (np.linalg.norm(w - a) + np.linalg.norm(c - w))
-                pts[i] = w
-        if moved < tol:
-            break
-    return np.asarray(pts)
-
-
-def _ompl_plan(site: SiteMap, s: np.ndarray, g: np.ndarray, yaw: float, time_limit: float,
-               seed: int | None, simplify: str = "max") -> tuple[np.ndarray | None, dict]:
-    """RRTConnect + OMPL simplification in R^2 at fixed yaw. Returns the path or None.
-    ``simplify``: "max" (PathSimplifier.simplifyMax) or "reduce" (reduceVertices +
-    collapseCloseVertices, cheaper)."""
-    if ob is None:  # pragma: no cover
-        raise MotionError(f"OMPL is not installed: {_OMPL_ERROR}", code="dependency_missing")
-    _silence_nanobind_leak_report()
-    if seed is not None:
-        ou.RNG.setSeed(int(seed) + 1)  # OMPL rejects seed 0
-    space = ob.RealVectorStateSpace(2)
-    xmin, ymin, xmax, ymax = site.bounds
-    lo = [min(xmin, s[0], g[0]), min(ymin, s[1], g[1])]
-    hi = [max(xmax, s[0], g[0]), max(ymax, s[1], g[1])]
-    bounds = ob.RealVectorBounds(2)
-    for k in range(2):
-        bounds.setLow(k, lo[k])
-        bounds.setHigh(k, hi[k])
-    space.setBounds(bounds)
-    ss = og.SimpleSetup(space)
-    stats = {"state_checks": 0, "motion_checks": 0}
-
-    def valid(state) -> bool:
-        stats["state_checks"] += 1
-        return not site.collides(state[0], state[1], yaw)
-
-    ss.setStateValidityChecker(valid)
-    si = ss.getSpaceInformation()
-
-    class SweptValidator(ob.MotionValidator):
-        """Exact for translations: FCL swept hull of the footprint (SiteMap.segment_free)."""
-
-        def checkMotion(self, a, b, *rest):  # noqa: N802 (OMPL's name)
-            stats["motion_checks"] += 1
-            return site.segment_free((a[0], a[1]), (b[0], b[1]), yaw)
-
-    mv = SweptValidator(si)
-    si.setMotionValidator(mv)
-    st, gl = space.allocState(), space.allocState()
-    st[0], st[1] = float(s[0]), float(s[1])
-    gl[0], gl[1] = float(g[0]), float(g[1])
-    ss.setStartAndGoalStates(st, gl)
-    ss.setPlanner(og.RRTConnect(si))
-    ss.setup()
-    status = ss.solve(time_limit)
-    if not ss.haveExactSolutionPath():
-        log.debug("OMPL: no exact solution (%s)", status)
-        return None, stats
-    path = ss.getSolutionPath()
-    stats["ompl_raw_length"] = path.length()
-    simp = og.PathSimplifier(si)
-    if simplify == "max":
-        simp.simplifyMax(path)
-    else:  # a quick pass: the visibility shortcut does the optimising
-        simp.reduceVertices(path)
-        simp.collapseCloseVertices(path)
-    pts = np.array([[path.getState(i)[0], path.getState(i)[1]] for i in range(path.getStateCount())])
-    pts[0], pts[-1] = s, g
-    return pts, stats
-
-
 def _steps_legs(legs: list[tuple[np.ndarray, float]], yaw_start: float, yaw_goal: float) -> tuple:
     """Steps for legs [(points (K, 2), yaw)], with turns on the spot where the yaw changes."""
     steps: list = []
@@ -314,49 +164,6 @@ def _steps_legs(legs: list[tuple[np.ndarray, float]], yaw_start: float, yaw_goal
     if abs(wrap_angle(yaw_goal - yaw)) > 1e-9:
         steps.append(Rotation((float(last[0]), float(last[1])), yaw, yaw_goal))
     return tuple(steps)
-
-
-VIS_PAD = 0.002  # [m] clearance the visibility shortcut keeps (so FCL accepts it)
-TURN_RADII = (0.5, 1.0, 1.5, 2.0, 3.0, 4.0)  # [m] where an intermediate turn is tried
-TURN_DIRECTIONS = 16
-FREE_SPACE_PRECHECK = 150  # convex pieces: above, a leg is checked connected before OMPL runs
-
-
-def _plan_leg(site: SiteMap, a: np.ndarray, b: np.ndarray, yaw: float, time_limit: float,
-              restarts: int, refine: str, seed: int | None, stats: dict, free: "_FreeSpace | None" = None):
-    """A drive a -> b (x, y) at constant yaw: (points, method, ompl_length) or None. With
-    ``free``, a leg whose ends lie in different free components is refused before OMPL runs."""
-    if site.segment_free(a, b, yaw):
-        return np.vstack([a, b]), "direct", float(np.hypot(*(b - a)))
-    if free is not None:
-        ca = free.component_of(a, yaw)
-        if ca is None or not ca.covers(__import__("shapely").Point(b[0], b[1])):
-            return None
-    pts = None
-    for k in range(1 + restarts):
-        cand, st = _ompl_plan(site, a, b, yaw, time_limit, None if seed is None else seed + k,
-                              "reduce" if refine == "visibility" else "max")
-        for key in ("state_checks", "motion_checks"):
-            stats[key] += st[key]
-        if cand is None:
-            break
-        if pts is None or polyline_length(cand) < polyline_length(pts):
-            pts = cand
-    ompl_len = polyline_length(pts) if pts is not None else math.inf
-    method = "ompl" if pts is not None else "none"
-    if pts is not None and refine == "tighten":
-        pts = tighten(site, pts, yaw)
-        method = "ompl+tighten"
-    if refine == "visibility" or pts is None:
-        from motion.visibility import shortest_path
-
-        vis = shortest_path(site, a, b, yaw, upper_bound=None if pts is None else ompl_len, pad=VIS_PAD)
-        if vis is not None and path_free(site, vis.points, yaw) and vis.length < ompl_len:
-            pts = vis.points
-            method = "ompl+visibility" if method == "ompl" else "visibility"
-    if pts is None:
-        return None
-    return pts, method, ompl_len
 
 
 def plan_route(site: SiteMap, start: Sequence[float], goal: Sequence[float], *,
@@ -425,188 +232,6 @@ def plan_route(site: SiteMap, start: Sequence[float], goal: Sequence[float], *,
     return Route(from_id, to_id, (float(s[0]), float(s[1]), ys), (float(g[0]), float(g[1]), yg),
                  legs[-1][1], pts, _steps_legs(legs, ys, yg), length,
                  time.perf_counter() - t0, method, ompl_len, stats)
-
-
-class _FreeSpace:
-    """Free configuration-space components per yaw (exact, from motion.visibility's
-    C-obstacles; shapely), computed lazily and cached for one plan_route call."""
-
-    def __init__(self, site: SiteMap) -> None:
-        self.site = site
-        self._comps: dict[float, list] = {}
-        self._rot = None
-
-    def components(self, yaw: float) -> list:
-        key = round(float(np.remainder(yaw, math.pi)), 9)  # the footprint is symmetric under pi
-        if key not in self._comps:
-            self._comps[key] = _components(self.site, yaw)
-        return self._comps[key]
-
-    def component_of(self, p, yaw: float):
-        import shapely
-
-        pt = shapely.Point(p[0], p[1])
-        return next((c for c in self.components(yaw) if c.covers(pt)), None)
-
-    def turn_free(self):
-        if self._rot is None:
-            self._rot = turn_free_zone(self.site)
-        return self._rot
-
-
-def _intermediate_turn(site: SiteMap, s: np.ndarray, g: np.ndarray, time_limit: float, restarts: int,
-                       refine: str, seed: int | None, stats: dict, free: "_FreeSpace | None" = None) -> list:
-    """Routes that turn on the spot at a free point X between two legs: X lies in s's free
-    component at s's yaw and in g's at g's yaw (exact component test, so no leg handed to OMPL
-    is disconnected) and the turn there is free. Points near s or g with the shortest
-    straight-line detour are tried first, then the points of the whole turn zone nearest to s,
-    g and the line between them."""
-    import shapely
-    from shapely.ops import nearest_points
-
-    free = free or _FreeSpace(site)
-    ys, yg = float(s[2]), float(g[2])
-    cs, cg = free.component_of(s, ys), free.component_of(g, yg)
-    if cs is None or cg is None:
-        return []
-    both = cs.intersection(cg)
-    if both.is_empty:
-        return []
-    pts = []
-    for centre in (s, g):
-        for r in TURN_RADII:
-            for k in range(TURN_DIRECTIONS):
-                a = 2 * math.pi * k / TURN_DIRECTIONS
-                pts.append((centre[0] + r * math.cos(a), centre[1] + r * math.sin(a)))
-    pts = np.array(pts)
-    inside = shapely.contains_xy(both, pts[:, 0], pts[:, 1])
-    pts = pts[inside]
-    detour = np.linalg.norm(pts - s[:2], axis=1) + np.linalg.norm(pts - g[:2], axis=1)
-    cands = [pts[i] for i in np.argsort(detour)]
-    zone = both.intersection(free.turn_free())
-    if not zone.is_empty:
-        inner = zone.buffer(-0.05)
-        zone = inner if not inner.is_empty else zone
-        for ref in (shapely.Point(s[0], s[1]), shapely.Point(g[0], g[1]), shapely.LineString([s[:2], g[:2]])):
-            cands.append(np.array(nearest_points(zone, ref)[0].coords[0]))
-    out = []
-    tried = 0
-    for x in cands:
-        if site.collides(x[0], x[1], ys) or site.collides(x[0], x[1], yg):
-            continue
-        if not site.rotation_free(x[0], x[1], ys, yg):
-            continue
-        tried += 1
-        l1 = _plan_leg(site, s[:2], x, ys, time_limit, restarts, refine, seed, stats, free)
-        l2 = _plan_leg(site, x, g[:2], yg, time_limit, restarts, refine, seed, stats, free) if l1 else None
-        if l1 and l2:
-            out.append(([(l1[0], ys), (l2[0], yg)], "turn-between:" + "+".join(sorted({l1[1], l2[1]})),
-                        l1[2] + l2[2]))
-            if len(out) >= 2:
-                break
-        if tried >= 4:
-            break
-    return out
-
-
-def _frame(site: SiteMap):
-    import shapely
-
-    xmin, ymin, xmax, ymax = site.bounds
-    return shapely.box(xmin - 10, ymin - 10, xmax + 10, ymax + 10)
-
-
-def _components(site: SiteMap, yaw: float) -> list:
-    """Connected components (shapely polygons) of the free configuration space at ``yaw``."""
-    import shapely
-
-    from motion.visibility import c_obstacles
-
-    obst = shapely.union_all([shapely.Polygon(p) for p in c_obstacles(site, float(yaw))])
-    free = _frame(site).difference(obst)
-    return [c for c in getattr(free, "geoms", [free]) if c.area > 0]
-
-
-def turn_free_zone(site: SiteMap):
-    """Points (a shapely geometry) where a turn on the spot is free: the footprint's
-    circumscribed disc, 1 cm larger, touches nothing (conservative). The zone this module's
-    turns are planned in (and :func:`kbts.site_world.connected_to` counts on)."""
-    import shapely
-
-    raw = shapely.union_all([shapely.Polygon(pc.polygon) for pc in site.pieces])
-    frame = _frame(site)
-    return frame.difference(raw.buffer(site.footprint.radius + 0.01)) if not raw.is_empty else frame
-
-
-def _two_turns(site: SiteMap, s: np.ndarray, g: np.ndarray, time_limit: float, restarts: int,
-               refine: str, seed: int | None, stats: dict, free: "_FreeSpace | None" = None,
-               via_yaws: Sequence[float] = ()) -> list:
-    """Routes with two turns: s's yaw -> an intermediate yaw psi at X1, psi -> g's yaw at X2
-    (when no single turn point connects s's and g's free components); psi from ``via_yaws``
-    first, then a few fixed ones."""
-    import shapely
-    from shapely.ops import nearest_points
-
-    free = free or _FreeSpace(site)
-    ys, yg = float(s[2]), float(g[2])
-    pt_s, pt_g = shapely.Point(s[0], s[1]), shapely.Point(g[0], g[1])
-    cs, cg = free.component_of(s, ys), free.component_of(g, yg)
-    if cs is None or cg is None:
-        return []
-    rot = free.turn_free()
-    z1, z2 = cs.intersection(rot), cg.intersection(rot)
-    if z1.is_empty or z2.is_empty:
-        return []
-    out = []
-    for psi in (*via_yaws, ys + math.pi / 2, yg + math.pi / 2, 0.0, math.pi / 2, math.pi / 4, -math.pi / 4):
-        psi = float(wrap_angle(psi))
-        for comp in free.components(psi):
-            a1, a2 = comp.intersection(z1), comp.intersection(z2)
-            if a1.is_empty or a2.is_empty:
-                continue
-            a1 = a1.buffer(-0.05) if not a1.buffer(-0.05).is_empty else a1
-            a2 = a2.buffer(-0.05) if not a2.buffer(-0.05).is_empty else a2
-            x1 = np.array(nearest_points(a1, pt_s)[0].coords[0])
-            x2 = np.array(nearest_points(a2, pt_g)[0].coords[0])
-            if not (site.rotation_free(x1[0], x1[1], ys, psi) and site.rotation_free(x2[0], x2[1], psi, yg)):
-                continue
-            legs = []
-            for a, b, yaw in ((s[:2], x1, ys), (x1, x2, psi), (x2, g[:2], yg)):
-                leg = _plan_leg(site, a, b, yaw, time_limit, restarts, refine, seed, stats, free)
-                if leg is None:
-                    break
-                legs.append((leg[0], yaw, leg[1], leg[2]))
-            if len(legs) == 3:
-                out.append(([(p, y) for p, y, _, _ in legs], "two-turns:" + "+".join(sorted({m for *_, m, _ in legs})),
-                            sum(o for *_, o in legs)))
-                return out
-    return out
-
-
-def turn_zone(site: SiteMap, s: Sequence[float], g: Sequence[float]):
-    """Where the vehicle can turn from s's yaw to g's yaw: points in s's free component at
-    s's yaw and in g's at g's yaw whose circumscribed disc (the turn's swept area,
-    conservative) touches nothing. A shapely geometry (possibly empty), None if s or g is not
-    free. Built from the exact C-obstacles of :mod:`motion.visibility`."""
-    import shapely
-
-    from motion.visibility import c_obstacles
-
-    xmin, ymin, xmax, ymax = site.bounds
-    frame = shapely.box(xmin - 10, ymin - 10, xmax + 10, ymax + 10)
-
-    def component(pose):
-        obst = shapely.union_all([shapely.Polygon(p) for p in c_obstacles(site, float(pose[2]))])
-        free = frame.difference(obst)
-        pt = shapely.Point(pose[0], pose[1])
-        return next((c for c in getattr(free, "geoms", [free]) if c.covers(pt)), None)
-
-    cs, cg = component(s), component(g)
-    if cs is None or cg is None:
-        return None
-    raw = shapely.union_all([shapely.Polygon(pc.polygon) for pc in site.pieces])
-    rot_free = frame.difference(raw.buffer(site.footprint.radius + 0.01)) if not raw.is_empty else frame
-    return cs.intersection(cg).intersection(rot_free)
 
 
 def _find_blocking(site: SiteMap, s: np.ndarray, g: np.ndarray, yaws: list[float]) -> list[str]:
