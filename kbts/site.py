@@ -34,8 +34,10 @@ and the robot. Output: a :class:`SitePlan`.
    that lays their last support. A stop must also localise (:mod:`kbts.site_localization`:
    >= 3 reflectors visible past the walls standing then, GDOP within the error budget's
    limit), with reflector posts proposed where the plan's do not suffice
-   (``options.reflectors``). Then a large-neighbourhood search over the greedy's stops
-   (:func:`kbts.stations.optimise_stations`, ``options.optimise_seconds``).
+   (``options.reflectors``). Then the search over the greedy's stops
+   (:mod:`kbts.station_search`: stop elimination, exact per try, then a large-neighbourhood
+   search), bounded by a work budget (``options.optimise_repairs``: the same stations on any
+   machine) with ``options.optimise_seconds`` only a safety cap, warned about when hit.
 5. **Pallets** (``"auto"``): when a stop needs bricks of a type and no pallet of that type with
    bricks left is reachable, a full pallet is put beside the vehicle, in front of or behind it
    or around the arm, at the spot whose every slot the arm reaches from that stop, whose deck
@@ -76,7 +78,7 @@ from __future__ import annotations
 
 import logging
 import time
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from typing import Sequence
 
 import numpy as np
@@ -87,7 +89,7 @@ from kbts.arm_collision import check_place_moves
 from kbts.pallet_place import PALLET_GAP, _place_pallet, validate_pallets
 from kbts.reach import (arm_base_pose, estimate_peak_memory, reach_margins, reach_matrix,  # noqa: F401
                         reach_pair_count, reach_pairs, reach_sets)
-from kbts.site_localization import (MIN_REFLECTORS, Localiser, gdop_limit, post_candidates, propose_posts)
+from kbts.site_localization import MIN_REFLECTORS, post_candidates, propose_posts, site_localiser
 from kbts.site_options import SiteOptions
 from kbts.site_repair import repair_collisions
 from kbts.site_schedule import plan_schedule
@@ -95,9 +97,9 @@ from kbts.site_types import Pick, SiteError, Station
 from kbts.site_world import (WALL_MARGIN, built_walls, connected_to, drivable, static_objects,  # noqa: F401
                              wall_footprint, wall_occluders)
 from kbts.stack import PlacedPallet, StackState, slot_poses
+from kbts.station_bounds import access_restricted
 from kbts.stations import (_Candidates, _candidates, _lower_bound, _outside_reference, _plan_stations,
                            _unreachable_error, cover_lower_bound, optimise_stations)
-from motion.localization import Occluder
 from motion.progress import check_cancel, report
 from motion.route import Route, RouteError, plan_route
 from motion.site_map import Footprint, SiteMap, SiteObject, box_corners, pallet_object  # noqa: F401
@@ -257,7 +259,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
     report(progress, "site: stations", 2, 5)
     ref = _outside_reference(plan, cands)
     t0 = time.perf_counter()
-    loc, posts = _localiser(plan, layout, robot, opts, cands, reach, warnings)
+    loc, posts = site_localiser(plan, layout, robot, opts, cands, reach, warnings)
     phase["reflectors"] = time.perf_counter() - t0
 
     def admissible(world, present: np.ndarray, sel: np.ndarray) -> np.ndarray:
@@ -268,7 +270,11 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
     adm = admissible if loc is not None else None
     lower_stretch = lower
     t0 = time.perf_counter()
-    lower, bound_how = cover_lower_bound(reach, opts.bound_seconds)
+
+    def accessible(rows, rt):  # the bound counts only stops the vehicle can get to (kbts.station_bounds)
+        return access_restricted(layout, rt, rows, cands.poses, ref, world_at, adm)
+
+    lower, bound_how = cover_lower_bound(reach, opts.bound_seconds, restrict=accessible)
     phase["bound"] = time.perf_counter() - t0
     base_warnings = list(warnings)
 
@@ -298,13 +304,21 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
         phase["stations"] = time.perf_counter() - t0
         t0 = time.perf_counter()
         report(progress, "site: stations (optimising)", 2, 5)
-        if opts.optimise_seconds > 0 and opts.optimise_repairs > 0 and len(greedy[0]) > lower:
+        info: dict = {"time_capped": False, "eliminated": 0, "elimination_tries": 0}
+        if opts.optimise_seconds > 0 and len(greedy[0]) > lower:
             best, tried = optimise_stations(layout, reach, cands.poses, ref, world_at, adm, (*greedy, trace),
-                                            opts.optimise_seconds, lower, cancel, max_repairs=opts.optimise_repairs)
+                                            opts.optimise_seconds, lower, cancel, max_repairs=opts.optimise_repairs,
+                                            info=info)
         else:
             best, tried = greedy, 0
         phase["optimise"] = time.perf_counter() - t0
+        if info["time_capped"]:
+            base_warnings.append(f"the station search stopped at its time cap (options.site.optimise_seconds = "
+                                 f"{opts.optimise_seconds:g} s) before its work budget ({opts.optimise_repairs} "
+                                 "repairs): these stations depend on this machine's speed")
         search = {"greedy_stations": len(greedy[0]), "stations": len(best[0]), "repairs_tried": tried,
+                  "eliminated": info["eliminated"], "elimination_tries": info["elimination_tries"],
+                  "time_capped": info["time_capped"],
                   "lower_bound": lower, "lower_bound_by": bound_how, "wall_over_stretch": lower_stretch}
         log.info("stations: greedy %d, after the search %d (%d repairs), lower bound %d (%s)",
                  len(greedy[0]), len(best[0]), tried, lower, bound_how)
@@ -552,46 +566,21 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
         out = build(seq, sets, lintel_at, search)
     warnings = out.warnings
     if out.collisions:
-        names = ", ".join(f"{c.brick} ({c.station}: {c.with_})" for c in out.collisions[:10])
-        more = f" and {len(out.collisions) - 10} more" if len(out.collisions) > 10 else ""
+        # every brick named, with the stop, what the arm touches and why it stays (the repair
+        # could not move it: no stop of the plan lays it clear, the brick it touches cannot be
+        # laid after it, and no new stop after its own reaches it clear)
+        why = (f"not repaired in {rounds} round(s) of kbts.site_repair (no other or new stop lays it clear, and the "
+               "brick it touches cannot be laid after it)")
+        names = "; ".join(f"brick {c.brick} at station {c.station}: {c.with_}" for c in out.collisions)
         if opts.collisions == "error":
             raise SiteError(f"{len(out.collisions)} brick(s) cannot be placed without the arm touching what "
-                            f"is built, a pallet or the vehicle: {names}{more}", code="arm_collision")
+                            f"is built, a pallet or the vehicle ({why}): {names}", code="arm_collision")
         warnings.append(f"{len(out.collisions)} brick(s) placed with the arm touching what is built, a pallet "
-                        f"or the vehicle: {names}{more}")
+                        f"or the vehicle ({why}): {names}")
     out.search["collision_repairs"] = rounds
     out.search["bricks_moved"] = moved
     out.search["phase_time_s"] = {k: round(v, 2) for k, v in phase.items()}
     return out
-
-
-
-
-def _localiser(plan, layout, robot, opts: SiteOptions, cands, reach, warnings: list[str]):
-    """(:class:`kbts.site_localization.Localiser` or None, proposed posts (K, 3) [m]) for the
-    site options: the plan's reflectors, plus posts when ``reflectors`` is "auto" and they
-    cannot localise a stop for every brick (against the finished walls)."""
-    refl = np.asarray(plan.site.reflectors, float).reshape(-1, 3) if plan.site.reflectors else np.zeros((0, 3))
-    posts = np.zeros((0, 3))
-    if opts.reflectors == "off" or (len(refl) == 0 and opts.reflectors == "given"):
-        if opts.reflectors != "off":
-            warnings.append("the plan gives no reflectors: stops are not checked for localisation")
-        return None, posts
-    laser = robot.sensors.laser
-    range_std = opts.laser_range_noise or laser.range_noise_std
-    fixed = tuple(Occluder(o.id, np.asarray(o.polygon, float), o.height) for o in plan.site.obstacles)
-    loc = Localiser(refl, tuple(float(v) for v in laser.mount), float(laser.max_range), fixed,
-                    gdop_limit(opts, range_std))
-    if opts.reflectors == "auto":
-        final = wall_occluders(plan, layout, np.ones(len(layout.bricks), bool))
-        posts, left = propose_posts(loc, cands.poses, reach, final, post_candidates(plan, loc.mount[2]))
-        if len(posts):
-            loc = replace(loc, reflectors=np.r_[refl, posts])
-            warnings.append(f"{len(posts)} reflector post(s) proposed (reflector_posts) so that every stop "
-                            f"localises (GDOP limit {loc.limit:.2f} from the error budget)")
-        if left:
-            log.info("%d bricks are not reachable from a stop that localises even with the proposed posts", left)
-    return loc, posts
 
 
 __all__ = ["Pick", "SiteError", "SiteOptions", "SitePlan", "Station", "plan_site_work", "reach_matrix", "reach_pairs",

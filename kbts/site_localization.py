@@ -35,7 +35,7 @@ from __future__ import annotations
 
 import logging
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Sequence
 
 import numpy as np
@@ -202,3 +202,32 @@ def propose_posts(loc: Localiser, poses: np.ndarray, reach, occluders: Sequence[
         log.debug("reflector post %d at %s: %d of %d bricks reachable from a valid stop",
                   len(chosen), np.round(candidates[best], 2).tolist(), int(covered.sum()), n)
     return candidates[chosen], int((~covered).sum())
+
+
+def site_localiser(plan, layout, robot, opts, cands, reach, warnings: list[str]):
+    """(:class:`Localiser` or None, proposed posts (K, 3) [m]) for the
+    site options: the plan's reflectors, plus posts when ``reflectors`` is "auto" and they
+    cannot localise a stop for every brick (against the finished walls)."""
+    refl = np.asarray(plan.site.reflectors, float).reshape(-1, 3) if plan.site.reflectors else np.zeros((0, 3))
+    posts = np.zeros((0, 3))
+    if opts.reflectors == "off" or (len(refl) == 0 and opts.reflectors == "given"):
+        if opts.reflectors != "off":
+            warnings.append("the plan gives no reflectors: stops are not checked for localisation")
+        return None, posts
+    from kbts.site_world import wall_occluders
+
+    laser = robot.sensors.laser
+    range_std = opts.laser_range_noise or laser.range_noise_std
+    fixed = tuple(Occluder(o.id, np.asarray(o.polygon, float), o.height) for o in plan.site.obstacles)
+    loc = Localiser(refl, tuple(float(v) for v in laser.mount), float(laser.max_range), fixed,
+                    gdop_limit(opts, range_std))
+    if opts.reflectors == "auto":
+        final = wall_occluders(plan, layout, np.ones(len(layout.bricks), bool))
+        posts, left = propose_posts(loc, cands.poses, reach, final, post_candidates(plan, loc.mount[2]))
+        if len(posts):
+            loc = replace(loc, reflectors=np.r_[refl, posts])
+            warnings.append(f"{len(posts)} reflector post(s) proposed (reflector_posts) so that every stop "
+                            f"localises (GDOP limit {loc.limit:.2f} from the error budget)")
+        if left:
+            log.info("%d bricks are not reachable from a stop that localises even with the proposed posts", left)
+    return loc, posts

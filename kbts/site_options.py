@@ -33,12 +33,12 @@ class SiteOptions:
     days in the summary, :mod:`kbts.site_schedule`); ``lift_per_day`` [m] the masonry rule of how
     high a wall may rise in a day (fresh mortar; 1.5 m until the catalogue carries the rule).
 
-    ``optimise_repairs``: how many repairs the search over the greedy stations tries (0:
-    greedy only; a count, so that the same plan gives the same stations on any machine; a
-    repair replays the unbuilding up to the dropped stop, so most are a few steps: the house
-    goes from 42 to 39 stops in 45 of them, 34 s of CPU), and
-    ``optimise_seconds`` [s] a cap on its time for large plans (where it bites, the result
-    depends on the machine's speed);
+    ``optimise_repairs``: the search's work budget (:mod:`kbts.station_search`): how many
+    large-neighbourhood repairs it tries after the stop elimination (which runs until no stop
+    can go; 0: elimination only); a count, so that the same plan gives the same stations on any
+    machine. ``optimise_seconds`` [s]: a safety cap on the search's time (0: no search, the
+    greedy's stations); when it bites, the plan warns (``station_search.time_capped``): the
+    result then depends on the machine's speed;
     ``bound_seconds`` [s]: time for the set-cover MILP of the lower bound.
 
     ``collisions``: the FCL check of every brick's place move against what is built, the
@@ -61,7 +61,7 @@ class SiteOptions:
     days_per_week: int = 5
     lift_per_day: float = 1.5
     memory_limit: int = DEFAULT_MEMORY_LIMIT
-    optimise_seconds: float = 60.0
+    optimise_seconds: float = 600.0
     optimise_repairs: int = 48
     collisions: str = "warn"
     bound_seconds: float = 5.0

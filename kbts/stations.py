@@ -313,10 +313,11 @@ def _plan_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, 
             j -= len(ch)
         raise AssertionError("unreachable")
 
+    reach_cols = reach.tocsc()  # to keep ``upper`` up to date per step (the full product: 15 ms on a house)
+    upper = np.asarray(reach @ present[:n].astype(np.float32), np.float64).ravel()
     while present[:n].any():
         check_cancel(cancel, "station selection")
         report(progress, "site: stations", int((~present[:n]).sum()), n)
-        upper = reach @ present[:n].astype(np.float32)
         ranked = np.flatnonzero(upper > 0.5)
         ranked = ranked[np.argsort(-upper[ranked], kind="stable")]
         pick = best_of(ranked[pool[ranked]], upper) if pool is not None else None
@@ -330,6 +331,9 @@ def _plan_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, 
         sets.append(np.sort(taken[taken < n]))
         lints.append(sorted((taken[taken >= n] - n).tolist()))
         present[taken] = False
+        tb = taken[taken < n]
+        if len(tb):  # per candidate: the present bricks it reaches
+            upper -= np.asarray(reach_cols[:, tb].sum(axis=1), np.float64).ravel()
         prev = poses[c]
         if trace is not None:
             trace.append((c, taken, known.copy()))
@@ -364,17 +368,28 @@ def _absorb_small_stops(dep, n: int, reach, order: list[int], sets: list[np.ndar
             stop_of[bs] = j
             stop_of[np.asarray(ls, int) + n] = j
         done = False
+        # what moves along with stop k to stop j: its items and, transitively, what rests on
+        # them and is laid between k and j; grown as j goes up (items blocked at stop j join
+        # once j is passed)
+        moving = set(np.r_[sets[k], np.asarray(lints[k], int) + n].astype(int).tolist())
+        frontier = list(moving)
+        blocked: dict[int, list[int]] = {}
         for j in range(k + 1, min(k + 1 + horizon, len(order))):
-            moving = set(np.r_[sets[k], np.asarray(lints[k], int) + n].astype(int).tolist())
-            frontier = list(moving)
-            ok = True
-            while frontier and ok:
+            for d in blocked.pop(j - 1, []):
+                if d not in moving:
+                    moving.add(d)
+                    frontier.append(d)
+            while frontier:
                 item = frontier.pop()
-                for d in dep.indices[dep.indptr[item]:dep.indptr[item + 1]]:
+                for d in dep.indices[dep.indptr[item]:dep.indptr[item + 1]].tolist():
+                    if d in moving:
+                        continue
                     sd = stop_of[d]
-                    if k < sd < j and d not in moving:
-                        moving.add(int(d))
-                        frontier.append(int(d))
+                    if k < sd < j:
+                        moving.add(d)
+                        frontier.append(d)
+                    elif sd >= j:
+                        blocked.setdefault(int(sd), []).append(d)
             mv = np.array(sorted(moving), int)
             bricks_mv = mv[mv < n]
             if not np.isin(bricks_mv, reach_row(reach, order[j]), assume_unique=True).all():
@@ -411,69 +426,6 @@ def _drive_length(poses: np.ndarray, order: Sequence[int]) -> float:
     return float(np.sum(np.hypot(*np.diff(p, axis=0).T))) if len(p) > 1 else 0.0
 
 
-def optimise_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, admissible, first,
-                      time_budget: float, lower: int = 0, cancel=None, max_repairs: int = 10_000):
-    """Stations chosen as a whole: a large-neighbourhood search over the greedy solution.
-
-    Why LNS and not a MILP: the build order (a brick after the bricks and lintels it rests on,
-    bonded corners), the vehicle's access (never walled in: the world changes as the walls
-    rise) and localisation (reflectors hidden as the walls rise) make the exact model
-    time-indexed (stop k x candidate x brick) and far too large for a house in a minute; the
-    unbuilding of :func:`_plan_stations` keeps all of them exactly. So the search works on
-    which stops may be used: destroy = drop one stop of the incumbent from the pool of stops
-    (fewest bricks first: those are the ones another stop can most likely absorb), repair =
-    rerun the unbuilding restricted to the pool, falling back to any candidate only where no
-    pool stop can take bricks away. A result is kept when it has fewer stops, or as many and a
-    shorter drive; the search stops at the lower bound, when a round improves nothing, after
-    ``max_repairs`` repairs or after ``time_budget`` [s]. The MILP (HiGHS) gives the honest lower bound instead
-    (:func:`cover_lower_bound`).
-
-    ``first``: (order, sets, lintels dict) of the greedy, and optionally its unbuilding trace
-    (:func:`_plan_stations` ``trace``): then a repair replays the unbuilding up to where the
-    dropped stop was first chosen and only plans the rest again (the fewest-brick stops, tried
-    first, come last in the unbuilding: a repair is then a few steps, not all of them).
-    Returns the best (order, sets, lintels dict) and the number of repairs tried."""
-    import time
-
-    t_end = time.monotonic() + time_budget
-    best = first[:3]
-    best_trace = first[3] if len(first) > 3 else None
-    best_key = (len(first[0]), _drive_length(poses, first[0]))
-    tried = 0
-    improved = True
-    while improved and time.monotonic() < t_end and best_key[0] > lower and tried < max_repairs:
-        improved = False
-        order, sets = best[0], best[1]
-        uses = {}
-        for c, s_ in zip(order, sets):
-            uses[c] = uses.get(c, 0) + len(s_)
-        for c in sorted(uses, key=lambda c: (uses[c], c)):
-            if time.monotonic() >= t_end or tried >= max_repairs:
-                break
-            check_cancel(cancel, "station optimisation")
-            pool = np.zeros(len(poses), bool)
-            pool[list(uses)] = True
-            pool[c] = False
-            tried += 1
-            replay = None
-            if best_trace is not None:  # the unbuilding up to where c was first chosen stays
-                upto = next((k for k, st in enumerate(best_trace) if st[0] == c), None)
-                replay = None if upto is None else (best_trace, upto)
-            tr: list = []
-            try:
-                sol = _plan_stations(layout, reach, poses, ref, world_at, admissible=admissible, pool=pool,
-                                     trace=tr, replay=replay)
-            except SiteError:
-                continue
-            key = (len(sol[0]), _drive_length(poses, sol[0]))
-            if key < best_key:
-                log.debug("LNS: dropping candidate %d gives %d stops (was %d)", c, key[0], best_key[0])
-                best, best_key, best_trace = sol, key, tr
-                improved = True
-                break
-    return best, tried
-
-
 def packing_lower_bound(reach) -> int:
     """A valid lower bound on the stops: bricks no two of which any one candidate reaches
     (each needs a stop of its own), chosen greedily, rarest-reached first."""
@@ -492,12 +444,17 @@ def packing_lower_bound(reach) -> int:
 MILP_MAX_BRICKS = 300  # bricks in the set-cover MILP of the bound (a subset above it: still a bound)
 
 
-def cover_lower_bound(reach, time_limit: float = 10.0) -> tuple[int, str]:
+def cover_lower_bound(reach, time_limit: float = 10.0, restrict=None) -> tuple[int, str]:
     """(lower bound on the number of stops, how it was found), honest whatever the build order:
     every plan's stops, as a set, cover every brick, so the minimum set cover of the bricks by
     the candidates' reach (a MILP, ``scipy.optimize.milp`` with HiGHS, within ``time_limit`` [s]:
     its dual bound) bounds every plan from below; the build order and access only add stops.
-    The brick packing (:func:`packing_lower_bound`) is a bound too; the larger is returned."""
+    The brick packing (:func:`packing_lower_bound`) is a bound too; the larger is returned.
+
+    ``restrict(rows, rt) -> (rt, pairs dropped)``: the candidates that can lay each brick of
+    ``rows`` (``rt``: (len(rows), M) CSR) once access is counted
+    (:func:`kbts.station_bounds.access_restricted`); the bound is then one on every plan that
+    keeps the planner's access rule (named ``access`` in how it was found)."""
     from scipy.optimize import Bounds, LinearConstraint, milp
 
     pack = packing_lower_bound(reach)
@@ -516,6 +473,13 @@ def cover_lower_bound(reach, time_limit: float = 10.0) -> tuple[int, str]:
         rows = np.union1d(rare, np.arange(0, rt.shape[0], k))
         rt = rt[rows]
         what = f"set cover of {len(rows)} of {reach.shape[1]} bricks"
+    else:
+        rows = np.arange(rt.shape[0])
+    if restrict is not None:
+        rt, dropped = restrict(rows, rt)
+        if dropped:
+            what += f", access ({dropped} reach pairs not accessible)"
+        rt = rt[rt.getnnz(axis=1) > 0]  # (a brick no accessible stop lays: the plan fails on it, not the bound)
     cols = np.flatnonzero(rt.getnnz(axis=0) > 0)
     a = rt[:, cols].tocsc()
     # identical candidate columns are one variable (the optimum is the same)
@@ -534,3 +498,6 @@ def cover_lower_bound(reach, time_limit: float = 10.0) -> tuple[int, str]:
     else:
         return pack, "packing"
     return (got, how) if got >= pack else (pack, "packing")
+
+
+from kbts.station_search import optimise_stations  # noqa: E402,F401  (moved: the search over the greedy)

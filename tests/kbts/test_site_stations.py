@@ -106,3 +106,82 @@ def test_the_search_replaying_the_unbuilding_finds_the_optimum_too():
     best, tried = optimise_stations(layout, reach, poses, ref, world_at, None, (*greedy, trace), time_budget=30.0)
     assert sorted(best[0]) == [0, 1] and tried >= 1
     _check_plan_valid(layout, reach, best[0], best[1])
+
+
+def test_the_stop_elimination_drops_the_greedys_extra_stop():
+    """The greedy's sequence A, B, C: without C every brick still has a stop reaching it, laid
+    in order (A's before B's above them): the elimination finds it exactly, with no LNS repair."""
+    from kbts.station_search import eliminate_stops
+
+    layout, reach, poses, ref, world_at = _greedy_trap()
+    greedy = _plan_stations(layout, reach, poses, ref, world_at)
+    order, sets, lints, tries = eliminate_stops(layout, reach, poses, ref, world_at, None, *greedy)
+    assert len(order) == 2 and 2 not in order and tries >= 1
+    _check_plan_valid(layout, reach, order, sets)
+    best, tried = optimise_stations(layout, reach, poses, ref, world_at, None, greedy, time_budget=30.0,
+                                    max_repairs=0)
+    assert sorted(best[0]) == [0, 1] and tried == 0
+
+
+def test_the_search_is_bounded_by_work_and_reports_its_time_cap():
+    """The same stations whatever the clock allows (the work budget decides); a search cut by
+    the time cap says so and still returns a valid plan."""
+    layout, reach, poses, ref, world_at = _greedy_trap()
+    greedy = _plan_stations(layout, reach, poses, ref, world_at)
+    runs = []
+    for budget in (30.0, 300.0):
+        info: dict = {}
+        best, tried = optimise_stations(layout, reach, poses, ref, world_at, None, greedy, time_budget=budget,
+                                        max_repairs=5, info=info)
+        assert not info["time_capped"]
+        runs.append((list(best[0]), [s.tolist() for s in best[1]], tried))
+    assert runs[0] == runs[1]
+    info = {}
+    best, tried = optimise_stations(layout, reach, poses, ref, world_at, None, greedy, time_budget=0.0, info=info)
+    assert info["time_capped"] and tried == 0
+    _check_plan_valid(layout, reach, best[0], best[1])
+
+
+def _wall_across_the_site():
+    """A 3 m wall, 1.2 m high, across a site 3.6 m wide: the vehicle (1.6 x 1.0 m) cannot get
+    round its ends. The open site (``ref``) is south of it. Stops: N north of the middle
+    (reaches every brick), S1 and S2 south (x <= 1.6 m, x >= 1.4 m). N reaches it all, so the
+    plain set cover is 1; but a top brick's supports span the wall (the running bond spreads
+    them half a brick per course), so once they stand N is cut off from the open site, and no
+    plan can lay a top brick from N: with access the bound is 2."""
+    from kbts.site_world import built_walls
+
+    doc = {"schema": "wallbuilder/plan@1", "units": "mm", "name": "across",
+           "defaults": {"brick": "uk-215x102.5x65", "mortar": "m4", "thickness": 102.5},
+           "walls": [{"id": "A", "start": [0, 0], "end": [3000, 0], "height": 1200}]}
+    plan = parse_plan(doc)
+    check_plan(plan, CAT)
+    layout = layout_plan(plan, CAT)
+    x = layout.bricks.x
+    reach = csr_matrix(np.array([np.ones(len(x), bool), x <= 1.6, x >= 1.4]))
+    poses = np.array([[1.5, 1.2, 0.0], [0.8, -1.2, 0.0], [2.2, -1.2, 0.0]])
+    fp = Footprint(1.6, 1.0)
+    boundary = [(-0.3, -4.0), (3.3, -4.0), (3.3, 4.0), (-0.3, 4.0)]
+
+    def world_at(laid, extra=()):
+        return SiteMap(built_walls(plan, layout, laid) + list(extra), fp, boundary=boundary)
+
+    return layout, reach, poses, np.array([1.5, -3.0, 0.0]), world_at
+
+
+def test_the_bound_counts_only_stops_the_vehicle_can_get_to():
+    from kbts.station_bounds import access_restricted
+
+    layout, reach, poses, ref, world_at = _wall_across_the_site()
+    plain, _ = cover_lower_bound(reach)
+    assert plain == 1
+
+    def restrict(rows, rt):
+        return access_restricted(layout, rt, rows, poses, ref, world_at)
+
+    honest, how = cover_lower_bound(reach, restrict=restrict)
+    assert honest == 2 and "access" in how
+    # still a bound: the planner's own plan (which keeps the access rule) is no shorter
+    order, sets, _ = _plan_stations(layout, reach, poses, ref, world_at)
+    assert len(order) >= honest
+    _check_plan_valid(layout, reach, order, sets)

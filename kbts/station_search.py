@@ -1,0 +1,298 @@
+"""The search over the greedy's stations (:mod:`kbts.stations`, issue 17 §1): fewer stops by
+eliminating stops from the sequence (exact per try), then a large-neighbourhood search. Frames:
+site frame [m, rad]; counts, no units.
+
+**Why not a MILP over the whole problem.** The build order (a brick after the bricks and lintels
+it rests on, bonded corners), the vehicle's access (never walled in: the world changes as the
+walls rise) and localisation (reflectors hidden as the walls rise) make the exact model
+time-indexed (stop k x candidate x brick): a house's 10,900 bricks x 9,000 candidates x 30
+stops is far too large for a minute. The MILP (HiGHS) gives the honest lower bound instead
+(:func:`kbts.stations.cover_lower_bound`), where the order can be dropped.
+
+**Stop elimination** (:func:`eliminate_stops`), what removes stops. For a *fixed* sequence of
+stops (candidate per stop) the question "can every item (brick or lintel) be laid without stop
+k" is exact and cheap: each item may go to any stop of the sequence whose candidate reaches it
+(lintels: any stop), and an item's supports must go to the same or an earlier stop. Those
+constraints are monotone, so if any assignment exists, the *latest fit* (items taken from the
+top of the dependency order, each to the latest allowed stop not after any of its dependents)
+exists too, and it is the pointwise latest of all assignments: at every stop the walls are as low
+as any assignment could leave them. So the access and localisation checks of the stops whose
+walls grew (free, connected to the open site, :func:`kbts.site_world.connected_to`, and
+``admissible``, in the world of the items laid up to and at the stop: the unbuilding's
+conservative world) decide the deletion for every assignment at once: if the latest fit fails
+them, every assignment does. A stop is dropped when its deletion passes; consecutive stops at
+the same candidate become one. Tried fewest bricks first, until no stop can go (each try is
+an O(reach pairs of the stops) sweep plus a few access checks: milliseconds to a second).
+
+**Large-neighbourhood search** (:func:`optimise_stations`): destroy = drop one stop of the
+incumbent from the pool of stops (fewest bricks first: those are the ones another stop can most
+likely absorb), repair = rerun the unbuilding restricted to the pool, falling back to any
+candidate only where no pool stop can take bricks away (the unbuilding's trace is replayed up
+to where the dropped stop was first chosen). It can change the sequence, which the
+elimination cannot; each repair costs about a greedy's tail (about a second on the house).
+
+**Work budget, not the clock.** The search stops at the lower bound, when nothing improves, or
+after ``max_repairs`` repairs: the same plan gives the same stations on any machine. The time
+cap (``time_budget`` [s]) is only a safety net; when it is hit, ``info["time_capped"]`` says so
+(and the site plan warns: the result then depends on the machine's speed).
+"""
+from __future__ import annotations
+
+import logging
+import time
+
+import numpy as np
+
+from kbts.site_types import SiteError
+from kbts.site_world import connected_to
+from kbts.stations import _drive_length, _plan_stations, _support_matrix
+from motion.progress import check_cancel
+
+log = logging.getLogger(__name__)
+
+PAIR_SPAN = 3  # stops k, k + 1..k + PAIR_SPAN are tried as a pair replaced by one candidate
+MERGE_CANDIDATES = 3  # candidates tried for a pair (reaching the most of both stops' bricks)
+
+
+class _Levels:
+    """The dependency order of the items (bricks 0..n-1, then lintels) once per layout: level 0
+    items have nothing resting on them (or laid after them), level l + 1 items only dependents
+    of level <= l. ``dep`` CSR: dep[s, i] = 1 when s must be laid before i."""
+
+    def __init__(self, layout):
+        sup, _ = _support_matrix(layout)
+        self.n = len(layout.bricks)
+        self.dep = sup.T.tocsr()
+        self.items = sup.shape[0]
+        dep = self.dep
+        ndep = np.diff(dep.indptr)
+        level = np.full(self.items, -1, np.int64)
+        left = ndep.copy()
+        sup_c = sup.tocsr()
+        frontier = np.flatnonzero(left == 0)
+        lv = 0
+        while len(frontier):
+            level[frontier] = lv
+            # each frontier item is one dependent fewer left for the items it rests on
+            rows = sup_c[frontier]
+            np.subtract.at(left, rows.indices, 1)
+            cand = np.unique(rows.indices)
+            frontier = cand[(left[cand] == 0) & (level[cand] < 0)]
+            lv += 1
+        if (level < 0).any():
+            raise SiteError("the build order has a cycle (an item rests on itself through others)",
+                            code="unreachable_bricks")
+        self.level = level
+        self.by_level = [np.flatnonzero(level == k) for k in range(lv)]
+
+
+def _latest_fit(lv: _Levels, allowed: np.ndarray) -> np.ndarray | None:
+    """(items,) the latest stop per item (module docstring), or None when no assignment exists.
+    ``allowed`` (K, items) bool: stop k may lay the item."""
+    k_stops = allowed.shape[0]
+    out = np.full(lv.items, -1, np.int64)
+    dep = lv.dep
+    ks = np.arange(k_stops)[:, None]
+    for items in lv.by_level:
+        ub = np.full(len(items), k_stops - 1, np.int64)
+        starts, ends = dep.indptr[items], dep.indptr[items + 1]
+        has = ends > starts
+        if has.any():
+            seg = np.concatenate([dep.indices[a:b] for a, b in zip(starts[has], ends[has])])
+            ub[has] = np.minimum.reduceat(out[seg], np.r_[0, np.cumsum(ends[has] - starts[has])[:-1]])
+        m = allowed[:, items] & (ks <= ub[None, :])
+        ok = m.any(axis=0)
+        if not ok.all():
+            return None
+        out[items] = k_stops - 1 - np.argmax(m[::-1], axis=0)
+    return out
+
+
+def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, admissible, order: list[int],
+                    sets: list[np.ndarray], lints: dict[int, list[int]], lower: int = 0, cancel=None,
+                    max_tries: int = 10_000, t_end: float | None = None, info: dict | None = None):
+    """Drop stops of the sequence (``order``: candidate per stop, ``sets``: bricks per stop,
+    ``lints``: stop -> lintel indices) while every item can still be laid from the others
+    (module docstring). Returns (order, sets, lintels dict, tries)."""
+    lv = _Levels(layout)
+    n = lv.n
+    order = [int(c) for c in order]
+    cur = np.full(lv.items, -1, np.int64)
+    for k, s_ in enumerate(sets):
+        cur[np.asarray(s_, np.int64)] = k
+        cur[n + np.asarray(lints.get(k, []), np.int64)] = k
+    tries = 0
+    checked: dict[tuple[int, bytes], bool] = {}
+
+    def stop_ok(c: int, laid: np.ndarray) -> bool:
+        key = (c, np.packbits(laid).tobytes())
+        if key not in checked:
+            world = world_at(laid)
+            ok = not world.collides(*poses[c]) and bool(connected_to(world, ref, poses[c][None])[0])
+            if ok and admissible is not None:
+                ok = bool(admissible(world, laid, np.array([c]))[0])
+            checked[key] = ok
+        return checked[key]
+
+    def moves(k_stops, allowed, sizes):
+        """(stop dropped, allowed rows of the new sequence, the new sequence) to try: each stop
+        dropped (fewest bricks first), then pairs of nearby stops replaced by one candidate."""
+        for k in sorted(range(k_stops), key=lambda k: (sizes[k], k)):
+            yield k, np.delete(allowed, k, axis=0), [c for j, c in enumerate(order) if j != k]
+        for span in range(1, PAIR_SPAN + 1):
+            for k in range(k_stops - span):
+                j = k + span
+                both = (cur[:n] == k) | (cur[:n] == j)
+                others = np.delete(allowed[:, :n], [k, j], axis=0).any(axis=0)
+                need = both & ~others  # only k or j reach these now: the new stop must
+                want = need if need.any() else both
+                got = reach @ want.astype(np.float32)
+                cands = np.flatnonzero(got >= want.sum() - 0.5) if need.any() else np.argsort(-got)[:MERGE_CANDIDATES]
+                if len(cands) == 0:
+                    continue
+                cands = cands[np.argsort(-(reach[cands] @ both.astype(np.float32)), kind="stable")][:MERGE_CANDIDATES]
+                rest = np.delete(allowed, [k, j], axis=0)
+                seq = [c for i_, c in enumerate(order) if i_ not in (k, j)]
+                for c in cands:
+                    row = np.ones(lv.items, bool)
+                    row[:n] = reach_row_dense(int(c))
+                    for pos in (k, j - 1):
+                        yield (k, j, pos), np.insert(rest, pos, row, axis=0), seq[:pos] + [int(c)] + seq[pos:]
+
+    def reach_row_dense(c: int) -> np.ndarray:
+        r = np.zeros(n, bool)
+        r[reach.indices[reach.indptr[c]:reach.indptr[c + 1]]] = True
+        return r
+
+    improved = True
+    while improved and len(order) > max(lower, 1) and tries < max_tries:
+        improved = False
+        k_stops = len(order)
+        allowed = np.ones((k_stops, lv.items), bool)
+        allowed[:, :n] = reach[order].toarray() > 0
+        sizes = np.bincount(cur[:n], minlength=k_stops)
+        for move, a, seq in moves(k_stops, allowed, sizes):
+            if tries >= max_tries or (t_end is not None and time.monotonic() >= t_end):
+                if info is not None and tries < max_tries:
+                    info["time_capped"] = True
+                break
+            check_cancel(cancel, "station optimisation")
+            tries += 1
+            fit = _latest_fit(lv, a)
+            if fit is None:
+                continue
+            # the old stop index of each new one (the merged stop: its position's)
+            if isinstance(move, tuple):
+                k, j, pos = move
+                old_of = [i_ for i_ in range(k_stops) if i_ not in (k, j)]
+                old_of.insert(pos, k if pos == k else j)
+            else:
+                old_of = [i_ for i_ in range(k_stops) if i_ != move]
+            old_of = np.asarray(old_of)
+            # an item's old stop in new indices: the first new stop at or after its old one
+            new_pos = np.searchsorted(old_of, cur)
+            ok = True
+            grew = np.zeros(len(seq) + 1, np.int64)
+            moved = fit < new_pos
+            np.add.at(grew, fit[moved], 1)
+            np.add.at(grew, np.minimum(new_pos[moved], len(seq)), -1)
+            grew = np.cumsum(grew)[:len(seq)] > 0
+            if isinstance(move, tuple):
+                grew[move[2]] = True  # the new stop itself
+            for jj in np.flatnonzero(grew):
+                if not stop_ok(seq[jj], fit[:n] <= jj):
+                    ok = False
+                    break
+            if not ok:
+                continue
+            log.debug("elimination: %s, %d stops left", move, len(seq))
+            order = seq
+            cur = fit
+            # consecutive stops at the same candidate are one stop
+            merged = [0]
+            for j in range(1, len(order)):
+                merged.append(merged[-1] + (order[j] != order[j - 1]))
+            merged = np.asarray(merged)
+            cur = merged[cur]
+            order = [order[j] for j in range(len(order)) if j == 0 or order[j] != order[j - 1]]
+            improved = True
+            break
+    new_sets = [np.flatnonzero(cur[:n] == k) for k in range(len(order))]
+    new_lints = {k: sorted((np.flatnonzero(cur[n:] == k)).tolist()) for k in range(len(order))}
+    new_lints = {k: v for k, v in new_lints.items() if v}
+    return order, new_sets, new_lints, tries
+
+
+def optimise_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, admissible, first,
+                      time_budget: float, lower: int = 0, cancel=None, max_repairs: int = 10_000,
+                      info: dict | None = None, eliminate: bool = True):
+    """Stations chosen as a whole (module docstring): the stop elimination over the greedy's
+    sequence (``eliminate``), then the large-neighbourhood search, each result eliminated again.
+
+    ``first``: (order, sets, lintels dict) of the greedy, and optionally its unbuilding trace
+    (:func:`kbts.stations._plan_stations` ``trace``): then a repair replays the unbuilding up to
+    where the dropped stop was first chosen and only plans the rest again. A result is kept
+    when it has fewer stops, or as many and a shorter drive. ``max_repairs``: the work budget
+    (repairs of the search); ``time_budget`` [s]: the safety cap (``info["time_capped"]``).
+    ``info`` (a dict) gets ``eliminated`` (stops the elimination dropped), ``elimination_tries``
+    and ``time_capped``. Returns the best (order, sets, lintels dict) and the repairs tried."""
+    t_end = time.monotonic() + time_budget
+    info = info if info is not None else {}
+    info.setdefault("time_capped", False)
+    info.setdefault("eliminated", 0)
+    info.setdefault("elimination_tries", 0)
+    best = first[:3]
+    best_trace = first[3] if len(first) > 3 else None
+
+    def elim(sol):
+        if not eliminate:
+            return sol
+        o, s_, l_, t = eliminate_stops(layout, reach, poses, ref, world_at, admissible, *sol[:3], lower=lower,
+                                       cancel=cancel, t_end=t_end, info=info)
+        info["elimination_tries"] += t
+        info["eliminated"] += len(sol[0]) - len(o)
+        return o, s_, l_
+
+    best = elim(best)  # (a trace stays a valid unbuilding prefix to replay whatever the elimination did)
+    best_key = (len(best[0]), _drive_length(poses, best[0]))
+    tried = 0
+    improved = True
+    while improved and best_key[0] > lower and tried < max_repairs:
+        improved = False
+        order, sets = best[0], best[1]
+        uses = {}
+        for c, s_ in zip(order, sets):
+            uses[c] = uses.get(c, 0) + len(s_)
+        for c in sorted(uses, key=lambda c: (uses[c], c)):
+            if tried >= max_repairs:
+                break
+            if time.monotonic() >= t_end:
+                info["time_capped"] = True
+                break
+            check_cancel(cancel, "station optimisation")
+            pool = np.zeros(len(poses), bool)
+            pool[list(uses)] = True
+            pool[c] = False
+            tried += 1
+            replay = None
+            if best_trace is not None:  # the unbuilding up to where c was first chosen stays
+                upto = next((k for k, st in enumerate(best_trace) if st[0] == c), None)
+                replay = None if upto is None else (best_trace, upto)
+            tr: list = []
+            try:
+                sol = _plan_stations(layout, reach, poses, ref, world_at, admissible=admissible, pool=pool,
+                                     trace=tr, replay=replay)
+            except SiteError:
+                continue
+            key = (len(sol[0]), _drive_length(poses, sol[0]))
+            if key < best_key:
+                sol = elim(sol)
+                key = (len(sol[0]), _drive_length(poses, sol[0]))
+                log.debug("LNS: dropping candidate %d gives %d stops (was %d)", c, key[0], best_key[0])
+                best, best_key = sol, key
+                best_trace = tr
+                improved = True
+                break
+        if info["time_capped"]:
+            break
+    return best, tried
