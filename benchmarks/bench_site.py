@@ -133,10 +133,10 @@ def bench_examples(names: list[str]) -> None:
     o = SiteOptions()
     print(f"site plans (default site options: reflectors {o.reflectors}, {o.placement_tolerance * 1e3:.0f} mm placement "
           f"budget, laser noise of the robot {robot.sensors.laser.range_noise_std * 1e3:.0f} mm, {o.localise_sweeps} "
-          f"sweeps; search {o.optimise_repairs} repairs or {o.optimise_seconds:.0f} s, bound MILP {o.bound_seconds:.0f} s; collisions {o.collisions}):")
+          f"sweeps; search: elimination, then {o.optimise_repairs} repairs (cap {o.optimise_seconds:.0f} s), bound MILP {o.bound_seconds:.0f} s; collisions {o.collisions}):")
     print(f"{'site':>13} {'bricks':>6} {'stops':>5} {'greedy':>6} {'bound':>5} {'ratio':>5} {'bound by':>38} "
           f"{'drive m':>7} {'plan s':>6} {'cpu s':>6} {'localise':>8} {'posts':>5} {'checked':>7} {'collide':>7} "
-          f"{'moved':>5} {'robot h':>7} {'days':>4}")
+          f"{'moved':>5} {'robot h':>7} {'days':>4} {'elim':>4} {'repairs':>7} {'capped':>6}")
     phases = {}
     for name in names:
         site = json.loads((ROOT / "data" / "sites" / f"{name}.json").read_text())
@@ -151,11 +151,14 @@ def bench_examples(names: list[str]) -> None:
               f"{sum(r.length for r in sp.routes):>7.1f} {dt:>6.1f} {dc:>6.1f} "
               f"{sp.stations_localising:>3}/{len(sp.stations):<4} {len(sp.reflector_posts):>5} "
               f"{sp.collision_checks:>7} {len(sp.collisions):>7} {se.get('bricks_moved', 0):>5} "
-              f"{sc['robot_hours']:>7.1f} {sc['build_days']:>4}", flush=True)
+              f"{sc['robot_hours']:>7.1f} {sc['build_days']:>4} {se.get('eliminated', 0):>4} "
+              f"{se.get('repairs_tried', 0):>7} {str(se.get('time_capped', False)):>6}", flush=True)
     print("  checked: place-move samples checked with FCL (4 per brick: the approach line; the joint transfers are "
           "not checked); collide: bricks whose place move still touches something built, a pallet or the vehicle; "
           "moved: colliding bricks the local repair moved to another (or a new) stop; plan s: wall time, cpu s: "
-          "this process's CPU time (on a shared machine the wall time includes waiting)")
+          "this process's CPU time (on a shared machine the wall time includes waiting); elim: stops the exact "
+          "elimination dropped; repairs: LNS repairs tried (the work budget, options.site.optimise_repairs); capped: "
+          "the search's time cap (optimise_seconds) was hit (then the stations depend on the machine)")
     keys = sorted({k for v in phases.values() for k in v})
     print("  wall seconds per phase: " + ", ".join(keys))
     for name, v in phases.items():

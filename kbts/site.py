@@ -61,10 +61,11 @@ and the robot. Output: a :class:`SitePlan`.
 Lower bound on the stop count (:func:`kbts.stations.cover_lower_bound`): the minimum set cover
 of the bricks by the candidates' reach (HiGHS MILP, its dual bound when time runs out; above
 ``MILP_MAX_BRICKS`` of the rarest-reached bricks and a spread of the rest, still a bound), or a
-brick packing: no plan can beat it, whatever the build order. It ignores the build order, the
-vehicle's access and localisation (what the plan must keep), so it is honest but not tight where
-those bind: the room's bound is 2 (two stops inside the room reach every brick), its plan has 7:
-a stop inside is admissible only while a gap in the walls still lets the vehicle out (and its
+brick packing: no plan can beat it, whatever the build order. Access is counted
+(:mod:`kbts.station_bounds`): a candidate cut off from the open site, not free or not localising
+once the bricks a brick rests on stand cannot lay that brick in any plan that keeps the access
+rule, so it is left out of that brick's cover (the room: 2 -> 3; two stops inside the room reach
+every brick, but the vehicle cannot get out of the room once the walls stand, its
 door, 0.91 m, is narrower than the vehicle). ``station_search`` in the summary
 also gives the old estimate, total wall length over the longest stretch one stop covers
 (``wall_over_stretch``), which a stop at a corner can beat.

@@ -36,7 +36,8 @@ class SiteOptions:
     ``optimise_repairs``: the search's work budget (:mod:`kbts.station_search`): how many
     large-neighbourhood repairs it tries after the stop elimination (which runs until no stop
     can go; 0: elimination only); a count, so that the same plan gives the same stations on any
-    machine. ``optimise_seconds`` [s]: a safety cap on the search's time (0: no search, the
+    machine (16: on the house 32 repairs, 23 s of CPU, found no fewer stops; the room's search
+    ends by itself after 6). ``optimise_seconds`` [s]: a safety cap on the search's time (0: no search, the
     greedy's stations); when it bites, the plan warns (``station_search.time_capped``): the
     result then depends on the machine's speed;
     ``bound_seconds`` [s]: time for the set-cover MILP of the lower bound.
@@ -62,7 +63,7 @@ class SiteOptions:
     lift_per_day: float = 1.5
     memory_limit: int = DEFAULT_MEMORY_LIMIT
     optimise_seconds: float = 600.0
-    optimise_repairs: int = 48
+    optimise_repairs: int = 16
     collisions: str = "warn"
     bound_seconds: float = 5.0
 

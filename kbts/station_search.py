@@ -50,7 +50,7 @@ from motion.progress import check_cancel
 
 log = logging.getLogger(__name__)
 
-PAIR_SPAN = 3  # stops k, k + 1..k + PAIR_SPAN are tried as a pair replaced by one candidate
+PAIR_SPAN = 1  # stops k, k + 1..k + PAIR_SPAN are tried as a pair replaced by one candidate (room, house: spans 2-3 found nothing more, at 2-3x the tries)
 MERGE_CANDIDATES = 3  # candidates tried for a pair (reaching the most of both stops' bricks)
 
 
