@@ -21,8 +21,12 @@ walls grew (free, connected to the open site, :func:`kbts.site_world.connected_t
 ``admissible``, in the world of the items laid up to and at the stop: the unbuilding's
 conservative world) decide the deletion for every assignment at once: if the latest fit fails
 them, every assignment does. A stop is dropped when its deletion passes; consecutive stops at
-the same candidate become one. Tried fewest bricks first, until no stop can go (each try is
+the same candidate become one. Besides single stops, two neighbouring stops replaced by one
+candidate (``PAIR_SPAN``, the ``MERGE_CANDIDATES`` reaching most of their bricks) are tried
+the same way. Tried fewest bricks first, until no stop can go (each try is
 an O(reach pairs of the stops) sweep plus a few access checks: milliseconds to a second).
+Measured: the room 8 -> 7 stops (one try), the greedy trap of the tests 3 -> 2; on the house
+the greedy's 32 stops admit none (570 of 572 tries fail the build order itself), 5 s CPU.
 
 **Large-neighbourhood search** (:func:`optimise_stations`): destroy = drop one stop of the
 incumbent from the pool of stops (fewest bricks first: those are the ones another stop can most
