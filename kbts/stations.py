@@ -500,4 +500,9 @@ def cover_lower_bound(reach, time_limit: float = 10.0, restrict=None) -> tuple[i
     return (got, how) if got >= pack else (pack, "packing")
 
 
-from kbts.station_search import optimise_stations  # noqa: E402,F401  (moved: the search over the greedy)
+def optimise_stations(*args, **kwargs):
+    """The search over the greedy's stations: :func:`kbts.station_search.optimise_stations`
+    (moved there; this name kept, imported lazily: that module builds on this one)."""
+    from kbts.station_search import optimise_stations as search
+
+    return search(*args, **kwargs)
