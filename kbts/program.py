@@ -454,9 +454,9 @@ def build_program(plan, layout, site_plan, catalog, robot) -> Program:
 
     Raises :class:`kbts.errors.RuleError` when the rules give no parameters for a brick type
     and mortar, or ask for a trajectory type the brick cycle does not run."""
-    rules = RuleResolver(catalog)
     b = layout.bricks
     walls = {w.id: w for w in plan.walls}
+    params_of = ParameterSets(catalog, plan, layout)
     picks = {p.brick_index: p for p in site_plan.picks}
     routes = {r.to_id: r for r in site_plan.routes}
     scene = _scene(plan, site_plan)
@@ -467,7 +467,6 @@ def build_program(plan, layout, site_plan, catalog, robot) -> Program:
     index_of = {str(bid): i for i, bid in enumerate(b.id)}
     tasks: list[Task] = []
     warnings: list[str] = []
-    sets: dict[str, ParameterSet] = {}
     lintels = {lt.id: lt for lt in layout.lintels}
     applicators: list[dict] = []
     for k, st in enumerate(site_plan.stations):
@@ -489,18 +488,8 @@ def build_program(plan, layout, site_plan, catalog, robot) -> Program:
                                        lt.mass, tuple(str(b.id[i]) for i in lt.supports)))
 
         set_lintels(0)
-
-        def params_of(i: int) -> ParameterSet:
-            wall = walls[str(b.wall[i])]
-            brick = str(b.brick[i])
-            key = f"{brick}/{wall.mortar}"
-            ps = sets.get(key)
-            if ps is None:
-                tp = rules(brick, wall.mortar)
-                ps = sets[key] = ParameterSet(key, tp, cycle_params(tp))
-            return ps
-        mount = _mount(robot, st, [picks[index_of[bid]] for bid in st.bricks], b, [index_of[bid] for bid in st.bricks],
-                       params_of)
+        mount = station_mount(robot, st, [picks[index_of[bid]] for bid in st.bricks], b,
+                              [index_of[bid] for bid in st.bricks], params_of)
         if mount is not None:
             applicators.append({"station": st.id, **mount.to_json()})
         for n, bid in enumerate(st.bricks, start=1):
@@ -516,13 +505,37 @@ def build_program(plan, layout, site_plan, catalog, robot) -> Program:
                                (float(b.length[i]), bt.width, bt.height), bt.mass, ps))
             laid[i] = True
             set_lintels(n)
-    return Program(tuple(tasks), _pallets(site_plan, catalog), scene, sets, tuple(warnings), tuple(applicators))
+    return Program(tuple(tasks), _pallets(site_plan, catalog), scene, params_of.sets, tuple(warnings),
+                   tuple(applicators))
 
 
-def _mount(robot, st, picks, b, idx, params_of):
+class ParameterSets:
+    """Brick index -> its :class:`ParameterSet` (the rules of its brick type and its wall's
+    mortar, resolved once per pair): what the program's tasks carry, and what the site
+    schedule (:mod:`kbts.site_schedule`) times the cycles with. ``sets``: key -> set, in the
+    order first asked for. Raises :class:`kbts.errors.RuleError` as :func:`cycle_params`."""
+
+    def __init__(self, catalog, plan, layout) -> None:
+        self.rules = RuleResolver(catalog)
+        self.b = layout.bricks
+        self.mortar = {w.id: w.mortar for w in plan.walls}
+        self.sets: dict[str, ParameterSet] = {}
+
+    def __call__(self, i: int) -> ParameterSet:
+        brick, mortar = str(self.b.brick[i]), self.mortar[str(self.b.wall[i])]
+        key = f"{brick}/{mortar}"
+        ps = self.sets.get(key)
+        if ps is None:
+            tp = self.rules(brick, mortar)
+            ps = self.sets[key] = ParameterSet(key, tp, cycle_params(tp))
+        return ps
+
+
+def station_mount(robot, st, picks, b, idx, params_of):
     """The station's mortar applicator mount (:func:`kbts.applicator.choose_mount`), weighed with
     the first brick's cycle parameters (pass length, clearance band, transfer fractions); None
-    without bricks or without a mortar pass."""
+    without bricks or without a mortar pass. ``picks``: the site plan's picks of the bricks
+    ``idx`` (layout indices); ``params_of``: :class:`ParameterSets`."""
     from kbts.applicator import choose_mount
 
     if not idx:

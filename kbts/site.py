@@ -495,7 +495,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
                         localisation=localisation, gdop_limit=None if loc is None else loc.limit, options=opts,
                         search=search)
         out.station_candidates = [int(c) for c in seq_stations]
-        out.schedule = plan_schedule(plan, layout, out, robot, opts)
+        out.schedule = plan_schedule(plan, layout, out, robot, opts, catalog)
         phase["pallets_routes"] = phase.get("pallets_routes", 0.0) + time.perf_counter() - t_build
         if opts.collisions != "off":
             t0 = time.perf_counter()

@@ -1,10 +1,21 @@
 """The day's work (issue 17 §4): robot hours of a site plan and the days it takes on the
 site's work calendar.
 
-Robot time [s] = the brick cycles (:func:`motion.pickplace.cycle_times` of every brick from its
-pallet slot to its place, chained within a stop, in the arm base frame of the stop at the
-nominal levelling stroke) + the drives (route length at the platform's ``v_max``) + per stop
-``STOP_OVERHEAD`` (localising twice, levelling, fine positioning).
+Robot time [s] = the brick cycles + the drives (route length at the platform's ``v_max``) + per
+stop ``STOP_OVERHEAD`` (localising twice, levelling, fine positioning).
+
+The brick cycles are timed as the program runs them (:func:`station_cycles`): every brick from
+its pallet slot to its place, in the program's laying order, in the arm base frame of its stop
+at the nominal levelling stroke, with the cycle parameters its technology rules give
+(:class:`kbts.program.ParameterSets`) and the mortar applicator on the mount the program
+clamps it to (:func:`kbts.program.station_mount`); the arm's joints carry over from one brick
+to the next and from one stop to the next (it does not park to drive), starting from its home
+pose. Blended cycles (the rules' ``trajectory_transfer: blend``) are timed as
+:func:`motion.cycle_estimate.blended_cycle_times` does, with the blend calibrated on
+``CALIBRATION_BRICKS`` cycles per parameter set spread over the whole plan (built and measured:
+about a second for the whole plan, not per stop). Without a catalogue (no rules) the cycles
+are timed with :class:`motion.pickplace.CycleParams`' defaults, stopping at every phase end,
+and the summary says so (``cycle_parameters``).
 
 Days: work days = robot hours / ``hours_per_day``; the masonry lift-per-day rule
 (``lift_per_day`` [m]: fresh mortar carries only so many courses a day) needs at least
@@ -18,12 +29,14 @@ pace).
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 
 from kbts.reach import arm_base_pose
 
 STOP_OVERHEAD = 60.0  # [s] per stop: localise (2 x 2 s), level (~20 s at 10 mm/s), fine positioning, settle
+CALIBRATION_BRICKS = 3  # blended cycles built per parameter set to calibrate the blend
 
 
 def _tool_poses(arm, base: np.ndarray, poses: np.ndarray) -> np.ndarray:
@@ -34,29 +47,94 @@ def _tool_poses(arm, base: np.ndarray, poses: np.ndarray) -> np.ndarray:
     return arm.brick_tool_pose_batch(np.c_[lx, ly, poses[:, 2] - base[:, 2], poses[:, 3] - base[:, 3]])
 
 
-def plan_schedule(plan, layout, site_plan, robot, options) -> dict:
-    """Robot hours and days of ``site_plan`` (module docstring); a JSON-ready dict."""
-    from motion.pickplace import CycleParams, cycle_times
+def station_cycles(plan, layout, site_plan, robot, catalog=None) -> tuple[list[np.ndarray], list[np.ndarray], dict]:
+    """The brick cycles of ``site_plan`` as the program runs them (module docstring):
+    (per station the (n,) cycle durations [s] in laying order, per station (n,) bool timed
+    (reachable), {phase: mean [s]} over the timed cycles)."""
+    from motion.cycle_estimate import apply_ratios, band_top_joints, blend_ratios, stop_params
+    from motion.pickplace import CycleParams, cycle_times, tool_target
 
     b = layout.bricks
     arm, platform = robot.arm, robot.platform
     picks = {p.brick_index: p for p in site_plan.picks}
     index = {str(bid): i for i, bid in enumerate(b.id)}
+    if catalog is not None:
+        from kbts.program import ParameterSets, station_mount
+
+        params_of = ParameterSets(catalog, plan, layout)
+    q = None if arm.home is None else np.asarray(arm.home, float)
+    # runs of consecutive bricks with one parameter set at one stop: (station k, rows, params, ct,
+    # pick_T, place_T, start_q)
+    runs: list[tuple] = []
+    for k, st in enumerate(site_plan.stations):
+        idx = [index[bid] for bid in st.bricks]
+        if not idx:
+            continue
+        base = arm_base_pose(platform, np.array([[st.x, st.y, st.yaw]]))
+        if catalog is not None:
+            mount = station_mount(robot, st, [picks[i] for i in idx], b, idx, params_of)
+            sets = [params_of(i) for i in idx]
+            keys = [ps.key for ps in sets]
+        else:
+            mount, sets, keys = None, [None] * len(idx), [""] * len(idx)
+        start = 0
+        for n in range(1, len(idx) + 1):
+            if n < len(idx) and keys[n] == keys[start]:
+                continue
+            rows = idx[start:n]
+            params = CycleParams() if sets[start] is None else sets[start].cycle
+            if mount is not None:
+                params = replace(params, mortar_station=tuple(mount.station))
+            timed = stop_params(params) if params.transfer_method == "blend" else params
+            pick = np.array([tool_target(picks[i].pick_pose, params.pick_offset) for i in rows], float)
+            place = np.array([tool_target((b.x[i], b.y[i], b.z[i], b.yaw[i]), params.place_offset) for i in rows],
+                             float)
+            bb = np.repeat(base, len(rows), axis=0)
+            pick_T, place_T = _tool_poses(arm, bb, pick), _tool_poses(arm, bb, place)
+            ct = cycle_times(arm, pick_T, place_T, timed, start_q=q, chain=True)
+            runs.append((k, keys[start], params, ct, pick_T, place_T, q))
+            good = np.flatnonzero(ct.ok)
+            if good.size:
+                q = band_top_joints(arm, place_T[good[-1]], params)
+            start = n
+    # the blend, calibrated per parameter set on cycles spread over the plan
+    ratios: dict[str, dict] = {}
+    for key in dict.fromkeys(r[1] for r in runs if r[2].transfer_method == "blend"):
+        rows = [(r, i) for r in runs if r[1] == key for i in np.flatnonzero(r[3].ok)]
+        pick_ = np.unique(np.linspace(0, len(rows) - 1, min(len(rows), CALIBRATION_BRICKS)).round().astype(int))
+        cases = []
+        for r, i in (rows[j] for j in pick_):
+            _, _, params, ct, pick_T, place_T, q0 = r
+            prev = q0 if i == 0 else band_top_joints(arm, place_T[i - 1], params)
+            cases.append((pick_T[i], place_T[i], prev, {name: v[i] for name, v in ct.phases.items()}, params))
+        ratios[key] = blend_ratios(arm, cases) if cases else {}
+    per_station: list[list[np.ndarray]] = [[] for _ in site_plan.stations]
+    ok_station: list[list[np.ndarray]] = [[] for _ in site_plan.stations]
+    phases: dict[str, list] = {}
+    for k, key, params, ct, *_ in runs:
+        if key in ratios:
+            ct = apply_ratios(ct, ratios[key])
+        per_station[k].append(ct.duration)
+        ok_station[k].append(ct.ok)
+        for name, v in ct.phases.items():
+            phases.setdefault(name, []).extend(v[ct.ok].tolist())
+    cat = lambda xs, dt: np.concatenate(xs) if xs else np.zeros(0, dt)  # noqa: E731
+    return ([cat(x, float) for x in per_station], [cat(x, bool) for x in ok_station],
+            {name: float(np.mean(v)) for name, v in phases.items() if v})
+
+
+def plan_schedule(plan, layout, site_plan, robot, options, catalog=None) -> dict:
+    """Robot hours and days of ``site_plan`` (module docstring); a JSON-ready dict. ``catalog``:
+    the materials catalogue whose technology rules time the cycles (None: the defaults)."""
+    site_plan_cycles, timed, phases = station_cycles(plan, layout, site_plan, robot, catalog)
+    platform = robot.platform
     cycle_s = np.zeros(len(site_plan.stations))
     unreach = 0
-    params = CycleParams()
-    for k, st in enumerate(site_plan.stations):
-        idx = np.array([index[bid] for bid in st.bricks], int)
-        if len(idx) == 0:
-            continue
-        base = np.repeat(arm_base_pose(platform, np.array([[st.x, st.y, st.yaw]])), len(idx), axis=0)
-        pick = np.array([picks[i].pick_pose for i in idx], float)
-        place = np.c_[b.x[idx], b.y[idx], b.z[idx], b.yaw[idx]].astype(float)
-        ct = cycle_times(arm, _tool_poses(arm, base, pick), _tool_poses(arm, base, place), params, chain=True)
-        ok = ct.ok
+    for k, (d, ok) in enumerate(zip(site_plan_cycles, timed)):
         unreach += int((~ok).sum())
-        mean = float(np.mean(ct.duration[ok])) if ok.any() else 0.0
-        cycle_s[k] = float(np.sum(np.where(ok, ct.duration, mean)))
+        mean = float(np.mean(d[ok])) if ok.any() else 0.0
+        cycle_s[k] = float(np.sum(np.where(ok, d, mean)))
+    n_bricks = sum(len(d) for d in site_plan_cycles)
     v = float(getattr(platform, "v_max", 0.5))
     drive_s = {r.to_id: r.length / v for r in site_plan.routes}
     per_stop = np.array([drive_s.get(st.id, 0.0) + STOP_OVERHEAD + cycle_s[k]
@@ -71,6 +149,9 @@ def plan_schedule(plan, layout, site_plan, robot, options) -> dict:
     weeks, rest = divmod(days - 1, options.days_per_week)
     calendar = weeks * 7 + rest + 1
     return {"robot_hours": total / 3600.0, "brick_cycle_hours": float(cycle_s.sum()) / 3600.0,
+            "cycle_s_mean": float(cycle_s.sum()) / n_bricks if n_bricks else 0.0,
+            "cycle_phases_s": {k: round(v, 3) for k, v in phases.items()},
+            "cycle_parameters": "technology rules" if catalog is not None else "defaults (no catalogue)",
             "driving_hours": float(sum(drive_s.values())) / 3600.0,
             "stop_overhead_hours": len(site_plan.stations) * STOP_OVERHEAD / 3600.0,
             "hours_per_day": options.hours_per_day, "days_per_week": options.days_per_week,

@@ -86,41 +86,79 @@ def transfer_times_q(arm: Arm, qp: np.ndarray, ql: np.ndarray, mortar, scales=(1
 CALIBRATION_BRICKS = 3  # blended cycles built to calibrate blended_cycle_times
 
 
+def stop_params(params):
+    """The stop-at-every-phase cycle on the blended cycle's geometry: rest-to-rest lines of the
+    clearance band (:attr:`motion.pickplace.CycleParams.band`) and PTP transfers between the
+    band tops, whose durations :func:`motion.pickplace.cycle_times` gives in closed form."""
+    from dataclasses import replace
+
+    band = params.band
+    return replace(params, transfer_method="ptp", approach_height=band, retract_height=band,
+                   clearance_band=None)
+
+
+def band_top_joints(arm: Arm, T, params) -> np.ndarray:
+    """(5,) the joints at the top of the clearance band above tool pose ``T`` (4, 4), the
+    half-turn that :func:`motion.pickplace.brick_cycle` chooses: where a cycle placing at ``T``
+    ends and the next one starts from."""
+    from motion.pickplace import _choose, _lift
+
+    band = params.band
+    return arm.inverse(_lift(_choose(arm, np.asarray(T, float), params, (band,)), band))
+
+
+def blend_ratios(arm: Arm, cases) -> dict[str, float]:
+    """Phase name -> (blended / stopped duration) summed over ``cases``: (pick_T, place_T
+    (4, 4) tool poses in the arm base frame, start_q (5,) or None, the stopped cycle's phase
+    durations {name: [s]}, the blended cycle's :class:`motion.pickplace.CycleParams`) each;
+    every blended cycle (:func:`motion.pickplace.brick_cycle`) is built and measured. A phase
+    missing from the cases keeps the ratio 1."""
+    from motion.pickplace import brick_cycle
+
+    blended: dict[str, float] = {}
+    stopped: dict[str, float] = {}
+    for pick_T, place_T, q0, stop, params in cases:
+        cyc = brick_cycle(arm, pick_T, place_T, params, start_q=q0)
+        for name, d in cyc.breakdown().items():
+            if name in stop:
+                blended[name] = blended.get(name, 0.0) + d
+                stopped[name] = stopped.get(name, 0.0) + float(stop[name])
+    return {k: blended[k] / stopped[k] for k in stopped if stopped[k] > 0}
+
+
+def apply_ratios(ct, ratios: dict[str, float]):
+    """The :class:`motion.pickplace.CycleTimes` ``ct`` with each phase scaled by its ratio
+    (:func:`blend_ratios`)."""
+    from motion.pickplace import CycleTimes
+
+    phases = {k: v * ratios.get(k, 1.0) for k, v in ct.phases.items()}
+    total = np.sum(np.stack(list(phases.values())), axis=0) if phases else ct.duration
+    return CycleTimes(total, phases, ct.ok, ct.reason)
+
+
 def blended_cycle_times(arm: Arm, pick_T, place_T, params, start_q=None, chain: bool = False):
     """:func:`motion.pickplace.cycle_times` of blended cycles (``params.transfer_method ==
     "blend"``), which stop only at the grip, the placement and the release.
 
-    The stop-at-every-phase durations (rest-to-rest lines of the clearance band, PTP transfers
-    between the band tops) are computed for every brick in closed form, then scaled phase by
-    phase by what blending saves on ``CALIBRATION_BRICKS`` bricks (evenly spread over the
-    reachable ones) whose blended cycle (:mod:`motion.cycle_blend`) is built and measured: an
-    estimate (a few per cent, ``tests/motion/test_cycle_estimate.py``), not a bound."""
-    from dataclasses import replace
+    The stop-at-every-phase durations (:func:`stop_params`) are computed for every brick in
+    closed form, then scaled phase by phase by what blending saves on ``CALIBRATION_BRICKS``
+    bricks (evenly spread over the reachable ones) whose blended cycle (:mod:`motion.cycle_blend`)
+    is built and measured (:func:`blend_ratios`): an estimate (a few per cent,
+    ``tests/motion/test_cycle_estimate.py``), not a bound."""
+    from motion.pickplace import cycle_times
 
-    from motion.pickplace import CycleTimes, _choose, _lift, brick_cycle, cycle_times
-
-    band = params.band
-    stops = replace(params, transfer_method="ptp", approach_height=band, retract_height=band,
-                    clearance_band=None)
-    ct = cycle_times(arm, pick_T, place_T, stops, start_q=start_q, chain=chain)
+    ct = cycle_times(arm, pick_T, place_T, stop_params(params), start_q=start_q, chain=chain)
     pick_T = np.asarray(pick_T, float).reshape(-1, 4, 4)
     place_T = np.asarray(place_T, float).reshape(-1, 4, 4)
     good = np.flatnonzero(ct.ok)
     if good.size == 0:
         return ct
     sample = np.unique(np.linspace(0, good.size - 1, min(good.size, CALIBRATION_BRICKS)).round().astype(int))
-    blended: dict[str, float] = {}
-    stopped: dict[str, float] = {}
+    cases = []
     for i in good[sample]:
         if chain and i > 0:
-            q0 = arm.inverse(_lift(_choose(arm, place_T[i - 1], params, (band,)), band))
+            q0 = band_top_joints(arm, place_T[i - 1], params)
         else:
             q0 = None if start_q is None else np.asarray(start_q, float)
-        cyc = brick_cycle(arm, pick_T[i], place_T[i], params, start_q=q0)
-        for name, d in cyc.breakdown().items():
-            if name in ct.phases:
-                blended[name] = blended.get(name, 0.0) + d
-                stopped[name] = stopped.get(name, 0.0) + float(ct.phases[name][i])
-    phases = {k: v * (blended[k] / stopped[k] if stopped.get(k, 0.0) > 0 else 1.0) for k, v in ct.phases.items()}
-    total = np.sum(np.stack(list(phases.values())), axis=0)
-    return CycleTimes(total, phases, ct.ok, ct.reason)
+        cases.append((pick_T[i], place_T[i], q0, {k: v[i] for k, v in ct.phases.items()}, params))
+    return apply_ratios(ct, blend_ratios(arm, cases))

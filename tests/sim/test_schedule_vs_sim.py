@@ -1,0 +1,51 @@
+"""The site schedule's brick cycles (kbts.site_schedule) against the simulation of the same
+bricks: the robot hours a site plan projects are the cycles the simulator lays."""
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from kbts.catalog import Catalog
+from kbts.site_schedule import plan_schedule, station_cycles
+from kbts.spec import parse_plan
+from motion.robot import load_robot
+from sim.run import SimOptions, plan_program, run_simulation
+
+# the schedule times blended cycles from closed-form stop-at-every-phase durations scaled by a
+# blend calibration; against the executed cycles (controller spans) it holds to a few per cent
+TOL_CYCLE = 0.05
+
+
+@pytest.fixture(scope="module")
+def garden(data_dir):
+    plan = parse_plan(json.loads((data_dir / "walls" / "garden-wall.json").read_text()))
+    catalog, robot = Catalog.from_seed(), load_robot()
+    return plan, catalog, robot, plan_program(plan, catalog, robot)
+
+
+def test_schedule_cycles_match_the_simulated_cycles(garden):
+    plan, catalog, robot, out = garden
+    n = 3
+    doc = run_simulation(out.program, robot, SimOptions(max_bricks=n, home=False, encoder_offsets=False)).document
+    sim = np.array([b["cycle_time_s"] for b in doc["bricks"]])
+    assert len(sim) == n and all(b["placed"] for b in doc["bricks"])
+    durations, timed, phases = station_cycles(plan, out.layout, out.site, robot, catalog)
+    assert timed[0][:n].all()
+    est = durations[0][:n]
+    # the first brick's return starts wherever the set-up left the arm: compare the chained ones
+    assert np.allclose(est[1:], sim[1:], rtol=TOL_CYCLE), (est, sim)
+    assert set(phases) >= {"return", "transfer", "mortar_pass", "transfer_place", "placement"}
+
+
+def test_the_plans_schedule_uses_the_rules_and_the_defaults_say_so(garden):
+    plan, catalog, robot, out = garden
+    sch = out.site.schedule
+    assert sch["cycle_parameters"] == "technology rules"
+    n = sum(len(st.bricks) for st in out.site.stations)
+    assert sch["brick_cycle_hours"] * 3600 == pytest.approx(sch["cycle_s_mean"] * n, rel=1e-9)
+    # the rules' blended cycle is faster than CycleParams' defaults, which stop at every phase end
+    plain = plan_schedule(plan, out.layout, out.site, robot, out.site.options)
+    assert plain["cycle_parameters"] == "defaults (no catalogue)"
+    assert plain["cycle_s_mean"] > sch["cycle_s_mean"] + 1.0
