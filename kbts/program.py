@@ -3,7 +3,9 @@
 :func:`build_program` returns a typed, frozen :class:`Program`. For every station in order:
 :class:`Drive` (the route to it, when it moves), :class:`Localize` (the laser reflectors it
 will see, the expected geometry and the number of sweeps to average), :class:`Level` (the
-levelling target); then for every brick laid from it, in build order: :class:`Pick` (pallet,
+levelling target); then for every brick laid from it, in the station's laying order
+(:mod:`kbts.program_order`: every brick after what it rests on, the swings clear of the courses
+built; ``brick_order`` in the output names the rule): :class:`Pick` (pallet,
 slot, pick pose), :class:`MortarPass` and :class:`Place` (the brick's pose), each carrying the
 :class:`ParameterSet` resolved from the technology rules. A lintel is set (:class:`SetLintel`,
 by the crew: the gripper is sized for bricks) right after the last of the bricks it rests on,
@@ -340,6 +342,7 @@ class Program:
     parameter_sets: dict = field(default_factory=dict)
     warnings: tuple[str, ...] = ()
     applicators: tuple[dict, ...] = ()  # per station: the mortar applicator mount and the rule that chose it
+    orders: tuple[dict, ...] = ()  # per station: the rule that ordered its bricks (kbts.program_order)
 
 
     @cached_property
@@ -367,7 +370,8 @@ class Program:
         """The plan output's ``program`` (task list) and ``parameter_sets``."""
         return {"program": [t.to_json() for t in self.tasks],
                 "parameter_sets": {k: s.to_json() for k, s in self.parameter_sets.items()},
-                **({"mortar_applicator": list(self.applicators)} if self.applicators else {})}
+                **({"mortar_applicator": list(self.applicators)} if self.applicators else {}),
+                **({"brick_order": list(self.orders)} if self.orders else {})}
 
 
 # ----------------------------------------------------------------------------- generation
@@ -469,6 +473,7 @@ def build_program(plan, layout, site_plan, catalog, robot) -> Program:
     warnings: list[str] = []
     lintels = {lt.id: lt for lt in layout.lintels}
     applicators: list[dict] = []
+    orders: list[dict] = []
     for k, st in enumerate(site_plan.stations):
         pose = (st.x, st.y, st.yaw)
         occluders = obstacles + _occluders_at(plan, layout, site_plan, laid, k, order)
@@ -480,7 +485,9 @@ def build_program(plan, layout, site_plan, catalog, robot) -> Program:
         tasks.append(Localize(st.id, pose, tuple(loc["reflectors"]), loc["sweeps"], loc["ok"], loc["gdop"],
                               loc.get("expected_position_std_m"), loc.get("why")))
         tasks.append(Level(st.id, robot.leveling.tolerance, robot.leveling.stroke_min, robot.leveling.stroke_max))
-        lintel_at = lintel_positions(st.bricks, [lintels[lid] for lid in st.lintels], b.id)
+        mount, so = station_work(robot, st, layout, picks, params_of)
+        laying = [str(b.id[i]) for i in so.bricks]
+        lintel_at = lintel_positions(laying, [lintels[lid] for lid in st.lintels], b.id)
 
         def set_lintels(at: int) -> None:
             for lt in lintel_at.get(at, []):
@@ -488,13 +495,12 @@ def build_program(plan, layout, site_plan, catalog, robot) -> Program:
                                        lt.mass, tuple(str(b.id[i]) for i in lt.supports)))
 
         set_lintels(0)
-        mount = station_mount(robot, st, [picks[index_of[bid]] for bid in st.bricks], b,
-                              [index_of[bid] for bid in st.bricks], params_of)
         if mount is not None:
             applicators.append({"station": st.id, **mount.to_json()})
-        for n, bid in enumerate(st.bricks, start=1):
+        if st.bricks:
+            orders.append({"station": st.id, **so.to_json()})
+        for n, (bid, pk) in enumerate(zip(laying, so.picks), start=1):
             i = index_of[bid]
-            pk = picks[i]
             wall = walls[str(b.wall[i])]
             brick = str(b.brick[i])
             ps = params_of(i)
@@ -506,7 +512,7 @@ def build_program(plan, layout, site_plan, catalog, robot) -> Program:
             laid[i] = True
             set_lintels(n)
     return Program(tuple(tasks), _pallets(site_plan, catalog), scene, params_of.sets, tuple(warnings),
-                   tuple(applicators))
+                   tuple(applicators), tuple(orders))
 
 
 class ParameterSets:
@@ -529,6 +535,24 @@ class ParameterSets:
             tp = self.rules(brick, mortar)
             ps = self.sets[key] = ParameterSet(key, tp, cycle_params(tp))
         return ps
+
+
+def station_work(robot, st, layout, picks: dict, params_of):
+    """(the station's applicator mount (:func:`station_mount`), its laying order
+    (:class:`kbts.program_order.StationOrder`)) for station ``st`` of a site plan; ``picks``:
+    brick index -> the site plan's :class:`kbts.site_types.Pick`."""
+    from kbts.program_order import order_station
+
+    b = layout.bricks
+    index_of = {str(bid): i for i, bid in enumerate(b.id)}
+    idx = [index_of[bid] for bid in st.bricks]
+    pk = [picks[i] for i in idx]
+    mount = station_mount(robot, st, pk, b, idx, params_of)
+    if not idx:
+        return mount, order_station(robot, (st.x, st.y, st.yaw), idx, pk, layout, 0.0, None, 0.0)
+    cyc = params_of(idx[0]).cycle
+    return mount, order_station(robot, (st.x, st.y, st.yaw), idx, pk, layout, cyc.band,
+                                None if mount is None else tuple(mount.station), cyc.mortar_pass_length)
 
 
 def station_mount(robot, st, picks, b, idx, params_of):

@@ -5,7 +5,8 @@ Robot time [s] = the brick cycles + the drives (route length at the platform's `
 stop ``STOP_OVERHEAD`` (localising twice, levelling, fine positioning).
 
 The brick cycles are timed as the program runs them (:func:`station_cycles`): every brick from
-its pallet slot to its place, in the program's laying order, in the arm base frame of its stop
+its pallet slot to its place, in the program's laying order (:func:`kbts.program.station_work`,
+:mod:`kbts.program_order`), in the arm base frame of its stop
 at the nominal levelling stroke, with the cycle parameters its technology rules give
 (:class:`kbts.program.ParameterSets`) and the mortar applicator on the mount the program
 clamps it to (:func:`kbts.program.station_mount`); the arm's joints carry over from one brick
@@ -59,7 +60,7 @@ def station_cycles(plan, layout, site_plan, robot, catalog=None) -> tuple[list[n
     picks = {p.brick_index: p for p in site_plan.picks}
     index = {str(bid): i for i, bid in enumerate(b.id)}
     if catalog is not None:
-        from kbts.program import ParameterSets, station_mount
+        from kbts.program import ParameterSets, station_work
 
         params_of = ParameterSets(catalog, plan, layout)
     q = None if arm.home is None else np.asarray(arm.home, float)
@@ -71,8 +72,10 @@ def station_cycles(plan, layout, site_plan, robot, catalog=None) -> tuple[list[n
         if not idx:
             continue
         base = arm_base_pose(platform, np.array([[st.x, st.y, st.yaw]]))
+        pk_of = [picks[i] for i in idx]
         if catalog is not None:
-            mount = station_mount(robot, st, [picks[i] for i in idx], b, idx, params_of)
+            mount, so = station_work(robot, st, layout, picks, params_of)
+            idx, pk_of = list(so.bricks), list(so.picks)
             sets = [params_of(i) for i in idx]
             keys = [ps.key for ps in sets]
         else:
@@ -86,7 +89,7 @@ def station_cycles(plan, layout, site_plan, robot, catalog=None) -> tuple[list[n
             if mount is not None:
                 params = replace(params, mortar_station=tuple(mount.station))
             timed = stop_params(params) if params.transfer_method == "blend" else params
-            pick = np.array([tool_target(picks[i].pick_pose, params.pick_offset) for i in rows], float)
+            pick = np.array([tool_target(p.pick_pose, params.pick_offset) for p in pk_of[start:n]], float)
             place = np.array([tool_target((b.x[i], b.y[i], b.z[i], b.yaw[i]), params.place_offset) for i in rows],
                              float)
             bb = np.repeat(base, len(rows), axis=0)

@@ -50,12 +50,17 @@ def test_program_structure_per_station(out):
         assert [prog[i]["task"], prog[i + 1]["task"]] == ["localize", "level"]
         i += 2
         st = next(s for s in o.document["stations"] if s["id"] == sid)
-        for bid in st["bricks"]:
+        laid = []
+        for _ in st["bricks"]:
             while prog[i]["task"] == "set_lintel":  # right after the last brick it rests on
                 i += 1
             assert [t["task"] for t in prog[i:i + 3]] == ["pick", "mortar", "place"]
+            bid = prog[i]["brick"]
             assert all(t["brick"] == bid and t["station"] == sid for t in prog[i:i + 3])
+            laid.append(bid)
             i += 3
+        # the station's bricks, in its laying order (kbts.program_order)
+        assert sorted(laid) == sorted(st["bricks"])
         while i < len(prog) and prog[i]["task"] == "set_lintel":
             i += 1
     assert i == len(prog)
@@ -66,9 +71,16 @@ def test_every_brick_once_with_its_pallet_slot(out):
     prog = o.document["program"]
     picks = [t for t in prog if t["task"] == "pick"]
     assert sorted(t["brick"] for t in picks) == sorted(b["id"] for b in o.document["bricks"])
-    site = {p.brick: p for p in o.site.picks}
-    for t in picks:
-        assert (t["pallet"], t["slot"]) == (site[t["brick"]].pallet, site[t["brick"]].slot)
+    # each station takes the slots the site plan gave it, in the site plan's order per pallet
+    # (top layer first), whatever order it lays its bricks in
+    for st in o.site.stations:
+        planned = [(p.pallet, p.slot) for p in o.site.picks if p.station == st.id]
+        taken = [(t["pallet"], t["slot"]) for t in picks if t["station"] == st.id]
+        for pallet in {p for p, _ in planned}:
+            assert [s_ for p, s_ in taken if p == pallet] == [s_ for p, s_ in planned if p == pallet]
+    slots = {p.id: p.slots for p in o.program.pallets}
+    for t in picks:  # the pick pose is the slot's
+        assert np.allclose(t["pose"], slots[t["pallet"]][t["slot"]], atol=1e-9)
 
 
 def test_every_parameter_names_its_rule(out):
