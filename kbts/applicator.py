@@ -119,13 +119,18 @@ def mount_costs(robot, station, picks, places, pass_length: float = EST_PASS, ba
     return est.costs(np.asarray(picks, float)[est.index])
 
 
-def choose_mount(robot, station, picks, places, pass_length: float, band: float, scales) -> MountChoice:
+def choose_mount(robot, station, picks, places, pass_length: float, band: float, scales,
+                 clear=None) -> MountChoice:
     """The applicator mount for a station's cycles (:data:`RULE_MOUNT`); the default mount
-    when none is reachable or there are no bricks."""
+    when none is reachable or there are no bricks. ``clear``: mount name -> False where the
+    applicator's body would meet the masonry there (:func:`kbts.arm_collision.applicator_hits`);
+    such a mount is not chosen while another is reachable."""
     app, platform = robot.mortar_applicator, robot.platform
     if len(places) == 0:
         return MountChoice(app.default, app.in_arm_frame(app.default, platform.arm_base), 0.0, 0.0)
     costs = mount_costs(robot, station, picks, places, pass_length, band, scales)
+    if clear is not None:
+        costs = {n: (c if clear(n) else math.inf) for n, c in costs.items()}
     name = min(costs, key=lambda n: (costs[n], n != app.default))
     if not math.isfinite(costs[name]):
         name = app.default

@@ -13,6 +13,13 @@ every brick laid before it (boxes ``CLEARANCE`` smaller), the lintels set at ear
 pallets on site at the stop (deck and full stack) and the vehicle's body (its footprint up to
 ``DECK_GAP`` below the arm base). Frames: site frame [m, rad].
 
+The mortar applicator's body (issue 18): a box (:data:`APPLICATOR_SIZE`, an assumption: the
+description gives the mounts, not the body) under the held brick's bed at mid-pass on the
+station's mount (:func:`kbts.program.station_work`), checked against the place moves' probes
+(:func:`check_place_moves`, "touches applicator") and against the masonry of the whole plan
+(:func:`applicator_hits`: a mount whose body meets a wall is never chosen,
+:func:`kbts.applicator.choose_mount`).
+
 Not checked (say so, do not pretend): the joint-space transfers between pallet, mortar
 applicator and the place approach (``motion.pickplace`` plans them as PTP moves), and the
 exact link shapes: the robot description gives link lengths and masses but no cross-sections,
@@ -36,6 +43,10 @@ GRIPPER_RADIUS = 0.05  # [m] the wrist and gripper body above the held brick
 CLEARANCE = 0.002  # [m] boxes shrunk by this on every side (mortar joints are 10 mm)
 DECK_GAP = 0.02  # [m] the vehicle's body ends this far below the arm base
 SAMPLES = (0.0, 0.02, 0.06, 0.15)  # [m] heights above the place pose checked (approach 0.15 m)
+# the applicator's body [m]: along the pass (beyond the pass length), across it, and its height
+# under the held brick's bed (a nozzle block and its bracket; assumed)
+APPLICATOR_SIZE = (0.10, 0.20, 0.25)
+APPLICATOR_GAP = 0.005  # [m] between the held brick's bed face and the nozzle at mid-pass
 
 
 @dataclass(frozen=True)
@@ -184,9 +195,57 @@ class _Prober:
         return None
 
 
+def applicator_box(platform, pose, station, pass_length: float, brick_height: float):
+    """(FCL object, geometry) of the applicator's body for the vehicle at ``pose`` (x, y, yaw)
+    with the held brick's centre at mid-pass ``station`` (x, y, z, yaw) in the arm base frame
+    (:attr:`motion.pickplace.CycleParams.mortar_station`), site frame [m]."""
+    base = arm_base_pose(platform, np.array([pose], float))[0]
+    c, s = math.cos(base[3]), math.sin(base[3])
+    x, y, z, yaw = (float(v) for v in station)
+    sx, sy = base[0] + c * x - s * y, base[1] + s * x + c * y
+    L, W, H = APPLICATOR_SIZE
+    top = base[2] + z - 0.5 * brick_height - APPLICATOR_GAP
+    return _box((pass_length + L, W, H), (sx, sy, top - 0.5 * H), base[3] + yaw)
+
+
+def applicator_hits(layout, plan, platform, pose, station, pass_length: float, brick_height: float) -> str | None:
+    """What of the plan's masonry (every brick and lintel, the walls finished) the applicator's
+    body meets for the vehicle at ``pose`` on the mount at ``station`` (arm base frame), or None."""
+    b = layout.bricks
+    obj, geom = applicator_box(platform, pose, station, pass_length, brick_height)
+    centre = np.asarray(obj.getTranslation(), float)
+    r = 0.5 * math.hypot(pass_length + APPLICATOR_SIZE[0], APPLICATOR_SIZE[1]) + \
+        0.5 * float(np.max(np.hypot(b.along, b.across))) if len(b) else 0.0
+    near = np.flatnonzero((np.abs(b.x - centre[0]) <= r) & (np.abs(b.y - centre[1]) <= r)) if len(b) else []
+    mine, world = _World(), _World()
+    mine.add(obj, geom, "applicator")
+    wall_yaw = {w.id: float(w.yaw) for w in plan.walls}
+    for j in near:
+        size = (float(b.along[j]) - 2 * CLEARANCE, float(b.across[j]) - 2 * CLEARANCE, float(b.height[j]) - 2 * CLEARANCE)
+        world.add(*_box(size, (b.x[j], b.y[j], b.z[j]), wall_yaw[str(b.wall[j])]), f"brick {b.id[j]}")
+    for lt in layout.lintels:
+        if abs(lt.x - centre[0]) <= r + lt.length and abs(lt.y - centre[1]) <= r + lt.length:
+            world.add(*_lintel_box(lt), f"lintel {lt.id}")
+    hits = mine.hits(world, limit=1)
+    return world.names[hits[0][1]] if hits else None
+
+
+def _applicator_world(robot, st, mount, params, brick_height: float) -> "_World":
+    """The applicator's body at station ``st`` on ``mount`` (:class:`kbts.applicator.MountChoice`)."""
+    w = _World()
+    if mount is not None and params.mortar:
+        w.add(*applicator_box(robot.platform, (st.x, st.y, st.yaw), mount.station, params.mortar_pass_length,
+                              brick_height), "applicator")
+    return w
+
+
 def check_place_moves(plan, layout, site_plan, robot, catalog) -> tuple[list[Collision], int]:
     """(collisions, place-move samples checked) for every brick of ``site_plan`` (module
-    docstring), in build order."""
+    docstring), in the program's laying order (:func:`kbts.program.station_work`), the
+    applicator on the station's mount."""
+    from kbts.errors import RuleError
+    from kbts.program import ParameterSets, station_work
+
     b = layout.bricks
     index = {str(bid): i for i, bid in enumerate(b.id)}
     lintels = {lt.id: lt for lt in layout.lintels}
@@ -195,15 +254,25 @@ def check_place_moves(plan, layout, site_plan, robot, catalog) -> tuple[list[Col
     collisions: list[Collision] = []
     checked = 0
     order = {st.id: k for k, st in enumerate(site_plan.stations)}
+    params_of = ParameterSets(catalog, plan, layout)
+    picks = {p.brick_index: p for p in getattr(site_plan, "picks", ())}
     for k, st in enumerate(site_plan.stations):
         idx = np.array([index[bid] for bid in st.bricks], int)
         local = _local_world(pr, site_plan, catalog, order, k, (st.x, st.y, st.yaw))
         if len(idx) == 0:
             continue
+        app = _World()
+        if all(int(i) in picks for i in idx):  # (a plan without pallets: the build order, no applicator)
+            try:
+                mount, so = station_work(robot, st, layout, picks, params_of)
+                idx = np.array(so.bricks, int)
+                app = _applicator_world(robot, st, mount, params_of(int(idx[0])).cycle, float(b.height[idx[0]]))
+            except RuleError:  # no rules for the bricks: the program refuses them, naming the rule
+                pass
         for i in idx:
             probes, part_of, n = pr.probes((st.x, st.y, st.yaw), int(i))
             checked += n
-            hit = pr.first_hit(probes, part_of, (built, local))
+            hit = pr.first_hit(probes, part_of, (built, local, app))
             if hit:
                 collisions.append(Collision(str(b.id[i]), st.id, hit[0], hit[1]))
             built.add(*pr.brick_box(int(i)), f"brick {b.id[i]}")

@@ -523,6 +523,7 @@ class ParameterSets:
 
     def __init__(self, catalog, plan, layout) -> None:
         self.rules = RuleResolver(catalog)
+        self.plan, self.layout = plan, layout
         self.b = layout.bricks
         self.mortar = {w.id: w.mortar for w in plan.walls}
         self.sets: dict[str, ParameterSet] = {}
@@ -561,6 +562,7 @@ def station_mount(robot, st, picks, b, idx, params_of):
     without bricks or without a mortar pass. ``picks``: the site plan's picks of the bricks
     ``idx`` (layout indices); ``params_of``: :class:`ParameterSets`."""
     from kbts.applicator import choose_mount
+    from kbts.arm_collision import applicator_hits
 
     if not idx:
         return None
@@ -569,8 +571,15 @@ def station_mount(robot, st, picks, b, idx, params_of):
         return None
     places = np.c_[b.x[idx], b.y[idx], b.z[idx], b.yaw[idx]].astype(float)
     pk = np.array([p.pick_pose for p in picks], float)
-    return choose_mount(robot, (st.x, st.y, st.yaw), pk, places, cyc.mortar_pass_length, cyc.band,
-                        cyc.transfer_scales)
+    pose = (st.x, st.y, st.yaw)
+    app = robot.mortar_applicator
+    h = float(b.height[idx[0]])
+
+    def clear(name: str) -> bool:  # the applicator's body clear of the plan's masonry (finished)
+        return applicator_hits(params_of.layout, params_of.plan, robot.platform, pose,
+                               app.in_arm_frame(name, robot.platform.arm_base), cyc.mortar_pass_length, h) is None
+
+    return choose_mount(robot, pose, pk, places, cyc.mortar_pass_length, cyc.band, cyc.transfer_scales, clear)
 
 
 def task_parameters(document: dict, task: dict) -> dict:

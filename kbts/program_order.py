@@ -11,11 +11,12 @@ beside the wall's middle swings over half of each course.
 
 :data:`RULE_ORDER` (``station-order-clear-swings``) orders them again, keeping every brick after
 the bricks and lintels it rests on: course level by course level (bricks of one level never
-rest on each other), and within a level greedily the brick whose swings pass over the fewest
-built bricks of its level or higher, first the loaded swing from the applicator, then the empty
-return to its pallet; ties go to the brick farthest (in slew) from the applicator, which lays a
-course from its far ends towards the applicator so that the loaded swing never crosses it, and
-then to the build order. Angles are the arm's theta1 above each brick's clearance band at the
+rest on each other), and within a level greedily the brick whose loaded swing from the
+applicator passes over the fewest built bricks of its level or higher, ties to the brick
+farthest (in slew) from the applicator (which lays a course from its far ends towards the
+applicator, so that the loaded swing never crosses it), then to the build order. A second
+greedy also weighs the empty return to the pallet before the slew; of the two and the build
+order, the order with the fewest (loaded, then empty) swings over built bricks is laid. Angles are the arm's theta1 above each brick's clearance band at the
 station (closed-form batch IK), the applicator's at the end of its pass; a built brick is in a
 swing's way when its centre's slew lies strictly between the swing's ends and its radius within
 the swing's radii (``RADIAL_MARGIN``). The pallet slots are taken in the site plan's order (top
@@ -138,25 +139,32 @@ def order_station(robot, station, bricks, picks, layout, band: float, mortar: tu
         need.append(s)
     level = np.round(zb / LEVEL_TOL).astype(np.int64)
     far = np.abs(theta - th_m)
-    done = np.zeros(n, bool)
-    built = np.zeros(n, bool)
-    order: list[int] = []
-    for _ in range(n):
-        ready = np.array([not done[k] and all(done[j] for j in need[k]) for k in range(n)])
-        if not ready.any():  # the build order was not a valid one here: keep it
-            return StationOrder(tuple(int(i) for i in idx), tuple(picks), RULE_BUILD, (0, 0), (0, 0))
-        lv = level[ready].min()
-        cand = np.flatnonzero(ready & (level == lv))
-        n_l = loaded[cand] @ built
-        n_e = empty[cand] @ built
-        key = np.lexsort((cand, -far[cand], n_e, n_l))
-        k = int(cand[key[0]])
-        order.append(k)
-        done[k] = built[k] = True
+    loaded_i, empty_i = loaded.astype(np.int64), empty.astype(np.int64)
+
+    def greedy(weigh_empty: bool) -> list[int] | None:
+        done = np.zeros(n, bool)
+        order: list[int] = []
+        for _ in range(n):
+            ready = np.array([not done[k] and all(done[j] for j in need[k]) for k in range(n)])
+            if not ready.any():  # the build order was not a valid one here
+                return None
+            cand = np.flatnonzero(ready & (level == level[ready].min()))
+            n_l = loaded_i[cand] @ done
+            n_e = empty_i[cand] @ done if weigh_empty else np.zeros(len(cand), np.int64)
+            k = int(cand[np.lexsort((cand, -far[cand], n_e, n_l))[0]])
+            order.append(k)
+            done[k] = True
+        return order
+
+    # the loaded swings first: far ends first keeps them clear; weighing the empty returns in
+    # the same step can cost a loaded swing later (a greedy's myopia), so both are tried
     before = count_swings_over(range(n), loaded, empty)
-    after_c = count_swings_over(order, loaded, empty)
-    if after_c > before:  # never worse than the build order
-        order, after_c = list(range(n)), before
+    order, after_c = list(range(n)), before
+    for cand_order in (greedy(False), greedy(True)):
+        if cand_order is not None:
+            c = count_swings_over(cand_order, loaded, empty)
+            if c < after_c:
+                order, after_c = cand_order, c
     new_bricks = tuple(int(idx[k]) for k in order)
     # re-deal the slots: per type in the site plan's order
     slots: dict[str, list] = {}

@@ -155,3 +155,32 @@ def test_one_brick_probe_agrees_with_the_whole_check(two_walls):
             hit.add(bid)
         built[i] = True
     assert hit and hit == {c.brick for c in col}
+
+
+def test_the_applicator_body_meets_a_wall_beside_the_deck_and_that_mount_is_not_chosen(two_walls):
+    """The vehicle parked with its front-left corner against wall A: the front_left mount's
+    applicator body (0.87, 0.63) m in the platform frame reaches into the wall; the right one
+    is clear. The program's mount choice skips the blocked mount even where it is faster."""
+    from kbts.applicator import choose_mount
+    from kbts.arm_collision import applicator_hits
+
+    plan, layout = two_walls
+    app, pf = ROBOT.mortar_applicator, ROBOT.platform
+    # wall A's face at y = -0.05125; the vehicle facing +x, its left side (0.6 m off its axis) 9 mm
+    # clear of the face: the front_left mount's body, 0.63 m left of the axis, is in the wall
+    pose = (1.0, -0.66, 0.0)
+    h = float(layout.bricks.height[0])
+
+    def hits(name):
+        return applicator_hits(layout, plan, pf, pose, app.in_arm_frame(name, pf.arm_base), 0.215, h)
+
+    assert hits("front_left") is not None and hits("front_left").startswith("brick A-")
+    assert hits("right") is None
+    b = layout.bricks
+    a = [i for i, w in enumerate(b.wall) if w == "A"][:6]
+    places = [[float(b.x[i]), float(b.y[i]), float(b.z[i]), float(b.yaw[i])] for i in a]
+    picks = [[2.3, -0.35, 0.6, 0.0]] * len(a)  # a pallet ahead on the left: front_left is the fastest
+    free = choose_mount(ROBOT, pose, picks, places, 0.215, 0.08, (0.8, 1.0, 0.512))
+    chosen = choose_mount(ROBOT, pose, picks, places, 0.215, 0.08, (0.8, 1.0, 0.512), clear=lambda n: hits(n) is None)
+    assert free.name == "front_left"
+    assert hits(chosen.name) is None and chosen.name != "front_left"
