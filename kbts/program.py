@@ -3,7 +3,9 @@
 :func:`build_program` returns a typed, frozen :class:`Program`. For every station in order:
 :class:`Drive` (the route to it, when it moves), :class:`Localize` (the laser reflectors it
 will see, the expected geometry and the number of sweeps to average), :class:`Level` (the
-levelling target); then for every brick laid from it, in build order: :class:`Pick` (pallet,
+levelling target); then for every brick laid from it, in the station's laying order
+(:mod:`kbts.program_order`: every brick after what it rests on, the swings clear of the courses
+built; ``brick_order`` in the output names the rule): :class:`Pick` (pallet,
 slot, pick pose), :class:`MortarPass` and :class:`Place` (the brick's pose), each carrying the
 :class:`ParameterSet` resolved from the technology rules. A lintel is set (:class:`SetLintel`,
 by the crew: the gripper is sized for bricks) right after the last of the bricks it rests on,
@@ -340,6 +342,7 @@ class Program:
     parameter_sets: dict = field(default_factory=dict)
     warnings: tuple[str, ...] = ()
     applicators: tuple[dict, ...] = ()  # per station: the mortar applicator mount and the rule that chose it
+    orders: tuple[dict, ...] = ()  # per station: the rule that ordered its bricks (kbts.program_order)
 
 
     @cached_property
@@ -367,7 +370,8 @@ class Program:
         """The plan output's ``program`` (task list) and ``parameter_sets``."""
         return {"program": [t.to_json() for t in self.tasks],
                 "parameter_sets": {k: s.to_json() for k, s in self.parameter_sets.items()},
-                **({"mortar_applicator": list(self.applicators)} if self.applicators else {})}
+                **({"mortar_applicator": list(self.applicators)} if self.applicators else {}),
+                **({"brick_order": list(self.orders)} if self.orders else {})}
 
 
 # ----------------------------------------------------------------------------- generation
@@ -454,9 +458,9 @@ def build_program(plan, layout, site_plan, catalog, robot) -> Program:
 
     Raises :class:`kbts.errors.RuleError` when the rules give no parameters for a brick type
     and mortar, or ask for a trajectory type the brick cycle does not run."""
-    rules = RuleResolver(catalog)
     b = layout.bricks
     walls = {w.id: w for w in plan.walls}
+    params_of = ParameterSets(catalog, plan, layout)
     picks = {p.brick_index: p for p in site_plan.picks}
     routes = {r.to_id: r for r in site_plan.routes}
     scene = _scene(plan, site_plan)
@@ -467,9 +471,9 @@ def build_program(plan, layout, site_plan, catalog, robot) -> Program:
     index_of = {str(bid): i for i, bid in enumerate(b.id)}
     tasks: list[Task] = []
     warnings: list[str] = []
-    sets: dict[str, ParameterSet] = {}
     lintels = {lt.id: lt for lt in layout.lintels}
     applicators: list[dict] = []
+    orders: list[dict] = []
     for k, st in enumerate(site_plan.stations):
         pose = (st.x, st.y, st.yaw)
         occluders = obstacles + _occluders_at(plan, layout, site_plan, laid, k, order)
@@ -481,7 +485,9 @@ def build_program(plan, layout, site_plan, catalog, robot) -> Program:
         tasks.append(Localize(st.id, pose, tuple(loc["reflectors"]), loc["sweeps"], loc["ok"], loc["gdop"],
                               loc.get("expected_position_std_m"), loc.get("why")))
         tasks.append(Level(st.id, robot.leveling.tolerance, robot.leveling.stroke_min, robot.leveling.stroke_max))
-        lintel_at = lintel_positions(st.bricks, [lintels[lid] for lid in st.lintels], b.id)
+        mount, so = station_work(robot, st, layout, picks, params_of)
+        laying = [str(b.id[i]) for i in so.bricks]
+        lintel_at = lintel_positions(laying, [lintels[lid] for lid in st.lintels], b.id)
 
         def set_lintels(at: int) -> None:
             for lt in lintel_at.get(at, []):
@@ -489,23 +495,12 @@ def build_program(plan, layout, site_plan, catalog, robot) -> Program:
                                        lt.mass, tuple(str(b.id[i]) for i in lt.supports)))
 
         set_lintels(0)
-
-        def params_of(i: int) -> ParameterSet:
-            wall = walls[str(b.wall[i])]
-            brick = str(b.brick[i])
-            key = f"{brick}/{wall.mortar}"
-            ps = sets.get(key)
-            if ps is None:
-                tp = rules(brick, wall.mortar)
-                ps = sets[key] = ParameterSet(key, tp, cycle_params(tp))
-            return ps
-        mount = _mount(robot, st, [picks[index_of[bid]] for bid in st.bricks], b, [index_of[bid] for bid in st.bricks],
-                       params_of)
         if mount is not None:
             applicators.append({"station": st.id, **mount.to_json()})
-        for n, bid in enumerate(st.bricks, start=1):
+        if st.bricks:
+            orders.append({"station": st.id, **so.to_json()})
+        for n, (bid, pk) in enumerate(zip(laying, so.picks), start=1):
             i = index_of[bid]
-            pk = picks[i]
             wall = walls[str(b.wall[i])]
             brick = str(b.brick[i])
             ps = params_of(i)
@@ -516,14 +511,58 @@ def build_program(plan, layout, site_plan, catalog, robot) -> Program:
                                (float(b.length[i]), bt.width, bt.height), bt.mass, ps))
             laid[i] = True
             set_lintels(n)
-    return Program(tuple(tasks), _pallets(site_plan, catalog), scene, sets, tuple(warnings), tuple(applicators))
+    return Program(tuple(tasks), _pallets(site_plan, catalog), scene, params_of.sets, tuple(warnings),
+                   tuple(applicators), tuple(orders))
 
 
-def _mount(robot, st, picks, b, idx, params_of):
+class ParameterSets:
+    """Brick index -> its :class:`ParameterSet` (the rules of its brick type and its wall's
+    mortar, resolved once per pair): what the program's tasks carry, and what the site
+    schedule (:mod:`kbts.site_schedule`) times the cycles with. ``sets``: key -> set, in the
+    order first asked for. Raises :class:`kbts.errors.RuleError` as :func:`cycle_params`."""
+
+    def __init__(self, catalog, plan, layout) -> None:
+        self.rules = RuleResolver(catalog)
+        self.plan, self.layout = plan, layout
+        self.b = layout.bricks
+        self.mortar = {w.id: w.mortar for w in plan.walls}
+        self.sets: dict[str, ParameterSet] = {}
+
+    def __call__(self, i: int) -> ParameterSet:
+        brick, mortar = str(self.b.brick[i]), self.mortar[str(self.b.wall[i])]
+        key = f"{brick}/{mortar}"
+        ps = self.sets.get(key)
+        if ps is None:
+            tp = self.rules(brick, mortar)
+            ps = self.sets[key] = ParameterSet(key, tp, cycle_params(tp))
+        return ps
+
+
+def station_work(robot, st, layout, picks: dict, params_of):
+    """(the station's applicator mount (:func:`station_mount`), its laying order
+    (:class:`kbts.program_order.StationOrder`)) for station ``st`` of a site plan; ``picks``:
+    brick index -> the site plan's :class:`kbts.site_types.Pick`."""
+    from kbts.program_order import order_station
+
+    b = layout.bricks
+    index_of = {str(bid): i for i, bid in enumerate(b.id)}
+    idx = [index_of[bid] for bid in st.bricks]
+    pk = [picks[i] for i in idx]
+    mount = station_mount(robot, st, pk, b, idx, params_of)
+    if not idx:
+        return mount, order_station(robot, (st.x, st.y, st.yaw), idx, pk, layout, 0.0, None, 0.0)
+    cyc = params_of(idx[0]).cycle
+    return mount, order_station(robot, (st.x, st.y, st.yaw), idx, pk, layout, cyc.band,
+                                None if mount is None else tuple(mount.station), cyc.mortar_pass_length)
+
+
+def station_mount(robot, st, picks, b, idx, params_of):
     """The station's mortar applicator mount (:func:`kbts.applicator.choose_mount`), weighed with
     the first brick's cycle parameters (pass length, clearance band, transfer fractions); None
-    without bricks or without a mortar pass."""
+    without bricks or without a mortar pass. ``picks``: the site plan's picks of the bricks
+    ``idx`` (layout indices); ``params_of``: :class:`ParameterSets`."""
     from kbts.applicator import choose_mount
+    from kbts.arm_collision import applicator_hits
 
     if not idx:
         return None
@@ -532,8 +571,15 @@ def _mount(robot, st, picks, b, idx, params_of):
         return None
     places = np.c_[b.x[idx], b.y[idx], b.z[idx], b.yaw[idx]].astype(float)
     pk = np.array([p.pick_pose for p in picks], float)
-    return choose_mount(robot, (st.x, st.y, st.yaw), pk, places, cyc.mortar_pass_length, cyc.band,
-                        cyc.transfer_scales)
+    pose = (st.x, st.y, st.yaw)
+    app = robot.mortar_applicator
+    h = float(b.height[idx[0]])
+
+    def clear(name: str) -> bool:  # the applicator's body clear of the plan's masonry (finished)
+        return applicator_hits(params_of.layout, params_of.plan, robot.platform, pose,
+                               app.in_arm_frame(name, robot.platform.arm_base), cyc.mortar_pass_length, h) is None
+
+    return choose_mount(robot, pose, pk, places, cyc.mortar_pass_length, cyc.band, cyc.transfer_scales, clear)
 
 
 def task_parameters(document: dict, task: dict) -> dict:
