@@ -43,8 +43,12 @@ run: $(STAMP)
 	$(WB) keys dev
 	$(WB) serve --host 127.0.0.1 --port 8000
 
+# The suite runs on TEST_WORKERS processes (pytest-xdist; 2, the CI machine's cores), each test
+# module on one of them (--dist loadfile: a module's fixtures are set up once, its tests run in
+# order); tests/conftest.py hands the minute-long modules out first. TEST_WORKERS=0: one process.
+TEST_WORKERS ?= 2
 test: $(TSTAMP)
-	$(VENV)/bin/pytest
+	$(VENV)/bin/pytest $(if $(filter-out 0,$(TEST_WORKERS)),-n $(TEST_WORKERS) --dist loadfile --no-loadscope-reorder)
 
 # the suite in a random order (pytest-random-order; the seed is printed, rerun with
 # `$(VENV)/bin/pytest --random-order-seed=N`)

@@ -52,3 +52,26 @@ def root() -> Path:
 @pytest.fixture(scope="session")
 def data_dir() -> Path:
     return DATA
+
+
+# Modules that take minutes (measured with --durations on the 2-core CI machine), slowest first.
+# Under pytest-xdist (`make test`: -n 2 --dist loadfile, each module on one worker) they are
+# handed out first, so that the other worker is not left idle at the end while one of them
+# runs; a serial run keeps pytest's order. Only the order changes: nothing is skipped.
+FIRST_UNDER_XDIST = (
+    "tests/kbts/test_program.py",       # plans the whole house site
+    "tests/service/test_batch_cli.py",  # wallbuilder batch end to end, in subprocesses
+    "tests/service/test_batch_render.py",
+)
+
+
+def pytest_collection_modifyitems(config, items) -> None:
+    if not hasattr(config, "workerinput"):  # not an xdist worker
+        return
+    rank = {path: k for k, path in enumerate(FIRST_UNDER_XDIST)}
+
+    def key(item) -> int:
+        path = Path(str(item.path)).resolve().relative_to(ROOT).as_posix()
+        return rank.get(path, len(rank))
+
+    items.sort(key=key)  # stable: the tests of a module keep their order

@@ -98,7 +98,9 @@ def test_attempts_are_bounded(api):
 def test_cancel_a_running_job(api, settings_env):
     from service.jobs import run_job
 
-    settings_env(api.url_db, WALLBUILDER_JOB_STAGE_DELAY="5", WALLBUILDER_RATE_LIMIT="0")
+    # each stage waits 30 s: a run that ends well before that was cut short by the cancel (the
+    # margin holds on a loaded machine, with the suite's other worker busy beside this one)
+    settings_env(api.url_db, WALLBUILDER_JOB_STAGE_DELAY="30", WALLBUILDER_RATE_LIMIT="0")
     _, job = _plan_and_job(api)
     out = {}
     t = threading.Thread(target=lambda: out.setdefault("state", run_job(job["id"], api.url_db)))
@@ -108,8 +110,8 @@ def test_cancel_a_running_job(api, settings_env):
         time.sleep(0.02)
     r = api.post(f"/v1/jobs/{job['id']}/cancel", headers=auth(api.key_a))
     assert r.status_code == 200
-    t.join(10)
-    assert out["state"] == "cancelled" and time.monotonic() - t0 < 4.0
+    t.join(60)
+    assert out.get("state") == "cancelled" and time.monotonic() - t0 < 20.0
     got = api.get(f"/v1/jobs/{job['id']}", headers=auth(api.key_a)).json()
     assert got["state"] == "cancelled" and got["error"]["code"] == "cancelled" and got["finished_at"]
 
