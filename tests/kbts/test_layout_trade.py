@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import shapely
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -382,7 +382,11 @@ def walls_with_openings(draw):
                    "test order: short English-bond piers beside openings are laid with gaps left open, a header "
                    "on less than half its bed (test_short_english_pier_beside_a_door_is_bonded_without_holes) "
                    "and, in other draws, a header piece under the minimum cut; each is warned to the user")
-@settings(max_examples=40, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
+# no shrink phase while it is an expected failure: minimising the failing wall (minutes of
+# re-layouts; the xfail report shows nothing of it) checks nothing more, and the draws are the
+# same (derandomised by the test's body, not its decorators). Put Phase.shrink back with the fix.
+@settings(max_examples=40, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow],
+          phases=[Phase.explicit, Phase.reuse, Phase.generate, Phase.target])
 @given(walls_with_openings())
 def test_no_piece_under_the_minimum_cut_and_laps_met_or_warned(doc):
     from test_layout_invariants import check_en_laps_warned, check_supported
