@@ -30,14 +30,17 @@ def setup(data_dir):
 
 def test_builds_bricks_measured_against_the_plan(setup):
     plan, catalog, robot = setup
-    res = run_simulation(plan_program(plan, catalog, robot).program, robot,
+    program = plan_program(plan, catalog, robot).program
+    res = run_simulation(program, robot,
                          SimOptions(drive="keb", max_bricks=2, range_noise=0.001, trace=True, seed=1))
     doc = res.document
     assert KEYS <= set(doc)
     assert doc["schema"] == "wallbuilder/simulation@1"
     assert doc["bricks_planned"] == 2 and doc["bricks_placed"] == 2
     assert doc["faults"] == []
-    assert [b["id"] for b in doc["bricks"]] == ["W1-c01-001", "W1-c01-002"]
+    # the first two of the program's placing order (the station's order, kbts.program_order), course 1
+    assert [b["id"] for b in doc["bricks"]] == program.bricks[:2]
+    assert all(b["id"].startswith("W1-c01-") for b in doc["bricks"])
     assert all(b["placed"] and b["station"] == "S1" for b in doc["bricks"])
     assert 0 < doc["placement_error_mm"]["max"] < TOL_PLACEMENT_MM
     assert 0 < doc["arm_positioning_error_mm"]["max"] < TOL_ARM_MM
@@ -64,13 +67,13 @@ def test_builds_bricks_measured_against_the_plan(setup):
     tr = res.trace
     t = np.array([f[0] for f in tr["frames"]])
     assert np.allclose(np.diff(t), 1 / 25, atol=2e-3)  # 25 Hz of simulated time
-    assert [p["id"] for p in tr["placed"]] == ["W1-c01-001", "W1-c01-002"]
+    assert [p["id"] for p in tr["placed"]] == program.bricks[:2]
     col = {c: i for i, c in enumerate(tr["columns"])}
     assert tr["columns"][:14] == ["t", "x", "y", "yaw", "theta1", "d2", "d3", "theta4", "theta5",
                                   "lev_fl", "lev_fr", "lev_rl", "lev_rr", "brick_in_hand"]  # order kept
     assert tr["columns"][14:] == ["tool_x", "tool_y", "tool_z"]
     assert all(len(f) == len(tr["columns"]) for f in tr["frames"])
-    assert any(f[col["brick_in_hand"]] == "W1-c01-001" for f in tr["frames"])  # the brick in hand is traced
+    assert any(f[col["brick_in_hand"]] == program.bricks[0] for f in tr["frames"])  # the brick in hand is traced
     _check_tool_point(robot, tr, col)
 
 
