@@ -176,7 +176,9 @@ def plan_route(site: SiteMap, start: Sequence[float], goal: Sequence[float], *,
     tight, e.g. stops close to walls) at an intermediate point near either where the turn is
     free: drive there at the start's yaw, turn, drive on at the goal's yaw.
 
-    ``time_limit`` [s] per OMPL solve; ``restarts`` extra RRTConnect runs (other homotopy
+    ``time_limit`` [s]: each OMPL solve ends after :data:`motion.route_legs.RRT_ITERATIONS` iterations
+    (the same route on any machine); ``time_limit`` x ``TIME_CAP_FACTOR`` is only a safety net, counted
+    in ``stats['time_capped']`` when it ends one; ``restarts`` extra RRTConnect runs (other homotopy
     classes). ``refine``: "none" (OMPL's simplified path as is), "tighten" (plus our FCL-only
     string pulling) or "visibility" (default: plus the visibility-graph shortcut, see the
     module docstring; accepted only when every segment passes the exact FCL swept check).

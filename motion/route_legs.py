@@ -15,6 +15,7 @@ import logging
 import math
 import os
 import sys
+import time
 
 import numpy as np
 
@@ -116,6 +117,31 @@ def tighten(site: SiteMap, points: np.ndarray, yaw: float, passes: int = 6,
     return np.asarray(pts)
 
 
+RRT_ITERATIONS = 5_000  # RRTConnect iterations a solve may take (the room's hardest leg takes 1,900)
+TIME_CAP_FACTOR = 20.0  # the solve's time_limit x this: only a safety net, reported when hit
+
+
+def _termination(time_limit: float, stats: dict):
+    """The end of an RRTConnect solve: after :data:`RRT_ITERATIONS` polls of the condition (one
+    per iteration), so that with the seeded RNG a leg is found or given up the same on any machine
+    and under any load; a wall-clock cap of ``time_limit`` x :data:`TIME_CAP_FACTOR` [s] stays as
+    a safety net and is counted in ``stats["time_capped"]`` when it ends a solve."""
+    t_end = time.perf_counter() + time_limit * TIME_CAP_FACTOR
+    polls = [0]
+
+    def done() -> bool:
+        polls[0] += 1
+        stats["rrt_iterations"] = polls[0]
+        if polls[0] > RRT_ITERATIONS:
+            return True
+        if time.perf_counter() > t_end:
+            stats["time_capped"] = stats.get("time_capped", 0) + 1
+            return True
+        return False
+
+    return ob.PlannerTerminationCondition(done)
+
+
 def _ompl_plan(site: SiteMap, s: np.ndarray, g: np.ndarray, yaw: float, time_limit: float,
                seed: int | None, simplify: str = "max") -> tuple[np.ndarray | None, dict]:
     """RRTConnect + OMPL simplification in R^2 at fixed yaw. Returns the path or None.
@@ -160,7 +186,7 @@ def _ompl_plan(site: SiteMap, s: np.ndarray, g: np.ndarray, yaw: float, time_lim
     ss.setStartAndGoalStates(st, gl)
     ss.setPlanner(og.RRTConnect(si))
     ss.setup()
-    status = ss.solve(time_limit)
+    status = ss.solve(_termination(time_limit, stats))
     if not ss.haveExactSolutionPath():
         log.debug("OMPL: no exact solution (%s)", status)
         return None, stats
@@ -197,6 +223,8 @@ def _plan_leg(site: SiteMap, a: np.ndarray, b: np.ndarray, yaw: float, time_limi
                               "reduce" if refine == "visibility" else "max")
         for key in ("state_checks", "motion_checks"):
             stats[key] += st[key]
+        if st.get("time_capped"):
+            stats["time_capped"] = stats.get("time_capped", 0) + st["time_capped"]
         if cand is None:
             break
         if pts is None or polyline_length(cand) < polyline_length(pts):

@@ -139,3 +139,34 @@ def test_visibility_optimum_is_exact_on_a_known_case():
     expected = 2 * math.hypot(3.5, 1.5) + 3.0
     assert v.length == pytest.approx(expected, abs=1e-9)
     assert polyline_length(v.points) == pytest.approx(v.length)
+
+
+def test_a_leg_search_ends_on_its_iteration_budget_not_the_clock(monkeypatch):
+    """An RRTConnect solve ends after RRT_ITERATIONS iterations (the same leg on any machine and
+    under any load); the wall clock is only a safety net, counted when it ends a solve."""
+    import time
+
+    from motion import route_legs
+
+    wall = wall_object("W7", (10, -3), (10, 33), 0.3)  # splits the site: no leg across
+    site = SiteMap([wall], FP, boundary=BOUNDARY)
+    monkeypatch.setattr(route_legs, "RRT_ITERATIONS", 300)
+    pts, st = route_legs._ompl_plan(site, np.array([5.0, 5.0]), np.array([15.0, 5.0]), 0.0, 1e3, 0)
+    assert pts is None and st["rrt_iterations"] == 301 and "time_capped" not in st
+    pts, st = route_legs._ompl_plan(site, np.array([5.0, 5.0]), np.array([15.0, 5.0]), 0.0, 1e-9, 0)
+    assert pts is None and st["time_capped"] == 1 and st["rrt_iterations"] < 301
+
+    # a slower machine (every validity check 50 us late) finds the same detour
+    open_site = SiteMap([wall_object("W1", (10, -2), (10, 20), 0.3, margin=0.1)], FP, boundary=BOUNDARY)
+    a, b = np.array([5.0, 5.0]), np.array([15.0, 5.0])
+    fast, _ = route_legs._ompl_plan(open_site, a, b, 0.0, 0.25, 3)
+    collides = open_site.collides
+
+    def slow(*args):
+        time.sleep(5e-5)
+        return collides(*args)
+
+    monkeypatch.setattr(open_site, "collides", slow)
+    late, _ = route_legs._ompl_plan(open_site, a, b, 0.0, 0.25, 3)
+    assert fast is not None and late is not None
+    np.testing.assert_allclose(late, fast, atol=1e-9)
