@@ -79,15 +79,15 @@ from __future__ import annotations
 
 import logging
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Sequence
 
 import numpy as np
-import shapely
 from scipy.sparse import csr_matrix
 
 from kbts.arm_collision import check_place_moves
-from kbts.pallet_place import PALLET_GAP, _place_pallet, validate_pallets
+from kbts.pallet_place import _place_pallet, validate_pallets
+from kbts.pallet_reuse import RULE_PALLET_KEPT, ReuseDecision, reuse_failure  # noqa: F401
 from kbts.reach import (arm_base_pose, estimate_peak_memory, reach_margins, reach_matrix,  # noqa: F401
                         reach_pair_count, reach_pairs, reach_sets)
 from kbts.site_localization import MIN_REFLECTORS, post_candidates, propose_posts, site_localiser
@@ -138,6 +138,7 @@ class SitePlan:
     collisions: list = field(default_factory=list)  # kbts.arm_collision.Collision per brick that touches
     collision_checks: int = 0  # place-move samples checked with FCL (0: not checked)
     station_candidates: list = field(default_factory=list)  # candidate index of each station (internal)
+    pallet_reuse: list = field(default_factory=list)  # kbts.pallet_reuse.ReuseDecision per part-used pallet
 
     @property
     def stations_localising(self) -> int:
@@ -154,7 +155,9 @@ class SitePlan:
                          **({"replaces": self.pallet_replaces[p.id]} if p.id in self.pallet_replaces else {}),
                          **({"set_down": "while the vehicle stands at its stop"} if p.id in self.pallets_at_stop
                             else {}),
-                         **({"continues": self.pallet_moved_from[p.id]} if p.id in self.pallet_moved_from else {})}
+                         **({"continues": self.pallet_moved_from[p.id]} if p.id in self.pallet_moved_from else {}),
+                         **({"kept_for_next_stop": [d.to_json() for d in self.pallet_reuse if d.pallet == p.id]}
+                            if any(d.pallet == p.id for d in self.pallet_reuse) else {})}
                         for p in self.pallets],
             "stations": [s.to_json() for s in self.stations],
             "routes": [r.to_json() for r in self.routes],
@@ -167,6 +170,9 @@ class SitePlan:
                              "reflector_posts": 0 if self.reflector_posts is None else len(self.reflector_posts),
                              **({"station_search": self.search} if self.search else {}),
                              **({"schedule": self.schedule} if self.schedule else {}),
+                             "pallet_reuse": {"rule": RULE_PALLET_KEPT,
+                                              "kept": sum(1 for d in self.pallet_reuse if d.kept),
+                                              "not_kept": sum(1 for d in self.pallet_reuse if not d.kept)},
                              "arm_collision": {"samples_checked": self.collision_checks,
                                                "bricks_colliding": len(self.collisions)}},
             **({"arm_collisions": [c.to_json() for c in self.collisions]} if self.collisions else {}),
@@ -345,6 +351,8 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
         replaces: dict[str, str] = {}  # a pallet set on the spot of an emptied one
         replaced: set[str] = set()
         moved_from: dict[str, str] = {}  # a placement continuing a pallet taken away part-used
+        reuse: list[ReuseDecision] = []  # part-used pallets kept for the next stop, or not (and why)
+        reuse_seen: dict[tuple[int, str], ReuseDecision] = {}
         picks: list[Pick] = []
         stations: list[Station] = []
         first_visit: dict[int, str] = {}
@@ -395,19 +403,37 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
                     moved_from[p.id] = q.id
                     return
 
+        def work_of(k: int, t: str) -> np.ndarray:
+            """(N, 4) site-frame poses of the bricks of type t stop k lays."""
+            return poses[[i for i in lay_sets[k] if str(b.brick[i]) == t]]
+
+        def keep_for(p: PlacedPallet, k: int) -> bool:
+            """Rule RULE_PALLET_KEPT (kbts.pallet_reuse): pallet p, set for stop k - 1, stays for
+            stop k only when it passes there the checks of a new pallet; decided once per stop.
+            Its slots: the next one in reach (each pick is checked so, a new pallet follows when
+            a slot further down is not)."""
+            key = (k, p.id)
+            if key not in reuse_seen:
+                why = reuse_failure(p, st_poses[k], footprint, alive(k, True), arm, platform, work_of(k, p.brick),
+                                    brick_h[p.brick], lambda: bool(reachable_slots(k, p)[stock.peek(p.id)]),
+                                    lambda: k + 1 >= len(st_poses) or drive_ok(k, k + 1, [p]))
+                reuse_seen[key] = ReuseDecision(p.id, f"S{k + 1}", why is None, why, p.brick)
+                reuse.append(reuse_seen[key])
+            return reuse_seen[key].kept
+
         def pallet_for(k: int, t: str) -> PlacedPallet:
+            """The pallet stop k picks its next brick of type t from."""
             for p in pallets:
-                if p.brick != t or stock.remaining(p.id) <= 0 or not reachable_slots(k, p)[stock.peek(p.id)]:
+                if p.brick != t or stock.remaining(p.id) <= 0:
                     continue
                 if life[p.id][1] >= k:
-                    return p
-                if life[p.id][1] == k - 1 and p not in given_pallets and p.id not in at_stop:
-                    # keep it one stop longer if the vehicle can stand and drive there with it
-                    poly = shapely.Polygon(p.footprint())
-                    if not poly.intersects(shapely.Polygon(footprint.corners(*st_poses[k])).buffer(0.9 * PALLET_GAP)) \
-                            and (k + 1 >= len(st_poses) or drive_ok(k, k + 1, [p])):
-                        life[p.id][1] = k
+                    if reachable_slots(k, p)[stock.peek(p.id)]:
                         return p
+                    continue
+                if life[p.id][1] == k - 1 and p not in given_pallets and p.id not in at_stop \
+                        and keep_for(p, k):
+                    life[p.id][1] = k
+                    return p
             if given:
                 raise SiteError(f"station at ({st_poses[k][0]:.2f}, {st_poses[k][1]:.2f}) m needs brick {t} but no "
                                 f"given pallet of it with bricks left is within reach", code="pallets_exhausted",
@@ -434,7 +460,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
             def drivable(cand: PlacedPallet) -> bool:
                 return drive_ok(k - 1, k, [cand]) and (k + 1 >= len(st_poses) or drive_ok(k, k + 1, [cand]))
 
-            work = poses[[i for i in lay_sets[k] if str(b.brick[i]) == t]]  # weighs the spots (issue 18)
+            work = work_of(k, t)  # weighs the spots (issue 18)
             p, stays = _place_pallet(k, t, catalog, st_poses, st_side, footprint, base_map, alive(k, True), arm,
                                      platform, brick_h[t], len(pallets) + 1, drivable, work=work, robot=robot)
             pallets.append(p)
@@ -455,6 +481,9 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
             for i in got:  # in build order
                 t = str(b.brick[i])
                 p = pallet_for(k, t)
+                for j, d in enumerate(reuse):  # a pallet not kept: what the stop picks from instead
+                    if d.station == sid and not d.kept and d.brick == t and d.instead is None:
+                        reuse[j] = replace(d, instead=p.id)
                 slot = stock.take(p.id)
                 pose = slot_poses(p, brick_h[t], slot)[0]
                 if p.id not in used:
@@ -510,6 +539,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
                         localisation=localisation, gdop_limit=None if loc is None else loc.limit, options=opts,
                         search=search)
         out.station_candidates = [int(c) for c in seq_stations]
+        out.pallet_reuse = list(reuse)
         out.schedule = plan_schedule(plan, layout, out, robot, opts, catalog)
         phase["pallets_routes"] = phase.get("pallets_routes", 0.0) + time.perf_counter() - t_build
         if opts.collisions != "off":
