@@ -46,7 +46,9 @@ and the robot. Output: a :class:`SitePlan`.
    stop's bricks, with the shortest estimated transfers to the mortar applicator and the wall
    (rule ``pallet-spot-shortest-transfers``, :mod:`kbts.pallet_place`, :mod:`kbts.applicator`;
    named in the output's ``placed_by``). Depletion: slots are taken top layer first
-   (:mod:`kbts.stack`).
+   (:mod:`kbts.stack`). A part-used pallet stays for the next stop only when it passes there the
+   same checks (rule ``pallet-kept-if-valid-at-next-stop``, :mod:`kbts.pallet_reuse`); else a
+   new one continues it, and the decision is listed (``kept_for_next_stop``).
 6. **Routes** (:func:`motion.route.plan_route`) from the start (``site.start``; none when it is
    not given: the vehicle starts at the first stop) through the stops, around pallets too.
 
