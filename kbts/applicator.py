@@ -50,9 +50,16 @@ class MountChoice:
     rule: str = RULE_MOUNT
 
     def to_json(self) -> dict:
+        """JSON; a mount that cannot serve the station (its applicator would meet the masonry:
+        an infinite estimate) is null, as the stored result would make it anyway."""
         return {"mount": self.name, "station_arm_frame": [round(v, 4) for v in self.station],
-                "estimated_transfers_s": round(self.transfers_s, 3),
-                "default_mount_transfers_s": round(self.default_transfers_s, 3), "rule": self.rule}
+                "estimated_transfers_s": _seconds(self.transfers_s),
+                "default_mount_transfers_s": _seconds(self.default_transfers_s), "rule": self.rule}
+
+
+def _seconds(t: float) -> float | None:
+    """[s] rounded to the ms, or None where not finite (JSON has no infinity)."""
+    return round(t, 3) if math.isfinite(t) else None
 
 
 def to_arm_frame(platform, station, poses) -> np.ndarray:

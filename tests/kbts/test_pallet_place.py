@@ -4,6 +4,7 @@ between pallet and wall, each named by its rule; every validity check of the rea
 placement still holds."""
 from __future__ import annotations
 
+import json
 import math
 
 import numpy as np
@@ -113,7 +114,10 @@ def test_applicator_mount_between_pallet_and_wall(both):
     mortars = [t for t in prog.tasks if isinstance(t, MortarPass)]
     assert mortars and all(t.applicator is not None and t.applicator.rule == RULE_MOUNT for t in mortars)
     for a in prog.applicators:
-        assert a["estimated_transfers_s"] <= a["default_mount_transfers_s"] + 1e-9
+        # null: the default mount's applicator would meet the masonry there (never chosen)
+        assert a["default_mount_transfers_s"] is None or a["estimated_transfers_s"] <= a["default_mount_transfers_s"] + 1e-9
+        assert a["estimated_transfers_s"] is not None
+    json.dumps(prog.to_json(), allow_nan=False)  # JSON as the service stores it: no infinity
     doc = prog.to_json()
     assert doc["mortar_applicator"][0]["rule"] == RULE_MOUNT
     assert next(t for t in doc["program"] if t["task"] == "mortar")["applicator"]["rule"] == RULE_MOUNT
