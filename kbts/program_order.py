@@ -141,11 +141,18 @@ def order_station(robot, station, bricks, picks, layout, band: float, mortar: tu
     far = np.abs(theta - th_m)
     loaded_i, empty_i = loaded.astype(np.int64), empty.astype(np.int64)
 
+    dependents: list[list[int]] = [[] for _ in range(n)]
+    for k, s in enumerate(need):
+        for j in s:
+            dependents[j].append(k)
+    n_need = np.array([len(s) for s in need], np.int64)
+
     def greedy(weigh_empty: bool) -> list[int] | None:
         done = np.zeros(n, bool)
+        unmet = n_need.copy()  # needs of each brick not laid yet: ready when none is left
         order: list[int] = []
         for _ in range(n):
-            ready = np.array([not done[k] and all(done[j] for j in need[k]) for k in range(n)])
+            ready = ~done & (unmet == 0)
             if not ready.any():  # the build order was not a valid one here
                 return None
             cand = np.flatnonzero(ready & (level == level[ready].min()))
@@ -154,6 +161,8 @@ def order_station(robot, station, bricks, picks, layout, band: float, mortar: tu
             k = int(cand[np.lexsort((cand, -far[cand], n_e, n_l))[0]])
             order.append(k)
             done[k] = True
+            for d in dependents[k]:
+                unmet[d] -= 1
         return order
 
     # the loaded swings first: far ends first keeps them clear; weighing the empty returns in
