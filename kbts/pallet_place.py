@@ -120,6 +120,18 @@ def _spots(ptype, st_side_k: float, footprint: Footprint, ax: float) -> list[tup
     return spots
 
 
+_FRACTIONS: dict[int, np.ndarray] = {}
+
+
+def _fractions(n: int) -> np.ndarray:
+    """(n, 1) ``np.linspace(0, 1, n)``, made once per n (arm_points makes thousands)."""
+    f = _FRACTIONS.get(n)
+    if f is None:
+        f = _FRACTIONS[n] = np.linspace(0.0, 1.0, n)[:, None]
+        f.setflags(write=False)
+    return f
+
+
 def arm_points(arm, platform, station, work: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Where the arm is while it places the bricks ``work`` ((N, 4) site frame; up to
     :data:`ARM_CHECK_SAMPLES` of them, evenly spread) from the vehicle at ``station``, at each
@@ -136,8 +148,9 @@ def arm_points(arm, platform, station, work: np.ndarray) -> tuple[np.ndarray, np
         pts = arm.linkage_points(qq)
         for a, b in ((pts["O"], pts["E"]), (pts["E"], pts["G"]), (pts["C"], pts["F"]), (pts["G"], pts["H"]),
                      (pts["H"], pts["P"])):
-            n = max(2, int(np.linalg.norm(b - a) / ARM_POINT_STEP) + 1)
-            links.append(a + np.linspace(0.0, 1.0, n)[:, None] * (b - a))
+            d = b - a
+            n = max(2, int(math.sqrt(d.dot(d)) / ARM_POINT_STEP) + 1)  # (np.linalg.norm's sum)
+            links.append(a + _fractions(n) * d)
         held.append(pts["P"][None])
     base = arm_base_pose(platform, np.asarray(station, float)[None])[0]
     cb, sb = math.cos(base[3]), math.sin(base[3])

@@ -516,9 +516,17 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
             t0 = time.perf_counter()
             check_cancel(cancel, "arm collision check")
             report(progress, "site: arm collision check", 5, 5)
-            out.collisions, out.collision_checks = check_place_moves(plan, layout, out, robot, catalog)
+            out.collisions, out.collision_checks = check_place_moves(plan, layout, out, robot, catalog, prober=the_prober())
             phase["collisions"] = phase.get("collisions", 0.0) + time.perf_counter() - t0
         return out
+
+    probers: list = []  # one _Prober for every check: it keeps the place moves it has solved
+
+    def the_prober():
+        from kbts.arm_collision import _Prober
+        if not probers:
+            probers.append(_Prober(plan, layout, robot))
+        return probers[0]
 
     seq, sets, lintel_at, search = choose(reach)
     out = build(seq, sets, lintel_at, search)
@@ -541,7 +549,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
         order_ids = {st.id: k for k, st in enumerate(out.stations)}
         from kbts.arm_collision import _local_world, _Prober, probe_brick
 
-        prober = prober or _Prober(plan, layout, robot)
+        prober = prober or the_prober()
 
         def probe(pose, i, built, lset, j, _out=out):
             local = _local_world(prober, _out, catalog, order_ids, j, pose)

@@ -7,6 +7,8 @@ import json
 from types import SimpleNamespace
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as hst
 
 from kbts.arm_collision import check_place_moves
 from kbts.catalog import Catalog
@@ -72,7 +74,7 @@ def test_collisions_as_errors_name_the_brick(two_walls, monkeypatch):
     plan, layout = two_walls
     import kbts.site as site
 
-    def fake(plan_, layout_, sp, robot, catalog):
+    def fake(plan_, layout_, sp, robot, catalog, prober=None):
         from kbts.arm_collision import Collision
         return [Collision(sp.stations[0].bricks[0], sp.stations[0].id, "link E-G touches brick X", 0.0)], 1
 
@@ -115,7 +117,7 @@ def test_a_colliding_brick_is_planned_again_from_another_stop(data_dir, monkeypa
     layout = layout_plan(plan, CAT)
     first: dict = {}
 
-    def fake(plan_, layout_, sp, robot, catalog):
+    def fake(plan_, layout_, sp, robot, catalog, prober=None):
         by_brick = {bid: (st.id, c) for st, c in zip(sp.stations, sp.station_candidates) for bid in st.bricks}
         target = str(layout.bricks.id[len(layout.bricks) // 2])
         sid, cand = by_brick[target]
@@ -184,3 +186,37 @@ def test_the_applicator_body_meets_a_wall_beside_the_deck_and_that_mount_is_not_
     chosen = choose_mount(ROBOT, pose, picks, places, 0.215, 0.08, (0.8, 1.0, 0.512), clear=lambda n: hits(n) is None)
     assert free.name == "front_left"
     assert hits(chosen.name) is None and chosen.name != "front_left"
+
+
+_coord = hst.floats(-0.4, 0.4)
+_size = hst.floats(0.02, 0.3)
+_yaw = hst.floats(-4.0, 4.0)
+
+
+@settings(max_examples=300, deadline=None)
+@given(box=hst.tuples(_size, _size, _size, _coord, _coord, _coord, _yaw),
+       probe=hst.one_of(hst.tuples(hst.just("capsule"), _coord, _coord, _coord, _coord, _coord, _coord,
+                                 hst.floats(0.005, 0.08)),
+                       hst.tuples(hst.just("box"), _size, _size, _size, _coord, _coord, _coord, _yaw)))
+def test_the_cull_never_hides_a_contact_fcl_finds(box, probe):
+    """The numpy cull before FCL (kbts.arm_collision._may_touch) is conservative: whenever FCL
+    finds a contact between a probe (capsule or held brick box) and a box, the cull says it
+    may touch (else the collision check would miss it)."""
+    import fcl
+    import numpy as np
+
+    from kbts.arm_collision import _box, _capsule, _half, _may_touch, _ProbeShapes
+
+    size, centre, yaw = box[:3], box[3:6], box[6]
+    if probe[0] == "capsule":
+        a, b_, r = np.array(probe[1:4]), np.array(probe[4:7]), probe[7]
+        sh = _ProbeShapes([(a, b_, r)], [], (0.1, 0.1, 0.1), 0.0)
+        o1, _g1 = _capsule(a, b_, r)
+    else:
+        sh = _ProbeShapes([], [probe[4:7]], probe[1:4], probe[7])
+        o1, _g1 = _box(probe[1:4], probe[4:7], probe[7])
+    o2, _g2 = _box(size, centre, yaw)
+    res = fcl.CollisionResult()
+    touching = fcl.collide(o1, o2, fcl.CollisionRequest(num_max_contacts=8, enable_contact=True), res) > 0
+    may = _may_touch(sh, np.array([centre], float), _half(size)[None], np.array([yaw]))
+    assert may or not touching
