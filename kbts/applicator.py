@@ -130,7 +130,7 @@ def choose_mount(robot, station, picks, places, pass_length: float, band: float,
                  clear=None) -> MountChoice:
     """The applicator mount for a station's cycles (:data:`RULE_MOUNT`); the default mount
     when none is reachable or there are no bricks. ``clear``: mount name -> False where the
-    applicator's body would meet the masonry there (:func:`kbts.arm_collision.applicator_hits`);
+    applicator's body would meet the masonry there (:func:`kbts.applicator_body.applicator_hits`);
     such a mount is not chosen while another is reachable."""
     app, platform = robot.mortar_applicator, robot.platform
     if len(places) == 0:

@@ -13,7 +13,7 @@ every brick laid before it (boxes ``CLEARANCE`` smaller), the lintels set at ear
 pallets on site at the stop (deck and full stack) and the vehicle's body (its footprint up to
 ``DECK_GAP`` below the arm base). Frames: site frame [m, rad].
 
-The mortar applicator's body (issue 18): a box (:data:`APPLICATOR_SIZE`, an assumption: the
+The mortar applicator's body (issue 18, :mod:`kbts.applicator_body`): a box (:data:`APPLICATOR_SIZE`, an assumption: the
 description gives the mounts, not the body) under the held brick's bed at mid-pass on the
 station's mount (:func:`kbts.program.station_work`), checked against the place moves' probes
 (:func:`check_place_moves`, "touches applicator") and against the masonry of the whole plan
@@ -31,22 +31,19 @@ import logging
 import math
 from dataclasses import dataclass
 
-import fcl
 import numpy as np
 
+from kbts.applicator_body import (APPLICATOR_GAP, APPLICATOR_SIZE, applicator_box,  # noqa: F401 (re-exported)
+                                  applicator_geometry, applicator_hits)
+from kbts.collision_shapes import CLEARANCE, _box, _capsule, _lintel_box, _lintel_geometry, _World  # noqa: F401
 from kbts.reach import arm_base_pose, reach_arm
 
 log = logging.getLogger(__name__)
 
 LINK_RADIUS = 0.04  # [m] assumed half thickness of the arm's links (the description gives none)
 GRIPPER_RADIUS = 0.05  # [m] the wrist and gripper body above the held brick
-CLEARANCE = 0.002  # [m] boxes shrunk by this on every side (mortar joints are 10 mm)
 DECK_GAP = 0.02  # [m] the vehicle's body ends this far below the arm base
 SAMPLES = (0.0, 0.02, 0.06, 0.15)  # [m] heights above the place pose checked (approach 0.15 m)
-# the applicator's body [m]: along the pass (beyond the pass length), across it, and its height
-# under the held brick's bed (a nozzle block and its bracket; assumed)
-APPLICATOR_SIZE = (0.10, 0.20, 0.25)
-APPLICATOR_GAP = 0.005  # [m] between the held brick's bed face and the nozzle at mid-pass
 
 
 @dataclass(frozen=True)
@@ -62,70 +59,6 @@ class Collision:
     def to_json(self) -> dict:
         return {"brick": self.brick, "station": self.station, "with": self.with_, "height_m": self.height}
 
-
-def _box(size, center, yaw: float):
-    """(FCL object, its geometry): a box of ``size`` [m] at ``center`` [m], turned by yaw [rad]."""
-    c, s = math.cos(yaw), math.sin(yaw)
-    rot = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
-    g = fcl.Box(*[max(float(v), 1e-4) for v in size])
-    return fcl.CollisionObject(g, fcl.Transform(rot, np.asarray(center, float))), g
-
-
-def _capsule(a, b, r: float):
-    """(FCL object, its geometry): a capsule from a to b (site frame, [m]) of radius r [m]
-    (FCL's capsule lies along its z axis: the quaternion turns z onto b - a)."""
-    dx, dy, dz = float(b[0] - a[0]), float(b[1] - a[1]), float(b[2] - a[2])
-    n = math.sqrt(dx * dx + dy * dy + dz * dz)
-    if n < 1e-9:
-        quat = (1.0, 0.0, 0.0, 0.0)
-    else:
-        h = math.hypot(dx, dy)  # |z x d| / n ... axis (-dy, dx, 0) / h
-        ang = math.atan2(h, dz)
-        sh = math.sin(ang / 2)
-        quat = (math.cos(ang / 2), -dy / h * sh, dx / h * sh, 0.0) if h > 1e-12 else \
-            ((1.0, 0.0, 0.0, 0.0) if dz > 0 else (0.0, 1.0, 0.0, 0.0))
-    g = fcl.Capsule(r, max(n, 1e-6))
-    mid = ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2)
-    return fcl.CollisionObject(g, fcl.Transform(np.array(quat), np.array(mid, float))), g
-
-
-class _World:
-    """An FCL broad-phase manager of objects that grows as bricks are laid; a hit is named by
-    the geometry FCL reports in the contact."""
-
-    def __init__(self) -> None:
-        self.manager = fcl.DynamicAABBTreeCollisionManager()
-        self.manager.setup()
-        self.names: dict[int, str] = {}
-        self.keep: list = []  # FCL holds raw pointers: keep the Python objects alive
-
-    def add(self, obj: fcl.CollisionObject, geom, name: str) -> None:
-        self.names[id(geom)] = name
-        self.keep.append((obj, geom))
-        self.manager.registerObject(obj)
-
-    def add_box(self, size, center, yaw: float, name: str) -> None:
-        """A box of ``size`` [m] at ``center`` [m] turned by ``yaw`` [rad] (:func:`_box`)."""
-        obj, geom = _box(size, center, yaw)
-        self.names[id(geom)] = name
-        self.keep.append((obj, geom))
-        self.manager.registerObject(obj)
-
-    def hits(self, other: "_World", limit: int = 8) -> list[tuple[int, int]]:
-        """Up to ``limit`` contacts between this world's objects and ``other``'s, as
-        (geometry id here, geometry id there)."""
-        if not self.keep or not other.keep:
-            return []
-        data = fcl.CollisionData(request=fcl.CollisionRequest(num_max_contacts=limit, enable_contact=True))
-        self.manager.collide(other.manager, data, fcl.defaultCollisionCallback)
-        out = []
-        for c in data.result.contacts:
-            a, b_ = id(c.o1), id(c.o2)
-            if a in self.names and b_ in other.names:
-                out.append((a, b_))
-            elif b_ in self.names and a in other.names:
-                out.append((b_, a))
-        return out
 
 
 
@@ -328,46 +261,6 @@ class _Prober:
         return None
 
 
-def applicator_geometry(platform, pose, station, pass_length: float, brick_height: float):
-    """(size, centre, yaw) [m, rad] of the applicator's body for the vehicle at ``pose`` (x, y, yaw)
-    with the held brick's centre at mid-pass ``station`` (x, y, z, yaw) in the arm base frame
-    (:attr:`motion.pickplace.CycleParams.mortar_station`), site frame [m]."""
-    base = arm_base_pose(platform, np.array([pose], float))[0]
-    c, s = math.cos(base[3]), math.sin(base[3])
-    x, y, z, yaw = (float(v) for v in station)
-    sx, sy = base[0] + c * x - s * y, base[1] + s * x + c * y
-    L, W, H = APPLICATOR_SIZE
-    top = base[2] + z - 0.5 * brick_height - APPLICATOR_GAP
-    return (pass_length + L, W, H), (sx, sy, top - 0.5 * H), base[3] + yaw
-
-
-def applicator_box(platform, pose, station, pass_length: float, brick_height: float):
-    """(FCL object, geometry) of the applicator's body (:func:`applicator_geometry`)."""
-    return _box(*applicator_geometry(platform, pose, station, pass_length, brick_height))
-
-
-def applicator_hits(layout, plan, platform, pose, station, pass_length: float, brick_height: float) -> str | None:
-    """What of the plan's masonry (every brick and lintel, the walls finished) the applicator's
-    body meets for the vehicle at ``pose`` on the mount at ``station`` (arm base frame), or None."""
-    b = layout.bricks
-    obj, geom = applicator_box(platform, pose, station, pass_length, brick_height)
-    centre = np.asarray(obj.getTranslation(), float)
-    r = 0.5 * math.hypot(pass_length + APPLICATOR_SIZE[0], APPLICATOR_SIZE[1]) + \
-        0.5 * float(np.max(np.hypot(b.along, b.across))) if len(b) else 0.0
-    near = np.flatnonzero((np.abs(b.x - centre[0]) <= r) & (np.abs(b.y - centre[1]) <= r)) if len(b) else []
-    mine, world = _World(), _World()
-    mine.add(obj, geom, "applicator")
-    wall_yaw = {w.id: float(w.yaw) for w in plan.walls}
-    for j in near:
-        size = (float(b.along[j]) - 2 * CLEARANCE, float(b.across[j]) - 2 * CLEARANCE, float(b.height[j]) - 2 * CLEARANCE)
-        world.add(*_box(size, (b.x[j], b.y[j], b.z[j]), wall_yaw[str(b.wall[j])]), f"brick {b.id[j]}")
-    for lt in layout.lintels:
-        if abs(lt.x - centre[0]) <= r + lt.length and abs(lt.y - centre[1]) <= r + lt.length:
-            world.add(*_lintel_box(lt), f"lintel {lt.id}")
-    hits = mine.hits(world, limit=1)
-    return world.names[hits[0][1]] if hits else None
-
-
 def _applicator_world(robot, st, mount, params, brick_height: float) -> "_World":
     """The applicator's body at station ``st`` on ``mount`` (:class:`kbts.applicator.MountChoice`)."""
     w = _World()
@@ -418,15 +311,6 @@ def check_place_moves(plan, layout, site_plan, robot, catalog, prober: "_Prober 
         for lid in st.lintels:
             built.add(*_lintel_box(lintels[lid]), f"lintel {lid}")
     return collisions, checked
-
-
-def _lintel_geometry(lt):
-    """(size, centre, yaw) [m, rad] of a lintel's box (shrunk by ``CLEARANCE``)."""
-    return (lt.length - 2 * CLEARANCE, lt.width - 2 * CLEARANCE, lt.height - 2 * CLEARANCE), (lt.x, lt.y, lt.z), lt.yaw
-
-
-def _lintel_box(lt):
-    return _box(*_lintel_geometry(lt))
 
 
 def _local_world(pr: _Prober, site_plan, catalog, order: dict, k: int, pose) -> "_World":

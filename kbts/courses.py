@@ -17,23 +17,7 @@ from kbts.layout_lintel_ends import course_rules, laid_joints, longer_if_unlappe
 from kbts.layout_model import LayoutOptions
 from kbts.movement import ease_ends, place_joints
 from kbts.openings import LintelPlacement, OpeningSpan, choose_lintel, lintel_slots, place_lintel
-from kbts.run_context import EPS, RunCtx, check_clear, course_extent, opening_spans, quoin_split
-
-
-def subtract(a: float, b: float, fa: bool, fb: bool, blocked: list[tuple[float, float, bool]]):
-    """[a, b] minus blocked intervals (b0, b1, fixed) -> segments (a, b, fa, fb)."""
-    segs = []
-    cur, fcur = a, fa
-    for b0, b1, fixed in sorted(blocked):
-        if b1 <= cur + EPS or b0 >= b - EPS:
-            continue
-        if b0 > cur + EPS:
-            segs.append((cur, b0, fcur, fixed))
-        if b1 > cur:
-            cur, fcur = b1, fixed
-    if b > cur + EPS:
-        segs.append((cur, b, fcur, fb))
-    return segs
+from kbts.run_context import EPS, RunCtx, check_clear, course_extent, opening_spans, quoin_split, subtract
 
 
 def _lintel_pmin(ctx: RunCtx, kl: int) -> float:

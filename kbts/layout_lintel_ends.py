@@ -19,7 +19,7 @@ from kbts import bond as bondmod
 from kbts.errors import LayoutError
 from kbts.fill import fill_segment, repair
 from kbts.openings import LintelPlacement, lintel_slots
-from kbts.run_context import EPS, RunCtx, check_clear, course_extent
+from kbts.run_context import EPS, RunCtx, check_clear, course_extent, subtract
 
 LONGER_LINTELS = 2  # catalogue lengths tried beyond the shortest where its ends cannot lap
 
@@ -47,7 +47,6 @@ def laid_joints(ctx: RunCtx, k: int, blocked: list | None, x0: float, x1: float,
     fill does, against the joints of the course below (kept ``q``, then the EN lap, then none):
     those ``depth`` courses further down are predicted the same way, the rest are the grid's;
     ``above``: fixed perpends of the course above (lintel ends) the joints keep clear of too."""
-    from kbts.courses import subtract  # the courses module imports this one
 
     pat, j, bounds, repair_el, std = course_rules(ctx, k)
     below = np.empty(0)

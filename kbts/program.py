@@ -399,7 +399,7 @@ def localization_check(reflectors: np.ndarray, pose: Sequence[float], laser, occ
 def _occluders_at(plan, layout, site_plan, laid: np.ndarray, k: int, order: dict) -> list[Occluder]:
     """What can block the laser at stop k (on arrival): the walls as built so far (their built
     height) and the pallets on site then (deck plus full stack height)."""
-    from kbts.site import built_walls
+    from kbts.site_world import built_walls
     from kbts.stack import layer_height
 
     out = [Occluder(o.id, o.polygon, o.height) for o in built_walls(plan, layout, laid, margin=0.0)]
@@ -562,7 +562,7 @@ def station_mount(robot, st, picks, b, idx, params_of):
     without bricks or without a mortar pass. ``picks``: the site plan's picks of the bricks
     ``idx`` (layout indices); ``params_of``: :class:`ParameterSets`."""
     from kbts.applicator import choose_mount
-    from kbts.arm_collision import applicator_hits
+    from kbts.applicator_body import applicator_hits
 
     if not idx:
         return None

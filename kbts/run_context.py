@@ -458,3 +458,19 @@ def anchor(ctx: RunCtx) -> float:
         k = 1 if ends[1].through_odd else 2
         return ctx.run.length + ends[1].partner_thickness / 2 + j / 2 - ctx.pattern(k).phase
     return -j / 2
+
+
+def subtract(a: float, b: float, fa: bool, fb: bool, blocked: list[tuple[float, float, bool]]):
+    """[a, b] minus blocked intervals (b0, b1, fixed) -> segments (a, b, fa, fb)."""
+    segs = []
+    cur, fcur = a, fa
+    for b0, b1, fixed in sorted(blocked):
+        if b1 <= cur + EPS or b0 >= b - EPS:
+            continue
+        if b0 > cur + EPS:
+            segs.append((cur, b0, fcur, fixed))
+        if b1 > cur:
+            cur, fcur = b1, fixed
+    if b > cur + EPS:
+        segs.append((cur, b, fcur, fb))
+    return segs

@@ -103,7 +103,8 @@ from kbts.site_world import (WALL_MARGIN, built_walls, connected_to, drivable, s
 from kbts.stack import PlacedPallet, StackState, slot_poses
 from kbts.station_bounds import access_restricted
 from kbts.stations import (_Candidates, _candidates, _lower_bound, _outside_reference, _plan_stations,
-                           _unreachable_error, cover_lower_bound, optimise_stations)
+                           _unreachable_error, cover_lower_bound)
+from kbts.station_search import optimise_stations
 from motion.progress import check_cancel, report
 from motion.route import Route, RouteError, plan_route
 from motion.site_map import Footprint, SiteMap, SiteObject, box_corners, pallet_object  # noqa: F401

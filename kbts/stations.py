@@ -221,7 +221,7 @@ def _plan_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, 
     wall costs a few thousand checks per stop, not all candidates.
 
     ``pool`` ((M,) bool): choose among these candidates while one of them can take bricks
-    away, any other only when none can (the repair step of :func:`optimise_stations`).
+    away, any other only when none can (the repair step of :func:`kbts.station_search.optimise_stations`).
 
     ``trace``: a list the unbuilding's steps are appended to, (candidate, items taken, the
     candidates known admissible then), in unbuilding order; ``replay`` (a trace, m): start
@@ -498,11 +498,3 @@ def cover_lower_bound(reach, time_limit: float = 10.0, restrict=None) -> tuple[i
     else:
         return pack, "packing"
     return (got, how) if got >= pack else (pack, "packing")
-
-
-def optimise_stations(*args, **kwargs):
-    """The search over the greedy's stations: :func:`kbts.station_search.optimise_stations`
-    (moved there; this name kept, imported lazily: that module builds on this one)."""
-    from kbts.station_search import optimise_stations as search
-
-    return search(*args, **kwargs)

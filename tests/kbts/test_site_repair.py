@@ -12,7 +12,8 @@ from tests.kbts.test_site_stations import _check_plan_valid, _greedy_trap
 
 def _two_stop_plan():
     layout, reach, poses, ref, world_at = _greedy_trap()
-    from kbts.stations import _plan_stations, optimise_stations
+    from kbts.station_search import optimise_stations
+    from kbts.stations import _plan_stations
 
     greedy = _plan_stations(layout, reach, poses, ref, world_at)
     best, _ = optimise_stations(layout, reach, poses, ref, world_at, None, greedy, time_budget=30.0)

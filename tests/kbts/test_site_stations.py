@@ -8,7 +8,8 @@ from scipy.sparse import csr_matrix
 from kbts.catalog import Catalog
 from kbts.layout import layout_plan
 from kbts.spec import check_plan, parse_plan
-from kbts.stations import _plan_stations, cover_lower_bound, optimise_stations, packing_lower_bound
+from kbts.station_search import optimise_stations
+from kbts.stations import _plan_stations, cover_lower_bound, packing_lower_bound
 from motion.site_map import Footprint, SiteMap
 
 CAT = Catalog.from_seed()
