@@ -1,8 +1,8 @@
-"""The mortar applicator's body (issue 18): a box (:data:`APPLICATOR_SIZE`, an assumption: the
-robot description gives none) under the held brick at mid-pass, checked with FCL against the
-plan's masonry so that a mount whose body meets a wall is never chosen
-(:func:`kbts.applicator.choose_mount`, through :func:`kbts.program.station_mount`). Site frame,
-[m], [rad]."""
+"""The mortar applicator's body (issue 18): a box (the robot description's
+``mortar_applicator.body`` and ``body_gap``, :class:`motion.robot_applicator.MortarApplicatorSpec`)
+under the held brick at mid-pass, checked with FCL against the plan's masonry so that a mount
+whose body meets a wall is never chosen (:func:`kbts.applicator.choose_mount`, through
+:func:`kbts.program.station_mount`). Site frame, [m], [rad]."""
 from __future__ import annotations
 
 import math
@@ -11,38 +11,41 @@ import numpy as np
 
 from kbts.collision_shapes import CLEARANCE, _box, _lintel_box, _World
 from kbts.reach import arm_base_pose
+from motion.robot_applicator import DEFAULT_BODY, DEFAULT_BODY_GAP
 
-# the applicator's body [m]: along the pass (beyond the pass length), across it, and its height
-# under the held brick's bed (a nozzle block and its bracket; assumed)
-APPLICATOR_SIZE = (0.10, 0.20, 0.25)
-APPLICATOR_GAP = 0.005  # [m] between the held brick's bed face and the nozzle at mid-pass
+APPLICATOR_SIZE = DEFAULT_BODY  # [m] the body of a description that gives none
+APPLICATOR_GAP = DEFAULT_BODY_GAP  # [m]
 
 
-def applicator_geometry(platform, pose, station, pass_length: float, brick_height: float):
+def applicator_geometry(platform, pose, station, pass_length: float, brick_height: float,
+                        body=APPLICATOR_SIZE, gap: float = APPLICATOR_GAP):
     """(size, centre, yaw) [m, rad] of the applicator's body for the vehicle at ``pose`` (x, y, yaw)
     with the held brick's centre at mid-pass ``station`` (x, y, z, yaw) in the arm base frame
-    (:attr:`motion.pickplace.CycleParams.mortar_station`), site frame [m]."""
+    (:attr:`motion.pickplace.CycleParams.mortar_station`), site frame [m]; ``body`` (along,
+    across, height) [m] and ``gap`` [m] from the description's ``mortar_applicator``."""
     base = arm_base_pose(platform, np.array([pose], float))[0]
     c, s = math.cos(base[3]), math.sin(base[3])
     x, y, z, yaw = (float(v) for v in station)
     sx, sy = base[0] + c * x - s * y, base[1] + s * x + c * y
-    L, W, H = APPLICATOR_SIZE
-    top = base[2] + z - 0.5 * brick_height - APPLICATOR_GAP
+    L, W, H = body
+    top = base[2] + z - 0.5 * brick_height - gap
     return (pass_length + L, W, H), (sx, sy, top - 0.5 * H), base[3] + yaw
 
 
-def applicator_box(platform, pose, station, pass_length: float, brick_height: float):
+def applicator_box(platform, pose, station, pass_length: float, brick_height: float,
+                   body=APPLICATOR_SIZE, gap: float = APPLICATOR_GAP):
     """(FCL object, geometry) of the applicator's body (:func:`applicator_geometry`)."""
-    return _box(*applicator_geometry(platform, pose, station, pass_length, brick_height))
+    return _box(*applicator_geometry(platform, pose, station, pass_length, brick_height, body, gap))
 
 
-def applicator_hits(layout, plan, platform, pose, station, pass_length: float, brick_height: float) -> str | None:
+def applicator_hits(layout, plan, platform, pose, station, pass_length: float, brick_height: float,
+                    body=APPLICATOR_SIZE, gap: float = APPLICATOR_GAP) -> str | None:
     """What of the plan's masonry (every brick and lintel, the walls finished) the applicator's
     body meets for the vehicle at ``pose`` on the mount at ``station`` (arm base frame), or None."""
     b = layout.bricks
-    obj, geom = applicator_box(platform, pose, station, pass_length, brick_height)
+    obj, geom = applicator_box(platform, pose, station, pass_length, brick_height, body, gap)
     centre = np.asarray(obj.getTranslation(), float)
-    r = 0.5 * math.hypot(pass_length + APPLICATOR_SIZE[0], APPLICATOR_SIZE[1]) + \
+    r = 0.5 * math.hypot(pass_length + body[0], body[1]) + \
         0.5 * float(np.max(np.hypot(b.along, b.across))) if len(b) else 0.0
     near = np.flatnonzero((np.abs(b.x - centre[0]) <= r) & (np.abs(b.y - centre[1]) <= r)) if len(b) else []
     mine, world = _World(), _World()

@@ -13,8 +13,8 @@ every brick laid before it (boxes ``CLEARANCE`` smaller), the lintels set at ear
 pallets on site at the stop (deck and full stack) and the vehicle's body (its footprint up to
 ``DECK_GAP`` below the arm base). Frames: site frame [m, rad].
 
-The mortar applicator's body (issue 18, :mod:`kbts.applicator_body`): a box (:data:`APPLICATOR_SIZE`, an assumption: the
-description gives the mounts, not the body) under the held brick's bed at mid-pass on the
+The mortar applicator's body (issue 18, :mod:`kbts.applicator_body`): a box (the description's
+``mortar_applicator.body``) under the held brick's bed at mid-pass on the
 station's mount (:func:`kbts.program.station_work`), checked against the place moves' probes
 (:func:`check_place_moves`, "touches applicator") and against the masonry of the whole plan
 (:func:`applicator_hits`: a mount whose body meets a wall is never chosen,
@@ -265,8 +265,9 @@ def _applicator_world(robot, st, mount, params, brick_height: float) -> "_World"
     """The applicator's body at station ``st`` on ``mount`` (:class:`kbts.applicator.MountChoice`)."""
     w = _World()
     if mount is not None and params.mortar:
+        app = robot.mortar_applicator
         w.add_box(*applicator_geometry(robot.platform, (st.x, st.y, st.yaw), mount.station, params.mortar_pass_length,
-                                       brick_height), "applicator")
+                                       brick_height, app.body, app.body_gap), "applicator")
     return w
 
 

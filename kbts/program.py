@@ -577,7 +577,8 @@ def station_mount(robot, st, picks, b, idx, params_of):
 
     def clear(name: str) -> bool:  # the applicator's body clear of the plan's masonry (finished)
         return applicator_hits(params_of.layout, params_of.plan, robot.platform, pose,
-                               app.in_arm_frame(name, robot.platform.arm_base), cyc.mortar_pass_length, h) is None
+                               app.in_arm_frame(name, robot.platform.arm_base), cyc.mortar_pass_length, h,
+                               app.body, app.body_gap) is None
 
     return choose_mount(robot, pose, pk, places, cyc.mortar_pass_length, cyc.band, cyc.transfer_scales, clear)
 

@@ -155,6 +155,9 @@ mortar_applicator:     # the nozzle the held brick's bed face passes over; it cl
     front_right: [0.87, -0.63, 0.75, 0.733]   # front corners, pass across the radius (0.85 m)
     front_left:  [0.87, 0.63, 0.75, -0.733]
   default: right
+  body: [0.10, 0.20, 0.25]  # [m] nozzle block and bracket under the held brick at mid-pass: along the
+                            # pass (beyond its length), across it, height (assumed: no drawing of it)
+  body_gap: 0.005           # [m] held brick's bed face to the nozzle at mid-pass
 
 gripper:
   opening_min: 0.05    # [m] jaw opening range

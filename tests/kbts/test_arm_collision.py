@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 from types import SimpleNamespace
 
+import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as hst
@@ -220,3 +221,21 @@ def test_the_cull_never_hides_a_contact_fcl_finds(box, probe):
     touching = fcl.collide(o1, o2, fcl.CollisionRequest(num_max_contacts=8, enable_contact=True), res) > 0
     may = _may_touch(sh, np.array([centre], float), _half(size)[None], np.array([yaw]))
     assert may or not touching
+
+
+def test_the_applicator_body_is_the_descriptions():
+    """The body's box comes from the robot description (``mortar_applicator.body``, ``body_gap``):
+    its size along the pass adds the pass length, and it hangs ``body_gap`` under the held brick."""
+    from kbts.applicator_body import applicator_geometry
+    from kbts.reach import arm_base_pose
+
+    app, pf = ROBOT.mortar_applicator, ROBOT.platform
+    station = app.in_arm_frame("right", pf.arm_base)
+    pose = (1.0, 2.0, 0.3)
+    size, centre, _ = applicator_geometry(pf, pose, station, 0.215, 0.065, app.body, app.body_gap)
+    assert np.allclose(size, (0.215 + app.body[0], app.body[1], app.body[2]))
+    base = arm_base_pose(pf, np.array([pose], float))[0]
+    assert centre[2] == pytest.approx(base[2] + station[2] - 0.0325 - app.body_gap - 0.5 * app.body[2])
+    size2, centre2, _ = applicator_geometry(pf, pose, station, 0.215, 0.065, (0.3, 0.4, 0.5), 0.01)
+    assert np.allclose(size2, (0.515, 0.4, 0.5))
+    assert centre2[2] == pytest.approx(base[2] + station[2] - 0.0325 - 0.01 - 0.25)

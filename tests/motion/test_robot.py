@@ -135,9 +135,16 @@ def test_mortar_applicator_mounts(doc: dict) -> None:
     bare["leveling"].pop("arm_moves_while_levelling")
     r0 = parse_robot(bare)
     assert list(r0.mortar_applicator.mounts) == ["right"] and r0.leveling.arm_may_move is False
+    # the applicator's body: the description's, else the default box
+    assert np.allclose(app.body, doc["mortar_applicator"]["body"]) and app.body_gap == pytest.approx(
+        doc["mortar_applicator"]["body_gap"])
+    assert np.allclose(r0.mortar_applicator.body, (0.10, 0.20, 0.25))
     for mutate, path in ((lambda d: d["mortar_applicator"].update(default="top"), "mortar_applicator.default"),
                          (lambda d: d["mortar_applicator"]["mounts"].update(left=[0.1, 0.7]),
                           "mortar_applicator.mounts.left"),
+                         (lambda d: d["mortar_applicator"].update(body=[0.1, 0.2]), "mortar_applicator.body"),
+                         (lambda d: d["mortar_applicator"].update(body=[0.1, -0.2, 0.25]), "mortar_applicator.body[1]"),
+                         (lambda d: d["mortar_applicator"].update(body_gap="5 mm"), "mortar_applicator.body_gap"),
                          (lambda d: d["leveling"].update(arm_moves_while_levelling="yes"),
                           "leveling.arm_moves_while_levelling")):
         bad = copy.deepcopy(doc)
