@@ -14,6 +14,15 @@ from motion.site_map import Footprint, SiteMap
 
 CAT = Catalog.from_seed()
 
+def _one_wall(name: str, length_mm: float, height_mm: float):
+    """(plan, layout) of one half-brick stretcher wall A from (0, 0) along +x."""
+    plan = parse_plan({"schema": "wallbuilder/plan@1", "units": "mm", "name": name,
+                       "defaults": {"brick": "uk-215x102.5x65", "mortar": "m4", "thickness": 102.5},
+                       "walls": [{"id": "A", "start": [0, 0], "end": [length_mm, 0], "height": height_mm}]})
+    check_plan(plan, CAT)
+    return plan, layout_plan(plan, CAT)
+
+
 
 def _greedy_trap():
     """A 10 m wall, 0.6 m high, and three stops: A reaches x <= 5.5 m, B x >= 4.3 m, C the
@@ -21,12 +30,7 @@ def _greedy_trap():
     A and B are both still needed: 3 stops. A then B lay it all (A's bricks rack back to 4.5 m
     at the bottom course, within B's reach): 2 stops, and no single stop reaches every brick,
     so 2 is the optimum."""
-    doc = {"schema": "wallbuilder/plan@1", "units": "mm", "name": "trap",
-           "defaults": {"brick": "uk-215x102.5x65", "mortar": "m4", "thickness": 102.5},
-           "walls": [{"id": "A", "start": [0, 0], "end": [10000, 0], "height": 600}]}
-    plan = parse_plan(doc)
-    check_plan(plan, CAT)
-    layout = layout_plan(plan, CAT)
+    plan, layout = _one_wall("trap", 10000, 600)
     x = layout.bricks.x
     reach = csr_matrix(np.array([x <= 5.5, x >= 4.3, (x >= 1.5) & (x <= 8.5)]))
     poses = np.array([[2.75, -1.5, 0.0], [7.2, -1.5, 0.0], [5.0, -1.5, 0.0]])
@@ -152,12 +156,7 @@ def _wall_across_the_site():
     plan can lay a top brick from N: with access the bound is 2."""
     from kbts.site_world import built_walls
 
-    doc = {"schema": "wallbuilder/plan@1", "units": "mm", "name": "across",
-           "defaults": {"brick": "uk-215x102.5x65", "mortar": "m4", "thickness": 102.5},
-           "walls": [{"id": "A", "start": [0, 0], "end": [3000, 0], "height": 1200}]}
-    plan = parse_plan(doc)
-    check_plan(plan, CAT)
-    layout = layout_plan(plan, CAT)
+    plan, layout = _one_wall("across", 3000, 1200)
     x = layout.bricks.x
     reach = csr_matrix(np.array([np.ones(len(x), bool), x <= 1.6, x >= 1.4]))
     poses = np.array([[1.5, 1.2, 0.0], [0.8, -1.2, 0.0], [2.2, -1.2, 0.0]])
