@@ -14,6 +14,7 @@ from motion.site_map import Footprint, SiteMap
 
 CAT = Catalog.from_seed()
 
+
 def _one_wall(name: str, length_mm: float, height_mm: float):
     """(plan, layout) of one half-brick stretcher wall A from (0, 0) along +x."""
     plan = parse_plan({"schema": "wallbuilder/plan@1", "units": "mm", "name": name,
