@@ -31,11 +31,26 @@ Walls whose vertical extents (``z0`` .. ``z1``: base to base + height) do not ov
 than :data:`TOL_NODE` never meet: a wall standing on another (the next storey's) is neither a
 junction nor a footprint clash.
 
-Anything else (oblique junctions, more than two runs at a point) is refused with a
-:class:`kbts.errors.LayoutError` naming the wall; so are walls whose footprints run into each
-other anywhere but at one of these junctions (:func:`check_footprints`: crossing without a
-shared point, butting off the other's centre line, overlapping on one line), naming both walls
-and the point. Frames: site frame, x, y on the floor [m].
+Oblique junctions are not bonded; the walls' masonry ends on the skew instead
+(:class:`kbts.skew.SkewEnd` on the run end, :func:`_skew_butt`, :func:`_skew_corner`), so
+that the walls fill their real footprint without sharing any of it:
+
+- an **oblique butt** (a run end on another wall's centre line or on a straight run's shared
+  point, at an angle off square): the butting run ends on a line parallel to the other wall's
+  face, one head joint off it, and its end units are cut on the skew;
+- an **oblique L** (two run ends at one point, at an angle off square): one run (the longer)
+  passes through to the other's outer face, its end cut flush with that face; the other stops a
+  joint short of the first one's inner face, cut parallel to it;
+- a **free end drawn on a face** (an importer's butt joint, :mod:`kbts.importers.junction_rebuild`):
+  a free run end whose axis end lies on a line parallel to an oblique wall's face (from the
+  face to :data:`MAX_FACE_JOINT` off it) and whose end touches that wall's footprint ends on
+  that line.
+
+Anything else (oblique crossings, more than two runs at a point) is refused with a
+:class:`kbts.errors.LayoutError` naming the wall; so are walls whose footprints (skew ends
+included) run into each other anywhere but at one of these junctions (:func:`check_footprints`:
+crossing without a shared point, butting off the other's centre line, overlapping on one line),
+naming both walls and the point. Frames: site frame, x, y on the floor [m].
 A run's coordinate ``s`` runs along its axis ``u`` from ``origin`` [m]; ``n`` is the left normal.
 """
 from __future__ import annotations
@@ -46,9 +61,12 @@ import numpy as np
 import shapely
 
 from kbts.errors import LayoutError
+from kbts.skew import SkewEnd, clip_rect, line_through
 
 TOL_NODE = 1e-3  # 1 mm: end points closer than this are one junction [m]
 TOL_ANGLE = 2e-3  # |cos| below this is perpendicular, above 1 - this is collinear [-]
+MAX_FACE_JOINT = 0.03  # a free end this far (or less) off an oblique wall's face ends on it [m]
+MAX_FACE_GAP = 0.05  # ... when its end comes this close to that wall's footprint [m]
 
 
 @dataclass(frozen=True)
@@ -66,6 +84,7 @@ class WallGeom:
     course_key: tuple
     z0: float = -np.inf
     z1: float = np.inf
+    joint: float = 0.01  # head joint: an oblique butt stops this far off the other wall's face [m]
 
 
 def _stacked(a: WallGeom, b: WallGeom) -> bool:
@@ -89,12 +108,16 @@ class RunEnd:
     """How a run ends. kind: "free", "corner" (partner run's end meets it at a right angle) or
     "stem" (it ends against the partner run's side). through_odd: the run passes through the
     junction in odd courses (and stops short in even ones) when True, else the reverse.
-    partner_thickness [m]."""
+    partner_thickness [m]. skew: a free end cut on the skew (an oblique junction), its end line
+    in the run's frame (:class:`kbts.skew.SkewEnd`); skew_wall: the plan index of the wall it
+    ends against."""
 
     kind: str = "free"
     partner: int | None = None
     partner_thickness: float = 0.0
     through_odd: bool = True
+    skew: SkewEnd | None = None
+    skew_wall: int | None = None
 
 
 @dataclass
@@ -249,6 +272,7 @@ def find_junctions(walls: list[WallGeom]) -> Junctions:
         return r, (0 if at_start else 1)
 
     lines = _Lines.of(walls)
+    skews: list[tuple[str, int, int]] = []  # oblique junctions: ("butt", end, wall) or ("corner", end, end)
     parity: dict[int, bool] = {}
     corners: list[tuple[int, int, int, int, int]] = []
     for members in nodes:
@@ -279,6 +303,9 @@ def find_junctions(walls: list[WallGeom]) -> Junctions:
             hit = _interior_hit(lines, a // 2, pts[a])
             if hit is None:
                 continue  # a free end
+            if _oblique(dirs[a], _unit(walls[hit])):
+                skews.append(("butt", a, hit))
+                continue
             _check_perp(walls, a, hit * 2, dirs[a], _unit(walls[hit]), path(a))
             _check_courses(walls[a // 2], walls[hit], path(a))
             r, e = run_end_of(a)
@@ -289,6 +316,9 @@ def find_junctions(walls: list[WallGeom]) -> Junctions:
         if len(unpaired) == 1 and len(paired) == 2:
             a = unpaired[0]
             b = paired[0]
+            if _oblique(dirs[a], dirs[b]):
+                skews.append(("butt", a, b // 2))
+                continue
             _check_perp(walls, a, b, dirs[a], dirs[b], path(a))
             _check_courses(walls[a // 2], walls[b // 2], path(a))
             r, e = run_end_of(a)
@@ -298,10 +328,13 @@ def find_junctions(walls: list[WallGeom]) -> Junctions:
             continue
         if len(unpaired) == 2 and not paired:
             a, b = unpaired
-            _check_perp(walls, a, b, dirs[a], dirs[b], path(b))
-            _check_courses(walls[a // 2], walls[b // 2], path(b))
             ra, ea = run_end_of(a)
             rb, eb = run_end_of(b)
+            if _oblique(dirs[a], dirs[b]) and ra != rb:
+                skews.append(("corner", a, b))
+                continue
+            _check_perp(walls, a, b, dirs[a], dirs[b], path(b))
+            _check_courses(walls[a // 2], walls[b // 2], path(b))
             if ra == rb:
                 raise LayoutError(f"wall run of {walls[a // 2].id!r} closes on itself at a corner",
                                   code="junction_unsupported", path=path(b))
@@ -312,6 +345,16 @@ def find_junctions(walls: list[WallGeom]) -> Junctions:
             f"junction of walls {', '.join(map(repr, ids))} is not supported: only straight continuations, "
             "right-angled corners and T-junctions are bonded", code="junction_unsupported", path=path(members[-1]))
     _interior_crossings(walls, runs, wall_run)
+    for kind, a, b in skews:
+        if kind == "butt":
+            r, e = run_end_of(a)
+            _skew_butt(runs[r], e, walls[b], walls[a // 2].joint, b)
+        else:
+            (ra, ea), (rb, eb) = run_end_of(a), run_end_of(b)
+            if runs[rb].length > runs[ra].length + 1e-9:
+                (ra, ea, a), (rb, eb, b) = (rb, eb, b), (ra, ea, a)
+            _skew_corner(runs, ra, ea, a // 2, walls[a // 2], rb, eb, b // 2, walls[b // 2])
+    _face_ends(walls, runs, wall_run, lines)
     # corner parity: greedy two-colouring so that most runs pass through on the same courses
     for ra, ea, rb, eb, _ in corners:
         pa, pb = parity.get(ra), parity.get(rb)
@@ -361,6 +404,111 @@ def _interior_crossings(walls: list[WallGeom], runs: list[Run], wall_run: list[i
             continue
         _check_courses(walls[i], walls[k], f"walls[{walls[k].index}]")
         _add_cross(runs, wall_run[i], wall_run[k], p)
+
+
+def _oblique(da: np.ndarray, db: np.ndarray) -> bool:
+    """Directions da, db (unit, (2,)) meet neither square nor in line [-]."""
+    c = abs(float(np.asarray(da) @ np.asarray(db)))
+    return TOL_ANGLE < c < 1 - TOL_ANGLE
+
+
+def _side(w: WallGeom, p: np.ndarray) -> float:
+    """+1 when point p (2,) [m] lies left of wall w's centre line (seen along it), else -1."""
+    return 1.0 if _cross2(_unit(w), np.subtract(p, w.start)) >= 0 else -1.0
+
+
+def _mid(run: Run) -> np.ndarray:
+    return run.origin + run.u * run.length / 2
+
+
+def _skew_butt(run: Run, e: int, w: WallGeom, joint: float, w_index: int) -> None:
+    """Run end e butts obliquely against wall w: it ends one ``joint`` [m] off w's face on the
+    run's side, on a line parallel to that face."""
+    d = _side(w, _mid(run)) * (w.thickness / 2 + joint)
+    run.ends[e] = RunEnd(skew=line_through(run.origin, run.u, 1 if e == 1 else -1, w.start, _unit(w), d),
+                         skew_wall=w_index)
+
+
+def _skew_corner(runs: list[Run], ra: int, ea: int, ia: int, wa: WallGeom, rb: int, eb: int, ib: int,
+                 wb: WallGeom) -> None:
+    """An oblique L of run ends (ra, ea) and (rb, eb) (walls wa, wb meeting there): run ra passes
+    through to wb's outer face (the one away from ra's body), cut flush with it; run rb stops one
+    of its head joints short of wa's inner face (the one towards rb's body), cut parallel to it.
+    ia, ib: the walls' positions in the wall list."""
+    a, b = runs[ra], runs[rb]
+    d_out = -_side(wb, _mid(a)) * wb.thickness / 2
+    a.ends[ea] = RunEnd(skew=line_through(a.origin, a.u, 1 if ea == 1 else -1, wb.start, _unit(wb), d_out),
+                        skew_wall=ib)
+    d_in = _side(wa, _mid(b)) * (wa.thickness / 2 + wb.joint)
+    b.ends[eb] = RunEnd(skew=line_through(b.origin, b.u, 1 if eb == 1 else -1, wa.start, _unit(wa), d_in),
+                        skew_wall=ia)
+
+
+def _face_ends(walls: list[WallGeom], runs: list[Run], wall_run: list[int], lines: "_Lines") -> None:
+    """Free run ends drawn on an oblique wall's face (an importer's butt joint, or the through
+    wall of an oblique L drawn flush with the other's outer face): the axis end lies from the
+    face to :data:`MAX_FACE_JOINT` off it, on the far side from that wall's centre line, and the
+    end comes within :data:`MAX_FACE_GAP` of that wall's footprint. Such an end is cut on the
+    line through it parallel to the face (the nearest such wall's)."""
+    if len(walls) < 2:
+        return
+    for r, run in enumerate(runs):
+        for e in (0, 1):
+            end = run.ends[e]
+            if end.kind != "free" or end.skew is not None:
+                continue
+            p = run.origin + (run.u * run.length if e == 1 else 0.0)
+            rw = run.walls[0] if e == 0 else run.walls[-1]
+            me = walls[rw.index]
+            rel = p - lines.a
+            off = rel[:, 1] * lines.u[:, 0] - rel[:, 0] * lines.u[:, 1]  # left of each centre line [m]
+            along = rel[:, 0] * lines.u[:, 0] + rel[:, 1] * lines.u[:, 1]
+            cos = np.abs(lines.u @ run.u)
+            half = np.array([w.thickness / 2 for w in walls])
+            sin = np.sqrt(np.maximum(1 - cos ** 2, 1e-12))
+            reach = me.thickness / 2 / sin + MAX_FACE_GAP
+            ok = (cos > TOL_ANGLE) & (cos < 1 - TOL_ANGLE)
+            ok &= (np.abs(off) >= half - TOL_NODE) & (np.abs(off) <= half + MAX_FACE_JOINT)
+            ok &= (along >= -reach) & (along <= lines.length + reach)
+            ok &= np.minimum(lines.z1, me.z1) - np.maximum(lines.z0, me.z0) > TOL_NODE
+            ok &= np.array([wall_run[i] != r for i in range(len(walls))])
+            best = None
+            for i in np.flatnonzero(ok):
+                w = walls[i]
+                skew = line_through(run.origin, run.u, 1 if e == 1 else -1, w.start, _unit(w), float(off[i]))
+                # the end as cut, against w's footprint
+                s_lo, s_hi = (skew.reach(me.thickness / 2), rw.s1) if e == 0 else (rw.s0, skew.reach(me.thickness / 2))
+                poly = clip_rect(min(s_lo, s_hi), max(s_lo, s_hi), -me.thickness / 2, me.thickness / 2, [skew])
+                if len(poly) < 3:
+                    continue
+                ring = shapely.Polygon(run.origin + poly[:, :1] * run.u + poly[:, 1:] * run.n)
+                rect = shapely.LineString([w.start, w.end]).buffer(w.thickness / 2, cap_style="flat")
+                gap = ring.distance(rect)
+                if gap <= MAX_FACE_GAP and (best is None or abs(off[i]) - half[i] < best[0]):
+                    best = (abs(off[i]) - half[i], skew, int(i))
+            if best is not None:
+                run.ends[e] = RunEnd(skew=best[1], skew_wall=best[2])
+
+
+def wall_footprint(i: int, w: WallGeom, junc: Junctions, shrink: float = 0.0):
+    """Wall w's (at position i of the wall list) footprint as laid (its strip between its ends, and the skew ends of its run
+    where it has them), ``shrink`` [m] in from its faces: a shapely polygon, site frame [m]."""
+    run = junc.runs[junc.wall_run[i]]
+    rw = next(m for m in run.walls if m.index == i)
+    half = max(w.thickness / 2 - shrink, 1e-6)
+    lo, hi, ends = rw.s0, rw.s1, []
+    if run.ends[0].skew is not None and abs(rw.s0) < TOL_NODE:
+        lo = min(lo, run.ends[0].skew.reach(half))
+        ends.append(run.ends[0].skew)
+    if run.ends[1].skew is not None and abs(rw.s1 - run.length) < TOL_NODE:
+        hi = max(hi, run.ends[1].skew.reach(half))
+        ends.append(run.ends[1].skew)
+    if not ends:
+        return shapely.LineString([w.start, w.end]).buffer(half, cap_style="flat")
+    poly = clip_rect(lo, hi, -half, half, ends)
+    if len(poly) < 3:
+        return shapely.Polygon()
+    return shapely.Polygon(run.origin + poly[:, :1] * run.u + poly[:, 1:] * run.n)
 
 
 def _snap(s: float) -> float:
@@ -458,8 +606,7 @@ def check_footprints(walls: list[WallGeom], junc: Junctions) -> None:
     crossing) may overlap only within the junction's square."""
     if len(walls) < 2:
         return
-    polys = [shapely.LineString([w.start, w.end]).buffer(max(w.thickness / 2 - TOL_FOOTPRINT, 1e-6), cap_style="flat")
-             for w in walls]
+    polys = [wall_footprint(i, w, junc, TOL_FOOTPRINT) for i, w in enumerate(walls)]
     tree = shapely.STRtree(polys)
     pairs = tree.query(polys, predicate="intersects")
     for i, k in zip(*pairs):

@@ -37,7 +37,8 @@ class BrickTable:
     :data:`kbts.bond.KINDS`; length: the piece's own length (its long side) [m]; along, across:
     its extent along and across its wall [m]; header: laid across the wall; s0, s1, o0, o1: its
     footprint in its run's frame [m]; x, y, z: centre in the site frame [m]; yaw [rad];
-    seq: build order (shared with lintels); supports: CSR (``support_ptr``, ``support_idx``)
+    seq: build order (shared with lintels); along, across, x, y of a piece cut on the skew are its
+    outline's bounding box and ``cut`` its skew cuts; supports: CSR (``support_ptr``, ``support_idx``)
     into items numbered bricks first (0..n-1), then lintels (n..n+m-1); support_fraction: the
     share of the bed resting on supports (1 for course 1).
     """
@@ -67,6 +68,10 @@ class BrickTable:
     support_idx: np.ndarray
     support_fraction: np.ndarray
     lift: np.ndarray | None = None  # int: the day's lift each brick belongs to (1 = first), rule lift_per_day
+    # (n, 2, 3): a piece cut on the skew (an oblique junction) keeps the half-planes a*X + b*Y <= c
+    # of its cuts in its own frame (X along its yaw, Y its left normal, from its centre) [-, -, m];
+    # rows (0, 0, 1) are no cut; None: no piece is (kbts.skew.outlines gives the true outlines)
+    cut: np.ndarray | None = None
 
     def __len__(self) -> int:
         return len(self.id)

@@ -14,6 +14,7 @@ from kbts.junctions import Junctions
 from kbts.layout_model import BrickTable, Lintel, WallInfo
 from kbts.openings import LintelPlacement
 from kbts.run_context import EPS, RunCtx, course_pitch, n_courses
+from kbts.skew import clip_pieces
 from motion.angles import wrap_angle
 
 
@@ -21,7 +22,8 @@ def bricks_table(plan, ctxs: list[RunCtx], junc: Junctions) -> dict:
     """Columns of all bricks (unsorted), vectorised per run."""
     cols: dict[str, list] = {k: [] for k in (
         "run", "course", "s0", "s1", "o0", "o1", "header", "x", "y", "z", "yaw", "wall_index",
-        "brick", "length", "along", "across", "kind", "height", "bed")}
+        "brick", "length", "along", "across", "kind", "height", "bed", "cut")}
+    skew_dropped = [0, 0.0]
     for ctx in ctxs:
         run = ctx.run
         leaf_o, _ = bondmod.leaves(ctx.thickness, ctx.w, ctx.j_nominal)
@@ -45,6 +47,17 @@ def bricks_table(plan, ctxs: list[RunCtx], junc: Junctions) -> dict:
         oc = np.concatenate((np.tile(leaf_o, len(s_idx)), leaf_o[np.minimum(lf[l_idx], nl - 1)],
                              np.zeros(len(h_idx))))
         half_across = np.where(hdr, min(ctx.l, ctx.thickness) / 2, ctx.w / 2)
+        # oblique junctions: the end units cut on the skew (kbts.skew)
+        skews = [e.skew for e in run.ends if e.skew is not None]
+        keep, s0, s1, o0, o1, cut, nd, lost = clip_pieces(
+            skews, s0, s1, oc - half_across, oc + half_across, hdr, course, np.where(hdr, ctx.w, ctx.l),
+            max(ctx.min_cut * ctx.l, ctx.min_cut_length))
+        skew_dropped[0] += nd
+        skew_dropped[1] += lost
+        s0, s1, o0, o1, cut, hdr, course = s0[keep], s1[keep], o0[keep], o1[keep], cut[keep], hdr[keep], course[keep]
+        oc = (o0 + o1) / 2
+        half_across = (o1 - o0) / 2
+        skewed = np.any(cut[:, :, :2] != 0, axis=(1, 2))
         n = len(s0)
         sc = (s0 + s1) / 2
         along = s1 - s0
@@ -66,15 +79,19 @@ def bricks_table(plan, ctxs: list[RunCtx], junc: Junctions) -> dict:
         cols["yaw"].append(yaw)
         cols["wall_index"].append(widx)
         cols["brick"].append(np.full(n, ctx.brick_id, dtype=object))
-        cols["length"].append(np.where(hdr, ctx.l, along))
+        cols["length"].append(np.where(hdr, 2 * half_across, along))
         cols["along"].append(along)
         cols["across"].append(2 * half_across)
-        cols["kind"].append(bondmod.classify(along, hdr, ctx.l, ctx.w, ctx.j_nominal))
+        cols["kind"].append(np.where(skewed, bondmod.KIND_CODE["cut"], bondmod.classify(along, hdr, ctx.l, ctx.w, ctx.j_nominal)))
+        cols["cut"].append(cut)
         cols["height"].append(np.full(n, ctx.h))
         cols["bed"].append(ctx.levels.bed_under(course))
     out = {}
     for k, v in cols.items():
         out[k] = np.concatenate(v) if v else np.empty(0)
+    if not len(out["cut"]):
+        out["cut"] = np.empty((0, 2, 3))
+    out["skew_dropped"] = tuple(skew_dropped)
     out["kind"] = out["kind"].astype(np.int8)
     out["header"] = out["header"].astype(bool)
     for k in ("run", "course", "wall_index"):

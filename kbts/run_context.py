@@ -102,7 +102,7 @@ def end_adjust(ctx: RunCtx, e: int, k: int, leaf: int | None = None) -> tuple[fl
     wall's header course runs on to that outer leaf: its first piece is the queen closer."""
     end = ctx.run.ends[e]
     if end.kind == "free":
-        return 0.0, False
+        return skew_ext(ctx, e), False
     through = ((k % 2 == 1) == end.through_odd) or k > ctx.end_courses[e]
     outer = ctx.english_ends[e]
     if outer == -1:  # an English stem end
@@ -120,6 +120,17 @@ def end_adjust(ctx: RunCtx, e: int, k: int, leaf: int | None = None) -> tuple[fl
     if through:
         return end.partner_thickness / 2, False
     return -(end.partner_thickness / 2 + ctx.j), True
+
+
+def skew_ext(ctx: RunCtx, e: int) -> float:
+    """How far the courses run past free run end e to reach its skew end line at its furthest
+    across the wall (:mod:`kbts.skew`; negative: they stop short of the axis end) [m]; 0 for a
+    square free end. The pieces are clipped by the line afterwards (:mod:`kbts.layout_tables`)."""
+    sk = ctx.run.ends[e].skew
+    if sk is None:
+        return 0.0
+    r = sk.reach(ctx.thickness / 2)
+    return r - ctx.run.length if e == 1 else -r
 
 
 def present(ctx: RunCtx, k: int) -> list[tuple[float, float]]:
@@ -331,7 +342,7 @@ def make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions,
         # whole units and standard bats), and an off-module length is taken up by one cut per
         # course where the two grids meet, instead of short cuts at the far end
         pat = ctx.pattern(1)
-        ctx.g1 = round(run.length + ctx.j / 2 - pat.phase - (pat.period - pat.alongs[-1] - ctx.j), 9)
+        ctx.g1 = round(run.length + skew_ext(ctx, 1) + ctx.j / 2 - pat.phase - (pat.period - pat.alongs[-1] - ctx.j), 9)
     if ctx.g1 is not None:
         spans = opening_spans(plan, ctx)
         if spans:
@@ -457,7 +468,7 @@ def anchor(ctx: RunCtx) -> float:
     if ends[1].kind != "free":
         k = 1 if ends[1].through_odd else 2
         return ctx.run.length + ends[1].partner_thickness / 2 + j / 2 - ctx.pattern(k).phase
-    return -j / 2
+    return -skew_ext(ctx, 0) - j / 2
 
 
 def subtract(a: float, b: float, fa: bool, fb: bool, blocked: list[tuple[float, float, bool]]):

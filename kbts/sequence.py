@@ -197,7 +197,7 @@ def build_sequence(cols: dict, lintels: list, junc: Junctions, lift: np.ndarray 
         kind=cols["kind"], brick=cols["brick"], length=cols["length"], along=cols["along"], across=cols["across"],
         header=cols["header"], s0=cols["s0"], s1=cols["s1"], o0=cols["o0"], o1=cols["o1"], x=cols["x"],
         y=cols["y"], z=cols["z"], yaw=cols["yaw"], height=cols["height"], seq=bseq, support_ptr=ptr,
-        support_idx=idx, support_fraction=frac, lift=item_lift[:n][perm])
+        support_idx=idx, support_fraction=frac, lift=item_lift[:n][perm], cut=cols.get("cut"))
     out_l = [replace(lt, seq=int(seq[n + i]), supports=lint_sup[i], lift=int(item_lift[n + i]))
              for i, lt in enumerate(lintels)]
     return table, out_l

@@ -2,9 +2,11 @@
 
 - :func:`overlapping_pairs`: brick pairs whose boxes (centre x, y, z, the brick's own yaw,
   extents along and across it, height) interpenetrate by more than ``tol`` [m] (separating-axis test in
-  plan for bricks whose heights overlap).
+  plan for bricks whose heights overlap); pieces cut on the skew (:mod:`kbts.skew`) are tested
+  with their true outlines (each outline shrunk by ``tol``, then intersected).
 - :func:`laid_volume`: bricks with their bed and head joints [m^3], the masonry volume to
-  compare with the geometry kernel's wall volume.
+  compare with the geometry kernel's wall volume (a skew piece's bed is its outline's area,
+  its head joint along its bounding box).
 
 Storeys are laid as one plan (:mod:`kbts.storeys`, :func:`kbts.pipeline.run_plan`).
 """
@@ -49,7 +51,20 @@ def overlapping_pairs(t, tol: float = TOL_OVERLAP) -> int:
         ri = half(ui, along[i], across[i])
         rj = half(uj, along[j], across[j])
         sep |= np.abs(np.sum(d * ax, 1)) >= ri + rj - tol
-    return int(np.count_nonzero(~sep))
+    from kbts.skew import is_cut, outlines
+
+    skew = is_cut(getattr(t, "cut", None), n)
+    hit = np.flatnonzero(~sep)
+    recheck = hit[skew[i[hit]] | skew[j[hit]]]
+    if not len(recheck):
+        return int(len(hit))
+    import shapely
+
+    def poly(k: int):
+        return shapely.Polygon(outlines(t, [k])[0]).buffer(-tol / 2, join_style="mitre")
+
+    clear = sum(1 for q in recheck if poly(int(i[q])).intersection(poly(int(j[q]))).area <= tol * tol)
+    return int(len(hit) - clear)
 
 
 def laid_volume(t, plan, sources: set | None = None) -> float:
@@ -67,10 +82,15 @@ def laid_volume(t, plan, sources: set | None = None) -> float:
         if not m.any():
             return 0.0
         walls = walls[m]
-        t = type("T", (), {k: np.asarray(getattr(t, k))[m] for k in ("along", "across", "height")})
+        cut = getattr(t, "cut", None)
+        t = type("T", (), {k: np.asarray(getattr(t, k))[m] for k in ("along", "across", "height", "x", "y", "yaw", "header")})
+        t.cut = None if cut is None else np.asarray(cut)[m]
+    from kbts.skew import plan_areas
+
     b = np.array([bed[w] for w in walls])
     j = np.array([head[w] for w in walls])
-    return float(np.sum((np.asarray(t.along) + j) * np.asarray(t.across) * (np.asarray(t.height) + b)))
+    # the bed area as cut, and the head joint beside it (along its blank's width)
+    return float(np.sum((plan_areas(t) + j * np.asarray(t.across)) * (np.asarray(t.height) + b)))
 
 
 def lintel_volume(layout, plan, sources: set | None = None) -> float:

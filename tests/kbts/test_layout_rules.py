@@ -128,12 +128,16 @@ def test_window_reveals_are_bonded_and_lintel_bears_on_both_sides():
     assert sorted(left.values()) == ["full", "half"]
 
 
-def test_oblique_junction_is_refused_with_the_wall_path():
+def test_oblique_corner_is_laid_on_the_skew_and_an_oblique_crossing_is_refused():
     walls = [{"id": "A", "start": [0, 0], "end": [3000, 0], "height": 600},
              {"id": "B", "start": [3000, 0], "end": [5000, 1500], "height": 600}]
+    plan, layout = lay(_plan(walls))
+    assert any(e.skew is not None for r in layout.runs for e in r.ends)
+    walls = [{"id": "A", "start": [0, 0], "end": [3000, 0], "height": 600},
+             {"id": "B", "start": [1000, -1000], "end": [3000, 1500], "height": 600}]
     with pytest.raises(LayoutError) as e:
         lay(_plan(walls))
-    assert e.value.code == "junction_angle" and e.value.path.startswith("walls[")
+    assert e.value.code == "walls_cross" and e.value.path.startswith("walls[")
 
 
 def test_opening_into_a_junction_is_refused():
