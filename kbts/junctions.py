@@ -38,8 +38,8 @@ that the walls fill their real footprint without sharing any of it:
 - an **oblique butt** (a run end on another wall's centre line or on a straight run's shared
   point, at an angle off square): the butting run ends on a line parallel to the other wall's
   face, one head joint off it, and its end units are cut on the skew;
-- an **oblique L** (two run ends at one point, at an angle off square): one run (the longer)
-  passes through to the other's outer face, its end cut flush with that face; the other stops a
+- an **oblique L** (two run ends at one point, at an angle off square): one run (the shorter,
+  so that a short wall between two others keeps its length) passes through to the other's outer face, its end cut flush with that face; the other stops a
   joint short of the first one's inner face, cut parallel to it;
 - a **free end drawn on a face** (an importer's butt joint, :mod:`kbts.importers.junction_rebuild`):
   a free run end whose axis end lies on a line parallel to an oblique wall's face (from the
@@ -85,6 +85,7 @@ class WallGeom:
     z0: float = -np.inf
     z1: float = np.inf
     joint: float = 0.01  # head joint: an oblique butt stops this far off the other wall's face [m]
+    min_cut: float = 0.0  # the shortest piece of its brick [m] (a short wall between two corners)
 
 
 def _stacked(a: WallGeom, b: WallGeom) -> bool:
@@ -351,7 +352,7 @@ def find_junctions(walls: list[WallGeom]) -> Junctions:
             _skew_butt(runs[r], e, walls[b], walls[a // 2].joint, b)
         else:
             (ra, ea), (rb, eb) = run_end_of(a), run_end_of(b)
-            if runs[rb].length > runs[ra].length + 1e-9:
+            if runs[rb].length < runs[ra].length - 1e-9:  # the shorter passes through (keeps its length)
                 (ra, ea, a), (rb, eb, b) = (rb, eb, b), (ra, ea, a)
             _skew_corner(runs, ra, ea, a // 2, walls[a // 2], rb, eb, b // 2, walls[b // 2])
     _face_ends(walls, runs, wall_run, lines)
@@ -370,6 +371,7 @@ def find_junctions(walls: list[WallGeom]) -> Junctions:
         parity.setdefault(rb, pb)
         runs[ra].ends[ea] = RunEnd("corner", rb, runs[rb].thickness, pa)
         runs[rb].ends[eb] = RunEnd("corner", ra, runs[ra].thickness, pb)
+    _short_between_corners(walls, runs)
     for run in runs:
         for e in run.ends:
             if e.kind == "stem":
@@ -404,6 +406,26 @@ def _interior_crossings(walls: list[WallGeom], runs: list[Run], wall_run: list[i
             continue
         _check_courses(walls[i], walls[k], f"walls[{walls[k].index}]")
         _add_cross(runs, wall_run[i], wall_run[k], p)
+
+
+def _short_between_corners(walls: list[WallGeom], runs: list[Run]) -> None:
+    """A run with corners at both ends that is too short to stop short at both in one course
+    (its length less both partners' half thicknesses and two joints leaves less than its
+    brick's minimum cut: a pier, a short return) passes through at one end in the courses it
+    stops at the other: its far end's corner takes the opposite parity (and so its partner's)."""
+    for r, run in enumerate(runs):
+        e0, e1 = run.ends
+        if e0.kind != "corner" or e1.kind != "corner" or e0.through_odd != e1.through_odd:
+            continue
+        w = walls[run.walls[-1].index]
+        inner = run.length - e0.partner_thickness / 2 - e1.partner_thickness / 2 - 2 * w.joint
+        if inner >= w.min_cut - 1e-9 or e1.partner == r:
+            continue
+        e1.through_odd = not e0.through_odd
+        for pe in runs[e1.partner].ends:
+            if pe.kind == "corner" and pe.partner == r:
+                pe.through_odd = not e1.through_odd
+                break
 
 
 def _oblique(da: np.ndarray, db: np.ndarray) -> bool:

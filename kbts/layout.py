@@ -63,7 +63,7 @@ def _wall_geoms(plan, catalog) -> tuple[list[WallGeom], list]:
                round(w.head_joint, 6), round(w.head_joint_tolerance, 6), round(course_pitch(w, b) * 1e6))
         geoms.append(WallGeom(i, w.id, tuple(w.start), tuple(w.end), w.thickness, key,
                               (round(w.base_z, 6), round(b.height, 6), round(w.bed_joint, 6)),
-                              w.base_z, w.base_z + w.height, w.head_joint))
+                              w.base_z, w.base_z + w.height, w.head_joint, b.min_cut_fraction * b.length))
     return geoms, bricks
 
 

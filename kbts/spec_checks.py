@@ -169,6 +169,16 @@ def _check_overlaps(w: Wall, wp: str, u: str, rects: list[tuple[float, float, fl
         path=f"{wp}.openings[{j}].offset")
 
 
+def _min_cut(catalog, b, mortar: str) -> float:
+    """The shortest piece of brick type ``b`` that may be cut [m]: its ``min_cut_fraction`` of its
+    length, or the masonry rule ``min_cut_length`` of its family and mortar where longer. A wall
+    shorter than one unit (a pier, a short return) is laid with cut units down to this."""
+    from kbts.catalog.rules import resolve_masonry
+
+    rule = resolve_masonry(catalog, b.id, mortar).value("min_cut_length", 0.0)
+    return max(b.min_cut_fraction * b.length, float(rule or 0.0))
+
+
 def _bond_fits(bond: str, thickness: float, brick_length: float, brick_width: float) -> tuple[bool, str, float]:
     """(fits, which dimension it needs, needed thickness [m])."""
     if bond in ("english", "flemish", "header"):
@@ -182,7 +192,8 @@ def check_plan(plan: WallPlan, catalog: "Catalog") -> None:
     Unknown brick, mortar, pallet type (with a "did you mean"), a bond that does not fit the
     wall's thickness (English, Flemish and header bond need thickness = brick length;
     stretcher and stack bond need thickness = brick width, within 2 mm), a wall shorter than
-    one brick or lower than one course, joints outside the mortar's range, and a given pallet
+    the brick's minimum cut (:func:`_min_cut`; a wall shorter than one brick is laid with cut
+    units) or lower than one course, joints outside the mortar's range, and a given pallet
     whose brick no wall uses or whose type is stacked for another brick.
     """
     u = plan.units
@@ -210,10 +221,12 @@ def check_plan(plan: WallPlan, catalog: "Catalog") -> None:
                 f"({_fmt_len(needed, u)}); wall {w.id!r} is {_fmt_len(w.thickness, u)} thick",
                 code="bond_thickness", path=f"{wp}.bond")
         unit = b.width if w.bond == "header" else b.length
-        if w.length < unit - TOL_LENGTH:
+        shortest = min(unit, _min_cut(catalog, b, w.mortar))
+        if w.length < shortest - TOL_LENGTH:
             raise PlanError(
-                f"wall {w.id!r} is {_fmt_len(w.length, u)} long, shorter than one brick "
-                f"({_fmt_len(unit, u)} for {w.bond} bond with {b.id!r})", code="wall_too_short", path=f"{wp}.end")
+                f"wall {w.id!r} is {_fmt_len(w.length, u)} long, shorter than the shortest piece that may be cut "
+                f"({_fmt_len(shortest, u)}: the minimum cut of {b.id!r}, whose whole unit is {_fmt_len(unit, u)} "
+                f"in {w.bond} bond)", code="wall_too_short", path=f"{wp}.end")
         if w.height < b.height + w.bed_joint - TOL_LENGTH:
             raise PlanError(
                 f"wall {w.id!r} is {_fmt_len(w.height, u)} high, lower than one course "

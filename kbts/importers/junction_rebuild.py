@@ -215,9 +215,18 @@ def _bonded(a, b, ua, ub) -> bool:
 
 def separate_oblique(leaves: list, warnings: list[str]) -> int:
     """Walls that overlap where the layout will not bond them (oblique, or square but of other
-    courses, or left over from another butt joint) are butt-jointed: the wall whose end runs
-    into the other is trimmed back, as little as clears the other's rectangle by a joint.
-    Returns the number of ends trimmed."""
+    courses, or left over from another butt joint) are butt-jointed so that the layout can end
+    them on the skew (:mod:`kbts.junctions`, :mod:`kbts.skew`) and they fill their real footprint:
+
+    - a **butt** (an end of ``a`` runs into ``b``'s side): ``a``'s axis end moves to the line
+      parallel to ``b``'s face on ``a``'s side, one joint (:data:`BUTT_GAP`) off it;
+    - an **L** (an end of each at the same place): the shorter wall passes through (so that a
+      short wall between two others keeps its length), its axis end on
+      the other's outer face (away from its own body); the other's axis end moves to the first
+      one's inner face (towards its own body), one joint off it.
+
+    Square walls of other courses are trimmed back to clear the other's rectangle by a joint (a
+    square butt). Returns the number of junctions so made."""
     n = 0
     units = [_unit(lw) for lw in leaves]
     for i, j in near_pairs(leaves, [lw.thickness + BUTT_GAP for lw in leaves]):
@@ -227,18 +236,42 @@ def separate_oblique(leaves: list, warnings: list[str]) -> int:
         c = abs(float(units[i] @ units[j]))
         if c >= 1 - TOL_PERP or _bonded(a, b, units[i], units[j]) or not _overlap(a, b, BUTT_GAP / 2):
             continue
+        if c > TOL_PERP and (_on_face(a, b) or _on_face(b, a)):
+            continue  # already ended on the skew against each other
         e = _end_into(a, b, units[j], c)
         if e is None:
             continue  # a passes b with its middle: b's end is trimmed when b's turn comes
-        # an oblique L (an end of each at the same place): the longer wall is the one cut back,
-        # so a short wall between two others keeps its length (cut back at both ends it could
-        # end up shorter than one unit and be lost)
         eb = _end_into(b, a, units[i], c)
-        if eb is not None and _length(b) > _length(a) + 1e-9:
+        corner = False
+        if eb is not None:
             pa = a.start if e == 0 else a.end
             pb = b.start if eb == 0 else b.end
-            if float(np.linalg.norm(pa - pb)) <= a.thickness + b.thickness + BUTT_GAP:
-                i, j, a, b, e = j, i, b, a, eb
+            corner = float(np.linalg.norm(pa - pb)) <= a.thickness + b.thickness + BUTT_GAP
+        if c > TOL_PERP:
+            ang = float(np.degrees(np.arccos(min(1.0, c))))
+            if corner:
+                # the shorter passes through (a short wall between two others keeps its length)
+                if _length(b) < _length(a) - 1e-9:
+                    i, j, a, b, e, eb = j, i, b, a, eb, e
+                before = [a.start.copy(), a.end.copy(), b.start.copy(), b.end.copy()]
+                ok = _to_line(a, e, b, -_side_of(b, _body(a)) * b.thickness / 2) and \
+                    _to_line(b, eb, a, _side_of(a, _body(b)) * (a.thickness / 2 + BUTT_GAP))
+                if not ok or min(_length(a), _length(b)) < 0.05:
+                    a.start, a.end, b.start, b.end = before
+                    continue
+                warnings.append(f"{a.guid} and {b.guid} meet at {ang:.0f} degrees (an oblique corner): not bonded; "
+                                f"{a.guid} runs to {b.guid}'s outer face and {b.guid} butts against it, "
+                                "both cut on the skew")
+                n += 1
+            else:
+                before = [a.start.copy(), a.end.copy()]
+                if not _to_line(a, e, b, _side_of(b, _body(a)) * (b.thickness / 2 + BUTT_GAP)) or _length(a) < 0.05:
+                    a.start, a.end = before
+                    continue
+                warnings.append(f"{a.guid} meets {b.guid} at {ang:.0f} degrees: not bonded; butt-jointed against "
+                                "its face, cut on the skew")
+                n += 1
+            continue
         v = units[j]
         m = np.array([-v[1], v[0]])
         p = a.start if e == 0 else a.end
@@ -251,23 +284,48 @@ def separate_oblique(leaves: list, warnings: list[str]) -> int:
         dm = abs(float(d @ m))
         if t <= 0 or dm < 1e-6:
             continue
-        shift = t / dm  # clears b's whole strip; where b ends here (an L) less may do
-        p = np.array(p, float)
-        lo, hi = 0.0, shift
-        for _ in range(20):
-            mid = (lo + hi) / 2
-            _move(a, e, p - d * mid)
-            lo, hi = (mid, hi) if _overlap(a, b, BUTT_GAP) else (lo, mid)
-        _move(a, e, p)
-        shift = hi
+        shift = t / dm
         if shift >= float(np.linalg.norm(a.end - a.start)) - 0.05:
             continue
-        _move(a, e, p - d * shift)
+        _move(a, e, np.array(p, float) - d * shift)
         n += 1
-        ang = float(np.degrees(np.arccos(min(1.0, c))))
-        warnings.append(f"{a.guid} meets {b.guid} at {ang:.0f} degrees: not bonded; butt-jointed "
+        warnings.append(f"{a.guid} meets {b.guid} at 90 degrees with other courses: not bonded; butt-jointed "
                         f"({shift:.3f} m off its end)")
     return n
+
+
+def _body(lw) -> np.ndarray:
+    """A point of the leaf's body: its axis midpoint [m]."""
+    return (lw.start + lw.end) / 2
+
+
+def _side_of(lw, p) -> float:
+    """+1 when point p lies left of leaf lw's axis (seen along it), else -1."""
+    u = _unit(lw)
+    r = np.asarray(p, float) - lw.start
+    return 1.0 if float(u[0] * r[1] - u[1] * r[0]) >= 0 else -1.0
+
+
+def _to_line(a, e: int, b, d: float) -> bool:
+    """Move a's end e along a's axis onto the line parallel to b's axis at signed offset d [m]
+    (along b's left normal); False when the lines are parallel."""
+    x = _intersect(a.start, _unit(a), b.start + d * np.array([-_unit(b)[1], _unit(b)[0]]), _unit(b))
+    if x is None:
+        return False
+    _move(a, e, x)
+    return True
+
+
+def _on_face(a, b) -> bool:
+    """An end of a lies on a line parallel to b's face, from the face to 3 BUTT_GAP off it, on
+    the side away from b's axis or flush with it (as :func:`separate_oblique` leaves them)."""
+    ub = _unit(b)
+    m = np.array([-ub[1], ub[0]])
+    for p in (a.start, a.end):
+        off = abs(float((p - b.start) @ m))
+        if b.thickness / 2 - TOL_NODE <= off <= b.thickness / 2 + 3 * BUTT_GAP:
+            return True
+    return False
 
 
 def _length(lw) -> float:

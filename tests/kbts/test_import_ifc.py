@@ -408,8 +408,9 @@ def test_an_oblique_l_cuts_back_the_longer_wall_and_a_stub_is_laid_in_headers():
     check_plan(plan, catalog)
     walls = {w.id: w for w in plan.walls}
     assert set(walls) == {"A", "B", "S"} and res.summary["skipped"] == {}
-    # the short wall keeps its length, the long one is cut back to clear it
-    assert abs(walls["B"].length - 0.5) < 1e-6 and 2.8 < walls["A"].length < 3.0 - 0.05
+    # the short wall keeps its length (it runs on to the long one's outer face), the long one is
+    # cut back to butt against it, both cut on the skew
+    assert walls["B"].length >= 0.5 - 1e-6 and 2.8 < walls["A"].length < 3.0 - 0.05
     # the stub, shorter than one stretcher, is laid in headers (through the wall) and cut headers
     assert walls["S"].bond == "header" and walls["A"].bond == walls["B"].bond == "english"
     assert any("'S'" not in w and "laid in header bond instead of english" in w for w in res.warnings)

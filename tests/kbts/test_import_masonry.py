@@ -352,10 +352,12 @@ def test_oblique_junction_is_butt_jointed_without_overlaps(catalog):
     m.wall("B", (4, 0), (4 + 3 * np.cos(np.radians(120)), 3 * np.sin(np.radians(120))), 1.0, [("Brick", 0.1025)])
     doc, warnings, summary = _read(m)
     assert summary["junctions"]["oblique"] == 1
-    assert any("not bonded; butt-jointed" in w for w in warnings)
+    assert any("oblique corner): not bonded" in w and "cut on the skew" in w for w in warnings)
     plan = parse_plan(doc)
-    lay = run_plan(plan, catalog).layout  # the layout would refuse the oblique corner
+    lay = run_plan(plan, catalog).layout
     assert overlapping_pairs(lay.bricks) == 0
+    # both walls end on the skew: one flush with the other's outer face, the other butting
+    assert sum(e.skew is not None for r in lay.runs for e in r.ends) == 2
 
 
 def test_a_catalogue_unit_no_rule_names_is_chosen_by_its_width(catalog):

@@ -166,8 +166,8 @@ def test_files_without_masonry_are_refused_clearly(name, text):
 
 def test_acad2010_short_wall_between_oblique_walls_is_laid(catalog):
     """AutoCAD Architecture's 'A' of mitred walls: the 0.547 m crossbar between two oblique
-    legs is 0.17 m long once butt-jointed to their faces, shorter than a stretcher: laid in
-    headers, not dropped; every wall laid, no overlaps."""
+    legs keeps its length (the shorter wall of an oblique L runs on to the other's outer face),
+    its ends cut on the skew; every wall laid, no overlaps."""
     path = REAL / "ios_acad2010_walls.ifc"
     if not path.exists():
         pytest.skip("acad2010_walls is not there")
@@ -176,7 +176,10 @@ def test_acad2010_short_wall_between_oblique_walls_is_laid(catalog):
     plan = parse_plan(res.plan)
     check_plan(plan, catalog)
     bar = [w for w in plan.walls if w.source == "2lhtGwcJ83HG00000000H4"]
-    assert len(bar) == 1 and bar[0].bond == "header" and 0.1 < bar[0].length < 0.24
+    assert len(bar) == 1 and 0.24 < bar[0].length < 0.6
     out = run_plan(plan, catalog)
     assert overlapping_pairs(out.layout.bricks) == 0
+    from kbts.skew import is_cut
+    t = out.layout.bricks
+    assert is_cut(t.cut, len(t))[np.asarray(t.wall) == bar[0].id].any()
     assert {w.id for w in plan.walls} == set(np.unique(out.layout.bricks.wall).tolist())
