@@ -119,6 +119,7 @@ class RunEnd:
     through_odd: bool = True
     skew: SkewEnd | None = None
     skew_wall: int | None = None
+    pinned: bool = False  # its through parity is set by a short wall's two ends (kept by later choices)
 
 
 @dataclass
@@ -371,11 +372,11 @@ def find_junctions(walls: list[WallGeom]) -> Junctions:
         parity.setdefault(rb, pb)
         runs[ra].ends[ea] = RunEnd("corner", rb, runs[rb].thickness, pa)
         runs[rb].ends[eb] = RunEnd("corner", ra, runs[ra].thickness, pb)
-    _short_between_corners(walls, runs)
     for run in runs:
         for e in run.ends:
             if e.kind == "stem":
                 e.through_odd = parity.get(e.partner, False) is False
+    _short_between_corners(walls, runs)
     for q, run in enumerate(runs):
         for t in run.tees:
             if t.crossing:
@@ -409,23 +410,29 @@ def _interior_crossings(walls: list[WallGeom], runs: list[Run], wall_run: list[i
 
 
 def _short_between_corners(walls: list[WallGeom], runs: list[Run]) -> None:
-    """A run with corners at both ends that is too short to stop short at both in one course
-    (its length less both partners' half thicknesses and two joints leaves less than its
-    brick's minimum cut: a pier, a short return) passes through at one end in the courses it
-    stops at the other: its far end's corner takes the opposite parity (and so its partner's)."""
+    """A run bonded at both ends (corners or stem ends) that is too short to stop short at
+    both in one course (its length less both partners' half thicknesses and two joints leaves
+    less than its brick's minimum cut: a pier, a short return) passes through at one end in
+    the courses it stops at the other: one end (a stem end if it has one) takes the opposite
+    parity, a corner partner's end with it; both ends are then ``pinned``."""
     for r, run in enumerate(runs):
         e0, e1 = run.ends
-        if e0.kind != "corner" or e1.kind != "corner" or e0.through_odd != e1.through_odd:
+        if e0.kind not in ("corner", "stem") or e1.kind not in ("corner", "stem") or e0.partner == e1.partner:
             continue
         w = walls[run.walls[-1].index]
         inner = run.length - e0.partner_thickness / 2 - e1.partner_thickness / 2 - 2 * w.joint
-        if inner >= w.min_cut - 1e-9 or e1.partner == r:
+        if inner >= w.min_cut - 1e-9:
             continue
-        e1.through_odd = not e0.through_odd
-        for pe in runs[e1.partner].ends:
-            if pe.kind == "corner" and pe.partner == r:
-                pe.through_odd = not e1.through_odd
-                break
+        e0.pinned = e1.pinned = True
+        if e0.through_odd != e1.through_odd:
+            continue
+        flip, keep = (e0, e1) if e0.kind == "stem" and e1.kind != "stem" else (e1, e0)
+        flip.through_odd = not keep.through_odd
+        if flip.kind == "corner":
+            for pe in runs[flip.partner].ends:
+                if pe.kind == "corner" and pe.partner == r:
+                    pe.through_odd = not flip.through_odd
+                    break
 
 
 def _oblique(da: np.ndarray, db: np.ndarray) -> bool:

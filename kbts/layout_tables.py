@@ -14,7 +14,7 @@ from kbts.junctions import Junctions
 from kbts.layout_model import BrickTable, Lintel, WallInfo
 from kbts.openings import LintelPlacement
 from kbts.run_context import EPS, RunCtx, course_pitch, n_courses
-from kbts.skew import clip_pieces
+from kbts.skew import clip_pieces, is_cut, plan_areas, skew_angle
 from motion.angles import wrap_angle
 
 
@@ -164,6 +164,7 @@ def count_quantities(plan, catalog, t: BrickTable, lintels: list[Lintel], ctxs: 
     mass [kg]."""
     bricks: dict[str, dict[str, int]] = {}
     mass = 0.0
+    bed_area = plan_areas(t) if len(t) else np.empty(0)  # as cut (skew pieces: their outline)
     mortar = 0.0
     for bid in sorted(set(t.brick.tolist())):
         sel = t.brick == bid
@@ -172,13 +173,13 @@ def count_quantities(plan, catalog, t: BrickTable, lintels: list[Lintel], ctxs: 
         d["total"] = int(sel.sum())
         bricks[bid] = d
         bt = catalog.brick(bid)
-        vol_frac = (t.along[sel] * t.across[sel]) / (bt.length * bt.width)
+        vol_frac = bed_area[sel] / (bt.length * bt.width)
         mass += float(bt.mass * vol_frac.sum())
     # mortar: each brick's bed joint under it and one head joint beside it, plus collar joints
     j = np.array([c.j for c in ctxs])[t.run] if len(t) else np.empty(0)
     bed = np.array([c.bed for c in ctxs])[t.run] if len(t) else np.empty(0)
     if len(t):
-        mortar = float(np.sum((t.along + j) * t.across * (t.height + bed) - t.along * t.across * t.height))
+        mortar = float(np.sum((bed_area + j * t.across) * (t.height + bed) - bed_area * t.height))
         for c in ctxs:
             leaf_o, gap = bondmod.leaves(c.thickness, c.w, c.j_nominal)
             if gap > 0:
@@ -206,12 +207,24 @@ def count_quantities(plan, catalog, t: BrickTable, lintels: list[Lintel], ctxs: 
     for a, b in zip(long_mm.tolist(), short_mm.tolist()):
         key = f"{a:g} x {b:g}"
         sizes[key] = sizes.get(key, 0) + 1
+    # pieces cut on the skew (oblique junctions): "long side / short side x width @ angle", the
+    # sides along the unit's length at its two faces, the angle of the cut to a square one [mm, deg]
+    skew = np.flatnonzero(is_cut(t.cut, len(t))) if len(t) else np.empty(0, int)
+    skew_sizes: dict[str, int] = {}
+    for i in skew.tolist():
+        hdr = bool(t.header[i])
+        own_len, own_w = (t.across[i], t.along[i]) if hdr else (t.along[i], t.across[i])
+        short = max(0.0, 2 * bed_area[i] / own_w - own_len)
+        key = (f"{own_len * 1e3:.1f}/{short * 1e3:.1f} x {own_w * 1e3:.1f} @ "
+               f"{np.degrees(skew_angle(t.cut[i], hdr)):.1f} deg")
+        skew_sizes[key] = skew_sizes.get(key, 0) + 1
     brick_mass = mass - sum(lt.mass for lt in lintels)
     return {
         "bricks": bricks,
         "lintels": lintel_counts,
         "cuts": {"count": int(cut.sum()), "lengths_mm": {f"{u:g}": int(c) for u, c in zip(uniq, cnt)},
-                 "sizes_mm": dict(sorted(sizes.items()))},
+                 "sizes_mm": dict(sorted(sizes.items())),
+                 "skew": {"count": int(len(skew)), "sizes_mm": dict(sorted(skew_sizes.items()))}},
         "mortar_m3": round(mortar, 6),
         "mass_kg": round(mass + mortar * rho, 3),
         "mass_breakdown_kg": {"bricks": round(brick_mass, 3), "lintels": round(sum(lt.mass for lt in lintels), 3),

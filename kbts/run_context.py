@@ -387,6 +387,8 @@ def choose_tee_parity(junc: Junctions, ctxs: list[RunCtx]) -> bool:
         for t in ctx.run.tees:
             if getattr(t, "english_leaf", None) is not None:
                 continue  # set by the English bond's course types
+            if not t.crossing and any(e.pinned for e in junc.runs[t.stem].ends if e.kind == "stem" and e.partner == q):
+                continue  # a short stem passes through at one end while it stops at the other
             dist = []
             for k in (1, 2):
                 g, _ = bondmod.grid_joints(ctx.pattern(k), ctx.g0, t.s - 1.0, t.s + 1.0)
