@@ -481,6 +481,8 @@ def _face_ends(walls: list[WallGeom], runs: list[Run], wall_run: list[int], line
     line through it parallel to the face (the nearest such wall's)."""
     if len(walls) < 2:
         return
+    half = np.array([w.thickness / 2 for w in walls])
+    run_of = np.asarray(wall_run)
     for r, run in enumerate(runs):
         for e in (0, 1):
             end = run.ends[e]
@@ -493,14 +495,13 @@ def _face_ends(walls: list[WallGeom], runs: list[Run], wall_run: list[int], line
             off = rel[:, 1] * lines.u[:, 0] - rel[:, 0] * lines.u[:, 1]  # left of each centre line [m]
             along = rel[:, 0] * lines.u[:, 0] + rel[:, 1] * lines.u[:, 1]
             cos = np.abs(lines.u @ run.u)
-            half = np.array([w.thickness / 2 for w in walls])
             sin = np.sqrt(np.maximum(1 - cos ** 2, 1e-12))
             reach = me.thickness / 2 / sin + MAX_FACE_GAP
             ok = (cos > TOL_ANGLE) & (cos < 1 - TOL_ANGLE)
             ok &= (np.abs(off) >= half - TOL_NODE) & (np.abs(off) <= half + MAX_FACE_JOINT)
             ok &= (along >= -reach) & (along <= lines.length + reach)
             ok &= np.minimum(lines.z1, me.z1) - np.maximum(lines.z0, me.z0) > TOL_NODE
-            ok &= np.array([wall_run[i] != r for i in range(len(walls))])
+            ok &= run_of != r
             best = None
             for i in np.flatnonzero(ok):
                 w = walls[i]

@@ -63,6 +63,14 @@ def layout_to_json(layout) -> dict:
          "orientation": "header" if hdr[i] else "stretcher", "lift": lift[i]}
         for i in range(n)
     ]
+    # a piece cut on the skew (an oblique junction): its cut's angle to a square cut [deg] and
+    # its plan outline in its own frame (x along its yaw, from its centre) [m]
+    from kbts.skew import is_cut, outline_local, skew_angle
+
+    for i in np.flatnonzero(is_cut(getattr(t, "cut", None), n)).tolist():
+        lx, ly = (t.across[i], t.along[i]) if hdr[i] else (t.along[i], t.across[i])
+        bricks[i]["skew_cut"] = {"angle_deg": round(float(np.degrees(skew_angle(t.cut[i], hdr[i]))), 3),
+                                 "outline": np.round(outline_local(lx, ly, t.cut[i]), DIGITS).tolist()}
     lintels = [
         {"id": lt.id, "wall": lt.wall, "opening": lt.opening, "length": round(lt.length, DIGITS),
          "x": round(lt.x, DIGITS), "y": round(lt.y, DIGITS), "z": round(lt.z, DIGITS), "yaw": round(lt.yaw, 9),

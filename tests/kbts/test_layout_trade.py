@@ -36,16 +36,23 @@ def _doc(walls, brick="uk-215x102.5x65", thickness=102.5, bond="stretcher"):
 
 def footprints_overlap(layout) -> list[tuple[str, str]]:
     """Pairs of bricks of different walls whose boxes intersect (any orientation), by course
-    height: each brick's plan rectangle from its centre, yaw and extents."""
+    height: each brick's plan rectangle from its centre, yaw and extents (a piece cut on the
+    skew: its outline)."""
     t = layout.bricks
     out = []
     ext = np.where(t.header, t.across, t.along), np.where(t.header, t.along, t.across)
     c, s = np.cos(t.yaw), np.sin(t.yaw)
+    from kbts.skew import is_cut, outlines
+
+    skew = is_cut(t.cut, len(t))
     zr = np.round(t.z, 5)  # course levels (the gauge rod's are not whole mm)
     for z in np.unique(zr):
         idx = np.flatnonzero(zr == z)
         polys = []
         for i in idx:
+            if skew[i]:  # a piece cut on the skew (an oblique junction): its true outline
+                polys.append(shapely.Polygon(outlines(t, [i])[0]))
+                continue
             hx, hy = ext[0][i] / 2, ext[1][i] / 2
             pts = [(t.x[i] + c[i] * a - s[i] * b, t.y[i] + s[i] * a + c[i] * b)
                    for a, b in ((-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy))]
