@@ -496,7 +496,7 @@ def _face_ends(walls: list[WallGeom], runs: list[Run], wall_run: list[int], line
             along = rel[:, 0] * lines.u[:, 0] + rel[:, 1] * lines.u[:, 1]
             cos = np.abs(lines.u @ run.u)
             sin = np.sqrt(np.maximum(1 - cos ** 2, 1e-12))
-            reach = me.thickness / 2 / sin + MAX_FACE_GAP
+            reach = (me.thickness / 2 + half) / sin + MAX_FACE_GAP  # past its end: an L's through wall
             ok = (cos > TOL_ANGLE) & (cos < 1 - TOL_ANGLE)
             ok &= (np.abs(off) >= half - TOL_NODE) & (np.abs(off) <= half + MAX_FACE_JOINT)
             ok &= (along >= -reach) & (along <= lines.length + reach)

@@ -27,6 +27,7 @@ and every place that breaks a rule is listed in ``Layout.warnings``.
 """
 from __future__ import annotations
 
+import dataclasses
 import functools
 import logging
 
@@ -44,6 +45,7 @@ from kbts.masonry_checks import built_openings, check_laps, lift_days, lifts, mo
 from kbts.openings import LintelPlacement
 from kbts.run_context import choose_tee_parity, course_pitch, english_corners, make_ctx, n_courses
 from kbts.sequence import build_sequence
+from kbts.skew import support_fractions
 from motion.progress import check_cancel, report
 
 log = logging.getLogger(__name__)
@@ -106,6 +108,8 @@ def layout_plan(plan, catalog, progress=None, cancel=None, options: LayoutOption
     half = np.concatenate((table_cols["height"], [lt.height for lt in lint])) / 2
     item_lift, lift_info = lifts(item_run, z - half, z + half, ctxs)
     bricks_t, lint = build_sequence(table_cols, lint, junc, item_lift)
+    if bricks_t.cut is not None and len(bricks_t):  # pieces cut on the skew: supports on their outlines
+        bricks_t = dataclasses.replace(bricks_t, support_fraction=support_fractions(bricks_t))
     report(progress, "layout: sequence", 1, 1)
     weak = np.flatnonzero((bricks_t.course > 1) & (bricks_t.support_fraction < 0.5 - 1e-9))
     if len(weak):

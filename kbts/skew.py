@@ -265,3 +265,44 @@ def clip_pieces(ends, s0, s1, o0, o1, header, course, unit_along, min_len: float
         cuts[i] = local_cuts(lines, (s0[i] + s1[i]) / 2, (o0[i] + o1[i]) / 2, bool(header[i]))
         done.add(i)
     return keep, s0, s1, o0, o1, cuts, dropped, lost
+
+
+def support_fractions(t) -> np.ndarray:
+    """The brick table ``t``'s ``support_fraction`` with the pieces cut on the skew, and the
+    pieces resting on them, measured on their true outlines: the share of the piece's bed
+    (outline area) over the union of its supporting bricks' outlines [-]. Pieces resting on a
+    lintel keep their rectangle figure."""
+    n = len(t)
+    frac = np.array(t.support_fraction, float)
+    skew = is_cut(getattr(t, "cut", None), n)
+    if not skew.any():
+        return frac
+    import shapely
+
+    ptr, idx = np.asarray(t.support_ptr), np.asarray(t.support_idx)
+    owner = np.repeat(np.arange(n), np.diff(ptr))
+    on_skew = np.zeros(n, bool)
+    if len(idx):
+        bricks = idx < n
+        on_skew[owner[bricks][skew[idx[bricks]]]] = True
+    todo = np.flatnonzero((skew | on_skew) & (np.asarray(t.course) > 1))
+    cache: dict[int, object] = {}
+
+    def poly(k: int):
+        if k not in cache:
+            cache[k] = shapely.Polygon(outlines(t, [k])[0])
+        return cache[k]
+
+    for i in todo.tolist():
+        sup = idx[ptr[i]:ptr[i + 1]]
+        if np.any(sup >= n):
+            continue
+        own = poly(i)
+        if own.area <= 0:
+            continue
+        under = shapely.union_all([poly(int(k)) for k in sup]) if len(sup) else shapely.Polygon()
+        frac[i] = min(1.0, own.intersection(under).area / own.area)
+    return frac
+
+
+__all__ += ["support_fractions"]

@@ -14,7 +14,8 @@ A plan document (JSON, see issue 2 §2 and ``wallbuilder schema``) goes through
    wall's end or above its height, overlapping openings, duplicate ids.
 
 :func:`check_plan` adds the checks that need the materials catalogue (unknown brick / mortar /
-pallet type with a "did you mean", bond vs thickness, a wall shorter than one brick, joints
+pallet type with a "did you mean", bond vs thickness, a wall shorter than the
+brick's minimum cut (shorter than one brick is laid with cut units), joints
 outside the mortar's range).
 
 The models are frozen and hold SI values (metres, radians). Constructing them directly takes

@@ -165,8 +165,9 @@ def rebuild_junctions(leaves: list, warnings: list[str]) -> dict:
                 counts["butts"] += 1
         done.add((i, ei))
     counts["oblique"] = 0
+    fixed: set = set()
     for _ in range(3):  # a trim can uncover another overlap (three walls at a point)
-        k = separate_oblique(leaves, warnings)
+        k = separate_oblique(leaves, warnings, fixed)
         counts["oblique"] += k
         if not k:
             break
@@ -213,7 +214,7 @@ def _bonded(a, b, ua, ub) -> bool:
     return False
 
 
-def separate_oblique(leaves: list, warnings: list[str]) -> int:
+def separate_oblique(leaves: list, warnings: list[str], fixed: set | None = None) -> int:
     """Walls that overlap where the layout will not bond them (oblique, or square but of other
     courses, or left over from another butt joint) are butt-jointed so that the layout can end
     them on the skew (:mod:`kbts.junctions`, :mod:`kbts.skew`) and they fill their real footprint:
@@ -226,7 +227,11 @@ def separate_oblique(leaves: list, warnings: list[str]) -> int:
       one's inner face (towards its own body), one joint off it.
 
     Square walls of other courses are trimmed back to clear the other's rectangle by a joint (a
-    square butt). Returns the number of junctions so made."""
+    square butt). ``fixed``: the leaf ends (id of the leaf, 0 start / 1 end) already set on a
+    skew line, kept over calls: a wall meeting such an end butts against it instead; where both
+    ends are set (three walls at a point) the end is cut back square to clear the other's
+    rectangle. Returns the number of junctions so made."""
+    fixed = set() if fixed is None else fixed
     n = 0
     units = [_unit(lw) for lw in leaves]
     for i, j in near_pairs(leaves, [lw.thickness + BUTT_GAP for lw in leaves]):
@@ -249,7 +254,8 @@ def separate_oblique(leaves: list, warnings: list[str]) -> int:
             corner = float(np.linalg.norm(pa - pb)) <= a.thickness + b.thickness + BUTT_GAP
         if c > TOL_PERP:
             ang = float(np.degrees(np.arccos(min(1.0, c))))
-            if corner:
+            fa, fb = (id(a), e) in fixed, eb is not None and (id(b), eb) in fixed
+            if corner and not fa and not fb:
                 # the shorter passes through (a short wall between two others keeps its length)
                 if _length(b) < _length(a) - 1e-9:
                     i, j, a, b, e, eb = j, i, b, a, eb, e
@@ -259,18 +265,33 @@ def separate_oblique(leaves: list, warnings: list[str]) -> int:
                 if not ok or min(_length(a), _length(b)) < 0.05:
                     a.start, a.end, b.start, b.end = before
                     continue
+                fixed.update({(id(a), e), (id(b), eb)})
                 warnings.append(f"{a.guid} and {b.guid} meet at {ang:.0f} degrees (an oblique corner): not bonded; "
                                 f"{a.guid} runs to {b.guid}'s outer face and {b.guid} butts against it, "
                                 "both cut on the skew")
                 n += 1
-            else:
+                continue
+            if corner and fa and not fb:  # a's end is set by another junction: b butts against a
+                i, j, a, b, e, eb = j, i, b, a, eb, e
+                fa = False
+            if not fa:
                 before = [a.start.copy(), a.end.copy()]
                 if not _to_line(a, e, b, _side_of(b, _body(a)) * (b.thickness / 2 + BUTT_GAP)) or _length(a) < 0.05:
                     a.start, a.end = before
                     continue
+                fixed.add((id(a), e))
                 warnings.append(f"{a.guid} meets {b.guid} at {ang:.0f} degrees: not bonded; butt-jointed against "
                                 "its face, cut on the skew")
                 n += 1
+                continue
+            # both ends are set by other junctions (three walls at a point): a is cut back square
+            # to clear b's rectangle by a joint (the layout ends it square: a little of the
+            # footprint is left to mortar there)
+            shift = _trim_clear(a, e, b)
+            if shift is not None:
+                n += 1
+                warnings.append(f"{a.guid} meets {b.guid} at {ang:.0f} degrees beside another junction: not bonded; "
+                                f"butt-jointed square ({shift:.3f} m off its end)")
             continue
         v = units[j]
         m = np.array([-v[1], v[0]])
@@ -292,6 +313,26 @@ def separate_oblique(leaves: list, warnings: list[str]) -> int:
         warnings.append(f"{a.guid} meets {b.guid} at 90 degrees with other courses: not bonded; butt-jointed "
                         f"({shift:.3f} m off its end)")
     return n
+
+
+def _trim_clear(a, e: int, b) -> float | None:
+    """Cut a's end e back along its axis, as little as clears b's rectangle by a joint
+    (bisection on the rectangles' separation); the shift [m], or None when it would take (nearly)
+    all of a."""
+    ua = _unit(a)
+    p = np.array(a.start if e == 0 else a.end, float)
+    d = ua if e == 1 else -ua
+    hi = _length(a)
+    lo = 0.0
+    for _ in range(30):
+        mid = (lo + hi) / 2
+        _move(a, e, p - d * mid)
+        lo, hi = (mid, hi) if _overlap(a, b, BUTT_GAP) else (lo, mid)
+    _move(a, e, p)
+    if hi >= _length(a) - 0.05:
+        return None
+    _move(a, e, p - d * hi)
+    return hi
 
 
 def _body(lw) -> np.ndarray:

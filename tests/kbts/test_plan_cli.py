@@ -131,7 +131,7 @@ BATTERY = [
     ("huge integer", "p.json", _w(height=10**400), ["walls[0].height", "finite"]),
     ("too many bricks", "p.json", _w(end=[1e7, 0], height=1e5), ["walls[0]", "bricks"]),
     ("zero-length wall", "p.json", _w(end=[0, 0]), ["walls[0].end", "zero length"]),
-    ("shorter than a brick", "p.json", _w(end=[100, 0]), ["walls[0].end", "shorter than one brick"]),
+    ("shorter than the minimum cut", "p.json", _w(end=[40, 0]), ["walls[0].end", "shorter than the shortest piece"]),
     ("opening beyond the end", "p.json", _w(openings=[_op(offset=5000)]), ["walls[0].openings[0].offset", "beyond"]),
     ("opening past the end", "p.json", _w(openings=[_op(offset=4000)]), ["walls[0].openings[0].width", "past"]),
     ("opening above the height", "p.json", _w(openings=[_op(head=1200)]), ["walls[0].openings[0].head", "above"]),
