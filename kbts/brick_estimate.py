@@ -33,6 +33,7 @@ import math
 import numpy as np
 
 from kbts import bond as bondmod
+from kbts import bond_bands
 from kbts import gauge
 from kbts.catalog.rules import resolve_masonry
 from kbts.errors import CatalogError, LayoutError
@@ -154,6 +155,9 @@ def _course(w, b, j: float, nl: int, length: float, k: int, blocked, joined, mov
     """Bricks in course ``k`` of wall ``w`` with the ``blocked`` intervals [m] taken out and
     ``movement`` = (count, width [m]) movement joints through it."""
     pat = bondmod.course_pattern(w.bond, k, b.length, b.width, j, header_joint(w, b, j))
+    if bond_bands.wall_is_one_and_half(w, b):
+        # two bands each course: a stretcher and two headers per module (kbts.bond_bands)
+        pat, nl = bondmod.course_pattern(w.bond, 1, b.length, b.width, j), 3
     per_period = sum(nl if e == "S" else 1 for e in pat.elements)
     per_m, per_piece = per_period / pat.period, per_period / len(pat.elements)
     unit = pat.period / len(pat.elements)

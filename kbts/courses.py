@@ -233,7 +233,7 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
     ends (free wall ends, reveals) a header course starts with a header and its queen closer
     next to it (:func:`kbts.fill.closer_inside`)."""
     q = options.perpend_lap_fraction * ctx.l
-    below = np.empty(0)
+    below = below_h = np.empty(0)
     for k in range(1, ctx.n_courses + 1):
         pat, j, bounds, repair_el, std = course_rules(ctx, k)
         above_fixed = ctx.fixed[k] if k < ctx.n_courses else np.empty(0)
@@ -241,8 +241,10 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
         # (they need only the EN 1996-1-1 lap: the quarter-brick bond rule is for joints)
         faces = [_faces_over(ctx.courses[kk - 1], ctx.courses[k - 1], ctx.j)
                  for kk in (k - 1, k + 1) if 1 <= kk <= ctx.n_courses]
-        forb, reach = np.empty(0), np.empty(0)
-        if pat.staggered:
+
+        def forbidden(below: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+            if not pat.staggered:
+                return np.empty(0), np.empty(0)
             pos = np.concatenate((below, above_fixed, *faces))
             rch = np.concatenate((np.full(len(below) + len(above_fixed), q), np.full(sum(map(len, faces)),
                                                                                       min(q, ctx.lap_min or q))))
@@ -250,12 +252,25 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
             o = np.lexsort((-rch, pos))  # per position the largest reach first
             pos, rch = pos[o], rch[o]
             keep = np.concatenate(([True], pos[1:] != pos[:-1])) if len(pos) else np.empty(0, bool)
-            forb, reach = pos[keep], rch[keep]
+            return pos[keep], rch[keep]
+
+        forb, reach = forbidden(below)
+        # a wall one and a half bricks thick: a stretcher band's strip lies under (and over) the
+        # header bands of the courses next to it only, so it laps their joints (kbts.bond_bands);
+        # a header band spans two strips and laps every joint of the course below
+        forb_s, reach_s = forbidden(below_h) if ctx.bands else (forb, reach)
+        forb_h, reach_h = forb, reach
         qq = q if pat.staggered else 0.0
         course_pieces = []
         joints = [ctx.fixed[k - 1]]
+        joints_h = [ctx.fixed[k - 1]]
         h_el = pat.elements.index("H") if "H" in pat.elements else None
         for a, b, fa, fb, leaf in ctx.courses[k - 1]:
+            if ctx.bands:
+                # a wall one and a half bricks thick: each band on its own pattern (kbts.bond_bands)
+                pat, j, bounds, repair_el, std = course_rules(ctx, k, leaf)
+                h_el = pat.elements.index("H") if "H" in pat.elements else None
+                forb, reach = (forb_h, reach_h) if h_el is not None else (forb_s, reach_s)
             length = b - a
             pmin = min(bd[0] for bd in bounds.values())
             if length < pmin - EPS:
@@ -264,7 +279,7 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
                     warnings.append(f"wall {wid!r} course {k}: {length * 1e3:.0f} mm gap too short for a brick "
                                     f"(minimum cut {pmin * 1e3:.0f} mm), left open")
                 continue
-            st, en, el = fill_segment(a, b, pat, ctx.g0, j, ctx.g1, ctx.cut_at)
+            st, en, el = fill_segment(a, b, pat, ctx.g0, j, ctx.far_anchor(k, leaf), ctx.cut_at)
             if h_el is not None:
                 # a piece a queen closer long at a segment end is a closer (a header cut lengthwise)
                 for i in {0, len(st) - 1}:
@@ -295,8 +310,11 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
             st, en = ease_ends(st, en, a, b, ctx, np.concatenate((std, [ctx.w, (ctx.w - j) / 2])), bondmod.TOL_KIND)
             course_pieces.append((st, en, el, leaf))
             joints.append((en[:-1] + st[1:]) / 2)
+            if h_el is not None:
+                joints_h.append(joints[-1])
         ctx.pieces.append((course_pieces, pat))
         below = np.unique(np.round(np.concatenate(joints), 9)) if joints else np.empty(0)
+        below_h = np.unique(np.round(np.concatenate(joints_h), 9))
 
 
 def _faces_over(other: list, mine: list, j: float) -> np.ndarray:

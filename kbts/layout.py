@@ -32,6 +32,7 @@ import logging
 
 import numpy as np
 
+from kbts.bond_bands import check_junctions as check_band_junctions
 from kbts.brick_estimate import check_size, estimate_bricks  # noqa: F401 (re-exported)
 from kbts.catalog.rules import resolve_masonry
 from kbts.courses import fill_run, plan_courses
@@ -78,6 +79,7 @@ def layout_plan(plan, catalog, progress=None, cancel=None, options: LayoutOption
     check_size(plan, catalog, bricks, options.max_bricks)
     junc = find_junctions(geoms)
     check_footprints(geoms, junc)
+    check_band_junctions(plan, junc, bricks)
     shifts, outer = english_corners(plan, junc, bricks)
     # head-joint range of each mortar [m]: the joint adjustment stays inside it
     joints = {m.id: (m.head_joint_min, m.head_joint_max) for m in catalog.mortars.values()}

@@ -24,10 +24,11 @@ from kbts.run_context import EPS, RunCtx, check_clear, course_extent, subtract
 LONGER_LINTELS = 2  # catalogue lengths tried beyond the shortest where its ends cannot lap
 
 
-def course_rules(ctx: RunCtx, k: int):
-    """Course ``k``'s pattern, head joint [m], piece bounds per element [m], repaired element and
-    standard lengths of that element (whole, half and three-quarter bats, or closers) [m]."""
-    pat = ctx.pattern(k)
+def course_rules(ctx: RunCtx, k: int, leaf: int | None = None):
+    """Course ``k``'s pattern (of band ``leaf`` in a wall one and a half bricks thick), head
+    joint [m], piece bounds per element [m], repaired element and standard lengths of that
+    element (whole, half and three-quarter bats, or closers) [m]."""
+    pat = ctx.pattern(k, leaf)
     j = pat.joint  # the course's head joint (English header courses: kbts.bond.english_header_joint)
     bounds = {i: (max(bondmod.min_piece(e, ctx.l, ctx.w, j, ctx.min_cut), ctx.min_cut_length),
                   bondmod.max_piece(e, ctx.l, ctx.w))

@@ -33,6 +33,8 @@ def bricks_table(plan, ctxs: list[RunCtx], junc: Junctions) -> dict:
         en = np.concatenate([c[1] for _, c, _ in parts])
         kk = np.concatenate([np.full(len(c[0]), k) for k, c, _ in parts])
         lf = np.concatenate([np.full(len(c[0]), -1 if c[3] is None else c[3]) for _, c, _ in parts])
+        if ctx.bands:  # a wall one and a half bricks thick: each band has its own pattern
+            parts = [(k, c, ctx.pattern(k, c[3])) for k, c, _ in parts]
         is_h = np.concatenate([np.asarray(pat.elements, dtype=object)[c[2]] == "H" for _, c, pat in parts])
         # stretchers: one brick per leaf (or on their own leaf); headers: one brick through the wall
         s_idx = np.flatnonzero(~is_h & (lf < 0))
@@ -45,6 +47,13 @@ def bricks_table(plan, ctxs: list[RunCtx], junc: Junctions) -> dict:
         oc = np.concatenate((np.tile(leaf_o, len(s_idx)), leaf_o[np.minimum(lf[l_idx], nl - 1)],
                              np.zeros(len(h_idx))))
         half_across = np.where(hdr, min(ctx.l, ctx.thickness) / 2, ctx.w / 2)
+        if ctx.bands:
+            # bands: stretchers and headers each on their band's centre (kbts.bond_bands)
+            band_o = np.array([[ctx.band(k, 0).offset, ctx.band(k, 1).offset] for k in range(1, ctx.n_courses + 1)])
+            if len(s_idx):
+                raise ValueError(f"run {ctx.index}: a stretcher piece of a two-band course has no band")
+            idx = np.concatenate((l_idx, h_idx))
+            oc = band_o[kk[idx] - 1, lf[idx]]
         n = len(s0)
         sc = (s0 + s1) / 2
         along = s1 - s0
@@ -164,7 +173,12 @@ def count_quantities(plan, catalog, t: BrickTable, lintels: list[Lintel], ctxs: 
         mortar = float(np.sum((t.along + j) * t.across * (t.height + bed) - t.along * t.across * t.height))
         for c in ctxs:
             leaf_o, gap = bondmod.leaves(c.thickness, c.w, c.j_nominal)
-            if gap > 0:
+            if c.bands:
+                # one collar joint (the head joint) between the two bands of each course, as
+                # long as its stretcher band
+                sel = (t.run == c.index) & ~t.header
+                mortar += float(np.sum(t.along[sel] * c.j_nominal * (c.h + c.bed)))
+            elif gap > 0:
                 sel = (t.run == c.index) & ~t.header
                 mortar += float(np.sum(t.along[sel] * gap * (c.h + c.bed))) * (len(leaf_o) - 1) / len(leaf_o)
     density = {}

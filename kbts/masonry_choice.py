@@ -19,8 +19,8 @@ rules first (``default_family``), then any family's. Lengths in metres.
 
 Units the catalogue holds that no leaf rule names (a brick an administrator added to the
 service's materials) are laid too: :func:`catalogue_rules` gives each a stretcher-bond rule at
-its width (and an English-bond rule at its length when it is of brick format, length = two
-widths and a joint), of the family its name reads as (the ``materials`` table), else the
+its width (and, when it is of brick format, length = two widths and a joint, English-bond
+rules one brick and one and a half bricks thick, :mod:`kbts.bond_bands`), of the family its name reads as (the ``materials`` table), else the
 default family; they rank below the file's rules at the same fit, and are named
 ``catalogue:<brick id>:<bond>``.
 """
@@ -34,6 +34,7 @@ from typing import Any, Iterable, Mapping, Optional
 
 import yaml
 
+from kbts.bond_bands import is_one_and_half, one_and_half_thickness
 from kbts.errors import CatalogError
 
 MASONRY_PATH = Path(__file__).resolve().parents[1] / "data" / "materials" / "masonry.yaml"
@@ -153,9 +154,13 @@ def classify_material(names: Iterable[Optional[str]], knowledge: MasonryKnowledg
     return None
 
 
-def bond_thickness(bond: str, brick) -> float:
+def bond_thickness(bond: str, brick, thickness: float | None = None, joint: float = 0.010) -> float:
     """The wall thickness a bond lays with a brick [m]: its length for English, Flemish and
-    header bond, its width otherwise (as :func:`kbts.spec.check_plan` checks)."""
+    header bond, its width otherwise (as :func:`kbts.spec.check_plan` checks); English bond
+    one and a half bricks thick (:mod:`kbts.bond_bands`: length + ``joint`` + width) where
+    ``thickness`` [m] is that."""
+    if thickness is not None and is_one_and_half(bond, thickness, brick.length, brick.width, joint):
+        return one_and_half_thickness(brick.length, brick.width, joint)
     return brick.length if bond in ("english", "flemish", "header") else brick.width
 
 
@@ -177,11 +182,13 @@ def catalogue_rules(catalog, knowledge: MasonryKnowledge | None = None) -> tuple
         if cls is not None and not cls.masonry:
             continue
         fam = cls.family if cls is not None and cls.family != GENERIC else k.default_family
-        bonds = [("stretcher", b.width)]
+        bonds = [("stretcher", "stretcher", b.width)]
         if abs(b.length - (2 * b.width + 0.010)) <= TOL_FORMAT:
-            bonds.append(("english", b.length))
-        for bond, t in bonds:
-            out.append(MasonryRule(f"catalogue:{b.id}:{bond}", f"{b.name}, {bond} bond (catalogue unit)", fam, t, b.id,
+            bonds.append(("english", "english", b.length))
+            bonds.append(("english-1.5", "english", one_and_half_thickness(b.length, b.width, 0.010)))
+        for name, bond, t in bonds:
+            what = "English bond one and a half bricks thick" if name == "english-1.5" else f"{bond} bond"
+            out.append(MasonryRule(f"catalogue:{b.id}:{name}", f"{b.name}, {what} (catalogue unit)", fam, t, b.id,
                                    bond, mortar, 0.010, 0.010, CATALOGUE_PRIORITY, b.source))
     return tuple(out)
 
@@ -205,8 +212,8 @@ def choose_masonry(thickness: float, family: str | None, catalog, knowledge: Mas
             fits = own
         elif brick in catalog.bricks:
             b = catalog.bricks[brick]
-            for bond in ("stretcher", "english"):
-                t = bond_thickness(bond, b)
+            for bond, t in (("stretcher", b.width), ("english", b.length),
+                            ("english", one_and_half_thickness(b.length, b.width, 0.010))):
                 if abs(t - thickness) <= tol + 1e-9:
                     return (MasonryChoice(brick, bond, "m4", 0.010, 0.010, t, "material-map", family or GENERIC),
                             f"brick {brick} named by the material map, {bond} bond")
@@ -229,7 +236,8 @@ def choose_masonry(thickness: float, family: str | None, catalog, knowledge: Mas
     if best.mortar not in catalog.mortars:
         return None, f"rule {best.id} names mortar {best.mortar!r}, which the catalogue lacks"
     return (MasonryChoice(best.brick, best.bond, best.mortar, best.bed_joint, best.head_joint,
-                          bond_thickness(best.bond, b), best.id, best.family), f"rule {best.id}")
+                          bond_thickness(best.bond, b, best.thickness, best.head_joint), best.id, best.family),
+            f"rule {best.id}")
 
 
 __all__ = ["MaterialClass", "MasonryChoice", "MasonryKnowledge", "MasonryRule", "bond_thickness",

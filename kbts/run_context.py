@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from kbts import bond as bondmod
+from kbts import bond_bands
 from kbts import gauge
 from kbts.errors import LayoutError
 from kbts.fill import fill_segment
@@ -61,9 +62,26 @@ class RunCtx:
     levels: object = None  # kbts.gauge.CourseLevels: each course's underside above base_z [m]
     movement: list = field(default_factory=list)  # kbts.movement.MovementJoint laid in the run
     head_range: tuple = (0.0, math.inf)  # head joints may take: the mortar's range within the wall's tolerance [m]
+    bands: bool = False  # English bond one and a half bricks thick: two bands per course (kbts.bond_bands)
 
-    def pattern(self, k: int) -> bondmod.CoursePattern:
+    def pattern(self, k: int, leaf: int | None = None) -> bondmod.CoursePattern:
+        """Course k's pattern; for a wall one and a half bricks thick, that of band ``leaf``
+        (None: the header band, which holds all of the course's joints)."""
+        if self.bands:
+            return bond_bands.band_pattern(k + self.shift, leaf, self.l, self.w, self.j, self.header_joint())
         return bondmod.course_pattern(self.bond, k + self.shift, self.l, self.w, self.j, self.header_joint())
+
+    def far_anchor(self, k: int, leaf: int | None = None) -> float | None:
+        """The grid anchor of the far end (``g1``) for course k's band ``leaf``: a band's own
+        mirror of its start (:func:`kbts.bond_bands.mirror_anchor`) in a wall one and a half
+        bricks thick, else the run's ``g1`` [m]."""
+        if not self.bands or self.g1 is None:
+            return self.g1
+        return bond_bands.mirror_anchor(self.run.length, self.j, self.pattern(k, leaf).phase)
+
+    def band(self, k: int, leaf: int) -> "bond_bands.Band":
+        """Band ``leaf`` of course k (a wall one and a half bricks thick)."""
+        return bond_bands.bands(k + self.shift, self.thickness, self.l, self.w)[leaf]
 
     def header_joint(self) -> float | None:
         """English bond's header-course joint (:func:`kbts.bond.english_header_joint`) where it
@@ -75,7 +93,10 @@ class RunCtx:
         return jh if lo - 1e-9 <= jh <= hi + 1e-9 else None
 
     def per_leaf(self, k: int) -> bool:
-        """Course k's leaves end differently (a stretcher course at an English corner)."""
+        """Course k's leaves end differently (a stretcher course at an English corner), or are
+        laid as bands of their own (a wall one and a half bricks thick)."""
+        if self.bands:
+            return True
         english = any(e is not None and e >= 0 for e in self.english_ends) or \
             any(getattr(t, "english_leaf", None) is not None for t in self.run.tees)
         return english and self.pattern(k).elements == ("S",)
@@ -298,6 +319,7 @@ def make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions,
                   first.head_joint, first.head_joint, first.thickness, first.base_z, mcf,
                   wall_courses, end_courses)
     ctx.n_courses = max(wall_courses)
+    ctx.bands = bond_bands.wall_is_one_and_half(first, b)
     ctx.levels = (levels or {}).get(r) or gauge.uniform(ctx.n_courses, ctx.h, ctx.bed)
     if masonry is not None:
         ctx.rules = masonry(first.brick, first.mortar)
@@ -326,7 +348,7 @@ def make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions,
         # one (the sill and lintel courses take the cut), else mid-run
         k = 1 if ends[1].through_odd else 2
         ctx.g1 = round(run.length + ends[1].partner_thickness / 2 + ctx.j / 2 - ctx.pattern(k).phase, 9)
-    elif ends[0].kind == "free" and ends[1].kind == "free" and not run.tees and not _ends_whole(ctx):
+    elif ends[0].kind == "free" and ends[1].kind == "free" and not run.tees and (ctx.bands or not _ends_whole(ctx)):
         # free at both ends: the far end mirrors the start (a stopped end the bond's own way,
         # whole units and standard bats), and an off-module length is taken up by one cut per
         # course where the two grids meet, instead of short cuts at the far end

@@ -9,6 +9,7 @@ import bisect
 import heapq
 from typing import TYPE_CHECKING, Any
 
+from kbts.bond_bands import is_one_and_half, one_and_half_thickness
 from kbts.errors import PlanError, did_you_mean
 from kbts.spec_errors import _fmt_len
 from kbts.spec_model import MAX_COORD, TOL_LENGTH, TOL_THICKNESS, Wall, WallPlan
@@ -169,8 +170,12 @@ def _check_overlaps(w: Wall, wp: str, u: str, rects: list[tuple[float, float, fl
         path=f"{wp}.openings[{j}].offset")
 
 
-def _bond_fits(bond: str, thickness: float, brick_length: float, brick_width: float) -> tuple[bool, str, float]:
-    """(fits, which dimension it needs, needed thickness [m])."""
+def _bond_fits(bond: str, thickness: float, brick_length: float, brick_width: float,
+               joint: float = 0.0) -> tuple[bool, str, float]:
+    """(fits, which dimension it needs, needed thickness [m]); English bond also fits a wall one
+    and a half bricks thick (length + ``joint`` + width, :mod:`kbts.bond_bands`)."""
+    if bond == "english" and is_one_and_half(bond, thickness, brick_length, brick_width, joint):
+        return True, "the brick's length", brick_length
     if bond in ("english", "flemish", "header"):
         return abs(thickness - brick_length) <= TOL_THICKNESS, "the brick's length", brick_length
     return abs(thickness - brick_width) <= TOL_THICKNESS, "the brick's width", brick_width
@@ -203,11 +208,13 @@ def check_plan(plan: WallPlan, catalog: "Catalog") -> None:
                             code="unknown_mortar", path=f"{wp}.mortar")
         b = catalog.bricks[w.brick]
         m = catalog.mortars[w.mortar]
-        fits, needs, needed = _bond_fits(w.bond, w.thickness, b.length, b.width)
+        fits, needs, needed = _bond_fits(w.bond, w.thickness, b.length, b.width, w.head_joint)
         if not fits:
+            also = (f" or one and a half bricks ({_fmt_len(one_and_half_thickness(b.length, b.width, w.head_joint), u)})"
+                    if w.bond == "english" else "")
             raise PlanError(
                 f"{w.bond} bond with brick {b.id!r} needs a wall as thick as {needs} "
-                f"({_fmt_len(needed, u)}); wall {w.id!r} is {_fmt_len(w.thickness, u)} thick",
+                f"({_fmt_len(needed, u)}){also}; wall {w.id!r} is {_fmt_len(w.thickness, u)} thick",
                 code="bond_thickness", path=f"{wp}.bond")
         unit = b.width if w.bond == "header" else b.length
         if w.length < unit - TOL_LENGTH:

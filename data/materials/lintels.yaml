@@ -1975,3 +1975,295 @@ lintels:
   min_bearing_mm: 150
   mass_kg: 938.2
   source: As de-pc-365x238-3500, longer lengths of the same range to 6 m (mass pro rata); bearing at least 150 mm for long spans (manufacturers' fixing guidance).
+# Lintel pairs for walls one and a half bricks thick (English bond, kbts.bond_bands). Rule: such a wall
+# gets TWO LINTELS SIDE BY SIDE, one under each band (the one-brick lintel under the header band, the
+# half-brick one under the stretcher band, a joint between them), listed as one item as wide as the wall
+# (the layout sets it as one solid); mass: both lintels'; bearing: the larger of the two.
+- id: uk-pc-pair-327x65-900
+  name: "Prestressed concrete lintels 215 x 65 and 100 x 65 side by side, 327.5 x 65 x 900 mm, a pair (uk-pc-215x65-900 and uk-pc-100x65-900 side by side)"
+  material: concrete
+  length_mm: 900
+  height_mm: 65
+  width_mm: 327.5
+  min_bearing_mm: 100
+  mass_kg: 44.1
+  source: "Two prestressed concrete lintels to BS EN 845-2 side by side under a one-and-a-half-brick (327.5 mm) wall (215 + 12.5 + 100 = 327.5 mm); each lintel as listed under its own id"
+- id: uk-pc-pair-327x65-1200
+  name: "Prestressed concrete lintels 215 x 65 and 100 x 65 side by side, 327.5 x 65 x 1200 mm, a pair (uk-pc-215x65-1200 and uk-pc-100x65-1200 side by side)"
+  material: concrete
+  length_mm: 1200
+  height_mm: 65
+  width_mm: 327.5
+  min_bearing_mm: 100
+  mass_kg: 58.9
+  source: "Two prestressed concrete lintels to BS EN 845-2 side by side under a one-and-a-half-brick (327.5 mm) wall (215 + 12.5 + 100 = 327.5 mm); each lintel as listed under its own id"
+- id: uk-pc-pair-327x65-1500
+  name: "Prestressed concrete lintels 215 x 65 and 100 x 65 side by side, 327.5 x 65 x 1500 mm, a pair (uk-pc-215x65-1500 and uk-pc-100x65-1500 side by side)"
+  material: concrete
+  length_mm: 1500
+  height_mm: 65
+  width_mm: 327.5
+  min_bearing_mm: 100
+  mass_kg: 73.6
+  source: "Two prestressed concrete lintels to BS EN 845-2 side by side under a one-and-a-half-brick (327.5 mm) wall (215 + 12.5 + 100 = 327.5 mm); each lintel as listed under its own id"
+- id: uk-pc-pair-327x65-1800
+  name: "Prestressed concrete lintels 215 x 65 and 100 x 65 side by side, 327.5 x 65 x 1800 mm, a pair (uk-pc-215x65-1800 and uk-pc-100x65-1800 side by side)"
+  material: concrete
+  length_mm: 1800
+  height_mm: 65
+  width_mm: 327.5
+  min_bearing_mm: 100
+  mass_kg: 88.4
+  source: "Two prestressed concrete lintels to BS EN 845-2 side by side under a one-and-a-half-brick (327.5 mm) wall (215 + 12.5 + 100 = 327.5 mm); each lintel as listed under its own id"
+- id: uk-pc-pair-327x65-2100
+  name: "Prestressed concrete lintels 215 x 65 and 100 x 65 side by side, 327.5 x 65 x 2100 mm, a pair (uk-pc-215x65-2100 and uk-pc-100x65-2100 side by side)"
+  material: concrete
+  length_mm: 2100
+  height_mm: 65
+  width_mm: 327.5
+  min_bearing_mm: 150
+  mass_kg: 103.1
+  source: "Two prestressed concrete lintels to BS EN 845-2 side by side under a one-and-a-half-brick (327.5 mm) wall (215 + 12.5 + 100 = 327.5 mm); each lintel as listed under its own id"
+- id: uk-pc-pair-327x65-2400
+  name: "Prestressed concrete lintels 215 x 65 and 100 x 65 side by side, 327.5 x 65 x 2400 mm, a pair (uk-pc-215x65-2400 and uk-pc-100x65-2400 side by side)"
+  material: concrete
+  length_mm: 2400
+  height_mm: 65
+  width_mm: 327.5
+  min_bearing_mm: 150
+  mass_kg: 117.8
+  source: "Two prestressed concrete lintels to BS EN 845-2 side by side under a one-and-a-half-brick (327.5 mm) wall (215 + 12.5 + 100 = 327.5 mm); each lintel as listed under its own id"
+- id: uk-pc-pair-327x65-3000
+  name: "Prestressed concrete lintels 215 x 65 and 100 x 65 side by side, 327.5 x 65 x 3000 mm, a pair (uk-pc-215x65-3000 and uk-pc-100x65-3000 side by side)"
+  material: concrete
+  length_mm: 3000
+  height_mm: 65
+  width_mm: 327.5
+  min_bearing_mm: 150
+  mass_kg: 147.3
+  source: "Two prestressed concrete lintels to BS EN 845-2 side by side under a one-and-a-half-brick (327.5 mm) wall (215 + 12.5 + 100 = 327.5 mm); each lintel as listed under its own id"
+- id: uk-pc-pair-327x65-3250
+  name: "Prestressed concrete lintels 215 x 65 and 100 x 65 side by side, 327.5 x 65 x 3250 mm, a pair (uk-pc-215x65-3250 and uk-pc-100x65-3250 side by side)"
+  material: concrete
+  length_mm: 3250
+  height_mm: 65
+  width_mm: 327.5
+  min_bearing_mm: 150
+  mass_kg: 159.6
+  source: "Two prestressed concrete lintels to BS EN 845-2 side by side under a one-and-a-half-brick (327.5 mm) wall (215 + 12.5 + 100 = 327.5 mm); each lintel as listed under its own id"
+- id: uk-pc-pair-327x65-3500
+  name: "Prestressed concrete lintels 215 x 65 and 100 x 65 side by side, 327.5 x 65 x 3500 mm, a pair (uk-pc-215x65-3500 and uk-pc-100x65-3500 side by side)"
+  material: concrete
+  length_mm: 3500
+  height_mm: 65
+  width_mm: 327.5
+  min_bearing_mm: 150
+  mass_kg: 171.8
+  source: "Two prestressed concrete lintels to BS EN 845-2 side by side under a one-and-a-half-brick (327.5 mm) wall (215 + 12.5 + 100 = 327.5 mm); each lintel as listed under its own id"
+- id: uk-pc-pair-327x65-3750
+  name: "Prestressed concrete lintels 215 x 65 and 100 x 65 side by side, 327.5 x 65 x 3750 mm, a pair (uk-pc-215x65-3750 and uk-pc-100x65-3750 side by side)"
+  material: concrete
+  length_mm: 3750
+  height_mm: 65
+  width_mm: 327.5
+  min_bearing_mm: 150
+  mass_kg: 184.1
+  source: "Two prestressed concrete lintels to BS EN 845-2 side by side under a one-and-a-half-brick (327.5 mm) wall (215 + 12.5 + 100 = 327.5 mm); each lintel as listed under its own id"
+- id: uk-pc-pair-327x65-4000
+  name: "Prestressed concrete lintels 215 x 65 and 100 x 65 side by side, 327.5 x 65 x 4000 mm, a pair (uk-pc-215x65-4000 and uk-pc-100x65-4000 side by side)"
+  material: concrete
+  length_mm: 4000
+  height_mm: 65
+  width_mm: 327.5
+  min_bearing_mm: 150
+  mass_kg: 196.4
+  source: "Two prestressed concrete lintels to BS EN 845-2 side by side under a one-and-a-half-brick (327.5 mm) wall (215 + 12.5 + 100 = 327.5 mm); each lintel as listed under its own id"
+- id: uk-pc-pair-327x65-4500
+  name: "Prestressed concrete lintels 215 x 65 and 100 x 65 side by side, 327.5 x 65 x 4500 mm, a pair (uk-pc-215x65-4500 and uk-pc-100x65-4500 side by side)"
+  material: concrete
+  length_mm: 4500
+  height_mm: 65
+  width_mm: 327.5
+  min_bearing_mm: 150
+  mass_kg: 221.0
+  source: "Two prestressed concrete lintels to BS EN 845-2 side by side under a one-and-a-half-brick (327.5 mm) wall (215 + 12.5 + 100 = 327.5 mm); each lintel as listed under its own id"
+- id: uk-pc-pair-327x65-5000
+  name: "Prestressed concrete lintels 215 x 65 and 100 x 65 side by side, 327.5 x 65 x 5000 mm, a pair (uk-pc-215x65-5000 and uk-pc-100x65-5000 side by side)"
+  material: concrete
+  length_mm: 5000
+  height_mm: 65
+  width_mm: 327.5
+  min_bearing_mm: 150
+  mass_kg: 245.5
+  source: "Two prestressed concrete lintels to BS EN 845-2 side by side under a one-and-a-half-brick (327.5 mm) wall (215 + 12.5 + 100 = 327.5 mm); each lintel as listed under its own id"
+- id: uk-pc-pair-327x65-5500
+  name: "Prestressed concrete lintels 215 x 65 and 100 x 65 side by side, 327.5 x 65 x 5500 mm, a pair (uk-pc-215x65-5500 and uk-pc-100x65-5500 side by side)"
+  material: concrete
+  length_mm: 5500
+  height_mm: 65
+  width_mm: 327.5
+  min_bearing_mm: 150
+  mass_kg: 270.1
+  source: "Two prestressed concrete lintels to BS EN 845-2 side by side under a one-and-a-half-brick (327.5 mm) wall (215 + 12.5 + 100 = 327.5 mm); each lintel as listed under its own id"
+- id: uk-pc-pair-327x65-6000
+  name: "Prestressed concrete lintels 215 x 65 and 100 x 65 side by side, 327.5 x 65 x 6000 mm, a pair (uk-pc-215x65-6000 and uk-pc-100x65-6000 side by side)"
+  material: concrete
+  length_mm: 6000
+  height_mm: 65
+  width_mm: 327.5
+  min_bearing_mm: 150
+  mass_kg: 294.6
+  source: "Two prestressed concrete lintels to BS EN 845-2 side by side under a one-and-a-half-brick (327.5 mm) wall (215 + 12.5 + 100 = 327.5 mm); each lintel as listed under its own id"
+- id: de-flachsturz-pair-365x71-1000
+  name: "Flachstuerze 240 x 71 and 115 x 71 side by side, 365 x 71 x 1000 mm, a pair (de-flachsturz-240x71-1000 and de-flachsturz-115x71-1000 side by side)"
+  material: concrete
+  length_mm: 1000
+  height_mm: 71
+  width_mm: 365
+  min_bearing_mm: 115
+  mass_kg: 46.3
+  source: "Two Ziegel-/KS-Flachstuerze side by side (Flachstuerze nebeneinander) under a 36.5 cm NF wall in English bond (240 + 10 + 115 = 365 mm); each lintel as listed under its own id"
+- id: de-flachsturz-pair-365x71-1250
+  name: "Flachstuerze 240 x 71 and 115 x 71 side by side, 365 x 71 x 1250 mm, a pair (de-flachsturz-240x71-1250 and de-flachsturz-115x71-1250 side by side)"
+  material: concrete
+  length_mm: 1250
+  height_mm: 71
+  width_mm: 365
+  min_bearing_mm: 115
+  mass_kg: 57.9
+  source: "Two Ziegel-/KS-Flachstuerze side by side (Flachstuerze nebeneinander) under a 36.5 cm NF wall in English bond (240 + 10 + 115 = 365 mm); each lintel as listed under its own id"
+- id: de-flachsturz-pair-365x71-1500
+  name: "Flachstuerze 240 x 71 and 115 x 71 side by side, 365 x 71 x 1500 mm, a pair (de-flachsturz-240x71-1500 and de-flachsturz-115x71-1500 side by side)"
+  material: concrete
+  length_mm: 1500
+  height_mm: 71
+  width_mm: 365
+  min_bearing_mm: 115
+  mass_kg: 69.5
+  source: "Two Ziegel-/KS-Flachstuerze side by side (Flachstuerze nebeneinander) under a 36.5 cm NF wall in English bond (240 + 10 + 115 = 365 mm); each lintel as listed under its own id"
+- id: de-flachsturz-pair-365x71-1750
+  name: "Flachstuerze 240 x 71 and 115 x 71 side by side, 365 x 71 x 1750 mm, a pair (de-flachsturz-240x71-1750 and de-flachsturz-115x71-1750 side by side)"
+  material: concrete
+  length_mm: 1750
+  height_mm: 71
+  width_mm: 365
+  min_bearing_mm: 115
+  mass_kg: 81.0
+  source: "Two Ziegel-/KS-Flachstuerze side by side (Flachstuerze nebeneinander) under a 36.5 cm NF wall in English bond (240 + 10 + 115 = 365 mm); each lintel as listed under its own id"
+- id: de-flachsturz-pair-365x71-2000
+  name: "Flachstuerze 240 x 71 and 115 x 71 side by side, 365 x 71 x 2000 mm, a pair (de-flachsturz-240x71-2000 and de-flachsturz-115x71-2000 side by side)"
+  material: concrete
+  length_mm: 2000
+  height_mm: 71
+  width_mm: 365
+  min_bearing_mm: 115
+  mass_kg: 92.6
+  source: "Two Ziegel-/KS-Flachstuerze side by side (Flachstuerze nebeneinander) under a 36.5 cm NF wall in English bond (240 + 10 + 115 = 365 mm); each lintel as listed under its own id"
+- id: de-flachsturz-pair-365x71-2250
+  name: "Flachstuerze 240 x 71 and 115 x 71 side by side, 365 x 71 x 2250 mm, a pair (de-flachsturz-240x71-2250 and de-flachsturz-115x71-2250 side by side)"
+  material: concrete
+  length_mm: 2250
+  height_mm: 71
+  width_mm: 365
+  min_bearing_mm: 115
+  mass_kg: 104.2
+  source: "Two Ziegel-/KS-Flachstuerze side by side (Flachstuerze nebeneinander) under a 36.5 cm NF wall in English bond (240 + 10 + 115 = 365 mm); each lintel as listed under its own id"
+- id: de-flachsturz-pair-365x71-2500
+  name: "Flachstuerze 240 x 71 and 115 x 71 side by side, 365 x 71 x 2500 mm, a pair (de-flachsturz-240x71-2500 and de-flachsturz-115x71-2500 side by side)"
+  material: concrete
+  length_mm: 2500
+  height_mm: 71
+  width_mm: 365
+  min_bearing_mm: 115
+  mass_kg: 115.7
+  source: "Two Ziegel-/KS-Flachstuerze side by side (Flachstuerze nebeneinander) under a 36.5 cm NF wall in English bond (240 + 10 + 115 = 365 mm); each lintel as listed under its own id"
+- id: de-flachsturz-pair-365x71-2750
+  name: "Flachstuerze 240 x 71 and 115 x 71 side by side, 365 x 71 x 2750 mm, a pair (de-flachsturz-240x71-2750 and de-flachsturz-115x71-2750 side by side)"
+  material: concrete
+  length_mm: 2750
+  height_mm: 71
+  width_mm: 365
+  min_bearing_mm: 115
+  mass_kg: 127.3
+  source: "Two Ziegel-/KS-Flachstuerze side by side (Flachstuerze nebeneinander) under a 36.5 cm NF wall in English bond (240 + 10 + 115 = 365 mm); each lintel as listed under its own id"
+- id: de-flachsturz-pair-365x71-3000
+  name: "Flachstuerze 240 x 71 and 115 x 71 side by side, 365 x 71 x 3000 mm, a pair (de-flachsturz-240x71-3000 and de-flachsturz-115x71-3000 side by side)"
+  material: concrete
+  length_mm: 3000
+  height_mm: 71
+  width_mm: 365
+  min_bearing_mm: 115
+  mass_kg: 138.9
+  source: "Two Ziegel-/KS-Flachstuerze side by side (Flachstuerze nebeneinander) under a 36.5 cm NF wall in English bond (240 + 10 + 115 = 365 mm); each lintel as listed under its own id"
+- id: de-flachsturz-pair-365x71-3250
+  name: "Flachstuerze 240 x 71 and 115 x 71 side by side, 365 x 71 x 3250 mm, a pair (de-flachsturz-240x71-3250 and de-flachsturz-115x71-3250 side by side)"
+  material: concrete
+  length_mm: 3250
+  height_mm: 71
+  width_mm: 365
+  min_bearing_mm: 150
+  mass_kg: 150.5
+  source: "Two Ziegel-/KS-Flachstuerze side by side (Flachstuerze nebeneinander) under a 36.5 cm NF wall in English bond (240 + 10 + 115 = 365 mm); each lintel as listed under its own id"
+- id: de-flachsturz-pair-365x71-3500
+  name: "Flachstuerze 240 x 71 and 115 x 71 side by side, 365 x 71 x 3500 mm, a pair (de-flachsturz-240x71-3500 and de-flachsturz-115x71-3500 side by side)"
+  material: concrete
+  length_mm: 3500
+  height_mm: 71
+  width_mm: 365
+  min_bearing_mm: 150
+  mass_kg: 162.0
+  source: "Two Ziegel-/KS-Flachstuerze side by side (Flachstuerze nebeneinander) under a 36.5 cm NF wall in English bond (240 + 10 + 115 = 365 mm); each lintel as listed under its own id"
+- id: de-flachsturz-pair-365x71-3750
+  name: "Flachstuerze 240 x 71 and 115 x 71 side by side, 365 x 71 x 3750 mm, a pair (de-flachsturz-240x71-3750 and de-flachsturz-115x71-3750 side by side)"
+  material: concrete
+  length_mm: 3750
+  height_mm: 71
+  width_mm: 365
+  min_bearing_mm: 150
+  mass_kg: 173.6
+  source: "Two Ziegel-/KS-Flachstuerze side by side (Flachstuerze nebeneinander) under a 36.5 cm NF wall in English bond (240 + 10 + 115 = 365 mm); each lintel as listed under its own id"
+- id: de-flachsturz-pair-365x71-4000
+  name: "Flachstuerze 240 x 71 and 115 x 71 side by side, 365 x 71 x 4000 mm, a pair (de-flachsturz-240x71-4000 and de-flachsturz-115x71-4000 side by side)"
+  material: concrete
+  length_mm: 4000
+  height_mm: 71
+  width_mm: 365
+  min_bearing_mm: 150
+  mass_kg: 185.2
+  source: "Two Ziegel-/KS-Flachstuerze side by side (Flachstuerze nebeneinander) under a 36.5 cm NF wall in English bond (240 + 10 + 115 = 365 mm); each lintel as listed under its own id"
+- id: de-flachsturz-pair-365x71-4500
+  name: "Flachstuerze 240 x 71 and 115 x 71 side by side, 365 x 71 x 4500 mm, a pair (de-flachsturz-240x71-4500 and de-flachsturz-115x71-4500 side by side)"
+  material: concrete
+  length_mm: 4500
+  height_mm: 71
+  width_mm: 365
+  min_bearing_mm: 150
+  mass_kg: 208.3
+  source: "Two Ziegel-/KS-Flachstuerze side by side (Flachstuerze nebeneinander) under a 36.5 cm NF wall in English bond (240 + 10 + 115 = 365 mm); each lintel as listed under its own id"
+- id: de-flachsturz-pair-365x71-5000
+  name: "Flachstuerze 240 x 71 and 115 x 71 side by side, 365 x 71 x 5000 mm, a pair (de-flachsturz-240x71-5000 and de-flachsturz-115x71-5000 side by side)"
+  material: concrete
+  length_mm: 5000
+  height_mm: 71
+  width_mm: 365
+  min_bearing_mm: 150
+  mass_kg: 231.5
+  source: "Two Ziegel-/KS-Flachstuerze side by side (Flachstuerze nebeneinander) under a 36.5 cm NF wall in English bond (240 + 10 + 115 = 365 mm); each lintel as listed under its own id"
+- id: de-flachsturz-pair-365x71-5500
+  name: "Flachstuerze 240 x 71 and 115 x 71 side by side, 365 x 71 x 5500 mm, a pair (de-flachsturz-240x71-5500 and de-flachsturz-115x71-5500 side by side)"
+  material: concrete
+  length_mm: 5500
+  height_mm: 71
+  width_mm: 365
+  min_bearing_mm: 150
+  mass_kg: 254.7
+  source: "Two Ziegel-/KS-Flachstuerze side by side (Flachstuerze nebeneinander) under a 36.5 cm NF wall in English bond (240 + 10 + 115 = 365 mm); each lintel as listed under its own id"
+- id: de-flachsturz-pair-365x71-6000
+  name: "Flachstuerze 240 x 71 and 115 x 71 side by side, 365 x 71 x 6000 mm, a pair (de-flachsturz-240x71-6000 and de-flachsturz-115x71-6000 side by side)"
+  material: concrete
+  length_mm: 6000
+  height_mm: 71
+  width_mm: 365
+  min_bearing_mm: 150
+  mass_kg: 277.8
+  source: "Two Ziegel-/KS-Flachstuerze side by side (Flachstuerze nebeneinander) under a 36.5 cm NF wall in English bond (240 + 10 + 115 = 365 mm); each lintel as listed under its own id"

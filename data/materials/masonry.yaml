@@ -151,13 +151,19 @@ leaf_rules:
      source: "DIN 105-100 Hochlochziegel 10DF 240x300x238 laid across the wall, 25 cm courses"}
   - {id: de-clay-365-12df-stretcher, name: "365 mm clay wall: 12DF blocks in stretcher bond", family: clay, thickness_mm: 365,
      brick: de-12df-240x365x238, bond: stretcher, mortar: m4, bed_joint_mm: 12, head_joint_mm: 10, priority: 10,
-     source: "DIN 105-100 Hochlochziegel 12DF 240x365x238 laid across the wall (monolithic 36.5 cm wall); a 1 1/2-brick bond of NF would need a bond the layout does not lay yet"}
+     source: "DIN 105-100 Hochlochziegel 12DF 240x365x238 laid across the wall (monolithic 36.5 cm wall), as most 36.5 cm clay walls are built today"}
+  - {id: de-clay-365-nf-english-1.5, name: "365 mm clay wall: NF in English bond one and a half bricks thick", family: clay, thickness_mm: 365,
+     brick: de-nf-240x115x71, bond: english, mortar: m4, bed_joint_mm: 12, head_joint_mm: 10, priority: 5,
+     source: "DIN 105-100 Vollziegel NF 240x115x71, 1 1/2 Stein (240 + 10 + 115 = 365 mm), English bond in two bands (kbts.bond_bands); below the 12DF block rule, so it lays a 36.5 cm leaf when the file or the material map names NF bricks"}
   - {id: uk-clay-102-stretcher, name: "102.5 mm clay leaf: UK brick in stretcher bond", family: clay, thickness_mm: 102.5,
      brick: uk-215x102.5x65, bond: stretcher, mortar: m4, bed_joint_mm: 10, head_joint_mm: 10, priority: 10,
      source: "BS EN 1996-1-1 / PD 6697: half-brick leaf of 215x102.5x65 in stretcher bond, 10 mm joints"}
   - {id: uk-clay-215-english, name: "215 mm clay wall: UK brick in English bond", family: clay, thickness_mm: 215,
      brick: uk-215x102.5x65, bond: english, mortar: m4, bed_joint_mm: 10, head_joint_mm: 10, priority: 10,
      source: "PD 6697: one-brick wall 215 mm in English bond, 10 mm joints"}
+  - {id: uk-clay-327-english-1.5, name: "327.5 mm clay wall: UK brick in English bond one and a half bricks thick", family: clay, thickness_mm: 327.5,
+     brick: uk-215x102.5x65, bond: english, mortar: m4, bed_joint_mm: 10, head_joint_mm: 10, priority: 10,
+     source: "BS EN 771-1 brick 215x102.5x65, a 1 1/2-brick solid wall (215 + 10 + 102.5 = 327.5 mm) in English bond, two bands per course (kbts.bond_bands)"}
   - {id: us-clay-92-veneer, name: "90-100 mm US brick veneer: modular brick in running bond", family: clay, thickness_mm: 92.1,
      brick: us-modular-194x92x57, bond: stretcher, mortar: us-type-n, bed_joint_mm: 9.5, head_joint_mm: 9.5, priority: 10,
      source: "TMS 402 / BIA Technical Note 28: anchored brick veneer of modular brick (3 5/8 in) in running bond, 3/8 in joints, type N mortar"}

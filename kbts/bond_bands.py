@@ -1,0 +1,155 @@
+"""English bond one and a half bricks thick: two bands across the wall, swapping each course.
+
+A wall one and a half bricks thick (``l + j + w``: 215 + 10 + 102.5 = 327.5 mm for UK bricks,
+240 + 10 + 115 = 365 mm for German NF) is laid, as a bricklayer lays it, in English bond with
+each course made of two *bands* across the thickness, with a collar joint ``j`` between them:
+
+- a one-brick band of headers (each brick laid across, ``l`` deep, ``w`` along the wall), and
+- a half-brick band of stretchers (``w`` deep, ``l`` along the wall).
+
+Course type A (odd courses, counting the run's course shift): stretchers on the front face
+(leaf 0, the run's ``-n`` side), headers behind them. Course type B (even): headers on the front
+face, stretchers on the back. The collar joint sits ``w + j/2`` from one face in A and from the
+other face in B, so no collar joint runs through two courses, and both faces read as English
+bond (a course of headers over a course of stretchers).
+
+Along the wall (offsets from the grid anchor, ``m = l + j`` the bond's module):
+
+====  ========================  =======  ============================================
+type  band                      phase    at a stop end
+====  ========================  =======  ============================================
+A     front stretchers (S)      0        a whole stretcher
+A     back headers (H)          0        a whole header (its joints under the A
+                                         stretchers' joints, across the collar joint)
+B     front headers (H)         m/4      header, then the queen closer next to it
+B     back stretchers (S)       3m/4     a three-quarter bat
+====  ========================  =======  ============================================
+
+so that in every strip across the wall a perpend of one course is a quarter brick (``m/4``)
+from those of the course below: front strip S(0) under H(m/4); middle strip (where the A
+headers' inner ends and the B headers overlap) H(0) under H(m/4); back strip H(0) under S(3m/4).
+Every course's joints are those of its header band (the stretcher band's joints are a subset),
+so :func:`union_pattern` is the course's pattern wherever one pattern per course is asked for
+(lintel ends, laps, the grid anchors).
+
+Hand count per square metre of wall face (bricks, no waste): courses per metre ``1 / (h + bed)``
+times bricks per metre of course ``1/m + 2/m = 3/m``: UK 215 x 102.5 x 65, 10 mm joints:
+13.33 x 13.33 = 177.8 /m^2; German NF 240 x 115 x 71, 10 mm head and 12 mm bed joints:
+12.05 x 12 = 144.6 /m^2 (the DIN table figure for a 36.5 cm NF wall is 144). Lengths in metres.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from kbts import bond as bondmod
+from kbts.errors import LayoutError
+
+BOND = "english"  # the bond that lays walls one and a half bricks thick
+TOL_THICKNESS = 2e-3  # [m] wall thickness vs l + j + w (as kbts.spec_model.TOL_THICKNESS)
+
+
+def one_and_half_thickness(length: float, width: float, joint: float) -> float:
+    """The thickness of a wall one and a half bricks thick: ``l + j + w`` [m]."""
+    return length + joint + width
+
+
+def is_one_and_half(bond: str, thickness: float, length: float, width: float, joint: float) -> bool:
+    """Whether a wall of ``bond`` and ``thickness`` [m] is laid one and a half bricks thick
+    (English bond, thickness ``l + j + w`` within 2 mm) with bricks ``length`` x ``width`` and
+    head joint ``joint`` [m]."""
+    return bond == BOND and abs(thickness - one_and_half_thickness(length, width, joint)) <= TOL_THICKNESS
+
+
+@dataclass(frozen=True)
+class Band:
+    """One band of a course: ``element`` "S" or "H"; ``offset`` of its centre across the wall
+    from the centre line [m] (towards the run's ``+n``); ``depth`` across the wall [m]."""
+
+    element: str
+    offset: float
+    depth: float
+
+
+def bands(course: int, thickness: float, length: float, width: float) -> tuple[Band, Band]:
+    """The two bands of ``course`` (1-based, the run's course shift already added), leaf 0
+    (the ``-n`` face) first. The collar joint takes what the thickness leaves."""
+    t, l, w = thickness, length, width
+    if course % 2 == 1:  # A: stretchers in front, headers behind
+        return Band("S", -t / 2 + w / 2, w), Band("H", t / 2 - l / 2, l)
+    return Band("H", -t / 2 + l / 2, l), Band("S", t / 2 - w / 2, w)
+
+
+def band_pattern(course: int, leaf: int | None, length: float, width: float, joint: float,
+                 header_joint: float | None = None) -> bondmod.CoursePattern:
+    """The pattern of band ``leaf`` (0 front, 1 back; None: the header band, whose joints are
+    all of the course's) of ``course`` (1-based, shift added); ``header_joint`` as in
+    :func:`kbts.bond.course_pattern`."""
+    l, w, j = length, width, joint
+    jh = j if header_joint is None else header_joint
+    m = l + j
+    a = course % 2 == 1
+    element = "H" if leaf is None else ("S" if (leaf == 0) == a else "H")
+    if element == "H":
+        # type A: the first header whole at a stop end (a header joint jh != j moves the grid by
+        # half the difference, under 1 mm); type B: the queen closer's place (kbts.bond.english_header_joint)
+        return bondmod._pattern(("H",), (w,), jh, (j - jh) / 2 if a else m / 4)
+    return bondmod._pattern(("S",), (l,), j, 0.0 if a else 3 * m / 4)
+
+
+def union_pattern(course: int, length: float, width: float, joint: float,
+                  header_joint: float | None = None) -> bondmod.CoursePattern:
+    """The pattern that holds every joint of the course: its header band's."""
+    return band_pattern(course, None, length, width, joint, header_joint)
+
+
+def mirror_anchor(far_end: float, joint: float, phase: float) -> float:
+    """The grid anchor [m] that lays a band's far stop end at ``far_end`` [m] as the grid
+    anchored at ``-joint / 2`` lays its start: joints ``g0 + phase + k p`` mirrored about the
+    wall's middle are ``far_end + joint/2 - phase - k p``, i.e. anchor ``far_end + joint/2 -
+    2 phase`` (modulo the period)."""
+    return far_end + joint / 2 - 2 * phase
+
+
+def bricks_per_m2(length: float, width: float, height: float, bed: float, joint: float) -> float:
+    """Bricks per square metre of wall face laid one and a half bricks thick (see the module
+    docstring) [1/m^2]."""
+    return 3.0 / (length + joint) / (height + bed)
+
+
+def wall_is_one_and_half(wall, brick) -> bool:
+    """Whether ``wall`` (a :class:`kbts.spec.Wall`) of ``brick`` is laid one and a half bricks thick."""
+    return is_one_and_half(wall.bond, wall.thickness, brick.length, brick.width, wall.head_joint)
+
+
+def check_junctions(plan, junc, bricks) -> None:
+    """Refuse a junction (corner, T-junction, crossing) that involves a wall one and a half
+    bricks thick: the two-band bond is laid at stop ends and openings only so far, and a
+    junction laid as if the walls were free would put bricks through each other. The error
+    names both walls, the bond and the point (code ``bond_junction``)."""
+    thick = {i for i, w in enumerate(plan.walls) if wall_is_one_and_half(w, bricks[i])}
+    if not thick:
+        return
+
+    def names(r: int) -> str:
+        return ", ".join(repr(plan.walls[rw.index].id) for rw in junc.runs[r].walls)
+
+    for r, run in enumerate(junc.runs):
+        mine = [rw for rw in run.walls if rw.index in thick]
+        partners = [(e.partner, e.kind, run.origin + run.u * (0.0 if ei == 0 else run.length))
+                    for ei, e in enumerate(run.ends) if e.kind != "free"]
+        partners += [(t.stem, "crossing" if t.crossing else "T-junction", run.origin + run.u * t.s) for t in run.tees]
+        for p, kind, pt in partners:
+            other = [rw for rw in junc.runs[p].walls if rw.index in thick]
+            if not mine and not other:
+                continue
+            w = plan.walls[(mine or other)[0].index]
+            kind = {"corner": "corner", "stem": "T-junction"}.get(kind, kind)
+            raise LayoutError(
+                f"walls {names(r)} and {names(p)} meet in a {kind} at ({pt[0]:.3f}, {pt[1]:.3f}) m, and wall {w.id!r} "
+                f"is English bond one and a half bricks thick ({w.thickness * 1e3:.1f} mm): junctions of that bond "
+                "are not laid yet (only stop ends and openings); plan the walls as separate stopped walls or "
+                "choose a one-brick wall", code="bond_junction", path=f"walls[{(mine or other)[0].index}].bond")
+
+
+__all__ = ["check_junctions", "wall_is_one_and_half", "BOND", "Band", "band_pattern", "bands", "bricks_per_m2", "is_one_and_half", "mirror_anchor",
+           "one_and_half_thickness", "union_pattern"]
