@@ -18,16 +18,26 @@ Along the wall (offsets from the grid anchor, ``m = l + j`` the bond's module):
 ====  ========================  =======  ============================================
 type  band                      phase    at a stop end
 ====  ========================  =======  ============================================
-A     front stretchers (S)      0        a whole stretcher
-A     back headers (H)          0        a whole header (its joints under the A
-                                         stretchers' joints, across the collar joint)
-B     front headers (H)         m/4      header, then the queen closer next to it
-B     back stretchers (S)       3m/4     a three-quarter bat
+A     front stretchers (S)      3m/4     a three-quarter bat
+A     back headers (H)          m/4      the queen closer (see below), then headers
+B     front headers (H)         0        a whole header
+B     back stretchers (S)       0        a whole stretcher (its joints over the B
+                                         headers' joints, across the collar joint)
 ====  ========================  =======  ============================================
 
 so that in every strip across the wall a perpend of one course is a quarter brick (``m/4``)
-from those of the course below: front strip S(0) under H(m/4); middle strip (where the A
-headers' inner ends and the B headers overlap) H(0) under H(m/4); back strip H(0) under S(3m/4).
+from those of the course below: front strip S(3m/4) under H(0); middle strip (where the A
+headers' inner ends and the B headers overlap) H(m/4) under H(0); back strip H(m/4) under S(0).
+The front face has the three-quarter-bat stop end of English bond (no closer); the back face
+the queen closer. Header first with the closer next to it (the rule for a one-brick wall) is
+not possible on both faces of this two-band section: the middle strip holds the header bands
+of both course types, which must differ by a quarter brick, so one of them starts its quarter
+with a closer at the end; set next to a whole header it would put its joint over the other
+band's first joint (a straight joint inside the wall), checked by trying every start of
+standard pieces (headers, closers; whole, three-quarter and half bats). The closer therefore
+stays at the arris of the back face's header courses (:func:`kbts.fill.closer_inside` leaves it
+there because the swap would break the lap). Leaf 0, the "front", is the run's ``-n`` side
+(on the right walking from the wall's start to its end).
 Every course's joints are those of its header band (the stretcher band's joints are a subset),
 so :func:`union_pattern` is the course's pattern wherever one pattern per course is asked for
 (lintel ends, laps, the grid anchors).
@@ -90,10 +100,30 @@ def band_pattern(course: int, leaf: int | None, length: float, width: float, joi
     a = course % 2 == 1
     element = "H" if leaf is None else ("S" if (leaf == 0) == a else "H")
     if element == "H":
-        # type A: the first header whole at a stop end (a header joint jh != j moves the grid by
-        # half the difference, under 1 mm); type B: the queen closer's place (kbts.bond.english_header_joint)
-        return bondmod._pattern(("H",), (w,), jh, (j - jh) / 2 if a else m / 4)
-    return bondmod._pattern(("S",), (l,), j, 0.0 if a else 3 * m / 4)
+        # type B (front): the first header whole at a stop end; type A (back): a queen closer
+        # (w - jh) / 2 first, half a header pitch on (the quarter-brick lap; with jh as
+        # kbts.bond.english_header_joint, (w + j) / 2 = m / 4 - (jh - j) / 2)
+        return bondmod._pattern(("H",), (w,), jh, (w + j) / 2 if a else (j - jh) / 2)
+    return bondmod._pattern(("S",), (l,), j, 3 * m / 4 if a else 0.0)
+
+
+TOL_FIT = 1.0e-3  # [m] largest change of the header joint that fits the header bands to the wall
+
+
+def fitted_header_joint(length: float, width: float, header_joint: float, ends, tees) -> float:
+    """The header bands' head joint [m] of a run ``length`` long [m] stopped at both ends: the
+    joint that makes a whole number of headers fill it exactly (``N w + (N - 1) jh =
+    length``), where that is within 1 mm of ``header_joint`` (:func:`kbts.bond.english_header_joint`
+    keeps two headers to a stretcher, which leaves the header band up to ``j - jh`` off the
+    wall's length and a header a fraction of a millimetre too long where the two grids meet);
+    else ``header_joint``."""
+    if any(e.kind != "free" for e in ends) or tees:
+        return header_joint
+    n = int(round((length + header_joint) / (width + header_joint)))
+    if n < 2:
+        return header_joint
+    jh = (length - n * width) / (n - 1)
+    return jh if abs(jh - header_joint) <= TOL_FIT and jh > 0 else header_joint
 
 
 def union_pattern(course: int, length: float, width: float, joint: float,

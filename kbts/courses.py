@@ -305,7 +305,8 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
                 wid = wall_at(plan, ctx, s_)
                 warnings.append(f"wall {wid!r} course {k}: bond rule not met near {s_:.3f} m along the run "
                                 "(a cut shorter than allowed or perpends less than a quarter brick apart)")
-            if h_el is not None:
+            if h_el is not None and not ctx.bands:
+                # (two bands: the closer stays at the arris of the back face, kbts.bond_bands)
                 st, en, el = closer_inside(st, en, el, h_el, ctx.w, j, forb, qq, not fa, not fb, reach)
             st, en = ease_ends(st, en, a, b, ctx, np.concatenate((std, [ctx.w, (ctx.w - j) / 2])), bondmod.TOL_KIND)
             course_pieces.append((st, en, el, leaf))

@@ -90,6 +90,8 @@ class RunCtx:
             return None
         jh = bondmod.english_header_joint(self.l, self.w, self.j)
         lo, hi = self.head_range
+        if self.bands:
+            jh = bond_bands.fitted_header_joint(self.run.length, self.w, jh, self.run.ends, self.run.tees)
         return jh if lo - 1e-9 <= jh <= hi + 1e-9 else None
 
     def per_leaf(self, k: int) -> bool:
