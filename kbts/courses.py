@@ -279,7 +279,7 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
                     warnings.append(f"wall {wid!r} course {k}: {length * 1e3:.0f} mm gap too short for a brick "
                                     f"(minimum cut {pmin * 1e3:.0f} mm), left open")
                 continue
-            st, en, el = fill_segment(a, b, pat, ctx.g0, j, ctx.far_anchor(k, leaf), ctx.cut_at)
+            st, en, el = fill_segment(a, b, pat, ctx.g0, j, ctx.far_anchor(k, leaf), ctx.far_cut(k, leaf))
             if h_el is not None:
                 # a piece a queen closer long at a segment end is a closer (a header cut lengthwise)
                 for i in {0, len(st) - 1}:

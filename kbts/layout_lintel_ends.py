@@ -61,7 +61,7 @@ def laid_joints(ctx: RunCtx, k: int, blocked: list | None, x0: float, x1: float,
         for sa, sb, _, _ in subtract(a, b, fa, fb, blocked[k] if blocked is not None else []):
             if sb < x0 or sa > x1 or sb - sa < bounds[repair_el][0] - EPS:
                 continue
-            st, en, el = fill_segment(sa, sb, pat, ctx.g0, j, ctx.g1, ctx.cut_at)
+            st, en, el = fill_segment(sa, sb, pat, ctx.g0, j, ctx.far_anchor(k), ctx.far_cut(k))
             for q2 in ((q, min(ctx.lap_min, q), 0.0) if len(below) else (0.0,)):
                 st2, en2, _, bad = repair(st, en, el, bounds, repair_el, below, q2, j, std=std)
                 if not bad:

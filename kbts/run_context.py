@@ -25,6 +25,7 @@ from kbts.openings import OpeningSpan
 
 EPS = 1e-7  # [m]
 TOL_LEN = 1e-6  # 1 um [m]
+TOL_CUT = 1e-4  # 0.1 mm: a grid change this far past a joint keeps that joint [m]
 
 
 # --------------------------------------------------------------------------------------------
@@ -78,6 +79,19 @@ class RunCtx:
         if not self.bands or self.g1 is None:
             return self.g1
         return bond_bands.mirror_anchor(self.run.length, self.j, self.pattern(k, leaf).phase)
+
+    def far_cut(self, k: int, leaf: int | None = None) -> float:
+        """Where course k (band ``leaf``) changes from the start's grid to the far end's [m]:
+        ``cut_at``; in a wall one and a half bricks thick, just past the start grid's joint
+        nearest it, so the piece where the grids meet is the grids' own offset (a half bat
+        between three-quarter-bat stop ends) and not a window the repair re-splits."""
+        if not self.bands or self.g1 is None:
+            return self.cut_at
+        pat = self.pattern(k, leaf)
+        g, _ = bondmod.grid_joints(pat, self.g0, self.cut_at - pat.period, self.cut_at + pat.period)
+        if not len(g):
+            return self.cut_at
+        return float(g[np.argmin(np.abs(g - self.cut_at))]) + TOL_CUT
 
     def band(self, k: int, leaf: int) -> "bond_bands.Band":
         """Band ``leaf`` of course k (a wall one and a half bricks thick)."""
