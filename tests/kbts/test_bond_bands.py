@@ -316,3 +316,19 @@ def test_ifc_wall_of_that_thickness_is_laid_in_the_bond(thickness, material, mat
     check_no_overlap(plan, layout)
     check_supported(plan, layout)
     assert len(np.unique(np.round(layout.bricks.across, 6))) == 2  # both bands' units
+
+
+def test_window_set_out_on_the_bond_has_stop_end_reveals():
+    """A window whose reveals fall where the bond's stop ends fall (left reveal 327.5 + 3 x 225,
+    right reveal 9 x 225 from the wall's start) is built with the stop ends' own pieces in the
+    piers; only the course under the sill, which runs on under the window, has perpends at the
+    reveal lines (warned with the figure)."""
+    doc = _plan(3590, 1800, openings=[{"id": "O", "offset": 1002.5, "width": 1022.5, "sill": 450, "head": 1200}])
+    plan, layout = lay(doc)
+    check_rules(plan, layout)
+    assert layout.quantities["cuts"]["count"] <= 4
+    courses = {int(m.split("course ")[1].split(":")[0]) for m in layout.warnings if "course " in m.split(":")[0]}
+    assert courses <= {6}, layout.warnings  # course 6 is the last under the sill (450 / 75)
+    t = layout.bricks
+    pier = (t.course > 6) & (t.course < 17) & (t.s1 > 0.9) & (t.s0 < 2.2)
+    assert np.all(np.isin(t.kind[pier], [0, 1, 2, 3, 4]))  # no cut in the piers beside the window
