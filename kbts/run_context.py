@@ -78,7 +78,19 @@ class RunCtx:
         bricks thick, else the run's ``g1`` [m]."""
         if not self.bands or self.g1 is None:
             return self.g1
-        return bond_bands.mirror_anchor(self.run.length, self.j, self.pattern(k, leaf).phase)
+        return bond_bands.mirror_anchor(self.band_origin(1), self.j, self.pattern(k, leaf).phase)
+
+    def band_origin(self, e: int) -> float:
+        """Where the bands' grid is set out from at run end ``e`` [m along the run]: a free end
+        itself; at a corner the partner's outer face, moved on by the corner's offset
+        (:func:`kbts.bond_bands.corner_offset`) towards the run's inside."""
+        end = self.run.ends[e]
+        edge = 0.0 if e == 0 else self.run.length
+        if end.kind != "corner":
+            return edge
+        k = 1 if end.through_odd else 2
+        gamma = bond_bands.corner_offset((k + self.shift) % 2 == 1, self.l, self.j)
+        return edge - end.partner_thickness / 2 + gamma if e == 0 else edge + end.partner_thickness / 2 - gamma
 
     def far_cut(self, k: int, leaf: int | None = None) -> float:
         """Where course k (band ``leaf``) changes from the start's grid to the far end's [m]:
@@ -219,8 +231,10 @@ def english_corners(plan, junc: Junctions, bricks: list | None = None) -> tuple[
     face; the other wall starts after the quoin with a queen closer (header, then closer), so no
     perpend runs straight up the face beside the arris (:func:`quoin_split`)."""
     def english(r: int) -> bool:
-        w = plan.walls[junc.runs[r].walls[0].index]
-        return w.bond == "english"
+        i = junc.runs[r].walls[0].index
+        w = plan.walls[i]
+        # (a wall one and a half bricks thick turns its corners its own way: kbts.bond_bands)
+        return w.bond == "english" and not (bricks is not None and bond_bands.wall_is_one_and_half(w, bricks[i]))
 
     shifts: dict[int, int] = {}
     outer: dict[tuple[int, int], int] = {}
@@ -370,6 +384,17 @@ def make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions,
         # course where the two grids meet, instead of short cuts at the far end
         pat = ctx.pattern(1)
         ctx.g1 = round(run.length + ctx.j / 2 - pat.phase - (pat.period - pat.alongs[-1] - ctx.j), 9)
+    if ctx.bands:
+        # two bands: set out from each end as a stop end or the bands' corner (kbts.bond_bands);
+        # each band keeps its own mirror of the far end (RunCtx.far_anchor). A wall passes
+        # through its first corner in its type-A courses (front stretchers), so that walls of
+        # the same length on the module lay alike whichever of the two passes through in odd
+        # courses
+        corner = next((e for e in run.ends if e.kind == "corner"), None)
+        if corner is not None:
+            ctx.shift = 0 if corner.through_odd else 1
+        ctx.g0 = round(ctx.band_origin(0) - ctx.j / 2, 9)
+        ctx.g1 = round(ctx.band_origin(1) + ctx.j / 2, 9)
     if ctx.g1 is not None:
         spans = opening_spans(plan, ctx)
         if spans:

@@ -239,9 +239,10 @@ def test_thickness_check_names_one_and_a_half_bricks():
 
 @pytest.mark.parametrize("walls,kind", [
     ([{"id": "A", "start": [0, 0], "end": [3000, 0], "height": 600},
-      {"id": "B", "start": [3000, 0], "end": [3000, 2000], "height": 600}], "corner"),
-    ([{"id": "A", "start": [0, 0], "end": [3000, 0], "height": 600},
       {"id": "B", "start": [1500, 0], "end": [1500, 2000], "height": 600}], "T-junction"),
+    ([{"id": "A", "start": [0, 0], "end": [3000, 0], "height": 600},
+      {"id": "B", "start": [3000, 0], "end": [3000, 2000], "height": 600, "bond": "stretcher",
+       "thickness": 102.5}], "corner"),
 ])
 def test_junctions_of_the_bond_are_refused_naming_both_walls(walls, kind):
     plan = parse_plan(_plan(0, 0, walls=walls))
@@ -252,6 +253,63 @@ def test_junctions_of_the_bond_are_refused_naming_both_walls(walls, kind):
     msg = ei.value.message
     assert ei.value.code == "bond_junction" and "'A'" in msg and "'B'" in msg and kind in msg
     assert "one and a half bricks" in msg
+
+
+def _room(x, y, height, brick=UK, walls="ABCD"):
+    pts = [(0, 0), (x, 0), (x, y), (0, y)]
+    ws = [{"id": n, "start": list(pts[i]), "end": list(pts[(i + 1) % 4]), "height": height}
+          for i, n in enumerate("ABCD") if n in walls]
+    return _plan(0, 0, brick, walls=ws)
+
+
+def check_junction_rules(plan, layout) -> None:
+    check_no_overlap(plan, layout)
+    check_supported(plan, layout)
+    check_cuts_banded(plan, layout)
+    check_en_laps_warned(plan, layout)
+    broken = [m for m in layout.warnings if not m.startswith(PLAN_NOTICES)
+              and "perpends less than a quarter brick apart" not in m and "lap the course below by less than" not in m]
+    assert not broken, broken
+
+
+def test_l_corner_on_the_module_is_laid_without_cuts_or_warnings():
+    """Centre lines 2976.25 and 1963.75 mm: from each free end to the other wall's outer face
+    plus a joint, 28 and 19 header pitches (112.5 mm). Each wall passes through the corner in
+    its front-stretcher courses (three-quarter bat and closer at the quoin) and stops a joint
+    short of the other's inner face in the others (whole header and half bat)."""
+    doc = _plan(0, 0, walls=[{"id": "A", "start": [0, 0], "end": [2976.25, 0], "height": 600},
+                             {"id": "B", "start": [2976.25, 0], "end": [2976.25, 1963.75], "height": 600}])
+    plan, layout = lay(doc)
+    check_junction_rules(plan, layout)
+    assert layout.warnings == [] and layout.quantities["cuts"]["count"] == 0
+    assert layout.masonry["min_lap_mm"] >= 40.0
+    t = layout.bricks
+    a1 = (t.wall == "A") & (t.course == 1)
+    a2 = (t.wall == "A") & (t.course == 2)
+    assert np.max(t.s1[a1]) == pytest.approx(2.976250 + 0.16375)  # through to B's outer face
+    assert np.max(t.s1[a2]) == pytest.approx(2.976250 - 0.16375 - 0.010)  # a joint short of B's inner face
+    quoin = a1 & np.isclose(t.s1, 3.14, atol=TOL_M)
+    assert sorted(np.round(t.along[quoin] * 1e3, 2).tolist()) == [46.25, 158.75]  # closer, three-quarter bat
+
+
+@pytest.mark.parametrize("x,y,brick,clean", [(3150, 2025, UK, True), (3100, 2000, UK, False), (3750, 2500, DE, True),
+                                             (4000, 3000, DE, False)])
+def test_rooms_of_the_bond_interlock_at_their_corners(x, y, brick, clean):
+    """Four walls, bonded at four L corners: no overlaps, supported, no piece under the minimum
+    cut, laps met or warned; on the module (centre-line lengths a whole number of header
+    pitches) with no cut and no warning."""
+    plan, layout = lay(_room(x, y, 600, brick))
+    check_junction_rules(plan, layout)
+    if clean:
+        assert layout.warnings == [] and layout.quantities["cuts"]["count"] == 0
+
+
+@settings(**SETTINGS)
+@given(st.floats(1500, 5000), st.floats(1500, 4000), st.floats(300, 1500), st.sampled_from([UK, DE]),
+       st.sampled_from(["AB", "ABC", "ABCD"]))
+def test_corners_of_the_bond_obey_the_rules(x, y, h, brick, walls):
+    plan, layout = lay(_room(round(x, 1), round(y, 1), round(h, 1), brick, walls))
+    check_junction_rules(plan, layout)
 
 
 def test_a_one_brick_wall_meeting_a_thick_one_is_refused_too():
