@@ -156,8 +156,8 @@ def corner_offset(through_type_a: bool, length: float, joint: float) -> float:
     stop end there would be: 0 when the run passes through the corner in its type-A courses
     (front stretchers), ``3 m / 4`` in its type-B ones (``m = l + j``).
 
-    At a corner of two walls one and a half bricks thick each wall passes through to the
-    other's outer face in alternate courses, with both bands, and stops a joint short of the
+    At a corner of two walls one and a half bricks thick (and for the stem of a T-junction)
+    each wall passes through to the other's outer (far) face in alternate courses, with both bands, and stops a joint short of the
     other's inner face in the others (``l + w + 2 j = 1.5 m`` from the outer face). With the
     grid set out from the outer face plus this offset, the stop face lies a quarter brick from
     every perpend of the passing course below and above it, and both bands of the stopped
@@ -167,13 +167,11 @@ def corner_offset(through_type_a: bool, length: float, joint: float) -> float:
     return 0.0 if through_type_a else 0.75 * (length + joint)
 
 
-def _corner_ok(plan, junc, bricks, thick: set, r: int, e: int) -> bool:
-    """Run r's end e is an L corner of two walls one and a half bricks thick of one brick."""
-    end = junc.runs[r].ends[e]
-    if end.kind != "corner":
-        return False
+def _bonded_ok(plan, junc, bricks, thick: set, r: int, p: int) -> bool:
+    """Runs r and p are both walls one and a half bricks thick of one brick (their L corner or
+    T-junction is laid, :func:`corner_offset`)."""
     a = junc.runs[r].walls[0].index
-    b = junc.runs[end.partner].walls[0].index
+    b = junc.runs[p].walls[0].index
     return a in thick and b in thick and bricks[a].id == bricks[b].id and \
         abs(plan.walls[a].thickness - plan.walls[b].thickness) <= TOL_THICKNESS and \
         abs(plan.walls[a].head_joint - plan.walls[b].head_joint) <= 1e-6
@@ -181,8 +179,8 @@ def _corner_ok(plan, junc, bricks, thick: set, r: int, e: int) -> bool:
 
 def check_junctions(plan, junc, bricks) -> None:
     """Refuse a junction that involves a wall one and a half bricks thick other than an L
-    corner of two such walls of one brick type (:func:`corner_offset`): T-junctions,
-    crossings and corners with other walls are not laid yet, and laid as if the walls were
+    corner or a T-junction of two such walls of one brick type (:func:`corner_offset`):
+    crossings and junctions with other walls are not laid yet, and laid as if the walls were
     free they would put bricks through each other. The error names both walls, the bond and
     the point (code ``bond_junction``)."""
     thick = {i for i, w in enumerate(plan.walls) if wall_is_one_and_half(w, bricks[i])}
@@ -195,8 +193,10 @@ def check_junctions(plan, junc, bricks) -> None:
     for r, run in enumerate(junc.runs):
         mine = [rw for rw in run.walls if rw.index in thick]
         partners = [(e.partner, e.kind, run.origin + run.u * (0.0 if ei == 0 else run.length))
-                    for ei, e in enumerate(run.ends) if e.kind != "free" and not _corner_ok(plan, junc, bricks, thick, r, ei)]
-        partners += [(t.stem, "crossing" if t.crossing else "T-junction", run.origin + run.u * t.s) for t in run.tees]
+                    for ei, e in enumerate(run.ends)
+                    if e.kind != "free" and not (e.kind in ("corner", "stem") and _bonded_ok(plan, junc, bricks, thick, r, e.partner))]
+        partners += [(t.stem, "crossing" if t.crossing else "T-junction", run.origin + run.u * t.s) for t in run.tees
+                     if t.crossing or not _bonded_ok(plan, junc, bricks, thick, r, t.stem)]
         for p, kind, pt in partners:
             other = [rw for rw in junc.runs[p].walls if rw.index in thick]
             if not mine and not other:
@@ -206,7 +206,7 @@ def check_junctions(plan, junc, bricks) -> None:
             raise LayoutError(
                 f"walls {names(r)} and {names(p)} meet in a {kind} at ({pt[0]:.3f}, {pt[1]:.3f}) m, and wall {w.id!r} "
                 f"is English bond one and a half bricks thick ({w.thickness * 1e3:.1f} mm): junctions of that bond "
-                "are laid at L corners with another such wall of the same brick only; plan the walls as separate "
+                "are laid at L corners and T-junctions with another such wall of the same brick only; plan the walls as separate "
                 "stopped walls or choose a one-brick wall", code="bond_junction", path=f"walls[{(mine or other)[0].index}].bond")
 
 

@@ -82,11 +82,11 @@ class RunCtx:
 
     def band_origin(self, e: int) -> float:
         """Where the bands' grid is set out from at run end ``e`` [m along the run]: a free end
-        itself; at a corner the partner's outer face, moved on by the corner's offset
+        itself; at a corner (or a T-junction's stem end) the partner's outer (far) face, moved on by the corner's offset
         (:func:`kbts.bond_bands.corner_offset`) towards the run's inside."""
         end = self.run.ends[e]
         edge = 0.0 if e == 0 else self.run.length
-        if end.kind != "corner":
+        if end.kind not in ("corner", "stem"):
             return edge
         k = 1 if end.through_odd else 2
         gamma = bond_bands.corner_offset((k + self.shift) % 2 == 1, self.l, self.j)
@@ -390,7 +390,7 @@ def make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions,
         # through its first corner in its type-A courses (front stretchers), so that walls of
         # the same length on the module lay alike whichever of the two passes through in odd
         # courses
-        corner = next((e for e in run.ends if e.kind == "corner"), None)
+        corner = next((e for e in run.ends if e.kind in ("corner", "stem")), None)
         if corner is not None:
             ctx.shift = 0 if corner.through_odd else 1
         ctx.g0 = round(ctx.band_origin(0) - ctx.j / 2, 9)
@@ -443,6 +443,15 @@ def choose_tee_parity(junc: Junctions, ctxs: list[RunCtx]) -> bool:
             for k in (1, 2):
                 g, _ = bondmod.grid_joints(ctx.pattern(k), ctx.g0, t.s - 1.0, t.s + 1.0)
                 dist.append(float(np.min(np.abs(g - t.s))) if len(g) else np.inf)
+            if ctx.bands and not t.crossing:
+                # two bands: the gap's faces are perpends of the courses above and below it, so
+                # the stem passes in the courses whose gap faces lie farthest from the joints of
+                # the courses next to them (a quarter brick on the module)
+                faces = np.array([t.s - t.stem_thickness / 2 - ctx.j / 2, t.s + t.stem_thickness / 2 + ctx.j / 2])
+                dist = []
+                for k in (1, 2):
+                    g, _ = bondmod.grid_joints(ctx.pattern(k + 1), ctx.g0, t.s - 1.0, t.s + 1.0)
+                    dist.append(-float(np.min(np.abs(g[:, None] - faces[None, :]))) if len(g) else -np.inf)
             if t.crossing:
                 if t.stem < q:
                     continue  # the crossing's parity is chosen with the lower-numbered run

@@ -1,6 +1,7 @@
 """English bond one and a half bricks thick (issue 14 item 1): 327.5 mm UK and 365 mm NF walls
 laid in two bands per course (kbts.bond_bands), hand-checked golden walls, properties over
-lengths, heights and openings, the refusal of junctions, and the IFC path choosing the bond."""
+lengths, heights and openings, L corners and T-junctions, the refusal of other junctions, and
+the IFC path choosing the bond."""
 from __future__ import annotations
 
 import sys
@@ -239,7 +240,9 @@ def test_thickness_check_names_one_and_a_half_bricks():
 
 @pytest.mark.parametrize("walls,kind", [
     ([{"id": "A", "start": [0, 0], "end": [3000, 0], "height": 600},
-      {"id": "B", "start": [1500, 0], "end": [1500, 2000], "height": 600}], "T-junction"),
+      {"id": "B", "start": [1500, 0], "end": [1500, 2000], "height": 600, "thickness": 215}], "T-junction"),
+    ([{"id": "A", "start": [0, 0], "end": [3000, 0], "height": 600},
+      {"id": "B", "start": [1500, -1500], "end": [1500, 1500], "height": 600}], "crossing"),
     ([{"id": "A", "start": [0, 0], "end": [3000, 0], "height": 600},
       {"id": "B", "start": [3000, 0], "end": [3000, 2000], "height": 600, "bond": "stretcher",
        "thickness": 102.5}], "corner"),
@@ -309,6 +312,32 @@ def test_rooms_of_the_bond_interlock_at_their_corners(x, y, brick, clean):
        st.sampled_from(["AB", "ABC", "ABCD"]))
 def test_corners_of_the_bond_obey_the_rules(x, y, h, brick, walls):
     plan, layout = lay(_room(round(x, 1), round(y, 1), round(h, 1), brick, walls))
+    check_junction_rules(plan, layout)
+
+
+def test_t_junction_on_the_module_is_laid_without_cuts_or_warnings():
+    """Through wall 3927.5 mm (35 header pitches less a joint), stem at 2020 mm so the faces of
+    its gap (2020 -+ 168.75) lie a quarter brick from the joints of the courses above and below;
+    stem 1963.75 mm set out from the through wall's far face like a corner."""
+    doc = _plan(0, 0, walls=[{"id": "A", "start": [0, 0], "end": [3927.5, 0], "height": 600},
+                             {"id": "B", "start": [2020, 0], "end": [2020, 1963.75], "height": 600}])
+    plan, layout = lay(doc)
+    check_junction_rules(plan, layout)
+    assert layout.warnings == [] and layout.quantities["cuts"]["count"] == 0
+    assert layout.masonry["min_lap_mm"] >= 40.0
+    t = layout.bricks
+    stem = t.wall == "B"
+    reach = [float(np.min(t.s0[stem & (t.course == k)])) for k in (1, 2)]
+    assert sorted(reach) == pytest.approx([-0.16375, 0.16375 + 0.010])  # to A's far face, or a joint off its near face
+
+
+@settings(**SETTINGS)
+@given(st.floats(3000, 6000), st.floats(0.3, 0.7), st.floats(1200, 3000), st.floats(300, 1500), st.sampled_from([UK, DE]))
+def test_t_junctions_of_the_bond_obey_the_rules(x, f, y, h, brick):
+    s = round(x * f, 1)
+    doc = _plan(0, 0, brick, walls=[{"id": "A", "start": [0, 0], "end": [round(x, 1), 0], "height": round(h, 1)},
+                                    {"id": "B", "start": [s, 0], "end": [s, round(y, 1)], "height": round(h, 1)}])
+    plan, layout = lay(doc)
     check_junction_rules(plan, layout)
 
 
