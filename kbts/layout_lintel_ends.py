@@ -24,10 +24,11 @@ from kbts.run_context import EPS, RunCtx, check_clear, course_extent, subtract
 LONGER_LINTELS = 2  # catalogue lengths tried beyond the shortest where its ends cannot lap
 
 
-def course_rules(ctx: RunCtx, k: int):
-    """Course ``k``'s pattern, head joint [m], piece bounds per element [m], repaired element and
-    standard lengths of that element (whole, half and three-quarter bats, or closers) [m]."""
-    pat = ctx.pattern(k)
+def course_rules(ctx: RunCtx, k: int, leaf: int | None = None):
+    """Course ``k``'s pattern (of band ``leaf`` in a wall one and a half bricks thick), head
+    joint [m], piece bounds per element [m], repaired element and standard lengths of that
+    element (whole, half and three-quarter bats, or closers) [m]."""
+    pat = ctx.pattern(k, leaf)
     j = pat.joint  # the course's head joint (English header courses: kbts.bond.english_header_joint)
     bounds = {i: (max(bondmod.min_piece(e, ctx.l, ctx.w, j, ctx.min_cut), ctx.min_cut_length),
                   bondmod.max_piece(e, ctx.l, ctx.w))
@@ -60,7 +61,7 @@ def laid_joints(ctx: RunCtx, k: int, blocked: list | None, x0: float, x1: float,
         for sa, sb, _, _ in subtract(a, b, fa, fb, blocked[k] if blocked is not None else []):
             if sb < x0 or sa > x1 or sb - sa < bounds[repair_el][0] - EPS:
                 continue
-            st, en, el = fill_segment(sa, sb, pat, ctx.g0, j, ctx.g1, ctx.cut_at)
+            st, en, el = fill_segment(sa, sb, pat, ctx.g0, j, ctx.far_anchor(k), ctx.far_cut(k))
             for q2 in ((q, min(ctx.lap_min, q), 0.0) if len(below) else (0.0,)):
                 st2, en2, _, bad = repair(st, en, el, bounds, repair_el, below, q2, j, std=std)
                 if not bad:

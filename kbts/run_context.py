@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from kbts import bond as bondmod
+from kbts import bond_bands
 from kbts import gauge
 from kbts.errors import LayoutError
 from kbts.fill import fill_segment
@@ -24,6 +25,7 @@ from kbts.openings import OpeningSpan
 
 EPS = 1e-7  # [m]
 TOL_LEN = 1e-6  # 1 um [m]
+TOL_CUT = 1e-4  # 0.1 mm: a grid change this far past a joint keeps that joint [m]
 
 
 # --------------------------------------------------------------------------------------------
@@ -61,9 +63,51 @@ class RunCtx:
     levels: object = None  # kbts.gauge.CourseLevels: each course's underside above base_z [m]
     movement: list = field(default_factory=list)  # kbts.movement.MovementJoint laid in the run
     head_range: tuple = (0.0, math.inf)  # head joints may take: the mortar's range within the wall's tolerance [m]
+    bands: bool = False  # English bond one and a half bricks thick: two bands per course (kbts.bond_bands)
 
-    def pattern(self, k: int) -> bondmod.CoursePattern:
+    def pattern(self, k: int, leaf: int | None = None) -> bondmod.CoursePattern:
+        """Course k's pattern; for a wall one and a half bricks thick, that of band ``leaf``
+        (None: the header band, which holds all of the course's joints)."""
+        if self.bands:
+            return bond_bands.band_pattern(k + self.shift, leaf, self.l, self.w, self.j, self.header_joint())
         return bondmod.course_pattern(self.bond, k + self.shift, self.l, self.w, self.j, self.header_joint())
+
+    def far_anchor(self, k: int, leaf: int | None = None) -> float | None:
+        """The grid anchor of the far end (``g1``) for course k's band ``leaf``: a band's own
+        mirror of its start (:func:`kbts.bond_bands.mirror_anchor`) in a wall one and a half
+        bricks thick, else the run's ``g1`` [m]."""
+        if not self.bands or self.g1 is None:
+            return self.g1
+        return bond_bands.mirror_anchor(self.band_origin(1), self.j, self.pattern(k, leaf).phase)
+
+    def band_origin(self, e: int) -> float:
+        """Where the bands' grid is set out from at run end ``e`` [m along the run]: a free end
+        itself; at a corner (or a T-junction's stem end) the partner's outer (far) face, moved on by the corner's offset
+        (:func:`kbts.bond_bands.corner_offset`) towards the run's inside."""
+        end = self.run.ends[e]
+        edge = 0.0 if e == 0 else self.run.length
+        if end.kind not in ("corner", "stem"):
+            return edge
+        k = 1 if end.through_odd else 2
+        gamma = bond_bands.corner_offset((k + self.shift) % 2 == 1, self.l, self.j)
+        return edge - end.partner_thickness / 2 + gamma if e == 0 else edge + end.partner_thickness / 2 - gamma
+
+    def far_cut(self, k: int, leaf: int | None = None) -> float:
+        """Where course k (band ``leaf``) changes from the start's grid to the far end's [m]:
+        ``cut_at``; in a wall one and a half bricks thick, just past the start grid's joint
+        nearest it, so the piece where the grids meet is the grids' own offset (a half bat
+        between three-quarter-bat stop ends) and not a window the repair re-splits."""
+        if not self.bands or self.g1 is None:
+            return self.cut_at
+        pat = self.pattern(k, leaf)
+        g, _ = bondmod.grid_joints(pat, self.g0, self.cut_at - pat.period, self.cut_at + pat.period)
+        if not len(g):
+            return self.cut_at
+        return float(g[np.argmin(np.abs(g - self.cut_at))]) + TOL_CUT
+
+    def band(self, k: int, leaf: int) -> "bond_bands.Band":
+        """Band ``leaf`` of course k (a wall one and a half bricks thick)."""
+        return bond_bands.bands(k + self.shift, self.thickness, self.l, self.w)[leaf]
 
     def header_joint(self) -> float | None:
         """English bond's header-course joint (:func:`kbts.bond.english_header_joint`) where it
@@ -72,10 +116,15 @@ class RunCtx:
             return None
         jh = bondmod.english_header_joint(self.l, self.w, self.j)
         lo, hi = self.head_range
+        if self.bands:
+            jh = bond_bands.fitted_header_joint(self.run.length, self.w, jh, self.run.ends, self.run.tees)
         return jh if lo - 1e-9 <= jh <= hi + 1e-9 else None
 
     def per_leaf(self, k: int) -> bool:
-        """Course k's leaves end differently (a stretcher course at an English corner)."""
+        """Course k's leaves end differently (a stretcher course at an English corner), or are
+        laid as bands of their own (a wall one and a half bricks thick)."""
+        if self.bands:
+            return True
         english = any(e is not None and e >= 0 for e in self.english_ends) or \
             any(getattr(t, "english_leaf", None) is not None for t in self.run.tees)
         return english and self.pattern(k).elements == ("S",)
@@ -193,8 +242,10 @@ def english_corners(plan, junc: Junctions, bricks: list | None = None) -> tuple[
     face; the other wall starts after the quoin with a queen closer (header, then closer), so no
     perpend runs straight up the face beside the arris (:func:`quoin_split`)."""
     def english(r: int) -> bool:
-        w = plan.walls[junc.runs[r].walls[0].index]
-        return w.bond == "english"
+        i = junc.runs[r].walls[0].index
+        w = plan.walls[i]
+        # (a wall one and a half bricks thick turns its corners its own way: kbts.bond_bands)
+        return w.bond == "english" and not (bricks is not None and bond_bands.wall_is_one_and_half(w, bricks[i]))
 
     shifts: dict[int, int] = {}
     outer: dict[tuple[int, int], int] = {}
@@ -309,6 +360,7 @@ def make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions,
                   first.head_joint, first.head_joint, first.thickness, first.base_z, mcf,
                   wall_courses, end_courses)
     ctx.n_courses = max(wall_courses)
+    ctx.bands = bond_bands.wall_is_one_and_half(first, b)
     ctx.levels = (levels or {}).get(r) or gauge.uniform(ctx.n_courses, ctx.h, ctx.bed)
     if masonry is not None:
         ctx.rules = masonry(first.brick, first.mortar)
@@ -337,12 +389,23 @@ def make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions,
         # one (the sill and lintel courses take the cut), else mid-run
         k = 1 if ends[1].through_odd else 2
         ctx.g1 = round(run.length + ends[1].partner_thickness / 2 + ctx.j / 2 - ctx.pattern(k).phase, 9)
-    elif ends[0].kind == "free" and ends[1].kind == "free" and not run.tees and not _ends_whole(ctx):
+    elif ends[0].kind == "free" and ends[1].kind == "free" and not run.tees and (ctx.bands or not _ends_whole(ctx)):
         # free at both ends: the far end mirrors the start (a stopped end the bond's own way,
         # whole units and standard bats), and an off-module length is taken up by one cut per
         # course where the two grids meet, instead of short cuts at the far end
         pat = ctx.pattern(1)
         ctx.g1 = round(run.length + skew_ext(ctx, 1) + ctx.j / 2 - pat.phase - (pat.period - pat.alongs[-1] - ctx.j), 9)
+    if ctx.bands:
+        # two bands: set out from each end as a stop end or the bands' corner (kbts.bond_bands);
+        # each band keeps its own mirror of the far end (RunCtx.far_anchor). A wall passes
+        # through its first corner in its type-A courses (front stretchers), so that walls of
+        # the same length on the module lay alike whichever of the two passes through in odd
+        # courses
+        corner = next((e for e in run.ends if e.kind in ("corner", "stem")), None)
+        if corner is not None:
+            ctx.shift = 0 if corner.through_odd else 1
+        ctx.g0 = round(ctx.band_origin(0) - ctx.j / 2, 9)
+        ctx.g1 = round(ctx.band_origin(1) + ctx.j / 2, 9)
     if ctx.g1 is not None:
         spans = opening_spans(plan, ctx)
         if spans:
@@ -393,6 +456,15 @@ def choose_tee_parity(junc: Junctions, ctxs: list[RunCtx]) -> bool:
             for k in (1, 2):
                 g, _ = bondmod.grid_joints(ctx.pattern(k), ctx.g0, t.s - 1.0, t.s + 1.0)
                 dist.append(float(np.min(np.abs(g - t.s))) if len(g) else np.inf)
+            if ctx.bands and not t.crossing:
+                # two bands: the gap's faces are perpends of the courses above and below it, so
+                # the stem passes in the courses whose gap faces lie farthest from the joints of
+                # the courses next to them (a quarter brick on the module)
+                faces = np.array([t.s - t.stem_thickness / 2 - ctx.j / 2, t.s + t.stem_thickness / 2 + ctx.j / 2])
+                dist = []
+                for k in (1, 2):
+                    g, _ = bondmod.grid_joints(ctx.pattern(k + 1), ctx.g0, t.s - 1.0, t.s + 1.0)
+                    dist.append(-float(np.min(np.abs(g[:, None] - faces[None, :]))) if len(g) else -np.inf)
             if t.crossing:
                 if t.stem < q:
                     continue  # the crossing's parity is chosen with the lower-numbered run
