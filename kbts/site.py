@@ -246,6 +246,9 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
         else:
             best, tried = greedy, 0
         phase["optimise"] = time.perf_counter() - t0
+        nonlocal lower, bound_how
+        if info.get("order_bound", 0) > lower:  # the build-order MILP of a small site (kbts.station_order)
+            lower, bound_how = info["order_bound"], info["order_bound_by"]
         if info["time_capped"]:
             base_warnings.append(f"the station search stopped at its time cap (options.site.optimise_seconds = "
                                  f"{opts.optimise_seconds:g} s) before its work budget ({opts.optimise_repairs} "

@@ -56,6 +56,8 @@ log = logging.getLogger(__name__)
 
 PAIR_SPAN = 1  # stops k, k + 1..k + PAIR_SPAN are tried as a pair replaced by one candidate (room, house: spans 2-3 found nothing more, at 2-3x the tries)
 MERGE_CANDIDATES = 3  # candidates tried for a pair (reaching the most of both stops' bricks)
+PAIR_SHIFT = 0  # the merged stop also tried up to this many stops before / after the pair's positions (house, span 2, shift 3: 1331 tries, none passes)
+ORDER_MAX_BRICKS = 600  # sites up to this many bricks also get the build-order MILP (kbts.station_order)
 
 
 class _Levels:
@@ -160,7 +162,7 @@ def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
                 for c in cands:
                     row = np.ones(lv.items, bool)
                     row[:n] = reach_row_dense(int(c))
-                    for pos in (k, j - 1):
+                    for pos in sorted({k, j - 1} | set(range(max(0, k - PAIR_SHIFT), min(len(seq), j - 1 + PAIR_SHIFT) + 1))):
                         yield (k, j, pos), np.insert(rest, pos, row, axis=0), seq[:pos] + [int(c)] + seq[pos:]
 
     def reach_row_dense(c: int) -> np.ndarray:
@@ -299,4 +301,24 @@ def optimise_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_a
                 break
         if info["time_capped"]:
             break
+    if len(layout.bricks) <= ORDER_MAX_BRICKS and len(best[0]) > lower and not info["time_capped"]:
+        best = _order_model(layout, reach, poses, ref, world_at, admissible, best, t_end, info, elim)
     return best, tried
+
+
+def _order_model(layout, reach, poses, ref, world_at, admissible, best, t_end, info, elim):
+    """The build-order MILP (:mod:`kbts.station_order`) on a small site: its bound
+    (``info["order_bound"]``, ``info["order_bound_by"]``) and its plan when it has fewer stops."""
+    from kbts.station_bounds import access_restricted
+    from kbts.station_order import order_search
+
+    def restrict(rows, rt):
+        return access_restricted(layout, rt, rows, poses, ref, world_at, admissible)
+
+    lb, how, plan = order_search(layout, reach, poses, ref, world_at, admissible, len(best[0]), restrict=restrict,
+                                 time_limit=max(t_end - time.monotonic(), 0.0), info=info)
+    info["order_bound"], info["order_bound_by"] = lb, how
+    if plan is not None and len(plan[0]) < len(best[0]):
+        log.debug("build-order MILP: %d stops (was %d)", len(plan[0]), len(best[0]))
+        best = elim(plan)
+    return best
