@@ -215,6 +215,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
     def choose(reach) -> tuple[list[int], list[np.ndarray], dict[int, list[int]], dict]:
         """Stations (greedy, then the search): (candidate per stop, bricks per stop, stop ->
         lintels, the search's figures)."""
+        nonlocal lower, bound_how
         t0 = time.perf_counter()
         trace: list = []
         try:
@@ -246,7 +247,6 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
         else:
             best, tried = greedy, 0
         phase["optimise"] = time.perf_counter() - t0
-        nonlocal lower, bound_how
         if info.get("order_bound", 0) > lower:  # the build-order MILP of a small site (kbts.station_order)
             lower, bound_how = info["order_bound"], info["order_bound_by"]
         if info["time_capped"]:

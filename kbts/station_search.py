@@ -57,6 +57,9 @@ log = logging.getLogger(__name__)
 PAIR_SPAN = 1  # stops k, k + 1..k + PAIR_SPAN are tried as a pair replaced by one candidate (room, house: spans 2-3 found nothing more, at 2-3x the tries)
 MERGE_CANDIDATES = 3  # candidates tried for a pair (reaching the most of both stops' bricks)
 PAIR_SHIFT = 0  # the merged stop also tried up to this many stops before / after the pair's positions (house, span 2, shift 3: 1331 tries, none passes)
+WINDOW = 3  # consecutive stops replaced by one fewer new ones (two candidates, in either order)
+WINDOW_CANDIDATES = 10  # candidates reaching the most of the window's bricks
+WINDOW_PAIRS = 12  # ordered pairs of them tried per window (those covering what only the window reaches)
 ORDER_MAX_BRICKS = 600  # sites up to this many bricks also get the build-order MILP (kbts.station_order)
 
 
@@ -141,10 +144,13 @@ def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
         return checked[key]
 
     def moves(k_stops, allowed, sizes):
-        """(stop dropped, allowed rows of the new sequence, the new sequence) to try: each stop
-        dropped (fewest bricks first), then pairs of nearby stops replaced by one candidate."""
+        """(the old stop of each new one, -1 for a new candidate; allowed rows of the new
+        sequence; the new sequence) to try: each stop dropped (fewest bricks first), then pairs
+        of nearby stops replaced by one candidate, then ``WINDOW`` consecutive stops by
+        ``WINDOW`` - 1 new ones."""
+        idx = list(range(k_stops))
         for k in sorted(range(k_stops), key=lambda k: (sizes[k], k)):
-            yield k, np.delete(allowed, k, axis=0), [c for j, c in enumerate(order) if j != k]
+            yield idx[:k] + idx[k + 1:], np.delete(allowed, k, axis=0), [c for j, c in enumerate(order) if j != k]
         for span in range(1, PAIR_SPAN + 1):
             for k in range(k_stops - span):
                 j = k + span
@@ -159,11 +165,37 @@ def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
                 cands = cands[np.argsort(-(reach[cands] @ both.astype(np.float32)), kind="stable")][:MERGE_CANDIDATES]
                 rest = np.delete(allowed, [k, j], axis=0)
                 seq = [c for i_, c in enumerate(order) if i_ not in (k, j)]
+                old = [i_ for i_ in idx if i_ not in (k, j)]
                 for c in cands:
                     row = np.ones(lv.items, bool)
                     row[:n] = reach_row_dense(int(c))
                     for pos in sorted({k, j - 1} | set(range(max(0, k - PAIR_SHIFT), min(len(seq), j - 1 + PAIR_SHIFT) + 1))):
-                        yield (k, j, pos), np.insert(rest, pos, row, axis=0), seq[:pos] + [int(c)] + seq[pos:]
+                        yield old[:pos] + [-1] + old[pos:], np.insert(rest, pos, row, axis=0), seq[:pos] + [int(c)] + seq[pos:]
+        if WINDOW < 3:
+            return
+        for k in range(k_stops - WINDOW + 1):
+            win = list(range(k, k + WINDOW))
+            inwin = np.isin(cur[:n], win)
+            rest = np.delete(allowed, win, axis=0)
+            need = inwin & ~rest[:, :n].any(axis=0)  # only the window's stops reach these now
+            want = need if need.any() else inwin
+            got = np.asarray(reach @ want.astype(np.float32)).ravel()
+            top = np.argsort(-got, kind="stable")[:WINDOW_CANDIDATES]
+            top = top[got[top] > 0.5]
+            if len(top) < 2:
+                continue
+            rows_top = reach[top].toarray() > 0
+            w_cov = rows_top[:, inwin].sum(axis=1)
+            nd = rows_top[:, need]
+            pairs = [(a, b) for a in range(len(top)) for b in range(len(top))
+                     if a != b and (nd[a] | nd[b]).all()]
+            pairs.sort(key=lambda p: (-(w_cov[p[0]] + w_cov[p[1]]), p))
+            old = idx[:k] + [-1] * (WINDOW - 1) + idx[k + WINDOW:]
+            for a, b in pairs[:WINDOW_PAIRS]:
+                new_rows = np.ones((WINDOW - 1, lv.items), bool)
+                new_rows[0, :n], new_rows[1, :n] = rows_top[a], rows_top[b]
+                yield (old, np.concatenate([rest[:k], new_rows, rest[k:]]),
+                       order[:k] + [int(top[a]), int(top[b])] + order[k + WINDOW:])
 
     def reach_row_dense(c: int) -> np.ndarray:
         r = np.zeros(n, bool)
@@ -177,7 +209,7 @@ def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
         allowed = np.ones((k_stops, lv.items), bool)
         allowed[:, :n] = reach[order].toarray() > 0
         sizes = np.bincount(cur[:n], minlength=k_stops)
-        for move, a, seq in moves(k_stops, allowed, sizes):
+        for old_of, a, seq in moves(k_stops, allowed, sizes):
             if tries >= max_tries or (t_end is not None and time.monotonic() >= t_end):
                 if info is not None and tries < max_tries:
                     info["time_capped"] = True
@@ -187,31 +219,20 @@ def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
             fit = _latest_fit(lv, a)
             if fit is None:
                 continue
-            # the old stop index of each new one (the merged stop: its position's)
-            if isinstance(move, tuple):
-                k, j, pos = move
-                old_of = [i_ for i_ in range(k_stops) if i_ not in (k, j)]
-                old_of.insert(pos, k if pos == k else j)
-            else:
-                old_of = [i_ for i_ in range(k_stops) if i_ != move]
-            old_of = np.asarray(old_of)
-            # an item's old stop in new indices: the first new stop at or after its old one
-            new_pos = np.searchsorted(old_of, cur)
+            # a stop is checked again when it is new, or when the walls it leaves may be higher
+            # than before: some item laid by it in the new fit was laid after its old stop
+            old_arr = np.asarray(old_of, np.int64)
+            last = np.full(len(seq), -1, np.int64)
+            np.maximum.at(last, fit, cur)
+            grew = (old_arr < 0) | (np.maximum.accumulate(last) > old_arr)
             ok = True
-            grew = np.zeros(len(seq) + 1, np.int64)
-            moved = fit < new_pos
-            np.add.at(grew, fit[moved], 1)
-            np.add.at(grew, np.minimum(new_pos[moved], len(seq)), -1)
-            grew = np.cumsum(grew)[:len(seq)] > 0
-            if isinstance(move, tuple):
-                grew[move[2]] = True  # the new stop itself
             for jj in np.flatnonzero(grew):
                 if not stop_ok(seq[jj], fit[:n] <= jj):
                     ok = False
                     break
             if not ok:
                 continue
-            log.debug("elimination: %s, %d stops left", move, len(seq))
+            log.debug("elimination: %s, %d stops left", old_of, len(seq))
             order = seq
             cur = fit
             # consecutive stops at the same candidate are one stop
