@@ -136,7 +136,7 @@ def bench_examples(names: list[str]) -> None:
           f"sweeps; search: elimination, then {o.optimise_repairs} repairs (cap {o.optimise_seconds:.0f} s), bound MILP {o.bound_seconds:.0f} s; collisions {o.collisions}):")
     print(f"{'site':>13} {'bricks':>6} {'stops':>5} {'greedy':>6} {'bound':>5} {'ratio':>5} {'bound by':>38} "
           f"{'drive m':>7} {'plan s':>6} {'cpu s':>6} {'localise':>8} {'posts':>5} {'checked':>7} {'collide':>7} "
-          f"{'moved':>5} {'robot h':>7} {'days':>4} {'elim':>4} {'repairs':>7} {'capped':>6}")
+          f"{'moved':>5} {'robot h':>7} {'days':>4} {'elim':>4} {'repairs':>7} {'capped':>6} {'lifts':>5} {'x-lift':>6}")
     phases = {}
     for name in names:
         site = json.loads((ROOT / "data" / "sites" / f"{name}.json").read_text())
@@ -146,19 +146,26 @@ def bench_examples(names: list[str]) -> None:
         dt, dc = time.perf_counter() - t0, time.process_time() - c0
         se, sc = sp.search, sp.schedule
         phases[name] = se.get("phase_time_s", {})
+        lift = layout.bricks.lift if layout.bricks.lift is not None else np.ones(len(layout.bricks), int)
+        row_of = {str(i): k for k, i in enumerate(layout.bricks.id)}
+        cross = sum(len({int(lift[row_of[str(i)]]) for i in st.bricks}) > 1 for st in sp.stations)
         print(f"{name:>13} {len(layout.bricks):>6} {len(sp.stations):>5} {se['greedy_stations']:>6} "
               f"{sp.lower_bound:>5} {len(sp.stations) / max(sp.lower_bound, 1):>5.2f} {se['lower_bound_by']:>38} "
               f"{sum(r.length for r in sp.routes):>7.1f} {dt:>6.1f} {dc:>6.1f} "
               f"{sp.stations_localising:>3}/{len(sp.stations):<4} {len(sp.reflector_posts):>5} "
               f"{sp.collision_checks:>7} {len(sp.collisions):>7} {se.get('bricks_moved', 0):>5} "
               f"{sc['robot_hours']:>7.1f} {sc['build_days']:>4} {se.get('eliminated', 0):>4} "
-              f"{se.get('repairs_tried', 0):>7} {str(se.get('time_capped', False)):>6}", flush=True)
+              f"{se.get('repairs_tried', 0):>7} {str(se.get('time_capped', False)):>6} {len(np.unique(lift)):>5} "
+              f"{cross:>6}", flush=True)
     print("  checked: place-move samples checked with FCL (4 per brick: the approach line; the joint transfers are "
           "not checked); collide: bricks whose place move still touches something built, a pallet or the vehicle; "
           "moved: colliding bricks the local repair moved to another (or a new) stop; plan s: wall time, cpu s: "
           "this process's CPU time (on a shared machine the wall time includes waiting); elim: stops the exact "
           "elimination dropped; repairs: LNS repairs tried (the work budget, options.site.optimise_repairs); capped: "
-          "the search's time cap (optimise_seconds) was hit (then the stations depend on the machine)")
+          "the search's time cap (optimise_seconds) was hit (then the stations depend on the machine); lifts: the "
+          "masonry lift-per-day rule's lifts of the layout; x-lift: stops laying bricks of more than one lift. The "
+          "planner keeps the supports and lintels between stops, not lift by lift (kbts.site_schedule: the lift "
+          "rule bounds the days), so the bound is over all lifts at once, not per lift (kbts.station_order)")
     keys = sorted({k for v in phases.values() for k in v})
     print("  wall seconds per phase: " + ", ".join(keys))
     for name, v in phases.items():

@@ -255,7 +255,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
                                  "repairs): these stations depend on this machine's speed")
         search = {"greedy_stations": len(greedy[0]), "stations": len(best[0]), "repairs_tried": tried,
                   "eliminated": info["eliminated"], "elimination_tries": info["elimination_tries"],
-                  "time_capped": info["time_capped"],
+                  "time_capped": info["time_capped"], "rollouts": info.get("rollouts", 0),
                   "lower_bound": lower, "lower_bound_by": bound_how, "wall_over_stretch": lower_stretch}
         log.info("stations: greedy %d, after the search %d (%d repairs), lower bound %d (%s)",
                  len(greedy[0]), len(best[0]), tried, lower, bound_how)

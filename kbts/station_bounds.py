@@ -18,6 +18,16 @@ planner's rules allow: dropping that (candidate, brick) pair from the reach keep
 a lower bound. It is applied to the bricks of the cover's MILP rows (a few hundred at most);
 ``ACCESS_ROWS`` of them, the bricks with the largest closures first (those the access rule
 binds most), to keep the cost to seconds.
+
+**Lifts.** The layout's build order (``seq``) lays lift by lift (the masonry ``lift_per_day``
+rule), but the stations keep only the supports and the courses under a lintel between stops
+(:func:`kbts.stations._support_matrix`): a stop may lay bricks of two lifts (the house's stops
+lay from the footing to the top), and the lift rule is met by the days of the schedule
+(:mod:`kbts.site_schedule`), not by the stops' order. So no plan the planner makes is forced
+to revisit a station once per lift, and the bound is over all lifts at once. (Were the stops
+to lay lift by lift, the lifts' own bounds, summed, less one per boundary between lifts, where
+one stop can end a lift and begin the next, would be the bound.) The build order between
+stops is counted by the time-indexed model of :mod:`kbts.station_order`.
 """
 from __future__ import annotations
 

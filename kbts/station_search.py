@@ -35,6 +35,13 @@ candidate only where no pool stop can take bricks away (the unbuilding's trace i
 to where the dropped stop was first chosen). It can change the sequence, which the
 elimination cannot; each repair costs about a greedy's tail (about a second on the house).
 
+**Rollouts** (:func:`pilot_stations`, the pilot method): at each of the unbuilding's last
+``PILOT_STEPS`` steps (the build's first stops: where the greedy, having taken the big
+stretches first, is left with scraps of the low courses) each of ``PILOT_ALTERNATIVES`` other
+candidates is taken first and the rest completed greedily; a completion with fewer stops wins.
+It changes which stop lays which brick and when, which the elimination cannot. Measured: the
+room 7 -> 5 stops (25 rollouts, 7 s CPU).
+
 **Work budget, not the clock.** The search stops at the lower bound, when nothing improves, or
 after ``max_repairs`` repairs: the same plan gives the same stations on any machine. The time
 cap (``time_budget`` [s]) is only a safety net; when it is hit, ``info["time_capped"]`` says so
@@ -322,6 +329,11 @@ def optimise_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_a
                 break
         if info["time_capped"]:
             break
+    info.setdefault("rollouts", 0)
+    if best_trace is not None and len(best[0]) > lower and not info["time_capped"]:
+        best, best_trace, rolled = pilot_stations(layout, reach, poses, ref, world_at, admissible, best, best_trace,
+                                                  elim, t_end, info=info, cancel=cancel)
+        info["rollouts"] = rolled
     if len(layout.bricks) <= ORDER_MAX_BRICKS and len(best[0]) > lower and not info["time_capped"]:
         best = _order_model(layout, reach, poses, ref, world_at, admissible, best, t_end, info, elim)
     return best, tried
@@ -343,3 +355,54 @@ def _order_model(layout, reach, poses, ref, world_at, admissible, best, t_end, i
         log.debug("build-order MILP: %d stops (was %d)", len(plan[0]), len(best[0]))
         best = elim(plan)
     return best
+
+
+PILOT_STEPS = 10  # the last unbuilding steps (the build's first stops) the rollouts try again
+PILOT_ALTERNATIVES = 6  # candidates tried per step (the later steps' stops, then those reaching the most bricks left)
+
+
+def pilot_stations(layout, reach, poses, ref, world_at, admissible, best, trace, elim, t_end: float,
+                   steps: int = PILOT_STEPS, alternatives: int = PILOT_ALTERNATIVES, info: dict | None = None,
+                   cancel=None):
+    """Rollouts over the unbuilding (the pilot method): at each of its last ``steps`` steps (the
+    build's first stops, where the greedy is left with scraps), each of ``alternatives`` other
+    candidates is taken first (:func:`kbts.stations._plan_stations` ``force``, the steps before
+    replayed from ``trace``) and the unbuilding completed greedily; a completion with fewer
+    stops (after the elimination ``elim``) replaces the incumbent and its trace. Deterministic:
+    bounded by the steps and alternatives, not the clock (``t_end`` is the safety cap).
+    Returns (best, trace, rollouts tried)."""
+    info = info if info is not None else {}
+    n = len(layout.bricks)
+    tried = 0
+    s = max(0, len(trace) - steps)
+    while s < len(trace):
+        removed = np.zeros(n, bool)
+        for _, taken, _ in trace[:s]:
+            removed[taken[taken < n]] = True
+        upper = np.asarray(reach @ (~removed).astype(np.float32)).ravel()
+        chosen = int(trace[s][0])
+        cands: list[int] = []
+        for c in [int(t[0]) for t in trace[s + 1:]] + np.argsort(-upper, kind="stable")[:4 * alternatives].tolist():
+            if c != chosen and c not in cands and upper[c] > 0.5:
+                cands.append(int(c))
+        for c in cands[:alternatives]:
+            if time.monotonic() >= t_end:
+                info["time_capped"] = True
+                return best, trace, tried
+            check_cancel(cancel, "station optimisation")
+            tried += 1
+            tr: list = []
+            try:
+                sol = _plan_stations(layout, reach, poses, ref, world_at, admissible=admissible, trace=tr,
+                                     replay=(trace, s), force=c)
+            except SiteError:
+                continue
+            if len(sol[0]) > len(best[0]):
+                continue
+            sol = elim(sol)
+            if len(sol[0]) < len(best[0]):
+                log.debug("pilot: step %d, candidate %d first: %d stops (was %d)", s, c, len(sol[0]), len(best[0]))
+                best, trace = sol, tr
+                break
+        s += 1
+    return best, trace, tried

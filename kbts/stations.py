@@ -198,8 +198,8 @@ EVAL_CHUNK = 48  # candidates whose gain is computed at once (then the rest is p
 
 def _plan_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, admissible=None,
                    cancel=None, progress=None, top_k: int = 300, pool: np.ndarray | None = None,
-                   trace: list | None = None, replay: tuple[list, int] | None = None
-                   ) -> tuple[list[int], list[np.ndarray], dict[int, list[int]]]:
+                   trace: list | None = None, replay: tuple[list, int] | None = None,
+                   force: int | None = None) -> tuple[list[int], list[np.ndarray], dict[int, list[int]]]:
     """Choose the stops by planning the build backwards, as unbuilding the finished walls.
 
     Start from every brick laid and the vehicle on the open site (``ref``). Each step picks the
@@ -227,6 +227,9 @@ def _plan_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, 
     candidates known admissible then), in unbuilding order; ``replay`` (a trace, m): start
     from its first m steps instead of choosing them again (the search's repair: the steps
     before the dropped stop was chosen stay as they were).
+
+    ``force``: the first step (after the replay) is this candidate when it is admissible and
+    can take bricks away (the search's rollouts, :func:`kbts.station_search.pilot_stations`).
 
     Returns (candidate index per stop, brick indices per stop in build order, stop -> lintel
     indices), in build order."""
@@ -321,6 +324,9 @@ def _plan_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, 
         ranked = np.flatnonzero(upper > 0.5)
         ranked = ranked[np.argsort(-upper[ranked], kind="stable")]
         pick = best_of(ranked[pool[ranked]], upper) if pool is not None else None
+        if force is not None:
+            pick = best_of(np.array([force], np.int64), upper) if upper[force] > 0.5 else None
+            force = None
         if pick is None:  # no pool stop can take anything away now: any stop (the repair)
             pick = best_of(ranked, upper)
         if pick is None:

@@ -186,3 +186,18 @@ def test_the_bound_counts_only_stops_the_vehicle_can_get_to():
     order, sets, _ = _plan_stations(layout, reach, poses, ref, world_at)
     assert len(order) >= honest
     _check_plan_valid(layout, reach, order, sets)
+
+
+def test_the_rollouts_alone_find_the_optimum():
+    """Without the elimination and the LNS, the rollouts over the unbuilding (A or B taken
+    first instead of C) find the two-stop plan: they change the sequence itself."""
+    layout, reach, poses, ref, world_at = _greedy_trap()
+    trace: list = []
+    greedy = _plan_stations(layout, reach, poses, ref, world_at, trace=trace)
+    assert len(greedy[0]) == 3
+    info: dict = {}
+    best, tried = optimise_stations(layout, reach, poses, ref, world_at, None, (*greedy, trace), time_budget=30.0,
+                                    max_repairs=0, info=info, eliminate=False)
+    assert tried == 0 and info["rollouts"] >= 1
+    assert sorted(best[0]) == [0, 1]
+    _check_plan_valid(layout, reach, best[0], best[1])
