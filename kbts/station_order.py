@@ -54,6 +54,8 @@ import time
 import numpy as np
 from scipy.sparse import coo_matrix, csr_matrix
 
+from kbts.station_levels import _Levels, latest_fit_failures
+
 log = logging.getLogger(__name__)
 
 ORDER_BRICKS = 160  # bricks of the first round's model (the rarest reached and a spread over the walls and courses)
@@ -192,32 +194,6 @@ def initial_rows(reach, count: int = ORDER_BRICKS) -> np.ndarray:
     return np.union1d(rare, np.arange(0, n, step))
 
 
-def latest_fit_failures(lv, allowed: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """:func:`kbts.station_search._latest_fit` that goes on past a failure: ((items,) the latest
-    stop per item, (F,) the items no allowed stop could take, each then put at the latest stop
-    its dependents allow as if it could, to find the failures further down too)."""
-    k_stops = allowed.shape[0]
-    out = np.full(lv.items, -1, np.int64)
-    dep = lv.dep
-    ks = np.arange(k_stops)[:, None]
-    failed = []
-    for items in lv.by_level:
-        ub = np.full(len(items), k_stops - 1, np.int64)
-        starts, ends = dep.indptr[items], dep.indptr[items + 1]
-        has = ends > starts
-        if has.any():
-            seg = np.concatenate([dep.indices[a:b] for a, b in zip(starts[has], ends[has])])
-            ub[has] = np.minimum.reduceat(out[seg], np.r_[0, np.cumsum(ends[has] - starts[has])[:-1]])
-        ub = np.maximum(ub, 0)
-        m = allowed[:, items] & (ks <= ub[None, :])
-        ok = m.any(axis=0)
-        got = k_stops - 1 - np.argmax(m[::-1], axis=0)
-        got[~ok] = ub[~ok]
-        failed.append(items[~ok])
-        out[items] = got
-    return out, np.concatenate(failed) if failed else np.zeros(0, np.int64)
-
-
 def check_sequence(lv, reach, poses, ref, world_at, admissible, seq: list[int], stop_ok=None):
     """Every item laid from the stops ``seq`` (candidate per stop) keeping the build order, and
     every stop free, connected to the open site and admissible in the world it leaves (the
@@ -258,7 +234,6 @@ def order_search(layout, reach, poses, ref, world_at, admissible, slots: int, re
     (:func:`kbts.station_bounds.access_restricted`). Returns (lower bound, how it was found,
     (order, sets, lintels dict) of a plan with that many stops or None)."""
     from kbts.station_bounds import support_closure
-    from kbts.station_search import _Levels
 
     if int(slots) < 1:
         raise ValueError(f"slots must be at least 1 (the stops of a known plan), got {slots}")

@@ -56,7 +56,8 @@ import numpy as np
 
 from kbts.site_types import SiteError
 from kbts.site_world import connected_to
-from kbts.stations import _drive_length, _plan_stations, _support_matrix
+from kbts.station_levels import _latest_fit, _Levels  # noqa: F401 (re-exported)
+from kbts.stations import _drive_length, _plan_stations
 from motion.progress import check_cancel
 
 log = logging.getLogger(__name__)
@@ -68,60 +69,6 @@ WINDOW = 3  # consecutive stops replaced by one fewer new ones (two candidates, 
 WINDOW_CANDIDATES = 10  # candidates reaching the most of the window's bricks
 WINDOW_PAIRS = 12  # ordered pairs of them tried per window (those covering what only the window reaches)
 ORDER_MAX_BRICKS = 600  # sites up to this many bricks also get the build-order MILP (kbts.station_order)
-
-
-class _Levels:
-    """The dependency order of the items (bricks 0..n-1, then lintels) once per layout: level 0
-    items have nothing resting on them (or laid after them), level l + 1 items only dependents
-    of level <= l. ``dep`` CSR: dep[s, i] = 1 when s must be laid before i."""
-
-    def __init__(self, layout):
-        sup, _ = _support_matrix(layout)
-        self.n = len(layout.bricks)
-        self.dep = sup.T.tocsr()
-        self.items = sup.shape[0]
-        dep = self.dep
-        ndep = np.diff(dep.indptr)
-        level = np.full(self.items, -1, np.int64)
-        left = ndep.copy()
-        sup_c = sup.tocsr()
-        frontier = np.flatnonzero(left == 0)
-        lv = 0
-        while len(frontier):
-            level[frontier] = lv
-            # each frontier item is one dependent fewer left for the items it rests on
-            rows = sup_c[frontier]
-            np.subtract.at(left, rows.indices, 1)
-            cand = np.unique(rows.indices)
-            frontier = cand[(left[cand] == 0) & (level[cand] < 0)]
-            lv += 1
-        if (level < 0).any():
-            raise SiteError("the build order has a cycle (an item rests on itself through others)",
-                            code="unreachable_bricks")
-        self.level = level
-        self.by_level = [np.flatnonzero(level == k) for k in range(lv)]
-
-
-def _latest_fit(lv: _Levels, allowed: np.ndarray) -> np.ndarray | None:
-    """(items,) the latest stop per item (module docstring), or None when no assignment exists.
-    ``allowed`` (K, items) bool: stop k may lay the item."""
-    k_stops = allowed.shape[0]
-    out = np.full(lv.items, -1, np.int64)
-    dep = lv.dep
-    ks = np.arange(k_stops)[:, None]
-    for items in lv.by_level:
-        ub = np.full(len(items), k_stops - 1, np.int64)
-        starts, ends = dep.indptr[items], dep.indptr[items + 1]
-        has = ends > starts
-        if has.any():
-            seg = np.concatenate([dep.indices[a:b] for a, b in zip(starts[has], ends[has])])
-            ub[has] = np.minimum.reduceat(out[seg], np.r_[0, np.cumsum(ends[has] - starts[has])[:-1]])
-        m = allowed[:, items] & (ks <= ub[None, :])
-        ok = m.any(axis=0)
-        if not ok.all():
-            return None
-        out[items] = k_stops - 1 - np.argmax(m[::-1], axis=0)
-    return out
 
 
 def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, admissible, order: list[int],
@@ -359,21 +306,24 @@ def _order_model(layout, reach, poses, ref, world_at, admissible, best, t_end, i
 
 PILOT_STEPS = 10  # the last unbuilding steps (the build's first stops) the rollouts try again
 PILOT_ALTERNATIVES = 6  # candidates tried per step (the later steps' stops, then those reaching the most bricks left)
+PILOT_WORK = 30_000  # bricks re-planned by the rollouts in all (each costs the bricks still standing at its step)
 
 
 def pilot_stations(layout, reach, poses, ref, world_at, admissible, best, trace, elim, t_end: float,
                    steps: int = PILOT_STEPS, alternatives: int = PILOT_ALTERNATIVES, info: dict | None = None,
-                   cancel=None):
+                   cancel=None, max_work: int = PILOT_WORK):
     """Rollouts over the unbuilding (the pilot method): at each of its last ``steps`` steps (the
     build's first stops, where the greedy is left with scraps), each of ``alternatives`` other
     candidates is taken first (:func:`kbts.stations._plan_stations` ``force``, the steps before
     replayed from ``trace``) and the unbuilding completed greedily; a completion with fewer
     stops (after the elimination ``elim``) replaces the incumbent and its trace. Deterministic:
-    bounded by the steps and alternatives, not the clock (``t_end`` is the safety cap).
+    bounded by the steps, the alternatives and ``max_work`` (bricks re-planned, summed over
+    the rollouts), not the clock (``t_end`` is the safety cap).
     Returns (best, trace, rollouts tried)."""
     info = info if info is not None else {}
     n = len(layout.bricks)
     tried = 0
+    work = 0
     s = max(0, len(trace) - steps)
     while s < len(trace):
         removed = np.zeros(n, bool)
@@ -386,6 +336,10 @@ def pilot_stations(layout, reach, poses, ref, world_at, admissible, best, trace,
             if c != chosen and c not in cands and upper[c] > 0.5:
                 cands.append(int(c))
         for c in cands[:alternatives]:
+            if work + (~removed).sum() > max_work:
+                info["pilot_work_spent"] = True
+                return best, trace, tried
+            work += int((~removed).sum())
             if time.monotonic() >= t_end:
                 info["time_capped"] = True
                 return best, trace, tried

@@ -1,0 +1,89 @@
+"""The dependency order of the items (bricks, then lintels) between stops and the latest fit of
+a fixed sequence of stops (:mod:`kbts.station_search`, :mod:`kbts.station_order`). Counts, no
+units."""
+from __future__ import annotations
+
+import numpy as np
+
+from kbts.site_types import SiteError
+from kbts.stations import _support_matrix
+
+
+class _Levels:
+    """The dependency order of the items (bricks 0..n-1, then lintels) once per layout: level 0
+    items have nothing resting on them (or laid after them), level l + 1 items only dependents
+    of level <= l. ``dep`` CSR: dep[s, i] = 1 when s must be laid before i."""
+
+    def __init__(self, layout):
+        sup, _ = _support_matrix(layout)
+        self.n = len(layout.bricks)
+        self.dep = sup.T.tocsr()
+        self.items = sup.shape[0]
+        dep = self.dep
+        ndep = np.diff(dep.indptr)
+        level = np.full(self.items, -1, np.int64)
+        left = ndep.copy()
+        sup_c = sup.tocsr()
+        frontier = np.flatnonzero(left == 0)
+        lv = 0
+        while len(frontier):
+            level[frontier] = lv
+            # each frontier item is one dependent fewer left for the items it rests on
+            rows = sup_c[frontier]
+            np.subtract.at(left, rows.indices, 1)
+            cand = np.unique(rows.indices)
+            frontier = cand[(left[cand] == 0) & (level[cand] < 0)]
+            lv += 1
+        if (level < 0).any():
+            raise SiteError("the build order has a cycle (an item rests on itself through others)",
+                            code="unreachable_bricks")
+        self.level = level
+        self.by_level = [np.flatnonzero(level == k) for k in range(lv)]
+
+
+def _latest_fit(lv: _Levels, allowed: np.ndarray) -> np.ndarray | None:
+    """(items,) the latest stop per item (module docstring), or None when no assignment exists.
+    ``allowed`` (K, items) bool: stop k may lay the item."""
+    k_stops = allowed.shape[0]
+    out = np.full(lv.items, -1, np.int64)
+    dep = lv.dep
+    ks = np.arange(k_stops)[:, None]
+    for items in lv.by_level:
+        ub = np.full(len(items), k_stops - 1, np.int64)
+        starts, ends = dep.indptr[items], dep.indptr[items + 1]
+        has = ends > starts
+        if has.any():
+            seg = np.concatenate([dep.indices[a:b] for a, b in zip(starts[has], ends[has])])
+            ub[has] = np.minimum.reduceat(out[seg], np.r_[0, np.cumsum(ends[has] - starts[has])[:-1]])
+        m = allowed[:, items] & (ks <= ub[None, :])
+        ok = m.any(axis=0)
+        if not ok.all():
+            return None
+        out[items] = k_stops - 1 - np.argmax(m[::-1], axis=0)
+    return out
+
+
+def latest_fit_failures(lv, allowed: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`kbts.station_search._latest_fit` that goes on past a failure: ((items,) the latest
+    stop per item, (F,) the items no allowed stop could take, each then put at the latest stop
+    its dependents allow as if it could, to find the failures further down too)."""
+    k_stops = allowed.shape[0]
+    out = np.full(lv.items, -1, np.int64)
+    dep = lv.dep
+    ks = np.arange(k_stops)[:, None]
+    failed = []
+    for items in lv.by_level:
+        ub = np.full(len(items), k_stops - 1, np.int64)
+        starts, ends = dep.indptr[items], dep.indptr[items + 1]
+        has = ends > starts
+        if has.any():
+            seg = np.concatenate([dep.indices[a:b] for a, b in zip(starts[has], ends[has])])
+            ub[has] = np.minimum.reduceat(out[seg], np.r_[0, np.cumsum(ends[has] - starts[has])[:-1]])
+        ub = np.maximum(ub, 0)
+        m = allowed[:, items] & (ks <= ub[None, :])
+        ok = m.any(axis=0)
+        got = k_stops - 1 - np.argmax(m[::-1], axis=0)
+        got[~ok] = ub[~ok]
+        failed.append(items[~ok])
+        out[items] = got
+    return out, np.concatenate(failed) if failed else np.zeros(0, np.int64)
