@@ -56,7 +56,7 @@ import numpy as np
 
 from kbts.site_types import SiteError
 from kbts.site_world import connected_to
-from kbts.station_levels import _latest_fit, _Levels  # noqa: F401 (re-exported)
+from kbts.station_levels import _latest_fit, _Levels, latest_fit_failures  # noqa: F401 (re-exported)
 from kbts.stations import _drive_length, _plan_stations
 from motion.progress import check_cancel
 
@@ -68,6 +68,8 @@ PAIR_SHIFT = 0  # the merged stop also tried up to this many stops before / afte
 WINDOW = 3  # consecutive stops replaced by one fewer new ones (two candidates, in either order)
 WINDOW_CANDIDATES = 10  # candidates reaching the most of the window's bricks
 WINDOW_PAIRS = 12  # ordered pairs of them tried per window (those covering what only the window reaches)
+FAR_PAIRS = 60  # two stops anywhere replaced by one new candidate: tries per sweep (far_pairs)
+FAR_FAIL_MAX = 400  # a single drop failing on more bricks than this is no partner
 ORDER_MAX_BRICKS = 600  # sites up to this many bricks also get the build-order MILP (kbts.station_order)
 
 
@@ -125,6 +127,7 @@ def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
                     row[:n] = reach_row_dense(int(c))
                     for pos in sorted({k, j - 1} | set(range(max(0, k - PAIR_SHIFT), min(len(seq), j - 1 + PAIR_SHIFT) + 1))):
                         yield old[:pos] + [-1] + old[pos:], np.insert(rest, pos, row, axis=0), seq[:pos] + [int(c)] + seq[pos:]
+        yield from far_pairs(k_stops, allowed)
         if WINDOW < 3:
             return
         for k in range(k_stops - WINDOW + 1):
@@ -150,6 +153,52 @@ def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
                 new_rows[0, :n], new_rows[1, :n] = rows_top[a], rows_top[b]
                 yield (old, np.concatenate([rest[:k], new_rows, rest[k:]]),
                        order[:k] + [int(top[a]), int(top[b])] + order[k + WINDOW:])
+
+    def far_pairs(k_stops, allowed):
+        """Two stops anywhere in the sequence dropped and one new candidate put where their
+        bricks are needed: the failures of dropping each alone (the bricks the latest fit could
+        not place, and the stop each was needed by) say what the new stop must reach and by
+        when; only candidates reaching both failure sets are tried, just before the earliest
+        stop that needs them (``FAR_PAIRS`` tries at most per sweep)."""
+        if FAR_PAIRS <= 0 or k_stops < 3:
+            return
+        fails = []
+        for k in range(k_stops):
+            a = np.delete(allowed, k, axis=0)
+            out, failed = latest_fit_failures(lv, a)
+            failed = failed[failed < n]
+            if len(failed) == 0 or len(failed) > FAR_FAIL_MAX:
+                fails.append(None)
+                continue
+            need_by = out[failed]  # index in the sequence without k
+            need_by = np.where(need_by >= k, need_by + 1, need_by)  # the original stop
+            cov = np.asarray(reach[:, failed].sum(axis=1)).ravel() >= len(failed) - 0.5
+            fails.append((failed, int(need_by.min()), set(np.flatnonzero(cov).tolist())))
+        pairs = []
+        for k in range(k_stops):
+            for j in range(k + 1, k_stops):
+                if fails[k] is None or fails[j] is None:
+                    continue
+                both = fails[k][2] & fails[j][2]
+                if both:
+                    pairs.append((len(fails[k][0]) + len(fails[j][0]), k, j, both))
+        pairs.sort(key=lambda p: (p[0], p[1], p[2]))
+        idx = list(range(k_stops))
+        done = 0
+        for _, k, j, both in pairs:
+            by = min(fails[k][1], fails[j][1])  # the new stop goes before this original stop
+            old = [i_ for i_ in idx if i_ not in (k, j)]
+            rest = np.delete(allowed, [k, j], axis=0)
+            seq = [c for i_, c in enumerate(order) if i_ not in (k, j)]
+            pos = sum(1 for i_ in old if i_ < by)
+            cands = sorted(both, key=lambda c: (-reach.indptr[c + 1] + reach.indptr[c], c))[:MERGE_CANDIDATES]
+            for c in cands:
+                if done >= FAR_PAIRS:
+                    return
+                done += 1
+                row = np.ones(lv.items, bool)
+                row[:n] = reach_row_dense(int(c))
+                yield old[:pos] + [-1] + old[pos:], np.insert(rest, pos, row, axis=0), seq[:pos] + [int(c)] + seq[pos:]
 
     def reach_row_dense(c: int) -> np.ndarray:
         r = np.zeros(n, bool)
@@ -277,7 +326,8 @@ def optimise_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_a
         if info["time_capped"]:
             break
     info.setdefault("rollouts", 0)
-    if best_trace is not None and len(best[0]) > lower and not info["time_capped"]:
+    if best_trace is not None and len(best[0]) > lower and not info["time_capped"] \
+            and len(layout.bricks) <= PILOT_MAX_BRICKS:
         best, best_trace, rolled = pilot_stations(layout, reach, poses, ref, world_at, admissible, best, best_trace,
                                                   elim, t_end, info=info, cancel=cancel)
         info["rollouts"] = rolled
@@ -307,6 +357,7 @@ def _order_model(layout, reach, poses, ref, world_at, admissible, best, t_end, i
 PILOT_STEPS = 10  # the last unbuilding steps (the build's first stops) the rollouts try again
 PILOT_ALTERNATIVES = 6  # candidates tried per step (the later steps' stops, then those reaching the most bricks left)
 PILOT_WORK = 30_000  # bricks re-planned by the rollouts in all (each costs the bricks still standing at its step)
+PILOT_MAX_BRICKS = 5000  # rollouts on sites up to this many bricks (house, 10,933: 40 rollouts, 112 s CPU, no fewer stops)
 
 
 def pilot_stations(layout, reach, poses, ref, world_at, admissible, best, trace, elim, t_end: float,
