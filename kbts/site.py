@@ -35,8 +35,9 @@ and the robot. Output: a :class:`SitePlan`.
    >= 3 reflectors visible past the walls standing then, GDOP within the error budget's
    limit), with reflector posts proposed where the plan's do not suffice
    (``options.reflectors``). Then the search over the greedy's stops
-   (:mod:`kbts.station_search`: stop elimination, exact per try, then a large-neighbourhood
-   search), bounded by a work budget (``options.optimise_repairs``: the same stations on any
+   (:mod:`kbts.station_search`: stop elimination, exact per try, a large-neighbourhood
+   search, rollouts over the unbuilding; on small sites the build-order MILP of
+   :mod:`kbts.station_order`, whose bound raises the site's when higher), bounded by a work budget (``options.optimise_repairs``: the same stations on any
    machine) with ``options.optimise_seconds`` only a safety cap, warned about when hit.
 5. **Pallets** (``"auto"``): when a stop needs bricks of a type and no pallet of that type with
    bricks left is reachable, a full pallet is put beside the vehicle, in front of or behind it

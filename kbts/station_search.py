@@ -1,13 +1,17 @@
 """The search over the greedy's stations (:mod:`kbts.stations`, issue 17 §1): fewer stops by
-eliminating stops from the sequence (exact per try), then a large-neighbourhood search. Frames:
-site frame [m, rad]; counts, no units.
+eliminating stops from the sequence (exact per try), a large-neighbourhood search, rollouts over
+the unbuilding, and on small sites the build-order MILP. Frames: site frame [m, rad]; counts, no
+units.
 
-**Why not a MILP over the whole problem.** The build order (a brick after the bricks and lintels
-it rests on, bonded corners), the vehicle's access (never walled in: the world changes as the
-walls rise) and localisation (reflectors hidden as the walls rise) make the exact model
+**Why not one MILP over the whole problem.** The build order (a brick after the bricks and
+lintels it rests on, bonded corners), the vehicle's access (never walled in: the world changes
+as the walls rise) and localisation (reflectors hidden as the walls rise) make the exact model
 time-indexed (stop k x candidate x brick): a house's 10,900 bricks x 9,000 candidates x 30
-stops is far too large for a minute. The MILP (HiGHS) gives the honest lower bound instead
-(:func:`kbts.stations.cover_lower_bound`), where the order can be dropped.
+stops is far too large for a minute, and even the room's (1,920 bricks) LP relaxation is too
+weak to close in minutes. HiGHS gives the honest lower bound instead
+(:func:`kbts.stations.cover_lower_bound`), and on sites up to ``ORDER_MAX_BRICKS`` bricks the
+time-indexed model over a subset of the bricks (:mod:`kbts.station_order`), whose plan, checked
+exactly on every item, replaces the search's when it has fewer stops.
 
 **Stop elimination** (:func:`eliminate_stops`), what removes stops. For a *fixed* sequence of
 stops (candidate per stop) the question "can every item (brick or lintel) be laid without stop
@@ -22,11 +26,17 @@ walls grew (free, connected to the open site, :func:`kbts.site_world.connected_t
 conservative world) decide the deletion for every assignment at once: if the latest fit fails
 them, every assignment does. A stop is dropped when its deletion passes; consecutive stops at
 the same candidate become one. Besides single stops, two neighbouring stops replaced by one
-candidate (``PAIR_SPAN``, the ``MERGE_CANDIDATES`` reaching most of their bricks) are tried
-the same way. Tried fewest bricks first, until no stop can go (each try is
-an O(reach pairs of the stops) sweep plus a few access checks: milliseconds to a second).
-Measured: the room 8 -> 7 stops (one try), the greedy trap of the tests 3 -> 2; on the house
-the greedy's 32 stops admit none (570 of 572 tries fail the build order itself), 5 s CPU.
+candidate (``PAIR_SPAN``, the ``MERGE_CANDIDATES`` reaching most of their bricks), two stops
+anywhere replaced by one candidate put just before the first stop that needs their bricks
+(:func:`eliminate_stops` ``far_pairs``: from the bricks the latest fit could not place when
+each is dropped alone, and the stop each was needed by), and ``WINDOW`` consecutive stops by
+two new candidates are tried the same way. Tried fewest bricks first, until no stop can go
+(each try is an O(reach pairs of the stops) sweep plus a few access checks: milliseconds to a
+second). A stop is checked again when it is new or when some item it now lays was laid after
+its old stop (its walls may be higher). Measured: the room 8 -> 7 stops, the greedy trap of the
+tests 3 -> 2; on the house the greedy's 32 -> 31 (a far pair; 667 tries, 7 s CPU; single drops:
+570 of 572 fail on the build order itself, the bricks being reachable from other stops but only
+from stops after those that lay what rests on them).
 
 **Large-neighbourhood search** (:func:`optimise_stations`): destroy = drop one stop of the
 incumbent from the pool of stops (fewest bricks first: those are the ones another stop can most
@@ -40,10 +50,13 @@ elimination cannot; each repair costs about a greedy's tail (about a second on t
 stretches first, is left with scraps of the low courses) each of ``PILOT_ALTERNATIVES`` other
 candidates is taken first and the rest completed greedily; a completion with fewer stops wins.
 It changes which stop lays which brick and when, which the elimination cannot. Measured: the
-room 7 -> 5 stops (25 rollouts, 7 s CPU).
+room 7 -> 5 stops (25 rollouts, 7 s CPU); on the house 40 rollouts (112 s CPU) found none,
+so it runs on sites up to ``PILOT_MAX_BRICKS`` bricks, and within ``PILOT_WORK`` bricks
+re-planned.
 
 **Work budget, not the clock.** The search stops at the lower bound, when nothing improves, or
-after ``max_repairs`` repairs: the same plan gives the same stations on any machine. The time
+after ``max_repairs`` repairs, the rollouts after their steps and bricks, the MILP after its
+rounds and nodes: the same plan gives the same stations on any machine. The time
 cap (``time_budget`` [s]) is only a safety net; when it is hit, ``info["time_capped"]`` says so
 (and the site plan warns: the result then depends on the machine's speed).
 """
