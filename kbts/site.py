@@ -35,8 +35,9 @@ and the robot. Output: a :class:`SitePlan`.
    >= 3 reflectors visible past the walls standing then, GDOP within the error budget's
    limit), with reflector posts proposed where the plan's do not suffice
    (``options.reflectors``). Then the search over the greedy's stops
-   (:mod:`kbts.station_search`: stop elimination, exact per try, then a large-neighbourhood
-   search), bounded by a work budget (``options.optimise_repairs``: the same stations on any
+   (:mod:`kbts.station_search`: stop elimination, exact per try, a large-neighbourhood
+   search, rollouts over the unbuilding; on small sites the build-order MILP of
+   :mod:`kbts.station_order`, whose bound raises the site's when higher), bounded by a work budget (``options.optimise_repairs``: the same stations on any
    machine) with ``options.optimise_seconds`` only a safety cap, warned about when hit.
 5. **Pallets** (``"auto"``): when a stop needs bricks of a type and no pallet of that type with
    bricks left is reachable, a full pallet is put beside the vehicle, in front of or behind it
@@ -215,6 +216,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
     def choose(reach) -> tuple[list[int], list[np.ndarray], dict[int, list[int]], dict]:
         """Stations (greedy, then the search): (candidate per stop, bricks per stop, stop ->
         lintels, the search's figures)."""
+        nonlocal lower, bound_how
         t0 = time.perf_counter()
         trace: list = []
         try:
@@ -246,13 +248,15 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
         else:
             best, tried = greedy, 0
         phase["optimise"] = time.perf_counter() - t0
+        if info.get("order_bound", 0) > lower:  # the build-order MILP of a small site (kbts.station_order)
+            lower, bound_how = info["order_bound"], info["order_bound_by"]
         if info["time_capped"]:
             base_warnings.append(f"the station search stopped at its time cap (options.site.optimise_seconds = "
                                  f"{opts.optimise_seconds:g} s) before its work budget ({opts.optimise_repairs} "
                                  "repairs): these stations depend on this machine's speed")
         search = {"greedy_stations": len(greedy[0]), "stations": len(best[0]), "repairs_tried": tried,
                   "eliminated": info["eliminated"], "elimination_tries": info["elimination_tries"],
-                  "time_capped": info["time_capped"],
+                  "time_capped": info["time_capped"], "rollouts": info.get("rollouts", 0),
                   "lower_bound": lower, "lower_bound_by": bound_how, "wall_over_stretch": lower_stretch}
         log.info("stations: greedy %d, after the search %d (%d repairs), lower bound %d (%s)",
                  len(greedy[0]), len(best[0]), tried, lower, bound_how)

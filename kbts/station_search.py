@@ -1,13 +1,17 @@
 """The search over the greedy's stations (:mod:`kbts.stations`, issue 17 §1): fewer stops by
-eliminating stops from the sequence (exact per try), then a large-neighbourhood search. Frames:
-site frame [m, rad]; counts, no units.
+eliminating stops from the sequence (exact per try), a large-neighbourhood search, rollouts over
+the unbuilding, and on small sites the build-order MILP. Frames: site frame [m, rad]; counts, no
+units.
 
-**Why not a MILP over the whole problem.** The build order (a brick after the bricks and lintels
-it rests on, bonded corners), the vehicle's access (never walled in: the world changes as the
-walls rise) and localisation (reflectors hidden as the walls rise) make the exact model
+**Why not one MILP over the whole problem.** The build order (a brick after the bricks and
+lintels it rests on, bonded corners), the vehicle's access (never walled in: the world changes
+as the walls rise) and localisation (reflectors hidden as the walls rise) make the exact model
 time-indexed (stop k x candidate x brick): a house's 10,900 bricks x 9,000 candidates x 30
-stops is far too large for a minute. The MILP (HiGHS) gives the honest lower bound instead
-(:func:`kbts.stations.cover_lower_bound`), where the order can be dropped.
+stops is far too large for a minute, and even the room's (1,920 bricks) LP relaxation is too
+weak to close in minutes. HiGHS gives the honest lower bound instead
+(:func:`kbts.stations.cover_lower_bound`), and on sites up to ``ORDER_MAX_BRICKS`` bricks the
+time-indexed model over a subset of the bricks (:mod:`kbts.station_order`), whose plan, checked
+exactly on every item, replaces the search's when it has fewer stops.
 
 **Stop elimination** (:func:`eliminate_stops`), what removes stops. For a *fixed* sequence of
 stops (candidate per stop) the question "can every item (brick or lintel) be laid without stop
@@ -22,11 +26,17 @@ walls grew (free, connected to the open site, :func:`kbts.site_world.connected_t
 conservative world) decide the deletion for every assignment at once: if the latest fit fails
 them, every assignment does. A stop is dropped when its deletion passes; consecutive stops at
 the same candidate become one. Besides single stops, two neighbouring stops replaced by one
-candidate (``PAIR_SPAN``, the ``MERGE_CANDIDATES`` reaching most of their bricks) are tried
-the same way. Tried fewest bricks first, until no stop can go (each try is
-an O(reach pairs of the stops) sweep plus a few access checks: milliseconds to a second).
-Measured: the room 8 -> 7 stops (one try), the greedy trap of the tests 3 -> 2; on the house
-the greedy's 32 stops admit none (570 of 572 tries fail the build order itself), 5 s CPU.
+candidate (``PAIR_SPAN``, the ``MERGE_CANDIDATES`` reaching most of their bricks), two stops
+anywhere replaced by one candidate put just before the first stop that needs their bricks
+(:func:`eliminate_stops` ``far_pairs``: from the bricks the latest fit could not place when
+each is dropped alone, and the stop each was needed by), and ``WINDOW`` consecutive stops by
+two new candidates are tried the same way. Tried fewest bricks first, until no stop can go
+(each try is an O(reach pairs of the stops) sweep plus a few access checks: milliseconds to a
+second). A stop is checked again when it is new or when some item it now lays was laid after
+its old stop (its walls may be higher). Measured: the room 8 -> 7 stops, the greedy trap of the
+tests 3 -> 2; on the house the greedy's 32 -> 31 (a far pair; 667 tries, 7 s CPU; single drops:
+570 of 572 fail on the build order itself, the bricks being reachable from other stops but only
+from stops after those that lay what rests on them).
 
 **Large-neighbourhood search** (:func:`optimise_stations`): destroy = drop one stop of the
 incumbent from the pool of stops (fewest bricks first: those are the ones another stop can most
@@ -35,8 +45,18 @@ candidate only where no pool stop can take bricks away (the unbuilding's trace i
 to where the dropped stop was first chosen). It can change the sequence, which the
 elimination cannot; each repair costs about a greedy's tail (about a second on the house).
 
+**Rollouts** (:func:`pilot_stations`, the pilot method): at each of the unbuilding's last
+``PILOT_STEPS`` steps (the build's first stops: where the greedy, having taken the big
+stretches first, is left with scraps of the low courses) each of ``PILOT_ALTERNATIVES`` other
+candidates is taken first and the rest completed greedily; a completion with fewer stops wins.
+It changes which stop lays which brick and when, which the elimination cannot. Measured: the
+room 7 -> 5 stops (25 rollouts, 7 s CPU); on the house 40 rollouts (112 s CPU) found none,
+so it runs on sites up to ``PILOT_MAX_BRICKS`` bricks, and within ``PILOT_WORK`` bricks
+re-planned.
+
 **Work budget, not the clock.** The search stops at the lower bound, when nothing improves, or
-after ``max_repairs`` repairs: the same plan gives the same stations on any machine. The time
+after ``max_repairs`` repairs, the rollouts after their steps and bricks, the MILP after its
+rounds and nodes: the same plan gives the same stations on any machine. The time
 cap (``time_budget`` [s]) is only a safety net; when it is hit, ``info["time_capped"]`` says so
 (and the site plan warns: the result then depends on the machine's speed).
 """
@@ -49,67 +69,21 @@ import numpy as np
 
 from kbts.site_types import SiteError
 from kbts.site_world import connected_to
-from kbts.stations import _drive_length, _plan_stations, _support_matrix
+from kbts.station_levels import _latest_fit, _Levels, latest_fit_failures  # noqa: F401 (re-exported)
+from kbts.stations import _drive_length, _plan_stations
 from motion.progress import check_cancel
 
 log = logging.getLogger(__name__)
 
 PAIR_SPAN = 1  # stops k, k + 1..k + PAIR_SPAN are tried as a pair replaced by one candidate (room, house: spans 2-3 found nothing more, at 2-3x the tries)
 MERGE_CANDIDATES = 3  # candidates tried for a pair (reaching the most of both stops' bricks)
-
-
-class _Levels:
-    """The dependency order of the items (bricks 0..n-1, then lintels) once per layout: level 0
-    items have nothing resting on them (or laid after them), level l + 1 items only dependents
-    of level <= l. ``dep`` CSR: dep[s, i] = 1 when s must be laid before i."""
-
-    def __init__(self, layout):
-        sup, _ = _support_matrix(layout)
-        self.n = len(layout.bricks)
-        self.dep = sup.T.tocsr()
-        self.items = sup.shape[0]
-        dep = self.dep
-        ndep = np.diff(dep.indptr)
-        level = np.full(self.items, -1, np.int64)
-        left = ndep.copy()
-        sup_c = sup.tocsr()
-        frontier = np.flatnonzero(left == 0)
-        lv = 0
-        while len(frontier):
-            level[frontier] = lv
-            # each frontier item is one dependent fewer left for the items it rests on
-            rows = sup_c[frontier]
-            np.subtract.at(left, rows.indices, 1)
-            cand = np.unique(rows.indices)
-            frontier = cand[(left[cand] == 0) & (level[cand] < 0)]
-            lv += 1
-        if (level < 0).any():
-            raise SiteError("the build order has a cycle (an item rests on itself through others)",
-                            code="unreachable_bricks")
-        self.level = level
-        self.by_level = [np.flatnonzero(level == k) for k in range(lv)]
-
-
-def _latest_fit(lv: _Levels, allowed: np.ndarray) -> np.ndarray | None:
-    """(items,) the latest stop per item (module docstring), or None when no assignment exists.
-    ``allowed`` (K, items) bool: stop k may lay the item."""
-    k_stops = allowed.shape[0]
-    out = np.full(lv.items, -1, np.int64)
-    dep = lv.dep
-    ks = np.arange(k_stops)[:, None]
-    for items in lv.by_level:
-        ub = np.full(len(items), k_stops - 1, np.int64)
-        starts, ends = dep.indptr[items], dep.indptr[items + 1]
-        has = ends > starts
-        if has.any():
-            seg = np.concatenate([dep.indices[a:b] for a, b in zip(starts[has], ends[has])])
-            ub[has] = np.minimum.reduceat(out[seg], np.r_[0, np.cumsum(ends[has] - starts[has])[:-1]])
-        m = allowed[:, items] & (ks <= ub[None, :])
-        ok = m.any(axis=0)
-        if not ok.all():
-            return None
-        out[items] = k_stops - 1 - np.argmax(m[::-1], axis=0)
-    return out
+PAIR_SHIFT = 0  # the merged stop also tried up to this many stops before / after the pair's positions (house, span 2, shift 3: 1331 tries, none passes)
+WINDOW = 3  # consecutive stops replaced by one fewer new ones (two candidates, in either order)
+WINDOW_CANDIDATES = 10  # candidates reaching the most of the window's bricks
+WINDOW_PAIRS = 12  # ordered pairs of them tried per window (those covering what only the window reaches)
+FAR_PAIRS = 60  # two stops anywhere replaced by one new candidate: tries per sweep (far_pairs)
+FAR_FAIL_MAX = 400  # a single drop failing on more bricks than this is no partner
+ORDER_MAX_BRICKS = 600  # sites up to this many bricks also get the build-order MILP (kbts.station_order)
 
 
 def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, admissible, order: list[int],
@@ -139,10 +113,13 @@ def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
         return checked[key]
 
     def moves(k_stops, allowed, sizes):
-        """(stop dropped, allowed rows of the new sequence, the new sequence) to try: each stop
-        dropped (fewest bricks first), then pairs of nearby stops replaced by one candidate."""
+        """(the old stop of each new one, -1 for a new candidate; allowed rows of the new
+        sequence; the new sequence) to try: each stop dropped (fewest bricks first), then pairs
+        of nearby stops replaced by one candidate, then ``WINDOW`` consecutive stops by
+        ``WINDOW`` - 1 new ones."""
+        idx = list(range(k_stops))
         for k in sorted(range(k_stops), key=lambda k: (sizes[k], k)):
-            yield k, np.delete(allowed, k, axis=0), [c for j, c in enumerate(order) if j != k]
+            yield idx[:k] + idx[k + 1:], np.delete(allowed, k, axis=0), [c for j, c in enumerate(order) if j != k]
         for span in range(1, PAIR_SPAN + 1):
             for k in range(k_stops - span):
                 j = k + span
@@ -157,11 +134,84 @@ def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
                 cands = cands[np.argsort(-(reach[cands] @ both.astype(np.float32)), kind="stable")][:MERGE_CANDIDATES]
                 rest = np.delete(allowed, [k, j], axis=0)
                 seq = [c for i_, c in enumerate(order) if i_ not in (k, j)]
+                old = [i_ for i_ in idx if i_ not in (k, j)]
                 for c in cands:
                     row = np.ones(lv.items, bool)
                     row[:n] = reach_row_dense(int(c))
-                    for pos in (k, j - 1):
-                        yield (k, j, pos), np.insert(rest, pos, row, axis=0), seq[:pos] + [int(c)] + seq[pos:]
+                    for pos in sorted({k, j - 1} | set(range(max(0, k - PAIR_SHIFT), min(len(seq), j - 1 + PAIR_SHIFT) + 1))):
+                        yield old[:pos] + [-1] + old[pos:], np.insert(rest, pos, row, axis=0), seq[:pos] + [int(c)] + seq[pos:]
+        yield from far_pairs(k_stops, allowed)
+        if WINDOW < 3:
+            return
+        for k in range(k_stops - WINDOW + 1):
+            win = list(range(k, k + WINDOW))
+            inwin = np.isin(cur[:n], win)
+            rest = np.delete(allowed, win, axis=0)
+            need = inwin & ~rest[:, :n].any(axis=0)  # only the window's stops reach these now
+            want = need if need.any() else inwin
+            got = np.asarray(reach @ want.astype(np.float32)).ravel()
+            top = np.argsort(-got, kind="stable")[:WINDOW_CANDIDATES]
+            top = top[got[top] > 0.5]
+            if len(top) < 2:
+                continue
+            rows_top = reach[top].toarray() > 0
+            w_cov = rows_top[:, inwin].sum(axis=1)
+            nd = rows_top[:, need]
+            pairs = [(a, b) for a in range(len(top)) for b in range(len(top))
+                     if a != b and (nd[a] | nd[b]).all()]
+            pairs.sort(key=lambda p: (-(w_cov[p[0]] + w_cov[p[1]]), p))
+            old = idx[:k] + [-1] * (WINDOW - 1) + idx[k + WINDOW:]
+            for a, b in pairs[:WINDOW_PAIRS]:
+                new_rows = np.ones((WINDOW - 1, lv.items), bool)
+                new_rows[0, :n], new_rows[1, :n] = rows_top[a], rows_top[b]
+                yield (old, np.concatenate([rest[:k], new_rows, rest[k:]]),
+                       order[:k] + [int(top[a]), int(top[b])] + order[k + WINDOW:])
+
+    def far_pairs(k_stops, allowed):
+        """Two stops anywhere in the sequence dropped and one new candidate put where their
+        bricks are needed: the failures of dropping each alone (the bricks the latest fit could
+        not place, and the stop each was needed by) say what the new stop must reach and by
+        when; only candidates reaching both failure sets are tried, just before the earliest
+        stop that needs them (``FAR_PAIRS`` tries at most per sweep)."""
+        if FAR_PAIRS <= 0 or k_stops < 3:
+            return
+        fails = []
+        for k in range(k_stops):
+            a = np.delete(allowed, k, axis=0)
+            out, failed = latest_fit_failures(lv, a)
+            failed = failed[failed < n]
+            if len(failed) == 0 or len(failed) > FAR_FAIL_MAX:
+                fails.append(None)
+                continue
+            need_by = out[failed]  # index in the sequence without k
+            need_by = np.where(need_by >= k, need_by + 1, need_by)  # the original stop
+            cov = np.asarray(reach[:, failed].sum(axis=1)).ravel() >= len(failed) - 0.5
+            fails.append((failed, int(need_by.min()), set(np.flatnonzero(cov).tolist())))
+        pairs = []
+        for k in range(k_stops):
+            for j in range(k + 1, k_stops):
+                if fails[k] is None or fails[j] is None:
+                    continue
+                both = fails[k][2] & fails[j][2]
+                if both:
+                    pairs.append((len(fails[k][0]) + len(fails[j][0]), k, j, both))
+        pairs.sort(key=lambda p: (p[0], p[1], p[2]))
+        idx = list(range(k_stops))
+        done = 0
+        for _, k, j, both in pairs:
+            by = min(fails[k][1], fails[j][1])  # the new stop goes before this original stop
+            old = [i_ for i_ in idx if i_ not in (k, j)]
+            rest = np.delete(allowed, [k, j], axis=0)
+            seq = [c for i_, c in enumerate(order) if i_ not in (k, j)]
+            pos = sum(1 for i_ in old if i_ < by)
+            cands = sorted(both, key=lambda c: (-reach.indptr[c + 1] + reach.indptr[c], c))[:MERGE_CANDIDATES]
+            for c in cands:
+                if done >= FAR_PAIRS:
+                    return
+                done += 1
+                row = np.ones(lv.items, bool)
+                row[:n] = reach_row_dense(int(c))
+                yield old[:pos] + [-1] + old[pos:], np.insert(rest, pos, row, axis=0), seq[:pos] + [int(c)] + seq[pos:]
 
     def reach_row_dense(c: int) -> np.ndarray:
         r = np.zeros(n, bool)
@@ -175,7 +225,7 @@ def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
         allowed = np.ones((k_stops, lv.items), bool)
         allowed[:, :n] = reach[order].toarray() > 0
         sizes = np.bincount(cur[:n], minlength=k_stops)
-        for move, a, seq in moves(k_stops, allowed, sizes):
+        for old_of, a, seq in moves(k_stops, allowed, sizes):
             if tries >= max_tries or (t_end is not None and time.monotonic() >= t_end):
                 if info is not None and tries < max_tries:
                     info["time_capped"] = True
@@ -185,31 +235,20 @@ def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
             fit = _latest_fit(lv, a)
             if fit is None:
                 continue
-            # the old stop index of each new one (the merged stop: its position's)
-            if isinstance(move, tuple):
-                k, j, pos = move
-                old_of = [i_ for i_ in range(k_stops) if i_ not in (k, j)]
-                old_of.insert(pos, k if pos == k else j)
-            else:
-                old_of = [i_ for i_ in range(k_stops) if i_ != move]
-            old_of = np.asarray(old_of)
-            # an item's old stop in new indices: the first new stop at or after its old one
-            new_pos = np.searchsorted(old_of, cur)
+            # a stop is checked again when it is new, or when the walls it leaves may be higher
+            # than before: some item laid by it in the new fit was laid after its old stop
+            old_arr = np.asarray(old_of, np.int64)
+            last = np.full(len(seq), -1, np.int64)
+            np.maximum.at(last, fit, cur)
+            grew = (old_arr < 0) | (np.maximum.accumulate(last) > old_arr)
             ok = True
-            grew = np.zeros(len(seq) + 1, np.int64)
-            moved = fit < new_pos
-            np.add.at(grew, fit[moved], 1)
-            np.add.at(grew, np.minimum(new_pos[moved], len(seq)), -1)
-            grew = np.cumsum(grew)[:len(seq)] > 0
-            if isinstance(move, tuple):
-                grew[move[2]] = True  # the new stop itself
             for jj in np.flatnonzero(grew):
                 if not stop_ok(seq[jj], fit[:n] <= jj):
                     ok = False
                     break
             if not ok:
                 continue
-            log.debug("elimination: %s, %d stops left", move, len(seq))
+            log.debug("elimination: %s, %d stops left", old_of, len(seq))
             order = seq
             cur = fit
             # consecutive stops at the same candidate are one stop
@@ -299,4 +338,89 @@ def optimise_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_a
                 break
         if info["time_capped"]:
             break
+    info.setdefault("rollouts", 0)
+    if best_trace is not None and len(best[0]) > lower and not info["time_capped"] \
+            and len(layout.bricks) <= PILOT_MAX_BRICKS:
+        best, best_trace, rolled = pilot_stations(layout, reach, poses, ref, world_at, admissible, best, best_trace,
+                                                  elim, t_end, info=info, cancel=cancel)
+        info["rollouts"] = rolled
+    if len(layout.bricks) <= ORDER_MAX_BRICKS and len(best[0]) > lower and not info["time_capped"]:
+        best = _order_model(layout, reach, poses, ref, world_at, admissible, best, t_end, info, elim)
     return best, tried
+
+
+def _order_model(layout, reach, poses, ref, world_at, admissible, best, t_end, info, elim):
+    """The build-order MILP (:mod:`kbts.station_order`) on a small site: its bound
+    (``info["order_bound"]``, ``info["order_bound_by"]``) and its plan when it has fewer stops."""
+    from kbts.station_bounds import access_restricted
+    from kbts.station_order import order_search
+
+    def restrict(rows, rt):
+        return access_restricted(layout, rt, rows, poses, ref, world_at, admissible)
+
+    lb, how, plan = order_search(layout, reach, poses, ref, world_at, admissible, len(best[0]), restrict=restrict,
+                                 time_limit=max(t_end - time.monotonic(), 0.0), info=info)
+    info["order_bound"], info["order_bound_by"] = lb, how
+    if plan is not None and len(plan[0]) < len(best[0]):
+        log.debug("build-order MILP: %d stops (was %d)", len(plan[0]), len(best[0]))
+        best = elim(plan)
+    return best
+
+
+PILOT_STEPS = 10  # the last unbuilding steps (the build's first stops) the rollouts try again
+PILOT_ALTERNATIVES = 6  # candidates tried per step (the later steps' stops, then those reaching the most bricks left)
+PILOT_WORK = 30_000  # bricks re-planned by the rollouts in all (each costs the bricks still standing at its step)
+PILOT_MAX_BRICKS = 5000  # rollouts on sites up to this many bricks (house, 10,933: 40 rollouts, 112 s CPU, no fewer stops)
+
+
+def pilot_stations(layout, reach, poses, ref, world_at, admissible, best, trace, elim, t_end: float,
+                   steps: int = PILOT_STEPS, alternatives: int = PILOT_ALTERNATIVES, info: dict | None = None,
+                   cancel=None, max_work: int = PILOT_WORK):
+    """Rollouts over the unbuilding (the pilot method): at each of its last ``steps`` steps (the
+    build's first stops, where the greedy is left with scraps), each of ``alternatives`` other
+    candidates is taken first (:func:`kbts.stations._plan_stations` ``force``, the steps before
+    replayed from ``trace``) and the unbuilding completed greedily; a completion with fewer
+    stops (after the elimination ``elim``) replaces the incumbent and its trace. Deterministic:
+    bounded by the steps, the alternatives and ``max_work`` (bricks re-planned, summed over
+    the rollouts), not the clock (``t_end`` is the safety cap).
+    Returns (best, trace, rollouts tried)."""
+    info = info if info is not None else {}
+    n = len(layout.bricks)
+    tried = 0
+    work = 0
+    s = max(0, len(trace) - steps)
+    while s < len(trace):
+        removed = np.zeros(n, bool)
+        for _, taken, _ in trace[:s]:
+            removed[taken[taken < n]] = True
+        upper = np.asarray(reach @ (~removed).astype(np.float32)).ravel()
+        chosen = int(trace[s][0])
+        cands: list[int] = []
+        for c in [int(t[0]) for t in trace[s + 1:]] + np.argsort(-upper, kind="stable")[:4 * alternatives].tolist():
+            if c != chosen and c not in cands and upper[c] > 0.5:
+                cands.append(int(c))
+        for c in cands[:alternatives]:
+            if work + (~removed).sum() > max_work:
+                info["pilot_work_spent"] = True
+                return best, trace, tried
+            work += int((~removed).sum())
+            if time.monotonic() >= t_end:
+                info["time_capped"] = True
+                return best, trace, tried
+            check_cancel(cancel, "station optimisation")
+            tried += 1
+            tr: list = []
+            try:
+                sol = _plan_stations(layout, reach, poses, ref, world_at, admissible=admissible, trace=tr,
+                                     replay=(trace, s), force=c)
+            except SiteError:
+                continue
+            if len(sol[0]) > len(best[0]):
+                continue
+            sol = elim(sol)
+            if len(sol[0]) < len(best[0]):
+                log.debug("pilot: step %d, candidate %d first: %d stops (was %d)", s, c, len(sol[0]), len(best[0]))
+                best, trace = sol, tr
+                break
+        s += 1
+    return best, trace, tried
