@@ -17,7 +17,8 @@ Bonds (course 1 is the lowest; "odd" courses are 1, 3, 5, ...):
   n*(l+j) - j has n full bricks in odd courses and n-1 full plus two halves in even ones.
 - ``stack``: stretchers, no shift (perpends line up by design).
 - ``header``: headers; even courses shifted half a header (a quarter brick).
-- ``english``: odd courses stretchers, even courses headers shifted a quarter brick.
+- ``english``: odd courses stretchers, even courses headers shifted a quarter brick; a wall one
+  and a half bricks thick is laid in two bands per course instead (:mod:`kbts.bond_bands`).
 - ``flemish``: stretcher and header alternating in each course; even courses shifted half a
   period, so each header sits centred on the stretcher below.
 
