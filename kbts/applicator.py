@@ -110,9 +110,14 @@ class StationEstimate:
             out[nm] = float(np.mean(ret + t[1 + 2 * i] + t[2 + 2 * i]))
         return out
 
-    def best(self, picks) -> tuple[float, str]:
-        """(the least mean transfers per brick [s], its mount; the default mount on ties)."""
+    def best(self, picks, allowed=None) -> tuple[float, str]:
+        """(the least mean transfers per brick [s], its mount; the default mount on ties).
+        ``allowed``: mount name -> False where the applicator cannot be clamped at this station
+        (its body would meet the masonry, :func:`kbts.applicator_body.mount_clearance`); such a
+        mount costs inf, as :func:`choose_mount` will not take it."""
         costs = self.costs(picks)
+        if allowed is not None:
+            costs = {n: (c if allowed(n) else math.inf) for n, c in costs.items()}
         default = self.robot.mortar_applicator.default
         name = min(costs, key=lambda n: (costs[n], n != default))
         return costs[name], name

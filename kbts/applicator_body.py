@@ -59,3 +59,21 @@ def applicator_hits(layout, plan, platform, pose, station, pass_length: float, b
             world.add(*_lintel_box(lt), f"lintel {lt.id}")
     hits = mine.hits(world, limit=1)
     return world.names[hits[0][1]] if hits else None
+
+
+def mount_clearance(layout, plan, robot, pose, pass_length: float, brick_height: float):
+    """mount name -> True when the applicator's body on that deck mount of ``robot``'s
+    description is clear of the plan's masonry (:func:`applicator_hits`) for the vehicle at
+    ``pose`` (x, y, yaw) [m, rad]; each mount checked once, when first asked. What the site
+    planner weighs pallet spots with (:func:`kbts.pallet_place._place_pallet`): the program
+    clamps the applicator only on a clear mount (:func:`kbts.applicator.choose_mount`), so a
+    spot that is short only with a blocked mount is not short at all."""
+    app, platform = robot.mortar_applicator, robot.platform
+    seen: dict[str, bool] = {}
+
+    def clear(name: str) -> bool:
+        if name not in seen:
+            seen[name] = applicator_hits(layout, plan, platform, pose, app.in_arm_frame(name, platform.arm_base),
+                                         pass_length, brick_height, app.body, app.body_gap) is None
+        return seen[name]
+    return clear

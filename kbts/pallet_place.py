@@ -181,7 +181,7 @@ def arm_clear_of(points: tuple[np.ndarray, np.ndarray], pallet: PlacedPallet, st
 def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint: Footprint,
                   base_map: SiteMap, pallets: list[PlacedPallet], arm, platform,
                   brick_height: float, number: int, drivable=None, work: np.ndarray | None = None,
-                  robot=None) -> tuple[PlacedPallet, bool]:
+                  robot=None, mount_clear=None) -> tuple[PlacedPallet, bool]:
     """A new full pallet of ``brick_type`` beside station k (see the module docstring):
     inside the boundary, off every wall footprint (with margin) and obstacle, ``PALLET_GAP``
     from the pallets then on site and from the vehicle at stop k, every slot within the arm's
@@ -190,7 +190,9 @@ def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint
     from it) and ``robot``, also clear of the arm placing them (:func:`arm_clear_of`), and of
     the admissible spots the one with the shortest estimated transfers
     (:data:`kbts.applicator.RULE_PALLET`: pallet, applicator mount and wall close together
-    around the column); without, the first admissible spot (:data:`RULE_PALLET_REACH`).
+    around the column), over the mounts ``mount_clear`` (name -> bool,
+    :func:`kbts.applicator_body.mount_clearance`; None: every mount) allows; without, the first
+    admissible spot (:data:`RULE_PALLET_REACH`).
     Returns (pallet, True); when only the drive condition fails everywhere, (pallet, False): it
     is set down after the vehicle has arrived and taken away before it leaves (the crew brings
     it; e.g. inside a room)."""
@@ -264,7 +266,7 @@ def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint
             if not good:
                 why["slots out of reach"] = why.get("slots out of reach", 0) + 1
                 continue
-            cost, mount = est.best(slot_poses(cand, brick_height, np.minimum(kw, cand.capacity - 1)))
+            cost, mount = est.best(slot_poses(cand, brick_height, np.minimum(kw, cand.capacity - 1)), mount_clear)
             admissible.append((cost, len(admissible), cand, mount))
     if not admissible:
         raise SiteError(f"no free spot for a pallet of {brick_type} within reach of the station at "

@@ -88,6 +88,7 @@ import numpy as np
 from scipy.sparse import csr_matrix
 
 from kbts.arm_collision import check_place_moves
+from kbts.applicator_body import mount_clearance
 from kbts.pallet_place import _place_pallet, validate_pallets
 from kbts.pallet_reuse import RULE_PALLET_KEPT, ReuseDecision, reuse_failure  # noqa: F401
 from kbts.reach import (arm_base_pose, estimate_peak_memory, reach_margins, reach_matrix,  # noqa: F401
@@ -387,9 +388,11 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
             def drivable(cand: PlacedPallet) -> bool:
                 return drive_ok(k - 1, k, [cand]) and (k + 1 >= len(st_poses) or drive_ok(k, k + 1, [cand]))
 
-            work = work_of(k, t)  # weighs the spots (issue 18)
+            work = work_of(k, t)  # weighs the spots (issue 18), over the mounts clear of the masonry
+            clear = mount_clearance(layout, plan, robot, st_poses[k], catalog.brick(t).length, brick_h[t])
             p, stays = _place_pallet(k, t, catalog, st_poses, st_side, footprint, base_map, alive(k, True), arm,
-                                     platform, brick_h[t], len(pallets) + 1, drivable, work=work, robot=robot)
+                                     platform, brick_h[t], len(pallets) + 1, drivable, work=work, robot=robot,
+                                     mount_clear=clear)
             pallets.append(p)
             life[p.id] = [k, k]
             if not stays:

@@ -174,3 +174,52 @@ def test_the_simulated_cycle_passes_over_the_stations_mount(both):
     assert plan_params(ex, place).mortar_station == place.parameters.cycle.mortar_station
     ex.opt.params = {"mortar_station": (-0.2, -0.75, 0.2, 0.0)}
     assert plan_params(ex, place, mortar).mortar_station == (-0.2, -0.75, 0.2, 0.0)
+
+
+def test_the_estimate_weighs_only_mounts_the_program_may_clamp_on():
+    """A mount ruled out (its applicator body would meet the masonry) costs inf in the pallet
+    spot's estimate: the best of the others is taken, never cheaper than with every mount."""
+    from kbts.applicator import StationEstimate
+
+    st = (0.0, 0.0, 0.0)
+    ax = ROBOT.platform.arm_base[0]
+    places = np.array([[ax + x, 0.85, 0.05, 0.0] for x in np.linspace(-0.4, 1.2, 6)])
+    picks = np.array([[ax + 1.4, 0.0, 0.8, 0.0]] * 6)
+    est = StationEstimate(ROBOT, st, places)
+    free_cost, free_mount = est.best(picks[est.index])
+    cost, mount = est.best(picks[est.index], lambda name: name != free_mount)
+    assert mount != free_mount and cost >= free_cost - 1e-9
+    assert math.isinf(est.best(picks[est.index], lambda name: False)[0])
+
+
+def test_the_pallet_is_placed_for_the_mount_the_program_clamps_on():
+    """The pallet's note names the mount its estimate assumed: the one the program then
+    chooses at that station (site planning weighs only mounts clear of the masonry). On the
+    garden wall the front-left mount at S1 would meet the wall: the pallet was placed for it and
+    the program clamped on front-right, with the pallet in the wrong spot for that."""
+    from pathlib import Path
+
+    from kbts.pipeline import run_plan
+
+    doc = json.loads((Path(__file__).resolve().parents[2] / "data" / "walls" / "garden-wall.json").read_text())
+    out = run_plan(parse_plan(doc), CAT, robot=ROBOT)
+    chosen = {a["station"]: a["mount"] for a in out.program.applicators}
+    timed = [p for p in out.site.pallets if p.rule == RULE_PALLET]
+    assert timed
+    for p in timed:
+        first = out.site.pallet_life[p.id][0]
+        assert f"on mount {chosen[first]}," in p.note, (p.id, p.note, chosen)
+
+
+def test_mount_clearance_agrees_with_the_body_check(both):
+    from kbts.applicator_body import applicator_hits, mount_clearance
+
+    plan, layout, timed, _ = both
+    st = timed.stations[0]
+    pose = (st.x, st.y, st.yaw)
+    app = ROBOT.mortar_applicator
+    clear = mount_clearance(layout, plan, ROBOT, pose, 0.215, 0.065)
+    for name in app.mounts:
+        hit = applicator_hits(layout, plan, ROBOT.platform, pose, app.in_arm_frame(name, ROBOT.platform.arm_base),
+                              0.215, 0.065, app.body, app.body_gap)
+        assert clear(name) == (hit is None)
