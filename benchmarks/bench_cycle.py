@@ -1,5 +1,28 @@
-"""Brick-cycle benchmark on the garden wall (issue 18): the simulation before and after placing
-pallets and the mortar applicator for time and moving the arm while levelling.
+"""Brick-cycle benchmark on the garden wall (issue 18): the best cycle any layout allows (is
+300 bricks/h reachable at all?), and the simulation before and after placing pallets and the
+mortar applicator for time and moving the arm while levelling.
+
+Feasibility (:mod:`motion.cycle_feasibility`, printed first, no simulation): from the robot
+description's joint limits and the technology rules the garden's bricks are laid with, a lower
+bound of the cycle that no layout, laying order or trajectory generator can beat, as bricks per
+hour beside 300. Assumptions (each in the layout's favour, so the figure is a ceiling):
+
+- fixed work at the rules' values: the gripper closing ``grip_time`` after the approach line's
+  first ``band - grip_overlap`` at the approach speed; the release; the retract lines from rest at
+  the retract speed and the lines' acceleration; the approach and the placement at the approach
+  and place speeds; the mortar pass's length at the mortar rule's speed (no ramps there);
+- the three free transfers at least their slowest joint's least time under the description's
+  v_max / a_max / j_max scaled by the rules' transfer fractions (printed also at the full
+  limits): jerk-limited rest-to-rest for the joints at rest at the legs' ends (theta1, d3, roll on
+  the vertical lines), the double-integrator time between the end velocities for the moving ones;
+- the best layout: the applicator on the best mount of the description; for every pair of a
+  pallet layer and a wall course the pick and place points (0.1 m grid around the mount) with the
+  least transfers, only kept outside the vehicle's footprint and the applicator's body (the
+  pallet gap and half a brick; the vehicle's wall margin and half the wall), pick and place at
+  least half a brick and half the wall apart, both reachable with the band above them;
+- the pallet's and the wall's yaw free (no roll between pick, pass and place), each brick laid
+  where it suits best (a real station lays a stretch of wall around it), no lift over built
+  masonry or the stack, no drives, localisation or levelling (they add ~2 % on the garden).
 
 before: pallets at the first admissible spot (reach only), the applicator on the description's
 default mount at every station, the arm waiting for levelling; after: the KBTS's choices
@@ -9,8 +32,9 @@ with the control core at 1 kHz). Prints bricks per hour (cycles alone / the whol
 drives, localisation and levelling), cycle mean and p95, the time-optimal bound and the ratio,
 the accuracy figures and the phase breakdown.
 
-Run: ``.venv/bin/python benchmarks/bench_cycle.py [--bricks-per-station N | --all] [--floor-tilt RAD]``
-(the whole garden, 246 bricks, takes some minutes per configuration on 2 cores).
+Run: ``.venv/bin/python benchmarks/bench_cycle.py [--bricks-per-station N | --all] [--floor-tilt RAD]
+[--feasibility-only]`` (the feasibility takes ~1 min; the whole garden, 246 bricks, some minutes per
+configuration on 2 cores).
 """
 from __future__ import annotations
 
@@ -21,12 +45,20 @@ import time
 from dataclasses import replace
 from pathlib import Path
 
+import numpy as np
+
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 import kbts.site as site_mod  # noqa: E402
 from kbts.catalog import Catalog  # noqa: E402
 from kbts.spec import parse_plan  # noqa: E402
+from kbts.layout import layout_plan  # noqa: E402
+from kbts.pallet_place import PALLET_GAP, _pallet_type_for  # noqa: E402
+from kbts.program import ParameterSets  # noqa: E402
+from kbts.site_world import WALL_MARGIN  # noqa: E402
+from kbts.stack import PlacedPallet, slot_poses  # noqa: E402
+from motion import cycle_feasibility as feas  # noqa: E402
 from motion.robot import load_robot  # noqa: E402
 from motion.robot_applicator import MortarApplicatorSpec  # noqa: E402
 from sim.run import SimOptions, plan_program, run_simulation  # noqa: E402
@@ -72,14 +104,64 @@ def run(label: str, plan, catalog, robot, opts: SimOptions, reach_only: bool) ->
     return doc
 
 
+TARGET = 300.0  # [bricks/h] issue 18
+
+
+def feasibility(plan, catalog, robot) -> list:
+    """Print and return the best cycle any layout allows for the plan's first brick type and
+    mortar (module docstring): at the rules' transfer fractions and at the full description
+    limits."""
+    layout = layout_plan(plan, catalog)
+    b = layout.bricks
+    brick = str(b.brick[0])
+    cyc = ParameterSets(catalog, plan, layout)(0).cycle
+    pl, app = robot.platform, robot.mortar_applicator
+    az = pl.arm_base[2]
+    ptype = _pallet_type_for(catalog, brick)
+    bt = catalog.brick(brick)
+    slots = slot_poses(PlacedPallet("best", ptype, brick, 0.0, 0.0, 0.0), bt.height, np.arange(ptype.capacity))
+    layers = np.unique(np.round(slots[:, 2], 4)) - az  # arm base frame z [m]
+    courses = np.unique(np.round(b.z[b.brick == brick], 4)) - az
+    ax = pl.arm_base[0]
+    footprint = (-pl.length / 2 - ax, pl.length / 2 - ax, -pl.width / 2, pl.width / 2)
+    mounts = {n: app.in_arm_frame(n, pl.arm_base) for n in app.mounts}
+    thick = min(w.thickness for w in plan.walls)
+    # the site rules' gaps only (a pallet PALLET_GAP from the vehicle, the vehicle WALL_MARGIN from
+    # a wall), the bricks' half widths: no layout keeps them closer
+    clear = dict(pick_clear=PALLET_GAP + bt.width / 2, place_clear=WALL_MARGIN + thick / 2,
+                 separation=bt.width / 2 + thick / 2)
+    print(f"best cycle any layout allows ({brick}, {len(layers)} pallet layers x {len(courses)} courses, "
+          f"{len(mounts)} applicator mounts; grid {feas.GRID:.2f} m):")
+    out = []
+    for label, scales in (("rules' transfer fractions", None), ("full description limits", (1.0, 1.0, 1.0))):
+        w = feas.work_of(cyc, scales)
+        t0 = time.perf_counter()
+        f = feas.best_layout(robot.arm, mounts, layers, courses, w, footprint, body=app.body[:2], **clear)
+        fixed = sum(f.fixed.values())
+        print(f"  {label} (v, a, j x {w.scales[0]:.2f}, {w.scales[1]:.2f}, {w.scales[2]:.3f}): cycle >= "
+              f"{f.cycle_s:.2f} s -> at most {f.bricks_per_hour:.0f} bricks/h (target {TARGET:.0f}; "
+              f"{3600 / TARGET:.1f} s a cycle)   [{time.perf_counter() - t0:.0f} s]")
+        print(f"    fixed work {fixed:.2f} s: " + ", ".join(f"{k} {v:.2f}" for k, v in f.fixed.items()))
+        print(f"    transfers {sum(f.transfers.values()):.2f} s (mount {f.mount}): "
+              + ", ".join(f"{k} {v:.2f}" for k, v in f.transfers.items())
+              + f"; the worst layer/course pair {f.worst_pair_s:.2f} s")
+        print(f"    300/h leaves {3600 / TARGET - fixed:.2f} s for the three transfers")
+        out.append(f)
+    return out
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--bricks-per-station", type=int, default=12)
     ap.add_argument("--all", action="store_true", help="every brick of the garden wall")
     ap.add_argument("--floor-tilt", type=float, default=SimOptions.floor_tilt, help="[rad] local floor tilt")
+    ap.add_argument("--feasibility-only", action="store_true", help="only the best cycle any layout allows")
     a = ap.parse_args(argv)
     plan = parse_plan(json.loads((ROOT / "data" / "walls" / "garden-wall.json").read_text()))
     catalog, robot = Catalog.from_seed(), load_robot()
+    feasibility(plan, catalog, robot)
+    if a.feasibility_only:
+        return 0
     opts = SimOptions(bricks_per_station=None if a.all else a.bricks_per_station, floor_tilt=a.floor_tilt)
     print(f"garden wall, {'all bricks' if a.all else f'{a.bricks_per_station} bricks per station'}, "
           f"floor tilt {a.floor_tilt * 1e3:.0f} mrad")

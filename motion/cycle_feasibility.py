@@ -1,0 +1,300 @@
+"""The best brick cycle any layout allows: is a bricks-per-hour target reachable at all within
+the robot's limits and the technology rules (issue 18)?
+
+A cycle is fixed work plus three free transfers (:mod:`motion.pickplace`). This module bounds
+both from below, so ``3600 / best_cycle`` is a ceiling on bricks per hour that no layout, laying
+order or trajectory generator under the same limits and rules can beat.
+
+Fixed work (:func:`fixed_phases`), from the cycle parameters the technology rules give:
+
+- pick approach and grip: the approach line covers the clearance band at most at the approach
+  speed, and the gripper, which may start closing ``grip_overlap`` above the brick, needs
+  ``grip_time`` after that: ``(band - grip_overlap) / v_approach + grip_time``;
+- pick and place retract: the band from rest (the grip, the release) at most at the retract
+  speed with the lines' acceleration: ``band / v + v / (2 a)`` (or ``sqrt(2 band / a)``);
+- mortar pass: its length at the mortar rule's speed, ``pass_length / mortar_speed``;
+- place approach and placement: ``(band - place_distance) / v_approach + place_distance /
+  place_speed``; release: ``release_time``.
+
+Transfers (:func:`leg_bound`): return (place band top, at rest: the cycle ends there -> pick band
+top, moving down at the approach speed), transfer (pick band top moving up at the retract speed
+-> mortar pass start, moving at the pass speed), transfer_place (pass end -> place band top,
+moving down). Each leg is at least its slowest joint's least time: a joint at rest at both ends
+(theta1, d3 and the roll stand still on the vertical lines) needs the jerk-limited rest-to-rest
+time (:func:`motion.profiles.rest_to_rest_duration`, exact for one axis); a joint moving at an
+end (d2 and the pitch on the vertical lines, every joint on the pass) needs at least the
+time-optimal double-integrator time between its end velocities (:func:`_moving_time`, jerk
+ignored: still a lower bound). Limits: the description's v_max, a_max, j_max scaled by the
+rules' transfer fractions (``scales``).
+
+The best layout (:func:`best_layout`): for every applicator mount of the description (its pass
+fixed) and every pair (pallet layer height, wall course height), the pick and place points on a
+horizontal grid (``GRID`` [m]) of the arm's reach that give the least transfers, subject only to
+what any layout must keep (arm base frame, plan view):
+
+- the pick ``pick_clear`` outside the vehicle's footprint and the applicator body (the pallet
+  deck's gap and half a slot), the place ``place_clear`` outside both (the wall's gap to the
+  vehicle and half its thickness);
+- pick and place at least ``separation`` apart (half a slot, the wall's margin and half its
+  thickness: pallet and wall cannot overlap);
+- both reachable with the gripper vertical, including the band above them.
+
+Everything else is assumed in the layout's favour: the pallet's and the wall's yaw free (the
+roll need not turn between pick, pass and place), each brick laid where it suits best (a station
+lays a stretch of wall, so real bricks spread around it), no swing lifted over built masonry or
+the stack, no drives, localisation or levelling between stations. A grid optimum is at most a
+grid step from the true one: the figure is a ceiling up to ``GRID``.
+Units: m, rad, s; poses (x, y, z, yaw) in the arm base frame.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from motion.arm import Arm
+from motion.profiles import rest_to_rest_duration
+
+GRID = 0.10  # [m] pick / place grid step
+WINDOW = 1.6  # [m] grid points kept within this of the mount's mid-pass point (plan view)
+RATE_STEP = 1e-4  # [m] finite-difference step of the joint rates at a line's end
+AT_REST = 1e-9  # [joint units/s] a joint slower than this at a leg's end is at rest
+
+
+@dataclass(frozen=True)
+class CycleWork:
+    """What the technology rules fix in a cycle (SI): from :func:`work_of` a
+    :class:`motion.pickplace.CycleParams`."""
+
+    band: float  # [m] clearance band: the vertical lines above pick and place
+    approach_speed: float  # [m/s]
+    retract_speed: float  # [m/s]
+    line_acceleration: float  # [m/s^2] of the straight lines
+    place_distance: float  # [m] the last part of the descent, at place_speed
+    place_speed: float  # [m/s]
+    mortar_speed: float  # [m/s]
+    pass_length: float  # [m]
+    grip_time: float  # [s]
+    release_time: float  # [s]
+    grip_overlap: float  # [m]
+    scales: tuple[float, float, float]  # transfer fractions of the joints' v, a, j limits
+
+
+def work_of(params, scales=None) -> CycleWork:
+    """:class:`CycleWork` of cycle parameters (:class:`motion.pickplace.CycleParams`);
+    ``scales`` (v, a, j fractions) overrides the rules' transfer fractions (e.g. (1, 1, 1): the
+    description's limits themselves)."""
+    return CycleWork(params.band, params.linear.v, params.retract_limits.v, params.linear.a,
+                     params.settle_height, params.placement_speed, params.mortar_speed, params.mortar_pass_length,
+                     params.grip_time, params.release_time, params.grip_overlap,
+                     tuple(params.transfer_scales if scales is None else scales))
+
+
+def _from_rest(d: float, v: float, a: float) -> float:
+    """[s] least time over d [m] from rest at most at speed v [m/s] with acceleration a [m/s^2]."""
+    return d / v + v / (2 * a) if d >= v * v / (2 * a) else math.sqrt(2 * d / a)
+
+
+def fixed_phases(w: CycleWork) -> dict[str, float]:
+    """Phase -> least duration [s] of the cycle's fixed work (module docstring)."""
+    return {
+        "pick_approach+grip": max(w.band - w.grip_overlap, 0.0) / w.approach_speed + w.grip_time,
+        "pick_retract": _from_rest(w.band, w.retract_speed, w.line_acceleration),
+        "mortar_pass": w.pass_length / w.mortar_speed,
+        "place_approach+placement": max(w.band - w.place_distance, 0.0) / w.approach_speed
+        + w.place_distance / w.place_speed,
+        "release": w.release_time,
+        "place_retract": _from_rest(w.band, w.retract_speed, w.line_acceleration),
+    }
+
+
+def _moving_time(d, v0, v1, V, A) -> np.ndarray:
+    """Least time [s] to move d with |v| <= V, |a| <= A from velocity v0 to v1 (double
+    integrator, no jerk limit; arrays broadcast). Where the accelerate-then-decelerate profile
+    does not apply (an end speed that must overshoot), the weaker max(|d| / V, |v1 - v0| / A)."""
+    d, v0, v1, V, A = np.broadcast_arrays(*(np.asarray(x, float) for x in (d, v0, v1, V, A)))
+    sgn = np.where(d < 0, -1.0, 1.0)
+    D, u0, u1 = np.abs(d), v0 * sgn, v1 * sgn
+    weak = np.maximum(D / V, np.abs(u1 - u0) / A)
+    vp = np.sqrt(np.maximum(A * D + 0.5 * (u0 * u0 + u1 * u1), 0.0))
+    ok = (vp >= u0 - 1e-12) & (vp >= u1 - 1e-12) & (np.abs(u0) <= V + 1e-12) & (np.abs(u1) <= V + 1e-12)
+    t_peak = (2 * vp - u0 - u1) / A
+    t_cruise = (V - u0) / A + (V - u1) / A + (D - (2 * V * V - u0 * u0 - u1 * u1) / (2 * A)) / V
+    t = np.where(vp > V, t_cruise, t_peak)
+    return np.where(ok, np.maximum(t, weak), weak)
+
+
+def leg_bound(arm: Arm, qa, va, qb, vb, scales=(1.0, 1.0, 1.0)) -> np.ndarray:
+    """(...) [s] least time of a free transfer from joints qa with rates va to qb with rates vb
+    ((..., 5) each, broadcast): its slowest joint (module docstring)."""
+    sv, sa, sj = scales
+    V, A, J = arm.v_max * sv, arm.a_max * sa, arm.j_max * sj
+    qa, va, qb, vb = np.broadcast_arrays(*(np.asarray(x, float) for x in (qa, va, qb, vb)))
+    d = qb - qa
+    rest = (np.abs(va) < AT_REST) & (np.abs(vb) < AT_REST)
+    t = np.where(rest, rest_to_rest_duration(np.abs(d), V, A, J), _moving_time(d, va, vb, V, A))
+    return t.max(axis=-1)
+
+
+def line_rates(arm: Arm, poses, direction, speed: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(q (N, 5), qd (N, 5) [joint units/s], ok (N,)) holding bricks at the (N, 4) arm-frame
+    ``poses`` (gripper vertical, the yaw as given) while the tool moves along the unit vector
+    ``direction`` (3,) at ``speed`` [m/s]; the rates by a finite difference of the inverse
+    kinematics."""
+    p = np.atleast_2d(np.asarray(poses, float))
+    q, ok = arm.inverse_batch(arm.brick_tool_pose_batch(p))
+    p2 = p.copy()
+    p2[:, :3] += RATE_STEP * np.asarray(direction, float)
+    q2, ok2 = arm.inverse_batch(arm.brick_tool_pose_batch(p2))
+    return q, (q2 - q) / RATE_STEP * speed, ok & ok2
+
+
+@dataclass(frozen=True)
+class Feasibility:
+    """The best cycle: ``fixed`` phase -> [s], ``transfers`` (return, transfer, transfer_place)
+    mean [s] over the (layer, course) pairs, ``mount`` the mount it takes, ``cycle_s`` [s] and
+    ``bricks_per_hour``; ``worst_pair_s`` the slowest pair's transfers [s]."""
+
+    fixed: dict
+    transfers: dict
+    mount: str
+    cycle_s: float
+    worst_pair_s: float
+
+    @property
+    def bricks_per_hour(self) -> float:
+        return 3600.0 / self.cycle_s
+
+
+def _grid(centre: np.ndarray) -> np.ndarray:
+    n = int(math.ceil(WINDOW / GRID))
+    ax = np.arange(-n, n + 1) * GRID
+    X, Y = np.meshgrid(centre[0] + ax, centre[1] + ax)
+    P = np.c_[X.ravel(), Y.ravel()]
+    return P[np.hypot(P[:, 0] - centre[0], P[:, 1] - centre[1]) <= WINDOW]
+
+
+def _box_distance(P: np.ndarray, centre, half, yaw: float) -> np.ndarray:
+    """(N,) [m] plan-view distance of points P (N, 2) from a box (centre (2,), half sizes (2,),
+    yaw [rad]); 0 inside."""
+    c, s = math.cos(yaw), math.sin(yaw)
+    x, y = P[:, 0] - centre[0], P[:, 1] - centre[1]
+    u, v = np.abs(c * x + s * y) - half[0], np.abs(-s * x + c * y) - half[1]
+    return np.hypot(np.maximum(u, 0.0), np.maximum(v, 0.0))
+
+
+def best_layout(arm: Arm, mounts: dict, pick_heights, place_heights, work: CycleWork, footprint,
+                body=(0.10, 0.20), pick_clear: float = 0.15, place_clear: float = 0.20,
+                separation: float = 0.20) -> Feasibility:
+    """The least mean cycle [s] over the description's applicator ``mounts`` (name -> (x, y, z,
+    pass yaw), arm frame) for picks at ``pick_heights`` (the pallet's layers) and places at
+    ``place_heights`` (the wall's courses), z of the brick centres [m] in the arm frame, every
+    (layer, course) pair weighed alike; ``footprint`` (x_min, x_max, y_min, y_max) [m] the
+    vehicle in the arm frame; ``body`` (along beyond the pass, across) [m] the applicator's
+    body; the clearances as in the module docstring."""
+    fixed = fixed_phases(work)
+    fixed_s = sum(fixed.values())
+    x0, x1, y0, y1 = footprint
+    fp_c, fp_h = np.array([(x0 + x1) / 2, (y0 + y1) / 2]), np.array([(x1 - x0) / 2, (y1 - y0) / 2])
+    best: Feasibility | None = None
+    for name, (mx, my, mz, myaw) in mounts.items():
+        h = 0.5 * work.pass_length
+        dirn = np.array([math.cos(myaw), math.sin(myaw), 0.0])
+        ends = np.array([[mx - h * dirn[0], my - h * dirn[1], mz, myaw], [mx + h * dirn[0], my + h * dirn[1], mz, myaw]])
+        qm, vm, okm = line_rates(arm, ends, dirn, work.mortar_speed)
+        if not okm.all():
+            continue
+        grid = _grid(np.array([mx, my]))
+        outside = _box_distance(grid, fp_c, fp_h, 0.0)
+        body_d = _box_distance(grid, (mx, my), (0.5 * (work.pass_length + body[0]), 0.5 * body[1]), myaw)
+        P = grid[(outside >= pick_clear) & (body_d >= pick_clear)]
+        L = grid[(outside >= place_clear) & (body_d >= place_clear)]
+        if not len(P) or not len(L):
+            continue
+        far = np.hypot(L[:, None, 0] - P[None, :, 0], L[:, None, 1] - P[None, :, 1]) >= separation
+        legs = {"return": [], "transfer": [], "transfer_place": []}
+        totals = []
+        ret = _ReturnLegs(arm, work.scales)
+        for zp in pick_heights:
+            qp, vp, okp = _band_top(arm, P, zp, work, up=True)
+            qp[:, 4] = qm[0, 4]  # the pallet's yaw free: no roll from pick to pass
+            okp &= _reach(arm, P, zp)
+            t_tr = np.where(okp, leg_bound(arm, qp, vp, qm[0], vm[0], work.scales), np.inf)
+            qpd, vpd, _ = _band_top(arm, P, zp, work, up=False)
+            qpd[:, 4] = qm[0, 4]
+            for zl in place_heights:
+                ql, vl, okl = _band_top(arm, L, zl, work, up=False)
+                ql[:, 4] = qm[1, 4]  # the wall's direction free: no roll from pass to place
+                okl &= _reach(arm, L, zl)
+                t_tp = np.where(okl, leg_bound(arm, qm[1], vm[1], ql, vl, work.scales), np.inf)
+                # return: from the place band top at rest (the cycle's end) to the pick band top
+                t_ret = ret(ql, qpd, vpd)
+                tot = t_ret + t_tr[None, :] + t_tp[:, None]
+                tot = np.where(far & np.isfinite(tot), tot, np.inf)  # NaN: a pose out of reach
+                k = np.unravel_index(int(np.argmin(tot)), tot.shape)
+                if not math.isfinite(tot[k]):
+                    totals.append(math.inf)
+                    continue
+                totals.append(float(tot[k]))
+                legs["return"].append(float(t_ret[k]))
+                legs["transfer"].append(float(t_tr[k[1]]))
+                legs["transfer_place"].append(float(t_tp[k[0]]))
+        if not totals or not all(math.isfinite(t) for t in totals):
+            continue
+        cand = Feasibility(fixed, {k: float(np.mean(v)) for k, v in legs.items()}, name,
+                           fixed_s + float(np.mean(totals)), float(np.max(totals)))
+        if best is None or cand.cycle_s < best.cycle_s:
+            best = cand
+    if best is None:
+        raise ValueError("no applicator mount has a reachable pass with picks and places around it")
+    return best
+
+
+class _ReturnLegs:
+    """:func:`leg_bound` of every (place, pick) pair of the return, from rest (L, 5) to the
+    pick band tops (P, 5) moving at rates (P, 5), joint by joint: a joint whose values at the
+    places and picks are those of the last call (theta1, d3 and the roll do not depend on the
+    heights) reuses its (L, P) matrix."""
+
+    def __init__(self, arm: Arm, scales) -> None:
+        sv, sa, sj = scales
+        self.V, self.A, self.J = arm.v_max * sv, arm.a_max * sa, arm.j_max * sj
+        self.cache: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = {}
+
+    def __call__(self, ql: np.ndarray, qp: np.ndarray, vp: np.ndarray) -> np.ndarray:
+        out = None
+        for j in range(ql.shape[1]):
+            a, b, v = ql[:, j], qp[:, j], vp[:, j]
+            hit = self.cache.get(j)
+            if hit is not None and _same(hit[0], a) and _same(hit[1], b) and _same(hit[2], v):
+                t = hit[3]
+            else:
+                d = b[None, :] - a[:, None]
+                if np.all(np.abs(v[np.isfinite(v)]) < AT_REST):
+                    t = rest_to_rest_duration(np.abs(d), self.V[j], self.A[j], self.J[j])
+                else:
+                    t = _moving_time(d, 0.0, v[None, :], self.V[j], self.A[j])
+                self.cache[j] = (a, b, v, t)
+            out = t if out is None else np.maximum(out, t)
+        return out
+
+
+def _same(x: np.ndarray, y: np.ndarray) -> bool:
+    return x.shape == y.shape and bool(np.allclose(x, y, rtol=0.0, atol=1e-12, equal_nan=True))
+
+
+def _band_top(arm: Arm, P: np.ndarray, z: float, work: CycleWork, up: bool):
+    """Joints and rates at the band top above points P (N, 2) at brick height z: moving up at
+    the retract speed (``up``) or down at the approach speed; the yaw radial."""
+    yaw = np.arctan2(P[:, 1], P[:, 0])
+    poses = np.c_[P, np.full(len(P), z + work.band), yaw]
+    d = np.array([0.0, 0.0, 1.0 if up else -1.0])
+    return line_rates(arm, poses, d, work.retract_speed if up else work.approach_speed)
+
+
+def _reach(arm: Arm, P: np.ndarray, z: float) -> np.ndarray:
+    """(N,) the brick at points P (N, 2) at height z is reachable (the band top is checked by
+    :func:`_band_top`)."""
+    poses = np.c_[P, np.full(len(P), z), np.arctan2(P[:, 1], P[:, 0])]
+    return arm.inverse_batch(arm.brick_tool_pose_batch(poses))[1]
