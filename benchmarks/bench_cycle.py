@@ -24,6 +24,11 @@ hour beside 300. Assumptions (each in the layout's favour, so the figure is a ce
   where it suits best (a real station lays a stretch of wall around it), no lift over built
   masonry or the stack, no drives, localisation or levelling (they add ~2 % on the garden).
 
+Then the same bound at the garden's own planned stops (:func:`motion.cycle_feasibility.best_picks`):
+the places fixed, the best pallet point for every brick and the best mount clear of the
+masonry: what pallet and applicator choices can still give with the stations as they are.
+``--what-if-station-gap M`` also simulates with every stop M from the wall's margin.
+
 before: pallets at the first admissible spot (reach only), the applicator on the description's
 default mount at every station, the arm waiting for levelling; after: the KBTS's choices
 (``pallet-spot-shortest-transfers``, ``applicator-mount-shortest-transfers``) and the levelling
@@ -33,7 +38,7 @@ drives, localisation and levelling), cycle mean and p95, the time-optimal bound 
 the accuracy figures and the phase breakdown.
 
 Run: ``.venv/bin/python benchmarks/bench_cycle.py [--bricks-per-station N | --all] [--floor-tilt RAD]
-[--feasibility-only]`` (the feasibility takes ~1 min; the whole garden, 246 bricks, some minutes per
+[--feasibility-only] [--what-if-station-gap M]`` (the feasibility takes ~1 min; the whole garden, 246 bricks, some minutes per
 configuration on 2 cores).
 """
 from __future__ import annotations
@@ -150,16 +155,65 @@ def feasibility(plan, catalog, robot) -> list:
     return out
 
 
+def at_stations(plan, catalog, robot) -> float:
+    """Print and return [s] the best mean cycle the garden's own planned stops allow with the
+    best pallet spot for every brick and the best applicator mount clear of the masonry
+    (:func:`motion.cycle_feasibility.best_picks`): what pallet and applicator choices can still
+    give there, the stations as they are."""
+    from kbts.applicator import to_arm_frame
+    from kbts.applicator_body import mount_clearance
+
+    out = plan_program(plan, catalog, robot)
+    layout, site = out.layout, out.site
+    b = layout.bricks
+    index = {str(bid): i for i, bid in enumerate(b.id)}
+    brick = str(b.brick[0])
+    cyc = ParameterSets(catalog, plan, layout)(0).cycle
+    pl, app = robot.platform, robot.mortar_applicator
+    ptype, bt = _pallet_type_for(catalog, brick), catalog.brick(brick)
+    slots = slot_poses(PlacedPallet("best", ptype, brick, 0.0, 0.0, 0.0), bt.height, np.arange(ptype.capacity))
+    layers = np.unique(np.round(slots[:, 2], 4)) - pl.arm_base[2]
+    ax = pl.arm_base[0]
+    footprint = (-pl.length / 2 - ax, pl.length / 2 - ax, -pl.width / 2, pl.width / 2)
+    thick = min(w.thickness for w in plan.walls)
+    w = feas.work_of(cyc)
+    total, n = 0.0, 0
+    print("the garden's planned stops, the best pallet spot per brick and the best clear mount:")
+    for st in site.stations:
+        idx = [index[bid] for bid in st.bricks]
+        if not idx:
+            continue
+        pose = (st.x, st.y, st.yaw)
+        clear = mount_clearance(layout, plan, robot, pose, cyc.mortar_pass_length, bt.height)
+        mounts = {m: app.in_arm_frame(m, pl.arm_base) for m in app.mounts if clear(m)}
+        places = to_arm_frame(pl, pose, np.c_[b.x[idx], b.y[idx], b.z[idx], b.yaw[idx]])
+        f = feas.best_picks(robot.arm, mounts, places, layers, w, footprint, body=app.body[:2],
+                            pick_clear=PALLET_GAP + bt.width / 2, separation=bt.width / 2 + thick / 2)
+        print(f"  {st.id} ({len(idx)} bricks, mounts clear: {', '.join(mounts)}): cycle >= {f.cycle_s:.2f} s "
+              f"({f.bricks_per_hour:.0f}/h) on {f.mount}; transfers "
+              + ", ".join(f"{k} {v:.2f}" for k, v in f.transfers.items()))
+        total += f.cycle_s * len(idx)
+        n += len(idx)
+    mean = total / n
+    print(f"  mean cycle >= {mean:.2f} s -> at most {3600 / mean:.0f} bricks/h at these stops (target {TARGET:.0f})")
+    return mean
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--bricks-per-station", type=int, default=12)
     ap.add_argument("--all", action="store_true", help="every brick of the garden wall")
     ap.add_argument("--floor-tilt", type=float, default=SimOptions.floor_tilt, help="[rad] local floor tilt")
     ap.add_argument("--feasibility-only", action="store_true", help="only the best cycle any layout allows")
+    ap.add_argument("--what-if-station-gap", type=float, default=None, metavar="M",
+                    help="also run with every station this far [m] from the wall's margin (kbts.stations."
+                         "STATION_GAPS, today 0.05/0.25/0.45 m; the garden's stops stand at 0.05): the applicator "
+                         "fits on the wall side")
     a = ap.parse_args(argv)
     plan = parse_plan(json.loads((ROOT / "data" / "walls" / "garden-wall.json").read_text()))
     catalog, robot = Catalog.from_seed(), load_robot()
     feasibility(plan, catalog, robot)
+    at_stations(plan, catalog, robot)
     if a.feasibility_only:
         return 0
     opts = SimOptions(bricks_per_station=None if a.all else a.bricks_per_station, floor_tilt=a.floor_tilt)
@@ -169,6 +223,16 @@ def main(argv=None) -> int:
         _before(robot), opts, reach_only=True)
     run("after: pallets and applicator placed for time, the arm moves while levelling", plan, catalog, robot, opts,
         reach_only=False)
+    if a.what_if_station_gap is not None:
+        import kbts.stations as stations_mod
+
+        gaps = stations_mod.STATION_GAPS
+        stations_mod.STATION_GAPS = (a.what_if_station_gap,)
+        try:
+            run(f"what-if: stations {a.what_if_station_gap:.2f} m from the wall's margin (not a rule yet)", plan,
+                catalog, robot, opts, reach_only=False)
+        finally:
+            stations_mod.STATION_GAPS = gaps
     return 0
 
 

@@ -298,3 +298,76 @@ def _reach(arm: Arm, P: np.ndarray, z: float) -> np.ndarray:
     :func:`_band_top`)."""
     poses = np.c_[P, np.full(len(P), z), np.arctan2(P[:, 1], P[:, 0])]
     return arm.inverse_batch(arm.brick_tool_pose_batch(poses))[1]
+
+
+def best_picks(arm: Arm, mounts: dict, places, pick_heights, work: CycleWork, footprint,
+               body=(0.10, 0.20), pick_clear: float = 0.15, separation: float = 0.10) -> Feasibility:
+    """The least mean cycle [s] at a given stop: its bricks' ``places`` ((N, 4) arm frame, their
+    own yaw) fixed, the applicator on the best of ``mounts`` (those it may clamp on there), and
+    for every brick and pallet layer the best pick point on the grid (kept as in
+    :func:`best_layout`, and ``separation`` from every place of the stop: the pallet is not on the
+    wall). What pallet spots and mounts can still give at that stop; each brick's pick is chosen
+    for it alone (one pallet serves them all), so it is a bound."""
+    fixed = fixed_phases(work)
+    fixed_s = sum(fixed.values())
+    x0, x1, y0, y1 = footprint
+    fp_c, fp_h = np.array([(x0 + x1) / 2, (y0 + y1) / 2]), np.array([(x1 - x0) / 2, (y1 - y0) / 2])
+    L = np.atleast_2d(np.asarray(places, float))
+    best: Feasibility | None = None
+    for name, (mx, my, mz, myaw) in mounts.items():
+        h = 0.5 * work.pass_length
+        dirn = np.array([math.cos(myaw), math.sin(myaw), 0.0])
+        ends = np.array([[mx - h * dirn[0], my - h * dirn[1], mz, myaw], [mx + h * dirn[0], my + h * dirn[1], mz, myaw]])
+        qm, vm, okm = line_rates(arm, ends, dirn, work.mortar_speed)
+        if not okm.all():
+            continue
+        grid = _grid(np.array([mx, my]))
+        keep = (_box_distance(grid, fp_c, fp_h, 0.0) >= pick_clear) & \
+            (_box_distance(grid, (mx, my), (0.5 * (work.pass_length + body[0]), 0.5 * body[1]), myaw) >= pick_clear)
+        d = np.hypot(grid[:, None, 0] - L[None, :, 0], grid[:, None, 1] - L[None, :, 1]).min(axis=1)
+        P = grid[keep & (d >= separation)]
+        if not len(P):
+            continue
+        lifted = L.copy()
+        lifted[:, 2] += work.band
+        ql, vl, okl = line_rates(arm, lifted, [0.0, 0.0, -1.0], work.approach_speed)
+        if not okl.all():
+            continue
+        # the half-turn of each place that keeps the roll nearer the pass's (the brick is symmetric)
+        flip = lifted.copy()
+        flip[:, 3] += math.pi
+        qf, vf, okf = line_rates(arm, flip, [0.0, 0.0, -1.0], work.approach_speed)
+        use = okf & (np.abs(qf[:, 4] - qm[1, 4]) < np.abs(ql[:, 4] - qm[1, 4]))
+        ql, vl = np.where(use[:, None], qf, ql), np.where(use[:, None], vf, vl)
+        t_tp = leg_bound(arm, qm[1], vm[1], ql, vl, work.scales)
+        legs = {"return": [], "transfer": [], "transfer_place": []}
+        totals = []
+        ret = _ReturnLegs(arm, work.scales)
+        for zp in pick_heights:
+            qp, vp, okp = _band_top(arm, P, zp, work, up=True)
+            qp[:, 4] = qm[0, 4]  # the pallet's yaw free: no roll from pick to pass
+            okp &= _reach(arm, P, zp)
+            t_tr = np.where(okp, leg_bound(arm, qp, vp, qm[0], vm[0], work.scales), np.inf)
+            qpd, vpd, _ = _band_top(arm, P, zp, work, up=False)
+            qpd[:, 4] = qm[0, 4]
+            t_ret = ret(ql, qpd, vpd)  # (N, P): from each place's band top at rest
+            tot = t_ret + t_tr[None, :]
+            tot = np.where(np.isfinite(tot), tot, np.inf)
+            k = np.argmin(tot, axis=1)
+            rows = np.arange(len(L))
+            if not np.isfinite(tot[rows, k]).all():
+                totals = []
+                break
+            totals.extend((tot[rows, k] + t_tp).tolist())
+            legs["return"].extend(t_ret[rows, k].tolist())
+            legs["transfer"].extend(t_tr[k].tolist())
+            legs["transfer_place"].extend(t_tp.tolist())
+        if not totals:
+            continue
+        cand = Feasibility(fixed, {kk: float(np.mean(v)) for kk, v in legs.items()}, name,
+                           fixed_s + float(np.mean(totals)), float(np.max(totals)))
+        if best is None or cand.cycle_s < best.cycle_s:
+            best = cand
+    if best is None:
+        raise ValueError("no applicator mount has a reachable pass with picks around it for these places")
+    return best

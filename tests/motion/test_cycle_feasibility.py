@@ -98,3 +98,26 @@ def test_best_layout_is_no_worse_than_a_given_one_and_stricter_rules_cost_time()
     far = cf.best_layout(ARM, mounts, [0.15], [-0.3, 0.0], w, _footprint(), separation=0.8)
     slow = cf.best_layout(ARM, mounts, [0.15], [-0.3, 0.0], replace(w, mortar_speed=0.05), _footprint())
     assert far.cycle_s >= f.cycle_s - 1e-9 and slow.cycle_s > f.cycle_s + 1.0
+
+
+def test_best_picks_at_a_stop_is_no_worse_than_any_admissible_pick_and_fewer_mounts_cost_time() -> None:
+    w = cf.work_of(BLEND)
+    app, base = ROBOT.mortar_applicator, ROBOT.platform.arm_base
+    mounts = {n: app.in_arm_frame(n, base) for n in ("right", "front_right")}
+    places = np.array([[0.7, -1.1, -0.45, 0.3], [1.0, -0.9, -0.2, 0.3]])
+    f = cf.best_picks(ARM, mounts, places, [0.15], w, _footprint())
+    one = cf.best_picks(ARM, {"left": app.in_arm_frame("left", base)}, places, [0.15], w, _footprint())
+    assert f.cycle_s <= one.cycle_s + 1e-9
+    # one explicit pick ahead of the vehicle (admissible: outside the footprint and clear of the wall)
+    m = mounts[f.mount]
+    h = 0.5 * w.pass_length
+    c, s = np.cos(m[3]), np.sin(m[3])
+    qm, vm, _ = cf.line_rates(ARM, [[m[0] - h * c, m[1] - h * s, m[2], m[3]], [m[0] + h * c, m[1] + h * s, m[2], m[3]]],
+                              [c, s, 0.0], w.mortar_speed)
+    qp, vp, _ = cf.line_rates(ARM, [[1.2, 0.0, 0.15 + w.band, 0.0]], [0, 0, 1.0], w.retract_speed)
+    qpd, vpd, _ = cf.line_rates(ARM, [[1.2, 0.0, 0.15 + w.band, 0.0]], [0, 0, -1.0], w.approach_speed)
+    qp[:, 4] = qpd[:, 4] = qm[0, 4]
+    ql, vl, _ = cf.line_rates(ARM, places + [0, 0, w.band, 0], [0, 0, -1.0], w.approach_speed)
+    explicit = (cf.leg_bound(ARM, ql, 0.0, qpd, vpd, w.scales) + cf.leg_bound(ARM, qp, vp, qm[0], vm[0], w.scales)
+                + cf.leg_bound(ARM, qm[1], vm[1], ql, vl, w.scales))
+    assert f.cycle_s <= sum(f.fixed.values()) + float(np.mean(explicit)) + 1e-9
