@@ -20,6 +20,9 @@ hour beside 300. Assumptions (each in the layout's favour, so the figure is a ce
   least transfers, only kept outside the vehicle's footprint and the applicator's body (the
   pallet gap and half a brick; the vehicle's wall margin and half the wall), pick and place at
   least half a brick and half the wall apart, both reachable with the band above them;
+- the same with one real pallet (:func:`motion.cycle_feasibility.best_pallet_layout`): every slot of
+  the catalogue pallet's deck used, the deck turned in 45 deg steps and kept the pallet gap off the
+  vehicle and the applicator's body: the figure to hold 300 against;
 - the pallet's and the wall's yaw free (no roll between pick, pass and place), each brick laid
   where it suits best (a real station lays a stretch of wall around it), no lift over built
   masonry or the stack, no drives, localisation or levelling (they add ~2 % on the garden).
@@ -152,6 +155,16 @@ def feasibility(plan, catalog, robot) -> list:
               + f"; the worst layer/course pair {f.worst_pair_s:.2f} s")
         print(f"    300/h leaves {3600 / TARGET - fixed:.2f} s for the three transfers")
         out.append(f)
+    # one real pallet: every slot of its deck used, the deck off the vehicle and the applicator
+    layer0 = slots[np.isclose(slots[:, 2], slots[0, 2])][:, :2]
+    t0 = time.perf_counter()
+    f = feas.best_pallet_layout(robot.arm, mounts, layers, courses, feas.work_of(cyc), footprint, layer0,
+                                (ptype.length / 2, ptype.width / 2), body=app.body[:2], pick_clear=PALLET_GAP,
+                                place_clear=clear["place_clear"], separation=clear["separation"])
+    print(f"  one {ptype.id} pallet, all {len(layer0)} slots of each layer used, rules' fractions: cycle >= "
+          f"{f.cycle_s:.2f} s -> at most {f.bricks_per_hour:.0f} bricks/h (target {TARGET:.0f}); transfers "
+          f"{f.transfers['transfers (all three)']:.2f} s on mount {f.mount}   [{time.perf_counter() - t0:.0f} s]")
+    out.append(f)
     return out
 
 

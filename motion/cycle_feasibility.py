@@ -371,3 +371,111 @@ def best_picks(arm: Arm, mounts: dict, places, pick_heights, work: CycleWork, fo
     if best is None:
         raise ValueError("no applicator mount has a reachable pass with picks around it for these places")
     return best
+
+
+PALLET_YAWS = (0.0, math.pi / 4, math.pi / 2, 3 * math.pi / 4)  # [rad] pallet orientations tried (arm frame)
+
+
+def best_pallet_layout(arm: Arm, mounts: dict, pick_heights, place_heights, work: CycleWork, footprint,
+                       slots_xy, deck_half, body=(0.10, 0.20), pick_clear: float = 0.10,
+                       place_clear: float = 0.20, separation: float = 0.10) -> Feasibility:
+    """:func:`best_layout` with one pallet for every pick: its slots ``slots_xy`` ((S, 2) [m] in
+    the deck frame, every layer alike) all used, so the cycle is the mean over its slots, layers
+    and the courses. The deck (half sizes ``deck_half`` (2,) [m]) is centred on a grid point,
+    turned by one of :data:`PALLET_YAWS`, kept ``pick_clear`` (the pallet gap) outside the
+    vehicle's footprint and the applicator's body; for every slot and course the best place on
+    the grid (``separation`` from that slot's point, looser than from the deck: still a bound).
+    A slot's transfers are those of the grid point nearest it (within half a grid step)."""
+    fixed = fixed_phases(work)
+    fixed_s = sum(fixed.values())
+    x0, x1, y0, y1 = footprint
+    fp_c, fp_h = np.array([(x0 + x1) / 2, (y0 + y1) / 2]), np.array([(x1 - x0) / 2, (y1 - y0) / 2])
+    S = np.asarray(slots_xy, float)
+    hx, hy = (float(v) for v in deck_half)
+    corners = np.array([[hx, hy], [hx, -hy], [-hx, hy], [-hx, -hy]])
+    best: Feasibility | None = None
+    for name, (mx, my, mz, myaw) in mounts.items():
+        h = 0.5 * work.pass_length
+        dirn = np.array([math.cos(myaw), math.sin(myaw), 0.0])
+        ends = np.array([[mx - h * dirn[0], my - h * dirn[1], mz, myaw], [mx + h * dirn[0], my + h * dirn[1], mz, myaw]])
+        qm, vm, okm = line_rates(arm, ends, dirn, work.mortar_speed)
+        if not okm.all():
+            continue
+        grid = _grid(np.array([mx, my]))
+        body_half = (0.5 * (work.pass_length + body[0]), 0.5 * body[1])
+        L = grid[(_box_distance(grid, fp_c, fp_h, 0.0) >= place_clear)
+                 & (_box_distance(grid, (mx, my), body_half, myaw) >= place_clear)]
+        P = grid  # any grid point may hold a slot; the deck's admissibility is checked per pallet pose
+        far = np.hypot(L[:, None, 0] - P[None, :, 0], L[:, None, 1] - P[None, :, 1]) >= separation
+        # per grid point: the mean over (layer, course) of its best cycle transfers as a pick
+        acc = np.zeros(len(P))
+        n = 0
+        ret = _ReturnLegs(arm, work.scales)
+        for zp in pick_heights:
+            qp, vp, okp = _band_top(arm, P, zp, work, up=True)
+            qp[:, 4] = qm[0, 4]
+            okp &= _reach(arm, P, zp)
+            t_tr = np.where(okp, leg_bound(arm, qp, vp, qm[0], vm[0], work.scales), np.inf)
+            qpd, vpd, _ = _band_top(arm, P, zp, work, up=False)
+            qpd[:, 4] = qm[0, 4]
+            for zl in place_heights:
+                ql, vl, okl = _band_top(arm, L, zl, work, up=False)
+                ql[:, 4] = qm[1, 4]
+                okl &= _reach(arm, L, zl)
+                t_tp = np.where(okl, leg_bound(arm, qm[1], vm[1], ql, vl, work.scales), np.inf)
+                tot = ret(ql, qpd, vpd) + t_tp[:, None]
+                tot = np.where(far & np.isfinite(tot), tot, np.inf)
+                acc += tot.min(axis=0) + t_tr
+                n += 1
+        acc /= max(n, 1)
+        # every pallet pose: centre on a grid point, a yaw; its slots looked up on the grid
+        index = {(int(round(x / GRID)), int(round(y / GRID))): i for i, (x, y) in enumerate(P)}
+        for yaw in PALLET_YAWS:
+            c, s = math.cos(yaw), math.sin(yaw)
+            rot = np.array([[c, -s], [s, c]])
+            off, cor = S @ rot.T, corners @ rot.T
+            for ci, cen in enumerate(P):
+                deck = cen + cor
+                # the deck outside the vehicle and the applicator's body by the gap (plan view)
+                if not _deck_clear(deck, fp_c, fp_h, (mx, my), body_half, myaw, pick_clear):
+                    continue
+                pts = cen + off
+                keys = np.round(pts / GRID).astype(int)
+                ids = [index.get((int(a), int(b))) for a, b in keys]
+                if any(i is None for i in ids):
+                    continue
+                vals = acc[ids]
+                if not np.all(np.isfinite(vals)):
+                    continue
+                cyc = fixed_s + float(np.mean(vals))
+                if best is None or cyc < best.cycle_s:
+                    best = Feasibility(fixed, {"transfers (all three)": float(np.mean(vals))}, name, cyc,
+                                       fixed_s + float(np.max(vals)))
+    if best is None:
+        raise ValueError("no pallet pose keeps every slot in reach around any applicator mount")
+    return best
+
+
+def _deck_clear(deck: np.ndarray, fp_c, fp_h, body_c, body_half, body_yaw: float, gap: float) -> bool:
+    """The deck (4 corners (4, 2)) at least ``gap`` from the vehicle's box and the applicator's
+    body box (plan view): separating-axis test on the boxes grown by the gap."""
+    return _separated(deck, _corners(fp_c, np.asarray(fp_h) + gap, 0.0)) and \
+        _separated(deck, _corners(np.asarray(body_c, float), np.asarray(body_half) + gap, body_yaw))
+
+
+def _corners(c, half, yaw: float) -> np.ndarray:
+    cc, ss = math.cos(yaw), math.sin(yaw)
+    loc = np.array([[1, 1], [1, -1], [-1, -1], [-1, 1]]) * np.asarray(half, float)
+    return np.asarray(c, float) + loc @ np.array([[cc, -ss], [ss, cc]]).T
+
+
+def _separated(a: np.ndarray, b: np.ndarray) -> bool:
+    """Two convex quadrilaterals (4, 2) do not overlap (separating axis theorem)."""
+    for poly in (a, b):
+        for i in range(4):
+            e = poly[(i + 1) % 4] - poly[i]
+            ax = np.array([-e[1], e[0]])
+            pa, pb = a @ ax, b @ ax
+            if pa.max() <= pb.min() or pb.max() <= pa.min():
+                return True
+    return False

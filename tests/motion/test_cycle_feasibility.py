@@ -121,3 +121,19 @@ def test_best_picks_at_a_stop_is_no_worse_than_any_admissible_pick_and_fewer_mou
     explicit = (cf.leg_bound(ARM, ql, 0.0, qpd, vpd, w.scales) + cf.leg_bound(ARM, qp, vp, qm[0], vm[0], w.scales)
                 + cf.leg_bound(ARM, qm[1], vm[1], ql, vl, w.scales))
     assert f.cycle_s <= sum(f.fixed.values()) + float(np.mean(explicit)) + 1e-9
+
+
+def test_a_real_pallet_costs_more_than_picking_each_brick_where_it_suits() -> None:
+    """Every slot of a pallet used: never a shorter cycle than the best pick point per brick;
+    and a one-slot pallet small enough sits where that point is (to a grid step)."""
+    w = cf.work_of(BLEND)
+    mounts = {"front_right": ROBOT.mortar_applicator.in_arm_frame("front_right", ROBOT.platform.arm_base)}
+    free = cf.best_layout(ARM, mounts, [0.15], [-0.3], w, _footprint(), pick_clear=0.15, separation=0.1)
+    slots = np.array([[x, y] for x in (-0.4, 0.0, 0.4) for y in (-0.2, 0.2)])
+    deck = cf.best_pallet_layout(ARM, mounts, [0.15], [-0.3], w, _footprint(), slots, (0.6, 0.4),
+                                 pick_clear=0.1, separation=0.1)
+    tiny = cf.best_pallet_layout(ARM, mounts, [0.15], [-0.3], w, _footprint(), np.zeros((1, 2)), (0.05, 0.05),
+                                 pick_clear=0.1, separation=0.1)
+    assert deck.cycle_s > free.cycle_s
+    assert tiny.cycle_s <= deck.cycle_s + 1e-9
+    assert tiny.cycle_s >= free.cycle_s - 0.3  # the same best point, up to the grid and the gaps
