@@ -27,6 +27,14 @@ time-optimal double-integrator time between its end velocities (:func:`_moving_t
 ignored: still a lower bound). Limits: the description's v_max, a_max, j_max scaled by the
 rules' transfer fractions (``scales``).
 
+Three searches, each a bound of what its layouts allow:
+
+- :func:`best_layout`: a pick point per brick anywhere (below);
+- :func:`best_pallet_layout`: one real pallet whose every slot is used, its deck kept off the
+  vehicle and the applicator's body (the figure a target is held against);
+- :func:`best_picks`: the places of a planned stop fixed, the best pick point per brick and the
+  best of the mounts clear there (what pallet and applicator choices can still give at that stop).
+
 The best layout (:func:`best_layout`): for every applicator mount of the description (its pass
 fixed) and every pair (pallet layer height, wall course height), the pick and place points on a
 horizontal grid (``GRID`` [m]) of the arm's reach that give the least transfers, subject only to
