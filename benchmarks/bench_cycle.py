@@ -190,7 +190,8 @@ def at_stations(plan, catalog, robot) -> float:
     footprint = (-pl.length / 2 - ax, pl.length / 2 - ax, -pl.width / 2, pl.width / 2)
     thick = min(w.thickness for w in plan.walls)
     w = feas.work_of(cyc)
-    total, n = 0.0, 0
+    layer0 = slots[np.isclose(slots[:, 2], slots[0, 2])][:, :2]
+    total, total_pallet, n = 0.0, 0.0, 0
     print("the garden's planned stops, the best pallet spot per brick and the best clear mount:")
     for st in site.stations:
         idx = [index[bid] for bid in st.bricks]
@@ -202,13 +203,19 @@ def at_stations(plan, catalog, robot) -> float:
         places = to_arm_frame(pl, pose, np.c_[b.x[idx], b.y[idx], b.z[idx], b.yaw[idx]])
         f = feas.best_picks(robot.arm, mounts, places, layers, w, footprint, body=app.body[:2],
                             pick_clear=PALLET_GAP + bt.width / 2, separation=bt.width / 2 + thick / 2)
+        g = feas.best_pallet_layout(robot.arm, mounts, layers, (), w, footprint, layer0,
+                                    (ptype.length / 2, ptype.width / 2), body=app.body[:2], pick_clear=PALLET_GAP,
+                                    separation=bt.width / 2 + thick / 2, places=places)
         print(f"  {st.id} ({len(idx)} bricks, mounts clear: {', '.join(mounts)}): cycle >= {f.cycle_s:.2f} s "
               f"({f.bricks_per_hour:.0f}/h) on {f.mount}; transfers "
-              + ", ".join(f"{k} {v:.2f}" for k, v in f.transfers.items()))
+              + ", ".join(f"{k} {v:.2f}" for k, v in f.transfers.items())
+              + f"; with one real pallet >= {g.cycle_s:.2f} s ({g.bricks_per_hour:.0f}/h) on {g.mount}")
         total += f.cycle_s * len(idx)
+        total_pallet += g.cycle_s * len(idx)
         n += len(idx)
-    mean = total / n
-    print(f"  mean cycle >= {mean:.2f} s -> at most {3600 / mean:.0f} bricks/h at these stops (target {TARGET:.0f})")
+    mean, mean_pallet = total / n, total_pallet / n
+    print(f"  mean cycle >= {mean:.2f} s -> at most {3600 / mean:.0f} bricks/h at these stops; with one real pallet "
+          f">= {mean_pallet:.2f} s -> {3600 / mean_pallet:.0f}/h (target {TARGET:.0f})")
     return mean
 
 

@@ -259,6 +259,22 @@ def best_layout(arm: Arm, mounts: dict, pick_heights, place_heights, work: Cycle
     return best
 
 
+def _place_tops(arm: Arm, places: np.ndarray, work: CycleWork, roll: float):
+    """(q, qd) (N, 5) at the band tops above the (N, 4) arm-frame ``places`` moving down at the
+    approach speed, each in the half-turn whose roll is nearer ``roll`` [rad] (the pass's: the
+    brick is symmetric); (None, None) when one is out of reach."""
+    lifted = places.copy()
+    lifted[:, 2] += work.band
+    ql, vl, okl = line_rates(arm, lifted, [0.0, 0.0, -1.0], work.approach_speed)
+    flip = lifted.copy()
+    flip[:, 3] += math.pi
+    qf, vf, okf = line_rates(arm, flip, [0.0, 0.0, -1.0], work.approach_speed)
+    use = okf & (~okl | (np.abs(qf[:, 4] - roll) < np.abs(ql[:, 4] - roll)))
+    if not (okl | okf).all():
+        return None, None
+    return np.where(use[:, None], qf, ql), np.where(use[:, None], vf, vl)
+
+
 class _ReturnLegs:
     """:func:`leg_bound` of every (place, pick) pair of the return, from rest (L, 5) to the
     pick band tops (P, 5) moving at rates (P, 5), joint by joint: a joint whose values at the
@@ -336,17 +352,9 @@ def best_picks(arm: Arm, mounts: dict, places, pick_heights, work: CycleWork, fo
         P = grid[keep & (d >= separation)]
         if not len(P):
             continue
-        lifted = L.copy()
-        lifted[:, 2] += work.band
-        ql, vl, okl = line_rates(arm, lifted, [0.0, 0.0, -1.0], work.approach_speed)
-        if not okl.all():
+        ql, vl = _place_tops(arm, L, work, qm[1, 4])
+        if ql is None:
             continue
-        # the half-turn of each place that keeps the roll nearer the pass's (the brick is symmetric)
-        flip = lifted.copy()
-        flip[:, 3] += math.pi
-        qf, vf, okf = line_rates(arm, flip, [0.0, 0.0, -1.0], work.approach_speed)
-        use = okf & (np.abs(qf[:, 4] - qm[1, 4]) < np.abs(ql[:, 4] - qm[1, 4]))
-        ql, vl = np.where(use[:, None], qf, ql), np.where(use[:, None], vf, vl)
         t_tp = leg_bound(arm, qm[1], vm[1], ql, vl, work.scales)
         legs = {"return": [], "transfer": [], "transfer_place": []}
         totals = []
@@ -386,14 +394,16 @@ PALLET_YAWS = (0.0, math.pi / 4, math.pi / 2, 3 * math.pi / 4)  # [rad] pallet o
 
 def best_pallet_layout(arm: Arm, mounts: dict, pick_heights, place_heights, work: CycleWork, footprint,
                        slots_xy, deck_half, body=(0.10, 0.20), pick_clear: float = 0.10,
-                       place_clear: float = 0.20, separation: float = 0.10) -> Feasibility:
+                       place_clear: float = 0.20, separation: float = 0.10, places=None) -> Feasibility:
     """:func:`best_layout` with one pallet for every pick: its slots ``slots_xy`` ((S, 2) [m] in
     the deck frame, every layer alike) all used, so the cycle is the mean over its slots, layers
     and the courses. The deck (half sizes ``deck_half`` (2,) [m]) is centred on a grid point,
     turned by one of :data:`PALLET_YAWS`, kept ``pick_clear`` (the pallet gap) outside the
     vehicle's footprint and the applicator's body; for every slot and course the best place on
     the grid (``separation`` from that slot's point, looser than from the deck: still a bound).
-    A slot's transfers are those of the grid point nearest it (within half a grid step)."""
+    A slot's transfers are those of the grid point nearest it (within half a grid step). With
+    ``places`` ((N, 4) arm frame, their own yaw: a planned stop's bricks) those are the places
+    (``place_heights`` unused), every slot ``separation`` from each."""
     fixed = fixed_phases(work)
     fixed_s = sum(fixed.values())
     x0, x1, y0, y1 = footprint
@@ -411,14 +421,21 @@ def best_pallet_layout(arm: Arm, mounts: dict, pick_heights, place_heights, work
             continue
         grid = _grid(np.array([mx, my]))
         body_half = (0.5 * (work.pass_length + body[0]), 0.5 * body[1])
-        L = grid[(_box_distance(grid, fp_c, fp_h, 0.0) >= place_clear)
-                 & (_box_distance(grid, (mx, my), body_half, myaw) >= place_clear)]
         P = grid  # any grid point may hold a slot; the deck's admissibility is checked per pallet pose
-        far = np.hypot(L[:, None, 0] - P[None, :, 0], L[:, None, 1] - P[None, :, 1]) >= separation
-        # per grid point: the mean over (layer, course) of its best cycle transfers as a pick
-        acc = np.zeros(len(P))
+        acc = np.zeros(len(P))  # per grid point: the mean over the cycles of its transfers as a pick
         n = 0
         ret = _ReturnLegs(arm, work.scales)
+        if places is not None:
+            Lp = np.atleast_2d(np.asarray(places, float))
+            ql, vl = _place_tops(arm, Lp, work, qm[1, 4])
+            if ql is None:
+                continue
+            t_tp = leg_bound(arm, qm[1], vm[1], ql, vl, work.scales)
+            near = np.hypot(Lp[:, None, 0] - P[None, :, 0], Lp[:, None, 1] - P[None, :, 1]).min(axis=0) < separation
+        else:
+            L = grid[(_box_distance(grid, fp_c, fp_h, 0.0) >= place_clear)
+                     & (_box_distance(grid, (mx, my), body_half, myaw) >= place_clear)]
+            far = np.hypot(L[:, None, 0] - P[None, :, 0], L[:, None, 1] - P[None, :, 1]) >= separation
         for zp in pick_heights:
             qp, vp, okp = _band_top(arm, P, zp, work, up=True)
             qp[:, 4] = qm[0, 4]
@@ -426,6 +443,11 @@ def best_pallet_layout(arm: Arm, mounts: dict, pick_heights, place_heights, work
             t_tr = np.where(okp, leg_bound(arm, qp, vp, qm[0], vm[0], work.scales), np.inf)
             qpd, vpd, _ = _band_top(arm, P, zp, work, up=False)
             qpd[:, 4] = qm[0, 4]
+            if places is not None:
+                tot = ret(ql, qpd, vpd) + t_tp[:, None]
+                acc += np.where(near, np.inf, np.mean(tot, axis=0)) + t_tr
+                n += 1
+                continue
             for zl in place_heights:
                 ql, vl, okl = _band_top(arm, L, zl, work, up=False)
                 ql[:, 4] = qm[1, 4]
@@ -436,6 +458,7 @@ def best_pallet_layout(arm: Arm, mounts: dict, pick_heights, place_heights, work
                 acc += tot.min(axis=0) + t_tr
                 n += 1
         acc /= max(n, 1)
+        acc = np.where(np.isfinite(acc), acc, np.inf)  # NaN: a pose out of reach
         # every pallet pose: centre on a grid point, a yaw; its slots looked up on the grid
         index = {(int(round(x / GRID)), int(round(y / GRID))): i for i, (x, y) in enumerate(P)}
         for yaw in PALLET_YAWS:

@@ -137,3 +137,14 @@ def test_a_real_pallet_costs_more_than_picking_each_brick_where_it_suits() -> No
     assert deck.cycle_s > free.cycle_s
     assert tiny.cycle_s <= deck.cycle_s + 1e-9
     assert tiny.cycle_s >= free.cycle_s - 0.3  # the same best point, up to the grid and the gaps
+
+
+def test_a_real_pallet_at_a_stop_costs_at_least_the_best_pick_per_brick() -> None:
+    w = cf.work_of(BLEND)
+    mounts = {"right": ROBOT.mortar_applicator.in_arm_frame("right", ROBOT.platform.arm_base)}
+    places = np.array([[0.7, -1.1, -0.45, 0.3], [1.0, -0.9, -0.2, 0.3]])
+    per_brick = cf.best_picks(ARM, mounts, places, [0.15], w, _footprint(), pick_clear=0.15, separation=0.1)
+    slots = np.array([[x, y] for x in (-0.4, 0.0, 0.4) for y in (-0.2, 0.2)])
+    pallet = cf.best_pallet_layout(ARM, mounts, [0.15], (), w, _footprint(), slots, (0.6, 0.4), pick_clear=0.1,
+                                   separation=0.1, places=places)
+    assert pallet.cycle_s >= per_brick.cycle_s - 1e-9
