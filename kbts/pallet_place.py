@@ -5,8 +5,10 @@ An auto pallet's spot is chosen for time (issue 18, item 3): of the candidate sp
 vehicle, ahead of and behind it, rings about the arm) those that are admissible (inside the
 boundary, off walls, obstacles, other pallets and the vehicle, every slot in reach, clear of
 the arm placing the stop's bricks, the drives still possible) are ranked by the estimated
-transfers of the stop's cycles with the best mortar applicator mount
-(:class:`kbts.applicator.StationEstimate`), and the shortest is taken; the pallet names the
+transfers of the stop's cycles with the best mortar applicator mount of those whose body is
+clear of the masonry there (:class:`kbts.applicator.StationEstimate`,
+:func:`kbts.applicator_body.mount_clearance`: the mounts the program may clamp on), and the
+shortest is taken; the pallet names the
 rule and the estimate (``PlacedPallet.rule``, ``note``; ``placed_by`` in the plan output)."""
 from __future__ import annotations
 

@@ -6,7 +6,7 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import assume, given, settings, strategies as st
 
 from motion import cycle_feasibility as cf
 from motion.pickplace import CycleParams, brick_cycle
@@ -37,8 +37,6 @@ def test_moving_time_from_rest_is_the_trapezoid(d, v, a) -> None:
 def test_moving_time_is_never_beaten_by_a_move_within_the_limits(f0, pieces) -> None:
     """Any move within |v| <= V, |a| <= A takes at least the bound: random piecewise-constant
     accelerations from a random start speed, integrated exactly."""
-    from hypothesis import assume
-
     V, A = 1.0, 1.0
     v, x, t = f0 * V, 0.0, 0.0
     for fa, dt in pieces:
