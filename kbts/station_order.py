@@ -27,8 +27,11 @@ dual bound) is a lower bound on the stops of every plan that keeps the build ord
 (supports, the courses under a lintel before it: :func:`kbts.stations._support_matrix`), the
 same order the planner keeps. Access is counted as in :mod:`kbts.station_bounds` (a candidate
 not free, cut off from the open site or not localising in the world of a brick's closure
-cannot lay it: the pair is dropped). Candidates with the same reach on S are one column, and
-a candidate whose reach on S is inside another's is dropped (any solution can use the other):
+cannot lay it: the pair is dropped); and the last stop of every plan is checked in the world
+of the finished walls, so a candidate that is not free, connected or admissible then
+(:func:`last_stop_candidates`) needs a used slot after it. Candidates with the same reach on S
+(and the same say on being last) are one column, and a candidate whose reach on S is inside
+another's that may be last wherever it may be is dropped (any solution can use the other):
 the optimum is unchanged.
 
 **Lazy rows: bound and plan.** The slots of the optimum give a sequence of candidates, which
@@ -77,16 +80,19 @@ def _reduced_precedence(clo: csr_matrix, rows: np.ndarray) -> tuple[np.ndarray, 
     return coo.col.astype(np.int64), coo.row.astype(np.int64)
 
 
-def _columns(rt: csr_matrix, full_count: np.ndarray) -> tuple[csr_matrix, np.ndarray]:
+def _columns(rt: csr_matrix, full_count: np.ndarray, final: np.ndarray | None = None) -> tuple[csr_matrix, np.ndarray]:
     """(A (len(rows), C') the distinct undominated candidate columns, their candidate index):
     identical columns are one (the candidate reaching the most bricks of the whole site stands
-    for them), columns inside another are dropped."""
+    for them), columns inside another are dropped. ``final`` ((M,) bool, the candidates that
+    may be the last stop): a column only stands for, or dominates, one that may be last when
+    it may be last too."""
+    final = np.ones(rt.shape[1], bool) if final is None else final
     a = rt.tocsc()
     a.data[:] = 1
     cols = np.flatnonzero(np.diff(a.indptr) > 0)
     groups: dict[bytes, int] = {}
     for j in cols:
-        key = a.indices[a.indptr[j]:a.indptr[j + 1]].tobytes()
+        key = a.indices[a.indptr[j]:a.indptr[j + 1]].tobytes() + bytes([int(final[j])])
         g = groups.get(key)
         if g is None or full_count[j] > full_count[g]:
             groups[key] = int(j)
@@ -95,15 +101,19 @@ def _columns(rt: csr_matrix, full_count: np.ndarray) -> tuple[csr_matrix, np.nda
     size = np.diff(a.indptr).astype(np.float32)
     inter = (a.T @ a).toarray()
     # c is dominated when another column holds all of it and is larger (equal ones are merged above)
-    dominated = ((inter >= size[:, None] - 0.5) & (size[None, :] > size[:, None] + 0.5)).any(axis=1)
+    fin = final[keep]
+    covers = (inter >= size[:, None] - 0.5) & (fin[None, :] | ~fin[:, None])
+    # strictly larger, or as large and the other may be last where this may not
+    dominated = (covers & ((size[None, :] > size[:, None] + 0.5) | (fin[None, :] & ~fin[:, None]))).any(axis=1)
     return a[:, ~dominated].tocsr(), keep[~dominated]
 
 
 def solve_order_model(rt: csr_matrix, before: np.ndarray, after: np.ndarray, slots: int,
-                      node_limit: int = ORDER_NODES, time_limit: float = 30.0):
+                      node_limit: int = ORDER_NODES, time_limit: float = 30.0, final: np.ndarray | None = None):
     """The time-indexed model (module docstring) on ``rt`` ((S, C) bool: column c lays row i)
-    with the precedence pairs (``before``, ``after``) and ``slots`` slots. Returns (lower bound,
-    column per used slot of the best solution found or None, status text)."""
+    with the precedence pairs (``before``, ``after``) and ``slots`` slots; ``final`` ((C,) bool):
+    the columns that may be the last stop (the others need a used slot after them). Returns
+    (lower bound, column per used slot of the best solution found or None, status text)."""
     from scipy.optimize import Bounds, LinearConstraint, milp
 
     s_n, c_n = rt.shape
@@ -159,9 +169,17 @@ def solve_order_model(rt: csr_matrix, before: np.ndarray, after: np.ndarray, slo
         kk4, cc4 = kk4.ravel(), cc4.ravel()
         add(np.r_[kk4, kk4], np.r_[yi(cc4, kk4 + 1), yi(cc4, kk4)],
             np.r_[np.ones(len(kk4)), -np.ones(len(kk4))], -np.inf, 0.0)
+    notlast = np.flatnonzero(~final) if final is not None else np.zeros(0, np.int64)
+    if len(notlast) and k_n > 1:  # y[c, k] <= sum_c' y[c', k + 1] for a column that may not be last
+        for k in range(k_n - 1):
+            m = len(notlast)
+            add(np.r_[np.arange(m), np.repeat(np.arange(m), c_n)],
+                np.r_[yi(notlast, k), np.tile(yi(np.arange(c_n), k + 1), m)],
+                np.r_[np.ones(m), -np.ones(m * c_n)], -np.inf, 0.0)
     a = coo_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(r, nv)).tocsr()
     lb = np.zeros(nv)
     ub = np.ones(nv)
+    ub[yi(notlast, k_n - 1)] = 0.0
     lb[zi(np.arange(s_n), k_n - 1)] = 1.0
     cost = np.r_[np.zeros(nz), np.ones(ny)]
     integ = np.r_[np.zeros(nz), np.ones(ny)]
@@ -192,6 +210,26 @@ def initial_rows(reach, count: int = ORDER_BRICKS) -> np.ndarray:
     rare = np.argsort(counts, kind="stable")[:count // 2]
     step = int(math.ceil(n / (count - len(rare))))
     return np.union1d(rare, np.arange(0, n, step))
+
+
+def last_stop_candidates(reach, poses, ref, world_at, admissible, n: int) -> np.ndarray:
+    """(M,) bool: the candidates that can be a plan's last stop: free, connected to the open
+    site and admissible with every brick laid (the planner checks each stop in the world it
+    leaves, and the last one leaves the finished walls)."""
+    from kbts.site_world import connected_to
+
+    laid = np.ones(n, bool)
+    world = world_at(laid)
+    used = np.flatnonzero(np.diff(reach.indptr) > 0)
+    out = np.zeros(reach.shape[0], bool)
+    ok, _ = world.is_free_batch(poses[used], with_clearance=False)
+    sel = used[ok]
+    if len(sel):
+        sel = sel[connected_to(world, ref, poses[sel])]
+    if len(sel) and admissible is not None:
+        sel = sel[admissible(world, laid, sel)]
+    out[sel] = True
+    return out
 
 
 def check_sequence(lv, reach, poses, ref, world_at, admissible, seq: list[int], stop_ok=None):
@@ -245,6 +283,7 @@ def order_search(layout, reach, poses, ref, world_at, admissible, slots: int, re
     rt_all = reach.T.tocsr()
     full_count = np.asarray(reach.getnnz(axis=1))
     best_lb, how, plan = 0, "", None
+    final = last_stop_candidates(reach, poses, ref, world_at, admissible, n)
     restricted: dict[int, np.ndarray] = {}  # brick -> its accessible candidates (restrict's answer, once)
     for rnd in range(rounds):
         todo = np.array([i for i in rows if i not in restricted], np.int64)
@@ -259,14 +298,14 @@ def order_search(layout, reach, poses, ref, world_at, admissible, slots: int, re
         indptr = np.r_[0, np.cumsum([len(restricted[int(i)]) for i in rows])]
         ind = np.concatenate([restricted[int(i)] for i in rows]) if len(rows) else np.zeros(0, np.int64)
         rt = csr_matrix((np.ones(len(ind), np.float32), ind, indptr), shape=(len(rows), reach.shape[0]))
-        a, cand = _columns(rt, full_count)
+        a, cand = _columns(rt, full_count, final)
         clo = support_closure(layout, rows)
         before, after = _reduced_precedence(clo[:, :n], rows)
         left = t_end - time.monotonic()
         if left <= 0:
             info["time_capped"] = True
             break
-        lb, cols, status = solve_order_model(a, before, after, slots, node_limit, left)
+        lb, cols, status = solve_order_model(a, before, after, slots, node_limit, left, final=final[cand])
         if "time cap" in status:
             info["time_capped"] = True
         log.debug("order model round %d: %d bricks, %d columns, %d pairs: %d stops (%s)", rnd, len(rows),

@@ -82,6 +82,7 @@ WINDOW = 3  # consecutive stops replaced by one fewer new ones (two candidates, 
 WINDOW_CANDIDATES = 10  # candidates reaching the most of the window's bricks
 WINDOW_PAIRS = 12  # ordered pairs of them tried per window (those covering what only the window reaches)
 FAR_PAIRS = 60  # two stops anywhere replaced by one new candidate: tries per sweep (far_pairs)
+FAR_SHIFT = 0  # the new stop also tried up to this many stops earlier
 FAR_FAIL_MAX = 400  # a single drop failing on more bricks than this is no partner
 ORDER_MAX_BRICKS = 600  # sites up to this many bricks also get the build-order MILP (kbts.station_order)
 
@@ -206,12 +207,13 @@ def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
             pos = sum(1 for i_ in old if i_ < by)
             cands = sorted(both, key=lambda c: (-reach.indptr[c + 1] + reach.indptr[c], c))[:MERGE_CANDIDATES]
             for c in cands:
-                if done >= FAR_PAIRS:
-                    return
-                done += 1
                 row = np.ones(lv.items, bool)
                 row[:n] = reach_row_dense(int(c))
-                yield old[:pos] + [-1] + old[pos:], np.insert(rest, pos, row, axis=0), seq[:pos] + [int(c)] + seq[pos:]
+                for p_ in range(pos, max(pos - FAR_SHIFT, 0) - 1, -1):
+                    if done >= FAR_PAIRS:
+                        return
+                    done += 1
+                    yield old[:p_] + [-1] + old[p_:], np.insert(rest, p_, row, axis=0), seq[:p_] + [int(c)] + seq[p_:]
 
     def reach_row_dense(c: int) -> np.ndarray:
         r = np.zeros(n, bool)
