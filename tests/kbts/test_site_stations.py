@@ -201,3 +201,23 @@ def test_the_rollouts_alone_find_the_optimum():
     assert tried == 0 and info["rollouts"] >= 1
     assert sorted(best[0]) == [0, 1]
     _check_plan_valid(layout, reach, best[0], best[1])
+
+
+def test_the_search_keeps_every_stop_reachable_in_the_world_it_leaves():
+    """On the wall across the site (the vehicle cannot get round it), whatever the search's
+    moves did, each stop is free and connected to the open site once its bricks are laid."""
+    from kbts.site_world import connected_to
+
+    layout, reach, poses, ref, world_at = _wall_across_the_site()
+    trace: list = []
+    greedy = _plan_stations(layout, reach, poses, ref, world_at, trace=trace)
+    best, _ = optimise_stations(layout, reach, poses, ref, world_at, None, (*greedy, trace), time_budget=60.0)
+    _check_plan_valid(layout, reach, best[0], best[1])
+    n = len(layout.bricks)
+    laid = np.zeros(n, bool)
+    for c, s in zip(best[0], best[1]):
+        laid[s] = True
+        world = world_at(laid)
+        assert not world.collides(*poses[c])
+        assert connected_to(world, ref, poses[c][None])[0]
+    assert laid.all()
