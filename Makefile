@@ -82,6 +82,7 @@ lock lock-upgrade:
 # rewrite the sample outputs in README.md and docs/ from what the commands print today
 docs: $(STAMP)
 	$(PY) docs/samples.py
+	$(PY) docs/modules.py
 
 bench: $(STAMP)
 	$(PY) benchmarks/run_all.py

@@ -137,18 +137,35 @@ def test_api_doc_lists_every_route() -> None:
     assert not missing, f"docs/api.md does not list {missing}"
 
 
-def _samples():
+def _doc_script(name: str):
+    """A script of docs/ loaded as a module (docs/ is not a package)."""
     import importlib.util
     import sys
 
-    spec = importlib.util.spec_from_file_location("doc_samples", ROOT / "docs" / "samples.py")
+    spec = importlib.util.spec_from_file_location(f"doc_{name}", ROOT / "docs" / f"{name}.py")
     mod = importlib.util.module_from_spec(spec)
     sys.modules[spec.name] = mod  # dataclasses look their module up there
     spec.loader.exec_module(mod)
     return mod
 
 
-SAMPLES = _samples()
+SAMPLES = _doc_script("samples")
+MODULES = _doc_script("modules")
+
+
+def test_module_index_is_current() -> None:
+    """docs/modules.md lists every module with its docstring's first sentence (run
+    ``.venv/bin/python docs/modules.py`` to rewrite it)."""
+    assert MODULES.TARGET.read_text(encoding="utf-8") == MODULES.render(), \
+        "docs/modules.md is not current: run .venv/bin/python docs/modules.py"
+
+
+def test_module_index_names_every_module() -> None:
+    listed = set(re.findall(r"^\| `([\w/]+\.py)` \|", MODULES.render(), re.M))
+    found = {p.as_posix() for d in ("motion", "kbts", "sim", "service") for p in
+             (q.relative_to(ROOT) for q in (ROOT / d).rglob("*.py")) if "migrations" not in p.parts}
+    assert found and found == listed
+    assert all(MODULES.summary(Path(p)) for p in found), "a module without a docstring"
 
 
 def test_sample_comparison_tells_drift_from_noise() -> None:
