@@ -15,7 +15,7 @@ pallets on site at the stop (deck and full stack) and the vehicle's body (its fo
 
 The mortar applicator's body (issue 18, :mod:`kbts.applicator_body`): a box (the description's
 ``mortar_applicator.body``) under the held brick's bed at mid-pass on the
-station's mount (:func:`kbts.program.station_work`), checked against the place moves' probes
+station's mount (:mod:`kbts.station_work`), checked against the place moves' probes
 (:func:`check_place_moves`, "touches applicator") and against the masonry of the whole plan
 (:func:`applicator_hits`: a mount whose body meets a wall is never chosen,
 :func:`kbts.applicator.choose_mount`).
@@ -30,6 +30,7 @@ from __future__ import annotations
 import logging
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -63,6 +64,7 @@ class Collision:
 
 
 CULL_EPS = 1e-3  # [m] the cull's boxes grown by this: FCL's contact tolerance is far below
+FEW_PAIRS = 24  # (probe, box) pairs up to which the exact test runs in plain floats, not numpy
 
 
 @dataclass(frozen=True)
@@ -76,17 +78,34 @@ class _ProbeShapes:
     size: tuple
     yaw: float
 
+    @cached_property
+    def capsule_arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(ends a (3, k), ends b (3, k), radii (k,)) [m] of the capsules (axis-major)."""
+        if not self.caps:
+            return np.zeros((3, 0)), np.zeros((3, 0)), np.zeros(0)
+        return (np.array([a for a, _, _ in self.caps], float).T.copy(),
+                np.array([b for _, b, _ in self.caps], float).T.copy(), np.array([r for _, _, r in self.caps], float))
+
+    @cached_property
+    def probe_boxes(self) -> tuple[np.ndarray, np.ndarray]:
+        """(lo (3, k), hi (3, k)) [m]: each probe's axis-aligned box, the capsules first, then the
+        held brick's boxes (their half diagonal's cube)."""
+        A, B, r = self.capsule_arrays
+        H = np.asarray(self.held, float).reshape(-1, 3).T
+        hr = float(np.sqrt(_half(self.size) @ _half(self.size))) if self.held else 0.0
+        return (np.concatenate([np.minimum(A, B) - r, H - hr], axis=1),
+                np.concatenate([np.maximum(A, B) + r, H + hr], axis=1))
+
     def bounds(self) -> tuple[np.ndarray, np.ndarray]:
         """(lo, hi) [m]: an axis-aligned box holding every probe."""
-        pts = [np.asarray(a, float) for a, _, _ in self.caps] + [np.asarray(b, float) for _, b, _ in self.caps]
-        rad = [r for _, _, r in self.caps] * 2
-        hr = 0.5 * math.sqrt(sum(float(v) ** 2 for v in self.size))
-        pts += [np.asarray(c, float) for c in self.held]
-        rad += [hr] * len(self.held)
-        if not pts:
+        return self._bounds
+
+    @cached_property
+    def _bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        if not self.caps and not self.held:
             return np.full(3, np.inf), np.full(3, -np.inf)
-        P, R = np.array(pts), np.array(rad)[:, None]
-        return (P - R).min(axis=0), (P + R).max(axis=0)
+        lo, hi = self.probe_boxes
+        return lo.min(axis=1), hi.max(axis=1)
 
 
 def _half(size) -> np.ndarray:
@@ -94,55 +113,202 @@ def _half(size) -> np.ndarray:
     return 0.5 * np.array([max(float(v), 1e-4) for v in size])
 
 
-def _may_touch(sh: _ProbeShapes, c: np.ndarray, e: np.ndarray, yaw: np.ndarray) -> bool:
-    """False only when none of the probes ``sh`` can touch any of the boxes (centres ``c``
-    (m, 3), half extents ``e`` (m, 3), yaw ``yaw`` (m,), site frame [m, rad]): a conservative
-    and exact-enough cull in numpy before FCL (a capsule against the box grown by its radius
-    and :data:`CULL_EPS`, slab test; the held brick's box by the separating axes of two boxes
-    turned about z). True means: ask FCL."""
-    if len(c) == 0 or (not sh.caps and not sh.held):
-        return False
-    lo, hi = sh.bounds()
-    R = np.sqrt((e * e).sum(axis=1)) + CULL_EPS
-    near = np.all((c >= lo - R[:, None]) & (c <= hi + R[:, None]), axis=1)
-    if not near.any():
-        return False
-    c, e, yaw = c[near], e[near], yaw[near]
-    cy, sy = np.cos(yaw), np.sin(yaw)
-    if sh.caps:
-        A = np.array([a for a, _, _ in sh.caps], float)[:, None, :] - c[None]  # (k, m, 3)
-        B = np.array([b for _, b, _ in sh.caps], float)[:, None, :] - c[None]
-        r = np.array([r for _, _, r in sh.caps], float)[:, None, None]
+@dataclass(frozen=True, eq=False)
+class _Boxes:
+    """Boxes turned about z only, axis-major for the cull: centres ``c`` (3, m), half extents
+    ``e`` (3, m), yaws (m,), and each one's cube of its half diagonal plus :data:`CULL_EPS`
+    [``lo``, ``hi``] (3, m). Site frame [m, rad]."""
 
-        def local(P):  # into the box frames
-            return np.stack([cy * P[..., 0] + sy * P[..., 1], -sy * P[..., 0] + cy * P[..., 1], P[..., 2]], axis=-1)
-        pa, pb = local(A), local(B)
-        d = pb - pa
-        H = e[None] + r + CULL_EPS
-        flat = np.abs(d) < 1e-12
-        with np.errstate(divide="ignore", invalid="ignore"):
-            t1 = np.where(flat, -np.inf, (-H - pa) / np.where(flat, 1.0, d))
-            t2 = np.where(flat, np.inf, (H - pa) / np.where(flat, 1.0, d))
-        inside_flat = np.all(~flat | (np.abs(pa) <= H), axis=-1)
-        tmin = np.maximum(np.minimum(t1, t2).max(axis=-1), 0.0)
-        tmax = np.minimum(np.maximum(t1, t2).min(axis=-1), 1.0)
-        if np.any(inside_flat & (tmin <= tmax)):
-            return True
-    if sh.held:
+    c: np.ndarray
+    e: np.ndarray
+    yaw: np.ndarray
+    lo: np.ndarray
+    hi: np.ndarray
+
+    @staticmethod
+    def of(c, e, yaw) -> "_Boxes":
+        """From centres ``c`` (m, 3), half extents ``e`` (m, 3) and yaws (m,)."""
+        c = np.asarray(c, float).reshape(-1, 3).T.copy()
+        e = np.asarray(e, float).reshape(-1, 3).T.copy()
+        r = np.sqrt((e * e).sum(axis=0)) + CULL_EPS
+        return _Boxes(c, e, np.asarray(yaw, float).reshape(-1), c - r, c + r)
+
+    def __len__(self) -> int:
+        return len(self.yaw)
+
+    def first(self, m: int) -> "_Boxes":
+        """The first ``m`` boxes (views)."""
+        return _Boxes(self.c[:, :m], self.e[:, :m], self.yaw[:m], self.lo[:, :m], self.hi[:, :m])
+
+    def within(self, lo, hi) -> "_Boxes":
+        """The boxes whose cube overlaps the axis-aligned box [``lo``, ``hi``] [m] (all that can
+        touch anything inside it)."""
+        ok = np.ones(len(self), bool)
+        for d in range(3):
+            ok &= (self.hi[d] >= lo[d]) & (self.lo[d] <= hi[d])
+        k = np.flatnonzero(ok)
+        return _Boxes(self.c[:, k], self.e[:, k], self.yaw[k], self.lo[:, k], self.hi[:, k])
+
+    @staticmethod
+    def join(parts: list) -> "_Boxes":
+        return _Boxes(*(np.concatenate([getattr(p, f) for p in parts], axis=-1) for f in ("c", "e", "yaw", "lo", "hi")))
+
+
+def _capsule_meets_box(a, b, r: float, c, e, yaw: float) -> bool:
+    """May the capsule a-b of radius ``r`` touch the box at ``c`` of half extents ``e`` turned by
+    ``yaw``? The slab test of the segment against the box grown by ``r`` and :data:`CULL_EPS`
+    (conservative). Site frame [m, rad]."""
+    cy, sy = math.cos(yaw), math.sin(yaw)
+    ax, ay, az = float(a[0] - c[0]), float(a[1] - c[1]), float(a[2] - c[2])
+    bx, by, bz = float(b[0] - c[0]), float(b[1] - c[1]), float(b[2] - c[2])
+    pa = (cy * ax + sy * ay, -sy * ax + cy * ay, az)
+    pb = (cy * bx + sy * by, -sy * bx + cy * by, bz)
+    tmin, tmax = 0.0, 1.0
+    for d in range(3):
+        H = float(e[d]) + r + CULL_EPS
+        dd = pb[d] - pa[d]
+        if abs(dd) < 1e-12:
+            if abs(pa[d]) > H:
+                return False
+            continue
+        t1, t2 = (-H - pa[d]) / dd, (H - pa[d]) / dd
+        tmin, tmax = max(tmin, min(t1, t2)), min(tmax, max(t1, t2))
+    return tmin <= tmax
+
+
+def _boxes_meet(h, hc: float, hs: float, dx, dy, dz, ex, ey, ez, cy, sy):
+    """The separating-axis test of two boxes turned about z (the held brick's half extents ``h``
+    turned to (``hc``, ``hs``); the other's ``ex, ey, ez`` turned to (``cy``, ``sy``); the
+    centres ``dx, dy, dz`` apart; numpy arrays), grown by :data:`CULL_EPS`: False where an axis
+    separates them."""
+    sep = abs(dz) > h[2] + ez + CULL_EPS
+    for ux, uy in ((hc, hs), (-hs, hc)):  # the held brick's axes
+        rb = ex * abs(ux * cy + uy * sy) + ey * abs(-ux * sy + uy * cy)
+        ra = h[0] * abs(ux * hc + uy * hs) + h[1] * abs(-ux * hs + uy * hc)
+        sep = sep | (abs(dx * ux + dy * uy) > ra + rb + CULL_EPS)
+    for ej, (ux, uy) in ((ex, (cy, sy)), (ey, (-sy, cy))):  # the other box's axes (its radius: e_x, e_y)
+        ra = h[0] * abs(ux * hc + uy * hs) + h[1] * abs(-ux * hs + uy * hc)
+        sep = sep | (abs(dx * ux + dy * uy) > ra + ej + CULL_EPS)
+    return ~sep
+
+
+def _box_meets_box(h, hc: float, hs: float, dx: float, dy: float, dz: float, ex: float, ey: float, ez: float,
+                   cy: float, sy: float) -> bool:
+    """:func:`_boxes_meet` for one pair in floats, stopping at the first axis that separates."""
+    if abs(dz) > h[2] + ez + CULL_EPS:
+        return False
+    for ux, uy in ((hc, hs), (-hs, hc)):  # the held brick's axes
+        rb = ex * abs(ux * cy + uy * sy) + ey * abs(-ux * sy + uy * cy)
+        ra = h[0] * abs(ux * hc + uy * hs) + h[1] * abs(-ux * hs + uy * hc)
+        if abs(dx * ux + dy * uy) > ra + rb + CULL_EPS:
+            return False
+    for ej, ux, uy in ((ex, cy, sy), (ey, -sy, cy)):  # the other box's axes
+        ra = h[0] * abs(ux * hc + uy * hs) + h[1] * abs(-ux * hs + uy * hc)
+        if abs(dx * ux + dy * uy) > ra + ej + CULL_EPS:
+            return False
+    return True
+
+
+def _may_touch(sh: _ProbeShapes, c, e=None, yaw=None) -> bool:
+    """False only when none of the probes ``sh`` can touch any of the boxes (:class:`_Boxes`
+    ``c``, or centres ``c`` (m, 3), half extents ``e`` (m, 3), yaw ``yaw`` (m,), site frame [m,
+    rad]): a conservative and exact-enough cull in numpy before FCL. A box is taken as the cube
+    of its half diagonal (plus :data:`CULL_EPS`) and kept only where it overlaps a probe's own
+    axis-aligned box; those (probe, box) pairs are then tested: a capsule against the box grown
+    by its radius and :data:`CULL_EPS` (slab test), the held brick's box by the separating axes
+    of two boxes turned about z. True means: ask FCL."""
+    boxes = c if isinstance(c, _Boxes) else _Boxes.of(c, e, yaw)
+    if len(boxes) == 0 or (not sh.caps and not sh.held):
+        return False
+    boxes = boxes.within(*sh.bounds())  # near all the probes first: the pairs' arrays stay small
+    if len(boxes) == 0:
+        return False
+    plo, phi = sh.probe_boxes
+    ov = np.ones((plo.shape[1], len(boxes)), bool)
+    for d in range(3):
+        ov &= (boxes.hi[d] >= plo[d][:, None]) & (boxes.lo[d] <= phi[d][:, None])
+    pi, mi = np.nonzero(ov)
+    if not len(pi):
+        return False
+    A, B, r = sh.capsule_arrays
+    kc = len(r)
+    cap = pi < kc
+    c, ee, yw = boxes.c, boxes.e, boxes.yaw
+    if cap.any():
+        ki, bi = pi[cap], mi[cap]
+        if len(ki) <= FEW_PAIRS:
+            if any(_capsule_meets_box(A[:, p], B[:, p], float(r[p]), c[:, q], ee[:, q], float(yw[q]))
+                   for p, q in zip(ki.tolist(), bi.tolist())):
+                return True
+        else:
+            cy, sy = np.cos(yw[bi]), np.sin(yw[bi])
+            a = [A[d, ki] - c[d, bi] for d in range(3)]
+            b = [B[d, ki] - c[d, bi] for d in range(3)]
+            pa = (cy * a[0] + sy * a[1], -sy * a[0] + cy * a[1], a[2])  # into the boxes' frames
+            pb = (cy * b[0] + sy * b[1], -sy * b[0] + cy * b[1], b[2])
+            tmin, tmax = np.zeros(len(ki)), np.ones(len(ki))
+            inside = np.ones(len(ki), bool)
+            for d in range(3):
+                H = ee[d, bi] + r[ki] + CULL_EPS
+                dd = pb[d] - pa[d]
+                flat = np.abs(dd) < 1e-12
+                with np.errstate(divide="ignore", invalid="ignore"):
+                    t1 = np.where(flat, -np.inf, (-H - pa[d]) / np.where(flat, 1.0, dd))
+                    t2 = np.where(flat, np.inf, (H - pa[d]) / np.where(flat, 1.0, dd))
+                inside &= ~flat | (np.abs(pa[d]) <= H)
+                tmin = np.maximum(tmin, np.minimum(t1, t2))
+                tmax = np.minimum(tmax, np.maximum(t1, t2))
+            if np.any(inside & (tmin <= tmax)):
+                return True
+    if (~cap).any():
+        ki, bi = pi[~cap] - kc, mi[~cap]
         h = _half(sh.size)
         hc, hs = math.cos(sh.yaw), math.sin(sh.yaw)
-        D = c[None] - np.array(sh.held, float)[:, None, :]  # (k, m, 3)
-        sep = np.abs(D[..., 2]) > h[2] + e[None, :, 2] + CULL_EPS
-        for ux, uy in ((hc, hs), (-hs, hc)):  # the held brick's axes
-            rb = e[None, :, 0] * np.abs(ux * cy + uy * sy) + e[None, :, 1] * np.abs(-ux * sy + uy * cy)
-            ra = h[0] * abs(ux * hc + uy * hs) + h[1] * abs(-ux * hs + uy * hc)
-            sep |= np.abs(D[..., 0] * ux + D[..., 1] * uy) > ra + rb + CULL_EPS
-        for j, (ux, uy) in enumerate(((cy, sy), (-sy, cy))):  # the built boxes' axes (their radius: e_x, e_y)
-            ra = h[0] * np.abs(ux * hc + uy * hs) + h[1] * np.abs(-ux * hs + uy * hc)
-            sep |= np.abs(D[..., 0] * ux[None] + D[..., 1] * uy[None]) > ra[None] + e[None, :, j] + CULL_EPS
-        if np.any(~sep):
+        Hc = np.asarray(sh.held, float).reshape(-1, 3)
+        if len(ki) <= FEW_PAIRS:
+            h = tuple(float(v) for v in h)
+            for p, q in zip(ki.tolist(), bi.tolist()):
+                cq = c[:, q]
+                if _box_meets_box(h, hc, hs, float(cq[0] - Hc[p, 0]), float(cq[1] - Hc[p, 1]), float(cq[2] - Hc[p, 2]),
+                               float(ee[0, q]), float(ee[1, q]), float(ee[2, q]), math.cos(float(yw[q])),
+                               math.sin(float(yw[q]))):
+                    return True
+        elif np.any(_boxes_meet(h, hc, hs, c[0, bi] - Hc[ki, 0], c[1, bi] - Hc[ki, 1], c[2, bi] - Hc[ki, 2],
+                                ee[0, bi], ee[1, bi], ee[2, bi], np.cos(yw[bi]), np.sin(yw[bi]))):
             return True
     return False
+
+
+class _BoxWorld(_World):
+    """A :class:`_World` of boxes turned about z only (bricks, lintels, the vehicle, pallets, the
+    applicator) that also keeps their geometry for the cull (:class:`_Boxes`), so that a place
+    move's probes are culled against it (:func:`_may_touch`) before any FCL object is made for
+    them (:meth:`_Prober.first_hit_at`): a world the cull clears cannot be touched."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self._geo: list = []  # (centre (3,), half extents (3,), yaw) per box [m, rad]
+        self._arrays: _Boxes | None = None
+
+    def add_box(self, size, center, yaw: float, name: str) -> None:
+        """A box of ``size`` [m] at ``center`` [m] turned by ``yaw`` [rad] (:func:`_box`)."""
+        super().add_box(size, center, yaw, name)
+        self._geo.append((np.asarray(center, float), _half(size), float(yaw)))
+        self._arrays = None
+
+    def add(self, obj, geom, name: str) -> None:
+        raise TypeError("a _BoxWorld holds boxes whose geometry it knows: use add_box")
+
+    def boxes(self) -> _Boxes:
+        """Its boxes for the cull (made again only after a box was added)."""
+        if self._arrays is None:
+            g = self._geo
+            self._arrays = _Boxes.of([x[0] for x in g], [x[1] for x in g], [x[2] for x in g])
+        return self._arrays
+
+    def may_touch(self, shapes: "_ProbeShapes") -> bool:
+        """False only when no probe of ``shapes`` can touch a box of this world (:func:`_may_touch`)."""
+        return bool(self._geo) and _may_touch(shapes, self.boxes())
 
 
 class _Prober:
@@ -161,9 +327,13 @@ class _Prober:
         return (float(b.along[i]) - 2 * CLEARANCE, float(b.across[i]) - 2 * CLEARANCE,
                 float(b.height[i]) - 2 * CLEARANCE)
 
-    def brick_box(self, i: int):
+    def brick_geometry(self, i: int) -> tuple:
+        """(size, centre, yaw) [m, rad] of brick i's box (``CLEARANCE`` smaller)."""
         b = self.b
-        return _box(self.size(i), (b.x[i], b.y[i], b.z[i]), self.wall_yaw[str(b.wall[i])])
+        return self.size(i), (b.x[i], b.y[i], b.z[i]), self.wall_yaw[str(b.wall[i])]
+
+    def brick_box(self, i: int):
+        return _box(*self.brick_geometry(i))
 
     def vehicle_geometry(self, pose) -> tuple:
         """(size, centre, yaw) [m, rad] of the vehicle's body at ``pose`` (x, y, yaw)."""
@@ -240,9 +410,12 @@ class _Prober:
 
     def first_hit_at(self, pose, i: int, worlds) -> tuple[tuple[str, float] | None, int]:
         """(:meth:`first_hit` of brick i's place move from ``pose`` against ``worlds``, samples);
-        no FCL probes are made when every world is empty (nothing to touch)."""
+        no FCL probes are made when every world is empty or, for a :class:`_BoxWorld`, cleared
+        by the cull (nothing to touch)."""
         items, self.shapes, n, self.extent = self.geometry(pose, i)
-        live = [w for w in worlds if w.keep]
+        # a world of known boxes the cull clears cannot be touched: left out (first_hit
+        # reports the first contact in the order of ``worlds``, so the answer is the same)
+        live = [w for w in worlds if w.keep and (not isinstance(w, _BoxWorld) or w.may_touch(self.shapes))]
         if not live:
             return None, n
         probes, part_of = self.fcl_probes(items)
@@ -261,9 +434,9 @@ class _Prober:
         return None
 
 
-def _applicator_world(robot, st, mount, params, brick_height: float) -> "_World":
+def _applicator_world(robot, st, mount, params, brick_height: float) -> "_BoxWorld":
     """The applicator's body at station ``st`` on ``mount`` (:class:`kbts.applicator.MountChoice`)."""
-    w = _World()
+    w = _BoxWorld()
     if mount is not None and params.mortar:
         app = robot.mortar_applicator
         w.add_box(*applicator_geometry(robot.platform, (st.x, st.y, st.yaw), mount.station, params.mortar_pass_length,
@@ -274,17 +447,18 @@ def _applicator_world(robot, st, mount, params, brick_height: float) -> "_World"
 def check_place_moves(plan, layout, site_plan, robot, catalog, prober: "_Prober | None" = None
                       ) -> tuple[list[Collision], int]:
     """(collisions, place-move samples checked) for every brick of ``site_plan`` (module
-    docstring), in the program's laying order (:func:`kbts.program.station_work`), the
+    docstring), in the program's laying order (:mod:`kbts.station_work`, as the site planner handed it on), the
     applicator on the station's mount; ``prober``: a :class:`_Prober` of the same plan, layout
     and robot to reuse (it keeps the moves it has solved)."""
     from kbts.errors import RuleError
-    from kbts.program import ParameterSets, station_work
+    from kbts.program import ParameterSets
+    from kbts.station_work import work_of
 
     b = layout.bricks
     index = {str(bid): i for i, bid in enumerate(b.id)}
     lintels = {lt.id: lt for lt in layout.lintels}
     pr = prober or _Prober(plan, layout, robot)
-    built = _World()
+    built = _BoxWorld()
     collisions: list[Collision] = []
     checked = 0
     order = {st.id: k for k, st in enumerate(site_plan.stations)}
@@ -295,28 +469,44 @@ def check_place_moves(plan, layout, site_plan, robot, catalog, prober: "_Prober 
         local = _local_world(pr, site_plan, catalog, order, k, (st.x, st.y, st.yaw))
         if len(idx) == 0:
             continue
-        app = _World()
+        app = _BoxWorld()
         if all(int(i) in picks for i in idx):  # (a plan without pallets: the build order, no applicator)
             try:
-                mount, so = station_work(robot, st, layout, picks, params_of)
+                work = work_of(site_plan, st, robot, layout, picks, params_of, index)
+                mount, so = work.mount, work.order
                 idx = np.array(so.bricks, int)
                 app = _applicator_world(robot, st, mount, params_of(int(idx[0])).cycle, float(b.height[idx[0]]))
             except RuleError:  # no rules for the bricks: the program refuses them, naming the rule
                 pass
-        for i in idx:
-            hit, n = pr.first_hit_at((st.x, st.y, st.yaw), int(i), (built, local, app))
+        pose = (st.x, st.y, st.yaw)
+        solved = [pr.geometry(pose, int(i)) for i in idx]
+        # the cull's boxes at this stop, in one set: what was built before it near the stop's
+        # probes, the vehicle, pallets and applicator, then the stop's own bricks in laying
+        # order (brick t sees the first t of them); only a brick the cull does not clear is
+        # asked of FCL, against the worlds themselves (the same first contact)
+        lo = np.min([g[1].bounds()[0] for g in solved], axis=0)
+        hi = np.max([g[1].bounds()[1] for g in solved], axis=0)
+        own = [pr.brick_geometry(int(i)) for i in idx]
+        boxes = _Boxes.join([built.boxes().within(lo, hi), local.boxes(), app.boxes(),
+                             _Boxes.of([g[1] for g in own], [_half(g[0]) for g in own], [g[2] for g in own])])
+        fixed = len(boxes) - len(idx)
+        for t, (i, g) in enumerate(zip(idx, solved)):
+            if _may_touch(g[1], boxes.first(fixed + t)):
+                hit, n = pr.first_hit_at(pose, int(i), (built, local, app))
+            else:
+                hit, n = None, g[2]
             checked += n
             if hit:
                 collisions.append(Collision(str(b.id[i]), st.id, hit[0], hit[1]))
-            built.add(*pr.brick_box(int(i)), f"brick {b.id[i]}")
+            built.add_box(*own[t], f"brick {b.id[i]}")
         for lid in st.lintels:
-            built.add(*_lintel_box(lintels[lid]), f"lintel {lid}")
+            built.add_box(*_lintel_geometry(lintels[lid]), f"lintel {lid}")
     return collisions, checked
 
 
-def _local_world(pr: _Prober, site_plan, catalog, order: dict, k: int, pose) -> "_World":
+def _local_world(pr: _Prober, site_plan, catalog, order: dict, k: int, pose) -> "_BoxWorld":
     """What stands around stop k besides the masonry: the vehicle and the pallets on site then."""
-    local = _World()
+    local = _BoxWorld()
     local.add_box(*pr.vehicle_geometry(pose), "vehicle")
     for p in site_plan.pallets:
         first, last = site_plan.pallet_life.get(p.id, (None, None))

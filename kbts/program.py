@@ -38,6 +38,7 @@ import numpy as np
 
 from kbts.catalog.rules import RuleResolver, TechnologyParameters
 from kbts.errors import RuleError
+from kbts.station_work import station_mount, station_work, work_of  # noqa: F401 (station_*: re-exported)
 from motion.cartesian import CartesianLimits
 from motion.localization import Occluder, gdop, laser_position, visible_reflectors
 from motion.pickplace import CycleParams
@@ -263,7 +264,8 @@ class MortarPass:
 @dataclass(frozen=True)
 class Place:
     """Place brick ``brick`` (catalogue type ``brick_type``; the piece's ``size`` (length,
-    width, height) [m], ``mass`` [kg]) at ``pose`` (its centre, site frame)."""
+    width, height) [m] and ``mass`` [kg] as cut, :func:`piece`: what the simulator grips and
+    lays) at ``pose`` (its centre, site frame)."""
 
     station: str
     brick: str
@@ -485,7 +487,8 @@ def build_program(plan, layout, site_plan, catalog, robot) -> Program:
         tasks.append(Localize(st.id, pose, tuple(loc["reflectors"]), loc["sweeps"], loc["ok"], loc["gdop"],
                               loc.get("expected_position_std_m"), loc.get("why")))
         tasks.append(Level(st.id, robot.leveling.tolerance, robot.leveling.stroke_min, robot.leveling.stroke_max))
-        mount, so = station_work(robot, st, layout, picks, params_of)
+        work = work_of(site_plan, st, robot, layout, picks, params_of, index_of)
+        mount, so = work.mount, work.order
         laying = [str(b.id[i]) for i in so.bricks]
         lintel_at = lintel_positions(laying, [lintels[lid] for lid in st.lintels], b.id)
 
@@ -504,15 +507,34 @@ def build_program(plan, layout, site_plan, catalog, robot) -> Program:
             wall = walls[str(b.wall[i])]
             brick = str(b.brick[i])
             ps = params_of(i)
-            bt = catalog.brick(brick)
+            size, mass = piece(b, i, catalog.brick(brick))
             tasks.append(Pick(st.id, bid, pk.pallet, int(pk.slot), tuple(float(v) for v in pk.pick_pose), ps))
             tasks.append(MortarPass(st.id, bid, wall.mortar, ps, mount))
             tasks.append(Place(st.id, bid, brick, (float(b.x[i]), float(b.y[i]), float(b.z[i]), float(b.yaw[i])),
-                               (float(b.length[i]), bt.width, bt.height), bt.mass, ps))
+                               size, mass, ps))
             laid[i] = True
             set_lintels(n)
     return Program(tuple(tasks), _pallets(site_plan, catalog), scene, params_of.sets, tuple(warnings),
                    tuple(applicators), tuple(orders))
+
+
+SAME_SIZE = 1e-9  # [m] a piece's side within this of the catalogue unit's is the unit's (not cut)
+
+
+def piece(bricks, i: int, unit) -> tuple[tuple[float, float, float], float]:
+    """(size (length, width, height) [m], mass [kg]) of the piece laid as row ``i`` of the
+    layout's ``bricks`` (:class:`kbts.layout_model.BrickTable`) from catalogue unit ``unit``: its
+    own length, its width (its extent across that length: ``along + across - length``) and its
+    height as the layout cut it (a half, a closer, a unit cut to height in a levelling course),
+    its mass the unit's scaled by the volume kept. A whole unit is the catalogue's, exactly."""
+    length = float(bricks.length[i])
+    width = float(bricks.along[i]) + float(bricks.across[i]) - length
+    height = float(bricks.height[i])
+    size = tuple(c if abs(v - c) <= SAME_SIZE else v
+                 for v, c in ((length, unit.length), (width, unit.width), (height, unit.height)))
+    if size == (unit.length, unit.width, unit.height):
+        return size, float(unit.mass)
+    return size, float(unit.mass) * (size[0] * size[1] * size[2]) / (unit.length * unit.width * unit.height)
 
 
 class ParameterSets:
@@ -536,51 +558,6 @@ class ParameterSets:
             tp = self.rules(brick, mortar)
             ps = self.sets[key] = ParameterSet(key, tp, cycle_params(tp))
         return ps
-
-
-def station_work(robot, st, layout, picks: dict, params_of):
-    """(the station's applicator mount (:func:`station_mount`), its laying order
-    (:class:`kbts.program_order.StationOrder`)) for station ``st`` of a site plan; ``picks``:
-    brick index -> the site plan's :class:`kbts.site_types.Pick`."""
-    from kbts.program_order import order_station
-
-    b = layout.bricks
-    index_of = {str(bid): i for i, bid in enumerate(b.id)}
-    idx = [index_of[bid] for bid in st.bricks]
-    pk = [picks[i] for i in idx]
-    mount = station_mount(robot, st, pk, b, idx, params_of)
-    if not idx:
-        return mount, order_station(robot, (st.x, st.y, st.yaw), idx, pk, layout, 0.0, None, 0.0)
-    cyc = params_of(idx[0]).cycle
-    return mount, order_station(robot, (st.x, st.y, st.yaw), idx, pk, layout, cyc.band,
-                                None if mount is None else tuple(mount.station), cyc.mortar_pass_length)
-
-
-def station_mount(robot, st, picks, b, idx, params_of):
-    """The station's mortar applicator mount (:func:`kbts.applicator.choose_mount`), weighed with
-    the first brick's cycle parameters (pass length, clearance band, transfer fractions); None
-    without bricks or without a mortar pass. ``picks``: the site plan's picks of the bricks
-    ``idx`` (layout indices); ``params_of``: :class:`ParameterSets`."""
-    from kbts.applicator import choose_mount
-    from kbts.applicator_body import applicator_hits
-
-    if not idx:
-        return None
-    cyc = params_of(idx[0]).cycle
-    if not cyc.mortar:
-        return None
-    places = np.c_[b.x[idx], b.y[idx], b.z[idx], b.yaw[idx]].astype(float)
-    pk = np.array([p.pick_pose for p in picks], float)
-    pose = (st.x, st.y, st.yaw)
-    app = robot.mortar_applicator
-    h = float(b.height[idx[0]])
-
-    def clear(name: str) -> bool:  # the applicator's body clear of the plan's masonry (finished)
-        return applicator_hits(params_of.layout, params_of.plan, robot.platform, pose,
-                               app.in_arm_frame(name, robot.platform.arm_base), cyc.mortar_pass_length, h,
-                               app.body, app.body_gap) is None
-
-    return choose_mount(robot, pose, pk, places, cyc.mortar_pass_length, cyc.band, cyc.transfer_scales, clear)
 
 
 def task_parameters(document: dict, task: dict) -> dict:

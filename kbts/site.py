@@ -90,6 +90,7 @@ from scipy.sparse import csr_matrix
 from kbts.arm_collision import check_place_moves
 from kbts.pallet_place import _place_pallet, validate_pallets
 from kbts.pallet_reuse import RULE_PALLET_KEPT, ReuseDecision, reuse_failure  # noqa: F401
+from kbts.program import ParameterSets
 from kbts.reach import (arm_base_pose, estimate_peak_memory, reach_margins, reach_matrix,  # noqa: F401
                         reach_pair_count, reach_pairs, reach_sets)
 from kbts.site_localization import MIN_REFLECTORS, post_candidates, propose_posts, site_localiser
@@ -105,6 +106,7 @@ from kbts.station_bounds import access_restricted
 from kbts.stations import (_Candidates, _candidates, _lower_bound, _outside_reference, _plan_stations,
                            _unreachable_error, cover_lower_bound)
 from kbts.station_search import optimise_stations
+from kbts.station_work import plan_station_work
 from motion.progress import check_cancel, report
 from motion.route import Route, RouteError, plan_route
 from motion.site_map import Footprint, SiteMap, SiteObject, box_corners, pallet_object  # noqa: F401
@@ -400,6 +402,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
             return p
 
         lintel_station: dict[str, str] = {}
+        slot_table: dict[str, np.ndarray] = {}  # pallet id -> (capacity, 4) its slots' pick poses
         for k, (cidx, got) in enumerate(zip(seq_stations, lay_sets)):
             check_cancel(cancel, "site planning")
             report(progress, "site: pallets", k, len(st_poses))
@@ -412,7 +415,9 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
                     if d.station == sid and not d.kept and d.brick == t and d.instead is None:
                         reuse[j] = replace(d, instead=p.id)
                 slot = stock.take(p.id)
-                pose = slot_poses(p, brick_h[t], slot)[0]
+                if p.id not in slot_table:  # every slot's pose of the pallet, once
+                    slot_table[p.id] = slot_poses(p, brick_h[t], np.arange(p.capacity))
+                pose = slot_table[p.id][slot]
                 if p.id not in used:
                     used.append(p.id)
                 pallet_bricks[p.id].append(str(b.id[i]))
@@ -467,6 +472,9 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
                         search=search)
         out.station_candidates = [int(c) for c in seq_stations]
         out.pallet_reuse = list(reuse)
+        # each stop's mount and laying order, once: the schedule, the collision check and the
+        # program run the stop's bricks so (kbts.station_work)
+        out.station_work = plan_station_work(robot, out, layout, ParameterSets(catalog, plan, layout))
         out.schedule = plan_schedule(plan, layout, out, robot, opts, catalog)
         phase["pallets_routes"] = phase.get("pallets_routes", 0.0) + time.perf_counter() - t_build
         if opts.collisions != "off":

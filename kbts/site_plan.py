@@ -45,6 +45,7 @@ class SitePlan:
     collision_checks: int = 0  # place-move samples checked with FCL (0: not checked)
     station_candidates: list = field(default_factory=list)  # candidate index of each station (internal)
     pallet_reuse: list = field(default_factory=list)  # kbts.pallet_reuse.ReuseDecision per part-used pallet
+    station_work: dict = field(default_factory=dict)  # station id -> kbts.station_work.StationWork (internal)
 
     @property
     def stations_localising(self) -> int:

@@ -5,11 +5,11 @@ Robot time [s] = the brick cycles + the drives (route length at the platform's `
 stop ``STOP_OVERHEAD`` (localising twice, levelling, fine positioning).
 
 The brick cycles are timed as the program runs them (:func:`station_cycles`): every brick from
-its pallet slot to its place, in the program's laying order (:func:`kbts.program.station_work`,
+its pallet slot to its place, in the program's laying order (:mod:`kbts.station_work`,
 :mod:`kbts.program_order`), in the arm base frame of its stop
 at the nominal levelling stroke, with the cycle parameters its technology rules give
 (:class:`kbts.program.ParameterSets`) and the mortar applicator on the mount the program
-clamps it to (:func:`kbts.program.station_mount`); the arm's joints carry over from one brick
+clamps it to (:func:`kbts.station_work.station_mount`); the arm's joints carry over from one brick
 to the next and from one stop to the next (it does not park to drive), starting from its home
 pose. Blended cycles (the rules' ``trajectory_transfer: blend``) are timed as
 :func:`motion.cycle_estimate.blended_cycle_times` does, with the blend calibrated on
@@ -49,7 +49,9 @@ def _tool_poses(arm, base: np.ndarray, poses: np.ndarray) -> np.ndarray:
 
 
 def station_cycles(plan, layout, site_plan, robot, catalog=None) -> tuple[list[np.ndarray], list[np.ndarray], dict]:
-    """The brick cycles of ``site_plan`` as the program runs them (module docstring):
+    """The brick cycles of ``site_plan`` as the program runs them (module docstring), each
+    station's mount and laying order as the site planner handed them on
+    (``site_plan.station_work``, :mod:`kbts.station_work`; worked out here when missing):
     (per station the (n,) cycle durations [s] in laying order, per station (n,) bool timed
     (reachable), {phase: mean [s]} over the timed cycles)."""
     from motion.cycle_estimate import apply_ratios, band_top_joints, blend_ratios, stop_params
@@ -60,7 +62,8 @@ def station_cycles(plan, layout, site_plan, robot, catalog=None) -> tuple[list[n
     picks = {p.brick_index: p for p in site_plan.picks}
     index = {str(bid): i for i, bid in enumerate(b.id)}
     if catalog is not None:
-        from kbts.program import ParameterSets, station_work
+        from kbts.program import ParameterSets
+        from kbts.station_work import work_of
 
         params_of = ParameterSets(catalog, plan, layout)
     q = None if arm.home is None else np.asarray(arm.home, float)
@@ -74,7 +77,8 @@ def station_cycles(plan, layout, site_plan, robot, catalog=None) -> tuple[list[n
         base = arm_base_pose(platform, np.array([[st.x, st.y, st.yaw]]))
         pk_of = [picks[i] for i in idx]
         if catalog is not None:
-            mount, so = station_work(robot, st, layout, picks, params_of)
+            work = work_of(site_plan, st, robot, layout, picks, params_of, index)
+            mount, so = work.mount, work.order
             idx, pk_of = list(so.bricks), list(so.picks)
             sets = [params_of(i) for i in idx]
             keys = [ps.key for ps in sets]

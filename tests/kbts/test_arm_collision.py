@@ -239,3 +239,54 @@ def test_the_applicator_body_is_the_descriptions():
     size2, centre2, _ = applicator_geometry(pf, pose, station, 0.215, 0.065, (0.3, 0.4, 0.5), 0.01)
     assert np.allclose(size2, (0.515, 0.4, 0.5))
     assert centre2[2] == pytest.approx(base[2] + station[2] - 0.0325 - 0.01 - 0.25)
+
+
+@settings(max_examples=60, deadline=None)
+@given(boxes=hst.lists(hst.tuples(_size, _size, _size, _coord, _coord, _coord, _yaw), min_size=1, max_size=12),
+       caps=hst.lists(hst.tuples(_coord, _coord, _coord, _coord, _coord, _coord, hst.floats(0.005, 0.08)),
+                      max_size=12),
+       held=hst.tuples(_size, _size, _size, _yaw), centres=hst.lists(hst.tuples(_coord, _coord, _coord), max_size=4))
+def test_the_cull_of_many_probes_and_boxes_is_fcls_answer_or_more(boxes, caps, held, centres):
+    """The cull over many (probe, box) pairs at once (past FEW_PAIRS it works in numpy, below in
+    floats): wherever FCL finds a contact among the probes and the boxes, the cull says they may
+    touch; and the plain-float and numpy paths agree."""
+    import fcl
+    import numpy as np
+
+    import kbts.arm_collision as ac
+    from kbts.arm_collision import _box, _capsule, _half, _may_touch, _ProbeShapes
+
+    sh = _ProbeShapes([(np.array(c[:3]), np.array(c[3:6]), c[6]) for c in caps], [np.array(c) for c in centres],
+                      held[:3], held[3])
+    objs = [_capsule(np.array(c[:3]), np.array(c[3:6]), c[6])[0] for c in caps] + \
+        [_box(held[:3], c, held[3])[0] for c in centres]
+    worlds = [_box(bx[:3], bx[3:6], bx[6])[0] for bx in boxes]
+    touching = any(fcl.collide(p, w, fcl.CollisionRequest(), fcl.CollisionResult()) > 0 for p in objs for w in worlds)
+    args = (np.array([bx[3:6] for bx in boxes]), np.array([_half(bx[:3]) for bx in boxes]),
+            np.array([bx[6] for bx in boxes]))
+    may = _may_touch(sh, *args)
+    assert may or not touching
+    few = ac.FEW_PAIRS
+    try:
+        ac.FEW_PAIRS = -1  # every pair through the numpy path
+        assert _may_touch(sh, *args) == may
+    finally:
+        ac.FEW_PAIRS = few
+
+
+def test_the_cull_changes_no_answer_of_the_whole_check(two_walls, monkeypatch):
+    """check_place_moves with the cull (only bricks it does not clear are asked of FCL) finds the
+    same contacts, named alike, and counts the same samples as asking FCL for every brick."""
+    import kbts.arm_collision as ac
+
+    plan, layout = two_walls
+    b = layout.bricks
+    a_ids = tuple(str(i) for i, w in zip(b.id, b.wall) if w == "A")
+    b_ids = tuple(str(i) for i, w in zip(b.id, b.wall) if w == "B")
+    pose = dict(x=1.0, y=-0.95, yaw=0.0)
+    late = _site([Station("S1", **pose, bricks=a_ids, pallets=()), Station("S2", **pose, bricks=b_ids, pallets=())])
+    culled, n_culled = check_place_moves(plan, layout, late, ROBOT, CAT)
+    monkeypatch.setattr(ac, "_may_touch", lambda *a, **k: True)
+    asked, n_asked = check_place_moves(plan, layout, late, ROBOT, CAT)
+    assert culled and [c.to_json() for c in culled] == [c.to_json() for c in asked]
+    assert n_culled == n_asked > 0

@@ -257,3 +257,76 @@ def test_a_rule_asking_for_a_trajectory_the_cycle_does_not_run_is_refused_naming
     with pytest.raises(RuleError) as e:
         cycle_params(resolve_rules(cat, "uk-215x102.5x65", "m4"))
     assert e.value.code == "trajectory_unsupported" and "joint-place" in e.value.message
+
+
+def test_a_cut_unit_is_placed_with_its_own_size_and_mass(out):
+    """Issue 17/18: a half or a closer is gripped and laid as the piece it is (its cut length,
+    the mass of the volume kept), a whole unit as the catalogue's, exactly."""
+    from kbts.program import piece
+
+    plan, o = out
+    b = o.layout.bricks
+    index = {str(x): i for i, x in enumerate(b.id)}
+    places = [t for t in o.program.tasks if isinstance(t, Place)]
+    cut = whole = 0
+    for t in places:
+        i = index[t.brick]
+        unit = CAT.brick(t.brick_type)
+        if abs(b.length[i] - unit.length) < 1e-9:
+            whole += 1
+            assert t.size == (unit.length, unit.width, unit.height) and t.mass == unit.mass
+        else:
+            cut += 1
+            assert t.size[0] == pytest.approx(b.length[i], abs=1e-12) and t.size[0] < unit.length
+            assert t.size[1:] == (unit.width, unit.height)
+            assert t.mass == pytest.approx(unit.mass * b.length[i] / unit.length, rel=1e-12)
+        assert (t.size, t.mass) == piece(b, i, unit)
+    assert cut and whole  # the garden wall has both
+
+
+def test_a_unit_cut_to_height_weighs_what_is_left_of_it():
+    """A levelling course's unit cut to height (kbts.levelling) and a closer cut lengthwise:
+    size and mass of the piece (kbts.program.piece)."""
+    from types import SimpleNamespace
+
+    from kbts.program import piece
+
+    unit = SimpleNamespace(length=0.215, width=0.1025, height=0.065, mass=2.6)
+    bricks = SimpleNamespace(length=np.array([0.215, 0.215, 0.215]), along=np.array([0.215, 0.1025, 0.046]),
+                             across=np.array([0.1025, 0.215, 0.215]), height=np.array([0.040, 0.065, 0.065]))
+    size, mass = piece(bricks, 0, unit)  # a stretcher cut to 40 mm high
+    assert size == pytest.approx((0.215, 0.1025, 0.040)) and mass == pytest.approx(2.6 * 0.040 / 0.065)
+    assert piece(bricks, 1, unit) == ((0.215, 0.1025, 0.065), 2.6)  # a header: whole
+    size, mass = piece(bricks, 2, unit)  # a header cut lengthwise (queen closer)
+    assert size == pytest.approx((0.215, 0.046, 0.065)) and mass == pytest.approx(2.6 * 0.046 / 0.1025)
+
+
+def test_each_stations_work_is_worked_out_once_and_handed_on(out):
+    """The site planner works out each stop's applicator mount and laying order once
+    (kbts.station_work) and the program runs them: the same mounts and orders as working them
+    out again, and a station changed since is worked out afresh, not run stale."""
+    from dataclasses import replace
+
+    from kbts.program import ParameterSets
+    from kbts.station_work import plan_station_work, work_of
+
+    plan, o = out
+    sp = o.site
+    assert set(sp.station_work) == {st.id for st in sp.stations}
+    again = plan_station_work(ROBOT, sp, o.layout, ParameterSets(CAT, o.plan, o.layout))
+    for st in sp.stations:
+        handed, fresh = sp.station_work[st.id], again[st.id]
+        assert handed.order.bricks == fresh.order.bricks and handed.order.picks == fresh.order.picks
+        assert (handed.mount is None) == (fresh.mount is None)
+        if handed.mount is not None:
+            assert handed.mount.to_json() == fresh.mount.to_json()
+    applicators = [{"station": st.id, **sp.station_work[st.id].mount.to_json()} for st in sp.stations
+                   if sp.station_work[st.id].mount is not None]
+    assert list(o.program.applicators) == applicators
+    picks = {p.brick_index: p for p in sp.picks}
+    st = next(s for s in sp.stations if len(s.bricks) > 1)
+    fewer = replace(st, bricks=st.bricks[1:])
+    assert sp.station_work[st.id].fits(st, picks) and not sp.station_work[st.id].fits(fewer, picks)
+    redone = work_of(sp, fewer, ROBOT, o.layout, picks, ParameterSets(CAT, o.plan, o.layout))
+    index = {str(x): i for i, x in enumerate(o.layout.bricks.id)}
+    assert sorted(redone.order.bricks) == sorted(index[bid] for bid in fewer.bricks)

@@ -1,0 +1,111 @@
+"""A station's work: the mortar applicator's mount and the laying order of its bricks, worked out
+once per station and handed to everything that runs the station's bricks.
+
+The program (:func:`kbts.program.build_program`), the site schedule's cycle times
+(:mod:`kbts.site_schedule`) and the arm collision check (:mod:`kbts.arm_collision`) all run a
+station's bricks the same way: from the applicator on the mount :func:`station_mount` chooses
+(:func:`kbts.applicator.choose_mount`), in the order :func:`kbts.program_order.order_station`
+gives. :func:`plan_station_work` computes that once per station of a site plan
+(:class:`StationWork`, keyed by station id); the site planner keeps it on the plan
+(``SitePlan.station_work``) and the callers take it from there. A :class:`StationWork` records
+the bricks and picks it was worked out for, so a caller given a plan whose station has changed
+since (:meth:`StationWork.fits`) works it out again rather than running a stale order.
+
+Site frame, [m], [rad]; the mount's pose in the arm base frame.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True, eq=False)
+class StationWork:
+    """Station ``station``'s applicator ``mount`` (:class:`kbts.applicator.MountChoice`, None
+    without bricks or without a mortar pass) and laying ``order``
+    (:class:`kbts.program_order.StationOrder`), worked out for its ``bricks`` (ids, the site
+    plan's order) with the site plan's ``picks`` of them (:class:`kbts.site_types.Pick`, same
+    order)."""
+
+    station: str
+    mount: object
+    order: object
+    bricks: tuple[str, ...]
+    picks: tuple
+
+    def fits(self, st, picks: dict) -> bool:
+        """True when station ``st`` still lays the bricks this was worked out for, from the same
+        picks (``picks``: brick index -> the site plan's pick)."""
+        if st.id != self.station or tuple(st.bricks) != self.bricks:
+            return False
+        return tuple(picks.get(p.brick_index) for p in self.picks) == self.picks
+
+
+def brick_index(layout) -> dict[str, int]:
+    """Brick id -> layout row."""
+    return {str(bid): i for i, bid in enumerate(layout.bricks.id)}
+
+
+def station_work(robot, st, layout, picks: dict, params_of, index_of: dict | None = None) -> StationWork:
+    """The :class:`StationWork` of station ``st`` of a site plan; ``picks``: brick index -> the
+    site plan's :class:`kbts.site_types.Pick`; ``params_of``: :class:`kbts.program.ParameterSets`;
+    ``index_of``: :func:`brick_index` of the layout (made here when not given)."""
+    from kbts.program_order import order_station
+
+    b = layout.bricks
+    index_of = brick_index(layout) if index_of is None else index_of
+    idx = [index_of[bid] for bid in st.bricks]
+    pk = [picks[i] for i in idx]
+    mount = station_mount(robot, st, pk, b, idx, params_of)
+    if not idx:
+        order = order_station(robot, (st.x, st.y, st.yaw), idx, pk, layout, 0.0, None, 0.0)
+    else:
+        cyc = params_of(idx[0]).cycle
+        order = order_station(robot, (st.x, st.y, st.yaw), idx, pk, layout, cyc.band,
+                              None if mount is None else tuple(mount.station), cyc.mortar_pass_length)
+    return StationWork(st.id, mount, order, tuple(st.bricks), tuple(pk))
+
+
+def plan_station_work(robot, site_plan, layout, params_of) -> dict[str, StationWork]:
+    """Station id -> :class:`StationWork` for every station of ``site_plan`` (all of whose bricks
+    have picks). Raises :class:`kbts.errors.RuleError` as :class:`kbts.program.ParameterSets`."""
+    picks = {p.brick_index: p for p in site_plan.picks}
+    index_of = brick_index(layout)
+    return {st.id: station_work(robot, st, layout, picks, params_of, index_of) for st in site_plan.stations}
+
+
+def work_of(site_plan, st, robot, layout, picks: dict, params_of, index_of: dict | None = None) -> StationWork:
+    """Station ``st``'s work as the site planner handed it on (``site_plan.station_work``), or
+    worked out here when the plan carries none for it or the station changed since."""
+    got = (getattr(site_plan, "station_work", None) or {}).get(st.id)
+    if got is not None and got.fits(st, picks):
+        return got
+    return station_work(robot, st, layout, picks, params_of, index_of)
+
+
+def station_mount(robot, st, picks, b, idx, params_of):
+    """The station's mortar applicator mount (:func:`kbts.applicator.choose_mount`), weighed with
+    the first brick's cycle parameters (pass length, clearance band, transfer fractions); None
+    without bricks or without a mortar pass. ``picks``: the site plan's picks of the bricks
+    ``idx`` (layout indices); ``params_of``: :class:`kbts.program.ParameterSets`."""
+    from kbts.applicator import choose_mount
+    from kbts.applicator_body import applicator_hits
+
+    if not idx:
+        return None
+    cyc = params_of(idx[0]).cycle
+    if not cyc.mortar:
+        return None
+    places = np.c_[b.x[idx], b.y[idx], b.z[idx], b.yaw[idx]].astype(float)
+    pk = np.array([p.pick_pose for p in picks], float)
+    pose = (st.x, st.y, st.yaw)
+    app = robot.mortar_applicator
+    h = float(b.height[idx[0]])
+
+    def clear(name: str) -> bool:  # the applicator's body clear of the plan's masonry (finished)
+        return applicator_hits(params_of.layout, params_of.plan, robot.platform, pose,
+                               app.in_arm_frame(name, robot.platform.arm_base), cyc.mortar_pass_length, h,
+                               app.body, app.body_gap) is None
+
+    return choose_mount(robot, pose, pk, places, cyc.mortar_pass_length, cyc.band, cyc.transfer_scales, clear)
