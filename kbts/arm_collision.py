@@ -350,46 +350,60 @@ class _Prober:
         plan's moves again after a repair, most from the same stops)."""
         key = (tuple(float(v) for v in pose), int(i))
         got = self._cache.get(key)
-        if got is not None:
-            return got
+        if got is None:
+            self.solve(pose, [i])
+            got = self._cache[key]
+        return got
+
+    def solve(self, pose, bricks) -> None:
+        """Solve and keep (:meth:`geometry`) the place moves of ``bricks`` (layout indices) from
+        the vehicle pose (x, y, yaw) not solved yet: one batch IK and one batch of linkage
+        points for them all."""
+        p = tuple(float(v) for v in pose)
+        idx = np.array(list(dict.fromkeys(int(i) for i in bricks if (p, int(i)) not in self._cache)), int)
+        if not len(idx):
+            return
         b, arm = self.b, self.arm
         base = arm_base_pose(self.platform, np.array([pose], float))[0]
         c, s = math.cos(base[3]), math.sin(base[3])
         rot = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
-        dx, dy = float(b.x[i] - base[0]), float(b.y[i] - base[1])
+        dx, dy = b.x[idx] - base[0], b.y[idx] - base[1]
         lx, ly = c * dx + s * dy, -s * dx + c * dy
-        lz = float(b.z[i] - base[2])
-        lyaw = arm.brick_yaw_for(lx, ly, float(b.yaw[i] - base[3]))
-        T = arm.brick_tool_pose_batch(np.array([[lx, ly, lz + h, lyaw] for h in SAMPLES]))
-        q, ok = self.iarm.inverse_batch(T)
-        size = self.size(i)
-        yaw = self.wall_yaw[str(b.wall[i])]
-        items: list = []
-        n = 0
-        caps: list = []  # (a, b, radius) of the capsule probes, site frame [m] (the cull, _may_touch)
-        heldc: list = []  # centres of the held brick's boxes [m]
-        extent = [np.array([b.x[i], b.y[i], b.z[i]], float)] * 2  # (lo, hi) [m] of the probes' points
-        for h, qq, good in zip(SAMPLES, q, ok):
-            if not good:
-                continue
-            n += 1
-            pts = arm.linkage_points(qq)
-            w = {k: rot @ v + base[:3] for k, v in pts.items()}
-            allp = np.array(list(w.values()))
-            extent = [np.minimum(extent[0], allp.min(axis=0)), np.maximum(extent[1], allp.max(axis=0))]
-            top = w["P"] + np.array([0.0, 0.0, size[2] / 2 + CLEARANCE + GRIPPER_RADIUS])
-            centre = (float(b.x[i]), float(b.y[i]), float(b.z[i] + h))
-            for a_, b_, r, part in ((w["O"], w["E"], LINK_RADIUS, "link O-E"), (w["E"], w["G"], LINK_RADIUS, "link E-G"),
-                                    (w["C"], w["F"], LINK_RADIUS, "link C-F"), (w["G"], w["H"], LINK_RADIUS, "wrist"),
-                                    (w["H"], top, GRIPPER_RADIUS, "gripper")):
-                items.append(("capsule", (a_, b_, r), part, float(h)))
-                caps.append((a_, b_, r))
-            items.append(("box", (size, centre, yaw), "held brick", float(h)))
-            heldc.append(centre)
-        shapes = _ProbeShapes(caps, heldc, size, yaw)
-        got = (items, shapes, n, extent)
-        self._cache[key] = got
-        return got
+        lz = b.z[idx] - base[2]
+        lyaw = [arm.brick_yaw_for(float(x), float(y), float(w - base[3])) for x, y, w in zip(lx, ly, b.yaw[idx])]
+        ns = len(SAMPLES)
+        X = np.array([[x, y, z + h, w] for x, y, z, w in zip(lx, ly, lz, lyaw) for h in SAMPLES], float)
+        q, ok = self.iarm.inverse_batch(arm.brick_tool_pose_batch(X))
+        good = np.flatnonzero(ok)
+        pts = {k: v @ rot.T + base[:3] for k, v in arm.linkage_points_batch(q[good]).items()}
+        row = dict(zip(good.tolist(), range(len(good))))
+        for n_i, i in enumerate(idx.tolist()):
+            size = self.size(i)
+            yaw = self.wall_yaw[str(b.wall[i])]
+            items: list = []
+            n = 0
+            caps: list = []  # (a, b, radius) of the capsule probes, site frame [m] (the cull, _may_touch)
+            heldc: list = []  # centres of the held brick's boxes [m]
+            extent = [np.array([b.x[i], b.y[i], b.z[i]], float)] * 2  # (lo, hi) [m] of the probes' points
+            for k_h, h in enumerate(SAMPLES):
+                r_ = row.get(n_i * ns + k_h)
+                if r_ is None:
+                    continue
+                n += 1
+                w = {k: v[r_] for k, v in pts.items() if k != "D"}
+                allp = np.array(list(w.values()))
+                extent = [np.minimum(extent[0], allp.min(axis=0)), np.maximum(extent[1], allp.max(axis=0))]
+                top = w["P"] + np.array([0.0, 0.0, size[2] / 2 + CLEARANCE + GRIPPER_RADIUS])
+                centre = (float(b.x[i]), float(b.y[i]), float(b.z[i] + h))
+                for a_, b_, r, part in ((w["O"], w["E"], LINK_RADIUS, "link O-E"),
+                                        (w["E"], w["G"], LINK_RADIUS, "link E-G"),
+                                        (w["C"], w["F"], LINK_RADIUS, "link C-F"), (w["G"], w["H"], LINK_RADIUS, "wrist"),
+                                        (w["H"], top, GRIPPER_RADIUS, "gripper")):
+                    items.append(("capsule", (a_, b_, r), part, float(h)))
+                    caps.append((a_, b_, r))
+                items.append(("box", (size, centre, yaw), "held brick", float(h)))
+                heldc.append(centre)
+            self._cache[(p, i)] = (items, _ProbeShapes(caps, heldc, size, yaw), n, extent)
 
     def probes(self, pose, i: int) -> tuple["_World", dict, int]:
         """(probes, geometry id -> (part, height [m]), samples) of brick i's place move from
@@ -479,6 +493,7 @@ def check_place_moves(plan, layout, site_plan, robot, catalog, prober: "_Prober 
             except RuleError:  # no rules for the bricks: the program refuses them, naming the rule
                 pass
         pose = (st.x, st.y, st.yaw)
+        pr.solve(pose, idx)
         solved = [pr.geometry(pose, int(i)) for i in idx]
         # the cull's boxes at this stop, in one set: what was built before it near the stop's
         # probes, the vehicle, pallets and applicator, then the stop's own bricks in laying

@@ -181,6 +181,27 @@ class Arm:
         H = G + self.wrist_d * T[:3, 0]
         return {"O": O, "C": C, "D": D, "E": E, "F": F, "G": G, "H": H, "P": T[:3, 3].copy()}
 
+    def linkage_points_batch(self, q: np.ndarray) -> dict[str, np.ndarray]:
+        """Vectorised :meth:`linkage_points`: q (N, 5) -> {point: (N, 3)} in the arm base frame [m]."""
+        q = np.asarray(q, dtype=float).reshape(-1, 5)
+        t1, d2, d3 = q[:, 0], q[:, 1], q[:, 2]
+        a1, a2 = np.arccos(np.hypot(d2, d3) / (2.0 * self.l)), np.arctan2(d2, d3)
+        u = np.stack([np.cos(t1), np.sin(t1), np.zeros_like(t1)], axis=1)
+        z = np.array([0.0, 0.0, 1.0])
+        O = self.pivot_r * u + self.pivot_z * z
+
+        def plane(r, ang):
+            return r * (np.cos(ang)[:, None] * u + np.sin(ang)[:, None] * z)
+
+        D = O + plane(self.l, a2 + a1)
+        C = D + plane(self.l, a2 - a1)
+        E = O + plane(self.l + self.L, a2 + a1)
+        F = E + plane(self.l, a2 - a1)
+        G = E + plane(self.l + self.L, a2 - a1)
+        T = self.forward_batch(q)
+        H = G + self.wrist_d * T[:, :3, 0]
+        return {"O": O, "C": C, "D": D, "E": E, "F": F, "G": G, "H": H, "P": T[:, :3, 3].copy()}
+
     # ------------------------------------------------------------------ forward
     def forward(self, q) -> np.ndarray:
         """Tool pose T (4, 4) in the arm base frame for joints q (5,) [rad, m, m, rad, rad]."""

@@ -113,6 +113,18 @@ def test_inverse_batch_matches_scalar() -> None:
     assert ok[:2000].all() and not ok[2000:].any()
 
 
+def test_linkage_points_batch_matches_scalar() -> None:
+    """Arm.linkage_points_batch (the collision check's probes, a whole stop at once) gives every
+    point of Arm.linkage_points, over the whole joint range."""
+    rng = np.random.default_rng(5)
+    Q = LO + (HI - LO) * rng.random((500, 5))
+    got = ARM.linkage_points_batch(Q)
+    for k, q in enumerate(Q):
+        for name, p in ARM.linkage_points(q).items():
+            assert np.max(np.abs(got[name][k] - p)) <= 1e-12, (name, k)  # 1 pm
+    assert all(v.shape == (0, 3) for v in ARM.linkage_points_batch(np.zeros((0, 5))).values())
+
+
 def fd_jacobian(q: np.ndarray, eps: float = 1e-6) -> np.ndarray:
     J = np.zeros((6, 5))
     for i in range(5):
