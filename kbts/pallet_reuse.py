@@ -59,11 +59,13 @@ class ReuseDecision:
 
 def reuse_failure(p: PlacedPallet, station: np.ndarray, footprint, others: Sequence[PlacedPallet], arm, platform,
                   work: np.ndarray, brick_height: float, slots_ok: Callable[[], bool],
-                  drive_ok: Callable[[], bool]) -> str | None:
+                  drive_ok: Callable[[], bool], arm_at: Callable[[], tuple] | None = None) -> str | None:
     """The first check (module docstring) pallet ``p`` fails at the vehicle pose ``station``
     (x, y [m], yaw [rad]), or None when it may be kept. ``others``: the other pallets on site
     there; ``work``: the (N, 4) site-frame poses of the stop's bricks of its type; ``slots_ok``
-    and ``drive_ok``: the costly checks (its next slot in reach, the next drive), called last."""
+    and ``drive_ok``: the costly checks (its next slot in reach, the next drive), called last;
+    ``arm_at``: gives :func:`kbts.pallet_place.arm_points` of ``work`` from ``station`` (a caller
+    deciding on several pallets at one stop works it out once; None: worked out here)."""
     poly = shapely.Polygon(p.footprint())
     if poly.intersects(shapely.Polygon(footprint.corners(*station)).buffer(0.9 * PALLET_GAP)):
         return "on the station"
@@ -71,7 +73,8 @@ def reuse_failure(p: PlacedPallet, station: np.ndarray, footprint, others: Seque
         return "on another pallet"
     if len(work):
         stack_h = p.type.height + p.type.layers * layer_height(p.type, brick_height)
-        if not arm_clear_of(arm_points(arm, platform, station, work), p, stack_h):
+        pts = arm_at() if arm_at is not None else arm_points(arm, platform, station, work)
+        if not arm_clear_of(pts, p, stack_h):
             return "in the arm's way"
     if not slots_ok():
         return "slots out of reach"

@@ -75,7 +75,10 @@ also gives the old estimate, total wall length over the longest stretch one stop
 Outputs for the program (:func:`kbts.program.build_program` and so the simulator use them): the
 reflectors a stop was checked against are ``SitePlan.reflectors`` (the plan's, then the
 proposed posts ``SitePlan.reflector_posts``), each stop's check on arrival is
-``SitePlan.localisation``, and each stop's work day is ``SitePlan.schedule["station_day"]``.
+``SitePlan.localisation``, each stop's work day is ``SitePlan.schedule["station_day"]``, and
+each stop's applicator mount and laying order, worked out once per plan built
+(:mod:`kbts.station_work`), is ``SitePlan.station_work``: the schedule, the collision check and
+the program run the stop's bricks so.
 """
 from __future__ import annotations
 
@@ -88,7 +91,7 @@ import numpy as np
 from scipy.sparse import csr_matrix
 
 from kbts.arm_collision import check_place_moves
-from kbts.pallet_place import _place_pallet, validate_pallets
+from kbts.pallet_place import _place_pallet, arm_points, validate_pallets
 from kbts.pallet_reuse import RULE_PALLET_KEPT, ReuseDecision, reuse_failure  # noqa: F401
 from kbts.program import ParameterSets
 from kbts.reach import (arm_base_pose, estimate_peak_memory, reach_margins, reach_matrix,  # noqa: F401
@@ -294,6 +297,14 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
         def laid_before(k: int) -> np.ndarray:
             """(n,) bool: laid before stop k (one (n,) array at a time, not one per stop)."""
             return stop_of < k
+
+        walls_before: dict[int, list] = {}  # stop k -> the walls as built before it (built_walls)
+
+        def world_before(k: int, extra: Sequence[SiteObject]) -> SiteMap:
+            """``world_at(laid_before(k), extra)``, the stop's built walls worked out once."""
+            if k not in walls_before:
+                walls_before[k] = built_walls(plan, layout, laid_before(k))
+            return SiteMap(fixed + walls_before[k] + list(extra), footprint, boundary=boundary, bounds=open_map.bounds)
         acc = np.ones(n, bool)
 
         at_stop: set[str] = set()  # set down and taken away while the vehicle stands at its stop
@@ -320,7 +331,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
                 return True
             a, c = stops[k_from + off], stops[k_to + off]
             present = {p.id: p for p in alive(max(k_from, 0)) + alive(k_to) + extra}
-            world = world_at(laid_before(k_to), objs(present.values()))
+            world = world_before(k_to, objs(present.values()))
             return drivable(world, a, c, ref)
 
         def continue_leftover(p: PlacedPallet, k: int) -> None:
@@ -336,6 +347,15 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
             """(N, 4) site-frame poses of the bricks of type t stop k lays."""
             return poses[[i for i in lay_sets[k] if str(b.brick[i]) == t]]
 
+        arm_seen: dict[tuple[int, str], tuple] = {}  # (stop, brick type) -> the arm placing them
+
+        def arm_at(k: int, t: str) -> tuple:
+            """Where the arm is placing stop k's bricks of type t (kbts.pallet_place.arm_points),
+            worked out once for every pallet weighed there."""
+            if (k, t) not in arm_seen:
+                arm_seen[(k, t)] = arm_points(arm, platform, st_poses[k], work_of(k, t))
+            return arm_seen[(k, t)]
+
         def keep_for(p: PlacedPallet, k: int) -> bool:
             """Rule RULE_PALLET_KEPT (kbts.pallet_reuse): pallet p, set for stop k - 1, stays for
             stop k only when it passes there the checks of a new pallet; decided once per stop.
@@ -345,7 +365,8 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
             if key not in reuse_seen:
                 why = reuse_failure(p, st_poses[k], footprint, alive(k, True), arm, platform, work_of(k, p.brick),
                                     brick_h[p.brick], lambda: bool(reachable_slots(k, p)[stock.peek(p.id)]),
-                                    lambda: k + 1 >= len(st_poses) or drive_ok(k, k + 1, [p]))
+                                    lambda: k + 1 >= len(st_poses) or drive_ok(k, k + 1, [p]),
+                                    lambda: arm_at(k, p.brick))
                 reuse_seen[key] = ReuseDecision(p.id, f"S{k + 1}", why is None, why, p.brick)
                 reuse.append(reuse_seen[key])
             return reuse_seen[key].kept
@@ -448,7 +469,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
             if np.allclose(a, pose):
                 continue
             present = {p.id: p for p in alive(max(k - 1, 0)) + alive(k)}
-            world = world_at(laid_before(k), objs(present.values()))
+            world = world_before(k, objs(present.values()))
             try:
                 routes.append(plan_route(world, a, pose, from_id="start" if k == 0 else stations[k - 1].id,
                                          to_id=st_.id, time_limit=route_time_limit, via_yaws=(float(ref[2]),)))
