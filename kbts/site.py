@@ -76,7 +76,10 @@ also gives the old estimate, total wall length over the longest stretch one stop
 Outputs for the program (:func:`kbts.program.build_program` and so the simulator use them): the
 reflectors a stop was checked against are ``SitePlan.reflectors`` (the plan's, then the
 proposed posts ``SitePlan.reflector_posts``), each stop's check on arrival is
-``SitePlan.localisation``, and each stop's work day is ``SitePlan.schedule["station_day"]``.
+``SitePlan.localisation``, each stop's work day is ``SitePlan.schedule["station_day"]``, and
+each stop's applicator mount and laying order, worked out once per plan built
+(:mod:`kbts.station_work`), is ``SitePlan.station_work``: the schedule, the collision check and
+the program run the stop's bricks so.
 """
 from __future__ import annotations
 
@@ -90,8 +93,9 @@ from scipy.sparse import csr_matrix
 
 from kbts.arm_collision import check_place_moves
 from kbts.applicator_body import mount_clearance
-from kbts.pallet_place import _place_pallet, validate_pallets
+from kbts.pallet_place import _place_pallet, arm_points, validate_pallets
 from kbts.pallet_reuse import RULE_PALLET_KEPT, ReuseDecision, reuse_failure  # noqa: F401
+from kbts.program import ParameterSets
 from kbts.reach import (arm_base_pose, estimate_peak_memory, reach_margins, reach_matrix,  # noqa: F401
                         reach_pair_count, reach_pairs, reach_sets)
 from kbts.site_localization import MIN_REFLECTORS, post_candidates, propose_posts, site_localiser
@@ -107,6 +111,7 @@ from kbts.station_bounds import access_restricted
 from kbts.stations import (_Candidates, _candidates, _lower_bound, _outside_reference, _plan_stations,
                            _unreachable_error, cover_lower_bound)
 from kbts.station_search import optimise_stations
+from kbts.station_work import plan_station_work
 from motion.progress import check_cancel, report
 from motion.route import Route, RouteError, plan_route
 from motion.site_map import Footprint, SiteMap, SiteObject, box_corners, pallet_object  # noqa: F401
@@ -297,6 +302,14 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
         def laid_before(k: int) -> np.ndarray:
             """(n,) bool: laid before stop k (one (n,) array at a time, not one per stop)."""
             return stop_of < k
+
+        walls_before: dict[int, list] = {}  # stop k -> the walls as built before it (built_walls)
+
+        def world_before(k: int, extra: Sequence[SiteObject]) -> SiteMap:
+            """``world_at(laid_before(k), extra)``, the stop's built walls worked out once."""
+            if k not in walls_before:
+                walls_before[k] = built_walls(plan, layout, laid_before(k))
+            return SiteMap(fixed + walls_before[k] + list(extra), footprint, boundary=boundary, bounds=open_map.bounds)
         acc = np.ones(n, bool)
 
         at_stop: set[str] = set()  # set down and taken away while the vehicle stands at its stop
@@ -323,7 +336,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
                 return True
             a, c = stops[k_from + off], stops[k_to + off]
             present = {p.id: p for p in alive(max(k_from, 0)) + alive(k_to) + extra}
-            world = world_at(laid_before(k_to), objs(present.values()))
+            world = world_before(k_to, objs(present.values()))
             return drivable(world, a, c, ref)
 
         def continue_leftover(p: PlacedPallet, k: int) -> None:
@@ -339,6 +352,15 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
             """(N, 4) site-frame poses of the bricks of type t stop k lays."""
             return poses[[i for i in lay_sets[k] if str(b.brick[i]) == t]]
 
+        arm_seen: dict[tuple[int, str], tuple] = {}  # (stop, brick type) -> the arm placing them
+
+        def arm_at(k: int, t: str) -> tuple:
+            """Where the arm is placing stop k's bricks of type t (kbts.pallet_place.arm_points),
+            worked out once for every pallet weighed there."""
+            if (k, t) not in arm_seen:
+                arm_seen[(k, t)] = arm_points(arm, platform, st_poses[k], work_of(k, t))
+            return arm_seen[(k, t)]
+
         def keep_for(p: PlacedPallet, k: int) -> bool:
             """Rule RULE_PALLET_KEPT (kbts.pallet_reuse): pallet p, set for stop k - 1, stays for
             stop k only when it passes there the checks of a new pallet; decided once per stop.
@@ -348,7 +370,8 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
             if key not in reuse_seen:
                 why = reuse_failure(p, st_poses[k], footprint, alive(k, True), arm, platform, work_of(k, p.brick),
                                     brick_h[p.brick], lambda: bool(reachable_slots(k, p)[stock.peek(p.id)]),
-                                    lambda: k + 1 >= len(st_poses) or drive_ok(k, k + 1, [p]))
+                                    lambda: k + 1 >= len(st_poses) or drive_ok(k, k + 1, [p]),
+                                    lambda: arm_at(k, p.brick))
                 reuse_seen[key] = ReuseDecision(p.id, f"S{k + 1}", why is None, why, p.brick)
                 reuse.append(reuse_seen[key])
             return reuse_seen[key].kept
@@ -407,6 +430,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
             return p
 
         lintel_station: dict[str, str] = {}
+        slot_table: dict[str, np.ndarray] = {}  # pallet id -> (capacity, 4) its slots' pick poses
         for k, (cidx, got) in enumerate(zip(seq_stations, lay_sets)):
             check_cancel(cancel, "site planning")
             report(progress, "site: pallets", k, len(st_poses))
@@ -419,7 +443,9 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
                     if d.station == sid and not d.kept and d.brick == t and d.instead is None:
                         reuse[j] = replace(d, instead=p.id)
                 slot = stock.take(p.id)
-                pose = slot_poses(p, brick_h[t], slot)[0]
+                if p.id not in slot_table:  # every slot's pose of the pallet, once
+                    slot_table[p.id] = slot_poses(p, brick_h[t], np.arange(p.capacity))
+                pose = slot_table[p.id][slot]
                 if p.id not in used:
                     used.append(p.id)
                 pallet_bricks[p.id].append(str(b.id[i]))
@@ -450,7 +476,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
             if np.allclose(a, pose):
                 continue
             present = {p.id: p for p in alive(max(k - 1, 0)) + alive(k)}
-            world = world_at(laid_before(k), objs(present.values()))
+            world = world_before(k, objs(present.values()))
             try:
                 routes.append(plan_route(world, a, pose, from_id="start" if k == 0 else stations[k - 1].id,
                                          to_id=st_.id, time_limit=route_time_limit, via_yaws=(float(ref[2]),)))
@@ -474,6 +500,9 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
                         search=search)
         out.station_candidates = [int(c) for c in seq_stations]
         out.pallet_reuse = list(reuse)
+        # each stop's mount and laying order, once: the schedule, the collision check and the
+        # program run the stop's bricks so (kbts.station_work)
+        out.station_work = plan_station_work(robot, out, layout, ParameterSets(catalog, plan, layout))
         out.schedule = plan_schedule(plan, layout, out, robot, opts, catalog)
         phase["pallets_routes"] = phase.get("pallets_routes", 0.0) + time.perf_counter() - t_build
         if opts.collisions != "off":
