@@ -211,3 +211,37 @@ def test_short_return_between_two_walls_is_bonded_and_fills_every_course(shape, 
     assert sorted(np.unique(course).tolist()) == list(range(1, info.courses + 1))
     b = _CAT.brick("uk-215x102.5x65")
     assert np.all(along >= b.min_cut_fraction * b.length - 1e-6)
+
+
+# ---------------------------------------------------------------------------------------------
+# through the IFC importer: its butt joints and L corners are laid on the skew
+
+
+@pytest.mark.parametrize("angle", [30, 45, 60, 75])
+@pytest.mark.parametrize("kind", ["butt", "corner"])
+def test_imported_oblique_junction_fills_the_footprint(angle, kind):
+    from kbts.importers.ifc import read_ifc_full
+    from kbts.pipeline import run_plan
+    from tests.kbts.ifc_models import Model
+
+    a = math.radians(angle)
+    t = 0.1025
+    m = Model()
+    if kind == "butt":
+        far = (1.5 + 1.5 * math.cos(a), 1.5 * math.sin(a))
+        m.wall("A", (0, 0), (4, 0), 1.0, [("Brick", t)])
+        m.wall("B", far, (1.5, 0), 1.0, [("Brick", t)])
+        # the bodies as drawn: B's reaches into A; the masonry is their union
+        foot = _strip((0, 0), (4000, 0), t * 1e3).union(_strip(np.multiply(far, 1e3), (1500, 0), t * 1e3))
+    else:
+        end = (1.5 * math.cos(a), 1.5 * math.sin(a))
+        m.wall("A", (-3, 0), (0, 0), 1.0, [("Brick", t)])
+        m.wall("B", (0, 0), end, 1.0, [("Brick", t)])
+        foot = _mitred_l((-3.0, 0.0), (0.0, 0.0), end, t)
+    doc, warnings, summary = read_ifc_full(m.bytes(), "t.ifc")
+    assert any("cut on the skew" in w for w in warnings), warnings
+    plan = parse_plan(doc)
+    check_plan(plan, _CAT)
+    layout = run_plan(plan, _CAT).layout
+    assert sum(e.skew is not None for r in layout.runs for e in r.ends) == (1 if kind == "butt" else 2)
+    _check(plan, layout, foot, "stretcher")
