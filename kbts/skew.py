@@ -14,6 +14,13 @@ end are cut on the skew (trapezoids, or a triangle), and each such piece keeps i
 half-planes in its own frame (:data:`NO_CUT` where there is none), so that a brick table
 carries the true outline of every piece (:func:`outlines`, :func:`plan_areas`).
 
+Limits: a cut piece smaller than half the smallest square cut is merged into its neighbour or
+left out (:func:`clip_pieces`); at very acute junctions (below about 20 degrees) of one-brick
+walls the header courses' end pieces become such slivers, and a piece above one may rest on
+less than half of its bed (the layout's warnings count them). Other consumers of the brick
+table that take bricks as boxes (the IFC export, the simulation) see a skew piece as its
+bounding box.
+
 Pure functions on numpy arrays; no imports from the layout.
 """
 from __future__ import annotations
