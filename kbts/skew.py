@@ -14,7 +14,7 @@ end are cut on the skew (trapezoids, or a triangle), and each such piece keeps i
 half-planes in its own frame (:data:`NO_CUT` where there is none), so that a brick table
 carries the true outline of every piece (:func:`outlines`, :func:`plan_areas`).
 
-Limits: a cut piece smaller than half the smallest square cut is merged into its neighbour or
+Limits: a cut piece smaller than a right triangle whose legs are the minimum cut is merged into its neighbour or
 left out (:func:`clip_pieces`); at very acute junctions (below about 20 degrees) of one-brick
 walls the header courses' end pieces become such slivers, and a piece above one may rest on
 less than half of its bed (the layout's warnings count them). Other consumers of the brick
@@ -30,7 +30,8 @@ from dataclasses import dataclass
 import numpy as np
 
 NO_CUT = (0.0, 0.0, 1.0)  # the half-plane 0*X + 0*Y <= 1: everywhere (no cut) [-, -, m]
-MIN_AREA_FRACTION = 0.5  # a skew piece covers at least this share of the smallest square cut's bed [-]
+MIN_AREA_FRACTION = 0.5  # a skew piece covers at least this share of a square of the minimum cut [-]
+# (0.5: a right triangle whose legs are both the minimum cut, the smallest piece cut and held)
 
 
 @dataclass(frozen=True)
@@ -200,8 +201,8 @@ def clip_pieces(ends, s0, s1, o0, o1, header, course, unit_along, min_len: float
     [m]) cut by the run's skew end lines ``ends`` (:class:`SkewEnd` list).
 
     A piece beyond a line is dropped; a piece the line crosses is cut on the skew and takes
-    the cut outline's bounding box as its blank. A cut piece smaller than half the smallest
-    square cut (``min_len`` [m] times its width) is merged into its neighbour of the course
+    the cut outline's bounding box as its blank. A cut piece smaller than a right triangle whose
+    legs are the minimum cut (``min_len`` [m]; :data:`MIN_AREA_FRACTION` of its square) is merged into its neighbour of the course
     (towards the run's body) where the two fit in one unit, else left out (its wedge is
     filled with mortar) and counted.
 
@@ -237,7 +238,7 @@ def clip_pieces(ends, s0, s1, o0, o1, header, course, unit_along, min_len: float
             done.add(i)
             continue
         a = area(poly)
-        if a < MIN_AREA_FRACTION * min_len * (o1[i] - o0[i]) - 1e-12:
+        if a < MIN_AREA_FRACTION * min_len * min_len - 1e-12:
             # towards the body: the far end's pieces merge backwards, the start's forwards
             far = any(ends[c].side > 0 for c in np.flatnonzero(crossed[i]))
             same = np.flatnonzero(keep & (course == course[i]) & (np.abs(o0 - o0[i]) < 1e-6)
