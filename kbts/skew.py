@@ -14,10 +14,10 @@ end are cut on the skew (trapezoids, or a triangle), and each such piece keeps i
 half-planes in its own frame (:data:`NO_CUT` where there is none), so that a brick table
 carries the true outline of every piece (:func:`outlines`, :func:`plan_areas`).
 
-Limits: a cut piece smaller than a right triangle whose legs are the minimum cut is merged into its neighbour or
-left out (:func:`clip_pieces`); at very acute junctions (below about 20 degrees) of one-brick
-walls the header courses' end pieces become such slivers, and a piece above one may rest on
-less than half of its bed (the layout's warnings count them). Other consumers of the brick
+Limits: a cut piece smaller than a right triangle whose legs are the minimum cut (or with no
+side that long) is merged into its neighbour or left out (:func:`clip_pieces`): a sliver of
+mortar at the wall's end, and a piece above it may rest on less than half of its bed (the
+layout's warnings count them). Other consumers of the brick
 table that take bricks as boxes (the IFC export, the simulation) see a skew piece as its
 bounding box.
 
@@ -202,7 +202,8 @@ def clip_pieces(ends, s0, s1, o0, o1, header, course, unit_along, min_len: float
 
     A piece beyond a line is dropped; a piece the line crosses is cut on the skew and takes
     the cut outline's bounding box as its blank. A cut piece smaller than a right triangle whose
-    legs are the minimum cut (``min_len`` [m]; :data:`MIN_AREA_FRACTION` of its square) is merged into its neighbour of the course
+    legs are the minimum cut (``min_len`` [m]; :data:`MIN_AREA_FRACTION` of its square), or with no
+    side as long as the minimum cut, is merged into its neighbour of the course
     (towards the run's body) where the two fit in one unit, else left out (its wedge is
     filled with mortar) and counted.
 
@@ -238,7 +239,8 @@ def clip_pieces(ends, s0, s1, o0, o1, header, course, unit_along, min_len: float
             done.add(i)
             continue
         a = area(poly)
-        if a < MIN_AREA_FRACTION * min_len * min_len - 1e-12:
+        ext = max(np.ptp(poly[:, 0]), np.ptp(poly[:, 1]))
+        if a < MIN_AREA_FRACTION * min_len * min_len - 1e-12 or ext < min_len - 1e-9:
             # towards the body: the far end's pieces merge backwards, the start's forwards
             far = any(ends[c].side > 0 for c in np.flatnonzero(crossed[i]))
             same = np.flatnonzero(keep & (course == course[i]) & (np.abs(o0 - o0[i]) < 1e-6)

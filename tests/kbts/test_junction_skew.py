@@ -93,7 +93,7 @@ def _check(plan, layout, footprint, bond):
 
 
 @settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(angle=st.floats(20, 88), length=st.floats(700, 2500), bond=st.sampled_from(["stretcher", "english"]),
+@given(angle=st.floats(12, 88), length=st.floats(700, 2500), bond=st.sampled_from(["stretcher", "english"]),
        flip=st.booleans())
 def test_oblique_butt_fills_the_wedge(angle, length, bond, flip):
     """A wall butting at ``angle`` degrees against another's side (its centre line drawn to
@@ -111,7 +111,7 @@ def test_oblique_butt_fills_the_wedge(angle, length, bond, flip):
 
 
 @settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(angle=st.floats(25, 88), length=st.floats(700, 2500), bond=st.sampled_from(["stretcher", "english"]),
+@given(angle=st.floats(15, 88), length=st.floats(700, 2500), bond=st.sampled_from(["stretcher", "english"]),
        left=st.booleans())
 def test_oblique_l_corner_fills_the_mitred_footprint(angle, length, bond, left):
     """Two walls meeting end to end at ``angle`` degrees off straight on: together they fill
