@@ -55,140 +55,14 @@ A run's coordinate ``s`` runs along its axis ``u`` from ``origin`` [m]; ``n`` is
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
 import numpy as np
 import shapely
 
 from kbts.errors import LayoutError
-from kbts.skew import SkewEnd, clip_rect, line_through
-
-TOL_NODE = 1e-3  # 1 mm: end points closer than this are one junction [m]
-TOL_ANGLE = 2e-3  # |cos| below this is perpendicular, above 1 - this is collinear [-]
-MAX_FACE_JOINT = 0.03  # a free end this far (or less) off an oblique wall's face ends on it [m]
-MAX_FACE_GAP = 0.05  # ... when its end comes this close to that wall's footprint [m]
-
-
-@dataclass(frozen=True)
-class WallGeom:
-    """What junction finding needs of a wall. start, end, thickness [m]; key: walls with equal
-    keys may be laid as one run; course_key: walls with equal course keys may be bonded;
-    z0, z1: its vertical extent [m] (walls whose extents do not overlap never meet)."""
-
-    index: int
-    id: str
-    start: tuple[float, float]
-    end: tuple[float, float]
-    thickness: float
-    key: tuple
-    course_key: tuple
-    z0: float = -np.inf
-    z1: float = np.inf
-    joint: float = 0.01  # head joint: an oblique butt stops this far off the other wall's face [m]
-    min_cut: float = 0.0  # the shortest piece of its brick [m] (a short wall between two corners)
-
-
-def _stacked(a: WallGeom, b: WallGeom) -> bool:
-    """True when walls a and b do not overlap vertically (one stands on the other, or apart)."""
-    return min(a.z1, b.z1) - max(a.z0, b.z0) <= TOL_NODE
-
-
-@dataclass(frozen=True)
-class RunWall:
-    """A wall inside a run: plan index, its interval [s0, s1] in run coordinates [m], and
-    whether it points against the run's axis."""
-
-    index: int
-    s0: float
-    s1: float
-    reversed: bool
-
-
-@dataclass
-class RunEnd:
-    """How a run ends. kind: "free", "corner" (partner run's end meets it at a right angle) or
-    "stem" (it ends against the partner run's side). through_odd: the run passes through the
-    junction in odd courses (and stops short in even ones) when True, else the reverse.
-    partner_thickness [m]. skew: a free end cut on the skew (an oblique junction), its end line
-    in the run's frame (:class:`kbts.skew.SkewEnd`); skew_wall: the plan index of the wall it
-    ends against."""
-
-    kind: str = "free"
-    partner: int | None = None
-    partner_thickness: float = 0.0
-    through_odd: bool = True
-    skew: SkewEnd | None = None
-    skew_wall: int | None = None
-    pinned: bool = False  # its through parity is set by a short wall's two ends (kept by later choices)
-
-
-@dataclass
-class Tee:
-    """A stem run meeting this run's side at run coordinate ``s`` [m]. The stem passes through
-    this run in odd courses when ``stem_through_odd``."""
-
-    s: float
-    stem: int
-    stem_thickness: float
-    stem_through_odd: bool
-    crossing: bool = False  # the other run crosses this one (both pass through, in turns)
-    english_leaf: int | None = None  # English bond: the leaf on the stem's side, which leaves the gap
-
-
-@dataclass
-class Run:
-    """Collinear walls laid as one: axis origin (2,), unit direction u (2,), length [m]."""
-
-    walls: list[RunWall]
-    origin: np.ndarray
-    u: np.ndarray
-    length: float
-    thickness: float
-    ends: list[RunEnd] = field(default_factory=lambda: [RunEnd(), RunEnd()])
-    tees: list[Tee] = field(default_factory=list)
-
-    @property
-    def n(self) -> np.ndarray:
-        return np.array([-self.u[1], self.u[0]])
-
-    @property
-    def yaw(self) -> float:
-        return float(np.arctan2(self.u[1], self.u[0]))
-
-    def partners(self) -> set[int]:
-        out = {e.partner for e in self.ends if e.partner is not None}
-        out.update(t.stem for t in self.tees)
-        return out
-
-
-@dataclass
-class Junctions:
-    """Runs of a plan and the run of each wall (``wall_run[i]``)."""
-
-    runs: list[Run]
-    wall_run: list[int]
-    _bonded_to: dict[int, set[int]] | None = field(default=None, init=False, repr=False, compare=False)
-
-    def partners(self, r: int) -> set[int]:
-        """Runs bonded to run r (corner partners, stems, and runs it is a stem of).
-
-        The reverse relation is built once on the first call (a scan of every run per call
-        made sequencing quadratic in the number of runs); the junctions are complete by then.
-        """
-        if self._bonded_to is None:
-            rev: dict[int, set[int]] = {}
-            for q, run in enumerate(self.runs):
-                for p in run.partners():
-                    rev.setdefault(p, set()).add(q)
-            self._bonded_to = rev
-        out = set(self.runs[r].partners()) | self._bonded_to.get(r, set())
-        out.discard(r)
-        return out
-
-
-def _unit(w: WallGeom) -> np.ndarray:
-    d = np.subtract(w.end, w.start)
-    return d / np.linalg.norm(d)
+from kbts.junction_model import (TOL_ANGLE, TOL_NODE, Junctions, Run, RunEnd, RunWall, Tee, WallGeom,  # noqa: F401 (re-exported)
+                                 _cross2, _Lines, _stacked, _unit)
+from kbts.junction_skew import (MAX_FACE_GAP, MAX_FACE_JOINT, _face_ends, _oblique, _skew_butt,  # noqa: F401
+                                _skew_corner, wall_footprint)
 
 
 def find_junctions(walls: list[WallGeom]) -> Junctions:
@@ -435,112 +309,6 @@ def _short_between_corners(walls: list[WallGeom], runs: list[Run]) -> None:
                     break
 
 
-def _oblique(da: np.ndarray, db: np.ndarray) -> bool:
-    """Directions da, db (unit, (2,)) meet neither square nor in line [-]."""
-    c = abs(float(np.asarray(da) @ np.asarray(db)))
-    return TOL_ANGLE < c < 1 - TOL_ANGLE
-
-
-def _side(w: WallGeom, p: np.ndarray) -> float:
-    """+1 when point p (2,) [m] lies left of wall w's centre line (seen along it), else -1."""
-    return 1.0 if _cross2(_unit(w), np.subtract(p, w.start)) >= 0 else -1.0
-
-
-def _mid(run: Run) -> np.ndarray:
-    return run.origin + run.u * run.length / 2
-
-
-def _skew_butt(run: Run, e: int, w: WallGeom, joint: float, w_index: int) -> None:
-    """Run end e butts obliquely against wall w: it ends one ``joint`` [m] off w's face on the
-    run's side, on a line parallel to that face."""
-    d = _side(w, _mid(run)) * (w.thickness / 2 + joint)
-    run.ends[e] = RunEnd(skew=line_through(run.origin, run.u, 1 if e == 1 else -1, w.start, _unit(w), d),
-                         skew_wall=w_index)
-
-
-def _skew_corner(runs: list[Run], ra: int, ea: int, ia: int, wa: WallGeom, rb: int, eb: int, ib: int,
-                 wb: WallGeom) -> None:
-    """An oblique L of run ends (ra, ea) and (rb, eb) (walls wa, wb meeting there): run ra passes
-    through to wb's outer face (the one away from ra's body), cut flush with it; run rb stops one
-    of its head joints short of wa's inner face (the one towards rb's body), cut parallel to it.
-    ia, ib: the walls' positions in the wall list."""
-    a, b = runs[ra], runs[rb]
-    d_out = -_side(wb, _mid(a)) * wb.thickness / 2
-    a.ends[ea] = RunEnd(skew=line_through(a.origin, a.u, 1 if ea == 1 else -1, wb.start, _unit(wb), d_out),
-                        skew_wall=ib)
-    d_in = _side(wa, _mid(b)) * (wa.thickness / 2 + wb.joint)
-    b.ends[eb] = RunEnd(skew=line_through(b.origin, b.u, 1 if eb == 1 else -1, wa.start, _unit(wa), d_in),
-                        skew_wall=ia)
-
-
-def _face_ends(walls: list[WallGeom], runs: list[Run], wall_run: list[int], lines: "_Lines") -> None:
-    """Free run ends drawn on an oblique wall's face (an importer's butt joint, or the through
-    wall of an oblique L drawn flush with the other's outer face): the axis end lies from the
-    face to :data:`MAX_FACE_JOINT` off it, on the far side from that wall's centre line, and the
-    end comes within :data:`MAX_FACE_GAP` of that wall's footprint. Such an end is cut on the
-    line through it parallel to the face (the nearest such wall's)."""
-    if len(walls) < 2:
-        return
-    half = np.array([w.thickness / 2 for w in walls])
-    run_of = np.asarray(wall_run)
-    for r, run in enumerate(runs):
-        for e in (0, 1):
-            end = run.ends[e]
-            if end.kind != "free" or end.skew is not None:
-                continue
-            p = run.origin + (run.u * run.length if e == 1 else 0.0)
-            rw = run.walls[0] if e == 0 else run.walls[-1]
-            me = walls[rw.index]
-            rel = p - lines.a
-            off = rel[:, 1] * lines.u[:, 0] - rel[:, 0] * lines.u[:, 1]  # left of each centre line [m]
-            along = rel[:, 0] * lines.u[:, 0] + rel[:, 1] * lines.u[:, 1]
-            cos = np.abs(lines.u @ run.u)
-            sin = np.sqrt(np.maximum(1 - cos ** 2, 1e-12))
-            reach = (me.thickness / 2 + half) / sin + MAX_FACE_GAP  # past its end: an L's through wall
-            ok = (cos > TOL_ANGLE) & (cos < 1 - TOL_ANGLE)
-            ok &= (np.abs(off) >= half - TOL_NODE) & (np.abs(off) <= half + MAX_FACE_JOINT)
-            ok &= (along >= -reach) & (along <= lines.length + reach)
-            ok &= np.minimum(lines.z1, me.z1) - np.maximum(lines.z0, me.z0) > TOL_NODE
-            ok &= run_of != r
-            best = None
-            for i in np.flatnonzero(ok):
-                w = walls[i]
-                skew = line_through(run.origin, run.u, 1 if e == 1 else -1, w.start, _unit(w), float(off[i]))
-                # the end as cut, against w's footprint
-                s_lo, s_hi = (skew.reach(me.thickness / 2), rw.s1) if e == 0 else (rw.s0, skew.reach(me.thickness / 2))
-                poly = clip_rect(min(s_lo, s_hi), max(s_lo, s_hi), -me.thickness / 2, me.thickness / 2, [skew])
-                if len(poly) < 3:
-                    continue
-                ring = shapely.Polygon(run.origin + poly[:, :1] * run.u + poly[:, 1:] * run.n)
-                rect = shapely.LineString([w.start, w.end]).buffer(w.thickness / 2, cap_style="flat")
-                gap = ring.distance(rect)
-                if gap <= MAX_FACE_GAP and (best is None or abs(off[i]) - half[i] < best[0]):
-                    best = (abs(off[i]) - half[i], skew, int(i))
-            if best is not None:
-                run.ends[e] = RunEnd(skew=best[1], skew_wall=best[2])
-
-
-def wall_footprint(i: int, w: WallGeom, junc: Junctions, shrink: float = 0.0):
-    """Wall w's (at position i of the wall list) footprint as laid (its strip between its ends, and the skew ends of its run
-    where it has them), ``shrink`` [m] in from its faces: a shapely polygon, site frame [m]."""
-    run = junc.runs[junc.wall_run[i]]
-    rw = next(m for m in run.walls if m.index == i)
-    half = max(w.thickness / 2 - shrink, 1e-6)
-    lo, hi, ends = rw.s0, rw.s1, []
-    if run.ends[0].skew is not None and abs(rw.s0) < TOL_NODE:
-        lo = min(lo, run.ends[0].skew.reach(half))
-        ends.append(run.ends[0].skew)
-    if run.ends[1].skew is not None and abs(rw.s1 - run.length) < TOL_NODE:
-        hi = max(hi, run.ends[1].skew.reach(half))
-        ends.append(run.ends[1].skew)
-    if not ends:
-        return shapely.LineString([w.start, w.end]).buffer(half, cap_style="flat")
-    poly = clip_rect(lo, hi, -half, half, ends)
-    if len(poly) < 3:
-        return shapely.Polygon()
-    return shapely.Polygon(run.origin + poly[:, :1] * run.u + poly[:, 1:] * run.n)
-
-
 def _snap(s: float) -> float:
     """Positions along runs on a 1 nm lattice, so that rounding noise in the input (a plan
     read back from CAD) cannot tip the layout's ties one way or the other [m]."""
@@ -558,27 +326,6 @@ def _add_cross(runs: list[Run], ra: int, rb: int, p: np.ndarray) -> None:
     sb = _snap(float((p - runs[rb].origin) @ runs[rb].u))
     runs[ra].tees.append(Tee(sa, rb, runs[rb].thickness, False, crossing=True))
     runs[rb].tees.append(Tee(sb, ra, runs[ra].thickness, True, crossing=True))
-
-
-@dataclass(frozen=True)
-class _Lines:
-    """Centre lines of all walls as arrays, for point queries: start a (n, 2) [m], unit
-    direction u (n, 2) [-], length (n,) [m], plan index (n,), vertical extent z0, z1 (n,) [m]."""
-
-    a: np.ndarray
-    u: np.ndarray
-    length: np.ndarray
-    index: np.ndarray
-    z0: np.ndarray
-    z1: np.ndarray
-
-    @classmethod
-    def of(cls, walls: list[WallGeom]) -> "_Lines":
-        a = np.array([w.start for w in walls], dtype=float).reshape(-1, 2)
-        d = np.array([w.end for w in walls], dtype=float).reshape(-1, 2) - a
-        length = np.linalg.norm(d, axis=1)
-        return cls(a, d / length[:, None], length, np.array([w.index for w in walls], dtype=int),
-                   np.array([w.z0 for w in walls], dtype=float), np.array([w.z1 for w in walls], dtype=float))
 
 
 def _interior_hit(lines: _Lines, i: int, p: np.ndarray, exclude: set[int] = frozenset()) -> int | None:
@@ -669,11 +416,6 @@ def _meeting_point(a: WallGeom, b: WallGeom) -> np.ndarray | None:
         return None
     t = ((pb[0] - pa[0]) * db[1] - (pb[1] - pa[1]) * db[0]) / den
     return pa + t * da
-
-
-def _cross2(u, v) -> float:
-    """z of the cross product of two plane vectors [m]."""
-    return float(u[0] * v[1] - u[1] * v[0])
 
 
 def _refuse_crossing(a: WallGeom, b: WallGeom, inter) -> None:
