@@ -11,6 +11,7 @@ from dataclasses import replace
 import numpy as np
 
 from kbts import bond as bondmod
+from kbts import stop_ends
 from kbts.errors import CatalogError, LayoutError
 from kbts.fill import closer_inside, fill_segment, repair
 from kbts.layout_lintel_ends import course_rules, laid_joints, longer_if_unlapped
@@ -147,6 +148,7 @@ def plan_courses(plan, catalog, ctx: RunCtx, warnings: list[str], options: Layou
         check_clear(ctx, op, op.s0, op.s1, "the side", plan)
         for k in ctx.levels.blocked(op.sill, op.head, ctx.n_courses):
             blocked[k].append((op.s0, op.s1, False))
+            ctx.reveals.setdefault(k, []).extend((op.s0, op.s1))
         kl = ctx.levels.lintel_course(op.head)
         if kl > ctx.n_courses:
             wall = plan.walls[op.wall_index]
@@ -279,28 +281,53 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
                     warnings.append(f"wall {wid!r} course {k}: {length * 1e3:.0f} mm gap too short for a brick "
                                     f"(minimum cut {pmin * 1e3:.0f} mm), left open")
                 continue
-            st, en, el = fill_segment(a, b, pat, ctx.g0, j, ctx.far_anchor(k, leaf), ctx.far_cut(k, leaf))
-            if h_el is not None:
-                # a piece a queen closer long at a segment end is a closer (a header cut lengthwise)
-                for i in {0, len(st) - 1}:
-                    if abs(en[i] - st[i] - (ctx.w - j) / 2) <= bondmod.TOL_KIND:
-                        el[i] = h_el
-            st, en, el, bad = repair(st, en, el, bounds, repair_el, forb, qq, j, std=std, reach=reach)
-            for q2, what in ((min(ctx.lap_min, qq), "the EN 1996-1-1 lap"), (0.0, "no lap")):
-                if not bad or q2 >= qq:
-                    continue
-                # relax from what the stricter level left; a level that fixes only some places
-                # is kept and the next level tries the rest (a short piece is never kept because
-                # some other place of the segment was fixed)
-                st2, en2, el2, bad2 = repair(st, en, el, bounds, repair_el, forb, q2, j, std=std, reach=reach)
-                if len(bad2) < len(bad) or not _short(st2, en2, el2, bounds):
-                    for s_ in bad:
-                        if any(abs(s_ - b2) < 1e-3 for b2 in bad2):
-                            continue
-                        wid = wall_at(plan, ctx, s_)
-                        warnings.append(f"wall {wid!r} course {k}: perpends less than a quarter brick apart near "
+            def lay(st, en, el, bounds=bounds):
+                """Repair one fill of the segment: (starts, ends, elems, unresolved, warnings)."""
+                msgs = []
+                if h_el is not None:
+                    # a piece a queen closer long at a segment end is a closer (a header cut lengthwise)
+                    for i in {0, len(st) - 1}:
+                        if abs(en[i] - st[i] - (ctx.w - j) / 2) <= bondmod.TOL_KIND:
+                            el[i] = h_el
+                st, en, el, bad = repair(st, en, el, bounds, repair_el, forb, qq, j, std=std, reach=reach)
+                for q2, what in ((min(ctx.lap_min, qq), "the EN 1996-1-1 lap"), (0.0, "no lap")):
+                    if not bad or q2 >= qq:
+                        continue
+                    # relax from what the stricter level left; a level that fixes only some places
+                    # is kept and the next level tries the rest (a short piece is never kept because
+                    # some other place of the segment was fixed)
+                    st2, en2, el2, bad2 = repair(st, en, el, bounds, repair_el, forb, q2, j, std=std, reach=reach)
+                    if len(bad2) < len(bad) or not _short(st2, en2, el2, bounds):
+                        for s_ in bad:
+                            if any(abs(s_ - b2) < 1e-3 for b2 in bad2):
+                                continue
+                            wid = wall_at(plan, ctx, s_)
+                            msgs.append(f"wall {wid!r} course {k}: perpends less than a quarter brick apart near "
                                         f"{s_:.3f} m along the run (kept the minimum cut and {what})")
-                    st, en, el, bad = st2, en2, el2, bad2
+                        st, en, el, bad = st2, en2, el2, bad2
+                return st, en, el, bad, msgs
+
+            rev = ctx.reveal_ends(k, a, b, fa, fb) if stop_ends.applies(ctx.bond, ctx.bands, pat) else (False, False)
+            if any(rev):
+                # header bond: a reveal is a stop end, header and closer in turn, the chains from
+                # the two ends meeting where the course laps the one below best (kbts.stop_ends)
+                best = None
+                # a closer is (w - j) / 2 of the nominal joint: one on the module with a joint a
+                # little over the wall's adjusted one is still a closer, not a short cut
+                bnd = {0: (min(bounds[0][0], max(ctx.min_cut_length, bondmod.min_piece(
+                    "H", ctx.l, ctx.w, ctx.j_nominal, ctx.min_cut))), bounds[0][1])}
+                for x in stop_ends.switch_points(a, b, pat.period):
+                    st, en, el, bad, msgs = lay(*stop_ends.fill_with_stop_ends(
+                        a, b, *rev, pat, ctx.g0, j, ctx.w, forb, ctx.far_anchor(k), ctx.far_cut(k), switch=x,
+                        stops=(not fa, not fb), head_range=ctx.head_range, pmin=bnd[0][0]), bnd)
+                    score = stop_ends.score(st, en, el, bnd, bad, forb)
+                    if best is None or score > best[0]:
+                        best = (score, st, en, el, bad, msgs)
+                _, st, en, el, bad, msgs = best
+            else:
+                st, en, el = fill_segment(a, b, pat, ctx.g0, j, ctx.far_anchor(k, leaf), ctx.far_cut(k, leaf))
+                st, en, el, bad, msgs = lay(st, en, el)
+            warnings.extend(msgs)
             for s_ in bad:
                 wid = wall_at(plan, ctx, s_)
                 warnings.append(f"wall {wid!r} course {k}: bond rule not met near {s_:.3f} m along the run "

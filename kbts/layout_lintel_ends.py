@@ -16,6 +16,7 @@ from __future__ import annotations
 import numpy as np
 
 from kbts import bond as bondmod
+from kbts import stop_ends
 from kbts.errors import LayoutError
 from kbts.fill import fill_segment, repair
 from kbts.openings import LintelPlacement, lintel_slots
@@ -58,10 +59,17 @@ def laid_joints(ctx: RunCtx, k: int, blocked: list | None, x0: float, x1: float,
         below = np.unique(np.round(np.concatenate((below, above)), 9))
     out = [np.empty(0)]
     for a, b, fa, fb in course_extent(ctx, k):
-        for sa, sb, _, _ in subtract(a, b, fa, fb, blocked[k] if blocked is not None else []):
+        for sa, sb, fsa, fsb in subtract(a, b, fa, fb, blocked[k] if blocked is not None else []):
             if sb < x0 or sa > x1 or sb - sa < bounds[repair_el][0] - EPS:
                 continue
-            st, en, el = fill_segment(sa, sb, pat, ctx.g0, j, ctx.far_anchor(k), ctx.far_cut(k))
+            if stop_ends.applies(ctx.bond, ctx.bands, pat):
+                st, en, el = stop_ends.fill_with_stop_ends(sa, sb, *ctx.reveal_ends(k, sa, sb, fsa, fsb), pat, ctx.g0,
+                                                           j, ctx.w, below, ctx.far_anchor(k), ctx.far_cut(k),
+                                                           stops=(not fsa, not fsb), head_range=ctx.head_range,
+                                                           pmin=max(ctx.min_cut_length, bondmod.min_piece(
+                                                               "H", ctx.l, ctx.w, ctx.j_nominal, ctx.min_cut)))
+            else:
+                st, en, el = fill_segment(sa, sb, pat, ctx.g0, j, ctx.far_anchor(k), ctx.far_cut(k))
             for q2 in ((q, min(ctx.lap_min, q), 0.0) if len(below) else (0.0,)):
                 st2, en2, _, bad = repair(st, en, el, bounds, repair_el, below, q2, j, std=std)
                 if not bad:

@@ -64,6 +64,13 @@ class RunCtx:
     movement: list = field(default_factory=list)  # kbts.movement.MovementJoint laid in the run
     head_range: tuple = (0.0, math.inf)  # head joints may take: the mortar's range within the wall's tolerance [m]
     bands: bool = False  # English bond one and a half bricks thick: two bands per course (kbts.bond_bands)
+    reveals: dict = field(default_factory=dict)  # course -> positions of openings' reveals in it [m]
+
+    def reveal_ends(self, k: int, a: float, b: float, fa: bool, fb: bool) -> tuple[bool, bool]:
+        """Whether each end of course k's segment [a, b] (free: not ``fa`` / ``fb``) is an
+        opening's reveal (:mod:`kbts.stop_ends`)."""
+        rev = self.reveals.get(k, ())
+        return (not fa and any(abs(a - r) < 1e-6 for r in rev), not fb and any(abs(b - r) < 1e-6 for r in rev))
 
     def pattern(self, k: int, leaf: int | None = None) -> bondmod.CoursePattern:
         """Course k's pattern; for a wall one and a half bricks thick, that of band ``leaf``

@@ -1,0 +1,121 @@
+"""Reveals of a header-bond wall laid as the bond's own stop ends (issue 15 item 6).
+
+A header-bond wall (a brick's length thick, every unit a header) is set out on one grid along
+the run (:mod:`kbts.bond`), but an opening's reveal falls anywhere on it: filled from the grid,
+the piers beside an opening ended in the same cut in every course (a 3000 mm wall with a door at
+450-1350 mm: a 60 mm cut against the door in courses 1 and 2, one perpend straight through
+both, lap 0). The trade lays a reveal as a stop end: the courses end alternately with a whole
+header and with the bat that breaks the bond (a queen closer at the arris, (w - j) / 2 along
+the wall, or the three-quarter bat shown on the face; both put the perpend half a header
+from the one below). Here each reveal end of a course segment is set out from the reveal
+itself: its joints at ``r + w + j/2 + n p`` (header first) or ``r + w/2 + n p`` (closer first)
+[m along the run, ``p = w + j``], whichever keeps further from the perpends of the course below
+(so consecutive courses alternate, and the first course over a sill laps the sill course). The
+chain from each end runs to the middle of the segment, where one make-up piece takes the rest
+(:func:`kbts.fill.repair` keeps it within the cut bounds and lapped, or warns).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from kbts.bond import CoursePattern
+from kbts.fill import EPS, _dist, fill_segment
+
+NEAR = 2  # joints of a chain compared with the course below, from the reveal [count]
+
+
+def applies(bond: str, bands: bool, pat: CoursePattern) -> bool:
+    """Header bond, one unit per course across the wall: its reveals are laid as stop ends."""
+    return bond == "header" and not bands and pat.elements == ("H",)
+
+
+def _chain(r: float, sign: float, w: float, j: float, p: float, a: float, b: float, below: np.ndarray) -> np.ndarray:
+    """Joint centres set out from reveal ``r`` into the segment [a, b] (``sign`` +1: the reveal
+    is the segment's start, -1: its end): header first or closer first, whichever keeps the
+    first joints further from ``below`` (ties: the header) [m]."""
+    n = int(np.ceil((b - a) / p)) + 1
+    best, best_d = None, -np.inf
+    for off in (w + j / 2, w / 2):  # a whole header, then a queen closer ((w - j) / 2 + j / 2)
+        g = r + sign * (off + p * np.arange(n))
+        d = float(np.min(_dist(g[:NEAR], below))) if len(below) else np.inf
+        if d > best_d + 1e-6:
+            best, best_d = g, d
+    return np.sort(best)
+
+
+def fill_with_stop_ends(a: float, b: float, rev_a: bool, rev_b: bool, pat: CoursePattern, g0: float, j: float,
+                        w: float, below: np.ndarray, g1: float | None = None, cut_at: float = 0.0,
+                        switch: float | None = None, stops: tuple[bool, bool] = (False, False),
+                        head_range: tuple[float, float] = (0.0, 0.0), pmin: float = 0.0):
+    """Pieces (starts, ends, element index) of the header-course segment [a, b] as
+    :func:`kbts.fill.fill_segment`, but set out from each end that is a reveal (``rev_a``,
+    ``rev_b``) as a stop end (module docstring); ``below``: the perpends of the course below
+    (sorted) [m]; ``switch``: where the chains from the two ends meet (None: mid-segment) [m].
+    ``stops``: whether each end is a stop end (a reveal or a free wall end); with both, a
+    segment that a head joint within ``head_range`` [m] puts on the header module is laid
+    whole (:func:`module_joint`; ``pmin``: the shortest piece allowed [m]). Without a reveal end, the grid's fill."""
+    st, en, el = fill_segment(a, b, pat, g0, j, g1, cut_at)
+    if not (rev_a or rev_b):
+        return st, en, el
+    p = pat.period
+    if stops[0] and stops[1]:
+        jm = module_joint(b - a, w, j, head_range, pmin)
+        if jm is not None:
+            # stop ends both: on the header module with its own joint, no cut (n headers, or a
+            # closer, n - 1 headers and a closer)
+            g = _chain(a, 1.0, w, jm, w + jm, a, b, below)
+            g = g[(g - jm / 2 > a + EPS) & (g + jm / 2 < b - EPS)]
+            return (np.concatenate(([a], g + jm / 2)), np.concatenate((g - jm / 2, [b])),
+                    np.zeros(len(g) + 1, dtype=el.dtype))
+    grid = (en[:-1] + st[1:]) / 2
+    mid = (a + b) / 2 if switch is None else switch
+    left = _chain(a, 1.0, w, j, p, a, b, below) if rev_a else grid
+    right = _chain(b, -1.0, w, j, p, a, b, below) if rev_b else grid
+    g = np.concatenate((left[left < mid], right[right >= mid]))
+    g = np.sort(g[(g - j / 2 > a + EPS) & (g + j / 2 < b - EPS)])
+    starts = np.concatenate(([a], g + j / 2))
+    ends = np.concatenate((g - j / 2, [b]))
+    return starts, ends, np.zeros(len(starts), dtype=el.dtype)
+
+
+SWITCHES = 7  # candidate places where the chains from the two ends meet, a quarter header apart
+
+
+def switch_points(a: float, b: float, p: float) -> list[float]:
+    """Where the chains from the two ends of [a, b] may meet [m]: the middle first, then a
+    quarter of the header pitch ``p`` either side in turn, inside the segment."""
+    mid = (a + b) / 2
+    out = [mid]
+    for i in range(1, SWITCHES // 2 + 1):
+        out += [mid - i * p / 4, mid + i * p / 4]
+    return [x for x in out if a < x < b]
+
+
+def score(st, en, el, bounds, bad, below: np.ndarray) -> tuple:
+    """How well one repaired fill of a segment is laid (larger is better): every piece
+    within its bounds, fewest unresolved places, then the largest smallest distance of its
+    joints from the perpends of the course below [m], then fewest pieces."""
+    lens = en - st
+    lo = np.array([bounds[int(e)][0] for e in el])
+    hi = np.array([bounds[int(e)][1] for e in el])
+    ok = bool(np.all((lens >= lo - EPS) & (lens <= hi + EPS)))
+    y = (en[:-1] + st[1:]) / 2
+    d = float(np.min(_dist(y, below))) if len(y) and len(below) else np.inf
+    return (ok, -len(bad), round(min(d, 1.0), 4), -len(st))
+
+
+def module_joint(length: float, w: float, j: float, head_range: tuple[float, float],
+                 pmin: float = 0.0) -> float | None:
+    """The head joint within ``head_range`` [m] nearest ``j`` that makes ``length`` [m] a whole
+    number n of headers, ``n w + (n - 1) j'`` (and so a closer, n - 1 headers and a closer),
+    its closer ``(w - j') / 2`` no shorter than ``pmin`` [m]; None where there is none."""
+    lo, hi = head_range
+    n0 = int(round((length + j) / (w + j)))
+    best = None
+    for n in (n0 - 1, n0, n0 + 1):
+        if n < 2:
+            continue
+        jm = (length - n * w) / (n - 1)
+        if lo - 1e-9 <= jm <= hi + 1e-9 and (w - jm) / 2 >= pmin - 1e-9 and (best is None or abs(jm - j) < abs(best - j)):
+            best = jm
+    return best
