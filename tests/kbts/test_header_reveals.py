@@ -80,6 +80,8 @@ def test_header_bond_reveals_on_the_module_meet_the_en_lap(length, door, window)
     plan, layout = lay(_plan(length, door, window))
     laps = _reveal_laps(layout, plan)
     assert laps.min() >= EN_LAP - 1e-6, f"lap {laps.min() * 1e3:.1f} mm at a reveal"
+    check_no_overlap(plan, layout)
+    check_supported(plan, layout, warned=True)
     check_cuts(plan, layout)
     check_en_laps_warned(plan, layout)
 
