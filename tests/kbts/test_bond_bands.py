@@ -13,7 +13,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from test_layout_invariants import (catalog, check_en_laps_warned, check_envelope, check_no_intrusion,  # noqa: E402
+from test_layout_invariants import (catalog, check_cuts, check_en_laps_warned, check_envelope, check_no_intrusion,  # noqa: E402
                                     check_no_overlap, check_supported, lay)
 
 from kbts import bond_bands  # noqa: E402
@@ -51,23 +51,6 @@ def _bands(layout, course):
     return out
 
 
-def check_cuts_banded(plan, layout) -> None:
-    """No piece under the catalogue's minimum cut: a stretcher piece at least
-    ``min_cut_fraction`` of the length, a header piece at least a queen closer for the
-    largest head joint the wall may take (nominal + tolerance)."""
-    t = layout.bricks
-    for w in plan.walls:
-        b = catalog().brick(w.brick)
-        sel = (t.wall == w.id) & ~t.header
-        assert np.all(t.along[sel] >= b.min_cut_fraction * b.length - TOL_M), f"a cut in {w.id} is too short"
-        assert np.all(t.along[sel] <= b.length + TOL_M)
-        hs = (t.wall == w.id) & t.header
-        assert np.all(t.along[hs] <= b.width + TOL_M)
-        closer = (b.width - w.head_joint - w.head_joint_tolerance) / 2
-        assert np.all(t.along[hs] >= min(b.min_cut_fraction * b.length, closer) - TOL_M), \
-            f"a header piece in {w.id} is under a queen closer: {np.min(t.along[hs]) * 1e3:.1f} mm"
-
-
 def check_collar_joints(plan, layout) -> None:
     """Each course has two bands across the wall whose depths add up to the thickness with one
     joint between them, and consecutive courses have their collar joints in different places."""
@@ -92,7 +75,7 @@ def check_rules(plan, layout) -> None:
     check_no_intrusion(plan, layout)
     check_supported(plan, layout)
     check_envelope(plan, layout)
-    check_cuts_banded(plan, layout)
+    check_cuts(plan, layout)
     check_en_laps_warned(plan, layout)
     check_collar_joints(plan, layout)
     broken = [m for m in layout.warnings if not m.startswith(PLAN_NOTICES)
@@ -268,7 +251,7 @@ def _room(x, y, height, brick=UK, walls="ABCD"):
 def check_junction_rules(plan, layout) -> None:
     check_no_overlap(plan, layout)
     check_supported(plan, layout)
-    check_cuts_banded(plan, layout)
+    check_cuts(plan, layout)
     check_en_laps_warned(plan, layout)
     broken = [m for m in layout.warnings if not m.startswith(PLAN_NOTICES)
               and "perpends less than a quarter brick apart" not in m and "lap the course below by less than" not in m]

@@ -294,7 +294,10 @@ def check_perpends(plan, layout, lap_fraction: float = 0.25) -> None:
 
 
 def check_cuts(plan, layout) -> None:
-    """No piece shorter than the minimum cut; every cut brick reports its length."""
+    """No piece shorter than the minimum cut: a stretcher piece at least ``min_cut_fraction`` of
+    the length, a header piece at least a queen closer for the widest head joint the wall may
+    take (nominal + tolerance: a course fitted to its length may widen its joints, and its
+    closers are (width - joint) / 2); brick ids unique."""
     t = layout.bricks
     for w in plan.walls:
         b = catalog().brick(w.brick)
@@ -303,7 +306,9 @@ def check_cuts(plan, layout) -> None:
         assert np.all(t.along[sel] <= b.length + 1e-6)
         hs = (t.wall == w.id) & t.header
         assert np.all(t.along[hs] <= b.width + 1e-6)
-        assert np.all(t.along[hs] >= min(b.min_cut_fraction * b.length, (b.width - w.head_joint) / 2) - 1e-6)
+        closer = (b.width - w.head_joint - w.head_joint_tolerance) / 2
+        assert np.all(t.along[hs] >= min(b.min_cut_fraction * b.length, closer) - 1e-6), \
+            f"a header piece in {w.id} is under a queen closer: {np.min(t.along[hs]) * 1e3:.1f} mm"
     assert len(set(t.id.tolist())) == len(t), "brick ids are not unique"
 
 
