@@ -10,7 +10,8 @@ plan lays a station's bricks in build order (course by course, along each run), 
 beside the wall's middle swings over half of each course.
 
 :data:`RULE_ORDER` (``station-order-clear-swings``) orders them again, keeping every brick after
-the bricks and lintels it rests on: course level by course level (bricks of one level never
+the bricks and lintels it rests on: lift by lift (the masonry ``lift_per_day`` rule,
+``masonry-lift``), and within a lift course level by course level (bricks of one level never
 rest on each other), and within a level greedily the brick whose loaded swing from the
 applicator passes over the fewest built bricks of its level or higher, ties to the brick
 farthest (in slew) from the applicator (which lays a course from its far ends towards the
@@ -138,6 +139,7 @@ def order_station(robot, station, bricks, picks, layout, band: float, mortar: tu
                 s.update(pos[int(k)] for k in layout.lintels[j - nb].supports if int(k) in pos)
         need.append(s)
     level = np.round(zb / LEVEL_TOL).astype(np.int64)
+    lift_i = np.zeros(n, np.int64) if b.lift is None else np.asarray(b.lift, np.int64)[idx]
     far = np.abs(theta - th_m)
     loaded_i, empty_i = loaded.astype(np.int64), empty.astype(np.int64)
 
@@ -155,6 +157,7 @@ def order_station(robot, station, bricks, picks, layout, band: float, mortar: tu
             ready = ~done & (unmet == 0)
             if not ready.any():  # the build order was not a valid one here
                 return None
+            ready &= lift_i == lift_i[ready].min()  # lift by lift (rule masonry-lift)
             cand = np.flatnonzero(ready & (level == level[ready].min()))
             n_l = loaded_i[cand] @ done
             n_e = empty_i[cand] @ done if weigh_empty else np.zeros(len(cand), np.int64)

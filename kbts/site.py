@@ -69,7 +69,9 @@ brick packing: no plan can beat it, whatever the build order. Access is counted
 once the bricks a brick rests on stand cannot lay that brick in any plan that keeps the access
 rule, so it is left out of that brick's cover (the room: 2 -> 3; two stops inside the room reach
 every brick, but the vehicle cannot get out of the room once the walls stand, its
-door, 0.91 m, is narrower than the vehicle). ``station_search`` in the summary
+door, 0.91 m, is narrower than the vehicle). The stops lay lift by lift (the masonry
+``lift_per_day`` rule, ``masonry-lift``), and the bound counts it: each lift's cover, summed,
+less one per boundary between lifts (:func:`kbts.station_bounds.lift_cover_bound`). ``station_search`` in the summary
 also gives the old estimate, total wall length over the longest stretch one stop covers
 (``wall_over_stretch``), which a stop at a corner can beat.
 
@@ -103,9 +105,9 @@ from kbts.site_types import Pick, SiteError, Station
 from kbts.site_world import (WALL_MARGIN, built_walls, connected_to, drivable, static_objects,  # noqa: F401
                              wall_footprint, wall_occluders)
 from kbts.stack import PlacedPallet, StackState, slot_poses
-from kbts.station_bounds import access_restricted
+from kbts.station_bounds import access_restricted, lift_cover_bound
 from kbts.stations import (_Candidates, _candidates, _lower_bound, _outside_reference, _plan_stations,
-                           _unreachable_error, cover_lower_bound)
+                           _unreachable_error)
 from kbts.station_search import optimise_stations
 from motion.progress import check_cancel, report
 from motion.route import Route, RouteError, plan_route
@@ -210,7 +212,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
     def accessible(rows, rt):  # the bound counts only stops the vehicle can get to (kbts.station_bounds)
         return access_restricted(layout, rt, rows, cands.poses, ref, world_at, adm)
 
-    lower, bound_how = cover_lower_bound(reach, opts.bound_seconds, restrict=accessible)
+    lower, bound_how = lift_cover_bound(layout, reach, opts.bound_seconds, restrict=accessible)
     phase["bound"] = time.perf_counter() - t0
     base_warnings = list(warnings)
 

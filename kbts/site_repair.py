@@ -76,14 +76,20 @@ def repair_collisions(layout, reach_ok, poses: np.ndarray, order: list[int], set
     open site and localising with ``laid`` built when the vehicle arrives (for moves to an
     earlier stop and new stops; None: those are not tried). Returns (order, sets, lintel_at,
     bricks not moved), empty stops dropped."""
-    from kbts.stations import _support_matrix
+    from kbts.stations import _support_matrix, lift_order_ok
 
     b = layout.bricks
     n = len(b)
     sup, _ = _support_matrix(layout)
     sup = sup.tocsr()
     dep = sup.T.tocsr()
-    items = sup.shape[0]
+    items = sup.shape[0]  # (bricks, lintels, then the lift gates: kbts.stations._lift_gates)
+    n_lint = len(layout.lintels)
+    probe_all = probe
+
+    def probe(pose, i, built, lset, j):  # the probe sees the lintels, not the gates
+        return probe_all(pose, i, built, lset[:n_lint], j)
+
     sets = [np.asarray(s_, np.int64) for s_ in sets]
     lints = [list(lintel_at.get(k, [])) for k in range(len(order))]
     stuck: list[int] = []
@@ -114,6 +120,8 @@ def repair_collisions(layout, reach_ok, poses: np.ndarray, order: list[int], set
                 continue
             new_stop = stop.copy()
             new_stop[mv] = j
+            if not lift_order_ok(b, new_stop[:n]):  # (the lift gates are not followed by _closure)
+                continue
             # what is built when brick i is laid at stop j: earlier stops, and at j what comes
             # before it in build order (a lintel once its last support is laid)
             built = (new_stop[:n] < j) | ((new_stop[:n] == j) & (np.arange(n) < i))
@@ -168,6 +176,10 @@ def _new_stop(b, n: int, reach_ok, poses, order, sets, lints, stop, dep, i: int,
     new_stop = stop.copy()
     new_stop[new_stop > k] += 1
     new_stop[mv] = k + 1
+    from kbts.stations import lift_order_ok
+
+    if not lift_order_ok(b, new_stop[:n]):  # (the lift gates are not followed by _closure)
+        return False
     built = (new_stop[:n] <= k) | ((new_stop[:n] == k + 1) & (np.arange(n) < i))
     lset = new_stop[n:] <= k
     laid_at_arrival = stop[:n] <= k  # conservative: the moved bricks counted as built
@@ -214,6 +226,10 @@ def _blocker_later(b, n: int, reach_ok, poses, order, sets, lints, stop, dep, i:
             continue
         new_stop = stop.copy()
         new_stop[mv] = j
+        from kbts.stations import lift_order_ok
+
+        if not lift_order_ok(b, new_stop[:n]):  # (the lift gates are not followed by _closure)
+            continue
         built_i = (new_stop[:n] < k) | ((new_stop[:n] == k) & (np.arange(n) < i))
         if probe(poses[order[k]], int(i), built_i, new_stop[n:] < k, k) is not None:
             return False  # something else is in the way too

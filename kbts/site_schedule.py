@@ -20,12 +20,14 @@ and the summary says so (``cycle_parameters``).
 
 Days: work days = robot hours / ``hours_per_day``; the masonry lift-per-day rule
 (``lift_per_day`` [m]: fresh mortar carries only so many courses a day) needs at least
-ceil(tallest wall / lift_per_day) days; the build takes the larger. Each stop gets the day
-its work starts on (1-based, work days); calendar days count the days off of
-``days_per_week``. The lift rule bounds the days from below; the order of the stops is not
-changed for it (a stop's courses may rise more than the rule allows in one day when the
-robot alone would be faster than the mortar: the summary then says the lift rule sets the
-pace).
+ceil(tallest wall / lift_per_day) days; and the stops lay lift by lift (the layout's lifts,
+rule ``masonry-lift``: :func:`kbts.stations._lift_gates`), so a new lift starts on a new work
+day, at least the day after the last brick of the lift before (:func:`_timeline`: the robot's
+time laid out stop by stop and brick by brick on the work days, the rest of a day waited out
+where a lift ends). The build takes the largest. Each stop gets the day its work starts on
+(1-based, work days), each lift the day it starts on; calendar days count the days off of
+``days_per_week``. The summary says what sets the pace (the lift rule when it makes the
+build longer than the robot's hours alone).
 """
 from __future__ import annotations
 
@@ -126,6 +128,35 @@ def station_cycles(plan, layout, site_plan, robot, catalog=None) -> tuple[list[n
             {name: float(np.mean(v)) for name, v in phases.items() if v})
 
 
+def _timeline(layout, site_plan, durations: list[np.ndarray], before_stop: np.ndarray,
+              day_s: float) -> tuple[float, list[float], dict[int, float]]:
+    """(end [s], start [s] of each stop, start [s] of each lift) of the robot's work laid out on
+    work days of ``day_s`` [s]: each stop's ``before_stop`` [s] (drive, overhead), then its
+    brick cycles (``durations``, laying order: lift by lift, :mod:`kbts.program_order`); a
+    brick of a later lift than the last one laid waits for the next work day."""
+    b = layout.bricks
+    lift = np.ones(len(b), np.int64) if b.lift is None else np.asarray(b.lift, np.int64)
+    index = {str(bid): i for i, bid in enumerate(b.id)}
+    t, cur = 0.0, None
+    starts: list[float] = []
+    lift_start: dict[int, float] = {}
+    for k, st in enumerate(site_plan.stations):
+        lk = np.sort(lift[[index[str(bid)] for bid in st.bricks]])
+        d = np.asarray(durations[k], float)
+        if len(lk) and cur is not None and lk[0] > cur:
+            t = math.ceil(t / day_s - 1e-9) * day_s  # the stop begins a lift: on the next work day
+        starts.append(t)
+        t += float(before_stop[k])
+        for val in np.unique(lk):
+            sel = lk == val
+            if cur is not None and val > cur:
+                t = math.ceil(t / day_s - 1e-9) * day_s  # the next work day
+            lift_start.setdefault(int(val), t)
+            cur = int(val) if cur is None else max(cur, int(val))
+            t += float(d[sel].sum()) if len(d) == len(lk) else float(d.sum()) * float(sel.mean())
+    return t, starts, lift_start
+
+
 def plan_schedule(plan, layout, site_plan, robot, options, catalog=None) -> dict:
     """Robot hours and days of ``site_plan`` (module docstring); a JSON-ready dict. ``catalog``:
     the materials catalogue whose technology rules time the cycles (None: the defaults)."""
@@ -144,10 +175,12 @@ def plan_schedule(plan, layout, site_plan, robot, options, catalog=None) -> dict
                          for k, st in enumerate(site_plan.stations)])
     total = float(per_stop.sum())
     day_s = options.hours_per_day * 3600.0
-    starts = np.r_[0.0, np.cumsum(per_stop)[:-1]]
+    filled = [np.where(ok, d, float(np.mean(d[ok])) if ok.any() else 0.0) for d, ok in zip(site_plan_cycles, timed)]
+    end, starts, lift_start = _timeline(layout, site_plan, filled, per_stop - cycle_s, day_s)
     work_days = max(1, math.ceil(total / day_s - 1e-9))
     tallest = max((w.height for w in plan.walls), default=0.0)
     lift_days = max(1, math.ceil(tallest / options.lift_per_day - 1e-9)) if tallest > 0 else 1
+    lift_days = max(lift_days, math.ceil(end / day_s - 1e-9))
     days = max(work_days, lift_days)
     weeks, rest = divmod(days - 1, options.days_per_week)
     calendar = weeks * 7 + rest + 1
@@ -162,4 +195,5 @@ def plan_schedule(plan, layout, site_plan, robot, options, catalog=None) -> dict
             "build_days": days, "calendar_days": calendar,
             "paced_by": "lift rule" if lift_days > work_days else "robot",
             "station_day": {st.id: int(starts[k] // day_s) + 1 for k, st in enumerate(site_plan.stations)},
+            "lift_day": {str(v): int(t0 // day_s) + 1 for v, t0 in sorted(lift_start.items())},
             **({"cycles_not_timed": unreach} if unreach else {})}

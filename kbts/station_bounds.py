@@ -19,15 +19,22 @@ a lower bound. It is applied to the bricks of the cover's MILP rows (a few hundr
 ``ACCESS_ROWS`` of them, the bricks with the largest closures first (those the access rule
 binds most), to keep the cost to seconds.
 
-**Lifts.** The layout's build order (``seq``) lays lift by lift (the masonry ``lift_per_day``
-rule), but the stations keep only the supports and the courses under a lintel between stops
-(:func:`kbts.stations._support_matrix`): a stop may lay bricks of two lifts (the house's stops
-lay from the footing to the top), and the lift rule is met by the days of the schedule
-(:mod:`kbts.site_schedule`), not by the stops' order. So no plan the planner makes is forced
-to revisit a station once per lift, and the bound is over all lifts at once. (Were the stops
-to lay lift by lift, the lifts' own bounds, summed, less one per boundary between lifts, where
-one stop can end a lift and begin the next, would be the bound.) The build order between
-stops is counted by the time-indexed model of :mod:`kbts.station_order`.
+**Lifts.** The stops lay lift by lift (the masonry ``lift_per_day`` rule, ``masonry-lift``:
+every item of lift k before any item of lift k + 1 across the site, the gates of
+:func:`kbts.stations._lift_gates`), and :func:`lift_cover_bound` counts it: with B_k a lower
+bound on the stops that cover the bricks of lift k alone (the set cover of those bricks, access
+restricted as above), every plan has at least sum_k B_k - (L - 1) stops, L the lifts that have
+bricks. Proof: let S_k be the stops that lay a brick of lift k; they cover lift k, so
+|S_k| >= B_k. Summed over the lifts, sum_k |S_k| = sum over stops s of (the lifts s lays
+bricks of). A stop laying bricks of several lifts lays them from a contiguous range of lifts
+(within a stop the bricks go in build order; all of lift k + 1 comes between its lift-k and
+lift-(k + 2) bricks, and no other stop can lay a lift-(k + 1) brick in that time), so it
+counts 1 + (the boundaries between consecutive lifts it crosses). Two stops cannot cross the
+same boundary: if s < t both laid bricks of lifts k and k + 1, s's lift-(k + 1) brick would come
+before t's lift-k brick. So sum_k |S_k| <= K + (L - 1), K the stops: K >= sum_k B_k - (L - 1).
+The whole site's cover is a bound too; the larger is returned. The build order between stops
+(including the lift order, through the gates in the support closure) is counted by the
+time-indexed model of :mod:`kbts.station_order`.
 """
 from __future__ import annotations
 
@@ -98,3 +105,34 @@ def access_restricted(layout, rt, rows: np.ndarray, poses: np.ndarray, ref: np.n
         rt.rows[r] = keep
         rt.data[r] = [True] * len(keep)
     return rt.tocsr(), dropped
+
+
+def lift_cover_bound(layout, reach, time_limit: float = 10.0, restrict=None) -> tuple[int, str]:
+    """(lower bound on the stops, how it was found) that counts the lift order (module
+    docstring, **Lifts**): max(the whole site's set cover, sum over the lifts of each lift's
+    set cover - (lifts - 1)), each by :func:`kbts.stations.cover_lower_bound` (``time_limit``
+    [s] shared among the covers; ``restrict`` as there, on the whole site's brick indices)."""
+    from kbts.stations import cover_lower_bound, item_lifts
+
+    n = len(layout.bricks)
+    lift = item_lifts(layout)[:n]
+    levels = [d for d in np.unique(lift) if np.any(lift == d)]
+    share = float(time_limit) / (1 + len(levels)) if len(levels) > 1 else float(time_limit)
+    whole, how = cover_lower_bound(reach, share, restrict=restrict)
+    if len(levels) < 2:
+        return whole, how
+    total = 0
+    parts = []
+    for d in levels:
+        cols = np.flatnonzero(lift == d)
+
+        def sub_restrict(rows, rt, _cols=cols):
+            return restrict(_cols[np.asarray(rows, np.int64)], rt)
+
+        got, _ = cover_lower_bound(reach[:, cols].tocsr(), share, restrict=sub_restrict if restrict else None)
+        total += got
+        parts.append(str(got))
+    by_lift = total - (len(levels) - 1)
+    if by_lift > whole:
+        return by_lift, f"lift by lift ({' + '.join(parts)} - {len(levels) - 1}, rule masonry-lift)"
+    return whole, how

@@ -10,13 +10,15 @@ from kbts.stations import _support_matrix
 
 
 class _Levels:
-    """The dependency order of the items (bricks 0..n-1, then lintels) once per layout: level 0
+    """The dependency order of the items (bricks 0..n-1, then lintels, then the lift gates of
+    :func:`kbts.stations._lift_gates`: every item of lift k before any of lift k + 1) once per layout: level 0
     items have nothing resting on them (or laid after them), level l + 1 items only dependents
     of level <= l. ``dep`` CSR: dep[s, i] = 1 when s must be laid before i."""
 
     def __init__(self, layout):
         sup, _ = _support_matrix(layout)
         self.n = len(layout.bricks)
+        self.n_lint = len(layout.lintels)  # items n + n_lint.. are the lift gates (kbts.stations._lift_gates)
         self.dep = sup.T.tocsr()
         self.items = sup.shape[0]
         dep = self.dep

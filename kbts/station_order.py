@@ -260,7 +260,7 @@ def check_sequence(lv, reach, poses, ref, world_at, admissible, seq: list[int], 
         if not ok:
             return None, np.flatnonzero(fit[:n] == k), k
     sets = [np.flatnonzero(fit[:n] == k) for k in range(k_n)]
-    lints = {k: sorted(np.flatnonzero(fit[n:] == k).tolist()) for k in range(k_n)}
+    lints = {k: sorted(np.flatnonzero(fit[n:n + lv.n_lint] == k).tolist()) for k in range(k_n)}  # (not the lift gates)
     return (sets, {k: v for k, v in lints.items() if v}), np.zeros(0, np.int64), -1
 
 

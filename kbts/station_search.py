@@ -263,7 +263,8 @@ def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
             improved = True
             break
     new_sets = [np.flatnonzero(cur[:n] == k) for k in range(len(order))]
-    new_lints = {k: sorted((np.flatnonzero(cur[n:] == k)).tolist()) for k in range(len(order))}
+    n_lint = len(layout.lintels)  # (items after the lintels are the lift gates)
+    new_lints = {k: sorted((np.flatnonzero(cur[n:n + n_lint] == k)).tolist()) for k in range(len(order))}
     new_lints = {k: v for k, v in new_lints.items() if v}
     return order, new_sets, new_lints, tries
 

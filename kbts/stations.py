@@ -135,22 +135,72 @@ def _under_lintels(layout) -> tuple[np.ndarray, np.ndarray]:
     return np.concatenate(rows), np.concatenate(cols)
 
 
+RULE_LIFT = "masonry-lift"  # the catalogue's lift_per_day rule: the stops lay lift by lift
+
+
+def item_lifts(layout) -> np.ndarray:
+    """(n + L,) the day's lift of each item (bricks, then lintels; 1 = first) as the layout's
+    ``lift_per_day`` rule (``masonry-lift``) set it; all 1 without the rule."""
+    b = layout.bricks
+    bl = np.ones(len(b), np.int64) if b.lift is None else np.asarray(b.lift, np.int64)
+    return np.r_[bl, np.array([int(getattr(lt, "lift", 1)) for lt in layout.lintels], np.int64)]
+
+
+def _lift_gates(layout) -> tuple[np.ndarray, np.ndarray, int]:
+    """The lift order as precedence (rule ``masonry-lift``): every item of lift k before every
+    item of the next lift, across the site. Encoded with one *gate* item per boundary between
+    consecutive lifts (items n + L + g, after the lintels), laid after every item of the lower
+    lift and before every item of the upper one: linear in the items, where the pairs would be
+    quadratic. A gate is laid by any stop (as a lintel is), so one stop may end a lift and begin
+    the next. Returns (rows, cols, gates): S[rows, cols] = 1 entries."""
+    n_items = len(layout.bricks) + len(layout.lintels)
+    lift = item_lifts(layout)
+    levels = np.unique(lift)
+    rows, cols = [], []
+    for g, (lo, hi) in enumerate(zip(levels[:-1], levels[1:])):
+        gate = n_items + g
+        below, above = np.flatnonzero(lift == lo), np.flatnonzero(lift == hi)
+        rows += [np.full(len(below), gate, np.int64), above.astype(np.int64)]
+        cols += [below.astype(np.int64), np.full(len(above), gate, np.int64)]
+    if not rows:
+        return np.zeros(0, np.int64), np.zeros(0, np.int64), 0
+    return np.concatenate(rows), np.concatenate(cols), len(levels) - 1
+
+
+def lift_order_ok(bricks, stop_of_brick: np.ndarray) -> bool:
+    """True when the bricks' stops (``stop_of_brick`` (n,) for the layout's ``bricks``, in build
+    order) keep the lift order: no brick of a lift at a stop before a stop laying a brick of an
+    earlier lift (within a stop the bricks go in build order, which lays lift by lift)."""
+    if bricks.lift is None:
+        return True
+    lift = np.asarray(bricks.lift, np.int64)
+    last = -1
+    for d in np.unique(lift):
+        s_ = stop_of_brick[lift == d]
+        if len(s_) and s_.min() < last:
+            return False
+        last = max(last, int(s_.max()) if len(s_) else last)
+    return True
+
+
 def _support_matrix(layout):
     """Sparse S (items x items), S[i, s] = 1 when item s must be laid before item i (items:
-    bricks, then lintels): s supports i, or s lies under lintel i (:func:`_under_lintels`);
-    and the count per item."""
+    bricks, then lintels, then the lift gates of :func:`_lift_gates`): s supports i, s lies
+    under lintel i (:func:`_under_lintels`), or s is of an earlier lift (rule ``masonry-lift``,
+    through the gates); and the count per item."""
     from scipy.sparse import csr_matrix
 
     b = layout.bricks
     n = len(b)
-    items = n + len(layout.lintels)
+    grows, gcols, gates = _lift_gates(layout)
+    items = n + len(layout.lintels) + gates
     rows = np.repeat(np.arange(n), np.diff(b.support_ptr))
     cols = b.support_idx.astype(np.int64)
     lrows = [n + li for li, lt in enumerate(layout.lintels) for _ in lt.supports]
     lcols = [s_ for lt in layout.lintels for s_ in lt.supports]
     urows, ucols = _under_lintels(layout)
-    rr = np.r_[rows, np.asarray(lrows, np.int64), urows]
-    cc = np.r_[cols, np.asarray(lcols, np.int64), ucols]
+    rr = np.r_[rows, np.asarray(lrows, np.int64), urows, grows]
+    cc = np.r_[cols, np.asarray(lcols, np.int64), ucols, gcols]
     sup = csr_matrix((np.ones(len(rr), np.float32), (rr, cc)), shape=(items, items))
     sup.data[:] = 1.0  # duplicates (a bearing brick both supports and lies under) count once
     return sup, np.asarray(sup.sum(axis=1)).ravel()
@@ -352,6 +402,8 @@ def _plan_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, 
     sets.reverse()
     lints.reverse()
     order, sets, lints = _absorb_small_stops(dep, n, reach, order, sets, lints)
+    n_lint = len(layout.lintels)  # (the lift gates went along as items, not lintels)
+    lints = [[x for x in v if x < n_lint] for v in lints]
     return order, sets, {k: v for k, v in enumerate(lints) if v}
 
 

@@ -1,0 +1,104 @@
+"""The day's lift in the site program (issue 15 "beyond the defects", issue 17 item 4): the stops
+lay lift by lift (rule ``masonry-lift``), the stop bound counts the lifts, and the schedule puts
+each lift on a day of its own."""
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+from scipy.sparse import csr_matrix
+
+from kbts.catalog import Catalog
+from kbts.layout import layout_plan
+from kbts.pipeline import run_plan
+from kbts.program import Place, SetLintel
+from kbts.spec import check_plan, parse_plan
+from kbts.station_bounds import lift_cover_bound
+from kbts.stations import _plan_stations, _support_matrix, cover_lower_bound, lift_order_ok
+from motion.robot import load_robot
+from motion.site_map import Footprint, SiteMap
+
+CAT = Catalog.from_seed()
+WORLD = SiteMap([], Footprint(1.6, 1.0), boundary=[(-5, -5), (15, -5), (15, 5), (-5, 5)])
+REF = np.array([5.0, -4.0, 0.0])
+
+
+def _plan(length_mm: float, height_mm: float, openings=()):
+    plan = parse_plan({"schema": "wallbuilder/plan@1", "units": "mm", "name": "w",
+                       "defaults": {"brick": "uk-215x102.5x65", "mortar": "m4", "thickness": 102.5},
+                       "walls": [{"id": "A", "start": [0, 0], "end": [length_mm, 0], "height": height_mm,
+                                  "openings": list(openings)}]})
+    check_plan(plan, CAT)
+    return plan
+
+
+def _world_at(laid, extra=()):
+    return WORLD
+
+
+def test_a_two_lift_wall_from_one_stop_lays_lift_one_first_and_each_lift_on_its_day():
+    """A 1.2 m wall 2.25 m high (two lifts under the 1.5 m rule) with a window: one stop lays
+    it all; the program completes lift 1 (bricks and lintels) before any lift-2 task, every task
+    comes after its supports, and the schedule starts lift 2 on a later day than lift 1."""
+    plan = _plan(1200, 2250, [{"id": "O", "offset": 300, "width": 600, "sill": 600, "head": 1650}])
+    out = run_plan(plan, CAT, robot=load_robot())
+    b, layout = out.layout.bricks, out.layout
+    assert set(b.lift.tolist()) == {1, 2} and layout.masonry["lift"]["rule"] == "masonry-lift"
+    lift_of = {str(i): int(d) for i, d in zip(b.id, b.lift)} | {lt.id: lt.lift for lt in layout.lintels}
+    at = {}
+    for k, t in enumerate(out.program.tasks):
+        if isinstance(t, Place):
+            at[t.brick] = k
+        elif isinstance(t, SetLintel):
+            at[t.lintel] = k
+    assert len(at) == len(b) + len(layout.lintels)
+    last_1 = max(k for i, k in at.items() if lift_of[i] == 1)
+    first_2 = min(k for i, k in at.items() if lift_of[i] == 2)
+    assert last_1 < first_2
+    item_id = [str(x) for x in b.id] + [lt.id for lt in layout.lintels]
+    for i in range(len(b)):
+        assert all(at[item_id[s_]] < at[item_id[i]] for s_ in b.supports_of(i))
+    sched = out.site.schedule
+    assert sched["lift_day"]["1"] == 1 and sched["lift_day"]["2"] >= 2
+    assert sched["build_days"] >= 2
+
+
+def _two_lift_wall():
+    """A 2 m wall, eight courses, with the lifts a 0.3 m lift rule would set (the courses whose
+    top is above 0.3 m are lift 2)."""
+    layout = layout_plan(_plan(2000, 8 * 75), CAT)
+    b = layout.bricks
+    lift = np.where(b.z + b.height / 2 > 0.3 + 1e-6, 2, 1)
+    return replace(layout, bricks=replace(b, lift=lift))
+
+
+def test_stops_lay_lift_by_lift_and_the_bound_counts_the_lifts():
+    """Stops A (x < 1.1 m) and B (x > 0.9 m), every height: without lifts A then B lays it
+    (racked back in the overlap); with two lifts every lift-1 brick comes before any lift-2
+    brick, so A, B, A or more: three stops, and the lift bound says so (2 + 2 - 1) where the
+    set cover says 2."""
+    layout = _two_lift_wall()
+    b = layout.bricks
+    reach = csr_matrix(np.array([b.x < 1.1, b.x > 0.9]))
+    poses = np.array([[0.5, -1.5, 0.0], [1.5, -1.5, 0.0]])
+    order, sets, _ = _plan_stations(layout, reach, poses, REF, _world_at)
+    stop = np.full(len(b), -1)
+    for k, s_ in enumerate(sets):
+        stop[s_] = k
+    assert (stop >= 0).all() and lift_order_ok(b, stop)
+    assert max(stop[b.lift == 1]) <= min(stop[b.lift == 2])
+    assert len(order) >= 3
+    assert cover_lower_bound(reach)[0] == 2
+    lb, how = lift_cover_bound(layout, reach)
+    assert lb == 3 and "lift by lift" in how
+    assert lb <= len(order)
+    # the gates are in the build order between stops: lift-2 items after a gate after lift 1
+    sup, _ = _support_matrix(layout)
+    assert sup.shape[0] == len(b) + len(layout.lintels) + 1
+
+
+def test_without_lifts_no_gates():
+    layout = layout_plan(_plan(2000, 8 * 75), CAT)
+    assert set(layout.bricks.lift.tolist()) == {1}
+    sup, _ = _support_matrix(layout)
+    assert sup.shape[0] == len(layout.bricks) + len(layout.lintels)
