@@ -164,8 +164,9 @@ def bench_examples(names: list[str]) -> None:
           "elimination dropped; repairs: LNS repairs tried (the work budget, options.site.optimise_repairs); capped: "
           "the search's time cap (optimise_seconds) was hit (then the stations depend on the machine); lifts: the "
           "masonry lift-per-day rule's lifts of the layout; x-lift: stops laying bricks of more than one lift. The "
-          "planner keeps the supports and lintels between stops, not lift by lift (kbts.site_schedule: the lift "
-          "rule bounds the days), so the bound is over all lifts at once, not per lift (kbts.station_order)")
+          "stops lay lift by lift (rule masonry-lift: every brick of lift k before any of lift k + 1), so x-lift "
+          "is at most the lifts less one (a stop ending a lift and beginning the next), and the bound counts it "
+          "(each lift's cover summed, less one per boundary: kbts.station_bounds.lift_cover_bound)")
     keys = sorted({k for v in phases.values() for k in v})
     print("  wall seconds per phase: " + ", ".join(keys))
     for name, v in phases.items():

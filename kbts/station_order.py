@@ -42,11 +42,12 @@ S and the model is solved again (each round's optimum is still a bound, and neve
 the last). ``rounds`` and HiGHS's ``node_limit`` bound the work (deterministic); the time
 limit is a safety cap.
 
-**The build order does not include the lift-per-day rule.** The layout's ``seq`` lays lift by
-lift, but the site planner keeps only the supports and lintels between stops
-(:mod:`kbts.site_schedule`: the lift rule bounds the days; the stops' order is not changed for
-it), so neither does the bound: it is a bound on the plans the planner makes. (If the stops
-had to lay lift by lift, the bound of each lift alone, summed, would be one.)
+**The lift order is in the build order.** The stops lay lift by lift (the masonry
+``lift_per_day`` rule, ``masonry-lift``): the support matrix carries a gate item per boundary
+between lifts (:func:`kbts.stations._lift_gates`), so a brick's support closure holds every
+item of the lifts below it and the precedence pairs of the model include the lift order; the
+bound is one on the plans the planner makes (lift by lift). :func:`kbts.station_bounds.lift_cover_bound`
+gives the set cover's counterpart (each lift's cover, summed, less one per boundary).
 """
 from __future__ import annotations
 

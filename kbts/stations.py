@@ -262,7 +262,10 @@ def _plan_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, 
     stop was chosen in, so (obstacles only grow) each stop is reachable from the open site when
     the vehicle drives there and after its bricks are laid; the vehicle never walls itself in,
     and the build order is kept (a brick's supports are laid at an earlier stop or earlier at
-    the same one). Fewest stops first (greedy), then driving distance (nearest).
+    the same one), lift by lift (rule ``masonry-lift``: every item of a lift before any of the
+next, through the gates of :func:`_lift_gates`, which every stop "reaches" as it does a
+lintel: one stop may end a lift and begin the next). Fewest stops first (greedy), then
+driving distance (nearest).
 
     ``reach``: sparse (M, n) CSR (:func:`kbts.reach.reach_sets`). Freedom, drivability and
     ``admissible`` are monotone in the unbuilding (the world only shrinks: fewer obstacles,

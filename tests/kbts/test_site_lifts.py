@@ -73,10 +73,10 @@ def _two_lift_wall():
 
 
 def test_stops_lay_lift_by_lift_and_the_bound_counts_the_lifts():
-    """Stops A (x < 1.1 m) and B (x > 0.9 m), every height: without lifts A then B lays it
-    (racked back in the overlap); with two lifts every lift-1 brick comes before any lift-2
-    brick, so A, B, A or more: three stops, and the lift bound says so (2 + 2 - 1) where the
-    set cover says 2."""
+    """Stops A (x < 1.1 m) and B (x > 0.9 m), every height: with two lifts every lift-1 brick
+    comes before any lift-2 brick, so each lift needs both stops and only one stop can end
+    lift 1 and begin lift 2: three stops at least, which the lift bound says (2 + 2 - 1) where
+    the set cover says 2; the planner's stops keep the lift order and are no fewer."""
     layout = _two_lift_wall()
     b = layout.bricks
     reach = csr_matrix(np.array([b.x < 1.1, b.x > 0.9]))
