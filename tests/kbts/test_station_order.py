@@ -86,12 +86,23 @@ def test_the_check_names_the_bricks_it_cannot_place():
 
 @settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(hst.lists(hst.tuples(hst.floats(0.0, 3.0), hst.floats(0.8, 3.0), hst.floats(0.2, 0.5)),
-                 min_size=2, max_size=5))
-def test_the_order_bound_is_never_above_a_plan(stops):
-    """Random stops on a 3 m wall (each reaching a stretch, up to a height): whenever the
-    planner finds a plan, the build-order bound is no larger; a plan the model returns is
-    valid and no larger than the planner's."""
+                 min_size=2, max_size=5),
+       hst.one_of(hst.none(), hst.floats(0.1, 0.4)))
+def test_the_order_bound_is_never_above_a_plan(stops, lift_at):
+    """Random stops on a 3 m wall (each reaching a stretch, up to a height), in one lift or in
+    two (the courses whose top is above ``lift_at`` [m] lift 2, as a lower lift rule would set
+    them): whenever the planner finds a plan, it lays lift by lift and the build-order bound and
+    the lift-by-lift cover bound are no larger; a plan the model returns is valid and no larger
+    than the planner's."""
+    from dataclasses import replace
+
+    from kbts.station_bounds import lift_cover_bound
+    from kbts.stations import lift_order_ok
+
     layout = _wall(3000, 6 * 75)
+    if lift_at is not None:
+        b = layout.bricks
+        layout = replace(layout, bricks=replace(b, lift=np.where(b.z + b.height / 2 > lift_at, 2, 1)))
     b = layout.bricks
     rows = [(b.x >= a) & (b.x <= a + w) & (b.z <= h) for a, w, h in stops]
     rows.append(b.z > 0.2)  # a stop for the upper courses
@@ -105,11 +116,20 @@ def test_the_order_bound_is_never_above_a_plan(stops):
         return
     best, _ = optimise_stations(layout, reach, poses, REF, _world_at, None, greedy, time_budget=60.0)
     assert _valid(layout, reach, best[0], best[1])
+    stop = np.full(len(b), -1)
+    for k, s_ in enumerate(best[1]):
+        stop[s_] = k
+    assert lift_order_ok(b, stop)
+    assert lift_cover_bound(layout, reach)[0] <= len(best[0])
     lb, how, plan = order_search(layout, reach, poses, REF, _world_at, None, slots=len(best[0]))
     assert lb <= len(best[0])
     assert lb >= cover_lower_bound(reach)[0] or "dual" in how
     if plan is not None:
         assert _valid(layout, reach, plan[0], plan[1]) and lb <= len(plan[0]) <= len(best[0])
+        stop[:] = -1
+        for k, s_ in enumerate(plan[1]):
+            stop[s_] = k
+        assert lift_order_ok(b, stop)
 
 
 def test_bad_slots_are_refused():
