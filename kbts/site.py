@@ -106,8 +106,8 @@ from kbts.site_world import (WALL_MARGIN, built_walls, connected_to, drivable, s
                              wall_footprint, wall_occluders)
 from kbts.stack import PlacedPallet, StackState, slot_poses
 from kbts.station_bounds import access_restricted, lift_cover_bound
-from kbts.stations import (_Candidates, _candidates, _lower_bound, _outside_reference, _plan_stations,
-                           _unreachable_error)
+from kbts.stations import (RULE_LIFT, _Candidates, _candidates, _lower_bound, _outside_reference, _plan_stations,
+                           _unreachable_error, cover_lower_bound, item_lifts, without_lifts)
 from kbts.station_search import optimise_stations
 from motion.progress import check_cancel, report
 from motion.route import Route, RouteError, plan_route
@@ -215,16 +215,30 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
     lower, bound_how = lift_cover_bound(layout, reach, opts.bound_seconds, restrict=accessible)
     phase["bound"] = time.perf_counter() - t0
     base_warnings = list(warnings)
+    lay = layout  # the layout the stations keep the order of: lift by lift, or (fallback) without lifts
 
     def choose(reach) -> tuple[list[int], list[np.ndarray], dict[int, list[int]], dict]:
         """Stations (greedy, then the search): (candidate per stop, bricks per stop, stop ->
         lintels, the search's figures)."""
-        nonlocal lower, bound_how
+        nonlocal lower, bound_how, lay
         t0 = time.perf_counter()
         trace: list = []
         try:
-            greedy = _plan_stations(layout, reach, cands.poses, ref, world_at, admissible=adm, cancel=cancel,
-                                    progress=progress, trace=trace)
+            try:
+                greedy = _plan_stations(lay, reach, cands.poses, ref, world_at, admissible=adm, cancel=cancel,
+                                        progress=progress, trace=trace)
+            except SiteError as exc:
+                if exc.code != "unreachable_bricks" or lay is not layout or len(set(item_lifts(layout).tolist())) < 2:
+                    raise
+                # the vehicle cannot keep the lift order (e.g. rooms it can only enter while their
+                # walls are lower than a lift): the supports alone, and the rule named in a warning
+                lay = without_lifts(layout)
+                trace = []
+                greedy = _plan_stations(lay, reach, cands.poses, ref, world_at, admissible=adm, cancel=cancel,
+                                        progress=progress, trace=trace)
+                base_warnings.append(f"{RULE_LIFT}: the stops cannot lay lift by lift ({exc.message}); they keep "
+                                     "the supports and lintels only, and the schedule's lift rule bounds the days")
+                lower, bound_how = cover_lower_bound(reach, opts.bound_seconds, restrict=accessible)
         except SiteError as exc:
             if loc is None or exc.code != "unreachable_bricks":
                 raise
@@ -245,7 +259,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
         report(progress, "site: stations (optimising)", 2, 5)
         info: dict = {"time_capped": False, "eliminated": 0, "elimination_tries": 0}
         if opts.optimise_seconds > 0 and len(greedy[0]) > lower:
-            best, tried = optimise_stations(layout, reach, cands.poses, ref, world_at, adm, (*greedy, trace),
+            best, tried = optimise_stations(lay, reach, cands.poses, ref, world_at, adm, (*greedy, trace),
                                             opts.optimise_seconds, lower, cancel, max_repairs=opts.optimise_repairs,
                                             info=info)
         else:
@@ -530,7 +544,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
 
         blockers = {index[c.brick]: index.get(c.with_.split(" touches brick ", 1)[1])
                     for c in out.collisions if " touches brick " in c.with_}
-        seq, sets, lintel_at, stuck = repair_collisions(layout, reach_ok, cands.poses, list(seq), sets, lintel_at,
+        seq, sets, lintel_at, stuck = repair_collisions(lay, reach_ok, cands.poses, list(seq), sets, lintel_at,
                                                         colliding, probe, stop_ok, blockers)
         phase["collision_repair"] = phase.get("collision_repair", 0.0) + time.perf_counter() - t0
         moved += len(colliding) - len(stuck)

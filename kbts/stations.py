@@ -146,6 +146,16 @@ def item_lifts(layout) -> np.ndarray:
     return np.r_[bl, np.array([int(getattr(lt, "lift", 1)) for lt in layout.lintels], np.int64)]
 
 
+def without_lifts(layout):
+    """``layout`` with every item in lift 1: the stations keep the supports and the courses under
+    a lintel only (the fallback of :func:`kbts.site.plan_stations` where the vehicle cannot keep
+    the lift order)."""
+    from dataclasses import replace
+
+    return replace(layout, bricks=replace(layout.bricks, lift=None),
+                   lintels=[replace(lt, lift=1) for lt in layout.lintels])
+
+
 def _lift_gates(layout) -> tuple[np.ndarray, np.ndarray, int]:
     """The lift order as precedence (rule ``masonry-lift``): every item of lift k before every
     item of the next lift, across the site. Encoded with one *gate* item per boundary between
