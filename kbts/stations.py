@@ -148,7 +148,7 @@ def item_lifts(layout) -> np.ndarray:
 
 def without_lifts(layout):
     """``layout`` with every item in lift 1: the stations keep the supports and the courses under
-    a lintel only (the fallback of :func:`kbts.site.plan_stations` where the vehicle cannot keep
+    a lintel only (the fallback of :func:`kbts.site.plan_site_work` where the vehicle cannot keep
     the lift order)."""
     from dataclasses import replace
 
