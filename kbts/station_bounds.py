@@ -34,9 +34,9 @@ same boundary: if s < t both laid bricks of lifts k and k + 1, s's lift-(k + 1) 
 before t's lift-k brick. So sum_k |S_k| <= K + (L - 1), K the stops: K >= sum_k B_k - (L - 1).
 The whole site's cover is a bound too; the larger is returned. (Where the vehicle cannot
 keep the lift order, the site planner falls back to the supports alone and to the whole
-site's cover, :func:`kbts.site.plan_site_work`, and warns naming the rule.) The build order between stops
-(including the lift order, through the gates in the support closure) is counted by the
-time-indexed model of :mod:`kbts.station_order`.
+site's cover, :func:`kbts.site.plan_site_work`, and warns naming the rule.) The build order
+between stops (including the lift order, through the gates in the support closure) is
+counted by the time-indexed model of :mod:`kbts.station_order`.
 """
 from __future__ import annotations
 
