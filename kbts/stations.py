@@ -414,20 +414,22 @@ driving distance (nearest).
     order.reverse()
     sets.reverse()
     lints.reverse()
-    order, sets, lints = _absorb_small_stops(dep, n, reach, order, sets, lints)
-    n_lint = len(layout.lintels)  # (the lift gates went along as items, not lintels)
+    n_lint = len(layout.lintels)  # (the lift gates go along as items, not lintels)
+    order, sets, lints = _absorb_small_stops(dep, n, reach, order, sets, lints, n_lint=n_lint)
     lints = [[x for x in v if x < n_lint] for v in lints]
     return order, sets, {k: v for k, v in enumerate(lints) if v}
 
 
 def _absorb_small_stops(dep, n: int, reach, order: list[int], sets: list[np.ndarray],
-                        lints: list[list[int]], small: float = 0.5, horizon: int = 12):
+                        lints: list[list[int]], small: float = 0.5, horizon: int = 12, n_lint: int | None = None):
     """Fold stops that lay few bricks (under ``small`` of the largest) into one of the next
     ``horizon`` stops, moving along whatever rests on them and is laid in between, when the
     receiving stop reaches all of it. Laying bricks later keeps every guarantee of
     :func:`_plan_stations`: the world at the stops in between only gets smaller (the vehicle
     still gets through) and is unchanged from the receiving stop on; the build order holds
-    (within a stop bricks go in build order)."""
+    (within a stop bricks go in build order). ``lints``: the non-brick items per stop, minus
+    ``n``: lintels (below ``n_lint``, all of them when None) and the lift gates after them."""
+    n_lint = dep.shape[0] - n if n_lint is None else n_lint
     biggest = max((len(x) for x in sets), default=0)
     k = 0
     while k < len(order):
@@ -470,7 +472,12 @@ def _absorb_small_stops(dep, n: int, reach, order: list[int], sets: list[np.ndar
                 lints[jj] = [x for x in lints[jj] if x + n not in moving]
             sets[j] = np.union1d(sets[j], bricks_mv)
             lints[j] = sorted(set(lints[j]) | {int(x) - n for x in mv[mv >= n]})
-            keep = [jj for jj in range(len(order)) if len(sets[jj]) or lints[jj]]
+            keep = [jj for jj in range(len(order)) if len(sets[jj]) or any(x < n_lint for x in lints[jj])]
+            for jj in range(len(order)):  # lift gates left alone at a stop go to the next stop kept
+                if jj not in keep and lints[jj]:  # (or the last one before): the order holds either way
+                    to = next((q for q in keep if q > jj), None)
+                    to = max(q for q in keep if q < jj) if to is None else to
+                    lints[to] = sorted(set(lints[to]) | set(lints[jj]))
             order = [order[jj] for jj in keep]
             sets = [sets[jj] for jj in keep]
             lints = [lints[jj] for jj in keep]
