@@ -166,7 +166,8 @@ def bench_examples(names: list[str]) -> None:
           "masonry lift-per-day rule's lifts of the layout; x-lift: stops laying bricks of more than one lift. The "
           "stops lay lift by lift (rule masonry-lift: every brick of lift k before any of lift k + 1), so x-lift "
           "is at most the lifts less one (a stop ending a lift and beginning the next), and the bound counts it "
-          "(each lift's cover summed, less one per boundary: kbts.station_bounds.lift_cover_bound)")
+          "(each lift's cover summed, less one per boundary: kbts.station_bounds.lift_cover_bound); where the "
+          "vehicle cannot keep the lift order the plan warns (masonry-lift) and the stops keep the supports only")
     keys = sorted({k for v in phases.values() for k in v})
     print("  wall seconds per phase: " + ", ".join(keys))
     for name, v in phases.items():
