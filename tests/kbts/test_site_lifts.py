@@ -102,3 +102,25 @@ def test_without_lifts_no_gates():
     assert set(layout.bricks.lift.tolist()) == {1}
     sup, _ = _support_matrix(layout)
     assert sup.shape[0] == len(layout.bricks) + len(layout.lintels)
+
+
+def test_the_timeline_starts_each_lift_on_a_new_work_day():
+    """Two stops, 1 h of cycles each; the second ends lift 1 and begins lift 2: lift 2 waits for
+    the next 8 h work day even though the robot has time left on day 1."""
+    from types import SimpleNamespace
+
+    from kbts.site_schedule import _timeline
+
+    layout = _two_lift_wall()
+    b = layout.bricks
+    one, two = np.flatnonzero(b.lift == 1), np.flatnonzero(b.lift == 2)
+    s1 = SimpleNamespace(id="S1", bricks=[str(x) for x in b.id[one[:len(one) // 2]]])
+    s2 = SimpleNamespace(id="S2", bricks=[str(x) for x in b.id[np.r_[one[len(one) // 2:], two]]])
+    plan = SimpleNamespace(stations=[s1, s2])
+    per = [np.full(len(s1.bricks), 3600.0 / len(s1.bricks)), np.full(len(s2.bricks), 3600.0 / len(s2.bricks))]
+    day = 8 * 3600.0
+    end, starts, lift_start = _timeline(layout, plan, per, np.array([60.0, 60.0]), day)
+    assert lift_start[1] < day and day - 1e-6 <= lift_start[2] < 2 * day
+    n2 = len(two) / len(s2.bricks)
+    assert end > day and abs(end - (day + 3600.0 * n2)) < 1.0
+    assert starts[0] == 0.0 and starts[1] < day
