@@ -407,8 +407,13 @@ driving distance (nearest).
         if trace is not None:
             trace.append((c, taken, known.copy()))
     if present[:n].any():
-        stuck = b.id[present[:n]][:20]
-        raise SiteError(f"{int(present[:n].sum())} brick(s) cannot be laid from any station the vehicle can "
+        left = np.flatnonzero(present[:n])
+        lift = item_lifts(layout)[:n][left]
+        top = int(lift.max())
+        stuck = b.id[left[lift == top]][:20]  # the highest lift's: what the lower lifts wait for
+        of_lift = f" ({int((lift == top).sum())} of lift {top}, the rest of lower lifts waiting for them)" \
+            if (lift < top).any() else ""
+        raise SiteError(f"{len(left)} brick(s){of_lift} cannot be laid from any station the vehicle can "
                         "drive to while keeping the build order" + (" and localise at" if admissible else "")
                         + ": " + ", ".join(map(str, stuck)), code="unreachable_bricks")
     order.reverse()

@@ -124,3 +124,33 @@ def test_the_timeline_starts_each_lift_on_a_new_work_day():
     n2 = len(two) / len(s2.bricks)
     assert end > day and abs(end - (day + 3600.0 * n2)) < 1.0
     assert starts[0] == 0.0 and starts[1] < day
+
+
+def test_a_lift_order_no_stop_can_keep_names_the_upper_lift():
+    """As in the house (inner walls' upper lift laid from inside rooms that the outer walls'
+    first lift closes off): stop 1 lays the right half's upper lift and is admissible only once
+    the left end's lower lift (x < 0.15 m) is not built yet (in the unbuilding: gone); stop 0
+    lays the rest. Without lifts the plan exists (0, 1, 0); lift by lift it cannot, and the
+    error names lift 2's bricks (what the lower lift waits for), not the first course."""
+    import pytest
+
+    from kbts.site_types import SiteError
+    from kbts.stations import without_lifts
+
+    layout = _two_lift_wall()
+    b = layout.bricks
+    up_right = (b.x > 1.4) & (b.lift == 2)
+    reach = csr_matrix(np.array([~up_right, up_right]))
+    poses = np.array([[0.5, -1.5, 0.0], [1.5, -1.5, 0.0]])
+    closing = (b.x < 0.15) & (b.lift == 1)
+
+    def admissible(world, present, sel):
+        return ~((sel == 1) & bool(np.any(present & closing)))
+
+    flat = _plan_stations(without_lifts(layout), reach, poses, REF, _world_at, admissible=admissible)
+    assert len(flat[0]) >= 3
+    with pytest.raises(SiteError, match="of lift 2") as exc:
+        _plan_stations(layout, reach, poses, REF, _world_at, admissible=admissible)
+    named = str(exc.value).split(": ")[-1].split(", ")
+    lift_of = dict(zip(map(str, b.id), b.lift.tolist()))
+    assert named and all(lift_of[x] == 2 for x in named)
