@@ -80,8 +80,13 @@ def clip_rect(s0: float, s1: float, o0: float, o1: float, ends) -> np.ndarray:
 
 
 def _clip(poly: np.ndarray, e: SkewEnd) -> np.ndarray:
-    """Sutherland-Hodgman: ``poly`` (m, 2) cut by the half-plane ``side*(s - s_line - k o) <= 0``."""
-    f = e.side * (poly[:, 0] - e.s_line - e.k * poly[:, 1])
+    """``poly`` (m, 2) cut by the half-plane ``side*(s - s_line - k o) <= 0``."""
+    return _clip_half_plane(poly, e.side, -e.side * e.k, e.side * e.s_line)
+
+
+def _clip_half_plane(poly: np.ndarray, a: float, b: float, c: float) -> np.ndarray:
+    """Sutherland-Hodgman: the convex polygon ``poly`` (m, 2) cut to ``a x + b y <= c``."""
+    f = poly @ np.array([a, b]) - c
     out = []
     m = len(poly)
     for i in range(m):
@@ -90,8 +95,7 @@ def _clip(poly: np.ndarray, e: SkewEnd) -> np.ndarray:
         if fp <= 0:
             out.append(p)
         if (fp < 0 < fq) or (fq < 0 < fp):
-            t = fp / (fp - fq)
-            out.append(p + t * (q - p))
+            out.append(p + fp / (fp - fq) * (q - p))
     return np.array(out).reshape(-1, 2)
 
 
@@ -127,17 +131,7 @@ def outline_local(along: float, across: float, cuts: np.ndarray) -> np.ndarray:
     for a, b, c in np.asarray(cuts, float).reshape(-1, 3):
         if a == 0.0 and b == 0.0:
             continue
-        f = poly @ np.array([a, b]) - c
-        out = []
-        m = len(poly)
-        for i in range(m):
-            p, q = poly[i], poly[(i + 1) % m]
-            fp, fq = f[i], f[(i + 1) % m]
-            if fp <= 0:
-                out.append(p)
-            if (fp < 0 < fq) or (fq < 0 < fp):
-                out.append(p + fp / (fp - fq) * (q - p))
-        poly = np.array(out).reshape(-1, 2)
+        poly = _clip_half_plane(poly, a, b, c)
         if len(poly) < 3:
             return np.empty((0, 2))
     return poly

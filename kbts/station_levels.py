@@ -46,29 +46,20 @@ class _Levels:
 def _latest_fit(lv: _Levels, allowed: np.ndarray) -> np.ndarray | None:
     """(items,) the latest stop per item (module docstring), or None when no assignment exists.
     ``allowed`` (K, items) bool: stop k may lay the item."""
-    k_stops = allowed.shape[0]
-    out = np.full(lv.items, -1, np.int64)
-    dep = lv.dep
-    ks = np.arange(k_stops)[:, None]
-    for items in lv.by_level:
-        ub = np.full(len(items), k_stops - 1, np.int64)
-        starts, ends = dep.indptr[items], dep.indptr[items + 1]
-        has = ends > starts
-        if has.any():
-            seg = np.concatenate([dep.indices[a:b] for a, b in zip(starts[has], ends[has])])
-            ub[has] = np.minimum.reduceat(out[seg], np.r_[0, np.cumsum(ends[has] - starts[has])[:-1]])
-        m = allowed[:, items] & (ks <= ub[None, :])
-        ok = m.any(axis=0)
-        if not ok.all():
-            return None
-        out[items] = k_stops - 1 - np.argmax(m[::-1], axis=0)
-    return out
+    out, failed = _fit(lv, allowed, go_on=False)
+    return None if len(failed) else out
 
 
 def latest_fit_failures(lv, allowed: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """:func:`kbts.station_search._latest_fit` that goes on past a failure: ((items,) the latest
-    stop per item, (F,) the items no allowed stop could take, each then put at the latest stop
-    its dependents allow as if it could, to find the failures further down too)."""
+    """:func:`_latest_fit` that goes on past a failure: ((items,) the latest stop per item, (F,)
+    the items no allowed stop could take, each then put at the latest stop its dependents allow
+    as if it could, to find the failures further down too)."""
+    return _fit(lv, allowed, go_on=True)
+
+
+def _fit(lv: _Levels, allowed: np.ndarray, go_on: bool) -> tuple[np.ndarray, np.ndarray]:
+    """The latest fit level by level; at the first level with an item no stop can take, stop
+    there (``go_on`` False) or put it where its dependents allow and go on."""
     k_stops = allowed.shape[0]
     out = np.full(lv.items, -1, np.int64)
     dep = lv.dep
@@ -85,7 +76,10 @@ def latest_fit_failures(lv, allowed: np.ndarray) -> tuple[np.ndarray, np.ndarray
         m = allowed[:, items] & (ks <= ub[None, :])
         ok = m.any(axis=0)
         got = k_stops - 1 - np.argmax(m[::-1], axis=0)
-        got[~ok] = ub[~ok]
-        failed.append(items[~ok])
+        if not ok.all():
+            failed.append(items[~ok])
+            if not go_on:
+                return out, failed[0]
+            got[~ok] = ub[~ok]
         out[items] = got
     return out, np.concatenate(failed) if failed else np.zeros(0, np.int64)

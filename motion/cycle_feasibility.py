@@ -225,12 +225,7 @@ def best_layout(arm: Arm, mounts: dict, pick_heights, place_heights, work: Cycle
         totals = []
         ret = _ReturnLegs(arm, work.scales)
         for zp in pick_heights:
-            qp, vp, okp = _band_top(arm, P, zp, work, up=True)
-            qp[:, 4] = qm[0, 4]  # the pallet's yaw free: no roll from pick to pass
-            okp &= _reach(arm, P, zp)
-            t_tr = np.where(okp, leg_bound(arm, qp, vp, qm[0], vm[0], work.scales), np.inf)
-            qpd, vpd, _ = _band_top(arm, P, zp, work, up=False)
-            qpd[:, 4] = qm[0, 4]
+            t_tr, qpd, vpd = _pick_legs(arm, P, zp, work, qm, vm)
             for zl in place_heights:
                 ql, vl, okl = _band_top(arm, L, zl, work, up=False)
                 ql[:, 4] = qm[1, 4]  # the wall's direction free: no roll from pass to place
@@ -257,6 +252,20 @@ def best_layout(arm: Arm, mounts: dict, pick_heights, place_heights, work: Cycle
     if best is None:
         raise ValueError("no applicator mount has a reachable pass with picks and places around it")
     return best
+
+
+def _pick_legs(arm: Arm, P: np.ndarray, zp: float, work: CycleWork, qm: np.ndarray, vm: np.ndarray):
+    """At pick points ``P`` (N, 2) [m] with the brick's top at ``zp`` [m]: the transfer's bound
+    [s] from each pick's band top (rising) to the mortar pass's start (``qm[0]``, ``vm[0]``; inf
+    out of reach), and the band tops the empty return comes down to (joints [rad/m], joint
+    speeds). The pallet's yaw is free, so the wrist keeps the pass's roll from pick to pass."""
+    qp, vp, okp = _band_top(arm, P, zp, work, up=True)
+    qp[:, 4] = qm[0, 4]
+    okp &= _reach(arm, P, zp)
+    t_tr = np.where(okp, leg_bound(arm, qp, vp, qm[0], vm[0], work.scales), np.inf)
+    qpd, vpd, _ = _band_top(arm, P, zp, work, up=False)
+    qpd[:, 4] = qm[0, 4]
+    return t_tr, qpd, vpd
 
 
 def _place_tops(arm: Arm, places: np.ndarray, work: CycleWork, roll: float):
@@ -360,12 +369,7 @@ def best_picks(arm: Arm, mounts: dict, places, pick_heights, work: CycleWork, fo
         totals = []
         ret = _ReturnLegs(arm, work.scales)
         for zp in pick_heights:
-            qp, vp, okp = _band_top(arm, P, zp, work, up=True)
-            qp[:, 4] = qm[0, 4]  # the pallet's yaw free: no roll from pick to pass
-            okp &= _reach(arm, P, zp)
-            t_tr = np.where(okp, leg_bound(arm, qp, vp, qm[0], vm[0], work.scales), np.inf)
-            qpd, vpd, _ = _band_top(arm, P, zp, work, up=False)
-            qpd[:, 4] = qm[0, 4]
+            t_tr, qpd, vpd = _pick_legs(arm, P, zp, work, qm, vm)
             t_ret = ret(ql, qpd, vpd)  # (N, P): from each place's band top at rest
             tot = t_ret + t_tr[None, :]
             tot = np.where(np.isfinite(tot), tot, np.inf)
@@ -437,12 +441,7 @@ def best_pallet_layout(arm: Arm, mounts: dict, pick_heights, place_heights, work
                      & (_box_distance(grid, (mx, my), body_half, myaw) >= place_clear)]
             far = np.hypot(L[:, None, 0] - P[None, :, 0], L[:, None, 1] - P[None, :, 1]) >= separation
         for zp in pick_heights:
-            qp, vp, okp = _band_top(arm, P, zp, work, up=True)
-            qp[:, 4] = qm[0, 4]
-            okp &= _reach(arm, P, zp)
-            t_tr = np.where(okp, leg_bound(arm, qp, vp, qm[0], vm[0], work.scales), np.inf)
-            qpd, vpd, _ = _band_top(arm, P, zp, work, up=False)
-            qpd[:, 4] = qm[0, 4]
+            t_tr, qpd, vpd = _pick_legs(arm, P, zp, work, qm, vm)
             if places is not None:
                 tot = ret(ql, qpd, vpd) + t_tp[:, None]
                 acc += np.where(near, np.inf, np.mean(tot, axis=0)) + t_tr
