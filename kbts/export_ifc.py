@@ -5,7 +5,9 @@ planner's ``stations`` when it ran) and writes:
 
 - each brick as an ``IfcBuildingElementPart`` (``Name`` its id, ``ObjectType`` its brick type)
   and each lintel as an ``IfcMember`` (``ObjectType`` ``LINTEL``), with a box body (an
-  ``IfcExtrudedAreaSolid`` of an ``IfcRectangleProfileDef``; one shared shape per size) and an
+  ``IfcExtrudedAreaSolid`` of an ``IfcRectangleProfileDef``, or of an
+  ``IfcArbitraryClosedProfileDef`` of its outline for a piece cut on the skew at an oblique
+  junction (``skew_cut``); one shared shape per size) and an
   absolute placement at the unit's centre with local x along its yaw (the profile's x is the
   brick's ``along`` and y its ``width`` for a stretcher, swapped for a header, whose yaw is
   turned a quarter from the wall's; a lintel's x is its ``length``);
@@ -120,6 +122,22 @@ class _Writer:
             f, s = self.f, self.s
             prof = f.createIfcRectangleProfileDef("AREA", None, f.createIfcAxis2Placement2D(
                 f.createIfcCartesianPoint((0.0, 0.0))), dx * s, dy * s)
+            pos = f.createIfcAxis2Placement3D(f.createIfcCartesianPoint((0.0, 0.0, -dz * s / 2)))
+            solid = f.createIfcExtrudedAreaSolid(prof, pos, self.z, dz * s)
+            rep = f.createIfcShapeRepresentation(self.context, "Body", "SweptSolid", (solid,))
+            shape = self.shapes[key] = f.createIfcProductDefinitionShape(None, None, (rep,))
+        return shape
+
+    def prism(self, outline, dz: float):
+        """A shared product shape: the plan ``outline`` ((m, 2) [m], in the unit's frame, centred on
+        the placement origin; a piece cut on the skew) extruded dz [m], centred in height."""
+        pts = tuple((round(float(x), 9), round(float(y), 9)) for x, y in outline)
+        key = ("prism", pts, round(dz, 9))
+        shape = self.shapes.get(key)
+        if shape is None:
+            f, s = self.f, self.s
+            poly = f.createIfcPolyline([f.createIfcCartesianPoint((x * s, y * s)) for x, y in pts + pts[:1]])
+            prof = f.createIfcArbitraryClosedProfileDef("AREA", None, poly)
             pos = f.createIfcAxis2Placement3D(f.createIfcCartesianPoint((0.0, 0.0, -dz * s / 2)))
             solid = f.createIfcExtrudedAreaSolid(prof, pos, self.z, dz * s)
             rep = f.createIfcShapeRepresentation(self.context, "Body", "SweptSolid", (solid,))
@@ -329,7 +347,12 @@ def layout_ifc(document: dict, source: bytes | None = None, plan=None) -> str:
         ref = shared_ref(("dir", yaw), lambda: model.createIfcDirection((math.cos(yaw), math.sin(yaw), 0.0)))
         shared = ",".join(shared_ref(("prop", n, kind, v), lambda: w.prop(n, kind, v))
                           for n, (kind, v) in props.items() if v is not None)
-        prepared.append((cls, otype, predef, u, shared_ref(("box",) + tuple(dims), lambda: w.box(*dims)), ref, shared))
+        outline = (u.get("skew_cut") or {}).get("outline")
+        if outline:  # cut on the skew: its true outline, not its bounding box
+            shape = shared_ref(("prism", str(outline), dims[2]), lambda: w.prism(outline, dims[2]))
+        else:
+            shape = shared_ref(("box",) + tuple(dims), lambda: w.box(*dims))
+        prepared.append((cls, otype, predef, u, shape, ref, shared))
 
     # one line per per-unit entity, appended to the model's text
     bulk = _Bulk(int(model.get_max_id()) + 1)

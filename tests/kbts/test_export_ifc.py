@@ -165,3 +165,37 @@ def test_an_ifc2x3_source_gets_owner_history_and_no_predefined_type():
     assert model.schema == "IFC2X3" and part.OwnerHistory is not None
     assert part.Decomposes[0].RelatingObject.GlobalId == wall.GlobalId
     assert ifc_element.get_psets(part)[PSET]["Seq"] == 0
+
+
+def test_pieces_cut_on_the_skew_are_exported_with_their_outline() -> None:
+    """A wall butting another at 45 degrees ends in pieces cut on the skew: each is an extruded
+    polygon of its true outline (its area the outline's, under its bounding box's), not a box;
+    square pieces keep their boxes."""
+    a = math.radians(45)
+    d = (102.5 / 2 + 10) / math.sin(a)
+    foot, far = [1500 + d * math.cos(a), d * math.sin(a)], [1500 + 1500 * math.cos(a), 1500 * math.sin(a)]
+    raw = {"schema": "wallbuilder/plan@1", "name": "skew", "units": "mm",
+           "defaults": {"brick": "uk-215x102.5x65", "mortar": "m4", "thickness": 102.5},
+           "walls": [{"id": "A", "start": [0, 0], "end": [4000, 0], "height": 450},
+                     {"id": "B", "start": far, "end": foot, "height": 450}]}
+    _, plan, doc = _plan(raw)
+    skew = {b["id"]: b for b in doc["bricks"] if b.get("skew_cut")}
+    assert skew, "the butt has no piece cut on the skew"
+    model, scale = _reread(layout_ifc(doc, plan=plan))
+    by_name = {p.Name: p for p in model.by_type("IfcBuildingElementPart")}
+    assert len(by_name) == len(doc["bricks"])
+    for bid, b in skew.items():
+        (solid,) = by_name[bid].Representation.Representations[0].Items
+        prof = solid.SweptArea
+        assert prof.is_a("IfcArbitraryClosedProfileDef")
+        pts = np.array([p.Coordinates for p in prof.OuterCurve.Points]) * scale
+        x, y = pts[:-1, 0], pts[:-1, 1]
+        area = 0.5 * abs(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
+        ox, oy = np.array(b["skew_cut"]["outline"]).T
+        want = 0.5 * abs(np.dot(ox, np.roll(oy, -1)) - np.dot(oy, np.roll(ox, -1)))
+        assert area == pytest.approx(want, rel=1e-6)
+        assert area < b["along"] * b["width"] - 1e-6
+        assert solid.Depth * scale == pytest.approx(b["height"], rel=1e-9)
+    square = next(b for b in doc["bricks"] if not b.get("skew_cut"))
+    (solid,) = by_name[square["id"]].Representation.Representations[0].Items
+    assert solid.SweptArea.is_a("IfcRectangleProfileDef")
