@@ -20,9 +20,10 @@ assumed laid): each on a perpend of course 1, its gap in place of a head joint, 
 more (two bats) in every course whose grid is shifted from course 1's.
 
 Measured against real layouts (``tests/kbts/test_brick_estimate.py``): stretcher and header
-bond exact without openings and within 0.7 % with them; Flemish within 1.2 % (2.8 % for one
-off-module length); English exact on its module, but 6-18 % low off it, where the layout puts
-a queen closer every two or three headers (not modelled); walls with movement joints (12.3 to
+bond exact without openings and within 0.7 % (stretcher) and 1.1 % (header, whose reveals are
+stop ends) with them; Flemish within 1.2 % (2.8 % for one
+off-module length); English within 0.4 % on and off its module (its header courses take their own
+joint, :func:`header_joint`); walls with movement joints (12.3 to
 61 m) within 0.5 %; the example plans with corners and tees within 2.3 % (tees are not
 modelled). Cost: a few milliseconds for a 20 km wall, whatever its height.
 """
@@ -34,7 +35,7 @@ import numpy as np
 
 from kbts import bond as bondmod
 from kbts import bond_bands
-from kbts import gauge
+from kbts import gauge, stop_ends
 from kbts.catalog.rules import resolve_masonry
 from kbts.errors import CatalogError, LayoutError
 from kbts.openings import choose_lintel, lintel_slots
@@ -43,6 +44,10 @@ from kbts.run_context import n_courses
 # [-] pieces a segment holds beyond its length's share of the pattern at an end beside an
 # opening or a lintel, where the grid ends anywhere: a cut, half a piece on average
 CUT_END = 0.5
+# [-] the same at a reveal of a header-bond wall, laid as a stop end (kbts.stop_ends: a queen
+# closer in alternate courses, the chains from both ends meeting in one make-up piece): measured
+# over header walls 4.5-9.7 m with a door and a window, mean error 0.04 %, at most 1.1 %
+HEADER_REVEAL_END = 0.625
 
 
 def _segments(a: float, b: float, blocked: list[tuple[float, float]]) -> list[tuple[float, float]]:
@@ -170,9 +175,10 @@ def _course(w, b, j: float, nl: int, length: float, k: int, blocked, joined, mov
     module = (length + jc) / unit
     off_module = abs(module - round(module)) > 1e-6
     segs = _segments(0.0, length, blocked)
+    reveal_end = HEADER_REVEAL_END if stop_ends.applies(w.bond, bond_bands.wall_is_one_and_half(w, b), pat) else CUT_END
     total = 0.0
     for s0, s1 in segs:
-        ends = sum(at_end[i] if abs(x - e) < 1e-9 else CUT_END for i, (x, e) in enumerate(((s0, 0.0), (s1, length))))
+        ends = sum(at_end[i] if abs(x - e) < 1e-9 else reveal_end for i, (x, e) in enumerate(((s0, 0.0), (s1, length))))
         total += (s1 - s0 + jc) * per_m + ends * per_piece
     if len(segs) == 1 and segs[0] == (0.0, length) and off_module and not any(joined):
         total += CUT_END * per_piece  # where the grids laid from both ends meet
