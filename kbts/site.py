@@ -214,13 +214,16 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
     lower_stretch = lower
     t0 = time.perf_counter()
 
+    lay = layout  # the layout the stations keep the order of: lift by lift, or (fallback) without lifts
+
     def accessible(rows, rt):  # the bound counts only stops the vehicle can get to (kbts.station_bounds)
-        return access_restricted(layout, rt, rows, cands.poses, ref, world_at, adm)
+        # in the world as built before each brick under the order the stops keep (``lay``): in
+        # the fallback without lifts, a lift-2 brick may come before lift-1 walls elsewhere
+        return access_restricted(lay, rt, rows, cands.poses, ref, world_at, adm)
 
     lower, bound_how = lift_cover_bound(layout, reach, opts.bound_seconds, restrict=accessible)
     phase["bound"] = time.perf_counter() - t0
     base_warnings = list(warnings)
-    lay = layout  # the layout the stations keep the order of: lift by lift, or (fallback) without lifts
 
     def choose(reach) -> tuple[list[int], list[np.ndarray], dict[int, list[int]], dict]:
         """Stations (greedy, then the search): (candidate per stop, bricks per stop, stop ->
