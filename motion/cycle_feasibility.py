@@ -203,15 +203,11 @@ def best_layout(arm: Arm, mounts: dict, pick_heights, place_heights, work: Cycle
     body; the clearances as in the module docstring."""
     fixed = fixed_phases(work)
     fixed_s = sum(fixed.values())
-    x0, x1, y0, y1 = footprint
-    fp_c, fp_h = np.array([(x0 + x1) / 2, (y0 + y1) / 2]), np.array([(x1 - x0) / 2, (y1 - y0) / 2])
+    fp_c, fp_h = _centre_half(footprint)
     best: Feasibility | None = None
     for name, (mx, my, mz, myaw) in mounts.items():
-        h = 0.5 * work.pass_length
-        dirn = np.array([math.cos(myaw), math.sin(myaw), 0.0])
-        ends = np.array([[mx - h * dirn[0], my - h * dirn[1], mz, myaw], [mx + h * dirn[0], my + h * dirn[1], mz, myaw]])
-        qm, vm, okm = line_rates(arm, ends, dirn, work.mortar_speed)
-        if not okm.all():
+        qm, vm = _pass_states(arm, (mx, my, mz, myaw), work)
+        if qm is None:
             continue
         grid = _grid(np.array([mx, my]))
         outside = _box_distance(grid, fp_c, fp_h, 0.0)
@@ -252,6 +248,24 @@ def best_layout(arm: Arm, mounts: dict, pick_heights, place_heights, work: Cycle
     if best is None:
         raise ValueError("no applicator mount has a reachable pass with picks and places around it")
     return best
+
+
+def _centre_half(footprint) -> tuple[np.ndarray, np.ndarray]:
+    """The box (x_min, x_max, y_min, y_max) [m] as its centre and half sizes [m]."""
+    x0, x1, y0, y1 = footprint
+    return np.array([(x0 + x1) / 2, (y0 + y1) / 2]), np.array([(x1 - x0) / 2, (y1 - y0) / 2])
+
+
+def _pass_states(arm: Arm, mount, work: CycleWork):
+    """The mortar pass over the applicator at ``mount`` (x, y, z [m], yaw [rad], arm frame): the
+    joint positions and rates at its two ends ((2, 5) each) at the rule's pass speed, or
+    (None, None) where the arm cannot run the line."""
+    mx, my, mz, myaw = mount
+    h = 0.5 * work.pass_length
+    dirn = np.array([math.cos(myaw), math.sin(myaw), 0.0])
+    ends = np.array([[mx - h * dirn[0], my - h * dirn[1], mz, myaw], [mx + h * dirn[0], my + h * dirn[1], mz, myaw]])
+    qm, vm, okm = line_rates(arm, ends, dirn, work.mortar_speed)
+    return (qm, vm) if okm.all() else (None, None)
 
 
 def _pick_legs(arm: Arm, P: np.ndarray, zp: float, work: CycleWork, qm: np.ndarray, vm: np.ndarray):
@@ -343,16 +357,12 @@ def best_picks(arm: Arm, mounts: dict, places, pick_heights, work: CycleWork, fo
     for it alone (one pallet serves them all), so it is a bound."""
     fixed = fixed_phases(work)
     fixed_s = sum(fixed.values())
-    x0, x1, y0, y1 = footprint
-    fp_c, fp_h = np.array([(x0 + x1) / 2, (y0 + y1) / 2]), np.array([(x1 - x0) / 2, (y1 - y0) / 2])
+    fp_c, fp_h = _centre_half(footprint)
     L = np.atleast_2d(np.asarray(places, float))
     best: Feasibility | None = None
     for name, (mx, my, mz, myaw) in mounts.items():
-        h = 0.5 * work.pass_length
-        dirn = np.array([math.cos(myaw), math.sin(myaw), 0.0])
-        ends = np.array([[mx - h * dirn[0], my - h * dirn[1], mz, myaw], [mx + h * dirn[0], my + h * dirn[1], mz, myaw]])
-        qm, vm, okm = line_rates(arm, ends, dirn, work.mortar_speed)
-        if not okm.all():
+        qm, vm = _pass_states(arm, (mx, my, mz, myaw), work)
+        if qm is None:
             continue
         grid = _grid(np.array([mx, my]))
         keep = (_box_distance(grid, fp_c, fp_h, 0.0) >= pick_clear) & \
@@ -410,18 +420,14 @@ def best_pallet_layout(arm: Arm, mounts: dict, pick_heights, place_heights, work
     (``place_heights`` unused), every slot ``separation`` from each."""
     fixed = fixed_phases(work)
     fixed_s = sum(fixed.values())
-    x0, x1, y0, y1 = footprint
-    fp_c, fp_h = np.array([(x0 + x1) / 2, (y0 + y1) / 2]), np.array([(x1 - x0) / 2, (y1 - y0) / 2])
+    fp_c, fp_h = _centre_half(footprint)
     S = np.asarray(slots_xy, float)
     hx, hy = (float(v) for v in deck_half)
     corners = np.array([[hx, hy], [hx, -hy], [-hx, hy], [-hx, -hy]])
     best: Feasibility | None = None
     for name, (mx, my, mz, myaw) in mounts.items():
-        h = 0.5 * work.pass_length
-        dirn = np.array([math.cos(myaw), math.sin(myaw), 0.0])
-        ends = np.array([[mx - h * dirn[0], my - h * dirn[1], mz, myaw], [mx + h * dirn[0], my + h * dirn[1], mz, myaw]])
-        qm, vm, okm = line_rates(arm, ends, dirn, work.mortar_speed)
-        if not okm.all():
+        qm, vm = _pass_states(arm, (mx, my, mz, myaw), work)
+        if qm is None:
             continue
         grid = _grid(np.array([mx, my]))
         body_half = (0.5 * (work.pass_length + body[0]), 0.5 * body[1])
