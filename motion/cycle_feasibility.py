@@ -202,7 +202,6 @@ def best_layout(arm: Arm, mounts: dict, pick_heights, place_heights, work: Cycle
     vehicle in the arm frame; ``body`` (along beyond the pass, across) [m] the applicator's
     body; the clearances as in the module docstring."""
     fixed = fixed_phases(work)
-    fixed_s = sum(fixed.values())
     fp_c, fp_h = _centre_half(footprint)
     best: Feasibility | None = None
     for name, (mx, my, mz, myaw) in mounts.items():
@@ -241,13 +240,18 @@ def best_layout(arm: Arm, mounts: dict, pick_heights, place_heights, work: Cycle
                 legs["transfer_place"].append(float(t_tp[k[0]]))
         if not totals or not all(math.isfinite(t) for t in totals):
             continue
-        cand = Feasibility(fixed, {k: float(np.mean(v)) for k, v in legs.items()}, name,
-                           fixed_s + float(np.mean(totals)), float(np.max(totals)))
-        if best is None or cand.cycle_s < best.cycle_s:
-            best = cand
+        best = _better(best, fixed, legs, name, totals)
     if best is None:
         raise ValueError("no applicator mount has a reachable pass with picks and places around it")
     return best
+
+
+def _better(best, fixed: dict, legs: dict, name: str, totals) -> "Feasibility":
+    """The candidate of mount ``name`` (its ``legs``' mean times and the cycles' transfer
+    ``totals`` [s] beside the ``fixed`` phases) where it beats ``best`` (None: none yet), else ``best``."""
+    cand = Feasibility(fixed, {k: float(np.mean(v)) for k, v in legs.items()}, name,
+                       sum(fixed.values()) + float(np.mean(totals)), float(np.max(totals)))
+    return cand if best is None or cand.cycle_s < best.cycle_s else best
 
 
 def _centre_half(footprint) -> tuple[np.ndarray, np.ndarray]:
@@ -356,7 +360,6 @@ def best_picks(arm: Arm, mounts: dict, places, pick_heights, work: CycleWork, fo
     wall). What pallet spots and mounts can still give at that stop; each brick's pick is chosen
     for it alone (one pallet serves them all), so it is a bound."""
     fixed = fixed_phases(work)
-    fixed_s = sum(fixed.values())
     fp_c, fp_h = _centre_half(footprint)
     L = np.atleast_2d(np.asarray(places, float))
     best: Feasibility | None = None
@@ -394,10 +397,7 @@ def best_picks(arm: Arm, mounts: dict, places, pick_heights, work: CycleWork, fo
             legs["transfer_place"].extend(t_tp.tolist())
         if not totals:
             continue
-        cand = Feasibility(fixed, {kk: float(np.mean(v)) for kk, v in legs.items()}, name,
-                           fixed_s + float(np.mean(totals)), float(np.max(totals)))
-        if best is None or cand.cycle_s < best.cycle_s:
-            best = cand
+        best = _better(best, fixed, legs, name, totals)
     if best is None:
         raise ValueError("no applicator mount has a reachable pass with picks around it for these places")
     return best
