@@ -110,8 +110,9 @@ from kbts.site_world import (WALL_MARGIN, built_walls, connected_to, drivable, s
                              wall_footprint, wall_occluders)
 from kbts.stack import PlacedPallet, StackState, slot_poses
 from kbts.station_bounds import access_restricted, lift_cover_bound
-from kbts.stations import (RULE_LIFT, _Candidates, _candidates, _lower_bound, _outside_reference, _plan_stations,
-                           _unreachable_error, cover_lower_bound, item_lifts, without_lifts)
+from kbts.stations import (_Candidates, _candidates, _lower_bound, _outside_reference, _plan_stations,
+                           _unreachable_error, cover_lower_bound)
+from kbts.station_lifts import plan_by_lifts
 from kbts.station_search import optimise_stations
 from kbts.station_work import plan_station_work
 from motion.progress import check_cancel, report
@@ -232,20 +233,14 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
         t0 = time.perf_counter()
         trace: list = []
         try:
-            try:
-                greedy = _plan_stations(lay, reach, cands.poses, ref, world_at, admissible=adm, cancel=cancel,
-                                        progress=progress, trace=trace)
-            except SiteError as exc:
-                if exc.code != "unreachable_bricks" or lay is not layout or len(set(item_lifts(layout).tolist())) < 2:
-                    raise
-                # the vehicle cannot keep the lift order (e.g. rooms it can only enter while their
-                # walls are lower than a lift): the supports alone, and the rule named in a warning
-                lay = without_lifts(layout)
-                trace = []
-                greedy = _plan_stations(lay, reach, cands.poses, ref, world_at, admissible=adm, cancel=cancel,
-                                        progress=progress, trace=trace)
-                base_warnings.append(f"{RULE_LIFT}: the stops cannot lay lift by lift ({exc.message}); they keep "
-                                     "the supports and lintels only, and the schedule's lift rule bounds the days")
+            def greedy_for(lay_):  # site-wide lifts, else wall by wall, else the supports (kbts.station_lifts)
+                trace.clear()
+                return _plan_stations(lay_, reach, cands.poses, ref, world_at, admissible=adm, cancel=cancel,
+                                      progress=progress, trace=trace)
+            lay, greedy, note = plan_by_lifts(layout, greedy_for)
+            if note:
+                base_warnings.append(note)
+            if lay is not layout:  # the lift bound holds for the site-wide lifts only
                 lower, bound_how = cover_lower_bound(reach, opts.bound_seconds, restrict=accessible)
         except SiteError as exc:
             if loc is None or exc.code != "unreachable_bricks":

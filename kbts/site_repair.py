@@ -120,7 +120,7 @@ def repair_collisions(layout, reach_ok, poses: np.ndarray, order: list[int], set
                 continue
             new_stop = stop.copy()
             new_stop[mv] = j
-            if not lift_order_ok(b, new_stop[:n]):  # (the lift gates are not followed by _closure)
+            if not lift_order_ok(layout, new_stop[:n]):  # (the lift gates are not followed by _closure)
                 continue
             # what is built when brick i is laid at stop j: earlier stops, and at j what comes
             # before it in build order (a lintel once its last support is laid)
@@ -145,10 +145,10 @@ def repair_collisions(layout, reach_ok, poses: np.ndarray, order: list[int], set
             done = True
             break
         if not done and blockers and blockers.get(int(i)) is not None:
-            done = _blocker_later(b, n, reach_ok, poses, order, sets, lints, stop, dep, i, k, int(blockers[int(i)]),
+            done = _blocker_later(layout, n, reach_ok, poses, order, sets, lints, stop, dep, i, k, int(blockers[int(i)]),
                                   probe)
         if not done and stop_ok is not None:
-            done = _new_stop(b, n, reach_ok, poses, order, sets, lints, stop, dep, i, k, probe, stop_ok)
+            done = _new_stop(layout, n, reach_ok, poses, order, sets, lints, stop, dep, i, k, probe, stop_ok)
         if not done:
             stuck.append(int(i))
     keep = [k for k in range(len(order)) if len(sets[k]) or lints[k]]
@@ -158,9 +158,10 @@ def repair_collisions(layout, reach_ok, poses: np.ndarray, order: list[int], set
     return order, sets, {k: v for k, v in enumerate(lints) if v}, stuck
 
 
-def _new_stop(b, n: int, reach_ok, poses, order, sets, lints, stop, dep, i: int, k: int, probe, stop_ok) -> bool:
+def _new_stop(layout, n: int, reach_ok, poses, order, sets, lints, stop, dep, i: int, k: int, probe, stop_ok) -> bool:
     """Insert a new stop after stop k laying brick i and what rests on it at stop k (module
     docstring); in place. True when one was found."""
+    b = layout.bricks
     moving = _closure(dep, stop, i, k, k)
     if moving is None:
         return False
@@ -178,7 +179,7 @@ def _new_stop(b, n: int, reach_ok, poses, order, sets, lints, stop, dep, i: int,
     new_stop[mv] = k + 1
     from kbts.stations import lift_order_ok
 
-    if not lift_order_ok(b, new_stop[:n]):  # (the lift gates are not followed by _closure)
+    if not lift_order_ok(layout, new_stop[:n]):  # (the lift gates are not followed by _closure)
         return False
     built = (new_stop[:n] <= k) | ((new_stop[:n] == k + 1) & (np.arange(n) < i))
     lset = new_stop[n:] <= k
@@ -207,10 +208,11 @@ def _new_stop(b, n: int, reach_ok, poses, order, sets, lints, stop, dep, i: int,
     return False
 
 
-def _blocker_later(b, n: int, reach_ok, poses, order, sets, lints, stop, dep, i: int, k: int, x: int, probe) -> bool:
+def _blocker_later(layout, n: int, reach_ok, poses, order, sets, lints, stop, dep, i: int, k: int, x: int, probe) -> bool:
     """Move the built brick x that brick i's place move touches (and what rests on it, up to
     the receiving stop) to a stop j after k from which it is clear, so that i is laid first;
     in place. True when done."""
+    b = layout.bricks
     kx = int(stop[x])
     if kx < 0 or kx > k:
         return False
@@ -228,7 +230,7 @@ def _blocker_later(b, n: int, reach_ok, poses, order, sets, lints, stop, dep, i:
         new_stop[mv] = j
         from kbts.stations import lift_order_ok
 
-        if not lift_order_ok(b, new_stop[:n]):  # (the lift gates are not followed by _closure)
+        if not lift_order_ok(layout, new_stop[:n]):  # (the lift gates are not followed by _closure)
             continue
         built_i = (new_stop[:n] < k) | ((new_stop[:n] == k) & (np.arange(n) < i))
         if probe(poses[order[k]], int(i), built_i, new_stop[n:] < k, k) is not None:

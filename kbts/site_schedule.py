@@ -20,14 +20,16 @@ and the summary says so (``cycle_parameters``).
 
 Days: work days = robot hours / ``hours_per_day``; the masonry lift-per-day rule
 (``lift_per_day`` [m]: fresh mortar carries only so many courses a day) needs at least
-ceil(tallest wall / lift_per_day) days; and the stops lay lift by lift (the layout's lifts,
-rule ``masonry-lift``: :func:`kbts.stations._lift_gates`), so a new lift starts on a new work
-day, at least the day after the last brick of the lift before (:func:`_timeline`: the robot's
-time laid out stop by stop and brick by brick on the work days, the rest of a day waited out
-where a lift ends). The build takes the largest. Each stop gets the day its work starts on
-(1-based, work days), each lift the day it starts on; calendar days count the days off of
-``days_per_week``. The summary says what sets the pace (the lift rule when it makes the
-build longer than the robot's hours alone).
+ceil(tallest wall / lift_per_day) days; and no brick loads fresh mortar of a lower lift: a brick
+of lift k + 1 is laid on a later work day than the lift-k items it rests on (its support cone,
+bonded junctions included; rule ``masonry-lift``, :mod:`kbts.station_lifts`), so it waits for the
+next work day where they were laid today (:func:`_timeline`: the robot's time laid out stop by
+stop and brick by brick on the work days in the program's laying order, the rest of a day waited
+out where the cone's mortar is fresh). The stops keep the lifts site-wide or wall by wall
+(:func:`kbts.station_lifts.plan_by_lifts`), so such waits come where a lift ends. The build takes
+the largest. Each stop gets the day its work starts on (1-based, work days), each lift the day
+it starts on; calendar days count the days off of ``days_per_week``. The summary says what sets
+the pace (the lift rule when it makes the build longer than the robot's hours alone).
 """
 from __future__ import annotations
 
@@ -50,12 +52,14 @@ def _tool_poses(arm, base: np.ndarray, poses: np.ndarray) -> np.ndarray:
     return arm.brick_tool_pose_batch(np.c_[lx, ly, poses[:, 2] - base[:, 2], poses[:, 3] - base[:, 3]])
 
 
-def station_cycles(plan, layout, site_plan, robot, catalog=None) -> tuple[list[np.ndarray], list[np.ndarray], dict]:
+def station_cycles(plan, layout, site_plan, robot, catalog=None,
+                   orders: list | None = None) -> tuple[list[np.ndarray], list[np.ndarray], dict]:
     """The brick cycles of ``site_plan`` as the program runs them (module docstring), each
     station's mount and laying order as the site planner handed them on
     (``site_plan.station_work``, :mod:`kbts.station_work`; worked out here when missing):
     (per station the (n,) cycle durations [s] in laying order, per station (n,) bool timed
-    (reachable), {phase: mean [s]} over the timed cycles)."""
+    (reachable), {phase: mean [s]} over the timed cycles). ``orders`` (a list) gets each
+    station's brick indices in that laying order."""
     from motion.cycle_estimate import apply_ratios, band_top_joints, blend_ratios, stop_params
     from motion.pickplace import CycleParams, cycle_times, tool_target
 
@@ -86,6 +90,9 @@ def station_cycles(plan, layout, site_plan, robot, catalog=None) -> tuple[list[n
             keys = [ps.key for ps in sets]
         else:
             mount, sets, keys = None, [None] * len(idx), [""] * len(idx)
+        if orders is not None:
+            orders.extend([np.zeros(0, np.int64)] * (k - len(orders)))
+            orders.append(np.asarray(idx, np.int64))
         start = 0
         for n in range(1, len(idx) + 1):
             if n < len(idx) and keys[n] == keys[start]:
@@ -132,39 +139,91 @@ def station_cycles(plan, layout, site_plan, robot, catalog=None) -> tuple[list[n
             {name: float(np.mean(v)) for name, v in phases.items() if v})
 
 
+def _cross_lift_supports(layout) -> list[np.ndarray]:
+    """Per item (bricks, then lintels) the items it rests on directly that are of a lower lift
+    (rule ``masonry-lift``: the fresh mortar of those it must not load on their own day)."""
+    from kbts.station_lifts import item_lifts
+
+    b = layout.bricks
+    n = len(b)
+    lift = item_lifts(layout)
+    out = [np.zeros(0, np.int64)] * (n + len(layout.lintels))
+    for i in range(n):
+        s_ = np.asarray(b.supports_of(i), np.int64)
+        if len(s_):
+            out[i] = s_[lift[s_] < lift[i]]
+    for li, lt in enumerate(layout.lintels):
+        s_ = np.asarray(list(lt.supports), np.int64)
+        if len(s_):
+            out[n + li] = s_[lift[s_] < lift[n + li]]
+    return out
+
+
 def _timeline(layout, site_plan, durations: list[np.ndarray], before_stop: np.ndarray,
-              day_s: float) -> tuple[float, list[float], dict[int, float]]:
+              day_s: float, orders: list[np.ndarray] | None = None) -> tuple[float, list[float], dict[int, float]]:
     """(end [s], start [s] of each stop, start [s] of each lift) of the robot's work laid out on
     work days of ``day_s`` [s]: each stop's ``before_stop`` [s] (drive, overhead), then its
-    brick cycles (``durations``, laying order: lift by lift, :mod:`kbts.program_order`); a
-    brick of a later lift than the last one laid waits for the next work day."""
+    brick cycles (``durations``, in the laying order ``orders``: per stop the brick indices; by
+    default the stop's bricks lift by lift, as :mod:`kbts.program_order` lays them).
+
+    The lift rule on the support cone (:mod:`kbts.station_lifts`): a brick (or lintel) waits for
+    the next work day while an item of a lower lift it rests on was laid today, bonded
+    junctions included (a junction brick rests on the other wall's courses). A lintel is set
+    right after its last support. A stop whose first brick must wait starts the next work day
+    (the drive and levelling in the morning)."""
     b = layout.bricks
+    n = len(b)
     lift = np.ones(len(b), np.int64) if b.lift is None else np.asarray(b.lift, np.int64)
     index = {str(bid): i for i, bid in enumerate(b.id)}
-    t, cur = 0.0, None
+    cross = _cross_lift_supports(layout)
+    lint_on: dict[int, list[int]] = {}
+    for li, lt in enumerate(layout.lintels):
+        for s_ in set(int(x) for x in lt.supports):
+            lint_on.setdefault(s_, []).append(li)
+    lint_left = np.array([len(set(int(x) for x in lt.supports)) for lt in layout.lintels], np.int64)
+    day = np.full(n + len(layout.lintels), -1, np.int64)  # 0-based work day each item is laid on
+
+    def earliest(i: int) -> float:
+        c = cross[i]
+        return float((day[c].max() + 1) * day_s) if len(c) else 0.0
+
+    def day_of(t: float) -> int:
+        return int(math.floor(t / day_s + 1e-9))
+
+    t = 0.0
     starts: list[float] = []
     lift_start: dict[int, float] = {}
     for k, st in enumerate(site_plan.stations):
-        lk = np.sort(lift[[index[str(bid)] for bid in st.bricks]])
+        if orders is not None:
+            idx = np.asarray(orders[k], np.int64)
+        else:
+            idx = np.asarray([index[str(bid)] for bid in st.bricks], np.int64)
+            idx = idx[np.argsort(lift[idx], kind="stable")]
         d = np.asarray(durations[k], float)
-        if len(lk) and cur is not None and lk[0] > cur:
-            t = math.ceil(t / day_s - 1e-9) * day_s  # the stop begins a lift: on the next work day
+        if len(d) != len(idx):  # (durations not per brick: spread evenly)
+            d = np.full(len(idx), float(d.sum()) / max(len(idx), 1))
+        if len(idx):
+            t = max(t, earliest(int(idx[0])))  # the stop begins on the day its first brick may be laid
         starts.append(t)
         t += float(before_stop[k])
-        for val in np.unique(lk):
-            sel = lk == val
-            if cur is not None and val > cur:
-                t = math.ceil(t / day_s - 1e-9) * day_s  # the next work day
-            lift_start.setdefault(int(val), t)
-            cur = int(val) if cur is None else max(cur, int(val))
-            t += float(d[sel].sum()) if len(d) == len(lk) else float(d.sum()) * float(sel.mean())
+        for j, i in enumerate(idx.tolist()):
+            t = max(t, earliest(i))  # waits for the next work day (the cone's mortar)
+            lift_start[int(lift[i])] = min(lift_start.get(int(lift[i]), t), t)
+            day[i] = day_of(t)
+            t += float(d[j])
+            for li in lint_on.get(i, ()):
+                lint_left[li] -= 1
+                if lint_left[li] == 0:
+                    day[n + li] = day_of(max(t, earliest(n + li)))
     return t, starts, lift_start
 
 
 def plan_schedule(plan, layout, site_plan, robot, options, catalog=None) -> dict:
     """Robot hours and days of ``site_plan`` (module docstring); a JSON-ready dict. ``catalog``:
     the materials catalogue whose technology rules time the cycles (None: the defaults)."""
-    site_plan_cycles, timed, phases = station_cycles(plan, layout, site_plan, robot, catalog)
+    orders: list = []
+    site_plan_cycles, timed, phases = station_cycles(plan, layout, site_plan, robot, catalog, orders=orders)
+    orders.extend([np.zeros(0, np.int64)] * (len(site_plan.stations) - len(orders)))
     platform = robot.platform
     cycle_s = np.zeros(len(site_plan.stations))
     unreach = 0
@@ -180,7 +239,7 @@ def plan_schedule(plan, layout, site_plan, robot, options, catalog=None) -> dict
     total = float(per_stop.sum())
     day_s = options.hours_per_day * 3600.0
     filled = [np.where(ok, d, float(np.mean(d[ok])) if ok.any() else 0.0) for d, ok in zip(site_plan_cycles, timed)]
-    end, starts, lift_start = _timeline(layout, site_plan, filled, per_stop - cycle_s, day_s)
+    end, starts, lift_start = _timeline(layout, site_plan, filled, per_stop - cycle_s, day_s, orders)
     work_days = max(1, math.ceil(total / day_s - 1e-9))
     tallest = max((w.height for w in plan.walls), default=0.0)
     lift_days = max(1, math.ceil(tallest / options.lift_per_day - 1e-9)) if tallest > 0 else 1

@@ -11,6 +11,8 @@ import numpy as np
 
 from kbts.reach import MAX_REACH_PREFILTER, _local, arm_base_pose, reach_row
 from kbts.site_types import SiteError
+from kbts.station_lifts import (RULE_LIFT, _lift_gates, item_lifts, lift_order_ok,  # noqa: F401 (re-exported)
+                                 without_lifts)
 from kbts.site_world import WALL_MARGIN, connected_to
 from motion.progress import check_cancel, report
 from motion.site_map import Footprint
@@ -133,64 +135,6 @@ def _under_lintels(layout) -> tuple[np.ndarray, np.ndarray]:
     if not rows:
         return np.zeros(0, np.int64), np.zeros(0, np.int64)
     return np.concatenate(rows), np.concatenate(cols)
-
-
-RULE_LIFT = "masonry-lift"  # the catalogue's lift_per_day rule: the stops lay lift by lift
-
-
-def item_lifts(layout) -> np.ndarray:
-    """(n + L,) the day's lift of each item (bricks, then lintels; 1 = first) as the layout's
-    ``lift_per_day`` rule (``masonry-lift``) set it; all 1 without the rule."""
-    b = layout.bricks
-    bl = np.ones(len(b), np.int64) if b.lift is None else np.asarray(b.lift, np.int64)
-    return np.r_[bl, np.array([int(getattr(lt, "lift", 1)) for lt in layout.lintels], np.int64)]
-
-
-def without_lifts(layout):
-    """``layout`` with every item in lift 1: the stations keep the supports and the courses under
-    a lintel only (the fallback of :func:`kbts.site.plan_site_work` where the vehicle cannot keep
-    the lift order)."""
-    from dataclasses import replace
-
-    return replace(layout, bricks=replace(layout.bricks, lift=None),
-                   lintels=[replace(lt, lift=1) for lt in layout.lintels])
-
-
-def _lift_gates(layout) -> tuple[np.ndarray, np.ndarray, int]:
-    """The lift order as precedence (rule ``masonry-lift``): every item of lift k before every
-    item of the next lift, across the site. Encoded with one *gate* item per boundary between
-    consecutive lifts (items n + L + g, after the lintels), laid after every item of the lower
-    lift and before every item of the upper one: linear in the items, where the pairs would be
-    quadratic. A gate is laid by any stop (as a lintel is), so one stop may end a lift and begin
-    the next. Returns (rows, cols, gates): S[rows, cols] = 1 entries."""
-    n_items = len(layout.bricks) + len(layout.lintels)
-    lift = item_lifts(layout)
-    levels = np.unique(lift)
-    rows, cols = [], []
-    for g, (lo, hi) in enumerate(zip(levels[:-1], levels[1:])):
-        gate = n_items + g
-        below, above = np.flatnonzero(lift == lo), np.flatnonzero(lift == hi)
-        rows += [np.full(len(below), gate, np.int64), above.astype(np.int64)]
-        cols += [below.astype(np.int64), np.full(len(above), gate, np.int64)]
-    if not rows:
-        return np.zeros(0, np.int64), np.zeros(0, np.int64), 0
-    return np.concatenate(rows), np.concatenate(cols), len(levels) - 1
-
-
-def lift_order_ok(bricks, stop_of_brick: np.ndarray) -> bool:
-    """True when the bricks' stops (``stop_of_brick`` (n,) for the layout's ``bricks``, in build
-    order) keep the lift order: no brick of a lift at a stop before a stop laying a brick of an
-    earlier lift (within a stop the bricks go in build order, which lays lift by lift)."""
-    if bricks.lift is None:
-        return True
-    lift = np.asarray(bricks.lift, np.int64)
-    last = -1
-    for d in np.unique(lift):
-        s_ = stop_of_brick[lift == d]
-        if len(s_) and s_.min() < last:
-            return False
-        last = max(last, int(s_.max()) if len(s_) else last)
-    return True
 
 
 def _support_matrix(layout):
