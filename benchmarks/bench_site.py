@@ -136,7 +136,8 @@ def bench_examples(names: list[str]) -> None:
           f"sweeps; search: elimination, then {o.optimise_repairs} repairs (cap {o.optimise_seconds:.0f} s), bound MILP {o.bound_seconds:.0f} s; collisions {o.collisions}):")
     print(f"{'site':>13} {'bricks':>6} {'stops':>5} {'greedy':>6} {'bound':>5} {'ratio':>5} {'bound by':>38} "
           f"{'drive m':>7} {'plan s':>6} {'cpu s':>6} {'localise':>8} {'posts':>5} {'checked':>7} {'collide':>7} "
-          f"{'moved':>5} {'robot h':>7} {'days':>4} {'elim':>4} {'repairs':>7} {'capped':>6} {'lifts':>5} {'x-lift':>6}")
+          f"{'moved':>5} {'robot h':>7} {'days':>4} {'elim':>4} {'repairs':>7} {'capped':>6} {'lifts':>5} {'x-lift':>6} "
+          f"{'scope':>5}")
     phases = {}
     for name in names:
         site = json.loads((ROOT / "data" / "sites" / f"{name}.json").read_text())
@@ -156,18 +157,18 @@ def bench_examples(names: list[str]) -> None:
               f"{sp.collision_checks:>7} {len(sp.collisions):>7} {se.get('bricks_moved', 0):>5} "
               f"{sc['robot_hours']:>7.1f} {sc['build_days']:>4} {se.get('eliminated', 0):>4} "
               f"{se.get('repairs_tried', 0):>7} {str(se.get('time_capped', False)):>6} {len(np.unique(lift)):>5} "
-              f"{cross:>6}", flush=True)
+              f"{cross:>6} {se.get('lift_scope', '-'):>5}", flush=True)
     print("  checked: place-move samples checked with FCL (4 per brick: the approach line; the joint transfers are "
           "not checked); collide: bricks whose place move still touches something built, a pallet or the vehicle; "
           "moved: colliding bricks the local repair moved to another (or a new) stop; plan s: wall time, cpu s: "
           "this process's CPU time (on a shared machine the wall time includes waiting); elim: stops the exact "
           "elimination dropped; repairs: LNS repairs tried (the work budget, options.site.optimise_repairs); capped: "
           "the search's time cap (optimise_seconds) was hit (then the stations depend on the machine); lifts: the "
-          "masonry lift-per-day rule's lifts of the layout; x-lift: stops laying bricks of more than one lift. The "
-          "stops lay lift by lift (rule masonry-lift: every brick of lift k before any of lift k + 1), so x-lift "
-          "is at most the lifts less one (a stop ending a lift and beginning the next), and the bound counts it "
-          "(each lift's cover summed, less one per boundary: kbts.station_bounds.lift_cover_bound); where the "
-          "vehicle cannot keep the lift order the plan warns (masonry-lift) and the stops keep the supports only")
+          "masonry lift-per-day rule's lifts of the layout; x-lift: stops laying bricks of more than one lift; scope: "
+          "how the stops keep the lifts (kbts.station_lifts): site (every brick of lift k before any of lift k + 1: "
+          "x-lift at most the lifts less one, and the bound counts it, each lift's cover summed less one per "
+          "boundary), wall (wall by wall), cone (the stops keep the supports; the schedule lays no brick on the "
+          "day a lower-lift item it rests on was laid)")
     keys = sorted({k for v in phases.values() for k in v})
     print("  wall seconds per phase: " + ", ".join(keys))
     for name, v in phases.items():

@@ -112,7 +112,7 @@ from kbts.stack import PlacedPallet, StackState, slot_poses
 from kbts.station_bounds import access_restricted, lift_cover_bound
 from kbts.stations import (_Candidates, _candidates, _lower_bound, _outside_reference, _plan_stations,
                            _unreachable_error, cover_lower_bound)
-from kbts.station_lifts import plan_by_lifts
+from kbts.station_lifts import lift_scope, plan_by_lifts
 from kbts.station_search import optimise_stations
 from kbts.station_work import plan_station_work
 from motion.progress import check_cancel, report
@@ -276,7 +276,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
                                  "repairs): these stations depend on this machine's speed")
         search = {"greedy_stations": len(greedy[0]), "stations": len(best[0]), "repairs_tried": tried,
                   "eliminated": info["eliminated"], "elimination_tries": info["elimination_tries"],
-                  "time_capped": info["time_capped"], "rollouts": info.get("rollouts", 0),
+                  "time_capped": info["time_capped"], "rollouts": info.get("rollouts", 0), "lift_scope": lift_scope(lay),
                   "lower_bound": lower, "lower_bound_by": bound_how, "wall_over_stretch": lower_stretch}
         log.info("stations: greedy %d, after the search %d (%d repairs), lower bound %d (%s)",
                  len(greedy[0]), len(best[0]), tried, lower, bound_how)

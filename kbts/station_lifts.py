@@ -21,20 +21,26 @@ toothed end would leave a course resting on bricks not yet laid).
   it ends one and begins the next, and the stop bound counts the lifts
   (:func:`kbts.station_bounds.lift_cover_bound`). A vehicle that must be inside a room to lay
   its upper walls cannot keep it once the first lift closes the room (the house).
-* ``"wall"``: per wall, every item of its lift k before any of its lift k + 1. A mason's lift:
-  no wall is raised past a lift line before the whole wall has reached it, so its day's work
-  ends at a lift line, not part way up a course band; walls are bonded to each other through
-  the supports at their junctions, and the schedule's cone rule keeps the day apart there.
-  Chosen over per bonded group because the house's walls are all one bonded group (corners
-  and T-junctions), which is the site scope again; and over the bare support cone because that
-  lets a stop lay a wall's two lifts in a column from one spot (a night's wait inside the stop
-  for each column), where the per-wall gate makes the stops round the wall lift by lift.
+* ``"wall"``: per wall, every item of its lift k before any of its lift k + 1: no wall is raised
+  past a lift line before the whole wall has reached it. It serves walls that are not bonded to
+  each other; where they are (corners, T-junctions) it is hardly weaker than the site scope: a
+  cross wall's upper lift at a junction rests on the through wall's upper courses there, which
+  wait for the through wall's whole first lift, and so for the room it closes (measured: the
+  house cannot be planned wall by wall either). A bonded group's scope is the site's again on a
+  house (all its walls are one group), so it is not offered.
+* ``"cone"``: no gate between the stops: the stops keep the supports (and the courses under a
+  lintel), and the rule is kept where it acts, on the support cone, by the schedule (a brick
+  waits for the next work day while a lower-lift item it rests on, bonded junctions included,
+  was laid today). Within a stop the bricks go lift by lift (:mod:`kbts.program_order`), so a
+  stop waits at most once per lift boundary, and only where its upper lift rests on its own
+  (or that day's) lower lift.
 
-The planner tries ``"site"``, then ``"wall"``, then the supports alone with a warning
-(:func:`plan_by_lifts`). Each boundary between consecutive lifts of a group (the site, or a
-wall) is one *gate* item in the support order (:func:`_lift_gates`), laid after every item of
-the lower lift and before every item of the upper one: linear in the items, where the pairs
-would be quadratic; a gate is laid by any stop (as a lintel is)."""
+The planner tries ``"site"``, then ``"wall"``, then ``"cone"`` (:func:`plan_by_lifts`): every
+plan keeps the rule, the stronger scopes with fewer waits. Each boundary between consecutive
+lifts of a group (the site, or a wall) is one *gate* item in the support order
+(:func:`_lift_gates`), laid after every item of the lower lift and before every item of the upper
+one: linear in the items, where the pairs would be quadratic; a gate is laid by any stop (as a
+lintel is)."""
 from __future__ import annotations
 
 from dataclasses import replace
@@ -42,7 +48,7 @@ from dataclasses import replace
 import numpy as np
 
 RULE_LIFT = "masonry-lift"  # the catalogue's lift_per_day rule: the stops lay lift by lift
-LIFT_SCOPES = ("site", "wall")
+LIFT_SCOPES = ("site", "wall", "cone")
 
 
 def item_lifts(layout) -> np.ndarray:
@@ -69,7 +75,8 @@ def with_lift_scope(layout, scope: str):
 
 def without_lifts(layout):
     """``layout`` with every item in lift 1: the stations keep the supports and the courses under
-    a lintel only (the last fallback of :func:`lift_fallbacks`)."""
+    a lintel only, and nothing else knows of the lifts (the schedule neither: for the cone scope,
+    which keeps them there, :func:`with_lift_scope`)."""
     return replace(layout, bricks=replace(layout.bricks, lift=None),
                    lintels=[replace(lt, lift=1) for lt in layout.lintels])
 
@@ -78,7 +85,7 @@ def lift_groups(layout) -> np.ndarray:
     """(n + L,) the group each item keeps its lifts within: all 0 (``"site"``) or its wall's
     index (``"wall"``)."""
     b = layout.bricks
-    if lift_scope(layout) == "site":
+    if lift_scope(layout) != "wall":
         return np.zeros(len(b) + len(layout.lintels), np.int64)
     return np.r_[np.asarray(b.wall_index, np.int64),
                  np.array([int(lt.wall_index) for lt in layout.lintels], np.int64)]
@@ -92,6 +99,8 @@ def _lift_gates(layout) -> tuple[np.ndarray, np.ndarray, int]:
     gate is laid by any stop (as a lintel is), so one stop may end a lift and begin the next.
     Returns (rows, cols, gates): S[rows, cols] = 1 entries."""
     n_items = len(layout.bricks) + len(layout.lintels)
+    if lift_scope(layout) == "cone":  # the schedule keeps the rule (module docstring)
+        return np.zeros(0, np.int64), np.zeros(0, np.int64), 0
     lift = item_lifts(layout)
     group = lift_groups(layout)
     rows, cols = [], []
@@ -117,7 +126,7 @@ def lift_order_ok(layout_or_bricks, stop_of_brick: np.ndarray) -> bool:
     bricks go in build order, which lays lift by lift)."""
     layout = layout_or_bricks if hasattr(layout_or_bricks, "bricks") else None
     bricks = layout.bricks if layout is not None else layout_or_bricks
-    if bricks.lift is None:
+    if bricks.lift is None or (layout is not None and lift_scope(layout) == "cone"):
         return True
     lift = np.asarray(bricks.lift, np.int64)
     group = lift_groups(layout)[:len(bricks)] if layout is not None else np.zeros(len(bricks), np.int64)
@@ -135,28 +144,28 @@ def lift_order_ok(layout_or_bricks, stop_of_brick: np.ndarray) -> bool:
 
 def plan_by_lifts(layout, plan_fn):
     """Plan the stops lift by lift as far as the vehicle allows (module docstring): ``plan_fn(
-    layout)`` (e.g. the unbuilding, :func:`kbts.stations._plan_stations`) for the site scope,
-    where it fails on unreachable bricks (``SiteError`` ``unreachable_bricks``) the wall scope,
-    then without lifts. Returns (the layout planned for, ``plan_fn``'s result, a warning naming
-    ``masonry-lift`` or None). A layout with one lift is planned as it is."""
+    layout)`` (e.g. the unbuilding, :func:`kbts.stations._plan_stations`) for the site scope;
+    where it fails on unreachable bricks (``SiteError`` ``unreachable_bricks``), the wall scope,
+    then the cone scope. Returns (the layout planned for, ``plan_fn``'s result, a note on the
+    scope taken or None for the site scope). A layout with one lift is planned as it is."""
     from kbts.site_types import SiteError
 
     if len(set(item_lifts(layout).tolist())) < 2:
         return layout, plan_fn(layout), None
-    try:
-        return layout, plan_fn(layout), None
-    except SiteError as exc:
-        if exc.code != "unreachable_bricks":
-            raise
-        site_exc = exc
-    wall = with_lift_scope(layout, "wall")
-    try:
-        return wall, plan_fn(wall), None
-    except SiteError as exc:
-        if exc.code != "unreachable_bricks":
-            raise
-        wall_exc = exc
-    flat = without_lifts(layout)
-    return flat, plan_fn(flat), (f"{RULE_LIFT}: the stops cannot lay lift by lift ({site_exc.message}), nor "
-                                 f"wall by wall ({wall_exc.message}); they keep the supports and lintels only, "
-                                 "and the schedule's lift rule keeps the days")
+    why = []
+    for scope in ("site", "wall"):
+        lay = layout if scope == "site" else with_lift_scope(layout, scope)
+        try:
+            got = plan_fn(lay)
+        except SiteError as exc:
+            if exc.code != "unreachable_bricks":
+                raise
+            why.append(f"site-wide ({exc.message})" if scope == "site" else f"wall by wall ({exc.message})")
+            continue
+        return lay, got, None if scope == "site" else f"{RULE_LIFT}: the stops keep the lifts wall by wall " \
+                                                       f"(not {why[0]})"
+    cone = with_lift_scope(layout, "cone")
+    return cone, plan_fn(cone), (f"{RULE_LIFT}: the stops cannot keep the lifts {'; nor '.join(why)}; they keep "
+                                 "the supports, and the schedule keeps the rule on each brick's support cone "
+                                 "(a brick waits for the next work day while a lower-lift item it rests on was "
+                                 "laid today)")

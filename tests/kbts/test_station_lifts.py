@@ -102,7 +102,8 @@ def test_site_lifts_fail_and_wall_lifts_plan_the_closing_room():
     def plan_fn(lay):
         return _plan_stations(lay, reach, poses, REF, _world_at, admissible=admissible)
     lay, (order, sets, _), note = plan_by_lifts(layout, plan_fn)
-    assert note is None and lift_scope(lay) == "wall" and lay.bricks.lift is not None
+    assert "wall by wall" in note and "not site-wide" in note
+    assert lift_scope(lay) == "wall" and lay.bricks.lift is not None
     stop = _stops(sets, len(b))
     assert (stop >= 0).all() and lift_order_ok(lay, stop) and not lift_order_ok(layout, stop)
     for i in range(len(b)):  # every brick after what it rests on
@@ -111,9 +112,10 @@ def test_site_lifts_fail_and_wall_lifts_plan_the_closing_room():
     assert stop[(b.wall == "B") & (b.lift == 2)].max() < stop[(b.wall == "A") & (b.x < 0.3)].min()
 
 
-def test_the_supports_alone_when_not_even_wall_by_wall():
+def test_the_cone_scope_when_not_even_wall_by_wall():
     """Stop 1 lays B's upper lift only while B's own first lift is not complete at its left
-    end: no lift order keeps it; the fallback plans without lifts and warns naming the rule."""
+    end: no gate between the stops keeps it; the cone scope plans with the supports alone,
+    keeps the lifts for the schedule and says so naming the rule."""
     layout = _two_walls()
     b = layout.bricks
     inner = (b.wall == "B") & (b.lift == 2) & (b.x > 1.0)
@@ -126,8 +128,10 @@ def test_the_supports_alone_when_not_even_wall_by_wall():
 
     lay, (order, sets, _), note = plan_by_lifts(
         layout, lambda l: _plan_stations(l, reach, poses, REF, _world_at, admissible=admissible))
-    assert lay.bricks.lift is None and "masonry-lift" in note and "wall by wall" in note
-    assert (_stops(sets, len(b)) >= 0).all()
+    assert lift_scope(lay) == "cone" and lay.bricks.lift is not None and _lift_gates(lay)[2] == 0
+    assert "masonry-lift" in note and "wall by wall" in note and "support cone" in note
+    stop = _stops(sets, len(b))
+    assert (stop >= 0).all() and lift_order_ok(lay, stop) and not lift_order_ok(with_lift_scope(layout, "wall"), stop)
 
 
 def test_a_days_work_ends_racked_back():
