@@ -32,9 +32,10 @@ lift-(k + 2) bricks, and no other stop can lay a lift-(k + 1) brick in that time
 counts 1 + (the boundaries between consecutive lifts it crosses). Two stops cannot cross the
 same boundary: if s < t both laid bricks of lifts k and k + 1, s's lift-(k + 1) brick would come
 before t's lift-k brick. So sum_k |S_k| <= K + (L - 1), K the stops: K >= sum_k B_k - (L - 1).
-The whole site's cover is a bound too; the larger is returned. (Where the vehicle cannot
-keep the lift order, the site planner falls back to the supports alone and to the whole
-site's cover, :func:`kbts.site.plan_site_work`, and warns naming the rule.) The build order
+The whole site's cover is a bound too; the larger is returned. The proof needs the lifts
+kept site-wide; where the vehicle cannot keep them so and the stops keep them wall by wall or
+on the support cone only (:func:`kbts.station_lifts.plan_by_lifts`), the site planner takes the
+whole site's cover, access judged in the world of the order those stops keep. The build order
 between stops (including the lift order, through the gates in the support closure) is
 counted by the time-indexed model of :mod:`kbts.station_order`.
 """
