@@ -160,7 +160,8 @@ def _cross_lift_supports(layout) -> list[np.ndarray]:
 
 
 def _timeline(layout, site_plan, durations: list[np.ndarray], before_stop: np.ndarray,
-              day_s: float, orders: list[np.ndarray] | None = None) -> tuple[float, list[float], dict[int, float]]:
+              day_s: float, orders: list[np.ndarray] | None = None,
+              item_days: np.ndarray | None = None) -> tuple[float, list[float], dict[int, float]]:
     """(end [s], start [s] of each stop, start [s] of each lift) of the robot's work laid out on
     work days of ``day_s`` [s]: each stop's ``before_stop`` [s] (drive, overhead), then its
     brick cycles (``durations``, in the laying order ``orders``: per stop the brick indices; by
@@ -170,7 +171,8 @@ def _timeline(layout, site_plan, durations: list[np.ndarray], before_stop: np.nd
     the next work day while an item of a lower lift it rests on was laid today, bonded
     junctions included (a junction brick rests on the other wall's courses). A lintel is set
     right after its last support. A stop whose first brick must wait starts the next work day
-    (the drive and levelling in the morning)."""
+    (the drive and levelling in the morning). ``item_days`` ((n + L,) int, optional) gets each
+    item's work day (0-based; -1: not laid)."""
     b = layout.bricks
     n = len(b)
     lift = np.ones(len(b), np.int64) if b.lift is None else np.asarray(b.lift, np.int64)
@@ -215,6 +217,8 @@ def _timeline(layout, site_plan, durations: list[np.ndarray], before_stop: np.nd
                 lint_left[li] -= 1
                 if lint_left[li] == 0:
                     day[n + li] = day_of(max(t, earliest(n + li)))
+    if item_days is not None:
+        item_days[:] = day
     return t, starts, lift_start
 
 

@@ -7,6 +7,8 @@ from types import SimpleNamespace
 
 import numpy as np
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 from scipy.sparse import csr_matrix
 
 from kbts.catalog import Catalog
@@ -180,3 +182,37 @@ def test_the_cone_rule_waits_only_for_todays_mortar():
     assert lift_start[2] < 2 * day
     assert abs(starts[3] - 2 * day) < 1.0  # S4: the next day
     assert abs(end - (2 * day + 3600.0)) < 1.0
+
+
+_LAYOUT = _layout([{"id": "A", "start": [0, 0], "end": [2000, 0], "height": 600,
+                     "openings": [{"id": "O", "offset": 600, "width": 600, "sill": 75, "head": 300}]},
+                    {"id": "B", "start": [0, 3000], "end": [2000, 3000], "height": 600}])
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(cuts=st.lists(st.integers(1, 10_000), min_size=0, max_size=6),
+       per=st.floats(5.0, 400.0), day_h=st.floats(0.2, 3.0), sort_lifts=st.booleans())
+def test_the_cone_rule_holds_for_any_stops(cuts, per, day_h, sort_lifts):
+    """Any stops laying the build order in chunks, any cycle time and day length: no brick or
+    lintel is laid on the work day of a lower-lift item it rests on (or before it), and a stop
+    only waits to a day's start."""
+    from kbts.site_schedule import _cross_lift_supports
+
+    layout = _LAYOUT
+    b = layout.bricks
+    n = len(b)
+    assert layout.lintels and any(len(c) for c in _cross_lift_supports(layout))
+    bounds = sorted({0, n, *[c % n for c in cuts]})
+    chunks = [np.arange(a, z) for a, z in zip(bounds, bounds[1:]) if z > a]
+    if sort_lifts:
+        chunks = [c[np.argsort(b.lift[c], kind="stable")] for c in chunks]
+    stations = [SimpleNamespace(id=f"S{k}", bricks=[str(x) for x in b.id[c]]) for k, c in enumerate(chunks)]
+    days = np.zeros(n + len(layout.lintels), np.int64)
+    day = day_h * 3600.0
+    end, starts, _ = _timeline(layout, SimpleNamespace(stations=stations), [np.full(len(c), per) for c in chunks],
+                               np.full(len(chunks), 30.0), day, orders=chunks, item_days=days)
+    assert (days[:n] >= 0).all()
+    for i, c in enumerate(_cross_lift_supports(layout)):
+        if len(c) and days[i] >= 0:
+            assert (days[c] < days[i]).all(), i
+    assert all(a <= z for a, z in zip(starts, starts[1:])) and end >= starts[-1]
