@@ -71,7 +71,10 @@ rule, so it is left out of that brick's cover (the room: 2 -> 3; two stops insid
 every brick, but the vehicle cannot get out of the room once the walls stand, its
 door, 0.91 m, is narrower than the vehicle). The stops lay lift by lift (the masonry
 ``lift_per_day`` rule, ``masonry-lift``), and the bound counts it: each lift's cover, summed,
-less one per boundary between lifts (:func:`kbts.station_bounds.lift_cover_bound`). ``station_search`` in the summary
+less one per boundary between lifts (:func:`kbts.station_bounds.lift_cover_bound`); where the
+vehicle cannot keep the lifts site-wide, wall by wall or, last, on each brick's support cone
+(:func:`kbts.station_lifts.plan_by_lifts`, the schedule keeping the day rule), with the whole
+site's cover as the bound. ``station_search`` in the summary
 also gives the old estimate, total wall length over the longest stretch one stop covers
 (``wall_over_stretch``), which a stop at a corner can beat.
 
