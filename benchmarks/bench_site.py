@@ -13,7 +13,8 @@
 4. Peak memory of site planning against wall length (issue 19 §2), one process per length:
    near-linear; a 1 km wall under 2 GB. ``--lengths 75,150,300,600,1000`` for the long run.
 
-``--only examples,memory`` runs a part; ``--sites``, ``--lengths`` choose the cases.
+``--only examples,memory`` runs a part; ``--sites``, ``--lengths`` choose the cases; ``--regions``
+prints where each example's stops stand (the open site or which room) and what they lay.
 """
 from __future__ import annotations
 
@@ -123,7 +124,44 @@ def _load(path: Path):
     return cat, plan, layout_plan(plan, cat)
 
 
-def bench_examples(names: list[str]) -> None:
+def stops_by_region(plan, layout, sp, robot) -> list[str]:
+    """Lines: each stop's region (the open site, or a room: the free-space components of the
+    finished walls, numbered in the order the stops first enter them), bricks, lifts and the
+    heights it lays [m], then the stops per region: where the stops go (issue 17 §1: the house's
+    rooms need stops inside while their walls rise, and their way out laid from elsewhere)."""
+    from kbts.site_world import connected_to, static_objects
+
+    fp = Footprint(robot.platform.length, robot.platform.width)
+    world = SiteMap(static_objects(plan), fp, boundary=plan.site.boundary)
+    st = sp.stations
+    poses = np.array([[s_.x, s_.y, s_.yaw] for s_ in st])
+    b = layout.bricks
+    row = {str(i): k for k, i in enumerate(b.id)}
+    lift = b.lift if b.lift is not None else np.ones(len(b), int)
+    corner = np.array([plan.site.boundary[0][0] + 0.5 * fp.length, plan.site.boundary[0][1] + 0.5 * fp.length, 0.0])
+    label = np.full(len(st), -1)
+    outside = connected_to(world, corner, poses)
+    label[outside] = 0
+    rooms = 0
+    for k in range(len(st)):
+        if label[k] < 0:
+            rooms += 1
+            same = connected_to(world, poses[k], poses) & (label < 0)
+            same[k] = True
+            label[same] = rooms
+    name = ["site"] + [f"room {r}" for r in range(1, rooms + 1)]
+    out = []
+    for k, s_ in enumerate(st):
+        ix = np.array([row[str(i)] for i in s_.bricks], int)
+        z = b.z[ix] if len(ix) else np.zeros(1)
+        out.append(f"    {s_.id:>4} {name[label[k]]:>7} ({s_.x:6.2f}, {s_.y:6.2f}) {len(ix):>4} bricks, lifts "
+                   f"{sorted(set(lift[ix].tolist()))}, z {z.min():.2f}-{z.max():.2f} m")
+    counts = {nm: int((label == r).sum()) for r, nm in enumerate(name)}
+    out.append("    stops per region: " + ", ".join(f"{k} {v}" for k, v in counts.items()))
+    return out
+
+
+def bench_examples(names: list[str], regions: bool = False) -> None:
     """Issue 17's figures for each example site (data/sites/<name>.json): stations against the
     lower bound (and the greedy's), driving length, planning time, stops that localise,
     reflector posts proposed, collision checks, robot hours and days."""
@@ -158,6 +196,8 @@ def bench_examples(names: list[str]) -> None:
               f"{sc['robot_hours']:>7.1f} {sc['build_days']:>4} {se.get('eliminated', 0):>4} "
               f"{se.get('repairs_tried', 0):>7} {str(se.get('time_capped', False)):>6} {len(np.unique(lift)):>5} "
               f"{cross:>6} {se.get('lift_scope', '-'):>5}", flush=True)
+        if regions:
+            print("\n".join(stops_by_region(plan, layout, sp, robot)), flush=True)
     print("  checked: place-move samples checked with FCL (4 per brick: the approach line; the joint transfers are "
           "not checked); collide: bricks whose place move still touches something built, a pallet or the vehicle; "
           "moved: colliding bricks the local repair moved to another (or a new) stop; plan s: wall time, cpu s: "
@@ -281,6 +321,8 @@ def main() -> int:
     ap.add_argument("--only", default="routes,localisation,examples,memory",
                     help="comma list of: routes, localisation, examples, memory")
     ap.add_argument("--sites", default="garden,room,house,crowded-yard")
+    ap.add_argument("--regions", action="store_true",
+                    help="examples: each stop's region (open site or room), bricks, lifts and heights")
     ap.add_argument("--lengths", default="75,150,300", help="long-wall lengths [m] for the memory run")
     ap.add_argument("--child-long-wall", type=float, help=argparse.SUPPRESS)
     args = ap.parse_args()
@@ -295,7 +337,7 @@ def main() -> int:
     if "localisation" in only:
         bench_localization()
     if "examples" in only:
-        bench_examples(args.sites.split(","))
+        bench_examples(args.sites.split(","), regions=args.regions)
     if "memory" in only:
         bench_memory([float(v) for v in args.lengths.split(",")])
     print(f"bench_site total {time.perf_counter() - t0:.1f} s")

@@ -40,7 +40,9 @@ class SiteOptions:
     ends by itself after 6). ``optimise_seconds`` [s]: a safety cap on the search's time (0: no search, the
     greedy's stations); when it bites, the plan warns (``station_search.time_capped``): the
     result then depends on the machine's speed;
-    ``bound_seconds`` [s]: time for the set-cover MILP of the lower bound.
+    ``bound_seconds`` [s]: time for the set-cover MILPs of the lower bound (their work budget is
+    :data:`kbts.stations.BOUND_NODES` nodes each, with at least :data:`kbts.stations.BOUND_TIME_CAP`
+    on the clock, so that a loaded machine gives the same bound).
 
     ``collisions``: the FCL check of every brick's place move against what is built, the
     pallets and the vehicle (:mod:`kbts.arm_collision`): ``"warn"`` (default) lists the bricks

@@ -54,6 +54,28 @@ room 7 -> 5 stops (25 rollouts, 7 s CPU); on the house 40 rollouts (112 s CPU) f
 so it runs on sites up to ``PILOT_MAX_BRICKS`` bricks, and within ``PILOT_WORK`` bricks
 re-planned.
 
+**Why the house keeps its stops** (measured, session 7; ``bench_site.py --regions``). The
+vehicle (1.20 m wide) passes no door (1.135 m outside, 0.91 m inside), so each of the six rooms
+it must enter is entered through a gap in a wall that is still low, and the gap is laid after
+the vehicle has left: in a half-brick bond that is the gap's whole upward support cone (every
+brick over it, widening half a brick a course each side: about 1.4 m at the floor and 9 m at
+the 36th course, cut by the wall ends and carried over lintels), laid from outside or from a
+neighbouring room still open. Inside, one stop does not lay a room's four walls to the top:
+the walls run on past the room's corners (the spine and cross walls are shared by two rooms
+and bonded at every T-junction), so what a stop can lay between neighbours is a pyramid racked
+back from what they lay, and each room takes 2-5 stops in passes (the house's 31 before the
+collision repair: 19 in rooms, 12 outside; the last room, south-middle, 5 in it, its gap in
+the south wall closed by the last stop). So a stop's bricks can move only to stops that reach
+them *and* come after what they rest on and before what rests on them: 570 of 572 single drops
+fail on the build order itself. The set cover (10) counts none of this; the order MILP of
+:mod:`kbts.station_order`, the honest bound of that kind, is far too large for the house, and
+on the room (1,920 bricks, 157 in the model) its dual bound within the time cap is 5, under the
+lift bound 6. Keeping the lifts site-wide or wall by wall is impossible here (the same 1,703
+lift-2 bricks, the lowest lift-2 course at the T-junctions and along the spine, are reachable
+only from rooms that lift 1 closes): the house is planned on the support cone
+(:mod:`kbts.station_lifts`), and 26 of its 31 stops lay a column through both lifts, each
+waiting a night for the mortar under its upper lift (27 build days against 59 robot hours).
+
 **Work budget, not the clock.** The search stops at the lower bound, when nothing improves, or
 after ``max_repairs`` repairs, the rollouts after their steps and bricks, the MILP after its
 rounds and nodes: the same plan gives the same stations on any machine. The time

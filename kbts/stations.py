@@ -469,13 +469,17 @@ def packing_lower_bound(reach) -> int:
 
 
 MILP_MAX_BRICKS = 300  # bricks in the set-cover MILP of the bound (a subset above it: still a bound)
+BOUND_NODES = 500  # branch-and-bound nodes per cover MILP: its work budget (the same bound on a loaded machine)
+BOUND_TIME_CAP = 30.0  # [s] the cover MILP's safety cap on the clock when ``time_limit`` is lower (observed: with
+# 5 s shared by its three MILPs the room's lift bound came out 3 + 2 - 1 = 4 at a load of 16, 3 + 4 - 1 = 6 at 10)
 
 
 def cover_lower_bound(reach, time_limit: float = 10.0, restrict=None) -> tuple[int, str]:
     """(lower bound on the number of stops, how it was found), honest whatever the build order:
     every plan's stops, as a set, cover every brick, so the minimum set cover of the bricks by
-    the candidates' reach (a MILP, ``scipy.optimize.milp`` with HiGHS, within ``time_limit`` [s]:
-    its dual bound) bounds every plan from below; the build order and access only add stops.
+    the candidates' reach (a MILP, ``scipy.optimize.milp`` with HiGHS, within ``BOUND_NODES``
+    nodes, and ``time_limit`` [s] but at least ``BOUND_TIME_CAP`` on the clock: its dual bound)
+    bounds every plan from below; the build order and access only add stops.
     The brick packing (:func:`packing_lower_bound`) is a bound too; the larger is returned.
 
     ``restrict(rows, rt) -> (rt, pairs dropped)``: the candidates that can lay each brick of
@@ -516,7 +520,8 @@ def cover_lower_bound(reach, time_limit: float = 10.0, restrict=None) -> tuple[i
     a = a[:, np.array(sorted(first.values()), int)].tocsr().astype(np.float64)
     res = milp(c=np.ones(a.shape[1]), constraints=LinearConstraint(a, lb=1.0, ub=np.inf),
                integrality=np.ones(a.shape[1]), bounds=Bounds(0.0, 1.0),
-               options={"time_limit": float(time_limit), "disp": False})
+               options={"time_limit": max(float(time_limit), BOUND_TIME_CAP), "node_limit": BOUND_NODES,
+                        "disp": False})
     dual = getattr(res, "mip_dual_bound", None)
     if res.status == 0 and res.fun is not None:
         got, how = int(round(res.fun)), f"{what} (optimal)"
