@@ -236,7 +236,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
         t0 = time.perf_counter()
         trace: list = []
         try:
-            def greedy_for(lay_):  # site-wide lifts, else wall by wall, else the supports (kbts.station_lifts)
+            def greedy_for(lay_):  # site-wide lifts, else wall by wall, else on the cone (kbts.station_lifts)
                 trace.clear()
                 return _plan_stations(lay_, reach, cands.poses, ref, world_at, admissible=adm, cancel=cancel,
                                       progress=progress, trace=trace)
