@@ -47,7 +47,10 @@ limit is a safety cap.
 between lifts (:func:`kbts.stations._lift_gates`), so a brick's support closure holds every
 item of the lifts below it and the precedence pairs of the model include the lift order; the
 bound is one on the plans the planner makes (lift by lift). :func:`kbts.station_bounds.lift_cover_bound`
-gives the set cover's counterpart (each lift's cover, summed, less one per boundary).
+gives the set cover's counterpart (each lift's cover, summed, less one per boundary), and
+:func:`lift_order_bound` the two together: each lift's cover raised to this model's optimum on
+that lift's bricks (room: lift 2's 4 -> 5, so the bound 3 + 4 - 1 = 6 -> 3 + 5 - 1 = 7 against
+8 stops; 16 s CPU), run on sites up to ``LIFT_ORDER_MAX_BRICKS`` bricks.
 """
 from __future__ import annotations
 
@@ -267,11 +270,13 @@ def check_sequence(lv, reach, poses, ref, world_at, admissible, seq: list[int], 
 
 def order_search(layout, reach, poses, ref, world_at, admissible, slots: int, restrict=None,
                  rounds: int = ORDER_ROUNDS, node_limit: int = ORDER_NODES, time_limit: float = 60.0,
-                 first_rows: np.ndarray | None = None, info: dict | None = None):
+                 first_rows: np.ndarray | None = None, info: dict | None = None, last_stop: bool = True):
     """The lazy-row loop of the module docstring. ``slots``: the stops of a known plan (the
     optimum fits in them); ``restrict(rows, rt) -> (rt, dropped)``: access
     (:func:`kbts.station_bounds.access_restricted`). Returns (lower bound, how it was found,
-    (order, sets, lintels dict) of a plan with that many stops or None)."""
+    (order, sets, lintels dict) of a plan with that many stops or None). ``last_stop`` False:
+    without the rule on the last stop (any candidate may end), for a bound on the stops that lay
+    a part of the bricks (:func:`lift_order_bound`)."""
     from kbts.station_bounds import support_closure
 
     if int(slots) < 1:
@@ -284,7 +289,8 @@ def order_search(layout, reach, poses, ref, world_at, admissible, slots: int, re
     rt_all = reach.T.tocsr()
     full_count = np.asarray(reach.getnnz(axis=1))
     best_lb, how, plan = 0, "", None
-    final = last_stop_candidates(reach, poses, ref, world_at, admissible, n)
+    final = last_stop_candidates(reach, poses, ref, world_at, admissible, n) if last_stop \
+        else np.ones(reach.shape[0], bool)
     restricted: dict[int, np.ndarray] = {}  # brick -> its accessible candidates (restrict's answer, once)
     for rnd in range(rounds):
         todo = np.array([i for i in rows if i not in restricted], np.int64)
@@ -333,3 +339,35 @@ def order_search(layout, reach, poses, ref, world_at, admissible, slots: int, re
         pick = new[np.linspace(0, len(new) - 1, min(ORDER_ADD, len(new))).round().astype(int)]
         rows = np.union1d(rows, pick)
     return best_lb, how, plan
+
+
+LIFT_ORDER_MAX_BRICKS = 3000  # sites up to this many bricks get the per-lift build-order bound (room: 1,920, 16 s CPU)
+
+
+def lift_order_bound(layout, reach, poses, ref, world_at, admissible, slots: int, covers: list[int] | None = None,
+                     restrict=None, node_limit: int = ORDER_NODES, time_limit: float = 60.0) -> tuple[int, str]:
+    """The lift bound of :func:`kbts.station_bounds.lift_cover_bound` with each lift's set cover
+    B_k (``covers``, per lift in order) raised to the build-order MILP's optimum on a subset of
+    that lift's bricks (one round, :func:`initial_rows` of the lift, no rule on the last stop):
+    the stops laying a brick of lift k lay that subset in the build order with access, so they
+    are at least that many, which is all the proof needs (every plan keeping the lifts site-wide
+    has at least sum_k B_k - (lifts - 1) stops). Returns (bound, how)."""
+    from kbts.station_lifts import item_lifts
+
+    n = len(layout.bricks)
+    lift = item_lifts(layout)[:n]
+    levels = [d for d in np.unique(lift) if np.any(lift == d)]
+    t_end = time.monotonic() + time_limit
+    parts = []
+    for d, cov in zip(levels, covers if covers is not None else [0] * len(levels)):
+        cols = np.flatnonzero(lift == d)
+        rows = cols[initial_rows(reach[:, cols].tocsr())]
+        left = t_end - time.monotonic()
+        got = 0
+        if left > 0:
+            got, _, _ = order_search(layout, reach, poses, ref, world_at, admissible, slots, restrict=restrict,
+                                     rounds=1, node_limit=node_limit, time_limit=left, first_rows=rows,
+                                     last_stop=False)
+        parts.append(max(int(got), int(cov)))
+    total = sum(parts) - (len(parts) - 1)
+    return total, f"lift by lift, build order ({' + '.join(map(str, parts))} - {len(parts) - 1}, rule masonry-lift)"

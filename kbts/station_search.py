@@ -107,6 +107,7 @@ FAR_PAIRS = 60  # two stops anywhere replaced by one new candidate: tries per sw
 FAR_SHIFT = 0  # the new stop also tried up to this many stops earlier
 FAR_FAIL_MAX = 400  # a single drop failing on more bricks than this is no partner
 ORDER_MAX_BRICKS = 600  # sites up to this many bricks also get the build-order MILP (kbts.station_order)
+from kbts.station_order import LIFT_ORDER_MAX_BRICKS  # noqa: E402 (sites up to it: the per-lift order bound)
 
 
 def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, admissible, order: list[int],
@@ -371,7 +372,29 @@ def optimise_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_a
         info["rollouts"] = rolled
     if len(layout.bricks) <= ORDER_MAX_BRICKS and len(best[0]) > lower and not info["time_capped"]:
         best = _order_model(layout, reach, poses, ref, world_at, admissible, best, t_end, info, elim)
+    if len(layout.bricks) <= LIFT_ORDER_MAX_BRICKS and len(best[0]) > max(lower, info.get("order_bound", 0)) \
+            and not info["time_capped"]:
+        _lift_order(layout, reach, poses, ref, world_at, admissible, best, t_end, info)
     return best, tried
+
+
+def _lift_order(layout, reach, poses, ref, world_at, admissible, best, t_end, info):
+    """The lift bound with each lift's build-order MILP (:func:`kbts.station_order.lift_order_bound`)
+    when the stops keep the lifts site-wide: into ``info["order_bound"]`` when higher."""
+    from kbts.station_bounds import access_restricted
+    from kbts.station_lifts import item_lifts, lift_scope
+    from kbts.station_order import lift_order_bound
+
+    if lift_scope(layout) != "site" or len(set(item_lifts(layout)[:len(layout.bricks)].tolist())) < 2:
+        return
+
+    def restrict(rows, rt):
+        return access_restricted(layout, rt, rows, poses, ref, world_at, admissible)
+
+    lb, how = lift_order_bound(layout, reach, poses, ref, world_at, admissible, len(best[0]), restrict=restrict,
+                               time_limit=max(t_end - time.monotonic(), 0.0))
+    if lb > info.get("order_bound", 0):
+        info["order_bound"], info["order_bound_by"] = lb, how
 
 
 def _order_model(layout, reach, poses, ref, world_at, admissible, best, t_end, info, elim):

@@ -216,3 +216,24 @@ def test_the_cone_rule_holds_for_any_stops(cuts, per, day_h, sort_lifts):
         if len(c) and days[i] >= 0:
             assert (days[c] < days[i]).all(), i
     assert all(a <= z for a, z in zip(starts, starts[1:])) and end >= starts[-1]
+
+
+def test_the_lift_order_bound_counts_each_lifts_build_order():
+    """A wall of two lifts of four courses, A reaching x < 1 m and B x > 1 m: the bricks over the
+    joint rest on both halves course by course (the odd courses' joint brick, at 1 m, on one side,
+    the even courses' pair beside it on both), so each lift needs four alternating stops (A B A B)
+    and with the lifts site-wide at least 4 + 4 - 1 = 7 in all, where the lifts' set covers say
+    2 + 2 - 1 = 3; the planner's stops are never fewer."""
+    from kbts.station_bounds import lift_cover_bound
+    from kbts.station_order import lift_order_bound
+
+    layout = _layout([{"id": "A", "start": [0, 0], "end": [2000, 0], "height": 600}])
+    b = layout.bricks
+    reach = csr_matrix(np.array([b.x < 1.0, b.x > 1.0]))
+    poses = np.array([[0.5, -1.5, 0.0], [1.5, -1.5, 0.0]])
+    assert lift_cover_bound(layout, reach)[0] == 3
+    lb, how = lift_order_bound(layout, reach, poses, REF, _world_at, None, slots=10)
+    assert lb == 7 and "build order" in how and "4 + 4 - 1" in how
+    order, sets, _ = _plan_stations(layout, reach, poses, REF, _world_at)
+    assert len(order) >= lb
+    assert lift_order_ok(layout, _stops(sets, len(b)))
