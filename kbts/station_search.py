@@ -69,8 +69,9 @@ the south wall closed by the last stop). So a stop's bricks can move only to sto
 them *and* come after what they rest on and before what rests on them: 570 of 572 single drops
 fail on the build order itself. The set cover (10) counts none of this; the order MILP of
 :mod:`kbts.station_order`, the honest bound of that kind, is far too large for the house, and
-on the room (1,920 bricks, 157 in the model) its dual bound within the time cap is 5, under the
-lift bound 6. Keeping the lifts site-wide or wall by wall is impossible here (the same 1,703
+on the room (1,920 bricks, 157 in the model) its dual bound within the time cap is 5, while
+the same model per lift (:func:`kbts.station_order.lift_order_bound`) proves 3 + 5 - 1 = 7
+against the room's 8 stops. Keeping the lifts site-wide or wall by wall is impossible here (the same 1,703
 lift-2 bricks, the lowest lift-2 course at the T-junctions and along the spine, are reachable
 only from rooms that lift 1 closes): the house is planned on the support cone
 (:mod:`kbts.station_lifts`), and 26 of its 31 stops lay a column through both lifts, each
