@@ -58,7 +58,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-import kbts.site as site_mod  # noqa: E402
+import kbts.site_pallets as site_mod  # noqa: E402  (where the site planner calls _place_pallet)
 from kbts.catalog import Catalog  # noqa: E402
 from kbts.spec import parse_plan  # noqa: E402
 from kbts.layout import layout_plan  # noqa: E402

@@ -12,6 +12,7 @@ import pytest
 import shapely
 
 import kbts.site as site_mod
+import kbts.site_pallets as site_pallets_mod  # where the site planner calls _place_pallet
 from kbts.applicator import RULE_MOUNT, RULE_PALLET, RULE_PALLET_REACH, choose_mount, mount_costs, to_arm_frame
 from kbts.catalog import Catalog
 from kbts.layout import layout_plan
@@ -68,12 +69,12 @@ def _transfers(sp, layout) -> float:
 def both():
     plan, layout = _small_wall()
     timed = plan_site_work(plan, layout, CAT, ROBOT)
-    orig = site_mod._place_pallet
+    orig = site_pallets_mod._place_pallet
 
     def reach_only(*a, work=None, robot=None, **kw):
         return orig(*a, **kw)
     mp = pytest.MonkeyPatch()
-    mp.setattr(site_mod, "_place_pallet", reach_only)
+    mp.setattr(site_pallets_mod, "_place_pallet", reach_only)
     try:
         reach = plan_site_work(plan, layout, CAT, ROBOT)
     finally:

@@ -1,0 +1,169 @@
+"""The site planner's fixed inputs (:mod:`kbts.site` §1-3): the world before the build (walls,
+obstacles, given pallets), the world as built after any set of bricks, the candidate stations
+and which bricks each reaches, the localiser and which stops it admits. Made once per plan by
+:func:`site_context`; every later phase (:mod:`kbts.site_stops`, :mod:`kbts.site_build`)
+reads it. Site frame, [m], [rad]."""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Sequence
+
+import numpy as np
+from scipy.sparse import csr_matrix
+
+from kbts.pallet_place import validate_pallets
+from kbts.reach import estimate_peak_memory, reach_pair_count, reach_sets
+from kbts.site_localization import site_localiser
+from kbts.site_options import SiteOptions
+from kbts.site_types import SiteError
+from kbts.site_world import built_walls, static_objects, wall_occluders
+from kbts.stack import PlacedPallet, slot_poses
+from kbts.stations import _Candidates, _candidates, _lower_bound, _outside_reference, _unreachable_error
+from motion.progress import check_cancel, report
+from motion.site_map import Footprint, SiteMap, SiteObject, pallet_object
+
+
+@dataclass
+class SiteContext:
+    """What every phase of :func:`kbts.site.plan_site_work` reads: the plan, its layout (bricks
+    in build order), catalogue, robot and options; the static world; and, after
+    :func:`site_context` (unless the plan has no bricks), the candidate stations, their reach,
+    the set-cover figures, the reference pose on the open site and the localiser."""
+
+    plan: object
+    layout: object
+    catalog: object
+    robot: object
+    opts: SiteOptions
+    footprint: Footprint
+    given_pallets: list[PlacedPallet]
+    fixed: list[SiteObject]  # obstacles and given pallets: never move during the build
+    base_map: SiteMap  # the finished walls, obstacles and given pallets
+    open_map: SiteMap  # before any brick is laid
+    progress: object = None
+    cancel: object = None
+    warnings: list[str] = field(default_factory=list)
+    phase: dict[str, float] = field(default_factory=dict)  # [s] wall time per phase
+    brick_h: dict[str, float] = field(default_factory=dict)  # brick type -> height [m]
+    poses: np.ndarray | None = None  # (n, 4) brick centres (x, y, z, yaw)
+    start: np.ndarray | None = None  # (3,) the vehicle's start, or None
+    cands: _Candidates | None = None
+    reach: csr_matrix | None = None  # (candidates, bricks) reachable pairs
+    lower: int = 0  # the wall-over-stretch estimate (kbts.stations._lower_bound)
+    stretch: float = 0.0
+    ref: np.ndarray | None = None  # a pose on the open site (access is judged from it)
+    loc: object = None  # kbts.site_localization.Localiser, or None: not checked
+    posts: np.ndarray | None = None  # (K, 3) proposed reflector posts [m]
+
+    @property
+    def given(self) -> bool:
+        """The plan gives its pallets (not ``"auto"``)."""
+        return self.plan.pallets != "auto"
+
+    @property
+    def n(self) -> int:
+        return len(self.layout.bricks)
+
+    def world_at(self, laid_bricks: np.ndarray, extra: Sequence[SiteObject] = ()) -> SiteMap:
+        """The vehicle's world once ``laid_bricks`` ((n,) bool) are laid: the built parts of the
+        walls, the fixed objects, plus ``extra``."""
+        return self.world_with(built_walls(self.plan, self.layout, laid_bricks), extra)
+
+    def world_with(self, walls: list[SiteObject], extra: Sequence[SiteObject] = ()) -> SiteMap:
+        """The vehicle's world with these built ``walls`` (:func:`kbts.site_world.built_walls`)."""
+        return SiteMap(self.fixed + walls + list(extra), self.footprint, boundary=self.plan.site.boundary,
+                       bounds=self.open_map.bounds)
+
+    def _admissible(self, world, present: np.ndarray, sel: np.ndarray) -> np.ndarray:
+        """Stops that localise with the walls standing in the unbuilding (conservative: the
+        stop's own bricks are counted as built when the vehicle arrives)."""
+        return self.loc.admissible(self.cands.poses[sel], wall_occluders(self.plan, self.layout, present))
+
+    @property
+    def adm(self):
+        """The localisation filter of stops (``admissible(world, present, rows)``), or None."""
+        return self._admissible if self.loc is not None else None
+
+
+def site_world(plan, layout, catalog, robot, opts: SiteOptions, progress=None, cancel=None) -> SiteContext:
+    """§1: the static world (given pallets validated). Nothing about stops yet."""
+    b = layout.bricks
+    footprint = Footprint(robot.platform.length, robot.platform.width)
+    brick_types = set(map(str, np.unique(b.brick))) if len(b) else set()
+    report(progress, "site: world", 0, 5)
+    given_pallets = validate_pallets(plan, catalog, brick_types) if plan.pallets != "auto" else []
+    static = static_objects(plan)
+    boundary = plan.site.boundary
+    fixed = [o for o in static if o.kind != "wall"] + [pallet_object(p.id, p.x, p.y, p.yaw, p.type.length,
+                                                                       p.type.width) for p in given_pallets]
+    base_map = SiteMap(static + fixed[len(plan.site.obstacles):], footprint, boundary=boundary)
+    open_map = SiteMap(fixed, footprint, boundary=boundary)
+    return SiteContext(plan, layout, catalog, robot, opts, footprint, given_pallets, fixed, base_map, open_map,
+                       progress, cancel)
+
+
+def site_context(ctx: SiteContext) -> SiteContext:
+    """§2-3 on a world from :func:`site_world` of a plan with bricks: the start checked, the
+    candidate stations (free on the open site), their reach (with given pallets: only stops
+    that reach a whole pallet of the type), the set-cover estimate, the reference pose and
+    the localiser (reflector posts proposed with ``reflectors: "auto"``)."""
+    plan, layout, robot, opts = ctx.plan, ctx.layout, ctx.robot, ctx.opts
+    b = layout.bricks
+    n = len(b)
+    arm, platform = robot.arm, robot.platform
+    brick_types = set(map(str, np.unique(b.brick)))
+    ctx.brick_h = {t: ctx.catalog.brick(t).height for t in brick_types}
+    ctx.poses = poses = np.c_[b.x, b.y, b.z, b.yaw].astype(float)
+    ctx.start = start = np.asarray(plan.site.start, float) if plan.site.start is not None else None
+    if start is not None and ctx.base_map.collides(*start):
+        raise SiteError(f"the vehicle start ({start[0]:.3f}, {start[1]:.3f}) m overlaps "
+                        f"{', '.join(ctx.base_map.blockers(*start))}", code="start_in_collision", path="site.start")
+
+    report(ctx.progress, "site: candidate stations", 1, 5)
+    check_cancel(ctx.cancel, "site planning")
+    t0 = time.perf_counter()
+    cands = _candidates(plan, ctx.footprint)
+    free, _ = ctx.open_map.is_free_batch(cands.poses, with_clearance=False)
+    ctx.cands = cands = _Candidates(cands.poses[free], cands.side[free], cands.wall[free])
+    if len(cands.poses) == 0:
+        raise SiteError("no collision-free vehicle station beside any wall", code="no_stations")
+    pairs = reach_pair_count(platform, cands.poses, poses)
+    need = estimate_peak_memory(n, len(cands.poses), pairs)
+    if need > opts.memory_limit:
+        raise SiteError(f"site planning of {n} bricks from {len(cands.poses)} candidate stops would need about "
+                        f"{need / 1024 ** 3:.1f} GB, over the limit of {opts.memory_limit / 1024 ** 3:.1f} GB "
+                        "(options.site.memory_limit): split the plan into shorter walls or plan without the site",
+                        code="site_too_large", path="options.site.memory_limit")
+    ctx.phase["candidates"] = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    reach = reach_sets(arm, platform, cands.poses, poses)
+    if ctx.given:
+        # a candidate serves a brick type only when it reaches every slot of a given pallet of it
+        given_pallets = ctx.given_pallets
+        serves = np.zeros((len(cands.poses), len(given_pallets)), bool)
+        for k, p in enumerate(given_pallets):
+            slots = slot_poses(p, ctx.brick_h[p.brick], np.arange(p.capacity))
+            serves[:, k] = reach_sets(arm, platform, cands.poses, slots).getnnz(axis=1) == p.capacity
+        coo = reach.tocoo()
+        keep = np.ones(coo.nnz, bool)
+        for t in brick_types:
+            ok_t = serves[:, [k for k, p in enumerate(given_pallets) if p.brick == t]].any(axis=1)
+            keep &= ~((b.brick[coo.col] == t) & ~ok_t[coo.row])
+            if not np.any(ok_t):
+                raise SiteError(f"no station reaches a whole given pallet of brick {t} and its bricks",
+                                code="pallet_out_of_reach", path="pallets")
+        reach = csr_matrix((coo.data[keep], (coo.row[keep], coo.col[keep])), shape=reach.shape)
+    ctx.reach = reach
+    ctx.lower, ctx.stretch = _lower_bound(plan, layout, reach)
+    uncovered = reach.getnnz(axis=0) == 0
+    if uncovered.any():
+        raise _unreachable_error(layout, arm, platform, cands, poses, np.flatnonzero(uncovered))
+
+    ctx.phase["reach"] = time.perf_counter() - t0
+    report(ctx.progress, "site: stations", 2, 5)
+    ctx.ref = _outside_reference(plan, cands)
+    t0 = time.perf_counter()
+    ctx.loc, ctx.posts = site_localiser(plan, layout, robot, opts, cands, reach, ctx.warnings)
+    ctx.phase["reflectors"] = time.perf_counter() - t0
+    return ctx

@@ -1,0 +1,242 @@
+"""Pallets and picks along a site plan's stops (:mod:`kbts.site` §5): for each stop, in build
+order, the pallet every brick is picked from (a given one, a part-used one kept from the last
+stop by rule :data:`kbts.pallet_reuse.RULE_PALLET_KEPT`, a full one swapped onto an emptied
+one's spot, or a new one placed by :func:`kbts.pallet_place._place_pallet`), the slot taken (top
+layer first, :mod:`kbts.stack`), the :class:`kbts.site_types.Station` and
+:class:`kbts.site_types.Pick` records, and which pallets are on site around each stop (the
+drive worlds of :mod:`kbts.site_build`). Site frame, [m], [rad]."""
+from __future__ import annotations
+
+import logging
+from dataclasses import replace
+from typing import Sequence
+
+import numpy as np
+
+from kbts.applicator_body import mount_clearance
+from kbts.pallet_place import _place_pallet, arm_points
+from kbts.pallet_reuse import ReuseDecision, reuse_failure
+from kbts.reach import reach_matrix
+from kbts.site_context import SiteContext
+from kbts.site_types import Pick, SiteError, Station
+from kbts.site_world import built_walls, drivable
+from kbts.stack import PlacedPallet, StackState, slot_poses
+from motion.progress import check_cancel, report
+from motion.site_map import SiteMap, SiteObject, pallet_object
+
+log = logging.getLogger(__name__)
+
+
+class SitePallets:
+    """The pallets, picks and stations of one set of stops (``seq_stations``: candidate per
+    stop; ``lay_sets``: the bricks each lays, build order; ``lintel_at``: stop -> lintels).
+    :meth:`plan` fills ``pallets``, ``picks``, ``stations`` and the pallets' lives."""
+
+    def __init__(self, ctx: SiteContext, seq_stations, lay_sets, lintel_at):
+        self.ctx = ctx
+        self.seq_stations, self.lay_sets, self.lintel_at = seq_stations, lay_sets, lintel_at
+        self.st_poses = ctx.cands.poses[seq_stations]
+        self.st_side = ctx.cands.side[seq_stations]
+        given = ctx.given_pallets
+        self.pallets: list[PlacedPallet] = list(given)
+        self.stock = StackState({p.id: p for p in self.pallets})
+        self.pallet_bricks: dict[str, list[str]] = {p.id: [] for p in self.pallets}
+        # auto pallets live from the stop they are set for to the last stop that picks from them
+        self.life: dict[str, list[int]] = {p.id: [0, len(self.st_poses) - 1] for p in given}
+        self.slot_reach: dict[tuple[int, str], np.ndarray] = {}
+        self.replaces: dict[str, str] = {}  # a pallet set on the spot of an emptied one
+        self.replaced: set[str] = set()
+        self.moved_from: dict[str, str] = {}  # a placement continuing a pallet taken away part-used
+        self.reuse: list[ReuseDecision] = []  # part-used pallets kept for the next stop, or not (and why)
+        self.reuse_seen: dict[tuple[int, str], ReuseDecision] = {}
+        self.picks: list[Pick] = []
+        self.stations: list[Station] = []
+        self.first_visit: dict[int, str] = {}
+        self.lintel_station: dict[str, str] = {}
+        start = ctx.start
+        self.stops = ([start] if start is not None else []) + list(self.st_poses)
+        self.off = 1 if start is not None else 0  # stop k is stops[k + off]
+        self.stop_of = np.full(ctx.n, len(lay_sets), np.int64)  # the stop that lays each brick
+        for k, got in enumerate(lay_sets):
+            self.stop_of[got] = k
+        self.walls_before: dict[int, list] = {}  # stop k -> the walls as built before it (built_walls)
+        self.at_stop: set[str] = set()  # set down and taken away while the vehicle stands at its stop
+        self.arm_seen: dict[tuple[int, str], tuple] = {}  # (stop, brick type) -> the arm placing them
+
+    # the world around the stops ---------------------------------------------------------
+    def laid_before(self, k: int) -> np.ndarray:
+        """(n,) bool: laid before stop k (one (n,) array at a time, not one per stop)."""
+        return self.stop_of < k
+
+    def world_before(self, k: int, extra: Sequence[SiteObject]) -> SiteMap:
+        """``world_at(laid_before(k), extra)``, the stop's built walls worked out once."""
+        if k not in self.walls_before:
+            self.walls_before[k] = built_walls(self.ctx.plan, self.ctx.layout, self.laid_before(k))
+        return self.ctx.world_with(self.walls_before[k], extra)
+
+    def alive(self, k: int, all_: bool = False) -> list[PlacedPallet]:
+        """Pallets on site around stop k (for driving: without those set down at the stop)."""
+        return [p for p in self.pallets if self.life[p.id][0] <= k <= self.life[p.id][1]
+                and (all_ or p.id not in self.at_stop)]
+
+    def objs(self, ps) -> list[SiteObject]:
+        """The site objects of the auto pallets ``ps`` (given pallets are in the fixed world)."""
+        return [pallet_object(p.id, p.x, p.y, p.yaw, p.type.length, p.type.width) for p in ps
+                if p not in self.ctx.given_pallets]
+
+    def reachable_slots(self, k: int, p: PlacedPallet) -> np.ndarray:
+        """(capacity,) bool: the slots of pallet p the arm reaches from stop k."""
+        key = (k, p.id)
+        if key not in self.slot_reach:
+            slots = slot_poses(p, self.ctx.brick_h[p.brick], np.arange(p.capacity))
+            arm, platform = self.ctx.robot.arm, self.ctx.robot.platform
+            self.slot_reach[key] = reach_matrix(arm, platform, self.st_poses[k:k + 1], slots)[0]
+        return self.slot_reach[key]
+
+    def drive_ok(self, k_from: int, k_to: int, extra: list[PlacedPallet]) -> bool:
+        """Can the vehicle drive stop k_from -> k_to (k_from -1: the start) with the pallets
+        alive then, plus ``extra``?"""
+        if k_from < 0 and self.ctx.start is None:
+            return True
+        a, c = self.stops[k_from + self.off], self.stops[k_to + self.off]
+        present = {p.id: p for p in self.alive(max(k_from, 0)) + self.alive(k_to) + extra}
+        world = self.world_before(k_to, self.objs(present.values()))
+        return drivable(world, a, c, self.ctx.ref)
+
+    # choosing the pallet of each pick -----------------------------------------------------
+    def continue_leftover(self, p: PlacedPallet, k: int) -> None:
+        """The crew brings what is left on a pallet taken away earlier rather than a full one."""
+        for q in self.pallets:
+            if (q is not p and q.brick == p.brick and q not in self.ctx.given_pallets and self.life[q.id][1] < k
+                    and q.type.id == p.type.id and 0 < self.stock.remaining(q.id) < q.capacity):
+                self.stock.transfer(q.id, p.id)
+                self.moved_from[p.id] = q.id
+                return
+
+    def work_of(self, k: int, t: str) -> np.ndarray:
+        """(N, 4) site-frame poses of the bricks of type t stop k lays."""
+        b = self.ctx.layout.bricks
+        return self.ctx.poses[[i for i in self.lay_sets[k] if str(b.brick[i]) == t]]
+
+    def arm_at(self, k: int, t: str) -> tuple:
+        """Where the arm is placing stop k's bricks of type t (kbts.pallet_place.arm_points),
+        worked out once for every pallet weighed there."""
+        if (k, t) not in self.arm_seen:
+            robot = self.ctx.robot
+            self.arm_seen[(k, t)] = arm_points(robot.arm, robot.platform, self.st_poses[k], self.work_of(k, t))
+        return self.arm_seen[(k, t)]
+
+    def keep_for(self, p: PlacedPallet, k: int) -> bool:
+        """Rule RULE_PALLET_KEPT (kbts.pallet_reuse): pallet p, set for stop k - 1, stays for
+        stop k only when it passes there the checks of a new pallet; decided once per stop.
+        Its slots: the next one in reach (each pick is checked so, a new pallet follows when
+        a slot further down is not)."""
+        key = (k, p.id)
+        if key not in self.reuse_seen:
+            ctx = self.ctx
+            why = reuse_failure(p, self.st_poses[k], ctx.footprint, self.alive(k, True), ctx.robot.arm,
+                                ctx.robot.platform, self.work_of(k, p.brick), ctx.brick_h[p.brick],
+                                lambda: bool(self.reachable_slots(k, p)[self.stock.peek(p.id)]),
+                                lambda: k + 1 >= len(self.st_poses) or self.drive_ok(k, k + 1, [p]),
+                                lambda: self.arm_at(k, p.brick))
+            self.reuse_seen[key] = ReuseDecision(p.id, f"S{k + 1}", why is None, why, p.brick)
+            self.reuse.append(self.reuse_seen[key])
+        return self.reuse_seen[key].kept
+
+    def _add(self, p: PlacedPallet, k: int) -> None:
+        self.pallets.append(p)
+        self.life[p.id] = [k, k]
+        self.stock.pallets[p.id] = p
+        self.pallet_bricks[p.id] = []
+
+    def pallet_for(self, k: int, t: str) -> PlacedPallet:
+        """The pallet stop k picks its next brick of type t from."""
+        ctx, given_pallets, life, stock = self.ctx, self.ctx.given_pallets, self.life, self.stock
+        for p in self.pallets:
+            if p.brick != t or stock.remaining(p.id) <= 0:
+                continue
+            if life[p.id][1] >= k:
+                if self.reachable_slots(k, p)[stock.peek(p.id)]:
+                    return p
+                continue
+            if life[p.id][1] == k - 1 and p not in given_pallets and p.id not in self.at_stop \
+                    and self.keep_for(p, k):
+                life[p.id][1] = k
+                return p
+        st_poses = self.st_poses
+        if ctx.given:
+            raise SiteError(f"station at ({st_poses[k][0]:.2f}, {st_poses[k][1]:.2f}) m needs brick {t} but no "
+                            f"given pallet of it with bricks left is within reach", code="pallets_exhausted",
+                            path="pallets")
+
+        # an emptied pallet at this stop is swapped for a full one on the same spot
+        for p in reversed(self.pallets):
+            if (p.brick == t and life[p.id][1] == k and stock.remaining(p.id) == 0 and p not in given_pallets
+                    and p.id not in self.replaced):
+                q = PlacedPallet(f"P{len(self.pallets) + 1}", p.type, t, p.x, p.y, p.yaw, p.rule, p.note)
+                self.replaced.add(p.id)
+                if not self.reachable_slots(k, q).all():
+                    continue
+                self._add(q, k)
+                self.replaces[q.id] = p.id
+                if p.id in self.at_stop:
+                    self.at_stop.add(q.id)
+                self.continue_leftover(q, k)
+                return q
+
+        def drivable_with(cand: PlacedPallet) -> bool:
+            return self.drive_ok(k - 1, k, [cand]) and (k + 1 >= len(st_poses) or self.drive_ok(k, k + 1, [cand]))
+
+        robot, catalog = ctx.robot, ctx.catalog
+        work = self.work_of(k, t)  # weighs the spots (issue 18), over the mounts clear of the masonry
+        clear = mount_clearance(ctx.layout, ctx.plan, robot, st_poses[k], catalog.brick(t).length, ctx.brick_h[t])
+        p, stays = _place_pallet(k, t, catalog, st_poses, self.st_side, ctx.footprint, ctx.base_map,
+                                 self.alive(k, True), robot.arm, robot.platform, ctx.brick_h[t], len(self.pallets) + 1,
+                                 drivable_with, work=work, robot=robot, mount_clear=clear)
+        self._add(p, k)
+        if not stays:
+            self.at_stop.add(p.id)
+        self.continue_leftover(p, k)
+        return p
+
+    # the stops in order ------------------------------------------------------------------
+    def plan(self, warnings: list[str]) -> None:
+        """Every stop's picks and its :class:`Station`, in order; warnings for revisits and
+        pallets that end with bricks left."""
+        ctx = self.ctx
+        b, layout = ctx.layout.bricks, ctx.layout
+        st_poses = self.st_poses
+        slot_table: dict[str, np.ndarray] = {}  # pallet id -> (capacity, 4) its slots' pick poses
+        for k, (cidx, got) in enumerate(zip(self.seq_stations, self.lay_sets)):
+            check_cancel(ctx.cancel, "site planning")
+            report(ctx.progress, "site: pallets", k, len(st_poses))
+            sid = f"S{k + 1}"
+            used: list[str] = []
+            for i in got:  # in build order
+                t = str(b.brick[i])
+                p = self.pallet_for(k, t)
+                for j, d in enumerate(self.reuse):  # a pallet not kept: what the stop picks from instead
+                    if d.station == sid and not d.kept and d.brick == t and d.instead is None:
+                        self.reuse[j] = replace(d, instead=p.id)
+                slot = self.stock.take(p.id)
+                if p.id not in slot_table:  # every slot's pose of the pallet, once
+                    slot_table[p.id] = slot_poses(p, ctx.brick_h[t], np.arange(p.capacity))
+                pose = slot_table[p.id][slot]
+                if p.id not in used:
+                    used.append(p.id)
+                self.pallet_bricks[p.id].append(str(b.id[i]))
+                self.picks.append(Pick(int(i), str(b.id[i]), sid, p.id, int(slot), tuple(float(v) for v in pose)))
+            lints = tuple(layout.lintels[li].id for li in self.lintel_at.get(k, []))
+            for lid in lints:
+                self.lintel_station[lid] = sid
+            self.stations.append(Station(sid, float(st_poses[k][0]), float(st_poses[k][1]), float(st_poses[k][2]),
+                                         tuple(str(b.id[i]) for i in got), tuple(used), lints,
+                                         self.first_visit.get(int(cidx))))
+            self.first_visit.setdefault(int(cidx), sid)
+        if any(s_.revisit_of for s_ in self.stations):
+            warnings.append(f"{sum(1 for s_ in self.stations if s_.revisit_of)} station(s) revisited to keep the "
+                            "build order")
+        left = {p.id: self.stock.remaining(p.id) for p in self.pallets
+                if self.stock.remaining(p.id) and p not in ctx.given_pallets}
+        if left:
+            warnings.append(f"{len(left)} pallet(s) end with bricks left ({sum(left.values())} bricks)")

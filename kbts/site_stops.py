@@ -1,0 +1,135 @@
+"""The station phase of site planning (:mod:`kbts.site` §4 and the lower bound): the bound on
+the stop count with access counted (:func:`kbts.station_bounds.lift_cover_bound`), the greedy
+stops lift by lift (or, where the vehicle cannot keep the lift order, by the supports only),
+then the search over them (:func:`kbts.station_search.optimise_stations`). Reads a
+:class:`kbts.site_context.SiteContext`; gives the stops as :class:`StopChoice`."""
+from __future__ import annotations
+
+import logging
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from kbts.site_context import SiteContext
+from kbts.site_localization import MIN_REFLECTORS, post_candidates, propose_posts
+from kbts.site_types import SiteError
+from kbts.site_world import wall_occluders
+from kbts.station_bounds import access_restricted, lift_cover_bound
+from kbts.station_search import optimise_stations
+from kbts.stations import RULE_LIFT, _plan_stations, cover_lower_bound, item_lifts, without_lifts
+from motion.progress import report
+
+log = logging.getLogger(__name__)
+
+
+@dataclass
+class StopBound:
+    """The lower bound on the stop count and the build order the stops keep: ``lay`` is the
+    layout lift by lift, or (the fallback) without lifts; ``base_warnings`` every plan built
+    from these stops carries."""
+
+    ctx: SiteContext
+    lay: object
+    lower: int = 0
+    bound_how: str = ""
+    lower_stretch: int = 0  # the wall-over-stretch estimate
+    base_warnings: list[str] = field(default_factory=list)
+
+    def accessible(self, rows, rt):
+        """The bound counts only stops the vehicle can get to (kbts.station_bounds), in the
+        world as built before each brick under the order the stops keep (``lay``): in the
+        fallback without lifts, a lift-2 brick may come before lift-1 walls elsewhere."""
+        c = self.ctx
+        return access_restricted(self.lay, rt, rows, c.cands.poses, c.ref, c.world_at, c.adm)
+
+
+@dataclass
+class StopChoice:
+    """The chosen stops: candidate index per stop (``seq``), the bricks each lays (``sets``,
+    build order), stop -> the lintels it sets (``lintel_at``) and the search's figures."""
+
+    seq: list[int]
+    sets: list[np.ndarray]
+    lintel_at: dict[int, list[int]]
+    search: dict
+
+
+def stop_bound(ctx: SiteContext) -> StopBound:
+    """The lower bound with access counted, lift by lift (:func:`lift_cover_bound`)."""
+    sb = StopBound(ctx, ctx.layout, lower=ctx.lower, lower_stretch=ctx.lower)
+    t0 = time.perf_counter()
+    sb.lower, sb.bound_how = lift_cover_bound(ctx.layout, ctx.reach, ctx.opts.bound_seconds, restrict=sb.accessible)
+    ctx.phase["bound"] = time.perf_counter() - t0
+    sb.base_warnings = list(ctx.warnings)
+    return sb
+
+
+def _unlocalisable(ctx: SiteContext, exc: SiteError) -> SiteError:
+    """The error for stops that cannot localise, with the reflector posts that would help."""
+    loc, opts = ctx.loc, ctx.opts
+    hint = ""
+    if opts.reflectors == "given":
+        more, left = propose_posts(loc, ctx.cands.poses, ctx.reach,
+                                   wall_occluders(ctx.plan, ctx.layout, np.ones(ctx.n, bool)),
+                                   post_candidates(ctx.plan, loc.mount[2]))
+        if len(more):
+            hint = (f"; with these {len(more)} reflector posts (x, y, z m) it would"
+                    + (f" (but for {left} bricks)" if left else "") + ": "
+                    + ", ".join(f"({x:.2f}, {y:.2f}, {z:.2f})" for x, y, z in more)
+                    + " (or use the site option reflectors: \"auto\")")
+    return SiteError(exc.message + f" (every stop must see {MIN_REFLECTORS} reflectors with a GDOP under "
+                     f"{loc.limit:.2f}, the error budget's limit){hint}", code="stations_cannot_localise",
+                     path="site.reflectors")
+
+
+def choose_stops(ctx: SiteContext, sb: StopBound) -> StopChoice:
+    """Stations (greedy, then the search); ``sb`` updated where the lift order falls back or
+    the build-order MILP raises the bound."""
+    layout, opts, reach, cands = ctx.layout, ctx.opts, ctx.reach, ctx.cands
+    t0 = time.perf_counter()
+    trace: list = []
+    try:
+        try:
+            greedy = _plan_stations(sb.lay, reach, cands.poses, ctx.ref, ctx.world_at, admissible=ctx.adm,
+                                    cancel=ctx.cancel, progress=ctx.progress, trace=trace)
+        except SiteError as exc:
+            if exc.code != "unreachable_bricks" or sb.lay is not layout or len(set(item_lifts(layout).tolist())) < 2:
+                raise
+            # the vehicle cannot keep the lift order (e.g. rooms it can only enter while their
+            # walls are lower than a lift): the supports alone, and the rule named in a warning
+            sb.lay = without_lifts(layout)
+            trace = []
+            greedy = _plan_stations(sb.lay, reach, cands.poses, ctx.ref, ctx.world_at, admissible=ctx.adm,
+                                    cancel=ctx.cancel, progress=ctx.progress, trace=trace)
+            sb.base_warnings.append(f"{RULE_LIFT}: the stops cannot lay lift by lift ({exc.message}); they keep "
+                                    "the supports and lintels only, and the schedule's lift rule bounds the days")
+            sb.lower, sb.bound_how = cover_lower_bound(reach, opts.bound_seconds, restrict=sb.accessible)
+    except SiteError as exc:
+        if ctx.loc is None or exc.code != "unreachable_bricks":
+            raise
+        raise _unlocalisable(ctx, exc) from None
+    ctx.phase["stations"] = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    report(ctx.progress, "site: stations (optimising)", 2, 5)
+    info: dict = {"time_capped": False, "eliminated": 0, "elimination_tries": 0}
+    if opts.optimise_seconds > 0 and len(greedy[0]) > sb.lower:
+        best, tried = optimise_stations(sb.lay, reach, cands.poses, ctx.ref, ctx.world_at, ctx.adm, (*greedy, trace),
+                                        opts.optimise_seconds, sb.lower, ctx.cancel, max_repairs=opts.optimise_repairs,
+                                        info=info)
+    else:
+        best, tried = greedy, 0
+    ctx.phase["optimise"] = time.perf_counter() - t0
+    if info.get("order_bound", 0) > sb.lower:  # the build-order MILP of a small site (kbts.station_order)
+        sb.lower, sb.bound_how = info["order_bound"], info["order_bound_by"]
+    if info["time_capped"]:
+        sb.base_warnings.append(f"the station search stopped at its time cap (options.site.optimise_seconds = "
+                                f"{opts.optimise_seconds:g} s) before its work budget ({opts.optimise_repairs} "
+                                "repairs): these stations depend on this machine's speed")
+    search = {"greedy_stations": len(greedy[0]), "stations": len(best[0]), "repairs_tried": tried,
+              "eliminated": info["eliminated"], "elimination_tries": info["elimination_tries"],
+              "time_capped": info["time_capped"], "rollouts": info.get("rollouts", 0),
+              "lower_bound": sb.lower, "lower_bound_by": sb.bound_how, "wall_over_stretch": sb.lower_stretch}
+    log.info("stations: greedy %d, after the search %d (%d repairs), lower bound %d (%s)",
+             len(greedy[0]), len(best[0]), tried, sb.lower, sb.bound_how)
+    return StopChoice(best[0], best[1], best[2], search)
