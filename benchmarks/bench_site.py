@@ -145,7 +145,7 @@ def bench_examples(names: list[str]) -> None:
         sp = plan_site_work(plan, layout, cat, robot)
         dt, dc = time.perf_counter() - t0, time.process_time() - c0
         se, sc = sp.search, sp.schedule
-        phases[name] = se.get("phase_time_s", {})
+        phases[name] = se.get("phase_cpu_s", {})
         lift = layout.bricks.lift if layout.bricks.lift is not None else np.ones(len(layout.bricks), int)
         row_of = {str(i): k for k, i in enumerate(layout.bricks.id)}
         cross = sum(len({int(lift[row_of[str(i)]]) for i in st.bricks}) > 1 for st in sp.stations)
@@ -169,7 +169,7 @@ def bench_examples(names: list[str]) -> None:
           "(each lift's cover summed, less one per boundary: kbts.station_bounds.lift_cover_bound); where the "
           "vehicle cannot keep the lift order the plan warns (masonry-lift) and the stops keep the supports only")
     keys = sorted({k for v in phases.values() for k in v})
-    print("  wall seconds per phase: " + ", ".join(keys))
+    print("  CPU seconds per phase (pallets_routes.*: its parts): " + ", ".join(keys))
     for name, v in phases.items():
         print(f"  {name:>13}: " + " ".join(f"{v.get(k, 0.0):6.1f}" for k in keys))
 

@@ -5,8 +5,8 @@ within a tolerance), to show a refactor or a speed-up leaves the site plan as it
     python benchmarks/site_plan_dump.py compare /tmp/a.json /tmp/b.json [--rtol 1e-9 --atol 1e-9]
 
 The dump is ``SitePlan.to_json()`` plus each stop's mount and laying order
-(``SitePlan.station_work``) and the collision figures; the timings (``phase_time_s``, each
-route's ``planning_time_s``) are kept under ``_timing`` and never compared.
+(``SitePlan.station_work``) and the collision figures; the timings (``phase_time_s``, ``phase_cpu_s``,
+each route's ``planning_time_s``) are kept under ``_timing`` and never compared.
 """
 from __future__ import annotations
 
@@ -63,13 +63,14 @@ def dump(name: str, out: Path, profile: Path | None = None) -> None:
     doc = sp.to_json()
     timing = {"cpu_s": cpu, "wall_s": wall,
               "phase_time_s": doc["site_summary"].get("station_search", {}).pop("phase_time_s", None),
+              "phase_cpu_s": doc["site_summary"].get("station_search", {}).pop("phase_cpu_s", None),
               "route_planning_time_s": [r.pop("planning_time_s") for r in doc["routes"]]}
     doc["_station_work"] = _plain(sp.station_work)
     doc["_warnings"] = list(sp.warnings)
     doc["_station_candidates"] = list(sp.station_candidates)
     doc["_timing"] = timing
     out.write_text(json.dumps(_plain(doc), indent=1, sort_keys=True))
-    print(f"{name}: {len(sp.stations)} stops, CPU {cpu:.1f} s, wall {wall:.1f} s, phases {timing['phase_time_s']}")
+    print(f"{name}: {len(sp.stations)} stops, CPU {cpu:.1f} s, wall {wall:.1f} s, phases (CPU s) {timing['phase_cpu_s']}")
 
 
 def compare(a, b, rtol: float, atol: float, path: str = "", diffs: list | None = None) -> list:

@@ -183,7 +183,7 @@ def arm_clear_of(points: tuple[np.ndarray, np.ndarray], pallet: PlacedPallet, st
 def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint: Footprint,
                   base_map: SiteMap, pallets: list[PlacedPallet], arm, platform,
                   brick_height: float, number: int, drivable=None, work: np.ndarray | None = None,
-                  robot=None, mount_clear=None) -> tuple[PlacedPallet, bool]:
+                  robot=None, mount_clear=None, arm_at=None) -> tuple[PlacedPallet, bool]:
     """A new full pallet of ``brick_type`` beside station k (see the module docstring):
     inside the boundary, off every wall footprint (with margin) and obstacle, ``PALLET_GAP``
     from the pallets then on site and from the vehicle at stop k, every slot within the arm's
@@ -194,7 +194,8 @@ def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint
     (:data:`kbts.applicator.RULE_PALLET`: pallet, applicator mount and wall close together
     around the column), over the mounts ``mount_clear`` (name -> bool,
     :func:`kbts.applicator_body.mount_clearance`; None: every mount) allows; without, the first
-    admissible spot (:data:`RULE_PALLET_REACH`).
+    admissible spot (:data:`RULE_PALLET_REACH`). ``arm_at``: :func:`arm_points` of ``work``
+    from station k when the caller has them already (None: worked out here).
     Returns (pallet, True); when only the drive condition fails everywhere, (pallet, False): it
     is set down after the vehicle has arrived and taken away before it leaves (the crew brings
     it; e.g. inside a room)."""
@@ -211,7 +212,7 @@ def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint
     if weigh:
         est = StationEstimate(robot, st_poses[k], work)
         kw = est.index
-        arm_at = arm_points(arm, platform, st_poses[k], work)
+        arm_at = arm_points(arm, platform, st_poses[k], work) if arm_at is None else arm_at
 
     per_layer = ptype.rows * ptype.columns
     corners = np.unique([layer * per_layer + i for layer in (0, ptype.layers - 1)

@@ -90,8 +90,6 @@ the program run the stop's bricks so.
 """
 from __future__ import annotations
 
-import time
-
 from kbts.arm_collision import check_place_moves
 from kbts.pallet_place import validate_pallets
 from kbts.pallet_reuse import RULE_PALLET_KEPT, ReuseDecision, reuse_failure  # noqa: F401
@@ -115,12 +113,12 @@ COLLISION_REPAIRS = 3  # rounds of moving bricks whose place move collides to an
 def _check(ctx: SiteContext, out: SitePlan, prober) -> SitePlan:
     """§8: every place move of ``out`` checked with FCL (unless ``collisions: "off"``)."""
     if ctx.opts.collisions != "off":
-        t0 = time.perf_counter()
+        t0 = ctx.clock()
         check_cancel(ctx.cancel, "arm collision check")
         report(ctx.progress, "site: arm collision check", 5, 5)
         out.collisions, out.collision_checks = check_place_moves(ctx.plan, ctx.layout, out, ctx.robot, ctx.catalog,
                                                                  prober=prober())
-        ctx.phase["collisions"] = ctx.phase.get("collisions", 0.0) + time.perf_counter() - t0
+        ctx.lap("collisions", t0)
     return out
 
 
@@ -153,11 +151,11 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
     bad_pairs: set[tuple[int, int]] = set()
     rounds, moved = 0, 0
     while out.collisions and rounds < COLLISION_REPAIRS:
-        t0 = time.perf_counter()
+        t0 = ctx.clock()
         rounds += 1
         seq, sets, lintel_at, colliding, stuck = repair_round(ctx, sb, out, seq, sets, lintel_at, bad_pairs,
                                                               prober())
-        ctx.phase["collision_repair"] = ctx.phase.get("collision_repair", 0.0) + time.perf_counter() - t0
+        ctx.lap("collision_repair", t0)
         moved += colliding - stuck
         if stuck == colliding:
             break  # nothing could move: report them
@@ -166,6 +164,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
     out.search["collision_repairs"] = rounds
     out.search["bricks_moved"] = moved
     out.search["phase_time_s"] = {k: round(v, 2) for k, v in ctx.phase.items()}
+    out.search["phase_cpu_s"] = {k: round(v, 2) for k, v in ctx.phase_cpu.items()}
     return out
 
 

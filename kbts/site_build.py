@@ -7,7 +7,7 @@ the repair are :func:`kbts.site.plan_site_work`'s). Site frame, [m], [rad]."""
 from __future__ import annotations
 
 import logging
-import time
+from dataclasses import replace
 
 import numpy as np
 
@@ -20,7 +20,7 @@ from kbts.site_schedule import plan_schedule
 from kbts.site_stops import StopBound
 from kbts.site_types import SiteError
 from kbts.site_world import wall_occluders
-from kbts.station_work import plan_station_work
+from kbts.station_work import brick_index, station_work
 from motion.progress import check_cancel, report
 from motion.route import Route, RouteError, plan_route
 
@@ -42,12 +42,22 @@ def _routes(ctx: SiteContext, sp: SitePallets, route_time_limit: float) -> list[
         if np.allclose(a, pose):
             continue
         present = {p.id: p for p in sp.alive(max(k - 1, 0)) + sp.alive(k)}
+        from_id = "start" if k == 0 else stations[k - 1].id
+        # a route is a function of the world's geometry and its ends (OMPL on an iteration
+        # budget, seeded): the plans the collision repair rebuilds drive mostly the same legs
+        key = (np.asarray(a, float).tobytes(), pose.tobytes(), sp.world_key(k, list(present.values())),
+               route_time_limit, float(ctx.ref[2]))
+        memo = ctx.memo.setdefault("route", {})
+        if key in memo:
+            routes.append(replace(memo[key], from_id=from_id, to_id=st_.id))
+            continue
         world = sp.world_before(k, sp.objs(present.values()))
         try:
-            routes.append(plan_route(world, a, pose, from_id="start" if k == 0 else stations[k - 1].id,
-                                     to_id=st_.id, time_limit=route_time_limit, via_yaws=(float(ctx.ref[2]),)))
+            memo[key] = plan_route(world, a, pose, from_id=from_id, to_id=st_.id, time_limit=route_time_limit,
+                                   via_yaws=(float(ctx.ref[2]),))
         except RouteError as exc:
             raise SiteError(exc.message, code=exc.code, path="site") from None
+        routes.append(memo[key])
     return routes
 
 
@@ -65,20 +75,44 @@ def _localisation(ctx: SiteContext, sp: SitePallets) -> list[dict]:
     return out
 
 
+def _station_work(ctx: SiteContext, out: SitePlan) -> dict:
+    """:func:`kbts.station_work.plan_station_work` of ``out``, a stop's work worked out once per
+    plan_site_work: a :class:`kbts.station_work.StationWork` depends only on the station (its
+    id, pose and bricks) and its bricks' picks, which the plans the collision repair rebuilds
+    mostly keep."""
+    memo = ctx.memo.setdefault("station_work", {})
+    if "params" not in ctx.memo:
+        ctx.memo["params"] = ParameterSets(ctx.catalog, ctx.plan, ctx.layout)
+        ctx.memo["index_of"] = brick_index(ctx.layout)
+    picks = {p.brick_index: p for p in out.picks}
+    index_of = ctx.memo["index_of"]
+    work = {}
+    for st in out.stations:
+        key = (st.id, st.x, st.y, st.yaw, tuple(st.bricks), tuple(picks[index_of[bid]] for bid in st.bricks))
+        if key not in memo:
+            memo[key] = station_work(ctx.robot, st, ctx.layout, picks, ctx.memo["params"], index_of)
+        work[st.id] = memo[key]
+    return work
+
+
 def build_site_plan(ctx: SiteContext, sb: StopBound, seq_stations, lay_sets, lintel_at, search: dict,
                     route_time_limit: float = 0.25) -> SitePlan:
     """Pallets, picks, routes, localisation, station work and schedule for these stops (see
     :mod:`kbts.site`); ``sb``: the bound and the warnings every plan of these stops carries."""
     warnings = list(sb.base_warnings)
     search = dict(search, stations=len(seq_stations))
-    t_build = time.perf_counter()
+    t_build = ctx.clock()
     report(ctx.progress, "site: pallets", 3, 5)
     sp = SitePallets(ctx, seq_stations, lay_sets, lintel_at)
     log.debug("stations in order: %s", np.round(sp.st_poses, 2).tolist())
     sp.plan(warnings)
+    ctx.lap("pallets_routes.pallets", t_build, wall=False)
+    t0 = ctx.clock()
 
     report(ctx.progress, "site: routes", 4, 5)
     routes = _routes(ctx, sp, route_time_limit)
+    ctx.lap("pallets_routes.routes", t0, wall=False)
+    t0 = ctx.clock()
     stations = sp.stations
     world = ctx.world_at(np.ones(ctx.n, bool), sp.objs(sp.alive(len(stations) - 1)))
     report(ctx.progress, "site: done", 5, 5)
@@ -96,7 +130,10 @@ def build_site_plan(ctx: SiteContext, sb: StopBound, seq_stations, lay_sets, lin
     out.pallet_reuse = list(sp.reuse)
     # each stop's mount and laying order, once: the schedule, the collision check and the
     # program run the stop's bricks so (kbts.station_work)
-    out.station_work = plan_station_work(ctx.robot, out, ctx.layout, ParameterSets(ctx.catalog, ctx.plan, ctx.layout))
+    out.station_work = _station_work(ctx, out)
+    ctx.lap("pallets_routes.station_work", t0, wall=False)
+    t0 = ctx.clock()
     out.schedule = plan_schedule(ctx.plan, ctx.layout, out, ctx.robot, ctx.opts, ctx.catalog)
-    ctx.phase["pallets_routes"] = ctx.phase.get("pallets_routes", 0.0) + time.perf_counter() - t_build
+    ctx.lap("pallets_routes.schedule", t0, wall=False)
+    ctx.lap("pallets_routes", t_build)
     return out

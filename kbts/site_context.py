@@ -24,6 +24,9 @@ from motion.progress import check_cancel, report
 from motion.site_map import Footprint, SiteMap, SiteObject, pallet_object
 
 
+WORLD_MEMO = 48  # worlds as built kept by world_at
+
+
 @dataclass
 class SiteContext:
     """What every phase of :func:`kbts.site.plan_site_work` reads: the plan, its layout (bricks
@@ -45,6 +48,7 @@ class SiteContext:
     cancel: object = None
     warnings: list[str] = field(default_factory=list)
     phase: dict[str, float] = field(default_factory=dict)  # [s] wall time per phase
+    phase_cpu: dict[str, float] = field(default_factory=dict)  # [s] CPU time per phase (and part)
     brick_h: dict[str, float] = field(default_factory=dict)  # brick type -> height [m]
     poses: np.ndarray | None = None  # (n, 4) brick centres (x, y, z, yaw)
     start: np.ndarray | None = None  # (3,) the vehicle's start, or None
@@ -55,6 +59,22 @@ class SiteContext:
     ref: np.ndarray | None = None  # a pose on the open site (access is judged from it)
     loc: object = None  # kbts.site_localization.Localiser, or None: not checked
     posts: np.ndarray | None = None  # (K, 3) proposed reflector posts [m]
+    # answers that depend only on the geometry asked about, kept across the plans built for the
+    # collision repair (kbts.site_pallets.SitePallets.drive_ok, kbts.site_build's routes)
+    memo: dict = field(default_factory=dict)
+    _worlds: dict = field(default_factory=dict, repr=False)  # laid bricks -> world (world_at)
+
+    @staticmethod
+    def clock() -> tuple[float, float]:
+        """(wall, CPU) now [s], for :meth:`lap`."""
+        return time.perf_counter(), time.process_time()
+
+    def lap(self, name: str, t0: tuple[float, float], wall: bool = True) -> None:
+        """Add the wall and CPU time since ``t0`` (:meth:`clock`) to phase ``name``; ``wall``
+        False: CPU only (a part of a phase)."""
+        if wall:
+            self.phase[name] = self.phase.get(name, 0.0) + time.perf_counter() - t0[0]
+        self.phase_cpu[name] = self.phase_cpu.get(name, 0.0) + time.process_time() - t0[1]
 
     @property
     def given(self) -> bool:
@@ -67,8 +87,22 @@ class SiteContext:
 
     def world_at(self, laid_bricks: np.ndarray, extra: Sequence[SiteObject] = ()) -> SiteMap:
         """The vehicle's world once ``laid_bricks`` ((n,) bool) are laid: the built parts of the
-        walls, the fixed objects, plus ``extra``."""
-        return self.world_with(built_walls(self.plan, self.layout, laid_bricks), extra)
+        walls, the fixed objects, plus ``extra``. Without ``extra`` the last ``WORLD_MEMO``
+        worlds are kept by their laid bricks (the station search asks the same world again and
+        again; a map does not change once built, and it keeps what it has worked out, e.g. its
+        free space per yaw)."""
+        if len(extra):
+            return self.world_with(built_walls(self.plan, self.layout, laid_bricks), extra)
+        laid = np.asarray(laid_bricks, bool)
+        key = laid.tobytes()
+        memo = self._worlds
+        if key in memo:
+            memo[key] = memo.pop(key)  # the most recent last
+            return memo[key]
+        world = memo[key] = self.world_with(built_walls(self.plan, self.layout, laid), ())
+        if len(memo) > WORLD_MEMO:
+            del memo[next(iter(memo))]
+        return world
 
     def world_with(self, walls: list[SiteObject], extra: Sequence[SiteObject] = ()) -> SiteMap:
         """The vehicle's world with these built ``walls`` (:func:`kbts.site_world.built_walls`)."""
@@ -122,7 +156,7 @@ def site_context(ctx: SiteContext) -> SiteContext:
 
     report(ctx.progress, "site: candidate stations", 1, 5)
     check_cancel(ctx.cancel, "site planning")
-    t0 = time.perf_counter()
+    t0 = ctx.clock()
     cands = _candidates(plan, ctx.footprint)
     free, _ = ctx.open_map.is_free_batch(cands.poses, with_clearance=False)
     ctx.cands = cands = _Candidates(cands.poses[free], cands.side[free], cands.wall[free])
@@ -135,8 +169,8 @@ def site_context(ctx: SiteContext) -> SiteContext:
                         f"{need / 1024 ** 3:.1f} GB, over the limit of {opts.memory_limit / 1024 ** 3:.1f} GB "
                         "(options.site.memory_limit): split the plan into shorter walls or plan without the site",
                         code="site_too_large", path="options.site.memory_limit")
-    ctx.phase["candidates"] = time.perf_counter() - t0
-    t0 = time.perf_counter()
+    ctx.lap("candidates", t0)
+    t0 = ctx.clock()
     reach = reach_sets(arm, platform, cands.poses, poses)
     if ctx.given:
         # a candidate serves a brick type only when it reaches every slot of a given pallet of it
@@ -160,10 +194,10 @@ def site_context(ctx: SiteContext) -> SiteContext:
     if uncovered.any():
         raise _unreachable_error(layout, arm, platform, cands, poses, np.flatnonzero(uncovered))
 
-    ctx.phase["reach"] = time.perf_counter() - t0
+    ctx.lap("reach", t0)
     report(ctx.progress, "site: stations", 2, 5)
     ctx.ref = _outside_reference(plan, cands)
-    t0 = time.perf_counter()
+    t0 = ctx.clock()
     ctx.loc, ctx.posts = site_localiser(plan, layout, robot, opts, cands, reach, ctx.warnings)
-    ctx.phase["reflectors"] = time.perf_counter() - t0
+    ctx.lap("reflectors", t0)
     return ctx

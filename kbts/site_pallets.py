@@ -60,6 +60,7 @@ class SitePallets:
         for k, got in enumerate(lay_sets):
             self.stop_of[got] = k
         self.walls_before: dict[int, list] = {}  # stop k -> the walls as built before it (built_walls)
+        self.walls_key: dict[int, tuple] = {}  # stop k -> those walls' geometry (world_key)
         self.at_stop: set[str] = set()  # set down and taken away while the vehicle stands at its stop
         self.arm_seen: dict[tuple[int, str], tuple] = {}  # (stop, brick type) -> the arm placing them
 
@@ -68,11 +69,24 @@ class SitePallets:
         """(n,) bool: laid before stop k (one (n,) array at a time, not one per stop)."""
         return self.stop_of < k
 
-    def world_before(self, k: int, extra: Sequence[SiteObject]) -> SiteMap:
-        """``world_at(laid_before(k), extra)``, the stop's built walls worked out once."""
+    def _walls(self, k: int) -> list:
+        """The walls as built before stop k (built_walls), worked out once per stop."""
         if k not in self.walls_before:
             self.walls_before[k] = built_walls(self.ctx.plan, self.ctx.layout, self.laid_before(k))
-        return self.ctx.world_with(self.walls_before[k], extra)
+            self.walls_key[k] = tuple((o.id, o.polygon.tobytes(), o.height) for o in self.walls_before[k])
+        return self.walls_before[k]
+
+    def world_before(self, k: int, extra: Sequence[SiteObject]) -> SiteMap:
+        """``world_at(laid_before(k), extra)``, the stop's built walls worked out once."""
+        return self.ctx.world_with(self._walls(k), extra)
+
+    def world_key(self, k: int, pallets: Sequence[PlacedPallet]) -> tuple:
+        """What ``world_before(k, objs(pallets))`` is made of, in order (the walls as built
+        before stop k, then the auto pallets' footprints; not the pallets' ids, which no
+        answer about the world depends on): equal keys, equal worlds."""
+        self._walls(k)
+        return self.walls_key[k], tuple((p.x, p.y, p.yaw, p.type.length, p.type.width) for p in pallets
+                                        if p not in self.ctx.given_pallets)
 
     def alive(self, k: int, all_: bool = False) -> list[PlacedPallet]:
         """Pallets on site around stop k (for driving: without those set down at the stop)."""
@@ -100,8 +114,13 @@ class SitePallets:
             return True
         a, c = self.stops[k_from + self.off], self.stops[k_to + self.off]
         present = {p.id: p for p in self.alive(max(k_from, 0)) + self.alive(k_to) + extra}
-        world = self.world_before(k_to, self.objs(present.values()))
-        return drivable(world, a, c, self.ctx.ref)
+        # the same drive in the same world is asked again in the plans the collision repair
+        # rebuilds (and for each pallet weighed at a stop): answered once
+        key = (np.asarray(a, float).tobytes(), np.asarray(c, float).tobytes(), self.world_key(k_to, list(present.values())))
+        memo = self.ctx.memo.setdefault("drive", {})
+        if key not in memo:
+            memo[key] = drivable(self.world_before(k_to, self.objs(present.values())), a, c, self.ctx.ref)
+        return memo[key]
 
     # choosing the pallet of each pick -----------------------------------------------------
     def continue_leftover(self, p: PlacedPallet, k: int) -> None:
@@ -122,8 +141,15 @@ class SitePallets:
         """Where the arm is placing stop k's bricks of type t (kbts.pallet_place.arm_points),
         worked out once for every pallet weighed there."""
         if (k, t) not in self.arm_seen:
-            robot = self.ctx.robot
-            self.arm_seen[(k, t)] = arm_points(robot.arm, robot.platform, self.st_poses[k], self.work_of(k, t))
+            # the same stop laying the same bricks in the plans the collision repair rebuilds:
+            # worked out once per plan_site_work
+            work = self.work_of(k, t)
+            key = (np.asarray(self.st_poses[k], float).tobytes(), work.tobytes(), work.shape)
+            memo = self.ctx.memo.setdefault("arm", {})
+            if key not in memo:
+                robot = self.ctx.robot
+                memo[key] = arm_points(robot.arm, robot.platform, self.st_poses[k], work)
+            self.arm_seen[(k, t)] = memo[key]
         return self.arm_seen[(k, t)]
 
     def keep_for(self, p: PlacedPallet, k: int) -> bool:
@@ -153,7 +179,8 @@ class SitePallets:
         """The pallet stop k picks its next brick of type t from."""
         ctx, given_pallets, life, stock = self.ctx, self.ctx.given_pallets, self.life, self.stock
         for p in self.pallets:
-            if p.brick != t or stock.remaining(p.id) <= 0:
+            # a pallet taken away before the last stop is never picked from again (cheapest test first)
+            if p.brick != t or life[p.id][1] < k - 1 or stock.remaining(p.id) <= 0:
                 continue
             if life[p.id][1] >= k:
                 if self.reachable_slots(k, p)[stock.peek(p.id)]:
@@ -192,7 +219,8 @@ class SitePallets:
         clear = mount_clearance(ctx.layout, ctx.plan, robot, st_poses[k], catalog.brick(t).length, ctx.brick_h[t])
         p, stays = _place_pallet(k, t, catalog, st_poses, self.st_side, ctx.footprint, ctx.base_map,
                                  self.alive(k, True), robot.arm, robot.platform, ctx.brick_h[t], len(self.pallets) + 1,
-                                 drivable_with, work=work, robot=robot, mount_clear=clear)
+                                 drivable_with, work=work, robot=robot, mount_clear=clear,
+                                 arm_at=self.arm_at(k, t) if len(work) else None)
         self._add(p, k)
         if not stays:
             self.at_stop.add(p.id)

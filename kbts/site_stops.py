@@ -6,7 +6,6 @@ then the search over them (:func:`kbts.station_search.optimise_stations`). Reads
 from __future__ import annotations
 
 import logging
-import time
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -58,9 +57,9 @@ class StopChoice:
 def stop_bound(ctx: SiteContext) -> StopBound:
     """The lower bound with access counted, lift by lift (:func:`lift_cover_bound`)."""
     sb = StopBound(ctx, ctx.layout, lower=ctx.lower, lower_stretch=ctx.lower)
-    t0 = time.perf_counter()
+    t0 = ctx.clock()
     sb.lower, sb.bound_how = lift_cover_bound(ctx.layout, ctx.reach, ctx.opts.bound_seconds, restrict=sb.accessible)
-    ctx.phase["bound"] = time.perf_counter() - t0
+    ctx.lap("bound", t0)
     sb.base_warnings = list(ctx.warnings)
     return sb
 
@@ -87,7 +86,7 @@ def choose_stops(ctx: SiteContext, sb: StopBound) -> StopChoice:
     """Stations (greedy, then the search); ``sb`` updated where the lift order falls back or
     the build-order MILP raises the bound."""
     layout, opts, reach, cands = ctx.layout, ctx.opts, ctx.reach, ctx.cands
-    t0 = time.perf_counter()
+    t0 = ctx.clock()
     trace: list = []
     try:
         try:
@@ -109,8 +108,8 @@ def choose_stops(ctx: SiteContext, sb: StopBound) -> StopChoice:
         if ctx.loc is None or exc.code != "unreachable_bricks":
             raise
         raise _unlocalisable(ctx, exc) from None
-    ctx.phase["stations"] = time.perf_counter() - t0
-    t0 = time.perf_counter()
+    ctx.lap("stations", t0)
+    t0 = ctx.clock()
     report(ctx.progress, "site: stations (optimising)", 2, 5)
     info: dict = {"time_capped": False, "eliminated": 0, "elimination_tries": 0}
     if opts.optimise_seconds > 0 and len(greedy[0]) > sb.lower:
@@ -119,7 +118,7 @@ def choose_stops(ctx: SiteContext, sb: StopBound) -> StopChoice:
                                         info=info)
     else:
         best, tried = greedy, 0
-    ctx.phase["optimise"] = time.perf_counter() - t0
+    ctx.lap("optimise", t0)
     if info.get("order_bound", 0) > sb.lower:  # the build-order MILP of a small site (kbts.station_order)
         sb.lower, sb.bound_how = info["order_bound"], info["order_bound_by"]
     if info["time_capped"]:

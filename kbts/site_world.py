@@ -30,11 +30,20 @@ def static_objects(plan, margin: float = WALL_MARGIN) -> list[SiteObject]:
 
 
 def _free_components(site: SiteMap, yaw: float, frame) -> list:
+    """The free configuration space's components at ``yaw`` inside ``frame``, worked out once
+    per site map, yaw and frame (a map does not change once built; the union of every
+    C-obstacle is the costly part, and the access checks ask the same map again and again)."""
     from motion.visibility import c_obstacles
 
-    obst = shapely.union_all([shapely.Polygon(p) for p in c_obstacles(site, yaw)])
-    free = frame.difference(obst)
-    return [g for g in getattr(free, "geoms", [free]) if g.area > 0]
+    key = (round(float(yaw), 12), tuple(frame.bounds))
+    cache = site.__dict__.setdefault("_free_components_cache", {})
+    if key not in cache:
+        obst = shapely.union_all([shapely.Polygon(p) for p in c_obstacles(site, yaw)])
+        free = frame.difference(obst)
+        if len(cache) > 16:
+            cache.clear()
+        cache[key] = [g for g in getattr(free, "geoms", [free]) if g.area > 0]
+    return cache[key]
 
 
 def connected_to(site: SiteMap, ref: np.ndarray, poses: np.ndarray) -> np.ndarray:
@@ -94,27 +103,44 @@ def drivable(site: SiteMap, a: np.ndarray, c: np.ndarray, ref: np.ndarray | None
     return ref is not None and bool(connected_to(site, np.asarray(ref, float), np.array([a, c])).all())
 
 
+def _wall_rows(plan, layout) -> list[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]]:
+    """Per wall of the plan: its bricks' rows (ascending), their centres along the wall from its
+    start [m], half their longer side [m] and their tops [m]; worked out once per layout and
+    plan (built_walls runs for every world the station search asks about)."""
+    cache = layout.__dict__.setdefault("_built_wall_rows", {})
+    key = id(plan)
+    b = layout.bricks
+    if key not in cache or cache[key][0] is not plan or cache[key][1] is not b:
+        rows = []
+        for w in plan.walls:
+            idx = np.flatnonzero(b.wall == w.id)
+            ux, uy = w.direction
+            rows.append((idx, (b.x[idx] - w.start[0]) * ux + (b.y[idx] - w.start[1]) * uy,
+                         np.maximum(b.along[idx], b.across[idx]) / 2, b.z[idx] + b.height[idx] / 2))
+        cache.clear()
+        cache[key] = (plan, b, rows)
+    return cache[key][2]
+
+
 def built_walls(plan, layout, laid: np.ndarray, margin: float = WALL_MARGIN) -> list[SiteObject]:
     """The walls as far as they are built: per wall, the along-wall intervals covered by laid
     bricks (any course) as footprints inflated by ``margin`` [m] (ids: the wall id, then
     ``<id>#2``, ...). Unbuilt stretches are free for the vehicle."""
-    b = layout.bricks
     out: list[SiteObject] = []
     laid = np.asarray(laid, bool)
-    for w in plan.walls:
-        m = laid & (b.wall == w.id)
+    for w, (idx, a_w, half_w, top_w) in zip(plan.walls, _wall_rows(plan, layout)):
+        m = laid[idx]
         if not m.any():
             continue
         ux, uy = w.direction
-        a = (b.x[m] - w.start[0]) * ux + (b.y[m] - w.start[1]) * uy
-        half = np.maximum(b.along[m], b.across[m]) / 2
+        a, half = a_w[m], half_w[m]
         order = np.argsort(a - half, kind="stable")
         lo, hi = (a - half)[order], (a + half)[order]
         reach = np.maximum.accumulate(hi)  # the merged interval's end so far
         new = np.r_[True, lo[1:] > reach[:-1] + 1e-3]  # a gap before this one: a new interval
         starts = np.flatnonzero(new)
         ends = np.r_[starts[1:], len(lo)] - 1
-        top = float(np.max(b.z[m] + b.height[m] / 2))  # [m] as built so far
+        top = float(np.max(top_w[m]))  # [m] as built so far
         for k, (lo_k, hi_k) in enumerate(zip(lo[starts], reach[ends])):
             p0 = (w.start[0] + ux * lo_k, w.start[1] + uy * lo_k)
             p1 = (w.start[0] + ux * hi_k, w.start[1] + uy * hi_k)

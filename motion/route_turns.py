@@ -122,12 +122,17 @@ def _components(site: SiteMap, yaw: float) -> list:
 def turn_free_zone(site: SiteMap):
     """Points (a shapely geometry) where a turn on the spot is free: the footprint's
     circumscribed disc, 1 cm larger, touches nothing (conservative). The zone this module's
-    turns are planned in (and :func:`kbts.site_world.connected_to` counts on)."""
+    turns are planned in (and :func:`kbts.site_world.connected_to` counts on). Worked out once
+    per site map (a map does not change once built; the buffered union is costly)."""
     import shapely
 
-    raw = shapely.union_all([shapely.Polygon(pc.polygon) for pc in site.pieces])
-    frame = _frame(site)
-    return frame.difference(raw.buffer(site.footprint.radius + 0.01)) if not raw.is_empty else frame
+    zone = site.__dict__.get("_turn_free_zone")
+    if zone is None:
+        raw = shapely.union_all([shapely.Polygon(pc.polygon) for pc in site.pieces])
+        frame = _frame(site)
+        zone = frame.difference(raw.buffer(site.footprint.radius + 0.01)) if not raw.is_empty else frame
+        site.__dict__["_turn_free_zone"] = zone
+    return zone
 
 
 def _two_turns(site: SiteMap, s: np.ndarray, g: np.ndarray, time_limit: float, restarts: int,

@@ -33,6 +33,8 @@ from scipy.sparse.csgraph import dijkstra
 from motion.site_map import SiteMap, box_corners, convex_hull_2d
 
 EPS_INTERIOR = 1e-7  # [m] segments may come this close inside a C-obstacle (grazing = free)
+HULL_CACHE = 50_000  # C-obstacle hulls kept ((piece, footprint offsets) -> hull; some 30 MB at most)
+_HULLS: dict[tuple, np.ndarray] = {}
 
 
 @dataclass(frozen=True)
@@ -52,10 +54,19 @@ def c_obstacles(site: SiteMap, yaw: float, pad: float = 0.0) -> list[np.ndarray]
         return cache[key]
     hl, hw = site.footprint.half_extents
     offsets = box_corners(0.0, 0.0, 2 * (hl + pad), 2 * (hw + pad), yaw)
+    # the same piece at the same yaw has the same C-obstacle in every map (the site planner builds
+    # a map per world as built, and most pieces repeat): each hull worked out once
+    okey = offsets.tobytes()
+    if len(_HULLS) > HULL_CACHE:
+        _HULLS.clear()
     out = []
     for pc in site.pieces:
-        pts = (pc.polygon[:, None, :] + offsets[None, :, :]).reshape(-1, 2)
-        out.append(convex_hull_2d(pts))
+        hkey = (pc.polygon.tobytes(), pc.polygon.shape, okey)
+        hull = _HULLS.get(hkey)
+        if hull is None:
+            pts = (pc.polygon[:, None, :] + offsets[None, :, :]).reshape(-1, 2)
+            hull = _HULLS[hkey] = convex_hull_2d(pts)
+        out.append(hull)
     if len(cache) > 16:
         cache.clear()
     cache[key] = out
