@@ -64,7 +64,8 @@ the plan (:mod:`kbts.site_build`, §6-7), then the arm check and its repair roun
    (:mod:`kbts.site_repair`: to another stop of the plan, the brick it touches laid later, or a
    new stop after its own), and pallets, routes and the check are redone, up to
    ``COLLISION_REPAIRS`` rounds; what still collides is a warning or (``collisions: "error"``)
-   an error naming the bricks. ``station_search.seconds``: wall time per phase.
+   an error naming the bricks. ``station_search.phase_time_s``: wall time per phase, ``phase_cpu_s``: CPU time
+   per phase (``pallets_routes.*`` its parts).
 
 Lower bound on the stop count (:func:`kbts.stations.cover_lower_bound`): the minimum set cover
 of the bricks by the candidates' reach (HiGHS MILP, its dual bound when time runs out; above

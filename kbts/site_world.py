@@ -33,12 +33,12 @@ def _free_components(site: SiteMap, yaw: float, frame) -> list:
     """The free configuration space's components at ``yaw`` inside ``frame``, worked out once
     per site map, yaw and frame (a map does not change once built; the union of every
     C-obstacle is the costly part, and the access checks ask the same map again and again)."""
-    from motion.visibility import c_obstacles
+    from motion.visibility import c_obstacle_polygons
 
     key = (round(float(yaw), 12), tuple(frame.bounds))
     cache = site.__dict__.setdefault("_free_components_cache", {})
     if key not in cache:
-        obst = shapely.union_all([shapely.Polygon(p) for p in c_obstacles(site, yaw)])
+        obst = shapely.union_all(c_obstacle_polygons(site, yaw))
         free = frame.difference(obst)
         if len(cache) > 16:
             cache.clear()

@@ -112,9 +112,9 @@ def _components(site: SiteMap, yaw: float) -> list:
     """Connected components (shapely polygons) of the free configuration space at ``yaw``."""
     import shapely
 
-    from motion.visibility import c_obstacles
+    from motion.visibility import c_obstacle_polygons
 
-    obst = shapely.union_all([shapely.Polygon(p) for p in c_obstacles(site, float(yaw))])
+    obst = shapely.union_all(c_obstacle_polygons(site, float(yaw)))
     free = _frame(site).difference(obst)
     return [c for c in getattr(free, "geoms", [free]) if c.area > 0]
 
@@ -187,13 +187,13 @@ def turn_zone(site: SiteMap, s: Sequence[float], g: Sequence[float]):
     free. Built from the exact C-obstacles of :mod:`motion.visibility`."""
     import shapely
 
-    from motion.visibility import c_obstacles
+    from motion.visibility import c_obstacle_polygons
 
     xmin, ymin, xmax, ymax = site.bounds
     frame = shapely.box(xmin - 10, ymin - 10, xmax + 10, ymax + 10)
 
     def component(pose):
-        obst = shapely.union_all([shapely.Polygon(p) for p in c_obstacles(site, float(pose[2]))])
+        obst = shapely.union_all(c_obstacle_polygons(site, float(pose[2])))
         free = frame.difference(obst)
         pt = shapely.Point(pose[0], pose[1])
         return next((c for c in getattr(free, "geoms", [free]) if c.covers(pt)), None)

@@ -34,7 +34,7 @@ from motion.site_map import SiteMap, box_corners, convex_hull_2d
 
 EPS_INTERIOR = 1e-7  # [m] segments may come this close inside a C-obstacle (grazing = free)
 HULL_CACHE = 50_000  # C-obstacle hulls kept ((piece, footprint offsets) -> hull; some 30 MB at most)
-_HULLS: dict[tuple, np.ndarray] = {}
+_HULLS: dict[tuple, list] = {}  # (piece, offsets) -> [hull, shapely polygon or None]
 
 
 @dataclass(frozen=True)
@@ -48,6 +48,22 @@ class VisibilityPath:
 def c_obstacles(site: SiteMap, yaw: float, pad: float = 0.0) -> list[np.ndarray]:
     """Convex C-obstacles (CCW (k, 2) [m]) of the footprint at ``yaw`` [rad], the footprint
     grown by ``pad`` [m] on every side."""
+    return [e[0] for e in _c_obstacle_entries(site, yaw, pad)]
+
+
+def c_obstacle_polygons(site: SiteMap, yaw: float, pad: float = 0.0) -> list:
+    """:func:`c_obstacles` as shapely polygons (each made once per hull: shapely geometries do
+    not change, so maps sharing a piece share its polygon)."""
+    out = []
+    for e in _c_obstacle_entries(site, yaw, pad):
+        if e[1] is None:
+            e[1] = shapely.Polygon(e[0])
+        out.append(e[1])
+    return out
+
+
+def _c_obstacle_entries(site: SiteMap, yaw: float, pad: float) -> list[list]:
+    """[hull, its shapely polygon or None] per piece of ``site``, cached per map and yaw."""
     key = (round(float(yaw), 12), round(float(pad), 12))
     cache = site.__dict__.setdefault("_c_obstacles_cache", {})
     if key in cache:
@@ -62,11 +78,11 @@ def c_obstacles(site: SiteMap, yaw: float, pad: float = 0.0) -> list[np.ndarray]
     out = []
     for pc in site.pieces:
         hkey = (pc.polygon.tobytes(), pc.polygon.shape, okey)
-        hull = _HULLS.get(hkey)
-        if hull is None:
+        entry = _HULLS.get(hkey)
+        if entry is None:
             pts = (pc.polygon[:, None, :] + offsets[None, :, :]).reshape(-1, 2)
-            hull = _HULLS[hkey] = convex_hull_2d(pts)
-        out.append(hull)
+            entry = _HULLS[hkey] = [convex_hull_2d(pts), None]
+        out.append(entry)
     if len(cache) > 16:
         cache.clear()
     cache[key] = out
