@@ -184,7 +184,7 @@ def bench_examples(names: list[str], regions: bool = False) -> None:
         sp = plan_site_work(plan, layout, cat, robot)
         dt, dc = time.perf_counter() - t0, time.process_time() - c0
         se, sc = sp.search, sp.schedule
-        phases[name] = se.get("phase_time_s", {})
+        phases[name] = se.get("phase_cpu_s", {})
         lift = layout.bricks.lift if layout.bricks.lift is not None else np.ones(len(layout.bricks), int)
         row_of = {str(i): k for k, i in enumerate(layout.bricks.id)}
         cross = sum(len({int(lift[row_of[str(i)]]) for i in st.bricks}) > 1 for st in sp.stations)
@@ -210,7 +210,7 @@ def bench_examples(names: list[str], regions: bool = False) -> None:
           "boundary), wall (wall by wall), cone (the stops keep the supports; the schedule lays no brick on the "
           "day a lower-lift item it rests on was laid)")
     keys = sorted({k for v in phases.values() for k in v})
-    print("  wall seconds per phase: " + ", ".join(keys))
+    print("  CPU seconds per phase (pallets_routes.*: its parts): " + ", ".join(keys))
     for name, v in phases.items():
         print(f"  {name:>13}: " + " ".join(f"{v.get(k, 0.0):6.1f}" for k in keys))
 

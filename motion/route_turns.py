@@ -112,9 +112,9 @@ def _components(site: SiteMap, yaw: float) -> list:
     """Connected components (shapely polygons) of the free configuration space at ``yaw``."""
     import shapely
 
-    from motion.visibility import c_obstacles
+    from motion.visibility import c_obstacle_polygons
 
-    obst = shapely.union_all([shapely.Polygon(p) for p in c_obstacles(site, float(yaw))])
+    obst = shapely.union_all(c_obstacle_polygons(site, float(yaw)))
     free = _frame(site).difference(obst)
     return [c for c in getattr(free, "geoms", [free]) if c.area > 0]
 
@@ -122,12 +122,17 @@ def _components(site: SiteMap, yaw: float) -> list:
 def turn_free_zone(site: SiteMap):
     """Points (a shapely geometry) where a turn on the spot is free: the footprint's
     circumscribed disc, 1 cm larger, touches nothing (conservative). The zone this module's
-    turns are planned in (and :func:`kbts.site_world.connected_to` counts on)."""
+    turns are planned in (and :func:`kbts.site_world.connected_to` counts on). Worked out once
+    per site map (a map does not change once built; the buffered union is costly)."""
     import shapely
 
-    raw = shapely.union_all([shapely.Polygon(pc.polygon) for pc in site.pieces])
-    frame = _frame(site)
-    return frame.difference(raw.buffer(site.footprint.radius + 0.01)) if not raw.is_empty else frame
+    zone = site.__dict__.get("_turn_free_zone")
+    if zone is None:
+        raw = shapely.union_all([shapely.Polygon(pc.polygon) for pc in site.pieces])
+        frame = _frame(site)
+        zone = frame.difference(raw.buffer(site.footprint.radius + 0.01)) if not raw.is_empty else frame
+        site.__dict__["_turn_free_zone"] = zone
+    return zone
 
 
 def _two_turns(site: SiteMap, s: np.ndarray, g: np.ndarray, time_limit: float, restarts: int,
@@ -182,13 +187,13 @@ def turn_zone(site: SiteMap, s: Sequence[float], g: Sequence[float]):
     free. Built from the exact C-obstacles of :mod:`motion.visibility`."""
     import shapely
 
-    from motion.visibility import c_obstacles
+    from motion.visibility import c_obstacle_polygons
 
     xmin, ymin, xmax, ymax = site.bounds
     frame = shapely.box(xmin - 10, ymin - 10, xmax + 10, ymax + 10)
 
     def component(pose):
-        obst = shapely.union_all([shapely.Polygon(p) for p in c_obstacles(site, float(pose[2]))])
+        obst = shapely.union_all(c_obstacle_polygons(site, float(pose[2])))
         free = frame.difference(obst)
         pt = shapely.Point(pose[0], pose[1])
         return next((c for c in getattr(free, "geoms", [free]) if c.covers(pt)), None)

@@ -33,6 +33,8 @@ from scipy.sparse.csgraph import dijkstra
 from motion.site_map import SiteMap, box_corners, convex_hull_2d
 
 EPS_INTERIOR = 1e-7  # [m] segments may come this close inside a C-obstacle (grazing = free)
+HULL_CACHE = 50_000  # C-obstacle hulls kept ((piece, footprint offsets) -> hull; some 30 MB at most)
+_HULLS: dict[tuple, list] = {}  # (piece, offsets) -> [hull, shapely polygon or None]
 
 
 @dataclass(frozen=True)
@@ -46,16 +48,41 @@ class VisibilityPath:
 def c_obstacles(site: SiteMap, yaw: float, pad: float = 0.0) -> list[np.ndarray]:
     """Convex C-obstacles (CCW (k, 2) [m]) of the footprint at ``yaw`` [rad], the footprint
     grown by ``pad`` [m] on every side."""
+    return [e[0] for e in _c_obstacle_entries(site, yaw, pad)]
+
+
+def c_obstacle_polygons(site: SiteMap, yaw: float, pad: float = 0.0) -> list:
+    """:func:`c_obstacles` as shapely polygons (each made once per hull: shapely geometries do
+    not change, so maps sharing a piece share its polygon)."""
+    out = []
+    for e in _c_obstacle_entries(site, yaw, pad):
+        if e[1] is None:
+            e[1] = shapely.Polygon(e[0])
+        out.append(e[1])
+    return out
+
+
+def _c_obstacle_entries(site: SiteMap, yaw: float, pad: float) -> list[list]:
+    """[hull, its shapely polygon or None] per piece of ``site``, cached per map and yaw."""
     key = (round(float(yaw), 12), round(float(pad), 12))
     cache = site.__dict__.setdefault("_c_obstacles_cache", {})
     if key in cache:
         return cache[key]
     hl, hw = site.footprint.half_extents
     offsets = box_corners(0.0, 0.0, 2 * (hl + pad), 2 * (hw + pad), yaw)
+    # the same piece at the same yaw has the same C-obstacle in every map (the site planner builds
+    # a map per world as built, and most pieces repeat): each hull worked out once
+    okey = offsets.tobytes()
+    if len(_HULLS) > HULL_CACHE:
+        _HULLS.clear()
     out = []
     for pc in site.pieces:
-        pts = (pc.polygon[:, None, :] + offsets[None, :, :]).reshape(-1, 2)
-        out.append(convex_hull_2d(pts))
+        hkey = (pc.polygon.tobytes(), pc.polygon.shape, okey)
+        entry = _HULLS.get(hkey)
+        if entry is None:
+            pts = (pc.polygon[:, None, :] + offsets[None, :, :]).reshape(-1, 2)
+            entry = _HULLS[hkey] = [convex_hull_2d(pts), None]
+        out.append(entry)
     if len(cache) > 16:
         cache.clear()
     cache[key] = out
