@@ -54,7 +54,7 @@ PICK_PARAMS = ("gripper_opening", "gripper_force", "pick_offset", "approach_heig
 MORTAR_PARAMS = ("mortar_pass_length", "mortar_pass_speed", "mortar_open_time", "trajectory_mortar",
                  "cartesian_acceleration")
 PLACE_PARAMS = ("place_offset", "approach_height", "approach_speed", "place_distance", "place_speed",
-                "clearance_band",
+                "clearance_band", "place_turn_limit",
                 "retract_height", "retract_speed", "cartesian_acceleration", "trajectory_transfer",
                 "trajectory_approach", "trajectory_place", "trajectory_retract", "transfer_speed_fraction",
                 "transfer_acceleration_fraction", "gripper_opening")
@@ -74,7 +74,7 @@ CYCLE_RULE_PARAMS = ("approach_height", "retract_height", "approach_speed", "ret
                      "transfer_acceleration_fraction", "mortar_pass_length", "mortar_pass_speed", "pick_offset",
                      "place_offset", *(f"trajectory_{p}" for p in CYCLE_TRAJECTORIES))
 # ... and what it takes when a rule sets it (else these defaults; documents written before them)
-CYCLE_OPTIONAL = {"clearance_band": None, "grip_overlap": 0.0}
+CYCLE_OPTIONAL = {"clearance_band": None, "grip_overlap": 0.0, "place_turn_limit": None}
 
 
 def cycle_params(tp: TechnologyParameters, base: CycleParams = CycleParams()) -> CycleParams:
@@ -126,6 +126,7 @@ def _cycle_params(v: dict, base: CycleParams) -> CycleParams:
                    transfer_acceleration=float(x["transfer_acceleration_fraction"]),
                    transfer_method=TRANSFER_METHOD[x["trajectory_transfer"]],
                    clearance_band=_band(x), grip_overlap=float(x["grip_overlap"]),
+                   place_turn_limit=None if x["place_turn_limit"] is None else float(x["place_turn_limit"]),
                    pick_offset=tuple(float(c) for c in x["pick_offset"]),
                    place_offset=tuple(float(c) for c in x["place_offset"]))
 

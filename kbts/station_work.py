@@ -51,6 +51,7 @@ def station_work(robot, st, layout, picks: dict, params_of, index_of: dict | Non
     """The :class:`StationWork` of station ``st`` of a site plan; ``picks``: brick index -> the
     site plan's :class:`kbts.site_types.Pick`; ``params_of``: :class:`kbts.program.ParameterSets`;
     ``index_of``: :func:`brick_index` of the layout (made here when not given)."""
+    from kbts.pallet_slots import deal_station
     from kbts.program_order import order_station
 
     b = layout.bricks
@@ -64,6 +65,7 @@ def station_work(robot, st, layout, picks: dict, params_of, index_of: dict | Non
         cyc = params_of(idx[0]).cycle
         order = order_station(robot, (st.x, st.y, st.yaw), idx, pk, layout, cyc.band,
                               None if mount is None else tuple(mount.station), cyc.mortar_pass_length)
+        order = deal_station(robot, (st.x, st.y, st.yaw), order, layout, cyc, mount)  # rule pallet-slot-shortest-transfers
     return StationWork(st.id, mount, order, tuple(st.bricks), tuple(pk))
 
 

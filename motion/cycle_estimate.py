@@ -97,14 +97,18 @@ def stop_params(params):
                    clearance_band=None)
 
 
-def band_top_joints(arm: Arm, T, params) -> np.ndarray:
+def band_top_joints(arm: Arm, T, params, pick_T=None) -> np.ndarray:
     """(5,) the joints at the top of the clearance band above tool pose ``T`` (4, 4), the
-    half-turn that :func:`motion.pickplace.brick_cycle` chooses: where a cycle placing at ``T``
-    ends and the next one starts from."""
+    half-turn that :func:`motion.pickplace.brick_cycle` chooses (given the cycle's ``pick_T``
+    under ``params.place_turn_limit``): where a cycle placing at ``T`` ends and the next one
+    starts from."""
     from motion.pickplace import _choose, _lift
 
     band = params.band
-    return arm.inverse(_lift(_choose(arm, np.asarray(T, float), params, (band,)), band))
+    ref = None
+    if pick_T is not None and params.place_turn_limit is not None:
+        ref = _choose(arm, np.asarray(pick_T, float), params, (params.approach_height, params.retract_height))
+    return arm.inverse(_lift(_choose(arm, np.asarray(T, float), params, (band,), ref=ref), band))
 
 
 def blend_ratios(arm: Arm, cases) -> dict[str, float]:
@@ -157,7 +161,7 @@ def blended_cycle_times(arm: Arm, pick_T, place_T, params, start_q=None, chain: 
     cases = []
     for i in good[sample]:
         if chain and i > 0:
-            q0 = band_top_joints(arm, place_T[i - 1], params)
+            q0 = band_top_joints(arm, place_T[i - 1], params, pick_T[i - 1])
         else:
             q0 = None if start_q is None else np.asarray(start_q, float)
         cases.append((pick_T[i], place_T[i], q0, {k: v[i] for k, v in ct.phases.items()}, params))

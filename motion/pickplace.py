@@ -90,6 +90,12 @@ class CycleParams:
     grip_time: float = 0.4  # [s]
     release_time: float = 0.3  # [s]
     symmetric_brick: bool = True  # flip poses by pi about the vertical to minimise |theta5|
+    # [rad] the held brick turns at most this much about the vertical between grip and release
+    # where a half turn of the place allows it (technology rule place_turn_limit; None: each pose
+    # on its own takes the half turn of the smaller |theta5|). The tool's error in the site frame
+    # at the grip (the localisation's offset t) comes back at the release turned by that angle:
+    # the brick lands |(I - R) t| = 2 |t| sin(turn / 2) off, 0 without a turn, 2 |t| after half a turn
+    place_turn_limit: float | None = None
     support_dt: float = 0.01  # [s] Cartesian support-point interval
     dt: float = DEFAULT_DT  # [s] servo period
     # tool point relative to the brick's centre, brick frame (x along its length, z up) [m]:
@@ -127,6 +133,9 @@ class CycleParams:
             raise ProfileError("settle_height must be below approach_height", path="settle_height")
         if not 0 < self.transfer_speed <= 1:
             raise ProfileError("transfer_speed must be in (0, 1]", path="transfer_speed")
+        if self.place_turn_limit is not None and not (_finite(self.place_turn_limit) and self.place_turn_limit >= 0):
+            raise ProfileError(f"place_turn_limit must be >= 0 and finite, got {self.place_turn_limit}",
+                               path="place_turn_limit")
         if self.transfer_acceleration is not None and not 0 < self.transfer_acceleration <= 1:
             raise ProfileError("transfer_acceleration must be in (0, 1]", path="transfer_acceleration")
         for name in ("linear", "retract"):
@@ -228,10 +237,28 @@ def _flip(T: np.ndarray) -> np.ndarray:
     return F
 
 
-def _choose(arm: Arm, T: np.ndarray, params: CycleParams, lifts=()) -> np.ndarray:
-    """T or its flip, whichever is reachable (also lifted by ``lifts``) with the smaller |theta5|."""
+def tool_yaw(T: np.ndarray) -> np.ndarray:
+    """[rad] the yaw of the brick held at tool pose(s) ``T`` (..., 4, 4) (gripper vertical,
+    :meth:`motion.arm.Arm.brick_tool_pose`; a flip adds pi)."""
+    T = np.asarray(T, float)
+    return np.arctan2(-T[..., 1, 2], -T[..., 0, 2])
+
+
+def _turn(T: np.ndarray, ref: np.ndarray | None) -> np.ndarray:
+    """[rad] |yaw(T) - yaw(ref)| wrapped into [0, pi] (0 without ``ref``)."""
+    if ref is None:
+        return np.zeros(np.shape(T)[:-2])
+    d = tool_yaw(T) - tool_yaw(ref)
+    return np.abs(np.remainder(d + np.pi, 2 * np.pi) - np.pi)
+
+
+def _choose(arm: Arm, T: np.ndarray, params: CycleParams, lifts=(), ref: np.ndarray | None = None) -> np.ndarray:
+    """T or its flip, whichever is reachable (also lifted by ``lifts``) with the smaller |theta5|;
+    with ``ref`` (the pick's chosen tool pose) and ``params.place_turn_limit``, a flip that keeps
+    the held brick's turn from ``ref`` within the limit comes first."""
     cands = [T, _flip(T)] if params.symmetric_brick else [T]
-    best, best_cost, err = None, math.inf, None
+    limit = params.place_turn_limit
+    best, best_cost, err = None, (math.inf, math.inf), None
     for C in cands:
         try:
             q = arm.inverse(C)
@@ -240,8 +267,9 @@ def _choose(arm: Arm, T: np.ndarray, params: CycleParams, lifts=()) -> np.ndarra
         except UnreachableError as exc:
             err = exc
             continue
-        if abs(q[4]) < best_cost:
-            best, best_cost = C, abs(q[4])
+        over = 0.0 if ref is None or limit is None else float(_turn(C, ref) > limit + 1e-9)
+        if (over, abs(q[4])) < best_cost:
+            best, best_cost = C, (over, abs(q[4]))
     if best is None:
         raise err  # type: ignore[misc]
     return best
@@ -278,7 +306,7 @@ def brick_cycle(arm: Arm, pick_T, place_T, params: CycleParams = CycleParams(), 
     params.validate()
     pick = _choose(arm, np.asarray(pick_T, dtype=float), params, (params.approach_height, params.retract_height))
     place = _choose(arm, np.asarray(place_T, dtype=float), params,
-                    (params.approach_height, params.retract_height, params.settle_height))
+                    (params.approach_height, params.retract_height, params.settle_height), ref=pick)
     lin = params.linear
     slow = CartesianLimits(v=params.placement_speed, a=lin.a, j=lin.j, omega=lin.omega, alpha=lin.alpha, zeta=lin.zeta)
     mortar = CartesianLimits(v=params.mortar_speed, a=lin.a, j=lin.j, omega=lin.omega, alpha=lin.alpha, zeta=lin.zeta)
@@ -416,8 +444,10 @@ def _flip_batch(T: np.ndarray) -> np.ndarray:
     return F
 
 
-def _choose_batch(arm: Arm, T: np.ndarray, params: CycleParams, lifts) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Vectorised :func:`_choose`: (poses (N,4,4), q (N,5), ok (N,))."""
+def _choose_batch(arm: Arm, T: np.ndarray, params: CycleParams, lifts,
+                  ref: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Vectorised :func:`_choose` (``ref`` (N, 4, 4) the picks' chosen poses): (poses (N,4,4),
+    q (N,5), ok (N,))."""
     def reach(C):
         q, ok = arm.inverse_batch(C)
         for dz in lifts:
@@ -430,7 +460,12 @@ def _choose_batch(arm: Arm, T: np.ndarray, params: CycleParams, lifts) -> tuple[
         return T, q, ok
     F = _flip_batch(T)
     qf, okf = reach(F)
-    use_f = okf & (~ok | (np.abs(qf[:, 4]) < np.abs(q[:, 4])))
+    smaller = np.abs(qf[:, 4]) < np.abs(q[:, 4])
+    if ref is not None and params.place_turn_limit is not None:
+        lim = params.place_turn_limit + 1e-9
+        over, over_f = _turn(T, ref) > lim, _turn(F, ref) > lim
+        smaller = np.where(over == over_f, smaller, over & ~over_f)
+    use_f = okf & (~ok | smaller)
     return np.where(use_f[:, None, None], F, T), np.where(use_f[:, None], qf, q), ok | okf
 
 
@@ -456,7 +491,7 @@ def cycle_times(arm: Arm, pick_T, place_T, params: CycleParams = CycleParams(), 
     N = pick_T.shape[0]
     ah, rh, sh = params.approach_height, params.retract_height, params.settle_height
     pick, q_pick, ok_p = _choose_batch(arm, pick_T, params, (ah, rh))
-    place, q_place, ok_l = _choose_batch(arm, place_T, params, (ah, rh, sh))
+    place, q_place, ok_l = _choose_batch(arm, place_T, params, (ah, rh, sh), ref=pick)
     ok = ok_p & ok_l
     lin = params.linear
     slow = CartesianLimits(v=params.placement_speed, a=lin.a, j=lin.j, omega=lin.omega, alpha=lin.alpha, zeta=lin.zeta)

@@ -43,6 +43,19 @@ rules:
     parameters:
       clearance_band: 0.08         # [m]
       grip_overlap: 0.005          # [m]
+  - id: place-turn-least
+    name: Turn the held brick least between grip and release
+    source: >-
+      Issue 18: the vehicle's localisation error t (a few tenths of a millimetre to 2 mm at a
+      stop) is in the tool's pose at the grip and again at the release; the brick, gripped t
+      off, comes back turned with the gripper, and lands |(I - R) t| = 2 |t| sin(turn / 2) off:
+      nothing without a turn, 2 |t| after a half turn. A brick is symmetric under a half turn
+      about the vertical, so of the place pose's two half turns the one that turns the held
+      brick at most 90 deg from its pallet yaw is taken where the arm reaches it (the wrist
+      roll, the fastest joint, takes up the difference). Measured on the garden wall: bricks
+      turned ~180 deg between pallet and wall landed 1.09 mm off on average, 0.30 mm otherwise.
+    parameters:
+      place_turn_limit: 1.5708     # [rad] at most a quarter turn
   - id: gripper-clearance
     name: Gripper opens wider than the brick
     source: >-

@@ -59,6 +59,7 @@ _PARAM_SPECS: dict[str, tuple[str, str]] = {
     "gripper_clearance": ("m", "nonneg"),
     "clearance_band": ("m", "positive"),
     "grip_overlap": ("m", "nonneg"),
+    "place_turn_limit": ("rad", "nonneg"),
     "grip_friction_coefficient": ("", "positive"),
     "grip_safety_factor": ("", "at_least_one"),
     "payload_reference_mass": ("kg", "positive"),
@@ -140,6 +141,7 @@ class TechnologyParameters:
     mortar_open_time: Param  # [s] longest time between mortar and placement
     clearance_band: Param  # [m] straight lines above pick and place when blending (None: approach_height)
     grip_overlap: Param  # [m] the gripper starts closing this far above the pick
+    place_turn_limit: Param  # [rad] the held brick's largest turn between grip and release (None: no limit)
     trajectory_transfer: Param  # "ptp" | "gear" | "blend" ("joint" = "ptp")
     trajectory_mortar: Param
     trajectory_approach: Param
@@ -349,6 +351,7 @@ def resolve_rules(catalog: Catalog, brick_id: str, mortar_id: str) -> Technology
         mortar_open_time=open_time,
         clearance_band=optional("clearance_band", None),
         grip_overlap=optional("grip_overlap", 0.0),
+        place_turn_limit=optional("place_turn_limit", None),
         **{f"trajectory_{p}": base(f"trajectory_{p}") for p in PHASES},
     )
 
