@@ -34,8 +34,12 @@ masonry: what pallet and applicator choices can still give with the stations as 
 
 before: pallets at the first admissible spot (reach only), the applicator on the description's
 default mount at every station, the arm waiting for levelling; after: the KBTS's choices
-(``pallet-spot-shortest-transfers``, ``applicator-mount-shortest-transfers``) and the levelling
-overlap. Both run the same plan through ``wallbuilder simulate``'s path (plan, program, MuJoCo
+(``pallet-spot-shortest-transfers``, ``applicator-mount-shortest-transfers``,
+``pallet-slot-shortest-transfers``: which slot of a pallet layer feeds which brick, and the
+technology rule ``place-turn-least``: the held brick turns at most a quarter turn between grip
+and release, so the localisation offset at the grip cancels at the release instead of doubling)
+and the levelling overlap. Each run also prints the placement error of the bricks turned more
+and less than 90 deg. Both run the same plan through ``wallbuilder simulate``'s path (plan, program, MuJoCo
 with the control core at 1 kHz). Prints bricks per hour (cycles alone / the whole run with
 drives, localisation and levelling), cycle mean and p95, the time-optimal bound and the ratio,
 the accuracy figures and the phase breakdown.
@@ -48,6 +52,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 import time
 from dataclasses import replace
@@ -106,10 +111,46 @@ def run(label: str, plan, catalog, robot, opts: SimOptions, reach_only: bool) ->
     print(f"  placement error p95 [mm]              {doc['placement_error_mm']['p95']:.3f}   (<= 2)")
     print(f"  simulated {doc['sim_time_s']:.0f} s; planning {t_plan:.1f} s, simulation {t_sim:.0f} s wall")
     print("  phases [s]: " + ", ".join(f"{k} {v['mean_s']:.2f}" for k, v in doc["cycle_phases"].items()))
+    print("  placement by the held brick's turn between grip and release (rule place-turn-least): "
+          + turn_split(out.program, robot, doc))
     for st in doc["stations"]:
         extra = {k: st[k] for k in ("levelling_s", "arm_premove_s") if k in st}
         print(f"  station {st['id']}: {st.get('bricks', 0)} bricks {json.dumps(extra)}")
     return doc
+
+
+def turn_split(program, robot, doc) -> str:
+    """Placement error [mm] (mean, count) of the bricks whose held brick turned more than 90 deg
+    between grip and release and of the others: a localisation offset t lands a brick
+    2 |t| sin(turn / 2) off (:mod:`motion.pickplace`, ``place_turn_limit``)."""
+    from kbts.applicator import to_arm_frame
+    from kbts.program import Pick, Place
+    from motion.pickplace import _choose, tool_target
+
+    stations = {t.station: t.pose for t in program.tasks if t.task == "localize"}
+    picks = {t.brick: t for t in program.tasks if isinstance(t, Pick)}
+    places = {t.brick: t for t in program.tasks if isinstance(t, Place)}
+    arm, pl = robot.arm, robot.platform
+    groups: dict[bool, list[float]] = {True: [], False: []}
+    for r in doc["bricks"]:
+        if not r.get("placed") or r["id"] not in picks:
+            continue
+        pk, pc = picks[r["id"]], places[r["id"]]
+        cyc = pc.parameters.cycle
+        pose = stations[r["station"]]
+        a = to_arm_frame(pl, pose, np.array([pk.pose]))[0]
+        b = to_arm_frame(pl, pose, np.array([pc.pose]))[0]
+        try:
+            P = _choose(arm, arm.brick_tool_pose(*tool_target(tuple(a), cyc.pick_offset)), cyc,
+                        (cyc.approach_height, cyc.retract_height))
+            L = _choose(arm, arm.brick_tool_pose(*tool_target(tuple(b), cyc.place_offset)), cyc,
+                        (cyc.approach_height, cyc.retract_height, cyc.settle_height), ref=P)
+        except Exception:  # noqa: BLE001 (a pose the cycle reached another way: not counted)
+            continue
+        turn = abs(math.remainder(math.atan2(-L[1, 2], -L[0, 2]) - math.atan2(-P[1, 2], -P[0, 2]), 2 * math.pi))
+        groups[turn > math.pi / 2 + 1e-6].append(float(r["error_mm"]))
+    return ", ".join(f"{'over' if k else 'within'} 90 deg: {np.mean(v):.3f} mm mean ({len(v)} bricks)"
+                     for k, v in groups.items() if v)
 
 
 TARGET = 300.0  # [bricks/h] issue 18
