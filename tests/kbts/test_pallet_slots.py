@@ -138,3 +138,14 @@ def test_the_program_lays_the_dealt_slots_top_layer_first_and_names_the_rule(gar
             layer = [sl // per_layer[pal] for sl in slots]
             assert layer == sorted(layer)  # a layer emptied before the one below
     assert gained > 0.1  # the garden's pallets lie beside the work: dealing them saves swings
+
+
+def test_the_place_turn_rule_reaches_the_program_and_the_cycle(garden):
+    """Rule place-turn-least sets the place's place_turn_limit (a quarter turn) in the parameter
+    set the program names, and the cycle the simulator runs takes it."""
+    sets = garden.document["parameter_sets"]
+    got = sets["uk-215x102.5x65/m4"]["place"]["place_turn_limit"]
+    assert got["rule"] == "place-turn-least" and got["unit"] == "rad"
+    assert math.isclose(got["value"], math.pi / 2, rel_tol=1e-4)
+    place = next(t for t in garden.program.tasks if t.task == "place")
+    assert math.isclose(place.parameters.cycle.place_turn_limit, got["value"])
