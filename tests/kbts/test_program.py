@@ -71,13 +71,18 @@ def test_every_brick_once_with_its_pallet_slot(out):
     prog = o.document["program"]
     picks = [t for t in prog if t["task"] == "pick"]
     assert sorted(t["brick"] for t in picks) == sorted(b["id"] for b in o.document["bricks"])
-    # each station takes the slots the site plan gave it, in the site plan's order per pallet
-    # (top layer first), whatever order it lays its bricks in
+    # each station takes the slots the site plan gave it, per pallet layer by layer in the site
+    # plan's order (top layer first), whatever order it lays its bricks in; within a layer rule
+    # pallet-slot-shortest-transfers deals them to the bricks (kbts.pallet_slots)
+    per_layer = {p.id: p.type.rows * p.type.columns for p in o.site.pallets}
     for st in o.site.stations:
         planned = [(p.pallet, p.slot) for p in o.site.picks if p.station == st.id]
         taken = [(t["pallet"], t["slot"]) for t in picks if t["station"] == st.id]
         for pallet in {p for p, _ in planned}:
-            assert [s_ for p, s_ in taken if p == pallet] == [s_ for p, s_ in planned if p == pallet]
+            got = [s_ for p, s_ in taken if p == pallet]
+            want = [s_ for p, s_ in planned if p == pallet]
+            assert sorted(got) == sorted(want)
+            assert [s_ // per_layer[pallet] for s_ in got] == [s_ // per_layer[pallet] for s_ in want]
     slots = {p.id: p.slots for p in o.program.pallets}
     for t in picks:  # the pick pose is the slot's
         assert np.allclose(t["pose"], slots[t["pallet"]][t["slot"]], atol=1e-9)

@@ -24,6 +24,7 @@ TOL_HEIGHT = 0.002  # [m] the 25 Hz trace samples the top of the descent (at res
 TOL_SPEED = 0.003  # [m/s] finite differences of the 25 Hz trace on the cruise of the descent
 TOL_CYCLE = 0.02  # [s] per brick: the sampled trajectory rounds each phase up to whole servo periods
 XY_AT_PICK = 0.003  # [m] trace points this close to the slot (x, y) are on the vertical pick line
+REST_SPEED = 0.01  # [m/s] slower between two trace frames: at rest (the top of the pick line)
 N_BRICKS = 2
 
 
@@ -60,9 +61,13 @@ def _pick_line(program, res):
     t_grip = F[first, 0].min()
     near = (np.hypot(F[:, 1] - pick.pose[0], F[:, 2] - pick.pose[1]) < XY_AT_PICK) & (F[:, 0] <= t_grip)
     seg = F[near]
-    height = seg[:, 3].max() - seg[:, 3].min()
     v = -np.diff(seg[:, 3]) / np.diff(seg[:, 0])
-    return height, float(v.max())
+    # the line starts at rest at its top, where the transfer ends; the transfer's last stretch may
+    # come into the XY radius from above (a near-vertical end in joint space): not the line
+    rest = np.flatnonzero(np.abs(v) < REST_SPEED)
+    top = seg[rest[0], 3] if len(rest) else seg[:, 3].max()
+    height = top - seg[:, 3].min()
+    return height, float(v[rest[0]:].max() if len(rest) else v.max())
 
 
 def _expected_cycles(program, robot) -> np.ndarray:
