@@ -24,6 +24,14 @@ the swing's radii (``RADIAL_MARGIN``). The pallet slots are taken in the site pl
 layer first): the k-th brick of a type laid at the station takes the k-th slot its type used
 there.
 
+Place moves over the stop's own courses (issue 17 §3): given the pairs where laying brick a
+would touch brick b of the same stop once b is built (:mod:`kbts.station_contacts`, the
+collision check's probes and FCL), a is laid before b wherever b is not among a's supports
+(directly or through other such pairs) and b is not of an earlier lift; a brick that others
+must wait for is laid by the lowest level of those waiting on it, so it goes in as soon as its
+own supports are laid and the course it would reach through follows. A pair the order cannot
+keep is counted (``place_contacts.left``) and left to the collision check, which names it.
+
 Cycle time: the swings' lengths change little (the pallet slots and the place poses do not move;
 only which place precedes which pick), see ``benchmarks/bench_cycle.py``.
 """
@@ -53,13 +61,17 @@ class StationOrder:
     rule: str
     swings_over_before: tuple[int, int]
     swings_over_after: tuple[int, int]
+    place_contacts: tuple[int, int] = (0, 0)  # (pairs the order avoids, pairs it cannot) of the stop's own bricks
 
     def to_json(self) -> dict:
-        return {"rule": self.rule,
-                "swings_over_built": {"build_order": {"loaded": self.swings_over_before[0],
-                                                      "empty": self.swings_over_before[1]},
-                                      "laid": {"loaded": self.swings_over_after[0],
-                                               "empty": self.swings_over_after[1]}}}
+        d = {"rule": self.rule,
+             "swings_over_built": {"build_order": {"loaded": self.swings_over_before[0],
+                                                   "empty": self.swings_over_before[1]},
+                                   "laid": {"loaded": self.swings_over_after[0],
+                                            "empty": self.swings_over_after[1]}}}
+        if any(self.place_contacts):
+            d["place_contacts"] = {"avoided": self.place_contacts[0], "left": self.place_contacts[1]}
+        return d
 
 
 def _in_way(theta: np.ndarray, radius: np.ndarray, a: np.ndarray, ra: np.ndarray) -> np.ndarray:
@@ -87,11 +99,13 @@ def count_swings_over(order, loaded: np.ndarray, empty: np.ndarray) -> tuple[int
 
 
 def order_station(robot, station, bricks, picks, layout, band: float, mortar: tuple | None,
-                  pass_length: float) -> StationOrder:
+                  pass_length: float, contacts=None) -> StationOrder:
     """The laying order of a station's ``bricks`` (layout indices, build order) with the site
     plan's ``picks`` (same order) from the vehicle at ``station`` (x, y, yaw) (module
     docstring); ``mortar``: the applicator's pose (x, y, z, yaw) in the arm base frame (None:
-    no mortar pass: the build order stays)."""
+    no mortar pass: the build order stays). ``contacts``: pairs (a, b) of positions into
+    ``bricks`` where laying a would touch b built (:func:`kbts.station_contacts.own_contacts`):
+    a is laid before b wherever the supports and the lift allow (:func:`_contact_edges`)."""
     b = layout.bricks
     idx = np.asarray(bricks, int)
     n = len(idx)
@@ -142,6 +156,10 @@ def order_station(robot, station, bricks, picks, layout, band: float, mortar: tu
     lift_i = np.zeros(n, np.int64) if b.lift is None else np.asarray(b.lift, np.int64)[idx]
     far = np.abs(theta - th_m)
     loaded_i, empty_i = loaded.astype(np.int64), empty.astype(np.int64)
+    first, left = _contact_edges(need, contacts or (), lift_i)
+    for a, c in first:
+        need[c].add(a)
+    level = _contact_levels(level, first)
 
     dependents: list[list[int]] = [[] for _ in range(n)]
     for k, s in enumerate(need):
@@ -172,11 +190,15 @@ def order_station(robot, station, bricks, picks, layout, band: float, mortar: tu
     # the same step can cost a loaded swing later (a greedy's myopia), so both are tried
     before = count_swings_over(range(n), loaded, empty)
     order, after_c = list(range(n)), before
+    if first and any(a > c for a, c in first):  # the build order lays a brick over one it must not
+        order, after_c = None, (np.inf, np.inf)
     for cand_order in (greedy(False), greedy(True)):
         if cand_order is not None:
             c = count_swings_over(cand_order, loaded, empty)
             if c < after_c:
                 order, after_c = cand_order, c
+    if order is None:  # no greedy finished (a build order that was not a valid one here): as before
+        order, after_c = list(range(n)), before
     new_bricks = tuple(int(idx[k]) for k in order)
     # re-deal the slots: per type in the site plan's order
     slots: dict[str, list] = {}
@@ -189,4 +211,77 @@ def order_station(robot, station, bricks, picks, layout, band: float, mortar: tu
         p = slots[t][taken[t]]
         taken[t] += 1
         new_picks.append(p)
-    return StationOrder(new_bricks, tuple(new_picks), RULE_ORDER, before, after_c)
+    return StationOrder(new_bricks, tuple(new_picks), RULE_ORDER, before, after_c, (len(first), len(left)))
+
+
+def _contact_edges(need: list[set[int]], contacts, lift: np.ndarray) -> tuple[list, list]:
+    """(edges taken, pairs left) of the contact pairs (a, b) (laying a touches b built): a pair
+    whose b rests on a (through the supports) is kept by any order and dropped; an edge a
+    before b is taken unless b must come before a already (a needs b through the
+    supports or the edges taken: it would close a cycle) or a lies in a later lift than b
+    (the station lays lift by lift). ``need``: each position's prerequisites (not changed)."""
+    pre = [set(s) for s in need]
+    anc = _ancestors(need)
+    taken, left = [], []
+    for a, c in sorted(set((int(a), int(c)) for a, c in contacts)):
+        if a == c or anc[c, a]:  # (c rests on a, directly or not: laid after it anyway)
+            continue
+        if lift[a] > lift[c] or _requires(pre, a, c):
+            left.append((a, c))
+            continue
+        pre[c].add(a)
+        taken.append((a, c))
+    return taken, left
+
+
+def _ancestors(need: list[set[int]]) -> np.ndarray:
+    """(n, n) bool: [i, j] where position i needs j first, directly or through others."""
+    n = len(need)
+    anc = np.zeros((n, n), bool)
+    done = np.zeros(n, bool)
+    for i in range(n):  # depth first, each position once its prerequisites are done
+        stack = [i]
+        while stack:
+            k = stack[-1]
+            if done[k]:
+                stack.pop()
+                continue
+            todo = [j for j in need[k] if not done[j]]
+            if todo:
+                stack.extend(todo)
+                continue
+            for j in need[k]:
+                anc[k, j] = True
+                anc[k] |= anc[j]
+            done[k] = True
+            stack.pop()
+    return anc
+
+
+def _requires(pre: list[set[int]], a: int, c: int) -> bool:
+    """Does position ``a`` need ``c`` first, directly or through others (``pre``)?"""
+    seen = {a}
+    stack = [a]
+    while stack:
+        for j in pre[stack.pop()]:
+            if j == c:
+                return True
+            if j not in seen:
+                seen.add(j)
+                stack.append(j)
+    return False
+
+
+def _contact_levels(level: np.ndarray, edges) -> np.ndarray:
+    """The levels the greedy lays by, with each brick that must precede others (``edges``: a
+    before b) brought down to the lowest level of those waiting on it (transitively): it is
+    laid as soon as it is ready in that level's round, and what waits on it right after."""
+    out = level.copy()
+    changed = bool(edges)
+    while changed:
+        changed = False
+        for a, c in edges:
+            if out[c] < out[a]:
+                out[a] = out[c]
+                changed = True
+    return out

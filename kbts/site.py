@@ -521,7 +521,8 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
         out.pallet_reuse = list(reuse)
         # each stop's mount and laying order, once: the schedule, the collision check and the
         # program run the stop's bricks so (kbts.station_work)
-        out.station_work = plan_station_work(robot, out, layout, ParameterSets(catalog, plan, layout))
+        out.station_work = plan_station_work(robot, out, layout, ParameterSets(catalog, plan, layout),
+                                             the_prober() if opts.collisions != "off" else None)
         out.schedule = plan_schedule(plan, layout, out, robot, opts, catalog)
         phase["pallets_routes"] = phase.get("pallets_routes", 0.0) + time.perf_counter() - t_build
         if opts.collisions != "off":

@@ -5,7 +5,8 @@ The program (:func:`kbts.program.build_program`), the site schedule's cycle time
 (:mod:`kbts.site_schedule`) and the arm collision check (:mod:`kbts.arm_collision`) all run a
 station's bricks the same way: from the applicator on the mount :func:`station_mount` chooses
 (:func:`kbts.applicator.choose_mount`), in the order :func:`kbts.program_order.order_station`
-gives. :func:`plan_station_work` computes that once per station of a site plan
+gives (with the collision check on, laying each brick before the stop's bricks its place move
+would touch: :mod:`kbts.station_contacts`). :func:`plan_station_work` computes that once per station of a site plan
 (:class:`StationWork`, keyed by station id); the site planner keeps it on the plan
 (``SitePlan.station_work``) and the callers take it from there. A :class:`StationWork` records
 the bricks and picks it was worked out for, so a caller given a plan whose station has changed
@@ -47,10 +48,14 @@ def brick_index(layout) -> dict[str, int]:
     return {str(bid): i for i, bid in enumerate(layout.bricks.id)}
 
 
-def station_work(robot, st, layout, picks: dict, params_of, index_of: dict | None = None) -> StationWork:
+def station_work(robot, st, layout, picks: dict, params_of, index_of: dict | None = None,
+                 prober=None) -> StationWork:
     """The :class:`StationWork` of station ``st`` of a site plan; ``picks``: brick index -> the
     site plan's :class:`kbts.site_types.Pick`; ``params_of``: :class:`kbts.program.ParameterSets`;
-    ``index_of``: :func:`brick_index` of the layout (made here when not given)."""
+    ``index_of``: :func:`brick_index` of the layout (made here when not given); ``prober``: a
+    :class:`kbts.arm_probes._Prober` of the plan: the order then lays each brick before the
+    stop's bricks its place move would touch (:func:`kbts.station_contacts.own_contacts`);
+    None: the place moves are not weighed (the collision check is off)."""
     from kbts.program_order import order_station
 
     b = layout.bricks
@@ -58,30 +63,65 @@ def station_work(robot, st, layout, picks: dict, params_of, index_of: dict | Non
     idx = [index_of[bid] for bid in st.bricks]
     pk = [picks[i] for i in idx]
     mount = station_mount(robot, st, pk, b, idx, params_of)
+    pose = (st.x, st.y, st.yaw)
     if not idx:
-        order = order_station(robot, (st.x, st.y, st.yaw), idx, pk, layout, 0.0, None, 0.0)
+        order = order_station(robot, pose, idx, pk, layout, 0.0, None, 0.0)
     else:
         cyc = params_of(idx[0]).cycle
-        order = order_station(robot, (st.x, st.y, st.yaw), idx, pk, layout, cyc.band,
-                              None if mount is None else tuple(mount.station), cyc.mortar_pass_length)
+
+        def ordered(contacts=None):
+            return order_station(robot, pose, idx, pk, layout, cyc.band, None if mount is None else tuple(mount.station),
+                                 cyc.mortar_pass_length, contacts)
+
+        order = ordered() if prober is None else _clear_order(prober, pose, idx, layout, ordered)
     return StationWork(st.id, mount, order, tuple(st.bricks), tuple(pk))
 
 
-def plan_station_work(robot, site_plan, layout, params_of) -> dict[str, StationWork]:
+CONTACT_ROUNDS = 4  # rounds of contact pairs for the bricks an order lays ahead of lower ones
+
+
+def _clear_order(prober, pose, idx, layout, ordered):
+    """The stop's order (``ordered(contacts)``: :func:`kbts.program_order.order_station`) with
+    the pairs of :func:`kbts.station_contacts.own_contacts`: first each brick against the stop's
+    bricks not above it; then, while the order lays some bricks before lower ones
+    (:func:`kbts.station_contacts.early`), the moves that touch those too (a brick laid ahead
+    may stand beside or over a later place), up to ``CONTACT_ROUNDS`` rounds."""
+    from kbts.station_contacts import early, own_contacts
+
+    pairs = set(own_contacts(prober, pose, idx))
+    order = ordered(sorted(pairs))
+    seen = np.zeros(len(idx), bool)
+    for _ in range(CONTACT_ROUNDS):
+        ahead = early(idx, order.bricks, layout) & ~seen
+        if not ahead.any():
+            break
+        seen |= ahead
+        more = set(own_contacts(prober, pose, idx, among=ahead)) - pairs
+        if not more:
+            break
+        pairs |= more
+        order = ordered(sorted(pairs))
+    return order
+
+
+def plan_station_work(robot, site_plan, layout, params_of, prober=None) -> dict[str, StationWork]:
     """Station id -> :class:`StationWork` for every station of ``site_plan`` (all of whose bricks
-    have picks). Raises :class:`kbts.errors.RuleError` as :class:`kbts.program.ParameterSets`."""
+    have picks); ``prober``: as :func:`station_work`. Raises :class:`kbts.errors.RuleError` as
+    :class:`kbts.program.ParameterSets`."""
     picks = {p.brick_index: p for p in site_plan.picks}
     index_of = brick_index(layout)
-    return {st.id: station_work(robot, st, layout, picks, params_of, index_of) for st in site_plan.stations}
+    return {st.id: station_work(robot, st, layout, picks, params_of, index_of, prober) for st in site_plan.stations}
 
 
-def work_of(site_plan, st, robot, layout, picks: dict, params_of, index_of: dict | None = None) -> StationWork:
+def work_of(site_plan, st, robot, layout, picks: dict, params_of, index_of: dict | None = None,
+            prober=None) -> StationWork:
     """Station ``st``'s work as the site planner handed it on (``site_plan.station_work``), or
-    worked out here when the plan carries none for it or the station changed since."""
+    worked out here (with ``prober``: as :func:`station_work`) when the plan carries none for it
+    or the station changed since."""
     got = (getattr(site_plan, "station_work", None) or {}).get(st.id)
     if got is not None and got.fits(st, picks):
         return got
-    return station_work(robot, st, layout, picks, params_of, index_of)
+    return station_work(robot, st, layout, picks, params_of, index_of, prober)
 
 
 def station_mount(robot, st, picks, b, idx, params_of):

@@ -253,7 +253,7 @@ def test_the_cull_of_many_probes_and_boxes_is_fcls_answer_or_more(boxes, caps, h
     import fcl
     import numpy as np
 
-    import kbts.arm_collision as ac
+    import kbts.arm_probes as ac
     from kbts.arm_collision import _box, _capsule, _half, _may_touch, _ProbeShapes
 
     sh = _ProbeShapes([(np.array(c[:3]), np.array(c[3:6]), c[6]) for c in caps], [np.array(c) for c in centres],
@@ -278,6 +278,7 @@ def test_the_cull_changes_no_answer_of_the_whole_check(two_walls, monkeypatch):
     """check_place_moves with the cull (only bricks it does not clear are asked of FCL) finds the
     same contacts, named alike, and counts the same samples as asking FCL for every brick."""
     import kbts.arm_collision as ac
+    import kbts.arm_probes as ap
 
     plan, layout = two_walls
     b = layout.bricks
@@ -286,7 +287,8 @@ def test_the_cull_changes_no_answer_of_the_whole_check(two_walls, monkeypatch):
     pose = dict(x=1.0, y=-0.95, yaw=0.0)
     late = _site([Station("S1", **pose, bricks=a_ids, pallets=()), Station("S2", **pose, bricks=b_ids, pallets=())])
     culled, n_culled = check_place_moves(plan, layout, late, ROBOT, CAT)
-    monkeypatch.setattr(ac, "_may_touch", lambda *a, **k: True)
+    monkeypatch.setattr(ac, "_may_touch", lambda *a, **k: True)  # the stop's cull (check_place_moves)
+    monkeypatch.setattr(ap, "_may_touch", lambda *a, **k: True)  # each world's (kbts.arm_probes._BoxWorld)
     asked, n_asked = check_place_moves(plan, layout, late, ROBOT, CAT)
     assert culled and [c.to_json() for c in culled] == [c.to_json() for c in asked]
     assert n_culled == n_asked > 0

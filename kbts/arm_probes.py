@@ -1,0 +1,445 @@
+"""A brick's place move as geometry (issue 17 §3), for the collision checks of
+:mod:`kbts.arm_collision` and :mod:`kbts.station_contacts`: the probes and the numpy cull
+before FCL.
+
+What is probed, per brick, at ``SAMPLES`` heights of the place move (the vertical line from
+``approach_height`` above the place pose down to it, the last part of every cycle, where the
+arm works next to the wall): the arm's configuration there (closed-form batch IK, the stop's
+nominal pose), as capsules of radius ``LINK_RADIUS`` along its links O-E, E-G, C-F (the
+pantograph) and G-H (the wrist), a capsule ``GRIPPER_RADIUS`` from the roll flange H down to
+the top of the held brick, and the held brick itself (a box, ``CLEARANCE`` smaller than the
+brick on every side so that its mortar joints with its neighbours are not contacts)
+(:class:`_Prober`, which keeps each (pose, brick) it has solved). The cull
+(:func:`_may_touch`) is conservative: it only clears what FCL cannot find touching (boxes
+grown by ``CULL_EPS``); a :class:`_BoxWorld` keeps its boxes' geometry for it. Site frame [m, rad].
+
+The robot description gives link lengths and masses but no cross-sections, so
+``LINK_RADIUS`` is an assumption of this module.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+
+from kbts.collision_shapes import CLEARANCE, _box, _capsule, _World
+from kbts.reach import arm_base_pose, reach_arm
+
+LINK_RADIUS = 0.04  # [m] assumed half thickness of the arm's links (the description gives none)
+GRIPPER_RADIUS = 0.05  # [m] the wrist and gripper body above the held brick
+DECK_GAP = 0.02  # [m] the vehicle's body ends this far below the arm base
+SAMPLES = (0.0, 0.02, 0.06, 0.15)  # [m] heights above the place pose checked (approach 0.15 m)
+
+CULL_EPS = 1e-3  # [m] the cull's boxes grown by this: FCL's contact tolerance is far below
+FEW_PAIRS = 24  # (probe, box) pairs up to which the exact test runs in plain floats, not numpy
+
+
+@dataclass(frozen=True)
+class _ProbeShapes:
+    """The probes of one place move as plain geometry (site frame [m]) for the cull
+    (:func:`_may_touch`): capsules (a, b, radius) and the held brick's boxes (centres, its
+    shrunk ``size``, turned by ``yaw`` [rad])."""
+
+    caps: list
+    held: list
+    size: tuple
+    yaw: float
+
+    @cached_property
+    def capsule_arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(ends a (3, k), ends b (3, k), radii (k,)) [m] of the capsules (axis-major)."""
+        if not self.caps:
+            return np.zeros((3, 0)), np.zeros((3, 0)), np.zeros(0)
+        return (np.array([a for a, _, _ in self.caps], float).T.copy(),
+                np.array([b for _, b, _ in self.caps], float).T.copy(), np.array([r for _, _, r in self.caps], float))
+
+    @cached_property
+    def probe_boxes(self) -> tuple[np.ndarray, np.ndarray]:
+        """(lo (3, k), hi (3, k)) [m]: each probe's axis-aligned box, the capsules first, then the
+        held brick's boxes (their half diagonal's cube)."""
+        A, B, r = self.capsule_arrays
+        H = np.asarray(self.held, float).reshape(-1, 3).T
+        hr = float(np.sqrt(_half(self.size) @ _half(self.size))) if self.held else 0.0
+        return (np.concatenate([np.minimum(A, B) - r, H - hr], axis=1),
+                np.concatenate([np.maximum(A, B) + r, H + hr], axis=1))
+
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """(lo, hi) [m]: an axis-aligned box holding every probe."""
+        return self._bounds
+
+    @cached_property
+    def _bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        if not self.caps and not self.held:
+            return np.full(3, np.inf), np.full(3, -np.inf)
+        lo, hi = self.probe_boxes
+        return lo.min(axis=1), hi.max(axis=1)
+
+
+def _half(size) -> np.ndarray:
+    """Half extents [m] of an FCL box made by :func:`_box` of ``size``."""
+    return 0.5 * np.array([max(float(v), 1e-4) for v in size])
+
+
+@dataclass(frozen=True, eq=False)
+class _Boxes:
+    """Boxes turned about z only, axis-major for the cull: centres ``c`` (3, m), half extents
+    ``e`` (3, m), yaws (m,), and each one's cube of its half diagonal plus :data:`CULL_EPS`
+    [``lo``, ``hi``] (3, m). Site frame [m, rad]."""
+
+    c: np.ndarray
+    e: np.ndarray
+    yaw: np.ndarray
+    lo: np.ndarray
+    hi: np.ndarray
+
+    @staticmethod
+    def of(c, e, yaw) -> "_Boxes":
+        """From centres ``c`` (m, 3), half extents ``e`` (m, 3) and yaws (m,)."""
+        c = np.asarray(c, float).reshape(-1, 3).T.copy()
+        e = np.asarray(e, float).reshape(-1, 3).T.copy()
+        r = np.sqrt((e * e).sum(axis=0)) + CULL_EPS
+        return _Boxes(c, e, np.asarray(yaw, float).reshape(-1), c - r, c + r)
+
+    def __len__(self) -> int:
+        return len(self.yaw)
+
+    def first(self, m: int) -> "_Boxes":
+        """The first ``m`` boxes (views)."""
+        return _Boxes(self.c[:, :m], self.e[:, :m], self.yaw[:m], self.lo[:, :m], self.hi[:, :m])
+
+    def within(self, lo, hi) -> "_Boxes":
+        """The boxes whose cube overlaps the axis-aligned box [``lo``, ``hi``] [m] (all that can
+        touch anything inside it)."""
+        ok = np.ones(len(self), bool)
+        for d in range(3):
+            ok &= (self.hi[d] >= lo[d]) & (self.lo[d] <= hi[d])
+        k = np.flatnonzero(ok)
+        return _Boxes(self.c[:, k], self.e[:, k], self.yaw[k], self.lo[:, k], self.hi[:, k])
+
+    @staticmethod
+    def join(parts: list) -> "_Boxes":
+        return _Boxes(*(np.concatenate([getattr(p, f) for p in parts], axis=-1) for f in ("c", "e", "yaw", "lo", "hi")))
+
+
+def _capsule_meets_box(a, b, r: float, c, e, yaw: float) -> bool:
+    """May the capsule a-b of radius ``r`` touch the box at ``c`` of half extents ``e`` turned by
+    ``yaw``? The slab test of the segment against the box grown by ``r`` and :data:`CULL_EPS`
+    (conservative). Site frame [m, rad]."""
+    cy, sy = math.cos(yaw), math.sin(yaw)
+    ax, ay, az = float(a[0] - c[0]), float(a[1] - c[1]), float(a[2] - c[2])
+    bx, by, bz = float(b[0] - c[0]), float(b[1] - c[1]), float(b[2] - c[2])
+    pa = (cy * ax + sy * ay, -sy * ax + cy * ay, az)
+    pb = (cy * bx + sy * by, -sy * bx + cy * by, bz)
+    tmin, tmax = 0.0, 1.0
+    for d in range(3):
+        H = float(e[d]) + r + CULL_EPS
+        dd = pb[d] - pa[d]
+        if abs(dd) < 1e-12:
+            if abs(pa[d]) > H:
+                return False
+            continue
+        t1, t2 = (-H - pa[d]) / dd, (H - pa[d]) / dd
+        tmin, tmax = max(tmin, min(t1, t2)), min(tmax, max(t1, t2))
+    return tmin <= tmax
+
+
+def _boxes_meet(h, hc: float, hs: float, dx, dy, dz, ex, ey, ez, cy, sy):
+    """The separating-axis test of two boxes turned about z (the held brick's half extents ``h``
+    turned to (``hc``, ``hs``); the other's ``ex, ey, ez`` turned to (``cy``, ``sy``); the
+    centres ``dx, dy, dz`` apart; numpy arrays), grown by :data:`CULL_EPS`: False where an axis
+    separates them."""
+    sep = abs(dz) > h[2] + ez + CULL_EPS
+    for ux, uy in ((hc, hs), (-hs, hc)):  # the held brick's axes
+        rb = ex * abs(ux * cy + uy * sy) + ey * abs(-ux * sy + uy * cy)
+        ra = h[0] * abs(ux * hc + uy * hs) + h[1] * abs(-ux * hs + uy * hc)
+        sep = sep | (abs(dx * ux + dy * uy) > ra + rb + CULL_EPS)
+    for ej, (ux, uy) in ((ex, (cy, sy)), (ey, (-sy, cy))):  # the other box's axes (its radius: e_x, e_y)
+        ra = h[0] * abs(ux * hc + uy * hs) + h[1] * abs(-ux * hs + uy * hc)
+        sep = sep | (abs(dx * ux + dy * uy) > ra + ej + CULL_EPS)
+    return ~sep
+
+
+def _box_meets_box(h, hc: float, hs: float, dx: float, dy: float, dz: float, ex: float, ey: float, ez: float,
+                   cy: float, sy: float) -> bool:
+    """:func:`_boxes_meet` for one pair in floats, stopping at the first axis that separates."""
+    if abs(dz) > h[2] + ez + CULL_EPS:
+        return False
+    for ux, uy in ((hc, hs), (-hs, hc)):  # the held brick's axes
+        rb = ex * abs(ux * cy + uy * sy) + ey * abs(-ux * sy + uy * cy)
+        ra = h[0] * abs(ux * hc + uy * hs) + h[1] * abs(-ux * hs + uy * hc)
+        if abs(dx * ux + dy * uy) > ra + rb + CULL_EPS:
+            return False
+    for ej, ux, uy in ((ex, cy, sy), (ey, -sy, cy)):  # the other box's axes
+        ra = h[0] * abs(ux * hc + uy * hs) + h[1] * abs(-ux * hs + uy * hc)
+        if abs(dx * ux + dy * uy) > ra + ej + CULL_EPS:
+            return False
+    return True
+
+
+def _may_touch(sh: _ProbeShapes, c, e=None, yaw=None) -> bool:
+    """False only when none of the probes ``sh`` can touch any of the boxes (:class:`_Boxes`
+    ``c``, or centres ``c`` (m, 3), half extents ``e`` (m, 3), yaw ``yaw`` (m,), site frame [m,
+    rad]): a conservative and exact-enough cull in numpy before FCL. A box is taken as the cube
+    of its half diagonal (plus :data:`CULL_EPS`) and kept only where it overlaps a probe's own
+    axis-aligned box; those (probe, box) pairs are then tested: a capsule against the box grown
+    by its radius and :data:`CULL_EPS` (slab test), the held brick's box by the separating axes
+    of two boxes turned about z. True means: ask FCL."""
+    boxes = c if isinstance(c, _Boxes) else _Boxes.of(c, e, yaw)
+    if len(boxes) == 0 or (not sh.caps and not sh.held):
+        return False
+    boxes = boxes.within(*sh.bounds())  # near all the probes first: the pairs' arrays stay small
+    if len(boxes) == 0:
+        return False
+    pi, mi = _probe_box_pairs(sh, boxes)
+    if not len(pi):
+        return False
+    A, B, r = sh.capsule_arrays
+    kc = len(r)
+    cap = pi < kc
+    c, ee, yw = boxes.c, boxes.e, boxes.yaw
+    if cap.any():
+        ki, bi = pi[cap], mi[cap]
+        if len(ki) <= FEW_PAIRS:
+            if any(_capsule_meets_box(A[:, p], B[:, p], float(r[p]), c[:, q], ee[:, q], float(yw[q]))
+                   for p, q in zip(ki.tolist(), bi.tolist())):
+                return True
+        elif np.any(_capsules_meet(A, B, r, ki, boxes, bi)):
+            return True
+    if (~cap).any():
+        ki, bi = pi[~cap] - kc, mi[~cap]
+        h = _half(sh.size)
+        hc, hs = math.cos(sh.yaw), math.sin(sh.yaw)
+        Hc = np.asarray(sh.held, float).reshape(-1, 3)
+        if len(ki) <= FEW_PAIRS:
+            h = tuple(float(v) for v in h)
+            for p, q in zip(ki.tolist(), bi.tolist()):
+                cq = c[:, q]
+                if _box_meets_box(h, hc, hs, float(cq[0] - Hc[p, 0]), float(cq[1] - Hc[p, 1]), float(cq[2] - Hc[p, 2]),
+                               float(ee[0, q]), float(ee[1, q]), float(ee[2, q]), math.cos(float(yw[q])),
+                               math.sin(float(yw[q]))):
+                    return True
+        elif np.any(_held_meets(sh, ki, boxes, bi)):
+            return True
+    return False
+
+
+def _probe_box_pairs(sh: _ProbeShapes, boxes: "_Boxes") -> tuple[np.ndarray, np.ndarray]:
+    """(probe, box) index pairs whose axis-aligned boxes overlap: the probes' own boxes
+    (:attr:`_ProbeShapes.probe_boxes`: the capsules first, then the held brick's) against each
+    box's cube of its half diagonal plus :data:`CULL_EPS`."""
+    plo, phi = sh.probe_boxes
+    ov = np.ones((plo.shape[1], len(boxes)), bool)
+    for d in range(3):
+        ov &= (boxes.hi[d] >= plo[d][:, None]) & (boxes.lo[d] <= phi[d][:, None])
+    return np.nonzero(ov)
+
+
+def _capsules_meet(A, B, r, ki, boxes: "_Boxes", bi) -> np.ndarray:
+    """(k,) bool: may capsule ``ki[t]`` (ends ``A``, ``B`` (3, *), radii ``r``) touch box
+    ``bi[t]`` of ``boxes``? The slab test of :func:`_capsule_meets_box` over the pairs in
+    numpy (conservative). Site frame [m, rad]."""
+    c, ee, yw = boxes.c, boxes.e, boxes.yaw
+    cy, sy = np.cos(yw[bi]), np.sin(yw[bi])
+    a = [A[d, ki] - c[d, bi] for d in range(3)]
+    b = [B[d, ki] - c[d, bi] for d in range(3)]
+    pa = (cy * a[0] + sy * a[1], -sy * a[0] + cy * a[1], a[2])  # into the boxes' frames
+    pb = (cy * b[0] + sy * b[1], -sy * b[0] + cy * b[1], b[2])
+    tmin, tmax = np.zeros(len(ki)), np.ones(len(ki))
+    inside = np.ones(len(ki), bool)
+    for d in range(3):
+        H = ee[d, bi] + r[ki] + CULL_EPS
+        dd = pb[d] - pa[d]
+        flat = np.abs(dd) < 1e-12
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t1 = np.where(flat, -np.inf, (-H - pa[d]) / np.where(flat, 1.0, dd))
+            t2 = np.where(flat, np.inf, (H - pa[d]) / np.where(flat, 1.0, dd))
+        inside &= ~flat | (np.abs(pa[d]) <= H)
+        tmin = np.maximum(tmin, np.minimum(t1, t2))
+        tmax = np.minimum(tmax, np.maximum(t1, t2))
+    return inside & (tmin <= tmax)
+
+
+def _held_meets(sh: "_ProbeShapes", ki, boxes: "_Boxes", bi) -> np.ndarray:
+    """(k,) bool: may the held brick's box ``ki[t]`` of ``sh`` touch box ``bi[t]`` of
+    ``boxes``? (:func:`_boxes_meet` over the pairs.)"""
+    c, ee, yw = boxes.c, boxes.e, boxes.yaw
+    Hc = np.asarray(sh.held, float).reshape(-1, 3)
+    return _boxes_meet(_half(sh.size), math.cos(sh.yaw), math.sin(sh.yaw), c[0, bi] - Hc[ki, 0], c[1, bi] - Hc[ki, 1],
+                       c[2, bi] - Hc[ki, 2], ee[0, bi], ee[1, bi], ee[2, bi], np.cos(yw[bi]), np.sin(yw[bi]))
+
+
+class _BoxWorld(_World):
+    """A :class:`_World` of boxes turned about z only (bricks, lintels, the vehicle, pallets, the
+    applicator) that also keeps their geometry for the cull (:class:`_Boxes`), so that a place
+    move's probes are culled against it (:func:`_may_touch`) before any FCL object is made for
+    them (:meth:`_Prober.first_hit_at`): a world the cull clears cannot be touched."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self._geo: list = []  # (centre (3,), half extents (3,), yaw) per box [m, rad]
+        self._arrays: _Boxes | None = None
+
+    def add_box(self, size, center, yaw: float, name: str) -> None:
+        """A box of ``size`` [m] at ``center`` [m] turned by ``yaw`` [rad] (:func:`_box`)."""
+        super().add_box(size, center, yaw, name)
+        self._geo.append((np.asarray(center, float), _half(size), float(yaw)))
+        self._arrays = None
+
+    def add(self, obj, geom, name: str) -> None:
+        raise TypeError("a _BoxWorld holds boxes whose geometry it knows: use add_box")
+
+    def boxes(self) -> _Boxes:
+        """Its boxes for the cull (made again only after a box was added)."""
+        if self._arrays is None:
+            g = self._geo
+            self._arrays = _Boxes.of([x[0] for x in g], [x[1] for x in g], [x[2] for x in g])
+        return self._arrays
+
+    def may_touch(self, shapes: "_ProbeShapes") -> bool:
+        """False only when no probe of ``shapes`` can touch a box of this world (:func:`_may_touch`)."""
+        return bool(self._geo) and _may_touch(shapes, self.boxes())
+
+
+class _Prober:
+    """The place move of one brick from one stop as FCL probes (module docstring)."""
+
+    def __init__(self, plan, layout, robot) -> None:
+        self.b = layout.bricks
+        self.arm, self.platform = robot.arm, robot.platform
+        self.iarm = reach_arm(self.arm, self.platform)
+        self.deck_z = float(self.platform.arm_base[2]) - DECK_GAP
+        self.wall_yaw = {w.id: float(w.yaw) for w in plan.walls}
+        self._cache: dict = {}
+
+    def size(self, i: int) -> tuple[float, float, float]:
+        b = self.b
+        return (float(b.along[i]) - 2 * CLEARANCE, float(b.across[i]) - 2 * CLEARANCE,
+                float(b.height[i]) - 2 * CLEARANCE)
+
+    def brick_geometry(self, i: int) -> tuple:
+        """(size, centre, yaw) [m, rad] of brick i's box (``CLEARANCE`` smaller)."""
+        b = self.b
+        return self.size(i), (b.x[i], b.y[i], b.z[i]), self.wall_yaw[str(b.wall[i])]
+
+    def brick_box(self, i: int):
+        return _box(*self.brick_geometry(i))
+
+    def vehicle_geometry(self, pose) -> tuple:
+        """(size, centre, yaw) [m, rad] of the vehicle's body at ``pose`` (x, y, yaw)."""
+        return ((self.platform.length, self.platform.width, self.deck_z), (pose[0], pose[1], self.deck_z / 2),
+                pose[2])
+
+    def vehicle(self, pose) -> tuple:
+        return _box(*self.vehicle_geometry(pose))
+
+    def geometry(self, pose, i: int) -> tuple[list, _ProbeShapes, int, list]:
+        """(probes as (kind, parameters, part, height [m]), the same as :class:`_ProbeShapes`,
+        samples, (lo, hi) [m] of the probes' points) of brick i's place move from the vehicle
+        pose (x, y, yaw); solved once per (pose, brick) and kept (the site planner checks a
+        plan's moves again after a repair, most from the same stops)."""
+        key = (tuple(float(v) for v in pose), int(i))
+        got = self._cache.get(key)
+        if got is None:
+            self.solve(pose, [i])
+            got = self._cache[key]
+        return got
+
+    def solve(self, pose, bricks) -> None:
+        """Solve and keep (:meth:`geometry`) the place moves of ``bricks`` (layout indices) from
+        the vehicle pose (x, y, yaw) not solved yet: one batch IK and one batch of linkage
+        points for them all."""
+        p = tuple(float(v) for v in pose)
+        idx = np.array(list(dict.fromkeys(int(i) for i in bricks if (p, int(i)) not in self._cache)), int)
+        if not len(idx):
+            return
+        b, arm = self.b, self.arm
+        base = arm_base_pose(self.platform, np.array([pose], float))[0]
+        c, s = math.cos(base[3]), math.sin(base[3])
+        rot = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+        dx, dy = b.x[idx] - base[0], b.y[idx] - base[1]
+        lx, ly = c * dx + s * dy, -s * dx + c * dy
+        lz = b.z[idx] - base[2]
+        lyaw = [arm.brick_yaw_for(float(x), float(y), float(w - base[3])) for x, y, w in zip(lx, ly, b.yaw[idx])]
+        ns = len(SAMPLES)
+        X = np.array([[x, y, z + h, w] for x, y, z, w in zip(lx, ly, lz, lyaw) for h in SAMPLES], float)
+        q, ok = self.iarm.inverse_batch(arm.brick_tool_pose_batch(X))
+        good = np.flatnonzero(ok)
+        pts = {k: v @ rot.T + base[:3] for k, v in arm.linkage_points_batch(q[good]).items()}
+        row = dict(zip(good.tolist(), range(len(good))))
+        for n_i, i in enumerate(idx.tolist()):
+            size = self.size(i)
+            yaw = self.wall_yaw[str(b.wall[i])]
+            items: list = []
+            n = 0
+            caps: list = []  # (a, b, radius) of the capsule probes, site frame [m] (the cull, _may_touch)
+            heldc: list = []  # centres of the held brick's boxes [m]
+            extent = [np.array([b.x[i], b.y[i], b.z[i]], float)] * 2  # (lo, hi) [m] of the probes' points
+            for k_h, h in enumerate(SAMPLES):
+                r_ = row.get(n_i * ns + k_h)
+                if r_ is None:
+                    continue
+                n += 1
+                w = {k: v[r_] for k, v in pts.items() if k != "D"}
+                allp = np.array(list(w.values()))
+                extent = [np.minimum(extent[0], allp.min(axis=0)), np.maximum(extent[1], allp.max(axis=0))]
+                top = w["P"] + np.array([0.0, 0.0, size[2] / 2 + CLEARANCE + GRIPPER_RADIUS])
+                centre = (float(b.x[i]), float(b.y[i]), float(b.z[i] + h))
+                for a_, b_, r, part in ((w["O"], w["E"], LINK_RADIUS, "link O-E"),
+                                        (w["E"], w["G"], LINK_RADIUS, "link E-G"),
+                                        (w["C"], w["F"], LINK_RADIUS, "link C-F"), (w["G"], w["H"], LINK_RADIUS, "wrist"),
+                                        (w["H"], top, GRIPPER_RADIUS, "gripper")):
+                    items.append(("capsule", (a_, b_, r), part, float(h)))
+                    caps.append((a_, b_, r))
+                items.append(("box", (size, centre, yaw), "held brick", float(h)))
+                heldc.append(centre)
+            self._cache[(p, i)] = (items, _ProbeShapes(caps, heldc, size, yaw), n, extent)
+
+    def probes(self, pose, i: int) -> tuple["_World", dict, int]:
+        """(probes, geometry id -> (part, height [m]), samples) of brick i's place move from
+        the vehicle pose (x, y, yaw)."""
+        items, self.shapes, n, self.extent = self.geometry(pose, i)
+        return self.fcl_probes(items) + (n,)
+
+    @staticmethod
+    def fcl_probe(item) -> tuple:
+        """(FCL object, its geometry) of one probe ``item`` (kind, parameters, part, height)."""
+        return _capsule(*item[1]) if item[0] == "capsule" else _box(*item[1])
+
+    @staticmethod
+    def fcl_probes(items) -> tuple["_World", dict]:
+        """The FCL world of probes ``items`` (:meth:`geometry`) and geometry id -> (part, height)."""
+        probes = _World()
+        part_of: dict[int, tuple[str, float]] = {}
+        for item in items:
+            obj, geom = _Prober.fcl_probe(item)
+            part, h = item[2], item[3]
+            probes.add(obj, geom, part)
+            part_of[id(geom)] = (part, h)
+        return probes, part_of
+
+    def first_hit_at(self, pose, i: int, worlds) -> tuple[tuple[str, float] | None, int]:
+        """(:meth:`first_hit` of brick i's place move from ``pose`` against ``worlds``, samples);
+        no FCL probes are made when every world is empty or, for a :class:`_BoxWorld`, cleared
+        by the cull (nothing to touch)."""
+        items, self.shapes, n, self.extent = self.geometry(pose, i)
+        # a world of known boxes the cull clears cannot be touched: left out (first_hit
+        # reports the first contact in the order of ``worlds``, so the answer is the same)
+        live = [w for w in worlds if w.keep and (not isinstance(w, _BoxWorld) or w.may_touch(self.shapes))]
+        if not live:
+            return None, n
+        probes, part_of = self.fcl_probes(items)
+        return self.first_hit(probes, part_of, live), n
+
+    @staticmethod
+    def first_hit(probes: "_World", part_of: dict, worlds) -> tuple[str, float] | None:
+        """(what touches what, height [m]) of the first contact with any of ``worlds``, or None."""
+        for world in worlds:
+            for g_probe, g_world in probes.hits(world, limit=8):
+                part, h = part_of[g_probe]
+                what = world.names[g_world]
+                if part == "link O-E" and what == "vehicle":  # the column stands on the deck
+                    continue
+                return f"{part} touches {what}", h
+        return None
