@@ -122,7 +122,7 @@ def deal_slots(robot, station, order: StationOrder, layout, band: float, mortar,
         dealt, after, moved = picks, before, 0
     n = len(picks)
     return DealtOrder(order.bricks, tuple(dealt), order.rule, order.swings_over_before, order.swings_over_after,
-                      RULE_SLOTS, before / n, after / n, moved)
+                      order.place_contacts, RULE_SLOTS, before / n, after / n, moved)
 
 
 def deal_station(robot, station, order: StationOrder, layout, cyc, mount) -> StationOrder:

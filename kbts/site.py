@@ -145,6 +145,8 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
             probers.append(_Prober(plan, layout, robot))
         return probers[0]
 
+    ctx.prober = prober if opts.collisions != "off" else None
+
     def build(seq, sets, lintel_at) -> SitePlan:  # §5-8
         return _check(ctx, build_site_plan(ctx, sb, seq, sets, lintel_at, choice.search, route_time_limit), prober)
 

@@ -90,7 +90,8 @@ def _station_work(ctx: SiteContext, out: SitePlan) -> dict:
     for st in out.stations:
         key = (st.id, st.x, st.y, st.yaw, tuple(st.bricks), tuple(picks[index_of[bid]] for bid in st.bricks))
         if key not in memo:
-            memo[key] = station_work(ctx.robot, st, ctx.layout, picks, ctx.memo["params"], index_of)
+            memo[key] = station_work(ctx.robot, st, ctx.layout, picks, ctx.memo["params"], index_of,
+                                     None if ctx.prober is None else ctx.prober())
         work[st.id] = memo[key]
     return work
 

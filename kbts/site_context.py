@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
-from typing import Sequence
+from typing import Callable, Sequence
 
 import numpy as np
 from scipy.sparse import csr_matrix
@@ -59,6 +59,9 @@ class SiteContext:
     ref: np.ndarray | None = None  # a pose on the open site (access is judged from it)
     loc: object = None  # kbts.site_localization.Localiser, or None: not checked
     posts: np.ndarray | None = None  # (K, 3) proposed reflector posts [m]
+    # the plan's kbts.arm_probes._Prober (made on first use), or None: the collision check is off;
+    # the stops' laying order weighs the place moves with it (kbts.station_work)
+    prober: Callable[[], object] | None = None
     # answers that depend only on the geometry asked about, kept across the plans built for the
     # collision repair (kbts.site_pallets.SitePallets.drive_ok, kbts.site_build's routes)
     memo: dict = field(default_factory=dict)
