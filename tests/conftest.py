@@ -56,12 +56,23 @@ def data_dir() -> Path:
 
 # Modules that take minutes (measured with --durations on the 2-core CI machine), slowest first.
 # Under pytest-xdist (`make test`: -n 2 --dist loadfile, each module on one worker) they are
-# handed out first, so that the other worker is not left idle at the end while one of them
-# runs; a serial run keeps pytest's order. Only the order changes: nothing is skipped.
+# handed out first, longest first, so that the other worker is not left idle at the end while
+# one of them runs; a serial run keeps pytest's order. Only the order changes: nothing is skipped.
+# (Session 7, --durations=0 under load 16, summed per module; refresh when a module grows.)
 FIRST_UNDER_XDIST = (
-    "tests/kbts/test_program.py",       # plans the whole house site
-    "tests/service/test_batch_cli.py",  # wallbuilder batch end to end, in subprocesses
+    "tests/kbts/test_program.py",            # plans the whole house site
+    "tests/service/test_console_daily.py",   # the console in a browser against a live service
+    "tests/service/test_live.py",            # live service and CLI, in subprocesses
+    "tests/service/test_jobs.py",
+    "tests/service/test_console_browser.py",
+    "tests/sim/test_program_rules.py",
+    "tests/kbts/test_header_reveals.py",
     "tests/service/test_batch_render.py",
+    "tests/sim/test_run.py",
+    "tests/service/test_batch_cli.py",       # wallbuilder batch end to end, in subprocesses
+    "tests/service/test_upload_cad.py",
+    "tests/sim/test_native_tick.py",
+    "tests/test_docs.py",
 )
 
 
@@ -75,3 +86,22 @@ def pytest_collection_modifyitems(config, items) -> None:
         return rank.get(path, len(rank))
 
     items.sort(key=key)  # stable: the tests of a module keep their order
+
+
+@pytest.fixture(scope="session")
+def room_for_robot():
+    """The room example (data/walls/room.json) planned for the default robot with the seed
+    catalogue: :func:`kbts.pipeline.run_plan`'s PlanOutput (layout, document, site, program),
+    ~20 s of CPU, planned once per test process for the modules that check or simulate it.
+    Read it, do not change it (the program is frozen; copy the document before editing)."""
+    import json
+
+    from kbts.catalog import Catalog
+    from kbts.pipeline import run_plan
+    from kbts.spec import check_plan, parse_plan
+    from motion.robot import load_robot
+
+    catalog = Catalog.from_seed()
+    plan = parse_plan(json.loads((DATA / "walls" / "room.json").read_text()))
+    check_plan(plan, catalog)
+    return run_plan(plan, catalog, robot=load_robot())

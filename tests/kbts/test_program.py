@@ -164,9 +164,9 @@ def _example(data_dir, name):
     return run_plan(plan, CAT, robot=ROBOT)
 
 
-def test_every_task_comes_after_its_supports_room(data_dir):
+def test_every_task_comes_after_its_supports_room(room_for_robot):
     """Issue 15 defect 1: the room's 21 bricks laid on a lintel before it was set."""
-    o = _example(data_dir, "room")
+    o = room_for_robot
     assert o.layout.lintels  # the example has lintels to check
     assert _support_violations(o.layout, o.program) == []
     assert len(o.document["program"]) == len(o.program.tasks)

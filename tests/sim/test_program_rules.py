@@ -122,16 +122,15 @@ def test_editing_a_rule_changes_the_simulated_cycle_and_path(tmp_path, data_dir)
     assert c1 - c0 > 1.0  # 2 x 0.14 m at 0.05 m/s instead of 2 x 0.10 m at 0.10 m/s: about 3.5 s more
 
 
-def test_the_crew_sets_a_lintel_where_the_program_says_after_its_supports(data_dir):
+def test_the_crew_sets_a_lintel_where_the_program_says_after_its_supports(room_for_robot):
     """Room: the program of one lintel's station cut to the bricks it rests on and the lintel:
     the simulation places the supports, then sets the lintel (static geometry of its size)."""
     from dataclasses import replace
 
     from kbts.program import Drive, Level, SetLintel
 
-    plan = parse_plan(json.loads((data_dir / "walls" / "room.json").read_text()))
     robot = load_robot()
-    full = plan_program(plan, Catalog.from_seed(), robot).program
+    full = room_for_robot.program
     here = {st: {t.brick for t in full.of_station(st) if isinstance(t, Place)} for st in full.stations}
     lt = min((t for t in full.tasks if isinstance(t, SetLintel) and set(t.supports) <= here[t.station]),
              key=lambda t: len(t.supports))  # all its supports laid at its station

@@ -28,9 +28,17 @@ def setup(data_dir):
     return plan, Catalog.from_seed(), load_robot()
 
 
-def test_builds_bricks_measured_against_the_plan(setup):
+@pytest.fixture(scope="module")
+def garden_program(setup):
+    """The garden wall's program for the robot, planned once for the module (a frozen
+    :class:`kbts.program.Program`: each simulation runs it, none changes it)."""
     plan, catalog, robot = setup
-    program = plan_program(plan, catalog, robot).program
+    return plan_program(plan, catalog, robot).program
+
+
+def test_builds_bricks_measured_against_the_plan(setup, garden_program):
+    plan, catalog, robot = setup
+    program = garden_program
     res = run_simulation(program, robot,
                          SimOptions(drive="keb", max_bricks=2, range_noise=0.001, trace=True, seed=1))
     doc = res.document
@@ -112,24 +120,24 @@ def test_jammed_axis_stops_the_group_and_keeps_the_record(setup):
     assert [b["placed"] for b in doc["bricks"]] == [True, False]
 
 
-def test_lost_reflector_refuses_the_station(setup):
+def test_lost_reflector_refuses_the_station(setup, garden_program):
     plan, catalog, robot = setup
     # the garden's three reflectors and the post the planner proposed: two lost leave two
     opts = SimOptions(drive="keb", max_bricks=1, home=False, encoder_offsets=False,
                       faults=(FaultSpec("lost_reflector", reflector=2, station="S1"),
                               FaultSpec("lost_reflector", reflector=3, station="S1")))
-    doc = simulate_plan(plan, catalog, robot, opts)
+    doc = run_simulation(garden_program, robot, opts).document
     assert doc["bricks_placed"] == 0
     refused = [f for f in doc["faults"] if f["kind"] == "localisation_refused"]
     assert refused and refused[0]["station"] == "S1" and refused[0]["code"] == "too_few_reflectors"
     assert doc["bricks"][0]["reason"].startswith("station refused")
 
 
-def test_estop_mid_move_latches_then_resumes(setup):
+def test_estop_mid_move_latches_then_resumes(setup, garden_program):
     plan, catalog, robot = setup
     opts = SimOptions(drive="keb", max_bricks=2, home=False, encoder_offsets=False,
                       faults=(FaultSpec("estop", brick=0, at=6.0, hold=1.0),))
-    doc = simulate_plan(plan, catalog, robot, opts)
+    doc = run_simulation(garden_program, robot, opts).document
     est = [f for f in doc["faults"] if f["kind"] == "estop"]
     assert len(est) == 1
     assert est[0]["reference_moved_while_latched"] == 0.0
@@ -151,10 +159,10 @@ def test_fault_spec_parsing():
         FaultSpec.parse("jam:brick=1")
 
 
-def test_drives_between_stations(setup):
+def test_drives_between_stations(setup, garden_program):
     """Garden wall: S1 then S2 (a drive and a turn between the two stops), localised again."""
     plan, catalog, robot = setup
-    res = run_simulation(plan_program(plan, catalog, robot).program, robot,
+    res = run_simulation(garden_program, robot,
                          SimOptions(drive="keb", bricks_per_station=1, home=False, encoder_offsets=False,
                                     range_noise=0.001))
     doc = res.document
@@ -195,15 +203,14 @@ def test_dynamic_part_removes_each_lines_static_offset():
     assert dynamic_part({}) == 0.0 and dynamic_part({0.0: [(1e-4, 0.0, 0.0)]}) == 0.0
 
 
-def test_stops_are_corrected_to_the_stop_tolerance(data_dir):
+def test_stops_are_corrected_to_the_stop_tolerance(room_for_robot):
     """Room: the wheels slip and drift on every route, so the vehicle parks off its station;
     it localises, drives corrections until it is within the platform's stop tolerance, and
     every brick stays within reach (the site planner kept that much in hand)."""
-    plan = parse_plan(json.loads((data_dir / "walls" / "room.json").read_text()))
     robot = load_robot()
-    doc = simulate_plan(plan, Catalog.from_seed(), robot,
-                        SimOptions(drive="keb", bricks_per_station=1, home=False, encoder_offsets=False,
-                                   range_noise=0.001, slip=0.02, seed=4))
+    doc = run_simulation(room_for_robot.program, robot,
+                         SimOptions(drive="keb", bricks_per_station=1, home=False, encoder_offsets=False,
+                                    range_noise=0.001, slip=0.02, seed=4)).document
     assert doc["faults"] == []
     assert doc["bricks_placed"] == doc["bricks_planned"] == len(doc["stations"]) >= 4
     tol = robot.platform.stop_tolerance * 1e3
