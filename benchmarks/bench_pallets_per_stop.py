@@ -26,7 +26,10 @@ gain is the estimated gain scaled by (simulated swings / estimate of today's pic
 Last, today's picks with each mount whatever its clearance (the applicator's body would meet the
 masonry on the wall side at these stops), to show where the time is bound.
 
-Run: ``PYTHONPATH=$PWD .venv/bin/python benchmarks/bench_pallets_per_stop.py [--groups 2 3 6]``
+``--any-mount``: the same with the pallets placed for every mount, its clearance ignored (a
+what-if of stops standing further from the wall; one pallet is then also re-placed).
+
+Run: ``PYTHONPATH=$PWD .venv/bin/python benchmarks/bench_pallets_per_stop.py [--groups 2 3 6] [--any-mount]``
 (~1-2 min CPU).
 """
 from __future__ import annotations
@@ -112,6 +115,9 @@ def main(argv=None) -> int:
     ap.add_argument("--sim-swings", type=float, default=9.59,
                     help="[s] simulated return + transfer + transfer_place a brick (garden, wallbuilder simulate)")
     ap.add_argument("--sim-cycle", type=float, default=16.36, help="[s] simulated cycle mean (garden)")
+    ap.add_argument("--any-mount", action="store_true",
+                    help="what-if: place the pallets (one and several) for every mount, its clearance to the "
+                         "masonry ignored (as if the stop stood further from the wall; not a rule)")
     a = ap.parse_args(argv)
     plan = parse_plan(json.loads(Path(a.plan).read_text()))
     catalog, robot = Catalog.from_seed(), load_robot()
@@ -133,7 +139,7 @@ def main(argv=None) -> int:
           f"[{time.process_time() - t0:.0f} s CPU]")
     pick_of = {p.brick: p for p in site.picks}
     kind = {str(i): str(t) for i, t in zip(b.id, b.brick)}
-    modes = [(g, ind) for ind in (False, True) for g in a.groups]
+    modes = [(g, ind) for ind in (False, True) for g in ([1] if a.any_mount else []) + a.groups]
     tot = {m: [0.0, 0.0] for m in modes}
     n_all, today_all, any_mount_all = 0, 0.0, 0.0
     for (args, kw), pallet in calls:
@@ -149,7 +155,7 @@ def main(argv=None) -> int:
         c1, m1 = est.best(picks_now[est.index], clear)
         every = est.costs(picks_now[est.index])
         m_any = min(every, key=every.get)
-        mounts = [m for m in robot.mortar_applicator.mounts if clear is None or clear(m)]
+        mounts = [m for m in robot.mortar_applicator.mounts if a.any_mount or clear is None or clear(m)]
         print(f"  S{k + 1} {len(work)} bricks of {t}: today's pallet {pallet.id} {c1:.2f} s a brick on {m1}; "
               f"any mount (clearance ignored): {every[m_any]:.2f} s on {m_any}")
         n_all += len(work)
