@@ -1,9 +1,12 @@
 """Masonry figures of the example plans (issue 15): cuts, the smallest perpend lap and warnings.
 
-For each plan in ``data/walls/`` (garden-wall, room, house) prints the number of cut pieces, the
+For each plan in ``data/walls/`` (garden-wall, room, house), the issue's three plans and a set of
+walls whose reveals fall off the bond (English, Flemish, header, stretcher and one-and-a-half-brick
+English walls with doors and windows: issue 15 item 6) prints the number of cut pieces, the
 smallest lap between the perpends of consecutive courses [mm] (EN 1996-1-1 8.1.4 asks for
-max(0.4 x unit height, 40 mm)), the number of pieces under the brick's minimum cut, and the
-number of layout warnings. The lap is measured here from the brick table alone, independently
+max(0.4 x unit height, 40 mm)), how many perpends lap by less than that, the number of pieces under
+the brick's minimum cut, and the number of layout warnings. ``--save FILE`` writes the figures as
+JSON; ``--before FILE`` prints each figure as ``before -> after`` against such a file. The lap is measured here from the brick table alone, independently
 of the layout's own lap check: in each run, leaf and course, the joint centres between
 neighbouring units (bricks and lintels) and the unit faces at stop ends and reveals; for each of
 them, the distance to the nearest joint centre of the course below, counted only where the course
@@ -21,10 +24,51 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from kbts.catalog import Catalog  # noqa: E402
+from kbts.errors import WallbuilderError  # noqa: E402
 from kbts.layout import layout_plan  # noqa: E402
 from kbts.spec import check_plan, parse_plan  # noqa: E402
 
 PLANS = ("garden-wall", "room", "house")
+UK = "uk-215x102.5x65"
+NF = "de-nf-240x115x71"
+DOOR_WINDOW = [{"id": "D", "kind": "door", "offset": 800, "width": 900, "sill": 0, "head": 2000},
+               {"id": "W1", "kind": "window", "offset": 3000, "width": 1200, "sill": 900, "head": 2100}]
+
+
+def _one(length, height, bond, thickness, openings, brick=UK, bed=10):
+    return {"units": "mm", "defaults": {"brick": brick, "mortar": "m4", "bond": bond, "thickness": thickness,
+                                        "bed_joint": bed, "head_joint": 10, "head_joint_tolerance": 2},
+            "walls": [{"id": "W", "start": [0, 0], "end": [length, 0], "height": height, "openings": openings}]}
+
+
+def _header(length, door, window):
+    return _one(length, 1500, "header", 215, [
+        {"id": "D1", "kind": "door", "offset": door[0], "width": door[1], "head": 1050},
+        {"id": "N1", "offset": window[0], "width": window[1], "sill": 450, "head": 1050}])
+
+
+# the issue's three plans, verbatim
+ISSUE = {
+    "issue-lintels": '{"units":"mm","defaults":{"brick":"block-440x215x100","mortar":"m4","thickness":100},"walls":[{"id":"W1","start":[0,0],"end":[4490,0],"height":2250,"openings":[{"id":"O1","offset":890,"width":910,"sill":900,"head":2025},{"id":"O2","offset":2050,"width":910,"sill":900,"head":2025}]}]}',  # noqa: E501
+    "issue-crossing": '{"units":"mm","defaults":{"brick":"uk-215x102.5x65","mortar":"m4","thickness":102.5},"walls":[{"id":"W1","start":[0,0],"end":[3000,0],"height":450},{"id":"W2","start":[1000,-1000],"end":[2250,1165.064],"height":450}]}',  # noqa: E501
+    "issue-slivers": '{"units":"mm","defaults":{"brick":"uk-215x102.5x65","mortar":"m4","thickness":215,"bond":"english"},"walls":[{"id":"W1","start":[0,0],"end":[3000,0],"height":1200,"openings":[{"id":"D1","kind":"door","offset":1050,"width":900,"head":900}]}]}',  # noqa: E501
+}
+# walls whose reveals fall off the bond's module (issue 15 item 6)
+OFF_BOND = {
+    "english-7013": _one(7013, 2600, "english", 215, DOOR_WINDOW),
+    "english-9370": _one(9370, 2600, "english", 215, DOOR_WINDOW),
+    "flemish-9370": _one(9370, 2600, "flemish", 215, DOOR_WINDOW),
+    "stretcher-9370": _one(9370, 2600, "stretcher", 102.5, DOOR_WINDOW),
+    "header-3000": _header(3000, (450, 900), (1900, 600)),
+    "header-3470": _header(3470, (600, 900), (2100, 900)),
+    "header-4210": _header(4210, (1000, 840), (2600, 1000)),
+    "header-2800": _header(2800, (300, 760), (1700, 700)),
+    "1.5brick-3000": _one(3000, 1200, "english", 327.5, [{"id": "D1", "kind": "door", "offset": 1050, "width": 900,
+                                                           "head": 975}]),
+    "1.5brick-7013": _one(7013, 2600, "english", 327.5, DOOR_WINDOW),
+    "1.5brick-nf-3740": _one(3740, 1500, "english", 365, [{"id": "F1", "offset": 1245, "width": 1010, "sill": 415,
+                                                            "head": 1162}], brick=NF, bed=12),
+}
 TOL = 1e-6  # [m]
 
 
@@ -40,12 +84,18 @@ def _units(layout):
 
 def min_lap(layout, joint: float = 0.010) -> float:
     """Smallest perpend lap of the layout [m] (see the module docstring); inf if none."""
+    laps = all_laps(layout, joint)
+    return float(min(laps)) if laps else float("inf")
+
+
+def all_laps(layout, joint: float = 0.010) -> list[float]:
+    """Every perpend lap of the layout [m] (see the module docstring)."""
     u = _units(layout)
     gaps: dict[int, list] = {}
     for m in layout.masonry.get("movement_joints", []):
         if m.get("laid"):
             gaps.setdefault(m["run"], []).extend((a, m["width"]) for a in m["at"])
-    best = np.inf
+    out: list[float] = []
     for r in np.unique(u[:, 0]):
         ur = u[u[:, 0] == r]
         for k in np.unique(ur[:, 1]):
@@ -77,30 +127,76 @@ def min_lap(layout, joint: float = 0.010) -> float:
                     if np.any(np.abs(bfaces - p) < joint):
                         continue  # a stop end over a stop end
                     if len(bj):
-                        best = min(best, float(np.min(np.abs(bj - p))))
-    return best
+                        out.append(float(np.min(np.abs(bj - p))))
+    return out
+
+
+def _doc(name: str):
+    if name in ISSUE:
+        return json.loads(ISSUE[name])
+    if name in OFF_BOND:
+        return OFF_BOND[name]
+    return json.loads((ROOT / "data" / "walls" / f"{name}.json").read_text())
 
 
 def measure(name: str, catalog) -> dict:
-    plan = parse_plan(json.loads((ROOT / "data" / "walls" / f"{name}.json").read_text()))
+    plan = parse_plan(_doc(name))
     check_plan(plan, catalog)
-    lay = layout_plan(plan, catalog)
+    try:
+        lay = layout_plan(plan, catalog)
+    except WallbuilderError as exc:
+        return {"plan": name, "refused": exc.code}
     t = lay.bricks
-    mc = np.array([catalog.brick(b).min_cut_fraction * catalog.brick(b).length for b in t.brick])
-    under = int(np.sum(t.along < mc - 1e-4) - 0)
-    hdr_ok = t.header & (t.along >= 0.5 * (t.across - 0.02) - 1e-4)  # queen closers are allowed
-    under = int(np.sum((t.along < mc - 1e-4) & ~hdr_ok))
+    need = max(0.4 * catalog.brick(plan.walls[0].brick).height, 0.040)  # EN 1996-1-1 8.1.4 [m]
+    laps = np.array(all_laps(lay, max(w.head_joint for w in plan.walls)))
+    # a stretcher piece at least the brick's minimum cut; a header piece at least that or a queen
+    # closer for the widest head joint the wall may take ((w - j - tolerance) / 2)
+    under = 0
+    for w in plan.walls:
+        b = catalog.brick(w.brick)
+        sel = t.wall == w.id
+        mc = b.min_cut_fraction * b.length
+        closer = (b.width - w.head_joint - w.head_joint_tolerance) / 2
+        under += int(np.sum(sel & ~t.header & (t.along < mc - 1e-6)))
+        under += int(np.sum(sel & t.header & (t.along < min(mc, closer) - 1e-6)))
     return {"plan": name, "bricks": len(t), "cuts": lay.quantities["cuts"]["count"],
-            "min_lap_mm": round(1e3 * min_lap(lay), 1), "under_min_cut": under, "warnings": len(lay.warnings)}
+            "min_lap_mm": round(1e3 * float(laps.min()), 1) if len(laps) else None,
+            "laps_under_en": int(np.sum(laps < need - 1e-6)), "en_lap_mm": round(1e3 * need, 1),
+            "under_min_cut": under, "warnings": len(lay.warnings)}
 
 
-def main() -> int:
+FIELDS = ("bricks", "cuts", "min_lap_mm", "laps_under_en", "under_min_cut", "warnings")
+HEAD = ("bricks", "cuts", "min lap", "laps<EN", "<min cut", "warnings")
+
+
+def main(argv: list[str] | None = None) -> int:
+    import argparse
+
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--save", help="write the figures to this JSON file")
+    ap.add_argument("--before", help="print before -> after against figures saved with --save")
+    ap.add_argument("--only", nargs="*", help="plan names to run (default: all)")
+    args = ap.parse_args(argv)
     catalog = Catalog.from_seed()
-    print(f"{'plan':<12} {'bricks':>7} {'cuts':>5} {'min lap [mm]':>13} {'< min cut':>10} {'warnings':>9}")
-    for name in PLANS:
-        m = measure(name, catalog)
-        print(f"{m['plan']:<12} {m['bricks']:>7} {m['cuts']:>5} {m['min_lap_mm']:>13} {m['under_min_cut']:>10} "
-              f"{m['warnings']:>9}")
+    before = json.loads(Path(args.before).read_text()) if args.before else {}
+    names = list(PLANS) + list(ISSUE) + list(OFF_BOND)
+    if args.only:
+        names = [n for n in names if n in args.only]
+    width = 22 if before else 9
+    print(f"{'plan':<17}" + "".join(f"{h:>{width}}" for h in HEAD) + "   (min lap in mm; laps<EN: under max(0.4 h, 40 mm))")
+    out = {}
+    for name in names:
+        m = out[name] = measure(name, catalog)
+        if "refused" in m:
+            print(f"{name:<17} refused: {m['refused']}")
+            continue
+        b = before.get(name, {})
+        cells = []
+        for f in FIELDS:
+            cells.append(f"{b[f]} -> {m[f]}" if f in b else f"{m[f]}")
+        print(f"{name:<17}" + "".join(f"{c:>{width}}" for c in cells))
+    if args.save:
+        Path(args.save).write_text(json.dumps(out, indent=1))
     return 0
 
 
