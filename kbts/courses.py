@@ -18,7 +18,8 @@ from kbts.layout_lintel_ends import course_rules, laid_joints, longer_if_unlappe
 from kbts.layout_model import LayoutOptions
 from kbts.movement import ease_ends, place_joints
 from kbts.openings import LintelPlacement, OpeningSpan, choose_lintel, lintel_slots, place_lintel
-from kbts.run_context import EPS, RunCtx, check_clear, course_extent, opening_spans, quoin_split, subtract
+from kbts.run_context import (EPS, RunCtx, check_clear, course_extent, opening_spans, quoin_split, set_out_from_reveals,
+                               subtract)
 
 
 def _lintel_pmin(ctx: RunCtx, kl: int) -> float:
@@ -42,7 +43,7 @@ def _place_one(ctx: RunCtx, op: OpeningSpan, lt, kl: int, options: LayoutOptions
     near, own = [], []
     for k in range(kl - 1, kl + nc + 1):
         if 1 <= k <= ctx.n_courses:
-            g, _ = bondmod.grid_joints(ctx.pattern(k), ctx.g0, op.s0 - lt.length, op.s1 + lt.length)
+            g = ctx.joints(k, op.s0 - lt.length, op.s1 + lt.length)
             if k == kl - 1:
                 # the course it bears on as the fill will lay it: at the reveals the grid's
                 # joint moves where it would leave a sliver (placed on the grid, a lintel end
@@ -138,8 +139,11 @@ def _shares_courses(prev: LintelPlacement, kl: int, lt, ctx: RunCtx) -> bool:
     return prev.course <= kl + nc - 1 and kl <= prev.course + prev.courses - 1
 
 
-def plan_courses(plan, catalog, ctx: RunCtx, warnings: list[str], options: LayoutOptions) -> list[LintelPlacement]:
-    """Segments of every course of the run (openings, lintels, T-junction gaps cut out)."""
+def plan_courses(plan, catalog, ctx: RunCtx, warnings: list[str], options: LayoutOptions,
+                 from_reveals: bool = False) -> list[LintelPlacement]:
+    """Segments of every course of the run (openings, lintels, T-junction gaps cut out);
+    ``from_reveals``: the bond set out from the openings' reveals
+    (:func:`kbts.run_context.set_out_from_reveals`), else from the run's ends."""
     spans = opening_spans(plan, ctx)
     lintels: list[LintelPlacement] = []
     blocked: list[list] = [[] for _ in range(ctx.n_courses + 2)]
@@ -155,6 +159,8 @@ def plan_courses(plan, catalog, ctx: RunCtx, warnings: list[str], options: Layou
             warnings.append(f"opening {op.id!r} of wall {wall.id!r} reaches the top of the wall: no lintel")
             continue
         tops.append((op, kl))
+    if from_reveals:
+        set_out_from_reveals(ctx, spans)
     for lp in _place_lintels(plan, catalog, ctx, tops, options, blocked):
         op = lp.opening
         wall = plan.walls[op.wall_index]
@@ -318,14 +324,14 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
                     "H", ctx.l, ctx.w, ctx.j_nominal, ctx.min_cut))), bounds[0][1])}
                 for x in stop_ends.switch_points(a, b, pat.period):
                     st, en, el, bad, msgs = lay(*stop_ends.fill_with_stop_ends(
-                        a, b, *rev, pat, ctx.g0, j, ctx.w, forb, ctx.far_anchor(k), ctx.far_cut(k), switch=x,
+                        a, b, *rev, pat, ctx.g0, j, ctx.w, forb, zones=ctx.grid_zones(k), switch=x,
                         stops=(not fa, not fb), head_range=ctx.head_range, pmin=bnd[0][0]), bnd)
                     score = stop_ends.score(st, en, el, bnd, bad, forb)
                     if best is None or score > best[0]:
                         best = (score, st, en, el, bad, msgs)
                 _, st, en, el, bad, msgs = best
             else:
-                st, en, el = fill_segment(a, b, pat, ctx.g0, j, ctx.far_anchor(k, leaf), ctx.far_cut(k, leaf))
+                st, en, el = fill_segment(a, b, pat, ctx.g0, j, zones=ctx.grid_zones(k, leaf))
                 st, en, el, bad, msgs = lay(st, en, el)
             warnings.extend(msgs)
             for s_ in bad:

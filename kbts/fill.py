@@ -31,13 +31,35 @@ W_STANDARD = 0.03  # preference for a standard unit (whole, half, three-quarter,
 TOL_STANDARD = 1.0e-3  # 1 mm: a piece this close to a standard length is one (the lattice is 1 mm) [m]
 
 
+def zone_joints(pattern: CoursePattern, zones, lo: float, hi: float) -> tuple[np.ndarray, np.ndarray]:
+    """Joint centres in ``[lo, hi]`` (sorted) and the element index following each [m] of a
+    grid anchored piecewise: ``zones`` [(x_from, anchor)] sorted by ``x_from`` (the first from
+    ``-inf``); zone i holds the joints of its anchor's grid from its ``x_from`` to the next's."""
+    gs, els = [], []
+    for i, (x0, g0) in enumerate(zones):
+        x1 = zones[i + 1][0] if i + 1 < len(zones) else np.inf
+        if x1 < lo - 1e-6 or x0 > hi + 1e-6:
+            continue
+        g, el = grid_joints(pattern, g0, max(lo, x0 - 1e-6), min(hi, x1))
+        keep = (g >= x0 - 1e-6) & (g < x1 - 1e-6)
+        gs.append(g[keep])
+        els.append(el[keep])
+    if not gs:
+        return np.empty(0), np.empty(0, dtype=np.int64)
+    return np.concatenate(gs), np.concatenate(els)
+
+
 def fill_segment(a: float, b: float, pattern: CoursePattern, g0: float, j: float,
-                 g1: float | None = None, cut_at: float = 0.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+                 g1: float | None = None, cut_at: float = 0.0, zones=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Pieces (starts, ends, element index) of ``[a, b]`` from the grid anchored at ``g0``
-    [m]; with ``g1``, joints beyond ``cut_at`` come from the grid anchored there instead."""
+    [m]; with ``g1``, joints beyond ``cut_at`` come from the grid anchored there instead;
+    with ``zones`` (:func:`zone_joints`), from that piecewise grid instead of both."""
     p = pattern.period
-    g, el = grid_joints(pattern, g0, a - p - j, b + p + j)
-    if g1 is not None and cut_at < b + p:
+    if zones is not None:
+        g, el = zone_joints(pattern, zones, a - p - j, b + p + j)
+    else:
+        g, el = grid_joints(pattern, g0, a - p - j, b + p + j)
+    if zones is None and g1 is not None and cut_at < b + p:
         keep = g < cut_at - 1e-6
         g2, el2 = grid_joints(pattern, g1, a - p - j, b + p + j)
         keep2 = g2 >= cut_at - 1e-6

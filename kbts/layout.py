@@ -36,7 +36,7 @@ import numpy as np
 from kbts.bond_bands import check_junctions as check_band_junctions
 from kbts.brick_estimate import check_size, estimate_bricks  # noqa: F401 (re-exported)
 from kbts.catalog.rules import resolve_masonry
-from kbts.courses import fill_run, plan_courses
+from kbts.layout_setout import lay_run
 from kbts.errors import CatalogError, LayoutError
 from kbts.gauge import plan_levels
 from kbts.junctions import WallGeom, check_footprints, find_junctions
@@ -96,10 +96,11 @@ def layout_plan(plan, catalog, progress=None, cancel=None, options: LayoutOption
     for r, ctx in enumerate(ctxs):
         check_cancel(cancel, "layout")
         report(progress, "layout: courses", r, len(ctxs))
-        lintels.extend(plan_courses(plan, catalog, ctx, warnings, options))
-    for r, ctx in enumerate(ctxs):
-        check_cancel(cancel, "layout")
-        fill_run(ctx, options, warnings, plan)
+        # from its ends, or from its reveals where that laps better (kbts.layout_setout)
+        ctxs[r], lts, warns = lay_run(plan, catalog, ctx, options, junc, functools.partial(
+            make_ctx, plan, bricks, junc, r, options, shifts, outer, joints, masonry, levels))
+        lintels.extend(lts)
+        warnings.extend(warns)
     report(progress, "layout: courses", len(ctxs), len(ctxs))
     check_cancel(cancel, "layout")
     table_cols = bricks_table(plan, ctxs, junc)

@@ -55,7 +55,7 @@ def laid_joints(ctx: RunCtx, k: int, blocked: list | None, x0: float, x1: float,
     if k > 1 and pat.staggered:
         m = ctx.pattern(k - 1).period + pat.period
         below = (laid_joints(ctx, k - 1, blocked, x0 - m, x1 + m, q, depth - 1) if depth > 0
-                 else bondmod.grid_joints(ctx.pattern(k - 1), ctx.g0, x0 - m, x1 + m)[0])
+                 else ctx.joints(k - 1, x0 - m, x1 + m))
         below = np.unique(np.round(np.concatenate((below, above)), 9))
     out = [np.empty(0)]
     for a, b, fa, fb in course_extent(ctx, k):
@@ -64,12 +64,12 @@ def laid_joints(ctx: RunCtx, k: int, blocked: list | None, x0: float, x1: float,
                 continue
             if stop_ends.applies(ctx.bond, ctx.bands, pat):
                 st, en, el = stop_ends.fill_with_stop_ends(sa, sb, *ctx.reveal_ends(k, sa, sb, fsa, fsb), pat, ctx.g0,
-                                                           j, ctx.w, below, ctx.far_anchor(k), ctx.far_cut(k),
+                                                           j, ctx.w, below, zones=ctx.grid_zones(k),
                                                            stops=(not fsa, not fsb), head_range=ctx.head_range,
                                                            pmin=max(ctx.min_cut_length, bondmod.min_piece(
                                                                "H", ctx.l, ctx.w, ctx.j_nominal, ctx.min_cut)))
             else:
-                st, en, el = fill_segment(sa, sb, pat, ctx.g0, j, ctx.far_anchor(k), ctx.far_cut(k))
+                st, en, el = fill_segment(sa, sb, pat, ctx.g0, j, zones=ctx.grid_zones(k))
             for q2 in ((q, min(ctx.lap_min, q), 0.0) if len(below) else (0.0,)):
                 st2, en2, _, bad = repair(st, en, el, bounds, repair_el, below, q2, j, std=std)
                 if not bad:

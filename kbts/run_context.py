@@ -18,7 +18,7 @@ from kbts import bond as bondmod
 from kbts import bond_bands
 from kbts import gauge
 from kbts.errors import LayoutError
-from kbts.fill import fill_segment
+from kbts.fill import fill_segment, zone_joints
 from kbts.junctions import Junctions, Run
 from kbts.layout_model import LayoutOptions
 from kbts.openings import OpeningSpan
@@ -65,6 +65,25 @@ class RunCtx:
     head_range: tuple = (0.0, math.inf)  # head joints may take: the mortar's range within the wall's tolerance [m]
     bands: bool = False  # English bond one and a half bricks thick: two bands per course (kbts.bond_bands)
     reveals: dict = field(default_factory=dict)  # course -> positions of openings' reveals in it [m]
+    zones: dict | None = None  # course -> grid anchored piecewise from the reveals [(x_from, anchor)] (set_out_from_reveals)
+
+    def grid_zones(self, k: int, leaf: int | None = None) -> list:
+        """Course k's grid as zones [(x_from, anchor)] (:func:`kbts.fill.zone_joints`): the
+        reveals' set-out where the run has one (:func:`set_out_from_reveals`), else the start's
+        grid and, beyond ``far_cut``, the far end's [m]."""
+        if self.zones is not None and k in self.zones:
+            return self.zones[k]
+        out = [(-math.inf, self.g0)]
+        if self.g1 is not None:
+            out.append((self.far_cut(k, leaf), self.far_anchor(k, leaf)))
+        return out
+
+    def joints(self, k: int, lo: float, hi: float) -> np.ndarray:
+        """Course k's grid joints in [lo, hi] [m]: of the reveals' set-out where there is one,
+        else of the start's grid."""
+        if self.zones is not None and k in self.zones:
+            return zone_joints(self.pattern(k), self.zones[k], lo, hi)[0]
+        return bondmod.grid_joints(self.pattern(k), self.g0, lo, hi)[0]
 
     def reveal_ends(self, k: int, a: float, b: float, fa: bool, fb: bool) -> tuple[bool, bool]:
         """Whether each end of course k's segment [a, b] (free: not ``fa`` / ``fb``) is an
@@ -421,6 +440,50 @@ def make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions,
         else:
             ctx.cut_at = run.length / 2
     return ctx
+
+
+REVEAL_BONDS = ("english", "flemish")  # bonds whose reveals are set out (their courses lap a quarter brick; header bond: kbts.stop_ends)
+
+
+def set_out_from_reveals(ctx: RunCtx, spans: list[OpeningSpan]) -> None:
+    """Set the run's bond out from its openings' reveals, as a bricklayer sets out each pier
+    and plumbs its perpends (issue 15 item 6): in every course, the grid around each reveal
+    line is anchored at the reveal as the bond's own stop end there (the start's grid where a
+    pier starts at the line, the far end's mirror where one ends at it), in the courses beside
+    the opening and in those under its sill and over its lintel alike, so no course's joints
+    fall a few millimetres off the reveal of the course next to it; the wall's ends keep their
+    own grids. The grids meet midway between consecutive lines (mid-pier, mid-opening: a
+    broken bond), where the fill takes the make-up cut and the repair keeps it lapped;
+    neighbouring lines whose grids agree (a pier on the bond's module) are one zone with no
+    cut (``ctx.zones``: course -> zones). Not for a wall one and a half bricks thick, with
+    movement joints or with T-junctions (their grids stay)."""
+    if not reveal_set_out_applies(ctx, spans):
+        return
+    j = ctx.j
+    pat1 = ctx.pattern(1)
+    mirror = pat1.phase + (pat1.period - pat1.alongs[-1] - j)
+    lines = [(0.0, ctx.g0), (ctx.run.length, ctx.g1 if ctx.g1 is not None else ctx.g0)]
+    for op in spans:
+        lines.append((op.s0, op.s0 + j / 2 - mirror))  # a pier ends at the opening's start
+        lines.append((op.s1, op.s1 - j / 2))  # and the next starts at its end
+    lines.sort(key=lambda x: x[0])
+    zones: dict[int, list] = {}
+    for k in range(1, ctx.n_courses + 1):
+        pat = ctx.pattern(k)
+        zs = [(-math.inf, lines[0][1])]
+        for (x0, _), (x1, g) in zip(lines[:-1], lines[1:]):
+            d = (g - zs[-1][1]) / pat.period
+            if abs(d - round(d)) * pat.period < 1e-4:
+                continue  # the same grid: no cut between them
+            zs.append(((x0 + x1) / 2, round(g, 9)))
+        zones[k] = zs
+    ctx.zones = zones
+
+
+def reveal_set_out_applies(ctx: RunCtx, spans) -> bool:
+    """Whether :func:`set_out_from_reveals` may set run ``ctx`` out from its reveals."""
+    return bool(spans) and not ctx.bands and ctx.bond in REVEAL_BONDS and not ctx.run.tees and \
+        not _has_movement_joints(ctx)
 
 
 def _has_movement_joints(ctx: RunCtx) -> bool:

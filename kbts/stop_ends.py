@@ -46,15 +46,16 @@ def _chain(r: float, sign: float, w: float, j: float, p: float, a: float, b: flo
 def fill_with_stop_ends(a: float, b: float, rev_a: bool, rev_b: bool, pat: CoursePattern, g0: float, j: float,
                         w: float, below: np.ndarray, g1: float | None = None, cut_at: float = 0.0,
                         switch: float | None = None, stops: tuple[bool, bool] = (False, False),
-                        head_range: tuple[float, float] = (0.0, 0.0), pmin: float = 0.0):
+                        head_range: tuple[float, float] = (0.0, 0.0), pmin: float = 0.0, zones=None):
     """Pieces (starts, ends, element index) of the header-course segment [a, b] as
     :func:`kbts.fill.fill_segment`, but set out from each end that is a reveal (``rev_a``,
     ``rev_b``) as a stop end (module docstring); ``below``: the perpends of the course below
     (sorted) [m]; ``switch``: where the chains from the two ends meet (None: mid-segment) [m].
     ``stops``: whether each end is a stop end (a reveal or a free wall end); with both, a
     segment that a head joint within ``head_range`` [m] puts on the header module is laid
-    whole (:func:`module_joint`; ``pmin``: the shortest piece allowed [m]). Without a reveal end, the grid's fill."""
-    st, en, el = fill_segment(a, b, pat, g0, j, g1, cut_at)
+    whole (:func:`module_joint`; ``pmin``: the shortest piece allowed [m]). Without a reveal end, the grid's fill
+    (``zones``: a piecewise grid, :func:`kbts.fill.zone_joints`, instead of ``g0``, ``g1``)."""
+    st, en, el = fill_segment(a, b, pat, g0, j, g1, cut_at, zones)
     if not (rev_a or rev_b):
         return st, en, el
     p = pat.period

@@ -1,0 +1,63 @@
+"""Where a run's bond is set out from: its ends, or its openings' reveals (issue 15 item 6).
+
+A run with openings is laid both ways, with the bond's grid from the run's ends (as always) and
+set out from the reveals (:func:`kbts.run_context.set_out_from_reveals`: every course anchored
+at each reveal as a stop end, broken bond mid-pier and mid-opening), and the reveals' set-out
+is kept only where it laps better by EN 1996-1-1 8.1.4 (max(0.4 x unit height, 40 mm)): where
+it meets the lap everywhere and the ends' grid does not, or where it has fewer perpends under the
+lap (or as many with a larger smallest lap) and no more cuts. The set-out
+from the reveals costs cuts (a make-up piece in every course at every break, where the grid
+from the ends cut only the courses beside the openings), so it is not taken where the ends'
+grid already laps as well. Laps are measured on the run's own pieces with
+:func:`kbts.laps.measure_laps`, as the layout's lap check measures them.
+"""
+from __future__ import annotations
+
+from types import SimpleNamespace
+
+import numpy as np
+
+from kbts import bond as bondmod
+from kbts.courses import fill_run, plan_courses
+from kbts.errors import LayoutError
+from kbts.laps import measure_laps
+from kbts.layout_tables import bricks_table, placed_lintels
+from kbts.run_context import opening_spans, reveal_set_out_applies
+
+TOL_LAP = 1e-6  # [m]
+BETTER_LAP = 1e-3  # 1 mm: a smallest lap this much larger is better [m]
+
+
+def figures(plan, ctx, placements, junc) -> tuple[int, float, int]:
+    """(perpends under the EN 1996-1-1 lap, smallest lap [m], cut pieces) of one laid run."""
+    cols = bricks_table(plan, [ctx], junc)
+    if not len(cols["s0"]):
+        return 0, np.inf, 0
+    t = SimpleNamespace(**{k: np.asarray(cols[k]) for k in ("run", "course", "s0", "s1", "o0", "o1")})
+    rep = measure_laps(t, placed_lintels(plan, [ctx], placements), ctx.j_nominal)
+    need = ctx.lap_min if ctx.lap_min > 0 else max(0.4 * ctx.h, 0.040)
+    cuts = int(np.sum(np.asarray(cols["kind"]) == bondmod.KIND_CODE["cut"]))
+    return int(np.sum(rep.lap < need - TOL_LAP)), rep.min, cuts
+
+
+def lay_run(plan, catalog, ctx, options, junc, fresh) -> tuple[object, list, list[str]]:
+    """Lay run ``ctx`` (courses and fill) from its ends and, where it has openings, from their
+    reveals too, and return the better (module docstring): (context, lintel placements,
+    warnings). ``fresh()``: a new context of the same run (the laying fills its context)."""
+    warns: list[str] = []
+    lts = plan_courses(plan, catalog, ctx, warns, options)
+    fill_run(ctx, options, warns, plan)
+    alt = fresh()
+    if not reveal_set_out_applies(alt, opening_spans(plan, alt)):
+        return ctx, lts, warns
+    warns2: list[str] = []
+    try:
+        lts2 = plan_courses(plan, catalog, alt, warns2, options, from_reveals=True)
+    except LayoutError:
+        return ctx, lts, warns  # (its lintels do not fit the reveals' set-out: the ends' grid stands)
+    fill_run(alt, options, warns2, plan)
+    n0, m0, c0 = figures(plan, ctx, lts, junc)
+    n1, m1, c1 = figures(plan, alt, lts2, junc)
+    if (n1 == 0 < n0) or (n1 < n0 and c1 <= c0) or (n1 == n0 and m1 > m0 + BETTER_LAP and c1 <= c0):
+        return alt, lts2, warns2
+    return ctx, lts, warns
