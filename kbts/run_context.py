@@ -65,14 +65,15 @@ class RunCtx:
     head_range: tuple = (0.0, math.inf)  # head joints may take: the mortar's range within the wall's tolerance [m]
     bands: bool = False  # English bond one and a half bricks thick: two bands per course (kbts.bond_bands)
     reveals: dict = field(default_factory=dict)  # course -> positions of openings' reveals in it [m]
-    zones: dict | None = None  # course -> grid anchored piecewise from the reveals [(x_from, anchor)] (set_out_from_reveals)
+    zones: dict | None = None  # (course, band or None) -> grid anchored piecewise from the reveals [(x_from, anchor)] (set_out_from_reveals)
 
     def grid_zones(self, k: int, leaf: int | None = None) -> list:
         """Course k's grid as zones [(x_from, anchor)] (:func:`kbts.fill.zone_joints`): the
         reveals' set-out where the run has one (:func:`set_out_from_reveals`), else the start's
         grid and, beyond ``far_cut``, the far end's [m]."""
-        if self.zones is not None and k in self.zones:
-            return self.zones[k]
+        key = (k, leaf if self.bands else None)
+        if self.zones is not None and key in self.zones:
+            return self.zones[key]
         out = [(-math.inf, self.g0)]
         if self.g1 is not None:
             out.append((self.far_cut(k, leaf), self.far_anchor(k, leaf)))
@@ -81,8 +82,8 @@ class RunCtx:
     def joints(self, k: int, lo: float, hi: float) -> np.ndarray:
         """Course k's grid joints in [lo, hi] [m]: of the reveals' set-out where there is one,
         else of the start's grid."""
-        if self.zones is not None and k in self.zones:
-            return zone_joints(self.pattern(k), self.zones[k], lo, hi)[0]
+        if self.zones is not None and (k, None) in self.zones:
+            return zone_joints(self.pattern(k), self.zones[(k, None)], lo, hi)[0]
         return bondmod.grid_joints(self.pattern(k), self.g0, lo, hi)[0]
 
     def reveal_ends(self, k: int, a: float, b: float, fa: bool, fb: bool) -> tuple[bool, bool]:
@@ -455,28 +456,38 @@ def set_out_from_reveals(ctx: RunCtx, spans: list[OpeningSpan]) -> None:
     own grids. The grids meet midway between consecutive lines (mid-pier, mid-opening: a
     broken bond), where the fill takes the make-up cut and the repair keeps it lapped;
     neighbouring lines whose grids agree (a pier on the bond's module) are one zone with no
-    cut (``ctx.zones``: course -> zones). Not for a wall one and a half bricks thick, with
-    movement joints or with T-junctions (their grids stay)."""
+    cut (``ctx.zones``: (course, band) -> zones; the bands' own stop ends are written for a
+    wall one and a half bricks thick, but measured there it laid straight joints where its
+    bands' grids break (1.5-brick 3000 mm with a door: laps under 40 mm 6 -> 32), so such walls,
+    and those with movement joints or T-junctions, keep their grids)."""
     if not reveal_set_out_applies(ctx, spans):
         return
     j = ctx.j
-    pat1 = ctx.pattern(1)
-    mirror = pat1.phase + (pat1.period - pat1.alongs[-1] - j)
-    lines = [(0.0, ctx.g0), (ctx.run.length, ctx.g1 if ctx.g1 is not None else ctx.g0)]
-    for op in spans:
-        lines.append((op.s0, op.s0 + j / 2 - mirror))  # a pier ends at the opening's start
-        lines.append((op.s1, op.s1 - j / 2))  # and the next starts at its end
-    lines.sort(key=lambda x: x[0])
-    zones: dict[int, list] = {}
+    zones: dict = {}
     for k in range(1, ctx.n_courses + 1):
-        pat = ctx.pattern(k)
-        zs = [(-math.inf, lines[0][1])]
-        for (x0, _), (x1, g) in zip(lines[:-1], lines[1:]):
-            d = (g - zs[-1][1]) / pat.period
-            if abs(d - round(d)) * pat.period < 1e-4:
-                continue  # the same grid: no cut between them
-            zs.append(((x0 + x1) / 2, round(g, 9)))
-        zones[k] = zs
+        for leaf in ((0, 1, None) if ctx.bands else (None,)):
+            pat = ctx.pattern(k, leaf)
+            if ctx.bands:
+                # each band its own stop ends (kbts.bond_bands): its start's grid, its far end's mirror
+                ends = [(0.0, ctx.g0), (ctx.run.length, ctx.far_anchor(k, leaf) if ctx.g1 is not None else ctx.g0)]
+                end_anchor = (lambda r, pat=pat: bond_bands.mirror_anchor(r, j, pat.phase))
+            else:
+                pat1 = ctx.pattern(1)
+                mirror = pat1.phase + (pat1.period - pat1.alongs[-1] - j)
+                ends = [(0.0, ctx.g0), (ctx.run.length, ctx.g1 if ctx.g1 is not None else ctx.g0)]
+                end_anchor = (lambda r, mirror=mirror: r + j / 2 - mirror)
+            lines = list(ends)
+            for op in spans:
+                lines.append((op.s0, end_anchor(op.s0)))  # a pier ends at the opening's start
+                lines.append((op.s1, op.s1 - j / 2))  # and the next starts at its end
+            lines.sort(key=lambda x: x[0])
+            zs = [(-math.inf, lines[0][1])]
+            for (x0, _), (x1, g) in zip(lines[:-1], lines[1:]):
+                d = (g - zs[-1][1]) / pat.period
+                if abs(d - round(d)) * pat.period < 1e-4:
+                    continue  # the same grid: no cut between them
+                zs.append(((x0 + x1) / 2, round(g, 9)))
+            zones[(k, leaf)] = zs
     ctx.zones = zones
 
 
