@@ -322,7 +322,21 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
                 # little over the wall's adjusted one is still a closer, not a short cut
                 bnd = {0: (min(bounds[0][0], max(ctx.min_cut_length, bondmod.min_piece(
                     "H", ctx.l, ctx.w, ctx.j_nominal, ctx.min_cut))), bounds[0][1])}
-                for x in stop_ends.switch_points(a, b, pat.period):
+                lap = ctx.lap_min if ctx.lap_min > 0 else max(0.4 * ctx.h, 0.040)
+                # a pier between two stop ends: the two courses whose joints keep the EN lap of
+                # each other (kbts.stop_ends.pier_pair), the one that laps the course below best
+                on_module = stop_ends.module_joint(b - a, ctx.w, j, ctx.head_range, bnd[0][0]) is not None
+                pair = None if (fa or fb or on_module or b - a > stop_ends.PIER_MAX) else stop_ends.pier_courses(a, b, ctx.w, j, lap, bnd[0][0])
+                for st, en in pair or []:
+                    # (not repaired: its laps are the EN lap, not the quarter brick repair seeks)
+                    el, bad, msgs = np.zeros(len(st), dtype=np.int64), [], []
+                    score = stop_ends.score(st, en, el, bnd, bad, forb)
+                    if best is None or score > best[0]:
+                        best = (score, st, en, el, bad, msgs)
+                if best is not None and not (best[0][0] and not best[4] and best[0][2] >= lap - 1e-6):
+                    best = None  # (the course below keeps it from the lap: set out from each end as before)
+                paired = best is not None
+                for x in stop_ends.switch_points(a, b, pat.period) if best is None else []:
                     st, en, el, bad, msgs = lay(*stop_ends.fill_with_stop_ends(
                         a, b, *rev, pat, ctx.g0, j, ctx.w, forb, zones=ctx.grid_zones(k), switch=x,
                         stops=(not fa, not fb), head_range=ctx.head_range, pmin=bnd[0][0]), bnd)
@@ -331,6 +345,7 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
                         best = (score, st, en, el, bad, msgs)
                 _, st, en, el, bad, msgs = best
             else:
+                paired = False
                 st, en, el = fill_segment(a, b, pat, ctx.g0, j, zones=ctx.grid_zones(k, leaf))
                 st, en, el, bad, msgs = lay(st, en, el)
             warnings.extend(msgs)
@@ -338,7 +353,9 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
                 wid = wall_at(plan, ctx, s_)
                 warnings.append(f"wall {wid!r} course {k}: bond rule not met near {s_:.3f} m along the run "
                                 "(a cut shorter than allowed or perpends less than a quarter brick apart)")
-            if h_el is not None and not ctx.bands:
+            if h_el is not None and not ctx.bands and not paired:
+                # (a header-bond pier's pair keeps its closer at the arris: moved inside, it would
+                # sit over the header-first course's joint)
                 # (two bands: the closer stays at the arris of the back face, kbts.bond_bands)
                 st, en, el = closer_inside(st, en, el, h_el, ctx.w, j, forb, qq, not fa, not fb, reach)
             st, en = ease_ends(st, en, a, b, ctx, np.concatenate((std, [ctx.w, (ctx.w - j) / 2])), bondmod.TOL_KIND)

@@ -120,3 +120,74 @@ def module_joint(length: float, w: float, j: float, head_range: tuple[float, flo
         if lo - 1e-9 <= jm <= hi + 1e-9 and (w - jm) / 2 >= pmin - 1e-9 and (best is None or abs(jm - j) < abs(best - j)):
             best = jm
     return best
+
+
+# Longest segment laid as a pier pair [m]: a longer one (the course under a window's sill,
+# running on from the door's reveal to the wall end) keeps the chains from its ends, which
+# meet where the reveals above it lap best (measured: a 2140 mm sill course laid as a pair put
+# a 5 mm lap under the 3590 mm wall's window reveal).
+PIER_MAX = 1.5
+
+
+def pier_pair(length: float, w: float, j: float, lap: float, pmin: float,
+              spare: int = 3) -> tuple[np.ndarray, np.ndarray] | None:
+    """The two courses of a header-bond pier between two stop ends, as joint centres from the
+    pier's start [m] (each course's joints sorted; None where there are none): course A starts
+    with a queen closer, course B with a whole header, and every joint of one course is at least
+    ``lap`` [m] from every joint of the other (EN 1996-1-1 8.1.4), so the two alternate up the pier.
+
+    The two courses' joints interleave, ``z_0 < z_1 < ... < z_N`` (A holds the even ones): z_0 =
+    w/2 (the closer's joint), z_N = length - w/2 and the gaps between them are half a header
+    pitch ``h = (w + j)/2`` at both ends (the stop ends' quarter-brick lap) and in [lap, h]
+    inside. With every gap h each piece is a whole header; the pier's shortfall
+    ``D = N h - (length - w)`` is taken from a run of consecutive inner gaps mid-pier, at most
+    ``h - lap`` from each (the make-up cuts, one per reduced gap and one more, alternating
+    between the courses). N is the least gap count that covers the pier (fewest cuts), or up to
+    ``spare`` more where the shortfall does not fit its inner gaps. Feasible for every pier of at
+    least ``w + 2 h + 3 lap`` (N = 5: 335 mm for UK headers, 102.5 mm, 10 mm joints, 40 mm lap)
+    and on a few bands below it (N = 2: one closer, a header, a closer; N = 3, 4: piers of
+    ``w + 2 h + (N - 2) lap`` to ``w + N h``); pieces at least ``pmin`` [m]."""
+    h = (w + j) / 2
+    r = h - lap
+    span = length - w
+    if span < 2 * h - 1e-9 or r < 0:
+        return None
+    n0 = max(2, int(np.ceil(span / h - 1e-9)))
+    for n in range(n0, n0 + spare + 1):
+        d = n * h - span
+        if d < -1e-9:
+            continue
+        d = max(d, 0.0)
+        inner = n - 2
+        if d > inner * r + 1e-9:
+            continue
+        gaps = np.full(n, h)
+        if d > 1e-9:
+            for m in range(int(np.ceil(d / r - 1e-9)) if r > 0 else inner, inner + 1):
+                if m < 1:
+                    continue
+                g = np.full(n, h)
+                s = 1 + (inner - m) // 2
+                g[s:s + m] -= d / m
+                pieces = g[:-1] + g[1:] - j
+                if np.all(pieces >= pmin - 1e-9):
+                    gaps = g
+                    break
+            else:
+                continue
+        z = w / 2 + np.concatenate(([0.0], np.cumsum(gaps)))
+        return z[0::2], z[1::2]
+    return None
+
+
+def pier_courses(a: float, b: float, w: float, j: float, lap: float, pmin: float):
+    """The two courses of :func:`pier_pair` on the segment [a, b] [m] as (starts, ends) pairs of
+    pieces, or None where the pier has no such pair."""
+    pair = pier_pair(b - a, w, j, lap, pmin)
+    if pair is None:
+        return None
+    out = []
+    for z in pair:
+        g = a + z
+        out.append((np.concatenate(([a], g + j / 2)), np.concatenate((g - j / 2, [b]))))
+    return out
