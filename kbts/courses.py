@@ -326,7 +326,7 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
                 # a pier between two stop ends: the two courses whose joints keep the EN lap of
                 # each other (kbts.stop_ends.pier_pair), the one that laps the course below best
                 on_module = stop_ends.module_joint(b - a, ctx.w, j, ctx.head_range, bnd[0][0]) is not None
-                pair = None if (fa or fb or on_module or b - a > stop_ends.PIER_MAX) else stop_ends.pier_courses(a, b, ctx.w, j, lap, bnd[0][0])
+                pair = None if (fa or fb or on_module or b - a > stop_ends.PIER_MAX or not ctx.pier_pairs) else stop_ends.pier_courses(a, b, ctx.w, j, lap, bnd[0][0])
                 for st, en in pair or []:
                     # (not repaired: its laps are the EN lap, not the quarter brick repair seeks)
                     el, bad, msgs = np.zeros(len(st), dtype=np.int64), [], []

@@ -41,6 +41,28 @@ def figures(plan, ctx, placements, junc) -> tuple[int, float, int]:
 
 
 def lay_run(plan, catalog, ctx, options, junc, fresh) -> tuple[object, list, list[str]]:
+    """Lay run ``ctx`` as :func:`lay_run_set_out`, with a header-bond run's piers laid as
+    pairs of courses (:func:`kbts.stop_ends.pier_pair`) and, where it has openings, without
+    them too; the pairs are kept where they leave fewer perpends under the EN 1996-1-1 lap and
+    a smallest lap no smaller (the courses they meet, over a sill or at a lintel's bearing, may
+    lap worse: header 3000 mm, 19 -> 9 under the lap but 6.4 -> 0.4 mm over the lintel)."""
+    res = lay_run_set_out(plan, catalog, ctx, options, junc, fresh)
+    if not (ctx.bond == "header" and not ctx.bands and opening_spans(plan, ctx)):
+        return res
+    plain = fresh()
+    plain.pier_pairs = False
+    res2 = lay_run_set_out(plan, catalog, plain, options, junc, lambda: _no_pairs(fresh()))
+    n1, m1, _ = figures(plan, res[0], res[1], junc)
+    n0, m0, _ = figures(plan, res2[0], res2[1], junc)
+    return res if (n1 < n0 and m1 >= m0 - TOL_LAP) or (n1 == n0 and m1 >= m0 - TOL_LAP and len(res[2]) <= len(res2[2])) else res2
+
+
+def _no_pairs(ctx):
+    ctx.pier_pairs = False
+    return ctx
+
+
+def lay_run_set_out(plan, catalog, ctx, options, junc, fresh) -> tuple[object, list, list[str]]:
     """Lay run ``ctx`` (courses and fill) from its ends and, where it has openings, from their
     reveals too, and return the better (module docstring): (context, lintel placements,
     warnings). ``fresh()``: a new context of the same run (the laying fills its context)."""
