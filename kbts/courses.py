@@ -18,7 +18,8 @@ from kbts.layout_lintel_ends import course_rules, laid_joints, longer_if_unlappe
 from kbts.layout_model import LayoutOptions
 from kbts.movement import ease_ends, place_joints
 from kbts.openings import LintelPlacement, OpeningSpan, choose_lintel, lintel_slots, place_lintel
-from kbts.run_context import EPS, RunCtx, check_clear, course_extent, opening_spans, quoin_split, subtract
+from kbts.run_context import (EPS, RunCtx, check_clear, course_extent, opening_spans, quoin_split, set_out_from_reveals,
+                               subtract)
 
 
 def _lintel_pmin(ctx: RunCtx, kl: int) -> float:
@@ -42,7 +43,7 @@ def _place_one(ctx: RunCtx, op: OpeningSpan, lt, kl: int, options: LayoutOptions
     near, own = [], []
     for k in range(kl - 1, kl + nc + 1):
         if 1 <= k <= ctx.n_courses:
-            g, _ = bondmod.grid_joints(ctx.pattern(k), ctx.g0, op.s0 - lt.length, op.s1 + lt.length)
+            g = ctx.joints(k, op.s0 - lt.length, op.s1 + lt.length)
             if k == kl - 1:
                 # the course it bears on as the fill will lay it: at the reveals the grid's
                 # joint moves where it would leave a sliver (placed on the grid, a lintel end
@@ -138,8 +139,11 @@ def _shares_courses(prev: LintelPlacement, kl: int, lt, ctx: RunCtx) -> bool:
     return prev.course <= kl + nc - 1 and kl <= prev.course + prev.courses - 1
 
 
-def plan_courses(plan, catalog, ctx: RunCtx, warnings: list[str], options: LayoutOptions) -> list[LintelPlacement]:
-    """Segments of every course of the run (openings, lintels, T-junction gaps cut out)."""
+def plan_courses(plan, catalog, ctx: RunCtx, warnings: list[str], options: LayoutOptions,
+                 from_reveals: bool = False) -> list[LintelPlacement]:
+    """Segments of every course of the run (openings, lintels, T-junction gaps cut out);
+    ``from_reveals``: the bond set out from the openings' reveals
+    (:func:`kbts.run_context.set_out_from_reveals`), else from the run's ends."""
     spans = opening_spans(plan, ctx)
     lintels: list[LintelPlacement] = []
     blocked: list[list] = [[] for _ in range(ctx.n_courses + 2)]
@@ -155,6 +159,8 @@ def plan_courses(plan, catalog, ctx: RunCtx, warnings: list[str], options: Layou
             warnings.append(f"opening {op.id!r} of wall {wall.id!r} reaches the top of the wall: no lintel")
             continue
         tops.append((op, kl))
+    if from_reveals:
+        set_out_from_reveals(ctx, spans)
     for lp in _place_lintels(plan, catalog, ctx, tops, options, blocked):
         op = lp.opening
         wall = plan.walls[op.wall_index]
@@ -316,23 +322,40 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
                 # little over the wall's adjusted one is still a closer, not a short cut
                 bnd = {0: (min(bounds[0][0], max(ctx.min_cut_length, bondmod.min_piece(
                     "H", ctx.l, ctx.w, ctx.j_nominal, ctx.min_cut))), bounds[0][1])}
-                for x in stop_ends.switch_points(a, b, pat.period):
+                lap = ctx.lap_min if ctx.lap_min > 0 else max(0.4 * ctx.h, 0.040)
+                # a pier between two stop ends: the two courses whose joints keep the EN lap of
+                # each other (kbts.stop_ends.pier_pair), the one that laps the course below best
+                on_module = stop_ends.module_joint(b - a, ctx.w, j, ctx.head_range, bnd[0][0]) is not None
+                pair = None if (fa or fb or on_module or b - a > stop_ends.PIER_MAX or not ctx.pier_pairs) else stop_ends.pier_courses(a, b, ctx.w, j, lap, bnd[0][0])
+                for st, en in pair or []:
+                    # (not repaired: its laps are the EN lap, not the quarter brick repair seeks)
+                    el, bad, msgs = np.zeros(len(st), dtype=np.int64), [], []
+                    score = stop_ends.score(st, en, el, bnd, bad, forb)
+                    if best is None or score > best[0]:
+                        best = (score, st, en, el, bad, msgs)
+                if best is not None and not (best[0][0] and not best[4] and best[0][2] >= lap - 1e-6):
+                    best = None  # (the course below keeps it from the lap: set out from each end as before)
+                paired = best is not None
+                for x in stop_ends.switch_points(a, b, pat.period) if best is None else []:
                     st, en, el, bad, msgs = lay(*stop_ends.fill_with_stop_ends(
-                        a, b, *rev, pat, ctx.g0, j, ctx.w, forb, ctx.far_anchor(k), ctx.far_cut(k), switch=x,
+                        a, b, *rev, pat, ctx.g0, j, ctx.w, forb, zones=ctx.grid_zones(k), switch=x,
                         stops=(not fa, not fb), head_range=ctx.head_range, pmin=bnd[0][0]), bnd)
                     score = stop_ends.score(st, en, el, bnd, bad, forb)
                     if best is None or score > best[0]:
                         best = (score, st, en, el, bad, msgs)
                 _, st, en, el, bad, msgs = best
             else:
-                st, en, el = fill_segment(a, b, pat, ctx.g0, j, ctx.far_anchor(k, leaf), ctx.far_cut(k, leaf))
+                paired = False
+                st, en, el = fill_segment(a, b, pat, ctx.g0, j, zones=ctx.grid_zones(k, leaf))
                 st, en, el, bad, msgs = lay(st, en, el)
             warnings.extend(msgs)
             for s_ in bad:
                 wid = wall_at(plan, ctx, s_)
                 warnings.append(f"wall {wid!r} course {k}: bond rule not met near {s_:.3f} m along the run "
                                 "(a cut shorter than allowed or perpends less than a quarter brick apart)")
-            if h_el is not None and not ctx.bands:
+            if h_el is not None and not ctx.bands and not paired:
+                # (a header-bond pier's pair keeps its closer at the arris: moved inside, it would
+                # sit over the header-first course's joint)
                 # (two bands: the closer stays at the arris of the back face, kbts.bond_bands)
                 st, en, el = closer_inside(st, en, el, h_el, ctx.w, j, forb, qq, not fa, not fb, reach)
             st, en = ease_ends(st, en, a, b, ctx, np.concatenate((std, [ctx.w, (ctx.w - j) / 2])), bondmod.TOL_KIND)
