@@ -27,7 +27,10 @@ hour beside 300. Assumptions (each in the layout's favour, so the figure is a ce
   where it suits best (a real station lays a stretch of wall around it), no lift over built
   masonry or the stack, no drives, localisation or levelling (they add ~2 % on the garden).
 
-Then the same bound at the garden's own planned stops (:func:`motion.cycle_feasibility.best_picks`):
+Then the slew ceiling beside the wall (:func:`motion.cycle_ceiling.wall_ceiling`): a true lower
+bound (cells, no grid optimum) over every station beside the wall, pallet spot and mount whose body
+clears the masonry, from the slew, radial and roll joints (spliced over the pick: no pick point
+needed) and the lift between the heights. Then the same bound at the garden's own planned stops (:func:`motion.cycle_feasibility.best_picks`):
 the places fixed, the best pallet point for every brick and the best mount clear of the
 masonry: what pallet and applicator choices can still give with the stations as they are.
 ``--what-if-station-gap M`` also simulates with every stop M from the wall's margin.
@@ -209,6 +212,47 @@ def feasibility(plan, catalog, robot) -> list:
     return out
 
 
+def ceiling(plan, catalog, robot):
+    """Print and return the slew ceiling beside the garden wall (:mod:`motion.cycle_ceiling`): a
+    true lower bound of the mean cycle over every station beside the wall (any gap, the
+    candidates' headings, either side), every pallet spot and every applicator mount whose body
+    clears the finished wall; drives, localisation and levelling left out (they only add)."""
+    from kbts.collision_shapes import CLEARANCE
+    from motion import cycle_ceiling as cc
+
+    layout = layout_plan(plan, catalog)
+    b = layout.bricks
+    brick = str(b.brick[0])
+    cyc = ParameterSets(catalog, plan, layout)(0).cycle
+    pl, app = robot.platform, robot.mortar_applicator
+    ptype, bt = _pallet_type_for(catalog, brick), catalog.brick(brick)
+    slots = slot_poses(PlacedPallet("best", ptype, brick, 0.0, 0.0, 0.0), bt.height, np.arange(ptype.capacity))
+    layers = np.unique(np.round(slots[:, 2], 4)) - pl.arm_base[2]
+    (wall,) = plan.walls  # the garden: one straight wall along x from its start
+    ux, uy = wall.direction
+    along = (b.x - wall.start[0]) * ux + (b.y - wall.start[1]) * uy
+    geo = cc.CeilingGeometry((float((along - b.along / 2).min()), float((along + b.along / 2).max())),
+                             wall.thickness, float((b.z + b.height / 2).max() - wall.base_z), WALL_MARGIN, pl.width,
+                             (pl.arm_base[0], pl.arm_base[1]), pl.arm_base[2] - wall.base_z, app.body, app.body_gap,
+                             bt.height, CLEARANCE)
+    mounts = {n: app.in_arm_frame(n, pl.arm_base) for n in app.mounts}
+    w = feas.work_of(cyc)
+    print("slew ceiling beside the wall: any station (gap, the candidates' headings, either side), any pallet "
+          "spot(s), any mount whose body clears the wall:")
+    out = []
+    for label, heads in (("headings 0, pi (parallel)", (0.0, math.pi)), ("all candidate headings", cc.HEADINGS)):
+        t0 = time.process_time()
+        f = cc.wall_ceiling(robot.arm, mounts, w, geo, np.c_[along, b.z - pl.arm_base[2]], layers, headings=heads)
+        bb = f.best
+        print(f"  {label}: mean cycle >= {f.cycle_s:.2f} s -> at most {f.bricks_per_hour:.0f} bricks/h (target "
+              f"{TARGET:.0f}: {'impossible' if f.cycle_s > 3600 / TARGET else 'not excluded'}); fixed {f.fixed_s:.2f} s, "
+              f"swings per brick {f.per_brick.mean():.2f} s mean ({f.per_brick.min():.2f}-{f.per_brick.max():.2f}); "
+              f"least at heading {math.degrees(bb['heading']):.0f} deg, gap {bb['gap']:.3f} m, mount {bb['mount']}"
+              f"   [{time.process_time() - t0:.0f} s CPU, cells within {f.delta * 1e3:.0f} mm]")
+        out.append(f)
+    return out
+
+
 def at_stations(plan, catalog, robot) -> float:
     """Print and return [s] the best mean cycle the garden's own planned stops allow with the
     best pallet spot for every brick and the best applicator mount clear of the masonry
@@ -274,6 +318,7 @@ def main(argv=None) -> int:
     plan = parse_plan(json.loads((ROOT / "data" / "walls" / "garden-wall.json").read_text()))
     catalog, robot = Catalog.from_seed(), load_robot()
     feasibility(plan, catalog, robot)
+    ceiling(plan, catalog, robot)
     at_stations(plan, catalog, robot)
     if a.feasibility_only:
         return 0
