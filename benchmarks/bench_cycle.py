@@ -48,7 +48,7 @@ drives, localisation and levelling), cycle mean and p95, the time-optimal bound 
 the accuracy figures and the phase breakdown.
 
 Run: ``.venv/bin/python benchmarks/bench_cycle.py [--bricks-per-station N | --all] [--floor-tilt RAD]
-[--feasibility-only] [--what-if-station-gap M]`` (the feasibility takes ~1 min; the whole garden, 246 bricks, some minutes per
+[--feasibility-only] [--what-if-station-gap M]`` (the feasibility takes ~2.5 min CPU, the ceiling 1.5 of it; the whole garden, 246 bricks, some minutes per
 configuration on 2 cores).
 """
 from __future__ import annotations
