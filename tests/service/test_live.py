@@ -43,7 +43,7 @@ def cli_room_output(tmp_path_factory, room_bytes) -> dict:
     return json.loads(out.read_text())
 
 
-MEASURED_KEYS = {"planning_time_s", "phase_time_s"}  # wall-clock measurements inside the plan output (routes, station search)
+MEASURED_KEYS = {"planning_time_s", "phase_time_s", "phase_cpu_s"}  # wall-clock and CPU measurements inside the plan output (routes, station search)
 
 
 def comparable(doc):
