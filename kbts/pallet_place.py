@@ -122,16 +122,7 @@ def _spots(ptype, st_side_k: float, footprint: Footprint, ax: float) -> list[tup
     return spots
 
 
-_FRACTIONS: dict[int, np.ndarray] = {}
-
-
-def _fractions(n: int) -> np.ndarray:
-    """(n, 1) ``np.linspace(0, 1, n)``, made once per n (arm_points makes thousands)."""
-    f = _FRACTIONS.get(n)
-    if f is None:
-        f = _FRACTIONS[n] = np.linspace(0.0, 1.0, n)[:, None]
-        f.setflags(write=False)
-    return f
+_ARM_SEGMENTS = (("O", "E"), ("E", "G"), ("C", "F"), ("G", "H"), ("H", "P"))  # the links arm_points samples
 
 
 def arm_points(arm, platform, station, work: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -145,23 +136,30 @@ def arm_points(arm, platform, station, work: np.ndarray) -> tuple[np.ndarray, np
     loc = to_arm_frame(platform, station, work[k])
     loc = np.r_[loc, loc + np.array([0.0, 0.0, APPROACH_CHECK, 0.0])]
     q, ok = brick_joints(arm, loc)
-    links, held = [], []
-    for qq in q[ok]:
-        pts = arm.linkage_points(qq)
-        for a, b in ((pts["O"], pts["E"]), (pts["E"], pts["G"]), (pts["C"], pts["F"]), (pts["G"], pts["H"]),
-                     (pts["H"], pts["P"])):
-            d = b - a
-            n = max(2, int(math.sqrt(d.dot(d)) / ARM_POINT_STEP) + 1)  # (np.linalg.norm's sum)
-            links.append(a + _fractions(n) * d)
-        held.append(pts["P"][None])
+    q = q[ok]
+    if len(q) == 0:
+        return np.zeros((0, 3)), np.zeros((0, 3))
+    pts = arm.linkage_points_batch(q)  # {point: (N, 3)}, one batch for every configuration
+    segs = [(pts[a], pts[b] - pts[a]) for a, b in _ARM_SEGMENTS]  # (start, direction) (N, 3) each
+    # points per link and configuration: max(2, int(|d| / ARM_POINT_STEP) + 1), as one (N, 5) array
+    n = np.maximum(2, (np.sqrt(np.stack([(d * d).sum(axis=1) for _, d in segs], axis=1)) / ARM_POINT_STEP)
+                   .astype(int) + 1)
+    # the points in the order (configuration, link, fraction along it) of one link at a time
+    counts = n.ravel()
+    row = np.repeat(np.arange(counts.size), counts)  # (configuration * 5 + link) of each point
+    first = np.cumsum(counts) - counts
+    j = np.arange(counts.sum()) - first[row]  # the point's index along its link
+    f = (j * (1.0 / (counts - 1.0))[row])[:, None]  # (as np.linspace: index times step)
+    f[j == counts[row] - 1] = 1.0  # (np.linspace ends on 1 exactly)
+    A = np.stack([a for a, _ in segs], axis=1).reshape(-1, 3)[row]
+    D = np.stack([d for _, d in segs], axis=1).reshape(-1, 3)[row]
+    links, held = A + f * D, pts["P"]
     base = arm_base_pose(platform, np.asarray(station, float)[None])[0]
     cb, sb = math.cos(base[3]), math.sin(base[3])
 
     def site(P):
         return np.c_[base[0] + cb * P[:, 0] - sb * P[:, 1], base[1] + sb * P[:, 0] + cb * P[:, 1], P[:, 2] + base[2]]
-    if not links:
-        return np.zeros((0, 3)), np.zeros((0, 3))
-    return site(np.concatenate(links)), site(np.concatenate(held))
+    return site(links), site(held)
 
 
 def arm_clear_of(points: tuple[np.ndarray, np.ndarray], pallet: PlacedPallet, stack_height: float) -> bool:
