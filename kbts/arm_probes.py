@@ -278,28 +278,35 @@ class _BoxWorld(_World):
 
     def __init__(self) -> None:
         super().__init__()
-        self._geo: list = []  # (centre (3,), half extents (3,), yaw) per box [m, rad]
-        self._arrays: _Boxes | None = None
+        # the boxes' cull geometry as :class:`_Boxes` columns (centre, half extents, yaw, cube
+        # lo, hi [m, rad]), in buffers grown by doubling: a box added is one column written,
+        # not every box made again (the check adds each brick after its move)
+        self._n = 0
+        self._buf = (np.zeros((3, 16)), np.zeros((3, 16)), np.zeros(16), np.zeros((3, 16)), np.zeros((3, 16)))
 
     def add_box(self, size, center, yaw: float, name: str) -> None:
         """A box of ``size`` [m] at ``center`` [m] turned by ``yaw`` [rad] (:func:`_box`)."""
         super().add_box(size, center, yaw, name)
-        self._geo.append((np.asarray(center, float), _half(size), float(yaw)))
-        self._arrays = None
+        one = _Boxes.of(np.asarray(center, float), _half(size), float(yaw))  # (the same arithmetic per box)
+        if self._n == len(self._buf[2]):  # full: twice the room (views handed out keep the old buffers)
+            self._buf = tuple(np.concatenate([b, np.zeros_like(b)], axis=-1) for b in self._buf)
+        for b, v in zip(self._buf, (one.c, one.e, one.yaw, one.lo, one.hi)):
+            b[..., self._n] = v[..., 0]
+        self._n += 1
 
     def add(self, obj, geom, name: str) -> None:
         raise TypeError("a _BoxWorld holds boxes whose geometry it knows: use add_box")
 
     def boxes(self) -> _Boxes:
-        """Its boxes for the cull (made again only after a box was added)."""
-        if self._arrays is None:
-            g = self._geo
-            self._arrays = _Boxes.of([x[0] for x in g], [x[1] for x in g], [x[2] for x in g])
-        return self._arrays
+        """Its boxes for the cull (views of the first boxes of its buffers: a box added later
+        does not change a set handed out before)."""
+        n = self._n
+        c, e, yaw, lo, hi = self._buf
+        return _Boxes(c[:, :n], e[:, :n], yaw[:n], lo[:, :n], hi[:, :n])
 
     def may_touch(self, shapes: "_ProbeShapes") -> bool:
         """False only when no probe of ``shapes`` can touch a box of this world (:func:`_may_touch`)."""
-        return bool(self._geo) and _may_touch(shapes, self.boxes())
+        return self._n > 0 and _may_touch(shapes, self.boxes())
 
 
 class _Prober:
