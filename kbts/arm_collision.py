@@ -32,7 +32,7 @@ import numpy as np
 from kbts.applicator_body import (APPLICATOR_GAP, APPLICATOR_SIZE, applicator_box,  # noqa: F401 (re-exported)
                                   applicator_geometry, applicator_hits)
 from kbts.arm_probes import (DECK_GAP, GRIPPER_RADIUS, LINK_RADIUS, SAMPLES, _Boxes, _BoxWorld,  # noqa: F401
-                             _half, _may_touch, _Prober, _ProbeShapes)
+                             _half, _may_touch, _may_touch_each, _Prober, _ProbeShapes)
 from kbts.collision_shapes import CLEARANCE, _box, _capsule, _lintel_box, _lintel_geometry, _World  # noqa: F401
 
 log = logging.getLogger(__name__)
@@ -111,8 +111,9 @@ def check_place_moves(plan, layout, site_plan, robot, catalog, prober: "_Prober 
         boxes = _Boxes.join([built.boxes().within(lo, hi), local.boxes(), app.boxes(),
                              _Boxes.of([g[1] for g in own], [_half(g[0]) for g in own], [g[2] for g in own])])
         fixed = len(boxes) - len(idx)
+        may = _may_touch_each([g[1] for g in solved], boxes, fixed + np.arange(len(idx)))  # (the cull, all at once)
         for t, (i, g) in enumerate(zip(idx, solved)):
-            if _may_touch(g[1], boxes.first(fixed + t)):
+            if may[t]:
                 hit, n = pr.first_hit_at(pose, int(i), (built, local, app))
             else:
                 hit, n = None, g[2]

@@ -270,6 +270,69 @@ def _held_meets(sh: "_ProbeShapes", ki, boxes: "_Boxes", bi) -> np.ndarray:
                        c[2, bi] - Hc[ki, 2], ee[0, bi], ee[1, bi], ee[2, bi], np.cos(yw[bi]), np.sin(yw[bi]))
 
 
+def _may_touch_each(shapes: list, boxes: "_Boxes", limit) -> np.ndarray:
+    """(n,) bool: :func:`_may_touch` of each move's probes ``shapes[a]`` against the first
+    ``limit[a]`` boxes of ``boxes`` (the check's stop: what was there before it, then the
+    stop's own bricks in laying order), for all the moves at once: the probes' axis-aligned
+    boxes against the boxes' cubes (:func:`_overlaps`), then the same pair tests
+    (:func:`_capsules_meet`, :func:`_boxes_meet`); as conservative as :func:`_may_touch`."""
+    n = len(shapes)
+    out = np.zeros(n, bool)
+    if n == 0 or len(boxes) == 0:
+        return out
+    limit = np.asarray(limit, np.int64)
+    caps = [sh.capsule_arrays for sh in shapes]
+    kc = np.array([c[2].shape[0] for c in caps], np.int64)
+    cap_of = np.repeat(np.arange(n), kc)
+    if len(cap_of):
+        A = np.concatenate([c[0] for c in caps], axis=1)
+        B = np.concatenate([c[1] for c in caps], axis=1)
+        r = np.concatenate([c[2] for c in caps])
+        rows, cols = _overlaps(np.minimum(A, B) - r, np.maximum(A, B) + r, boxes)
+        keep = cols < limit[cap_of[rows]]
+        rows, cols = rows[keep], cols[keep]
+        if len(rows):
+            out[cap_of[rows[_capsules_meet(A, B, r, rows, boxes, cols)]]] = True
+    held = [np.asarray(sh.held, float).reshape(-1, 3) for sh in shapes]
+    held_of = np.repeat(np.arange(n), [len(h) for h in held])
+    if len(held_of):
+        H = np.concatenate(held, axis=0).T
+        half = np.array([_half(sh.size) for sh in shapes], float).T  # (3, moves)
+        yaw = np.array([sh.yaw for sh in shapes], float)
+        hr = np.sqrt((half * half).sum(axis=0))[held_of]
+        rows, cols = _overlaps(H - hr, H + hr, boxes)
+        keep = cols < limit[held_of[rows]]
+        rows, cols = rows[keep], cols[keep]
+        if len(rows):
+            a = held_of[rows]
+            c, ee, yw = boxes.c, boxes.e, boxes.yaw
+            meet = _boxes_meet(half[:, a], np.cos(yaw[a]), np.sin(yaw[a]), c[0, cols] - H[0, rows],
+                               c[1, cols] - H[1, rows], c[2, cols] - H[2, rows], ee[0, cols], ee[1, cols],
+                               ee[2, cols], np.cos(yw[cols]), np.sin(yw[cols]))
+            out[a[meet]] = True
+    return out
+
+
+OVERLAP_CHUNK = 2048  # probes per block of the cull's (probe, box) overlap matrix
+
+
+def _overlaps(lo: np.ndarray, hi: np.ndarray, boxes: "_Boxes") -> tuple[np.ndarray, np.ndarray]:
+    """(probe, box) index pairs whose axis-aligned boxes overlap: probes' [``lo``, ``hi``] (3, k)
+    against each box's cube [``boxes.lo``, ``boxes.hi``], in blocks of ``OVERLAP_CHUNK`` probes."""
+    rows, cols = [], []
+    for s0 in range(0, lo.shape[1], OVERLAP_CHUNK):
+        s1 = min(lo.shape[1], s0 + OVERLAP_CHUNK)
+        ov = np.ones((s1 - s0, len(boxes)), bool)
+        for d in range(3):
+            ov &= (boxes.hi[d] >= lo[d, s0:s1, None]) & (boxes.lo[d] <= hi[d, s0:s1, None])
+        r_, c_ = np.nonzero(ov)
+        rows.append(r_ + s0)
+        cols.append(c_)
+    if not rows:
+        return np.zeros(0, np.int64), np.zeros(0, np.int64)
+    return np.concatenate(rows), np.concatenate(cols)
+
+
 class _BoxWorld(_World):
     """A :class:`_World` of boxes turned about z only (bricks, lintels, the vehicle, pallets, the
     applicator) that also keeps their geometry for the cull (:class:`_Boxes`), so that a place

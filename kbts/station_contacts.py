@@ -20,7 +20,7 @@ from __future__ import annotations
 import fcl
 import numpy as np
 
-from kbts.arm_probes import _Boxes, _boxes_meet, _capsules_meet, _half, _ProbeShapes
+from kbts.arm_probes import _Boxes, _boxes_meet, _capsules_meet, _half, _overlaps, _ProbeShapes
 from kbts.collision_shapes import _box
 from kbts.program_order import LEVEL_TOL
 
@@ -59,9 +59,6 @@ def own_contacts(prober, pose, bricks, among: np.ndarray | None = None) -> list[
         if any(fcl.collide(p[0], ob, request, fcl.CollisionResult()) > 0 for p in probes[a]):
             pairs.append((a, bq))
     return pairs
-
-
-CHUNK = 2048  # probes per block of the cull's (probe, box) overlap matrix
 
 
 def candidate_pairs(shapes: list[_ProbeShapes], boxes: _Boxes, bottom: np.ndarray,
@@ -107,23 +104,6 @@ def candidate_pairs(shapes: list[_ProbeShapes], boxes: _Boxes, bottom: np.ndarra
                            np.cos(yw[cols]), np.sin(yw[cols]))
         out.update(zip(a[meet].tolist(), cols[meet].tolist()))
     return sorted(out)
-
-
-def _overlaps(lo: np.ndarray, hi: np.ndarray, boxes: _Boxes) -> tuple[np.ndarray, np.ndarray]:
-    """(probe, box) index pairs whose axis-aligned boxes overlap: probes' [``lo``, ``hi``] (3, k)
-    against each box's cube [``boxes.lo``, ``boxes.hi``], in blocks of ``CHUNK`` probes."""
-    rows, cols = [], []
-    for s0 in range(0, lo.shape[1], CHUNK):
-        s1 = min(lo.shape[1], s0 + CHUNK)
-        ov = np.ones((s1 - s0, len(boxes)), bool)
-        for d in range(3):
-            ov &= (boxes.hi[d] >= lo[d, s0:s1, None]) & (boxes.lo[d] <= hi[d, s0:s1, None])
-        r_, c_ = np.nonzero(ov)
-        rows.append(r_ + s0)
-        cols.append(c_)
-    if not rows:
-        return np.zeros(0, np.int64), np.zeros(0, np.int64)
-    return np.concatenate(rows), np.concatenate(cols)
 
 
 def early(bricks, order, layout) -> np.ndarray:

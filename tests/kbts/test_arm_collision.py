@@ -274,6 +274,36 @@ def test_the_cull_of_many_probes_and_boxes_is_fcls_answer_or_more(boxes, caps, h
         ac.FEW_PAIRS = few
 
 
+@settings(max_examples=60, deadline=None)
+@given(boxes=hst.lists(hst.tuples(_size, _size, _size, _coord, _coord, _coord, _yaw), min_size=1, max_size=10),
+       moves=hst.lists(hst.tuples(hst.lists(hst.tuples(_coord, _coord, _coord, _coord, _coord, _coord,
+                                                      hst.floats(0.005, 0.08)), max_size=5),
+                                  hst.lists(hst.tuples(_coord, _coord, _coord), max_size=3),
+                                  hst.tuples(_size, _size, _size, _yaw), hst.integers(0, 10)), min_size=1, max_size=6))
+def test_the_cull_of_a_whole_stop_is_each_moves_cull(boxes, moves):
+    """The check's cull of all a stop's moves at once (kbts.arm_probes._may_touch_each, move a
+    against the first limit[a] boxes) says for each move what _may_touch says of it alone, and
+    so never hides a contact FCL finds among those boxes."""
+    import fcl
+
+    from kbts.arm_collision import _box, _capsule, _half, _may_touch, _ProbeShapes
+    from kbts.arm_probes import _Boxes, _may_touch_each
+
+    shapes = [_ProbeShapes([(np.array(c[:3]), np.array(c[3:6]), c[6]) for c in caps], [np.array(c) for c in centres],
+                           held[:3], held[3]) for caps, centres, held, _ in moves]
+    limit = np.array([min(m[3], len(boxes)) for m in moves])
+    bx = _Boxes.of([b[3:6] for b in boxes], [_half(b[:3]) for b in boxes], [b[6] for b in boxes])
+    each = _may_touch_each(shapes, bx, limit)
+    worlds = [_box(b[:3], b[3:6], b[6])[0] for b in boxes]
+    for (caps, centres, held, _), sh, lim, may in zip(moves, shapes, limit, each):
+        assert bool(may) == _may_touch(sh, bx.first(int(lim)))
+        objs = [_capsule(np.array(c[:3]), np.array(c[3:6]), c[6])[0] for c in caps] + \
+            [_box(held[:3], c, held[3])[0] for c in centres]
+        touching = any(fcl.collide(p, w, fcl.CollisionRequest(), fcl.CollisionResult()) > 0
+                       for p in objs for w in worlds[:int(lim)])
+        assert may or not touching
+
+
 def test_the_cull_changes_no_answer_of_the_whole_check(two_walls, monkeypatch):
     """check_place_moves with the cull (only bricks it does not clear are asked of FCL) finds the
     same contacts, named alike, and counts the same samples as asking FCL for every brick."""
@@ -287,7 +317,7 @@ def test_the_cull_changes_no_answer_of_the_whole_check(two_walls, monkeypatch):
     pose = dict(x=1.0, y=-0.95, yaw=0.0)
     late = _site([Station("S1", **pose, bricks=a_ids, pallets=()), Station("S2", **pose, bricks=b_ids, pallets=())])
     culled, n_culled = check_place_moves(plan, layout, late, ROBOT, CAT)
-    monkeypatch.setattr(ac, "_may_touch", lambda *a, **k: True)  # the stop's cull (check_place_moves)
+    monkeypatch.setattr(ac, "_may_touch_each", lambda shapes, *a: np.ones(len(shapes), bool))  # the stop's cull
     monkeypatch.setattr(ap, "_may_touch", lambda *a, **k: True)  # each world's (kbts.arm_probes._BoxWorld)
     asked, n_asked = check_place_moves(plan, layout, late, ROBOT, CAT)
     assert culled and [c.to_json() for c in culled] == [c.to_json() for c in asked]
