@@ -94,28 +94,49 @@ class StationEstimate:
     def costs(self, picks) -> dict[str, float]:
         """Mount name -> mean transfers per brick [s] (inf: not reachable) for ``picks`` (the
         pick of each sampled brick, (len(index), 4) site frame)."""
+        return self.costs_many([picks])[0]
+
+    def costs_many(self, picks_list) -> list[dict[str, float]]:
+        """:meth:`costs` of each of ``picks_list`` (candidate pallets' picks), the joints and
+        leg times of them all in one batch (each row is solved alone: the same numbers)."""
         arm = self.robot.arm
-        qp, okp = line_top_joints(arm, to_arm_frame(self.robot.platform, self.station, picks), self.band)
+        if not picks_list:
+            return []
+        sizes = [len(np.atleast_2d(np.asarray(p, float))) for p in picks_list]
+        allp = np.concatenate([np.atleast_2d(np.asarray(p, float)) for p in picks_list])
+        qp_all, okp_all = line_top_joints(arm, to_arm_frame(self.robot.platform, self.station, allp), self.band)
         names = [n for n, m in self.mounts.items() if m is not None]
-        out = {n: math.inf for n in self.mounts}
-        if not names or not (okp & self.okl).all():
-            return out
-        n = len(qp)
+        outs = [{n: math.inf for n in self.mounts} for _ in picks_list]
+        starts = np.r_[0, np.cumsum(sizes)]
+        live = [j for j in range(len(picks_list)) if names and (okp_all[starts[j]:starts[j + 1]] & self.okl).all()]
+        if not live:
+            return outs
+        qp = np.concatenate([qp_all[starts[j]:starts[j + 1]] for j in live])
+        ql = np.concatenate([self.ql] * len(live))
         # every leg of every mount in one batch: return, then per mount transfer and transfer_place
-        qa = [self.ql] + [x for nm in names for x in (qp, np.broadcast_to(self.mounts[nm][1], qp.shape))]
-        qb = [qp] + [x for nm in names for x in (np.broadcast_to(self.mounts[nm][0], qp.shape), self.ql)]
-        t = leg_times(arm, np.concatenate(qa), np.concatenate(qb), self.scales).reshape(-1, n)
-        ret = t[0]
-        for i, nm in enumerate(names):
-            out[nm] = float(np.mean(ret + t[1 + 2 * i] + t[2 + 2 * i]))
-        return out
+        qa = [ql] + [x for nm in names for x in (qp, np.broadcast_to(self.mounts[nm][1], qp.shape))]
+        qb = [qp] + [x for nm in names for x in (np.broadcast_to(self.mounts[nm][0], qp.shape), ql)]
+        t = leg_times(arm, np.concatenate(qa), np.concatenate(qb), self.scales).reshape(-1, len(qp))
+        n = len(self.ql)
+        for c, j in enumerate(live):
+            sl = slice(c * n, (c + 1) * n)
+            ret = t[0, sl]
+            for i, nm in enumerate(names):
+                outs[j][nm] = float(np.mean(ret + t[1 + 2 * i, sl] + t[2 + 2 * i, sl]))
+        return outs
+
+    def best_many(self, picks_list, allowed=None) -> list[tuple[float, str]]:
+        """:meth:`best` of each of ``picks_list``, in one batch (:meth:`costs_many`)."""
+        return [self._best_of(c, allowed) for c in self.costs_many(picks_list)]
 
     def best(self, picks, allowed=None) -> tuple[float, str]:
         """(the least mean transfers per brick [s], its mount; the default mount on ties).
         ``allowed``: mount name -> False where the applicator cannot be clamped at this station
         (its body would meet the masonry, :func:`kbts.applicator_body.mount_clearance`); such a
         mount costs inf, as :func:`choose_mount` will not take it."""
-        costs = self.costs(picks)
+        return self._best_of(self.costs(picks), allowed)
+
+    def _best_of(self, costs: dict, allowed) -> tuple[float, str]:
         if allowed is not None:
             costs = {n: (c if allowed(n) else math.inf) for n, c in costs.items()}
         default = self.robot.mortar_applicator.default

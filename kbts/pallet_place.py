@@ -263,11 +263,15 @@ def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint
     if weigh and geometric:  # the stacks' corner slots in reach (one batch), then the estimate
         ok = reach_matrix(arm, platform, st_poses[k:k + 1],
                           np.concatenate([slot_poses(cd, brick_height, corners) for cd in geometric]))[0]
-        for cand, good in zip(geometric, ok.reshape(len(geometric), len(corners)).all(axis=1)):
-            if not good:
-                why["slots out of reach"] = why.get("slots out of reach", 0) + 1
-                continue
-            cost, mount = est.best(slot_poses(cand, brick_height, np.minimum(kw, cand.capacity - 1)), mount_clear)
+        good = ok.reshape(len(geometric), len(corners)).all(axis=1)
+        why_n = int((~good).sum())
+        if why_n:
+            why["slots out of reach"] = why.get("slots out of reach", 0) + why_n
+        reached = [cand for cand, g in zip(geometric, good) if g]
+        # the estimate of every spot in one batch (StationEstimate.best_many: the same numbers)
+        best = est.best_many([slot_poses(cd, brick_height, np.minimum(kw, cd.capacity - 1)) for cd in reached],
+                             mount_clear)
+        for cand, (cost, mount) in zip(reached, best):
             admissible.append((cost, len(admissible), cand, mount))
     if not admissible:
         raise SiteError(f"no free spot for a pallet of {brick_type} within reach of the station at "

@@ -193,6 +193,26 @@ def test_the_estimate_weighs_only_mounts_the_program_may_clamp_on():
     assert math.isinf(est.best(picks[est.index], lambda name: False)[0])
 
 
+def test_the_estimate_of_many_spots_at_once_is_each_spots():
+    """StationEstimate.best_many (the pallet spots' estimates in one batch) gives each spot's
+    best, spots out of reach (inf) among them, the mounts ruled out as in best."""
+    from kbts.applicator import StationEstimate
+
+    st = (0.0, 0.0, 0.0)
+    ax = ROBOT.platform.arm_base[0]
+    places = np.array([[ax + x, 0.85, 0.05, 0.0] for x in np.linspace(-0.4, 1.2, 6)])
+    est = StationEstimate(ROBOT, st, places)
+    spots = [np.array([[ax + dx, dy, 0.8, 0.0]] * len(est.index))
+             for dx, dy in ((1.4, 0.0), (1.0, -0.6), (9.0, 0.0), (0.6, -1.0))]  # (9 m: out of reach)
+    for allowed in (None, lambda name: name != "front_left"):
+        many = est.best_many(spots, allowed)
+        one = [est.best(p, allowed) for p in spots]
+        assert [m for _, m in many] == [m for _, m in one]
+        assert np.allclose([c for c, _ in many], [c for c, _ in one], rtol=1e-12, atol=0)
+        assert math.isinf(many[2][0]) and math.isfinite(many[0][0])
+    assert est.best_many([]) == []
+
+
 def test_the_pallet_is_placed_for_the_mount_the_program_clamps_on():
     """The pallet's note names the mount its estimate assumed: the one the program then
     chooses at that station (site planning weighs only mounts clear of the masonry). On the
