@@ -18,8 +18,9 @@ from kbts.layout_lintel_ends import course_rules, laid_joints, longer_if_unlappe
 from kbts.layout_model import LayoutOptions
 from kbts.movement import ease_ends, place_joints
 from kbts.openings import LintelPlacement, OpeningSpan, choose_lintel, lintel_slots, place_lintel
-from kbts.run_context import (EPS, RunCtx, check_clear, course_extent, opening_spans, quoin_split, set_out_from_reveals,
+from kbts.run_context import (EPS, RunCtx, check_clear, course_extent, opening_spans, set_out_from_reveals,
                                subtract)
+from kbts.run_corners import quoin_split
 
 
 def _lintel_pmin(ctx: RunCtx, kl: int) -> float:

@@ -19,7 +19,7 @@ One-brick English-bond walls meeting at a corner or a T show stretchers and head
 opposite courses. At a corner the stretcher course passes through with its outer leaf and the
 header course runs on to it, starting with a queen closer; at a T the stem's header course runs
 on to the through wall's far leaf through a gap in its near leaf, and the stem's stretcher
-course stops at the wall's face (see :func:`kbts.run_context.english_corners`). English bond is
+course stops at the wall's face (see :func:`kbts.run_corners.english_corners`). English bond is
 rigid (a quarter-brick lap leaves joints no room to move), so this keeps every rule only when
 the T sits on the half-brick grid of the through wall's stretcher courses.
 

@@ -44,7 +44,8 @@ from kbts.layout_model import BrickTable, Layout, LayoutOptions, Lintel, WallInf
 from kbts.layout_tables import bricks_table, count_quantities, placed_lintels, wall_infos
 from kbts.masonry_checks import built_openings, check_laps, lift_days, lifts, movement_joints, slenderness
 from kbts.openings import LintelPlacement
-from kbts.run_context import choose_tee_parity, course_pitch, english_corners, make_ctx, n_courses
+from kbts.run_context import course_pitch, make_ctx, n_courses
+from kbts.run_corners import choose_tee_parity, english_corners
 from kbts.sequence import build_sequence
 from kbts.skew import support_fractions
 from motion.progress import check_cancel, report
