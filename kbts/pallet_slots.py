@@ -19,6 +19,12 @@ stack's depletion and changes only the assignment:
   (``scipy.optimize.linear_sum_assignment``), the previous brick's place fixed by the order (the
   station's first brick returns from its own place, as the spot estimate takes it).
 
+When it gains: where in every joint each slot lies on one side of every place and of the pass
+(a pallet in front of the vehicle, the bricks beside it, the pass beyond the pallet), the swings
+that cruise sum to the same time whatever the dealing (each joint's distances add up to the same
+total), and the stack's order stays; the dealing gains where the layer's slots straddle places,
+or moves are short enough not to cruise, or another joint is the slowest on some swings.
+
 The rule is :data:`RULE_SLOTS` (``pallet-slot-shortest-transfers``), named in the program's
 per-station ``brick_order`` with the estimated swings before and after (:class:`DealtOrder`).
 Any slot of a pallet's top layer is free to pick from above: the gripper's jaws open

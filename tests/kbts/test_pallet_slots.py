@@ -88,11 +88,15 @@ def test_dealt_slots_are_the_stacks_own_layer_by_layer_and_never_slower(n, first
 
 @pytest.mark.parametrize("seed", [1, 2, 3])
 def test_the_assignment_is_the_estimates_optimum(seed):
-    layout, order = _case(5, 3, seed, pallet_at=(1.5, -1.0), course=0.7575)  # the slew decides
+    # The stack straddles the places (the pallet's slots on both sides of the bricks in slew): where
+    # every slot lies on one side of every place and pass in each joint (a pallet in front, as at
+    # (1.5, -1.0)), cruising swings sum to the same time whatever the dealing, the permutations tie
+    # to the last bit, and the stack's order "loses" only by rounding, on some CPUs.
+    layout, order = _case(5, 3, seed, pallet_at=(0.3, 1.0), course=0.7575)
     out = deal_slots(ROBOT, STATION, order, layout, BAND, MOUNT, PASS, (0.8, 0.8, 0.8))
     best = min(_costs(layout, order, perm) for perm in itertools.permutations(order.picks))
     assert math.isclose(_costs(layout, out, out.picks), best, rel_tol=1e-9, abs_tol=1e-9)
-    assert best < _costs(layout, order, order.picks)  # the case tells dealt from the stack's order
+    assert best < _costs(layout, order, order.picks) - 0.1  # [s]: the case tells dealt from the stack's order
 
 
 def test_groups_split_by_pallet_and_layer():
