@@ -3,7 +3,10 @@
 Only the grip, the placement into the mortar and the release need the arm at rest (issue 18).
 Everything between is one jerk-limited motion through via states:
 
-    return          blend   from the start (rest) into the pick line, moving down
+    place_retract   linear  (``after``: the previous brick's retract, up its band from rest at
+                            its release to the band's top at the retract speed)
+    return          blend   from the start (rest, or the previous retract's top at speed) into
+                            the pick line, moving down
     pick_approach   linear  the clearance band above the pick, from the approach speed to rest
     grip            dwell   the gripper closes (shortened by the part of the closing that
                             overlaps the approach's last ``grip_overlap`` metres)
@@ -14,7 +17,14 @@ Everything between is one jerk-limited motion through via states:
     place_approach  linear  down the band to settle_height, slowing to the placement speed
     placement       linear  the last settle_height at the placement speed, to rest
     release         dwell
-    place_retract   linear  up the band, to rest (the cycle's end)
+    place_retract   linear  up the band, to rest (the cycle's end; without ``retract`` the
+                            cycle ends at the release and the next cycle begins with this line)
+
+Chained cycles (``after``, ``retract=False``) do not stop between bricks either: the place
+retract of brick i and the return to the pick of brick i+1 are one motion through the retract's
+top at speed. The arm is at rest at every release anyway, so a cycle that runs from the end of
+the previous release to the end of its own is loaded into the controller as one program that
+starts and ends at rest, and the controller's program is the same as for any other cycle.
 
 Straight lines (``linear``): RMRC support points joined by a cubic spline whose end velocities
 are the joint rates of the line's end speeds (:func:`motion.cartesian.moving_line`), kept
@@ -60,21 +70,24 @@ def _overlap_time(tr: JointTrajectory, arm: Arm, end: np.ndarray, distance: floa
     return max(0.0, tr.duration - float(tr.t[::5][far[-1]]))
 
 
-def blended_parts(arm: Arm, poses: dict, params, start_q=None) -> list[tuple[str, JointTrajectory, bool, str]]:
+def blended_parts(arm: Arm, poses: dict, params, start_q=None, retract: bool = True) -> list[tuple[str, JointTrajectory, bool, str]]:
     """The cycle's parts (name, trajectory, holding a brick, method) for the key ``poses``
     (built by :func:`motion.pickplace.brick_cycle` with the band as approach and retract
-    heights). Raises UnreachableError / ProfileError."""
+    heights; with ``after_place`` and ``after_retract``, the previous brick's place pose and its
+    band's top, the cycle begins with that brick's retract from rest at ``start_q`` (its joints
+    at the release) blended into the return). ``retract``: end with this brick's own place
+    retract (at rest); False: end at the release. Raises UnreachableError / ProfileError."""
     last_exc: Exception | None = None
     for f in VIA_FACTORS:
         try:
-            return _build(arm, poses, params, start_q, f)
+            return _build(arm, poses, params, start_q, f, retract)
         except (ProfileError, UnreachableError) as exc:
             last_exc = exc
             log.debug("blended cycle with via factor %.2f failed: %s", f, exc)
     raise last_exc  # type: ignore[misc]
 
 
-def _build(arm: Arm, poses: dict, params, start_q, f: float) -> list:
+def _build(arm: Arm, poses: dict, params, start_q, f: float, retract: bool = True) -> list:
     sv, sa, sj = params.transfer_scales
     vj, aj, jj = arm.v_max * sv, arm.a_max * sa, arm.j_max * sj
     lo, hi = arm.joint_limits[:, 0], arm.joint_limits[:, 1]
@@ -119,9 +132,18 @@ def _build(arm: Arm, poses: dict, params, start_q, f: float) -> list:
                                   settle=(settle, params.placement_speed, slow))
     else:
         place_in, t_settle = line(poses["place_above"], poses["place"], v_in, 0.0, lin, q_la)
-    place_out, _ = line(poses["place"], poses["place_retract"], 0.0, 0.0, ret, place_in.q[-1])
+    place_out = line(poses["place"], poses["place_retract"], 0.0, 0.0, ret, place_in.q[-1])[0] if retract else None
 
-    if start_q is not None:
+    if "after_place" in poses:
+        if start_q is None:
+            raise ProfileError("a cycle after a release needs the arm's joints there (start_q)", path="start_q")
+        # the previous brick's retract: straight up its band (its top at the retract's via speed)
+        band_a = float(np.linalg.norm(poses["after_retract"][:3, 3] - poses["after_place"][:3, 3]))
+        v_top = f * min(ret.v, 0.9 * reachable_speed(band_a, ret.a, ret.j))
+        lead, _ = line(poses["after_place"], poses["after_retract"], 0.0, v_top, ret, np.asarray(start_q, float))
+        parts.append(("place_retract", lead, False, "linear"))
+        free("return", State.last(lead), State.first(pick_in), False, min(z["after_retract"], z["pick_above"]))
+    elif start_q is not None:
         z_start = float(arm.forward(np.asarray(start_q, float))[2, 3])
         free("return", State.rest(start_q), State.first(pick_in), False, min(z_start, z["pick_above"]))
     parts.append(("pick_approach", pick_in, False, "linear"))
@@ -144,7 +166,8 @@ def _build(arm: Arm, poses: dict, params, start_q, f: float) -> list:
     else:
         parts.append(("place_approach", place_in, True, "linear"))
     parts.append(("release", _dwell(place_in.q[-1], params.release_time, dt), False, "dwell"))
-    parts.append(("place_retract", place_out, False, "linear"))
+    if place_out is not None:
+        parts.append(("place_retract", place_out, False, "linear"))
     return parts
 
 

@@ -14,7 +14,8 @@ phase-synchronised PTP through :mod:`motion.profiles`, ``dwell`` = standing stil
     place_approach  linear  down to settle_height above the place pose
     placement       linear  the last settle_height at placement_speed (into the mortar bed)
     release         dwell   gripper opens (release_time)
-    place_retract   linear  up retract_height
+    place_retract   linear  up retract_height (blended cycles chained brick to brick: at the
+                            start of the next cycle, see :func:`brick_cycle`'s ``after``)
 
 All poses are tool poses (4, 4) in the arm base frame with the gripper vertical
 (:meth:`motion.arm.Arm.brick_tool_pose`); the tool point is the held brick's centre. A brick is
@@ -299,11 +300,20 @@ def _dwell(q: np.ndarray, duration: float, dt: float) -> JointTrajectory:
     return JointTrajectory(t, np.repeat(q[None], len(t), 0), z, z.copy(), kind="dwell")
 
 
-def brick_cycle(arm: Arm, pick_T, place_T, params: CycleParams = CycleParams(), start_q=None) -> BrickCycle:
+def brick_cycle(arm: Arm, pick_T, place_T, params: CycleParams = CycleParams(), start_q=None,
+                after=None, retract: bool = True) -> BrickCycle:
     """The whole joint trajectory of one brick from pick pose to place pose (tool poses (4, 4),
     arm base frame, gripper vertical). ``start_q`` (5,): where the arm is when the cycle begins
-    (default: already above the pick). Raises UnreachableError / ProfileError."""
+    (default: already above the pick). Blended cycles only (``transfer_method`` "blend"):
+    ``after`` (4, 4) the previous brick's place tool pose (its ``poses["place"]``) where the arm
+    stands at rest, ``start_q`` its joints: the cycle begins with that brick's place retract
+    blended into the return without stopping at its top (:mod:`motion.cycle_blend`; poses
+    ``after_place``, ``after_retract``); ``retract=False``: the cycle ends at the release (the
+    next cycle retracts). Raises UnreachableError / ProfileError."""
     params.validate()
+    if (after is not None or not retract) and params.transfer_method != "blend":
+        raise ProfileError("only blended cycles chain through the place retract (after / retract=False)",
+                           path="transfer_method")
     pick = _choose(arm, np.asarray(pick_T, dtype=float), params, (params.approach_height, params.retract_height))
     place = _choose(arm, np.asarray(place_T, dtype=float), params,
                     (params.approach_height, params.retract_height, params.settle_height), ref=pick)
@@ -327,7 +337,11 @@ def brick_cycle(arm: Arm, pick_T, place_T, params: CycleParams = CycleParams(), 
         for k, base_T, dz in (("pick_above", pick, band), ("pick_retract", pick, band),
                               ("place_above", place, band), ("place_retract", place, band)):
             poses[k] = _lift(base_T, dz)
-        return _assemble(blended_parts(arm, poses, params, start_q), poses, dt, _transfer_limits(arm, params))
+        if after is not None:
+            after = np.asarray(after, dtype=float)
+            poses["after_place"], poses["after_retract"] = after, _lift(after, band)
+        return _assemble(blended_parts(arm, poses, params, start_q, retract), poses, dt,
+                         _transfer_limits(arm, params))
     parts: list[tuple[str, JointTrajectory, bool, str]] = []
 
     sv, sa, sj = params.transfer_scales
@@ -368,6 +382,22 @@ def brick_cycle(arm: Arm, pick_T, place_T, params: CycleParams = CycleParams(), 
     parts.append(("release", _dwell(q, params.release_time, dt), False, "dwell"))
     line("place_retract", place, poses["place_retract"], ret, q, False)
     return _assemble(parts, poses, dt, _transfer_limits(arm, params))
+
+
+def retract_cycle(arm: Arm, place_T, params: CycleParams, start_q=None) -> BrickCycle:
+    """The place retract on its own: from rest at the place tool pose ``place_T`` (4, 4, arm
+    base frame; a cycle's ``poses["place"]``) straight up the band (blended cycles;
+    ``retract_height`` otherwise) to rest, ``start_q`` the joints there (default: the inverse).
+    What a chained blended cycle leaves for the next one, run when there is none (the station's
+    last brick). Raises UnreachableError / ProfileError."""
+    params.validate()
+    place = np.asarray(place_T, dtype=float)
+    top = _lift(place, params.band if params.transfer_method == "blend" else params.retract_height)
+    q0 = arm.inverse(place) if start_q is None else np.asarray(start_q, dtype=float)
+    mv = linear_move(arm, place, top, params.retract_limits, method="rmrc", q0=q0, support_dt=params.support_dt,
+                     dt=params.dt)
+    return _assemble([("place_retract", mv.trajectory, False, "linear")], {"place": place, "place_retract": top},
+                     params.dt, _transfer_limits(arm, params))
 
 
 def _transfer_limits(arm: Arm, params: CycleParams) -> TransferLimits:

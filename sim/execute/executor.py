@@ -17,7 +17,7 @@ from motion.progress import Cancel, Progress, check_cancel, report
 from sim.execute.clock import Clock
 from sim.execute.faults import FaultPlan
 from sim.execute.options import SimOptions
-from sim.execute.phases.brick import lay_brick
+from sim.execute.phases.brick import PendingRetract, finish_retract, lay_brick
 from sim.execute.phases.drive import drive
 from sim.execute.phases.home import home
 from sim.execute.phases.station import set_up
@@ -46,6 +46,7 @@ class Execution:
     belief: np.ndarray = field(default=None)  # (x, y, yaw) the controller's idea of the platform pose
     brick_counter: int = 0
     stopped: bool = False
+    retract_from: PendingRetract | None = None  # the brick released whose place retract is still to run
 
     def __post_init__(self) -> None:
         self.rng = np.random.default_rng(self.opt.seed + FLOOR_SEED_OFFSET)
@@ -106,7 +107,9 @@ class Execution:
                     done += 1
                     report(self.progress, "simulate: bricks", done, total)
                 elif isinstance(t, SetLintel):
+                    finish_retract(self)  # the gripper out of the course before the crew sets it
                     self._set_lintel(t)
+            finish_retract(self)  # before the vehicle moves
             self.rig.sim.flush()
         seen = {r.id for r in self.report.bricks}
         for bid in self.program.bricks:

@@ -10,11 +10,20 @@ support points for the lines, interpolated by cubic splines in the controller, j
 blended or point-to-point transfers without stopping where the cycle does not stop). The phase
 times, the events and the per-phase method reported are the controller's (its spans). Grasp and
 release happen at the grip and release phases; the placed brick becomes static geometry.
+
+Blended cycles are chained brick to brick (issue 18): a cycle ends at its release (the arm at
+rest there anyway) and the next brick's cycle begins with this brick's place retract, blended
+through the top of the band into the return to the next pick without stopping
+(:func:`motion.pickplace.brick_cycle`'s ``after``); the controller runs each cycle as one
+program from rest to rest, as before. ``ex.retract_from`` holds the brick whose retract is
+still to run; the retract's time (as the controller runs it) and its path error are the brick's
+own, counted once: in that brick's ``phases`` and ``cycle_time``, not in the next brick's. The
+station's last retract runs on its own before the vehicle moves (:func:`finish_retract`).
 """
 from __future__ import annotations
 
 import math
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -22,7 +31,7 @@ from kbts.program import MortarPass, Pick, Place
 from motion.arm import Arm
 from motion.errors import MotionError, UnreachableError, WallbuilderError
 from motion.cycle_bound import cycle_bound
-from motion.pickplace import BrickCycle, brick_cycle, tool_target
+from motion.pickplace import BrickCycle, brick_cycle, retract_cycle, tool_target
 from sim.execute.faults import emergency_stop, go_home
 from sim.execute.report import BrickRecord
 from sim.execute.settle import settle_errors
@@ -31,7 +40,8 @@ MISSED_PICK = 0.01  # [m] gripper farther than this from the brick at the grip: 
 IDLE_CHUNK = 40  # [ticks] run between events off the linear phases
 STOP_TIMEOUT = 30.0  # [s] for the arm to stop after a missed pick
 
-# linear phases and the key poses they run between (what the path error is measured against)
+# linear phases and the key poses they run between (what the path error is measured against;
+# a chained cycle's place_retract is the previous brick's: after_place -> after_retract)
 LINE_ENDS = {
     "pick_approach": ("pick_above", "pick"),
     "pick_retract": ("pick", "pick_retract"),
@@ -82,18 +92,20 @@ def dynamic_part(offsets: dict) -> float:
 
 
 def _lines(cyc: BrickCycle, spans: dict) -> list[tuple]:
-    """(t0, t1 [s], start (3,), -, b - a (3,), |b - a|^2) of the cycle's linear phases, timed
-    as the controller runs them (``spans``: name -> (t0, t1, method))."""
+    """(t0, t1 [s], start (3,), -, b - a (3,), |b - a|^2, name) of the cycle's linear phases,
+    timed as the controller runs them (``spans``: name -> (t0, t1, method))."""
     out = []
     for ph in cyc.phases:
         if ph.kind != "linear":
             continue
         a, b = LINE_ENDS.get(ph.name, (None, None))
+        if ph.name == "place_retract" and "after_place" in cyc.poses:
+            a, b = "after_place", "after_retract"
         if a in cyc.poses and b in cyc.poses:
             pa, pb = cyc.poses[a][:3, 3], cyc.poses[b][:3, 3]
             ab = pb - pa
             t0, t1, _ = spans[ph.name]
-            out.append((t0, t1, tuple(pa.tolist()), tuple(pb.tolist()), tuple(ab.tolist()), float(ab @ ab)))
+            out.append((t0, t1, tuple(pa.tolist()), tuple(pb.tolist()), tuple(ab.tolist()), float(ab @ ab), ph.name))
     return out
 
 
@@ -118,9 +130,17 @@ def plan_params(ex, place: Place, mortar: MortarPass | None = None):
     return params
 
 
-def plan_cycle(ex, pick: Pick, place: Place, T_base: np.ndarray, mortar: MortarPass | None = None) -> BrickCycle:
+def chained(params) -> bool:
+    """True when cycles with ``params`` end at the release and the next one retracts."""
+    return params.transfer_method == "blend"
+
+
+def plan_cycle(ex, pick: Pick, place: Place, T_base: np.ndarray, mortar: MortarPass | None = None,
+               after: np.ndarray | None = None) -> BrickCycle:
     """The brick's cycle in the arm base frame ``T_base`` (4, 4), site frame, from the program's
-    parameters (and the options' overrides). Raises UnreachableError / MotionError."""
+    parameters (and the options' overrides); ``after`` (4, 4): the previous brick's place pose
+    (arm base frame) whose retract the cycle begins with. Blended cycles end at the release.
+    Raises UnreachableError / MotionError."""
     params = plan_params(ex, place, mortar)
     Tinv = np.linalg.inv(T_base)
     base_yaw = math.atan2(T_base[1, 0], T_base[0, 0])
@@ -132,7 +152,8 @@ def plan_cycle(ex, pick: Pick, place: Place, T_base: np.ndarray, mortar: MortarP
 
     return brick_cycle(ex.robot.arm, in_arm(tool_target(pick.pose, params.pick_offset)),
                        in_arm(tool_target(place.pose, params.place_offset)), params,
-                       start_q=ex.rig.mc.reference("arm").copy())
+                       start_q=ex.rig.mc.reference("arm").copy(), after=after if chained(params) else None,
+                       retract=not chained(params))
 
 
 def lay_brick(ex, pick: Pick, mortar: MortarPass | None, place: Place, T_base: np.ndarray) -> BrickRecord:
@@ -141,11 +162,25 @@ def lay_brick(ex, pick: Pick, mortar: MortarPass | None, place: Place, T_base: n
     mc, plant, sim = rig.mc, rig.plant, rig.sim
     bid, sid = place.brick, place.station
     rec = ex.report.brick(bid, sid)
+    lead = ex.retract_from
+    if lead is not None and lead.T_base is not T_base:
+        finish_retract(ex)
+        lead = None
     try:
-        cyc = plan_cycle(ex, pick, place, T_base, mortar)
+        cyc = plan_cycle(ex, pick, place, T_base, mortar, after=None if lead is None else lead.place)
     except (UnreachableError, MotionError) as exc:
-        rec.reason = f"not planned: {exc.message}"
-        return rec
+        if lead is None:
+            rec.reason = f"not planned: {exc.message}"
+            return rec
+        finish_retract(ex)  # not through this cycle: the previous retract on its own, then try again
+        lead = None
+        try:
+            cyc = plan_cycle(ex, pick, place, T_base, mortar)
+        except (UnreachableError, MotionError) as exc2:
+            rec.reason = f"not planned: {exc2.message}"
+            return rec
+    if "after_place" not in cyc.poses:
+        lead = None
     n = ex.brick_counter
     ex.brick_counter += 1
     try:
@@ -154,6 +189,10 @@ def lay_brick(ex, pick: Pick, mortar: MortarPass | None, place: Place, T_base: n
         rec.reason = f"trajectory refused: {exc.message}"
         return rec
     mc.start("arm")
+    ex.retract_from = None  # the previous brick's retract runs in this cycle now: its own time
+    if lead is not None and "place_retract" in spans:
+        t0_r, t1_r, m_r = spans["place_retract"]
+        _credit_retract(lead.record, t1_r - t0_r, m_r, 0.0)
     dt = clock.period
     faults = ex.faults.cycle_events(n)
     events = sorted([(spans["grip"][0], "grip", None), (spans["release"][0], "release", None)] + faults,
@@ -165,6 +204,7 @@ def lay_brick(ex, pick: Pick, mortar: MortarPass | None, place: Place, T_base: n
     held = False
     sample = ex.opt.path_sample_ticks
     worst_path = 0.0
+    worst_lead = 0.0  # on the previous brick's retract
     offsets: dict[float, list] = {}  # line start [s] -> the tool point's deviation vectors on it
     # transfers (moving, not on a line): phase start [s] -> the transmissions' deflection seen at
     # the tool, tool point - FK(motor-side positions), every IDLE_CHUNK ticks
@@ -197,7 +237,11 @@ def lay_brick(ex, pick: Pick, mortar: MortarPass | None, place: Place, T_base: n
             if line is not None:
                 r = seg_offset_xyz(sim.tool_point_arm_xyz(), line[2], line[4], line[5])
                 offsets.setdefault(line[0], []).append(r)
-                worst_path = max(worst_path, math.sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]))
+                e = math.sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2])
+                if lead is not None and line[6] == "place_retract":
+                    worst_lead = max(worst_lead, e)
+                else:
+                    worst_path = max(worst_path, e)
         if not g.busy and what != "end":
             break
         if what == "grip":
@@ -242,6 +286,8 @@ def lay_brick(ex, pick: Pick, mortar: MortarPass | None, place: Place, T_base: n
         sim.release()
         ex.hand(None)
     done = not g.busy and g.state == "idle"
+    if lead is not None:  # the path error on the previous brick's retract is that brick's
+        lead.record.path_error = max(lead.record.path_error or 0.0, worst_lead)
     if g.state == "stopped_fault" or (jammed and not done):
         ex.fault("following_error", f"arm group stopped during brick {bid}", sid, control=True, brick=bid)
         rec.reason = "arm stopped by a fault"
@@ -250,7 +296,63 @@ def lay_brick(ex, pick: Pick, mortar: MortarPass | None, place: Place, T_base: n
     rec.path_error = worst_path
     rec.path_dynamic = dynamic_part(offsets)
     rec.windup = dynamic_part(windup)
-    rec.cycle_time = max(t1 for _, t1, _ in spans.values())
-    rec.phases = {name: (t1 - t0, method) for name, (t0, t1, method) in spans.items()}
-    rec.cycle_bound = cycle_bound(ex.robot.arm, cyc, plan_params(ex, place, mortar))
+    rec.phases = {name: (t1 - t0, method) for name, (t0, t1, method) in spans.items()
+                  if lead is None or name != "place_retract"}
+    rec.cycle_time = sum(d for d, _ in rec.phases.values())
+    params = plan_params(ex, place, mortar)
+    rec.cycle_bound = cycle_bound(ex.robot.arm, cyc, params)
+    if chained(params) and rec.placed and done:
+        ex.retract_from = PendingRetract(rec, cyc.poses["place"], T_base, params)
     return rec
+
+
+@dataclass(frozen=True, eq=False)
+class PendingRetract:
+    """A brick released whose place retract has not run: its record, its place pose (4, 4) in
+    the arm base frame ``T_base`` of its station, its cycle parameters."""
+
+    record: BrickRecord
+    place: np.ndarray
+    T_base: np.ndarray
+    params: object
+
+
+def _credit_retract(rec: BrickRecord, duration: float, method: str, path: float) -> None:
+    """The brick's place retract, run [s] (``method``) with the worst path error ``path`` [m]."""
+    rec.phases["place_retract"] = (duration, method)
+    rec.cycle_time = (rec.cycle_time or 0.0) + duration
+    rec.path_error = max(rec.path_error or 0.0, path)
+
+
+def finish_retract(ex) -> None:
+    """Run the pending place retract on its own (from rest at the release to rest at the band's
+    top): at a station's end, before the vehicle moves or the crew sets a lintel, or when the next
+    cycle cannot take it. Its time and path error go to its brick; its time-optimal bound too."""
+    lead = ex.retract_from
+    ex.retract_from = None
+    if lead is None or ex.stopped:
+        return
+    arm, mc, clock, sim = ex.robot.arm, ex.rig.mc, ex.clock, ex.rig.sim
+    try:
+        cyc = retract_cycle(arm, lead.place, lead.params, mc.reference("arm").copy())
+        spans = load_cycle(mc, cyc)
+    except WallbuilderError as exc:
+        ex.report.warnings.append(f"brick {lead.record.id}: place retract not run: {exc.message}")
+        return
+    mc.start("arm")
+    g = mc.group("arm")
+    (t0, t1, a, _, ab, L2, _name), = _lines(cyc, spans)
+    worst = 0.0
+    while g.busy:
+        clock.ticks(max(1, ex.opt.path_sample_ticks))
+        if g.busy:
+            worst = max(worst, seg_distance_xyz(sim.tool_point_arm_xyz(), a, ab, L2))
+    if g.state != "idle":
+        ex.fault("following_error", f"arm group stopped during the retract of brick {lead.record.id}",
+                 lead.record.station, control=True, brick=lead.record.id)
+        ex.stopped = True
+        return
+    t0, t1, m = spans["place_retract"]
+    _credit_retract(lead.record, t1 - t0, m, worst)
+    if lead.record.cycle_bound is not None:
+        lead.record.cycle_bound += cycle_bound(arm, cyc, lead.params)
