@@ -110,10 +110,15 @@ class CycleParams:
 
     @property
     def transfer_scales(self) -> tuple[float, float, float]:
-        """(velocity, acceleration, jerk) fractions of the joint limits for the transfers."""
+        """(velocity, acceleration, jerk) fractions of the joint limits for the transfers. The
+        jerk fraction follows the acceleration's as a time scaling does (a^1.5: s^3 when the
+        acceleration fraction is s^2). It used to be s^3 whatever the acceleration: with the
+        rules' 0.8 speed and full acceleration (a standard brick's payload scaling) that held the
+        transfers at half the description's jerk, which no rule asks for (issue 18: ~0.5 s a
+        garden cycle)."""
         s = self.transfer_speed
         a = s * s if self.transfer_acceleration is None else self.transfer_acceleration
-        return s, a, s ** 3
+        return s, a, a ** 1.5
 
     def validate(self) -> None:
         """Raise :class:`ProfileError` naming the first parameter out of range (heights [m],
