@@ -65,6 +65,14 @@ def test_builds_bricks_measured_against_the_plan(setup, garden_program):
     assert 0 < doc["transfer_windup_mm"]["max"] < 10 and all(b["transfer_windup_mm"] > 0 for b in placed)
     # the controller ran the cycle from its contour buffer: the phases and methods are its spans
     assert {b["phases"]["mortar_pass"]["method"] for b in placed} == {"linear"}
+    # blended cycles chained (issue 18): every brick's retract counted once, in its own record;
+    # the first brick's ran blended into the second's return (no stop at its top), the last's
+    # on its own from rest to rest before the run ends
+    for b in placed:
+        assert list(b["phases"]).count("place_retract") == 1
+        assert sum(p["duration_s"] for p in b["phases"].values()) == pytest.approx(b["cycle_time_s"], abs=2e-3)
+    r0, r1 = (placed[k]["phases"]["place_retract"]["duration_s"] for k in (0, 1))
+    assert r0 < r1 - 0.1, (r0, r1)
     assert 0 < doc["path_error_mm"]["max"] < TOL_PATH_MM
     assert doc["cycle_time_s"]["mean"] > 0 and doc["bricks_per_hour"] == pytest.approx(
         3600 / doc["cycle_time_s"]["mean"], rel=1e-3)
