@@ -287,14 +287,17 @@ def bench_blend(pick_T, place_T, idx) -> None:
 
     rules = cycle_params(resolve_rules(Catalog.from_seed(), "uk-215x102.5x65", "m4"))
     print(f"  blended cycles: {len(idx)} chained bricks of the house, the rules' parameters (uk brick, m4)")
-    for label, p in (("before: ptp transfers, stop at every phase", replace(rules, transfer_method="ptp")),
-                     ("after: blended (the rules)", rules)):
-        q_prev, dur, bound, phases, t_plan = ARM.home, [], [], {}, 0.0
+    for label, p, chain in (("before: ptp transfers, stop at every phase", replace(rules, transfer_method="ptp"), False),
+                            ("blended (the rules), stopping at each retract's top", rules, False),
+                            ("after: blended, each retract blended into the next return", rules, True)):
+        q_prev, after, dur, bound, phases, t_plan = ARM.home, None, [], [], {}, 0.0
         for i in idx:
             t0 = time.perf_counter()
-            c = brick_cycle(ARM, pick_T[i], place_T[i], p, start_q=q_prev)
+            # chained: a cycle runs from the previous release (its retract first) to its own
+            c = brick_cycle(ARM, pick_T[i], place_T[i], p, start_q=q_prev, after=after, retract=not chain)
             t_plan += time.perf_counter() - t0
             q_prev = c.q[-1]
+            after = c.poses["place"] if chain else None
             dur.append(c.duration)
             bound.append(cycle_bound(ARM, c, p))
             for k, v in c.breakdown().items():
