@@ -144,3 +144,17 @@ def test_non_finite_cycle_parameters_are_named(field, value) -> None:
     with pytest.raises(ProfileError) as info:
         dataclasses.replace(CycleParams(), **{field: value}).validate()
     assert info.value.path == field
+
+
+def test_transfer_jerk_fraction_follows_the_acceleration_fraction() -> None:
+    """Jerk scaled as a time scaling scales it (a^1.5): s^3 when the acceleration fraction is
+    s^2; the full jerk when a rule gives the full acceleration (issue 18: it was s^3 whatever
+    the acceleration, half the description's jerk for a standard brick at the rules' 0.8)."""
+    from dataclasses import replace as _replace
+
+    p = _replace(CycleParams(), transfer_speed=0.8)
+    assert p.transfer_scales == pytest.approx((0.8, 0.64, 0.8 ** 3))
+    full = _replace(p, transfer_acceleration=1.0)
+    assert full.transfer_scales == pytest.approx((0.8, 1.0, 1.0))
+    low = _replace(p, transfer_acceleration=0.25)
+    assert low.transfer_scales[2] == pytest.approx(0.125)
