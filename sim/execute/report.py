@@ -36,7 +36,9 @@ class BrickRecord:
     path_dynamic: float | None = None  # [m] the path error without each line's static offset (its median)
     windup: float | None = None  # [m] the transmissions' dynamic deflection at the tool on the transfers
     cycle_time: float | None = None
-    phases: dict | None = None  # phase name -> (duration [s], trajectory method) as run
+    # phase name -> (duration [s], trajectory method) as run; a chained blended cycle's place_retract
+    # runs at the start of the next brick's cycle (or alone at the station's end) and is counted here
+    phases: dict | None = None
     cycle_bound: float | None = None  # [s] time-optimal duration of the cycle's path (motion.cycle_bound)
 
     def to_json(self) -> dict:
