@@ -70,7 +70,8 @@ def _overlap_time(tr: JointTrajectory, arm: Arm, end: np.ndarray, distance: floa
     return max(0.0, tr.duration - float(tr.t[::5][far[-1]]))
 
 
-def blended_parts(arm: Arm, poses: dict, params, start_q=None, retract: bool = True) -> list[tuple[str, JointTrajectory, bool, str]]:
+def blended_parts(arm: Arm, poses: dict, params, start_q=None,
+                  retract: bool = True) -> list[tuple[str, JointTrajectory, bool, str]]:
     """The cycle's parts (name, trajectory, holding a brick, method) for the key ``poses``
     (built by :func:`motion.pickplace.brick_cycle` with the band as approach and retract
     heights; with ``after_place`` and ``after_retract``, the previous brick's place pose and its
