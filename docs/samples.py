@@ -10,8 +10,9 @@ block with what that command prints::
     ```
 
 After ``sample:`` comes the command line, then optional ``; keep: REGEX`` (only the lines
-that match are shown) and ``; approx: REGEX`` (on matching lines, whole numbers may differ by
-2 %, like the decimals everywhere). Rich's tables are shown compact: no borders, no titles.
+that match are shown) and ``; approx: REGEX`` (matching lines hold figures of a simulation
+that differ a little from CPU to CPU: their whole numbers may differ by 2 %, like the decimals
+everywhere, and their decimals by :data:`APPROX_REL_TOL`). Rich's tables are shown compact: no borders, no titles.
 
 ``python docs/samples.py`` (``make docs``) runs every sample and rewrites its block;
 ``tests/test_docs.py`` runs them again and fails when a block no longer says what the code
@@ -37,6 +38,8 @@ DOC_FILES = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
 COLUMNS = 110
 #: relative tolerance of decimals (and of whole numbers on ``approx`` lines)
 REL_TOL = 0.02
+#: relative tolerance of decimals on ``approx`` lines (sub-millimetre errors of a noisy simulation)
+APPROX_REL_TOL = 0.10
 #: lines whose numbers are timings of this machine: compared as text only
 VOLATILE_LINES = re.compile(r"\bin [\d.,]+ ?(ms|s|min)\b|wall time|realtime factor|planning time|\bRSS\b")
 
@@ -118,7 +121,7 @@ def difference(expected: str, actual: str, approx: re.Pattern | None = None) -> 
     """``None`` when ``actual`` says what ``expected`` says, else the first difference.
 
     Line by line: the words must match (white space folded); whole numbers exactly (except
-    on ``approx`` lines), decimals within :data:`REL_TOL`; lines naming a timing
+    on ``approx`` lines), decimals within :data:`REL_TOL` (:data:`APPROX_REL_TOL` on ``approx`` lines); lines naming a timing
     (:data:`VOLATILE_LINES`) compare their words only."""
     e_lines, a_lines = expected.strip().splitlines(), actual.strip().splitlines()
     if len(e_lines) != len(a_lines):
@@ -132,8 +135,10 @@ def difference(expected: str, actual: str, approx: re.Pattern | None = None) -> 
         loose = approx is not None and approx.search(e) is not None
         for x, y in zip(NUMBER_RE.findall(e), NUMBER_RE.findall(a)):
             vx, vy = _number(x), _number(y)
-            exact = not loose and "." not in x and "e" not in x.lower()
-            if (vx != vy) if exact else abs(vx - vy) > REL_TOL * max(abs(vx), abs(vy), 1e-9):
+            decimal = "." in x or "e" in x.lower()
+            exact = not loose and not decimal
+            tol = APPROX_REL_TOL if loose and decimal else REL_TOL
+            if (vx != vy) if exact else abs(vx - vy) > tol * max(abs(vx), abs(vy), 1e-9):
                 return f"docs say {x} in {e.strip()!r}, the code prints {y}: {a.strip()!r}"
     return None
 

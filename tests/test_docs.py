@@ -174,6 +174,11 @@ def test_sample_comparison_tells_drift_from_noise() -> None:
     assert diff("site: 7 stations, driving 35.0 m", "site: 6 stations, driving 35.0 m")
     assert diff("site: 6 stations, driving 37.4 m", "site: 6 stations, driving 35.0 m")
     assert diff("laid out in 43 ms", "laid out in 14 ms") is None
+    error = re.compile("error")
+    assert diff("│ placement error [mm] │ 0.501 │", "│ placement error [mm] │ 0.487 │") is not None
+    assert diff("│ placement error [mm] │ 0.501 │", "│ placement error [mm] │ 0.487 │", error) is None
+    assert diff("│ placement error [mm] │ 0.501 │", "│ placement error [mm] │ 0.601 │", error) is not None
+    assert diff("│ bricks placed │ 6 │", "│ bricks placed │ 5 │", error) is not None
     assert diff("│ bricks │ 246 │", "│ bricks │ 246 │ 3 │")
     assert diff("one line", "one line\ntwo lines")
     assert SAMPLES.compact("title\n┏━┳━┓\n┃ a ┃ b ┃\n┡━╇━┩\n│ 1 │ 2 │\n└─┴─┘\n") == "title\n│ a │ b │\n│ 1 │ 2 │\n"
