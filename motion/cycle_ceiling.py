@@ -57,7 +57,9 @@ class CeilingGeometry:
     gap to the wall (the site rule's WALL_MARGIN); the vehicle's ``width`` [m], the arm base
     (x, y) [m] in the vehicle frame and its height ``base_z`` [m] above the wall's base; the
     applicator ``body`` (along beyond the pass, across, height) [m], ``body_gap`` [m] below the
-    held brick of height ``brick_height`` [m]; ``shrink`` [m] the masonry check's clearance."""
+    held brick of height ``brick_height`` [m]; ``shrink`` [m] the masonry check's clearance;
+    ``length`` [m] the vehicle's footprint along (the pick ceiling's pallets keep off it,
+    :mod:`motion.cycle_pick_ceiling`)."""
 
     wall_x: tuple[float, float]
     thickness: float
@@ -70,6 +72,7 @@ class CeilingGeometry:
     body_gap: float
     brick_height: float
     shrink: float = 0.0
+    length: float = 0.0
 
 
 @dataclass(frozen=True)
