@@ -58,7 +58,7 @@ import json
 import math
 import sys
 import time
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -159,20 +159,40 @@ def turn_split(program, robot, doc) -> str:
 TARGET = 300.0  # [bricks/h] issue 18
 
 
+@dataclass(frozen=True)
+class _Setup:
+    """What the feasibility, the ceilings and the stops' bounds share: the plan's layout and
+    bricks, its first brick type's cycle parameters, pallet type and slots, the pallet layers'
+    heights [m] (brick centres, arm base frame)."""
+
+    layout: object
+    b: object
+    brick: str
+    cyc: object
+    ptype: object
+    bt: object
+    slots: np.ndarray
+    layers: np.ndarray
+
+
+def _setup(plan, catalog, robot, layout=None) -> _Setup:
+    layout = layout_plan(plan, catalog) if layout is None else layout
+    b = layout.bricks
+    brick = str(b.brick[0])
+    ptype, bt = _pallet_type_for(catalog, brick), catalog.brick(brick)
+    slots = slot_poses(PlacedPallet("best", ptype, brick, 0.0, 0.0, 0.0), bt.height, np.arange(ptype.capacity))
+    layers = np.unique(np.round(slots[:, 2], 4)) - robot.platform.arm_base[2]
+    return _Setup(layout, b, brick, ParameterSets(catalog, plan, layout)(0).cycle, ptype, bt, slots, layers)
+
+
 def feasibility(plan, catalog, robot) -> list:
     """Print and return the best cycle any layout allows for the plan's first brick type and
     mortar (module docstring): at the rules' transfer fractions and at the full description
     limits."""
-    layout = layout_plan(plan, catalog)
-    b = layout.bricks
-    brick = str(b.brick[0])
-    cyc = ParameterSets(catalog, plan, layout)(0).cycle
+    su = _setup(plan, catalog, robot)
+    b, brick, cyc, ptype, bt, slots, layers = su.b, su.brick, su.cyc, su.ptype, su.bt, su.slots, su.layers
     pl, app = robot.platform, robot.mortar_applicator
     az = pl.arm_base[2]
-    ptype = _pallet_type_for(catalog, brick)
-    bt = catalog.brick(brick)
-    slots = slot_poses(PlacedPallet("best", ptype, brick, 0.0, 0.0, 0.0), bt.height, np.arange(ptype.capacity))
-    layers = np.unique(np.round(slots[:, 2], 4)) - az  # arm base frame z [m]
     courses = np.unique(np.round(b.z[b.brick == brick], 4)) - az
     ax = pl.arm_base[0]
     footprint = (-pl.length / 2 - ax, pl.length / 2 - ax, -pl.width / 2, pl.width / 2)
@@ -212,44 +232,79 @@ def feasibility(plan, catalog, robot) -> list:
     return out
 
 
-def ceiling(plan, catalog, robot):
-    """Print and return the slew ceiling beside the garden wall (:mod:`motion.cycle_ceiling`): a
-    true lower bound of the mean cycle over every station beside the wall (any gap, the
-    candidates' headings, either side), every pallet spot and every applicator mount whose body
-    clears the finished wall; drives, localisation and levelling left out (they only add)."""
+def _wall_geometry(plan, su: _Setup, robot):
+    """(:class:`motion.cycle_ceiling.CeilingGeometry`, the bricks' coordinate along the wall
+    (N,) [m]) of the plan's one straight wall (the garden's) and the robot."""
     from kbts.collision_shapes import CLEARANCE
     from motion import cycle_ceiling as cc
 
-    layout = layout_plan(plan, catalog)
-    b = layout.bricks
-    brick = str(b.brick[0])
-    cyc = ParameterSets(catalog, plan, layout)(0).cycle
-    pl, app = robot.platform, robot.mortar_applicator
-    ptype, bt = _pallet_type_for(catalog, brick), catalog.brick(brick)
-    slots = slot_poses(PlacedPallet("best", ptype, brick, 0.0, 0.0, 0.0), bt.height, np.arange(ptype.capacity))
-    layers = np.unique(np.round(slots[:, 2], 4)) - pl.arm_base[2]
+    b, pl, app = su.b, robot.platform, robot.mortar_applicator
     (wall,) = plan.walls  # the garden: one straight wall along x from its start
     ux, uy = wall.direction
     along = (b.x - wall.start[0]) * ux + (b.y - wall.start[1]) * uy
     geo = cc.CeilingGeometry((float((along - b.along / 2).min()), float((along + b.along / 2).max())),
                              wall.thickness, float((b.z + b.height / 2).max() - wall.base_z), WALL_MARGIN, pl.width,
                              (pl.arm_base[0], pl.arm_base[1]), pl.arm_base[2] - wall.base_z, app.body, app.body_gap,
-                             bt.height, CLEARANCE)
+                             su.bt.height, CLEARANCE, pl.length)
+    return geo, along
+
+
+def _pallet_clearance(su: _Setup, same_side: bool):
+    """The planner's pallet rules as :class:`motion.cycle_pick_ceiling.PalletClearance`: a slot
+    centre's least distance from the deck's edges, the vehicle's buffer (0.9 ``PALLET_GAP``), the
+    walls' (``WALL_MARGIN``). The planner does not keep pallets off the applicator's body
+    (:func:`kbts.pallet_place._place_pallet`), so neither does the bound (measured: keeping them
+    off raises the garden's ceiling by 0.01 s)."""
+    from motion import cycle_pick_ceiling as pc
+
+    S = su.slots
+    inset = float(np.min(np.minimum(su.ptype.length / 2 - np.abs(S[:, 0]), su.ptype.width / 2 - np.abs(S[:, 1]))))
+    return pc.PalletClearance(inset, 0.9 * PALLET_GAP, -math.inf, WALL_MARGIN, same_side)
+
+
+def ceiling(plan, catalog, robot):
+    """Print and return the ceilings beside the garden wall, true lower bounds of the mean cycle
+    over every station beside the wall (any gap, the candidates' headings, either side) and every
+    applicator mount whose body clears the finished wall; drives, localisation and levelling left
+    out (they only add). Before: the slew ceiling (:mod:`motion.cycle_ceiling`, the pick spliced
+    out: any pallet spot, even on the wall); after: the admissible-pick ceiling
+    (:mod:`motion.cycle_pick_ceiling`: the pallet's slots kept off the vehicle, the applicator and
+    the wall as the planner keeps them), with the pallet anywhere or on the vehicle's side of the
+    wall, and for the planner's station gaps."""
+    from kbts.stations import STATION_GAPS
+    from motion import cycle_ceiling as cc
+    from motion import cycle_pick_ceiling as pc
+
+    su = _setup(plan, catalog, robot)
+    pl, app = robot.platform, robot.mortar_applicator
+    geo, along = _wall_geometry(plan, su, robot)
     mounts = {n: app.in_arm_frame(n, pl.arm_base) for n in app.mounts}
-    w = feas.work_of(cyc)
-    print("slew ceiling beside the wall: any station (gap, the candidates' headings, either side), any pallet "
-          "spot(s), any mount whose body clears the wall:")
+    w = feas.work_of(su.cyc)
+    B = np.c_[along, su.b.z - pl.arm_base[2]]
+    print("ceilings beside the wall: any station (gap, the candidates' headings, either side), any mount whose body "
+          "clears the wall:")
     out = []
-    for label, heads in (("headings 0, pi (parallel)", (0.0, math.pi)), ("all candidate headings", cc.HEADINGS)):
-        t0 = time.process_time()
-        f = cc.wall_ceiling(robot.arm, mounts, w, geo, np.c_[along, b.z - pl.arm_base[2]], layers, headings=heads)
+
+    def show(label, f, cpu):
         bb = f.best
         print(f"  {label}: mean cycle >= {f.cycle_s:.2f} s -> at most {f.bricks_per_hour:.0f} bricks/h (target "
               f"{TARGET:.0f}: {'impossible' if f.cycle_s > 3600 / TARGET else 'not excluded'}); fixed {f.fixed_s:.2f} s, "
-              f"swings per brick {f.per_brick.mean():.2f} s mean ({f.per_brick.min():.2f}-{f.per_brick.max():.2f}); "
+              f"transfers per brick {f.per_brick.mean():.2f} s mean ({f.per_brick.min():.2f}-{f.per_brick.max():.2f}); "
               f"least at heading {math.degrees(bb['heading']):.0f} deg, gap {bb['gap']:.3f} m, mount {bb['mount']}"
-              f"   [{time.process_time() - t0:.0f} s CPU, cells within {f.delta * 1e3:.0f} mm]")
+              f"   [{cpu:.0f} s CPU, cells within {f.delta * 1e3:.0f} mm]")
         out.append(f)
+
+    t0 = time.process_time()
+    f = cc.wall_ceiling(robot.arm, mounts, w, geo, B, su.layers, headings=cc.HEADINGS)
+    show("before, slew ceiling (the pick spliced out: any pallet spot)", f, time.process_time() - t0)
+    gmax = max(STATION_GAPS) + 0.03
+    for label, same, max_gap in (("after, pallets kept off vehicle, applicator and wall", False, None),
+                                 ("  and on the vehicle's side of the wall", True, None),
+                                 (f"  and the planner's station gaps (<= {gmax:.2f} m)", True, gmax)):
+        t0 = time.process_time()
+        f = pc.wall_pick_ceiling(robot.arm, mounts, w, geo, _pallet_clearance(su, same), B, su.layers,
+                                 max_gap=max_gap, headings=cc.HEADINGS)
+        show(label, f, time.process_time() - t0)
     return out
 
 
@@ -263,20 +318,19 @@ def at_stations(plan, catalog, robot) -> float:
 
     out = plan_program(plan, catalog, robot)
     layout, site = out.layout, out.site
-    b = layout.bricks
+    su = _setup(plan, catalog, robot, layout)
+    b, cyc, ptype, bt, slots, layers = su.b, su.cyc, su.ptype, su.bt, su.slots, su.layers
     index = {str(bid): i for i, bid in enumerate(b.id)}
-    brick = str(b.brick[0])
-    cyc = ParameterSets(catalog, plan, layout)(0).cycle
     pl, app = robot.platform, robot.mortar_applicator
-    ptype, bt = _pallet_type_for(catalog, brick), catalog.brick(brick)
-    slots = slot_poses(PlacedPallet("best", ptype, brick, 0.0, 0.0, 0.0), bt.height, np.arange(ptype.capacity))
-    layers = np.unique(np.round(slots[:, 2], 4)) - pl.arm_base[2]
     ax = pl.arm_base[0]
     footprint = (-pl.length / 2 - ax, pl.length / 2 - ax, -pl.width / 2, pl.width / 2)
     thick = min(w.thickness for w in plan.walls)
     w = feas.work_of(cyc)
     layer0 = slots[np.isclose(slots[:, 2], slots[0, 2])][:, :2]
     total, total_pallet, n = 0.0, 0.0, 0
+    bounds: dict[str, float] = {}
+    geo_along = _wall_geometry(plan, su, robot)[1]
+    B = np.c_[geo_along, b.z - pl.arm_base[2]]
     print("the garden's planned stops, the best pallet spot per brick and the best clear mount:")
     for st in site.stations:
         idx = [index[bid] for bid in st.bricks]
@@ -298,10 +352,55 @@ def at_stations(plan, catalog, robot) -> float:
         total += f.cycle_s * len(idx)
         total_pallet += g.cycle_s * len(idx)
         n += len(idx)
+        for k, v in stop_bounds(plan, su, robot, out, st, B[idx]).items():
+            bounds[k] = bounds.get(k, 0.0) + v * len(idx)
     mean, mean_pallet = total / n, total_pallet / n
     print(f"  mean cycle >= {mean:.2f} s -> at most {3600 / mean:.0f} bricks/h at these stops; with one real pallet "
           f">= {mean_pallet:.2f} s -> {3600 / mean_pallet:.0f}/h (target {TARGET:.0f})")
+    print("  admissible-pick bound at these stops: "
+          + "; ".join(f"{k} >= {v / n:.2f} s ({3600 * n / v:.0f}/h)" for k, v in bounds.items()))
     return mean
+
+
+def stop_bounds(plan, su: _Setup, robot, planned, st, bricks) -> dict[str, float]:
+    """[s] the admissible-pick bound (:mod:`motion.cycle_pick_ceiling`) of the stop's ``bricks``
+    ((N, 2) along the wall, arm-frame z [m]) at its place along the wall, its heading and gap cell
+    (``planned``: the :func:`sim.run.plan_program` result it is a stop of): with its mount and its
+    pallets' slots, its mount and any pallet spot, any clear mount and any spot; printed."""
+    from kbts.applicator import to_arm_frame
+    from kbts.program import MortarPass
+    from motion import cycle_pick_ceiling as pc
+
+    pl, app = robot.platform, robot.mortar_applicator
+    (wall,) = plan.walls
+    geo, _ = _wall_geometry(plan, su, robot)
+    heading = math.remainder(st.yaw - wall.yaw, 2 * math.pi)
+    ux, uy = wall.direction
+    gap = abs(-(st.x - wall.start[0]) * uy + (st.y - wall.start[1]) * ux) - geo.thickness / 2 - geo.margin - geo.width / 2
+    mount = next(t.applicator for t in planned.program.tasks if isinstance(t, MortarPass) and t.station == st.id)
+    pallets = [p for p in planned.site.pallets if p.id in st.pallets]
+    w = feas.work_of(su.cyc)
+    ax, ay = pl.arm_base[0], pl.arm_base[1]
+    base_along = (st.x + math.cos(st.yaw) * ax - math.sin(st.yaw) * ay - wall.start[0]) * ux + \
+        (st.y + math.sin(st.yaw) * ax + math.cos(st.yaw) * ay - wall.start[1]) * uy
+    kw = dict(step=0.04, gap_step=0.02, max_gap=gap + 0.02, headings=(heading,), station_s=base_along)
+    every = {n: app.in_arm_frame(n, pl.arm_base) for n in app.mounts}
+    clear = _pallet_clearance(su, False)
+    out = {}
+    t0 = time.process_time()
+    if pallets:
+        slots = np.concatenate([slot_poses(p, su.bt.height, np.arange(p.capacity)) for p in pallets])
+        pk = to_arm_frame(pl, (st.x, st.y, st.yaw), slots)
+        out["its pallets, its mount"] = pc.wall_pick_ceiling(
+            robot.arm, {mount.name: mount.station}, w, geo, clear, bricks, np.unique(np.round(pk[:, 2], 4)), picks=pk,
+            **kw).cycle_s
+    out["any spot, its mount"] = pc.wall_pick_ceiling(robot.arm, {mount.name: mount.station}, w, geo, clear, bricks,
+                                                      su.layers, pick_step=0.05, **kw).cycle_s
+    out["any spot, any mount"] = pc.wall_pick_ceiling(robot.arm, every, w, geo, clear, bricks, su.layers,
+                                                      pick_step=0.05, **kw).cycle_s
+    print(f"    {st.id} at heading {math.degrees(heading):.0f} deg, gap {gap:.2f} m, mount {mount.name}: admissible-pick "
+          "bound " + "; ".join(f"{k} >= {v:.2f} s" for k, v in out.items()) + f"   [{time.process_time() - t0:.0f} s CPU]")
+    return out
 
 
 def main(argv=None) -> int:

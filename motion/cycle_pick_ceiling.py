@@ -183,14 +183,17 @@ def _body_sep(s: np.ndarray, base0, h: float, mount, work: CycleWork, geo: Ceili
 
 def wall_pick_ceiling(arm: Arm, mounts: dict, work: CycleWork, geo: CeilingGeometry, clear: PalletClearance,
                       bricks, pick_heights, step: float = 0.05, gap_step: float = 0.03, pick_step: float = 0.08,
-                      max_gap: float | None = None, headings=HEADINGS, picks=None) -> PickCeiling:
+                      max_gap: float | None = None, headings=HEADINGS, picks=None,
+                      station_s: float | None = None) -> PickCeiling:
     """The admissible-pick ceiling (module docstring) for ``bricks`` ((N, 2): x along the wall
     [m], wall frame; z of the centre, arm frame [m]) picked from pallet layers at
     ``pick_heights`` (brick centres, arm frame [m]), the applicator on any of ``mounts`` (name ->
     (x, y, z, pass yaw) arm frame) whose body clears the wall there; station gaps up to
     ``max_gap`` [m] (None: as far as any brick is in reach). ``picks`` ((P, 2) arm frame [m]):
     the picks are these points (a given pallet's slots, taken as admissible; no pick slack)
-    instead of the grid: the bound of a stop with its pallet where it is."""
+    instead of the grid: the bound of a stop with its pallet where it is. ``station_s`` [m]: the
+    arm base's coordinate along the wall is this (a planned stop: every brick at its own place
+    relative to it, no slack along) instead of any."""
     sv, sa, sj = work.scales
     V, A, J = arm.v_max * sv, arm.a_max * sa, arm.j_max * sj
     B = np.atleast_2d(np.asarray(bricks, float))
@@ -201,7 +204,7 @@ def wall_pick_ceiling(arm: Arm, mounts: dict, work: CycleWork, geo: CeilingGeome
     p_lo, p_hi = radial_envelope(arm, pick_heights, work.band)
     r_lo, r_hi = float(min(env[:, 0].min(), p_lo)), float(max(env[:, 1].max(), p_hi))
     rt, d3t, d3_slope = _d3_table(arm, float(heights.mean()), r_lo, r_hi)
-    delta = math.hypot(step / 2, gap_step / 2)
+    delta = math.hypot(0.0 if station_s is not None else step / 2, gap_step / 2)
     pd = pick_step / math.sqrt(2.0)
     x0, x1 = geo.wall_x
     t2 = geo.thickness / 2
@@ -265,7 +268,10 @@ def wall_pick_ceiling(arm: Arm, mounts: dict, work: CycleWork, geo: CeilingGeome
                     continue
                 # places: u = brick x - station s on a step grid; arm frame R(-h) (u - base0x, -base0y)
                 span = math.sqrt(max((r_hi + delta) ** 2 - (abs(base0[1]) - t2) ** 2, 0.0)) + step
-                u = np.arange(base0[0] - span, base0[0] + span, step)
+                if station_s is None:
+                    u = np.arange(base0[0] - span, base0[0] + span, step)
+                else:  # the arm base at station_s: base0[0] + s
+                    u = bx - (station_s - base0[0])
                 dx, dy = u - base0[0], -base0[1]
                 px, py = c * dx + sn * dy, -sn * dx + c * dy
                 r = np.hypot(px, py)
@@ -321,6 +327,8 @@ def wall_pick_ceiling(arm: Arm, mounts: dict, work: CycleWork, geo: CeilingGeome
                         first = np.maximum(retract + np.maximum(MX, S5[None, :])[:, :, None], lr[None, None, :])
                         T = first - retract + np.maximum(TP[None, :, None], lt[None, None, :])  # (X, U, C)
                         T = np.where(body[:, :, None] & reach[None, :, :], T, np.inf)
+                        if station_s is not None:  # brick i at its own u_i only
+                            T = np.where(np.eye(len(bx), dtype=bool)[:, :, None], T, np.inf)
                         per = np.minimum(per, T.min(axis=1))
                         i, j, k = np.unravel_index(int(T.argmin()), T.shape)
                         if T[i, j, k] < best["transfers"]:

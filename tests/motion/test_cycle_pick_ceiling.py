@@ -68,6 +68,10 @@ def test_the_ceiling_is_below_the_planners_cycles_on_garden_bricks(garden) -> No
     geo, along = _geo(wall, b, catalog.brick(str(b.brick[0])).height)
     index = {str(bid): i for i, bid in enumerate(b.id)}
     heading = math.remainder(st.yaw - wall.yaw, 2 * math.pi)
+    ux, uy = wall.direction
+    ax, ay = PL.arm_base[0], PL.arm_base[1]
+    base_s = (st.x + math.cos(st.yaw) * ax - math.sin(st.yaw) * ay - wall.start[0]) * ux + \
+        (st.y + math.sin(st.yaw) * ax + math.cos(st.yaw) * ay - wall.start[1]) * uy
     prev = None
     checked = 0
     for pc_task in places[1:4]:
@@ -82,11 +86,16 @@ def test_the_ceiling_is_below_the_planners_cycles_on_garden_bricks(garden) -> No
         sim = sum(cyc.breakdown().values())
         i = index[pc_task.brick]
         layers = [a[2]]  # the layer it is picked from (a bound over more layers is only smaller)
-        f = pc.wall_pick_ceiling(ARM, {mo.applicator.name: mo.applicator.station}, cf.work_of(params), geo, CLEAR,
-                                 [[along[i], b.z[i] - PL.arm_base[2]]], layers, step=0.05, gap_step=0.03,
+        mount = {mo.applicator.name: mo.applicator.station}
+        brick = [[along[i], b.z[i] - PL.arm_base[2]]]
+        f = pc.wall_pick_ceiling(ARM, mount, cf.work_of(params), geo, CLEAR, brick, layers, step=0.05, gap_step=0.03,
                                  pick_step=0.1, max_gap=0.1, headings=(heading,))
         assert f.cycle_s <= sim + TOL_TIME, (pc_task.brick, f.cycle_s, sim)
         assert f.cycle_s > f.fixed_s + 0.5  # the three transfers take time
+        # at the stop itself, with its pallet's slot: larger, and still at most the cycle
+        g = pc.wall_pick_ceiling(ARM, mount, cf.work_of(params), geo, CLEAR, brick, layers, gap_step=0.03, max_gap=0.1,
+                                 headings=(heading,), station_s=base_s, picks=[a[:2]])
+        assert f.cycle_s - 1e-9 <= g.cycle_s <= sim + TOL_TIME, (pc_task.brick, f.cycle_s, g.cycle_s, sim)
         prev = sim
         checked += 1
     assert checked == 3 and prev is not None
