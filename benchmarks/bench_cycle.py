@@ -27,13 +27,19 @@ hour beside 300. Assumptions (each in the layout's favour, so the figure is a ce
   where it suits best (a real station lays a stretch of wall around it), no lift over built
   masonry or the stack, no drives, localisation or levelling (they add ~2 % on the garden).
 
-Then the slew ceiling beside the wall (:func:`motion.cycle_ceiling.wall_ceiling`): a true lower
-bound (cells, no grid optimum) over every station beside the wall, pallet spot and mount whose body
-clears the masonry, from the slew, radial and roll joints (spliced over the pick: no pick point
-needed) and the lift between the heights. Then the same bound at the garden's own planned stops (:func:`motion.cycle_feasibility.best_picks`):
-the places fixed, the best pallet point for every brick and the best mount clear of the
-masonry: what pallet and applicator choices can still give with the stations as they are.
-``--what-if-station-gap M`` also simulates with every stop M from the wall's margin.
+Then the ceilings beside the wall, true lower bounds (cells, no grid optimum) over every station
+beside the wall and mount whose body clears the masonry: before, the slew ceiling
+(:func:`motion.cycle_ceiling.wall_ceiling`: slew, radial and roll spliced over the pick, so any
+pallet spot, even on the wall); after, the admissible-pick ceiling
+(:func:`motion.cycle_pick_ceiling.wall_pick_ceiling`: the pallet's slots kept off the vehicle and
+the wall as the planner keeps them, anywhere / on the vehicle's side of the wall / with the
+planner's station gaps). Then the garden's own planned stops (:func:`motion.cycle_feasibility.best_picks`,
+a grid optimum: the places fixed, the best pallet point for every brick and the best mount clear
+of the masonry), and the admissible-pick bound at each stop where it stands (its pallets and
+mount; any pallet spot with its mount; any spot and any mount): what pallet and applicator choices
+can still give with the stations as they are. ``--what-if-station-gap M`` also plans with every
+stop M from the wall's margin: its stops' bounds (and, without ``--feasibility-only``, its
+simulation).
 
 before: pallets at the first admissible spot (reach only), the applicator on the description's
 default mount at every station, the arm waiting for levelling; after: the KBTS's choices
@@ -48,12 +54,14 @@ drives, localisation and levelling), cycle mean and p95, the time-optimal bound 
 the accuracy figures and the phase breakdown.
 
 Run: ``.venv/bin/python benchmarks/bench_cycle.py [--bricks-per-station N | --all] [--floor-tilt RAD]
-[--feasibility-only] [--what-if-station-gap M]`` (the feasibility takes ~2.5 min CPU, the ceiling 1.5 of it; the whole garden, 246 bricks, some minutes per
-configuration on 2 cores).
+[--feasibility-only] [--what-if-station-gap M]`` (the feasibility takes ~4 min CPU, the
+slew ceiling ~1 min and the admissible-pick ceilings ~1.5 min of it; the whole garden, 246 bricks,
+some minutes per configuration on 2 cores).
 """
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import math
 import sys
@@ -298,7 +306,7 @@ def ceiling(plan, catalog, robot):
     f = cc.wall_ceiling(robot.arm, mounts, w, geo, B, su.layers, headings=cc.HEADINGS)
     show("before, slew ceiling (the pick spliced out: any pallet spot)", f, time.process_time() - t0)
     gmax = max(STATION_GAPS) + 0.03
-    for label, same, max_gap in (("after, pallets kept off vehicle, applicator and wall", False, None),
+    for label, same, max_gap in (("after, pallets kept off the vehicle and the wall", False, None),
                                  ("  and on the vehicle's side of the wall", True, None),
                                  (f"  and the planner's station gaps (<= {gmax:.2f} m)", True, gmax)):
         t0 = time.process_time()
@@ -376,7 +384,8 @@ def stop_bounds(plan, su: _Setup, robot, planned, st, bricks) -> dict[str, float
     geo, _ = _wall_geometry(plan, su, robot)
     heading = math.remainder(st.yaw - wall.yaw, 2 * math.pi)
     ux, uy = wall.direction
-    gap = abs(-(st.x - wall.start[0]) * uy + (st.y - wall.start[1]) * ux) - geo.thickness / 2 - geo.margin - geo.width / 2
+    across = abs(-(st.x - wall.start[0]) * uy + (st.y - wall.start[1]) * ux)  # the vehicle's centre from the wall's
+    gap = across - geo.thickness / 2 - geo.margin - geo.width / 2
     mount = next(t.applicator for t in planned.program.tasks if isinstance(t, MortarPass) and t.station == st.id)
     pallets = [p for p in planned.site.pallets if p.id in st.pallets]
     w = feas.work_of(su.cyc)
@@ -398,8 +407,9 @@ def stop_bounds(plan, su: _Setup, robot, planned, st, bricks) -> dict[str, float
                                                       su.layers, pick_step=0.05, **kw).cycle_s
     out["any spot, any mount"] = pc.wall_pick_ceiling(robot.arm, every, w, geo, clear, bricks, su.layers,
                                                       pick_step=0.05, **kw).cycle_s
-    print(f"    {st.id} at heading {math.degrees(heading):.0f} deg, gap {gap:.2f} m, mount {mount.name}: admissible-pick "
-          "bound " + "; ".join(f"{k} >= {v:.2f} s" for k, v in out.items()) + f"   [{time.process_time() - t0:.0f} s CPU]")
+    print(f"    {st.id} at heading {math.degrees(heading):.0f} deg, gap {gap:.2f} m, mount {mount.name}: "
+          "admissible-pick bound " + "; ".join(f"{k} >= {v:.2f} s" for k, v in out.items())
+          + f"   [{time.process_time() - t0:.0f} s CPU]")
     return out
 
 
@@ -419,6 +429,11 @@ def main(argv=None) -> int:
     feasibility(plan, catalog, robot)
     ceiling(plan, catalog, robot)
     at_stations(plan, catalog, robot)
+    what_if = f"what-if: stations {a.what_if_station_gap} m from the wall's margin (not a rule yet)"
+    if a.what_if_station_gap is not None:
+        print(what_if)
+        with _station_gaps(a.what_if_station_gap):
+            at_stations(plan, catalog, robot)
     if a.feasibility_only:
         return 0
     opts = SimOptions(bricks_per_station=None if a.all else a.bricks_per_station, floor_tilt=a.floor_tilt)
@@ -429,16 +444,22 @@ def main(argv=None) -> int:
     run("after: pallets and applicator placed for time, the arm moves while levelling", plan, catalog, robot, opts,
         reach_only=False)
     if a.what_if_station_gap is not None:
-        import kbts.stations as stations_mod
-
-        gaps = stations_mod.STATION_GAPS
-        stations_mod.STATION_GAPS = (a.what_if_station_gap,)
-        try:
-            run(f"what-if: stations {a.what_if_station_gap:.2f} m from the wall's margin (not a rule yet)", plan,
-                catalog, robot, opts, reach_only=False)
-        finally:
-            stations_mod.STATION_GAPS = gaps
+        with _station_gaps(a.what_if_station_gap):
+            run(what_if, plan, catalog, robot, opts, reach_only=False)
     return 0
+
+
+@contextlib.contextmanager
+def _station_gaps(gap: float):
+    """Every candidate station ``gap`` [m] from the wall's margin (kbts.stations.STATION_GAPS) inside."""
+    import kbts.stations as stations_mod
+
+    gaps = stations_mod.STATION_GAPS
+    stations_mod.STATION_GAPS = (gap,)
+    try:
+        yield
+    finally:
+        stations_mod.STATION_GAPS = gaps
 
 
 if __name__ == "__main__":

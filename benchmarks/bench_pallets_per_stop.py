@@ -28,6 +28,8 @@ masonry on the wall side at these stops), to show where the time is bound.
 
 ``--any-mount``: the same with the pallets placed for every mount, its clearance ignored (a
 what-if of stops standing further from the wall; one pallet is then also re-placed).
+``--what-if-station-gap M``: every stop M from the wall's margin (the wall-side mounts then clear
+the wall: measured, the estimate per brick falls ~12 % at 0.25 m, :mod:`motion.cycle_pick_ceiling`).
 
 Run: ``PYTHONPATH=$PWD .venv/bin/python benchmarks/bench_pallets_per_stop.py [--groups 2 3 6] [--any-mount]``
 (~1-2 min CPU).
@@ -46,7 +48,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-import kbts.site as site_mod  # noqa: E402
+import kbts.site_pallets as site_mod  # noqa: E402  (where the site planner calls _place_pallet)
 from kbts.applicator import StationEstimate  # noqa: E402
 from kbts.catalog import Catalog  # noqa: E402
 from kbts.site_types import SiteError  # noqa: E402
@@ -118,7 +120,14 @@ def main(argv=None) -> int:
     ap.add_argument("--any-mount", action="store_true",
                     help="what-if: place the pallets (one and several) for every mount, its clearance to the "
                          "masonry ignored (as if the stop stood further from the wall; not a rule)")
+    ap.add_argument("--what-if-station-gap", type=float, default=None, metavar="M",
+                    help="what-if: every candidate stop M [m] from the wall's margin (kbts.stations.STATION_GAPS; "
+                         "the garden's stops stand at 0.05 and 0.45): the wall-side mounts clear the wall")
     a = ap.parse_args(argv)
+    if a.what_if_station_gap is not None:
+        import kbts.stations as stations_mod
+
+        stations_mod.STATION_GAPS = (a.what_if_station_gap,)
     plan = parse_plan(json.loads(Path(a.plan).read_text()))
     catalog, robot = Catalog.from_seed(), load_robot()
     calls = []

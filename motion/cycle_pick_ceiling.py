@@ -51,6 +51,26 @@ slot in a pick cell is covered. Each brick has its own best station and pallet (
 lays many from one pallet), so the mean over the bricks bounds the mean cycle. The pitch, the
 arm's links against the stack and the stack's height over the swings are not used (each only
 weakens the bound). Units: m, rad, s; arm base frame unless said.
+
+Result on the garden wall (``benchmarks/bench_cycle.py --feasibility-only``; 246 bricks, m4
+mortar, the rules' transfer fractions v 0.8, a 1.0, j 0.512 of the description's limits):
+
+- over every station beside the wall the mean cycle is at least 8.40 s (429 bricks/h; pallets on
+  the vehicle's side 8.41 s, and at the planner's station gaps 8.52 s, 423/h); the slew ceiling's
+  8.50 s rested on the arm at rest at the place's band top, which this bound does not need. Fixed
+  work is 6.00 s of it (the mortar pass 2.15 s at the rule's 0.10 m/s, the lines at the rules'
+  speeds, the grip and the release); the transfers 2.40 s, the lift d2 binding at the low courses
+  (up to 3.90 s a brick), the slew and the radial elsewhere. So 300 bricks/h (11.8 s a cycle with
+  the ~2 % of drives, localisation and levelling) is NOT excluded by this robot's limits, the
+  technology rules and the planner's pallet rules: admissible pallet spots lie on the slew's path
+  (ahead of the vehicle, between it and a far wall, across the wall);
+- at the garden's planned stops where they stand (S1 0.05 m from the wall's margin, heading
+  180 deg, mount front_right; S2 0.45 m, -45 deg, right) it is at least 13.13 s with their pallets
+  and mounts (274/h) and 12.35 s with any pallet spot for every brick and their mounts (291/h):
+  there 300/h IS excluded, whatever the trajectory, the slots or the pallet spots; the stops
+  (their gap to the wall, which keeps the wall-side mounts off) bind. With every stop 0.25 m from
+  the margin (a what-if: the wall-side mounts clear the wall) the planned stops give 11.91 s with
+  their pallets (302/h), 10.59 s with any pallet spot (340/h).
 """
 from __future__ import annotations
 
@@ -105,7 +125,8 @@ def _rect_distance(P: np.ndarray, centre, half, yaw: float) -> np.ndarray:
     return np.hypot(np.maximum(u, 0.0), np.maximum(v, 0.0))
 
 
-def lift_splice(arm: Arm, work: CycleWork, mount_z: float, pick_heights, place_heights) -> tuple[np.ndarray, np.ndarray]:
+def lift_splice(arm: Arm, work: CycleWork, mount_z: float, pick_heights,
+                place_heights) -> tuple[np.ndarray, np.ndarray]:
     """d2 (a function of the height alone): (place retract + return + transfer [s] per place
     height, the least over the pick layers: from rest at the brick's height to the layer's band
     top moving down at the approach speed, then from it moving up at the retract speed to the

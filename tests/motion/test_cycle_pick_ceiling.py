@@ -13,7 +13,7 @@ import pytest
 from motion import cycle_ceiling as cc
 from motion import cycle_feasibility as cf
 from motion import cycle_pick_ceiling as pc
-from motion.pickplace import brick_cycle
+from motion.pickplace import CycleParams, brick_cycle
 from motion.robot import load_robot
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -72,7 +72,6 @@ def test_the_ceiling_is_below_the_planners_cycles_on_garden_bricks(garden) -> No
     ax, ay = PL.arm_base[0], PL.arm_base[1]
     base_s = (st.x + math.cos(st.yaw) * ax - math.sin(st.yaw) * ay - wall.start[0]) * ux + \
         (st.y + math.sin(st.yaw) * ax + math.cos(st.yaw) * ay - wall.start[1]) * uy
-    prev = None
     checked = 0
     for pc_task in places[1:4]:
         pk, mo = picks[pc_task.brick], morts[pc_task.brick]
@@ -96,17 +95,16 @@ def test_the_ceiling_is_below_the_planners_cycles_on_garden_bricks(garden) -> No
         g = pc.wall_pick_ceiling(ARM, mount, cf.work_of(params), geo, CLEAR, brick, layers, gap_step=0.03, max_gap=0.1,
                                  headings=(heading,), station_s=base_s, picks=[a[:2]])
         assert f.cycle_s - 1e-9 <= g.cycle_s <= sim + TOL_TIME, (pc_task.brick, f.cycle_s, g.cycle_s, sim)
-        prev = sim
         checked += 1
-    assert checked == 3 and prev is not None
+    assert checked == 3
 
 
-def test_a_pallet_across_the_wall_is_refused_only_with_same_side() -> None:
-    """Same-side pallets can only raise the bound, and fewer headings never lower it."""
+def test_fewer_pallet_spots_or_headings_never_lower_the_bound() -> None:
+    """Pallets kept on the vehicle's side of the wall, or fewer headings, can only raise the bound;
+    the fixed work is the slew ceiling's."""
     geo = cc.CeilingGeometry((0.0, 4.49), 0.1025, 0.9, 0.10, PL.width, (PL.arm_base[0], PL.arm_base[1]), PL.arm_base[2],
                              APP.body, APP.body_gap, 0.065, 0.002, PL.length)
-    work = cf.work_of(replace(__import__("motion.pickplace", fromlist=["CycleParams"]).CycleParams(),
-                              transfer_method="blend", clearance_band=0.08, grip_overlap=0.005,
+    work = cf.work_of(replace(CycleParams(), transfer_method="blend", clearance_band=0.08, grip_overlap=0.005,
                               mortar_pass_length=0.215))
     mounts = {n: APP.in_arm_frame(n, PL.arm_base) for n in ("right", "front_right")}
     bricks = [[2.0, -0.25], [2.5, 0.05]]
@@ -117,7 +115,6 @@ def test_a_pallet_across_the_wall_is_refused_only_with_same_side() -> None:
     fewer = pc.wall_pick_ceiling(ARM, mounts, work, geo, CLEAR, bricks, [0.15], headings=(0.0,), **kw)
     assert same.cycle_s >= anyside.cycle_s - 1e-9
     assert fewer.cycle_s >= anyside.cycle_s - 1e-9
-    # the pick is no free point: at least the spliced slew ceiling's transfers
     old = cc.wall_ceiling(ARM, mounts, work, geo, bricks, [0.15], step=0.1, gap_step=0.1, max_gap=0.3,
                           headings=(0.0, math.pi))
     assert anyside.fixed_s == pytest.approx(old.fixed_s)
