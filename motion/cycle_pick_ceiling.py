@@ -59,8 +59,10 @@ mortar, the rules' transfer fractions v 0.8, a 1.0, j 0.512 of the description's
   the vehicle's side 8.41 s, and at the planner's station gaps 8.52 s, 423/h); the slew ceiling's
   8.50 s rested on the arm at rest at the place's band top, which this bound does not need. Fixed
   work is 6.00 s of it (the mortar pass 2.15 s at the rule's 0.10 m/s, the lines at the rules'
-  speeds, the grip and the release); the transfers 2.40 s, the lift d2 binding at the low courses
-  (up to 3.90 s a brick), the slew and the radial elsewhere. So 300 bricks/h (11.8 s a cycle with
+  speeds, the grip and the release); the transfers 2.40 s are the lift d2 alone on 11 of the 12
+  courses (the wrist's vertical travel between the course, the pallet layer and the pass's height
+  at 0.48 m/s and 0.75 m/s^2 at the wrist: 3.90 s a brick on the first course, 0.79 s on the
+  ninth, where the slew and the radial bind at 1.00 s). So 300 bricks/h (11.8 s a cycle with
   the ~2 % of drives, localisation and levelling) is NOT excluded by this robot's limits, the
   technology rules and the planner's pallet rules: admissible pallet spots lie on the slew's path
   (ahead of the vehicle, between it and a far wall, across the wall);
