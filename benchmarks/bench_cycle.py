@@ -392,7 +392,8 @@ def stop_bounds(plan, su: _Setup, robot, planned, st, bricks) -> dict[str, float
     ax, ay = pl.arm_base[0], pl.arm_base[1]
     base_along = (st.x + math.cos(st.yaw) * ax - math.sin(st.yaw) * ay - wall.start[0]) * ux + \
         (st.y + math.sin(st.yaw) * ax + math.cos(st.yaw) * ay - wall.start[1]) * uy
-    kw = dict(step=0.04, gap_step=0.02, max_gap=gap + 0.02, headings=(heading,), station_s=base_along)
+    side = 1.0 if -(st.x - wall.start[0]) * uy + (st.y - wall.start[1]) * ux > 0 else -1.0
+    kw = dict(step=0.04, gap_step=0.02, max_gap=gap + 0.02, headings=(heading,), station_s=base_along, sides=(side,))
     every = {n: app.in_arm_frame(n, pl.arm_base) for n in app.mounts}
     clear = _pallet_clearance(su, False)
     out = {}

@@ -207,7 +207,7 @@ def _body_sep(s: np.ndarray, base0, h: float, mount, work: CycleWork, geo: Ceili
 def wall_pick_ceiling(arm: Arm, mounts: dict, work: CycleWork, geo: CeilingGeometry, clear: PalletClearance,
                       bricks, pick_heights, step: float = 0.05, gap_step: float = 0.03, pick_step: float = 0.08,
                       max_gap: float | None = None, headings=HEADINGS, picks=None,
-                      station_s: float | None = None) -> PickCeiling:
+                      station_s: float | None = None, sides=(1.0, -1.0)) -> PickCeiling:
     """The admissible-pick ceiling (module docstring) for ``bricks`` ((N, 2): x along the wall
     [m], wall frame; z of the centre, arm frame [m]) picked from pallet layers at
     ``pick_heights`` (brick centres, arm frame [m]), the applicator on any of ``mounts`` (name ->
@@ -216,7 +216,8 @@ def wall_pick_ceiling(arm: Arm, mounts: dict, work: CycleWork, geo: CeilingGeome
     the picks are these points (a given pallet's slots, taken as admissible; no pick slack)
     instead of the grid: the bound of a stop with its pallet where it is. ``station_s`` [m]: the
     arm base's coordinate along the wall is this (a planned stop: every brick at its own place
-    relative to it, no slack along) instead of any."""
+    relative to it, no slack along) instead of any; ``sides``: the wall-frame sides (+1: the
+    vehicle's centre at +y) the stations stand on."""
     sv, sa, sj = work.scales
     V, A, J = arm.v_max * sv, arm.a_max * sa, arm.j_max * sj
     B = np.atleast_2d(np.asarray(bricks, float))
@@ -281,7 +282,7 @@ def wall_pick_ceiling(arm: Arm, mounts: dict, work: CycleWork, geo: CeilingGeome
     gaps = np.arange(0.0, r_hi + delta if max_gap is None else max_gap, gap_step) + gap_step / 2
     rh_c = env[:, 1][None, :] + delta
     rl_c = env[:, 0][None, :] - delta
-    for side in (1.0, -1.0):
+    for side in sides:
         for h in headings:
             c, sn = math.cos(h), math.sin(h)
             for gap in gaps:

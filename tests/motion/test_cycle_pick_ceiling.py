@@ -69,6 +69,7 @@ def test_the_ceiling_is_below_the_planners_cycles_on_garden_bricks(garden) -> No
     index = {str(bid): i for i, bid in enumerate(b.id)}
     heading = math.remainder(st.yaw - wall.yaw, 2 * math.pi)
     ux, uy = wall.direction
+    side = 1.0 if -(st.x - wall.start[0]) * uy + (st.y - wall.start[1]) * ux > 0 else -1.0
     ax, ay = PL.arm_base[0], PL.arm_base[1]
     base_s = (st.x + math.cos(st.yaw) * ax - math.sin(st.yaw) * ay - wall.start[0]) * ux + \
         (st.y + math.sin(st.yaw) * ax + math.cos(st.yaw) * ay - wall.start[1]) * uy
@@ -93,7 +94,7 @@ def test_the_ceiling_is_below_the_planners_cycles_on_garden_bricks(garden) -> No
         assert f.cycle_s > f.fixed_s + 0.5  # the three transfers take time
         # at the stop itself, with its pallet's slot: larger, and still at most the cycle
         g = pc.wall_pick_ceiling(ARM, mount, cf.work_of(params), geo, CLEAR, brick, layers, gap_step=0.03, max_gap=0.1,
-                                 headings=(heading,), station_s=base_s, picks=[a[:2]])
+                                 headings=(heading,), station_s=base_s, picks=[a[:2]], sides=(side,))
         assert f.cycle_s - 1e-9 <= g.cycle_s <= sim + TOL_TIME, (pc_task.brick, f.cycle_s, g.cycle_s, sim)
         checked += 1
     assert checked == 3
