@@ -28,6 +28,9 @@ masonry on the wall side at these stops), to show where the time is bound.
 
 ``--any-mount``: the same with the pallets placed for every mount, its clearance ignored (a
 what-if of stops standing further from the wall; one pallet is then also re-placed).
+``--bound``: the planner's admissible spots at each stop ranked by its estimate and by the
+admissible-pick bound of the stop with that spot's slots (measured on the garden: the spot taken
+is the bound's best at S2 and within 0.11 s of it at S1; no spot reaches 300/h there).
 ``--what-if-station-gap M``: every stop M from the wall's margin (the wall-side mounts then clear
 the wall: measured, the estimate per brick falls ~12 % at 0.25 m, :mod:`motion.cycle_pick_ceiling`).
 
@@ -109,6 +112,80 @@ def grouped(place, call, robot, est, groups, independent, mounts, drives):
     return best
 
 
+def rank_by_bound(plan, catalog, robot) -> None:
+    """Print, at each stop of the plan, the planner's admissible pallet spots ranked by its
+    estimate (:class:`kbts.applicator.StationEstimate`, what ``pallet-spot-shortest-transfers``
+    takes) and by the admissible-pick bound of the stop where it stands with that spot's slots
+    (:func:`motion.cycle_pick_ceiling.wall_pick_ceiling`, the best mount clear there): does the
+    spot taken for time leave time on the table at that stop? One straight wall (the garden)."""
+    import math
+
+    import kbts.applicator as app_mod
+    from benchmarks import bench_cycle as bc
+    from kbts.applicator import to_arm_frame
+    from motion import cycle_feasibility as feas
+    from motion import cycle_pick_ceiling as pc
+
+    seen = []
+    orig = app_mod.StationEstimate.best_many
+
+    def spy(self, picks_list, allowed=None):
+        got = orig(self, picks_list, allowed)
+        seen.append((tuple(self.station), picks_list, got, allowed))
+        return got
+    app_mod.StationEstimate.best_many = spy
+    try:
+        out = plan_program(plan, catalog, robot)
+    finally:
+        app_mod.StationEstimate.best_many = orig
+    su = bc._setup(plan, catalog, robot, out.layout)
+    geo, along = bc._wall_geometry(plan, su, robot)
+    pl, app = robot.platform, robot.mortar_applicator
+    B = np.c_[along, su.b.z - pl.arm_base[2]]
+    index = {str(bid): i for i, bid in enumerate(su.b.id)}
+    (wall,) = plan.walls
+    ux, uy = wall.direction
+    w = feas.work_of(su.cyc)
+    print("the planner's pallet spots at each stop, by its estimate and by the admissible-pick bound there:")
+    for st in out.site.stations:
+        calls = [c for c in seen if np.allclose(c[0], (st.x, st.y, st.yaw))]
+        if not calls:
+            continue
+        _, picks_list, got, allowed = calls[0]
+        idx = [index[x] for x in st.bricks]
+        heading = math.remainder(st.yaw - wall.yaw, 2 * math.pi)
+        ax, ay = pl.arm_base[0], pl.arm_base[1]
+        base_s = (st.x + math.cos(st.yaw) * ax - math.sin(st.yaw) * ay - wall.start[0]) * ux + \
+            (st.y + math.sin(st.yaw) * ax + math.cos(st.yaw) * ay - wall.start[1]) * uy
+        across = -(st.x - wall.start[0]) * uy + (st.y - wall.start[1]) * ux
+        gap = abs(across) - geo.thickness / 2 - geo.margin - geo.width / 2
+        kw = dict(step=0.04, gap_step=0.02, max_gap=gap + 0.02, headings=(heading,), station_s=base_s,
+                  sides=(1.0 if across > 0 else -1.0,))
+        mounts = {m: app.in_arm_frame(m, pl.arm_base) for m in app.mounts if allowed is None or allowed(m)}
+        rows = []
+        t0 = time.process_time()
+        for picks, (cost, _) in zip(picks_list, got):
+            if not math.isfinite(cost):
+                continue
+            pk = to_arm_frame(pl, (st.x, st.y, st.yaw), np.asarray(picks, float))
+            best = math.inf
+            for name, m in mounts.items():
+                try:
+                    best = min(best, pc.wall_pick_ceiling(robot.arm, {name: m}, w, geo, bc._pallet_clearance(su, False),
+                                                          B[idx], np.unique(np.round(pk[:, 2], 4)), picks=pk,
+                                                          **kw).cycle_s)
+                except ValueError:  # the mount's pass out of reach or its body on the wall here
+                    continue
+            rows.append((cost, best))
+        est = np.array([r[0] for r in rows])
+        bnd = np.array([r[1] for r in rows])
+        taken = int(np.argmin(est))
+        rank = np.corrcoef(np.argsort(np.argsort(est)), np.argsort(np.argsort(bnd)))[0, 1]
+        print(f"  {st.id}: {len(rows)} spots; the spot taken (estimate {est[taken]:.2f} s): bound {bnd[taken]:.2f} s; "
+              f"the bound's best spot {bnd.min():.2f} s (estimate {est[int(np.argmin(bnd))]:.2f} s); rank "
+              f"correlation {rank:.2f}   [{time.process_time() - t0:.0f} s CPU]")
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--groups", type=int, nargs="+", default=[2, 3, 6])
@@ -123,6 +200,9 @@ def main(argv=None) -> int:
     ap.add_argument("--what-if-station-gap", type=float, default=None, metavar="M",
                     help="what-if: every candidate stop M [m] from the wall's margin (kbts.stations.STATION_GAPS; "
                          "the garden's stops stand at 0.05 and 0.45): the wall-side mounts clear the wall")
+    ap.add_argument("--bound", action="store_true",
+                    help="only rank the planner's pallet spots at each stop by its estimate and by the "
+                         "admissible-pick bound (motion.cycle_pick_ceiling) and stop")
     a = ap.parse_args(argv)
     if a.what_if_station_gap is not None:
         import kbts.stations as stations_mod
@@ -130,6 +210,9 @@ def main(argv=None) -> int:
         stations_mod.STATION_GAPS = (a.what_if_station_gap,)
     plan = parse_plan(json.loads(Path(a.plan).read_text()))
     catalog, robot = Catalog.from_seed(), load_robot()
+    if a.bound:
+        rank_by_bound(plan, catalog, robot)
+        return 0
     calls = []
     orig = site_mod._place_pallet
 

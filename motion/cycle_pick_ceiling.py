@@ -72,7 +72,12 @@ mortar, the rules' transfer fractions v 0.8, a 1.0, j 0.512 of the description's
   there 300/h IS excluded, whatever the trajectory, the slots or the pallet spots; the stops
   (their gap to the wall, which keeps the wall-side mounts off) bind. With every stop 0.25 m from
   the margin (a what-if: the wall-side mounts clear the wall) the planned stops give 11.91 s with
-  their pallets (302/h), 10.59 s with any pallet spot (340/h).
+  their pallets (302/h), 10.59 s with any pallet spot (340/h);
+- the planner's pallet spots are already where this bound wants them at those stops
+  (``benchmarks/bench_pallets_per_stop.py --bound``: of its admissible spots, ranked by its
+  estimate and by this bound with each spot's slots, rank correlation 0.95 / 0.86, the spot
+  taken the bound's best at S2 and 0.11 s from it at S1): placing pallets for time cannot reach
+  300/h at these stops; the stops and the transfers as executed (16.4 s against 13.1 s) can.
 """
 from __future__ import annotations
 
