@@ -36,6 +36,11 @@ cell's half diagonal) of its centre, the heading fixed, so the bound of a cell t
 Each brick's cycle is at least the least over the cells and mounts (its own best station: a
 real station lays several, so the mean over the bricks is a bound of the mean cycle). Units: m,
 rad, s; arm base frame unless said.
+
+The pick spliced out lets the pallet stand anywhere on the slew's path, even on the wall;
+:mod:`motion.cycle_pick_ceiling` keeps it where the site planner may set it, with the pick in
+the legs, and finds about the same on the garden (8.40 s against 8.50 s: spots off the wall and
+the vehicle lie on that path too), without this module's rest at the place's band top.
 """
 from __future__ import annotations
 
