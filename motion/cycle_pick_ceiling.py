@@ -68,7 +68,7 @@ mortar, the rules' transfer fractions v 0.8, a 1.0, j 0.512 of the description's
   (ahead of the vehicle, between it and a far wall, across the wall);
 - at the garden's planned stops where they stand (S1 0.05 m from the wall's margin, heading
   180 deg, mount front_right; S2 0.45 m, -45 deg, right) it is at least 13.13 s with their pallets
-  and mounts (274/h) and 12.35 s with any pallet spot for every brick and their mounts (291/h):
+  and mounts (274/h) and 12.37 s with any pallet spot for every brick and their mounts (291/h):
   there 300/h IS excluded, whatever the trajectory, the slots or the pallet spots; the stops
   (their gap to the wall, which keeps the wall-side mounts off) bind. With every stop 0.25 m from
   the margin (a what-if: the wall-side mounts clear the wall) the planned stops give 11.91 s with
