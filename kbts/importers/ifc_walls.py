@@ -13,7 +13,8 @@ For every ``IfcWall`` (any subtype):
    fills the body. A wall with no material at all is assumed masonry of the default family
    (said in a warning).
 3. **Unit and bond** per leaf from the catalogue's rules (:func:`kbts.masonry_choice.choose_masonry`),
-   unless a ``Wallbuilder_Wall`` property set or the material map names the brick.
+   unless a ``Wallbuilder_Wall`` property set or the material map names the brick (steps 2-3:
+   :mod:`kbts.importers.ifc_wall_leaves`; the records: :mod:`kbts.importers.ifc_wall_model`).
 4. **Gables and sloped tops**: a wall whose top is not level is cut into collinear strips at
    least one unit long, each as high as the solid's mean top over it rounded to whole
    courses; the layout lays collinear walls as one bonded run, so each course ends where the
@@ -27,16 +28,13 @@ element (GlobalId and name) and why; ``strict`` refuses on the first.
 from __future__ import annotations
 
 import logging
-import math
 from collections import Counter
-from dataclasses import dataclass, field
-from typing import Any, Optional
+from typing import Optional
 
 import numpy as np
 
-from kbts.importers.cad_common import CadImportError, ImportOptions, map_material, material_table, r, unique_id
+from kbts.importers.cad_common import CadImportError, ImportOptions, material_table
 from kbts.importers.ifc_geometry import Mesh, extents, kernel_meshes, top_profile
-from kbts.importers.ifc_materials import Layer, build_up, layers_from_name
 from kbts.importers.ifc_parse import (
     _BROKEN,
     TOL,
@@ -47,81 +45,15 @@ from kbts.importers.ifc_parse import (
     _Skip,
     _solids,
 )
-from kbts.masonry_choice import GENERIC as GENERIC_FAMILY
-from kbts.masonry_choice import MasonryChoice, bond_thickness, choose_masonry, classify_material, load_knowledge
+from kbts.importers.ifc_wall_leaves import JOINT_PROPS, PLAN_DEFAULTS, LeafChooser, wallbuilder_pset
+from kbts.importers.ifc_wall_model import Body, LeafWall, SkipWall, element_label
+from kbts.masonry_choice import load_knowledge
 
 log = logging.getLogger(__name__)
 
-#: Wallbuilder_Wall length properties (file length units) -> plan wall fields [m]
-JOINT_PROPS = {"bed_joint": "BedJoint", "head_joint": "HeadJoint", "head_joint_tolerance": "HeadJointTolerance"}
-PLAN_DEFAULTS = "plan defaults"  # rule name of a leaf laid with the plan's default brick
 MIN_OPENING = 0.05  # [m] an opening cut narrower than this by the wall's end is dropped
 LEVEL_TOP = 0.02  # [m] a top varying less than this is level
 SAMPLE = 0.01  # [m] spacing of top-profile samples
-
-
-class SkipWall(Exception):
-    """A wall (or leaf) not laid: ``reason`` is the table's category, the message the detail."""
-
-    def __init__(self, reason: str, message: str) -> None:
-        super().__init__(message)
-        self.reason = reason
-
-
-@dataclass
-class Body:
-    """A wall's body in its frame: ``a`` origin, ``u`` along, ``n`` across (left), ``length`` of
-    the axis [m]; ``ext`` its extents; ``mesh`` when from the kernel; ``ly`` the sign of
-    local y along ``n`` and ``y_at_a`` local y of the axis line."""
-
-    a: np.ndarray
-    u: np.ndarray
-    n: np.ndarray
-    length: float
-    s0: float
-    s1: float
-    t0: float
-    t1: float
-    z0: float
-    z1: float
-    ly: float
-    y_axis: float
-    mesh: Optional[Mesh] = None
-    exact: bool = True
-
-
-@dataclass
-class LeafWall:
-    """One masonry leaf to become plan walls."""
-
-    element: Any
-    guid: str
-    name: str
-    start: np.ndarray
-    end: np.ndarray
-    base_z: float
-    height: float
-    thickness: float
-    body_thickness: float
-    choice: MasonryChoice
-    props: dict
-    storey: Optional[str]
-    storey_elevation: float
-    openings: list = field(default_factory=list)  # (s0, s1, z0, z1, kind, name) along this leaf [m]
-    top: Optional[tuple[np.ndarray, np.ndarray]] = None  # (s samples, top z) along this leaf
-    kernel_volume: float = 0.0
-    junctions: list = field(default_factory=list)  # (s along the leaf, other leaf's thickness) [m]
-    leaf_index: int = 0
-    rule_text: str = ""
-
-
-def element_label(el) -> str:
-    try:
-        gid = getattr(el, "GlobalId", None)
-        name = getattr(el, "Name", None)
-        return f"#{el.id()} {el.is_a()}" + (f" {gid}" if gid else "") + (f" '{name}'" if name else "")
-    except _BROKEN:
-        return "an element"
 
 
 def _has_boolean(item, depth: int = 0) -> bool:
@@ -150,6 +82,7 @@ class WallReader:
         self.meshes: dict[int, Mesh] = {}
         self._placements: dict[int, np.ndarray] = {}  # entity id -> its object placement (file units)
         self._warned_storeys: set[int] = set()
+        self.chooser = LeafChooser(opts, catalog, self.knowledge, self.table, scale, self.warn)
 
     def warn(self, el, message: str) -> None:
         text = f"{element_label(el)}: {message}"
@@ -384,8 +317,8 @@ class WallReader:
     def wall(self, el, exact, storey, elev) -> list[LeafWall]:
         pts, mesh = self.body_points(el, exact)
         body = self.frame(el, pts, mesh, exact is not None)
-        props = self.wallbuilder_pset(el)
-        leaves = self.leaves(el, body, props)
+        props = wallbuilder_pset(el, self.s)
+        leaves = self.chooser.leaves(el, body, props, self.parts(el))
         gid = str(getattr(el, "GlobalId", None) or f"#{el.id()}")
         name = str(el.Name or gid)
         if mesh is not None:
@@ -415,157 +348,6 @@ class WallReader:
             out.append(leaf)
         return out
 
-    def leaves(self, el, body: Body, props: dict) -> list[tuple[float, float, MasonryChoice, str]]:
-        """(t0, t1, choice, rule text) of each masonry leaf, t across the wall along ``n`` [m]."""
-        layers, kind = build_up(el, self.s)
-        if kind == "none":
-            # a wall made of parts (IfcWallElementedCase, ArchiCAD composites): the parts' materials
-            for part in self.parts(el):
-                p_layers, p_kind = build_up(part, self.s)
-                layers += [Layer(lay.names) for lay in p_layers]
-            kind = "list" if layers else "none"
-        body_w = body.t1 - body.t0
-        placed: list[tuple[float, float, Layer]] = []
-        if kind == "layers":
-            for lay in layers:
-                # local y -> t (across along n) relative to the axis line
-                ya, yb = (lay.y0 - body.y_axis) * body.ly, (lay.y1 - body.y_axis) * body.ly
-                placed.append((min(ya, yb), max(ya, yb), lay))
-        elif kind == "layers-unplaced":
-            total = sum(lay.thickness for lay in layers)
-            off = body.t0 + max(0.0, (body_w - total) / 2)
-            for lay in layers:
-                placed.append((off + lay.y0, off + lay.y1, lay))
-        classes = []
-        forced_brick = props.get("brick")
-        if kind in ("layers", "layers-unplaced"):
-            for t0, t1, lay in placed:
-                mapped = map_material(lay.names, self.table) if self.opts.material_map else None
-                cls = classify_material(lay.names, self.knowledge)
-                classes.append((t0, t1, lay, cls, mapped))
-        elif kind == "list" and self.named_layers(el, body_w):
-            # thicknesses from a Revit-style type name; the first (exterior) layer on the left
-            named = self.named_layers(el, body_w)
-            scale = body_w / sum(t for _, t in named)
-            pos = body.t1
-            for mat, t in named:
-                t *= scale
-                lay = next((lay for lay in layers if classify_material(lay.names, self.knowledge) ==
-                            classify_material([mat], self.knowledge)), None)
-                names = lay.names if lay is not None else (mat,)
-                lay2 = Layer(tuple(names) + (mat,), t)
-                classes.append((pos - t, pos, lay2, classify_material(lay2.names, self.knowledge),
-                                map_material(lay2.names, self.table) if self.opts.material_map else None))
-                pos -= t
-            self.warn(el, "its materials have no thicknesses: the layers of its type name "
-                          + "-".join(f"{t * 1e3:g} {m}" for m, t in named) + " are used")
-        else:
-            # no thicknesses: the masonry material (the first one) fills the body
-            cls_list = [(lay, classify_material(lay.names, self.knowledge)) for lay in layers]
-            mas = [(lay, c) for lay, c in cls_list if c is not None and c.masonry]
-            if mas:
-                lay, c = mas[0]
-                if len(mas) > 1:
-                    self.warn(el, f"materials {', '.join(repr(m[0].label) for m in mas)} without thicknesses: "
-                                  f"the body ({body_w * 1e3:.0f} mm) is taken as one leaf of {lay.label!r}")
-                classes.append((body.t0, body.t1, lay, c, map_material(lay.names, self.table) if self.opts.material_map else None))
-            elif cls_list and all(c is not None for _, c in cls_list):
-                lay, c = max(cls_list, key=lambda lc: 0)
-                raise SkipWall(f"not masonry: {c.reason}", f"its material {lay.label!r} is {c.reason}, not masonry")
-            else:
-                lay = next((lay for lay, c in cls_list if c is None), None)
-                classes.append((body.t0, body.t1, lay or Layer(()), None, None))
-        if forced_brick is None and not any(c is not None and c.masonry for *_, c, _m in classes) and \
-                not any(m for *_, m in classes):
-            known = [(t0, t1, lay, c) for t0, t1, lay, c, _ in classes if c is not None]
-            unknown = [(t0, t1, lay) for t0, t1, lay, c, _ in classes if c is None]
-            if known and not unknown:
-                t0, t1, lay, c = max(known, key=lambda k: k[1] - k[0])
-                what = ", ".join(sorted({k[3].reason for k in known}))
-                raise SkipWall(f"not masonry: {c.reason}", f"its build-up is {what} ({', '.join(k[2].label for k in known)}): no masonry layer")
-            # unknown materials only (or none): the plan's default brick when the user gave one,
-            # else assumed masonry of the catalogue's default family
-            t0, t1 = (min(u[0] for u in unknown), max(u[1] for u in unknown)) if unknown else (body.t0, body.t1)
-            if known:
-                t0, t1 = max(unknown, key=lambda k: k[1] - k[0])[:2]
-            label = unknown[0][2].label if unknown and unknown[0][2].names else None
-            default_brick = (self.opts.defaults or {}).get("brick")
-            what = (f"material {label!r} is not known as masonry or otherwise" if label else "has no material")
-            if default_brick:
-                self.warn(el, f"{what}; the plan default brick {default_brick} is used")
-                d = self.opts.defaults or {}
-                return [(t0, t1, MasonryChoice(str(default_brick), str(d.get("bond", "stretcher")),
-                                               str(d.get("mortar", "m4")), 0.010, 0.010, t1 - t0,
-                                               PLAN_DEFAULTS, GENERIC_FAMILY), "the plan defaults")]
-            self.warn(el, f"{what}; assumed masonry of the default family ({self.knowledge.default_family})")
-            classes = [(t0, t1, Layer(()), None, None)]
-        out = []
-        merged: list[list] = []
-        for t0, t1, lay, c, mapped in sorted(classes, key=lambda x: x[0]):
-            is_mas = (c is None and len(classes) == 1) or (c is not None and c.masonry) or bool(mapped) or \
-                (forced_brick is not None and len(classes) == 1)
-            if not is_mas:
-                continue
-            fam = c.family if c is not None else None
-            if merged and abs(merged[-1][1] - t0) < 1e-6 and merged[-1][2] == fam and not mapped:
-                merged[-1][1] = t1
-                continue
-            merged.append([t0, t1, fam, lay, mapped])
-        for t0, t1, fam, lay, mapped in merged:
-            thick = t1 - t0
-            user_brick = forced_brick or mapped
-            brick = user_brick or (map_material(lay.names, self.table) if lay is not None and lay.names else None)
-            choice, text = choose_masonry(thick, fam, self.catalog, self.knowledge, brick=brick)
-            if user_brick and user_brick in self.catalog.bricks and (choice is None or choice.brick != user_brick):
-                # a brick the user named (property set, material_map option) is laid as named
-                b = self.catalog.bricks[user_brick]
-                bond = props.get("bond") or min(("stretcher", "english"), key=lambda x: abs(bond_thickness(x, b) - thick))
-                choice = MasonryChoice(user_brick, bond, props.get("mortar") or "m4", props.get("bed_joint", 0.010),
-                                       props.get("head_joint", 0.010), thick, "named brick", fam or GENERIC_FAMILY)
-                text = f"brick {user_brick} named by the file or the material_map option"
-            if choice is None:
-                if len(merged) == 1:
-                    raise SkipWall("no unit fits", f"leaf {lay.label if lay else ''!r}: {text}")
-                self.warn(el, f"leaf {lay.label!r} ({thick * 1e3:.0f} mm): {text}; that leaf is skipped")
-                continue
-            if props.get("bond"):
-                choice = MasonryChoice(choice.brick, props["bond"], props.get("mortar") or choice.mortar,
-                                       props.get("bed_joint", choice.bed_joint), props.get("head_joint", choice.head_joint),
-                                       thick if forced_brick else choice.thickness, "Wallbuilder_Wall", choice.family)
-            out.append((t0, t1, choice, text))
-        if not out:
-            raise SkipWall("no unit fits", "no masonry leaf of it can be laid with a catalogue unit")
-        return out
-
-    def named_layers(self, el, body_w: float) -> list[tuple[str, float]]:
-        """Layers from the wall's type name (or its own), when their total matches the body."""
-        import ifcopenshell.util.element
-
-        try:
-            t = ifcopenshell.util.element.get_type(el)
-        except _BROKEN:
-            t = None
-        for name in ((t.Name if t is not None else None), getattr(el, "Name", None)):
-            named = layers_from_name(name)
-            total = sum(x for _, x in named)
-            if named and abs(total - body_w) <= 0.05 * body_w:
-                return named
-        return []
-
-    def wallbuilder_pset(self, el) -> dict[str, Any]:
-        import ifcopenshell.util.element
-
-        try:
-            ps = ifcopenshell.util.element.get_psets(el, psets_only=True).get("Wallbuilder_Wall") or {}
-        except _BROKEN:
-            return {}
-        out: dict[str, Any] = {k.lower(): str(v) for k, v in ps.items()
-                               if k.lower() in ("brick", "bond", "mortar") and isinstance(v, str) and v}
-        for key, name in JOINT_PROPS.items():
-            v = ps.get(name)
-            if isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) and v >= 0:
-                out[key] = float(v) * self.s
-        return out
 
     # ------------------------------------------------------------------ openings
     def openings(self, wall, leaf: LeafWall, body: Body, tc: float, thickness: float) -> list:
@@ -608,4 +390,5 @@ class WallReader:
         return out
 
 
-__all__ = ["LeafWall", "SkipWall", "WallReader", "element_label"]
+# the wall records and the leaf rules, importable from here as before the split
+__all__ = ["JOINT_PROPS", "PLAN_DEFAULTS", "Body", "LeafWall", "SkipWall", "WallReader", "element_label"]
