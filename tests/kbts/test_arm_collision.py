@@ -36,34 +36,49 @@ def two_walls():
     return plan, layout_plan(plan, CAT)
 
 
-def _site(stations):
+@pytest.fixture(scope="module")
+def a_and_b(two_walls):
+    """The ids of wall A's bricks and of wall B's, in the layout's order."""
+    b = two_walls[1].bricks
+    return tuple(tuple(str(i) for i, w in zip(b.id, b.wall) if w == name) for name in ("A", "B"))
+
+
+POSE = (1.0, -0.95, 0.0)  # [m, m, rad] the vehicle in front of wall A, facing along it
+
+
+def _two_stops(first, then):
+    """A site of two stops at POSE: ``first`` laid from S1, then ``then`` from S2."""
+    x, y, yaw = POSE
+    stations = [Station(sid, x=x, y=y, yaw=yaw, bricks=ids, pallets=()) for sid, ids in (("S1", first), ("S2", then))]
     return SimpleNamespace(stations=stations, pallets=[], pallet_life={})
 
 
-def test_a_brick_reached_over_a_built_wall_is_reported(two_walls):
+def _laid(data_dir, name):
+    """The example plan ``data/walls/<name>`` checked and laid out: (plan, layout)."""
+    plan = parse_plan(json.loads((data_dir / "walls" / name).read_text()))
+    check_plan(plan, CAT)
+    return plan, layout_plan(plan, CAT)
+
+
+def test_a_brick_reached_over_a_built_wall_is_reported(two_walls, a_and_b):
     plan, layout = two_walls
-    b = layout.bricks
-    a_ids = tuple(str(i) for i, w in zip(b.id, b.wall) if w == "A")
-    b_ids = tuple(str(i) for i, w in zip(b.id, b.wall) if w == "B")
-    pose = dict(x=1.0, y=-0.95, yaw=0.0)
+    a_ids, b_ids = a_and_b
     # wall A all the way up first, then B's courses from the same stop: the arm reaches down
     # behind A
-    late = _site([Station("S1", **pose, bricks=a_ids, pallets=()), Station("S2", **pose, bricks=b_ids, pallets=())])
+    late = _two_stops(a_ids, b_ids)
     col, checked = check_place_moves(plan, layout, late, ROBOT, CAT)
     assert checked > 0
     hit = {c.brick for c in col}
     assert hit and hit <= set(b_ids)  # only B's bricks, behind the built wall
     assert all("brick A-" in c.with_ for c in col)
     # B first, then A: nothing stands in the way
-    early = _site([Station("S1", **pose, bricks=b_ids, pallets=()), Station("S2", **pose, bricks=a_ids, pallets=())])
+    early = _two_stops(b_ids, a_ids)
     col2, _ = check_place_moves(plan, layout, early, ROBOT, CAT)
     assert not any(c.brick in b_ids for c in col2)
 
 
 def test_the_garden_plan_is_checked_and_clear(data_dir):
-    plan = parse_plan(json.loads((data_dir / "walls" / "garden-wall.json").read_text()))
-    check_plan(plan, CAT)
-    layout = layout_plan(plan, CAT)
+    plan, layout = _laid(data_dir, "garden-wall.json")
     sp = plan_site_work(plan, layout, CAT, ROBOT, options={"optimise_seconds": 0, "collisions": "error"})
     assert sp.collision_checks >= len(layout.bricks)
     assert sp.collisions == []
@@ -93,9 +108,7 @@ def test_sills_are_laid_before_the_lintel_over_them(data_dir):
     place moves are then clear."""
     from kbts.stations import _under_lintels
 
-    plan = parse_plan(json.loads((data_dir / "walls" / "room.json").read_text()))
-    check_plan(plan, CAT)
-    layout = layout_plan(plan, CAT)
+    plan, layout = _laid(data_dir, "room.json")
     sp = plan_site_work(plan, layout, CAT, ROBOT, options={"optimise_seconds": 0})
     stop = {bid: k for k, st in enumerate(sp.stations) for bid in st.bricks}
     lintel_stop = {lid: k for k, st in enumerate(sp.stations) for lid in st.lintels}
@@ -113,9 +126,7 @@ def test_a_colliding_brick_is_planned_again_from_another_stop(data_dir, monkeypa
     import kbts.site as site
     from kbts.arm_collision import Collision
 
-    plan = parse_plan(json.loads((data_dir / "walls" / "garden-wall.json").read_text()))
-    check_plan(plan, CAT)
-    layout = layout_plan(plan, CAT)
+    plan, layout = _laid(data_dir, "garden-wall.json")
     first: dict = {}
 
     def fake(plan_, layout_, sp, robot, catalog, prober=None):
@@ -135,26 +146,21 @@ def test_a_colliding_brick_is_planned_again_from_another_stop(data_dir, monkeypa
     assert sp.station_candidates[st] != first["cand"]
 
 
-def test_one_brick_probe_agrees_with_the_whole_check(two_walls):
+def test_one_brick_probe_agrees_with_the_whole_check(two_walls, a_and_b):
     """kbts.arm_collision.probe_brick (the local repair's check: only what is near the probes is
     built into the FCL world) finds the same colliding bricks as check_place_moves."""
-    import numpy as np
-
     from kbts.arm_collision import probe_brick
 
     plan, layout = two_walls
+    a_ids, b_ids = a_and_b
     b = layout.bricks
-    a_ids = tuple(str(i) for i, w in zip(b.id, b.wall) if w == "A")
-    b_ids = tuple(str(i) for i, w in zip(b.id, b.wall) if w == "B")
-    pose = dict(x=1.0, y=-0.95, yaw=0.0)
-    late = _site([Station("S1", **pose, bricks=a_ids, pallets=()), Station("S2", **pose, bricks=b_ids, pallets=())])
-    col, _ = check_place_moves(plan, layout, late, ROBOT, CAT)
+    col, _ = check_place_moves(plan, layout, _two_stops(a_ids, b_ids), ROBOT, CAT)
     index = {str(x): k for k, x in enumerate(b.id)}
     built = np.zeros(len(b), bool)
     hit = set()
     for bid in a_ids + b_ids:
         i = index[bid]
-        if probe_brick(plan, layout, ROBOT, (1.0, -0.95, 0.0), i, built, np.zeros(len(layout.lintels), bool)):
+        if probe_brick(plan, layout, ROBOT, POSE, i, built, np.zeros(len(layout.lintels), bool)):
             hit.add(bid)
         built[i] = True
     assert hit and hit == {c.brick for c in col}
@@ -304,18 +310,14 @@ def test_the_cull_of_a_whole_stop_is_each_moves_cull(boxes, moves):
         assert may or not touching
 
 
-def test_the_cull_changes_no_answer_of_the_whole_check(two_walls, monkeypatch):
+def test_the_cull_changes_no_answer_of_the_whole_check(two_walls, a_and_b, monkeypatch):
     """check_place_moves with the cull (only bricks it does not clear are asked of FCL) finds the
     same contacts, named alike, and counts the same samples as asking FCL for every brick."""
     import kbts.arm_collision as ac
     import kbts.arm_probes as ap
 
     plan, layout = two_walls
-    b = layout.bricks
-    a_ids = tuple(str(i) for i, w in zip(b.id, b.wall) if w == "A")
-    b_ids = tuple(str(i) for i, w in zip(b.id, b.wall) if w == "B")
-    pose = dict(x=1.0, y=-0.95, yaw=0.0)
-    late = _site([Station("S1", **pose, bricks=a_ids, pallets=()), Station("S2", **pose, bricks=b_ids, pallets=())])
+    late = _two_stops(*a_and_b)
     culled, n_culled = check_place_moves(plan, layout, late, ROBOT, CAT)
     monkeypatch.setattr(ac, "_may_touch_each", lambda shapes, *a: np.ones(len(shapes), bool))  # the stop's cull
     monkeypatch.setattr(ap, "_may_touch", lambda *a, **k: True)  # each world's (kbts.arm_probes._BoxWorld)
