@@ -162,24 +162,10 @@ class Arm:
         return math.acos(c / (2.0 * self.l)), math.atan2(d2, d3)
 
     def linkage_points(self, q) -> dict[str, np.ndarray]:
-        """The points O, C, D, E, F, G, H, P in the arm base frame [m] (for drawing/sim)."""
-        t1, d2, d3, t4, t5 = _joints(q)
-        a1, a2 = self.linkage_angles(d2, d3)
-        u = np.array([math.cos(t1), math.sin(t1), 0.0])
-        z = np.array([0.0, 0.0, 1.0])
-        O = self.pivot_r * u + self.pivot_z * z
-
-        def plane(r, ang):
-            return r * (math.cos(ang) * u + math.sin(ang) * z)
-
-        D = O + plane(self.l, a2 + a1)
-        C = D + plane(self.l, a2 - a1)
-        E = O + plane(self.l + self.L, a2 + a1)
-        F = E + plane(self.l, a2 - a1)
-        G = E + plane(self.l + self.L, a2 - a1)
-        T = self.forward(q)
-        H = G + self.wrist_d * T[:3, 0]
-        return {"O": O, "C": C, "D": D, "E": E, "F": F, "G": G, "H": H, "P": T[:3, 3].copy()}
+        """The points O, C, D, E, F, G, H, P in the arm base frame [m] for joints q (5,) (for
+        drawing/sim): :meth:`linkage_points_batch` of the one configuration (no caller needs it
+        in a loop; the collision check's probes take the batch)."""
+        return {k: v[0] for k, v in self.linkage_points_batch(np.array([_joints(q)])).items()}
 
     def linkage_points_batch(self, q: np.ndarray) -> dict[str, np.ndarray]:
         """Vectorised :meth:`linkage_points`: q (N, 5) -> {point: (N, 3)} in the arm base frame [m]."""

@@ -9,7 +9,7 @@ from hypothesis import given, settings, strategies as st
 from scipy.spatial.transform import Rotation
 
 from motion.arm import Arm
-from motion.errors import UnreachableError
+from motion.errors import MotionError, UnreachableError
 from motion.robot import load_robot
 
 TOL_POSITION = 1e-9  # [m]
@@ -113,16 +113,30 @@ def test_inverse_batch_matches_scalar() -> None:
     assert ok[:2000].all() and not ok[2000:].any()
 
 
-def test_linkage_points_batch_matches_scalar() -> None:
-    """Arm.linkage_points_batch (the collision check's probes, a whole stop at once) gives every
-    point of Arm.linkage_points, over the whole joint range."""
+def test_linkage_points_batch_is_the_pantograph_and_ends_at_the_tool() -> None:
+    """Arm.linkage_points_batch (the collision check's probes, a whole stop at once; the scalar
+    linkage_points is one row of it) over the whole joint range: the pantograph's bar lengths,
+    G = O + k (C - O), C - O = (d3, d2) in the arm plane, and H, P where the scalar closed-form
+    forward puts the wrist and the tool point."""
     rng = np.random.default_rng(5)
     Q = LO + (HI - LO) * rng.random((500, 5))
-    got = ARM.linkage_points_batch(Q)
+    p = ARM.linkage_points_batch(Q)
+    dist = lambda a, b: np.linalg.norm(p[a] - p[b], axis=1)  # noqa: E731
+    for a, b, length in (("C", "D", ARM.l), ("E", "F", ARM.l), ("O", "D", ARM.l), ("D", "E", ARM.L),
+                         ("C", "F", ARM.L), ("F", "G", ARM.L)):
+        assert np.allclose(dist(a, b), length, rtol=0, atol=1e-12), (a, b)
+    assert np.allclose(p["G"] - p["O"], ARM.k * (p["C"] - p["O"]), atol=1e-12)
+    u = np.stack([np.cos(Q[:, 0]), np.sin(Q[:, 0]), np.zeros(len(Q))], axis=1)
+    assert np.allclose(p["C"] - p["O"], Q[:, 2:3] * u + Q[:, 1:2] * np.array([0, 0, 1.0]), atol=1e-12)
     for k, q in enumerate(Q):
-        for name, p in ARM.linkage_points(q).items():
-            assert np.max(np.abs(got[name][k] - p)) <= 1e-12, (name, k)  # 1 pm
+        T = ARM.forward(q)
+        assert np.max(np.abs(p["P"][k] - T[:3, 3])) <= 1e-12, k  # 1 pm
+        assert np.max(np.abs(p["H"][k] - (p["G"][k] + ARM.wrist_d * T[:3, 0]))) <= 1e-12, k
+        one = ARM.linkage_points(q)
+        assert all(np.array_equal(one[name], p[name][k]) for name in p)
     assert all(v.shape == (0, 3) for v in ARM.linkage_points_batch(np.zeros((0, 5))).values())
+    with pytest.raises(MotionError):
+        ARM.linkage_points([0.0, 0.5])
 
 
 def fd_jacobian(q: np.ndarray, eps: float = 1e-6) -> np.ndarray:
