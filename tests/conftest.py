@@ -88,12 +88,9 @@ def pytest_collection_modifyitems(config, items) -> None:
     items.sort(key=key)  # stable: the tests of a module keep their order
 
 
-@pytest.fixture(scope="session")
-def room_for_robot():
-    """The room example (data/walls/room.json) planned for the default robot with the seed
-    catalogue: :func:`kbts.pipeline.run_plan`'s PlanOutput (layout, document, site, program),
-    ~20 s of CPU, planned once per test process for the modules that check or simulate it.
-    Read it, do not change it (the program is frozen; copy the document before editing)."""
+def _planned_for_robot(name: str):
+    """data/walls/<name> checked and planned for the default robot with the seed catalogue:
+    :func:`kbts.pipeline.run_plan`'s PlanOutput (layout, document, site, program)."""
     import json
 
     from kbts.catalog import Catalog
@@ -102,6 +99,23 @@ def room_for_robot():
     from motion.robot import load_robot
 
     catalog = Catalog.from_seed()
-    plan = parse_plan(json.loads((DATA / "walls" / "room.json").read_text()))
+    plan = parse_plan(json.loads((DATA / "walls" / name).read_text()))
     check_plan(plan, catalog)
     return run_plan(plan, catalog, robot=load_robot())
+
+
+@pytest.fixture(scope="session")
+def room_for_robot():
+    """The room example (data/walls/room.json) planned for the default robot with the seed
+    catalogue: :func:`kbts.pipeline.run_plan`'s PlanOutput (layout, document, site, program),
+    ~10-20 s of CPU, planned once per test process for the modules that check or simulate it.
+    Read it, do not change it (the program is frozen; copy the document before editing)."""
+    return _planned_for_robot("room.json")
+
+
+@pytest.fixture(scope="session")
+def garden_for_robot():
+    """The garden wall (data/walls/garden-wall.json) planned like :func:`room_for_robot`, once
+    per test process for the modules that read its program (program, its order, drawings).
+    Read it, do not change it."""
+    return _planned_for_robot("garden-wall.json")

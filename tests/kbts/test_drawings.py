@@ -23,11 +23,10 @@ def _plan(name: str):
     return plan
 
 
-def test_site_plan_has_scale_frame_and_pallet_labels(tmp_path) -> None:
+def test_site_plan_has_scale_frame_and_pallet_labels(tmp_path, garden_for_robot) -> None:
     from kbts.site_plot import plot_site
 
-    plan = _plan("garden-wall.json")
-    out = run_plan(plan, CAT, robot=ROBOT)
+    plan, out = _plan("garden-wall.json"), garden_for_robot
     with matplotlib.rc_context({"svg.fonttype": "none"}):  # text stays text in the SVG
         svg = plot_site(plan, out.layout, out.site, ROBOT, tmp_path / "site.svg").read_text()
     assert "y (site north)" in svg and " m</text>" in svg

@@ -22,10 +22,9 @@ ROBOT = load_robot()
 
 
 @pytest.fixture(scope="module")
-def out(data_dir):
-    plan = parse_plan(json.loads((data_dir / "walls" / "garden-wall.json").read_text()))
-    check_plan(plan, CAT)
-    return plan, run_plan(plan, CAT, robot=ROBOT)
+def out(data_dir, garden_for_robot):
+    """The garden wall's plan and its PlanOutput (the session's, shared: read only)."""
+    return parse_plan(json.loads((data_dir / "walls" / "garden-wall.json").read_text())), garden_for_robot
 
 
 def test_document_has_the_site_sections(out):

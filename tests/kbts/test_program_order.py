@@ -4,29 +4,23 @@ and the order keeps every brick after its supports (test_program.py checks the s
 the room, the house and random walls)."""
 from __future__ import annotations
 
-import json
 import math
 
 import numpy as np
 import pytest
 
-from kbts.catalog import Catalog
-from kbts.pipeline import run_plan
 from kbts.program import Place
 from kbts.program_order import RADIAL_MARGIN, RULE_ORDER
-from kbts.spec import check_plan, parse_plan
 from motion.arm import Arm
 from motion.robot import load_robot
 
-CAT = Catalog.from_seed()
 ROBOT = load_robot()
 
 
 @pytest.fixture(scope="module")
-def garden(data_dir):
-    plan = parse_plan(json.loads((data_dir / "walls" / "garden-wall.json").read_text()))
-    check_plan(plan, CAT)
-    return run_plan(plan, CAT, robot=ROBOT)
+def garden(garden_for_robot):
+    """The garden wall planned for the robot (the session's PlanOutput, shared: read only)."""
+    return garden_for_robot
 
 
 def _arm_frame(st, pose):
