@@ -11,10 +11,11 @@ from hypothesis import strategies as st
 from kbts.catalog import Catalog
 from kbts.pipeline import plan_site, run_plan
 from kbts.catalog.rules import resolve_rules
-from kbts.program import Place, SetLintel, lintel_positions, task_parameters
+from kbts.program import Place, lintel_positions, task_parameters
 from kbts.spec import check_plan, parse_plan
 from motion.pickplace import CycleParams
 from motion.robot import load_robot
+from tests.kbts.support_order import support_violations
 from tests.kbts.test_layout_props import straight_walls
 
 CAT = Catalog.from_seed()
@@ -137,51 +138,31 @@ def test_cli_plan_site_and_plot(tmp_path, data_dir):
     assert png.stat().st_size > 10_000 and png.read_bytes()[:4] == b"\x89PNG"
 
 
-def _support_violations(layout, program) -> list[str]:
-    """Every task that comes before something it rests on (a brick on a brick or a lintel, a
-    lintel on a brick), as "item before support" strings."""
-    b = layout.bricks
-    n = len(b)
-    at = {}
-    for k, t in enumerate(program.tasks):
-        if isinstance(t, Place):
-            at[t.brick] = k
-        elif isinstance(t, SetLintel):
-            at[t.lintel] = k
-    item_id = [str(x) for x in b.id] + [lt.id for lt in layout.lintels]
-    bad = []
-    for i in range(n):
-        for s_ in b.supports_of(i):
-            if at[item_id[s_]] > at[item_id[i]]:
-                bad.append(f"{item_id[i]} before {item_id[s_]}")
-    for lt in layout.lintels:
-        for s_ in lt.supports:
-            if at[item_id[s_]] > at[lt.id]:
-                bad.append(f"{lt.id} before {item_id[s_]}")
-    assert len(at) == n + len(layout.lintels)  # every brick and lintel once
-    return bad
-
-
-def _example(data_dir, name):
+def _example(data_dir, name, site_options=None):
     plan = parse_plan(json.loads((data_dir / "walls" / f"{name}.json").read_text()))
     check_plan(plan, CAT)
-    return run_plan(plan, CAT, robot=ROBOT)
+    return run_plan(plan, CAT, robot=ROBOT, site_options=site_options)
 
 
 def test_every_task_comes_after_its_supports_room(room_for_robot):
     """Issue 15 defect 1: the room's 21 bricks laid on a lintel before it was set."""
     o = room_for_robot
     assert o.layout.lintels  # the example has lintels to check
-    assert _support_violations(o.layout, o.program) == []
+    assert support_violations(o.layout, o.program) == []
     assert len(o.document["program"]) == len(o.program.tasks)
 
 
 @pytest.mark.slow
 @pytest.mark.timeout(1200)  # the house's whole site plan: a few minutes on a loaded machine
 def test_every_task_comes_after_its_supports_house(data_dir):
-    """Issue 15 defect 1: 108 bricks of the house laid on lintels before they were set."""
-    o = _example(data_dir, "house")
-    assert _support_violations(o.layout, o.program) == []
+    """Issue 15 defect 1: 108 bricks of the house laid on lintels before they were set. The
+    house's layout, lifts, stop orders (contacts, cones) and program as planned, from the
+    greedy's stops (no stop search: optimise_seconds 0, ~70 % of the default plan's CPU); the
+    searched plan of every example is checked by benchmarks/bench_program_supports.py."""
+    o = _example(data_dir, "house", site_options={"optimise_seconds": 0})
+    assert o.site.collision_checks > 0 and o.layout.lintels  # the contact-aware orders, lintels to set
+    assert len(o.site.stations) >= 20  # rooms entered through low walls, laid in passes
+    assert support_violations(o.layout, o.program) == []
 
 
 class _Lintel:
@@ -221,7 +202,7 @@ def test_every_task_comes_after_its_supports_on_random_walls(doc):
         o = run_plan(plan, CAT, robot=ROBOT)
     except KbtsError:  # refused with a reason (the layout's own tests check which)
         return
-    assert _support_violations(o.layout, o.program) == []
+    assert support_violations(o.layout, o.program) == []
 
 
 TOL_PARAM = 1e-12  # [m | m/s | m/s^2 | -]: the same numbers, through JSON
