@@ -54,25 +54,29 @@ def data_dir() -> Path:
     return DATA
 
 
-# Modules that take minutes (measured with --durations on the 2-core CI machine), slowest first.
-# Under pytest-xdist (`make test`: -n 2 --dist loadfile, each module on one worker) they are
-# handed out first, longest first, so that the other worker is not left idle at the end while
-# one of them runs; a serial run keeps pytest's order. Only the order changes: nothing is skipped.
-# (Session 7, --durations=0 under load 16, summed per module; refresh when a module grows.)
+# Modules that take minutes, slowest first. Under pytest-xdist (`make test`: -n 2 --dist loadfile,
+# each module on one worker) they are handed out first, longest first, so that the other worker
+# is not left idle at the end while one of them runs; a serial run keeps pytest's order. Only
+# the order changes: nothing is skipped. (Session 8: the whole suite under -n 2 at load 6-8,
+# each module's wall time summed over its tests [s] (CPU of the process and its waited children
+# in brackets); the service modules' servers and browsers are only in the wall time. Refresh
+# when a module grows.)
 FIRST_UNDER_XDIST = (
-    "tests/kbts/test_program.py",            # plans the whole house site
-    "tests/service/test_console_daily.py",   # the console in a browser against a live service
-    "tests/service/test_live.py",            # live service and CLI, in subprocesses
-    "tests/service/test_jobs.py",
-    "tests/service/test_console_browser.py",
-    "tests/sim/test_program_rules.py",
-    "tests/kbts/test_header_reveals.py",
-    "tests/service/test_batch_render.py",
-    "tests/sim/test_run.py",
-    "tests/service/test_batch_cli.py",       # wallbuilder batch end to end, in subprocesses
-    "tests/service/test_upload_cad.py",
-    "tests/sim/test_native_tick.py",
-    "tests/test_docs.py",
+    "tests/service/test_live.py",            # 244 (62) live service and CLI, in subprocesses
+    "tests/service/test_batch_cli.py",       # 163 (49) wallbuilder batch end to end, in subprocesses
+    "tests/service/test_console_browser.py",  # 144 (41) the console in a browser
+    "tests/service/test_console_daily.py",   # 133 (45) the console in a browser against a live service
+    "tests/kbts/test_program.py",            # 146 (48; ~40 with the house from the greedy's stops)
+    "tests/service/test_batch_render.py",    # 77 (14)
+    "tests/test_docs.py",                    # 62 (20) the README samples, in subprocesses
+    "tests/sim/test_run.py",                 # 58 (21) simulates the room
+    "tests/service/test_schema_fuzz.py",     # 50 (16)
+    "tests/kbts/test_header_reveals.py",     # 48 (17) the header-bond property
+    "tests/service/test_jobs.py",            # 46 (16)
+    "tests/service/test_batch_celery.py",    # 46 (10)
+    "tests/service/test_upload_cad.py",      # 45 (9)
+    "tests/service/test_hostile_input.py",   # 42 (14)
+    "tests/service/test_job_limits.py",      # 41 (7)
 )
 
 
