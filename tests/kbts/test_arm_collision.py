@@ -102,14 +102,13 @@ def test_collisions_as_errors_name_the_brick(two_walls, monkeypatch):
     assert "link E-G touches brick X" in exc.value.message
 
 
-def test_sills_are_laid_before_the_lintel_over_them(data_dir):
-    """Room (a door, two windows): every brick under a lintel is laid at a stop no later than
-    the lintel's, so the arm never reaches through an opening under built masonry; the room's
-    place moves are then clear."""
+def test_sills_are_laid_before_the_lintel_over_them(room_for_robot):
+    """Room (a door, two windows), as planned by default (the session's plan): every brick under
+    a lintel is laid at a stop no later than the lintel's, so the arm never reaches through an
+    opening under built masonry; the room's place moves are then clear."""
     from kbts.stations import _under_lintels
 
-    plan, layout = _laid(data_dir, "room.json")
-    sp = plan_site_work(plan, layout, CAT, ROBOT, options={"optimise_seconds": 0})
+    layout, sp = room_for_robot.layout, room_for_robot.site
     stop = {bid: k for k, st in enumerate(sp.stations) for bid in st.bricks}
     lintel_stop = {lid: k for k, st in enumerate(sp.stations) for lid in st.lintels}
     rows, cols = _under_lintels(layout)
