@@ -64,10 +64,10 @@ def data_dir() -> Path:
 FIRST_UNDER_XDIST = (
     "tests/service/test_live.py",            # 244 (62) live service and CLI, in subprocesses
     "tests/service/test_batch_cli.py",       # 163 (49) wallbuilder batch end to end, in subprocesses
-    "tests/service/test_console_browser.py",  # 144 (41) the console in a browser
-    "tests/service/test_console_daily.py",   # 133 (45) the console in a browser against a live service
-    "tests/kbts/test_program.py",            # 146 (48; ~40 with the house from the greedy's stops)
+    "tests/kbts/test_program.py",            # 146 (48; 38 with the house from the greedy's stops)
+    "tests/service/test_console_browser.py",  # 144 (41; 85 s with the service killed after each test)
     "tests/service/test_batch_render.py",    # 77 (14)
+    "tests/service/test_console_daily.py",   # 133 (45; 67 s with the service killed after each test)
     "tests/test_docs.py",                    # 62 (20) the README samples, in subprocesses
     "tests/sim/test_run.py",                 # 58 (21) simulates the room
     "tests/service/test_schema_fuzz.py",     # 50 (16)

@@ -219,10 +219,16 @@ class Proc:
         self._fh.close()
 
     def kill(self) -> None:
-        self.signal(signal.SIGKILL)
-        if self.p is not None:
-            self.p.wait(5)
-            self._fh.close()
+        """SIGKILL the whole session (the process and what it started, e.g. the service's job
+        pool), even where the process itself is gone already."""
+        if self.p is None:
+            return
+        try:
+            os.killpg(self.p.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        self.p.wait(5)
+        self._fh.close()
 
     def tail(self, n: int = 4000) -> str:
         try:
@@ -266,10 +272,13 @@ class LiveService:
         raise RuntimeError(f"service did not come up: {self.proc.tail()}")
 
     def stop(self) -> None:
+        """A graceful stop (SIGTERM: uvicorn's shutdown, the job pool's; ~5 s)."""
         if self.proc is not None:
             self.proc.stop()
 
     def kill(self) -> None:
+        """SIGKILL the service and its job pool at once (a fixture's teardown that checks nothing
+        of the shutdown: ~0.1 s instead of a graceful stop's ~5 s)."""
         if self.proc is not None:
             self.proc.kill()
 

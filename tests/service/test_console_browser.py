@@ -42,10 +42,12 @@ def browser():
 
 @pytest.fixture
 def live(sqlite_url, tmp_path):
+    """The service on a database of this test's own; killed after it (nothing is checked of its
+    shutdown here: test_live restarts a service gracefully mid-job)."""
     svc = LiveService(sqlite_url, tmp_path).start()
     svc.key = make_key(sqlite_url, "console")
     yield svc
-    svc.stop()
+    svc.kill()
 
 
 def _page(browser):

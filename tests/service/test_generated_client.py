@@ -49,7 +49,7 @@ def live(tmp_path_factory):
     try:
         yield svc
     finally:
-        svc.stop()
+        svc.kill()  # its own sqlite database: nothing to shut down gracefully
 
 
 def test_operation_ids_are_resource_action(live):
