@@ -106,7 +106,7 @@ def test_local_engine_room_matches_cli(tmp_path, room_bytes, cli_room_output):
             assert len(csv_lines) - 1 == len(cli_room_output["bricks"])
             assert c.get(f"/v1/jobs/{job['id']}/artifacts/nope.png").status_code == 404
     finally:
-        svc.stop()
+        svc.kill()  # its own sqlite database: no graceful stop needed (~5 s)
 
 
 def test_service_restart_mid_job_recovers(tmp_path, room_bytes):
@@ -126,7 +126,7 @@ def test_service_restart_mid_job_recovers(tmp_path, room_bytes):
             assert got["attempts"] == 2
             assert c.get(f"/v1/jobs/{job['id']}/result").status_code == 200
     finally:
-        svc.stop()
+        svc.kill()
 
 
 @pytest.fixture
