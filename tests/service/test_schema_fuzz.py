@@ -44,7 +44,10 @@ def live(request, tmp_path_factory):
         plan = c.post("/v1/plans", files={"file": ("a.json", SMALL_PLAN.read_bytes(), "application/json")}).json()
         c.post("/v1/jobs", json={"plan_id": plan["id"]})
     yield svc, key
-    svc.stop()
+    if request.param == "sqlite":
+        svc.kill()  # its own database: no graceful stop needed (~5 s)
+    else:
+        svc.stop()  # the process's shared PostgreSQL database: leave no job behind half-handled
 
 
 def test_openapi_fuzz_no_5xx_and_conformant(live):
