@@ -54,25 +54,29 @@ def data_dir() -> Path:
     return DATA
 
 
-# Modules that take minutes (measured with --durations on the 2-core CI machine), slowest first.
-# Under pytest-xdist (`make test`: -n 2 --dist loadfile, each module on one worker) they are
-# handed out first, longest first, so that the other worker is not left idle at the end while
-# one of them runs; a serial run keeps pytest's order. Only the order changes: nothing is skipped.
-# (Session 7, --durations=0 under load 16, summed per module; refresh when a module grows.)
+# Modules that take minutes, slowest first. Under pytest-xdist (`make test`: -n 2 --dist loadfile,
+# each module on one worker) they are handed out first, longest first, so that the other worker
+# is not left idle at the end while one of them runs; a serial run keeps pytest's order. Only
+# the order changes: nothing is skipped. (Session 8: the whole suite under -n 2 at load 6-8,
+# each module's wall time summed over its tests [s] (CPU of the process and its waited children
+# in brackets); the service modules' servers and browsers are only in the wall time. Refresh
+# when a module grows.)
 FIRST_UNDER_XDIST = (
-    "tests/kbts/test_program.py",            # plans the whole house site
-    "tests/service/test_console_daily.py",   # the console in a browser against a live service
-    "tests/service/test_live.py",            # live service and CLI, in subprocesses
-    "tests/service/test_jobs.py",
-    "tests/service/test_console_browser.py",
-    "tests/sim/test_program_rules.py",
-    "tests/kbts/test_header_reveals.py",
-    "tests/service/test_batch_render.py",
-    "tests/sim/test_run.py",
-    "tests/service/test_batch_cli.py",       # wallbuilder batch end to end, in subprocesses
-    "tests/service/test_upload_cad.py",
-    "tests/sim/test_native_tick.py",
-    "tests/test_docs.py",
+    "tests/service/test_live.py",            # 244 (62) live service and CLI, in subprocesses
+    "tests/service/test_batch_cli.py",       # 163 (49) wallbuilder batch end to end, in subprocesses
+    "tests/kbts/test_program.py",            # 146 (48; 38 with the house from the greedy's stops)
+    "tests/service/test_console_browser.py",  # 144 (41; 85 s with the service killed after each test)
+    "tests/service/test_batch_render.py",    # 77 (14)
+    "tests/service/test_console_daily.py",   # 133 (45; 67 s with the service killed after each test)
+    "tests/test_docs.py",                    # 62 (20) the README samples, in subprocesses
+    "tests/sim/test_run.py",                 # 58 (21) simulates the room
+    "tests/service/test_schema_fuzz.py",     # 50 (16)
+    "tests/kbts/test_header_reveals.py",     # 48 (17) the header-bond property
+    "tests/service/test_jobs.py",            # 46 (16)
+    "tests/service/test_batch_celery.py",    # 46 (10)
+    "tests/service/test_upload_cad.py",      # 45 (9)
+    "tests/service/test_hostile_input.py",   # 42 (14)
+    "tests/service/test_job_limits.py",      # 41 (7)
 )
 
 
@@ -88,12 +92,9 @@ def pytest_collection_modifyitems(config, items) -> None:
     items.sort(key=key)  # stable: the tests of a module keep their order
 
 
-@pytest.fixture(scope="session")
-def room_for_robot():
-    """The room example (data/walls/room.json) planned for the default robot with the seed
-    catalogue: :func:`kbts.pipeline.run_plan`'s PlanOutput (layout, document, site, program),
-    ~20 s of CPU, planned once per test process for the modules that check or simulate it.
-    Read it, do not change it (the program is frozen; copy the document before editing)."""
+def _planned_for_robot(name: str):
+    """data/walls/<name> checked and planned for the default robot with the seed catalogue:
+    :func:`kbts.pipeline.run_plan`'s PlanOutput (layout, document, site, program)."""
     import json
 
     from kbts.catalog import Catalog
@@ -102,6 +103,23 @@ def room_for_robot():
     from motion.robot import load_robot
 
     catalog = Catalog.from_seed()
-    plan = parse_plan(json.loads((DATA / "walls" / "room.json").read_text()))
+    plan = parse_plan(json.loads((DATA / "walls" / name).read_text()))
     check_plan(plan, catalog)
     return run_plan(plan, catalog, robot=load_robot())
+
+
+@pytest.fixture(scope="session")
+def room_for_robot():
+    """The room example (data/walls/room.json) planned for the default robot with the seed
+    catalogue: :func:`kbts.pipeline.run_plan`'s PlanOutput (layout, document, site, program),
+    ~10-20 s of CPU, planned once per test process for the modules that check or simulate it.
+    Read it, do not change it (the program is frozen; copy the document before editing)."""
+    return _planned_for_robot("room.json")
+
+
+@pytest.fixture(scope="session")
+def garden_for_robot():
+    """The garden wall (data/walls/garden-wall.json) planned like :func:`room_for_robot`, once
+    per test process for the modules that read its program (program, its order, drawings).
+    Read it, do not change it."""
+    return _planned_for_robot("garden-wall.json")
