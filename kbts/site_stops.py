@@ -35,6 +35,7 @@ class StopBound:
     lower: int = 0
     bound_how: str = ""
     lower_stretch: int = 0  # the wall-over-stretch estimate
+    lift_covers: list[int] = field(default_factory=list)  # each lift's set cover (site-wide lifts)
     base_warnings: list[str] = field(default_factory=list)
 
     def accessible(self, rows, rt):
@@ -60,7 +61,8 @@ def stop_bound(ctx: SiteContext) -> StopBound:
     """The lower bound with access counted, lift by lift (:func:`lift_cover_bound`)."""
     sb = StopBound(ctx, ctx.layout, lower=ctx.lower, lower_stretch=ctx.lower)
     t0 = ctx.clock()
-    sb.lower, sb.bound_how = lift_cover_bound(ctx.layout, ctx.reach, ctx.opts.bound_seconds, restrict=sb.accessible)
+    sb.lower, sb.bound_how = lift_cover_bound(ctx.layout, ctx.reach, ctx.opts.bound_seconds, restrict=sb.accessible,
+                                              covers=sb.lift_covers)
     ctx.lap("bound", t0)
     sb.base_warnings = list(ctx.warnings)
     return sb
@@ -107,7 +109,8 @@ def choose_stops(ctx: SiteContext, sb: StopBound) -> StopChoice:
     ctx.lap("stations", t0)
     t0 = ctx.clock()
     report(ctx.progress, "site: stations (optimising)", 2, 5)
-    info: dict = {"time_capped": False, "eliminated": 0, "elimination_tries": 0}
+    info: dict = {"time_capped": False, "eliminated": 0, "elimination_tries": 0,
+                  "lift_covers": sb.lift_covers if sb.lay is layout else None}
     if opts.optimise_seconds > 0 and len(greedy[0]) > sb.lower:
         best, tried = optimise_stations(sb.lay, reach, cands.poses, ctx.ref, ctx.world_at, ctx.adm, (*greedy, trace),
                                         opts.optimise_seconds, sb.lower, ctx.cancel, max_repairs=opts.optimise_repairs,

@@ -110,11 +110,13 @@ def access_restricted(layout, rt, rows: np.ndarray, poses: np.ndarray, ref: np.n
     return rt.tocsr(), dropped
 
 
-def lift_cover_bound(layout, reach, time_limit: float = 10.0, restrict=None) -> tuple[int, str]:
+def lift_cover_bound(layout, reach, time_limit: float = 10.0, restrict=None,
+                     covers: list[int] | None = None) -> tuple[int, str]:
     """(lower bound on the stops, how it was found) that counts the lift order (module
     docstring, **Lifts**): max(the whole site's set cover, sum over the lifts of each lift's
     set cover - (lifts - 1)), each by :func:`kbts.stations.cover_lower_bound` (``time_limit``
-    [s] shared among the covers; ``restrict`` as there, on the whole site's brick indices)."""
+    [s] shared among the covers; ``restrict`` as there, on the whole site's brick indices).
+    ``covers`` (a list) gets each lift's cover, in lift order (empty with one lift)."""
     from kbts.stations import cover_lower_bound, item_lifts
 
     n = len(layout.bricks)
@@ -135,6 +137,8 @@ def lift_cover_bound(layout, reach, time_limit: float = 10.0, restrict=None) -> 
         got, _ = cover_lower_bound(reach[:, cols].tocsr(), share, restrict=sub_restrict if restrict else None)
         total += got
         parts.append(str(got))
+        if covers is not None:
+            covers.append(int(got))
     by_lift = total - (len(levels) - 1)
     if by_lift > whole:
         return by_lift, f"lift by lift ({' + '.join(parts)} - {len(levels) - 1}, rule masonry-lift)"

@@ -48,9 +48,12 @@ between lifts (:func:`kbts.stations._lift_gates`), so a brick's support closure 
 item of the lifts below it and the precedence pairs of the model include the lift order; the
 bound is one on the plans the planner makes (lift by lift). :func:`kbts.station_bounds.lift_cover_bound`
 gives the set cover's counterpart (each lift's cover, summed, less one per boundary), and
-:func:`lift_order_bound` the two together: each lift's cover raised to this model's optimum on
-that lift's bricks (room: lift 2's 4 -> 5, so the bound 3 + 4 - 1 = 6 -> 3 + 5 - 1 = 7 against
-8 stops; 16 s CPU), run on sites up to ``LIFT_ORDER_MAX_BRICKS`` bricks.
+:func:`lift_order_bound` the two together: each lift's cover raised to the fewest stops that lay
+all that lift's bricks in the build order (:func:`kbts.station_exact.fewest_stops`, an exact
+search over stop sequences; this model on a subset where its node budget runs out). Room: lift
+2's cover 4 -> 6 (this model on 149 of its bricks said 5), so the bound 3 + 4 - 1 = 6 ->
+3 + 6 - 1 = 8, the room's plan (~2 s CPU; the 149-brick model took 16 s and the time-indexed
+model on all 700 lift-2 bricks 120 s to say 6). Run on sites up to ``LIFT_ORDER_MAX_BRICKS`` bricks.
 """
 from __future__ import annotations
 
@@ -61,6 +64,7 @@ import time
 import numpy as np
 from scipy.sparse import coo_matrix, csr_matrix
 
+from kbts.station_exact import EXACT_NODES
 from kbts.station_levels import _Levels, latest_fit_failures
 
 log = logging.getLogger(__name__)
@@ -341,33 +345,80 @@ def order_search(layout, reach, poses, ref, world_at, admissible, slots: int, re
     return best_lb, how, plan
 
 
-LIFT_ORDER_MAX_BRICKS = 3000  # sites up to this many bricks get the per-lift build-order bound (room: 1,920, 16 s CPU)
+LIFT_ORDER_MAX_BRICKS = 3000  # sites up to this many bricks get the per-lift build-order bound (room: 1,920, ~2 s CPU)
+
+
+def _lift_rows(layout, reach, poses, ref, world_at, admissible, cols: np.ndarray, restrict=None):
+    """The exact search's input for the bricks ``cols`` of one lift: ((len(cols), C') the distinct
+    undominated candidate columns, their candidates, (before, after) local precedence pairs).
+    A candidate lays a brick only where it is free, connected to the open site and admissible
+    in the world of the items *every* brick of ``cols`` rests on (their support closures'
+    common part: with the lifts site-wide, every item of the lifts below), which each brick's
+    own closure only makes harder (:mod:`kbts.station_bounds`); ``restrict`` then drops more pairs
+    on the bricks with the largest closures (:func:`kbts.station_bounds.access_restricted`)."""
+    from kbts.site_world import connected_to
+    from kbts.station_bounds import support_closure
+
+    n = len(layout.bricks)
+    clo = support_closure(layout, cols)
+    common = np.asarray(clo[:, :n].sum(axis=0)).ravel() >= len(cols) - 0.5
+    rt = reach.T.tocsr()[cols]
+    used = np.unique(rt.indices)
+    if common.any() and len(used):
+        world = world_at(common)
+        ok, _ = world.is_free_batch(poses[used], with_clearance=False)
+        sel = used[ok]
+        if len(sel):
+            sel = sel[connected_to(world, ref, poses[sel])]
+        if len(sel) and admissible is not None:
+            sel = sel[admissible(world, common, sel)]
+        good = np.zeros(reach.shape[0], np.float32)
+        good[sel] = 1.0
+        rt = rt.multiply(good[None, :]).tocsr()
+        rt.eliminate_zeros()
+    if restrict is not None:
+        rt, _ = restrict(cols, rt)
+    a, cand = _columns(rt.tocsr(), np.asarray(reach.getnnz(axis=1)), None)
+    before, after = _reduced_precedence(clo[:, :n], cols)
+    return a, cand, before, after
 
 
 def lift_order_bound(layout, reach, poses, ref, world_at, admissible, slots: int, covers: list[int] | None = None,
-                     restrict=None, node_limit: int = ORDER_NODES, time_limit: float = 60.0) -> tuple[int, str]:
+                     restrict=None, node_limit: int = ORDER_NODES, time_limit: float = 60.0,
+                     exact_nodes: int = EXACT_NODES) -> tuple[int, str]:
     """The lift bound of :func:`kbts.station_bounds.lift_cover_bound` with each lift's set cover
-    B_k (``covers``, per lift in order) raised to the build-order MILP's optimum on a subset of
-    that lift's bricks (one round, :func:`initial_rows` of the lift, no rule on the last stop):
-    the stops laying a brick of lift k lay that subset in the build order with access, so they
-    are at least that many, which is all the proof needs (every plan keeping the lifts site-wide
-    has at least sum_k B_k - (lifts - 1) stops). Returns (bound, how)."""
+    B_k (``covers``, per lift in order) raised to the fewest stops that lay all that lift's
+    bricks in the build order with access (:func:`kbts.station_exact.fewest_stops`, exact within
+    ``exact_nodes`` search nodes; where the budget is spent first, also the build-order MILP's
+    optimum on a subset of the lift, one round of :func:`order_search`, no rule on the last
+    stop): the stops laying a brick of lift k lay those bricks in the build order with access,
+    so they are at least that many, which is all the proof needs (every plan keeping the lifts
+    site-wide has at least sum_k B_k - (lifts - 1) stops). Returns (bound, how)."""
+    from kbts.station_exact import fewest_stops
     from kbts.station_lifts import item_lifts
 
     n = len(layout.bricks)
     lift = item_lifts(layout)[:n]
     levels = [d for d in np.unique(lift) if np.any(lift == d)]
     t_end = time.monotonic() + time_limit
-    parts = []
+    parts, ways = [], set()
     for d, cov in zip(levels, covers if covers is not None else [0] * len(levels)):
         cols = np.flatnonzero(lift == d)
-        rows = cols[initial_rows(reach[:, cols].tocsr())]
-        left = t_end - time.monotonic()
-        got = 0
-        if left > 0:
-            got, _, _ = order_search(layout, reach, poses, ref, world_at, admissible, slots, restrict=restrict,
-                                     rounds=1, node_limit=node_limit, time_limit=left, first_rows=rows,
-                                     last_stop=False)
+        a, _, before, after = _lift_rows(layout, reach, poses, ref, world_at, admissible, cols, restrict)
+        got, seq, nodes = fewest_stops(a, before, after, k_max=slots, k_from=max(int(cov), 1), node_limit=exact_nodes)
+        log.debug("lift %s: %d bricks, %d columns, exact search %d stops (%s, %d nodes)", d, len(cols), a.shape[1],
+                  got, "a sequence" if seq is not None else "budget" if got <= slots else "impossible", nodes)
+        if seq is None and got <= slots:  # the budget was spent: the MILP on a subset may prove more
+            left = t_end - time.monotonic()
+            if left > 0:
+                rows = cols[initial_rows(reach[:, cols].tocsr())]
+                milp_lb, _, _ = order_search(layout, reach, poses, ref, world_at, admissible, slots, restrict=restrict,
+                                             rounds=1, node_limit=node_limit, time_limit=left, first_rows=rows,
+                                             last_stop=False)
+                got = max(got, int(milp_lb))
+                ways.add("MILP")
         parts.append(max(int(got), int(cov)))
+        ways.add("exact")
     total = sum(parts) - (len(parts) - 1)
-    return total, f"lift by lift, build order ({' + '.join(map(str, parts))} - {len(parts) - 1}, rule masonry-lift)"
+    return total, (f"lift by lift, build order ({' + '.join(map(str, parts))} - {len(parts) - 1}, "
+                   f"{' + '.join(sorted(ways))}, rule masonry-lift)")

@@ -70,8 +70,8 @@ them *and* come after what they rest on and before what rests on them: 570 of 57
 fail on the build order itself. The set cover (10) counts none of this; the order MILP of
 :mod:`kbts.station_order`, the honest bound of that kind, is far too large for the house, and
 on the room (1,920 bricks, 157 in the model) its dual bound within the time cap is 5, while
-the same model per lift (:func:`kbts.station_order.lift_order_bound`) proves 3 + 5 - 1 = 7
-against the room's 8 stops. Keeping the lifts site-wide or wall by wall is impossible here (the same 1,703
+the exact search per lift (:func:`kbts.station_order.lift_order_bound`, :mod:`kbts.station_exact`)
+proves 3 + 6 - 1 = 8: the room's 8 stops are optimal. Keeping the lifts site-wide or wall by wall is impossible here (the same 1,703
 lift-2 bricks, the lowest lift-2 course at the T-junctions and along the spine, are reachable
 only from rooms that lift 1 closes): the house is planned on the support cone
 (:mod:`kbts.station_lifts`), and 26 of its 31 stops lay a column through both lifts, each
@@ -392,8 +392,9 @@ def _lift_order(layout, reach, poses, ref, world_at, admissible, best, t_end, in
     def restrict(rows, rt):
         return access_restricted(layout, rt, rows, poses, ref, world_at, admissible)
 
-    lb, how = lift_order_bound(layout, reach, poses, ref, world_at, admissible, len(best[0]), restrict=restrict,
-                               time_limit=max(t_end - time.monotonic(), 0.0))
+    covers = info.get("lift_covers") or None  # each lift's set cover (kbts.station_bounds.lift_cover_bound)
+    lb, how = lift_order_bound(layout, reach, poses, ref, world_at, admissible, len(best[0]), covers=covers,
+                               restrict=restrict, time_limit=max(t_end - time.monotonic(), 0.0))
     if lb > info.get("order_bound", 0):
         info["order_bound"], info["order_bound_by"] = lb, how
 
