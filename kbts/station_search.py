@@ -67,7 +67,14 @@ back from what they lay, and each room takes 2-5 stops in passes (the house's 31
 collision repair: 19 in rooms, 12 outside; the last room, south-middle, 5 in it, its gap in
 the south wall closed by the last stop). So a stop's bricks can move only to stops that reach
 them *and* come after what they rest on and before what rests on them: 570 of 572 single drops
-fail on the build order itself. The set cover (10) counts none of this; the order MILP of
+fail on the build order itself. Nor can a window of consecutive stops be laid by fewer (session
+8, :func:`kbts.station_exact.fewest_stops` on the bricks of each window of the house's 31
+stops, the build order and reach only, no access, every candidate allowed): every window of 3
+(29) and of 4 (28) stops needs as many stops as it has, nearly all proven at the search's root
+by a packing (that many of its bricks no candidate reaches two of); of 5 stops, 23 of 27 (the
+other 4 undecided in 20,000 nodes each). So a saving must move bricks between stops far apart
+in the sequence (another pass), not within a stretch of the route. The set cover (10) counts
+none of this; the order MILP of
 :mod:`kbts.station_order`, the honest bound of that kind, is far too large for the house, and
 on the room (1,920 bricks, 157 in the model) its dual bound within the time cap is 5, while
 the exact search per lift (:func:`kbts.station_order.lift_order_bound`, :mod:`kbts.station_exact`)
