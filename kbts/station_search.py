@@ -72,17 +72,20 @@ fail on the build order itself. Nor can a window of consecutive stops be laid by
 stops, the build order and reach only, no access, every candidate allowed): every window of 3
 (29) and of 4 (28) stops needs as many stops as it has, nearly all proven at the search's root
 by a packing (that many of its bricks no candidate reaches two of); of 5 stops, 23 of 27 (the
-other 4 undecided in 20,000 nodes each). So a saving must move bricks between stops far apart
-in the sequence (another pass), not within a stretch of the route. The set cover (10) counts
-none of this; the order MILP of
+other 4 undecided in 20,000 nodes each, one of them also in 100,000). So a saving must move
+bricks between stops far apart in the sequence (another pass), not within a stretch of the
+route; the elimination with wider moves (``FAR_PAIRS`` 400, ``MERGE_CANDIDATES`` 8,
+``FAR_SHIFT`` 2; or ``PAIR_SPAN`` 3) drops none of the 31 either (860 and 1,122 tries, 2-3 s
+CPU). The set cover (10) counts none of this; the order MILP of
 :mod:`kbts.station_order`, the honest bound of that kind, is far too large for the house, and
 on the room (1,920 bricks, 157 in the model) its dual bound within the time cap is 5, while
 the exact search per lift (:func:`kbts.station_order.lift_order_bound`, :mod:`kbts.station_exact`)
-proves 3 + 6 - 1 = 8: the room's 8 stops are optimal. Keeping the lifts site-wide or wall by wall is impossible here (the same 1,703
-lift-2 bricks, the lowest lift-2 course at the T-junctions and along the spine, are reachable
-only from rooms that lift 1 closes): the house is planned on the support cone
-(:mod:`kbts.station_lifts`), and 26 of its 31 stops lay a column through both lifts, each
-waiting a night for the mortar under its upper lift (27 build days against 59 robot hours).
+proves 3 + 6 - 1 = 8: the room's 8 stops are optimal. Keeping the lifts site-wide or wall by
+wall is impossible here (the same 1,703 lift-2 bricks, the lowest lift-2 course at the
+T-junctions and along the spine, are reachable only from rooms that lift 1 closes): the house
+is planned on the support cone (:mod:`kbts.station_lifts`), and 26 of its 31 stops lay a column
+through both lifts, each waiting a night for the mortar under its upper lift (27 build days
+against 59 robot hours).
 
 **Work budget, not the clock.** The search stops at the lower bound, when nothing improves, or
 after ``max_repairs`` repairs, the rollouts after their steps and bricks, the MILP after its
