@@ -46,7 +46,7 @@ from scipy.sparse import csr_matrix
 
 from kbts.site_world import connected_to
 
-ACCESS_ROWS = 60  # bricks of the bound's MILP whose reach is restricted to accessible stops (room: 40, 120 and all 289 give 3)
+ACCESS_ROWS = 60  # bricks of the bound's MILP whose reach is restricted to accessible stops (room: 40, 120 and all 289 give 3; house: 60, 150, 400 give 10)
 
 
 def support_closure(layout, rows: np.ndarray) -> csr_matrix:
