@@ -67,15 +67,25 @@ back from what they lay, and each room takes 2-5 stops in passes (the house's 31
 collision repair: 19 in rooms, 12 outside; the last room, south-middle, 5 in it, its gap in
 the south wall closed by the last stop). So a stop's bricks can move only to stops that reach
 them *and* come after what they rest on and before what rests on them: 570 of 572 single drops
-fail on the build order itself. The set cover (10) counts none of this; the order MILP of
+fail on the build order itself. Nor can a window of consecutive stops be laid by fewer (session
+8, :func:`kbts.station_exact.fewest_stops` on the bricks of each window of the house's 31
+stops, the build order and reach only, no access, every candidate allowed): every window of 3
+(29) and of 4 (28) stops needs as many stops as it has, nearly all proven at the search's root
+by a packing (that many of its bricks no candidate reaches two of); of 5 stops, 23 of 27 (the
+other 4 undecided in 20,000 nodes each, one of them also in 100,000). So a saving must move
+bricks between stops far apart in the sequence (another pass), not within a stretch of the
+route; the elimination with wider moves (``FAR_PAIRS`` 400, ``MERGE_CANDIDATES`` 8,
+``FAR_SHIFT`` 2; or ``PAIR_SPAN`` 3) drops none of the 31 either (860 and 1,122 tries, 2-3 s
+CPU). The set cover (10) counts none of this; the order MILP of
 :mod:`kbts.station_order`, the honest bound of that kind, is far too large for the house, and
 on the room (1,920 bricks, 157 in the model) its dual bound within the time cap is 5, while
-the same model per lift (:func:`kbts.station_order.lift_order_bound`) proves 3 + 5 - 1 = 7
-against the room's 8 stops. Keeping the lifts site-wide or wall by wall is impossible here (the same 1,703
-lift-2 bricks, the lowest lift-2 course at the T-junctions and along the spine, are reachable
-only from rooms that lift 1 closes): the house is planned on the support cone
-(:mod:`kbts.station_lifts`), and 26 of its 31 stops lay a column through both lifts, each
-waiting a night for the mortar under its upper lift (27 build days against 59 robot hours).
+the exact search per lift (:func:`kbts.station_order.lift_order_bound`, :mod:`kbts.station_exact`)
+proves 3 + 6 - 1 = 8: the room's 8 stops are optimal. Keeping the lifts site-wide or wall by
+wall is impossible here (the same 1,703 lift-2 bricks, the lowest lift-2 course at the
+T-junctions and along the spine, are reachable only from rooms that lift 1 closes): the house
+is planned on the support cone (:mod:`kbts.station_lifts`), and 26 of its 31 stops lay a column
+through both lifts, each waiting a night for the mortar under its upper lift (27 build days
+against 59 robot hours).
 
 **Work budget, not the clock.** The search stops at the lower bound, when nothing improves, or
 after ``max_repairs`` repairs, the rollouts after their steps and bricks, the MILP after its
@@ -392,8 +402,9 @@ def _lift_order(layout, reach, poses, ref, world_at, admissible, best, t_end, in
     def restrict(rows, rt):
         return access_restricted(layout, rt, rows, poses, ref, world_at, admissible)
 
-    lb, how = lift_order_bound(layout, reach, poses, ref, world_at, admissible, len(best[0]), restrict=restrict,
-                               time_limit=max(t_end - time.monotonic(), 0.0))
+    covers = info.get("lift_covers") or None  # each lift's set cover (kbts.station_bounds.lift_cover_bound)
+    lb, how = lift_order_bound(layout, reach, poses, ref, world_at, admissible, len(best[0]), covers=covers,
+                               restrict=restrict, time_limit=max(t_end - time.monotonic(), 0.0))
     if lb > info.get("order_bound", 0):
         info["order_bound"], info["order_bound_by"] = lb, how
 
