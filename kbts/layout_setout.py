@@ -49,16 +49,35 @@ def lay_run(plan, catalog, ctx, options, junc, fresh) -> tuple[object, list, lis
     res = lay_run_set_out(plan, catalog, ctx, options, junc, fresh)
     if not (ctx.bond == "header" and not ctx.bands and opening_spans(plan, ctx)):
         return res
-    plain = fresh()
-    plain.pier_pairs = False
-    res2 = lay_run_set_out(plan, catalog, plain, options, junc, lambda: _no_pairs(fresh()))
+    best = _pairs_or_not(plan, catalog, res, options, junc, fresh)
+    # the courses over lintels and sills set out from their faces down and re-laid whole
+    # (kbts.courses._relay_header), kept where they leave fewer perpends under the EN lap and a
+    # smallest lap no smaller, or as many and a smallest lap larger by BETTER_LAP
+    rfresh = (lambda: _with(fresh(), relay=True))
+    try:
+        alt = _pairs_or_not(plan, catalog, lay_run_set_out(plan, catalog, rfresh(), options, junc, rfresh),
+                            options, junc, rfresh)
+    except LayoutError:
+        return best  # (its lintels placed for the re-laid courses do not fit: the plain set-out stands)
+    n0, m0, _ = figures(plan, best[0], best[1], junc)
+    n1, m1, _ = figures(plan, alt[0], alt[1], junc)
+    if (n1 < n0 and m1 >= m0 - TOL_LAP) or (n1 == n0 and m1 > m0 + BETTER_LAP):
+        return alt
+    return best
+
+
+def _pairs_or_not(plan, catalog, res, options, junc, fresh):
+    """``res`` (laid with pier pairs) or the run laid without them, whichever laps better."""
+    plain = _with(fresh(), pier_pairs=False)
+    res2 = lay_run_set_out(plan, catalog, plain, options, junc, lambda: _with(fresh(), pier_pairs=False))
     n1, m1, _ = figures(plan, res[0], res[1], junc)
     n0, m0, _ = figures(plan, res2[0], res2[1], junc)
     return res if (n1 < n0 and m1 >= m0 - TOL_LAP) or (n1 == n0 and m1 >= m0 - TOL_LAP and len(res[2]) <= len(res2[2])) else res2
 
 
-def _no_pairs(ctx):
-    ctx.pier_pairs = False
+def _with(ctx, **flags):
+    for k, v in flags.items():
+        setattr(ctx, k, v)
     return ctx
 
 
