@@ -13,7 +13,8 @@ import numpy as np
 from kbts import bond as bondmod
 from kbts import stop_ends
 from kbts.errors import CatalogError, LayoutError
-from kbts.fill import _clear, closer_inside, fill_segment, relay, repair
+from kbts.fill import closer_inside, fill_segment, repair
+from kbts.layout_header import faces_over, lapped, predict_down, relay_header
 from kbts.layout_lintel_ends import course_rules, laid_joints, longer_if_unlapped
 from kbts.layout_model import LayoutOptions
 from kbts.movement import ease_ends, place_joints
@@ -43,7 +44,7 @@ def _place_one(ctx: RunCtx, op: OpeningSpan, lt, kl: int, options: LayoutOptions
     nc = lintel_slots(lt.height, ctx.h, ctx.bed)
     near, own = [], []
     # header bond: the course over the lintel is re-laid to its ends where its grid does not
-    # lap them (fill_run, _relay_header), so that grid does not fix where its ends may go (it
+    # lap them (fill_run, kbts.layout_header.relay_header), so that grid does not fix where its ends may go (it
     # put an end 17 mm off the bearing course's joint: header 4210 mm)
     header = ctx.relay and stop_ends.applies(ctx.bond, ctx.bands, ctx.pattern(kl))
     for k in range(kl - 1, kl + nc + 1):
@@ -257,15 +258,18 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
     q = options.perpend_lap_fraction * ctx.l
     below = below_h = np.empty(0)
     relaid = ctx.relay and stop_ends.applies(ctx.bond, ctx.bands, ctx.pattern(1))
-    pred, pred_pieces = _predict_down(ctx) if relaid else ({}, {})
+
+    def wid_at(s_: float) -> str:
+        return wall_at(plan, ctx, s_)
+    pred, pred_pieces = predict_down(ctx) if relaid else ({}, {})
     for k in range(1, ctx.n_courses + 1):
         pat, j, bounds, repair_el, std = course_rules(ctx, k)
         above_fixed = ctx.fixed[k] if k < ctx.n_courses else np.empty(0)
         # the faces of the courses above and below at reveals, lintel ends and gaps are perpends too
         # (they need only the EN 1996-1-1 lap: the quarter-brick bond rule is for joints)
-        faces = [_faces_over(ctx.courses[kk - 1], ctx.courses[k - 1], ctx.j, ctx.reveals.get(kk, ()))
+        faces = [faces_over(ctx.courses[kk - 1], ctx.courses[k - 1], ctx.j, ctx.reveals.get(kk, ()))
                  for kk in (k - 1, k + 1) if 1 <= kk <= ctx.n_courses]
-        if k + 1 in pred:  # header bond: the joints the course above is set out to (_predict_down)
+        if k + 1 in pred:  # header bond: the joints the course above is set out to (kbts.layout_header.predict_down)
             faces.append(pred[k + 1])
 
         def forbidden(below: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -375,16 +379,16 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
                 st, en, el = fill_segment(a, b, pat, ctx.g0, j, zones=ctx.grid_zones(k, leaf))
                 st, en, el, bad, msgs = lay(st, en, el)
             if relaid and stop_ends.applies(ctx.bond, ctx.bands, pat) and not (
-                    (paired or not bad) and _lapped(ctx, st, en, forb, reach, j, k)):
+                    (paired or not bad) and lapped(ctx, st, en, forb, reach, j, k)):
                 pp = pred_pieces.get((k, round(a, 9), round(b, 9)))
-                if pp is not None and _lapped(ctx, pp[0], pp[1], forb, reach, j, k):
-                    # set out from the faces above down to here (_predict_down), and it laps the course below
+                if pp is not None and lapped(ctx, pp[0], pp[1], forb, reach, j, k):
+                    # set out from the faces above down to here (kbts.layout_header.predict_down), and it laps the course below
                     st, en, el, bad, msgs = pp[0], pp[1], np.zeros(len(pp[0]), dtype=np.int64), [], []
                     paired = True  # (kept as set out: no closer moved inside)
                 elif not paired:
-                    got = _relay_header(ctx, k, a, b, st, en, el, bad, msgs, forb, reach, j, std, plan)
-                    if (got[3] or not _lapped(ctx, got[0], got[1], forb, reach, j, k)) and forb_np is not forb:
-                        got = _relay_header(ctx, k, a, b, st, en, el, bad, msgs, forb_np, reach_np, j, std, plan)
+                    got = relay_header(ctx, k, a, b, st, en, el, bad, msgs, forb, reach, j, std, wid_at)
+                    if (got[3] or not lapped(ctx, got[0], got[1], forb, reach, j, k)) and forb_np is not forb:
+                        got = relay_header(ctx, k, a, b, st, en, el, bad, msgs, forb_np, reach_np, j, std, wid_at)
                     st, en, el, bad, msgs = got
             warnings.extend(msgs)
             for s_ in bad:
@@ -407,170 +411,6 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
         ctx.pieces.append((course_pieces, pat))
         below = np.unique(np.round(np.concatenate(joints), 9)) if joints else np.empty(0)
         below_h = np.unique(np.round(np.concatenate(joints_h), 9))
-
-
-def _lap_of(ctx: RunCtx) -> float:
-    """The EN 1996-1-1 8.1.4 lap of the run [m]: its rule's, or max(0.4 x unit height, 40 mm)."""
-    return ctx.lap_min if ctx.lap_min > 0 else max(0.4 * ctx.h, 0.040)
-
-
-SLACK = 3e-3  # an inner header piece this much over 2 x lap - j, so the course above has a place on the 1 mm lattice [m]
-
-
-def _piece_mins(ctx: RunCtx, k: int, j: float) -> tuple[float, float]:
-    """(inner, end) shortest pieces [m] of a header-bond course k re-laid whole: an end piece
-    no shorter than the minimum cut (a closer); an inner one long enough that the course above
-    can put a joint between its two joints at the EN lap from both (2 x lap - j, and SLACK),
-    except in the top course."""
-    lap = _lap_of(ctx)
-    pend = min(ctx.w, max(ctx.min_cut_length, bondmod.min_piece("H", ctx.l, ctx.w, ctx.j_nominal, ctx.min_cut)))
-    pin = min(ctx.w, max(2 * lap - j + SLACK, pend))
-    return (pend if k >= ctx.n_courses else pin), pend
-
-
-def _lapped(ctx: RunCtx, st, en, forb, reach, j: float, k: int) -> bool:
-    """Every joint of the pieces (st, en) at least the EN lap from each ``forb`` position
-    (within its ``reach``), and no inner piece the course above cannot lap."""
-    lap = _lap_of(ctx)
-    y = (en[:-1] + st[1:]) / 2
-    if len(y) and len(forb) and np.any(_clear(y, forb, np.minimum(reach, lap)) < -EPS):
-        return False
-    pin = _piece_mins(ctx, k, j)[0] - SLACK
-    return not np.any((en - st)[1:-1] < pin - EPS)
-
-
-def _end_passed(ctx: RunCtx, k: int, x: float) -> bool:
-    """Whether the course above or the course below course k runs on past its segment end at
-    ``x`` [m]: then the end piece is an inner one for the lap (beside a lintel's end the course
-    above passes over; at the reveal of the first course over a sill the sill course passes
-    under, and a closer there leaves its joint 51 mm from the reveal face, the sill course no
-    place 40 mm from both)."""
-    return _passed_over(ctx, k + 1, x) or _passed_over(ctx, k - 1, x)
-
-
-def _passed_over(ctx: RunCtx, k: int, x: float) -> bool:
-    """Whether course k's units pass over position ``x`` [m] clear of their segment ends (by two
-    joints): a joint of the course below at x must then be lapped from both sides."""
-    if not 1 <= k <= ctx.n_courses:
-        return False
-    return any(sg[0] + 2 * ctx.j < x < sg[1] - 2 * ctx.j for sg in ctx.courses[k - 1])
-
-
-def _relay_header(ctx: RunCtx, k: int, a: float, b: float, st, en, el, bad, msgs, forb, reach, j: float,
-                  std, plan):
-    """A header-bond course segment whose fill (grid or stop-end chains, repaired in windows)
-    leaves a joint under the EN 1996-1-1 lap of the perpends below and around it (``forb``,
-    each within its ``reach``), a place unresolved (``bad``) or an inner piece the course above
-    cannot lap (shorter than 2 x lap - j: its two joints need the lap either side of the one
-    joint the course above puts between them), re-laid whole (:func:`kbts.fill.relay`): the
-    chains from a reveal and a wall end, or from a lintel's end, meet out of phase and a window
-    of a few pieces cannot take up the difference, the whole segment can (several make-up cuts
-    spread along it, each piece at least the minimum cut and, inside, 2 x lap - j). The end
-    pieces may be closers where the course above stops there too (a reveal, a wall end); beside
-    a lintel's end, which the course above passes over, they are inner pieces. Kept only where
-    it meets the lap everywhere; returns (st, en, el, bad, msgs)."""
-    lap = _lap_of(ctx)
-    pmax = ctx.w
-    pin, pend = _piece_mins(ctx, k, j)
-    rch = np.minimum(reach, lap) if len(forb) else reach
-    if not bad and _lapped(ctx, st, en, forb, reach, j, k):
-        return st, en, el, bad, msgs
-    ends = tuple(pin if _end_passed(ctx, k, x) else pend for x in (a - j / 2, b + j / 2))
-    got = relay(a, b, pin, ends, pmax, j, forb, lap, std, rch)
-    if got is None:
-        return st, en, el, bad, msgs
-    st2, en2 = got
-    y = (en2[:-1] + st2[1:]) / 2
-    q = ctx.l / 4
-    near = y[_clear(y, forb, np.minimum(reach, q)) < -EPS] if len(y) and len(forb) else y[:0]
-    out = []
-    if len(near):
-        wid = wall_at(plan, ctx, float(near[0]))
-        out.append(f"wall {wid!r} course {k}: perpends less than a quarter brick apart near {near[0]:.3f} m along "
-                   "the run (the course re-laid between its ends: kept the minimum cut and the EN 1996-1-1 lap)")
-    return st2, en2, np.zeros(len(st2), dtype=el.dtype), [], out
-
-
-def _predict_down(ctx: RunCtx) -> tuple[dict[int, np.ndarray], dict[tuple, tuple]]:
-    """Header bond: where a course's segment runs under faces of the course above (the reveals of
-    the first course over a sill, a lintel's ends), the joints of that course and of the courses
-    below it with the same segment, set out from the top down [course -> joint centres, m].
-
-    Laid from the bottom up, the sill course could not lap the reveals over it: its joints
-    alternate with the course under it, whose joints fell anywhere against the reveal line
-    (header 4210 mm: a reveal 12 mm off mid-gap of course 5, where course 6 has no place 40 mm
-    from both). Set out from the faces down (each course lapping the one above it by the EN lap,
-    as :func:`kbts.fill.relay` splits it), every course of the stack has a place; the fill then
-    lays each course against the one below it and the prediction above it (``faces``), so the
-    stack follows the set-out where the course under it allows. Returns the joints per course
-    and the pieces (starts, ends) per (course, a, b) of each segment set out."""
-    lap = _lap_of(ctx)
-    j = ctx.j
-    pin, pend = _piece_mins(ctx, 1, j)
-    std = np.array([ctx.w, (ctx.w - j) / 2])
-    pred: dict[int, list] = {}
-    pieces: dict[tuple, tuple] = {}
-    for k in range(ctx.n_courses - 1, 0, -1):
-        mine = [sg for sg in ctx.courses[k - 1]]
-        above = list(pred.get(k + 1, []))
-        faces = _faces_over(ctx.courses[k], mine, j, ctx.reveals.get(k + 1, ()))
-        out = []
-        for sg in mine:
-            a, b = sg[0], sg[1]
-            top = [f for f in faces if a + 2 * j < f < b - 2 * j]
-            # the stack goes on down while the course above has this very segment, set out
-            if not top and not any(abs(a0 - a) < 1e-6 and abs(b0 - b) < 1e-6 for a0, b0 in pred.get(-(k + 1), [])):
-                continue
-            forb = np.unique(np.round(np.concatenate((np.array(top), [y for y in above if a < y < b])), 9))
-            ends = tuple(pin if _end_passed(ctx, k, x) else pend for x in (a - j / 2, b + j / 2))
-            got = None
-            if not (sg[2] or sg[3] or any(_end_passed(ctx, k, x) for x in (a - j / 2, b + j / 2))):
-                # a pier between two stop ends: a pier pair (kbts.stop_ends.pier_pair) laps itself
-                # course after course, so the courses under it always have their place (a pier
-                # re-laid course by course from a lintel's end down had none two courses down)
-                jm = stop_ends.module_joint(b - a, ctx.w, j, ctx.head_range, pend)
-                if jm is not None:
-                    # on the header module: whole headers, or a closer, headers and a closer, as
-                    # the fill lays such a pier (kbts.stop_ends.fill_with_stop_ends)
-                    st, en, _ = stop_ends.fill_with_stop_ends(a, b, True, True, ctx.pattern(k), ctx.g0, j, ctx.w, forb,
-                                                              stops=(True, True), head_range=ctx.head_range, pmin=pend)
-                    y = (en[:-1] + st[1:]) / 2
-                    if not len(forb) or not len(y) or np.min(np.abs(y[:, None] - forb[None, :])) >= lap - 1e-6:
-                        got = (st, en)
-                for st, en in ([] if got is not None else stop_ends.pier_courses(a, b, ctx.w, j, lap + SLACK / 2, pend) or []):
-                    y = (en[:-1] + st[1:]) / 2
-                    if len(y) and (not len(forb) or np.min(np.abs(y[:, None] - forb[None, :])) >= lap - 1e-6):
-                        got = (st, en)
-                        break
-            if got is None:
-                got = relay(a, b, pin if k > 1 else pend, ends, ctx.w, j, forb, lap, std, np.full(len(forb), lap))
-            if got is None:
-                continue
-            st, en = got
-            out.extend(((en[:-1] + st[1:]) / 2).tolist())
-            pred.setdefault(-k, []).append((a, b))
-            pieces[(k, round(a, 9), round(b, 9))] = (st, en)
-        if out:
-            pred[k] = out
-    return {k: np.sort(np.array(v)) for k, v in pred.items() if k > 0}, pieces
-
-
-def _faces_over(other: list, mine: list, j: float, reveals=()) -> np.ndarray:
-    """Free segment ends of another course (reveals, lintel ends [m]) that lie inside one of
-    this course's segments, clear of its ends: this course passes over them, so its joints
-    must lap them as they lap perpends."""
-    # a segment end is a brick face; the perpend it makes (beside a lintel) is half a joint
-    # out, at a reveal (``reveals``: its positions in the other course) the face itself
-    def at(x, out):
-        return x if any(abs(x - r) < 1e-6 for r in reveals) else out
-    x = np.array([at(sg[0], sg[0] - j / 2) for sg in other if not sg[2]] +
-                 [at(sg[1], sg[1] + j / 2) for sg in other if not sg[3]])
-    if not len(x) or not mine:
-        return np.empty(0)
-    a = np.array([sg[0] for sg in mine])
-    b = np.array([sg[1] for sg in mine])
-    inside = np.any((x[:, None] > a[None, :] + 2 * j) & (x[:, None] < b[None, :] - 2 * j), axis=1)
-    return x[inside]
 
 
 def _short(st, en, el, bounds) -> bool:

@@ -51,7 +51,7 @@ def lay_run(plan, catalog, ctx, options, junc, fresh) -> tuple[object, list, lis
         return res
     best = _pairs_or_not(plan, catalog, res, options, junc, fresh)
     # the courses over lintels and sills set out from their faces down and re-laid whole
-    # (kbts.courses._relay_header), kept where they leave fewer perpends under the EN lap and a
+    # (kbts.layout_header.relay_header), kept where they leave fewer perpends under the EN lap and a
     # smallest lap no smaller, or as many and a smallest lap larger by BETTER_LAP
     rfresh = (lambda: _with(fresh(), relay=True))
     try:

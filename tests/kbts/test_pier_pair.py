@@ -44,13 +44,17 @@ def test_every_pier_from_the_least_width_laps(length):
     _check(length, pair)
 
 
-@settings(max_examples=12, deadline=None, derandomize=True)  # (fixed examples: unseeded runs have hit a pair of piers with a 0 mm lap, not yet found)
+@settings(max_examples=24, deadline=None)
 @given(st.integers(336, 1450), st.integers(336, 1450))
 def test_header_wall_piers_from_the_least_width_meet_the_en_lap(x, y):
     """A header-bond wall with a full-height door between two piers of at least the least pier
     width (336 mm: two piers of exactly 335 mm, all inner gaps exactly the lap, still lap 0 mm,
     left open): every perpend laps the course below by the EN 1996-1-1 lap (40 mm), no
-    piece under the minimum cut, no overlaps, every brick supported."""
+    piece under the minimum cut, no overlaps, every brick supported. The 0 mm lap two unseeded
+    runs once hit was not found again: 400 seeded random pairs of piers (336-1450 mm) and
+    pier_pair alone over 336-1500 mm at every 0.5 mm with head joints of 8-12 mm (the wall's
+    adjusted joint) all lap by 40 mm (pier_pair has no pair only at 336-336.5 mm with joints of
+    11.5-12 mm, which the layout then lays as before)."""
     import sys
     from pathlib import Path
     sys.path.insert(0, str(Path(__file__).parent))
