@@ -45,11 +45,17 @@ def lay_run(plan, catalog, ctx, options, junc, fresh) -> tuple[object, list, lis
     pairs of courses (:func:`kbts.stop_ends.pier_pair`) and, where it has openings, without
     them too; the pairs are kept where they leave fewer perpends under the EN 1996-1-1 lap and
     a smallest lap no smaller (the courses they meet, over a sill or at a lintel's bearing, may
-    lap worse: header 3000 mm, 19 -> 9 under the lap but 6.4 -> 0.4 mm over the lintel)."""
+    lap worse: header 3000 mm, 19 -> 9 under the lap but 6.4 -> 0.4 mm over the lintel). Where
+    perpends are still under the lap, the run is laid again with the courses under faces set out
+    from the top down and re-laid whole (:mod:`kbts.layout_header`), and that is kept where it
+    laps better (header 3000 mm: 19 -> 0 under the lap)."""
     res = lay_run_set_out(plan, catalog, ctx, options, junc, fresh)
     if not (ctx.bond == "header" and not ctx.bands and opening_spans(plan, ctx)):
         return res
     best = _pairs_or_not(plan, catalog, res, options, junc, fresh)
+    n0, m0, _ = figures(plan, best[0], best[1], junc)
+    if n0 == 0:
+        return best  # (every perpend laps already: no second lay)
     # the courses over lintels and sills set out from their faces down and re-laid whole
     # (kbts.layout_header.relay_header), kept where they leave fewer perpends under the EN lap and a
     # smallest lap no smaller, or as many and a smallest lap larger by BETTER_LAP
@@ -59,7 +65,6 @@ def lay_run(plan, catalog, ctx, options, junc, fresh) -> tuple[object, list, lis
                             options, junc, rfresh)
     except LayoutError:
         return best  # (its lintels placed for the re-laid courses do not fit: the plain set-out stands)
-    n0, m0, _ = figures(plan, best[0], best[1], junc)
     n1, m1, _ = figures(plan, alt[0], alt[1], junc)
     if (n1 < n0 and m1 >= m0 - TOL_LAP) or (n1 == n0 and m1 > m0 + BETTER_LAP):
         return alt
