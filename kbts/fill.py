@@ -303,7 +303,7 @@ def closer_inside(starts, ends, elems, h_elem: int, w: float, j: float, forb: np
     return st, en, el
 
 
-RELAY_SPARE = 2  # piece counts tried beyond the fewest that fill a segment re-laid whole [count]
+RELAY_SPARE = 4  # piece counts tried beyond the fewest that fill a segment re-laid whole [count]
 
 
 def relay(a: float, b: float, pmin: float, ends: tuple[float, float], pmax: float, j: float,
