@@ -112,7 +112,8 @@ _RESPLIT_CACHE_MAX = 20_000  # entries (each under a kilobyte: tens of joints); 
 
 def resplit(x0: float, x1: float, n: int, pmin: float, pmax: float, j: float,
             forb: np.ndarray, q: float, std: np.ndarray = np.empty(0),
-            reach: np.ndarray | None = None, ends: tuple[float, float] | None = None) -> np.ndarray | None:
+            reach: np.ndarray | None = None, ends: tuple[float, float] | None = None,
+            bans: tuple | None = None) -> np.ndarray | None:
     """:func:`_resplit`, memoised: the repair asks the same question again and again (the same
     window of the same course pattern over the same joints below, course after course and
     window size after window size), and the answer is a pure function of the question. The key
@@ -124,25 +125,27 @@ def resplit(x0: float, x1: float, n: int, pmin: float, pmax: float, j: float,
     a = max(0, int(np.searchsorted(forb, x0)) - 2)
     b = min(len(forb), int(np.searchsorted(forb, x1)) + 2)
     fl, rl = forb[a:b], rch[a:b]
-    key = (x0, x1, n, pmin, pmax, j, q, fl.tobytes(), rl.tobytes(), np.asarray(std, dtype=float).tobytes(), ends)
+    key = (x0, x1, n, pmin, pmax, j, q, fl.tobytes(), rl.tobytes(), np.asarray(std, dtype=float).tobytes(), ends, bans)
     hit = _RESPLIT_CACHE.get(key, False)
     if hit is False:
         if len(_RESPLIT_CACHE) >= _RESPLIT_CACHE_MAX:
             _RESPLIT_CACHE.clear()
-        hit = _RESPLIT_CACHE[key] = _resplit(x0, x1, n, pmin, pmax, j, fl, q, std, rl, ends)
+        hit = _RESPLIT_CACHE[key] = _resplit(x0, x1, n, pmin, pmax, j, fl, q, std, rl, ends, bans)
     return None if hit is None else hit.copy()
 
 
 def _resplit(x0: float, x1: float, n: int, pmin: float, pmax: float, j: float,
              forb: np.ndarray, q: float, std: np.ndarray = np.empty(0),
-             reach: np.ndarray | None = None, ends: tuple[float, float] | None = None) -> np.ndarray | None:
+             reach: np.ndarray | None = None, ends: tuple[float, float] | None = None,
+             bans: tuple | None = None) -> np.ndarray | None:
     """Joint centres (n-1,) that split ``[x0, x1]`` into n pieces of length in [pmin, pmax],
     each joint at least ``q`` from every ``forb`` position (sorted) [m]; None if impossible.
     Among the feasible splits, standard pieces (lengths ``std`` [m]: whole, half and
     three-quarter bats, closers) are preferred to cuts. ``reach``: each forbidden position's
     own clearance [m] (at most ``q``; None: ``q`` for all). ``ends``: the shortest first and
     last piece [m] where they differ from ``pmin`` (a stop end's closer, where the inner
-    pieces must be long enough for the course above to lap both their joints)."""
+    pieces must be long enough for the course above to lap both their joints). ``bans``: per
+    end, None or an open interval (lo, hi) [m] the first / last piece may not fall in."""
     total = x1 - x0
     pa, pb = (pmin, pmin) if ends is None else ends
     if n == 1:
@@ -163,7 +166,11 @@ def _resplit(x0: float, x1: float, n: int, pmin: float, pmax: float, j: float,
         return None
     # V[i][x]: best score of joints 1..i with joint i at X[x]
     first_len = X - j / 2 - x0
-    V = np.where(first_len <= pmax + EPS, score + W_LENGTH * first_len / pmax + W_STANDARD * _standard(first_len, std),
+    ban_a, ban_b = (None, None) if bans is None else bans
+    ok_first = first_len <= pmax + EPS
+    if ban_a is not None:
+        ok_first &= ~((first_len > ban_a[0] + EPS) & (first_len < ban_a[1] - EPS))
+    V = np.where(ok_first, score + W_LENGTH * first_len / pmax + W_STANDARD * _standard(first_len, std),
                  -np.inf)
     back = []
     offs = np.arange(lo_k, hi_k + 1)
@@ -179,7 +186,10 @@ def _resplit(x0: float, x1: float, n: int, pmin: float, pmax: float, j: float,
         back.append(np.arange(m) - offs[best])
         V = score + val
     last_len = x1 - (X + j / 2)
-    final = np.where((last_len >= pb - EPS) & (last_len <= pmax + EPS),
+    ok_last = (last_len >= pb - EPS) & (last_len <= pmax + EPS)
+    if ban_b is not None:
+        ok_last &= ~((last_len > ban_b[0] + EPS) & (last_len < ban_b[1] - EPS))
+    final = np.where(ok_last,
                      V + W_LENGTH * last_len / pmax + W_STANDARD * _standard(last_len, std), -np.inf)
     x = int(np.argmax(final))
     if not np.isfinite(final[x]):
@@ -308,18 +318,19 @@ RELAY_SPARE = 4  # piece counts tried beyond the fewest that fill a segment re-l
 
 def relay(a: float, b: float, pmin: float, ends: tuple[float, float], pmax: float, j: float,
           forb: np.ndarray, q: float, std: np.ndarray = np.empty(0),
-          reach: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray] | None:
+          reach: np.ndarray | None = None, bans: tuple | None = None) -> tuple[np.ndarray, np.ndarray] | None:
     """The whole segment ``[a, b]`` split afresh (:func:`resplit` over all of it, not a window
     of it): (starts, ends) of the split with the fewest cuts (pieces not within TOL_STANDARD of
     ``std``) among the fewest pieces that fill it and ``RELAY_SPARE`` more, every joint at least
     ``q`` from each ``forb`` position (at most its ``reach``), inner pieces in [pmin, pmax], the
-    first and last at least ``ends`` [m]; None where no count of pieces can. Used where the
+    first and last at least ``ends`` [m] and outside ``bans`` (:func:`resplit`); None where no
+    count of pieces can. Used where the
     windowed :func:`repair` left laps short of ``q``: a window of a few pieces cannot move the
     phase of a whole course between two fixed faces, the whole segment can."""
     n0 = max(1, int(np.ceil((b - a + j) / (pmax + j) - 1e-9)))
     best = None
     for n in range(n0, n0 + RELAY_SPARE + 1):
-        ys = resplit(a, b, n, pmin, pmax, j, forb, q, std, reach, ends=ends)
+        ys = resplit(a, b, n, pmin, pmax, j, forb, q, std, reach, ends=ends, bans=bans)
         if ys is None:
             continue
         st = np.concatenate(([a], ys + j / 2))

@@ -51,6 +51,18 @@ def lapped(ctx: RunCtx, st, en, forb, reach, j: float, k: int) -> bool:
     return not np.any((en - st)[1:-1] < pin - EPS)
 
 
+def stop_bans(ctx: RunCtx, ends: tuple[float, float], pend: float) -> tuple:
+    """Per end of a segment whose shortest end pieces are ``ends`` [m]: at a stop end (``pend``,
+    a closer), the band of end-piece lengths (w - lap, pend + lap) [m] that leaves the next
+    course no end piece, from a closer to a whole header, whose joint laps it (a 66 mm end piece
+    of the 3470 mm wall's sill course left the course under it none); None elsewhere."""
+    lap = lap_of(ctx)
+    lo, hi = ctx.w - lap, pend + lap
+    if lo >= hi:
+        return (None, None)
+    return tuple((lo, hi) if e <= pend + EPS else None for e in ends)
+
+
 def _end_passed(ctx: RunCtx, k: int, x: float) -> bool:
     """Whether the course above or the course below course k runs on past its segment end at
     ``x`` [m]: then the end piece is an inner one for the lap (beside a lintel's end the course
@@ -88,7 +100,7 @@ def relay_header(ctx: RunCtx, k: int, a: float, b: float, st, en, el, bad, msgs,
     if not bad and lapped(ctx, st, en, forb, reach, j, k):
         return st, en, el, bad, msgs
     ends = tuple(pin if _end_passed(ctx, k, x) else pend for x in (a - j / 2, b + j / 2))
-    got = relay(a, b, pin, ends, pmax, j, forb, lap, std, rch)
+    got = relay(a, b, pin, ends, pmax, j, forb, lap, std, rch, bans=stop_bans(ctx, ends, pend))
     if got is None:
         return st, en, el, bad, msgs
     st2, en2 = got
@@ -155,7 +167,8 @@ def predict_down(ctx: RunCtx) -> tuple[dict[int, np.ndarray], dict[tuple, tuple]
                         got = (st, en)
                         break
             if got is None:
-                got = relay(a, b, pin if k > 1 else pend, ends, ctx.w, j, forb, lap, std, np.full(len(forb), lap))
+                got = relay(a, b, pin if k > 1 else pend, ends, ctx.w, j, forb, lap, std, np.full(len(forb), lap),
+                            bans=stop_bans(ctx, ends, pend))
             if got is None:
                 continue
             st, en = got

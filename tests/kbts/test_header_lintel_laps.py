@@ -32,7 +32,8 @@ def _under(layout):
 
 
 @pytest.mark.parametrize("length,door,window,before", [(3000, (450, 900), (1900, 600), 19),
-                                                        (2800, (300, 760), (1700, 700), 34)])
+                                                        (2800, (300, 760), (1700, 700), 34),
+                                                        (4210, (1000, 840), (2600, 1000), 21)])
 def test_courses_over_the_lintels_and_the_sill_meet_the_en_lap(length, door, window, before, monkeypatch):
     """Hand-traced on the 3000 mm wall: laid from the bottom up, the sill course (course 6) had
     no place 40 mm from both a reveal of course 7 and the joints of course 5 (the reveal fell
@@ -56,17 +57,19 @@ def test_courses_over_the_lintels_and_the_sill_meet_the_en_lap(length, door, win
     check_en_laps_warned(plan, layout)
 
 
-def test_header_wall_never_laps_worse_than_without_the_set_out(monkeypatch):
-    """Where the set-out from the faces does not reach the lap everywhere (the 3470 mm wall: a
-    pier stack whose alternation from the lintel down meets the sill's the wrong way round),
-    the run keeps the plain lay: never more perpends under the lap."""
+def test_header_wall_laps_better_where_the_set_out_cannot_reach_the_lap(monkeypatch):
+    """Where the set-out from the faces does not reach the lap everywhere (the 3470 mm wall:
+    the pier stack 3000-3470 mm, whose alternation from the lintel down meets the sill's the
+    wrong way round, changes it with short laps), it is kept only for fewer perpends under the
+    lap (27 -> 11 here), never more; stop ends keep an end piece the next course can lap (a
+    closer-like or header-like piece, not 62.5-86.3 mm: kbts.layout_header.stop_bans)."""
     doc = _plan(3470, (600, 900), (2100, 900))
     with monkeypatch.context() as m:
         m.setattr(layout_setout, "_with", lambda ctx, **f: (setattr(ctx, "pier_pairs", f.get("pier_pairs", ctx.pier_pairs))
                                                           or ctx))
         _, plain = lay(doc)
     plan, layout = lay(doc)
-    assert _under(layout)[0] <= _under(plain)[0]
+    assert _under(layout)[0] < _under(plain)[0] == 27
     check_no_overlap(plan, layout)
     check_cuts(plan, layout)
 
