@@ -14,6 +14,7 @@ from kbts import bond as bondmod
 from kbts import stop_ends
 from kbts.errors import CatalogError, LayoutError
 from kbts.fill import closer_inside, fill_segment, repair
+from kbts.layout_header import faces_over, lapped, predict_down, relay_header
 from kbts.layout_lintel_ends import course_rules, laid_joints, longer_if_unlapped
 from kbts.layout_model import LayoutOptions
 from kbts.movement import ease_ends, place_joints
@@ -42,7 +43,13 @@ def _place_one(ctx: RunCtx, op: OpeningSpan, lt, kl: int, options: LayoutOptions
                lo: float, hi: float, blocked: list | None = None) -> LintelPlacement | None:
     nc = lintel_slots(lt.height, ctx.h, ctx.bed)
     near, own = [], []
+    # header bond: the course over the lintel is re-laid to its ends where its grid does not
+    # lap them (fill_run, kbts.layout_header.relay_header), so that grid does not fix where its ends may go (it
+    # put an end 17 mm off the bearing course's joint: header 4210 mm)
+    header = ctx.relay and stop_ends.applies(ctx.bond, ctx.bands, ctx.pattern(kl))
     for k in range(kl - 1, kl + nc + 1):
+        if header and k == kl + nc:
+            continue
         if 1 <= k <= ctx.n_courses:
             g = ctx.joints(k, op.s0 - lt.length, op.s1 + lt.length)
             if k == kl - 1:
@@ -62,8 +69,15 @@ def _place_one(ctx: RunCtx, op: OpeningSpan, lt, kl: int, options: LayoutOptions
                 stops = [x for a, b in ends for x in (a - ctx.j / 2, b + ctx.j / 2)]
                 own.append(np.sort(np.concatenate((g, stops))))
     joints = np.sort(np.concatenate(near)) if near else np.empty(0)
+    q = options.perpend_lap_fraction * ctx.l
+    if header and kl > 1:
+        # within the masonry it bears on (the grid over it no longer keeps it from running past
+        # a wall end, where no joint of the course below is)
+        for a, b, _, _ in course_extent(ctx, kl - 1):
+            if a - EPS <= op.s0 and op.s1 <= b + EPS:
+                lo, hi = max(lo, a), min(hi, b)
     return place_lintel(op, lt, kl, ctx.h, ctx.bed, f"{wall_id}-L-{op.id}", joints, ctx.j,
-                        options.perpend_lap_fraction * ctx.l, own, _lintel_pmin(ctx, kl), lo=lo, hi=hi)
+                        q, own, _lintel_pmin(ctx, kl), lo=lo, hi=hi)
 
 
 def _place_lintels(plan, catalog, ctx: RunCtx, tops: list, options: LayoutOptions,
@@ -243,13 +257,20 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
     next to it (:func:`kbts.fill.closer_inside`)."""
     q = options.perpend_lap_fraction * ctx.l
     below = below_h = np.empty(0)
+    relaid = ctx.relay and stop_ends.applies(ctx.bond, ctx.bands, ctx.pattern(1))
+
+    def wid_at(s_: float) -> str:
+        return wall_at(plan, ctx, s_)
+    pred, pred_pieces = predict_down(ctx) if relaid else ({}, {})
     for k in range(1, ctx.n_courses + 1):
         pat, j, bounds, repair_el, std = course_rules(ctx, k)
         above_fixed = ctx.fixed[k] if k < ctx.n_courses else np.empty(0)
         # the faces of the courses above and below at reveals, lintel ends and gaps are perpends too
         # (they need only the EN 1996-1-1 lap: the quarter-brick bond rule is for joints)
-        faces = [_faces_over(ctx.courses[kk - 1], ctx.courses[k - 1], ctx.j)
+        faces = [faces_over(ctx.courses[kk - 1], ctx.courses[k - 1], ctx.j, ctx.reveals.get(kk, ()))
                  for kk in (k - 1, k + 1) if 1 <= kk <= ctx.n_courses]
+        if k + 1 in pred:  # header bond: the joints the course above is set out to (kbts.layout_header.predict_down)
+            faces.append(pred[k + 1])
 
         def forbidden(below: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
             if not pat.staggered:
@@ -264,6 +285,14 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
             return pos[keep], rch[keep]
 
         forb, reach = forbidden(below)
+        if k + 1 in pred:
+            # (and without the prediction above: where the course cannot lap both it and the
+            # course below, the stack changes its alternation here, two courses of make-up cuts)
+            faces, with_pred = faces[:-1], faces
+            forb_np, reach_np = forbidden(below)
+            faces = with_pred
+        else:
+            forb_np, reach_np = forb, reach
         # a wall one and a half bricks thick: a stretcher band's strip lies under (and over) the
         # header bands of the courses next to it only, so it laps their joints (kbts.bond_bands);
         # a header band spans two strips and laps every joint of the course below
@@ -349,15 +378,30 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
                 paired = False
                 st, en, el = fill_segment(a, b, pat, ctx.g0, j, zones=ctx.grid_zones(k, leaf))
                 st, en, el, bad, msgs = lay(st, en, el)
+            if relaid and stop_ends.applies(ctx.bond, ctx.bands, pat) and not (
+                    (paired or not bad) and lapped(ctx, st, en, forb, reach, j, k)):
+                pp = pred_pieces.get((k, round(a, 9), round(b, 9)))
+                if pp is not None and lapped(ctx, pp[0], pp[1], forb, reach, j, k):
+                    # set out from the faces above down to here (kbts.layout_header.predict_down), and it laps the course below
+                    st, en, el, bad, msgs = pp[0], pp[1], np.zeros(len(pp[0]), dtype=np.int64), [], []
+                    paired = True  # (kept as set out: no closer moved inside)
+                elif not paired:
+                    got = relay_header(ctx, k, a, b, st, en, el, bad, msgs, forb, reach, j, std, wid_at)
+                    if (got[3] or not lapped(ctx, got[0], got[1], forb, reach, j, k)) and forb_np is not forb:
+                        got = relay_header(ctx, k, a, b, st, en, el, bad, msgs, forb_np, reach_np, j, std, wid_at)
+                    st, en, el, bad, msgs = got
             warnings.extend(msgs)
             for s_ in bad:
                 wid = wall_at(plan, ctx, s_)
                 warnings.append(f"wall {wid!r} course {k}: bond rule not met near {s_:.3f} m along the run "
                                 "(a cut shorter than allowed or perpends less than a quarter brick apart)")
-            if h_el is not None and not ctx.bands and not paired:
+            if h_el is not None and not ctx.bands and not paired and not (
+                    relaid and stop_ends.applies(ctx.bond, ctx.bands, pat) and k < ctx.n_courses):
                 # (a header-bond pier's pair keeps its closer at the arris: moved inside, it would
                 # sit over the header-first course's joint)
                 # (two bands: the closer stays at the arris of the back face, kbts.bond_bands)
+                # (header bond: a closer inside is a piece the course above cannot lap, its two
+                # joints 56 mm apart against the 2 x 40 mm the EN lap needs, except in the top course)
                 st, en, el = closer_inside(st, en, el, h_el, ctx.w, j, forb, qq, not fa, not fb, reach)
             st, en = ease_ends(st, en, a, b, ctx, np.concatenate((std, [ctx.w, (ctx.w - j) / 2])), bondmod.TOL_KIND)
             course_pieces.append((st, en, el, leaf))
@@ -367,20 +411,6 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
         ctx.pieces.append((course_pieces, pat))
         below = np.unique(np.round(np.concatenate(joints), 9)) if joints else np.empty(0)
         below_h = np.unique(np.round(np.concatenate(joints_h), 9))
-
-
-def _faces_over(other: list, mine: list, j: float) -> np.ndarray:
-    """Free segment ends of another course (reveals, lintel ends [m]) that lie inside one of
-    this course's segments, clear of its ends: this course passes over them, so its joints
-    must lap them as they lap perpends."""
-    # a segment end is a brick face; the perpend it makes (beside a lintel) is half a joint out
-    x = np.array([sg[0] - j / 2 for sg in other if not sg[2]] + [sg[1] + j / 2 for sg in other if not sg[3]])
-    if not len(x) or not mine:
-        return np.empty(0)
-    a = np.array([sg[0] for sg in mine])
-    b = np.array([sg[1] for sg in mine])
-    inside = np.any((x[:, None] > a[None, :] + 2 * j) & (x[:, None] < b[None, :] - 2 * j), axis=1)
-    return x[inside]
 
 
 def _short(st, en, el, bounds) -> bool:

@@ -45,20 +45,44 @@ def lay_run(plan, catalog, ctx, options, junc, fresh) -> tuple[object, list, lis
     pairs of courses (:func:`kbts.stop_ends.pier_pair`) and, where it has openings, without
     them too; the pairs are kept where they leave fewer perpends under the EN 1996-1-1 lap and
     a smallest lap no smaller (the courses they meet, over a sill or at a lintel's bearing, may
-    lap worse: header 3000 mm, 19 -> 9 under the lap but 6.4 -> 0.4 mm over the lintel)."""
+    lap worse: header 3000 mm, 19 -> 9 under the lap but 6.4 -> 0.4 mm over the lintel). Where
+    perpends are still under the lap, the run is laid again with the courses under faces set out
+    from the top down and re-laid whole (:mod:`kbts.layout_header`), and that is kept where it
+    laps better (header 3000 mm: 19 -> 0 under the lap)."""
     res = lay_run_set_out(plan, catalog, ctx, options, junc, fresh)
     if not (ctx.bond == "header" and not ctx.bands and opening_spans(plan, ctx)):
         return res
-    plain = fresh()
-    plain.pier_pairs = False
-    res2 = lay_run_set_out(plan, catalog, plain, options, junc, lambda: _no_pairs(fresh()))
+    best = _pairs_or_not(plan, catalog, res, options, junc, fresh)
+    n0, m0, _ = figures(plan, best[0], best[1], junc)
+    if n0 == 0:
+        return best  # (every perpend laps already: no second lay)
+    # the courses over lintels and sills set out from their faces down and re-laid whole
+    # (kbts.layout_header.relay_header), kept where they leave fewer perpends under the EN lap and a
+    # smallest lap no smaller, or as many and a smallest lap larger by BETTER_LAP
+    rfresh = (lambda: _with(fresh(), relay=True))
+    try:
+        alt = _pairs_or_not(plan, catalog, lay_run_set_out(plan, catalog, rfresh(), options, junc, rfresh),
+                            options, junc, rfresh)
+    except LayoutError:
+        return best  # (its lintels placed for the re-laid courses do not fit: the plain set-out stands)
+    n1, m1, _ = figures(plan, alt[0], alt[1], junc)
+    if (n1 < n0 and m1 >= m0 - TOL_LAP) or (n1 == n0 and m1 > m0 + BETTER_LAP):
+        return alt
+    return best
+
+
+def _pairs_or_not(plan, catalog, res, options, junc, fresh):
+    """``res`` (laid with pier pairs) or the run laid without them, whichever laps better."""
+    plain = _with(fresh(), pier_pairs=False)
+    res2 = lay_run_set_out(plan, catalog, plain, options, junc, lambda: _with(fresh(), pier_pairs=False))
     n1, m1, _ = figures(plan, res[0], res[1], junc)
     n0, m0, _ = figures(plan, res2[0], res2[1], junc)
     return res if (n1 < n0 and m1 >= m0 - TOL_LAP) or (n1 == n0 and m1 >= m0 - TOL_LAP and len(res[2]) <= len(res2[2])) else res2
 
 
-def _no_pairs(ctx):
-    ctx.pier_pairs = False
+def _with(ctx, **flags):
+    for k, v in flags.items():
+        setattr(ctx, k, v)
     return ctx
 
 
