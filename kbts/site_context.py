@@ -25,6 +25,7 @@ from motion.site_map import Footprint, SiteMap, SiteObject, pallet_object
 
 
 WORLD_MEMO = 48  # worlds as built kept by world_at
+MAP_MEMO = 96  # site maps kept by world_with, by their objects' geometry
 
 
 @dataclass
@@ -66,6 +67,7 @@ class SiteContext:
     # collision repair (kbts.site_pallets.SitePallets.drive_ok, kbts.site_build's routes)
     memo: dict = field(default_factory=dict)
     _worlds: dict = field(default_factory=dict, repr=False)  # laid bricks -> world (world_at)
+    _maps: dict = field(default_factory=dict, repr=False)  # objects' geometry -> map (world_with)
 
     @staticmethod
     def clock() -> tuple[float, float]:
@@ -108,9 +110,23 @@ class SiteContext:
         return world
 
     def world_with(self, walls: list[SiteObject], extra: Sequence[SiteObject] = ()) -> SiteMap:
-        """The vehicle's world with these built ``walls`` (:func:`kbts.site_world.built_walls`)."""
-        return SiteMap(self.fixed + walls + list(extra), self.footprint, boundary=self.plan.site.boundary,
-                       bounds=self.open_map.bounds)
+        """The vehicle's world with these built ``walls`` (:func:`kbts.site_world.built_walls`).
+        The last ``MAP_MEMO`` maps are kept by their objects (ids, kinds, polygons, heights):
+        different laid sets often build the same walls (a stretch's footprint is that of its
+        laid bricks in any course), and a map, with all it works out (free space per yaw, turn
+        zone), is a function of its objects alone."""
+        objs = walls + list(extra)
+        key = tuple((o.id, o.kind, np.asarray(o.polygon, float).tobytes(), np.shape(o.polygon), float(o.height))
+                    for o in objs)
+        memo = self._maps
+        if key in memo:
+            memo[key] = memo.pop(key)  # the most recent last
+            return memo[key]
+        world = memo[key] = SiteMap(self.fixed + objs, self.footprint, boundary=self.plan.site.boundary,
+                                    bounds=self.open_map.bounds)
+        if len(memo) > MAP_MEMO:
+            del memo[next(iter(memo))]
+        return world
 
     def _admissible(self, world, present: np.ndarray, sel: np.ndarray) -> np.ndarray:
         """Stops that localise with the walls standing in the unbuilding (conservative: the

@@ -29,20 +29,33 @@ def static_objects(plan, margin: float = WALL_MARGIN) -> list[SiteObject]:
     return objs
 
 
+COMPONENTS_MEMO = 512  # free-space components kept across maps (by geometry, yaw and frame)
+_COMPONENTS: dict = {}
+
+
 def _free_components(site: SiteMap, yaw: float, frame) -> list:
     """The free configuration space's components at ``yaw`` inside ``frame``, worked out once
-    per site map, yaw and frame (a map does not change once built; the union of every
-    C-obstacle is the costly part, and the access checks ask the same map again and again)."""
+    per map geometry (:func:`motion.route_turns.geometry_key`: maps of different worlds as
+    built often share their pieces), yaw and frame (the union of every C-obstacle is the
+    costly part, and the access checks ask the same worlds again and again)."""
+    from motion.route_turns import geometry_key
     from motion.visibility import c_obstacle_polygons
 
     key = (round(float(yaw), 12), tuple(frame.bounds))
     cache = site.__dict__.setdefault("_free_components_cache", {})
     if key not in cache:
-        obst = shapely.union_all(c_obstacle_polygons(site, yaw))
-        free = frame.difference(obst)
+        gkey = (geometry_key(site), float(yaw), key[1])  # the exact yaw: as worked out afresh
+        comps = _COMPONENTS.get(gkey)
+        if comps is None:
+            obst = shapely.union_all(c_obstacle_polygons(site, yaw))
+            free = frame.difference(obst)
+            comps = [g for g in getattr(free, "geoms", [free]) if g.area > 0]
+            if len(_COMPONENTS) >= COMPONENTS_MEMO:
+                del _COMPONENTS[next(iter(_COMPONENTS))]
+            _COMPONENTS[gkey] = comps
         if len(cache) > 16:
             cache.clear()
-        cache[key] = [g for g in getattr(free, "geoms", [free]) if g.area > 0]
+        cache[key] = comps
     return cache[key]
 
 

@@ -114,23 +114,55 @@ def _components(site: SiteMap, yaw: float) -> list:
 
     from motion.visibility import c_obstacle_polygons
 
-    obst = shapely.union_all(c_obstacle_polygons(site, float(yaw)))
-    free = _frame(site).difference(obst)
-    return [c for c in getattr(free, "geoms", [free]) if c.area > 0]
+    key = (geometry_key(site), float(yaw))  # kept across maps of the same geometry
+    comps = _COMPONENTS.get(key)
+    if comps is None:
+        obst = shapely.union_all(c_obstacle_polygons(site, float(yaw)))
+        free = _frame(site).difference(obst)
+        comps = [c for c in getattr(free, "geoms", [free]) if c.area > 0]
+        if len(_COMPONENTS) >= GEOMETRY_MEMO:
+            del _COMPONENTS[next(iter(_COMPONENTS))]
+        _COMPONENTS[key] = comps
+    return comps
+
+
+GEOMETRY_MEMO = 256  # turn zones kept across maps by their geometry (geometry_key)
+_ZONES: dict = {}  # geometry_key -> turn_free_zone
+_COMPONENTS: dict = {}  # (geometry_key, yaw) -> _components
+
+
+def geometry_key(site: SiteMap) -> tuple:
+    """What a map's free space is a function of: its convex pieces' polygons in order, its
+    bounds and the footprint (not the objects' ids, kinds or heights). Equal keys, equal free
+    space, turn zone and C-obstacles: maps of different worlds as built often have the same
+    pieces (a wall's footprint is that of its laid stretch, whatever its height). Kept on
+    the map (a map does not change once built)."""
+    key = site.__dict__.get("_geometry_key")
+    if key is None:
+        key = site.__dict__["_geometry_key"] = (
+            tuple((pc.polygon.tobytes(), pc.polygon.shape) for pc in site.pieces), tuple(site.bounds),
+            tuple(site.footprint.half_extents), float(site.footprint.radius))
+    return key
 
 
 def turn_free_zone(site: SiteMap):
     """Points (a shapely geometry) where a turn on the spot is free: the footprint's
     circumscribed disc, 1 cm larger, touches nothing (conservative). The zone this module's
     turns are planned in (and :func:`kbts.site_world.connected_to` counts on). Worked out once
-    per site map (a map does not change once built; the buffered union is costly)."""
+    per map geometry (:func:`geometry_key`; the buffered union is costly)."""
     import shapely
 
     zone = site.__dict__.get("_turn_free_zone")
     if zone is None:
-        raw = shapely.union_all([shapely.Polygon(pc.polygon) for pc in site.pieces])
-        frame = _frame(site)
-        zone = frame.difference(raw.buffer(site.footprint.radius + 0.01)) if not raw.is_empty else frame
+        key = geometry_key(site)
+        zone = _ZONES.get(key)
+        if zone is None:
+            raw = shapely.union_all([shapely.Polygon(pc.polygon) for pc in site.pieces])
+            frame = _frame(site)
+            zone = frame.difference(raw.buffer(site.footprint.radius + 0.01)) if not raw.is_empty else frame
+            if len(_ZONES) >= GEOMETRY_MEMO:
+                del _ZONES[next(iter(_ZONES))]
+            _ZONES[key] = zone
         site.__dict__["_turn_free_zone"] = zone
     return zone
 
