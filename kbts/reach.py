@@ -75,15 +75,38 @@ def reach_pairs(arm, platform, stations: np.ndarray, poses: np.ndarray,
     dx, dy = p[:, 0] - base[:, 0], p[:, 1] - base[:, 1]
     c, s = np.cos(base[:, 3]), np.sin(base[:, 3])
     lx, ly = c * dx + s * dy, -s * dx + c * dy
-    lz = p[:, 2] - base[:, 2]
-    lyaw = p[:, 3] - base[:, 3]
+    # only the pairs inside the wrist's annulus go through the IK (the rest cannot pass it)
+    r_lo, r_hi = wrist_annulus(arm)
+    r2 = lx * lx + ly * ly
+    k = np.flatnonzero((r2 >= r_lo * r_lo) & (r2 <= r_hi * r_hi))
+    lx, ly = lx[k], ly[k]
+    lz = p[k, 2] - base[k, 2]
+    lyaw = p[k, 3] - base[k, 3]
     # the symmetric brick: yaw or yaw + pi, whichever needs the smaller roll theta5 = theta1 - yaw
     t1 = np.arctan2(ly, lx)
     r1 = np.abs(np.remainder(t1 - lyaw + np.pi, 2 * np.pi) - np.pi)
     lyaw = np.where(r1 <= np.pi / 2, lyaw, lyaw + np.pi)
     T = arm.brick_tool_pose_batch(np.c_[lx, ly, lz, lyaw])
-    _, ok = arm.inverse_batch(T)
+    ok = np.zeros(len(si), bool)
+    ok[k] = arm.inverse_batch(T)[1]
     return ok
+
+
+ANNULUS_SLACK = 1e-6  # [m] the wrist annulus of wrist_annulus is grown by this (rounding)
+
+
+def wrist_annulus(arm) -> tuple[float, float]:
+    """(r_lo, r_hi) [m]: a brick centre's horizontal distance from the arm axis outside this
+    range fails :meth:`motion.arm.Arm.inverse_batch` for the vertical-gripper brick pose. The
+    pose's roll axis is vertical, so the wrist point lies off the brick centre only by the
+    tool's sideways offsets (``tool_offset[1:]``), and its radius r sets the pantograph's
+    d3 = (r - pivot_r) / k, which must lie within its joint limits; grown by the offsets and
+    ``ANNULUS_SLACK`` (conservative: the cull leaves every answer as it was)."""
+    _, ts, ta = arm.tool_offset
+    lo, hi = (float(v) for v in np.asarray(arm.joint_limits, float)[2])
+    pad = abs(ts) + abs(ta) + ANNULUS_SLACK
+    r_lo = arm.pivot_r + arm.k * (lo - 1e-6) - pad
+    return max(r_lo, 0.0), arm.pivot_r + arm.k * (hi + 1e-6) + pad
 
 
 def reach_pair_count(platform, stations: np.ndarray, poses: np.ndarray) -> int:
