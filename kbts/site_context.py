@@ -26,6 +26,7 @@ from motion.site_map import Footprint, SiteMap, SiteObject, pallet_object
 
 WORLD_MEMO = 48  # worlds as built kept by world_at
 MAP_MEMO = 96  # site maps kept by world_with, by their objects' geometry
+ADMISSIBLE_MEMO = 256  # walls as built whose stops' localisation answers _admissible keeps
 
 
 @dataclass
@@ -68,6 +69,7 @@ class SiteContext:
     memo: dict = field(default_factory=dict)
     _worlds: dict = field(default_factory=dict, repr=False)  # laid bricks -> world (world_at)
     _maps: dict = field(default_factory=dict, repr=False)  # objects' geometry -> map (world_with)
+    _adm_memo: dict = field(default_factory=dict, repr=False)  # occluders -> (known, admissible) per candidate
 
     @staticmethod
     def clock() -> tuple[float, float]:
@@ -130,8 +132,25 @@ class SiteContext:
 
     def _admissible(self, world, present: np.ndarray, sel: np.ndarray) -> np.ndarray:
         """Stops that localise with the walls standing in the unbuilding (conservative: the
-        stop's own bricks are counted as built when the vehicle arrives)."""
-        return self.loc.admissible(self.cands.poses[sel], wall_occluders(self.plan, self.layout, present))
+        stop's own bricks are counted as built when the vehicle arrives). A stop's answer
+        depends only on its pose and the occluders (each stop is judged on its own), so the
+        answers are kept per set of walls as built (``ADMISSIBLE_MEMO`` of them): the search
+        asks the same candidates against the same walls again and again."""
+        rows = np.arange(len(self.cands.poses))[sel]
+        occ = wall_occluders(self.plan, self.layout, present)
+        key = tuple((o.polygon.tobytes(), o.polygon.shape, float(o.height)) for o in occ)
+        memo = self._adm_memo
+        if key in memo:
+            known, value = memo[key] = memo.pop(key)  # the most recent last
+        else:
+            known, value = memo[key] = np.zeros(len(self.cands.poses), bool), np.zeros(len(self.cands.poses), bool)
+            if len(memo) > ADMISSIBLE_MEMO:
+                del memo[next(iter(memo))]
+        todo = np.unique(rows[~known[rows]])
+        if len(todo):
+            value[todo] = self.loc.admissible(self.cands.poses[todo], occ)
+            known[todo] = True
+        return value[rows]
 
     @property
     def adm(self):

@@ -116,10 +116,14 @@ def drivable(site: SiteMap, a: np.ndarray, c: np.ndarray, ref: np.ndarray | None
     return ref is not None and bool(connected_to(site, np.asarray(ref, float), np.array([a, c])).all())
 
 
-def _wall_rows(plan, layout) -> list[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]]:
+BUILT_MEMO = 128  # answers of built_walls kept per plan and layout (laid bricks, margin)
+
+
+def _wall_rows(plan, layout) -> tuple[list[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]], dict]:
     """Per wall of the plan: its bricks' rows (ascending), their centres along the wall from its
-    start [m], half their longer side [m] and their tops [m]; worked out once per layout and
-    plan (built_walls runs for every world the station search asks about)."""
+    start [m], half their longer side [m] and their tops [m]; and built_walls' memo; worked
+    out once per layout and plan (built_walls runs for every world the station search asks
+    about)."""
     cache = layout.__dict__.setdefault("_built_wall_rows", {})
     key = id(plan)
     b = layout.bricks
@@ -131,17 +135,31 @@ def _wall_rows(plan, layout) -> list[tuple[np.ndarray, np.ndarray, np.ndarray, n
             rows.append((idx, (b.x[idx] - w.start[0]) * ux + (b.y[idx] - w.start[1]) * uy,
                          np.maximum(b.along[idx], b.across[idx]) / 2, b.z[idx] + b.height[idx] / 2))
         cache.clear()
-        cache[key] = (plan, b, rows)
-    return cache[key][2]
+        cache[key] = (plan, b, rows, {})
+    return cache[key][2], cache[key][3]
 
 
 def built_walls(plan, layout, laid: np.ndarray, margin: float = WALL_MARGIN) -> list[SiteObject]:
     """The walls as far as they are built: per wall, the along-wall intervals covered by laid
     bricks (any course) as footprints inflated by ``margin`` [m] (ids: the wall id, then
-    ``<id>#2``, ...). Unbuilt stretches are free for the vehicle."""
-    out: list[SiteObject] = []
+    ``<id>#2``, ...). Unbuilt stretches are free for the vehicle. The last ``BUILT_MEMO``
+    answers are kept (the station search asks the world and the laser's occluders of the
+    same laid bricks: a new list of the same objects each time)."""
     laid = np.asarray(laid, bool)
-    for w, (idx, a_w, half_w, top_w) in zip(plan.walls, _wall_rows(plan, layout)):
+    rows, memo = _wall_rows(plan, layout)
+    key = (laid.tobytes(), laid.shape, float(margin))
+    if key in memo:
+        memo[key] = memo.pop(key)  # the most recent last
+        return list(memo[key])
+    out = memo[key] = _built_walls(plan, rows, laid, margin)
+    if len(memo) > BUILT_MEMO:
+        del memo[next(iter(memo))]
+    return list(out)
+
+
+def _built_walls(plan, rows, laid: np.ndarray, margin: float) -> list[SiteObject]:
+    out: list[SiteObject] = []
+    for w, (idx, a_w, half_w, top_w) in zip(plan.walls, rows):
         m = laid[idx]
         if not m.any():
             continue
@@ -150,9 +168,9 @@ def built_walls(plan, layout, laid: np.ndarray, margin: float = WALL_MARGIN) -> 
         order = np.argsort(a - half, kind="stable")
         lo, hi = (a - half)[order], (a + half)[order]
         reach = np.maximum.accumulate(hi)  # the merged interval's end so far
-        new = np.r_[True, lo[1:] > reach[:-1] + 1e-3]  # a gap before this one: a new interval
+        new = np.concatenate(([True], lo[1:] > reach[:-1] + 1e-3))  # a gap before this one: a new interval
         starts = np.flatnonzero(new)
-        ends = np.r_[starts[1:], len(lo)] - 1
+        ends = np.concatenate((starts[1:], [len(lo)])) - 1
         top = float(np.max(top_w[m]))  # [m] as built so far
         for k, (lo_k, hi_k) in enumerate(zip(lo[starts], reach[ends])):
             p0 = (w.start[0] + ux * lo_k, w.start[1] + uy * lo_k)
