@@ -322,12 +322,17 @@ def _overlaps(lo: np.ndarray, hi: np.ndarray, boxes: "_Boxes") -> tuple[np.ndarr
     rows, cols = [], []
     for s0 in range(0, lo.shape[1], OVERLAP_CHUNK):
         s1 = min(lo.shape[1], s0 + OVERLAP_CHUNK)
-        ov = np.ones((s1 - s0, len(boxes)), bool)
+        # only the boxes that overlap the block's own bounding box can overlap one of its probes
+        near = np.ones(len(boxes), bool)
         for d in range(3):
-            ov &= (boxes.hi[d] >= lo[d, s0:s1, None]) & (boxes.lo[d] <= hi[d, s0:s1, None])
+            near &= (boxes.hi[d] >= np.fmin.reduce(lo[d, s0:s1])) & (boxes.lo[d] <= np.fmax.reduce(hi[d, s0:s1]))
+        near = np.flatnonzero(near)
+        ov = np.ones((s1 - s0, len(near)), bool)
+        for d in range(3):
+            ov &= (boxes.hi[d, near] >= lo[d, s0:s1, None]) & (boxes.lo[d, near] <= hi[d, s0:s1, None])
         r_, c_ = np.nonzero(ov)
         rows.append(r_ + s0)
-        cols.append(c_)
+        cols.append(near[c_])
     if not rows:
         return np.zeros(0, np.int64), np.zeros(0, np.int64)
     return np.concatenate(rows), np.concatenate(cols)
@@ -438,6 +443,10 @@ class _Prober:
         good = np.flatnonzero(ok)
         pts = {k: v @ rot.T + base[:3] for k, v in arm.linkage_points_batch(q[good]).items()}
         row = dict(zip(good.tolist(), range(len(good))))
+        # the probes' points (all but D) of every solved sample: their lo and hi at once
+        allp = np.stack([v for k, v in pts.items() if k != "D"])  # (points, samples, 3)
+        pmin, pmax = allp.min(axis=0), allp.max(axis=0)
+        pO, pC, pE, pF, pG, pH, pP = (pts[k] for k in "OCEFGHP")
         for n_i, i in enumerate(idx.tolist()):
             size = self.size(i)
             yaw = self.wall_yaw[str(b.wall[i])]
@@ -446,20 +455,19 @@ class _Prober:
             caps: list = []  # (a, b, radius) of the capsule probes, site frame [m] (the cull, _may_touch)
             heldc: list = []  # centres of the held brick's boxes [m]
             extent = [np.array([b.x[i], b.y[i], b.z[i]], float)] * 2  # (lo, hi) [m] of the probes' points
+            lift = np.array([0.0, 0.0, size[2] / 2 + CLEARANCE + GRIPPER_RADIUS])
             for k_h, h in enumerate(SAMPLES):
                 r_ = row.get(n_i * ns + k_h)
                 if r_ is None:
                     continue
                 n += 1
-                w = {k: v[r_] for k, v in pts.items() if k != "D"}
-                allp = np.array(list(w.values()))
-                extent = [np.minimum(extent[0], allp.min(axis=0)), np.maximum(extent[1], allp.max(axis=0))]
-                top = w["P"] + np.array([0.0, 0.0, size[2] / 2 + CLEARANCE + GRIPPER_RADIUS])
+                extent = [np.minimum(extent[0], pmin[r_]), np.maximum(extent[1], pmax[r_])]
+                wO, wC, wE, wF, wG, wH = pO[r_], pC[r_], pE[r_], pF[r_], pG[r_], pH[r_]
+                top = pP[r_] + lift
                 centre = (float(b.x[i]), float(b.y[i]), float(b.z[i] + h))
-                for a_, b_, r, part in ((w["O"], w["E"], LINK_RADIUS, "link O-E"),
-                                        (w["E"], w["G"], LINK_RADIUS, "link E-G"),
-                                        (w["C"], w["F"], LINK_RADIUS, "link C-F"), (w["G"], w["H"], LINK_RADIUS, "wrist"),
-                                        (w["H"], top, GRIPPER_RADIUS, "gripper")):
+                for a_, b_, r, part in ((wO, wE, LINK_RADIUS, "link O-E"), (wE, wG, LINK_RADIUS, "link E-G"),
+                                        (wC, wF, LINK_RADIUS, "link C-F"), (wG, wH, LINK_RADIUS, "wrist"),
+                                        (wH, top, GRIPPER_RADIUS, "gripper")):
                     items.append(("capsule", (a_, b_, r), part, float(h)))
                     caps.append((a_, b_, r))
                 items.append(("box", (size, centre, yaw), "held brick", float(h)))
