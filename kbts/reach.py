@@ -139,8 +139,9 @@ def reach_sets(arm, platform, stations: np.ndarray, poses: np.ndarray) -> csr_ma
     station m (rows of (M, 3) x, y, yaw) inside the stop-tolerance margins.
 
     Near-linear in the wall: a k-d tree over the poses' (x, y) gives each station the poses
-    within ``MAX_REACH_PREFILTER`` of its arm axis (a few hundred bricks on any wall, however
-    long), only those pairs go through the batch IK, and only the reachable ones are stored
+    within ``MAX_REACH_PREFILTER`` of its arm axis, or the outer edge of the wrist's annulus
+    (:func:`wrist_annulus`) when nearer (a few hundred bricks on any wall, however long),
+    only those pairs go through the batch IK, and only the reachable ones are stored
     (int32 column indices). The dense M x N matrix this replaces grew with the wall length
     squared (issue 19 §2: 4.2 GB at 600 m)."""
     m, n = len(stations), len(poses)
@@ -149,14 +150,16 @@ def reach_sets(arm, platform, stations: np.ndarray, poses: np.ndarray) -> csr_ma
     poses = np.asarray(poses, float)
     base = arm_base_pose(platform, stations)
     tree = cKDTree(poses[:, :2])
-    counts = tree.query_ball_point(base[:, :2], MAX_REACH_PREFILTER, return_length=True)
+    # no farther than the wrist's annulus reaches (nothing beyond it passes the IK)
+    radius = min(MAX_REACH_PREFILTER, wrist_annulus(reach_arm(arm, platform))[1] + ANNULUS_SLACK)
+    counts = tree.query_ball_point(base[:, :2], radius, return_length=True)
     row_counts = np.zeros(m, np.int64)
     cols_out = []
     m0 = 0
     while m0 < m:  # station blocks of about PAIR_CHUNK pre-filtered pairs
         csum = np.cumsum(counts[m0:])
         m1 = m0 + max(1, int(np.searchsorted(csum, PAIR_CHUNK, side="right")))
-        lists = tree.query_ball_point(base[m0:m1, :2], MAX_REACH_PREFILTER)
+        lists = tree.query_ball_point(base[m0:m1, :2], radius)
         lens = counts[m0:m1]
         si = np.repeat(np.arange(m0, m1, dtype=np.int64), lens)
         pi = np.fromiter(itertools.chain.from_iterable(lists), np.int64, int(lens.sum()))
