@@ -83,3 +83,28 @@ def test_bad_site_options_name_the_field(opt, value):
         plan_site_work(plan, layout, CAT, ROBOT, options={opt: value})
     assert exc.value.code == "bad_site_option"
     assert exc.value.path == f"options.site.{opt}"
+
+
+@pytest.mark.parametrize("side", [0.0, 0.04])
+def test_the_wrist_annulus_never_drops_a_reachable_brick(side):
+    """wrist_annulus (the IK cull of reach_pairs and the k-d tree's radius of reach_sets) is
+    conservative: every brick pose the plain batch IK solves lies inside it, also with a tool
+    offset sideways; and it is not vacuous (poses solve near both of its edges)."""
+    from dataclasses import replace
+
+    from kbts.reach import reach_arm, wrist_annulus
+
+    arm = reach_arm(ROBOT.arm, ROBOT.platform)
+    if side:
+        g, _, _ = arm.tool_offset
+        arm = replace(arm, tool_offset=(g, side, -side))
+    rng = np.random.default_rng(7)
+    n = 200_000
+    r = rng.uniform(0.0, 3.0, n)
+    t = rng.uniform(-np.pi, np.pi, n)
+    X = np.c_[r * np.cos(t), r * np.sin(t), rng.uniform(-1.0, 2.5, n), rng.uniform(-np.pi, np.pi, n)]
+    _, ok = arm.inverse_batch(arm.brick_tool_pose_batch(X))
+    lo, hi = wrist_annulus(arm)
+    assert ok.any()
+    assert np.all((r[ok] >= lo) & (r[ok] <= hi))
+    assert r[ok].min() < lo + 0.05 + 2 * side and r[ok].max() > hi - 0.05 - 2 * side
