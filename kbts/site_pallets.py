@@ -175,6 +175,23 @@ class SitePallets:
         self.stock.pallets[p.id] = p
         self.pallet_bricks[p.id] = []
 
+    def _place_key(self, k: int, t: str, work: np.ndarray) -> tuple:
+        """Everything :func:`kbts.pallet_place._place_pallet` at stop k for brick type t reads
+        besides the plan's constants: the stop's pose and side, its neighbours' poses (the
+        drives in and out), the walls as built before it and the next, the pallets on site
+        around the stops k - 1, k, k + 1 (all of them, and those the vehicle drives among),
+        the new pallet's number and the bricks it serves."""
+        def state(ps):
+            return tuple((p.id, p.type.id, p.brick, p.x, p.y, p.yaw, p.rule, p.note) for p in ps)
+
+        n = len(self.st_poses)
+        around = [np.asarray(self.stops[j + self.off], float).tobytes() if 0 <= j + self.off < len(self.stops)
+                  and j < n else None for j in (k - 1, k, k + 1)]
+        walls = [self.world_key(j, [])[0] if j < n else None for j in (k, k + 1)]
+        return (t, tuple(around), float(self.st_side[k]), tuple(walls), state(self.alive(k, True)),
+                state(self.alive(max(k - 1, 0))), state(self.alive(k)), state(self.alive(k + 1)),
+                len(self.pallets) + 1, np.asarray(work, float).tobytes(), np.shape(work))
+
     def pallet_for(self, k: int, t: str) -> PlacedPallet:
         """The pallet stop k picks its next brick of type t from."""
         ctx, given_pallets, life, stock = self.ctx, self.ctx.given_pallets, self.life, self.stock
@@ -216,11 +233,18 @@ class SitePallets:
 
         robot, catalog = ctx.robot, ctx.catalog
         work = self.work_of(k, t)  # weighs the spots (issue 18), over the mounts clear of the masonry
-        clear = mount_clearance(ctx.layout, ctx.plan, robot, st_poses[k], catalog.brick(t).length, ctx.brick_h[t])
-        p, stays = _place_pallet(k, t, catalog, st_poses, self.st_side, ctx.footprint, ctx.base_map,
-                                 self.alive(k, True), robot.arm, robot.platform, ctx.brick_h[t], len(self.pallets) + 1,
-                                 drivable_with, work=work, robot=robot, mount_clear=clear,
-                                 arm_at=self.arm_at(k, t) if len(work) else None)
+        # the spot is a function of what this key holds (the stop and its neighbours, the
+        # walls then, the pallets on site then, the bricks it lays): the plans the collision
+        # repair rebuilds ask mostly the same, answered once per plan_site_work
+        key = self._place_key(k, t, work)
+        memo = ctx.memo.setdefault("place_pallet", {})
+        if key not in memo:
+            clear = mount_clearance(ctx.layout, ctx.plan, robot, st_poses[k], catalog.brick(t).length, ctx.brick_h[t])
+            memo[key] = _place_pallet(k, t, catalog, st_poses, self.st_side, ctx.footprint, ctx.base_map,
+                                      self.alive(k, True), robot.arm, robot.platform, ctx.brick_h[t],
+                                      len(self.pallets) + 1, drivable_with, work=work, robot=robot, mount_clear=clear,
+                                      arm_at=self.arm_at(k, t) if len(work) else None)
+        p, stays = memo[key]
         self._add(p, k)
         if not stays:
             self.at_stop.add(p.id)
