@@ -102,9 +102,15 @@ class SitePallets:
         """(capacity,) bool: the slots of pallet p the arm reaches from stop k."""
         key = (k, p.id)
         if key not in self.slot_reach:
-            slots = slot_poses(p, self.ctx.brick_h[p.brick], np.arange(p.capacity))
-            arm, platform = self.ctx.robot.arm, self.ctx.robot.platform
-            self.slot_reach[key] = reach_matrix(arm, platform, self.st_poses[k:k + 1], slots)[0]
+            # a function of the stop's pose and the pallet's: kept across the plans the
+            # collision repair rebuilds
+            gkey = (np.asarray(self.st_poses[k], float).tobytes(), p.type.id, p.brick, p.x, p.y, p.yaw)
+            memo = self.ctx.memo.setdefault("slot_reach", {})
+            if gkey not in memo:
+                slots = slot_poses(p, self.ctx.brick_h[p.brick], np.arange(p.capacity))
+                arm, platform = self.ctx.robot.arm, self.ctx.robot.platform
+                memo[gkey] = reach_matrix(arm, platform, self.st_poses[k:k + 1], slots)[0]
+            self.slot_reach[key] = memo[gkey]
         return self.slot_reach[key]
 
     def drive_ok(self, k_from: int, k_to: int, extra: list[PlacedPallet]) -> bool:
