@@ -75,15 +75,38 @@ def reach_pairs(arm, platform, stations: np.ndarray, poses: np.ndarray,
     dx, dy = p[:, 0] - base[:, 0], p[:, 1] - base[:, 1]
     c, s = np.cos(base[:, 3]), np.sin(base[:, 3])
     lx, ly = c * dx + s * dy, -s * dx + c * dy
-    lz = p[:, 2] - base[:, 2]
-    lyaw = p[:, 3] - base[:, 3]
+    # only the pairs inside the wrist's annulus go through the IK (the rest cannot pass it)
+    r_lo, r_hi = wrist_annulus(arm)
+    r2 = lx * lx + ly * ly
+    k = np.flatnonzero((r2 >= r_lo * r_lo) & (r2 <= r_hi * r_hi))
+    lx, ly = lx[k], ly[k]
+    lz = p[k, 2] - base[k, 2]
+    lyaw = p[k, 3] - base[k, 3]
     # the symmetric brick: yaw or yaw + pi, whichever needs the smaller roll theta5 = theta1 - yaw
     t1 = np.arctan2(ly, lx)
     r1 = np.abs(np.remainder(t1 - lyaw + np.pi, 2 * np.pi) - np.pi)
     lyaw = np.where(r1 <= np.pi / 2, lyaw, lyaw + np.pi)
     T = arm.brick_tool_pose_batch(np.c_[lx, ly, lz, lyaw])
-    _, ok = arm.inverse_batch(T)
+    ok = np.zeros(len(si), bool)
+    ok[k] = arm.inverse_batch(T)[1]
     return ok
+
+
+ANNULUS_SLACK = 1e-6  # [m] the wrist annulus of wrist_annulus is grown by this (rounding)
+
+
+def wrist_annulus(arm) -> tuple[float, float]:
+    """(r_lo, r_hi) [m]: a brick centre's horizontal distance from the arm axis outside this
+    range fails :meth:`motion.arm.Arm.inverse_batch` for the vertical-gripper brick pose. The
+    pose's roll axis is vertical, so the wrist point lies off the brick centre only by the
+    tool's sideways offsets (``tool_offset[1:]``), and its radius r sets the pantograph's
+    d3 = (r - pivot_r) / k, which must lie within its joint limits; grown by the offsets and
+    ``ANNULUS_SLACK`` (conservative: the cull leaves every answer as it was)."""
+    _, ts, ta = arm.tool_offset
+    lo, hi = (float(v) for v in np.asarray(arm.joint_limits, float)[2])
+    pad = abs(ts) + abs(ta) + ANNULUS_SLACK
+    r_lo = arm.pivot_r + arm.k * (lo - 1e-6) - pad
+    return max(r_lo, 0.0), arm.pivot_r + arm.k * (hi + 1e-6) + pad
 
 
 def reach_pair_count(platform, stations: np.ndarray, poses: np.ndarray) -> int:
@@ -116,8 +139,9 @@ def reach_sets(arm, platform, stations: np.ndarray, poses: np.ndarray) -> csr_ma
     station m (rows of (M, 3) x, y, yaw) inside the stop-tolerance margins.
 
     Near-linear in the wall: a k-d tree over the poses' (x, y) gives each station the poses
-    within ``MAX_REACH_PREFILTER`` of its arm axis (a few hundred bricks on any wall, however
-    long), only those pairs go through the batch IK, and only the reachable ones are stored
+    within ``MAX_REACH_PREFILTER`` of its arm axis, or the outer edge of the wrist's annulus
+    (:func:`wrist_annulus`) when nearer (a few hundred bricks on any wall, however long),
+    only those pairs go through the batch IK, and only the reachable ones are stored
     (int32 column indices). The dense M x N matrix this replaces grew with the wall length
     squared (issue 19 §2: 4.2 GB at 600 m)."""
     m, n = len(stations), len(poses)
@@ -126,14 +150,16 @@ def reach_sets(arm, platform, stations: np.ndarray, poses: np.ndarray) -> csr_ma
     poses = np.asarray(poses, float)
     base = arm_base_pose(platform, stations)
     tree = cKDTree(poses[:, :2])
-    counts = tree.query_ball_point(base[:, :2], MAX_REACH_PREFILTER, return_length=True)
+    # no farther than the wrist's annulus reaches (nothing beyond it passes the IK)
+    radius = min(MAX_REACH_PREFILTER, wrist_annulus(reach_arm(arm, platform))[1] + ANNULUS_SLACK)
+    counts = tree.query_ball_point(base[:, :2], radius, return_length=True)
     row_counts = np.zeros(m, np.int64)
     cols_out = []
     m0 = 0
     while m0 < m:  # station blocks of about PAIR_CHUNK pre-filtered pairs
         csum = np.cumsum(counts[m0:])
         m1 = m0 + max(1, int(np.searchsorted(csum, PAIR_CHUNK, side="right")))
-        lists = tree.query_ball_point(base[m0:m1, :2], MAX_REACH_PREFILTER)
+        lists = tree.query_ball_point(base[m0:m1, :2], radius)
         lens = counts[m0:m1]
         si = np.repeat(np.arange(m0, m1, dtype=np.int64), lens)
         pi = np.fromiter(itertools.chain.from_iterable(lists), np.int64, int(lens.sum()))
