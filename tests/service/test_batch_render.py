@@ -58,15 +58,18 @@ def test_batch_report_shows_the_jobs_renders(tmp_path: Path) -> None:
     assert result["options"]["render_every"] == 1  # the site default
     renders = entry["renders"]
     assert renders["status"] == "rendered" and renders["backend"] in ("osmesa", "egl"), renders
-    assert [f["brick"] for f in renders["frames"]] == [b["id"] for b in entry["simulation"]["bricks"]]
+    frames = renders["frames"]
+    laid = [f for f in frames if not f.get("end")]  # then the end of the run (the last retract)
+    assert [f["brick"] for f in laid] == [b["id"] for b in entry["simulation"]["bricks"]]
+    assert len(frames) - len(laid) <= 1 and frames[:len(laid)] == laid
     assert not any(n.startswith("render_") for n in entry["plots"])  # plots and renders apart
     html = (out / "garden-renders" / "report.html").read_text()
     section = _section(html, "Renders")
     uris = re.findall(r"<img alt='([^']*)' src='data:image/png;base64,([^']+)'>", section)
-    assert len(uris) == len(renders["frames"]) == MAX_BRICKS
-    for (alt, data), frame in zip(uris, renders["frames"]):
+    assert len(uris) == len(frames) and len(laid) == MAX_BRICKS
+    for (alt, data), frame in zip(uris, frames):
         assert png_size(base64.b64decode(data)) == JOB_SIZE
-        assert frame["brick"] in alt
+        assert (frame["brick"] or "end of the run") in alt
     assert SKIPPED not in html
     # the plots stay in their own section, without the renders
     assert "render 01" not in _section(html, "Simulation")

@@ -134,10 +134,16 @@ def test_simulate_job_stores_renders_of_the_requested_size(service):
     assert result["renders"] == renders          # GET /v1/jobs/{id}/result carries the block too
     assert renders["status"] == "rendered" and renders["reason"] is None, renders
     assert renders["backend"] in ("osmesa", "egl") and renders["size"] == list(SIZE)
-    # one frame after each of the two bricks; the end of the run is the second one
-    assert [f["brick"] for f in renders["frames"]] == [b["id"] for b in result["simulation"]["bricks"]]
+    # one frame after each of the two bricks (at its release); blended cycles leave the last
+    # brick's place retract to run after it, so the end of the run is a frame of its own
+    frames = renders["frames"]
+    laid = [f for f in frames if not f.get("end")]
+    assert [f["brick"] for f in laid] == [b["id"] for b in result["simulation"]["bricks"]]
+    ends = [f for f in frames if f.get("end")]
+    assert len(ends) <= 1 and frames[:len(laid)] == laid
+    assert all(e["brick"] is None and e["sim_time_s"] > laid[-1]["sim_time_s"] for e in ends)
     names = sorted(n for n in arts if n.startswith("render_"))
-    assert names == ["render_01.png", "render_02.png"] == [f["name"] for f in renders["frames"]]
+    assert names == [f"render_{i + 1:02d}.png" for i in range(len(frames))] == [f["name"] for f in frames]
     import matplotlib.image as mpimg
 
     images = []
