@@ -14,7 +14,11 @@ to the next and from one stop to the next (it does not park to drive), starting 
 pose. Blended cycles (the rules' ``trajectory_transfer: blend``) are timed as
 :func:`motion.cycle_estimate.blended_cycle_times` does, with the blend calibrated on
 ``CALIBRATION_BRICKS`` cycles per parameter set spread over the whole plan (built and measured:
-about a second for the whole plan, not per stop). Without a catalogue (no rules) the cycles
+about a second for the whole plan, not per stop), as the executor chains them
+(:mod:`sim.execute.phases.brick`): every cycle at a stop after the first begins with the previous
+brick's place retract blended into its return, the calibration builds such chained cycles, and
+the stop's last brick (and one before a lintel, :func:`kbts.program.lintel_positions`) retracts
+on its own, from rest to rest. Without a catalogue (no rules) the cycles
 are timed with :class:`motion.pickplace.CycleParams`' defaults, stopping at every phase end,
 and the summary says so (``cycle_parameters``).
 
@@ -60,7 +64,8 @@ def station_cycles(plan, layout, site_plan, robot, catalog=None,
     (per station the (n,) cycle durations [s] in laying order, per station (n,) bool timed
     (reachable), {phase: mean [s]} over the timed cycles). ``orders`` (a list) gets each
     station's brick indices in that laying order."""
-    from motion.cycle_estimate import apply_ratios, band_top_joints, blend_ratios, stop_params
+    from motion.cycle_estimate import (apply_ratios, band_top_joints, blend_ratios, calibration_rows, chained_case,
+                                       stop_params)
     from motion.pickplace import CycleParams, cycle_times, tool_target
 
     b = layout.bricks
@@ -68,7 +73,7 @@ def station_cycles(plan, layout, site_plan, robot, catalog=None,
     picks = {p.brick_index: p for p in site_plan.picks}
     index = {str(bid): i for i, bid in enumerate(b.id)}
     if catalog is not None:
-        from kbts.program import ParameterSets
+        from kbts.program import ParameterSets, lintel_positions
         from kbts.station_work import work_of
 
         params_of = ParameterSets(catalog, plan, layout)
@@ -82,12 +87,16 @@ def station_cycles(plan, layout, site_plan, robot, catalog=None,
             continue
         base = arm_base_pose(platform, np.array([[st.x, st.y, st.yaw]]))
         pk_of = [picks[i] for i in idx]
+        lintel_at = None
         if catalog is not None:
             work = work_of(site_plan, st, robot, layout, picks, params_of, index)
             mount, so = work.mount, work.order
             idx, pk_of = list(so.bricks), list(so.picks)
             sets = [params_of(i) for i in idx]
             keys = [ps.key for ps in sets]
+            if st.lintels:
+                lintels = {lt.id: lt for lt in layout.lintels}
+                lintel_at = lintel_positions([str(b.id[i]) for i in idx], [lintels[lid] for lid in st.lintels], b.id)
         else:
             mount, sets, keys = None, [None] * len(idx), [""] * len(idx)
         if orders is not None:
@@ -108,28 +117,43 @@ def station_cycles(plan, layout, site_plan, robot, catalog=None,
             bb = np.repeat(base, len(rows), axis=0)
             pick_T, place_T = _tool_poses(arm, bb, pick), _tool_poses(arm, bb, place)
             ct = cycle_times(arm, pick_T, place_T, timed, start_q=q, chain=True)
-            runs.append((k, keys[start], params, ct, pick_T, place_T, q))
+            # the bricks whose retract runs on its own: before a lintel (the stop's last: below)
+            alone = np.zeros(len(rows), bool)
+            for at in (lintel_at or {}):
+                if start < at <= n and at < len(idx):
+                    alone[at - 1 - start] = True
+            runs.append((k, keys[start], params, ct, pick_T, place_T, q, alone))
             good = np.flatnonzero(ct.ok)
             if good.size:
-                q = band_top_joints(arm, place_T[good[-1]], params)
+                q = band_top_joints(arm, place_T[good[-1]], params, pick_T[good[-1]])
             start = n
-    # the blend, calibrated per parameter set on cycles spread over the plan
+        last = next((r for r in reversed(runs) if r[0] == k and r[3].ok.any()), None)
+        if last is not None:  # the stop's last brick retracts before the vehicle moves
+            last[7][np.flatnonzero(last[3].ok)[-1]] = True
+    # the blend, calibrated per parameter set on cycles spread over the plan, built as the executor
+    # chains them (each after the first at a stop begins with the previous brick's retract)
     ratios: dict[str, dict] = {}
     for key in dict.fromkeys(r[1] for r in runs if r[2].transfer_method == "blend"):
-        rows = [(r, i) for r in runs if r[1] == key for i in np.flatnonzero(r[3].ok)]
-        pick_ = np.unique(np.linspace(0, len(rows) - 1, min(len(rows), CALIBRATION_BRICKS)).round().astype(int))
+        rows = [(r, i, p) for r in runs if r[1] == key
+                for good in [np.flatnonzero(r[3].ok)] for i, p in zip(good, np.r_[-1, good[:-1]])]
         cases = []
-        for r, i in (rows[j] for j in pick_):
-            _, _, params, ct, pick_T, place_T, q0 = r
-            prev = q0 if i == 0 else band_top_joints(arm, place_T[i - 1], params)
-            cases.append((pick_T[i], place_T[i], prev, {name: v[i] for name, v in ct.phases.items()}, params))
+        for j in calibration_rows(len(rows), [p >= 0 for _, _, p in rows], CALIBRATION_BRICKS):
+            r, i, p = rows[j]
+            _, _, params, ct, pick_T, place_T, q0, _ = r
+            stop = {name: v[i] for name, v in ct.phases.items()}
+            if p >= 0:
+                stop["place_retract"] = ct.phases["place_retract"][p]  # the previous brick's, run here
+                cases.append(chained_case(arm, pick_T[i], place_T[i], pick_T[p], place_T[p], stop, params))
+            else:
+                cases.append((pick_T[i], place_T[i], q0 if i == 0 else band_top_joints(arm, place_T[i - 1], params,
+                                                                                         pick_T[i - 1]), stop, params))
         ratios[key] = blend_ratios(arm, cases) if cases else {}
     per_station: list[list[np.ndarray]] = [[] for _ in site_plan.stations]
     ok_station: list[list[np.ndarray]] = [[] for _ in site_plan.stations]
     phases: dict[str, list] = {}
-    for k, key, params, ct, *_ in runs:
+    for k, key, params, ct, *_, alone in runs:
         if key in ratios:
-            ct = apply_ratios(ct, ratios[key])
+            ct = apply_ratios(ct, ratios[key], alone)
         per_station[k].append(ct.duration)
         ok_station[k].append(ct.ok)
         for name, v in ct.phases.items():

@@ -97,32 +97,47 @@ def stop_params(params):
                    clearance_band=None)
 
 
-def band_top_joints(arm: Arm, T, params, pick_T=None) -> np.ndarray:
-    """(5,) the joints at the top of the clearance band above tool pose ``T`` (4, 4), the
-    half-turn that :func:`motion.pickplace.brick_cycle` chooses (given the cycle's ``pick_T``
-    under ``params.place_turn_limit``): where a cycle placing at ``T`` ends and the next one
-    starts from."""
-    from motion.pickplace import _choose, _lift
+def release_pose(arm: Arm, T, params, pick_T=None) -> np.ndarray:
+    """(4, 4) the tool pose a cycle placing at ``T`` (4, 4) releases its brick at: the half turn
+    :func:`motion.pickplace.brick_cycle` chooses (its ``poses["place"]``, given the cycle's
+    ``pick_T`` under ``params.place_turn_limit``). A chained blended cycle begins there, at rest:
+    the next cycle's ``after``."""
+    from motion.pickplace import _choose
 
-    band = params.band
+    lifts = (params.approach_height, params.retract_height)
     ref = None
     if pick_T is not None and params.place_turn_limit is not None:
-        ref = _choose(arm, np.asarray(pick_T, float), params, (params.approach_height, params.retract_height))
-    return arm.inverse(_lift(_choose(arm, np.asarray(T, float), params, (band,), ref=ref), band))
+        ref = _choose(arm, np.asarray(pick_T, float), params, lifts)
+    return _choose(arm, np.asarray(T, float), params, lifts + (params.settle_height,), ref=ref)
+
+
+def band_top_joints(arm: Arm, T, params, pick_T=None) -> np.ndarray:
+    """(5,) the joints at the top of the clearance band above tool pose ``T`` (4, 4), the
+    half-turn of :func:`release_pose` (given the cycle's ``pick_T``): where a cycle placing at
+    ``T`` leaves the arm once its place retract has run."""
+    from motion.pickplace import _lift
+
+    return arm.inverse(_lift(release_pose(arm, T, params, pick_T), params.band))
 
 
 def blend_ratios(arm: Arm, cases) -> dict[str, float]:
     """Phase name -> (blended / stopped duration) summed over ``cases``: (pick_T, place_T
     (4, 4) tool poses in the arm base frame, start_q (5,) or None, the stopped cycle's phase
-    durations {name: [s]}, the blended cycle's :class:`motion.pickplace.CycleParams`) each;
-    every blended cycle (:func:`motion.pickplace.brick_cycle`) is built and measured. A phase
+    durations {name: [s]}, the blended cycle's :class:`motion.pickplace.CycleParams`[, after])
+    each; every blended cycle (:func:`motion.pickplace.brick_cycle`) is built and measured. With
+    ``after`` (4, 4; the previous brick's :func:`release_pose`, ``start_q`` its joints there) the
+    cycle is built as the executor chains it: it begins with that brick's place retract blended
+    into the return and ends at its own release, so the ``place_retract`` ratio is the chained
+    retract's (the stopped durations' ``place_retract`` is the previous brick's). A phase
     missing from the cases keeps the ratio 1."""
     from motion.pickplace import brick_cycle
 
     blended: dict[str, float] = {}
     stopped: dict[str, float] = {}
-    for pick_T, place_T, q0, stop, params in cases:
-        cyc = brick_cycle(arm, pick_T, place_T, params, start_q=q0)
+    for case in cases:
+        pick_T, place_T, q0, stop, params = case[:5]
+        after = case[5] if len(case) > 5 else None
+        cyc = brick_cycle(arm, pick_T, place_T, params, start_q=q0, after=after, retract=after is None)
         for name, d in cyc.breakdown().items():
             if name in stop:
                 blended[name] = blended.get(name, 0.0) + d
@@ -130,17 +145,45 @@ def blend_ratios(arm: Arm, cases) -> dict[str, float]:
     return {k: blended[k] / stopped[k] for k in stopped if stopped[k] > 0}
 
 
-def apply_ratios(ct, ratios: dict[str, float]):
+def apply_ratios(ct, ratios: dict[str, float], alone=None):
     """The :class:`motion.pickplace.CycleTimes` ``ct`` with each phase scaled by its ratio
-    (:func:`blend_ratios`)."""
+    (:func:`blend_ratios`). ``alone`` (N,) bool: the bricks whose place retract runs on its own,
+    from rest to rest (a station's last brick, before a lintel): their ``place_retract`` keeps
+    the stopped duration (what :func:`motion.pickplace.retract_cycle` runs); the others' is the
+    chained retract's (ratio ``place_retract``)."""
     from motion.pickplace import CycleTimes
 
     phases = {k: v * ratios.get(k, 1.0) for k, v in ct.phases.items()}
+    if alone is not None and "place_retract" in phases:
+        phases["place_retract"] = np.where(np.asarray(alone, bool), ct.phases["place_retract"],
+                                           phases["place_retract"])
     total = np.sum(np.stack(list(phases.values())), axis=0) if phases else ct.duration
     return CycleTimes(total, phases, ct.ok, ct.reason)
 
 
-def blended_cycle_times(arm: Arm, pick_T, place_T, params, start_q=None, chain: bool = False):
+def chained_case(arm: Arm, pick_T, place_T, prev_pick_T, prev_place_T, stop: dict, params) -> tuple:
+    """A :func:`blend_ratios` case of the cycle picking ``pick_T`` and placing ``place_T`` (4, 4)
+    chained after the cycle of ``prev_pick_T`` / ``prev_place_T`` at the same stop (it begins
+    with that brick's retract from rest at its release); ``stop`` its stopped phase durations."""
+    after = release_pose(arm, prev_place_T, params, prev_pick_T)
+    return (pick_T, place_T, arm.inverse(after), stop, params, after)
+
+
+def calibration_rows(n: int, chainable, count: int = CALIBRATION_BRICKS) -> np.ndarray:
+    """Indices of ``count`` rows evenly spread over the ``n`` candidates, taken among
+    the ``chainable`` ones (n,) bool (a cycle of the same stop before them) where there are any:
+    most cycles run chained, and a chained cycle's retract and return are what the calibration
+    must measure."""
+    chainable = np.asarray(chainable, bool)
+    pool = np.flatnonzero(chainable) if chainable.any() else np.arange(n)
+    if pool.size == 0:
+        return pool
+    k = np.unique(np.linspace(0, pool.size - 1, min(pool.size, count)).round().astype(int))
+    return pool[k]
+
+
+def blended_cycle_times(arm: Arm, pick_T, place_T, params, start_q=None, chain: bool = False,
+                        last_alone: bool = True):
     """:func:`motion.pickplace.cycle_times` of blended cycles (``params.transfer_method ==
     "blend"``), which stop only at the grip, the placement and the release.
 
@@ -148,7 +191,13 @@ def blended_cycle_times(arm: Arm, pick_T, place_T, params, start_q=None, chain: 
     closed form, then scaled phase by phase by what blending saves on ``CALIBRATION_BRICKS``
     bricks (evenly spread over the reachable ones) whose blended cycle (:mod:`motion.cycle_blend`)
     is built and measured (:func:`blend_ratios`): an estimate (a few per cent,
-    ``tests/motion/test_cycle_estimate.py``), not a bound."""
+    ``tests/motion/test_cycle_estimate.py``), not a bound. With ``chain`` the cycles run as the
+    executor chains them at one stop (:mod:`sim.execute.phases.brick`): each after the first
+    begins with the previous brick's place retract blended into its return, so the calibration
+    builds chained cycles and every retract but the last is the chained one's; ``last_alone``:
+    the last brick's retract runs on its own (the stop's last brick; False: the next cycle, at
+    the same stop, takes it). Without ``chain`` every cycle starts from ``start_q`` at rest and
+    retracts on its own."""
     from motion.pickplace import cycle_times
 
     ct = cycle_times(arm, pick_T, place_T, stop_params(params), start_q=start_q, chain=chain)
@@ -157,12 +206,22 @@ def blended_cycle_times(arm: Arm, pick_T, place_T, params, start_q=None, chain: 
     good = np.flatnonzero(ct.ok)
     if good.size == 0:
         return ct
-    sample = np.unique(np.linspace(0, good.size - 1, min(good.size, CALIBRATION_BRICKS)).round().astype(int))
+    chainable = np.zeros(good.size, bool)
+    chainable[1:] = chain
     cases = []
-    for i in good[sample]:
-        if chain and i > 0:
-            q0 = band_top_joints(arm, place_T[i - 1], params, pick_T[i - 1])
+    for j in calibration_rows(good.size, chainable):
+        i = good[j]
+        stop = {k: v[i] for k, v in ct.phases.items()}
+        if chainable[j]:
+            p = good[j - 1]
+            stop["place_retract"] = ct.phases["place_retract"][p]  # the previous brick's, run here
+            cases.append(chained_case(arm, pick_T[i], place_T[i], pick_T[p], place_T[p], stop, params))
         else:
             q0 = None if start_q is None else np.asarray(start_q, float)
-        cases.append((pick_T[i], place_T[i], q0, {k: v[i] for k, v in ct.phases.items()}, params))
-    return apply_ratios(ct, blend_ratios(arm, cases))
+            cases.append((pick_T[i], place_T[i], q0, stop, params))
+    alone = np.ones(len(ct.ok), bool)
+    if chain:
+        alone[:] = False
+        if last_alone:
+            alone[good[-1]] = True
+    return apply_ratios(ct, blend_ratios(arm, cases), alone)

@@ -6,11 +6,12 @@ import math
 from dataclasses import replace
 
 import numpy as np
+import pytest
 
 from motion.arm import Arm
 from motion.cartesian import CartesianLimits
-from motion.cycle_estimate import mortar_joints, transfer_times
-from motion.pickplace import CycleParams, brick_cycle, cycle_times
+from motion.cycle_estimate import blended_cycle_times, mortar_joints, transfer_times
+from motion.pickplace import CycleParams, brick_cycle, cycle_times, retract_cycle
 from motion.robot import load_robot
 
 ARM = load_robot().arm
@@ -26,22 +27,36 @@ def _poses(rows):
     return ARM.brick_tool_pose_batch(np.asarray(rows, float))
 
 
-def _built(picks, places, params, start_q=None):
-    q, out = start_q, []
+def _built_chained(picks, places, params, start_q=None):
+    """Per brick the cycle time as the executor counts it (sim.execute.phases.brick): each cycle
+    after the first begins with the previous brick's retract blended into its return and ends at
+    its release; a brick's retract is its own time, the last one run on its own."""
+    q, after, cycles = start_q, None, []
     for a, b in zip(_poses(picks), _poses(places)):
-        c = brick_cycle(ARM, a, b, params, start_q=q)
-        q = c.q[-1]
-        out.append(c.duration)
-    return np.array(out)
+        c = brick_cycle(ARM, a, b, params, start_q=q, after=after, retract=False)
+        cycles.append(c)
+        after, q = c.poses["place"], c.q[-1]
+    own = [c.duration - (c.phase("place_retract").duration if "after_place" in c.poses else 0.0) for c in cycles]
+    retracts = [c.phase("place_retract").duration for c in cycles[1:]]
+    retracts.append(retract_cycle(ARM, after, params, q).duration)
+    return np.array(own) + np.array(retracts), np.array(retracts)
 
 
-def test_blended_cycle_times_agree_with_built_cycles_and_do_not_stop():
+def test_blended_cycle_times_agree_with_chained_built_cycles_and_do_not_stop():
     picks = np.array([[1.35, 0.1 + 0.05 * k, 0.2, 0.0] for k in range(6)])
     params = replace(BLEND, mortar_station=(0.57, 0.63, 0.2, -0.733))
     ct = cycle_times(ARM, _poses(picks), _poses(WALL), params, start_q=ARM.home, chain=True)
-    built = _built(picks, WALL, params, ARM.home)
+    built, retracts = _built_chained(picks, WALL, params, ARM.home)
     assert ct.ok.all()
-    assert np.allclose(ct.duration, built, rtol=0.05), (ct.duration, built)
+    # the chained retract ends at speed: shorter than the last one, which stops at the band's top
+    assert retracts[-1] > retracts[0] + 0.2
+    assert np.allclose(ct.phases["place_retract"], retracts, atol=0.02), (ct.phases["place_retract"], retracts)
+    assert np.allclose(ct.duration, built, rtol=0.02), (ct.duration, built)
+    assert abs(ct.duration.sum() - built.sum()) < 0.01 * built.sum()
+    # when the next cycle at the same stop takes the last retract, it is chained like the others
+    open_end = blended_cycle_times(ARM, _poses(picks), _poses(WALL), params, start_q=ARM.home, chain=True,
+                                   last_alone=False)
+    assert open_end.phases["place_retract"][-1] == pytest.approx(retracts[0], abs=0.02)
     stops = cycle_times(ARM, _poses(picks), _poses(WALL), replace(params, transfer_method="ptp"),
                         start_q=ARM.home, chain=True)
     assert stops.mean > ct.mean + 1.0  # stopping at every phase end costs seconds a brick

@@ -14,8 +14,10 @@ from motion.robot import load_robot
 from sim.run import SimOptions, plan_program, run_simulation
 
 # the schedule times blended cycles from closed-form stop-at-every-phase durations scaled by a
-# blend calibration; against the executed cycles (controller spans) it holds to a few per cent
-TOL_CYCLE = 0.05
+# blend calibration on cycles chained as the executor chains them; against the executed cycles
+# (controller spans) it holds to a per cent or two (it was 4 % off on the second brick while the
+# calibration stopped at each retract's top and ran the first cycle from home)
+TOL_CYCLE = 0.02
 
 
 @pytest.fixture(scope="module")
@@ -27,15 +29,16 @@ def garden(data_dir):
 
 def test_schedule_cycles_match_the_simulated_cycles(garden):
     plan, catalog, robot, out = garden
-    n = 3
+    n = 4
     doc = run_simulation(out.program, robot, SimOptions(max_bricks=n, home=False, encoder_offsets=False)).document
     sim = np.array([b["cycle_time_s"] for b in doc["bricks"]])
     assert len(sim) == n and all(b["placed"] for b in doc["bricks"])
     durations, timed, phases = station_cycles(plan, out.layout, out.site, robot, catalog)
     assert timed[0][:n].all()
     est = durations[0][:n]
-    # the first brick's return starts wherever the set-up left the arm: compare the chained ones
-    assert np.allclose(est[1:], sim[1:], rtol=TOL_CYCLE), (est, sim)
+    # the first brick's return starts wherever the set-up left the arm, and the run's last brick
+    # (max_bricks) retracts on its own where the plan's next brick would chain it: compare the others
+    assert np.allclose(est[1:n - 1], sim[1:n - 1], rtol=TOL_CYCLE), (est, sim)
     assert set(phases) >= {"return", "transfer", "mortar_pass", "transfer_place", "placement"}
 
 
