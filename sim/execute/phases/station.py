@@ -5,13 +5,21 @@ localise again; the result is the estimated arm base pose the bricks are placed 
 Where the robot description allows it (``leveling.arm_moves_while_levelling``), the arm moves
 towards its first pick while the jacks make their first pass (issue 18, item 2): to
 ``PRE_LIFT`` above the top of the first pick's clearance band, as the pose estimate before
-levelling puts it (the brick cycle's return then only corrects the last centimetres). It does
-so when that gains time: when the pass hides more of the move than ``PREMOVE_COST`` (on a
-nearly level floor the jacks take well under a second and the arm waits, as before). The arm
-moving shakes the deck, so levelling is finished only with the arm at rest: the last pass
-starts after the arm has stopped and ``ARM_SETTLE`` has passed, and its inclinometer reading is
-the one the deck is levelled to. ``ex.report.stop_offsets[station]["arm_premove_s"]`` records
-the time the pre-move took."""
+levelling puts it (the brick cycle's return then only corrects the last centimetres). The arm
+moving shakes the deck, so levelling is finished only with the arm at rest: the last pass starts
+once the arm has been at rest for ``ARM_SETTLE`` (counted from the end of its move: an arm that
+stopped during the first pass does not wait again), and its inclinometer reading is the one the
+deck is levelled to; that is the description's rule, and the only physical one.
+
+The arm pre-moves when that gains time (:func:`premove_gain`): the first pass hides up to its
+duration of the move, and the pre-move costs the part of ``ARM_SETTLE`` the pass does not hide
+and a stop ``PRE_LIFT`` above the band (the first cycle's return then starts from rest there,
+the short drop's rest-to-rest time, instead of blending the whole return into the pick line).
+This replaces a fixed 1 s threshold on the hidden time, an estimate of the same cost with no
+physical reason of its own. On the garden's floor (first pass ~0.6 s, levelling 0.76 s) the
+arm still waits: the overlap measured 2.48 s levelling + 0.42 s return against 0.76 + 2.10 s,
+0.04 s slower.
+``ex.report.stop_offsets[station]["arm_premove_s"]`` records the time the pre-move took."""
 from __future__ import annotations
 
 import math
@@ -31,7 +39,6 @@ FLOOR_SETTLE = 0.2  # [s] standing after the floor changes under the wheels
 LEVEL_PASSES = 2  # levelling moves (the second takes out what the first left)
 LEVEL_TIMEOUT = 60.0  # [s]
 PRE_LIFT = 0.03  # [m] the pre-move's target above the first pick's band (the pose estimate moves by levelling)
-PREMOVE_COST = 1.0  # [s] what pre-moving costs the first cycle: a stop above the pick line, ARM_SETTLE
 ARM_SETTLE = 0.2  # [s] the arm at rest before the last levelling pass reads the inclinometers
 ARM_TIMEOUT = 30.0  # [s]
 
@@ -73,41 +80,50 @@ def localise(ex, stop: Localize) -> bool:
     return True
 
 
-def premove_target(ex, pick: Pick) -> np.ndarray | None:
-    """The arm's joints (5,) ``PRE_LIFT`` above the top of the first pick's clearance band, from
+def premove_target(ex, pick: Pick, lift: float = PRE_LIFT) -> np.ndarray | None:
+    """The arm's joints (5,) ``lift`` [m] above the top of the first pick's clearance band, from
     the current pose estimate (deck at the nominal stroke); None when the arm does not reach it."""
     params = pick.parameters.cycle
     x, y, yaw = ex.belief
     T_base = pose_matrix(x, y, 0.0, yaw) @ ex.robot.platform.arm_base_matrix
     p = np.linalg.inv(T_base) @ np.array([*tool_target(pick.pose, params.pick_offset)[:3], 1.0])
     base_yaw = math.atan2(T_base[1, 0], T_base[0, 0])
-    q, ok = brick_joints(ex.robot.arm, [[p[0], p[1], p[2] + params.band + PRE_LIFT, pick.pose[3] - base_yaw]])
+    q, ok = brick_joints(ex.robot.arm, [[p[0], p[1], p[2] + params.band + lift, pick.pose[3] - base_yaw]])
     return q[0] if ok[0] else None
 
 
-def _premove(ex, pick: Pick | None, level_s: float) -> bool:
-    """Start the arm towards the first pick (module docstring) when the description allows it
-    and it gains: the part of the move the first levelling pass (``level_s`` [s]) hides must
-    outweigh ``PREMOVE_COST`` (stopping above the pick rather than blending into its line, and
-    settling before the last pass). True when the arm moves."""
+def premove_gain(t_move: float, level_s: float, t_drop: float) -> float:
+    """[s] what pre-moving saves (module docstring): a move of ``t_move`` [s] started with a first
+    levelling pass of ``level_s`` [s], its target ``t_drop`` [s] (rest to rest) above the band's
+    top. The pass hides min(t_move, level_s); ``ARM_SETTLE`` counts where the arm stops later
+    than ``ARM_SETTLE`` before the pass ends, the drop always."""
+    settle = min(ARM_SETTLE, max(0.0, t_move + ARM_SETTLE - level_s))
+    return min(t_move, level_s) - settle - t_drop
+
+
+def _premove(ex, pick: Pick | None, level_s: float) -> float | None:
+    """Start the arm towards the first pick (module docstring) when the description allows it,
+    the arm reaches the target and it gains (:func:`premove_gain`, the first pass taking
+    ``level_s`` [s]): the move's duration [s], or None when the arm stays."""
     if pick is None or not ex.robot.leveling.arm_may_move:
-        return False
-    q = premove_target(ex, pick)
-    if q is None:
-        return False
+        return None
+    q, q_top = premove_target(ex, pick), premove_target(ex, pick, 0.0)
+    if q is None or q_top is None:
+        return None
     arm = ex.robot.arm
-    sv, sa, sj = pick.parameters.cycle.transfer_scales
+    scales = pick.parameters.cycle.transfer_scales
+    sv, sa, sj = scales
     mc = ex.rig.mc
     here = mc.reference("arm")
-    t_move = float(leg_times(arm, here[None], q[None], (sv, sa, sj))[0])
-    if min(t_move, level_s) <= PREMOVE_COST:
-        return False
+    t_move, t_drop = leg_times(arm, np.stack([here, q]), np.stack([q, q_top]), scales)
+    if premove_gain(float(t_move), level_s, float(t_drop)) <= 0.0:
+        return None
     try:
-        mc.load_move("arm", q, v_max=arm.v_max * sv, a_max=arm.a_max * sa, j_max=arm.j_max * sj, sync="time")
+        t = mc.load_move("arm", q, v_max=arm.v_max * sv, a_max=arm.a_max * sa, j_max=arm.j_max * sj, sync="time")
     except WallbuilderError:
-        return False
+        return None
     mc.start("arm")
-    return True
+    return float(t)
 
 
 def set_up(ex, stop: Localize, level: Level | None, first_pick: Pick | None = None) -> np.ndarray | None:
@@ -127,13 +143,18 @@ def set_up(ex, stop: Localize, level: Level | None, first_pick: Pick | None = No
     geom = LevelingGeometry.from_spec(ex.robot.leveling)
     moving = False
     t_pre = plant.time
+    t_arm_end = t_pre  # [s] when the pre-move's reference comes to rest
     for k in range(LEVEL_PASSES):
         if moving and k == LEVEL_PASSES - 1:  # the last pass reads a deck the arm does not shake
+            t_wait = plant.time
             if ex.clock.wait("arm", ARM_TIMEOUT) is not Wait.DONE:
                 ex.fault("levelling", f"station {sid}: the arm's move to the first pick stopped", sid, control=True)
                 return None
-            ex.report.stop_offsets.setdefault(sid, {})["arm_premove_s"] = round(plant.time - t_pre, 3)
-            ex.clock.run_for(ARM_SETTLE)
+            # at rest since the end of its move when it stopped during the first pass, else since now
+            t_stop = plant.time if plant.time > t_wait else min(t_wait, t_arm_end)
+            ex.report.stop_offsets.setdefault(sid, {})["arm_premove_s"] = round(t_stop - t_pre, 3)
+            if t_stop + ARM_SETTLE > plant.time:
+                ex.clock.run_for(t_stop + ARM_SETTLE - plant.time)
             moving = False
         still = not mc.group("arm").busy
         incl = plant.read_inclinometers()
@@ -144,7 +165,10 @@ def set_up(ex, stop: Localize, level: Level | None, first_pick: Pick | None = No
             return None
         level_s = mc.load_move("leveling", target)
         if k == 0 and LEVEL_PASSES > 1:
-            moving = _premove(ex, first_pick, level_s)
+            t_move = _premove(ex, first_pick, level_s)
+            moving = t_move is not None
+            if moving:
+                t_arm_end = plant.time + t_move
         mc.start("leveling")
         if ex.clock.wait("leveling", LEVEL_TIMEOUT) is not Wait.DONE:
             ex.fault("levelling", f"station {sid}: levelling move stopped", sid, control=True)
