@@ -224,20 +224,26 @@ def last_stop_candidates(reach, poses, ref, world_at, admissible, n: int) -> np.
     """(M,) bool: the candidates that can be a plan's last stop: free, connected to the open
     site and admissible with every brick laid (the planner checks each stop in the world it
     leaves, and the last one leaves the finished walls)."""
-    from kbts.site_world import connected_to
-
     laid = np.ones(n, bool)
-    world = world_at(laid)
     used = np.flatnonzero(np.diff(reach.indptr) > 0)
     out = np.zeros(reach.shape[0], bool)
-    ok, _ = world.is_free_batch(poses[used], with_clearance=False)
-    sel = used[ok]
+    out[_stops_in(world_at(laid), laid, used, poses, ref, admissible)] = True
+    return out
+
+
+def _stops_in(world, laid: np.ndarray, cand: np.ndarray, poses, ref, admissible) -> np.ndarray:
+    """The candidates of ``cand`` the vehicle can stop at in ``world`` (the site with ``laid``
+    built): free of the built work, connected to the open site at ``ref`` and ``admissible``
+    (localisation, where given)."""
+    from kbts.site_world import connected_to
+
+    ok, _ = world.is_free_batch(poses[cand], with_clearance=False)
+    sel = cand[ok]
     if len(sel):
         sel = sel[connected_to(world, ref, poses[sel])]
     if len(sel) and admissible is not None:
         sel = sel[admissible(world, laid, sel)]
-    out[sel] = True
-    return out
+    return sel
 
 
 def check_sequence(lv, reach, poses, ref, world_at, admissible, seq: list[int], stop_ok=None):
@@ -356,7 +362,6 @@ def _lift_rows(layout, reach, poses, ref, world_at, admissible, cols: np.ndarray
     common part: with the lifts site-wide, every item of the lifts below), which each brick's
     own closure only makes harder (:mod:`kbts.station_bounds`); ``restrict`` then drops more pairs
     on the bricks with the largest closures (:func:`kbts.station_bounds.access_restricted`)."""
-    from kbts.site_world import connected_to
     from kbts.station_bounds import support_closure
 
     n = len(layout.bricks)
@@ -365,13 +370,7 @@ def _lift_rows(layout, reach, poses, ref, world_at, admissible, cols: np.ndarray
     rt = reach.T.tocsr()[cols]
     used = np.unique(rt.indices)
     if common.any() and len(used):
-        world = world_at(common)
-        ok, _ = world.is_free_batch(poses[used], with_clearance=False)
-        sel = used[ok]
-        if len(sel):
-            sel = sel[connected_to(world, ref, poses[sel])]
-        if len(sel) and admissible is not None:
-            sel = sel[admissible(world, common, sel)]
+        sel = _stops_in(world_at(common), common, used, poses, ref, admissible)
         good = np.zeros(reach.shape[0], np.float32)
         good[sel] = 1.0
         rt = rt.multiply(good[None, :]).tocsr()
