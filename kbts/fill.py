@@ -19,6 +19,8 @@ the grid fails, so the grid fill (numpy) dominates the cost.
 """
 from __future__ import annotations
 
+from bisect import bisect_left
+
 import numpy as np
 from numpy.lib.stride_tricks import sliding_window_view
 
@@ -110,6 +112,79 @@ _RESPLIT_CACHE: dict = {}
 _RESPLIT_CACHE_MAX = 20_000  # entries (each under a kilobyte: tens of joints); cleared when full
 
 
+class _Forbidden:
+    """The forbidden positions of one repair or relay, prepared once for its many
+    :func:`resplit` questions: ``arr`` (sorted [m]) and ``rch`` (each one's clearance, at most
+    ``q`` [m]) as arrays for the search, as Python lists for the memo's key and ``bisect``
+    (which finds the index ``np.searchsorted`` does, without numpy's call overhead on the
+    one-value look-ups the repair makes hundreds of thousands of times), and the standard
+    lengths ``std`` [m] with their key."""
+
+    __slots__ = ("arr", "rch", "lst", "rl", "std", "stdl", "stdkey", "q")
+
+    def __init__(self, forb, q: float, reach, std):
+        self.arr = np.asarray(forb, dtype=float)
+        self.rch = _reach(self.arr, q, reach)
+        self.lst = self.arr.tolist()
+        self.rl = self.rch.tolist()
+        self.std = np.asarray(std, dtype=float)
+        self.stdl = self.std.tolist()
+        self.stdkey = self.std.tobytes()
+        self.q = q
+
+
+def _trivial(x0: float, x1: float, n: int, pmin: float, pmax: float, j: float, ends):
+    """:func:`_resplit`'s answer where it needs no search (one piece, or a length n pieces
+    cannot fill): the empty split, None, or False where the search must run."""
+    total = x1 - x0
+    pa, pb = (pmin, pmin) if ends is None else ends
+    if n == 1:
+        return np.empty(0) if max(pa, pb) - EPS <= total <= pmax + EPS else None
+    if total < pa + pb + (n - 2) * pmin + (n - 1) * j - EPS or total > n * pmax + (n - 1) * j + EPS:
+        return None
+    return False
+
+
+def _resplit_memo(fb: _Forbidden, x0: float, x1: float, n: int, pmin: float, pmax: float, j: float,
+                  ends: tuple[float, float] | None = None, bans: tuple | None = None) -> np.ndarray | None:
+    """:func:`resplit` over prepared forbidden positions; the answer is the memo's own array
+    (callers only read it)."""
+    got = _trivial(x0, x1, n, pmin, pmax, j, ends)
+    if got is not False:
+        return got
+    lst = fb.lst
+    a = max(0, bisect_left(lst, x0) - 2)
+    b = min(len(lst), bisect_left(lst, x1) + 2)
+    key = (x0, x1, n, pmin, pmax, j, fb.q, tuple(lst[a:b]), tuple(fb.rl[a:b]), fb.stdkey, ends, bans)
+    hit = _RESPLIT_CACHE.get(key, False)
+    if hit is False:
+        if len(_RESPLIT_CACHE) >= _RESPLIT_CACHE_MAX:
+            _RESPLIT_CACHE.clear()
+        hit = _RESPLIT_CACHE[key] = _resplit(x0, x1, n, pmin, pmax, j, fb.arr[a:b], fb.q, fb.std, fb.rch[a:b],
+                                             ends, bans)
+    return hit
+
+
+def _cuts(x0: float, x1: float, ys, j: float, stdl: list[float]) -> int:
+    """Pieces of the split of ``[x0, x1]`` at joint centres ``ys`` [m] that are not within
+    TOL_STANDARD of a standard length ``stdl`` [m] (plain floats: as ``_standard`` counts them)."""
+    if not stdl:
+        return len(ys) + 1
+    h = j / 2
+    cuts = 0
+    s = x0
+    for y in ys.tolist():
+        e = y - h
+        ln = e - s
+        if not any(abs(ln - v) <= TOL_STANDARD for v in stdl):
+            cuts += 1
+        s = y + h
+    ln = x1 - s
+    if not any(abs(ln - v) <= TOL_STANDARD for v in stdl):
+        cuts += 1
+    return cuts
+
+
 def resplit(x0: float, x1: float, n: int, pmin: float, pmax: float, j: float,
             forb: np.ndarray, q: float, std: np.ndarray = np.empty(0),
             reach: np.ndarray | None = None, ends: tuple[float, float] | None = None,
@@ -120,17 +195,7 @@ def resplit(x0: float, x1: float, n: int, pmin: float, pmax: float, j: float,
     holds the arguments exactly and only the forbidden positions the answer can depend on
     (those from two before ``x0`` to two after ``x1``: :func:`_clear` looks no further), so a
     cached answer is the very one a fresh call gives."""
-    forb = np.asarray(forb, dtype=float)
-    rch = _reach(forb, q, reach)
-    a = max(0, int(np.searchsorted(forb, x0)) - 2)
-    b = min(len(forb), int(np.searchsorted(forb, x1)) + 2)
-    fl, rl = forb[a:b], rch[a:b]
-    key = (x0, x1, n, pmin, pmax, j, q, fl.tobytes(), rl.tobytes(), np.asarray(std, dtype=float).tobytes(), ends, bans)
-    hit = _RESPLIT_CACHE.get(key, False)
-    if hit is False:
-        if len(_RESPLIT_CACHE) >= _RESPLIT_CACHE_MAX:
-            _RESPLIT_CACHE.clear()
-        hit = _RESPLIT_CACHE[key] = _resplit(x0, x1, n, pmin, pmax, j, fl, q, std, rl, ends, bans)
+    hit = _resplit_memo(_Forbidden(forb, q, reach, std), x0, x1, n, pmin, pmax, j, ends, bans)
     return None if hit is None else hit.copy()
 
 
@@ -236,6 +301,7 @@ def repair(starts, ends, elems, bounds, repair_elem, forb, q, j, max_iter: int =
     breaks that no window could fix."""
     unresolved: list[float] = []
     pmin, pmax = bounds[repair_elem]
+    fb = _Forbidden(forb, q, reach, std)
     skip_upto = -np.inf
     for _ in range(max_iter):
         viol = [v for v in violations(starts, ends, elems, bounds, forb, q, j, reach) if starts[v[0]] > skip_upto]
@@ -251,11 +317,11 @@ def repair(starts, ends, elems, bounds, repair_elem, forb, q, j, max_iter: int =
             for n in (wcount, wcount + 1, wcount - 1, wcount + 2):
                 if n < 1:
                     continue
-                ys = resplit(starts[w0], ends[w1], n, pmin, pmax, j, forb, q, std, reach)
+                x0, x1 = float(starts[w0]), float(ends[w1])
+                ys = _resplit_memo(fb, x0, x1, n, pmin, pmax, j)
                 if ys is None:
                     continue
-                bounds_ = np.concatenate(([starts[w0]], ys + j / 2)), np.concatenate((ys - j / 2, [ends[w1]]))
-                cuts = int(np.sum(1.0 - _standard(bounds_[1] - bounds_[0], std)))
+                cuts = _cuts(x0, x1, ys, j, fb.stdl)
                 if best is None or cuts < best[0]:
                     best = (cuts, n, ys)
                     if cuts == 0:
@@ -329,8 +395,9 @@ def relay(a: float, b: float, pmin: float, ends: tuple[float, float], pmax: floa
     phase of a whole course between two fixed faces, the whole segment can."""
     n0 = max(1, int(np.ceil((b - a + j) / (pmax + j) - 1e-9)))
     best = None
+    fb = _Forbidden(forb, q, reach, std)
     for n in range(n0, n0 + RELAY_SPARE + 1):
-        ys = resplit(a, b, n, pmin, pmax, j, forb, q, std, reach, ends=ends, bans=bans)
+        ys = _resplit_memo(fb, a, b, n, pmin, pmax, j, ends, bans)
         if ys is None:
             continue
         st = np.concatenate(([a], ys + j / 2))
