@@ -22,7 +22,7 @@ from __future__ import annotations
 from bisect import bisect_left
 
 import numpy as np
-from numpy.lib.stride_tricks import sliding_window_view
+from numpy.lib.stride_tricks import as_strided
 
 from kbts.bond import CoursePattern, grid_joints
 
@@ -199,6 +199,24 @@ def resplit(x0: float, x1: float, n: int, pmin: float, pmax: float, j: float,
     return None if hit is None else hit.copy()
 
 
+_OFFSETS: dict = {}
+
+
+def _offsets(lo_k: int, hi_k: int, j: float, pmax: float, std: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The repair lattice's piece steps ``lo_k..hi_k`` [lattice units] and each one's score bonus
+    (length and standard-unit preference), memoised: a handful of (bounds, joint, std) occur."""
+    std = np.asarray(std, dtype=float)
+    key = (lo_k, hi_k, j, pmax, std.tobytes())
+    got = _OFFSETS.get(key)
+    if got is None:
+        if len(_OFFSETS) >= 256:
+            _OFFSETS.clear()
+        offs = np.arange(lo_k, hi_k + 1)
+        bonus = W_LENGTH * (offs * RES - j) / pmax + W_STANDARD * _standard(offs * RES - j, std)
+        got = _OFFSETS[key] = (offs, bonus)
+    return got
+
+
 def _resplit(x0: float, x1: float, n: int, pmin: float, pmax: float, j: float,
              forb: np.ndarray, q: float, std: np.ndarray = np.empty(0),
              reach: np.ndarray | None = None, ends: tuple[float, float] | None = None,
@@ -237,19 +255,24 @@ def _resplit(x0: float, x1: float, n: int, pmin: float, pmax: float, j: float,
         ok_first &= ~((first_len > ban_a[0] + EPS) & (first_len < ban_a[1] - EPS))
     V = np.where(ok_first, score + W_LENGTH * first_len / pmax + W_STANDARD * _standard(first_len, std),
                  -np.inf)
+    if m and not np.isfinite(V).any():
+        return None  # no first joint has a place: every later V, and the final score, stay -inf
     back = []
-    offs = np.arange(lo_k, hi_k + 1)
-    bonus = W_LENGTH * (offs * RES - j) / pmax + W_STANDARD * _standard(offs * RES - j, std)
+    offs, bonus = _offsets(lo_k, hi_k, j, pmax, std)
+    width = hi_k - lo_k + 1
     for _ in range(n - 2):
         padded = np.concatenate((np.full(hi_k, -np.inf), V))
         # candidate predecessor of x at x - off: padded index x + hi_k - off
-        win = sliding_window_view(padded, hi_k - lo_k + 1)[: m]  # win[x, t] = padded[x + t]
+        stride = padded.strides[0]  # win[x, t] = padded[x + t] (sliding_window_view's, without its checks)
+        win = as_strided(padded, shape=(m, width), strides=(stride, stride), writeable=False)
         # t = hi_k - off  -> off = hi_k - t
         cand = win[:, ::-1] + bonus[None, :]  # column i <-> off = lo_k + i
         best = np.argmax(cand, axis=1)
         val = cand[np.arange(m), best]
         back.append(np.arange(m) - offs[best])
         V = score + val
+        if not np.isfinite(val).any():
+            return None  # as above: no joint of this rank has a place
     last_len = x1 - (X + j / 2)
     ok_last = (last_len >= pb - EPS) & (last_len <= pmax + EPS)
     if ban_b is not None:
