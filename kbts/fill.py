@@ -333,8 +333,12 @@ def repair(starts, ends, elems, bounds, repair_elem, forb, q, j, max_iter: int =
         i0, i1 = viol[0]
         npieces = len(starts)
         done = False
+        tried = set()  # windows clipped at the segment's ends repeat: the same window fails the same way
         for gl, gr in GROWTH:
             w0, w1 = max(0, i0 - gl), min(npieces - 1, i1 + gr)
+            if (w0, w1) in tried:
+                continue
+            tried.add((w0, w1))
             wcount = w1 - w0 + 1
             best = None
             for n in (wcount, wcount + 1, wcount - 1, wcount + 2):
