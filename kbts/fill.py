@@ -260,18 +260,25 @@ def _resplit(x0: float, x1: float, n: int, pmin: float, pmax: float, j: float,
     back = []
     offs, bonus = _offsets(lo_k, hi_k, j, pmax, std)
     width = hi_k - lo_k + 1
+    # only the lattice points a joint may take (finite score, often a tenth of them) are searched:
+    # elsewhere V is -inf whatever the predecessor, and no best split's back pointers pass there
+    live = np.flatnonzero(np.isfinite(score))
+    rank = np.arange(len(live))
     for _ in range(n - 2):
         padded = np.concatenate((np.full(hi_k, -np.inf), V))
         # candidate predecessor of x at x - off: padded index x + hi_k - off
         stride = padded.strides[0]  # win[x, t] = padded[x + t] (sliding_window_view's, without its checks)
         win = as_strided(padded, shape=(m, width), strides=(stride, stride), writeable=False)
         # t = hi_k - off  -> off = hi_k - t
-        cand = win[:, ::-1] + bonus[None, :]  # column i <-> off = lo_k + i
+        cand = win[live, ::-1] + bonus[None, :]  # column i <-> off = lo_k + i
         best = np.argmax(cand, axis=1)
-        val = cand[np.arange(m), best]
-        back.append(np.arange(m) - offs[best])
+        val = np.full(m, -np.inf)
+        val[live] = cand[rank, best]
+        bk = np.zeros(m, dtype=np.int64)
+        bk[live] = live - offs[best]
+        back.append(bk)
         V = score + val
-        if not np.isfinite(val).any():
+        if not np.isfinite(V).any():
             return None  # as above: no joint of this rank has a place
     last_len = x1 - (X + j / 2)
     ok_last = (last_len >= pb - EPS) & (last_len <= pmax + EPS)
