@@ -28,3 +28,22 @@ def test_memoised_resplit_is_a_fresh_search(x0, span, n, forb, q, reach, std):
         assert (got is None) == (fresh is None)
         if fresh is not None:
             assert np.array_equal(got, fresh)
+
+
+@settings(max_examples=100, deadline=None)
+@given(x0=st.floats(-2.0, 2.0), gaps=st.lists(st.floats(0.03, 0.3), min_size=1, max_size=8), std=st.booleans(),
+       snap=st.booleans())
+def test_plain_float_cut_count_is_the_arrays(x0, gaps, std, snap):
+    """The repair counts cuts on plain floats (:func:`kbts.fill._cuts`): the same count as the
+    array form (pieces not within TOL_STANDARD of a standard length), also for pieces at a
+    standard length and just off it."""
+    s = np.array([0.215, 0.1025, 0.15875]) if std else np.empty(0)
+    j = 0.01
+    if snap and std:
+        gaps = [s[i % 3] + (0.0009 if i % 2 else -0.0011) for i in range(len(gaps))]
+    x1 = x0 + sum(gaps) + j * (len(gaps) - 1)
+    ys = x0 + np.cumsum(np.asarray(gaps[:-1]) + j) - j / 2
+    st_ = np.concatenate(([x0], ys + j / 2))
+    en = np.concatenate((ys - j / 2, [x1]))
+    want = int(np.sum(1.0 - fill._standard(en - st_, s)))
+    assert fill._cuts(x0, x1, ys, j, s.tolist()) == want
