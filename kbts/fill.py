@@ -14,8 +14,12 @@ A repair re-splits a small window of adjacent pieces into n pieces by dynamic pr
 1 mm lattice of joint positions (Viterbi over joints: each joint must keep ``q`` from every
 forbidden position, each piece must lie within its length bounds; among the feasible splits the
 one with the largest clearance from forbidden positions and the longest pieces wins). No library
-does this masonry-specific search, hence our own; it only runs at the handful of places where
-the grid fails, so the grid fill (numpy) dominates the cost.
+does this masonry-specific search, hence our own. In header bond (perpends every 112.5 mm, each
+forbidding a lap either side) the grid fails often and the repair asks hundreds of thousands of
+window questions per plan: they are memoised (:func:`resplit`), the trivial ones answered without
+the search, the search itself restricted to the lattice points a joint may take and left as soon
+as no joint of a rank has one, and the per-question bookkeeping done on plain floats (``bisect``
+on lists) rather than numpy calls on arrays of a few values.
 """
 from __future__ import annotations
 
