@@ -14,13 +14,19 @@ A repair re-splits a small window of adjacent pieces into n pieces by dynamic pr
 1 mm lattice of joint positions (Viterbi over joints: each joint must keep ``q`` from every
 forbidden position, each piece must lie within its length bounds; among the feasible splits the
 one with the largest clearance from forbidden positions and the longest pieces wins). No library
-does this masonry-specific search, hence our own; it only runs at the handful of places where
-the grid fails, so the grid fill (numpy) dominates the cost.
+does this masonry-specific search, hence our own. In header bond (perpends every 112.5 mm, each
+forbidding a lap either side) the grid fails often and the repair asks hundreds of thousands of
+window questions per plan: they are memoised (:func:`resplit`), the trivial ones answered without
+the search, the search itself restricted to the lattice points a joint may take and left as soon
+as no joint of a rank has one, and the per-question bookkeeping done on plain floats (``bisect``
+on lists) rather than numpy calls on arrays of a few values.
 """
 from __future__ import annotations
 
+from bisect import bisect_left
+
 import numpy as np
-from numpy.lib.stride_tricks import sliding_window_view
+from numpy.lib.stride_tricks import as_strided
 
 from kbts.bond import CoursePattern, grid_joints
 
@@ -110,6 +116,79 @@ _RESPLIT_CACHE: dict = {}
 _RESPLIT_CACHE_MAX = 20_000  # entries (each under a kilobyte: tens of joints); cleared when full
 
 
+class _Forbidden:
+    """The forbidden positions of one repair or relay, prepared once for its many
+    :func:`resplit` questions: ``arr`` (sorted [m]) and ``rch`` (each one's clearance, at most
+    ``q`` [m]) as arrays for the search, as Python lists for the memo's key and ``bisect``
+    (which finds the index ``np.searchsorted`` does, without numpy's call overhead on the
+    one-value look-ups the repair makes hundreds of thousands of times), and the standard
+    lengths ``std`` [m] with their key."""
+
+    __slots__ = ("arr", "rch", "lst", "rl", "std", "stdl", "stdkey", "q")
+
+    def __init__(self, forb, q: float, reach, std):
+        self.arr = np.asarray(forb, dtype=float)
+        self.rch = _reach(self.arr, q, reach)
+        self.lst = self.arr.tolist()
+        self.rl = self.rch.tolist()
+        self.std = np.asarray(std, dtype=float)
+        self.stdl = self.std.tolist()
+        self.stdkey = self.std.tobytes()
+        self.q = q
+
+
+def _trivial(x0: float, x1: float, n: int, pmin: float, pmax: float, j: float, ends):
+    """:func:`_resplit`'s answer where it needs no search (one piece, or a length n pieces
+    cannot fill): the empty split, None, or False where the search must run."""
+    total = x1 - x0
+    pa, pb = (pmin, pmin) if ends is None else ends
+    if n == 1:
+        return np.empty(0) if max(pa, pb) - EPS <= total <= pmax + EPS else None
+    if total < pa + pb + (n - 2) * pmin + (n - 1) * j - EPS or total > n * pmax + (n - 1) * j + EPS:
+        return None
+    return False
+
+
+def _resplit_memo(fb: _Forbidden, x0: float, x1: float, n: int, pmin: float, pmax: float, j: float,
+                  ends: tuple[float, float] | None = None, bans: tuple | None = None) -> np.ndarray | None:
+    """:func:`resplit` over prepared forbidden positions; the answer is the memo's own array
+    (callers only read it)."""
+    got = _trivial(x0, x1, n, pmin, pmax, j, ends)
+    if got is not False:
+        return got
+    lst = fb.lst
+    a = max(0, bisect_left(lst, x0) - 2)
+    b = min(len(lst), bisect_left(lst, x1) + 2)
+    key = (x0, x1, n, pmin, pmax, j, fb.q, tuple(lst[a:b]), tuple(fb.rl[a:b]), fb.stdkey, ends, bans)
+    hit = _RESPLIT_CACHE.get(key, False)
+    if hit is False:
+        if len(_RESPLIT_CACHE) >= _RESPLIT_CACHE_MAX:
+            _RESPLIT_CACHE.clear()
+        hit = _RESPLIT_CACHE[key] = _resplit(x0, x1, n, pmin, pmax, j, fb.arr[a:b], fb.q, fb.std, fb.rch[a:b],
+                                             ends, bans)
+    return hit
+
+
+def _cuts(x0: float, x1: float, ys, j: float, stdl: list[float]) -> int:
+    """Pieces of the split of ``[x0, x1]`` at joint centres ``ys`` [m] that are not within
+    TOL_STANDARD of a standard length ``stdl`` [m] (plain floats: as ``_standard`` counts them)."""
+    if not stdl:
+        return len(ys) + 1
+    h = j / 2
+    cuts = 0
+    s = x0
+    for y in ys.tolist():
+        e = y - h
+        ln = e - s
+        if not any(abs(ln - v) <= TOL_STANDARD for v in stdl):
+            cuts += 1
+        s = y + h
+    ln = x1 - s
+    if not any(abs(ln - v) <= TOL_STANDARD for v in stdl):
+        cuts += 1
+    return cuts
+
+
 def resplit(x0: float, x1: float, n: int, pmin: float, pmax: float, j: float,
             forb: np.ndarray, q: float, std: np.ndarray = np.empty(0),
             reach: np.ndarray | None = None, ends: tuple[float, float] | None = None,
@@ -120,18 +199,26 @@ def resplit(x0: float, x1: float, n: int, pmin: float, pmax: float, j: float,
     holds the arguments exactly and only the forbidden positions the answer can depend on
     (those from two before ``x0`` to two after ``x1``: :func:`_clear` looks no further), so a
     cached answer is the very one a fresh call gives."""
-    forb = np.asarray(forb, dtype=float)
-    rch = _reach(forb, q, reach)
-    a = max(0, int(np.searchsorted(forb, x0)) - 2)
-    b = min(len(forb), int(np.searchsorted(forb, x1)) + 2)
-    fl, rl = forb[a:b], rch[a:b]
-    key = (x0, x1, n, pmin, pmax, j, q, fl.tobytes(), rl.tobytes(), np.asarray(std, dtype=float).tobytes(), ends, bans)
-    hit = _RESPLIT_CACHE.get(key, False)
-    if hit is False:
-        if len(_RESPLIT_CACHE) >= _RESPLIT_CACHE_MAX:
-            _RESPLIT_CACHE.clear()
-        hit = _RESPLIT_CACHE[key] = _resplit(x0, x1, n, pmin, pmax, j, fl, q, std, rl, ends, bans)
+    hit = _resplit_memo(_Forbidden(forb, q, reach, std), x0, x1, n, pmin, pmax, j, ends, bans)
     return None if hit is None else hit.copy()
+
+
+_OFFSETS: dict = {}
+
+
+def _offsets(lo_k: int, hi_k: int, j: float, pmax: float, std: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The repair lattice's piece steps ``lo_k..hi_k`` [lattice units] and each one's score bonus
+    (length and standard-unit preference), memoised: a handful of (bounds, joint, std) occur."""
+    std = np.asarray(std, dtype=float)
+    key = (lo_k, hi_k, j, pmax, std.tobytes())
+    got = _OFFSETS.get(key)
+    if got is None:
+        if len(_OFFSETS) >= 256:
+            _OFFSETS.clear()
+        offs = np.arange(lo_k, hi_k + 1)
+        bonus = W_LENGTH * (offs * RES - j) / pmax + W_STANDARD * _standard(offs * RES - j, std)
+        got = _OFFSETS[key] = (offs, bonus)
+    return got
 
 
 def _resplit(x0: float, x1: float, n: int, pmin: float, pmax: float, j: float,
@@ -172,19 +259,31 @@ def _resplit(x0: float, x1: float, n: int, pmin: float, pmax: float, j: float,
         ok_first &= ~((first_len > ban_a[0] + EPS) & (first_len < ban_a[1] - EPS))
     V = np.where(ok_first, score + W_LENGTH * first_len / pmax + W_STANDARD * _standard(first_len, std),
                  -np.inf)
+    if m and not np.isfinite(V).any():
+        return None  # no first joint has a place: every later V, and the final score, stay -inf
     back = []
-    offs = np.arange(lo_k, hi_k + 1)
-    bonus = W_LENGTH * (offs * RES - j) / pmax + W_STANDARD * _standard(offs * RES - j, std)
+    offs, bonus = _offsets(lo_k, hi_k, j, pmax, std)
+    width = hi_k - lo_k + 1
+    # only the lattice points a joint may take (finite score, often a tenth of them) are searched:
+    # elsewhere V is -inf whatever the predecessor, and no best split's back pointers pass there
+    live = np.flatnonzero(np.isfinite(score))
+    rank = np.arange(len(live))
     for _ in range(n - 2):
         padded = np.concatenate((np.full(hi_k, -np.inf), V))
         # candidate predecessor of x at x - off: padded index x + hi_k - off
-        win = sliding_window_view(padded, hi_k - lo_k + 1)[: m]  # win[x, t] = padded[x + t]
+        stride = padded.strides[0]  # win[x, t] = padded[x + t] (sliding_window_view's, without its checks)
+        win = as_strided(padded, shape=(m, width), strides=(stride, stride), writeable=False)
         # t = hi_k - off  -> off = hi_k - t
-        cand = win[:, ::-1] + bonus[None, :]  # column i <-> off = lo_k + i
+        cand = win[live, ::-1] + bonus[None, :]  # column i <-> off = lo_k + i
         best = np.argmax(cand, axis=1)
-        val = cand[np.arange(m), best]
-        back.append(np.arange(m) - offs[best])
+        val = np.full(m, -np.inf)
+        val[live] = cand[rank, best]
+        bk = np.zeros(m, dtype=np.int64)
+        bk[live] = live - offs[best]
+        back.append(bk)
         V = score + val
+        if not np.isfinite(V).any():
+            return None  # as above: no joint of this rank has a place
     last_len = x1 - (X + j / 2)
     ok_last = (last_len >= pb - EPS) & (last_len <= pmax + EPS)
     if ban_b is not None:
@@ -236,6 +335,7 @@ def repair(starts, ends, elems, bounds, repair_elem, forb, q, j, max_iter: int =
     breaks that no window could fix."""
     unresolved: list[float] = []
     pmin, pmax = bounds[repair_elem]
+    fb = _Forbidden(forb, q, reach, std)
     skip_upto = -np.inf
     for _ in range(max_iter):
         viol = [v for v in violations(starts, ends, elems, bounds, forb, q, j, reach) if starts[v[0]] > skip_upto]
@@ -244,18 +344,22 @@ def repair(starts, ends, elems, bounds, repair_elem, forb, q, j, max_iter: int =
         i0, i1 = viol[0]
         npieces = len(starts)
         done = False
+        tried = set()  # windows clipped at the segment's ends repeat: the same window fails the same way
         for gl, gr in GROWTH:
             w0, w1 = max(0, i0 - gl), min(npieces - 1, i1 + gr)
+            if (w0, w1) in tried:
+                continue
+            tried.add((w0, w1))
             wcount = w1 - w0 + 1
             best = None
             for n in (wcount, wcount + 1, wcount - 1, wcount + 2):
                 if n < 1:
                     continue
-                ys = resplit(starts[w0], ends[w1], n, pmin, pmax, j, forb, q, std, reach)
+                x0, x1 = float(starts[w0]), float(ends[w1])
+                ys = _resplit_memo(fb, x0, x1, n, pmin, pmax, j)
                 if ys is None:
                     continue
-                bounds_ = np.concatenate(([starts[w0]], ys + j / 2)), np.concatenate((ys - j / 2, [ends[w1]]))
-                cuts = int(np.sum(1.0 - _standard(bounds_[1] - bounds_[0], std)))
+                cuts = _cuts(x0, x1, ys, j, fb.stdl)
                 if best is None or cuts < best[0]:
                     best = (cuts, n, ys)
                     if cuts == 0:
@@ -329,8 +433,9 @@ def relay(a: float, b: float, pmin: float, ends: tuple[float, float], pmax: floa
     phase of a whole course between two fixed faces, the whole segment can."""
     n0 = max(1, int(np.ceil((b - a + j) / (pmax + j) - 1e-9)))
     best = None
+    fb = _Forbidden(forb, q, reach, std)
     for n in range(n0, n0 + RELAY_SPARE + 1):
-        ys = resplit(a, b, n, pmin, pmax, j, forb, q, std, reach, ends=ends, bans=bans)
+        ys = _resplit_memo(fb, a, b, n, pmin, pmax, j, ends, bans)
         if ys is None:
             continue
         st = np.concatenate(([a], ys + j / 2))
