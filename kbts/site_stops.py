@@ -16,6 +16,7 @@ from kbts.site_localization import MIN_REFLECTORS, post_candidates, propose_post
 from kbts.site_types import SiteError
 from kbts.site_world import wall_occluders
 from kbts.station_bounds import access_restricted, lift_cover_bound
+from kbts.station_cycles import reseat_stops
 from kbts.station_search import optimise_stations
 from kbts.station_lifts import lift_scope, plan_by_lifts
 from kbts.stations import _plan_stations, cover_lower_bound
@@ -87,8 +88,9 @@ def _unlocalisable(ctx: SiteContext, exc: SiteError) -> SiteError:
 
 
 def choose_stops(ctx: SiteContext, sb: StopBound) -> StopChoice:
-    """Stations (greedy, then the search); ``sb`` updated where the lift order falls back or
-    the build-order MILP raises the bound."""
+    """Stations (greedy, then the search, then each stop at the candidate nearby with the
+    shortest cycles: :func:`kbts.station_cycles.reseat_stops`, rule ``station-shortest-cycles``);
+    ``sb`` updated where the lift order falls back or the build-order MILP raises the bound."""
     layout, opts, reach, cands = ctx.layout, ctx.opts, ctx.reach, ctx.cands
     t0 = ctx.clock()
     trace: list = []
@@ -118,6 +120,9 @@ def choose_stops(ctx: SiteContext, sb: StopBound) -> StopChoice:
     else:
         best, tried = greedy, 0
     ctx.lap("optimise", t0)
+    t0 = ctx.clock()  # among stop sets of this count, the stations with the shortest cycles (issue 18 §3)
+    seq, cycles = reseat_stops(ctx, best[0], best[1])
+    ctx.lap("station_cycles", t0)
     if info.get("order_bound", 0) > sb.lower:  # the build-order MILP of a small site (kbts.station_order)
         sb.lower, sb.bound_how = info["order_bound"], info["order_bound_by"]
     if info["time_capped"]:
@@ -127,7 +132,8 @@ def choose_stops(ctx: SiteContext, sb: StopBound) -> StopChoice:
     search = {"greedy_stations": len(greedy[0]), "stations": len(best[0]), "repairs_tried": tried,
               "eliminated": info["eliminated"], "elimination_tries": info["elimination_tries"],
               "time_capped": info["time_capped"], "rollouts": info.get("rollouts", 0), "lift_scope": lift_scope(sb.lay),
-              "lower_bound": sb.lower, "lower_bound_by": sb.bound_how, "wall_over_stretch": sb.lower_stretch}
+              "lower_bound": sb.lower, "lower_bound_by": sb.bound_how, "wall_over_stretch": sb.lower_stretch,
+              "station_cycles": cycles}
     log.info("stations: greedy %d, after the search %d (%d repairs), lower bound %d (%s)",
              len(greedy[0]), len(best[0]), tried, sb.lower, sb.bound_how)
-    return StopChoice(best[0], best[1], best[2], search)
+    return StopChoice(seq, best[1], best[2], search)
