@@ -1,0 +1,89 @@
+"""Rule ``station-shortest-cycles`` (issue 18 §3, :mod:`kbts.station_cycles`): among stop sets
+of the search's count, the stations with the shortest estimated cycles; the stop count and what
+each stop lays never change, and the plan names the rule."""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import kbts.site_stops as site_stops
+import kbts.station_cycles as sc
+from kbts.catalog import Catalog
+from kbts.layout import layout_plan
+from kbts.site import plan_site_work
+from kbts.site_context import site_context, site_world
+from kbts.site_options import SiteOptions
+from kbts.site_stops import choose_stops, stop_bound
+from kbts.spec import check_plan, parse_plan
+from motion.robot import load_robot
+
+CAT = Catalog.from_seed()
+ROBOT = load_robot()
+GARDEN = Path(__file__).resolve().parents[2] / "data" / "walls" / "garden-wall.json"
+
+
+def _garden():
+    plan = parse_plan(json.loads(GARDEN.read_text()))
+    check_plan(plan, CAT)
+    return plan, layout_plan(plan, CAT)
+
+
+def _stops(plan, layout, reseat=True, monkeypatch=None):
+    """(ctx, the bound, StopChoice) of the garden's stops, the rule on or off."""
+    ctx = site_world(plan, layout, CAT, ROBOT, SiteOptions())
+    site_context(ctx)
+    sb = stop_bound(ctx)
+    if not reseat:
+        monkeypatch.setattr(site_stops, "reseat_stops", lambda ctx_, seq, sets: (list(seq), {}))
+    return ctx, sb, choose_stops(ctx, sb)
+
+
+@pytest.fixture(scope="module")
+def garden():
+    return _garden()
+
+
+def test_the_faster_of_two_equal_count_stop_sets_is_chosen_and_named(garden, monkeypatch):
+    plan, layout = garden
+    ctx, sb, on = _stops(plan, layout)
+    rec = on.search["station_cycles"]
+    assert rec["rule"] == sc.RULE_STATION == "station-shortest-cycles"
+    with monkeypatch.context() as m:
+        _, _, off = _stops(plan, layout, reseat=False, monkeypatch=m)
+    # the same count (the search's, here the bound) and the same bricks at every stop
+    assert len(on.seq) == len(off.seq) == sb.lower
+    assert all(np.array_equal(a, b) for a, b in zip(on.sets, off.sets))
+    assert on.seq != off.seq and rec["moved"] >= 1
+    # the chosen stop set is faster by the estimate, stop by stop, and the record says by how much
+    t_on = [sc.station_cycles(ctx, c, np.asarray(s)) for c, s in zip(on.seq, on.sets)]
+    t_off = [sc.station_cycles(ctx, c, np.asarray(s)) for c, s in zip(off.seq, off.sets)]
+    assert all(a <= b + 1e-9 for a, b in zip(t_on, t_off)) and sum(t_on) < (1 - sc.RESEAT_MIN_GAIN) * sum(t_off)
+    assert rec["estimated_cycles_s"][0] == pytest.approx(sum(t_off), abs=0.1)
+    assert rec["estimated_cycles_s"][1] == pytest.approx(sum(t_on), abs=0.1)
+    # every moved stop reaches its bricks and localises on arrival
+    stop_of = np.full(ctx.n, len(on.sets))
+    for k, s in enumerate(on.sets):
+        stop_of[s] = k
+    for k, (c, s) in enumerate(zip(on.seq, on.sets)):
+        assert ctx.reach[c].toarray()[0][s].all()
+        if ctx.adm is not None:
+            laid = stop_of < k
+            assert ctx.adm(ctx.world_at(laid), laid, np.array([c]))[0]
+
+
+def test_no_stop_moves_without_alternatives_and_the_plan_names_the_rule(garden, monkeypatch):
+    plan, layout = garden
+    sp = plan_site_work(plan, layout, CAT, ROBOT)
+    rec = sp.search["station_cycles"]
+    assert rec["rule"] == "station-shortest-cycles" and len(rec["stops"]) == rec["moved"]
+    poses = {(round(s.x, 3), round(s.y, 3), round(s.yaw, 3)) for s in sp.stations}
+    assert all(tuple(m["to"]) in poses for m in rec["stops"])  # the plan's stations are the moved ones
+    assert len(sp.stations) == sp.lower_bound
+    monkeypatch.setattr(sc, "RESEAT_RADIUS", 0.0)  # no candidate nearby: the stops stay
+    ctx, _, choice = _stops(plan, layout)
+    assert choice.search["station_cycles"]["moved"] == 0
+    est = choice.search["station_cycles"]["estimated_cycles_s"]
+    assert est[0] == pytest.approx(est[1])
