@@ -13,7 +13,9 @@ candidate nearby (same wall and heading, within ``RESEAT_RADIUS``) whose summed 
 for those bricks are shorter: the estimate the pallet spots and the mounts are chosen by
 (:class:`kbts.applicator.StationEstimate`, transfers per brick from the pallet spot
 :func:`kbts.pallet_place._place_pallet` would take there, over the mounts clear of the masonry,
-:func:`kbts.applicator_body.mount_clearance`), times the stop's bricks. The new candidate must
+:func:`kbts.applicator_body.mount_clearance`), times the stop's bricks: the three transfers are
+the part of a cycle the station changes (the lines, the grip, the mortar pass and the placement
+are the same from any station). The new candidate must
 keep every rule the stop kept: it reaches every brick of the stop; in the world as built up to
 and including the stop (the most built one the vehicle meets there: freedom and access are
 monotone in it) it is free and connected to the open site (it drives in and out); and it
