@@ -9,7 +9,7 @@ left, and the slew between pallet, applicator and wall grows (measured on the ga
 at 0.25 m: the planner's estimate 8.12 -> 7.30 s of transfers a brick).
 
 :func:`reseat_stops` keeps the chosen sequence and what every stop lays, and moves a stop to a
-candidate nearby (same wall and heading, within ``RESEAT_RADIUS``) whose summed estimated cycles
+candidate nearby (its wall's, any heading, within ``RESEAT_RADIUS``) whose summed estimated cycles
 for those bricks are shorter: the estimate the pallet spots and the mounts are chosen by
 (:class:`kbts.applicator.StationEstimate`, transfers per brick from the pallet spot
 :func:`kbts.pallet_place._place_pallet` would take there, over the mounts clear of the masonry,
@@ -41,8 +41,8 @@ from kbts.stack import slot_poses
 log = logging.getLogger(__name__)
 
 RULE_STATION = "station-shortest-cycles"
-RESEAT_RADIUS = 0.45  # [m] alternatives of a stop: candidates of its wall and heading this close (the other gaps, a step along)
-ANY_HEADING = True
+# [m] a stop's alternatives: its wall's candidates this close, any heading (the other gaps, a step along)
+RESEAT_RADIUS = 0.45
 RESEAT_MIN_GAIN = 0.01  # a stop moves for at least this share of its summed cycle estimate
 
 
@@ -77,10 +77,10 @@ def station_cycles(ctx, cand: int, bricks: np.ndarray) -> float:
 
 
 def _alternatives(ctx, cand: int) -> np.ndarray:
-    """Candidates of ``cand``'s wall and heading within ``RESEAT_RADIUS`` of it (not itself)."""
-    poses, wall = ctx.cands.poses, ctx.cands.wall
-    m = np.flatnonzero((wall == wall[cand]) & (ANY_HEADING | (np.abs(np.remainder(poses[:, 2] - poses[cand, 2] + math.pi,
-                                                                     2 * math.pi) - math.pi) < 1e-6)))
+    """Candidates of ``cand``'s wall (any heading) within ``RESEAT_RADIUS`` of it, nearest first
+    (not itself)."""
+    poses = ctx.cands.poses
+    m = np.flatnonzero(ctx.cands.wall == ctx.cands.wall[cand])
     d = np.hypot(poses[m, 0] - poses[cand, 0], poses[m, 1] - poses[cand, 1])
     keep = (d <= RESEAT_RADIUS + 1e-9) & (m != cand)
     return m[keep][np.argsort(d[keep], kind="stable")]
