@@ -43,7 +43,11 @@ the plan (:mod:`kbts.site_build`, §6-7), then the arm check and its repair roun
    (:mod:`kbts.station_search`: stop elimination, exact per try, a large-neighbourhood
    search, rollouts over the unbuilding; on small sites the build-order MILP of
    :mod:`kbts.station_order`, whose bound raises the site's when higher), bounded by a work budget (``options.optimise_repairs``: the same stations on any
-   machine) with ``options.optimise_seconds`` only a safety cap, warned about when hit.
+   machine) with ``options.optimise_seconds`` only a safety cap, warned about when hit. Of the
+   stop sets with the search's count, each stop at the nearby candidate (its wall's) with the
+   shortest estimated transfers for its bricks (rule ``station-shortest-cycles``,
+   :mod:`kbts.station_cycles`; ``station_search.station_cycles`` in the output); should those
+   stations need a collision-repair stop the search's own do not, the search's are kept.
 5. **Pallets** (``"auto"``): when a stop needs bricks of a type and no pallet of that type with
    bricks left is reachable, a full pallet is put beside the vehicle, in front of or behind it
    or around the arm, at the spot whose every slot the arm reaches from that stop, whose deck
@@ -150,22 +154,32 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
     def build(seq, sets, lintel_at) -> SitePlan:  # §5-8
         return _check(ctx, build_site_plan(ctx, sb, seq, sets, lintel_at, choice.search, route_time_limit), prober)
 
-    seq, sets, lintel_at = choice.seq, choice.sets, choice.lintel_at
-    out = build(seq, sets, lintel_at)
-    # a brick whose place move collides is moved (with what must move along) to another stop it
-    # is clear from (kbts.site_repair), and the plan is rebuilt: up to COLLISION_REPAIRS rounds
-    bad_pairs: set[tuple[int, int]] = set()
-    rounds, moved = 0, 0
-    while out.collisions and rounds < COLLISION_REPAIRS:
-        t0 = ctx.clock()
-        rounds += 1
-        seq, sets, lintel_at, colliding, stuck = repair_round(ctx, sb, out, seq, sets, lintel_at, bad_pairs,
-                                                              prober())
-        ctx.lap("collision_repair", t0)
-        moved += colliding - stuck
-        if stuck == colliding:
-            break  # nothing could move: report them
+    def build_repaired(seq, sets, lintel_at):
         out = build(seq, sets, lintel_at)
+        # a brick whose place move collides is moved (with what must move along) to another stop it
+        # is clear from (kbts.site_repair), and the plan is rebuilt: up to COLLISION_REPAIRS rounds
+        bad_pairs: set[tuple[int, int]] = set()
+        rounds, moved = 0, 0
+        while out.collisions and rounds < COLLISION_REPAIRS:
+            t0 = ctx.clock()
+            rounds += 1
+            seq, sets, lintel_at, colliding, stuck = repair_round(ctx, sb, out, seq, sets, lintel_at, bad_pairs,
+                                                                  prober())
+            ctx.lap("collision_repair", t0)
+            moved += colliding - stuck
+            if stuck == colliding:
+                break  # nothing could move: report them
+            out = build(seq, sets, lintel_at)
+        return out, rounds, moved
+
+    out, rounds, moved = build_repaired(choice.seq, choice.sets, choice.lintel_at)
+    if len(out.stations) > len(choice.seq) and choice.searched != choice.seq:
+        # never a stop for time: the stations rule station-shortest-cycles chose needed a repair
+        # stop; the search's own stations, when their repair needs fewer, are kept instead
+        alt = build_repaired(choice.searched, choice.sets, choice.lintel_at)
+        if len(alt[0].stations) < len(out.stations):
+            out, rounds, moved = alt
+            out.search.setdefault("station_cycles", {})["kept_search_stations"] = True
     report_collisions(out, rounds, opts.collisions)
     out.search["collision_repairs"] = rounds
     out.search["bricks_moved"] = moved

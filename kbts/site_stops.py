@@ -56,6 +56,7 @@ class StopChoice:
     sets: list[np.ndarray]
     lintel_at: dict[int, list[int]]
     search: dict
+    searched: list[int] | None = None  # the search's stops before rule station-shortest-cycles moved them
 
 
 def stop_bound(ctx: SiteContext) -> StopBound:
@@ -136,4 +137,4 @@ def choose_stops(ctx: SiteContext, sb: StopBound) -> StopChoice:
               "station_cycles": cycles}
     log.info("stations: greedy %d, after the search %d (%d repairs), lower bound %d (%s)",
              len(greedy[0]), len(best[0]), tried, sb.lower, sb.bound_how)
-    return StopChoice(seq, best[1], best[2], search)
+    return StopChoice(seq, best[1], best[2], search, [int(c) for c in best[0]])

@@ -87,3 +87,31 @@ def test_no_stop_moves_without_alternatives_and_the_plan_names_the_rule(garden, 
     assert choice.search["station_cycles"]["moved"] == 0
     est = choice.search["station_cycles"]["estimated_cycles_s"]
     assert est[0] == pytest.approx(est[1])
+
+
+def test_stations_that_would_need_a_repair_stop_give_way_to_the_search_s(garden, monkeypatch):
+    """Never a stop for time: when the faster stations' plan comes out with more stops than the
+    search's (here faked: one more station whenever they are the stations planned), the
+    search's stations are kept and the record says so."""
+    import dataclasses
+
+    import kbts.site as site
+    plan, layout = garden
+    real = site._check
+    faster: list = []
+
+    def one_more(ctx, out, prober):
+        out = real(ctx, out, prober)
+        seq = list(out.station_candidates)
+        if not faster:
+            faster.append(seq)  # the first plan built: the rule's stations
+        if seq == faster[0]:
+            out.stations = [*out.stations, dataclasses.replace(out.stations[-1], id="S-extra")]
+        return out
+    monkeypatch.setattr(site, "_check", one_more)
+    sp = plan_site_work(plan, layout, CAT, ROBOT)
+    rec = sp.search["station_cycles"]
+    assert rec["moved"] >= 1 and rec.get("kept_search_stations") is True
+    assert len(sp.stations) == sp.lower_bound
+    moved_to = {tuple(m["to"]) for m in rec["stops"]}
+    assert not moved_to & {(round(s.x, 3), round(s.y, 3), round(s.yaw, 3)) for s in sp.stations}
