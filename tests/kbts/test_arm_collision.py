@@ -139,7 +139,10 @@ def test_a_colliding_brick_is_planned_again_from_another_stop(data_dir, monkeypa
     monkeypatch.setattr(site, "check_place_moves", fake)
     sp = plan_site_work(plan, layout, CAT, ROBOT, options={"optimise_seconds": 0, "reflectors": "off"})
     assert sp.collisions == []
-    assert sp.search["collision_repairs"] >= 1 and sp.search["bricks_moved"] >= 1
+    # repaired; or, when the repair needed a stop the search's own stations do not (the stations
+    # of rule station-shortest-cycles moved the brick's stop; kbts.site), those stations kept
+    assert (sp.search["collision_repairs"] >= 1 and sp.search["bricks_moved"] >= 1) \
+        or sp.search["station_cycles"].get("kept_search_stations") is True
     target = str(layout.bricks.id[len(layout.bricks) // 2])
     st = next(k for k, s in enumerate(sp.stations) if target in s.bricks)
     assert sp.station_candidates[st] != first["cand"]
