@@ -422,8 +422,9 @@ def main(argv=None) -> int:
     ap.add_argument("--feasibility-only", action="store_true", help="only the best cycle any layout allows")
     ap.add_argument("--what-if-station-gap", type=float, default=None, metavar="M",
                     help="also run with every station this far [m] from the wall's margin (kbts.stations."
-                         "STATION_GAPS, today 0.05/0.25/0.45 m; the garden's stops stand at 0.05): the applicator "
-                         "fits on the wall side")
+                         "STATION_GAPS, today 0.05/0.25/0.45 m; the garden's stops stood at 0.05 and 0.45 m until rule "
+                         "station-shortest-cycles, kbts.station_cycles, moved both to 0.25 m): the applicator fits "
+                         "on the wall side")
     a = ap.parse_args(argv)
     plan = parse_plan(json.loads((ROOT / "data" / "walls" / "garden-wall.json").read_text()))
     catalog, robot = Catalog.from_seed(), load_robot()
