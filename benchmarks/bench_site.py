@@ -197,7 +197,8 @@ def bench_examples(names: list[str], regions: bool = False) -> None:
               f"{se.get('repairs_tried', 0):>7} {str(se.get('time_capped', False)):>6} {len(np.unique(lift)):>5} "
               f"{cross:>6} {se.get('lift_scope', '-'):>5}", flush=True)
         cyc = se.get("station_cycles")
-        if cyc:  # rule station-shortest-cycles (kbts.station_cycles): the same stops, faster stations
+        # rule station-shortest-cycles (kbts.station_cycles): the same stops, faster stations
+        if cyc and cyc.get("estimated_cycles_s"):
             t0_, t1_ = cyc["estimated_cycles_s"]
             print(f"  {'':>13} {cyc['rule']}: {cyc['moved']} of {len(sp.stations)} stops moved, estimated "
                   f"transfers {t0_:.0f} -> {t1_:.0f} s ({t0_ / len(layout.bricks):.2f} -> "

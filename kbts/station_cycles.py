@@ -22,7 +22,10 @@ monotone in it) it is free and connected to the open site (it drives in and out)
 localises on arrival, in the world built before it (the GDOP check of
 :func:`kbts.site_build._localisation`). The bricks, their stops and so the build order and the lifts do
 not change, and the stop count cannot grow: the rule only chooses among stop sets of the same
-(the search's) count. A stop moves only for at least ``RESEAT_MIN_GAIN`` of its estimate.
+(the search's) count (and :func:`kbts.site.plan_site_work` keeps the search's stations should
+the collision repair need a stop for these it does not for those). A stop moves only for at
+least ``RESEAT_MIN_GAIN`` of its estimate. Where the plan gives its pallets the rule is not
+applied (the estimate weighs the spot an auto pallet would take).
 """
 from __future__ import annotations
 
@@ -92,6 +95,9 @@ def reseat_stops(ctx, seq: list[int], sets: list[np.ndarray]) -> tuple[list[int]
     rule's record (``rule``, ``moved`` stops, ``estimated_cycles_s`` before -> after over the
     stops, ``stops``: per moved stop its index, candidates and estimates). Same stops' bricks,
     same count."""
+    if ctx.given:  # the plan's own pallets: the estimate's auto spot says nothing about them
+        return [int(c) for c in seq], {"rule": RULE_STATION, "moved": 0, "estimated_cycles_s": None, "stops": [],
+                                       "skipped": "the plan gives its pallets"}
     reach, poses, n = ctx.reach, ctx.cands.poses, ctx.n
     stop_of = np.full(n, len(sets), np.int64)
     for k, s_ in enumerate(sets):
