@@ -15,7 +15,10 @@ from sim.run import FaultSpec, SimOptions, _seg_distance, _seg_distance_xyz, pla
 TOL_PLACEMENT_MM = 2.0  # site frame, 1 mm range noise (issue 5 section 6)
 TOL_ARM_MM = 0.2  # relative to the arm base (the paper's 0.2 mm)
 TOL_PATH_MM = 1.0  # linear Cartesian moves (the paper's 1 mm)
-TOL_STILL = 1e-4  # [rad | m] 0.1 mm: axes only settle at the stop point while latched
+# [rad | m] axes only settle at the stop point while latched: the elastic transmissions ring out
+# after the stop from a full-speed swing (measured 0.8e-6 to 1.1e-4 over stop times 3-9 s into the
+# garden's first cycle); an axis still driven would move by tenths of a radian in the 1 s hold
+TOL_STILL = 3e-4
 
 KEYS = {"schema", "bricks_planned", "bricks_placed", "placement_error_mm", "arm_positioning_error_mm",
         "path_error_mm", "cycle_time_s", "bricks_per_hour", "sim_time_s", "wall_time_s",
