@@ -335,7 +335,7 @@ def at_stations(plan, catalog, robot) -> float:
     thick = min(w.thickness for w in plan.walls)
     w = feas.work_of(cyc)
     layer0 = slots[np.isclose(slots[:, 2], slots[0, 2])][:, :2]
-    total, total_pallet, n = 0.0, 0.0, 0
+    total, total_pallet, total_top, n = 0.0, 0.0, 0.0, 0
     bounds: dict[str, float] = {}
     geo_along = _wall_geometry(plan, su, robot)[1]
     B = np.c_[geo_along, b.z - pl.arm_base[2]]
@@ -353,18 +353,26 @@ def at_stations(plan, catalog, robot) -> float:
         g = feas.best_pallet_layout(robot.arm, mounts, layers, (), w, footprint, layer0,
                                     (ptype.length / 2, ptype.width / 2), body=app.body[:2], pick_clear=PALLET_GAP,
                                     separation=bt.width / 2 + thick / 2, places=places)
+        # the stop's bricks come off the top layers first: only as many layers as they need
+        top = layers[-min(len(layers), -(-len(idx) // len(layer0))):]
+        h = feas.best_pallet_layout(robot.arm, mounts, top, (), w, footprint, layer0,
+                                    (ptype.length / 2, ptype.width / 2), body=app.body[:2], pick_clear=PALLET_GAP,
+                                    separation=bt.width / 2 + thick / 2, places=places)
         print(f"  {st.id} ({len(idx)} bricks, mounts clear: {', '.join(mounts)}): cycle >= {f.cycle_s:.2f} s "
               f"({f.bricks_per_hour:.0f}/h) on {f.mount}; transfers "
               + ", ".join(f"{k} {v:.2f}" for k, v in f.transfers.items())
-              + f"; with one real pallet >= {g.cycle_s:.2f} s ({g.bricks_per_hour:.0f}/h) on {g.mount}")
+              + f"; with one real pallet, all its slots used >= {g.cycle_s:.2f} s ({g.bricks_per_hour:.0f}/h) on "
+              f"{g.mount}; its top {len(top)} layers' slots >= {h.cycle_s:.2f} s ({h.bricks_per_hour:.0f}/h) on {h.mount}")
         total += f.cycle_s * len(idx)
         total_pallet += g.cycle_s * len(idx)
+        total_top += h.cycle_s * len(idx)
         n += len(idx)
         for k, v in stop_bounds(plan, su, robot, out, st, B[idx]).items():
             bounds[k] = bounds.get(k, 0.0) + v * len(idx)
-    mean, mean_pallet = total / n, total_pallet / n
-    print(f"  mean cycle >= {mean:.2f} s -> at most {3600 / mean:.0f} bricks/h at these stops; with one real pallet "
-          f">= {mean_pallet:.2f} s -> {3600 / mean_pallet:.0f}/h (target {TARGET:.0f})")
+    mean, mean_pallet, mean_top = total / n, total_pallet / n, total_top / n
+    print(f"  mean cycle >= {mean:.2f} s -> at most {3600 / mean:.0f} bricks/h at these stops; with one real pallet, "
+          f"all its slots used >= {mean_pallet:.2f} s -> {3600 / mean_pallet:.0f}/h; the top layers the stop needs "
+          f">= {mean_top:.2f} s -> {3600 / mean_top:.0f}/h (target {TARGET:.0f})")
     print("  admissible-pick bound at these stops: "
           + "; ".join(f"{k} >= {v / n:.2f} s ({3600 * n / v:.0f}/h)" for k, v in bounds.items()))
     return mean

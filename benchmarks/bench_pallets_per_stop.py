@@ -29,8 +29,17 @@ masonry on the wall side at these stops), to show where the time is bound.
 ``--any-mount``: the same with the pallets placed for every mount, its clearance ignored (a
 what-if of stops standing further from the wall; one pallet is then also re-placed).
 ``--bound``: the planner's admissible spots at each stop ranked by its estimate and by the
-admissible-pick bound of the stop with that spot's slots (measured on the garden: the spot taken
-is the bound's best at S2 and within 0.11 s of it at S1; no spot reaches 300/h there).
+admissible-pick bound of the stop with that spot's slots (each brick the best of the sampled
+slots at any of their layers: a loose bound); then, at the spot taken, the bound with each slot
+used once: the planner's own dealing (its ``pick_pose`` per brick) and the least dealing of each
+layer's slots to that layer's bricks (an assignment, top layer first kept); and two spots, each
+brick from the better (slots shared: a ceiling of two pallets per stop). Measured on the garden at
+its stops 0.25 m from the wall (rule ``station-shortest-cycles``): the spot taken is the bound's
+best at both stops (10.82 / 11.41 s); each slot once 11.76 / 12.84 s with the planner's dealing,
+11.48 / 12.43 s with the least dealing, mean 12.45 s (289/h) and 12.08 s (298/h); two spots
+10.74 / 11.41 s (mean 11.20 -> 11.17 s): with one pallet 300/h is excluded at these stops by
+the bound (barely, before the ~2 % of drives), and a second pallet gains < 0.3 % even as a
+ceiling (the estimate, ``--groups 2 3``: +2.1 % placed in turn, +0.2 % each on its own).
 ``--what-if-station-gap M``: every stop M from the wall's margin (the wall-side mounts then clear
 the wall: measured, the estimate per brick falls ~12 % at 0.25 m, :mod:`motion.cycle_pick_ceiling`).
 
@@ -124,6 +133,8 @@ def rank_by_bound(plan, catalog, robot) -> None:
     from benchmarks import bench_cycle as bc
     from kbts.applicator import to_arm_frame
     from motion import cycle_feasibility as feas
+    from scipy.optimize import linear_sum_assignment
+
     from motion import cycle_pick_ceiling as pc
 
     seen = []
@@ -147,6 +158,7 @@ def rank_by_bound(plan, catalog, robot) -> None:
     ux, uy = wall.direction
     w = feas.work_of(su.cyc)
     print("the planner's pallet spots at each stop, by its estimate and by the admissible-pick bound there:")
+    totals = [0.0, 0.0, 0.0, 0, 0.0, 0.0]
     for st in out.site.stations:
         calls = [c for c in seen if np.allclose(c[0], (st.x, st.y, st.yaw))]
         if not calls:
@@ -162,21 +174,23 @@ def rank_by_bound(plan, catalog, robot) -> None:
         kw = dict(step=0.04, gap_step=0.02, max_gap=gap + 0.02, headings=(heading,), station_s=base_s,
                   sides=(1.0 if across > 0 else -1.0,))
         mounts = {m: app.in_arm_frame(m, pl.arm_base) for m in app.mounts if allowed is None or allowed(m)}
-        rows = []
+        rows, per_spot = [], []
         t0 = time.process_time()
         for picks, (cost, _) in zip(picks_list, got):
             if not math.isfinite(cost):
                 continue
             pk = to_arm_frame(pl, (st.x, st.y, st.yaw), np.asarray(picks, float))
-            best = math.inf
+            best, per = math.inf, {}
             for name, m in mounts.items():
                 try:
-                    best = min(best, pc.wall_pick_ceiling(robot.arm, {name: m}, w, geo, bc._pallet_clearance(su, False),
-                                                          B[idx], np.unique(np.round(pk[:, 2], 4)), picks=pk,
-                                                          **kw).cycle_s)
+                    f = pc.wall_pick_ceiling(robot.arm, {name: m}, w, geo, bc._pallet_clearance(su, False),
+                                             B[idx], np.unique(np.round(pk[:, 2], 4)), picks=pk, **kw)
                 except ValueError:  # the mount's pass out of reach or its body on the wall here
                     continue
+                best = min(best, f.cycle_s)
+                per[name] = f.fixed_s + f.per_brick
             rows.append((cost, best))
+            per_spot.append(per)
         est = np.array([r[0] for r in rows])
         bnd = np.array([r[1] for r in rows])
         taken = int(np.argmin(est))
@@ -184,6 +198,55 @@ def rank_by_bound(plan, catalog, robot) -> None:
         print(f"  {st.id}: {len(rows)} spots; the spot taken (estimate {est[taken]:.2f} s): bound {bnd[taken]:.2f} s; "
               f"the bound's best spot {bnd.min():.2f} s (estimate {est[int(np.argmin(bnd))]:.2f} s); rank "
               f"correlation {rank:.2f}   [{time.process_time() - t0:.0f} s CPU]")
+        # the planned pallet's slots the stop's bricks take (each once, top layer first): the bound of
+        # the planner's dealing, and the least bound of dealing each layer's slots to its bricks
+        t1 = time.process_time()
+        pose = {p.brick: p.pick_pose for p in out.site.picks if p.station == st.id}
+        pk = to_arm_frame(pl, (st.x, st.y, st.yaw), np.array([pose[x] for x in st.bricks], float))
+        m_best = min(per_spot[taken], key=lambda m: float(per_spot[taken][m].mean()))
+        each = [pc.wall_pick_ceiling(robot.arm, {m_best: mounts[m_best]}, w, geo, bc._pallet_clearance(su, False),
+                                     B[idx], pk[j:j + 1, 2], picks=pk[j:j + 1], **kw) for j in range(len(pk))]
+        C, fixed_s = np.column_stack([f.per_brick for f in each]), each[0].fixed_s  # C[brick, its slot] [s]
+        cost = 0.0
+        for z in np.unique(np.round(pk[:, 2], 4)):
+            rows_z = np.flatnonzero(np.isclose(pk[:, 2], z, atol=1e-4))
+            r, c = linear_sum_assignment(C[np.ix_(rows_z, rows_z)])
+            cost += float(C[rows_z[r], rows_z[c]].sum())
+        dealt, planned = fixed_s + cost / len(idx), fixed_s + float(np.diag(C).mean())
+        print(f"    its pallet, each slot once (mount {m_best}): bound with the planner's dealing {planned:.2f} s "
+              f"({3600 / planned:.0f}/h), each layer's slots dealt to its bricks at the least bound {dealt:.2f} s "
+              f"({3600 / dealt:.0f}/h; slots shared, any layer {bnd[taken]:.2f} s)   [{time.process_time() - t1:.0f} s CPU]")
+        totals[5] += planned * len(idx)
+        totals[4] += dealt * len(idx)
+        pair = two_pallet_bound(per_spot)
+        if pair is not None:
+            print(f"    two of these spots, each brick from the better one (one mount; the two not checked against "
+                  f"each other: a ceiling): bound {pair[0]:.2f} s on {pair[1]} (one spot {bnd.min():.2f} s)")
+        totals[0] += bnd[taken] * len(idx)
+        totals[1] += bnd.min() * len(idx)
+        totals[2] += (pair[0] if pair is not None else bnd.min()) * len(idx)
+        totals[3] += len(idx)
+    if totals[3]:
+        n = totals[3]
+        print(f"  mean over the stops' bricks: the spots taken >= {totals[0] / n:.2f} s ({3600 * n / totals[0]:.0f}/h); "
+              f"the bound's best spot >= {totals[1] / n:.2f} s ({3600 * n / totals[1]:.0f}/h); the best two spots >= "
+              f"{totals[2] / n:.2f} s ({3600 * n / totals[2]:.0f}/h); the spots taken, each slot once: the planner's "
+              f"dealing >= {totals[5] / n:.2f} s ({3600 * n / totals[5]:.0f}/h), the least dealing >= "
+              f"{totals[4] / n:.2f} s ({3600 * n / totals[4]:.0f}/h)")
+
+
+def two_pallet_bound(per_spot: list[dict]):
+    """(least mean cycle bound [s], mount) over one mount and two of a stop's spots, each brick
+    picked from the spot whose bound is the lower for it; ``per_spot``: per spot, mount ->
+    (N,) [s] each brick's cycle bound with that spot's slots. None when no mount has a spot."""
+    best = None
+    for name in {m for per in per_spot for m in per}:
+        P = np.array([per[name] for per in per_spot if name in per])
+        pair = np.minimum(P[:, None, :], P[None, :, :]).mean(axis=2)
+        v = float(pair.min())
+        if best is None or v < best[0]:
+            best = (v, name)
+    return best
 
 
 def main(argv=None) -> int:
