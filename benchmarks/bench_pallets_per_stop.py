@@ -32,19 +32,23 @@ what-if of stops standing further from the wall; one pallet is then also re-plac
 admissible-pick bound of the stop with that spot's slots (each brick the best of the sampled
 slots at any of their layers: a loose bound); then, at the spot taken, the bound with each slot
 used once: the planner's own dealing (its ``pick_pose`` per brick) and the least dealing of each
-layer's slots to that layer's bricks (an assignment, top layer first kept); and two spots, each
-brick from the better (slots shared: a ceiling of two pallets per stop). Measured on the garden at
-its stops 0.25 m from the wall (rule ``station-shortest-cycles``): the spot taken is the bound's
-best at both stops (10.82 / 11.41 s); each slot once 11.76 / 12.84 s with the planner's dealing,
-11.48 / 12.43 s with the least dealing, mean 12.45 s (289/h) and 12.08 s (298/h); two spots
-10.74 / 11.41 s (mean 11.20 -> 11.17 s): with one pallet 300/h is excluded at these stops by
-the bound (barely, before the ~2 % of drives), and a second pallet gains < 0.3 % even as a
-ceiling (the estimate, ``--groups 2 3``: +2.1 % placed in turn, +0.2 % each on its own).
+layer's slots to that layer's bricks (an assignment, top layer first kept); two pallets among the
+:data:`TWO_SPOTS` spots best by the bound, each slot once (the first k bricks' slots of one deck,
+the rest of the other's, every k, dealt at the least bound with the layer order relaxed: a lower
+bound, the two decks not checked against each other), one deck alone the same way beside it; and
+two spots each brick from the better with the slots shared (the loose form). Measured on the
+garden at its stops 0.25 m from the wall (rule ``station-shortest-cycles``; ~50 s CPU): the spot
+taken is the bound's best at both stops (10.82 / 11.41 s, slots shared); each slot once
+11.76 / 12.84 s with the planner's dealing, 11.48 / 12.43 s with the least dealing, mean 12.45 s
+(289/h) and 12.08 s (298/h); two pallets, each slot once, 12.07 -> 12.05 s (298 -> 299/h;
+slots shared 11.20 -> 11.17 s). So with one or two pallets 300/h is excluded at these stops by
+the bound (barely, before the ~2 % of drives), and a second pallet gains < 0.3 % (the estimate,
+``--groups 2 3``: +2.1 % placed in turn, +0.2 % each on its own).
 ``--what-if-station-gap M``: every stop M from the wall's margin (the wall-side mounts then clear
 the wall: measured, the estimate per brick falls ~12 % at 0.25 m, :mod:`motion.cycle_pick_ceiling`).
 
 Run: ``PYTHONPATH=$PWD .venv/bin/python benchmarks/bench_pallets_per_stop.py [--groups 2 3 6] [--any-mount]``
-(~1-2 min CPU).
+(~1-2 min CPU; ``--bound`` ~1 min).
 """
 from __future__ import annotations
 
@@ -71,6 +75,7 @@ from sim.run import plan_program  # noqa: E402
 
 
 MAX_PERMUTED = 3  # groups placed in every order up to this many; more: three orders
+TWO_SPOTS = 6  # --bound: two pallets tried among this many of a stop's spots best by the bound
 
 
 def split_along(work: np.ndarray, station, g: int) -> list[np.ndarray]:
@@ -129,26 +134,35 @@ def rank_by_bound(plan, catalog, robot) -> None:
     spot taken for time leave time on the table at that stop? One straight wall (the garden)."""
     import math
 
-    import kbts.applicator as app_mod
-    from benchmarks import bench_cycle as bc
-    from kbts.applicator import to_arm_frame
-    from motion import cycle_feasibility as feas
     from scipy.optimize import linear_sum_assignment
 
+    import kbts.applicator as app_mod
+    import kbts.pallet_place as pp_mod
+    from benchmarks import bench_cycle as bc
+    from kbts.applicator import to_arm_frame
+    from kbts.stack import slot_poses as slot_poses_of
+    from motion import cycle_feasibility as feas
     from motion import cycle_pick_ceiling as pc
 
-    seen = []
-    orig = app_mod.StationEstimate.best_many
+    seen, decks = [], []
+    orig, orig_slots = app_mod.StationEstimate.best_many, pp_mod.slot_poses
 
     def spy(self, picks_list, allowed=None):
         got = orig(self, picks_list, allowed)
-        seen.append((tuple(self.station), picks_list, got, allowed))
+        # the spots weighed: the last len(picks_list) decks whose slots were asked for picks_list
+        cds = [cd for cd, n in decks if n == len(picks_list[0])][-len(picks_list):]
+        seen.append((tuple(self.station), picks_list, got, allowed, cds))
+        decks.clear()
         return got
-    app_mod.StationEstimate.best_many = spy
+
+    def spy_slots(pallet, brick_height, n):
+        decks.append((pallet, len(np.atleast_1d(n))))
+        return orig_slots(pallet, brick_height, n)
+    app_mod.StationEstimate.best_many, pp_mod.slot_poses = spy, spy_slots
     try:
         out = plan_program(plan, catalog, robot)
     finally:
-        app_mod.StationEstimate.best_many = orig
+        app_mod.StationEstimate.best_many, pp_mod.slot_poses = orig, orig_slots
     su = bc._setup(plan, catalog, robot, out.layout)
     geo, along = bc._wall_geometry(plan, su, robot)
     pl, app = robot.platform, robot.mortar_applicator
@@ -158,12 +172,12 @@ def rank_by_bound(plan, catalog, robot) -> None:
     ux, uy = wall.direction
     w = feas.work_of(su.cyc)
     print("the planner's pallet spots at each stop, by its estimate and by the admissible-pick bound there:")
-    totals = [0.0, 0.0, 0.0, 0, 0.0, 0.0]
+    totals = [0.0, 0.0, 0.0, 0, 0.0, 0.0, 0.0, 0.0]
     for st in out.site.stations:
         calls = [c for c in seen if np.allclose(c[0], (st.x, st.y, st.yaw))]
         if not calls:
             continue
-        _, picks_list, got, allowed = calls[0]
+        _, picks_list, got, allowed, cds = calls[0]
         idx = [index[x] for x in st.bricks]
         heading = math.remainder(st.yaw - wall.yaw, 2 * math.pi)
         ax, ay = pl.arm_base[0], pl.arm_base[1]
@@ -218,6 +232,32 @@ def rank_by_bound(plan, catalog, robot) -> None:
               f"({3600 / dealt:.0f}/h; slots shared, any layer {bnd[taken]:.2f} s)   [{time.process_time() - t1:.0f} s CPU]")
         totals[5] += planned * len(idx)
         totals[4] += dealt * len(idx)
+        # two of the bound's best spots, each slot once: the first k bricks' slots of one deck and the
+        # rest of the other's (top layer first on each), dealt to the bricks at the least bound with
+        # the layer order relaxed (so a lower bound; one deck alone the same way beside it)
+        t1 = time.process_time()
+        finite = [i for i in np.argsort(bnd)[:TWO_SPOTS] if math.isfinite(bnd[i])]
+        live = [i for i, (cost, _) in enumerate(got) if math.isfinite(cost)]  # rows index the finite spots
+        full = {}
+        for i in finite:
+            sk = to_arm_frame(pl, (st.x, st.y, st.yaw), slot_poses_of(cds[live[i]], su.bt.height, np.arange(len(idx))))
+            full[i] = np.column_stack([pc.wall_pick_ceiling(robot.arm, {m_best: mounts[m_best]}, w, geo,
+                                                            bc._pallet_clearance(su, False), B[idx], sk[j:j + 1, 2],
+                                                            picks=sk[j:j + 1], **kw).per_brick for j in range(len(sk))])
+
+        def relaxed(Cs):
+            r, c = linear_sum_assignment(Cs)
+            return fixed_s + float(Cs[r, c].mean())
+        one = min(relaxed(full[i]) for i in finite)
+        two, n_b = one, len(idx)
+        for a, b in itertools.combinations(finite, 2):
+            for k in range(n_b + 1):
+                two = min(two, relaxed(np.hstack([full[a][:, :k], full[b][:, :n_b - k]])))
+        print(f"    the bound's best {len(finite)} spots, each slot once, the layer order relaxed (mount {m_best}): one "
+              f"pallet {one:.2f} s, two pallets {two:.2f} s (not checked against each other)   "
+              f"[{time.process_time() - t1:.0f} s CPU]")
+        totals[6] += one * len(idx)
+        totals[7] += two * len(idx)
         pair = two_pallet_bound(per_spot)
         if pair is not None:
             print(f"    two of these spots, each brick from the better one (one mount; the two not checked against "
@@ -232,7 +272,9 @@ def rank_by_bound(plan, catalog, robot) -> None:
               f"the bound's best spot >= {totals[1] / n:.2f} s ({3600 * n / totals[1]:.0f}/h); the best two spots >= "
               f"{totals[2] / n:.2f} s ({3600 * n / totals[2]:.0f}/h); the spots taken, each slot once: the planner's "
               f"dealing >= {totals[5] / n:.2f} s ({3600 * n / totals[5]:.0f}/h), the least dealing >= "
-              f"{totals[4] / n:.2f} s ({3600 * n / totals[4]:.0f}/h)")
+              f"{totals[4] / n:.2f} s ({3600 * n / totals[4]:.0f}/h); each slot once, the layer order relaxed: one "
+              f"pallet >= {totals[6] / n:.2f} s ({3600 * n / totals[6]:.0f}/h), two >= {totals[7] / n:.2f} s "
+              f"({3600 * n / totals[7]:.0f}/h)")
 
 
 def two_pallet_bound(per_spot: list[dict]):
