@@ -35,7 +35,11 @@ pallet spot, even on the wall); after, the admissible-pick ceiling
 the wall as the planner keeps them, anywhere / on the vehicle's side of the wall / with the
 planner's station gaps). Then the garden's own planned stops (:func:`motion.cycle_feasibility.best_picks`,
 a grid optimum: the places fixed, the best pallet point for every brick and the best mount clear
-of the masonry), and the admissible-pick bound at each stop where it stands (its pallets and
+of the masonry; with one real pallet: the mean over all its slots, or over the top layers the
+stop needs, at the deck's best grid pose, a grid optimum, not a bound: the garden's stops at
+0.25 m give 13.13 / 13.15 s; the true bound with the planned pallet's slots each used once is
+12.45 s, 12.08 s with the least dealing, ``benchmarks/bench_pallets_per_stop.py --bound``), and
+the admissible-pick bound at each stop where it stands (its pallets and
 mount; any pallet spot with its mount; any spot and any mount): what pallet and applicator choices
 can still give with the stations as they are. ``--what-if-station-gap M`` also plans with every
 stop M from the wall's margin: its stops' bounds (and, without ``--feasibility-only``, its
