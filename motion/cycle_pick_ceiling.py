@@ -66,18 +66,18 @@ mortar, the rules' transfer fractions v 0.8, a 1.0, j 0.512 of the description's
   the ~2 % of drives, localisation and levelling) is NOT excluded by this robot's limits, the
   technology rules and the planner's pallet rules: admissible pallet spots lie on the slew's path
   (ahead of the vehicle, between it and a far wall, across the wall);
-- at the garden's planned stops where they stand (S1 0.05 m from the wall's margin, heading
-  180 deg, mount front_right; S2 0.45 m, -45 deg, right) it is at least 13.13 s with their pallets
-  and mounts (274/h) and 12.37 s with any pallet spot for every brick and their mounts (291/h):
-  there 300/h IS excluded, whatever the trajectory, the slots or the pallet spots; the stops
-  (their gap to the wall, which keeps the wall-side mounts off) bind. With every stop 0.25 m from
-  the margin (a what-if: the wall-side mounts clear the wall) the planned stops give 11.91 s with
-  their pallets (302/h), 10.59 s with any pallet spot (340/h);
-- the planner's pallet spots are already where this bound wants them at those stops
-  (``benchmarks/bench_pallets_per_stop.py --bound``: of its admissible spots, ranked by its
-  estimate and by this bound with each spot's slots, rank correlation 0.95 / 0.86, the spot
-  taken the bound's best at S2 and 0.11 s from it at S1): placing pallets for time cannot reach
-  300/h at these stops; the stops and the transfers as executed (16.4 s against 13.1 s) can.
+- at the garden's stops as the planner set them before the rule ``station-shortest-cycles``
+  (S1 0.05 m from the wall's margin, S2 0.45 m) it was at least 13.13 s with their pallets and
+  mounts (274/h), 12.37 s with any pallet spot (291/h): the stops' gap to the wall, which keeps
+  the wall-side mounts off, bound. With that rule (both stops 0.25 m from the margin, every
+  mount clear) the bound with a pallet point per brick is 11.13 s (323/h); with each stop's
+  planned pallet and each slot used once (``benchmarks/bench_pallets_per_stop.py --bound``)
+  12.45 s as the planner deals the slots (289/h), 12.08 s with the best dealing within each
+  layer (298/h), and two pallets a stop 12.05 s (299/h): at these stops 300/h with drives
+  (about 2 % of the run) is out of reach by the bound, whatever the trajectory;
+- the planner's pallet spot is also this bound's best of its admissible spots at both stops (rank
+  correlation of estimate and bound 0.98 / 0.95); the simulated cycle (14.6 s) is some 1.2 x this
+  bound: the rest of the gap is in the transfers as executed.
 """
 from __future__ import annotations
 
