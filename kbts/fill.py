@@ -233,12 +233,10 @@ def _resplit(x0: float, x1: float, n: int, pmin: float, pmax: float, j: float,
     last piece [m] where they differ from ``pmin`` (a stop end's closer, where the inner
     pieces must be long enough for the course above to lap both their joints). ``bans``: per
     end, None or an open interval (lo, hi) [m] the first / last piece may not fall in."""
-    total = x1 - x0
+    trivial = _trivial(x0, x1, n, pmin, pmax, j, ends)
+    if trivial is not False:
+        return trivial
     pa, pb = (pmin, pmin) if ends is None else ends
-    if n == 1:
-        return np.empty(0) if max(pa, pb) - EPS <= total <= pmax + EPS else None
-    if total < pa + pb + (n - 2) * pmin + (n - 1) * j - EPS or total > n * pmax + (n - 1) * j + EPS:
-        return None
     lo_x = x0 + pa + j / 2
     hi_x = x1 - pb - j / 2
     if hi_x < lo_x - EPS:
