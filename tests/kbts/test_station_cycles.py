@@ -115,3 +115,28 @@ def test_stations_that_would_need_a_repair_stop_give_way_to_the_search_s(garden,
     assert len(sp.stations) == sp.lower_bound
     moved_to = {tuple(m["to"]) for m in rec["stops"]}
     assert not moved_to & {(round(s.x, 3), round(s.y, 3), round(s.yaw, 3)) for s in sp.stations}
+
+
+def test_the_rule_is_skipped_where_the_plan_gives_its_pallets(monkeypatch):
+    """The estimate weighs the spot an auto pallet would take, which says nothing about the
+    plan's own pallets: the rule is not applied (no estimate made, the record says why) and the
+    stations are the search's, as planned with the rule taken out."""
+    doc = json.loads(GARDEN.read_text())  # the garden's stops move with auto pallets (tests above)
+    doc["pallets"] = [{"id": f"G{i}", "position": [x, 1900], "yaw": 0, "type": "euro-1200x800",
+                       "brick": "uk-215x102.5x65"} for i, x in ((1, 1200), (2, 3300))]
+    plan = parse_plan(doc)
+    check_plan(plan, CAT)
+    layout = layout_plan(plan, CAT)
+    calls: list = []
+    real = sc.station_cycles
+    monkeypatch.setattr(sc, "station_cycles", lambda *a: calls.append(a) or real(*a))
+    sp = plan_site_work(plan, layout, CAT, ROBOT)
+    rec = sp.search["station_cycles"]
+    assert rec["rule"] == "station-shortest-cycles" and rec["skipped"] == "the plan gives its pallets"
+    assert rec["moved"] == 0 and rec["stops"] == [] and rec["estimated_cycles_s"] is None and not calls
+    assert {p.id for p in sp.pallets} == {"G1", "G2"}
+    monkeypatch.setattr(site_stops, "reseat_stops", lambda ctx_, seq, sets: (list(seq), {}))
+    search = plan_site_work(plan, layout, CAT, ROBOT)
+    assert len(sp.stations) == len(search.stations) >= 1
+    for a, b in zip(sp.stations, search.stations):
+        assert (a.x, a.y, a.yaw) == pytest.approx((b.x, b.y, b.yaw), abs=1e-9)
