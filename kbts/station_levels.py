@@ -32,7 +32,7 @@ class _Levels:
             level[frontier] = lv
             # each frontier item is one dependent fewer left for the items it rests on
             rows = sup_c[frontier]
-            np.subtract.at(left, rows.indices, 1)
+            left -= np.bincount(rows.indices, minlength=len(left))
             cand = np.unique(rows.indices)
             frontier = cand[(left[cand] == 0) & (level[cand] < 0)]
             lv += 1
@@ -70,8 +70,10 @@ def _fit(lv: _Levels, allowed: np.ndarray, go_on: bool) -> tuple[np.ndarray, np.
         starts, ends = dep.indptr[items], dep.indptr[items + 1]
         has = ends > starts
         if has.any():
-            seg = np.concatenate([dep.indices[a:b] for a, b in zip(starts[has], ends[has])])
-            ub[has] = np.minimum.reduceat(out[seg], np.r_[0, np.cumsum(ends[has] - starts[has])[:-1]])
+            s_, lens = starts[has], ends[has] - starts[has]
+            offs = np.cumsum(lens) - lens  # each item's dependents, gathered in one go
+            seg = dep.indices[np.arange(int(lens.sum())) - np.repeat(offs - s_, lens)]
+            ub[has] = np.minimum.reduceat(out[seg], offs)
         ub = np.maximum(ub, 0)
         m = allowed[:, items] & (ks <= ub[None, :])
         ok = m.any(axis=0)

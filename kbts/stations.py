@@ -170,14 +170,22 @@ def _remove_now(dep, reach_rows, present: np.ndarray, n: int) -> tuple[np.ndarra
     can reach (dependents outside them count as standing), so the dense work is C x (bricks
     near the stops), not C x bricks. Returns (cols (K,) item indices, gone (K, C) bool)."""
     c = reach_rows.shape[0]
-    bcols = np.unique(reach_rows.indices)
-    bcols = bcols[present[bcols]]
+    near = np.zeros(n, bool)  # (a mask, not np.unique: the same sorted columns, without the sort)
+    near[reach_rows.indices] = True
+    bcols = np.flatnonzero(near & present[:n])
     lcols = n + np.flatnonzero(present[n:])
     cols = np.r_[bcols, lcols].astype(np.int64)
     if len(cols) == 0:
         return cols, np.zeros((0, c), bool)
     r = np.ones((len(cols), c), bool)
-    r[:len(bcols)] = reach_rows[:, bcols].T.toarray()
+    # reach_rows[:, bcols].T as dense, scattered from the CSR entries (no column slicing)
+    pos = np.full(n, -1, np.int64)
+    pos[bcols] = np.arange(len(bcols))
+    rr = np.repeat(np.arange(c), np.diff(reach_rows.indptr))
+    pc = pos[reach_rows.indices]
+    on = (pc >= 0) & (reach_rows.data != 0)
+    r[:len(bcols)] = False
+    r[pc[on], rr[on]] = True
     others = present.copy()
     others[cols] = False
     dep_cols = dep[cols]
@@ -194,6 +202,28 @@ def _remove_now(dep, reach_rows, present: np.ndarray, n: int) -> tuple[np.ndarra
         gone |= nxt
         still[nxt] = 0.0
     return cols, gone
+
+
+_CSC_CACHE: dict[int, tuple] = {}  # id(reach) -> (weak reference to it, its shape and nnz, its CSC copy)
+
+
+def _csc_of(reach):
+    """``reach.tocsc()``, converted once per reach matrix (the search plans the stops a few
+    dozen times on the same 8 M entry house reach; each conversion ~30 ms). The reach is not
+    modified after :func:`kbts.reach.reach_sets` builds it; shape and nnz are checked anyway."""
+    import weakref
+
+    for k in [k for k, (ref, _, _) in _CSC_CACHE.items() if ref() is None]:
+        del _CSC_CACHE[k]
+    got = _CSC_CACHE.get(id(reach))
+    if got is not None and got[0]() is reach and got[1] == (reach.shape, reach.nnz):
+        return got[2]
+    csc = reach.tocsc()
+    try:
+        _CSC_CACHE[id(reach)] = (weakref.ref(reach), (reach.shape, reach.nnz), csc)
+    except TypeError:  # (not weakly referable: no cache)
+        pass
+    return csc
 
 
 ADMISSIBLE_BLOCK = 2000  # candidates checked (free, drivable, localising) per call, best first
@@ -323,7 +353,7 @@ driving distance (nearest).
             j -= len(ch)
         raise AssertionError("unreachable")
 
-    reach_cols = reach.tocsc()  # to keep ``upper`` up to date per step (the full product: 15 ms on a house)
+    reach_cols = _csc_of(reach)  # to keep ``upper`` up to date per step (the full product: 15 ms on a house)
     upper = np.asarray(reach @ present[:n].astype(np.float32), np.float64).ravel()
     while present[:n].any():
         check_cancel(cancel, "station selection")
@@ -453,10 +483,11 @@ def _drive_length(poses: np.ndarray, order: Sequence[int]) -> float:
     return float(np.sum(np.hypot(*np.diff(p, axis=0).T))) if len(p) > 1 else 0.0
 
 
-def packing_lower_bound(reach) -> int:
+def packing_lower_bound(reach, rt=None) -> int:
     """A valid lower bound on the stops: bricks no two of which any one candidate reaches
-    (each needs a stop of its own), chosen greedily, rarest-reached first."""
-    rt = reach.T.tocsr()
+    (each needs a stop of its own), chosen greedily, rarest-reached first. ``rt``: ``reach.T``
+    as CSR when the caller has it."""
+    rt = reach.T.tocsr() if rt is None else rt
     counts = np.diff(rt.indptr)
     used = np.zeros(reach.shape[0], bool)
     k = 0
@@ -488,8 +519,8 @@ def cover_lower_bound(reach, time_limit: float = 10.0, restrict=None) -> tuple[i
     keeps the planner's access rule (named ``access`` in how it was found)."""
     from scipy.optimize import Bounds, LinearConstraint, milp
 
-    pack = packing_lower_bound(reach)
     rt = reach.T.tocsr()  # (bricks, candidates)
+    pack = packing_lower_bound(reach, rt)
     what = "set cover"
     if rt.shape[0] > MILP_MAX_BRICKS:
         # covering a subset of the bricks needs no more stops than covering all: the bricks the
