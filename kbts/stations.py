@@ -216,14 +216,13 @@ def _csc_of(reach):
     modified after :func:`kbts.reach.reach_sets` builds it; shape and nnz are checked anyway."""
     import weakref
 
-    for k in [k for k, (ref, _, _) in _CSC_CACHE.items() if ref() is None]:
-        del _CSC_CACHE[k]
     got = _CSC_CACHE.get(id(reach))
     if got is not None and got[0]() is reach and got[1] == (reach.shape, reach.nnz):
         return got[2]
     csc = reach.tocsc()
     try:
         _CSC_CACHE[id(reach)] = (weakref.ref(reach), (reach.shape, reach.nnz), csc)
+        weakref.finalize(reach, _CSC_CACHE.pop, id(reach), None)  # the copy goes with the matrix
     except TypeError:  # (not weakly referable: no cache)
         pass
     return csc
