@@ -201,6 +201,46 @@ def test_scalar_segment_distance_matches_the_vector_one():
         assert got == pytest.approx(_seg_distance(p, a, b), abs=1e-12)
 
 
+def test_path_sampling_stays_inside_each_line():
+    """The path is sampled on a line's ticks only: every ``sample`` ticks from where the
+    cycle's time enters it, the last at or before its end (a line ending at speed runs on into a
+    blend that leaves it), none skipped at a line's start; off the lines up to the next start."""
+    from sim.execute.phases.brick import next_step
+
+    dt = 1e-3
+    lines = [(0.0, 0.0437, None, None, None, 1.0, "place_retract"), (0.2, 0.3, None, None, None, 1.0, "pick_approach"),
+             (0.3, 0.3051, None, None, None, 1.0, "placement")]
+    tick, on = 0, []
+    while tick < 400:
+        n, line = next_step(tick * dt, 0.35, lines, 10, dt)
+        assert n >= 1
+        tick += n
+        if line is not None:
+            assert line[0] < tick * dt <= line[1] + 1e-9, (line, tick)
+            on.append((line[6], tick))
+    ret = [t for name, t in on if name == "place_retract"]
+    assert ret == [10, 20, 30, 40, 43]  # up to its last tick, not 7 ticks into the blend
+    assert [t for name, t in on if name == "pick_approach"][:2] == [210, 220]  # from its first tick
+    assert [t for name, t in on if name == "placement"] == [305]
+    assert tick == 350 or next_step(0.349, 0.35, lines, 10, dt)[0] == 1  # stops at the event
+
+
+def test_a_coarse_path_sampling_finds_no_more_error_than_every_tick(garden_program):
+    """Chained cycles: the previous brick's place retract ends at speed at its band's top and
+    runs on into the return. Sampled every 37 ticks, the worst path error of each brick is no
+    more than sampled on every tick (a subset of the same window); before, the sample after the
+    line's end measured the blend against the line (3.3 mm here, 1.7 mm on the room's top
+    courses at 10 ticks)."""
+    robot = load_robot()
+    docs = [run_simulation(garden_program, robot, SimOptions(max_bricks=3, seed=1,
+                                                             path_sample_ticks=k)).document for k in (1, 37)]
+    fine, coarse = ({b["id"]: b["path_error_mm"] for b in d["bricks"]} for d in docs)
+    assert len(fine) == 3 and fine.keys() == coarse.keys()
+    for bid in fine:
+        assert 0 < coarse[bid] <= fine[bid] + 0.01, (bid, coarse[bid], fine[bid])
+    assert 0 < docs[1]["path_error_mm"]["max"] < TOL_PATH_MM
+
+
 def test_dynamic_part_removes_each_lines_static_offset():
     from sim.execute.phases.brick import dynamic_part
 

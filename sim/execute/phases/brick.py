@@ -91,6 +91,32 @@ def dynamic_part(offsets: dict) -> float:
     return worst
 
 
+def next_step(t_now: float, t_ev: float, lines: list[tuple], sample: int, dt: float) -> tuple[int, tuple | None]:
+    """How many servo ticks to run from cycle time ``t_now`` [s] (on the tick grid, period
+    ``dt`` [s]) before the next look, and the linear phase (a row of :func:`_lines`: t0, t1 [s],
+    ...) the tool point is sampled against after them (None: not on a line). On a line: every
+    ``sample`` ticks, never past the line's end ``t1`` (a line that ends at speed runs on into a
+    blend that leaves it: a sample there is not on the line); less than a tick before the end:
+    one tick, not sampled. Off the lines: IDLE_CHUNK ticks, not past the next line's start. Never
+    past the next event at ``t_ev`` [s] (math.inf: none); at least one tick."""
+    line = next((ln for ln in lines if ln[0] <= t_now < ln[1]), None)
+    n_run = sample if line else IDLE_CHUNK
+    if line is not None:
+        to_end = int(math.floor((line[1] - t_now) / dt + 1e-6))
+        if to_end < 1:
+            line, n_run = None, 1
+        else:
+            n_run = min(n_run, to_end)
+    if t_ev < math.inf:
+        n_run = min(n_run, int(round((t_ev - t_now) / dt)))
+    n_run = max(1, n_run)
+    if line is None:
+        nxt = min((ln[0] for ln in lines if ln[0] > t_now), default=math.inf)
+        if nxt < math.inf:
+            n_run = max(1, min(n_run, int(math.ceil((nxt - t_now) / dt - 1e-6))))
+    return n_run, line
+
+
 def _lines(cyc: BrickCycle, spans: dict) -> list[tuple]:
     """(t0, t1 [s], start (3,), -, b - a (3,), |b - a|^2, name) of the cycle's linear phases,
     timed as the controller runs them (``spans``: name -> (t0, t1, method))."""
@@ -205,6 +231,7 @@ def lay_brick(ex, pick: Pick, mortar: MortarPass | None, place: Place, T_base: n
     sample = ex.opt.path_sample_ticks
     worst_path = 0.0
     worst_lead = 0.0  # on the previous brick's retract
+    lead_offsets: list = []  # ... and the tool point's deviation vectors there (that brick's too)
     offsets: dict[float, list] = {}  # line start [s] -> the tool point's deviation vectors on it
     # transfers (moving, not on a line): phase start [s] -> the transmissions' deflection seen at
     # the tool, tool point - FK(motor-side positions), every IDLE_CHUNK ticks
@@ -218,15 +245,7 @@ def lay_brick(ex, pick: Pick, mortar: MortarPass | None, place: Place, T_base: n
             t_now = (plant.tick - t0_tick) * dt
             if t_now >= t_ev - 1e-9:
                 break
-            line = next((ln for ln in lines if ln[0] <= t_now < ln[1]), None)
-            n_run = sample if line else IDLE_CHUNK
-            if t_ev < math.inf:
-                n_run = min(n_run, int(round((t_ev - t_now) / dt)))
-            n_run = max(1, n_run)
-            if line is None:
-                nxt = min((ln[0] for ln in lines if ln[0] > t_now), default=math.inf)
-                if nxt < math.inf:
-                    n_run = max(1, min(n_run, int(math.ceil((nxt - t_now) / dt))))
+            n_run, line = next_step(t_now, t_ev, lines, sample, dt)
             clock.ticks(n_run)
             if line is None:
                 mv = next((m for m in moves if m[0] <= t_now < m[1]), None)
@@ -236,11 +255,12 @@ def lay_brick(ex, pick: Pick, mortar: MortarPass | None, place: Place, T_base: n
                     windup.setdefault(mv[0], []).append((p[0] - q[0], p[1] - q[1], p[2] - q[2]))
             if line is not None:
                 r = seg_offset_xyz(sim.tool_point_arm_xyz(), line[2], line[4], line[5])
-                offsets.setdefault(line[0], []).append(r)
                 e = math.sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2])
                 if lead is not None and line[6] == "place_retract":
+                    lead_offsets.append(r)
                     worst_lead = max(worst_lead, e)
                 else:
+                    offsets.setdefault(line[0], []).append(r)
                     worst_path = max(worst_path, e)
         if not g.busy and what != "end":
             break
@@ -288,6 +308,7 @@ def lay_brick(ex, pick: Pick, mortar: MortarPass | None, place: Place, T_base: n
     done = not g.busy and g.state == "idle"
     if lead is not None:  # the path error on the previous brick's retract is that brick's
         lead.record.path_error = max(lead.record.path_error or 0.0, worst_lead)
+        lead.record.path_dynamic = max(lead.record.path_dynamic or 0.0, dynamic_part({0.0: lead_offsets}))
     if g.state == "stopped_fault" or (jammed and not done):
         ex.fault("following_error", f"arm group stopped during brick {bid}", sid, control=True, brick=bid)
         rec.reason = "arm stopped by a fault"
@@ -342,11 +363,13 @@ def finish_retract(ex) -> None:
     mc.start("arm")
     g = mc.group("arm")
     (t0, t1, a, _, ab, L2, _name), = _lines(cyc, spans)
-    worst = 0.0
+    worst, offsets = 0.0, []
     while g.busy:
         clock.ticks(max(1, ex.opt.path_sample_ticks))
         if g.busy:
-            worst = max(worst, seg_distance_xyz(sim.tool_point_arm_xyz(), a, ab, L2))
+            r = seg_offset_xyz(sim.tool_point_arm_xyz(), a, ab, L2)
+            offsets.append(r)
+            worst = max(worst, math.sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]))
     if g.state != "idle":
         ex.fault("following_error", f"arm group stopped during the retract of brick {lead.record.id}",
                  lead.record.station, control=True, brick=lead.record.id)
@@ -354,5 +377,6 @@ def finish_retract(ex) -> None:
         return
     t0, t1, m = spans["place_retract"]
     _credit_retract(lead.record, t1 - t0, m, worst)
+    lead.record.path_dynamic = max(lead.record.path_dynamic or 0.0, dynamic_part({0.0: offsets}))
     if lead.record.cycle_bound is not None:
         lead.record.cycle_bound += cycle_bound(arm, cyc, lead.params)
