@@ -10,7 +10,9 @@ placement error p95 / max (target p95 <= 2 mm), the arm's positioning error (max
 error (max), the gripper's offset at the pick (mean / max), the localisation error at the stops
 (the fix each stop's bricks are placed from: the last of its set-up; position mean / max and the
 yaw error's max, also as the millimetres it makes at the arm's reach), and the planned GDOP of
-the stops (max, against the plan's limit). Then how far the held brick turns between the
+the stops (max, against the plan's limit). Then per site the dynamic parts of the arm and path
+errors (without their static offsets: what vibration and tracking add to the homing zeros and
+the sag) and how many bricks miss the arm's 0.2 mm target. Then how far the held brick turns between the
 pallet slot and the wall, and the localisation's share of the placement error: a fix off by t
 moves the pick and the place alike, so the brick lands off by only 2 |sin(turn / 2)| |t|. Then the stations whose bricks are worst, with their
 figures, to find out why a site misses the target.
@@ -34,6 +36,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 REACH = 2.0  # [m] a typical distance from the vehicle's centre to a placed brick: the yaw error's lever
+ARM_TARGET_MM = 0.2  # the arm's positioning error target (issue 18; the paper's 0.2 mm)
 
 
 def _record_localisations(store: list):
@@ -119,6 +122,8 @@ def run_site(name: str, per_station: int, seed: int, range_noise: float | None, 
     return {"name": name, "stations": len(sp.stations), "placed": len(placed), "planned": doc["bricks_planned"],
             "p95": float(np.percentile(err, 95)) if len(err) else math.nan, "max": float(err.max()) if len(err) else math.nan,
             "arm": doc["arm_positioning_error_mm"]["max"], "path": doc["path_error_mm"]["max"],
+            "arm_dyn": doc["arm_positioning_error_mm"]["dynamic_max"], "path_dyn": doc["path_error_mm"]["dynamic_max"],
+            "arm_over": sum(1 for r in placed if (r.get("arm_error_mm") or 0.0) > ARM_TARGET_MM),
             "grip_mean": float(grip.mean()) if len(grip) else math.nan,
             "grip_max": float(grip.max()) if len(grip) else math.nan,
             "loc_mean": float(le.mean()) if len(le) else math.nan, "loc_max": float(le.max()) if len(le) else math.nan,
@@ -164,6 +169,11 @@ def main() -> int:
               f"{r['loc_mean']:>7.2f}/{r['loc_max']:<7.2f} {r['yaw_max_mrad']:>12.3f} "
               f"{r['gdop_max']:>5.2f}/{(lim if lim is not None else math.nan):<6.2f} {r['faults']:>6} "
               f"{r['cpu_plan']:>6.0f}/{r['cpu_sim']:<7.0f}", flush=True)
+    print(f"{'site':>13} {'arm dyn max mm':>14} {f'arm > {ARM_TARGET_MM} mm':>12} {'path dyn max mm':>15}")
+    for r in results:
+        print(f"{r['name']:>13} {r['arm_dyn']:>14.3f} {r['arm_over']:>12} {r['path_dyn']:>15.3f}")
+    print("  dyn: without the static offset (arm: the settle window's spread about its end; path: each line's spread "
+          "about its median); arm > target: placed bricks whose arm error exceeds the target")
     print(f"{'site':>13} {'turn mean deg':>13} {'turned > 90 deg':>15} {'loc share mean mm':>17} {'placement mean mm':>17}")
     for r in results:
         print(f"{r['name']:>13} {r['turn_mean_deg']:>13.1f} {r['turn_far']:>15.2f} {r['loc_share_mm']:>17.2f} "
