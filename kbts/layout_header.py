@@ -134,6 +134,7 @@ def predict_down(ctx: RunCtx) -> tuple[dict[int, np.ndarray], dict[tuple, tuple]
     std = np.array([ctx.w, (ctx.w - j) / 2])
     pred: dict[int, list] = {}
     pieces: dict[tuple, tuple] = {}
+    planned: dict[tuple, tuple] = {}  # (course, a, b) -> pieces of a pier's stack set out at its top (_pier_stack)
     for k in range(ctx.n_courses - 1, 0, -1):
         mine = [sg for sg in ctx.courses[k - 1]]
         above = list(pred.get(k + 1, []))
@@ -147,8 +148,10 @@ def predict_down(ctx: RunCtx) -> tuple[dict[int, np.ndarray], dict[tuple, tuple]
                 continue
             forb = np.unique(np.round(np.concatenate((np.array(top), [y for y in above if a < y < b])), 9))
             ends = tuple(pin if _end_passed(ctx, k, x) else pend for x in (a - j / 2, b + j / 2))
-            got = None
-            if not (sg[2] or sg[3] or any(_end_passed(ctx, k, x) for x in (a - j / 2, b + j / 2))):
+            got = planned.pop((k, round(a, 9), round(b, 9)), None)
+            if got is not None and not _laps(got, forb, lap):
+                got = None
+            if got is None and not (sg[2] or sg[3] or any(_end_passed(ctx, k, x) for x in (a - j / 2, b + j / 2))):
                 # a pier between two stop ends: a pier pair (kbts.stop_ends.pier_pair) laps itself
                 # course after course, so the courses under it always have their place (a pier
                 # re-laid course by course from a lintel's end down had none two courses down)
@@ -166,6 +169,8 @@ def predict_down(ctx: RunCtx) -> tuple[dict[int, np.ndarray], dict[tuple, tuple]
                     if len(y) and (not len(forb) or np.min(np.abs(y[:, None] - forb[None, :])) >= lap - 1e-6):
                         got = (st, en)
                         break
+                if got is not None and jm is None:
+                    got = _pier_stack(ctx, k, a, b, forb, got, pin, pend, planned)
             if got is None:
                 got = relay(a, b, pin if k > 1 else pend, ends, ctx.w, j, forb, lap, std, np.full(len(forb), lap),
                             bans=stop_bans(ctx, ends, pend))
@@ -180,6 +185,73 @@ def predict_down(ctx: RunCtx) -> tuple[dict[int, np.ndarray], dict[tuple, tuple]
     return {k: np.sort(np.array(v)) for k, v in pred.items() if k > 0}, pieces
 
 
+def _laps(pieces, forb: np.ndarray, lap: float) -> bool:
+    """Every joint of ``pieces`` (starts, ends) at least ``lap`` [m] from each ``forb`` position."""
+    st, en = pieces
+    y = (en[:-1] + st[1:]) / 2
+    return bool(len(y)) and (not len(forb) or float(np.min(np.abs(y[:, None] - forb[None, :]))) >= lap - 1e-6)
+
+
+def _stack(ctx: RunCtx, k: int, a: float, b: float) -> list[int]:
+    """Courses k, k - 1, ... down to the last one in turn that has the very segment [a, b] [m]
+    (a pier's courses between a lintel or a sill course above and a sill course below)."""
+    out = []
+    for kk in range(k, 0, -1):
+        if not any(abs(sg[0] - a) < 1e-6 and abs(sg[1] - b) < 1e-6 for sg in ctx.courses[kk - 1]):
+            break
+        out.append(kk)
+    return out
+
+
+def _ends_hold(ctx: RunCtx, kk: int, a: float, b: float, st, en, pin: float, j: float) -> bool:
+    """Course kk's pieces (st, en) on [a, b] have an inner piece (at least ``pin`` [m]) at each
+    end the course below or above passes (:func:`_end_passed`)."""
+    return all(not _end_passed(ctx, kk, x) or p >= pin - 1e-6
+               for x, p in ((a - j / 2, en[0] - st[0]), (b + j / 2, en[-1] - st[-1])))
+
+
+def _pier_stack(ctx: RunCtx, k: int, a: float, b: float, forb: np.ndarray, got, pin: float, pend: float,
+                planned: dict) -> tuple:
+    """The top course of a header-bond pier between two stop ends, set out as a pier pair
+    (:func:`kbts.stop_ends.pier_pair`) that laps the faces over it (``got``), checked down the
+    pier's whole stack (:func:`_stack`): the pair alternates course by course, so the course at
+    the stack's bottom is fixed by the top one and the stack's height. Where that bottom course
+    has a closer at an end the course under it passes (a reveal over a sill course, whose joint
+    51 mm from the face leaves the sill course no place 40 mm from both), the pier's change is
+    planned: the other family of pairs (gap count of the other parity: a closer at both ends
+    against a header at both, instead of closer-header against header-closer) in the phase
+    whose top course laps the faces and whose bottom course has a header at that end; the
+    stack's lower courses are kept in ``planned`` [(course, a, b) -> (starts, ends)]. Header
+    3470 mm: the pier between the window's reveal and the wall end, eight courses from the sill
+    course to the lintel, had course 14 0.6 mm over course 13. Returns the top course's pieces
+    (``got`` where the natural pair holds down the stack, or no other does)."""
+    lap = lap_of(ctx)
+    j = ctx.j
+    stack = _stack(ctx, k, a, b)
+    if len(stack) < 2:
+        return got
+    natural = stop_ends.pier_courses(a, b, ctx.w, j, lap + SLACK / 2, pend)
+    options = []
+    for parity in (0, 1):
+        pair = stop_ends.pier_courses(a, b, ctx.w, j, lap + SLACK / 2, pend, parity=parity)
+        if pair is not None:
+            options.extend((pair, ph) for ph in (0, 1))
+    # the natural pair in the phase found first, then the rest
+    if natural is not None:
+        ph0 = next(i for i, c in enumerate(natural) if np.array_equal(c[0], got[0]) and np.array_equal(c[1], got[1]))
+        options = [(natural, ph0), (natural, 1 - ph0)] + [o for o in options if not (len(o[0][0][0]) == len(natural[0][0])
+                                                                 and np.allclose(o[0][0][0], natural[0][0]))]
+    for pair, ph in options:
+        seq = [pair[(ph + i) % 2] for i in range(len(stack))]
+        if not _laps(seq[0], forb, lap):
+            continue
+        if all(_ends_hold(ctx, kk, a, b, st, en, pin, j) for kk, (st, en) in zip(stack, seq)):
+            if pair is natural and ph == ph0:
+                return got
+            for kk, pc in zip(stack[1:], seq[1:]):
+                planned[(kk, round(a, 9), round(b, 9))] = pc
+            return seq[0]
+    return got
 def faces_over(other: list, mine: list, j: float, reveals=()) -> np.ndarray:
     """Free segment ends of another course (reveals, lintel ends [m]) that lie inside one of
     this course's segments, clear of its ends: this course passes over them, so its joints

@@ -130,7 +130,7 @@ PIER_MAX = 1.5
 
 
 def pier_pair(length: float, w: float, j: float, lap: float, pmin: float,
-              spare: int = 3) -> tuple[np.ndarray, np.ndarray] | None:
+              spare: int = 3, parity: int | None = None) -> tuple[np.ndarray, np.ndarray] | None:
     """The two courses of a header-bond pier between two stop ends, as joint centres from the
     pier's start [m] (each course's joints sorted; None where there are none): course A starts
     with a queen closer, course B with a whole header, and every joint of one course is at least
@@ -146,14 +146,23 @@ def pier_pair(length: float, w: float, j: float, lap: float, pmin: float,
     ``spare`` more where the shortfall does not fit its inner gaps. Feasible for every pier of at
     least ``w + 2 h + 3 lap`` (N = 5: 335 mm for UK headers, 102.5 mm, 10 mm joints, 40 mm lap)
     and on a few bands below it (N = 2: one closer, a header, a closer; N = 3, 4: piers of
-    ``w + 2 h + (N - 2) lap`` to ``w + N h``); pieces at least ``pmin`` [m]."""
+    ``w + 2 h + (N - 2) lap`` to ``w + N h``); pieces at least ``pmin`` [m].
+
+    The parity of N says how the two courses end: N odd, A runs closer to header and B header to
+    closer; N even, A has a closer at both ends and B a header at both (one joint fewer).
+    ``parity`` (0: even, 1: odd) asks for that family only (the least such N and up to
+    ``spare`` more): where a pier's courses must end with a header at a given end in its bottom
+    course and clear of a lintel's end in its top one, only one family may do both
+    (:func:`kbts.layout_header.predict_down`)."""
     h = (w + j) / 2
     r = h - lap
     span = length - w
     if span < 2 * h - 1e-9 or r < 0:
         return None
     n0 = max(2, int(np.ceil(span / h - 1e-9)))
-    for n in range(n0, n0 + spare + 1):
+    for n in range(n0, n0 + spare + 1 + (parity is not None)):
+        if parity is not None and n % 2 != parity:
+            continue
         d = n * h - span
         if d < -1e-9:
             continue
@@ -180,10 +189,10 @@ def pier_pair(length: float, w: float, j: float, lap: float, pmin: float,
     return None
 
 
-def pier_courses(a: float, b: float, w: float, j: float, lap: float, pmin: float):
+def pier_courses(a: float, b: float, w: float, j: float, lap: float, pmin: float, parity: int | None = None):
     """The two courses of :func:`pier_pair` on the segment [a, b] [m] as (starts, ends) pairs of
-    pieces, or None where the pier has no such pair."""
-    pair = pier_pair(b - a, w, j, lap, pmin)
+    pieces, or None where the pier has no such pair (``parity``: of its gap count, as there)."""
+    pair = pier_pair(b - a, w, j, lap, pmin, parity=parity)
     if pair is None:
         return None
     out = []

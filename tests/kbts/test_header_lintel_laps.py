@@ -61,7 +61,7 @@ def test_header_wall_laps_better_where_the_set_out_cannot_reach_the_lap(monkeypa
     """Where the set-out from the faces does not reach the lap everywhere (the 3470 mm wall:
     the pier stack 3000-3470 mm, whose alternation from the lintel down meets the sill's the
     wrong way round, changes it with short laps), it is kept only for fewer perpends under the
-    lap (27 -> 11 here), never more; stop ends keep an end piece the next course can lap (a
+    lap (27 -> 8 here: kbts.layout_header._pier_stack), never more; stop ends keep an end piece the next course can lap (a
     closer-like or header-like piece, not 62.5-86.3 mm: kbts.layout_header.stop_bans)."""
     doc = _plan(3470, (600, 900), (2100, 900))
     with monkeypatch.context() as m:

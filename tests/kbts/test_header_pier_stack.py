@@ -1,0 +1,70 @@
+"""Header bond: a pier's stack of courses between a sill course and a lintel changes its
+alternation where the two ends need it (issue 15 item 6; kbts.layout_header._pier_stack,
+kbts.stop_ends.pier_pair ``parity``)."""
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from test_layout_invariants import EN_LAP, check_cuts, check_en_laps_warned, check_no_overlap, lay  # noqa: E402
+
+from kbts.laps import measure_laps  # noqa: E402
+from kbts.stop_ends import pier_pair  # noqa: E402
+
+W, J, PMIN = 0.1025, 0.0098, 0.046
+
+
+def _laps_each_other(a, b, lap):
+    return float(np.min(np.abs(a[:, None] - b[None, :]))) >= lap - 1e-6
+
+
+@pytest.mark.parametrize("length", [0.470, 0.600, 0.812, 1.100])
+def test_pier_pair_families_of_both_parities(length):
+    """Hand check, 470 mm pier, 9.8 mm joints (the 3470 mm wall's end pier): the fewest gaps
+    (7, odd) give closer-header against header-closer; 8 gaps (even) give a course with a
+    closer at both ends (joints 51.25 mm from each end) against one with a header at both (one
+    joint fewer). Both families lap by 40 mm course to course."""
+    for parity in (0, 1):
+        a, b = pier_pair(length, W, J, EN_LAP, PMIN, parity=parity)
+        assert _laps_each_other(a, b, EN_LAP)
+        assert a[0] == pytest.approx(W / 2)  # A starts with a closer
+        assert b[0] > W / 2 + EN_LAP - 1e-6  # B with a header (or a longer piece)
+        closer_last = (length - a[-1]) == pytest.approx(W / 2)
+        assert closer_last == (parity == 0)  # even: A has a closer at its far end too
+        assert (len(a) == len(b) + 1) == (parity == 0)
+    n = pier_pair(length, W, J, EN_LAP, PMIN)
+    same = [pier_pair(length, W, J, EN_LAP, PMIN, parity=p)[0] for p in (0, 1)]
+    assert any(len(s) == len(n[0]) and np.allclose(s, n[0]) for s in same)  # the natural pair is one of them
+
+
+def test_end_pier_of_the_3470_wall_changes_its_alternation():
+    """Header 3470 mm (benchmarks/bench_masonry.py): the pier from the window's reveal (3000 mm)
+    to the wall end, courses 7-14, stands on the sill course (course 6 runs under the reveal, so
+    course 7 starts with a header there) and carries the window lintel's end (its perpend at
+    3376.35 mm, course 15). Eight courses of the closer-header / header-closer pair put a
+    header-closer course on top whose joint 3362.6 mm sat 13.75 mm from the lintel's end; re-laid
+    against it, course 14 lay 0.6 mm over course 13. Set out as the pair of the other parity
+    (header at both ends in course 7, closer at both in course 14) every perpend of the pier and
+    of the lintel's end laps by 40 mm; 11 -> 8 perpends under the lap in the wall."""
+    doc = {"units": "mm", "defaults": {"brick": "uk-215x102.5x65", "mortar": "m4", "bond": "header",
+                                       "thickness": 215, "bed_joint": 10, "head_joint": 10, "head_joint_tolerance": 2},
+           "walls": [{"id": "W", "start": [0, 0], "end": [3470, 0], "height": 1500, "openings": [
+               {"id": "D1", "kind": "door", "offset": 600, "width": 900, "head": 1050},
+               {"id": "N1", "offset": 2100, "width": 900, "sill": 450, "head": 1050}]}]}
+    plan, layout = lay(doc)
+    rep = measure_laps(layout.bricks, layout.lintels, 0.010)
+    pier = (rep.s > 3.000 + 0.020) & (rep.s < 3.470 - 0.020) & (rep.course >= 7) & (rep.course <= 15)
+    assert pier.sum() >= 8 * 4
+    assert rep.lap[pier].min() >= EN_LAP - 1e-6
+    assert int(np.sum(rep.lap < EN_LAP - 1e-6)) <= 8
+    t = layout.bricks
+    c7 = np.sort(t.s0[(t.course == 7) & (t.s0 > 2.999)])
+    c7e = np.sort(t.s1[(t.course == 7) & (t.s0 > 2.999)])
+    assert c7e[0] - c7[0] > 0.073  # the header at the reveal over the sill course
+    check_no_overlap(plan, layout)
+    check_cuts(plan, layout)
+    check_en_laps_warned(plan, layout)
