@@ -14,7 +14,7 @@ from kbts import bond as bondmod
 from kbts import stop_ends
 from kbts.errors import CatalogError, LayoutError
 from kbts.fill import closer_inside, fill_segment, repair
-from kbts.layout_header import faces_over, lapped, predict_down, relay_header
+from kbts.layout_header import bearing_settable, faces_over, lapped, predict_down, relay_header
 from kbts.layout_lintel_ends import course_rules, laid_joints, longer_if_unlapped
 from kbts.layout_model import LayoutOptions
 from kbts.movement import ease_ends, place_joints
@@ -40,7 +40,8 @@ def _choose(catalog, ctx: RunCtx, op: OpeningSpan, path: str):
 
 
 def _place_one(ctx: RunCtx, op: OpeningSpan, lt, kl: int, options: LayoutOptions, wall_id: str,
-               lo: float, hi: float, blocked: list | None = None) -> LintelPlacement | None:
+               lo: float, hi: float, blocked: list | None = None,
+               prev_end: float | None = None) -> LintelPlacement | None:
     nc = lintel_slots(lt.height, ctx.h, ctx.bed)
     near, own = [], []
     # header bond: the course over the lintel is re-laid to its ends where its grid does not
@@ -76,8 +77,9 @@ def _place_one(ctx: RunCtx, op: OpeningSpan, lt, kl: int, options: LayoutOptions
         for a, b, _, _ in course_extent(ctx, kl - 1):
             if a - EPS <= op.s0 and op.s1 <= b + EPS:
                 lo, hi = max(lo, a), min(hi, b)
+    accept = bearing_settable(ctx, kl, blocked, prev_end) if header and kl > 1 else None
     return place_lintel(op, lt, kl, ctx.h, ctx.bed, f"{wall_id}-L-{op.id}", joints, ctx.j,
-                        q, own, _lintel_pmin(ctx, kl), lo=lo, hi=hi)
+                        q, own, _lintel_pmin(ctx, kl), lo=lo, hi=hi, accept=accept)
 
 
 def _place_lintels(plan, catalog, ctx: RunCtx, tops: list, options: LayoutOptions,
@@ -111,9 +113,10 @@ def _place_lintels(plan, catalog, ctx: RunCtx, tops: list, options: LayoutOption
             nlt = _choose(catalog, ctx, nop, f"walls[{nop.wall_index}].openings[{nop.opening_index}].width")
             if abs(nkl - kl) < max(lintel_slots(lt.height, ctx.h, ctx.bed), lintel_slots(nlt.height, ctx.h, ctx.bed)):
                 hi = nop.s0 - nlt.min_bearing - 2 * ctx.j - _lintel_pmin(ctx, nkl)
-        lp = _place_one(ctx, op, lt, kl, options, w.id, lo, hi, blocked)
+        pe = prev.s1 if prev is not None and _shares_courses(prev, kl, lt, ctx) else None
+        lp = _place_one(ctx, op, lt, kl, options, w.id, lo, hi, blocked, pe)
         lp = longer_if_unlapped(catalog, plan, ctx, lt, lp, blocked, options.perpend_lap_fraction * ctx.l,
-                                lambda c: _place_one(ctx, op, c, kl, options, w.id, lo, hi, blocked))
+                                lambda c: _place_one(ctx, op, c, kl, options, w.id, lo, hi, blocked, pe))
         if lp is None:
             # merge with the neighbour it cannot share the pier with (the previous one first)
             j = i - 1 if prev is not None and lo > op.s0 - lt.min_bearing - 1e-9 else i + 1

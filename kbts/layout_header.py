@@ -18,7 +18,7 @@ import numpy as np
 from kbts import bond as bondmod
 from kbts import stop_ends
 from kbts.fill import _clear, relay
-from kbts.run_context import EPS, RunCtx
+from kbts.run_context import EPS, RunCtx, course_extent, subtract
 
 
 def lap_of(ctx: RunCtx) -> float:
@@ -173,7 +173,7 @@ def predict_down(ctx: RunCtx) -> tuple[dict[int, np.ndarray], dict[tuple, tuple]
                     got = _pier_stack(ctx, k, a, b, forb, got, pin, pend, planned)
             if got is None:
                 got = relay(a, b, pin if k > 1 else pend, ends, ctx.w, j, forb, lap, std, np.full(len(forb), lap),
-                            bans=stop_bans(ctx, ends, pend))
+                            bans=_stack_bans(ctx, k, a, b, stop_bans(ctx, ends, pend), pend))
             if got is None:
                 continue
             st, en = got
@@ -208,6 +208,32 @@ def _ends_hold(ctx: RunCtx, kk: int, a: float, b: float, st, en, pin: float, j: 
     end the course below or above passes (:func:`_end_passed`)."""
     return all(not _end_passed(ctx, kk, x) or p >= pin - 1e-6
                for x, p in ((a - j / 2, en[0] - st[0]), (b + j / 2, en[-1] - st[-1])))
+
+
+def _stack_bans(ctx: RunCtx, k: int, a: float, b: float, bans: tuple, pend: float) -> tuple:
+    """``bans`` (per end of course k's segment [a, b], :func:`stop_bans`) with the end pieces
+    the pier's stack asks for: at a stop end the end pieces of two courses in turn differ by the
+    EN lap (their joints lap), so between a closer (at most w - lap) and a header-like piece (at
+    least pend + lap) they alternate course by course; where the stack's bottom course must
+    have an inner piece at an end (the course under it passes, :func:`_end_passed`), the
+    courses above have a header-like piece there at an even count of courses above it and a
+    closer at an odd one. Header 3470 mm: the top course of the pier between the door and the
+    window, set out against both lintel ends, ended with a header-like piece at the window's
+    reveal, so the pier's course over the sill course had a closer there (no set-out)."""
+    stack = _stack(ctx, k, a, b)
+    if len(stack) < 2:
+        return bans
+    bottom = stack[-1]
+    d = k - bottom
+    lap = lap_of(ctx)
+    j = ctx.j
+    out = list(bans)
+    for i, x in enumerate((a - j / 2, b + j / 2)):
+        if not _end_passed(ctx, bottom, x) or _end_passed(ctx, k, x):
+            continue
+        # (H at an even count above the bottom: no piece under pend + lap; C at an odd one: none over w - lap)
+        out[i] = (0.0, pend + lap) if d % 2 == 0 else (ctx.w - lap, 2 * ctx.w)
+    return tuple(out)
 
 
 def _pier_stack(ctx: RunCtx, k: int, a: float, b: float, forb: np.ndarray, got, pin: float, pend: float,
@@ -268,3 +294,32 @@ def faces_over(other: list, mine: list, j: float, reveals=()) -> np.ndarray:
     b = np.array([sg[1] for sg in mine])
     inside = np.any((x[:, None] > a[None, :] + 2 * j) & (x[:, None] < b[None, :] - 2 * j), axis=1)
     return x[inside]
+
+
+def bearing_settable(ctx: RunCtx, kl: int, blocked: list | None, prev_end: float | None):
+    """A test for :func:`kbts.openings.place_lintel` (``accept``): whether the segment of
+    course kl - 1 under each end of a lintel at (s0, s1) [m] can be set out (:func:`kbts.fill.relay`,
+    closers allowed at its ends, outside :func:`stop_bans`) with every joint at the EN lap from the lintel's end perpend
+    and from the previous lintel's (its end at ``prev_end``) where that bears on the same segment.
+    Header 3470 mm: the door lintel's end 117.5 mm onto the 600 mm pier left no set-out of the
+    pier's top course lapping both lintel ends there (a header is at most 102.5 mm, so the
+    pier's first joint falls 51-107 mm from the reveal)."""
+    lap = lap_of(ctx)
+    j = ctx.j
+    pin, pend = _piece_mins(ctx, kl - 1, j)
+    std = np.array([ctx.w, (ctx.w - j) / 2])
+    segs = [sg for a, b, fa, fb in course_extent(ctx, kl - 1)
+            for sg in subtract(a, b, fa, fb, blocked[kl - 1] if blocked is not None else [])]
+    prev = [] if prev_end is None else [prev_end + j / 2]
+
+    def ok(s0: float, s1: float) -> bool:
+        for y in (s0 - j / 2, s1 + j / 2):
+            for a, b, _, _ in segs:
+                if not a + 2 * j < y < b - 2 * j:
+                    continue
+                forb = np.array(sorted([y] + [p for p in prev if a + 2 * j < p < b - 2 * j]))
+                if relay(a, b, pin, (pend, pend), ctx.w, j, forb, lap, std, np.full(len(forb), lap),
+                         bans=stop_bans(ctx, (pend, pend), pend)) is None:
+                    return False
+        return True
+    return ok

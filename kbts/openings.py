@@ -100,10 +100,13 @@ def choose_lintel(catalog, span: float, width: float, h: float, bed: float) -> L
                                       lt.material != "concrete", lt.id))
 
 
+ACCEPT_TRIES = 120  # placements tried in turn against place_lintel's ``accept`` [count]
+
+
 def place_lintel(op: OpeningSpan, lintel: LintelType, course: int, h: float, bed: float, lintel_id: str,
                  joints: np.ndarray | None = None, j: float = 0.0, q: float = 0.0,
                  own: list[np.ndarray] | None = None, pmin: float = 0.0,
-                 lo: float = -np.inf, hi: float = np.inf) -> LintelPlacement | None:
+                 lo: float = -np.inf, hi: float = np.inf, accept=None) -> LintelPlacement | None:
     """Place ``lintel`` over ``op``, in course slot ``course`` (its first), with at least
     ``min_bearing`` on both sides.
 
@@ -113,7 +116,9 @@ def place_lintel(op: OpeningSpan, lintel: LintelType, course: int, h: float, bed
     keeps at least ``q`` from ``joints`` and leaves the bricks beside it in its own courses
     either whole (the end joint on the grid) or no shorter than ``pmin``; among the placements
     that do, the most central wins. ``lo`` / ``hi``: the lintel stays within [lo, hi] [m]
-    (its neighbours); None when it cannot."""
+    (its neighbours); None when it cannot. ``accept(s0, s1)``: whether the masonry under the
+    lintel's ends can be laid to lap them; the best-scored placements are tried in turn
+    (``ACCEPT_TRIES``) and the first it accepts is taken, the best one where it accepts none."""
     spare = lintel.length - (op.s1 - op.s0)
     # left bearing: at least min_bearing each side, ends within [lo, hi]
     b_lo = max(lintel.min_bearing, op.s1 + spare - hi)
@@ -140,7 +145,15 @@ def place_lintel(op: OpeningSpan, lintel: LintelType, course: int, h: float, bed
                 on_grid |= on
             s_end = np.where(ok, np.minimum(clear, q) + 1e-3 * on_grid, -1.0)
             score = s_end if outward < 0 else np.minimum(score, s_end)
-        best = int(np.argmax(score - 1e-4 * np.abs(cand - spare / 2)))  # then prefer centred
+        key = score - 1e-4 * np.abs(cand - spare / 2)  # then prefer centred
+        best = int(np.argmax(key))
+        if accept is not None:
+            for i in np.argsort(-key, kind="stable")[:ACCEPT_TRIES]:
+                if score[i] < 0:
+                    break
+                if accept(op.s0 - float(cand[i]), op.s1 + spare - float(cand[i])):
+                    best = int(i)
+                    break
         left = float(cand[best])
         clearance = float(score[best])
     return LintelPlacement(

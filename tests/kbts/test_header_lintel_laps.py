@@ -58,12 +58,10 @@ def test_courses_over_the_lintels_and_the_sill_meet_the_en_lap(length, door, win
 
 
 def test_header_wall_laps_better_where_the_set_out_cannot_reach_the_lap(monkeypatch):
-    """Where the set-out from the faces does not reach the lap everywhere (the 3470 mm wall:
-    the door lintel's end 117.5 mm onto the pier between the door and the window, where the
-    pier's courses have no set-out that laps it), it is kept only for fewer perpends under the
-    lap (27 -> 8 here; the end pier's change of alternation: test_header_pier_stack), never
-    more; stop ends keep an end piece the next course can lap (a closer-like or header-like
-    piece, not 62.5-86.3 mm: kbts.layout_header.stop_bans)."""
+    """The set-out from the faces is kept only for fewer perpends under the lap, never more
+    (the 3470 mm wall: 27 -> 0, its lintels placed where the pier between them can be set out:
+    test_header_pier_stack); stop ends keep an end piece the next course can lap (a closer-like
+    or header-like piece, not 62.5-86.3 mm: kbts.layout_header.stop_bans)."""
     doc = _plan(3470, (600, 900), (2100, 900))
     with monkeypatch.context() as m:
         m.setattr(layout_setout, "_with", lambda ctx, **f: (setattr(ctx, "pier_pairs", f.get("pier_pairs", ctx.pier_pairs))
