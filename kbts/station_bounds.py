@@ -38,6 +38,16 @@ on the support cone only (:func:`kbts.station_lifts.plan_by_lifts`), the site pl
 whole site's cover, access judged in the world of the order those stops keep. The build order
 between stops (including the lift order, through the gates in the support closure) is
 counted by the time-indexed model of :mod:`kbts.station_order`.
+
+**The caps** (:func:`cap_cover_bound`). The access rule binds hardest on the bricks laid last:
+a brick nothing rests on (a *cap*: the top course of every wall, what nothing must follow in
+the support order) is laid with almost its whole wall standing, so most stops inside the
+rooms are cut off by then. Every plan's stops cover the caps, each cap from a stop that can
+lay it in the world of its closure (as above), so the set cover of the caps alone, access
+restricted on *every* cap (``CAP_ROWS`` at most, largest closures first), is a lower bound too
+(any scope: the closure is the support order the stops keep). House (cone scope, 346 caps):
+10 -> 11 (the whole site's cover, access on its 60 largest closures, stays 10; the top two or
+three courses, all access restricted, also give 11).
 """
 from __future__ import annotations
 
@@ -46,6 +56,7 @@ from scipy.sparse import csr_matrix
 
 from kbts.site_world import connected_to
 
+CAP_ROWS = 400  # caps whose reach is access restricted for cap_cover_bound (house: 346, all of them; ~4 s)
 ACCESS_ROWS = 60  # bricks of the bound's MILP whose reach is restricted to accessible stops (room: 40, 120 and all 289 give 3; house: 60, 150, 400 give 10)
 
 
@@ -143,3 +154,34 @@ def lift_cover_bound(layout, reach, time_limit: float = 10.0, restrict=None,
     if by_lift > whole:
         return by_lift, f"lift by lift ({' + '.join(parts)} - {len(levels) - 1}, rule masonry-lift)"
     return whole, how
+
+
+def cap_rows(layout) -> np.ndarray:
+    """The caps (module docstring): the bricks no item must be laid after (nothing rests on
+    them, no lintel over them, no lift gate after them), by brick index."""
+    from kbts.stations import _support_matrix
+
+    n = len(layout.bricks)
+    sup, _ = _support_matrix(layout)
+    return np.flatnonzero(sup.getnnz(axis=0)[:n] == 0)
+
+
+def cap_cover_bound(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, admissible=None,
+                    time_limit: float = 10.0, max_rows: int = CAP_ROWS) -> tuple[int, str]:
+    """(lower bound on the stops, how it was found): the set cover of the caps
+    (:func:`cap_rows`) by the candidates that can lay each in the world of its support closure
+    (:func:`access_restricted` on every cap, up to ``max_rows``; module docstring, **The
+    caps**), by :func:`kbts.stations.cover_lower_bound` (``time_limit`` [s] as there)."""
+    from kbts.stations import cover_lower_bound
+
+    rows = cap_rows(layout)
+    if len(rows) == 0:
+        return 0, "no caps"
+    sub = reach[:, rows].tocsr()
+
+    def restrict(local, rt):
+        return access_restricted(layout, rt, rows[np.asarray(local, np.int64)], poses, ref, world_at, admissible,
+                                 max_rows=max_rows)
+
+    got, how = cover_lower_bound(sub, time_limit, restrict=restrict)
+    return got, f"caps ({len(rows)} bricks nothing rests on): {how}"

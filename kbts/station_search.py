@@ -386,7 +386,23 @@ def optimise_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_a
     if len(layout.bricks) <= LIFT_ORDER_MAX_BRICKS and len(best[0]) > max(lower, info.get("order_bound", 0)) \
             and not info["time_capped"]:
         _lift_order(layout, reach, poses, ref, world_at, admissible, best, t_end, info)
+    if len(best[0]) > max(lower, info.get("order_bound", 0)) and not info["time_capped"]:
+        _cap_bound(layout, reach, poses, ref, world_at, admissible, info)
     return best, tried
+
+
+CAP_BOUND_SECONDS = 5.0  # [s] the caps' cover MILP (its work budget: kbts.stations.BOUND_NODES nodes)
+
+
+def _cap_bound(layout, reach, poses, ref, world_at, admissible, info):
+    """The caps' bound (:func:`kbts.station_bounds.cap_cover_bound`: the top courses' set cover,
+    access restricted on every cap) into ``info["order_bound"]`` when higher: where the search
+    ends above the bound it was given (the house: 10 -> 11)."""
+    from kbts.station_bounds import cap_cover_bound
+
+    lb, how = cap_cover_bound(layout, reach, poses, ref, world_at, admissible, CAP_BOUND_SECONDS)
+    if lb > info.get("order_bound", 0):
+        info["order_bound"], info["order_bound_by"] = lb, how
 
 
 def _lift_order(layout, reach, poses, ref, world_at, admissible, best, t_end, info):

@@ -188,6 +188,46 @@ def test_the_bound_counts_only_stops_the_vehicle_can_get_to():
     _check_plan_valid(layout, reach, order, sets)
 
 
+def test_the_caps_bound_counts_access_on_the_top_course():
+    """The caps (what nothing rests on) of the wall across the site are its top course; N,
+    which reaches every brick, is cut off from the open site once a cap's supports stand, so
+    the caps' cover is 2 (the plain cover 1), and the planner's plan is no shorter."""
+    from kbts.station_bounds import cap_cover_bound, cap_rows
+
+    layout, reach, poses, ref, world_at = _wall_across_the_site()
+    b = layout.bricks
+    caps = cap_rows(layout)
+    top = b.z + b.height / 2
+    assert len(caps) and np.allclose(top[caps], top.max())
+    assert set(caps.tolist()) == set(np.flatnonzero(np.isclose(top, top.max())).tolist())
+    lb, how = cap_cover_bound(layout, reach, poses, ref, world_at)
+    assert lb == 2 and how.startswith("caps") and "access" in how
+    order, sets, _ = _plan_stations(layout, reach, poses, ref, world_at)
+    assert len(order) >= lb
+    # without the wall in the way (every stop connected), the caps need only N
+    free = SiteMap([], Footprint(1.6, 1.0), boundary=[(-5, -5), (15, -5), (15, 5), (-5, 5)])
+    assert cap_cover_bound(layout, reach, poses, ref, lambda laid, extra=(): free)[0] == 1
+
+
+def test_a_sill_under_a_lintel_is_no_cap():
+    """The bricks under an opening rest nothing but must come before its lintel: not caps; the
+    caps are the wall's top course only."""
+    from kbts.station_bounds import cap_rows
+
+    plan = parse_plan({"schema": "wallbuilder/plan@1", "units": "mm", "name": "window",
+                       "defaults": {"brick": "uk-215x102.5x65", "mortar": "m4", "thickness": 102.5},
+                       "walls": [{"id": "A", "start": [0, 0], "end": [3000, 0], "height": 1800,
+                                  "openings": [{"id": "W1", "kind": "window", "offset": 1011.25, "width": 910, "sill": 600,
+                                                "head": 1350}]}]})
+    check_plan(plan, CAT)
+    layout = layout_plan(plan, CAT)
+    b = layout.bricks
+    top = b.z + b.height / 2
+    caps = cap_rows(layout)
+    assert len(layout.lintels) == 1
+    assert set(caps.tolist()) == set(np.flatnonzero(np.isclose(top, top.max())).tolist())
+
+
 def test_the_rollouts_alone_find_the_optimum():
     """Without the elimination and the LNS, the rollouts over the unbuilding (A or B taken
     first instead of C) find the two-stop plan: they change the sequence itself."""
