@@ -13,6 +13,12 @@
 4. Peak memory of site planning against wall length (issue 19 §2), one process per length:
    near-linear; a 1 km wall under 2 GB. ``--lengths 75,150,300,600,1000`` for the long run.
 
+5. Merges of two stops anywhere in the search's sequence (issue 17 §1, ``--only merges``; slow:
+   ~3 min on the house): the pairs whose bricks one candidate reaches (ignoring the order), the
+   pairs and (candidate, place) tries whose replacement by one new stop keeps the build order
+   (reach and order only: the latest fit, :mod:`kbts.station_levels`), and of those the ones
+   whose every stop is still free, connected and localising (:func:`kbts.station_order.check_sequence`).
+
 ``--only examples,memory`` runs a part; ``--sites``, ``--lengths`` choose the cases; ``--regions``
 prints where each example's stops stand (the open site or which room) and what they lay.
 """
@@ -321,12 +327,82 @@ def bench_localization() -> None:
     print(f"localisation (3 reflectors as in the paper): position error p95 {np.percentile(err3, 95) * 1e3:.2f} mm")
 
 
+MERGE_CANDIDATES = 4  # candidates tried per pair of stops (those reaching the most of both stops' bricks)
+
+
+def bench_merges(names: list[str]) -> None:
+    """Section 5 of the module docstring: for each example site, every pair of stops (k, j) of
+    the search's sequence is replaced by one new stop at each of ``MERGE_CANDIDATES`` candidates
+    (those that reach the bricks only k or j reach, most of both stops' bricks first), at every
+    place in the sequence."""
+    from kbts.site_context import site_context, site_world
+    from kbts.site_options import SiteOptions
+    from kbts.site_stops import choose_stops, stop_bound
+    from kbts.station_levels import _latest_fit, _Levels
+    from kbts.station_order import check_sequence
+
+    robot = load_robot()
+    print("merges of two stops anywhere in the search's sequence into one new stop (before the collision repair):")
+    print(f"{'site':>13} {'stops':>5} {'pairs':>6} {'one reaches':>11} {'tries':>6} {'order ok':>8} {'pairs ok':>8} "
+          f"{'access ok':>9} {'cpu s':>6}")
+    for name in names:
+        site = json.loads((ROOT / "data" / "sites" / f"{name}.json").read_text())
+        cat, plan, layout = _load((ROOT / "data" / "sites" / site["plans"][0]).resolve())
+        ctx = site_world(plan, layout, cat, robot, SiteOptions())
+        site_context(ctx)
+        sb = stop_bound(ctx)
+        ch = choose_stops(ctx, sb)
+        c0 = time.process_time()
+        order, sets, lay, reach = [int(c) for c in ch.searched], ch.sets, sb.lay, ctx.reach
+        n, k_n = len(lay.bricks), len(order)
+        lv = _Levels(lay)
+        allowed = np.ones((k_n, lv.items), bool)
+        allowed[:, :n] = reach[order].toarray() > 0
+        cur = np.full(n, -1)
+        cnt = np.zeros((k_n, reach.shape[0]))
+        for k, s_ in enumerate(sets):
+            cur[s_] = k
+            ind = np.zeros(n, np.float32)
+            ind[s_] = 1.0
+            cnt[k] = reach @ ind
+        size = np.array([len(s_) for s_ in sets])
+        full = cnt >= size[:, None] - 0.5
+        one = sum(bool((full[k] & full[j]).any()) for k in range(k_n) for j in range(k + 1, k_n))
+        tries, feas = 0, []
+        for k in range(k_n):
+            for j in range(k + 1, k_n):
+                rest = np.delete(allowed, [k, j], axis=0)
+                both = (cur == k) | (cur == j)
+                need = both & ~rest[:, :n].any(axis=0)
+                cands = np.flatnonzero(reach @ need.astype(np.float32) >= need.sum() - 0.5)
+                cands = cands[np.argsort(-(cnt[k] + cnt[j])[cands], kind="stable")][:MERGE_CANDIDATES]
+                for c in cands:
+                    row = np.ones(lv.items, bool)
+                    row[:n] = reach[int(c)].toarray().ravel() > 0
+                    for p in range(k_n - 1):
+                        tries += 1
+                        if _latest_fit(lv, np.insert(rest, p, row, axis=0)) is not None:
+                            feas.append((k, j, int(c), p))
+        ok = 0
+        for k, j, c, p in feas:
+            seq = [o for i, o in enumerate(order) if i not in (k, j)]
+            res, _, _ = check_sequence(lv, reach, ctx.cands.poses, ctx.ref, ctx.world_at, ctx.adm,
+                                       seq[:p] + [c] + seq[p:])
+            ok += res is not None
+        print(f"{name:>13} {k_n:>5} {k_n * (k_n - 1) // 2:>6} {one:>11} {tries:>6} {len(feas):>8} "
+              f"{len({(k, j) for k, j, _, _ in feas}):>8} {ok:>9} {time.process_time() - c0:>6.1f}", flush=True)
+    print("  one reaches: pairs whose bricks one candidate reaches (ignoring the order); order ok: tries "
+          "(pair, candidate, place) whose sequence lays every brick in the build order (reach and order only); "
+          "pairs ok: the pairs among them; access ok: tries whose every stop is also free, connected to the open "
+          "site and localising in the world it leaves (each such try would save a stop)")
+
+
 def main() -> int:
     import argparse
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--only", default="routes,localisation,examples,memory",
-                    help="comma list of: routes, localisation, examples, memory")
+                    help="comma list of: routes, localisation, examples, memory, merges (slow)")
     ap.add_argument("--sites", default="garden,room,house,crowded-yard")
     ap.add_argument("--regions", action="store_true",
                     help="examples: each stop's region (open site or room), bricks, lifts and heights")
@@ -345,6 +421,8 @@ def main() -> int:
         bench_localization()
     if "examples" in only:
         bench_examples(args.sites.split(","), regions=args.regions)
+    if "merges" in only:
+        bench_merges(args.sites.split(","))
     if "memory" in only:
         bench_memory([float(v) for v in args.lengths.split(",")])
     print(f"bench_site total {time.perf_counter() - t0:.1f} s")

@@ -60,14 +60,26 @@ class StopChoice:
 
 
 def stop_bound(ctx: SiteContext) -> StopBound:
-    """The lower bound with access counted, lift by lift (:func:`lift_cover_bound`)."""
+    """The bound's record; :func:`choose_stops` sets the bound (:func:`_set_bound`) once the
+    greedy has found the scope the stops keep the lifts in."""
     sb = StopBound(ctx, ctx.layout, lower=ctx.lower, lower_stretch=ctx.lower)
-    t0 = ctx.clock()
-    sb.lower, sb.bound_how = lift_cover_bound(ctx.layout, ctx.reach, ctx.opts.bound_seconds, restrict=sb.accessible,
-                                              covers=sb.lift_covers)
-    ctx.lap("bound", t0)
     sb.base_warnings = list(ctx.warnings)
     return sb
+
+
+def _set_bound(ctx: SiteContext, sb: StopBound) -> None:
+    """The lower bound with access counted: lift by lift (:func:`lift_cover_bound`) where the
+    stops keep the lifts site-wide, else the whole site's cover (the lift bound holds for the
+    site-wide lifts only; computed after the greedy, so that a site planned on the support cone,
+    the house, does not pay for the lift bound it cannot use: ~4 s CPU)."""
+    t0 = ctx.clock()
+    if sb.lay is ctx.layout:
+        sb.lift_covers.clear()
+        sb.lower, sb.bound_how = lift_cover_bound(ctx.layout, ctx.reach, ctx.opts.bound_seconds,
+                                                  restrict=sb.accessible, covers=sb.lift_covers)
+    else:
+        sb.lower, sb.bound_how = cover_lower_bound(ctx.reach, ctx.opts.bound_seconds, restrict=sb.accessible)
+    ctx.lap("bound", t0)
 
 
 def _unlocalisable(ctx: SiteContext, exc: SiteError) -> SiteError:
@@ -103,13 +115,12 @@ def choose_stops(ctx: SiteContext, sb: StopBound) -> StopChoice:
         sb.lay, greedy, note = plan_by_lifts(layout, greedy_for)
         if note:
             sb.base_warnings.append(note)
-        if sb.lay is not layout:  # the lift bound holds for the site-wide lifts only
-            sb.lower, sb.bound_how = cover_lower_bound(reach, opts.bound_seconds, restrict=sb.accessible)
     except SiteError as exc:
         if ctx.loc is None or exc.code != "unreachable_bricks":
             raise
         raise _unlocalisable(ctx, exc) from None
     ctx.lap("stations", t0)
+    _set_bound(ctx, sb)
     t0 = ctx.clock()
     report(ctx.progress, "site: stations (optimising)", 2, 5)
     info: dict = {"time_capped": False, "eliminated": 0, "elimination_tries": 0,

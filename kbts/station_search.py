@@ -76,11 +76,25 @@ other 4 undecided in 20,000 nodes each, one of them also in 100,000). So a savin
 bricks between stops far apart in the sequence (another pass), not within a stretch of the
 route; the elimination with wider moves (``FAR_PAIRS`` 400, ``MERGE_CANDIDATES`` 8,
 ``FAR_SHIFT`` 2; or ``PAIR_SPAN`` 3) drops none of the 31 either (860 and 1,122 tries, 2-3 s
-CPU). The set cover (10) counts none of this; the order MILP of
+CPU). Nor two stops anywhere in the sequence (session 9, ``benchmarks/bench_site.py --only
+merges``): of the 465 pairs of the 31 stops, 2 have their bricks within one candidate's reach
+(ignoring the order); replacing each pair by one new stop (4 candidates a pair, reaching what
+only the pair reaches, most of both first; every place in the sequence: 55,800 tries, the
+latest fit) keeps the build order for 2 pairs (35 tries), and none of those passes access: a
+stop that must take more bricks (a gap stop, or the merged stop itself) is walled in or cannot
+localise once they stand (also, on 12 of the 35 tries, with each failing stop moved to any of
+the 30 candidates reaching its new bricks best, up to four such moves). The set cover (10) counts none of this; the order MILP of
 :mod:`kbts.station_order`, the honest bound of that kind, is far too large for the house, and
 on the room (1,920 bricks, 157 in the model) its dual bound within the time cap is 5, while
 the exact search per lift (:func:`kbts.station_order.lift_order_bound`, :mod:`kbts.station_exact`)
-proves 3 + 6 - 1 = 8: the room's 8 stops are optimal. Keeping the lifts site-wide or wall by
+proves 3 + 6 - 1 = 8: the room's 8 stops are optimal. Where the search ends above its bound
+it takes the caps' cover (:func:`kbts.station_bounds.cap_cover_bound`: the top course, access
+restricted on every brick of it): the house 10 -> 11 (measured, session 9: the cover of the top
+two or three courses, all access restricted, is 11 too; a stop laying several caps must also get
+out with all their closures standing, which 349 of the 932 undominated cap columns cannot, but
+even with those columns dropped, not a bound, the cover is only 12; the exact search on 441
+bricks with access does not get past 10 in 100,000 nodes; regions (one column per room) give
+2, every brick being reachable from two regions). Keeping the lifts site-wide or wall by
 wall is impossible here (the same 1,703 lift-2 bricks, the lowest lift-2 course at the
 T-junctions and along the spine, are reachable only from rooms that lift 1 closes): the house
 is planned on the support cone (:mod:`kbts.station_lifts`), and 26 of its 31 stops lay a column
