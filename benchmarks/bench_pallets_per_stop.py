@@ -31,7 +31,7 @@ what-if of stops standing further from the wall; one pallet is then also re-plac
 ``--bound``: the planner's admissible spots at each stop ranked by its estimate and by the
 admissible-pick bound of the stop with that spot's slots (each brick the best of the sampled
 slots at any of their layers: a loose bound); then, at the spot taken, the bound with each slot
-used once: the planner's own dealing (its ``pick_pose`` per brick) and the least dealing of each
+used once: the planner's own dealing (the program's ``Pick`` task per brick: its dealt slot) and the least dealing of each
 layer's slots to that layer's bricks (an assignment, top layer first kept); two pallets among the
 :data:`TWO_SPOTS` spots best by the bound, each slot once (the first k bricks' slots of one deck,
 the rest of the other's, every k, dealt at the least bound with the layer order relaxed: a lower
@@ -67,6 +67,7 @@ sys.path.insert(0, str(ROOT))
 import kbts.site_pallets as site_mod  # noqa: E402  (where the site planner calls _place_pallet)
 from kbts.applicator import StationEstimate  # noqa: E402
 from kbts.catalog import Catalog  # noqa: E402
+from kbts.program import Pick  # noqa: E402
 from kbts.site_types import SiteError  # noqa: E402
 from kbts.spec import parse_plan  # noqa: E402
 from kbts.stack import slot_poses  # noqa: E402
@@ -215,7 +216,8 @@ def rank_by_bound(plan, catalog, robot) -> None:
         # the planned pallet's slots the stop's bricks take (each once, top layer first): the bound of
         # the planner's dealing, and the least bound of dealing each layer's slots to its bricks
         t1 = time.process_time()
-        pose = {p.brick: p.pick_pose for p in out.site.picks if p.station == st.id}
+        # the program's Pick tasks: the slots as dealt (kbts.pallet_slots), not the site's picks before dealing
+        pose = {t.brick: t.pose for t in out.program.tasks if isinstance(t, Pick) and t.station == st.id}
         pk = to_arm_frame(pl, (st.x, st.y, st.yaw), np.array([pose[x] for x in st.bricks], float))
         m_best = min(per_spot[taken], key=lambda m: float(per_spot[taken][m].mean()))
         each = [pc.wall_pick_ceiling(robot.arm, {m_best: mounts[m_best]}, w, geo, bc._pallet_clearance(su, False),

@@ -109,6 +109,7 @@ from kbts.site_context import SiteContext, site_context, site_world
 from kbts.site_options import SiteOptions
 from kbts.site_plan import SitePlan  # noqa: F401 (re-exported: kbts.site.SitePlan)
 from kbts.site_stops import choose_stops, stop_bound
+from kbts.station_time import fastest_stops
 from kbts.site_types import Pick, SiteError, Station
 from kbts.site_world import (WALL_MARGIN, built_walls, connected_to, drivable, static_objects,  # noqa: F401
                              wall_footprint, wall_occluders)
@@ -154,6 +155,8 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
     def build(seq, sets, lintel_at) -> SitePlan:  # §5-8
         return _check(ctx, build_site_plan(ctx, sb, seq, sets, lintel_at, choice.search, route_time_limit), prober)
 
+    stops_of: dict[int, tuple] = {}  # id of a built plan -> the stops it was built from (after its repair)
+
     def build_repaired(seq, sets, lintel_at):
         out = build(seq, sets, lintel_at)
         # a brick whose place move collides is moved (with what must move along) to another stop it
@@ -170,6 +173,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
             if stuck == colliding:
                 break  # nothing could move: report them
             out = build(seq, sets, lintel_at)
+        stops_of[id(out)] = (seq, sets, lintel_at)
         return out, rounds, moved
 
     out, rounds, moved = build_repaired(choice.seq, choice.sets, choice.lintel_at)
@@ -180,6 +184,19 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
         if len(alt[0].stations) < len(out.stations):
             out, rounds, moved = alt
             out.search.setdefault("station_cycles", {})["kept_search_stations"] = True
+    if opts.stops == "fastest":  # more stops where they save robot time (kbts.station_time)
+        repaired: dict[int, tuple[int, int]] = {}
+
+        def build_timed(seq, sets, lintel_at):
+            plan_, r_, m_ = build_repaired(seq, sets, lintel_at)
+            repaired[id(plan_)] = (r_, m_)
+            return plan_
+
+        fewest = out
+        out, record = fastest_stops(ctx, *stops_of[id(out)], out, build_timed)
+        if out is not fewest:
+            rounds, moved = repaired[id(out)]
+        out.search["station_time"] = record
     report_collisions(out, rounds, opts.collisions)
     out.search["collision_repairs"] = rounds
     out.search["bricks_moved"] = moved

@@ -49,6 +49,12 @@ class SiteOptions:
     in the warnings and the summary, ``"error"`` refuses the plan naming them
     (``arm_collision``), ``"off"`` skips it.
 
+    ``stops``: ``"fewest"`` (default) the search's fewest stops (issue 17: each stop costs a
+    drive, localisation and levelling), each moved nearby for its cycles (rule
+    ``station-shortest-cycles``); ``"fastest"`` then splits stops in two where the schedule's
+    robot time (cycles + drives + the stop overhead) falls (rule ``stations-shortest-robot-time``,
+    :mod:`kbts.station_time`): more stops, shorter cycles, never more robot time by the estimate.
+
     ``memory_limit`` [bytes]: site planning refuses, before it starts, a plan whose estimated
     peak memory exceeds it (``site_too_large``)."""
 
@@ -68,6 +74,7 @@ class SiteOptions:
     optimise_repairs: int = 16
     collisions: str = "warn"
     bound_seconds: float = 5.0
+    stops: str = "fewest"
 
     def __post_init__(self) -> None:
         def bad(name: str, why: str) -> SiteError:
@@ -75,6 +82,8 @@ class SiteOptions:
 
         if self.collisions not in ("warn", "error", "off"):
             raise bad("collisions", f"must be 'warn', 'error' or 'off', not {self.collisions!r}")
+        if self.stops not in ("fewest", "fastest"):
+            raise bad("stops", f"must be 'fewest' or 'fastest', not {self.stops!r}")
         if self.reflectors not in ("auto", "given", "off"):
             raise bad("reflectors", f"must be 'auto', 'given' or 'off', not {self.reflectors!r}")
         for name in ("optimise_seconds", "bound_seconds"):

@@ -95,6 +95,9 @@ class SitePlanningOptions(BaseModel):
     optimise_repairs: StrictInt = Field(_SITE.optimise_repairs, ge=0, le=10_000, description="station repairs tried")
     collisions: Literal["warn", "error", "off"] = Field(_SITE.collisions, description="the arm's collision check")
     bound_seconds: float = Field(_SITE.bound_seconds, ge=0.0, le=3600.0, description="[s] for the lower bound")
+    stops: Literal["fewest", "fastest"] = Field(
+        _SITE.stops, description="fewest: the fewest stops; fastest: more stops where they save robot time "
+                                 "(rule stations-shortest-robot-time)")
 
 
 class PlanJobOptions(BaseModel):
