@@ -26,14 +26,15 @@ every brick is in reach of its stop by construction. The proposals are ranked by
 transfers estimate (:func:`kbts.station_cycles.station_cycles`, rest to rest) less the stop's
 cost (``kbts.site_schedule.STOP_OVERHEAD`` and the longer drive at ``v_max``).
 
-:func:`fastest_stops` then builds the best ``CONFIRM`` proposals as whole plans (pallets, routes,
+:func:`fastest_stops` then builds ``CONFIRM`` proposals (the best of each stop first) as whole plans (pallets, routes,
 collision repair, the schedule) and takes one only when the schedule's robot time
 (``schedule.robot_hours``: the blended cycle estimate of :mod:`kbts.site_schedule`, which matches
 the simulation within ~0.3 %, + drives + ``STOP_OVERHEAD`` a stop) falls by at least
 ``MIN_GAIN``; it repeats on the new plan for up to ``MAX_ADDED`` more stops. So the plan taken is
 never slower by the schedule's estimate than the fewest-stop plan, and lays the same bricks. The
 record (``station_search.station_time``) names the rule, the stop counts and the robot time and
-mean cycle before -> after, and each split taken.
+mean cycle before -> after, and each split taken. Where the plan gives its pallets the rule is
+not applied (as :mod:`kbts.station_cycles`: the proposals' estimate weighs auto pallets).
 """
 from __future__ import annotations
 
@@ -55,7 +56,7 @@ MAX_ADDED = 4  # stops the rule may add to the fewest-stop plan
 MIN_SPLIT = 8  # a stop with fewer bricks is not split
 SPLIT_NEAR = 2  # candidates kept near each quarter point of a stop's bricks (the best for the bricks of that half)
 SPLIT_WINDOW = 0.5  # [m] along the bricks: candidates whose arm base is this near a quarter point are weighed
-CONFIRM = 3  # best proposals per round built as whole plans and timed by the schedule
+CONFIRM = 4  # proposals per round built as whole plans and timed by the schedule (_to_build)
 MIN_GAIN = 0.005  # share of the robot time a plan with more stops must save
 
 
@@ -208,6 +209,19 @@ def split_candidates(ctx, seq: list[int], sets: list[np.ndarray], lints: dict[in
     return out
 
 
+def _to_build(props: list[dict]) -> list[dict]:
+    """The proposals built as plans: the best by the estimate of each stop split, then the next
+    best overall, ``CONFIRM`` in all at most (the transfers estimate ranks splits of one stop
+    well, not so well across stops: it weighs a fresh pallet at each stop's best spot)."""
+    out, stops = [], set()
+    for p in props:
+        if p["stop"] not in stops:
+            stops.add(p["stop"])
+            out.append(p)
+    out += [p for p in props if p not in out]
+    return out[:CONFIRM]
+
+
 def _figures(plan) -> tuple[float, float, int]:
     """(robot time [s], mean cycle [s], stops) of a built plan by its schedule."""
     s = plan.schedule or {}
@@ -219,16 +233,20 @@ def fastest_stops(ctx, seq, sets, lints, built, build) -> tuple[object, dict]:
     (of ``seq``, ``sets``, ``lints``) and those with up to ``MAX_ADDED`` stops split in
     (module docstring). ``build(seq, sets, lints)`` -> a built plan (pallets, routes, collision
     repair, schedule). Returns (the plan, the rule's record)."""
+    t0, c0, k0 = _figures(built)
+    if getattr(ctx, "given", False):  # the plan's own pallets: the proposals' estimate weighs auto pallets
+        return built, {"rule": RULE_TIME, "stops": [k0, k0], "robot_time_s": [round(t0, 1)] * 2,
+                       "cycle_s_mean": [round(c0, 3)] * 2, "plans_built": 0, "splits": [],
+                       "skipped": "the plan gives its pallets"}
     lv = _levels(ctx.layout)
     best = built
-    t0, c0, k0 = _figures(built)
     cur_t = t0
     seq, sets, lints = [int(c) for c in seq], list(sets), dict(lints)
     taken, tried = [], 0
     for _ in range(MAX_ADDED):
         props = [p for p in split_candidates(ctx, seq, sets, lints, lv) if p["gain_s"] > 0]
         better = None
-        for p in props[:CONFIRM]:
+        for p in _to_build(props):
             tried += 1
             plan = build(p["seq"], p["sets"], p["lints"])
             t, cyc, _ = _figures(plan)
