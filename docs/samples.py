@@ -12,7 +12,7 @@ block with what that command prints::
 After ``sample:`` comes the command line, then optional ``; keep: REGEX`` (only the lines
 that match are shown) and ``; approx: REGEX`` (matching lines hold figures of a simulation
 that differ a little from CPU to CPU: their whole numbers may differ by 2 %, like the decimals
-everywhere, and their decimals by :data:`APPROX_REL_TOL`). Rich's tables are shown compact: no borders, no titles.
+everywhere, and their decimals by :data:`APPROX_REL_TOL` or :data:`APPROX_ABS_TOL`). Rich's tables are shown compact: no borders, no titles.
 
 ``python docs/samples.py`` (``make docs``) runs every sample and rewrites its block;
 ``tests/test_docs.py`` runs them again and fails when a block no longer says what the code
@@ -40,6 +40,12 @@ COLUMNS = 110
 REL_TOL = 0.02
 #: relative tolerance of decimals on ``approx`` lines (sub-millimetre errors of a noisy simulation)
 APPROX_REL_TOL = 0.10
+#: absolute tolerance of decimals on ``approx`` lines, beside the relative one: a seeded
+#: simulation's sub-millimetre errors move by some hundredths of a millimetre from CPU to CPU
+#: (numpy's AVX-512 sin/cos differ from its AVX2 ones in the last bits, and the servo loop and the
+#: contacts carry that on): the garden sample's placement error max read 0.363 mm on an AVX-512
+#: machine and 0.423 mm on an AVX2 one, from the same code and seed
+APPROX_ABS_TOL = 0.1
 #: lines whose numbers are timings of this machine: compared as text only
 VOLATILE_LINES = re.compile(r"\bin [\d.,]+ ?(ms|s|min)\b|wall time|realtime factor|planning time|\bRSS\b")
 
@@ -121,7 +127,8 @@ def difference(expected: str, actual: str, approx: re.Pattern | None = None) -> 
     """``None`` when ``actual`` says what ``expected`` says, else the first difference.
 
     Line by line: the words must match (white space folded); whole numbers exactly (except
-    on ``approx`` lines), decimals within :data:`REL_TOL` (:data:`APPROX_REL_TOL` on ``approx`` lines); lines naming a timing
+    on ``approx`` lines), decimals within :data:`REL_TOL` (on ``approx`` lines within
+    :data:`APPROX_REL_TOL` or :data:`APPROX_ABS_TOL`, whichever is wider); lines naming a timing
     (:data:`VOLATILE_LINES`) compare their words only."""
     e_lines, a_lines = expected.strip().splitlines(), actual.strip().splitlines()
     if len(e_lines) != len(a_lines):
@@ -138,7 +145,8 @@ def difference(expected: str, actual: str, approx: re.Pattern | None = None) -> 
             decimal = "." in x or "e" in x.lower()
             exact = not loose and not decimal
             tol = APPROX_REL_TOL if loose and decimal else REL_TOL
-            if (vx != vy) if exact else abs(vx - vy) > tol * max(abs(vx), abs(vy), 1e-9):
+            slack = APPROX_ABS_TOL if loose and decimal else 0.0
+            if (vx != vy) if exact else abs(vx - vy) > max(tol * max(abs(vx), abs(vy), 1e-9), slack):
                 return f"docs say {x} in {e.strip()!r}, the code prints {y}: {a.strip()!r}"
     return None
 

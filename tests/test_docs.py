@@ -197,3 +197,17 @@ def test_sample_output_is_current(sample) -> None:
     ``.venv/bin/python docs/samples.py`` to rewrite them)."""
     why = SAMPLES.difference(sample.body, SAMPLES.run(sample), sample.approx)
     assert why is None, f"{sample.name}: {why}\nrun .venv/bin/python docs/samples.py"
+
+
+def test_approx_lines_allow_a_simulations_cpu_spread_and_nothing_more() -> None:
+    """``approx`` lines take a noisy simulation's sub-millimetre figures within the relative or
+    the absolute tolerance; other lines and larger moves still fail."""
+    approx = re.compile(r"error \[mm\]")
+    doc = "placement error [mm] max / p95 │ 0.363 / 0.349"
+    assert SAMPLES.difference(doc, "placement error [mm] max / p95 │ 0.423 / 0.405", approx) is None
+    assert SAMPLES.difference(doc, "placement error [mm] max / p95 │ 0.523 / 0.405", approx)
+    assert SAMPLES.difference(doc, "placement error [mm] max / p95 │ 0.423 / 0.405", None)
+    big = "placement error [mm] max │ 3.63"
+    assert SAMPLES.difference(big, "placement error [mm] max │ 3.90", approx) is None  # within 10 %
+    assert SAMPLES.difference(big, "placement error [mm] max │ 4.10", approx)
+    assert SAMPLES.difference("bricks placed │ 6", "bricks placed │ 7", approx)
