@@ -42,9 +42,9 @@ REL_TOL = 0.02
 APPROX_REL_TOL = 0.10
 #: absolute tolerance of decimals on ``approx`` lines, beside the relative one: a seeded
 #: simulation's sub-millimetre errors move by some hundredths of a millimetre from CPU to CPU
-#: (numpy's AVX-512 sin/cos differ from its AVX2 ones in the last bits, and the servo loop and the
-#: contacts carry that on): the garden sample's placement error max read 0.363 mm on an AVX-512
-#: machine and 0.423 mm on an AVX2 one, from the same code and seed
+#: (last bits of BLAS kernels and vector maths, carried on by the servo loop and the contacts):
+#: the garden sample's placement error max read 0.363 mm on the machine that wrote it, 0.423 mm
+#: on the next one (AVX2, no AVX-512), 0.411 mm there with OPENBLAS_CORETYPE=Sandybridge
 APPROX_ABS_TOL = 0.1
 #: lines whose numbers are timings of this machine: compared as text only
 VOLATILE_LINES = re.compile(r"\bin [\d.,]+ ?(ms|s|min)\b|wall time|realtime factor|planning time|\bRSS\b")
