@@ -27,6 +27,8 @@ rules:
       retract_speed: 0.20          # [m/s]
       cartesian_acceleration: 0.5  # linear phases, before payload scaling [m/s^2]
       transfer_speed_fraction: 0.8 # of each joint's velocity limit, before payload scaling
+      # (1.0 measured, session 9: garden 241 -> 253 bricks/h within its targets, but the house's
+      # ringing at the release 0.075 -> 0.141 mm on an arm error already over 0.2 mm: kept at 0.8)
       pick_offset: [0.0, 0.0, 0.0] # tool point relative to the brick centre, brick frame [m]
       place_offset: [0.0, 0.0, 0.0]
   - id: blended-cycle
