@@ -39,8 +39,9 @@ bound, the two decks not checked against each other), one deck alone the same wa
 two spots each brick from the better with the slots shared (the loose form). Measured on the
 garden at its stops 0.25 m from the wall (rule ``station-shortest-cycles``; ~50 s CPU): the spot
 taken is the bound's best at both stops (10.82 / 11.41 s, slots shared); each slot once
-11.76 / 12.84 s with the planner's dealing, 11.48 / 12.43 s with the least dealing, mean 12.45 s
-(289/h) and 12.08 s (298/h); two pallets, each slot once, 12.07 -> 12.05 s (298 -> 299/h;
+11.68 / 12.86 s with the planner's dealing (the program's ``Pick`` tasks; read from the site's
+slots before dealing it was 11.76 / 12.84 s, mean 12.45 s), 11.48 / 12.44 s with the least
+dealing, mean 12.43 s (290/h) and 12.09 s (298/h); two pallets, each slot once, 12.07 -> 12.05 s (298 -> 299/h;
 slots shared 11.20 -> 11.17 s). So with one or two pallets 300/h is excluded at these stops by
 the bound (barely, before the ~2 % of drives), and a second pallet gains < 0.3 % (the estimate,
 ``--groups 2 3``: +2.1 % placed in turn, +0.2 % each on its own).

@@ -53,7 +53,10 @@ class SiteOptions:
     drive, localisation and levelling), each moved nearby for its cycles (rule
     ``station-shortest-cycles``); ``"fastest"`` then splits stops in two where the schedule's
     robot time (cycles + drives + the stop overhead) falls (rule ``stations-shortest-robot-time``,
-    :mod:`kbts.station_time`): more stops, shorter cycles, never more robot time by the estimate.
+    :mod:`kbts.station_time`): more stops, shorter cycles, never more robot time by the estimate
+    (garden: 2 -> 3 stops, 241 -> 248 bricks/h simulated). ``"fewest"`` stays the default: the
+    rule builds up to four whole plans a round (garden planning 3.7 -> 20 s of CPU; on sites of
+    many stops minutes), and a plan and its simulation take the same stops.
 
     ``memory_limit`` [bytes]: site planning refuses, before it starts, a plan whose estimated
     peak memory exceeds it (``site_too_large``)."""

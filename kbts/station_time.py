@@ -33,7 +33,24 @@ the simulation within ~0.3 %, + drives + ``STOP_OVERHEAD`` a stop) falls by at l
 ``MIN_GAIN``; it repeats on the new plan for up to ``MAX_ADDED`` more stops. So the plan taken is
 never slower by the schedule's estimate than the fewest-stop plan, and lays the same bricks. The
 record (``station_search.station_time``) names the rule, the stop counts and the robot time and
-mean cycle before -> after, and each split taken. Where the plan gives its pallets the rule is
+mean cycle before -> after, and each split taken.
+
+Measured (session 9, this 2-core machine; ``wallbuilder simulate data/walls/garden-wall.json``,
+246 bricks): ``stops: "fewest"`` 2 stops, 241 bricks/h whole run (247 cycles), mean cycle 14.59 s,
+3,671 s simulated; ``"fastest"`` splits S2 (156 bricks, 2.75 m) into 2.75 m (60) and 3.26 m
+(96): 3 stops, **248/h** (255 cycles), mean cycle 14.13 s, 3,569 s (-2.8 %); the schedule said
+3,804 -> 3,696 s (-2.8 %), mean cycle 14.97 -> 14.28 s; accuracy within the issue's targets
+(placement p95 0.37 -> 0.48 mm, arm max 0.194 -> 0.196 mm, path max 0.41 -> 0.44 mm). The
+transfers estimate ranked that split last (2 s of 1,125 s saved): the schedule, not the
+estimate, finds it, so the best split of each stop is built first (:func:`_to_build`). A 4th
+stop (S1 split too) the schedule refuses (3,727 s: its cycles 14.15 s but 60 s a stop); a
+forced 4-stop plan simulated 242/h (cycles 14.35 s), a forced 3-stop split of S1 232/h. The
+simulated stop costs ~33 s with a turn on the spot and ~11 s for a short straight drive
+(localise, level 0.84 s, fine positioning), against the schedule's ``STOP_OVERHEAD`` 60 s: with
+the simulated cost the 4th stop would pay by some 1 %. Planning CPU with the rule: garden 3.7 ->
+20 s (8 plans built), room 24 s (one valid split, refused: 8 stops kept).
+
+Where the plan gives its pallets the rule is
 not applied (as :mod:`kbts.station_cycles`: the proposals' estimate weighs auto pallets).
 """
 from __future__ import annotations
@@ -244,7 +261,7 @@ def fastest_stops(ctx, seq, sets, lints, built, build) -> tuple[object, dict]:
     seq, sets, lints = [int(c) for c in seq], list(sets), dict(lints)
     taken, tried = [], 0
     for _ in range(MAX_ADDED):
-        props = [p for p in split_candidates(ctx, seq, sets, lints, lv) if p["gain_s"] > 0]
+        props = split_candidates(ctx, seq, sets, lints, lv)  # the schedule judges: even a split the estimate calls slower
         better = None
         for p in _to_build(props):
             tried += 1
