@@ -145,4 +145,19 @@ def test_fastest_is_never_slower_by_the_schedule_and_lays_the_same_bricks(garden
     assert rec["robot_time_s"][1] == pytest.approx(fast.schedule["robot_hours"] * 3600.0, abs=0.1)
     assert sorted(b for st in fast.stations for b in st.bricks) == sorted(b for st in fewest.stations
                                                                            for b in st.bricks)
-    assert len(fast.stations) >= len(fewest.stations)
+    # on the garden a split saves time by the schedule (S2's 156 bricks: ~2.8 %), and is taken
+    assert rec["stops"][1] > rec["stops"][0] == len(fewest.stations) and len(fast.stations) == rec["stops"][1]
+    assert rec["splits"] and rec["cycle_s_mean"][1] < rec["cycle_s_mean"][0]
+    # every stop of the plan taken localises on arrival, reaches its bricks, and the build order holds
+    assert len(fast.localisation) == len(fast.stations) and all(q["ok"] for q in fast.localisation)
+    index = {str(b): i for i, b in enumerate(layout.bricks.id)}
+    at = {}
+    for k, st in enumerate(fast.stations):
+        c = fast.station_candidates[k]
+        idx = [index[b] for b in st.bricks]
+        assert ctx.reach[c].toarray()[0][idx].all()
+        at.update({i: k for i in idx})
+    lv = stt._levels(layout)
+    for i, k in at.items():
+        rests = lv.sup.indices[lv.sup.indptr[i]:lv.sup.indptr[i + 1]]
+        assert all(at[j] <= k for j in rests if j < ctx.n)
