@@ -71,11 +71,9 @@ def _place_one(ctx: RunCtx, op: OpeningSpan, lt, kl: int, options: LayoutOptions
                 own.append(np.sort(np.concatenate((g, stops))))
     joints = np.sort(np.concatenate(near)) if near else np.empty(0)
     q = options.perpend_lap_fraction * ctx.l
-    if kl > 1:
-        # within the masonry it bears on, as plan_courses checks it (header bond: the grid over it
-        # no longer keeps it from running past a wall end, where no joint of the course below is;
-        # a plain header-bond lay too: a 900 mm lintel over a 500 mm window 250 mm from the wall
-        # end, scored against the grid alone, ran 5 mm past the end and the plan was refused)
+    if header and kl > 1:
+        # within the masonry it bears on (the grid over it no longer keeps it from running past
+        # a wall end, where no joint of the course below is)
         for a, b, _, _ in course_extent(ctx, kl - 1):
             if a - EPS <= op.s0 and op.s1 <= b + EPS:
                 lo, hi = max(lo, a), min(hi, b)
