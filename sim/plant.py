@@ -48,7 +48,8 @@ import numpy as np
 from sim.drives import ReferenceSampler, apply_drives, axis_drives, preload
 from sim.errors import SimOptionsError
 from sim.model import SimModel
-from sim.sensors import Encoders, Inclinometers, Laser, LimitSwitches
+from sim.sensors import (STREAM_ENCODERS, STREAM_INCLINOMETERS, STREAM_LASER, STREAM_SLIP, STREAM_SWITCHES,
+                         Encoders, Inclinometers, Laser, LimitSwitches, noise_stream)
 
 NATIVE_BUDGET = 1 << 30  # [ticks] the compiled step has no per-block state: no limit
 
@@ -86,6 +87,13 @@ class MujocoPlant:
     laser's noise [m, rad]. ``encoder_offsets``: give each encoder a seeded unknown zero (within
     +-``encoder_offset_max`` [rad | m]), which homing must find. ``slip``: mean longitudinal
     wheel slip [-] (with 30 % seeded spread) and ``drift``: lateral drift per metre [-].
+
+    Every noise source draws from its own stream of the seed (:func:`noise_stream`): the encoder
+    zeros and the switch trip offsets once; the inclinometers, the laser and the slip/drift draws
+    per stop (a :meth:`set_floor` starts one; before the first, stop 0), the slip per drive within
+    the stop. So a read more or fewer in one place (a levelling pass, a fine-positioning
+    correction, a settle check that takes one more tick on another CPU) leaves every other
+    source's draws, and every later stop's, as they were.
     """
 
     def __init__(self, sim: SimModel, control_spec, *, drive: str | None = None, seed: int = 0,
@@ -94,7 +102,9 @@ class MujocoPlant:
                  slip: float = 0.01, drift: float = 0.003) -> None:
         self.sim = sim
         self.spec = control_spec
-        self.rng = np.random.default_rng(seed)
+        self.seed = int(seed)
+        self.stop_index = 0  # stops begun (set_floor calls): keys the per-stop noise streams
+        self._drives_at_stop = 0
         self.axis_layout = tuple((g.name, g.n) for g in control_spec.groups)
         want = sim.group_axes
         for g in control_spec.groups:
@@ -120,20 +130,22 @@ class MujocoPlant:
         self.sampler = ReferenceSampler(self.drives)
         axes = [a for g in control_spec.groups for a in g.axes]
         res = np.array([a.resolution for a in axes])
-        off = self.rng.uniform(-encoder_offset_max, encoder_offset_max, self.N) if encoder_offsets else None
+        off = (noise_stream(seed, STREAM_ENCODERS).uniform(-encoder_offset_max, encoder_offset_max, self.N)
+               if encoder_offsets else None)
         self.encoders = Encoders(res, off)
         sens = sim.robot.sensors
         # the switches compare encoder-offset positions (the plant keeps one buffer per tick)
         self.switches = LimitSwitches(
             np.array([a.soft_min - a.switch_margin for a in axes]) + self.encoders.offset,
             np.array([a.soft_max + a.switch_margin for a in axes]) + self.encoders.offset,
-            sens.limit_switch_repeatability, self.rng)
-        self.inclinometers = Inclinometers(sens.inclinometer_noise_std, sens.inclinometer_range, self.rng)
+            sens.limit_switch_repeatability, noise_stream(seed, STREAM_SWITCHES))
+        self.inclinometers = Inclinometers(sens.inclinometer_noise_std, sens.inclinometer_range,
+                                           noise_stream(seed, STREAM_INCLINOMETERS, 0))
         lz = sens.laser
         self.laser = Laser(sim.scene.reflectors,
                            lz.range_noise_std if range_noise is None else range_noise,
                            lz.bearing_noise_std if bearing_noise is None else bearing_noise,
-                           lz.max_range, self.rng)
+                           lz.max_range, noise_stream(seed, STREAM_LASER, 0))
         self._u_own = np.zeros(self.N)
         self.u = self._u_own
         self._k = 0
@@ -402,8 +414,10 @@ class MujocoPlant:
 
     def start_driving(self) -> None:
         """Unpark the base (jacks up): the wheels move it, with a freshly drawn slip."""
-        self._slip = max(0.0, self.rng.normal(self.slip_mean, 0.3 * self.slip_mean))
-        self._drift = self.rng.normal(0.0, self.drift)
+        rng = noise_stream(self.seed, STREAM_SLIP, self.stop_index, self._drives_at_stop)
+        self._drives_at_stop += 1
+        self._slip = max(0.0, rng.normal(self.slip_mean, 0.3 * self.slip_mean))
+        self._drift = rng.normal(0.0, self.drift)
         self.sim.park(False)
         self.driving = True
 
@@ -415,9 +429,18 @@ class MujocoPlant:
         self.driving = False
 
     def set_floor(self, roll: float, pitch: float, dz: float = 0.0) -> None:
-        """The local floor tilt under the platform at a stop (see :meth:`SimModel.set_floor`)."""
+        """The local floor tilt under the platform at a stop (see :meth:`SimModel.set_floor`);
+        begins the next stop's noise streams (class docstring)."""
+        self.begin_stop()
         self.sim.set_floor(roll, pitch, dz)
         self._update_offsets()
+
+    def begin_stop(self) -> None:
+        """Key the inclinometers', the laser's and the slip's draws to the next stop."""
+        self.stop_index += 1
+        self._drives_at_stop = 0
+        self.inclinometers.rng = noise_stream(self.seed, STREAM_INCLINOMETERS, self.stop_index)
+        self.laser.rng = noise_stream(self.seed, STREAM_LASER, self.stop_index)
 
     # ------------------------------------------------------------ faults
     def jam(self, axis: str) -> None:

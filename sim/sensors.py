@@ -1,8 +1,10 @@
 """Simulated sensors: encoders, limit switches, inclinometers, the laser range finder.
 
 All noise is drawn from one seeded ``numpy.random.Generator`` per sensor, so a run is
-reproducible from its seed. Parameters come from the robot description's ``sensors`` section
-(and the axes' encoder resolutions); the simulation options may override the laser noise.
+reproducible from its seed; :func:`noise_stream` gives each source (and, where the caller keys
+it, each stop) a stream of its own, so that one source's draws never shift another's.
+Parameters come from the robot description's ``sensors`` section (and the axes' encoder
+resolutions); the simulation options may override the laser noise.
 
 - :class:`Encoders`: incremental encoders quantised to their resolution [rad | m per count],
   reading ``q + offset`` with an unknown zero per axis (what homing corrects).
@@ -27,6 +29,18 @@ from motion.angles import wrap_angle
 GROUP_SCENE = 0  # static geometry that blocks the laser (pallets, obstacles, placed wall)
 GROUP_ROBOT = 2  # the robot's own geometry (the scanner sits clear of it)
 GROUP_FLOOR = 3
+
+# the noise sources' stream keys under one seed (see :func:`noise_stream`)
+STREAM_ENCODERS, STREAM_SWITCHES, STREAM_INCLINOMETERS, STREAM_LASER, STREAM_SLIP = range(5)
+
+
+def noise_stream(seed: int, source: int, *key: int) -> np.random.Generator:
+    """The generator of noise ``source`` (a ``STREAM_*``) under ``seed``, keyed further by
+    ``key`` (e.g. the stop): the child ``(source, *key)`` of ``SeedSequence(seed)`` (for a bare
+    source, what ``SeedSequence(seed).spawn(...)[source]`` gives). Streams of distinct keys are
+    independent, so the number of draws from one never changes the draws of another."""
+    ss = np.random.SeedSequence(int(seed), spawn_key=(int(source), *(int(k) for k in key)))
+    return np.random.Generator(np.random.PCG64(ss))
 
 
 class Encoders:

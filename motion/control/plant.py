@@ -169,7 +169,9 @@ class SimplePlant:
         self._base_slope = np.asarray(base_slope, dtype=float)
         self._reflectors = None if reflectors is None else np.asarray(reflectors, dtype=float)
         self.pose = np.asarray(pose, dtype=float)
-        self._rng = np.random.default_rng(seed)
+        # the switch chatter and the laser noise each draw from their own child of the seed: a
+        # homing loop that reads the switches one tick more or fewer leaves the laser's draws
+        self._switch_rng, self._laser_rng = (np.random.default_rng(c) for c in np.random.SeedSequence(seed).spawn(2))
         self._range_noise = float(range_noise)
         self._switch_noise = float(switch_noise)   # [rad | m] trip point jitter per read (chatter)
         self._bearing_noise = float(bearing_noise)
@@ -214,7 +216,7 @@ class SimplePlant:
     def read_all_limit_switches(self) -> np.ndarray:
         if self._sw_stale:
             if self._switch_noise > 0:
-                jit = self._rng.normal(0.0, self._switch_noise, (2, self.N))
+                jit = self._switch_rng.normal(0.0, self._switch_noise, (2, self.N))
                 np.less_equal(self.q, self.sw_lo + jit[0], out=self._sw_buf[:, 0])
                 np.greater_equal(self.q, self.sw_hi + jit[1], out=self._sw_buf[:, 1])
             else:
@@ -245,8 +247,8 @@ class SimplePlant:
             return np.zeros((0, 2))
         x, y, yaw = self.pose
         d = self._reflectors[:, :2] - np.array([x, y])
-        r = np.hypot(d[:, 0], d[:, 1]) + self._rng.normal(0.0, self._range_noise, len(d)) * (self._range_noise > 0)
-        b = np.arctan2(d[:, 1], d[:, 0]) - yaw + self._rng.normal(0.0, self._bearing_noise, len(d)) * (self._bearing_noise > 0)
+        r = np.hypot(d[:, 0], d[:, 1]) + self._laser_rng.normal(0.0, self._range_noise, len(d)) * (self._range_noise > 0)
+        b = np.arctan2(d[:, 1], d[:, 0]) - yaw + self._laser_rng.normal(0.0, self._bearing_noise, len(d)) * (self._bearing_noise > 0)
         b = wrap_angle(b)
         return np.column_stack([r, b])
 
