@@ -48,8 +48,8 @@ import numpy as np
 from sim.drives import ReferenceSampler, apply_drives, axis_drives, preload
 from sim.errors import SimOptionsError
 from sim.model import SimModel
-from sim.sensors import (STREAM_ENCODERS, STREAM_INCLINOMETERS, STREAM_LASER, STREAM_SLIP, STREAM_SWITCHES,
-                         Encoders, Inclinometers, Laser, LimitSwitches, noise_stream)
+from sim.sensors import (STREAM_INCLINOMETERS, STREAM_LASER, STREAM_SLIP, Encoders, Inclinometers, Laser,
+                         LimitSwitches, noise_stream)
 
 NATIVE_BUDGET = 1 << 30  # [ticks] the compiled step has no per-block state: no limit
 
@@ -88,10 +88,10 @@ class MujocoPlant:
     +-``encoder_offset_max`` [rad | m]), which homing must find. ``slip``: mean longitudinal
     wheel slip [-] (with 30 % seeded spread) and ``drift``: lateral drift per metre [-].
 
-    Every noise source draws from its own stream of the seed (:func:`noise_stream`): the encoder
-    zeros and the switch trip offsets once; the inclinometers, the laser and the slip/drift draws
-    per stop (a :meth:`set_floor` starts one; before the first, stop 0), the slip per drive within
-    the stop. So a read more or fewer in one place (a levelling pass, a fine-positioning
+    The encoder zeros and the switch trip offsets are drawn once, first, from
+    ``default_rng(seed)``; the inclinometers, the laser and the slip/drift draws each from their
+    own stream of the seed (:func:`noise_stream`), keyed per stop (a :meth:`set_floor` starts
+    one; before the first, stop 0), the slip per drive within the stop. So a read more or fewer in one place (a levelling pass, a fine-positioning
     correction, a settle check that takes one more tick on another CPU) leaves every other
     source's draws, and every later stop's, as they were.
     """
@@ -130,7 +130,10 @@ class MujocoPlant:
         self.sampler = ReferenceSampler(self.drives)
         axes = [a for g in control_spec.groups for a in g.axes]
         res = np.array([a.resolution for a in axes])
-        off = (noise_stream(seed, STREAM_ENCODERS).uniform(-encoder_offset_max, encoder_offset_max, self.N)
+        # the construction draws (encoder zeros, then switch trip offsets) keep the seed's own stream:
+        # they come first and in a fixed number, so nothing shifts them (and a seed keeps its homing)
+        build_rng = np.random.default_rng(seed)
+        off = (build_rng.uniform(-encoder_offset_max, encoder_offset_max, self.N)
                if encoder_offsets else None)
         self.encoders = Encoders(res, off)
         sens = sim.robot.sensors
@@ -138,7 +141,7 @@ class MujocoPlant:
         self.switches = LimitSwitches(
             np.array([a.soft_min - a.switch_margin for a in axes]) + self.encoders.offset,
             np.array([a.soft_max + a.switch_margin for a in axes]) + self.encoders.offset,
-            sens.limit_switch_repeatability, noise_stream(seed, STREAM_SWITCHES))
+            sens.limit_switch_repeatability, build_rng)
         self.inclinometers = Inclinometers(sens.inclinometer_noise_std, sens.inclinometer_range,
                                            noise_stream(seed, STREAM_INCLINOMETERS, 0))
         lz = sens.laser

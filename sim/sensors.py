@@ -31,7 +31,8 @@ GROUP_ROBOT = 2  # the robot's own geometry (the scanner sits clear of it)
 GROUP_FLOOR = 3
 
 # the noise sources' stream keys under one seed (see :func:`noise_stream`)
-STREAM_ENCODERS, STREAM_SWITCHES, STREAM_INCLINOMETERS, STREAM_LASER, STREAM_SLIP = range(5)
+# (children of SeedSequence(seed); default_rng(seed) itself is its root, not one of them)
+STREAM_INCLINOMETERS, STREAM_LASER, STREAM_SLIP = range(3)
 
 
 def noise_stream(seed: int, source: int, *key: int) -> np.random.Generator:
