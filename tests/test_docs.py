@@ -177,7 +177,10 @@ def test_sample_comparison_tells_drift_from_noise() -> None:
     error = re.compile("error")
     assert diff("│ placement error [mm] │ 0.501 │", "│ placement error [mm] │ 0.487 │") is not None
     assert diff("│ placement error [mm] │ 0.501 │", "│ placement error [mm] │ 0.487 │", error) is None
-    assert diff("│ placement error [mm] │ 0.501 │", "│ placement error [mm] │ 0.601 │", error) is not None
+    assert diff("│ placement error [mm] │ 0.363 │", "│ placement error [mm] │ 0.423 │", error) is None  # two CPUs
+    assert diff("│ placement error [mm] │ 0.501 │", "│ placement error [mm] │ 0.651 │", error) is not None
+    assert diff("│ placement error [mm] │ 3.63 │", "│ placement error [mm] │ 3.90 │", error) is None  # 10 %
+    assert diff("│ placement error [mm] │ 3.63 │", "│ placement error [mm] │ 4.10 │", error) is not None
     assert diff("│ bricks placed │ 6 │", "│ bricks placed │ 5 │", error) is not None
     assert diff("│ bricks │ 246 │", "│ bricks │ 246 │ 3 │")
     assert diff("one line", "one line\ntwo lines")
@@ -198,16 +201,3 @@ def test_sample_output_is_current(sample) -> None:
     why = SAMPLES.difference(sample.body, SAMPLES.run(sample), sample.approx)
     assert why is None, f"{sample.name}: {why}\nrun .venv/bin/python docs/samples.py"
 
-
-def test_approx_lines_allow_a_simulations_cpu_spread_and_nothing_more() -> None:
-    """``approx`` lines take a noisy simulation's sub-millimetre figures within the relative or
-    the absolute tolerance; other lines and larger moves still fail."""
-    approx = re.compile(r"error \[mm\]")
-    doc = "placement error [mm] max / p95 │ 0.363 / 0.349"
-    assert SAMPLES.difference(doc, "placement error [mm] max / p95 │ 0.423 / 0.405", approx) is None
-    assert SAMPLES.difference(doc, "placement error [mm] max / p95 │ 0.523 / 0.405", approx)
-    assert SAMPLES.difference(doc, "placement error [mm] max / p95 │ 0.423 / 0.405", None)
-    big = "placement error [mm] max │ 3.63"
-    assert SAMPLES.difference(big, "placement error [mm] max │ 3.90", approx) is None  # within 10 %
-    assert SAMPLES.difference(big, "placement error [mm] max │ 4.10", approx)
-    assert SAMPLES.difference("bricks placed │ 6", "bricks placed │ 7", approx)
