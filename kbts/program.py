@@ -459,7 +459,7 @@ def _scene(plan, site_plan) -> SiteScene:
     if checked is not None:
         refl = np.asarray(checked, float).reshape(-1, 3)
     else:
-        refl = np.asarray(s.reflectors, float).reshape(-1, 3) if s.reflectors else np.zeros((0, 3))
+        refl = np.asarray(s.reflector_points, float).reshape(-1, 3) if s.reflector_points else np.zeros((0, 3))
     obstacles = tuple((tuple((float(x), float(y)) for x, y in o.polygon), float(o.height)) for o in (s.obstacles or []))
     boundary = np.asarray(s.boundary, float) if s.boundary else None
     start = tuple(float(v) for v in site_plan.start) if site_plan.start is not None else None

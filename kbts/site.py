@@ -138,7 +138,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
                    route_time_limit: float = 0.25, options: SiteOptions | dict | None = None) -> SitePlan:
     """Pallets, stations, laying order and routes for a laid-out plan (module docstring);
     ``options``: :class:`kbts.site_options.SiteOptions` (or its dict)."""
-    opts = SiteOptions.from_dict(options)
+    opts = SiteOptions.from_dict(options).for_plan(plan)
     ctx = site_world(plan, layout, catalog, robot, opts, progress, cancel)  # §1
     if ctx.n == 0:
         return SitePlan([], {}, [], [], [], None, 0, 0.0, ctx.base_map, {}, ["no bricks to lay"])

@@ -76,7 +76,7 @@ class SiteContext:
         the stops usable with every wall finished (:func:`kbts.site_localization.usable_reach`),
         for when the station search could not lay every brick from stops that localise; the
         localiser, posts and the posts' warning replaced. False when not tried or no other posts."""
-        if self.loc is None or self.opts.reflectors != "auto" or self.memo.get("reproposed"):
+        if self.loc is None or self.opts.reflector_mode != "auto" or self.memo.get("reproposed"):
             return False
         self.memo["reproposed"] = True
         warnings = [w for w in self.warnings if POSTS_WARNING not in w]

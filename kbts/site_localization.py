@@ -236,10 +236,10 @@ def site_localiser(plan, layout, robot, opts, cands, reach, warnings: list[str],
     cannot localise a stop for every brick (against the finished walls). ``usable``: (M,)
     bool, the stops free and connected to the open site with every wall finished: only those
     count where a brick has one (:func:`usable_reach`); None: every candidate counts."""
-    refl = np.asarray(plan.site.reflectors, float).reshape(-1, 3) if plan.site.reflectors else np.zeros((0, 3))
+    refl = np.asarray(plan.site.reflector_points, float).reshape(-1, 3) if plan.site.reflector_points else np.zeros((0, 3))
     posts = np.zeros((0, 3))
-    if opts.reflectors == "off" or (len(refl) == 0 and opts.reflectors == "given"):
-        if opts.reflectors != "off":
+    if opts.reflector_mode == "off" or (len(refl) == 0 and opts.reflector_mode == "given"):
+        if opts.reflector_mode != "off":
             warnings.append("the plan gives no reflectors: stops are not checked for localisation")
         return None, posts
     from kbts.site_world import wall_occluders
@@ -249,7 +249,7 @@ def site_localiser(plan, layout, robot, opts, cands, reach, warnings: list[str],
     fixed = tuple(Occluder(o.id, np.asarray(o.polygon, float), o.height) for o in plan.site.obstacles)
     loc = Localiser(refl, tuple(float(v) for v in laser.mount), float(laser.max_range), fixed,
                     gdop_limit(opts, range_std))
-    if opts.reflectors == "auto":
+    if opts.reflector_mode == "auto":
         final = wall_occluders(plan, layout, np.ones(len(layout.bricks), bool))
         target = reach if usable is None else usable_reach(reach, usable)
         posts, left = propose_posts(loc, cands.poses, target, final, post_candidates(plan, loc.mount[2]))

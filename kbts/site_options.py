@@ -8,7 +8,7 @@ checks a dict as the service or a batch site file would give it and names the ba
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, fields, replace
 
 from kbts.site_types import SiteError
 
@@ -17,11 +17,13 @@ DEFAULT_MEMORY_LIMIT = 2 * 1024 ** 3  # [bytes] estimated peak of site planning;
 
 @dataclass(frozen=True)
 class SiteOptions:
-    """``reflectors``: ``"auto"`` (default) keeps the plan's reflectors and proposes posts
+    """``reflectors``: ``"auto"`` keeps the plan's reflectors and proposes posts
     where they cannot localise every stop (listed for the crew in the output); ``"given"``
     uses the plan's only and refuses a plan they cannot localise (the error lists the posts
     that would); ``"off"`` does not check localisation when choosing stops (as before issue 17;
-    the program still reports stops that cannot localise).
+    the program still reports stops that cannot localise); None (default): as the plan's
+    ``site.reflectors`` says when it names a mode instead of points, else ``"auto"``
+    (:meth:`for_plan`, :attr:`reflector_mode`).
 
     Error budget of a brick's placement (p95 radial ``placement_tolerance`` [m]) shared in
     variance by localisation, levelling, the arm and the grip (shares sum to 1):
@@ -61,7 +63,7 @@ class SiteOptions:
     ``memory_limit`` [bytes]: site planning refuses, before it starts, a plan whose estimated
     peak memory exceeds it (``site_too_large``)."""
 
-    reflectors: str = "auto"
+    reflectors: str | None = None
     placement_tolerance: float = 0.002
     share_localisation: float = 0.5
     share_levelling: float = 0.1
@@ -87,7 +89,7 @@ class SiteOptions:
             raise bad("collisions", f"must be 'warn', 'error' or 'off', not {self.collisions!r}")
         if self.stops not in ("fewest", "fastest"):
             raise bad("stops", f"must be 'fewest' or 'fastest', not {self.stops!r}")
-        if self.reflectors not in ("auto", "given", "off"):
+        if self.reflectors not in (None, "auto", "given", "off"):
             raise bad("reflectors", f"must be 'auto', 'given' or 'off', not {self.reflectors!r}")
         for name in ("optimise_seconds", "bound_seconds"):
             v = getattr(self, name)
@@ -135,6 +137,18 @@ class SiteOptions:
                 raise SiteError(f"unknown site option {k!r} (known: {', '.join(sorted(known))})",
                                 code="bad_site_option", path=f"options.site.{k}")
         return cls(**d)
+
+    @property
+    def reflector_mode(self) -> str:
+        """The localisation mode in force: ``reflectors``, or "auto" when it is not set."""
+        return self.reflectors or "auto"
+
+    def for_plan(self, plan) -> "SiteOptions":
+        """These options with ``reflectors`` set: as given, else the mode the plan's
+        ``site.reflectors`` names (:class:`kbts.spec_model.Site`), else "auto"."""
+        if self.reflectors is not None:
+            return self
+        return replace(self, reflectors=getattr(plan.site, "reflector_mode", None) or "auto")
 
     def to_json(self) -> dict:
         return {f.name: getattr(self, f.name) for f in fields(self)}

@@ -106,7 +106,7 @@ def plot_site(plan, layout, site_plan, robot, path: Path | str, dpi: int = 150) 
             ax.add_patch(Circle(rot.at, 0.1, fc="none", ec="tab:green", lw=0.6))
     if site_plan.start is not None:
         ax.plot(site_plan.start[0], site_plan.start[1], marker="*", color="tab:green", ms=10, label="start")
-    refl = np.asarray(plan.site.reflectors, float).reshape(-1, 3) if plan.site.reflectors else np.zeros((0, 3))
+    refl = np.asarray(plan.site.reflector_points, float).reshape(-1, 3) if plan.site.reflector_points else np.zeros((0, 3))
     if len(refl):
         ax.plot(refl[:, 0], refl[:, 1], "^", color="gold", mec="k", ms=8, label="reflectors")
     ax.plot([], [], color="tab:green", label="routes")

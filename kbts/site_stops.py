@@ -86,7 +86,7 @@ def _unlocalisable(ctx: SiteContext, exc: SiteError) -> SiteError:
     """The error for stops that cannot localise, with the reflector posts that would help."""
     loc, opts = ctx.loc, ctx.opts
     hint = ""
-    if opts.reflectors == "given":
+    if opts.reflector_mode == "given":
         more, left = propose_posts(loc, ctx.cands.poses, ctx.reach,
                                    wall_occluders(ctx.plan, ctx.layout, np.ones(ctx.n, bool)),
                                    post_candidates(ctx.plan, loc.mount[2]))

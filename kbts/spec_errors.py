@@ -69,7 +69,7 @@ def _fields_at(loc: tuple) -> list[str]:
 
 
 def _point_shape(loc: tuple) -> str:
-    names = [p for p in loc if isinstance(p, str)]
+    names = [p for p in loc if isinstance(p, str) and not _is_union_tag(p)]
     last = names[-1] if names else ""
     if last == "reflectors":
         return "[x, y, z]"

@@ -26,6 +26,7 @@ MAX_TEXT = 200  # characters in a name or id
 Bond = Literal["stretcher", "english", "flemish", "header", "stack"]
 BONDS: tuple[str, ...] = ("stretcher", "english", "flemish", "header", "stack")
 OpeningKind = Literal["door", "window", "opening"]
+ReflectorMode = Literal["auto", "given", "off"]
 # Numbers are strict: a string such as "750" is an error, not silently a number that escaped
 # unit conversion.
 Num = StrictFloat
@@ -160,9 +161,23 @@ class Site(BaseModel):
     model_config = _CONFIG
 
     boundary: Optional[list[Point2]] = Field(default=None, min_length=3, description=f"site polygon (x, y) {_LEN}")
-    reflectors: list[Point3] = Field(default_factory=list, description=f"laser reflectors (x, y, z) {_LEN}")
+    reflectors: list[Point3] | ReflectorMode = Field(
+        default_factory=list,
+        description=f"laser reflectors (x, y, z) {_LEN}; or, with none set up yet, how the site planner treats "
+                    "localisation: 'auto' (propose reflector posts so that every stop localises), 'given' or 'off' "
+                    "(as the site option reflectors, which overrides it when a job or the CLI gives it)")
     start: Optional[Pose2] = Field(default=None, description=f"vehicle start (x, y {_LEN}, yaw [rad])")
     obstacles: list[Obstacle] = Field(default_factory=list)
+
+    @property
+    def reflector_points(self) -> list:
+        """The reflectors set up on the site, (x, y, z) [m] (none when ``reflectors`` names a mode)."""
+        return [] if isinstance(self.reflectors, str) else self.reflectors
+
+    @property
+    def reflector_mode(self) -> str | None:
+        """The localisation mode the plan names in ``reflectors`` ("auto", "given", "off"), or None."""
+        return self.reflectors if isinstance(self.reflectors, str) else None
 
 
 class PalletSpec(BaseModel):

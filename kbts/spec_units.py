@@ -102,7 +102,7 @@ def _to_si(doc: dict, s: float) -> dict:
     if isinstance(site, dict):
         if "boundary" in site:
             site["boundary"] = _scale_points(site["boundary"], s)
-        if "reflectors" in site:
+        if "reflectors" in site and not isinstance(site["reflectors"], str):
             site["reflectors"] = _scale_points(site["reflectors"], s)
         if "start" in site:
             site["start"] = _scale_point(site["start"], s, n=2)

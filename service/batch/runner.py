@@ -121,7 +121,7 @@ def _plan_entry(path: Path, catalog) -> tuple[dict[str, Any], dict[str, Any]]:
                       "end": [float(w.end[0]), float(w.end[1])], "thickness": float(w.thickness),
                       "height": float(w.height), "base_z": float(w.base_z),
                       "course_height": float(brick.height + w.bed_joint)})
-    reflectors = [[float(c) for c in r] for r in (plan.site.reflectors or [])] if plan.site else []
+    reflectors = [[float(c) for c in r] for r in (plan.site.reflector_points or [])] if plan.site else []
     entry = {"plan": path.name, "name": plan.name, "import_warnings": list(imported.warnings),
              "walls": walls, "reflectors": reflectors}
     return imported.plan, entry

@@ -74,9 +74,10 @@ class SitePlanningOptions(BaseModel):
 
     model_config = _STRICT
 
-    reflectors: Literal["auto", "given", "off"] = Field(
+    reflectors: Optional[Literal["auto", "given", "off"]] = Field(
         _SITE.reflectors, description="auto: propose reflector posts where stops cannot localise; given: the "
-                                      "plan's only (refuse otherwise); off: do not check localisation")
+                                      "plan's only (refuse otherwise); off: do not check localisation; "
+                                      "unset: as the plan's site.reflectors names it, else auto")
     placement_tolerance: float = Field(_SITE.placement_tolerance, gt=0.0, le=1.0,
                                        description="[m] p95 radial placement error budget")
     share_localisation: float = Field(_SITE.share_localisation, gt=0.0, le=1.0, description="[-] of the budget")

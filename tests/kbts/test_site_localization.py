@@ -196,3 +196,38 @@ def test_the_program_localises_with_the_posts_the_plan_proposed(two_sided):
     loc = [t for t in prog.tasks if isinstance(t, Localize)]
     assert loc and all(len(t.reflectors) >= 3 for t in loc)
     assert any(max(t.reflectors) >= 2 for t in loc)  # a proposed post is among those seen
+
+
+def _short_wall_doc(site):
+    return {"schema": "wallbuilder/plan@1", "units": "mm", "name": "short wall", "site": site,
+            "defaults": {"brick": "uk-215x102.5x65", "mortar": "m4", "thickness": 102.5},
+            "walls": [{"id": "W1", "start": [0, 0], "end": [2240, 0], "height": 450}]}
+
+
+@pytest.mark.parametrize("word", ["auto", "given", "off"])
+def test_a_plan_may_name_the_localisation_mode_instead_of_reflectors(word):
+    # issue 17 writes `"reflectors": "auto"` in the plan; it was refused ("site.reflectors: must
+    # be a list (got 'auto')")
+    plan = _plan(_short_wall_doc({"reflectors": word}))
+    assert plan.site.reflector_points == [] and plan.site.reflector_mode == word
+    assert SiteOptions().for_plan(plan).reflector_mode == word
+    assert SiteOptions(reflectors="off").for_plan(plan).reflectors == "off"  # a job's option overrides it
+    sp = plan_site_work(plan, layout_plan(plan, CAT), CAT, ROBOT, options=FAST)
+    if word == "auto":
+        assert len(sp.reflector_posts) >= 3 and sp.stations_localising == len(sp.stations)
+    else:
+        assert len(sp.reflector_posts) == 0
+
+
+def test_a_plan_with_reflector_points_keeps_the_default_mode():
+    plan = _plan(_two_sided_doc())
+    assert plan.site.reflector_mode is None and len(plan.site.reflector_points) == 5
+    assert SiteOptions().for_plan(plan).reflectors == "auto"
+
+
+def test_a_bad_localisation_word_is_refused_naming_the_field():
+    from kbts.errors import PlanError
+
+    with pytest.raises(PlanError) as e:
+        _plan(_short_wall_doc({"reflectors": "automatic"}))
+    assert e.value.path == "site.reflectors"
