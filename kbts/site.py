@@ -166,6 +166,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
         # is clear from (kbts.site_repair), and the plan is rebuilt: up to COLLISION_REPAIRS rounds
         bad_pairs: set[tuple[int, int]] = set()
         rounds, moved = 0, 0
+        best = (out, (seq, sets, lintel_at), 0, 0)  # the plan with the fewest collisions, then stops
         while out.collisions and rounds < COLLISION_REPAIRS:
             t0 = ctx.clock()
             rounds += 1
@@ -176,6 +177,10 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
             if stuck == colliding:
                 break  # nothing could move: report them
             out = build(seq, sets, lintel_at)
+            if (len(out.collisions), len(out.stations)) < (len(best[0].collisions), len(best[0].stations)):
+                best = (out, (seq, sets, lintel_at), rounds, moved)
+        if (len(best[0].collisions), len(best[0].stations)) < (len(out.collisions), len(out.stations)):
+            out, (seq, sets, lintel_at), rounds, moved = best  # a later round made it worse (a stop moved whole, say)
         stops_of[id(out)] = (seq, sets, lintel_at)
         return out, rounds, moved
 

@@ -1,5 +1,6 @@
 """The arm-collision rounds of site planning (:mod:`kbts.site` §8): from a plan whose place
-moves collide (:func:`kbts.arm_collision.check_place_moves`), one round of moving the colliding
+moves collide (:func:`kbts.arm_collision.check_place_moves`), one round of moving a stop whole
+to a nearby pose its colliding bricks are clear from (:mod:`kbts.site_reseat`), else the colliding
 bricks to stops they are clear from (:func:`kbts.site_repair.repair_collisions`, with the pairs
 known to collide taken out of the reach and every new stop checked free, drivable from the open
 site and localising), and the warning or error naming what still collides."""
@@ -14,6 +15,7 @@ from kbts.arm_collision import _local_world, probe_brick
 from kbts.site_context import SiteContext
 from kbts.site_plan import SitePlan
 from kbts.site_repair import repair_collisions
+from kbts.site_reseat import reseat_colliding_stops
 from kbts.site_stops import StopBound
 from kbts.site_types import SiteError
 from kbts.site_world import connected_to
@@ -58,11 +60,17 @@ def repair_round(ctx: SiteContext, sb: StopBound, out: SitePlan, seq: list[int],
 
     blockers = {index[c.brick]: index.get(c.with_.split(" touches brick ", 1)[1])
                 for c in out.collisions if " touches brick " in c.with_}
+    seq, reseated = reseat_colliding_stops(reach_ok, ctx.cands.poses, list(seq), sets, lintel_at, colliding, probe,
+                                           stop_ok, leaves_ok, n, len(layout.lintels))
+    n_colliding = len(colliding)
+    if reseated:  # a stop moved whole: its bricks are checked again in the rebuilt plan
+        k_brick = {int(i): k for k, s_ in enumerate(sets) for i in np.asarray(s_, np.int64)}
+        colliding = [(k, i) for k, i in colliding if k_brick.get(i, k) not in reseated]
     seq, sets, lintel_at, stuck = repair_collisions(sb.lay, reach_ok, ctx.cands.poses, list(seq), sets, lintel_at,
                                                     colliding, probe, stop_ok, blockers, leaves_ok)
-    log.info("arm collisions at %d bricks: %d moved to another stop, %d not", len(colliding),
-             len(colliding) - len(stuck), len(stuck))
-    return seq, sets, lintel_at, len(colliding), len(stuck)
+    log.info("arm collisions at %d bricks: %d stop(s) moved whole, %d bricks moved to another stop, %d not",
+             n_colliding, len(reseated), len(colliding) - len(stuck), len(stuck))
+    return seq, sets, lintel_at, n_colliding, len(stuck)
 
 
 def report_collisions(out: SitePlan, rounds: int, collisions_option: str) -> None:

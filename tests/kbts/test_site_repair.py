@@ -141,3 +141,54 @@ def test_a_stop_that_takes_bricks_from_a_later_one_must_still_drive_out():
         at_first = i in new_sets[0] and new_order[0] == order[0]
         assert at_first == moved
     assert (order[0], True) in asked  # asked with the moved brick built
+
+
+def test_a_stop_whose_arm_touches_the_vehicle_moves_whole_instead_of_splitting():
+    # A 2.24 m wall without localisation: from the greedy's one stop five bricks touched the
+    # vehicle's own applicator, and the repair spread them over two new stops (3 stops); the
+    # same stop a little further along lays them all clear.
+    import json
+
+    from kbts.catalog import Catalog
+    from kbts.layout import layout_plan
+    from kbts.site import plan_site_work
+    from kbts.spec import check_plan, parse_plan
+    from motion.robot import load_robot
+
+    cat = Catalog.from_seed()
+    doc = {"schema": "wallbuilder/plan@1", "units": "mm", "name": "short wall",
+           "defaults": {"brick": "uk-215x102.5x65", "mortar": "m4", "thickness": 102.5},
+           "walls": [{"id": "W1", "start": [0, 0], "end": [2240, 0], "height": 450}]}
+    plan = parse_plan(json.loads(json.dumps(doc)))
+    check_plan(plan, cat)
+    sp = plan_site_work(plan, layout_plan(plan, cat), cat, load_robot(), options={"reflectors": "off"})
+    assert len(sp.stations) == 1
+    assert sp.collisions == []
+
+
+def test_a_stop_moves_whole_only_where_its_colliding_bricks_probe_clear():
+    from kbts.site_reseat import RESEAT_RADIUS, reseat_colliding_stops
+
+    # one stop (candidate 0) laying bricks 0-3; candidates 1 (0.6 m away) and 2 (beyond the
+    # radius) reach them all, candidate 3 (0.3 m away) all but brick 3
+    poses = np.array([[0.0, 0.0, 0.0], [0.6, 0.0, 0.0], [RESEAT_RADIUS + 0.5, 0.0, 0.0], [0.3, 0.0, 0.0]])
+    reach = csr_matrix(np.array([[1, 1, 1, 1], [1, 1, 1, 1], [1, 1, 1, 1], [1, 1, 1, 0]], bool))
+    order, sets, n = [0], [np.arange(4)], 4
+    probed = []
+
+    def probe_clear_at(c):
+        def probe(pose, brick, built, lset, j):
+            probed.append((tuple(pose), brick))
+            assert not built[brick] and built[:brick].all()  # the stop's bricks before it are built
+            return None if np.allclose(pose, poses[c]) else "link E-G touches applicator"
+        return probe
+
+    ok = (lambda c, laid: True)
+    seq, moved = reseat_colliding_stops(reach, poses, order, sets, {}, [(0, 2)], probe_clear_at(1), ok, ok, n, 0)
+    assert moved == {0} and seq == [1]
+    assert all(p != tuple(poses[3]) for p, _ in probed)  # candidate 3 does not reach brick 3
+    seq, moved = reseat_colliding_stops(reach, poses, order, sets, {}, [(0, 2)], probe_clear_at(2), ok, ok, n, 0)
+    assert moved == set() and seq == [0]  # clear only beyond the radius: another stop's work
+    seq, moved = reseat_colliding_stops(reach, poses, order, sets, {}, [(0, 2)], probe_clear_at(1), ok,
+                                        lambda c, laid: c != 1, n, 0)
+    assert moved == set() and seq == [0]  # the vehicle there could not drive out
