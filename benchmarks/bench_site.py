@@ -175,7 +175,7 @@ def bench_examples(names: list[str], regions: bool = False) -> None:
 
     robot = load_robot()
     o = SiteOptions()
-    print(f"site plans (default site options: reflectors {o.reflectors}, {o.placement_tolerance * 1e3:.0f} mm placement "
+    print(f"site plans (default site options: reflectors {o.reflector_mode}, {o.placement_tolerance * 1e3:.0f} mm placement "
           f"budget, laser noise of the robot {robot.sensors.laser.range_noise_std * 1e3:.0f} mm, {o.localise_sweeps} "
           f"sweeps; search: elimination, then {o.optimise_repairs} repairs (cap {o.optimise_seconds:.0f} s), bound MILP {o.bound_seconds:.0f} s; collisions {o.collisions}):")
     print(f"{'site':>13} {'bricks':>6} {'stops':>5} {'greedy':>6} {'bound':>5} {'ratio':>5} {'bound by':>38} "
