@@ -16,7 +16,7 @@ export function planGeometry(doc) {
   return {
     walls,
     boundary: (site.boundary || []).map((p) => p.map((v) => v * k)),
-    reflectors: (site.reflectors || []).map((p) => p.map((v) => v * k)),
+    reflectors: (Array.isArray(site.reflectors) ? site.reflectors : []).map((p) => p.map((v) => v * k)),
     obstacles: (site.obstacles || []).map((o) => ({ id: o.id, polygon: o.polygon.map((p) => p.map((v) => v * k)) })),
   };
 }

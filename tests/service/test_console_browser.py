@@ -124,6 +124,25 @@ def test_upload_job_kpis_and_replay(browser, live) -> None:
     page.close()
 
 
+def test_a_plan_that_asks_for_reflector_posts_draws_its_site_plan(browser, live, tmp_path) -> None:
+    # site.reflectors may be the word "auto" (no reflectors set up yet): the site plan drawing
+    # mapped it as a list of points and the job page threw ("site.reflectors.map is not a function")
+    plan = tmp_path / "auto-reflectors.json"
+    plan.write_text(json.dumps({"schema": "wallbuilder/plan@1", "units": "mm", "name": "auto reflectors",
+                                "defaults": {"brick": "uk-215x102.5x65", "mortar": "m4", "thickness": 102.5},
+                                "site": {"reflectors": "auto"},
+                                "walls": [{"id": "W1", "start": [0, 0], "end": [2240, 0], "height": 450}]}))
+    page = _page(browser)
+    _upload(page, live, plan)
+    page.get_by_label("Kind").select_option("plan")
+    _start(page)
+    page.wait_for_selector("[data-state=succeeded]", timeout=120_000)
+    page.wait_for_selector("svg[aria-label^='site plan'] line", state="attached")
+    assert page.locator("svg[aria-label^='site plan'] line").count() >= 1
+    assert not page.errors, page.errors
+    page.close()
+
+
 def test_wrong_key_is_refused_with_a_message(browser, live) -> None:
     page = _page(browser)
     _sign_in(page, live.base, "wb_not-a-key")
