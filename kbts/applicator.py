@@ -162,9 +162,11 @@ def choose_mount(robot, station, picks, places, pass_length: float, band: float,
     if len(places) == 0:
         return MountChoice(app.default, app.in_arm_frame(app.default, platform.arm_base), 0.0, 0.0)
     costs = mount_costs(robot, station, picks, places, pass_length, band, scales)
-    if clear is not None:
-        costs = {n: (c if clear(n) else math.inf) for n, c in costs.items()}
-    name = min(costs, key=lambda n: (costs[n], n != app.default))
-    if not math.isfinite(costs[name]):
+    # the cheapest first: ``clear`` may be costly (FCL), so it is asked until one passes
+    ranked = sorted((n for n in costs if math.isfinite(costs[n])), key=lambda n: (costs[n], n != app.default))
+    name = next((n for n in ranked if clear is None or clear(n)), None)
+    if name is None:
         name = app.default
+        if clear is not None and not clear(name):
+            costs = dict(costs, **{name: math.inf})
     return MountChoice(name, app.in_arm_frame(name, platform.arm_base), costs[name], costs[app.default])

@@ -16,6 +16,7 @@ Site frame, [m], [rad]; the mount's pose in the arm base frame.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -63,7 +64,7 @@ def station_work(robot, st, layout, picks: dict, params_of, index_of: dict | Non
     index_of = brick_index(layout) if index_of is None else index_of
     idx = [index_of[bid] for bid in st.bricks]
     pk = [picks[i] for i in idx]
-    mount = station_mount(robot, st, pk, b, idx, params_of)
+    mount = station_mount(robot, st, pk, b, idx, params_of, prober)
     pose = (st.x, st.y, st.yaw)
     if not idx:
         order = order_station(robot, pose, idx, pk, layout, 0.0, None, 0.0)
@@ -126,11 +127,15 @@ def work_of(site_plan, st, robot, layout, picks: dict, params_of, index_of: dict
     return station_work(robot, st, layout, picks, params_of, index_of, prober)
 
 
-def station_mount(robot, st, picks, b, idx, params_of):
+def station_mount(robot, st, picks, b, idx, params_of, prober=None):
     """The station's mortar applicator mount (:func:`kbts.applicator.choose_mount`), weighed with
     the first brick's cycle parameters (pass length, clearance band, transfer fractions); None
     without bricks or without a mortar pass. ``picks``: the site plan's picks of the bricks
-    ``idx`` (layout indices); ``params_of``: :class:`kbts.program.ParameterSets`."""
+    ``idx`` (layout indices); ``params_of``: :class:`kbts.program.ParameterSets`; ``prober``
+    (:class:`kbts.arm_collision._Prober`): a mount is taken only where the arm's place moves
+    of the stop's bricks clear the applicator's body on it, while one does (an applicator beside
+    the wall's end made the arm touch it at the end bricks from the stop; the collision repair
+    then spread them over new stops)."""
     from kbts.applicator import choose_mount
     from kbts.applicator_body import applicator_hits
 
@@ -150,4 +155,26 @@ def station_mount(robot, st, picks, b, idx, params_of):
                                app.in_arm_frame(name, robot.platform.arm_base), cyc.mortar_pass_length, h,
                                app.body, app.body_gap) is None
 
-    return choose_mount(robot, pose, pk, places, cyc.mortar_pass_length, cyc.band, cyc.transfer_scales, clear)
+    def arm_clear(name: str) -> bool:  # and of the arm's place moves from this stop
+        from kbts.arm_collision import _BoxWorld
+        from kbts.applicator_body import applicator_geometry
+
+        body = _BoxWorld()
+        body.add_box(*applicator_geometry(robot.platform, pose, app.in_arm_frame(name, robot.platform.arm_base),
+                                          cyc.mortar_pass_length, h, app.body, app.body_gap), "applicator")
+        prober.solve(pose, idx)
+        return all(prober.first_hit_at(pose, int(i), (body,))[0] is None for i in idx)
+
+    seen: dict[str, bool] = {}
+
+    def both(name: str) -> bool:
+        if name not in seen:
+            seen[name] = clear(name) and arm_clear(name)
+        return seen[name]
+
+    args = (robot, pose, pk, places, cyc.mortar_pass_length, cyc.band, cyc.transfer_scales)
+    if prober is not None:
+        got = choose_mount(*args, both)
+        if math.isfinite(got.transfers_s) and both(got.name):
+            return got
+    return choose_mount(*args, clear)

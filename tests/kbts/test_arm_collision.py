@@ -197,6 +197,25 @@ def test_the_applicator_body_meets_a_wall_beside_the_deck_and_that_mount_is_not_
     assert hits(chosen.name) is None and chosen.name != "front_left"
 
 
+def test_the_mount_is_one_whose_applicator_the_arm_clears_at_every_place_of_the_stop():
+    """A U of low walls turned off the axes: the cheapest mount put the applicator where the
+    arm's place moves at the end bricks touched it ("link E-G touches applicator"); the collision
+    repair spread them over new stops and still left 10 touching (7 stops against 4). The mount is
+    now chosen among those the stop's place moves clear."""
+    doc = {"schema": "wallbuilder/plan@1", "units": "mm", "name": "turned U",
+           "defaults": {"brick": "uk-215x102.5x65", "mortar": "m4", "thickness": 102.5},
+           "walls": [{"id": "W1", "start": [-1655.6, -3405.9], "end": [0, 0], "height": 450},
+                     {"id": "W2", "start": [0, 0], "end": [-3561.5, 1731.3], "height": 450},
+                     {"id": "W3", "start": [-3561.5, 1731.3], "end": [-5217.1, -1674.6], "height": 450}]}
+    plan = parse_plan(doc)
+    check_plan(plan, CAT)
+    layout = layout_plan(plan, CAT)
+    sp = plan_site_work(plan, layout, CAT, ROBOT)  # reflector posts proposed: the stops of the issue
+    assert sp.collisions == []
+    assert len(sp.stations) <= sp.lower_bound + 1
+    assert not [w for w in sp.warnings if "touching" in w]
+
+
 _coord = hst.floats(-0.4, 0.4)
 _size = hst.floats(0.02, 0.3)
 _yaw = hst.floats(-4.0, 4.0)
