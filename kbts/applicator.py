@@ -164,9 +164,7 @@ def choose_mount(robot, station, picks, places, pass_length: float, band: float,
     costs = mount_costs(robot, station, picks, places, pass_length, band, scales)
     # the cheapest first: ``clear`` may be costly (FCL), so it is asked until one passes
     ranked = sorted((n for n in costs if math.isfinite(costs[n])), key=lambda n: (costs[n], n != app.default))
-    name = next((n for n in ranked if clear is None or clear(n)), None)
-    if name is None:
-        name = app.default
-        if clear is not None and not clear(name):
-            costs = dict(costs, **{name: math.inf})
+    name = next((n for n in ranked if clear is None or clear(n)), None) or app.default
+    if clear is not None and not clear(app.default):  # a mount the applicator cannot serve from costs inf
+        costs = dict(costs, **{app.default: math.inf})
     return MountChoice(name, app.in_arm_frame(name, platform.arm_base), costs[name], costs[app.default])
