@@ -41,6 +41,24 @@ class _Levels:
                             code="unreachable_bricks")
         self.level = level
         self.by_level = [np.flatnonzero(level == k) for k in range(lv)]
+        # the fit's per-level work, fixed by the layout, worked out once (the search runs ~10,000
+        # fits on the house): the items in level order (``perm``: each level a contiguous slice
+        # of a stop row gathered once per fit) and per level the positions, in that order, of
+        # each item's dependents, as one segmented gather (``has``: the level's items with
+        # dependents; ``seg``, ``offs``: their dependents' positions and segment starts)
+        self.perm = np.concatenate(self.by_level) if self.by_level else np.zeros(0, np.int64)
+        pos = np.empty(self.items, np.int64)
+        pos[self.perm] = np.arange(self.items)
+        self.slices = []
+        a = 0
+        for items in self.by_level:
+            starts, ends = dep.indptr[items], dep.indptr[items + 1]
+            has = np.flatnonzero(ends > starts)
+            s_, lens = starts[has], ends[has] - starts[has]
+            offs = np.cumsum(lens) - lens
+            seg = pos[dep.indices[np.arange(int(lens.sum())) - np.repeat(offs - s_, lens)]]
+            self.slices.append((a, a + len(items), has, seg, offs))
+            a += len(items)
 
 
 def _latest_fit(lv: _Levels, allowed: np.ndarray) -> np.ndarray | None:
@@ -57,31 +75,78 @@ def latest_fit_failures(lv, allowed: np.ndarray) -> tuple[np.ndarray, np.ndarray
     return _fit(lv, allowed, go_on=True)
 
 
+MASK_STOPS = 52  # sequences up to this many stops take the fit on bit masks (exact in float64: < 2**53)
+
+
+def _stop_masks(allowed: np.ndarray, perm: np.ndarray) -> np.ndarray:
+    """(items,) uint64 in level order: bit k set when stop k may lay the item."""
+    k_stops, items = allowed.shape
+    packed = np.zeros((8, items), np.uint8)
+    packed[:(k_stops + 7) // 8] = np.packbits(allowed[:, perm], axis=0, bitorder="little")
+    return np.ascontiguousarray(packed.T).view("<u8").ravel()
+
+
 def _fit(lv: _Levels, allowed: np.ndarray, go_on: bool) -> tuple[np.ndarray, np.ndarray]:
     """The latest fit level by level; at the first level with an item no stop can take, stop
-    there (``go_on`` False) or put it where its dependents allow and go on."""
+    there (``go_on`` False) or put it where its dependents allow and go on. Works on the items
+    in level order (``lv.perm``, ``lv.slices``: the rows gathered once, each level a slice)
+    and, up to ``MASK_STOPS`` stops, on each item's allowed stops as a bit mask: the latest
+    allowed stop <= ub is the highest bit of mask & (2**(ub + 1) - 1), found exactly as the
+    float64 exponent (the masks < 2**53), so a level costs O(its items), not O(K x items)."""
     k_stops = allowed.shape[0]
-    out = np.full(lv.items, -1, np.int64)
-    dep = lv.dep
-    ks = np.arange(k_stops)[:, None]
+    if k_stops > MASK_STOPS:
+        return _fit_rows(lv, allowed, go_on)
+    perm = lv.perm
+    masks = _stop_masks(allowed, perm)
+    below = (np.uint64(2) << np.arange(k_stops, dtype=np.uint64)) - np.uint64(1)  # bits 0..ub
+    outp = np.full(lv.items, -1, np.int64)
     failed = []
-    for items in lv.by_level:
-        ub = np.full(len(items), k_stops - 1, np.int64)
-        starts, ends = dep.indptr[items], dep.indptr[items + 1]
-        has = ends > starts
-        if has.any():
-            s_, lens = starts[has], ends[has] - starts[has]
-            offs = np.cumsum(lens) - lens  # each item's dependents, gathered in one go
-            seg = dep.indices[np.arange(int(lens.sum())) - np.repeat(offs - s_, lens)]
-            ub[has] = np.minimum.reduceat(out[seg], offs)
-        ub = np.maximum(ub, 0)
-        m = allowed[:, items] & (ks <= ub[None, :])
+    top = k_stops - 1
+    for a, b, has, seg, offs in lv.slices:
+        ub = np.full(b - a, top, np.int64)
+        if len(has):
+            ub[has] = np.minimum.reduceat(outp[seg], offs)
+            np.maximum(ub, 0, out=ub)
+        m = masks[a:b] & below[ub]
+        got = np.frexp(m.astype(np.float64))[1].astype(np.int64) - 1  # highest bit; -1 where none
+        bad = got < 0
+        if bad.any():
+            failed.append(perm[a:b][bad])
+            if not go_on:
+                break
+            got[bad] = ub[bad]
+        outp[a:b] = got
+    out = np.empty(lv.items, np.int64)
+    out[perm] = outp
+    if failed and not go_on:
+        return out, failed[0]
+    return out, np.concatenate(failed) if failed else np.zeros(0, np.int64)
+
+
+def _fit_rows(lv: _Levels, allowed: np.ndarray, go_on: bool) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`_fit` on the (K, items) rows (any number of stops)."""
+    k_stops = allowed.shape[0]
+    perm = lv.perm
+    ap = allowed[:, perm]
+    outp = np.full(lv.items, -1, np.int64)
+    kcol = np.arange(k_stops)[:, None]
+    failed = []
+    for a, b, has, seg, offs in lv.slices:
+        ub = np.full(b - a, k_stops - 1, np.int64)
+        if len(has):
+            ub[has] = np.minimum.reduceat(outp[seg], offs)
+            np.maximum(ub, 0, out=ub)
+        m = ap[:, a:b] & (kcol <= ub)
         ok = m.any(axis=0)
         got = k_stops - 1 - np.argmax(m[::-1], axis=0)
         if not ok.all():
-            failed.append(items[~ok])
+            failed.append(perm[a:b][~ok])
             if not go_on:
-                return out, failed[0]
+                break
             got[~ok] = ub[~ok]
-        out[items] = got
+        outp[a:b] = got
+    out = np.empty(lv.items, np.int64)
+    out[perm] = outp
+    if failed and not go_on:
+        return out, failed[0]
     return out, np.concatenate(failed) if failed else np.zeros(0, np.int64)

@@ -149,6 +149,7 @@ WINDOW_PAIRS = 12  # ordered pairs of them tried per window (those covering what
 FAR_PAIRS = 60  # two stops anywhere replaced by one new candidate: tries per sweep (far_pairs)
 FAR_SHIFT = 0  # the new stop also tried up to this many stops earlier
 FAR_FAIL_MAX = 400  # a single drop failing on more bricks than this is no partner
+COUNT_MEMO = 1500  # reach counts of brick sets kept by eliminate_stops' memo ((M,) float32 each: 36 kB on the house)
 ORDER_MAX_BRICKS = 600  # sites up to this many bricks also get the build-order MILP (kbts.station_order)
 from kbts.station_order import LIFT_ORDER_MAX_BRICKS  # noqa: E402 (sites up to it: the per-lift order bound)
 
@@ -171,11 +172,21 @@ def _reach_count(reach, bricks: np.ndarray) -> np.ndarray:
 
 def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, admissible, order: list[int],
                     sets: list[np.ndarray], lints: dict[int, list[int]], lower: int = 0, cancel=None,
-                    max_tries: int = 10_000, t_end: float | None = None, info: dict | None = None):
+                    max_tries: int = 10_000, t_end: float | None = None, info: dict | None = None,
+                    memo: dict | None = None):
     """Drop stops of the sequence (``order``: candidate per stop, ``sets``: bricks per stop,
     ``lints``: stop -> lintel indices) while every item can still be laid from the others
-    (module docstring). Returns (order, sets, lintels dict, tries)."""
-    lv = _Levels(layout)
+    (module docstring). ``memo`` (a dict, or None): what the calls on the same site (same
+    ``layout``, ``reach``, ``poses``, ``world_at`` and ``admissible``) can share, filled here:
+    the dependency levels, each stop check (candidate, items laid) and each reach count of a
+    failure set; all functions of their keys, so sharing it changes no result, only repeats
+    no work (the house's search: 13 eliminations, the same checks again and again).
+    Returns (order, sets, lintels dict, tries)."""
+    memo = memo if memo is not None else {}
+    if memo.get("levels_of") is not layout:
+        memo.clear()
+        memo["levels_of"], memo["levels"] = layout, _Levels(layout)
+    lv = memo["levels"]
     n = lv.n
     order = [int(c) for c in order]
     cur = np.full(lv.items, -1, np.int64)
@@ -183,7 +194,16 @@ def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
         cur[np.asarray(s_, np.int64)] = k
         cur[n + np.asarray(lints.get(k, []), np.int64)] = k
     tries = 0
-    checked: dict[tuple[int, bytes], bool] = {}
+    checked: dict[tuple[int, bytes], bool] = memo.setdefault("checked", {})
+    counts: dict[bytes, np.ndarray] = memo.setdefault("counts", {})
+
+    def count_of(bricks: np.ndarray) -> np.ndarray:
+        key = np.asarray(bricks, np.int64).tobytes()
+        if key not in counts:
+            if len(counts) >= COUNT_MEMO:
+                del counts[next(iter(counts))]
+            counts[key] = _reach_count(reach, bricks)
+        return counts[key]
 
     def stop_ok(c: int, laid: np.ndarray) -> bool:
         key = (c, np.packbits(laid).tobytes())
@@ -210,7 +230,7 @@ def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
                 others = np.delete(allowed[:, :n], [k, j], axis=0).any(axis=0)
                 need = both & ~others  # only k or j reach these now: the new stop must
                 want = need if need.any() else both
-                got = _reach_count(reach, np.flatnonzero(want))
+                got = count_of(np.flatnonzero(want))
                 cands = np.flatnonzero(got >= want.sum() - 0.5) if need.any() else np.argsort(-got)[:MERGE_CANDIDATES]
                 if len(cands) == 0:
                     continue
@@ -232,7 +252,7 @@ def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
             rest = np.delete(allowed, win, axis=0)
             need = inwin & ~rest[:, :n].any(axis=0)  # only the window's stops reach these now
             want = need if need.any() else inwin
-            got = _reach_count(reach, np.flatnonzero(want))
+            got = count_of(np.flatnonzero(want))
             top = np.argsort(-got, kind="stable")[:WINDOW_CANDIDATES]
             top = top[got[top] > 0.5]
             if len(top) < 2:
@@ -268,7 +288,7 @@ def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
                 continue
             need_by = out[failed]  # index in the sequence without k
             need_by = np.where(need_by >= k, need_by + 1, need_by)  # the original stop
-            cov = _reach_count(reach, failed) >= len(failed) - 0.5
+            cov = count_of(failed) >= len(failed) - 0.5
             fails.append((failed, int(need_by.min()), set(np.flatnonzero(cov).tolist())))
         pairs = []
         for k in range(k_stops):
@@ -371,12 +391,13 @@ def optimise_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_a
     info.setdefault("elimination_tries", 0)
     best = first[:3]
     best_trace = first[3] if len(first) > 3 else None
+    memo: dict = {}  # shared by the eliminations (eliminate_stops: no result changes, no work repeated)
 
     def elim(sol):
         if not eliminate:
             return sol
         o, s_, l_, t = eliminate_stops(layout, reach, poses, ref, world_at, admissible, *sol[:3], lower=lower,
-                                       cancel=cancel, t_end=t_end, info=info)
+                                       cancel=cancel, t_end=t_end, info=info, memo=memo)
         info["elimination_tries"] += t
         info["eliminated"] += len(sol[0]) - len(o)
         return o, s_, l_
