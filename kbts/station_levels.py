@@ -96,8 +96,13 @@ def _fit(lv: _Levels, allowed: np.ndarray, go_on: bool) -> tuple[np.ndarray, np.
     k_stops = allowed.shape[0]
     if k_stops > MASK_STOPS:
         return _fit_rows(lv, allowed, go_on)
+    return _fit_masks(lv, _stop_masks(allowed, lv.perm), k_stops, go_on)
+
+
+def _fit_masks(lv: _Levels, masks: np.ndarray, k_stops: int, go_on: bool) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`_fit` on the stop masks in level order (:func:`_stop_masks`, ``k_stops`` <=
+    ``MASK_STOPS``)."""
     perm = lv.perm
-    masks = _stop_masks(allowed, perm)
     below = (np.uint64(2) << np.arange(k_stops, dtype=np.uint64)) - np.uint64(1)  # bits 0..ub
     outp = np.full(lv.items, -1, np.int64)
     failed = []
@@ -121,6 +126,39 @@ def _fit(lv: _Levels, allowed: np.ndarray, go_on: bool) -> tuple[np.ndarray, np.
     if failed and not go_on:
         return out, failed[0]
     return out, np.concatenate(failed) if failed else np.zeros(0, np.int64)
+
+
+class EditedRows:
+    """The allowed rows (stop k may lay item i) of sequences made from one base sequence by
+    deleting stops and inserting new ones (the elimination's moves, :mod:`kbts.station_search`),
+    fitted without building each new (K, items) array: up to ``MASK_STOPS`` stops as the base's
+    level-order bit masks edited by shifts (deleting bit k: the bits above move down one;
+    inserting at p: the bits from p move up one and the new row's bit goes in), else as rows.
+    ``allowed``: (K, items) bool, the base."""
+
+    def __init__(self, lv: _Levels, allowed: np.ndarray):
+        self.lv, self.allowed = lv, allowed
+        self.masks = _stop_masks(allowed, lv.perm) if allowed.shape[0] <= MASK_STOPS + 2 else None
+
+    def fit(self, dels, ins, go_on: bool = False) -> tuple[np.ndarray, np.ndarray]:
+        """:func:`_fit` of the base without the stops ``dels`` (base indices), then with each
+        (position in the new sequence, (items,) bool row) of ``ins`` inserted, ascending."""
+        k_new = self.allowed.shape[0] - len(set(dels)) + len(ins)
+        if self.masks is None or k_new > MASK_STOPS:
+            a = np.delete(self.allowed, list(dels), axis=0)
+            for pos, row in ins:
+                a = np.insert(a, pos, row, axis=0)
+            return _fit_rows(self.lv, a, go_on)
+        m = self.masks
+        one = np.uint64(1)
+        for d in sorted(set(dels), reverse=True):
+            low = (one << np.uint64(d)) - one
+            m = (m & low) | ((m >> np.uint64(d + 1)) << np.uint64(d))
+        for pos, row in ins:
+            low = (one << np.uint64(pos)) - one
+            m = (m & low) | ((m >> np.uint64(pos)) << np.uint64(pos + 1)) | \
+                (row[self.lv.perm].astype(np.uint64) << np.uint64(pos))
+        return _fit_masks(self.lv, m, k_new, go_on)
 
 
 def _fit_rows(lv: _Levels, allowed: np.ndarray, go_on: bool) -> tuple[np.ndarray, np.ndarray]:

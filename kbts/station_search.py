@@ -134,7 +134,7 @@ import numpy as np
 
 from kbts.site_types import SiteError
 from kbts.site_world import connected_to
-from kbts.station_levels import _latest_fit, _Levels, latest_fit_failures  # noqa: F401 (re-exported)
+from kbts.station_levels import EditedRows, _latest_fit, _Levels, latest_fit_failures  # noqa: F401 (re-exported)
 from kbts.stations import _csc_of, _drive_length, _plan_stations
 from motion.progress import check_cancel
 
@@ -216,13 +216,14 @@ def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
         return checked[key]
 
     def moves(k_stops, allowed, sizes):
-        """(the old stop of each new one, -1 for a new candidate; allowed rows of the new
-        sequence; the new sequence) to try: each stop dropped (fewest bricks first), then pairs
+        """(the old stop of each new one, -1 for a new candidate; the new sequence's allowed
+        rows as an edit of ``allowed``: (stops deleted, (position, row) inserted), for
+        :class:`kbts.station_levels.EditedRows`; the new sequence) to try: each stop dropped (fewest bricks first), then pairs
         of nearby stops replaced by one candidate, then ``WINDOW`` consecutive stops by
         ``WINDOW`` - 1 new ones."""
         idx = list(range(k_stops))
         for k in sorted(range(k_stops), key=lambda k: (sizes[k], k)):
-            yield idx[:k] + idx[k + 1:], np.delete(allowed, k, axis=0), [c for j, c in enumerate(order) if j != k]
+            yield idx[:k] + idx[k + 1:], ([k], []), [c for j, c in enumerate(order) if j != k]
         for span in range(1, PAIR_SPAN + 1):
             for k in range(k_stops - span):
                 j = k + span
@@ -235,14 +236,13 @@ def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
                 if len(cands) == 0:
                     continue
                 cands = cands[np.argsort(-(reach[cands] @ both.astype(np.float32)), kind="stable")][:MERGE_CANDIDATES]
-                rest = np.delete(allowed, [k, j], axis=0)
                 seq = [c for i_, c in enumerate(order) if i_ not in (k, j)]
                 old = [i_ for i_ in idx if i_ not in (k, j)]
                 for c in cands:
                     row = np.ones(lv.items, bool)
                     row[:n] = reach_row_dense(int(c))
                     for pos in sorted({k, j - 1} | set(range(max(0, k - PAIR_SHIFT), min(len(seq), j - 1 + PAIR_SHIFT) + 1))):
-                        yield old[:pos] + [-1] + old[pos:], np.insert(rest, pos, row, axis=0), seq[:pos] + [int(c)] + seq[pos:]
+                        yield old[:pos] + [-1] + old[pos:], ([k, j], [(pos, row)]), seq[:pos] + [int(c)] + seq[pos:]
         yield from far_pairs(k_stops, allowed)
         if WINDOW < 3:
             return
@@ -267,7 +267,7 @@ def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
             for a, b in pairs[:WINDOW_PAIRS]:
                 new_rows = np.ones((WINDOW - 1, lv.items), bool)
                 new_rows[0, :n], new_rows[1, :n] = rows_top[a], rows_top[b]
-                yield (old, np.concatenate([rest[:k], new_rows, rest[k:]]),
+                yield (old, (win, [(k, new_rows[0]), (k + 1, new_rows[1])]),
                        order[:k] + [int(top[a]), int(top[b])] + order[k + WINDOW:])
 
     def far_pairs(k_stops, allowed):
@@ -280,8 +280,7 @@ def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
             return
         fails = []
         for k in range(k_stops):
-            a = np.delete(allowed, k, axis=0)
-            out, failed = latest_fit_failures(lv, a)
+            out, failed = rows.fit([k], [], go_on=True)
             failed = failed[failed < n]
             if len(failed) == 0 or len(failed) > FAR_FAIL_MAX:
                 fails.append(None)
@@ -304,7 +303,6 @@ def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
         for _, k, j, both in pairs:
             by = min(fails[k][1], fails[j][1])  # the new stop goes before this original stop
             old = [i_ for i_ in idx if i_ not in (k, j)]
-            rest = np.delete(allowed, [k, j], axis=0)
             seq = [c for i_, c in enumerate(order) if i_ not in (k, j)]
             pos = sum(1 for i_ in old if i_ < by)
             cands = sorted(both, key=lambda c: (-reach.indptr[c + 1] + reach.indptr[c], c))[:MERGE_CANDIDATES]
@@ -315,7 +313,7 @@ def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
                     if done >= FAR_PAIRS:
                         return
                     done += 1
-                    yield old[:p_] + [-1] + old[p_:], np.insert(rest, p_, row, axis=0), seq[:p_] + [int(c)] + seq[p_:]
+                    yield old[:p_] + [-1] + old[p_:], ([k, j], [(p_, row)]), seq[:p_] + [int(c)] + seq[p_:]
 
     def reach_row_dense(c: int) -> np.ndarray:
         r = np.zeros(n, bool)
@@ -329,15 +327,16 @@ def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
         allowed = np.ones((k_stops, lv.items), bool)
         allowed[:, :n] = reach[order].toarray() > 0
         sizes = np.bincount(cur[:n], minlength=k_stops)
-        for old_of, a, seq in moves(k_stops, allowed, sizes):
+        rows = EditedRows(lv, allowed)  # the moves' rows as edits of these (no (K, items) copy a try)
+        for old_of, (dels, ins), seq in moves(k_stops, allowed, sizes):
             if tries >= max_tries or (t_end is not None and time.monotonic() >= t_end):
                 if info is not None and tries < max_tries:
                     info["time_capped"] = True
                 break
             check_cancel(cancel, "station optimisation")
             tries += 1
-            fit = _latest_fit(lv, a)
-            if fit is None:
+            fit, failed = rows.fit(dels, ins)
+            if len(failed):
                 continue
             # a stop is checked again when it is new, or when the walls it leaves may be higher
             # than before: some item laid by it in the new fit was laid after its old stop

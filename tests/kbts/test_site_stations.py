@@ -3,6 +3,8 @@ the greedy does not, and the lower bound is a bound (no plan beats it)."""
 from __future__ import annotations
 
 import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as hst
 from scipy.sparse import csr_matrix
 
 from kbts.catalog import Catalog
@@ -352,3 +354,82 @@ def test_reach_counts_from_the_column_form_equal_the_matrix_product():
         assert got.dtype == np.float32 and np.array_equal(got, r @ want.astype(np.float32))
         cols = rng.integers(0, n, int(rng.integers(0, 8)))
         assert np.array_equal(_reach_count(r, cols), np.asarray(r[:, cols].sum(axis=1)).ravel())
+
+
+def _random_site(seed: int):
+    """A small random site: one wall (1.5-3.5 m long, 0.45-0.9 m high) across a site the
+    vehicle cannot get round, the open site south of it, and 3-6 stops north or south of it
+    (most south), each reaching the bricks of a random stretch (some only below the top
+    course), every brick reached by a south stop (and perhaps by a north one: a room's stop,
+    cut off once the wall stands)."""
+    from kbts.site_world import built_walls
+
+    rng = np.random.default_rng(seed)
+    length = float(rng.uniform(1500, 3500))
+    plan, layout = _one_wall(f"r{seed}", length, float(rng.choice([450, 600, 750, 900])))
+    b = layout.bricks
+    x, top = b.x, b.z + b.height / 2
+    caps = np.isclose(top, top.max())
+    m = int(rng.integers(3, 7))
+    rows, poses = [], []
+    for _ in range(m):
+        a_, w = rng.uniform(-0.2, length / 1000), rng.uniform(0.9, length / 1000 + 0.4)
+        row = (x >= a_) & (x <= a_ + w)
+        if rng.random() < 0.3:
+            row &= ~caps
+        rows.append(row)
+        side = 1.2 if poses and rng.random() < 0.3 else -1.2  # the first stop south
+        poses.append([min(max(a_ + w / 2, 0.6), length / 1000 - 0.6), side, 0.0])
+    r = np.array(rows)
+    south = np.flatnonzero(np.array(poses)[:, 1] < 0)
+    lost = ~r[south].any(axis=0)  # (every brick from the open side too: else mostly no plan)
+    r[rng.choice(south, int(lost.sum())), np.flatnonzero(lost)] = True
+    fp = Footprint(1.6, 1.0)
+    boundary = [(-0.4, -4.0), (length / 1000 + 0.4, -4.0), (length / 1000 + 0.4, 4.0), (-0.4, 4.0)]
+
+    def world_at(laid, extra=()):
+        return SiteMap(built_walls(plan, layout, laid) + list(extra), fp, boundary=boundary)
+
+    return layout, csr_matrix(r), np.array(poses), np.array([length / 2000, -3.0, 0.0]), world_at
+
+
+@settings(max_examples=12, deadline=None)
+@given(seed=hst.integers(0, 2**31 - 1))
+def test_every_bound_is_at_most_the_stops_of_any_plan_found(seed):
+    """The bounds are bounds (issue 17 §1, a property): on small random sites (the wall across
+    the site, stops on both sides) the set cover with access restricted, the caps' cover and
+    the exact search in build order (kbts.station_exact, on the access-restricted reach) never
+    exceed the stops of the greedy's plan or of the search's, both valid plans; nor does the
+    build-order MILP's bound the search reports on such small sites."""
+    from hypothesis import assume
+
+    from kbts.site_types import SiteError
+    from kbts.station_bounds import access_restricted, cap_cover_bound, support_closure
+    from kbts.station_exact import fewest_stops
+
+    layout, reach, poses, ref, world_at = _random_site(seed)
+    try:
+        trace: list = []
+        greedy = _plan_stations(layout, reach, poses, ref, world_at, trace=trace)
+    except SiteError:
+        assume(False)  # no plan keeps the access rule on this draw
+    info: dict = {}  # (the time cap only shortens the search: any valid plan's stops bound the bounds)
+    best, _ = optimise_stations(layout, reach, poses, ref, world_at, None, (*greedy, trace), time_budget=3.0,
+                                info=info)
+    _check_plan_valid(layout, reach, best[0], best[1])
+    found = min(len(greedy[0]), len(best[0]))
+    assert info.get("order_bound", 0) <= found  # the build-order MILP's (kbts.station_order)
+    n = len(layout.bricks)
+
+    def restrict(rows, rt):
+        return access_restricted(layout, rt, rows, poses, ref, world_at, max_rows=n)
+
+    cover, _ = cover_lower_bound(reach, restrict=restrict)
+    caps, _ = cap_cover_bound(layout, reach, poses, ref, world_at)
+    assert cover <= found and caps <= found
+    rt, _ = restrict(np.arange(n), reach.T.tocsr())
+    clo = support_closure(layout, np.arange(n))
+    coo = clo.tocoo()
+    keep = coo.col < n  # brick-on-brick precedence (lintels are every stop's)
+    exact, seq, _ = fewest_stops(rt, coo.col[keep], coo.row[keep], k_max=found, node_limit=20_000)
+    assert exact <= found

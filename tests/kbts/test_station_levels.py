@@ -1,0 +1,89 @@
+"""The latest fit of a fixed sequence of stops (kbts.station_levels): the bit-mask form, the row
+form and the edited rows of the elimination's moves give the same fit, which is the latest
+assignment that keeps the build order (checked against its definition on a real layout)."""
+from __future__ import annotations
+
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as hst
+
+from kbts.catalog import Catalog
+from kbts.layout import layout_plan
+from kbts.spec import check_plan, parse_plan
+from kbts.station_levels import MASK_STOPS, EditedRows, _fit, _fit_rows, _Levels
+
+CAT = Catalog.from_seed()
+
+
+def _levels_of_a_corner():
+    """Two walls bonded at a corner with a window (lintel) in one: supports, a lintel and the
+    bricks under it, about 500 items."""
+    plan = parse_plan({"schema": "wallbuilder/plan@1", "units": "mm", "name": "corner",
+                       "defaults": {"brick": "uk-215x102.5x65", "mortar": "m4", "thickness": 102.5},
+                       "walls": [{"id": "A", "start": [0, 0], "end": [3000, 0], "height": 1500,
+                                  "openings": [{"id": "W1", "kind": "window", "offset": 1011.25, "width": 910,
+                                                "sill": 450, "head": 1125}]},
+                                 {"id": "B", "start": [3000, 0], "end": [3000, 2000], "height": 1500}]})
+    check_plan(plan, CAT)
+    return _Levels(layout_plan(plan, CAT))
+
+
+LV = _levels_of_a_corner()
+
+
+def _random_rows(rng, k: int, p: float) -> np.ndarray:
+    a = np.ones((k, LV.items), bool)
+    a[:, :LV.n] = rng.random((k, LV.n)) < p
+    return a
+
+
+def _is_latest_fit(lv, allowed, out) -> bool:
+    """The definition, item by item: every item at an allowed stop no later than each of its
+    dependents, and at the latest such stop."""
+    dep = lv.dep
+    for i in range(lv.items):
+        deps = dep.indices[dep.indptr[i]:dep.indptr[i + 1]]
+        ub = min([allowed.shape[0] - 1] + [int(out[d]) for d in deps])
+        ok = np.flatnonzero(allowed[:ub + 1, i])
+        if len(ok) == 0 or out[i] != ok[-1]:
+            return False
+    return True
+
+
+@settings(max_examples=40, deadline=None)
+@given(seed=hst.integers(0, 2**32 - 1), k=hst.integers(1, MASK_STOPS + 8), p=hst.floats(0.05, 0.95))
+def test_the_mask_fit_equals_the_row_fit(seed, k, p):
+    rng = np.random.default_rng(seed)
+    a = _random_rows(rng, k, p)
+    for go_on in (False, True):
+        got, fail = _fit(LV, a, go_on)
+        want, want_fail = _fit_rows(LV, a, go_on)
+        assert np.array_equal(fail, want_fail)
+        assert np.array_equal(got, want)
+    out, fail = _fit(LV, a, False)
+    if len(fail) == 0:
+        assert _is_latest_fit(LV, a, out)
+
+
+@settings(max_examples=40, deadline=None)
+@given(seed=hst.integers(0, 2**32 - 1), k=hst.integers(3, MASK_STOPS + 2), p=hst.floats(0.1, 0.9))
+def test_edited_rows_fit_as_the_rows_they_stand_for(seed, k, p):
+    """Deleting stops and inserting new rows by shifting bit masks fits exactly as building
+    the new (K, items) rows (np.delete, np.insert) and fitting those."""
+    rng = np.random.default_rng(seed)
+    a = _random_rows(rng, k, p)
+    rows = EditedRows(LV, a)
+    dels = sorted(rng.choice(k, size=int(rng.integers(1, min(3, k - 1) + 1)), replace=False).tolist())
+    left = k - len(dels)
+    ins = []
+    for _ in range(int(rng.integers(0, 3))):
+        pos = int(rng.integers(0, left + len(ins) + 1))
+        ins.append((pos, _random_rows(rng, 1, p)[0]))
+    ins.sort(key=lambda t: t[0])
+    want_rows = np.delete(a, dels, axis=0)
+    for pos, row in ins:
+        want_rows = np.insert(want_rows, pos, row, axis=0)
+    for go_on in (False, True):
+        got, fail = rows.fit(dels, ins, go_on)
+        want, want_fail = _fit_rows(LV, want_rows, go_on)
+        assert np.array_equal(fail, want_fail) and np.array_equal(got, want)
