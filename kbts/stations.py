@@ -163,7 +163,27 @@ def _support_matrix(layout):
     return sup, np.asarray(sup.sum(axis=1)).ravel()
 
 
-def _remove_now(dep, reach_rows, present: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
+def _dependent_levels(sup) -> np.ndarray:
+    """(items,) int: 0 for an item nothing must be laid after, else 1 + the highest level of
+    the items that must be laid after it (``sup``: :func:`_support_matrix`); -1 on a cycle. An
+    item's dependents all have lower levels."""
+    sup_c = sup.tocsr()
+    left = np.diff(sup.T.tocsr().indptr).astype(np.int64)  # dependents not yet levelled
+    level = np.full(sup.shape[0], -1, np.int64)
+    frontier = np.flatnonzero(left == 0)
+    lv = 0
+    while len(frontier):
+        level[frontier] = lv
+        rows = sup_c[frontier]
+        left -= np.bincount(rows.indices, minlength=len(left))
+        cand = np.unique(rows.indices)
+        frontier = cand[(left[cand] == 0) & (level[cand] < 0)]
+        lv += 1
+    return level
+
+
+def _remove_now(dep, reach_rows, present: np.ndarray, n: int,
+                level: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """What each of C stops could take away now in the reverse (unbuilding) view: reachable,
     present, and every item it supports gone before or at the stop (fixpoint). Items: bricks
     0..n-1, then lintels (which go with the last brick they rest on: every stop "reaches"
@@ -171,7 +191,10 @@ def _remove_now(dep, reach_rows, present: np.ndarray, n: int) -> tuple[np.ndarra
 
     ``reach_rows``: sparse (C, n) brick reach of the C stops. Works only on the items some stop
     can reach (dependents outside them count as standing), so the dense work is C x (bricks
-    near the stops), not C x bricks. Returns (cols (K,) item indices, gone (K, C) bool)."""
+    near the stops), not C x bricks. With ``level`` (:func:`_dependent_levels`, no cycle) the
+    fixpoint is one pass over the levels, lowest first (an item's dependents are all decided
+    before it: the same items, without a product of the whole sub-matrix per round).
+    Returns (cols (K,) item indices, gone (K, C) bool)."""
     c = reach_rows.shape[0]
     near = np.zeros(n, bool)  # (a mask, not np.unique: the same sorted columns, without the sort)
     near[reach_rows.indices] = True
@@ -197,6 +220,18 @@ def _remove_now(dep, reach_rows, present: np.ndarray, n: int) -> tuple[np.ndarra
     sub = dep_cols[:, cols].tocsr()
     gone = np.zeros_like(r)
     still = np.ones(r.shape, np.float32)
+    if level is not None:
+        lc = level[cols]
+        by = np.argsort(lc, kind="stable")
+        cuts = np.flatnonzero(np.diff(lc[by])) + 1
+        for idx in np.split(by, cuts):
+            blk = sub[idx]
+            nxt = r[idx]
+            if blk.nnz:
+                nxt &= (blk @ still) < 0.5
+            gone[idx] = nxt
+            still[idx] = (~nxt).astype(np.float32)
+        return cols, gone
     while True:
         dep_left = sub @ still  # (K, C) dependents still standing
         nxt = r & ~gone & (dep_left < 0.5)
@@ -277,6 +312,8 @@ driving distance (nearest).
     sup, _ = _support_matrix(layout)
     dep = sup.T.tocsr()  # dep[s, i] = 1 when s supports i
     items = sup.shape[0]
+    level = _dependent_levels(sup)
+    level = level if (level >= 0).all() else None  # (a cycle: the round-by-round fixpoint)
     present = np.ones(items, bool)
     known = np.zeros(len(poses), bool)  # admissible in the world now (and so from now on)
     prev = None
@@ -331,7 +368,7 @@ driving distance (nearest).
                     ch = ch[upper[ch] >= NEAR_BEST * best]
                 if len(ch) == 0:
                     break
-                cols, gone = _remove_now(dep, reach[ch], present, n)
+                cols, gone = _remove_now(dep, reach[ch], present, n, level)
                 gain = gone[cols < n].sum(axis=0)
                 results.append((ch, cols, gone, gain))
                 best = max(best, int(gain.max()))
