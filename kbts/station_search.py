@@ -13,9 +13,9 @@ weak to close in minutes. HiGHS gives the honest lower bound instead
 time-indexed model over a subset of the bricks (:mod:`kbts.station_order`), whose plan, checked
 exactly on every item, replaces the search's when it has fewer stops.
 
-**Stop elimination** (:func:`eliminate_stops`), what removes stops. For a *fixed* sequence of
-stops (candidate per stop) the question "can every item (brick or lintel) be laid without stop
-k" is exact and cheap: each item may go to any stop of the sequence whose candidate reaches it
+**Stop elimination** (:func:`kbts.station_elimination.eliminate_stops`), what removes stops.
+For a *fixed* sequence of stops (candidate per stop) the question "can every item (brick or
+lintel) be laid without stop k" is exact and cheap: each item may go to any stop of the sequence whose candidate reaches it
 (lintels: any stop), and an item's supports must go to the same or an earlier stop. Those
 constraints are monotone, so if any assignment exists, the *latest fit* (items taken from the
 top of the dependency order, each to the latest allowed stop not after any of its dependents)
@@ -67,7 +67,8 @@ the regions are formed again, within ``REGION_REPAIRS`` re-plans. It runs last, 
 search ends above the bounds it knows. Measured on the house: 31 -> 29 stops at the 2nd re-plan
 (the smallest room's gives 31 with a shorter drive, the next 29), 28 at the 11th (the open site
 with the room of seven stops); from 28, 45 re-plans more (every room, pairs of rooms) give
-none fewer; ~1-2 s CPU a re-plan, mostly the elimination of the 31-47 stops it gives. Replaying
+none fewer; ~1-2 s CPU a re-plan (session 10; ~1 s since session 11, below), mostly the elimination of the
+31-47 stops it gives. Replaying
 the unbuilding up to the region's first stop instead (as the LNS repair does) finds none (31).
 Garden, room, crowded yard: at their bounds, not run.
 
@@ -119,6 +120,16 @@ is planned on the support cone (:mod:`kbts.station_lifts`), and 26 of its 31 sto
 through both lifts, each waiting a night for the mortar under its upper lift (27 build days
 against 59 robot hours).
 
+**Cost** (session 11, measured on the house, same stations): the search's CPU is the
+elimination's ~9,100 latest fits and the unbuilding's re-plans. A fit runs on each item's
+allowed stops as a bit mask in level order (:func:`kbts.station_levels._fit_masks`: a level
+costs O(its items), not O(stops x items)), the moves are edits of one base sequence's masks
+(:class:`kbts.station_levels.EditedRows`: no (stops, items) array a try), the eliminations of
+one search share their stop checks and reach counts (``memo``), and the unbuilding's
+take-away is one pass over the dependency levels (:func:`kbts.stations._remove_now`). The
+house's optimise phase 39.6 -> 18.9 s CPU, its whole plan 69.8 -> 40.8 s (one loaded 2-core
+machine, both runs under the same load).
+
 **Work budget, not the clock.** The search stops at the lower bound, when nothing improves, or
 after ``max_repairs`` repairs, the rollouts after their steps and bricks, the MILP after its
 rounds and nodes: the same plan gives the same stations on any machine. The time
@@ -134,240 +145,16 @@ import numpy as np
 
 from kbts.site_types import SiteError
 from kbts.site_world import connected_to
-from kbts.station_levels import EditedRows, _latest_fit, _Levels, latest_fit_failures  # noqa: F401 (re-exported)
-from kbts.stations import _csc_of, _drive_length, _plan_stations
+from kbts.station_elimination import (  # noqa: F401 (re-exported)
+    FAR_PAIRS, MERGE_CANDIDATES, PAIR_SPAN, WINDOW, _reach_count, eliminate_stops)
+from kbts.station_levels import _latest_fit, _Levels, latest_fit_failures  # noqa: F401 (re-exported)
+from kbts.stations import _drive_length, _plan_stations
 from motion.progress import check_cancel
 
 log = logging.getLogger(__name__)
 
-PAIR_SPAN = 1  # stops k, k + 1..k + PAIR_SPAN are tried as a pair replaced by one candidate (room, house: spans 2-3 found nothing more, at 2-3x the tries)
-MERGE_CANDIDATES = 3  # candidates tried for a pair (reaching the most of both stops' bricks)
-PAIR_SHIFT = 0  # the merged stop also tried up to this many stops before / after the pair's positions (house, span 2, shift 3: 1331 tries, none passes)
-WINDOW = 3  # consecutive stops replaced by one fewer new ones (two candidates, in either order)
-WINDOW_CANDIDATES = 10  # candidates reaching the most of the window's bricks
-WINDOW_PAIRS = 12  # ordered pairs of them tried per window (those covering what only the window reaches)
-FAR_PAIRS = 60  # two stops anywhere replaced by one new candidate: tries per sweep (far_pairs)
-FAR_SHIFT = 0  # the new stop also tried up to this many stops earlier
-FAR_FAIL_MAX = 400  # a single drop failing on more bricks than this is no partner
-COUNT_MEMO = 1500  # reach counts of brick sets kept by eliminate_stops' memo ((M,) float32 each: 36 kB on the house)
 ORDER_MAX_BRICKS = 600  # sites up to this many bricks also get the build-order MILP (kbts.station_order)
 from kbts.station_order import LIFT_ORDER_MAX_BRICKS  # noqa: E402 (sites up to it: the per-lift order bound)
-
-
-def _reach_count(reach, bricks: np.ndarray) -> np.ndarray:
-    """(M,) float32: how many of ``bricks`` (indices, with repeats) each candidate reaches, the
-    value of ``reach @ indicator`` (float32, exact counts) from the reach's column form: the work
-    of the bricks' columns, not of all 8 M entries of a house's reach (a matvec ~30 ms)."""
-    csc = _csc_of(reach)
-    bricks = np.asarray(bricks, np.int64)
-    starts, ends = csc.indptr[bricks], csc.indptr[bricks + 1]
-    lens = ends - starts
-    if lens.sum() == 0:
-        return np.zeros(reach.shape[0], np.float32)
-    offs = np.cumsum(lens) - lens
-    at = np.arange(int(lens.sum())) - np.repeat(offs - starts, lens)
-    w = np.asarray(csc.data[at], np.float64)
-    return np.bincount(csc.indices[at], weights=w, minlength=reach.shape[0]).astype(np.float32)
-
-
-def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, admissible, order: list[int],
-                    sets: list[np.ndarray], lints: dict[int, list[int]], lower: int = 0, cancel=None,
-                    max_tries: int = 10_000, t_end: float | None = None, info: dict | None = None,
-                    memo: dict | None = None):
-    """Drop stops of the sequence (``order``: candidate per stop, ``sets``: bricks per stop,
-    ``lints``: stop -> lintel indices) while every item can still be laid from the others
-    (module docstring). ``memo`` (a dict, or None): what the calls on the same site (same
-    ``layout``, ``reach``, ``poses``, ``world_at`` and ``admissible``) can share, filled here:
-    the dependency levels, each stop check (candidate, items laid) and each reach count of a
-    failure set; all functions of their keys, so sharing it changes no result, only repeats
-    no work (the house's search: 13 eliminations, the same checks again and again).
-    Returns (order, sets, lintels dict, tries)."""
-    memo = memo if memo is not None else {}
-    if memo.get("levels_of") is not layout:
-        memo.clear()
-        memo["levels_of"], memo["levels"] = layout, _Levels(layout)
-    lv = memo["levels"]
-    n = lv.n
-    order = [int(c) for c in order]
-    cur = np.full(lv.items, -1, np.int64)
-    for k, s_ in enumerate(sets):
-        cur[np.asarray(s_, np.int64)] = k
-        cur[n + np.asarray(lints.get(k, []), np.int64)] = k
-    tries = 0
-    checked: dict[tuple[int, bytes], bool] = memo.setdefault("checked", {})
-    counts: dict[bytes, np.ndarray] = memo.setdefault("counts", {})
-
-    def count_of(bricks: np.ndarray) -> np.ndarray:
-        key = np.asarray(bricks, np.int64).tobytes()
-        if key not in counts:
-            if len(counts) >= COUNT_MEMO:
-                del counts[next(iter(counts))]
-            counts[key] = _reach_count(reach, bricks)
-        return counts[key]
-
-    def stop_ok(c: int, laid: np.ndarray) -> bool:
-        key = (c, np.packbits(laid).tobytes())
-        if key not in checked:
-            world = world_at(laid)
-            ok = not world.collides(*poses[c]) and bool(connected_to(world, ref, poses[c][None])[0])
-            if ok and admissible is not None:
-                ok = bool(admissible(world, laid, np.array([c]))[0])
-            checked[key] = ok
-        return checked[key]
-
-    def moves(k_stops, allowed, sizes):
-        """(the old stop of each new one, -1 for a new candidate; the new sequence's allowed
-        rows as an edit of ``allowed``: (stops deleted, (position, row) inserted), for
-        :class:`kbts.station_levels.EditedRows`; the new sequence) to try: each stop dropped (fewest bricks first), then pairs
-        of nearby stops replaced by one candidate, then ``WINDOW`` consecutive stops by
-        ``WINDOW`` - 1 new ones."""
-        idx = list(range(k_stops))
-        for k in sorted(range(k_stops), key=lambda k: (sizes[k], k)):
-            yield idx[:k] + idx[k + 1:], ([k], []), [c for j, c in enumerate(order) if j != k]
-        for span in range(1, PAIR_SPAN + 1):
-            for k in range(k_stops - span):
-                j = k + span
-                both = (cur[:n] == k) | (cur[:n] == j)
-                others = np.delete(allowed[:, :n], [k, j], axis=0).any(axis=0)
-                need = both & ~others  # only k or j reach these now: the new stop must
-                want = need if need.any() else both
-                got = count_of(np.flatnonzero(want))
-                cands = np.flatnonzero(got >= want.sum() - 0.5) if need.any() else np.argsort(-got)[:MERGE_CANDIDATES]
-                if len(cands) == 0:
-                    continue
-                cands = cands[np.argsort(-(reach[cands] @ both.astype(np.float32)), kind="stable")][:MERGE_CANDIDATES]
-                seq = [c for i_, c in enumerate(order) if i_ not in (k, j)]
-                old = [i_ for i_ in idx if i_ not in (k, j)]
-                for c in cands:
-                    row = np.ones(lv.items, bool)
-                    row[:n] = reach_row_dense(int(c))
-                    for pos in sorted({k, j - 1} | set(range(max(0, k - PAIR_SHIFT), min(len(seq), j - 1 + PAIR_SHIFT) + 1))):
-                        yield old[:pos] + [-1] + old[pos:], ([k, j], [(pos, row)]), seq[:pos] + [int(c)] + seq[pos:]
-        yield from far_pairs(k_stops, allowed)
-        if WINDOW < 3:
-            return
-        for k in range(k_stops - WINDOW + 1):
-            win = list(range(k, k + WINDOW))
-            inwin = np.isin(cur[:n], win)
-            rest = np.delete(allowed, win, axis=0)
-            need = inwin & ~rest[:, :n].any(axis=0)  # only the window's stops reach these now
-            want = need if need.any() else inwin
-            got = count_of(np.flatnonzero(want))
-            top = np.argsort(-got, kind="stable")[:WINDOW_CANDIDATES]
-            top = top[got[top] > 0.5]
-            if len(top) < 2:
-                continue
-            rows_top = reach[top].toarray() > 0
-            w_cov = rows_top[:, inwin].sum(axis=1)
-            nd = rows_top[:, need]
-            pairs = [(a, b) for a in range(len(top)) for b in range(len(top))
-                     if a != b and (nd[a] | nd[b]).all()]
-            pairs.sort(key=lambda p: (-(w_cov[p[0]] + w_cov[p[1]]), p))
-            old = idx[:k] + [-1] * (WINDOW - 1) + idx[k + WINDOW:]
-            for a, b in pairs[:WINDOW_PAIRS]:
-                new_rows = np.ones((WINDOW - 1, lv.items), bool)
-                new_rows[0, :n], new_rows[1, :n] = rows_top[a], rows_top[b]
-                yield (old, (win, [(k, new_rows[0]), (k + 1, new_rows[1])]),
-                       order[:k] + [int(top[a]), int(top[b])] + order[k + WINDOW:])
-
-    def far_pairs(k_stops, allowed):
-        """Two stops anywhere in the sequence dropped and one new candidate put where their
-        bricks are needed: the failures of dropping each alone (the bricks the latest fit could
-        not place, and the stop each was needed by) say what the new stop must reach and by
-        when; only candidates reaching both failure sets are tried, just before the earliest
-        stop that needs them (``FAR_PAIRS`` tries at most per sweep)."""
-        if FAR_PAIRS <= 0 or k_stops < 3:
-            return
-        fails = []
-        for k in range(k_stops):
-            out, failed = rows.fit([k], [], go_on=True)
-            failed = failed[failed < n]
-            if len(failed) == 0 or len(failed) > FAR_FAIL_MAX:
-                fails.append(None)
-                continue
-            need_by = out[failed]  # index in the sequence without k
-            need_by = np.where(need_by >= k, need_by + 1, need_by)  # the original stop
-            cov = count_of(failed) >= len(failed) - 0.5
-            fails.append((failed, int(need_by.min()), set(np.flatnonzero(cov).tolist())))
-        pairs = []
-        for k in range(k_stops):
-            for j in range(k + 1, k_stops):
-                if fails[k] is None or fails[j] is None:
-                    continue
-                both = fails[k][2] & fails[j][2]
-                if both:
-                    pairs.append((len(fails[k][0]) + len(fails[j][0]), k, j, both))
-        pairs.sort(key=lambda p: (p[0], p[1], p[2]))
-        idx = list(range(k_stops))
-        done = 0
-        for _, k, j, both in pairs:
-            by = min(fails[k][1], fails[j][1])  # the new stop goes before this original stop
-            old = [i_ for i_ in idx if i_ not in (k, j)]
-            seq = [c for i_, c in enumerate(order) if i_ not in (k, j)]
-            pos = sum(1 for i_ in old if i_ < by)
-            cands = sorted(both, key=lambda c: (-reach.indptr[c + 1] + reach.indptr[c], c))[:MERGE_CANDIDATES]
-            for c in cands:
-                row = np.ones(lv.items, bool)
-                row[:n] = reach_row_dense(int(c))
-                for p_ in range(pos, max(pos - FAR_SHIFT, 0) - 1, -1):
-                    if done >= FAR_PAIRS:
-                        return
-                    done += 1
-                    yield old[:p_] + [-1] + old[p_:], ([k, j], [(p_, row)]), seq[:p_] + [int(c)] + seq[p_:]
-
-    def reach_row_dense(c: int) -> np.ndarray:
-        r = np.zeros(n, bool)
-        r[reach.indices[reach.indptr[c]:reach.indptr[c + 1]]] = True
-        return r
-
-    improved = True
-    while improved and len(order) > max(lower, 1) and tries < max_tries:
-        improved = False
-        k_stops = len(order)
-        allowed = np.ones((k_stops, lv.items), bool)
-        allowed[:, :n] = reach[order].toarray() > 0
-        sizes = np.bincount(cur[:n], minlength=k_stops)
-        rows = EditedRows(lv, allowed)  # the moves' rows as edits of these (no (K, items) copy a try)
-        for old_of, (dels, ins), seq in moves(k_stops, allowed, sizes):
-            if tries >= max_tries or (t_end is not None and time.monotonic() >= t_end):
-                if info is not None and tries < max_tries:
-                    info["time_capped"] = True
-                break
-            check_cancel(cancel, "station optimisation")
-            tries += 1
-            fit, failed = rows.fit(dels, ins)
-            if len(failed):
-                continue
-            # a stop is checked again when it is new, or when the walls it leaves may be higher
-            # than before: some item laid by it in the new fit was laid after its old stop
-            old_arr = np.asarray(old_of, np.int64)
-            last = np.full(len(seq), -1, np.int64)
-            np.maximum.at(last, fit, cur)
-            grew = (old_arr < 0) | (np.maximum.accumulate(last) > old_arr)
-            ok = True
-            for jj in np.flatnonzero(grew):
-                if not stop_ok(seq[jj], fit[:n] <= jj):
-                    ok = False
-                    break
-            if not ok:
-                continue
-            log.debug("elimination: %s, %d stops left", old_of, len(seq))
-            order = seq
-            cur = fit
-            # consecutive stops at the same candidate are one stop
-            merged = [0]
-            for j in range(1, len(order)):
-                merged.append(merged[-1] + (order[j] != order[j - 1]))
-            merged = np.asarray(merged)
-            cur = merged[cur]
-            order = [order[j] for j in range(len(order)) if j == 0 or order[j] != order[j - 1]]
-            improved = True
-            break
-    new_sets = [np.flatnonzero(cur[:n] == k) for k in range(len(order))]
-    n_lint = len(layout.lintels)  # (items after the lintels are the lift gates)
-    new_lints = {k: sorted((np.flatnonzero(cur[n:n + n_lint] == k)).tolist()) for k in range(len(order))}
-    new_lints = {k: v for k, v in new_lints.items() if v}
-    return order, new_sets, new_lints, tries
 
 
 def optimise_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, admissible, first,
