@@ -118,7 +118,13 @@ wall is impossible here (the same 1,703 lift-2 bricks, the lowest lift-2 course 
 T-junctions and along the spine, are reachable only from rooms that lift 1 closes): the house
 is planned on the support cone (:mod:`kbts.station_lifts`), and 26 of its 31 stops lay a column
 through both lifts, each waiting a night for the mortar under its upper lift (27 build days
-against 59 robot hours).
+against 59 robot hours). Session 11, on the 28 stops (site 6; rooms 5, 1, 2, 4, 3, 3, 4): S2
+lays one brick, S-c01-013 (the south wall's first course at x 2.76 m), which only the
+candidates of S2 (in the south-west strip) and of S24 (outside) reach, and two bricks resting
+on it are laid at S3 (the room north of the strip): it needs a stop before S3, and S2 is the
+only one that reaches it. Absorbing any of the 8 smallest stops into any other stop (both
+dropped, one candidate reaching both stops' bricks put at either place: 16 tries) breaks the
+build order 14 times, and the other 2 fail access at the new stop.
 
 **Cost** (session 11, measured on the house, same stations): the search's CPU is the
 elimination's ~9,100 latest fits and the unbuilding's re-plans. A fit runs on each item's
