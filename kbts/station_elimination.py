@@ -28,6 +28,7 @@ FAR_PAIRS = 60  # two stops anywhere replaced by one new candidate: tries per sw
 FAR_SHIFT = 0  # the new stop also tried up to this many stops earlier
 FAR_FAIL_MAX = 400  # a single drop failing on more bricks than this is no partner
 COUNT_MEMO = 1500  # reach counts of brick sets kept by eliminate_stops' memo ((M,) float32 each: 36 kB on the house)
+COUNT_MEMO_FLOATS = 16_000_000  # and at most this many counts in all (64 MB: a long wall's M is larger)
 
 
 def _reach_count(reach, bricks: np.ndarray) -> np.ndarray:
@@ -76,7 +77,7 @@ def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
     def count_of(bricks: np.ndarray) -> np.ndarray:
         key = np.asarray(bricks, np.int64).tobytes()
         if key not in counts:
-            if len(counts) >= COUNT_MEMO:
+            if len(counts) >= min(COUNT_MEMO, max(1, COUNT_MEMO_FLOATS // max(reach.shape[0], 1))):
                 del counts[next(iter(counts))]
             counts[key] = _reach_count(reach, bricks)
         return counts[key]

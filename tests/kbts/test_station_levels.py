@@ -15,7 +15,7 @@ from kbts.station_levels import MASK_STOPS, EditedRows, _fit, _fit_rows, _Levels
 CAT = Catalog.from_seed()
 
 
-def _levels_of_a_corner():
+def _corner_layout():
     """Two walls bonded at a corner with a window (lintel) in one: supports, a lintel and the
     bricks under it, about 500 items."""
     plan = parse_plan({"schema": "wallbuilder/plan@1", "units": "mm", "name": "corner",
@@ -25,10 +25,11 @@ def _levels_of_a_corner():
                                                 "sill": 450, "head": 1125}]},
                                  {"id": "B", "start": [3000, 0], "end": [3000, 2000], "height": 1500}]})
     check_plan(plan, CAT)
-    return _Levels(layout_plan(plan, CAT))
+    return layout_plan(plan, CAT)
 
 
-LV = _levels_of_a_corner()
+LAYOUT = _corner_layout()
+LV = _Levels(LAYOUT)
 
 
 def _random_rows(rng, k: int, p: float) -> np.ndarray:
@@ -87,3 +88,25 @@ def test_edited_rows_fit_as_the_rows_they_stand_for(seed, k, p):
         got, fail = rows.fit(dels, ins, go_on)
         want, want_fail = _fit_rows(LV, want_rows, go_on)
         assert np.array_equal(fail, want_fail) and np.array_equal(got, want)
+
+
+@settings(max_examples=30, deadline=None)
+@given(seed=hst.integers(0, 2**32 - 1), c=hst.integers(1, 12), p=hst.floats(0.05, 0.9))
+def test_taking_away_level_by_level_equals_the_fixpoint(seed, c, p):
+    """kbts.stations._remove_now: one pass over the dependency levels gives what the
+    round-by-round fixpoint gives, for any walls standing and any stops' reach."""
+    from scipy.sparse import csr_matrix
+
+    from kbts.stations import _dependent_levels, _remove_now, _support_matrix
+
+    rng = np.random.default_rng(seed)
+    sup, _ = _support_matrix(LAYOUT)
+    dep = sup.T.tocsr()
+    level = _dependent_levels(sup)
+    assert (level >= 0).all() and np.array_equal(level, LV.level)
+    n = len(LAYOUT.bricks)
+    present = rng.random(sup.shape[0]) < rng.uniform(0.3, 1.0)
+    rows = csr_matrix(rng.random((c, n)) < p)
+    cols, gone = _remove_now(dep, rows, present, n)
+    cols2, gone2 = _remove_now(dep, rows, present, n, level)
+    assert np.array_equal(cols, cols2) and np.array_equal(gone, gone2)
