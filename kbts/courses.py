@@ -13,7 +13,7 @@ import numpy as np
 from kbts import bond as bondmod
 from kbts import stop_ends
 from kbts.errors import CatalogError, LayoutError
-from kbts.fill import closer_inside, fill_segment, repair
+from kbts.fill import _clear, closer_inside, fill_segment, repair
 from kbts.layout_header import bearing_settable, faces_over, lapped, predict_down, relay_header
 from kbts.layout_lintel_ends import course_rules, laid_joints, longer_if_unlapped
 from kbts.layout_model import LayoutOptions
@@ -32,6 +32,17 @@ def _lintel_pmin(ctx: RunCtx, kl: int) -> float:
     return max(bondmod.min_piece(e, ctx.l, ctx.w, pat.joint, ctx.min_cut), ctx.min_cut_length)
 
 
+def _within_masonry(ctx: RunCtx, op: OpeningSpan, kl: int, nc: int, lo: float, hi: float) -> tuple[float, float]:
+    """``lo``, ``hi`` [m along the run] narrowed to the masonry a lintel over ``op`` in courses
+    ``kl`` .. ``kl + nc - 1`` may reach: the extent of the course it bears on (``kl - 1``) and of
+    its own courses that holds the opening (a wall end, a junction's face)."""
+    for k in range(max(1, kl - 1), min(ctx.n_courses, kl + nc - 1) + 1):
+        for a, b, _, _ in course_extent(ctx, k):
+            if a - EPS <= op.s0 and op.s1 <= b + EPS:
+                lo, hi = max(lo, a), min(hi, b)
+    return lo, hi
+
+
 def _choose(catalog, ctx: RunCtx, op: OpeningSpan, path: str):
     try:
         return choose_lintel(catalog, op.s1 - op.s0, ctx.thickness, ctx.h, ctx.bed)
@@ -44,6 +55,7 @@ def _place_one(ctx: RunCtx, op: OpeningSpan, lt, kl: int, options: LayoutOptions
                prev_end: float | None = None) -> LintelPlacement | None:
     nc = lintel_slots(lt.height, ctx.h, ctx.bed)
     near, own = [], []
+    pmin = _lintel_pmin(ctx, kl)
     # header bond: the course over the lintel is re-laid to its ends where its grid does not
     # lap them (fill_run, kbts.layout_header.relay_header), so that grid does not fix where its ends may go (it
     # put an end 17 mm off the bearing course's joint: header 4210 mm)
@@ -72,18 +84,23 @@ def _place_one(ctx: RunCtx, op: OpeningSpan, lt, kl: int, options: LayoutOptions
                 # ends; each band's pieces beside the lintel are its repair's to split, and held to
                 # the grid the lintel end sat 13.7 mm off the joint under it, the 1200 mm lintel
                 # of the 3000 mm wall's door, where a place 42 mm clear of both courses was free)
+                # a grid joint nearer a course end than a piece (the minimum one and a joint) is
+                # no place for a lintel end: the 900 mm lintel of a 1038 mm header wall's door
+                # ended on one 35.5 mm from the wall end, a 25 mm gap left open
+                st_ = np.asarray(stops, float)
+                if len(st_) and len(g):
+                    d = np.min(np.abs(g[:, None] - st_[None, :]), axis=1)
+                    g = g[(d < 1e-4) | (d - ctx.j >= pmin - 1e-9)]
                 own.append(np.sort(np.concatenate((g[:0] if ctx.bands else g, stops))))
     joints = np.sort(np.concatenate(near)) if near else np.empty(0)
     q = options.perpend_lap_fraction * ctx.l
     if header and kl > 1:
         # within the masonry it bears on (the grid over it no longer keeps it from running past
         # a wall end, where no joint of the course below is)
-        for a, b, _, _ in course_extent(ctx, kl - 1):
-            if a - EPS <= op.s0 and op.s1 <= b + EPS:
-                lo, hi = max(lo, a), min(hi, b)
+        lo, hi = _within_masonry(ctx, op, kl, nc, lo, hi)
     accept = bearing_settable(ctx, kl, blocked, prev_end) if header and kl > 1 else None
     return place_lintel(op, lt, kl, ctx.h, ctx.bed, f"{wall_id}-L-{op.id}", joints, ctx.j,
-                        q, own, _lintel_pmin(ctx, kl), lo=lo, hi=hi, accept=accept)
+                        q, own, pmin, lo=lo, hi=hi, accept=accept)
 
 
 def _place_lintels(plan, catalog, ctx: RunCtx, tops: list, options: LayoutOptions,
@@ -118,9 +135,18 @@ def _place_lintels(plan, catalog, ctx: RunCtx, tops: list, options: LayoutOption
             if abs(nkl - kl) < max(lintel_slots(lt.height, ctx.h, ctx.bed), lintel_slots(nlt.height, ctx.h, ctx.bed)):
                 hi = nop.s0 - nlt.min_bearing - 2 * ctx.j - _lintel_pmin(ctx, nkl)
         pe = prev.s1 if prev is not None and _shares_courses(prev, kl, lt, ctx) else None
-        lp = _place_one(ctx, op, lt, kl, options, w.id, lo, hi, blocked, pe)
+        # any bond: first within the masonry beside the opening (placed on the joints' scores
+        # alone, the 900 mm lintel of a 2444 mm header wall's window 250 mm from its end ran
+        # 4.5 mm past the wall end, and a 1500 mm one over a door 274 mm from an English wall's
+        # end 121 mm past it: refusals, where an off-centre bearing fits); where it cannot fit
+        # there, between its neighbours alone (the merge below, or the bearing check's refusal)
+        wlo, whi = _within_masonry(ctx, op, kl, lintel_slots(lt.height, ctx.h, ctx.bed), lo, hi)
+        lp = _place_one(ctx, op, lt, kl, options, w.id, wlo, whi, blocked, pe)
+        if lp is None:
+            wlo, whi = lo, hi
+            lp = _place_one(ctx, op, lt, kl, options, w.id, lo, hi, blocked, pe)
         lp = longer_if_unlapped(catalog, plan, ctx, lt, lp, blocked, options.perpend_lap_fraction * ctx.l,
-                                lambda c: _place_one(ctx, op, c, kl, options, w.id, lo, hi, blocked, pe))
+                                lambda c: _place_one(ctx, op, c, kl, options, w.id, wlo, whi, blocked, pe))
         if lp is None:
             # merge with the neighbour it cannot share the pier with (the previous one first)
             j = i - 1 if prev is not None and lo > op.s0 - lt.min_bearing - 1e-9 else i + 1
@@ -154,6 +180,22 @@ def _place_lintels(plan, catalog, ctx: RunCtx, tops: list, options: LayoutOption
         placed.append(replace(lp, openings=tuple(m.id for m in members)))
         i += 1
     return placed
+
+
+def _pier_pair_notice(ctx: RunCtx, k: int, st, en, forb, reach, wall_at) -> list[str]:
+    """The warning of a header-bond pier laid as a pair of courses (:func:`kbts.stop_ends.pier_courses`)
+    whose joints keep the EN 1996-1-1 lap but not a quarter brick of the perpends around them
+    (an 861 mm pier beside a door: joints 44.5 mm apart, laid without a word), as the other
+    relaxations are warned; empty where it keeps the quarter brick."""
+    if len(st) < 2 or not len(forb):
+        return []
+    y = (np.asarray(en)[:-1] + np.asarray(st)[1:]) / 2
+    near = y[_clear(y, forb, np.minimum(reach, ctx.l / 4)) < -EPS]
+    if not len(near):
+        return []
+    return [f"wall {wall_at(float(near[0]))!r} course {k}: perpends less than a quarter brick apart near "
+            f"{near[0]:.3f} m along the run (a pier between stop ends laid as a pair of courses: kept the minimum "
+            "cut and the EN 1996-1-1 lap)"]
 
 
 def _shares_courses(prev: LintelPlacement, kl: int, lt, ctx: RunCtx) -> bool:
@@ -381,6 +423,8 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
                     if best is None or score > best[0]:
                         best = (score, st, en, el, bad, msgs)
                 _, st, en, el, bad, msgs = best
+                if paired:
+                    msgs = msgs + _pier_pair_notice(ctx, k, st, en, forb, reach, wid_at)
             else:
                 paired = False
                 st, en, el = fill_segment(a, b, pat, ctx.g0, j, zones=ctx.grid_zones(k, leaf))

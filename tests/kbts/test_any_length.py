@@ -1,0 +1,88 @@
+"""Issue 15: a bricklayer lays any wall length within the head-joint tolerance and cuts: walls
+of any length with an opening near their ends are laid (no refusal), with no piece under the
+catalogue's minimum cut, no gap left open, no overlaps, and every perpend at the EN 1996-1-1
+8.1.4 lap or warned with the figure (the independent checks of test_layout_invariants)."""
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from test_layout_invariants import check_all, lay  # noqa: E402
+
+UK = "uk-215x102.5x65"
+THICK = {"header": 215, "english": 215, "flemish": 215, "stretcher": 102.5}
+
+
+def one(bond, length, opening=None, height=1300):
+    ops = [] if opening is None else [opening]
+    return {"units": "mm", "defaults": {"brick": UK, "mortar": "m4", "thickness": THICK[bond], "bond": bond},
+            "walls": [{"id": "W1", "start": [0, 0], "end": [length, 0], "height": height, "openings": ops}]}
+
+
+def window(offset, width):
+    return {"id": "O1", "kind": "window", "offset": offset, "width": width, "sill": 450, "head": 1050}
+
+
+def door(offset, width):
+    return {"id": "O1", "kind": "door", "offset": offset, "width": width, "head": 1050}
+
+
+@pytest.mark.parametrize("bond,length,opening", [
+    # before: refused, "lintel 'uk-pc-215x65-900' over opening 'N1' needs 145 mm of bearing on each
+    # side but the masonry beside the opening is shorter" (placed on the joints' scores alone the
+    # lintel ran past the wall end, where an off-centre bearing fits)
+    ("header", 2444, window(250, 500)),
+    ("header", 1654, window(629, 744)),
+    ("header", 1994, door(281, 1350)),
+    ("english", 2903, door(1624, 1005)),
+    ("english", 1019, window(348, 413)),
+    ("english", 4039, door(2418, 1316)),
+])
+def test_a_lintel_near_the_wall_end_bears_within_the_wall(bond, length, opening):
+    plan, layout = lay(one(bond, length, opening))
+    check_all(plan, layout)
+    (lt,) = layout.lintels
+    a, b = opening["offset"] / 1e3, (opening["offset"] + opening["width"]) / 1e3
+    assert lt.s0 >= -1e-9 and lt.s1 <= length / 1e3 + 1e-9
+    assert min(a - lt.s0, lt.s1 - b) >= 0.100 - 1e-9  # the catalogue's bearing
+
+
+def test_no_gap_is_left_open_beside_a_lintel_at_the_wall_end():
+    # before: the 900 mm lintel of a 1038 mm header wall's door ended on a grid joint 35.5 mm from
+    # the wall end: "course 15: 25 mm gap too short for a brick (minimum cut 46 mm), left open"
+    plan, layout = lay(one("header", 1038, door(266, 522)))
+    check_all(plan, layout)
+    assert not [w for w in layout.warnings if "left open" in w]
+
+
+@pytest.mark.parametrize("length,opening", [(3057, door(861, 1334)), (3330, window(1885, 1013))])
+def test_a_header_pier_laid_as_a_pair_of_courses_is_warned_with_its_lap(length, opening):
+    # before: the pier's pair of courses put perpends 44.5 mm (51.3 mm) apart, the EN lap but
+    # not a quarter brick, without a word
+    plan, layout = lay(one("header", length, opening))
+    check_all(plan, layout)
+
+
+@st.composite
+def walls(draw):
+    bond = draw(st.sampled_from(sorted(THICK)))
+    length = draw(st.integers(1000, 6000))
+    if draw(st.booleans()):
+        return one(bond, length, height=draw(st.sampled_from([450, 600, 900])))
+    w = draw(st.integers(400, min(1500, length - 500)))
+    off = draw(st.integers(250, length - w - 250))
+    return one(bond, length, (door if draw(st.booleans()) else window)(off, w))
+
+
+@settings(max_examples=25, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
+@given(walls())
+def test_any_length_is_laid(doc):
+    """Any length 1000 to 6000 mm, plain or with an opening 250 mm or more from its ends: laid,
+    no piece under the minimum cut, no overlaps, EN laps or a warning with the figure."""
+    plan, layout = lay(doc)
+    check_all(plan, layout)
