@@ -125,15 +125,24 @@ def _place_lintels(plan, catalog, ctx: RunCtx, tops: list, options: LayoutOption
         path = f"walls[{op.wall_index}].openings[{op.opening_index}].width"
         lt = _choose(catalog, ctx, op, path)
         lo = -np.inf
+        nc = lintel_slots(lt.height, ctx.h, ctx.bed)
         prev = placed[-1] if placed else None
         if prev is not None and _shares_courses(prev, kl, lt, ctx):
             lo = prev.s1 + 2 * ctx.j + _lintel_pmin(ctx, kl)
+        elif prev is not None and _bears_on(prev.course, prev.courses, kl, nc):
+            # one bears on the course the other lies in: not on it (a 900 mm lintel over a door
+            # ran onto the lintel of a window 350 mm beside it, one course lower: a refusal),
+            # and their end joints the EN lap apart (not one straight joint through both)
+            lo = prev.s1 + ctx.j + _en_lap(ctx)
         hi = np.inf
         if i + 1 < len(groups):
             nop, nkl, _ = groups[i + 1]
             nlt = _choose(catalog, ctx, nop, f"walls[{nop.wall_index}].openings[{nop.opening_index}].width")
-            if abs(nkl - kl) < max(lintel_slots(lt.height, ctx.h, ctx.bed), lintel_slots(nlt.height, ctx.h, ctx.bed)):
+            nnc = lintel_slots(nlt.height, ctx.h, ctx.bed)
+            if abs(nkl - kl) < max(nc, nnc):
                 hi = nop.s0 - nlt.min_bearing - 2 * ctx.j - _lintel_pmin(ctx, nkl)
+            elif _bears_on(nkl, nnc, kl, nc):
+                hi = nop.s0 - nlt.min_bearing - ctx.j - _en_lap(ctx)  # (its lintel may reach that far at least)
         pe = prev.s1 if prev is not None and _shares_courses(prev, kl, lt, ctx) else None
         # any bond: first within the masonry beside the opening (placed on the joints' scores
         # alone, the 900 mm lintel of a 2444 mm header wall's window 250 mm from its end ran
@@ -196,6 +205,17 @@ def _pier_pair_notice(ctx: RunCtx, k: int, st, en, forb, reach, wall_at) -> list
     return [f"wall {wall_at(float(near[0]))!r} course {k}: perpends less than a quarter brick apart near "
             f"{near[0]:.3f} m along the run (a pier between stop ends laid as a pair of courses: kept the minimum "
             "cut and the EN 1996-1-1 lap)"]
+
+
+def _en_lap(ctx: RunCtx) -> float:
+    """The EN 1996-1-1 8.1.4 lap of the run's units [m] (the rule's, else max(0.4 h, 40 mm))."""
+    return ctx.lap_min if ctx.lap_min > 0 else max(0.4 * ctx.h, 0.040)
+
+
+def _bears_on(k1: int, n1: int, k2: int, n2: int) -> bool:
+    """Whether of two lintels in courses k1 .. k1 + n1 - 1 and k2 .. k2 + n2 - 1 one lies in the
+    course the other bears on (the course under its first)."""
+    return k1 - 1 <= k2 + n2 - 1 and k2 - 1 <= k1 + n1 - 1
 
 
 def _shares_courses(prev: LintelPlacement, kl: int, lt, ctx: RunCtx) -> bool:
