@@ -179,7 +179,8 @@ def set_out(n: int, h: float, bed: float, bed_min: float, bed_max: float, marks:
 def plan_levels(plan, catalog, bricks: list, junc, masonry, n_courses) -> tuple[dict[int, CourseLevels], list[dict]]:
     """Course levels of every run (runs bonded to each other share them) and, per group of
     bonded runs set out by the gauge rule, ``{"walls", "rule", "bed_joint_min_mm",
-    "bed_joint_max_mm"}`` (the thinnest and thickest bed joint laid).
+    "bed_joint_max_mm"}`` (the thinnest and thickest bed joint laid). (The leaves of a cavity
+    wall are then set to one rod: :func:`kbts.gauge_tied.common_gauge`.)
 
     ``masonry(brick_id, mortar_id)`` gives the :class:`kbts.catalog.rules.MasonryRules` (or
     None: no gauge rule); ``n_courses(wall, brick)`` the number of courses of a wall."""

@@ -40,6 +40,7 @@ from kbts.courses import lay_bats
 from kbts.layout_setout import lay_run
 from kbts.errors import CatalogError, LayoutError
 from kbts.gauge import plan_levels
+from kbts.gauge_tied import common_gauge
 from kbts.junctions import WallGeom, check_footprints, find_junctions
 from kbts.layout_model import BrickTable, Layout, LayoutOptions, Lintel, WallInfo
 from kbts.layout_tables import bricks_table, count_quantities, placed_lintels, wall_infos
@@ -91,6 +92,8 @@ def layout_plan(plan, catalog, progress=None, cancel=None, options: LayoutOption
     joints = {m.id: (m.head_joint_min, m.head_joint_max) for m in catalog.mortars.values()}
     masonry = masonry_rules = functools.lru_cache(maxsize=None)(lambda b, m: resolve_masonry(catalog, b, m))
     levels, gauge_info = plan_levels(plan, catalog, bricks, junc, masonry, n_courses)
+    # the leaves of a cavity wall on one rod, so that their joints meet at the ties
+    gauge_info += common_gauge(plan, catalog, bricks, junc, masonry, n_courses, levels)
     ctxs = [make_ctx(plan, bricks, junc, r, options, shifts, outer, joints, masonry, levels) for r in range(len(junc.runs))]
     for _ in range(3):  # stems' anchors depend on the runs they meet: settle in a few passes
         if not choose_tee_parity(junc, ctxs):
