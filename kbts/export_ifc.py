@@ -14,6 +14,10 @@ planner's ``stations`` when it ran) and writes:
 - the property set ``Wallbuilder_Unit``: ``BrickType`` (or ``LintelType``), ``Seq`` (build
   order), ``Course``, ``Kind`` (full, half, cut...), ``Orientation``, ``Station`` (the vehicle
   stop that lays it, when the site was planned) and ``Wall``;
+- each wall tie of a cavity wall or veneer (the document's ``wall_ties``) as an
+  ``IfcMechanicalFastener`` (``ObjectType`` ``WALL TIE``, its ``NominalLength``) placed at its
+  middle in the cavity with local x across it, its ``Axis`` the tie's line, and the property set
+  ``Wallbuilder_Tie`` (kind, edge, walls, courses, rule), under the first wall of its pair;
 - ``IfcRelAggregates`` from each wall to its units (an architect sees the wall decomposed into
   its planned masonry).
 
@@ -49,6 +53,7 @@ from kbts.errors import KbtsError
 log = logging.getLogger(__name__)
 
 PSET = "Wallbuilder_Unit"
+TIE_PSET = "Wallbuilder_Tie"
 APP = "Wallbuilder"
 
 
@@ -308,7 +313,9 @@ def layout_ifc(document: dict, source: bytes | None = None, plan=None) -> str:
     for st in document.get("stations") or []:
         for uid in list(st.get("bricks", [])) + list(st.get("lintels", [])):
             station_of.setdefault(uid, st["id"])
-    wall_ids = list(dict.fromkeys([b["wall"] for b in bricks] + [lt["wall"] for lt in lintels]))
+    ties = document.get("wall_ties") or []
+    wall_ids = list(dict.fromkeys([b["wall"] for b in bricks] + [lt["wall"] for lt in lintels]
+                                  + [t["walls"][0] for t in ties]))
     walls = _match_walls(model, wall_ids, plan) if source is not None else {}
     geometry = {pw.id: (tuple(pw.start), tuple(pw.end), pw.base_z) for pw in plan.walls} if plan is not None else {}
     storey = _storey(model)
@@ -369,6 +376,8 @@ def layout_ifc(document: dict, source: bytes | None = None, plan=None) -> str:
         ps = bulk.add(f"IFCPROPERTYSET('{new_guid()}',{oh},{_str(PSET)},$,(#{seq}{',' if shared else ''}{shared}))")
         bulk.add(f"IFCRELDEFINESBYPROPERTIES('{new_guid()}',{oh},$,$,(#{el}),#{ps})")
         parts[u["wall"]].append(el)
+    for t in ties:
+        parts[t["walls"][0]].append(_tie(bulk, w, t, oh, zdir, tail, shared_ref, model))
     for wid, els in parts.items():
         wall = walls[wid]
         bulk.add(f"IFCRELAGGREGATES('{new_guid()}',{oh},{_str(f'{wall.Name or wid} masonry')},$,{_ref(wall)},"
@@ -376,9 +385,41 @@ def layout_ifc(document: dict, source: bytes | None = None, plan=None) -> str:
     text = model.to_string()
     cut = text.rindex("ENDSEC;")
     out = text[:cut] + "\n".join(bulk.lines) + "\n" + text[cut:]
-    log.info("IFC export: %d bricks, %d lintels under %d walls in %.2f s", len(bricks), len(lintels), len(parts),
-             time.perf_counter() - t0)
+    log.info("IFC export: %d bricks, %d lintels, %d wall ties under %d walls in %.2f s", len(bricks), len(lintels),
+             len(ties), len(parts), time.perf_counter() - t0)
     return out
+
+
+def _tie(bulk: _Bulk, w: _Writer, t: dict, oh: str, zdir: str, tail: str, shared_ref, model) -> int:
+    """One wall tie (a ``wall_ties`` entry of the document) as an ``IfcMechanicalFastener``
+    (``ObjectType`` ``WALL TIE``, ``NominalLength`` its length in file units; a frame tie has
+    none): placed at its middle in the cavity, local x across the cavity (its ``yaw``), its
+    ``Axis`` the tie's line from one leaf to the other; the property set ``Wallbuilder_Tie``:
+    ``Kind`` (general, edge), ``Edge`` (which), ``Walls``, ``Courses``, ``Rule``. Returns its id."""
+    k = w.s
+    yaw = float(t["yaw"])
+    ref = shared_ref(("dir", yaw), lambda: model.createIfcDirection((math.cos(yaw), math.sin(yaw), 0.0)))
+    pt = bulk.add(f"IFCCARTESIANPOINT(({_real(t['x'] * k)},{_real(t['y'] * k)},{_real(t['z'] * k)}))")
+    ax = bulk.add(f"IFCAXIS2PLACEMENT3D(#{pt},{zdir},{ref})")
+    lp = bulk.add(f"IFCLOCALPLACEMENT($,#{ax})")
+    length = t.get("length")
+    rep = "$"
+    if length:
+        half = length * k / 2
+        a = bulk.add(f"IFCCARTESIANPOINT(({_real(-half)},0.,0.))")
+        b = bulk.add(f"IFCCARTESIANPOINT(({_real(half)},0.,0.))")
+        line = bulk.add(f"IFCPOLYLINE((#{a},#{b}))")
+        sr = bulk.add(f"IFCSHAPEREPRESENTATION({_ref(w.context)},'Axis','Curve3D',(#{line}))")
+        rep = f"#{bulk.add(f'IFCPRODUCTDEFINITIONSHAPE($,$,(#{sr}))')}"
+    nominal = _real(length * k) if length else "$"
+    el = bulk.add(f"IFCMECHANICALFASTENER('{new_guid()}',{oh},{_str(t['id'])},$,'WALL TIE',#{lp},{rep},$,$,{nominal}"
+                  + (tail.format("USERDEFINED") if tail else "") + ")")
+    props = {"Kind": t.get("kind"), "Edge": t.get("edge"), "Walls": ", ".join(t["walls"]),
+             "Courses": ", ".join(str(c) for c in t.get("courses") or ()), "Rule": t.get("rule")}
+    vals = [bulk.add(f"IFCPROPERTYSINGLEVALUE({_str(n)},$,IFCLABEL({_str(v)}),$)") for n, v in props.items() if v]
+    ps = bulk.add(f"IFCPROPERTYSET('{new_guid()}',{oh},'{TIE_PSET}',$,({','.join(f'#{v}' for v in vals)}))")
+    bulk.add(f"IFCRELDEFINESBYPROPERTIES('{new_guid()}',{oh},$,$,(#{el}),#{ps})")
+    return el
 
 
 def write_layout_ifc(document: dict, path, source: bytes | None = None, plan=None) -> None:

@@ -14,7 +14,7 @@ from kbts.errors import PlanError, did_you_mean
 from kbts.spec_errors import _fmt_len
 from kbts.spec_model import MAX_COORD, TOL_LENGTH, TOL_THICKNESS, Wall, WallPlan
 from kbts.spec_units import _is_num
-from kbts.wall_ties import check_ties
+from kbts.wall_tie_pairs import check_ties
 
 if TYPE_CHECKING:  # pragma: no cover
     from kbts.catalog import Catalog

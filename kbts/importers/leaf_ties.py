@@ -13,7 +13,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from kbts.wall_ties import PARALLEL_DEG, TOL, pair_geometry
+from kbts.wall_tie_pairs import PARALLEL_DEG, TOL, pair_geometry
 
 
 @dataclass(frozen=True)

@@ -199,3 +199,41 @@ def test_pieces_cut_on_the_skew_are_exported_with_their_outline() -> None:
     square = next(b for b in doc["bricks"] if not b.get("skew_cut"))
     (solid,) = by_name[square["id"]].Representation.Representations[0].Items
     assert solid.SweptArea.is_a("IfcRectangleProfileDef")
+
+
+def test_wall_ties_are_exported_as_fasteners_at_their_place() -> None:
+    """Issue 15: every tie of a cavity wall in the IFC model (before: none), an
+    IfcMechanicalFastener at the tie's middle with local x across the cavity, its length, its
+    line from leaf to leaf and its properties, under the first wall of its pair."""
+    from kbts.export_ifc import TIE_PSET
+
+    doc = {"units": "mm", "defaults": {"brick": "uk-215x102.5x65", "mortar": "m4", "thickness": 102.5},
+           "walls": [{"id": "A", "start": [0, 0], "end": [3000, 0], "height": 1200, "ties": {"to": "B"}},
+                     {"id": "B", "start": [0, 177.5], "end": [3000, 177.5], "height": 1200}]}
+    _, plan, document = _plan(doc)
+    ties = {t["id"]: t for t in document["wall_ties"]}
+    assert len(ties) == 15
+    for schema_src in (None, "IFC2X3"):
+        src = None
+        if schema_src:
+            f = ifcopenshell.file(schema="IFC2X3")
+            units = f.createIfcUnitAssignment((f.createIfcSIUnit(None, "LENGTHUNIT", "MILLI", "METRE"),))
+            ctx = f.createIfcGeometricRepresentationContext(None, "Model", 3, 1e-5, f.createIfcAxis2Placement3D(
+                f.createIfcCartesianPoint((0.0, 0.0, 0.0)), None, None), None)
+            f.createIfcProject(new_guid(), None, "p", None, None, None, None, (ctx,), units)
+            src = f.to_string().encode()
+        model, scale = _reread(layout_ifc(document, source=src, plan=plan))
+        fas = model.by_type("IfcMechanicalFastener")
+        assert sorted(x.Name for x in fas) == sorted(ties)
+        for x in fas:
+            t = ties[x.Name]
+            m = ifc_placement.get_local_placement(x.ObjectPlacement)
+            assert np.allclose(m[:3, 3] * scale, [t["x"], t["y"], t["z"]], atol=1e-9)
+            assert math.atan2(m[1, 0], m[0, 0]) == pytest.approx(math.remainder(t["yaw"], 2 * math.pi), abs=1e-9)
+            assert x.ObjectType == "WALL TIE" and x.NominalLength * scale == pytest.approx(t["length"])
+            (rep,) = x.Representation.Representations
+            pts = [p.Coordinates for p in rep.Items[0].Points]
+            assert abs(pts[1][0] - pts[0][0]) * scale == pytest.approx(t["length"])
+            ps = ifc_element.get_psets(x)[TIE_PSET]
+            assert ps["Walls"] == "A, B" and ps["Kind"] == t["kind"] and ps["Rule"] == "wall-ties-cavity"
+            assert x.Decomposes[0].RelatingObject.Name == "A"
