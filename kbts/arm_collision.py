@@ -135,7 +135,7 @@ def _local_world(pr: _Prober, site_plan, catalog, order: dict, k: int, pose) -> 
         if first is None or not (order[first] <= k <= order[last]):
             continue
         h = p.type.height + p.type.layers * catalog.brick(p.brick).height
-        local.add_box((p.type.length, p.type.width, h), (p.x, p.y, h / 2), p.yaw, f"pallet {p.id}")
+        local.add_box((p.type.length, p.type.width, h), (p.x, p.y, p.z + h / 2), p.yaw, f"pallet {p.id}")
     return local
 
 

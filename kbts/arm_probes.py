@@ -448,7 +448,8 @@ class _Prober:
 
     def vehicle_geometry(self, pose) -> tuple:
         """(size, centre, yaw) [m, rad] of the vehicle's body at ``pose`` (x, y, yaw)."""
-        return ((self.platform.length, self.platform.width, self.deck_z), (pose[0], pose[1], self.deck_z / 2),
+        floor = float(getattr(self.platform, "floor_z", 0.0))  # the vehicle stands on its floor
+        return ((self.platform.length, self.platform.width, self.deck_z), (pose[0], pose[1], floor + self.deck_z / 2),
                 pose[2])
 
     def vehicle(self, pose) -> tuple:

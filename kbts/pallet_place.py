@@ -21,6 +21,7 @@ import shapely
 from kbts.applicator import RULE_PALLET, RULE_PALLET_REACH, StationEstimate, to_arm_frame
 from kbts.errors import CatalogError
 from kbts.reach import arm_base_pose, reach_matrix
+from kbts.site_floor import floor_level
 from kbts.site_types import SiteError
 from kbts.site_world import wall_footprint
 from kbts.stack import PlacedPallet, layer_height, slot_poses
@@ -77,7 +78,8 @@ def validate_pallets(plan, catalog, brick_types: set[str]) -> list[PlacedPallet]
         if ps.brick not in brick_types:
             raise SiteError(f"pallet {ps.id}: brick {ps.brick} is not used by any wall "
                             f"(the walls use {', '.join(sorted(brick_types))})", code="wrong_brick", path=f"{path}.brick")
-        pp = PlacedPallet(ps.id, ptype, ps.brick, float(ps.position[0]), float(ps.position[1]), float(ps.yaw))
+        pp = PlacedPallet(ps.id, ptype, ps.brick, float(ps.position[0]), float(ps.position[1]), float(ps.yaw),
+                          z=floor_level(plan))
         poly = shapely.Polygon(pp.footprint())
         if any(ps.id == sid for sid, _ in seen):
             raise SiteError(f"pallet {ps.id}: duplicate id", code="duplicate_pallet", path=f"{path}.id")
@@ -173,7 +175,7 @@ def arm_clear_of(points: tuple[np.ndarray, np.ndarray], pallet: PlacedPallet, st
     for P, margin in zip(points, (ARM_CLEARANCE, HELD_CLEARANCE)):
         x, y = P[:, 0] - pallet.x, P[:, 1] - pallet.y
         u, v = cp * x + sp * y, -sp * x + cp * y
-        if np.any((np.abs(u) < hx + margin) & (np.abs(v) < hy + margin) & (P[:, 2] < stack_height + margin)):
+        if np.any((np.abs(u) < hx + margin) & (np.abs(v) < hy + margin) & (P[:, 2] < pallet.z + stack_height + margin)):
             return False
     return True
 
@@ -238,7 +240,8 @@ def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint
         if key in seen:
             continue
         seen.add(key)
-        cand = PlacedPallet(f"P{number}", ptype, brick_type, float(px), float(py), pyaw_site)
+        cand = PlacedPallet(f"P{number}", ptype, brick_type, float(px), float(py), pyaw_site,
+                            z=float(getattr(platform, "floor_z", 0.0)))
         poly = shapely.Polygon(cand.footprint())
         reason = None
         if boundary is not None and not boundary.contains(poly):

@@ -72,11 +72,13 @@ def run_plan(plan, catalog, robot=None, progress: Progress | None = None, cancel
             if exc.code != "unreachable_bricks" or len(groups) < 2:
                 raise
             names = ", ".join(repr(g[0]) for g in groups)
-            raise type(exc)(f"{exc.message} (the plan has {len(groups)} storeys, {names}, and the robot stands on the "
-                            "site's ground: select storeys with the storeys import option, wallbuilder plan --storey "
-                            "NAME)", code=exc.code, path=exc.path) from None
+            raise type(exc)(f"{exc.message} (the plan has {len(groups)} storeys, {names}, and the vehicle stands on one "
+                            "floor, the lowest: plan each storey on its own, the vehicle on its floor (the storeys import "
+                            "option, wallbuilder plan --storey NAME; site.floor in a JSON plan))",
+                            code=exc.code, path=exc.path) from None
         document.update(site.to_json())
-        program = build_program(plan, layout, site, catalog, robot)
+        # the robot's program lays what the site plan gives it (without the crew's bricks, if any)
+        program = build_program(plan, site.layout if site.layout is not None else layout, site, catalog, robot)
         document.update(program.to_json())
         document["warnings"] = list(document.get("warnings", [])) + site.warnings + list(program.warnings)
     return PlanOutput(layout, document, site, program, plan)

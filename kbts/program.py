@@ -401,18 +401,21 @@ class Program:
 
 
 # ----------------------------------------------------------------------------- generation
-def localization_check(reflectors: np.ndarray, pose: Sequence[float], laser, occluders: Sequence[Occluder]) -> dict:
-    """Which reflectors the laser will see from a station pose, and the geometry (GDOP)."""
+def localization_check(reflectors: np.ndarray, pose: Sequence[float], laser, occluders: Sequence[Occluder],
+                       floor_z: float = 0.0) -> dict:
+    """Which reflectors the laser will see from a station pose, and the geometry (GDOP); the
+    vehicle on the floor at ``floor_z`` [m] (its laser's mount raised by it)."""
     refl = np.asarray(reflectors, float).reshape(-1, 3) if len(reflectors) else np.zeros((0, 3))
+    mount = (float(laser.mount[0]), float(laser.mount[1]), float(laser.mount[2]) + float(floor_z))
     sweeps = max(1, int(round(LOCALIZE_TIME * laser.scan_rate)))
     if len(refl) == 0:
         return {"reflectors": [], "gdop": None, "ok": False, "why": "the plan gives no reflectors", "sweeps": sweeps}
-    sweep = np.c_[refl[:, :2], np.full(len(refl), laser.mount[2])]  # the beam plane
-    vis = visible_reflectors(pose, sweep, laser.mount, occluders, laser.max_range)
+    sweep = np.c_[refl[:, :2], np.full(len(refl), mount[2])]  # the beam plane
+    vis = visible_reflectors(pose, sweep, mount, occluders, laser.max_range)
     idx = np.flatnonzero(vis).tolist()
     out = {"reflectors": idx, "gdop": None, "ok": len(idx) >= 3, "sweeps": sweeps}
     if len(idx) >= 3:
-        g = gdop(laser_position(pose, laser.mount), refl[idx])
+        g = gdop(laser_position(pose, mount), refl[idx])
         out["gdop"] = g if math.isfinite(g) else None
         out["expected_position_std_m"] = (laser.range_noise_std * g / math.sqrt(sweeps)
                                           if math.isfinite(g) else None)
@@ -433,7 +436,7 @@ def _occluders_at(plan, layout, site_plan, laid: np.ndarray, k: int, order: dict
         first, last = site_plan.pallet_life.get(p.id, (None, None))
         if first is None or not (order[first] <= k <= order[last]):
             continue
-        out.append(Occluder(p.id, p.footprint(), full_stack_height(p.type, 0.065)))
+        out.append(Occluder(p.id, p.footprint(), p.z + full_stack_height(p.type, 0.065)))
     return out
 
 
@@ -505,6 +508,11 @@ def build_program(plan, layout, site_plan, catalog, robot) -> Program:
 
     Raises :class:`kbts.errors.RuleError` when the rules give no parameters for a brick type
     and mortar, or ask for a trajectory type the brick cycle does not run."""
+    from kbts.site_floor import floor_level, plan_on_floor
+
+    floor = getattr(site_plan, "floor", None)
+    plan = plan_on_floor(plan, floor)  # the vehicle's floor (kbts.site_floor), as the site was planned on
+    robot = robot.on_floor(floor_level(plan)) if floor_level(plan) else robot
     b = layout.bricks
     walls = {w.id: w for w in plan.walls}
     params_of = ParameterSets(catalog, plan, layout)
@@ -514,7 +522,8 @@ def build_program(plan, layout, site_plan, catalog, robot) -> Program:
     laser = robot.sensors.laser
     order = {st.id: k for k, st in enumerate(site_plan.stations)}
     laid = np.zeros(len(b), bool)
-    obstacles = [Occluder(o.id, np.asarray(o.polygon, float), o.height) for o in plan.site.obstacles]
+    floor_z = float(robot.platform.floor_z)  # the vehicle's floor: its laser and the obstacles stand on it
+    obstacles = [Occluder(o.id, np.asarray(o.polygon, float), floor_z + o.height) for o in plan.site.obstacles]
     index_of = {str(bid): i for i, bid in enumerate(b.id)}
     tasks: list[Task] = []
     warnings: list[str] = []
@@ -527,7 +536,7 @@ def build_program(plan, layout, site_plan, catalog, robot) -> Program:
         occluders = obstacles + _occluders_at(plan, layout, site_plan, laid, k, order)
         if st.id in routes:
             tasks.append(Drive(st.id, routes[st.id], pose))
-        loc = localization_check(scene.reflectors, pose, laser, occluders)
+        loc = localization_check(scene.reflectors, pose, laser, occluders, floor_z)
         if not loc["ok"]:
             warnings.append(f"station {st.id}: localisation not possible ({loc.get('why', 'poor geometry')})")
         tasks.append(Localize(st.id, pose, tuple(loc["reflectors"]), loc["sweeps"], loc["ok"], loc["gdop"],

@@ -30,9 +30,10 @@ from motion.trajectory_io import Cycle
 log = logging.getLogger(__name__)
 
 
-def _platform(x: float, y: float, yaw: float) -> np.ndarray:
+def _platform(x: float, y: float, yaw: float, z: float = 0.0) -> np.ndarray:
+    """(4, 4) the platform frame at (x, y, yaw) on the floor at level ``z`` [m], site frame."""
     c, s = math.cos(yaw), math.sin(yaw)
-    return np.array([[c, -s, 0, x], [s, c, 0, y], [0, 0, 1, 0], [0, 0, 0, 1.0]])
+    return np.array([[c, -s, 0, x], [s, c, 0, y], [0, 0, 1, z], [0, 0, 0, 1.0]])
 
 
 def program_cycles(document: dict, robot, params: CycleParams | None = None,
@@ -48,6 +49,8 @@ def program_cycles(document: dict, robot, params: CycleParams | None = None,
     sets = document.get("parameter_sets") or {}
     resolved: dict[str, CycleParams] = {}
     A = robot.platform.arm_base_matrix
+    # the floor the vehicle stands on (the document's ``floor``; the site's ground without one)
+    floor_z = float((document.get("floor") or {}).get("z", robot.platform.floor_z) or 0.0)
     picks: dict[str, list] = {}
     cycles: list[Cycle] = []
     warnings: list[str] = []
@@ -64,7 +67,7 @@ def program_cycles(document: dict, robot, params: CycleParams | None = None,
             break
         bid, sid = task["brick"], task["station"]
         st = stations[sid]
-        T_base = _platform(float(st["x"]), float(st["y"]), float(st["yaw"])) @ A
+        T_base = _platform(float(st["x"]), float(st["y"]), float(st["yaw"]), floor_z) @ A
         Tinv = np.linalg.inv(T_base)
         base_yaw = math.atan2(T_base[1, 0], T_base[0, 0])
 

@@ -21,8 +21,10 @@ PAIR_CHUNK = 200_000  # pre-filtered (station, pose) pairs per batch-IK call (~3
 
 def arm_base_pose(platform, stations: np.ndarray) -> np.ndarray:
     """(M, 4) arm base (x, y, z [m], yaw [rad]) in the site frame for (M, 3) vehicle poses,
-    the deck at the nominal levelling stroke (where the platform frame is defined)."""
+    the deck at the nominal levelling stroke (where the platform frame is defined), the
+    vehicle on its floor (``platform.floor_z``: 0 on the site's ground)."""
     ax, ay, az, ayaw = platform.arm_base
+    az = az + float(getattr(platform, "floor_z", 0.0))
     st = np.atleast_2d(stations)
     c, s = np.cos(st[:, 2]), np.sin(st[:, 2])
     return np.c_[st[:, 0] + c * ax - s * ay, st[:, 1] + s * ax + c * ay, np.full(len(st), az), st[:, 2] + ayaw]

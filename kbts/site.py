@@ -101,6 +101,8 @@ the program run the stop's bricks so.
 """
 from __future__ import annotations
 
+import numpy as np
+
 from kbts.arm_collision import check_place_moves
 from kbts.pallet_place import validate_pallets
 from kbts.pallet_reuse import RULE_PALLET_KEPT, ReuseDecision, reuse_failure  # noqa: F401
@@ -109,6 +111,7 @@ from kbts.reach import (arm_base_pose, estimate_peak_memory, reach_margins, reac
 from kbts.site_arm_repair import repair_round, report_collisions
 from kbts.site_build import build_site_plan
 from kbts.site_context import SiteContext, site_context, site_world
+from kbts.site_floor import plan_on_floor, resolve_floor
 from kbts.site_options import SiteOptions
 from kbts.site_plan import SitePlan  # noqa: F401 (re-exported: kbts.site.SitePlan)
 from kbts.site_stops import choose_stops, stop_bound
@@ -139,6 +142,64 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
     """Pallets, stations, laying order and routes for a laid-out plan (module docstring);
     ``options``: :class:`kbts.site_options.SiteOptions` (or its dict)."""
     opts = SiteOptions.from_dict(options)
+    # the floor the vehicle stands on (kbts.site_floor): an upper storey's slab raises its wheels,
+    # arm base, laser and pallets, and its outline bounds where it drives
+    floor = resolve_floor(plan)
+    plan = plan_on_floor(plan, floor)
+    robot = robot.on_floor(floor.z) if floor.z else robot
+    try:
+        out = _plan_site_work(plan, layout, catalog, robot, progress, cancel, route_time_limit, opts)
+    except SiteError as exc:
+        if opts.unreachable != "crew" or exc.code != "unreachable_bricks" or getattr(exc, "bricks", None) is None:
+            raise
+        out = _for_the_crew(plan, layout, catalog, robot, progress, cancel, route_time_limit, opts, exc)
+    out.floor = floor
+    return out
+
+
+CREW_ROUNDS = 3  # plans tried with more bricks left to the crew (each refusal names more)
+
+
+def _for_the_crew(plan, layout, catalog, robot, progress, cancel, route_time_limit, opts, exc) -> SitePlan:
+    """``unreachable: "crew"``: the plan without the bricks no stop can lay and what rests on them
+    (:mod:`kbts.layout_subset`), those listed for the crew (``SitePlan.unreachable``, a warning);
+    the robot's program runs ``SitePlan.layout`` (the bricks it lays)."""
+    from kbts.layout_subset import resting_on, subset_layout
+
+    b = layout.bricks
+    direct = np.zeros(len(b), bool)  # bricks no stop can lay (the refusals' own)
+    keep_idx = np.arange(len(b))  # the current sub-layout's bricks in the whole layout
+    for _ in range(CREW_ROUNDS):
+        direct[keep_idx[np.asarray(exc.bricks, int)]] = True
+        gone, gone_lt = resting_on(layout, np.flatnonzero(direct))
+        if gone.all():
+            raise exc
+        keep_idx = np.flatnonzero(~gone)
+        sub = subset_layout(layout, ~gone, ~gone_lt)
+        try:
+            out = _plan_site_work(plan, sub, catalog, robot, progress, cancel, route_time_limit, opts)
+        except SiteError as again:
+            if again.code != "unreachable_bricks" or getattr(again, "bricks", None) is None:
+                raise
+            exc = again
+            continue
+        out.layout = sub
+        ids = np.asarray(b.id).astype(str)
+        out.unreachable = ([{"brick": i, "why": "no stop reaches it"} for i in ids[direct]]
+                           + [{"brick": i, "why": "rests on a brick no stop reaches"} for i in ids[gone & ~direct]])
+        lts = [lt.id for lt, g in zip(layout.lintels, gone_lt) if g]
+        out.warnings.append(f"{int(gone.sum())} brick(s) left for the crew to lay by hand (unreachable_bricks): "
+                            f"{int(direct.sum())} no stop reaches from the floor the vehicle stands on, "
+                            f"{int((gone & ~direct).sum())} resting on them"
+                            + (f"; lintel(s) {', '.join(lts)} with them" if lts else "")
+                            + "; first: " + ", ".join(ids[gone][:10]))
+        out.search["crew_bricks"] = int(gone.sum())
+        return out
+    raise exc
+
+
+def _plan_site_work(plan, layout, catalog, robot, progress, cancel, route_time_limit: float,
+                    opts: SiteOptions) -> SitePlan:
     ctx = site_world(plan, layout, catalog, robot, opts, progress, cancel)  # §1
     if ctx.n == 0:
         return SitePlan([], {}, [], [], [], None, 0, 0.0, ctx.base_map, {}, ["no bricks to lay"])

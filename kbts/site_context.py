@@ -252,11 +252,32 @@ def site_context(ctx: SiteContext) -> SiteContext:
 
     ctx.lap("reach", t0)
     report(ctx.progress, "site: stations", 2, 5)
-    ctx.ref = _outside_reference(plan, cands)
+    ctx.ref = _floor_reference(ctx) if plan.site.floor is not None else _outside_reference(plan, cands)
     t0 = ctx.clock()
     ctx.loc, ctx.posts = site_localiser(plan, layout, robot, opts, cands, reach, ctx.warnings)
     ctx.lap("reflectors", t0)
     return ctx
+
+
+def _floor_reference(ctx: SiteContext) -> np.ndarray:
+    """The open site's pose on a floor of its own (an upper storey's slab, :mod:`kbts.site_floor`):
+    there is no outside to build from, the vehicle is set on the slab and stays inside its
+    outline; access is judged from the candidate free with every wall finished (where the
+    vehicle still stands when the storey is built) farthest from the walls (a room's middle,
+    the widest room's when there are several)."""
+    import shapely
+
+    world = ctx.base_map
+    poses = ctx.cands.poses
+    free = ~world.collides_batch(poses)
+    if not free.any():
+        raise SiteError("no free vehicle station on the floor once its walls stand: the floor's outline "
+                        "(site.floor.outline) leaves the vehicle no room beside the walls", code="no_stations",
+                        path="site.floor.outline")
+    walls = shapely.union_all([shapely.Polygon(o.polygon) for o in static_objects(ctx.plan)])
+    idx = np.flatnonzero(free)
+    d = shapely.distance(walls, shapely.points(poses[idx, :2]))
+    return poses[idx[int(np.argmax(d))]]
 
 
 def _usable_when_built(ctx: SiteContext) -> np.ndarray:

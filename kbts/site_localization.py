@@ -246,8 +246,10 @@ def site_localiser(plan, layout, robot, opts, cands, reach, warnings: list[str],
 
     laser = robot.sensors.laser
     range_std = opts.laser_range_noise or laser.range_noise_std
-    fixed = tuple(Occluder(o.id, np.asarray(o.polygon, float), o.height) for o in plan.site.obstacles)
-    loc = Localiser(refl, tuple(float(v) for v in laser.mount), float(laser.max_range), fixed,
+    # the laser and the obstacles stand on the vehicle's floor (site frame: raised by its level)
+    floor_z = float(robot.platform.floor_z)
+    fixed = tuple(Occluder(o.id, np.asarray(o.polygon, float), floor_z + o.height) for o in plan.site.obstacles)
+    loc = Localiser(refl, robot.laser_mount_site, float(laser.max_range), fixed,
                     gdop_limit(opts, range_std))
     if opts.reflectors == "auto":
         final = wall_occluders(plan, layout, np.ones(len(layout.bricks), bool))

@@ -58,6 +58,12 @@ class SiteOptions:
     rule builds up to four whole plans a round (garden planning 3.7 -> 20 s of CPU; on sites of
     many stops minutes), and a plan and its simulation take the same stops.
 
+    ``unreachable``: bricks no stop can lay (beyond the arm's reach from the floor the vehicle
+    stands on: a gable's top, a wall beside a stairwell): ``"error"`` (default, issue 17: a brick
+    the robot cannot lay is an error naming it) refuses the plan naming them; ``"crew"`` plans
+    the rest without them and what rests on them, and lists them for the crew to lay by hand
+    (a warning, the output's ``unreachable_bricks``).
+
     ``memory_limit`` [bytes]: site planning refuses, before it starts, a plan whose estimated
     peak memory exceeds it (``site_too_large``)."""
 
@@ -78,6 +84,7 @@ class SiteOptions:
     collisions: str = "warn"
     bound_seconds: float = 5.0
     stops: str = "fewest"
+    unreachable: str = "error"
 
     def __post_init__(self) -> None:
         def bad(name: str, why: str) -> SiteError:
@@ -85,6 +92,8 @@ class SiteOptions:
 
         if self.collisions not in ("warn", "error", "off"):
             raise bad("collisions", f"must be 'warn', 'error' or 'off', not {self.collisions!r}")
+        if self.unreachable not in ("error", "crew"):
+            raise bad("unreachable", f"must be 'error' or 'crew', not {self.unreachable!r}")
         if self.stops not in ("fewest", "fastest"):
             raise bad("stops", f"must be 'fewest' or 'fastest', not {self.stops!r}")
         if self.reflectors not in ("auto", "given", "off"):

@@ -106,7 +106,7 @@ class SitePallets:
 
         def stack(p):
             return Occluder(p.id, np.asarray(p.footprint(), float),
-                            full_stack_height(p.type, self.ctx.brick_h.get(p.brick, 0.065)))
+                            p.z + full_stack_height(p.type, self.ctx.brick_h.get(p.brick, 0.065)))
 
         occ = wall_occluders(self.ctx.plan, self.ctx.layout, self.laid_before(k)) + [stack(p) for p in self.alive(k, True)]
         pose = np.asarray(self.st_poses[k], float)[None]
@@ -244,7 +244,7 @@ class SitePallets:
         for p in reversed(self.pallets):
             if (p.brick == t and life[p.id][1] == k and stock.remaining(p.id) == 0 and p not in given_pallets
                     and p.id not in self.replaced):
-                q = PlacedPallet(f"P{len(self.pallets) + 1}", p.type, t, p.x, p.y, p.yaw, p.rule, p.note)
+                q = PlacedPallet(f"P{len(self.pallets) + 1}", p.type, t, p.x, p.y, p.yaw, p.rule, p.note, p.z)
                 self.replaced.add(p.id)
                 if not self.reachable_slots(k, q).all():
                     continue

@@ -46,6 +46,9 @@ class SitePlan:
     station_candidates: list = field(default_factory=list)  # candidate index of each station (internal)
     pallet_reuse: list = field(default_factory=list)  # kbts.pallet_reuse.ReuseDecision per part-used pallet
     station_work: dict = field(default_factory=dict)  # station id -> kbts.station_work.StationWork (internal)
+    floor: object = None  # kbts.site_floor.SiteFloor the vehicle stood on (None: the ground)
+    unreachable: list = field(default_factory=list)  # bricks left for the crew (options.site.unreachable "crew")
+    layout: object = None  # the layout the robot lays when some bricks are the crew's (None: the plan's)
 
     @property
     def stations_localising(self) -> int:
@@ -89,4 +92,6 @@ class SitePlan:
                                     for i, (x, y, z) in enumerate(self.reflector_posts)]}
                if self.reflector_posts is not None and len(self.reflector_posts) else {}),
             "station_localisation": [{"station": s.id, **d} for s, d in zip(self.stations, self.localisation)],
+            **({"floor": self.floor.to_json()} if self.floor is not None and self.floor.raised else {}),
+            **({"unreachable_bricks": list(self.unreachable)} if self.unreachable else {}),
         }

@@ -14,6 +14,7 @@ from kbts.errors import PlanError, did_you_mean
 from kbts.spec_errors import _fmt_len
 from kbts.spec_model import MAX_COORD, TOL_LENGTH, TOL_THICKNESS, Wall, WallPlan
 from kbts.spec_units import _is_num
+from kbts.site_floor import check_floor
 from kbts.wall_ties import check_ties
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -64,6 +65,7 @@ def check_structure(plan: WallPlan) -> None:
     if isinstance(plan.pallets, list):
         _check_unique([p.id for p in plan.pallets], "pallets", what="pallet id")
     _check_unique([o.id for o in plan.site.obstacles], "site.obstacles", what="obstacle id")
+    check_floor(plan)
     for i, w in enumerate(plan.walls):
         wp = f"walls[{i}]"
         length = w.length

@@ -154,8 +154,22 @@ class Obstacle(BaseModel):
     height: Num = Field(gt=0, description=_LEN)
 
 
+class Floor(BaseModel):
+    """The floor the vehicle stands on while it builds these walls (an upper storey's slab), in
+    the site frame [m]: ``z`` its level (the platform's wheels stand there; the site's ground is
+    z = 0), ``outline`` the polygon the vehicle must stay inside on it (the slab's edge; None:
+    the outer hull of the walls, :mod:`kbts.site_floor`). Obstacles and reflectors stand on it."""
+
+    model_config = _CONFIG
+
+    z: Num = Field(description=f"level of the floor the vehicle stands on {_LEN}")
+    outline: Optional[list[Point2]] = Field(default=None, min_length=3,
+                                            description=f"the floor's edge (x, y), the vehicle stays inside {_LEN}")
+
+
 class Site(BaseModel):
-    """The site around the walls: boundary, laser reflectors, vehicle start, obstacles. [m, rad]"""
+    """The site around the walls: boundary, laser reflectors, vehicle start, obstacles, and the
+    floor the vehicle stands on (None: the site's ground, z = 0). [m, rad]"""
 
     model_config = _CONFIG
 
@@ -163,6 +177,7 @@ class Site(BaseModel):
     reflectors: list[Point3] = Field(default_factory=list, description=f"laser reflectors (x, y, z) {_LEN}")
     start: Optional[Pose2] = Field(default=None, description=f"vehicle start (x, y {_LEN}, yaw [rad])")
     obstacles: list[Obstacle] = Field(default_factory=list)
+    floor: Optional[Floor] = Field(default=None, description="the floor the vehicle stands on (none: the ground, z = 0)")
 
 
 class PalletSpec(BaseModel):

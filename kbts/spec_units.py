@@ -106,6 +106,10 @@ def _to_si(doc: dict, s: float) -> dict:
             site["reflectors"] = _scale_points(site["reflectors"], s)
         if "start" in site:
             site["start"] = _scale_point(site["start"], s, n=2)
+        if isinstance(site.get("floor"), dict):
+            _scale_fields(site["floor"], s, ("z",))
+            if "outline" in site["floor"]:
+                site["floor"]["outline"] = _scale_points(site["floor"]["outline"], s)
         if isinstance(site.get("obstacles"), list):
             for ob in site["obstacles"]:
                 if isinstance(ob, dict):

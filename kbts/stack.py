@@ -35,7 +35,8 @@ class StackError(KbtsError):
 class PlacedPallet:
     """A pallet on site: id, catalogue type (PalletType), brick type id, centre (x, y) [m],
     yaw [rad]; for an auto pallet the KBTS rule that chose its spot and why
-    (:mod:`kbts.pallet_place`)."""
+    (:mod:`kbts.pallet_place`); ``z`` [m] the level of the floor it stands on (0: the ground,
+    :mod:`kbts.site_floor`)."""
 
     id: str
     type: object  # kbts.catalog.PalletType
@@ -45,6 +46,7 @@ class PlacedPallet:
     yaw: float
     rule: str | None = None  # e.g. "pallet-spot-shortest-transfers" (None: given in the plan)
     note: str | None = None
+    z: float = 0.0  # [m] its floor's level
 
     @property
     def capacity(self) -> int:
@@ -95,7 +97,7 @@ def slot_poses(pallet: PlacedPallet, brick_height: float, n: np.ndarray | int) -
     x = pallet.x + c * loc[:, 0] - s * loc[:, 1]
     y = pallet.y + s * loc[:, 0] + c * loc[:, 1]
     yaw = wrap_angle(loc[:, 3] + pallet.yaw)
-    return np.c_[x, y, loc[:, 2], yaw]
+    return np.c_[x, y, loc[:, 2] + float(pallet.z), yaw]
 
 
 @dataclass

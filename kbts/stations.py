@@ -90,6 +90,9 @@ def _lower_bound(plan, layout, reach) -> tuple[int, float]:
     return int(math.ceil(total / stretch - 1e-9)), stretch
 
 
+CREW_HINT = (" (site option unreachable=crew lays the rest and lists these for the crew to lay by hand)")
+
+
 def _unreachable_error(layout, arm, platform, cands: _Candidates, poses: np.ndarray, idx: np.ndarray) -> SiteError:
     b = layout.bricks
     base = arm_base_pose(platform, cands.poses)
@@ -110,8 +113,10 @@ def _unreachable_error(layout, arm, platform, cands: _Candidates, poses: np.ndar
                    f"{reason or 'pallet slot out of reach'} (height {dz:+.2f} m above the arm base)")
         lines.append(f"{b.id[i]}: " + "; ".join(why))
     more = f" (and {len(idx) - 20} more)" if len(idx) > 20 else ""
-    return SiteError(f"{len(idx)} brick(s) cannot be reached from any station: " + " | ".join(lines) + more,
-                     code="unreachable_bricks")
+    exc = SiteError(f"{len(idx)} brick(s) cannot be reached from any station: " + " | ".join(lines) + more
+                    + CREW_HINT, code="unreachable_bricks")
+    exc.bricks = np.asarray(idx, int)  # the layout indices (options.site.unreachable "crew" lays the rest)
+    return exc
 
 
 
@@ -389,9 +394,11 @@ driving distance (nearest).
         stuck = b.id[left[lift == top]][:20]  # the highest lift's: what the lower lifts wait for
         of_lift = f" ({int((lift == top).sum())} of lift {top}, the rest of lower lifts waiting for them)" \
             if (lift < top).any() else ""
-        raise SiteError(f"{len(left)} brick(s){of_lift} cannot be laid from any station the vehicle can "
+        exc = SiteError(f"{len(left)} brick(s){of_lift} cannot be laid from any station the vehicle can "
                         "drive to while keeping the build order" + (" and localise at" if admissible else "")
-                        + ": " + ", ".join(map(str, stuck)), code="unreachable_bricks")
+                        + ": " + ", ".join(map(str, stuck)) + CREW_HINT, code="unreachable_bricks")
+        exc.bricks = np.asarray(left, int)
+        raise exc
     order.reverse()
     sets.reverse()
     lints.reverse()

@@ -95,6 +95,11 @@ class PlatformSpec:
     # this far inside its limits
     stop_tolerance: float = 0.010  # [m]
     stop_yaw_tolerance: float = 0.004  # [rad]
+    # [m] site-frame level of the floor the platform stands on (the platform frame's origin is on
+    # it): 0 on the site's ground; not part of the description, set per plan for an upper storey's
+    # slab (:meth:`Robot.on_floor`). Every site-frame pose of the platform, its arm base and its
+    # sensors is raised by it.
+    floor_z: float = 0.0
 
     @property
     def driven_wheels(self) -> tuple[WheelSpec, ...]:
@@ -264,3 +269,22 @@ class Robot:
     def drive(self, key: str) -> DriveSpec:
         """The drive preset ``key`` (``keb``, ``ls600``; KeyError if none)."""
         return self.drives[key]
+
+    def on_floor(self, z: float) -> "Robot":
+        """This robot standing on a floor at site-frame level ``z`` [m] (``platform.floor_z``);
+        itself when it already does."""
+        import dataclasses
+
+        z = float(z)
+        if not math.isfinite(z):
+            raise ValueError(f"floor level must be finite, not {z!r}")
+        if z == self.platform.floor_z:
+            return self
+        return dataclasses.replace(self, platform=dataclasses.replace(self.platform, floor_z=z))
+
+    @property
+    def laser_mount_site(self) -> tuple[float, float, float]:
+        """The laser's mount (x, y [m] in the platform frame, z [m] in the site frame: its
+        height above the floor plus the floor's level)."""
+        x, y, z = (float(v) for v in self.sensors.laser.mount)
+        return (x, y, z + float(self.platform.floor_z))

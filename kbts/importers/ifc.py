@@ -12,7 +12,9 @@ coordinates). The steps (see :mod:`kbts.importers.ifc_walls` for one wall):
    where walls meet, so the layout bonds corners and T's; stacked storeys are not junctions;
 3. gables as stepped strips, openings from the real voids cut to each wall
    (:mod:`kbts.importers.plan_walls`);
-4. a model far from the origin moved to a local origin (the shift back is in the summary).
+4. a model far from the origin moved to a local origin (the shift back is in the summary);
+5. walls all on one storey off the ground (a storey imported on its own): ``site.floor``, the
+   slab the vehicle stands on to build them (:mod:`kbts.importers.ifc_floor`).
 
 The file is refused (``no_walls``) only when no masonry remains, with a message that says
 what was found. Options (:class:`~kbts.importers.cad_common.ImportOptions`): ``name``,
@@ -73,6 +75,17 @@ def read_ifc_full(data: bytes, filename: str = "plan.ifc", **options: Any) -> tu
     walls, summary = read_walls(model, opts, warnings)
     name = _project_name(model) or Path(filename).stem
     doc = plan_document(name, walls, opts)
+    site = doc.get("site") or {}
+    if "floor" not in site:  # a storey off the ground: the vehicle stands on its slab (kbts.site_floor)
+        floor = storey_floor(model, walls, _unit_scale(model), summary.get("origin_shift"), warnings)
+        if floor is not None:
+            holes = floor.pop("obstacles", [])
+            site = {**site, "floor": floor}
+            if holes:
+                site["obstacles"] = list(site.get("obstacles") or []) + holes
+            doc["site"] = site
+            summary["floor"] = {"z": floor["z"], "outline_points": len(floor.get("outline") or []),
+                                "slab_openings": len(holes)}
     return doc, warnings, summary
 
 
@@ -89,5 +102,6 @@ def read_ifc_file(path: Path | str, **options: Any) -> tuple[dict, list[str]]:
 
 
 
+from kbts.importers.ifc_floor import storey_floor  # noqa: E402
 from kbts.importers.ifc_parse import _open, _project_name, _unit_scale  # noqa: E402
 from kbts.importers.ifc_summary import read_walls  # noqa: E402

@@ -98,6 +98,9 @@ class SitePlanningOptions(BaseModel):
     stops: Literal["fewest", "fastest"] = Field(
         _SITE.stops, description="fewest: the fewest stops; fastest: more stops where they save robot time "
                                  "(rule stations-shortest-robot-time)")
+    unreachable: Literal["error", "crew"] = Field(
+        _SITE.unreachable, description="error: refuse a plan with bricks no stop can lay, naming them; crew: plan "
+                                       "the rest and list them (and what rests on them) for the crew")
 
 
 class PlanJobOptions(BaseModel):
