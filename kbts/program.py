@@ -348,12 +348,14 @@ class PalletLoad:
 class SiteScene:
     """What the robot's world holds besides the walls: laser ``reflectors`` (N, 3) [m],
     ``obstacles`` ((polygon (K, 2), height) [m]), the site ``boundary`` (K, 2) or None, and the
-    vehicle's ``start`` (x, y, yaw) or None (it starts at the first station)."""
+    vehicle's ``start`` (x, y, yaw) or None (it starts at the first station), and ``floor_z`` [m]
+    the level of the floor it stands on (obstacles stand on it, their height above it)."""
 
     reflectors: np.ndarray
     obstacles: tuple[tuple[tuple[tuple[float, float], ...], float], ...] = ()
     boundary: np.ndarray | None = None
     start: tuple[float, float, float] | None = None
+    floor_z: float = 0.0  # [m] level of the floor the vehicle stands on (kbts.site_floor; 0: the ground)
 
 
 @dataclass(frozen=True, eq=False)
@@ -466,7 +468,9 @@ def _scene(plan, site_plan) -> SiteScene:
     obstacles = tuple((tuple((float(x), float(y)) for x, y in o.polygon), float(o.height)) for o in (s.obstacles or []))
     boundary = np.asarray(s.boundary, float) if s.boundary else None
     start = tuple(float(v) for v in site_plan.start) if site_plan.start is not None else None
-    return SiteScene(refl, obstacles, boundary, start)
+    from kbts.site_floor import floor_level
+
+    return SiteScene(refl, obstacles, boundary, start, floor_level(plan))
 
 
 def lintel_positions(station_bricks: Sequence[str], lintels: Sequence, brick_ids: np.ndarray) -> dict[int, list]:

@@ -217,6 +217,11 @@ def site_context(ctx: SiteContext) -> SiteContext:
     free, _ = ctx.open_map.is_free_batch(cands.poses, with_clearance=False)
     ctx.cands = cands = _Candidates(cands.poses[free], cands.side[free], cands.wall[free])
     if len(cands.poses) == 0:
+        if plan.site.floor is not None:
+            raise SiteError(f"no vehicle station on the floor at {plan.site.floor.z:.3f} m beside any wall: its "
+                            "outline (without site.floor.outline: the outer hull of the walls) leaves the vehicle "
+                            "no room; give the slab's edge as site.floor.outline", code="no_stations",
+                            path="site.floor.outline")
         raise SiteError("no collision-free vehicle station beside any wall", code="no_stations")
     pairs = reach_pair_count(platform, cands.poses, poses)
     need = estimate_peak_memory(n, len(cands.poses), pairs)

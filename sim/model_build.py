@@ -44,18 +44,19 @@ class ModelSpecBuilder:
         w = s.worldbody
         sc = self.scene
         cx, cy = sc.floor_center
-        w.add_geom(name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE, pos=[cx, cy, 0],
+        fz = float(sc.floor_z)  # [m] the floor's level: the robot, obstacles and pallets stand on it
+        w.add_geom(name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE, pos=[cx, cy, fz],
                    size=[sc.floor_half, sc.floor_half, 0.1], rgba=[0.8, 0.8, 0.78, 1])
         w.add_light(pos=[cx, cy, 15], dir=[0, 0, -1], type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL)
         for i, (x, y, z) in enumerate(np.asarray(sc.reflectors, dtype=float).reshape(-1, 3)):
             w.add_geom(name=f"reflector_{i}", type=mujoco.mjtGeom.mjGEOM_CYLINDER,
-                       pos=[x, y, z / 2], size=[0.03, z / 2, 0], rgba=[0.9, 0.9, 0.1, 1])
+                       pos=[x, y, (z + fz) / 2], size=[0.03, max(z - fz, 0.02) / 2, 0], rgba=[0.9, 0.9, 0.1, 1])
             w.add_site(name=f"reflector_{i}", pos=[x, y, z], size=[0.02, 0, 0])
         for i, (poly, height) in enumerate(sc.obstacles):
             self._add_prism(s, f"obstacle_{i}", poly, height, (0.4, 0.4, 0.45, 1.0))
         for i, p in enumerate(sc.pallets):
             w.add_geom(name=f"pallet_{i}", type=mujoco.mjtGeom.mjGEOM_BOX,
-                       pos=[p.x, p.y, p.deck[2] / 2], quat=quat_z(p.yaw),
+                       pos=[p.x, p.y, fz + p.deck[2] / 2], quat=quat_z(p.yaw),
                        size=[p.deck[0] / 2, p.deck[1] / 2, p.deck[2] / 2], rgba=PALLET_RGBA)
             self._add_pallet_mesh(s, i)
         for k in range(self.pool_size):
@@ -78,7 +79,8 @@ class ModelSpecBuilder:
     def _add_prism(self, s, name, poly, height, rgba):
         poly = np.asarray(poly, dtype=float).reshape(-1, 2)
         n = len(poly)
-        verts = np.concatenate([np.c_[poly, np.zeros(n)], np.c_[poly, np.full(n, height)]])
+        fz = float(self.scene.floor_z)
+        verts = np.concatenate([np.c_[poly, np.full(n, fz)], np.c_[poly, np.full(n, fz + height)]])
         s.add_mesh(name=name, uservert=verts.ravel().tolist())  # convex hull of the prism
         s.worldbody.add_geom(name=name, type=mujoco.mjtGeom.mjGEOM_MESH, meshname=name,
                              rgba=list(rgba), mass=0)
@@ -110,7 +112,7 @@ class ModelSpecBuilder:
         J = mujoco.mjtJoint
         G = mujoco.mjtGeom
         x0, y0, yaw0 = self.scene.start
-        base = s.worldbody.add_body(name="base", pos=[0, 0, 0])
+        base = s.worldbody.add_body(name="base", pos=[0, 0, float(self.scene.floor_z)])  # on its floor
         base.add_joint(name="base_x", type=J.mjJNT_SLIDE, axis=[1, 0, 0], ref=0.0)
         base.add_joint(name="base_y", type=J.mjJNT_SLIDE, axis=[0, 1, 0])
         base.add_joint(name="base_yaw", type=J.mjJNT_HINGE, axis=[0, 0, 1])

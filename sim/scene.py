@@ -37,7 +37,8 @@ class PalletScene:
 @dataclass
 class Scene:
     """What surrounds the robot: reflectors (N, 3) [m], pallets, obstacles
-    (polygon [(x, y)], height [m]), floor half-size [m] and the start pose (x, y, yaw)."""
+    (polygon [(x, y)], height [m] above the floor), floor half-size [m], the start pose (x, y,
+    yaw) and the floor's level ``floor_z`` [m] (site frame)."""
 
     reflectors: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
     pallets: list[PalletScene] = field(default_factory=list)
@@ -45,6 +46,7 @@ class Scene:
     floor_center: tuple[float, float] = (0.0, 0.0)
     floor_half: float = 20.0
     start: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    floor_z: float = 0.0  # [m] the floor's level (an upper storey's slab; the robot stands on it)
 
 
 # ----------------------------------------------------------------- small geometry helpers

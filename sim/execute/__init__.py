@@ -90,6 +90,9 @@ def run_simulation(program: Program, robot, options: SimOptions | None = None, p
     :class:`WallbuilderError` subclasses; faults never raise (they are in the document's
     ``faults``)."""
     options = options or SimOptions()
+    # the robot stands on the floor the program was planned on (an upper storey's slab)
+    floor_z = float(getattr(program.site, "floor_z", 0.0))
+    robot = robot.on_floor(floor_z) if floor_z else robot
     options.validate(robot)
     t_wall0 = time.perf_counter()
     run, warnings = select(program, options)

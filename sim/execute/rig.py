@@ -67,7 +67,8 @@ class Rig:
         scene = Scene(reflectors=np.asarray(site.reflectors, dtype=float).reshape(-1, 3),
                       pallets=[pallets[i] for i in station_pallets(program, first)],
                       obstacles=[(list(poly), float(h)) for poly, h in site.obstacles],
-                      floor_center=(float(centre[0]), float(centre[1])), floor_half=half, start=start)
+                      floor_center=(float(centre[0]), float(centre[1])), floor_half=half, start=start,
+                      floor_z=float(getattr(site, "floor_z", 0.0)))
         sim = build_model(robot, scene)
         spec = control_spec_from_robot(robot)
         plant = MujocoPlant(sim, spec, drive=opt.drive, seed=opt.seed, range_noise=opt.range_noise,

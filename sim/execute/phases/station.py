@@ -85,7 +85,7 @@ def premove_target(ex, pick: Pick, lift: float = PRE_LIFT) -> np.ndarray | None:
     the current pose estimate (deck at the nominal stroke); None when the arm does not reach it."""
     params = pick.parameters.cycle
     x, y, yaw = ex.belief
-    T_base = pose_matrix(x, y, 0.0, yaw) @ ex.robot.platform.arm_base_matrix
+    T_base = pose_matrix(x, y, float(ex.robot.platform.floor_z), yaw) @ ex.robot.platform.arm_base_matrix
     p = np.linalg.inv(T_base) @ np.array([*tool_target(pick.pose, params.pick_offset)[:3], 1.0])
     base_yaw = math.atan2(T_base[1, 0], T_base[0, 0])
     q, ok = brick_joints(ex.robot.arm, [[p[0], p[1], p[2] + params.band + lift, pick.pose[3] - base_yaw]])
@@ -186,7 +186,7 @@ def set_up(ex, stop: Localize, level: Level | None, first_pick: Pick | None = No
     rec["level_tilt_mrad"] = round(float(np.max(np.abs(incl))) * 1e3, 4)
     rec["arm_still_when_levelled"] = bool(still)
     x, y, yaw = ex.belief
-    z = float(np.mean(strokes)) - ex.robot.leveling.stroke_nominal
+    z = float(np.mean(strokes)) - ex.robot.leveling.stroke_nominal + float(ex.robot.platform.floor_z)
     T = pose_matrix(x, y, z, yaw)
     # the residual tilt the inclinometers still see (small angles)
     cx, sx = math.cos(incl[1]), math.sin(incl[1])
