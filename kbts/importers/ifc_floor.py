@@ -6,10 +6,11 @@ option, ``wallbuilder plan --storey``), the vehicle is set on that storey's slab
 
 - ``z``: the walls' lowest base [m] (what the masonry, and the vehicle beside it, stand on; a
   storey's ``Elevation`` is often the finished floor, above the raw slab);
-- ``outline``: the ``IfcSlab`` bodies whose top lies within ``SLAB_TOL`` of that level and that
-  touch the walls (any storey holds them: the slab under an upper storey is often the ceiling
-  of the one below), projected to plan and joined with the walls' own footprints (walls may
-  stand on the walls below, past the slab's edge); the piece under most of the walls. Its holes
+- ``outline``: the ``IfcSlab`` bodies whose top lies within ``SLAB_TOL`` of that level and
+  within ``NEAR`` of the walls (any storey holds them: the slab under an upper storey is often
+  the ceiling of the one below), projected to plan and joined with the walls' own footprints
+  (walls may stand on the walls below or a shelf, past the slab's edge), gaps up to twice
+  ``NEAR`` closed; the piece under most of the walls. Its holes
   (a stairwell) become ``site.obstacles`` (``slab-opening-N``, ``HOLE_HEIGHT`` tall: the vehicle
   must not drive into them; too low to hide a reflector). No slab found: no outline (the site
   planner takes the walls' outer hull).
@@ -29,6 +30,8 @@ from kbts.site_floor import AUTO_RISE
 log = logging.getLogger(__name__)
 
 SLAB_TOL = 0.35  # [m] a slab whose top lies this near the floor level carries it (screed, insulation)
+NEAR = 0.5  # [m] a slab this near the walls carries them (a veneer stands off the slab's edge on a shelf);
+# gaps narrower than twice this between slab and walls are closed (the inner leaf stands there)
 HOLE_HEIGHT = 0.05  # [m] a slab opening as an obstacle
 MIN_HOLE = 0.05  # [m^2] smaller holes (a pipe's sleeve) are ignored
 
@@ -88,13 +91,14 @@ def storey_floor(model, walls: list[dict], scale: float, shift, warnings: list[s
             if g is None or g.is_empty:
                 continue
             g = shapely.affinity.translate(g, -sx, -sy)
-            if g.intersects(feet):
+            if g.distance(feet) <= NEAR:
                 parts.append(g)
     if not parts:
         warnings.append(f"storey {walls[0].get('storey')!r}: no IfcSlab found at the walls' base ({z:.3f} m): "
                         "the vehicle's floor is taken as the walls' outer hull")
         return out
-    region = shapely.union_all(parts + [feet.buffer(1e-3)])
+    region = shapely.union_all(parts + [feet.buffer(1e-3)]).buffer(NEAR, join_style="mitre").buffer(
+        -NEAR, join_style="mitre")
     pieces = sorted(getattr(region, "geoms", [region]), key=lambda p: -p.intersection(feet).area)
     poly = shapely.simplify(pieces[0], 1e-3)
     if not isinstance(poly, shapely.Polygon) or poly.area <= 0:
