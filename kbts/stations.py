@@ -113,8 +113,8 @@ def _unreachable_error(layout, arm, platform, cands: _Candidates, poses: np.ndar
                    f"{reason or 'pallet slot out of reach'} (height {dz:+.2f} m above the arm base)")
         lines.append(f"{b.id[i]}: " + "; ".join(why))
     more = f" (and {len(idx) - 20} more)" if len(idx) > 20 else ""
-    exc = SiteError(f"{len(idx)} brick(s) cannot be reached from any station: " + " | ".join(lines) + more
-                    + CREW_HINT, code="unreachable_bricks")
+    exc = SiteError(f"{len(idx)} brick(s) cannot be reached from any station{CREW_HINT}: " + " | ".join(lines) + more,
+                    code="unreachable_bricks")
     exc.bricks = np.asarray(idx, int)  # the layout indices (options.site.unreachable "crew" lays the rest)
     return exc
 
@@ -396,7 +396,7 @@ driving distance (nearest).
             if (lift < top).any() else ""
         exc = SiteError(f"{len(left)} brick(s){of_lift} cannot be laid from any station the vehicle can "
                         "drive to while keeping the build order" + (" and localise at" if admissible else "")
-                        + ": " + ", ".join(map(str, stuck)) + CREW_HINT, code="unreachable_bricks")
+                        + CREW_HINT + ": " + ", ".join(map(str, stuck)), code="unreachable_bricks")
         exc.bricks = np.asarray(left, int)
         raise exc
     order.reverse()
