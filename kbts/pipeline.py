@@ -12,8 +12,10 @@ Storeys: a plan whose walls stand on each other (the storeys of a CAD import) is
 plan, bottom up (:mod:`kbts.storeys`): walls that another stands on keep the whole courses
 below it and are finished with a levelling course of units cut to height that reaches it
 (:mod:`kbts.levelling`), each wall of the document keeps its ``storey``, and the document lists the
-``storeys`` bottom up. With a robot, the site planner is given the whole plan: it judges what the
-robot can reach (select storeys with the ``storeys`` import option, ``--storey`` in the CLI).
+``storeys`` bottom up. With a robot, the site planner is given the whole plan, the vehicle on one
+floor (:mod:`kbts.site_floor`: ``site.floor``, else the walls' base when it stands off the ground,
+else the site's ground); a storey is planned on its own with the vehicle on its slab (the
+``storeys`` import option, ``--storey`` in the CLI, writes its ``site.floor``).
 """
 from __future__ import annotations
 
