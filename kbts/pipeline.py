@@ -12,8 +12,10 @@ Storeys: a plan whose walls stand on each other (the storeys of a CAD import) is
 plan, bottom up (:mod:`kbts.storeys`): walls that another stands on keep the whole courses
 below it and are finished with a levelling course of units cut to height that reaches it
 (:mod:`kbts.levelling`), each wall of the document keeps its ``storey``, and the document lists the
-``storeys`` bottom up. With a robot, the site planner is given the whole plan: it judges what the
-robot can reach (select storeys with the ``storeys`` import option, ``--storey`` in the CLI).
+``storeys`` bottom up. With a robot, the site planner is given the whole plan, the vehicle on one
+floor (:mod:`kbts.site_floor`: ``site.floor``, else the walls' base when it stands off the ground,
+else the site's ground); a storey is planned on its own with the vehicle on its slab (the
+``storeys`` import option, ``--storey`` in the CLI, writes its ``site.floor``).
 """
 from __future__ import annotations
 
@@ -72,11 +74,13 @@ def run_plan(plan, catalog, robot=None, progress: Progress | None = None, cancel
             if exc.code != "unreachable_bricks" or len(groups) < 2:
                 raise
             names = ", ".join(repr(g[0]) for g in groups)
-            raise type(exc)(f"{exc.message} (the plan has {len(groups)} storeys, {names}, and the robot stands on the "
-                            "site's ground: select storeys with the storeys import option, wallbuilder plan --storey "
-                            "NAME)", code=exc.code, path=exc.path) from None
+            raise type(exc)(f"{exc.message} (the plan has {len(groups)} storeys, {names}, and the vehicle stands on one "
+                            "floor, the lowest: plan each storey on its own, the vehicle on its floor (the storeys import "
+                            "option, wallbuilder plan --storey NAME; site.floor in a JSON plan))",
+                            code=exc.code, path=exc.path) from None
         document.update(site.to_json())
-        program = build_program(plan, layout, site, catalog, robot)
+        # the robot's program lays what the site plan gives it (without the crew's bricks, if any)
+        program = build_program(plan, site.layout if site.layout is not None else layout, site, catalog, robot)
         document.update(program.to_json())
         document["warnings"] = list(document.get("warnings", [])) + site.warnings + list(program.warnings)
     return PlanOutput(layout, document, site, program, plan)
