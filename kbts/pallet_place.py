@@ -24,6 +24,7 @@ from kbts.reach import arm_base_pose, reach_matrix
 from kbts.site_types import SiteError
 from kbts.site_world import wall_footprint
 from kbts.stack import PlacedPallet, layer_height, slot_poses
+from kbts.transfer_clearance import RULE_ACROSS
 from motion.cycle_estimate import brick_joints
 from motion.site_map import Footprint, SiteMap
 
@@ -122,6 +123,42 @@ def _spots(ptype, st_side_k: float, footprint: Footprint, ax: float) -> list[tup
     return spots
 
 
+ACROSS_ALONG = (0.0, -0.3, 0.3, -0.6, 0.6, -0.9, 0.9)  # [m] across spots: along the wall from the arm base's foot
+ACROSS_GAPS = (0.01, 0.2)  # [m] across spots: deck beyond the wall's margin
+
+
+def across_spots(ptype, walls, arm_xy, margin: float, max_height: float) -> list[tuple[float, float, float]]:
+    """Candidate spots (x, y, yaw) site frame [m, rad] for a pallet of ``ptype`` across each
+    wall of ``walls`` (``kbts.spec`` walls: ``start``, ``end``, ``thickness`` [m], ``height``)
+    from the arm base at ``arm_xy``: on the wall's far side, the deck ``margin`` + a gap from
+    its footprint, along it about the arm base's foot (:data:`ACROSS_ALONG`), the pallet's
+    length along or across the wall. Walls finished higher than ``max_height`` [m], or whose
+    line the arm base's foot misses, give none (rule ``pallet-across-wall``)."""
+    out = []
+    ax, ay = float(arm_xy[0]), float(arm_xy[1])
+    for w in walls:
+        (x0, y0), (x1, y1) = (float(v) for v in w.start[:2]), (float(v) for v in w.end[:2])
+        L = math.hypot(x1 - x0, y1 - y0)
+        if L <= 0 or float(w.height) > max_height:
+            continue
+        ux, uy = (x1 - x0) / L, (y1 - y0) / L
+        nx, ny = -uy, ux
+        s_ = (ax - x0) * ux + (ay - y0) * uy
+        off = (ax - x0) * nx + (ay - y0) * ny
+        if not (0.0 <= s_ <= L) or abs(off) < 1e-6:
+            continue
+        far = -1.0 if off > 0 else 1.0
+        wyaw = math.atan2(uy, ux)
+        for pyaw, half in ((wyaw, ptype.width / 2), (wyaw + math.pi / 2, ptype.length / 2)):
+            for gap in ACROSS_GAPS:
+                d = float(w.thickness) / 2 + margin + gap + half
+                for da in ACROSS_ALONG:
+                    sa = s_ + da
+                    out.append((x0 + ux * sa + far * nx * d, y0 + uy * sa + far * ny * d,
+                                float(math.remainder(pyaw, 2 * math.pi))))
+    return out
+
+
 _ARM_SEGMENTS = (("O", "E"), ("E", "G"), ("C", "F"), ("G", "H"), ("H", "P"))  # the links arm_points samples
 
 
@@ -181,7 +218,7 @@ def arm_clear_of(points: tuple[np.ndarray, np.ndarray], pallet: PlacedPallet, st
 def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint: Footprint,
                   base_map: SiteMap, pallets: list[PlacedPallet], arm, platform,
                   brick_height: float, number: int, drivable=None, work: np.ndarray | None = None,
-                  robot=None, mount_clear=None, arm_at=None, in_sight=None) -> tuple[PlacedPallet, bool]:
+                  robot=None, mount_clear=None, arm_at=None, in_sight=None, across=None) -> tuple[PlacedPallet, bool]:
     """A new full pallet of ``brick_type`` beside station k (see the module docstring):
     inside the boundary, off every wall footprint (with margin) and obstacle, ``PALLET_GAP``
     from the pallets then on site and from the vehicle at stop k, every slot within the arm's
@@ -198,11 +235,23 @@ def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint
     taken only when every other admissible one fails too (None: not checked).
     Returns (pallet, True); when only the drive condition fails everywhere, (pallet, False): it
     is set down after the vehicle has arrived and taken away before it leaves (the crew brings
-    it; e.g. inside a room)."""
+    it; e.g. inside a room).
+
+    ``across``: rule :data:`kbts.transfer_clearance.RULE_ACROSS` at this stop, a triple
+    (spots, ok, crosses): further candidate spots (x, y, yaw) in the site frame across the wall
+    the stop builds (:func:`across_spots`), weighed as every other spot; ``crosses(pallet)``:
+    True for any spot (of these or the others) across a wall from the arm; such a spot is taken
+    only where ``ok(pallet)`` is None (else why not: the arm's transfers over the wall to it
+    would not clear the masonry, :func:`kbts.transfer_clearance.crossing_clear`, or no rule) and
+    names that rule."""
     ptype = _pallet_type_for(catalog, brick_type)
     x, y, yaw = st_poses[k]
     c, s = math.cos(yaw), math.sin(yaw)
     spots = _spots(ptype, float(st_side[k]), footprint, platform.arm_base[0])
+    if across is not None:  # the site-frame spots across the wall, as vehicle-frame ones
+        for sx, sy, syaw in across[0]:
+            dx, dy = sx - x, sy - y
+            spots.append((c * dx + s * dy, -s * dx + c * dy, float(syaw - yaw)))
     boundary = shapely.Polygon(base_map.boundary) if base_map.boundary is not None else None
     others = [shapely.Polygon(p.footprint()).buffer(0.9 * PALLET_GAP) for p in pallets]
     statics = [shapely.Polygon(o.polygon) for o in base_map.objects.values() if o.kind != "boundary"]
@@ -291,28 +340,43 @@ def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint
     first = admissible[0]  # where the reach-only rule would have looked first
     ranked = sorted(admissible, key=lambda a: (a[0], a[1]))
     blocked = None
+    def _across(cand) -> bool:
+        return across is not None and bool(across[2](cand))
+
+    def _named(cand, cost, mount):
+        if _across(cand):
+            return replace(cand, rule=RULE_ACROSS, note=_note(cost, mount, first[0], len(admissible))
+                           + "; across the wall: set by the crew before the wall rises there, the transfers over "
+                             "the masonry clear by rule " + RULE_ACROSS)
+        return replace(cand, rule=RULE_PALLET, note=_note(cost, mount, first[0], len(admissible)))
+
     for cost, _, cand, mount in ranked:  # every slot's reach and the drives are the costly checks: best first
         if not _slots_ok(cand):
             why["slots out of reach"] = why.get("slots out of reach", 0) + 1
             continue
+        if _across(cand):
+            bad = across[1](cand)
+            if bad is not None:
+                why[bad] = why.get(bad, 0) + 1
+                continue
         if in_sight is not None and not in_sight(cand):
             why["hiding a reflector"] = why.get("hiding a reflector", 0) + 1
             if hidden is None:
                 hidden = (cost, cand, mount, drivable is None or drivable(cand))
             continue
         if drivable is None or drivable(cand):
-            return replace(cand, rule=RULE_PALLET, note=_note(cost, mount, first[0], len(admissible))), True
+            return _named(cand, cost, mount), True
         if blocked is None:
             blocked = (cost, cand, mount)
     if blocked is None and hidden is not None:  # every spot left hides a reflector: the best of them
         cost, cand, mount, stays = hidden
-        return replace(cand, rule=RULE_PALLET, note=_note(cost, mount, first[0], len(admissible))), stays
+        return _named(cand, cost, mount), stays
     if blocked is None:
         raise SiteError(f"no free spot for a pallet of {brick_type} within reach of the station at "
                         f"({x:.2f}, {y:.2f}) m; tried {len(spots)} spots: "
                         + ", ".join(f"{v} {k}" for k, v in why.items()), code="no_pallet_spot")
     cost, cand, mount = blocked
-    return replace(cand, rule=RULE_PALLET, note=_note(cost, mount, first[0], len(admissible))), False
+    return _named(cand, cost, mount), False
 
 
 def _note(cost: float, mount: str, first: float, n: int) -> str:

@@ -102,6 +102,7 @@ the program run the stop's bricks so.
 from __future__ import annotations
 
 from kbts.arm_collision import check_place_moves
+from kbts.transfer_clearance import check_transfers, report_transfer_collisions
 from kbts.pallet_place import validate_pallets
 from kbts.pallet_reuse import RULE_PALLET_KEPT, ReuseDecision, reuse_failure  # noqa: F401
 from kbts.reach import (arm_base_pose, estimate_peak_memory, reach_margins, reach_matrix,  # noqa: F401
@@ -201,6 +202,11 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
             rounds, moved = repaired[id(out)]
         out.search["station_time"] = record
     report_collisions(out, rounds, opts.collisions)
+    if opts.collisions != "off":  # the free motions over the wall to pallets across it (rule pallet-across-wall)
+        t0 = ctx.clock()
+        out.transfer_collisions, out.transfer_checks = check_transfers(plan, layout, out, robot, catalog)
+        ctx.lap("transfer_check", t0)
+        report_transfer_collisions(out, opts.collisions)
     out.search["collision_repairs"] = rounds
     out.search["bricks_moved"] = moved
     out.search["phase_time_s"] = {k: round(v, 2) for k, v in ctx.phase.items()}

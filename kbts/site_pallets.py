@@ -26,6 +26,8 @@ from motion.site_map import SiteMap, SiteObject, pallet_object
 
 log = logging.getLogger(__name__)
 
+PLACE_NEIGHBOURHOOD = 0.35  # [m] the place's course within this of it: the band's to keep clear (the across check's return)
+
 
 class SitePallets:
     """The pallets, picks and stations of one set of stops (``seq_stations``: candidate per
@@ -219,13 +221,132 @@ class SitePallets:
                 state(self.alive(max(k - 1, 0))), state(self.alive(k)), state(self.alive(k + 1)),
                 len(self.pallets) + 1, np.asarray(work, float).tobytes(), np.shape(work))
 
-    def pallet_for(self, k: int, t: str) -> PlacedPallet:
-        """The pallet stop k picks its next brick of type t from."""
+    # pallets across the wall (rule pallet-across-wall, kbts.transfer_clearance) -------------
+    def across_rule_of(self, i: int):
+        """Rule RULE_ACROSS for brick i (its brick type, its wall's mortar, the rules' clearance
+        band), None when the catalogue has none; once per (brick, mortar)."""
+        from kbts.program import ParameterSets
+        from kbts.transfer_clearance import across_rule
+
+        ctx = self.ctx
+        b = ctx.layout.bricks
+        memo = ctx.memo.setdefault("across_rule", {})
+        mortar = {w.id: w.mortar for w in ctx.plan.walls}[str(b.wall[i])]
+        key = (str(b.brick[i]), mortar)
+        if key not in memo:
+            try:
+                band = ParameterSets(ctx.catalog, ctx.plan, ctx.layout)(i).cycle.band
+                memo[key] = across_rule(ctx.catalog, key[0], mortar, band)
+            except Exception as exc:  # no technology rules for the brick: no pallet across (the program names it)
+                log.debug("no rule %s for brick %s: %s", "pallet-across-wall", b.id[i], exc)
+                memo[key] = None
+        return memo[key]
+
+    def built_for(self, k: int, i: int) -> np.ndarray:
+        """(n,) bool: the masonry standing when stop k lays brick i, as the across check weighs it:
+        what was built before the stop, and the stop's bricks laid before i in build order or in
+        i's course or below (the program may reorder a course)."""
+        got = self.laid_before(k).copy()
+        own = np.asarray(self.lay_sets[k], np.int64)
+        pos = int(np.flatnonzero(own == i)[0]) if (own == i).any() else len(own)
+        got[own[:pos]] = True
+        z = self.ctx.layout.bricks.z
+        got[own[np.asarray(z[own], float) <= float(z[i]) + 1e-3]] = True
+        got[i] = False
+        return got
+
+    def across_clear(self, k: int, p: PlacedPallet, i: int, slot: int) -> str | None:
+        """None when brick i, picked by stop k from slot ``slot`` of pallet p across the wall,
+        has its return and its transfers to every mortar applicator mount clear of the masonry
+        then (:func:`kbts.transfer_clearance.crossing_clear`); else why not."""
+        from kbts.reach import arm_base_pose
+        from kbts.transfer_clearance import BAND_TOL, brick_boxes, crossing_clear
+
+        ctx = self.ctx
+        rule = self.across_rule_of(i)
+        if rule is None:
+            return "no rule pallet-across-wall"
+        b = ctx.layout.bricks
+        if "brick_boxes" not in ctx.memo:
+            ctx.memo["brick_boxes"] = brick_boxes(ctx.plan, ctx.layout)
+        boxes = ctx.memo["brick_boxes"]
+        base = arm_base_pose(ctx.robot.platform, np.asarray(self.st_poses[k], float)[None])[0]
+        pick = slot_poses(p, ctx.brick_h[p.brick], np.array([slot]))[0]
+        h = float(b.height[i])
+        hd = 0.5 * float(np.hypot(b.along[i], b.across[i]))
+        grow = hd + rule.clearance + 0.05
+        built = self.built_for(k, i)
+        place = (float(b.x[i]), float(b.y[i]), float(b.z[i]))
+        z_pick = float(pick[2]) + rule.band
+        floor = min(place[2] + rule.band, z_pick) - BAND_TOL - h / 2 - rule.clearance
+        # the return leaves the place up its band, which keeps the place's own course there clear
+        # as for a pallet on the vehicle's side (the blend's semantics, motion.cycle_blend): weighed
+        # here is the masonry higher than the place's brick, and the course's away from the place
+        same = (np.abs(np.asarray(b.z, float) - place[2]) < 1e-3) & (np.hypot(np.asarray(b.x, float) - place[0],
+                                                                              np.asarray(b.y, float) - place[1])
+                                                                     < PLACE_NEIGHBOURHOOD)
+        if not crossing_clear(base, place[:2], pick[:2], floor, boxes, built & ~same, grow):
+            return "the return over the wall not clear of the masonry"
+        app = ctx.robot.mortar_applicator
+        cb, sb = np.cos(base[3]), np.sin(base[3])
+        for name in app.mounts:
+            mx, my, mz, _ = app.in_arm_frame(name, ctx.robot.platform.arm_base)
+            m_site = (base[0] + cb * mx - sb * my, base[1] + sb * mx + cb * my)
+            floor = min(z_pick, base[2] + mz) - BAND_TOL - h / 2 - rule.clearance
+            if not crossing_clear(base, pick[:2], m_site, floor, boxes, built, grow):
+                return "the transfer over the wall not clear of the masonry"
+        return None
+
+    def across_for(self, k: int, t: str, i: int):
+        """(spots, ok, crosses) of rule RULE_ACROSS for the new pallet of brick type t that stop k
+        needs for brick i (:func:`kbts.pallet_place._place_pallet`'s ``across``): ``crosses``
+        tells a spot across a wall from the arm (its deck's centre reached over a wall's
+        footprint), ``ok`` None where such a spot may be taken, else why not; without the rule
+        no spots, and every spot across a wall refused."""
+        import shapely
+
+        from kbts.pallet_place import _pallet_type_for, across_spots
+        from kbts.reach import arm_base_pose
+        from kbts.site_world import WALL_MARGIN, wall_footprint
+
+        ctx = self.ctx
+        base = arm_base_pose(ctx.robot.platform, np.asarray(self.st_poses[k], float)[None])[0]
+        if "wall_polys" not in ctx.memo:
+            ctx.memo["wall_polys"] = [(float(w.base_z) + float(w.height), shapely.Polygon(wall_footprint(w, 0.0).polygon))
+                                      for w in ctx.plan.walls]
+        polys = ctx.memo["wall_polys"]
+
+        def over(cand) -> list[float]:  # the finished heights of the walls between the arm and the deck's centre
+            line = shapely.LineString([(base[0], base[1]), (cand.x, cand.y)])
+            return [top for top, poly in polys if line.intersects(poly)]
+
+        def crosses(cand) -> bool:
+            return bool(over(cand))
+
+        rule = self.across_rule_of(i)
+        if rule is None:
+            return [], (lambda cand: "no rule pallet-across-wall"), crosses
+        b = ctx.layout.bricks
+        walls = [w for w in ctx.plan.walls if w.id == str(b.wall[i])]
+        spots = across_spots(_pallet_type_for(ctx.catalog, t), walls, base[:2], WALL_MARGIN, rule.max_wall_height)
+
+        def ok(cand):
+            if max(over(cand)) > rule.max_wall_height:
+                return "across a wall finished higher than rule pallet-across-wall's"
+            return self.across_clear(k, cand, i, 0)  # a new full pallet gives slot 0 first (kbts.stack)
+        return spots, ok, crosses
+
+    def pallet_for(self, k: int, t: str, i: int | None = None) -> PlacedPallet:
+        """The pallet stop k picks its next brick of type t (brick i, when given) from."""
+        from kbts.transfer_clearance import RULE_ACROSS
+
         ctx, given_pallets, life, stock = self.ctx, self.ctx.given_pallets, self.life, self.stock
         for p in self.pallets:
             # a pallet taken away before the last stop is never picked from again (cheapest test first)
             if p.brick != t or life[p.id][1] < k - 1 or stock.remaining(p.id) <= 0:
                 continue
+            if p.rule == RULE_ACROSS and i is not None and self.across_clear(k, p, i, stock.peek(p.id)) is not None:
+                continue  # across the wall: this brick's transfers would not clear the masonry
             if life[p.id][1] >= k:
                 if self.reachable_slots(k, p)[stock.peek(p.id)]:
                     return p
@@ -245,6 +366,8 @@ class SitePallets:
             if (p.brick == t and life[p.id][1] == k and stock.remaining(p.id) == 0 and p not in given_pallets
                     and p.id not in self.replaced):
                 q = PlacedPallet(f"P{len(self.pallets) + 1}", p.type, t, p.x, p.y, p.yaw, p.rule, p.note)
+                if p.rule == RULE_ACROSS and i is not None and self.across_clear(k, q, i, 0) is not None:
+                    continue  # (not on a spot across the wall whose transfers no longer clear)
                 self.replaced.add(p.id)
                 if not self.reachable_slots(k, q).all():
                     continue
@@ -263,7 +386,8 @@ class SitePallets:
         # the spot is a function of what this key holds (the stop and its neighbours, the
         # walls then, the pallets on site then, the bricks it lays): the plans the collision
         # repair rebuilds ask mostly the same, answered once per plan_site_work
-        key = self._place_key(k, t, work)
+        across = self.across_for(k, t, i) if i is not None and not ctx.given else None
+        key = self._place_key(k, t, work) + ((None,) if across is None else (int(i), self.world_key(k, [])[0]))
         memo = ctx.memo.setdefault("place_pallet", {})
         if key not in memo:
             clear = mount_clearance(ctx.layout, ctx.plan, robot, st_poses[k], catalog.brick(t).length, ctx.brick_h[t])
@@ -271,7 +395,7 @@ class SitePallets:
                                       self.alive(k, True), robot.arm, robot.platform, ctx.brick_h[t],
                                       len(self.pallets) + 1, drivable_with, work=work, robot=robot, mount_clear=clear,
                                       arm_at=self.arm_at(k, t) if len(work) else None,
-                                      in_sight=lambda cand: self.localises_with(k, cand))
+                                      in_sight=lambda cand: self.localises_with(k, cand), across=across)
         p, stays = memo[key]
         self._add(p, k)
         if not stays:
@@ -294,7 +418,7 @@ class SitePallets:
             used: list[str] = []
             for i in got:  # in build order
                 t = str(b.brick[i])
-                p = self.pallet_for(k, t)
+                p = self.pallet_for(k, t, int(i))
                 for j, d in enumerate(self.reuse):  # a pallet not kept: what the stop picks from instead
                     if d.station == sid and not d.kept and d.brick == t and d.instead is None:
                         self.reuse[j] = replace(d, instead=p.id)

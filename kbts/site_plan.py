@@ -43,6 +43,8 @@ class SitePlan:
     schedule: dict = field(default_factory=dict)  # robot hours and days (kbts.site_schedule)
     collisions: list = field(default_factory=list)  # kbts.arm_collision.Collision per brick that touches
     collision_checks: int = 0  # place-move samples checked with FCL (0: not checked)
+    transfer_collisions: list = field(default_factory=list)  # kbts.transfer_clearance.TransferCollision per brick
+    transfer_checks: int = 0  # cycles whose free motions over the wall were checked (kbts.transfer_clearance)
     station_candidates: list = field(default_factory=list)  # candidate index of each station (internal)
     pallet_reuse: list = field(default_factory=list)  # kbts.pallet_reuse.ReuseDecision per part-used pallet
     station_work: dict = field(default_factory=dict)  # station id -> kbts.station_work.StationWork (internal)
@@ -81,8 +83,12 @@ class SitePlan:
                                               "kept": sum(1 for d in self.pallet_reuse if d.kept),
                                               "not_kept": sum(1 for d in self.pallet_reuse if not d.kept)},
                              "arm_collision": {"samples_checked": self.collision_checks,
-                                               "bricks_colliding": len(self.collisions)}},
+                                               "bricks_colliding": len(self.collisions),
+                                               "transfers_checked": self.transfer_checks,
+                                               "transfers_colliding": len(self.transfer_collisions)}},
             **({"arm_collisions": [c.to_json() for c in self.collisions]} if self.collisions else {}),
+            **({"transfer_collisions": [c.to_json() for c in self.transfer_collisions]}
+               if self.transfer_collisions else {}),
             **({"reflector_posts": [{"id": f"R{len(self.reflectors) - len(self.reflector_posts) + i + 1}",
                                      "x": float(x), "y": float(y), "z": float(z),
                                      "set_up": "a reflector post, beam height, before the build starts"}

@@ -112,3 +112,20 @@ rules:
     parameters:
       veneer_tie_horizontal_spacing: 0.600     # [m]
       veneer_tie_vertical_spacing: 0.450       # [m]
+  - id: pallet-across-wall
+    name: A stop's pallet may stand across the wall it builds, the arm transferring over the masonry
+    source: >-
+      Site practice (assumed, issue 18): the crew sets a pallet on the far side of a wall's line
+      before the wall rises there, so the arm picks over the masonry it builds; the site
+      planner (kbts.pallet_place, kbts.transfer_clearance) takes such a spot only where the deck
+      is clear of the wall by the vehicle's wall margin, inside the site boundary, clear of the
+      stop's reflector sight lines, and every free motion over the wall (the transfer from the
+      pick to the mortar pass, the return from the place to the pick) keeps the held brick's bed
+      at least 10 mm above the masonry built by then (the clearance band's 15 mm over the laid
+      neighbours less the blend's 2 mm dip: the free motions never run below the lower of the
+      band tops they join). Bricks whose transfer would not clear it are picked from a pallet on
+      the vehicle's side. A wall finished higher than 1.2 m (a crew's reach over it to set and
+      tend the pallet; the arm's mortar pass stands at 0.75 m) gets no pallet across it.
+    parameters:
+      pallet_across_clearance: 0.010        # [m]
+      pallet_across_max_wall_height: 1.2    # [m]

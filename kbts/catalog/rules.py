@@ -100,6 +100,9 @@ _PARAM_SPECS: dict[str, tuple[str, str]] = {
     "wall_tie_level_tolerance": ("m", "nonneg"),
     "veneer_tie_horizontal_spacing": ("m", "positive"),
     "veneer_tie_vertical_spacing": ("m", "positive"),
+    # the site planner's pallets across the wall (kbts.transfer_clearance)
+    "pallet_across_clearance": ("m", "nonneg"),
+    "pallet_across_max_wall_height": ("m", "positive"),
 }
 PARAMETER_NAMES: tuple[str, ...] = tuple(_PARAM_SPECS)
 MASONRY_PARAMETERS: tuple[str, ...] = (
@@ -107,7 +110,8 @@ MASONRY_PARAMETERS: tuple[str, ...] = (
     "lift_per_day", "movement_joint_spacing", "movement_joint_width", "slenderness_limit", "free_standing_effective_height_factor",
     "levelling_course_min_height", "wall_tie_horizontal_spacing", "wall_tie_vertical_spacing", "wall_tie_wide_cavity",
     "wall_tie_wide_horizontal_spacing", "wall_tie_edge_distance", "wall_tie_edge_vertical_spacing", "wall_tie_embedment",
-    "wall_tie_lengths", "wall_tie_level_tolerance", "veneer_tie_horizontal_spacing", "veneer_tie_vertical_spacing")
+    "wall_tie_lengths", "wall_tie_level_tolerance", "veneer_tie_horizontal_spacing", "veneer_tie_vertical_spacing",
+    "pallet_across_clearance", "pallet_across_max_wall_height")
 
 
 @dataclass(frozen=True)
@@ -398,7 +402,11 @@ class MasonryRules:
     movement joints and free ends at ``wall_tie_edge_vertical_spacing`` [m], the embedment in each
     leaf and the catalogue's tie lengths (a tuple) [m], the largest difference in level between
     the two leaves' bed joints a tie bridges [m]; veneer_tie_*: the spacings of a veneer's ties to a
-    frame backing [m]."""
+    frame backing [m]; pallet_across_clearance: a pallet may stand across the wall from its stop
+(the site planner's rule ``pallet-across-wall``, :mod:`kbts.transfer_clearance`) where the held
+brick's bed (the open jaws' tips on the return) stays this far above the masonry built by then
+along every free motion over it [m], and the finished wall there is at most
+pallet_across_max_wall_height high [m]."""
 
     brick: str
     mortar: str
@@ -424,6 +432,8 @@ class MasonryRules:
     wall_tie_level_tolerance: Param | None = None
     veneer_tie_horizontal_spacing: Param | None = None
     veneer_tie_vertical_spacing: Param | None = None
+    pallet_across_clearance: Param | None = None
+    pallet_across_max_wall_height: Param | None = None
 
     def value(self, name: str, default: float) -> float:
         p = getattr(self, name)

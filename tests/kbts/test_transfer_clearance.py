@@ -1,0 +1,173 @@
+"""Rule ``pallet-across-wall`` (:mod:`kbts.transfer_clearance`, :mod:`kbts.site_pallets`): a stop's
+pallet may stand across the wall it builds only where the arm's free motions over the masonry
+clear it; such a pallet names the rule; the plan's exact check of the sampled cycles finds no
+contact; a spot whose transfer would cross built masonry is refused."""
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+import shapely
+
+from kbts.catalog import Catalog
+from kbts.layout import layout_plan
+from kbts.site import plan_site_work
+from kbts.site_world import wall_footprint
+from kbts.spec import check_plan, parse_plan
+from kbts.transfer_clearance import RULE_ACROSS, _sat_overlap, across_rule, check_transfers, crossing_clear
+from motion.robot import load_robot
+
+CAT = Catalog.from_seed()
+ROBOT = load_robot()
+GARDEN = Path(__file__).resolve().parents[2] / "data" / "walls" / "garden-wall.json"
+
+
+def _garden():
+    plan = parse_plan(json.loads(GARDEN.read_text()))
+    check_plan(plan, CAT)
+    return plan, layout_plan(plan, CAT)
+
+
+@pytest.fixture(scope="module")
+def garden_plan():
+    plan, layout = _garden()
+    return plan, layout, plan_site_work(plan, layout, CAT, ROBOT)
+
+
+def _across(plan, robot, st, p) -> bool:
+    from kbts.reach import arm_base_pose
+
+    base = arm_base_pose(robot.platform, np.array([[st.x, st.y, st.yaw]], float))[0]
+    line = shapely.LineString([(base[0], base[1]), (p.x, p.y)])
+    return any(line.intersects(shapely.Polygon(wall_footprint(w, 0.0).polygon)) for w in plan.walls)
+
+
+def test_the_rule_is_in_the_catalogue():
+    r = across_rule(CAT, "uk-215x102.5x65", "m4", 0.08)
+    assert r is not None and 0 < r.clearance < 0.015 and r.max_wall_height > 0.9
+
+
+def test_a_pallet_across_the_wall_is_chosen_and_named_by_its_rule(garden_plan):
+    plan, layout, sp = garden_plan
+    across = [p for p in sp.pallets if p.rule == RULE_ACROSS]
+    assert across, [(p.id, p.rule) for p in sp.pallets]
+    stations = {st.id: st for st in sp.stations}
+    for p in across:
+        first = sp.pallet_life[p.id][0]
+        assert _across(plan, ROBOT, stations[first], p)  # the arm reaches it over the wall
+        assert "across the wall" in p.note and RULE_ACROSS in p.note
+        assert any(pk.pallet == p.id for pk in sp.picks)
+    js = sp.to_json()
+    assert any(q["placed_by"]["rule"] == RULE_ACROSS for q in js["pallets"] if "placed_by" in q)
+    summary = js["site_summary"]["arm_collision"]
+    assert summary["transfers_checked"] > 0 and summary["transfers_colliding"] == 0
+
+
+def test_no_pallet_stands_across_a_wall_unless_the_rule_set_it(garden_plan):
+    # before the rule a pallet across the wall was taken by the transfers estimate alone, its
+    # transfers over the masonry unchecked (the garden's S2 picked 155 bricks so)
+    plan, layout, sp = garden_plan
+    stations = {st.id: st for st in sp.stations}
+    for p in sp.pallets:
+        for sid in {pk.station for pk in sp.picks if pk.pallet == p.id}:
+            if _across(plan, ROBOT, stations[sid], p):
+                assert p.rule == RULE_ACROSS, (p.id, sid, p.rule)
+
+
+def test_the_sampled_free_motions_to_the_pallet_across_clear_the_masonry(garden_plan):
+    plan, layout, sp = garden_plan
+    cols, n = check_transfers(plan, layout, sp, ROBOT, CAT)
+    assert n == sum(1 for pk in sp.picks if pk.pallet in {p.id for p in sp.pallets if p.rule == RULE_ACROSS})
+    assert cols == []
+
+
+def test_the_exact_check_finds_the_returns_the_old_across_pallet_took(garden_plan):
+    # every brick of the plan picked as if from a pallet across (the check run on all of them):
+    # the top courses' returns over the wall to the low layers touch (the check is not vacuous)
+    plan, layout, sp = garden_plan
+    forced = replace(sp, pallets=[replace(p, rule=RULE_ACROSS) for p in sp.pallets])
+    cols, n = check_transfers(plan, layout, forced, ROBOT, CAT)
+    assert n == len(sp.picks) and cols
+    assert {c.phase for c in cols} <= {"return", "transfer", "transfer_place"}
+
+
+def test_bricks_whose_transfer_would_cross_built_masonry_are_not_picked_across(garden_plan):
+    from kbts.site_pallets import SitePallets  # noqa: F401 (the planner's check, by the plan's picks)
+
+    plan, layout, sp = garden_plan
+    across = {p.id for p in sp.pallets if p.rule == RULE_ACROSS}
+    b = layout.bricks
+    index = {str(bid): i for i, bid in enumerate(b.id)}
+    top = float(b.z.max())
+    # the stop with the pallet across lays its top courses from a pallet on the vehicle's side:
+    # their transfers to the mortar pass (0.75 m) would cross a wall already built above it
+    st = next(s for s in sp.stations if any(pk.station == s.id and pk.pallet in across for pk in sp.picks))
+    top_course = [pk for pk in sp.picks if pk.station == st.id and float(b.z[pk.brick_index]) > top - 1e-3]
+    assert top_course and all(pk.pallet not in across for pk in top_course)
+    # the pallet across serves the stop's low courses
+    low = [pk for pk in sp.picks if pk.pallet in across]
+    assert max(float(b.z[pk.brick_index]) for pk in low) < 0.75
+    assert index  # (bricks named)
+
+
+def test_a_spot_across_whose_transfer_would_collide_is_refused():
+    # the planner's own check on a pallet across the garden wall: the first course's brick is
+    # clear, a top-course brick (the wall built below it to 0.825 m) is not
+    from kbts.site_context import site_context, site_world
+    from kbts.site_options import SiteOptions
+    from kbts.site_pallets import SitePallets
+    from kbts.site_stops import choose_stops, stop_bound
+    from kbts.stack import PlacedPallet
+
+    plan, layout = _garden()
+    ctx = site_world(plan, layout, CAT, ROBOT, SiteOptions())
+    site_context(ctx)
+    choice = choose_stops(ctx, stop_bound(ctx))
+    spp = SitePallets(ctx, choice.seq, choice.sets, choice.lintel_at)
+    b = layout.bricks
+    k = int(np.argmax([len(s) for s in choice.sets]))
+    st = ctx.cands.poses[choice.seq[k]]
+    ptype = CAT.pallet("euro-1200x800")
+    # straight across the wall (y = 0) from the arm base, the deck 0.11 m beyond the margin
+    ax = st[0] + math.cos(st[2]) * ROBOT.platform.arm_base[0]
+    p = PlacedPallet("PX", ptype, "uk-215x102.5x65", float(ax), -(0.05125 + 0.11 + 0.40), 0.0)
+    own = np.asarray(choice.sets[k])
+    def facing(z):  # the stop's brick of that course nearest the arm's foot on the wall
+        row = own[np.abs(b.z[own] - z) < 1e-3]
+        return row[np.argmin(np.abs(b.x[row] - ax))]
+    lowest, highest = facing(b.z[own].min()), facing(b.z[own].max())
+    assert spp.across_clear(k, p, int(lowest), 0) is None
+    why = spp.across_clear(k, p, int(highest), p.capacity - 1)
+    assert why is not None and "not clear of the masonry" in why
+
+
+def test_crossing_clear_against_a_box_wall():
+    # a wall of boxes 0.9 m high along y = 0 between an arm at y = 1 and a pick at y = -0.7
+    xs = np.arange(-1.0, 1.01, 0.225)
+    C = np.c_[xs, np.zeros_like(xs), np.full_like(xs, 0.45)]
+    E = np.tile([0.11, 0.05, 0.45], (len(xs), 1))
+    boxes = (C, E, np.zeros(len(xs)))
+    base = (0.0, 1.0, 0.55, 0.0)
+    everything = np.ones(len(xs), bool)
+    assert not crossing_clear(base, (0.0, 0.3), (0.0, -0.7), 0.70, boxes, everything, 0.15)
+    assert crossing_clear(base, (0.0, 0.3), (0.0, -0.7), 0.95, boxes, everything, 0.15)
+    assert crossing_clear(base, (0.0, 0.3), (0.0, -0.7), 0.70, boxes, np.zeros(len(xs), bool), 0.15)
+    # a motion on the arm's side, away from the wall's stretch
+    assert crossing_clear(base, (0.0, 1.6), (0.6, 1.8), 0.70, boxes, everything, 0.15)
+
+
+def test_the_box_overlap_is_the_separating_axes_one():
+    h = np.array([0.11, 0.05, 0.03])
+    C = np.array([[0.0, 0.0, 0.0]])
+    E = np.array([[0.11, 0.05, 0.03]])
+    Y = np.array([0.0])
+    # side by side along x with a 1 mm gap: apart; turned a quarter, the same centres: apart / overlapping
+    P = np.array([[0.221, 0.0, 0.0], [0.219, 0.0, 0.0], [0.0, 0.0, 0.061], [0.0, 0.0, 0.059], [0.0, 0.161, 0.0]])
+    got = _sat_overlap(P, np.array([0.0, 0.0, 0.0, 0.0, math.pi / 2]), h, C, E, Y)[:, 0]
+    assert got.tolist() == [False, True, False, True, False]
+    got = _sat_overlap(np.array([[0.0, 0.159, 0.0]]), np.array([math.pi / 2]), h, C, E, Y)[:, 0]
+    assert got.tolist() == [True]
