@@ -16,8 +16,9 @@ station's mount (:mod:`kbts.station_work`), checked against the place moves' pro
 (:func:`applicator_hits`: a mount whose body meets a wall is never chosen,
 :func:`kbts.applicator.choose_mount`).
 
-Not checked (say so, do not pretend): the joint-space transfers between pallet, mortar
-applicator and the place approach (``motion.pickplace`` plans them as PTP moves), the lintels
+Not checked here (say so, do not pretend): the joint-space transfers between pallet, mortar
+applicator and the place approach (``motion.pickplace`` plans them as PTP moves or blends; those
+of bricks picked from a pallet across the wall are checked by :mod:`kbts.transfer_clearance`), the lintels
 set at the same stop (the check adds them after the stop's bricks), and the exact link shapes
 (:mod:`kbts.arm_probes`).
 """

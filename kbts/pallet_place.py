@@ -9,7 +9,14 @@ transfers of the stop's cycles with the best mortar applicator mount of those wh
 clear of the masonry there (:class:`kbts.applicator.StationEstimate`,
 :func:`kbts.applicator_body.mount_clearance`: the mounts the program may clamp on), and the
 shortest is taken; the pallet names the
-rule and the estimate (``PlacedPallet.rule``, ``note``; ``placed_by`` in the plan output)."""
+rule and the estimate (``PlacedPallet.rule``, ``note``; ``placed_by`` in the plan output).
+
+A spot across a wall from the arm (the deck's centre reached over a wall's footprint: the ring
+spots may fall there, and :func:`across_spots` adds spots just beyond the wall's margin facing
+the arm) is weighed the same way but taken only by rule ``pallet-across-wall``
+(:mod:`kbts.transfer_clearance`): where the finished wall is no higher than the rule allows and
+the arm's free motions to it over the masonry built by then clear it; it then names that rule.
+Without the rule in the catalogue no pallet stands across a wall."""
 from __future__ import annotations
 
 import math

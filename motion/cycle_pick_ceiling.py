@@ -14,8 +14,10 @@ least distance of a slot centre from the deck's edges), so the disc must keep
 - ``wall_margin`` [m] from the wall's footprint (the planner's statics are the walls inflated by
   ``WALL_MARGIN``); beyond the wall's ends the pallet may stand in line with it;
 - with ``same_side`` also on the vehicle's side of the wall (or beyond its ends): the planner
-  does not ask that today (a pallet across the wall is picked over the masonry; that transfer's
-  collisions are not checked, :mod:`kbts.arm_collision`), so both figures are given.
+  takes a pallet across the wall by rule ``pallet-across-wall`` only for the bricks whose free
+  motions over the masonry built by then clear it (:mod:`kbts.transfer_clearance`; the mortar
+  pass at 0.75 m keeps the garden's courses above about 0.6 m from it), which this bound does
+  not model, so both figures are given.
 
 What the pallet's yaw gives is left free (the roll at the pick is not bounded per leg; the roll's
 move from the place to the pass is spliced over the pick, as in :mod:`motion.cycle_ceiling`).
