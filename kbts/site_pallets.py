@@ -297,12 +297,26 @@ class SitePallets:
                 return "the transfer over the wall not clear of the masonry"
         return None
 
+    def standing_by(self, k: int) -> dict[str, float]:
+        """Wall id -> the top [m] of its masonry laid before or at stop k (walls with none left out)."""
+        memo = self.__dict__.setdefault("_standing", {})
+        if k not in memo:
+            b = self.ctx.layout.bricks
+            up = np.flatnonzero(self.stop_of <= k)
+            top: dict[str, float] = {}
+            for w, z, h in zip(np.asarray(b.wall)[up], np.asarray(b.z, float)[up], np.asarray(b.height, float)[up]):
+                top[str(w)] = max(top.get(str(w), -np.inf), float(z + h / 2))
+            memo[k] = top
+        return memo[k]
+
     def across_for(self, k: int, t: str, i: int):
         """(spots, ok, crosses) of rule RULE_ACROSS for the new pallet of brick type t that stop k
         needs for brick i (:func:`kbts.pallet_place._place_pallet`'s ``across``): ``crosses``
-        tells a spot across a wall from the arm (its deck's centre reached over a wall's
-        footprint), ``ok`` None where such a spot may be taken, else why not; without the rule
-        no spots, and every spot across a wall refused."""
+        tells a spot across a wall from the arm (its deck's centre reached over the footprint of
+        a wall with masonry standing by the end of the stop, :meth:`standing_by`), ``ok`` None
+        where such a spot may be taken (that masonry no higher than the rule allows, the brick's
+        free motions clear), else why not; without the rule no spots, and every spot across a
+        wall refused."""
         import shapely
 
         from kbts.pallet_place import _pallet_type_for, across_spots
@@ -312,13 +326,14 @@ class SitePallets:
         ctx = self.ctx
         base = arm_base_pose(ctx.robot.platform, np.asarray(self.st_poses[k], float)[None])[0]
         if "wall_polys" not in ctx.memo:
-            ctx.memo["wall_polys"] = [(float(w.base_z) + float(w.height), shapely.Polygon(wall_footprint(w, 0.0).polygon))
-                                      for w in ctx.plan.walls]
+            ctx.memo["wall_polys"] = {w.id: shapely.Polygon(wall_footprint(w, 0.0).polygon) for w in ctx.plan.walls}
         polys = ctx.memo["wall_polys"]
+        standing = self.standing_by(k)
 
-        def over(cand) -> list[float]:  # the finished heights of the walls between the arm and the deck's centre
+        def over(cand) -> list[float]:
+            # the heights the walls between the arm and the deck's centre reach by the end of the stop
             line = shapely.LineString([(base[0], base[1]), (cand.x, cand.y)])
-            return [top for top, poly in polys if line.intersects(poly)]
+            return [top for wid, top in standing.items() if line.intersects(polys[wid])]
 
         def crosses(cand) -> bool:
             return bool(over(cand))
@@ -332,7 +347,7 @@ class SitePallets:
 
         def ok(cand):
             if max(over(cand)) > rule.max_wall_height:
-                return "across a wall finished higher than rule pallet-across-wall's"
+                return "across a wall higher than rule pallet-across-wall allows"
             return self.across_clear(k, cand, i, 0)  # a new full pallet gives slot 0 first (kbts.stack)
         return spots, ok, crosses
 

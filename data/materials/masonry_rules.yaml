@@ -124,8 +124,9 @@ rules:
       at least 10 mm above the masonry built by then (the clearance band's 15 mm over the laid
       neighbours less the blend's 2 mm dip: the free motions never run below the lower of the
       band tops they join). Bricks whose transfer would not clear it are picked from a pallet on
-      the vehicle's side. A wall finished higher than 1.2 m (a crew's reach over it to set and
-      tend the pallet; the arm's mortar pass stands at 0.75 m) gets no pallet across it.
+      the vehicle's side. Masonry standing higher than 1.2 m by the end of the stop (a crew's reach
+      over it to set and tend the pallet; the arm's mortar pass stands at 0.75 m) gets no pallet
+      across it; a wall not yet begun there is no wall to pick over.
     parameters:
       pallet_across_clearance: 0.010        # [m]
       pallet_across_max_wall_height: 1.2    # [m]

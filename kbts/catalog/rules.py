@@ -405,8 +405,8 @@ class MasonryRules:
     frame backing [m]; pallet_across_clearance: a pallet may stand across the wall from its stop
 (the site planner's rule ``pallet-across-wall``, :mod:`kbts.transfer_clearance`) where the held
 brick's bed (the open jaws' tips on the return) stays this far above the masonry built by then
-along every free motion over it [m], and the finished wall there is at most
-pallet_across_max_wall_height high [m]."""
+along every free motion over it [m], and the masonry standing there by the end of the stop is
+at most pallet_across_max_wall_height high [m]."""
 
     brick: str
     mortar: str
