@@ -204,7 +204,8 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
     report_collisions(out, rounds, opts.collisions)
     if opts.collisions != "off":  # the free motions over the wall to pallets across it (rule pallet-across-wall)
         t0 = ctx.clock()
-        out.transfer_collisions, out.transfer_checks = check_transfers(plan, layout, out, robot, catalog)
+        out.transfer_collisions, out.transfer_checks, out.transfer_bricks = check_transfers(plan, layout, out, robot,
+                                                                                            catalog)
         ctx.lap("transfer_check", t0)
         report_transfer_collisions(out, opts.collisions)
     out.search["collision_repairs"] = rounds

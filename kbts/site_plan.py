@@ -45,6 +45,7 @@ class SitePlan:
     collision_checks: int = 0  # place-move samples checked with FCL (0: not checked)
     transfer_collisions: list = field(default_factory=list)  # kbts.transfer_clearance.TransferCollision per brick
     transfer_checks: int = 0  # cycles whose free motions over the wall were checked (kbts.transfer_clearance)
+    transfer_bricks: int = 0  # bricks picked from pallets across the wall (rule pallet-across-wall)
     station_candidates: list = field(default_factory=list)  # candidate index of each station (internal)
     pallet_reuse: list = field(default_factory=list)  # kbts.pallet_reuse.ReuseDecision per part-used pallet
     station_work: dict = field(default_factory=dict)  # station id -> kbts.station_work.StationWork (internal)
@@ -84,6 +85,7 @@ class SitePlan:
                                               "not_kept": sum(1 for d in self.pallet_reuse if not d.kept)},
                              "arm_collision": {"samples_checked": self.collision_checks,
                                                "bricks_colliding": len(self.collisions),
+                                               "bricks_picked_across": self.transfer_bricks,
                                                "transfers_checked": self.transfer_checks,
                                                "transfers_colliding": len(self.transfer_collisions)}},
             **({"arm_collisions": [c.to_json() for c in self.collisions]} if self.collisions else {}),

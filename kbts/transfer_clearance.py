@@ -20,8 +20,9 @@ by then, which the clearance band alone does not keep clear (the place moves' ch
   has its top below the held brick's bed there less the rule's clearance. The return is weighed
   with the open jaws as a held brick (their tips reach the brick's bed when gripping);
 - :func:`check_transfers`, the plan's (``SitePlan.transfer_collisions``): the sampled blended
-  cycles the program runs (every ``SAMPLE_DT`` of the return and the transfers) of every brick
-  picked from a pallet the rule set, the held brick's box (grown by the clearance) against the
+  cycles the program runs (every ``SAMPLE_DT`` of the return and the transfers) of the bricks
+  picked from a pallet the rule set (up to ``TRANSFER_CHECK_MAX``, evenly spread: each cycle is
+  built, ~50 ms; the house picks some 200 across), the held brick's box (grown by the clearance) against the
   boxes of the masonry laid before it in the program's order (``CLEARANCE`` smaller), exact
   oriented-box overlap in plan and of the heights.
 
@@ -191,12 +192,18 @@ class TransferCollision:
                 "height_m": self.height}
 
 
-def check_transfers(plan, layout, site_plan, robot, catalog) -> tuple[list[TransferCollision], int]:
-    """(collisions, cycles checked): the exact check (module docstring) of every brick picked
-    from a pallet the rule :data:`RULE_ACROSS` set, its cycle as the program runs it (the
-    station's mount and laying order, :mod:`kbts.station_work`; each cycle from the end of the
-    stop's previous one), against the masonry laid before it. Bricks whose cycle cannot be
-    built are left to the program (which names them)."""
+TRANSFER_CHECK_MAX = 96  # cycles the plan's exact check builds at most (evenly spread over the bricks picked across; ~50 ms each)
+
+
+def check_transfers(plan, layout, site_plan, robot, catalog, max_cycles: int = TRANSFER_CHECK_MAX
+                    ) -> tuple[list[TransferCollision], int, int]:
+    """(collisions, cycles checked, bricks picked across): the exact check (module docstring)
+    of the bricks picked from a pallet the rule :data:`RULE_ACROSS` set, their cycles as the
+    program runs them (the station's mount and laying order, :mod:`kbts.station_work`; each
+    from rest at the band top of the stop's brick laid before it), against the masonry laid
+    before each; up to ``max_cycles`` of them, evenly spread over those bricks in the program's
+    order when there are more (every one with ``max_cycles`` None). Bricks whose cycle cannot
+    be built are left to the program (which names them)."""
     from dataclasses import replace
 
     from kbts.errors import RuleError
@@ -208,16 +215,14 @@ def check_transfers(plan, layout, site_plan, robot, catalog) -> tuple[list[Trans
 
     across = {p.id for p in site_plan.pallets if p.rule == RULE_ACROSS}
     if not across:
-        return [], 0
+        return [], 0, 0
     arm = robot.arm
     b = layout.bricks
     index = brick_index(layout)
     picks = {p.brick_index: p for p in site_plan.picks}
     params_of = ParameterSets(catalog, plan, layout)
-    boxes = brick_boxes(plan, layout)
-    laid = np.zeros(len(b), bool)
-    out: list[TransferCollision] = []
-    checked = 0
+    # the program's order of every stop, and the bricks picked across in it
+    runs = []
     for st in site_plan.stations:
         idx = [index[bid] for bid in st.bricks]
         if not idx:
@@ -225,9 +230,25 @@ def check_transfers(plan, layout, site_plan, robot, catalog) -> tuple[list[Trans
         try:
             work = work_of(site_plan, st, robot, layout, picks, params_of, index)
         except RuleError:
-            laid[idx] = True
+            runs.append((st, None, idx))
             continue
-        order = [int(i) for i in work.order.bricks]
+        runs.append((st, work, [int(i) for i in work.order.bricks]))
+    todo = [(r, t) for r, (st, work, order) in enumerate(runs) if work is not None
+            for t, i in enumerate(order) if picks[i].pallet in across]
+    total = len(todo)
+    if max_cycles is not None and total > max_cycles:
+        todo = [todo[j] for j in np.unique(np.linspace(0, total - 1, max_cycles).round().astype(int))]
+    boxes = brick_boxes(plan, layout)
+    laid_before_run = []
+    laid = np.zeros(len(b), bool)
+    for st, work, order in runs:
+        laid_before_run.append(laid.copy())
+        laid[order] = True
+    out: list[TransferCollision] = []
+    checked = 0
+    for r, t in todo:
+        st, work, order = runs[r]
+        i = order[t]
         base = arm_base_pose(robot.platform, np.array([[st.x, st.y, st.yaw]], float))[0]
         cb, sb = math.cos(base[3]), math.sin(base[3])
 
@@ -236,33 +257,32 @@ def check_transfers(plan, layout, site_plan, robot, catalog) -> tuple[list[Trans
             dx, dy = x - base[0], y - base[1]
             return arm.brick_tool_pose(cb * dx + sb * dy, -sb * dx + cb * dy, z - base[2], yaw - base[3])
 
-        q = None
-        for i in order:
-            pk = picks[i]
-            if pk.pallet in across:
-                params = params_of(i).cycle
-                if work.mount is not None:
-                    params = replace(params, mortar_station=tuple(work.mount.station))
-                rule = across_rule(catalog, str(b.brick[i]), params_of.mortar[str(b.wall[i])], params.band)
-                clearance = rule.clearance if rule is not None else 0.0
-                try:
-                    cyc = brick_cycle(arm, in_arm(pk.pick_pose, params.pick_offset),
-                                      in_arm((b.x[i], b.y[i], b.z[i], b.yaw[i]), params.place_offset), params,
-                                      start_q=q)
-                except MotionError:
-                    laid[i] = True
-                    q = None
-                    continue
-                checked += 1
-                size = (float(b.along[i]), float(b.across[i]), float(b.height[i]))
-                hit = free_motion_hit(arm, base, cyc, size, boxes, laid, clearance)
-                if hit is not None:
-                    out.append(TransferCollision(str(b.id[i]), st.id, hit[0], f"brick {b.id[hit[1]]}", hit[2]))
-                q = cyc.q[-1].copy()
-            else:
-                q = None  # (the next across cycle starts from its own pick's top)
-            laid[i] = True
-    return out, checked
+        params = params_of(i).cycle
+        if work.mount is not None:
+            params = replace(params, mortar_station=tuple(work.mount.station))
+        rule = across_rule(catalog, str(b.brick[i]), params_of.mortar[str(b.wall[i])], params.band)
+        clearance = rule.clearance if rule is not None else 0.0
+        q0 = None
+        if t > 0:  # from rest at the band top of the brick laid before it (where its cycle ended)
+            j = order[t - 1]
+            top = in_arm((b.x[j], b.y[j], b.z[j] + params.band, b.yaw[j]), params_of(j).cycle.place_offset)
+            try:
+                q0 = arm.inverse(top)
+            except MotionError:
+                q0 = None
+        try:
+            cyc = brick_cycle(arm, in_arm(picks[i].pick_pose, params.pick_offset),
+                              in_arm((b.x[i], b.y[i], b.z[i], b.yaw[i]), params.place_offset), params, start_q=q0)
+        except MotionError:
+            continue
+        checked += 1
+        built = laid_before_run[r].copy()
+        built[order[:t]] = True
+        size = (float(b.along[i]), float(b.across[i]), float(b.height[i]))
+        hit = free_motion_hit(arm, base, cyc, size, boxes, built, clearance)
+        if hit is not None:
+            out.append(TransferCollision(str(b.id[i]), st.id, hit[0], f"brick {b.id[hit[1]]}", hit[2]))
+    return out, checked, total
 
 
 def report_transfer_collisions(out, collisions_option: str) -> None:

@@ -64,7 +64,8 @@ def test_a_pallet_across_the_wall_is_chosen_and_named_by_its_rule(garden_plan):
     js = sp.to_json()
     assert any(q["placed_by"]["rule"] == RULE_ACROSS for q in js["pallets"] if "placed_by" in q)
     summary = js["site_summary"]["arm_collision"]
-    assert summary["transfers_checked"] > 0 and summary["transfers_colliding"] == 0
+    assert 0 < summary["transfers_checked"] <= summary["bricks_picked_across"]
+    assert summary["transfers_colliding"] == 0
 
 
 def test_no_pallet_stands_across_a_wall_unless_the_rule_set_it(garden_plan):
@@ -80,8 +81,8 @@ def test_no_pallet_stands_across_a_wall_unless_the_rule_set_it(garden_plan):
 
 def test_the_sampled_free_motions_to_the_pallet_across_clear_the_masonry(garden_plan):
     plan, layout, sp = garden_plan
-    cols, n = check_transfers(plan, layout, sp, ROBOT, CAT)
-    assert n == sum(1 for pk in sp.picks if pk.pallet in {p.id for p in sp.pallets if p.rule == RULE_ACROSS})
+    cols, n, total = check_transfers(plan, layout, sp, ROBOT, CAT, max_cycles=None)
+    assert n == total == sum(1 for pk in sp.picks if pk.pallet in {p.id for p in sp.pallets if p.rule == RULE_ACROSS})
     assert cols == []
 
 
@@ -90,8 +91,8 @@ def test_the_exact_check_finds_the_returns_the_old_across_pallet_took(garden_pla
     # the top courses' returns over the wall to the low layers touch (the check is not vacuous)
     plan, layout, sp = garden_plan
     forced = replace(sp, pallets=[replace(p, rule=RULE_ACROSS) for p in sp.pallets])
-    cols, n = check_transfers(plan, layout, forced, ROBOT, CAT)
-    assert n == len(sp.picks) and cols
+    cols, n, total = check_transfers(plan, layout, forced, ROBOT, CAT, max_cycles=None)
+    assert n == total == len(sp.picks) and cols
     assert {c.phase for c in cols} <= {"return", "transfer", "transfer_place"}
 
 
