@@ -172,3 +172,15 @@ def test_the_box_overlap_is_the_separating_axes_one():
     assert got.tolist() == [False, True, False, True, False]
     got = _sat_overlap(np.array([[0.0, 0.159, 0.0]]), np.array([math.pi / 2]), h, C, E, Y)[:, 0]
     assert got.tolist() == [True]
+
+
+def test_without_the_rule_no_pallet_stands_across_a_wall():
+    # the catalogue without rule pallet-across-wall: every spot across the wall refused (before
+    # the rule the garden's S2 picked from a pallet across it regardless)
+    plan, layout = _garden()
+    cat = replace(CAT, rules={k: v for k, v in CAT.rules.items() if k != RULE_ACROSS})
+    sp = plan_site_work(plan, layout, cat, ROBOT)
+    stations = {st.id: st for st in sp.stations}
+    assert not any(_across(plan, ROBOT, stations[pk.station], p) for p in sp.pallets for pk in sp.picks
+                   if pk.pallet == p.id)
+    assert sp.transfer_bricks == 0
