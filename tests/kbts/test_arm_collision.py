@@ -82,8 +82,13 @@ def test_the_garden_plan_is_checked_and_clear(data_dir):
     sp = plan_site_work(plan, layout, CAT, ROBOT, options={"optimise_seconds": 0, "collisions": "error"})
     assert sp.collision_checks >= len(layout.bricks)
     assert sp.collisions == []
+    # (with the transfers to the pallet across the wall, rule pallet-across-wall: kbts.transfer_clearance)
     assert sp.to_json()["site_summary"]["arm_collision"] == {"samples_checked": sp.collision_checks,
-                                                             "bricks_colliding": 0}
+                                                             "bricks_colliding": 0,
+                                                             "bricks_picked_across": sp.transfer_bricks,
+                                                             "transfers_checked": sp.transfer_checks,
+                                                             "transfers_colliding": 0}
+    assert sp.transfer_checks > 0
 
 
 def test_collisions_as_errors_name_the_brick(two_walls, monkeypatch):
