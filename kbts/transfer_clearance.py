@@ -26,6 +26,18 @@ by then, which the clearance band alone does not keep clear (the place moves' ch
   boxes of the masonry laid before it in the program's order (``CLEARANCE`` smaller), exact
   oriented-box overlap in plan and of the heights.
 
+Measured (session 11, this 2-core machine loaded; ``wallbuilder simulate data/walls/garden-wall.json``):
+before the rule the garden's S2 picked 155 bricks from a pallet across the wall (taken by the
+transfers estimate, unchecked); the exact check finds 49 of their returns touching the masonry
+(45 with no clearance, the open jaws down to 4.6 mm into the course just laid: the return's blend
+may run down to the pick's lower band top as soon as it leaves the place's, which the band does
+not keep clear; S1's 90 picks from the vehicle's side show it too, 12 returns, so that part is
+the blend's, not the pallet's) and one 44 mm into S1's finished stretch. With the rule the pallet
+across serves S2's courses 1-8 (88 bricks, no contact), its courses 9-12 come from a pallet on the
+vehicle's side: 252 -> 245 bricks/h whole run, cycle 13.89 -> 14.30 s (the schedule's estimate:
+14.32 s unchecked, 14.48 s with the rule, 14.55 s with no pallet across at all). 300/h would need
+the transfers lifted over the wall (the mortar pass at 0.75 m stands below the finished 0.9 m).
+
 Not checked here: the links against the masonry (above the brick, see above), the pallets' stacks
 against the free motions (the place moves' check has them). Units: m, rad, s; site frame unless
 said.
