@@ -4,7 +4,10 @@ stop by rule :data:`kbts.pallet_reuse.RULE_PALLET_KEPT`, a full one swapped onto
 one's spot, or a new one placed by :func:`kbts.pallet_place._place_pallet`), the slot taken (top
 layer first, :mod:`kbts.stack`), the :class:`kbts.site_types.Station` and
 :class:`kbts.site_types.Pick` records, and which pallets are on site around each stop (the
-drive worlds of :mod:`kbts.site_build`). Site frame, [m], [rad]."""
+drive worlds of :mod:`kbts.site_build`). A pallet across the wall the stop builds (rule
+``pallet-across-wall``, :mod:`kbts.transfer_clearance`) is picked from only for the bricks whose
+free motions over the masonry then clear it (:meth:`SitePallets.across_clear`); the others take
+the next pallet, or a new one. Site frame, [m], [rad]."""
 from __future__ import annotations
 
 import logging
