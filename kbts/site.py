@@ -118,6 +118,7 @@ from kbts.site_types import Pick, SiteError, Station
 from kbts.site_world import (WALL_MARGIN, built_walls, connected_to, drivable, static_objects,  # noqa: F401
                              wall_footprint, wall_occluders)
 from motion.progress import check_cancel, report
+from motion.route import RouteError
 from motion.site_map import Footprint, SiteMap, SiteObject, box_corners, pallet_object  # noqa: F401
 
 COLLISION_REPAIRS = 3  # rounds of moving bricks whose place move collides to another stop
@@ -157,7 +158,18 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
     ctx.prober = prober if opts.collisions != "off" else None
 
     def build(seq, sets, lintel_at) -> SitePlan:  # §5-8
-        return _check(ctx, build_site_plan(ctx, sb, seq, sets, lintel_at, choice.search, route_time_limit), prober)
+        try:
+            return _check(ctx, build_site_plan(ctx, sb, seq, sets, lintel_at, choice.search, route_time_limit), prober)
+        except (SiteError, RouteError) as exc:
+            # rule pallet-across-wall's refusals add pallets beside the vehicle; where they leave no
+            # spot or block a drive, the plan is built as before the rule: the pallets across serve
+            # every brick, and the exact check (kbts.transfer_clearance) names the transfers that touch
+            if not ctx.memo.get("across_strict", True) or (isinstance(exc, SiteError) and exc.code != "no_pallet_spot"):
+                raise
+            ctx.memo["across_strict"] = False
+            ctx.memo.pop("place_pallet", None)
+            ctx.memo["across_fallback"] = str(exc)
+            return build(seq, sets, lintel_at)
 
     stops_of: dict[int, tuple] = {}  # id of a built plan -> the stops it was built from (after its repair)
 
@@ -202,6 +214,10 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
             rounds, moved = repaired[id(out)]
         out.search["station_time"] = record
     report_collisions(out, rounds, opts.collisions)
+    if "across_fallback" in ctx.memo:
+        out.warnings.append(f"rule pallet-across-wall: with its refusals no plan ({ctx.memo['across_fallback']}); "
+                            "bricks are picked from pallets across the wall without the planner's check (the exact "
+                            "check samples them: arm_collision.transfers_colliding)")
     if opts.collisions != "off":  # the free motions over the wall to pallets across it (rule pallet-across-wall)
         t0 = ctx.clock()
         out.transfer_collisions, out.transfer_checks, out.transfer_bricks = check_transfers(plan, layout, out, robot,

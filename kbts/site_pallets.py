@@ -68,6 +68,7 @@ class SitePallets:
         self.walls_key: dict[int, tuple] = {}  # stop k -> those walls' geometry (world_key)
         self.at_stop: set[str] = set()  # set down and taken away while the vehicle stands at its stop
         self.arm_seen: dict[tuple[int, str], tuple] = {}  # (stop, brick type) -> the arm placing them
+        self.across_fallback: list[tuple[str, str]] = []  # (brick, pallet across) taken for want of a free spot
 
     # the world around the stops ---------------------------------------------------------
     def laid_before(self, k: int) -> np.ndarray:
@@ -323,6 +324,7 @@ class SitePallets:
         import shapely
 
         from kbts.pallet_place import _pallet_type_for, across_spots
+        from kbts.transfer_clearance import RULE_ACROSS
         from kbts.reach import arm_base_pose
         from kbts.site_world import WALL_MARGIN, wall_footprint
 
@@ -344,11 +346,17 @@ class SitePallets:
         rule = self.across_rule_of(i)
         if rule is None:
             return [], (lambda cand: "no rule pallet-across-wall"), crosses
+        if any(p.rule == RULE_ACROSS and p.brick == t and self.life[p.id][0] == k for p in self.pallets):
+            # one pallet across a stop and brick type: the bricks its transfers do not clear take a
+            # pallet on the vehicle's side (a new full pallet across for each would crowd the site)
+            return [], (lambda cand: "a pallet across the wall at this stop already"), crosses
         b = ctx.layout.bricks
         walls = [w for w in ctx.plan.walls if w.id == str(b.wall[i])]
         spots = across_spots(_pallet_type_for(ctx.catalog, t), walls, base[:2], WALL_MARGIN, rule.max_wall_height)
 
         def ok(cand):
+            if not ctx.memo.get("across_strict", True):
+                return None  # (kbts.site's fallback: as before the rule, unchecked; the exact check samples it)
             if max(over(cand)) > rule.max_wall_height:
                 return "across a wall higher than rule pallet-across-wall allows"
             return self.across_clear(k, cand, i, 0)  # a new full pallet gives slot 0 first (kbts.stack)
@@ -359,11 +367,15 @@ class SitePallets:
         from kbts.transfer_clearance import RULE_ACROSS
 
         ctx, given_pallets, life, stock = self.ctx, self.ctx.given_pallets, self.life, self.stock
+        skipped: list[PlacedPallet] = []  # pallets across the wall this brick's transfers would not clear
+        strict = ctx.memo.get("across_strict", True)  # False: kbts.site's fallback, the check not applied
         for p in self.pallets:
             # a pallet taken away before the last stop is never picked from again (cheapest test first)
             if p.brick != t or life[p.id][1] < k - 1 or stock.remaining(p.id) <= 0:
                 continue
-            if p.rule == RULE_ACROSS and i is not None and self.across_clear(k, p, i, stock.peek(p.id)) is not None:
+            if p.rule == RULE_ACROSS and i is not None and strict and self.across_clear(k, p, i, stock.peek(p.id)) is not None:
+                if life[p.id][1] >= k and self.reachable_slots(k, p)[stock.peek(p.id)]:
+                    skipped.append(p)  # (on site at this stop: the fallback when no other spot is free)
                 continue  # across the wall: this brick's transfers would not clear the masonry
             if life[p.id][1] >= k:
                 if self.reachable_slots(k, p)[stock.peek(p.id)]:
@@ -409,11 +421,23 @@ class SitePallets:
         memo = ctx.memo.setdefault("place_pallet", {})
         if key not in memo:
             clear = mount_clearance(ctx.layout, ctx.plan, robot, st_poses[k], catalog.brick(t).length, ctx.brick_h[t])
-            memo[key] = _place_pallet(k, t, catalog, st_poses, self.st_side, ctx.footprint, ctx.base_map,
-                                      self.alive(k, True), robot.arm, robot.platform, ctx.brick_h[t],
-                                      len(self.pallets) + 1, drivable_with, work=work, robot=robot, mount_clear=clear,
-                                      arm_at=self.arm_at(k, t) if len(work) else None,
-                                      in_sight=lambda cand: self.localises_with(k, cand), across=across)
+            try:
+                memo[key] = _place_pallet(k, t, catalog, st_poses, self.st_side, ctx.footprint, ctx.base_map,
+                                          self.alive(k, True), robot.arm, robot.platform, ctx.brick_h[t],
+                                          len(self.pallets) + 1, drivable_with, work=work, robot=robot,
+                                          mount_clear=clear, arm_at=self.arm_at(k, t) if len(work) else None,
+                                          in_sight=lambda cand: self.localises_with(k, cand), across=across)
+            except SiteError as exc:
+                if exc.code != "no_pallet_spot" or not skipped:
+                    raise
+                # no free spot left for another pallet: the brick is picked from the pallet across
+                # after all, and the plan's exact check (kbts.transfer_clearance) names it if its
+                # free motion touches the masonry (before the rule every such pick went unchecked)
+                p = skipped[0]
+                self.across_fallback.append((str(ctx.layout.bricks.id[i]), p.id))
+                log.info("stop %d: brick %s picked across the wall from %s for want of a spot (%s)", k,
+                         ctx.layout.bricks.id[i], p.id, exc.message)
+                return p
         p, stays = memo[key]
         self._add(p, k)
         if not stays:
@@ -462,3 +486,8 @@ class SitePallets:
                 if self.stock.remaining(p.id) and p not in ctx.given_pallets}
         if left:
             warnings.append(f"{len(left)} pallet(s) end with bricks left ({sum(left.values())} bricks)")
+        if self.across_fallback:
+            warnings.append(f"{len(self.across_fallback)} brick(s) picked from a pallet across the wall although the "
+                            "planner's check (rule pallet-across-wall) did not clear their transfers: no free spot "
+                            "for another pallet at their stop (the exact check, arm_collision.transfers_colliding, "
+                            "samples them)")
