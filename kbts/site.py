@@ -121,6 +121,7 @@ from motion.progress import check_cancel, report
 from motion.route import RouteError
 from motion.site_map import Footprint, SiteMap, SiteObject, box_corners, pallet_object  # noqa: F401
 
+ACROSS_FALLBACK_CODES = ("no_pallet_spot", "route_infeasible", "pose_in_collision")  # plans rebuilt without pallet-across-wall's refusals
 COLLISION_REPAIRS = 3  # rounds of moving bricks whose place move collides to another stop
 
 
@@ -164,7 +165,7 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
             # rule pallet-across-wall's refusals add pallets beside the vehicle; where they leave no
             # spot or block a drive, the plan is built as before the rule: the pallets across serve
             # every brick, and the exact check (kbts.transfer_clearance) names the transfers that touch
-            if not ctx.memo.get("across_strict", True) or (isinstance(exc, SiteError) and exc.code != "no_pallet_spot"):
+            if not ctx.memo.get("across_strict", True) or (isinstance(exc, SiteError) and exc.code not in ACROSS_FALLBACK_CODES):
                 raise
             ctx.memo["across_strict"] = False
             ctx.memo.pop("place_pallet", None)

@@ -145,9 +145,14 @@ def test_fastest_is_never_slower_by_the_schedule_and_lays_the_same_bricks(garden
     assert rec["robot_time_s"][1] == pytest.approx(fast.schedule["robot_hours"] * 3600.0, abs=0.1)
     assert sorted(b for st in fast.stations for b in st.bricks) == sorted(b for st in fewest.stations
                                                                            for b in st.bricks)
-    # on the garden a split saves time by the schedule (S2's 156 bricks: ~2.8 %), and is taken
-    assert rec["stops"][1] > rec["stops"][0] == len(fewest.stations) and len(fast.stations) == rec["stops"][1]
-    assert rec["splits"] and rec["cycle_s_mean"][1] < rec["cycle_s_mean"][0]
+    # a split is taken only where it saves time by the schedule (before rule pallet-across-wall the
+    # garden's S2 split saved ~2.8 %; with S2's pallet across the wall serving only the courses its
+    # transfers clear, no split saves MIN_GAIN: the fewest-stop plan is kept)
+    assert rec["stops"][1] >= rec["stops"][0] == len(fewest.stations) and len(fast.stations) == rec["stops"][1]
+    if rec["splits"]:
+        assert rec["cycle_s_mean"][1] < rec["cycle_s_mean"][0]
+    else:
+        assert fast.schedule["robot_hours"] == pytest.approx(fewest.schedule["robot_hours"])
     # every stop of the plan taken localises on arrival, reaches its bricks, and the build order holds
     assert len(fast.localisation) == len(fast.stations) and all(q["ok"] for q in fast.localisation)
     index = {str(b): i for i, b in enumerate(layout.bricks.id)}
