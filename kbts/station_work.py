@@ -156,7 +156,7 @@ def station_mount(robot, st, picks, b, idx, params_of, prober=None):
                                app.body, app.body_gap) is None
 
     def arm_clear(name: str) -> bool:  # and of the arm's place moves from this stop
-        from kbts.arm_collision import _BoxWorld
+        from kbts.arm_probes import _BoxWorld
         from kbts.applicator_body import applicator_geometry
 
         body = _BoxWorld()
