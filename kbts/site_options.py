@@ -43,7 +43,7 @@ class SiteOptions:
     greedy's stations); when it bites, the plan warns (``station_search.time_capped``): the
     result then depends on the machine's speed;
     ``bound_seconds`` [s]: time for the set-cover MILPs of the lower bound (their work budget is
-    :data:`kbts.stations.BOUND_NODES` nodes each, with at least :data:`kbts.stations.BOUND_TIME_CAP`
+    :data:`kbts.station_cover.BOUND_NODES` nodes each, with at least :data:`kbts.station_cover.BOUND_TIME_CAP`
     on the clock, so that a loaded machine gives the same bound).
 
     ``collisions``: the FCL check of every brick's place move against what is built, the

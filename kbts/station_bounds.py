@@ -141,7 +141,8 @@ def lift_cover_bound(layout, reach, time_limit: float = 10.0, restrict=None,
     set cover - (lifts - 1)), each by :func:`kbts.stations.cover_lower_bound` (``time_limit``
     [s] shared among the covers; ``restrict`` as there, on the whole site's brick indices).
     ``covers`` (a list) gets each lift's cover, in lift order (empty with one lift)."""
-    from kbts.stations import cover_lower_bound, item_lifts
+    from kbts.station_cover import cover_lower_bound
+    from kbts.station_lifts import item_lifts
 
     n = len(layout.bricks)
     lift = item_lifts(layout)[:n]
@@ -185,7 +186,7 @@ def cap_cover_bound(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
     (:func:`cap_rows`) by the candidates that can lay each in the world of its support closure
     (:func:`access_restricted` on every cap, up to ``max_rows``; module docstring, **The
     caps**), by :func:`kbts.stations.cover_lower_bound` (``time_limit`` [s] as there)."""
-    from kbts.stations import cover_lower_bound
+    from kbts.station_cover import cover_lower_bound
 
     rows = cap_rows(layout)
     if len(rows) == 0:

@@ -326,7 +326,7 @@ def region_stations(layout, reach, poses, ref, world_at, admissible, best, trace
     return best, trace, tried
 
 
-CAP_BOUND_SECONDS = 5.0  # [s] the caps' cover MILP (its work budget: kbts.stations.BOUND_NODES nodes)
+CAP_BOUND_SECONDS = 5.0  # [s] the caps' cover MILP (its work budget: kbts.station_cover.BOUND_NODES nodes)
 
 
 def _cap_bound(layout, reach, poses, ref, world_at, admissible, info):
