@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from kbts.site_types import SiteError
-from kbts.stations import _support_matrix
+from kbts.stations import _dependent_levels, _support_matrix
 
 
 class _Levels:
@@ -22,20 +22,8 @@ class _Levels:
         self.dep = sup.T.tocsr()
         self.items = sup.shape[0]
         dep = self.dep
-        ndep = np.diff(dep.indptr)
-        level = np.full(self.items, -1, np.int64)
-        left = ndep.copy()
-        sup_c = sup.tocsr()
-        frontier = np.flatnonzero(left == 0)
-        lv = 0
-        while len(frontier):
-            level[frontier] = lv
-            # each frontier item is one dependent fewer left for the items it rests on
-            rows = sup_c[frontier]
-            left -= np.bincount(rows.indices, minlength=len(left))
-            cand = np.unique(rows.indices)
-            frontier = cand[(left[cand] == 0) & (level[cand] < 0)]
-            lv += 1
+        level = _dependent_levels(sup)
+        lv = int(level.max()) + 1 if len(level) else 0
         if (level < 0).any():
             raise SiteError("the build order has a cycle (an item rests on itself through others)",
                             code="unreachable_bricks")
@@ -121,11 +109,7 @@ def _fit_masks(lv: _Levels, masks: np.ndarray, k_stops: int, go_on: bool) -> tup
                 break
             got[bad] = ub[bad]
         outp[a:b] = got
-    out = np.empty(lv.items, np.int64)
-    out[perm] = outp
-    if failed and not go_on:
-        return out, failed[0]
-    return out, np.concatenate(failed) if failed else np.zeros(0, np.int64)
+    return _in_item_order(lv, perm, outp, failed, go_on)
 
 
 class EditedRows:
@@ -183,6 +167,12 @@ def _fit_rows(lv: _Levels, allowed: np.ndarray, go_on: bool) -> tuple[np.ndarray
                 break
             got[~ok] = ub[~ok]
         outp[a:b] = got
+    return _in_item_order(lv, perm, outp, failed, go_on)
+
+
+def _in_item_order(lv, perm, outp, failed: list, go_on: bool):
+    """(stop per item in item order, the items that failed: the first level's alone unless
+    ``go_on``) from a fit's stops ``outp`` in level order (``perm``)."""
     out = np.empty(lv.items, np.int64)
     out[perm] = outp
     if failed and not go_on:

@@ -4,32 +4,22 @@ clear it; such a pallet names the rule; the plan's exact check of the sampled cy
 contact; a spot whose transfer would cross built masonry is refused."""
 from __future__ import annotations
 
-import json
 import math
 from dataclasses import replace
-from pathlib import Path
 
 import numpy as np
 import pytest
 import shapely
 
 from kbts.catalog import Catalog
-from kbts.layout import layout_plan
 from kbts.site import plan_site_work
 from kbts.site_world import wall_footprint
-from kbts.spec import check_plan, parse_plan
 from kbts.transfer_clearance import RULE_ACROSS, _sat_overlap, across_rule, check_transfers, crossing_clear
 from motion.robot import load_robot
+from tests.kbts.test_station_cycles import _garden  # (the garden plan and its layout)
 
 CAT = Catalog.from_seed()
 ROBOT = load_robot()
-GARDEN = Path(__file__).resolve().parents[2] / "data" / "walls" / "garden-wall.json"
-
-
-def _garden():
-    plan = parse_plan(json.loads(GARDEN.read_text()))
-    check_plan(plan, CAT)
-    return plan, layout_plan(plan, CAT)
 
 
 @pytest.fixture(scope="module")
