@@ -94,18 +94,13 @@ def test_a_lintel_keeps_off_the_lintel_in_the_course_it_bears_on(length, width0,
     # narrow for the bearing of lintel 'uk-pc-215x65-900' over 'O0' (100 mm), and the heads are in
     # different courses": the door's lintel, a course higher, ran onto the window's lintel, where
     # a bearing of 100 to 140 mm on the pier fits
-    from test_layout_invariants import check_cuts, check_en_laps_warned, check_no_intrusion, check_no_overlap
-    from test_layout_invariants import check_supported
+    from test_layout_invariants import check_trade
 
     doc = {"units": "mm", "defaults": {"brick": UK, "mortar": "m4", "thickness": 215, "bond": "header"},
            "walls": [{"id": "W", "start": [0, 0], "end": [length, 0], "height": 2177.2, "openings": [
                {"id": "O0", "kind": "door", "offset": 513.8, "width": width0, "sill": 0.0, "head": 1001.2},
                {"id": "O1", "kind": "window", "offset": offset1, "width": width1, "sill": 150.0, "head": 923.9}]}]}
     plan, layout = lay(doc)
-    check_no_overlap(plan, layout)
-    check_no_intrusion(plan, layout)
-    check_supported(plan, layout, warned=True)
-    check_cuts(plan, layout)
-    check_en_laps_warned(plan, layout)
+    check_trade(plan, layout)
     a, b = sorted(layout.lintels, key=lambda lt: lt.s0)
     assert a.course == b.course + 1 and a.s1 + 0.008 <= b.s0 + 1e-9  # a head joint (10 mm, 2 mm tolerance) apart

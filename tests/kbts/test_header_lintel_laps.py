@@ -10,8 +10,7 @@ import numpy as np
 import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from test_layout_invariants import (EN_LAP, check_cuts, check_en_laps_warned, check_no_intrusion,  # noqa: E402
-                                    check_no_overlap, check_supported, lay)
+from test_layout_invariants import (EN_LAP, check_cuts, check_no_overlap, check_trade, lay)  # noqa: E402
 
 from kbts import layout_setout  # noqa: E402
 from kbts.fill import relay  # noqa: E402
@@ -52,11 +51,7 @@ def test_courses_over_the_lintels_and_the_sill_meet_the_en_lap(length, door, win
     plan, layout = lay(doc)
     n, least = _under(layout)
     assert n == 0 and least >= EN_LAP - 1e-6
-    check_no_overlap(plan, layout)
-    check_no_intrusion(plan, layout)
-    check_supported(plan, layout, warned=True)
-    check_cuts(plan, layout)
-    check_en_laps_warned(plan, layout)
+    check_trade(plan, layout)
 
 
 def test_header_wall_laps_better_where_the_set_out_cannot_reach_the_lap(monkeypatch):

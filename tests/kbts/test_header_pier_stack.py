@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from test_layout_invariants import (EN_LAP, check_cuts, check_en_laps_warned, check_no_intrusion,  # noqa: E402
-                                    check_no_overlap, check_supported, lay)
+from test_layout_invariants import (EN_LAP, check_cuts, check_en_laps_warned, check_no_overlap, check_trade,  # noqa: E402
+                                    lay)
 
 from kbts import courses  # noqa: E402
 from kbts.laps import measure_laps  # noqa: E402
@@ -99,8 +99,4 @@ def test_header_3470_lintels_where_the_pier_between_them_can_be_set_out():
     lts = sorted(layout.lintels, key=lambda lt: lt.s0)
     assert lts[1].s1 - lts[1].s0 == pytest.approx(1.200)
     assert lts[1].s0 <= 2.100 - 0.100 + 1e-6 and lts[1].s1 >= 3.000 + 0.100 - 1e-6  # its 100 mm bearings
-    check_no_overlap(plan, layout)
-    check_no_intrusion(plan, layout)
-    check_supported(plan, layout, warned=True)
-    check_cuts(plan, layout)
-    check_en_laps_warned(plan, layout)
+    check_trade(plan, layout)

@@ -17,8 +17,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from test_layout_invariants import (EN_LAP, check_cuts, check_en_laps_warned, check_no_intrusion,  # noqa: E402
-                                    check_no_overlap, check_supported, lay)
+from test_layout_invariants import (EN_LAP, check_cuts, check_en_laps_warned, check_no_overlap, check_supported,  # noqa: E402
+                                    check_trade, lay)
 
 from kbts.laps import measure_laps  # noqa: E402
 
@@ -116,8 +116,4 @@ def test_header_bond_walls_with_openings_obey_the_rules(doc):
     """No overlaps, nothing in an opening, supports, no piece under the minimum cut, and every
     lap under EN 1996-1-1 8.1.4 warned with its figure."""
     plan, layout = lay(doc)
-    check_no_overlap(plan, layout)
-    check_no_intrusion(plan, layout)
-    check_supported(plan, layout, warned=True)
-    check_cuts(plan, layout)
-    check_en_laps_warned(plan, layout)
+    check_trade(plan, layout)

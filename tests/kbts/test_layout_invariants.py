@@ -337,6 +337,17 @@ def check_en_laps_warned(plan, layout) -> None:
             assert said, f"run {r}: lap {rep.lap[rep.run == r].min() * 1e3:.1f} mm without a warning"
 
 
+def check_trade(plan, layout) -> None:
+    """The trade's rules a header-bond or set-out wall keeps (issue 15): no overlaps, nothing in
+    an opening, supports (a short one warned), no piece under the minimum cut, every lap under
+    EN 1996-1-1 8.1.4 warned with its figure."""
+    check_no_overlap(plan, layout)
+    check_no_intrusion(plan, layout)
+    check_supported(plan, layout, warned=True)
+    check_cuts(plan, layout)
+    check_en_laps_warned(plan, layout)
+
+
 def check_all(plan, layout) -> None:
     check_no_overlap(plan, layout)
     check_no_intrusion(plan, layout)

@@ -17,8 +17,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from test_layout_invariants import (EN_LAP, check_cuts, check_en_laps_warned, check_no_intrusion,  # noqa: E402
-                                    check_no_overlap, check_supported, lay)
+from test_layout_invariants import (EN_LAP, check_cuts, check_en_laps_warned, check_no_overlap, check_supported,  # noqa: E402
+                                    check_trade, lay)
 
 from kbts import run_context  # noqa: E402
 from kbts.laps import measure_laps  # noqa: E402
@@ -114,8 +114,4 @@ def test_set_out_never_laps_worse_and_keeps_the_rules(doc):
         rc.REVEAL_BONDS = saved
     plan, layout = lay(doc)
     assert _under_en(layout) <= _under_en(before)
-    check_no_overlap(plan, layout)
-    check_no_intrusion(plan, layout)
-    check_supported(plan, layout, warned=True)
-    check_cuts(plan, layout)
-    check_en_laps_warned(plan, layout)
+    check_trade(plan, layout)
