@@ -139,7 +139,8 @@ def layout_plan(plan, catalog, progress=None, cancel=None, options: LayoutOption
     walls = wall_infos(plan, bricks, junc, ctxs)
     built = {w.id: round(w.built_height, 6) for w in walls}
     quantities = count_quantities(plan, catalog, bricks_t, lint, ctxs)
-    ties, masonry["wall_ties"] = lay_ties(plan, bricks_t, walls, junc.runs, ctxs, masonry_rules, warnings)
+    ties, masonry["wall_ties"] = lay_ties(plan, bricks_t, walls, junc.runs, ctxs, masonry_rules, warnings,
+                                          gauge_info)
     if ties or masonry["wall_ties"]:
         quantities["wall_ties"] = tie_quantities(ties)
     log.info("laid out %d bricks and %d lintels in %d walls", len(bricks_t), len(lint), len(plan.walls))

@@ -265,12 +265,40 @@ def _common_levels(sa: _Side, sb: _Side, tol: float) -> tuple[np.ndarray, np.nda
     return (sa.levels[ok] + sb.levels[j[ok]]) / 2, np.flatnonzero(ok), j[ok]
 
 
-def lay_ties(plan, table, infos, runs, ctxs, rules_of, warnings: list[str]) -> tuple[list[WallTie], list[dict]]:
+def _pitch_note(sa: _Side, sb: _Side, tol: float, n_levels: int, tied_gauge: list[dict] | None) -> str:
+    """The report's note on two leaves of different course pitches: set out to one gauge rod
+    (an entry of ``tied_gauge`` names one leaf's walls in ``walls`` and the other's in
+    ``tied_to``: every m-th joint of the finer at a joint of the coarser), or each on its own
+    rod (ties only where their joints happen to meet within ``tol`` [m])."""
+    pitches = f"{sa.pitch * 1e3:.0f} mm, {sb.pitch * 1e3:.0f} mm"
+    na, nb = {w.id for w in sa.walls}, {w.id for w in sb.walls}
+    for g in tied_gauge or ():
+        fine, coarse = set(g.get("walls", ())), set(g.get("tied_to", ()))
+        if not coarse or not ((fine & na and coarse & nb) or (fine & nb and coarse & na)):
+            continue
+        return (f"the leaves' units differ in course pitch ({pitches}); both are set out to one gauge rod "
+                f"(rule {g['rule']}: {g['courses_per_course']} courses of {', '.join(sorted(fine))} per course of "
+                f"{', '.join(sorted(coarse))}, bed joints {g['bed_joint_min_mm']:g} to {g['bed_joint_max_mm']:g} mm "
+                f"and {g['tied_bed_joint_min_mm']:g} to {g['tied_bed_joint_max_mm']:g} mm), so their bed joints meet "
+                f"at every course of the coarser leaf: ties at {n_levels} levels")
+    n_coarse = min(len(sa.levels), len(sb.levels))
+    if n_levels >= n_coarse:
+        return (f"the leaves' courses differ ({pitches}); each is set out on its own gauge rod and every bed joint "
+                f"of the coarser leaf lies within {tol * 1e3:g} mm of one of the finer's: ties at {n_levels} levels")
+    return (f"the leaves' courses differ ({pitches}), each set out on its own gauge rod (no common rod within the "
+            f"gauge rule): ties only where their bed joints lie within {tol * 1e3:g} mm of each other, {n_levels} of "
+            f"the coarser leaf's {n_coarse} joints")
+
+
+def lay_ties(plan, table, infos, runs, ctxs, rules_of, warnings: list[str],
+             tied_gauge: list[dict] | None = None) -> tuple[list[WallTie], list[dict]]:
     """The ties of every tied wall of ``plan`` (:func:`groups`) on the laid bricks ``table``
     (:class:`kbts.layout_model.BrickTable`, ``infos`` its :class:`~kbts.layout_model.WallInfo`
     per wall, ``runs`` the junction model's runs, ``ctxs`` the runs' contexts with their movement
-    joints); ``rules_of(brick, mortar)`` the :class:`MasonryRules`. Returns the ties and the
-    report per tied wall (``masonry.wall_ties``); warnings where the rules cannot be met."""
+    joints); ``rules_of(brick, mortar)`` the :class:`MasonryRules`; ``tied_gauge`` the layout's
+    gauge reports (``masonry.gauge``), whose entries with ``tied_to`` name the leaves set out
+    to one rod (:func:`kbts.gauge_tied.common_gauge`). Returns the ties and the report per tied
+    wall (``masonry.wall_ties``); warnings where the rules cannot be met."""
     out: list[WallTie] = []
     report: list[dict] = []
     movement = {c.index: c.movement for c in ctxs if getattr(c, "movement", None)}
@@ -383,8 +411,7 @@ def lay_ties(plan, table, infos, runs, ctxs, rules_of, warnings: list[str]) -> t
                  "per_m2": round(len(ties) / area, 3) if area > 0 else None, "horizontal_spacing_m": sh,
                  "vertical_spacing_m": sv, "levels": int(len(levels)), "laid": True, "rule": rule}
         if sb is not None and sa.pitch and sb.pitch and abs(sa.pitch - sb.pitch) > 1e-3:
-            entry["note"] = (f"the leaves' courses differ ({sa.pitch * 1e3:.0f} mm, {sb.pitch * 1e3:.0f} mm): ties only "
-                             f"where their bed joints lie within {tol * 1e3:g} mm of each other, {len(levels)} levels")
+            entry["note"] = _pitch_note(sa, sb, tol, len(levels), tied_gauge)
         what = f"walls {a.id!r} and {plan.walls[far[0]].id!r}" if sb is not None else f"veneer {a.id!r}"
         if not len(levels):
             warnings.append(f"wall ties: no bed joint of {what} lies within {tol * 1e3:g} mm of the other's "

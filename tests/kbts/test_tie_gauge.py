@@ -67,6 +67,19 @@ def test_brick_on_block_leaves_share_one_gauge_up_the_wall(openings):
     assert g["walls"] == ["B"] and g["tied_to"] == ["A"] and g["courses_per_course"] == 3
 
 
+def test_tie_note_says_the_leaves_share_one_rod():
+    """With the common gauge applied the report's note says so (the rod, its courses per course
+    and joints); before it read "the leaves' courses differ ...: ties only where their bed joints
+    lie within 10 mm of each other", as if each leaf kept its own rod."""
+    plan, layout = lay(us_cavity())
+    (g,) = [g for g in layout.masonry["gauge"] if g.get("tied_to")]
+    note = layout.masonry["wall_ties"][0]["note"]
+    assert "one gauge rod" in note and "own gauge rod" not in note and "ties only where" not in note
+    assert "3 courses of B per course of A" in note and "rule masonry-gauge" in note
+    assert f"{g['bed_joint_min_mm']:g}" in note
+    assert f"ties at {layout.masonry['wall_ties'][0]['levels']} levels" in note
+
+
 def test_leaves_of_one_unit_keep_their_rod():
     """Two brick leaves (75 mm courses both): one rod already, nothing reported as tied gauge."""
     doc = {"units": "mm", "defaults": {"brick": "uk-215x102.5x65", "mortar": "m4", "thickness": 102.5},

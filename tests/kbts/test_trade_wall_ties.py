@@ -252,7 +252,8 @@ def test_duplex_cavity_walls_are_tied():
     assert 2.0 <= ties / area <= 4.0
     assert {r["tie_length_mm"] for r in rep} == {200.0}  # 75 and 49 mm cavities
     brick_block = [r for r in rep if "note" in r]
-    assert brick_block and all("courses differ" in r["note"] for r in brick_block)
+    # (set out to one rod by kbts.gauge_tied, or their own rods meeting: the note says which)
+    assert brick_block and all("one gauge rod" in r["note"] or "own gauge rod" in r["note"] for r in brick_block)
 
 
 from hypothesis import HealthCheck, given, settings  # noqa: E402
