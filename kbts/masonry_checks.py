@@ -53,18 +53,28 @@ def check_laps(plan, ctxs, table, lintels, warnings: list[str]) -> dict:
         sel = (rep.run == ctx.index) & (rep.lap < need - 1e-6)
         for i in np.flatnonzero(sel):
             wi = _wall_at(ctx, float(rep.s[i]))
-            w = worst.setdefault(wi, [0, np.inf, 0, 0.0, need, rid])
+            w = worst.setdefault(wi, [0, np.inf, 0, 0.0, need, rid, ctx])
             w[0] += 1
             if rep.lap[i] < w[1]:
                 w[1], w[2], w[3] = float(rep.lap[i]), int(rep.course[i]), float(rep.s[i])
-    for wi, (n, lap, k, s, need, rid) in sorted(worst.items()):
+    for wi, (n, lap, k, s, need, rid, ctx) in sorted(worst.items()):
         warnings.append(
             f"wall {plan.walls[wi].id!r}: {n} perpend(s) lap the course below by less than {need * 1e3:.0f} mm "
-            f"(rule {rid}, EN 1996-1-1 8.1.4); the smallest, {lap * 1e3:.1f} mm, in course {k} at {s:.3f} m along its run")
+            f"(rule {rid}, EN 1996-1-1 8.1.4); the smallest, {lap * 1e3:.1f} mm, in course {k} at {s:.3f} m along its run"
+            + _searched(ctx, k, s))
     needs = [v[0] for v in required.values()]
     return {"min_lap_mm": None if not len(rep) else round(rep.min * 1e3, 1),
             "lap_required_mm": round(max(needs) * 1e3, 1) if needs else None,
             "lap_rule": sorted({v[1] for v in required.values()})}
+
+
+def _searched(ctx, k: int, s: float) -> str:
+    """What the last search for the lap (:mod:`kbts.layout_lap_search`) tried for the perpend
+    of course k at s [m], for the lap warning: the geometry allows no better within it."""
+    for t in getattr(ctx, "lap_search", ()) or ():
+        if t.course == k and abs(t.s - s) < 2e-3:
+            return f"; the geometry allows no better within the search: {t.describe()}"
+    return ""
 
 
 def built_openings(plan, ctxs, warnings: list[str]) -> list[dict]:

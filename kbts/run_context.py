@@ -68,6 +68,7 @@ class RunCtx:
     head_range: tuple = (0.0, math.inf)  # head joints may take: the mortar's range within the wall's tolerance [m]
     bands: bool = False  # English bond one and a half bricks thick: two bands per course (kbts.bond_bands)
     reveals: dict = field(default_factory=dict)  # course -> positions of openings' reveals in it [m]
+    lap_search: list = field(default_factory=list)  # kbts.layout_lap_search.Tried: perpends the last search left short
     zones: dict | None = None  # (course, band or None) -> grid anchored piecewise from the reveals [(x_from, anchor)] (set_out_from_reveals)
 
     def grid_zones(self, k: int, leaf: int | None = None) -> list:

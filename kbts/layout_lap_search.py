@@ -1,0 +1,534 @@
+"""A last search for EN 1996-1-1 8.1.4 laps a laid run still misses (issue 15 item 6).
+
+After a run is laid (:func:`kbts.layout_setout.lay_run`, its stop ends' bat pairs included)
+some perpends may still lap the course below by less than max(0.4 x unit height, 40 mm): the
+fill lays courses bottom up against the course below with a windowed repair, and a face
+fixed above (a reveal, a lintel's end) can leave the courses under it no place. Here the
+courses that can move such a perpend are re-laid whole, a segment (between fixed faces: run
+ends, reveals, lintel ends, junction gaps) at a time, by :func:`kbts.fill.relay`: the fewest
+cuts among the splits into the fewest pieces that fill it and :data:`kbts.fill.RELAY_SPARE`
+more, pieces of the course's own element (headers, closers and, at a header-bond stop end, a
+pair of bats up to three-quarter length; or stretchers and bats) within the bond's bounds
+(never under the minimum cut), every new joint at least the lap from the perpends (joints,
+and faces of reveals, stop ends and lintel ends) of the courses next to it. Per perpend
+(course k at s, the nearest perpend of course k - 1 at s'), in turn (:func:`_greedy`):
+
+1. course k's segment holding s, against the courses k - 1 and k + 1 as laid;
+2. course k - 1's segment holding s', against the courses k - 2 and k as laid;
+3. course k - 2 with joints at course k's fixed perpends (alternate courses lined up), then
+   course k - 1 between them;
+4. the pier holding s (or s'): every arrangement of all its courses at once
+   (:mod:`kbts.layout_pier_search`), against the courses under and over it as laid.
+
+Where perpends are still short, the whole run is re-laid course by course from the bottom up,
+and then from the top down (:func:`_whole_run`: each course against the one just re-laid and
+the fixed perpends of the next, its joints at the fixed perpends an even number of courses
+away, clear of those an odd number away, piers by :mod:`kbts.layout_pier_search`), and the
+per-perpend search runs again. Each re-lay is kept only where the run laps better
+(:func:`_better`: fewer perpends under the lap and no smaller least lap), so no lap elsewhere
+is traded for it, at the cost of cuts. Perpends still short are returned with what was tried
+(:class:`Tried`): the layout's lap warning says the geometry allows no better within this
+search and names it (within it, not a proof over every arrangement of the run: for a pier the
+search is every arrangement of its courses between the courses under and over it). Courses of
+two elements (Flemish bond) or two bands (one and a half bricks thick) are not re-laid (a
+split by length alone would break the bond's alternation). Positions along the run [m]
+(:mod:`kbts.run_context`).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from types import SimpleNamespace
+
+import numpy as np
+
+from kbts import bond as bondmod
+from kbts import stop_ends
+from kbts.courses import stop_end_flags, wall_at
+from kbts import layout_pier_search as pier_search
+from kbts.fill import RELAY_SPARE, relay
+from kbts.laps import _perpends, _units, measure_laps
+from kbts.layout_lintel_ends import course_rules
+from kbts.layout_tables import bricks_table, placed_lintels
+from kbts.run_context import EPS, RunCtx
+
+TOL_LAP = 1e-6  # [m]
+MAX_TRIES = 60  # re-lays tried per run (each re-measures the run): the search stays bounded [count]
+SLACK = 3e-3  # an inner piece this much over 2 x lap - j (kbts.layout_header.SLACK) [m]
+BAT_STEP = 2e-3  # lengths of a pair of bats tried at a stop end, this far apart [m]
+FACES = "faces"  # a course of which only the faces count (it is re-laid after) [marker]
+NEAR = 1e-3  # a perpend this close to a segment's end belongs to it [m]
+
+
+@dataclass(frozen=True)
+class Tried:
+    """A perpend the search could not bring to the lap: its course, place along the run [m],
+    its lap [m], the re-lays tried (per segment: course, start and end [m], piece counts,
+    piece bounds [m]; per pier: ``("pier", first and last course, start, end, arrangements
+    per course, piece bounds)``) and whether the whole run was re-laid too (both ways)."""
+
+    course: int
+    s: float
+    lap: float
+    tried: tuple
+    whole: bool = False
+
+    def describe(self) -> str:
+        """The arrangements searched, for the layout's lap warning."""
+        parts = []
+        for r in self.tried:
+            if r[0] == "pier":
+                _, k0, k1, a, b, n, pmin, pmax = r
+                parts.append(f"every one of the {n} arrangements per course (pieces of {pmin * 1e3:.0f} to "
+                             f"{pmax * 1e3:.0f} mm, joints on a {pier_search.RES * 1e3:.0f} mm lattice) of the pier "
+                             f"from {a:.3f} to {b:.3f} m, courses {k0} to {k1}")
+            else:
+                c, a, b, n0, n1, pmin, pmax = r[:7]
+                parts.append(f"course {c} from {a:.3f} to {b:.3f} m re-laid whole in {n0} to {n1} pieces of "
+                             f"{pmin * 1e3:.0f} to {pmax * 1e3:.0f} mm")
+        if self.whole:
+            parts.append("the whole run re-laid course by course from the bottom up and from the top down, "
+                         "set out to its reveals and lintel ends")
+        if not parts:
+            return "no course next to it can be re-laid (a lintel, or a course of two elements or two bands)"
+        return "; ".join(parts) + ": none laps the courses next to it by the minimum"
+
+
+def _rows(plan, ctx: RunCtx, placements, junc) -> tuple[np.ndarray, object, list]:
+    cols = bricks_table(plan, [ctx], junc)
+    t = SimpleNamespace(**{k: np.asarray(cols[k]) for k in ("run", "course", "s0", "s1", "o0", "o1")},
+                        header=np.asarray(cols["header"], bool))
+    return t, placed_lintels(plan, [ctx], placements)
+
+
+def _measure(plan, ctx: RunCtx, placements, junc, need: float):
+    t, lint = _rows(plan, ctx, placements, junc)
+    if not len(t.s0):
+        return None, (0, 0.0, np.inf)
+    skip = [(ctx.index, mj.s0, mj.s1) for mj in ctx.movement]
+    rep = measure_laps(t, lint, ctx.j, skip)
+    low = rep.lap < need - TOL_LAP
+    return rep, (int(low.sum()), float(np.sum(need - rep.lap[low])), float(rep.lap.min()) if len(rep.lap) else np.inf)
+
+
+def _better(new: tuple, old: tuple) -> bool:
+    """Whether score ``new`` (perpends under the lap, their sum short of it, the smallest lap)
+    beats ``old``: fewer under it and the smallest lap no smaller, or as many short by less."""
+    return (new[0] < old[0] and new[2] >= min(old[2], new[2]) and new[2] >= old[2] - TOL_LAP) or \
+        (new[0] == old[0] and new[1] < old[1] - TOL_LAP and new[2] >= old[2] - TOL_LAP)
+
+
+def _course_perpends(u: np.ndarray, k: int, o0: float, o1: float, jg: float, faces_only: bool = False) -> np.ndarray:
+    """Joint centres and faces (only the faces where ``faces_only``) of course k's units whose
+    band across the wall overlaps [o0, o1] [m]."""
+    sel = (u[:, 1] == k) & (u[:, 4] < o1 - 1e-3) & (u[:, 5] > o0 + 1e-3)
+    c = u[sel]
+    if not len(c):
+        return np.empty(0)
+    out = []
+    for band in np.unique(np.round((c[:, 4] + c[:, 5]) / 2 / 1e-3)):
+        row = c[np.abs((c[:, 4] + c[:, 5]) / 2 / 1e-3 - band) < 0.5 + 1e-9]
+        row = row[np.argsort(row[:, 2])]
+        x, y = _perpends(row[:, 2], row[:, 3], jg)
+        out += [y] if faces_only else [x, y]
+    return np.concatenate(out)
+
+
+def _fixed_perpends(ctx: RunCtx, u: np.ndarray, k: int, o0: float, o1: float, jg: float) -> np.ndarray:
+    """The perpends of course k (band [o0, o1]) that no re-lay of its segments moves: at the
+    segments' ends (faces of reveals and stop ends, joints with lintels) [m]."""
+    p = _course_perpends(u, k, o0, o1, jg)
+    ends = [x for c in (ctx.pieces[k - 1][0] if 1 <= k <= len(ctx.pieces) else ())
+            for x in (float(c[0][0]), float(c[1][-1]))]
+    if not ends or not len(p):
+        return p[:0]
+    e = np.asarray(ends)
+    return p[np.min(np.abs(p[:, None] - e[None, :]), axis=1) <= ctx.j + NEAR]
+
+
+def _segment(ctx: RunCtx, k: int, s: float):
+    """(index in course k's pieces, entry) of the segments of course k holding s."""
+    if not 1 <= k <= len(ctx.pieces):
+        return []
+    return [(i, c) for i, c in enumerate(ctx.pieces[k - 1][0]) if c[0][0] - NEAR <= s <= c[1][-1] + NEAR]
+
+
+def _relay_segment(plan, ctx: RunCtx, placements, junc, k: int, i: int, lap: float,
+                   free: tuple = (None, None), inner_lappable: bool = False, align: int | None = None,
+                   step: int = 2):
+    """Course k's segment i re-laid whole against the perpends of courses k - 1 and k + 1,
+    not those inside ``free`` (per course below and above: a span re-laid after it, or None;
+    ``FACES``: only its faces, the whole course re-laid after it) [m];
+    ``align``: a course whose faces inside the segment get a joint of course k each (the bond's
+    alternate courses lined up: the course between then has room on both sides of a face);
+    ``inner_lappable``: inner pieces long enough for the course above to lap both their joints
+    (2 x lap - j and a slack, :func:`kbts.layout_header._piece_mins`). Returns ((st, en, el),
+    the tried record) or (None, the record); the record None where the segment cannot be re-laid."""
+    st, en, el, leaf = ctx.pieces[k - 1][0][i]
+    pat, j, bounds, _, std = course_rules(ctx, k, leaf)
+    if not pat.single or len(st) < 1 or not pat.staggered:
+        return None, None
+    a, b = float(st[0]), float(en[-1])
+    pend, pmax = bounds[0]
+    pin = min(pmax, max(pend, 2 * lap - j + SLACK)) if inner_lappable else pend
+    t, lint = _rows(plan, ctx, placements, junc)
+    u = _units(t, lint)
+    mine = (u[:, 1] == k) & (u[:, 2] >= a - EPS) & (u[:, 3] <= b + EPS)
+    if not np.any(mine):
+        return None, None
+    o0, o1 = float(u[mine, 4].min()), float(u[mine, 5].max())
+    jg = 3 * ctx.j
+    near = []
+    for kk, span in zip((k - 1, k + 1), free):
+        if span is FACES:
+            p = _fixed_perpends(ctx, u, kk, o0, o1, jg)
+        else:
+            p = _course_perpends(u, kk, o0, o1, jg)
+        if span is not None and span is not FACES:
+            p = p[(p <= span[0] + NEAR) | (p >= span[1] - NEAR)]
+        near.append(p)
+    f = np.concatenate(near)
+    f = np.unique(np.round(f[(f > a + NEAR) & (f < b - NEAR)], 9))
+    n0 = max(1, int(np.ceil((b - a + j) / (pmax + j) - 1e-9)))
+    rec = (k, a, b, n0, n0 + RELAY_SPARE, pin, pmax)
+    force = []
+    if align is not None:
+        # the fixed perpends inside the segment of the courses align, align + step, ... (the
+        # nearer course's first, none over a pier of a course between: the pier takes them,
+        # kbts.layout_pier_search): an even number of courses away, a joint of course k at each
+        # (alternate courses lined up); an odd number, none near it (the course between lines up)
+        clear: list[float] = []
+        seen: list[float] = []
+        shadow: list[tuple[float, float]] = []  # piers on the way: they take what is over them
+        widest = 2 * bondmod.fraction_length(0.75, ctx.l, ctx.j_nominal) + pmax + 2 * j
+        for ka in range(k + step, len(ctx.pieces) + 1 if step > 0 else 0, step):
+            if (ka - align) * step >= 0:
+                fc = _fixed_perpends(ctx, u, ka, o0, o1, jg)
+                for x in fc[(fc > a + NEAR) & (fc < b - NEAR)]:
+                    if any(lo + NEAR < x < hi - NEAR for lo, hi in shadow) or any(abs(x - y) < lap for y in seen):
+                        continue
+                    seen.append(float(x))
+                    (clear if (ka - k) % 2 else force).append(float(x))
+            shadow += [(float(c[0][0]), float(c[1][-1])) for c in ctx.pieces[ka - 1][0]
+                       if c[1][-1] - c[0][0] <= widest and (c[0][0] > a + NEAR or c[1][-1] < b - NEAR)]
+        if clear:
+            f = np.unique(np.concatenate((f, np.round(clear, 9))))
+        # (not where the courses next to it have a perpend: a face of the course over it at the same reveal)
+        force = sorted(x for x in force if a + pend + j - EPS < x < b - pend - j + EPS
+                       and not (len(f) and np.min(np.abs(f - x)) < lap - 1e-9))
+        if not force and not clear:
+            return None, None
+        rec = rec + (("at", tuple(force), "clear of", tuple(clear)),)
+    got = None
+    for ba, bb in _bat_options(ctx, k, i, pat, a, b, j, f, lap):
+        got = _relay_with_bats(a, b, ba, bb, pin, pend, pmax, j, f, lap, std, force)
+        if got is not None:
+            break
+    if got is None:
+        return None, rec
+    return (got[0], got[1], np.zeros(len(got[0]), dtype=np.int64)), rec
+
+
+def _bat_options(ctx: RunCtx, k: int, i: int, pat, a: float, b: float, j: float, forb: np.ndarray, lap: float):
+    """Per end of course k's segment [a, b], the lengths of a pair of bats laid there [m]
+    (0: none), in the order tried: none first, then a few whose joint clears ``forb`` by
+    ``lap`` (the shortest, the middle and the longest such, up to a three-quarter bat). Only at
+    the stop ends of a header-bond course (:func:`kbts.stop_ends.bat_ends`: a pair of bats
+    side by side is a unit of the stop end, longer than a header)."""
+    none = [(0.0, 0.0)]
+    if ctx.bands or not stop_ends.applies(ctx.bond, ctx.bands, pat):
+        return none
+    seg = next((sg for sg in ctx.courses[k - 1] if abs(sg[0] - a) < 1e-6 and abs(sg[1] - b) < 1e-6), None)
+    if seg is None or seg[1] - seg[0] < ctx.l - EPS:
+        return none
+    stops = stop_end_flags(ctx, k, *seg[:4])
+    bat = bondmod.fraction_length(0.75, ctx.l, ctx.j_nominal)
+    lens = np.arange(ctx.w + BAT_STEP, bat + 1e-9, BAT_STEP)
+    per_end = []
+    for e, at in enumerate((a, b)):
+        opts = [0.0]
+        if stops[e] and len(lens):
+            y = at + lens + j / 2 if e == 0 else at - lens - j / 2
+            ok = lens[np.all(np.abs(y[:, None] - forb[None, :]) >= lap - 1e-9, axis=1)] if len(forb) else lens
+            if len(ok):
+                opts += sorted({float(ok[0]), float(ok[len(ok) // 2]), float(ok[-1])})
+        per_end.append(opts)
+    return [(x, y) for x in per_end[0] for y in per_end[1]]
+
+
+def _relay_with_bats(a: float, b: float, ba: float, bb: float, pin: float, pend: float, pmax: float, j: float,
+                     forb: np.ndarray, lap: float, std: np.ndarray, force=()):
+    """:func:`kbts.fill.relay` of [a, b] with a pair of bats ``ba`` long at its start and ``bb``
+    at its end (0: none) and a joint at each ``force`` position [m]: the rest re-laid between
+    them. (starts, ends) or None."""
+    a2 = a + ba + j if ba else a
+    b2 = b - bb - j if bb else b
+    cuts = [a2] + [x for y in force for x in (y - j / 2, y + j / 2)] + [b2]
+    parts_st, parts_en = [], []
+    n = len(cuts) // 2
+    for m in range(n):
+        x0, x1 = cuts[2 * m], cuts[2 * m + 1]
+        # a piece next to a pair of bats or a forced joint is an inner piece of the course
+        e0 = pend if (m == 0 and not ba) else pin
+        e1 = pend if (m == n - 1 and not bb) else pin
+        if x1 - x0 < min(e0, e1) - EPS:
+            return None
+        got = relay(x0, x1, pin, (e0, e1), pmax, j, forb, lap, std)
+        if got is None:
+            return None
+        parts_st.append(got[0])
+        parts_en.append(got[1])
+    st, en = np.concatenate(parts_st), np.concatenate(parts_en)
+    if ba:
+        st, en = np.concatenate(([a], st)), np.concatenate(([a + ba], en))
+    if bb:
+        st, en = np.concatenate((st, [b - bb])), np.concatenate((en, [b]))
+    return st, en
+
+
+def _pier_courses(ctx: RunCtx, k: int, i: int) -> list[tuple[int, int]]:
+    """(course, segment index) of the pier holding course k's segment i: the courses down and
+    up from k whose segment spans the same [a, b], bottom up."""
+    seg = ctx.pieces[k - 1][0][i]
+    a, b = float(seg[0][0]), float(seg[1][-1])
+
+    def same(kk):
+        if not 1 <= kk <= len(ctx.pieces):
+            return None
+        return next((n for n, c in enumerate(ctx.pieces[kk - 1][0])
+                     if abs(c[0][0] - a) < NEAR and abs(c[1][-1] - b) < NEAR and c[3] == seg[3]), None)
+    lo, hi = k, k
+    while same(lo - 1) is not None:
+        lo -= 1
+    while same(hi + 1) is not None:
+        hi += 1
+    return [(kk, same(kk)) for kk in range(lo, hi + 1)]
+
+
+def _pier(plan, ctx: RunCtx, placements, junc, k: int, i: int, lap: float, free: tuple = (None, None)):
+    """The pier holding course k's segment i (:func:`_pier_courses`) laid by
+    :func:`kbts.layout_pier_search.solve` against the perpends of the courses under and over it
+    (``free``: per side, :data:`FACES` for its fixed perpends only, or None for all). Returns
+    (steps [(course, segment index, pieces)] or None, the tried record) or (None, None) where the
+    pier is not one :mod:`kbts.layout_pier_search` enumerates."""
+    stack = _pier_courses(ctx, k, i)
+    k0, i0 = stack[0]
+    st, en, el, leaf = ctx.pieces[k0 - 1][0][i0]
+    pat, j, bounds, _, std = course_rules(ctx, k0, leaf)
+    if ctx.bands or not pat.single or not pat.staggered or len(stack) < 2:
+        return None, None
+    a, b = float(st[0]), float(en[-1])
+    pend, pmax = bounds[0]
+    end_max = (pmax, pmax)
+    stds = list(std)
+    if stop_ends.applies(ctx.bond, ctx.bands, pat):
+        seg = next((sg for sg in ctx.courses[k0 - 1] if abs(sg[0] - a) < 1e-6 and abs(sg[1] - b) < 1e-6), None)
+        if seg is not None:
+            bat = bondmod.fraction_length(0.75, ctx.l, ctx.j_nominal)
+            stops = stop_end_flags(ctx, k0, *seg[:4])
+            end_max = tuple(bat if stops[e] else pmax for e in (0, 1))
+            stds.append(bat)
+    if not pier_search.fits(b, a, pend, pmax, j, end_max):
+        return None, None
+    t, lint = _rows(plan, ctx, placements, junc)
+    u = _units(t, lint)
+    mine = (u[:, 1] == k0) & (u[:, 2] >= a - EPS) & (u[:, 3] <= b + EPS)
+    o0, o1 = float(u[mine, 4].min()), float(u[mine, 5].max())
+    jg = 3 * ctx.j
+    k1 = stack[-1][0]
+    sides = []
+    for kk, mode in ((k0 - 1, free[0]), (k1 + 1, free[1])):
+        sides.append(_fixed_perpends(ctx, u, kk, o0, o1, jg) if mode is FACES else _course_perpends(u, kk, o0, o1, jg))
+    pier = pier_search.arrangements(a, b, pend, pmax, j, end_max, np.asarray(stds))
+    rec = ("pier", k0, k1, a, b, len(pier), pend, max(end_max))
+    got = pier_search.solve(pier, len(stack), sides[0], sides[1], lap)
+    if got is None:
+        return None, rec
+    steps = []
+    for (kk, ii), n in zip(stack, got):
+        ps, pe = pier.split(n)
+        steps.append((kk, ii, (ps, pe, np.zeros(len(ps), dtype=np.int64))))
+    return steps, rec
+
+
+def _whole_run(plan, ctx: RunCtx, placements, junc, need: float, score, down: bool = False) -> tuple | None:
+    """Every segment of every course of the run re-laid from the bottom up (from the top down
+    where ``down``), each against the new course under (over) it and only the fixed perpends of
+    the course over (under) it, re-laid next (:func:`_fixed_perpends`: faces, joints with
+    lintels), its joints at the fixed perpends of the courses two, four, ... up (down) where
+    they have any inside (the bond set out from the reveals and lintel ends; without that
+    where it cannot, as laid where no split can), the last course against the courses next to
+    it as laid. Kept (in place) where the run then laps better (:func:`_better`): returns the
+    new (report, score) then, else None (the run as it was)."""
+    n = len(ctx.pieces)
+    undo = []
+    done: set[tuple[int, int]] = set()
+    for k in (range(n, 0, -1) if down else range(1, n + 1)):
+        last = k == (1 if down else n)
+        nxt = k - 2 if down else k + 2
+        free = (None, None) if last else ((FACES, None) if down else (None, FACES))
+        for i in range(len(ctx.pieces[k - 1][0])):
+            if (k, i) in done:
+                continue
+            # a pier: all its courses at once, against the new course on one side and the fixed
+            # perpends on the other
+            steps, _ = _pier(plan, ctx, placements, junc, k, i, need, (FACES, None) if down else (None, FACES))
+            if steps:
+                for kk, ii, pieces in steps:
+                    undo.append((kk, ii, _put(ctx, kk, ii, pieces)))
+                    done.add((kk, ii))
+                continue
+            for align, inner in ((None if last else nxt, not last), (None, not last), (None, False)):
+                if align is not None and not 1 <= align <= n:
+                    continue
+                got, _ = _relay_segment(plan, ctx, placements, junc, k, i, need, free, inner, align, -1 if down else 1)
+                if got is not None:
+                    undo.append((k, i, _put(ctx, k, i, got)))
+                    break
+    rep2, score2 = _measure(plan, ctx, placements, junc, need)
+    if undo and _better(score2, score):
+        return rep2, score2
+    for k, i, old in reversed(undo):
+        ctx.pieces[k - 1][0][i] = old
+    return None
+
+
+def _put(ctx: RunCtx, k: int, i: int, pieces) -> tuple:
+    """Course k's segment i laid as ``pieces`` (st, en, el), with a header-bond stop end's
+    two end pieces as a pair of bats where they make one (:func:`kbts.courses.lay_bats`, as
+    the run was laid); returns the pieces it replaced."""
+    old = ctx.pieces[k - 1][0][i]
+    st, en, el = pieces
+    pat = ctx.pieces[k - 1][1]
+    if not ctx.bands and stop_ends.applies(ctx.bond, ctx.bands, pat):
+        seg = next((sg for sg in ctx.courses[k - 1] if abs(sg[0] - st[0]) < 1e-6 and abs(sg[1] - en[-1]) < 1e-6), None)
+        if seg is not None and seg[1] - seg[0] >= ctx.l - EPS:
+            bat = bondmod.fraction_length(0.75, ctx.l, ctx.j_nominal)
+            st, en, el = stop_ends.bat_ends(st, en, el, stop_end_flags(ctx, k, *seg[:4]), bat, ctx.w)
+    ctx.pieces[k - 1][0][i] = (st, en, el, old[3])
+    return old
+
+
+def _greedy(plan, ctx: RunCtx, placements, junc, need: float, rep, score, failed: dict, relaid: set):
+    """Per perpend under the lap, the re-lays of the module docstring in turn, the first that
+    laps better kept (in place); ``failed`` gets the perpends none helps, with what was tried,
+    ``relaid`` the courses changed. Returns the run's (report, score)."""
+    tries = 0
+    while score[0] and tries < MAX_TRIES:
+        low = np.flatnonzero(rep.lap < need - TOL_LAP)
+        todo = [p for p in low if (int(rep.course[p]), round(float(rep.s[p]), 4)) not in failed]
+        if not todo:
+            break
+        p = todo[0]
+        k, s, lap0 = int(rep.course[p]), float(rep.s[p]), float(rep.lap[p])
+        t, lint = _rows(plan, ctx, placements, junc)
+        u = _units(t, lint)
+        below = _course_perpends(u, k - 1, -np.inf, np.inf, 3 * ctx.j)
+        s_b = float(below[np.argmin(np.abs(below - s))]) if len(below) else s
+        recs: list = []
+        kept = False
+        # each plan: its steps (course, a place in it, free, inner lappable, align), or "pier"
+        plans = [[(k, s, (None, None), False, None)], [(k - 1, s_b, (None, None), False, None)],
+                 # the course under the one below lined up with course k's faces, then the one below
+                 [(k - 2, s_b, (None, FACES), False, k), (k - 1, s_b, (None, None), False, None)],
+                 ("pier", k, s), ("pier", k - 1, s_b)]
+        for steps in plans:
+            if tries >= MAX_TRIES:
+                break
+            undo = []
+            ok = True
+            if steps[0] == "pier":
+                segs = _segment(ctx, steps[1], steps[2])
+                got, rec = _pier(plan, ctx, placements, junc, steps[1], segs[0][0], need) if segs else (None, None)
+                tries += 1
+                if rec is not None and rec not in recs:
+                    recs.append(rec)
+                for kk, ii, pieces in got or []:
+                    undo.append((kk, ii, _put(ctx, kk, ii, pieces)))
+                ok = bool(got)
+            else:
+                for kk, ss, free, inner, align in steps:
+                    segs = _segment(ctx, kk, ss)
+                    done = False
+                    for i, _ in segs:
+                        got, rec = _relay_segment(plan, ctx, placements, junc, kk, i, need, free, inner, align, 1)
+                        tries += 1
+                        if rec is not None and rec not in recs:
+                            recs.append(rec)
+                        if got is not None:
+                            undo.append((kk, i, _put(ctx, kk, i, got)))
+                            done = True
+                            break
+                    if not done:
+                        ok = False
+                        break
+            if ok and undo:
+                rep2, score2 = _measure(plan, ctx, placements, junc, need)
+                if _better(score2, score):
+                    rep, score, kept = rep2, score2, True
+                    relaid.update(kk for kk, _, _ in undo)
+                    break
+            for kk, i, old in reversed(undo):
+                ctx.pieces[kk - 1][0][i] = old
+        if not kept:
+            failed[(k, round(s, 4))] = Tried(k, s, lap0, tuple(recs))
+    return rep, score
+
+
+def search_laps(plan, ctx: RunCtx, placements, junc) -> tuple[list[Tried], set[int]]:
+    """Re-lay course segments of the laid run ``ctx`` (in place) where that brings perpends
+    to the EN 1996-1-1 lap (module docstring). Returns what was tried for each perpend still
+    short, and the courses re-laid."""
+    if not ctx.pieces or not ctx.pattern(1).staggered:
+        return [], set()
+    need = ctx.lap_min if ctx.lap_min > 0 else max(0.4 * ctx.h, 0.040)
+    rep, score = _measure(plan, ctx, placements, junc, need)
+    if rep is None or score[0] == 0:
+        return [], set()
+    failed: dict[tuple, Tried] = {}
+    relaid: set[int] = set()
+    rep, score = _greedy(plan, ctx, placements, junc, need, rep, score, failed, relaid)
+    whole = False
+    if score[0]:
+        for down in (False, True):
+            got = _whole_run(plan, ctx, placements, junc, need, score, down)
+            whole = True
+            if got is not None:
+                rep, score = got
+                relaid.update(range(1, len(ctx.pieces) + 1))
+        if relaid and score[0]:
+            failed = {}
+            rep, score = _greedy(plan, ctx, placements, junc, need, rep, score, failed, relaid)
+    out = []
+    for p in np.flatnonzero(rep.lap < need - TOL_LAP):
+        key = (int(rep.course[p]), round(float(rep.s[p]), 4))
+        t = failed.get(key, Tried(key[0], key[1], float(rep.lap[p]), ()))
+        out.append(Tried(t.course, t.s, float(rep.lap[p]), t.tried, whole))
+    return out, relaid
+
+
+def stale_notes(plan, ctx: RunCtx, relaid: set[int], warns: list[str], junc, placements,
+                quarter: float) -> list[str]:
+    """``warns`` (the run's fill warnings) without the fill's per-course notes on the courses
+    the search re-laid (their pieces are no longer laid), and one note per wall of the run on
+    the perpends of those courses now less than a quarter brick (``quarter`` [m]) from the
+    course below (the EN lap kept, or the lap warning names them)."""
+    walls = {plan.walls[rw.index].id for rw in ctx.run.walls}
+    keys = tuple(f"wall {w!r} course {k}: " for w in walls for k in relaid)
+    out = [m for m in warns if not (m.startswith(keys) and ("perpends less than a quarter brick apart" in m
+                                                             or "bond rule not met" in m))]
+    rep, _ = _measure(plan, ctx, placements, junc, quarter)
+    if rep is None:
+        return out
+    short: dict[str, int] = {}
+    for k, s_, lap in zip(rep.course, rep.s, rep.lap):
+        if int(k) in relaid and lap < quarter - TOL_LAP:
+            w = wall_at(plan, ctx, float(s_))
+            short[w] = short.get(w, 0) + 1
+    ks = sorted(relaid)
+    for w, n in sorted(short.items()):
+        out.append(f"wall {w!r}: courses {ks[0]} to {ks[-1]} re-laid for the EN 1996-1-1 lap (kbts.layout_lap_search): "
+                   f"{n} perpends less than a quarter brick apart (kept the minimum cut and the EN 1996-1-1 lap)")
+    return out
+
+
+__all__ = ["Tried", "search_laps", "stale_notes"]

@@ -1,0 +1,104 @@
+"""Issue 15 item 6: laps under EN 1996-1-1 8.1.4 (max(0.4 x unit height, 40 mm)) the laid
+courses still left are searched for (kbts.layout_lap_search, kbts.layout_pier_search): laid to
+the lap where an arrangement is found, or warned with the figure and the arrangements tried."""
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from test_layout_invariants import EN_LAP, check_trade, lay  # noqa: E402
+
+from kbts import layout as layout_mod  # noqa: E402
+from kbts import layout_pier_search as ps  # noqa: E402
+from kbts.laps import measure_laps  # noqa: E402
+
+UK = "uk-215x102.5x65"
+
+
+def _doc(walls, bond="header", thickness=215):
+    return {"units": "mm", "defaults": {"brick": UK, "mortar": "m4", "bond": bond, "thickness": thickness,
+                                        "bed_joint": 10, "head_joint": 10, "head_joint_tolerance": 2}, "walls": walls}
+
+
+HEADER_2444 = _doc([{"id": "W", "start": [0, 0], "end": [2444, 0], "height": 1300,
+                     "openings": [{"id": "N1", "offset": 250, "width": 500, "sill": 450, "head": 1050}]}])
+HEADER_TEE = {"units": "mm", "defaults": {"brick": UK, "mortar": "m4", "bond": "header", "thickness": 215},
+              "walls": [{"id": "A", "start": [0, 0], "end": [3000, 0], "height": 900},
+                        {"id": "S", "start": [1500, 0], "end": [1500, 1500], "height": 900}]}
+BRICK_15 = _doc([{"id": "W", "start": [0, 0], "end": [3000, 0], "height": 1200,
+                  "openings": [{"id": "D1", "kind": "door", "offset": 1050, "width": 900, "head": 975}]}],
+                bond="english", thickness=327.5)
+
+
+def _under(layout) -> tuple[int, float]:
+    rep = measure_laps(layout.bricks, layout.lintels, 0.010)
+    return int(np.sum(rep.lap < EN_LAP - 1e-6)), rep.min
+
+
+def _without_search(doc, monkeypatch):
+    with monkeypatch.context() as m:
+        m.setattr(layout_mod, "search_laps", lambda *a: ([], set()))
+        return lay(doc)
+
+
+@pytest.mark.parametrize("doc,before", [(HEADER_2444, 3), (HEADER_TEE, 4)], ids=["header-2444", "header-tee"])
+def test_the_search_lays_the_last_perpends_to_the_en_lap(doc, before, monkeypatch):
+    """Header bond 2444 mm with a 500 mm window 250 mm from its end: the pier's reveal over the
+    sill course's joint (24.2 mm) and the far reveal (29.8 mm) had no place once the courses
+    under them were laid; the tee's courses beside the stem 37.5 mm. Re-laid (the 250 mm pier by
+    every arrangement of its eight courses, the rest of the run set out course by course to its
+    reveals and lintel ends), every perpend laps by 40 mm, no piece under the minimum cut."""
+    _, old = _without_search(doc, monkeypatch)
+    assert _under(old)[0] == before
+    plan, layout = lay(doc)
+    n, least = _under(layout)
+    assert n == 0 and least >= EN_LAP - 1e-6
+    assert not [w for w in layout.warnings if "lap the course below" in w]
+    check_trade(plan, layout)
+
+
+def test_the_lap_warning_names_what_was_searched(monkeypatch):
+    """Where no arrangement is found (a one-and-a-half-brick English wall: its two-band courses
+    are not re-laid, and the door's reveals), the warning keeps the figure and says what the
+    search tried; before, only the figure."""
+    _, old = _without_search(BRICK_15, monkeypatch)
+    (w_old,) = [w for w in old.warnings if "lap the course below" in w]
+    assert "search" not in w_old
+    plan, layout = lay(BRICK_15)
+    (w,) = [w for w in layout.warnings if "lap the course below" in w]
+    assert " mm, in course " in w and "the geometry allows no better within the search" in w
+    assert "re-laid whole" in w and "from the bottom up and from the top down" in w
+    check_trade(plan, layout)
+
+
+def test_pier_search_by_hand():
+    """A 250 mm header pier between two stop ends (9 mm joints, pieces 46.75-102.5 mm, a pair
+    of three-quarter bats up to 161.25 mm at a stop end), eight courses, under a lintel joint at
+    102.5 mm: a chain exists (by hand: a bat pair to 157.75 mm and a header, joint 162.25 mm,
+    under the lintel; a header and a bat pair, joint 102.5 mm, below it; and so on), every
+    course's joints 40 mm from the next course's, the top course's from the lintel's. Over a
+    course with joints at 103 and 147 mm none does: two pieces put their joint within 84.25-165.75
+    mm, three their first within 51.25-165.75 mm and the second at most 111.5 mm further, and
+    every such joint falls within 40 mm of 103 or 147 mm or leaves the last piece over a bat pair."""
+    std = np.array([0.1025, 0.04675, 0.16125])
+    pier = ps.arrangements(0.0, 0.250, 0.04675, 0.1025, 0.009, (0.16125, 0.16125), std)
+    got = ps.solve(pier, 8, np.empty(0), np.array([0.1025]), 0.040)
+    assert got is not None and len(got) == 8
+    for n0, n1 in zip(got, got[1:]):
+        a = pier.joints[n0][~np.isnan(pier.joints[n0])]
+        b = pier.joints[n1][~np.isnan(pier.joints[n1])]
+        if len(a) and len(b):
+            assert np.min(np.abs(a[:, None] - b[None, :])) >= 0.040 - 1e-9
+    top = pier.joints[got[-1]][~np.isnan(pier.joints[got[-1]])]
+    assert np.all(np.abs(top - 0.1025) >= 0.040 - 1e-9)
+    for n in got:
+        st, en = pier.split(n)
+        assert abs(st[0]) < 1e-9 and abs(en[-1] - 0.250) < 1e-9
+        assert np.all(en - st >= 0.04675 - 1e-9) and np.all(en - st <= 0.16125 + 1e-9)
+        assert np.all((en - st)[1:-1] <= 0.1025 + 1e-9)
+    # two joints below 44 mm apart, nothing above: no course fits over them
+    assert ps.solve(pier, 1, np.array([0.103, 0.147]), np.empty(0), 0.040) is None
