@@ -52,7 +52,7 @@ from kbts.layout_tables import bricks_table, placed_lintels
 from kbts.run_context import EPS, RunCtx
 
 TOL_LAP = 1e-6  # [m]
-MAX_TRIES = 60  # re-lays tried per run (each re-measures the run): the search stays bounded [count]
+MAX_TRIES = 200  # re-lays tried per run (each re-measures the run): the search stays bounded [count]
 SLACK = 3e-3  # an inner piece this much over 2 x lap - j (kbts.layout_header.SLACK) [m]
 BAT_STEP = 2e-3  # lengths of a pair of bats tried at a stop end, this far apart [m]
 FACES = "faces"  # a course of which only the faces count (it is re-laid after) [marker]
@@ -154,15 +154,16 @@ def _segment(ctx: RunCtx, k: int, s: float):
 
 def _relay_segment(plan, ctx: RunCtx, placements, junc, k: int, i: int, lap: float,
                    free: tuple = (None, None), inner_lappable: bool = False, align: int | None = None,
-                   step: int = 2):
+                   step: int = 1):
     """Course k's segment i re-laid whole against the perpends of courses k - 1 and k + 1,
     not those inside ``free`` (per course below and above: a span re-laid after it, or None;
-    ``FACES``: only its faces, the whole course re-laid after it) [m];
-    ``align``: a course whose faces inside the segment get a joint of course k each (the bond's
-    alternate courses lined up: the course between then has room on both sides of a face);
-    ``inner_lappable``: inner pieces long enough for the course above to lap both their joints
-    (2 x lap - j and a slack, :func:`kbts.layout_header._piece_mins`). Returns ((st, en, el),
-    the tried record) or (None, the record); the record None where the segment cannot be re-laid."""
+    :data:`FACES`: only its fixed perpends, the rest re-laid after it) [m]; ``align``: the
+    first of the courses align, align + step, ... whose fixed perpends inside the segment are
+    lined up with (an even number of courses away: a joint of course k at each) or kept clear
+    of (an odd number); ``inner_lappable``: inner pieces long enough for the next course to lap
+    both their joints (2 x lap - j and a slack, :func:`kbts.layout_header._piece_mins`).
+    Returns ((st, en, el), the tried record) or (None, the record); the record None where the
+    segment cannot be re-laid (two elements in the course, nothing to line up with)."""
     st, en, el, leaf = ctx.pieces[k - 1][0][i]
     pat, j, bounds, _, std = course_rules(ctx, k, leaf)
     if not pat.single or len(st) < 1 or not pat.staggered:
