@@ -19,6 +19,15 @@
    (reach and order only: the latest fit, :mod:`kbts.station_levels`), and of those the ones
    whose every stop is still free, connected and localising (:func:`kbts.station_order.check_sequence`).
 
+6. The search without access (issue 17 §1, ``--only relaxation``; slow: ~3 min on the house): the
+   same search (greedy, elimination, LNS, region re-plans) with the vehicle driving through the
+   walls and every stop localising (the world of :func:`kbts.site_world.connected_to` kept empty,
+   ``admissible`` off): what the build order and the arm's reach alone cost. Then, on the
+   bricks of three slices across the site (the first and last metre in x and 1.5 m in the middle,
+   each with every brick it rests on), that search, a forward beam search over the build
+   (:class:`kbts.station_exact._Sequences`, ``BEAM`` states) and the exact search's lower bound
+   (:func:`kbts.station_exact.fewest_stops`, ``SLICE_NODES`` nodes): reach and order only.
+
 ``--only examples,memory`` runs a part; ``--sites``, ``--lengths`` choose the cases; ``--regions``
 prints where each example's stops stand (the open site or which room) and what they lay.
 """
@@ -398,12 +407,100 @@ def bench_merges(names: list[str]) -> None:
           "site and localising in the world it leaves (each such try would save a stop)")
 
 
+SLICE_NODES = 20_000  # the exact search's nodes per slice (house slices: 30-45 s CPU each, budget spent at 5-6 stops)
+BEAM = 30  # states kept per depth by the relaxation's forward beam search (x-slices of the house: 1, 8, 30 give 9, 9, 8)
+
+
+def _beam_stops(sq, width: int, depth_max: int = 40):
+    """Fewest stops a forward beam search finds for the relaxation ``sq``
+    (:class:`kbts.station_exact._Sequences`): every state expanded by the ``width`` candidates
+    laying the most, the ``width`` states with the most bricks standing kept. None if not within
+    ``depth_max`` stops."""
+    states = [np.zeros(sq.s_n, bool)]
+    for depth in range(1, depth_max + 1):
+        nxt: dict[bytes, np.ndarray] = {}
+        for laid in states:
+            news = sq.lay_all(laid)
+            gain = news.sum(axis=1)
+            for c in np.argsort(-gain, kind="stable")[:width]:
+                if gain[c] > laid.sum():
+                    nxt.setdefault(news[c].tobytes(), news[c])
+        if not nxt:
+            return None
+        states = sorted(nxt.values(), key=lambda v: -int(v.sum()))[:width]
+        if states[0].all():
+            return depth
+    return None
+
+
+def bench_relaxation(names: list[str]) -> None:
+    """Section 6 of the module docstring."""
+    from kbts.layout_subset import subset_layout
+    from kbts.site_context import site_context, site_world
+    from kbts.site_options import SiteOptions
+    from kbts.site_stops import choose_stops, stop_bound
+    from kbts.station_bounds import support_closure
+    from kbts.station_exact import _Sequences, fewest_stops
+    from kbts.station_order import _columns, _reduced_precedence
+    from kbts.station_search import optimise_stations
+    from kbts.stations import _plan_stations
+
+    robot = load_robot()
+    print("the station search with and without access (reach and build order only), and on slices of the site:")
+    for name in names:
+        site = json.loads((ROOT / "data" / "sites" / f"{name}.json").read_text())
+        cat, plan, layout = _load((ROOT / "data" / "sites" / site["plans"][0]).resolve())
+        ctx = site_world(plan, layout, cat, robot, SiteOptions())
+        site_context(ctx)
+        sb = stop_bound(ctx)
+        c0 = time.process_time()
+        ch = choose_stops(ctx, sb)
+        c1 = time.process_time()
+        lay, reach, poses = sb.lay, ctx.reach, ctx.cands.poses
+        empty = (lambda laid: ctx.open_map)  # the vehicle drives through the walls
+
+        def relaxed(lay_, reach_):
+            tr: list = []
+            g = _plan_stations(lay_, reach_, poses, ctx.ref, empty, trace=tr)
+            best, _ = optimise_stations(lay_, reach_, poses, ctx.ref, empty, None, (*g, tr), 600.0, 0,
+                                        max_repairs=ctx.opts.optimise_repairs)
+            return len(best[0])
+
+        free = relaxed(lay, reach)
+        print(f"  {name:>13}: with access {len(ch.searched)} stops ({c1 - c0:.1f} s CPU), without access "
+              f"{free} ({time.process_time() - c1:.1f} s CPU), lower bound {sb.lower} ({sb.bound_how})", flush=True)
+        b = lay.bricks
+        n = len(b)
+        lo, hi = float(b.x.min()), float(b.x.max())
+        mid = (lo + hi) / 2
+        for tag, m in ((f"x < {lo + 1:.1f} m", b.x < lo + 1.0), (f"x > {hi - 1:.1f} m", b.x > hi - 1.0),
+                       (f"x {mid - 0.75:.1f}-{mid + 0.75:.1f} m", np.abs(b.x - mid) < 0.75)):
+            c0 = time.process_time()
+            clo = support_closure(lay, np.flatnonzero(m))
+            keep = m.copy()
+            keep[clo.indices[clo.indices < n]] = True
+            lk = np.zeros(len(lay.lintels), bool)
+            li = clo.indices[clo.indices >= n] - n
+            lk[li[li < len(lay.lintels)]] = True
+            cols = np.flatnonzero(keep)
+            sub_reach = reach[:, cols].tocsr()
+            got = relaxed(subset_layout(lay, keep, lk), sub_reach)
+            sclo = support_closure(lay, cols)
+            a, _ = _columns(sub_reach.T.tocsr(), np.asarray(sub_reach.getnnz(axis=1)))
+            before, after = _reduced_precedence(sclo[:, :n], cols)
+            beam = _beam_stops(_Sequences(a, before, after), BEAM)
+            lb, seq, nodes = fewest_stops(a, before, after, k_max=got, node_limit=SLICE_NODES)
+            exact = f"{lb} (optimal)" if seq is not None else (f">= {lb}" if lb <= got else f"> {got}")
+            print(f"  {'':>13}  slice {tag:>14}: {len(cols):>5} bricks with what they rest on, search {got}, "
+                  f"beam {beam}, exact {exact} ({nodes} nodes; {time.process_time() - c0:.1f} s CPU)", flush=True)
+
+
 def main() -> int:
     import argparse
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--only", default="routes,localisation,examples,memory",
-                    help="comma list of: routes, localisation, examples, memory, merges (slow)")
+                    help="comma list of: routes, localisation, examples, memory, merges (slow), relaxation (slow)")
     ap.add_argument("--sites", default="garden,room,house,crowded-yard")
     ap.add_argument("--regions", action="store_true",
                     help="examples: each stop's region (open site or room), bricks, lifts and heights")
@@ -424,6 +521,8 @@ def main() -> int:
         bench_examples(args.sites.split(","), regions=args.regions)
     if "merges" in only:
         bench_merges(args.sites.split(","))
+    if "relaxation" in only:
+        bench_relaxation(args.sites.split(","))
     if "memory" in only:
         bench_memory([float(v) for v in args.lengths.split(",")])
     print(f"bench_site total {time.perf_counter() - t0:.1f} s")
