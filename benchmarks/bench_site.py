@@ -25,8 +25,9 @@
    ``admissible`` off): what the build order and the arm's reach alone cost. Then, on the
    bricks of three slices across the site (the first and last metre in x and 1.5 m in the middle,
    each with every brick it rests on), that search, a forward beam search over the build
-   (:class:`kbts.station_exact._Sequences`, ``BEAM`` states) and the exact search's lower bound
-   (:func:`kbts.station_exact.fewest_stops`, ``SLICE_NODES`` nodes): reach and order only.
+   (:class:`kbts.station_exact._Sequences`, ``BEAM`` states), reach and order only; and the
+   slices' bound (:func:`kbts.station_slices.slice_bound`: each slice with what it rests on
+   within ``CLIP`` of it, its exact search, summed over the slices no candidate reaches two of).
 
 ``--only examples,memory`` runs a part; ``--sites``, ``--lengths`` choose the cases; ``--regions``
 prints where each example's stops stand (the open site or which room) and what they lay.
@@ -407,7 +408,7 @@ def bench_merges(names: list[str]) -> None:
           "site and localising in the world it leaves (each such try would save a stop)")
 
 
-SLICE_NODES = 20_000  # the exact search's nodes per slice (house slices: 30-45 s CPU each, budget spent at 5-6 stops)
+CLIP = 3.0  # [m] the slices' bound keeps what a slice rests on this far beyond it in x (house: the two end slices then share no candidate; with all of it, 892)
 BEAM = 30  # states kept per depth by the relaxation's forward beam search (x-slices of the house: 1, 8, 30 give 9, 9, 8)
 
 
@@ -440,7 +441,8 @@ def bench_relaxation(names: list[str]) -> None:
     from kbts.site_options import SiteOptions
     from kbts.site_stops import choose_stops, stop_bound
     from kbts.station_bounds import support_closure
-    from kbts.station_exact import _Sequences, fewest_stops
+    from kbts.station_slices import SLICE_NODES, slice_bound
+    from kbts.station_exact import _Sequences
     from kbts.station_order import _columns, _reduced_precedence
     from kbts.station_search import optimise_stations
     from kbts.stations import _plan_stations
@@ -473,26 +475,33 @@ def bench_relaxation(names: list[str]) -> None:
         n = len(b)
         lo, hi = float(b.x.min()), float(b.x.max())
         mid = (lo + hi) / 2
-        for tag, m in ((f"x < {lo + 1:.1f} m", b.x < lo + 1.0), (f"x > {hi - 1:.1f} m", b.x > hi - 1.0),
-                       (f"x {mid - 0.75:.1f}-{mid + 0.75:.1f} m", np.abs(b.x - mid) < 0.75)):
+        slices = [(f"x < {lo + 1:.1f} m", b.x < lo + 1.0, b.x < lo + 1.0 + CLIP),
+                  (f"x > {hi - 1:.1f} m", b.x > hi - 1.0, b.x > hi - 1.0 - CLIP),
+                  (f"x {mid - 0.75:.1f}-{mid + 0.75:.1f} m", np.abs(b.x - mid) < 0.75, np.abs(b.x - mid) < 0.75 + CLIP)]
+        clipped = []
+        for tag, m, clip in slices:
             c0 = time.process_time()
             clo = support_closure(lay, np.flatnonzero(m))
             keep = m.copy()
             keep[clo.indices[clo.indices < n]] = True
+            clipped.append(keep & clip)
             lk = np.zeros(len(lay.lintels), bool)
             li = clo.indices[clo.indices >= n] - n
             lk[li[li < len(lay.lintels)]] = True
             cols = np.flatnonzero(keep)
             sub_reach = reach[:, cols].tocsr()
             got = relaxed(subset_layout(lay, keep, lk), sub_reach)
-            sclo = support_closure(lay, cols)
             a, _ = _columns(sub_reach.T.tocsr(), np.asarray(sub_reach.getnnz(axis=1)))
-            before, after = _reduced_precedence(sclo[:, :n], cols)
+            before, after = _reduced_precedence(support_closure(lay, cols)[:, :n], cols)
             beam = _beam_stops(_Sequences(a, before, after), BEAM)
-            lb, seq, nodes = fewest_stops(a, before, after, k_max=got, node_limit=SLICE_NODES)
-            exact = f"{lb} (optimal)" if seq is not None else (f">= {lb}" if lb <= got else f"> {got}")
             print(f"  {'':>13}  slice {tag:>14}: {len(cols):>5} bricks with what they rest on, search {got}, "
-                  f"beam {beam}, exact {exact} ({nodes} nodes; {time.process_time() - c0:.1f} s CPU)", flush=True)
+                  f"beam {beam} ({time.process_time() - c0:.1f} s CPU)", flush=True)
+        c0 = time.process_time()
+        bound, how, parts = slice_bound(lay, reach, clipped, k_max=len(ch.searched),
+                                        node_limit=SLICE_NODES)
+        each = ", ".join(f"{slices[j][0]} {p}{'' if ok else '+'}" for j, p, ok in parts)
+        print(f"  {'':>13}  slice bound (each slice with what it rests on within {CLIP:.0f} m, exact search, "
+              f"{SLICE_NODES} nodes a slice; the slices no candidate reaches two of): {bound} = {each} ({time.process_time() - c0:.1f} s CPU; '+': at least)", flush=True)
 
 
 def main() -> int:

@@ -61,6 +61,9 @@ line, free only while a gap there is open; 1,647 of the 1,796 bricks have such c
 What forces the rooms' stops is the timing of each entry gap (the gap and its support cone laid
 after the room's last stop, from elsewhere), which a test of one brick's closure cannot see: a
 bound above the caps' 11 needs a model of the passes, not of single bricks.
+
+**Slices** (session 12): the build order counted exactly on slices of the site no candidate
+reaches two of, :mod:`kbts.station_slices` (measured on the house: 9, not above the caps' 11).
 """
 from __future__ import annotations
 
@@ -199,3 +202,4 @@ def cap_cover_bound(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
 
     got, how = cover_lower_bound(sub, time_limit, restrict=restrict)
     return got, f"caps ({len(rows)} bricks nothing rests on): {how}"
+

@@ -433,3 +433,61 @@ def test_every_bound_is_at_most_the_stops_of_any_plan_found(seed):
     keep = coo.col < n  # brick-on-brick precedence (lintels are every stop's)
     exact, seq, _ = fewest_stops(rt, coo.col[keep], coo.row[keep], k_max=found, node_limit=20_000)
     assert exact <= found
+    from kbts.station_slices import slice_bound  # (slices without a shared candidate are summed; others left out)
+
+    x = layout.bricks.x
+    sliced, _, _ = slice_bound(layout, reach, [x < 0.5, x > x.max() - 0.5], k_max=found, node_limit=20_000,
+                               restrict=restrict)
+    assert sliced <= found
+
+
+def _two_far_walls():
+    """Two half-brick walls 1 m long and three courses high, 20 m apart, and per wall two
+    candidates: P reaches its first and third course, Q its second. Each wall needs P, Q, P in
+    that order (the third course rests on the second, the second on the first): 3 stops a
+    wall, 6 in all, while the set cover is 2 a wall (P and Q reach every brick)."""
+    plan = parse_plan({"schema": "wallbuilder/plan@1", "units": "mm", "name": "far",
+                       "defaults": {"brick": "uk-215x102.5x65", "mortar": "m4", "thickness": 102.5},
+                       "walls": [{"id": "A", "start": [0, 0], "end": [1000, 0], "height": 225},
+                                 {"id": "B", "start": [20000, 0], "end": [21000, 0], "height": 225}]})
+    check_plan(plan, CAT)
+    layout = layout_plan(plan, CAT)
+    b = layout.bricks
+    course = np.round((b.z - b.z.min()) / 0.075).astype(int)
+    rows = []
+    for wall in ("A", "B"):
+        on = b.wall == wall
+        rows += [on & (course != 1), on & (course == 1)]
+    reach = csr_matrix(np.array(rows))
+    poses = np.array([[0.5, -1.5, 0.0], [0.5, 1.5, 0.0], [20.5, -1.5, 0.0], [20.5, 1.5, 0.0]])
+    world = SiteMap([], Footprint(1.6, 1.0), boundary=[(-5, -5), (26, -5), (26, 5), (-5, 5)])
+    return layout, reach, poses, np.array([10.0, -4.0, 0.0]), (lambda laid, extra=(): world)
+
+
+def test_the_slice_bound_counts_the_build_order_where_the_cover_cannot():
+    """kbts.station_slices.slice_bound: two slices no candidate reaches both of, each needing
+    P, Q, P in the build order: 3 + 3 = 6 stops, the plan's, where the set cover says 4."""
+    from kbts.station_slices import slice_bound
+
+    layout, reach, poses, ref, world_at = _two_far_walls()
+    b = layout.bricks
+    assert sorted(set(np.round((b.z - b.z.min()) / 0.075).astype(int).tolist())) == [0, 1, 2]
+    cover, _ = cover_lower_bound(reach)
+    assert cover == 4
+    bound, how, parts = slice_bound(layout, reach, [b.wall == "A", b.wall == "B"], k_max=10)
+    assert (bound, parts) == (6, [(0, 3, True), (1, 3, True)]) and "slices" in how
+    trace: list = []
+    greedy = _plan_stations(layout, reach, poses, ref, world_at, trace=trace)
+    _check_plan_valid(layout, reach, greedy[0], greedy[1])
+    assert len(greedy[0]) == 6
+
+
+def test_a_slice_sharing_a_candidate_with_an_earlier_one_is_left_out():
+    """The sum is a bound only over slices no candidate reaches two of: the second slice (the
+    same wall again) is dropped, not counted twice."""
+    from kbts.station_slices import slice_bound
+
+    layout, reach, _, _, _ = _two_far_walls()
+    b = layout.bricks
+    bound, _, parts = slice_bound(layout, reach, [b.wall == "A", b.wall == "A"], k_max=10)
+    assert (bound, parts) == (3, [(0, 3, True)])

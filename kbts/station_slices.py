@@ -1,0 +1,69 @@
+"""The slices' lower bound on the stops (issue 17 §1, session 12; the other bounds are
+:mod:`kbts.station_bounds`). The build order is counted exactly on a few slices of the site: any
+sets of bricks S_j (stronger when closed downward: with every brick they rest on) such that no
+candidate reaches bricks of two of them. Every plan's stops that lay bricks of S_j form a
+sequence that lays S_j in the build order (restricted to S_j, the precedence between its bricks
+is the support closure's, which the plan keeps), so they are at least F(S_j), the fewest stops of
+the relaxation of :mod:`kbts.station_exact` on S_j (its search's bound: the first K it did not
+prove impossible); a stop lays bricks of one slice at most, so K >= sum_j F(S_j). Measured on the
+house (reach and order only, no access), it does not beat the caps' 11: the slice x < 1 m with
+all it rests on (3,223 bricks) needs 6 stops at least (5 proven impossible in 48,737 nodes, 92
+s CPU; the search and a forward beam search of 30 states lay it in 8), x > 11.5 m (2,943) 6 at
+least (undecided at 6 in 150,000 nodes, 203 s; search and beam 8), but the two share 892
+candidates (the support cone reaches 4 m in), so they do not add up; clipped to what they rest
+on within 3 m (no candidate shared) they give 4 and 5 at least (budget of 100,000 nodes each
+spent, 390 s CPU in all): 9. Too slow for the planner's minute, and not above its bound, so the
+planner does not run it; ``benchmarks/bench_site.py --only relaxation`` measures it.
+Counts, no units.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from kbts.station_bounds import support_closure
+from kbts.station_exact import fewest_stops
+from kbts.station_order import _columns, _reduced_precedence
+
+SLICE_NODES = 60_000  # exact-search nodes per slice of slice_bound (house, x < 1 m with what it rests on: 5 stops proven impossible in 48,737)
+
+
+def slice_bound(layout, reach, masks, k_max: int, node_limit: int = SLICE_NODES,
+                restrict=None) -> tuple[int, str, list[tuple[int, int, bool]]]:
+    """(lower bound on the stops, how it was found, per slice counted (its index in ``masks``,
+    its bound, whether the search proved it optimal)): the
+    build order counted on slices of the site (module docstring).
+
+    ``masks``: (n,) bool brick masks, any subsets (the precedence between a slice's bricks is
+    their support closure's, through bricks outside it too; closing a slice downward makes its
+    bound stronger and its candidates more); a slice whose candidates (those reaching one of its
+    bricks) meet those of a slice before it is left out. Each slice's fewest stops in the build order
+    (:func:`kbts.station_exact.fewest_stops`, ``node_limit`` nodes, K up to ``k_max``:
+    the first K not proven impossible); ``restrict(rows, rt) -> (rt, pairs dropped)`` as in
+    :func:`kbts.station_cover.cover_lower_bound` (access) on each slice's rows."""
+    n = len(layout.bricks)
+    rt_all = reach.T.tocsr()
+    full_count = np.asarray(reach.getnnz(axis=1))
+    taken = np.zeros(reach.shape[0], bool)
+    parts: list[tuple[int, int, bool]] = []
+    for j, m in enumerate(masks):
+        rows = np.flatnonzero(np.asarray(m, bool))
+        if len(rows) == 0:
+            continue
+        rt = rt_all[rows]
+        cands = np.unique(rt.indices)
+        if taken[cands].any():
+            continue
+        taken[cands] = True
+        if restrict is not None:
+            rt, _ = restrict(rows, rt)
+            rt = rt.tocsr()
+            has = rt.getnnz(axis=1) > 0  # (a brick no accessible stop lays: the plan fails on it, not the bound)
+            rows, rt = rows[has], rt[has]
+        a, _ = _columns(rt.tocsr(), full_count)
+        before, after = _reduced_precedence(support_closure(layout, rows)[:, :n], rows)
+        got, seq, _ = fewest_stops(a, before, after, k_max=k_max, node_limit=node_limit)
+        parts.append((j, int(got), seq is not None))
+    total = sum(p for _, p, _ in parts)
+    how = (f"slices ({' + '.join(f'{p}' + ('' if ok else '+') for _, p, ok in parts)}: the build order on "
+           f"{len(parts)} slices no candidate reaches two of)")
+    return total, how, parts
