@@ -125,23 +125,23 @@ on it are laid at S3 (the room north of the strip): it needs a stop before S3, a
 only one that reaches it. Absorbing any of the 8 smallest stops into any other stop (both
 dropped, one candidate reaching both stops' bricks put at either place: 16 tries) breaks the
 build order 14 times, and the other 2 fail access at the new stop.
-Session 12 (``bench_site.py --only relaxation``): the same search with the access rule
-dropped (the vehicle drives through the walls, every stop localises: reach and build order
-only) still gives 26 stops (greedy 28, 2.7 s CPU) against 28 with it, so the entry gaps cost
-about 2 stops and the build order with the arm's reach the rest: a plan of 22 needs a search
-that does better on that relaxation itself. It does not look like the search's myopia: on
-three slices of the house (each with every brick it rests on: x < 1 m, 3,223 bricks; x >
-11.5 m, 2,943; x 5.5-7 m, 2,481) the search lays them in 8, 8, 7 stops and a forward beam
-search of 30 states (:class:`kbts.station_exact._Sequences`) in 8, 8, 7, while the exact
-search proves 6, 6, 6 at least (:func:`kbts.station_slices.slice_bound`; x < 1 m: 5 stops
-impossible in 48,737 nodes; the other two undecided at 6 in 150,000 and 60,000 nodes; they
-share candidates, so they do not add up to a bound on the house).
-Perturbed searches, measured: the greedy and elimination with random brick weights in the
-unbuilding's gain (1 + 0.3 or 0.6 x U(0, 1), 24 draws) 31-34 stops (unweighted 31); the whole
-search with three such draws 27, 29, 29 (unweighted 28, the same CPU); from the 28 stops,
-region re-plans weighting the dropped region's bricks x2 or x4 (15 regions each) none below
-28, and 80 re-plans with random weights one of 27; ``NEAR_BEST`` 0.95 and 0.9: 33 and 34
-after the elimination. None of that is a method (a draw, not a reason), so none is kept.
+Session 12 (``bench_site.py --only relaxation``): the same search with the access rule dropped
+(the vehicle drives through the walls, every stop localises: reach and build order only) still
+gives 26 stops (greedy 28, 2.7 s CPU) against 28 with it, so the entry gaps cost about 2 stops
+and the build order with the arm's reach the rest: a plan of 22 needs a search that does better
+on that relaxation itself. Whether the search is short of that relaxation's optimum is open: on
+three slices of the house (each with every brick it rests on: x < 1 m, 3,223 bricks; x > 11.5 m,
+2,943; x 5.5-7 m, 2,481) the search lays them in 8, 8, 7 stops and a forward beam search of 30
+states (:class:`kbts.station_exact._Sequences`) in 8, 8, 7, while the exact search proves 6, 6,
+6 at least, the gap undecided (:func:`kbts.station_slices.slice_bound`; x < 1 m: 5 stops
+impossible in 48,737 nodes; the other two undecided at 6 in 150,000 and 60,000 nodes; they share
+candidates, so they do not add up to a bound on the house). Perturbed searches, measured (an
+experiment, not kept): the greedy and elimination with random brick weights in the unbuilding's
+gain (1 + 0.3 or 0.6 x U(0, 1), 24 draws) 31-34 stops (unweighted 31); the whole search with
+three such draws 27, 29, 29 (unweighted 28, the same CPU); from the 28 stops, region re-plans
+weighting the dropped region's bricks x2 or x4 (15 regions each) none below 28, and 80 re-plans
+with random weights one of 27; ``NEAR_BEST`` 0.95 and 0.9: 33 and 34 after the elimination. None
+of that is a method (a draw, not a reason), so none is kept.
 
 **Cost** (session 11, measured on the house, same stations): the search's CPU is the
 elimination's ~9,100 latest fits and the unbuilding's re-plans. A fit runs on each item's

@@ -12,7 +12,7 @@ s CPU; the search and a forward beam search of 30 states lay it in 8), x > 11.5 
 least (undecided at 6 in 150,000 nodes, 203 s; search and beam 8), but the two share 892
 candidates (the support cone reaches 4 m in), so they do not add up; clipped to what they rest
 on within 3 m (no candidate shared) they give 4 and 5 at least (budget of 100,000 nodes each
-spent, 390 s CPU in all): 9. Too slow for the planner's minute, and not above its bound, so the
+spent, 390 s CPU in all): 9; with ``SLICE_NODES`` (the bench's) 4 + 4 = 8 (211 s). Too slow for the planner's minute, and not above its bound, so the
 planner does not run it; ``benchmarks/bench_site.py --only relaxation`` measures it.
 Counts, no units.
 """
