@@ -134,14 +134,15 @@ three slices of the house (each with every brick it rests on: x < 1 m, 3,223 bri
 2,943; x 5.5-7 m, 2,481) the search lays them in 8, 8, 7 stops and a forward beam search of 30
 states (:class:`kbts.station_exact._Sequences`) in 8, 8, 7, while the exact search proves 6, 6,
 6 at least, the gap undecided (:func:`kbts.station_slices.slice_bound`; x < 1 m: 5 stops
-impossible in 48,737 nodes; the other two undecided at 6 in 150,000 and 60,000 nodes; they share
-candidates, so they do not add up to a bound on the house). Perturbed searches, measured (an
-experiment, not kept): the greedy and elimination with random brick weights in the unbuilding's
-gain (1 + 0.3 or 0.6 x U(0, 1), 24 draws) 31-34 stops (unweighted 31); the whole search with
-three such draws 27, 29, 29 (unweighted 28, the same CPU); from the 28 stops, region re-plans
-weighting the dropped region's bricks x2 or x4 (15 regions each) none below 28, and 80 re-plans
-with random weights one of 27; ``NEAR_BEST`` 0.95 and 0.9: 33 and 34 after the elimination. None
-of that is a method (a draw, not a reason), so none is kept.
+impossible in 48,737 nodes, 6 undecided in 150,000 (244 s CPU); the other two undecided at 6 in
+150,000 and 60,000 nodes; they share candidates, so they do not add up to a bound on the house).
+Perturbed searches, measured (an experiment, not kept): the greedy and elimination with random
+brick weights in the unbuilding's gain (1 + 0.3 or 0.6 x U(0, 1), 24 draws) 31-34 stops
+(unweighted 31); the whole search with three such draws 27, 29, 29 (unweighted 28, the same
+CPU); from the 28 stops, region re-plans weighting the dropped region's bricks x2 or x4 (15
+regions each) none below 28, and 80 re-plans with random weights one of 27; ``NEAR_BEST`` 0.95
+and 0.9: 33 and 34 after the elimination. None of that is a method (a draw, not a reason), so
+none is kept.
 
 **Cost** (session 11, measured on the house, same stations): the search's CPU is the
 elimination's ~9,100 latest fits and the unbuilding's re-plans. A fit runs on each item's
