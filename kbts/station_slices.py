@@ -3,17 +3,18 @@
 sets of bricks S_j (stronger when closed downward: with every brick they rest on) such that no
 candidate reaches bricks of two of them. Every plan's stops that lay bricks of S_j form a
 sequence that lays S_j in the build order (restricted to S_j, the precedence between its bricks
-is the support closure's, which the plan keeps), so they are at least F(S_j), the fewest stops of
-the relaxation of :mod:`kbts.station_exact` on S_j (its search's bound: the first K it did not
-prove impossible); a stop lays bricks of one slice at most, so K >= sum_j F(S_j). Measured on the
-house (reach and order only, no access), it does not beat the caps' 11: the slice x < 1 m with
-all it rests on (3,223 bricks) needs 6 stops at least (5 proven impossible in 48,737 nodes, 92
-s CPU; 6 undecided in 150,000, 244 s; the search and a forward beam search of 30 states lay it in 8), x > 11.5 m (2,943) 6 at
-least (undecided at 6 in 150,000 nodes, 203 s; search and beam 8), but the two share 892
-candidates (the support cone reaches 4 m in), so they do not add up; clipped to what they rest
-on within 3 m (no candidate shared) they give 4 and 5 at least (budget of 100,000 nodes each
-spent, 390 s CPU in all): 9; with ``SLICE_NODES`` (the bench's) 4 + 4 = 8 (211 s). Too slow for the planner's minute, and not above its bound, so the
-planner does not run it; ``benchmarks/bench_site.py --only relaxation`` measures it.
+is the support closure's, which the plan keeps), so they are at least F(S_j), the fewest stops
+of the relaxation of :mod:`kbts.station_exact` on S_j (its search's bound: the first K it did
+not prove impossible); a stop lays bricks of one slice at most, so K >= sum_j F(S_j). Measured
+on the house (reach and order only, no access), it does not beat the caps' 11: the slice x < 1 m
+with all it rests on (3,223 bricks) needs 6 stops at least (5 proven impossible in 48,737 nodes,
+92 s CPU; 6 undecided in 150,000, 244 s; the search and a forward beam search of 30 states lay
+it in 8), x > 11.5 m (2,943) 6 at least (undecided at 6 in 150,000 nodes, 203 s; search and beam
+8), but the two share 892 candidates (the support cone reaches 4 m in), so they do not add up;
+clipped to what they rest on within 3 m (no candidate shared) they give 4 and 5 at least (budget
+of 100,000 nodes each spent, 390 s CPU in all): 9; with ``SLICE_NODES`` (the bench's) 4 + 4 = 8
+(211 s). Too slow for the planner's minute, and not above its bound, so the planner does not run
+it; ``benchmarks/bench_site.py --only relaxation`` measures it.
 Counts, no units.
 """
 from __future__ import annotations
