@@ -188,12 +188,22 @@ def prism(poly: np.ndarray, z0: float = Z_LOW, z1: float = Z_HIGH) -> fcl.Convex
     return fcl.Convex(verts, len(faces) // 4, faces)
 
 
+HULL_SNAP = 1e-9  # [m] convex_hull_2d's grid: far below any clearance, far above float noise
+
+
 def convex_hull_2d(points: np.ndarray) -> np.ndarray:
-    """Counter-clockwise convex hull (Andrew's monotone chain) of (N, 2) points.
+    """Counter-clockwise convex hull (Andrew's monotone chain) of (N, 2) points [m].
 
     Hand-written because it runs once per swept-segment query (a few microseconds here,
-    where a scipy/qhull call costs ~100 us of set-up)."""
-    pts = sorted(map(tuple, np.asarray(points, float)))
+    where a scipy/qhull call costs ~100 us of set-up). The points are first snapped to
+    :data:`HULL_SNAP` [m]: sums such as a rotated pallet's corner plus the vehicle's offset give
+    coordinates equal but for an ulp (a 90 deg pallet's corner x = -2.2445454545454546 and
+    -2.244545454545454); the point one ulp further left sorts first, the chain starts mid-edge,
+    and the collinear test (a cross product of the ulp's size) then dropped real corners (a
+    1.2 x 0.8 m pallet's C-obstacle 4.8 m^2 instead of 5.76: the vehicle planned through a
+    pallet, and the route planner found no way where the drive check saw one). Snapped, equal
+    coordinates are equal, and a true offset is at least the snap, far above the test's noise."""
+    pts = sorted(set(map(tuple, np.round(np.asarray(points, float) / HULL_SNAP) * HULL_SNAP)))
     if len(pts) <= 2:
         return np.asarray(pts)
 

@@ -112,3 +112,32 @@ def test_many_pallets_broadphase():
         fp = shapely.Polygon(FP.corners(*p))
         hits = [k for k in tree.query(fp) if polys[k].intersection(fp).area > 1e-9]
         assert o == (not hits)
+
+
+def test_hull_keeps_corners_of_points_equal_but_for_an_ulp():
+    """A pallet turned 90 deg plus the vehicle's corner offsets gives coordinates that differ
+    by an ulp (-2.2445454545454546 and -2.244545454545454); before HULL_SNAP the chain started
+    on the ulp-outlier mid-edge and dropped two corners of the 1.2 x 0.8 m pallet's C-obstacle
+    (4.8 m^2 for 5.76: the IfcOpenHouse route refused, 'blocked by P12')."""
+    from motion.site_map import box_corners, convex_hull_2d
+
+    off = box_corners(0.0, 0.0, 1.6, 1.2, math.pi)  # the vehicle's corners at yaw pi
+    rng = np.random.default_rng(0)
+    for cx, cy in [(-1.0445454545454544, 4.0675)] + [tuple(v) for v in rng.uniform(-10, 10, (300, 2))]:
+        for yaw in (-math.pi / 2, math.pi / 2, math.pi):
+            pts = (box_corners(cx, cy, 1.2, 0.8, yaw)[:, None, :] + off[None]).reshape(-1, 2)
+            hull = shapely.Polygon(convex_hull_2d(pts))
+            assert hull.area == pytest.approx(2.4 * 2.4 if abs(yaw) < 3 else 2.8 * 2.0, abs=1e-6), (cx, cy, yaw)
+
+
+def test_c_obstacle_covers_every_colliding_pose_of_a_turned_pallet():
+    """Poses where FCL says the vehicle touches a pallet turned -90 deg lie in its C-obstacle
+    (the drive check, kbts.site_world.connected_to, is made of these)."""
+    from motion.visibility import c_obstacle_polygons
+
+    site = SiteMap([pallet_object("P12", -1.0445454545454544, 4.0675, -math.pi / 2, 1.2, 0.8)], Footprint(1.6, 1.2))
+    c_obst = shapely.union_all(c_obstacle_polygons(site, math.pi))
+    xs, ys = np.meshgrid(np.linspace(-2.2, 0.1, 24), np.linspace(2.9, 5.2, 24))
+    for x, y in zip(xs.ravel(), ys.ravel()):
+        assert site.collides(x, y, math.pi)
+        assert c_obst.covers(shapely.Point(x, y)), (x, y)
