@@ -112,6 +112,7 @@ from kbts.reach import (arm_base_pose, estimate_peak_memory, reach_margins, reac
 from kbts.site_arm_repair import repair_round, report_collisions
 from kbts.site_build import build_site_plan
 from kbts.site_context import SiteContext, site_context, site_world
+from kbts.site_crew import collided, crew_can_take, for_the_crew
 from kbts.site_floor import plan_on_floor, resolve_floor
 from kbts.site_options import SiteOptions
 from kbts.site_plan import SitePlan  # noqa: F401 (re-exported: kbts.site.SitePlan)
@@ -150,55 +151,22 @@ def plan_site_work(plan, layout, catalog, robot, progress=None, cancel=None,
     floor = resolve_floor(plan)
     plan = plan_on_floor(plan, floor)
     robot = robot.on_floor(floor.z) if floor.z else robot
+
+    def plan_once(lay):
+        return _plan_site_work(plan, lay, catalog, robot, progress, cancel, route_time_limit, opts)
+
+    first = None
     try:
-        out = _plan_site_work(plan, layout, catalog, robot, progress, cancel, route_time_limit, opts)
-    except SiteError as exc:
-        if opts.unreachable != "crew" or exc.code != "unreachable_bricks" or getattr(exc, "bricks", None) is None:
+        out = first = plan_once(layout)
+        exc = collided(out, layout) if opts.unreachable == "crew" else None
+    except SiteError as exc_:
+        if opts.unreachable != "crew" or not crew_can_take(exc_):
             raise
-        out = _for_the_crew(plan, layout, catalog, robot, progress, cancel, route_time_limit, opts, exc)
+        exc = exc_
+    if exc is not None:  # unreachable=crew (kbts.site_crew): what the robot cannot lay, to the crew
+        out = for_the_crew(layout, plan_once, exc, first)
     out.floor = floor
     return out
-
-
-CREW_ROUNDS = 3  # plans tried with more bricks left to the crew (each refusal names more)
-
-
-def _for_the_crew(plan, layout, catalog, robot, progress, cancel, route_time_limit, opts, exc) -> SitePlan:
-    """``unreachable: "crew"``: the plan without the bricks no stop can lay and what rests on them
-    (:mod:`kbts.layout_subset`), those listed for the crew (``SitePlan.unreachable``, a warning);
-    the robot's program runs ``SitePlan.layout`` (the bricks it lays)."""
-    from kbts.layout_subset import resting_on, subset_layout
-
-    b = layout.bricks
-    direct = np.zeros(len(b), bool)  # bricks no stop can lay (the refusals' own)
-    keep_idx = np.arange(len(b))  # the current sub-layout's bricks in the whole layout
-    for _ in range(CREW_ROUNDS):
-        direct[keep_idx[np.asarray(exc.bricks, int)]] = True
-        gone, gone_lt = resting_on(layout, np.flatnonzero(direct))
-        if gone.all():
-            raise exc
-        keep_idx = np.flatnonzero(~gone)
-        sub = subset_layout(layout, ~gone, ~gone_lt)
-        try:
-            out = _plan_site_work(plan, sub, catalog, robot, progress, cancel, route_time_limit, opts)
-        except SiteError as again:
-            if again.code != "unreachable_bricks" or getattr(again, "bricks", None) is None:
-                raise
-            exc = again
-            continue
-        out.layout = sub
-        ids = np.asarray(b.id).astype(str)
-        out.unreachable = ([{"brick": i, "why": "no stop reaches it"} for i in ids[direct]]
-                           + [{"brick": i, "why": "rests on a brick no stop reaches"} for i in ids[gone & ~direct]])
-        lts = [lt.id for lt, g in zip(layout.lintels, gone_lt) if g]
-        out.warnings.append(f"{int(gone.sum())} brick(s) left for the crew to lay by hand (unreachable_bricks): "
-                            f"{int(direct.sum())} no stop reaches from the floor the vehicle stands on, "
-                            f"{int((gone & ~direct).sum())} resting on them"
-                            + (f"; lintel(s) {', '.join(lts)} with them" if lts else "")
-                            + "; first: " + ", ".join(ids[gone][:10]))
-        out.search["crew_bricks"] = int(gone.sum())
-        return out
-    raise exc
 
 
 def _plan_site_work(plan, layout, catalog, robot, progress, cancel, route_time_limit: float,
@@ -207,6 +175,61 @@ def _plan_site_work(plan, layout, catalog, robot, progress, cancel, route_time_l
     if ctx.n == 0:
         return SitePlan([], {}, [], [], [], None, 0, 0.0, ctx.base_map, {}, ["no bricks to lay"])
     site_context(ctx)  # §2-3: candidates, reach, localiser
+    moved_for_spots: list[str] = []
+    for round_ in range(SPOT_ROUNDS + 1):
+        try:
+            out = _plan_stops(ctx, plan, layout, catalog, robot, route_time_limit, opts)
+            break
+        except SiteError as exc:
+            # a stop with no free spot for a pallet: its bricks of that type are laid from other
+            # stops (the stop and the candidates about it no longer serve them), the stops chosen
+            # again; what no other stop reaches is refused naming those bricks (unreachable=crew)
+            if exc.code != "no_pallet_spot" or getattr(exc, "candidate", None) is None or round_ == SPOT_ROUNDS:
+                raise
+            moved_for_spots.append(forbid_spotless(ctx, exc))
+            ctx.memo.pop("across_strict", None)
+            ctx.memo.pop("across_fallback", None)
+            ctx.memo.pop("place_pallet", None)
+    if moved_for_spots:
+        out.warnings.append(f"{len(moved_for_spots)} time(s) a stop had no free spot for a pallet: its bricks laid "
+                            "from other stops (" + "; ".join(moved_for_spots) + ")")
+        out.search["stops_without_spot"] = len(moved_for_spots)
+    return out
+
+
+SPOT_ROUNDS = 2  # stop choices tried again without the stops that had no free pallet spot
+SPOT_RADIUS = 0.5  # [m] candidates this near a stop with no free spot no longer serve its bricks
+
+
+def forbid_spotless(ctx: SiteContext, exc: SiteError) -> str:
+    """Take out of ``ctx.reach`` the pairs of ``exc.bricks`` (of one type, no free spot for
+    their pallet at the stop of candidate ``exc.candidate``) with that candidate and every one
+    within :data:`SPOT_RADIUS` of it; a brick no other candidate reaches then is refused, naming
+    it (code ``no_pallet_spot``, ``bricks``: site option unreachable=crew leaves it to the crew).
+    Returns what was done, for the warning."""
+    from scipy.sparse import csr_matrix
+
+    poses = ctx.cands.poses
+    near = np.flatnonzero(np.hypot(*(poses[:, :2] - poses[exc.candidate, :2]).T) <= SPOT_RADIUS)
+    bricks = np.asarray(exc.bricks, np.int64)
+    coo = ctx.reach.tocoo()
+    drop = np.isin(coo.row, near) & np.isin(coo.col, bricks)
+    reach = csr_matrix((coo.data[~drop], (coo.row[~drop], coo.col[~drop])), shape=ctx.reach.shape)
+    left = bricks[reach[:, bricks].getnnz(axis=0) == 0]
+    if len(left):
+        err = SiteError(exc.message + f"; {len(left)} of those bricks no other stop reaches", code="no_pallet_spot",
+                        path=exc.path)
+        err.bricks = left
+        raise err
+    ctx.reach = reach
+    x, y = poses[exc.candidate, :2]
+    return f"{len(bricks)} brick(s) from the stop at ({x:.2f}, {y:.2f}) m"
+
+
+def _plan_stops(ctx: SiteContext, plan, layout, catalog, robot, route_time_limit: float,
+                opts: SiteOptions) -> SitePlan:
+    """§4-8 on ``ctx`` (its candidates and reach): the bound, the stops, the plan built, checked
+    and repaired."""
     sb = stop_bound(ctx)  # the lower bound
     choice = choose_stops(ctx, sb)  # §4: greedy stops, then the search
     probers: list = []  # one _Prober for every check: it keeps the place moves it has solved

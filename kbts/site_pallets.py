@@ -69,6 +69,7 @@ class SitePallets:
         self.at_stop: set[str] = set()  # set down and taken away while the vehicle stands at its stop
         self.arm_seen: dict[tuple[int, str], tuple] = {}  # (stop, brick type) -> the arm placing them
         self.across_fallback: list[tuple[str, str]] = []  # (brick, pallet across) taken for want of a free spot
+        self.cleared: dict[str, int] = {}  # pallet id -> the stop during which the crew takes it away for room
 
     # the world around the stops ---------------------------------------------------------
     def laid_before(self, k: int) -> np.ndarray:
@@ -95,9 +96,11 @@ class SitePallets:
                                         if p not in self.ctx.given_pallets)
 
     def alive(self, k: int, all_: bool = False) -> list[PlacedPallet]:
-        """Pallets on site around stop k (for driving: without those set down at the stop)."""
+        """Pallets on site around stop k (for driving: without those set down at the stop; with
+        ``all_``, for the spots and the laser at the stop, without those taken away during it
+        to make room, :meth:`clear_dead`)."""
         return [p for p in self.pallets if self.life[p.id][0] <= k <= self.life[p.id][1]
-                and (all_ or p.id not in self.at_stop)]
+                and (all_ or p.id not in self.at_stop) and not (all_ and self.cleared.get(p.id, k + 1) <= k)]
 
     def localises_with(self, k: int, cand: PlacedPallet) -> bool:
         """False when stop k localises on arrival (walls built before it, the pallets on site
@@ -382,7 +385,7 @@ class SitePallets:
                     return p
                 continue
             if life[p.id][1] == k - 1 and p not in given_pallets and p.id not in self.at_stop \
-                    and self.keep_for(p, k):
+                    and p.id not in self.cleared and self.keep_for(p, k):
                 life[p.id][1] = k
                 return p
         st_poses = self.st_poses
@@ -417,33 +420,83 @@ class SitePallets:
         # walls then, the pallets on site then, the bricks it lays): the plans the collision
         # repair rebuilds ask mostly the same, answered once per plan_site_work
         across = self.across_for(k, t, i) if i is not None and not ctx.given else None
-        key = self._place_key(k, t, work) + ((None,) if across is None else (int(i), self.world_key(k, [])[0]))
         memo = ctx.memo.setdefault("place_pallet", {})
-        if key not in memo:
-            clear = mount_clearance(ctx.layout, ctx.plan, robot, st_poses[k], catalog.brick(t).length, ctx.brick_h[t])
-            try:
+
+        def place():
+            key = self._place_key(k, t, work) + ((None,) if across is None else (int(i), self.world_key(k, [])[0]))
+            if key not in memo:
+                clear = mount_clearance(ctx.layout, ctx.plan, robot, st_poses[k], catalog.brick(t).length, ctx.brick_h[t])
                 memo[key] = _place_pallet(k, t, catalog, st_poses, self.st_side, ctx.footprint, ctx.base_map,
                                           self.alive(k, True), robot.arm, robot.platform, ctx.brick_h[t],
                                           len(self.pallets) + 1, drivable_with, work=work, robot=robot,
                                           mount_clear=clear, arm_at=self.arm_at(k, t) if len(work) else None,
                                           in_sight=lambda cand: self.localises_with(k, cand), across=across)
+            return memo[key]
+
+        try:
+            try:
+                got = place()
             except SiteError as exc:
-                if exc.code != "no_pallet_spot" or not skipped:
+                # no free spot: the crew first takes away the pallets on site that this stop can no
+                # longer pick from (emptied, or the next slot out of the arm's reach), and the spot
+                # is looked for again (duplex Level 2, a small room: two block pallets, one dead)
+                if exc.code != "no_pallet_spot" or not self.clear_dead(k):
                     raise
-                # no free spot left for another pallet: the brick is picked from the pallet across
-                # after all, and the plan's exact check (kbts.transfer_clearance) names it if its
-                # free motion touches the masonry (before the rule every such pick went unchecked)
-                p = skipped[0]
-                self.across_fallback.append((str(ctx.layout.bricks.id[i]), p.id))
-                log.info("stop %d: brick %s picked across the wall from %s for want of a spot (%s)", k,
-                         ctx.layout.bricks.id[i], p.id, exc.message)
-                return p
-        p, stays = memo[key]
+                got = place()
+        except SiteError as exc:
+            if exc.code != "no_pallet_spot":
+                raise
+            if not skipped:
+                raise self._no_spot(k, t, exc) from None
+            # no free spot left for another pallet: the brick is picked from the pallet across
+            # after all, and the plan's exact check (kbts.transfer_clearance) names it if its
+            # free motion touches the masonry (before the rule every such pick went unchecked)
+            p = skipped[0]
+            self.across_fallback.append((str(ctx.layout.bricks.id[i]), p.id))
+            log.info("stop %d: brick %s picked across the wall from %s for want of a spot (%s)", k,
+                     ctx.layout.bricks.id[i], p.id, exc.message)
+            return p
+        p, stays = got
         self._add(p, k)
         if not stays:
             self.at_stop.add(p.id)
         self.continue_leftover(p, k)
         return p
+
+    def clear_dead(self, k: int) -> bool:
+        """The crew takes away, during stop k, the auto pallets on site then that the stop no
+        longer picks from (emptied, their next slot out of the arm's reach from stop k, or no
+        brick of theirs left for the stop to lay): their spots are free for the next pallet
+        (:meth:`alive` with ``all_``), they leave before the vehicle does (``at_stop``: not in
+        the drive out) and are never kept for a later stop (what is left on one comes back on
+        the next new pallet of its brick, :meth:`continue_leftover`). True when one was taken
+        away."""
+        b = self.ctx.layout.bricks
+        done = {pk.brick_index for pk in self.picks}
+        needed = {str(b.brick[j]) for j in self.lay_sets[k] if int(j) not in done}  # (the brick in hand included)
+        dead = [p for p in self.alive(k, True) if p not in self.ctx.given_pallets and p.id not in self.cleared
+                and (p.brick not in needed or self.stock.remaining(p.id) <= 0
+                     or not self.reachable_slots(k, p)[self.stock.peek(p.id)])]
+        for p in dead:
+            self.cleared[p.id] = k
+            self.at_stop.add(p.id)
+            self.life[p.id][1] = k
+        if dead:
+            log.info("stop %d: pallet(s) %s taken away to make room", k, ", ".join(p.id for p in dead))
+        return bool(dead)
+
+    def _no_spot(self, k: int, t: str, exc: SiteError) -> SiteError:
+        """The refusal for want of a spot at stop k for brick type t, carrying the bricks of that
+        type the stop has still to lay (``bricks``: layout indices): site option
+        ``unreachable: "crew"`` (:mod:`kbts.site`) leaves them and what rests on them to the crew."""
+        b = self.ctx.layout.bricks
+        done = {pk.brick_index for pk in self.picks}
+        left = [int(j) for j in self.lay_sets[k] if str(b.brick[j]) == t and int(j) not in done]
+        err = SiteError(exc.message + f" (stop S{k + 1}, {len(left)} brick(s) of it left to lay there; site option "
+                        "unreachable=crew leaves them to the crew)", code="no_pallet_spot", path=exc.path)
+        err.bricks = np.asarray(left, int)
+        err.candidate = int(self.seq_stations[k])  # (kbts.site.forbid_spotless: the stop's candidate)
+        return err
 
     # the stops in order ------------------------------------------------------------------
     def plan(self, warnings: list[str]) -> None:
@@ -486,6 +539,10 @@ class SitePallets:
                 if self.stock.remaining(p.id) and p not in ctx.given_pallets}
         if left:
             warnings.append(f"{len(left)} pallet(s) end with bricks left ({sum(left.values())} bricks)")
+        if self.cleared:
+            warnings.append(f"{len(self.cleared)} pallet(s) taken away during their stop to make room for the next "
+                            "(no free spot else; what is left on them comes back on the next pallet of their brick): "
+                            + ", ".join(f"{pid} at S{k + 1}" for pid, k in self.cleared.items()))
         if self.across_fallback:
             warnings.append(f"{len(self.across_fallback)} brick(s) picked from a pallet across the wall although the "
                             "planner's check (rule pallet-across-wall) did not clear their transfers: no free spot "
