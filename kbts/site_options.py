@@ -64,7 +64,9 @@ class SiteOptions:
     stands on: a gable's top, a wall beside a stairwell): ``"error"`` (default, issue 17: a brick
     the robot cannot lay is an error naming it) refuses the plan naming them; ``"crew"`` plans
     the rest without them and what rests on them, and lists them for the crew to lay by hand
-    (a warning, the output's ``unreachable_bricks``).
+    (a warning, the output's ``unreachable_bricks``); with ``"crew"`` also the bricks no stop
+    has a free pallet spot for and those whose place move still collides after the collision
+    repair (:mod:`kbts.site_crew`, each with its reason).
 
     ``memory_limit`` [bytes]: site planning refuses, before it starts, a plan whose estimated
     peak memory exceeds it (``site_too_large``)."""
