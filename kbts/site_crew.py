@@ -46,7 +46,8 @@ def for_the_crew(layout, plan_once: Callable, exc: SiteError, first: SitePlan | 
     """The plan without the bricks ``exc`` names (and, round by round, those the next plans name)
     and what rests on them; ``plan_once(sub_layout)`` plans the site for a layout. ``first``: the
     plan ``exc`` was raised for, when there is one (its collisions): returned, with its warnings,
-    when no round gives a plan (a refusal with no plan at all is raised again)."""
+    when no round gives a plan (a refusal with no plan at all is raised again); a round refused
+    for another reason (a route, say) leaves the plan of the round before."""
     from kbts.layout_subset import resting_on, subset_layout
 
     b = layout.bricks
@@ -67,6 +68,8 @@ def for_the_crew(layout, plan_once: Callable, exc: SiteError, first: SitePlan | 
             out = plan_once(sub)
         except SiteError as again:
             if not crew_can_take(again):
+                if best is not None or first is not None:
+                    break  # (the plan of the round before stands, its collisions warned)
                 raise
             exc, keep_idx = again, sub_keep
             continue

@@ -29,6 +29,10 @@ from motion.site_map import SiteMap, SiteObject, pallet_object
 
 log = logging.getLogger(__name__)
 
+# [m] the drives past a pallet keep this clearance (where their ends have it): more than the 2 mm
+# the route planner's visibility path keeps (motion.route_legs.VIS_PAD); a gap the footprint fits
+# to the ulp is no way to drive (the duplex's S23 -> S24 past P71 and P73, refused by the router)
+DRIVE_CLEARANCE = 0.01
 PLACE_NEIGHBOURHOOD = 0.35  # [m] the place's course within this of it: the band's to keep clear (the across check's return)
 
 
@@ -155,7 +159,8 @@ class SitePallets:
         key = (np.asarray(a, float).tobytes(), np.asarray(c, float).tobytes(), self.world_key(k_to, list(present.values())))
         memo = self.ctx.memo.setdefault("drive", {})
         if key not in memo:
-            memo[key] = drivable(self.world_before(k_to, self.objs(present.values())), a, c, self.ctx.ref)
+            memo[key] = drivable(self.world_before(k_to, self.objs(present.values())), a, c, self.ctx.ref,
+                                 DRIVE_CLEARANCE)
         return memo[key]
 
     # choosing the pallet of each pick -----------------------------------------------------

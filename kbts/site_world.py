@@ -33,21 +33,22 @@ COMPONENTS_MEMO = 512  # free-space components kept across maps (by geometry, ya
 _COMPONENTS: dict = {}
 
 
-def _free_components(site: SiteMap, yaw: float, frame) -> list:
+def _free_components(site: SiteMap, yaw: float, frame, pad: float = 0.0) -> list:
     """The free configuration space's components at ``yaw`` inside ``frame``, worked out once
     per map geometry (:func:`motion.route_turns.geometry_key`: maps of different worlds as
     built often share their pieces), yaw and frame (the union of every C-obstacle is the
-    costly part, and the access checks ask the same worlds again and again)."""
+    costly part, and the access checks ask the same worlds again and again). ``pad`` [m]: the
+    footprint grown so on every side (a clearance kept, :func:`motion.visibility.c_obstacles`)."""
     from motion.route_turns import geometry_key
     from motion.visibility import c_obstacle_polygons
 
-    key = (round(float(yaw), 12), tuple(frame.bounds))
+    key = (round(float(yaw), 12), tuple(frame.bounds), float(pad))
     cache = site.__dict__.setdefault("_free_components_cache", {})
     if key not in cache:
-        gkey = (geometry_key(site), float(yaw), key[1])  # the exact yaw: as worked out afresh
+        gkey = (geometry_key(site), float(yaw), key[1], float(pad))  # the exact yaw: as worked out afresh
         comps = _COMPONENTS.get(gkey)
         if comps is None:
-            obst = shapely.union_all(c_obstacle_polygons(site, yaw))
+            obst = shapely.union_all(c_obstacle_polygons(site, yaw, pad))
             free = frame.difference(obst)
             comps = [g for g in getattr(free, "geoms", [free]) if g.area > 0]
             if len(_COMPONENTS) >= COMPONENTS_MEMO:
@@ -59,7 +60,7 @@ def _free_components(site: SiteMap, yaw: float, frame) -> list:
     return cache[key]
 
 
-def connected_to(site: SiteMap, ref: np.ndarray, poses: np.ndarray) -> np.ndarray:
+def connected_to(site: SiteMap, ref: np.ndarray, poses: np.ndarray, pad: float = 0.0) -> np.ndarray:
     """(M,) bool: can the vehicle drive from ``ref`` (x, y, yaw) to each pose (x, y, yaw)?
 
     Straight drives keep the yaw, turns happen on the spot. At a fixed yaw the free
@@ -70,7 +71,8 @@ def connected_to(site: SiteMap, ref: np.ndarray, poses: np.ndarray) -> np.ndarra
     its component at its yaw and ref's share a point of :func:`motion.route.turn_free_zone`
     (the footprint's circumscribed disc touches nothing: conservative, and the zone
     :func:`motion.route.plan_route` turns in, so what this calls reachable the route planner
-    can drive)."""
+    can drive). ``pad`` [m]: drives that keep this clearance (the footprint grown so); 0: any
+    gap the footprint fits, however tight."""
     from motion.route import turn_free_zone
 
     out = np.zeros(len(poses), bool)
@@ -80,7 +82,7 @@ def connected_to(site: SiteMap, ref: np.ndarray, poses: np.ndarray) -> np.ndarra
     frame = shapely.box(xmin - 10, ymin - 10, xmax + 10, ymax + 10)
     ref_yaw = float(ref[2]) if len(ref) > 2 else float(poses[0, 2])
     pt = shapely.Point(ref[0], ref[1])
-    comp_ref = next((g for g in _free_components(site, ref_yaw, frame) if g.covers(pt)), None)
+    comp_ref = next((g for g in _free_components(site, ref_yaw, frame, pad) if g.covers(pt)), None)
     if comp_ref is None:
         return out
     same = np.abs(np.remainder(poses[:, 2] - ref_yaw + math.pi, 2 * math.pi) - math.pi) < 1e-9
@@ -96,24 +98,37 @@ def connected_to(site: SiteMap, ref: np.ndarray, poses: np.ndarray) -> np.ndarra
         m = (keys == key) & ~same
         yaw = float(poses[np.flatnonzero(m)[0], 2])
         comps = [comp_ref] if abs(math.remainder(yaw - ref_yaw, math.pi)) < 1e-9 else \
-            _free_components(site, yaw, frame)
+            _free_components(site, yaw, frame, pad)
         for g in comps:
             if g.intersects(rot_zone):
                 out[m] |= shapely.contains_xy(g, poses[m, 0], poses[m, 1])
     return out
 
 
-def drivable(site: SiteMap, a: np.ndarray, c: np.ndarray, ref: np.ndarray | None = None) -> bool:
+def _clear(site: SiteMap, pose: np.ndarray, pad: float) -> bool:
+    """True when the vehicle at ``pose`` keeps ``pad`` [m] from everything (its footprint grown
+    so is free)."""
+    xmin, ymin, xmax, ymax = site.bounds
+    frame = shapely.box(xmin - 10, ymin - 10, xmax + 10, ymax + 10)
+    pt = shapely.Point(pose[0], pose[1])
+    return any(g.covers(pt) for g in _free_components(site, float(pose[2]), frame, pad))
+
+
+def drivable(site: SiteMap, a: np.ndarray, c: np.ndarray, ref: np.ndarray | None = None, pad: float = 0.0) -> bool:
     """Can the vehicle drive from pose a to pose c (x, y, yaw)? Directly (at most one turn,
     :func:`connected_to`), or, given the open site's ``ref`` pose, by way of ref's free
     component: both connected to ref (two turns, at ref's yaw in between; what
-    :func:`motion.route.plan_route` tries with ``via_yaws=(ref yaw,)``)."""
+    :func:`motion.route.plan_route` tries with ``via_yaws=(ref yaw,)``). ``pad`` [m]: keeping
+    that clearance on the way (see :func:`connected_to`); where an end (or ``ref``) has less
+    itself, any way the footprint fits (0)."""
     a, c = np.asarray(a, float), np.asarray(c, float)
     if site.collides(*a) or site.collides(*c):
         return False
-    if bool(connected_to(site, a, c[None])[0]):
+    if pad and not all(_clear(site, p, pad) for p in ([a, c] if ref is None else [a, c, np.asarray(ref, float)])):
+        pad = 0.0
+    if bool(connected_to(site, a, c[None], pad)[0]):
         return True
-    return ref is not None and bool(connected_to(site, np.asarray(ref, float), np.array([a, c])).all())
+    return ref is not None and bool(connected_to(site, np.asarray(ref, float), np.array([a, c]), pad).all())
 
 
 BUILT_MEMO = 128  # answers of built_walls kept per plan and layout (laid bricks, margin)
