@@ -163,8 +163,10 @@ def _support_matrix(layout):
     lrows = [n + li for li, lt in enumerate(layout.lintels) for _ in lt.supports]
     lcols = [s_ for lt in layout.lintels for s_ in lt.supports]
     urows, ucols = _under_lintels(layout)
-    rr = np.r_[rows, np.asarray(lrows, np.int64), urows, grows]
-    cc = np.r_[cols, np.asarray(lcols, np.int64), ucols, gcols]
+    from kbts.tie_order import tie_order_pairs
+    trows, tcols = tie_order_pairs(layout)  # a tied cavity wall's leaves rise together
+    rr = np.r_[rows, np.asarray(lrows, np.int64), urows, grows, trows]
+    cc = np.r_[cols, np.asarray(lcols, np.int64), ucols, gcols, tcols]
     sup = csr_matrix((np.ones(len(rr), np.float32), (rr, cc)), shape=(items, items))
     sup.data[:] = 1.0  # duplicates (a bearing brick both supports and lies under) count once
     return sup, np.asarray(sup.sum(axis=1)).ravel()
