@@ -9,8 +9,9 @@ default site options and no reflectors but the posts the planner proposes, as a 
 would run ``wallbuilder plan FILE --site``. Printed per file: the outcome (stations against the
 lower bound, or the error's code and message), reflector posts proposed, stops whose program
 localisation passes (the program counts the pallets in the beam), arm collisions left, the
-floor's level, bricks left for the crew (``--site-option unreachable=crew``), and the CPU time
-of the whole plan. Target: every file with masonry in reach plans its site, every
+floor's level, bricks left for the crew (``--site-option unreachable=crew``) by reason (no stop
+reaches it, no free pallet spot, the arm touches the masonry from every stop tried, resting on
+those: :mod:`kbts.site_crew`), and the CPU time of the whole plan. Target: every file with masonry in reach plans its site, every
 stop localises, under 60 s of CPU.
 """
 from __future__ import annotations
@@ -48,9 +49,15 @@ def plan_one(path: Path, catalog, robot, storey: str | None, site_options: dict 
     arm = summ.get("arm_collision", {})
     left = arm.get("bricks_colliding", "?") if isinstance(arm, dict) else "?"
     floor = (doc.get("floor") or {}).get("z", 0.0)
-    crew = len(doc.get("unreachable_bricks", []))
+    crew = doc.get("unreachable_bricks", [])
+    why: dict[str, int] = {}
+    for c in crew:
+        key = c["why"].split(" placing")[0].split(" within")[0]
+        why[key] = why.get(key, 0) + 1
     return {"outcome": f"{len(doc['stations'])} stations (bound {summ.get('lower_bound', '?')}), "
-                       f"arm collisions left: {left}, floor {floor:.2f} m" + (f", {crew} bricks for the crew" if crew else ""),
+                       f"arm collisions left: {left}, floor {floor:.2f} m"
+                       + (f", {len(crew)} bricks for the crew (" + "; ".join(f"{v} {k}" for k, v in why.items()) + ")"
+                          if crew else ""),
             "posts": len(doc.get("reflector_posts", [])), "localising": f"{sum(t['ok'] for t in locs)}/{len(locs)}",
             "bricks": len(doc["bricks"]), "cpu_s": time.process_time() - c0}
 

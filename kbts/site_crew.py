@@ -17,7 +17,7 @@ from kbts.site_types import SiteError
 
 CREW_ROUNDS = 3  # plans tried with more bricks left to the crew (each refusal names more)
 CREW_WHY = {  # the refusals unreachable=crew answers by leaving their bricks to the crew, and why
-    "unreachable_bricks": "no stop reaches it",
+    "unreachable_bricks": "no stop the vehicle can drive to (keeping the build order) reaches it and localises",
     "no_pallet_spot": "no free spot for its pallet within the arm's reach of its stop",
     "arm_collision": "the arm touches what is built, a pallet or the vehicle placing it from every stop the "
                      "collision repair tried",

@@ -121,7 +121,10 @@ class SitePallets:
             return Occluder(p.id, np.asarray(p.footprint(), float),
                             p.z + full_stack_height(p.type, self.ctx.brick_h.get(p.brick, 0.065)))
 
-        occ = wall_occluders(self.ctx.plan, self.ctx.layout, self.laid_before(k)) + [stack(p) for p in self.alive(k, True)]
+        # (with those the crew takes away during the stop, clear_dead: the program counts every
+        # pallet whose life covers the stop, and the vehicle arrives with them there)
+        here = self.alive(k, True) + [p for p in self.pallets if self.cleared.get(p.id) == k]
+        occ = wall_occluders(self.ctx.plan, self.ctx.layout, self.laid_before(k)) + [stack(p) for p in here]
         pose = np.asarray(self.st_poses[k], float)[None]
         if not loc.admissible(pose, occ)[0]:
             return True  # (it does not localise anyway: the program warns)
