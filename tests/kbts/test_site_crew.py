@@ -116,3 +116,31 @@ def test_bricks_without_a_pallet_spot_go_to_the_crew_on_request(two_bricks, monk
     crew = {c["brick"]: c["why"] for c in out.unreachable}
     assert set(crew) == wall_b and all("no free spot for its pallet" in w for w in crew.values())
     assert {i for st in out.stations for i in st.bricks} == set(map(str, b.id)) - wall_b
+
+
+def test_a_stop_with_no_spot_has_its_bricks_laid_from_other_stops(two_bricks, monkeypatch):
+    import kbts.site_pallets as site_pallets
+
+    plan, layout = two_bricks
+    real = site_pallets._place_pallet
+    refused: list[np.ndarray] = []  # the first stop B's pallet is placed for: no room there, nor 0.5 m about it
+
+    def fake(k, brick_type, catalog, st_poses, st_side, footprint, base_map, pallets, *a, **kw):
+        pose = np.asarray(st_poses[k], float)
+        if brick_type == "de-df-240x115x52":
+            if not refused:
+                refused.append(pose)
+            if np.hypot(*(pose[:2] - refused[0][:2])) <= 0.5:
+                raise SiteError(f"no free spot for a pallet of {brick_type} (test)", code="no_pallet_spot")
+        return real(k, brick_type, catalog, st_poses, st_side, footprint, base_map, pallets, *a, **kw)
+
+    monkeypatch.setattr(site_pallets, "_place_pallet", fake)
+    # old code: no_pallet_spot, no plan
+    out = plan_site_work(plan, layout, CAT, ROBOT, options={**FAST, "collisions": "off"})
+    assert not out.unreachable and out.search["stops_without_spot"] >= 1
+    b = layout.bricks
+    wall_b = {str(i) for i, w in zip(b.id, b.wall) if w == "B"}
+    for st in out.stations:
+        if set(st.bricks) & wall_b:
+            assert np.hypot(st.x - refused[0][0], st.y - refused[0][1]) > 0.5
+    assert any("no free spot for a pallet: its bricks laid from other stops" in w for w in out.warnings)
