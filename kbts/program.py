@@ -310,9 +310,12 @@ def localization_check(reflectors: np.ndarray, pose: Sequence[float], laser, occ
     return out
 
 
-def _occluders_at(plan, layout, site_plan, laid: np.ndarray, k: int, order: dict) -> list[Occluder]:
+def _occluders_at(plan, layout, site_plan, laid: np.ndarray, k: int, order: dict,
+                  brick_h: dict | None = None) -> list[Occluder]:
     """What can block the laser at stop k (on arrival): the walls as built so far (their built
-    height) and the pallets on site then (deck plus full stack height)."""
+    height) and the pallets on site then (deck plus full stack height of their brick,
+    ``brick_h``: type -> height [m], as the pallets were placed by, kbts.site_pallets; 65 mm
+    for a type not given)."""
     from kbts.site_world import built_walls
     from kbts.stack import full_stack_height
 
@@ -321,7 +324,7 @@ def _occluders_at(plan, layout, site_plan, laid: np.ndarray, k: int, order: dict
         first, last = site_plan.pallet_life.get(p.id, (None, None))
         if first is None or not (order[first] <= k <= order[last]):
             continue
-        out.append(Occluder(p.id, p.footprint(), p.z + full_stack_height(p.type, 0.065)))
+        out.append(Occluder(p.id, p.footprint(), p.z + full_stack_height(p.type, (brick_h or {}).get(p.brick, 0.065))))
     return out
 
 
@@ -416,11 +419,12 @@ def build_program(plan, layout, site_plan, catalog, robot) -> Program:
     warnings: list[str] = []
     lintels = {lt.id: lt for lt in layout.lintels}
     tie_at = _ties_by_brick(layout)
+    brick_h = {p.brick: catalog.brick(p.brick).height for p in site_plan.pallets}  # the stacks' heights
     applicators: list[dict] = []
     orders: list[dict] = []
     for k, st in enumerate(site_plan.stations):
         pose = (st.x, st.y, st.yaw)
-        occluders = obstacles + _occluders_at(plan, layout, site_plan, laid, k, order)
+        occluders = obstacles + _occluders_at(plan, layout, site_plan, laid, k, order, brick_h)
         if st.id in routes:
             tasks.append(Drive(st.id, routes[st.id], pose))
         loc = localization_check(scene.reflectors, pose, laser, occluders, floor_z)

@@ -144,3 +144,25 @@ def test_a_stop_with_no_spot_has_its_bricks_laid_from_other_stops(two_bricks, mo
         if set(st.bricks) & wall_b:
             assert np.hypot(st.x - refused[0][0], st.y - refused[0][1]) > 0.5
     assert any("no free spot for a pallet: its bricks laid from other stops" in w for w in out.warnings)
+
+
+def test_the_program_counts_a_pallet_stack_of_its_own_brick_height():
+    """The program's localisation check (kbts.program._occluders_at) stands each pallet's full
+    stack as high as the planner placed it by (its brick's height: 57 mm US modular, 194 mm CMU),
+    not 65 mm for every brick (duplex Level 2: a stop the planner saw localise saw 1 reflector
+    in the program)."""
+    from types import SimpleNamespace
+
+    from kbts.pallet_place import _pallet_type_for
+    from kbts.program import _occluders_at
+    from kbts.stack import PlacedPallet, full_stack_height
+
+    plan, layout = _laid([{"id": "A", "start": [0, 0], "end": [900, 0], "height": 150}])
+    for brick in ("us-modular-194x92x57", "us-cmu-397x194x194"):
+        ptype = _pallet_type_for(CAT, brick)
+        p = PlacedPallet("P1", ptype, brick, 2.0, 2.0, 0.0)
+        sp = SimpleNamespace(pallets=[p], pallet_life={"P1": ("S1", "S1")})
+        occ = _occluders_at(plan, layout, sp, np.zeros(len(layout.bricks), bool), 0, {"S1": 0},
+                            {brick: CAT.brick(brick).height})
+        tall = [o.height for o in occ if o.id == "P1"]
+        assert tall == [pytest.approx(full_stack_height(ptype, CAT.brick(brick).height))]
