@@ -113,6 +113,7 @@ from kbts.site_arm_repair import repair_round, report_collisions
 from kbts.site_build import build_site_plan
 from kbts.site_context import SiteContext, site_context, site_world
 from kbts.site_crew import collided, crew_can_take, for_the_crew
+from kbts.site_pallet_posts import posts_for_pallets
 from kbts.site_floor import plan_on_floor, resolve_floor
 from kbts.site_options import SiteOptions
 from kbts.site_plan import SitePlan  # noqa: F401 (re-exported: kbts.site.SitePlan)
@@ -190,6 +191,7 @@ def _plan_site_work(plan, layout, catalog, robot, progress, cancel, route_time_l
             ctx.memo.pop("across_strict", None)
             ctx.memo.pop("across_fallback", None)
             ctx.memo.pop("place_pallet", None)
+    posts_for_pallets(ctx, out)  # a stop whose pallets hide its reflectors: one post more
     if moved_for_spots:
         out.warnings.append(f"{len(moved_for_spots)} time(s) a stop had no free spot for a pallet: its bricks laid "
                             "from other stops (" + "; ".join(moved_for_spots) + ")")

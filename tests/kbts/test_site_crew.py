@@ -166,3 +166,39 @@ def test_the_program_counts_a_pallet_stack_of_its_own_brick_height():
                             {brick: CAT.brick(brick).height})
         tall = [o.height for o in occ if o.id == "P1"]
         assert tall == [pytest.approx(full_stack_height(ptype, CAT.brick(brick).height))]
+
+
+
+def test_a_stop_whose_pallets_hide_its_reflectors_gets_a_post_more():
+    """reflectors auto: a stop that localises on arrival without its pallets but not with them
+    (the spot that hides the beam taken for want of another) gets posts so that it localises as
+    the program checks it, with the pallets (old code: the program's check failed, 'only 1
+    reflector(s) visible', duplex Level 2's S31)."""
+    from types import SimpleNamespace
+
+    from kbts.pallet_place import _pallet_type_for
+    from kbts.site_localization import Localiser
+    from kbts.site_pallet_posts import _stops_occluders, posts_for_pallets
+    from kbts.site_types import Station
+    from kbts.stack import PlacedPallet
+
+    plan, layout = _laid([{"id": "A", "start": [0, 0], "end": [1800, 0], "height": 150}])
+    refl = np.array([[-3.0, -3.0, 0.2], [5.0, -3.0, 0.2], [0.9, -8.0, 0.2]])  # low posts
+    loc = Localiser(refl, ROBOT.laser_mount_site, 30.0, (), 5.0)
+    st = Station("S1", 0.9, -1.2, 0.0, tuple(map(str, layout.bricks.id)), ("P1",))
+    ptype = _pallet_type_for(CAT, "uk-215x102.5x65")
+    laser = np.array([st.x - 0.7, st.y])  # (the laser 0.7 m behind the vehicle's centre, 1 m up)
+    # a full pallet in each beam, 85 % of the way to its reflector (the beam 0.32 m up there)
+    wall_of_pallets = [PlacedPallet(f"P{j}", ptype, "uk-215x102.5x65", *(laser + 0.85 * (r[:2] - laser)), 0.0)
+                       for j, r in enumerate(refl, start=1)]
+    out = SimpleNamespace(stations=[st], pallets=wall_of_pallets, pallet_life={p.id: ("S1", "S1") for p in wall_of_pallets},
+                          reflectors=refl, reflector_posts=None, warnings=[])
+    ctx = SimpleNamespace(loc=loc, opts=SimpleNamespace(reflector_mode="auto"), plan=plan, layout=layout,
+                          n=len(layout.bricks), catalog=CAT)
+    pose = np.array([[st.x, st.y, st.yaw]])
+    laid = np.zeros(len(layout.bricks), bool)
+    assert loc.admissible(pose, [])[0] and not loc.admissible(pose, _stops_occluders(ctx, out, 0, laid))[0]
+    added = posts_for_pallets(ctx, out)
+    assert added > 0 and len(out.reflector_posts) == added and len(out.reflectors) == 3 + added
+    assert ctx.loc.admissible(pose, _stops_occluders(ctx, out, 0, laid))[0]
+    assert any("hide the laser's view" in w for w in out.warnings)
