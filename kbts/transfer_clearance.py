@@ -38,6 +38,16 @@ vehicle's side: 252 -> 245 bricks/h whole run, cycle 13.89 -> 14.30 s (the sched
 14.32 s unchecked, 14.48 s with the rule, 14.55 s with no pallet across at all). 300/h would need
 the transfers lifted over the wall (the mortar pass at 0.75 m stands below the finished 0.9 m).
 
+Session 12 (the blends kept above the masonry, :mod:`motion.blend_clear`): the check runs on
+every cycle with ``scope="all"`` (the garden's 246; ~16 s) and builds the cycles chained as the
+simulation runs them, each given the masonry laid before it (:meth:`_Cycler.masonry`, full-size
+boxes, the rule's clearance), as :func:`sim.execute.phases.brick.plan_cycle` gives the bricks
+placed so far. Before, with the free motions weighing the band tops alone, it found 24 of the
+garden's 246 cycles touching with the rule's 10 mm (S2's top-course returns in the course below,
+S1's and S2's transfers into a place low over its neighbours, S2's transfers to the mortar pass
+over S1's finished stretch 30 mm into it); with the masonry 0, the cycles no longer (38 of their
+free motions hold their height, all within the time the other joints take).
+
 Not checked here: the links against the masonry (above the brick, see above), the pallets' stacks
 against the free motions (the place moves' check has them). Units: m, rad, s; site frame unless
 said.
@@ -56,6 +66,7 @@ BAND_TOL = 0.002  # [m] motion.cycle_blend.BAND_TOL: a blend dips at most this b
 SECTOR_SLACK = 0.05  # [m] the plan path's room beyond the sector of its ends (blends between moving states)
 SAMPLE_DT = 0.02  # [s] the exact check's samples along the free motions
 FREE_PHASES = ("return", "transfer", "transfer_place")
+FREE_CLEARANCE = 0.010  # [m] the free motions' clearance over the masonry where the catalogue has no rule
 
 
 @dataclass(frozen=True)
@@ -130,23 +141,14 @@ def crossing_clear(base, a, b, z_floor: float, boxes, mask: np.ndarray, grow: fl
 def _sat_overlap(P, yaw, h, C, E, Y) -> np.ndarray:
     """(M, n) bool: the boxes about centres ``P`` (M, 3), turned by ``yaw`` (M,), half extents
     ``h`` (3,) overlap the boxes (``C`` (n, 3), ``E`` (n, 3), ``Y`` (n,)): heights, then the
-    plan rectangles by the separating axes."""
+    plan rectangles by the separating axes (:func:`motion.blend_clear.plan_overlap`)."""
+    from motion.blend_clear import plan_overlap
+
     dz = np.abs(P[:, None, 2] - C[None, :, 2])
     hit = dz < h[2] + E[None, :, 2]
     if not hit.any():
         return hit
-    d = C[None, :, :2] - P[:, None, :2]  # (M, n, 2)
-    ua = np.stack([np.cos(yaw), np.sin(yaw)], -1)[:, None, :]  # (M, 1, 2)
-    va = np.stack([-np.sin(yaw), np.cos(yaw)], -1)[:, None, :]
-    ub = np.stack([np.cos(Y), np.sin(Y)], -1)[None]  # (1, n, 2)
-    vb = np.stack([-np.sin(Y), np.cos(Y)], -1)[None]
-    ea, eb = (h[0], h[1]), (E[None, :, 0], E[None, :, 1])
-    for ax in (ua, va, ub, vb):
-        proj_d = np.abs((d * ax).sum(-1))
-        ra = ea[0] * np.abs((ua * ax).sum(-1)) + ea[1] * np.abs((va * ax).sum(-1))
-        rb = eb[0] * np.abs((ub * ax).sum(-1)) + eb[1] * np.abs((vb * ax).sum(-1))
-        hit &= proj_d < ra + rb
-    return hit
+    return hit & plan_overlap(P, yaw, h, C, E, Y)
 
 
 def free_motion_hit(arm, base, cycle, size, boxes, mask: np.ndarray, clearance: float, names=None
@@ -204,36 +206,35 @@ class TransferCollision:
                 "height_m": self.height}
 
 
-TRANSFER_CHECK_MAX = 96  # cycles the plan's exact check builds at most (evenly spread over the bricks picked across; ~50 ms each)
+TRANSFER_CHECK_MAX = 96  # cycles the plan's exact check of the picks across builds at most (evenly spread; ~50 ms each)
+SCOPES = ("across", "all")
 
 
-def check_transfers(plan, layout, site_plan, robot, catalog, max_cycles: int = TRANSFER_CHECK_MAX
-                    ) -> tuple[list[TransferCollision], int, int]:
-    """(collisions, cycles checked, bricks picked across): the exact check (module docstring)
-    of the bricks picked from a pallet the rule :data:`RULE_ACROSS` set, their cycles as the
-    program runs them (the station's mount and laying order, :mod:`kbts.station_work`; each
-    from rest at the band top of the stop's brick laid before it), against the masonry laid
-    before each; up to ``max_cycles`` of them, evenly spread over those bricks in the program's
-    order when there are more (every one with ``max_cycles`` None). Bricks whose cycle cannot
-    be built are left to the program (which names them)."""
-    from dataclasses import replace
-
+def check_transfers(plan, layout, site_plan, robot, catalog, max_cycles: int | None = TRANSFER_CHECK_MAX,
+                    scope: str = "across") -> tuple[list[TransferCollision], int, int]:
+    """(collisions, cycles checked, bricks in scope): the exact check (module docstring) of the
+    bricks in ``scope`` ("across": those picked from a pallet the rule :data:`RULE_ACROSS` set;
+    "all": every brick of the plan), their cycles as the program runs them (the station's mount
+    and laying order, :mod:`kbts.station_work`; chained as the simulation chains blended cycles:
+    each begins at rest at the previous brick's release with that brick's place retract, the
+    station's first from rest above its pick), against the masonry laid before each; up to
+    ``max_cycles`` of them, evenly spread over those bricks in the program's order when there
+    are more (every one with ``max_cycles`` None). Bricks whose cycle cannot be built are left
+    to the program (which names them)."""
     from kbts.errors import RuleError
     from kbts.program import ParameterSets
-    from kbts.reach import arm_base_pose
     from kbts.station_work import brick_index, work_of
-    from motion.errors import MotionError
-    from motion.pickplace import brick_cycle, tool_target
 
+    if scope not in SCOPES:
+        raise ValueError(f"scope must be one of {', '.join(SCOPES)}, got {scope!r}")
     across = {p.id for p in site_plan.pallets if p.rule == RULE_ACROSS}
-    if not across:
+    if scope == "across" and not across:
         return [], 0, 0
-    arm = robot.arm
     b = layout.bricks
     index = brick_index(layout)
     picks = {p.brick_index: p for p in site_plan.picks}
     params_of = ParameterSets(catalog, plan, layout)
-    # the program's order of every stop, and the bricks picked across in it
+    # the program's order of every stop, and the bricks in scope in it
     runs = []
     for st in site_plan.stations:
         idx = [index[bid] for bid in st.bricks]
@@ -246,7 +247,7 @@ def check_transfers(plan, layout, site_plan, robot, catalog, max_cycles: int = T
             continue
         runs.append((st, work, [int(i) for i in work.order.bricks]))
     todo = [(r, t) for r, (st, work, order) in enumerate(runs) if work is not None
-            for t, i in enumerate(order) if picks[i].pallet in across]
+            for t, i in enumerate(order) if scope == "all" or picks[i].pallet in across]
     total = len(todo)
     if max_cycles is not None and total > max_cycles:
         todo = [todo[j] for j in np.unique(np.linspace(0, total - 1, max_cycles).round().astype(int))]
@@ -258,43 +259,121 @@ def check_transfers(plan, layout, site_plan, robot, catalog, max_cycles: int = T
         laid[order] = True
     out: list[TransferCollision] = []
     checked = 0
+    cycler = _Cycler(robot, plan, layout, picks, params_of, catalog)
     for r, t in todo:
         st, work, order = runs[r]
         i = order[t]
-        base = arm_base_pose(robot.platform, np.array([[st.x, st.y, st.yaw]], float))[0]
+        built = laid_before_run[r].copy()
+        built[order[:t]] = True
+        got = cycler.cycle(st, work, order, t, built, boxes)
+        if got is None:
+            continue
+        cyc, base, clearance = got
+        checked += 1
+        size = (float(b.along[i]), float(b.across[i]), float(b.height[i]))
+        hit = free_motion_hit(robot.arm, base, cyc, size, boxes, built, clearance)
+        if hit is not None:
+            out.append(TransferCollision(str(b.id[i]), st.id, hit[0], f"brick {b.id[hit[1]]}", hit[2]))
+    return out, checked, total
+
+
+class _Cycler:
+    """The blended cycles of a station's bricks as the simulation runs them
+    (:func:`sim.execute.phases.brick.plan_cycle`): brick ``t`` of the station's order begins at
+    rest at brick ``t - 1``'s release with its place retract (``after``), the first from rest
+    above its own pick; cycles built in order are carried on, a brick checked on its own has
+    the one before it built first."""
+
+    def __init__(self, robot, plan, layout, picks, params_of, catalog):
+        self.robot, self.plan, self.layout, self.picks = robot, plan, layout, picks
+        self.params_of, self.catalog = params_of, catalog
+        self.last: tuple | None = None  # (station id, t, the cycle) of the last one built
+
+    def _params(self, work, i):
+        from dataclasses import replace
+
+        params = self.params_of(i).cycle
+        if work.mount is not None:
+            params = replace(params, mortar_station=tuple(work.mount.station))
+        return params
+
+    def _build(self, st, work, order, t, prev, built, boxes):
+        from kbts.reach import arm_base_pose
+        from motion.errors import MotionError
+        from motion.pickplace import brick_cycle, tool_target
+
+        arm, b, i = self.robot.arm, self.layout.bricks, order[t]
+        base = arm_base_pose(self.robot.platform, np.array([[st.x, st.y, st.yaw]], float))[0]
         cb, sb = math.cos(base[3]), math.sin(base[3])
+        masonry = self.masonry(base, built, boxes, i)
 
         def in_arm(pose, offset):
             x, y, z, yaw = tool_target(pose, offset)
             dx, dy = x - base[0], y - base[1]
             return arm.brick_tool_pose(cb * dx + sb * dy, -sb * dx + cb * dy, z - base[2], yaw - base[3])
 
-        params = params_of(i).cycle
-        if work.mount is not None:
-            params = replace(params, mortar_station=tuple(work.mount.station))
-        rule = across_rule(catalog, str(b.brick[i]), params_of.mortar[str(b.wall[i])], params.band)
-        clearance = rule.clearance if rule is not None else 0.0
-        q0 = None
-        if t > 0:  # from rest at the band top of the brick laid before it (where its cycle ended)
-            j = order[t - 1]
-            top = in_arm((b.x[j], b.y[j], b.z[j] + params.band, b.yaw[j]), params_of(j).cycle.place_offset)
+        params = self._params(work, i)
+        pick_T = in_arm(self.picks[i].pick_pose, params.pick_offset)
+        place_T = in_arm((b.x[i], b.y[i], b.z[i], b.yaw[i]), params.place_offset)
+        chain = params.transfer_method == "blend"
+        tries = []
+        if prev is not None and chain:
+            tries.append(dict(start_q=prev.q[-1].copy(), after=prev.poses["place"]))
+        if prev is not None:
+            top = prev.poses["place"].copy()
+            top[2, 3] += params.band if chain else params.retract_height
             try:
-                q0 = arm.inverse(top)
+                tries.append(dict(start_q=arm.inverse(top)))
             except MotionError:
-                q0 = None
-        try:
-            cyc = brick_cycle(arm, in_arm(picks[i].pick_pose, params.pick_offset),
-                              in_arm((b.x[i], b.y[i], b.z[i], b.yaw[i]), params.place_offset), params, start_q=q0)
-        except MotionError:
-            continue
-        checked += 1
-        built = laid_before_run[r].copy()
-        built[order[:t]] = True
-        size = (float(b.along[i]), float(b.across[i]), float(b.height[i]))
-        hit = free_motion_hit(arm, base, cyc, size, boxes, built, clearance)
-        if hit is not None:
-            out.append(TransferCollision(str(b.id[i]), st.id, hit[0], f"brick {b.id[hit[1]]}", hit[2]))
-    return out, checked, total
+                pass
+        if not tries:
+            tries.append({})
+        for kw in tries:
+            try:
+                return brick_cycle(arm, pick_T, place_T, params, retract=not chain, masonry=masonry, **kw), base, params
+            except MotionError:
+                continue
+        return None
+
+    def masonry(self, base, built, boxes, i):
+        """The :class:`motion.blend_clear.Masonry` brick ``i``'s cycle keeps above: the boxes of
+        ``boxes`` (:func:`brick_boxes`) selected by ``built`` (the masonry laid before it) at
+        their full size, in the arm base frame of ``base`` ((x, y, z, yaw) site)."""
+        from motion.blend_clear import Masonry
+
+        C, E, Y = boxes
+        idx = np.flatnonzero(built)
+        c, s = math.cos(base[3]), math.sin(base[3])
+        T_inv = np.array([[c, s, 0.0, -(c * base[0] + s * base[1])], [-s, c, 0.0, s * base[0] - c * base[1]],
+                          [0.0, 0.0, 1.0, -base[2]], [0.0, 0.0, 0.0, 1.0]])
+        b = self.layout.bricks
+        rule = across_rule(self.catalog, str(b.brick[i]), self.params_of.mortar[str(b.wall[i])], 0.0)
+        held = (float(b.along[i]), float(b.across[i]), float(b.height[i]))
+        return Masonry.in_frame(T_inv, float(base[3]), C[idx], E[idx] + CLEARANCE, Y[idx], held,
+                                rule.clearance if rule is not None else FREE_CLEARANCE)
+
+    def cycle(self, st, work, order, t, built, boxes):
+        """(cycle, arm base (x, y, z, yaw) site, the rule's clearance [m]) of brick ``order[t]``
+        of station ``st`` (``built``: the masonry laid before it, ``boxes``: :func:`brick_boxes`),
+        or None when it cannot be built."""
+        prev = None
+        if t > 0:
+            if self.last is not None and self.last[0] == st.id and self.last[1] == t - 1:
+                prev = self.last[2]
+            else:
+                before = built.copy()
+                before[order[t - 1]] = False
+                got = self._build(st, work, order, t - 1, None, before, boxes)
+                prev = None if got is None else got[0]
+        got = self._build(st, work, order, t, prev, built, boxes)
+        if got is None:
+            self.last = None
+            return None
+        cyc, base, params = got
+        self.last = (st.id, t, cyc)
+        i, b = order[t], self.layout.bricks
+        rule = across_rule(self.catalog, str(b.brick[i]), self.params_of.mortar[str(b.wall[i])], params.band)
+        return cyc, base, rule.clearance if rule is not None else 0.0
 
 
 def report_transfer_collisions(out, collisions_option: str) -> None:

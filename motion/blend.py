@@ -62,9 +62,10 @@ def _clip(x: np.ndarray, lim: np.ndarray) -> list[float]:
 
 
 def segment(a: State, b: State, v_max, a_max, j_max, *, dt: float = DEFAULT_DT,
-            kind: str = "blend") -> JointTrajectory:
+            kind: str = "blend", min_duration: float | None = None) -> JointTrajectory:
     """The time-synchronised jerk-limited segment a -> b sampled at ``dt`` [s]: the first
-    sample is ``a`` and the last exactly ``b``. Raises ProfileError when there is none."""
+    sample is ``a`` and the last exactly ``b``; it lasts at least ``min_duration`` [s] when
+    given (ruckig's minimum duration). Raises ProfileError when there is none."""
     n = a.q.size
     v = np.broadcast_to(np.asarray(v_max, float), (n,))
     am = np.broadcast_to(np.asarray(a_max, float), (n,))
@@ -84,6 +85,7 @@ def segment(a: State, b: State, v_max, a_max, j_max, *, dt: float = DEFAULT_DT,
     inp.max_acceleration = am.tolist()
     inp.max_jerk = jm.tolist()
     inp.synchronization = Synchronization.Time
+    inp.minimum_duration = None if not min_duration else float(min_duration)
     try:
         res = otg.calculate(inp, traj)
     except (RuckigError, RuntimeError, ValueError) as exc:

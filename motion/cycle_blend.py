@@ -32,7 +32,10 @@ inside the clearance band where the gripper is near the pallet or the wall. Free
 (``blend``): time-synchronised ruckig segments between the lines' end states
 (:func:`motion.blend.segment`), continuous in position, velocity and acceleration, within the
 joints' speed, acceleration and jerk limits (scaled by the transfer fractions) and the joint
-range, and never lower than the band tops they join (they must not cut into the band). When a
+range, and never lower than the band tops they join (they must not cut into the band); given
+the masonry laid so far, they keep the held brick (the open jaws on the return) above it
+(:func:`motion.blend_clear.clear_segment`: where the plain blend would run down into it, the
+lift rises first, holds and descends last). When a
 via speed cannot be reached the cycle is built again with lower via speeds, down to rest.
 
 Units: m, rad, s; poses (4, 4) in the arm base frame.
@@ -44,7 +47,8 @@ import logging
 import numpy as np
 
 from motion.arm import Arm
-from motion.blend import State, segment, within
+from motion.blend import State, within
+from motion.blend_clear import Masonry, clear_segment
 from motion.cartesian import CartesianLimits, moving_line, reachable_speed
 from motion.errors import UnreachableError
 from motion.profiles import JointTrajectory, ProfileError
@@ -70,25 +74,28 @@ def _overlap_time(tr: JointTrajectory, arm: Arm, end: np.ndarray, distance: floa
     return max(0.0, tr.duration - float(tr.t[::5][far[-1]]))
 
 
-def blended_parts(arm: Arm, poses: dict, params, start_q=None,
-                  retract: bool = True) -> list[tuple[str, JointTrajectory, bool, str]]:
+def blended_parts(arm: Arm, poses: dict, params, start_q=None, retract: bool = True,
+                  masonry: Masonry | None = None) -> list[tuple[str, JointTrajectory, bool, str]]:
     """The cycle's parts (name, trajectory, holding a brick, method) for the key ``poses``
     (built by :func:`motion.pickplace.brick_cycle` with the band as approach and retract
     heights; with ``after_place`` and ``after_retract``, the previous brick's place pose and its
     band's top, the cycle begins with that brick's retract from rest at ``start_q`` (its joints
     at the release) blended into the return). ``retract``: end with this brick's own place
-    retract (at rest); False: end at the release. Raises UnreachableError / ProfileError."""
+    retract (at rest); False: end at the release. ``masonry``: the laid bricks the free motions
+    keep above (:func:`motion.blend_clear.clear_segment`; None: the band tops alone). Raises
+    UnreachableError / ProfileError."""
     last_exc: Exception | None = None
     for f in VIA_FACTORS:
         try:
-            return _build(arm, poses, params, start_q, f, retract)
+            return _build(arm, poses, params, start_q, f, retract, masonry)
         except (ProfileError, UnreachableError) as exc:
             last_exc = exc
             log.debug("blended cycle with via factor %.2f failed: %s", f, exc)
     raise last_exc  # type: ignore[misc]
 
 
-def _build(arm: Arm, poses: dict, params, start_q, f: float, retract: bool = True) -> list:
+def _build(arm: Arm, poses: dict, params, start_q, f: float, retract: bool = True,
+           masonry: Masonry | None = None) -> list:
     sv, sa, sj = params.transfer_scales
     vj, aj, jj = arm.v_max * sv, arm.a_max * sa, arm.j_max * sj
     lo, hi = arm.joint_limits[:, 0], arm.joint_limits[:, 1]
@@ -102,7 +109,7 @@ def _build(arm: Arm, poses: dict, params, start_q, f: float, retract: bool = Tru
         return mv.trajectory, t_s
 
     def free(name, a: State, b: State, holding: bool, z_floor: float) -> None:
-        tr = segment(a, b, vj, aj, jj, dt=dt, kind="blend")
+        tr = clear_segment(arm, a, b, vj, aj, jj, dt=dt, masonry=masonry, name=name)
         if not within(tr, vj, aj, lo, hi):
             raise ProfileError(f"{name}: the blend leaves the joint limits", path=name)
         z = arm.forward_batch(tr.q[::10])[:, 2, 3]

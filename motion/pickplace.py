@@ -306,7 +306,7 @@ def _dwell(q: np.ndarray, duration: float, dt: float) -> JointTrajectory:
 
 
 def brick_cycle(arm: Arm, pick_T, place_T, params: CycleParams = CycleParams(), start_q=None,
-                after=None, retract: bool = True) -> BrickCycle:
+                after=None, retract: bool = True, masonry=None) -> BrickCycle:
     """The whole joint trajectory of one brick from pick pose to place pose (tool poses (4, 4),
     arm base frame, gripper vertical). ``start_q`` (5,): where the arm is when the cycle begins
     (default: already above the pick). Blended cycles only (``transfer_method`` "blend"):
@@ -314,7 +314,8 @@ def brick_cycle(arm: Arm, pick_T, place_T, params: CycleParams = CycleParams(), 
     stands at rest, ``start_q`` its joints: the cycle begins with that brick's place retract
     blended into the return without stopping at its top (:mod:`motion.cycle_blend`; poses
     ``after_place``, ``after_retract``); ``retract=False``: the cycle ends at the release (the
-    next cycle retracts). Raises UnreachableError / ProfileError."""
+    next cycle retracts); ``masonry`` (:class:`motion.blend_clear.Masonry`, arm base frame): the
+    laid bricks the blended free motions keep above. Raises UnreachableError / ProfileError."""
     params.validate()
     if (after is not None or not retract) and params.transfer_method != "blend":
         raise ProfileError("only blended cycles chain through the place retract (after / retract=False)",
@@ -345,7 +346,7 @@ def brick_cycle(arm: Arm, pick_T, place_T, params: CycleParams = CycleParams(), 
         if after is not None:
             after = np.asarray(after, dtype=float)
             poses["after_place"], poses["after_retract"] = after, _lift(after, band)
-        return _assemble(blended_parts(arm, poses, params, start_q, retract), poses, dt,
+        return _assemble(blended_parts(arm, poses, params, start_q, retract, masonry), poses, dt,
                          _transfer_limits(arm, params))
     parts: list[tuple[str, JointTrajectory, bool, str]] = []
 

@@ -47,6 +47,7 @@ class Execution:
     brick_counter: int = 0
     stopped: bool = False
     retract_from: PendingRetract | None = None  # the brick released whose place retract is still to run
+    laid: list = field(default_factory=list)  # the Place tasks of the bricks placed so far (the masonry)
 
     def __post_init__(self) -> None:
         self.rng = np.random.default_rng(self.opt.seed + FLOOR_SEED_OFFSET)

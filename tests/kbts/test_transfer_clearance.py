@@ -76,14 +76,33 @@ def test_the_sampled_free_motions_to_the_pallet_across_clear_the_masonry(garden_
     assert cols == []
 
 
-def test_the_exact_check_finds_the_returns_the_old_across_pallet_took(garden_plan):
-    # every brick of the plan picked as if from a pallet across (the check run on all of them):
-    # the top courses' returns over the wall to the low layers touch (the check is not vacuous)
+def test_every_garden_cycle_keeps_its_free_motions_above_the_masonry(garden_plan):
+    # session 12: the blends ran down from a line's top at once, into the masonry they passed
+    # over: of the garden's 246 cycles the exact check (held brick or open jaws, the rule's 10 mm)
+    # found 24 touching (S2's top-course returns in the course below, transfers into a place
+    # low over its neighbours, transfers to the mortar pass over S1's finished stretch)
     plan, layout, sp = garden_plan
-    forced = replace(sp, pallets=[replace(p, rule=RULE_ACROSS) for p in sp.pallets])
-    cols, n, total = check_transfers(plan, layout, forced, ROBOT, CAT, max_cycles=None)
-    assert n == total == len(sp.picks) and cols
+    cols, n, total = check_transfers(plan, layout, sp, ROBOT, CAT, max_cycles=None, scope="all")
+    assert n == total == len(sp.picks)
+    assert cols == []
+
+
+def test_the_exact_check_finds_the_blends_planned_without_the_masonry(monkeypatch, garden_plan):
+    # the same cycles planned as before (the free motions weighing the band tops alone): the
+    # check finds their contacts (it is not vacuous), in the free motions only
+    import kbts.transfer_clearance as tc
+
+    monkeypatch.setattr(tc._Cycler, "masonry", lambda self, *a: None)
+    plan, layout, sp = garden_plan
+    cols, n, total = check_transfers(plan, layout, sp, ROBOT, CAT, max_cycles=None, scope="all")
+    assert n == total and cols
     assert {c.phase for c in cols} <= {"return", "transfer", "transfer_place"}
+    assert "return" in {c.phase for c in cols}
+
+
+def test_the_check_names_its_scope():
+    with pytest.raises(ValueError, match="scope"):
+        check_transfers(None, None, None, ROBOT, CAT, scope="some")
 
 
 def test_bricks_whose_transfer_would_cross_built_masonry_are_not_picked_across(garden_plan):

@@ -29,6 +29,7 @@ import numpy as np
 
 from kbts.program import MortarPass, Pick, Place
 from motion.arm import Arm
+from motion.blend_clear import Masonry
 from motion.errors import MotionError, UnreachableError, WallbuilderError
 from motion.cycle_bound import cycle_bound
 from motion.pickplace import BrickCycle, brick_cycle, retract_cycle, tool_target
@@ -179,7 +180,19 @@ def plan_cycle(ex, pick: Pick, place: Place, T_base: np.ndarray, mortar: MortarP
     return brick_cycle(ex.robot.arm, in_arm(tool_target(pick.pose, params.pick_offset)),
                        in_arm(tool_target(place.pose, params.place_offset)), params,
                        start_q=ex.rig.mc.reference("arm").copy(), after=after if chained(params) else None,
-                       retract=not chained(params))
+                       retract=not chained(params), masonry=laid_masonry(ex, place, Tinv, base_yaw))
+
+
+def laid_masonry(ex, place: Place, T_inv: np.ndarray, base_yaw: float) -> Masonry | None:
+    """The bricks laid so far in the run (their planned poses and sizes) as the
+    :class:`motion.blend_clear.Masonry` the cycle of ``place`` keeps its free motions above, in
+    the arm base frame (``T_inv``: site -> arm base; ``base_yaw`` [rad] its yaw); None before the
+    first."""
+    if not ex.laid:
+        return None
+    P = np.array([p.pose for p in ex.laid], float)
+    S = np.array([p.size for p in ex.laid], float)
+    return Masonry.in_frame(T_inv, base_yaw, P[:, :3], 0.5 * S, P[:, 3], tuple(place.size))
 
 
 def lay_brick(ex, pick: Pick, mortar: MortarPass | None, place: Place, T_base: np.ndarray) -> BrickRecord:
@@ -287,6 +300,7 @@ def lay_brick(ex, pick: Pick, mortar: MortarPass | None, place: Place, T_base: n
             ex.hand(None)
             sim.place_static(pose, np.asarray(place.size, dtype=float))
             rec.placed, rec.pose, rec.time_s = True, tuple(float(v) for v in pose), plant.time
+            ex.laid.append(place)
             rec.error = float(np.linalg.norm(pose[:3] - np.asarray(place.pose[:3])))
             rec.arm_error, rec.arm_error_final, rec.arm_dynamic = settle_errors(ex, cyc, t0_tick, e_arm,
                                                                                 spans["release"][1])
