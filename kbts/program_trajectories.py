@@ -8,8 +8,10 @@ at the nominal stroke) and the platform's ``arm_base``; the pick pose of the sam
 cycle at the servo period, starting where the previous cycle ended (the arm's home for the
 first), exactly as the simulation plans it before executing: with the cycle parameters of the
 task's ``parameters`` entry in ``parameter_sets`` (:func:`kbts.program.cycle_params_of`), so
-the trajectories are what the technology rules say. A brick the arm cannot reach from
-its planned stop is skipped and named in the returned warnings.
+the trajectories are what the technology rules say; the blended free motions keep above the
+bricks placed before (the document's ``bricks``, :class:`motion.blend_clear.Masonry`, as the
+simulation gives them). A brick the arm cannot reach from its planned stop is skipped and named
+in the returned warnings.
 
 The cycles go out through :mod:`motion.trajectory_io` (CSV, ROS 2 JointTrajectory JSON).
 """
@@ -23,6 +25,7 @@ import numpy as np
 from kbts.errors import KbtsError
 from kbts.program import cycle_params_of
 from motion.arm import Arm
+from motion.blend_clear import Masonry
 from motion.errors import MotionError, UnreachableError
 from motion.pickplace import CycleParams, brick_cycle
 from motion.trajectory_io import Cycle
@@ -56,6 +59,8 @@ def program_cycles(document: dict, robot, params: CycleParams | None = None,
     warnings: list[str] = []
     q = np.asarray(arm.home if arm.home is not None else arm.joint_limits.mean(axis=1), dtype=float)
     t0 = 0.0
+    boxes = {str(b["id"]): b for b in document.get("bricks") or [] if all(k in b for k in _BOX_KEYS)}
+    laid: list[dict] = []
     for task in program:
         kind = task.get("task")
         if kind == "pick":
@@ -86,12 +91,29 @@ def program_cycles(document: dict, robot, params: CycleParams | None = None,
                                 path="parameter_sets")
             resolved[key] = cycle_params_of(sets[key])
         try:
-            cyc = brick_cycle(arm, in_arm(picks[bid]), in_arm(task["pose"]), params or resolved[key], start_q=q)
+            cyc = brick_cycle(arm, in_arm(picks[bid]), in_arm(task["pose"]), params or resolved[key], start_q=q,
+                              masonry=_masonry(laid, boxes.get(bid), Tinv, base_yaw))
         except (UnreachableError, MotionError) as exc:
             warnings.append(f"brick {bid} at station {sid}: {exc.message}; skipped")
             continue
+        if bid in boxes:
+            laid.append(boxes[bid])
         cycles.append(Cycle(bid, sid, t0, cyc.t, cyc.q, cyc.qd, cyc.qdd))
         t0 += cyc.duration
         q = cyc.q[-1].copy()
     log.info("program trajectories: %d cycles, %.1f s of arm motion, %d skipped", len(cycles), t0, len(warnings))
     return cycles, warnings
+
+
+_BOX_KEYS = ("x", "y", "z", "yaw", "along", "width", "height")
+
+
+def _masonry(laid: list[dict], held: dict | None, T_inv: np.ndarray, base_yaw: float) -> Masonry | None:
+    """The bricks ``laid`` (the document's ``bricks`` entries) in the arm base frame (``T_inv``:
+    site -> arm base, ``base_yaw`` [rad]) for the cycle of brick ``held``; None before the first
+    or without the brick's size."""
+    if not laid or held is None:
+        return None
+    B = np.array([[float(b[k]) for k in _BOX_KEYS] for b in laid])
+    return Masonry.in_frame(T_inv, base_yaw, B[:, :3], 0.5 * B[:, 4:7], B[:, 3],
+                            (float(held["along"]), float(held["width"]), float(held["height"])))
