@@ -1,0 +1,121 @@
+"""What a pallet across the wall would cost the courses above the mortar pass (issue 18's 300/h).
+
+The garden's stop with a pallet across the wall (rule pallet-across-wall) lays its low courses
+from it and its top courses from a pallet on the vehicle's side: their transfers from the pallet
+across to the mortar pass (0.75 m) would cross the wall built above it. With the free motions
+kept above the masonry (:mod:`motion.blend_clear`: the lift rises first to above everything the
+motion passes over, holds, descends last: the "via point above the wall"), such a transfer is
+clear whatever the wall's height the lift reaches. Here every brick that stop picks from the
+vehicle's side is built again, chained as the simulation runs it, with its pick moved to the
+pallet across (the last slot picked there: its lowest layer reached), and the two compared:
+cycle [s], its time-optimal bound [s] (:func:`motion.cycle_bound.cycle_bound`), the lift's
+held-height motions, and the exact check of the moved cycles (held brick, open jaws).
+
+Run: ``PYTHONPATH=$PWD .venv/bin/python benchmarks/bench_across_lift.py`` (~30 s). Prints, no
+assertions.
+"""
+from __future__ import annotations
+
+import json
+import sys
+import time
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from kbts.catalog import Catalog  # noqa: E402
+from kbts.layout import layout_plan  # noqa: E402
+from kbts.program import ParameterSets  # noqa: E402
+from kbts.site import plan_site_work  # noqa: E402
+from kbts.spec import check_plan, parse_plan  # noqa: E402
+from kbts.station_work import brick_index, work_of  # noqa: E402
+import kbts.transfer_clearance as tc  # noqa: E402
+import motion.blend_clear as bc  # noqa: E402
+from motion.cycle_bound import cycle_bound  # noqa: E402
+from motion.robot import load_robot  # noqa: E402
+
+
+def main() -> None:
+    cat, robot = Catalog.from_seed(), load_robot()
+    plan = parse_plan(json.loads((ROOT / "data/walls/garden-wall.json").read_text()))
+    check_plan(plan, cat)
+    layout = layout_plan(plan, cat)
+    t0 = time.time()
+    sp = plan_site_work(plan, layout, cat, robot)
+    across = {p.id for p in sp.pallets if p.rule == tc.RULE_ACROSS}
+    if not across:
+        print("no pallet across the wall in this plan")
+        return
+    picks = {p.brick_index: p for p in sp.picks}
+    index = brick_index(layout)
+    params_of = ParameterSets(cat, plan, layout)
+    boxes = tc.brick_boxes(plan, layout)
+    b = layout.bricks
+    laid = np.zeros(len(b), bool)
+    held_count = {"n": 0}
+    orig = bc.held_segment
+
+    def counting(*a, **k):
+        held_count["n"] += 1
+        return orig(*a, **k)
+
+    bc.held_segment = counting
+    rows = []
+    for st in sp.stations:
+        idx = [index[bid] for bid in st.bricks]
+        work = work_of(sp, st, robot, layout, picks, params_of, index)
+        order = [int(i) for i in work.order.bricks]
+        base_laid = laid.copy()
+        laid[order] = True
+        mine = [t for t, i in enumerate(order) if picks[i].pallet in across]
+        if not mine or not idx:
+            continue
+        last_across = picks[order[mine[-1]]]
+        moved = {i: (replace(picks[i], pallet=last_across.pallet, pick_pose=last_across.pick_pose)
+                     if picks[i].pallet not in across else picks[i]) for i in order}
+        for label, pk in (("today", picks), ("across", {**picks, **moved})):
+            cyc_of = tc._Cycler(robot, plan, layout, pk, params_of, cat)
+            for t, i in enumerate(order):
+                if picks[i].pallet in across:
+                    continue
+                built = base_laid.copy()
+                built[order[:t]] = True
+                held_count["n"] = 0
+                got = cyc_of.cycle(st, work, order, t, built, boxes)
+                if got is None:
+                    rows.append((st.id, label, i, np.nan, np.nan, 0, None))
+                    continue
+                cyc, base, clearance = got
+                size = (float(b.along[i]), float(b.across[i]), float(b.height[i]))
+                hit = tc.free_motion_hit(robot.arm, base, cyc, size, boxes, built, clearance)
+                bound = cycle_bound(robot.arm, cyc, cyc_of._params(work, i))
+                rows.append((st.id, label, i, cyc.duration, bound, held_count["n"], hit))
+    bc.held_segment = orig
+    print(f"garden: plan {time.time() - t0:.1f} s; bricks of the stop(s) with a pallet across picked from the "
+          "vehicle's side, today and moved to the pallet across")
+    for label in ("today", "across"):
+        r = [x for x in rows if x[1] == label]
+        d = np.array([x[3] for x in r], float)
+        bd = np.array([x[4] for x in r], float)
+        ok = np.isfinite(d)
+        hits = sum(1 for x in r if x[6] is not None)
+        held = sum(x[5] for x in r)
+        print(f"  {label:7s} {ok.sum():3d}/{len(r)} built  cycle mean {np.nanmean(d):6.2f} s  p95 "
+              f"{np.nanpercentile(d, 95):6.2f} s  bound mean {np.nanmean(bd):6.2f} s  ratio "
+              f"{np.nanmean(d) / np.nanmean(bd):5.3f}  held-height motions {held:3d}  contacts {hits}")
+    a = {x[2]: x for x in rows if x[1] == "today"}
+    m = {x[2]: x for x in rows if x[1] == "across"}
+    both = [i for i in a if np.isfinite(a[i][3]) and i in m and np.isfinite(m[i][3])]
+    if both:
+        dd = np.array([m[i][3] - a[i][3] for i in both])
+        db = np.array([m[i][4] - a[i][4] for i in both])
+        print(f"  moved - today over {len(both)} bricks: cycle {dd.mean():+.2f} s (min {dd.min():+.2f}, max "
+              f"{dd.max():+.2f}), bound {db.mean():+.2f} s")
+
+
+if __name__ == "__main__":
+    main()
