@@ -43,19 +43,32 @@ def plan_overlap(P: np.ndarray, yaw: np.ndarray, h: np.ndarray, C: np.ndarray, E
                  Y: np.ndarray) -> np.ndarray:
     """(M, n) bool: the plan rectangles about ``P`` (M, >= 2), turned by ``yaw`` (M,), half
     extents ``h`` (>= 2,) overlap those about ``C`` (n, >= 2), ``Y`` (n,), ``E`` (n, >= 2)
-    (separating axes)."""
-    d = C[None, :, :2] - P[:, None, :2]  # (M, n, 2)
-    ua = np.stack([np.cos(yaw), np.sin(yaw)], -1)[:, None, :]
-    va = np.stack([-np.sin(yaw), np.cos(yaw)], -1)[:, None, :]
-    ub = np.stack([np.cos(Y), np.sin(Y)], -1)[None]
-    vb = np.stack([-np.sin(Y), np.cos(Y)], -1)[None]
-    eb0, eb1 = E[None, :, 0], E[None, :, 1]
-    hit = np.ones(d.shape[:2], bool)
+    (separating axes, on the pairs whose circumcircles meet)."""
+    P, C, E = np.asarray(P, float), np.asarray(C, float), np.asarray(E, float)
+    yaw, Y = np.asarray(yaw, float), np.asarray(Y, float)
+    hit = np.zeros((len(P), len(C)), bool)
+    if hit.size == 0:
+        return hit
+    ra_c = math.hypot(float(h[0]), float(h[1]))
+    rb_c = np.hypot(E[:, 0], E[:, 1])
+    dx = C[None, :, 0] - P[:, None, 0]
+    dy = C[None, :, 1] - P[:, None, 1]
+    m, j = np.nonzero(dx * dx + dy * dy < (ra_c + rb_c[None, :]) ** 2)
+    if m.size == 0:
+        return hit
+    d = np.stack([dx[m, j], dy[m, j]], -1)  # (K, 2)
+    ua = np.stack([np.cos(yaw[m]), np.sin(yaw[m])], -1)
+    va = np.stack([-ua[:, 1], ua[:, 0]], -1)
+    ub = np.stack([np.cos(Y[j]), np.sin(Y[j])], -1)
+    vb = np.stack([-ub[:, 1], ub[:, 0]], -1)
+    e0, e1 = E[j, 0], E[j, 1]
+    ok = np.ones(m.size, bool)
     for ax in (ua, va, ub, vb):
         proj_d = np.abs((d * ax).sum(-1))
         ra = h[0] * np.abs((ua * ax).sum(-1)) + h[1] * np.abs((va * ax).sum(-1))
-        rb = eb0 * np.abs((ub * ax).sum(-1)) + eb1 * np.abs((vb * ax).sum(-1))
-        hit &= proj_d < ra + rb
+        rb = e0 * np.abs((ub * ax).sum(-1)) + e1 * np.abs((vb * ax).sum(-1))
+        ok &= proj_d < ra + rb
+    hit[m[ok], j[ok]] = True
     return hit
 
 
@@ -83,22 +96,24 @@ class Masonry:
         return Masonry(ch[:, :3], np.asarray(half, float).reshape(-1, 3),
                        np.asarray(yaw, float).reshape(-1) - base_yaw, tuple(float(v) for v in held), float(clearance))
 
-    def floor(self, P: np.ndarray, yaw: np.ndarray) -> np.ndarray:
+    def floor(self, P: np.ndarray, yaw: np.ndarray, floor_below: float = 0.0) -> np.ndarray:
         """(M,) the least tool height [m] at the tool points ``P`` (M, 3) with the held box's yaw
-        ``yaw`` (M,) (-inf where no box is under it)."""
+        ``yaw`` (M,) (-inf where no box is under it); boxes whose floor lies more than
+        ``floor_below`` [m] below the lowest of ``P`` are not weighed (-inf there too)."""
         out = np.full(len(P), -np.inf)
         if len(self.centres) == 0 or len(P) == 0:
             return out
         h = 0.5 * np.asarray(self.held, float) + self.clearance
         reach = float(np.hypot(h[0], h[1]) + np.hypot(self.half[:, 0], self.half[:, 1]).max())
         lo, hi = P[:, :2].min(axis=0) - reach, P[:, :2].max(axis=0) + reach
-        near = np.flatnonzero(np.all((self.centres[:, :2] >= lo) & (self.centres[:, :2] <= hi), axis=1))
+        top = self.centres[:, 2] + self.half[:, 2] + self.clearance + 0.5 * float(self.held[2])
+        # boxes below the lowest sample's floor need not be weighed (they bound nothing above it)
+        near = np.flatnonzero(np.all((self.centres[:, :2] >= lo) & (self.centres[:, :2] <= hi), axis=1)
+                              & (top > float(P[:, 2].min()) - floor_below))
         if near.size == 0:
             return out
-        C, E, Y = self.centres[near], self.half[near], self.yaw[near]
-        hit = plan_overlap(P, yaw, h, C, E, Y)
-        top = C[:, 2] + E[:, 2] + self.clearance + 0.5 * float(self.held[2])  # the held box's centre over a top
-        return np.where(hit, top[None, :], -np.inf).max(axis=1, initial=-np.inf)
+        hit = plan_overlap(P, yaw, h, self.centres[near], self.half[near], self.yaw[near])
+        return np.where(hit, top[near][None, :], -np.inf).max(axis=1, initial=-np.inf)
 
     def violation(self, arm, tr: JointTrajectory, step: int = FLOOR_STEP) -> tuple[float, np.ndarray, np.ndarray]:
         """(worst depth [m] of the tool below the floor (<= 0 where clear), the sampled times
@@ -158,32 +173,14 @@ def held_segment(arm, a: State, b: State, v_max, a_max, j_max, *, dt: float, z_h
     qd, qdd = np.empty_like(q), np.empty_like(q)
     q[:, H], qd[:, H], qdd[:, H] = hs.q, hs.qd, hs.qdd
     t_down = T - down.duration
-    lift = np.empty((t.size, 3))
-    for k, tk in enumerate(t):
-        if tk <= up.duration:
-            lift[k] = _at(up, tk)
-        elif tk >= t_down:
-            lift[k] = _at(down, tk - t_down)
-        else:
-            lift[k] = (d2_hold, 0.0, 0.0)
-    q[:, L], qd[:, L], qdd[:, L] = lift[:, 0], lift[:, 1], lift[:, 2]
+    for col, src in ((q, "q"), (qd, "qd"), (qdd, "qdd")):
+        u, w = getattr(up, src)[:, 0], getattr(down, src)[:, 0]
+        hold = d2_hold if src == "q" else 0.0
+        col[:, L] = np.where(t <= up.duration, np.interp(t, up.t, u),
+                             np.where(t >= t_down, np.interp(t - t_down, down.t, w), hold))
     q[0], qd[0], qdd[0] = a.q, a.qd, a.qdd
     q[-1], qd[-1], qdd[-1] = b.q, b.qd, b.qdd
     return JointTrajectory(t, q, qd, qdd, kind="blend")
-
-
-def _at(tr: JointTrajectory, t: float) -> tuple[float, float, float]:
-    """(q, qd, qdd) of the 1-axis trajectory ``tr`` at ``t`` [s] (linear between samples; the
-    samples are the servo period apart, exact at the ends)."""
-    t = min(max(t, 0.0), tr.duration)
-    i = int(np.searchsorted(tr.t, t))
-    if i <= 0:
-        return float(tr.q[0, 0]), float(tr.qd[0, 0]), float(tr.qdd[0, 0])
-    if i >= len(tr.t):
-        return float(tr.q[-1, 0]), float(tr.qd[-1, 0]), float(tr.qdd[-1, 0])
-    t0, t1 = tr.t[i - 1], tr.t[i]
-    w = 0.0 if t1 <= t0 else (t - t0) / (t1 - t0)
-    return tuple(float((1 - w) * x[i - 1, 0] + w * x[i, 0]) for x in (tr.q, tr.qd, tr.qdd))  # type: ignore[return-value]
 
 
 def clear_segment(arm, a: State, b: State, v_max, a_max, j_max, *, dt: float, masonry: Masonry | None,
