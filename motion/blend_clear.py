@@ -14,7 +14,10 @@ ruckig, rest at the junctions), while the other four joints run their own time-s
 segment over the same duration (ruckig's ``minimum_duration``). The motion stays continuous in
 position, velocity and acceleration, within the limits given. Where the lift's up and down do
 not fit in the horizontal motion's time, or the sampled motion still dips below the masonry on
-its way up or down, the duration grows (``GROW``) up to ``MAX_TRIES`` times; then ProfileError.
+its way up or down, the duration grows (:func:`_longer`) up to ``MAX_TRIES`` times; then
+ProfileError. A held-height motion (``kind`` :data:`HELD_KIND`) is no single ruckig segment the
+controller could plan again from its end state: it goes into the contour buffer as its samples
+(:func:`motion.contour_program.part_segment`).
 
 The held box is level, turned with the tool's yaw (:func:`motion.pickplace.tool_yaw`), its
 centre the tool point (the held brick's centre; open jaws reach the brick's bed):
@@ -32,9 +35,10 @@ import numpy as np
 from motion.blend import State, segment
 from motion.profiles import JointTrajectory, ProfileError
 
+HELD_KIND = "blend_held"  # the trajectory kind of a held-height motion: the controller runs its samples
 LIFT = 1  # the lift joint d2 (the tool's height rises with it, k > 0)
 GROW = 1.15  # [-] duration factor per retry of a held-height motion
-MAX_TRIES = 6
+MAX_TRIES = 8
 FLOOR_STEP = 5  # check every 5th servo sample (5 ms)
 CLEAR_MARGIN = 0.002  # [m] held height above the highest floor the motion passes
 
@@ -180,7 +184,31 @@ def held_segment(arm, a: State, b: State, v_max, a_max, j_max, *, dt: float, z_h
                              np.where(t >= t_down, np.interp(t - t_down, down.t, w), hold))
     q[0], qd[0], qdd[0] = a.q, a.qd, a.qdd
     q[-1], qd[-1], qdd[-1] = b.q, b.qd, b.qdd
-    return JointTrajectory(t, q, qd, qdd, kind="blend")
+    return JointTrajectory(t, q, qd, qdd, kind=HELD_KIND)
+
+
+def _longer(held: JointTrajectory, t: np.ndarray, g: np.ndarray, masonry: Masonry, arm) -> float:
+    """[-] how much longer the held-height motion ``held`` must take so that the other joints
+    pass the masonry (the floor ``g`` at the sampled times ``t``) only while the lift is up: the
+    lift rises in its first ``Tu`` and descends in its last ``Td`` seconds whatever the duration
+    ``T``, the other joints' path is stretched in time about in proportion, so a floor passed at
+    ``t_v`` above the lift's height then needs ``c t_v >= Tu`` (on the way up) or
+    ``c (T - t_v) >= Td`` (on the way down)."""
+    T = held.duration
+    z = arm.forward_batch(held.q[np.searchsorted(held.t, t - 1e-12).clip(0, len(held.t) - 1)])[:, 2, 3]
+    bad = np.flatnonzero(g > z)
+    if bad.size == 0:
+        return GROW
+    lift = held.q[:, LIFT]
+    top = np.flatnonzero(lift >= lift.max() - 1e-9)  # the lift held (its highest)
+    tu, td = float(held.t[top[0]]), T - float(held.t[top[-1]])
+    c = GROW
+    for tv in t[bad]:
+        if tv < tu:
+            c = max(c, 1.05 * tu / max(tv, 1e-3))
+        else:
+            c = max(c, 1.05 * td / max(T - tv, 1e-3))
+    return min(c, 4.0)
 
 
 def clear_segment(arm, a: State, b: State, v_max, a_max, j_max, *, dt: float, masonry: Masonry | None,
@@ -197,12 +225,12 @@ def clear_segment(arm, a: State, b: State, v_max, a_max, j_max, *, dt: float, ma
     min_T = 0.0
     for _ in range(MAX_TRIES):
         held = held_segment(arm, a, b, v_max, a_max, j_max, dt=dt, z_hold=z_hold, min_T=min_T)
-        depth, _, g = masonry.violation(arm, held)
+        depth, t, g = masonry.violation(arm, held)
         if depth <= 0:
             return held
         if float(g.max()) + CLEAR_MARGIN > z_hold + 1e-4:  # its own path passes higher masonry
             z_hold = float(g.max()) + CLEAR_MARGIN
-        else:  # it rises or descends over the masonry: give it more time
-            min_T = GROW * held.duration
+            continue
+        min_T = _longer(held, t, g, masonry, arm) * held.duration
     raise ProfileError(f"{name}: the free motion cannot keep {1e3 * masonry.clearance:.0f} mm above the masonry "
                        f"({1e3 * depth:.1f} mm below it)", path=name)

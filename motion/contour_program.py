@@ -10,7 +10,8 @@ motion controller takes: per phase its definition, relative to where the phase s
   spline through them, continuing from the previous phase's end velocity;
 - a blended transfer (``blend``): its end state and the joint limits, a
   :class:`~motion.control.program.Blend` (ruckig in the controller, from the state the previous
-  phase ends in);
+  phase ends in); one whose lift holds its height over the masonry (``kind``
+  :data:`motion.blend_clear.HELD_KIND`, no single ruckig segment) as a contour through its samples;
 - a point-to-point transfer (``ptp``) / electronic gear (``gear``): the joint displacement,
   limits and profile, a :class:`~motion.control.program.PTP` / :class:`~motion.control.program.Gear`;
 - a dwell: its duration.
@@ -26,6 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from motion.blend_clear import HELD_KIND
 from motion.control.program import PTP, Blend, Contour, Dwell, Gear
 from motion.profiles import JointTrajectory
 
@@ -53,7 +55,7 @@ def part_segment(name: str, tr: JointTrajectory, method: str, lim: TransferLimit
     if method == "dwell":
         return Dwell(name, tr.duration)
     delta = tr.q[-1] - tr.q[0]
-    if method == "blend":
+    if method == "blend" and tr.kind != HELD_KIND:
         return Blend(name, delta, tr.qd[-1].copy(), tr.qdd[-1].copy(), lim.v_max, lim.a_max, lim.j_max)
     if method == "ptp":
         return PTP(name, delta, lim.v_max, lim.a_max, lim.j_max, lim.profile)

@@ -69,6 +69,13 @@ def test_the_return_keeps_above_the_course_just_laid(prev, pick):
         assert wall.violation(ARM, _phase(new, name), 1)[0] <= 0.0, name
     # no slower here: the lift's rise and descent fit in the time the other joints take
     assert new.duration <= old.duration * 1.05
+    # the controller runs the held return as its samples (a contour), not a ruckig blend it would
+    # plan again from the end state (the old path); the plain one stays a blend
+    from motion.control.program import Blend, Contour
+
+    seg = {sp.name: sp for sp in new.program}
+    assert isinstance(seg["return"], Contour) and seg["return"].method == "blend"
+    assert isinstance({sp.name: sp for sp in old.program}["return"], Blend)
 
 
 def test_a_motion_that_cannot_clear_the_masonry_is_refused():
@@ -131,3 +138,24 @@ def test_blended_cycles_over_masonry_keep_limits_continuity_and_the_straight_ret
     end = int(np.searchsorted(c.t, c.phase("return").t1 - 1e-9))
     over = np.arange(leave, end)[off[leave:end] < 0.5 * math.hypot(SIZE[0], SIZE[1]) + wall.clearance]
     assert np.all(X[over, 2] >= top - BAND_TOL)
+
+
+def test_a_drop_beyond_a_wall_near_its_end_waits_until_past_it():
+    # the room's case: a return from a place on one wall swings over another wall close to a pick
+    # far below its top: the lift may descend only once past it, so the motion takes longer
+    qa = ARM.inverse(ARM.brick_tool_pose(0.9, -0.6, 0.35, 0.0))
+    qb = ARM.inverse(ARM.brick_tool_pose(0.2, 1.0, -0.20, 0.0))
+    a, b = State.rest(qa), State.rest(qb)
+    xb, yb = 0.2, 1.0
+    # a wall of bricks 0.25 m before the pick across the path, its top at 0.30 m
+    ang = math.atan2(yb, xb)
+    C = np.array([[(1.0 - 0.25) * xb + s * math.sin(ang), (1.0 - 0.25) * yb - s * math.cos(ang), 0.2675]
+                  for s in np.arange(-0.45, 0.46, 0.225)])
+    wall = Masonry(C, np.tile(0.5 * np.array(SIZE), (len(C), 1)), np.full(len(C), ang + math.pi / 2), SIZE)
+    plain = clear_segment(ARM, a, b, ARM.v_max, ARM.a_max, ARM.j_max, dt=DT, masonry=None)
+    assert wall.violation(ARM, plain, 1)[0] > 0.05
+    held = clear_segment(ARM, a, b, ARM.v_max, ARM.a_max, ARM.j_max, dt=DT, masonry=wall)
+    assert wall.violation(ARM, held, 1)[0] <= 0.0
+    assert np.allclose(held.q[-1], qb) and np.allclose(held.qd[-1], 0.0, atol=1e-9)
+    assert np.all(np.abs(held.qd) <= ARM.v_max * (1 + 1e-6)) and np.all(np.abs(held.qdd) <= ARM.a_max * (1 + 1e-6))
+    _continuous(held.q, held.qd, held.qdd)
