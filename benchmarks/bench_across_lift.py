@@ -13,6 +13,14 @@ held-height motions, and the exact check of the moved cycles (held brick, open j
 
 Run: ``PYTHONPATH=$PWD .venv/bin/python benchmarks/bench_across_lift.py`` (~30 s). Prints, no
 assertions.
+
+Measured (session 12, this 2-core machine loaded): S2's 68 bricks picked from the vehicle's side
+(courses 9-12): today cycle mean 15.32 s (p95 17.72), bound 14.54 s (ratio 1.054); moved to the
+pallet across 14.79 s (p95 17.53), bound 13.42 s (ratio 1.102), 155 held-height motions, 0
+contacts: -0.54 s a cycle (bound -1.12 s: the lift's rise to rest over the wall and its late
+descent are not time-optimal, ~0.6 s of the gain). Over the run that is 68 x 0.54 = 37 s of
+3619 s: 245 -> ~248 bricks/h, not 300 (300/h is 12.0 s a brick of run; the cycles' own bound
+is 13.48 s a brick today).
 """
 from __future__ import annotations
 
