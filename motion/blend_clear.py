@@ -212,7 +212,7 @@ def _longer(held: JointTrajectory, t: np.ndarray, g: np.ndarray, masonry: Masonr
 
 
 def clear_segment(arm, a: State, b: State, v_max, a_max, j_max, *, dt: float, masonry: Masonry | None,
-                  name: str = "blend") -> JointTrajectory:
+                  name: str = "blend", _depth: int = 0) -> JointTrajectory:
     """The free motion a -> b (:func:`motion.blend.segment`) kept above ``masonry`` (module
     docstring; None: the plain segment). Raises ProfileError when it cannot be kept clear."""
     tr = segment(a, b, v_max, a_max, j_max, dt=dt, kind="blend")
@@ -223,7 +223,7 @@ def clear_segment(arm, a: State, b: State, v_max, a_max, j_max, *, dt: float, ma
         return tr
     z_hold = float(g.max()) + CLEAR_MARGIN
     min_T = 0.0
-    for _ in range(MAX_TRIES):
+    for k in range(MAX_TRIES):
         held = held_segment(arm, a, b, v_max, a_max, j_max, dt=dt, z_hold=z_hold, min_T=min_T)
         depth, t, g = masonry.violation(arm, held)
         if depth <= 0:
@@ -231,6 +231,44 @@ def clear_segment(arm, a: State, b: State, v_max, a_max, j_max, *, dt: float, ma
         if float(g.max()) + CLEAR_MARGIN > z_hold + 1e-4:  # its own path passes higher masonry
             z_hold = float(g.max()) + CLEAR_MARGIN
             continue
+        if k == 0 and _depth < MAX_SPLITS:
+            split = _split(arm, a, b, v_max, a_max, j_max, dt, masonry, name, held, t, g, _depth)
+            if split is not None:
+                return split
         min_T = _longer(held, t, g, masonry, arm) * held.duration
     raise ProfileError(f"{name}: the free motion cannot keep {1e3 * masonry.clearance:.0f} mm above the masonry "
                        f"({1e3 * depth:.1f} mm below it)", path=name)
+
+
+MAX_SPLITS = 2  # via states a free motion is split at, at most (each halves the rest)
+SPLIT_LEAD = 0.05  # [s] the via state this far past the masonry the lift went down (or up) over
+
+
+def _split(arm, a, b, v_max, a_max, j_max, dt, masonry, name, held, t, g, depth) -> JointTrajectory | None:
+    """The free motion through a via state where the held-height motion ``held`` passed the
+    masonry on the lift's way down (up): the other joints' state there, the lift at its held
+    height at rest; the lift then descends (rises) over the rest only. None when that fails."""
+    from motion.profiles import concatenate  # noqa: PLC0415
+
+    z = arm.forward_batch(held.q[np.searchsorted(held.t, t - 1e-12).clip(0, len(held.t) - 1)])[:, 2, 3]
+    bad = np.flatnonzero(g > z)
+    if bad.size == 0:
+        return None
+    lift = held.q[:, LIFT]
+    top = np.flatnonzero(lift >= lift.max() - 1e-9)
+    t_up, t_dn = float(held.t[top[0]]), float(held.t[top[-1]])
+    late = t[bad][t[bad] > t_dn]
+    ts = float(late.max()) + SPLIT_LEAD if late.size else float(t[bad].min()) - SPLIT_LEAD
+    if not dt < ts < held.duration - dt:
+        return None
+    i = int(np.searchsorted(held.t, ts))
+    qv, qdv, qddv = held.q[i].copy(), held.qd[i].copy(), held.qdd[i].copy()
+    qv[LIFT], qdv[LIFT], qddv[LIFT] = float(lift.max()), 0.0, 0.0
+    v = State(qv, qdv, qddv)
+    try:
+        first = clear_segment(arm, a, v, v_max, a_max, j_max, dt=dt, masonry=masonry, name=name, _depth=depth + 1)
+        second = clear_segment(arm, v, b, v_max, a_max, j_max, dt=dt, masonry=masonry, name=name, _depth=depth + 1)
+    except ProfileError:
+        return None
+    out = concatenate([first, second], dt, kind=HELD_KIND)
+    return out if masonry.violation(arm, out)[0] <= 0 else None
