@@ -13,8 +13,11 @@ over, held there, and down to the end state as late as the end allows (both jerk
 ruckig, rest at the junctions), while the other four joints run their own time-synchronised
 segment over the same duration (ruckig's ``minimum_duration``). The motion stays continuous in
 position, velocity and acceleration, within the limits given. Where the lift's up and down do
-not fit in the horizontal motion's time, or the sampled motion still dips below the masonry on
-its way up or down, the duration grows (:func:`_longer`) up to ``MAX_TRIES`` times; then
+not fit in the horizontal motion's time the motion takes the lift's; where the sampled motion
+still dips below the masonry on its way down (up) near a low end (the room: a return swinging
+over a wall close to a pallet on the floor), it runs through a via state just past the masonry
+(:func:`_split`: the other joints' state there, the lift held at rest), at most ``MAX_SPLITS``
+deep; failing that its duration grows (:func:`_longer`) up to ``MAX_TRIES`` times; then
 ProfileError. A held-height motion (``kind`` :data:`HELD_KIND`) is no single ruckig segment the
 controller could plan again from its end state: it goes into the contour buffer as its samples
 (:func:`motion.contour_program.part_segment`).
