@@ -1,0 +1,277 @@
+"""Free motions that keep clear of the masonry: the held brick (or the open jaws) above every
+laid brick it passes over (issue 18's safety fix).
+
+A blended free motion (:func:`motion.blend.segment`, time-synchronised over all five joints)
+starts moving down as soon as it leaves a line's top: a return from the place's band top to a
+lower pick runs its jaws down into the course just laid beside the place, a transfer from the
+mortar pass into a place above it comes in low over the place's neighbours (the garden wall's
+exact check found 24 of its 246 cycles so, session 12). :func:`clear_segment` keeps the segment
+where it clears the masonry; where it does not, the lift axis (d2: the tool's height is
+``pivot_z + k d2`` plus the wrist's, the gripper vertical) gets its own profile within the
+segment's time: up from the start state to rest at a height above everything the motion passes
+over, held there, and down to the end state as late as the end allows (both jerk-limited,
+ruckig, rest at the junctions), while the other four joints run their own time-synchronised
+segment over the same duration (ruckig's ``minimum_duration``). The motion stays continuous in
+position, velocity and acceleration, within the limits given. Where the lift's up and down do
+not fit in the horizontal motion's time the motion takes the lift's; where the sampled motion
+still dips below the masonry on its way down (up) near a low end (the room: a return swinging
+over a wall close to a pallet on the floor), it runs through a via state just past the masonry
+(:func:`_split`: the other joints' state there, the lift held at rest), at most ``MAX_SPLITS``
+deep; failing that its duration grows (:func:`_longer`) up to ``MAX_TRIES`` times; then
+ProfileError. A held-height motion (``kind`` :data:`HELD_KIND`) is no single ruckig segment the
+controller could plan again from its end state: it goes into the contour buffer as its samples
+(:func:`motion.contour_program.part_segment`).
+
+The held box is level, turned with the tool's yaw (:func:`motion.pickplace.tool_yaw`), its
+centre the tool point (the held brick's centre; open jaws reach the brick's bed):
+:meth:`Masonry.floor` is the least tool height at each sample, the highest top among the boxes
+whose plan rectangle overlaps the held box's (grown by ``clearance``) plus the clearance and the
+box's half height. Units: m, rad, s; arm base frame.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from motion.blend import State, segment
+from motion.profiles import JointTrajectory, ProfileError
+
+HELD_KIND = "blend_held"  # the trajectory kind of a held-height motion: the controller runs its samples
+LIFT = 1  # the lift joint d2 (the tool's height rises with it, k > 0)
+GROW = 1.15  # [-] duration factor per retry of a held-height motion
+MAX_TRIES = 8
+FLOOR_STEP = 5  # check every 5th servo sample (5 ms)
+CLEAR_MARGIN = 0.002  # [m] held height above the highest floor the motion passes
+
+
+def plan_overlap(P: np.ndarray, yaw: np.ndarray, h: np.ndarray, C: np.ndarray, E: np.ndarray,
+                 Y: np.ndarray) -> np.ndarray:
+    """(M, n) bool: the plan rectangles about ``P`` (M, >= 2), turned by ``yaw`` (M,), half
+    extents ``h`` (>= 2,) overlap those about ``C`` (n, >= 2), ``Y`` (n,), ``E`` (n, >= 2)
+    (separating axes, on the pairs whose circumcircles meet)."""
+    P, C, E = np.asarray(P, float), np.asarray(C, float), np.asarray(E, float)
+    yaw, Y = np.asarray(yaw, float), np.asarray(Y, float)
+    hit = np.zeros((len(P), len(C)), bool)
+    if hit.size == 0:
+        return hit
+    ra_c = math.hypot(float(h[0]), float(h[1]))
+    rb_c = np.hypot(E[:, 0], E[:, 1])
+    dx = C[None, :, 0] - P[:, None, 0]
+    dy = C[None, :, 1] - P[:, None, 1]
+    m, j = np.nonzero(dx * dx + dy * dy < (ra_c + rb_c[None, :]) ** 2)
+    if m.size == 0:
+        return hit
+    d = np.stack([dx[m, j], dy[m, j]], -1)  # (K, 2)
+    ua = np.stack([np.cos(yaw[m]), np.sin(yaw[m])], -1)
+    va = np.stack([-ua[:, 1], ua[:, 0]], -1)
+    ub = np.stack([np.cos(Y[j]), np.sin(Y[j])], -1)
+    vb = np.stack([-ub[:, 1], ub[:, 0]], -1)
+    e0, e1 = E[j, 0], E[j, 1]
+    ok = np.ones(m.size, bool)
+    for ax in (ua, va, ub, vb):
+        proj_d = np.abs((d * ax).sum(-1))
+        ra = h[0] * np.abs((ua * ax).sum(-1)) + h[1] * np.abs((va * ax).sum(-1))
+        rb = e0 * np.abs((ub * ax).sum(-1)) + e1 * np.abs((vb * ax).sum(-1))
+        ok &= proj_d < ra + rb
+    hit[m[ok], j[ok]] = True
+    return hit
+
+
+@dataclass(frozen=True, eq=False)
+class Masonry:
+    """The laid bricks a cycle's free motions keep above: box ``centres`` (n, 3), ``half``
+    extents (n, 3), ``yaw`` (n,) in the arm base frame [m, rad]; ``held`` (along, across,
+    height) [m] the brick in the gripper (the open jaws weighed as it); ``clearance`` [m] of the
+    held box's bed and sides over the boxes."""
+
+    centres: np.ndarray
+    half: np.ndarray
+    yaw: np.ndarray
+    held: tuple[float, float, float]
+    clearance: float = 0.010
+
+    @staticmethod
+    def in_frame(T_inv: np.ndarray, base_yaw: float, centres, half, yaw, held, clearance: float = 0.010
+                 ) -> "Masonry":
+        """The boxes given in the site frame (``centres`` (n, 3), ``half`` (n, 3), ``yaw`` (n,))
+        turned into the arm base frame by ``T_inv`` (4, 4; site -> arm base) whose yaw in the
+        site frame is ``base_yaw`` [rad]."""
+        c = np.asarray(centres, float).reshape(-1, 3)
+        ch = np.c_[c, np.ones(len(c))] @ np.asarray(T_inv, float).T
+        return Masonry(ch[:, :3], np.asarray(half, float).reshape(-1, 3),
+                       np.asarray(yaw, float).reshape(-1) - base_yaw, tuple(float(v) for v in held), float(clearance))
+
+    def floor(self, P: np.ndarray, yaw: np.ndarray, floor_below: float = 0.0) -> np.ndarray:
+        """(M,) the least tool height [m] at the tool points ``P`` (M, 3) with the held box's yaw
+        ``yaw`` (M,) (-inf where no box is under it); boxes whose floor lies more than
+        ``floor_below`` [m] below the lowest of ``P`` are not weighed (-inf there too)."""
+        out = np.full(len(P), -np.inf)
+        if len(self.centres) == 0 or len(P) == 0:
+            return out
+        h = 0.5 * np.asarray(self.held, float) + self.clearance
+        reach = float(np.hypot(h[0], h[1]) + np.hypot(self.half[:, 0], self.half[:, 1]).max())
+        lo, hi = P[:, :2].min(axis=0) - reach, P[:, :2].max(axis=0) + reach
+        top = self.centres[:, 2] + self.half[:, 2] + self.clearance + 0.5 * float(self.held[2])
+        # boxes below the lowest sample's floor need not be weighed (they bound nothing above it)
+        near = np.flatnonzero(np.all((self.centres[:, :2] >= lo) & (self.centres[:, :2] <= hi), axis=1)
+                              & (top > float(P[:, 2].min()) - floor_below))
+        if near.size == 0:
+            return out
+        hit = plan_overlap(P, yaw, h, self.centres[near], self.half[near], self.yaw[near])
+        return np.where(hit, top[near][None, :], -np.inf).max(axis=1, initial=-np.inf)
+
+    def violation(self, arm, tr: JointTrajectory, step: int = FLOOR_STEP) -> tuple[float, np.ndarray, np.ndarray]:
+        """(worst depth [m] of the tool below the floor (<= 0 where clear), the sampled times
+        (M,) [s], the floor there (M,)) along ``tr``."""
+        from motion.pickplace import tool_yaw  # noqa: PLC0415 (pickplace imports the blends)
+
+        k = np.r_[np.arange(0, len(tr.t), step), len(tr.t) - 1]
+        T = arm.forward_batch(tr.q[k])
+        g = self.floor(T[:, :3, 3], tool_yaw(T))
+        depth = g - T[:, 2, 3]
+        return float(depth.max()), tr.t[k], g
+
+
+def _one(x0: float, v0: float, a0: float, x1: float, v1: float, a1: float, vm, am, jm, dt: float,
+         min_T: float | None = None) -> JointTrajectory:
+    return segment(State(np.array([x0]), np.array([v0]), np.array([a0])),
+                   State(np.array([x1]), np.array([v1]), np.array([a1])), vm, am, jm, dt=dt, min_duration=min_T)
+
+
+def _stop(x: float, v: float, a: float, vm, am, jm, dt: float) -> float:
+    """Where the axis comes to rest from (x, v, a) braking at once (the time-optimal rest target
+    beyond x in v's direction)."""
+    if abs(v) < 1e-9 and abs(a) < 1e-9:
+        return x
+    # the time-optimal profile to rest at x itself overshoots to the braking point and back:
+    # its extreme is where braking alone would stop
+    tr = _one(x, v, a, x, 0.0, 0.0, vm, am, jm, dt)
+    return float(tr.q[:, 0].max() if v > 0 or (v == 0 and a > 0) else tr.q[:, 0].min())
+
+
+def held_segment(arm, a: State, b: State, v_max, a_max, j_max, *, dt: float, z_hold: float,
+                 min_T: float = 0.0) -> JointTrajectory:
+    """The segment a -> b with the lift rising first to rest at the tool height ``z_hold`` [m]
+    (or higher: where the start's and the end's motion stop), held, and descending last; the
+    other joints time-synchronised over the same duration (at least ``min_T`` [s])."""
+    v = np.broadcast_to(np.asarray(v_max, float), a.q.shape)
+    am = np.broadcast_to(np.asarray(a_max, float), a.q.shape)
+    jm = np.broadcast_to(np.asarray(j_max, float), a.q.shape)
+    L = LIFT
+    H = [i for i in range(a.q.size) if i != L]
+    za = float(arm.forward(a.q)[2, 3])
+    d2_hold = a.q[L] + (z_hold - za) / arm.k
+    lv, la, lj = v[L], am[L], jm[L]
+    up_stop = _stop(a.q[L], a.qd[L], a.qdd[L], lv, la, lj, dt)
+    down_stop = _stop(b.q[L], -b.qd[L], b.qdd[L], lv, la, lj, dt)  # the end reversed in time
+    d2_hold = max(d2_hold, a.q[L], b.q[L], up_stop, down_stop)
+    lo, hi = arm.joint_limits[L]
+    if d2_hold > hi:
+        raise ProfileError("the lift cannot hold the height the masonry needs", path="lift")
+    up = _one(a.q[L], a.qd[L], a.qdd[L], d2_hold, 0.0, 0.0, lv, la, lj, dt)
+    down = _one(d2_hold, 0.0, 0.0, b.q[L], b.qd[L], b.qdd[L], lv, la, lj, dt)
+    hs = segment(State(a.q[H], a.qd[H], a.qdd[H]), State(b.q[H], b.qd[H], b.qdd[H]), v[H], am[H], jm[H], dt=dt,
+                 min_duration=max(min_T, up.duration + down.duration))
+    T = hs.duration
+    t = hs.t
+    q = np.empty((t.size, a.q.size))
+    qd, qdd = np.empty_like(q), np.empty_like(q)
+    q[:, H], qd[:, H], qdd[:, H] = hs.q, hs.qd, hs.qdd
+    t_down = T - down.duration
+    for col, src in ((q, "q"), (qd, "qd"), (qdd, "qdd")):
+        u, w = getattr(up, src)[:, 0], getattr(down, src)[:, 0]
+        hold = d2_hold if src == "q" else 0.0
+        col[:, L] = np.where(t <= up.duration, np.interp(t, up.t, u),
+                             np.where(t >= t_down, np.interp(t - t_down, down.t, w), hold))
+    q[0], qd[0], qdd[0] = a.q, a.qd, a.qdd
+    q[-1], qd[-1], qdd[-1] = b.q, b.qd, b.qdd
+    return JointTrajectory(t, q, qd, qdd, kind=HELD_KIND)
+
+
+def _longer(held: JointTrajectory, t: np.ndarray, g: np.ndarray, masonry: Masonry, arm) -> float:
+    """[-] how much longer the held-height motion ``held`` must take so that the other joints
+    pass the masonry (the floor ``g`` at the sampled times ``t``) only while the lift is up: the
+    lift rises in its first ``Tu`` and descends in its last ``Td`` seconds whatever the duration
+    ``T``, the other joints' path is stretched in time about in proportion, so a floor passed at
+    ``t_v`` above the lift's height then needs ``c t_v >= Tu`` (on the way up) or
+    ``c (T - t_v) >= Td`` (on the way down)."""
+    T = held.duration
+    z = arm.forward_batch(held.q[np.searchsorted(held.t, t - 1e-12).clip(0, len(held.t) - 1)])[:, 2, 3]
+    bad = np.flatnonzero(g > z)
+    if bad.size == 0:
+        return GROW
+    lift = held.q[:, LIFT]
+    top = np.flatnonzero(lift >= lift.max() - 1e-9)  # the lift held (its highest)
+    tu, td = float(held.t[top[0]]), T - float(held.t[top[-1]])
+    c = GROW
+    for tv in t[bad]:
+        if tv < tu:
+            c = max(c, 1.05 * tu / max(tv, 1e-3))
+        else:
+            c = max(c, 1.05 * td / max(T - tv, 1e-3))
+    return min(c, 4.0)
+
+
+def clear_segment(arm, a: State, b: State, v_max, a_max, j_max, *, dt: float, masonry: Masonry | None,
+                  name: str = "blend", _depth: int = 0) -> JointTrajectory:
+    """The free motion a -> b (:func:`motion.blend.segment`) kept above ``masonry`` (module
+    docstring; None: the plain segment). Raises ProfileError when it cannot be kept clear."""
+    tr = segment(a, b, v_max, a_max, j_max, dt=dt, kind="blend")
+    if masonry is None:
+        return tr
+    depth, _, g = masonry.violation(arm, tr)
+    if depth <= 0:
+        return tr
+    z_hold = float(g.max()) + CLEAR_MARGIN
+    min_T = 0.0
+    for k in range(MAX_TRIES):
+        held = held_segment(arm, a, b, v_max, a_max, j_max, dt=dt, z_hold=z_hold, min_T=min_T)
+        depth, t, g = masonry.violation(arm, held)
+        if depth <= 0:
+            return held
+        if float(g.max()) + CLEAR_MARGIN > z_hold + 1e-4:  # its own path passes higher masonry
+            z_hold = float(g.max()) + CLEAR_MARGIN
+            continue
+        if k == 0 and _depth < MAX_SPLITS:
+            split = _split(arm, a, b, v_max, a_max, j_max, dt, masonry, name, held, t, g, _depth)
+            if split is not None:
+                return split
+        min_T = _longer(held, t, g, masonry, arm) * held.duration
+    raise ProfileError(f"{name}: the free motion cannot keep {1e3 * masonry.clearance:.0f} mm above the masonry "
+                       f"({1e3 * depth:.1f} mm below it)", path=name)
+
+
+MAX_SPLITS = 2  # via states a free motion is split at, at most (each halves the rest)
+SPLIT_LEAD = 0.05  # [s] the via state this far past the masonry the lift went down (or up) over
+
+
+def _split(arm, a, b, v_max, a_max, j_max, dt, masonry, name, held, t, g, depth) -> JointTrajectory | None:
+    """The free motion through a via state where the held-height motion ``held`` passed the
+    masonry on the lift's way down (up): the other joints' state there, the lift at its held
+    height at rest; the lift then descends (rises) over the rest only. None when that fails."""
+    from motion.profiles import concatenate  # noqa: PLC0415
+
+    z = arm.forward_batch(held.q[np.searchsorted(held.t, t - 1e-12).clip(0, len(held.t) - 1)])[:, 2, 3]
+    bad = np.flatnonzero(g > z)
+    if bad.size == 0:
+        return None
+    lift = held.q[:, LIFT]
+    top = np.flatnonzero(lift >= lift.max() - 1e-9)
+    t_up, t_dn = float(held.t[top[0]]), float(held.t[top[-1]])
+    late = t[bad][t[bad] > t_dn]
+    ts = float(late.max()) + SPLIT_LEAD if late.size else float(t[bad].min()) - SPLIT_LEAD
+    if not dt < ts < held.duration - dt:
+        return None
+    i = int(np.searchsorted(held.t, ts))
+    qv, qdv, qddv = held.q[i].copy(), held.qd[i].copy(), held.qdd[i].copy()
+    qv[LIFT], qdv[LIFT], qddv[LIFT] = float(lift.max()), 0.0, 0.0
+    v = State(qv, qdv, qddv)
+    try:
+        first = clear_segment(arm, a, v, v_max, a_max, j_max, dt=dt, masonry=masonry, name=name, _depth=depth + 1)
+        second = clear_segment(arm, v, b, v_max, a_max, j_max, dt=dt, masonry=masonry, name=name, _depth=depth + 1)
+    except ProfileError:
+        return None
+    out = concatenate([first, second], dt, kind=HELD_KIND)
+    return out if masonry.violation(arm, out)[0] <= 0 else None
