@@ -140,6 +140,20 @@ def _load(path: Path):
     return cat, plan, layout_plan(plan, cat)
 
 
+def _example_context(name: str, robot):
+    """The example site ``name``'s catalogue, plan, layout, site context and stop bound, with the
+    default site options (the search's inputs, for the benches that run parts of it)."""
+    from kbts.site_context import site_context, site_world
+    from kbts.site_options import SiteOptions
+    from kbts.site_stops import stop_bound
+
+    site = json.loads((ROOT / "data" / "sites" / f"{name}.json").read_text())
+    cat, plan, layout = _load((ROOT / "data" / "sites" / site["plans"][0]).resolve())
+    ctx = site_world(plan, layout, cat, robot, SiteOptions())
+    site_context(ctx)
+    return cat, plan, layout, ctx, stop_bound(ctx)
+
+
 def stops_by_region(plan, layout, sp, robot) -> list[str]:
     """Lines: each stop's region (the open site, or a room: the free-space components of the
     finished walls, numbered in the order the stops first enter them), bricks, lifts and the
@@ -346,9 +360,7 @@ def bench_merges(names: list[str]) -> None:
     the search's sequence is replaced by one new stop at each of ``MERGE_CANDIDATES`` candidates
     (those that reach the bricks only k or j reach, most of both stops' bricks first), at every
     place in the sequence."""
-    from kbts.site_context import site_context, site_world
-    from kbts.site_options import SiteOptions
-    from kbts.site_stops import choose_stops, stop_bound
+    from kbts.site_stops import choose_stops
     from kbts.station_levels import _latest_fit, _Levels
     from kbts.station_order import check_sequence
 
@@ -357,11 +369,7 @@ def bench_merges(names: list[str]) -> None:
     print(f"{'site':>13} {'stops':>5} {'pairs':>6} {'one reaches':>11} {'tries':>6} {'order ok':>8} {'pairs ok':>8} "
           f"{'access ok':>9} {'cpu s':>6}")
     for name in names:
-        site = json.loads((ROOT / "data" / "sites" / f"{name}.json").read_text())
-        cat, plan, layout = _load((ROOT / "data" / "sites" / site["plans"][0]).resolve())
-        ctx = site_world(plan, layout, cat, robot, SiteOptions())
-        site_context(ctx)
-        sb = stop_bound(ctx)
+        cat, plan, layout, ctx, sb = _example_context(name, robot)
         ch = choose_stops(ctx, sb)
         c0 = time.process_time()
         order, sets, lay, reach = [int(c) for c in ch.searched], ch.sets, sb.lay, ctx.reach
@@ -437,9 +445,7 @@ def _beam_stops(sq, width: int, depth_max: int = 40):
 def bench_relaxation(names: list[str]) -> None:
     """Section 6 of the module docstring."""
     from kbts.layout_subset import subset_layout
-    from kbts.site_context import site_context, site_world
-    from kbts.site_options import SiteOptions
-    from kbts.site_stops import choose_stops, stop_bound
+    from kbts.site_stops import choose_stops
     from kbts.station_bounds import support_closure
     from kbts.station_slices import SLICE_NODES, slice_bound
     from kbts.station_exact import _Sequences
@@ -450,11 +456,7 @@ def bench_relaxation(names: list[str]) -> None:
     robot = load_robot()
     print("the station search with and without access (reach and build order only), and on slices of the site:")
     for name in names:
-        site = json.loads((ROOT / "data" / "sites" / f"{name}.json").read_text())
-        cat, plan, layout = _load((ROOT / "data" / "sites" / site["plans"][0]).resolve())
-        ctx = site_world(plan, layout, cat, robot, SiteOptions())
-        site_context(ctx)
-        sb = stop_bound(ctx)
+        cat, plan, layout, ctx, sb = _example_context(name, robot)
         c0 = time.process_time()
         ch = choose_stops(ctx, sb)
         c1 = time.process_time()
