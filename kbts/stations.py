@@ -14,6 +14,7 @@ from kbts.site_types import SiteError
 from kbts.station_lifts import (RULE_LIFT, _lift_gates, item_lifts, lift_order_ok,  # noqa: F401 (re-exported)
                                  without_lifts)
 from kbts.site_world import WALL_MARGIN, connected_to
+from kbts.tie_order import tie_order_pairs
 from kbts.station_cover import (BOUND_NODES, BOUND_TIME_CAP, MILP_MAX_BRICKS, cover_lower_bound,  # noqa: F401
                                 packing_lower_bound)  # (re-exported)
 from motion.progress import check_cancel, report
@@ -163,7 +164,6 @@ def _support_matrix(layout):
     lrows = [n + li for li, lt in enumerate(layout.lintels) for _ in lt.supports]
     lcols = [s_ for lt in layout.lintels for s_ in lt.supports]
     urows, ucols = _under_lintels(layout)
-    from kbts.tie_order import tie_order_pairs
     trows, tcols = tie_order_pairs(layout)  # a tied cavity wall's leaves rise together
     rr = np.r_[rows, np.asarray(lrows, np.int64), urows, grows, trows]
     cc = np.r_[cols, np.asarray(lcols, np.int64), ucols, gcols, tcols]
