@@ -36,6 +36,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from motion.blend import State, segment
+from motion.blend_phase import phased_segment
 from motion.profiles import JointTrajectory, ProfileError
 
 HELD_KIND = "blend_held"  # the trajectory kind of a held-height motion: the controller runs its samples
@@ -151,6 +152,26 @@ def _stop(x: float, v: float, a: float, vm, am, jm, dt: float) -> float:
     return float(tr.q[:, 0].max() if v > 0 or (v == 0 and a > 0) else tr.q[:, 0].min())
 
 
+def lift_pieces(arm, a: State, b: State, v, am, jm, *, dt: float, z_hold: float
+                ) -> tuple[float, JointTrajectory, JointTrajectory]:
+    """(the lift's held position d2 [m], its rise from ``a`` to rest there, its descent from
+    rest there to ``b``) for the tool height ``z_hold`` [m] (or higher: where the start's and
+    the end's motion stop); ProfileError past the lift's range."""
+    L = LIFT
+    za = float(arm.forward(a.q)[2, 3])
+    d2_hold = a.q[L] + (z_hold - za) / arm.k
+    lv, la, lj = v[L], am[L], jm[L]
+    up_stop = _stop(a.q[L], a.qd[L], a.qdd[L], lv, la, lj, dt)
+    down_stop = _stop(b.q[L], -b.qd[L], b.qdd[L], lv, la, lj, dt)  # the end reversed in time
+    d2_hold = float(max(d2_hold, a.q[L], b.q[L], up_stop, down_stop))
+    lo, hi = arm.joint_limits[L]
+    if d2_hold > hi:
+        raise ProfileError("the lift cannot hold the height the masonry needs", path="lift")
+    up = _one(a.q[L], a.qd[L], a.qdd[L], d2_hold, 0.0, 0.0, lv, la, lj, dt)
+    down = _one(d2_hold, 0.0, 0.0, b.q[L], b.qd[L], b.qdd[L], lv, la, lj, dt)
+    return d2_hold, up, down
+
+
 def held_segment(arm, a: State, b: State, v_max, a_max, j_max, *, dt: float, z_hold: float,
                  min_T: float = 0.0) -> JointTrajectory:
     """The segment a -> b with the lift rising first to rest at the tool height ``z_hold`` [m]
@@ -161,17 +182,7 @@ def held_segment(arm, a: State, b: State, v_max, a_max, j_max, *, dt: float, z_h
     jm = np.broadcast_to(np.asarray(j_max, float), a.q.shape)
     L = LIFT
     H = [i for i in range(a.q.size) if i != L]
-    za = float(arm.forward(a.q)[2, 3])
-    d2_hold = a.q[L] + (z_hold - za) / arm.k
-    lv, la, lj = v[L], am[L], jm[L]
-    up_stop = _stop(a.q[L], a.qd[L], a.qdd[L], lv, la, lj, dt)
-    down_stop = _stop(b.q[L], -b.qd[L], b.qdd[L], lv, la, lj, dt)  # the end reversed in time
-    d2_hold = max(d2_hold, a.q[L], b.q[L], up_stop, down_stop)
-    lo, hi = arm.joint_limits[L]
-    if d2_hold > hi:
-        raise ProfileError("the lift cannot hold the height the masonry needs", path="lift")
-    up = _one(a.q[L], a.qd[L], a.qdd[L], d2_hold, 0.0, 0.0, lv, la, lj, dt)
-    down = _one(d2_hold, 0.0, 0.0, b.q[L], b.qd[L], b.qdd[L], lv, la, lj, dt)
+    d2_hold, up, down = lift_pieces(arm, a, b, v, am, jm, dt=dt, z_hold=z_hold)
     hs = segment(State(a.q[H], a.qd[H], a.qdd[H]), State(b.q[H], b.qd[H], b.qdd[H]), v[H], am[H], jm[H], dt=dt,
                  min_duration=max(min_T, up.duration + down.duration))
     T = hs.duration
@@ -215,7 +226,7 @@ def _longer(held: JointTrajectory, t: np.ndarray, g: np.ndarray, masonry: Masonr
 
 
 def clear_segment(arm, a: State, b: State, v_max, a_max, j_max, *, dt: float, masonry: Masonry | None,
-                  name: str = "blend", _depth: int = 0) -> JointTrajectory:
+                  name: str = "blend", _depth: int = 0, phased: bool = True) -> JointTrajectory:
     """The free motion a -> b (:func:`motion.blend.segment`) kept above ``masonry`` (module
     docstring; None: the plain segment). Raises ProfileError when it cannot be kept clear."""
     tr = segment(a, b, v_max, a_max, j_max, dt=dt, kind="blend")
@@ -225,7 +236,27 @@ def clear_segment(arm, a: State, b: State, v_max, a_max, j_max, *, dt: float, ma
     if depth <= 0:
         return tr
     z_hold = float(g.max()) + CLEAR_MARGIN
+    fast = _phased(arm, a, b, v_max, a_max, j_max, dt, masonry, z_hold, tr.duration) if phased else None
+    if fast is not None and fast.duration <= tr.duration * (1.0 + FAST_ENOUGH):
+        return fast  # as long as the plain blend (that the masonry's floor would not let pass)
+    try:
+        held = _held(arm, a, b, v_max, a_max, j_max, dt, masonry, name, z_hold, _depth, phased)
+    except ProfileError:
+        if fast is None:
+            raise
+        return fast
+    # the phased motion's via states may fall in ruckig's blocked intervals: the shorter one
+    return held if fast is None or held.duration < fast.duration else fast
+
+
+FAST_ENOUGH = 0.002  # [-] a phased motion this close to the plain blend's time is not compared further
+
+
+def _held(arm, a, b, v_max, a_max, j_max, dt, masonry, name, z_hold, _depth, phased) -> JointTrajectory:
+    """The held-height motion (the lift up first, held, down last; made longer or split at a
+    via state where the swing passes the masonry before the lift is up or after it starts down)."""
     min_T = 0.0
+    depth = 0.0
     for k in range(MAX_TRIES):
         held = held_segment(arm, a, b, v_max, a_max, j_max, dt=dt, z_hold=z_hold, min_T=min_T)
         depth, t, g = masonry.violation(arm, held)
@@ -235,7 +266,7 @@ def clear_segment(arm, a: State, b: State, v_max, a_max, j_max, *, dt: float, ma
             z_hold = float(g.max()) + CLEAR_MARGIN
             continue
         if k == 0 and _depth < MAX_SPLITS:
-            split = _split(arm, a, b, v_max, a_max, j_max, dt, masonry, name, held, t, g, _depth)
+            split = _split(arm, a, b, v_max, a_max, j_max, dt, masonry, name, held, t, g, _depth, phased)
             if split is not None:
                 return split
         min_T = _longer(held, t, g, masonry, arm) * held.duration
@@ -247,7 +278,8 @@ MAX_SPLITS = 2  # via states a free motion is split at, at most (each halves the
 SPLIT_LEAD = 0.05  # [s] the via state this far past the masonry the lift went down (or up) over
 
 
-def _split(arm, a, b, v_max, a_max, j_max, dt, masonry, name, held, t, g, depth) -> JointTrajectory | None:
+def _split(arm, a, b, v_max, a_max, j_max, dt, masonry, name, held, t, g, depth, phased: bool = False
+           ) -> JointTrajectory | None:
     """The free motion through a via state where the held-height motion ``held`` passed the
     masonry on the lift's way down (up): the other joints' state there, the lift at its held
     height at rest; the lift then descends (rises) over the rest only. None when that fails."""
@@ -269,9 +301,56 @@ def _split(arm, a, b, v_max, a_max, j_max, dt, masonry, name, held, t, g, depth)
     qv[LIFT], qdv[LIFT], qddv[LIFT] = float(lift.max()), 0.0, 0.0
     v = State(qv, qdv, qddv)
     try:
-        first = clear_segment(arm, a, v, v_max, a_max, j_max, dt=dt, masonry=masonry, name=name, _depth=depth + 1)
-        second = clear_segment(arm, v, b, v_max, a_max, j_max, dt=dt, masonry=masonry, name=name, _depth=depth + 1)
+        first = clear_segment(arm, a, v, v_max, a_max, j_max, dt=dt, masonry=masonry, name=name, _depth=depth + 1,
+                              phased=phased)
+        second = clear_segment(arm, v, b, v_max, a_max, j_max, dt=dt, masonry=masonry, name=name, _depth=depth + 1,
+                               phased=phased)
     except ProfileError:
         return None
     out = concatenate([first, second], dt, kind=HELD_KIND)
     return out if masonry.violation(arm, out)[0] <= 0 else None
+
+
+PHASE_TRIES = 3  # phased motions tried, each with the floor its own path passes
+
+
+OVERSHOOTS = (0.0, 0.015, 0.04)  # [m] held heights tried above the floor: a higher hold lets the
+# lift pass the masonry's last edge already descending (it need not start down from rest there)
+
+
+def _phased(arm, a: State, b: State, v_max, a_max, j_max, dt: float, masonry: Masonry, z_hold: float,
+            plain_T: float = 0.0) -> JointTrajectory | None:
+    """The fastest phase-synchronised clearing motion (:func:`motion.blend_phase.phased_segment`)
+    of those held at ``z_hold`` + each of OVERSHOOTS [m] that clear ``masonry`` along their
+    samples; None when none does (the caller holds the height)."""
+    best = None
+    for rise in OVERSHOOTS:
+        tr = _phased_at(arm, a, b, v_max, a_max, j_max, dt, masonry, z_hold + rise)
+        if tr is not None and (best is None or tr.duration < best.duration):
+            best = tr
+        if best is not None and best.duration <= plain_T * (1.0 + FAST_ENOUGH):
+            break
+    return best
+
+
+def _phased_at(arm, a: State, b: State, v_max, a_max, j_max, dt: float, masonry: Masonry, z_hold: float
+               ) -> JointTrajectory | None:
+    n = a.q.shape
+    v = np.broadcast_to(np.asarray(v_max, float), n)
+    am = np.broadcast_to(np.asarray(a_max, float), n)
+    jm = np.broadcast_to(np.asarray(j_max, float), n)
+    margin = 0.0  # the lift just at the floor (checked along the samples below), then more where it dips
+    for _ in range(PHASE_TRIES):
+        try:
+            tr = phased_segment(arm, a, b, v, am, jm, dt=dt, masonry=masonry, z_hold=z_hold,
+                                lift_pieces=lambda z: lift_pieces(arm, a, b, v, am, jm, dt=dt, z_hold=z),
+                                margin=margin, kind=HELD_KIND)
+        except ProfileError:
+            return None
+        depth, _, g = masonry.violation(arm, tr, step=1)  # every servo sample: the via states are new
+        if depth <= 0:
+            return tr
+        # the lift's gain is not exactly k (the wrist tilts with d2): ask for more
+        margin += depth + 0.0005
+        z_hold = max(z_hold, float(g.max()) + margin)
+    return None

@@ -40,9 +40,11 @@ def _accel_bounds(qp: np.ndarray, qpp: np.ndarray, a: np.ndarray, x: np.ndarray)
     return np.where(bad, np.inf, lo), np.where(bad, -np.inf, hi)
 
 
-def path_time(Q: np.ndarray, v: np.ndarray, a: np.ndarray, x_cap: np.ndarray | None = None) -> float:
-    """Least time [s] to traverse the joint path Q (N, n) from rest to rest under |qd| <= v,
-    |qdd| <= a per axis and the optional cap on the squared path speed ``x_cap`` (N,)."""
+def path_time(Q: np.ndarray, v: np.ndarray, a: np.ndarray, x_cap: np.ndarray | None = None,
+              qd_ends: tuple[np.ndarray, np.ndarray] | None = None) -> float:
+    """Least time [s] to traverse the joint path Q (N, n) from rest to rest (or from and to the
+    joint velocities ``qd_ends`` (start (n,), end (n,)) along it) under |qd| <= v, |qdd| <= a per
+    axis and the optional cap on the squared path speed ``x_cap`` (N,)."""
     Q = np.asarray(Q, dtype=float)
     step = np.max(np.abs(np.diff(Q, axis=0)) / v, axis=1)
     keep = np.concatenate([[True], step > 1e-10])
@@ -81,11 +83,16 @@ def path_time(Q: np.ndarray, v: np.ndarray, a: np.ndarray, x_cap: np.ndarray | N
                 lo, hi = max(lo, min(b1, b2)), min(hi, max(b1, b2))
         return lo, hi
 
+    x0 = x1 = 0.0
+    if qd_ends is not None:  # the squared path speed at the ends: qd = q' s_dot along the dominant axis
+        x0, x1 = (min(float(xm[i]), _path_speed2(qp[i], np.asarray(w, float))) for i, w in ((0, qd_ends[0]),
+                                                                                          (-1, qd_ends[1])))
     x = [0.0] * N
+    x[0] = x0
     for i in range(N - 1):  # forward: fastest acceleration
         _, h = u_range(i, x[i])
         x[i + 1] = min(xm[i + 1], max(x[i] + 2.0 * ds_l[i] * max(h, 0.0), 0.0))
-    x[-1] = 0.0
+    x[-1] = min(x[-1], x1)
     for i in range(N - 2, -1, -1):  # backward: fastest deceleration
         lo, _ = u_range(i + 1, x[i + 1])
         x[i] = min(x[i], x[i + 1] - 2.0 * ds_l[i] * min(lo, 0.0))
@@ -93,6 +100,20 @@ def path_time(Q: np.ndarray, v: np.ndarray, a: np.ndarray, x_cap: np.ndarray | N
     r = np.sqrt(np.maximum(x, 0.0))
     den = r[:-1] + r[1:]
     return float(np.sum(np.where(den > EPS, 2.0 * ds / np.maximum(den, EPS), 0.0)))
+
+
+def _path_speed2(qp: np.ndarray, qd: np.ndarray) -> float:
+    """The squared path speed s_dot^2 of the joint velocity ``qd`` along the path tangent ``qp``."""
+    j = int(np.argmax(np.abs(qp)))
+    return float((qd[j] / qp[j]) ** 2) if abs(qp[j]) > 1e-12 else 0.0
+
+
+def free_motion_bound(tr, v: np.ndarray, a: np.ndarray) -> float:
+    """The time-optimal duration [s] of the free motion ``tr``'s own joint path (a
+    JointTrajectory) from its start to its end velocity under |qd| <= v, |qdd| <= a (no jerk
+    limit: a lower bound of any jerk-limited motion along that path)."""
+    idx = np.unique(np.r_[np.arange(0, len(tr.t), DECIMATE), len(tr.t) - 1])
+    return path_time(tr.q[idx], np.asarray(v, float), np.asarray(a, float), qd_ends=(tr.qd[0], tr.qd[-1]))
 
 
 def _line_caps(params) -> dict[str, float]:
