@@ -10,7 +10,8 @@ first), exactly as the simulation plans it before executing: with the cycle para
 task's ``parameters`` entry in ``parameter_sets`` (:func:`kbts.program.cycle_params_of`), so
 the trajectories are what the technology rules say; the blended free motions keep above the
 bricks placed before (the document's ``bricks``, :class:`motion.blend_clear.Masonry`, as the
-simulation gives them). A brick the arm cannot reach from its planned stop is skipped and named
+simulation gives them) and the lintels set before (a ``set_lintel`` task: the document's
+``lintels`` entry of that id). A brick the arm cannot reach from its planned stop is skipped and named
 in the returned warnings.
 
 The cycles go out through :mod:`motion.trajectory_io` (CSV, ROS 2 JointTrajectory JSON).
@@ -60,11 +61,17 @@ def program_cycles(document: dict, robot, params: CycleParams | None = None,
     q = np.asarray(arm.home if arm.home is not None else arm.joint_limits.mean(axis=1), dtype=float)
     t0 = 0.0
     boxes = {str(b["id"]): b for b in document.get("bricks") or [] if all(k in b for k in _BOX_KEYS)}
+    lintels = {str(lt["id"]): _lintel_box(lt) for lt in document.get("lintels") or []
+               if all(k in lt for k in _LINTEL_KEYS)}
     laid: list[dict] = []
     for task in program:
         kind = task.get("task")
         if kind == "pick":
             picks[task["brick"]] = task["pose"]
+            continue
+        if kind == "set_lintel":  # the crew sets it: from now on the free motions keep above it too
+            if str(task.get("lintel")) in lintels:
+                laid.append(lintels[str(task["lintel"])])
             continue
         if kind != "place":
             continue
@@ -106,6 +113,13 @@ def program_cycles(document: dict, robot, params: CycleParams | None = None,
 
 
 _BOX_KEYS = ("x", "y", "z", "yaw", "along", "width", "height")
+_LINTEL_KEYS = ("x", "y", "z", "yaw", "length", "width", "height")
+
+
+def _lintel_box(lt: dict) -> dict:
+    """The document's ``lintels`` entry as a box like a brick's (its length along its yaw)."""
+    return {"x": lt["x"], "y": lt["y"], "z": lt["z"], "yaw": lt["yaw"], "along": lt["length"],
+            "width": lt["width"], "height": lt["height"]}
 
 
 def _masonry(laid: list[dict], held: dict | None, T_inv: np.ndarray, base_yaw: float) -> Masonry | None:

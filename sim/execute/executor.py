@@ -47,7 +47,9 @@ class Execution:
     brick_counter: int = 0
     stopped: bool = False
     retract_from: PendingRetract | None = None  # the brick released whose place retract is still to run
-    laid: list = field(default_factory=list)  # the Place tasks of the bricks placed so far (the masonry)
+    # the masonry so far, what the free motions keep above: the Place tasks of the bricks placed
+    # and the SetLintel tasks of the lintels set (each with its centre ``pose`` and full ``size``)
+    laid: list = field(default_factory=list)
 
     def __post_init__(self) -> None:
         self.rng = np.random.default_rng(self.opt.seed + FLOOR_SEED_OFFSET)
@@ -128,6 +130,7 @@ class Execution:
             self.report.warnings.append(f"lintel {t.lintel} not set: {rec['reason']}")
             return
         self.rig.sim.place_static(np.asarray(t.pose, dtype=float), np.asarray(t.size, dtype=float))
+        self.laid.append(t)  # the free motions keep above it from now on
 
     def _frame(self, bid: str) -> None:
         every = self.opt.render_every

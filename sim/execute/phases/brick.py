@@ -184,10 +184,10 @@ def plan_cycle(ex, pick: Pick, place: Place, T_base: np.ndarray, mortar: MortarP
 
 
 def laid_masonry(ex, place: Place, T_inv: np.ndarray, base_yaw: float) -> Masonry | None:
-    """The bricks laid so far in the run (their planned poses and sizes) as the
-    :class:`motion.blend_clear.Masonry` the cycle of ``place`` keeps its free motions above, in
-    the arm base frame (``T_inv``: site -> arm base; ``base_yaw`` [rad] its yaw); None before the
-    first."""
+    """The bricks laid and the lintels set so far in the run (their planned poses and sizes) as
+    the :class:`motion.blend_clear.Masonry` the cycle of ``place`` keeps its free motions above,
+    in the arm base frame (``T_inv``: site -> arm base; ``base_yaw`` [rad] its yaw); None before
+    the first."""
     if not ex.laid:
         return None
     P = np.array([p.pose for p in ex.laid], float)
