@@ -35,6 +35,7 @@ def main() -> None:
     ap.add_argument("--plan", default=str(ROOT / "data" / "walls" / "garden-wall.json"))
     ap.add_argument("--max-bricks", type=int, default=24)
     ap.add_argument("--sim", help="a simulation document of the same plan (wallbuilder simulate -o)")
+    ap.add_argument("--worst", type=int, default=0, help="also list the N bricks estimated worst, with their phases")
     a = ap.parse_args()
     plan = parse_plan(json.loads(Path(a.plan).read_text()))
     catalog, robot = Catalog.from_seed(), load_robot()
@@ -69,6 +70,13 @@ def main() -> None:
         if len(bs):
             print(f"{sid:6s} {len(bs):6d} {e.mean():9.3f} {s.mean():9.3f} {e.mean() - s.mean():+7.3f} "
                   f"{np.abs(e - s).mean():7.3f} {np.abs(e - s).max():6.2f}")
+    if a.worst:
+        worst = sorted(rows, key=lambda b: -abs(est_of[b["id"]][1] - b["cycle_time_s"]))[:a.worst]
+        print(f"the {len(worst)} bricks estimated worst (estimate - simulated [s]; simulated free legs [s])")
+        for b in worst:
+            legs = " ".join(f"{k} {b['phases'][k]['duration_s']:.2f}" for k in ("return", "transfer", "transfer_place")
+                            if k in b.get("phases", {}))
+            print(f"  {b['id']:14s} {est_of[b['id']][0]:4s} {est_of[b['id']][1] - b['cycle_time_s']:+6.2f}  {legs}")
     print(f"simulated: mean cycle {doc['cycle_time_s']['mean']:.3f} s, {doc['bricks_per_hour']} bricks/h "
           f"(whole run {doc['bricks_per_hour_overall']})")
     phases = sch.get("cycle_phases_s", {})

@@ -64,8 +64,8 @@ def station_cycles(plan, layout, site_plan, robot, catalog=None,
     (per station the (n,) cycle durations [s] in laying order, per station (n,) bool timed
     (reachable), {phase: mean [s]} over the timed cycles). ``orders`` (a list) gets each
     station's brick indices in that laying order."""
-    from motion.cycle_estimate import (apply_ratios, band_top_joints, blend_ratios, calibration_rows, chained_case,
-                                       stop_params)
+    from motion.cycle_estimate import (add_extras, apply_ratios, band_top_joints, blend_ratios, calibration_rows,
+                                       chained_case, clearing_extras, stop_params)
     from motion.pickplace import CycleParams, cycle_times, tool_target
 
     b = layout.bricks
@@ -122,7 +122,7 @@ def station_cycles(plan, layout, site_plan, robot, catalog=None,
             for at in (lintel_at or {}):
                 if start < at <= n and at < len(idx):
                     alone[at - 1 - start] = True
-            runs.append((k, keys[start], params, ct, pick_T, place_T, q, alone))
+            runs.append((k, keys[start], params, ct, pick_T, place_T, q, alone, rows, base[0]))
             good = np.flatnonzero(ct.ok)
             if good.size:
                 q = band_top_joints(arm, place_T[good[-1]], params, pick_T[good[-1]])
@@ -139,7 +139,7 @@ def station_cycles(plan, layout, site_plan, robot, catalog=None,
         cases = []
         for j in calibration_rows(len(rows), [p >= 0 for _, _, p in rows], CALIBRATION_BRICKS):
             r, i, p = rows[j]
-            _, _, params, ct, pick_T, place_T, q0, _ = r
+            _, _, params, ct, pick_T, place_T, q0 = r[:7]
             stop = {name: v[i] for name, v in ct.phases.items()}
             if p >= 0:
                 stop["place_retract"] = ct.phases["place_retract"][p]  # the previous brick's, run here
@@ -151,9 +151,12 @@ def station_cycles(plan, layout, site_plan, robot, catalog=None,
     per_station: list[list[np.ndarray]] = [[] for _ in site_plan.stations]
     ok_station: list[list[np.ndarray]] = [[] for _ in site_plan.stations]
     phases: dict[str, list] = {}
-    for k, key, params, ct, *_, alone in runs:
+    laid = _LaidMasonry(layout, [i for r in runs for i in r[8]])
+    for k, key, params, ct, pick_T, place_T, q0, alone, rows, base in runs:
         if key in ratios:
             ct = apply_ratios(ct, ratios[key], alone)
+            # the free legs that keep above the masonry laid before them take longer (issue 18)
+            ct = add_extras(ct, clearing_extras(arm, pick_T, place_T, params, laid.of(rows, base), q0), ratios[key])
         per_station[k].append(ct.duration)
         ok_station[k].append(ct.ok)
         for name, v in ct.phases.items():
@@ -161,6 +164,49 @@ def station_cycles(plan, layout, site_plan, robot, catalog=None,
     cat = lambda xs, dt: np.concatenate(xs) if xs else np.zeros(0, dt)  # noqa: E731
     return ([cat(x, float) for x in per_station], [cat(x, bool) for x in ok_station],
             {name: float(np.mean(v)) for name, v in phases.items() if v})
+
+
+class _LaidMasonry:
+    """The masonry each brick's cycle keeps its free motions above, as the simulation gives it
+    (:func:`sim.execute.phases.brick.laid_masonry`): the bricks laid before it in ``order`` (the
+    program's laying order over all stops) and the lintels set after their last support."""
+
+    def __init__(self, layout, order: list[int]) -> None:
+        b = layout.bricks
+        n = len(b)
+        self.pos = np.full(n, np.iinfo(np.int64).max, np.int64)
+        self.pos[np.asarray(order, np.int64)] = np.arange(len(order))
+        C = [np.c_[b.x, b.y, b.z]]
+        H = [0.5 * np.c_[b.along, b.across, b.height]]
+        Y = [np.asarray(b.yaw, float)]
+        at = [self.pos.astype(float)]
+        for lt in layout.lintels:  # set right after its last support (never, where one is not laid)
+            sup = np.asarray(list(lt.supports), np.int64)
+            C.append(np.array([[lt.x, lt.y, lt.z]]))
+            H.append(0.5 * np.array([[lt.length, lt.width, lt.height]]))
+            Y.append(np.array([lt.yaw]))
+            at.append(np.array([float(self.pos[sup].max()) + 0.5 if len(sup) else np.inf]))
+        self.C, self.H, self.Y, self.at = np.concatenate(C), np.concatenate(H), np.concatenate(Y), np.concatenate(at)
+        self.size = np.c_[b.along, b.across, b.height]
+
+    def of(self, rows: list[int], base: np.ndarray):
+        """row j of ``rows`` -> the :class:`motion.blend_clear.Masonry` laid before brick
+        ``rows[j]`` in the arm base frame at ``base`` (x, y, z, yaw); None before the first."""
+        from motion.blend_clear import Masonry
+
+        c, s_ = math.cos(base[3]), math.sin(base[3])
+        d = self.C - np.asarray(base[:3], float)
+        C = np.c_[c * d[:, 0] + s_ * d[:, 1], -s_ * d[:, 0] + c * d[:, 1], d[:, 2]]
+        Y = self.Y - base[3]
+
+        def masonry(j: int):
+            i = rows[j]
+            keep = self.at < self.pos[i]
+            if not keep.any():
+                return None
+            return Masonry(C[keep], self.H[keep], Y[keep], tuple(float(v) for v in self.size[i]))
+
+        return masonry
 
 
 def _cross_lift_supports(layout) -> list[np.ndarray]:

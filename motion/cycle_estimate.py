@@ -18,6 +18,8 @@ symmetric under a half turn, so the yaw with the smaller wrist roll is used.
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from motion.arm import Arm
@@ -225,3 +227,130 @@ def blended_cycle_times(arm: Arm, pick_T, place_T, params, start_q=None, chain: 
         if last_alone:
             alone[good[-1]] = True
     return apply_ratios(ct, blend_ratios(arm, cases), alone)
+
+
+CLEAR_SAMPLES = 24  # points along a free leg's joint-space line where the masonry's floor is taken
+LIFT = 1  # the lift joint d2
+
+
+def clearing_time(arm: Arm, qa: np.ndarray, qb: np.ndarray, masonry, scales=(1.0, 1.0, 1.0)) -> tuple[float, float]:
+    """(the rest-to-rest time of the free leg qa -> qb (5,) [s] as :func:`leg_times` gives it,
+    the estimated time of the same leg kept above ``masonry`` (a
+    :class:`motion.blend_clear.Masonry` in the arm base frame; None: the first)).
+
+    The leg's joint-space line is sampled; where the tool (the held box, or the open jaws)
+    passes below the masonry's floor and that floor is higher than both ends (a leg over a
+    wall), the lift must rise to rest above the highest floor and
+    descend again (:mod:`motion.blend_phase`): the other joints' swing (their slowest
+    rest-to-rest time T_H, its progress taken as even in time) waits at the first such point
+    until the lift is up, and the lift's descent starts after the last: T = max(T_H + wait,
+    t_last + wait + down, up + down). An estimate like the rest of this module, not a bound."""
+    from motion.pickplace import tool_yaw  # noqa: PLC0415
+
+    sv, sa, sj = scales
+    v, a, j = arm.v_max * sv, arm.a_max * sa, arm.j_max * sj
+    qa, qb = np.asarray(qa, float), np.asarray(qb, float)
+    per = rest_to_rest_duration(np.abs(qb - qa), v, a, j)
+    t_all = float(per.max())
+    if masonry is None or len(masonry.centres) == 0:
+        return t_all, t_all
+    s = np.linspace(0.0, 1.0, CLEAR_SAMPLES)
+    Q = qa[None, :] + s[:, None] * (qb - qa)[None, :]
+    T = arm.forward_batch(Q)
+    g = masonry.floor(T[:, :3, 3], tool_yaw(T), floor_below=1.0)
+    below = np.flatnonzero(g > T[:, 2, 3])
+    if below.size == 0 or float(g.max()) <= max(float(T[0, 2, 3]), float(T[-1, 2, 3])):
+        # nothing under the leg, or nothing higher than its higher end: the blend keeps that end's
+        # height while over the masonry, which the swing's own time covers (measured on the garden:
+        # such held motions take no longer than the plain blend)
+        return t_all, t_all
+    k = arm.k
+    d2_hold = max(qa[LIFT], qb[LIFT], qa[LIFT] + (float(g.max()) - float(T[0, 2, 3])) / k)
+    up = float(rest_to_rest_duration(d2_hold - qa[LIFT], v[LIFT], a[LIFT], j[LIFT]))
+    down = float(rest_to_rest_duration(d2_hold - qb[LIFT], v[LIFT], a[LIFT], j[LIFT]))
+    t_h = float(np.delete(per, LIFT).max())
+    s0, s1 = _progress_time(float(s[below[0]])), _progress_time(float(s[below[-1]]))
+    wait = max(0.0, up - s0 * t_h)
+    return t_all, max(t_h + wait, s1 * t_h + wait + down, up + down, t_all)
+
+
+def _progress_time(s: float) -> float:
+    """[-] the fraction of a rest-to-rest move's time at which it has covered the fraction ``s``
+    of its way, for the smooth-step profile s = 3 tau^2 - 2 tau^3 (slow at both ends, as the
+    jerk-limited moves are)."""
+    s = min(max(s, 0.0), 1.0)
+    return 0.5 - math.sin(math.asin(1.0 - 2.0 * s) / 3.0)
+
+
+FREE_LEGS = ("return", "transfer", "transfer_place")
+
+
+def clearing_extras(arm: Arm, pick_T, place_T, params, masonry_of, start_q=None) -> dict[str, np.ndarray]:
+    """{free leg: (N,) [s]} the extra rest-to-rest time the legs of the N cycles picking
+    ``pick_T`` and placing ``place_T`` ((N, 4, 4) tool poses, arm base frame, chained as
+    :func:`motion.pickplace.cycle_times` chains them from ``start_q``) take to keep above the
+    masonry laid before each (``masonry_of(i)``: a :class:`motion.blend_clear.Masonry` or None)
+    (:func:`clearing_time`); 0 where nothing is under them, nan where a pose is out of reach."""
+    from motion.pickplace import _choose_batch, _mortar_poses  # noqa: PLC0415
+
+    pick_T = np.asarray(pick_T, float).reshape(-1, 4, 4)
+    place_T = np.asarray(place_T, float).reshape(-1, 4, 4)
+    N = len(pick_T)
+    out = {name: np.zeros(N) for name in FREE_LEGS}
+    band = params.band
+    pick, _, ok_p = _choose_batch(arm, pick_T, params, (band,))
+    place, _, ok_l = _choose_batch(arm, place_T, params, (band,), ref=pick)
+
+    def top(T):
+        L = T.copy()
+        L[:, 2, 3] += band
+        return arm.inverse_batch(L)
+
+    (q_pick, okp), (q_place, okl) = top(pick), top(place)
+    ok = ok_p & ok_l & okp & okl
+    mortar = None
+    if params.mortar:
+        try:
+            A, B = _mortar_poses(arm, params)
+            mortar = (arm.inverse(A), arm.inverse(B))
+        except Exception:  # noqa: BLE001 (out of reach: the cycle times say so)
+            mortar = None
+    scales = params.transfer_scales
+    for i in range(N):
+        if not ok[i]:
+            for name in FREE_LEGS:
+                out[name][i] = np.nan
+            continue
+        m = masonry_of(i)
+        if m is None or len(m.centres) == 0:
+            continue
+        prev = q_place[i - 1] if i > 0 else (None if start_q is None else np.asarray(start_q, float))
+        legs = {"return": (prev, q_pick[i])}
+        if mortar is not None:
+            legs["transfer"] = (q_pick[i], mortar[0])
+            legs["transfer_place"] = (mortar[1], q_place[i])
+        else:
+            legs["transfer"] = (q_pick[i], q_place[i])
+        for name, (qa, qb) in legs.items():
+            if qa is None:
+                continue
+            plain, clear = clearing_time(arm, qa, qb, m, scales)
+            out[name][i] = clear - plain
+    return out
+
+
+def add_extras(ct, extras: dict[str, np.ndarray], ratios: dict[str, float] | None = None):
+    """The :class:`motion.pickplace.CycleTimes` ``ct`` with each free leg longer by its extra
+    (:func:`clearing_extras`), scaled like the leg itself by its blend ratio (``ratios``:
+    :func:`blend_ratios`; None: stopped cycles, 1)."""
+    from motion.pickplace import CycleTimes  # noqa: PLC0415
+
+    phases = dict(ct.phases)
+    total = np.asarray(ct.duration, float).copy()
+    for name, x in extras.items():
+        if name not in phases:
+            continue
+        add = np.nan_to_num(np.asarray(x, float)) * (1.0 if ratios is None else ratios.get(name, 1.0))
+        phases[name] = phases[name] + add
+        total = total + add
+    return CycleTimes(total, phases, ct.ok, ct.reason)

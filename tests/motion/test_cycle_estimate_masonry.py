@@ -1,0 +1,89 @@
+"""The cycle estimate with the masonry (issue 18): a free leg over a wall higher than both its
+ends takes longer than its plain rest-to-rest time, about as much longer as the clearing motion
+(:mod:`motion.blend_phase`) takes over the plain blend; a leg with nothing under it, or only
+masonry lower than its higher end, keeps its time; the schedule's laid masonry
+(:class:`kbts.site_schedule._LaidMasonry`) is the bricks laid before and the lintels set
+after their last support."""
+from __future__ import annotations
+
+import math
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from motion.blend import State, segment
+from motion.blend_clear import Masonry, clear_segment
+from motion.cycle_estimate import add_extras, clearing_time
+from motion.robot import load_robot
+
+ARM = load_robot().arm
+DT = 0.001
+SIZE = (0.215, 0.1025, 0.065)
+
+
+def _leg(frac: float, top: float):
+    qa = ARM.inverse(ARM.brick_tool_pose(0.9, -0.6, 0.05, 0.0))
+    qb = ARM.inverse(ARM.brick_tool_pose(0.2, 1.0, 0.05, 0.0))
+    a0, a1 = math.atan2(-0.6, 0.9), math.atan2(1.0, 0.2)
+    aw = a0 + frac * (a1 - a0)
+    C = np.array([[r * math.cos(aw), r * math.sin(aw), top - 0.5 * SIZE[2]] for r in np.arange(0.3, 1.3, 0.225)])
+    return qa, qb, Masonry(C, np.tile(0.5 * np.array(SIZE), (len(C), 1)), np.full(len(C), aw), SIZE)
+
+
+@pytest.mark.parametrize("frac", [0.15, 0.85])
+def test_a_leg_over_a_wall_is_estimated_about_as_much_longer_as_its_clearing_motion(frac):
+    qa, qb, wall = _leg(frac, 0.35)
+    plain_t, clear_t = clearing_time(ARM, qa, qb, wall)
+    a, b = State.rest(qa), State.rest(qb)
+    plain = segment(a, b, ARM.v_max, ARM.a_max, ARM.j_max, dt=DT)
+    built = clear_segment(ARM, a, b, ARM.v_max, ARM.a_max, ARM.j_max, dt=DT, masonry=wall)
+    actual = built.duration - plain.duration
+    assert actual > 0.2  # the case needs the lift over the wall
+    assert abs(plain_t - plain.duration) < 0.05  # the rest-to-rest estimate of the plain leg
+    assert 0.5 * actual <= clear_t - plain_t <= 1.5 * actual
+
+
+def test_a_leg_with_nothing_higher_than_its_ends_keeps_its_time():
+    qa, qb, wall = _leg(0.5, 0.35)
+    low = Masonry(wall.centres - [0.0, 0.0, 0.5], wall.half, wall.yaw, SIZE)
+    for m in (None, low):
+        plain_t, clear_t = clearing_time(ARM, qa, qb, m)
+        assert clear_t == pytest.approx(plain_t)
+
+
+def test_extras_lengthen_the_free_legs_by_their_blend_ratio():
+    from motion.pickplace import CycleTimes
+
+    ct = CycleTimes(np.array([10.0, 12.0]), {"return": np.array([2.0, 2.0]), "transfer": np.array([3.0, 3.0])},
+                    np.array([True, True]), [None, None])
+    out = add_extras(ct, {"return": np.array([0.0, 1.0]), "transfer": np.array([0.5, np.nan])}, {"transfer": 0.5})
+    assert out.duration.tolist() == pytest.approx([10.25, 13.0])
+    assert out.phases["transfer"].tolist() == pytest.approx([3.25, 3.0])
+
+
+def test_the_schedule_masonry_is_what_was_laid_before_with_lintels_after_their_supports():
+    from kbts.site_schedule import _LaidMasonry
+
+    n = 4
+    bricks = SimpleNamespace(x=np.arange(n) * 0.225, y=np.zeros(n), z=np.full(n, 0.03), yaw=np.zeros(n),
+                             along=np.full(n, SIZE[0]), across=np.full(n, SIZE[1]), height=np.full(n, SIZE[2]))
+    layout = SimpleNamespace(bricks=_Sized(bricks, n),
+                             lintels=[SimpleNamespace(x=0.3, y=0.0, z=0.2, yaw=0.0, length=1.0, width=0.1,
+                                                      height=0.15, supports=(0, 2))])
+    laid = _LaidMasonry(layout, [2, 0, 1, 3])  # the laying order
+    of = laid.of([2, 0, 1, 3], np.array([0.0, -1.0, 0.0, 0.0]))
+    assert of(0) is None  # the first brick laid
+    assert len(of(1).centres) == 1  # brick 2 under brick 0's cycle
+    m = of(2)  # brick 1: bricks 2 and 0 laid, the lintel on them set
+    assert len(m.centres) == 3 and np.isclose(m.half[:, 0].max(), 0.5)
+    assert np.allclose(m.centres[-1], (0.3, 1.0, 0.2))  # in the arm base frame at (0, -1)
+
+
+class _Sized(SimpleNamespace):
+    def __init__(self, ns, n):
+        super().__init__(**vars(ns))
+        self._n = n
+
+    def __len__(self):
+        return self._n
