@@ -21,6 +21,13 @@ contacts: -0.54 s a cycle (bound -1.12 s: the lift's rise to rest over the wall 
 descent are not time-optimal, ~0.6 s of the gain). Over the run that is 68 x 0.54 = 37 s of
 3619 s: 245 -> ~248 bricks/h, not 300 (300/h is 12.0 s a brick of run; the cycles' own bound
 is 13.48 s a brick today).
+
+Session 13 (the lift phase-synchronised to the swing, :mod:`motion.blend_phase`; "held-height
+motions" counts every free motion kept above the masonry, phased or held): on the session's
+main (before) across 14.32 s (p95 15.87), bound 13.46 s, ratio 1.064, -1.00 s a cycle; after
+14.22 s (p95 15.78), bound 13.40 s, ratio 1.061, -1.10 s a cycle, 0 contacts
+(``benchmarks/bench_clearing_motions.py``: the transfers over the wall 2.83 -> 2.67 s, plain
+2.45 s).
 """
 from __future__ import annotations
 
@@ -65,13 +72,16 @@ def main() -> None:
     b = layout.bricks
     laid = np.zeros(len(b), bool)
     held_count = {"n": 0}
-    orig = bc.held_segment
+    import motion.cycle_blend as cb  # noqa: PLC0415
 
-    def counting(*a, **k):
-        held_count["n"] += 1
-        return orig(*a, **k)
+    orig = cb.clear_segment
 
-    bc.held_segment = counting
+    def counting(*a, **k):  # the free motions kept above the masonry (phased or held)
+        tr = orig(*a, **k)
+        held_count["n"] += tr.kind == bc.HELD_KIND
+        return tr
+
+    cb.clear_segment = counting
     rows = []
     for st in sp.stations:
         idx = [index[bid] for bid in st.bricks]
@@ -102,7 +112,7 @@ def main() -> None:
                 hit = tc.free_motion_hit(robot.arm, base, cyc, size, boxes, built, clearance)
                 bound = cycle_bound(robot.arm, cyc, cyc_of._params(work, i))
                 rows.append((st.id, label, i, cyc.duration, bound, held_count["n"], hit))
-    bc.held_segment = orig
+    cb.clear_segment = orig
     print(f"garden: plan {time.time() - t0:.1f} s; bricks of the stop(s) with a pallet across picked from the "
           "vehicle's side, today and moved to the pallet across")
     for label in ("today", "across"):
