@@ -18,7 +18,10 @@ about a second for the whole plan, not per stop), as the executor chains them
 (:mod:`sim.execute.phases.brick`): every cycle at a stop after the first begins with the previous
 brick's place retract blended into its return, the calibration builds such chained cycles, and
 the stop's last brick (and one before a lintel, :func:`kbts.program.lintel_positions`) retracts
-on its own, from rest to rest. Without a catalogue (no rules) the cycles
+on its own, from rest to rest. A free leg that must keep above the masonry laid before its
+brick (the bricks before it in the laying order, the lintels set after their last support, as
+the simulation gives them: :class:`_LaidMasonry`) over a wall higher than both its ends takes
+the clearing motion's extra time (:func:`motion.cycle_estimate.clearing_extras`). Without a catalogue (no rules) the cycles
 are timed with :class:`motion.pickplace.CycleParams`' defaults, stopping at every phase end,
 and the summary says so (``cycle_parameters``).
 
