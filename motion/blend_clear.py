@@ -6,7 +6,13 @@ starts moving down as soon as it leaves a line's top: a return from the place's 
 lower pick runs its jaws down into the course just laid beside the place, a transfer from the
 mortar pass into a place above it comes in low over the place's neighbours (the garden wall's
 exact check found 24 of its 246 cycles so, session 12). :func:`clear_segment` keeps the segment
-where it clears the masonry; where it does not, the lift axis (d2: the tool's height is
+where it clears the masonry; where it does not, it first tries the lift phase-synchronised to
+the swing (:func:`motion.blend_phase.phased_segment`: the other joints on their own fast
+segment, waiting at a via state only where they would reach the masonry before the lift is up,
+the lift down as soon as every floor ahead is below its descent; held heights ``OVERSHOOTS``
+above the floor tried so that it may pass the last edge already descending; checked at every
+servo sample) and takes it where it is as fast as the plain blend, else the shorter of it and
+the held-height motion below (session 12). In the held-height motion the lift axis (d2: the tool's height is
 ``pivot_z + k d2`` plus the wrist's, the gripper vertical) gets its own profile within the
 segment's time: up from the start state to rest at a height above everything the motion passes
 over, held there, and down to the end state as late as the end allows (both jerk-limited,
