@@ -50,21 +50,74 @@ def slice_bound(layout, reach, masks, k_max: int, node_limit: int = SLICE_NODES,
         rows = np.flatnonzero(np.asarray(m, bool))
         if len(rows) == 0:
             continue
-        rt = rt_all[rows]
-        cands = np.unique(rt.indices)
+        cands = np.unique(rt_all[rows].indices)
         if taken[cands].any():
             continue
         taken[cands] = True
-        if restrict is not None:
-            rt, _ = restrict(rows, rt)
-            rt = rt.tocsr()
-            has = rt.getnnz(axis=1) > 0  # (a brick no accessible stop lays: the plan fails on it, not the bound)
-            rows, rt = rows[has], rt[has]
-        a, _ = _columns(rt.tocsr(), full_count)
-        before, after = _reduced_precedence(support_closure(layout, rows)[:, :n], rows)
-        got, seq, _ = fewest_stops(a, before, after, k_max=k_max, node_limit=node_limit)
-        parts.append((j, int(got), seq is not None))
+        got, ok, _ = slice_value(layout, rt_all, full_count, rows, k_max, node_limit, restrict)
+        parts.append((j, got, ok))
     total = sum(p for _, p, _ in parts)
     how = (f"slices ({' + '.join(f'{p}' + ('' if ok else '+') for _, p, ok in parts)}: the build order on "
            f"{len(parts)} slices no candidate reaches two of)")
     return total, how, parts
+
+
+def slice_value(layout, rt_all, full_count, rows: np.ndarray, k_max: int, node_limit: int = SLICE_NODES,
+                restrict=None) -> tuple[int, bool, np.ndarray]:
+    """(the fewest stops that lay the bricks ``rows`` in the build order, or a lower bound on it;
+    whether the search proved it; the candidates that can lay one of them): the exact search of
+    :func:`kbts.station_exact.fewest_stops` (``node_limit`` nodes, K up to ``k_max``) on the
+    rows' reach (``rt_all``: (bricks, candidates) CSR; ``full_count``: each candidate's bricks
+    on the whole site), access restricted by ``restrict`` as in :func:`slice_bound`."""
+    n = len(layout.bricks)
+    rows = np.asarray(rows, np.int64)
+    rt = rt_all[rows]
+    if restrict is not None:
+        rt, _ = restrict(rows, rt)
+        rt = rt.tocsr()
+        has = rt.getnnz(axis=1) > 0  # (a brick no accessible stop lays: the plan fails on it, not the bound)
+        rows, rt = rows[has], rt[has]
+    cands = np.unique(rt.indices)
+    if len(rows) == 0:
+        return 0, True, cands
+    a, _ = _columns(rt.tocsr(), full_count)
+    before, after = _reduced_precedence(support_closure(layout, rows)[:, :n], rows)
+    got, seq, _ = fewest_stops(a, before, after, k_max=k_max, node_limit=node_limit)
+    return int(got), seq is not None, cands
+
+
+def slice_packing_bound(layout, reach, masks, k_max: int, node_limit: int = SLICE_NODES, restrict=None,
+                        singles=None) -> tuple[int, str, dict]:
+    """(lower bound on the stops, how it was found, the figures): the slices' packing
+    (:func:`kbts.station_packing.packing_bound`): each slice of ``masks`` ((n,) bool brick masks)
+    with its fewest stops in the build order (:func:`slice_value`) and the candidates that can
+    lay one of its bricks, and optionally ``singles`` ((rows, rt): bricks, and the (len(rows), M)
+    CSR of the candidates that can lay each, e.g. access restricted) each a slice of one stop;
+    weighted by the LP so that no candidate carries more than 1. Slices may share candidates
+    (then they share their weight); the figures: ``values`` (each slice's bound), ``proved``,
+    ``weights``, ``singles_weight`` (the singles' weight in all), ``value`` (the weighted sum)."""
+    from kbts.station_packing import packing_bound
+
+    rt_all = reach.T.tocsr()
+    full_count = np.asarray(reach.getnnz(axis=1))
+    cands, values, proved = [], [], []
+    for m in masks:
+        rows = np.flatnonzero(np.asarray(m, bool))
+        got, ok, cs = slice_value(layout, rt_all, full_count, rows, k_max, node_limit, restrict)
+        cands.append(cs)
+        values.append(got)
+        proved.append(ok)
+    k = len(cands)
+    if singles is not None:
+        _, srt = singles
+        srt = srt.tocsr()
+        cands += [srt.indices[srt.indptr[i]:srt.indptr[i + 1]] for i in range(srt.shape[0])]
+        values += [1] * srt.shape[0]
+    bound, w, value = packing_bound(cands, values, reach.shape[0])
+    fig = {"values": values[:k], "proved": proved, "weights": [float(x) for x in w[:k]],
+           "singles_weight": float(w[k:].sum()), "value": value}
+    used = [f"{values[j]}{'' if proved[j] else '+'} x {w[j]:.2f}" for j in range(k) if w[j] > 1e-9]
+    how = (f"slices packed ({' + '.join(used) or 'none'}"
+           + (f" + {fig['singles_weight']:.2f} of {len(values) - k} single bricks" if singles is not None else "")
+           + f" = {value:.2f}: no candidate weighs more than 1)")
+    return bound, how, fig
