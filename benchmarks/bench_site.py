@@ -226,6 +226,10 @@ def bench_examples(names: list[str], regions: bool = False) -> None:
               f"{sc['robot_hours']:>7.1f} {sc['build_days']:>4} {se.get('eliminated', 0):>4} "
               f"{se.get('repairs_tried', 0):>7} {se.get('region_repairs', 0):>6} {str(se.get('time_capped', False)):>6} {len(np.unique(lift)):>5} "
               f"{cross:>6} {se.get('lift_scope', '-'):>5}", flush=True)
+        bob = se.get("build_order_bound")
+        if bob:  # kbts.station_slices.build_order_bound: the walls' slices in the build order and the caps, packed
+            print(f"  {'':>13} build-order bound {bob['bound']} (LP value {bob['value']:.2f}, {bob['slices']} slices, "
+                  f"{bob['cpu_s']:.1f} s CPU): {bob['by']}", flush=True)
         cyc = se.get("station_cycles")
         # rule station-shortest-cycles (kbts.station_cycles): the same stops, faster stations
         if cyc and cyc.get("estimated_cycles_s"):

@@ -64,6 +64,10 @@ bound above the caps' 11 needs a model of the passes, not of single bricks.
 
 **Slices** (session 12): the build order counted exactly on slices of the site no candidate
 reaches two of, :mod:`kbts.station_slices` (measured on the house: 9, not above the caps' 11).
+**Slices packed** (session 13, :mod:`kbts.station_packing`): slices that share candidates count
+too, weighted by an LP so that no candidate carries more than 1, the caps (access restricted as
+above) among them as slices of one stop; each wall whole and sampled (every k-th course, every
+j-th brick) in the build order (:func:`kbts.station_slices.build_order_bound`): house 11 -> 13.
 """
 from __future__ import annotations
 
@@ -183,23 +187,34 @@ def cap_rows(layout) -> np.ndarray:
     return np.flatnonzero(sup.getnnz(axis=0)[:n] == 0)
 
 
+def cap_reach(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, admissible=None,
+              max_rows: int = CAP_ROWS) -> tuple[np.ndarray, csr_matrix]:
+    """(the caps by brick index, (caps, M) CSR of the candidates that can lay each in the world
+    of its support closure): :func:`access_restricted` on every cap, up to ``max_rows``."""
+    rows = cap_rows(layout)
+    rt = reach[:, rows].T.tocsr()
+    if len(rows):
+        rt, _ = access_restricted(layout, rt, rows, poses, ref, world_at, admissible, max_rows=max_rows)
+    return rows, rt.tocsr()
+
+
 def cap_cover_bound(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, admissible=None,
-                    time_limit: float = 10.0, max_rows: int = CAP_ROWS) -> tuple[int, str]:
+                    time_limit: float = 10.0, max_rows: int = CAP_ROWS, caps=None) -> tuple[int, str]:
     """(lower bound on the stops, how it was found): the set cover of the caps
     (:func:`cap_rows`) by the candidates that can lay each in the world of its support closure
-    (:func:`access_restricted` on every cap, up to ``max_rows``; module docstring, **The
-    caps**), by :func:`kbts.stations.cover_lower_bound` (``time_limit`` [s] as there)."""
+    (:func:`cap_reach`; module docstring, **The caps**), by
+    :func:`kbts.stations.cover_lower_bound` (``time_limit`` [s] as there). ``caps``: what
+    :func:`cap_reach` gave, when the caller has it."""
     from kbts.station_cover import cover_lower_bound
 
-    rows = cap_rows(layout)
+    rows, crt = caps if caps is not None else cap_reach(layout, reach, poses, ref, world_at, admissible, max_rows)
     if len(rows) == 0:
         return 0, "no caps"
     sub = reach[:, rows].tocsr()
 
-    def restrict(local, rt):
-        return access_restricted(layout, rt, rows[np.asarray(local, np.int64)], poses, ref, world_at, admissible,
-                                 max_rows=max_rows)
+    def restrict(local, rt):  # (the cover MILP's rows: all caps, or a subset above MILP_MAX_BRICKS)
+        got = crt[np.asarray(local, np.int64)]
+        return got, int(rt.nnz - got.nnz)
 
     got, how = cover_lower_bound(sub, time_limit, restrict=restrict)
     return got, f"caps ({len(rows)} bricks nothing rests on): {how}"
-

@@ -113,7 +113,10 @@ two or three courses, all access restricted, is 11 too; a stop laying several ca
 out with all their closures standing, which 349 of the 932 undominated cap columns cannot, but
 even with those columns dropped, not a bound, the cover is only 12; the exact search on 441
 bricks with access does not get past 10 in 100,000 nodes; regions (one column per room) give
-2, every brick being reachable from two regions). Keeping the lifts site-wide or wall by
+2, every brick being reachable from two regions). Then (session 13) the build order's packing
+(:func:`kbts.station_slices.build_order_bound`: each wall whole and sampled, its fewest stops in
+the build order by the exact search, and the caps, weighted by an LP so that no candidate
+carries more than 1, :mod:`kbts.station_packing`): the house 11 -> 13. Keeping the lifts site-wide or wall by
 wall is impossible here (the same 1,703 lift-2 bricks, the lowest lift-2 course at the
 T-junctions and along the spine, are reachable only from rooms that lift 1 closes): the house
 is planned on the support cone (:mod:`kbts.station_lifts`), and 26 of its 31 stops lay a column
@@ -266,7 +269,7 @@ def optimise_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_a
             and not info["time_capped"]:
         _lift_order(layout, reach, poses, ref, world_at, admissible, best, t_end, info)
     if len(best[0]) > max(lower, info.get("order_bound", 0)) and not info["time_capped"]:
-        _cap_bound(layout, reach, poses, ref, world_at, admissible, info)
+        _cap_bound(layout, reach, poses, ref, world_at, admissible, info, len(best[0]))
     info.setdefault("region_repairs", 0)
     proven = max(lower, info.get("order_bound", 0))  # (the room: at its lift-order bound, 8)
     if len(best[0]) > proven and not info["time_capped"] and max_repairs > 0:
@@ -347,13 +350,23 @@ def region_stations(layout, reach, poses, ref, world_at, admissible, best, trace
 CAP_BOUND_SECONDS = 5.0  # [s] the caps' cover MILP (its work budget: kbts.station_cover.BOUND_NODES nodes)
 
 
-def _cap_bound(layout, reach, poses, ref, world_at, admissible, info):
+def _cap_bound(layout, reach, poses, ref, world_at, admissible, info, stops: int):
     """The caps' bound (:func:`kbts.station_bounds.cap_cover_bound`: the top courses' set cover,
-    access restricted on every cap) into ``info["order_bound"]`` when higher: where the search
-    ends above the bound it was given (the house: 10 -> 11)."""
-    from kbts.station_bounds import cap_cover_bound
+    access restricted on every cap) and the build order's (:func:`kbts.station_slices.build_order_bound`:
+    the walls' slices in the build order and the caps, packed) into ``info["order_bound"]`` when
+    higher: where the search ends above the bound it was given (the house: 10 -> 11 -> 14).
+    ``info["build_order_bound"]``: the packing's figures. ``stops``: a plan's (the slices' K cap)."""
+    from kbts.station_bounds import cap_cover_bound, cap_reach
+    from kbts.station_slices import build_order_bound
 
-    lb, how = cap_cover_bound(layout, reach, poses, ref, world_at, admissible, CAP_BOUND_SECONDS)
+    caps = cap_reach(layout, reach, poses, ref, world_at, admissible)
+    lb, how = cap_cover_bound(layout, reach, poses, ref, world_at, admissible, CAP_BOUND_SECONDS, caps=caps)
+    if lb > info.get("order_bound", 0):
+        info["order_bound"], info["order_bound_by"] = lb, how
+    t0 = time.process_time()
+    lb, how, fig = build_order_bound(layout, reach, stops, singles=caps if len(caps[0]) else None)
+    info["build_order_bound"] = {"bound": lb, "value": round(fig["value"], 3), "by": how,
+                                 "slices": len(fig["values"]), "cpu_s": round(time.process_time() - t0, 2)}
     if lb > info.get("order_bound", 0):
         info["order_bound"], info["order_bound_by"] = lb, how
 

@@ -121,3 +121,56 @@ def slice_packing_bound(layout, reach, masks, k_max: int, node_limit: int = SLIC
            + (f" + {fig['singles_weight']:.2f} of {len(values) - k} single bricks" if singles is not None else "")
            + f" = {value:.2f}: no candidate weighs more than 1)")
     return bound, how, fig
+
+
+PACK_SAMPLES = ((4, 4), (3, 4), (3, 3), (6, 2), (5, 5))  # (every k-th course, every j-th brick along a course) of
+# each wall's sampled slices (house, cone scope: 4x4 and 6x3 alone pack to 11.99 -> 12; these five 12.14 -> 13, ~6 s
+# CPU loaded; adding the big walls in pairs, 6x6 or 8x4, or access on 600 of the slices' bricks: still 12.14)
+PACK_NODES = 5000  # exact-search nodes per slice of build_order_bound (house: 0.1-0.5 s CPU a sampled wall)
+PACK_WHOLE = 800  # walls up to this many bricks are a slice whole too (the house's cross walls: 3 stops, proved in < 20 nodes)
+
+
+def wall_slices(layout, samples=PACK_SAMPLES, whole: int = PACK_WHOLE) -> list[tuple[str, np.ndarray]]:
+    """(name, (n,) bool brick mask) per slice of :func:`build_order_bound`: each wall whole (up to
+    ``whole`` bricks) and sampled, every k-th of its courses (and its top course) and every j-th
+    brick along each of them, for each (k, j) of ``samples``. A sample keeps the build order
+    between its bricks (through the bricks left out: their support closure) with far fewer
+    bricks and candidate columns, so the exact search proves more stops on it in its budget."""
+    b = layout.bricks
+    course = np.asarray(b.course)
+    along = (np.asarray(b.s0) + np.asarray(b.s1)) / 2
+    out = []
+    for w in sorted(set(b.wall.tolist())):
+        on = np.flatnonzero(b.wall == w)
+        if len(on) <= whole:
+            m = np.zeros(len(b), bool)
+            m[on] = True
+            out.append((f"{w}", m))
+        cs = np.unique(course[on])
+        for k, j in samples:
+            m = np.zeros(len(b), bool)
+            for c in cs:
+                if (c - cs[0]) % k and c != cs[-1]:
+                    continue
+                r = on[course[on] == c]
+                m[r[np.argsort(along[r], kind="stable")][::j]] = True
+            out.append((f"{w}/{k}x{j}", m))
+    return out
+
+
+def build_order_bound(layout, reach, k_max: int, singles=None, restrict=None,
+                      node_limit: int = PACK_NODES) -> tuple[int, str, dict]:
+    """The plan's build-order bound (issue 17 §1): the slices of :func:`wall_slices` and the
+    ``singles`` (e.g. the caps with the candidates that can lay each, access counted:
+    :func:`kbts.station_bounds.cap_reach`) packed by :func:`slice_packing_bound`. Returns
+    (bound, how, figures with ``names`` of the slices)."""
+    named = wall_slices(layout)
+    bound, how, fig = slice_packing_bound(layout, reach, [m for _, m in named], k_max, node_limit,
+                                          restrict=restrict, singles=singles)
+    fig["names"] = [nm for nm, _ in named]
+    used = [f"{nm} {v}{'' if ok else '+'} x {w:.2f}" for nm, v, ok, w in
+            zip(fig["names"], fig["values"], fig["proved"], fig["weights"]) if w > 1e-9]
+    how = (f"build order on slices packed ({', '.join(used) or 'no slice'}"
+           + (f"; {fig['singles_weight']:.2f} of {singles[1].shape[0]} caps" if singles is not None else "")
+           + f": {fig['value']:.2f}, no candidate over 1)")
+    return bound, how, fig

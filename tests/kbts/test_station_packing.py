@@ -136,3 +136,44 @@ def test_weights_over_the_limit_are_scaled_back():
     """A slice whose candidates are another's too: the weights share each candidate's 1."""
     bound, w, value = packing_bound([np.array([0, 1]), np.array([1, 2]), np.array([2])], [4, 4, 1], 3)
     assert bound == 5 and abs(value - 5.0) < 1e-6 and w[0] + w[1] <= 1 + 1e-9 and w[1] + w[2] <= 1 + 1e-9
+
+
+def test_the_search_reports_the_build_order_bound_above_the_caps():
+    """kbts.station_search._cap_bound (the planner's bound where its stops end above the bound
+    it was given): on two far walls each needing P, Q, P the caps' cover says 2, the set cover
+    4, and the walls' slices in the build order, packed, 6: the plan's, reported with how."""
+    from kbts.station_bounds import cap_cover_bound
+    from kbts.station_search import _cap_bound
+    from tests.kbts.test_site_stations import _two_far_walls
+
+    layout, reach, poses, ref, world_at = _two_far_walls()
+    assert cap_cover_bound(layout, reach, poses, ref, world_at)[0] == 2
+    info: dict = {}
+    _cap_bound(layout, reach, poses, ref, world_at, None, info, 6)
+    assert info["order_bound"] == 6 and info["build_order_bound"]["bound"] == 6
+    assert "slices packed" in info["order_bound_by"] and "A 3 x 1.00" in info["order_bound_by"]
+
+
+@settings(max_examples=10, deadline=None)
+@given(seed=hst.integers(0, 2**31 - 1))
+def test_the_build_order_bound_never_exceeds_a_plan_found(seed):
+    """On small random sites (a wall across the site, stops on both sides, access binding), the
+    walls' slices and the caps packed never exceed the stops of the greedy's plan, a valid one."""
+    from hypothesis import assume
+
+    from kbts.site_types import SiteError
+    from kbts.station_bounds import cap_reach
+    from kbts.station_slices import build_order_bound, wall_slices
+    from tests.kbts.test_site_stations import _random_site
+
+    layout, reach, poses, ref, world_at = _random_site(seed)
+    try:
+        greedy = _plan_stations(layout, reach, poses, ref, world_at)
+    except SiteError:
+        assume(False)
+    _check_plan_valid(layout, reach, greedy[0], greedy[1])
+    found = len(greedy[0])
+    caps = cap_reach(layout, reach, poses, ref, world_at)
+    bound, _, fig = build_order_bound(layout, reach, found, singles=caps, node_limit=20_000)
+    assert bound <= found and len(fig["values"]) == len(wall_slices(layout))
+    assert fig["value"] <= found + 1e-6
