@@ -7,7 +7,9 @@
    Targets: median < 50 ms with 50 pallets; length within 2 % of the optimum.
 2. Localisation error (95th percentile) with 1 mm range noise: target < 2 mm.
 3. Site plans of the example sites (garden, room, house, crowded yard; issue 17 "Measured"):
-   stations against the lower bound (set cover, HiGHS) and the greedy's, driving length,
+   stations against the lower bound (set cover, HiGHS; where the search ends above it, the caps'
+   cover and the build order's packing of the walls' slices, :func:`kbts.station_slices.build_order_bound`,
+   printed below the site's row) and the greedy's, driving length,
    planning time, stops that localise, reflector posts proposed, arm collision checks, robot
    hours and days. Targets: house <= 1.3 x the bound (<= 22), room at the bound, < 60 s each.
 4. Peak memory of site planning against wall length (issue 19 §2), one process per length:
@@ -27,7 +29,9 @@
    each with every brick it rests on), that search, a forward beam search over the build
    (:class:`kbts.station_exact._Sequences`, ``BEAM`` states), reach and order only; and the
    slices' bound (:func:`kbts.station_slices.slice_bound`: each slice with what it rests on
-   within ``CLIP`` of it, its exact search, summed over the slices no candidate reaches two of).
+   within ``CLIP`` of it, its exact search, summed over the slices no candidate reaches two of),
+   and those three slices packed by the LP with the plan's slices (the walls whole and sampled)
+   and the caps (:func:`kbts.station_slices.slice_packing_bound`: slices sharing candidates too).
 
 ``--only examples,memory`` runs a part; ``--sites``, ``--lengths`` choose the cases; ``--regions``
 prints where each example's stops stand (the open site or which room) and what they lay.
@@ -451,7 +455,8 @@ def bench_relaxation(names: list[str]) -> None:
     from kbts.layout_subset import subset_layout
     from kbts.site_stops import choose_stops
     from kbts.station_bounds import support_closure
-    from kbts.station_slices import SLICE_NODES, slice_bound
+    from kbts.station_bounds import cap_reach
+    from kbts.station_slices import PACK_NODES, SLICE_NODES, slice_bound, slice_packing_bound, wall_slices
     from kbts.station_exact import _Sequences
     from kbts.station_order import _columns, _reduced_precedence
     from kbts.station_search import optimise_stations
@@ -506,8 +511,15 @@ def bench_relaxation(names: list[str]) -> None:
         bound, how, parts = slice_bound(lay, reach, clipped, k_max=len(ch.searched),
                                         node_limit=SLICE_NODES)
         each = ", ".join(f"{slices[j][0]} {p}{'' if ok else '+'}" for j, p, ok in parts)
+        c1 = time.process_time()
+        caps = cap_reach(lay, reach, poses, ctx.ref, ctx.world_at, ctx.adm)
+        walls = wall_slices(lay)
+        packed, how_p, _ = slice_packing_bound(lay, reach, clipped + [m for _, m in walls], k_max=len(ch.searched),
+                                               node_limit=PACK_NODES, singles=caps)
         print(f"  {'':>13}  slice bound (each slice with what it rests on within {CLIP:.0f} m, exact search, "
-              f"{SLICE_NODES} nodes a slice; the slices no candidate reaches two of): {bound} = {each} ({time.process_time() - c0:.1f} s CPU; '+': at least)", flush=True)
+              f"{SLICE_NODES} nodes a slice; the slices no candidate reaches two of): {bound} = {each} ({c1 - c0:.1f} s CPU; '+': at least)", flush=True)
+        print(f"  {'':>13}  the same slices, the walls' ({len(walls)}) and the caps packed: {packed} "
+              f"({time.process_time() - c1:.1f} s CPU; the clipped slices {PACK_NODES} nodes each): {how_p}", flush=True)
 
 
 def main() -> int:
