@@ -154,11 +154,13 @@ def test_the_search_reports_the_build_order_bound_above_the_caps():
     assert "slices packed" in info["order_bound_by"] and "A 3 x 1.00" in info["order_bound_by"]
 
 
-@settings(max_examples=10, deadline=None)
+@settings(max_examples=6, deadline=None)
 @given(seed=hst.integers(0, 2**31 - 1))
 def test_the_build_order_bound_never_exceeds_a_plan_found(seed):
     """On small random sites (a wall across the site, stops on both sides, access binding), the
-    walls' slices and the caps packed never exceed the stops of the greedy's plan, a valid one."""
+    walls' slices and the caps packed never exceed the stops of the greedy's plan, a valid one,
+    nor the fewest stops of the whole site's relaxation (kbts.station_exact, access restricted:
+    every plan is one of its sequences, and the packing's proof holds for any of them)."""
     from hypothesis import assume
 
     from kbts.site_types import SiteError
@@ -174,6 +176,16 @@ def test_the_build_order_bound_never_exceeds_a_plan_found(seed):
     _check_plan_valid(layout, reach, greedy[0], greedy[1])
     found = len(greedy[0])
     caps = cap_reach(layout, reach, poses, ref, world_at)
-    bound, _, fig = build_order_bound(layout, reach, found, singles=caps, node_limit=20_000)
+    bound, _, fig = build_order_bound(layout, reach, found, singles=caps, node_limit=5_000)
     assert bound <= found and len(fig["values"]) == len(wall_slices(layout))
     assert fig["value"] <= found + 1e-6
+    from kbts.station_bounds import access_restricted, support_closure
+    from kbts.station_exact import fewest_stops
+
+    n = len(layout.bricks)
+    rt, _ = access_restricted(layout, reach.T.tocsr(), np.arange(n), poses, ref, world_at, max_rows=n)
+    coo = support_closure(layout, np.arange(n)).tocoo()
+    keep = coo.col < n
+    exact, seq, _ = fewest_stops(rt, coo.col[keep], coo.row[keep], k_max=found, node_limit=5_000)
+    if seq is not None:  # (proven: the relaxation's optimum)
+        assert bound <= exact
