@@ -151,7 +151,9 @@ def choose_stops(ctx: SiteContext, sb: StopBound) -> StopChoice:
               "time_capped": info["time_capped"], "rollouts": info.get("rollouts", 0),
               "region_repairs": info.get("region_repairs", 0), "lift_scope": lift_scope(sb.lay),
               "lower_bound": sb.lower, "lower_bound_by": sb.bound_how, "wall_over_stretch": sb.lower_stretch,
-              "station_cycles": cycles, "build_order_bound": info.get("build_order_bound")}
+              "station_cycles": cycles}
+    if info.get("build_order_bound"):  # the walls' slices in the build order and the caps, packed (kbts.station_slices)
+        search["build_order_bound"] = info["build_order_bound"]
     log.info("stations: greedy %d, after the search %d (%d repairs), lower bound %d (%s)",
              len(greedy[0]), len(best[0]), tried, sb.lower, sb.bound_how)
     return StopChoice(seq, best[1], best[2], search, [int(c) for c in best[0]])
