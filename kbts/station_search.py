@@ -366,7 +366,8 @@ def _cap_bound(layout, reach, poses, ref, world_at, admissible, info, stops: int
     t0 = time.process_time()
     lb, how, fig = build_order_bound(layout, reach, stops, singles=caps if len(caps[0]) else None)
     info["build_order_bound"] = {"bound": lb, "value": round(fig["value"], 3), "by": how,
-                                 "slices": len(fig["values"]), "cpu_s": round(time.process_time() - t0, 2)}
+                                 "slices": len(fig["values"]), "left_out": fig["left_out"], "nodes": fig["nodes"],
+                                 "cpu_s": round(time.process_time() - t0, 2)}
     if lb > info.get("order_bound", 0):
         info["order_bound"], info["order_bound_by"] = lb, how
 

@@ -189,3 +189,22 @@ def test_the_build_order_bound_never_exceeds_a_plan_found(seed):
     exact, seq, _ = fewest_stops(rt, coo.col[keep], coo.row[keep], k_max=found, node_limit=5_000)
     if seq is not None:  # (proven: the relaxation's optimum)
         assert bound <= exact
+
+
+def test_the_slices_past_the_work_budget_are_left_out():
+    """build_order_bound's work budget (search nodes over all slices, no clock): with none left
+    every slice is left out and only the caps count (still a bound); a wall longer than a
+    segment is sliced in segments."""
+    from kbts.station_bounds import cap_reach
+    from kbts.station_slices import build_order_bound, wall_slices
+    from tests.kbts.test_site_stations import _two_far_walls, _one_wall
+
+    layout, reach, poses, ref, world_at = _two_far_walls()
+    caps = cap_reach(layout, reach, poses, ref, world_at)
+    full, _, fig = build_order_bound(layout, reach, 6, singles=caps)
+    assert (full, fig["left_out"]) == (6, 0)
+    none, how, fig = build_order_bound(layout, reach, 6, singles=caps, work=0)
+    assert none == 2 and fig["left_out"] == len(fig["values"]) and fig["nodes"] == 0 and "no slice" in how
+    _, long_wall = _one_wall("long", 4000, 150)
+    names = [nm for nm, _ in wall_slices(long_wall, samples=(), whole=10_000, segment=1.5)]
+    assert sorted(names) == ["A[0]", "A[1]", "A[2]"]
