@@ -33,6 +33,14 @@
    and those three slices packed by the LP with the plan's slices (the walls whole and sampled)
    and the caps (:func:`kbts.station_slices.slice_packing_bound`: slices sharing candidates too).
 
+7. Windows of the search's stops (issue 17 §1, ``--only windows``; ~3 min on the house): for every
+   ``--window`` consecutive stops of the plan, whether the bricks they lay can be laid by one stop
+   fewer in the build order with reach alone (any candidate, the exact search of
+   :mod:`kbts.station_exact`; the bricks before the window standing), and where they can, whether
+   the sequence with that replacement passes access and localisation
+   (:func:`kbts.station_order.check_sequence`): what a window LNS with the exact slice solver
+   could still find.
+
 ``--only examples,memory`` runs a part; ``--sites``, ``--lengths`` choose the cases; ``--regions``
 prints where each example's stops stand (the open site or which room) and what they lay.
 """
@@ -522,15 +530,60 @@ def bench_relaxation(names: list[str]) -> None:
               f"({time.process_time() - c1:.1f} s CPU; the clipped slices {PACK_NODES} nodes each): {how_p}", flush=True)
 
 
+WINDOW_NODES = 4000  # exact-search nodes per window of bench_windows (house, 3 stops: 25 of 26 proven impossible in 2-639)
+
+
+def bench_windows(names: list[str], width: int) -> None:
+    """Section 7 of the module docstring."""
+    from kbts.site_stops import choose_stops
+    from kbts.station_bounds import support_closure
+    from kbts.station_exact import fewest_stops
+    from kbts.station_levels import _Levels
+    from kbts.station_order import _columns, _reduced_precedence, check_sequence
+
+    robot = load_robot()
+    print(f"windows of {width} consecutive stops laid by {width - 1} (reach and build order; then access):")
+    for name in names:
+        cat, plan, layout, ctx, sb = _example_context(name, robot)
+        ch = choose_stops(ctx, sb)
+        lay, n = sb.lay, len(sb.lay.bricks)
+        seq = [int(c) for c in ch.searched]
+        rt_all = ctx.reach.T.tocsr()
+        full = np.asarray(ctx.reach.getnnz(axis=1))
+        lv = _Levels(lay)
+        tally = {"impossible": 0, "undecided": 0, "relaxed": 0, "passes": 0}
+        c0 = time.process_time()
+        for k in range(len(seq) - width + 1):
+            rows = np.unique(np.concatenate([np.asarray(s_) for s_ in ch.sets[k:k + width]]))
+            rows = rows[rows < n]
+            a, keep = _columns(rt_all[rows], full)
+            before, after = _reduced_precedence(support_closure(lay, rows)[:, :n], rows)
+            got, sq, _ = fewest_stops(a, before, after, k_max=width - 1, node_limit=WINDOW_NODES)
+            if sq is None:
+                tally["impossible" if got > width - 1 else "undecided"] += 1
+                continue
+            tally["relaxed"] += 1
+            new = seq[:k] + [int(keep[c]) for c in sq] + seq[k + width:]
+            res, failed, bad = check_sequence(lv, ctx.reach, ctx.cands.poses, ctx.ref, ctx.world_at, ctx.adm, new)
+            tally["passes"] += res is not None
+            print(f"  {name:>13}: stops {k}-{k + width - 1} by {len(sq)} in the relaxation; "
+                  + ("passes access" if res is not None else f"fails at stop {bad} ({len(failed)} bricks)"), flush=True)
+        print(f"  {name:>13}: {len(seq)} stops, {len(seq) - width + 1} windows: {tally['impossible']} proven impossible, "
+              f"{tally['undecided']} undecided ({WINDOW_NODES} nodes), {tally['relaxed']} with fewer stops in the "
+              f"relaxation, {tally['passes']} of them passing access ({time.process_time() - c0:.1f} s CPU)", flush=True)
+
+
 def main() -> int:
     import argparse
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--only", default="routes,localisation,examples,memory",
-                    help="comma list of: routes, localisation, examples, memory, merges (slow), relaxation (slow)")
+                    help="comma list of: routes, localisation, examples, memory, merges (slow), relaxation (slow), "
+                         "windows (slow)")
     ap.add_argument("--sites", default="garden,room,house,crowded-yard")
     ap.add_argument("--regions", action="store_true",
                     help="examples: each stop's region (open site or room), bricks, lifts and heights")
+    ap.add_argument("--window", type=int, default=3, help="windows: consecutive stops per window")
     ap.add_argument("--lengths", default="75,150,300", help="long-wall lengths [m] for the memory run")
     ap.add_argument("--child-long-wall", type=float, help=argparse.SUPPRESS)
     args = ap.parse_args()
@@ -550,6 +603,8 @@ def main() -> int:
         bench_merges(args.sites.split(","))
     if "relaxation" in only:
         bench_relaxation(args.sites.split(","))
+    if "windows" in only:
+        bench_windows(args.sites.split(","), args.window)
     if "memory" in only:
         bench_memory([float(v) for v in args.lengths.split(",")])
     print(f"bench_site total {time.perf_counter() - t0:.1f} s")
