@@ -40,7 +40,7 @@
    the sequence with that replacement passes access and localisation
    (:func:`kbts.station_order.check_sequence`): what a window LNS with the exact slice solver
    could still find. House (28 stops, session 13): windows of 3, 25 of 26 proven impossible in the
-   relaxation, the other (stops 10-12) by 2 fails access (459 bricks at stop 10); windows of 4, 20 of 25
+   relaxation, the other (stops 10-12) by 2 fails access (459 bricks at stop 10); windows of 4, 21 of 25
    impossible, 2 undecided, 2 (stops 9-12, 10-13) by 3 both failing access at the same stop: no window LNS.
 
 ``--only examples,memory`` runs a part; ``--sites``, ``--lengths`` choose the cases; ``--regions``
