@@ -7,7 +7,9 @@
    Targets: median < 50 ms with 50 pallets; length within 2 % of the optimum.
 2. Localisation error (95th percentile) with 1 mm range noise: target < 2 mm.
 3. Site plans of the example sites (garden, room, house, crowded yard; issue 17 "Measured"):
-   stations against the lower bound (set cover, HiGHS) and the greedy's, driving length,
+   stations against the lower bound (set cover, HiGHS; where the search ends above it, the caps'
+   cover and the build order's packing of the walls' slices, :func:`kbts.station_slices.build_order_bound`,
+   printed below the site's row) and the greedy's, driving length,
    planning time, stops that localise, reflector posts proposed, arm collision checks, robot
    hours and days. Targets: house <= 1.3 x the bound (<= 22), room at the bound, < 60 s each.
 4. Peak memory of site planning against wall length (issue 19 §2), one process per length:
@@ -27,7 +29,19 @@
    each with every brick it rests on), that search, a forward beam search over the build
    (:class:`kbts.station_exact._Sequences`, ``BEAM`` states), reach and order only; and the
    slices' bound (:func:`kbts.station_slices.slice_bound`: each slice with what it rests on
-   within ``CLIP`` of it, its exact search, summed over the slices no candidate reaches two of).
+   within ``CLIP`` of it, its exact search, summed over the slices no candidate reaches two of),
+   and those three slices packed by the LP with the plan's slices (the walls whole and sampled)
+   and the caps (:func:`kbts.station_slices.slice_packing_bound`: slices sharing candidates too).
+
+7. Windows of the search's stops (issue 17 §1, ``--only windows``; ~3 min on the house): for every
+   ``--window`` consecutive stops of the plan, whether the bricks they lay can be laid by one stop
+   fewer in the build order with reach alone (any candidate, the exact search of
+   :mod:`kbts.station_exact`; the bricks before the window standing), and where they can, whether
+   the sequence with that replacement passes access and localisation
+   (:func:`kbts.station_order.check_sequence`): what a window LNS with the exact slice solver
+   could still find. House (28 stops, session 13): windows of 3, 25 of 26 proven impossible in the
+   relaxation, the other (stops 10-12) by 2 fails access (459 bricks at stop 10); windows of 4, 21 of 25
+   impossible, 2 undecided, 2 (stops 9-12, 10-13) by 3 both failing access at the same stop: no window LNS.
 
 ``--only examples,memory`` runs a part; ``--sites``, ``--lengths`` choose the cases; ``--regions``
 prints where each example's stops stand (the open site or which room) and what they lay.
@@ -226,6 +240,10 @@ def bench_examples(names: list[str], regions: bool = False) -> None:
               f"{sc['robot_hours']:>7.1f} {sc['build_days']:>4} {se.get('eliminated', 0):>4} "
               f"{se.get('repairs_tried', 0):>7} {se.get('region_repairs', 0):>6} {str(se.get('time_capped', False)):>6} {len(np.unique(lift)):>5} "
               f"{cross:>6} {se.get('lift_scope', '-'):>5}", flush=True)
+        bob = se.get("build_order_bound")
+        if bob:  # kbts.station_slices.build_order_bound: the walls' slices in the build order and the caps, packed
+            print(f"  {'':>13} build-order bound {bob['bound']} (LP value {bob['value']:.2f}, {bob['slices']} slices, "
+                  f"{bob['cpu_s']:.1f} s CPU): {bob['by']}", flush=True)
         cyc = se.get("station_cycles")
         # rule station-shortest-cycles (kbts.station_cycles): the same stops, faster stations
         if cyc and cyc.get("estimated_cycles_s"):
@@ -447,7 +465,8 @@ def bench_relaxation(names: list[str]) -> None:
     from kbts.layout_subset import subset_layout
     from kbts.site_stops import choose_stops
     from kbts.station_bounds import support_closure
-    from kbts.station_slices import SLICE_NODES, slice_bound
+    from kbts.station_bounds import cap_reach
+    from kbts.station_slices import PACK_NODES, SLICE_NODES, slice_bound, slice_packing_bound, wall_slices
     from kbts.station_exact import _Sequences
     from kbts.station_order import _columns, _reduced_precedence
     from kbts.station_search import optimise_stations
@@ -502,8 +521,58 @@ def bench_relaxation(names: list[str]) -> None:
         bound, how, parts = slice_bound(lay, reach, clipped, k_max=len(ch.searched),
                                         node_limit=SLICE_NODES)
         each = ", ".join(f"{slices[j][0]} {p}{'' if ok else '+'}" for j, p, ok in parts)
+        c1 = time.process_time()
+        caps = cap_reach(lay, reach, poses, ctx.ref, ctx.world_at, ctx.adm)
+        walls = wall_slices(lay)
+        packed, how_p, _ = slice_packing_bound(lay, reach, clipped + [m for _, m in walls], k_max=len(ch.searched),
+                                               node_limit=PACK_NODES, singles=caps)
         print(f"  {'':>13}  slice bound (each slice with what it rests on within {CLIP:.0f} m, exact search, "
-              f"{SLICE_NODES} nodes a slice; the slices no candidate reaches two of): {bound} = {each} ({time.process_time() - c0:.1f} s CPU; '+': at least)", flush=True)
+              f"{SLICE_NODES} nodes a slice; the slices no candidate reaches two of): {bound} = {each} ({c1 - c0:.1f} s CPU; '+': at least)", flush=True)
+        print(f"  {'':>13}  the same slices, the walls' ({len(walls)}) and the caps packed: {packed} "
+              f"({time.process_time() - c1:.1f} s CPU; the clipped slices {PACK_NODES} nodes each): {how_p}", flush=True)
+
+
+WINDOW_NODES = 4000  # exact-search nodes per window of bench_windows (house, 3 stops: 25 of 26 proven impossible in 2-639)
+
+
+def bench_windows(names: list[str], width: int) -> None:
+    """Section 7 of the module docstring."""
+    from kbts.site_stops import choose_stops
+    from kbts.station_bounds import support_closure
+    from kbts.station_exact import fewest_stops
+    from kbts.station_levels import _Levels
+    from kbts.station_order import _columns, _reduced_precedence, check_sequence
+
+    robot = load_robot()
+    print(f"windows of {width} consecutive stops laid by {width - 1} (reach and build order; then access):")
+    for name in names:
+        cat, plan, layout, ctx, sb = _example_context(name, robot)
+        ch = choose_stops(ctx, sb)
+        lay, n = sb.lay, len(sb.lay.bricks)
+        seq = [int(c) for c in ch.searched]
+        rt_all = ctx.reach.T.tocsr()
+        full = np.asarray(ctx.reach.getnnz(axis=1))
+        lv = _Levels(lay)
+        tally = {"impossible": 0, "undecided": 0, "relaxed": 0, "passes": 0}
+        c0 = time.process_time()
+        for k in range(len(seq) - width + 1):
+            rows = np.unique(np.concatenate([np.asarray(s_) for s_ in ch.sets[k:k + width]]))
+            rows = rows[rows < n]
+            a, keep = _columns(rt_all[rows], full)
+            before, after = _reduced_precedence(support_closure(lay, rows)[:, :n], rows)
+            got, sq, _ = fewest_stops(a, before, after, k_max=width - 1, node_limit=WINDOW_NODES)
+            if sq is None:
+                tally["impossible" if got > width - 1 else "undecided"] += 1
+                continue
+            tally["relaxed"] += 1
+            new = seq[:k] + [int(keep[c]) for c in sq] + seq[k + width:]
+            res, failed, bad = check_sequence(lv, ctx.reach, ctx.cands.poses, ctx.ref, ctx.world_at, ctx.adm, new)
+            tally["passes"] += res is not None
+            print(f"  {name:>13}: stops {k}-{k + width - 1} by {len(sq)} in the relaxation; "
+                  + ("passes access" if res is not None else f"fails at stop {bad} ({len(failed)} bricks)"), flush=True)
+        print(f"  {name:>13}: {len(seq)} stops, {len(seq) - width + 1} windows: {tally['impossible']} proven impossible, "
+              f"{tally['undecided']} undecided ({WINDOW_NODES} nodes), {tally['relaxed']} with fewer stops in the "
+              f"relaxation, {tally['passes']} of them passing access ({time.process_time() - c0:.1f} s CPU)", flush=True)
 
 
 def main() -> int:
@@ -511,10 +580,12 @@ def main() -> int:
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--only", default="routes,localisation,examples,memory",
-                    help="comma list of: routes, localisation, examples, memory, merges (slow), relaxation (slow)")
+                    help="comma list of: routes, localisation, examples, memory, merges (slow), relaxation (slow), "
+                         "windows (slow)")
     ap.add_argument("--sites", default="garden,room,house,crowded-yard")
     ap.add_argument("--regions", action="store_true",
                     help="examples: each stop's region (open site or room), bricks, lifts and heights")
+    ap.add_argument("--window", type=int, default=3, help="windows: consecutive stops per window")
     ap.add_argument("--lengths", default="75,150,300", help="long-wall lengths [m] for the memory run")
     ap.add_argument("--child-long-wall", type=float, help=argparse.SUPPRESS)
     args = ap.parse_args()
@@ -534,6 +605,8 @@ def main() -> int:
         bench_merges(args.sites.split(","))
     if "relaxation" in only:
         bench_relaxation(args.sites.split(","))
+    if "windows" in only:
+        bench_windows(args.sites.split(","), args.window)
     if "memory" in only:
         bench_memory([float(v) for v in args.lengths.split(",")])
     print(f"bench_site total {time.perf_counter() - t0:.1f} s")
