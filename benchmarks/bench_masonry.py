@@ -5,17 +5,20 @@ walls whose reveals fall off the bond (English, Flemish, header, stretcher and o
 English walls with doors and windows: issue 15 item 6) prints the number of cut pieces, the
 smallest lap between the perpends of consecutive courses [mm] (EN 1996-1-1 8.1.4 asks for
 max(0.4 x unit height, 40 mm)), how many perpends lap by less than that, the number of pieces under
-the brick's minimum cut, and the number of layout warnings. ``--save FILE`` writes the figures as
+the brick's minimum cut, the number of layout warnings and the layout's CPU time [s]. ``--save FILE`` writes the figures as
 JSON; ``--before FILE`` prints each figure as ``before -> after`` against such a file. The lap is measured here from the brick table alone, independently
 of the layout's own lap check: in each run, leaf and course, the joint centres between
 neighbouring units (bricks and lintels) and the unit faces at stop ends and reveals; for each of
 them, the distance to the nearest joint centre of the course below, counted only where the course
-below is solid there. Run: ``.venv/bin/python benchmarks/bench_masonry.py``.
+below is solid there: in the band of the course below under the unit's centre (columns "min lap",
+"laps<EN", as the earlier figures were measured) and in every band of it the unit lies over ("*":
+the layout's own reading of EN 1996-1-1 8.1.4 for walls one and a half bricks thick, kbts.laps). Run: ``.venv/bin/python benchmarks/bench_masonry.py``.
 """
 from __future__ import annotations
 
 import json
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -115,14 +118,17 @@ def _units(layout):
     return np.concatenate(rows)
 
 
-def min_lap(layout, joint: float = 0.010) -> float:
+def min_lap(layout, joint: float = 0.010, bands: str = "centre") -> float:
     """Smallest perpend lap of the layout [m] (see the module docstring); inf if none."""
-    laps = all_laps(layout, joint)
+    laps = all_laps(layout, joint, bands)
     return float(min(laps)) if laps else float("inf")
 
 
-def all_laps(layout, joint: float = 0.010) -> list[float]:
-    """Every perpend lap of the layout [m] (see the module docstring)."""
+def all_laps(layout, joint: float = 0.010, bands: str = "centre") -> list[float]:
+    """Every perpend lap of the layout [m] (see the module docstring). ``bands``: "centre", the
+    course below's band under the unit's centre only; "all", every band of the course below the
+    unit lies over (a one-and-a-half-brick wall's header over a stretcher band and part of a
+    header band: the joints of both count, as EN 1996-1-1 8.1.4 is read in kbts.laps)."""
     u = _units(layout)
     gaps: dict[int, list] = {}
     for m in layout.masonry.get("movement_joints", []):
@@ -138,7 +144,11 @@ def all_laps(layout, joint: float = 0.010) -> list[float]:
             below = ur[ur[:, 1] == k - 1]
             for oc in np.unique(np.round((cur[:, 4] + cur[:, 5]) / 2, 4)):
                 band = cur[np.abs((cur[:, 4] + cur[:, 5]) / 2 - oc) < 1e-3]
-                bb = below[(below[:, 4] < oc - TOL) & (below[:, 5] > oc + TOL)]
+                if bands == "all":
+                    lo, hi = band[:, 4].min(), band[:, 5].max()
+                    bb = below[(below[:, 4] < hi - 1e-3) & (below[:, 5] > lo + 1e-3)]
+                else:
+                    bb = below[(below[:, 4] < oc - TOL) & (below[:, 5] > oc + TOL)]
                 if not len(bb) or not len(band):
                     continue
                 srt = band[np.argsort(band[:, 2])]
@@ -146,11 +156,17 @@ def all_laps(layout, joint: float = 0.010) -> list[float]:
                 gap = s0[1:] - s1[:-1]
                 pts = list((s1[:-1] + s0[1:])[gap < 3 * joint] / 2)
                 pts += list(s1[:-1][gap >= 3 * joint]) + list(s0[1:][gap >= 3 * joint]) + [s0[0], s1[-1]]
-                bs = bb[np.argsort(bb[:, 2])]
-                b0, b1 = bs[:, 2], bs[:, 3]
-                bgap = b0[1:] - b1[:-1]
-                bj = (b1[:-1] + b0[1:])[bgap < 3 * joint] / 2
-                bfaces = np.concatenate((b1[:-1][bgap >= 3 * joint], b0[1:][bgap >= 3 * joint], [b0[0], b1[-1]]))
+                b0, b1, bjs, bfs = [], [], [], []
+                for boc in np.unique(np.round((bb[:, 4] + bb[:, 5]) / 2, 4)):  # band by band below
+                    bs = bb[np.abs((bb[:, 4] + bb[:, 5]) / 2 - boc) < 1e-3]
+                    bs = bs[np.argsort(bs[:, 2])]
+                    c0, c1 = bs[:, 2], bs[:, 3]
+                    bgap = c0[1:] - c1[:-1]
+                    b0.append(c0)
+                    b1.append(c1)
+                    bjs.append((c1[:-1] + c0[1:])[bgap < 3 * joint] / 2)
+                    bfs.append(np.concatenate((c1[:-1][bgap >= 3 * joint], c0[1:][bgap >= 3 * joint], [c0[0], c1[-1]])))
+                b0, b1, bj, bfaces = (np.concatenate(x) for x in (b0, b1, bjs, bfs))
                 for p in pts:
                     if any(abs(p - a) < w / 2 + joint for a, w in gaps.get(int(r), [])):
                         continue  # a movement joint: a straight joint by design
@@ -175,13 +191,16 @@ def _doc(name: str):
 def measure(name: str, catalog) -> dict:
     plan = parse_plan(_doc(name))
     check_plan(plan, catalog)
+    t0 = time.process_time()
     try:
         lay = layout_plan(plan, catalog)
+        cpu = time.process_time() - t0
     except WallbuilderError as exc:
         return {"plan": name, "refused": exc.code}
     t = lay.bricks
     need = max(0.4 * catalog.brick(plan.walls[0].brick).height, 0.040)  # EN 1996-1-1 8.1.4 [m]
     laps = np.array(all_laps(lay, max(w.head_joint for w in plan.walls)))
+    laps_all = np.array(all_laps(lay, max(w.head_joint for w in plan.walls), "all"))
     # a stretcher piece at least the brick's minimum cut; a header piece at least that or a queen
     # closer for the widest head joint the wall may take ((w - j - tolerance) / 2)
     under = 0
@@ -195,11 +214,14 @@ def measure(name: str, catalog) -> dict:
     return {"plan": name, "bricks": len(t), "cuts": lay.quantities["cuts"]["count"],
             "min_lap_mm": round(1e3 * float(laps.min()), 1) if len(laps) else None,
             "laps_under_en": int(np.sum(laps < need - 1e-6)), "en_lap_mm": round(1e3 * need, 1),
+            "min_lap_all_mm": round(1e3 * float(laps_all.min()), 1) if len(laps_all) else None,
+            "laps_under_en_all": int(np.sum(laps_all < need - 1e-6)), "layout_s": round(cpu, 2),
             "under_min_cut": under, "warnings": len(lay.warnings)}
 
 
-FIELDS = ("bricks", "cuts", "min_lap_mm", "laps_under_en", "under_min_cut", "warnings")
-HEAD = ("bricks", "cuts", "min lap", "laps<EN", "<min cut", "warnings")
+FIELDS = ("bricks", "cuts", "min_lap_mm", "laps_under_en", "min_lap_all_mm", "laps_under_en_all", "under_min_cut",
+          "warnings", "layout_s")
+HEAD = ("bricks", "cuts", "min lap", "laps<EN", "min lap*", "laps<EN*", "<min cut", "warnings", "CPU s")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -216,7 +238,8 @@ def main(argv: list[str] | None = None) -> int:
     if args.only:
         names = [n for n in names if n in args.only]
     width = 22 if before else 9
-    print(f"{'plan':<17}" + "".join(f"{h:>{width}}" for h in HEAD) + "   (min lap in mm; laps<EN: under max(0.4 h, 40 mm))")
+    print(f"{'plan':<17}" + "".join(f"{h:>{width}}" for h in HEAD) + "   (min lap in mm; laps<EN: under max(0.4 h, 40 mm); "
+          "*: every band of the course below a unit lies over, not only the one under its centre; CPU s: the layout)")
     out = {}
     for name in names:
         m = out[name] = measure(name, catalog)

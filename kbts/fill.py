@@ -150,7 +150,8 @@ def _trivial(x0: float, x1: float, n: int, pmin: float, pmax: float, j: float, e
 
 
 def _resplit_memo(fb: _Forbidden, x0: float, x1: float, n: int, pmin: float, pmax: float, j: float,
-                  ends: tuple[float, float] | None = None, bans: tuple | None = None) -> np.ndarray | None:
+                  ends: tuple[float, float] | None = None, bans: tuple | None = None,
+                  flat: bool = False) -> np.ndarray | None:
     """:func:`resplit` over prepared forbidden positions; the answer is the memo's own array
     (callers only read it)."""
     got = _trivial(x0, x1, n, pmin, pmax, j, ends)
@@ -159,13 +160,13 @@ def _resplit_memo(fb: _Forbidden, x0: float, x1: float, n: int, pmin: float, pma
     lst = fb.lst
     a = max(0, bisect_left(lst, x0) - 2)
     b = min(len(lst), bisect_left(lst, x1) + 2)
-    key = (x0, x1, n, pmin, pmax, j, fb.q, tuple(lst[a:b]), tuple(fb.rl[a:b]), fb.stdkey, ends, bans)
+    key = (x0, x1, n, pmin, pmax, j, fb.q, tuple(lst[a:b]), tuple(fb.rl[a:b]), fb.stdkey, ends, bans, flat)
     hit = _RESPLIT_CACHE.get(key, False)
     if hit is False:
         if len(_RESPLIT_CACHE) >= _RESPLIT_CACHE_MAX:
             _RESPLIT_CACHE.clear()
         hit = _RESPLIT_CACHE[key] = _resplit(x0, x1, n, pmin, pmax, j, fb.arr[a:b], fb.q, fb.std, fb.rch[a:b],
-                                             ends, bans)
+                                             ends, bans, flat)
     return hit
 
 
@@ -224,7 +225,7 @@ def _offsets(lo_k: int, hi_k: int, j: float, pmax: float, std: np.ndarray) -> tu
 def _resplit(x0: float, x1: float, n: int, pmin: float, pmax: float, j: float,
              forb: np.ndarray, q: float, std: np.ndarray = np.empty(0),
              reach: np.ndarray | None = None, ends: tuple[float, float] | None = None,
-             bans: tuple | None = None) -> np.ndarray | None:
+             bans: tuple | None = None, flat: bool = False) -> np.ndarray | None:
     """Joint centres (n-1,) that split ``[x0, x1]`` into n pieces of length in [pmin, pmax],
     each joint at least ``q`` from every ``forb`` position (sorted) [m]; None if impossible.
     Among the feasible splits, standard pieces (lengths ``std`` [m]: whole, half and
@@ -232,7 +233,9 @@ def _resplit(x0: float, x1: float, n: int, pmin: float, pmax: float, j: float,
     own clearance [m] (at most ``q``; None: ``q`` for all). ``ends``: the shortest first and
     last piece [m] where they differ from ``pmin`` (a stop end's closer, where the inner
     pieces must be long enough for the course above to lap both their joints). ``bans``: per
-    end, None or an open interval (lo, hi) [m] the first / last piece may not fall in."""
+    end, None or an open interval (lo, hi) [m] the first / last piece may not fall in. ``flat``:
+    a joint clear of the forbidden positions scores the same however far (standard pieces
+    first, not clearance beyond ``q``: the lap search's re-lays, :mod:`kbts.layout_lap_search`)."""
     trivial = _trivial(x0, x1, n, pmin, pmax, j, ends)
     if trivial is not False:
         return trivial
@@ -244,7 +247,7 @@ def _resplit(x0: float, x1: float, n: int, pmin: float, pmax: float, j: float,
     m = int(np.floor((hi_x - lo_x) / RES + 1e-6)) + 1
     X = lo_x + RES * np.arange(m)
     c = _clear(X, forb, _reach(forb, q, reach))
-    score = np.where(c >= -EPS, np.minimum(c, 0.02) + q, -np.inf)
+    score = np.where(c >= -EPS, q if flat else np.minimum(c, 0.02) + q, -np.inf)
     lo_k = int(np.ceil((pmin + j) / RES - 1e-6))
     hi_k = int(np.floor((pmax + j) / RES + 1e-6))
     if hi_k < lo_k:
@@ -420,7 +423,8 @@ RELAY_SPARE = 4  # piece counts tried beyond the fewest that fill a segment re-l
 
 def relay(a: float, b: float, pmin: float, ends: tuple[float, float], pmax: float, j: float,
           forb: np.ndarray, q: float, std: np.ndarray = np.empty(0),
-          reach: np.ndarray | None = None, bans: tuple | None = None) -> tuple[np.ndarray, np.ndarray] | None:
+          reach: np.ndarray | None = None, bans: tuple | None = None,
+          flat: bool = False) -> tuple[np.ndarray, np.ndarray] | None:
     """The whole segment ``[a, b]`` split afresh (:func:`resplit` over all of it, not a window
     of it): (starts, ends) of the split with the fewest cuts (pieces not within TOL_STANDARD of
     ``std``) among the fewest pieces that fill it and ``RELAY_SPARE`` more, every joint at least
@@ -428,12 +432,13 @@ def relay(a: float, b: float, pmin: float, ends: tuple[float, float], pmax: floa
     first and last at least ``ends`` [m] and outside ``bans`` (:func:`resplit`); None where no
     count of pieces can. Used where the
     windowed :func:`repair` left laps short of ``q``: a window of a few pieces cannot move the
-    phase of a whole course between two fixed faces, the whole segment can."""
+    phase of a whole course between two fixed faces, the whole segment can. ``flat``: standard
+    pieces before clearance beyond ``q`` (:func:`_resplit`)."""
     n0 = max(1, int(np.ceil((b - a + j) / (pmax + j) - 1e-9)))
     best = None
     fb = _Forbidden(forb, q, reach, std)
     for n in range(n0, n0 + RELAY_SPARE + 1):
-        ys = _resplit_memo(fb, a, b, n, pmin, pmax, j, ends, bans)
+        ys = _resplit_memo(fb, a, b, n, pmin, pmax, j, ends, bans, flat)
         if ys is None:
             continue
         st = np.concatenate(([a], ys + j / 2))

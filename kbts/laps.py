@@ -7,6 +7,15 @@ course and band across the wall (a leaf, or the whole wall for headers and linte
 *perpends* are the joint centres between neighbouring units and the faces of units at stop ends
 and reveals; each perpend's lap is its distance to the nearest perpend of the course below,
 counted only where the course below is solid under it (a stop end over a stop end is not a lap).
+
+Which bands of the course below count (walls one and a half bricks thick, :mod:`kbts.bond_bands`:
+a stretcher band and a header band per course, swapped course to course, so a unit of one band
+lies over the whole of one band below and part of the other): every band of the course below the
+unit lies over, not only the one under its centre. EN 1996-1-1 8.1.4.1 asks the units to overlap
+the units they rest on by the lap; a perpend over a joint of either band below is a straight joint
+through that part of the wall's thickness, which the trade's bonding rules forbid (perpends lapped
+in every band across the wall, no straight joint through the thickness). The band under the centre
+alone would pass a header whose end stands over a joint of the stretcher band beside it.
 """
 from __future__ import annotations
 

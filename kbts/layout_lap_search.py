@@ -24,14 +24,20 @@ Where perpends are still short, the whole run is re-laid course by course from t
 and then from the top down (:func:`_whole_run`: each course against the one just re-laid and
 the fixed perpends of the next, its joints at the fixed perpends an even number of courses
 away, clear of those an odd number away, piers by :mod:`kbts.layout_pier_search`), and the
-per-perpend search runs again. Each re-lay is kept only where the run laps better
-(:func:`_better`: fewer perpends under the lap and no smaller least lap), so no lap elsewhere
-is traded for it, at the cost of cuts. Perpends still short are returned with what was tried
+per-perpend search runs again; the whole run is first re-set keeping each course as laid where
+it laps the course just re-laid (:func:`_fits`), and only where that leaves laps short with every
+course re-laid. Each re-lay is kept only where the run is better (:func:`_better`): laps first
+(fewer perpends under the lap and no smaller least lap), so no lap elsewhere is traded for it;
+with the laps the same, fewer cut pieces, then fewer cut to no standard length. The re-lays split
+cut-first (:func:`kbts.fill.relay` ``flat``: standard pieces before clearance beyond the lap),
+and after the search each course re-laid is put back as it was laid, or re-laid again against
+the courses next to it, where that cuts fewer and the laps hold (:func:`_fewer_cuts`). In a wall
+one and a half bricks thick each band's segment is tried on its own too. Perpends still short are returned with what was tried
 (:class:`Tried`): the layout's lap warning says the geometry allows no better within this
 search and names it (within it, not a proof over every arrangement of the run: for a pier the
 search is every arrangement of its courses between the courses under and over it). Courses of
-two elements (Flemish bond) or two bands (one and a half bricks thick) are not re-laid (a
-split by length alone would break the bond's alternation). Positions along the run [m]
+two elements (Flemish bond) are not re-laid (a split by length alone would break the bond's
+alternation); a course of two bands (one and a half bricks thick) is re-laid band by band. Positions along the run [m]
 (:mod:`kbts.run_context`).
 """
 from __future__ import annotations
@@ -95,26 +101,47 @@ class Tried:
 
 def _rows(plan, ctx: RunCtx, placements, junc) -> tuple[np.ndarray, object, list]:
     cols = bricks_table(plan, [ctx], junc)
-    t = SimpleNamespace(**{k: np.asarray(cols[k]) for k in ("run", "course", "s0", "s1", "o0", "o1")},
+    t = SimpleNamespace(**{k: np.asarray(cols[k]) for k in ("run", "course", "s0", "s1", "o0", "o1", "kind")},
                         header=np.asarray(cols["header"], bool))
     return t, placed_lintels(plan, [ctx], placements)
 
 
+_WHOLE = (bondmod.KIND_CODE["full"], bondmod.KIND_CODE["header"])
+
+
 def _measure(plan, ctx: RunCtx, placements, junc, need: float):
+    """(lap report, score) of the run as laid: the score is (perpends under ``need``, their sum
+    short of it [m], the smallest lap [m], pieces cut (bricks not whole), pieces cut to no
+    standard length (not a half, three-quarter or closer: :func:`kbts.bond.classify`))."""
     t, lint = _rows(plan, ctx, placements, junc)
     if not len(t.s0):
-        return None, (0, 0.0, np.inf)
+        return None, (0, 0.0, np.inf, 0, 0)
     skip = [(ctx.index, mj.s0, mj.s1) for mj in ctx.movement]
     rep = measure_laps(t, lint, ctx.j, skip)
     low = rep.lap < need - TOL_LAP
-    return rep, (int(low.sum()), float(np.sum(need - rep.lap[low])), float(rep.lap.min()) if len(rep.lap) else np.inf)
+    cut = ~np.isin(t.kind, _WHOLE)
+    odd = t.kind == bondmod.KIND_CODE["cut"]
+    return rep, (int(low.sum()), float(np.sum(need - rep.lap[low])), float(rep.lap.min()) if len(rep.lap) else np.inf,
+                 int(cut.sum()), int(odd.sum()))
 
 
 def _better(new: tuple, old: tuple) -> bool:
-    """Whether score ``new`` (perpends under the lap, their sum short of it, the smallest lap)
-    beats ``old``: fewer under it and the smallest lap no smaller, or as many short by less."""
-    return (new[0] < old[0] and new[2] >= min(old[2], new[2]) and new[2] >= old[2] - TOL_LAP) or \
-        (new[0] == old[0] and new[1] < old[1] - TOL_LAP and new[2] >= old[2] - TOL_LAP)
+    """Whether score ``new`` (:func:`_measure`) beats ``old``, laps first: fewer perpends under
+    the lap and the smallest lap no smaller, or as many short by less; with the laps the same,
+    fewer cut pieces, then fewer cut to no standard length."""
+    if (new[0] < old[0] and new[2] >= old[2] - TOL_LAP) or \
+            (new[0] == old[0] and new[1] < old[1] - TOL_LAP and new[2] >= old[2] - TOL_LAP):
+        return True
+    same = new[0] == old[0] and abs(new[1] - old[1]) <= TOL_LAP and new[2] >= old[2] - TOL_LAP
+    return same and (new[3], new[4]) < (old[3], old[4])
+
+
+def _no_worse(new: tuple, old: tuple, need: float) -> bool:
+    """Whether score ``new`` keeps the laps of ``old``: no more perpends under the lap, short of
+    it by no more, and the smallest lap no smaller (or still at least the lap ``need``), with
+    fewer cut pieces (or as many, fewer cut to no standard length)."""
+    laps = new[0] <= old[0] and new[1] <= old[1] + TOL_LAP and new[2] >= min(old[2], need) - TOL_LAP
+    return laps and (new[3], new[4]) < (old[3], old[4])
 
 
 def _course_perpends(u: np.ndarray, k: int, o0: float, o1: float, jg: float, faces_only: bool = False) -> np.ndarray:
@@ -273,7 +300,7 @@ def _relay_with_bats(a: float, b: float, ba: float, bb: float, pin: float, pend:
         e1 = pend if (m == n - 1 and not bb) else pin
         if x1 - x0 < min(e0, e1) - EPS:
             return None
-        got = relay(x0, x1, pin, (e0, e1), pmax, j, forb, lap, std)
+        got = relay(x0, x1, pin, (e0, e1), pmax, j, forb, lap, std, flat=True)
         if got is None:
             return None
         parts_st.append(got[0])
@@ -351,7 +378,33 @@ def _pier(plan, ctx: RunCtx, placements, junc, k: int, i: int, lap: float, free:
     return steps, rec
 
 
-def _whole_run(plan, ctx: RunCtx, placements, junc, need: float, score, down: bool = False) -> tuple | None:
+def _fits(plan, ctx: RunCtx, placements, junc, k: int, i: int, lap: float, free: tuple) -> bool:
+    """Whether course k's segment i as laid laps the courses next to it (``free`` as in
+    :func:`_relay_segment`: :data:`FACES` for a course re-laid after it) by ``lap``."""
+    st, en = ctx.pieces[k - 1][0][i][:2]
+    st, en = np.asarray(st, float), np.asarray(en, float)
+    if len(st) < 2:
+        return True
+    joints = ((en[:-1] + st[1:]) / 2)[st[1:] - en[:-1] < 3 * ctx.j]
+    if not len(joints):
+        return True
+    a, b = float(st[0]), float(en[-1])
+    t, lint = _rows(plan, ctx, placements, junc)
+    u = _units(t, lint)
+    mine = (u[:, 1] == k) & (u[:, 2] >= a - EPS) & (u[:, 3] <= b + EPS)
+    if not np.any(mine):
+        return True
+    o0, o1 = float(u[mine, 4].min()), float(u[mine, 5].max())
+    for kk, span in zip((k - 1, k + 1), free):
+        p = _fixed_perpends(ctx, u, kk, o0, o1, 3 * ctx.j) if span is FACES else _course_perpends(u, kk, o0, o1, 3 * ctx.j)
+        p = p[(p > a + NEAR) & (p < b - NEAR)]
+        if len(p) and np.min(np.abs(joints[:, None] - p[None, :])) < lap - 1e-9:
+            return False
+    return True
+
+
+def _whole_run(plan, ctx: RunCtx, placements, junc, need: float, score, down: bool = False,
+               keep: bool = False) -> tuple | None:
     """Every segment of every course of the run re-laid from the bottom up (from the top down
     where ``down``), each against the new course under (over) it and only the fixed perpends of
     the course over (under) it, re-laid next (:func:`_fixed_perpends`: faces, joints with
@@ -370,6 +423,8 @@ def _whole_run(plan, ctx: RunCtx, placements, junc, need: float, score, down: bo
         for i in range(len(ctx.pieces[k - 1][0])):
             if (k, i) in done:
                 continue
+            if keep and _fits(plan, ctx, placements, junc, k, i, need, free):
+                continue  # as laid where it laps the new course next to it: no cuts traded
             # a pier: all its courses at once, against the new course on one side and the fixed
             # perpends on the other
             steps, _ = _pier(plan, ctx, placements, junc, k, i, need, (FACES, None) if down else (None, FACES))
@@ -432,6 +487,9 @@ def _greedy(plan, ctx: RunCtx, placements, junc, need: float, rep, score, failed
                  # the course under the one below lined up with course k's faces, then the one below
                  [(k - 2, s_b, (None, FACES), False, k), (k - 1, s_b, (None, None), False, None)],
                  ("pier", k, s), ("pier", k - 1, s_b)]
+        if ctx.bands:  # two bands: each band's segment on its own too (the short lap may be in either)
+            plans[2:2] = [[(kk, ss, (None, None), False, None, i)] for kk, ss in ((k, s), (k - 1, s_b))
+                          for i, _ in _segment(ctx, kk, ss)[1:]]
         for steps in plans:
             if tries >= MAX_TRIES:
                 break
@@ -447,8 +505,8 @@ def _greedy(plan, ctx: RunCtx, placements, junc, need: float, rep, score, failed
                     undo.append((kk, ii, _put(ctx, kk, ii, pieces)))
                 ok = bool(got)
             else:
-                for kk, ss, free, inner, align in steps:
-                    segs = _segment(ctx, kk, ss)
+                for kk, ss, free, inner, align, *which in steps:
+                    segs = [sg for sg in _segment(ctx, kk, ss) if not which or sg[0] == which[0]]
                     done = False
                     for i, _ in segs:
                         got, rec = _relay_segment(plan, ctx, placements, junc, kk, i, need, free, inner, align, 1)
@@ -475,6 +533,64 @@ def _greedy(plan, ctx: RunCtx, placements, junc, need: float, rep, score, failed
     return rep, score
 
 
+def _same(x: tuple, y: tuple) -> bool:
+    return len(x[0]) == len(y[0]) and np.allclose(x[0], y[0], atol=1e-9) and np.allclose(x[1], y[1], atol=1e-9)
+
+
+def _seg_cuts(ctx: RunCtx, seg: tuple) -> int:
+    """Pieces of a segment (starts, ends, ...) cut to no standard length (whole, header, half,
+    three-quarter, closer): a quick count that picks the re-lays worth measuring."""
+    lens = np.asarray(seg[1], float) - np.asarray(seg[0], float)
+    std = np.array([ctx.l, ctx.w, bondmod.fraction_length(0.5, ctx.l, ctx.j_nominal),
+                    bondmod.fraction_length(0.75, ctx.l, ctx.j_nominal), (ctx.w - ctx.j_nominal) / 2])
+    return int(np.sum(np.min(np.abs(lens[:, None] - std[None, :]), axis=1) > bondmod.TOL_KIND)) if len(lens) else 0
+
+
+def _fewer_cuts(plan, ctx: RunCtx, placements, junc, need: float, rep, score, orig: list, relaid: set):
+    """After the search: fewer cut pieces where the laps allow (:func:`_no_worse`), in place.
+    First each re-laid segment put back as the run was laid (``orig``: per course its
+    segments), where its laps then hold; then each segment still holding cut pieces re-laid
+    whole against the courses under and over it (:func:`_relay_segment`: the fewest cuts of
+    the splits whose joints lap both by ``need``) and kept where that cuts fewer. Returns the
+    run's (report, score)."""
+    tries = 0
+    for _ in range(2):  # a segment put back may let another go back too
+        changed = False
+        for k in range(1, len(ctx.pieces) + 1):
+            for i, old in enumerate(orig[k - 1]):
+                cur = ctx.pieces[k - 1][0][i]
+                if tries >= MAX_TRIES or _same(cur, old) or _seg_cuts(ctx, old) > _seg_cuts(ctx, cur):
+                    continue
+                ctx.pieces[k - 1][0][i] = old
+                tries += 1
+                rep2, score2 = _measure(plan, ctx, placements, junc, need)
+                if _no_worse(score2, score, need):
+                    rep, score, changed = rep2, score2, True
+                else:
+                    ctx.pieces[k - 1][0][i] = cur
+        if not changed:
+            break
+    kinds = _rows(plan, ctx, placements, junc)[0]
+    cut_courses = set(np.unique(kinds.course[~np.isin(kinds.kind, _WHOLE)]).astype(int).tolist())
+    for k in sorted(cut_courses & relaid):
+        for i in range(len(ctx.pieces[k - 1][0])):
+            if tries >= MAX_TRIES:
+                break
+            if not _seg_cuts(ctx, ctx.pieces[k - 1][0][i]):
+                continue
+            got, _ = _relay_segment(plan, ctx, placements, junc, k, i, need)
+            tries += 1
+            if got is None or _seg_cuts(ctx, got) > _seg_cuts(ctx, ctx.pieces[k - 1][0][i]):
+                continue
+            old = _put(ctx, k, i, got)
+            rep2, score2 = _measure(plan, ctx, placements, junc, need)
+            if _no_worse(score2, score, need):
+                rep, score = rep2, score2
+            else:
+                ctx.pieces[k - 1][0][i] = old
+    return rep, score
+
+
 def search_laps(plan, ctx: RunCtx, placements, junc) -> tuple[list[Tried], set[int]]:
     """Re-lay course segments of the laid run ``ctx`` (in place) where that brings perpends
     to the EN 1996-1-1 lap (module docstring). Returns what was tried for each perpend still
@@ -487,11 +603,27 @@ def search_laps(plan, ctx: RunCtx, placements, junc) -> tuple[list[Tried], set[i
         return [], set()
     failed: dict[tuple, Tried] = {}
     relaid: set[int] = set()
+    orig = [list(c[0]) for c in ctx.pieces]
     rep, score = _greedy(plan, ctx, placements, junc, need, rep, score, failed, relaid)
     whole = False
     if score[0]:
         for down in (False, True):
-            got = _whole_run(plan, ctx, placements, junc, need, score, down)
+            if not score[0]:
+                break
+            # courses kept as laid where they lap the courses re-laid next to them, else (or
+            # where that leaves laps short) every course re-laid: the better of the two
+            start = [list(c[0]) for c in ctx.pieces]
+            got = _whole_run(plan, ctx, placements, junc, need, score, down, keep=True)
+            if got is None or got[1][0]:
+                kept = [list(c[0]) for c in ctx.pieces]
+                for k, segs in enumerate(start):
+                    ctx.pieces[k][0][:] = segs
+                got2 = _whole_run(plan, ctx, placements, junc, need, score, down)
+                if got is not None and (got2 is None or not _better(got2[1], got[1])):
+                    for k, segs in enumerate(kept):
+                        ctx.pieces[k][0][:] = segs
+                else:
+                    got = got2
             whole = True
             if got is not None:
                 rep, score = got
@@ -499,6 +631,9 @@ def search_laps(plan, ctx: RunCtx, placements, junc) -> tuple[list[Tried], set[i
         if relaid and score[0]:
             failed = {}
             rep, score = _greedy(plan, ctx, placements, junc, need, rep, score, failed, relaid)
+    if relaid:
+        rep, score = _fewer_cuts(plan, ctx, placements, junc, need, rep, score, orig, relaid)
+        relaid = {k for k in relaid if not all(_same(c, o) for c, o in zip(ctx.pieces[k - 1][0], orig[k - 1]))}
     out = []
     for p in np.flatnonzero(rep.lap < need - TOL_LAP):
         key = (int(rep.course[p]), round(float(rep.s[p]), 4))

@@ -102,3 +102,45 @@ def test_pier_search_by_hand():
         assert np.all((en - st)[1:-1] <= 0.1025 + 1e-9)
     # two joints below 44 mm apart, nothing above: no course fits over them
     assert ps.solve(pier, 1, np.array([0.103, 0.147]), np.empty(0), 0.040) is None
+
+
+def test_with_the_laps_the_same_fewer_cuts_win():
+    """Issue 15 item 8 in the lap search: a re-lay is scored laps first (perpends under the lap,
+    their sum short, the least lap), then the pieces cut, then those cut to no standard length;
+    the old score weighed laps only, so a re-lay with 60 more cuts and the same laps was as good."""
+    from kbts.layout_lap_search import _better, _no_worse
+
+    laps = (0, 0.0, 0.0405)
+    assert _better(laps + (80, 60), laps + (103, 87))
+    assert not _better(laps + (103, 87), laps + (80, 60))
+    assert _better(laps + (80, 59), laps + (80, 60))  # as many cuts, fewer odd ones
+    assert _better((0, 0.0, 0.040, 120, 100), (2, 0.026, 0.024, 66, 34))  # laps first, whatever the cuts
+    assert not _better((1, 0.01, 0.030, 10, 5), (0, 0.0, 0.040, 90, 80))
+    # putting a course back as laid: kept where the laps hold (at the lap or no worse) and it cuts fewer
+    assert _no_worse((0, 0.0, 0.041, 70, 50), (0, 0.0, 0.0405, 90, 80), 0.040)
+    assert not _no_worse((1, 0.002, 0.038, 70, 50), (0, 0.0, 0.0405, 90, 80), 0.040)
+    assert not _no_worse((0, 0.0, 0.045, 90, 80), (0, 0.0, 0.0405, 90, 80), 0.040)
+
+
+def test_header_2444_keeps_the_lap_with_fewer_cuts():
+    """The 2444 mm header wall: session 12's search brought every perpend to 40 mm by re-laying
+    the whole run, at 91 cuts (34 before the search). Re-laid cut-first (standard pieces before
+    clearance beyond the lap, each course put back or re-laid again where that cuts fewer and the
+    laps hold, the run re-set keeping courses that lap as laid where that does better) it keeps
+    the lap with at most 80 (74 measured)."""
+    plan, layout = lay(HEADER_2444)
+    n, least = _under(layout)
+    assert n == 0 and least >= EN_LAP - 1e-6
+    assert layout.quantities["cuts"]["count"] <= 80
+    check_trade(plan, layout)
+
+
+def test_one_and_a_half_brick_bands_are_re_laid_on_their_own():
+    """A course one and a half bricks thick has two band segments over a pier: the search re-laid
+    only the first band that could be re-laid, so a short lap in the other band was never moved
+    (5 perpends under 40 mm, measured over every band below, kbts.laps). Each band on its own too:
+    at most 3 (the lintel's end over the door, 13 mm, stays: warned)."""
+    plan, layout = lay(BRICK_15)
+    n, _ = _under(layout)
+    assert n <= 3
+    check_trade(plan, layout)
