@@ -39,8 +39,10 @@ CASES = [
     ("stretcher", 6000, 2600, True, 0.015), ("stretcher", 9370, 2600, True, 0.01),
     ("header", 4490, 900, False, 0.01), ("header", 12345, 900, False, 0.01),
     # (header with openings: the lap search lays a pier's courses as bat pairs where a lap under
-    # EN 1996-1-1 8.1.4 is left, more pieces than the estimate's units per m^2: 1536 laid, 1516 estimated)
-    ("header", 6000, 2600, True, 0.015), ("header", 9370, 2600, True, 0.012),
+    # EN 1996-1-1 8.1.4 is left, more pieces than the estimate's units per m^2: 1536 laid, 1516
+    # estimated; with the cut-first search (session 13, courses kept or put back as laid where they
+    # lap, fewer odd cuts) 1541 laid: 1.7 %)
+    ("header", 6000, 2600, True, 0.02), ("header", 9370, 2600, True, 0.012),
     ("flemish", 4490, 900, False, 0.01), ("flemish", 12345, 900, False, 0.01),
     ("flemish", 2240, 900, False, 0.015), ("flemish", 6000, 2600, True, 0.01),
     ("flemish", 9370, 2600, True, 0.01), ("flemish", 7013, 900, False, 0.03),
