@@ -42,11 +42,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from motion.blend import State, segment
-from motion.blend_phase import phased_segment
+from motion.blend_phase import LIFT, lift_over_swing, phased_segment  # LIFT: the lift d2 (tool height rises with it)
 from motion.profiles import JointTrajectory, ProfileError
 
 HELD_KIND = "blend_held"  # the trajectory kind of a held-height motion: the controller runs its samples
-LIFT = 1  # the lift joint d2 (the tool's height rises with it, k > 0)
 GROW = 1.15  # [-] duration factor per retry of a held-height motion
 MAX_TRIES = 8
 FLOOR_STEP = 5  # check every 5th servo sample (5 ms)
@@ -186,25 +185,11 @@ def held_segment(arm, a: State, b: State, v_max, a_max, j_max, *, dt: float, z_h
     v = np.broadcast_to(np.asarray(v_max, float), a.q.shape)
     am = np.broadcast_to(np.asarray(a_max, float), a.q.shape)
     jm = np.broadcast_to(np.asarray(j_max, float), a.q.shape)
-    L = LIFT
-    H = [i for i in range(a.q.size) if i != L]
+    H = [i for i in range(a.q.size) if i != LIFT]
     d2_hold, up, down = lift_pieces(arm, a, b, v, am, jm, dt=dt, z_hold=z_hold)
     hs = segment(State(a.q[H], a.qd[H], a.qdd[H]), State(b.q[H], b.qd[H], b.qdd[H]), v[H], am[H], jm[H], dt=dt,
                  min_duration=max(min_T, up.duration + down.duration))
-    T = hs.duration
-    t = hs.t
-    q = np.empty((t.size, a.q.size))
-    qd, qdd = np.empty_like(q), np.empty_like(q)
-    q[:, H], qd[:, H], qdd[:, H] = hs.q, hs.qd, hs.qdd
-    t_down = T - down.duration
-    for col, src in ((q, "q"), (qd, "qd"), (qdd, "qdd")):
-        u, w = getattr(up, src)[:, 0], getattr(down, src)[:, 0]
-        hold = d2_hold if src == "q" else 0.0
-        col[:, L] = np.where(t <= up.duration, np.interp(t, up.t, u),
-                             np.where(t >= t_down, np.interp(t - t_down, down.t, w), hold))
-    q[0], qd[0], qdd[0] = a.q, a.qd, a.qdd
-    q[-1], qd[-1], qdd[-1] = b.q, b.qd, b.qdd
-    return JointTrajectory(t, q, qd, qdd, kind=HELD_KIND)
+    return lift_over_swing(a, b, hs, up, down, d2_hold, HELD_KIND)
 
 
 def _longer(held: JointTrajectory, t: np.ndarray, g: np.ndarray, masonry: Masonry, arm) -> float:

@@ -171,9 +171,18 @@ def phased_segment(arm, a: State, b: State, v_max, a_max, j_max, *, dt: float, m
         if i >= len(hs.t) - 2:
             raise ProfileError("the swing ends over the masonry", path="lift")
         hs = _best([_tail_wait(hs, j, bH, vh, ah, jh, dt, T) for j in _candidates(i, len(hs.t) - 2)])
-    T = hs.duration
-    t_down = T - down.duration
+    return lift_over_swing(a, b, hs, up, down, d2_hold, kind)
+
+
+def lift_over_swing(a: State, b: State, hs: JointTrajectory, up: JointTrajectory, down: JointTrajectory,
+                    d2_hold: float, kind: str) -> JointTrajectory:
+    """The free motion a -> b whose other joints follow ``hs`` (their trajectory, the lift's column
+    left out) while the lift follows ``up`` (from ``a``'s to ``d2_hold`` [m], at rest there) from
+    the start, holds, and follows ``down`` (to ``b``'s) so as to end with ``hs``; the ends are
+    ``a``'s and ``b``'s states exactly."""
+    L, H = LIFT, [i for i in range(a.q.size) if i != LIFT]
     tt = hs.t
+    t_down = hs.duration - down.duration
     q = np.empty((tt.size, a.q.size))
     qd, qdd = np.empty_like(q), np.empty_like(q)
     q[:, H], qd[:, H], qdd[:, H] = hs.q, hs.qd, hs.qdd
