@@ -354,7 +354,7 @@ def _cap_bound(layout, reach, poses, ref, world_at, admissible, info, stops: int
     """The caps' bound (:func:`kbts.station_bounds.cap_cover_bound`: the top courses' set cover,
     access restricted on every cap) and the build order's (:func:`kbts.station_slices.build_order_bound`:
     the walls' slices in the build order and the caps, packed) into ``info["order_bound"]`` when
-    higher: where the search ends above the bound it was given (the house: 10 -> 11 -> 14).
+    higher: where the search ends above the bound it was given (the house: 10 -> 11 -> 13).
     ``info["build_order_bound"]``: the packing's figures. ``stops``: a plan's (the slices' K cap)."""
     from kbts.station_bounds import cap_cover_bound, cap_reach
     from kbts.station_slices import build_order_bound
