@@ -33,6 +33,7 @@ log = logging.getLogger(__name__)
 RESULT_SCHEMA = "wallbuilder/batch-result@1"
 BATCH_TENANT = "batch"
 POLL_S = 0.25  # [s] between polls of the job rows
+INTERRUPT_EXIT_S = 30.0  # [s] after Ctrl-C the batch exits at the latest (finished sites are already written)
 ProgressEvent = tuple[str, str, int, int]  # (point key, stage, done, total)
 
 
@@ -290,6 +291,24 @@ def run_batch(points: list[SitePoint], out_dir: Path, *, engine: str = "local", 
     return run
 
 
+def _exit_after(seconds: float) -> None:
+    """Ctrl-C exits within ``seconds`` whatever the clean-up waits for: a daemon timer ends the
+    process (exit status 1) if it is still running then. Seen twice in ~10 whole-suite runs: the
+    interrupted batch not exiting within 60 s (the clean-up usually takes 1-4 s); the cause is
+    not found."""
+    import sys
+    import threading
+
+    def hard_exit() -> None:
+        sys.stderr.write("interrupted: clean-up did not finish, exiting\n")
+        sys.stderr.flush()
+        os._exit(1)
+
+    timer = threading.Timer(seconds, hard_exit)
+    timer.daemon = True
+    timer.start()
+
+
 def _run_group(points: list[SitePoint], runner, engine: str, url: str, catalog, out_dir: Path, run: BatchRun,
                done: Callable[[PointOutcome], None], on_event) -> None:
     """Queue every point's jobs on ``runner`` and follow them to their end."""
@@ -341,6 +360,7 @@ def _run_group(points: list[SitePoint], runner, engine: str, url: str, catalog, 
                         active.remove(pj)
     except KeyboardInterrupt:
         run.interrupted = True
+        _exit_after(INTERRUPT_EXIT_S)
         if tenant_id is not None:
             with session_scope(url) as s:
                 for pj in active:

@@ -165,3 +165,12 @@ def test_the_site_files_robot_is_the_one_used(tmp_path: Path) -> None:
     assert rows["odd-robot"]["status"] == "failed"
     assert rows["odd-robot"]["error"]["code"] == "robot_description_invalid"
     assert "arm.linkage.l" in (rows["odd-robot"]["error"]["path"] or rows["odd-robot"]["error"]["message"])
+
+
+def test_an_interrupted_batch_exits_even_when_its_clean_up_hangs() -> None:
+    """After Ctrl-C the batch exits within INTERRUPT_EXIT_S whatever the clean-up waits for."""
+    code = ("import time\nfrom service.batch.runner import _exit_after\n"
+            "_exit_after(0.5)\ntime.sleep(30)\nprint('not reached')")
+    res = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=20)
+    assert res.returncode == 1 and "not reached" not in res.stdout
+    assert "interrupted" in res.stderr
