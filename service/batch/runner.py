@@ -59,6 +59,7 @@ class BatchRun:
 
     outcomes: dict[str, PointOutcome] = field(default_factory=dict)
     interrupted: bool = False
+    exit_after_interrupt_s: float | None = None  # a program's own run: Ctrl-C ends the process at the latest then
 
 
 def _write_json_atomic(path: Path, doc: Any) -> None:
@@ -235,14 +236,16 @@ def _robot_env(robot: Path):
 
 def run_batch(points: list[SitePoint], out_dir: Path, *, engine: str = "local", workers: int = 0,
               on_event: Callable[[ProgressEvent], None] | None = None,
-              on_done: Callable[[PointOutcome], None] | None = None) -> BatchRun:
+              on_done: Callable[[PointOutcome], None] | None = None,
+              exit_after_interrupt_s: float | None = None) -> BatchRun:
     """Run ``points`` on ``engine``; calls ``on_event`` with progress and ``on_done`` per point.
 
     Points run with the robot description their site file names: on ``local`` the points of
     each robot file run together on a pool started for it; ``celery`` workers have their own
     robot description (their ``WALLBUILDER_ROBOT``), so a site naming another one fails with
     the reason. Ctrl-C (KeyboardInterrupt) cancels the jobs still running and returns with
-    ``interrupted``: what finished stays written.
+    ``interrupted``: what finished stays written; with ``exit_after_interrupt_s`` (the CLI's) the
+    process ends (exit 1) that long after Ctrl-C whatever the clean-up still waits for.
     """
     from kbts.catalog import load_catalog, seed_database
     from service.migrate import upgrade
@@ -261,7 +264,7 @@ def run_batch(points: list[SitePoint], out_dir: Path, *, engine: str = "local", 
         raise
     except Exception as exc:
         raise BatchEngineError(f"job database {url.split('@')[-1]} is not usable: {exc}") from exc
-    run = BatchRun()
+    run = BatchRun(exit_after_interrupt_s=exit_after_interrupt_s)
 
     def done(outcome: PointOutcome) -> None:
         run.outcomes[outcome.key] = outcome
@@ -360,7 +363,8 @@ def _run_group(points: list[SitePoint], runner, engine: str, url: str, catalog, 
                         active.remove(pj)
     except KeyboardInterrupt:
         run.interrupted = True
-        _exit_after(INTERRUPT_EXIT_S)
+        if run.exit_after_interrupt_s is not None:
+            _exit_after(run.exit_after_interrupt_s)
         if tenant_id is not None:
             with session_scope(url) as s:
                 for pj in active:

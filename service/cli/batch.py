@@ -54,7 +54,7 @@ def register(app: typer.Typer) -> None:
         force: bool = typer.Option(False, "--force", help="re-run sites already finished in --out"),
     ) -> None:
         """Plan and simulate whole building sites in parallel, with reports and a summary."""
-        from service.batch.runner import BatchRun, is_finished, run_batch
+        from service.batch.runner import INTERRUPT_EXIT_S, BatchRun, is_finished, run_batch
         from service.batch.site import SiteError, expand, parse_sweep
         from service.batch.summary import write_summary, write_sweep_plot
 
@@ -118,7 +118,7 @@ def register(app: typer.Typer) -> None:
 
             try:
                 run = (run_batch(todo, out, engine=engine, workers=min(n_workers, len(todo)), on_event=on_event,
-                                 on_done=on_done) if todo else BatchRun())
+                                 on_done=on_done, exit_after_interrupt_s=INTERRUPT_EXIT_S) if todo else BatchRun())
             except WallbuilderError as exc:  # the engine or its database cannot run the batch
                 console.print(f"[red]error:[/] {exc}")
                 raise typer.Exit(2)
