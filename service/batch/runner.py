@@ -26,6 +26,7 @@ from sqlalchemy import select
 
 from motion.errors import WallbuilderError
 from service.jobs.options import check_job_options
+from service.batch.interrupt import StopRequest, exit_after
 from service.batch.site import SitePoint
 
 log = logging.getLogger(__name__)
@@ -33,7 +34,7 @@ log = logging.getLogger(__name__)
 RESULT_SCHEMA = "wallbuilder/batch-result@1"
 BATCH_TENANT = "batch"
 POLL_S = 0.25  # [s] between polls of the job rows
-INTERRUPT_EXIT_S = 30.0  # [s] after Ctrl-C the batch exits at the latest (finished sites are already written)
+INTERRUPT_EXIT_S = 30.0  # [s] after Ctrl-C the CLI's batch exits at the latest (finished sites are already written)
 ProgressEvent = tuple[str, str, int, int]  # (point key, stage, done, total)
 
 
@@ -60,6 +61,7 @@ class BatchRun:
     outcomes: dict[str, PointOutcome] = field(default_factory=dict)
     interrupted: bool = False
     exit_after_interrupt_s: float | None = None  # a program's own run: Ctrl-C ends the process at the latest then
+    stop: StopRequest = field(default_factory=StopRequest, repr=False)  # Ctrl-C (the first SIGINT) asks to stop
 
 
 def _write_json_atomic(path: Path, doc: Any) -> None:
@@ -243,15 +245,26 @@ def run_batch(points: list[SitePoint], out_dir: Path, *, engine: str = "local", 
     Points run with the robot description their site file names: on ``local`` the points of
     each robot file run together on a pool started for it; ``celery`` workers have their own
     robot description (their ``WALLBUILDER_ROBOT``), so a site naming another one fails with
-    the reason. Ctrl-C (KeyboardInterrupt) cancels the jobs still running and returns with
-    ``interrupted``: what finished stays written; with ``exit_after_interrupt_s`` (the CLI's) the
-    process ends (exit 1) that long after Ctrl-C whatever the clean-up still waits for.
+    the reason. Ctrl-C cancels the jobs still running and returns with ``interrupted``: what
+    finished stays written; with ``exit_after_interrupt_s`` (the CLI's) the process ends (exit 1)
+    that long after Ctrl-C whatever the clean-up still waits for. Called in the main thread, the
+    first Ctrl-C only asks the batch to stop (:mod:`service.batch.interrupt`: read between polls,
+    never raised inside SQLAlchemy or rich); a second one raises ``KeyboardInterrupt``.
     """
+    run = BatchRun(exit_after_interrupt_s=exit_after_interrupt_s)
+    with run.stop:
+        _run_batch(points, Path(out_dir), engine, workers, on_event, on_done, run)
+        if run.stop.requested:
+            run.interrupted = True
+    return run
+
+
+def _run_batch(points: list[SitePoint], out_dir: Path, engine: str, workers: int, on_event, on_done,
+               run: BatchRun) -> None:
     from kbts.catalog import load_catalog, seed_database
     from service.migrate import upgrade
     from service.settings import get_settings
 
-    out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     url = batch_database(engine, out_dir)
     celery = _make_engine(engine, url, workers) if engine == "celery" else None  # a dead broker fails first
@@ -264,7 +277,6 @@ def run_batch(points: list[SitePoint], out_dir: Path, *, engine: str = "local", 
         raise
     except Exception as exc:
         raise BatchEngineError(f"job database {url.split('@')[-1]} is not usable: {exc}") from exc
-    run = BatchRun(exit_after_interrupt_s=exit_after_interrupt_s)
 
     def done(outcome: PointOutcome) -> None:
         run.outcomes[outcome.key] = outcome
@@ -283,7 +295,7 @@ def run_batch(points: list[SitePoint], out_dir: Path, *, engine: str = "local", 
             continue
         groups.setdefault(robot, []).append(point)
     for robot, group in groups.items():
-        if run.interrupted:
+        if run.interrupted or run.stop.requested:
             break
         if celery is not None:
             _run_group(group, celery, engine, url, catalog, out_dir, run, done, on_event)
@@ -291,34 +303,17 @@ def run_batch(points: list[SitePoint], out_dir: Path, *, engine: str = "local", 
             with _robot_env(robot):
                 _run_group(group, _make_engine(engine, url, workers), engine, url, catalog, out_dir, run, done,
                            on_event)
-    return run
-
-
-def _exit_after(seconds: float) -> None:
-    """Ctrl-C exits within ``seconds`` whatever the clean-up waits for: a daemon timer ends the
-    process (exit status 1) if it is still running then. Seen twice in ~10 whole-suite runs: the
-    interrupted batch not exiting within 60 s (the clean-up usually takes 1-4 s); the cause is
-    not found."""
-    import sys
-    import threading
-
-    def hard_exit() -> None:
-        sys.stderr.write("interrupted: clean-up did not finish, exiting\n")
-        sys.stderr.flush()
-        os._exit(1)
-
-    timer = threading.Timer(seconds, hard_exit)
-    timer.daemon = True
-    timer.start()
 
 
 def _run_group(points: list[SitePoint], runner, engine: str, url: str, catalog, out_dir: Path, run: BatchRun,
                done: Callable[[PointOutcome], None], on_event) -> None:
-    """Queue every point's jobs on ``runner`` and follow them to their end."""
+    """Queue every point's jobs on ``runner`` and follow them to their end, or until
+    ``run.stop`` is requested (Ctrl-C): then cancel what still runs."""
     from service import crud
     from service.db import session_scope
     from service.models import Job
 
+    stop = run.stop
     runner.start()
     active: list[_PointJobs] = []
     tenant_id = None
@@ -326,6 +321,8 @@ def _run_group(points: list[SitePoint], runner, engine: str, url: str, catalog, 
         with session_scope(url) as s:
             tenant_id = crud.get_or_create_tenant(s, BATCH_TENANT).id
         for point in points:
+            if stop.requested:
+                break
             try:
                 docs, entries = zip(*[_plan_entry(p, catalog) for p in point.plans])
             except WallbuilderError as exc:
@@ -344,8 +341,10 @@ def _run_group(points: list[SitePoint], runner, engine: str, url: str, catalog, 
             for jid in ids:  # rows are committed before they are queued
                 runner.submit(jid)
             active.append(_PointJobs(point, list(entries), ids))
-        while active:
-            time.sleep(POLL_S)
+        while active and not stop.requested:
+            time.sleep(POLL_S)  # a Ctrl-C here only sets stop.requested (the sleep goes on, <= POLL_S)
+            if stop.requested:
+                break
             ids = [j for pj in active for j in pj.job_ids]
             with session_scope(url) as s:
                 rows = {j.id: j for j in s.scalars(select(Job).where(Job.id.in_(ids))).all()}
@@ -361,17 +360,33 @@ def _run_group(points: list[SitePoint], runner, engine: str, url: str, catalog, 
                         images = {j.id: _plot_images(s, tenant_id, j.id) for j in ok}
                         done(_finish_point(pj, {j.id: j for j in jobs}, results, out_dir, images))
                         active.remove(pj)
-    except KeyboardInterrupt:
-        run.interrupted = True
-        if run.exit_after_interrupt_s is not None:
-            _exit_after(run.exit_after_interrupt_s)
-        if tenant_id is not None:
-            with session_scope(url) as s:
-                for pj in active:
-                    for jid in pj.job_ids:
-                        try:
-                            crud.cancel_job(s, tenant_id, jid)
-                        except WallbuilderError:
-                            pass
+    except KeyboardInterrupt:  # a second Ctrl-C, or a batch run outside the main thread (no handler of ours)
+        stop.request()
     finally:
-        runner.shutdown(timeout=5.0 if not run.interrupted else 1.0)
+        try:
+            if stop.requested:
+                run.interrupted = True
+                if run.exit_after_interrupt_s is not None:
+                    exit_after(run.exit_after_interrupt_s)
+                if tenant_id is not None:
+                    _cancel_jobs(url, tenant_id, active)
+        finally:
+            runner.shutdown(timeout=5.0 if not run.interrupted else 1.0)
+
+
+def _cancel_jobs(url: str, tenant_id: str, active: list[_PointJobs]) -> None:
+    """Ask the jobs still running to stop; best effort (a busy or broken database is logged):
+    the engine's shutdown stops their processes anyway."""
+    from service import crud
+    from service.db import session_scope
+
+    try:
+        with session_scope(url) as s:
+            for pj in active:
+                for jid in pj.job_ids:
+                    try:
+                        crud.cancel_job(s, tenant_id, jid)
+                    except WallbuilderError:  # already ended
+                        pass
+    except Exception:
+        log.warning("batch: the running jobs could not be marked cancelled", exc_info=True)

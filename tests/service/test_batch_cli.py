@@ -129,7 +129,7 @@ def test_interrupted_batch_resumes_where_it_stopped(tmp_path: Path) -> None:
     quick = _site(tmp_path, "quick", _plan(tmp_path / "q.json", "quick", 440, 75), simulate=False)
     slow = _site(tmp_path, "slow", _plan(tmp_path / "s.json", "slow", 4490, 1500), max_bricks=None)
     out = tmp_path / "out"
-    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
+    env = {**os.environ, "PYTHONUNBUFFERED": "1", "PYTHONFAULTHANDLER": "1"}  # SIGABRT: every thread's stack
     proc = subprocess.Popen([sys.executable, "-c", "from service.cli import main; main()", "batch", str(quick),
                              str(slow), "--workers", "2", "--out", str(out)], cwd=ROOT, env=env,
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
@@ -139,7 +139,18 @@ def test_interrupted_batch_resumes_where_it_stopped(tmp_path: Path) -> None:
         assert time.monotonic() < deadline, "the quick site did not finish"
         time.sleep(0.1)
     proc.send_signal(signal.SIGINT)
-    output, _ = proc.communicate(timeout=60)
+    try:
+        output, _ = proc.communicate(timeout=60)
+    except subprocess.TimeoutExpired:  # say where it hangs: the stacks (faulthandler), who holds the output
+        alive = proc.poll() is None
+        proc.send_signal(signal.SIGABRT)
+        try:
+            output, _ = proc.communicate(timeout=20)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            output, _ = proc.communicate()
+        pytest.fail(f"the batch did not exit within 60 s of Ctrl-C (process {'alive' if alive else 'ended'}; "
+                    f"an ended process: a child kept the output open):\n{output[-30000:]}")
     assert proc.returncode == 1, output
     assert "interrupted" in output
     assert not (out / "slow" / "result.json").exists()
@@ -165,12 +176,3 @@ def test_the_site_files_robot_is_the_one_used(tmp_path: Path) -> None:
     assert rows["odd-robot"]["status"] == "failed"
     assert rows["odd-robot"]["error"]["code"] == "robot_description_invalid"
     assert "arm.linkage.l" in (rows["odd-robot"]["error"]["path"] or rows["odd-robot"]["error"]["message"])
-
-
-def test_an_interrupted_batch_exits_even_when_its_clean_up_hangs() -> None:
-    """After Ctrl-C the batch exits within INTERRUPT_EXIT_S whatever the clean-up waits for."""
-    code = ("import time\nfrom service.batch.runner import _exit_after\n"
-            "_exit_after(0.5)\ntime.sleep(30)\nprint('not reached')")
-    res = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=20)
-    assert res.returncode == 1 and "not reached" not in res.stdout
-    assert "interrupted" in res.stderr
