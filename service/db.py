@@ -7,6 +7,7 @@ query selects a schema, which the tests use to keep runs apart).
 """
 from __future__ import annotations
 
+import logging
 import threading
 from contextlib import contextmanager
 from pathlib import Path
@@ -17,6 +18,8 @@ from sqlalchemy.engine import make_url
 from sqlalchemy.orm import Session, sessionmaker
 
 SQLITE_BUSY_TIMEOUT_MS = 10_000  # [ms] wait for a writer lock instead of failing at once
+
+log = logging.getLogger(__name__)
 
 _lock = threading.Lock()
 _engines: dict[str, Engine] = {}
@@ -82,13 +85,20 @@ def session_factory(url: str) -> sessionmaker[Session]:
 
 @contextmanager
 def session_scope(url: str) -> Iterator[Session]:
-    """A session that commits on success and rolls back on error."""
+    """A session that commits on success and rolls back on error.
+
+    A rollback that fails itself (the connection already broken, say) is logged, and the
+    error that made the rollback necessary is the one raised: it says what went wrong.
+    """
     session = session_factory(url)()
     try:
         yield session
         session.commit()
     except BaseException:
-        session.rollback()
+        try:
+            session.rollback()
+        except Exception:
+            log.warning("rollback after an error failed", exc_info=True)
         raise
     finally:
         session.close()
