@@ -43,6 +43,26 @@
    relaxation, the other (stops 10-12) by 2 fails access (459 bricks at stop 10); windows of 4, 21 of 25
    impossible, 2 undecided, 2 (stops 9-12, 10-13) by 3 both failing access at the same stop: no window LNS.
 
+8. Passes and weights (issue 17 §1, ``--only passes``; ~15 min on the house, loaded): the search (greedy,
+   elimination, LNS, region re-plans) without access, as in 6, with the build split into passes
+   (every brick whose top is above ``--pass-heights`` [m] after every brick below, site-wide:
+   the lift gates of :mod:`kbts.station_lifts`, the unbuilding ranking all candidates, since with
+   a gate the first 300 by reach can all be blocked), and with the unbuilding's gain weighted by
+   each brick's rarity (``(mean reach / its reach) ** a``, ``--weights``, :func:`kbts.stations._plan_stations`
+   ``weight``: bricks few candidates reach count more); then, with access, the weighted search and
+   the unbuilding restricted to the relaxed plan's stops (the pool, falling back to any candidate).
+   House (session 14): no passes 26 stops; passes at 1.0 m 38, at 1.35 m 36 (a stop lays a room's walls
+   from the floor to the top: a pass line makes it come twice); weights a = 0.25, 0.4, 0.5, 0.6,
+   0.75, 1: 26, 25, 24, 25, 25, 26 without access; a = 0.5 with access 30 (greedy 33) against 28
+   unweighted, the relaxed plan's 24 stops as the pool 32: the relaxation's better plan does not
+   carry over to access (the entry gaps and the walls closing rooms), so nothing of it is planned:
+   16 of the relaxed plan's 24 stops are shut in by the walls they leave (or stand in a wall's line).
+   Also printed, the access rule in parts (the same search, all on the support cone): with access
+   greedy 32, search 28; the stop's pose free and localising but connectivity dropped 27, 25;
+   free and connected but not localising 36, 31 (the localisation's restriction happens to steer
+   the greedy better): the vehicle's way into the rooms costs the stops, and the search's result
+   moves by +-3 stops with such changes (a draw; none is planned).
+
 ``--only examples,memory`` runs a part; ``--sites``, ``--lengths`` choose the cases; ``--regions``
 prints where each example's stops stand (the open site or which room) and what they lay.
 """
@@ -575,17 +595,102 @@ def bench_windows(names: list[str], width: int) -> None:
               f"relaxation, {tally['passes']} of them passing access ({time.process_time() - c0:.1f} s CPU)", flush=True)
 
 
+PASS_TOP_K = 20_000  # candidates the passes' unbuilding ranks (with a pass gate the default 300 can all be blocked)
+
+
+def bench_passes(names: list[str], heights: list[list[float]], weights: list[float]) -> None:
+    """Section 8 of the module docstring."""
+    from dataclasses import replace
+
+    import kbts.station_elimination as elim_mod
+    import kbts.station_search as search_mod
+    import kbts.stations as stations_mod
+    from kbts.station_lifts import with_lift_scope, without_lifts
+    from kbts.station_search import optimise_stations
+    from kbts.stations import _plan_stations
+
+    robot = load_robot()
+    print("the search without access with the build in passes (site-wide height lines) and with rarity weights:")
+    for name in names:
+        cat, plan, layout, ctx, sb = _example_context(name, robot)
+        poses = ctx.cands.poses
+        free_world = (lambda laid: ctx.open_map)  # the vehicle drives through the walls
+        cone = with_lift_scope(without_lifts(layout), "cone")
+        nreach = np.asarray(ctx.reach.getnnz(axis=0), np.float64)
+
+        def search(lay, weight=None, access=False, pool=None, top_k=300, localise=True, connect=True):
+            world_at, adm = (ctx.world_at, ctx.adm if localise else None) if access else (free_world, None)
+            planner = search_mod._plan_stations
+            conn = {m: m.connected_to for m in (stations_mod, elim_mod)}
+            if not connect:  # every free pose counts as connected to the open site
+                for m in conn:
+                    m.connected_to = lambda world, ref, p: np.ones(len(p), bool)
+
+            def plan_(*a, **k):  # the search's repairs plan with the same weights and ranking
+                k.setdefault("weight", weight)
+                k.setdefault("top_k", top_k)
+                return _plan_stations(*a, **k)
+            c0 = time.process_time()
+            tr: list = []
+            try:
+                g = plan_(lay, ctx.reach, poses, ctx.ref, world_at, admissible=adm, trace=tr, pool=pool)
+                search_mod._plan_stations = plan_
+                best, _ = optimise_stations(lay, ctx.reach, poses, ctx.ref, world_at, adm, (*g, tr), 900.0, 0,
+                                            max_repairs=ctx.opts.optimise_repairs)
+            except Exception as exc:  # (a pass line the vehicle cannot keep)
+                return None, f"fails: {str(exc)[:80]}"
+            finally:
+                search_mod._plan_stations = planner
+                for m, f in conn.items():
+                    m.connected_to = f
+            return best, f"greedy {len(g[0])}, search {len(best[0])} ({time.process_time() - c0:.1f} s CPU)"
+
+        _, txt = search(cone)
+        print(f"  {name:>13}: no passes: {txt}", flush=True)
+        for tag, kw in (("with access", {}), ("the pose free and localising, not connected", {"connect": False}),
+                        ("free and connected, not localising", {"localise": False})):
+            _, txt = search(cone, access=True, **kw)
+            print(f"  {name:>13}: {tag}: {txt}", flush=True)
+        zt = layout.bricks.z + layout.bricks.height / 2
+        for hs in heights:
+            lift = 1 + sum((zt > h + 1e-6).astype(np.int64) for h in hs)
+            lints = [replace(lt, lift=int(1 + sum(lt.z > h for h in hs))) for lt in layout.lintels]
+            lay = with_lift_scope(replace(layout, bricks=replace(layout.bricks, lift=lift), lintels=lints), "site")
+            _, txt = search(lay, top_k=PASS_TOP_K)
+            print(f"  {name:>13}: passes at {', '.join(f'{h:.2f}' for h in hs)} m: {txt}", flush=True)
+        best_w = None
+        for a in weights:
+            w = (nreach.mean() / np.maximum(nreach, 1)) ** a
+            w /= w.mean()
+            got, txt = search(cone, weight=w)
+            print(f"  {name:>13}: weights a = {a:g}: {txt}", flush=True)
+            if got is not None and (best_w is None or len(got[0]) < len(best_w[1][0])):
+                best_w = (w, got, a)
+        if best_w is None:
+            continue
+        w, relaxed, a = best_w
+        _, txt = search(cone, weight=w, access=True)
+        print(f"  {name:>13}: with access, weights a = {a:g}: {txt}", flush=True)
+        pool = np.zeros(len(poses), bool)
+        pool[list(relaxed[0])] = True
+        _, txt = search(cone, access=True, pool=pool)
+        print(f"  {name:>13}: with access, the relaxed plan's {len(relaxed[0])} stops as the pool: {txt}", flush=True)
+
+
 def main() -> int:
     import argparse
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--only", default="routes,localisation,examples,memory",
                     help="comma list of: routes, localisation, examples, memory, merges (slow), relaxation (slow), "
-                         "windows (slow)")
+                         "windows (slow), passes (slow)")
     ap.add_argument("--sites", default="garden,room,house,crowded-yard")
     ap.add_argument("--regions", action="store_true",
                     help="examples: each stop's region (open site or room), bricks, lifts and heights")
     ap.add_argument("--window", type=int, default=3, help="windows: consecutive stops per window")
+    ap.add_argument("--pass-heights", default="1.0;1.35", help="passes: height lines [m], ',' within a split, "
+                    "';' between splits")
+    ap.add_argument("--weights", default="0.25,0.5,1", help="passes: rarity weight exponents")
     ap.add_argument("--lengths", default="75,150,300", help="long-wall lengths [m] for the memory run")
     ap.add_argument("--child-long-wall", type=float, help=argparse.SUPPRESS)
     args = ap.parse_args()
@@ -607,6 +712,9 @@ def main() -> int:
         bench_relaxation(args.sites.split(","))
     if "windows" in only:
         bench_windows(args.sites.split(","), args.window)
+    if "passes" in only:
+        bench_passes(args.sites.split(","), [[float(v) for v in hs.split(",")] for hs in args.pass_heights.split(";") if hs],
+                     [float(v) for v in args.weights.split(",") if v])
     if "memory" in only:
         bench_memory([float(v) for v in args.lengths.split(",")])
     print(f"bench_site total {time.perf_counter() - t0:.1f} s")

@@ -146,6 +146,22 @@ CPU); from the 28 stops, region re-plans weighting the dropped region's bricks x
 regions each) none below 28, and 80 re-plans with random weights one of 27; ``NEAR_BEST`` 0.95
 and 0.9: 33 and 34 after the elimination. None of that is a method (a draw, not a reason), so
 none is kept.
+Session 14 (``bench_site.py --only passes``), the whole-sequence ideas of issue 17 measured on
+the relaxation and with access, none planned: (c) *two passes* (every brick above a height line
+after every brick below, site-wide) need more stops, not fewer: 38 at 1.0 m, 36 at 1.35 m
+without access (26 without the line): a stop in a room lays its walls from the floor to the top
+(of the 28 stops, 8 lay from the first course to the top one, 19 start at the floor and 17
+reach the top), so a pass line brings it twice. The
+unbuilding's gain weighted by rarity (``_plan_stations`` ``weight``, each brick ``(mean reach /
+its reach) ** a``) gives the relaxation 24 stops at a = 0.5 (25 at 0.4, 0.6, 0.75; 26 at 0.25
+and 1): the search was 2 short of the relaxation's optimum, which is <= 24. With access the
+same weights give 30 (greedy 33), the relaxed 24 stops as the unbuilding's pool 32 (16 of the
+24 are shut in by the walls they leave); the access rule in parts: pose free and localising
+without connectivity 25, connected without localising 31 (with both 28). So the stops go on
+getting into and out of the rooms, which only a plan that keeps each room's entry gap open
+until its last inside stop (and lays the gap's cone from the next region) can change; the
+greedy and its repairs move by +-3 stops under such changes (a ranking of all candidates,
+``top_k`` 3,000: greedy 30, search 29; rollouts over the whole relaxed house, 60: 26).
 
 **Cost** (session 11, measured on the house, same stations): the search's CPU is the
 elimination's ~9,100 latest fits and the unbuilding's re-plans. A fit runs on each item's

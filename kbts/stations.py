@@ -279,7 +279,8 @@ EVAL_CHUNK = 48  # candidates whose gain is computed at once (then the rest is p
 def _plan_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, admissible=None,
                    cancel=None, progress=None, top_k: int = 300, pool: np.ndarray | None = None,
                    trace: list | None = None, replay: tuple[list, int] | None = None,
-                   force: int | None = None) -> tuple[list[int], list[np.ndarray], dict[int, list[int]]]:
+                   force: int | None = None, weight: np.ndarray | None = None,
+                   ) -> tuple[list[int], list[np.ndarray], dict[int, list[int]]]:
     """Choose the stops by planning the build backwards, as unbuilding the finished walls.
 
     Start from every brick laid and the vehicle on the open site (``ref``). Each step picks the
@@ -313,6 +314,11 @@ driving distance (nearest).
 
     ``force``: the first step (after the replay) is this candidate when it is admissible and
     can take bricks away (the search's rollouts, :func:`kbts.station_search.pilot_stations`).
+
+    ``weight`` ((n,) float > 0, no units): the gain is the weighted count of the bricks a stop
+    takes away (the plain count without it; all ones gives the same plan). The planner passes
+    none; ``benchmarks/bench_site.py --only passes`` measures rarity weights (the house without
+    access 26 -> 24 stops, with access 28 -> 30: :mod:`kbts.station_search`).
 
     Returns (candidate index per stop, brick indices per stop in build order, stop -> lintel
     indices), in build order."""
@@ -378,9 +384,10 @@ driving distance (nearest).
                 if len(ch) == 0:
                     break
                 cols, gone = _remove_now(dep, reach[ch], present, n, level)
-                gain = gone[cols < n].sum(axis=0)
+                gain = gone[cols < n].sum(axis=0) if weight is None else \
+                    weight[cols[cols < n]] @ gone[cols < n]
                 results.append((ch, cols, gone, gain))
-                best = max(best, int(gain.max()))
+                best = max(best, float(gain.max()))
                 if counted >= top_k:
                     break
             if best > 0 and counted < top_k and pos < len(ranked) and upper[ranked[pos]] < NEAR_BEST * best:
@@ -397,20 +404,22 @@ driving distance (nearest).
             j = int(top[int(np.argmax(gain[top]))])
         for ch, cols, gone, g in results:  # the chosen one's chunk
             if j < len(ch):
-                return int(ch[j]), cols[gone[:, j]], int(g[j])
+                return int(ch[j]), cols[gone[:, j]], int(gone[cols < n, j].sum())
             j -= len(ch)
         raise AssertionError("unreachable")
 
     reach_cols = _csc_of(reach)  # to keep ``upper`` up to date per step (the full product: 15 ms on a house)
-    upper = np.asarray(reach @ present[:n].astype(np.float32), np.float64).ravel()
+    count = np.asarray(reach @ present[:n].astype(np.float32), np.float64).ravel()  # per candidate: bricks
+    wb = None if weight is None else np.asarray(weight, np.float64)  # (its gain's bound: ``upper``)
+    upper = count if wb is None else np.asarray(reach @ (wb * present[:n]), np.float64).ravel()
     while present[:n].any():
         check_cancel(cancel, "station selection")
         report(progress, "site: stations", int((~present[:n]).sum()), n)
-        ranked = np.flatnonzero(upper > 0.5)
+        ranked = np.flatnonzero(count > 0.5)
         ranked = ranked[np.argsort(-upper[ranked], kind="stable")]
         pick = best_of(ranked[pool[ranked]], upper) if pool is not None else None
         if force is not None:
-            pick = best_of(np.array([force], np.int64), upper) if upper[force] > 0.5 else None
+            pick = best_of(np.array([force], np.int64), upper) if count[force] > 0.5 else None
             force = None
         if pick is None:  # no pool stop can take anything away now: any stop (the repair)
             pick = best_of(ranked, upper)
@@ -424,7 +433,9 @@ driving distance (nearest).
         present[taken] = False
         tb = taken[taken < n]
         if len(tb):  # per candidate: the present bricks it reaches
-            upper -= np.asarray(reach_cols[:, tb].sum(axis=1), np.float64).ravel()
+            count -= np.asarray(reach_cols[:, tb].sum(axis=1), np.float64).ravel()  # (upper too, unweighted)
+            if wb is not None:
+                upper -= np.asarray(reach_cols[:, tb] @ wb[tb], np.float64).ravel()
         prev = poses[c]
         if trace is not None:
             trace.append((c, taken, known.copy()))

@@ -245,6 +245,21 @@ def test_the_rollouts_alone_find_the_optimum():
     _check_plan_valid(layout, reach, best[0], best[1])
 
 
+def test_the_unbuilding_weighs_its_gain_by_the_bricks_weights():
+    """The unbuilding's gain is the weighted count of what a stop takes away (``weight``): all
+    ones is the plain count (the same plan); weighting the bricks only A reaches (x < 1.5 m)
+    makes A the first pick of the unbuilding (the build's last stop), and B lays the rest under
+    it: 2 stops where the plain count takes C first and needs 3."""
+    layout, reach, poses, ref, world_at = _greedy_trap()
+    plain = _plan_stations(layout, reach, poses, ref, world_at)
+    ones = _plan_stations(layout, reach, poses, ref, world_at, weight=np.ones(len(layout.bricks)))
+    assert plain[0] == ones[0] and all(np.array_equal(a, b) for a, b in zip(plain[1], ones[1]))
+    w = np.where(layout.bricks.x < 1.5, 10.0, 1.0)
+    order, sets, _ = _plan_stations(layout, reach, poses, ref, world_at, weight=w)
+    assert len(plain[0]) == 3 and order == [1, 0]
+    _check_plan_valid(layout, reach, order, sets)
+
+
 def test_the_search_keeps_every_stop_reachable_in_the_world_it_leaves():
     """On the wall across the site (the vehicle cannot get round it), whatever the search's
     moves did, each stop is free and connected to the open site once its bricks are laid."""
