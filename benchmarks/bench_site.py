@@ -52,8 +52,8 @@
    ``weight``: bricks few candidates reach count more); then, with access, the weighted search and
    the unbuilding restricted to the relaxed plan's stops (the pool, falling back to any candidate).
    House (session 14): no passes 26 stops; passes at 1.0 m 38, at 1.35 m 36 (a stop lays a room's walls
-   from the floor to the top: a pass line makes it come twice); weights a = 0.25, 0.4, 0.5, 0.6,
-   0.75, 1: 26, 25, 24, 25, 25, 26 without access; a = 0.5 with access 30 (greedy 33) against 28
+   from the floor to the top: a pass line makes it come twice); weights a = 0.25, 0.5, 1: 26, 24,
+   27 without access (0.4, 0.6, 0.75: 25 each in a first run); a = 0.5 with access 30 (greedy 33) against 28
    unweighted, the relaxed plan's 24 stops as the pool 32: the relaxation's better plan does not
    carry over to access (the entry gaps and the walls closing rooms), so nothing of it is planned:
    16 of the relaxed plan's 24 stops are shut in by the walls they leave (or stand in a wall's line).

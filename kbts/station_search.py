@@ -153,9 +153,9 @@ without access (26 without the line): a stop in a room lays its walls from the f
 (of the 28 stops, 8 lay from the first course to the top one, 19 start at the floor and 17
 reach the top), so a pass line brings it twice. The
 unbuilding's gain weighted by rarity (``_plan_stations`` ``weight``, each brick ``(mean reach /
-its reach) ** a``) gives the relaxation 24 stops at a = 0.5 (25 at 0.4, 0.6, 0.75; 26 at 0.25
-and 1): the search was 2 short of the relaxation's optimum, which is <= 24. With access the
-same weights give 30 (greedy 33), the relaxed 24 stops as the unbuilding's pool 32 (16 of the
+its reach) ** a``) gives the relaxation 24 stops at a = 0.5 (26 at 0.25, 27 at 1; 25 at 0.4,
+0.6, 0.75 in a first run): the search was 2 short of the relaxation's optimum, which is <= 24.
+With access the same weights give 30 (greedy 33; a = 0.25 31, a = 1 30), the relaxed 24 stops as the unbuilding's pool 32 (16 of the
 24 are shut in by the walls they leave); the access rule in parts: pose free and localising
 without connectivity 25, connected without localising 31 (with both 28). So the stops go on
 getting into and out of the rooms, which only a plan that keeps each room's entry gap open
