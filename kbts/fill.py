@@ -268,19 +268,30 @@ def _resplit(x0: float, x1: float, n: int, pmin: float, pmax: float, j: float,
     # only the lattice points a joint may take (finite score, often a tenth of them) are searched:
     # elsewhere V is -inf whatever the predecessor, and no best split's back pointers pass there
     live = np.flatnonzero(np.isfinite(score))
-    rank = np.arange(len(live))
-    for _ in range(n - 2):
+    # and of those only the ones a joint i can take at all: reached from the first joint (at most
+    # f1) in i - 1 steps of lo_k..hi_k, and reaching the last joint's places (l0..l1) in the
+    # steps left; a split through any other point never ends, so no best split passes there and
+    # skipping it changes no answer (the DP's values on every path that ends are the same)
+    f1 = int(np.flatnonzero(ok_first)[-1]) if ok_first.any() else -1
+    last_ok = (x1 - (X + j / 2) >= pb - EPS) & (x1 - (X + j / 2) <= pmax + EPS)
+    l_idx = np.flatnonzero(last_ok)
+    l0, l1 = (int(l_idx[0]), int(l_idx[-1])) if len(l_idx) else (m, -1)
+    for step in range(n - 2):
+        i = step + 2  # the joint placed now (1-based)
+        lo = max((i - 1) * lo_k, l0 - (n - 1 - i) * hi_k)
+        hi = min(f1 + (i - 1) * hi_k, l1 - (n - 1 - i) * lo_k)
+        rows = live[(live >= lo) & (live <= hi)]
         padded = np.concatenate((np.full(hi_k, -np.inf), V))
         # candidate predecessor of x at x - off: padded index x + hi_k - off
         stride = padded.strides[0]  # win[x, t] = padded[x + t] (sliding_window_view's, without its checks)
         win = as_strided(padded, shape=(m, width), strides=(stride, stride), writeable=False)
         # t = hi_k - off  -> off = hi_k - t
-        cand = win[live, ::-1] + bonus[None, :]  # column i <-> off = lo_k + i
+        cand = win[rows, ::-1] + bonus[None, :]  # column i <-> off = lo_k + i
         best = np.argmax(cand, axis=1)
         val = np.full(m, -np.inf)
-        val[live] = cand[rank, best]
+        val[rows] = cand[np.arange(len(rows)), best]
         bk = np.zeros(m, dtype=np.int64)
-        bk[live] = live - offs[best]
+        bk[rows] = rows - offs[best]
         back.append(bk)
         V = score + val
         if not np.isfinite(V).any():

@@ -93,6 +93,65 @@ def _perpends(s0: np.ndarray, s1: np.ndarray, joint_gap: float) -> tuple[np.ndar
     return centres, faces
 
 
+def course_laps(cur: np.ndarray, below: np.ndarray, joint: float) -> tuple[np.ndarray, np.ndarray]:
+    """(positions s [m], laps [m]) of the perpends of one course's units ``cur`` whose course
+    below (units ``below``) is solid under them: rows (run, course, s0, s1, o0, o1) [m], each
+    course's in the order :func:`measure_laps` sorts them (by s0, stable); ``joint``: the head
+    joint [m]."""
+    out_s, out_l = [], []
+    jg = 3 * joint
+    oc = (cur[:, 4] + cur[:, 5]) / 2
+    for band in np.unique(np.round(oc / TOL_BAND)):
+        sel = np.abs(oc / TOL_BAND - band) < 0.5 + 1e-9
+        c = cur[sel]
+        lo, hi = c[:, 4].min(), c[:, 5].max()
+        bsel = (below[:, 4] < hi - TOL_BAND) & (below[:, 5] > lo + TOL_BAND)
+        if not np.any(bsel):
+            continue
+        bl = below[bsel]
+        # perpends of the course below, band by band (two leaves of stretchers under headers)
+        boc = np.round((bl[:, 4] + bl[:, 5]) / 2 / TOL_BAND)
+        bcs, bfs = [], []
+        for bb in np.unique(boc):
+            row = bl[boc == bb]
+            row = row[np.argsort(row[:, 2])]
+            x, y = _perpends(row[:, 2], row[:, 3], jg)
+            bcs.append(x)
+            bfs.append(y)
+        bc = np.unique(np.round(np.concatenate(bcs), 9))
+        bf = np.concatenate(bfs)
+        pc, pf = _perpends(c[:, 2], c[:, 3], jg)
+        pts = np.concatenate((pc, pf))
+        if not len(pts) or not len(bc):
+            continue
+        # solid below: inside a unit (clear of its ends by a joint) or at a joint of the course below
+        inside = np.any((bl[None, :, 2] < pts[:, None] - joint) & (bl[None, :, 3] > pts[:, None] + joint), axis=1)
+        j = np.searchsorted(bc, pts)
+        d = np.minimum(np.abs(pts - bc[np.clip(j - 1, 0, len(bc) - 1)]), np.abs(bc[np.clip(j, 0, len(bc) - 1)] - pts))
+        solid = inside | (d < 2 * joint)
+        if len(bf):
+            fj = np.searchsorted(np.sort(bf), pts)
+            sbf = np.sort(bf)
+            fd = np.minimum(np.abs(pts - sbf[np.clip(fj - 1, 0, len(sbf) - 1)]), np.abs(sbf[np.clip(fj, 0, len(sbf) - 1)] - pts))
+            solid &= fd >= joint  # a stop end over a stop end
+        if np.any(solid):
+            out_s.append(pts[solid])
+            out_l.append(d[solid])
+    cat = (lambda x: np.concatenate(x) if x else np.empty(0))  # noqa: E731
+    return cat(out_s), cat(out_l)
+
+
+def skip_stretches(rep: LapReport, joint: float, skip: list[tuple[int, float, float]] | None) -> LapReport:
+    """``rep`` without the perpends inside the stretches ``skip`` (run, s0, s1) [m] (movement
+    joints: a straight joint by design)."""
+    if not skip or not len(rep):
+        return rep
+    keep = np.ones(len(rep), bool)
+    for r, s0, s1 in skip:
+        keep &= ~((rep.run == r) & (rep.s > s0 - joint) & (rep.s < s1 + joint))
+    return LapReport(rep.run[keep], rep.course[keep], rep.s[keep], rep.lap[keep])
+
+
 def measure_laps(table, lintels, joint: float, skip: list[tuple[int, float, float]] | None = None) -> LapReport:
     """Laps of every perpend of ``table`` (a :class:`kbts.layout_model.BrickTable`) and
     ``lintels`` whose course below is solid under it; ``joint``: the head joint [m].
@@ -107,57 +166,16 @@ def measure_laps(table, lintels, joint: float, skip: list[tuple[int, float, floa
     starts = np.flatnonzero(np.concatenate(([True], key[1:] != key[:-1])))
     ends = np.concatenate((starts[1:], [len(u)]))
     groups = {(int(u[a, 0]), int(u[a, 1])): (a, b) for a, b in zip(starts, ends)}
-    jg = 3 * joint
     for (r, k), (a, b) in groups.items():
         if k <= 1 or (r, k - 1) not in groups:
             continue
-        cur = u[a:b]
         ba, bb = groups[(r, k - 1)]
-        below = u[ba:bb]
-        oc = (cur[:, 4] + cur[:, 5]) / 2
-        for band in np.unique(np.round(oc / TOL_BAND)):
-            sel = np.abs(oc / TOL_BAND - band) < 0.5 + 1e-9
-            c = cur[sel]
-            lo, hi = c[:, 4].min(), c[:, 5].max()
-            bsel = (below[:, 4] < hi - TOL_BAND) & (below[:, 5] > lo + TOL_BAND)
-            if not np.any(bsel):
-                continue
-            bl = below[bsel]
-            # perpends of the course below, band by band (two leaves of stretchers under headers)
-            boc = np.round((bl[:, 4] + bl[:, 5]) / 2 / TOL_BAND)
-            bcs, bfs = [], []
-            for bb in np.unique(boc):
-                row = bl[boc == bb]
-                row = row[np.argsort(row[:, 2])]
-                x, y = _perpends(row[:, 2], row[:, 3], jg)
-                bcs.append(x)
-                bfs.append(y)
-            bc = np.unique(np.round(np.concatenate(bcs), 9))
-            bf = np.concatenate(bfs)
-            pc, pf = _perpends(c[:, 2], c[:, 3], jg)
-            pts = np.concatenate((pc, pf))
-            if not len(pts) or not len(bc):
-                continue
-            # solid below: inside a unit (clear of its ends by a joint) or at a joint of the course below
-            inside = np.any((bl[None, :, 2] < pts[:, None] - joint) & (bl[None, :, 3] > pts[:, None] + joint), axis=1)
-            j = np.searchsorted(bc, pts)
-            d = np.minimum(np.abs(pts - bc[np.clip(j - 1, 0, len(bc) - 1)]), np.abs(bc[np.clip(j, 0, len(bc) - 1)] - pts))
-            solid = inside | (d < 2 * joint)
-            if len(bf):
-                fj = np.searchsorted(np.sort(bf), pts)
-                sbf = np.sort(bf)
-                fd = np.minimum(np.abs(pts - sbf[np.clip(fj - 1, 0, len(sbf) - 1)]), np.abs(sbf[np.clip(fj, 0, len(sbf) - 1)] - pts))
-                solid &= fd >= joint  # a stop end over a stop end
-            if np.any(solid):
-                out_r.append(np.full(int(solid.sum()), r))
-                out_k.append(np.full(int(solid.sum()), k))
-                out_s.append(pts[solid])
-                out_l.append(d[solid])
+        s, lap = course_laps(u[a:b], u[ba:bb], joint)
+        if len(s):
+            out_r.append(np.full(len(s), r))
+            out_k.append(np.full(len(s), k))
+            out_s.append(s)
+            out_l.append(lap)
     cat = (lambda x: np.concatenate(x) if x else np.empty(0))  # noqa: E731
     rep = LapReport(cat(out_r).astype(np.int64), cat(out_k).astype(np.int64), cat(out_s), cat(out_l))
-    if skip and len(rep):
-        keep = np.ones(len(rep), bool)
-        for r, s0, s1 in skip:
-            keep &= ~((rep.run == r) & (rep.s > s0 - joint) & (rep.s < s1 + joint))
-        rep = LapReport(rep.run[keep], rep.course[keep], rep.s[keep], rep.lap[keep])
-    return rep
+    return skip_stretches(rep, joint, skip)

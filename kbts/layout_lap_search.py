@@ -51,10 +51,9 @@ from kbts import stop_ends
 from kbts.courses import stop_end_flags, wall_at
 from kbts import layout_pier_search as pier_search
 from kbts.fill import RELAY_SPARE, relay
-from kbts.laps import _units
 from kbts.layout_lintel_ends import course_rules
 from kbts.layout_lap_score import (NEAR, TOL_LAP, _WHOLE, _better, _course_perpends, _fixed_perpends,  # noqa: F401
-                                   _measure, _no_worse, _rows, _same, _seg_cuts, _segment)
+                                   RunRows, _measure, _no_worse, _same, _seg_cuts, _segment)
 from kbts.run_context import EPS, RunCtx
 
 MAX_TRIES = 200  # re-lays tried per run (each re-measures the run): the search stays bounded [count]
@@ -97,7 +96,7 @@ class Tried:
         return "; ".join(parts) + ": none laps the courses next to it by the minimum"
 
 
-def _relay_segment(plan, ctx: RunCtx, placements, junc, k: int, i: int, lap: float,
+def _relay_segment(rr: RunRows, k: int, i: int, lap: float,
                    free: tuple = (None, None), inner_lappable: bool = False, align: int | None = None,
                    step: int = 1):
     """Course k's segment i re-laid whole against the perpends of courses k - 1 and k + 1,
@@ -109,6 +108,7 @@ def _relay_segment(plan, ctx: RunCtx, placements, junc, k: int, i: int, lap: flo
     both their joints (2 x lap - j and a slack, :func:`kbts.layout_header._piece_mins`).
     Returns ((st, en, el), the tried record) or (None, the record); the record None where the
     segment cannot be re-laid (two elements in the course, nothing to line up with)."""
+    ctx = rr.ctx
     st, en, el, leaf = ctx.pieces[k - 1][0][i]
     pat, j, bounds, _, std = course_rules(ctx, k, leaf)
     if not pat.single or len(st) < 1 or not pat.staggered:
@@ -116,19 +116,18 @@ def _relay_segment(plan, ctx: RunCtx, placements, junc, k: int, i: int, lap: flo
     a, b = float(st[0]), float(en[-1])
     pend, pmax = bounds[0]
     pin = min(pmax, max(pend, 2 * lap - j + SLACK)) if inner_lappable else pend
-    t, lint = _rows(plan, ctx, placements, junc)
-    u = _units(t, lint)
-    mine = (u[:, 1] == k) & (u[:, 2] >= a - EPS) & (u[:, 3] <= b + EPS)
+    uk = rr.rows(k)
+    mine = (uk[:, 2] >= a - EPS) & (uk[:, 3] <= b + EPS)
     if not np.any(mine):
         return None, None
-    o0, o1 = float(u[mine, 4].min()), float(u[mine, 5].max())
+    o0, o1 = float(uk[mine, 4].min()), float(uk[mine, 5].max())
     jg = 3 * ctx.j
     near = []
     for kk, span in zip((k - 1, k + 1), free):
         if span is FACES:
-            p = _fixed_perpends(ctx, u, kk, o0, o1, jg)
+            p = _fixed_perpends(ctx, rr.rows(kk), kk, o0, o1, jg)
         else:
-            p = _course_perpends(u, kk, o0, o1, jg)
+            p = _course_perpends(rr.rows(kk), kk, o0, o1, jg)
         if span is not None and span is not FACES:
             p = p[(p <= span[0] + NEAR) | (p >= span[1] - NEAR)]
         near.append(p)
@@ -148,7 +147,7 @@ def _relay_segment(plan, ctx: RunCtx, placements, junc, k: int, i: int, lap: flo
         widest = 2 * bondmod.fraction_length(0.75, ctx.l, ctx.j_nominal) + pmax + 2 * j
         for ka in range(k + step, len(ctx.pieces) + 1 if step > 0 else 0, step):
             if (ka - align) * step >= 0:
-                fc = _fixed_perpends(ctx, u, ka, o0, o1, jg)
+                fc = _fixed_perpends(ctx, rr.rows(ka), ka, o0, o1, jg)
                 for x in fc[(fc > a + NEAR) & (fc < b - NEAR)]:
                     if any(lo + NEAR < x < hi - NEAR for lo, hi in shadow) or any(abs(x - y) < lap for y in seen):
                         continue
@@ -250,12 +249,13 @@ def _pier_courses(ctx: RunCtx, k: int, i: int) -> list[tuple[int, int]]:
     return [(kk, same(kk)) for kk in range(lo, hi + 1)]
 
 
-def _pier(plan, ctx: RunCtx, placements, junc, k: int, i: int, lap: float, free: tuple = (None, None)):
+def _pier(rr: RunRows, k: int, i: int, lap: float, free: tuple = (None, None)):
     """The pier holding course k's segment i (:func:`_pier_courses`) laid by
     :func:`kbts.layout_pier_search.solve` against the perpends of the courses under and over it
     (``free``: per side, :data:`FACES` for its fixed perpends only, or None for all). Returns
     (steps [(course, segment index, pieces)] or None, the tried record) or (None, None) where the
     pier is not one :mod:`kbts.layout_pier_search` enumerates."""
+    ctx = rr.ctx
     stack = _pier_courses(ctx, k, i)
     k0, i0 = stack[0]
     st, en, el, leaf = ctx.pieces[k0 - 1][0][i0]
@@ -275,15 +275,14 @@ def _pier(plan, ctx: RunCtx, placements, junc, k: int, i: int, lap: float, free:
             stds.append(bat)
     if not pier_search.fits(b, a, pend, pmax, j, end_max):
         return None, None
-    t, lint = _rows(plan, ctx, placements, junc)
-    u = _units(t, lint)
-    mine = (u[:, 1] == k0) & (u[:, 2] >= a - EPS) & (u[:, 3] <= b + EPS)
-    o0, o1 = float(u[mine, 4].min()), float(u[mine, 5].max())
+    uk = rr.rows(k0)
+    mine = (uk[:, 2] >= a - EPS) & (uk[:, 3] <= b + EPS)
+    o0, o1 = float(uk[mine, 4].min()), float(uk[mine, 5].max())
     jg = 3 * ctx.j
     k1 = stack[-1][0]
     sides = []
     for kk, mode in ((k0 - 1, free[0]), (k1 + 1, free[1])):
-        sides.append(_fixed_perpends(ctx, u, kk, o0, o1, jg) if mode is FACES else _course_perpends(u, kk, o0, o1, jg))
+        sides.append(_fixed_perpends(ctx, rr.rows(kk), kk, o0, o1, jg) if mode is FACES else _course_perpends(rr.rows(kk), kk, o0, o1, jg))
     pier = pier_search.arrangements(a, b, pend, pmax, j, end_max, np.asarray(stds))
     rec = ("pier", k0, k1, a, b, len(pier), pend, max(end_max))
     got = pier_search.solve(pier, len(stack), sides[0], sides[1], lap)
@@ -296,9 +295,10 @@ def _pier(plan, ctx: RunCtx, placements, junc, k: int, i: int, lap: float, free:
     return steps, rec
 
 
-def _fits(plan, ctx: RunCtx, placements, junc, k: int, i: int, lap: float, free: tuple) -> bool:
+def _fits(rr: RunRows, k: int, i: int, lap: float, free: tuple) -> bool:
     """Whether course k's segment i as laid laps the courses next to it (``free`` as in
     :func:`_relay_segment`: :data:`FACES` for a course re-laid after it) by ``lap``."""
+    ctx = rr.ctx
     st, en = ctx.pieces[k - 1][0][i][:2]
     st, en = np.asarray(st, float), np.asarray(en, float)
     if len(st) < 2:
@@ -307,21 +307,20 @@ def _fits(plan, ctx: RunCtx, placements, junc, k: int, i: int, lap: float, free:
     if not len(joints):
         return True
     a, b = float(st[0]), float(en[-1])
-    t, lint = _rows(plan, ctx, placements, junc)
-    u = _units(t, lint)
-    mine = (u[:, 1] == k) & (u[:, 2] >= a - EPS) & (u[:, 3] <= b + EPS)
+    uk = rr.rows(k)
+    mine = (uk[:, 2] >= a - EPS) & (uk[:, 3] <= b + EPS)
     if not np.any(mine):
         return True
-    o0, o1 = float(u[mine, 4].min()), float(u[mine, 5].max())
+    o0, o1 = float(uk[mine, 4].min()), float(uk[mine, 5].max())
     for kk, span in zip((k - 1, k + 1), free):
-        p = _fixed_perpends(ctx, u, kk, o0, o1, 3 * ctx.j) if span is FACES else _course_perpends(u, kk, o0, o1, 3 * ctx.j)
+        p = _fixed_perpends(ctx, rr.rows(kk), kk, o0, o1, 3 * ctx.j) if span is FACES else _course_perpends(rr.rows(kk), kk, o0, o1, 3 * ctx.j)
         p = p[(p > a + NEAR) & (p < b - NEAR)]
         if len(p) and np.min(np.abs(joints[:, None] - p[None, :])) < lap - 1e-9:
             return False
     return True
 
 
-def _whole_run(plan, ctx: RunCtx, placements, junc, need: float, score, down: bool = False,
+def _whole_run(rr: RunRows, need: float, score, down: bool = False,
                keep: bool = False) -> tuple | None:
     """Every segment of every course of the run re-laid from the bottom up (from the top down
     where ``down``), each against the new course under (over) it and only the fixed perpends of
@@ -331,6 +330,7 @@ def _whole_run(plan, ctx: RunCtx, placements, junc, need: float, score, down: bo
     where it cannot, as laid where no split can), the last course against the courses next to
     it as laid. Kept (in place) where the run then laps better (:func:`_better`): returns the
     new (report, score) then, else None (the run as it was)."""
+    ctx = rr.ctx
     n = len(ctx.pieces)
     undo = []
     done: set[tuple[int, int]] = set()
@@ -341,11 +341,11 @@ def _whole_run(plan, ctx: RunCtx, placements, junc, need: float, score, down: bo
         for i in range(len(ctx.pieces[k - 1][0])):
             if (k, i) in done:
                 continue
-            if keep and _fits(plan, ctx, placements, junc, k, i, need, free):
+            if keep and _fits(rr, k, i, need, free):
                 continue  # as laid where it laps the new course next to it: no cuts traded
             # a pier: all its courses at once, against the new course on one side and the fixed
             # perpends on the other
-            steps, _ = _pier(plan, ctx, placements, junc, k, i, need, (FACES, None) if down else (None, FACES))
+            steps, _ = _pier(rr, k, i, need, (FACES, None) if down else (None, FACES))
             if steps:
                 for kk, ii, pieces in steps:
                     undo.append((kk, ii, _put(ctx, kk, ii, pieces)))
@@ -354,11 +354,11 @@ def _whole_run(plan, ctx: RunCtx, placements, junc, need: float, score, down: bo
             for align, inner in ((None if last else nxt, not last), (None, not last), (None, False)):
                 if align is not None and not 1 <= align <= n:
                     continue
-                got, _ = _relay_segment(plan, ctx, placements, junc, k, i, need, free, inner, align, -1 if down else 1)
+                got, _ = _relay_segment(rr, k, i, need, free, inner, align, -1 if down else 1)
                 if got is not None:
                     undo.append((k, i, _put(ctx, k, i, got)))
                     break
-    rep2, score2 = _measure(plan, ctx, placements, junc, need)
+    rep2, score2 = _measure(rr, need)
     if undo and _better(score2, score):
         return rep2, score2
     for k, i, old in reversed(undo):
@@ -382,10 +382,11 @@ def _put(ctx: RunCtx, k: int, i: int, pieces) -> tuple:
     return old
 
 
-def _greedy(plan, ctx: RunCtx, placements, junc, need: float, rep, score, failed: dict, relaid: set):
+def _greedy(rr: RunRows, need: float, rep, score, failed: dict, relaid: set):
     """Per perpend under the lap, the re-lays of the module docstring in turn, the first that
     laps better kept (in place); ``failed`` gets the perpends none helps, with what was tried,
     ``relaid`` the courses changed. Returns the run's (report, score)."""
+    ctx = rr.ctx
     tries = 0
     while score[0] and tries < MAX_TRIES:
         low = np.flatnonzero(rep.lap < need - TOL_LAP)
@@ -394,9 +395,7 @@ def _greedy(plan, ctx: RunCtx, placements, junc, need: float, rep, score, failed
             break
         p = todo[0]
         k, s, lap0 = int(rep.course[p]), float(rep.s[p]), float(rep.lap[p])
-        t, lint = _rows(plan, ctx, placements, junc)
-        u = _units(t, lint)
-        below = _course_perpends(u, k - 1, -np.inf, np.inf, 3 * ctx.j)
+        below = _course_perpends(rr.rows(k - 1), k - 1, -np.inf, np.inf, 3 * ctx.j)
         s_b = float(below[np.argmin(np.abs(below - s))]) if len(below) else s
         recs: list = []
         kept = False
@@ -415,7 +414,7 @@ def _greedy(plan, ctx: RunCtx, placements, junc, need: float, rep, score, failed
             ok = True
             if steps[0] == "pier":
                 segs = _segment(ctx, steps[1], steps[2])
-                got, rec = _pier(plan, ctx, placements, junc, steps[1], segs[0][0], need) if segs else (None, None)
+                got, rec = _pier(rr, steps[1], segs[0][0], need) if segs else (None, None)
                 tries += 1
                 if rec is not None and rec not in recs:
                     recs.append(rec)
@@ -427,7 +426,7 @@ def _greedy(plan, ctx: RunCtx, placements, junc, need: float, rep, score, failed
                     segs = [sg for sg in _segment(ctx, kk, ss) if not which or sg[0] == which[0]]
                     done = False
                     for i, _ in segs:
-                        got, rec = _relay_segment(plan, ctx, placements, junc, kk, i, need, free, inner, align, 1)
+                        got, rec = _relay_segment(rr, kk, i, need, free, inner, align, 1)
                         tries += 1
                         if rec is not None and rec not in recs:
                             recs.append(rec)
@@ -439,7 +438,7 @@ def _greedy(plan, ctx: RunCtx, placements, junc, need: float, rep, score, failed
                         ok = False
                         break
             if ok and undo:
-                rep2, score2 = _measure(plan, ctx, placements, junc, need)
+                rep2, score2 = _measure(rr, need)
                 if _better(score2, score):
                     rep, score, kept = rep2, score2, True
                     relaid.update(kk for kk, _, _ in undo)
@@ -451,13 +450,14 @@ def _greedy(plan, ctx: RunCtx, placements, junc, need: float, rep, score, failed
     return rep, score
 
 
-def _fewer_cuts(plan, ctx: RunCtx, placements, junc, need: float, rep, score, orig: list, relaid: set):
+def _fewer_cuts(rr: RunRows, need: float, rep, score, orig: list, relaid: set):
     """After the search: fewer cut pieces where the laps allow (:func:`_no_worse`), in place.
     First each re-laid segment put back as the run was laid (``orig``: per course its
     segments), where its laps then hold; then each segment still holding cut pieces re-laid
     whole against the courses under and over it (:func:`_relay_segment`: the fewest cuts of
     the splits whose joints lap both by ``need``) and kept where that cuts fewer. Returns the
     run's (report, score)."""
+    ctx = rr.ctx
     tries = 0
     for _ in range(2):  # a segment put back may let another go back too
         changed = False
@@ -468,27 +468,26 @@ def _fewer_cuts(plan, ctx: RunCtx, placements, junc, need: float, rep, score, or
                     continue
                 ctx.pieces[k - 1][0][i] = old
                 tries += 1
-                rep2, score2 = _measure(plan, ctx, placements, junc, need)
+                rep2, score2 = _measure(rr, need)
                 if _no_worse(score2, score, need):
                     rep, score, changed = rep2, score2, True
                 else:
                     ctx.pieces[k - 1][0][i] = cur
         if not changed:
             break
-    kinds = _rows(plan, ctx, placements, junc)[0]
-    cut_courses = set(np.unique(kinds.course[~np.isin(kinds.kind, _WHOLE)]).astype(int).tolist())
+    cut_courses = rr.cut_courses()
     for k in sorted(cut_courses & relaid):
         for i in range(len(ctx.pieces[k - 1][0])):
             if tries >= MAX_TRIES:
                 break
             if not _seg_cuts(ctx, ctx.pieces[k - 1][0][i]):
                 continue
-            got, _ = _relay_segment(plan, ctx, placements, junc, k, i, need)
+            got, _ = _relay_segment(rr, k, i, need)
             tries += 1
             if got is None or _seg_cuts(ctx, got) > _seg_cuts(ctx, ctx.pieces[k - 1][0][i]):
                 continue
             old = _put(ctx, k, i, got)
-            rep2, score2 = _measure(plan, ctx, placements, junc, need)
+            rep2, score2 = _measure(rr, need)
             if _no_worse(score2, score, need):
                 rep, score = rep2, score2
             else:
@@ -503,13 +502,14 @@ def search_laps(plan, ctx: RunCtx, placements, junc) -> tuple[list[Tried], set[i
     if not ctx.pieces or not ctx.pattern(1).staggered:
         return [], set()
     need = ctx.lap_min if ctx.lap_min > 0 else max(0.4 * ctx.h, 0.040)
-    rep, score = _measure(plan, ctx, placements, junc, need)
+    rr = RunRows(plan, ctx, placements, junc)
+    rep, score = _measure(rr, need)
     if rep is None or score[0] == 0:
         return [], set()
     failed: dict[tuple, Tried] = {}
     relaid: set[int] = set()
     orig = [list(c[0]) for c in ctx.pieces]
-    rep, score = _greedy(plan, ctx, placements, junc, need, rep, score, failed, relaid)
+    rep, score = _greedy(rr, need, rep, score, failed, relaid)
     whole = False
     if score[0]:
         for down in (False, True):
@@ -518,12 +518,12 @@ def search_laps(plan, ctx: RunCtx, placements, junc) -> tuple[list[Tried], set[i
             # courses kept as laid where they lap the courses re-laid next to them, else (or
             # where that leaves laps short) every course re-laid: the better of the two
             start = [list(c[0]) for c in ctx.pieces]
-            got = _whole_run(plan, ctx, placements, junc, need, score, down, keep=True)
+            got = _whole_run(rr, need, score, down, keep=True)
             if got is None or got[1][0]:
                 kept = [list(c[0]) for c in ctx.pieces]
                 for k, segs in enumerate(start):
                     ctx.pieces[k][0][:] = segs
-                got2 = _whole_run(plan, ctx, placements, junc, need, score, down)
+                got2 = _whole_run(rr, need, score, down)
                 if got is not None and (got2 is None or not _better(got2[1], got[1])):
                     for k, segs in enumerate(kept):
                         ctx.pieces[k][0][:] = segs
@@ -535,9 +535,9 @@ def search_laps(plan, ctx: RunCtx, placements, junc) -> tuple[list[Tried], set[i
                 relaid.update(range(1, len(ctx.pieces) + 1))
         if relaid and score[0]:
             failed = {}
-            rep, score = _greedy(plan, ctx, placements, junc, need, rep, score, failed, relaid)
+            rep, score = _greedy(rr, need, rep, score, failed, relaid)
     if relaid:
-        rep, score = _fewer_cuts(plan, ctx, placements, junc, need, rep, score, orig, relaid)
+        rep, score = _fewer_cuts(rr, need, rep, score, orig, relaid)
         relaid = {k for k in relaid if not all(_same(c, o) for c, o in zip(ctx.pieces[k - 1][0], orig[k - 1]))}
     out = []
     for p in np.flatnonzero(rep.lap < need - TOL_LAP):
@@ -557,7 +557,7 @@ def stale_notes(plan, ctx: RunCtx, relaid: set[int], warns: list[str], junc, pla
     keys = tuple(f"wall {w!r} course {k}: " for w in walls for k in relaid)
     out = [m for m in warns if not (m.startswith(keys) and ("perpends less than a quarter brick apart" in m
                                                              or "bond rule not met" in m))]
-    rep, _ = _measure(plan, ctx, placements, junc, quarter)
+    rep, _ = _measure(RunRows(plan, ctx, placements, junc), quarter)
     if rep is None:
         return out
     short: dict[str, int] = {}

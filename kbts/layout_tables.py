@@ -27,51 +27,14 @@ def bricks_table(plan, ctxs: list[RunCtx], junc: Junctions) -> dict:
     skew_dropped = [0, 0.0]
     for ctx in ctxs:
         run = ctx.run
-        leaf_o, _ = bondmod.leaves(ctx.thickness, ctx.w, ctx.j_nominal)
-        nl = len(leaf_o)
         parts = [(k, c, pat) for k, (course_pieces, pat) in enumerate(ctx.pieces, start=1) for c in course_pieces]
         if not parts:
             continue
-        st = np.concatenate([c[0] for _, c, _ in parts])
-        en = np.concatenate([c[1] for _, c, _ in parts])
-        kk = np.concatenate([np.full(len(c[0]), k) for k, c, _ in parts])
-        lf = np.concatenate([np.full(len(c[0]), -1 if c[3] is None else c[3]) for _, c, _ in parts])
-        if ctx.bands:  # a wall one and a half bricks thick: each band has its own pattern
-            parts = [(k, c, ctx.pattern(k, c[3])) for k, c, _ in parts]
-        is_h = np.concatenate([np.asarray(pat.elements, dtype=object)[c[2]] == "H" for _, c, pat in parts])
-        if not ctx.bands and nl > 1:
-            # a header-course piece longer than a header: a pair of bats side by side, one brick
-            # per leaf (a header-bond stop end, kbts.stop_ends.bat_ends)
-            is_h &= (en - st) <= ctx.w + 1e-6
-        # stretchers: one brick per leaf (or on their own leaf); headers: one brick through the wall
-        s_idx = np.flatnonzero(~is_h & (lf < 0))
-        l_idx = np.flatnonzero(~is_h & (lf >= 0))
-        h_idx = np.flatnonzero(is_h)
-        s0 = np.concatenate((np.repeat(st[s_idx], nl), st[l_idx], st[h_idx]))
-        s1 = np.concatenate((np.repeat(en[s_idx], nl), en[l_idx], en[h_idx]))
-        course = np.concatenate((np.repeat(kk[s_idx], nl), kk[l_idx], kk[h_idx]))
-        hdr = np.concatenate((np.zeros(len(s_idx) * nl + len(l_idx), bool), np.ones(len(h_idx), bool)))
-        oc = np.concatenate((np.tile(leaf_o, len(s_idx)), leaf_o[np.minimum(lf[l_idx], nl - 1)],
-                             np.zeros(len(h_idx))))
-        half_across = np.where(hdr, min(ctx.l, ctx.thickness) / 2, ctx.w / 2)
-        if ctx.bands:
-            # bands: stretchers and headers each on their band's centre (kbts.bond_bands)
-            band_o = np.array([[ctx.band(k, 0).offset, ctx.band(k, 1).offset] for k in range(1, ctx.n_courses + 1)])
-            if len(s_idx):
-                raise ValueError(f"run {ctx.index}: a stretcher piece of a two-band course has no band")
-            idx = np.concatenate((l_idx, h_idx))
-            oc = band_o[kk[idx] - 1, lf[idx]]
-        # oblique junctions: the end units cut on the skew (kbts.skew)
-        skews = [e.skew for e in run.ends if e.skew is not None]
-        keep, s0, s1, o0, o1, cut, nd, lost = clip_pieces(
-            skews, s0, s1, oc - half_across, oc + half_across, hdr, course, np.where(hdr, ctx.w, ctx.l),
-            max(ctx.min_cut * ctx.l, ctx.min_cut_length))
+        s0, s1, o0, o1, hdr, course, cut, nd, lost = piece_geometry(ctx, parts)
         skew_dropped[0] += nd
         skew_dropped[1] += lost
-        s0, s1, o0, o1, cut, hdr, course = s0[keep], s1[keep], o0[keep], o1[keep], cut[keep], hdr[keep], course[keep]
         oc = (o0 + o1) / 2
         half_across = (o1 - o0) / 2
-        skewed = np.any(cut[:, :, :2] != 0, axis=(1, 2))
         n = len(s0)
         sc = (s0 + s1) / 2
         along = s1 - s0
@@ -96,7 +59,7 @@ def bricks_table(plan, ctxs: list[RunCtx], junc: Junctions) -> dict:
         cols["length"].append(np.where(hdr, 2 * half_across, along))
         cols["along"].append(along)
         cols["across"].append(2 * half_across)
-        cols["kind"].append(np.where(skewed, bondmod.KIND_CODE["cut"], bondmod.classify(along, hdr, ctx.l, ctx.w, ctx.j_nominal)))
+        cols["kind"].append(piece_kinds(ctx, s0, s1, hdr, cut))
         cols["cut"].append(cut)
         cols["height"].append(np.full(n, ctx.h))
         cols["bed"].append(ctx.levels.bed_under(course))
@@ -132,6 +95,65 @@ def bricks_table(plan, ctxs: list[RunCtx], junc: Junctions) -> dict:
     else:
         out["id"] = np.empty(0, dtype=object)
     return out
+
+
+def piece_geometry(ctx: RunCtx, parts: list) -> tuple:
+    """The bricks of course pieces ``parts`` [(course, (starts, ends, elements, leaf), pattern)]
+    of run ``ctx``, in its frame: (s0, s1 along the run, o0, o1 across it [m], header [bool],
+    course, skew cuts (n, 2, 3) (:func:`kbts.skew.clip_pieces`), pieces dropped at skew ends,
+    their area [m^2]). Brick by brick (a skew end's small pieces merge only within their course),
+    so the pieces of one course give that course's bricks as the whole run does."""
+    run = ctx.run
+    leaf_o, _ = bondmod.leaves(ctx.thickness, ctx.w, ctx.j_nominal)
+    nl = len(leaf_o)
+    st = np.concatenate([c[0] for _, c, _ in parts])
+    en = np.concatenate([c[1] for _, c, _ in parts])
+    kk = np.concatenate([np.full(len(c[0]), k) for k, c, _ in parts])
+    lf = np.concatenate([np.full(len(c[0]), -1 if c[3] is None else c[3]) for _, c, _ in parts])
+    if ctx.bands:  # a wall one and a half bricks thick: each band has its own pattern
+        pats: dict = {}
+        for k, c, _ in parts:
+            if (k, c[3]) not in pats:
+                pats[(k, c[3])] = ctx.pattern(k, c[3])
+        parts = [(k, c, pats[(k, c[3])]) for k, c, _ in parts]
+    is_h = np.concatenate([np.asarray(pat.elements, dtype=object)[c[2]] == "H" for _, c, pat in parts])
+    if not ctx.bands and nl > 1:
+        # a header-course piece longer than a header: a pair of bats side by side, one brick
+        # per leaf (a header-bond stop end, kbts.stop_ends.bat_ends)
+        is_h &= (en - st) <= ctx.w + 1e-6
+    # stretchers: one brick per leaf (or on their own leaf); headers: one brick through the wall
+    s_idx = np.flatnonzero(~is_h & (lf < 0))
+    l_idx = np.flatnonzero(~is_h & (lf >= 0))
+    h_idx = np.flatnonzero(is_h)
+    s0 = np.concatenate((np.repeat(st[s_idx], nl), st[l_idx], st[h_idx]))
+    s1 = np.concatenate((np.repeat(en[s_idx], nl), en[l_idx], en[h_idx]))
+    course = np.concatenate((np.repeat(kk[s_idx], nl), kk[l_idx], kk[h_idx]))
+    hdr = np.concatenate((np.zeros(len(s_idx) * nl + len(l_idx), bool), np.ones(len(h_idx), bool)))
+    oc = np.concatenate((np.tile(leaf_o, len(s_idx)), leaf_o[np.minimum(lf[l_idx], nl - 1)],
+                         np.zeros(len(h_idx))))
+    half_across = np.where(hdr, min(ctx.l, ctx.thickness) / 2, ctx.w / 2)
+    if ctx.bands:
+        # bands: stretchers and headers each on their band's centre (kbts.bond_bands)
+        if len(s_idx):
+            raise ValueError(f"run {ctx.index}: a stretcher piece of a two-band course has no band")
+        idx = np.concatenate((l_idx, h_idx))
+        band_o = np.zeros((ctx.n_courses, 2))
+        for k in np.unique(kk[idx]).tolist():
+            band_o[k - 1] = ctx.band(k, 0).offset, ctx.band(k, 1).offset
+        oc = band_o[kk[idx] - 1, lf[idx]]
+    # oblique junctions: the end units cut on the skew (kbts.skew)
+    skews = [e.skew for e in run.ends if e.skew is not None]
+    keep, s0, s1, o0, o1, cut, nd, lost = clip_pieces(
+        skews, s0, s1, oc - half_across, oc + half_across, hdr, course, np.where(hdr, ctx.w, ctx.l),
+        max(ctx.min_cut * ctx.l, ctx.min_cut_length))
+    return s0[keep], s1[keep], o0[keep], o1[keep], hdr[keep], course[keep], cut[keep], nd, lost
+
+
+def piece_kinds(ctx: RunCtx, s0: np.ndarray, s1: np.ndarray, hdr: np.ndarray, cut: np.ndarray) -> np.ndarray:
+    """Kind codes (:data:`kbts.bond.KINDS`) of bricks [s0, s1] of run ``ctx``: a piece cut on the
+    skew is a cut piece."""
+    skewed = np.any(cut[:, :, :2] != 0, axis=(1, 2))
+    return np.where(skewed, bondmod.KIND_CODE["cut"], bondmod.classify(s1 - s0, hdr, ctx.l, ctx.w, ctx.j_nominal))
 
 
 def placed_lintels(plan, ctxs: list[RunCtx], placements: list[LintelPlacement]) -> list[Lintel]:
