@@ -37,7 +37,8 @@ one and a half bricks thick each band's segment is tried on its own too. Perpend
 search and names it (within it, not a proof over every arrangement of the run: for a pier the
 search is every arrangement of its courses between the courses under and over it). Courses of
 two elements (Flemish bond) are not re-laid (a split by length alone would break the bond's
-alternation); a course of two bands (one and a half bricks thick) is re-laid band by band. Positions along the run [m]
+alternation); a course of two bands (one and a half bricks thick) is re-laid band by band, and a
+pier of such courses with both bands of both course types at once (:mod:`kbts.layout_band_pier`). Positions along the run [m]
 (:mod:`kbts.run_context`).
 """
 from __future__ import annotations
@@ -49,6 +50,7 @@ import numpy as np
 from kbts import bond as bondmod
 from kbts import stop_ends
 from kbts.courses import stop_end_flags, wall_at
+from kbts import layout_band_pier as band_pier
 from kbts import layout_pier_search as pier_search
 from kbts.fill import RELAY_SPARE, relay
 from kbts.layout_lintel_ends import course_rules
@@ -79,7 +81,11 @@ class Tried:
         """The arrangements searched, for the layout's lap warning."""
         parts = []
         for r in self.tried:
-            if r[0] == "pier":
+            if r[0] == "bandpier":
+                _, k0, k1, a, b = r
+                parts.append(f"the pier from {a:.3f} to {b:.3f} m, courses {k0} to {k1}, laid in both bands of both "
+                             f"course types at once (kbts.layout_band_pier, joints on a {band_pier.RES * 1e3:.0f} mm lattice)")
+            elif r[0] == "pier":
                 _, k0, k1, a, b, n, pmin, pmax = r
                 parts.append(f"every one of the {n} arrangements per course (pieces of {pmin * 1e3:.0f} to "
                              f"{pmax * 1e3:.0f} mm, joints on a {pier_search.RES * 1e3:.0f} mm lattice) of the pier "
@@ -295,6 +301,97 @@ def _pier(rr: RunRows, k: int, i: int, lap: float, free: tuple = (None, None)):
     return steps, rec
 
 
+def _band_stack(ctx: RunCtx, k: int, a: float, b: float) -> list[tuple[int, dict]]:
+    """(course, {band: segment index}) of the pier of a wall one and a half bricks thick holding
+    course k's [a, b]: the courses down and up from k with a segment [a, b] in both bands, bottom up."""
+    def both(kk):
+        if not 1 <= kk <= len(ctx.pieces):
+            return None
+        got = {c[3]: n for n, c in enumerate(ctx.pieces[kk - 1][0])
+               if abs(c[0][0] - a) < NEAR and abs(c[1][-1] - b) < NEAR}
+        return got if set(got) == {0, 1} else None
+    if both(k) is None:
+        return []
+    lo, hi = k, k
+    while both(lo - 1) is not None:
+        lo -= 1
+    while both(hi + 1) is not None:
+        hi += 1
+    return [(kk, both(kk)) for kk in range(lo, hi + 1)]
+
+
+def _band_pier(rr: RunRows, k: int, s: float, lap: float):
+    """The pier of a wall one and a half bricks thick holding course k at s laid in both bands
+    of both course types at once (:func:`kbts.layout_band_pier.solve`), against the perpends of
+    the courses under and over it as laid. Returns (steps [(course, segment index, pieces)] or
+    None, the tried record) or (None, None) where there is no such pier."""
+    ctx = rr.ctx
+    segs = _segment(ctx, k, s)
+    if not ctx.bands or not segs:
+        return None, None
+    seg = segs[0][1]
+    a, b = float(seg[0][0]), float(seg[1][-1])
+    stack = _band_stack(ctx, k, a, b)
+    if len(stack) < 2:
+        return None, None
+    k0, k1 = stack[0][0], stack[-1][0]
+    rows = {}
+    for t in (0, 1):
+        kk = k0 + t
+        for leaf in (0, 1):
+            pat, j, bounds, _, std = course_rules(ctx, kk, leaf)
+            if not pat.single:
+                return None, None
+            e = pat.elements[0]
+            r = band_pier.Rows(bounds[0][0], bounds[0][1], j, tuple(float(x) for x in std))
+            if rows.setdefault(e, r) != r:
+                return None, None  # (the two types' bands differ: not one pier of two types)
+        if set(rows) != {"H", "S"}:
+            return None, None
+    jg = 3 * ctx.j
+    # the perpends of the courses under and over the pier (every course of a type is laid alike:
+    # where no arrangement keeps clear of both, of the one under it, of the one over it, then of
+    # neither; the pier's end course next to one left out re-laid between the two)
+    side = []
+    for kk in (k0 - 1, k1 + 1):
+        p = _course_perpends(rr.rows(kk), kk, -np.inf, np.inf, jg)
+        side.append([float(x) for x in p if a + NEAR < x < b - NEAR])
+    rec = ("bandpier", k0, k1, a, b)
+    got = None
+    for use in ((True, True), (True, False), (False, True), (False, False)):
+        forb: list[list[float]] = [[], []]
+        for (t, ps), on in zip(((0, side[0]), ((k1 - k0) % 2, side[1])), use):
+            if on:
+                forb[t] += ps
+        got = band_pier.solve(a, b, rows["H"], rows["S"], lap, (np.asarray(forb[0]), np.asarray(forb[1])))
+        if got is not None:
+            break
+    if got is None:
+        return None, rec
+    steps = []
+    for kk, idx in stack:
+        t = (kk - k0) % 2
+        for leaf, i in idx.items():
+            e = ctx.pattern(kk, leaf).elements[0]
+            st, en = got.pieces(t, e, rows["H"].j, rows["S"].j)
+            steps.append((kk, i, (st, en, np.zeros(len(st), dtype=np.int64))))
+    ends = [(e, kk) for e, kk in ((0, k0), (1, k1)) if not use[e] and side[e]]
+    if ends:
+        # laid without regard to the course under (over) it: the pier's bottom (top) course
+        # re-laid band by band between the pier and that course (where a band can: else as
+        # the pier lays it)
+        undo = [(kk, i, _put(ctx, kk, i, pieces)) for kk, i, pieces in steps]
+        for e, kk in ends:
+            for i in stack[-1 if e else 0][1].values():
+                end, _ = _relay_segment(rr, kk, i, lap)
+                if end is not None:
+                    undo.append((kk, i, _put(ctx, kk, i, end)))
+        steps = [(kk, i, ctx.pieces[kk - 1][0][i][:3]) for kk, i, _ in steps]
+        for kk, i, old in reversed(undo):
+            ctx.pieces[kk - 1][0][i] = old
+    return steps, rec
+
+
 def _fits(rr: RunRows, k: int, i: int, lap: float, free: tuple) -> bool:
     """Whether course k's segment i as laid laps the courses next to it (``free`` as in
     :func:`_relay_segment`: :data:`FACES` for a course re-laid after it) by ``lap``."""
@@ -407,14 +504,18 @@ def _greedy(rr: RunRows, need: float, rep, score, failed: dict, relaid: set):
         if ctx.bands:  # two bands: each band's segment on its own too (the short lap may be in either)
             plans[2:2] = [[(kk, ss, (None, None), False, None, i)] for kk, ss in ((k, s), (k - 1, s_b))
                           for i, _ in _segment(ctx, kk, ss)[1:]]
+            plans += [("bandpier", k, s), ("bandpier", k - 1, s_b)]  # a pier: both bands of every course at once
         for steps in plans:
             if tries >= MAX_TRIES:
                 break
             undo = []
             ok = True
-            if steps[0] == "pier":
+            if steps[0] in ("pier", "bandpier"):
                 segs = _segment(ctx, steps[1], steps[2])
-                got, rec = _pier(rr, steps[1], segs[0][0], need) if segs else (None, None)
+                if steps[0] == "bandpier":
+                    got, rec = _band_pier(rr, steps[1], steps[2], need)
+                else:
+                    got, rec = _pier(rr, steps[1], segs[0][0], need) if segs else (None, None)
                 tries += 1
                 if rec is not None and rec not in recs:
                     recs.append(rec)

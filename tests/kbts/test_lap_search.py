@@ -144,3 +144,46 @@ def test_one_and_a_half_brick_bands_are_re_laid_on_their_own():
     n, _ = _under(layout)
     assert n <= 3
     check_trade(plan, layout)
+
+
+BRICK_15_PIER = _doc([{"id": "W", "start": [0, 0], "end": [2600, 0], "height": 1500,
+                       "openings": [{"id": "D", "kind": "door", "offset": 800, "width": 900, "sill": 0, "head": 1400}]}],
+                     bond="english", thickness=327.5)
+
+
+def test_one_and_a_half_brick_pier_laps_over_both_bands(monkeypatch):
+    """An 800 mm pier of a one-and-a-half-brick English wall (a stop end and the door's reveal,
+    3.56 quarter modules apart): the bands re-laid one at a time left its perpends 22 mm from
+    those of the course below (18 in the pier, 36 in the wall, least 10 mm). Both bands of both
+    course types laid at once (kbts.layout_band_pier), every perpend laps every band below by
+    40 mm, no piece under the minimum cut."""
+    plan, layout = lay(BRICK_15_PIER)
+    n, least = _under(layout)
+    assert n == 0 and least >= EN_LAP - 1e-6
+    check_trade(plan, layout)
+
+
+def test_band_pier_by_hand():
+    """The 800 mm pier (UK bricks, headers 46.25-102.5 mm with 10 mm joints, stretchers
+    53.75-215 mm): one header band's joints alternate with the other type's, every pair at least
+    40 mm apart (the grid from each end alone leaves 17 mm where the two meet), each band's pieces
+    within bounds and its stretcher band's joints on its own header joints. Kept clear of joints
+    of the course under it; none where two of those stand 44 mm apart mid-pier (the type's own
+    joints, at most a header and a joint, 112.5 mm, apart, cannot keep 40 mm from both)."""
+    from kbts import layout_band_pier as bp
+
+    h = bp.Rows(0.04625, 0.1025, 0.010, (0.1025, 0.04625))
+    s = bp.Rows(0.05375, 0.215, 0.010, (0.215, 0.1025, 0.15875))
+    below = np.array([0.1075, 0.2200, 0.3325])
+    got = bp.solve(0.0, 0.8, h, s, 0.040, (below, np.empty(0)))
+    assert got is not None
+    hj = [np.asarray(x) for x in got.header]
+    assert np.min(np.abs(hj[0][:, None] - hj[1][None, :])) >= 0.040 - 1e-9
+    assert np.min(np.abs(hj[0][:, None] - below[None, :])) >= 0.040 - 1e-9
+    for t in (0, 1):
+        assert set(np.round(got.stretcher[t], 9)) <= set(np.round(hj[t], 9))
+        for band, r in (("H", h), ("S", s)):
+            st, en = got.pieces(t, band, h.j, s.j)
+            assert abs(st[0]) < 1e-9 and abs(en[-1] - 0.8) < 1e-9
+            assert np.all(en - st >= r.pmin - 1e-9) and np.all(en - st <= r.pmax + 1e-9)
+    assert bp.solve(0.0, 0.8, h, s, 0.040, (np.array([0.378, 0.422]), np.empty(0))) is None
