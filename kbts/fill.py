@@ -458,3 +458,75 @@ def relay(a: float, b: float, pmin: float, ends: tuple[float, float], pmax: floa
         if best is None or cuts < best[0]:
             best = (cuts, st, en)
     return None if best is None else (best[1], best[2])
+
+
+W_MOVE = 1e-2  # a joint's cost per metre it moves from where it was laid, beside a cut's 1 [1/m]
+RES_SEQ = 5e-4  # the lattice of relay_sequence, from the segment's start: whole headers (w + j) and stretchers on it [m]
+MAX_SHIFT = 0.12  # the farthest relay_sequence moves a joint from where it was laid [m]
+
+
+def relay_sequence(a: float, b: float, lo: np.ndarray, hi: np.ndarray, stds: list, j: float,
+                   forb: np.ndarray, q: float, laid: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+    """The segment ``[a, b]`` re-laid as a fixed sequence of pieces (a course of two elements,
+    Flemish bond: its headers and stretchers in the order laid, so the bond's alternation
+    holds): piece i in ``[lo[i], hi[i]]`` [m], every joint ``j`` wide at least ``q`` from each
+    ``forb`` position and at most :data:`MAX_SHIFT` from where it was laid (``laid``: the joint
+    centres as laid, (n - 1,)) [m], on a :data:`RES_SEQ` lattice from ``a``; the fewest pieces not
+    within TOL_STANDARD of their own standard lengths ``stds[i]`` [m], then the joints nearest
+    where they were laid. (starts, ends) or None where no split keeps the bounds."""
+    n = len(lo)
+    lo, hi = np.asarray(lo, float), np.asarray(hi, float)
+    laid = np.asarray(laid, float)
+    if n < 2 or len(laid) != n - 1:
+        return None
+    if b - a < lo.sum() + (n - 1) * j - EPS or b - a > hi.sum() + (n - 1) * j + EPS:
+        return None
+    m = int(np.floor((b - a) / RES_SEQ + 1e-6)) + 1
+    X = a + RES_SEQ * np.arange(m)
+    forb = np.sort(np.asarray(forb, float))
+    free = _clear(X, forb, _reach(forb, q, None)) >= -EPS
+
+    def cost(length, i):
+        return 1.0 - _standard(length, np.asarray(stds[i], float))
+
+    def rows(i):
+        return np.flatnonzero(free & (np.abs(X - laid[i]) <= MAX_SHIFT + EPS))
+
+    first = X - j / 2 - a
+    V = np.full(m, np.inf)
+    r = rows(0)
+    ok = (first[r] >= lo[0] - EPS) & (first[r] <= hi[0] + EPS)
+    V[r[ok]] = cost(first[r[ok]], 0) + W_MOVE * np.abs(X[r[ok]] - laid[0])
+    back = []
+    for i in range(1, n - 1):
+        lo_k = int(np.ceil((lo[i] + j) / RES_SEQ - 1e-6))
+        hi_k = int(np.floor((hi[i] + j) / RES_SEQ + 1e-6))
+        if hi_k < lo_k:
+            return None
+        offs = np.arange(lo_k, hi_k + 1)
+        c = cost(offs * RES_SEQ - j, i)
+        r = rows(i)
+        padded = np.concatenate((np.full(hi_k, np.inf), V))
+        stride = padded.strides[0]
+        win = as_strided(padded, shape=(m, hi_k - lo_k + 1), strides=(stride, stride), writeable=False)
+        # win[x, t] = padded[x + t] = V[x + t - hi_k]: the joint before at x - off, off = hi_k - t
+        cand = win[r, ::-1] + c[None, :]  # column u <-> off = lo_k + u
+        best = np.argmin(cand, axis=1)
+        bk = np.zeros(m, dtype=np.int64)
+        bk[r] = r - offs[best]
+        back.append(bk)
+        V = np.full(m, np.inf)
+        V[r] = cand[np.arange(len(r)), best] + W_MOVE * np.abs(X[r] - laid[i])
+        if not np.isfinite(V).any():
+            return None
+    last = b - X - j / 2
+    final = np.where((last >= lo[-1] - EPS) & (last <= hi[-1] + EPS), V + cost(last, n - 1), np.inf)
+    x = int(np.argmin(final))
+    if not np.isfinite(final[x]):
+        return None
+    out = [x]
+    for bk in reversed(back):
+        x = int(bk[x])
+        out.append(x)
+    y = X[np.array(out[::-1])]
+    return np.concatenate(([a], y + j / 2)), np.concatenate((y - j / 2, [b]))

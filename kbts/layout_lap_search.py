@@ -36,8 +36,9 @@ one and a half bricks thick each band's segment is tried on its own too. Perpend
 (:class:`Tried`): the layout's lap warning says the geometry allows no better within this
 search and names it (within it, not a proof over every arrangement of the run: for a pier the
 search is every arrangement of its courses between the courses under and over it). Courses of
-two elements (Flemish bond) are not re-laid (a split by length alone would break the bond's
-alternation); a course of two bands (one and a half bricks thick) is re-laid band by band, and a
+two elements (Flemish bond) are re-laid keeping their headers and stretchers in the order laid,
+each joint moved at most :data:`kbts.fill.MAX_SHIFT` (:func:`kbts.fill.relay_sequence`: a split by
+length alone would break the bond's alternation); a course of two bands (one and a half bricks thick) is re-laid band by band, and a
 pier of such courses with both bands of both course types at once (:mod:`kbts.layout_band_pier`). Positions along the run [m]
 (:mod:`kbts.run_context`).
 """
@@ -52,7 +53,7 @@ from kbts import stop_ends
 from kbts.courses import stop_end_flags, wall_at
 from kbts import layout_band_pier as band_pier
 from kbts import layout_pier_search as pier_search
-from kbts.fill import RELAY_SPARE, relay
+from kbts.fill import RELAY_SPARE, relay, relay_sequence
 from kbts.layout_lintel_ends import course_rules
 from kbts.layout_lap_score import (NEAR, TOL_LAP, _WHOLE, _better, _course_perpends, _fixed_perpends,  # noqa: F401
                                    RunRows, _measure, _no_worse, _same, _seg_cuts, _segment)
@@ -98,7 +99,7 @@ class Tried:
             parts.append("the whole run re-laid course by course from the bottom up and from the top down, "
                          "set out to its reveals and lintel ends")
         if not parts:
-            return "no course next to it can be re-laid (a lintel, or a course of two elements or two bands)"
+            return "no course next to it can be re-laid (a lintel, or a course of two bands)"
         return "; ".join(parts) + ": none laps the courses next to it by the minimum"
 
 
@@ -113,11 +114,15 @@ def _relay_segment(rr: RunRows, k: int, i: int, lap: float,
     of (an odd number); ``inner_lappable``: inner pieces long enough for the next course to lap
     both their joints (2 x lap - j and a slack, :func:`kbts.layout_header._piece_mins`).
     Returns ((st, en, el), the tried record) or (None, the record); the record None where the
-    segment cannot be re-laid (two elements in the course, nothing to line up with)."""
+    segment cannot be re-laid (two elements other than Flemish headers and stretchers, or lined up
+    with other courses; nothing to line up with)."""
     ctx = rr.ctx
     st, en, el, leaf = ctx.pieces[k - 1][0][i]
     pat, j, bounds, _, std = course_rules(ctx, k, leaf)
-    if not pat.single or len(st) < 1 or not pat.staggered:
+    # a course of two elements (Flemish bond: headers and stretchers alternating) is re-laid
+    # keeping its pieces' order (kbts.fill.relay_sequence), not split afresh by length
+    two = not pat.single and set(pat.elements) == {"H", "S"} and len(st) >= 2 and align is None
+    if (not pat.single and not two) or len(st) < 1 or not pat.staggered:
         return None, None
     a, b = float(st[0]), float(en[-1])
     pend, pmax = bounds[0]
@@ -139,6 +144,14 @@ def _relay_segment(rr: RunRows, k: int, i: int, lap: float,
         near.append(p)
     f = np.concatenate(near)
     f = np.unique(np.round(f[(f > a + NEAR) & (f < b - NEAR)], 9))
+    if two:
+        el = np.asarray(el)
+        lo = np.array([bounds[int(e)][0] for e in el])
+        hi = np.array([bounds[int(e)][1] for e in el])
+        stds = [_element_std(ctx, pat.elements[int(e)], j) for e in el]
+        rec = (k, a, b, len(st), len(st), float(lo.min()), float(hi.max()))
+        got = relay_sequence(a, b, lo, hi, stds, j, f, lap, (np.asarray(en[:-1]) + np.asarray(st[1:])) / 2)
+        return (None, rec) if got is None else ((got[0], got[1], el.copy()), rec)
     n0 = max(1, int(np.ceil((b - a + j) / (pmax + j) - 1e-9)))
     rec = (k, a, b, n0, n0 + RELAY_SPARE, pin, pmax)
     force = []
@@ -177,6 +190,14 @@ def _relay_segment(rr: RunRows, k: int, i: int, lap: float,
     if got is None:
         return None, rec
     return (got[0], got[1], np.zeros(len(got[0]), dtype=np.int64)), rec
+
+
+def _element_std(ctx: RunCtx, e: str, j: float) -> np.ndarray:
+    """The standard lengths of element ``e``'s pieces [m]: a stretcher's whole, half and
+    three-quarter bats; a header's whole and queen closer (as :func:`kbts.layout_lintel_ends.course_rules`)."""
+    if e == "S":
+        return np.array([ctx.l, bondmod.fraction_length(0.5, ctx.l, ctx.j), bondmod.fraction_length(0.75, ctx.l, ctx.j)])
+    return np.array([ctx.w, (ctx.w - j) / 2])
 
 
 def _bat_options(ctx: RunCtx, k: int, i: int, pat, a: float, b: float, j: float, forb: np.ndarray, lap: float):

@@ -187,3 +187,32 @@ def test_band_pier_by_hand():
             assert abs(st[0]) < 1e-9 and abs(en[-1] - 0.8) < 1e-9
             assert np.all(en - st >= r.pmin - 1e-9) and np.all(en - st <= r.pmax + 1e-9)
     assert bp.solve(0.0, 0.8, h, s, 0.040, (np.array([0.378, 0.422]), np.empty(0))) is None
+
+
+FLEMISH_3470 = _doc([{"id": "W", "start": [0, 0], "end": [3470, 0], "height": 1500,
+                      "openings": [{"id": "D1", "kind": "door", "offset": 600, "width": 900, "head": 1050},
+                                   {"id": "N1", "offset": 2100, "width": 900, "sill": 450, "head": 1050}]}],
+                    bond="flemish", thickness=215)
+
+
+def test_flemish_courses_are_re_laid_in_their_order_of_headers_and_stretchers(monkeypatch):
+    """A 3470 mm Flemish wall with a door and a window: a perpend of the course over the window's
+    lintel stood 37.2 mm from the course below, and the search left courses of two elements as
+    laid. Re-laid keeping their headers and stretchers in order (kbts.fill.relay_sequence), every
+    perpend laps by 40 mm, and every course has its headers and stretchers in the order laid."""
+    _, old = _without_search(FLEMISH_3470, monkeypatch)
+    assert _under(old)[0] == 1
+    plan, layout = lay(FLEMISH_3470)
+    n, least = _under(layout)
+    assert n == 0 and least >= EN_LAP - 1e-6
+    check_trade(plan, layout)
+
+    def order(t, k):  # the front leaf's elements along course k (headers run through it)
+        sel = (t.course == k) & (t.header | (t.o0 < 0))
+        return t.header[sel][np.argsort(t.s0[sel])].tolist()
+    moved = 0
+    for k in np.unique(layout.bricks.course):
+        assert order(layout.bricks, k) == order(old.bricks, k)
+        moved += not np.allclose(np.sort(layout.bricks.s0[layout.bricks.course == k]),
+                                 np.sort(old.bricks.s0[old.bricks.course == k]))
+    assert moved >= 1
