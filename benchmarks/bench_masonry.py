@@ -76,6 +76,12 @@ OFF_BOND = {
     "1.5brick-7013": _one(7013, 2600, "english", 327.5, DOOR_WINDOW),
     "1.5brick-nf-3740": _one(3740, 1500, "english", 365, [{"id": "F1", "offset": 1245, "width": 1010, "sill": 415,
                                                             "head": 1162}], brick=NF, bed=12),
+    # an 800 mm pier between a stop end and a door's reveal (kbts.layout_band_pier)
+    "1.5brick-pier-2600": _one(2600, 1500, "english", 327.5, [{"id": "D", "kind": "door", "offset": 800, "width": 900,
+                                                                "sill": 0, "head": 1400}]),
+    # Flemish courses re-laid in their order of headers and stretchers (kbts.fill.relay_sequence)
+    "flemish-3470": _one(3470, 1500, "flemish", 215, [{"id": "D1", "kind": "door", "offset": 600, "width": 900, "head": 1050},
+                                                      {"id": "N1", "offset": 2100, "width": 900, "sill": 450, "head": 1050}]),
 }
 
 
