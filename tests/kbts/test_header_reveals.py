@@ -21,6 +21,7 @@ from test_layout_invariants import (EN_LAP, check_cuts, check_en_laps_warned, ch
                                     check_trade, lay)
 
 from kbts.laps import measure_laps  # noqa: E402
+from tests.slow_properties import examples  # noqa: E402
 
 
 def _plan(length, door, window, height=1500.0, brick="uk-215x102.5x65", thickness=215):
@@ -109,7 +110,8 @@ def header_walls(draw):
             "walls": [{"id": "W", "start": [0, 0], "end": [length, 0], "height": height, "openings": ops}]}
 
 
-@settings(max_examples=20, deadline=None, derandomize=True,
+# ~5 s an example on the CI machine: 4 in the suite, the 20 in benchmarks/bench_properties.py
+@settings(max_examples=examples(suite=4, full=20), deadline=None, derandomize=True,
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 @given(header_walls())
 def test_header_bond_walls_with_openings_obey_the_rules(doc):

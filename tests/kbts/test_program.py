@@ -17,6 +17,7 @@ from motion.pickplace import CycleParams
 from motion.robot import load_robot
 from tests.kbts.support_order import support_violations
 from tests.kbts.test_layout_props import straight_walls
+from tests.slow_properties import examples
 
 CAT = Catalog.from_seed()
 ROBOT = load_robot()
@@ -138,31 +139,14 @@ def test_cli_plan_site_and_plot(tmp_path, data_dir):
     assert png.stat().st_size > 10_000 and png.read_bytes()[:4] == b"\x89PNG"
 
 
-def _example(data_dir, name, site_options=None):
-    plan = parse_plan(json.loads((data_dir / "walls" / f"{name}.json").read_text()))
-    check_plan(plan, CAT)
-    return run_plan(plan, CAT, robot=ROBOT, site_options=site_options)
-
-
 def test_every_task_comes_after_its_supports_room(room_for_robot):
-    """Issue 15 defect 1: the room's 21 bricks laid on a lintel before it was set."""
+    """Issue 15 defect 1: the room's 21 bricks laid on a lintel before it was set (and 108 of the
+    house's: the house's plans, from the greedy's stops and searched, ~95 s of the suite's wall
+    time until session 14, are checked by benchmarks/bench_program_supports.py)."""
     o = room_for_robot
     assert o.layout.lintels  # the example has lintels to check
     assert support_violations(o.layout, o.program) == []
     assert len(o.document["program"]) == len(o.program.tasks)
-
-
-@pytest.mark.slow
-@pytest.mark.timeout(1200)  # the house's whole site plan: a few minutes on a loaded machine
-def test_every_task_comes_after_its_supports_house(data_dir):
-    """Issue 15 defect 1: 108 bricks of the house laid on lintels before they were set. The
-    house's layout, lifts, stop orders (contacts, cones) and program as planned, from the
-    greedy's stops (no stop search: optimise_seconds 0, ~70 % of the default plan's CPU); the
-    searched plan of every example is checked by benchmarks/bench_program_supports.py."""
-    o = _example(data_dir, "house", site_options={"optimise_seconds": 0})
-    assert o.site.collision_checks > 0 and o.layout.lintels  # the contact-aware orders, lintels to set
-    assert len(o.site.stations) >= 20  # rooms entered through low walls, laid in passes
-    assert support_violations(o.layout, o.program) == []
 
 
 class _Lintel:
@@ -190,7 +174,10 @@ def test_lintel_positions_follow_their_last_support(data):
             assert p == max(mine, default=0)
 
 
-@settings(max_examples=6, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
+# each example planned for the robot (~3-5 s on the CI machine): 3 in the suite, the 6 in
+# benchmarks/bench_properties.py
+@settings(max_examples=examples(suite=3, full=6), deadline=None, derandomize=True,
+          suppress_health_check=[HealthCheck.too_slow])
 @given(straight_walls().filter(lambda d: d["walls"][0]["openings"]))
 def test_every_task_comes_after_its_supports_on_random_walls(doc):
     """Random straight walls with openings (their lintels), planned for the robot."""

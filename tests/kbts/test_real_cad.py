@@ -26,6 +26,39 @@ def catalog() -> Catalog:
     return Catalog.from_seed()
 
 
+@pytest.fixture(scope="module")
+def imported(catalog):
+    """``imported(name)``: the file's :func:`read_plan_file` result, read once per module for the
+    tests that read the same model. Read it, do not change it."""
+    done: dict = {}
+
+    def get(name: str):
+        if name not in done:
+            done[name] = read_plan_file(REAL / name, catalog=catalog)
+        return done[name]
+
+    return get
+
+
+@pytest.fixture(scope="module")
+def laid_out(catalog, imported):
+    """``laid_out(name)``: the file imported, its plan parsed and checked and laid out as the CLI lays
+    it (:func:`run_plan`, no robot, every storey in one plan): (ImportResult, WallPlan,
+    PlanOutput), worked out once per module for the tests that read the same model (the duplex
+    takes ~30 s of CPU). Read them, do not change them."""
+    done: dict = {}
+
+    def get(name: str):
+        if name not in done:
+            res = imported(name)
+            plan = parse_plan(res.plan)
+            check_plan(plan, catalog)
+            done[name] = res, plan, run_plan(plan, catalog)
+        return done[name]
+
+    return get
+
+
 def _kernel_volume(path: Path, summary: dict, plan) -> float:
     """The masonry walls' kernel solids (their leaves' share) less the openings as imported
     (the kernel's boolean subtraction takes seconds a wall: benchmarks/bench_cad.py does it)."""
@@ -46,19 +79,18 @@ def _kernel_volume(path: Path, summary: dict, plan) -> float:
     ("webifc_AC20-FZK-Haus.ifc", 13, 13),
     ("IfcOpenHouse_IFC4.ifc", 4, 4),
     ("bs43_wall-with-opening-and-window.ifc", 1, 1),
-    ("webifc_duplex.ifc", 57, 16),  # its party wall's surface-model body: faces wound either way
+    # its party wall's surface-model body: faces wound either way; laid once for this module's
+    # duplex tests (~60 s on the CI machine, past pytest-timeout's 300 s at load 13)
+    pytest.param("webifc_duplex.ifc", 57, 16, marks=pytest.mark.timeout(900)),
 ])
-def test_masonry_models_are_laid_without_overlaps_to_the_kernel_volume(catalog, name, walls, masonry):
+def test_masonry_models_are_laid_without_overlaps_to_the_kernel_volume(catalog, laid_out, name, walls, masonry):
     path = REAL / name
     if not path.exists():
         pytest.skip(f"{name} is not there")
-    res = read_plan_file(path, catalog=catalog)
+    res, plan, out = laid_out(name)  # every storey in one plan, as the CLI and the job runner lay it
     s = res.summary
     assert (s["walls_in_file"], s["masonry_walls"]) == (walls, masonry)
-    plan = parse_plan(res.plan)
-    check_plan(plan, catalog)
     assert all(w.source for w in plan.walls)
-    out = run_plan(plan, catalog)  # every storey in one plan, as the CLI and the job runner lay it
     lay, sub = out.layout, out.plan
     assert overlapping_pairs(lay.bricks) == 0
     # levelling courses (storeys that are not whole courses): no unit cut below the rule's least
@@ -79,13 +111,12 @@ def test_masonry_models_are_laid_without_overlaps_to_the_kernel_volume(catalog, 
     assert abs(laid / kernel - 1) <= TOL_VOLUME, (laid, kernel)
 
 
-def test_fzk_haus_storeys_and_gables(catalog):
+def test_fzk_haus_storeys_and_gables(catalog, laid_out):
     path = REAL / "webifc_AC20-FZK-Haus.ifc"
     if not path.exists():
         pytest.skip("FZK-Haus is not there")
-    res = read_plan_file(path, catalog=catalog)
+    res, plan, out = laid_out(path.name)
     assert set(res.summary["storeys"]) == {"Erdgeschoss", "Dachgeschoss"}
-    plan = parse_plan(res.plan)
     upper = [w for w in plan.walls if w.storey == "Dachgeschoss"]
     # the gables come in as stepped strips rising to the ridge, not as rectangles
     assert len({round(w.height, 3) for w in upper}) > 3
@@ -99,7 +130,6 @@ def test_fzk_haus_storeys_and_gables(catalog):
 
     from kbts.export_ifc import layout_ifc
 
-    out = run_plan(plan, catalog)
     # the 2.7 m storey is not whole 250 mm courses: the outer walls under the upper storey end
     # on it with a levelling course of units cut to 188 mm (200 mm where the gauge rod set the
     # joints below at 10 mm), in the cut list; the terrace door's lintel would sit in that
@@ -137,17 +167,30 @@ def test_brick_veneer_breps_and_curtain_walls(catalog):
     assert overlapping_pairs(run_plan(plan, catalog).layout.bricks) == 0
 
 
-def test_cavity_walls_of_the_duplex_become_leaves(catalog):
+def test_cavity_walls_of_the_duplex_become_leaves(catalog, imported):
     path = REAL / "webifc_duplex.ifc"
     if not path.exists():
         pytest.skip("duplex is not there")
-    res = read_plan_file(path, catalog=catalog)
+    res = imported(path.name)
     s = res.summary
     assert s["skipped"].get("not masonry: stud framing", 0) >= 30
     assert s["skipped"].get("not masonry: cast-in-place concrete", 0) >= 7
     bricks = {w["brick"] for w in s["plan_walls"]}
     assert {"us-modular-194x92x57", "us-cmu-397x194x194"} <= bricks
     check_plan(parse_plan(res.plan), catalog)  # laid without overlaps: the volume test above
+
+
+def test_duplex_brick_on_block_ties_reach_the_top(laid_out):
+    """Issue 15 (kbts.gauge_tied, the leaves of a cavity wall on one gauge rod, the rest in
+    tests/kbts/test_tie_gauge.py): before, 4 of the duplex's walls warned "tie rows ... 1714 mm
+    apart vertically between 1.41 and 3.13 m". Here, not there, so that the duplex is laid once."""
+    path = REAL / "webifc_duplex.ifc"
+    if not path.exists():
+        pytest.skip("duplex is not there")
+    lay_ = laid_out(path.name)[2].layout
+    assert not [w for w in lay_.warnings if "wall ties" in w and "apart vertically" in w]
+    rep = lay_.masonry["wall_ties"]
+    assert all("max_vertical_gap_m" not in r for r in rep)
 
 
 @pytest.mark.parametrize("name,text", [

@@ -9,9 +9,8 @@ import numpy as np
 import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from test_layout_invariants import catalog, check_no_overlap, lay  # noqa: E402
+from test_layout_invariants import check_no_overlap, lay  # noqa: E402
 
-REAL = Path(__file__).resolve().parents[2].parent / "shared" / "realworld" / "cad"
 BRICK, CMU = "us-modular-194x92x57", "us-cmu-397x194x194"
 
 
@@ -90,16 +89,5 @@ def test_leaves_of_one_unit_keep_their_rod():
     assert len(layout.ties) == 15
 
 
-@pytest.mark.skipif(not (REAL / "webifc_duplex.ifc").exists(), reason="real CAD models not present")
-def test_duplex_brick_on_block_ties_reach_the_top():
-    # before: 4 walls warned "tie rows ... 1714 mm apart vertically between 1.41 and 3.13 m"
-    from kbts.importers import read_plan_file
-    from kbts.pipeline import run_plan
-    from kbts.spec import check_plan, parse_plan
-
-    plan = parse_plan(read_plan_file(REAL / "webifc_duplex.ifc", catalog=catalog()).plan)
-    check_plan(plan, catalog())
-    lay_ = run_plan(plan, catalog()).layout
-    assert not [w for w in lay_.warnings if "wall ties" in w and "apart vertically" in w]
-    rep = lay_.masonry["wall_ties"]
-    assert all("max_vertical_gap_m" not in r for r in rep)
+# The duplex's brick-on-block ties up to the top: tests/kbts/test_real_cad.py
+# (test_duplex_brick_on_block_ties_reach_the_top), which lays the duplex once for all its checks.

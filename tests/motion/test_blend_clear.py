@@ -18,6 +18,7 @@ from motion.cycle_blend import BAND_TOL
 from motion.pickplace import CycleParams, brick_cycle
 from motion.profiles import JointTrajectory
 from motion.robot import load_robot
+from tests.slow_properties import examples
 
 ARM = load_robot().arm
 LO, HI = ARM.joint_limits[:, 0], ARM.joint_limits[:, 1]
@@ -104,7 +105,8 @@ def _continuous(q, qd, qdd) -> None:
     assert np.all(np.abs(np.diff(qdd, axis=0)) <= JUMP * ARM.j_max * DT + 1e-9)
 
 
-@settings(max_examples=12, deadline=None, derandomize=True)
+# ~5 s an example on the CI machine: 4 in the suite, the 12 in benchmarks/bench_properties.py
+@settings(max_examples=examples(suite=4, full=12), deadline=None, derandomize=True)
 @given(st.floats(-0.6, 1.4), st.floats(0.75, 1.0), st.floats(0.1, 0.65), st.floats(-1.0, 1.0),
        st.floats(-1.2, 1.2), st.floats(0.6, 0.95), st.floats(0.0, 0.5))
 def test_blended_cycles_over_masonry_keep_limits_continuity_and_the_straight_retract(
