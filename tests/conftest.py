@@ -64,14 +64,16 @@ def data_dir() -> Path:
 FIRST_UNDER_XDIST = (
     "tests/service/test_live.py",            # 244 (62) live service and CLI, in subprocesses
     "tests/service/test_batch_cli.py",       # 163 (49) wallbuilder batch end to end, in subprocesses
-    "tests/kbts/test_program.py",            # 146 (48; 38 with the house from the greedy's stops)
+    "tests/kbts/test_program.py",            # 146 (48) with the house, now in benchmarks/ (session 14)
+    "tests/kbts/test_real_cad.py",           # the duplex laid once (60 s on CI, session 13: twice)
     "tests/service/test_console_browser.py",  # 144 (41; 85 s with the service killed after each test)
     "tests/service/test_batch_render.py",    # 77 (14)
     "tests/service/test_console_daily.py",   # 133 (45; 67 s with the service killed after each test)
     "tests/test_docs.py",                    # 62 (20) the README samples, in subprocesses
     "tests/sim/test_run.py",                 # 58 (21) simulates the room
     "tests/service/test_schema_fuzz.py",     # 50 (16)
-    "tests/kbts/test_header_reveals.py",     # 48 (17) the header-bond property
+    "tests/kbts/test_header_reveals.py",     # 48 (17) the header-bond property (110 s on CI, session
+                                             # 13, at 20 examples; 4 since session 14)
     "tests/service/test_jobs.py",            # 46 (16)
     "tests/service/test_batch_celery.py",    # 46 (10)
     "tests/service/test_upload_cad.py",      # 45 (9)

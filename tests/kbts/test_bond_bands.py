@@ -29,9 +29,10 @@ UK = ("uk-215x102.5x65", 215.0, 102.5, 65.0, 10.0, 327.5)  # id, l, w, h, bed jo
 DE = ("de-nf-240x115x71", 240.0, 115.0, 71.0, 12.0, 365.0)
 SETTINGS = dict(max_examples=20, deadline=None, derandomize=True,
                 suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
-# the properties that lay walls with openings, rooms and T-junctions (~2-3 s an example on the CI
-# machine): 6 examples in the suite, the 20 in benchmarks/bench_properties.py
+# the properties that lay walls with openings, rooms and T-junctions (up to ~5 s an example on
+# the CI machine): fewer examples in the suite, the 20 in benchmarks/bench_properties.py
 SLOW = {**SETTINGS, "max_examples": examples(suite=6, full=20)}
+SLOWER = {**SETTINGS, "max_examples": examples(suite=4, full=20)}  # rooms and T-junctions
 
 
 def _plan(length, height, brick=UK, openings=(), walls=None):
@@ -294,7 +295,7 @@ def test_rooms_of_the_bond_interlock_at_their_corners(x, y, brick, clean):
         assert layout.warnings == [] and layout.quantities["cuts"]["count"] == 0
 
 
-@settings(**SLOW)
+@settings(**SLOWER)
 @given(st.floats(1500, 5000), st.floats(1500, 4000), st.floats(300, 1500), st.sampled_from([UK, DE]),
        st.sampled_from(["AB", "ABC", "ABCD"]))
 def test_corners_of_the_bond_obey_the_rules(x, y, h, brick, walls):
@@ -318,7 +319,7 @@ def test_t_junction_on_the_module_is_laid_without_cuts_or_warnings():
     assert sorted(reach) == pytest.approx([-0.16375, 0.16375 + 0.010])  # to A's far face, or a joint off its near face
 
 
-@settings(**SLOW)
+@settings(**SLOWER)
 @given(st.floats(3000, 6000), st.floats(0.3, 0.7), st.floats(1200, 3000), st.floats(300, 1500), st.sampled_from([UK, DE]))
 def test_t_junctions_of_the_bond_obey_the_rules(x, f, y, h, brick):
     s = round(x * f, 1)
