@@ -213,17 +213,13 @@ def test_the_estimate_of_many_spots_at_once_is_each_spots():
     assert est.best_many([]) == []
 
 
-def test_the_pallet_is_placed_for_the_mount_the_program_clamps_on():
+def test_the_pallet_is_placed_for_the_mount_the_program_clamps_on(garden_for_robot):
     """The pallet's note names the mount its estimate assumed: the one the program then
     chooses at that station (site planning weighs only mounts clear of the masonry). On the
     garden wall the front-left mount at S1 would meet the wall: the pallet was placed for it and
-    the program clamped on front-right, with the pallet in the wrong spot for that."""
-    from pathlib import Path
-
-    from kbts.pipeline import run_plan
-
-    doc = json.loads((Path(__file__).resolve().parents[2] / "data" / "walls" / "garden-wall.json").read_text())
-    out = run_plan(parse_plan(doc), CAT, robot=ROBOT)
+    the program clamped on front-right, with the pallet in the wrong spot for that. (The garden
+    as planned for the robot: the session's garden_for_robot, tests/conftest.py.)"""
+    out = garden_for_robot
     chosen = {a["station"]: a["mount"] for a in out.program.applicators}
     timed = [p for p in out.site.pallets if p.rule == RULE_PALLET]
     assert timed

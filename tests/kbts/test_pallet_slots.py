@@ -5,7 +5,6 @@ permutation of small groups), and the program lays the dealt slots and names the
 from __future__ import annotations
 
 import itertools
-import json
 import math
 from types import SimpleNamespace
 
@@ -17,11 +16,9 @@ from hypothesis import strategies as st
 from kbts.applicator import to_arm_frame
 from kbts.catalog import Catalog
 from kbts.pallet_slots import RULE_SLOTS, DealtOrder, deal_slots, groups, swing_costs
-from kbts.pipeline import run_plan
 from kbts.program import Pick as PickTask
 from kbts.program_order import StationOrder
 from kbts.site_types import Pick
-from kbts.spec import check_plan, parse_plan
 from kbts.stack import PlacedPallet, slot_poses
 from motion.cycle_estimate import line_top_joints, mortar_joints
 from motion.robot import load_robot
@@ -137,10 +134,10 @@ def test_out_of_reach_or_a_single_brick_keeps_the_order():
 
 
 @pytest.fixture(scope="module")
-def garden(data_dir):
-    plan = parse_plan(json.loads((data_dir / "walls" / "garden-wall.json").read_text()))
-    check_plan(plan, CAT)
-    return run_plan(plan, CAT, robot=ROBOT)
+def garden(garden_for_robot):
+    """The garden wall checked and planned for the robot: the session's garden_for_robot
+    (tests/conftest.py: run_plan for the default robot, planned once per test process)."""
+    return garden_for_robot
 
 
 def test_the_program_lays_the_dealt_slots_top_layer_first_and_names_the_rule(garden):

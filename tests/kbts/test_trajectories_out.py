@@ -27,17 +27,15 @@ def robot():
 
 
 @pytest.fixture(scope="module")
-def program(robot):
-    from kbts.catalog import Catalog
-    from kbts.importers import read_plan_file
-    from kbts.pipeline import run_plan
-    from kbts.program_trajectories import program_cycles
-    from kbts.spec import check_plan, parse_plan
+def program(robot, garden_for_robot):
+    """The garden's plan document for the robot (a copy of the session's garden_for_robot,
+    tests/conftest.py: the same plan as read_plan_file gives of the JSON file) and its first
+    cycles."""
+    import copy
 
-    plan = parse_plan(read_plan_file(ROOT / "data" / "walls" / "garden-wall.json").plan)
-    catalog = Catalog.from_seed()
-    check_plan(plan, catalog)
-    doc = run_plan(plan, catalog, robot=robot).document
+    from kbts.program_trajectories import program_cycles
+
+    doc = copy.deepcopy(garden_for_robot.document)
     cycles, warnings = program_cycles(doc, robot, max_cycles=N_CYCLES)
     return doc, cycles, warnings
 

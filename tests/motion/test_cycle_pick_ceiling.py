@@ -38,14 +38,15 @@ def _geo(wall, b, bt_height):
 
 
 @pytest.fixture(scope="module")
-def garden():
+def garden(garden_for_robot):
+    """(plan, catalog, PlanOutput): the output is the session's
+    garden_for_robot (tests/conftest.py: run_plan for the default robot, once per test process),
+    the same as ``plan_program``."""
     from kbts.catalog import Catalog
     from kbts.spec import parse_plan
-    from sim.execute import plan_program
 
     plan = parse_plan(json.loads((ROOT / "data" / "walls" / "garden-wall.json").read_text()))
-    catalog = Catalog.from_seed()
-    return plan, catalog, plan_program(plan, catalog, ROBOT)
+    return plan, Catalog.from_seed(), garden_for_robot
 
 
 def _first_stop_cycles(garden, count: int = 3):

@@ -4,24 +4,20 @@ the settle and the stop above the pick line); levelling is finished with the arm
 same tolerance."""
 from __future__ import annotations
 
-import json
 from dataclasses import replace
 
 import pytest
 
-from kbts.catalog import Catalog
-from kbts.spec import parse_plan
 from motion.robot import load_robot
 from sim.execute.phases.station import ARM_SETTLE, premove_gain
-from sim.run import SimOptions, plan_program, run_simulation
+from sim.run import SimOptions, run_simulation
 
 
 @pytest.fixture(scope="module")
-def runs(data_dir):
-    plan = parse_plan(json.loads((data_dir / "walls" / "garden-wall.json").read_text()))
-    catalog, robot = Catalog.from_seed(), load_robot()
+def runs(garden_for_robot):
+    robot = load_robot()
     assert robot.leveling.arm_may_move  # the repo's description allows it
-    program = plan_program(plan, catalog, robot).program
+    program = garden_for_robot.program  # the garden planned for it once per process (tests/conftest.py)
     # a rough floor (30 mrad): the jacks' first pass takes over a second, long enough to gain
     opts = SimOptions(drive="keb", max_bricks=1, home=False, encoder_offsets=False, range_noise=0.001,
                       floor_tilt=0.03)

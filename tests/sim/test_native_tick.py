@@ -7,20 +7,16 @@ Python) and with the kernel.
 """
 from __future__ import annotations
 
-import json
-
 import numpy as np
 import pytest
 
-from kbts.catalog import Catalog
-from kbts.spec import parse_plan
 from motion.control import MotionController, control_spec_from_robot
 from motion.control import fast
 from motion.pickplace import brick_cycle
 from motion.robot import load_robot
 from sim.model import Scene, build_model
 from sim.plant import MujocoPlant
-from sim.run import FaultSpec, SimOptions, simulate_plan
+from sim.run import FaultSpec, SimOptions, run_simulation
 
 REFLECTORS = np.array([[-4, -4, 0.5], [7, -4, 0.5], [0, 4.5, 0.5]])
 
@@ -136,19 +132,20 @@ def test_driving_and_a_recompile(robot, monkeypatch):
     assert a[3] == b[3] and b[4] > 0.9 * b[3]
 
 
-def test_whole_job_documents_agree(robot, monkeypatch, data_dir):
+def test_whole_job_documents_agree(robot, monkeypatch, garden_for_robot):
     """Homing (Python ticks), levelling, localisation, three bricks and a jam: the job documents
     agree. Not bit for bit over a whole job: the kernel sums the axis map and the PID terms in
     its own order (last-bit differences, 1e-17), and once in ~10^5 ticks such a difference
     tips an encoder's rounding by one count; from there the two runs are two equally valid
-    simulations, a few micrometres apart."""
-    plan = parse_plan(json.loads((data_dir / "walls" / "garden-wall.json").read_text()))
+    simulations, a few micrometres apart. The garden's program is planned once (the session's
+    garden_for_robot, what simulate_plan plans: planning runs no servo tick); each run simulates it."""
+    program = garden_for_robot.program
     docs = {}
     for native in (False, True):
         monkeypatch.setenv("WALLBUILDER_NATIVE_TICK", "1" if native else "0")
         opts = SimOptions(drive="keb", max_bricks=3, range_noise=0.001, seed=2,
                           faults=(FaultSpec("jam", axis="theta4", brick=2, at=4.0),))
-        docs[native] = simulate_plan(plan, Catalog.from_seed(), robot, opts)
+        docs[native] = run_simulation(program, robot, opts).document
     a, b = docs[False], docs[True]
     assert a["bricks_placed"] == b["bricks_placed"] == 2
     assert [(f["kind"], f.get("brick")) for f in a["faults"]] == [(f["kind"], f.get("brick")) for f in b["faults"]]

@@ -39,8 +39,9 @@ def _edited_catalog(tmp_path, data_dir) -> Catalog:
     return Catalog.from_seed(d)
 
 
-def _run(plan, catalog, robot):
-    program = plan_program(plan, catalog, robot).program
+def _run(plan, catalog, robot, program=None):
+    """The program planned (unless given) and its first bricks simulated with ptp transfers."""
+    program = plan_program(plan, catalog, robot).program if program is None else program
     # transfers from rest to rest (ptp): the approach line then spans the whole approach
     # height and the cycle takes the closed-form cycle_times (blended cycles: tests/motion/test_blend.py)
     res = run_simulation(program, robot, SimOptions(drive="keb", max_bricks=N_BRICKS, home=False,
@@ -97,10 +98,11 @@ def _expected_cycles(program, robot) -> np.ndarray:
     return ct.duration
 
 
-def test_editing_a_rule_changes_the_simulated_cycle_and_path(tmp_path, data_dir):
+def test_editing_a_rule_changes_the_simulated_cycle_and_path(tmp_path, data_dir, garden_for_robot):
     plan = parse_plan(json.loads((data_dir / "walls" / "garden-wall.json").read_text()))
     robot = load_robot()
-    seed_prog, seed = _run(plan, Catalog.from_seed(), robot)
+    # the seed rules' program: the session's garden planned for the robot (plan_program's own)
+    seed_prog, seed = _run(plan, Catalog.from_seed(), robot, garden_for_robot.program)
     edit_prog, edit = _run(plan, _edited_catalog(tmp_path, data_dir), robot)
 
     # the program carries the edited rule's values, naming the rule

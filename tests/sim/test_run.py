@@ -10,7 +10,7 @@ import pytest
 from kbts.catalog import Catalog
 from kbts.spec import parse_plan
 from motion.robot import load_robot
-from sim.run import FaultSpec, SimOptions, _seg_distance, _seg_distance_xyz, plan_program, run_simulation, simulate_plan
+from sim.run import FaultSpec, SimOptions, _seg_distance, _seg_distance_xyz, run_simulation, simulate_plan
 
 TOL_PLACEMENT_MM = 2.0  # site frame, 1 mm range noise (issue 5 section 6)
 TOL_ARM_MM = 0.2  # relative to the arm base (the paper's 0.2 mm)
@@ -32,11 +32,12 @@ def setup(data_dir):
 
 
 @pytest.fixture(scope="module")
-def garden_program(setup):
-    """The garden wall's program for the robot, planned once for the module (a frozen
-    :class:`kbts.program.Program`: each simulation runs it, none changes it)."""
-    plan, catalog, robot = setup
-    return plan_program(plan, catalog, robot).program
+def garden_program(garden_for_robot):
+    """The garden wall's program for the robot (a frozen :class:`kbts.program.Program`: each
+    simulation runs it, none changes it): the session's
+    garden_for_robot (tests/conftest.py: run_plan for the default robot, once per test process),
+    the same as ``plan_program``."""
+    return garden_for_robot.program
 
 
 def test_builds_bricks_measured_against_the_plan(setup, garden_program):

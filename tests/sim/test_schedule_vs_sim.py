@@ -11,7 +11,7 @@ from kbts.catalog import Catalog
 from kbts.site_schedule import plan_schedule, station_cycles
 from kbts.spec import parse_plan
 from motion.robot import load_robot
-from sim.run import SimOptions, plan_program, run_simulation
+from sim.run import SimOptions, run_simulation
 
 # the schedule times blended cycles from closed-form stop-at-every-phase durations scaled by a
 # blend calibration on cycles chained as the executor chains them; against the executed cycles
@@ -21,10 +21,13 @@ TOL_CYCLE = 0.02
 
 
 @pytest.fixture(scope="module")
-def garden(data_dir):
+def garden(data_dir, garden_for_robot):
+    """(plan, catalog, robot, PlanOutput): the output is the session's
+    garden_for_robot (tests/conftest.py: run_plan for the default robot, once per test process),
+    the same as ``plan_program``."""
     plan = parse_plan(json.loads((data_dir / "walls" / "garden-wall.json").read_text()))
     catalog, robot = Catalog.from_seed(), load_robot()
-    return plan, catalog, robot, plan_program(plan, catalog, robot)
+    return plan, catalog, robot, garden_for_robot
 
 
 def test_schedule_cycles_match_the_simulated_cycles(garden):
