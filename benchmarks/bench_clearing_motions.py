@@ -76,6 +76,33 @@ def main() -> None:
         print(f"faster than held: {int((r[:, 2] < r[:, 1] - 1e-3).sum())}, slower: "
               f"{int((r[:, 2] > r[:, 1] + 1e-3).sum())}; worst depth below the floor held "
               f"{1e3 * r[:, 5].max():+.2f} mm, phased {1e3 * r[:, 6].max():+.2f} mm (<= 0: clear)")
+    # session 14: the held-height motion is not built where it cannot be shorter than the phased
+    # one (blend_clear._held_at_least); before, both were built wherever the phased one was slower
+    # than the plain blend
+    import math  # noqa: PLC0415
+    import time  # noqa: PLC0415
+
+    def run(skip: bool):
+        keep = bc._held_at_least
+        if not skip:
+            bc._held_at_least = lambda *a, **k: -math.inf
+        try:
+            t0 = time.process_time()
+            out = [bc.clear_segment(arm, a, b, v, am, jm, dt=dt, masonry=m, name=name)
+                   for name, a, b, v, am, jm, dt, m in cases]
+            return time.process_time() - t0, out
+        finally:
+            bc._held_at_least = keep
+
+    if cases:
+        t_both, both = run(False)
+        t_skip, skip = run(True)
+        d = np.array([y.duration - x.duration for x, y in zip(both, skip)])
+        depth = max(m.violation(arm, y, 1)[0] for y, (*_, m) in zip(skip, cases))
+        print(f"clear_segment over the {len(cases)} motions: CPU {t_both:.2f} s (both built) -> {t_skip:.2f} s "
+              f"(held not built where it cannot be shorter), ratio {t_skip / max(t_both, 1e-9):.2f}; durations "
+              f"changed {int((np.abs(d) > 1e-6).sum())} (max {d.max(initial=0.0):+.4f} s), worst depth "
+              f"{1e3 * depth:+.2f} mm")
 
 
 if __name__ == "__main__":

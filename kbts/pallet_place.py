@@ -252,7 +252,12 @@ def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint
     True for any spot (of these or the others) across a wall from the arm; such a spot is taken
     only where ``ok(pallet)`` is None (else why not: the arm's transfers over the wall to it
     would not clear the masonry, :func:`kbts.transfer_clearance.crossing_clear`, or no rule) and
-    names that rule."""
+    names that rule. An :class:`kbts.site_pallets_across.AcrossSpots` with ``extra`` also weighs
+    rule ``free-motion-rises-over-masonry``: an across spot cheaper than the best spot on the
+    vehicle's side costs ``extra(pallet, mount)`` more (the mean rise of its bricks' free motions
+    over the masonry), ``ok(pallet, mount, saving)`` gets what it saves per brick [s] on the
+    transfers against that side spot, and ``across.chosen`` the id, saving and mount of the
+    across spot taken."""
     ptype = _pallet_type_for(catalog, brick_type)
     x, y, yaw = st_poses[k]
     c, s = math.cos(yaw), math.sin(yaw)
@@ -348,44 +353,70 @@ def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint
     if not weigh:
         return replace(admissible[0][2], rule=RULE_PALLET_REACH), False
     first = admissible[0]  # where the reach-only rule would have looked first
-    ranked = sorted(admissible, key=lambda a: (a[0], a[1]))
-    blocked = None
+
     def _across(cand) -> bool:
         return across is not None and bool(across[2](cand))
+
+    ranked = sorted(admissible, key=lambda a: (a[0], a[1]))
+    # rule free-motion-rises-over-masonry (kbts.site_pallets_across): a spot across the wall costs
+    # its transfers and the mean rise of the free motions over the masonry of the bricks it would
+    # serve; it saves (per brick, on the transfers) against the best spot on the vehicle's side
+    side = min((a[0] for a in admissible if not _across(a[2])), default=math.inf)
+    saving: dict[int, float] = {}
+    extra = getattr(across, "extra", None)
+    if extra is not None and any(_across(a[2]) for a in ranked):
+        weighed = []
+        for cost, order, cand, mount in ranked:
+            if _across(cand):
+                saving[order] = side - cost
+                if cost < side:  # (a spot costlier than the side's loses whatever its rise)
+                    cost = cost + extra(cand, mount)
+            weighed.append((cost, order, cand, mount))
+        ranked = sorted(weighed, key=lambda a: (a[0], a[1]))
+    blocked = None
 
     def _named(cand, cost, mount):
         if _across(cand):
             return replace(cand, rule=RULE_ACROSS, note=_note(cost, mount, first[0], len(admissible))
                            + "; across the wall: set by the crew before the wall rises there, the transfers over "
-                             "the masonry clear by rule " + RULE_ACROSS)
+                             "the masonry clear by rule " + RULE_ACROSS
+                           + ("" if extra is None else "; where they do not, they rise over it where that pays (rule "
+                              "free-motion-rises-over-masonry)"))
         return replace(cand, rule=RULE_PALLET, note=_note(cost, mount, first[0], len(admissible)))
+
+    def _chosen(cand, order, mount):
+        if extra is not None and _across(cand):
+            across.chosen.update(id=cand.id, saving=saving.get(order, math.inf), mount=mount)
 
     for cost, _, cand, mount in ranked:  # every slot's reach and the drives are the costly checks: best first
         if not _slots_ok(cand):
             why["slots out of reach"] = why.get("slots out of reach", 0) + 1
             continue
         if _across(cand):
-            bad = across[1](cand)
+            bad = across[1](cand, mount, saving.get(_, math.inf)) if extra is not None else across[1](cand)
             if bad is not None:
                 why[bad] = why.get(bad, 0) + 1
                 continue
         if in_sight is not None and not in_sight(cand):
             why["hiding a reflector"] = why.get("hiding a reflector", 0) + 1
             if hidden is None:
-                hidden = (cost, cand, mount, drivable is None or drivable(cand))
+                hidden = (cost, cand, mount, drivable is None or drivable(cand), _)
             continue
         if drivable is None or drivable(cand):
+            _chosen(cand, _, mount)
             return _named(cand, cost, mount), True
         if blocked is None:
-            blocked = (cost, cand, mount)
+            blocked = (cost, cand, mount, _)
     if blocked is None and hidden is not None:  # every spot left hides a reflector: the best of them
-        cost, cand, mount, stays = hidden
+        cost, cand, mount, stays, order = hidden
+        _chosen(cand, order, mount)
         return _named(cand, cost, mount), stays
     if blocked is None:
         raise SiteError(f"no free spot for a pallet of {brick_type} within reach of the station at "
                         f"({x:.2f}, {y:.2f}) m; tried {len(spots)} spots: "
                         + ", ".join(f"{v} {k}" for k, v in why.items()), code="no_pallet_spot")
-    cost, cand, mount = blocked
+    cost, cand, mount, order = blocked
+    _chosen(cand, order, mount)
     return _named(cand, cost, mount), False
 
 

@@ -129,6 +129,7 @@ def build_site_plan(ctx: SiteContext, sb: StopBound, seq_stations, lay_sets, lin
                    search=search)
     out.station_candidates = [int(c) for c in seq_stations]
     out.pallet_reuse = list(sp.reuse)
+    out.free_motion_rise = sp.rise_record() if sp.across_saving else {}
     # each stop's mount and laying order, once: the schedule, the collision check and the
     # program run the stop's bricks so (kbts.station_work)
     out.station_work = _station_work(ctx, out)

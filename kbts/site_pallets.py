@@ -6,8 +6,9 @@ layer first, :mod:`kbts.stack`), the :class:`kbts.site_types.Station` and
 :class:`kbts.site_types.Pick` records, and which pallets are on site around each stop (the
 drive worlds of :mod:`kbts.site_build`). A pallet across the wall the stop builds (rule
 ``pallet-across-wall``, :mod:`kbts.transfer_clearance`) is picked from only for the bricks whose
-free motions over the masonry then clear it (:meth:`SitePallets.across_clear`); the others take
-the next pallet, or a new one. Site frame, [m], [rad]."""
+free motions over the masonry then clear it, or rise over it where that pays (rule
+``free-motion-rises-over-masonry``, :mod:`kbts.site_pallets_across`); the others take the next
+pallet, or a new one. Site frame, [m], [rad]."""
 from __future__ import annotations
 
 import logging
@@ -21,6 +22,7 @@ from kbts.pallet_place import _place_pallet, arm_points
 from kbts.pallet_reuse import ReuseDecision, reuse_failure
 from kbts.reach import reach_matrix
 from kbts.site_context import SiteContext
+from kbts.site_pallets_across import AcrossPallets
 from kbts.site_types import Pick, SiteError, Station
 from kbts.site_world import built_walls, drivable, wall_occluders
 from kbts.stack import PlacedPallet, StackState, slot_poses
@@ -33,10 +35,9 @@ log = logging.getLogger(__name__)
 # the route planner's visibility path keeps (motion.route_legs.VIS_PAD); a gap the footprint fits
 # to the ulp is no way to drive (the duplex's S23 -> S24 past P71 and P73, refused by the router)
 DRIVE_CLEARANCE = 0.01
-PLACE_NEIGHBOURHOOD = 0.35  # [m] the place's course within this of it: the band's to keep clear (the across check's return)
 
 
-class SitePallets:
+class SitePallets(AcrossPallets):
     """The pallets, picks and stations of one set of stops (``seq_stations``: candidate per
     stop; ``lay_sets``: the bricks each lays, build order; ``lintel_at``: stop -> lintels).
     :meth:`plan` fills ``pallets``, ``picks``, ``stations`` and the pallets' lives."""
@@ -74,6 +75,11 @@ class SitePallets:
         self.arm_seen: dict[tuple[int, str], tuple] = {}  # (stop, brick type) -> the arm placing them
         self.across_fallback: list[tuple[str, str]] = []  # (brick, pallet across) taken for want of a free spot
         self.cleared: dict[str, int] = {}  # pallet id -> the stop during which the crew takes it away for room
+        # rule free-motion-rises-over-masonry (kbts.site_pallets_across)
+        self.across_saving: dict[str, float] = {}  # pallet across -> the transfers it saves per brick [s]
+        self.across_mount: dict[str, str] = {}  # pallet across -> the applicator mount its spot was weighed with
+        self.rise_seen: dict[tuple, float] = {}  # (stop, pallet, x, y, brick, slot, mount) -> the rise [s]
+        self.rising: dict[int, tuple[int, str, float]] = {}  # brick -> (stop, pallet, its rise [s])
 
     # the world around the stops ---------------------------------------------------------
     def laid_before(self, k: int) -> np.ndarray:
@@ -236,143 +242,6 @@ class SitePallets:
                 state(self.alive(max(k - 1, 0))), state(self.alive(k)), state(self.alive(k + 1)),
                 len(self.pallets) + 1, np.asarray(work, float).tobytes(), np.shape(work))
 
-    # pallets across the wall (rule pallet-across-wall, kbts.transfer_clearance) -------------
-    def across_rule_of(self, i: int):
-        """Rule RULE_ACROSS for brick i (its brick type, its wall's mortar, the rules' clearance
-        band), None when the catalogue has none; once per (brick, mortar)."""
-        from kbts.program import ParameterSets
-        from kbts.transfer_clearance import across_rule
-
-        ctx = self.ctx
-        b = ctx.layout.bricks
-        memo = ctx.memo.setdefault("across_rule", {})
-        mortar = {w.id: w.mortar for w in ctx.plan.walls}[str(b.wall[i])]
-        key = (str(b.brick[i]), mortar)
-        if key not in memo:
-            try:
-                band = ParameterSets(ctx.catalog, ctx.plan, ctx.layout)(i).cycle.band
-                memo[key] = across_rule(ctx.catalog, key[0], mortar, band)
-            except Exception as exc:  # no technology rules for the brick: no pallet across (the program names it)
-                log.debug("no rule %s for brick %s: %s", "pallet-across-wall", b.id[i], exc)
-                memo[key] = None
-        return memo[key]
-
-    def built_for(self, k: int, i: int) -> np.ndarray:
-        """(n,) bool: the masonry standing when stop k lays brick i, as the across check weighs it:
-        what was built before the stop, and the stop's bricks laid before i in build order or in
-        i's course or below (the program may reorder a course)."""
-        got = self.laid_before(k).copy()
-        own = np.asarray(self.lay_sets[k], np.int64)
-        pos = int(np.flatnonzero(own == i)[0]) if (own == i).any() else len(own)
-        got[own[:pos]] = True
-        z = self.ctx.layout.bricks.z
-        got[own[np.asarray(z[own], float) <= float(z[i]) + 1e-3]] = True
-        got[i] = False
-        return got
-
-    def across_clear(self, k: int, p: PlacedPallet, i: int, slot: int) -> str | None:
-        """None when brick i, picked by stop k from slot ``slot`` of pallet p across the wall,
-        has its return and its transfers to every mortar applicator mount clear of the masonry
-        then (:func:`kbts.transfer_clearance.crossing_clear`); else why not."""
-        from kbts.reach import arm_base_pose
-        from kbts.transfer_clearance import BAND_TOL, brick_boxes, crossing_clear
-
-        ctx = self.ctx
-        rule = self.across_rule_of(i)
-        if rule is None:
-            return "no rule pallet-across-wall"
-        b = ctx.layout.bricks
-        if "brick_boxes" not in ctx.memo:
-            ctx.memo["brick_boxes"] = brick_boxes(ctx.plan, ctx.layout)
-        boxes = ctx.memo["brick_boxes"]
-        base = arm_base_pose(ctx.robot.platform, np.asarray(self.st_poses[k], float)[None])[0]
-        pick = slot_poses(p, ctx.brick_h[p.brick], np.array([slot]))[0]
-        h = float(b.height[i])
-        hd = 0.5 * float(np.hypot(b.along[i], b.across[i]))
-        grow = hd + rule.clearance + 0.05
-        built = self.built_for(k, i)
-        place = (float(b.x[i]), float(b.y[i]), float(b.z[i]))
-        z_pick = float(pick[2]) + rule.band
-        floor = min(place[2] + rule.band, z_pick) - BAND_TOL - h / 2 - rule.clearance
-        # the return leaves the place up its band, which keeps the place's own course there clear
-        # as for a pallet on the vehicle's side (the blend's semantics, motion.cycle_blend): weighed
-        # here is the masonry higher than the place's brick, and the course's away from the place
-        same = (np.abs(np.asarray(b.z, float) - place[2]) < 1e-3) & (np.hypot(np.asarray(b.x, float) - place[0],
-                                                                              np.asarray(b.y, float) - place[1])
-                                                                     < PLACE_NEIGHBOURHOOD)
-        if not crossing_clear(base, place[:2], pick[:2], floor, boxes, built & ~same, grow):
-            return "the return over the wall not clear of the masonry"
-        app = ctx.robot.mortar_applicator
-        cb, sb = np.cos(base[3]), np.sin(base[3])
-        for name in app.mounts:
-            mx, my, mz, _ = app.in_arm_frame(name, ctx.robot.platform.arm_base)
-            m_site = (base[0] + cb * mx - sb * my, base[1] + sb * mx + cb * my)
-            floor = min(z_pick, base[2] + mz) - BAND_TOL - h / 2 - rule.clearance
-            if not crossing_clear(base, pick[:2], m_site, floor, boxes, built, grow):
-                return "the transfer over the wall not clear of the masonry"
-        return None
-
-    def standing_by(self, k: int) -> dict[str, float]:
-        """Wall id -> the top [m] of its masonry laid before or at stop k (walls with none left out)."""
-        memo = self.__dict__.setdefault("_standing", {})
-        if k not in memo:
-            b = self.ctx.layout.bricks
-            up = np.flatnonzero(self.stop_of <= k)
-            top: dict[str, float] = {}
-            for w, z, h in zip(np.asarray(b.wall)[up], np.asarray(b.z, float)[up], np.asarray(b.height, float)[up]):
-                top[str(w)] = max(top.get(str(w), -np.inf), float(z + h / 2))
-            memo[k] = top
-        return memo[k]
-
-    def across_for(self, k: int, t: str, i: int):
-        """(spots, ok, crosses) of rule RULE_ACROSS for the new pallet of brick type t that stop k
-        needs for brick i (:func:`kbts.pallet_place._place_pallet`'s ``across``): ``crosses``
-        tells a spot across a wall from the arm (its deck's centre reached over the footprint of
-        a wall with masonry standing by the end of the stop, :meth:`standing_by`), ``ok`` None
-        where such a spot may be taken (that masonry no higher than the rule allows, the brick's
-        free motions clear), else why not; without the rule no spots, and every spot across a
-        wall refused."""
-        import shapely
-
-        from kbts.pallet_place import _pallet_type_for, across_spots
-        from kbts.transfer_clearance import RULE_ACROSS
-        from kbts.reach import arm_base_pose
-        from kbts.site_world import WALL_MARGIN, wall_footprint
-
-        ctx = self.ctx
-        base = arm_base_pose(ctx.robot.platform, np.asarray(self.st_poses[k], float)[None])[0]
-        if "wall_polys" not in ctx.memo:
-            ctx.memo["wall_polys"] = {w.id: shapely.Polygon(wall_footprint(w, 0.0).polygon) for w in ctx.plan.walls}
-        polys = ctx.memo["wall_polys"]
-        standing = self.standing_by(k)
-
-        def over(cand) -> list[float]:
-            # the heights the walls between the arm and the deck's centre reach by the end of the stop
-            line = shapely.LineString([(base[0], base[1]), (cand.x, cand.y)])
-            return [top for wid, top in standing.items() if line.intersects(polys[wid])]
-
-        def crosses(cand) -> bool:
-            return bool(over(cand))
-
-        rule = self.across_rule_of(i)
-        if rule is None:
-            return [], (lambda cand: "no rule pallet-across-wall"), crosses
-        if any(p.rule == RULE_ACROSS and p.brick == t and self.life[p.id][0] == k for p in self.pallets):
-            # one pallet across a stop and brick type: the bricks its transfers do not clear take a
-            # pallet on the vehicle's side (a new full pallet across for each would crowd the site)
-            return [], (lambda cand: "a pallet across the wall at this stop already"), crosses
-        b = ctx.layout.bricks
-        walls = [w for w in ctx.plan.walls if w.id == str(b.wall[i])]
-        spots = across_spots(_pallet_type_for(ctx.catalog, t), walls, base[:2], WALL_MARGIN, rule.max_wall_height)
-
-        def ok(cand):
-            if not ctx.memo.get("across_strict", True):
-                return None  # (kbts.site's fallback: as before the rule, unchecked; the exact check samples it)
-            if max(over(cand)) > rule.max_wall_height:
-                return "across a wall higher than rule pallet-across-wall allows"
-            return self.across_clear(k, cand, i, 0)  # a new full pallet gives slot 0 first (kbts.stack)
-        return spots, ok, crosses
-
     def pallet_for(self, k: int, t: str, i: int | None = None) -> PlacedPallet:
         """The pallet stop k picks its next brick of type t (brick i, when given) from."""
         from kbts.transfer_clearance import RULE_ACROSS
@@ -407,13 +276,16 @@ class SitePallets:
             if (p.brick == t and life[p.id][1] == k and stock.remaining(p.id) == 0 and p not in given_pallets
                     and p.id not in self.replaced):
                 q = PlacedPallet(f"P{len(self.pallets) + 1}", p.type, t, p.x, p.y, p.yaw, p.rule, p.note, p.z)
-                if p.rule == RULE_ACROSS and i is not None and self.across_clear(k, q, i, 0) is not None:
+                if p.rule == RULE_ACROSS and i is not None and self.across_clear(
+                        k, q, i, 0, mount=self.across_mount.get(p.id), saving=self.across_saving.get(p.id)) is not None:
                     continue  # (not on a spot across the wall whose transfers no longer clear)
                 self.replaced.add(p.id)
                 if not self.reachable_slots(k, q).all():
                     continue
                 self._add(q, k)
                 self.replaces[q.id] = p.id
+                if p.id in self.across_saving:  # (the same spot: the same saving)
+                    self.across_saving[q.id], self.across_mount[q.id] = self.across_saving[p.id], self.across_mount[p.id]
                 if p.id in self.at_stop:
                     self.at_stop.add(q.id)
                 self.continue_leftover(q, k)
@@ -434,12 +306,16 @@ class SitePallets:
             key = self._place_key(k, t, work) + ((None,) if across is None else (int(i), self.world_key(k, [])[0]))
             if key not in memo:
                 clear = mount_clearance(ctx.layout, ctx.plan, robot, st_poses[k], catalog.brick(t).length, ctx.brick_h[t])
-                memo[key] = _place_pallet(k, t, catalog, st_poses, self.st_side, ctx.footprint, ctx.base_map,
-                                          self.alive(k, True), robot.arm, robot.platform, ctx.brick_h[t],
-                                          len(self.pallets) + 1, drivable_with, work=work, robot=robot,
-                                          mount_clear=clear, arm_at=self.arm_at(k, t) if len(work) else None,
-                                          in_sight=lambda cand: self.localises_with(k, cand), across=across)
-            return memo[key]
+                got = _place_pallet(k, t, catalog, st_poses, self.st_side, ctx.footprint, ctx.base_map,
+                                    self.alive(k, True), robot.arm, robot.platform, ctx.brick_h[t],
+                                    len(self.pallets) + 1, drivable_with, work=work, robot=robot,
+                                    mount_clear=clear, arm_at=self.arm_at(k, t) if len(work) else None,
+                                    in_sight=lambda cand: self.localises_with(k, cand), across=across)
+                memo[key] = (got, None if across is None else dict(across.chosen))
+            got, chosen = memo[key]
+            if across is not None:
+                across.chosen = dict(chosen)
+            return got
 
         try:
             try:
@@ -465,6 +341,7 @@ class SitePallets:
                      ctx.layout.bricks.id[i], p.id, exc.message)
             return p
         p, stays = got
+        self.took_across(across, p)
         self._add(p, k)
         if not stays:
             self.at_stop.add(p.id)
@@ -526,6 +403,7 @@ class SitePallets:
                     if d.station == sid and not d.kept and d.brick == t and d.instead is None:
                         self.reuse[j] = replace(d, instead=p.id)
                 slot = self.stock.take(p.id)
+                self.note_pick(k, p, int(i), int(slot))
                 if p.id not in slot_table:  # every slot's pose of the pallet, once
                     slot_table[p.id] = slot_poses(p, ctx.brick_h[t], np.arange(p.capacity))
                 pose = slot_table[p.id][slot]

@@ -52,6 +52,7 @@ class SitePlan:
     floor: object = None  # kbts.site_floor.SiteFloor the vehicle stood on (None: the ground)
     unreachable: list = field(default_factory=list)  # bricks left for the crew (options.site.unreachable "crew")
     layout: object = None  # the layout the robot lays when some bricks are the crew's (None: the plan's)
+    free_motion_rise: dict = field(default_factory=dict)  # rule free-motion-rises-over-masonry (kbts.site_pallets_across)
 
     @property
     def stations_localising(self) -> int:
@@ -83,6 +84,7 @@ class SitePlan:
                              "reflector_posts": 0 if self.reflector_posts is None else len(self.reflector_posts),
                              **({"station_search": self.search} if self.search else {}),
                              **({"schedule": self.schedule} if self.schedule else {}),
+                             **({"free_motion_rise": self.free_motion_rise} if self.free_motion_rise else {}),
                              "pallet_reuse": {"rule": RULE_PALLET_KEPT,
                                               "kept": sum(1 for d in self.pallet_reuse if d.kept),
                                               "not_kept": sum(1 for d in self.pallet_reuse if not d.kept)},

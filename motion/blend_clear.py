@@ -11,10 +11,11 @@ the swing (:func:`motion.blend_phase.phased_segment`: the other joints on their 
 segment, waiting at a via state only where they would reach the masonry before the lift is up,
 the lift down as soon as every floor ahead is below its descent; held heights ``OVERSHOOTS``
 above the floor tried so that it may pass the last edge already descending; checked at every
-servo sample) and takes it where it is as fast as the plain blend, else the shorter of it and
-the held-height motion below (session 12). In the held-height motion the lift axis (d2: the tool's height is
-``pivot_z + k d2`` plus the wrist's, the gripper vertical) gets its own profile within the
-segment's time: up from the start state to rest at a height above everything the motion passes
+servo sample) and takes it where it is as fast as the plain blend or no longer than the
+held-height motion below can be (:func:`_held_at_least`, the lift's rise and descent alone:
+that motion is then not built), else the shorter of the two (session 12). In the held-height
+motion the lift axis (d2: the tool's height is ``pivot_z + k d2`` plus the wrist's, the gripper
+vertical) gets its own profile within the segment's time: up from the start state to rest at a height above everything the motion passes
 over, held there, and down to the end state as late as the end allows (both jerk-limited,
 ruckig, rest at the junctions), while the other four joints run their own time-synchronised
 segment over the same duration (ruckig's ``minimum_duration``). The motion stays continuous in
@@ -230,6 +231,8 @@ def clear_segment(arm, a: State, b: State, v_max, a_max, j_max, *, dt: float, ma
     fast = _phased(arm, a, b, v_max, a_max, j_max, dt, masonry, z_hold, tr.duration) if phased else None
     if fast is not None and fast.duration <= tr.duration * (1.0 + FAST_ENOUGH):
         return fast  # as long as the plain blend (that the masonry's floor would not let pass)
+    if fast is not None and fast.duration <= _held_at_least(arm, a, b, v_max, a_max, j_max, dt, z_hold, tr.duration):
+        return fast  # the held-height motion cannot be shorter: not built (issue 18: planning CPU)
     try:
         held = _held(arm, a, b, v_max, a_max, j_max, dt, masonry, name, z_hold, _depth, phased)
     except ProfileError:
@@ -241,6 +244,24 @@ def clear_segment(arm, a: State, b: State, v_max, a_max, j_max, *, dt: float, ma
 
 
 FAST_ENOUGH = 0.002  # [-] a phased motion this close to the plain blend's time is not compared further
+
+
+def _held_at_least(arm, a: State, b: State, v_max, a_max, j_max, dt: float, z_hold: float, plain_T: float) -> float:
+    """[s] a lower bound of the held-height motion's duration (:func:`_held`), cheap (the lift's
+    two single-axis pieces): its lift rises from ``a`` to rest at ``z_hold`` (or higher) and
+    descends to ``b`` (``up + down``; the holds, retries and splits only add), and its other
+    joints take at least their own time-optimal time, as does a lift going via a higher rest
+    (so at least the plain blend's ``plain_T`` [s], ruckig's synchronised duration being the
+    slowest joint's). inf where the lift cannot reach the height (the held motion fails too)."""
+    n = a.q.shape
+    v = np.broadcast_to(np.asarray(v_max, float), n)
+    am = np.broadcast_to(np.asarray(a_max, float), n)
+    jm = np.broadcast_to(np.asarray(j_max, float), n)
+    try:
+        _, up, down = lift_pieces(arm, a, b, v, am, jm, dt=dt, z_hold=z_hold)
+    except ProfileError:
+        return math.inf
+    return max(up.duration + down.duration, plain_T)
 
 
 def _held(arm, a, b, v_max, a_max, j_max, dt, masonry, name, z_hold, _depth, phased) -> JointTrajectory:

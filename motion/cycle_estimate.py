@@ -244,7 +244,8 @@ def clearing_time(arm: Arm, qa: np.ndarray, qb: np.ndarray, masonry, scales=(1.0
     descend again (:mod:`motion.blend_phase`): the other joints' swing (their slowest
     rest-to-rest time T_H, its progress taken as even in time) waits at the first such point
     until the lift is up, and the lift's descent starts after the last: T = max(T_H + wait,
-    t_last + wait + down, up + down). An estimate like the rest of this module, not a bound."""
+    t_last + wait + down, up + down); inf where the lift would rise past its range. An estimate like
+    the rest of this module, not a bound."""
     from motion.pickplace import tool_yaw  # noqa: PLC0415
 
     sv, sa, sj = scales
@@ -266,6 +267,8 @@ def clearing_time(arm: Arm, qa: np.ndarray, qb: np.ndarray, masonry, scales=(1.0
         return t_all, t_all
     k = arm.k
     d2_hold = max(qa[LIFT], qb[LIFT], qa[LIFT] + (float(g.max()) - float(T[0, 2, 3])) / k)
+    if d2_hold > float(arm.joint_limits[LIFT][1]):
+        return t_all, math.inf  # the lift cannot rise over it (motion.blend_clear refuses such a leg)
     up = float(rest_to_rest_duration(d2_hold - qa[LIFT], v[LIFT], a[LIFT], j[LIFT]))
     down = float(rest_to_rest_duration(d2_hold - qb[LIFT], v[LIFT], a[LIFT], j[LIFT]))
     t_h = float(np.delete(per, LIFT).max())
@@ -350,7 +353,8 @@ def add_extras(ct, extras: dict[str, np.ndarray], ratios: dict[str, float] | Non
     for name, x in extras.items():
         if name not in phases:
             continue
-        add = np.nan_to_num(np.asarray(x, float)) * (1.0 if ratios is None else ratios.get(name, 1.0))
+        # (nan: out of reach, inf: beyond the lift; the cycle times or the program say so)
+        add = np.nan_to_num(np.asarray(x, float), nan=0.0, posinf=0.0) * (1.0 if ratios is None else ratios.get(name, 1.0))
         phases[name] = phases[name] + add
         total = total + add
     return CycleTimes(total, phases, ct.ok, ct.reason)

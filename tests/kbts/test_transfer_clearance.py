@@ -1,7 +1,9 @@
 """Rule ``pallet-across-wall`` (:mod:`kbts.transfer_clearance`, :mod:`kbts.site_pallets`): a stop's
 pallet may stand across the wall it builds only where the arm's free motions over the masonry
-clear it; such a pallet names the rule; the plan's exact check of the sampled cycles finds no
-contact; a spot whose transfer would cross built masonry is refused."""
+clear it, or rise over it where that pays (rule ``free-motion-rises-over-masonry``,
+:mod:`kbts.site_pallets_across`); such a pallet names the rules; the plan's exact check of the
+sampled cycles finds no contact; a spot whose transfer would cross built masonry is refused
+where the rise does not pay."""
 from __future__ import annotations
 
 import math
@@ -105,23 +107,33 @@ def test_the_check_names_its_scope():
         check_transfers(None, None, None, ROBOT, CAT, scope="some")
 
 
-def test_bricks_whose_transfer_would_cross_built_masonry_are_not_picked_across(garden_plan):
-    from kbts.site_pallets import SitePallets  # noqa: F401 (the planner's check, by the plan's picks)
+def test_bricks_over_built_masonry_are_picked_across_where_their_rise_pays(garden_plan):
+    # rule free-motion-rises-over-masonry: the pallet across serves the courses whose free
+    # motions must rise over the wall built by then where the rise's estimate (the schedule's,
+    # motion.cycle_estimate.clearing_extras) is less than what the pallet saves; the top course,
+    # whose rise costs more than that, comes from a pallet on the vehicle's side
+    from kbts.site_pallets_across import RULE_RISE
 
     plan, layout, sp = garden_plan
     across = {p.id for p in sp.pallets if p.rule == RULE_ACROSS}
     b = layout.bricks
-    index = {str(bid): i for i, bid in enumerate(b.id)}
     top = float(b.z.max())
-    # the stop with the pallet across lays its top courses from a pallet on the vehicle's side:
-    # their transfers to the mortar pass (0.75 m) would cross a wall already built above it
     st = next(s for s in sp.stations if any(pk.station == s.id and pk.pallet in across for pk in sp.picks))
     top_course = [pk for pk in sp.picks if pk.station == st.id and float(b.z[pk.brick_index]) > top - 1e-3]
     assert top_course and all(pk.pallet not in across for pk in top_course)
-    # the pallet across serves the stop's low courses
-    low = [pk for pk in sp.picks if pk.pallet in across]
-    assert max(float(b.z[pk.brick_index]) for pk in low) < 0.75
-    assert index  # (bricks named)
+    rise = sp.to_json()["site_summary"]["free_motion_rise"]
+    assert rise["rule"] == RULE_RISE and rise["bricks"] > 0
+    assert set(rise["pallets"]) <= across
+    saving = max(r["saving_s_per_brick"] for r in rise["pallets"].values())
+    assert 0 < rise["mean_extra_s"] <= saving
+    # courses above the mortar pass (0.75 m: their transfers cross the wall built above it) are
+    # picked across now, each one named
+    index = {str(bid): i for i, bid in enumerate(b.id)}
+    rising = [pk for pk in sp.picks if pk.pallet in across and float(b.z[pk.brick_index]) > 0.75]
+    assert rising and all(index[bid] >= 0 for bid in rise["first_bricks"])
+    for p in sp.pallets:
+        if p.id in rise["pallets"]:
+            assert RULE_RISE in p.note
 
 
 def test_a_spot_across_whose_transfer_would_collide_is_refused():
@@ -153,6 +165,14 @@ def test_a_spot_across_whose_transfer_would_collide_is_refused():
     assert spp.across_clear(k, p, int(lowest), 0) is None
     why = spp.across_clear(k, p, int(highest), p.capacity - 1)
     assert why is not None and "not clear of the masonry" in why
+    # rule free-motion-rises-over-masonry: the rise over the wall takes time (the schedule's
+    # estimate), none for the first course; taken where the pallet saves more than that
+    rise = spp.rise_extra(k, p, int(highest), p.capacity - 1, None)
+    assert 0.05 < rise < 3.0
+    assert spp.rise_extra(k, p, int(lowest), 0, None) == pytest.approx(0.0, abs=1e-9)
+    assert spp.across_clear(k, p, int(highest), p.capacity - 1, saving=rise + 0.01) is None
+    why = spp.across_clear(k, p, int(highest), p.capacity - 1, saving=rise - 0.01)
+    assert why is not None and "does not pay" in why
 
 
 def test_crossing_clear_against_a_box_wall():
