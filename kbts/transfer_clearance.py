@@ -21,8 +21,9 @@ by then, which the clearance band alone does not keep clear (the place moves' ch
   with the open jaws as a held brick (their tips reach the brick's bed when gripping);
 - :func:`check_transfers`, the plan's (``SitePlan.transfer_collisions``): the sampled blended
   cycles the program runs (every ``SAMPLE_DT`` of the return and the transfers) of the bricks
-  picked from a pallet the rule set (up to ``TRANSFER_CHECK_MAX``, evenly spread: each cycle is
-  built, ~50 ms; the house picks some 200 across), the held brick's box (grown by the clearance) against the
+  picked from a pallet the rule set (up to ``TRANSFER_CHECK_MAX`` built, in evenly spread runs of
+  consecutive cycles, :func:`_sample_runs`: each cycle is built, ~50 ms, the one before a run's
+  first too; the house picks some 200 across), the held brick's box (grown by the clearance) against the
   boxes of the masonry laid before it in the program's order (``CLEARANCE`` smaller), exact
   oriented-box overlap in plan and of the heights.
 
@@ -206,7 +207,7 @@ class TransferCollision:
                 "height_m": self.height}
 
 
-TRANSFER_CHECK_MAX = 96  # cycles the plan's exact check of the picks across builds at most (evenly spread; ~50 ms each)
+TRANSFER_CHECK_MAX = 96  # cycles the plan's exact check of the picks across builds at most (runs evenly spread; ~50 ms each)
 SCOPES = ("across", "all")
 
 
@@ -219,7 +220,8 @@ def check_transfers(plan, layout, site_plan, robot, catalog, max_cycles: int | N
     each begins at rest at the previous brick's release with that brick's place retract, the
     station's first from rest above its pick), against the masonry laid before each; up to
     ``max_cycles`` of them, evenly spread over those bricks in the program's order when there
-    are more (every one with ``max_cycles`` None). Bricks whose cycle cannot be built are left
+    are more (every one with ``max_cycles`` None; in runs of consecutive cycles, :func:`_sample_runs`,
+    so that no more than ``max_cycles`` are built). Bricks whose cycle cannot be built are left
     to the program (which names them)."""
     from kbts.errors import RuleError
     from kbts.program import ParameterSets
@@ -250,7 +252,7 @@ def check_transfers(plan, layout, site_plan, robot, catalog, max_cycles: int | N
             for t, i in enumerate(order) if scope == "all" or picks[i].pallet in across]
     total = len(todo)
     if max_cycles is not None and total > max_cycles:
-        todo = [todo[j] for j in np.unique(np.linspace(0, total - 1, max_cycles).round().astype(int))]
+        todo = [todo[j] for j in _sample_runs(todo, max_cycles)]
     boxes = brick_boxes(plan, layout)
     laid_before_run = []
     laid = np.zeros(len(b), bool)
@@ -275,6 +277,28 @@ def check_transfers(plan, layout, site_plan, robot, catalog, max_cycles: int | N
         if hit is not None:
             out.append(TransferCollision(str(b.id[i]), st.id, hit[0], f"brick {b.id[hit[1]]}", hit[2]))
     return out, checked, total
+
+
+CHECK_RUN = 8  # [cycles] consecutive cycles of a stop checked together where the check samples
+
+
+def _sample_runs(todo: list[tuple[int, int]], max_cycles: int) -> np.ndarray:
+    """Indices into ``todo`` ((run, position in the run's order) in the program's order) of the
+    cycles the exact check builds when there are more than ``max_cycles``: runs of up to
+    :data:`CHECK_RUN` consecutive cycles of one stop, evenly spread, so that the cycles built
+    (each run's own and the one before its first, whose end the first chains on) are at most
+    ``max_cycles``. (Evenly spread single cycles each need the one before them built too: the
+    garden's 135 picks across cost 140 cycles built for 96 checked.)"""
+    total = len(todo)
+    n_runs = max(1, max_cycles // (CHECK_RUN + 1))
+    starts = np.unique(np.linspace(0, max(total - CHECK_RUN, 0), n_runs).round().astype(int))
+    out: list[int] = []
+    for s0 in starts:
+        for j in range(int(s0), min(int(s0) + CHECK_RUN, total)):
+            if j > s0 and (todo[j][0] != todo[j - 1][0] or todo[j][1] != todo[j - 1][1] + 1):
+                break  # (a run ends where the stop's next cycle is not in scope)
+            out.append(j)
+    return np.unique(np.asarray(out, int))
 
 
 class _Cycler:

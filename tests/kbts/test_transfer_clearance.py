@@ -11,6 +11,8 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as hst
 import shapely
 
 from kbts.catalog import Catalog
@@ -213,3 +215,21 @@ def test_without_the_rule_no_pallet_stands_across_a_wall():
     assert not any(_across(plan, ROBOT, stations[pk.station], p) for p in sp.pallets for pk in sp.picks
                    if pk.pallet == p.id)
     assert sp.transfer_bricks == 0
+
+
+@given(hst.lists(hst.integers(1, 60), min_size=1, max_size=6), hst.integers(9, 120))
+@settings(max_examples=60, deadline=None)
+def test_the_sampled_check_builds_no_more_cycles_than_its_limit(stops, limit):
+    # the check's sample (runs of consecutive cycles of one stop): the cycles built (those
+    # checked and the one before each run's first, which it chains on) never exceed the limit,
+    # and every cycle checked is in scope
+    from kbts.transfer_clearance import _sample_runs
+
+    todo = [(r, t) for r, n in enumerate(stops) for t in range(n)]
+    if len(todo) <= limit:
+        return
+    got = _sample_runs(todo, limit)
+    assert len(got) and len(set(got.tolist())) == len(got)
+    built = len(got) + sum(1 for j in got if todo[j][1] > 0 and (j - 1) not in set(got.tolist()))
+    assert built <= limit
+    assert got.min() >= 0 and got.max() < len(todo)
