@@ -95,8 +95,9 @@ def main() -> None:
             bc._held_at_least = keep
 
     if cases:
-        t_both, both = run(False)
-        t_skip, skip = run(True)
+        (t_both, both), (t_skip, skip) = run(False), run(True)
+        for _ in range(2):  # (the least of three alternating runs: this machine is shared)
+            t_both, t_skip = min(t_both, run(False)[0]), min(t_skip, run(True)[0])
         d = np.array([y.duration - x.duration for x, y in zip(both, skip)])
         depth = max(m.violation(arm, y, 1)[0] for y, (*_, m) in zip(skip, cases))
         print(f"clear_segment over the {len(cases)} motions: CPU {t_both:.2f} s (both built) -> {t_skip:.2f} s "

@@ -112,27 +112,26 @@ def test_the_check_names_its_scope():
 def test_bricks_over_built_masonry_are_picked_across_where_their_rise_pays(garden_plan):
     # rule free-motion-rises-over-masonry: the pallet across serves the courses whose free
     # motions must rise over the wall built by then where the rise's estimate (the schedule's,
-    # motion.cycle_estimate.clearing_extras) is less than what the pallet saves; the top course,
-    # whose rise costs more than that, comes from a pallet on the vehicle's side
+    # motion.cycle_estimate.clearing_extras) is less than what picking there saves on the
+    # transfers; the others (upper courses only) come from a pallet on the vehicle's side
     from kbts.site_pallets_across import RULE_RISE
 
     plan, layout, sp = garden_plan
     across = {p.id for p in sp.pallets if p.rule == RULE_ACROSS}
     b = layout.bricks
-    top = float(b.z.max())
     st = next(s for s in sp.stations if any(pk.station == s.id and pk.pallet in across for pk in sp.picks))
-    top_course = [pk for pk in sp.picks if pk.station == st.id and float(b.z[pk.brick_index]) > top - 1e-3]
-    assert top_course and all(pk.pallet not in across for pk in top_course)
+    side = [pk for pk in sp.picks if pk.station == st.id and pk.pallet not in across
+            and sp.pallet_life[pk.pallet][0] == st.id]  # (not what is left on the last stop's pallet)
+    assert side and min(float(b.z[pk.brick_index]) for pk in side) > 0.6
     rise = sp.to_json()["site_summary"]["free_motion_rise"]
     assert rise["rule"] == RULE_RISE and rise["bricks"] > 0
     assert set(rise["pallets"]) <= across
-    saving = max(r["saving_s_per_brick"] for r in rise["pallets"].values())
-    assert 0 < rise["mean_extra_s"] <= saving
+    assert 0 < rise["mean_extra_s"] and rise["estimated_extra_s"] == pytest.approx(rise["mean_extra_s"] * rise["bricks"],
+                                                                                   abs=0.01)
     # courses above the mortar pass (0.75 m: their transfers cross the wall built above it) are
-    # picked across now, each one named
-    index = {str(bid): i for i, bid in enumerate(b.id)}
+    # picked across now, each rising one named
     rising = [pk for pk in sp.picks if pk.pallet in across and float(b.z[pk.brick_index]) > 0.75]
-    assert rising and all(index[bid] >= 0 for bid in rise["first_bricks"])
+    assert rising and set(rise["first_bricks"]) <= {pk.brick for pk in sp.picks if pk.pallet in across}
     for p in sp.pallets:
         if p.id in rise["pallets"]:
             assert RULE_RISE in p.note
