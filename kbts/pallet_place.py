@@ -257,7 +257,7 @@ def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint
     vehicle's side costs ``extra(pallet, mount)`` more (the mean rise of its bricks' free motions
     over the masonry), ``ok(pallet, mount, saving)`` gets what it saves per brick [s] on the
     transfers against that side spot, and ``across.chosen`` the id, saving and mount of the
-    across spot taken and that side spot (``side``, a pallet there; None: none admissible)."""
+    across spot taken."""
     ptype = _pallet_type_for(catalog, brick_type)
     x, y, yaw = st_poses[k]
     c, s = math.cos(yaw), math.sin(yaw)
@@ -384,13 +384,9 @@ def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint
                               "free-motion-rises-over-masonry)"))
         return replace(cand, rule=RULE_PALLET, note=_note(cost, mount, first[0], len(admissible)))
 
-    side_best = min(((a[0], a[1], a[2]) for a in admissible if not _across(a[2])), default=None,
-                    key=lambda a: (a[0], a[1]))
-
     def _chosen(cand, order, mount):
         if extra is not None and _across(cand):
-            across.chosen.update(id=cand.id, saving=saving.get(order, math.inf), mount=mount,
-                                 side=None if side_best is None else side_best[2])
+            across.chosen.update(id=cand.id, saving=saving.get(order, math.inf), mount=mount)
 
     for cost, _, cand, mount in ranked:  # every slot's reach and the drives are the costly checks: best first
         if not _slots_ok(cand):

@@ -78,7 +78,6 @@ class SitePallets(AcrossPallets):
         # rule free-motion-rises-over-masonry (kbts.site_pallets_across)
         self.across_saving: dict[str, float] = {}  # pallet across -> the transfers it saves per brick [s]
         self.across_mount: dict[str, str] = {}  # pallet across -> the applicator mount its spot was weighed with
-        self.across_side: dict[str, PlacedPallet | None] = {}  # pallet across -> the best side spot then
         self.rise_seen: dict[tuple, float] = {}  # (stop, pallet, x, y, brick, slot, mount) -> the rise [s]
         self.rising: dict[int, tuple[int, str, float]] = {}  # brick -> (stop, pallet, its rise [s])
 
@@ -278,8 +277,7 @@ class SitePallets(AcrossPallets):
                     and p.id not in self.replaced):
                 q = PlacedPallet(f"P{len(self.pallets) + 1}", p.type, t, p.x, p.y, p.yaw, p.rule, p.note, p.z)
                 if p.rule == RULE_ACROSS and i is not None and self.across_clear(
-                        k, q, i, 0, mount=self.across_mount.get(p.id),
-                        saving=self.brick_saving(k, p, i, 0) if p.id in self.across_saving else None) is not None:
+                        k, q, i, 0, mount=self.across_mount.get(p.id), saving=self.across_saving.get(p.id)) is not None:
                     continue  # (not on a spot across the wall whose transfers no longer clear)
                 self.replaced.add(p.id)
                 if not self.reachable_slots(k, q).all():
@@ -288,7 +286,6 @@ class SitePallets(AcrossPallets):
                 self.replaces[q.id] = p.id
                 if p.id in self.across_saving:  # (the same spot: the same saving)
                     self.across_saving[q.id], self.across_mount[q.id] = self.across_saving[p.id], self.across_mount[p.id]
-                    self.across_side[q.id] = self.across_side.get(p.id)
                 if p.id in self.at_stop:
                     self.at_stop.add(q.id)
                 self.continue_leftover(q, k)

@@ -9,9 +9,8 @@ before. Where they do not (the courses above the mortar pass: the garden's S2 co
 clearing motion (:mod:`motion.blend_clear`: the lift rises over the masonry while the swing runs,
 phase-synchronised) keeps them clear at a cost in time: rule :data:`RULE_RISE` lets the pallet
 serve the brick where that rise *pays*, that is where the rise's estimated extra time is less
-than what picking it from the pallet across saves on the transfers against the best spot on the
-vehicle's side when the pallet was placed (:func:`kbts.pallet_place._place_pallet`; the brick's
-own transfers from each, :meth:`AcrossPallets.brick_saving`). The rise's
+than what the pallet across saves on the transfers against the best spot on the vehicle's side
+(both estimated when the pallet is placed, :func:`kbts.pallet_place._place_pallet`). The rise's
 time is the motion layer's clearing estimate (:func:`motion.cycle_estimate.clearing_extras`,
 rest-to-rest legs kept above the masonry), the one the site schedule times the cycles with
 (:mod:`kbts.site_schedule`): one estimate in the pallet choice, the schedule and so the stop
@@ -158,16 +157,14 @@ class AcrossPallets:
         free motions clear the masonry at the band's height (:meth:`crossing_why`), or rule
         :data:`RULE_RISE`: they rise over it (the clearing motion) and the rise's estimated time
         (:meth:`rise_extra`, with the applicator on ``mount``) is less than ``saving`` [s] (the
-        transfers picking from p saves; None: this brick's against the best side spot when p was
-        placed, :meth:`brick_saving`; no rise for a pallet not placed across by the planner). Else
-        why not."""
+        transfers the pallet saves per brick; None: the pallet's own, recorded when it was placed,
+        none for a pallet not placed across by the planner). Else why not."""
         why = self.crossing_why(k, p, i, slot)
         if why is None or why == "no rule pallet-across-wall":
             return why
+        saving = self.across_saving.get(p.id) if saving is None else saving
         if saving is None:
-            if p.id not in self.across_saving:
-                return why
-            saving = self.brick_saving(k, p, i, slot)
+            return why
         mount = self.across_mount.get(p.id) if mount is None else mount
         extra = self.rise_extra(k, p, i, slot, mount)
         if not math.isfinite(extra):
@@ -175,23 +172,6 @@ class AcrossPallets:
         if extra > saving:
             return why + f" (the rise over it, {extra:.2f} s, does not pay: the pallet across saves {saving:.2f} s)"
         return None
-
-    def brick_saving(self, k: int, p: PlacedPallet, i: int, slot: int) -> float:
-        """[s] the estimated transfers (:class:`kbts.applicator.StationEstimate`, as the spots are
-        ranked) brick i saves at stop k picked from slot ``slot`` of pallet p across the wall
-        rather than from the same slot on the best spot on the vehicle's side when p was placed
-        (the pallet's mean saving where there was none)."""
-        from kbts.applicator import StationEstimate
-
-        side = self.across_side.get(p.id)
-        if side is None:
-            return self.across_saving.get(p.id, math.inf)
-        ctx = self.ctx
-        b = ctx.layout.bricks
-        est = StationEstimate(ctx.robot, self.st_poses[k], np.array([[b.x[i], b.y[i], b.z[i], b.yaw[i]]], float))
-        picks = [slot_poses(q, ctx.brick_h[q.brick], np.array([min(slot, q.capacity - 1)])) for q in (side, p)]
-        (c_side, _), (c_across, _) = est.best_many(picks)
-        return float(c_side - c_across) if math.isfinite(c_side) else math.inf
 
     def rise_extra(self, k: int, p: PlacedPallet, i: int, slot: int, mount: str | None) -> float:
         """[s] the estimated extra time of brick i's free motions (return from its own place's
@@ -365,4 +345,3 @@ class AcrossPallets:
             return
         self.across_saving[p.id] = float(across.chosen["saving"])
         self.across_mount[p.id] = across.chosen["mount"]
-        self.across_side[p.id] = across.chosen.get("side")

@@ -126,8 +126,10 @@ def test_bricks_over_built_masonry_are_picked_across_where_their_rise_pays(garde
     rise = sp.to_json()["site_summary"]["free_motion_rise"]
     assert rise["rule"] == RULE_RISE and rise["bricks"] > 0
     assert set(rise["pallets"]) <= across
-    assert 0 < rise["mean_extra_s"] and rise["estimated_extra_s"] == pytest.approx(rise["mean_extra_s"] * rise["bricks"],
-                                                                                   abs=0.01)
+    assert 0 < rise["mean_extra_s"] and rise["estimated_extra_s"] == pytest.approx(
+        rise["mean_extra_s"] * rise["bricks"], abs=0.001 * rise["bricks"])  # (each rounded to the ms)
+    saving = max(r["saving_s_per_brick"] for r in rise["pallets"].values())
+    assert rise["mean_extra_s"] <= saving  # (each brick's rise is, and they are averaged)
     # courses above the mortar pass (0.75 m: their transfers cross the wall built above it) are
     # picked across now, each rising one named
     rising = [pk for pk in sp.picks if pk.pallet in across and float(b.z[pk.brick_index]) > 0.75]
