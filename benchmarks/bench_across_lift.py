@@ -28,6 +28,12 @@ main (before) across 14.32 s (p95 15.87), bound 13.46 s, ratio 1.064, -1.00 s a 
 14.22 s (p95 15.78), bound 13.40 s, ratio 1.061, -1.10 s a cycle, 0 contacts
 (``benchmarks/bench_clearing_motions.py``: the transfers over the wall 2.83 -> 2.67 s, plain
 2.45 s).
+
+Session 14 (rule free-motion-rises-over-masonry: S2's pallet across serves 135 of its 156
+bricks, the 20 left on the vehicle's side are the top course and part of course 11, their rise
+estimated to cost more than the pallet saves): today 16.17 s (p95 17.67), bound 15.37 s; moved
+across 14.48 s (p95 15.36), bound 13.67 s, 0 contacts: -1.69 s a cycle (the planner's
+rest-to-rest estimate is pessimistic for them).
 """
 from __future__ import annotations
 

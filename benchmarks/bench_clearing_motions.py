@@ -15,6 +15,13 @@ masonry), held and phased, and the ratio of each to the time-optimal duration of
 path between its end velocities (:func:`motion.cycle_bound.free_motion_bound`, no jerk limit),
 plus the worst depth below the floor at every servo sample (<= 0: clear).
 
+Session 14 (the garden with rule free-motion-rises-over-masonry; loaded): 113 clearing motions,
+transfers held 2.84 / phased 2.76 s (plain 2.71), ratio to their bound 1.019 mean, 1.057 worst,
+21 faster than held, 0 slower, clear at every sample (worst -0.53 mm). The held-height motion
+not built where the lift's rise and descent alone make it no shorter
+(``blend_clear._held_at_least``): durations unchanged, clear_segment CPU 3.89 -> 3.84 s (0.99):
+the held fallback is no longer where the time goes.
+
 Run: ``PYTHONPATH=$PWD .venv/bin/python benchmarks/bench_clearing_motions.py`` (~3 min on this
 loaded 2-core machine). No assertions.
 """

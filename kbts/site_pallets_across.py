@@ -19,6 +19,19 @@ spot's own cost in the spot ranking includes the mean rise of the stop's bricks 
 Where the lift cannot rise high enough (its range) the brick takes a pallet on the vehicle's side.
 The plan's exact check (``check_transfers``) samples the cycles as the simulation builds them.
 
+Measured (session 14, this 2-core machine loaded; ``wallbuilder simulate data/walls/garden-wall.json``):
+S2's pallet across serves 135 of its 156 bricks (88 before: courses 1-8), 47 of them rising
+(estimated 0.084 s each on average, the pallet saving 0.56 s a brick); its top course and part
+of course 11 (20 bricks) are refused (their rise estimated 0.7-1.1 s). 245 -> 249 bricks/h whole
+run (252 -> 256 cycles), cycle mean 14.30 -> 14.05 s, p95 17.02 -> 16.34 s, bound 13.48 -> 13.23 s
+(ratio 1.061), arm max 0.034 mm, placement p95 0.41 mm, path 0.253 mm, 0 contacts. The estimate
+is pessimistic there: ``benchmarks/bench_across_lift.py`` builds those 20 cycles from the pallet
+across, 1.69 s a cycle shorter in simulation (16.17 -> 14.48 s). Tried and reverted: each brick's
+own saving against the best side spot when the pallet was placed (that brick's transfers alone):
+247/h, cycle 14.14 s (it refuses bricks far along the wall from the pallet across). Planning CPU
+(``run_plan``, loaded): angled 5.9 -> 6.6 s (its 88 picks across checked, 74 before), garden
+5.3 -> 5.1 s, house 131.2 -> 131.0 s.
+
 Site frame, [m], [rad], [s]."""
 from __future__ import annotations
 

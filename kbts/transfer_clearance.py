@@ -49,6 +49,16 @@ S1's and S2's transfers into a place low over its neighbours, S2's transfers to 
 over S1's finished stretch 30 mm into it); with the masonry 0, the cycles no longer (38 of their
 free motions hold their height, all within the time the other joints take).
 
+Session 14 (rule ``free-motion-rises-over-masonry``, :mod:`kbts.site_pallets_across`: the pallet
+across serves the courses whose free motions rise over the wall where that pays; the garden's
+S2 picks 135 bricks across, 88 before): where the check samples it takes runs of consecutive
+cycles (:func:`_sample_runs`): evenly spread single cycles each had the one before them built too
+(140 cycles built for 96 checked); now 79 built for 70 checked (main: 96 for 88), planning
+``run_plan`` CPU 5.3 -> 5.1 s; angled 88 cycles built for its 88 picks across (77 for 74 before),
+5.9 -> 6.6 s; house 131.2 -> 131.0 s (96 cycles built both). The clearing motions are no longer
+where the check's time goes (session 13's held fallback, 1.3 s a call, was the lost branch's):
+the cycles' straight lines (``motion.cartesian.moving_line``) take ~85 % of it.
+
 Not checked here: the links against the masonry (above the brick, see above), the pallets' stacks
 against the free motions (the place moves' check has them). Units: m, rad, s; site frame unless
 said.
