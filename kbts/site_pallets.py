@@ -306,6 +306,12 @@ class SitePallets(AcrossPallets):
             key = self._place_key(k, t, work) + ((None,) if across is None else (int(i), self.world_key(k, [])[0]))
             if key not in memo:
                 clear = mount_clearance(ctx.layout, ctx.plan, robot, st_poses[k], catalog.brick(t).length, ctx.brick_h[t])
+                held = next((self.across_mount[p.id] for p in self.pallets if p.id in self.across_mount
+                             and self.life[p.id][0] == k and self.across_mount[p.id] is not None
+                             and clear(self.across_mount[p.id])), None)
+                if held is not None:  # the stop's pallet across weighed its mount: the program clamps on it
+                    # (it picks most of the stop's bricks), so the stop's next pallet is placed for it too
+                    clear = (lambda m: (lambda name: name == m))(held)
                 got = _place_pallet(k, t, catalog, st_poses, self.st_side, ctx.footprint, ctx.base_map,
                                     self.alive(k, True), robot.arm, robot.platform, ctx.brick_h[t],
                                     len(self.pallets) + 1, drivable_with, work=work, robot=robot,
