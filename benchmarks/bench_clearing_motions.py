@@ -15,6 +15,13 @@ masonry), held and phased, and the ratio of each to the time-optimal duration of
 path between its end velocities (:func:`motion.cycle_bound.free_motion_bound`, no jerk limit),
 plus the worst depth below the floor at every servo sample (<= 0: clear).
 
+Session 14 (the garden with rule free-motion-rises-over-masonry; loaded): 113 clearing motions,
+transfers held 2.84 / phased 2.76 s (plain 2.71), ratio to their bound 1.019 mean, 1.057 worst,
+21 faster than held, 0 slower, clear at every sample (worst -0.53 mm). The held-height motion
+not built where the lift's rise and descent alone make it no shorter
+(``blend_clear._held_at_least``): durations unchanged, clear_segment CPU 3.89 -> 3.84 s (0.99):
+the held fallback is no longer where the time goes.
+
 Run: ``PYTHONPATH=$PWD .venv/bin/python benchmarks/bench_clearing_motions.py`` (~3 min on this
 loaded 2-core machine). No assertions.
 """
@@ -76,6 +83,34 @@ def main() -> None:
         print(f"faster than held: {int((r[:, 2] < r[:, 1] - 1e-3).sum())}, slower: "
               f"{int((r[:, 2] > r[:, 1] + 1e-3).sum())}; worst depth below the floor held "
               f"{1e3 * r[:, 5].max():+.2f} mm, phased {1e3 * r[:, 6].max():+.2f} mm (<= 0: clear)")
+    # session 14: the held-height motion is not built where it cannot be shorter than the phased
+    # one (blend_clear._held_at_least); before, both were built wherever the phased one was slower
+    # than the plain blend
+    import math  # noqa: PLC0415
+    import time  # noqa: PLC0415
+
+    def run(skip: bool):
+        keep = bc._held_at_least
+        if not skip:
+            bc._held_at_least = lambda *a, **k: -math.inf
+        try:
+            t0 = time.process_time()
+            out = [bc.clear_segment(arm, a, b, v, am, jm, dt=dt, masonry=m, name=name)
+                   for name, a, b, v, am, jm, dt, m in cases]
+            return time.process_time() - t0, out
+        finally:
+            bc._held_at_least = keep
+
+    if cases:
+        (t_both, both), (t_skip, skip) = run(False), run(True)
+        for _ in range(2):  # (the least of three alternating runs: this machine is shared)
+            t_both, t_skip = min(t_both, run(False)[0]), min(t_skip, run(True)[0])
+        d = np.array([y.duration - x.duration for x, y in zip(both, skip)])
+        depth = max(m.violation(arm, y, 1)[0] for y, (*_, m) in zip(skip, cases))
+        print(f"clear_segment over the {len(cases)} motions: CPU {t_both:.2f} s (both built) -> {t_skip:.2f} s "
+              f"(held not built where it cannot be shorter), ratio {t_skip / max(t_both, 1e-9):.2f}; durations "
+              f"changed {int((np.abs(d) > 1e-6).sum())} (max {d.max(initial=0.0):+.4f} s), worst depth "
+              f"{1e3 * depth:+.2f} mm")
 
 
 if __name__ == "__main__":
