@@ -130,7 +130,12 @@ def test_interrupted_batch_resumes_where_it_stopped(tmp_path: Path) -> None:
     slow = _site(tmp_path, "slow", _plan(tmp_path / "s.json", "slow", 4490, 1500), max_bricks=None)
     out = tmp_path / "out"
     env = {**os.environ, "PYTHONUNBUFFERED": "1", "PYTHONFAULTHANDLER": "1"}  # SIGABRT: every thread's stack
-    proc = subprocess.Popen([sys.executable, "-c", "from service.cli import main; main()", "batch", str(quick),
+    # The user's batch at a terminal has SIGINT's default disposition; the suite's own may have it
+    # ignored (a background job of a shell without job control: POSIX), which a child inherits and
+    # keeps (the batch, rightly, then ignores Ctrl-C): the child sets the default itself.
+    foreground = "import signal; signal.signal(signal.SIGINT, signal.default_int_handler); "
+    proc = subprocess.Popen([sys.executable, "-c", foreground + "from service.cli import main; main()",
+                             "batch", str(quick),
                              str(slow), "--workers", "2", "--out", str(out)], cwd=ROOT, env=env,
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     deadline = time.monotonic() + 300

@@ -20,6 +20,18 @@ from sqlalchemy import event
 from tests.service.test_batch_cli import ROOT, _plan, _site
 
 
+@pytest.fixture(autouse=True)
+def foreground_sigint():
+    """SIGINT as a process at a terminal has it (Python's KeyboardInterrupt handler), whatever
+    the suite was started with: a background job of a shell without job control starts with
+    SIGINT ignored (POSIX), and the batch then rightly ignores Ctrl-C too."""
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
 class _NeverEndingEngine:
     """A batch engine whose jobs start and run until the batch cancels them."""
 
