@@ -305,11 +305,17 @@ def _resplit(x0: float, x1: float, n: int, pmin: float, pmax: float, j: float,
     x = int(np.argmax(final))
     if not np.isfinite(final[x]):
         return None
+    return X[_backtrack(back, x)]
+
+
+def _backtrack(back: list[np.ndarray], x: int) -> np.ndarray:
+    """The lattice indices of a dynamic programme's best path, first joint first: ``x`` the last
+    joint's index, ``back[i][x]`` the index of the joint before joint ``i + 1``'s ``x``."""
     out = [x]
     for bk in reversed(back):
         x = int(bk[x])
         out.append(x)
-    return X[np.array(out[::-1])]
+    return np.array(out[::-1])
 
 
 def violations(starts, ends, elems, bounds, forb, q, j, reach: np.ndarray | None = None) -> list[tuple[int, int]]:
@@ -524,9 +530,5 @@ def relay_sequence(a: float, b: float, lo: np.ndarray, hi: np.ndarray, stds: lis
     x = int(np.argmin(final))
     if not np.isfinite(final[x]):
         return None
-    out = [x]
-    for bk in reversed(back):
-        x = int(bk[x])
-        out.append(x)
-    y = X[np.array(out[::-1])]
+    y = X[_backtrack(back, x)]
     return np.concatenate(([a], y + j / 2)), np.concatenate((y - j / 2, [b]))

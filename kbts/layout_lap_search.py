@@ -100,6 +100,17 @@ class Tried:
         return "; ".join(parts) + ": none laps the courses next to it by the minimum"
 
 
+def _course_run(k: int, match) -> list:
+    """(course, ``match(course)``) of the courses down and up from course k for which ``match``
+    gives something (not None), bottom up: k itself is taken as matching."""
+    lo, hi = k, k
+    while match(lo - 1) is not None:
+        lo -= 1
+    while match(hi + 1) is not None:
+        hi += 1
+    return [(kk, match(kk)) for kk in range(lo, hi + 1)]
+
+
 def _pier_courses(ctx: RunCtx, k: int, i: int) -> list[tuple[int, int]]:
     """(course, segment index) of the pier holding course k's segment i: the courses down and
     up from k whose segment spans the same [a, b], bottom up."""
@@ -111,12 +122,7 @@ def _pier_courses(ctx: RunCtx, k: int, i: int) -> list[tuple[int, int]]:
             return None
         return next((n for n, c in enumerate(ctx.pieces[kk - 1][0])
                      if abs(c[0][0] - a) < NEAR and abs(c[1][-1] - b) < NEAR and c[3] == seg[3]), None)
-    lo, hi = k, k
-    while same(lo - 1) is not None:
-        lo -= 1
-    while same(hi + 1) is not None:
-        hi += 1
-    return [(kk, same(kk)) for kk in range(lo, hi + 1)]
+    return _course_run(k, same)
 
 
 def _pier(rr: RunRows, k: int, i: int, lap: float, free: tuple = (None, None)):
@@ -176,12 +182,7 @@ def _band_stack(ctx: RunCtx, k: int, a: float, b: float) -> list[tuple[int, dict
         return got if set(got) == {0, 1} else None
     if both(k) is None:
         return []
-    lo, hi = k, k
-    while both(lo - 1) is not None:
-        lo -= 1
-    while both(hi + 1) is not None:
-        hi += 1
-    return [(kk, both(kk)) for kk in range(lo, hi + 1)]
+    return _course_run(k, both)
 
 
 def _band_pier(rr: RunRows, k: int, s: float, lap: float):
