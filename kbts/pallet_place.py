@@ -388,25 +388,25 @@ def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint
         if extra is not None and _across(cand):
             across.chosen.update(id=cand.id, saving=saving.get(order, math.inf), mount=mount)
 
-    for cost, _, cand, mount in ranked:  # every slot's reach and the drives are the costly checks: best first
+    for cost, order, cand, mount in ranked:  # every slot's reach and the drives are the costly checks: best first
         if not _slots_ok(cand):
             why["slots out of reach"] = why.get("slots out of reach", 0) + 1
             continue
         if _across(cand):
-            bad = across[1](cand, mount, saving.get(_, math.inf)) if extra is not None else across[1](cand)
+            bad = across[1](cand, mount, saving.get(order, math.inf)) if extra is not None else across[1](cand)
             if bad is not None:
                 why[bad] = why.get(bad, 0) + 1
                 continue
         if in_sight is not None and not in_sight(cand):
             why["hiding a reflector"] = why.get("hiding a reflector", 0) + 1
             if hidden is None:
-                hidden = (cost, cand, mount, drivable is None or drivable(cand), _)
+                hidden = (cost, cand, mount, drivable is None or drivable(cand), order)
             continue
         if drivable is None or drivable(cand):
-            _chosen(cand, _, mount)
+            _chosen(cand, order, mount)
             return _named(cand, cost, mount), True
         if blocked is None:
-            blocked = (cost, cand, mount, _)
+            blocked = (cost, cand, mount, order)
     if blocked is None and hidden is not None:  # every spot left hides a reflector: the best of them
         cost, cand, mount, stays, order = hidden
         _chosen(cand, order, mount)
