@@ -231,6 +231,8 @@ def blended_cycle_times(arm: Arm, pick_T, place_T, params, start_q=None, chain: 
 
 CLEAR_SAMPLES = 24  # points along a free leg's joint-space line where the masonry's floor is taken
 LIFT = 1  # the lift joint d2
+HOLD_OVERSHOOTS = (0.0, 0.015, 0.04)  # [m] held tool heights over the floor tried, as motion.blend_clear.OVERSHOOTS
+PROFILE_SAMPLES = 65  # points a rest-to-rest profile's position is inverted over
 
 
 def clearing_time(arm: Arm, qa: np.ndarray, qb: np.ndarray, masonry, scales=(1.0, 1.0, 1.0)) -> tuple[float, float]:
@@ -240,12 +242,16 @@ def clearing_time(arm: Arm, qa: np.ndarray, qb: np.ndarray, masonry, scales=(1.0
 
     The leg's joint-space line is sampled; where the tool (the held box, or the open jaws)
     passes below the masonry's floor and that floor is higher than both ends (a leg over a
-    wall), the lift must rise to rest above the highest floor and
-    descend again (:mod:`motion.blend_phase`): the other joints' swing (their slowest
-    rest-to-rest time T_H, its progress taken as even in time) waits at the first such point
-    until the lift is up, and the lift's descent starts after the last: T = max(T_H + wait,
-    t_last + wait + down, up + down); inf where the lift would rise past its range. An estimate like
-    the rest of this module, not a bound."""
+    wall), the leg is timed as :func:`motion.blend_phase.phased_segment` builds it (issue 18,
+    session 15; the session 13 estimate made the swing wait until the lift was all the way up
+    and descend only after the last floor, ~1.8x the built extra on the garden's top courses):
+    the other joints run their own rest-to-rest move (the slowest's profile, their way along
+    the line in proportion); the lift rises at once to rest at a height above the highest floor
+    (or :data:`HOLD_OVERSHOOTS` higher: the shortest is kept) and the swing waits only as long
+    as it would reach a floor before the rising lift is above it; the lift starts down as late
+    as every floor still ahead lets it (:func:`_phased_time`). inf where the lift would rise
+    past its range. An estimate like the rest of this module (``tests/motion/
+    test_cycle_estimate_masonry.py`` compares it with the built motion), not a bound."""
     from motion.pickplace import tool_yaw  # noqa: PLC0415
 
     sv, sa, sj = scales
@@ -265,24 +271,103 @@ def clearing_time(arm: Arm, qa: np.ndarray, qb: np.ndarray, masonry, scales=(1.0
         # height while over the masonry, which the swing's own time covers (measured on the garden:
         # such held motions take no longer than the plain blend)
         return t_all, t_all
-    k = arm.k
-    d2_hold = max(qa[LIFT], qb[LIFT], qa[LIFT] + (float(g.max()) - float(T[0, 2, 3])) / k)
-    if d2_hold > float(arm.joint_limits[LIFT][1]):
+    on = np.isfinite(g)
+    req = Q[on, LIFT] + (g[on] - T[on, 2, 3]) / arm.k  # the least lift position over each floor
+    top = max(float(req.max()), float(qa[LIFT]), float(qb[LIFT]))
+    hi = float(arm.joint_limits[LIFT][1])
+    if top > hi:
         return t_all, math.inf  # the lift cannot rise over it (motion.blend_clear refuses such a leg)
-    up = float(rest_to_rest_duration(d2_hold - qa[LIFT], v[LIFT], a[LIFT], j[LIFT]))
-    down = float(rest_to_rest_duration(d2_hold - qb[LIFT], v[LIFT], a[LIFT], j[LIFT]))
-    t_h = float(np.delete(per, LIFT).max())
-    s0, s1 = _progress_time(float(s[below[0]])), _progress_time(float(s[below[-1]]))
-    wait = max(0.0, up - s0 * t_h)
-    return t_all, max(t_h + wait, s1 * t_h + wait + down, up + down, t_all)
+    H = [i for i in range(len(qa)) if i != LIFT]
+    h = H[int(np.argmax(per[H]))]  # the slowest other joint: the swing's pace
+    t_swing = _reach_times(abs(float(qb[h] - qa[h])), v[h], a[h], j[h], s[on])
+    lift = (v[LIFT], a[LIFT], j[LIFT])
+    best = math.inf
+    for rise in HOLD_OVERSHOOTS:
+        hold = top + rise / arm.k
+        if hold > hi:
+            break
+        best = min(best, _phased_time(qa[LIFT], qb[LIFT], hold, req, t_swing, float(per[H].max()), *lift))
+    return t_all, max(best, t_all)
 
 
-def _progress_time(s: float) -> float:
-    """[-] the fraction of a rest-to-rest move's time at which it has covered the fraction ``s``
-    of its way, for the smooth-step profile s = 3 tau^2 - 2 tau^3 (slow at both ends, as the
-    jerk-limited moves are)."""
-    s = min(max(s, 0.0), 1.0)
-    return 0.5 - math.sin(math.asin(1.0 - 2.0 * s) / 3.0)
+def _profile_position(D: float, v: float, a: float, j: float, t: np.ndarray) -> np.ndarray:
+    """(M,) [m or rad] the way covered at the times ``t`` (M,) [s] by the time-optimal
+    rest-to-rest move of ``D`` >= 0 under v, a, j (j inf: trapezoid): the closed form
+    :func:`motion.profiles.rest_to_rest_duration` times (jerk, constant acceleration, jerk,
+    cruise, and back)."""
+    t = np.asarray(t, float)
+    if D <= 0:
+        return np.zeros_like(t)
+    jerk = math.isfinite(j)
+    aj = a / j if jerk else 0.0
+    vcrit = a * aj
+    t1v = (v / a + aj) if v >= vcrit else 2.0 * math.sqrt(v / j)
+    if D >= v * t1v:  # cruises at v
+        vp, tj = v, (aj if v >= vcrit else math.sqrt(v / j))
+    elif D >= 2.0 * vcrit * aj:  # reaches a, not v
+        vp, tj = 0.5 * a * (-aj + math.sqrt(aj * aj + 4.0 * D / a)), aj
+    else:  # reaches neither
+        tj = math.cbrt(D / (2.0 * j))
+        vp = j * tj * tj
+    ap = j * tj if jerk and tj > 0 else a
+    ta = max(vp / ap - tj, 0.0)
+    t1 = 2.0 * tj + ta
+    x1, v1 = ap * tj * tj / 6.0, 0.5 * ap * tj
+    x2 = x1 + v1 * ta + 0.5 * ap * ta * ta
+    v2 = v1 + ap * ta
+    half = x2 + v2 * tj + 0.5 * ap * tj * tj - ap * tj * tj / 6.0  # way to the cruise
+    T = 2.0 * t1 + max(D - 2.0 * half, 0.0) / vp
+
+    def accel(u):
+        u = np.clip(u, 0.0, t1)
+        w1 = np.minimum(u, tj)
+        w2 = np.clip(u - tj, 0.0, ta)
+        w3 = np.clip(u - tj - ta, 0.0, tj)
+        j1 = ap / tj if tj > 0 else 0.0
+        return np.where(u <= tj, j1 * w1 ** 3 / 6.0,
+                        np.where(u <= tj + ta, x1 + v1 * w2 + 0.5 * ap * w2 * w2,
+                                 x2 + v2 * w3 + 0.5 * ap * w3 * w3 - j1 * w3 ** 3 / 6.0))
+
+    tc = np.clip(t, 0.0, T)
+    x = np.where(tc <= t1, accel(tc), np.where(tc >= T - t1, D - accel(T - tc), half + vp * (tc - t1)))
+    return np.clip(x, 0.0, D)
+
+
+def _reach_times(D: float, v: float, a: float, j: float, frac: np.ndarray) -> np.ndarray:
+    """(M,) [s] the times at which the rest-to-rest move of ``D`` (:func:`_profile_position`)
+    has covered the fractions ``frac`` (M,) of its way."""
+    T = float(rest_to_rest_duration(D, v, a, j))
+    if D <= 0 or T <= 0:
+        return np.zeros(np.shape(frac))
+    tt = np.linspace(0.0, T, PROFILE_SAMPLES)
+    return np.interp(np.clip(frac, 0.0, 1.0) * D, _profile_position(D, v, a, j, tt), tt)
+
+
+def _phased_time(qa: float, qb: float, hold: float, req: np.ndarray, t_swing: np.ndarray, T_swing: float,
+                 v: float, a: float, j: float) -> float:
+    """[s] the phased clearing motion's time (:func:`motion.blend_phase.phased_segment`): the
+    lift from ``qa`` up to rest at ``hold`` [m] and down to ``qb``, over the swing that reaches
+    the floors needing the lift at ``req`` (M,) [m] at ``t_swing`` (M,) [s] of its own
+    ``T_swing`` [s]. The swing waits (from its first floor the lift is not yet above) the
+    longest the rising lift is late; the lift starts down once every floor still ahead lies
+    below its descent, and not before it is up."""
+    D_up, D_dn = hold - qa, hold - qb
+    up = float(rest_to_rest_duration(D_up, v, a, j))
+    dn = float(rest_to_rest_duration(D_dn, v, a, j))
+    tt = np.linspace(0.0, up, PROFILE_SAMPLES)
+    rise = np.interp(req - qa, _profile_position(D_up, v, a, j, tt), tt)  # the lift above req from then
+    rise = np.where(req <= qa, 0.0, rise)
+    late = np.maximum(rise - t_swing, 0.0)
+    wait = float(late.max(initial=0.0))
+    if wait > 0:
+        first = int(np.flatnonzero(late > 0)[0])
+        t_swing = np.where(np.arange(len(t_swing)) >= first, t_swing + wait, t_swing)
+    td = np.linspace(0.0, dn, PROFILE_SAMPLES)
+    # the descent stays above req until the way it has covered reaches hold - req
+    fall = np.interp(hold - req, _profile_position(D_dn, v, a, j, td), td)
+    fall = np.where(req <= qb, np.inf, fall)
+    t_down = max(float((t_swing - fall).max(initial=-np.inf)), up)
+    return max(T_swing + wait, t_down + dn)
 
 
 FREE_LEGS = ("return", "transfer", "transfer_place")

@@ -113,7 +113,8 @@ def test_bricks_over_built_masonry_are_picked_across_where_their_rise_pays(garde
     # rule free-motion-rises-over-masonry: the pallet across serves the courses whose free
     # motions must rise over the wall built by then where the rise's estimate (the schedule's,
     # motion.cycle_estimate.clearing_extras) is less than what picking there saves on the
-    # transfers; the others (upper courses only) come from a pallet on the vehicle's side
+    # transfers; the others (upper courses only) come from a pallet on the vehicle's side (since
+    # session 15's phased estimate of the rise, none on the garden: its top courses pay too)
     from kbts.site_pallets_across import RULE_RISE
 
     plan, layout, sp = garden_plan
@@ -122,7 +123,7 @@ def test_bricks_over_built_masonry_are_picked_across_where_their_rise_pays(garde
     st = next(s for s in sp.stations if any(pk.station == s.id and pk.pallet in across for pk in sp.picks))
     side = [pk for pk in sp.picks if pk.station == st.id and pk.pallet not in across
             and sp.pallet_life[pk.pallet][0] == st.id]  # (not what is left on the last stop's pallet)
-    assert side and min(float(b.z[pk.brick_index]) for pk in side) > 0.6
+    assert all(float(b.z[pk.brick_index]) > 0.6 for pk in side)
     rise = sp.to_json()["site_summary"]["free_motion_rise"]
     assert rise["rule"] == RULE_RISE and rise["bricks"] > 0
     assert set(rise["pallets"]) <= across

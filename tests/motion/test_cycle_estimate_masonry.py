@@ -22,10 +22,10 @@ DT = 0.001
 SIZE = (0.215, 0.1025, 0.065)
 
 
-def _leg(frac: float, top: float):
-    qa = ARM.inverse(ARM.brick_tool_pose(0.9, -0.6, 0.05, 0.0))
-    qb = ARM.inverse(ARM.brick_tool_pose(0.2, 1.0, 0.05, 0.0))
-    a0, a1 = math.atan2(-0.6, 0.9), math.atan2(1.0, 0.2)
+def _leg(frac: float, top: float, a=(0.9, -0.6, 0.05), b=(0.2, 1.0, 0.05)):
+    qa = ARM.inverse(ARM.brick_tool_pose(*a, 0.0))
+    qb = ARM.inverse(ARM.brick_tool_pose(*b, 0.0))
+    a0, a1 = math.atan2(a[1], a[0]), math.atan2(b[1], b[0])
     aw = a0 + frac * (a1 - a0)
     C = np.array([[r * math.cos(aw), r * math.sin(aw), top - 0.5 * SIZE[2]] for r in np.arange(0.3, 1.3, 0.225)])
     return qa, qb, Masonry(C, np.tile(0.5 * np.array(SIZE), (len(C), 1)), np.full(len(C), aw), SIZE)
@@ -42,6 +42,38 @@ def test_a_leg_over_a_wall_is_estimated_about_as_much_longer_as_its_clearing_mot
     assert actual > 0.2  # the case needs the lift over the wall
     assert abs(plain_t - plain.duration) < 0.05  # the rest-to-rest estimate of the plain leg
     assert 0.5 * actual <= clear_t - plain_t <= 1.5 * actual
+
+
+@pytest.mark.parametrize("frac, top, a, b", [
+    (0.3, 0.5, (0.9, -0.6, 0.05), (0.2, 1.0, 0.05)),  # the wall a third of the way, level ends
+    (0.7, 0.65, (0.9, -0.6, 0.05), (0.2, 1.0, 0.05)),  # a higher wall near the end
+    (0.3, 0.5, (0.9, -0.6, -0.3), (0.2, 1.0, 0.2)),  # from a low pick up to a higher end
+    (0.5, 0.5, (1.2, 0.0, -0.4), (0.0, 1.0, 0.3)),  # the garden's transfer from a pallet across
+])
+def test_a_rise_over_a_top_course_is_estimated_as_the_phased_motion_takes_it(frac, top, a, b):
+    # issue 18, session 15: the estimate times the lift as motion.blend_phase moves it (up at
+    # once, the swing waiting only until the rising lift is above each floor, down as late as the
+    # floors ahead allow); session 13's (the swing waiting for the lift to be all the way up, the
+    # descent after the last floor) was 0.21-0.32 s longer here than the built motion
+    qa, qb, wall = _leg(frac, top, a, b)
+    plain_t, clear_t = clearing_time(ARM, qa, qb, wall)
+    A, B = State.rest(qa), State.rest(qb)
+    plain = segment(A, B, ARM.v_max, ARM.a_max, ARM.j_max, dt=DT)
+    built = clear_segment(ARM, A, B, ARM.v_max, ARM.a_max, ARM.j_max, dt=DT, masonry=wall)
+    assert built.duration - plain.duration > 0.1  # the lift rises over it
+    assert clear_t - plain_t == pytest.approx(built.duration - plain.duration, abs=0.1)
+
+
+@pytest.mark.parametrize("D, v, a, j", [(0.3, 0.5, 1.0, 5.0), (0.01, 0.5, 1.0, 5.0), (0.1, 0.5, 1.0, 5.0),
+                                        (2.0, 1.0, 2.0, 50.0), (0.5, 0.3, 2.0, math.inf)])
+def test_the_profile_position_is_the_time_optimal_rest_to_rest_move(D, v, a, j):
+    from motion.cycle_estimate import _profile_position, _reach_times
+
+    tr = segment(State.rest(np.array([0.0])), State.rest(np.array([D])), np.array([v]), np.array([a]),
+                 np.array([j if math.isfinite(j) else 1e7]), dt=DT)
+    assert np.abs(_profile_position(D, v, a, j, tr.t) - tr.q[:, 0]).max() < 1e-5
+    k = len(tr.t) // 3
+    assert _reach_times(D, v, a, j, np.array([tr.q[k, 0] / D]))[0] == pytest.approx(tr.t[k], abs=0.01)
 
 
 def test_a_leg_with_nothing_higher_than_its_ends_keeps_its_time():
