@@ -32,6 +32,12 @@ own saving against the best side spot when the pallet was placed (that brick's t
 (``run_plan``, loaded): angled 5.9 -> 6.6 s (its 88 picks across checked, 74 before), garden
 5.3 -> 5.1 s, house 131.2 -> 131.0 s.
 
+Session 15: the rise's estimate times the lift as :mod:`motion.blend_phase` moves it
+(:func:`motion.cycle_estimate.clearing_time`; it was ~1.8x the built motion's extra on the top
+courses: 1.06 s against 0.60 s for course 12 at slot 135). S2's pallet across now serves 155 of
+its 156 bricks, 67 rising (estimated 0.052 s each on average); simulate 256/249 -> 259/252
+bricks/h, cycle mean 14.05 -> 13.90 s, p95 16.34 -> 15.82 s, bound 13.23 -> 13.09 s.
+
 Site frame, [m], [rad], [s]."""
 from __future__ import annotations
 
