@@ -34,6 +34,14 @@ bricks, the 20 left on the vehicle's side are the top course and part of course 
 estimated to cost more than the pallet saves): today 16.17 s (p95 17.67), bound 15.37 s; moved
 across 14.48 s (p95 15.36), bound 13.67 s, 0 contacts: -1.69 s a cycle (the planner's
 rest-to-rest estimate is pessimistic for them).
+
+Session 15 (the clearing estimate times the lift as motion.blend_phase moves it): S2's pallet
+across serves 155 of its 156 bricks, none left to move. The last section prints the rise of the
+free legs to the pallet across as estimated (motion.cycle_estimate.clearing_time, what the rule
+and the schedule weigh) and as built (motion.blend_clear.clear_segment), both rest to rest:
+13 transfers rise, estimated 0.042 s against 0.108 s built (mean |diff| 0.068 s, worst -0.32 s);
+session 13's estimate on the same picks: 28 transfers, 0.232 s against 0.050 s (|diff| 0.182 s,
+worst +0.37 s). The one brick left on the vehicle's side (course 1): -0.46 s a cycle across.
 """
 from __future__ import annotations
 
@@ -139,6 +147,73 @@ def main() -> None:
         db = np.array([m[i][4] - a[i][4] for i in both])
         print(f"  moved - today over {len(both)} bricks: cycle {dd.mean():+.2f} s (min {dd.min():+.2f}, max "
               f"{dd.max():+.2f}), bound {db.mean():+.2f} s")
+    rise_vs_built(robot, plan, layout, sp, cat, params_of, index, boxes, across)
+
+
+def rise_vs_built(robot, plan, layout, sp, cat, params_of, index, boxes, across) -> None:
+    """The clearing estimate (:func:`motion.cycle_estimate.clearing_time`, what rule
+    free-motion-rises-over-masonry and the schedule weigh) against the built clearing motion
+    (:func:`motion.blend_clear.clear_segment`, what the simulation runs), both from rest to rest,
+    over the free legs of every brick picked across that rise over the masonry laid before it."""
+    from kbts.reach import arm_base_pose  # noqa: PLC0415
+    from motion.blend import State, segment  # noqa: PLC0415
+    from motion.cycle_estimate import clearing_time  # noqa: PLC0415
+    from motion.pickplace import _choose_batch, _mortar_poses, tool_target  # noqa: PLC0415
+
+    arm, b = robot.arm, layout.bricks
+    picks = {p.brick_index: p for p in sp.picks}
+    laid = np.zeros(len(b), bool)
+    rows = []
+    for st in sp.stations:
+        work = work_of(sp, st, robot, layout, picks, params_of, index)
+        order = [int(i) for i in work.order.bricks]
+        base = arm_base_pose(robot.platform, np.array([[st.x, st.y, st.yaw]], float))[0]
+        cb_, sb_ = np.cos(base[3]), np.sin(base[3])
+        cyc_of = tc._Cycler(robot, plan, layout, picks, params_of, cat)
+
+        def in_arm(pose, offset):
+            x, y, z, yaw = tool_target(pose, offset)
+            dx, dy = x - base[0], y - base[1]
+            return arm.brick_tool_pose(cb_ * dx + sb_ * dy, -sb_ * dx + cb_ * dy, z - base[2], yaw - base[3])
+
+        prev_q = None
+        for t, i in enumerate(order):
+            params = cyc_of._params(work, i)
+            band = params.band
+            pick, _, _ = _choose_batch(arm, in_arm(picks[i].pick_pose, params.pick_offset)[None], params, (band,))
+            place, _, _ = _choose_batch(arm, in_arm((b.x[i], b.y[i], b.z[i], b.yaw[i]), params.place_offset)[None],
+                                        params, (band,), ref=pick)
+            pick[:, 2, 3] += band
+            place[:, 2, 3] += band
+            qp, ql = arm.inverse(pick[0]), arm.inverse(place[0])
+            if picks[i].pallet in across:
+                built = laid.copy()
+                built[order[:t]] = True
+                m = cyc_of.masonry(base, built, boxes, i)
+                A, B = _mortar_poses(arm, params)
+                sv, sa, sj = params.transfer_scales
+                v, a, j = arm.v_max * sv, arm.a_max * sa, arm.j_max * sj
+                for name, qa, qb in (("return", prev_q, qp), ("transfer", qp, arm.inverse(A))):
+                    if qa is None:
+                        continue
+                    plain_e, clear_e = clearing_time(arm, qa, qb, m, params.transfer_scales)
+                    S, E = State.rest(qa), State.rest(qb)
+                    plain = segment(S, E, v, a, j, dt=0.001).duration
+                    try:
+                        built_t = bc.clear_segment(arm, S, E, v, a, j, dt=0.001, masonry=m).duration
+                    except Exception:  # noqa: BLE001 (not buildable: left out)
+                        continue
+                    if clear_e - plain_e > 1e-3 or built_t - plain > 1e-3:
+                        rows.append((name, clear_e - plain_e, built_t - plain))
+            prev_q = ql
+        laid[order] = True
+    print("the rise over the masonry of the free legs to the pallet across, estimated and built (rest to rest) [s]")
+    for name in ("return", "transfer", "all"):
+        r = np.array([x[1:] for x in rows if name in ("all", x[0])], float)
+        if len(r):
+            d = r[:, 0] - r[:, 1]
+            print(f"  {name:9s} {len(r):3d} legs  estimated {r[:, 0].mean():.3f}  built {r[:, 1].mean():.3f}  "
+                  f"mean |diff| {np.abs(d).mean():.3f}  diff min {d.min():+.3f} max {d.max():+.3f}")
 
 
 if __name__ == "__main__":
