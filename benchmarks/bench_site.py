@@ -63,6 +63,18 @@
    the greedy better): the vehicle's way into the rooms costs the stops, and the search's result
    moves by +-3 stops with such changes (a draw; none is planned).
 
+9. Rule ``entry-gap`` (issue 17 §1, ``--only gaps``; ~10 min on the house, loaded): the search with access
+   (greedy on the layout the planner keeps, elimination, LNS, region re-plans) without and with the
+   rule of :mod:`kbts.station_gaps` (the unbuilding opens a room's entry gap on purpose where a stop
+   inside it would take more than ``--gap-ratios`` times the best reachable one, the gap's cone
+   counted ``1 + GAP_BOOST`` times until it is open), every unbuilding of the search with it. House
+   (session 15, the greedy and elimination alone, ratio/boost): 1/1 36, 33; 1/3 34, 32; 1.5/1 37, 34;
+   2/3 38, 36; 2/10 35, 34; 2.5/3 35, 32; 3 and 6 never open a room (32, 31 as without the rule); rooms
+   opened only from rooms (``EntryGaps.from_rooms``) 1/1 35, 34; 1/3 38, 33; 1.5/3 38, 33; 1/10 35, 32; the
+   whole search at 1/3 (``--only gaps``, loaded): 31 stops, 168 s CPU, against 28, 54 s (room: 8 either way): more
+   stops, not fewer, so the planner does not use the rule (:mod:`kbts.station_gaps`). A constructed case
+   where it saves the greedy's extra stop: tests/kbts/test_station_gaps.py.
+
 ``--only examples,memory`` runs a part; ``--sites``, ``--lengths`` choose the cases; ``--regions``
 prints where each example's stops stand (the open site or which room) and what they lay.
 """
@@ -677,13 +689,48 @@ def bench_passes(names: list[str], heights: list[list[float]], weights: list[flo
         print(f"  {name:>13}: with access, the relaxed plan's {len(relaxed[0])} stops as the pool: {txt}", flush=True)
 
 
+def bench_gaps(names: list[str], ratios: list[float]) -> None:
+    """Section 9 of the module docstring."""
+    from kbts.site_stops import choose_stops
+    from kbts.station_gaps import EntryGaps
+    from kbts.station_search import optimise_stations
+    from kbts.stations import _plan_stations
+
+    robot = load_robot()
+    print("the station search with access, without and with rule entry-gap (kbts.station_gaps):")
+    for name in names:
+        cat, plan, layout, ctx, sb = _example_context(name, robot)
+        c0 = time.process_time()
+        ch = choose_stops(ctx, sb)  # (the layout the planner keeps the lifts in: sb.lay)
+        print(f"  {name:>13}: without the rule: greedy {ch.search['greedy_stations']}, search {len(ch.searched)} "
+              f"({time.process_time() - c0:.1f} s CPU, with the bound and the stations' cycles)", flush=True)
+        n = len(layout.bricks)
+        poses = ctx.cands.poses
+        for ratio in ratios:
+            gaps = EntryGaps(plan, robot.platform.width, poses, ctx.ref, ctx.world_at(np.ones(n, bool)))
+            if not gaps.rooms:
+                print(f"  {name:>13}: no candidate stands in a room: the rule has nothing to do", flush=True)
+                break
+            gaps.ratio = ratio
+            c0 = time.process_time()
+            tr: list = []
+            g = _plan_stations(sb.lay, ctx.reach, poses, ctx.ref, ctx.world_at, admissible=ctx.adm, trace=tr, gaps=gaps)
+            opened = (gaps.opened, gaps.given_up)
+            best, _ = optimise_stations(sb.lay, ctx.reach, poses, ctx.ref, ctx.world_at, ctx.adm, (*g, tr),
+                                        ctx.opts.optimise_seconds, sb.lower, max_repairs=ctx.opts.optimise_repairs,
+                                        gaps=gaps)
+            print(f"  {name:>13}: with the rule (ratio {ratio:g}, boost {gaps.boost:g}): greedy {len(g[0])} "
+                  f"(rooms opened {opened[0]}, given up {opened[1]}), search {len(best[0])} (openings in all "
+                  f"{gaps.opened}, given up {gaps.given_up}; {time.process_time() - c0:.1f} s CPU)", flush=True)
+
+
 def main() -> int:
     import argparse
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--only", default="routes,localisation,examples,memory",
                     help="comma list of: routes, localisation, examples, memory, merges (slow), relaxation (slow), "
-                         "windows (slow), passes (slow)")
+                         "windows (slow), passes (slow), gaps (slow)")
     ap.add_argument("--sites", default="garden,room,house,crowded-yard")
     ap.add_argument("--regions", action="store_true",
                     help="examples: each stop's region (open site or room), bricks, lifts and heights")
@@ -691,6 +738,7 @@ def main() -> int:
     ap.add_argument("--pass-heights", default="1.0;1.35", help="passes: height lines [m], ',' within a split, "
                     "';' between splits")
     ap.add_argument("--weights", default="0.25,0.5,1", help="passes: rarity weight exponents")
+    ap.add_argument("--gap-ratios", default="1", help="gaps: the rule's trigger ratios")
     ap.add_argument("--lengths", default="75,150,300", help="long-wall lengths [m] for the memory run")
     ap.add_argument("--child-long-wall", type=float, help=argparse.SUPPRESS)
     args = ap.parse_args()
@@ -715,6 +763,8 @@ def main() -> int:
     if "passes" in only:
         bench_passes(args.sites.split(","), [[float(v) for v in hs.split(",")] for hs in args.pass_heights.split(";") if hs],
                      [float(v) for v in args.weights.split(",") if v])
+    if "gaps" in only:
+        bench_gaps(args.sites.split(","), [float(v) for v in args.gap_ratios.split(",") if v])
     if "memory" in only:
         bench_memory([float(v) for v in args.lengths.split(",")])
     print(f"bench_site total {time.perf_counter() - t0:.1f} s")
