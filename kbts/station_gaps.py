@@ -17,9 +17,11 @@ without access lay a room's walls floor to top (26 stops on the house against 28
 **The rule.** At a step where a candidate inside a closed room (free in the world as it stands,
 not connected to the open site) could take more bricks away than the best reachable one, the
 unbuilding *opens* that room: of the wall stretches near it (``GAP_RADIUS``) wide enough for the
-vehicle to pass (its width, the walls' margin on either side and ``GAP_SLACK``), the one whose
-cone has the fewest bricks standing and whose removal alone would connect the candidate (checked
-exactly: :func:`kbts.site_world.connected_to` in that world) is the room's entry gap, and the
+vehicle to pass (its width, the walls' margin on either side and ``GAP_SLACK``) and whose standing
+cone bricks the stops reachable now all reach, the one whose cone the fewest of those stops cover
+(a greedy cover, among the ``GAP_COVERS`` with the fewest cone bricks standing; then the fewest
+bricks) and whose removal alone would connect the candidate (checked exactly:
+:func:`kbts.site_world.connected_to` in that world) is the room's entry gap, and the
 gain of the stops that take its cone's bricks away counts them ``1 + GAP_BOOST`` times, until the
 gap is open (the room's stops are then chosen on their own gain) or a step takes none of it (the
 gap is given up). Reversed: the room's inside stops come first, the gap stays open until the last
