@@ -159,7 +159,7 @@ def station_cycles(plan, layout, site_plan, robot, catalog=None,
         if key in ratios:
             ct = apply_ratios(ct, ratios[key], alone)
             # the free legs that keep above the masonry laid before them take longer (issue 18)
-            ct = add_extras(ct, clearing_extras(arm, pick_T, place_T, params, laid.of(rows, base), q0), ratios[key])
+            ct = add_extras(ct, clearing_extras(arm, pick_T, place_T, params, laid.of(rows, base, arm.tool_reach), q0), ratios[key])
         per_station[k].append(ct.duration)
         ok_station[k].append(ct.ok)
         for name, v in ct.phases.items():
@@ -192,22 +192,32 @@ class _LaidMasonry:
         self.C, self.H, self.Y, self.at = np.concatenate(C), np.concatenate(H), np.concatenate(Y), np.concatenate(at)
         self.size = np.c_[b.along, b.across, b.height]
 
-    def of(self, rows: list[int], base: np.ndarray):
+    def of(self, rows: list[int], base: np.ndarray, tool_reach: float = math.inf):
         """row j of ``rows`` -> the :class:`motion.blend_clear.Masonry` laid before brick
-        ``rows[j]`` in the arm base frame at ``base`` (x, y, z, yaw); None before the first."""
-        from motion.blend_clear import Masonry
+        ``rows[j]`` in the arm base frame at ``base`` (x, y, z, yaw); None before the first.
+        Only the boxes the tool can be over are kept: the tool's points lie within
+        ``tool_reach`` [m] of the base axis (:attr:`motion.arm.Arm.tool_reach`), and
+        :meth:`motion.blend_clear.Masonry.floor` weighs a box only where its centre lies within
+        the held box's and its own half-diagonals (and the clearance) of the points' bounding box:
+        the same floors, from a few hundred boxes where the site has thousands (the house)."""
+        from motion.blend_clear import HELD_CLEARANCE, Masonry
 
         c, s_ = math.cos(base[3]), math.sin(base[3])
         d = self.C - np.asarray(base[:3], float)
         C = np.c_[c * d[:, 0] + s_ * d[:, 1], -s_ * d[:, 0] + c * d[:, 1], d[:, 2]]
         Y = self.Y - base[3]
+        held = self.size[np.asarray(rows, np.int64)] if len(rows) else np.zeros((1, 3))
+        margin = (float(np.hypot(0.5 * held[:, 0], 0.5 * held[:, 1]).max()) + 2.0 * HELD_CLEARANCE
+                  + float(np.hypot(self.H[:, 0], self.H[:, 1]).max(initial=0.0)))
+        near = np.flatnonzero(np.abs(C[:, :2]).max(axis=1) <= tool_reach + margin)
+        C, H, Y, at = C[near], self.H[near], Y[near], self.at[near]
 
         def masonry(j: int):
             i = rows[j]
-            keep = self.at < self.pos[i]
+            keep = at < self.pos[i]
             if not keep.any():
                 return None
-            return Masonry(C[keep], self.H[keep], Y[keep], tuple(float(v) for v in self.size[i]))
+            return Masonry(C[keep], H[keep], Y[keep], tuple(float(v) for v in self.size[i]), HELD_CLEARANCE)
 
         return masonry
 

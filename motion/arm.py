@@ -151,6 +151,15 @@ class Arm:
         return (self.L + self.l) / self.l
 
     @property
+    def tool_reach(self) -> float:
+        """[m] an upper bound of the tool point's horizontal distance from the arm base's vertical
+        axis over the joint ranges (:meth:`forward`: the radius pivot_r + k d3 plus the tool's
+        offsets along unit axes; what may lie out of the tool's way, whatever the joints)."""
+        d3 = float(np.abs(self.joint_limits[2]).max()) + LIMIT_TOL
+        e = abs(self.wrist_d + self.tool_offset[0])
+        return abs(self.pivot_r) + self.k * d3 + e + abs(self.tool_offset[1]) + abs(self.tool_offset[2])
+
+    @property
     def g(self) -> float:
         """Tool length g [m]: H -> P along the roll axis."""
         return self.tool_offset[0]

@@ -50,6 +50,7 @@ HELD_KIND = "blend_held"  # the trajectory kind of a held-height motion: the con
 GROW = 1.15  # [-] duration factor per retry of a held-height motion
 MAX_TRIES = 8
 FLOOR_STEP = 5  # check every 5th servo sample (5 ms)
+HELD_CLEARANCE = 0.010  # [m] of the held box's bed and sides over the laid boxes (Masonry's default)
 CLEAR_MARGIN = 0.002  # [m] held height above the highest floor the motion passes
 
 
@@ -97,10 +98,10 @@ class Masonry:
     half: np.ndarray
     yaw: np.ndarray
     held: tuple[float, float, float]
-    clearance: float = 0.010
+    clearance: float = HELD_CLEARANCE
 
     @staticmethod
-    def in_frame(T_inv: np.ndarray, base_yaw: float, centres, half, yaw, held, clearance: float = 0.010
+    def in_frame(T_inv: np.ndarray, base_yaw: float, centres, half, yaw, held, clearance: float = HELD_CLEARANCE
                  ) -> "Masonry":
         """The boxes given in the site frame (``centres`` (n, 3), ``half`` (n, 3), ``yaw`` (n,))
         turned into the arm base frame by ``T_inv`` (4, 4; site -> arm base) whose yaw in the

@@ -119,3 +119,50 @@ class _Sized(SimpleNamespace):
 
     def __len__(self):
         return self._n
+
+
+def test_the_tool_never_leaves_the_arms_tool_reach():
+    lo, hi = ARM.joint_limits.T
+    q = lo + np.random.default_rng(3).random((20000, 5)) * (hi - lo)
+    T = ARM.forward_batch(np.r_[q, [lo, hi]])
+    assert np.hypot(T[:, 0, 3], T[:, 1, 3]).max() <= ARM.tool_reach
+    assert np.hypot(T[:, 0, 3], T[:, 1, 3]).max() > 0.9 * ARM.tool_reach  # a bound, not a guess far off
+
+
+def test_the_laid_masonry_out_of_the_tools_reach_is_left_out_with_the_same_floors():
+    """A site of walls far wider than the arm's reach (a 16 m x 16 m grid of three courses): the
+    masonry a cycle keeps above holds only the boxes the tool can be near, and every leg's
+    estimate is the one over the whole site's masonry."""
+    from kbts.site_schedule import _LaidMasonry
+
+    g = np.arange(-8.0, 8.0, 0.25)
+    X, Y, Z = np.meshgrid(g, g, [0.03, 0.1, 0.17], indexing="ij")
+    n = X.size
+    bricks = SimpleNamespace(x=X.ravel(), y=Y.ravel(), z=Z.ravel(), yaw=np.zeros(n), along=np.full(n, SIZE[0]),
+                             across=np.full(n, SIZE[1]), height=np.full(n, SIZE[2]))
+    layout = SimpleNamespace(bricks=_Sized(bricks, n), lintels=[])
+    rng = np.random.default_rng(5)
+    order = rng.permutation(n).tolist()
+    laid = _LaidMasonry(layout, order)
+    rows = order[-6:]  # the last bricks laid: everything else is under them
+    base = np.array([0.4, -0.3, 0.0, 0.7])
+    near, whole = laid.of(rows, base, ARM.tool_reach), laid.of(rows, base)
+    ends = [(0.9, -0.6, 0.1), (0.2, 1.0, 0.1), (-1.1, 0.4, 0.12), (2.0, 0.8, 0.1)]
+    Q = [ARM.inverse(ARM.brick_tool_pose(*p, 0.0)) for p in ends]
+    over = 0
+    for j in range(len(rows)):
+        assert len(near(j).centres) < 0.2 * len(whole(j).centres)
+        for a in range(len(Q)):
+            qa, qb = Q[a], Q[(a + 1 + j) % len(Q)]
+            t_near, t_whole = clearing_time(ARM, qa, qb, near(j)), clearing_time(ARM, qa, qb, whole(j))
+            assert t_near == pytest.approx(t_whole, abs=1e-12)
+            over += t_whole[1] > t_whole[0]
+    assert over > 0  # some legs rise over the masonry: the floors compared are not all empty
+    # and the floor itself, anywhere the tool can be (points out to the reach's rim)
+    r = ARM.tool_reach * np.sqrt(rng.random(4000))
+    a = rng.uniform(-math.pi, math.pi, 4000)
+    P = np.c_[r * np.cos(a), r * np.sin(a), rng.uniform(0.0, 0.3, 4000)]
+    yaw = rng.uniform(-math.pi, math.pi, 4000)
+    for j in range(len(rows)):
+        f_near, f_whole = near(j).floor(P, yaw, 1.0), whole(j).floor(P, yaw, 1.0)
+        assert np.isfinite(f_whole).sum() > 1000 and np.array_equal(f_near, f_whole)
