@@ -1,6 +1,10 @@
 """End to end against live processes on 127.0.0.1: uvicorn (``wallbuilder serve``) with the
 local engine, and with the celery engine plus real worker processes over RabbitMQ; a service
-restarted mid-job and a worker killed with SIGKILL mid-job both end with the job recovered."""
+restarted mid-job and a worker killed with SIGKILL mid-job both end with the job recovered.
+
+The engines' results are compared with the CLI's on the small angled plan (two walls, a door, a
+window, site planned: the same path as the room's 1920 bricks at a third of the CPU); the
+restart and SIGKILL tests run the room's layout alone (``site`` off)."""
 from __future__ import annotations
 
 import json
@@ -15,6 +19,7 @@ import pytest
 from tests.service.conftest import (
     ROOM,
     ROOT,
+    SMALL_PLAN,
     LiveService,
     make_key,
     prepare_database,
@@ -31,12 +36,17 @@ def room_bytes() -> bytes:
 
 
 @pytest.fixture(scope="module")
-def cli_room_output(tmp_path_factory, room_bytes) -> dict:
-    """What ``wallbuilder plan data/walls/room.json --site -o out.json`` writes (the CLI's own run)."""
+def small_bytes() -> bytes:
+    return SMALL_PLAN.read_bytes()
+
+
+@pytest.fixture(scope="module")
+def cli_small_output(tmp_path_factory) -> dict:
+    """What ``wallbuilder plan data/cad/angled.json --site -o out.json`` writes (the CLI's own run)."""
     tmp = tmp_path_factory.mktemp("cli")
     url = prepare_database(f"sqlite:///{tmp / 'cli.db'}")
-    out = tmp / "room-plan.json"
-    proc = subprocess.run(wallbuilder_cmd("plan", str(ROOM), "--site", "-q", "-o", str(out)), cwd=ROOT, capture_output=True,
+    out = tmp / "angled-plan.json"
+    proc = subprocess.run(wallbuilder_cmd("plan", str(SMALL_PLAN), "--site", "-q", "-o", str(out)), cwd=ROOT, capture_output=True,
                           env={**__import__("os").environ, "DATABASE_URL": url, "WALLBUILDER_VAR_DIR": str(tmp)},
                           timeout=120)
     assert proc.returncode == 0, proc.stdout.decode() + proc.stderr.decode()
@@ -55,8 +65,8 @@ def comparable(doc):
     return doc
 
 
-def _upload_room(c: httpx.Client, room_bytes: bytes) -> str:
-    r = c.post("/v1/plans", files={"file": ("room.json", room_bytes, "application/json")})
+def _upload(c: httpx.Client, plan_bytes: bytes, name: str = "room.json") -> str:
+    r = c.post("/v1/plans", files={"file": (name, plan_bytes, "application/json")})
     assert r.status_code == 201, r.text
     return r.json()["id"]
 
@@ -68,13 +78,13 @@ def _start_job(c: httpx.Client, plan_id: str, **kw) -> dict:
     return r.json()
 
 
-def test_local_engine_room_matches_cli(tmp_path, room_bytes, cli_room_output):
+def test_local_engine_plan_matches_cli(tmp_path, small_bytes, cli_small_output):
     url = prepare_database(f"sqlite:///{tmp_path / 'live.db'}")
     key = make_key(url, "live-local")
     svc = LiveService(url, tmp_path).start()
     try:
         with svc.client(key) as c:
-            plan_id = _upload_room(c, room_bytes)
+            plan_id = _upload(c, small_bytes, "angled.json")
             job = _start_job(c, plan_id)
             # follow the job over server-sent events until it ends
             progress, states = [], []
@@ -97,13 +107,13 @@ def test_local_engine_room_matches_cli(tmp_path, room_bytes, cli_room_output):
             assert got["started_at"] >= got["created_at"] and got["finished_at"] >= got["started_at"]
             result = c.get(f"/v1/jobs/{job['id']}/result").json()
             assert result["kind"] == "plan"
-            assert comparable(result["plan"]) == comparable(cli_room_output)
+            assert comparable(result["plan"]) == comparable(cli_small_output)
             arts = {a["name"]: a for a in c.get(f"/v1/jobs/{job['id']}/artifacts").json()}
             assert {"report.json", "bricks.csv", "layout.png", "elevation.png", "site.png"} <= set(arts)
             png = c.get(arts["layout.png"]["links"]["self"])
             assert png.headers["content-type"] == "image/png" and png.content[:8] == b"\x89PNG\r\n\x1a\n"
             csv_lines = c.get(f"/v1/jobs/{job['id']}/artifacts/bricks.csv").text.strip().splitlines()
-            assert len(csv_lines) - 1 == len(cli_room_output["bricks"])
+            assert len(csv_lines) - 1 == len(cli_small_output["bricks"])
             assert c.get(f"/v1/jobs/{job['id']}/artifacts/nope.png").status_code == 404
     finally:
         svc.kill()  # its own sqlite database: no graceful stop needed (~5 s)
@@ -115,7 +125,7 @@ def test_service_restart_mid_job_recovers(tmp_path, room_bytes):
     svc = LiveService(url, tmp_path, WALLBUILDER_JOB_STAGE_DELAY="1.0").start()
     try:
         with svc.client(key) as c:
-            plan_id = _upload_room(c, room_bytes)
+            plan_id = _upload(c, room_bytes)
             job = _start_job(c, plan_id, options={"site": False, "plots": False})  # the machinery, quickly
             wait_job(c, job["id"], states=("running",), timeout=20)
         svc.kill()  # SIGKILL the service and its pool: the job is left 'running'
@@ -156,18 +166,18 @@ def celery_setup(tmp_path, pg_schema_url, rabbitmq):
             conn.default_channel.queue_delete(queue)
 
 
-def test_celery_engine_room_matches_cli(celery_setup, room_bytes, cli_room_output):
+def test_celery_engine_plan_matches_cli(celery_setup, small_bytes, cli_small_output):
     svc, worker, url = celery_setup
     worker()
     key = make_key(url, f"celery-{uuid.uuid4().hex[:6]}")
     with svc.client(key) as c:
         assert c.get("/v1/health").json()["engine"] == {"ok": True, "detail": "celery"}
-        plan_id = _upload_room(c, room_bytes)
+        plan_id = _upload(c, small_bytes, "angled.json")
         job = _start_job(c, plan_id)
         got = wait_job(c, job["id"], timeout=90)
         assert got["state"] == "succeeded", (got, svc.proc.tail())
         assert got["engine"] == "celery"
-        assert comparable(c.get(f"/v1/jobs/{job['id']}/result").json()["plan"]) == comparable(cli_room_output)
+        assert comparable(c.get(f"/v1/jobs/{job['id']}/result").json()["plan"]) == comparable(cli_small_output)
 
 
 def test_celery_worker_sigkill_mid_job_is_recovered(celery_setup, room_bytes):
@@ -175,7 +185,7 @@ def test_celery_worker_sigkill_mid_job_is_recovered(celery_setup, room_bytes):
     w1 = worker(WALLBUILDER_JOB_STAGE_DELAY="2")
     key = make_key(url, f"celery-kill-{uuid.uuid4().hex[:6]}")
     with svc.client(key) as c:
-        plan_id = _upload_room(c, room_bytes)
+        plan_id = _upload(c, room_bytes)
         job = _start_job(c, plan_id, options={"site": False, "plots": False})
         wait_job(c, job["id"], states=("running",), timeout=60)
         time.sleep(0.3)
