@@ -13,7 +13,6 @@ import pytest
 
 import kbts.station_time as stt
 from kbts.catalog import Catalog
-from kbts.layout import layout_plan
 from kbts.site import plan_site_work
 from kbts.site_context import site_context, site_world
 from kbts.site_options import SiteOptions
@@ -29,10 +28,12 @@ GARDEN = Path(__file__).resolve().parents[2] / "data" / "walls" / "garden-wall.j
 
 
 @pytest.fixture(scope="module")
-def garden():
+def garden(garden_for_robot):
+    """The garden's plan and layout as the session planned them (tests/conftest.py, read only),
+    its site world and its fewest stops."""
     plan = parse_plan(json.loads(GARDEN.read_text()))
     check_plan(plan, CAT)
-    layout = layout_plan(plan, CAT)
+    layout = garden_for_robot.layout
     ctx = site_world(plan, layout, CAT, ROBOT, SiteOptions())
     site_context(ctx)
     choice = choose_stops(ctx, stop_bound(ctx))
@@ -134,9 +135,9 @@ def test_a_split_is_taken_only_when_the_schedule_says_it_saves_time(monkeypatch)
     assert best is fewest and rec["stops"] == [2, 2] and rec["splits"] == []
 
 
-def test_fastest_is_never_slower_by_the_schedule_and_lays_the_same_bricks(garden):
+def test_fastest_is_never_slower_by_the_schedule_and_lays_the_same_bricks(garden, garden_for_robot):
     plan, layout, ctx, choice = garden
-    fewest = plan_site_work(plan, layout, CAT, ROBOT)
+    fewest = garden_for_robot.site  # plan_site_work(plan, layout, CAT, ROBOT): the session's (run_plan's)
     fast = plan_site_work(plan, layout, CAT, ROBOT, options={"stops": "fastest"})
     rec = fast.search["station_time"]
     assert rec["rule"] == stt.RULE_TIME and "station_time" not in fewest.search
