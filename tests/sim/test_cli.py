@@ -6,11 +6,13 @@ import json
 from typer.testing import CliRunner
 
 from service.cli import app
+from tests.plans import write_short_wall
 
 
-def test_simulate_writes_document_plots_and_trace(tmp_path, data_dir):
+def test_simulate_writes_document_plots_and_trace(tmp_path):
     out, plots, trace = tmp_path / "sim.json", tmp_path / "plots", tmp_path / "trace.json"
-    r = CliRunner().invoke(app, ["simulate", str(data_dir / "walls" / "garden-wall.json"), "--max-bricks", "1",
+    plan = write_short_wall(tmp_path / "short.json")  # the command's outputs, not the garden's plan
+    r = CliRunner().invoke(app, ["simulate", str(plan), "--max-bricks", "1",
                                  "--drive", "keb", "--seed", "3", "-o", str(out), "--plots", str(plots),
                                  "--trace", str(trace), "-q"])
     assert r.exit_code == 0, r.output

@@ -8,6 +8,7 @@ from pathlib import Path
 from typer.testing import CliRunner
 
 from service.cli import app
+from tests.plans import write_short_wall
 
 ROOT = Path(__file__).resolve().parents[2]
 GARDEN = ROOT / "data" / "walls" / "garden-wall.json"
@@ -15,7 +16,8 @@ GARDEN = ROOT / "data" / "walls" / "garden-wall.json"
 
 def test_simulate_writes_the_executed_cycles(tmp_path):
     out, sim = tmp_path / "cycles.json", tmp_path / "sim.json"
-    res = CliRunner().invoke(app, ["simulate", str(GARDEN), "--max-bricks", "2", "-q", "-o", str(sim),
+    plan = write_short_wall(tmp_path / "short.json")  # the cycles written, not the garden's plan
+    res = CliRunner().invoke(app, ["simulate", str(plan), "--max-bricks", "2", "-q", "-o", str(sim),
                                    "--trajectories", str(out), "--database-url", f"sqlite:///{tmp_path / 'e.db'}"])
     assert res.exit_code == 0, res.output
     doc = json.loads(out.read_text())
@@ -29,7 +31,8 @@ def test_simulate_writes_the_executed_cycles(tmp_path):
 
 def test_robot_trajectories_writes_program_cycles_as_csv(tmp_path):
     out = tmp_path / "program.csv"
-    res = CliRunner().invoke(app, ["robot", "trajectories", str(GARDEN), "--max-cycles", "2", "--rate", "20",
+    plan = write_short_wall(tmp_path / "short.json")
+    res = CliRunner().invoke(app, ["robot", "trajectories", str(plan), "--max-cycles", "2", "--rate", "20",
                                    "--urdf-joints", "-o", str(out), "--database-url", f"sqlite:///{tmp_path / 'e.db'}"])
     assert res.exit_code == 0, res.output
     rows = list(csv.DictReader(out.open()))
