@@ -1,8 +1,8 @@
-"""Renders in the batch site report (issue 7 section 3): ``wallbuilder batch`` on a garden-wall
-site (its first bricks) writes a report whose "Renders" section holds the job's frames as
-data-URI PNGs; with GL disabled in the job processes (``MUJOCO_GL=disable``) the run still
-succeeds and the report says "no OpenGL backend: renders skipped"; ``render_every`` 0 turns
-them off.
+"""Renders in the batch site report (issue 7 section 3): ``wallbuilder batch`` on a site of one
+short wall (its first bricks: the renders' path at a fraction of the garden's plan and scene)
+writes a report whose "Renders" section holds the job's frames as data-URI PNGs; with GL
+disabled in the job processes (``MUJOCO_GL=disable``) the run still succeeds and the report says
+"no OpenGL backend: renders skipped"; ``render_every`` 0 turns them off.
 """
 from __future__ import annotations
 
@@ -16,10 +16,10 @@ from pathlib import Path
 
 import pytest
 
+from tests.plans import write_short_wall
 from tests.service.test_job_render import need_gl, png_size
 
 ROOT = Path(__file__).resolve().parents[2]
-GARDEN = ROOT / "data" / "walls" / "garden-wall.json"
 ROBOT = ROOT / "data" / "robots" / "construction-robot.yaml"
 MAX_BRICKS = 2
 JOB_SIZE = (240, 320)  # [px] (height, width): a job's default render size
@@ -27,7 +27,8 @@ SKIPPED = "no OpenGL backend: renders skipped"
 
 
 def _site(tmp: Path, name: str, **options) -> Path:
-    doc = {"schema": "wallbuilder/site@1", "name": name, "plans": [str(GARDEN)], "robot": str(ROBOT),
+    plan = write_short_wall(tmp / f"{name}-plan.json", name)
+    doc = {"schema": "wallbuilder/site@1", "name": name, "plans": [str(plan)], "robot": str(ROBOT),
            "options": {"seed": 1, "max_bricks": MAX_BRICKS, **options}}
     path = tmp / f"{name}.json"
     path.write_text(json.dumps(doc))
@@ -51,9 +52,9 @@ def _section(html: str, title: str) -> str:
 def test_batch_report_shows_the_jobs_renders(tmp_path: Path) -> None:
     need_gl()
     out = tmp_path / "out"
-    res = _batch(_site(tmp_path, "garden-renders"), out, MUJOCO_GL="")  # unset: the workers choose
+    res = _batch(_site(tmp_path, "short-renders"), out, MUJOCO_GL="")  # unset: the workers choose
     assert res.returncode == 0, res.stdout + res.stderr
-    result = json.loads((out / "garden-renders" / "result.json").read_text())
+    result = json.loads((out / "short-renders" / "result.json").read_text())
     entry = result["plans"][0]
     assert result["options"]["render_every"] == 1  # the site default
     renders = entry["renders"]
@@ -63,7 +64,7 @@ def test_batch_report_shows_the_jobs_renders(tmp_path: Path) -> None:
     assert [f["brick"] for f in laid] == [b["id"] for b in entry["simulation"]["bricks"]]
     assert len(frames) - len(laid) <= 1 and frames[:len(laid)] == laid
     assert not any(n.startswith("render_") for n in entry["plots"])  # plots and renders apart
-    html = (out / "garden-renders" / "report.html").read_text()
+    html = (out / "short-renders" / "report.html").read_text()
     section = _section(html, "Renders")
     uris = re.findall(r"<img alt='([^']*)' src='data:image/png;base64,([^']+)'>", section)
     assert len(uris) == len(frames) and len(laid) == MAX_BRICKS
@@ -77,14 +78,14 @@ def test_batch_report_shows_the_jobs_renders(tmp_path: Path) -> None:
 
 def test_batch_report_says_renders_skipped_without_gl(tmp_path: Path) -> None:
     out = tmp_path / "out"
-    res = _batch(_site(tmp_path, "garden-no-gl"), out, MUJOCO_GL="disable")
+    res = _batch(_site(tmp_path, "short-no-gl"), out, MUJOCO_GL="disable")
     assert res.returncode == 0, res.stdout + res.stderr
-    result = json.loads((out / "garden-no-gl" / "result.json").read_text())
+    result = json.loads((out / "short-no-gl" / "result.json").read_text())
     entry = result["plans"][0]
     assert entry["renders"]["status"] == "no_backend" and entry["renders"]["frames"] == []
     assert entry["simulation"]["bricks_placed"] == MAX_BRICKS
     assert any(w.startswith("renders skipped: no OpenGL backend") for w in entry["simulation"]["warnings"])
-    section = _section((out / "garden-no-gl" / "report.html").read_text(), "Renders")
+    section = _section((out / "short-no-gl" / "report.html").read_text(), "Renders")
     assert SKIPPED in section and "<img" not in section
 
 

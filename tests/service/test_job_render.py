@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import ctypes.util
 import io
+import json
 import math
 import struct
 import time
@@ -16,9 +17,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from tests.service.conftest import DATA, auth, make_key, need_service
+from tests.plans import short_wall
+from tests.service.conftest import auth, make_key, need_service
 
-GARDEN = DATA / "walls" / "garden-wall.json"
+PLAN = json.dumps(short_wall("renders", 665)).encode()  # one short wall: 2 bricks of a 6-brick scene
 SIZE = (120, 160)  # [px] (height, width): small, and not the job default
 JOB_OPTIONS = {"max_bricks": 2, "home": False, "encoder_offsets": False, "seed": 1, "plots": False, "render_every": 1,
                "render_size": list(SIZE)}
@@ -68,7 +70,7 @@ def service(sqlite_url, settings_env):
 
 
 def _plan(api) -> str:
-    r = api.post("/v1/plans", content=GARDEN.read_bytes(),
+    r = api.post("/v1/plans", content=PLAN,
                  headers={**auth(api.key_a), "Content-Type": "application/json"})
     assert r.status_code == 201, r.text
     return r.json()["id"]
