@@ -2,6 +2,7 @@
 cancellation, recovery of orphaned jobs, a crashed pool process."""
 from __future__ import annotations
 
+import json
 import os
 import signal
 import sys
@@ -10,7 +11,12 @@ import time
 
 import pytest
 
+from tests.plans import short_wall
 from tests.service.conftest import SMALL_PLAN, auth
+
+# the simulate jobs' plan: one short wall (a stop, 6 bricks), planned in a fraction of SMALL_PLAN's
+# time; the job's machinery (planning once, the simulator's files) is under test, not the planner
+SHORT_WALL = json.dumps(short_wall("short wall", 665)).encode()
 
 
 def _plan_and_job(api, kind="plan", key=None):
@@ -52,7 +58,7 @@ def test_a_simulate_job_plans_the_site_once_and_simulates_that_program(api, monk
     monkeypatch.setattr(kbts.site, "plan_site_work", counting)
     monkeypatch.setattr(sim.execute, "run_simulation", recording)
     h = auth(api.key_a)
-    r = api.post("/v1/plans", content=SMALL_PLAN.read_bytes(), headers={**h, "Content-Type": "application/json"})
+    r = api.post("/v1/plans", content=SHORT_WALL, headers={**h, "Content-Type": "application/json"})
     job = api.post("/v1/jobs", json={"plan_id": r.json()["id"], "kind": "simulate",
                                      "options": {"max_bricks": 1, "home": False, "plots": False}}, headers=h).json()
     assert run_job(job["id"], api.url_db) == "succeeded"
@@ -198,23 +204,37 @@ def test_local_pool_survives_a_crashed_job_process(sqlite_url, settings_env):
         engine.shutdown()
 
 
+_PIPELINE: list[tuple[object, dict]] = []  # (catalogue, SMALL_PLAN's kbts.pipeline document) already run
+
+
+def _pipeline_document(catalog) -> dict:
+    """kbts.pipeline's document of SMALL_PLAN with ``catalog`` and the default robot, run once
+    per equal catalogue (both backends' databases are seeded alike: their catalogues are equal)."""
+    import json as _json
+
+    from kbts.pipeline import run_plan
+    from kbts.spec import check_plan, parse_plan
+    from motion.robot import load_robot
+
+    for cat, doc in _PIPELINE:
+        if cat == catalog:
+            return doc
+    plan = parse_plan(_json.loads(SMALL_PLAN.read_bytes()))
+    check_plan(plan, catalog)
+    _PIPELINE.append((catalog, run_plan(plan, catalog, robot=load_robot()).document))
+    return _PIPELINE[-1][1]
+
+
 def test_plan_job_in_process_equals_the_pipeline(api):
     """run_job's result is kbts.pipeline's document for the stored plan, with its artifacts."""
     import json as _json
 
     from kbts.catalog import load_catalog
-    from kbts.pipeline import run_plan
-    from kbts.spec import check_plan, parse_plan
     from service.jobs import run_job
 
     _, job = _plan_and_job(api)
     assert run_job(job["id"], api.url_db) == "succeeded"
-    plan = parse_plan(_json.loads(SMALL_PLAN.read_bytes()))
-    catalog = load_catalog(api.url_db)
-    check_plan(plan, catalog)
-    from motion.robot import load_robot
-
-    expected = run_plan(plan, catalog, robot=load_robot()).document
+    expected = _pipeline_document(load_catalog(api.url_db))
     assert "program" in expected  # the whole pipeline: layout, site and program
     h = auth(api.key_a)
     got = api.get(f"/v1/jobs/{job['id']}", headers=h).json()
@@ -231,11 +251,11 @@ def test_plan_job_in_process_equals_the_pipeline(api):
 
 
 def test_simulate_job_runs_sim_and_stores_its_files(api):
-    """A simulate job (one brick of the small angled plan, no homing) through run_job: the
-    plan and simulation documents, per-brick errors, the control series as CSV and plots."""
+    """A simulate job (one brick of a short wall, no homing) through run_job: the plan and
+    simulation documents, per-brick errors, the control series as CSV and plots."""
     from service.jobs import run_job
 
-    r = api.post("/v1/plans", content=SMALL_PLAN.read_bytes(), headers={**auth(api.key_a), "Content-Type": "application/json"})
+    r = api.post("/v1/plans", content=SHORT_WALL, headers={**auth(api.key_a), "Content-Type": "application/json"})
     h = auth(api.key_a)
     bad = api.post("/v1/jobs", json={"plan_id": r.json()["id"], "kind": "simulate", "options": {"warp": 9}}, headers=h)
     assert bad.status_code == 422 and bad.json()["error"]["path"] == "options.warp"
