@@ -16,6 +16,8 @@ from pathlib import Path
 
 import pytest
 
+from tests.plans import write_short_wall
+
 ROOT = Path(__file__).resolve().parents[2]
 ROBOT = ROOT / "data" / "robots" / "construction-robot.yaml"
 SIMULATE = os.environ.get("WALLBUILDER_BATCH_TEST_SIMULATE", "1") == "1"
@@ -23,17 +25,7 @@ MAX_BRICKS = 2  # simulate the first bricks only: the batch machinery, not the r
 
 
 def _plan(path: Path, name: str, length_mm: float, height_mm: float = 150) -> Path:
-    doc = {
-        "schema": "wallbuilder/plan@1", "name": name, "units": "mm",
-        "defaults": {"brick": "uk-215x102.5x65", "mortar": "m4", "bond": "stretcher",
-                     "bed_joint": 10, "head_joint": 10, "head_joint_tolerance": 2},
-        "site": {"boundary": [[-3000, -3000], [5000, -3000], [5000, 3000], [-3000, 3000]],
-                 "reflectors": [[-2500, -2500, 500], [4500, -2500, 500], [1000, 2500, 500]]},
-        "walls": [{"id": "W1", "start": [0, 0], "end": [length_mm, 0], "height": height_mm, "thickness": 102.5}],
-        "pallets": "auto",
-    }
-    path.write_text(json.dumps(doc))
-    return path
+    return write_short_wall(path, name, length_mm, height_mm)
 
 
 def _site(dirpath: Path, name: str, plan: Path, **options) -> Path:
@@ -96,16 +88,29 @@ def test_two_sites_two_workers_results_and_summary(sites, tmp_path: Path) -> Non
     assert again.returncode == 0 and again.stdout.count("skipped") >= 2
 
 
-def test_a_failing_site_does_not_stop_the_others(sites, tmp_path: Path) -> None:
-    bad_plan = tmp_path / "bad.json"
+@pytest.fixture(scope="module")
+def mixed_batch(tmp_path_factory) -> tuple[subprocess.CompletedProcess, Path]:
+    """One batch on two workers of a good site, a site whose plan is broken and a site whose
+    robot description is broken (the two tests below each read what they are about from it);
+    the batch's result and its output folder."""
+    tmp = tmp_path_factory.mktemp("mixed")
+    bad_plan = tmp / "bad.json"
     bad_plan.write_text(json.dumps({"schema": "wallbuilder/plan@1", "name": "bad", "units": "mm",
                                     "walls": [{"id": "W1", "start": [0, 0], "end": [0, 0], "height": 100,
                                                "thickness": 102.5, "brick": "uk-215x102.5x65", "mortar": "m4"}]}))
-    bad = _site(tmp_path, "broken", bad_plan)
-    good = _site(tmp_path, "good", _plan(tmp_path / "g.json", "good", 665), simulate=False)
-    out = tmp_path / "out"
-    res = _batch(str(good), str(bad), "--workers", "2", "--out", str(out))
-    assert res.returncode == 1
+    bad = _site(tmp, "broken", bad_plan)
+    good = _site(tmp, "good", _plan(tmp / "g.json", "good", 665), simulate=False)
+    broken_robot = tmp / "broken-robot.yaml"
+    broken_robot.write_text(ROBOT.read_text().replace("l: 0.35 ", "l: -0.35 ", 1))
+    odd = tmp / "odd.json"
+    odd.write_text(json.dumps({**json.loads(good.read_text()), "name": "odd-robot", "robot": str(broken_robot)}))
+    out = tmp / "out"
+    return _batch(str(good), str(bad), str(odd), "--workers", "2", "--out", str(out)), out
+
+
+def test_a_failing_site_does_not_stop_the_others(mixed_batch) -> None:
+    res, out = mixed_batch
+    assert res.returncode == 1, res.stdout + res.stderr
     rows = {r["key"]: r for r in json.loads((out / "summary.json").read_text())["sites"]}
     assert rows["good"]["status"] == "succeeded"
     assert rows["broken"]["status"] == "failed"
@@ -165,19 +170,14 @@ def test_interrupted_batch_resumes_where_it_stopped(tmp_path: Path) -> None:
     assert (out / "quick" / "result.json").stat().st_mtime == finished
 
 
-def test_the_site_files_robot_is_the_one_used(tmp_path: Path) -> None:
+def test_the_site_files_robot_is_the_one_used(mixed_batch) -> None:
     """A site naming a robot description runs with it: a broken one fails that site, naming
     the field, while a site on the default robot succeeds in the same batch."""
-    broken = tmp_path / "broken-robot.yaml"
-    broken.write_text(ROBOT.read_text().replace("l: 0.35 ", "l: -0.35 ", 1))
-    good = _site(tmp_path, "default-robot", _plan(tmp_path / "g.json", "g", 665), simulate=False)
-    odd = tmp_path / "odd.json"
-    odd.write_text(json.dumps({**json.loads(good.read_text()), "name": "odd-robot", "robot": str(broken)}))
-    out = tmp_path / "out"
-    res = _batch(str(good), str(odd), "--out", str(out))
+    res, out = mixed_batch
     assert res.returncode == 1, res.stdout + res.stderr
     rows = {r["key"]: r for r in json.loads((out / "summary.json").read_text())["sites"]}
-    assert rows["default-robot"]["status"] == "succeeded"
+    assert rows["good"]["status"] == "succeeded"
     assert rows["odd-robot"]["status"] == "failed"
     assert rows["odd-robot"]["error"]["code"] == "robot_description_invalid"
     assert "arm.linkage.l" in (rows["odd-robot"]["error"]["path"] or rows["odd-robot"]["error"]["message"])
+    assert (out / "good" / "result.json").is_file() and not (out / "odd-robot" / "result.json").exists()
