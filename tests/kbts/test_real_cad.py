@@ -193,6 +193,25 @@ def test_duplex_brick_on_block_ties_reach_the_top(laid_out):
     assert all("max_vertical_gap_m" not in r for r in rep)
 
 
+def test_duplex_cavity_walls_are_tied(laid_out):
+    """The duplex's brick-on-block walls and CMU party walls import as tied leaves; the ties
+    per m2 of the laid cavity walls stay near the rule's 2.47 (plus reveals and ends). (Moved
+    here from test_trade_wall_ties.py in session 15, so that the duplex is laid once.)"""
+    path = REAL / "webifc_duplex.ifc"
+    if not path.exists():
+        pytest.skip("duplex is not there")
+    res, _, out = laid_out(path.name)
+    assert res.summary["tied_walls"] == 16
+    rep = out.layout.masonry["wall_ties"]
+    assert len(rep) == 16 and all(r["laid"] for r in rep)
+    ties, area = sum(r["ties"] for r in rep), sum(r["area_m2"] for r in rep)
+    assert 2.0 <= ties / area <= 4.0
+    assert {r["tie_length_mm"] for r in rep} == {200.0}  # 75 and 49 mm cavities
+    brick_block = [r for r in rep if "note" in r]
+    # (set out to one rod by kbts.gauge_tied, or their own rods meeting: the note says which)
+    assert brick_block and all("one gauge rod" in r["note"] or "own gauge rod" in r["note"] for r in brick_block)
+
+
 @pytest.mark.parametrize("name,text", [
     ("webifc_ISSUE_021_Mini_Project.ifc", "contains no walls"),
     ("ios_large_offset.ifc", "5 walls, all stud framing: no masonry to lay"),

@@ -17,7 +17,6 @@ from trade_plans import plan_doc  # noqa: E402
 from kbts.errors import PlanError
 from kbts.spec import check_plan, parse_plan
 
-REAL = Path(__file__).resolve().parents[2].parent / "shared" / "realworld" / "cad"
 UK, BLOCK = "uk-215x102.5x65", "block-440x215x100"
 
 
@@ -232,28 +231,6 @@ def test_program_sets_each_tie_after_its_course_before_the_next():
     tasks = [t for t in doc["program"] if t["task"] == "set_tie"]
     assert len(tasks) == len(sets) and tasks[0]["by"] == "crew" and len(tasks[0]["courses"]) == 2
     json.dumps(doc)
-
-
-@pytest.mark.skipif(not (REAL / "webifc_duplex.ifc").exists(), reason="no duplex model")
-def test_duplex_cavity_walls_are_tied():
-    """The duplex's brick-on-block walls and CMU party walls import as tied leaves; the ties
-    per m2 of the laid cavity walls stay near the rule's 2.47 (plus reveals and ends)."""
-    from kbts.importers import read_plan_file
-    from kbts.pipeline import run_plan
-
-    res = read_plan_file(REAL / "webifc_duplex.ifc", catalog=catalog())
-    assert res.summary["tied_walls"] == 16
-    plan = parse_plan(res.plan)
-    check_plan(plan, catalog())
-    lay_ = run_plan(plan, catalog()).layout
-    rep = lay_.masonry["wall_ties"]
-    assert len(rep) == 16 and all(r["laid"] for r in rep)
-    ties, area = sum(r["ties"] for r in rep), sum(r["area_m2"] for r in rep)
-    assert 2.0 <= ties / area <= 4.0
-    assert {r["tie_length_mm"] for r in rep} == {200.0}  # 75 and 49 mm cavities
-    brick_block = [r for r in rep if "note" in r]
-    # (set out to one rod by kbts.gauge_tied, or their own rods meeting: the note says which)
-    assert brick_block and all("one gauge rod" in r["note"] or "own gauge rod" in r["note"] for r in brick_block)
 
 
 from hypothesis import HealthCheck, given, settings  # noqa: E402
