@@ -33,10 +33,10 @@ def garden_doc(data_dir):
 
 
 @pytest.fixture(scope="module")
-def garden(garden_doc):
-    plan = _plan(garden_doc)
-    layout = layout_plan(plan, CAT)
-    return plan, layout, plan_site_work(plan, layout, CAT, ROBOT)
+def garden(garden_doc, garden_for_robot):
+    """The garden's plan, layout and site plan: the session's (tests/conftest.py, run_plan's
+    plan_site_work with the default options, planned once per worker). Read them, do not change them."""
+    return _plan(garden_doc), garden_for_robot.layout, garden_for_robot.site
 
 
 def _l_walls_doc():
