@@ -137,13 +137,10 @@ def test_a_pallet_in_the_arms_way_at_the_next_stop_is_not_kept():
 
 
 @pytest.fixture(scope="module")
-def garden(data_dir):
-    import json
-
-    plan = parse_plan(json.loads((data_dir / "walls" / "garden-wall.json").read_text()))
-    check_plan(plan, CAT)
-    layout = layout_plan(plan, CAT)
-    return plan, layout, plan_site_work(plan, layout, CAT, ROBOT)
+def garden(garden_for_robot):
+    """The garden's plan, layout and site plan (plan_site_work, default options): the session's
+    (tests/conftest.py, planned once per worker). Read them, do not change them."""
+    return garden_for_robot.plan, garden_for_robot.layout, garden_for_robot.site
 
 
 def test_a_valid_pallet_is_kept_and_passes_the_checks_there(garden):

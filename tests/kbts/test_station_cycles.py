@@ -74,9 +74,9 @@ def test_the_faster_of_two_equal_count_stop_sets_is_chosen_and_named(garden, mon
             assert ctx.adm(ctx.world_at(laid), laid, np.array([c]))[0]
 
 
-def test_no_stop_moves_without_alternatives_and_the_plan_names_the_rule(garden, monkeypatch):
+def test_no_stop_moves_without_alternatives_and_the_plan_names_the_rule(garden, garden_for_robot, monkeypatch):
     plan, layout = garden
-    sp = plan_site_work(plan, layout, CAT, ROBOT)
+    sp = garden_for_robot.site  # plan_site_work(plan, layout, CAT, ROBOT): the session's (tests/conftest.py)
     rec = sp.search["station_cycles"]
     assert rec["rule"] == "station-shortest-cycles" and len(rec["stops"]) == rec["moved"]
     poses = {(round(s.x, 3), round(s.y, 3), round(s.yaw, 3)) for s in sp.stations}

@@ -27,9 +27,10 @@ ROBOT = load_robot()
 
 
 @pytest.fixture(scope="module")
-def garden_plan():
-    plan, layout = _garden()
-    return plan, layout, plan_site_work(plan, layout, CAT, ROBOT)
+def garden_plan(garden_for_robot):
+    """The garden's plan, layout and site plan (plan_site_work, default options): the session's
+    (tests/conftest.py, planned once per worker). Read them, do not change them."""
+    return garden_for_robot.plan, garden_for_robot.layout, garden_for_robot.site
 
 
 def _across(plan, robot, st, p) -> bool:
