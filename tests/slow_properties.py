@@ -23,6 +23,9 @@ SLOW_PROPERTIES = (
     "tests/kbts/test_bond_bands.py::test_corners_of_the_bond_obey_the_rules",
     "tests/kbts/test_bond_bands.py::test_t_junctions_of_the_bond_obey_the_rules",
     "tests/kbts/test_program.py::test_every_task_comes_after_its_supports_on_random_walls",
+    "tests/kbts/test_any_length.py::test_any_length_is_laid",
+    "tests/kbts/test_robustness.py::test_layout_of_valid_plans_raises_only_wallbuilder_errors",
+    "tests/kbts/test_trade_cuts.py::test_no_piece_under_the_minimum_cut_and_laps_met_or_warned",
     "tests/motion/test_blend_clear.py::"
     "test_blended_cycles_over_masonry_keep_limits_continuity_and_the_straight_retract",
 )

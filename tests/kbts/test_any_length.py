@@ -14,6 +14,8 @@ from hypothesis import strategies as st
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from test_layout_invariants import check_all, lay  # noqa: E402
 
+from tests.slow_properties import examples  # noqa: E402
+
 UK = "uk-215x102.5x65"
 THICK = {"header": 215, "english": 215, "flemish": 215, "stretcher": 102.5}
 
@@ -79,7 +81,8 @@ def walls(draw):
     return one(bond, length, (door if draw(st.booleans()) else window)(off, w))
 
 
-@settings(max_examples=25, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=examples(suite=10, full=25), deadline=None, derandomize=True,
+          suppress_health_check=[HealthCheck.too_slow])
 @given(walls())
 def test_any_length_is_laid(doc):
     """Any length 1000 to 6000 mm, plain or with an opening 250 mm or more from its ends: laid,

@@ -19,6 +19,7 @@ from kbts.importers import read_plan_bytes
 from kbts.layout import layout_plan
 from kbts.spec import check_plan, parse_plan
 from motion.errors import WallbuilderError
+from tests.slow_properties import examples
 
 ROOT = Path(__file__).resolve().parents[2]
 ROOM = json.loads((ROOT / "data" / "walls" / "room.json").read_text())
@@ -164,7 +165,8 @@ def valid_plans(draw):
             "walls": walls}
 
 
-@settings(max_examples=80, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=examples(suite=30, full=80), deadline=None, derandomize=True,
+          suppress_health_check=[HealthCheck.too_slow])
 @given(valid_plans())
 def test_layout_of_valid_plans_raises_only_wallbuilder_errors(doc) -> None:
     try:

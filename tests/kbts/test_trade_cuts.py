@@ -19,6 +19,7 @@ from test_layout_invariants import catalog, check_no_overlap, lay  # noqa: E402
 from trade_plans import CLOSER, J, L_BRICK, TOL_LEN, W_BRICK, plan_doc  # noqa: E402
 
 from kbts.errors import LayoutError, PlanError  # noqa: E402
+from tests.slow_properties import examples  # noqa: E402
 
 
 PLAN_SLIVERS = '{"units":"mm","defaults":{"brick":"uk-215x102.5x65","mortar":"m4","thickness":215,"bond":"english"},"walls":[{"id":"W1","start":[0,0],"end":[3000,0],"height":1200,"openings":[{"id":"D1","kind":"door","offset":1050,"width":900,"head":900}]}]}'  # noqa: E501
@@ -135,7 +136,8 @@ def walls_with_openings(draw):
                 thickness=102.5 if bond == "stretcher" else 215, bond=bond)
 
 
-@settings(max_examples=40, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=examples(suite=15, full=40), deadline=None, derandomize=True,
+          suppress_health_check=[HealthCheck.too_slow])
 @given(walls_with_openings())
 def test_no_piece_under_the_minimum_cut_and_laps_met_or_warned(doc):
     from test_layout_invariants import check_en_laps_warned, check_supported
