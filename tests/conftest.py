@@ -57,28 +57,32 @@ def data_dir() -> Path:
 # Modules that take minutes, slowest first. Under pytest-xdist (`make test`: -n 2 --dist loadfile,
 # each module on one worker) they are handed out first, longest first, so that the other worker
 # is not left idle at the end while one of them runs; a serial run keeps pytest's order. Only
-# the order changes: nothing is skipped. (Session 8: the whole suite under -n 2 at load 6-8,
-# each module's wall time summed over its tests [s] (CPU of the process and its waited children
-# in brackets); the service modules' servers and browsers are only in the wall time. Refresh
-# when a module grows.)
+# the order changes: nothing is skipped. (Session 15: each module run serially, one process per
+# test directory, on the 2 cores at load 8-12 (four other helpers): the tests' summed wall time
+# [s], ~3x a quiet machine's; the service modules' servers and browsers are in the wall time, a
+# session fixture planned there (the room, the garden) in the first module of a process that
+# asks for it. Refresh when a module grows.)
 FIRST_UNDER_XDIST = (
-    "tests/service/test_live.py",            # 244 (62) live service and CLI, in subprocesses
-    "tests/service/test_batch_cli.py",       # 163 (49) wallbuilder batch end to end, in subprocesses
-    "tests/kbts/test_program.py",            # 146 (48) with the house, now in benchmarks/ (session 14)
-    "tests/kbts/test_real_cad.py",           # the duplex laid once (60 s on CI, session 13: twice)
-    "tests/service/test_console_browser.py",  # 144 (41; 85 s with the service killed after each test)
-    "tests/service/test_batch_render.py",    # 77 (14)
-    "tests/service/test_console_daily.py",   # 133 (45; 67 s with the service killed after each test)
-    "tests/test_docs.py",                    # 62 (20) the README samples, in subprocesses
-    "tests/sim/test_run.py",                 # 58 (21) simulates the room
-    "tests/service/test_schema_fuzz.py",     # 50 (16)
-    "tests/kbts/test_header_reveals.py",     # 48 (17) the header-bond property (110 s on CI, session
-                                             # 13, at 20 examples; 4 since session 14)
-    "tests/service/test_jobs.py",            # 46 (16)
-    "tests/service/test_batch_celery.py",    # 46 (10)
-    "tests/service/test_upload_cad.py",      # 45 (9)
-    "tests/service/test_hostile_input.py",   # 42 (14)
-    "tests/service/test_job_limits.py",      # 41 (7)
+    "tests/service/test_live.py",            # 264 (398 with the room, session 14) live service, CLI, celery
+    "tests/service/test_jobs.py",            # ~230 the job function in-process, both backends
+    "tests/service/test_console_daily.py",   # ~180 Chromium (+ the axe audit's job on CI)
+    "tests/kbts/test_station_time.py",       # ~150 the garden's stops split and planned ("fastest")
+    "tests/service/test_console_browser.py",  # ~150 Chromium against a live service
+    "tests/kbts/test_arm_collision.py",      # 135 (the room, when first planned here)
+    "tests/sim/test_run.py",                 # ~130 simulates the garden (the room's stops)
+    "tests/service/test_batch_cli.py",       # ~130 wallbuilder batch end to end, in subprocesses
+    "tests/service/test_hostile_input.py",   # 103
+    "tests/kbts/test_real_cad.py",           # 81 the duplex laid once
+    "tests/test_docs.py",                    # the README samples, in subprocesses (62 in session 8)
+    "tests/kbts/test_header_reveals.py",     # 69 the header-bond property (4 examples)
+    "tests/kbts/test_bond_bands.py",         # 64
+    "tests/kbts/test_program.py",            # 58 (the house's order in benchmarks/ since session 14)
+    "tests/sim/test_native_tick.py",         # 58
+    "tests/service/test_job_render.py",      # ~50 (77 with the garden's plan)
+    "tests/service/test_schema_fuzz.py",     # 50 (session 8)
+    "tests/service/test_upload_cad.py",      # 45 (session 8)
+    "tests/service/test_batch_render.py",    # ~40 (64 with the garden's plan)
+    "tests/service/test_job_limits.py",      # 38
 )
 
 
