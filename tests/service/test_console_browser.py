@@ -1,6 +1,7 @@
 """The operator console in a real browser: Debian's Chromium, headless, driven by Playwright.
 
-Against a live ``wallbuilder serve`` on 127.0.0.1: sign in, upload room.json through the file
+Against a live ``wallbuilder serve`` on 127.0.0.1 (one per module): sign in, upload a plan
+(data/cad/angled.json: two walls, a door and a window, 242 bricks from 2 stops) through the file
 picker, start a job, watch it reach ``succeeded``, open the job page, check the KPIs shown
 equal the API's result, scrub the 3D replay, keep a screenshot as an artifact; and the errors
 of a wrong key and of a malformed upload.
@@ -17,7 +18,7 @@ from pathlib import Path
 import httpx
 import pytest
 
-from tests.service.conftest import ROOT, ROOM, LiveService, make_key, need_service, wait_job
+from tests.service.conftest import ROOT, ROOM, SMALL_PLAN, LiveService, make_key, need_service, prepare_database, wait_job
 
 CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
 ARTIFACTS = ROOT / "artifacts"
@@ -40,12 +41,32 @@ def browser():
         b.close()
 
 
+def _live_service(tmp: Path, **env: str) -> LiveService:
+    """The service (``env``: its environment's additions) on a new database of its own in
+    ``tmp``, and a key (``.key``) for it."""
+    url = prepare_database(f"sqlite:///{tmp / 'wallbuilder.db'}")
+    svc = LiveService(url, tmp, **env).start()
+    svc.key = make_key(url, "console")
+    return svc
+
+
+@pytest.fixture(scope="module")
+def live(tmp_path_factory):
+    """The service on a database of this module's own, shared by its tests (each works on the
+    plans and jobs it made itself, by their ids); killed after the module (nothing is checked of
+    its shutdown here: test_live restarts a service gracefully mid-job). A test that stops the
+    service takes :func:`own_live` instead."""
+    svc = _live_service(tmp_path_factory.mktemp("console"))
+    yield svc
+    svc.kill()
+
+
 @pytest.fixture
-def live(sqlite_url, tmp_path):
-    """The service on a database of this test's own; killed after it (nothing is checked of its
-    shutdown here: test_live restarts a service gracefully mid-job)."""
-    svc = LiveService(sqlite_url, tmp_path).start()
-    svc.key = make_key(sqlite_url, "console")
+def own_live(tmp_path):
+    """The service on a database of this test's own, for a test that kills and restarts it; its
+    jobs wait 1 s at each stage (``WALLBUILDER_JOB_STAGE_DELAY``), so that a small plan's job is
+    still running when the test kills the service."""
+    svc = _live_service(tmp_path, WALLBUILDER_JOB_STAGE_DELAY="1.0")
     yield svc
     svc.kill()
 
@@ -65,12 +86,18 @@ def _sign_in(page, base: str, key: str) -> None:
     page.get_by_role("button", name="Sign in").click()
 
 
-def _upload(page, live, plan: Path) -> None:
-    """Sign in and upload ``plan`` through the file picker."""
+def _upload(page, live, plan: Path) -> str:
+    """Sign in and upload ``plan`` through the file picker; its id, once the job form has it
+    selected (the module's service holds other tests' plans too: the status line of this upload
+    is waited for, not the "Stored plans" heading)."""
     _sign_in(page, live.base, live.key)
     page.wait_for_selector("text=Upload a plan")
     page.set_input_files("#plan-file", str(plan))
-    page.wait_for_selector("text=Stored plan")
+    status = page.locator("p.ok[role=status]", has_text="Stored plan")
+    status.wait_for()
+    plan_id = re.search(r"\(([^()]+)\)\.$", status.inner_text().strip()).group(1)
+    assert page.locator("#job-plan").input_value() == plan_id
+    return plan_id
 
 
 def _start(page) -> str:
@@ -82,7 +109,7 @@ def _start(page) -> str:
 
 def test_upload_job_kpis_and_replay(browser, live) -> None:
     page = _page(browser)
-    _upload(page, live, ROOM)
+    _upload(page, live, SMALL_PLAN)
     page.get_by_label("Kind").select_option("plan")
     job_id = _start(page)
     page.wait_for_selector("[data-state=succeeded]", timeout=120_000)

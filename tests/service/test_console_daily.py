@@ -14,8 +14,8 @@ import re
 import httpx
 import pytest
 
-from tests.service.conftest import ROOT, ROOM, SMALL_PLAN, auth, need_service, wait_job
-from tests.service.test_console_browser import ARTIFACTS, _page, _sign_in, browser, live  # noqa: F401 (fixtures)
+from tests.service.conftest import ROOT, SMALL_PLAN, auth, need_service, wait_job
+from tests.service.test_console_browser import ARTIFACTS, _page, _sign_in, browser, live, own_live  # noqa: F401 (fixtures)
 
 AXE = ROOT / "console" / "node_modules" / "axe-core" / "axe.min.js"
 
@@ -87,12 +87,13 @@ def test_delete_asks_keeps_results_and_deep_link_survives_sign_in(browser, live)
     page.close()
 
 
-def test_service_down_shows_a_banner_and_the_page_reconnects(browser, live) -> None:
+def test_service_down_shows_a_banner_and_the_page_reconnects(browser, own_live) -> None:
     """SIGKILL the service while a job runs: a banner, the job's state marked as last known and
     its Cancel disabled; after the restart the banner goes, the stream resumes, the job (run
     again by the restarted service) succeeds and the page says it was attempt 2."""
+    live = own_live  # its own service: this test kills it (its job stages last 1 s or more)
     with live.client(live.key) as c:
-        _, job = _plan_job(c, ROOM, wait=False)
+        _, job = _plan_job(c, SMALL_PLAN, wait=False)
     page = _page(browser)
     _sign_in(page, live.base, live.key)
     page.wait_for_selector("text=Upload a plan")
