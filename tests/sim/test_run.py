@@ -119,11 +119,14 @@ def _check_tool_point(robot, tr, col) -> None:
         assert abs(tool[2] - p[2]) < TOL_TOOL_Z
 
 
-def test_jammed_axis_stops_the_group_and_keeps_the_record(setup):
-    plan, catalog, robot = setup
+def test_jammed_axis_stops_the_group_and_keeps_the_record(setup, garden_program):
+    robot = setup[2]
     opts = SimOptions(drive="keb", max_bricks=2, home=False, encoder_offsets=False,
                       faults=(FaultSpec("jam", axis="d3", brick=1, at=3.0),))
-    doc = simulate_plan(plan, catalog, robot, opts)
+    # simulate_plan(plan, catalog, robot, opts) without planning the garden again: its program is
+    # the session's (run_plan for this robot and the seed catalogue); simulate_plan end to end is
+    # test_a_stop_that_cannot_be_reached_is_a_fault_not_a_crash's (another robot, another plan)
+    doc = run_simulation(garden_program, robot, opts).document
     assert doc["bricks_placed"] == 1
     kinds = [f["kind"] for f in doc["faults"]]
     assert "following_error" in kinds
