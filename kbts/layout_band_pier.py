@@ -17,9 +17,10 @@ most ``w + jh`` apart no two joints of one band can stand side by side without t
 band's joint between them breaking its own bounds), each consecutive pair at least the lap
 apart and each header band's pieces within its bounds (closers and cut headers where the grid
 does not fit), the fewest pieces cut to no standard length (:func:`solve`, dynamic programming
-over the pairs of last joints); each stretcher band's joints then on joints of its own course's
-header band (so they keep the lap from the other course's header band), the fewest cuts
-(:func:`_stretchers`). The courses under and over the pier set the joints that their
+over the pairs of last joints); each stretcher band's joints then anywhere on the lattice at
+least the lap from the other course type's header joints (the header bands under and over it)
+and from the courses next to the pier, the fewest cuts (:func:`_stretchers`; its own course's
+header joints are such places, and were the only ones tried before). The courses under and over the pier set the joints that their
 neighbours in the pier keep clear of. Every course of one type is laid alike. Where
 :func:`solve` finds nothing, no arrangement of this kind exists on the lattice. Positions along
 the run [m].
@@ -35,6 +36,7 @@ EPS = 1e-9  # [m]
 TOL_STD = 1.5e-3  # a piece this close to a standard length is not a cut [m]
 PIECE = 1e-3  # a piece's cost beside a cut's 1: of as many cuts, the fewest pieces
 MAX_LEN = 3.0  # longest pier searched [m] (the lattice DP is O(length x offsets^2))
+ENDS = 24  # end states of the header bands' DP (the best first) whose stretcher bands are laid [count]
 
 
 @dataclass(frozen=True)
@@ -77,29 +79,85 @@ def _ok(length, r: Rows) -> np.ndarray:
     return (length >= r.pmin - EPS) & (length <= r.pmax + EPS)
 
 
-def _stretchers(a: float, b: float, hj: np.ndarray, s: Rows) -> tuple[list, int] | None:
-    """A subset of header joints ``hj`` (sorted) as the stretcher band's joints: every piece in
-    ``s``'s bounds, the fewest cut; (joints, cuts) or None."""
-    pts = np.concatenate(([a - s.j / 2], hj, [b + s.j / 2]))
-    n = len(pts)
-    best = np.full(n, np.inf)
-    back = np.full(n, -1)
-    best[0] = 0
-    for i in range(1, n):
-        ln = pts[i] - pts[:i] - s.j
-        ok = _ok(ln, s) & np.isfinite(best[:i])
-        if not ok.any():
-            continue
-        c = np.where(ok, best[:i] + _cut(ln, s.std) + PIECE, np.inf)  # (of as many cuts, the fewest pieces)
-        m = int(np.argmin(c))
-        best[i], back[i] = c[m], m
-    if not np.isfinite(best[-1]):
+def _stretchers(a: float, b: float, avoid: np.ndarray, s: Rows, lap: float) -> tuple[list, int] | None:
+    """The stretcher band's joints on the :data:`RES` lattice over [a, b], each at least ``lap``
+    from ``avoid`` (the header joints of the other course type, whose header bands lie over and
+    under this band, and the perpends of the courses next to the pier's courses of this type),
+    every piece in ``s``'s bounds, the fewest cut, then the fewest pieces; (joints, cuts) or
+    None. (The band's joints on its own course's header joints keep the lap too, but held to
+    them a band of an 800 mm pier took two cuts where one does: 1.5-brick pier 2600 mm, every
+    other course.) Solved level by level: ``P[c][x]``, the fewest pieces from a to a joint at
+    lattice point x with at most c cuts (the standard steps closed over, then one cut step
+    from level c - 1)."""
+    m = int(np.floor((b - a) / RES + 1e-6)) + 1
+    X = a + RES * np.arange(m)
+    av = np.asarray(avoid, float)
+    allowed = np.ones(m, bool) if not len(av) else np.min(np.abs(X[:, None] - av[None, :]), axis=1) >= lap - EPS
+    first, last = X - a - s.j / 2, b - X - s.j / 2
+    ok_first, ok_last = _ok(first, s) & allowed, _ok(last, s) & allowed
+    cut_first, cut_last = _cut(first, s.std), _cut(last, s.std)
+    # interior pieces: lattice offsets o with o * RES - j in bounds; standard where near a standard length
+    offs = np.arange(int(np.ceil((s.pmin + s.j) / RES - 1e-6)), int(np.floor((s.pmax + s.j) / RES + 1e-6)) + 1)
+    if not len(offs) or m < 2:
         return None
-    out, i = [], n - 1
-    while back[i] > 0:
-        i = int(back[i])
-        out.append(float(pts[i]))
-    return out[::-1], int(round(best[-1]))
+    std_offs = offs[_cut(offs * RES - s.j, s.std) == 0]
+    inf = np.inf
+
+    def shift(v, o):  # v[x - o] at x (inf where x - o < 0)
+        out = np.full(m, inf)
+        if o < m:
+            out[o:] = v[:m - o]
+        return out
+
+    def window_min(v):  # min over o in offs of v[x - o]
+        pad = np.concatenate((np.full(offs[-1], inf), v))
+        win = np.lib.stride_tricks.sliding_window_view(pad, len(offs))  # win[x][i] = pad[x + i] = v[x + i - offs[-1]]
+        return win[:m].min(axis=1)
+
+    levels = []
+    for c in range(m):
+        cur = np.where(ok_first & (cut_first <= c), 1.0, inf)
+        if levels:
+            cur = np.minimum(cur, window_min(levels[-1]) + 1)
+        cur[~allowed] = inf
+        while True:  # close over the standard steps
+            nxt = cur.copy()
+            for o in std_offs:
+                nxt = np.minimum(nxt, shift(cur, int(o)) + 1)
+            nxt[~allowed] = inf
+            if np.array_equal(nxt, cur):
+                break
+            cur = nxt
+        levels.append(cur)
+        # the end: a last piece to b after a joint reached with c - cut_last cuts
+        tot = np.full(m, inf)
+        for cl in (0, 1):
+            if c - cl >= 0:
+                tot = np.where(ok_last & (cut_last == cl), np.minimum(tot, levels[c - cl] + 1), tot)
+        if np.isfinite(tot).any():
+            break
+        if len(levels) > 1 and np.array_equal(levels[-1], levels[-2]):
+            return None  # (another cut reaches nothing new)
+    k = int(np.argmin(tot))
+    c = len(levels) - 1 - int(cut_last[k])
+    out = [float(X[k])]
+    v = levels[c][k]
+    while v > 1:
+        prev = None
+        for o in std_offs:
+            y = k - int(o)
+            if y >= 0 and levels[c][y] == v - 1:
+                prev = (y, c)
+                break
+        if prev is None:
+            ys = k - offs
+            ys = ys[ys >= 0]
+            y = ys[levels[c - 1][ys] == v - 1][0]
+            prev = (int(y), c - 1)
+        k, c = prev
+        v -= 1
+        out.append(float(X[k]))
+    return out[::-1], len(levels) - 1
 
 
 def solve(a: float, b: float, h: Rows, s: Rows, lap: float, forb: tuple) -> BandPier | None:
@@ -131,7 +189,8 @@ def solve(a: float, b: float, h: Rows, s: Rows, lap: float, forb: tuple) -> Band
     # a band's piece between its joints before and after the other type's joint: D[d] + D[e] steps
     own = (D[:, None] + D[None, :]) * RES - h.j
     C = np.where(_ok(own, h), _cut(own, h.std) + PIECE, np.inf)
-    best = None
+    ends = []  # (cost, t0, par, x, d) of every finite end state
+    backs = {}
     for t0 in (0, 1):  # the type whose joint comes first
         # V[par][x, d]: fewest cuts with the joint at X[x] of type (t0 + par) % 2 and the one
         # before it (the other type's) at X[x - D[d]]; B: the d of the state before (-1: the start)
@@ -157,6 +216,7 @@ def solve(a: float, b: float, h: Rows, s: Rows, lap: float, forb: tuple) -> Band
                 else:
                     V[par][x] = cand
                     B[par][x] = e
+        backs[t0] = B
         # the end: the last two joints (one of each type), both pieces to b
         for par in (0, 1):
             xs = np.flatnonzero(ok_last)
@@ -166,35 +226,44 @@ def solve(a: float, b: float, h: Rows, s: Rows, lap: float, forb: tuple) -> Band
             okp = P >= 0
             c = V[par][xs] + np.where(okp & ok_last[np.where(okp, P, 0)], cut_last[np.where(okp, P, 0)], np.inf) \
                 + cut_last[xs][:, None]
-            if not np.isfinite(c).any():
-                continue
-            i, di = np.unravel_index(int(np.argmin(c)), c.shape)
-            if best is None or c[i, di] < best[0]:
-                best = (float(c[i, di]), t0, par, int(xs[i]), int(di), B)
-    if best is None:
+            flat = c.ravel()
+            top = np.argsort(flat, kind="stable")[:ENDS]
+            ends += [(float(flat[f]), t0, par, int(xs[f // nd]), int(f % nd)) for f in top if np.isfinite(flat[f])]
+    if not ends:
         return None
-    _, t0, par, x, di, back = best
-    seq = [(x, (t0 + par) % 2)]
-    while True:
-        p = int(x - D[di])
-        e = int(back[par][x, di])
-        seq.append((p, (t0 + 1 - par) % 2))
-        if e == -1:
-            break
-        x, di, par = p, e, 1 - par
-    joints = ([], [])
-    for xi, t in seq[::-1]:
-        joints[t].append(float(X[xi]))
-    hj = tuple(np.asarray(joints[t]) for t in (0, 1))
-    cuts = int(round(best[0]))
-    st = []
-    for t in (0, 1):
-        got = _stretchers(a, b, hj[t], s)
-        if got is None:
-            return None
-        st.append(np.asarray(got[0]))
-        cuts += got[1]
-    return BandPier(a, b, hj, tuple(st), cuts)
+    # the header bands of the best end states (each traced back), each with its stretcher bands:
+    # the fewest cuts of both (the header bands' optimum alone left a stretcher band two cuts
+    # where another arrangement of as many header cuts leaves one: 1.5-brick pier 2600 mm)
+    ends.sort(key=lambda e: (e[0], e[1:]))
+    out = None
+    for cost, t0, par, x, di in ends[:ENDS]:
+        if out is not None and int(round(cost)) >= out.cuts:
+            break  # (the header bands alone already cut as many)
+        back = backs[t0]
+        seq = [(x, (t0 + par) % 2)]
+        while True:
+            p = int(x - D[di])
+            e = int(back[par][x, di])
+            seq.append((p, (t0 + 1 - par) % 2))
+            if e == -1:
+                break
+            x, di, par = p, e, 1 - par
+        joints = ([], [])
+        for xi, t in seq[::-1]:
+            joints[t].append(float(X[xi]))
+        hj = tuple(np.asarray(joints[t]) for t in (0, 1))
+        cuts = int(round(cost))
+        st = []
+        for t in (0, 1):
+            avoid = np.concatenate((hj[1 - t], np.asarray(forb[t], float)))
+            got = _stretchers(a, b, avoid, s, lap)
+            if got is None:
+                break
+            st.append(np.asarray(got[0]))
+            cuts += got[1]
+        if len(st) == 2 and (out is None or cuts < out.cuts):
+            out = BandPier(a, b, hj, tuple(st), cuts)
+    return out
 
 
 __all__ = ["BandPier", "Rows", "solve"]
