@@ -36,15 +36,14 @@ import numpy as np
 from kbts.bond_bands import check_junctions as check_band_junctions
 from kbts.brick_estimate import check_size, estimate_bricks  # noqa: F401 (re-exported)
 from kbts.catalog.rules import resolve_masonry
-from kbts.courses import lay_bats
-from kbts.layout_setout import lay_run
+from kbts.layout_setout import lay_and_search
 from kbts.errors import CatalogError, LayoutError
 from kbts.gauge import plan_levels
 from kbts.gauge_tied import common_gauge
 from kbts.junctions import WallGeom, check_footprints, find_junctions
 from kbts.layout_model import BrickTable, Layout, LayoutOptions, Lintel, WallInfo
 from kbts.layout_tables import bricks_table, count_quantities, placed_lintels, wall_infos
-from kbts.layout_lap_search import search_laps, stale_notes
+from kbts.layout_lap_search import stale_notes
 from kbts.masonry_checks import built_openings, check_laps, lift_days, lifts, movement_joints, slenderness
 from kbts.openings import LintelPlacement
 from kbts.run_context import course_pitch, make_ctx, n_courses
@@ -105,11 +104,10 @@ def layout_plan(plan, catalog, progress=None, cancel=None, options: LayoutOption
         check_cancel(cancel, "layout")
         report(progress, "layout: courses", r, len(ctxs))
         # from its ends, or from its reveals where that laps better (kbts.layout_setout)
-        ctxs[r], lts, warns = lay_run(plan, catalog, ctx, options, junc, functools.partial(
+        # header bond: three-quarter bats at stop ends (kbts.stop_ends.bat_ends); perpends still
+        # under the EN lap: their courses re-laid whole where that brings them to it
+        ctxs[r], lts, warns, relaid = lay_and_search(plan, catalog, ctx, options, junc, functools.partial(
             make_ctx, plan, bricks, junc, r, options, shifts, outer, joints, masonry, levels))
-        lay_bats(ctxs[r])  # header bond: three-quarter bats at stop ends (kbts.stop_ends.bat_ends)
-        # perpends still under the EN lap: their courses re-laid whole where that brings them to it
-        ctxs[r].lap_search, relaid = search_laps(plan, ctxs[r], lts, junc)
         if relaid:  # (the fill's notes on those courses describe pieces no longer laid)
             warns = stale_notes(plan, ctxs[r], relaid, warns, junc, lts, options.perpend_lap_fraction * ctxs[r].l)
         lintels.extend(lts)

@@ -18,9 +18,10 @@ from types import SimpleNamespace
 import numpy as np
 
 from kbts import bond as bondmod
-from kbts.courses import fill_run, plan_courses
+from kbts.courses import fill_run, lay_bats, plan_courses
 from kbts.errors import LayoutError
 from kbts.laps import measure_laps
+from kbts.layout_lap_search import search_laps
 from kbts.layout_tables import bricks_table, placed_lintels
 from kbts.run_context import opening_spans, reveal_set_out_applies
 
@@ -69,6 +70,65 @@ def lay_run(plan, catalog, ctx, options, junc, fresh) -> tuple[object, list, lis
     if (n1 < n0 and m1 >= m0 - TOL_LAP) or (n1 == n0 and m1 > m0 + BETTER_LAP):
         return alt
     return best
+
+
+def lay_and_search(plan, catalog, ctx, options, junc, fresh) -> tuple[object, list, list[str], set[int]]:
+    """Lay run ``ctx`` (:func:`lay_run`, header-bond bats :func:`kbts.courses.lay_bats`) and
+    re-lay its courses where perpends miss the EN 1996-1-1 lap (:func:`kbts.layout_lap_search.search_laps`).
+    Returns (context, lintel placements, warnings, courses re-laid).
+
+    A wall one and a half bricks thick whose search leaves a perpend short within a brick of a
+    lintel's end (in the lintel's courses or the course over them) is laid again with
+    its lintels centred over their openings (equal bearings, ``lintels_centred``: the lintels
+    are otherwise placed on the predicted joints of the courses next to them, and a prediction
+    off the courses as laid put an end where the bands beside it in its own course have no
+    lapping place: 1.5-brick 3000 mm, a 1200 mm lintel over a 900 mm door 13.5 mm off centre,
+    least lap 13.0 mm, where centred every band laps by 42 mm and the courses beside it take
+    whole headers), and that is kept where it laps better (:func:`_laps_better`). The centred
+    lay is searched only where, as laid, it has no more perpends under the lap than the first
+    had before its search (1.5-brick 7013 mm: 59 against 50, and 13 against 9 after the search:
+    the CPU of a second search is not spent on it)."""
+    ctx, lts, warns = lay_run(plan, catalog, ctx, options, junc, fresh)
+    lay_bats(ctx)
+    pre = figures(plan, ctx, lts, junc) if ctx.bands and lts else None
+    ctx.lap_search, relaid = search_laps(plan, ctx, lts, junc)
+    if pre is None or not _short_at_lintel(ctx, lts):
+        return ctx, lts, warns, relaid
+    cfresh = (lambda: _with(fresh(), lintels_centred=True))
+    try:
+        actx, alts, awarns = lay_run(plan, catalog, cfresh(), options, junc, cfresh)
+    except LayoutError:
+        return ctx, lts, warns, relaid  # (centred, a lintel does not fit: as placed)
+    if all(abs(a.s0 - b.s0) < 1e-6 for a, b in zip(alts, lts)) and len(alts) == len(lts):
+        return ctx, lts, warns, relaid  # (they are centred already)
+    lay_bats(actx)
+    if figures(plan, actx, alts, junc)[0] > pre[0]:
+        return ctx, lts, warns, relaid  # (more perpends short as laid: not searched, CPU kept)
+    actx.lap_search, arelaid = search_laps(plan, actx, alts, junc)
+    if _laps_better(figures(plan, actx, alts, junc), figures(plan, ctx, lts, junc)):
+        return actx, alts, awarns, arelaid
+    return ctx, lts, warns, relaid
+
+
+def _short_at_lintel(ctx, lts) -> bool:
+    """Whether a perpend the lap search left short (``ctx.lap_search``) is within a brick of a
+    lintel's end, in its courses or the course over them (under them: the pier's own courses,
+    which the search lays with the pier, :mod:`kbts.layout_band_pier`)."""
+    for t in ctx.lap_search:
+        for lt in lts:
+            if lt.course <= t.course <= lt.course + lt.courses and \
+                    min(abs(t.s - lt.s0), abs(t.s - lt.s1)) < ctx.l:
+                return True
+    return False
+
+
+def _laps_better(new: tuple, old: tuple) -> bool:
+    """Whether :func:`figures` ``new`` lap better than ``old``: fewer perpends under the lap and
+    a smallest lap no smaller, or as many and a smallest lap larger by :data:`BETTER_LAP`, or
+    as many, the smallest lap the same and fewer cuts."""
+    (n1, m1, c1), (n0, m0, c0) = new, old
+    return (n1 < n0 and m1 >= m0 - TOL_LAP) or (n1 == n0 and m1 > m0 + BETTER_LAP) or \
+        (n1 == n0 and m1 >= m0 - TOL_LAP and c1 < c0)
 
 
 def _bonded_both(ctx) -> bool:

@@ -12,7 +12,6 @@ import pytest
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from test_layout_invariants import (EN_LAP, check_cuts, check_no_overlap, check_trade, lay)  # noqa: E402
 
-from kbts import layout as layout_mod  # noqa: E402
 from kbts import layout_setout  # noqa: E402
 from kbts.fill import relay  # noqa: E402
 from kbts.laps import measure_laps  # noqa: E402
@@ -47,7 +46,7 @@ def test_courses_over_the_lintels_and_the_sill_meet_the_en_lap(length, door, win
     with monkeypatch.context() as m:
         m.setattr(layout_setout, "_with", lambda ctx, **f: (setattr(ctx, "pier_pairs", f.get("pier_pairs", ctx.pier_pairs))
                                                           or ctx))
-        m.setattr(layout_mod, "search_laps", lambda *a: ([], set()))  # (nor the last search, kbts.layout_lap_search)
+        m.setattr(layout_setout, "search_laps", lambda *a: ([], set()))  # (nor the last search, kbts.layout_lap_search)
         _, plain = lay(doc)
     assert _under(plain)[0] == before
     plan, layout = lay(doc)
@@ -65,7 +64,7 @@ def test_header_wall_laps_better_where_the_set_out_cannot_reach_the_lap(monkeypa
     with monkeypatch.context() as m:
         m.setattr(layout_setout, "_with", lambda ctx, **f: (setattr(ctx, "pier_pairs", f.get("pier_pairs", ctx.pier_pairs))
                                                           or ctx))
-        m.setattr(layout_mod, "search_laps", lambda *a: ([], set()))  # (nor the last search, kbts.layout_lap_search)
+        m.setattr(layout_setout, "search_laps", lambda *a: ([], set()))  # (nor the last search, kbts.layout_lap_search)
         _, plain = lay(doc)
     plan, layout = lay(doc)
     assert _under(layout)[0] < _under(plain)[0] == 25  # (27 before the stop ends' bat pairs)

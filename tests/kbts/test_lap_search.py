@@ -12,7 +12,7 @@ import pytest
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from test_layout_invariants import EN_LAP, check_trade, lay  # noqa: E402
 
-from kbts import layout as layout_mod  # noqa: E402
+from kbts import layout_setout  # noqa: E402
 from kbts import layout_pier_search as ps  # noqa: E402
 from kbts.laps import measure_laps  # noqa: E402
 
@@ -41,7 +41,7 @@ def _under(layout) -> tuple[int, float]:
 
 def _without_search(doc, monkeypatch):
     with monkeypatch.context() as m:
-        m.setattr(layout_mod, "search_laps", lambda *a: ([], set()))
+        m.setattr(layout_setout, "search_laps", lambda *a: ([], set()))
         return lay(doc)
 
 
@@ -61,18 +61,81 @@ def test_the_search_lays_the_last_perpends_to_the_en_lap(doc, before, monkeypatc
     check_trade(plan, layout)
 
 
+NF_3740 = {"units": "mm", "defaults": {"brick": "de-nf-240x115x71", "mortar": "m4", "bond": "english", "thickness": 365,
+                                      "bed_joint": 12, "head_joint": 10, "head_joint_tolerance": 2},
+           "walls": [{"id": "W", "start": [0, 0], "end": [3740, 0], "height": 1500,
+                      "openings": [{"id": "F1", "offset": 1245, "width": 1010, "sill": 415, "head": 1162}]}]}
+
+
 def test_the_lap_warning_names_what_was_searched(monkeypatch):
-    """Where no arrangement is found (a one-and-a-half-brick English wall: its two-band courses
-    are not re-laid, and the door's reveals), the warning keeps the figure and says what the
-    search tried; before, only the figure."""
-    _, old = _without_search(BRICK_15, monkeypatch)
+    """Where no arrangement is found (the NF wall one and a half bricks thick: the 1245 mm pier
+    beside its window, test_nf_pier_cannot_lap_the_course_under_its_sill), the warning keeps the
+    figure and says what the search tried; before, only the figure."""
+    _, old = _without_search(NF_3740, monkeypatch)
     (w_old,) = [w for w in old.warnings if "lap the course below" in w]
     assert "search" not in w_old
-    plan, layout = lay(BRICK_15)
+    plan, layout = lay(NF_3740)
     (w,) = [w for w in layout.warnings if "lap the course below" in w]
     assert " mm, in course " in w and "the geometry allows no better within the search" in w
     assert "re-laid whole" in w and "from the bottom up and from the top down" in w
+    assert "both bands of both course types at once" in w
     check_trade(plan, layout)
+
+
+def _band_reachable(a, b, pmin, pmax, j, forb, lap, step=0.0005):
+    """Independent of the project: whether one band of pieces ``pmin`` to ``pmax`` long with
+    joints ``j`` can fill [a, b] with every joint at least ``lap`` from ``forb`` (a lattice of
+    ``step``, reachability of joint positions) [m]."""
+    xs = np.arange(a, b + 1e-12, step)
+    okj = np.min(np.abs(xs[:, None] - np.asarray(forb)[None, :]), axis=1) >= lap - 1e-9
+    reach = np.zeros(len(xs), bool)
+    first = xs - a - j / 2
+    reach |= okj & (first >= pmin - 1e-9) & (first <= pmax + 1e-9)
+    for i in range(len(xs)):
+        if reach[i]:
+            ln = xs - xs[i] - j
+            reach |= okj & (ln >= pmin - 1e-9) & (ln <= pmax + 1e-9)
+    last = b - xs - j / 2
+    return bool(np.any(reach & (last >= pmin - 1e-9) & (last <= pmax + 1e-9)))
+
+
+def test_nf_pier_cannot_lap_the_course_under_its_sill():
+    """The 1.5-brick NF wall's 1245 mm pier (a stop end and the window's reveal; NF headers
+    52.5-115 mm, 10 mm joints) over course 5, the full course under the sill, laid as the bond
+    sets it out from the stop end (header band: a closer, then headers, joints at 57.5 + 125 n
+    mm). Proof: the header band of the pier's course over it keeps 40 mm from those joints, so
+    its joints lie in the windows [97.5, 142.5] + 125 n mm, one in each (two in one are under
+    52.5 + 10 mm apart, skipping one needs more than 115 + 10 mm); its first joint is at most
+    120 mm (a piece of at most 115 mm from the stop end) and each next at most 125 mm further,
+    so its ninth is at most 1120 mm, while the last piece to the reveal (at most 115 mm) needs a
+    joint at 1125 mm or beyond, and the tenth window starts at 1222.5 mm, leaving under 52.5 mm
+    to the reveal (with course 5's joints 35 mm nearer the stop end, or 40 mm further from it, the
+    windows fit). So no arrangement of the pier laps course 5 as laid, whichever course type
+    stands on it: the lap warning with its figure (5.0 mm) is the outcome for that course 5;
+    laid alone (no course under or over it) the pier has arrangements. Both checked here by an
+    exhaustive search independent of the project and by kbts.layout_band_pier.solve. (Not
+    shown: an arrangement with the full courses under the sill and over the head re-laid too
+    over the pier's length, which the search does not try.)"""
+    from kbts import layout_band_pier as bp
+
+    below = 0.0575 + 0.125 * np.arange(10)
+    assert not _band_reachable(0.0, 1.245, 0.0525, 0.115, 0.010, below, 0.040)
+    assert _band_reachable(0.0, 1.245, 0.0525, 0.115, 0.010, below - 0.035, 0.040)  # (35 mm nearer the stop end: it fits)
+    h = bp.Rows(0.0525, 0.115, 0.010, (0.115, 0.0525))
+    s = bp.Rows(0.060, 0.240, 0.010, (0.240, 0.115, 0.1775))
+    none = np.empty(0)
+    assert bp.solve(0.0, 1.245, h, s, 0.040, (below, none)) is None
+    assert bp.solve(0.0, 1.245, h, s, 0.040, (none, below)) is None
+    assert bp.solve(0.0, 1.245, h, s, 0.040, (none, none)) is not None
+    # and the wall as laid: its one lap warning is this pier, course 5 and the courses over it as the bond sets them out
+    _, layout = lay(NF_3740)
+    rep = measure_laps(layout.bricks, layout.lintels, 0.010)
+    short = rep.lap < EN_LAP - 1e-6
+    assert np.all((rep.s[short] > 1.1) & (rep.s[short] < 1.245)) and np.all(rep.course[short] >= 6)
+    t = layout.bricks
+    c5 = (t.course == 5) & t.header & (t.s1 < 1.245)
+    hj = np.sort(t.s1[c5])[:-1] + 0.005
+    assert np.allclose(hj[:9], below[:9], atol=1.5e-3)
 
 
 def test_pier_search_by_hand():
@@ -135,6 +198,25 @@ def test_header_2444_keeps_the_lap_with_fewer_cuts():
     check_trade(plan, layout)
 
 
+def test_one_and_a_half_brick_lintel_centred_where_its_ends_cannot_lap():
+    """The 3000 mm 1.5-brick wall's 1200 mm lintel over its 900 mm door was placed on the
+    predicted joints of the courses under and over it, 13.5 mm off centre (913.5-2113.5 mm):
+    the course beside it then had a 903.5 mm pier whose header band's joints, one in each window
+    between the joints of the courses under and over it (a closer, then headers from the stop
+    end), could not reach the lintel (the ninth window ends 5 mm short of where its last piece
+    fits): 3 perpends under 40 mm, least 13.0 mm, warned. Laid again with the lintel centred
+    (kbts.layout_setout.lay_and_search), both piers beside it take whole headers and every
+    perpend laps every band below by 40 mm or more (42.0 measured), with fewer cuts (61 -> 57)."""
+    plan, layout = lay(BRICK_15)
+    n, least = _under(layout)
+    assert n == 0 and least >= EN_LAP - 1e-6
+    (lt,) = layout.lintels
+    assert abs(lt.s0 - 0.900) < 1e-6 and abs(lt.s1 - 2.100) < 1e-6
+    assert not [w for w in layout.warnings if "lap the course below" in w]
+    assert layout.quantities["cuts"]["count"] <= 59
+    check_trade(plan, layout)
+
+
 def test_one_and_a_half_brick_bands_are_re_laid_on_their_own():
     """A course one and a half bricks thick has two band segments over a pier: the search re-laid
     only the first band that could be re-laid, so a short lap in the other band was never moved
@@ -160,6 +242,10 @@ def test_one_and_a_half_brick_pier_laps_over_both_bands(monkeypatch):
     plan, layout = lay(BRICK_15_PIER)
     n, least = _under(layout)
     assert n == 0 and least >= EN_LAP - 1e-6
+    # the stretcher bands' joints anywhere 40 mm clear of the other course type's header joints
+    # (not only on their own course's header joints) and the header bands of the DP's best end
+    # states, each with its stretcher bands: 117 -> 109 cuts, the laps kept
+    assert layout.quantities["cuts"]["count"] <= 112
     check_trade(plan, layout)
 
 
@@ -180,13 +266,24 @@ def test_band_pier_by_hand():
     hj = [np.asarray(x) for x in got.header]
     assert np.min(np.abs(hj[0][:, None] - hj[1][None, :])) >= 0.040 - 1e-9
     assert np.min(np.abs(hj[0][:, None] - below[None, :])) >= 0.040 - 1e-9
-    for t in (0, 1):
-        assert set(np.round(got.stretcher[t], 9)) <= set(np.round(hj[t], 9))
+    for t in (0, 1):  # a stretcher band's joints clear of the other type's header joints (the bands over and under it)
+        sj = np.asarray(got.stretcher[t])
+        assert np.min(np.abs(sj[:, None] - hj[1 - t][None, :])) >= 0.040 - 1e-9
+        if t == 0:
+            assert np.min(np.abs(sj[:, None] - below[None, :])) >= 0.040 - 1e-9
         for band, r in (("H", h), ("S", s)):
             st, en = got.pieces(t, band, h.j, s.j)
             assert abs(st[0]) < 1e-9 and abs(en[-1] - 0.8) < 1e-9
             assert np.all(en - st >= r.pmin - 1e-9) and np.all(en - st <= r.pmax + 1e-9)
     assert bp.solve(0.0, 0.8, h, s, 0.040, (np.array([0.378, 0.422]), np.empty(0))) is None
+    # the fewest cuts (issue 15 item 8): 800 mm needs a cut in each of the four bands at least
+    # (no sum of standard pieces and joints makes it); 5 (8 with the stretcher joints on the
+    # header joints and the header bands' optimum alone); the 1050 mm pier of the 3000 mm
+    # wall none (5 before): header bands of whole headers and a closer, stretcher bands of
+    # whole stretchers, half and three-quarter bats
+    assert got.cuts <= 5
+    whole = bp.solve(0.0, 1.05, h, s, 0.040, (np.empty(0), np.empty(0)))
+    assert whole is not None and whole.cuts == 0
 
 
 FLEMISH_3470 = _doc([{"id": "W", "start": [0, 0], "end": [3470, 0], "height": 1500,
