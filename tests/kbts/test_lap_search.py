@@ -3,6 +3,7 @@ courses still left are searched for (kbts.layout_lap_search, kbts.layout_pier_se
 the lap where an arrangement is found, or warned with the figure and the arrangements tried."""
 from __future__ import annotations
 
+import functools
 import sys
 from pathlib import Path
 
@@ -67,6 +68,12 @@ NF_3740 = {"units": "mm", "defaults": {"brick": "de-nf-240x115x71", "mortar": "m
                       "openings": [{"id": "F1", "offset": 1245, "width": 1010, "sill": 415, "head": 1162}]}]}
 
 
+@functools.lru_cache(maxsize=1)
+def _nf_laid():
+    """The NF wall laid once for the two tests that read it (a few seconds of layout)."""
+    return lay(NF_3740)
+
+
 def test_the_lap_warning_names_what_was_searched(monkeypatch):
     """Where no arrangement is found (the NF wall one and a half bricks thick: the 1245 mm pier
     beside its window, test_nf_pier_cannot_lap_the_course_under_its_sill), the warning keeps the
@@ -74,7 +81,7 @@ def test_the_lap_warning_names_what_was_searched(monkeypatch):
     _, old = _without_search(NF_3740, monkeypatch)
     (w_old,) = [w for w in old.warnings if "lap the course below" in w]
     assert "search" not in w_old
-    plan, layout = lay(NF_3740)
+    plan, layout = _nf_laid()
     (w,) = [w for w in layout.warnings if "lap the course below" in w]
     assert " mm, in course " in w and "the geometry allows no better within the search" in w
     assert "re-laid whole" in w and "from the bottom up and from the top down" in w
@@ -128,7 +135,7 @@ def test_nf_pier_cannot_lap_the_course_under_its_sill():
     assert bp.solve(0.0, 1.245, h, s, 0.040, (none, below)) is None
     assert bp.solve(0.0, 1.245, h, s, 0.040, (none, none)) is not None
     # and the wall as laid: its one lap warning is this pier, course 5 and the courses over it as the bond sets them out
-    _, layout = lay(NF_3740)
+    _, layout = _nf_laid()
     rep = measure_laps(layout.bricks, layout.lintels, 0.010)
     short = rep.lap < EN_LAP - 1e-6
     assert np.all((rep.s[short] > 1.1) & (rep.s[short] < 1.245)) and np.all(rep.course[short] >= 6)
