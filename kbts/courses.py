@@ -53,7 +53,7 @@ def _choose(catalog, ctx: RunCtx, op: OpeningSpan, path: str):
 def _place_one(ctx: RunCtx, op: OpeningSpan, lt, kl: int, options: LayoutOptions, wall_id: str,
                lo: float, hi: float, blocked: list | None = None,
                prev_end: float | None = None) -> LintelPlacement | None:
-    if getattr(ctx, "lintels_centred", False):
+    if ctx.lintels_centred:
         # equal bearings (within [lo, hi]): the alternative a wall one and a half bricks thick is
         # laid with too (kbts.layout_setout.lay_and_search), where the grid's joints put a
         # lintel end where its own course's bands beside it cannot lap the courses next to it

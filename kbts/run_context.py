@@ -60,6 +60,7 @@ class RunCtx:
     lap_min: float = 0.0  # EN 1996-1-1 8.1.4 lap between perpends of consecutive courses [m]
     pier_pairs: bool = True  # header bond: piers between stop ends laid as kbts.stop_ends.pier_pair
     relay: bool = False  # header bond: courses set out from faces down and re-laid whole (kbts.layout_header.relay_header)
+    lintels_centred: bool = False  # lintels centred over their openings (kbts.layout_setout.lay_and_search)
     rules: object = None  # kbts.catalog.rules.MasonryRules of the run's brick and mortar
     shift: int = 0  # course-type offset of the bond (English corners: the two walls differ)
     english_ends: tuple = (None, None)  # per end: index of the outer leaf at an English corner
