@@ -110,7 +110,7 @@ from kbts.pallet_reuse import RULE_PALLET_KEPT, ReuseDecision, reuse_failure  # 
 from kbts.reach import (arm_base_pose, estimate_peak_memory, reach_margins, reach_matrix,  # noqa: F401
                         reach_pair_count, reach_pairs, reach_sets)
 from kbts.site_arm_repair import repair_round, report_collisions
-from kbts.site_build import build_site_plan
+from kbts.site_build import build_site_plan, scheduled
 from kbts.site_context import SiteContext, site_context, site_world
 from kbts.site_crew import collided, crew_can_take, for_the_crew
 from kbts.site_pallet_posts import posts_for_pallets
@@ -298,13 +298,14 @@ def _plan_stops(ctx: SiteContext, plan, layout, catalog, robot, route_time_limit
         def build_timed(seq, sets, lintel_at):
             plan_, r_, m_ = build_repaired(seq, sets, lintel_at)
             repaired[id(plan_)] = (r_, m_)
-            return plan_
+            return scheduled(ctx, plan_)
 
-        fewest = out
+        fewest = scheduled(ctx, out)
         out, record = fastest_stops(ctx, *stops_of[id(out)], out, build_timed)
         if out is not fewest:
             rounds, moved = repaired[id(out)]
         out.search["station_time"] = record
+    scheduled(ctx, out)
     report_collisions(out, rounds, opts.collisions)
     if "across_fallback" in ctx.memo:
         out.warnings.append(f"rule pallet-across-wall: with its refusals no plan ({ctx.memo['across_fallback']}); "

@@ -98,8 +98,9 @@ def _station_work(ctx: SiteContext, out: SitePlan) -> dict:
 
 def build_site_plan(ctx: SiteContext, sb: StopBound, seq_stations, lay_sets, lintel_at, search: dict,
                     route_time_limit: float = 0.25) -> SitePlan:
-    """Pallets, picks, routes, localisation, station work and schedule for these stops (see
-    :mod:`kbts.site`); ``sb``: the bound and the warnings every plan of these stops carries."""
+    """Pallets, picks, routes, localisation and station work for these stops (see
+    :mod:`kbts.site`; the schedule: :func:`scheduled`); ``sb``: the bound and the warnings every
+    plan of these stops carries."""
     warnings = list(sb.base_warnings)
     search = dict(search, stations=len(seq_stations))
     t_build = ctx.clock()
@@ -134,8 +135,16 @@ def build_site_plan(ctx: SiteContext, sb: StopBound, seq_stations, lay_sets, lin
     # program run the stop's bricks so (kbts.station_work)
     out.station_work = _station_work(ctx, out)
     ctx.lap("pallets_routes.station_work", t0, wall=False)
-    t0 = ctx.clock()
-    out.schedule = plan_schedule(ctx.plan, ctx.layout, out, ctx.robot, ctx.opts, ctx.catalog)
-    ctx.lap("pallets_routes.schedule", t0, wall=False)
     ctx.lap("pallets_routes", t_build)
+    return out
+
+
+def scheduled(ctx: SiteContext, out: SitePlan) -> SitePlan:
+    """``out`` with its schedule (:func:`kbts.site_schedule.plan_schedule`), worked out once: the
+    site planner schedules the plan it hands on and the plans it compares by robot time
+    (``stops: "fastest"``), not every plan it builds (the collision repair rebuilds the house)."""
+    if not out.schedule:
+        t0 = ctx.clock()
+        out.schedule = plan_schedule(ctx.plan, ctx.layout, out, ctx.robot, ctx.opts, ctx.catalog)
+        ctx.lap("schedule", t0)
     return out
