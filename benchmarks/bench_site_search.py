@@ -1,0 +1,399 @@
+"""The station search's experiments (issue 17 §1), run through ``python benchmarks/bench_site.py
+--only merges,relaxation,windows,passes,gaps`` (each slow: minutes on the house), split out of
+:mod:`bench_site` (its routes, localisation, example sites and memory).
+
+5. Merges of two stops anywhere in the search's sequence (issue 17 §1, ``--only merges``; slow:
+   ~3 min on the house): the pairs whose bricks one candidate reaches (ignoring the order), the
+   pairs and (candidate, place) tries whose replacement by one new stop keeps the build order
+   (reach and order only: the latest fit, :mod:`kbts.station_levels`), and of those the ones
+   whose every stop is still free, connected and localising (:func:`kbts.station_order.check_sequence`).
+
+6. The search without access (issue 17 §1, ``--only relaxation``; slow: ~3 min on the house): the
+   same search (greedy, elimination, LNS, region re-plans) with the vehicle driving through the
+   walls and every stop localising (the world of :func:`kbts.site_world.connected_to` kept empty,
+   ``admissible`` off): what the build order and the arm's reach alone cost. Then, on the
+   bricks of three slices across the site (the first and last metre in x and 1.5 m in the middle,
+   each with every brick it rests on), that search, a forward beam search over the build
+   (:class:`kbts.station_exact._Sequences`, ``BEAM`` states), reach and order only; and the
+   slices' bound (:func:`kbts.station_slices.slice_bound`: each slice with what it rests on
+   within ``CLIP`` of it, its exact search, summed over the slices no candidate reaches two of),
+   and those three slices packed by the LP with the plan's slices (the walls whole and sampled)
+   and the caps (:func:`kbts.station_slices.slice_packing_bound`: slices sharing candidates too).
+
+7. Windows of the search's stops (issue 17 §1, ``--only windows``; ~3 min on the house): for every
+   ``--window`` consecutive stops of the plan, whether the bricks they lay can be laid by one stop
+   fewer in the build order with reach alone (any candidate, the exact search of
+   :mod:`kbts.station_exact`; the bricks before the window standing), and where they can, whether
+   the sequence with that replacement passes access and localisation
+   (:func:`kbts.station_order.check_sequence`): what a window LNS with the exact slice solver
+   could still find. House (28 stops, session 13): windows of 3, 25 of 26 proven impossible in the
+   relaxation, the other (stops 10-12) by 2 fails access (459 bricks at stop 10); windows of 4, 21 of 25
+   impossible, 2 undecided, 2 (stops 9-12, 10-13) by 3 both failing access at the same stop: no window LNS.
+
+8. Passes and weights (issue 17 §1, ``--only passes``; ~15 min on the house, loaded): the search (greedy,
+   elimination, LNS, region re-plans) without access, as in 6, with the build split into passes
+   (every brick whose top is above ``--pass-heights`` [m] after every brick below, site-wide:
+   the lift gates of :mod:`kbts.station_lifts`, the unbuilding ranking all candidates, since with
+   a gate the first 300 by reach can all be blocked), and with the unbuilding's gain weighted by
+   each brick's rarity (``(mean reach / its reach) ** a``, ``--weights``, :func:`kbts.stations._plan_stations`
+   ``weight``: bricks few candidates reach count more); then, with access, the weighted search and
+   the unbuilding restricted to the relaxed plan's stops (the pool, falling back to any candidate).
+   House (session 14): no passes 26 stops; passes at 1.0 m 38, at 1.35 m 36 (a stop lays a room's walls
+   from the floor to the top: a pass line makes it come twice); weights a = 0.25, 0.5, 1: 26, 24,
+   27 without access (0.4, 0.6, 0.75: 25 each in a first run); a = 0.5 with access 30 (greedy 33) against 28
+   unweighted, the relaxed plan's 24 stops as the pool 32: the relaxation's better plan does not
+   carry over to access (the entry gaps and the walls closing rooms), so nothing of it is planned:
+   16 of the relaxed plan's 24 stops are shut in by the walls they leave (or stand in a wall's line).
+   Also printed, the access rule in parts (the same search, all on the support cone): with access
+   greedy 32, search 28; the stop's pose free and localising but connectivity dropped 27, 25;
+   free and connected but not localising 36, 31 (the localisation's restriction happens to steer
+   the greedy better): the vehicle's way into the rooms costs the stops, and the search's result
+   moves by +-3 stops with such changes (a draw; none is planned).
+
+9. Rule ``entry-gap`` (issue 17 §1, ``--only gaps``; ~10 min on the house, loaded): the search with access
+   (greedy on the layout the planner keeps, elimination, LNS, region re-plans) without and with the
+   rule of :mod:`kbts.station_gaps` (the unbuilding opens a room's entry gap on purpose where a stop
+   inside it would take more than ``--gap-ratios`` times the best reachable one, the gap's cone
+   counted ``1 + GAP_BOOST`` times until it is open), every unbuilding of the search with it. House
+   (session 15, the greedy and elimination alone, ratio/boost): 1/1 36, 33; 1/3 34, 32; 1.5/1 37, 34;
+   2/3 38, 36; 2/10 35, 34; 2.5/3 35, 32; 3 and 6 never open a room (32, 31 as without the rule); rooms
+   opened only from rooms (``EntryGaps.from_rooms``) 1/1 35, 34; 1/3 38, 33; 1.5/3 38, 33; 1/10 35, 32; the
+   whole search at 1/3 (``--only gaps``, loaded): 31 stops, 168 s CPU, against 28, 54 s (room: 8 either way): more
+   stops, not fewer, so the planner does not use the rule (:mod:`kbts.station_gaps`). A constructed case
+   where it saves the greedy's extra stop: tests/kbts/test_station_gaps.py.
+"""
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from benchmarks.bench_site import _example_context  # noqa: E402
+from motion.robot import load_robot  # noqa: E402
+
+
+MERGE_CANDIDATES = 4  # candidates tried per pair of stops (those reaching the most of both stops' bricks)
+
+
+def bench_merges(names: list[str]) -> None:
+    """Section 5 of the module docstring: for each example site, every pair of stops (k, j) of
+    the search's sequence is replaced by one new stop at each of ``MERGE_CANDIDATES`` candidates
+    (those that reach the bricks only k or j reach, most of both stops' bricks first), at every
+    place in the sequence."""
+    from kbts.site_stops import choose_stops
+    from kbts.station_levels import _latest_fit, _Levels
+    from kbts.station_order import check_sequence
+
+    robot = load_robot()
+    print("merges of two stops anywhere in the search's sequence into one new stop (before the collision repair):")
+    print(f"{'site':>13} {'stops':>5} {'pairs':>6} {'one reaches':>11} {'tries':>6} {'order ok':>8} {'pairs ok':>8} "
+          f"{'access ok':>9} {'cpu s':>6}")
+    for name in names:
+        cat, plan, layout, ctx, sb = _example_context(name, robot)
+        ch = choose_stops(ctx, sb)
+        c0 = time.process_time()
+        order, sets, lay, reach = [int(c) for c in ch.searched], ch.sets, sb.lay, ctx.reach
+        n, k_n = len(lay.bricks), len(order)
+        lv = _Levels(lay)
+        allowed = np.ones((k_n, lv.items), bool)
+        allowed[:, :n] = reach[order].toarray() > 0
+        cur = np.full(n, -1)
+        cnt = np.zeros((k_n, reach.shape[0]))
+        for k, s_ in enumerate(sets):
+            cur[s_] = k
+            ind = np.zeros(n, np.float32)
+            ind[s_] = 1.0
+            cnt[k] = reach @ ind
+        size = np.array([len(s_) for s_ in sets])
+        full = cnt >= size[:, None] - 0.5
+        one = sum(bool((full[k] & full[j]).any()) for k in range(k_n) for j in range(k + 1, k_n))
+        tries, feas = 0, []
+        for k in range(k_n):
+            for j in range(k + 1, k_n):
+                rest = np.delete(allowed, [k, j], axis=0)
+                both = (cur == k) | (cur == j)
+                need = both & ~rest[:, :n].any(axis=0)
+                cands = np.flatnonzero(reach @ need.astype(np.float32) >= need.sum() - 0.5)
+                cands = cands[np.argsort(-(cnt[k] + cnt[j])[cands], kind="stable")][:MERGE_CANDIDATES]
+                for c in cands:
+                    row = np.ones(lv.items, bool)
+                    row[:n] = reach[int(c)].toarray().ravel() > 0
+                    for p in range(k_n - 1):
+                        tries += 1
+                        if _latest_fit(lv, np.insert(rest, p, row, axis=0)) is not None:
+                            feas.append((k, j, int(c), p))
+        ok = 0
+        for k, j, c, p in feas:
+            seq = [o for i, o in enumerate(order) if i not in (k, j)]
+            res, _, _ = check_sequence(lv, reach, ctx.cands.poses, ctx.ref, ctx.world_at, ctx.adm,
+                                       seq[:p] + [c] + seq[p:])
+            ok += res is not None
+        print(f"{name:>13} {k_n:>5} {k_n * (k_n - 1) // 2:>6} {one:>11} {tries:>6} {len(feas):>8} "
+              f"{len({(k, j) for k, j, _, _ in feas}):>8} {ok:>9} {time.process_time() - c0:>6.1f}", flush=True)
+    print("  one reaches: pairs whose bricks one candidate reaches (ignoring the order); order ok: tries "
+          "(pair, candidate, place) whose sequence lays every brick in the build order (reach and order only); "
+          "pairs ok: the pairs among them; access ok: tries whose every stop is also free, connected to the open "
+          "site and localising in the world it leaves (each such try would save a stop)")
+
+
+CLIP = 3.0  # [m] the slices' bound keeps what a slice rests on this far beyond it in x (house: the two end slices then share no candidate; with all of it, 892)
+BEAM = 30  # states kept per depth by the relaxation's forward beam search (x-slices of the house: 1, 8, 30 give 9, 9, 8)
+
+
+def _beam_stops(sq, width: int, depth_max: int = 40):
+    """Fewest stops a forward beam search finds for the relaxation ``sq``
+    (:class:`kbts.station_exact._Sequences`): every state expanded by the ``width`` candidates
+    laying the most, the ``width`` states with the most bricks standing kept. None if not within
+    ``depth_max`` stops."""
+    states = [np.zeros(sq.s_n, bool)]
+    for depth in range(1, depth_max + 1):
+        nxt: dict[bytes, np.ndarray] = {}
+        for laid in states:
+            news = sq.lay_all(laid)
+            gain = news.sum(axis=1)
+            for c in np.argsort(-gain, kind="stable")[:width]:
+                if gain[c] > laid.sum():
+                    nxt.setdefault(news[c].tobytes(), news[c])
+        if not nxt:
+            return None
+        states = sorted(nxt.values(), key=lambda v: -int(v.sum()))[:width]
+        if states[0].all():
+            return depth
+    return None
+
+
+def bench_relaxation(names: list[str]) -> None:
+    """Section 6 of the module docstring."""
+    from kbts.layout_subset import subset_layout
+    from kbts.site_stops import choose_stops
+    from kbts.station_bounds import support_closure
+    from kbts.station_bounds import cap_reach
+    from kbts.station_slices import PACK_NODES, SLICE_NODES, slice_bound, slice_packing_bound, wall_slices
+    from kbts.station_exact import _Sequences
+    from kbts.station_order import _columns, _reduced_precedence
+    from kbts.station_search import optimise_stations
+    from kbts.stations import _plan_stations
+
+    robot = load_robot()
+    print("the station search with and without access (reach and build order only), and on slices of the site:")
+    for name in names:
+        cat, plan, layout, ctx, sb = _example_context(name, robot)
+        c0 = time.process_time()
+        ch = choose_stops(ctx, sb)
+        c1 = time.process_time()
+        lay, reach, poses = sb.lay, ctx.reach, ctx.cands.poses
+        empty = (lambda laid: ctx.open_map)  # the vehicle drives through the walls
+
+        def relaxed(lay_, reach_):
+            tr: list = []
+            g = _plan_stations(lay_, reach_, poses, ctx.ref, empty, trace=tr)
+            best, _ = optimise_stations(lay_, reach_, poses, ctx.ref, empty, None, (*g, tr), 600.0, 0,
+                                        max_repairs=ctx.opts.optimise_repairs)
+            return len(best[0])
+
+        free = relaxed(lay, reach)
+        print(f"  {name:>13}: with access {len(ch.searched)} stops ({c1 - c0:.1f} s CPU), without access "
+              f"{free} ({time.process_time() - c1:.1f} s CPU), lower bound {sb.lower} ({sb.bound_how})", flush=True)
+        b = lay.bricks
+        n = len(b)
+        lo, hi = float(b.x.min()), float(b.x.max())
+        mid = (lo + hi) / 2
+        slices = [(f"x < {lo + 1:.1f} m", b.x < lo + 1.0, b.x < lo + 1.0 + CLIP),
+                  (f"x > {hi - 1:.1f} m", b.x > hi - 1.0, b.x > hi - 1.0 - CLIP),
+                  (f"x {mid - 0.75:.1f}-{mid + 0.75:.1f} m", np.abs(b.x - mid) < 0.75, np.abs(b.x - mid) < 0.75 + CLIP)]
+        clipped = []
+        for tag, m, clip in slices:
+            c0 = time.process_time()
+            clo = support_closure(lay, np.flatnonzero(m))
+            keep = m.copy()
+            keep[clo.indices[clo.indices < n]] = True
+            clipped.append(keep & clip)
+            lk = np.zeros(len(lay.lintels), bool)
+            li = clo.indices[clo.indices >= n] - n
+            lk[li[li < len(lay.lintels)]] = True
+            cols = np.flatnonzero(keep)
+            sub_reach = reach[:, cols].tocsr()
+            got = relaxed(subset_layout(lay, keep, lk), sub_reach)
+            a, _ = _columns(sub_reach.T.tocsr(), np.asarray(sub_reach.getnnz(axis=1)))
+            before, after = _reduced_precedence(support_closure(lay, cols)[:, :n], cols)
+            beam = _beam_stops(_Sequences(a, before, after), BEAM)
+            print(f"  {'':>13}  slice {tag:>14}: {len(cols):>5} bricks with what they rest on, search {got}, "
+                  f"beam {beam} ({time.process_time() - c0:.1f} s CPU)", flush=True)
+        c0 = time.process_time()
+        bound, how, parts = slice_bound(lay, reach, clipped, k_max=len(ch.searched),
+                                        node_limit=SLICE_NODES)
+        each = ", ".join(f"{slices[j][0]} {p}{'' if ok else '+'}" for j, p, ok in parts)
+        c1 = time.process_time()
+        caps = cap_reach(lay, reach, poses, ctx.ref, ctx.world_at, ctx.adm)
+        walls = wall_slices(lay)
+        packed, how_p, _ = slice_packing_bound(lay, reach, clipped + [m for _, m in walls], k_max=len(ch.searched),
+                                               node_limit=PACK_NODES, singles=caps)
+        print(f"  {'':>13}  slice bound (each slice with what it rests on within {CLIP:.0f} m, exact search, "
+              f"{SLICE_NODES} nodes a slice; the slices no candidate reaches two of): {bound} = {each} ({c1 - c0:.1f} s CPU; '+': at least)", flush=True)
+        print(f"  {'':>13}  the same slices, the walls' ({len(walls)}) and the caps packed: {packed} "
+              f"({time.process_time() - c1:.1f} s CPU; the clipped slices {PACK_NODES} nodes each): {how_p}", flush=True)
+
+
+WINDOW_NODES = 4000  # exact-search nodes per window of bench_windows (house, 3 stops: 25 of 26 proven impossible in 2-639)
+
+
+def bench_windows(names: list[str], width: int) -> None:
+    """Section 7 of the module docstring."""
+    from kbts.site_stops import choose_stops
+    from kbts.station_bounds import support_closure
+    from kbts.station_exact import fewest_stops
+    from kbts.station_levels import _Levels
+    from kbts.station_order import _columns, _reduced_precedence, check_sequence
+
+    robot = load_robot()
+    print(f"windows of {width} consecutive stops laid by {width - 1} (reach and build order; then access):")
+    for name in names:
+        cat, plan, layout, ctx, sb = _example_context(name, robot)
+        ch = choose_stops(ctx, sb)
+        lay, n = sb.lay, len(sb.lay.bricks)
+        seq = [int(c) for c in ch.searched]
+        rt_all = ctx.reach.T.tocsr()
+        full = np.asarray(ctx.reach.getnnz(axis=1))
+        lv = _Levels(lay)
+        tally = {"impossible": 0, "undecided": 0, "relaxed": 0, "passes": 0}
+        c0 = time.process_time()
+        for k in range(len(seq) - width + 1):
+            rows = np.unique(np.concatenate([np.asarray(s_) for s_ in ch.sets[k:k + width]]))
+            rows = rows[rows < n]
+            a, keep = _columns(rt_all[rows], full)
+            before, after = _reduced_precedence(support_closure(lay, rows)[:, :n], rows)
+            got, sq, _ = fewest_stops(a, before, after, k_max=width - 1, node_limit=WINDOW_NODES)
+            if sq is None:
+                tally["impossible" if got > width - 1 else "undecided"] += 1
+                continue
+            tally["relaxed"] += 1
+            new = seq[:k] + [int(keep[c]) for c in sq] + seq[k + width:]
+            res, failed, bad = check_sequence(lv, ctx.reach, ctx.cands.poses, ctx.ref, ctx.world_at, ctx.adm, new)
+            tally["passes"] += res is not None
+            print(f"  {name:>13}: stops {k}-{k + width - 1} by {len(sq)} in the relaxation; "
+                  + ("passes access" if res is not None else f"fails at stop {bad} ({len(failed)} bricks)"), flush=True)
+        print(f"  {name:>13}: {len(seq)} stops, {len(seq) - width + 1} windows: {tally['impossible']} proven impossible, "
+              f"{tally['undecided']} undecided ({WINDOW_NODES} nodes), {tally['relaxed']} with fewer stops in the "
+              f"relaxation, {tally['passes']} of them passing access ({time.process_time() - c0:.1f} s CPU)", flush=True)
+
+
+PASS_TOP_K = 20_000  # candidates the passes' unbuilding ranks (with a pass gate the default 300 can all be blocked)
+
+
+def bench_passes(names: list[str], heights: list[list[float]], weights: list[float]) -> None:
+    """Section 8 of the module docstring."""
+    from dataclasses import replace
+
+    import kbts.station_elimination as elim_mod
+    import kbts.station_search as search_mod
+    import kbts.stations as stations_mod
+    from kbts.station_lifts import with_lift_scope, without_lifts
+    from kbts.station_search import optimise_stations
+    from kbts.stations import _plan_stations
+
+    robot = load_robot()
+    print("the search without access with the build in passes (site-wide height lines) and with rarity weights:")
+    for name in names:
+        cat, plan, layout, ctx, sb = _example_context(name, robot)
+        poses = ctx.cands.poses
+        free_world = (lambda laid: ctx.open_map)  # the vehicle drives through the walls
+        cone = with_lift_scope(without_lifts(layout), "cone")
+        nreach = np.asarray(ctx.reach.getnnz(axis=0), np.float64)
+
+        def search(lay, weight=None, access=False, pool=None, top_k=300, localise=True, connect=True):
+            world_at, adm = (ctx.world_at, ctx.adm if localise else None) if access else (free_world, None)
+            planner = search_mod._plan_stations
+            conn = {m: m.connected_to for m in (stations_mod, elim_mod)}
+            if not connect:  # every free pose counts as connected to the open site
+                for m in conn:
+                    m.connected_to = lambda world, ref, p: np.ones(len(p), bool)
+
+            def plan_(*a, **k):  # the search's repairs plan with the same weights and ranking
+                k.setdefault("weight", weight)
+                k.setdefault("top_k", top_k)
+                return _plan_stations(*a, **k)
+            c0 = time.process_time()
+            tr: list = []
+            try:
+                g = plan_(lay, ctx.reach, poses, ctx.ref, world_at, admissible=adm, trace=tr, pool=pool)
+                search_mod._plan_stations = plan_
+                best, _ = optimise_stations(lay, ctx.reach, poses, ctx.ref, world_at, adm, (*g, tr), 900.0, 0,
+                                            max_repairs=ctx.opts.optimise_repairs)
+            except Exception as exc:  # (a pass line the vehicle cannot keep)
+                return None, f"fails: {str(exc)[:80]}"
+            finally:
+                search_mod._plan_stations = planner
+                for m, f in conn.items():
+                    m.connected_to = f
+            return best, f"greedy {len(g[0])}, search {len(best[0])} ({time.process_time() - c0:.1f} s CPU)"
+
+        _, txt = search(cone)
+        print(f"  {name:>13}: no passes: {txt}", flush=True)
+        for tag, kw in (("with access", {}), ("the pose free and localising, not connected", {"connect": False}),
+                        ("free and connected, not localising", {"localise": False})):
+            _, txt = search(cone, access=True, **kw)
+            print(f"  {name:>13}: {tag}: {txt}", flush=True)
+        zt = layout.bricks.z + layout.bricks.height / 2
+        for hs in heights:
+            lift = 1 + sum((zt > h + 1e-6).astype(np.int64) for h in hs)
+            lints = [replace(lt, lift=int(1 + sum(lt.z > h for h in hs))) for lt in layout.lintels]
+            lay = with_lift_scope(replace(layout, bricks=replace(layout.bricks, lift=lift), lintels=lints), "site")
+            _, txt = search(lay, top_k=PASS_TOP_K)
+            print(f"  {name:>13}: passes at {', '.join(f'{h:.2f}' for h in hs)} m: {txt}", flush=True)
+        best_w = None
+        for a in weights:
+            w = (nreach.mean() / np.maximum(nreach, 1)) ** a
+            w /= w.mean()
+            got, txt = search(cone, weight=w)
+            print(f"  {name:>13}: weights a = {a:g}: {txt}", flush=True)
+            if got is not None and (best_w is None or len(got[0]) < len(best_w[1][0])):
+                best_w = (w, got, a)
+        if best_w is None:
+            continue
+        w, relaxed, a = best_w
+        _, txt = search(cone, weight=w, access=True)
+        print(f"  {name:>13}: with access, weights a = {a:g}: {txt}", flush=True)
+        pool = np.zeros(len(poses), bool)
+        pool[list(relaxed[0])] = True
+        _, txt = search(cone, access=True, pool=pool)
+        print(f"  {name:>13}: with access, the relaxed plan's {len(relaxed[0])} stops as the pool: {txt}", flush=True)
+
+
+def bench_gaps(names: list[str], ratios: list[float]) -> None:
+    """Section 9 of the module docstring."""
+    from kbts.site_stops import choose_stops
+    from kbts.station_gaps import EntryGaps
+    from kbts.station_search import optimise_stations
+    from kbts.stations import _plan_stations
+
+    robot = load_robot()
+    print("the station search with access, without and with rule entry-gap (kbts.station_gaps):")
+    for name in names:
+        cat, plan, layout, ctx, sb = _example_context(name, robot)
+        c0 = time.process_time()
+        ch = choose_stops(ctx, sb)  # (the layout the planner keeps the lifts in: sb.lay)
+        print(f"  {name:>13}: without the rule: greedy {ch.search['greedy_stations']}, search {len(ch.searched)} "
+              f"({time.process_time() - c0:.1f} s CPU, with the bound and the stations' cycles)", flush=True)
+        n = len(layout.bricks)
+        poses = ctx.cands.poses
+        for ratio in ratios:
+            gaps = EntryGaps(plan, robot.platform.width, poses, ctx.ref, ctx.world_at(np.ones(n, bool)))
+            if not gaps.rooms:
+                print(f"  {name:>13}: no candidate stands in a room: the rule has nothing to do", flush=True)
+                break
+            gaps.ratio = ratio
+            c0 = time.process_time()
+            tr: list = []
+            g = _plan_stations(sb.lay, ctx.reach, poses, ctx.ref, ctx.world_at, admissible=ctx.adm, trace=tr, gaps=gaps)
+            opened = (gaps.opened, gaps.given_up)
+            best, _ = optimise_stations(sb.lay, ctx.reach, poses, ctx.ref, ctx.world_at, ctx.adm, (*g, tr),
+                                        ctx.opts.optimise_seconds, sb.lower, max_repairs=ctx.opts.optimise_repairs,
+                                        gaps=gaps)
+            print(f"  {name:>13}: with the rule (ratio {ratio:g}, boost {gaps.boost:g}): greedy {len(g[0])} "
+                  f"(rooms opened {opened[0]}, given up {opened[1]}), search {len(best[0])} (openings in all "
+                  f"{gaps.opened}, given up {gaps.given_up}; {time.process_time() - c0:.1f} s CPU)", flush=True)
