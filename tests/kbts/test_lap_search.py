@@ -228,7 +228,8 @@ def test_one_and_a_half_brick_bands_are_re_laid_on_their_own():
     """A course one and a half bricks thick has two band segments over a pier: the search re-laid
     only the first band that could be re-laid, so a short lap in the other band was never moved
     (5 perpends under 40 mm, measured over every band below, kbts.laps). Each band on its own too:
-    at most 3 (the lintel's end over the door, 13 mm, stays: warned)."""
+    at most 3 (the lintel's end over the door, 13 mm, stayed until session 15 laid the wall again
+    with its lintel centred: 0, test_one_and_a_half_brick_lintel_centred_where_its_ends_cannot_lap)."""
     plan, layout = lay(BRICK_15)
     n, _ = _under(layout)
     assert n <= 3
