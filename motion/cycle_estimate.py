@@ -23,7 +23,7 @@ import math
 import numpy as np
 
 from motion.arm import Arm
-from motion.profiles import rest_to_rest_duration
+from motion.profiles import rest_to_rest_duration, rest_to_rest_position
 
 
 def brick_joints(arm: Arm, xyzyaw) -> tuple[np.ndarray, np.ndarray]:
@@ -290,57 +290,15 @@ def clearing_time(arm: Arm, qa: np.ndarray, qb: np.ndarray, masonry, scales=(1.0
     return t_all, max(best, t_all)
 
 
-def _profile_position(D: float, v: float, a: float, j: float, t: np.ndarray) -> np.ndarray:
-    """(M,) [m or rad] the way covered at the times ``t`` (M,) [s] by the time-optimal
-    rest-to-rest move of ``D`` >= 0 under v, a, j (j inf: trapezoid): the closed form
-    :func:`motion.profiles.rest_to_rest_duration` times (jerk, constant acceleration, jerk,
-    cruise, and back)."""
-    t = np.asarray(t, float)
-    if D <= 0:
-        return np.zeros_like(t)
-    jerk = math.isfinite(j)
-    aj = a / j if jerk else 0.0
-    vcrit = a * aj
-    t1v = (v / a + aj) if v >= vcrit else 2.0 * math.sqrt(v / j)
-    if D >= v * t1v:  # cruises at v
-        vp, tj = v, (aj if v >= vcrit else math.sqrt(v / j))
-    elif D >= 2.0 * vcrit * aj:  # reaches a, not v
-        vp, tj = 0.5 * a * (-aj + math.sqrt(aj * aj + 4.0 * D / a)), aj
-    else:  # reaches neither
-        tj = math.cbrt(D / (2.0 * j))
-        vp = j * tj * tj
-    ap = j * tj if jerk and tj > 0 else a
-    ta = max(vp / ap - tj, 0.0)
-    t1 = 2.0 * tj + ta
-    x1, v1 = ap * tj * tj / 6.0, 0.5 * ap * tj
-    x2 = x1 + v1 * ta + 0.5 * ap * ta * ta
-    v2 = v1 + ap * ta
-    half = x2 + v2 * tj + 0.5 * ap * tj * tj - ap * tj * tj / 6.0  # way to the cruise
-    T = 2.0 * t1 + max(D - 2.0 * half, 0.0) / vp
-
-    def accel(u):
-        u = np.clip(u, 0.0, t1)
-        w1 = np.minimum(u, tj)
-        w2 = np.clip(u - tj, 0.0, ta)
-        w3 = np.clip(u - tj - ta, 0.0, tj)
-        j1 = ap / tj if tj > 0 else 0.0
-        return np.where(u <= tj, j1 * w1 ** 3 / 6.0,
-                        np.where(u <= tj + ta, x1 + v1 * w2 + 0.5 * ap * w2 * w2,
-                                 x2 + v2 * w3 + 0.5 * ap * w3 * w3 - j1 * w3 ** 3 / 6.0))
-
-    tc = np.clip(t, 0.0, T)
-    x = np.where(tc <= t1, accel(tc), np.where(tc >= T - t1, D - accel(T - tc), half + vp * (tc - t1)))
-    return np.clip(x, 0.0, D)
-
-
 def _reach_times(D: float, v: float, a: float, j: float, frac: np.ndarray) -> np.ndarray:
-    """(M,) [s] the times at which the rest-to-rest move of ``D`` (:func:`_profile_position`)
-    has covered the fractions ``frac`` (M,) of its way."""
+    """(M,) [s] the times at which the rest-to-rest move of ``D``
+    (:func:`motion.profiles.rest_to_rest_position`) has covered the fractions ``frac`` (M,) of
+    its way."""
     T = float(rest_to_rest_duration(D, v, a, j))
     if D <= 0 or T <= 0:
         return np.zeros(np.shape(frac))
     tt = np.linspace(0.0, T, PROFILE_SAMPLES)
-    return np.interp(np.clip(frac, 0.0, 1.0) * D, _profile_position(D, v, a, j, tt), tt)
+    return np.interp(np.clip(frac, 0.0, 1.0) * D, rest_to_rest_position(D, v, a, j, tt), tt)
 
 
 def _phased_time(qa: float, qb: float, hold: float, req: np.ndarray, t_swing: np.ndarray, T_swing: float,
@@ -355,7 +313,7 @@ def _phased_time(qa: float, qb: float, hold: float, req: np.ndarray, t_swing: np
     up = float(rest_to_rest_duration(D_up, v, a, j))
     dn = float(rest_to_rest_duration(D_dn, v, a, j))
     tt = np.linspace(0.0, up, PROFILE_SAMPLES)
-    rise = np.interp(req - qa, _profile_position(D_up, v, a, j, tt), tt)  # the lift above req from then
+    rise = np.interp(req - qa, rest_to_rest_position(D_up, v, a, j, tt), tt)  # the lift above req from then
     rise = np.where(req <= qa, 0.0, rise)
     late = np.maximum(rise - t_swing, 0.0)
     wait = float(late.max(initial=0.0))
@@ -364,7 +322,7 @@ def _phased_time(qa: float, qb: float, hold: float, req: np.ndarray, t_swing: np
         t_swing = np.where(np.arange(len(t_swing)) >= first, t_swing + wait, t_swing)
     td = np.linspace(0.0, dn, PROFILE_SAMPLES)
     # the descent stays above req until the way it has covered reaches hold - req
-    fall = np.interp(hold - req, _profile_position(D_dn, v, a, j, td), td)
+    fall = np.interp(hold - req, rest_to_rest_position(D_dn, v, a, j, td), td)
     fall = np.where(req <= qb, np.inf, fall)
     t_down = max(float((t_swing - fall).max(initial=-np.inf)), up)
     return max(T_swing + wait, t_down + dn)

@@ -406,3 +406,47 @@ def rest_to_rest_duration(D, v, a, j=np.inf) -> np.ndarray:
         T_peak = np.where(D >= Dcrit, T_a, T_j)
         T = np.where(D >= Dv, T_cruise, T_peak)
     return np.where(D > 0, T, 0.0)
+
+
+def rest_to_rest_position(D: float, v: float, a: float, j: float, t: np.ndarray) -> np.ndarray:
+    """(M,) [m or rad] the way covered at the times ``t`` (M,) [s] by the time-optimal
+    rest-to-rest move of ``D`` >= 0 under v, a, j (j inf: trapezoid): the closed form
+    :func:`rest_to_rest_duration` times (jerk, constant acceleration, jerk, cruise, and
+    back); for the estimates that need where a move is at many times without building it
+    (:func:`motion.cycle_estimate.clearing_time`)."""
+    t = np.asarray(t, float)
+    if D <= 0:
+        return np.zeros_like(t)
+    jerk = math.isfinite(j)
+    aj = a / j if jerk else 0.0
+    vcrit = a * aj
+    t1v = (v / a + aj) if v >= vcrit else 2.0 * math.sqrt(v / j)
+    if D >= v * t1v:  # cruises at v
+        vp, tj = v, (aj if v >= vcrit else math.sqrt(v / j))
+    elif D >= 2.0 * vcrit * aj:  # reaches a, not v
+        vp, tj = 0.5 * a * (-aj + math.sqrt(aj * aj + 4.0 * D / a)), aj
+    else:  # reaches neither
+        tj = math.cbrt(D / (2.0 * j))
+        vp = j * tj * tj
+    ap = j * tj if jerk and tj > 0 else a
+    ta = max(vp / ap - tj, 0.0)
+    t1 = 2.0 * tj + ta
+    x1, v1 = ap * tj * tj / 6.0, 0.5 * ap * tj
+    x2 = x1 + v1 * ta + 0.5 * ap * ta * ta
+    v2 = v1 + ap * ta
+    half = x2 + v2 * tj + 0.5 * ap * tj * tj - ap * tj * tj / 6.0  # way to the cruise
+    T = 2.0 * t1 + max(D - 2.0 * half, 0.0) / vp
+
+    def accel(u):
+        u = np.clip(u, 0.0, t1)
+        w1 = np.minimum(u, tj)
+        w2 = np.clip(u - tj, 0.0, ta)
+        w3 = np.clip(u - tj - ta, 0.0, tj)
+        j1 = ap / tj if tj > 0 else 0.0
+        return np.where(u <= tj, j1 * w1 ** 3 / 6.0,
+                        np.where(u <= tj + ta, x1 + v1 * w2 + 0.5 * ap * w2 * w2,
+                                 x2 + v2 * w3 + 0.5 * ap * w3 * w3 - j1 * w3 ** 3 / 6.0))
+
+    tc = np.clip(t, 0.0, T)
+    x = np.where(tc <= t1, accel(tc), np.where(tc >= T - t1, D - accel(T - tc), half + vp * (tc - t1)))
+    return np.clip(x, 0.0, D)

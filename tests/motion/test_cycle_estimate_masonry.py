@@ -67,11 +67,12 @@ def test_a_rise_over_a_top_course_is_estimated_as_the_phased_motion_takes_it(fra
 @pytest.mark.parametrize("D, v, a, j", [(0.3, 0.5, 1.0, 5.0), (0.01, 0.5, 1.0, 5.0), (0.1, 0.5, 1.0, 5.0),
                                         (2.0, 1.0, 2.0, 50.0), (0.5, 0.3, 2.0, math.inf)])
 def test_the_profile_position_is_the_time_optimal_rest_to_rest_move(D, v, a, j):
-    from motion.cycle_estimate import _profile_position, _reach_times
+    from motion.cycle_estimate import _reach_times
+    from motion.profiles import rest_to_rest_position
 
     tr = segment(State.rest(np.array([0.0])), State.rest(np.array([D])), np.array([v]), np.array([a]),
                  np.array([j if math.isfinite(j) else 1e7]), dt=DT)
-    assert np.abs(_profile_position(D, v, a, j, tr.t) - tr.q[:, 0]).max() < 1e-5
+    assert np.abs(rest_to_rest_position(D, v, a, j, tr.t) - tr.q[:, 0]).max() < 1e-5
     k = len(tr.t) // 3
     assert _reach_times(D, v, a, j, np.array([tr.q[k, 0] / D]))[0] == pytest.approx(tr.t[k], abs=0.01)
 
