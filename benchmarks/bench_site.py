@@ -15,7 +15,7 @@
 4. Peak memory of site planning against wall length (issue 19 §2), one process per length:
    near-linear; a 1 km wall under 2 GB. ``--lengths 75,150,300,600,1000`` for the long run.
 
-5.-9. The station search's experiments (``--only merges, relaxation, windows, passes, gaps``;
+5.-9. The station search's experiments (``--only merges, relaxation, windows, passes``;
    slow): :mod:`bench_site_search`.
 
 ``--only examples,memory`` runs a part; ``--sites``, ``--lengths`` choose the cases; ``--regions``
@@ -351,7 +351,7 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--only", default="routes,localisation,examples,memory",
                     help="comma list of: routes, localisation, examples, memory, merges (slow), relaxation (slow), "
-                         "windows (slow), passes (slow), gaps (slow)")
+                         "windows (slow), passes (slow)")
     ap.add_argument("--sites", default="garden,room,house,crowded-yard")
     ap.add_argument("--regions", action="store_true",
                     help="examples: each stop's region (open site or room), bricks, lifts and heights")
@@ -359,7 +359,6 @@ def main() -> int:
     ap.add_argument("--pass-heights", default="1.0;1.35", help="passes: height lines [m], ',' within a split, "
                     "';' between splits")
     ap.add_argument("--weights", default="0.25,0.5,1", help="passes: rarity weight exponents")
-    ap.add_argument("--gap-ratios", default="1", help="gaps: the rule's trigger ratios")
     ap.add_argument("--lengths", default="75,150,300", help="long-wall lengths [m] for the memory run")
     ap.add_argument("--child-long-wall", type=float, help=argparse.SUPPRESS)
     args = ap.parse_args()
@@ -375,8 +374,8 @@ def main() -> int:
         bench_localization()
     if "examples" in only:
         bench_examples(args.sites.split(","), regions=args.regions)
-    if only & {"merges", "relaxation", "windows", "passes", "gaps"}:
-        from benchmarks.bench_site_search import bench_gaps, bench_merges, bench_passes, bench_relaxation, bench_windows
+    if only & {"merges", "relaxation", "windows", "passes"}:
+        from benchmarks.bench_site_search import bench_merges, bench_passes, bench_relaxation, bench_windows
     if "merges" in only:
         bench_merges(args.sites.split(","))
     if "relaxation" in only:
@@ -386,8 +385,6 @@ def main() -> int:
     if "passes" in only:
         bench_passes(args.sites.split(","), [[float(v) for v in hs.split(",")] for hs in args.pass_heights.split(";") if hs],
                      [float(v) for v in args.weights.split(",") if v])
-    if "gaps" in only:
-        bench_gaps(args.sites.split(","), [float(v) for v in args.gap_ratios.split(",") if v])
     if "memory" in only:
         bench_memory([float(v) for v in args.lengths.split(",")])
     print(f"bench_site total {time.perf_counter() - t0:.1f} s")

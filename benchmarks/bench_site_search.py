@@ -1,5 +1,5 @@
 """The station search's experiments (issue 17 §1), run through ``python benchmarks/bench_site.py
---only merges,relaxation,windows,passes,gaps`` (each slow: minutes on the house), split out of
+--only merges,relaxation,windows,passes`` (each slow: minutes on the house), split out of
 :mod:`bench_site` (its routes, localisation, example sites and memory).
 
 5. Merges of two stops anywhere in the search's sequence (issue 17 §1, ``--only merges``; slow:
@@ -50,17 +50,12 @@
    the greedy better): the vehicle's way into the rooms costs the stops, and the search's result
    moves by +-3 stops with such changes (a draw; none is planned).
 
-9. Rule ``entry-gap`` (issue 17 §1, ``--only gaps``; ~10 min on the house, loaded): the search with access
-   (greedy on the layout the planner keeps, elimination, LNS, region re-plans) without and with the
-   rule of :mod:`kbts.station_gaps` (the unbuilding opens a room's entry gap on purpose where a stop
-   inside it would take more than ``--gap-ratios`` times the best reachable one, the gap's cone
-   counted ``1 + GAP_BOOST`` times until it is open), every unbuilding of the search with it. House
-   (session 15, the greedy and elimination alone, ratio/boost): 1/1 36, 33; 1/3 34, 32; 1.5/1 37, 34;
-   2/3 38, 36; 2/10 35, 34; 2.5/3 35, 32; 3 and 6 never open a room (32, 31 as without the rule); rooms
-   opened only from rooms (``EntryGaps.from_rooms``) 1/1 35, 34; 1/3 38, 33; 1.5/3 38, 33; 1/10 35, 32; the
-   whole search at 1/3 (``--only gaps``, loaded): 31 stops, 168 s CPU, against 28, 54 s (room: 8 either way): more
-   stops, not fewer, so the planner does not use the rule (:mod:`kbts.station_gaps`). A constructed case
-   where it saves the greedy's extra stop: tests/kbts/test_station_gaps.py.
+9. Rule ``entry-gap`` (session 15, measured and removed: commit 7d6111e holds it and its ``--only gaps``):
+   the unbuilding opened a room's entry gap on purpose where a stop inside it would take more than the
+   best reachable one (the stretch whose cone the reachable stops lay with the fewest stops, its cone
+   counted more until open). A constructed room: 3 -> 2 stops; the house: greedy + elimination 32/31 ->
+   33-38 in every ratio and boost tried, the whole search 28 -> 31 stops and 54 -> 168 s CPU: a gap the
+   vehicle fits through (1.45 m) carries most of its wall's upper half, which outside stops then lay.
 """
 from __future__ import annotations
 
@@ -362,38 +357,3 @@ def bench_passes(names: list[str], heights: list[list[float]], weights: list[flo
         pool[list(relaxed[0])] = True
         _, txt = search(cone, access=True, pool=pool)
         print(f"  {name:>13}: with access, the relaxed plan's {len(relaxed[0])} stops as the pool: {txt}", flush=True)
-
-
-def bench_gaps(names: list[str], ratios: list[float]) -> None:
-    """Section 9 of the module docstring."""
-    from kbts.site_stops import choose_stops
-    from kbts.station_gaps import EntryGaps
-    from kbts.station_search import optimise_stations
-    from kbts.stations import _plan_stations
-
-    robot = load_robot()
-    print("the station search with access, without and with rule entry-gap (kbts.station_gaps):")
-    for name in names:
-        cat, plan, layout, ctx, sb = _example_context(name, robot)
-        c0 = time.process_time()
-        ch = choose_stops(ctx, sb)  # (the layout the planner keeps the lifts in: sb.lay)
-        print(f"  {name:>13}: without the rule: greedy {ch.search['greedy_stations']}, search {len(ch.searched)} "
-              f"({time.process_time() - c0:.1f} s CPU, with the bound and the stations' cycles)", flush=True)
-        n = len(layout.bricks)
-        poses = ctx.cands.poses
-        for ratio in ratios:
-            gaps = EntryGaps(plan, robot.platform.width, poses, ctx.ref, ctx.world_at(np.ones(n, bool)))
-            if not gaps.rooms:
-                print(f"  {name:>13}: no candidate stands in a room: the rule has nothing to do", flush=True)
-                break
-            gaps.ratio = ratio
-            c0 = time.process_time()
-            tr: list = []
-            g = _plan_stations(sb.lay, ctx.reach, poses, ctx.ref, ctx.world_at, admissible=ctx.adm, trace=tr, gaps=gaps)
-            opened = (gaps.opened, gaps.given_up)
-            best, _ = optimise_stations(sb.lay, ctx.reach, poses, ctx.ref, ctx.world_at, ctx.adm, (*g, tr),
-                                        ctx.opts.optimise_seconds, sb.lower, max_repairs=ctx.opts.optimise_repairs,
-                                        gaps=gaps)
-            print(f"  {name:>13}: with the rule (ratio {ratio:g}, boost {gaps.boost:g}): greedy {len(g[0])} "
-                  f"(rooms opened {opened[0]}, given up {opened[1]}), search {len(best[0])} (openings in all "
-                  f"{gaps.opened}, given up {gaps.given_up}; {time.process_time() - c0:.1f} s CPU)", flush=True)

@@ -279,7 +279,7 @@ EVAL_CHUNK = 48  # candidates whose gain is computed at once (then the rest is p
 def _plan_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, admissible=None,
                    cancel=None, progress=None, top_k: int = 300, pool: np.ndarray | None = None,
                    trace: list | None = None, replay: tuple[list, int] | None = None,
-                   force: int | None = None, weight: np.ndarray | None = None, gaps=None,
+                   force: int | None = None, weight: np.ndarray | None = None,
                    ) -> tuple[list[int], list[np.ndarray], dict[int, list[int]]]:
     """Choose the stops by planning the build backwards, as unbuilding the finished walls.
 
@@ -319,11 +319,6 @@ driving distance (nearest).
     takes away (the plain count without it; all ones gives the same plan). The planner passes
     none; ``benchmarks/bench_site.py --only passes`` measures rarity weights (the house without
     access 26 -> 24 stops, with access 28 -> 30: :mod:`kbts.station_search`).
-
-    ``gaps`` (:class:`kbts.station_gaps.EntryGaps`, or None): rule ``entry-gap``, a room is
-    opened on purpose where a stop inside it would take more than any reachable one
-    (:mod:`kbts.station_gaps`; the planner passes none: on the house it gives more stops,
-    ``benchmarks/bench_site.py --only gaps``).
 
     Returns (candidate index per stop, brick indices per stop in build order, stop -> lintel
     indices), in build order."""
@@ -389,8 +384,8 @@ driving distance (nearest).
                 if len(ch) == 0:
                     break
                 cols, gone = _remove_now(dep, reach[ch], present, n, level)
-                gain = gone[cols < n].sum(axis=0) if wcur is None else \
-                    wcur[cols[cols < n]] @ gone[cols < n]
+                gain = gone[cols < n].sum(axis=0) if weight is None else \
+                    weight[cols[cols < n]] @ gone[cols < n]
                 results.append((ch, cols, gone, gain))
                 best = max(best, float(gain.max()))
                 if counted >= top_k:
@@ -416,75 +411,31 @@ driving distance (nearest).
     reach_cols = _csc_of(reach)  # to keep ``upper`` up to date per step (the full product: 15 ms on a house)
     count = np.asarray(reach @ present[:n].astype(np.float32), np.float64).ravel()  # per candidate: bricks
     wb = None if weight is None else np.asarray(weight, np.float64)  # (its gain's bound: ``upper``)
-    wcur = wb  # the gain's weights now (rule entry-gap: a room's gap counts more while it is opened)
     upper = count if wb is None else np.asarray(reach @ (wb * present[:n]), np.float64).ravel()
-    opening = None  # rule entry-gap: (shut-in candidate, stretch, its cone's items) while opening a room
-    given_up: set = set()  # stretches the rule gave up on
-    gaps = gaps if gaps is not None and gaps.rooms else None
-
-    def weigh(items):
-        """The gain's weights and bound with ``items`` (or none) counted 1 + the rule's boost times."""
-        base = np.ones(n) if wb is None else wb
-        w_ = base if items is None else base * (1.0 + gaps.boost * items[:n])
-        up_ = count if (items is None and wb is None) else np.asarray(reach @ (w_ * present[:n]), np.float64).ravel()
-        return (None if items is None and wb is None else w_), up_
-
-    def choose(ranked):
-        nonlocal force
+    while present[:n].any():
+        check_cancel(cancel, "station selection")
+        report(progress, "site: stations", int((~present[:n]).sum()), n)
+        ranked = np.flatnonzero(count > 0.5)
+        ranked = ranked[np.argsort(-upper[ranked], kind="stable")]
         pick = best_of(ranked[pool[ranked]], upper) if pool is not None else None
         if force is not None:
             pick = best_of(np.array([force], np.int64), upper) if count[force] > 0.5 else None
             force = None
         if pick is None:  # no pool stop can take anything away now: any stop (the repair)
             pick = best_of(ranked, upper)
-        return pick
-
-    while present[:n].any():
-        check_cancel(cancel, "station selection")
-        report(progress, "site: stations", int((~present[:n]).sum()), n)
-        ranked = np.flatnonzero(count > 0.5)
-        ranked = ranked[np.argsort(-upper[ranked], kind="stable")]
-        forced = force
-        pick = choose(ranked)
-        if gaps is not None and opening is None and forced is None:
-            shut = gaps.shut_in_best(dep, reach, poses, ref, world_at, present, level, ranked)
-            inside = pick is not None and bool(gaps.in_room[pick[0]])
-            if shut is not None and shut[1] > gaps.ratio * (pick[2] if pick is not None else 0) \
-                    and (inside or not gaps.from_rooms):
-                got_open = gaps.opening(layout, dep, reach, shut[0], poses, present, world_at, ref, given_up)
-                if got_open is not None:
-                    gaps.opened += 1
-                    opening = (shut[0], *got_open)
-                    wcur, upper = weigh(opening[2])
-                    ranked = np.flatnonzero(count > 0.5)
-                    ranked = ranked[np.argsort(-upper[ranked], kind="stable")]
-                    pick = choose(ranked)
         if pick is None:
             break
         c, taken, got = pick
-        if opening is not None:
-            left = opening[2].copy()
-            left[taken] = False
-            if not left[opening[2]].any() or left.sum() == opening[2].sum():
-                if left[opening[2]].any():  # the step took none of the gap's cone: given up
-                    given_up.add(opening[1])
-                    gaps.given_up += 1
-                opening = None
-            else:
-                opening = (opening[0], opening[1], left)
         log.debug("unbuilding: stop at %s takes %d bricks", np.round(poses[c], 2).tolist(), got)
         order.append(c)
         sets.append(np.sort(taken[taken < n]))
         lints.append(sorted((taken[taken >= n] - n).tolist()))
         present[taken] = False
         tb = taken[taken < n]
-        reweigh = opening is not None or wcur is not wb  # rule entry-gap: the weights of the opening now
         if len(tb):  # per candidate: the present bricks it reaches
             count -= np.asarray(reach_cols[:, tb].sum(axis=1), np.float64).ravel()  # (upper too, unweighted)
-            if wb is not None and not reweigh:
+            if wb is not None:
                 upper -= np.asarray(reach_cols[:, tb] @ wb[tb], np.float64).ravel()
-        if reweigh:
-            wcur, upper = weigh(None if opening is None else opening[2])
         prev = poses[c]
         if trace is not None:
             trace.append((c, taken, known.copy()))
