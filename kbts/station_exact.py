@@ -77,6 +77,12 @@ class _Sequences:
             for i in np.flatnonzero(self.lays[c]):
                 mask[int(i)] |= bit
         self.mask = np.array(mask, dtype=np.uint64 if self.c_n <= 64 else object)
+        # the distinct masks in the packing's order (fewest candidates first, then the mask) once,
+        # each row's place among them: a packing is then a walk over the unlaid rows' places
+        order = sorted(set(mask), key=lambda m: (bin(m).count("1"), m))
+        self.pack_masks = order
+        place = {m: k for k, m in enumerate(order)}
+        self.pack_rank = np.array([place[m] for m in mask], np.int64)
 
     def lay_all(self, laid: np.ndarray) -> np.ndarray:
         """(C, S) bool: the bricks standing after each candidate's stop lays all it can on
@@ -91,15 +97,20 @@ class _Sequences:
             out[:, idx] |= m
         return out
 
-    def packing(self, unlaid: np.ndarray) -> int:
+    def packing(self, unlaid: np.ndarray, above: int | None = None) -> int:
         """Bricks among ``unlaid`` (indices) with pairwise disjoint candidate sets, found greedily
-        (fewest candidates first): a lower bound on the stops that lay them all."""
-        masks = sorted((int(m) for m in np.unique(self.mask[unlaid])), key=lambda m: (bin(m).count("1"), m))
+        (fewest candidates first): a lower bound on the stops that lay them all. With ``above``
+        the count stops as soon as it exceeds ``above`` (all the search asks: more than the
+        stops left?)."""
+        masks = self.pack_masks
         used, k = 0, 0
-        for m in masks:
+        for r in np.unique(self.pack_rank[unlaid]).tolist():
+            m = masks[r]
             if m & used == 0:
                 used |= m
                 k += 1
+                if above is not None and k > above:
+                    break
         return k
 
 
@@ -133,7 +144,7 @@ def fewest_stops(rt: csr_matrix, before: np.ndarray, after: np.ndarray, k_max: i
             if left == 0:
                 return None
             unlaid = np.flatnonzero(~laid)
-            if sq.packing(unlaid) > left:
+            if sq.packing(unlaid, above=left) > left:
                 return None
             key = (laid.tobytes(), last, None if last_add is None else last_add.tobytes())
             if seen.get(key, -1) >= left:

@@ -91,7 +91,7 @@ def test_edited_rows_fit_as_the_rows_they_stand_for(seed, k, p):
 
 
 @settings(max_examples=30, deadline=None)
-@given(seed=hst.integers(0, 2**32 - 1), c=hst.integers(1, 12), p=hst.floats(0.05, 0.9))
+@given(seed=hst.integers(0, 2**32 - 1), c=hst.integers(1, 70), p=hst.floats(0.05, 0.9))  # (over 64: the bool rows)
 def test_taking_away_level_by_level_equals_the_fixpoint(seed, c, p):
     """kbts.stations._remove_now: one pass over the dependency levels gives what the
     round-by-round fixpoint gives, for any walls standing and any stops' reach."""
@@ -110,3 +110,45 @@ def test_taking_away_level_by_level_equals_the_fixpoint(seed, c, p):
     cols, gone = _remove_now(dep, rows, present, n)
     cols2, gone2 = _remove_now(dep, rows, present, n, level)
     assert np.array_equal(cols, cols2) and np.array_equal(gone, gone2)
+
+
+def _taken_by_definition(dep, rows, present, n, cols, c):
+    """Stop c's take-away by its definition, item by item to a fixpoint: a present item the
+    stop reaches (bricks by ``rows``, every other item always) goes once every present item
+    resting on it has gone."""
+    reached = set(rows[c].indices.tolist()) if rows[c].nnz else set()
+    gone: set[int] = set()
+    grew = True
+    while grew:
+        grew = False
+        for i in cols.tolist():
+            if i in gone or not present[i] or (i < n and i not in reached):
+                continue
+            deps = dep.indices[dep.indptr[i]:dep.indptr[i + 1]].tolist()
+            if all(not present[d] or d in gone for d in deps):
+                gone.add(i)
+                grew = True
+    return gone
+
+
+@settings(max_examples=25, deadline=None)
+@given(seed=hst.integers(0, 2**32 - 1), c=hst.integers(1, 6), p=hst.floats(0.05, 0.9))
+def test_taking_away_is_its_definition(seed, c, p):
+    """kbts.stations._remove_now (the level pass, :func:`kbts.stations._take_by_levels`, and the
+    fixpoint) gives each stop exactly the items of the definition: present, reached, and
+    nothing present resting on them that does not go too."""
+    from scipy.sparse import csr_matrix
+
+    from kbts.stations import _dependent_levels, _remove_now, _support_matrix
+
+    rng = np.random.default_rng(seed)
+    sup, _ = _support_matrix(LAYOUT)
+    dep = sup.T.tocsr()
+    level = _dependent_levels(sup)
+    n = len(LAYOUT.bricks)
+    present = rng.random(sup.shape[0]) < rng.uniform(0.3, 1.0)
+    rows = csr_matrix(rng.random((c, n)) < p)
+    for lv in (None, level):
+        cols, gone = _remove_now(dep, rows, present, n, lv)
+        for j in range(c):
+            assert set(cols[gone[:, j]].tolist()) == _taken_by_definition(dep, rows, present, n, cols, j)
