@@ -72,10 +72,11 @@ def reach_pairs(arm, platform, stations: np.ndarray, poses: np.ndarray,
     if len(si) == 0:
         return np.zeros(0, bool)
     arm = reach_arm(arm, platform)
-    base = arm_base_pose(platform, stations)[si]
+    base_m = arm_base_pose(platform, stations)
+    base = base_m[si]
     p = poses[pi]
     dx, dy = p[:, 0] - base[:, 0], p[:, 1] - base[:, 1]
-    c, s = np.cos(base[:, 3]), np.sin(base[:, 3])
+    c, s = np.cos(base_m[:, 3])[si], np.sin(base_m[:, 3])[si]  # (per station, then per pair: the same values)
     lx, ly = c * dx + s * dy, -s * dx + c * dy
     # only the pairs inside the wrist's annulus go through the IK (the rest cannot pass it)
     r_lo, r_hi = wrist_annulus(arm)
@@ -88,9 +89,8 @@ def reach_pairs(arm, platform, stations: np.ndarray, poses: np.ndarray,
     t1 = np.arctan2(ly, lx)
     r1 = np.abs(np.remainder(t1 - lyaw + np.pi, 2 * np.pi) - np.pi)
     lyaw = np.where(r1 <= np.pi / 2, lyaw, lyaw + np.pi)
-    T = arm.brick_tool_pose_batch(np.c_[lx, ly, lz, lyaw])
     ok = np.zeros(len(si), bool)
-    ok[k] = arm.inverse_batch(T)[1]
+    ok[k] = arm.brick_reachable_batch(np.c_[lx, ly, lz, lyaw])  # (inverse_batch of brick_tool_pose_batch)
     return ok
 
 

@@ -323,10 +323,29 @@ class Arm:
         q[~ok] = np.nan
         return q, ok
 
+    def brick_reachable_batch(self, xyzyaw: np.ndarray) -> np.ndarray:
+        """(N,) bool: ``inverse_batch(brick_tool_pose_batch(xyzyaw))[1]``, the same operations
+        on the same values (the pose's constant entries as scalars), without the (N, 4, 4)
+        poses: the planner's reach of every (stop, brick) pair (:func:`kbts.reach.reach_pairs`)."""
+        b = np.asarray(xyzyaw, dtype=float).reshape(-1, 4)
+        cy, sy = np.cos(b[:, 3]), np.sin(b[:, 3])
+        N = b.shape[0]
+        q = np.empty((N, 5))
+        ok = np.empty(N, dtype=bool)
+        for i0 in range(0, N, BATCH_CHUNK):
+            i1 = min(N, i0 + BATCH_CHUNK)
+            c_, s_ = cy[i0:i1], sy[i0:i1]
+            self._inverse_parts((0.0, s_, -c_, b[i0:i1, 0], 0.0, -c_, -s_, b[i0:i1, 1], -1.0, 0.0, 0.0, b[i0:i1, 2]),
+                                q[i0:i1], ok[i0:i1])
+        return ok
+
     def _inverse_chunk(self, F: np.ndarray, q: np.ndarray, ok: np.ndarray) -> None:
-        nx, sx, ax, px = F[:, 0], F[:, 1], F[:, 2], F[:, 3]
-        ny, sy, ay, py = F[:, 4], F[:, 5], F[:, 6], F[:, 7]
-        nz, sz, az, pz = F[:, 8], F[:, 9], F[:, 10], F[:, 11]
+        self._inverse_parts(tuple(F[:, j] for j in range(12)), q, ok)
+
+    def _inverse_parts(self, parts, q: np.ndarray, ok: np.ndarray) -> None:
+        """The closed-form IK on the first three rows of the tool poses, entry by entry
+        (``parts``: nx, sx, ax, px, ny, sy, ay, py, nz, sz, az, pz; arrays or scalars)."""
+        nx, sx, ax, px, ny, sy, ay, py, nz, sz, az, pz = parts
         g, ts, ta = self.tool_offset
         e = self.wrist_d + g
         if ts == 0.0 and ta == 0.0:

@@ -113,6 +113,27 @@ def test_inverse_batch_matches_scalar() -> None:
     assert ok[:2000].all() and not ok[2000:].any()
 
 
+def test_brick_reachable_batch_is_inverse_batch_of_the_brick_poses() -> None:
+    """Arm.brick_reachable_batch (the planner's reach) answers exactly as inverse_batch on
+    brick_tool_pose_batch, on the arm as loaded, with tool offsets, and with margins, over
+    poses around the workspace's edges (chunks of BATCH_CHUNK included)."""
+    from dataclasses import replace
+
+    from motion.arm import BATCH_CHUNK
+
+    rng = np.random.default_rng(11)
+    m = 2 * BATCH_CHUNK + 77
+    r = rng.uniform(0.0, 3.2, m)
+    phi = rng.uniform(-math.pi, math.pi, m)
+    X = np.c_[r * np.cos(phi), r * np.sin(phi), rng.uniform(-1.5, 3.5, m), rng.uniform(-7.0, 7.0, m)]
+    arms = [ARM, ARM.with_margin(np.array([0.05, 0.01, 0.02, 0.005, 0.05])),
+            replace(ARM, tool_offset=(ARM.tool_offset[0], 0.03, -0.02))]
+    for arm in arms:
+        want = arm.inverse_batch(arm.brick_tool_pose_batch(X))[1]
+        got = arm.brick_reachable_batch(X)
+        assert 0 < want.sum() < m and np.array_equal(got, want)
+
+
 def test_linkage_points_batch_is_the_pantograph_and_ends_at_the_tool() -> None:
     """Arm.linkage_points_batch (the collision check's probes, a whole stop at once; the scalar
     linkage_points is one row of it) over the whole joint range: the pantograph's bar lengths,
