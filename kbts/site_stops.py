@@ -107,11 +107,13 @@ def choose_stops(ctx: SiteContext, sb: StopBound) -> StopChoice:
     layout, opts, reach, cands = ctx.layout, ctx.opts, ctx.reach, ctx.cands
     t0 = ctx.clock()
     trace: list = []
+    checks: dict = {}  # the candidates' checks per world, shared by every unbuilding (kbts.stations._plan_stations)
     def greedy_for(lay_):  # site-wide lifts, else wall by wall, else on the cone (kbts.station_lifts)
         trace.clear()
         return _plan_stations(lay_, reach, cands.poses, ctx.ref, ctx.world_at, admissible=ctx.adm,
-                              cancel=ctx.cancel, progress=ctx.progress, trace=trace)
+                              cancel=ctx.cancel, progress=ctx.progress, trace=trace, checks=checks)
     while True:
+        checks.clear()  # (new reflector posts: other answers)
         try:
             sb.lay, greedy, note = plan_by_lifts(layout, greedy_for)
             break
@@ -133,7 +135,7 @@ def choose_stops(ctx: SiteContext, sb: StopBound) -> StopChoice:
     if opts.optimise_seconds > 0 and len(greedy[0]) > sb.lower:
         best, tried = optimise_stations(sb.lay, reach, cands.poses, ctx.ref, ctx.world_at, ctx.adm, (*greedy, trace),
                                         opts.optimise_seconds, sb.lower, ctx.cancel, max_repairs=opts.optimise_repairs,
-                                        info=info)
+                                        info=info, checks=checks)
     else:
         best, tried = greedy, 0
     ctx.lap("optimise", t0)

@@ -202,7 +202,7 @@ from kbts.station_order import LIFT_ORDER_MAX_BRICKS  # noqa: E402 (sites up to 
 
 def optimise_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, admissible, first,
                       time_budget: float, lower: int = 0, cancel=None, max_repairs: int = 10_000,
-                      info: dict | None = None, eliminate: bool = True):
+                      info: dict | None = None, eliminate: bool = True, checks: dict | None = None):
     """Stations chosen as a whole (module docstring): the stop elimination over the greedy's
     sequence (``eliminate``), then the large-neighbourhood search, each result eliminated again.
 
@@ -212,7 +212,10 @@ def optimise_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_a
     when it has fewer stops, or as many and a shorter drive. ``max_repairs``: the work budget
     (repairs of the search); ``time_budget`` [s]: the safety cap (``info["time_capped"]``).
     ``info`` (a dict) gets ``eliminated`` (stops the elimination dropped), ``elimination_tries``
-    and ``time_capped``. Returns the best (order, sets, lintels dict) and the repairs tried."""
+    and ``time_capped``. ``checks``: the candidate checks per world the unbuilding's calls share
+    (:func:`kbts.stations._plan_stations`; a new dict when None). Returns the best (order, sets,
+    lintels dict) and the repairs tried."""
+    checks = {} if checks is None else checks
     t_end = time.monotonic() + time_budget
     info = info if info is not None else {}
     info.setdefault("time_capped", False)
@@ -259,7 +262,7 @@ def optimise_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_a
             tr: list = []
             try:
                 sol = _plan_stations(layout, reach, poses, ref, world_at, admissible=admissible, pool=pool,
-                                     trace=tr, replay=replay)
+                                     trace=tr, replay=replay, checks=checks)
             except SiteError:
                 continue
             key = (len(sol[0]), _drive_length(poses, sol[0]))
@@ -277,7 +280,7 @@ def optimise_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_a
     if best_trace is not None and len(best[0]) > lower and not info["time_capped"] \
             and len(layout.bricks) <= PILOT_MAX_BRICKS:
         best, best_trace, rolled = pilot_stations(layout, reach, poses, ref, world_at, admissible, best, best_trace,
-                                                  elim, t_end, info=info, cancel=cancel)
+                                                  elim, t_end, info=info, cancel=cancel, checks=checks)
         info["rollouts"] = rolled
     if len(layout.bricks) <= ORDER_MAX_BRICKS and len(best[0]) > lower and not info["time_capped"]:
         best = _order_model(layout, reach, poses, ref, world_at, admissible, best, t_end, info, elim)
@@ -290,7 +293,8 @@ def optimise_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_a
     proven = max(lower, info.get("order_bound", 0))  # (the room: at its lift-order bound, 8)
     if len(best[0]) > proven and not info["time_capped"] and max_repairs > 0:
         best, best_trace, info["region_repairs"] = region_stations(
-            layout, reach, poses, ref, world_at, admissible, best, best_trace, elim, t_end, proven, info, cancel)
+            layout, reach, poses, ref, world_at, admissible, best, best_trace, elim, t_end, proven, info, cancel,
+            checks=checks)
     return best, tried
 
 
@@ -316,15 +320,15 @@ def stop_regions(world, ref: np.ndarray, stop_poses: np.ndarray) -> list[list[in
 
 
 def region_stations(layout, reach, poses, ref, world_at, admissible, best, trace, elim, t_end: float, lower: int,
-                    info: dict, cancel=None, max_repairs: int = REGION_REPAIRS):
+                    info: dict, cancel=None, max_repairs: int = REGION_REPAIRS, checks: dict | None = None):
     """Re-plan a whole region's stops at once (module docstring, **Regions re-planned**): destroy
     = drop every stop of one region (:func:`stop_regions`: each room, fewest stops first, then
     the open site, then the open site with each room, most stops first) from the pool, repair =
     the whole unbuilding restricted to the pool, then the elimination (``elim``). A result with
     fewer stops, or as many and a shorter drive, replaces the incumbent and the regions are
     formed again. Bounded by ``max_repairs`` re-plans (``t_end`` only the safety cap; the search
-    runs none when its ``max_repairs``, the site option ``optimise_repairs``, is 0). Returns
-    (best, its trace, re-plans tried)."""
+    runs none when its ``max_repairs``, the site option ``optimise_repairs``, is 0). ``checks``:
+    as :func:`kbts.stations._plan_stations`'s. Returns (best, its trace, re-plans tried)."""
     n = len(layout.bricks)
     full = world_at(np.ones(n, bool))
     tried = 0
@@ -350,7 +354,8 @@ def region_stations(layout, reach, poses, ref, world_at, admissible, best, trace
             tried += 1
             tr: list = []
             try:  # the whole unbuilding again (replaying the trace up to the region's first stop: 31 -> 31)
-                sol = _plan_stations(layout, reach, poses, ref, world_at, admissible=admissible, pool=pool, trace=tr)
+                sol = _plan_stations(layout, reach, poses, ref, world_at, admissible=admissible, pool=pool, trace=tr,
+                                     checks=checks)
             except SiteError:
                 continue
             sol = elim(sol)
@@ -434,15 +439,15 @@ PILOT_MAX_BRICKS = 5000  # rollouts on sites up to this many bricks (house, 10,9
 
 def pilot_stations(layout, reach, poses, ref, world_at, admissible, best, trace, elim, t_end: float,
                    steps: int = PILOT_STEPS, alternatives: int = PILOT_ALTERNATIVES, info: dict | None = None,
-                   cancel=None, max_work: int = PILOT_WORK):
+                   cancel=None, max_work: int = PILOT_WORK, checks: dict | None = None):
     """Rollouts over the unbuilding (the pilot method): at each of its last ``steps`` steps (the
     build's first stops, where the greedy is left with scraps), each of ``alternatives`` other
     candidates is taken first (:func:`kbts.stations._plan_stations` ``force``, the steps before
     replayed from ``trace``) and the unbuilding completed greedily; a completion with fewer
     stops (after the elimination ``elim``) replaces the incumbent and its trace. Deterministic:
     bounded by the steps, the alternatives and ``max_work`` (bricks re-planned, summed over
-    the rollouts), not the clock (``t_end`` is the safety cap).
-    Returns (best, trace, rollouts tried)."""
+    the rollouts), not the clock (``t_end`` is the safety cap). ``checks``: as
+    :func:`kbts.stations._plan_stations`'s. Returns (best, trace, rollouts tried)."""
     info = info if info is not None else {}
     n = len(layout.bricks)
     tried = 0
@@ -471,7 +476,7 @@ def pilot_stations(layout, reach, poses, ref, world_at, admissible, best, trace,
             tr: list = []
             try:
                 sol = _plan_stations(layout, reach, poses, ref, world_at, admissible=admissible, trace=tr,
-                                     replay=(trace, s), force=c)
+                                     replay=(trace, s), force=c, checks=checks)
             except SiteError:
                 continue
             if len(sol[0]) > len(best[0]):

@@ -11,6 +11,7 @@ import numpy as np
 
 from kbts.reach import MAX_REACH_PREFILTER, _local, arm_base_pose, reach_row
 from kbts.site_types import SiteError
+from kbts.station_takeaway import _remove_now, _take_by_levels  # noqa: F401 (re-exported)
 from kbts.station_lifts import (RULE_LIFT, _lift_gates, item_lifts, lift_order_ok,  # noqa: F401 (re-exported)
                                  without_lifts)
 from kbts.site_world import WALL_MARGIN, connected_to
@@ -191,120 +192,6 @@ def _dependent_levels(sup) -> np.ndarray:
     return level
 
 
-def _remove_now(dep, reach_rows, present: np.ndarray, n: int,
-                level: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
-    """What each of C stops could take away now in the reverse (unbuilding) view: reachable,
-    present, and every item it supports gone before or at the stop (fixpoint). Items: bricks
-    0..n-1, then lintels (which go with the last brick they rest on: every stop "reaches"
-    them).
-
-    ``reach_rows``: sparse (C, n) brick reach of the C stops. Works only on the items some stop
-    can reach (dependents outside them count as standing), so the dense work is C x (bricks
-    near the stops), not C x bricks. With ``level`` (:func:`_dependent_levels`, no cycle) the
-    fixpoint is one pass over the levels, lowest first (an item's dependents are all decided
-    before it: the same items, without a product of the whole sub-matrix per round).
-    Returns (cols (K,) item indices, gone (K, C) bool)."""
-    c = reach_rows.shape[0]
-    near = np.zeros(n, bool)  # (a mask, not np.unique: the same sorted columns, without the sort)
-    near[reach_rows.indices] = True
-    bcols = np.flatnonzero(near & present[:n])
-    lcols = n + np.flatnonzero(present[n:])
-    cols = np.r_[bcols, lcols].astype(np.int64)
-    if len(cols) == 0:
-        return cols, np.zeros((0, c), bool)
-    r = np.ones((len(cols), c), bool)
-    # reach_rows[:, bcols].T as dense, scattered from the CSR entries (no column slicing)
-    pos = np.full(n, -1, np.int64)
-    pos[bcols] = np.arange(len(bcols))
-    rr = np.repeat(np.arange(c), np.diff(reach_rows.indptr))
-    pc = pos[reach_rows.indices]
-    on = (pc >= 0) & (reach_rows.data != 0)
-    r[:len(bcols)] = False
-    r[pc[on], rr[on]] = True
-    others = present.copy()
-    others[cols] = False
-    # each column item's dependents, gathered from the CSR (no sparse slicing: ~40 levels a call)
-    starts = dep.indptr[cols]
-    lens = dep.indptr[cols + 1] - starts
-    offs = np.cumsum(lens) - lens
-    flat = dep.indices[np.arange(int(lens.sum())) - np.repeat(offs - starts, lens)]
-    erow = np.repeat(np.arange(len(cols)), lens)
-    r[np.bincount(erow[others[flat]], minlength=len(cols)) > 0] = False  # something the stops cannot reach still rests on it
-    at = np.full(dep.shape[0], -1, np.int64)
-    at[cols] = np.arange(len(cols))
-    ecol = at[flat]
-    keep = ecol >= 0
-    erow, ecol = erow[keep], ecol[keep]  # sub[erow, ecol] = 1: the dependents among the columns
-    gone = np.zeros_like(r)
-    if level is not None:
-        return cols, _take_by_levels(level[cols], erow, ecol, r)
-    from scipy.sparse import csr_matrix
-
-    sub = csr_matrix((np.ones(len(erow), np.float32), (erow, ecol)), shape=(len(cols), len(cols)))
-    still = np.ones(r.shape, np.float32)
-    while True:
-        dep_left = sub @ still  # (K, C) dependents still standing
-        nxt = r & ~gone & (dep_left < 0.5)
-        if not nxt.any():
-            break
-        gone |= nxt
-        still[nxt] = 0.0
-    return cols, gone
-
-
-def _take_by_levels(lc: np.ndarray, erow: np.ndarray, ecol: np.ndarray, r: np.ndarray) -> np.ndarray:
-    """:func:`_remove_now`'s fixpoint in one pass over the levels ``lc`` (K,), lowest first: row
-    i goes where ``r[i]`` and none of its dependents (entries ``erow`` -> ``ecol``, all of lower
-    levels) still stands. Returns gone (K, C) bool. What ``sub[idx] @ still`` gave per level,
-    without a sparse row selection and product: the entries grouped by their row's place in
-    level order once (a level is a slice), and up to 64 stops each row's stops as the bits of
-    one word (a level is then one OR-reduction over its entries)."""
-    k_n, c = r.shape
-    by = np.argsort(lc, kind="stable")
-    rank = np.empty(k_n, np.int64)
-    rank[by] = np.arange(k_n)
-    er = rank[erow]
-    o = np.argsort(er, kind="stable")
-    ec = ecol[o]
-    rptr = np.zeros(k_n + 1, np.int64)
-    np.cumsum(np.bincount(er, minlength=k_n), out=rptr[1:])
-    cuts = np.r_[0, np.flatnonzero(np.diff(lc[by])) + 1, k_n]
-    ne = np.flatnonzero(rptr[1:] > rptr[:-1])  # rows (level order) with dependents among the columns
-    ne_cut = np.searchsorted(ne, cuts)
-    if c <= 64:
-        packed = np.zeros((k_n, 8), np.uint8)
-        packed[:, :(c + 7) // 8] = np.packbits(r[by], axis=1, bitorder="little")
-        rb = packed.view("<u8").ravel()  # level order: bit j = stop j reaches the row
-        gone_b = np.zeros(k_n, np.uint64)
-        stand = np.full(k_n, ~np.uint64(0))  # by column (item) index: bit j = standing at stop j
-        for lv in range(len(cuts) - 1):
-            a, b = cuts[lv], cuts[lv + 1]
-            nxt = rb[a:b].copy()
-            hs = ne[ne_cut[lv]:ne_cut[lv + 1]]
-            if len(hs):
-                s = rptr[hs[0]]
-                nxt[hs - a] &= ~np.bitwise_or.reduceat(stand[ec[s:rptr[b]]], rptr[hs] - s)
-            gone_b[a:b] = nxt
-            stand[by[a:b]] = ~nxt
-        bits = np.unpackbits(gone_b.view(np.uint8).reshape(k_n, 8), axis=1, bitorder="little")[:, :c].astype(bool)
-        gone = np.empty_like(r)
-        gone[by] = bits
-        return gone
-    gone = np.zeros_like(r)
-    stand = np.ones(r.shape, bool)
-    for lv in range(len(cuts) - 1):
-        a, b = cuts[lv], cuts[lv + 1]
-        idx = by[a:b]
-        nxt = r[idx]
-        hs = ne[ne_cut[lv]:ne_cut[lv + 1]]
-        if len(hs):
-            s = rptr[hs[0]]
-            nxt[hs - a] &= ~np.logical_or.reduceat(stand[ec[s:rptr[b]]], rptr[hs] - s, axis=0)
-        gone[idx] = nxt
-        stand[idx] = ~nxt
-    return gone
-
-
 _CSC_CACHE: dict[int, tuple] = {}  # id(reach) -> (weak reference to it, its shape and nnz, its CSC copy)
 
 
@@ -326,6 +213,7 @@ def _csc_of(reach):
     return csc
 
 
+CHECK_WORLDS = 2000  # worlds whose candidate checks _plan_stations' ``checks`` keeps (2 x M bool each)
 ADMISSIBLE_BLOCK = 2000  # candidates checked (free, drivable, localising) per call, best first
 EVAL_CHUNK = 48  # candidates whose gain is computed at once (then the rest is pruned by its bound)
 
@@ -333,7 +221,7 @@ EVAL_CHUNK = 48  # candidates whose gain is computed at once (then the rest is p
 def _plan_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, admissible=None,
                    cancel=None, progress=None, top_k: int = 300, pool: np.ndarray | None = None,
                    trace: list | None = None, replay: tuple[list, int] | None = None,
-                   force: int | None = None, weight: np.ndarray | None = None,
+                   force: int | None = None, weight: np.ndarray | None = None, checks: dict | None = None,
                    ) -> tuple[list[int], list[np.ndarray], dict[int, list[int]]]:
     """Choose the stops by planning the build backwards, as unbuilding the finished walls.
 
@@ -368,6 +256,11 @@ driving distance (nearest).
 
     ``force``: the first step (after the replay) is this candidate when it is admissible and
     can take bricks away (the search's rollouts, :func:`kbts.station_search.pilot_stations`).
+
+    ``checks`` (a dict, or None): the candidates' checks (free, drivable, ``admissible``) kept
+    per world (its bricks standing) across the calls on the same site (same ``poses``, ``ref``,
+    ``world_at`` and ``admissible``: the search's repairs meet the same worlds again); each
+    check is a function of the candidate and the world alone, so sharing it changes no result.
 
     ``weight`` ((n,) float > 0, no units): the gain is the weighted count of the bricks a stop
     takes away (the plain count without it; all ones gives the same plan). The planner passes
@@ -409,6 +302,13 @@ driving distance (nearest).
         chunks, and once the best gain exceeds the next bound the rest cannot win (the same
         choice as evaluating all of them, for a fraction of the work)."""
         world = None
+        seen = None
+        if checks is not None:  # this world's checks (kept across calls: ``checks``)
+            key = np.packbits(present[:n]).tobytes()
+            seen = checks.pop(key, None) or (np.zeros(len(poses), bool), np.zeros(len(poses), bool))
+            checks[key] = seen  # (the most recent last)
+            if len(checks) > CHECK_WORLDS:
+                del checks[next(iter(checks))]
         results = []
         best = 0
         counted = 0
@@ -420,15 +320,20 @@ driving distance (nearest).
             pos += len(block)
             unk = block[~known[block]]
             if len(unk):
-                if world is None:
-                    world = world_at(present[:n])
-                ok, _ = world.is_free_batch(poses[unk], with_clearance=False)
-                sel = unk[ok]
-                if len(sel):
-                    sel = sel[connected_to(world, ref, poses[sel])]
-                if len(sel) and admissible is not None:
-                    sel = sel[admissible(world, present[:n], sel)]
-                known[sel] = True
+                done, good = seen if seen is not None else (np.zeros(len(poses), bool), np.zeros(len(poses), bool))
+                new = unk[~done[unk]]
+                if len(new):
+                    if world is None:
+                        world = world_at(present[:n])
+                    ok, _ = world.is_free_batch(poses[new], with_clearance=False)
+                    sel = new[ok]
+                    if len(sel):
+                        sel = sel[connected_to(world, ref, poses[sel])]
+                    if len(sel) and admissible is not None:
+                        sel = sel[admissible(world, present[:n], sel)]
+                    done[new] = True
+                    good[sel] = True
+                known[unk[good[unk]]] = True
             hit = block[known[block]]
             for h0 in range(0, len(hit), EVAL_CHUNK):
                 ch = hit[h0:h0 + EVAL_CHUNK][:top_k - counted]
