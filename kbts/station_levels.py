@@ -96,12 +96,17 @@ def _fit_masks(lv: _Levels, masks: np.ndarray, k_stops: int, go_on: bool) -> tup
     failed = []
     top = k_stops - 1
     for a, b, has, seg, offs in lv.slices:
-        ub = np.full(b - a, top, np.int64)
-        if len(has):
-            ub[has] = np.minimum.reduceat(outp[seg], offs)
+        if len(has) == b - a:  # (every item of the level has dependents)
+            ub = np.minimum.reduceat(outp[seg], offs)
             np.maximum(ub, 0, out=ub)
+        else:
+            ub = np.full(b - a, top, np.int64)
+            if len(has):
+                ub[has] = np.minimum.reduceat(outp[seg], offs)
+                np.maximum(ub, 0, out=ub)
         m = masks[a:b] & below[ub]
-        got = np.frexp(m.astype(np.float64))[1].astype(np.int64) - 1  # highest bit; -1 where none
+        # the highest bit: the exponent of m as float64 (exact, m < 2**53); negative where none
+        got = (m.astype(np.float64).view(np.int64) >> 52) - 1023
         bad = got < 0
         if bad.any():
             failed.append(perm[a:b][bad])
