@@ -10,6 +10,7 @@ from scipy.sparse import csr_matrix
 from kbts.catalog import Catalog
 from kbts.layout import layout_plan
 from kbts.spec import check_plan, parse_plan
+from kbts.site_types import SiteError
 from kbts.station_search import optimise_stations
 from kbts.stations import _plan_stations, cover_lower_bound, packing_lower_bound
 from motion.site_map import Footprint, SiteMap
@@ -506,3 +507,32 @@ def test_a_slice_sharing_a_candidate_with_an_earlier_one_is_left_out():
     b = layout.bricks
     bound, _, parts = slice_bound(layout, reach, [b.wall == "A", b.wall == "A"], k_max=10)
     assert (bound, parts) == (3, [(0, 3, True)])
+
+
+def test_the_checks_kept_per_world_change_no_unbuilding():
+    """_plan_stations ``checks`` (the candidates' checks kept per world across calls): the
+    unbuildings of the walled-in room and the wall across the site, plain, with each pool and
+    with a forced first stop, with and without a localisation filter, one dict shared by all
+    the calls of one filter, give what each gives alone."""
+    def late_only(world, present, sel):  # candidate 2 localises only once half the bricks are gone
+        return ~((np.asarray(sel) == 2) & (present.mean() > 0.5))
+
+    for layout, reach, poses, ref, world_at in (_room_of_two_stops()[:5], _wall_across_the_site()):
+        m = len(poses)
+        runs = [{}] + [{"pool": np.arange(m) != k} for k in range(m)] + [{"force": k} for k in range(m)]
+        for adm in (None, late_only):
+            checks: dict = {}
+            for _ in range(2):  # (the second round on a warm dict)
+                for kw in runs:
+                    want = _outcome(layout, reach, poses, ref, world_at, admissible=adm, **kw)
+                    assert _outcome(layout, reach, poses, ref, world_at, admissible=adm, checks=checks, **kw) == want
+            assert checks
+
+
+def _outcome(*args, **kw):
+    """_plan_stations' stops, bricks (as lists) and lintels, or its error's message."""
+    try:
+        order, sets, lints = _plan_stations(*args, **kw)
+    except SiteError as exc:
+        return exc.message
+    return order, [s.tolist() for s in sets], lints
