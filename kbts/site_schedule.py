@@ -1,8 +1,10 @@
 """The day's work (issue 17 §4): robot hours of a site plan and the days it takes on the
 site's work calendar.
 
-Robot time [s] = the brick cycles + the drives (route length at the platform's ``v_max``) + per
-stop ``STOP_OVERHEAD`` (localising twice, levelling, fine positioning).
+Robot time [s] = the brick cycles + per stop its drive and set-up (:func:`stop_times`: the
+route's steers, rolls and turns on the spot, localising twice, the fine-positioning correction and
+levelling, timed from the robot description as the simulation runs them, :mod:`motion.stop_time`;
+until session 16 a flat 60 s a stop and the route at ``v_max``, against 5-39 s simulated).
 
 The brick cycles are timed as the program runs them (:func:`station_cycles`): every brick from
 its pallet slot to its place, in the program's laying order (:mod:`kbts.station_work`,
@@ -47,8 +49,17 @@ import numpy as np
 
 from kbts.reach import arm_base_pose
 
-STOP_OVERHEAD = 60.0  # [s] per stop: localise (2 x 2 s), level (~20 s at 10 mm/s), fine positioning, settle
 CALIBRATION_BRICKS = 3  # blended cycles built per parameter set to calibrate the blend
+
+
+def stop_times(site_plan, robot) -> list:
+    """Per station of ``site_plan`` its :class:`motion.stop_time.StopTime` (the drive along its
+    route and the set-up with the program's sweeps a localisation, :data:`kbts.program.LOCALIZE_TIME`)."""
+    from kbts.program import LOCALIZE_TIME
+    from motion.stop_time import stop_times as times
+
+    sweeps = max(1, int(round(LOCALIZE_TIME * robot.sensors.laser.scan_rate)))
+    return times(robot, site_plan.stations, site_plan.routes, sweeps, getattr(site_plan, "start", None))
 
 
 def _tool_poses(arm, base: np.ndarray, poses: np.ndarray) -> np.ndarray:
@@ -311,7 +322,6 @@ def plan_schedule(plan, layout, site_plan, robot, options, catalog=None) -> dict
     orders: list = []
     site_plan_cycles, timed, phases = station_cycles(plan, layout, site_plan, robot, catalog, orders=orders)
     orders.extend([np.zeros(0, np.int64)] * (len(site_plan.stations) - len(orders)))
-    platform = robot.platform
     cycle_s = np.zeros(len(site_plan.stations))
     unreach = 0
     for k, (d, ok) in enumerate(zip(site_plan_cycles, timed)):
@@ -319,10 +329,8 @@ def plan_schedule(plan, layout, site_plan, robot, options, catalog=None) -> dict
         mean = float(np.mean(d[ok])) if ok.any() else 0.0
         cycle_s[k] = float(np.sum(np.where(ok, d, mean)))
     n_bricks = sum(len(d) for d in site_plan_cycles)
-    v = float(getattr(platform, "v_max", 0.5))
-    drive_s = {r.to_id: r.length / v for r in site_plan.routes}
-    per_stop = np.array([drive_s.get(st.id, 0.0) + STOP_OVERHEAD + cycle_s[k]
-                         for k, st in enumerate(site_plan.stations)])
+    stops = stop_times(site_plan, robot)
+    per_stop = np.array([stops[k].total + cycle_s[k] for k in range(len(site_plan.stations))])
     total = float(per_stop.sum())
     day_s = options.hours_per_day * 3600.0
     filled = [np.where(ok, d, float(np.mean(d[ok])) if ok.any() else 0.0) for d, ok in zip(site_plan_cycles, timed)]
@@ -338,8 +346,9 @@ def plan_schedule(plan, layout, site_plan, robot, options, catalog=None) -> dict
             "cycle_s_mean": float(cycle_s.sum()) / n_bricks if n_bricks else 0.0,
             "cycle_phases_s": {k: round(v, 3) for k, v in phases.items()},
             "cycle_parameters": "technology rules" if catalog is not None else "defaults (no catalogue)",
-            "driving_hours": float(sum(drive_s.values())) / 3600.0,
-            "stop_overhead_hours": len(site_plan.stations) * STOP_OVERHEAD / 3600.0,
+            "driving_hours": float(sum(st.drive for st in stops)) / 3600.0,
+            "stop_overhead_hours": float(sum(st.setup for st in stops)) / 3600.0,
+            "stop_s": {st.id: round(stops[k].total, 2) for k, st in enumerate(site_plan.stations)},
             "hours_per_day": options.hours_per_day, "days_per_week": options.days_per_week,
             "lift_per_day_m": options.lift_per_day, "work_days": work_days, "lift_days": lift_days,
             "build_days": days, "calendar_days": calendar,

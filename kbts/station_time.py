@@ -24,12 +24,13 @@ its bricks (it drives out), and localise on arrival, in the world built before i
 of :func:`kbts.station_cycles.reseat_stops`);
 every brick is in reach of its stop by construction. The proposals are ranked by the planner's
 transfers estimate (:func:`kbts.station_cycles.station_cycles`, rest to rest) less the stop's
-cost (``kbts.site_schedule.STOP_OVERHEAD`` and the longer drive at ``v_max``).
+cost (its set-up and the longer drive, as :func:`motion.stop_time.stop_cost` times them: straight
+drives turning at the start, :func:`_drive`).
 
 :func:`fastest_stops` then builds ``CONFIRM`` proposals (the best of each stop first) as whole plans (pallets, routes,
 collision repair, the schedule) and takes one only when the schedule's robot time
 (``schedule.robot_hours``: the blended cycle estimate of :mod:`kbts.site_schedule`, which matches
-the simulation within ~0.3 %, + drives + ``STOP_OVERHEAD`` a stop) falls by at least
+the simulation within ~0.3 %, + each stop's drive and set-up, :mod:`motion.stop_time`) falls by at least
 ``MIN_GAIN``; it repeats on the new plan for up to ``MAX_ADDED`` more stops. So the plan taken is
 never slower by the schedule's estimate than the fewest-stop plan, and lays the same bricks. The
 record (``station_search.station_time``) names the rule, the stop counts and the robot time and
@@ -61,7 +62,6 @@ import math
 import numpy as np
 
 from kbts.reach import arm_base_pose
-from kbts.site_schedule import STOP_OVERHEAD
 from kbts.site_world import connected_to
 from kbts.station_cycles import station_cycles
 from kbts.station_levels import _latest_fit, _Levels
@@ -153,11 +153,22 @@ def _stop_ok(ctx, c: int, before: np.ndarray, after: np.ndarray) -> bool:
 
 
 def _drive(ctx, seq: list[int]) -> float:
-    """[m] the straight drives between consecutive stops (from the start when there is one)."""
-    p = ctx.cands.poses[seq, :2]
+    """[s] the straight drives between consecutive stops (from the start when there is one),
+    each turning on the spot at its start (:func:`motion.stop_time.direct_route_time`)."""
+    from motion.stop_time import direct_route_time  # noqa: PLC0415
+
+    p = ctx.cands.poses[seq]
     if ctx.start is not None:
-        p = np.vstack([np.asarray(ctx.start, float)[None, :2], p])
-    return float(np.hypot(*np.diff(p, axis=0).T).sum()) if len(p) > 1 else 0.0
+        p = np.vstack([np.asarray(ctx.start, float)[None, :3], p])
+    return float(sum(direct_route_time(ctx.robot, a, b) for a, b in zip(p[:-1], p[1:])))
+
+
+def _setup(ctx) -> float:
+    """[s] an added stop's set-up (:func:`motion.stop_time.setup_time`, with its correction)."""
+    from kbts.program import LOCALIZE_TIME  # noqa: PLC0415
+    from motion.stop_time import setup_time  # noqa: PLC0415
+
+    return setup_time(ctx.robot, max(1, int(round(LOCALIZE_TIME * ctx.robot.sensors.laser.scan_rate))), 1)
 
 
 def split_candidates(ctx, seq: list[int], sets: list[np.ndarray], lints: dict[int, list[int]],
@@ -171,8 +182,7 @@ def split_candidates(ctx, seq: list[int], sets: list[np.ndarray], lints: dict[in
     cur = np.full(lv.items, -1, np.int64)
     for k, s_ in enumerate(sets):
         cur[np.asarray(s_, np.int64)] = k
-    v = float(getattr(ctx.robot.platform, "v_max", 0.5))
-    drive0 = _drive(ctx, seq)
+    drive0, setup = _drive(ctx, seq), _setup(ctx)
     out, seen = [], set()
     for k, c in enumerate(seq):
         bricks = np.asarray(sets[k], np.int64)
@@ -212,7 +222,7 @@ def split_candidates(ctx, seq: list[int], sets: list[np.ndarray], lints: dict[in
             after = station_cycles(ctx, a, ba) + station_cycles(ctx, b, bb)
             if not math.isfinite(after):
                 continue
-            cost = STOP_OVERHEAD + max(0.0, _drive(ctx, new) - drive0) / v
+            cost = setup + max(0.0, _drive(ctx, new) - drive0)
             new_sets = [np.flatnonzero(fit[:n] == j) for j in range(len(new))]
             n_lint = len(ctx.layout.lintels)
             new_lints = {j: sorted(np.flatnonzero(fit[n:n + n_lint] == j).tolist()) for j in range(len(new))}

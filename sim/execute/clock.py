@@ -7,7 +7,7 @@ import enum
 from sim.execute.rig import Rig
 
 TRACE_RATE = 25.0  # [Hz] of simulated time
-WAIT_CHUNK = 40  # [ticks] run between checks while waiting for a group to come to rest
+WAIT_CHUNK = 40  # [ticks] run between checks while waiting for a group to come to rest (motion.stop_time.WAIT_CHUNK)
 
 
 class Wait(enum.Enum):

@@ -94,7 +94,7 @@ def test_every_split_lays_the_same_bricks_from_valid_stops_in_build_order(garden
             assert connected_to(world, ctx.ref, ctx.cands.poses[c][None])[0]
             if ctx.adm is not None:
                 assert ctx.adm(ctx.world_at(before), before, np.array([c]))[0]
-        assert math.isfinite(p["gain_s"]) and p["cost_s"] >= stt.STOP_OVERHEAD
+        assert math.isfinite(p["gain_s"]) and p["cost_s"] >= stt._setup(ctx) > 0
 
 
 def _fake_plan(robot_s: float, stops: int, cycle: float = 14.0):

@@ -32,11 +32,10 @@ from motion.errors import WallbuilderError
 from motion.pickplace import tool_target
 from motion.leveling import LevelingError, LevelingGeometry, level_strokes
 from motion.localization import LaserScan, LocalizationError, localize
+from motion.stop_time import FLOOR_SETTLE, LEVEL_PASSES  # the site schedule times a stop by these
 from sim.execute.clock import Wait
 from sim.execute.phases.drive import fine_position
 
-FLOOR_SETTLE = 0.2  # [s] standing after the floor changes under the wheels
-LEVEL_PASSES = 2  # levelling moves (the second takes out what the first left)
 LEVEL_TIMEOUT = 60.0  # [s]
 PRE_LIFT = 0.03  # [m] the pre-move's target above the first pick's band (the pose estimate moves by levelling)
 ARM_SETTLE = 0.2  # [s] the arm at rest before the last levelling pass reads the inclinometers
