@@ -20,7 +20,8 @@ phase-synchronised PTP through :mod:`motion.profiles`, ``dwell`` = standing stil
 All poses are tool poses (4, 4) in the arm base frame with the gripper vertical
 (:meth:`motion.arm.Arm.brick_tool_pose`); the tool point is the held brick's centre. A brick is
 symmetric under a half turn, so each pose may be flipped by pi about the vertical to keep the
-roll axis theta5 small (``CycleParams.symmetric_brick``).
+roll axis theta5 small (``CycleParams.symmetric_brick``); a tie (:func:`_choose`) takes the roll nearer
+the mortar pass's.
 
 :func:`brick_cycle` builds the whole sampled joint trajectory of one brick (what the
 simulation executes); :func:`cycle_times` computes the same durations and phase breakdown for
@@ -54,6 +55,7 @@ from motion.profiles import (
 TRANSFER_METHODS = ("ptp", "gear", "blend")
 PHASES = ("return", "pick_approach", "grip", "pick_retract", "transfer", "mortar_pass",
           "transfer_place", "place_approach", "placement", "release", "place_retract")
+TIE_ROLL = 0.02  # [rad] |theta5| of the two half turns this close: a tie (a base 10 mm off turns the column ~7 mrad)
 KINDS = {"return": "joint", "pick_approach": "linear", "grip": "dwell", "pick_retract": "linear",
          "transfer": "joint", "mortar_pass": "linear", "transfer_place": "joint",
          "place_approach": "linear", "placement": "linear", "release": "dwell",
@@ -258,13 +260,28 @@ def _turn(T: np.ndarray, ref: np.ndarray | None) -> np.ndarray:
     return np.abs(np.remainder(d + np.pi, 2 * np.pi) - np.pi)
 
 
+def _pass_roll(arm: Arm, params: CycleParams, end: bool) -> float | None:
+    """[rad] theta5 at the mortar pass's start (``end``: its end); None: no pass, out of reach."""
+    if not params.mortar or params.mortar_station is None:
+        return None
+    try:
+        A, B = _mortar_poses(arm, params)
+        return float(arm.inverse(B if end else A)[4])
+    except UnreachableError:
+        return None
+
+
 def _choose(arm: Arm, T: np.ndarray, params: CycleParams, lifts=(), ref: np.ndarray | None = None) -> np.ndarray:
     """T or its flip, whichever is reachable (also lifted by ``lifts``) with the smaller |theta5|;
     with ``ref`` (the pick's chosen tool pose) and ``params.place_turn_limit``, a flip that keeps
-    the held brick's turn from ``ref`` within the limit comes first."""
+    the held brick's turn from ``ref`` within the limit comes first. A tie (|theta5| within
+    ``TIE_ROLL``: straight across the column, +-pi/2 either way) takes the roll nearer the
+    mortar pass's (a pick its start's, a place, ``ref`` given, its end's): the wrist does not
+    turn half a turn to the pass and back, and a base measured a millimetre off chooses alike
+    (session 16: the garden's planned base took the slow turn on ~20 bricks, 1.5-1.8 s a leg)."""
     cands = [T, _flip(T)] if params.symmetric_brick else [T]
     limit = params.place_turn_limit
-    best, best_cost, err = None, (math.inf, math.inf), None
+    found, err = [], None
     for C in cands:
         try:
             q = arm.inverse(C)
@@ -274,11 +291,18 @@ def _choose(arm: Arm, T: np.ndarray, params: CycleParams, lifts=(), ref: np.ndar
             err = exc
             continue
         over = 0.0 if ref is None or limit is None else float(_turn(C, ref) > limit + 1e-9)
-        if (over, abs(q[4])) < best_cost:
-            best, best_cost = C, (over, abs(q[4]))
-    if best is None:
+        found.append((over, abs(q[4]), float(q[4]), C))
+    if not found:
         raise err  # type: ignore[misc]
-    return best
+    if len(found) == 1:
+        return found[0][3]
+    (o0, a0, r0, C0), (o1, a1, r1, C1) = found
+    if o0 != o1:
+        return C0 if o0 < o1 else C1
+    roll = _pass_roll(arm, params, ref is not None) if abs(a0 - a1) <= TIE_ROLL else None
+    if roll is not None:
+        return C1 if abs(r1 - roll) < abs(r0 - roll) else C0
+    return C1 if a1 < a0 else C0
 
 
 def _mortar_poses(arm: Arm, params: CycleParams) -> tuple[np.ndarray, np.ndarray]:
@@ -497,6 +521,10 @@ def _choose_batch(arm: Arm, T: np.ndarray, params: CycleParams, lifts,
     F = _flip_batch(T)
     qf, okf = reach(F)
     smaller = np.abs(qf[:, 4]) < np.abs(q[:, 4])
+    roll = _pass_roll(arm, params, ref is not None)
+    if roll is not None:  # a tie: the roll nearer the mortar pass's (module docstring)
+        tie = np.abs(np.abs(qf[:, 4]) - np.abs(q[:, 4])) <= TIE_ROLL
+        smaller = np.where(tie, np.abs(qf[:, 4] - roll) < np.abs(q[:, 4] - roll), smaller)
     if ref is not None and params.place_turn_limit is not None:
         lim = params.place_turn_limit + 1e-9
         over, over_f = _turn(T, ref) > lim, _turn(F, ref) > lim
