@@ -200,7 +200,7 @@ class _LaidMasonry:
         :meth:`motion.blend_clear.Masonry.floor` weighs a box only where its centre lies within
         the held box's and its own half-diagonals (and the clearance) of the points' bounding box:
         the same floors, from a few hundred boxes where the site has thousands (the house)."""
-        from motion.blend_clear import HELD_CLEARANCE, Masonry
+        from motion.blend_clear import HELD_CLEARANCE
 
         c, s_ = math.cos(base[3]), math.sin(base[3])
         d = self.C - np.asarray(base[:3], float)
@@ -210,16 +210,41 @@ class _LaidMasonry:
         margin = (float(np.hypot(0.5 * held[:, 0], 0.5 * held[:, 1]).max()) + 2.0 * HELD_CLEARANCE
                   + float(np.hypot(self.H[:, 0], self.H[:, 1]).max(initial=0.0)))
         near = np.flatnonzero(np.abs(C[:, :2]).max(axis=1) <= tool_reach + margin)
-        C, H, Y, at = C[near], self.H[near], Y[near], self.at[near]
+        return _RunMasonry(C[near], self.H[near], Y[near], self.at[near], self.pos[np.asarray(rows, np.int64)],
+                           self.size[np.asarray(rows, np.int64)] if len(rows) else np.zeros((0, 3)))
 
-        def masonry(j: int):
-            i = rows[j]
-            keep = at < self.pos[i]
-            if not keep.any():
-                return None
-            return Masonry(C[keep], H[keep], Y[keep], tuple(float(v) for v in self.size[i]), HELD_CLEARANCE)
 
-        return masonry
+class _RunMasonry:
+    """:meth:`_LaidMasonry.of`'s answer: called with row j, the
+    :class:`motion.blend_clear.Masonry` laid before the run's brick j (None before the first);
+    :meth:`floors` gives the floors of many legs of the run's bricks at once (what
+    :func:`motion.cycle_estimate.clearing_extras` asks for, the same floors as each brick's
+    Masonry gives)."""
+
+    def __init__(self, C, H, Y, at, pos, size) -> None:
+        self.C, self.H, self.Y, self.at, self.pos, self.size = C, H, Y, at, pos, size
+
+    def __call__(self, j: int):
+        from motion.blend_clear import HELD_CLEARANCE, Masonry
+
+        keep = self.at < self.pos[j]
+        if not keep.any():
+            return None
+        return Masonry(self.C[keep], self.H[keep], self.Y[keep], tuple(float(v) for v in self.size[j]), HELD_CLEARANCE)
+
+    def any_laid(self, j: int) -> bool:
+        """Whether anything is laid before the run's brick j (its Masonry is not None)."""
+        return bool((self.at < self.pos[j]).any())
+
+    def floors(self, js, P, yaw, floor_below: float):
+        """(L, S) :meth:`motion.blend_clear.Masonry.floor` of leg l's points ``P[l]`` (S, 3), yaws
+        ``yaw[l]`` over the masonry of the run's brick ``js[l]``
+        (:func:`motion.blend_clear.leg_floors`)."""
+        from motion.blend_clear import HELD_CLEARANCE, leg_floors
+
+        js = np.asarray(js, np.int64)
+        return leg_floors(P, yaw, self.C, self.H, self.Y, self.size[js], HELD_CLEARANCE, floor_below,
+                          laid=self.at[None, :] < self.pos[js][:, None])
 
 
 def _cross_lift_supports(layout) -> list[np.ndarray]:

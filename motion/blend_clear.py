@@ -71,20 +71,83 @@ def plan_overlap(P: np.ndarray, yaw: np.ndarray, h: np.ndarray, C: np.ndarray, E
     m, j = np.nonzero(dx * dx + dy * dy < (ra_c + rb_c[None, :]) ** 2)
     if m.size == 0:
         return hit
-    d = np.stack([dx[m, j], dy[m, j]], -1)  # (K, 2)
-    ua = np.stack([np.cos(yaw[m]), np.sin(yaw[m])], -1)
-    va = np.stack([-ua[:, 1], ua[:, 0]], -1)
-    ub = np.stack([np.cos(Y[j]), np.sin(Y[j])], -1)
-    vb = np.stack([-ub[:, 1], ub[:, 0]], -1)
-    e0, e1 = E[j, 0], E[j, 1]
-    ok = np.ones(m.size, bool)
-    for ax in (ua, va, ub, vb):
-        proj_d = np.abs((d * ax).sum(-1))
-        ra = h[0] * np.abs((ua * ax).sum(-1)) + h[1] * np.abs((va * ax).sum(-1))
-        rb = e0 * np.abs((ub * ax).sum(-1)) + e1 * np.abs((vb * ax).sum(-1))
-        ok &= proj_d < ra + rb
+    ok = _sat(dx[m, j], dy[m, j], yaw[m], h[0], h[1], Y[j], E[j, 0], E[j, 1])
     hit[m[ok], j[ok]] = True
     return hit
+
+
+def _sat(dx, dy, yaw_a, h0, h1, yaw_b, e0, e1) -> np.ndarray:
+    """(K,) bool: rectangle a (half extents ``h0``, ``h1``, turned by ``yaw_a``) overlaps
+    rectangle b (``e0``, ``e1``, ``yaw_b``) whose centre lies at (``dx``, ``dy``) from a's (all
+    (K,) or scalars): the separating axes of :func:`plan_overlap`."""
+    d = np.stack([dx, dy], -1)  # (K, 2)
+    ua = np.stack([np.cos(yaw_a), np.sin(yaw_a)], -1)
+    va = np.stack([-ua[:, 1], ua[:, 0]], -1)
+    ub = np.stack([np.cos(yaw_b), np.sin(yaw_b)], -1)
+    vb = np.stack([-ub[:, 1], ub[:, 0]], -1)
+    ok = np.ones(len(d), bool)
+    for ax in (ua, va, ub, vb):
+        proj_d = np.abs((d * ax).sum(-1))
+        ra = h0 * np.abs((ua * ax).sum(-1)) + h1 * np.abs((va * ax).sum(-1))
+        rb = e0 * np.abs((ub * ax).sum(-1)) + e1 * np.abs((vb * ax).sum(-1))
+        ok &= proj_d < ra + rb
+    return ok
+
+
+FLOORS_CHUNK = 200_000  # (leg, box) pairs weighed at once by leg_floors (bounds its memory)
+FLOORS_LEGS = 512  # legs leg_floors weighs at once
+
+
+def leg_floors(P: np.ndarray, yaw: np.ndarray, centres, half, box_yaw, held, clearance: float,
+               floor_below: float = 0.0, laid: np.ndarray | None = None) -> np.ndarray:
+    """(L, S) :meth:`Masonry.floor` of L legs at once: row l is
+    ``Masonry(centres[laid[l]], half[laid[l]], box_yaw[laid[l]], held[l], clearance).floor(P[l],
+    yaw[l], floor_below)`` (the same boxes weighed, the same tops: the same floors), for the
+    tool points ``P`` (L, S, 3) with the held box's yaw ``yaw`` (L, S); ``held`` (L, 3) each
+    leg's held brick (along, across, height) [m]; ``laid`` (L, n) bool the boxes of each leg's
+    masonry (None: all of them). One overlap test over every (leg, sample, box) pair whose box
+    may lie under the leg, rather than one :class:`Masonry` and one call per leg (the site
+    schedule times some 35 000 legs on the house)."""
+    P, yaw = np.asarray(P, float), np.asarray(yaw, float)
+    L, S = P.shape[:2]
+    if L > FLOORS_LEGS:  # (in pieces: the (leg, box) tables grow with both)
+        held = np.asarray(held, float).reshape(L, 3)
+        return np.concatenate([leg_floors(P[a:a + FLOORS_LEGS], yaw[a:a + FLOORS_LEGS], centres, half, box_yaw,
+                                          held[a:a + FLOORS_LEGS], clearance, floor_below,
+                                          None if laid is None else laid[a:a + FLOORS_LEGS])
+                               for a in range(0, L, FLOORS_LEGS)])
+    out = np.full((L, S), -np.inf)
+    C, H, Yb = np.asarray(centres, float).reshape(-1, 3), np.asarray(half, float).reshape(-1, 3), np.asarray(box_yaw, float).reshape(-1)
+    if len(C) == 0 or L == 0 or S == 0:
+        return out
+    held = np.asarray(held, float).reshape(L, 3)
+    h = 0.5 * held + clearance  # (L, 3), as Masonry.floor's h
+    top = (C[:, 2] + H[:, 2] + clearance)[None, :] + 0.5 * held[:, 2:3]  # (L, n), as Masonry.floor's top
+    pmin = P[:, :, 2].min(axis=1)
+    keep = top > (pmin - floor_below)[:, None]
+    if laid is not None:
+        keep &= laid
+    # the plan cull (sound: a box whose centre lies farther than both radii from every sample
+    # overlaps none of them; Masonry.floor's reach is at most this one)
+    rb_c = np.hypot(H[:, 0], H[:, 1])
+    ra_c = np.hypot(h[:, 0], h[:, 1])
+    reach = ra_c + float(rb_c.max())
+    lo, hi = P[:, :, :2].min(axis=1) - reach[:, None], P[:, :, :2].max(axis=1) + reach[:, None]
+    keep &= np.all((C[None, :, :2] >= lo[:, None, :]) & (C[None, :, :2] <= hi[:, None, :]), axis=2)
+    li, bj = np.nonzero(keep)
+    flat = out.reshape(-1)
+    step = max(1, FLOORS_CHUNK // S)
+    for c0 in range(0, len(li), step):
+        l_, j_ = li[c0:c0 + step], bj[c0:c0 + step]
+        dx = C[j_, 0][:, None] - P[l_, :, 0]  # (K, S)
+        dy = C[j_, 1][:, None] - P[l_, :, 1]
+        k, s = np.nonzero(dx * dx + dy * dy < (ra_c[l_] + rb_c[j_])[:, None] ** 2)
+        if k.size == 0:
+            continue
+        lk, jk = l_[k], j_[k]
+        ok = _sat(dx[k, s], dy[k, s], yaw[lk, s], h[lk, 0], h[lk, 1], Yb[jk], H[jk, 0], H[jk, 1])
+        np.maximum.at(flat, lk[ok] * S + s[ok], top[lk[ok], jk[ok]])
+    return out
 
 
 @dataclass(frozen=True, eq=False)

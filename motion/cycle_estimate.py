@@ -264,7 +264,52 @@ def clearing_time(arm: Arm, qa: np.ndarray, qb: np.ndarray, masonry, scales=(1.0
     s = np.linspace(0.0, 1.0, CLEAR_SAMPLES)
     Q = qa[None, :] + s[:, None] * (qb - qa)[None, :]
     T = arm.forward_batch(Q)
-    g = masonry.floor(T[:, :3, 3], tool_yaw(T), floor_below=1.0)
+    g = masonry.floor(T[:, :3, 3], tool_yaw(T), floor_below=CLEAR_FLOOR_BELOW)
+    return _clear_over(arm, qa, qb, per, Q, T, g, (v, a, j))
+
+
+CLEAR_FLOOR_BELOW = 1.0  # [m] clearing_time's floor_below (Masonry.floor): boxes lower than that under a leg are not weighed
+
+
+def clearing_times(arm: Arm, qa: np.ndarray, qb: np.ndarray, floors, scales=(1.0, 1.0, 1.0)
+                   ) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`clearing_time` of L legs ``qa`` -> ``qb`` (L, 5) at once: ((L,) plain, (L,) kept
+    above the masonry) [s], the same numbers. ``floors(P, yaw)`` gives the legs' masonry floors
+    (L, S) at their sampled tool points ``P`` (L, S, 3) and held yaws (L, S), as
+    :meth:`motion.blend_clear.Masonry.floor` with ``floor_below`` :data:`CLEAR_FLOOR_BELOW`
+    would for each leg's masonry (-inf throughout for a leg with none:
+    :func:`motion.blend_clear.leg_floors`). The legs are sampled, the arm's forward kinematics
+    and the floors taken in one batch; only a leg that passes below a floor higher than both
+    its ends is timed on its own."""
+    from motion.pickplace import tool_yaw  # noqa: PLC0415
+
+    sv, sa, sj = scales
+    v, a, j = arm.v_max * sv, arm.a_max * sa, arm.j_max * sj
+    qa, qb = np.asarray(qa, float).reshape(-1, 5), np.asarray(qb, float).reshape(-1, 5)
+    L = len(qa)
+    per = rest_to_rest_duration(np.abs(qb - qa), v, a, j)  # (L, 5)
+    plain = per.max(axis=1) if L else np.zeros(0)
+    clear = plain.copy()
+    if L == 0:
+        return plain, clear
+    s = np.linspace(0.0, 1.0, CLEAR_SAMPLES)
+    Q = qa[:, None, :] + s[None, :, None] * (qb - qa)[:, None, :]  # (L, S, 5)
+    T = arm.forward_batch(Q.reshape(-1, 5)).reshape(L, CLEAR_SAMPLES, 4, 4)
+    g = np.asarray(floors(T[:, :, :3, 3], tool_yaw(T)), float)
+    z = T[:, :, 2, 3]
+    some = (g > z).any(axis=1) & (g.max(axis=1) > np.maximum(z[:, 0], z[:, -1]))
+    for l_ in np.flatnonzero(some):
+        clear[l_] = _clear_over(arm, qa[l_], qb[l_], per[l_], Q[l_], T[l_], g[l_], (v, a, j))[1]
+    return plain, clear
+
+
+def _clear_over(arm: Arm, qa, qb, per, Q, T, g, limits) -> tuple[float, float]:
+    """:func:`clearing_time` of the leg qa -> qb (5,) from its joints' rest-to-rest times
+    ``per`` (5,), its samples ``Q`` (S, 5), their tool poses ``T`` (S, 4, 4) and the masonry's
+    floor there ``g`` (S,), under the scaled limits ``limits`` (v, a, j) (5,) each."""
+    v, a, j = limits
+    s = np.linspace(0.0, 1.0, CLEAR_SAMPLES)
+    t_all = float(per.max())
     below = np.flatnonzero(g > T[:, 2, 3])
     if below.size == 0 or float(g.max()) <= max(float(T[0, 2, 3]), float(T[-1, 2, 3])):
         # nothing under the leg, or nothing higher than its higher end: the blend keeps that end's
@@ -362,26 +407,54 @@ def clearing_extras(arm: Arm, pick_T, place_T, params, masonry_of, start_q=None)
         except Exception:  # noqa: BLE001 (out of reach: the cycle times say so)
             mortar = None
     scales = params.transfer_scales
+    batch = getattr(masonry_of, "floors", None)  # (the site schedule's: every brick's masonry at once)
+    legs: list[tuple[str, int, np.ndarray, np.ndarray]] = []
+    owner: list = []  # each leg's masonry (plain masonry_of), or its row (batch)
     for i in range(N):
         if not ok[i]:
             for name in FREE_LEGS:
                 out[name][i] = np.nan
             continue
-        m = masonry_of(i)
-        if m is None or len(m.centres) == 0:
+        if batch is None:
+            m = masonry_of(i)
+            if m is None or len(m.centres) == 0:
+                continue
+        elif not masonry_of.any_laid(i):
             continue
         prev = q_place[i - 1] if i > 0 else (None if start_q is None else np.asarray(start_q, float))
-        legs = {"return": (prev, q_pick[i])}
+        ends = {"return": (prev, q_pick[i])}
         if mortar is not None:
-            legs["transfer"] = (q_pick[i], mortar[0])
-            legs["transfer_place"] = (mortar[1], q_place[i])
+            ends["transfer"] = (q_pick[i], mortar[0])
+            ends["transfer_place"] = (mortar[1], q_place[i])
         else:
-            legs["transfer"] = (q_pick[i], q_place[i])
-        for name, (qa, qb) in legs.items():
+            ends["transfer"] = (q_pick[i], q_place[i])
+        for name, (qa, qb) in ends.items():
             if qa is None:
                 continue
-            plain, clear = clearing_time(arm, qa, qb, m, scales)
-            out[name][i] = clear - plain
+            legs.append((name, i, qa, qb))
+            owner.append(i if batch is not None else m)
+    if not legs:
+        return out
+
+    def floors(P, yaw):
+        if batch is not None:
+            return batch(np.asarray(owner, np.int64), P, yaw, CLEAR_FLOOR_BELOW)
+        from motion.blend_clear import leg_floors  # noqa: PLC0415
+
+        g = np.full(P.shape[:2], -np.inf)
+        groups: dict[int, list[int]] = {}
+        for l_, m in enumerate(owner):
+            groups.setdefault(id(m), []).append(l_)
+        for rows in groups.values():
+            m = owner[rows[0]]
+            g[rows] = leg_floors(P[rows], yaw[rows], m.centres, m.half, m.yaw, np.tile(m.held, (len(rows), 1)),
+                                 m.clearance, CLEAR_FLOOR_BELOW)
+        return g
+
+    plain, clear = clearing_times(arm, np.array([lg[2] for lg in legs]), np.array([lg[3] for lg in legs]), floors,
+                                  scales)
+    for (name, i, _, _), p_, c_ in zip(legs, plain, clear):
+        out[name][i] = c_ - p_
     return out
 
 

@@ -1,0 +1,94 @@
+"""CPU of the site planner's phases after the stations are chosen (issue 17: schedule,
+pallets_routes, transfer_check, collisions), without re-running the station search each time.
+
+    python benchmarks/bench_site_build.py house [--stops-cache DIR] [--dump OUT.json] [--profile OUT.prof]
+
+The first run of a site plans it in full and keeps :func:`kbts.site_stops.choose_stops`' answer
+(the stops and the bound's record) in ``--stops-cache`` (default ``/tmp/wallbuilder_stops``);
+later runs take the stops from there (the search is deterministic: the same stops), so the
+phases measured are those that follow it. ``--dump`` writes the plan as
+``benchmarks/site_plan_dump.py dump`` does (compare two with its ``compare``). Prints the CPU
+[s] per phase (``phase_cpu_s``). Not a test: the cache is keyed by the site's name only, delete
+it when the station search changes.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import pickle
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+
+def run(name: str, cache: Path, dump_to: Path | None = None, profile: Path | None = None) -> dict:
+    import kbts.site as site_mod
+    from benchmarks.bench_site import _load
+    from benchmarks.site_plan_dump import _plain
+    from motion.robot import load_robot
+
+    orig = site_mod.choose_stops
+    path = cache / f"{name}.pkl"
+
+    def choose(ctx, sb):
+        if path.exists():
+            choice, state = pickle.loads(path.read_bytes())
+            for k, v in state.items():
+                setattr(sb, k, ctx.layout if k == "lay" and v is None else v)
+            return choice
+        choice = orig(ctx, sb)
+        state = {k: v for k, v in vars(sb).items() if k != "ctx"}
+        state["lay"] = None if sb.lay is ctx.layout else sb.lay
+        cache.mkdir(parents=True, exist_ok=True)
+        path.write_bytes(pickle.dumps((choice, state)))
+        return choice
+
+    site_mod.choose_stops = choose
+    try:
+        site = json.loads((ROOT / "data" / "sites" / f"{name}.json").read_text())
+        cat, plan, layout = _load((ROOT / "data" / "sites" / site["plans"][0]).resolve())
+        robot = load_robot()
+        c0 = time.process_time()
+        if profile:
+            import cProfile
+
+            prof = cProfile.Profile(time.process_time)
+            sp = prof.runcall(site_mod.plan_site_work, plan, layout, cat, robot)
+            prof.dump_stats(str(profile))
+        else:
+            sp = site_mod.plan_site_work(plan, layout, cat, robot)
+        cpu = time.process_time() - c0
+    finally:
+        site_mod.choose_stops = orig
+    doc = sp.to_json()
+    phases = doc["site_summary"].get("station_search", {}).pop("phase_cpu_s", None) or {}
+    doc["site_summary"].get("station_search", {}).pop("phase_time_s", None)
+    if dump_to is not None:
+        for r in doc["routes"]:
+            r.pop("planning_time_s")
+        doc["_station_work"] = _plain(sp.station_work)
+        doc["_warnings"] = list(sp.warnings)
+        doc["_station_candidates"] = list(sp.station_candidates)
+        dump_to.write_text(json.dumps(_plain(doc), indent=1, sort_keys=True))
+    print(f"{name}: {len(sp.stations)} stops, CPU {cpu:.1f} s; phases (CPU s): "
+          + ", ".join(f"{k} {v}" for k, v in sorted(phases.items())))
+    return phases
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("sites", help="comma-separated example sites (data/sites/<name>.json)")
+    ap.add_argument("--stops-cache", type=Path, default=Path("/tmp/wallbuilder_stops"))
+    ap.add_argument("--dump", type=Path, help="write the plan here (one site; site_plan_dump's form)")
+    ap.add_argument("--profile", type=Path, help="write cProfile stats (CPU clock) here (one site)")
+    args = ap.parse_args()
+    for name in args.sites.split(","):
+        run(name, args.stops_cache, args.dump, args.profile)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

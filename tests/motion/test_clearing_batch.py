@@ -1,0 +1,146 @@
+"""The batched clearing estimate (the site schedule's speed-up, session 16) returns what the
+per-leg computation returns: :func:`motion.blend_clear.leg_floors` the floors of
+:meth:`motion.blend_clear.Masonry.floor` leg by leg, :func:`motion.cycle_estimate.clearing_times`
+the times of :func:`motion.cycle_estimate.clearing_time`, and
+:func:`motion.cycle_estimate.clearing_extras` (both its masonry paths: a plain ``masonry_of``
+and the schedule's :class:`kbts.site_schedule._RunMasonry`) the extras of clearing_time leg by
+leg."""
+from __future__ import annotations
+
+import math
+from types import SimpleNamespace
+
+import numpy as np
+
+from motion.blend_clear import Masonry, leg_floors
+from motion.cycle_estimate import clearing_extras, clearing_time, clearing_times
+from motion.pickplace import CycleParams
+from motion.robot import load_robot
+
+ARM = load_robot().arm
+SIZE = (0.215, 0.1025, 0.065)
+
+
+def _wall(rng, n=60):
+    """Boxes of a few courses along arcs in the arm's reach, random yaws and sizes."""
+    r = rng.uniform(0.3, 1.3, n)
+    a = rng.uniform(-1.5, 2.0, n)
+    C = np.c_[r * np.cos(a), r * np.sin(a), rng.choice([0.03, 0.1, 0.17, 0.35, 0.6], n)]
+    H = 0.5 * np.c_[rng.choice([0.215, 0.1025], n), np.full(n, 0.1025), np.full(n, 0.065)]
+    return C, H, rng.uniform(-math.pi, math.pi, n)
+
+
+def _legs(rng, L):
+    ends = np.c_[rng.uniform(-0.6, 1.2, (8 * L, 2)), rng.uniform(-0.3, 0.4, 8 * L), rng.uniform(-1, 1, 8 * L)]
+    Q, ok = ARM.inverse_batch(ARM.brick_tool_pose_batch(ends))
+    Q = Q[ok][:2 * L]
+    assert len(Q) == 2 * L
+    return Q[:L], Q[L:]
+
+
+def test_leg_floors_are_each_legs_masonry_floor():
+    rng = np.random.default_rng(11)
+    C, H, Y = _wall(rng)
+    L, S = 40, 24
+    P = np.c_[rng.uniform(-0.5, 1.3, (L * S, 2)), rng.uniform(-0.2, 0.7, L * S)].reshape(L, S, 3)
+    P[:5, :, 2] += 2.0  # legs high above everything: the floor_below cut-off leaves them -inf
+    yaw = rng.uniform(-math.pi, math.pi, (L, S))
+    held = np.c_[rng.choice([0.215, 0.1, 0.3], L), np.full(L, 0.1025), rng.choice([0.065, 0.05], L)]
+    laid = rng.random((L, len(C))) < 0.6
+    laid[3] = False  # a leg with no masonry
+    got = leg_floors(P, yaw, C, H, Y, held, 0.01, 1.0, laid)
+    finite = 0
+    for l_ in range(L):
+        want = Masonry(C[laid[l_]], H[laid[l_]], Y[laid[l_]], tuple(held[l_]), 0.01).floor(P[l_], yaw[l_], 1.0)
+        assert np.array_equal(got[l_], want)
+        finite += int(np.isfinite(want).sum())
+    assert finite > 50  # the floors compared are not all empty
+    assert np.isneginf(got[3]).all() and np.isneginf(got[:5]).all()
+
+
+def test_clearing_times_are_clearing_time_leg_by_leg():
+    rng = np.random.default_rng(3)
+    C, H, Y = _wall(rng, 80)
+    qa, qb = _legs(rng, 60)
+    m = Masonry(C, H, Y, SIZE)
+    plain, clear = clearing_times(ARM, qa, qb, lambda P, yaw: leg_floors(P, yaw, C, H, Y, np.tile(SIZE, (len(P), 1)),
+                                                                         m.clearance, 1.0))
+    risen = 0
+    for l_ in range(len(qa)):
+        want = clearing_time(ARM, qa[l_], qb[l_], m)
+        assert (plain[l_], clear[l_]) == want
+        risen += want[1] > want[0]
+    assert risen >= 3  # some legs rise over the masonry (the rare path is compared too)
+
+
+class _Sized(SimpleNamespace):
+    def __len__(self):
+        return len(self.x)
+
+
+def test_the_schedules_run_masonry_gives_the_extras_of_the_plain_loop():
+    from kbts.site_schedule import _LaidMasonry
+
+    g = np.arange(-1.6, 1.6, 0.25)
+    X, Yg, Z = np.meshgrid(g, g, [0.03, 0.1, 0.17, 0.24], indexing="ij")
+    n = X.size
+    bricks = _Sized(x=X.ravel(), y=Yg.ravel(), z=Z.ravel(), yaw=np.zeros(n), along=np.full(n, SIZE[0]),
+                    across=np.full(n, SIZE[1]), height=np.full(n, SIZE[2]))
+    rng = np.random.default_rng(7)
+    order = rng.permutation(n).tolist()
+    laid = _LaidMasonry(SimpleNamespace(bricks=bricks, lintels=[]), order)
+    rows = order[-30:]
+    base = np.array([0.1, -0.2, 0.0, 0.3])
+    run = laid.of(rows, base, ARM.tool_reach)
+    params = CycleParams()
+    ends = np.c_[rng.uniform(-0.8, 1.0, (400, 2)), rng.uniform(-0.1, 0.15, 400), np.zeros(400)]
+    T = ARM.brick_tool_pose_batch(ends)
+    T = T[ARM.inverse_batch(T)[1]][:60]
+    assert len(T) == 60
+    pick_T, place_T = T[:30], T[30:]
+    q0 = ARM.inverse(pick_T[0])
+    batch = clearing_extras(ARM, pick_T, place_T, params, run, start_q=q0)
+    grouped = clearing_extras(ARM, pick_T, place_T, params, lambda j: run(j), start_q=q0)
+    plain = _plain_extras(pick_T, place_T, params, run, q0)
+    assert set(batch) == set(plain) == set(grouped)
+    for name in batch:
+        assert np.array_equal(batch[name], plain[name], equal_nan=True)
+        assert np.array_equal(grouped[name], plain[name], equal_nan=True)
+    assert sum(float(np.nansum(v)) for v in batch.values()) > 0  # some legs rise: not all zeros
+    assert (~np.isnan(batch["transfer"])).sum() >= 10
+
+
+def _plain_extras(pick_T, place_T, params, masonry_of, start_q):
+    """clearing_extras as it was before the batch (session 15): clearing_time leg by leg."""
+    from motion.cycle_estimate import FREE_LEGS
+    from motion.pickplace import _choose_batch, _mortar_poses
+
+    N = len(pick_T)
+    out = {name: np.zeros(N) for name in FREE_LEGS}
+    band = params.band
+    pick, _, ok_p = _choose_batch(ARM, pick_T, params, (band,))
+    place, _, ok_l = _choose_batch(ARM, place_T, params, (band,), ref=pick)
+
+    def top(T):
+        L = T.copy()
+        L[:, 2, 3] += band
+        return ARM.inverse_batch(L)
+
+    (q_pick, okp), (q_place, okl) = top(pick), top(place)
+    ok = ok_p & ok_l & okp & okl
+    A, B = _mortar_poses(ARM, params)
+    mortar = (ARM.inverse(A), ARM.inverse(B))
+    for i in range(N):
+        if not ok[i]:
+            for name in FREE_LEGS:
+                out[name][i] = np.nan
+            continue
+        m = masonry_of(i)
+        if m is None or len(m.centres) == 0:
+            continue
+        prev = q_place[i - 1] if i > 0 else start_q
+        legs = {"return": (prev, q_pick[i]), "transfer": (q_pick[i], mortar[0]), "transfer_place": (mortar[1], q_place[i])}
+        for name, (qa, qb) in legs.items():
+            plain, clear = clearing_time(ARM, qa, qb, m, params.transfer_scales)
+            out[name][i] = clear - plain
+    return out
