@@ -79,7 +79,15 @@ def _ok(length, r: Rows) -> np.ndarray:
     return (length >= r.pmin - EPS) & (length <= r.pmax + EPS)
 
 
-def _stretchers(a: float, b: float, avoid: np.ndarray, s: Rows, lap: float) -> tuple[list, int] | None:
+def _banned(X: np.ndarray, bans) -> np.ndarray:
+    """Where lattice points ``X`` fall in one of the intervals ``bans`` ((lo, hi) [m])."""
+    out = np.zeros(len(X), bool)
+    for lo, hi in bans:
+        out |= (X >= lo - EPS) & (X < hi - EPS)
+    return out
+
+
+def _stretchers(a: float, b: float, avoid: np.ndarray, s: Rows, lap: float, bans=()) -> tuple[list, int] | None:
     """The stretcher band's joints on the :data:`RES` lattice over [a, b], each at least ``lap``
     from ``avoid`` (the header joints of the other course type, whose header bands lie over and
     under this band, and the perpends of the courses next to the pier's courses of this type),
@@ -93,6 +101,7 @@ def _stretchers(a: float, b: float, avoid: np.ndarray, s: Rows, lap: float) -> t
     X = a + RES * np.arange(m)
     av = np.asarray(avoid, float)
     allowed = np.ones(m, bool) if not len(av) else np.min(np.abs(X[:, None] - av[None, :]), axis=1) >= lap - EPS
+    allowed &= ~_banned(X, bans)
     first, last = X - a - s.j / 2, b - X - s.j / 2
     ok_first, ok_last = _ok(first, s) & allowed, _ok(last, s) & allowed
     cut_first, cut_last = _cut(first, s.std), _cut(last, s.std)
@@ -160,13 +169,16 @@ def _stretchers(a: float, b: float, avoid: np.ndarray, s: Rows, lap: float) -> t
     return out[::-1], len(levels) - 1
 
 
-def solve(a: float, b: float, h: Rows, s: Rows, lap: float, forb: tuple) -> BandPier | None:
+def solve(a: float, b: float, h: Rows, s: Rows, lap: float, forb: tuple, bans: tuple = ((), ()),
+          max_len: float = MAX_LEN) -> BandPier | None:
     """The pier [a, b] laid in two course types (module docstring): header bands of ``h``,
     stretcher bands of ``s``, joints of the two types' header bands alternating at least ``lap``
     apart, each type's joints at least ``lap`` from ``forb[t]`` (the perpends of the courses
-    next to the pier's courses of type t) [m]. The fewest cut pieces; None where there is none."""
+    next to the pier's courses of type t) and outside ``bans[t]`` ((band "H" or "S", lo, hi):
+    joints of that band of type t not in [lo, hi)) [m]; none longer than ``max_len`` [m]. The
+    fewest cut pieces; None where there is none."""
     L = b - a
-    if L > MAX_LEN or L < 2 * h.pmin + h.j:
+    if L > max_len or L < 2 * h.pmin + h.j:
         return None
     m = int(np.floor(L / RES + 1e-6)) + 1
     X = a + RES * np.arange(m)
@@ -175,6 +187,7 @@ def solve(a: float, b: float, h: Rows, s: Rows, lap: float, forb: tuple) -> Band
     for t in (0, 1):
         f = np.asarray(forb[t], float)
         free.append(np.ones(m, bool) if not len(f) else np.min(np.abs(X[:, None] - f[None, :]), axis=1) >= lap - EPS)
+        free[t] &= ~_banned(X, [(lo, hi) for band, lo, hi in bans[t] if band == "H"])
     dlo = int(np.ceil(lap / RES - 1e-6))  # the gap to the other type's joint before [lattice steps]
     phi = int(np.floor((h.pmax + h.j) / RES + 1e-6))
     dhi = phi - dlo
@@ -256,7 +269,7 @@ def solve(a: float, b: float, h: Rows, s: Rows, lap: float, forb: tuple) -> Band
         st = []
         for t in (0, 1):
             avoid = np.concatenate((hj[1 - t], np.asarray(forb[t], float)))
-            got = _stretchers(a, b, avoid, s, lap)
+            got = _stretchers(a, b, avoid, s, lap, [(lo, hi) for band, lo, hi in bans[t] if band == "S"])
             if got is None:
                 break
             st.append(np.asarray(got[0]))

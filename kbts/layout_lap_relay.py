@@ -27,7 +27,7 @@ FACES = "faces"  # a course of which only the faces count (it is re-laid after) 
 
 def _relay_segment(rr: RunRows, k: int, i: int, lap: float,
                    free: tuple = (None, None), inner_lappable: bool = False, align: int | None = None,
-                   step: int = 1):
+                   step: int = 1, force_at: tuple = ()):
     """Course k's segment i re-laid whole against the perpends of courses k - 1 and k + 1,
     not those inside ``free`` (per course below and above: a span re-laid after it, or None;
     :data:`FACES`: only its fixed perpends, the rest re-laid after it) [m]; ``align``: the
@@ -35,6 +35,9 @@ def _relay_segment(rr: RunRows, k: int, i: int, lap: float,
     lined up with (an even number of courses away: a joint of course k at each) or kept clear
     of (an odd number); ``inner_lappable``: inner pieces long enough for the next course to lap
     both their joints (2 x lap - j and a slack, :func:`kbts.layout_header._piece_mins`).
+    ``force_at``: joints laid at these places too, where they are inside the segment with room
+    for its end pieces and clear of the courses next to it by the lap (a pier's arrangement
+    carried into the courses under and over it, :mod:`kbts.layout_lap_column`) [m].
     Returns ((st, en, el), the tried record) or (None, the record); the record None where the
     segment cannot be re-laid (two elements other than Flemish headers and stretchers, or lined up
     with other courses; nothing to line up with)."""
@@ -43,7 +46,7 @@ def _relay_segment(rr: RunRows, k: int, i: int, lap: float,
     pat, j, bounds, _, std = course_rules(ctx, k, leaf)
     # a course of two elements (Flemish bond: headers and stretchers alternating) is re-laid
     # keeping its pieces' order (kbts.fill.relay_sequence), not split afresh by length
-    two = not pat.single and set(pat.elements) == {"H", "S"} and len(st) >= 2 and align is None
+    two = not pat.single and set(pat.elements) == {"H", "S"} and len(st) >= 2 and align is None and not len(force_at)
     if (not pat.single and not two) or len(st) < 1 or not pat.staggered:
         return None, None
     a, b = float(st[0]), float(en[-1])
@@ -104,6 +107,10 @@ def _relay_segment(rr: RunRows, k: int, i: int, lap: float,
         if not force and not clear:
             return None, None
         rec = rec + (("at", tuple(force), "clear of", tuple(clear)),)
+    if len(force_at):
+        force = sorted(set(force) | {float(x) for x in force_at if a + pend + j / 2 - EPS < x < b - pend - j / 2 + EPS
+                                     and not (len(f) and np.min(np.abs(f - x)) < lap - 1e-9)})
+        rec = rec + (("at", tuple(force)),)
     got = None
     for ba, bb in _bat_options(ctx, k, i, pat, a, b, j, f, lap):
         got = _relay_with_bats(a, b, ba, bb, pin, pend, pmax, j, f, lap, std, force)

@@ -79,7 +79,11 @@ class Tried:
         """The arrangements searched, for the layout's lap warning."""
         parts = []
         for r in self.tried:
-            if r[0] == "bandpier":
+            if r[0] == "column":
+                _, k0, k1, a, b = r
+                parts.append(f"the pier from {a:.3f} to {b:.3f} m, courses {k0} to {k1}, laid in both bands at once "
+                             "with the courses under and over it re-laid whole in turn (kbts.layout_lap_column)")
+            elif r[0] == "bandpier":
                 _, k0, k1, a, b = r
                 parts.append(f"the pier from {a:.3f} to {b:.3f} m, courses {k0} to {k1}, laid in both bands of both "
                              f"course types at once (kbts.layout_band_pier, joints on a {band_pier.RES * 1e3:.0f} mm lattice)")
@@ -185,6 +189,24 @@ def _band_stack(ctx: RunCtx, k: int, a: float, b: float) -> list[tuple[int, dict
     return _course_run(k, both)
 
 
+def band_rows(ctx: RunCtx, k0: int) -> dict | None:
+    """{"H": header band's, "S": stretcher band's :class:`kbts.layout_band_pier.Rows`} of the
+    two course types k0 and k0 + 1 of a wall one and a half bricks thick; None where a band is
+    not of one element or the two types' bands differ (not one pier of two types)."""
+    rows: dict = {}
+    for t in (0, 1):
+        for leaf in (0, 1):
+            pat, j, bounds, _, std = course_rules(ctx, k0 + t, leaf)
+            if not pat.single:
+                return None
+            r = band_pier.Rows(bounds[0][0], bounds[0][1], j, tuple(float(x) for x in std))
+            if rows.setdefault(pat.elements[0], r) != r:
+                return None
+        if set(rows) != {"H", "S"}:
+            return None
+    return rows
+
+
 def _band_pier(rr: RunRows, k: int, s: float, lap: float):
     """The pier of a wall one and a half bricks thick holding course k at s laid in both bands
     of both course types at once (:func:`kbts.layout_band_pier.solve`), against the perpends of
@@ -200,19 +222,9 @@ def _band_pier(rr: RunRows, k: int, s: float, lap: float):
     if len(stack) < 2:
         return None, None
     k0, k1 = stack[0][0], stack[-1][0]
-    rows = {}
-    for t in (0, 1):
-        kk = k0 + t
-        for leaf in (0, 1):
-            pat, j, bounds, _, std = course_rules(ctx, kk, leaf)
-            if not pat.single:
-                return None, None
-            e = pat.elements[0]
-            r = band_pier.Rows(bounds[0][0], bounds[0][1], j, tuple(float(x) for x in std))
-            if rows.setdefault(e, r) != r:
-                return None, None  # (the two types' bands differ: not one pier of two types)
-        if set(rows) != {"H", "S"}:
-            return None, None
+    rows = band_rows(ctx, k0)
+    if rows is None:
+        return None, None
     jg = 3 * ctx.j
     # the perpends of the courses under and over the pier (every course of a type is laid alike:
     # where no arrangement keeps clear of both, of the one under it, of the one over it, then of

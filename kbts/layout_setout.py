@@ -21,7 +21,7 @@ from kbts import bond as bondmod
 from kbts.courses import fill_run, lay_bats, plan_courses
 from kbts.errors import LayoutError
 from kbts.laps import measure_laps
-from kbts.layout_lap_search import search_laps
+from kbts.layout_lap_column import search_laps_columns as search_laps
 from kbts.layout_tables import bricks_table, placed_lintels
 from kbts.run_context import opening_spans, reveal_set_out_applies
 

@@ -75,13 +75,17 @@ def _nf_laid():
 
 
 def test_the_lap_warning_names_what_was_searched(monkeypatch):
-    """Where no arrangement is found (the NF wall one and a half bricks thick: the 1245 mm pier
-    beside its window, test_nf_pier_cannot_lap_the_course_under_its_sill), the warning keeps the
-    figure and says what the search tried; before, only the figure."""
+    """Where no arrangement is found (the NF wall one and a half bricks thick with the search
+    alone, its pier's column not re-laid: the 1245 mm pier beside its window,
+    test_nf_pier_cannot_lap_the_course_under_its_sill), the warning keeps the figure and says
+    what the search tried; before, only the figure."""
+    from kbts import layout_lap_column
+
     _, old = _without_search(NF_3740, monkeypatch)
     (w_old,) = [w for w in old.warnings if "lap the course below" in w]
     assert "search" not in w_old
-    plan, layout = _nf_laid()
+    monkeypatch.setattr(layout_lap_column, "MAX_COLUMNS", 0)
+    plan, layout = lay(NF_3740)
     (w,) = [w for w in layout.warnings if "lap the course below" in w]
     assert " mm, in course " in w and "the geometry allows no better within the search" in w
     assert "re-laid whole" in w and "from the bottom up and from the top down" in w
@@ -118,11 +122,11 @@ def test_nf_pier_cannot_lap_the_course_under_its_sill():
     joint at 1125 mm or beyond, and the tenth window starts at 1222.5 mm, leaving under 52.5 mm
     to the reveal (with course 5's joints 35 mm nearer the stop end, or 40 mm further from it, the
     windows fit). So no arrangement of the pier laps course 5 as laid, whichever course type
-    stands on it: the lap warning with its figure (5.0 mm) is the outcome for that course 5;
-    laid alone (no course under or over it) the pier has arrangements. Both checked here by an
-    exhaustive search independent of the project and by kbts.layout_band_pier.solve. (Not
-    shown: an arrangement with the full courses under the sill and over the head re-laid too
-    over the pier's length, which the search does not try.)"""
+    stands on it: the lap search alone leaves the lap warning with its figure (5.0 mm) for
+    that course 5; laid alone (no course under or over it) the pier has arrangements. Both
+    checked here by an exhaustive search independent of the project and by
+    kbts.layout_band_pier.solve. The courses under the sill and over the head re-laid with the
+    pier (kbts.layout_lap_column) lap: test_nf_pier_laps_with_its_column_re_laid."""
     from kbts import layout_band_pier as bp
 
     below = 0.0575 + 0.125 * np.arange(10)
@@ -134,15 +138,32 @@ def test_nf_pier_cannot_lap_the_course_under_its_sill():
     assert bp.solve(0.0, 1.245, h, s, 0.040, (below, none)) is None
     assert bp.solve(0.0, 1.245, h, s, 0.040, (none, below)) is None
     assert bp.solve(0.0, 1.245, h, s, 0.040, (none, none)) is not None
-    # and the wall as laid: its one lap warning is this pier, course 5 and the courses over it as the bond sets them out
-    _, layout = _nf_laid()
-    rep = measure_laps(layout.bricks, layout.lintels, 0.010)
-    short = rep.lap < EN_LAP - 1e-6
-    assert np.all((rep.s[short] > 1.1) & (rep.s[short] < 1.245)) and np.all(rep.course[short] >= 6)
+
+
+def test_nf_pier_laps_with_its_column_re_laid(monkeypatch):
+    """The NF wall's 1245 mm pier (test_nf_pier_cannot_lap_the_course_under_its_sill) laid in
+    both bands at once and the courses under the sill (1-5, 3740 mm each, one band pier of two
+    course types over the whole wall) and over the head (15-18) re-laid with it
+    (kbts.layout_lap_column): every perpend laps by the EN 1996-1-1 lap in every band it lies
+    over, no lap warning, the trade's rules kept; the course under the sill no longer on the
+    stop end's grid (its header joints were at 57.5 + 125 n mm). Before: 9 perpends of the pier
+    at 5.0 mm, warned."""
+    from kbts import layout_lap_column
+
+    monkeypatch.setattr(layout_lap_column, "MAX_COLUMNS", 0)
+    _, old = lay(NF_3740)
+    assert _under(old)[0] == 9 and _under(old)[1] == pytest.approx(0.005, abs=1e-4)
+    monkeypatch.undo()
+    plan, layout = _nf_laid()
+    n, least = _under(layout)
+    assert n == 0 and least >= EN_LAP - 1e-6
+    assert not [w for w in layout.warnings if "lap the course below" in w]
+    check_trade(plan, layout)
     t = layout.bricks
     c5 = (t.course == 5) & t.header & (t.s1 < 1.245)
     hj = np.sort(t.s1[c5])[:-1] + 0.005
-    assert np.allclose(hj[:9], below[:9], atol=1.5e-3)
+    below = 0.0575 + 0.125 * np.arange(10)
+    assert not np.allclose(hj[:9], below[:9], atol=1.5e-3)
 
 
 def test_pier_search_by_hand():
