@@ -171,7 +171,13 @@ costs O(its items), not O(stops x items)), the moves are edits of one base seque
 one search share their stop checks and reach counts (``memo``), and the unbuilding's
 take-away is one pass over the dependency levels (:func:`kbts.stations._remove_now`). The
 house's optimise phase 39.6 -> 18.9 s CPU, its whole plan 69.8 -> 40.8 s (one loaded 2-core
-machine, both runs under the same load).
+machine, both runs under the same load). Session 16 (same stations on the four example sites):
+the take-away's level pass on bit words (:mod:`kbts.station_takeaway`), the candidates' checks
+kept per world across the unbuildings (:func:`kbts.stations._plan_stations` ``checks``), the
+exact search's packing from ranks: the house's optimise 43.7 -> 35.9 s CPU, the room's 10.7 -> 7.2
+(``benchmarks/bench_site.py --only examples``, both runs side by side on a loaded machine); what
+is left is the elimination (~9,500 fits, ~6 s; its checks of ~1,100 new worlds, ~8 s: building
+the world, connectivity, localisation, ~3 s each), the region re-plans and the caps' bounds.
 
 **Work budget, not the clock.** The search stops at the lower bound, when nothing improves, or
 after ``max_repairs`` repairs, the rollouts after their steps and bricks, the MILP after its
