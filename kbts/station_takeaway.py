@@ -45,7 +45,8 @@ def _remove_now(dep, reach_rows, present: np.ndarray, n: int,
     offs = np.cumsum(lens) - lens
     flat = dep.indices[np.arange(int(lens.sum())) - np.repeat(offs - starts, lens)]
     erow = np.repeat(np.arange(len(cols)), lens)
-    r[np.bincount(erow[others[flat]], minlength=len(cols)) > 0] = False  # something the stops cannot reach still rests on it
+    # something the stops cannot reach still rests on it
+    r[np.bincount(erow[others[flat]], minlength=len(cols)) > 0] = False
     at = np.full(dep.shape[0], -1, np.int64)
     at[cols] = np.arange(len(cols))
     ecol = at[flat]
