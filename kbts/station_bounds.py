@@ -80,9 +80,59 @@ CAP_ROWS = 400  # caps whose reach is access restricted for cap_cover_bound (hou
 ACCESS_ROWS = 60  # bricks of the bound's MILP whose reach is restricted to accessible stops (room: 40, 120 and all 289 give 3; house: 60, 150, 400 give 10)
 
 
+CLOSURE_BITS_MAX_ITEMS = 20_000  # support_closure keeps the predecessors as bits up to this many items (50 MB)
+
+
 def support_closure(layout, rows: np.ndarray) -> csr_matrix:
     """(len(rows), items) bool CSR: every item (bricks, then lintels) that must be laid before
-    each brick of ``rows``, transitively (:func:`kbts.stations._support_matrix`)."""
+    each brick of ``rows``, transitively (:func:`kbts.stations._support_matrix`). From each item's
+    predecessors as a bit row, worked out once per layout (:func:`_predecessor_bits`); on a cycle
+    or a larger layout, by the frontier's products (:func:`_closure_by_products`)."""
+    bits = _predecessor_bits(layout)
+    if bits is None:
+        return _closure_by_products(layout, rows)
+    rows = np.asarray(rows, np.int64)
+    items = layout.__dict__["_predecessor_bits"][2]
+    return csr_matrix(np.unpackbits(bits[rows], axis=1, count=items, bitorder="little").astype(bool))
+
+
+def _predecessor_bits(layout) -> np.ndarray | None:
+    """(items, ceil(items / 8)) uint8, bit j of row i (little-endian) set when item j must be
+    laid before item i, transitively; None when the order has a cycle or has more than
+    ``CLOSURE_BITS_MAX_ITEMS`` items (the bits grow with their square). Level by level from the
+    items nothing is laid before (:func:`kbts.stations._dependent_levels`, highest level first):
+    an item's row is the OR of its direct predecessors' rows and their own bits. Kept in the
+    layout (as :func:`kbts.site_world._wall_rows` keeps its rows), by its bricks and lintels."""
+    from kbts.stations import _dependent_levels, _support_matrix
+
+    memo = layout.__dict__.get("_predecessor_bits")
+    if memo is not None and memo[0] is layout.bricks and memo[1] is layout.lintels:
+        return memo[3]
+    sup, _ = _support_matrix(layout)
+    sup = (sup > 0).tocsr()
+    level = _dependent_levels(sup)
+    items = sup.shape[0]
+    bits = None
+    if (level >= 0).all() and items <= CLOSURE_BITS_MAX_ITEMS:
+        bits = np.zeros((items, (items + 7) // 8), np.uint8)
+        for lv in range(int(level.max()) if items else -1, -1, -1):
+            idx = np.flatnonzero(level == lv)
+            starts, ends = sup.indptr[idx], sup.indptr[idx + 1]
+            has = np.flatnonzero(ends > starts)
+            if len(has) == 0:
+                continue
+            s_, lens = starts[has], ends[has] - starts[has]
+            offs = np.cumsum(lens) - lens
+            pre = sup.indices[np.arange(int(lens.sum())) - np.repeat(offs - s_, lens)]
+            got = bits[pre]
+            got[np.arange(len(pre)), pre // 8] |= (1 << (pre % 8)).astype(np.uint8)  # (and the predecessor itself)
+            bits[idx[has]] = np.bitwise_or.reduceat(got, offs, axis=0)
+    layout.__dict__["_predecessor_bits"] = (layout.bricks, layout.lintels, items, bits)
+    return bits
+
+
+def _closure_by_products(layout, rows: np.ndarray) -> csr_matrix:
+    """:func:`support_closure` by the frontier's sparse products (any order, cycles too)."""
     from kbts.stations import _support_matrix
 
     sup, _ = _support_matrix(layout)

@@ -152,3 +152,21 @@ def test_taking_away_is_its_definition(seed, c, p):
         cols, gone = _remove_now(dep, rows, present, n, lv)
         for j in range(c):
             assert set(cols[gone[:, j]].tolist()) == _taken_by_definition(dep, rows, present, n, cols, j)
+
+
+@settings(max_examples=20, deadline=None)
+@given(seed=hst.integers(0, 2**32 - 1), k=hst.integers(1, 60))
+def test_the_support_closure_from_bits_is_the_frontiers(seed, k):
+    """kbts.station_bounds.support_closure (each item's predecessors as bit rows, kept in the
+    layout) gives the frontier's products' closure, array for array, on any bricks of the
+    corner (its lintel and the bricks under it included), asked twice (the kept bits)."""
+    from kbts.station_bounds import _closure_by_products, support_closure
+
+    rows = np.random.default_rng(seed).choice(LV.n, size=k, replace=False)
+    rows = np.r_[rows[rows != np.argmax(LAYOUT.bricks.z)], np.argmax(LAYOUT.bricks.z)]  # (a top brick: rests on much)
+    want = _closure_by_products(LAYOUT, rows)
+    for _ in range(2):
+        got = support_closure(LAYOUT, rows)
+        assert got.shape == want.shape and got.dtype == want.dtype
+        assert np.array_equal(got.indptr, want.indptr) and np.array_equal(got.indices, want.indices)
+    assert want.nnz > 0
