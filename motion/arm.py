@@ -420,6 +420,11 @@ class Arm:
     def jacobian(self, q) -> np.ndarray:
         """Geometric Jacobian (6, 5) of the tool point P: rows [v (m/s); omega (rad/s)],
         in the arm base frame, per joint rate [rad/s or m/s]."""
+        return self.jacobian_at(q, self.forward(q))
+
+    def jacobian_at(self, q, T) -> np.ndarray:
+        """:meth:`jacobian` at ``q`` given its tool pose ``T`` (4, 4) = ``forward(q)`` (a caller
+        that has it, RMRC, saves working it out again: the same numbers)."""
         t1, d2, d3, t4, t5 = _joints(q)
         c = math.hypot(d2, d3)
         four_l2 = 4.0 * self.l * self.l
@@ -429,7 +434,7 @@ class Arm:
         # beta = pi/2 - alpha1 + alpha2 + theta4
         db2 = d2 / (c * root) + d3 / (c * c)  # d beta / d d2
         db3 = d3 / (c * root) - d2 / (c * c)  # d beta / d d3
-        T = self.forward(q).tolist()
+        T = T.tolist()
         nx, ny, nz = T[0][0], T[1][0], T[2][0]
         px, py, pz = T[0][3], T[1][3], T[2][3]
         c1, s1 = math.cos(t1), math.sin(t1)
@@ -496,8 +501,8 @@ def _shape(x) -> str:
 def _joints(q) -> tuple[float, float, float, float, float]:
     """q as five floats [rad, m, m, rad, rad]; a MotionError (``invalid_argument``) otherwise."""
     try:
-        t1, d2, d3, t4, t5 = (float(v) for v in q)
+        t1, d2, d3, t4, t5 = q
+        return float(t1), float(d2), float(d3), float(t4), float(t5)
     except (ValueError, TypeError):
         raise MotionError(f"joints must be 5 numbers [theta1, d2, d3, theta4, theta5], got {_shape(q)}",
                           code="invalid_argument") from None
-    return t1, d2, d3, t4, t5

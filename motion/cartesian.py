@@ -29,6 +29,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.linalg import _umath_linalg  # (the gufunc np.linalg.solve calls: _solve)
 from scipy.interpolate import CubicSpline
 from scipy.spatial.transform import Rotation, Slerp
 
@@ -161,15 +162,28 @@ def pose_error(T_d: np.ndarray, T: np.ndarray) -> np.ndarray:
     """6-vector [p_d - p; rotvec(R_d R^T)] [m, rad] in the base frame."""
     dx = np.empty(6)
     dx[:3] = T_d[:3, 3] - T[:3, 3]
-    E = T_d[:3, :3] @ T[:3, :3].T
-    w = 0.5 * np.array([E[2, 1] - E[1, 2], E[0, 2] - E[2, 0], E[1, 0] - E[0, 1]])
+    Em = T_d[:3, :3] @ T[:3, :3].T
+    E = Em.tolist()  # (its elements as floats: the same arithmetic, without numpy's scalar indexing)
+    w = 0.5 * np.array([E[2][1] - E[1][2], E[0][2] - E[2][0], E[1][0] - E[0][1]])
     sn = math.sqrt(float(w @ w))  # sin(angle)
-    cs = 0.5 * (E[0, 0] + E[1, 1] + E[2, 2] - 1.0)  # cos(angle)
+    cs = 0.5 * (E[0][0] + E[1][1] + E[2][2] - 1.0)  # cos(angle)
     if cs < -0.9:  # near a half turn the skew part loses the axis: use scipy's robust log
-        dx[3:] = Rotation.from_matrix(E).as_rotvec()
+        dx[3:] = Rotation.from_matrix(Em).as_rotvec()
     else:
         dx[3:] = w * (math.atan2(sn, cs) / sn if sn > 1e-12 else 1.0)
     return dx
+
+
+def _solve(A: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``np.linalg.solve(A, b)`` for a (n, n) float matrix and a (n,) vector: the same LAPACK
+    gufunc called without the wrapper's checks (a quarter of the time, in RMRC's inner loop);
+    where it gives no finite answer (singular A), ``np.linalg.solve`` itself (it raises). Call it
+    under ``np.errstate(invalid="ignore", divide="ignore")`` (as :func:`to_joints_rmrc` does):
+    the gufunc flags a singular A as numpy's floating-point errors."""
+    x = _umath_linalg.solve1(A, b, signature="dd->d")
+    if not np.isfinite(x).all():
+        return np.linalg.solve(A, b)
+    return x
 
 
 def to_joints_rmrc(arm: Arm, sp: SupportPoints, q0=None, *, correct: bool = True) -> np.ndarray:
@@ -181,12 +195,14 @@ def to_joints_rmrc(arm: Arm, sp: SupportPoints, q0=None, *, correct: bool = True
     K = len(sp.t)
     q = np.empty((K, 5))
     q[0] = arm.inverse(sp.T[0]) if q0 is None else np.asarray(q0, dtype=float)
-    for k in range(K - 1):
-        Tk = arm.forward(q[k]) if correct else sp.T[k]
-        dx = pose_error(sp.T[k + 1], Tk)
-        J = arm.jacobian(q[k])
-        dq = np.linalg.solve(J.T @ J, J.T @ dx)  # least squares (J has full column rank 5)
-        q[k + 1] = q[k] + dq
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore", under="ignore"):
+        for k in range(K - 1):
+            qk = q[k].tolist()  # (five floats: what forward and jacobian take q as)
+            Fk = arm.forward(qk)
+            Tk = Fk if correct else sp.T[k]
+            dx = pose_error(sp.T[k + 1], Tk)
+            J = arm.jacobian_at(qk, Fk)  # (the pose forward gave: not worked out twice)
+            q[k + 1] = q[k] + _solve(J.T @ J, J.T @ dx)  # least squares (J has full column rank 5)
     lo, hi = arm.joint_limits[:, 0], arm.joint_limits[:, 1]
     bad = np.flatnonzero(np.any((q < lo - 1e-9) | (q > hi + 1e-9), axis=1))
     if bad.size:
