@@ -131,8 +131,8 @@ def _build(arm: Arm, poses: dict, params, start_q, f: float, retract: bool = Tru
     mortar = None
     if params.mortar:
         vm = params.mortar_speed if f > 0 else 0.0
-        mortar, _ = line(poses["mortar_start"], poses["mortar_end"], vm, vm, _with_v(lin, params.mortar_speed),
-                         arm.inverse(poses["mortar_start"]))
+        mortar = _mortar_line(arm, poses["mortar_start"], poses["mortar_end"], vm, _with_v(lin, params.mortar_speed),
+                              sd, dt)
     settle = params.settle_height
     q_la = arm.inverse(poses["place_above"])
     if settle > 0:
@@ -177,6 +177,27 @@ def _build(arm: Arm, poses: dict, params, start_q, f: float, retract: bool = Tru
     if place_out is not None:
         parts.append(("place_retract", place_out, False, "linear"))
     return parts
+
+
+MORTAR_LINES = 32  # mortar passes kept per arm (_mortar_line)
+
+
+def _mortar_line(arm: Arm, Ta, Tb, vm: float, lim: CartesianLimits, sd: float, dt: float) -> JointTrajectory:
+    """The mortar pass's line ``Ta`` -> ``Tb`` entered and left at ``vm`` [m/s] (from the IK at
+    its start): every cycle with the applicator on one mount runs the same pass, so it is built
+    once per arm and mount (the RMRC conversion is most of a cycle's build) and each cycle gets
+    its own copy of the arrays (the same numbers as building it again)."""
+    from copy import deepcopy  # noqa: PLC0415
+
+    Ta, Tb = np.asarray(Ta, float), np.asarray(Tb, float)
+    key = (Ta.tobytes(), Tb.tobytes(), float(vm), lim, float(sd), float(dt))
+    memo = arm.__dict__.setdefault("_mortar_lines", {})
+    if key not in memo:
+        mv, _ = moving_line(arm, Ta, Tb, vm, vm, lim, q0=arm.inverse(Ta), support_dt=sd, dt=dt)
+        if len(memo) >= MORTAR_LINES:
+            del memo[next(iter(memo))]
+        memo[key] = mv.trajectory
+    return deepcopy(memo[key])
 
 
 def _dwell(q: np.ndarray, duration: float, dt: float) -> JointTrajectory:

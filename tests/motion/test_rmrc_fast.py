@@ -42,3 +42,25 @@ def test_jacobian_at_and_solve_are_the_plain_ones():
     # a singular system still raises, as np.linalg.solve does (RMRC calls _solve under this errstate)
     with pytest.raises(np.linalg.LinAlgError), np.errstate(invalid="ignore", divide="ignore"):
         _solve(np.zeros((5, 5)), np.ones(5))
+
+
+def test_a_cycle_with_the_kept_mortar_pass_is_the_cycle_built_afresh():
+    """The mortar pass is built once per arm and mount (motion.cycle_blend._mortar_line): a
+    cycle that takes it kept is the one built with it afresh, and changing the kept copy's
+    arrays does not change the next cycle's."""
+    from dataclasses import replace
+
+    from motion.pickplace import CycleParams, brick_cycle
+
+    arm = load_robot().arm
+    params = replace(CycleParams(), transfer_method="blend")
+    assert params.mortar
+    pick_T, place_T = arm.brick_tool_pose(0.9, -0.5, 0.0, 0.2), arm.brick_tool_pose(0.3, 0.8, 0.2, 1.3)
+    first = brick_cycle(arm, pick_T, place_T, params)
+    assert arm.__dict__.get("_mortar_lines")
+    first.q[:] = 0.0  # (a caller changing its cycle's arrays)
+    again = brick_cycle(arm, pick_T, place_T, params)
+    arm.__dict__["_mortar_lines"].clear()
+    fresh = brick_cycle(arm, pick_T, place_T, params)
+    assert np.array_equal(again.q, fresh.q) and np.array_equal(again.t, fresh.t)
+    assert [(p.name, p.t0, p.t1) for p in again.phases] == [(p.name, p.t0, p.t1) for p in fresh.phases]
