@@ -163,7 +163,13 @@ def station_mount(robot, st, picks, b, idx, params_of, prober=None):
         body.add_box(*applicator_geometry(robot.platform, pose, app.in_arm_frame(name, robot.platform.arm_base),
                                           cyc.mortar_pass_length, h, app.body, app.body_gap), "applicator")
         prober.solve(pose, idx)
-        return all(prober.first_hit_at(pose, int(i), (body,))[0] is None for i in idx)
+        # the cull of every place move against the body at once (as the plan's check does,
+        # kbts.arm_collision): FCL only for the moves it does not clear (the same answer)
+        from kbts.arm_probes import _may_touch_each
+
+        boxes = body.boxes()
+        may = _may_touch_each([prober.geometry(pose, int(i))[1] for i in idx], boxes, np.full(len(idx), len(boxes)))
+        return all(prober.first_hit_at(pose, int(i), (body,))[0] is None for i, m in zip(idx, may) if m)
 
     seen: dict[str, bool] = {}
 

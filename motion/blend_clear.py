@@ -122,6 +122,18 @@ def leg_floors(P: np.ndarray, yaw: np.ndarray, centres, half, box_yaw, held, cle
         return out
     held = np.asarray(held, float).reshape(L, 3)
     h = 0.5 * held + clearance  # (L, 3), as Masonry.floor's h
+    # first the boxes that may lie under any of the legs (the cuts below, with the largest
+    # held box): the per-leg tables then hold only those
+    rb_all = np.hypot(H[:, 0], H[:, 1])
+    r_all = float(np.hypot(h[:, 0], h[:, 1]).max() + rb_all.max())
+    flat_p = P[:, :, :2].reshape(-1, 2)
+    pre = np.flatnonzero(np.all((C[:, :2] >= flat_p.min(axis=0) - r_all) & (C[:, :2] <= flat_p.max(axis=0) + r_all), axis=1)
+                         & (C[:, 2] + H[:, 2] + clearance + 0.5 * float(held[:, 2].max()) > float(P[:, :, 2].min()) - floor_below))
+    if pre.size == 0:
+        return out
+    C, H, Yb = C[pre], H[pre], Yb[pre]
+    if laid is not None:
+        laid = np.asarray(laid, bool)[:, pre]
     top = (C[:, 2] + H[:, 2] + clearance)[None, :] + 0.5 * held[:, 2:3]  # (L, n), as Masonry.floor's top
     pmin = P[:, :, 2].min(axis=1)
     keep = top > (pmin - floor_below)[:, None]
