@@ -335,11 +335,31 @@ def _clear_over(arm: Arm, qa, qb, per, Q, T, g, limits) -> tuple[float, float]:
     return t_all, max(best, t_all)
 
 
+def _r2r(D: float, v: float, a: float, j: float) -> float:
+    """:func:`motion.profiles.rest_to_rest_duration` of one move (floats; v, a, j > 0), the same
+    number without numpy's per-call overhead (the clearing estimate asks it a few times per leg
+    over the masonry, thousands of legs on the house); numpy's where a limit is not positive."""
+    if not (v > 0 and a > 0 and j > 0):
+        return float(rest_to_rest_duration(D, v, a, j))
+    D = abs(float(D))
+    aj = 0.0 if math.isinf(j) else a / j
+    vcrit = a * aj
+    t1v = v / a + aj if v >= vcrit else 2.0 * math.sqrt(v / j)
+    if not D > 0:
+        return 0.0
+    if D >= v * t1v:
+        return D / v + t1v
+    if D >= 2.0 * vcrit * aj:
+        vp_a = 0.5 * a * (-aj + math.sqrt(aj * aj + 4.0 * D / a))
+        return 2.0 * (vp_a / a + aj)
+    return 4.0 * float(np.cbrt(D / (2.0 * (1.0 if math.isinf(j) else j))))
+
+
 def _reach_times(D: float, v: float, a: float, j: float, frac: np.ndarray) -> np.ndarray:
     """(M,) [s] the times at which the rest-to-rest move of ``D``
     (:func:`motion.profiles.rest_to_rest_position`) has covered the fractions ``frac`` (M,) of
     its way."""
-    T = float(rest_to_rest_duration(D, v, a, j))
+    T = _r2r(D, v, a, j)
     if D <= 0 or T <= 0:
         return np.zeros(np.shape(frac))
     tt = np.linspace(0.0, T, PROFILE_SAMPLES)
@@ -355,8 +375,8 @@ def _phased_time(qa: float, qb: float, hold: float, req: np.ndarray, t_swing: np
     longest the rising lift is late; the lift starts down once every floor still ahead lies
     below its descent, and not before it is up."""
     D_up, D_dn = hold - qa, hold - qb
-    up = float(rest_to_rest_duration(D_up, v, a, j))
-    dn = float(rest_to_rest_duration(D_dn, v, a, j))
+    up = _r2r(D_up, v, a, j)
+    dn = _r2r(D_dn, v, a, j)
     tt = np.linspace(0.0, up, PROFILE_SAMPLES)
     rise = np.interp(req - qa, rest_to_rest_position(D_up, v, a, j, tt), tt)  # the lift above req from then
     rise = np.where(req <= qa, 0.0, rise)

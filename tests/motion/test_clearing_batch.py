@@ -144,3 +144,23 @@ def _plain_extras(pick_T, place_T, params, masonry_of, start_q):
             plain, clear = clearing_time(ARM, qa, qb, m, params.transfer_scales)
             out[name][i] = clear - plain
     return out
+
+
+def test_the_scalar_rest_to_rest_time_is_the_vectorised_ones():
+    from motion.cycle_estimate import _r2r
+    from motion.profiles import rest_to_rest_duration
+
+    rng = np.random.default_rng(4)
+    D = np.r_[0.0, 1e-9, rng.uniform(0, 3, 300), rng.uniform(0, 1e-3, 100)]
+    n = len(D)
+    v, a, j = rng.uniform(0.1, 3, n), rng.uniform(0.2, 10, n), rng.uniform(1, 100, n)
+    j[::7] = np.inf
+    want = rest_to_rest_duration(D, v, a, j)
+    got = np.array([_r2r(*x) for x in zip(D, v, a, j)])
+    assert np.array_equal(got, want)
+    # every branch is met: cruising at v, reaching a only, reaching neither
+    aj = np.where(np.isinf(j), 0.0, a / np.where(np.isinf(j), 1.0, j))
+    t1v = np.where(v >= a * aj, v / a + aj, 2.0 * np.sqrt(v / j))
+    cruise = D >= v * t1v
+    acc = ~cruise & (D >= 2.0 * a * aj * aj)
+    assert cruise.any() and acc.any() and (~cruise & ~acc & (D > 0)).any()
