@@ -10,6 +10,21 @@ phases measured are those that follow it. ``--dump`` writes the plan as
 ``benchmarks/site_plan_dump.py dump`` does (compare two with its ``compare``). Prints the CPU
 [s] per phase (``phase_cpu_s``). Not a test: the cache is keyed by the site's name only, delete
 it when the station search changes.
+
+Measured (session 16, this 2-core machine loaded by five helpers: CPU s, main 90ed275 -> s16-cpubuild;
+the plans' JSON dumps equal bit for bit, ``benchmarks/site_plan_dump.py compare --rtol 0 --atol 0``):
+
+    house   schedule 30.9 -> 12.6, transfer_check 7.7 -> 5.8, pallets_routes 27.6 -> 27.3
+            (pallets 12.5 -> 12.1, routes 9.2 -> 10.0, station_work 6.0 -> 5.2), collisions 3.1 -> 4.0
+    room    schedule 4.6 -> 2.0, pallets_routes 2.8 -> 2.7
+    garden  transfer_check 8.2 -> 6.9, schedule 0.7 -> 0.4
+    crowded-yard  schedule 0.65 -> 0.23
+
+(the schedule: the clearing estimate batched, motion.blend_clear.leg_floors; the transfer check:
+RMRC's cheaper inner loop and the mortar pass built once per mount; single runs, a few tenths of a
+second are the machine's noise.) Tried and left out: motion.blend.segment's samples gathered into
+one array (np.array of ruckig's at_time tuples) rather than row by row: 6.2 -> 7.9 ms a segment,
+slower.
 """
 from __future__ import annotations
 
