@@ -6,7 +6,9 @@ Plans the garden wall (or ``--plan``), simulates its first ``--max-bricks`` bric
 ~15 s; 0: all of them, minutes) or reads a simulation document (``--sim sim.json``, from
 ``wallbuilder simulate -o``; it must be of the same plan), and prints per stop and overall the
 estimated and the simulated mean cycle [s] over the simulated bricks, the mean absolute and the
-largest per-brick difference, and the phase means side by side. With ``--max-bricks`` the run's
+largest per-brick difference, the phase means side by side, and each stop's time (drive and
+set-up: the schedule's ``stop_s``, :mod:`motion.stop_time`, against the simulated time from the
+stop before's last cycle to the stop's first; the first stop's includes homing). With ``--max-bricks`` the run's
 last brick retracts on its own where the plan's next brick would chain its retract (~0.3 s
 more in the simulation): it is left out of the comparison unless it is a stop's last brick.
 Run: ``.venv/bin/python benchmarks/bench_schedule_vs_sim.py [--max-bricks N | --sim F]``.
@@ -79,6 +81,22 @@ def main() -> None:
             print(f"  {b['id']:14s} {est_of[b['id']][0]:4s} {est_of[b['id']][1] - b['cycle_time_s']:+6.2f}  {legs}")
     print(f"simulated: mean cycle {doc['cycle_time_s']['mean']:.3f} s, {doc['bricks_per_hour']} bricks/h "
           f"(whole run {doc['bricks_per_hour_overall']})")
+    print("stop times [s] (drive + set-up): schedule / simulated")
+    end = 0.0
+    seen = set()
+    for b in doc["bricks"]:
+        if not b.get("placed") or not b.get("phases") or b["station"] in seen:
+            if b.get("placed") and b.get("phases"):
+                last = b
+            continue
+        if seen:
+            ph = {k: v["duration_s"] for k, v in last["phases"].items()}
+            end = last["time_s"] + ph["release"] + ph.get("place_retract", 0.0)
+        ph = {k: v["duration_s"] for k, v in b["phases"].items()}
+        start = b["time_s"] - (b["cycle_time_s"] - ph["release"] - ph.get("place_retract", 0.0))
+        seen.add(b["station"])
+        last = b
+        print(f"  {b['station']:6s} {sch.get('stop_s', {}).get(b['station'], float('nan')):7.2f} {start - end:7.2f}")
     phases = sch.get("cycle_phases_s", {})
     sim_ph = {k: np.mean([b["phases"][k]["duration_s"] for b in rows if k in b.get("phases", {})]) for k in phases}
     print("phase means [s] (schedule: all bricks; simulated: the bricks above)")
