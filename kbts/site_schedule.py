@@ -59,7 +59,7 @@ def stop_times(site_plan, robot) -> list:
     from motion.stop_time import stop_times as times
 
     sweeps = max(1, int(round(LOCALIZE_TIME * robot.sensors.laser.scan_rate)))
-    return times(robot, site_plan.stations, site_plan.routes, sweeps, getattr(site_plan, "start", None))
+    return times(robot, site_plan.stations, site_plan.routes, sweeps)
 
 
 def _tool_poses(arm, base: np.ndarray, poses: np.ndarray) -> np.ndarray:

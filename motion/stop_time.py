@@ -161,24 +161,21 @@ def setup_time(robot, sweeps: int, corrections: int = 0, steering: float = 0.0,
     return t + level_time(robot, floor_tilt) + loc
 
 
-def stop_times(robot, stations, routes, sweeps: int, start=None, floor_tilt: float = FLOOR_TILT) -> list[StopTime]:
-    """Per stop of ``stations`` (each with ``id``, ``x``, ``y``, ``yaw``; in visiting order) its
+def stop_times(robot, stations, routes, sweeps: int, floor_tilt: float = FLOOR_TILT) -> list[StopTime]:
+    """Per stop of ``stations`` (each with ``id`` and ``yaw``; in visiting order) its
     :class:`StopTime`: the drive along its route (``routes``: :class:`motion.route.Route` with
-    ``to_id``; a stop without one is not driven to, or, given ``start`` (x, y, yaw) for the first,
-    driven straight from there as :func:`direct_route_time` does) and the set-up with ``sweeps``
-    sweeps a localisation. The steering carries from move to move and stop to stop (0 at the
-    start)."""
+    ``to_id``, the first stop's from the site's start where it has one; a stop without one is not
+    driven to: the run starts there) and the set-up with ``sweeps`` sweeps a localisation. The
+    steering carries from move to move and stop to stop (0 at the start)."""
     by_to = {r.to_id: r for r in routes}
     v = _Vehicle(robot.platform)
     out = []
     yaw = None
-    for k, st in enumerate(stations):
+    for st in stations:
         v.t = 0.0
         r = by_to.get(st.id)
         if r is not None:
             _drive_route(v, r, float(r.start[2]) if yaw is None else yaw)
-        elif k == 0 and start is not None:
-            _direct(v, start, (st.x, st.y, st.yaw))
         driven = v.t > 0.0
         drive = v.t
         setup = setup_time(robot, sweeps, int(driven), v.steering, floor_tilt)
