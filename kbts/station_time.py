@@ -51,6 +51,12 @@ simulated stop costs ~33 s with a turn on the spot and ~11 s for a short straigh
 the simulated cost the 4th stop would pay by some 1 %. Planning CPU with the rule: garden 3.7 ->
 20 s (8 plans built), room 24 s (one valid split, refused: 8 stops kept).
 
+Session 16 (the stops timed by :mod:`motion.stop_time`, garden 5.1 / 33.7 s against 4.9 / 33.2 s
+simulated, and the half-turn ties of :mod:`motion.half_turn` fixed: schedule 13.99 s a cycle against
+13.90 s simulated): every garden split is estimated slower (3,532-3,767 s against 3,480 s, cycles
+14.13-15.07 s), so ``"fastest"`` keeps the two stops (259 / 252 bricks/h simulated, as ``"fewest"``);
+planning CPU 12 -> 28 s (4 plans built).
+
 Where the plan gives its pallets the rule is
 not applied (as :mod:`kbts.station_cycles`: the proposals' estimate weighs auto pallets).
 """
