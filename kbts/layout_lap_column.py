@@ -147,23 +147,26 @@ def _crossing_bans(ctx, k: int, a: float, b: float, rows: dict, need: float) -> 
     return out
 
 
-def _column(rr: RunRows, k: int, s: float, need: float, rep, score):
-    """The pier of course k at s re-laid with its column (module docstring). Returns ((report,
-    score) or None, the tried record or None where there is no such pier)."""
-    ctx = rr.ctx
+def _pier_at(ctx, k: int, s: float):
+    """(stack, the tried record) of the band pier holding course k at s
+    (:func:`kbts.layout_lap_search._band_stack`), or None where there is none."""
     segs = _segment(ctx, k, s)
     if not ctx.bands or not segs:
-        return None, None
+        return None
     seg = segs[0][1]
     a, b = float(seg[0][0]), float(seg[1][-1])
     stack = _band_stack(ctx, k, a, b)
-    if len(stack) < 2:
-        return None, None
-    k0, k1 = stack[0][0], stack[-1][0]
+    if len(stack) < 2 or band_rows(ctx, stack[0][0]) is None:
+        return None
+    return stack, ("column", stack[0][0], stack[-1][0], a, b)
+
+
+def _column(rr: RunRows, stack: list, rec: tuple, need: float, score):
+    """The pier ``stack`` (:func:`_pier_at`) re-laid with its column (module docstring).
+    Returns the run's (report, score) where it laps better, else None (the run as it was)."""
+    ctx = rr.ctx
+    _, k0, k1, a, b = rec
     rows = band_rows(ctx, k0)
-    if rows is None:
-        return None, None
-    rec = ("column", k0, k1, a, b)
     jg = 3 * ctx.j
     tops = [_course_perpends(rr.rows(k1 + 1), k1 + 1, -np.inf, np.inf, jg),
             _fixed_perpends(ctx, rr.rows(k1 + 1), k1 + 1, -np.inf, np.inf, jg), np.empty(0)]
@@ -191,10 +194,10 @@ def _column(rr: RunRows, k: int, s: float, need: float, rep, score):
         if _spread(rr, k0 - 1, -1, need, got, k0, undo) and _spread(rr, k1 + 1, 1, need, got, k0, undo):
             rep2, score2 = _measure(rr, need)
             if _better(score2, score):
-                return (rep2, score2), rec
+                return rep2, score2
         for kk, i, old in reversed(undo):
             ctx.pieces[kk - 1][0][i] = old
-    return None, rec
+    return None
 
 
 def search_laps_columns(plan, ctx, placements, junc) -> tuple[list[Tried], set[int]]:
@@ -215,14 +218,16 @@ def search_laps_columns(plan, ctx, placements, junc) -> tuple[list[Tried], set[i
         if len(done) >= MAX_COLUMNS or not score[0]:
             break
         for kk, ss in ((t.course, t.s), (t.course - 1, t.s)):
-            segs = _segment(ctx, kk, ss)
-            key = (kk, round(float(segs[0][1][0][0]), 4)) if segs else None
-            if key is None or key in done:
+            pier = _pier_at(ctx, kk, ss)
+            if pier is None:
                 continue
+            stack, rec = pier
+            recs[(t.course, round(t.s, 4))] = rec
+            key = tuple(np.round(rec[1:], 4))
+            if key in done:
+                continue  # (each pier tried once)
             done.add(key)
-            got, rec = _column(rr, kk, ss, need, rep, score)
-            if rec is not None:
-                recs[(t.course, round(t.s, 4))] = rec
+            got = _column(rr, stack, rec, need, score)
             if got is not None:
                 (rep, score), changed = got, True
                 break
