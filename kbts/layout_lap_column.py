@@ -26,8 +26,7 @@ from kbts import layout_band_pier as band_pier
 from kbts.layout_lap_relay import FACES, _relay_segment
 from kbts.layout_lap_score import (NEAR, TOL_LAP, RunRows, _better, _course_perpends, _fixed_perpends, _measure,
                                    _same, _segment)
-from kbts.layout_lap_search import (Tried, _band_stack, _fewer_cuts, _fits, _put, band_rows,  # noqa: F401
-                                    search_laps)
+from kbts.layout_lap_search import Tried, _band_stack, _fewer_cuts, _fits, _put, band_rows
 
 MAX_COLUMNS = 6  # piers re-laid with their columns per run [count]
 MAX_RUN = 4.0  # longest run of full courses laid at once under or over a pier [m]
@@ -200,11 +199,11 @@ def _column(rr: RunRows, stack: list, rec: tuple, need: float, score):
     return None
 
 
-def search_laps_columns(plan, ctx, placements, junc) -> tuple[list[Tried], set[int]]:
-    """:func:`kbts.layout_lap_search.search_laps`, and for the perpends it leaves short in a
-    pier of a wall one and a half bricks thick, the pier re-laid with its column (module
-    docstring). Returns what was tried for each perpend still short, and the courses re-laid."""
-    short, relaid = search_laps(plan, ctx, placements, junc)
+def relay_columns(plan, ctx, placements, junc, short: list[Tried], relaid: set[int]) -> tuple[list[Tried], set[int]]:
+    """After :func:`kbts.layout_lap_search.search_laps` (``short``: the perpends it left
+    short, ``relaid``: the courses it re-laid), the piers of a wall one and a half bricks
+    thick holding those perpends re-laid with their columns (module docstring), in place.
+    Returns what was tried for each perpend still short, and the courses re-laid."""
     if not short or not ctx.bands:
         return short, relaid
     need = ctx.lap_min if ctx.lap_min > 0 else max(0.4 * ctx.h, 0.040)
@@ -247,4 +246,4 @@ def search_laps_columns(plan, ctx, placements, junc) -> tuple[list[Tried], set[i
     return out, relaid
 
 
-__all__ = ["search_laps_columns"]
+__all__ = ["relay_columns"]

@@ -21,7 +21,8 @@ from kbts import bond as bondmod
 from kbts.courses import fill_run, lay_bats, plan_courses
 from kbts.errors import LayoutError
 from kbts.laps import measure_laps
-from kbts.layout_lap_column import search_laps_columns as search_laps
+from kbts.layout_lap_column import relay_columns
+from kbts.layout_lap_search import search_laps
 from kbts.layout_tables import bricks_table, placed_lintels
 from kbts.run_context import opening_spans, reveal_set_out_applies
 
@@ -73,6 +74,16 @@ def lay_run(plan, catalog, ctx, options, junc, fresh) -> tuple[object, list, lis
 
 
 def lay_and_search(plan, catalog, ctx, options, junc, fresh) -> tuple[object, list, list[str], set[int]]:
+    """:func:`_lay_and_search`, and where perpends are still short in a pier of a wall one and a
+    half bricks thick, the pier re-laid with the courses under and over it
+    (:func:`kbts.layout_lap_column.relay_columns`; once, on the lay kept). Returns (context,
+    lintel placements, warnings, courses re-laid)."""
+    ctx, lts, warns, relaid = _lay_and_search(plan, catalog, ctx, options, junc, fresh)
+    ctx.lap_search, relaid = relay_columns(plan, ctx, lts, junc, ctx.lap_search, relaid)
+    return ctx, lts, warns, relaid
+
+
+def _lay_and_search(plan, catalog, ctx, options, junc, fresh) -> tuple[object, list, list[str], set[int]]:
     """Lay run ``ctx`` (:func:`lay_run`, header-bond bats :func:`kbts.courses.lay_bats`) and
     re-lay its courses where perpends miss the EN 1996-1-1 lap (:func:`kbts.layout_lap_search.search_laps`).
     Returns (context, lintel placements, warnings, courses re-laid).
