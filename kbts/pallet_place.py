@@ -227,7 +227,8 @@ def arm_clear_of(points: tuple[np.ndarray, np.ndarray], pallet: PlacedPallet, st
 def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint: Footprint,
                   base_map: SiteMap, pallets: list[PlacedPallet], arm, platform,
                   brick_height: float, number: int, drivable=None, work: np.ndarray | None = None,
-                  robot=None, mount_clear=None, arm_at=None, in_sight=None, across=None) -> tuple[PlacedPallet, bool]:
+                  robot=None, mount_clear=None, arm_at=None, in_sight=None, across=None,
+                  after=None) -> tuple[PlacedPallet, bool]:
     """A new full pallet of ``brick_type`` beside station k (see the module docstring):
     inside the boundary, off every wall footprint (with margin) and obstacle, ``PALLET_GAP``
     from the pallets then on site and from the vehicle at stop k, every slot within the arm's
@@ -257,7 +258,9 @@ def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint
     vehicle's side costs ``extra(pallet, mount)`` more (the mean rise of its bricks' free motions
     over the masonry), ``ok(pallet, mount, saving)`` gets what it saves per brick [s] on the
     transfers against that side spot, and ``across.chosen`` the id, saving and mount of the
-    across spot taken."""
+    across spot taken. ``after``: rule ``pallet-spot-serves-next-stop`` (:mod:`kbts.pallet_next`),
+    ``after(cands)`` -> per weighed spot (a term [s per brick] added to its rank, the note
+    naming the rule or None): the next stop's bricks the spot would serve too (None: not weighed)."""
     ptype = _pallet_type_for(catalog, brick_type)
     x, y, yaw = st_poses[k]
     c, s = math.cos(yaw), math.sin(yaw)
@@ -290,6 +293,7 @@ def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint
         return bool(reach_matrix(arm, platform, st_poses[k:k + 1], slots)[0].all())
 
     why: dict[str, int] = {}
+    shared: dict[int, tuple[float, str]] = {}  # spot order -> (rank term [s], note): rule pallet-spot-serves-next-stop
     hidden = None  # the first admissible spot that hides a reflector (taken only if nothing else will do)
     admissible: list[tuple[float, int, PlacedPallet, str]] = []  # (cost, order, pallet, mount) before the drive check
     seen: set[tuple[int, int, int]] = set()
@@ -344,6 +348,10 @@ def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint
                              mount_clear)
         for cand, (cost, mount) in zip(reached, best):
             admissible.append((cost, len(admissible), cand, mount))
+        if after is not None and reached:  # rule pallet-spot-serves-next-stop (kbts.pallet_next)
+            for (_, order, _, _), (term, note) in zip(admissible[-len(reached):], after(reached)):
+                if term:
+                    shared[order] = (term, note)
     if not weigh and not admissible and hidden is not None:  # only spots in the beam: the least bad
         return replace(hidden[0], rule=RULE_PALLET_REACH), hidden[1]
     if not admissible:
@@ -357,7 +365,7 @@ def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint
     def _across(cand) -> bool:
         return across is not None and bool(across[2](cand))
 
-    ranked = sorted(admissible, key=lambda a: (a[0], a[1]))
+    ranked = sorted(admissible, key=lambda a: (a[0] + shared.get(a[1], (0.0,))[0], a[1]))
     # rule free-motion-rises-over-masonry (kbts.site_pallets_across): a spot across the wall costs
     # its transfers and the mean rise of the free motions over the masonry of the bricks it would
     # serve; it saves (per brick, on the transfers) against the best spot on the vehicle's side
@@ -372,10 +380,14 @@ def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint
                 if cost < side:  # (a spot costlier than the side's loses whatever its rise)
                     cost = cost + extra(cand, mount)
             weighed.append((cost, order, cand, mount))
-        ranked = sorted(weighed, key=lambda a: (a[0], a[1]))
+        ranked = sorted(weighed, key=lambda a: (a[0] + shared.get(a[1], (0.0,))[0], a[1]))
     blocked = None
 
-    def _named(cand, cost, mount):
+    def _named(cand, cost, mount, order):
+        got = _named_for(cand, cost, mount)
+        return got if order not in shared else replace(got, note=got.note + "; " + shared[order][1])
+
+    def _named_for(cand, cost, mount):
         if _across(cand):
             return replace(cand, rule=RULE_ACROSS, note=_note(cost, mount, first[0], len(admissible))
                            + "; across the wall: set by the crew before the wall rises there, the transfers over "
@@ -404,20 +416,20 @@ def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint
             continue
         if drivable is None or drivable(cand):
             _chosen(cand, order, mount)
-            return _named(cand, cost, mount), True
+            return _named(cand, cost, mount, order), True
         if blocked is None:
             blocked = (cost, cand, mount, order)
     if blocked is None and hidden is not None:  # every spot left hides a reflector: the best of them
         cost, cand, mount, stays, order = hidden
         _chosen(cand, order, mount)
-        return _named(cand, cost, mount), stays
+        return _named(cand, cost, mount, order), stays
     if blocked is None:
         raise SiteError(f"no free spot for a pallet of {brick_type} within reach of the station at "
                         f"({x:.2f}, {y:.2f}) m; tried {len(spots)} spots: "
                         + ", ".join(f"{v} {k}" for k, v in why.items()), code="no_pallet_spot")
     cost, cand, mount, order = blocked
     _chosen(cand, order, mount)
-    return _named(cand, cost, mount), False
+    return _named(cand, cost, mount, order), False
 
 
 def _note(cost: float, mount: str, first: float, n: int) -> str:

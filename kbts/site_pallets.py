@@ -300,10 +300,12 @@ class SitePallets(AcrossPallets):
         # walls then, the pallets on site then, the bricks it lays): the plans the collision
         # repair rebuilds ask mostly the same, answered once per plan_site_work
         across = self.across_for(k, t, i) if i is not None and not ctx.given else None
+        nxt = self.next_work(k, t) if i is not None and not ctx.given and len(work) else None
         memo = ctx.memo.setdefault("place_pallet", {})
 
         def place():
             key = self._place_key(k, t, work) + ((None,) if across is None else (int(i), self.world_key(k, [])[0]))
+            key += (None,) if nxt is None else (nxt[0], nxt[1].tobytes())
             if key not in memo:
                 clear = mount_clearance(ctx.layout, ctx.plan, robot, st_poses[k], catalog.brick(t).length, ctx.brick_h[t])
                 held = next((self.across_mount[p.id] for p in self.pallets if p.id in self.across_mount
@@ -316,7 +318,8 @@ class SitePallets(AcrossPallets):
                                     self.alive(k, True), robot.arm, robot.platform, ctx.brick_h[t],
                                     len(self.pallets) + 1, drivable_with, work=work, robot=robot,
                                     mount_clear=clear, arm_at=self.arm_at(k, t) if len(work) else None,
-                                    in_sight=lambda cand: self.localises_with(k, cand), across=across)
+                                    in_sight=lambda cand: self.localises_with(k, cand), across=across,
+                                    after=None if nxt is None else self.next_weigh(k, t, nxt))
                 memo[key] = (got, None if across is None else dict(across.chosen))
             got, chosen = memo[key]
             if across is not None:
@@ -353,6 +356,31 @@ class SitePallets(AcrossPallets):
             self.at_stop.add(p.id)
         self.continue_leftover(p, k)
         return p
+
+    def next_work(self, k: int, t: str) -> tuple[int, np.ndarray] | None:
+        """Rule pallet-spot-serves-next-stop (kbts.pallet_next): (the bricks of type t stop k has
+        still to lay, the (m, 4) poses of the next stop's bricks of type t a new pallet would
+        have left for, build order), or None when there is no next stop or none left for it."""
+        from kbts.pallet_place import _pallet_type_for
+
+        if k + 1 >= len(self.st_poses):
+            return None
+        b = self.ctx.layout.bricks
+        done = {pk.brick_index for pk in self.picks}
+        here = sum(1 for j in self.lay_sets[k] if str(b.brick[j]) == t and int(j) not in done)
+        pt = _pallet_type_for(self.ctx.catalog, t)
+        m = pt.rows * pt.columns * pt.layers - here
+        nxt = self.work_of(k + 1, t)[:max(m, 0)]
+        return (here, nxt) if here > 0 and len(nxt) else None
+
+    def next_weigh(self, k: int, t: str, nxt: tuple[int, np.ndarray]):
+        """The ``after`` of kbts.pallet_place._place_pallet at stop k for brick type t
+        (kbts.pallet_next.next_stop_weigh) for :meth:`next_work`'s ``nxt``."""
+        from kbts.pallet_next import next_stop_weigh
+
+        ctx = self.ctx
+        return next_stop_weigh(k, self.st_poses, ctx.footprint, ctx.robot, ctx.brick_h[t], nxt[1], nxt[0],
+                               self.arm_at(k + 1, t))
 
     def clear_dead(self, k: int) -> bool:
         """The crew takes away, during stop k, the auto pallets on site then that the stop no
