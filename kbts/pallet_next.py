@@ -26,8 +26,8 @@ schedule then judges the plans made, :mod:`kbts.station_time`).
 The rule: a spot of stop k from which the next stop can pick every one of the ``m`` bricks of
 the type it lays that the pallet has left for it after stop k's ``here`` (the keep rule's checks
 short of the drive out of stop k + 1, which it still checks: the deck clear of the vehicle at
-stop k + 1 with the keep rule's gap and of the arm placing those bricks, every slot from ``here``
-on in the arm's reach by the batch IK) ranks ``SHARE_MARGIN * min(1, m / here)`` [s a brick]
+stop k + 1 with the keep rule's gap and of the arm placing those bricks, every slot it would take
+in the arm's reach by the batch IK) ranks ``SHARE_MARGIN * min(1, m / here)`` [s a brick]
 better; the spot taken names the rule in its note when it had that term.
 """
 from __future__ import annotations
@@ -43,12 +43,14 @@ SHARE_MARGIN = 0.3  # [s a brick of stop k] a spot the next stop keeps ranks thi
 
 
 def next_stop_weigh(k: int, st_poses, footprint, robot, brick_height: float, work_next: np.ndarray, here: int,
-                    arm_at_next):
+                    first: int, arm_at_next):
     """The ``after`` of :func:`kbts.pallet_place._place_pallet` at stop k (module docstring):
     a callable ``(cands) -> [(term [s], note or None)]`` for the spots ranked there, or
     None when there is nothing to weigh. ``st_poses``: the (K, 3) vehicle poses of the stops;
     ``work_next``: the (m, 4) site-frame poses of stop k + 1's bricks of the new pallet's type,
-    build order, m at most what the pallet has left after stop k's ``here`` bricks;
+    build order, m at most what the pallet has left after stop k's ``here`` bricks; ``first``:
+    the slot the next stop would take first (``here`` past the new pallet's first slot, which is
+    below the top when the crew moves a part-used pallet's bricks onto it);
     ``arm_at_next``: :func:`kbts.pallet_place.arm_points` of stop k + 1's bricks of that type
     from stop k + 1."""
     from kbts.pallet_place import PALLET_GAP, arm_clear_of
@@ -65,13 +67,13 @@ def next_stop_weigh(k: int, st_poses, footprint, robot, brick_height: float, wor
         idx = []
         for j, c in enumerate(cands):
             stack_h = c.type.height + c.type.layers * layer_height(c.type, brick_height)
-            if (here + m <= c.capacity and not shapely.Polygon(c.footprint()).intersects(there)
+            if (first + m <= c.capacity and not shapely.Polygon(c.footprint()).intersects(there)
                     and arm_clear_of(arm_at_next, c, stack_h)):
                 idx.append(j)
         if not idx:
             return out
         # every slot the next stop would take in the arm's reach from it (the keep rule's check)
-        slots = np.concatenate([slot_poses(cands[j], brick_height, here + np.arange(m)) for j in idx])
+        slots = np.concatenate([slot_poses(cands[j], brick_height, first + np.arange(m)) for j in idx])
         ok = reach_matrix(arm, platform, np.asarray(st_poses[k + 1:k + 2], float), slots)[0].reshape(len(idx), m)
         for j, good in zip(idx, ok.all(axis=1)):
             if good:

@@ -305,7 +305,7 @@ class SitePallets(AcrossPallets):
 
         def place():
             key = self._place_key(k, t, work) + ((None,) if across is None else (int(i), self.world_key(k, [])[0]))
-            key += (None,) if nxt is None else (nxt[0], nxt[1].tobytes())
+            key += (None,) if nxt is None else (nxt[0], nxt[1], nxt[2].tobytes())
             if key not in memo:
                 clear = mount_clearance(ctx.layout, ctx.plan, robot, st_poses[k], catalog.brick(t).length, ctx.brick_h[t])
                 held = next((self.across_mount[p.id] for p in self.pallets if p.id in self.across_mount
@@ -357,10 +357,13 @@ class SitePallets(AcrossPallets):
         self.continue_leftover(p, k)
         return p
 
-    def next_work(self, k: int, t: str) -> tuple[int, np.ndarray] | None:
-        """Rule pallet-spot-serves-next-stop (kbts.pallet_next): (the bricks of type t stop k has
-        still to lay, the (m, 4) poses of the next stop's bricks of type t a new pallet would
-        have left for, build order), or None when there is no next stop or none left for it."""
+    def next_work(self, k: int, t: str) -> tuple[int, int, np.ndarray] | None:
+        """Rule pallet-spot-serves-next-stop (kbts.pallet_next): (the bricks of type t stop k
+        has still to lay; the first slot the next stop would take from a new pallet of type t set
+        now: those bricks past its first slot, which is below the top when the crew moves a
+        part-used pallet's bricks onto it (:meth:`continue_leftover`); the (m, 4) poses of the next stop's
+        bricks of type t the pallet would have left for, build order), or None when there is no
+        next stop or none left for it."""
         from kbts.pallet_place import _pallet_type_for
 
         if k + 1 >= len(self.st_poses):
@@ -369,17 +372,27 @@ class SitePallets(AcrossPallets):
         done = {pk.brick_index for pk in self.picks}
         here = sum(1 for j in self.lay_sets[k] if str(b.brick[j]) == t and int(j) not in done)
         pt = _pallet_type_for(self.ctx.catalog, t)
-        m = pt.rows * pt.columns * pt.layers - here
-        nxt = self.work_of(k + 1, t)[:max(m, 0)]
-        return (here, nxt) if here > 0 and len(nxt) else None
+        cap = pt.rows * pt.columns * pt.layers
+        start = cap - self.leftover(k, t, pt.id, cap)
+        nxt = self.work_of(k + 1, t)[:max(cap - start - here, 0)]
+        return (here, start + here, nxt) if here > 0 and len(nxt) else None
 
-    def next_weigh(self, k: int, t: str, nxt: tuple[int, np.ndarray]):
+    def leftover(self, k: int, t: str, type_id: str, cap: int) -> int:
+        """The bricks a new pallet of type t (pallet type ``type_id``, ``cap`` slots) set at stop
+        k starts with: what :meth:`continue_leftover` would move onto it, else ``cap``."""
+        for q in self.pallets:
+            if (q.brick == t and q not in self.ctx.given_pallets and self.life[q.id][1] < k
+                    and q.type.id == type_id and 0 < self.stock.remaining(q.id) < q.capacity):
+                return self.stock.remaining(q.id)
+        return cap
+
+    def next_weigh(self, k: int, t: str, nxt: tuple[int, int, np.ndarray]):
         """The ``after`` of kbts.pallet_place._place_pallet at stop k for brick type t
         (kbts.pallet_next.next_stop_weigh) for :meth:`next_work`'s ``nxt``."""
         from kbts.pallet_next import next_stop_weigh
 
         ctx = self.ctx
-        return next_stop_weigh(k, self.st_poses, ctx.footprint, ctx.robot, ctx.brick_h[t], nxt[1], nxt[0],
+        return next_stop_weigh(k, self.st_poses, ctx.footprint, ctx.robot, ctx.brick_h[t], nxt[2], nxt[0], nxt[1],
                                self.arm_at(k + 1, t))
 
     def clear_dead(self, k: int) -> bool:
