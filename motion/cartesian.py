@@ -29,13 +29,17 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from numpy.linalg import _umath_linalg  # (the gufunc np.linalg.solve calls: _solve)
 from scipy.interpolate import CubicSpline
 from scipy.spatial.transform import Rotation, Slerp
 
 from motion.arm import Arm
 from motion.errors import UnreachableError
 from motion.profiles import DEFAULT_DT, JointTrajectory, Profile, ProfileError, SplineSupport, plan, sample_times
+
+try:  # the gufunc np.linalg.solve calls (numpy 2.x; private): see _solve
+    from numpy.linalg._umath_linalg import solve1 as _solve1
+except ImportError:  # a numpy without it: the public wrapper, same numbers, slower
+    _solve1 = None
 
 DEFAULT_SUPPORT_DT = 0.01  # [s] support-point interval (100 points per second of motion)
 MAX_RETIME = 4  # slow-down iterations when a joint limit would be exceeded
@@ -180,7 +184,9 @@ def _solve(A: np.ndarray, b: np.ndarray) -> np.ndarray:
     where it gives no finite answer (singular A), ``np.linalg.solve`` itself (it raises). Call it
     under ``np.errstate(invalid="ignore", divide="ignore")`` (as :func:`to_joints_rmrc` does):
     the gufunc flags a singular A as numpy's floating-point errors."""
-    x = _umath_linalg.solve1(A, b, signature="dd->d")
+    if _solve1 is None:
+        return np.linalg.solve(A, b)
+    x = _solve1(A, b, signature="dd->d")
     if not np.isfinite(x).all():
         return np.linalg.solve(A, b)
     return x
