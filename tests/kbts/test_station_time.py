@@ -148,7 +148,8 @@ def test_fastest_is_never_slower_by_the_schedule_and_lays_the_same_bricks(garden
                                                                            for b in st.bricks)
     # a split is taken only where it saves time by the schedule (before rule pallet-across-wall the
     # garden's S2 split saved ~2.8 %; with S2's pallet across the wall serving only the courses its
-    # transfers clear, no split saves MIN_GAIN: the fewest-stop plan is kept)
+    # transfers clear, no split saved MIN_GAIN; with rule pallet-spot-serves-next-stop, kbts.pallet_next,
+    # the split S2 -> 60 + 96 bricks saves 2.4 %: the new S3 keeps the pallet across set for S2)
     assert rec["stops"][1] >= rec["stops"][0] == len(fewest.stations) and len(fast.stations) == rec["stops"][1]
     if rec["splits"]:
         assert rec["cycle_s_mean"][1] < rec["cycle_s_mean"][0]
