@@ -21,10 +21,12 @@ the laser localises again.
 
 What is expected rather than known: the floor's tilt (``floor_tilt``, default the simulation's
 0.003 rad: a pass takes the stroke of half of it about both axes, its mean), and the correction:
-the wheels slip, so a stop reached by a drive takes one correction (the simulation's stops
-driven to all did, a stop not driven to none), whose crab and turn are of the stop tolerance
-and whose steering directions are the drive error's, uniform over the half circle (the mean
-steer from angle phi to a uniform angle in [-pi/2, pi/2] is (pi^2 / 4 + phi^2) / pi).
+the wheels slip (``DRIVE_SLIP``, the simulation's mean slip), so a stop whose drive rolls or
+turns far enough for the slip to exceed the stop tolerance (position or yaw) takes one correction
+(the garden: after a half turn on the spot one, after a 0.5 m straight drive none), whose crab
+and turn are of the stop tolerance and whose steering directions are the drive error's, uniform
+over the half circle (the mean steer from angle phi to a uniform angle in [-pi/2, pi/2] is
+(pi^2 / 4 + phi^2) / pi).
 ``tests/sim/test_stop_time_sim.py`` compares the model with the simulated stops.
 """
 from __future__ import annotations
@@ -44,6 +46,7 @@ LEVEL_PASSES = 2  # levelling moves (the second takes out what the first left)
 LEVEL_RESIDUAL = 0.1  # the second pass's stroke, as a share of the first's
 WAIT_CHUNK = 0.04  # [s] the executor waits for a group in chunks of this (sim.execute.clock.WAIT_CHUNK ticks)
 FLOOR_TILT = 0.003  # [rad] the largest local floor tilt at a stop (the simulation's default floor_tilt)
+DRIVE_SLIP = 0.01  # [-] the wheels' mean slip (the simulation's default slip): the drive's error per metre or radian
 EPS = 1e-6  # [m | rad] below this a step is not driven (sim.execute.phases.drive.EPS)
 
 
@@ -77,6 +80,8 @@ class _Vehicle:
         self.geom = WheelGeometry.from_spec(platform)
         self.steering = float(steering)
         self.t = 0.0
+        self.rolled = 0.0  # [m] driven straight
+        self.turned = 0.0  # [rad] turned on the spot
 
     def move(self, steering: float, wheel: float) -> None:
         """Steer to ``steering`` [rad], then roll the driven wheels by ``wheel`` [rad]."""
@@ -85,6 +90,13 @@ class _Vehicle:
 
     def wheel_move(self, mv) -> None:
         self.move(mv.steering, float(np.max(np.abs(mv.driven))))
+        self.rolled += float(np.hypot(mv.body[0], mv.body[1]))
+        self.turned += abs(float(mv.body[2]))
+
+    def corrections(self) -> int:
+        """The fine-positioning corrections the drive so far leaves (module docstring): 0 or 1."""
+        pf = self.platform
+        return int(DRIVE_SLIP * self.rolled > pf.stop_tolerance or DRIVE_SLIP * self.turned > pf.stop_yaw_tolerance)
 
     def turn(self, dyaw: float) -> None:
         self.wheel_move(rotation(self.geom, dyaw))
@@ -172,14 +184,13 @@ def stop_times(robot, stations, routes, sweeps: int, floor_tilt: float = FLOOR_T
     out = []
     yaw = None
     for st in stations:
-        v.t = 0.0
+        v.t = v.rolled = v.turned = 0.0
         r = by_to.get(st.id)
         if r is not None:
             _drive_route(v, r, float(r.start[2]) if yaw is None else yaw)
-        driven = v.t > 0.0
-        drive = v.t
-        setup = setup_time(robot, sweeps, int(driven), v.steering, floor_tilt)
-        if driven:
+        drive, corr = v.t, v.corrections()
+        setup = setup_time(robot, sweeps, corr, v.steering, floor_tilt)
+        if corr:
             v.steering = correction_time(robot, v.steering)[1]
         out.append(StopTime(drive, setup))
         yaw = float(st.yaw)

@@ -59,3 +59,17 @@ def test_a_stop_not_driven_to_costs_its_set_up_alone(run):
     assert st.setup == pytest.approx(setup_time(robot, 20))
     # each correction adds its moves, a settle and a localisation
     assert setup_time(robot, 20, 1) > setup_time(robot, 20) + 19 / robot.sensors.laser.scan_rate
+
+
+def test_a_short_straight_drive_takes_no_correction_a_half_turn_one(run):
+    """The wheels' slip (1 %) leaves 5 mm after the garden's 0.5 m drive between two stops of one
+    heading (simulated 11.7 s, no correction: session 16's forced 3-stop split) and 31 mrad after a
+    half turn, beyond the 4 mrad yaw tolerance (the second stop above, one correction)."""
+    from motion.stop_time import _direct, _Vehicle
+
+    robot = run[0]
+    straight, turn = _Vehicle(robot.platform), _Vehicle(robot.platform)
+    _direct(straight, (2.752, 1.001, 0.0), (3.26, 1.001, 0.0))
+    _direct(turn, (2.0, 1.0, 0.0), (2.0, 1.0, 3.14159))
+    assert straight.corrections() == 0 and turn.corrections() == 1
+    assert straight.t + setup_time(robot, 20) == pytest.approx(11.72, rel=TOL)
