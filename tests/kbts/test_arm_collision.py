@@ -18,6 +18,7 @@ from kbts.site import SiteError, plan_site_work
 from kbts.site_types import Station
 from kbts.spec import check_plan, parse_plan
 from motion.robot import load_robot
+from tests.plans import turned_u
 
 CAT = Catalog.from_seed()
 ROBOT = load_robot()
@@ -207,12 +208,7 @@ def test_the_mount_is_one_whose_applicator_the_arm_clears_at_every_place_of_the_
     arm's place moves at the end bricks touched it ("link E-G touches applicator"); the collision
     repair spread them over new stops and still left 10 touching (7 stops against 4). The mount is
     now chosen among those the stop's place moves clear."""
-    doc = {"schema": "wallbuilder/plan@1", "units": "mm", "name": "turned U",
-           "defaults": {"brick": "uk-215x102.5x65", "mortar": "m4", "thickness": 102.5},
-           "walls": [{"id": "W1", "start": [-1655.6, -3405.9], "end": [0, 0], "height": 450},
-                     {"id": "W2", "start": [0, 0], "end": [-3561.5, 1731.3], "height": 450},
-                     {"id": "W3", "start": [-3561.5, 1731.3], "end": [-5217.1, -1674.6], "height": 450}]}
-    plan = parse_plan(doc)
+    plan = parse_plan(turned_u())
     check_plan(plan, CAT)
     layout = layout_plan(plan, CAT)
     sp = plan_site_work(plan, layout, CAT, ROBOT)  # reflector posts proposed: the stops of the issue

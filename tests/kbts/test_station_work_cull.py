@@ -12,6 +12,7 @@ from kbts.site import plan_site_work
 from kbts.spec import check_plan, parse_plan
 from kbts.station_work import plan_station_work
 from motion.robot import load_robot
+from tests.plans import turned_u
 
 ROBOT = load_robot()
 
@@ -21,12 +22,7 @@ def test_the_mount_with_the_cull_is_the_mount_fcl_alone_chooses(monkeypatch):
     from kbts.arm_collision import _Prober
 
     cat = Catalog.from_seed()
-    doc = {"schema": "wallbuilder/plan@1", "units": "mm", "name": "turned U",
-           "defaults": {"brick": "uk-215x102.5x65", "mortar": "m4", "thickness": 102.5},
-           "walls": [{"id": "W1", "start": [-1655.6, -3405.9], "end": [0, 0], "height": 450},
-                     {"id": "W2", "start": [0, 0], "end": [-3561.5, 1731.3], "height": 450},
-                     {"id": "W3", "start": [-3561.5, 1731.3], "end": [-5217.1, -1674.6], "height": 450}]}
-    plan = parse_plan(doc)
+    plan = parse_plan(turned_u())
     check_plan(plan, cat)
     layout = layout_plan(plan, cat)
     sp = plan_site_work(plan, layout, cat, ROBOT, options={"collisions": "off"})
