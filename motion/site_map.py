@@ -160,10 +160,12 @@ def _convex_pieces(poly: Polygon) -> list[np.ndarray]:
     return pieces
 
 
-_PRISM_FACES: dict[int, np.ndarray] = {}
+_PRISM_FACES: dict[int, list[int]] = {}
 
 
-def _prism_faces(n: int) -> np.ndarray:
+def _prism_faces(n: int) -> list[int]:
+    """The faces of an n-gon prism in fcl.Convex's form (a list of plain ints: the Convex
+    constructor copies them one by one, and Python ints convert faster than numpy's)."""
     faces = _PRISM_FACES.get(n)
     if faces is None:
         f: list[int] = []
@@ -172,7 +174,7 @@ def _prism_faces(n: int) -> np.ndarray:
         for i in range(n):
             j = (i + 1) % n
             f += [3, i, j, n + j, 3, i, n + j, n + i]
-        faces = _PRISM_FACES[n] = np.asarray(f, dtype=np.int64)
+        faces = _PRISM_FACES[n] = f
     return faces
 
 
@@ -221,6 +223,31 @@ def convex_hull_2d(points: np.ndarray) -> np.ndarray:
             upper.pop()
         upper.append(p)
     return np.asarray(lower[:-1] + upper[:-1])
+
+
+_REQUEST = fcl.CollisionRequest()  # a yes/no query (1 contact, none computed); never modified
+
+
+class _HitData:
+    """What :func:`_first_hit` is handed per query: fcl's CollisionData, lighter."""
+
+    __slots__ = ("request", "result", "hit")
+
+    def __init__(self) -> None:
+        self.request = _REQUEST
+        self.result = fcl.CollisionResult()
+        self.hit = False
+
+
+def _first_hit(o1: fcl.CollisionObject, o2: fcl.CollisionObject, cd: _HitData) -> bool:
+    """fcl broad-phase callback: the narrow phase on one candidate pair, True (stop) once a
+    pair collides. A plain Python function: fcl checks its callback with inspect.isroutine,
+    which is quick for a function and slow for fcl's own (Cython) default callback."""
+    if cd.hit:
+        return True
+    fcl.collide(o1, o2, cd.request, cd.result)
+    cd.hit = bool(cd.result.is_collision)
+    return cd.hit
 
 
 @dataclass
@@ -312,13 +339,16 @@ class SiteMap:
     # ---------------------------------------------------------------- queries
     def _place(self, obj: fcl.CollisionObject, x: float, y: float, yaw: float) -> None:
         half = 0.5 * yaw
-        obj.setTransform(fcl.Transform(np.array([math.cos(half), 0.0, 0.0, math.sin(half)]),
-                                       np.array([x, y, 0.5 * (Z_LOW + Z_HIGH)])))
+        obj.setTransform(fcl.Transform((math.cos(half), 0.0, 0.0, math.sin(half)),
+                                       (x, y, 0.5 * (Z_LOW + Z_HIGH))))
 
     def _collides(self, obj: fcl.CollisionObject) -> bool:
-        cd = fcl.CollisionData(request=fcl.CollisionRequest())
-        self.manager.collide(obj, cd, fcl.defaultCollisionCallback)
-        return bool(cd.result.is_collision)
+        """Does ``obj`` touch any piece: FCL's broad phase, then the narrow phase on the pairs
+        whose boxes overlap until one collides (:func:`_first_hit`; fcl's default callback
+        goes on through every pair, the answer is the same)."""
+        cd = _HitData()
+        self.manager.collide(obj, cd, _first_hit)
+        return cd.hit
 
     def _hits(self, obj: fcl.CollisionObject) -> list[str]:
         cd = fcl.CollisionData(request=fcl.CollisionRequest(num_max_contacts=100000, enable_contact=True))
@@ -415,7 +445,7 @@ class SiteMap:
             if k == kmax:
                 break
             k = (k + 1) % 4
-        return fcl.CollisionObject(prism(np.asarray(poly)), fcl.Transform())
+        return fcl.CollisionObject(prism(np.asarray(poly)))  # identity transform
 
     def segment_free(self, p: Sequence[float], q: Sequence[float], yaw: float) -> bool:
         """Exact check of a straight drive from p to q [m] at constant yaw [rad]: the swept
