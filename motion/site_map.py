@@ -49,6 +49,7 @@ from shapely.geometry import Polygon, box as shapely_box
 from motion.angles import wrap_angle
 from motion.errors import MotionError
 
+SEGMENT_MEMO = 200_000  # segment_free answers kept per map (a route's checks: ~7k on the house)
 BATCH_MIN = 16  # poses from which is_free_batch (without clearance) tests them at once in shapely
 log = logging.getLogger(__name__)
 
@@ -418,41 +419,60 @@ class SiteMap:
         hit[pairs[0]] = True
         return hit
 
+    def _corners_at(self, yaw: float) -> tuple:
+        """The footprint's corners relative to its centre at ``yaw`` [m], CCW from (+l, +w):
+        kept for the last yaw asked (a leg's checks all share one)."""
+        cached = self.__dict__.get("_corners_cache")
+        if cached is not None and cached[0] == yaw:
+            return cached[1]
+        hl, hw = self.footprint.half_extents
+        c, sn = math.cos(yaw), math.sin(yaw)
+        corners = tuple((c * a - sn * b, sn * a + c * b) for a, b in ((hl, hw), (-hl, hw), (-hl, -hw), (hl, -hw)))
+        self.__dict__["_corners_cache"] = (yaw, corners)
+        return corners
+
     def _swept(self, p: Sequence[float], q: Sequence[float], yaw: float) -> fcl.CollisionObject:
         """FCL object of the area the footprint sweeps translating p -> q at ``yaw``.
 
         The hull of a rectangle and its translate by d, built directly: the rectangle's
         corners from the one extreme to the left of d to the one extreme to the right
         (counter-clockwise, the trailing side) at p, then the rest (the leading side) at q."""
-        hl, hw = self.footprint.half_extents
-        c, sn = math.cos(yaw), math.sin(yaw)
-        dx, dy = q[0] - p[0], q[1] - p[1]
-        local = ((hl, hw), (-hl, hw), (-hl, -hw), (hl, -hw))  # CCW
-        corners = [(c * a - sn * b, sn * a + c * b) for a, b in local]
+        corners = self._corners_at(yaw)
+        px, py, qx, qy = p[0], p[1], q[0], q[1]
+        dx, dy = qx - px, qy - py
         side = [-dy * x + dx * y for x, y in corners]  # . left normal of d
         kmax = max(range(4), key=side.__getitem__)
         kmin = min(range(4), key=side.__getitem__)
-        poly = []
-        k = kmax
-        while True:  # trailing chain kmax -> kmin at p
-            poly.append((p[0] + corners[k][0], p[1] + corners[k][1]))
-            if k == kmin:
-                break
-            k = (k + 1) % 4
-        k = kmin
-        while True:  # leading chain kmin -> kmax at q
-            poly.append((q[0] + corners[k][0], q[1] + corners[k][1]))
-            if k == kmax:
-                break
-            k = (k + 1) % 4
+        trail = [(kmax + i) % 4 for i in range((kmin - kmax) % 4 + 1)]  # kmax -> kmin at p
+        lead = [(kmin + i) % 4 for i in range((kmax - kmin) % 4 + 1)]  # kmin -> kmax at q
+        poly = [(px + corners[k][0], py + corners[k][1]) for k in trail] + \
+               [(qx + corners[k][0], qy + corners[k][1]) for k in lead]
         return fcl.CollisionObject(prism(np.asarray(poly)))  # identity transform
 
     def segment_free(self, p: Sequence[float], q: Sequence[float], yaw: float) -> bool:
         """Exact check of a straight drive from p to q [m] at constant yaw [rad]: the swept
-        area (convex hull of the footprint at both ends) against every object."""
-        if math.hypot(q[0] - p[0], q[1] - p[1]) < 1e-12:
-            return not self.collides(p[0], p[1], yaw)
-        return not self._collides(self._swept(p, q, yaw))
+        area (convex hull of the footprint at both ends) against every object.
+
+        Answers are kept per map (:data:`SEGMENT_MEMO`; OMPL and the refinements ask the same
+        drive again, about one query in four on the house), and a drive whose footprint at
+        its end or half way collides is refused on the footprint's (cheap, reused) FCL box: it
+        lies inside the swept area, so the hull collides too (the answer without building the
+        hull, ~7 us against ~45; OMPL's colliding drives are three in four, and one end or the
+        middle collides in two of those three on the house)."""
+        key = (float(p[0]), float(p[1]), float(q[0]), float(q[1]), float(yaw))
+        memo = self.__dict__.setdefault("_segment_memo", {})
+        ok = memo.get(key)
+        if ok is None:
+            if math.hypot(q[0] - p[0], q[1] - p[1]) < 1e-12:
+                ok = not self.collides(p[0], p[1], yaw)
+            elif self.collides(q[0], q[1], yaw) or self.collides(0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1]), yaw):
+                ok = False
+            else:
+                ok = not self._collides(self._swept(p, q, yaw))
+            if len(memo) >= SEGMENT_MEMO:
+                memo.clear()
+            memo[key] = ok
+        return ok
 
     def rotation_free(self, x: float, y: float, yaw0: float, yaw1: float) -> bool:
         """A turn on the spot at (x, y) from yaw0 to yaw1 [rad] (the short way) is free: the
