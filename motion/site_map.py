@@ -55,6 +55,7 @@ log = logging.getLogger(__name__)
 
 Z_LOW, Z_HIGH = 0.0, 1.0  # [m] extrusion of every 2-D piece (the plan view is what matters)
 ROTATION_PAD = 0.002  # [m] max corner chord between two yaw samples of a turn on the spot
+ROTATION_CLEAR = 1e-3  # [m] a turn whose disc is this far from every piece is free without sampling
 BOUNDARY_RING = 5.0  # [m] width of the "outside the site" ring around the boundary
 
 
@@ -406,8 +407,7 @@ class SiteMap:
         poses = np.atleast_2d(np.asarray(poses, float))
         if len(poses) == 0 or not self.pieces:
             return np.zeros(len(poses), bool)
-        if getattr(self, "_tree", None) is None:
-            self._tree = shapely.STRtree([Polygon(pc.polygon) for pc in self.pieces])
+        tree = self._piece_tree()
         hl, hw = self.footprint.half_extents
         c, s_ = np.cos(poses[:, 2]), np.sin(poses[:, 2])
         loc = np.array([(hl, hw), (-hl, hw), (-hl, -hw), (hl, -hw)])
@@ -415,9 +415,15 @@ class SiteMap:
         cy = poses[:, 1, None] + s_[:, None] * loc[None, :, 0] + c[:, None] * loc[None, :, 1]
         rects = shapely.polygons(np.stack([cx, cy], axis=2))
         hit = np.zeros(len(poses), bool)
-        pairs = self._tree.query(rects, predicate="intersects")
+        pairs = tree.query(rects, predicate="intersects")
         hit[pairs[0]] = True
         return hit
+
+    def _piece_tree(self) -> shapely.STRtree:
+        """The convex pieces' polygons in a shapely STRtree (built on first use)."""
+        if getattr(self, "_tree", None) is None:
+            self._tree = shapely.STRtree([Polygon(pc.polygon) for pc in self.pieces])
+        return self._tree
 
     def _corners_at(self, yaw: float) -> tuple:
         """The footprint's corners relative to its centre at ``yaw`` [m], CCW from (+l, +w):
@@ -483,6 +489,11 @@ class SiteMap:
     def rotation_blockers(self, x: float, y: float, yaw0: float, yaw1: float,
                           first_only: bool = False) -> list[str]:
         """Ids of the objects a turn on the spot hits (see :meth:`rotation_free`)."""
+        hl, hw = self.footprint.half_extents
+        reach = math.hypot(hl + ROTATION_PAD, hw + ROTATION_PAD) + ROTATION_CLEAR  # any padded sample's extent
+        if not self.pieces or not len(self._piece_tree().query(shapely.Point(x, y), predicate="dwithin",
+                                                                distance=reach)):
+            return []  # nothing near: every sample is free (FCL's answer, without the ~400 queries)
         dyaw = wrap_angle(yaw1 - yaw0)
         step = 2 * ROTATION_PAD / max(self.footprint.radius, 1e-9)
         n = max(int(math.ceil(abs(dyaw) / step)), 1)
