@@ -180,16 +180,28 @@ def _prism_faces(n: int) -> list[int]:
     return faces
 
 
-def prism(poly: np.ndarray, z0: float = Z_LOW, z1: float = Z_HIGH) -> fcl.Convex:
-    """An FCL convex prism over a convex counter-clockwise polygon (k, 2) [m]."""
+QUERY_VERTICES_MAX = 32  # a query prism of up to this many vertices may leave its faces out (see prism)
+
+
+def prism(poly: np.ndarray, z0: float = Z_LOW, z1: float = Z_HIGH, faces: bool = True) -> fcl.Convex:
+    """An FCL convex prism over a convex counter-clockwise polygon (k, 2) [m].
+
+    ``faces=False`` (for a one-off query shape, e.g. the swept hull): the vertices only. FCL
+    0.7's narrow phase (libccd GJK) takes a convex's support point by a scan of its vertices
+    when it has at most 32 (:data:`QUERY_VERTICES_MAX`; the faces feed only the neighbour graph
+    it walks above that, and mass properties); the faces are more than half of the Convex's
+    construction (~20 of ~30 us). The same collision answers on 20,000 random house drives
+    (tests/motion/test_site_map_fast.py checks some)."""
     n = len(poly)
     verts = np.empty((2 * n, 3))
     verts[:n, :2] = poly
     verts[n:, :2] = poly
     verts[:n, 2] = z0
     verts[n:, 2] = z1
-    faces = _prism_faces(n)
-    return fcl.Convex(verts, len(faces) // 4, faces)
+    if not faces and 2 * n <= QUERY_VERTICES_MAX:
+        return fcl.Convex(verts, 0, [])
+    f = _prism_faces(n)
+    return fcl.Convex(verts, len(f) // 4, f)
 
 
 HULL_SNAP = 1e-9  # [m] convex_hull_2d's grid: far below any clearance, far above float noise
@@ -438,7 +450,12 @@ class SiteMap:
         return corners
 
     def _swept(self, p: Sequence[float], q: Sequence[float], yaw: float) -> fcl.CollisionObject:
-        """FCL object of the area the footprint sweeps translating p -> q at ``yaw``.
+        """FCL object of the area the footprint sweeps translating p -> q at ``yaw``
+        (:meth:`_swept_polygon`'s prism, vertices only)."""
+        return fcl.CollisionObject(prism(self._swept_polygon(p, q, yaw), faces=False))  # identity transform
+
+    def _swept_polygon(self, p: Sequence[float], q: Sequence[float], yaw: float) -> np.ndarray:
+        """(k, 2) [m] CCW: the area the footprint sweeps translating p -> q at ``yaw``.
 
         The hull of a rectangle and its translate by d, built directly: the rectangle's
         corners from the one extreme to the left of d to the one extreme to the right
@@ -453,7 +470,7 @@ class SiteMap:
         lead = [(kmin + i) % 4 for i in range((kmax - kmin) % 4 + 1)]  # kmin -> kmax at q
         poly = [(px + corners[k][0], py + corners[k][1]) for k in trail] + \
                [(qx + corners[k][0], qy + corners[k][1]) for k in lead]
-        return fcl.CollisionObject(prism(np.asarray(poly)))  # identity transform
+        return np.asarray(poly)
 
     def segment_free(self, p: Sequence[float], q: Sequence[float], yaw: float) -> bool:
         """Exact check of a straight drive from p to q [m] at constant yaw [rad]: the swept
@@ -515,7 +532,7 @@ class SiteMap:
 
     def segment_blockers(self, p: Sequence[float], q: Sequence[float], yaw: float) -> list[str]:
         """Ids of the objects a straight drive p -> q at yaw hits."""
-        return self._hits(self._swept(p, q, yaw))
+        return self._hits(fcl.CollisionObject(prism(self._swept_polygon(p, q, yaw))))  # with faces: contacts asked
 
     def nearest_object(self, x: float, y: float) -> str | None:
         """The id of the object whose polygon is nearest to the point (x, y) [m]."""

@@ -1,6 +1,6 @@
 """The collision queries' fast paths (issue 17) answer as the plain ones: the first-hit broad-phase
-callback as fcl's default one, segment_free (memo, end/middle footprint rejection) as the bare swept
-hull, and routes planned with them as routes planned with the plain queries."""
+callback as fcl's default one, segment_free (memo, end/middle footprint rejection, the hull's prism
+without faces) as the bare swept hull with faces, and routes planned with them as routes planned with the plain queries."""
 from __future__ import annotations
 
 import math
@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from motion.route import plan_route
-from motion.site_map import Footprint, SiteMap, pallet_object, wall_object
+from motion.site_map import Footprint, SiteMap, pallet_object, prism, wall_object
 
 FP = Footprint(1.6, 1.2)
 BOUNDARY = [(-2, -2), (32, -2), (32, 32), (-2, 32)]
@@ -34,7 +34,7 @@ def _plain_segment_free(site: SiteMap, p, q, yaw) -> bool:
     if math.hypot(q[0] - p[0], q[1] - p[1]) < 1e-12:
         site._place(site._vehicle, p[0], p[1], yaw)
         return not _plain_collides(site, site._vehicle)
-    return not _plain_collides(site, site._swept(p, q, yaw))
+    return not _plain_collides(site, fcl.CollisionObject(prism(site._swept_polygon(p, q, yaw)), fcl.Transform()))
 
 
 @pytest.mark.parametrize("seed", [0, 1])
