@@ -11,8 +11,13 @@ bounds), ends and options and its answer (waypoints, length, method) are pickled
 CPU [s] (time.process_time) and the largest waypoint difference [m] from the captured answer
 (0 when the planner's answers did not change). Not a test.
 
-Measured (session 16, 2-core machine shared with two other helpers; CPU s of the house's 28
-routes, replay): see the report of branch s16-routecpu; the numbers are printed, not asserted.
+Measured (session 16, 2-core machine shared with two other helpers, single runs, noise a few
+tenths; CPU s of the replay, integ16 -> s16-routecpu, every answer equal): house (28 routes)
+8.0-8.6 -> 4.3-4.6, room (7) 1.5 -> 0.4. Steps: fcl's broad-phase callback as a plain function
+that stops at the first hit with a light data object (8.2 -> 6.4); segment_free's memo and the
+end/middle footprint rejection (-> 5.0); turns with nothing near skip their samples (rotation
+checks 0.25 -> 0.20); the swept hull's prism without faces (-> 4.5). In the site plan
+(``bench_site_build.py house``) ``pallets_routes.routes`` 7.6 -> 4.0 s, the dumps equal bit for bit.
 """
 from __future__ import annotations
 

@@ -22,6 +22,9 @@ Queries:
   clearance (FCL distance to the nearest object [m], 0 when colliding).
 * :meth:`SiteMap.segment_free`: the exact swept area of a pure translation (the convex hull
   of the footprint at both ends, as one FCL ``Convex``), which is how the platform drives.
+  Answers are kept per map; a drive whose end or middle footprint collides is refused on the
+  footprint's reused FCL box before the hull is built (issue 17: OMPL's motion checks were
+  most of the route planner's CPU, the hull's construction most of a check's).
 * :meth:`SiteMap.rotation_free`: a turn on the spot, checked at yaw steps with the footprint
   padded by the largest chord a corner travels between steps (conservative).
 * :meth:`SiteMap.blockers`: the ids of the objects a pose or segment hits (for errors).
