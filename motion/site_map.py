@@ -52,7 +52,8 @@ from shapely.geometry import Polygon, box as shapely_box
 from motion.angles import wrap_angle
 from motion.errors import MotionError
 
-SEGMENT_MEMO = 50_000  # segment_free answers kept per map (cleared when full; a house route asks ~2-3k distinct drives; ~150 B each)
+# segment_free answers kept per map (cleared when full; a house route asks ~2-3k distinct drives)
+SEGMENT_MEMO = 50_000
 BATCH_MIN = 16  # poses from which is_free_batch (without clearance) tests them at once in shapely
 log = logging.getLogger(__name__)
 
