@@ -1,6 +1,7 @@
 """The collision queries' fast paths (issue 17) answer as the plain ones: the first-hit
 broad-phase callback as fcl's default one, segment_free (memo, end/middle footprint rejection,
-the hull's prism without faces) as the bare swept hull with faces, and routes planned with them as routes planned with the plain queries."""
+the hull's prism without faces) as the bare swept hull with faces, and routes planned with them
+as routes planned with the plain queries."""
 from __future__ import annotations
 
 import math
