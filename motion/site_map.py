@@ -22,6 +22,9 @@ Queries:
   clearance (FCL distance to the nearest object [m], 0 when colliding).
 * :meth:`SiteMap.segment_free`: the exact swept area of a pure translation (the convex hull
   of the footprint at both ends, as one FCL ``Convex``), which is how the platform drives.
+  Answers are kept per map; a drive whose end or middle footprint collides is refused on the
+  footprint's reused FCL box before the hull is built (issue 17: OMPL's motion checks were
+  most of the route planner's CPU, the hull's construction most of a check's).
 * :meth:`SiteMap.rotation_free`: a turn on the spot, checked at yaw steps with the footprint
   padded by the largest chord a corner travels between steps (conservative).
 * :meth:`SiteMap.blockers`: the ids of the objects a pose or segment hits (for errors).
@@ -49,11 +52,14 @@ from shapely.geometry import Polygon, box as shapely_box
 from motion.angles import wrap_angle
 from motion.errors import MotionError
 
+# segment_free answers kept per map (cleared when full; a house route asks ~2-3k distinct drives)
+SEGMENT_MEMO = 50_000
 BATCH_MIN = 16  # poses from which is_free_batch (without clearance) tests them at once in shapely
 log = logging.getLogger(__name__)
 
 Z_LOW, Z_HIGH = 0.0, 1.0  # [m] extrusion of every 2-D piece (the plan view is what matters)
 ROTATION_PAD = 0.002  # [m] max corner chord between two yaw samples of a turn on the spot
+ROTATION_CLEAR = 1e-3  # [m] a turn whose disc is this far from every piece is free without sampling
 BOUNDARY_RING = 5.0  # [m] width of the "outside the site" ring around the boundary
 
 
@@ -160,10 +166,12 @@ def _convex_pieces(poly: Polygon) -> list[np.ndarray]:
     return pieces
 
 
-_PRISM_FACES: dict[int, np.ndarray] = {}
+_PRISM_FACES: dict[int, list[int]] = {}
 
 
-def _prism_faces(n: int) -> np.ndarray:
+def _prism_faces(n: int) -> list[int]:
+    """The faces of an n-gon prism in fcl.Convex's form (a list of plain ints: the Convex
+    constructor copies them one by one, and Python ints convert faster than numpy's)."""
     faces = _PRISM_FACES.get(n)
     if faces is None:
         f: list[int] = []
@@ -172,20 +180,32 @@ def _prism_faces(n: int) -> np.ndarray:
         for i in range(n):
             j = (i + 1) % n
             f += [3, i, j, n + j, 3, i, n + j, n + i]
-        faces = _PRISM_FACES[n] = np.asarray(f, dtype=np.int64)
+        faces = _PRISM_FACES[n] = f
     return faces
 
 
-def prism(poly: np.ndarray, z0: float = Z_LOW, z1: float = Z_HIGH) -> fcl.Convex:
-    """An FCL convex prism over a convex counter-clockwise polygon (k, 2) [m]."""
+QUERY_VERTICES_MAX = 32  # a query prism of up to this many vertices may leave its faces out (see prism)
+
+
+def prism(poly: np.ndarray, z0: float = Z_LOW, z1: float = Z_HIGH, faces: bool = True) -> fcl.Convex:
+    """An FCL convex prism over a convex counter-clockwise polygon (k, 2) [m].
+
+    ``faces=False`` (for a one-off query shape, e.g. the swept hull): the vertices only. FCL
+    0.7's narrow phase (libccd GJK) takes a convex's support point by a scan of its vertices
+    when it has at most 32 (:data:`QUERY_VERTICES_MAX`; the faces feed only the neighbour graph
+    it walks above that, and mass properties); the faces are more than half of the Convex's
+    construction (~20 of ~30 us). The same collision answers on 20,000 random house drives
+    (tests/motion/test_site_map_fast.py checks some)."""
     n = len(poly)
     verts = np.empty((2 * n, 3))
     verts[:n, :2] = poly
     verts[n:, :2] = poly
     verts[:n, 2] = z0
     verts[n:, 2] = z1
-    faces = _prism_faces(n)
-    return fcl.Convex(verts, len(faces) // 4, faces)
+    if not faces and 2 * n <= QUERY_VERTICES_MAX:
+        return fcl.Convex(verts, 0, [])
+    f = _prism_faces(n)
+    return fcl.Convex(verts, len(f) // 4, f)
 
 
 HULL_SNAP = 1e-9  # [m] convex_hull_2d's grid: far below any clearance, far above float noise
@@ -221,6 +241,31 @@ def convex_hull_2d(points: np.ndarray) -> np.ndarray:
             upper.pop()
         upper.append(p)
     return np.asarray(lower[:-1] + upper[:-1])
+
+
+_REQUEST = fcl.CollisionRequest()  # a yes/no query (1 contact, none computed); never modified
+
+
+class _HitData:
+    """What :func:`_first_hit` is handed per query: fcl's CollisionData, lighter."""
+
+    __slots__ = ("request", "result", "hit")
+
+    def __init__(self) -> None:
+        self.request = _REQUEST
+        self.result = fcl.CollisionResult()
+        self.hit = False
+
+
+def _first_hit(o1: fcl.CollisionObject, o2: fcl.CollisionObject, cd: _HitData) -> bool:
+    """fcl broad-phase callback: the narrow phase on one candidate pair, True (stop) once a
+    pair collides. A plain Python function: fcl checks its callback with inspect.isroutine,
+    which is quick for a function and slow for fcl's own (Cython) default callback."""
+    if cd.hit:
+        return True
+    fcl.collide(o1, o2, cd.request, cd.result)
+    cd.hit = bool(cd.result.is_collision)
+    return cd.hit
 
 
 @dataclass
@@ -312,13 +357,16 @@ class SiteMap:
     # ---------------------------------------------------------------- queries
     def _place(self, obj: fcl.CollisionObject, x: float, y: float, yaw: float) -> None:
         half = 0.5 * yaw
-        obj.setTransform(fcl.Transform(np.array([math.cos(half), 0.0, 0.0, math.sin(half)]),
-                                       np.array([x, y, 0.5 * (Z_LOW + Z_HIGH)])))
+        obj.setTransform(fcl.Transform((math.cos(half), 0.0, 0.0, math.sin(half)),
+                                       (x, y, 0.5 * (Z_LOW + Z_HIGH))))
 
     def _collides(self, obj: fcl.CollisionObject) -> bool:
-        cd = fcl.CollisionData(request=fcl.CollisionRequest())
-        self.manager.collide(obj, cd, fcl.defaultCollisionCallback)
-        return bool(cd.result.is_collision)
+        """Does ``obj`` touch any piece: FCL's broad phase, then the narrow phase on the pairs
+        whose boxes overlap until one collides (:func:`_first_hit`; fcl's default callback
+        goes on through every pair, the answer is the same)."""
+        cd = _HitData()
+        self.manager.collide(obj, cd, _first_hit)
+        return cd.hit
 
     def _hits(self, obj: fcl.CollisionObject) -> list[str]:
         cd = fcl.CollisionData(request=fcl.CollisionRequest(num_max_contacts=100000, enable_contact=True))
@@ -375,8 +423,7 @@ class SiteMap:
         poses = np.atleast_2d(np.asarray(poses, float))
         if len(poses) == 0 or not self.pieces:
             return np.zeros(len(poses), bool)
-        if getattr(self, "_tree", None) is None:
-            self._tree = shapely.STRtree([Polygon(pc.polygon) for pc in self.pieces])
+        tree = self._piece_tree()
         hl, hw = self.footprint.half_extents
         c, s_ = np.cos(poses[:, 2]), np.sin(poses[:, 2])
         loc = np.array([(hl, hw), (-hl, hw), (-hl, -hw), (hl, -hw)])
@@ -384,45 +431,75 @@ class SiteMap:
         cy = poses[:, 1, None] + s_[:, None] * loc[None, :, 0] + c[:, None] * loc[None, :, 1]
         rects = shapely.polygons(np.stack([cx, cy], axis=2))
         hit = np.zeros(len(poses), bool)
-        pairs = self._tree.query(rects, predicate="intersects")
+        pairs = tree.query(rects, predicate="intersects")
         hit[pairs[0]] = True
         return hit
 
+    def _piece_tree(self) -> shapely.STRtree:
+        """The convex pieces' polygons in a shapely STRtree (built on first use)."""
+        if getattr(self, "_tree", None) is None:
+            self._tree = shapely.STRtree([Polygon(pc.polygon) for pc in self.pieces])
+        return self._tree
+
+    def _corners_at(self, yaw: float) -> tuple:
+        """The footprint's corners relative to its centre at ``yaw`` [m], CCW from (+l, +w):
+        kept for the last yaw asked (a leg's checks all share one)."""
+        cached = self.__dict__.get("_corners_cache")
+        if cached is not None and cached[0] == yaw:
+            return cached[1]
+        hl, hw = self.footprint.half_extents
+        c, sn = math.cos(yaw), math.sin(yaw)
+        corners = tuple((c * a - sn * b, sn * a + c * b) for a, b in ((hl, hw), (-hl, hw), (-hl, -hw), (hl, -hw)))
+        self.__dict__["_corners_cache"] = (yaw, corners)
+        return corners
+
     def _swept(self, p: Sequence[float], q: Sequence[float], yaw: float) -> fcl.CollisionObject:
-        """FCL object of the area the footprint sweeps translating p -> q at ``yaw``.
+        """FCL object of the area the footprint sweeps translating p -> q at ``yaw``
+        (:meth:`_swept_polygon`'s prism, vertices only)."""
+        return fcl.CollisionObject(prism(self._swept_polygon(p, q, yaw), faces=False))  # identity transform
+
+    def _swept_polygon(self, p: Sequence[float], q: Sequence[float], yaw: float) -> np.ndarray:
+        """(k, 2) [m] CCW: the area the footprint sweeps translating p -> q at ``yaw``.
 
         The hull of a rectangle and its translate by d, built directly: the rectangle's
         corners from the one extreme to the left of d to the one extreme to the right
         (counter-clockwise, the trailing side) at p, then the rest (the leading side) at q."""
-        hl, hw = self.footprint.half_extents
-        c, sn = math.cos(yaw), math.sin(yaw)
-        dx, dy = q[0] - p[0], q[1] - p[1]
-        local = ((hl, hw), (-hl, hw), (-hl, -hw), (hl, -hw))  # CCW
-        corners = [(c * a - sn * b, sn * a + c * b) for a, b in local]
+        corners = self._corners_at(yaw)
+        px, py, qx, qy = p[0], p[1], q[0], q[1]
+        dx, dy = qx - px, qy - py
         side = [-dy * x + dx * y for x, y in corners]  # . left normal of d
         kmax = max(range(4), key=side.__getitem__)
         kmin = min(range(4), key=side.__getitem__)
-        poly = []
-        k = kmax
-        while True:  # trailing chain kmax -> kmin at p
-            poly.append((p[0] + corners[k][0], p[1] + corners[k][1]))
-            if k == kmin:
-                break
-            k = (k + 1) % 4
-        k = kmin
-        while True:  # leading chain kmin -> kmax at q
-            poly.append((q[0] + corners[k][0], q[1] + corners[k][1]))
-            if k == kmax:
-                break
-            k = (k + 1) % 4
-        return fcl.CollisionObject(prism(np.asarray(poly)), fcl.Transform())
+        trail = [(kmax + i) % 4 for i in range((kmin - kmax) % 4 + 1)]  # kmax -> kmin at p
+        lead = [(kmin + i) % 4 for i in range((kmax - kmin) % 4 + 1)]  # kmin -> kmax at q
+        poly = [(px + corners[k][0], py + corners[k][1]) for k in trail] + \
+               [(qx + corners[k][0], qy + corners[k][1]) for k in lead]
+        return np.asarray(poly)
 
     def segment_free(self, p: Sequence[float], q: Sequence[float], yaw: float) -> bool:
         """Exact check of a straight drive from p to q [m] at constant yaw [rad]: the swept
-        area (convex hull of the footprint at both ends) against every object."""
-        if math.hypot(q[0] - p[0], q[1] - p[1]) < 1e-12:
-            return not self.collides(p[0], p[1], yaw)
-        return not self._collides(self._swept(p, q, yaw))
+        area (convex hull of the footprint at both ends) against every object.
+
+        Answers are kept per map (:data:`SEGMENT_MEMO`; OMPL and the refinements ask the same
+        drive again, about one query in four on the house), and a drive whose footprint at
+        its end or half way collides is refused on the footprint's (cheap, reused) FCL box: it
+        lies inside the swept area, so the hull collides too (the answer without building the
+        hull, ~7 us against ~45; OMPL's colliding drives are three in four, and one end or the
+        middle collides in two of those three on the house)."""
+        key = (float(p[0]), float(p[1]), float(q[0]), float(q[1]), float(yaw))
+        memo = self.__dict__.setdefault("_segment_memo", {})
+        ok = memo.get(key)
+        if ok is None:
+            if math.hypot(q[0] - p[0], q[1] - p[1]) < 1e-12:
+                ok = not self.collides(p[0], p[1], yaw)
+            elif self.collides(q[0], q[1], yaw) or self.collides(0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1]), yaw):
+                ok = False
+            else:
+                ok = not self._collides(self._swept(p, q, yaw))
+            if len(memo) >= SEGMENT_MEMO:
+                memo.clear()
+            memo[key] = ok
+        return ok
 
     def rotation_free(self, x: float, y: float, yaw0: float, yaw1: float) -> bool:
         """A turn on the spot at (x, y) from yaw0 to yaw1 [rad] (the short way) is free: the
@@ -433,6 +510,11 @@ class SiteMap:
     def rotation_blockers(self, x: float, y: float, yaw0: float, yaw1: float,
                           first_only: bool = False) -> list[str]:
         """Ids of the objects a turn on the spot hits (see :meth:`rotation_free`)."""
+        hl, hw = self.footprint.half_extents
+        reach = math.hypot(hl + ROTATION_PAD, hw + ROTATION_PAD) + ROTATION_CLEAR  # any padded sample's extent
+        if not self.pieces or not len(self._piece_tree().query(shapely.Point(x, y), predicate="dwithin",
+                                                                distance=reach)):
+            return []  # nothing near: every sample is free (FCL's answer, without the ~400 queries)
         dyaw = wrap_angle(yaw1 - yaw0)
         step = 2 * ROTATION_PAD / max(self.footprint.radius, 1e-9)
         n = max(int(math.ceil(abs(dyaw) / step)), 1)
@@ -454,7 +536,7 @@ class SiteMap:
 
     def segment_blockers(self, p: Sequence[float], q: Sequence[float], yaw: float) -> list[str]:
         """Ids of the objects a straight drive p -> q at yaw hits."""
-        return self._hits(self._swept(p, q, yaw))
+        return self._hits(fcl.CollisionObject(prism(self._swept_polygon(p, q, yaw))))  # with faces: contacts asked
 
     def nearest_object(self, x: float, y: float) -> str | None:
         """The id of the object whose polygon is nearest to the point (x, y) [m]."""
