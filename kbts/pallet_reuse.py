@@ -17,7 +17,10 @@ k, in this order (cheapest first, the first failure named):
    new pallet for the rest, so every slot it picks is in reach (a new pallet has all its slots
    in reach);
 5. the drive from stop k to stop k + 1 still possible with it on site
-   (``"blocking the drive to the next stop"``; the drive into stop k was checked when it was set).
+   (``"blocking the drive to the next stop"``; the drive into stop k was checked when it was set);
+6. for a pallet across the wall, the stop's first brick of its type may be picked from it there
+   (:meth:`kbts.site_pallets_across.AcrossPallets.across_clear`: its free motions clear the
+   masonry, or rise over it where that pays; ``"across the wall: "`` and why not).
 
 The boundary, walls and obstacles are not re-checked: they do not move, and the pallet was
 placed clear of them. When a check fails the planner sets a new pallet (the crew moves what was

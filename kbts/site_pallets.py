@@ -202,11 +202,12 @@ class SitePallets(AcrossPallets):
             self.arm_seen[(k, t)] = memo[key]
         return self.arm_seen[(k, t)]
 
-    def keep_for(self, p: PlacedPallet, k: int) -> bool:
+    def keep_for(self, p: PlacedPallet, k: int, across_why: str | None = None) -> bool:
         """Rule RULE_PALLET_KEPT (kbts.pallet_reuse): pallet p, set for stop k - 1, stays for
         stop k only when it passes there the checks of a new pallet; decided once per stop.
         Its slots: the next one in reach (each pick is checked so, a new pallet follows when
-        a slot further down is not)."""
+        a slot further down is not). ``across_why``: why the stop's first brick of its type
+        may not be picked from it across the wall (:meth:`across_clear`), the last check."""
         key = (k, p.id)
         if key not in self.reuse_seen:
             ctx = self.ctx
@@ -215,9 +216,17 @@ class SitePallets(AcrossPallets):
                                 lambda: bool(self.reachable_slots(k, p)[self.stock.peek(p.id)]),
                                 lambda: k + 1 >= len(self.st_poses) or self.drive_ok(k, k + 1, [p]),
                                 lambda: self.arm_at(k, p.brick))
+            if why is None and across_why is not None:
+                why = f"across the wall: {across_why}"
             self.reuse_seen[key] = ReuseDecision(p.id, f"S{k + 1}", why is None, why, p.brick)
             self.reuse.append(self.reuse_seen[key])
         return self.reuse_seen[key].kept
+
+    def keep_candidate(self, p: PlacedPallet, k: int) -> bool:
+        """Pallet p, an auto pallet set for stop k - 1 and on site to its end, may be kept for
+        stop k (:meth:`keep_for` decides)."""
+        return (self.life[p.id][1] == k - 1 and p not in self.ctx.given_pallets and p.id not in self.at_stop
+                and p.id not in self.cleared)
 
     def _add(self, p: PlacedPallet, k: int) -> None:
         self.pallets.append(p)
@@ -253,16 +262,19 @@ class SitePallets(AcrossPallets):
             # a pallet taken away before the last stop is never picked from again (cheapest test first)
             if p.brick != t or life[p.id][1] < k - 1 or stock.remaining(p.id) <= 0:
                 continue
-            if p.rule == RULE_ACROSS and i is not None and strict and self.across_clear(k, p, i, stock.peek(p.id)) is not None:
+            why = (self.across_clear(k, p, i, stock.peek(p.id), saving=self.saving_at(k, p))
+                   if p.rule == RULE_ACROSS and i is not None and strict else None)
+            if why is not None:
                 if life[p.id][1] >= k and self.reachable_slots(k, p)[stock.peek(p.id)]:
                     skipped.append(p)  # (on site at this stop: the fallback when no other spot is free)
+                elif self.keep_candidate(p, k):  # (set for the stop before: the decision is listed)
+                    self.keep_for(p, k, across_why=why)
                 continue  # across the wall: this brick's transfers would not clear the masonry
             if life[p.id][1] >= k:
                 if self.reachable_slots(k, p)[stock.peek(p.id)]:
                     return p
                 continue
-            if life[p.id][1] == k - 1 and p not in given_pallets and p.id not in self.at_stop \
-                    and p.id not in self.cleared and self.keep_for(p, k):
+            if self.keep_candidate(p, k) and self.keep_for(p, k):
                 life[p.id][1] = k
                 return p
         st_poses = self.st_poses

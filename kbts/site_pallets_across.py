@@ -186,23 +186,32 @@ class AcrossPallets:
             return why
         mount = self.across_mount.get(p.id) if mount is None else mount
         extra = self.rise_extra(k, p, i, slot, mount)
+        if math.isnan(extra):  # (a pose of the cycle beyond the arm: no rise to weigh)
+            return why + f" (slot {slot} or the place out of the arm's reach from this stop)"
         if not math.isfinite(extra):
-            return why + " (the lift cannot rise over it)"
+            return why + " (the lift cannot rise over it: beyond its range)"
         if extra > saving:
             return why + f" (the rise over it, {extra:.2f} s, does not pay: the pallet across saves {saving:.2f} s)"
         return None
+
+    def saving_at(self, k: int, p: PlacedPallet) -> float | None:
+        """[s] what pallet p across the wall saves per brick on stop k's transfers (rule
+        RULE_RISE weighs a rise against it): the saving recorded when it was placed (None: not
+        placed across by the planner)."""
+        return self.across_saving.get(p.id)
 
     def rise_extra(self, k: int, p: PlacedPallet, i: int, slot: int, mount: str | None) -> float:
         """[s] the estimated extra time of brick i's free motions (return from its own place's
         band top, transfer to the mortar pass on ``mount`` (None: the default), transfer to the
         place) kept above the masonry standing then (:meth:`built_for`) when stop k picks it from
         slot ``slot`` of pallet p (:func:`motion.cycle_estimate.clearing_extras`, the schedule's
-        estimate); inf where a pose is out of reach or the lift cannot rise high enough."""
+        estimate); nan where a pose (the slot, the place or its band's top) is out of the arm's
+        reach, inf where the lift cannot rise high enough (its range)."""
         from kbts.collision_shapes import CLEARANCE
         from kbts.reach import arm_base_pose
         from motion.blend_clear import Masonry
         from motion.cycle_estimate import clearing_extras
-        from motion.errors import MotionError
+        from motion.errors import MotionError, UnreachableError
         from motion.pickplace import tool_target
 
         key = (k, p.id, round(p.x, 4), round(p.y, 4), int(i), int(slot), mount)
@@ -236,10 +245,12 @@ class AcrossPallets:
         try:
             start_q = arm.inverse(top)
             ex = clearing_extras(arm, pick_T[None], place_T[None], params, lambda j: masonry, start_q=start_q)
+            # (clearing_extras: nan out of reach, inf beyond the lift's range)
             extra = float(sum(float(v[0]) for v in ex.values()))
+        except UnreachableError:
+            extra = math.nan
         except MotionError:
             extra = math.inf
-        extra = extra if math.isfinite(extra) else math.inf
         self.rise_seen[key] = extra
         return extra
 
