@@ -197,7 +197,17 @@ class AcrossPallets:
     def saving_at(self, k: int, p: PlacedPallet) -> float | None:
         """[s] what pallet p across the wall saves per brick on stop k's transfers (rule
         RULE_RISE weighs a rise against it): the saving recorded when it was placed (None: not
-        placed across by the planner)."""
+        placed across by the planner), at a later stop that keeps it too.
+
+        Tried and reverted (session 16): at a later stop, its saving against the best spot on the
+        vehicle's side from that stop (the spot search's estimates; p's from its next slot). On the
+        garden's ``stops: "fastest"`` split (S2 2.75 m / S3 3.26 m, P2 set across for S2 and kept
+        by S3) P2's saving falls from 2.35 s (S2's) to 0.28 s at S3, the rise rule sends S3's top
+        courses to a new side pallet, the split no longer pays and the plan goes back to 2 stops:
+        schedule 3396.2 -> 3480.0 s; simulated 265.9/257.2 -> 259.0/251.5 bricks/h, cycle 13.54 ->
+        13.90 s (``benchmarks/bench_stop_designs.py --site-option stops=fastest --sim``). The
+        estimate does not see what a second pallet at the stop costs in the schedule
+        (kbts.pallet_next's docstring); ``stops: "fewest"`` was unchanged (3480.0 s)."""
         return self.across_saving.get(p.id)
 
     def rise_extra(self, k: int, p: PlacedPallet, i: int, slot: int, mount: str | None) -> float:
