@@ -396,18 +396,16 @@ def _phased_time(qa: float, qb: float, hold: float, req: np.ndarray, t_swing: np
 FREE_LEGS = ("return", "transfer", "transfer_place")
 
 
-def clearing_extras(arm: Arm, pick_T, place_T, params, masonry_of, start_q=None) -> dict[str, np.ndarray]:
-    """{free leg: (N,) [s]} the extra rest-to-rest time the legs of the N cycles picking
-    ``pick_T`` and placing ``place_T`` ((N, 4, 4) tool poses, arm base frame, chained as
-    :func:`motion.pickplace.cycle_times` chains them from ``start_q``) take to keep above the
-    masonry laid before each (``masonry_of(i)``: a :class:`motion.blend_clear.Masonry` or None)
-    (:func:`clearing_time`); 0 where nothing is under them, nan where a pose is out of reach."""
+def free_leg_ends(arm: Arm, pick_T, place_T, params):
+    """The joint ends of the N cycles' free legs: ``(q_pick, q_place, mortar, ok)``, the (N, 5)
+    joints at the band's top over each pick and place (the half turns chosen as
+    :func:`motion.pickplace.cycle_times` chooses them), the mortar pass's (start, end) joints
+    (None: no pass, or out of reach) and the (N,) mask of cycles whose poses are all in reach.
+    ``pick_T``, ``place_T``: (N, 4, 4) tool poses, arm base frame."""
     from motion.pickplace import _choose_batch, _mortar_poses  # noqa: PLC0415
 
     pick_T = np.asarray(pick_T, float).reshape(-1, 4, 4)
     place_T = np.asarray(place_T, float).reshape(-1, 4, 4)
-    N = len(pick_T)
-    out = {name: np.zeros(N) for name in FREE_LEGS}
     band = params.band
     pick, _, ok_p = _choose_batch(arm, pick_T, params, (band,))
     place, _, ok_l = _choose_batch(arm, place_T, params, (band,), ref=pick)
@@ -418,7 +416,6 @@ def clearing_extras(arm: Arm, pick_T, place_T, params, masonry_of, start_q=None)
         return arm.inverse_batch(L)
 
     (q_pick, okp), (q_place, okl) = top(pick), top(place)
-    ok = ok_p & ok_l & okp & okl
     mortar = None
     if params.mortar:
         try:
@@ -426,6 +423,18 @@ def clearing_extras(arm: Arm, pick_T, place_T, params, masonry_of, start_q=None)
             mortar = (arm.inverse(A), arm.inverse(B))
         except Exception:  # noqa: BLE001 (out of reach: the cycle times say so)
             mortar = None
+    return q_pick, q_place, mortar, ok_p & ok_l & okp & okl
+
+
+def clearing_extras(arm: Arm, pick_T, place_T, params, masonry_of, start_q=None) -> dict[str, np.ndarray]:
+    """{free leg: (N,) [s]} the extra rest-to-rest time the legs of the N cycles picking
+    ``pick_T`` and placing ``place_T`` ((N, 4, 4) tool poses, arm base frame, chained as
+    :func:`motion.pickplace.cycle_times` chains them from ``start_q``) take to keep above the
+    masonry laid before each (``masonry_of(i)``: a :class:`motion.blend_clear.Masonry` or None)
+    (:func:`clearing_time`); 0 where nothing is under them, nan where a pose is out of reach."""
+    q_pick, q_place, mortar, ok = free_leg_ends(arm, pick_T, place_T, params)
+    N = len(q_pick)
+    out = {name: np.zeros(N) for name in FREE_LEGS}
     scales = params.transfer_scales
     batch = getattr(masonry_of, "floors", None)  # (the site schedule's: every brick's masonry at once)
     legs: list[tuple[str, int, np.ndarray, np.ndarray]] = []

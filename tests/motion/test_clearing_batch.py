@@ -111,25 +111,13 @@ def test_the_schedules_run_masonry_gives_the_extras_of_the_plain_loop():
 
 
 def _plain_extras(pick_T, place_T, params, masonry_of, start_q):
-    """clearing_extras as it was before the batch (session 15): clearing_time leg by leg."""
-    from motion.cycle_estimate import FREE_LEGS
-    from motion.pickplace import _choose_batch, _mortar_poses
+    """clearing_extras as it was before the batch (session 15): clearing_time leg by leg, from
+    the same leg ends (:func:`motion.cycle_estimate.free_leg_ends`)."""
+    from motion.cycle_estimate import FREE_LEGS, free_leg_ends
 
-    N = len(pick_T)
+    q_pick, q_place, mortar, ok = free_leg_ends(ARM, pick_T, place_T, params)
+    N = len(q_pick)
     out = {name: np.zeros(N) for name in FREE_LEGS}
-    band = params.band
-    pick, _, ok_p = _choose_batch(ARM, pick_T, params, (band,))
-    place, _, ok_l = _choose_batch(ARM, place_T, params, (band,), ref=pick)
-
-    def top(T):
-        L = T.copy()
-        L[:, 2, 3] += band
-        return ARM.inverse_batch(L)
-
-    (q_pick, okp), (q_place, okl) = top(pick), top(place)
-    ok = ok_p & ok_l & okp & okl
-    A, B = _mortar_poses(ARM, params)
-    mortar = (ARM.inverse(A), ARM.inverse(B))
     for i in range(N):
         if not ok[i]:
             for name in FREE_LEGS:
