@@ -44,10 +44,10 @@ FLOOR_SETTLE = 0.2  # [s] standing after the floor changes under the wheels, bef
 CORRECTION_SETTLE = 0.2  # [s] standing after a fine-positioning correction before localising again
 LEVEL_PASSES = 2  # levelling moves (the second takes out what the first left)
 LEVEL_RESIDUAL = 0.1  # the second pass's stroke, as a share of the first's
-WAIT_CHUNK = 0.04  # [s] the executor waits for a group in chunks of this (sim.execute.clock.WAIT_CHUNK ticks)
+WAIT_CHUNK = 0.04  # [s] the executor waits for a group in chunks of this (sim.execute.clock runs it as ticks)
 FLOOR_TILT = 0.003  # [rad] the largest local floor tilt at a stop (the simulation's default floor_tilt)
 DRIVE_SLIP = 0.01  # [-] the wheels' mean slip (the simulation's default slip): the drive's error per metre or radian
-EPS = 1e-6  # [m | rad] below this a step is not driven (sim.execute.phases.drive.EPS)
+EPS = 1e-6  # [m | rad] below this a step is not driven (sim.execute.phases.drive uses it)
 
 
 @dataclass(frozen=True)

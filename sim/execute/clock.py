@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import enum
 
+from motion.stop_time import WAIT_CHUNK
 from sim.execute.rig import Rig
 
 TRACE_RATE = 25.0  # [Hz] of simulated time
-WAIT_CHUNK = 40  # [ticks] run between checks while waiting for a group to come to rest (motion.stop_time.WAIT_CHUNK)
 
 
 class Wait(enum.Enum):
@@ -75,9 +75,10 @@ class Clock:
         mc = self.rig.mc
         g = mc.group(group)
         limit = int(round(timeout / self.period))
+        chunk = max(1, int(round(WAIT_CHUNK / self.period)))  # ticks run between checks (the schedule's model)
         k = 0
         while g.busy and k < limit:
-            n = min(WAIT_CHUNK, limit - k)
+            n = min(chunk, limit - k)
             self.ticks(n)
             k += n
         if g.busy:

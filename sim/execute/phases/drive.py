@@ -9,14 +9,13 @@ from kbts.program import Drive, Localize
 from motion.angles import wrap_angle
 from motion.platform import rotation, segment_moves
 from motion.route import Rotation, Segment
-from motion.stop_time import CORRECTION_SETTLE
+from motion.stop_time import CORRECTION_SETTLE, EPS
 from sim.execute.clock import Wait
 
 FINE_POSITION_TRIES = 4  # corrections a stop may take to come within the platform's stop tolerance
 STEER_TIMEOUT = 60.0  # [s]
 ROLL_TIMEOUT = 600.0  # [s]
 SETTLE_TIME = CORRECTION_SETTLE  # [s] standing after a correction before localising again (motion.stop_time)
-EPS = 1e-6  # [m | rad] below this a step is not driven
 
 
 def _turn_to(ex, yaw: float, moves: list) -> None:
