@@ -48,6 +48,40 @@ rules:
     parameters:
       clearance_band: 0.08         # [m]
       grip_overlap: 0.005          # [m]
+  - id: band-descent-at-lift-speed
+    name: Descend through the clearance band as fast as the lift rises through it
+    priority: 1                  # over motion-default's approach_speed (same specificity)
+    source: >-
+      Issue 18 item 2 (shorter, faster approach lines where the rule allows): the descent
+      through the clearance band carries nothing into contact until its end. At the pick the
+      jaws stand open gripper_clearance (15 mm) beyond the brick, so they pass down beside it
+      free, and close only in the last grip_overlap of the descent, slowing to rest; at the place
+      the held brick meets the mortar bed only in the last place_distance, which stays at
+      place_speed (placement-rule values unchanged). So the band's descent may run at the speed
+      the retract lifts through the same band (motion-default's 0.20 m/s), ending at rest (pick)
+      or at place_speed (place) under the lines' acceleration and jerk as before. Measured on the
+      garden (first 10 bricks, wallbuilder simulate): pick_approach 1.00 -> 0.70 s,
+      place_approach 0.84 -> 0.60 s; arm positioning max 0.031 -> 0.038 mm, path error max
+      0.197 -> 0.196 mm, placement p95 0.170 -> 0.179 mm.
+    parameters:
+      approach_speed: 0.20         # [m/s] down to place_distance above the place, to rest at the pick
+  - id: mortar-pass-pumped-bed
+    name: General-purpose mortar pass at the applicator's delivery
+    priority: 1                  # over mortar-pass-general's speed (same specificity)
+    source: >-
+      Issue 18 item 2 (the mortar pass at the highest speed the applicator allows): the
+      applicator pumps the bed onto the held brick's bed face as it passes, so the pass speed is
+      the pump's delivery over the bed's section, v = Q / (w t). A 102.5 mm bed 10-12 mm thick
+      at 0.20 m/s takes 12-15 l/min, within what a small rotor-stator (worm) mortar pump
+      delivers for general-purpose mortar (assumed: about 20 l/min; mortar-pass-general's
+      0.10 m/s assumed the nozzle alone). Mortar-specific passes keep their own rules (m2, m12,
+      thin-bed: more specific). Faster is not worth it here: measured on the garden (first 10
+      bricks) 0.20 m/s saves 0.90 s a cycle (pass 2.15 -> 1.07 s, the transfers into and out of
+      it 0.18 s longer), 0.30 m/s only 0.05 s more (the swings into the pass at its speed grow
+      as much as the pass shrinks); arm positioning max 0.031 -> 0.033 mm, path error max
+      0.197 -> 0.177 mm, placement p95 0.170 -> 0.172 mm.
+    parameters:
+      mortar_pass_speed: 0.20      # [m/s]
   - id: place-turn-least
     name: Turn the held brick least between grip and release
     source: >-
@@ -110,16 +144,18 @@ rules:
     applies_to: {mortar: m2}
     source: >-
       Lime-rich M2 flows more readily from the nozzle: a faster pass gives the same bed
-      (assumed from practice).
+      (assumed from practice); twice the 0.12 m/s it had beside mortar-pass-general's 0.10, as
+      mortar-pass-pumped-bed doubled that.
     parameters:
-      mortar_pass_speed: 0.12
+      mortar_pass_speed: 0.24
   - id: mortar-pass-m12
     name: Mortar pass for cement-rich M12 mortar
     applies_to: {mortar: m12}
     source: >-
-      Cement-rich M12 is stiffer: slower pass (assumed from practice).
+      Cement-rich M12 is stiffer: slower pass (assumed from practice); twice the 0.08 m/s it
+      had beside mortar-pass-general's 0.10, as mortar-pass-pumped-bed doubled that.
     parameters:
-      mortar_pass_speed: 0.08
+      mortar_pass_speed: 0.16
   - id: mortar-pass-thin-bed
     name: Thin-bed mortar applied with a sled
     applies_to: {mortar: thin-bed}

@@ -1,0 +1,111 @@
+"""The technology rules that shorten the brick cycle's lines (issue 18, item 2):
+``band-descent-at-lift-speed`` (the descent through the clearance band at the retract's speed)
+and ``mortar-pass-pumped-bed`` (the general-purpose mortar pass at the applicator's delivery).
+Each is named where it sets a parameter, leaves the process values it does not own alone, and
+the blended cycle it gives stays within every joint limit of the robot description with its
+lines straight. (The accuracy of a few simulated garden bricks with the seed rules:
+tests/sim/test_run.py.)"""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from kbts.catalog import Catalog
+from kbts.catalog.rules import resolve_rules
+from kbts.program_params import ParameterSet, cycle_params
+from motion.pickplace import brick_cycle
+from motion.robot import load_robot
+
+UK, BLOCK = "uk-215x102.5x65", "block-440x215x100"
+DESCENT, PASS = "band-descent-at-lift-speed", "mortar-pass-pumped-bed"
+ARM = load_robot().arm
+LO, HI = ARM.joint_limits[:, 0], ARM.joint_limits[:, 1]
+DT = 0.001  # [s] servo period
+LIMIT_SLACK = 1e-6  # [-] relative overshoot of a sampled limit accepted (rounding)
+JUMP = 5.0  # [-] a step of qdd over one tick may be this many times j_max dt
+LINE_TOL = 5e-5  # [m] the straight lines (as tests/motion/test_blend.py)
+# (pick, place) brick poses (x, y, z, yaw) in the arm base frame (tests/motion/test_blend.py's)
+CASES = [
+    ((0.3, 0.7, 0.10, 0.0), (0.9, 0.0, 0.30, 0.3)),
+    ((-0.6, 0.5, 0.05, 1.2), (0.8, -0.3, 0.45, -0.4)),
+]
+
+
+@pytest.fixture(scope="module")
+def cat() -> Catalog:
+    return Catalog.from_seed()
+
+
+def test_descent_rule_names_the_approach_speed_and_keeps_the_placement(cat) -> None:
+    for brick in (UK, BLOCK):
+        p = resolve_rules(cat, brick, "m4")
+        assert p.approach_speed.rule == DESCENT
+        # the lift's speed through the same band, payload-scaled alike
+        assert p.approach_speed.value == pytest.approx(p.retract_speed.value)
+        assert "payload-scaling" in p.approach_speed.via
+    p = resolve_rules(cat, UK, "m4")
+    assert p.approach_speed.value > cat.rules["motion-default"].parameters["approach_speed"]
+    # the placement stroke into the mortar is not the descent rule's: its own rules set it
+    assert p.place_distance.rule == "motion-default" and p.place_speed.rule == "motion-default"
+    assert resolve_rules(cat, UK, "thin-bed").place_speed.rule == "mortar-pass-thin-bed"
+    assert p.place_speed.value < p.approach_speed.value
+
+
+def test_pass_rule_sets_general_mortar_and_specific_mortars_keep_theirs(cat) -> None:
+    p = resolve_rules(cat, UK, "m4")
+    assert p.mortar_pass_speed.rule == PASS
+    assert p.mortar_pass_speed.value > cat.rules["mortar-pass-general"].parameters["mortar_pass_speed"]
+    speed = {m: resolve_rules(cat, UK, m).mortar_pass_speed for m in ("m2", "m12", "thin-bed")}
+    assert {m: s.rule for m, s in speed.items()} == {"m2": "mortar-pass-m2", "m12": "mortar-pass-m12",
+                                                     "thin-bed": "mortar-pass-thin-bed"}
+    # the mortars' order is kept: lime-rich flows faster, cement-rich and the sled slower
+    assert speed["m2"].value > p.mortar_pass_speed.value > speed["m12"].value > speed["thin-bed"].value
+
+
+def test_program_parameter_set_records_both_rules(cat) -> None:
+    tp = resolve_rules(cat, UK, "m4")
+    ps = ParameterSet(f"{UK}/m4", tp, cycle_params(tp))
+    assert ps.phase("pick")["approach_speed"]["rule"] == DESCENT
+    assert ps.phase("place")["approach_speed"]["rule"] == DESCENT
+    assert ps.phase("mortar_pass")["mortar_pass_speed"]["rule"] == PASS
+    assert ps.cycle.linear.v == pytest.approx(tp.approach_speed.value)
+    assert ps.cycle.mortar_speed == pytest.approx(tp.mortar_pass_speed.value)
+
+
+def _span(c, name: str) -> tuple[int, int]:
+    ph = c.phase(name)
+    return int(np.searchsorted(c.t, ph.t0 - 1e-9)), int(np.searchsorted(c.t, ph.t1 - 1e-9))
+
+
+@pytest.mark.parametrize("pick,place", CASES)
+def test_the_rules_cycle_stays_within_the_description_and_straight(cat, pick, place) -> None:
+    params = cycle_params(resolve_rules(cat, UK, "m4"))
+    assert params.transfer_method == "blend"
+    P, L = ARM.brick_tool_pose(*pick), ARM.brick_tool_pose(*place)
+    q0 = ARM.inverse(ARM.brick_tool_pose(0.5, 0.5, 0.35, 0.0))
+    c = brick_cycle(ARM, P, L, params, start_q=q0)
+    # every joint limit of the description, sampled: speed, acceleration, jerk (no jumps), range
+    assert np.all(np.abs(c.qd) <= ARM.v_max * (1 + LIMIT_SLACK))
+    assert np.all(np.abs(c.qdd) <= ARM.a_max * (1 + LIMIT_SLACK))
+    assert np.all(np.abs(np.diff(c.qdd, axis=0)) <= JUMP * ARM.j_max * DT + 1e-9)
+    assert np.all(c.q >= LO - 1e-9) and np.all(c.q <= HI + 1e-9)
+    T = ARM.forward_batch(c.q)
+    for name, (a_key, b_key) in {"pick_approach": ("pick_above", "pick"), "place_approach": ("place_above", "place_settle"),
+                                 "placement": ("place_settle", "place"), "mortar_pass": ("mortar_start", "mortar_end")}.items():
+        i0, i1 = _span(c, name)
+        p = T[i0:i1 + 1, :3, 3]
+        a, b = c.poses[a_key][:3, 3], c.poses[b_key][:3, 3]
+        ab = b - a
+        s = np.clip((p - a) @ ab / (ab @ ab), 0, 1)
+        assert np.linalg.norm(p - (a + s[:, None] * ab), axis=1).max() <= LINE_TOL, name
+    # the tool speeds the rules set, and no faster: the descent at the lift's speed, the
+    # placement stroke at its own, the pass at the applicator's
+    v = np.linalg.norm(np.gradient(T[:, :3, 3], c.t, axis=0), axis=1)
+    for name, cap in (("pick_approach", params.linear.v), ("place_approach", params.linear.v),
+                      ("mortar_pass", params.mortar_speed)):
+        i0, i1 = _span(c, name)
+        assert v[i0 + 1:i1].max() <= cap * 1.02, name
+    i0, i1 = _span(c, "placement")
+    assert v[i0 + 1:i1].max() <= params.placement_speed * 1.05
+    i0, i1 = _span(c, "mortar_pass")
+    assert v[(i0 + i1) // 2] == pytest.approx(params.mortar_speed, rel=0.02)
