@@ -62,7 +62,10 @@ rules:
       or at place_speed (place) under the lines' acceleration and jerk as before. Measured on the
       garden (first 10 bricks, wallbuilder simulate): pick_approach 1.00 -> 0.70 s,
       place_approach 0.84 -> 0.60 s; arm positioning max 0.031 -> 0.038 mm, path error max
-      0.197 -> 0.196 mm, placement p95 0.170 -> 0.179 mm.
+      0.197 -> 0.196 mm, placement p95 0.170 -> 0.179 mm. With mortar-pass-pumped-bed, the whole
+      garden (246 bricks): 259 -> 290 bricks/h over the cycles, 252 -> 281 over the whole run,
+      cycle 13.90 -> 12.39 s (bound 13.09 -> 11.54 s), arm positioning max 0.039 -> 0.056 mm,
+      path error max 0.274 -> 0.267 mm, placement p95 0.387 -> 0.380 mm.
     parameters:
       approach_speed: 0.20         # [m/s] down to place_distance above the place, to rest at the pick
   - id: mortar-pass-pumped-bed
