@@ -69,22 +69,24 @@ rules:
     parameters:
       approach_speed: 0.20         # [m/s] down to place_distance above the place, to rest at the pick
   - id: mortar-pass-pumped-bed
-    name: General-purpose mortar pass at the applicator's delivery
-    priority: 1                  # over mortar-pass-general's speed (same specificity)
+    name: Mortar pass at the pump's delivery over the bed's section
     source: >-
       Issue 18 item 2 (the mortar pass at the highest speed the applicator allows): the
-      applicator pumps the bed onto the held brick's bed face as it passes, so the pass speed is
-      the pump's delivery over the bed's section, v = Q / (w t). A 102.5 mm bed 10-12 mm thick
-      at 0.20 m/s takes 12-15 l/min, within what a small rotor-stator (worm) mortar pump
-      delivers for general-purpose mortar (assumed: about 20 l/min; mortar-pass-general's
-      0.10 m/s assumed the nozzle alone). Mortar-specific passes keep their own rules (m2, m12,
-      thin-bed: more specific). Faster is not worth it here: measured on the garden (first 10
-      bricks) 0.20 m/s saves 0.90 s a cycle (pass 2.15 -> 1.07 s, the transfers into and out of
-      it 0.18 s longer), 0.30 m/s only 0.05 s more (the swings into the pass at its speed grow
-      as much as the pass shrinks); arm positioning max 0.031 -> 0.033 mm, path error max
-      0.197 -> 0.177 mm, placement p95 0.170 -> 0.172 mm.
+      applicator pumps the bed onto the held brick's bed face as it passes, so the pass may run
+      as fast as the pump fills the bed: v = Q / (w t), the delivery Q over the brick's width w
+      and the fresh bed's thickness t (12 mm: the thickest bed joint masonry-gauge sets, before
+      the brick is pressed down). Q = 15 l/min assumed for general-purpose mortar from a small
+      rotor-stator (worm) pump (such pumps deliver some 5-50 l/min; no make is chosen here):
+      a 102.5 mm brick passes at 0.20 m/s, a 100 mm block at 0.21 m/s, a 115 mm brick at
+      0.18 m/s. (mortar-pass-general's nozzle alone had assumed 0.10 m/s for every brick.)
+      Measured on the garden (first 10 bricks, 0.20 m/s): the pass 2.15 -> 1.07 s, the
+      transfers into and out of it 0.18 s longer, 0.90 s a cycle saved; at 0.30 m/s only
+      0.05 s more (the swings into the pass at its speed grow as much as the pass shrinks);
+      arm positioning max 0.031 -> 0.033 mm, path error max 0.197 -> 0.177 mm, placement p95
+      0.170 -> 0.172 mm. Mortar-specific rules set their own delivery or speed.
     parameters:
-      mortar_pass_speed: 0.20      # [m/s]
+      mortar_pump_delivery: 2.5e-4   # [m^3/s] (15 l/min)
+      mortar_bed_thickness: 0.012    # [m]
   - id: place-turn-least
     name: Turn the held brick least between grip and release
     source: >-
@@ -138,27 +140,27 @@ rules:
     source: >-
       Paper §2: mortar is applied to the brick held in the gripper along a linear Cartesian
       path. The pass covers the brick's length (mortar_pass_length = brick length + extra);
-      0.10 m/s assumed for a 10 mm bed from a nozzle.
+      its speed is the pump's (mortar-pass-pumped-bed).
     parameters:
-      mortar_pass_speed: 0.10      # [m/s]
       mortar_pass_extra: 0.0       # beyond the brick's length [m]
   - id: mortar-pass-m2
     name: Mortar pass for lime-rich M2 mortar
     applies_to: {mortar: m2}
     source: >-
-      Lime-rich M2 flows more readily from the nozzle: a faster pass gives the same bed
-      (assumed from practice); twice the 0.12 m/s it had beside mortar-pass-general's 0.10, as
-      mortar-pass-pumped-bed doubled that.
+      Lime-rich M2 flows more readily: the pump delivers more of it, 1.2 times the
+      general-purpose mortar's (the ratio the nozzle's passes had, 0.12 to 0.10 m/s; assumed
+      from practice); the pass speed follows from it (mortar-pass-pumped-bed).
     parameters:
-      mortar_pass_speed: 0.24
+      mortar_pump_delivery: 3.0e-4   # [m^3/s] (18 l/min)
   - id: mortar-pass-m12
     name: Mortar pass for cement-rich M12 mortar
     applies_to: {mortar: m12}
     source: >-
-      Cement-rich M12 is stiffer: slower pass (assumed from practice); twice the 0.08 m/s it
-      had beside mortar-pass-general's 0.10, as mortar-pass-pumped-bed doubled that.
+      Cement-rich M12 is stiffer: the pump delivers less of it, 0.8 times the general-purpose
+      mortar's (the ratio the nozzle's passes had, 0.08 to 0.10 m/s; assumed from practice);
+      the pass speed follows from it (mortar-pass-pumped-bed).
     parameters:
-      mortar_pass_speed: 0.16
+      mortar_pump_delivery: 2.0e-4   # [m^3/s] (12 l/min)
   - id: mortar-pass-thin-bed
     name: Thin-bed mortar applied with a sled
     applies_to: {mortar: thin-bed}

@@ -67,12 +67,14 @@ _PARAM_SPECS: dict[str, tuple[str, str]] = {
     "speed_scale_exponent": ("", "nonneg"),
     "min_scale": ("", "fraction"),
     "open_time_factor": ("", "positive"),
-    "mortar_pass_speed": ("m/s", "positive"),
     "mortar_pass_extra": ("m", "finite"),
+    "mortar_pump_delivery": ("m^3/s", "positive"),
+    "mortar_bed_thickness": ("m", "positive"),
     # derived parameters a rule may set directly
     "gripper_opening": ("m", "positive"),
     "gripper_force": ("N", "positive"),
     "mortar_pass_length": ("m", "positive"),
+    "mortar_pass_speed": ("m/s", "positive"),
     "mortar_open_time": ("s", "positive"),
     "speed_scale": ("", "fraction"),
     "acceleration_scale": ("", "fraction"),
@@ -155,7 +157,7 @@ class TechnologyParameters:
     speed_scale: Param
     acceleration_scale: Param
     mortar_pass_length: Param  # [m]
-    mortar_pass_speed: Param  # [m/s]
+    mortar_pass_speed: Param  # [m/s] (unless a rule sets it: the pump delivery over the brick width x bed thickness)
     mortar_open_time: Param  # [s] longest time between mortar and placement
     clearance_band: Param  # [m] straight lines above pick and place when blending (None: approach_height)
     grip_overlap: Param  # [m] the gripper starts closing this far above the pick
@@ -346,6 +348,13 @@ def resolve_rules(catalog: Catalog, brick_id: str, mortar_id: str) -> Technology
     else:
         extra, rid = need("mortar_pass_extra")
         pass_len = Param(brick.length + extra, rid, "m", (brick_ref,))
+    if "mortar_pass_speed" in sel:
+        pass_speed = base("mortar_pass_speed")
+    else:  # the pump fills the bed it passes under: delivery over the bed's section
+        q, rid = need("mortar_pump_delivery")
+        t, r_t = need("mortar_bed_thickness")
+        via = tuple(dict.fromkeys(x for x in (r_t, brick_ref) if x != rid))
+        pass_speed = Param(q / (brick.width * t), rid, "m/s", via)
     if "mortar_open_time" in sel:
         open_time = base("mortar_open_time")
     else:
@@ -372,7 +381,7 @@ def resolve_rules(catalog: Catalog, brick_id: str, mortar_id: str) -> Technology
         speed_scale=speed_scale,
         acceleration_scale=accel_scale,
         mortar_pass_length=pass_len,
-        mortar_pass_speed=base("mortar_pass_speed"),
+        mortar_pass_speed=pass_speed,
         mortar_open_time=open_time,
         clearance_band=optional("clearance_band", None),
         grip_overlap=optional("grip_overlap", 0.0),

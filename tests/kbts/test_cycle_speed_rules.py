@@ -51,13 +51,26 @@ def test_descent_rule_names_the_approach_speed_and_keeps_the_placement(cat) -> N
     assert p.place_speed.value < p.approach_speed.value
 
 
-def test_pass_rule_sets_general_mortar_and_specific_mortars_keep_theirs(cat) -> None:
+def test_pass_speed_is_the_pump_delivery_over_the_bed_section(cat) -> None:
+    pumped = cat.rules[PASS].parameters
+    q, t = pumped["mortar_pump_delivery"], pumped["mortar_bed_thickness"]
+    for brick in (UK, BLOCK, "de-nf-240x115x71"):
+        p = resolve_rules(cat, brick, "m4").mortar_pass_speed
+        assert p.rule == PASS and f"brick:{brick}" in p.via
+        assert p.value == pytest.approx(q / (cat.brick(brick).width * t))
+    # a wider bed needs more mortar a metre: the 115 mm brick passes slower than the 102.5 mm one
+    assert (resolve_rules(cat, "de-nf-240x115x71", "m4").mortar_pass_speed.value
+            < resolve_rules(cat, UK, "m4").mortar_pass_speed.value)
+    # faster than the nozzle-alone pass the seed had (0.10 m/s) for the garden's brick
+    assert resolve_rules(cat, UK, "m4").mortar_pass_speed.value > 0.10
+
+
+def test_specific_mortars_set_their_own_delivery_or_speed(cat) -> None:
     p = resolve_rules(cat, UK, "m4")
-    assert p.mortar_pass_speed.rule == PASS
-    assert p.mortar_pass_speed.value > cat.rules["mortar-pass-general"].parameters["mortar_pass_speed"]
     speed = {m: resolve_rules(cat, UK, m).mortar_pass_speed for m in ("m2", "m12", "thin-bed")}
     assert {m: s.rule for m, s in speed.items()} == {"m2": "mortar-pass-m2", "m12": "mortar-pass-m12",
                                                      "thin-bed": "mortar-pass-thin-bed"}
+    assert PASS in speed["m2"].via and PASS in speed["m12"].via  # the bed thickness is the pump rule's
     # the mortars' order is kept: lime-rich flows faster, cement-rich and the sled slower
     assert speed["m2"].value > p.mortar_pass_speed.value > speed["m12"].value > speed["thin-bed"].value
 
