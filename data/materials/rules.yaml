@@ -48,6 +48,45 @@ rules:
     parameters:
       clearance_band: 0.08         # [m]
       grip_overlap: 0.005          # [m]
+  - id: band-descent-at-lift-speed
+    name: Descend through the clearance band as fast as the lift rises through it
+    priority: 1                  # over motion-default's approach_speed (same specificity)
+    source: >-
+      Issue 18 item 2 (shorter, faster approach lines where the rule allows): the descent
+      through the clearance band carries nothing into contact until its end. At the pick the
+      jaws stand open gripper_clearance (15 mm) beyond the brick, so they pass down beside it
+      free, and close only in the last grip_overlap of the descent, slowing to rest; at the place
+      the held brick meets the mortar bed only in the last place_distance, which stays at
+      place_speed (placement-rule values unchanged). So the band's descent may run at the speed
+      the retract lifts through the same band (motion-default's 0.20 m/s), ending at rest (pick)
+      or at place_speed (place) under the lines' acceleration and jerk as before. Measured on the
+      garden (first 10 bricks, wallbuilder simulate): pick_approach 1.00 -> 0.70 s,
+      place_approach 0.84 -> 0.60 s; arm positioning max 0.031 -> 0.038 mm, path error max
+      0.197 -> 0.196 mm, placement p95 0.170 -> 0.179 mm. With mortar-pass-pumped-bed, the whole
+      garden (246 bricks): 259 -> 290 bricks/h over the cycles, 252 -> 281 over the whole run,
+      cycle 13.90 -> 12.39 s (bound 13.09 -> 11.54 s), arm positioning max 0.039 -> 0.056 mm,
+      path error max 0.274 -> 0.267 mm, placement p95 0.387 -> 0.380 mm.
+    parameters:
+      approach_speed: 0.20         # [m/s] down to place_distance above the place, to rest at the pick
+  - id: mortar-pass-pumped-bed
+    name: Mortar pass at the pump's delivery over the bed's section
+    source: >-
+      Issue 18 item 2 (the mortar pass at the highest speed the applicator allows): the
+      applicator pumps the bed onto the held brick's bed face as it passes, so the pass may run
+      as fast as the pump fills the bed: v = Q / (w t), the delivery Q over the brick's width w
+      and the fresh bed's thickness t (12 mm: the thickest bed joint masonry-gauge sets, before
+      the brick is pressed down). Q = 15 l/min assumed for general-purpose mortar from a small
+      rotor-stator (worm) pump (such pumps deliver some 5-50 l/min; no make is chosen here):
+      a 102.5 mm brick passes at 0.20 m/s, a 100 mm block at 0.21 m/s, a 115 mm brick at
+      0.18 m/s. (mortar-pass-general's nozzle alone had assumed 0.10 m/s for every brick.)
+      Measured on the garden (first 10 bricks, 0.20 m/s): the pass 2.15 -> 1.07 s, the
+      transfers into and out of it 0.18 s longer, 0.90 s a cycle saved; at 0.30 m/s only
+      0.05 s more (the swings into the pass at its speed grow as much as the pass shrinks);
+      arm positioning max 0.031 -> 0.033 mm, path error max 0.197 -> 0.177 mm, placement p95
+      0.170 -> 0.172 mm. Mortar-specific rules set their own delivery or speed.
+    parameters:
+      mortar_pump_delivery: 2.5e-4   # [m^3/s] (15 l/min)
+      mortar_bed_thickness: 0.012    # [m]
   - id: place-turn-least
     name: Turn the held brick least between grip and release
     source: >-
@@ -101,25 +140,27 @@ rules:
     source: >-
       Paper §2: mortar is applied to the brick held in the gripper along a linear Cartesian
       path. The pass covers the brick's length (mortar_pass_length = brick length + extra);
-      0.10 m/s assumed for a 10 mm bed from a nozzle.
+      its speed is the pump's (mortar-pass-pumped-bed).
     parameters:
-      mortar_pass_speed: 0.10      # [m/s]
       mortar_pass_extra: 0.0       # beyond the brick's length [m]
   - id: mortar-pass-m2
     name: Mortar pass for lime-rich M2 mortar
     applies_to: {mortar: m2}
     source: >-
-      Lime-rich M2 flows more readily from the nozzle: a faster pass gives the same bed
-      (assumed from practice).
+      Lime-rich M2 flows more readily: the pump delivers more of it, 1.2 times the
+      general-purpose mortar's (the ratio the nozzle's passes had, 0.12 to 0.10 m/s; assumed
+      from practice); the pass speed follows from it (mortar-pass-pumped-bed).
     parameters:
-      mortar_pass_speed: 0.12
+      mortar_pump_delivery: 3.0e-4   # [m^3/s] (18 l/min)
   - id: mortar-pass-m12
     name: Mortar pass for cement-rich M12 mortar
     applies_to: {mortar: m12}
     source: >-
-      Cement-rich M12 is stiffer: slower pass (assumed from practice).
+      Cement-rich M12 is stiffer: the pump delivers less of it, 0.8 times the general-purpose
+      mortar's (the ratio the nozzle's passes had, 0.08 to 0.10 m/s; assumed from practice);
+      the pass speed follows from it (mortar-pass-pumped-bed).
     parameters:
-      mortar_pass_speed: 0.08
+      mortar_pump_delivery: 2.0e-4   # [m^3/s] (12 l/min)
   - id: mortar-pass-thin-bed
     name: Thin-bed mortar applied with a sled
     applies_to: {mortar: thin-bed}
