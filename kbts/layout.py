@@ -36,7 +36,7 @@ import numpy as np
 from kbts.bond_bands import check_junctions as check_band_junctions
 from kbts.brick_estimate import check_size, estimate_bricks  # noqa: F401 (re-exported)
 from kbts.catalog.rules import resolve_masonry
-from kbts.layout_setout import lay_and_search
+from kbts.layout_setout import lay_with_tees
 from kbts.errors import CatalogError, LayoutError
 from kbts.gauge import plan_levels
 from kbts.gauge_tied import common_gauge
@@ -106,7 +106,7 @@ def layout_plan(plan, catalog, progress=None, cancel=None, options: LayoutOption
         # from its ends, or from its reveals where that laps better (kbts.layout_setout)
         # header bond: three-quarter bats at stop ends (kbts.stop_ends.bat_ends); perpends still
         # under the EN lap: their courses re-laid whole where that brings them to it
-        ctxs[r], lts, warns, relaid = lay_and_search(plan, catalog, ctx, options, junc, functools.partial(
+        ctxs[r], lts, warns, relaid = lay_with_tees(plan, catalog, ctx, options, junc, functools.partial(
             make_ctx, plan, bricks, junc, r, options, shifts, outer, joints, masonry, levels))
         if relaid:  # (the fill's notes on those courses describe pieces no longer laid)
             warns = stale_notes(plan, ctxs[r], relaid, warns, junc, lts, options.perpend_lap_fraction * ctxs[r].l)

@@ -83,6 +83,53 @@ def lay_and_search(plan, catalog, ctx, options, junc, fresh) -> tuple[object, li
     return ctx, lts, warns, relaid
 
 
+def lay_with_tees(plan, catalog, ctx, options, junc, fresh) -> tuple[object, list, list[str], set[int]]:
+    """:func:`lay_and_search`, and for a run free at both ends with T-junctions, the run laid
+    again with its bond's grid moved so that a head joint of a course stands at a joint beside a
+    stem's gap (:func:`tee_shifts`), kept where it laps better (:func:`_laps_better`). From a
+    free end the grid puts the gap's faces wherever the stem's offset falls, and a face next to
+    a joint of the course over or under it breaks the lap through every course the stem passes
+    (English 3839.5 mm with a stem at 1183.1 mm: 1.9 mm in every other course; the search,
+    course by course, cannot move a whole course's grid). The free ends take up the shift, as
+    stop ends do. Returns (context, lintel placements, warnings, courses re-laid)."""
+    best = lay_and_search(plan, catalog, ctx, options, junc, fresh)
+    if not ctx.run.tees or ctx.bands or any(e.kind != "free" for e in ctx.run.ends):
+        return best
+    fig = figures(plan, best[0], best[1], junc)
+    for d in tee_shifts(ctx):
+        if fig[0] == 0:
+            break
+        def sfresh(d=d):
+            c = fresh()
+            c.g0 = round(c.g0 + d, 9)
+            return c
+        try:
+            got = lay_and_search(plan, catalog, sfresh(), options, junc, sfresh)
+        except LayoutError:
+            continue
+        f2 = figures(plan, got[0], got[1], junc)
+        if _laps_better(f2, fig):
+            best, fig = got, f2
+    return best
+
+
+def tee_shifts(ctx) -> list[float]:
+    """Moves of the run's grid anchor [m] that put a head joint of course 1's or course 2's grid
+    at the joint beside a face of a stem's gap (``s -+ (stem thickness / 2 + j / 2)``), nearest
+    first, none under a millimetre or within a millimetre of another."""
+    out: list[float] = []
+    for t in ctx.run.tees:
+        for q in (t.s - t.stem_thickness / 2 - ctx.j / 2, t.s + t.stem_thickness / 2 + ctx.j / 2):
+            for k in (1, 2):
+                g, _ = bondmod.grid_joints(ctx.pattern(k), ctx.g0, q - 2 * ctx.l, q + 2 * ctx.l)
+                if not len(g):
+                    continue
+                d = float(q - g[np.argmin(np.abs(g - q))])
+                if abs(d) > 1e-3 and all(abs(d - x) > 1e-3 for x in out):
+                    out.append(d)
+    return sorted(out, key=abs)
+
+
 def _lay_and_search(plan, catalog, ctx, options, junc, fresh) -> tuple[object, list, list[str], set[int]]:
     """Lay run ``ctx`` (:func:`lay_run`, header-bond bats :func:`kbts.courses.lay_bats`) and
     re-lay its courses where perpends miss the EN 1996-1-1 lap (:func:`kbts.layout_lap_search.search_laps`).
