@@ -41,8 +41,11 @@ def _under(layout) -> tuple[int, float]:
 
 
 def _without_search(doc, monkeypatch):
+    """The plan laid without the lap search (nor the tee set-out, which lays the header tee
+    to the lap by moving its grid: kbts.layout_setout.lay_with_tees)."""
     with monkeypatch.context() as m:
         m.setattr(layout_setout, "search_laps", lambda *a: ([], set()))
+        m.setattr(layout_setout, "tee_shifts", lambda ctx: [])
         return lay(doc)
 
 
