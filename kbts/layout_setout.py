@@ -91,9 +91,14 @@ def lay_with_tees(plan, catalog, ctx, options, junc, fresh) -> tuple[object, lis
     a joint of the course over or under it breaks the lap through every course the stem passes
     (English 3839.5 mm with a stem at 1183.1 mm: 1.9 mm in every other course; the search,
     course by course, cannot move a whole course's grid). The free ends take up the shift, as
-    stop ends do. Returns (context, lintel placements, warnings, courses re-laid)."""
+    stop ends do. Only English one-brick tees (``Tee.english_leaf``: the stem's header course
+    runs into the far leaf and the near leaf's gap faces are the run's own perpends): elsewhere
+    the run measured alone (:func:`figures`) reads short laps beside the stem that the laid
+    wall does not have (header bond 3000 mm with a stem: 4 under 40 mm alone, none in the
+    layout; moved, 36 -> 54 cuts for nothing). Returns (context, lintel placements, warnings,
+    courses re-laid)."""
     best = lay_and_search(plan, catalog, ctx, options, junc, fresh)
-    if not ctx.run.tees or ctx.bands or any(e.kind != "free" for e in ctx.run.ends):
+    if not tee_shifts(ctx) or ctx.bands or any(e.kind != "free" for e in ctx.run.ends):
         return best
     fig = figures(plan, best[0], best[1], junc)
     for d in tee_shifts(ctx):
@@ -115,10 +120,12 @@ def lay_with_tees(plan, catalog, ctx, options, junc, fresh) -> tuple[object, lis
 
 def tee_shifts(ctx) -> list[float]:
     """Moves of the run's grid anchor [m] that put a head joint of course 1's or course 2's grid
-    at the joint beside a face of a stem's gap (``s -+ (stem thickness / 2 + j / 2)``), nearest
+    at the joint beside a face of an English tee's gap (``s -+ (stem thickness / 2 + j / 2)``), nearest
     first, none under a millimetre or within a millimetre of another."""
     out: list[float] = []
     for t in ctx.run.tees:
+        if getattr(t, "english_leaf", None) is None:
+            continue  # (English tees only: lay_with_tees)
         for q in (t.s - t.stem_thickness / 2 - ctx.j / 2, t.s + t.stem_thickness / 2 + ctx.j / 2):
             for k in (1, 2):
                 g, _ = bondmod.grid_joints(ctx.pattern(k), ctx.g0, q - 2 * ctx.l, q + 2 * ctx.l)
