@@ -53,22 +53,32 @@ def test_english_tee_laps_where_the_grid_is_moved_onto_the_stem(name, monkeypatc
     check_trade(plan, layout)
 
 
-def test_tee_shifts_put_a_grid_joint_beside_the_gap():
-    """Each move puts a head joint of course 1's or 2's grid at a joint beside the stem's gap."""
-    from kbts import bond as bondmod
+def _ctx(doc):
+    """The context of the run holding a tee, made as kbts.layout.layout_plan makes it."""
     from kbts.catalog import Catalog
     from kbts.junctions import find_junctions
     from kbts.layout import _wall_geoms
     from kbts.layout_model import LayoutOptions
     from kbts.run_context import make_ctx
+    from kbts.run_corners import english_corners
     from kbts.spec import parse_plan
 
-    plan = parse_plan(TEES["p065"][0])
-    cat = Catalog.from_seed()
-    geoms, bricks = _wall_geoms(plan, cat)
+    plan = parse_plan(doc)
+    geoms, bricks = _wall_geoms(plan, Catalog.from_seed())
     junc = find_junctions(geoms)
+    course_shifts, outer = english_corners(plan, junc, bricks)
     r = next(i for i, run in enumerate(junc.runs) if run.tees)
-    ctx = make_ctx(plan, bricks, junc, r, LayoutOptions())
+    return make_ctx(plan, bricks, junc, r, LayoutOptions(), course_shifts, outer)
+
+
+def test_tee_shifts_put_a_grid_joint_beside_the_gap():
+    """Each move puts a head joint of course 1's or 2's grid at a joint beside the stem's gap;
+    a header-bond tee gets none (its run measured alone reads laps beside the stem that the
+    layout does not have: moved, the 3000 mm header tee took 36 -> 54 cuts with every lap
+    already at 40 mm)."""
+    from kbts import bond as bondmod
+
+    ctx = _ctx(TEES["p065"][0])
     t = ctx.run.tees[0]
     faces = [t.s - t.stem_thickness / 2 - ctx.j / 2, t.s + t.stem_thickness / 2 + ctx.j / 2]
     shifts = layout_setout.tee_shifts(ctx)
@@ -79,3 +89,9 @@ def test_tee_shifts_put_a_grid_joint_beside_the_gap():
             g, _ = bondmod.grid_joints(ctx.pattern(k), ctx.g0 + d, faces[0] - 0.5, faces[1] + 0.5)
             hit = hit or bool(np.min(np.abs(g[:, None] - np.asarray(faces)[None, :])) < 1e-6)
         assert hit
+    header = {"units": "mm", "defaults": {"brick": "uk-215x102.5x65", "mortar": "m4", "bond": "header", "thickness": 215},
+              "walls": [{"id": "A", "start": [0, 0], "end": [3000, 0], "height": 900},
+                        {"id": "S", "start": [1500, 0], "end": [1500, 1500], "height": 900}]}
+    assert layout_setout.tee_shifts(_ctx(header)) == []
+    _, layout = lay(header)
+    assert layout.quantities["cuts"]["count"] <= 36
