@@ -56,6 +56,21 @@
    counted more until open). A constructed room: 3 -> 2 stops; the house: greedy + elimination 32/31 ->
    33-38 in every ratio and boost tried, the whole search 28 -> 31 stops and 54 -> 168 s CPU: a gap the
    vehicle fits through (1.45 m) carries most of its wall's upper half, which outside stops then lay.
+
+10. The walls' bounds with each candidate split among the walls it reaches (session 17, ``--only shares``;
+   ~3 min on the house): :func:`kbts.station_bound_shares.shares_bound` (a stop at c costs wall j the
+   share of c's bricks on j; each wall's least weighted cost in the build order, summed) against the
+   slices' packing, the weighted greedy's cost per wall (no search with these weights can prove more),
+   and, per pair of walls, the candidates reaching both and the share of the first wall's bricks they
+   reach. House (28 stops, bound 13): packing without the caps 10; the split 1.96 proven (143k nodes,
+   7.7 s CPU), its ceiling 15.77 (N 3.13, S 2.46, E 2.42, SPINE 1.98, W 1.82, the cross walls 0.5-1);
+   room 0.49 proven, ceiling 2.86 (its bound 8). Why: every pair of walls that bound a room is bridged,
+   the candidates reaching both reach 100 % of each (S and SPINE, 4.44 m apart: 157 candidates, all of
+   S's bricks and 99 % of SPINE's): a room's half-width (2.05-2.2 m) is inside the arm's 2.35 m, so no
+   wall has candidates of its own and any decomposition into walls that shares candidates out (the
+   packing's weights, this split, or candidates made free) stays near the set cover; the toy of
+   ``tests/kbts/test_station_bound_shares.py`` (two walls sharing one candidate) is where the split wins
+   (5, the optimum, against the packing's 4).
 """
 from __future__ import annotations
 
@@ -357,3 +372,75 @@ def bench_passes(names: list[str], heights: list[list[float]], weights: list[flo
         pool[list(relaxed[0])] = True
         _, txt = search(cone, access=True, pool=pool)
         print(f"  {name:>13}: with access, the relaxed plan's {len(relaxed[0])} stops as the pool: {txt}", flush=True)
+
+
+def _greedy_cost(sq, cost: np.ndarray) -> float:
+    """The cost of the weighted greedy's sequence (each stop the column laying the most new bricks
+    per cost) on ``sq`` (:class:`kbts.station_exact._Sequences`): an upper bound on the least cost."""
+    laid, total = np.zeros(sq.s_n, bool), 0.0
+    while not laid.all():
+        news = sq.lay_all(laid)
+        adds = (news & ~laid[None, :]).sum(axis=1)
+        c = int(np.argmax(adds / np.maximum(cost, 1e-9)))
+        total += float(cost[c])
+        laid = news[c]
+    return total
+
+
+def bench_shares(names: list[str]) -> None:
+    """Section 10 of the module docstring: the split bound (:mod:`kbts.station_bound_shares`)
+    against the slices' packing (without the caps, and the planner's with them), the weighted
+    greedy's cost per wall (the most any search could prove with these weights), and the walls
+    that candidates bridge (per pair of walls: the candidates reaching both, and the share of the
+    first wall's bricks those candidates reach)."""
+    from kbts.site_stops import choose_stops
+    from kbts.station_bound_shares import segment_masks, shares_bound, wall_shares, weighted_columns
+    from kbts.station_bounds import support_closure
+    from kbts.station_exact import _Sequences
+    from kbts.station_order import _reduced_precedence
+    from kbts.station_slices import build_order_bound, wall_slices
+
+    robot = load_robot()
+    for name in names:
+        cat, plan, layout, ctx, sb = _example_context(name, robot)
+        ch = choose_stops(ctx, sb)
+        lay, reach = sb.lay, ctx.reach
+        n = len(lay.bricks)
+        c0 = time.process_time()
+        packed, _, pfig = build_order_bound(lay, reach, len(ch.seq))
+        c1 = time.process_time()
+        bound, how, fig = shares_bound(lay, reach)
+        c2 = time.process_time()
+        by = ch.search.get("lower_bound_by", "")[:60]
+        print(f"{name}: {len(ch.seq)} stops; the planner's bound {sb.lower} ({by}...)")
+        print(f"  slices packed, no caps: {packed} (LP {pfig['value']:.2f}, {c1 - c0:.1f} s CPU)")
+        print(f"  split among the walls: {bound} ({fig['value']:.2f} proven, {fig['nodes']} nodes, "
+              f"{c2 - c1:.1f} s CPU): {how}")
+        parts = segment_masks(lay)
+        keys = sorted(parts)
+        share = wall_shares(reach, [parts[k] for k in keys])
+        rt_all = reach.T.tocsr()
+        ceiling: dict[str, float] = {}
+        for nm, m in wall_slices(lay):
+            base = nm.split("/")[0]
+            rows = np.flatnonzero(m)
+            rt = rt_all[rows]
+            cs = np.unique(rt.indices)
+            before, after = _reduced_precedence(support_closure(lay, rows)[:, :n], rows)
+            a, cost, _ = weighted_columns(rt[:, cs], share[cs, keys.index(base)])
+            ceiling[base] = max(ceiling.get(base, 0.0), _greedy_cost(_Sequences(a, before, after), cost))
+        print(f"  weighted greedy per wall (the split's ceiling with these weights): "
+              + ", ".join(f"{k} {v:.2f}" for k, v in sorted(ceiling.items(), key=lambda kv: -kv[1]))
+              + f" = {sum(ceiling.values()):.2f}")
+        r = reach.tocsr()
+        by = {k: np.asarray(r[:, np.flatnonzero(parts[k])].getnnz(axis=1) > 0).ravel() for k in keys}
+        lines = []
+        for k in keys:
+            for j in keys:
+                both = by[k] & by[j]
+                if j == k or not both.any():
+                    continue
+                got = np.asarray(r[np.flatnonzero(both)].getnnz(axis=0) > 0).ravel()
+                lines.append(f"{k}-{j} {int(both.sum())} {float((got & parts[k]).sum()) / parts[k].sum():.2f}")
+        print("  walls bridged (pair, candidates reaching both, share of the first wall they reach): "
+              + "; ".join(lines))
