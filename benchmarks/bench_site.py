@@ -15,7 +15,7 @@
 4. Peak memory of site planning against wall length (issue 19 §2), one process per length:
    near-linear; a 1 km wall under 2 GB. ``--lengths 75,150,300,600,1000`` for the long run.
 
-5.-10. The station search's experiments (``--only merges, relaxation, windows, passes, shares``;
+5.-11. The station search's experiments (``--only merges, relaxation, windows, passes, shares, reseats``;
    slow): :mod:`bench_site_search`.
 
 ``--only examples,memory`` runs a part; ``--sites``, ``--lengths`` choose the cases; ``--regions``
@@ -351,7 +351,7 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--only", default="routes,localisation,examples,memory",
                     help="comma list of: routes, localisation, examples, memory, merges (slow), relaxation (slow), "
-                         "windows (slow), passes (slow), shares (slow)")
+                         "windows (slow), passes (slow), shares (slow), reseats (slow)")
     ap.add_argument("--sites", default="garden,room,house,crowded-yard")
     ap.add_argument("--regions", action="store_true",
                     help="examples: each stop's region (open site or room), bricks, lifts and heights")
@@ -374,9 +374,9 @@ def main() -> int:
         bench_localization()
     if "examples" in only:
         bench_examples(args.sites.split(","), regions=args.regions)
-    if only & {"merges", "relaxation", "windows", "passes", "shares"}:
-        from benchmarks.bench_site_search import (bench_merges, bench_passes, bench_relaxation, bench_shares,
-                                                  bench_windows)
+    if only & {"merges", "relaxation", "windows", "passes", "shares", "reseats"}:
+        from benchmarks.bench_site_search import (bench_merge_reseats, bench_merges, bench_passes, bench_relaxation,
+                                                  bench_shares, bench_windows)
     if "merges" in only:
         bench_merges(args.sites.split(","))
     if "relaxation" in only:
@@ -388,6 +388,8 @@ def main() -> int:
                      [float(v) for v in args.weights.split(",") if v])
     if "shares" in only:
         bench_shares(args.sites.split(","))
+    if "reseats" in only:
+        bench_merge_reseats(args.sites.split(","))
     if "memory" in only:
         bench_memory([float(v) for v in args.lengths.split(",")])
     print(f"bench_site total {time.perf_counter() - t0:.1f} s")

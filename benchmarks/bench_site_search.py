@@ -71,6 +71,15 @@
    packing's weights, this split, or candidates made free) stays near the set cover; the toy of
    ``tests/kbts/test_station_bound_shares.py`` (two walls sharing one candidate) is where the split wins
    (5, the optimum, against the packing's 4).
+
+11. Merges with re-seats (session 17, ``--only reseats``; ~6 min on the house): section 5's merges that
+   keep the build order, and where one fails access at a stop, that stop re-seated (up to
+   ``RESEAT_DEPTH`` stops in turn, ``RESEAT_TRIES`` candidates each, nearest first, reaching all the stop
+   then lays). House (28 stops): 129 merges keep the order (pairs 3-24, 11-12, 11-21, 12-21, 19-20),
+   0 pass after re-seating (67 s CPU); they end failing at the merged stop itself (77) or at one whose
+   bricks no other candidate reaches (64). E.g. 3-24 (the room-4 stop at (4.91, 1.21) that comes twice)
+   first fails at the tiny room's stop (its one brick S-c01-013 then becomes 170), which re-seats, and
+   then at the merged stop (632 bricks, one candidate reaches them): no stop fewer by a merge.
 """
 from __future__ import annotations
 
@@ -444,3 +453,83 @@ def bench_shares(names: list[str]) -> None:
                 lines.append(f"{k}-{j} {int(both.sum())} {float((got & parts[k]).sum()) / parts[k].sum():.2f}")
         print("  walls bridged (pair, candidates reaching both, share of the first wall they reach): "
               + "; ".join(lines))
+
+
+RESEAT_DEPTH = 3  # stops re-seated one after another behind a merge (bench_merge_reseats)
+RESEAT_TRIES = 40  # candidates tried per re-seated stop (nearest first, among those reaching all it then lays)
+
+
+def bench_merge_reseats(names: list[str]) -> None:
+    """Section 11 of the module docstring: each merge of two stops that keeps the build order
+    (section 5's tries, the latest fit) and fails access at a stop, that stop re-seated at a
+    candidate reaching all it then lays (``RESEAT_TRIES`` nearest), and again at the next stop
+    that fails, up to ``RESEAT_DEPTH`` stops: whether any sequence of one stop fewer passes."""
+    from kbts.site_stops import choose_stops
+    from kbts.station_levels import _latest_fit, _Levels
+    from kbts.station_order import check_sequence
+
+    robot = load_robot()
+    for name in names:
+        cat, plan, layout, ctx, sb = _example_context(name, robot)
+        ch = choose_stops(ctx, sb)
+        c0 = time.process_time()
+        order, sets, lay, reach = [int(c) for c in ch.searched], ch.sets, sb.lay, ctx.reach
+        n, k_n, poses = len(lay.bricks), len(order), ctx.cands.poses
+        lv = _Levels(lay)
+        r32 = reach.tocsr().astype(np.float32)
+
+        def reaching(bricks):
+            ind = np.zeros(n, np.float32)
+            ind[bricks] = 1.0
+            return r32 @ ind
+
+        def check(seq):
+            return check_sequence(lv, reach, poses, ctx.ref, ctx.world_at, ctx.adm, seq)
+
+        reached = reach[order].toarray() > 0
+        tries, passed, fails = 0, 0, {}
+        for k in range(k_n):
+            for j in range(k + 1, k_n):  # (section 5's candidates: reaching what only k or j reach, most of both first)
+                both = np.union1d(sets[k], sets[j])
+                only = np.intersect1d(both, np.flatnonzero(~np.delete(reached, [k, j], axis=0).any(axis=0)))
+                cnt = reaching(only)
+                cands = np.flatnonzero(cnt >= len(only) - 0.5)
+                most = reaching(sets[k]) + reaching(sets[j])
+                cands = cands[np.argsort(-most[cands], kind="stable")][:MERGE_CANDIDATES]
+                rest = [o for i, o in enumerate(order) if i not in (k, j)]
+                for c in cands:
+                    for p in range(k_n - 1):
+                        seq = rest[:p] + [int(c)] + rest[p:]
+                        allowed = np.ones((k_n - 1, lv.items), bool)
+                        allowed[:, :n] = reach[seq].toarray() > 0
+                        if _latest_fit(lv, allowed) is None:
+                            continue
+                        tries += 1
+                        res, fb, fk = check(seq)
+                        for _ in range(RESEAT_DEPTH):
+                            if res is not None or fk < 0:
+                                break
+                            alt = np.flatnonzero(reaching(fb) >= len(fb) - 0.5)
+                            alt = alt[alt != seq[fk]]
+                            alt = alt[np.argsort(np.hypot(*(poses[alt, :2] - poses[seq[fk], :2]).T),
+                                                 kind="stable")][:RESEAT_TRIES]
+                            nxt = None
+                            for a in alt:
+                                s2 = list(seq)
+                                s2[fk] = int(a)
+                                r2, fb2, fk2 = check(s2)
+                                if r2 is not None or fk2 > fk:
+                                    nxt = (s2, r2, fb2, fk2)
+                                    break
+                            if nxt is None:
+                                break
+                            seq, res, fb, fk = nxt
+                        if res is not None:
+                            passed += 1
+                        else:
+                            key = (k, j, "new" if seq[fk] == int(c) and fk == p else "other")
+                            fails[key] = fails.get(key, 0) + 1
+        print(f"{name}: {k_n} stops; merges keeping the build order {tries}, passing access after re-seating up to "
+              f"{RESEAT_DEPTH} stops {passed} ({time.process_time() - c0:.0f} s CPU); still failing (pair, at "
+              "the merged stop or another): " + ", ".join(f"{k}-{j} {w} {v}" for (k, j, w), v in sorted(fails.items())),
+              flush=True)
