@@ -76,7 +76,7 @@
    keep the build order, and where one fails access at a stop, that stop re-seated (up to
    ``RESEAT_DEPTH`` stops in turn, ``RESEAT_TRIES`` candidates each, nearest first, reaching all the stop
    then lays). House (28 stops): 129 merges keep the order (pairs 3-24, 11-12, 11-21, 12-21, 19-20),
-   0 pass after re-seating (67 s CPU); they end failing at the merged stop itself (77) or at another
+   0 pass after re-seating (67 s CPU); they end failing at the merged stop itself (65) or at another
    stop that no re-seat gets past (64: often one candidate alone reaches what it then lays). E.g. 3-24 (the room-4 stop at (4.91, 1.21) that comes twice)
    first fails at the tiny room's stop (its one brick S-c01-013 then becomes 170), which re-seats, and
    then at the merged stop (632 bricks, one candidate reaches them): no stop fewer by a merge.
