@@ -65,8 +65,8 @@
    reach. House (28 stops, bound 13): packing without the caps 10; the split 1.96 proven (143k nodes,
    7.7 s CPU), its ceiling 15.77 (N 3.13, S 2.46, E 2.42, SPINE 1.98, W 1.82, the cross walls 0.5-1);
    room 0.49 proven, ceiling 2.86 (its bound 8). Why: every pair of walls that bound a room is bridged,
-   the candidates reaching both reach 100 % of each (S and SPINE, 4.44 m apart: 157 candidates, all of
-   S's bricks and 99 % of SPINE's): a room's half-width (2.05-2.2 m) is inside the arm's 2.35 m, so no
+   the candidates reaching both reach all of one wall at least (a cross wall's, 0.94-1.00) and of the
+   other 0.34-1.00 (S and SPINE, 4.44 m apart: 157 candidates, all of S's bricks and 99 % of SPINE's): a room's half-width (2.05-2.2 m) is inside the arm's 2.35 m, so no
    wall has candidates of its own and any decomposition into walls that shares candidates out (the
    packing's weights, this split, or candidates made free) stays near the set cover; the toy of
    ``tests/kbts/test_station_bound_shares.py`` (two walls sharing one candidate) is where the split wins

@@ -38,8 +38,8 @@ the optimum 5, the packing 4, this 5) the split counts what the packing cannot. 
 sites it is far below the packing: house 1.96 proven in the budget (the packing 13), and no search
 could prove more than the weighted greedy's 15.77 with these weights; room 0.49 (its bound 8). A
 room's half-width is inside the arm's reach, so the candidates that reach two walls of a room reach
-all of both: the walls have few candidates of their own, and the cheap shared ones lay each wall
-for a fraction of a stop.
+all of one of them or more (the house's S and SPINE: all of both): the walls have few candidates of
+their own, and the cheap shared ones lay each wall for a fraction of a stop.
 """
 from __future__ import annotations
 
