@@ -56,6 +56,30 @@
    counted more until open). A constructed room: 3 -> 2 stops; the house: greedy + elimination 32/31 ->
    33-38 in every ratio and boost tried, the whole search 28 -> 31 stops and 54 -> 168 s CPU: a gap the
    vehicle fits through (1.45 m) carries most of its wall's upper half, which outside stops then lay.
+
+10. The walls' bounds with each candidate split among the walls it reaches (session 17, ``--only shares``;
+   ~3 min on the house): :func:`kbts.station_bound_shares.shares_bound` (a stop at c costs wall j the
+   share of c's bricks on j; each wall's least weighted cost in the build order, summed) against the
+   slices' packing, the weighted greedy's cost per wall (no search with these weights can prove more),
+   and, per pair of walls, the candidates reaching both and the share of the first wall's bricks they
+   reach. House (28 stops, bound 13): packing without the caps 10; the split 1.96 proven (143k nodes,
+   7.7 s CPU), its ceiling 15.77 (N 3.13, S 2.46, E 2.42, SPINE 1.98, W 1.82, the cross walls 0.5-1);
+   room 0.49 proven, ceiling 2.86 (its bound 8). Why: every pair of walls that bound a room is bridged,
+   the candidates reaching both reach all of one wall at least (a cross wall's, 0.94-1.00) and of the
+   other 0.34-1.00 (S and SPINE, 4.44 m apart: 157 candidates, all of S's bricks and 99 % of SPINE's): a room's half-width (2.05-2.2 m) is inside the arm's 2.35 m, so no
+   wall has candidates of its own and any decomposition into walls that shares candidates out (the
+   packing's weights, this split, or candidates made free) stays near the set cover; the toy of
+   ``tests/kbts/test_station_bound_shares.py`` (two walls sharing one candidate) is where the split wins
+   (5, the optimum, against the packing's 4).
+
+11. Merges with re-seats (session 17, ``--only reseats``; ~6 min on the house): section 5's merges that
+   keep the build order, and where one fails access at a stop, that stop re-seated (up to
+   ``RESEAT_DEPTH`` stops in turn, ``RESEAT_TRIES`` candidates each, nearest first, reaching all the stop
+   then lays). House (28 stops): 129 merges keep the order (pairs 3-24, 11-12, 11-21, 12-21, 19-20),
+   0 pass after re-seating (67 s CPU); they end failing at the merged stop itself (65) or at another
+   stop that no re-seat gets past (64: often one candidate alone reaches what it then lays). E.g. 3-24 (the room-4 stop at (4.91, 1.21) that comes twice)
+   first fails at the tiny room's stop (its one brick S-c01-013 then becomes 170), which re-seats, and
+   then at the merged stop (632 bricks, one candidate reaches them): no stop fewer by a merge.
 """
 from __future__ import annotations
 
@@ -357,3 +381,155 @@ def bench_passes(names: list[str], heights: list[list[float]], weights: list[flo
         pool[list(relaxed[0])] = True
         _, txt = search(cone, access=True, pool=pool)
         print(f"  {name:>13}: with access, the relaxed plan's {len(relaxed[0])} stops as the pool: {txt}", flush=True)
+
+
+def _greedy_cost(sq, cost: np.ndarray) -> float:
+    """The cost of the weighted greedy's sequence (each stop the column laying the most new bricks
+    per cost) on ``sq`` (:class:`kbts.station_exact._Sequences`): an upper bound on the least cost."""
+    laid, total = np.zeros(sq.s_n, bool), 0.0
+    while not laid.all():
+        news = sq.lay_all(laid)
+        adds = (news & ~laid[None, :]).sum(axis=1)
+        c = int(np.argmax(adds / np.maximum(cost, 1e-9)))
+        total += float(cost[c])
+        laid = news[c]
+    return total
+
+
+def bench_shares(names: list[str]) -> None:
+    """Section 10 of the module docstring: the split bound (:mod:`kbts.station_bound_shares`)
+    against the slices' packing (without the caps, and the planner's with them), the weighted
+    greedy's cost per wall (the most any search could prove with these weights), and the walls
+    that candidates bridge (per pair of walls: the candidates reaching both, and the share of the
+    first wall's bricks those candidates reach)."""
+    from kbts.site_stops import choose_stops
+    from kbts.station_bound_shares import segment_masks, shares_bound, wall_shares, weighted_columns
+    from kbts.station_bounds import support_closure
+    from kbts.station_exact import _Sequences
+    from kbts.station_order import _reduced_precedence
+    from kbts.station_slices import build_order_bound, wall_slices
+
+    robot = load_robot()
+    for name in names:
+        cat, plan, layout, ctx, sb = _example_context(name, robot)
+        ch = choose_stops(ctx, sb)
+        lay, reach = sb.lay, ctx.reach
+        n = len(lay.bricks)
+        c0 = time.process_time()
+        packed, _, pfig = build_order_bound(lay, reach, len(ch.seq))
+        c1 = time.process_time()
+        bound, how, fig = shares_bound(lay, reach)
+        c2 = time.process_time()
+        by = ch.search.get("lower_bound_by", "")[:60]
+        print(f"{name}: {len(ch.seq)} stops; the planner's bound {sb.lower} ({by}...)")
+        print(f"  slices packed, no caps: {packed} (LP {pfig['value']:.2f}, {c1 - c0:.1f} s CPU)")
+        print(f"  split among the walls: {bound} ({fig['value']:.2f} proven, {fig['nodes']} nodes, "
+              f"{c2 - c1:.1f} s CPU): {how}")
+        parts = segment_masks(lay)
+        keys = sorted(parts)
+        share = wall_shares(reach, [parts[k] for k in keys])
+        rt_all = reach.T.tocsr()
+        ceiling: dict[str, float] = {}
+        for nm, m in wall_slices(lay):
+            base = nm.split("/")[0]
+            rows = np.flatnonzero(m)
+            rt = rt_all[rows]
+            cs = np.unique(rt.indices)
+            before, after = _reduced_precedence(support_closure(lay, rows)[:, :n], rows)
+            a, cost, _ = weighted_columns(rt[:, cs], share[cs, keys.index(base)])
+            ceiling[base] = max(ceiling.get(base, 0.0), _greedy_cost(_Sequences(a, before, after), cost))
+        print(f"  weighted greedy per wall (the split's ceiling with these weights): "
+              + ", ".join(f"{k} {v:.2f}" for k, v in sorted(ceiling.items(), key=lambda kv: -kv[1]))
+              + f" = {sum(ceiling.values()):.2f}")
+        r = reach.tocsr()
+        by = {k: np.asarray(r[:, np.flatnonzero(parts[k])].getnnz(axis=1) > 0).ravel() for k in keys}
+        lines = []
+        for k in keys:
+            for j in keys:
+                both = by[k] & by[j]
+                if j == k or not both.any():
+                    continue
+                got = np.asarray(r[np.flatnonzero(both)].getnnz(axis=0) > 0).ravel()
+                lines.append(f"{k}-{j} {int(both.sum())} {float((got & parts[k]).sum()) / parts[k].sum():.2f}")
+        print("  walls bridged (pair, candidates reaching both, share of the first wall they reach): "
+              + "; ".join(lines))
+
+
+RESEAT_DEPTH = 3  # stops re-seated one after another behind a merge (bench_merge_reseats)
+RESEAT_TRIES = 40  # candidates tried per re-seated stop (nearest first, among those reaching all it then lays)
+
+
+def bench_merge_reseats(names: list[str]) -> None:
+    """Section 11 of the module docstring: each merge of two stops that keeps the build order
+    (section 5's tries, the latest fit) and fails access at a stop, that stop re-seated at a
+    candidate reaching all it then lays (``RESEAT_TRIES`` nearest), and again at the next stop
+    that fails, up to ``RESEAT_DEPTH`` stops: whether any sequence of one stop fewer passes."""
+    from kbts.site_stops import choose_stops
+    from kbts.station_levels import _latest_fit, _Levels
+    from kbts.station_order import check_sequence
+
+    robot = load_robot()
+    for name in names:
+        cat, plan, layout, ctx, sb = _example_context(name, robot)
+        ch = choose_stops(ctx, sb)
+        c0 = time.process_time()
+        order, sets, lay, reach = [int(c) for c in ch.searched], ch.sets, sb.lay, ctx.reach
+        n, k_n, poses = len(lay.bricks), len(order), ctx.cands.poses
+        lv = _Levels(lay)
+        r32 = reach.tocsr().astype(np.float32)
+
+        def reaching(bricks):
+            ind = np.zeros(n, np.float32)
+            ind[bricks] = 1.0
+            return r32 @ ind
+
+        def check(seq):
+            return check_sequence(lv, reach, poses, ctx.ref, ctx.world_at, ctx.adm, seq)
+
+        reached = reach[order].toarray() > 0
+        tries, passed, fails = 0, 0, {}
+        for k in range(k_n):
+            for j in range(k + 1, k_n):  # (section 5's candidates: reaching what only k or j reach, most of both first)
+                both = np.union1d(sets[k], sets[j])
+                only = np.intersect1d(both, np.flatnonzero(~np.delete(reached, [k, j], axis=0).any(axis=0)))
+                cnt = reaching(only)
+                cands = np.flatnonzero(cnt >= len(only) - 0.5)
+                most = reaching(sets[k]) + reaching(sets[j])
+                cands = cands[np.argsort(-most[cands], kind="stable")][:MERGE_CANDIDATES]
+                rest = [o for i, o in enumerate(order) if i not in (k, j)]
+                for c in cands:
+                    for p in range(k_n - 1):
+                        seq = rest[:p] + [int(c)] + rest[p:]
+                        allowed = np.ones((k_n - 1, lv.items), bool)
+                        allowed[:, :n] = reach[seq].toarray() > 0
+                        if _latest_fit(lv, allowed) is None:
+                            continue
+                        tries += 1
+                        res, fb, fk = check(seq)
+                        for _ in range(RESEAT_DEPTH):
+                            if res is not None or fk < 0:
+                                break
+                            alt = np.flatnonzero(reaching(fb) >= len(fb) - 0.5)
+                            alt = alt[alt != seq[fk]]
+                            alt = alt[np.argsort(np.hypot(*(poses[alt, :2] - poses[seq[fk], :2]).T),
+                                                 kind="stable")][:RESEAT_TRIES]
+                            nxt = None
+                            for a in alt:
+                                s2 = list(seq)
+                                s2[fk] = int(a)
+                                r2, fb2, fk2 = check(s2)
+                                if r2 is not None or fk2 > fk:
+                                    nxt = (s2, r2, fb2, fk2)
+                                    break
+                            if nxt is None:
+                                break
+                            seq, res, fb, fk = nxt
+                        if res is not None:
+                            passed += 1
+                        else:
+                            key = (k, j, "new" if seq[fk] == int(c) and fk == p else "other")
+                            fails[key] = fails.get(key, 0) + 1
+        print(f"{name}: {k_n} stops; merges keeping the build order {tries}, passing access after re-seating up to "
+              f"{RESEAT_DEPTH} stops {passed} ({time.process_time() - c0:.0f} s CPU); still failing (pair, at "
+              "the merged stop or another): " + ", ".join(f"{k}-{j} {w} {v}" for (k, j, w), v in sorted(fails.items())),
+              flush=True)
