@@ -247,15 +247,16 @@ class _RunMasonry:
         """Whether anything is laid before the run's brick j (its Masonry is not None)."""
         return bool((self.at < self.pos[j]).any())
 
-    def floors(self, js, P, yaw, floor_below: float):
+    def floors(self, js, P, yaw, floor_below: float, above=None):
         """(L, S) :meth:`motion.blend_clear.Masonry.floor` of leg l's points ``P[l]`` (S, 3), yaws
         ``yaw[l]`` over the masonry of the run's brick ``js[l]``
-        (:func:`motion.blend_clear.leg_floors`)."""
+        (:func:`motion.blend_clear.leg_floors`; ``above``: its cull of the legs under no floor
+        higher than that)."""
         from motion.blend_clear import HELD_CLEARANCE, leg_floors
 
         js = np.asarray(js, np.int64)
         return leg_floors(P, yaw, self.C, self.H, self.Y, self.size[js], HELD_CLEARANCE, floor_below,
-                          laid=self.at[None, :] < self.pos[js][:, None])
+                          laid=self.at[None, :] < self.pos[js][:, None], above=above)
 
 
 def _cross_lift_supports(layout) -> list[np.ndarray]:

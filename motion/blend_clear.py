@@ -94,12 +94,38 @@ def _sat(dx, dy, yaw_a, h0, h1, yaw_b, e0, e1) -> np.ndarray:
     return ok
 
 
+def _sat_cs(dx, dy, ca, sa, ra_u, ra_v, h0, h1, cb, sb, rb_u, rb_v, e0, e1) -> np.ndarray:
+    """:func:`_sat` from the yaws' cosines and sines (``ca``, ``sa`` of rectangle a, ``cb``,
+    ``sb`` of b) and the terms of each rectangle on its own axes (``ra_u``, ``ra_v``: a's radius
+    on its axes u and v, ``rb_u``, ``rb_v`` b's: :func:`_own_radii`): the same products and sums
+    in the same order as :func:`_sat` (the same answers, bit for bit; ``tests/motion/
+    test_clearing_batch.py``), each dot product of two axes taken once rather than per axis and
+    each rectangle's own terms once per rectangle rather than per pair."""
+    x1 = cb * ca + sb * sa  # ua.ub (= ub.ua)
+    x2 = (-sb) * ca + cb * sa  # vb.ua (= ua.vb)
+    x3 = cb * (-sa) + sb * ca  # ub.va (= va.ub)
+    x4 = (-sb) * (-sa) + cb * ca  # vb.va (= va.vb)
+    ok = np.abs(dx * ca + dy * sa) < ra_u + (e0 * np.abs(x1) + e1 * np.abs(x2))
+    ok &= np.abs(dx * (-sa) + dy * ca) < ra_v + (e0 * np.abs(x3) + e1 * np.abs(x4))
+    ok &= np.abs(dx * cb + dy * sb) < (h0 * np.abs(x1) + h1 * np.abs(x3)) + rb_u
+    ok &= np.abs(dx * (-sb) + dy * cb) < (h0 * np.abs(x2) + h1 * np.abs(x4)) + rb_v
+    return ok
+
+
+def _own_radii(c, s, e0, e1) -> tuple[np.ndarray, np.ndarray]:
+    """A rectangle's radius on its own axes u = (c, s) and v = (-s, c) (half extents ``e0``,
+    ``e1``), as :func:`_sat` sums it: (e0 |u.u| + e1 |v.u|, e0 |u.v| + e1 |v.v|)."""
+    return (e0 * np.abs(c * c + s * s) + e1 * np.abs((-s) * c + c * s),
+            e0 * np.abs(c * (-s) + s * c) + e1 * np.abs((-s) * (-s) + c * c))
+
+
 FLOORS_CHUNK = 200_000  # (leg, box) pairs weighed at once by leg_floors (bounds its memory)
 FLOORS_LEGS = 512  # legs leg_floors weighs at once
 
 
 def leg_floors(P: np.ndarray, yaw: np.ndarray, centres, half, box_yaw, held, clearance: float,
-               floor_below: float = 0.0, laid: np.ndarray | None = None) -> np.ndarray:
+               floor_below: float = 0.0, laid: np.ndarray | None = None, above: np.ndarray | None = None
+               ) -> np.ndarray:
     """(L, S) :meth:`Masonry.floor` of L legs at once: row l is
     ``Masonry(centres[laid[l]], half[laid[l]], box_yaw[laid[l]], held[l], clearance).floor(P[l],
     yaw[l], floor_below)`` (the same boxes weighed, the same tops: the same floors), for the
@@ -107,20 +133,35 @@ def leg_floors(P: np.ndarray, yaw: np.ndarray, centres, half, box_yaw, held, cle
     leg's held brick (along, across, height) [m]; ``laid`` (L, n) bool the boxes of each leg's
     masonry (None: all of them). One overlap test over every (leg, sample, box) pair whose box
     may lie under the leg, rather than one :class:`Masonry` and one call per leg (the site
-    schedule times some 35 000 legs on the house)."""
+    schedule times some 35 000 legs on the house).
+
+    ``above`` (L,) [m], optional: a leg under none of whose samples lies a floor higher than
+    ``above[l]`` keeps -inf throughout (its floors are not weighed: what
+    :func:`motion.cycle_estimate.clearing_times` asks, which times only the legs passing under a
+    floor higher than both their ends; on the house nine legs in ten pass under none, though
+    most have some taller masonry laid within their reach); the other legs get their floors."""
     P, yaw = np.asarray(P, float), np.asarray(yaw, float)
     L, S = P.shape[:2]
     if L > FLOORS_LEGS:  # (in pieces: the (leg, box) tables grow with both)
         held = np.asarray(held, float).reshape(L, 3)
         return np.concatenate([leg_floors(P[a:a + FLOORS_LEGS], yaw[a:a + FLOORS_LEGS], centres, half, box_yaw,
                                           held[a:a + FLOORS_LEGS], clearance, floor_below,
-                                          None if laid is None else laid[a:a + FLOORS_LEGS])
+                                          None if laid is None else laid[a:a + FLOORS_LEGS],
+                                          None if above is None else above[a:a + FLOORS_LEGS])
                                for a in range(0, L, FLOORS_LEGS)])
     out = np.full((L, S), -np.inf)
     C, H, Yb = np.asarray(centres, float).reshape(-1, 3), np.asarray(half, float).reshape(-1, 3), np.asarray(box_yaw, float).reshape(-1)
     if len(C) == 0 or L == 0 or S == 0:
         return out
     held = np.asarray(held, float).reshape(L, 3)
+    if above is not None:
+        rows = _under_higher(P, yaw, C, H, Yb, held, clearance, floor_below, laid, np.asarray(above, float))
+        if not rows.any():
+            return out
+        if not rows.all():
+            out[rows] = leg_floors(P[rows], yaw[rows], C, H, Yb, held[rows], clearance, floor_below,
+                                   None if laid is None else np.asarray(laid, bool)[rows])
+            return out
     h = 0.5 * held + clearance  # (L, 3), as Masonry.floor's h
     # first the boxes that may lie under any of the legs (the cuts below, with the largest
     # held box): the per-leg tables then hold only those
@@ -139,15 +180,38 @@ def leg_floors(P: np.ndarray, yaw: np.ndarray, centres, half, box_yaw, held, cle
     keep = top > (pmin - floor_below)[:, None]
     if laid is not None:
         keep &= laid
-    # the plan cull (sound: a box whose centre lies farther than both radii from every sample
-    # overlaps none of them; Masonry.floor's reach is at most this one)
+    li, bj = _plan_pairs(P, C, H, h, keep)
+    flat = out.reshape(-1)
+    for lk, s, jk, ok in _overlaps(P, yaw, C, H, Yb, h, li, bj):
+        np.maximum.at(flat, lk[ok] * S + s[ok], top[lk[ok], jk[ok]])
+    return out
+
+
+def _plan_pairs(P, C, H, h, keep) -> tuple[np.ndarray, np.ndarray]:
+    """The (leg, box) pairs of ``keep`` (L, n) bool whose box centre lies within the plan cull
+    of the leg's samples (sound: a box whose centre lies farther than both radii from every
+    sample overlaps none of them; Masonry.floor's reach is at most this one), as (legs, boxes)."""
     rb_c = np.hypot(H[:, 0], H[:, 1])
     ra_c = np.hypot(h[:, 0], h[:, 1])
     reach = ra_c + float(rb_c.max())
     lo, hi = P[:, :, :2].min(axis=1) - reach[:, None], P[:, :, :2].max(axis=1) + reach[:, None]
-    keep &= np.all((C[None, :, :2] >= lo[:, None, :]) & (C[None, :, :2] <= hi[:, None, :]), axis=2)
     li, bj = np.nonzero(keep)
-    flat = out.reshape(-1)
+    inside = np.all((C[bj, :2] >= lo[li]) & (C[bj, :2] <= hi[li]), axis=1)
+    return li[inside], bj[inside]
+
+
+def _overlaps(P, yaw, C, H, Yb, h, li, bj):
+    """The overlaps of the pairs (legs ``li``, boxes ``bj``) at the legs' samples, in chunks of
+    about :data:`FLOORS_CHUNK` samples: per chunk (legs, samples, boxes, ok) of the (leg, sample,
+    box) triples whose circumcircles meet, ``ok`` where the rectangles overlap (separating axes,
+    :func:`_sat_cs`)."""
+    S = P.shape[1]
+    rb_c = np.hypot(H[:, 0], H[:, 1])
+    ra_c = np.hypot(h[:, 0], h[:, 1])
+    ca, sa = np.cos(yaw), np.sin(yaw)  # (L, S)
+    cb, sb = np.cos(Yb), np.sin(Yb)  # (n,)
+    ra_u, ra_v = _own_radii(ca, sa, h[:, 0:1], h[:, 1:2])
+    rb_u, rb_v = _own_radii(cb, sb, H[:, 0], H[:, 1])
     step = max(1, FLOORS_CHUNK // S)
     for c0 in range(0, len(li), step):
         l_, j_ = li[c0:c0 + step], bj[c0:c0 + step]
@@ -157,9 +221,27 @@ def leg_floors(P: np.ndarray, yaw: np.ndarray, centres, half, box_yaw, held, cle
         if k.size == 0:
             continue
         lk, jk = l_[k], j_[k]
-        ok = _sat(dx[k, s], dy[k, s], yaw[lk, s], h[lk, 0], h[lk, 1], Yb[jk], H[jk, 0], H[jk, 1])
-        np.maximum.at(flat, lk[ok] * S + s[ok], top[lk[ok], jk[ok]])
-    return out
+        ok = _sat_cs(dx[k, s], dy[k, s], ca[lk, s], sa[lk, s], ra_u[lk, s], ra_v[lk, s], h[lk, 0], h[lk, 1],
+                     cb[jk], sb[jk], rb_u[jk], rb_v[jk], H[jk, 0], H[jk, 1])
+        yield lk, s, jk, ok
+
+
+def _under_higher(P, yaw, C, H, Yb, held, clearance, floor_below, laid, above) -> np.ndarray:
+    """(L,) bool: the legs under one of whose samples lies a box of their masonry (``laid``, the
+    ``floor_below`` cut-off) whose floor is higher than ``above[l]``: the pairs
+    :func:`leg_floors` weighs, only those with such a top, the same overlap test (so a leg
+    left out has no floor above ``above[l]`` in :func:`leg_floors`' answer)."""
+    h = 0.5 * held + clearance
+    top = (C[:, 2] + H[:, 2] + clearance)[None, :] + 0.5 * held[:, 2:3]
+    pmin = P[:, :, 2].min(axis=1)
+    keep = (top > above[:, None]) & (top > (pmin - floor_below)[:, None])
+    if laid is not None:
+        keep &= np.asarray(laid, bool)
+    found = np.zeros(len(P), bool)
+    li, bj = _plan_pairs(P, C, H, h, keep)
+    for lk, _, _, ok in _overlaps(P, yaw, C, H, Yb, h, li, bj):
+        found[lk[ok]] = True
+    return found
 
 
 @dataclass(frozen=True, eq=False)

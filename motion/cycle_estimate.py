@@ -274,13 +274,15 @@ CLEAR_FLOOR_BELOW = 1.0  # [m] clearing_time's floor_below (Masonry.floor): boxe
 def clearing_times(arm: Arm, qa: np.ndarray, qb: np.ndarray, floors, scales=(1.0, 1.0, 1.0)
                    ) -> tuple[np.ndarray, np.ndarray]:
     """:func:`clearing_time` of L legs ``qa`` -> ``qb`` (L, 5) at once: ((L,) plain, (L,) kept
-    above the masonry) [s], the same numbers. ``floors(P, yaw)`` gives the legs' masonry floors
-    (L, S) at their sampled tool points ``P`` (L, S, 3) and held yaws (L, S), as
+    above the masonry) [s], the same numbers. ``floors(P, yaw, above)`` gives the legs' masonry
+    floors (L, S) at their sampled tool points ``P`` (L, S, 3) and held yaws (L, S), as
     :meth:`motion.blend_clear.Masonry.floor` with ``floor_below`` :data:`CLEAR_FLOOR_BELOW`
     would for each leg's masonry (-inf throughout for a leg with none:
-    :func:`motion.blend_clear.leg_floors`). The legs are sampled, the arm's forward kinematics
-    and the floors taken in one batch; only a leg that passes below a floor higher than both
-    its ends is timed on its own."""
+    :func:`motion.blend_clear.leg_floors`); it may leave -inf throughout a leg l under which no
+    floor is higher than ``above[l]`` (L,), the higher of its ends' tool heights (such a leg is
+    not timed over the masonry whatever its floors: ``leg_floors``' ``above``). The legs are
+    sampled, the arm's forward kinematics and the floors taken in one batch; only a leg that
+    passes below a floor higher than both its ends is timed on its own."""
     from motion.pickplace import tool_yaw  # noqa: PLC0415
 
     sv, sa, sj = scales
@@ -295,9 +297,10 @@ def clearing_times(arm: Arm, qa: np.ndarray, qb: np.ndarray, floors, scales=(1.0
     s = np.linspace(0.0, 1.0, CLEAR_SAMPLES)
     Q = qa[:, None, :] + s[None, :, None] * (qb - qa)[:, None, :]  # (L, S, 5)
     T = arm.forward_batch(Q.reshape(-1, 5)).reshape(L, CLEAR_SAMPLES, 4, 4)
-    g = np.asarray(floors(T[:, :, :3, 3], tool_yaw(T)), float)
     z = T[:, :, 2, 3]
-    some = (g > z).any(axis=1) & (g.max(axis=1) > np.maximum(z[:, 0], z[:, -1]))
+    ends = np.maximum(z[:, 0], z[:, -1])
+    g = np.asarray(floors(T[:, :, :3, 3], tool_yaw(T), ends), float)
+    some = (g > z).any(axis=1) & (g.max(axis=1) > ends)
     for l_ in np.flatnonzero(some):
         clear[l_] = _clear_over(arm, qa[l_], qb[l_], per[l_], Q[l_], T[l_], g[l_], (v, a, j))[1]
     return plain, clear
@@ -465,9 +468,9 @@ def clearing_extras(arm: Arm, pick_T, place_T, params, masonry_of, start_q=None)
     if not legs:
         return out
 
-    def floors(P, yaw):
+    def floors(P, yaw, above):
         if batch is not None:
-            return batch(np.asarray(owner, np.int64), P, yaw, CLEAR_FLOOR_BELOW)
+            return batch(np.asarray(owner, np.int64), P, yaw, CLEAR_FLOOR_BELOW, above=above)
         from motion.blend_clear import leg_floors  # noqa: PLC0415
 
         g = np.full(P.shape[:2], -np.inf)
@@ -477,7 +480,7 @@ def clearing_extras(arm: Arm, pick_T, place_T, params, masonry_of, start_q=None)
         for rows in groups.values():
             m = owner[rows[0]]
             g[rows] = leg_floors(P[rows], yaw[rows], m.centres, m.half, m.yaw, np.tile(m.held, (len(rows), 1)),
-                                 m.clearance, CLEAR_FLOOR_BELOW)
+                                 m.clearance, CLEAR_FLOOR_BELOW, above=above[rows])
         return g
 
     plain, clear = clearing_times(arm, np.array([lg[2] for lg in legs]), np.array([lg[3] for lg in legs]), floors,

@@ -58,13 +58,59 @@ def test_leg_floors_are_each_legs_masonry_floor():
     assert np.isneginf(got[3]).all() and np.isneginf(got[:5]).all()
 
 
+def test_leg_floors_above_leaves_out_only_legs_under_no_higher_floor():
+    """The cull (session 17): a leg keeps -inf only where its full floors are nowhere higher
+    than its ``above``; every other leg gets exactly its full floors."""
+    rng = np.random.default_rng(12)
+    C, H, Y = _wall(rng, 90)
+    L, S = 120, 24
+    P = np.c_[rng.uniform(-0.5, 1.3, (L * S, 2)), rng.uniform(-0.2, 0.7, L * S)].reshape(L, S, 3)
+    yaw = rng.uniform(-math.pi, math.pi, (L, S))
+    held = np.c_[rng.choice([0.215, 0.1], L), np.full(L, 0.1025), np.full(L, 0.065)]
+    laid = rng.random((L, len(C))) < 0.7
+    full = leg_floors(P, yaw, C, H, Y, held, 0.01, 1.0, laid)
+    above = np.where(np.arange(L) % 2 == 0, np.maximum(P[:, 0, 2], P[:, -1, 2]), rng.uniform(0.3, 1.0, L))
+    got = leg_floors(P, yaw, C, H, Y, held, 0.01, 1.0, laid, above=above)
+    same = np.all(got == full, axis=1)
+    cut = ~same
+    assert np.isneginf(got[cut]).all() and np.all(full[cut].max(axis=1) <= above[cut])
+    higher = full.max(axis=1) > above
+    assert np.array_equal(same | ~higher, np.ones(L, bool))  # every leg under a higher floor is weighed
+    assert cut.sum() >= 10 and (same & np.isfinite(full).any(axis=1)).sum() >= 10  # both kinds met
+
+
+def test_the_separating_axes_from_sines_are_the_plain_ones():
+    """motion.blend_clear._sat_cs (the yaws' sines and cosines taken once) gives _sat's answers,
+    bit for bit, near the contact too."""
+    from motion.blend_clear import _own_radii, _sat, _sat_cs
+
+    rng = np.random.default_rng(5)
+    K = 20000
+    ya, yb = rng.uniform(-4, 4, K), rng.uniform(-4, 4, K)
+    ya[:2000] = 0.0
+    yb[1000:3000] = math.pi / 2
+    h0, h1 = rng.uniform(0.02, 0.2, K), rng.uniform(0.02, 0.1, K)
+    e0, e1 = rng.uniform(0.02, 0.2, K), rng.uniform(0.02, 0.1, K)
+    r = rng.uniform(0.0, 0.5, K)
+    t = rng.uniform(-math.pi, math.pi, K)
+    dx, dy = r * np.cos(t), r * np.sin(t)
+    dx[3000:5000] = (h0 + e0)[3000:5000]  # touching along x with both unturned
+    ya[3000:5000] = yb[3000:5000] = 0.0
+    dy[3000:5000] = 0.0
+    want = _sat(dx, dy, ya, h0, h1, yb, e0, e1)
+    ca, sa, cb, sb = np.cos(ya), np.sin(ya), np.cos(yb), np.sin(yb)
+    got = _sat_cs(dx, dy, ca, sa, *_own_radii(ca, sa, h0, h1), h0, h1, cb, sb, *_own_radii(cb, sb, e0, e1), e0, e1)
+    assert np.array_equal(got, want)
+    assert 0.2 < want.mean() < 0.8
+
+
 def test_clearing_times_are_clearing_time_leg_by_leg():
     rng = np.random.default_rng(3)
     C, H, Y = _wall(rng, 80)
     qa, qb = _legs(rng, 60)
     m = Masonry(C, H, Y, SIZE)
-    plain, clear = clearing_times(ARM, qa, qb, lambda P, yaw: leg_floors(P, yaw, C, H, Y, np.tile(SIZE, (len(P), 1)),
-                                                                         m.clearance, 1.0))
+    plain, clear = clearing_times(ARM, qa, qb, lambda P, yaw, above: leg_floors(
+        P, yaw, C, H, Y, np.tile(SIZE, (len(P), 1)), m.clearance, 1.0, above=above))
     risen = 0
     for l_ in range(len(qa)):
         want = clearing_time(ARM, qa[l_], qb[l_], m)
