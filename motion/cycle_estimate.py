@@ -434,7 +434,61 @@ def clearing_extras(arm: Arm, pick_T, place_T, params, masonry_of, start_q=None)
     ``pick_T`` and placing ``place_T`` ((N, 4, 4) tool poses, arm base frame, chained as
     :func:`motion.pickplace.cycle_times` chains them from ``start_q``) take to keep above the
     masonry laid before each (``masonry_of(i)``: a :class:`motion.blend_clear.Masonry` or None)
-    (:func:`clearing_time`); 0 where nothing is under them, nan where a pose is out of reach."""
+    (:func:`clearing_time`); 0 where nothing is under them, nan where a pose is out of reach.
+
+    With a plain ``masonry_of`` the answer is kept per arm (:data:`EXTRAS_MEMO` of them), keyed
+    by a digest of every input (the poses, the parameters, ``start_q`` and each cycle's masonry):
+    the site planner's pallet spots ask the same cycle over the same masonry again (the house:
+    155 of 629 asks); a repeat gets a copy of the same numbers."""
+    key = None
+    if getattr(masonry_of, "floors", None) is None:
+        key = _extras_key(pick_T, place_T, params, masonry_of, start_q)
+        memo = arm.__dict__.setdefault("_clearing_extras", {})
+        if key in memo:
+            return {k: v.copy() for k, v in memo[key].items()}
+    out = _clearing_extras(arm, pick_T, place_T, params, masonry_of, start_q)
+    if key is not None:
+        if len(memo) >= EXTRAS_MEMO:
+            del memo[next(iter(memo))]
+        memo[key] = {k: v.copy() for k, v in out.items()}
+    return out
+
+
+EXTRAS_MEMO = 4096  # clearing_extras answers kept per arm
+
+
+def _extras_key(pick_T, place_T, params, masonry_of, start_q) -> bytes:
+    """A digest of :func:`clearing_extras`' inputs with a plain ``masonry_of``: the poses, the
+    parameters (their repr: every field, floats to the last digit), ``start_q`` and the masonry
+    of every cycle (its boxes, held brick and clearance; None where it has none)."""
+    import hashlib  # noqa: PLC0415
+
+    pick_T = np.asarray(pick_T, float).reshape(-1, 4, 4)
+    h = hashlib.blake2b(digest_size=20)
+    h.update(pick_T.tobytes())
+    h.update(np.asarray(place_T, float).reshape(-1, 4, 4).tobytes())
+    h.update(repr(params).encode())
+    h.update(b"-" if start_q is None else np.asarray(start_q, float).tobytes())
+    seen: dict[int, int] = {}
+    alive = []  # (each masonry kept until the digest is done: no id is reused meanwhile)
+    for i in range(len(pick_T)):
+        m = masonry_of(i)
+        alive.append(m)
+        if m is None:
+            h.update(b"none")
+        elif id(m) in seen:  # (the same object as cycle seen[id]'s)
+            h.update(b"same%d" % seen[id(m)])
+        else:
+            seen[id(m)] = i
+            for x in (m.centres, m.half, m.yaw):
+                x = np.ascontiguousarray(x, float)
+                h.update(repr(x.shape).encode())
+                h.update(x.tobytes())
+            h.update(repr((tuple(float(v) for v in m.held), float(m.clearance))).encode())
+    return h.digest()
+
+
+def _clearing_extras(arm: Arm, pick_T, place_T, params, masonry_of, start_q=None) -> dict[str, np.ndarray]:
     q_pick, q_place, mortar, ok = free_leg_ends(arm, pick_T, place_T, params)
     N = len(q_pick)
     out = {name: np.zeros(N) for name in FREE_LEGS}

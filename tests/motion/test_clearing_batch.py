@@ -198,3 +198,38 @@ def test_the_scalar_rest_to_rest_time_is_the_vectorised_ones():
     cruise = D >= v * t1v
     acc = ~cruise & (D >= 2.0 * a * aj * aj)
     assert cruise.any() and acc.any() and (~cruise & ~acc & (D > 0)).any()
+
+
+def test_clearing_extras_kept_answers_are_the_computed_ones():
+    """clearing_extras' memo (session 17): a repeated ask gets the computed numbers (a copy: the
+    caller may change it), an ask differing in the masonry, the start or a pose gets its own."""
+    from motion.cycle_estimate import _clearing_extras
+
+    rng = np.random.default_rng(9)
+    C, H, Y = _wall(rng, 70)
+    params = CycleParams()
+    ends = np.c_[rng.uniform(-0.8, 1.0, (300, 2)), rng.uniform(-0.1, 0.15, 300), np.zeros(300)]
+    T = ARM.brick_tool_pose_batch(ends)
+    T = T[ARM.inverse_batch(T)[1]][:16]
+    pick_T, place_T = T[:8], T[8:]
+    q0 = ARM.inverse(pick_T[0])
+    m1 = Masonry(C, H, Y, SIZE)
+    m2 = Masonry(C[:35], H[:35], Y[:35], SIZE)
+    cases = [(pick_T, place_T, m1, q0), (pick_T, place_T, m2, q0), (pick_T, place_T, m1, None),
+             (place_T, pick_T, m1, q0)]
+    first = [clearing_extras(ARM, a, b, params, lambda j, m=m: m, start_q=q) for a, b, m, q in cases]
+    for got in first:
+        for v in got.values():
+            v[:] = -7.0  # the caller's copy, not the memo's
+    differ = 0
+    for a, b, m, q in cases:
+        again = clearing_extras(ARM, a, b, params, lambda j, m=m: m, start_q=q)
+        want = _clearing_extras(ARM, a, b, params, lambda j, m=m: m, start_q=q)
+        assert set(again) == set(want)
+        for name in want:
+            assert np.array_equal(again[name], want[name], equal_nan=True)
+        differ += sum(float(np.nansum(v)) for v in want.values()) > 0
+    assert differ >= 2  # some asks have extras (the numbers compared are not all zeros)
+    a0 = _clearing_extras(ARM, pick_T, place_T, params, lambda j: m1, start_q=q0)
+    a1 = _clearing_extras(ARM, pick_T, place_T, params, lambda j: m2, start_q=q0)
+    assert any(not np.array_equal(a0[k], a1[k], equal_nan=True) for k in a0)  # the masonry matters
