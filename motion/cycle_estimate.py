@@ -23,6 +23,7 @@ import math
 import numpy as np
 
 from motion.arm import Arm
+from motion.clear_lift import PROFILE_SAMPLES, phased_times as _phased_times, r2r as _r2r
 from motion.profiles import rest_to_rest_duration, rest_to_rest_position
 
 
@@ -232,7 +233,6 @@ def blended_cycle_times(arm: Arm, pick_T, place_T, params, start_q=None, chain: 
 CLEAR_SAMPLES = 24  # points along a free leg's joint-space line where the masonry's floor is taken
 LIFT = 1  # the lift joint d2
 HOLD_OVERSHOOTS = (0.0, 0.015, 0.04)  # [m] held tool heights over the floor tried, as motion.blend_clear.OVERSHOOTS
-PROFILE_SAMPLES = 65  # points a rest-to-rest profile's position is inverted over
 
 
 def clearing_time(arm: Arm, qa: np.ndarray, qb: np.ndarray, masonry, scales=(1.0, 1.0, 1.0)) -> tuple[float, float]:
@@ -329,33 +329,14 @@ def _clear_over(arm: Arm, qa, qb, per, Q, T, g, limits) -> tuple[float, float]:
     h = H[int(np.argmax(per[H]))]  # the slowest other joint: the swing's pace
     t_swing = _reach_times(abs(float(qb[h] - qa[h])), v[h], a[h], j[h], s[on])
     lift = (v[LIFT], a[LIFT], j[LIFT])
-    best = math.inf
+    holds = []
     for rise in HOLD_OVERSHOOTS:
         hold = top + rise / arm.k
         if hold > hi:
             break
-        best = min(best, _phased_time(qa[LIFT], qb[LIFT], hold, req, t_swing, float(per[H].max()), *lift))
+        holds.append(hold)
+    best = min(_phased_times(qa[LIFT], qb[LIFT], holds, req, t_swing, float(per[H].max()), *lift), default=math.inf)
     return t_all, max(best, t_all)
-
-
-def _r2r(D: float, v: float, a: float, j: float) -> float:
-    """:func:`motion.profiles.rest_to_rest_duration` of one move (floats; v, a, j > 0), the same
-    number without numpy's per-call overhead (the clearing estimate asks it a few times per leg
-    over the masonry, thousands of legs on the house); numpy's where a limit is not positive."""
-    if not (v > 0 and a > 0 and j > 0):
-        return float(rest_to_rest_duration(D, v, a, j))
-    D = abs(float(D))
-    aj = 0.0 if math.isinf(j) else a / j
-    vcrit = a * aj
-    t1v = v / a + aj if v >= vcrit else 2.0 * math.sqrt(v / j)
-    if not D > 0:
-        return 0.0
-    if D >= v * t1v:
-        return D / v + t1v
-    if D >= 2.0 * vcrit * aj:
-        vp_a = 0.5 * a * (-aj + math.sqrt(aj * aj + 4.0 * D / a))
-        return 2.0 * (vp_a / a + aj)
-    return 4.0 * float(np.cbrt(D / (2.0 * (1.0 if math.isinf(j) else j))))
 
 
 def _reach_times(D: float, v: float, a: float, j: float, frac: np.ndarray) -> np.ndarray:

@@ -233,3 +233,34 @@ def test_clearing_extras_kept_answers_are_the_computed_ones():
     a0 = _clearing_extras(ARM, pick_T, place_T, params, lambda j: m1, start_q=q0)
     a1 = _clearing_extras(ARM, pick_T, place_T, params, lambda j: m2, start_q=q0)
     assert any(not np.array_equal(a0[k], a1[k], equal_nan=True) for k in a0)  # the masonry matters
+
+
+def test_the_batched_lift_profiles_are_the_plain_ones():
+    """The phased clearing motion's times of several held heights at once (session 17:
+    clear_lift.phased_times, the lift's profiles in one batch) are _phased_time's, height by
+    height, and the batched profile positions rest_to_rest_position's, bit for bit, over every
+    branch of the profile (cruise, acceleration-limited, jerk-limited only, no jerk limit)."""
+    from motion.clear_lift import phased_times, profile_positions
+    from motion.cycle_estimate import _phased_time
+    from motion.profiles import rest_to_rest_position
+
+    rng = np.random.default_rng(21)
+    for v, a, j in ((0.3, 1.0, 10.0), (0.3, 1.0, np.inf), (2.0, 0.5, 3.0)):
+        Ds = np.r_[0.0, 1e-7, 0.004, rng.uniform(0.0, 0.6, 9)]
+        grids = np.stack([np.linspace(0.0, 1.3 * D / v + 0.5, 65) for D in Ds])
+        got = profile_positions(Ds, v, a, j, grids)
+        for k, D in enumerate(Ds):
+            assert np.array_equal(got[k], rest_to_rest_position(float(D), v, a, j, grids[k]))
+    risen = 0
+    for _ in range(40):
+        M = int(rng.integers(3, 24))
+        qa, qb = rng.uniform(0.0, 0.2, 2)
+        req = rng.uniform(-0.1, 0.4, M)
+        t_swing = np.sort(rng.uniform(0.0, 1.5, M))
+        T_swing = float(t_swing[-1]) + 0.1
+        top = max(float(req.max()), qa, qb)
+        holds = [top, top + 0.01, top + 0.03]
+        want = [_phased_time(qa, qb, h, req, t_swing, T_swing, 0.4, 2.0, 20.0) for h in holds]
+        assert phased_times(qa, qb, holds, req, t_swing, T_swing, 0.4, 2.0, 20.0) == want
+        risen += want[0] > T_swing
+    assert risen >= 5  # the lift sets the time in some (the waits and late descents are met)
