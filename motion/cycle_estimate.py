@@ -23,6 +23,7 @@ import math
 import numpy as np
 
 from motion.arm import Arm
+from motion.clear_lift import PROFILE_SAMPLES, phased_times as _phased_times, r2r as _r2r
 from motion.profiles import rest_to_rest_duration, rest_to_rest_position
 
 
@@ -232,7 +233,6 @@ def blended_cycle_times(arm: Arm, pick_T, place_T, params, start_q=None, chain: 
 CLEAR_SAMPLES = 24  # points along a free leg's joint-space line where the masonry's floor is taken
 LIFT = 1  # the lift joint d2
 HOLD_OVERSHOOTS = (0.0, 0.015, 0.04)  # [m] held tool heights over the floor tried, as motion.blend_clear.OVERSHOOTS
-PROFILE_SAMPLES = 65  # points a rest-to-rest profile's position is inverted over
 
 
 def clearing_time(arm: Arm, qa: np.ndarray, qb: np.ndarray, masonry, scales=(1.0, 1.0, 1.0)) -> tuple[float, float]:
@@ -274,13 +274,15 @@ CLEAR_FLOOR_BELOW = 1.0  # [m] clearing_time's floor_below (Masonry.floor): boxe
 def clearing_times(arm: Arm, qa: np.ndarray, qb: np.ndarray, floors, scales=(1.0, 1.0, 1.0)
                    ) -> tuple[np.ndarray, np.ndarray]:
     """:func:`clearing_time` of L legs ``qa`` -> ``qb`` (L, 5) at once: ((L,) plain, (L,) kept
-    above the masonry) [s], the same numbers. ``floors(P, yaw)`` gives the legs' masonry floors
-    (L, S) at their sampled tool points ``P`` (L, S, 3) and held yaws (L, S), as
+    above the masonry) [s], the same numbers. ``floors(P, yaw, above)`` gives the legs' masonry
+    floors (L, S) at their sampled tool points ``P`` (L, S, 3) and held yaws (L, S), as
     :meth:`motion.blend_clear.Masonry.floor` with ``floor_below`` :data:`CLEAR_FLOOR_BELOW`
     would for each leg's masonry (-inf throughout for a leg with none:
-    :func:`motion.blend_clear.leg_floors`). The legs are sampled, the arm's forward kinematics
-    and the floors taken in one batch; only a leg that passes below a floor higher than both
-    its ends is timed on its own."""
+    :func:`motion.blend_clear.leg_floors`); it may leave -inf throughout a leg l under which no
+    floor is higher than ``above[l]`` (L,), the higher of its ends' tool heights (such a leg is
+    not timed over the masonry whatever its floors: ``leg_floors``' ``above``). The legs are
+    sampled, the arm's forward kinematics and the floors taken in one batch; only a leg that
+    passes below a floor higher than both its ends is timed on its own."""
     from motion.pickplace import tool_yaw  # noqa: PLC0415
 
     sv, sa, sj = scales
@@ -295,9 +297,10 @@ def clearing_times(arm: Arm, qa: np.ndarray, qb: np.ndarray, floors, scales=(1.0
     s = np.linspace(0.0, 1.0, CLEAR_SAMPLES)
     Q = qa[:, None, :] + s[None, :, None] * (qb - qa)[:, None, :]  # (L, S, 5)
     T = arm.forward_batch(Q.reshape(-1, 5)).reshape(L, CLEAR_SAMPLES, 4, 4)
-    g = np.asarray(floors(T[:, :, :3, 3], tool_yaw(T)), float)
     z = T[:, :, 2, 3]
-    some = (g > z).any(axis=1) & (g.max(axis=1) > np.maximum(z[:, 0], z[:, -1]))
+    ends = np.maximum(z[:, 0], z[:, -1])
+    g = np.asarray(floors(T[:, :, :3, 3], tool_yaw(T), ends), float)
+    some = (g > z).any(axis=1) & (g.max(axis=1) > ends)
     for l_ in np.flatnonzero(some):
         clear[l_] = _clear_over(arm, qa[l_], qb[l_], per[l_], Q[l_], T[l_], g[l_], (v, a, j))[1]
     return plain, clear
@@ -326,33 +329,14 @@ def _clear_over(arm: Arm, qa, qb, per, Q, T, g, limits) -> tuple[float, float]:
     h = H[int(np.argmax(per[H]))]  # the slowest other joint: the swing's pace
     t_swing = _reach_times(abs(float(qb[h] - qa[h])), v[h], a[h], j[h], s[on])
     lift = (v[LIFT], a[LIFT], j[LIFT])
-    best = math.inf
+    holds = []
     for rise in HOLD_OVERSHOOTS:
         hold = top + rise / arm.k
         if hold > hi:
             break
-        best = min(best, _phased_time(qa[LIFT], qb[LIFT], hold, req, t_swing, float(per[H].max()), *lift))
+        holds.append(hold)
+    best = min(_phased_times(qa[LIFT], qb[LIFT], holds, req, t_swing, float(per[H].max()), *lift), default=math.inf)
     return t_all, max(best, t_all)
-
-
-def _r2r(D: float, v: float, a: float, j: float) -> float:
-    """:func:`motion.profiles.rest_to_rest_duration` of one move (floats; v, a, j > 0), the same
-    number without numpy's per-call overhead (the clearing estimate asks it a few times per leg
-    over the masonry, thousands of legs on the house); numpy's where a limit is not positive."""
-    if not (v > 0 and a > 0 and j > 0):
-        return float(rest_to_rest_duration(D, v, a, j))
-    D = abs(float(D))
-    aj = 0.0 if math.isinf(j) else a / j
-    vcrit = a * aj
-    t1v = v / a + aj if v >= vcrit else 2.0 * math.sqrt(v / j)
-    if not D > 0:
-        return 0.0
-    if D >= v * t1v:
-        return D / v + t1v
-    if D >= 2.0 * vcrit * aj:
-        vp_a = 0.5 * a * (-aj + math.sqrt(aj * aj + 4.0 * D / a))
-        return 2.0 * (vp_a / a + aj)
-    return 4.0 * float(np.cbrt(D / (2.0 * (1.0 if math.isinf(j) else j))))
 
 
 def _reach_times(D: float, v: float, a: float, j: float, frac: np.ndarray) -> np.ndarray:
@@ -431,7 +415,61 @@ def clearing_extras(arm: Arm, pick_T, place_T, params, masonry_of, start_q=None)
     ``pick_T`` and placing ``place_T`` ((N, 4, 4) tool poses, arm base frame, chained as
     :func:`motion.pickplace.cycle_times` chains them from ``start_q``) take to keep above the
     masonry laid before each (``masonry_of(i)``: a :class:`motion.blend_clear.Masonry` or None)
-    (:func:`clearing_time`); 0 where nothing is under them, nan where a pose is out of reach."""
+    (:func:`clearing_time`); 0 where nothing is under them, nan where a pose is out of reach.
+
+    With a plain ``masonry_of`` the answer is kept per arm (:data:`EXTRAS_MEMO` of them), keyed
+    by a digest of every input (the poses, the parameters, ``start_q`` and each cycle's masonry):
+    the site planner's pallet spots ask the same cycle over the same masonry again (the house:
+    155 of 629 asks); a repeat gets a copy of the same numbers."""
+    key = None
+    if getattr(masonry_of, "floors", None) is None:
+        key = _extras_key(pick_T, place_T, params, masonry_of, start_q)
+        memo = arm.__dict__.setdefault("_clearing_extras", {})
+        if key in memo:
+            return {k: v.copy() for k, v in memo[key].items()}
+    out = _clearing_extras(arm, pick_T, place_T, params, masonry_of, start_q)
+    if key is not None:
+        if len(memo) >= EXTRAS_MEMO:
+            del memo[next(iter(memo))]
+        memo[key] = {k: v.copy() for k, v in out.items()}
+    return out
+
+
+EXTRAS_MEMO = 4096  # clearing_extras answers kept per arm
+
+
+def _extras_key(pick_T, place_T, params, masonry_of, start_q) -> bytes:
+    """A digest of :func:`clearing_extras`' inputs with a plain ``masonry_of``: the poses, the
+    parameters (their repr: every field, floats to the last digit), ``start_q`` and the masonry
+    of every cycle (its boxes, held brick and clearance; None where it has none)."""
+    import hashlib  # noqa: PLC0415
+
+    pick_T = np.asarray(pick_T, float).reshape(-1, 4, 4)
+    h = hashlib.blake2b(digest_size=20)
+    h.update(pick_T.tobytes())
+    h.update(np.asarray(place_T, float).reshape(-1, 4, 4).tobytes())
+    h.update(repr(params).encode())
+    h.update(b"-" if start_q is None else np.asarray(start_q, float).tobytes())
+    seen: dict[int, int] = {}
+    alive = []  # (each masonry kept until the digest is done: no id is reused meanwhile)
+    for i in range(len(pick_T)):
+        m = masonry_of(i)
+        alive.append(m)
+        if m is None:
+            h.update(b"none")
+        elif id(m) in seen:  # (the same object as cycle seen[id]'s)
+            h.update(b"same%d" % seen[id(m)])
+        else:
+            seen[id(m)] = i
+            for x in (m.centres, m.half, m.yaw):
+                x = np.ascontiguousarray(x, float)
+                h.update(repr(x.shape).encode())
+                h.update(x.tobytes())
+            h.update(repr((tuple(float(v) for v in m.held), float(m.clearance))).encode())
+    return h.digest()
+
+
+def _clearing_extras(arm: Arm, pick_T, place_T, params, masonry_of, start_q=None) -> dict[str, np.ndarray]:
     q_pick, q_place, mortar, ok = free_leg_ends(arm, pick_T, place_T, params)
     N = len(q_pick)
     out = {name: np.zeros(N) for name in FREE_LEGS}
@@ -465,9 +503,9 @@ def clearing_extras(arm: Arm, pick_T, place_T, params, masonry_of, start_q=None)
     if not legs:
         return out
 
-    def floors(P, yaw):
+    def floors(P, yaw, above):
         if batch is not None:
-            return batch(np.asarray(owner, np.int64), P, yaw, CLEAR_FLOOR_BELOW)
+            return batch(np.asarray(owner, np.int64), P, yaw, CLEAR_FLOOR_BELOW, above=above)
         from motion.blend_clear import leg_floors  # noqa: PLC0415
 
         g = np.full(P.shape[:2], -np.inf)
@@ -477,7 +515,7 @@ def clearing_extras(arm: Arm, pick_T, place_T, params, masonry_of, start_q=None)
         for rows in groups.values():
             m = owner[rows[0]]
             g[rows] = leg_floors(P[rows], yaw[rows], m.centres, m.half, m.yaw, np.tile(m.held, (len(rows), 1)),
-                                 m.clearance, CLEAR_FLOOR_BELOW)
+                                 m.clearance, CLEAR_FLOOR_BELOW, above=above[rows])
         return g
 
     plain, clear = clearing_times(arm, np.array([lg[2] for lg in legs]), np.array([lg[3] for lg in legs]), floors,
