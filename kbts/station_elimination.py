@@ -6,6 +6,7 @@ grew (the search's module docstring, **Stop elimination**, says why that is exac
 what it costs). Frames: site frame [m, rad]; counts, no units."""
 from __future__ import annotations
 
+import itertools
 import logging
 import time
 
@@ -47,6 +48,71 @@ def _reach_count(reach, bricks: np.ndarray) -> np.ndarray:
     return np.bincount(csc.indices[at], weights=w, minlength=reach.shape[0]).astype(np.float32)
 
 
+REACH_ALL_SHRINK = 8  # bricks whose candidates _reaching_all intersects before it counts (rarest first)
+REACH_ALL_SMALL = 16  # candidates left that _reaching_all checks row by row
+
+
+def _reaching_all(reach, bricks: np.ndarray, count_of=None) -> np.ndarray:
+    """(C,) ascending: the candidates whose reach holds every one of ``bricks`` (distinct brick
+    indices), the value of ``np.flatnonzero(_reach_count(reach, bricks) >= len(bricks) - 0.5)``
+    without counting over every column: the rarest brick's candidates, intersected with the next
+    rarest ones' (``REACH_ALL_SHRINK`` at most) while more than ``REACH_ALL_SMALL`` are left, the
+    few left checked on their rows; else the count (``count_of(bricks)``, memoised, when given)."""
+    bricks = np.asarray(bricks, np.int64)
+    m_n, n = reach.shape
+    if len(bricks) == 0:
+        return np.arange(m_n)
+    csc = _csc_of(reach)
+    lens = csc.indptr[bricks + 1] - csc.indptr[bricks]
+    rare = bricks[np.argsort(lens, kind="stable")]
+    b0 = rare[0]
+    cand = np.unique(csc.indices[csc.indptr[b0]:csc.indptr[b0 + 1]])
+    for b in rare[1:1 + REACH_ALL_SHRINK]:
+        if len(cand) <= REACH_ALL_SMALL:
+            break
+        cand = cand[np.isin(cand, csc.indices[csc.indptr[b]:csc.indptr[b + 1]])]
+    if len(cand) > REACH_ALL_SMALL:
+        got = count_of(bricks) if count_of is not None else _reach_count(reach, bricks)
+        return np.flatnonzero(got >= len(bricks) - 0.5)
+    keep = []
+    for c in cand.tolist():
+        row = np.zeros(n, bool)
+        row[reach.indices[reach.indptr[c]:reach.indptr[c + 1]]] = True
+        if row[bricks].all():
+            keep.append(c)
+    return np.asarray(keep, np.int64)
+
+
+def _row_hits(reach, cands: np.ndarray, mask: np.ndarray) -> np.ndarray:
+    """(len(cands),) float32: how many bricks of ``mask`` ((n,) bool) each candidate reaches, the
+    value of ``reach[cands] @ mask.astype(np.float32)`` from the candidates' rows alone."""
+    return np.array([np.count_nonzero(mask[reach.indices[reach.indptr[c]:reach.indptr[c + 1]]])
+                     for c in np.asarray(cands, np.int64).tolist()], np.float32)
+
+
+FIT_BATCH = (4, 64)  # moves fitted at once (EditedRows.fit_many): the first batch of a sweep, doubled up to the second
+# (a sweep ends at its first move that passes: a batch fits at most its size - 1 moves that are never tried)
+
+
+def _fitted(moves, rows: EditedRows, batch: tuple[int, int] = FIT_BATCH):
+    """(old_of, edit, seq, (fit, failed)) of each move of ``moves`` in their order, the fits
+    done a batch at a time (:meth:`kbts.station_levels.EditedRows.fit_many`); ``batch`` (1, 1):
+    one by one (:meth:`~kbts.station_levels.EditedRows.fit`). The moves are made ahead of
+    their tries, which changes nothing: making them reads the sweep's base and fills caches."""
+    size, most = batch
+    while True:
+        got = list(itertools.islice(moves, size))
+        if not got:
+            return
+        fits = rows.fit_many([e for _, e, _ in got]) if size > 1 else [rows.fit(*got[0][1])]
+        for (old_of, edit, seq), f in zip(got, fits):
+            yield old_of, edit, seq, f
+        size = min(2 * size, most)
+
+
+FAIL_FIRST = True  # a move's stop checks: known answers, then new stops, then the latest first (module docstring)
+
+
 def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at, admissible, order: list[int],
                     sets: list[np.ndarray], lints: dict[int, list[int]], lower: int = 0, cancel=None,
                     max_tries: int = 10_000, t_end: float | None = None, info: dict | None = None,
@@ -82,8 +148,17 @@ def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
             counts[key] = _reach_count(reach, bricks)
         return counts[key]
 
-    def stop_ok(c: int, laid: np.ndarray) -> bool:
-        key = (c, np.packbits(laid).tobytes())
+    def stop_counts(k: int) -> np.ndarray:
+        """count_of the bricks stop k lays now (memoised by them: a stop the moves left alone
+        keeps its counts from sweep to sweep); disjoint stops' counts add up exactly (float32
+        of integers below 2**24), as counting their union would."""
+        return count_of(np.flatnonzero(cur[:n] == k))
+
+    def stop_key(c: int, laid: np.ndarray):
+        return c, np.packbits(laid).tobytes()
+
+    def stop_ok(c: int, laid: np.ndarray, key=None) -> bool:
+        key = stop_key(c, laid) if key is None else key
         if key not in checked:
             world = world_at(laid)
             ok = not world.collides(*poses[c]) and bool(connected_to(world, ref, poses[c][None])[0])
@@ -105,14 +180,15 @@ def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
             for k in range(k_stops - span):
                 j = k + span
                 both = (cur[:n] == k) | (cur[:n] == j)
-                others = np.delete(allowed[:, :n], [k, j], axis=0).any(axis=0)
+                others = (per_brick - allowed[k, :n] - allowed[j, :n]) > 0  # (another stop reaches it)
                 need = both & ~others  # only k or j reach these now: the new stop must
-                want = need if need.any() else both
-                got = count_of(np.flatnonzero(want))
-                cands = np.flatnonzero(got >= want.sum() - 0.5) if need.any() else np.argsort(-got)[:MERGE_CANDIDATES]
+                if need.any():
+                    cands = _reaching_all(reach, np.flatnonzero(need), count_of)
+                else:
+                    cands = np.argsort(-(stop_counts(k) + stop_counts(j)))[:MERGE_CANDIDATES]
                 if len(cands) == 0:
                     continue
-                cands = cands[np.argsort(-(reach[cands] @ both.astype(np.float32)), kind="stable")][:MERGE_CANDIDATES]
+                cands = cands[np.argsort(-_row_hits(reach, cands, both), kind="stable")][:MERGE_CANDIDATES]
                 seq = [c for i_, c in enumerate(order) if i_ not in (k, j)]
                 old = [i_ for i_ in idx if i_ not in (k, j)]
                 for c in cands:
@@ -126,15 +202,14 @@ def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
         for k in range(k_stops - WINDOW + 1):
             win = list(range(k, k + WINDOW))
             inwin = np.isin(cur[:n], win)
-            rest = np.delete(allowed, win, axis=0)
-            need = inwin & ~rest[:, :n].any(axis=0)  # only the window's stops reach these now
-            want = need if need.any() else inwin
-            got = count_of(np.flatnonzero(want))
+            rest = (per_brick - allowed[win, :n].sum(axis=0)) > 0
+            need = inwin & ~rest  # only the window's stops reach these now
+            got = count_of(np.flatnonzero(need)) if need.any() else sum(stop_counts(w) for w in win)
             top = np.argsort(-got, kind="stable")[:WINDOW_CANDIDATES]
             top = top[got[top] > 0.5]
             if len(top) < 2:
                 continue
-            rows_top = reach[top].toarray() > 0
+            rows_top = np.array([reach_row_dense(int(c)) for c in top])
             w_cov = rows_top[:, inwin].sum(axis=1)
             nd = rows_top[:, need]
             pairs = [(a, b) for a in range(len(top)) for b in range(len(top))
@@ -156,16 +231,14 @@ def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
         if FAR_PAIRS <= 0 or k_stops < 3:
             return
         fails = []
-        for k in range(k_stops):
-            out, failed = rows.fit([k], [], go_on=True)
+        for k, (out, failed) in enumerate(rows.fit_many([([k], []) for k in range(k_stops)], go_on=True)):
             failed = failed[failed < n]
             if len(failed) == 0 or len(failed) > FAR_FAIL_MAX:
                 fails.append(None)
                 continue
             need_by = out[failed]  # index in the sequence without k
             need_by = np.where(need_by >= k, need_by + 1, need_by)  # the original stop
-            cov = count_of(failed) >= len(failed) - 0.5
-            fails.append((failed, int(need_by.min()), set(np.flatnonzero(cov).tolist())))
+            fails.append((failed, int(need_by.min()), set(_reaching_all(reach, failed, count_of).tolist())))
         pairs = []
         for k in range(k_stops):
             for j in range(k + 1, k_stops):
@@ -204,15 +277,15 @@ def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
         allowed = np.ones((k_stops, lv.items), bool)
         allowed[:, :n] = reach[order].toarray() > 0
         sizes = np.bincount(cur[:n], minlength=k_stops)
+        per_brick = allowed[:, :n].sum(axis=0, dtype=np.int64)  # stops reaching each brick
         rows = EditedRows(lv, allowed)  # the moves' rows as edits of these (no (K, items) copy a try)
-        for old_of, (dels, ins), seq in moves(k_stops, allowed, sizes):
+        for old_of, (dels, ins), seq, (fit, failed) in _fitted(moves(k_stops, allowed, sizes), rows):
             if tries >= max_tries or (t_end is not None and time.monotonic() >= t_end):
                 if info is not None and tries < max_tries:
                     info["time_capped"] = True
                 break
             check_cancel(cancel, "station optimisation")
             tries += 1
-            fit, failed = rows.fit(dels, ins)
             if len(failed):
                 continue
             # a stop is checked again when it is new, or when the walls it leaves may be higher
@@ -222,8 +295,12 @@ def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
             np.maximum.at(last, fit, cur)
             grew = (old_arr < 0) | (np.maximum.accumulate(last) > old_arr)
             ok = True
-            for jj in np.flatnonzero(grew):
-                if not stop_ok(seq[jj], fit[:n] <= jj):
+            grown = np.flatnonzero(grew).tolist()
+            keys = {jj: stop_key(seq[jj], fit[:n] <= jj) for jj in grown}
+            if FAIL_FIRST:  # (the move passes when all pass: the order only saves checks)
+                grown.sort(key=lambda jj: (keys[jj] not in checked, old_arr[jj] >= 0, -jj))
+            for jj in grown:
+                if not stop_ok(seq[jj], fit[:n] <= jj, keys[jj]):
                     ok = False
                     break
             if not ok:

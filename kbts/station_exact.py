@@ -104,7 +104,9 @@ class _Sequences:
         stops left?)."""
         masks = self.pack_masks
         used, k = 0, 0
-        for r in np.unique(self.pack_rank[unlaid]).tolist():
+        present = np.zeros(len(masks), bool)  # the unlaid rows' places, ascending (np.unique's, without its sort)
+        present[self.pack_rank[unlaid]] = True
+        for r in np.flatnonzero(present).tolist():
             m = masks[r]
             if m & used == 0:
                 used |= m

@@ -138,6 +138,10 @@ class EditedRows:
             for pos, row in ins:
                 a = np.insert(a, pos, row, axis=0)
             return _fit_rows(self.lv, a, go_on)
+        return _fit_masks(self.lv, self._edited(dels, ins), k_new, go_on)
+
+    def _edited(self, dels, ins) -> np.ndarray:
+        """The base's masks with the stops ``dels`` deleted and the rows ``ins`` inserted."""
         m = self.masks
         one = np.uint64(1)
         for d in sorted(set(dels), reverse=True):
@@ -147,7 +151,79 @@ class EditedRows:
             low = (one << np.uint64(pos)) - one
             m = (m & low) | ((m >> np.uint64(pos)) << np.uint64(pos + 1)) | \
                 (row[self.lv.perm].astype(np.uint64) << np.uint64(pos))
-        return _fit_masks(self.lv, m, k_new, go_on)
+        return m
+
+    def fit_many(self, edits, go_on: bool = False) -> list[tuple[np.ndarray | None, np.ndarray]]:
+        """:meth:`fit` of each (dels, ins) of ``edits``, the mask fits of as many stops at once
+        (:func:`_fit_masks_many`: one pass over the levels for all, not one each: a level's
+        work is a few hundred items, so a fit alone is mostly numpy's call overhead). The same
+        (fit, failed) as :meth:`fit` gives, except that a failed fit's stops are None without
+        ``go_on`` (the elimination only asks whether it failed)."""
+        out: list = [None] * len(edits)
+        groups: dict[int, list[int]] = {}
+        for t, (dels, ins) in enumerate(edits):
+            k_new = self.allowed.shape[0] - len(set(dels)) + len(ins)
+            if self.masks is None or k_new > MASK_STOPS:
+                got = self.fit(dels, ins, go_on)
+                out[t] = got if go_on or len(got[1]) == 0 else (None, got[1])
+            else:
+                groups.setdefault(k_new, []).append(t)
+        for k_new, ts in groups.items():
+            masks = np.stack([self._edited(*edits[t]) for t in ts])
+            for t, got in zip(ts, _fit_masks_many(self.lv, masks, k_new, go_on)):
+                out[t] = got
+        return out
+
+
+def _fit_masks_many(lv: _Levels, masks: np.ndarray, k_stops: int, go_on: bool) -> list:
+    """:func:`_fit_masks` of each row of ``masks`` ((B, items) uint64, level order, ``k_stops``
+    stops each), level by level for all rows at once (the same operations on each row, so the
+    same fits). Without ``go_on`` a row is done at its first level with a failure (its stops
+    then None) and the rows done are dropped once they are half of those left; with it, every
+    row goes on. Returns [(stops per item or None, the failed items)] per row."""
+    perm = lv.perm
+    b_n = masks.shape[0]
+    below = (np.uint64(2) << np.arange(k_stops, dtype=np.uint64)) - np.uint64(1)
+    outp = np.full((b_n, lv.items), -1, np.int64)
+    rows = np.arange(b_n)  # the rows still fitted (their index in masks)
+    dead = np.zeros(b_n, bool)  # (of those) failed, without go_on
+    failed: list[list[np.ndarray]] = [[] for _ in range(b_n)]
+    top = k_stops - 1
+    for a, b, has, seg, offs in lv.slices:
+        if len(has) == b - a:
+            ub = np.minimum.reduceat(outp[:, seg], offs, axis=1)
+            np.maximum(ub, 0, out=ub)
+        else:
+            ub = np.full((len(rows), b - a), top, np.int64)
+            if len(has):
+                ub[:, has] = np.minimum.reduceat(outp[:, seg], offs, axis=1)
+                np.maximum(ub, 0, out=ub)
+        m = masks[:, a:b] & below[ub]
+        got = (m.astype(np.float64).view(np.int64) >> 52) - 1023
+        bad = got < 0
+        if bad.any():
+            for r in np.flatnonzero(bad.any(axis=1) & ~dead).tolist():
+                failed[rows[r]].append(perm[a:b][bad[r]])
+            if not go_on:
+                dead |= bad.any(axis=1)
+            got[bad] = ub[bad]
+        outp[:, a:b] = got
+        if not go_on and dead.any() and 2 * dead.sum() >= len(rows):
+            keep = np.flatnonzero(~dead)
+            if len(keep) == 0:
+                break
+            rows, outp, masks, dead = rows[keep], outp[keep], masks[keep], dead[keep]
+    res: list = []
+    at = {int(r): k for k, r in enumerate(rows.tolist())}
+    for r in range(b_n):
+        f = np.concatenate(failed[r]) if failed[r] else np.zeros(0, np.int64)
+        if not go_on and len(f):
+            res.append((None, failed[r][0]))
+            continue
+        o = np.empty(lv.items, np.int64)
+        o[perm] = outp[at[r]]
+        res.append((o, f))
+    return res
 
 
 def _fit_rows(lv: _Levels, allowed: np.ndarray, go_on: bool) -> tuple[np.ndarray, np.ndarray]:

@@ -98,3 +98,37 @@ def test_the_room_is_planned_at_its_bound(room_for_robot):
     assert sp.search["lift_scope"] == "site"
     assert "exact" in sp.search["lower_bound_by"]
     assert len(sp.stations) == sp.lower_bound
+
+
+def _plain_packing(lays: np.ndarray, unlaid: np.ndarray, above) -> int:
+    """The packing by its definition: the unlaid rows' distinct candidate sets, fewest
+    candidates first (then the set as a number), each taken when it shares no candidate with
+    those taken; stopped once more than ``above`` are taken."""
+    masks = sorted({sum(1 << int(c) for c in np.flatnonzero(lays[:, i])) for i in unlaid},
+                   key=lambda m: (bin(m).count("1"), m))
+    used, k = 0, 0
+    for m in masks:
+        if m & used == 0:
+            used |= m
+            k += 1
+            if above is not None and k > above:
+                break
+    return k
+
+
+@pytest.mark.parametrize("c_n", [5, 40, 90])  # (over 64 candidates: the masks are Python ints)
+def test_the_packing_from_the_rows_places_is_the_plain_greedy(c_n):
+    """:meth:`_Sequences.packing` walks the unlaid rows' places among the distinct masks (a
+    presence array, not np.unique): the same count as the greedy over the distinct masks."""
+    from kbts.station_exact import _Sequences
+
+    rng = np.random.default_rng(c_n)
+    for _ in range(6):
+        lays, pred, before, after = _instance(rng, 60, c_n)
+        lays &= rng.random(lays.shape) < 0.3
+        lays[rng.integers(c_n, size=60), np.arange(60)] = True
+        sq = _Sequences(csr_matrix(lays.T), before, after)
+        for _ in range(10):
+            unlaid = np.flatnonzero(rng.random(60) < rng.uniform(0.1, 1.0))
+            above = None if rng.random() < 0.3 else int(rng.integers(0, 8))
+            assert sq.packing(unlaid, above) == _plain_packing(lays, unlaid, above)

@@ -170,3 +170,26 @@ def test_the_support_closure_from_bits_is_the_frontiers(seed, k):
         assert got.shape == want.shape and got.dtype == want.dtype
         assert np.array_equal(got.indptr, want.indptr) and np.array_equal(got.indices, want.indices)
     assert want.nnz > 0
+
+
+@settings(max_examples=30, deadline=None)
+@given(seed=hst.integers(0, 2**32 - 1), k=hst.integers(3, MASK_STOPS + 2), p=hst.floats(0.1, 0.9),
+       many=hst.integers(1, 12))
+def test_many_edited_fits_at_once_equal_each_alone(seed, k, p, many):
+    """:meth:`EditedRows.fit_many` (every edit's masks fitted level by level together, the
+    failed ones dropped as they fail) gives each edit the fit :meth:`EditedRows.fit` gives it
+    alone: the same stops (None for a failed fit without go_on) and the same failed items."""
+    rng = np.random.default_rng(seed)
+    a = _random_rows(rng, k, p)
+    rows = EditedRows(LV, a)
+    edits = []
+    for _ in range(many):
+        dels = sorted(rng.choice(k, size=int(rng.integers(0, min(3, k - 1) + 1)), replace=False).tolist())
+        ins = sorted(((int(rng.integers(0, k - len(dels) + 1)), _random_rows(rng, 1, p)[0])
+                      for _ in range(int(rng.integers(0, 3)))), key=lambda t: t[0])
+        edits.append((dels, [(pos + i, row) for i, (pos, row) in enumerate(ins)]))
+    for go_on in (False, True):
+        for (dels, ins), (got, fail) in zip(edits, rows.fit_many(edits, go_on)):
+            want, want_fail = rows.fit(dels, ins, go_on)
+            assert np.array_equal(fail, want_fail)
+            assert (got is None and len(fail) and not go_on) or np.array_equal(got, want)
