@@ -135,7 +135,7 @@ def fewest_stops(rt: csr_matrix, before: np.ndarray, after: np.ndarray, k_max: i
         seen: dict = {}
         spent = False
 
-        def dfs(laid, left, last, last_add):
+        def dfs(laid, left, last, last_add, before_adds):
             nonlocal nodes, spent
             nodes += 1
             if nodes > node_limit:
@@ -145,11 +145,10 @@ def fewest_stops(rt: csr_matrix, before: np.ndarray, after: np.ndarray, k_max: i
                 return []
             if left == 0:
                 return None
-            unlaid = np.flatnonzero(~laid)
-            if sq.packing(unlaid, above=left) > left:
-                return None
             key = (laid.tobytes(), last, None if last_add is None else last_add.tobytes())
-            if seen.get(key, -1) >= left:
+            if seen.get(key, -1) >= left:  # (before the packing: a dict look-up; either prunes the same node)
+                return None
+            if sq.packing(np.flatnonzero(~laid), above=left) > left:
                 return None
             seen[key] = left
             news = sq.lay_all(laid)
@@ -157,22 +156,23 @@ def fewest_stops(rt: csr_matrix, before: np.ndarray, after: np.ndarray, k_max: i
             useful = adds.any(axis=1)
             if last is not None:
                 useful[last] = False
-                before_last = laid & ~last_add
-                alone = sq.lay_all(before_last) & ~before_last[None, :]
+                # what each stop lays without the last one: on the parent's bricks (laid without
+                # last_add), the parent's adds (``before_adds``, not laid again)
+                alone = before_adds
                 # independent of the last stop (lays the same without it): tried as (c, last)
                 same = (alone == adds).all(axis=1)
                 useful[:last] &= ~same[:last]
             gain = adds.sum(axis=1)
             for c in np.flatnonzero(useful)[np.argsort(-gain[useful], kind="stable")]:  # the most bricks first
                 c = int(c)
-                got = dfs(news[c], left - 1, c, adds[c])
+                got = dfs(news[c], left - 1, c, adds[c], adds)
                 if got is not None:
                     return [c] + got
                 if spent:
                     return None
             return None
 
-        seq = dfs(np.zeros(sq.s_n, bool), k, None, None)
+        seq = dfs(np.zeros(sq.s_n, bool), k, None, None, None)
         if seq is not None or spent:
             return k, seq, nodes
         k += 1
