@@ -178,6 +178,20 @@ exact search's packing from ranks: the house's optimise 43.7 -> 35.9 s CPU, the 
 (``benchmarks/bench_site.py --only examples``, both runs side by side on a loaded machine); what
 is left is the elimination (~9,500 fits, ~6 s; its checks of ~1,100 new worlds, ~8 s: building
 the world, connectivity, localisation, ~3 s each), the region re-plans and the caps' bounds.
+Session 17 (same stations and search figures on the four example sites; the shortcuts each
+tested against the plain computation): the elimination fits its moves a batch at a time
+(:meth:`kbts.station_levels.EditedRows.fit_many`: one pass over the levels for up to 64 moves;
+a level is a few hundred items, so a fit alone was mostly numpy's per-call overhead), checks a
+move's grown stops known answers first, then its new stops, then the latest first (the move
+passes only when all pass, so the order changes no answer; those are the stops that fail most:
+the house's new worlds checked 996 -> 757), and finds the candidates reaching a set of bricks
+from the rarest bricks' columns and the pairs' and windows' counts as sums of per-stop counts
+kept across sweeps (reach counts 674 -> 459); the exact search of the build-order bound takes a
+node's independence test from its parent's adds and its packing from a presence array. The
+house's elimination ~30 % less CPU, its optimise phase ~15 % (``bench_station_phases.py``,
+interleaved runs on a loaded machine). What is left: the worlds' checks (building the map, its
+free space, the laser's view: ~3 ms a world, ~1,800 worlds in the search: the elimination's
+757, the unbuildings' ~500, the caps' 346) and the unbuilding's re-plans (:mod:`kbts.stations`).
 
 **Work budget, not the clock.** The search stops at the lower bound, when nothing improves, or
 after ``max_repairs`` repairs, the rollouts after their steps and bricks, the MILP after its
