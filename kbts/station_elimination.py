@@ -92,6 +92,7 @@ def _row_hits(reach, cands: np.ndarray, mask: np.ndarray) -> np.ndarray:
 
 FIT_BATCH = (4, 64)  # moves fitted at once (EditedRows.fit_many): the first batch of a sweep, doubled up to the second
 # (a sweep ends at its first move that passes: a batch fits at most its size - 1 moves that are never tried)
+FIT_BATCH_ITEMS = 800_000  # and at most this many items x moves a batch (its arrays: ~8 bytes each, three of them)
 
 
 def _fitted(moves, rows: EditedRows, batch: tuple[int, int] = FIT_BATCH):
@@ -100,6 +101,8 @@ def _fitted(moves, rows: EditedRows, batch: tuple[int, int] = FIT_BATCH):
     one by one (:meth:`~kbts.station_levels.EditedRows.fit`). The moves are made ahead of
     their tries, which changes nothing: making them reads the sweep's base and fills caches."""
     size, most = batch
+    most = max(1, min(most, FIT_BATCH_ITEMS // max(rows.lv.items, 1)))  # (a long wall's many items: smaller batches)
+    size = min(size, most)
     while True:
         got = list(itertools.islice(moves, size))
         if not got:
@@ -231,7 +234,10 @@ def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
         if FAR_PAIRS <= 0 or k_stops < 3:
             return
         fails = []
-        for k, (out, failed) in enumerate(rows.fit_many([([k], []) for k in range(k_stops)], go_on=True)):
+        step = max(1, FIT_BATCH_ITEMS // max(lv.items, 1))
+        singles = [([k], []) for k in range(k_stops)]
+        for k, (out, failed) in enumerate(f for i in range(0, k_stops, step)
+                                          for f in rows.fit_many(singles[i:i + step], go_on=True)):
             failed = failed[failed < n]
             if len(failed) == 0 or len(failed) > FAR_FAIL_MAX:
                 fails.append(None)

@@ -100,13 +100,14 @@ def _wall_site(seed: int):
 def test_the_elimination_with_its_shortcuts_equals_the_plain_one(seed, monkeypatch):
     layout, reach, poses, ref, world_at, admissible, start, refused = _wall_site(seed)
     runs = []
-    for fast in (False, True):
+    for fast, most_items in ((False, se.FIT_BATCH_ITEMS), (True, se.FIT_BATCH_ITEMS), (True, 1500)):
         monkeypatch.setattr(se, "FAIL_FIRST", fast)
         monkeypatch.setattr(se, "FIT_BATCH", (4, 64) if fast else (1, 1))
+        monkeypatch.setattr(se, "FIT_BATCH_ITEMS", most_items)  # (1500: batches of 3, the items' cap)
         refused.clear()
         order, sets, lints, tries = se.eliminate_stops(layout, reach, poses, ref, world_at, admissible, *start)
         runs.append((order, [s.tolist() for s in sets], lints, tries))
         if not fast:
             assert sum(refused) > 0  # (some stop check failed: the order of the checks is tried)
-    assert runs[0] == runs[1]
+    assert runs[0] == runs[1] == runs[2]
     assert len(runs[0][0]) < len(start[0]) and runs[0][3] > 4  # (stops dropped, more than one batch)
