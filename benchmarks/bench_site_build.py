@@ -25,6 +25,26 @@ RMRC's cheaper inner loop and the mortar pass built once per mount; single runs,
 second are the machine's noise.) Tried and left out: motion.blend.segment's samples gathered into
 one array (np.array of ruckig's at_time tuples) rather than row by row: 6.2 -> 7.9 ms a segment,
 slower.
+
+Session 17 (issue 17, planning CPU; the machine loaded by five helpers, load average ~10 on its 2
+cores, so single runs vary by a third: runs of main 553358f and s17-cpubuild taken in turn, each
+pair in the same minutes; the dumps of garden, room, house and crowded yard equal bit for bit,
+``compare --rtol 0 --atol 0``):
+
+    house (four runs each, mean)  schedule 8.3 -> 4.0 (6.8-9.1 -> 3.3-5.0; the phase alone, best
+            of 3: 9.3 -> 3.5), whole cached run 37.2 -> 32.2; pallets 9.4 -> 9.0 (it runs the shared
+            clearing estimate for rule free-motion-rises-over-masonry: within the noise), the
+            others unchanged within the noise (transfer_check 3.9 / 4.0, collisions 2.8 / 2.9,
+            station_work 4.1 / 4.0, routes 3.2 / 2.6, reach 4.7 / 4.9)
+
+(the schedule: motion.blend_clear.leg_floors weighs only the legs under masonry higher than
+their higher end, the only ones motion.cycle_estimate.clearing_times times over it: 20 174 of
+the house's 32 793 legs are left out before any overlap test; its separating-axes test from sines
+and cosines taken once; the lift's profiles of a leg's three held heights in one batch,
+motion.clear_lift; clearing_extras' answers kept per arm by a digest of its inputs: 155 of the
+pallet spots' 629 asks are repeats.) Profile (house, the schedule alone, before): leg_floors 6.1 s
+of 6.5 (keep table 1.5, circle test 1.4, separating axes 3.2); after: the cull and the full floors
+of the remaining legs ~2.5 s, the clearing motions' timing (_clear_over) ~1 s.
 """
 from __future__ import annotations
 
