@@ -38,13 +38,14 @@ pair in the same minutes; the dumps of garden, room, house and crowded yard equa
             station_work 4.1 / 4.0, routes 3.2 / 2.6, reach 4.7 / 4.9)
 
 (the schedule: motion.blend_clear.leg_floors weighs only the legs under masonry higher than
-their higher end, the only ones motion.cycle_estimate.clearing_times times over it: 20 174 of
-the house's 32 793 legs are left out before any overlap test; its separating-axes test from sines
-and cosines taken once; the lift's profiles of a leg's three held heights in one batch,
+their higher end, the only ones motion.cycle_estimate.clearing_times times over it: 1585 of the
+house's 32 793 legs, found by an overlap test of only the boxes higher than the leg's higher end;
+its separating-axes test from sines and cosines taken once; the lift's profiles of a leg's three held heights in one batch,
 motion.clear_lift; clearing_extras' answers kept per arm by a digest of its inputs: 155 of the
 pallet spots' 629 asks are repeats.) Profile (house, the schedule alone, before): leg_floors 6.1 s
-of 6.5 (keep table 1.5, circle test 1.4, separating axes 3.2); after: the cull and the full floors
-of the remaining legs ~2.5 s, the clearing motions' timing (_clear_over) ~1 s.
+of 6.5 (keep table 1.5, circle test 1.4, separating axes 3.2); after: ~2.4 s, nearly all the cull
+itself (the table of laid boxes higher than each leg's higher end, 15.6 M (leg, box) pairs, their
+plan cull and overlap tests), the clearing motions' timing (_clear_over, 1585 legs) ~1 s.
 """
 from __future__ import annotations
 

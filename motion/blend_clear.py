@@ -138,7 +138,7 @@ def leg_floors(P: np.ndarray, yaw: np.ndarray, centres, half, box_yaw, held, cle
     ``above`` (L,) [m], optional: a leg under none of whose samples lies a floor higher than
     ``above[l]`` keeps -inf throughout (its floors are not weighed: what
     :func:`motion.cycle_estimate.clearing_times` asks, which times only the legs passing under a
-    floor higher than both their ends; on the house nine legs in ten pass under none, though
+    floor higher than both their ends; on the house 1585 of 32 793 legs pass under one, though
     most have some taller masonry laid within their reach); the other legs get their floors."""
     P, yaw = np.asarray(P, float), np.asarray(yaw, float)
     L, S = P.shape[:2]
