@@ -9,9 +9,13 @@
    ``dq = J^+(q_k) dx`` with the paper's drift correction ``dx = x_d(t_{k+1}) - dk(q_k)``
    (the error is taken against the forward kinematics of the current joints, not the
    previous desired point, so integration errors do not accumulate). J is the (6, 5) geometric
-   Jacobian; J^+ its least-squares inverse (the paper's J^-1 for a 5-axis arm).
+   Jacobian; J^+ its least-squares inverse (the paper's J^-1 for a 5-axis arm). Each point
+   after the start is handed over with its own residual taken out (one Newton step), so the
+   points lie on the path from the first step on (no lag that sets in there).
 3. The joint support points are interpolated by a clamped cubic spline (scipy ``CubicSpline``:
-   the controller's contouring mode) and sampled at the servo period.
+   the controller's contouring mode) and sampled at the servo period. The blended cycle's
+   lines (:func:`moving_line`) also put knots at their arc profile's jerk switches
+   (:func:`arc_knots`), so the spline's jerk follows the profile's without ringing.
 4. :func:`path_deviation` evaluates the executed path by forward kinematics at the servo rate:
    distance to the ideal straight line [m], to the ideal point at the same time [m], and the
    orientation error [rad].
@@ -197,18 +201,38 @@ def to_joints_rmrc(arm: Arm, sp: SupportPoints, q0=None, *, correct: bool = True
 
     With ``correct`` (the paper's form) dx_k = x_d(t_{k+1}) - dk(q_k); without, the open-loop
     increment x_d(t_{k+1}) - x_d(t_k) (drifts; kept for comparison). q0 defaults to IK(T0).
+
+    With ``correct``, the joints returned for support points 1..K-1 are the RMRC states with
+    their own residual r_k = x_d(t_k) - dk(q_k) taken out, ``q_k + J^+(q_k) r_k`` (one Newton
+    step, with the forward kinematics and Jacobian the next RMRC step evaluates at q_k anyway;
+    the integration itself runs on as above). Without it the drift-corrected RMRC trails the
+    path by its linearisation error, a bias of second order in the step (~6 urad of the wrist
+    pitch at 0.26 m/s and 10 ms) that is zero at the exact start and there from the first step
+    on: a line entered at speed got a kink at its first support point, which the cubic spline
+    through the points turned into a jerk spike ~ bias / dt^3 over the first interval (5-6 x
+    the wrist's jerk limit for the band's lines at 0.7 m/s^2, 4.5 m/s^3; growing as the
+    support interval shrinks). The start ``q[0]`` is kept as given (the joints the line
+    continues from).
     """
     K = len(sp.t)
     q = np.empty((K, 5))
     q[0] = arm.inverse(sp.T[0]) if q0 is None else np.asarray(q0, dtype=float)
+    out = q.copy() if correct else q
     with np.errstate(invalid="ignore", divide="ignore", over="ignore", under="ignore"):
-        for k in range(K - 1):
+        for k in range(K):
             qk = q[k].tolist()  # (five floats: what forward and jacobian take q as)
             Fk = arm.forward(qk)
+            J = arm.jacobian_at(qk, Fk)  # (the pose forward gave: not worked out twice)
+            JT = J.T
+            A = JT @ J  # least squares (J has full column rank 5)
+            if correct and k > 0:
+                out[k] = q[k] + _solve(A, JT @ pose_error(sp.T[k], Fk))
+            if k == K - 1:
+                break
             Tk = Fk if correct else sp.T[k]
             dx = pose_error(sp.T[k + 1], Tk)
-            J = arm.jacobian_at(qk, Fk)  # (the pose forward gave: not worked out twice)
-            q[k + 1] = q[k] + _solve(J.T @ J, J.T @ dx)  # least squares (J has full column rank 5)
+            q[k + 1] = q[k] + _solve(A, JT @ dx)
+    q = out
     lo, hi = arm.joint_limits[:, 0], arm.joint_limits[:, 1]
     bad = np.flatnonzero(np.any((q < lo - 1e-9) | (q > hi + 1e-9), axis=1))
     if bad.size:
@@ -329,6 +353,48 @@ def reachable_speed(length: float, a: float, j: float) -> float:
     return lo
 
 
+def arc_knots(s0: float, s1: float, v0: float, v1: float, v_max: float, a_max: float, j_max: float,
+              support_dt: float) -> tuple[np.ndarray, np.ndarray]:
+    """The jerk-limited 1-axis (ruckig) profile of the arc length from ``s0`` [m] at ``v0``
+    [m/s] to ``s1`` at ``v1`` (zero acceleration at both ends) under ``v_max``, ``a_max``
+    [m/s^2], ``j_max`` [m/s^3], sampled as a line's support points: times (M,) [s] from 0 and
+    arc lengths (M,) [m], one every ``support_dt`` [s] and one at each of the profile's jerk
+    switches (the grid's points closer than half a ``support_dt`` to a switch or the end are
+    left out).
+
+    The arc length is piecewise cubic between the jerk switches and twice continuously
+    differentiable, so a cubic spline with knots at the switches can follow it (exactly, with
+    the exact end velocities); knots on the regular grid alone cut across the jerk steps, and
+    the spline's third derivative rang there, some 20 % over the profile's jerk (the lift's
+    jerk 1.1 x its limit where the line asks 0.9 x). Raises ProfileError when there is no
+    profile (an end speed above ``v_max`` or that cannot be reached)."""
+    from ruckig import InputParameter, Result, Ruckig, RuckigError, Trajectory  # noqa: PLC0415
+
+    otg, inp, traj = Ruckig(1), InputParameter(1), Trajectory(1)
+    inp.current_position, inp.current_velocity, inp.current_acceleration = [float(s0)], [float(v0)], [0.0]
+    inp.target_position, inp.target_velocity, inp.target_acceleration = [float(s1)], [float(v1)], [0.0]
+    inp.max_velocity, inp.max_acceleration, inp.max_jerk = [float(v_max)], [float(a_max)], [float(j_max)]
+    if max(abs(v0), abs(v1)) > v_max * (1 + 1e-3):
+        raise ProfileError("a line's end speed exceeds its speed limit", path="line")
+    try:
+        res = otg.calculate(inp, traj)
+    except (RuckigError, RuntimeError, ValueError) as exc:
+        raise ProfileError(f"ruckig rejected the line's profile: {' '.join(str(exc).split())[:200]}") from exc
+    if res not in (Result.Working, Result.Finished):
+        raise ProfileError(f"ruckig could not plan the line's profile: {res}")
+    T = float(traj.duration)
+    prof = traj.profiles[0][0]
+    switches = np.cumsum([*prof.brake.t, *prof.t])
+    switches = switches[(switches > 1e-9) & (switches < T - 1e-9)]
+    inner = sample_times(T, support_dt)[1:-1]
+    ends = np.append(switches, T)  # (and no sliver before the end)
+    inner = inner[np.min(np.abs(inner[:, None] - ends[None, :]), axis=1) >= 0.5 * support_dt]
+    t = np.unique(np.concatenate([[0.0], inner, switches, [T]]))
+    sv = np.array([traj.at_time(tk)[0][0] for tk in t.tolist()])
+    sv[0], sv[-1] = s0, s1
+    return t, sv
+
+
 def moving_line(arm: Arm, T0, T1, v0: float, v1: float, limits: CartesianLimits, *, q0=None,
                 method: str = "rmrc", support_dt: float = DEFAULT_SUPPORT_DT, dt: float = DEFAULT_DT,
                 settle: tuple[float, float, CartesianLimits] | None = None) -> tuple[CartesianMove, float]:
@@ -344,8 +410,6 @@ def moving_line(arm: Arm, T0, T1, v0: float, v1: float, limits: CartesianLimits,
     joint rates of the end speeds, so the move can be chained into blended joint segments.
     Slowed uniformly (end speeds too) until the joint v/a limits hold. Returns the move and the
     time [s] at which the settle stretch begins (the duration without ``settle``)."""
-    from motion.blend import State, segment  # noqa: PLC0415 (blend imports profiles only)
-
     T0 = np.asarray(T0, dtype=float)
     T1 = np.asarray(T1, dtype=float).copy()
     T1[:3, :3] = T0[:3, :3]
@@ -360,21 +424,18 @@ def moving_line(arm: Arm, T0, T1, v0: float, v1: float, limits: CartesianLimits,
 
         def piece(s0, s1, va, vb, lim):
             vm = max(lim.v, va, vb) / c
-            return segment(State(np.array([s0]), np.array([va / c]), np.zeros(1)),
-                           State(np.array([s1]), np.array([vb / c]), np.zeros(1)),
-                           [vm], [lim.a / c ** 2], [lim.j / c ** 3], dt=support_dt)
+            return arc_knots(s0, s1, va / c, vb / c, vm, lim.a / c ** 2, lim.j / c ** 3, support_dt)
 
         if settle is not None and 0 < settle[0] < L:
             ls, vs, lim_s = settle
-            a_part = piece(0.0, L - ls, v0, vs, limits)
-            b_part = piece(L - ls, L, vs, v1, lim_s)
-            t_settle = a_part.duration
-            ts = np.concatenate([a_part.t, b_part.t[1:] + t_settle])
-            sv = np.concatenate([a_part.q[:, 0], b_part.q[1:, 0]])
+            ta, sa = piece(0.0, L - ls, v0, vs, limits)
+            tb, sb = piece(L - ls, L, vs, v1, lim_s)
+            t_settle = float(ta[-1])
+            ts = np.concatenate([ta, tb[1:] + t_settle])
+            sv = np.concatenate([sa, sb[1:]])
         else:
-            one = piece(0.0, L, v0, v1, limits)
-            ts, sv = one.t, one.q[:, 0]
-            t_settle = one.duration
+            ts, sv = piece(0.0, L, v0, v1, limits)
+            t_settle = float(ts[-1])
         if float(sv.min()) < -1e-7 or float(sv.max()) > L + 1e-7 or np.any(np.diff(sv) < -1e-9):
             raise ProfileError("the line's end speeds cannot be reached in its length without overshoot",
                                path="line")

@@ -1,6 +1,7 @@
 """RMRC's inner loop made cheaper (session 16: the pose forward kinematics gives is not worked
-out again for the Jacobian, the 5 x 5 solve called as np.linalg.solve's gufunc): the same
-joints, bit for bit, as the loop written out plainly."""
+out again for the Jacobian, the 5 x 5 solve called as np.linalg.solve's gufunc; session 17: each
+point refined by its own residual inside the same loop): the same joints, bit for bit, as the
+loops written out plainly."""
 from __future__ import annotations
 
 import numpy as np
@@ -20,7 +21,12 @@ def _plain_rmrc(sp, q0=None):
         dx = pose_error(sp.T[k + 1], ARM.forward(q[k]))
         J = ARM.jacobian(q[k])
         q[k + 1] = q[k] + np.linalg.solve(J.T @ J, J.T @ dx)
-    return q
+    # each point after the start handed over with its own residual taken out (one Newton step)
+    out = q.copy()
+    for k in range(1, K):
+        J = ARM.jacobian(q[k])
+        out[k] = q[k] + np.linalg.solve(J.T @ J, J.T @ pose_error(sp.T[k], ARM.forward(q[k])))
+    return out
 
 
 @pytest.mark.parametrize("a, b", [((0.8, 0.2, 0.1, 0.3), (0.8, 0.2, 0.3, 0.3)),
