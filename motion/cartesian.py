@@ -408,7 +408,9 @@ def moving_line(arm: Arm, T0, T1, v0: float, v1: float, limits: CartesianLimits,
     Support points every ``support_dt`` are converted by RMRC (the paper's drift-corrected form;
     ``method="ik"``: closed form) and joined by a cubic spline whose end velocities are the
     joint rates of the end speeds, so the move can be chained into blended joint segments.
-    Slowed uniformly (end speeds too) until the joint v/a limits hold. Returns the move and the
+    Slowed uniformly (end speeds too) until the joint v/a/jerk limits hold (the jerk sampled as
+    the change of acceleration per ``dt``: the tool's jerk maps onto the wrist pitch unevenly,
+    up to ~1.3 x its limit at 4.5 m/s^3 close to the column). Returns the move and the
     time [s] at which the settle stretch begins (the duration without ``settle``)."""
     T0 = np.asarray(T0, dtype=float)
     T1 = np.asarray(T1, dtype=float).copy()
@@ -457,7 +459,9 @@ def moving_line(arm: Arm, T0, T1, v0: float, v1: float, limits: CartesianLimits,
         tw1 = np.concatenate([e * v1 / c, np.zeros(3)])
         tr = contour_between(sp.t, qs, path_rate(arm, qs[0], tw0), path_rate(arm, qs[-1], tw1), dt,
                              kind=f"linear/{method}")
-        ratio = max(float(np.max(np.abs(tr.qd) / arm.v_max)), math.sqrt(float(np.max(np.abs(tr.qdd) / arm.a_max))))
+        jerk = np.abs(np.diff(tr.qdd, axis=0)) / dt if len(tr.t) > 1 else np.zeros((1, qs.shape[1]))
+        ratio = max(float(np.max(np.abs(tr.qd) / arm.v_max)), math.sqrt(float(np.max(np.abs(tr.qdd) / arm.a_max))),
+                    float(np.max(jerk / arm.j_max)) ** (1.0 / 3.0))
         if ratio <= 1.0:
             return CartesianMove(sp, qs, tr, method, scale), t_settle
         scale *= ratio * 1.02

@@ -22,6 +22,7 @@ SLOW = CartesianLimits(v=0.02, a=0.7, j=4.5)  # the placement stroke's
 TOL_LINE = 5e-5  # [m] the straight lines (as tests/motion/test_blend.py)
 TOL_ON_PATH = 1e-7  # [rad | m] RMRC support point vs exact IK (the lag the refinement removes: ~6e-6)
 PLACES = [(0.9, 0.0, 0.30, 0.3), (0.8, -0.3, 0.45, -0.4), (0.3, 0.7, 0.10, 0.0), (-0.6, 0.5, 0.05, 1.2)]
+NEAR_COLUMN = (0.7, 0.0, 0.62, 0.0)  # (x, y, z, yaw) of a place whose band's lines ask too much of the wrist
 
 
 def _band(place) -> tuple[np.ndarray, np.ndarray]:
@@ -54,6 +55,15 @@ def test_band_lines_keep_every_joint_within_its_jerk_and_straight(place) -> None
         assert np.all(jump <= ARM.j_max * DT), (name, jump / (ARM.j_max * DT))
         assert np.all(np.abs(tr.qdd) <= ARM.a_max) and np.all(np.abs(tr.qd) <= ARM.v_max), name
         assert path_deviation(ARM, tr, mv.support)["line"] <= TOL_LINE, name
+
+
+def test_a_line_whose_wrist_would_exceed_its_jerk_is_slowed_to_it() -> None:
+    """Close to the column and high the tool's 4.5 m/s^3 asks the wrist pitch some 1.3 x its
+    jerk limit on the path itself (not the spline's doing): the line is slowed uniformly."""
+    for name, mv in _lines(NEAR_COLUMN).items():
+        assert mv.time_scale > 1.03, name
+        jump = np.abs(np.diff(mv.trajectory.qdd, axis=0)).max(axis=0)
+        assert np.all(jump <= ARM.j_max * DT), (name, jump / (ARM.j_max * DT))
 
 
 @pytest.mark.parametrize("place", PLACES[:2])
