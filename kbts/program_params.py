@@ -16,14 +16,14 @@ from motion.pickplace import CycleParams
 
 PICK_PARAMS = ("gripper_opening", "gripper_force", "pick_offset", "approach_height", "approach_speed",
                "clearance_band", "grip_overlap",
-               "retract_height", "retract_speed", "cartesian_acceleration", "payload_mass",
+               "retract_height", "retract_speed", "cartesian_acceleration", "cartesian_jerk", "payload_mass",
                "trajectory_transfer", "trajectory_approach", "trajectory_retract", "transfer_speed_fraction",
                "transfer_acceleration_fraction")
 MORTAR_PARAMS = ("mortar_pass_length", "mortar_pass_speed", "mortar_open_time", "trajectory_mortar",
-                 "cartesian_acceleration")
+                 "cartesian_acceleration", "cartesian_jerk")
 PLACE_PARAMS = ("place_offset", "approach_height", "approach_speed", "place_distance", "place_speed",
                 "clearance_band", "place_turn_limit",
-                "retract_height", "retract_speed", "cartesian_acceleration", "trajectory_transfer",
+                "retract_height", "retract_speed", "cartesian_acceleration", "cartesian_jerk", "trajectory_transfer",
                 "trajectory_approach", "trajectory_place", "trajectory_retract", "transfer_speed_fraction",
                 "transfer_acceleration_fraction", "gripper_opening")
 # the trajectory types each phase of the brick cycle (motion.pickplace) can run, and the
@@ -42,7 +42,7 @@ CYCLE_RULE_PARAMS = ("approach_height", "retract_height", "approach_speed", "ret
                      "transfer_acceleration_fraction", "mortar_pass_length", "mortar_pass_speed", "pick_offset",
                      "place_offset", *(f"trajectory_{p}" for p in CYCLE_TRAJECTORIES))
 # ... and what it takes when a rule sets it (else these defaults; documents written before them)
-CYCLE_OPTIONAL = {"clearance_band": None, "grip_overlap": 0.0, "place_turn_limit": None}
+CYCLE_OPTIONAL = {"clearance_band": None, "grip_overlap": 0.0, "place_turn_limit": None, "cartesian_jerk": None}
 
 
 def cycle_params(tp: TechnologyParameters, base: CycleParams = CycleParams()) -> CycleParams:
@@ -50,7 +50,8 @@ def cycle_params(tp: TechnologyParameters, base: CycleParams = CycleParams()) ->
     heights [m] and speeds [m/s], the last part of the descent (``place_distance`` [m] at
     ``place_speed`` [m/s]), the linear phases' acceleration [m/s^2], the joint transfers'
     speed and acceleration fractions, the mortar pass's length [m] and speed [m/s], the tool
-    offsets [m]. What no rule sets (mortar station, dwell times, jerk) stays ``base``'s. Raises
+    offsets [m], the lines' jerk where a rule sets ``cartesian_jerk`` [m/s^3]. What no rule sets
+    (mortar station, dwell times, the jerk otherwise) stays ``base``'s. Raises
     :class:`kbts.errors.RuleError` naming the rule when it asks for a trajectory type the
     cycle does not run."""
     return _cycle_params({k: (getattr(tp, k).value, getattr(tp, k).rule)
@@ -83,9 +84,10 @@ def _cycle_params(v: dict, base: CycleParams) -> CycleParams:
     x = {**CYCLE_OPTIONAL, **{k: val for k, (val, _) in v.items()}}
     lin = base.linear
     acc = float(x["cartesian_acceleration"])
-    approach = CartesianLimits(v=float(x["approach_speed"]), a=acc, j=lin.j, omega=lin.omega, alpha=lin.alpha,
+    jerk = lin.j if x["cartesian_jerk"] is None else float(x["cartesian_jerk"])
+    approach = CartesianLimits(v=float(x["approach_speed"]), a=acc, j=jerk, omega=lin.omega, alpha=lin.alpha,
                                zeta=lin.zeta)
-    retract = CartesianLimits(v=float(x["retract_speed"]), a=acc, j=lin.j, omega=lin.omega, alpha=lin.alpha,
+    retract = CartesianLimits(v=float(x["retract_speed"]), a=acc, j=jerk, omega=lin.omega, alpha=lin.alpha,
                               zeta=lin.zeta)
     return replace(base, approach_height=float(x["approach_height"]), retract_height=float(x["retract_height"]),
                    settle_height=float(x["place_distance"]), linear=approach, retract=retract,

@@ -58,8 +58,9 @@ rules:
       free, and close only in the last grip_overlap of the descent, slowing to rest; at the place
       the held brick meets the mortar bed only in the last place_distance, which stays at
       place_speed (placement-rule values unchanged). So the band's descent may run at the speed
-      the retract lifts through the same band (motion-default's 0.20 m/s), ending at rest (pick)
-      or at place_speed (place) under the lines' acceleration and jerk as before. Measured on the
+      the retract lifts through the same band (motion-default's 0.20 m/s; lines-at-lift-limits'
+      0.30 m/s), ending at rest (pick) or at place_speed (place) under the lines' acceleration
+      and jerk. Measured on the
       garden (first 10 bricks, wallbuilder simulate): pick_approach 1.00 -> 0.70 s,
       place_approach 0.84 -> 0.60 s; arm positioning max 0.031 -> 0.038 mm, path error max
       0.197 -> 0.196 mm, placement p95 0.170 -> 0.179 mm. With mortar-pass-pumped-bed, the whole
@@ -67,7 +68,36 @@ rules:
       cycle 13.90 -> 12.39 s (bound 13.09 -> 11.54 s), arm positioning max 0.039 -> 0.056 mm,
       path error max 0.274 -> 0.267 mm, placement p95 0.387 -> 0.380 mm.
     parameters:
-      approach_speed: 0.20         # [m/s] down to place_distance above the place, to rest at the pick
+      approach_speed: 0.30         # [m/s] down to place_distance above the place, to rest at the pick
+                                   # (lines-at-lift-limits' retract speed; 0.20 with motion-default's)
+  - id: lines-at-lift-limits
+    name: The band's straight lines accelerate as far as the lift allows
+    priority: 1                  # over motion-default's acceleration and retract speed (same specificity)
+    source: >-
+      Issue 18 item 2: the lines through the clearance band are vertical with the gripper
+      vertical, so the tool's height moves with the lift d2 alone (pivot_z + k d2, k = (L + l)/l
+      = 5 in the robot description; the wrist pitch follows the linkage). 0.7 m/s^2 and
+      4.5 m/s^3 at the tool are 0.14 m/s^2 and 0.9 m/s^3 of d2, inside its description limits
+      (0.15 m/s^2, 1.0 m/s^3); motion-default's 0.5 m/s^2 and the cycle's 2.5 m/s^3 left the
+      80 mm lines ramping most of their length (0.70 s each). Heavier bricks stay scaled down by
+      payload-scaling (the jerk with the acceleration). With these the lines reach
+      0.30 m/s inside the band, so the retract lifts and (band-descent-at-lift-speed) the
+      descent runs at 0.30 m/s; the grip force follows the acceleration (grip-friction).
+      Every joint stays within its jerk limit on these lines (the lift at 0.9 of it; the wrist
+      pitch, which the linkage drives unevenly, is slowed to its limit by the line generator
+      where a pose close to the column would ask more: motion.cartesian.moving_line). Measured
+      on the whole garden (246 bricks, wallbuilder simulate): 290 -> 302 bricks/h over the
+      cycles, 281 -> 292 over the whole run, cycle mean 12.39 -> 11.92 s (p95 14.25 -> 13.79 s,
+      bound 11.54 -> 11.33 s, ratio 1.073 -> 1.052), lines 0.70 / 0.70 / 0.60 / 0.70 -> 0.57 /
+      0.57 / 0.50 / 0.57 s (pick approach, pick retract, place approach, place retract), arm
+      positioning max 0.056 -> 0.059 mm, path error max 0.267 -> 0.271 mm, placement p95
+      0.380 -> 0.388 mm. Lines faster without the jerk (0.30 m/s at 0.5 m/s^2, 2.5 m/s^3) were
+      slower: their end speeds cannot be reached within the band and the blend falls back to
+      lower via speeds.
+    parameters:
+      cartesian_acceleration: 0.7  # [m/s^2] before payload scaling
+      cartesian_jerk: 4.5          # [m/s^3] before payload scaling
+      retract_speed: 0.30          # [m/s]
   - id: mortar-pass-pumped-bed
     name: General-purpose mortar pass at the applicator's delivery
     priority: 1                  # over mortar-pass-general's speed (same specificity)

@@ -53,6 +53,7 @@ _PARAM_SPECS: dict[str, tuple[str, str]] = {
     "place_speed": ("m/s", "positive"),
     "retract_speed": ("m/s", "positive"),
     "cartesian_acceleration": ("m/s^2", "positive"),
+    "cartesian_jerk": ("m/s^3", "positive"),
     "transfer_speed_fraction": ("", "fraction"),
     "pick_offset": ("m", "vec3"),
     "place_offset": ("m", "vec3"),
@@ -160,6 +161,9 @@ class TechnologyParameters:
     clearance_band: Param  # [m] straight lines above pick and place when blending (None: approach_height)
     grip_overlap: Param  # [m] the gripper starts closing this far above the pick
     place_turn_limit: Param  # [rad] the held brick's largest turn between grip and release (None: no limit)
+    # [m/s^3] of the linear phases, payload-scaled as the acceleration; None: no rule sets it
+    # (the cycle's default, motion.cartesian.CartesianLimits)
+    cartesian_jerk: Param
     trajectory_transfer: Param  # "ptp" | "gear" | "blend" ("joint" = "ptp")
     trajectory_mortar: Param
     trajectory_approach: Param
@@ -377,6 +381,7 @@ def resolve_rules(catalog: Catalog, brick_id: str, mortar_id: str) -> Technology
         clearance_band=optional("clearance_band", None),
         grip_overlap=optional("grip_overlap", 0.0),
         place_turn_limit=optional("place_turn_limit", None),
+        cartesian_jerk=scaled("cartesian_jerk", accel_scale) if "cartesian_jerk" in sel else optional("cartesian_jerk", None),
         **{f"trajectory_{p}": base(f"trajectory_{p}") for p in PHASES},
     )
 

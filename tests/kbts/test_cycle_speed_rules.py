@@ -1,11 +1,15 @@
 """The technology rules that shorten the brick cycle's lines (issue 18, item 2):
-``band-descent-at-lift-speed`` (the descent through the clearance band at the retract's speed)
-and ``mortar-pass-pumped-bed`` (the general-purpose mortar pass at the applicator's delivery).
+``band-descent-at-lift-speed`` (the descent through the clearance band at the retract's speed),
+``lines-at-lift-limits`` (the band's lines accelerate within the lift's limits, and the retract
+faster) and ``mortar-pass-pumped-bed`` (the general-purpose mortar pass at the applicator's
+delivery).
 Each is named where it sets a parameter, leaves the process values it does not own alone, and
 the blended cycle it gives stays within every joint limit of the robot description with its
 lines straight. (The accuracy of a few simulated garden bricks with the seed rules:
 tests/sim/test_run.py.)"""
 from __future__ import annotations
+
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -13,16 +17,18 @@ import pytest
 from kbts.catalog import Catalog
 from kbts.catalog.rules import resolve_rules
 from kbts.program_params import ParameterSet, cycle_params
-from motion.pickplace import brick_cycle
+from motion.pickplace import CycleParams, brick_cycle
 from motion.robot import load_robot
 
 UK, BLOCK = "uk-215x102.5x65", "block-440x215x100"
-DESCENT, PASS = "band-descent-at-lift-speed", "mortar-pass-pumped-bed"
+DESCENT, PASS, LINES = "band-descent-at-lift-speed", "mortar-pass-pumped-bed", "lines-at-lift-limits"
+LIFT = 1  # the lift d2's index in q
 ARM = load_robot().arm
 LO, HI = ARM.joint_limits[:, 0], ARM.joint_limits[:, 1]
 DT = 0.001  # [s] servo period
 LIMIT_SLACK = 1e-6  # [-] relative overshoot of a sampled limit accepted (rounding)
 JUMP = 5.0  # [-] a step of qdd over one tick may be this many times j_max dt
+LINE_PHASES = ("pick_approach", "pick_retract", "mortar_pass", "place_approach", "placement", "place_retract")
 LINE_TOL = 5e-5  # [m] the straight lines (as tests/motion/test_blend.py)
 # (pick, place) brick poses (x, y, z, yaw) in the arm base frame (tests/motion/test_blend.py's)
 CASES = [
@@ -72,6 +78,27 @@ def test_program_parameter_set_records_both_rules(cat) -> None:
     assert ps.cycle.mortar_speed == pytest.approx(tp.mortar_pass_speed.value)
 
 
+def test_lines_rule_sets_acceleration_jerk_and_retract_within_the_lift(cat) -> None:
+    p = resolve_rules(cat, UK, "m4")
+    for name in ("cartesian_acceleration", "cartesian_jerk", "retract_speed"):
+        assert getattr(p, name).rule == LINES, name
+    assert "payload-scaling" in p.cartesian_jerk.via and p.cartesian_jerk.unit == "m/s^3"
+    # a heavy block: the jerk scaled down with the acceleration
+    b = resolve_rules(cat, BLOCK, "m4")
+    assert b.cartesian_jerk.value / p.cartesian_jerk.value == pytest.approx(b.acceleration_scale.value)
+    assert b.cartesian_acceleration.value / p.cartesian_acceleration.value == pytest.approx(b.acceleration_scale.value)
+    # the cycle's lines take them (the mortar pass's line too)
+    c = cycle_params(p)
+    assert (c.linear.a, c.linear.j) == pytest.approx((p.cartesian_acceleration.value, p.cartesian_jerk.value))
+    assert (c.retract_limits.a, c.retract_limits.j, c.retract_limits.v) == pytest.approx(
+        (p.cartesian_acceleration.value, p.cartesian_jerk.value, p.retract_speed.value))
+    # without a rule setting the jerk the cycle keeps its default
+    lines = cat.rules[LINES]
+    no_jerk = replace(lines, parameters={n: x for n, x in lines.parameters.items() if n != "cartesian_jerk"})
+    p2 = resolve_rules(replace(cat, rules={**cat.rules, LINES: no_jerk}), UK, "m4")
+    assert p2.cartesian_jerk.value is None and cycle_params(p2).linear.j == pytest.approx(CycleParams().linear.j)
+
+
 def _span(c, name: str) -> tuple[int, int]:
     ph = c.phase(name)
     return int(np.searchsorted(c.t, ph.t0 - 1e-9)), int(np.searchsorted(c.t, ph.t1 - 1e-9))
@@ -89,6 +116,13 @@ def test_the_rules_cycle_stays_within_the_description_and_straight(cat, pick, pl
     assert np.all(np.abs(c.qdd) <= ARM.a_max * (1 + LIMIT_SLACK))
     assert np.all(np.abs(np.diff(c.qdd, axis=0)) <= JUMP * ARM.j_max * DT + 1e-9)
     assert np.all(c.q >= LO - 1e-9) and np.all(c.q <= HI + 1e-9)
+    # the straight lines at lines-at-lift-limits' dynamics (0.7 m/s^2, 4.5 m/s^3 at the tool):
+    # every joint within its jerk limit itself, the tick into each line included (the RMRC
+    # points on the path from the first step, knots at the profile's jerk switches)
+    for name in LINE_PHASES:
+        i0, i1 = _span(c, name)
+        jump = np.abs(np.diff(c.qdd[max(i0 - 1, 0):i1 + 1], axis=0)).max(axis=0)
+        assert np.all(jump <= ARM.j_max * DT * (1 + LIMIT_SLACK)), (name, jump / (ARM.j_max * DT))
     T = ARM.forward_batch(c.q)
     for name, (a_key, b_key) in {"pick_approach": ("pick_above", "pick"), "place_approach": ("place_above", "place_settle"),
                                  "placement": ("place_settle", "place"), "mortar_pass": ("mortar_start", "mortar_end")}.items():

@@ -98,9 +98,11 @@ def test_speed_and_acceleration_scale_down_with_payload(cat: Catalog) -> None:
         m = cat.brick(b).mass
         assert p.acceleration_scale.value == pytest.approx(min(1, max(lo, m_ref / m)))
         assert p.speed_scale.value == pytest.approx(min(1, max(lo, math.sqrt(m_ref / m))))
-        base = cat.rules["motion-default"].parameters
-        assert p.cartesian_acceleration.value == pytest.approx(base["cartesian_acceleration"] * p.acceleration_scale.value)
-        assert p.transfer_speed_fraction.value == pytest.approx(base["transfer_speed_fraction"] * p.speed_scale.value)
+        # (each scaled from the rule that sets it: lines-at-lift-limits' acceleration, motion-default's fraction)
+        acc = cat.rules[p.cartesian_acceleration.rule].parameters["cartesian_acceleration"]
+        frac = cat.rules[p.transfer_speed_fraction.rule].parameters["transfer_speed_fraction"]
+        assert p.cartesian_acceleration.value == pytest.approx(acc * p.acceleration_scale.value)
+        assert p.transfer_speed_fraction.value == pytest.approx(frac * p.speed_scale.value)
         assert "payload-scaling" in p.cartesian_acceleration.via
     assert ps[UK].speed_scale.value == 1.0  # a standard brick (2.6 kg < 3 kg) moves at full speed
     assert ps[BLOCK].acceleration_scale.value == lo  # a 13 kg block is clamped to the minimum

@@ -19,7 +19,7 @@ from sim.execute.phases.station import pose_matrix
 from sim.execute.rig import Rig
 
 APPROACH_HEIGHT = 0.14  # [m] edited (the seed rule says 0.10)
-APPROACH_SPEED = 0.05  # [m/s] edited (the seed rule band-descent-at-lift-speed says 0.20)
+APPROACH_SPEED = 0.05  # [m/s] edited (the seed rule band-descent-at-lift-speed says 0.30)
 TOL_HEIGHT = 0.002  # [m] the 25 Hz trace samples the top of the descent (at rest) within ~1 mm
 TOL_SPEED = 0.003  # [m/s] finite differences of the 25 Hz trace on the cruise of the descent
 TOL_CYCLE = 0.02  # [s] per brick: the sampled trajectory rounds each phase up to whole servo periods
@@ -34,9 +34,9 @@ def _edited_catalog(tmp_path, data_dir) -> Catalog:
     rules = (d / "rules.yaml").read_text()
     # the rules that set them for the garden's brick and mortar: motion-default's height and
     # band-descent-at-lift-speed's speed (over motion-default's by priority)
-    assert "      approach_height: 0.10 " in rules and "      approach_speed: 0.20 " in rules
+    assert "      approach_height: 0.10 " in rules and "      approach_speed: 0.30 " in rules
     rules = rules.replace("      approach_height: 0.10 ", f"      approach_height: {APPROACH_HEIGHT} ")
-    rules = rules.replace("      approach_speed: 0.20 ", f"      approach_speed: {APPROACH_SPEED} ")
+    rules = rules.replace("      approach_speed: 0.30 ", f"      approach_speed: {APPROACH_SPEED} ")
     (d / "rules.yaml").write_text(rules)
     return Catalog.from_seed(d)
 
@@ -121,7 +121,7 @@ def test_editing_a_rule_changes_the_simulated_cycle_and_path(tmp_path, data_dir,
     assert h1 == pytest.approx(APPROACH_HEIGHT, abs=TOL_HEIGHT)
     assert h1 - h0 == pytest.approx(APPROACH_HEIGHT - 0.10, abs=2 * TOL_HEIGHT)
     # ... and descends at the rule's (payload-scaled) speed: the edited one cruises at it; the
-    # seed's 0.20 m/s is not reached over 0.10 m from rest to rest (ptp), and never exceeded
+    # seed's 0.30 m/s is not reached over 0.10 m from rest to rest (ptp), and never exceeded
     assert v0 <= tp0.approach_speed.value + TOL_SPEED and v0 > v1 + 0.05
     assert v1 == pytest.approx(tp1.approach_speed.value, abs=TOL_SPEED)
     assert tp1.approach_speed.value < tp0.approach_speed.value
@@ -131,7 +131,7 @@ def test_editing_a_rule_changes_the_simulated_cycle_and_path(tmp_path, data_dir,
     e0, e1 = _expected_cycles(seed_prog, robot).mean(), _expected_cycles(edit_prog, robot).mean()
     assert c0 == pytest.approx(e0, abs=TOL_CYCLE) and c1 == pytest.approx(e1, abs=TOL_CYCLE)
     assert c1 - c0 == pytest.approx(e1 - e0, abs=2 * TOL_CYCLE)
-    assert c1 - c0 > 1.0  # 2 x 0.14 m at 0.05 m/s instead of 2 x 0.10 m at up to 0.20 m/s: about 4 s more
+    assert c1 - c0 > 1.0  # 2 x 0.14 m at 0.05 m/s instead of 2 x 0.10 m at up to 0.30 m/s: about 4 s more
 
 
 def test_the_crew_sets_a_lintel_where_the_program_says_after_its_supports(room_for_robot):
