@@ -12,7 +12,8 @@ import pytest
 from kbts.catalog import Catalog
 from kbts.program import Localize, MortarPass, Pick, Place
 from kbts.spec import parse_plan
-from motion.pickplace import cycle_times
+from motion.cartesian import linear_move
+from motion.pickplace import _mortar_poses, cycle_times
 from motion.robot import load_robot
 from sim.execute import SimOptions, plan_program, run_simulation
 from sim.execute.phases.station import pose_matrix
@@ -97,7 +98,13 @@ def _expected_cycles(program, robot) -> np.ndarray:
     params = replace(places[0].parameters.cycle, transfer_method="ptp", mortar_station=mortar.applicator.station)
     ct = cycle_times(arm, pick_T, place_T, params, start_q=q0, chain=True)
     assert ct.ok.all()
-    return ct.duration
+    # cycle_times does not slow a line for the joint limits (its docstring says so): from rest to
+    # rest (ptp) at the lines' 0.7 m/s^2 (lines-at-lift-limits) the mortar pass asks theta1 more
+    # than its acceleration limit and is slowed; every cycle runs the same pass: as the run builds it
+    A, B = _mortar_poses(arm, params)
+    lim = replace(params.linear, v=params.mortar_speed)
+    mv = linear_move(arm, A, B, lim, method="rmrc", q0=arm.inverse(A), support_dt=params.support_dt, dt=params.dt)
+    return ct.duration + (mv.duration - ct.phases["mortar_pass"])
 
 
 def test_editing_a_rule_changes_the_simulated_cycle_and_path(tmp_path, data_dir, garden_for_robot):
