@@ -12,14 +12,15 @@ import pytest
 from kbts.catalog import Catalog
 from kbts.program import Localize, MortarPass, Pick, Place
 from kbts.spec import parse_plan
-from motion.pickplace import cycle_times
+from motion.cartesian import linear_move
+from motion.pickplace import _mortar_poses, cycle_times
 from motion.robot import load_robot
 from sim.execute import SimOptions, plan_program, run_simulation
 from sim.execute.phases.station import pose_matrix
 from sim.execute.rig import Rig
 
 APPROACH_HEIGHT = 0.14  # [m] edited (the seed rule says 0.10)
-APPROACH_SPEED = 0.05  # [m/s] edited (the seed rule band-descent-at-lift-speed says 0.20)
+APPROACH_SPEED = 0.05  # [m/s] edited (the seed rule band-descent-at-lift-speed says 0.30)
 TOL_HEIGHT = 0.002  # [m] the 25 Hz trace samples the top of the descent (at rest) within ~1 mm
 TOL_SPEED = 0.003  # [m/s] finite differences of the 25 Hz trace on the cruise of the descent
 TOL_CYCLE = 0.02  # [s] per brick: the sampled trajectory rounds each phase up to whole servo periods
@@ -34,9 +35,9 @@ def _edited_catalog(tmp_path, data_dir) -> Catalog:
     rules = (d / "rules.yaml").read_text()
     # the rules that set them for the garden's brick and mortar: motion-default's height and
     # band-descent-at-lift-speed's speed (over motion-default's by priority)
-    assert "      approach_height: 0.10 " in rules and "      approach_speed: 0.20 " in rules
+    assert "      approach_height: 0.10 " in rules and "      approach_speed: 0.30 " in rules
     rules = rules.replace("      approach_height: 0.10 ", f"      approach_height: {APPROACH_HEIGHT} ")
-    rules = rules.replace("      approach_speed: 0.20 ", f"      approach_speed: {APPROACH_SPEED} ")
+    rules = rules.replace("      approach_speed: 0.30 ", f"      approach_speed: {APPROACH_SPEED} ")
     (d / "rules.yaml").write_text(rules)
     return Catalog.from_seed(d)
 
@@ -97,7 +98,13 @@ def _expected_cycles(program, robot) -> np.ndarray:
     params = replace(places[0].parameters.cycle, transfer_method="ptp", mortar_station=mortar.applicator.station)
     ct = cycle_times(arm, pick_T, place_T, params, start_q=q0, chain=True)
     assert ct.ok.all()
-    return ct.duration
+    # cycle_times does not slow a line for the joint limits (its docstring says so): from rest to
+    # rest (ptp) at the lines' 0.7 m/s^2 (lines-at-lift-limits) the mortar pass asks theta1 more
+    # than its acceleration limit and is slowed; every cycle runs the same pass: as the run builds it
+    A, B = _mortar_poses(arm, params)
+    lim = replace(params.linear, v=params.mortar_speed)
+    mv = linear_move(arm, A, B, lim, method="rmrc", q0=arm.inverse(A), support_dt=params.support_dt, dt=params.dt)
+    return ct.duration + (mv.duration - ct.phases["mortar_pass"])
 
 
 def test_editing_a_rule_changes_the_simulated_cycle_and_path(tmp_path, data_dir, garden_for_robot):
@@ -121,7 +128,7 @@ def test_editing_a_rule_changes_the_simulated_cycle_and_path(tmp_path, data_dir,
     assert h1 == pytest.approx(APPROACH_HEIGHT, abs=TOL_HEIGHT)
     assert h1 - h0 == pytest.approx(APPROACH_HEIGHT - 0.10, abs=2 * TOL_HEIGHT)
     # ... and descends at the rule's (payload-scaled) speed: the edited one cruises at it; the
-    # seed's 0.20 m/s is not reached over 0.10 m from rest to rest (ptp), and never exceeded
+    # seed's 0.30 m/s is not reached over 0.10 m from rest to rest (ptp), and never exceeded
     assert v0 <= tp0.approach_speed.value + TOL_SPEED and v0 > v1 + 0.05
     assert v1 == pytest.approx(tp1.approach_speed.value, abs=TOL_SPEED)
     assert tp1.approach_speed.value < tp0.approach_speed.value
@@ -131,7 +138,7 @@ def test_editing_a_rule_changes_the_simulated_cycle_and_path(tmp_path, data_dir,
     e0, e1 = _expected_cycles(seed_prog, robot).mean(), _expected_cycles(edit_prog, robot).mean()
     assert c0 == pytest.approx(e0, abs=TOL_CYCLE) and c1 == pytest.approx(e1, abs=TOL_CYCLE)
     assert c1 - c0 == pytest.approx(e1 - e0, abs=2 * TOL_CYCLE)
-    assert c1 - c0 > 1.0  # 2 x 0.14 m at 0.05 m/s instead of 2 x 0.10 m at up to 0.20 m/s: about 4 s more
+    assert c1 - c0 > 1.0  # 2 x 0.14 m at 0.05 m/s instead of 2 x 0.10 m at up to 0.30 m/s: about 4 s more
 
 
 def test_the_crew_sets_a_lintel_where_the_program_says_after_its_supports(room_for_robot):
