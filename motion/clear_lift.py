@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 
-from motion.profiles import rest_to_rest_duration
+from motion.profiles import profile_pieces, rest_to_rest_duration
 
 PROFILE_SAMPLES = 65  # points a rest-to-rest profile's position is inverted over
 
@@ -67,32 +67,6 @@ def phased_times(qa: float, qb: float, holds, req: np.ndarray, t_swing: np.ndarr
         t_down = max(float((ts - fall).max(initial=-np.inf)), up)
         out.append(max(T_swing + wait, t_down + dn))
     return out
-
-
-def profile_pieces(D: float, v: float, a: float, j: float) -> tuple:
-    """The pieces of :func:`motion.profiles.rest_to_rest_position`'s profile of ``D`` > 0, the
-    same expressions: (tj, ta, t1, ap, j1, x1, v1, x2, v2, half, vp, T)."""
-    jerk = math.isfinite(j)
-    aj = a / j if jerk else 0.0
-    vcrit = a * aj
-    t1v = (v / a + aj) if v >= vcrit else 2.0 * math.sqrt(v / j)
-    if D >= v * t1v:  # cruises at v
-        vp, tj = v, (aj if v >= vcrit else math.sqrt(v / j))
-    elif D >= 2.0 * vcrit * aj:  # reaches a, not v
-        vp, tj = 0.5 * a * (-aj + math.sqrt(aj * aj + 4.0 * D / a)), aj
-    else:  # reaches neither
-        tj = math.cbrt(D / (2.0 * j))
-        vp = j * tj * tj
-    ap = j * tj if jerk and tj > 0 else a
-    ta = max(vp / ap - tj, 0.0)
-    t1 = 2.0 * tj + ta
-    x1, v1 = ap * tj * tj / 6.0, 0.5 * ap * tj
-    x2 = x1 + v1 * ta + 0.5 * ap * ta * ta
-    v2 = v1 + ap * ta
-    half = x2 + v2 * tj + 0.5 * ap * tj * tj - ap * tj * tj / 6.0  # way to the cruise
-    T = 2.0 * t1 + max(D - 2.0 * half, 0.0) / vp
-    j1 = ap / tj if tj > 0 else 0.0
-    return tj, ta, t1, ap, j1, x1, v1, x2, v2, half, vp, T
 
 
 def profile_positions(Ds, v: float, a: float, j: float, t: np.ndarray) -> np.ndarray:

@@ -408,15 +408,12 @@ def rest_to_rest_duration(D, v, a, j=np.inf) -> np.ndarray:
     return np.where(D > 0, T, 0.0)
 
 
-def rest_to_rest_position(D: float, v: float, a: float, j: float, t: np.ndarray) -> np.ndarray:
-    """(M,) [m or rad] the way covered at the times ``t`` (M,) [s] by the time-optimal
-    rest-to-rest move of ``D`` >= 0 under v, a, j (j inf: trapezoid): the closed form
-    :func:`rest_to_rest_duration` times (jerk, constant acceleration, jerk, cruise, and
-    back); for the estimates that need where a move is at many times without building it
-    (:func:`motion.cycle_estimate.clearing_time`)."""
-    t = np.asarray(t, float)
-    if D <= 0:
-        return np.zeros_like(t)
+def profile_pieces(D: float, v: float, a: float, j: float) -> tuple:
+    """The pieces of :func:`rest_to_rest_position`'s profile of ``D`` > 0 under v, a, j (j inf:
+    trapezoid): the jerk time tj, constant-acceleration time ta, acceleration phase t1 [s], peak
+    acceleration ap, jerk j1, the way and speed at the end of the first jerk (x1, v1) and of the
+    constant acceleration (x2, v2), the way to the cruise half, the peak speed vp and the
+    duration T (also :func:`motion.clear_lift.profile_positions`' columns)."""
     jerk = math.isfinite(j)
     aj = a / j if jerk else 0.0
     vcrit = a * aj
@@ -436,13 +433,26 @@ def rest_to_rest_position(D: float, v: float, a: float, j: float, t: np.ndarray)
     v2 = v1 + ap * ta
     half = x2 + v2 * tj + 0.5 * ap * tj * tj - ap * tj * tj / 6.0  # way to the cruise
     T = 2.0 * t1 + max(D - 2.0 * half, 0.0) / vp
+    j1 = ap / tj if tj > 0 else 0.0
+    return tj, ta, t1, ap, j1, x1, v1, x2, v2, half, vp, T
+
+
+def rest_to_rest_position(D: float, v: float, a: float, j: float, t: np.ndarray) -> np.ndarray:
+    """(M,) [m or rad] the way covered at the times ``t`` (M,) [s] by the time-optimal
+    rest-to-rest move of ``D`` >= 0 under v, a, j (j inf: trapezoid): the closed form
+    :func:`rest_to_rest_duration` times (jerk, constant acceleration, jerk, cruise, and
+    back); for the estimates that need where a move is at many times without building it
+    (:func:`motion.cycle_estimate.clearing_time`)."""
+    t = np.asarray(t, float)
+    if D <= 0:
+        return np.zeros_like(t)
+    tj, ta, t1, ap, j1, x1, v1, x2, v2, half, vp, T = profile_pieces(D, v, a, j)
 
     def accel(u):
         u = np.clip(u, 0.0, t1)
         w1 = np.minimum(u, tj)
         w2 = np.clip(u - tj, 0.0, ta)
         w3 = np.clip(u - tj - ta, 0.0, tj)
-        j1 = ap / tj if tj > 0 else 0.0
         return np.where(u <= tj, j1 * w1 ** 3 / 6.0,
                         np.where(u <= tj + ta, x1 + v1 * w2 + 0.5 * ap * w2 * w2,
                                  x2 + v2 * w3 + 0.5 * ap * w3 * w3 - j1 * w3 ** 3 / 6.0))
