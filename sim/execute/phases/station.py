@@ -4,7 +4,7 @@ localise again; the result is the estimated arm base pose the bricks are placed 
 
 Where the robot description allows it (``leveling.arm_moves_while_levelling``), the arm moves
 towards its first pick while the jacks make their first pass (issue 18, item 2): to
-``PRE_LIFT`` above the top of the first pick's clearance band, as the pose estimate before
+:func:`premove_lift` above the top of the first pick's clearance band, as the pose estimate before
 levelling puts it (the brick cycle's return then only corrects the last centimetres). The arm
 moving shakes the deck, so levelling is finished only with the arm at rest: the last pass starts
 once the arm has been at rest for ``ARM_SETTLE`` (counted from the end of its move: an arm that
@@ -13,7 +13,7 @@ deck is levelled to; that is the description's rule, and the only physical one.
 
 The arm pre-moves when that gains time (:func:`premove_gain`): the first pass hides up to its
 duration of the move, and the pre-move costs the part of ``ARM_SETTLE`` the pass does not hide
-and a stop ``PRE_LIFT`` above the band (the first cycle's return then starts from rest there,
+and a stop :func:`premove_lift` above the band (the first cycle's return then starts from rest there,
 the short drop's rest-to-rest time, instead of blending the whole return into the pick line).
 This replaces a fixed 1 s threshold on the hidden time, an estimate of the same cost with no
 physical reason of its own. On the garden's floor (first pass ~0.6 s, levelling 0.76 s) the
@@ -27,6 +27,7 @@ import math
 import numpy as np
 
 from kbts.program import Level, Localize, Pick
+from motion.cartesian import stopping_distance
 from motion.cycle_estimate import brick_joints, leg_times
 from motion.errors import WallbuilderError
 from motion.pickplace import tool_target
@@ -37,7 +38,7 @@ from sim.execute.clock import Wait
 from sim.execute.phases.drive import fine_position
 
 LEVEL_TIMEOUT = 60.0  # [s]
-PRE_LIFT = 0.03  # [m] the pre-move's target above the first pick's band (the pose estimate moves by levelling)
+PRE_LIFT = 0.03  # [m] the pre-move's target at least this far above the first pick's band (the pose estimate moves by levelling)
 ARM_SETTLE = 0.2  # [s] the arm at rest before the last levelling pass reads the inclinometers
 ARM_TIMEOUT = 30.0  # [s]
 
@@ -79,10 +80,22 @@ def localise(ex, stop: Localize) -> bool:
     return True
 
 
-def premove_target(ex, pick: Pick, lift: float = PRE_LIFT) -> np.ndarray | None:
-    """The arm's joints (5,) ``lift`` [m] above the top of the first pick's clearance band, from
-    the current pose estimate (deck at the nominal stroke); None when the arm does not reach it."""
+def premove_lift(pick: Pick) -> float:
+    """[m] how far above the first pick's band top the pre-move stops: ``PRE_LIFT``, or the way
+    the approach line needs to run up from rest to its speed (its jerk-limited profile) where that
+    is longer, so that the drop from there enters the line at speed (from 0.03 m the drop onto a
+    0.30 m/s line at 0.7 m/s^2 and 4.5 m/s^3 took 0.94 s; from its 0.088 m run-up 0.59 s)."""
+    lin = pick.parameters.cycle.linear
+    return max(PRE_LIFT, stopping_distance(lin.v, lin.a, lin.j))
+
+
+def premove_target(ex, pick: Pick, lift: float | None = None) -> np.ndarray | None:
+    """The arm's joints (5,) ``lift`` [m] (default :func:`premove_lift`) above the top of the
+    first pick's clearance band, from the current pose estimate (deck at the nominal stroke); None
+    when the arm does not reach it."""
     params = pick.parameters.cycle
+    if lift is None:
+        lift = premove_lift(pick)
     x, y, yaw = ex.belief
     T_base = pose_matrix(x, y, float(ex.robot.platform.floor_z), yaw) @ ex.robot.platform.arm_base_matrix
     p = np.linalg.inv(T_base) @ np.array([*tool_target(pick.pose, params.pick_offset)[:3], 1.0])
