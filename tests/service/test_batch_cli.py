@@ -90,9 +90,11 @@ def test_two_sites_two_workers_results_and_summary(sites, tmp_path: Path) -> Non
 
 @pytest.fixture(scope="module")
 def mixed_batch(tmp_path_factory) -> tuple[subprocess.CompletedProcess, Path]:
-    """One batch on two workers of a good site, a site whose plan is broken and a site whose
-    robot description is broken (the two tests below each read what they are about from it);
-    the batch's result and its output folder."""
+    """One batch of a good site, a site whose plan is broken and a site whose robot description
+    is broken (the two tests below each read what they are about from it); the batch's result
+    and its output folder. One worker: each robot description gets a pool of its own (two
+    pools here), and no site here needs a second process (two workers are
+    test_two_sites_two_workers_results_and_summary's and the interrupted batch's)."""
     tmp = tmp_path_factory.mktemp("mixed")
     bad_plan = tmp / "bad.json"
     bad_plan.write_text(json.dumps({"schema": "wallbuilder/plan@1", "name": "bad", "units": "mm",
@@ -105,7 +107,7 @@ def mixed_batch(tmp_path_factory) -> tuple[subprocess.CompletedProcess, Path]:
     odd = tmp / "odd.json"
     odd.write_text(json.dumps({**json.loads(good.read_text()), "name": "odd-robot", "robot": str(broken_robot)}))
     out = tmp / "out"
-    return _batch(str(good), str(bad), str(odd), "--workers", "2", "--out", str(out)), out
+    return _batch(str(good), str(bad), str(odd), "--workers", "1", "--out", str(out)), out
 
 
 def test_a_failing_site_does_not_stop_the_others(mixed_batch) -> None:
@@ -120,7 +122,9 @@ def test_a_failing_site_does_not_stop_the_others(mixed_batch) -> None:
 
 def test_sweep_gives_a_point_per_value_and_a_plot(sites, tmp_path: Path) -> None:
     out = tmp_path / "out"
-    res = _batch(str(sites["a"]), "--sweep", "speed_scale=0.5,1.0", "--out", str(out))
+    # both points on one job process (one process start, not two): the sweep is under test here,
+    # the workers in test_two_sites_two_workers_results_and_summary
+    res = _batch(str(sites["a"]), "--sweep", "speed_scale=0.5,1.0", "--workers", "1", "--out", str(out))
     assert res.returncode == 0, res.stdout + res.stderr
     rows = json.loads((out / "summary.json").read_text())["sites"]
     assert sorted(r["sweep.speed_scale"] for r in rows) == [0.5, 1.0]
