@@ -102,9 +102,13 @@ def test_rigid_description_still_builds(robot):
 SWEEP_SCALE = 2.0  # [-] joint and linear acceleration / jerk limits x this
 MIN_PATH_GROWTH = 3.0  # [-] the harder trapezoid run's path error over the default run's
 # [-] bricks of the sweep's run: the worst path error over the station's first cycles, so that
-# the claim does not rest on the few bricks the station's laying order happens to put first (the
-# first brick alone: x1.75 since the order clears the swings over built courses; three: x3.3 at
-# the stops of before, x2.6 at the stops the rule station-shortest-cycles sets; five: x5.3)
+# the claim does not rest on the few bricks the station's laying order happens to put first (on
+# the garden: the first brick alone x1.75 since the order clears the swings over built courses;
+# three: x3.3 at the stops of before, x2.6 at the stops the rule station-shortest-cycles sets;
+# five: x5.3). The run is the short wall's (tests/plans.py, 3 bricks a course, 2 courses: five
+# bricks reach the second course, swung over the first): x10.2 (0.067 -> 0.672 mm), planned for
+# the scaled robots in under a second each where the garden's plan took ~5 s of CPU each; the
+# garden's sweep is benchmarks/bench_paper.py's
 SWEEP_BRICKS = 5
 
 
@@ -112,17 +116,17 @@ def test_harder_moves_leave_the_structure_ringing(robot, monkeypatch):
     """The paper: "small accelerations, or the structure vibrates". With the compliant arm a
     trapezoid at twice the accelerations leaves a path error several times the default rules'
     (S-curve, description limits), which stay within the paper's 1 mm / 0.2 mm."""
-    import json
     from pathlib import Path
 
     from kbts.spec import parse_plan
+    from tests.plans import short_wall
 
     root = Path(__file__).resolve().parents[2]
     monkeypatch.syspath_prepend(str(root / "benchmarks"))
     import bench_paper  # the sweep's own run: scaled robot and linear limits
 
     monkeypatch.setattr(bench_paper, "BRICKS", SWEEP_BRICKS)
-    plan = parse_plan(json.loads((root / "data" / "walls" / "garden-wall.json").read_text()))
+    plan = parse_plan(short_wall("short wall", 665))
     soft = bench_paper.run(robot, plan, 1.0, "scurve")
     hard = bench_paper.run(robot, plan, SWEEP_SCALE, "trapezoid")
     assert soft["placed"] == hard["placed"] == SWEEP_BRICKS, (soft, hard)
