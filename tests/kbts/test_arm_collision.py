@@ -78,9 +78,12 @@ def test_a_brick_reached_over_a_built_wall_is_reported(two_walls, a_and_b):
     assert not any(c.brick in b_ids for c in col2)
 
 
-def test_the_garden_plan_is_checked_and_clear(data_dir):
-    plan, layout = _laid(data_dir, "garden-wall.json")
-    sp = plan_site_work(plan, layout, CAT, ROBOT, options={"optimise_seconds": 0, "collisions": "error"})
+def test_the_garden_plan_is_checked_and_clear(garden_for_robot):
+    """The garden as planned by default (the session's plan, tests/conftest.py: planned once per
+    test process for the many modules that read it, where this test planned it again without the
+    search): every place move checked, none touching (collisions 'warn', the default: a touching
+    brick would be in ``collisions``; 'error' raising instead is test_collisions_as_errors_name_the_brick's)."""
+    layout, sp = garden_for_robot.layout, garden_for_robot.site
     assert sp.collision_checks >= len(layout.bricks)
     assert sp.collisions == []
     # (with the transfers to the pallet across the wall, rule pallet-across-wall: kbts.transfer_clearance)
