@@ -98,9 +98,10 @@ def pytest_collection_modifyitems(config, items) -> None:
     items.sort(key=key)  # stable: the tests of a module keep their order
 
 
-def _planned_for_robot(name: str):
-    """data/walls/<name> checked and planned for the default robot with the seed catalogue:
-    :func:`kbts.pipeline.run_plan`'s PlanOutput (layout, document, site, program)."""
+def _planned_for_robot(name: str | dict):
+    """data/walls/<name> (or the plan document ``name``) checked and planned for the default
+    robot with the seed catalogue: :func:`kbts.pipeline.run_plan`'s PlanOutput (layout,
+    document, site, program)."""
     import json
 
     from kbts.catalog import Catalog
@@ -109,7 +110,8 @@ def _planned_for_robot(name: str):
     from motion.robot import load_robot
 
     catalog = Catalog.from_seed()
-    plan = parse_plan(json.loads((DATA / "walls" / name).read_text()))
+    doc = name if isinstance(name, dict) else json.loads((DATA / "walls" / name).read_text())
+    plan = parse_plan(doc)
     check_plan(plan, catalog)
     return run_plan(plan, catalog, robot=load_robot())
 
@@ -129,3 +131,13 @@ def garden_for_robot():
     per test process for the modules that read its program (program, its order, drawings).
     Read it, do not change it."""
     return _planned_for_robot("garden-wall.json")
+
+
+@pytest.fixture(scope="session")
+def turned_u_for_robot():
+    """tests/plans.py's turned U (three low walls off the site's axes, 4 stops) planned like
+    :func:`room_for_robot` (~7 s of CPU), once per test process for the modules that check its
+    stops (the mount choice) or simulate them (the stop corrections). Read it, do not change it."""
+    from tests.plans import turned_u
+
+    return _planned_for_robot(turned_u())

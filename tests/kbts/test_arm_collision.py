@@ -18,7 +18,6 @@ from kbts.site import SiteError, plan_site_work
 from kbts.site_types import Station
 from kbts.spec import check_plan, parse_plan
 from motion.robot import load_robot
-from tests.plans import turned_u
 
 CAT = Catalog.from_seed()
 ROBOT = load_robot()
@@ -206,15 +205,13 @@ def test_the_applicator_body_meets_a_wall_beside_the_deck_and_that_mount_is_not_
     assert hits(chosen.name) is None and chosen.name != "front_left"
 
 
-def test_the_mount_is_one_whose_applicator_the_arm_clears_at_every_place_of_the_stop():
+def test_the_mount_is_one_whose_applicator_the_arm_clears_at_every_place_of_the_stop(turned_u_for_robot):
     """A U of low walls turned off the axes: the cheapest mount put the applicator where the
     arm's place moves at the end bricks touched it ("link E-G touches applicator"); the collision
     repair spread them over new stops and still left 10 touching (7 stops against 4). The mount is
-    now chosen among those the stop's place moves clear."""
-    plan = parse_plan(turned_u())
-    check_plan(plan, CAT)
-    layout = layout_plan(plan, CAT)
-    sp = plan_site_work(plan, layout, CAT, ROBOT)  # reflector posts proposed: the stops of the issue
+    now chosen among those the stop's place moves clear. (The session's plan, tests/conftest.py:
+    run_plan's plan_site_work(plan, layout, catalogue, robot) with the default options.)"""
+    sp = turned_u_for_robot.site  # reflector posts proposed: the stops of the issue
     assert sp.collisions == []
     assert len(sp.stations) <= sp.lower_bound + 1
     assert not [w for w in sp.warnings if "touching" in w]

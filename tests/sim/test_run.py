@@ -8,11 +8,10 @@ import numpy as np
 import pytest
 
 from kbts.catalog import Catalog
-from kbts.pipeline import run_plan
-from kbts.spec import check_plan, parse_plan
+from kbts.spec import parse_plan
 from motion.robot import load_robot
 from sim.run import FaultSpec, SimOptions, _seg_distance, _seg_distance_xyz, run_simulation, simulate_plan
-from tests.plans import short_wall, turned_u
+from tests.plans import short_wall
 
 TOL_PLACEMENT_MM = 2.0  # site frame, 1 mm range noise (issue 5 section 6)
 TOL_ARM_MM = 0.2  # relative to the arm base (the paper's 0.2 mm)
@@ -260,17 +259,14 @@ def test_dynamic_part_removes_each_lines_static_offset():
     assert dynamic_part({}) == 0.0 and dynamic_part({0.0: [(1e-4, 0.0, 0.0)]}) == 0.0
 
 
-def test_stops_are_corrected_to_the_stop_tolerance():
+def test_stops_are_corrected_to_the_stop_tolerance(turned_u_for_robot):
     """The turned U (tests/plans.py: three low walls off the site's axes, 4 stops, 3 drives
-    that each turn): the wheels slip and drift on every route, so the vehicle parks off its
+    that each turn; the session's plan, tests/conftest.py): the wheels slip and drift on every route, so the vehicle parks off its
     station; it localises, drives corrections until it is within the platform's stop tolerance,
     and every brick stays within reach (the site planner kept that much in hand). (Before: the
     room's 8 stops, planned for it alone in this module: the same check on 7 drives for ~2x the CPU.)"""
     robot = load_robot()
-    catalog = Catalog.from_seed()
-    plan = parse_plan(turned_u())
-    check_plan(plan, catalog)
-    doc = run_simulation(run_plan(plan, catalog, robot=robot).program, robot,
+    doc = run_simulation(turned_u_for_robot.program, robot,
                          SimOptions(drive="keb", bricks_per_station=1, home=False, encoder_offsets=False,
                                     range_noise=0.001, slip=0.02, seed=4)).document
     assert doc["faults"] == []
