@@ -18,7 +18,6 @@ from kbts.site import SiteError, plan_site_work
 from kbts.site_types import Station
 from kbts.spec import check_plan, parse_plan
 from motion.robot import load_robot
-from tests.plans import turned_u
 
 CAT = Catalog.from_seed()
 ROBOT = load_robot()
@@ -78,9 +77,12 @@ def test_a_brick_reached_over_a_built_wall_is_reported(two_walls, a_and_b):
     assert not any(c.brick in b_ids for c in col2)
 
 
-def test_the_garden_plan_is_checked_and_clear(data_dir):
-    plan, layout = _laid(data_dir, "garden-wall.json")
-    sp = plan_site_work(plan, layout, CAT, ROBOT, options={"optimise_seconds": 0, "collisions": "error"})
+def test_the_garden_plan_is_checked_and_clear(garden_for_robot):
+    """The garden as planned by default (the session's plan, tests/conftest.py: planned once per
+    test process for the many modules that read it, where this test planned it again without the
+    search): every place move checked, none touching (collisions 'warn', the default: a touching
+    brick would be in ``collisions``; 'error' raising instead is test_collisions_as_errors_name_the_brick's)."""
+    layout, sp = garden_for_robot.layout, garden_for_robot.site
     assert sp.collision_checks >= len(layout.bricks)
     assert sp.collisions == []
     # (with the transfers to the pallet across the wall, rule pallet-across-wall: kbts.transfer_clearance)
@@ -203,15 +205,13 @@ def test_the_applicator_body_meets_a_wall_beside_the_deck_and_that_mount_is_not_
     assert hits(chosen.name) is None and chosen.name != "front_left"
 
 
-def test_the_mount_is_one_whose_applicator_the_arm_clears_at_every_place_of_the_stop():
+def test_the_mount_is_one_whose_applicator_the_arm_clears_at_every_place_of_the_stop(turned_u_for_robot):
     """A U of low walls turned off the axes: the cheapest mount put the applicator where the
     arm's place moves at the end bricks touched it ("link E-G touches applicator"); the collision
     repair spread them over new stops and still left 10 touching (7 stops against 4). The mount is
-    now chosen among those the stop's place moves clear."""
-    plan = parse_plan(turned_u())
-    check_plan(plan, CAT)
-    layout = layout_plan(plan, CAT)
-    sp = plan_site_work(plan, layout, CAT, ROBOT)  # reflector posts proposed: the stops of the issue
+    now chosen among those the stop's place moves clear. (The session's plan, tests/conftest.py:
+    run_plan's plan_site_work(plan, layout, catalogue, robot) with the default options.)"""
+    sp = turned_u_for_robot.site  # reflector posts proposed: the stops of the issue
     assert sp.collisions == []
     assert len(sp.stations) <= sp.lower_bound + 1
     assert not [w for w in sp.warnings if "touching" in w]
