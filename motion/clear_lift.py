@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 
-from motion.profiles import profile_pieces, rest_to_rest_duration
+from motion.profiles import pieces_position, profile_pieces, rest_to_rest_duration
 
 PROFILE_SAMPLES = 65  # points a rest-to-rest profile's position is inverted over
 
@@ -81,19 +81,6 @@ def profile_positions(Ds, v: float, a: float, j: float, t: np.ndarray) -> np.nda
     if not live:
         return out
     P = np.array([profile_pieces(Ds[k], v, a, j) for k in live], float)
-    tj, ta, t1, ap, j1, x1, v1, x2, v2, half, vp, T = (P[:, c:c + 1] for c in range(12))
     D = np.array([Ds[k] for k in live], float)[:, None]
-
-    def accel(u):
-        u = np.clip(u, 0.0, t1)
-        w1 = np.minimum(u, tj)
-        w2 = np.clip(u - tj, 0.0, ta)
-        w3 = np.clip(u - tj - ta, 0.0, tj)
-        return np.where(u <= tj, j1 * w1 ** 3 / 6.0,
-                        np.where(u <= tj + ta, x1 + v1 * w2 + 0.5 * ap * w2 * w2,
-                                 x2 + v2 * w3 + 0.5 * ap * w3 * w3 - j1 * w3 ** 3 / 6.0))
-
-    tc = np.clip(t[live], 0.0, T)
-    x = np.where(tc <= t1, accel(tc), np.where(tc >= T - t1, D - accel(T - tc), half + vp * (tc - t1)))
-    out[live] = np.clip(x, 0.0, D)
+    out[live] = pieces_position(tuple(P[:, c:c + 1] for c in range(12)), D, t[live])
     return out

@@ -437,16 +437,11 @@ def profile_pieces(D: float, v: float, a: float, j: float) -> tuple:
     return tj, ta, t1, ap, j1, x1, v1, x2, v2, half, vp, T
 
 
-def rest_to_rest_position(D: float, v: float, a: float, j: float, t: np.ndarray) -> np.ndarray:
-    """(M,) [m or rad] the way covered at the times ``t`` (M,) [s] by the time-optimal
-    rest-to-rest move of ``D`` >= 0 under v, a, j (j inf: trapezoid): the closed form
-    :func:`rest_to_rest_duration` times (jerk, constant acceleration, jerk, cruise, and
-    back); for the estimates that need where a move is at many times without building it
-    (:func:`motion.cycle_estimate.clearing_time`)."""
-    t = np.asarray(t, float)
-    if D <= 0:
-        return np.zeros_like(t)
-    tj, ta, t1, ap, j1, x1, v1, x2, v2, half, vp, T = profile_pieces(D, v, a, j)
+def pieces_position(pieces, D, t):
+    """The way covered at the times ``t`` [s] by the rest-to-rest profile of ``D`` [m or rad]
+    whose :func:`profile_pieces` are ``pieces`` (floats, or arrays that broadcast with ``t``:
+    :func:`motion.clear_lift.profile_positions` hands columns of several profiles)."""
+    tj, ta, t1, ap, j1, x1, v1, x2, v2, half, vp, T = pieces
 
     def accel(u):
         u = np.clip(u, 0.0, t1)
@@ -460,3 +455,15 @@ def rest_to_rest_position(D: float, v: float, a: float, j: float, t: np.ndarray)
     tc = np.clip(t, 0.0, T)
     x = np.where(tc <= t1, accel(tc), np.where(tc >= T - t1, D - accel(T - tc), half + vp * (tc - t1)))
     return np.clip(x, 0.0, D)
+
+
+def rest_to_rest_position(D: float, v: float, a: float, j: float, t: np.ndarray) -> np.ndarray:
+    """(M,) [m or rad] the way covered at the times ``t`` (M,) [s] by the time-optimal
+    rest-to-rest move of ``D`` >= 0 under v, a, j (j inf: trapezoid): the closed form
+    :func:`rest_to_rest_duration` times (jerk, constant acceleration, jerk, cruise, and
+    back); for the estimates that need where a move is at many times without building it
+    (:func:`motion.cycle_estimate.clearing_time`)."""
+    t = np.asarray(t, float)
+    if D <= 0:
+        return np.zeros_like(t)
+    return pieces_position(profile_pieces(D, v, a, j), D, t)
