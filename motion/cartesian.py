@@ -138,10 +138,27 @@ def support_points(T0, T1, limits: CartesianLimits = CartesianLimits(), *,
     uv, ua, uj = (min(c[i] for c in cand) for i in range(3))
     s = time_scale
     prof = plan([0.0], [1.0], [uv / s], [ua / s ** 2], [uj / s ** 3], kind="scurve", sync="time")
-    t = sample_times(prof.duration, support_dt)
+    t = _knot_times(prof, support_dt)
     u = prof.evaluate(t)[0][:, 0]
     u[-1] = 1.0
     return SupportPoints(t, u, interpolate_poses(T0, T1, u), T0, T1, prof)
+
+
+def _knot_times(prof: Profile, support_dt: float) -> np.ndarray:
+    """Support times [s] of a 1-axis profile: every ``support_dt`` and at each jerk switch
+    (grid points closer than half a ``support_dt`` to a switch or the end left out), as
+    :func:`arc_knots` puts them: a spline with knots on the regular grid alone cuts across the
+    jerk steps and its jerk rings there (~20 % over the profile's)."""
+    T = float(prof.duration)
+    sw = np.asarray(prof.t0[0, 1:7], dtype=float)
+    sw = np.unique(sw[(sw > 1e-9) & (sw < T - 1e-9)])
+    grid = sample_times(T, support_dt)
+    inner = grid[1:-1]
+    ends = np.append(sw, T)
+    inner = inner[np.min(np.abs(inner[:, None] - ends[None, :]), axis=1) >= 0.5 * support_dt]
+    sw = sw[np.concatenate([[True], np.diff(sw) >= 0.5 * support_dt])] if sw.size else sw
+    sw = sw[(sw >= 0.5 * support_dt) & (sw <= T - 0.5 * support_dt)]
+    return np.unique(np.concatenate([[0.0], inner, sw, [T]]))
 
 
 def to_joints_ik(arm: Arm, sp: SupportPoints) -> np.ndarray:
@@ -261,13 +278,23 @@ def contour(t_support: np.ndarray, q_support: np.ndarray, dt: float = DEFAULT_DT
     return JointTrajectory(t, q, qd, qdd, kind=kind, support=SplineSupport(t_support, q_support, z, z.copy()))
 
 
+def joint_limit_ratio(arm: Arm, tr: JointTrajectory, dt: float) -> float:
+    """The uniform time scale a sampled trajectory needs to keep every joint's speed,
+    acceleration and jerk limits: max of |qd| / v_max, sqrt(|qdd| / a_max) and
+    cbrt(|jerk| / j_max), the jerk sampled as the change of acceleration per ``dt`` [s]
+    (the servo loop's view of it). <= 1 where the trajectory is within all three."""
+    jerk = np.abs(np.diff(tr.qdd, axis=0)) / dt if len(tr.t) > 1 else np.zeros((1, tr.qdd.shape[1]))
+    return max(float(np.max(np.abs(tr.qd) / arm.v_max)), math.sqrt(float(np.max(np.abs(tr.qdd) / arm.a_max))),
+               float(np.max(jerk / arm.j_max)) ** (1.0 / 3.0))
+
+
 def linear_move(arm: Arm, T0, T1, limits: CartesianLimits = CartesianLimits(), *, method: str = "ik",
                 q0=None, support_dt: float = DEFAULT_SUPPORT_DT, dt: float = DEFAULT_DT) -> CartesianMove:
     """A linear Cartesian move T0 -> T1 as a contouring joint trajectory.
 
     method ``"ik"`` (closed form per support point) or ``"rmrc"``. The Cartesian profile is
-    slowed (uniform time scaling) until every sample respects the arm's joint velocity and
-    acceleration limits. Raises UnreachableError / ProfileError.
+    slowed (uniform time scaling) until every sample respects the arm's joint velocity,
+    acceleration and jerk limits (:func:`joint_limit_ratio`). Raises UnreachableError / ProfileError.
     """
     if method not in ("ik", "rmrc"):
         raise ProfileError(f"unknown conversion method {method!r} (ik or rmrc)", path="method")
@@ -280,7 +307,7 @@ def linear_move(arm: Arm, T0, T1, limits: CartesianLimits = CartesianLimits(), *
             for i in (0, 4):  # continue from the caller's branch of the angle
                 qs[:, i] += 2 * math.pi * np.round((q0a[i] - qs[0, i]) / (2 * math.pi))
         tr = contour(sp.t, qs, dt, kind=f"linear/{method}")
-        ratio = max(float(np.max(np.abs(tr.qd) / arm.v_max)), math.sqrt(float(np.max(np.abs(tr.qdd) / arm.a_max))))
+        ratio = joint_limit_ratio(arm, tr, dt)
         if ratio <= 1.0:
             return CartesianMove(sp, qs, tr, method, scale)
         scale *= ratio * 1.02
@@ -459,9 +486,7 @@ def moving_line(arm: Arm, T0, T1, v0: float, v1: float, limits: CartesianLimits,
         tw1 = np.concatenate([e * v1 / c, np.zeros(3)])
         tr = contour_between(sp.t, qs, path_rate(arm, qs[0], tw0), path_rate(arm, qs[-1], tw1), dt,
                              kind=f"linear/{method}")
-        jerk = np.abs(np.diff(tr.qdd, axis=0)) / dt if len(tr.t) > 1 else np.zeros((1, qs.shape[1]))
-        ratio = max(float(np.max(np.abs(tr.qd) / arm.v_max)), math.sqrt(float(np.max(np.abs(tr.qdd) / arm.a_max))),
-                    float(np.max(jerk / arm.j_max)) ** (1.0 / 3.0))
+        ratio = joint_limit_ratio(arm, tr, dt)
         if ratio <= 1.0:
             return CartesianMove(sp, qs, tr, method, scale), t_settle
         scale *= ratio * 1.02

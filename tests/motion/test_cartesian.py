@@ -87,7 +87,12 @@ def test_support_points_follow_the_line_and_profile() -> None:
     T1 = ARM.brick_tool_pose(1.5, 0.5, 0.5, 0.5)
     lim = CartesianLimits(v=0.2, a=0.4, j=2.0)
     sp = support_points(T0, T1, lim)
-    assert np.allclose(np.diff(sp.t)[:-1], DEFAULT_SUPPORT_DT)
+    # one point every support_dt, and one at each of the profile's jerk switches (no slivers)
+    gaps = np.diff(sp.t)
+    assert gaps.min() >= 0.5 * DEFAULT_SUPPORT_DT - 1e-12 and gaps.max() <= 1.5 * DEFAULT_SUPPORT_DT + 1e-12
+    switches = sp.profile.t0[0, 1:7]
+    inner = switches[(switches > 0.5 * DEFAULT_SUPPORT_DT) & (switches < sp.t[-1] - 0.5 * DEFAULT_SUPPORT_DT)]
+    assert inner.size >= 2 and np.all(np.min(np.abs(inner[:, None] - sp.t[None, :]), axis=1) < 1e-12)
     assert sp.u[0] == 0.0 and sp.u[-1] == 1.0 and np.all(np.diff(sp.u) >= 0)
     P = sp.T[:, :3, 3]
     v = np.linalg.norm(np.diff(P, axis=0), axis=1) / np.diff(sp.t)
@@ -136,3 +141,21 @@ def test_non_finite_or_misshapen_poses_are_profile_errors() -> None:
     for T0, T1 in ((T, bad), (T, np.eye(3))):
         with pytest.raises(ProfileError):
             support_points(T0, T1)
+
+
+@pytest.mark.parametrize("start, shift", [
+    ((-0.2978, 1.0331, 0.8100), (0.2191, 0.0234, 0.0893)),
+    ((-0.2330, -1.0395, 0.3171), (-0.2897, 0.3870, -0.3978)),
+])
+def test_line_keeps_every_joint_jerk_limit(start, shift) -> None:
+    """Lines near the column at the band rules' limits (0.30 m/s, 0.7 m/s^2, 4.5 m/s^3) asked
+    the base 1.09 / 1.14 x its jerk limit before the jerk was part of the slow-down."""
+    x, y, z = start
+    T0 = ARM.brick_tool_pose(x, y, z, ARM.brick_yaw_for(x, y, 0.0))
+    T1 = T0.copy()
+    T1[:3, 3] += np.asarray(shift)
+    mv = linear_move(ARM, T0, T1, CartesianLimits(v=0.3, a=0.7, j=4.5), method="rmrc")
+    tr = mv.trajectory
+    jerk = np.abs(np.diff(tr.qdd, axis=0)) / (tr.t[1] - tr.t[0])
+    assert np.max(jerk / ARM.j_max) <= 1.0 + 1e-9
+    assert np.max(np.abs(tr.qd) / ARM.v_max) <= 1.0 + 1e-9
