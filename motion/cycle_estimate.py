@@ -43,7 +43,13 @@ def mortar_joints(arm: Arm, station, pass_length: float) -> tuple[np.ndarray, np
     x, y, z, yaw = (float(v) for v in station)
     h = 0.5 * pass_length
     c, s = np.cos(yaw), np.sin(yaw)
-    q, ok = brick_joints(arm, [[x - h * c, y - h * s, z, yaw], [x + h * c, y + h * s, z, yaw]])
+    b = np.array([[x - h * c, y - h * s, z, yaw], [x + h * c, y + h * s, z, yaw]])
+    # one half turn for the whole pass, the start's (as motion.half_turn._mortar_poses builds it):
+    # the roll runs on along the line, it does not flip between its ends
+    t1 = math.atan2(b[0, 1], b[0, 0])
+    if abs(math.remainder(t1 - yaw, 2 * math.pi)) > math.pi / 2:
+        b[:, 3] += math.pi
+    q, ok = arm.inverse_batch(arm.brick_tool_pose_batch(b))
     if not ok.all():
         return None
     return q[0], q[1]
