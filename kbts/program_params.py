@@ -19,10 +19,10 @@ PICK_PARAMS = ("gripper_opening", "gripper_force", "pick_offset", "approach_heig
                "retract_height", "retract_speed", "cartesian_acceleration", "cartesian_jerk", "payload_mass",
                "trajectory_transfer", "trajectory_approach", "trajectory_retract", "transfer_speed_fraction",
                "transfer_acceleration_fraction")
-MORTAR_PARAMS = ("mortar_pass_length", "mortar_pass_speed", "mortar_open_time", "trajectory_mortar",
+MORTAR_PARAMS = ("mortar_pass_length", "mortar_pass_speed", "mortar_open_time", "mortar_pass_either_way", "trajectory_mortar",
                  "cartesian_acceleration", "cartesian_jerk")
 PLACE_PARAMS = ("place_offset", "approach_height", "approach_speed", "place_distance", "place_speed",
-                "clearance_band", "place_turn_limit",
+                "clearance_band", "place_turn_limit", "release_overlap",
                 "retract_height", "retract_speed", "cartesian_acceleration", "cartesian_jerk", "trajectory_transfer",
                 "trajectory_approach", "trajectory_place", "trajectory_retract", "transfer_speed_fraction",
                 "transfer_acceleration_fraction", "gripper_opening")
@@ -42,7 +42,8 @@ CYCLE_RULE_PARAMS = ("approach_height", "retract_height", "approach_speed", "ret
                      "transfer_acceleration_fraction", "mortar_pass_length", "mortar_pass_speed", "pick_offset",
                      "place_offset", *(f"trajectory_{p}" for p in CYCLE_TRAJECTORIES))
 # ... and what it takes when a rule sets it (else these defaults; documents written before them)
-CYCLE_OPTIONAL = {"clearance_band": None, "grip_overlap": 0.0, "place_turn_limit": None, "cartesian_jerk": None}
+CYCLE_OPTIONAL = {"clearance_band": None, "grip_overlap": 0.0, "place_turn_limit": None, "cartesian_jerk": None,
+                  "release_overlap": 0.0}
 
 
 def cycle_params(tp: TechnologyParameters, base: CycleParams = CycleParams()) -> CycleParams:
@@ -96,6 +97,7 @@ def _cycle_params(v: dict, base: CycleParams) -> CycleParams:
                    transfer_acceleration=float(x["transfer_acceleration_fraction"]),
                    transfer_method=TRANSFER_METHOD[x["trajectory_transfer"]],
                    clearance_band=_band(x), grip_overlap=float(x["grip_overlap"]),
+                   release_overlap=float(x["release_overlap"]),
                    place_turn_limit=None if x["place_turn_limit"] is None else float(x["place_turn_limit"]),
                    pick_offset=tuple(float(c) for c in x["pick_offset"]),
                    place_offset=tuple(float(c) for c in x["place_offset"]))

@@ -179,8 +179,10 @@ def station_mount(robot, st, picks, b, idx, params_of, prober=None):
         return seen[name]
 
     args = (robot, pose, pk, places, cyc.mortar_pass_length, cyc.band, cyc.transfer_scales)
+    # rule mortar-pass-either-way: the pass may also run against the mount's yaw
+    either = bool(params_of(idx[0]).technology.mortar_pass_either_way.value)
     if prober is not None:
-        got = choose_mount(*args, both)
+        got = choose_mount(*args, both, either_way=either)
         if math.isfinite(got.transfers_s) and both(got.name):
             return got
-    return choose_mount(*args, clear)
+    return choose_mount(*args, clear, either_way=either)

@@ -342,6 +342,41 @@ def stopping_distance(v: float, a: float, j: float) -> float:
     return 0.5 * v * (v / a + a / j)
 
 
+def start_time(d: float, v: float, a: float, j: float) -> float:
+    """[s] the least time a line starting from rest (zero acceleration) under speed ``v``
+    [m/s], acceleration ``a`` [m/s^2] and jerk ``j`` [m/s^3] needs to cover its first ``d``
+    [m]: the fastest start (jerk ``j`` up to the acceleration, held, jerk down to ``v``, then
+    ``v``). A line generated slower (:func:`moving_line` slowing for a joint's jerk) covers less
+    in that time."""
+    if d <= 0.0:
+        return 0.0
+    ap = min(a, math.sqrt(v * j))  # the peak acceleration (lower where v is reached first)
+    t1 = ap / j
+    t2 = max(v - ap * t1, 0.0) / ap  # at the peak acceleration
+    v1 = 0.5 * j * t1 * t1
+    s1 = j * t1 ** 3 / 6.0
+    v2 = v1 + ap * t2
+    s2 = s1 + v1 * t2 + 0.5 * ap * t2 * t2
+    s3 = s2 + v2 * t1 + 0.5 * ap * t1 * t1 - j * t1 ** 3 / 6.0  # jerk down to v
+    if d >= s3:
+        return 2.0 * t1 + t2 + (d - s3) / v
+    if d <= s1:
+        return (6.0 * d / j) ** (1.0 / 3.0)
+
+    def s_at(t: float) -> float:
+        if t <= t1 + t2:
+            u = t - t1
+            return s1 + v1 * u + 0.5 * ap * u * u
+        u = t - t1 - t2
+        return s2 + v2 * u + 0.5 * ap * u * u - j * u ** 3 / 6.0
+
+    lo, hi = t1, 2.0 * t1 + t2
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if s_at(mid) < d else (lo, mid)
+    return hi
+
+
 def reachable_speed(length: float, a: float, j: float) -> float:
     """[m/s] the highest speed from which a jerk-limited stop fits in ``length`` [m]."""
     lo, hi = 0.0, 1.0

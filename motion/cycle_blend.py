@@ -16,7 +16,9 @@ Everything between is one jerk-limited motion through via states:
     transfer_place  blend   into the place line, moving down
     place_approach  linear  down the band to settle_height, slowing to the placement speed
     placement       linear  the last settle_height at the placement speed, to rest
-    release         dwell
+    release         dwell   the jaws open (shortened by the part of the opening that overlaps the
+                            retract's first ``release_overlap`` metres:
+                            :attr:`motion.pickplace.CycleParams.release_dwell`)
     place_retract   linear  up the band, to rest (the cycle's end; without ``retract`` the
                             cycle ends at the release and the next cycle begins with this line)
 
@@ -173,7 +175,7 @@ def _build(arm: Arm, poses: dict, params, start_q, f: float, retract: bool = Tru
         parts.append(("placement", b_part, True, "linear"))
     else:
         parts.append(("place_approach", place_in, True, "linear"))
-    parts.append(("release", _dwell(place_in.q[-1], params.release_time, dt), False, "dwell"))
+    parts.append(("release", _dwell(place_in.q[-1], params.release_dwell, dt), False, "dwell"))
     if place_out is not None:
         parts.append(("place_retract", place_out, False, "linear"))
     return parts

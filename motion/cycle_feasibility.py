@@ -14,7 +14,8 @@ Fixed work (:func:`fixed_phases`), from the cycle parameters the technology rule
   speed with the lines' acceleration: ``band / v + v / (2 a)`` (or ``sqrt(2 band / a)``);
 - mortar pass: its length at the mortar rule's speed, ``pass_length / mortar_speed``;
 - place approach and placement: ``(band - place_distance) / v_approach + place_distance /
-  place_speed``; release: ``release_time``.
+  place_speed``; release: the dwell ``release_time`` less what overlaps the retract's first
+  ``release_overlap`` (:attr:`motion.pickplace.CycleParams.release_dwell`, exact).
 
 Transfers (:func:`leg_bound`): return (place band top, at rest: the cycle ends there -> pick band
 top, moving down at the approach speed), transfer (pick band top moving up at the retract speed
@@ -84,7 +85,7 @@ class CycleWork:
     mortar_speed: float  # [m/s]
     pass_length: float  # [m]
     grip_time: float  # [s]
-    release_time: float  # [s]
+    release_time: float  # [s] the release dwell (the jaws' opening less its overlap with the retract)
     grip_overlap: float  # [m]
     scales: tuple[float, float, float]  # transfer fractions of the joints' v, a, j limits
 
@@ -95,7 +96,7 @@ def work_of(params, scales=None) -> CycleWork:
     description's limits themselves)."""
     return CycleWork(params.band, params.linear.v, params.retract_limits.v, params.linear.a,
                      params.settle_height, params.placement_speed, params.mortar_speed, params.mortar_pass_length,
-                     params.grip_time, params.release_time, params.grip_overlap,
+                     params.grip_time, params.release_dwell, params.grip_overlap,
                      tuple(params.transfer_scales if scales is None else scales))
 
 

@@ -13,7 +13,8 @@ phase-synchronised PTP through :mod:`motion.profiles`, ``dwell`` = standing stil
     transfer_place  joint   to above the place pose
     place_approach  linear  down to settle_height above the place pose
     placement       linear  the last settle_height at placement_speed (into the mortar bed)
-    release         dwell   gripper opens (release_time)
+    release         dwell   gripper opens (release_time; blended: less what overlaps the retract's
+                            first ``release_overlap``, :attr:`CycleParams.release_dwell`)
     place_retract   linear  up retract_height (blended cycles chained brick to brick: at the
                             start of the next cycle, see :func:`brick_cycle`'s ``after``)
 
@@ -37,7 +38,7 @@ import numpy as np
 
 from motion.angles import wrap_angle
 from motion.arm import Arm
-from motion.cartesian import CartesianLimits, linear_move
+from motion.cartesian import CartesianLimits, linear_move, start_time
 from motion.contour_program import TransferLimits
 from motion.contour_program import program as cycle_program
 from motion.errors import UnreachableError
@@ -91,6 +92,10 @@ class CycleParams:
     transfer_method: str = "ptp"
     clearance_band: float | None = None  # [m] straight vertical lines above pick and place when blending (None: approach_height)
     grip_overlap: float = 0.0  # [m] the gripper starts closing this far above the pick (blending)
+    # [m] the place retract's first metres that run while the jaws finish opening (blending): the
+    # release dwell is release_time less the time the retract's fastest start takes over them
+    # (:attr:`release_dwell`)
+    release_overlap: float = 0.0
     grip_time: float = 0.4  # [s]
     release_time: float = 0.3  # [s]
     symmetric_brick: bool = True  # flip poses by pi about the vertical to minimise |theta5|
@@ -165,6 +170,21 @@ class CycleParams:
                                path="clearance_band")
         if not (_finite(self.grip_overlap) and self.grip_overlap >= 0):
             raise ProfileError("grip_overlap must be >= 0 and finite", path="grip_overlap")
+        if not (_finite(self.release_overlap) and self.release_overlap >= 0):
+            raise ProfileError("release_overlap must be >= 0 and finite", path="release_overlap")
+
+    @property
+    def release_dwell(self) -> float:
+        """[s] how long the arm stands at the release before its place retract starts: the
+        jaws' ``release_time`` less the time the retract (from rest, under its limits) takes
+        at its fastest over its first ``release_overlap`` (blended cycles; the jaws finish
+        opening while it runs; the other transfer methods wait the whole ``release_time``).
+        A retract generated slower has risen less than ``release_overlap`` when the jaws are
+        open."""
+        if self.transfer_method != "blend" or self.release_overlap <= 0:
+            return self.release_time
+        ret = self.retract_limits
+        return max(0.0, self.release_time - start_time(self.release_overlap, ret.v, ret.a, ret.j))
 
     @property
     def band(self) -> float:

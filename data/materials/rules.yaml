@@ -22,7 +22,6 @@ rules:
       approach_height: 0.10        # start of the linear descent above the target [m]
       retract_height: 0.10         # end of the linear lift above the target [m]
       approach_speed: 0.10         # linear descent until place_distance above the target [m/s]
-      place_distance: 0.010        # last part of the descent, at place_speed [m]
       place_speed: 0.02            # into the mortar bed [m/s]
       retract_speed: 0.20          # [m/s]
       cartesian_acceleration: 0.5  # linear phases, before payload scaling [m/s^2]
@@ -48,6 +47,40 @@ rules:
     parameters:
       clearance_band: 0.08         # [m]
       grip_overlap: 0.005          # [m]
+  - id: placement-stroke-at-bed-contact
+    name: Press slowly only where the bed can touch the course below
+    source: >-
+      Issue 18 item 2 (shorter strokes where the rule allows): the placement stroke runs at
+      place_speed so that the mortar bed on the held brick's bed face meets the course below
+      slowly; above that the brick moves in air. The fresh bed (mortar-pass-pumped-bed's
+      mortar_bed_thickness, 12 mm) is pressed to the bed joint the gauge sets (masonry-gauge,
+      at least 8 mm): it first touches at most 12 - 8 = 4 mm above the place pose. Units are
+      held and laid by their centres, so a unit's height deviation puts its bed face, and the
+      top face of the unit under it, at most half of it off: one whole deviation between them,
+      EN 771-1 T2 0.25 sqrt(h) mm (2.0 mm for the garden's 65 mm brick, 3.9 mm for a 238 mm
+      unit). 1 mm more for the bed's evenness and the arm's positioning (0.2 mm):
+      place_distance = bed - thinnest joint + 0.25 sqrt(h) + 1 mm (kbts.catalog.rules), 7.0 mm
+      for the garden's brick (motion-default's 10 mm ran its top 3 mm in air at 0.02 m/s, 0.15 s
+      a brick). A rule setting place_distance itself wins (block-handling keeps 10 mm).
+    parameters:
+      unit_height_tolerance_factor: 0.25   # [-] EN 771-1 T2: +-0.25 sqrt(h [mm]) mm
+      place_contact_margin: 0.001          # [m]
+  - id: release-overlap
+    name: The retract starts while the jaws finish opening
+    source: >-
+      Issue 18 item 2 (overlap what can overlap), the release's counterpart of blended-cycle's
+      grip_overlap: the brick lies in its bed from the release's start (the placement stroke
+      ends at rest; the pads' clamping force goes as the jaws start to open), and the jaws open
+      gripper-clearance's 15 mm, 7.5 mm off each face, in the description's 0.3 s open_time. The
+      place retract starts from rest and covers its first 3 mm in 0.16 s at its fastest
+      (lines-at-lift-limits' 0.7 m/s^2 and 4.5 m/s^3): started 0.14 s into the opening, the
+      jaws stand some 3.5 mm off each face when it has risen 3 mm (opening at an even rate,
+      assumed as the grip's closing is; 1.5 mm with a tenth of a second before the jaws move),
+      so nothing lifts the brick from its bed. The release dwell is the opening time less that
+      start (motion.pickplace.CycleParams.release_dwell); a retract generated slower has risen
+      less by then.
+    parameters:
+      release_overlap: 0.003       # [m]
   - id: band-descent-at-lift-speed
     name: Descend through the clearance band as fast as the lift rises through it
     priority: 1                  # over motion-default's approach_speed (same specificity)
@@ -117,6 +150,22 @@ rules:
     parameters:
       mortar_pump_delivery: 2.5e-4   # [m^3/s] (15 l/min)
       mortar_bed_thickness: 0.012    # [m]
+  - id: mortar-pass-either-way
+    name: The brick passes over the applicator in the sense with the shorter swings
+    source: >-
+      Issue 18 item 3 (poses that save time): the applicator pumps the bed onto the held
+      brick's bed face as the face passes over its nozzle (mortar-pass-pumped-bed): the same
+      bed whichever way along the pass line the brick moves, so the sense is the program's
+      choice, not the mount's (the description gives the line through the mount as a yaw; the
+      applicator's body is symmetric about the mid-pass). The program takes, per station and
+      mount, the sense whose estimated transfers (pallet -> pass start, pass end -> wall) are
+      shorter (kbts.applicator.choose_mount, named in the station's applicator choice). Measured
+      on the garden's first stop (front-left mount, 8 bricks built as blended cycles): the pass
+      run from the pallet's side towards the wall, against the mount's yaw, took transfer and
+      transfer_place 5.32 -> 4.01 s a brick. Assumed: a nozzle with no leading or trailing
+      trowel; an applicator that screeds behind its nozzle must leave this rule out.
+    parameters:
+      mortar_pass_either_way: true
   - id: place-turn-least
     name: Turn the held brick least between grip and release
     source: >-
@@ -213,6 +262,7 @@ rules:
       approach_height: 0.15
       retract_height: 0.15
       clearance_band: 0.15         # the whole approach stays straight beside a 215 mm course
+      place_distance: 0.010        # the bed may touch higher (EN 771-3 D2 +-3 mm: placement-stroke-at-bed-contact)
       place_speed: 0.01
       gripper_clearance: 0.020
   - id: block-thin-bed

@@ -60,6 +60,10 @@ _PARAM_SPECS: dict[str, tuple[str, str]] = {
     "gripper_clearance": ("m", "nonneg"),
     "clearance_band": ("m", "positive"),
     "grip_overlap": ("m", "nonneg"),
+    "release_overlap": ("m", "nonneg"),
+    "unit_height_tolerance_factor": ("", "nonneg"),
+    "place_contact_margin": ("m", "nonneg"),
+    "mortar_pass_either_way": ("", "bool"),
     "place_turn_limit": ("rad", "nonneg"),
     "grip_friction_coefficient": ("", "positive"),
     "grip_safety_factor": ("", "at_least_one"),
@@ -162,6 +166,8 @@ class TechnologyParameters:
     mortar_open_time: Param  # [s] longest time between mortar and placement
     clearance_band: Param  # [m] straight lines above pick and place when blending (None: approach_height)
     grip_overlap: Param  # [m] the gripper starts closing this far above the pick
+    release_overlap: Param  # [m] the place retract's first metres run while the jaws finish opening
+    mortar_pass_either_way: Param  # the pass may run against its mount's yaw (kbts.applicator.choose_mount)
     place_turn_limit: Param  # [rad] the held brick's largest turn between grip and release (None: no limit)
     # [m/s^3] of the linear phases, payload-scaled as the acceleration; None: no rule sets it
     # (the cycle's default, motion.cartesian.CartesianLimits)
@@ -211,6 +217,10 @@ def _check_value(rule_id: str, name: str, value: Any) -> Any:
     if check == "trajectory":
         if value not in TRAJECTORY_TYPES:
             raise bad(" or ".join(repr(t) for t in TRAJECTORY_TYPES))
+        return value
+    if check == "bool":
+        if not isinstance(value, bool):
+            raise bad("true or false")
         return value
     if check == "lengths":
         if not (isinstance(value, (list, tuple)) and value):
@@ -359,6 +369,16 @@ def resolve_rules(catalog: Catalog, brick_id: str, mortar_id: str) -> Technology
         t, r_t = need("mortar_bed_thickness")
         via = tuple(dict.fromkeys(x for x in (r_t, brick_ref) if x != rid))
         pass_speed = Param(q / (brick.width * t), rid, "m/s", via)
+    if "place_distance" in sel:
+        place_distance = base("place_distance")
+    else:  # the slow stroke from where the fresh bed can first touch the course below
+        t, r_t = need("mortar_bed_thickness")
+        k, rid = need("unit_height_tolerance_factor")
+        margin, r_m = need("place_contact_margin")
+        joint, r_j = sel.get("gauge_bed_joint_min", (0.0, None))  # no gauge: the bed may touch at its full thickness
+        dev = k * math.sqrt(brick.height * 1e3) * 1e-3  # [m] the unit's height deviation (EN 771-1 T2: k = 0.25)
+        via = tuple(dict.fromkeys(x for x in (r_t, r_j, r_m, brick_ref) if x is not None and x != rid))
+        place_distance = Param(max(t - joint, 0.0) + dev + margin, rid, "m", via)
     if "mortar_open_time" in sel:
         open_time = base("mortar_open_time")
     else:
@@ -376,7 +396,7 @@ def resolve_rules(catalog: Catalog, brick_id: str, mortar_id: str) -> Technology
         approach_height=base("approach_height"),
         retract_height=base("retract_height"),
         approach_speed=scaled("approach_speed", speed_scale),
-        place_distance=base("place_distance"),
+        place_distance=place_distance,
         place_speed=scaled("place_speed", speed_scale),
         retract_speed=scaled("retract_speed", speed_scale),
         cartesian_acceleration=cart_acc,
@@ -389,6 +409,8 @@ def resolve_rules(catalog: Catalog, brick_id: str, mortar_id: str) -> Technology
         mortar_open_time=open_time,
         clearance_band=optional("clearance_band", None),
         grip_overlap=optional("grip_overlap", 0.0),
+        release_overlap=optional("release_overlap", 0.0),
+        mortar_pass_either_way=optional("mortar_pass_either_way", False),
         place_turn_limit=optional("place_turn_limit", None),
         cartesian_jerk=scaled("cartesian_jerk", accel_scale) if "cartesian_jerk" in sel else optional("cartesian_jerk", None),
         **{f"trajectory_{p}": base(f"trajectory_{p}") for p in PHASES},

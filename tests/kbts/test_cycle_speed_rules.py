@@ -52,7 +52,7 @@ def test_descent_rule_names_the_approach_speed_and_keeps_the_placement(cat) -> N
     p = resolve_rules(cat, UK, "m4")
     assert p.approach_speed.value > cat.rules["motion-default"].parameters["approach_speed"]
     # the placement stroke into the mortar is not the descent rule's: its own rules set it
-    assert p.place_distance.rule == "motion-default" and p.place_speed.rule == "motion-default"
+    assert p.place_distance.rule != DESCENT and p.place_speed.rule == "motion-default"
     assert resolve_rules(cat, UK, "thin-bed").place_speed.rule == "mortar-pass-thin-bed"
     assert p.place_speed.value < p.approach_speed.value
 
