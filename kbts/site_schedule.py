@@ -15,8 +15,9 @@ clamps it to (:func:`kbts.station_work.station_mount`); the arm's joints carry o
 to the next and from one stop to the next (it does not park to drive), starting from its home
 pose. Blended cycles (the rules' ``trajectory_transfer: blend``) are timed as
 :func:`motion.cycle_estimate.blended_cycle_times` does, with the blend calibrated on
-``CALIBRATION_BRICKS`` cycles per parameter set spread over the whole plan (built and measured:
-about a second for the whole plan, not per stop), as the executor chains them
+``CALIBRATION_BRICKS`` cycles per parameter set spread over the whole plan (and apart for the
+stops whose mortar pass runs against its mount's yaw, rule ``mortar-pass-either-way``; built and
+measured: about a second for the whole plan, not per stop), as the executor chains them
 (:mod:`sim.execute.phases.brick`): every cycle at a stop after the first begins with the previous
 brick's place retract blended into its return, the calibration builds such chained cycles, and
 the stop's last brick (and one before a lintel, :func:`kbts.program.lintel_positions`) retracts
@@ -136,7 +137,10 @@ def station_cycles(plan, layout, site_plan, robot, catalog=None,
             for at in (lintel_at or {}):
                 if start < at <= n and at < len(idx):
                     alone[at - 1 - start] = True
-            runs.append((k, keys[start], params, ct, pick_T, place_T, q, alone, rows, base[0]))
+            # calibrated apart: a pass run against its mount's yaw (rule mortar-pass-either-way)
+            # enters and leaves the swings the other way, and its shorter swings save another share
+            group = keys[start] + ("|against" if getattr(mount, "pass_reversed", False) else "")
+            runs.append((k, group, params, ct, pick_T, place_T, q, alone, rows, base[0]))
             good = np.flatnonzero(ct.ok)
             if good.size:
                 q = band_top_joints(arm, place_T[good[-1]], params, pick_T[good[-1]])

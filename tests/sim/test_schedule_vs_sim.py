@@ -18,6 +18,11 @@ from sim.run import SimOptions, run_simulation
 # (controller spans) it holds to a per cent or two (it was 4 % off on the second brick while the
 # calibration stopped at each retract's top and ran the first cycle from home)
 TOL_CYCLE = 0.02
+# ... over a run of cycles; one cycle's own estimate scatters more (its legs' blend ratios differ
+# from the calibration's mean): over all 246 garden bricks of a full run, |est - sim| / sim has
+# median 1.3 %, p90 3.6 %, max 6.2 % (the means 11.07 / 11.03 s; main before the mortar pass could
+# run against its mount: median 2.3 %, p90 5.4 %, the means 12.09 / 11.91 s)
+TOL_BRICK = 0.03
 
 
 @pytest.fixture(scope="module")
@@ -41,7 +46,8 @@ def test_schedule_cycles_match_the_simulated_cycles(garden):
     est = durations[0][:n]
     # the first brick's return starts wherever the set-up left the arm, and the run's last brick
     # (max_bricks) retracts on its own where the plan's next brick would chain it: compare the others
-    assert np.allclose(est[1:n - 1], sim[1:n - 1], rtol=TOL_CYCLE), (est, sim)
+    assert np.sum(est[1:n - 1]) == pytest.approx(np.sum(sim[1:n - 1]), rel=TOL_CYCLE), (est, sim)
+    assert np.allclose(est[1:n - 1], sim[1:n - 1], rtol=TOL_BRICK), (est, sim)
     assert set(phases) >= {"return", "transfer", "mortar_pass", "transfer_place", "placement"}
 
 
