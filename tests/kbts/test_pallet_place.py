@@ -86,8 +86,11 @@ def test_pallet_spot_shortens_the_swing_and_the_transfers(both):
     plan, layout, timed, reach = both
     assert [p.rule for p in timed.pallets] == [RULE_PALLET] * len(timed.pallets)
     assert [p.rule for p in reach.pallets] == [RULE_PALLET_REACH] * len(reach.pallets)
-    assert _swing(timed, layout) < 0.6 * _swing(reach, layout)
-    assert _transfers(timed, layout) < _transfers(reach, layout) - 1.0
+    # (since the estimate's mortar pass keeps one half turn end to end, the planner stands this
+    # wall's stop turned 45 deg, where even the first spot in reach is nearer the work: swing
+    # 0.95 -> 0.64 rad, transfers 7.64 -> 6.89 s; at the old stop 2.81 -> 0.59 rad, 13.3 -> 6.7 s)
+    assert _swing(timed, layout) < 0.75 * _swing(reach, layout)
+    assert _transfers(timed, layout) < _transfers(reach, layout) - 0.5
     d = timed.to_json()["pallets"][0]["placed_by"]
     assert d["rule"] == RULE_PALLET and "estimated transfers" in d["why"]
 
