@@ -27,7 +27,7 @@ def arm_base_pose(platform, stations: np.ndarray) -> np.ndarray:
     az = az + float(getattr(platform, "floor_z", 0.0))
     st = np.atleast_2d(stations)
     c, s = np.cos(st[:, 2]), np.sin(st[:, 2])
-    return np.c_[st[:, 0] + c * ax - s * ay, st[:, 1] + s * ax + c * ay, np.full(len(st), az), st[:, 2] + ayaw]
+    return np.column_stack((st[:, 0] + c * ax - s * ay, st[:, 1] + s * ax + c * ay, np.full(len(st), az), st[:, 2] + ayaw))
 
 
 LEVEL_TOLERANCE = 0.003  # [m] height of the arm base after levelling, and localisation, at a stop

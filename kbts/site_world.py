@@ -134,11 +134,11 @@ def drivable(site: SiteMap, a: np.ndarray, c: np.ndarray, ref: np.ndarray | None
 BUILT_MEMO = 128  # answers of built_walls kept per plan and layout (laid bricks, margin)
 
 
-def _wall_rows(plan, layout) -> tuple[list[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]], dict]:
+def _wall_rows(plan, layout) -> tuple[list[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]], dict, dict, dict]:
     """Per wall of the plan: its bricks' rows (ascending), their centres along the wall from its
-    start [m], half their longer side [m] and their tops [m]; and built_walls' memo; worked
-    out once per layout and plan (built_walls runs for every world the station search asks
-    about)."""
+    start [m], half their longer side [m] and their tops [m]; and the memos of built_walls
+    (whole answers; single walls) and wall_occluders; worked out once per layout and plan
+    (built_walls runs for every world the station search asks about)."""
     cache = layout.__dict__.setdefault("_built_wall_rows", {})
     key = id(plan)
     b = layout.bricks
@@ -150,8 +150,8 @@ def _wall_rows(plan, layout) -> tuple[list[tuple[np.ndarray, np.ndarray, np.ndar
             rows.append((idx, (b.x[idx] - w.start[0]) * ux + (b.y[idx] - w.start[1]) * uy,
                          np.maximum(b.along[idx], b.across[idx]) / 2, b.z[idx] + b.height[idx] / 2))
         cache.clear()
-        cache[key] = (plan, b, rows, {})
-    return cache[key][2], cache[key][3]
+        cache[key] = (plan, b, rows, {}, {}, {})
+    return cache[key][2:]
 
 
 def built_walls(plan, layout, laid: np.ndarray, margin: float = WALL_MARGIN) -> list[SiteObject]:
@@ -161,38 +161,59 @@ def built_walls(plan, layout, laid: np.ndarray, margin: float = WALL_MARGIN) -> 
     answers are kept (the station search asks the world and the laser's occluders of the
     same laid bricks: a new list of the same objects each time)."""
     laid = np.asarray(laid, bool)
-    rows, memo = _wall_rows(plan, layout)
+    rows, memo, wall_memo, _ = _wall_rows(plan, layout)
     key = (laid.tobytes(), laid.shape, float(margin))
     if key in memo:
         memo[key] = memo.pop(key)  # the most recent last
         return list(memo[key])
-    out = memo[key] = _built_walls(plan, rows, laid, margin)
+    out = memo[key] = _built_walls(plan, rows, laid, margin, wall_memo)
     if len(memo) > BUILT_MEMO:
         del memo[next(iter(memo))]
     return list(out)
 
 
-def _built_walls(plan, rows, laid: np.ndarray, margin: float) -> list[SiteObject]:
+WALL_MEMO = 4096  # one wall's footprints as built kept per its laid bricks (built_walls)
+
+
+def _built_walls(plan, rows, laid: np.ndarray, margin: float, wall_memo: dict | None = None) -> list[SiteObject]:
+    """built_walls' answer worked out wall by wall; ``wall_memo``: each wall's objects kept by
+    (wall, its laid bricks, margin): the worlds the station search asks about differ from one
+    another in a few walls, and a wall's footprints are a function of its own laid bricks."""
     out: list[SiteObject] = []
-    for w, (idx, a_w, half_w, top_w) in zip(plan.walls, rows):
+    for j, (w, (idx, a_w, half_w, top_w)) in enumerate(zip(plan.walls, rows)):
         m = laid[idx]
         if not m.any():
             continue
-        ux, uy = w.direction
-        a, half = a_w[m], half_w[m]
-        order = np.argsort(a - half, kind="stable")
-        lo, hi = (a - half)[order], (a + half)[order]
-        reach = np.maximum.accumulate(hi)  # the merged interval's end so far
-        new = np.concatenate(([True], lo[1:] > reach[:-1] + 1e-3))  # a gap before this one: a new interval
-        starts = np.flatnonzero(new)
-        ends = np.concatenate((starts[1:], [len(lo)])) - 1
-        top = float(np.max(top_w[m]))  # [m] as built so far
-        for k, (lo_k, hi_k) in enumerate(zip(lo[starts], reach[ends])):
-            p0 = (w.start[0] + ux * lo_k, w.start[1] + uy * lo_k)
-            p1 = (w.start[0] + ux * hi_k, w.start[1] + uy * hi_k)
-            out.append(wall_object(w.id if k == 0 else f"{w.id}#{k + 1}", p0, p1, w.thickness, margin, top))
+        if wall_memo is None:
+            out += _wall_built(w, a_w, half_w, top_w, m, margin)
+            continue
+        key = (j, np.packbits(m).tobytes(), len(m), float(margin))
+        got = wall_memo.get(key)
+        if got is None:
+            if len(wall_memo) >= WALL_MEMO:
+                wall_memo.clear()
+            got = wall_memo[key] = _wall_built(w, a_w, half_w, top_w, m, margin)
+        out += got
     return out
 
+
+def _wall_built(w, a_w, half_w, top_w, m: np.ndarray, margin: float) -> list[SiteObject]:
+    """One wall's footprints as built (``m``: its laid bricks, some), see built_walls."""
+    out: list[SiteObject] = []
+    ux, uy = w.direction
+    a, half = a_w[m], half_w[m]
+    order = np.argsort(a - half, kind="stable")
+    lo, hi = (a - half)[order], (a + half)[order]
+    reach = np.maximum.accumulate(hi)  # the merged interval's end so far
+    new = np.concatenate(([True], lo[1:] > reach[:-1] + 1e-3))  # a gap before this one: a new interval
+    starts = np.flatnonzero(new)
+    ends = np.concatenate((starts[1:], [len(lo)])) - 1
+    top = float(np.max(top_w[m]))  # [m] as built so far
+    for k, (lo_k, hi_k) in enumerate(zip(lo[starts], reach[ends])):
+        p0 = (w.start[0] + ux * lo_k, w.start[1] + uy * lo_k)
+        p1 = (w.start[0] + ux * hi_k, w.start[1] + uy * hi_k)
+        out.append(wall_object(w.id if k == 0 else f"{w.id}#{k + 1}", p0, p1, w.thickness, margin, top))
+    return out
 
 
 def wall_occluders(plan, layout, laid: np.ndarray) -> list:
@@ -200,4 +221,13 @@ def wall_occluders(plan, layout, laid: np.ndarray) -> list:
     footprint without margin, built height [m])."""
     from motion.localization import Occluder
 
-    return [Occluder(o.id, np.asarray(o.polygon, float), o.height) for o in built_walls(plan, layout, laid, margin=0.0)]
+    laid = np.asarray(laid, bool)
+    occ = _wall_rows(plan, layout)[3]  # (laid bricks) -> occluders, the last BUILT_MEMO
+    key = (laid.tobytes(), laid.shape)
+    got = occ.get(key)
+    if got is None:
+        got = [Occluder(o.id, np.asarray(o.polygon, float), o.height) for o in built_walls(plan, layout, laid, margin=0.0)]
+        if len(occ) >= BUILT_MEMO:
+            del occ[next(iter(occ))]
+        occ[key] = got
+    return list(got)

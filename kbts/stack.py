@@ -87,7 +87,7 @@ def slot_local(ptype, brick_height: float, n: np.ndarray | int) -> np.ndarray:
     y = (row - (ptype.rows - 1) / 2.0) * ptype.slot_pitch_y
     z = ptype.height + (layer + 0.5) * lh
     yaw = np.full(len(n), 0.0 if ptype.brick_orientation == "length_x" else math.pi / 2)
-    return np.c_[x, y, z, yaw]
+    return np.column_stack((x, y, z, yaw))
 
 
 def slot_poses(pallet: PlacedPallet, brick_height: float, n: np.ndarray | int) -> np.ndarray:
@@ -97,7 +97,7 @@ def slot_poses(pallet: PlacedPallet, brick_height: float, n: np.ndarray | int) -
     x = pallet.x + c * loc[:, 0] - s * loc[:, 1]
     y = pallet.y + s * loc[:, 0] + c * loc[:, 1]
     yaw = wrap_angle(loc[:, 3] + pallet.yaw)
-    return np.c_[x, y, loc[:, 2] + float(pallet.z), yaw]
+    return np.column_stack((x, y, loc[:, 2] + float(pallet.z), yaw))
 
 
 @dataclass

@@ -166,6 +166,46 @@ def _convex_pieces(poly: Polygon) -> list[np.ndarray]:
     return pieces
 
 
+PIECES_MEMO = 20_000  # polygons whose convex pieces are kept (maps of the worlds as built share most objects)
+_PIECES: dict[tuple, list[np.ndarray]] = {}
+_RINGS: dict[tuple, tuple] = {}
+
+
+def _keep_pieces(key: tuple, pieces: list[np.ndarray]) -> list[np.ndarray]:
+    """Keep a polygon's convex pieces (:func:`_convex_pieces`, a function of its vertices) for
+    the next map that holds the same polygon; read-only (shared by the maps)."""
+    for pc in pieces:
+        pc.flags.writeable = False
+    if len(_PIECES) >= PIECES_MEMO:
+        _PIECES.clear()
+    _PIECES[key] = pieces
+    return pieces
+
+
+def _boundary_ring(boundary: np.ndarray) -> tuple:
+    """(xmin, ymin, xmax, ymax [m], the ring's outer vertices, its convex pieces) of "outside
+    the site": the ring between the boundary and a box ``BOUNDARY_RING`` larger; worked out
+    once per boundary (every map of a site has the same)."""
+    key = (boundary.tobytes(), boundary.shape)
+    got = _RINGS.get(key)
+    if got is None:
+        outline = Polygon(boundary)
+        if not outline.is_valid or outline.area <= 0:
+            raise SiteMapError("site boundary is not a simple polygon")
+        xmin, ymin, xmax, ymax = outline.bounds
+        ring = shapely_box(xmin - BOUNDARY_RING, ymin - BOUNDARY_RING,
+                           xmax + BOUNDARY_RING, ymax + BOUNDARY_RING).difference(outline)
+        exterior = np.asarray(ring.exterior.coords)[:-1]
+        exterior.flags.writeable = False
+        pieces = _convex_pieces(ring)
+        for pc in pieces:
+            pc.flags.writeable = False
+        if len(_RINGS) >= 64:
+            _RINGS.clear()
+        got = _RINGS[key] = (xmin, ymin, xmax, ymax, exterior, pieces)
+    return got
+
+
 _PRISM_FACES: dict[int, list[int]] = {}
 
 
@@ -296,14 +336,8 @@ class SiteMap:
         for ob in self._given:
             self._add(ob)
         if self.boundary is not None:
-            outline = Polygon(self.boundary)
-            if not outline.is_valid or outline.area <= 0:
-                raise SiteMapError("site boundary is not a simple polygon")
-            xmin, ymin, xmax, ymax = outline.bounds
-            ring = shapely_box(xmin - BOUNDARY_RING, ymin - BOUNDARY_RING,
-                               xmax + BOUNDARY_RING, ymax + BOUNDARY_RING).difference(outline)
-            self._add_polygon(SiteObject("boundary", "boundary",
-                                         np.asarray(ring.exterior.coords)[:-1], 0.0), ring)
+            xmin, ymin, xmax, ymax, exterior, pieces = _boundary_ring(self.boundary)
+            self._add_polygon(SiteObject("boundary", "boundary", exterior, 0.0), pieces)
             self.bounds = (xmin, ymin, xmax, ymax) if bounds is None else bounds
         elif bounds is not None:
             self.bounds = bounds
@@ -329,16 +363,20 @@ class SiteMap:
         poly = np.asarray(ob.polygon, float)
         if poly.ndim != 2 or poly.shape[1] != 2 or len(poly) < 3:
             raise SiteMapError(f"{ob.kind} {ob.id}: polygon needs >= 3 points (x, y)")
-        shp = Polygon(poly)
-        if shp.area <= 1e-12:
-            raise SiteMapError(f"{ob.kind} {ob.id}: polygon has no area")
-        self._add_polygon(SiteObject(ob.id, ob.kind, poly, ob.height), shp)
+        key = (poly.tobytes(), poly.shape)
+        pieces = _PIECES.get(key)
+        if pieces is None:
+            shp = Polygon(poly)
+            if shp.area <= 1e-12:
+                raise SiteMapError(f"{ob.kind} {ob.id}: polygon has no area")
+            pieces = _keep_pieces(key, _convex_pieces(shp))
+        self._add_polygon(SiteObject(ob.id, ob.kind, poly, ob.height), pieces)
 
-    def _add_polygon(self, ob: SiteObject, shp: Polygon) -> None:
+    def _add_polygon(self, ob: SiteObject, pieces: list[np.ndarray]) -> None:
         if ob.id in self.objects:
             raise SiteMapError(f"duplicate site object id {ob.id!r}")
         self.objects[ob.id] = ob
-        for piece in _convex_pieces(shp):
+        for piece in pieces:
             geom = prism(piece)
             obj = fcl.CollisionObject(geom, fcl.Transform())
             self._geom_owner[id(geom)] = len(self.pieces)

@@ -125,3 +125,40 @@ def test_world_at_keeps_worlds_by_their_laid_bricks(room):
     for k in range(WORLD_MEMO + 2):  # the oldest are let go, the memo stays bounded
         ctx.world_at(np.arange(n) < k + 1)
     assert len(ctx._worlds) <= WORLD_MEMO
+
+
+def _same_objects(got, want):
+    assert [(o.id, o.kind) for o in got] == [(o.id, o.kind) for o in want]
+    for g, w in zip(got, want):
+        assert g.polygon.shape == w.polygon.shape
+        assert np.allclose(g.polygon, w.polygon, rtol=0, atol=1e-12) and math.isclose(g.height, w.height)
+
+
+def test_walls_kept_wall_by_wall_equal_the_whole_answer_worked_out_afresh(room):
+    """built_walls keeps each wall's footprints by that wall's laid bricks (and the margin):
+    worlds sharing most walls, asked in any order and at both margins, give what the plain
+    computation (no memo at all) gives; so do the laser's occluders kept by their laid bricks."""
+    from kbts.site_world import _built_walls, _wall_rows, wall_occluders
+    from motion.localization import Occluder
+
+    plan, layout, _ = room
+    n = len(layout.bricks)
+    rng = np.random.default_rng(17)
+    base = rng.random(n) < 0.5
+    draws = [base.copy() for _ in range(8)]
+    for d in draws[1:]:
+        d[rng.integers(0, n, 3)] ^= True  # a few bricks changed: most walls as before
+    draws += [np.arange(n) < k for k in (1, n // 3, n)] + [base]
+    rows = _wall_rows(plan, layout)[0]
+    for margin in (WALL_MARGIN, 0.0, WALL_MARGIN):
+        for laid in draws + draws[::-1]:
+            _wall_rows(plan, layout)[1].clear()  # the whole answers forgotten: the walls' memo answers
+            _same_objects(built_walls(plan, layout, laid, margin), _built_walls(plan, rows, laid, margin, None))
+    assert len(_wall_rows(plan, layout)[2]) > 0
+    for laid in draws:
+        want = [Occluder(o.id, o.polygon, o.height) for o in _built_walls(plan, rows, laid, 0.0, None)]
+        for _ in range(2):  # worked out, then kept
+            got = wall_occluders(plan, layout, laid)
+            assert [o.id for o in got] == [o.id for o in want]
+            assert all(np.allclose(g.polygon, w.polygon, rtol=0, atol=1e-12) and math.isclose(g.height, w.height)
+                       for g, w in zip(got, want))

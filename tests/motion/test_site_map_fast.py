@@ -83,3 +83,36 @@ def test_routes_with_the_fast_queries_equal_the_plain_ones(seed, monkeypatch):
         assert f.points.shape == p.points.shape
         np.testing.assert_allclose(f.points, p.points, rtol=0, atol=TOL_POINT)
         assert f.length == pytest.approx(p.length, abs=TOL_POINT)
+
+
+def test_kept_convex_pieces_equal_fresh_ones():
+    """A map takes each object's convex pieces (and the boundary ring's) from the polygons seen
+    before (motion.site_map._PIECES, _RINGS): the same pieces as worked out afresh, in order,
+    whatever the object's id or kind; a bad polygon is still refused once others are kept."""
+    import shapely
+
+    import motion.site_map as sm
+
+    objs = [sm.wall_object("W", (0, 0), (6, 0), 0.24, 0.1, 1.0),
+            sm.obstacle_object("L", [(2, 3), (5, 3), (5, 4), (3, 4), (3, 6), (2, 6)], 1.0),  # concave
+            sm.pallet_object("P", 8, 4, 0.3, 1.2, 0.8)]
+    bound = [(-5, -5), (12, -5), (12, 10), (-5, 10)]
+    fp = sm.Footprint(1.6, 1.2)
+    sm._PIECES.clear()
+    sm._RINGS.clear()
+    first = sm.SiteMap(objs, fp, boundary=bound)
+    again = sm.SiteMap([sm.SiteObject("other-" + o.id, "obstacle", o.polygon, 2.0) for o in objs], fp, boundary=bound)
+    fresh = [pc for o in objs for pc in sm._convex_pieces(shapely.Polygon(o.polygon))]
+    outline = shapely.Polygon(bound)
+    x0, y0, x1, y1 = outline.bounds
+    ring = shapely.box(x0 - sm.BOUNDARY_RING, y0 - sm.BOUNDARY_RING, x1 + sm.BOUNDARY_RING,
+                       y1 + sm.BOUNDARY_RING).difference(outline)
+    fresh += sm._convex_pieces(ring)
+    for site in (first, again):
+        assert len(site.pieces) == len(fresh)
+        for pc, want in zip(site.pieces, fresh):
+            assert pc.polygon.shape == want.shape and np.allclose(pc.polygon, want, rtol=0, atol=1e-12)
+    assert [p.object_id for p in again.pieces[:len(fresh) - len(sm._convex_pieces(ring))]][0] == "other-W"
+    assert not again.pieces[0].polygon.flags.writeable  # (shared by the maps: read-only)
+    with pytest.raises(sm.SiteMapError):
+        sm.SiteMap([sm.SiteObject("flat", "obstacle", np.array([(0, 0), (1, 0), (2, 0)], float), 1.0)], fp)
