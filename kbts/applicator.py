@@ -68,7 +68,7 @@ def to_arm_frame(platform, station, poses) -> np.ndarray:
     p = np.atleast_2d(np.asarray(poses, float))
     c, s = math.cos(base[3]), math.sin(base[3])
     dx, dy = p[:, 0] - base[0], p[:, 1] - base[1]
-    return np.c_[c * dx + s * dy, -s * dx + c * dy, p[:, 2] - base[2], p[:, 3] - base[3]]
+    return np.column_stack((c * dx + s * dy, -s * dx + c * dy, p[:, 2] - base[2], p[:, 3] - base[3]))
 
 
 def _sample(n: int) -> np.ndarray:

@@ -70,7 +70,7 @@ def laser_positions(poses: np.ndarray, mount: Sequence[float]) -> np.ndarray:
     """(M, 2) laser (x, y) [m] for (M, 3) platform poses (x, y, yaw)."""
     p = np.atleast_2d(np.asarray(poses, float))
     c, s = np.cos(p[:, 2]), np.sin(p[:, 2])
-    return np.c_[p[:, 0] + c * mount[0] - s * mount[1], p[:, 1] + s * mount[0] + c * mount[1]]
+    return np.column_stack((p[:, 0] + c * mount[0] - s * mount[1], p[:, 1] + s * mount[0] + c * mount[1]))
 
 
 @dataclass(frozen=True)

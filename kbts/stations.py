@@ -430,6 +430,7 @@ def _absorb_small_stops(dep, n: int, reach, order: list[int], sets: list[np.ndar
     ``n``: lintels (below ``n_lint``, all of them when None) and the lift gates after them."""
     n_lint = dep.shape[0] - n if n_lint is None else n_lint
     biggest = max((len(x) for x in sets), default=0)
+    adj: dict[int, list[int]] = {}  # item -> what rests on it (dep's row as a list, made on first use)
     k = 0
     while k < len(order):
         if len(sets[k]) >= small * biggest or len(order) == 1:
@@ -439,6 +440,7 @@ def _absorb_small_stops(dep, n: int, reach, order: list[int], sets: list[np.ndar
         for j, (bs, ls) in enumerate(zip(sets, lints)):
             stop_of[bs] = j
             stop_of[np.asarray(ls, int) + n] = j
+        stop_at = stop_of.tolist()  # (plain ints: the walk below looks up one item at a time)
         done = False
         # what moves along with stop k to stop j: its items and, transitively, what rests on
         # them and is laid between k and j; grown as j goes up (items blocked at stop j join
@@ -453,10 +455,13 @@ def _absorb_small_stops(dep, n: int, reach, order: list[int], sets: list[np.ndar
                     frontier.append(d)
             while frontier:
                 item = frontier.pop()
-                for d in dep.indices[dep.indptr[item]:dep.indptr[item + 1]].tolist():
+                nbrs = adj.get(item)
+                if nbrs is None:
+                    nbrs = adj[item] = dep.indices[dep.indptr[item]:dep.indptr[item + 1]].tolist()
+                for d in nbrs:
                     if d in moving:
                         continue
-                    sd = stop_of[d]
+                    sd = stop_at[d]
                     if k < sd < j:
                         moving.add(d)
                         frontier.append(d)
