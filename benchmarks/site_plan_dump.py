@@ -64,7 +64,10 @@ def dump(name: str, out: Path, profile: Path | None = None) -> None:
     timing = {"cpu_s": cpu, "wall_s": wall,
               "phase_time_s": doc["site_summary"].get("station_search", {}).pop("phase_time_s", None),
               "phase_cpu_s": doc["site_summary"].get("station_search", {}).pop("phase_cpu_s", None),
-              "route_planning_time_s": [r.pop("planning_time_s") for r in doc["routes"]]}
+              "route_planning_time_s": [r.pop("planning_time_s") for r in doc["routes"]],
+              # (the build-order bound's own CPU figure: a timing, not part of the plan)
+              "build_order_bound_cpu_s": (doc["site_summary"].get("station_search", {}).get("build_order_bound")
+                                          or {}).pop("cpu_s", None)}
     doc["_station_work"] = _plain(sp.station_work)
     doc["_warnings"] = list(sp.warnings)
     doc["_station_candidates"] = list(sp.station_candidates)
