@@ -19,6 +19,7 @@ from kbts.station_bounds import access_restricted, lift_cover_bound
 from kbts.station_cycles import reseat_stops
 from kbts.station_search import optimise_stations
 from kbts.station_lifts import lift_scope, plan_by_lifts
+from kbts.station_cover import BOUND_NODES, BOUND_TIME_CAP
 from kbts.stations import _plan_stations, cover_lower_bound
 from motion.progress import report
 
@@ -131,7 +132,8 @@ def choose_stops(ctx: SiteContext, sb: StopBound) -> StopChoice:
     t0 = ctx.clock()
     report(ctx.progress, "site: stations (optimising)", 2, 5)
     info: dict = {"time_capped": False, "eliminated": 0, "elimination_tries": 0,
-                  "lift_covers": sb.lift_covers if sb.lay is layout else None}
+                  "lift_covers": sb.lift_covers if sb.lay is layout else None,
+                  "bound_time_capped": "time cap" in sb.bound_how}  # (the cover MILPs' clock cap, kbts.station_cover)
     if opts.optimise_seconds > 0 and len(greedy[0]) > sb.lower:
         best, tried = optimise_stations(sb.lay, reach, cands.poses, ctx.ref, ctx.world_at, ctx.adm, (*greedy, trace),
                                         opts.optimise_seconds, sb.lower, ctx.cancel, max_repairs=opts.optimise_repairs,
@@ -144,6 +146,10 @@ def choose_stops(ctx: SiteContext, sb: StopBound) -> StopChoice:
     ctx.lap("station_cycles", t0)
     if info.get("order_bound", 0) > sb.lower:  # the build-order MILP of a small site (kbts.station_order)
         sb.lower, sb.bound_how = info["order_bound"], info["order_bound_by"]
+    if info["bound_time_capped"]:
+        sb.base_warnings.append(f"a lower bound's MILP stopped at its clock cap (kbts.station_cover.BOUND_TIME_CAP = "
+                                f"{BOUND_TIME_CAP:g} s) before its {BOUND_NODES} nodes: the bound is still valid, but "
+                                "weaker, and where the search stops at it these stations depend on this machine's speed")
     if info["time_capped"]:
         sb.base_warnings.append(f"the station search stopped at its time cap (options.site.optimise_seconds = "
                                 f"{opts.optimise_seconds:g} s) before its work budget ({opts.optimise_repairs} "

@@ -7,6 +7,7 @@ bricks no two of which one candidate reaches. ``reach``: sparse (candidates, bri
 from __future__ import annotations
 
 import math
+import time
 
 import numpy as np
 
@@ -29,15 +30,18 @@ def packing_lower_bound(reach, rt=None) -> int:
 
 MILP_MAX_BRICKS = 300  # bricks in the set-cover MILP of the bound (a subset above it: still a bound)
 BOUND_NODES = 500  # branch-and-bound nodes per cover MILP: its work budget (the same bound on a loaded machine)
-BOUND_TIME_CAP = 30.0  # [s] the cover MILP's safety cap on the clock when ``time_limit`` is lower (observed: with
-# 5 s shared by its three MILPs the room's lift bound came out 3 + 2 - 1 = 4 at a load of 16, 3 + 4 - 1 = 6 at 10)
+BOUND_TIME_CAP = 120.0  # [s] the cover MILP's safety cap on the clock when ``time_limit`` is lower: only a last
+# resort, named "time cap" in how the bound was found when it bites (observed: with 5 s shared by its three MILPs the
+# room's lift bound came out 3 + 2 - 1 = 4 at a load of 16, 3 + 4 - 1 = 6 at 10; the nodes decide, not the clock)
 
 
 def cover_lower_bound(reach, time_limit: float = 10.0, restrict=None) -> tuple[int, str]:
     """(lower bound on the number of stops, how it was found), honest whatever the build order:
     every plan's stops, as a set, cover every brick, so the minimum set cover of the bricks by
     the candidates' reach (a MILP, ``scipy.optimize.milp`` with HiGHS, within ``BOUND_NODES``
-    nodes, and ``time_limit`` [s] but at least ``BOUND_TIME_CAP`` on the clock: its dual bound)
+    nodes, and ``time_limit`` [s] but at least ``BOUND_TIME_CAP`` on the clock: its dual bound; the
+    nodes are the budget, so a loaded machine gives the same bound; when the clock stops the MILP
+    first, how it was found says "time cap": the bound is still valid, only weaker)
     bounds every plan from below; the build order and access only add stops.
     The brick packing (:func:`packing_lower_bound`) is a bound too; the larger is returned.
 
@@ -77,15 +81,17 @@ def cover_lower_bound(reach, time_limit: float = 10.0, restrict=None) -> tuple[i
     for j in range(a.shape[1]):
         first.setdefault(a.indices[a.indptr[j]:a.indptr[j + 1]].tobytes(), j)
     a = a[:, np.array(sorted(first.values()), int)].tocsr().astype(np.float64)
+    cap = max(float(time_limit), BOUND_TIME_CAP)
+    t0 = time.monotonic()
     res = milp(c=np.ones(a.shape[1]), constraints=LinearConstraint(a, lb=1.0, ub=np.inf),
                integrality=np.ones(a.shape[1]), bounds=Bounds(0.0, 1.0),
-               options={"time_limit": max(float(time_limit), BOUND_TIME_CAP), "node_limit": BOUND_NODES,
-                        "disp": False})
+               options={"time_limit": cap, "node_limit": BOUND_NODES, "disp": False})
+    capped = res.status == 1 and time.monotonic() - t0 >= 0.95 * cap  # (status 1: node or time limit)
     dual = getattr(res, "mip_dual_bound", None)
     if res.status == 0 and res.fun is not None:
         got, how = int(round(res.fun)), f"{what} (optimal)"
     elif dual is not None and np.isfinite(dual):
-        got, how = int(math.ceil(dual - 1e-6)), f"{what} (dual bound)"
+        got, how = int(math.ceil(dual - 1e-6)), f"{what} (dual bound{', time cap' if capped else ''})"
     else:
-        return pack, "packing"
-    return (got, how) if got >= pack else (pack, "packing")
+        return pack, "packing, time cap" if capped else "packing"
+    return (got, how) if got >= pack else (pack, "packing, time cap" if capped else "packing")

@@ -402,6 +402,8 @@ def _cap_bound(layout, reach, poses, ref, world_at, admissible, info, stops: int
 
     caps = cap_reach(layout, reach, poses, ref, world_at, admissible)
     lb, how = cap_cover_bound(layout, reach, poses, ref, world_at, admissible, CAP_BOUND_SECONDS, caps=caps)
+    if "time cap" in how:  # (the MILP's clock cap bit before its nodes: a weaker bound, still valid)
+        info["bound_time_capped"] = True
     if lb > info.get("order_bound", 0):
         info["order_bound"], info["order_bound_by"] = lb, how
     t0 = time.process_time()

@@ -536,3 +536,44 @@ def _outcome(*args, **kw):
     except SiteError as exc:
         return exc.message
     return order, [s.tolist() for s in sets], lints
+
+
+def _cover_case():
+    """12 candidates over 30 bricks, seeded: every brick reached by 2-4 candidates."""
+    rng = np.random.default_rng(7)
+    m = np.zeros((12, 30), bool)
+    for i in range(30):
+        m[rng.choice(12, size=rng.integers(2, 5), replace=False), i] = True
+    return csr_matrix(m)
+
+
+def test_the_cover_bound_is_the_same_whatever_its_time_limit():
+    """Its nodes are the budget, the clock only a safety cap: a time limit of 0 s and of 100 s
+    give the same bound, found the same way, and neither says it hit the cap."""
+    reach = _cover_case()
+    got = [cover_lower_bound(reach, t) for t in (0.0, 100.0)]
+    assert got[0] == got[1]
+    assert "time cap" not in got[0][1]
+
+
+def test_a_cover_bound_cut_by_its_clock_says_so(monkeypatch):
+    """When the MILP stops on the clock (its safety cap) before its nodes, the bound is its dual
+    bound (still valid) and how it was found says "time cap" (the site plan then warns); stopped
+    by its nodes, it does not."""
+    import time
+    from types import SimpleNamespace
+
+    import scipy.optimize
+
+    from kbts.station_cover import BOUND_TIME_CAP
+
+    reach = csr_matrix(np.ones((3, 4), bool))  # (packing: 1)
+    monkeypatch.setattr(scipy.optimize, "milp",
+                        lambda **kw: SimpleNamespace(status=1, fun=None, x=None, mip_dual_bound=2.3))
+    for elapsed, capped in ((0.0, False), (BOUND_TIME_CAP, True)):
+        clock = iter([0.0, elapsed])
+        with monkeypatch.context() as m:
+            m.setattr(time, "monotonic", lambda: next(clock))
+            lb, how = cover_lower_bound(reach, 1.0)
+        assert lb == 3
+        assert ("time cap" in how) == capped, how
