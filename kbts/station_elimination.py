@@ -188,7 +188,7 @@ def eliminate_stops(layout, reach, poses: np.ndarray, ref: np.ndarray, world_at,
                 if need.any():
                     cands = _reaching_all(reach, np.flatnonzero(need), count_of)
                 else:
-                    cands = np.argsort(-(stop_counts(k) + stop_counts(j)))[:MERGE_CANDIDATES]
+                    cands = np.argsort(-(stop_counts(k) + stop_counts(j)), kind="stable")[:MERGE_CANDIDATES]
                 if len(cands) == 0:
                     continue
                 cands = cands[np.argsort(-_row_hits(reach, cands, both), kind="stable")][:MERGE_CANDIDATES]
