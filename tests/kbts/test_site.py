@@ -40,7 +40,9 @@ def garden(garden_doc, garden_for_robot):
 
 
 def _l_walls_doc():
-    """Two walls meeting at a corner, 1.2 m high, with a start pose and an obstacle."""
+    """Two walls meeting at a corner (4 m and 2.5 m), 1.2 m high, with a start pose and an
+    obstacle: 488 bricks from 2 stops and 3 pallets, ~2.5 s of CPU to plan (the 6 m + 4 m corner
+    took 4 stops and 11-17 s; what these tests check does not need its size)."""
     return {"schema": "wallbuilder/plan@1", "units": "mm", "name": "corner",
             "defaults": {"brick": "uk-215x102.5x65", "mortar": "m4", "thickness": 102.5},
             "site": {"boundary": [[-5000, -5000], [12000, -5000], [12000, 10000], [-5000, 10000]],
@@ -48,8 +50,8 @@ def _l_walls_doc():
                      "start": [8000.0, 7000.0, 0.0],
                      "obstacles": [{"id": "SKIP", "polygon": [[6000, 3000], [7500, 3000], [7500, 4500], [6000, 4500]],
                                     "height": 1500}]},
-            "walls": [{"id": "A", "start": [0, 0], "end": [6000, 0], "height": 1200},
-                      {"id": "B", "start": [0, 0], "end": [0, 4000], "height": 1200}]}
+            "walls": [{"id": "A", "start": [0, 0], "end": [4000, 0], "height": 1200},
+                      {"id": "B", "start": [0, 0], "end": [0, 2500], "height": 1200}]}
 
 
 @pytest.fixture(scope="module")
