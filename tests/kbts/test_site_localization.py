@@ -3,7 +3,6 @@ error budget's limit, in the world as built when the vehicle arrives; posts are 
 the plan's reflectors do not suffice; the batch visibility is the scalar one."""
 from __future__ import annotations
 
-import json
 import math
 
 import numpy as np
@@ -170,10 +169,10 @@ def test_batch_visibility_and_gdop_equal_the_scalar_ones():
             assert math.isinf(g[i])
 
 
-def test_room_stations_all_localise_with_proposed_posts(data_dir):
-    plan = _plan(json.loads((data_dir / "walls" / "room.json").read_text()))
-    layout = layout_plan(plan, CAT)
-    sp = plan_site_work(plan, layout, CAT, ROBOT, options=FAST)
+def test_room_stations_all_localise_with_proposed_posts(room_for_robot):
+    """The room as planned with the default options (the session's plan, tests/conftest.py,
+    shared with the modules that check its program; planning it here with FAST took ~11 s)."""
+    sp = room_for_robot.site
     assert sp.stations_localising == len(sp.stations)
     assert all(d["visible"] >= 3 for d in sp.localisation)
 
