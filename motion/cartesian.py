@@ -25,7 +25,9 @@ line keeps them reachable when the gripper stays vertical (brick handling: orien
 Rz(yaw) M, slerp stays of that form) or when theta1 does not change. Other lines raise
 ``UnreachableError`` at the first support point that leaves the reachable set.
 
-Units: m, rad, s; poses (4, 4) in the arm base frame.
+Units: m, rad, s; poses (4, 4) in the arm base frame. scipy (``CubicSpline``, ``Rotation``) is
+imported where first used: a process that only checks cycle parameters (the batch's and the
+API's job-option checks import :mod:`motion.pickplace`) does not pay its import (~0.5 s of CPU).
 """
 from __future__ import annotations
 
@@ -33,8 +35,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.interpolate import CubicSpline
-from scipy.spatial.transform import Rotation, Slerp
 
 from motion.arm import Arm
 from motion.errors import UnreachableError
@@ -102,6 +102,8 @@ class CartesianMove:
 
 def interpolate_poses(T0: np.ndarray, T1: np.ndarray, u: np.ndarray) -> np.ndarray:
     """Poses (len(u), 4, 4) along the line T0 -> T1: position linear, orientation slerp."""
+    from scipy.spatial.transform import Rotation, Slerp  # scipy on first use (module docstring)
+
     u = np.asarray(u, dtype=float)
     rots = Rotation.from_matrix(np.stack([T0[:3, :3], T1[:3, :3]]))
     R = Slerp([0.0, 1.0], rots)(np.clip(u, 0.0, 1.0)).as_matrix()
@@ -113,6 +115,8 @@ def interpolate_poses(T0: np.ndarray, T1: np.ndarray, u: np.ndarray) -> np.ndarr
 
 
 def _angle(T0: np.ndarray, T1: np.ndarray) -> float:
+    from scipy.spatial.transform import Rotation
+
     return float(np.linalg.norm(Rotation.from_matrix(T1[:3, :3] @ T0[:3, :3].T).as_rotvec()))
 
 
@@ -176,6 +180,8 @@ def pose_error(T_d: np.ndarray, T: np.ndarray) -> np.ndarray:
     sn = math.sqrt(float(w @ w))  # sin(angle)
     cs = 0.5 * (E[0][0] + E[1][1] + E[2][2] - 1.0)  # cos(angle)
     if cs < -0.9:  # near a half turn the skew part loses the axis: use scipy's robust log
+        from scipy.spatial.transform import Rotation
+
         dx[3:] = Rotation.from_matrix(Em).as_rotvec()
     else:
         dx[3:] = w * (math.atan2(sn, cs) / sn if sn > 1e-12 else 1.0)
@@ -250,6 +256,8 @@ def contour(t_support: np.ndarray, q_support: np.ndarray, dt: float = DEFAULT_DT
     if len(t_support) < 2:
         z = np.zeros_like(q_support[:1])
         return JointTrajectory(np.zeros(1), q_support[:1].copy(), z, z.copy(), kind=kind)
+    from scipy.interpolate import CubicSpline
+
     cs = CubicSpline(t_support, q_support, axis=0, bc_type="clamped")
     t = sample_times(float(t_support[-1]), dt)
     q = cs(t)

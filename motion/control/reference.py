@@ -25,7 +25,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.interpolate import CubicSpline
 
 from motion.control.errors import TrajectoryError
 
@@ -188,6 +187,8 @@ def contour_buffer(points, v_max, a_max, period: float, times=None, start=None) 
     time-scaled (t -> c t, c >= 1) until every sample respects ``v_max``/``a_max`` per axis.
     Returns the buffer (K, 3, n) of absolute positions if ``start`` (n,) is given, else relative.
     """
+    from scipy.interpolate import CubicSpline  # here, not at import: motion.control loads without scipy
+
     P = np.asarray(points, dtype=float)
     if P.ndim != 2 or P.shape[0] < 1:
         raise TrajectoryError(f"contour points must be (M, n), got shape {P.shape}")

@@ -161,16 +161,16 @@ def _plots(entry: dict[str, Any], images: list[tuple[str, bytes]] | None = None)
     """The job's plots (joint position and speed over time, following error, placement-error
     histogram), then the distributions over the placed bricks."""
     sim = entry.get("simulation") or {}
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
     figs = [("data:image/png;base64," + base64.b64encode(data).decode("ascii"), name.removesuffix(".png").replace("_", " "))
             for name, data in (images or []) if not is_render(name)]
     errs = [b.get("error_mm") for b in sim.get("bricks") or [] if b.get("placed") and b.get("error_mm") is not None]
     cycles = _placement_intervals(sim.get("bricks") or [])
-    if errs or cycles:
+    if errs or cycles:  # pyplot only for a figure to draw (a plan-only report does without its import)
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
         fig, axes = plt.subplots(1, 2, figsize=(10, 3.0))
         if errs:
             axes[0].hist(errs, bins=30, color="tab:blue")
