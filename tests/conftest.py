@@ -116,28 +116,74 @@ def _planned_for_robot(name: str | dict):
     return run_plan(plan, catalog, robot=load_robot())
 
 
+def _dumps(obj) -> bytes:
+    """``obj`` pickled; a :class:`motion.site_map.SiteMap` (FCL objects, which do not pickle) as
+    what it is built from (it does not change once built: ``without``/``with_objects`` make new ones)."""
+    import copyreg
+    import io
+    import pickle
+
+    from motion.site_map import SiteMap
+
+    def site_map(m):
+        return SiteMap, (m._given, m.footprint, m.boundary, m.bounds)
+
+    buf = io.BytesIO()
+    pickler = pickle.Pickler(buf, pickle.HIGHEST_PROTOCOL)
+    pickler.dispatch_table = {**copyreg.dispatch_table, SiteMap: site_map}
+    pickler.dump(obj)
+    return buf.getvalue()
+
+
+def _once_per_session(request, tmp_path_factory, key: str, make):
+    """``make()`` once per test session. Under pytest-xdist the first worker to ask computes it
+    and leaves it pickled in the session's temporary folder (shared by the workers, new each
+    session), the others wait for it (a file lock) and load that copy (the room, 3.4 MB: ~0.2 s,
+    where planning it again cost ~15 s of CPU); a serial run just calls ``make()``."""
+    if not hasattr(request.config, "workerinput"):
+        return make()
+    import fcntl
+    import os
+    import pickle
+
+    shared = tmp_path_factory.getbasetemp().parent  # <session temp>/popen-gwN -> <session temp>
+    path = shared / f"{key}.pickle"
+    with open(shared / f"{key}.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)  # released when the file closes
+        if path.exists():
+            return pickle.loads(path.read_bytes())
+        obj = make()
+        tmp = path.with_suffix(f".{os.getpid()}.tmp")
+        tmp.write_bytes(_dumps(obj))
+        os.replace(tmp, path)
+        return obj
+
+
 @pytest.fixture(scope="session")
-def room_for_robot():
+def room_for_robot(request, tmp_path_factory):
     """The room example (data/walls/room.json) planned for the default robot with the seed
     catalogue: :func:`kbts.pipeline.run_plan`'s PlanOutput (layout, document, site, program),
-    ~10-20 s of CPU, planned once per test process for the modules that check or simulate it.
+    ~10-20 s of CPU, planned once per test session (:func:`_once_per_session`: the xdist workers
+    share one plan) for the modules that check or simulate it.
     Read it, do not change it (the program is frozen; copy the document before editing)."""
-    return _planned_for_robot("room.json")
+    return _once_per_session(request, tmp_path_factory, "room_for_robot", lambda: _planned_for_robot("room.json"))
 
 
 @pytest.fixture(scope="session")
-def garden_for_robot():
+def garden_for_robot(request, tmp_path_factory):
     """The garden wall (data/walls/garden-wall.json) planned like :func:`room_for_robot`, once
-    per test process for the modules that read its program (program, its order, drawings).
+    per test session for the modules that read its program (program, its order, drawings).
     Read it, do not change it."""
-    return _planned_for_robot("garden-wall.json")
+    return _once_per_session(request, tmp_path_factory, "garden_for_robot",
+                             lambda: _planned_for_robot("garden-wall.json"))
 
 
 @pytest.fixture(scope="session")
-def turned_u_for_robot():
+def turned_u_for_robot(request, tmp_path_factory):
     """tests/plans.py's turned U (three low walls off the site's axes, 4 stops) planned like
-    :func:`room_for_robot` (~7 s of CPU), once per test process for the modules that check its
+    :func:`room_for_robot` (~7 s of CPU), once per test session for the modules that check its
     stops (the mount choice) or simulate them (the stop corrections). Read it, do not change it."""
     from tests.plans import turned_u
 
-    return _planned_for_robot(turned_u())
+    return _once_per_session(request, tmp_path_factory, "turned_u_for_robot",
+                             lambda: _planned_for_robot(turned_u()))
