@@ -37,6 +37,7 @@ from motion.robot_types import (  # noqa: F401 (re-exported: motion.robot.Robot,
 )
 
 DEFAULT_PATH = Path(__file__).resolve().parents[1] / "data" / "robots" / "construction-robot.yaml"
+_YAML_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml when present: 0.043 -> 0.006 s a load
 
 
 
@@ -418,7 +419,7 @@ def load_robot(path: str | Path | None = None) -> Robot:
     except UnicodeDecodeError as exc:
         raise RobotDescriptionError(f"{p}: not UTF-8 text (byte {exc.start})", code="robot_file_unreadable") from None
     try:
-        doc = yaml.safe_load(text)
+        doc = yaml.load(text, Loader=_YAML_LOADER)
     except yaml.YAMLError as exc:
         # one line: the problem and where (the full text repeats the source with a caret)
         mark = getattr(exc, "problem_mark", None)
