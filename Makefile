@@ -46,14 +46,18 @@ run: $(STAMP)
 # The suite runs on TEST_WORKERS processes (pytest-xdist; 2, the CI machine's cores), each test
 # module on one of them (--dist loadfile: a module's fixtures are set up once, its tests run in
 # order); tests/conftest.py hands the minute-long modules out first. TEST_WORKERS=0: one process.
+# The suite runs with byte-code caches (PYTHONDONTWRITEBYTECODE cleared for it): with the variable
+# set and no __pycache__/ (a clean clone), every process the suite starts compiles the project's
+# modules again: each worker's collection (24 -> 10 s of CPU with the caches), each CLI, batch job
+# process and service (~0.6 s a process). __pycache__/ is ignored by git.
 TEST_WORKERS ?= 2
 test: $(TSTAMP)
-	$(VENV)/bin/pytest $(if $(filter-out 0,$(TEST_WORKERS)),-n $(TEST_WORKERS) --dist loadfile --no-loadscope-reorder)
+	PYTHONDONTWRITEBYTECODE= $(VENV)/bin/pytest $(if $(filter-out 0,$(TEST_WORKERS)),-n $(TEST_WORKERS) --dist loadfile --no-loadscope-reorder)
 
 # the suite in a random order (pytest-random-order; the seed is printed, rerun with
 # `$(VENV)/bin/pytest --random-order-seed=N`)
 test-random: $(TSTAMP)
-	$(VENV)/bin/pytest --random-order
+	PYTHONDONTWRITEBYTECODE= $(VENV)/bin/pytest --random-order
 
 # The client generators that tests/service/test_generated_client.py drives, each in its own
 # place (openapi-python-client pins httpx/typer below the service's): a venv from
