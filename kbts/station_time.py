@@ -158,6 +158,21 @@ def _stop_ok(ctx, c: int, before: np.ndarray, after: np.ndarray) -> bool:
     return ctx.adm is None or bool(ctx.adm(ctx.world_at(before), before, np.array([c]))[0])
 
 
+def _may_stand(ctx, cands: np.ndarray, before: np.ndarray) -> np.ndarray:
+    """(len(cands),) bool: free, connected to the open site and localising in the world with
+    ``before`` ((n,) bool) built. Either stop of a split of stop k needs this with ``before``
+    the bricks of the stops before k: the world it is checked in (:func:`_stop_ok`) holds at
+    least those, and freedom, access and sight only fall as walls rise."""
+    world = ctx.world_at(before)
+    poses = ctx.cands.poses[cands]
+    ok = np.array([not world.collides(*p) for p in poses], bool)
+    if ok.any():
+        ok[ok] = connected_to(world, ctx.ref, poses[ok])
+    if ok.any() and ctx.adm is not None:
+        ok[ok] = ctx.adm(world, before, cands[ok])
+    return ok
+
+
 def _drive(ctx, seq: list[int]) -> float:
     """[s] the straight drives between consecutive stops (from the start when there is one),
     each turning on the spot at its start (:func:`motion.stop_time.direct_route_time`)."""
@@ -177,11 +192,28 @@ def _setup(ctx) -> float:
     return setup_time(ctx.robot, max(1, int(round(LOCALIZE_TIME * ctx.robot.sensors.laser.scan_rate))), 1)
 
 
+def _cycles(ctx, cand: int, bricks: np.ndarray) -> float:
+    """:func:`kbts.station_cycles.station_cycles` of ``bricks`` from ``cand``, kept in
+    ``ctx.memo["split_cycles"]`` (it depends on nothing else: the finished site, no other
+    pallets): a later round weighs the stops it did not split with the same figures."""
+    memo = ctx.memo.setdefault("split_cycles", {})
+    key = (int(cand), np.asarray(bricks, np.int64).tobytes())
+    if key not in memo:
+        memo[key] = station_cycles(ctx, int(cand), np.asarray(bricks, np.int64))
+    return memo[key]
+
+
+def stop_key(cand: int, bricks) -> tuple[int, bytes]:
+    """A stop as the rule remembers it: its candidate and its bricks (in order)."""
+    return int(cand), np.asarray(bricks, np.int64).tobytes()
+
+
 def split_candidates(ctx, seq: list[int], sets: list[np.ndarray], lints: dict[int, list[int]],
-                     lv: _Levels | None = None) -> list[dict]:
+                     lv: _Levels | None = None, skip: frozenset | set = frozenset()) -> list[dict]:
     """The valid splits of one stop into two (module docstring), best first by the estimated
     transfers saved less the added stop's cost: dicts with ``seq``, ``sets``, ``lints``,
-    ``stop`` (the split one), ``gain_s`` (estimated transfers before - after), ``cost_s``."""
+    ``stop`` (the split one), ``key`` (its :func:`stop_key`), ``gain_s`` (estimated transfers
+    before - after), ``cost_s``. The stops in ``skip`` (:func:`stop_key`) are not split."""
     lv = lv or _levels(ctx.layout)
     n = ctx.n
     seq = [int(c) for c in seq]
@@ -192,22 +224,28 @@ def split_candidates(ctx, seq: list[int], sets: list[np.ndarray], lints: dict[in
     out, seen = [], set()
     for k, c in enumerate(seq):
         bricks = np.asarray(sets[k], np.int64)
-        if len(bricks) < MIN_SPLIT:
-            continue
-        base = station_cycles(ctx, c, bricks)
-        if not math.isfinite(base):
+        if len(bricks) < MIN_SPLIT or stop_key(c, bricks) in skip:
             continue
         xy = ctx.poses[bricks, :2]
         axis = _axis(xy)
         origin = xy.mean(axis=0)
         t = (xy - origin) @ axis
         mid = float(np.median(t))
-        near = []
+        pools = []
         for q, half in ((0.25, bricks[t <= mid]), (0.75, bricks[t > mid])):
             pool = _near(ctx, c, axis, origin, float(np.quantile(t, q)))
-            if len(pool) and len(half):  # in reach of all the half's bricks, best for them first
+            if len(pool) and len(half):  # in reach of all the half's bricks
                 pool = pool[np.asarray(ctx.reach[pool][:, half].sum(axis=1)).ravel() == len(half)]
-            cost = [station_cycles(ctx, int(a), half) for a in pool]
+            pools.append((pool, half))
+        others = np.setdiff1d(np.concatenate([p_ for p_, _ in pools]), [c])
+        if not _may_stand(ctx, others, cur[:n] < k).any():
+            continue  # every pair holds one of them: no split of this stop can be valid
+        base = _cycles(ctx, c, bricks)
+        if not math.isfinite(base):
+            continue
+        near = []
+        for pool, half in pools:  # best for the half's bricks first
+            cost = [_cycles(ctx, int(a), half) for a in pool]
             near.append([int(pool[i]) for i in np.argsort(cost, kind="stable")[:SPLIT_NEAR]
                          if math.isfinite(cost[i])])
         pairs = {(x, y) for x in near[0] + [c] for y in near[1] + [c] if x != y}
@@ -225,7 +263,7 @@ def split_candidates(ctx, seq: list[int], sets: list[np.ndarray], lints: dict[in
             seen.add(key)
             if not (_stop_ok(ctx, a, fit[:n] < k, fit[:n] <= k) and _stop_ok(ctx, b, fit[:n] <= k, fit[:n] <= k + 1)):
                 continue
-            after = station_cycles(ctx, a, ba) + station_cycles(ctx, b, bb)
+            after = _cycles(ctx, a, ba) + _cycles(ctx, b, bb)
             if not math.isfinite(after):
                 continue
             cost = setup + max(0.0, _drive(ctx, new) - drive0)
@@ -233,7 +271,7 @@ def split_candidates(ctx, seq: list[int], sets: list[np.ndarray], lints: dict[in
             n_lint = len(ctx.layout.lintels)
             new_lints = {j: sorted(np.flatnonzero(fit[n:n + n_lint] == j).tolist()) for j in range(len(new))}
             out.append({"seq": new, "sets": new_sets, "lints": {j: v_ for j, v_ in new_lints.items() if v_},
-                        "stop": k, "gain_s": base - after, "cost_s": cost,
+                        "stop": k, "key": stop_key(c, bricks), "gain_s": base - after, "cost_s": cost,
                         "split": {"stop": k, "bricks": int(len(bricks)), "into": [int(len(ba)), int(len(bb))],
                                   "at": [[round(float(x), 3) for x in ctx.cands.poses[a]],
                                          [round(float(x), 3) for x in ctx.cands.poses[b]]],
@@ -243,15 +281,16 @@ def split_candidates(ctx, seq: list[int], sets: list[np.ndarray], lints: dict[in
 
 
 def _to_build(props: list[dict]) -> list[dict]:
-    """The proposals built as plans: the best by the estimate of each stop split, then the next
-    best overall, ``CONFIRM`` in all at most (the transfers estimate ranks splits of one stop
-    well, not so well across stops: it weighs a fresh pallet at each stop's best spot)."""
+    """The proposals built as plans: the best by the estimate of each stop split, ``CONFIRM``
+    at most (the transfers estimate ranks splits of one stop well, not so well across stops: it
+    weighs a fresh pallet at each stop's best spot; on the garden a stop's second and third
+    splits by the estimate were built for nothing: 3,278 and 3,076 s against its first's 3,299 s
+    and the other stop's 2,920 s)."""
     out, stops = [], set()
     for p in props:
         if p["stop"] not in stops:
             stops.add(p["stop"])
             out.append(p)
-    out += [p for p in props if p not in out]
     return out[:CONFIRM]
 
 
@@ -276,8 +315,10 @@ def fastest_stops(ctx, seq, sets, lints, built, build) -> tuple[object, dict]:
     cur_t = t0
     seq, sets, lints = [int(c) for c in seq], list(sets), dict(lints)
     taken, tried = [], 0
+    refused: set = set()  # stops (stop_key) whose best split a round built and found not to save MIN_GAIN
     for _ in range(MAX_ADDED):
-        props = split_candidates(ctx, seq, sets, lints, lv)  # the schedule judges: even a split the estimate calls slower
+        # the schedule judges: even a split the estimate calls slower
+        props = split_candidates(ctx, seq, sets, lints, lv, skip=refused)
         better = None
         for p in _to_build(props):
             tried += 1
@@ -285,7 +326,10 @@ def fastest_stops(ctx, seq, sets, lints, built, build) -> tuple[object, dict]:
             t, cyc, _ = _figures(plan)
             log.info("%s: split stop %d -> robot time %.0f s (now %.0f s), mean cycle %.3f s", RULE_TIME,
                      p["stop"], t, cur_t, cyc)
-            if t <= (1.0 - MIN_GAIN) * cur_t and (better is None or t < better[0]):
+            if t > (1.0 - MIN_GAIN) * cur_t:
+                if "key" in p:  # not split again while it keeps its candidate and bricks
+                    refused.add(p["key"])
+            elif better is None or t < better[0]:
                 better = (t, p, plan)
         if better is None:
             break

@@ -107,10 +107,10 @@ def test_a_split_is_taken_only_when_the_schedule_says_it_saves_time(monkeypatch)
     or barely faster one is refused, and the record names the rule with before -> after."""
     times = {3: [3900.0, 3700.0], 4: [3690.0]}  # robot time of each built proposal by its stop count
 
-    def props(ctx, seq, sets, lints, lv=None):
+    def props(ctx, seq, sets, lints, lv=None, skip=frozenset()):
         k = len(seq) + 1
-        return [{"seq": list(range(k)), "sets": [np.arange(1)] * k, "lints": {}, "stop": 0, "gain_s": 10.0 - i,
-                 "cost_s": 60.0, "split": {"stop": 0, "try": i}} for i in range(len(times.get(k, [])))]
+        return [{"seq": list(range(k)), "sets": [np.arange(1)] * k, "lints": {}, "stop": i, "gain_s": 10.0 - i,
+                 "cost_s": 60.0, "split": {"stop": i, "try": i}} for i in range(len(times.get(k, [])))]
 
     monkeypatch.setattr(stt, "split_candidates", props)
     monkeypatch.setattr(stt, "_levels", lambda layout: None)
@@ -126,7 +126,7 @@ def test_a_split_is_taken_only_when_the_schedule_says_it_saves_time(monkeypatch)
     # 3 stops: 3700 s taken (3900 refused); 4 stops: 3690 s saves < MIN_GAIN of 3700: refused
     assert rec["rule"] == stt.RULE_TIME == "stations-shortest-robot-time"
     assert rec["stops"] == [2, 3] and rec["robot_time_s"] == [3800.0, 3700.0]
-    assert len(best.stations) == 3 and rec["splits"] == [{"stop": 0, "try": 1, "robot_time_s": 3700.0}]
+    assert len(best.stations) == 3 and rec["splits"] == [{"stop": 1, "try": 1, "robot_time_s": 3700.0}]
     # nothing faster: the fewest-stop plan itself is kept
     times.update({3: [3850.0, 3801.0]})
     built.clear()
@@ -168,3 +168,65 @@ def test_fastest_is_never_slower_by_the_schedule_and_lays_the_same_bricks(garden
     for i, k in at.items():
         rests = lv.sup.indices[lv.sup.indptr[i]:lv.sup.indptr[i + 1]]
         assert all(at[j] <= k for j in rests if j < ctx.n)
+
+
+def _props_of(spec):
+    """Fake proposals: ``spec`` [(stop, key, robot time of its plan)] best first by the estimate."""
+    return [{"seq": [0] * 3, "sets": [np.arange(1)] * 3, "lints": {}, "stop": k, "key": key, "gain_s": 0.0,
+             "cost_s": 0.0, "split": {"stop": k, "key": key}, "t": t} for k, key, t in spec]
+
+
+def test_only_each_stops_best_split_is_built(monkeypatch):
+    """A stop's second split by the estimate is not built (the estimate ranks one stop's splits
+    well): three proposals of two stops build two plans; old code built all three."""
+    props = _props_of([(0, "a", 3900.0), (0, "a", 3100.0), (1, "b", 3850.0)])
+    monkeypatch.setattr(stt, "split_candidates", lambda ctx, seq, sets, lints, lv=None, skip=frozenset(): props)
+    monkeypatch.setattr(stt, "_levels", lambda layout: None)
+    built = []
+
+    def build(seq, sets, lints):
+        p = next(q for q in props if q["seq"] is seq)
+        built.append(p["split"])
+        return _fake_plan(p["t"], 3)
+
+    best, rec = stt.fastest_stops(SimpleNamespace(layout=None), [0, 1], [np.arange(1)] * 2, {},
+                                  _fake_plan(3800.0, 2), build)
+    assert rec["plans_built"] == 2 and [b["stop"] for b in built] == [0, 1] and rec["splits"] == []
+
+
+def test_a_stop_whose_split_did_not_pay_is_not_split_again(monkeypatch):
+    """Round 1 builds stop "a"'s and stop "b"'s best splits, takes b's; round 2 does not weigh "a"
+    again (unchanged: same candidate and bricks, split_candidates' ``skip``) but the new stops
+    "b1", "b2"; old code built "a"'s split again."""
+    rounds = [_props_of([(0, "a", 3900.0), (1, "b", 3700.0)]),
+              _props_of([(0, "a", 3600.0), (1, "b1", 3750.0), (2, "b2", 3720.0)])]
+    skips = []
+
+    def split(ctx, seq, sets, lints, lv=None, skip=frozenset()):
+        skips.append(set(skip))
+        return [p for p in rounds[min(len(skips), 2) - 1] if p["key"] not in skip] if len(skips) <= 2 else []
+
+    monkeypatch.setattr(stt, "split_candidates", split)
+    monkeypatch.setattr(stt, "_levels", lambda layout: None)
+    built = []
+
+    def build(seq, sets, lints):
+        p = next(q for r in rounds for q in r if q["seq"] is seq)
+        built.append(p["key"])
+        return _fake_plan(p["t"], len(seq))
+
+    best, rec = stt.fastest_stops(SimpleNamespace(layout=None), [0, 1], [np.arange(1)] * 2, {},
+                                  _fake_plan(3800.0, 2), build)
+    assert skips[:2] == [set(), {"a"}]
+    assert built == ["a", "b", "b1", "b2"] and rec["splits"] == [{"stop": 1, "key": "b", "robot_time_s": 3700.0}]
+
+
+def test_the_splits_estimates_are_kept_per_stop_and_bricks(monkeypatch):
+    """``_cycles``: one station_cycles call per candidate and bricks (a later round's unchanged
+    stops reuse their figures)."""
+    calls = []
+    monkeypatch.setattr(stt, "station_cycles", lambda ctx, c, b: calls.append((c, tuple(b))) or float(c + len(b)))
+    ctx = SimpleNamespace(memo={})
+    assert stt._cycles(ctx, 3, np.array([1, 2])) == stt._cycles(ctx, 3, np.array([1, 2])) == pytest.approx(5.0)
+    assert stt._cycles(ctx, 3, np.array([2, 1])) == pytest.approx(5.0)
+    assert calls == [(3, (1, 2)), (3, (2, 1))]
