@@ -123,6 +123,7 @@ class Report:
     frames: list = field(default_factory=list)
     lintels: list[dict] = field(default_factory=list)  # per SetLintel of the run: id, set, time_s
     calibration: dict | None = None  # the arm's zero calibration (sim.execute.phases.calibrate), if run
+    homing: dict | None = None  # when each part of homing ended [s] (sim.execute.phases.home)
 
     def brick(self, bid: str, station: str | None, reason: str | None = None) -> BrickRecord:
         r = BrickRecord(bid, station, reason=reason)
@@ -199,4 +200,5 @@ class Report:
                                       "mean": round(float(np.mean(loc)) if loc else 0.0, 4)},
             "warnings": self.warnings,
             **({"zero_calibration": self.calibration} if self.calibration is not None else {}),
+            **({"homing": self.homing} if self.homing is not None else {}),
         }

@@ -22,9 +22,10 @@ READS = 10  # tracker readings averaged per pose
 READ_EVERY = 10  # [ticks] between readings
 
 
-def calibrate(ex) -> bool:
+def calibrate(ex, between=None) -> bool:
     """Run the zero calibration of the arm (the arm at rest, homed); False (fault recorded) if
-    a pose is not reached. The arm ends at its home pose."""
+    a pose is not reached. The arm ends at its home pose. ``between()``, when given, is called
+    before each move (what the other groups do meanwhile: :mod:`.home`)."""
     report(ex.progress, "simulate: zero calibration", 0, 1)
     rig, clock = ex.rig, ex.clock
     mc, plant = rig.mc, rig.plant
@@ -38,6 +39,8 @@ def calibrate(ex) -> bool:
         return True
     q_cmd, p_meas = [], []
     for q in list(poses) + [ex.robot.arm.home]:
+        if between is not None:
+            between()
         mc.load_move("arm", q)
         mc.start("arm")
         if clock.wait("arm", POSE_TIMEOUT) is not Wait.DONE:
