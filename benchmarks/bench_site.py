@@ -180,17 +180,18 @@ def stops_by_region(plan, layout, sp, robot) -> list[str]:
     return out
 
 
-def bench_examples(names: list[str], regions: bool = False) -> None:
+def bench_examples(names: list[str], regions: bool = False, options: dict | None = None) -> None:
     """Issue 17's figures for each example site (data/sites/<name>.json): stations against the
     lower bound (and the greedy's), driving length, planning time, stops that localise,
-    reflector posts proposed, collision checks, robot hours and days."""
+    reflector posts proposed, collision checks, robot hours and days; ``options``: site options
+    over the defaults (``--stops``)."""
     from kbts.site import SiteOptions, plan_site_work
 
     robot = load_robot()
-    o = SiteOptions()
+    o = SiteOptions.from_dict(options)
     print(f"site plans (default site options: reflectors {o.reflector_mode}, {o.placement_tolerance * 1e3:.0f} mm placement "
           f"budget, laser noise of the robot {robot.sensors.laser.range_noise_std * 1e3:.0f} mm, {o.localise_sweeps} "
-          f"sweeps; search: elimination, then {o.optimise_repairs} repairs (cap {o.optimise_seconds:.0f} s), bound MILP {o.bound_seconds:.0f} s; collisions {o.collisions}):")
+          f"sweeps; search: elimination, then {o.optimise_repairs} repairs (cap {o.optimise_seconds:.0f} s), bound MILP {o.bound_seconds:.0f} s; collisions {o.collisions}; stops {o.stops}):")
     print(f"{'site':>13} {'bricks':>6} {'stops':>5} {'greedy':>6} {'bound':>5} {'ratio':>5} {'bound by':>38} "
           f"{'drive m':>7} {'plan s':>6} {'cpu s':>6} {'localise':>8} {'posts':>5} {'checked':>7} {'collide':>7} "
           f"{'moved':>5} {'robot h':>7} {'days':>4} {'elim':>4} {'repairs':>7} {'region':>6} {'capped':>6} {'lifts':>5} {'x-lift':>6} "
@@ -200,7 +201,7 @@ def bench_examples(names: list[str], regions: bool = False) -> None:
         site = json.loads((ROOT / "data" / "sites" / f"{name}.json").read_text())
         cat, plan, layout = _load((ROOT / "data" / "sites" / site["plans"][0]).resolve())
         t0, c0 = time.perf_counter(), time.process_time()
-        sp = plan_site_work(plan, layout, cat, robot)
+        sp = plan_site_work(plan, layout, cat, robot, options=options)
         dt, dc = time.perf_counter() - t0, time.process_time() - c0
         se, sc = sp.search, sp.schedule
         phases[name] = se.get("phase_cpu_s", {})
@@ -353,6 +354,7 @@ def main() -> int:
                     help="comma list of: routes, localisation, examples, memory, merges (slow), relaxation (slow), "
                          "windows (slow), passes (slow), shares (slow), reseats (slow)")
     ap.add_argument("--sites", default="garden,room,house,crowded-yard")
+    ap.add_argument("--stops", choices=("fewest", "fastest"), help="examples: the site option stops (default: its default)")
     ap.add_argument("--regions", action="store_true",
                     help="examples: each stop's region (open site or room), bricks, lifts and heights")
     ap.add_argument("--window", type=int, default=3, help="windows: consecutive stops per window")
@@ -373,7 +375,8 @@ def main() -> int:
     if "localisation" in only:
         bench_localization()
     if "examples" in only:
-        bench_examples(args.sites.split(","), regions=args.regions)
+        bench_examples(args.sites.split(","), regions=args.regions,
+                       options={"stops": args.stops} if args.stops else None)
     if only & {"merges", "relaxation", "windows", "passes", "shares", "reseats"}:
         from benchmarks.bench_site_search import (bench_merge_reseats, bench_merges, bench_passes, bench_relaxation,
                                                   bench_shares, bench_windows)

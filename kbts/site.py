@@ -48,8 +48,8 @@ the plan (:mod:`kbts.site_build`, §6-7), then the arm check and its repair roun
    shortest estimated transfers for its bricks (rule ``station-shortest-cycles``,
    :mod:`kbts.station_cycles`; ``station_search.station_cycles`` in the output); should those
    stations need a collision-repair stop the search's own do not, the search's are kept. With
-   ``options.stops: "fastest"`` a stop is then split in two wherever the schedule's robot time
-   falls (rule ``stations-shortest-robot-time``, :mod:`kbts.station_time`;
+   ``options.stops: "fastest"`` (the default) a stop is then split in two wherever the schedule's
+   robot time falls (rule ``stations-shortest-robot-time``, :mod:`kbts.station_time`;
    ``station_search.station_time`` in the output).
 5. **Pallets** (``"auto"``): when a stop needs bricks of a type and no pallet of that type with
    bricks left is reachable, a full pallet is put beside the vehicle, in front of or behind it

@@ -51,14 +51,18 @@ class SiteOptions:
     in the warnings and the summary, ``"error"`` refuses the plan naming them
     (``arm_collision``), ``"off"`` skips it.
 
-    ``stops``: ``"fewest"`` (default) the search's fewest stops (issue 17: each stop costs a
-    drive, localisation and levelling), each moved nearby for its cycles (rule
-    ``station-shortest-cycles``); ``"fastest"`` then splits stops in two where the schedule's
-    robot time (cycles + drives + the stop overhead) falls (rule ``stations-shortest-robot-time``,
-    :mod:`kbts.station_time`): more stops, shorter cycles, never more robot time by the estimate
-    (garden: 2 -> 3 stops, 241 -> 248 bricks/h simulated). ``"fewest"`` stays the default: the
-    rule builds up to four whole plans a round (garden planning 3.7 -> 20 s of CPU; on sites of
-    many stops minutes), and a plan and its simulation take the same stops.
+    ``stops``: ``"fastest"`` (default, session 18) the search's fewest stops (issue 17: each stop
+    costs a drive, localisation and levelling), each moved nearby for its cycles (rule
+    ``station-shortest-cycles``), then split in two where the schedule's robot time (cycles +
+    each stop's drive and set-up) falls by at least half a percent (rule
+    ``stations-shortest-robot-time``, :mod:`kbts.station_time`): more stops, shorter cycles,
+    never more robot time by the estimate (garden: 2 -> 3 stops, 292 -> 301 bricks/h simulated
+    over the whole run, with the homing overlap of :mod:`sim.execute.phases.home`; room, house
+    and crowded yard: no split pays, the same stops). Only each
+    stop's best split is built as a plan, a stop whose split did not pay is not weighed again,
+    and a stop is not weighed where no candidate near it can stand or split it with itself in
+    build order (garden planning ~2.4x the CPU of ``"fewest"``, the house +~1 %).
+    ``"fewest"``: the fewest stops only (no split weighed).
 
     ``unreachable``: bricks no stop can lay (beyond the arm's reach from the floor the vehicle
     stands on: a gable's top, a wall beside a stairwell): ``"error"`` (default, issue 17: a brick
@@ -87,7 +91,7 @@ class SiteOptions:
     optimise_repairs: int = 16
     collisions: str = "warn"
     bound_seconds: float = 5.0
-    stops: str = "fewest"
+    stops: str = "fastest"
     unreachable: str = "error"
 
     def __post_init__(self) -> None:

@@ -57,6 +57,15 @@ simulated, and the half-turn ties of :mod:`motion.half_turn` fixed: schedule 13.
 14.13-15.07 s), so ``"fastest"`` keeps the two stops (259 / 252 bricks/h simulated, as ``"fewest"``);
 planning CPU 12 -> 28 s (4 plans built).
 
+Session 18 (the rule is the default, ``stops: "fastest"``): only each stop's best split by the
+estimate is built (:func:`_to_build`); a stop whose split the schedule refused is not weighed again
+while it keeps its candidate and bricks; the estimates are kept per candidate and bricks
+(:func:`_cycles`); and a stop is not weighed where no candidate near it can stand in the world
+before it (:func:`_may_stand`, exact: every pair holds one) or split it with the stop itself in
+build order (:func:`_splits_with_itself`). Garden: the same split (S2 -> 60 + 96 bricks, schedule
+3,013 -> 2,920 s), 8 -> 4 plans built, the rule's CPU 25.7 -> 14.1 s; house: 124 estimates, 9.5 s
+-> none, 0.6 s (no deal along a wall keeps its lift gates); room: 2.5 s and one plan built (refused).
+
 Where the plan gives its pallets the rule is
 not applied (as :mod:`kbts.station_cycles`: the proposals' estimate weighs auto pallets).
 """
@@ -173,6 +182,24 @@ def _may_stand(ctx, cands: np.ndarray, before: np.ndarray) -> np.ndarray:
     return ok
 
 
+def _splits_with_itself(lv, ctx, seq, cur, k: int, bricks: np.ndarray, pools) -> bool:
+    """Whether a candidate of the first pool, before the stop ``seq[k]`` itself, or of the second,
+    after it, takes a share of its bricks in build order (:func:`_deal` fits: no estimate
+    needed). A stop where none does is not weighed: the pairs of two pool candidates then failed
+    too where measured (the house: each stop lays courses on both sides of a lift gate of rule
+    masonry-lift, and every deal along the wall breaks it: 100 of 100 pairs, 124 estimates of
+    the pools, ~9 s of CPU, for no proposal)."""
+    c = int(seq[k])
+    for j, (pool, _) in enumerate(pools):
+        for x in pool:
+            if int(x) == c:
+                continue
+            a, b = (int(x), c) if j == 0 else (c, int(x))
+            if _deal(lv, ctx, seq, cur, k, a, b, bricks)[0] is not None:
+                return True
+    return False
+
+
 def _drive(ctx, seq: list[int]) -> float:
     """[s] the straight drives between consecutive stops (from the start when there is one),
     each turning on the spot at its start (:func:`motion.stop_time.direct_route_time`)."""
@@ -240,6 +267,8 @@ def split_candidates(ctx, seq: list[int], sets: list[np.ndarray], lints: dict[in
         others = np.setdiff1d(np.concatenate([p_ for p_, _ in pools]), [c])
         if not _may_stand(ctx, others, cur[:n] < k).any():
             continue  # every pair holds one of them: no split of this stop can be valid
+        if not _splits_with_itself(lv, ctx, seq, cur, k, bricks, pools):
+            continue
         base = _cycles(ctx, c, bricks)
         if not math.isfinite(base):
             continue

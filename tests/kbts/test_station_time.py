@@ -41,7 +41,8 @@ def garden(garden_for_robot):
 
 
 def test_the_stops_option_is_validated_naming_its_field():
-    assert SiteOptions().stops == "fewest"
+    assert SiteOptions().stops == "fastest"  # the default since session 18
+    assert SiteOptions.from_dict({"stops": "fewest"}).stops == "fewest"
     assert SiteOptions.from_dict({"stops": "fastest"}).stops == "fastest"
     for bad in ("quickest", 2, None):
         with pytest.raises(SiteError) as exc:
@@ -137,8 +138,8 @@ def test_a_split_is_taken_only_when_the_schedule_says_it_saves_time(monkeypatch)
 
 def test_fastest_is_never_slower_by_the_schedule_and_lays_the_same_bricks(garden, garden_for_robot):
     plan, layout, ctx, choice = garden
-    fewest = garden_for_robot.site  # plan_site_work(plan, layout, CAT, ROBOT): the session's (run_plan's)
-    fast = plan_site_work(plan, layout, CAT, ROBOT, options={"stops": "fastest"})
+    fast = garden_for_robot.site  # plan_site_work(plan, layout, CAT, ROBOT): the session's (run_plan's), the default
+    fewest = plan_site_work(plan, layout, CAT, ROBOT, options={"stops": "fewest"})
     rec = fast.search["station_time"]
     assert rec["rule"] == stt.RULE_TIME and "station_time" not in fewest.search
     assert rec["robot_time_s"][0] == pytest.approx(fewest.schedule["robot_hours"] * 3600.0, abs=0.1)
@@ -230,3 +231,28 @@ def test_the_splits_estimates_are_kept_per_stop_and_bricks(monkeypatch):
     assert stt._cycles(ctx, 3, np.array([1, 2])) == stt._cycles(ctx, 3, np.array([1, 2])) == pytest.approx(5.0)
     assert stt._cycles(ctx, 3, np.array([2, 1])) == pytest.approx(5.0)
     assert calls == [(3, (1, 2)), (3, (2, 1))]
+
+
+def test_a_stop_no_candidate_can_split_is_not_estimated(garden, monkeypatch):
+    """No estimate (station_cycles) is spent on a stop whose nearby candidates cannot stand before
+    it, nor on one where none splits it with the stop itself in build order; old code estimated
+    the stop and its pools first."""
+    plan, layout, ctx, choice = garden
+    calls = []
+    real = stt.station_cycles
+    monkeypatch.setattr(stt, "station_cycles", lambda *a: calls.append(a) or real(*a))
+    ctx.memo.pop("split_cycles", None)
+    monkeypatch.setattr(stt, "_deal", lambda lv, ctx_, seq, *a: (None, seq))  # no deal fits
+    assert stt.split_candidates(ctx, choice.seq, choice.sets, choice.lintel_at) == [] and calls == []
+    monkeypatch.undo()
+    monkeypatch.setattr(stt, "_may_stand", lambda ctx_, cands, before: np.zeros(len(cands), bool))
+    monkeypatch.setattr(stt, "station_cycles", lambda *a: calls.append(a) or real(*a))
+    assert stt.split_candidates(ctx, choice.seq, choice.sets, choice.lintel_at) == [] and calls == []
+    # and where they can, every proposal's two stops stand in the world before the split stop
+    monkeypatch.undo()
+    for p in stt.split_candidates(ctx, choice.seq, choice.sets, choice.lintel_at):
+        k = p["stop"]
+        before = np.zeros(ctx.n, bool)
+        for s in p["sets"][:k]:
+            before[s] = True
+        assert stt._may_stand(ctx, np.array(p["seq"][k:k + 2]), before).all()

@@ -176,14 +176,16 @@ def test_fault_spec_parsing():
 
 
 def test_drives_between_stations(setup, garden_program):
-    """Garden wall: S1 then S2 (a drive and a turn between the two stops), localised again."""
+    """Garden wall: S1 then S2 (a drive and a turn between the two stops), localised again (and
+    S3, a straight drive on from S2: rule stations-shortest-robot-time, the default)."""
     plan, catalog, robot = setup
     res = run_simulation(garden_program, robot,
                          SimOptions(drive="keb", bricks_per_station=1, home=False, encoder_offsets=False,
                                     range_noise=0.001))
     doc = res.document
-    assert [b["station"] for b in doc["bricks"]] == ["S1", "S2"]
-    assert doc["bricks_placed"] == 2, doc["bricks"]
+    assert [b["station"] for b in doc["bricks"]] == list(garden_program.stations)
+    assert [b["station"] for b in doc["bricks"]][:2] == ["S1", "S2"]
+    assert doc["bricks_placed"] == len(doc["bricks"]), doc["bricks"]
     assert doc["placement_error_mm"]["max"] < TOL_PLACEMENT_MM
     s1, s2 = doc["stations"][0], doc["stations"][1]
     turn = (s1["yaw"] - s2["yaw"] + np.pi) % (2 * np.pi) - np.pi
