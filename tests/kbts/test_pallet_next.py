@@ -65,7 +65,7 @@ def _plan(monkeypatch, margin):
     plan = parse_plan(json.loads((ROOT / "data" / "walls" / "garden-wall.json").read_text()))
     check_plan(plan, CAT)
     layout = layout_plan(plan, CAT)
-    return plan_site_work(plan, layout, CAT, ROBOT, options={"collisions": "off"})
+    return plan_site_work(plan, layout, CAT, ROBOT, options={"collisions": "off", "stops": "fewest"})  # the stops given
 
 
 @pytest.fixture(scope="module")

@@ -132,8 +132,9 @@ def test_station_count_against_lower_bound(case, request):
     assert sp.search["wall_over_stretch"] == math.ceil(total / sp.stretch - 1e-9)
     assert sp.lower_bound <= len({(s.x, s.y, s.yaw) for s in sp.stations})
     assert len(sp.stations) <= 3 * sp.lower_bound
-    if case == "garden":  # one straight wall: the bound is met
-        assert len(sp.stations) == sp.lower_bound == 2
+    if case == "garden":  # one straight wall: the bound is met by the fewest stops (before a split for time)
+        added = len(sp.search.get("station_time", {}).get("splits", []))
+        assert len(sp.stations) - added == sp.lower_bound == 2
 
 
 @pytest.mark.parametrize("case", ["garden", "corner"])

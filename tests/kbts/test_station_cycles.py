@@ -81,7 +81,8 @@ def test_no_stop_moves_without_alternatives_and_the_plan_names_the_rule(garden, 
     assert rec["rule"] == "station-shortest-cycles" and len(rec["stops"]) == rec["moved"]
     poses = {(round(s.x, 3), round(s.y, 3), round(s.yaw, 3)) for s in sp.stations}
     assert all(tuple(m["to"]) in poses for m in rec["stops"])  # the plan's stations are the moved ones
-    assert len(sp.stations) == sp.lower_bound
+    # the fewest stops (then split for time by rule stations-shortest-robot-time, the default)
+    assert len(sp.stations) - len(sp.search.get("station_time", {}).get("splits", [])) == sp.lower_bound
     monkeypatch.setattr(sc, "RESEAT_RADIUS", 0.0)  # no candidate nearby: the stops stay
     ctx, _, choice = _stops(plan, layout)
     assert choice.search["station_cycles"]["moved"] == 0
@@ -109,7 +110,7 @@ def test_stations_that_would_need_a_repair_stop_give_way_to_the_search_s(garden,
             out.stations = [*out.stations, dataclasses.replace(out.stations[-1], id="S-extra")]
         return out
     monkeypatch.setattr(site, "_check", one_more)
-    sp = plan_site_work(plan, layout, CAT, ROBOT)
+    sp = plan_site_work(plan, layout, CAT, ROBOT, options={"stops": "fewest"})  # no split for time
     rec = sp.search["station_cycles"]
     assert rec["moved"] >= 1 and rec.get("kept_search_stations") is True
     assert len(sp.stations) == sp.lower_bound

@@ -94,11 +94,15 @@ def test_every_garden_cycle_keeps_its_free_motions_above_the_masonry(garden_plan
 
 def test_the_exact_check_finds_the_blends_planned_without_the_masonry(monkeypatch, garden_plan):
     # the same cycles planned as before (the free motions weighing the band tops alone): the
-    # check finds their contacts (it is not vacuous), in the free motions only
+    # check finds their contacts (it is not vacuous), in the free motions only; on the garden's
+    # fewest stops (2: S2's top-course returns among them; the default's 3 stops touch in the
+    # transfers only)
     import kbts.transfer_clearance as tc
+    from kbts.site import plan_site_work
 
+    plan, layout, _ = garden_plan
+    sp = plan_site_work(plan, layout, CAT, ROBOT, options={"stops": "fewest"})
     monkeypatch.setattr(tc._Cycler, "masonry", lambda self, *a: None)
-    plan, layout, sp = garden_plan
     cols, n, total = check_transfers(plan, layout, sp, ROBOT, CAT, max_cycles=None, scope="all")
     assert n == total and cols
     assert {c.phase for c in cols} <= {"return", "transfer", "transfer_place"}
