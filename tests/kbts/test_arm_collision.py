@@ -145,7 +145,8 @@ def test_a_colliding_brick_is_planned_again_from_another_stop(data_dir, monkeypa
         return hits, len(by_brick)
 
     monkeypatch.setattr(site, "check_place_moves", fake)
-    sp = plan_site_work(plan, layout, CAT, ROBOT, options={"optimise_seconds": 0, "reflectors": "off"})
+    sp = plan_site_work(plan, layout, CAT, ROBOT, options={"optimise_seconds": 0, "reflectors": "off",
+                                                             "stops": "fewest"})  # the repair, not a split, moves it
     assert sp.collisions == []
     # repaired; or, when the repair needed a stop the search's own stations do not (the stations
     # of rule station-shortest-cycles moved the brick's stop; kbts.site), those stations kept
