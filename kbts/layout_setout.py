@@ -22,6 +22,7 @@ from kbts.courses import fill_run, lay_bats, plan_courses
 from kbts.errors import LayoutError
 from kbts.laps import measure_laps
 from kbts.layout_lap_column import relay_columns
+from kbts.layout_band_joint import unfit_band_joint
 from kbts.layout_lap_search import search_laps
 from kbts.layout_tables import bricks_table, placed_lintels
 from kbts.run_context import opening_spans, reveal_set_out_applies
@@ -98,6 +99,10 @@ def lay_with_tees(plan, catalog, ctx, options, junc, fresh) -> tuple[object, lis
     layout; moved, 36 -> 54 cuts for nothing). Returns (context, lintel placements, warnings,
     courses re-laid)."""
     best = lay_and_search(plan, catalog, ctx, options, junc, fresh)
+    if ctx.joint_unfitted is not None:
+        # (a 1.5-brick run with its joint fitted to bring its ends' grids together,
+        # kbts.layout_band_joint: laid with the joint as it was too where perpends are short)
+        return _fitted_or_not(plan, catalog, best, options, junc, fresh)
     if not tee_shifts(ctx) or ctx.bands or any(e.kind != "free" for e in ctx.run.ends):
         return best
     fig = figures(plan, best[0], best[1], junc)
@@ -116,6 +121,25 @@ def lay_with_tees(plan, catalog, ctx, options, junc, fresh) -> tuple[object, lis
         if _laps_better(f2, fig):
             best, fig = got, f2
     return best
+
+
+def _fitted_or_not(plan, catalog, best, options, junc, fresh):
+    """``best`` (laid with the head joint fitted, :func:`kbts.layout_band_joint.fit_band_joint`)
+    or, where it leaves perpends under the EN lap, the run laid with the joint as it was, where
+    that laps better (:func:`_laps_better`)."""
+    fig = figures(plan, best[0], best[1], junc)
+    if fig[0] == 0:
+        return best
+
+    def ufresh():
+        c = fresh()
+        unfit_band_joint(c)
+        return c
+    try:
+        got = lay_and_search(plan, catalog, ufresh(), options, junc, ufresh)
+    except LayoutError:
+        return best
+    return got if _laps_better(figures(plan, got[0], got[1], junc), fig) else best
 
 
 def tee_shifts(ctx) -> list[float]:

@@ -21,6 +21,7 @@ from kbts import gauge
 from kbts.errors import LayoutError
 from kbts.fill import fill_segment, zone_joints
 from kbts.junctions import Junctions, Run
+from kbts.layout_band_joint import fit_band_joint
 from kbts.layout_model import LayoutOptions
 from kbts.openings import OpeningSpan
 
@@ -61,6 +62,7 @@ class RunCtx:
     pier_pairs: bool = True  # header bond: piers between stop ends laid as kbts.stop_ends.pier_pair
     relay: bool = False  # header bond: courses set out from faces down and re-laid whole (kbts.layout_header.relay_header)
     lintels_centred: bool = False  # lintels centred over their openings (kbts.layout_setout.lay_and_search)
+    joint_unfitted: float | None = None  # the head joint before kbts.layout_band_joint fitted it [m] (None: not fitted)
     rules: object = None  # kbts.catalog.rules.MasonryRules of the run's brick and mortar
     shift: int = 0  # course-type offset of the bond (English corners: the two walls differ)
     english_ends: tuple = (None, None)  # per end: index of the outer leaf at an English corner
@@ -338,6 +340,10 @@ def make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions,
             ctx.shift = 0 if corner.through_odd else 1
         ctx.g0 = round(ctx.band_origin(0) - ctx.j / 2, 9)
         ctx.g1 = round(ctx.band_origin(1) + ctx.j / 2, 9)
+        if all(e.kind == "free" for e in ends) and not run.tees and not _has_movement_joints(ctx):
+            # the head joint within its range that brings the two ends' grids onto one
+            # another (kbts.layout_band_joint: else a make-up offset breaks the lap mid-run)
+            fit_band_joint(ctx)
     if ctx.g1 is not None:
         spans = opening_spans(plan, ctx)
         if spans:
