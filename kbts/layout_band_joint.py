@@ -17,6 +17,9 @@ among equals). Not every such run laps better so (the offset is not all: a run's
 its courses out too, 1.5-brick 3000 mm with a door: 0 -> 4 perpends under the lap fitted): the
 run is laid with the joint fitted and, where perpends are left short, with it as it was too
 (:func:`unfit_band_joint`), and the better kept (:func:`kbts.layout_setout.lay_with_tees`).
+Runs with openings keep their joint (:func:`kbts.run_context.make_ctx`): their lintel and pier
+searches make the second lay dear (the 800 mm band pier of a 2600 mm wall: 0.9 -> 53 s of layout
+CPU for the same bricks).
 Lengths [m].
 """
 from __future__ import annotations

@@ -340,7 +340,8 @@ def make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions,
             ctx.shift = 0 if corner.through_odd else 1
         ctx.g0 = round(ctx.band_origin(0) - ctx.j / 2, 9)
         ctx.g1 = round(ctx.band_origin(1) + ctx.j / 2, 9)
-        if all(e.kind == "free" for e in ends) and not run.tees and not _has_movement_joints(ctx):
+        if all(e.kind == "free" for e in ends) and not run.tees and not _has_movement_joints(ctx) \
+                and not opening_spans(plan, ctx):
             # the head joint within its range that brings the two ends' grids onto one
             # another (kbts.layout_band_joint: else a make-up offset breaks the lap mid-run)
             fit_band_joint(ctx)
