@@ -125,11 +125,10 @@ def lay_with_tees(plan, catalog, ctx, options, junc, fresh) -> tuple[object, lis
 
 def _fitted_or_not(plan, catalog, best, options, junc, fresh):
     """``best`` (laid with the head joint fitted, :func:`kbts.layout_band_joint.fit_band_joint`)
-    or, where it leaves perpends under the EN lap, the run laid with the joint as it was, where
-    that laps better (:func:`_laps_better`)."""
+    or the run laid with the joint as it was, where that laps better (:func:`_laps_better`; both
+    at the lap, sweep p143: fitted 62 -> 242 cuts, least lap 48 -> 40 mm). Runs without openings
+    only (kbts.run_context.make_ctx): a second lay of theirs is cheap."""
     fig = figures(plan, best[0], best[1], junc)
-    if fig[0] == 0:
-        return best
 
     def ufresh():
         c = fresh()
