@@ -56,9 +56,10 @@ class SiteOptions:
     ``station-shortest-cycles``), then split in two where the schedule's robot time (cycles +
     each stop's drive and set-up) falls by at least half a percent (rule
     ``stations-shortest-robot-time``, :mod:`kbts.station_time`): more stops, shorter cycles,
-    never more robot time by the estimate (garden: 2 -> 3 stops, 292 -> 301 bricks/h simulated
-    over the whole run, with the homing overlap of :mod:`sim.execute.phases.home`; room, house
-    and crowded yard: no split pays, the same stops). Only each
+    never more robot time by the estimate (with the cycle rules of session 18, placement stroke,
+    release overlap and the mortar pass either way, no split pays on the example sites: garden,
+    room, house and crowded yard keep their stops; before them the garden went 2 -> 3 stops,
+    292 -> 301 bricks/h simulated over the whole run). Only each
     stop's best split is built as a plan, a stop whose split did not pay is not weighed again,
     and a stop is not weighed where no candidate near it can stand or split it with itself in
     build order (garden planning ~2.4x the CPU of ``"fewest"``, the house +~1 %).
