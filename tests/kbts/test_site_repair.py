@@ -161,7 +161,9 @@ def test_a_stop_whose_arm_touches_the_vehicle_moves_whole_instead_of_splitting()
            "walls": [{"id": "W1", "start": [0, 0], "end": [2240, 0], "height": 450}]}
     plan = parse_plan(json.loads(json.dumps(doc)))
     check_plan(plan, cat)
-    sp = plan_site_work(plan, layout_plan(plan, cat), cat, load_robot(), options={"reflectors": "off"})
+    # (the fewest stops: the repair's choice is what is checked, not a split for time)
+    sp = plan_site_work(plan, layout_plan(plan, cat), cat, load_robot(),
+                        options={"reflectors": "off", "stops": "fewest"})
     assert len(sp.stations) == 1
     assert sp.collisions == []
 
