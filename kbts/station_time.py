@@ -224,7 +224,7 @@ def _cycles(ctx, cand: int, bricks: np.ndarray) -> float:
     ``ctx.memo["split_cycles"]`` (it depends on nothing else: the finished site, no other
     pallets): a later round weighs the stops it did not split with the same figures."""
     memo = ctx.memo.setdefault("split_cycles", {})
-    key = (int(cand), np.asarray(bricks, np.int64).tobytes())
+    key = stop_key(cand, bricks)
     if key not in memo:
         memo[key] = station_cycles(ctx, int(cand), np.asarray(bricks, np.int64))
     return memo[key]
