@@ -324,6 +324,11 @@ class SiteMap:
     (xmin, ymin, xmax, ymax) [m] for samplers: the boundary's box, else the objects' box
     grown by 5 m (or as given)."""
 
+    def __reduce__(self):
+        """Pickled as what it is built from (its FCL objects do not pickle; a map does not
+        change once built: ``without`` / ``with_objects`` make new ones)."""
+        return SiteMap, (self._given, self.footprint, self.boundary, self.bounds)
+
     def __init__(self, objects: Iterable[SiteObject], footprint: Footprint,
                  boundary: Sequence[Sequence[float]] | None = None,
                  bounds: tuple[float, float, float, float] | None = None) -> None:

@@ -116,25 +116,6 @@ def _planned_for_robot(name: str | dict):
     return run_plan(plan, catalog, robot=load_robot())
 
 
-def _dumps(obj) -> bytes:
-    """``obj`` pickled; a :class:`motion.site_map.SiteMap` (FCL objects, which do not pickle) as
-    what it is built from (it does not change once built: ``without``/``with_objects`` make new ones)."""
-    import copyreg
-    import io
-    import pickle
-
-    from motion.site_map import SiteMap
-
-    def site_map(m):
-        return SiteMap, (m._given, m.footprint, m.boundary, m.bounds)
-
-    buf = io.BytesIO()
-    pickler = pickle.Pickler(buf, pickle.HIGHEST_PROTOCOL)
-    pickler.dispatch_table = {**copyreg.dispatch_table, SiteMap: site_map}
-    pickler.dump(obj)
-    return buf.getvalue()
-
-
 def _once_per_session(request, tmp_path_factory, key: str, make):
     """``make()`` once per test session. Under pytest-xdist the first worker to ask computes it
     and leaves it pickled in the session's temporary folder (shared by the workers, new each
@@ -154,7 +135,7 @@ def _once_per_session(request, tmp_path_factory, key: str, make):
             return pickle.loads(path.read_bytes())
         obj = make()
         tmp = path.with_suffix(f".{os.getpid()}.tmp")
-        tmp.write_bytes(_dumps(obj))
+        tmp.write_bytes(pickle.dumps(obj, pickle.HIGHEST_PROTOCOL))  # (SiteMap: its __reduce__)
         os.replace(tmp, path)
         return obj
 

@@ -116,3 +116,21 @@ def test_kept_convex_pieces_equal_fresh_ones():
     assert not again.pieces[0].polygon.flags.writeable  # (shared by the maps: read-only)
     with pytest.raises(sm.SiteMapError):
         sm.SiteMap([sm.SiteObject("flat", "obstacle", np.array([(0, 0), (1, 0), (2, 0)], float), 1.0)], fp)
+
+
+def test_a_pickled_map_answers_as_the_map():
+    """A SiteMap pickles as what it is built from (its FCL objects do not pickle): the copy has
+    the same objects, boundary and bounds and gives the same collision answers."""
+    import pickle
+
+    import motion.site_map as sm
+
+    objs = [sm.wall_object("W", (0, 0), (6, 0), 0.24, 0.1, 1.0), sm.pallet_object("P", 3, 2, 0.3, 1.2, 0.8)]
+    site = sm.SiteMap(objs, sm.Footprint(1.6, 1.2), boundary=[(-5, -5), (12, -5), (12, 10), (-5, 10)])
+    copy = pickle.loads(pickle.dumps(site))
+    assert sorted(copy.objects) == sorted(site.objects) and copy.bounds == site.bounds
+    assert np.array_equal(copy.boundary, site.boundary)
+    rng = np.random.default_rng(3)
+    poses = np.column_stack([rng.uniform(-4, 11, 300), rng.uniform(-4, 9, 300), rng.uniform(-math.pi, math.pi, 300)])
+    assert np.array_equal(copy.collides_batch(poses), site.collides_batch(poses))
+    assert copy.collides_batch(poses).any() and not copy.collides_batch(poses).all()
