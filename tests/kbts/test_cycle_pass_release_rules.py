@@ -12,29 +12,17 @@ import numpy as np
 import pytest
 
 from kbts.applicator import RULE_PASS, choose_mount
-from kbts.catalog import Catalog
 from kbts.catalog.rules import resolve_masonry, resolve_rules
 from kbts.program_params import cycle_params
 from motion.cartesian import start_time
 from motion.cycle_estimate import mortar_joints
 from motion.pickplace import brick_cycle
 from motion.robot import load_robot
+from tests.kbts.cycle_cases import BLOCK, CASES, DT, UK, cat  # noqa: F401 (cat: the catalogue fixture)
 
-UK, BLOCK = "uk-215x102.5x65", "block-440x215x100"
 STROKE, RELEASE, EITHER = "placement-stroke-at-bed-contact", "release-overlap", "mortar-pass-either-way"
 ROBOT = load_robot()
 ARM = ROBOT.arm
-DT = 0.001  # [s] servo period
-# (pick, place) brick poses (x, y, z, yaw) in the arm base frame (tests/motion/test_blend.py's)
-CASES = [
-    ((0.3, 0.7, 0.10, 0.0), (0.9, 0.0, 0.30, 0.3)),
-    ((-0.6, 0.5, 0.05, 1.2), (0.8, -0.3, 0.45, -0.4)),
-]
-
-
-@pytest.fixture(scope="module")
-def cat() -> Catalog:
-    return Catalog.from_seed()
 
 
 def _params(cat, brick=UK, mortar="m4"):

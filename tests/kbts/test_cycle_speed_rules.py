@@ -14,32 +14,20 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from kbts.catalog import Catalog
 from kbts.catalog.rules import resolve_rules
 from kbts.program_params import ParameterSet, cycle_params
 from motion.pickplace import CycleParams, brick_cycle
 from motion.robot import load_robot
+from tests.kbts.cycle_cases import BLOCK, CASES, DT, UK, cat  # noqa: F401 (cat: the catalogue fixture)
 
-UK, BLOCK = "uk-215x102.5x65", "block-440x215x100"
 DESCENT, PASS, LINES = "band-descent-at-lift-speed", "mortar-pass-pumped-bed", "lines-at-lift-limits"
 LIFT = 1  # the lift d2's index in q
 ARM = load_robot().arm
 LO, HI = ARM.joint_limits[:, 0], ARM.joint_limits[:, 1]
-DT = 0.001  # [s] servo period
 LIMIT_SLACK = 1e-6  # [-] relative overshoot of a sampled limit accepted (rounding)
 JUMP = 5.0  # [-] a step of qdd over one tick may be this many times j_max dt
 LINE_PHASES = ("pick_approach", "pick_retract", "mortar_pass", "place_approach", "placement", "place_retract")
 LINE_TOL = 5e-5  # [m] the straight lines (as tests/motion/test_blend.py)
-# (pick, place) brick poses (x, y, z, yaw) in the arm base frame (tests/motion/test_blend.py's)
-CASES = [
-    ((0.3, 0.7, 0.10, 0.0), (0.9, 0.0, 0.30, 0.3)),
-    ((-0.6, 0.5, 0.05, 1.2), (0.8, -0.3, 0.45, -0.4)),
-]
-
-
-@pytest.fixture(scope="module")
-def cat() -> Catalog:
-    return Catalog.from_seed()
 
 
 def test_descent_rule_names_the_approach_speed_and_keeps_the_placement(cat) -> None:
