@@ -17,7 +17,8 @@ from motion.robot import load_robot
 
 CAT = Catalog.from_seed()
 ROBOT = load_robot()
-FAST = {"optimise_seconds": 0, "reflectors": "off", "optimise_repairs": 0, "bound_seconds": 1.0}
+# (stops "fewest": no split for robot time weighed, tests/kbts/test_station_time.py's; these check the crew's bricks)
+FAST = {"optimise_seconds": 0, "reflectors": "off", "optimise_repairs": 0, "bound_seconds": 1.0, "stops": "fewest"}
 
 
 def _laid(walls, brick="uk-215x102.5x65"):

@@ -19,7 +19,8 @@ from motion.robot import load_robot
 BRICK = "uk-215x102.5x65"
 REAL = Path(__file__).resolve().parents[2].parent / "shared" / "realworld" / "cad"
 TOL_Z = 1e-6  # [m]
-FAST = {"reflectors": "off", "collisions": "off", "optimise_repairs": 0, "bound_seconds": 1.0}
+# (stops "fewest": no split for robot time weighed, tests/kbts/test_station_time.py's; these check floors)
+FAST = {"reflectors": "off", "collisions": "off", "optimise_repairs": 0, "bound_seconds": 1.0, "stops": "fewest"}
 
 
 @pytest.fixture(scope="module")

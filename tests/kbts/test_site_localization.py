@@ -22,7 +22,8 @@ CAT = Catalog.from_seed()
 ROBOT = load_robot()
 LASER = ROBOT.sensors.laser
 TOL_GDOP = 1e-9  # [-]
-FAST = {"optimise_seconds": 0, "collisions": "off"}  # what these tests do not look at
+# what these tests do not look at (the split for robot time: tests/kbts/test_station_time.py)
+FAST = {"optimise_seconds": 0, "collisions": "off", "stops": "fewest"}
 
 
 def _plan(doc):

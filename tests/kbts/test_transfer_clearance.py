@@ -217,7 +217,7 @@ def test_without_the_rule_no_pallet_stands_across_a_wall():
     # the rule the garden's S2 picked from a pallet across it regardless)
     plan, layout = _garden()
     cat = replace(CAT, rules={k: v for k, v in CAT.rules.items() if k != RULE_ACROSS})
-    sp = plan_site_work(plan, layout, cat, ROBOT)
+    sp = plan_site_work(plan, layout, cat, ROBOT, options={"stops": "fewest"})  # the pallets checked, not a split
     stations = {st.id: st for st in sp.stations}
     assert not any(_across(plan, ROBOT, stations[pk.station], p) for p in sp.pallets for pk in sp.picks
                    if pk.pallet == p.id)

@@ -118,10 +118,12 @@ def test_cli_simulate_takes_site_options(monkeypatch, tmp_path):
         return plan_site_work(*a, **kw)
 
     monkeypatch.setattr(kbts.site, "plan_site_work", recording)
+    # (stops=fewest: the options' way through is under test, not the split for robot time)
     r = CliRunner().invoke(app, ["simulate", plan, "--max-bricks", "1", "--site-option", "hours_per_day=5.5",
-                                 "--site-option", "collisions=off", "-q", "-o", str(tmp_path / "sim.json")])
+                                 "--site-option", "collisions=off", "--site-option", "stops=fewest", "-q",
+                                 "-o", str(tmp_path / "sim.json")])
     assert r.exit_code == 0, r.output
-    assert seen and seen[0].hours_per_day == 5.5 and seen[0].collisions == "off"
+    assert seen and seen[0].hours_per_day == 5.5 and seen[0].collisions == "off" and seen[0].stops == "fewest"
 
 
 def test_cli_plan_takes_site_options(tmp_path):
@@ -140,7 +142,9 @@ def test_cli_plan_takes_site_options(tmp_path):
     r = CliRunner().invoke(app, ["plan", plan, "--site-option", "bogus=1", "-q"])
     assert r.exit_code == 2 and "--site-option.bogus" in r.output, r.output
     out = tmp_path / "plan.json"
-    r = CliRunner().invoke(app, ["plan", plan, "--site-option", "hours_per_day=4", "-q", "-o", str(out)])
+    r = CliRunner().invoke(app, ["plan", plan, "--site-option", "hours_per_day=4", "--site-option", "stops=fewest",
+                                 "-q", "-o", str(out)])
     assert r.exit_code == 0, r.output
-    schedule = json.loads(out.read_text())["site_summary"]["schedule"]
-    assert schedule["hours_per_day"] == 4.0
+    summary = json.loads(out.read_text())["site_summary"]
+    assert summary["schedule"]["hours_per_day"] == 4.0
+    assert "station_time" not in summary["station_search"]  # stops=fewest: no split for robot time weighed
