@@ -129,8 +129,11 @@ def test_cli_plan_site_and_plot(tmp_path, data_dir):
     from service.cli import app
 
     out, png = tmp_path / "plan.json", tmp_path / "site.png"
+    # (stops=fewest: the CLI's site plan and plot under test; the default's split for robot time is
+    # tests/kbts/test_station_time.py's, the garden planned with the defaults by the CLI README's
+    # simulate sample, tests/test_docs.py)
     result = CliRunner().invoke(app, ["plan", str(data_dir / "walls" / "garden-wall.json"), "-o", str(out),
-                                      "--plot-site", str(png), "--database-url",
+                                      "--plot-site", str(png), "--site-option", "stops=fewest", "--database-url",
                                       f"sqlite:///{tmp_path / 'empty.db'}", "-q"])
     assert result.exit_code == 0, result.output
     assert "site: 2 stations (lower bound 2)" in result.output
