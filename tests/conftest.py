@@ -73,9 +73,15 @@ FIRST_UNDER_XDIST = (
     "tests/service/test_batch_cli.py",       # ~130 wallbuilder batch end to end, in subprocesses
     "tests/service/test_hostile_input.py",   # 103
     "tests/kbts/test_real_cad.py",           # 81 the duplex laid once
+    # (session 19, CPU s of a whole run at load ~9, its children's included: modules not listed before)
+    "tests/kbts/test_transfer_clearance.py",  # 44 CPU (the garden's exact transfer checks)
+    "tests/service/test_batch_celery.py",    # 20 CPU and celery workers' start-up
+    "tests/kbts/test_lap_search.py",         # 24 CPU
+    "tests/motion/test_blend_clear.py",      # 22 CPU
     "tests/test_docs.py",                    # the README samples, in subprocesses (62 in session 8)
     "tests/kbts/test_header_reveals.py",     # 69 the header-bond property (4 examples)
     "tests/kbts/test_bond_bands.py",         # 64
+    "tests/sim/test_program_rules.py",       # 18 CPU (session 19) the garden planned with an edited rule
     "tests/kbts/test_program.py",            # 58 (the house's order in benchmarks/ since session 14)
     "tests/sim/test_native_tick.py",         # 58
     "tests/service/test_job_render.py",      # ~50 (77 with the garden's plan)
