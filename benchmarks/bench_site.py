@@ -15,7 +15,7 @@
 4. Peak memory of site planning against wall length (issue 19 §2), one process per length:
    near-linear; a 1 km wall under 2 GB. ``--lengths 75,150,300,600,1000`` for the long run.
 
-5.-11. The station search's experiments (``--only merges, relaxation, windows, passes, shares, reseats``;
+5.-12. The station search's experiments (``--only merges, relaxation, windows, passes, shares, reseats, timeindexed``;
    slow): :mod:`bench_site_search`.
 
 ``--only examples,memory`` runs a part; ``--sites``, ``--lengths`` choose the cases; ``--regions``
@@ -352,7 +352,7 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--only", default="routes,localisation,examples,memory",
                     help="comma list of: routes, localisation, examples, memory, merges (slow), relaxation (slow), "
-                         "windows (slow), passes (slow), shares (slow), reseats (slow)")
+                         "windows (slow), passes (slow), shares (slow), reseats (slow), timeindexed (slow)")
     ap.add_argument("--sites", default="garden,room,house,crowded-yard")
     ap.add_argument("--stops", choices=("fewest", "fastest"), help="examples: the site option stops (default: its default)")
     ap.add_argument("--regions", action="store_true",
@@ -377,9 +377,9 @@ def main() -> int:
     if "examples" in only:
         bench_examples(args.sites.split(","), regions=args.regions,
                        options={"stops": args.stops} if args.stops else None)
-    if only & {"merges", "relaxation", "windows", "passes", "shares", "reseats"}:
+    if only & {"merges", "relaxation", "windows", "passes", "shares", "reseats", "timeindexed"}:
         from benchmarks.bench_site_search import (bench_merge_reseats, bench_merges, bench_passes, bench_relaxation,
-                                                  bench_shares, bench_windows)
+                                                  bench_shares, bench_time_indexed, bench_windows)
     if "merges" in only:
         bench_merges(args.sites.split(","))
     if "relaxation" in only:
@@ -393,6 +393,8 @@ def main() -> int:
         bench_shares(args.sites.split(","))
     if "reseats" in only:
         bench_merge_reseats(args.sites.split(","))
+    if "timeindexed" in only:
+        bench_time_indexed(args.sites.split(","))
     if "memory" in only:
         bench_memory([float(v) for v in args.lengths.split(",")])
     print(f"bench_site total {time.perf_counter() - t0:.1f} s")

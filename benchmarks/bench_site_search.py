@@ -80,6 +80,18 @@
    stop that no re-seat gets past (64: often one candidate alone reaches what it then lays). E.g. 3-24 (the room-4 stop at (4.91, 1.21) that comes twice)
    first fails at the tiny room's stop (its one brick S-c01-013 then becomes 170), which re-seats, and
    then at the merged stop (632 bricks, one candidate reaches them): no stop fewer by a merge.
+
+12. The time-indexed model's LP and MILP (session 19, ``--only timeindexed``; ~15 min on the house,
+   loaded): on each site's first-round bricks (reach and order only), the fractional set cover, the
+   model's LP relaxation (y continuous: :func:`kbts.station_order.solve_order_model` ``relax``) and its
+   MILP within ``TI_NODES`` nodes. The LP equals the fractional cover on every site (garden 1.5, room 2.0,
+   yard 2.0: the theorem of :mod:`kbts.station_order`, so no LP of a time-indexed model, of bricks or of
+   aggregated groups, bounds the stops above the set cover); the MILP counts the order only by
+   branching (room, 157 bricks: 3, its plan 8). On the house's x < 1 m slice (3,223 bricks with what they
+   rest on) sampled every 3rd course and brick (413 bricks, 279 columns): exact search 5+ (undecided at 5),
+   MILP dual bound 5 after ~230-270 s CPU with a 7-stop solution on the sample, which lays 2,670 of the
+   slice's 3,223 bricks (the search lays the slice in 8): the sample neither proves the search's 8 nor
+   gives a plan below it.
 """
 from __future__ import annotations
 
@@ -533,3 +545,87 @@ def bench_merge_reseats(names: list[str]) -> None:
               f"{RESEAT_DEPTH} stops {passed} ({time.process_time() - c0:.0f} s CPU); still failing (pair, at "
               "the merged stop or another): " + ", ".join(f"{k}-{j} {w} {v}" for (k, j, w), v in sorted(fails.items())),
               flush=True)
+
+
+TI_SLICE = (3, 3)  # (every k-th course, every j-th brick) of the house's x < 1 m slice in bench_time_indexed
+TI_NODES = 5000  # HiGHS branch-and-bound nodes of bench_time_indexed's MILPs
+TI_SECONDS = 600.0  # [s] their safety cap on the clock (the house's slice: ~270 s CPU on a loaded machine)
+
+
+def bench_time_indexed(names: list[str]) -> None:
+    """Section 12 of the module docstring: the time-indexed model of :mod:`kbts.station_order` (reach
+    and order only) on each site's first-round bricks (:func:`kbts.station_order.initial_rows`): the
+    fractional set cover, the model's LP relaxation at the plan's stops as slots (equal to it: the
+    theorem of :mod:`kbts.station_order`), and its MILP's dual bound within ``TI_NODES`` nodes;
+    on the house also the x < 1 m slice (with what it rests on) sampled by ``TI_SLICE``: the exact
+    search, the MILP, and the MILP's sequence tried on the whole slice (reach and order only)."""
+    from scipy.optimize import linprog
+
+    from kbts.site_stops import choose_stops
+    from kbts.station_bounds import support_closure
+    from kbts.station_exact import _Sequences, fewest_stops
+    from kbts.station_order import _columns, _reduced_precedence, initial_rows, solve_order_model
+
+    robot = load_robot()
+    print("the time-indexed model (reach and order only): fractional cover, its LP relaxation, its MILP:")
+    for name in names:
+        cat, plan, layout, ctx, sb = _example_context(name, robot)
+        ch = choose_stops(ctx, sb)
+        lay, reach = sb.lay, ctx.reach
+        n = len(lay.bricks)
+        full_count = np.asarray(reach.getnnz(axis=1))
+
+        def model(rows):
+            a, cand = _columns(reach.T.tocsr()[rows], full_count)
+            before, after = _reduced_precedence(support_closure(lay, rows)[:, :n], rows)
+            return a, cand, before, after
+
+        rows = initial_rows(reach)
+        a, cand, before, after = model(rows)
+        cover = linprog(np.ones(a.shape[1]), A_ub=-a.toarray(), b_ub=-np.ones(a.shape[0]), bounds=(0, 1),
+                        method="highs").fun
+        c0 = time.process_time()
+        lp, _, _ = solve_order_model(a, before, after, len(ch.searched), relax=True)
+        c1 = time.process_time()
+        lb, cols, status = solve_order_model(a, before, after, len(ch.searched), TI_NODES, TI_SECONDS)
+        print(f"  {name:>13}: {len(ch.searched)} stops, bound {sb.lower}; {len(rows)} bricks, {a.shape[1]} columns, "
+              f"{len(before)} pairs: fractional cover {cover:.3f}, time-indexed LP {lp:.3f} ({c1 - c0:.1f} s CPU), "
+              f"MILP {lb} ({status}, {len(cols) if cols else '-'} stops found, {time.process_time() - c1:.1f} s CPU)",
+              flush=True)
+        if name != "house":
+            continue
+        b = lay.bricks
+        m = b.x < float(b.x.min()) + 1.0
+        clo = support_closure(lay, np.flatnonzero(m))
+        keep = m.copy()
+        keep[clo.indices[clo.indices < n]] = True
+        course, along = np.asarray(b.course), (np.asarray(b.s0) + np.asarray(b.s1)) / 2
+        samp = np.zeros(n, bool)
+        for w in sorted(set(b.wall[keep].tolist())):
+            on = np.flatnonzero(keep & (b.wall == w))
+            cs = np.unique(course[on])
+            for c in cs:
+                if (c - cs[0]) % TI_SLICE[0] == 0 or c == cs[-1]:
+                    r = on[course[on] == c]
+                    samp[r[np.argsort(along[r], kind="stable")][::TI_SLICE[1]]] = True
+        rows = np.flatnonzero(samp)
+        a, cand, before, after = model(rows)
+        c0 = time.process_time()
+        got, seq, nodes = fewest_stops(a, before, after, k_max=len(ch.searched), node_limit=20_000)
+        c1 = time.process_time()
+        lb, cols, status = solve_order_model(a, before, after, 8, TI_NODES, TI_SECONDS)
+        c2 = time.process_time()
+        laid_all = "-"
+        if cols:
+            whole = np.flatnonzero(keep)
+            bf, af = _reduced_precedence(support_closure(lay, whole)[:, :n], whole)
+            sq = _Sequences(reach.T.tocsr()[whole][:, [int(cand[c]) for c in cols]].tocsr(), bf, af)
+            laid = np.zeros(len(whole), bool)
+            for k in range(len(cols)):
+                laid = sq.lay_all(laid)[k]
+            laid_all = f"{int(laid.sum())} of {len(whole)}"
+        print(f"  {'':>13}  x < 1 m slice ({int(keep.sum())} bricks with what they rest on) sampled every "
+              f"{TI_SLICE[0]} courses, {TI_SLICE[1]} bricks: {len(rows)} bricks, {a.shape[1]} columns; exact search "
+              f"{got}{'' if seq is not None else '+'} ({nodes} nodes, {c1 - c0:.1f} s CPU), MILP (8 slots) {lb} ({status}, "
+              f"{len(cols) if cols else '-'} stops found, {c2 - c1:.1f} s CPU); its sequence lays {laid_all} of the "
+              "whole slice", flush=True)

@@ -19,6 +19,25 @@ laid before i. Minimise the slots used. Only ``y`` is integer: for integral y, a
 z gives an integral one (each brick at the first slot where its z is positive: a slot whose
 candidate reaches it, not before its predecessors), so relaxing z loses nothing.
 
+**Its LP relaxation is the set cover's, whatever the order** (session 19; ``relax`` of
+:func:`solve_order_model`, measured by ``benchmarks/bench_site.py --only timeindexed``). With
+y relaxed to [0, 1] as well, the optimum equals V*, the fractional set cover's optimum
+(min sum_c u_c, sum over the candidates reaching i of u_c >= 1 for every brick i, u >= 0),
+whenever K >= V* and every candidate may be last. (>=): u_c = sum_k y[c, k] is a fractional
+cover of the same cost, since 1 = z[i, K] = sum_k (z[i, k] - z[i, k-1]) <= sum_k sum_{c reaching i}
+y[c, k]. (<=): y[c, k] = u*_c / K and z[i, k] = k / K (slots 1..K) keep every row: a slot holds
+V* / K <= 1, every brick rises by 1 / K <= sum_{c reaching i} u*_c / K in every slot, the
+precedence rows hold with equality (every brick at the same height), the used-slots-first rows
+too (with columns that may not be last, the same spread over slots 1..K-1 when K - 1 >= V*). So
+the order constrains only through the integrality of y: every bound from the LP of this model,
+or of any aggregation of it whose rows are sums of its rows or weaker (groups of bricks laid by
+fractions, candidates merged into zones), is at most ceil(V*) <= the set cover's bound; cuts
+that hold only for integral y are what an LP would need, and the order counts only where
+the branch and bound closes the gap (measured: the LP equals the fractional cover on the
+garden, room and yard; the room's first 157 bricks, reach and order only, MILP 3, its plan 8; the
+house's x < 1 m slice sampled every 3rd course and brick, 413 bricks, 279 columns: dual bound 5
+after ~250 s CPU, a 7-stop solution on the sample; ``benchmarks/bench_site_search.py`` section 12).
+
 **A subset of the bricks, and the order between them.** The model is solved for a subset S of
 the bricks; precedence between two bricks of S is the transitive one (s is in the support
 *closure* of i, :func:`kbts.station_bounds.support_closure`: through bricks and lintels not in
@@ -117,11 +136,14 @@ def _columns(rt: csr_matrix, full_count: np.ndarray, final: np.ndarray | None = 
 
 
 def solve_order_model(rt: csr_matrix, before: np.ndarray, after: np.ndarray, slots: int,
-                      node_limit: int = ORDER_NODES, time_limit: float = 30.0, final: np.ndarray | None = None):
+                      node_limit: int = ORDER_NODES, time_limit: float = 30.0, final: np.ndarray | None = None,
+                      relax: bool = False):
     """The time-indexed model (module docstring) on ``rt`` ((S, C) bool: column c lays row i)
     with the precedence pairs (``before``, ``after``) and ``slots`` slots; ``final`` ((C,) bool):
     the columns that may be the last stop (the others need a used slot after them). Returns
-    (lower bound, column per used slot of the best solution found or None, status text)."""
+    (lower bound, column per used slot of the best solution found or None, status text).
+    ``relax``: y continuous too (the LP relaxation, module docstring: its optimum is the
+    fractional set cover's); returns (its optimum as a float, None, status text)."""
     from scipy.optimize import Bounds, LinearConstraint, milp
 
     s_n, c_n = rt.shape
@@ -190,7 +212,7 @@ def solve_order_model(rt: csr_matrix, before: np.ndarray, after: np.ndarray, slo
     ub[yi(notlast, k_n - 1)] = 0.0
     lb[zi(np.arange(s_n), k_n - 1)] = 1.0
     cost = np.r_[np.zeros(nz), np.ones(ny)]
-    integ = np.r_[np.zeros(nz), np.ones(ny)]
+    integ = np.r_[np.zeros(nz), np.zeros(ny) if relax else np.ones(ny)]
     t0 = time.monotonic()
     res = milp(c=cost, constraints=LinearConstraint(a, np.concatenate(lo), np.concatenate(hi)),
                integrality=integ, bounds=Bounds(lb, ub),
@@ -198,6 +220,9 @@ def solve_order_model(rt: csr_matrix, before: np.ndarray, after: np.ndarray, slo
     timed_out = res.status == 1 and time.monotonic() - t0 >= 0.95 * time_limit
     dual = getattr(res, "mip_dual_bound", None)
     seq = None
+    if relax:
+        return (float(res.fun) if res.status == 0 and res.fun is not None else math.nan), None, \
+            "LP optimal" if res.status == 0 else str(res.message)
     if res.x is not None:
         y = res.x[nz:].reshape(c_n, k_n)
         seq = [int(np.argmax(y[:, k])) for k in range(k_n) if y[:, k].max() > 0.5]
