@@ -594,6 +594,7 @@ def bench_time_indexed(names: list[str]) -> None:
               flush=True)
         if name != "house":
             continue
+        _packing_integral(lay, reach, ctx, len(ch.searched))
         b = lay.bricks
         m = b.x < float(b.x.min()) + 1.0
         clo = support_closure(lay, np.flatnonzero(m))
@@ -629,3 +630,54 @@ def bench_time_indexed(names: list[str]) -> None:
               f"{got}{'' if seq is not None else '+'} ({nodes} nodes, {c1 - c0:.1f} s CPU), MILP (8 slots) {lb} ({status}, "
               f"{len(cols) if cols else '-'} stops found, {c2 - c1:.1f} s CPU); its sequence lays {laid_all} of the "
               "whole slice", flush=True)
+
+
+def _packing_integral(lay, reach, ctx, stops: int) -> None:
+    """The build-order bound's packing (:func:`kbts.station_slices.build_order_bound`: the walls'
+    slices and the caps) as the integer program its LP is the dual of: min sum_c m_c over whole
+    stop counts m_c per candidate with sum over C_j of m_c >= L_j for every slice j (valid: m_c the
+    plan's stops at c, :mod:`kbts.station_packing`'s proof), identical candidate patterns merged;
+    printed beside the LP and how many of the weighted slices' L_j the exact search proved (a
+    proved L_j is that slice's optimum: no search raises it)."""
+    from scipy.optimize import Bounds, LinearConstraint, milp
+    from scipy.sparse import csc_matrix
+
+    from kbts.station_bounds import cap_reach
+    from kbts.station_packing import packing_bound
+    from kbts.station_slices import PACK_MAX_CANDS, PACK_NODES, PACK_WORK, slice_value, wall_slices
+
+    c0 = time.process_time()
+    caps = cap_reach(lay, reach, ctx.cands.poses, ctx.ref, ctx.world_at, ctx.adm)
+    rt_all, full_count = reach.T.tocsr(), np.asarray(reach.getnnz(axis=1))
+    cands, values, proved, spent = [], [], [], 0
+    for _, m in wall_slices(lay):
+        rows = np.flatnonzero(m)
+        budget = min(PACK_NODES, PACK_WORK - spent)
+        if budget <= 0 or len(np.unique(rt_all[rows].indices)) > PACK_MAX_CANDS:
+            continue
+        got, ok, cs, used = slice_value(lay, rt_all, full_count, rows, stops, budget)
+        spent += used
+        cands.append(cs)
+        values.append(got)
+        proved.append(ok)
+    k = len(cands)
+    srt = caps[1].tocsr()
+    cands += [srt.indices[srt.indptr[i]:srt.indptr[i + 1]] for i in range(srt.shape[0])]
+    values += [1] * srt.shape[0]
+    lp_bound, w, lp = packing_bound(cands, values, reach.shape[0])
+    cols = [np.unique(np.asarray(c, np.int64)) for c in cands]
+    a = csc_matrix((np.ones(sum(len(c) for c in cols)), np.concatenate(cols), np.r_[0, np.cumsum([len(c) for c in cols])]),
+                   shape=(reach.shape[0], len(cols))).tocsr()
+    a = a[a.getnnz(axis=1) > 0]
+    pat: dict[bytes, int] = {}
+    for r in range(a.shape[0]):
+        pat.setdefault(a.indices[a.indptr[r]:a.indptr[r + 1]].tobytes(), r)
+    at = a[sorted(pat.values())].T.tocsr()
+    res = milp(c=np.ones(at.shape[1]), constraints=LinearConstraint(at, lb=np.asarray(values, float), ub=np.inf),
+               integrality=np.ones(at.shape[1]), bounds=Bounds(0, np.inf),
+               options={"node_limit": TI_NODES, "time_limit": TI_SECONDS, "disp": False})
+    ip = f"{res.fun:.0f} (optimal)" if res.status == 0 else f"dual {getattr(res, 'mip_dual_bound', float('nan')):.2f}"
+    heavy = [j for j in range(k) if w[j] > 1e-9]
+    print(f"  {'':>13}  the build-order packing ({k} slices, {len(values) - k} caps; {at.shape[1]} candidate patterns): "
+          f"LP {lp:.2f} -> {lp_bound}, integer program {ip}; the weighted slices' L_j proved {sum(proved[j] for j in heavy)} "
+          f"of {len(heavy)} ({time.process_time() - c0:.1f} s CPU)", flush=True)

@@ -20,6 +20,14 @@ The L_j are where the build order comes in: the fewest stops that lay S_j in the
 (:func:`kbts.station_exact.fewest_stops`, its first K not proven impossible), the precedence
 between S_j's bricks being their support closure's (through bricks outside S_j), so every
 plan restricted to S_j is a sequence of that relaxation (module docstring there).
+
+**Its integer program, measured** (session 19, ``benchmarks/bench_site.py --only timeindexed``):
+the LP is the dual of min sum_c m_c over whole stop counts per candidate with sum over C_j of
+m_c >= L_j (valid by the same proof); on the house (55 slices, 346 caps, 3,524 candidate
+patterns) it is 13, the LP's 12.14 rounded up, and the 9 slices the LP weighs all have their
+L_j proved (the exact search found a sequence of that many stops): with these slices no
+stronger search and no integrality raises the bound; only other slices (several walls at once,
+whose exact values the search cannot prove) could.
 """
 from __future__ import annotations
 

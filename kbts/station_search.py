@@ -163,6 +163,15 @@ until its last inside stop (and lays the gap's cone from the next region) can ch
 greedy and its repairs move by +-3 stops under such changes (a ranking of all candidates,
 ``top_k`` 3,000: greedy 30, search 29; rollouts over the whole relaxed house, 60: 26).
 
+Session 19: the bound side of the gap, measured (``bench_site.py --only timeindexed``). The
+time-indexed model's LP relaxation equals the fractional set cover on every site whatever the
+order (proved in :mod:`kbts.station_order`: house first-round bricks 8.714 both), so no LP of a
+time-indexed model or its aggregations bounds above the cover; its MILP on samples is weak and
+slow (the house's x < 1 m slice sampled 413 bricks: dual 5 after ~250 s CPU); the packing's
+integer program is 13 with every weighted slice value proved (:mod:`kbts.station_packing`). So
+29 against 13 stays undecided: no known bound exceeds 13, and no plan below 29 with access (24
+without it) has been found.
+
 **Cost** (session 11, measured on the house, same stations): the search's CPU is the
 elimination's ~9,100 latest fits and the unbuilding's re-plans. A fit runs on each item's
 allowed stops as a bit mask in level order (:func:`kbts.station_levels._fit_masks`: a level
