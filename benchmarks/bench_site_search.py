@@ -91,7 +91,12 @@
    rest on) sampled every 3rd course and brick (413 bricks, 279 columns): exact search 5+ (undecided at 5),
    MILP dual bound 5 after ~230-270 s CPU with a 7-stop solution on the sample, which lays 2,670 of the
    slice's 3,223 bricks (the search lays the slice in 8): the sample neither proves the search's 8 nor
-   gives a plan below it.
+   gives a plan below it. The packing as an integer program: 13 (its LP 12.14; every weighted slice's
+   value proved). Parallel walls do not share their stops as the cover assumes: sampled every 4th course
+   and brick, S alone 5 stops, SPINE 4, S and SPINE together at least 8 (7 proven impossible), N and
+   SPINE at least 8; S, SPINE and N every 6th at least 10 (and with E and W too, 10+ in 1,000,000
+   nodes, 150 s): the joint walls need nearly the sum of their own stops, but the exact search cannot
+   prove the 14+ a bound above the packing would need.
 """
 from __future__ import annotations
 
@@ -595,6 +600,7 @@ def bench_time_indexed(names: list[str]) -> None:
         if name != "house":
             continue
         _packing_integral(lay, reach, ctx, len(ch.searched))
+        _joint_walls(lay, reach)
         b = lay.bricks
         m = b.x < float(b.x.min()) + 1.0
         clo = support_closure(lay, np.flatnonzero(m))
@@ -681,3 +687,42 @@ def _packing_integral(lay, reach, ctx, stops: int) -> None:
     print(f"  {'':>13}  the build-order packing ({k} slices, {len(values) - k} caps; {at.shape[1]} candidate patterns): "
           f"LP {lp:.2f} -> {lp_bound}, integer program {ip}; the weighted slices' L_j proved {sum(proved[j] for j in heavy)} "
           f"of {len(heavy)} ({time.process_time() - c0:.1f} s CPU)", flush=True)
+
+
+JOINT_WALLS = ((("S",), 4, 300_000), (("SPINE",), 4, 300_000), (("S", "SPINE"), 4, 300_000),
+               (("N", "SPINE"), 4, 300_000), (("S", "SPINE", "N"), 6, 500_000))  # (walls, every k-th course and
+# brick, exact-search nodes) of _joint_walls (house: 5, 4, 8+, 8+, 10+; ~25 s CPU in all)
+
+
+def _joint_walls(lay, reach) -> None:
+    """Whether parallel walls share their stops (what the cover and the packing assume): the
+    exact search (:func:`kbts.station_exact.fewest_stops`, reach and order only) on each wall
+    sampled alone and on walls sampled together (every k-th course and brick of each), the
+    joint value against the walls' own."""
+    from kbts.station_bounds import support_closure
+    from kbts.station_exact import fewest_stops
+    from kbts.station_order import _columns, _reduced_precedence
+
+    b = lay.bricks
+    n = len(b)
+    course, along = np.asarray(b.course), (np.asarray(b.s0) + np.asarray(b.s1)) / 2
+    full_count = np.asarray(reach.getnnz(axis=1))
+    out = []
+    for walls, k, nodes in JOINT_WALLS:
+        m = np.zeros(n, bool)
+        for w in walls:
+            on = np.flatnonzero(b.wall == w)
+            cs = np.unique(course[on])
+            for c in cs:
+                if (c - cs[0]) % k == 0 or c == cs[-1]:
+                    r = on[course[on] == c]
+                    m[r[np.argsort(along[r], kind="stable")][::k]] = True
+        rows = np.flatnonzero(m)
+        a, _ = _columns(reach.T.tocsr()[rows], full_count)
+        before, after = _reduced_precedence(support_closure(lay, rows)[:, :n], rows)
+        c0 = time.process_time()
+        got, seq, used = fewest_stops(a, before, after, k_max=40, node_limit=nodes)
+        out.append(f"{'+'.join(walls)} {k}x{k} ({len(rows)} bricks) {got}{'' if seq is not None else '+'} "
+                   f"({used} nodes, {time.process_time() - c0:.1f} s)")
+    print(f"  {'':>13}  walls alone and together (exact search, reach and order; '+': at least): " + ", ".join(out),
+          flush=True)
