@@ -82,5 +82,116 @@ def fit_band_joint(ctx) -> None:
 def unfit_band_joint(ctx) -> None:
     """Put back the head joint :func:`fit_band_joint` changed on ``ctx`` (and the grids' anchors)."""
     if ctx.joint_unfitted is not None:
+        ctx.header_fit = None
         _set(ctx, ctx.joint_unfitted)
         ctx.joint_unfitted = None
+
+
+TOL_MEET = 1e-4  # 0.1 mm: grids this far apart where they meet keep the start's joint (as kbts.run_context.TOL_CUT) [m]
+TOL_WHOLE = 1.5e-3  # a make-up space this much under a unit is the unit in joints that much narrower (as kbts.bond.TOL_KIND) [m]
+H_FIT = 1e-3  # the header bands' joint kept within this of kbts.bond.english_header_joint [m] (as kbts.bond_bands.TOL_FIT)
+H_STEP = 5e-5  # candidate header joints 0.05 mm apart [m]
+LOSS_OK = 16e-3  # a lap loss up to m / 4 - 40 mm (UK bricks) keeps EN 1996-1-1 8.1.4: a fit that leaves more is not taken [m]
+
+
+def _loss(ctx, bands: tuple) -> float:
+    """The largest lap loss [m] where the start's and the far end's grids of ``ctx`` meet over
+    ``bands`` ((course type 1 or 2, leaf), ...): each band's signed offset from the nearest
+    whole number of half-brick pitches (module docstring). Where the grids meet on a whole unit
+    (a header, or a stretcher a whole pitch on), a space longer than the unit cannot be laid
+    (the fill splits it into two slivers' worth: a joint mid-unit over and under) and one up to
+    :data:`TOL_WHOLE` short is the unit only where the joints beside it may close that much
+    (``ctx.head_range``): either counts as the worst loss, half a pitch."""
+    worst = 0.0
+    lo = ctx.head_range[0]
+    for k, leaf in bands:
+        pat = ctx.pattern(k, leaf)
+        far = ctx.far_anchor(k, leaf)
+        if far is None:
+            return 0.0
+        d = far - ctx.g0
+        header = pat.elements == ("H",)
+        p = pat.period if header else pat.period / 2
+        n = int(round(d / p))
+        s = d - p * n
+        if header or n % 2 == 0:
+            if s > TOL_MEET or (-TOL_WHOLE <= s < -TOL_MEET and (pat.period - pat.alongs[0]) - abs(s) < lo - 1e-9):
+                s = p / 2
+        worst = max(worst, abs(s))
+    return worst
+
+
+def _drift(ctx, jh: float) -> float:
+    """How far [m] header joints ``jh`` off :func:`kbts.bond.english_header_joint` move the header
+    bands' perpends from the stretcher bands' on the way from either end to mid-run."""
+    from kbts import bond as bondmod
+    return abs(jh - bondmod.english_header_joint(ctx.l, ctx.w, ctx.j)) * (ctx.run.length / 2) / (ctx.w + jh)
+
+
+S_BANDS = ((1, 0), (2, 1))  # (course type, leaf) of the stretcher bands (kbts.bond_bands, no shift)
+H_BANDS = ((1, 1), (2, 0))
+
+
+def fit_bonded_joints(ctx) -> None:
+    """Set the head joint ``ctx.j`` (0.1 mm steps in ``ctx.head_range``) and the header bands'
+    joint ``ctx.header_fit`` (0.05 mm steps within :data:`H_FIT` of
+    :func:`kbts.bond.english_header_joint` and in the range) of a run one and a half bricks thick
+    with a corner or a stem's end (no openings, no T-junctions) so that the grid set out from the
+    corner and the one from the run's far end meet with the least lap loss (:func:`_loss`, and the
+    headers' drift from the stretchers, :func:`_drift`): at an L corner or a stem the start's grid
+    is fixed by the partner's faces (:func:`kbts.bond_bands.corner_offset`), so the stretchers'
+    joint alone cannot bring the header bands on too (the two take different pitches; 1.5-brick
+    L 1391.5 x 2008.5 mm: 14 perpends under 40 mm with 10 mm joints, none fitted). Unchanged where
+    the grids meet within :data:`OFF_OK` already, or no fit gains :data:`GAIN` or leaves a loss
+    under :data:`LOSS_OK`. The two walls of a corner are fitted each on its own: their joints
+    meet only across the corner's square, units laid at right angles."""
+    if ctx.shift % 2:  # (the bands' course types swap with the shift: name the stretcher bands as laid)
+        sb, hb = tuple((3 - k, leaf) for k, leaf in S_BANDS), tuple((3 - k, leaf) for k, leaf in H_BANDS)
+    else:
+        sb, hb = S_BANDS, H_BANDS
+    j0 = ctx.j
+    now = _loss(ctx, sb + hb)
+    if now <= OFF_OK:
+        return
+    lo, hi = ctx.head_range
+    if not (np.isfinite(lo) and np.isfinite(hi)) or hi - lo < STEP:
+        return
+    from kbts import bond as bondmod
+    best = (now, j0, None)
+    for j in sorted(np.arange(lo, hi + 1e-12, STEP), key=lambda x: abs(x - j0)):
+        ctx.header_fit = None
+        _set(ctx, float(j))
+        ls = _loss(ctx, sb)
+        if ls >= best[0] - 1e-6:
+            continue
+        je = bondmod.english_header_joint(ctx.l, ctx.w, ctx.j)
+        for jh in sorted(np.arange(max(lo, je - H_FIT), min(hi, je + H_FIT) + 1e-12, H_STEP), key=lambda x: abs(x - je)):
+            ctx.header_fit = float(jh)
+            loss = max(ls, _loss(ctx, hb), _drift(ctx, float(jh)))
+            if loss < best[0] - 1e-6:
+                best = (loss, float(j), float(jh))
+    ctx.header_fit = None
+    alts = []
+    if best[0] <= now - GAIN and best[0] <= LOSS_OK:
+        alts.append((best[1], best[2]))
+    # (the stretchers' joint alone, brought to the least offset as for free walls: the lap
+    # search sometimes mends what a larger offset leaves, 1.5-brick L leg 2924.2 mm: 15 -> 0
+    # perpends under 40 mm at 12 mm joints, offset 34 mm)
+    _set(ctx, j0)
+    fit_band_joint(ctx)
+    if ctx.joint_unfitted is not None and all(abs(ctx.j - a) > 1e-9 or b is not None for a, b in alts):
+        alts.append((ctx.j, None))
+    ctx.joint_unfitted = None
+    _set(ctx, j0)
+    if alts:
+        set_joints(ctx, *alts[0])
+        ctx.joint_unfitted = j0
+        ctx.joint_alts = alts[1:]
+
+
+def set_joints(ctx, j: float, jh: float | None) -> None:
+    """Set the head joint ``j`` and the header bands' fitted joint ``jh`` (None: none) of ``ctx``
+    (and the grids' anchors with them) [m]."""
+    ctx.header_fit = None
+    _set(ctx, j)
+    ctx.header_fit = jh

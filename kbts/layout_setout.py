@@ -22,7 +22,7 @@ from kbts.courses import fill_run, lay_bats, plan_courses
 from kbts.errors import LayoutError
 from kbts.laps import measure_laps
 from kbts.layout_lap_column import relay_columns
-from kbts.layout_band_joint import unfit_band_joint
+from kbts.layout_band_joint import set_joints, unfit_band_joint
 from kbts.layout_lap_search import search_laps
 from kbts.layout_tables import bricks_table, placed_lintels
 from kbts.run_context import opening_spans, reveal_set_out_applies
@@ -118,7 +118,7 @@ def lay_with_tees(plan, catalog, ctx, options, junc, fresh) -> tuple[object, lis
         except LayoutError:
             continue
         f2 = figures(plan, got[0], got[1], junc)
-        if _laps_better(f2, fig):
+        if f2[0] < fig[0] or _laps_better(f2, fig):  # (fewer perpends under the lap first)
             best, fig = got, f2
     return best
 
@@ -129,16 +129,23 @@ def _fitted_or_not(plan, catalog, best, options, junc, fresh):
     at the lap, sweep p143: fitted 62 -> 242 cuts, least lap 48 -> 40 mm). Runs without openings
     only (kbts.run_context.make_ctx): a second lay of theirs is cheap."""
     fig = figures(plan, best[0], best[1], junc)
-
-    def ufresh():
-        c = fresh()
-        unfit_band_joint(c)
-        return c
-    try:
-        got = lay_and_search(plan, catalog, ufresh(), options, junc, ufresh)
-    except LayoutError:
-        return best
-    return got if _laps_better(figures(plan, got[0], got[1], junc), fig) else best
+    # (at a corner or a stem's end, the other fits of kbts.layout_band_joint.fit_bonded_joints too)
+    for alt in list(best[0].joint_alts) + [None]:
+        def ufresh(alt=alt):
+            c = fresh()
+            if alt is None:
+                unfit_band_joint(c)
+            else:
+                set_joints(c, *alt)
+            return c
+        try:
+            got = lay_and_search(plan, catalog, ufresh(), options, junc, ufresh)
+        except LayoutError:
+            continue
+        f2 = figures(plan, got[0], got[1], junc)
+        if f2[0] < fig[0] or _laps_better(f2, fig):  # (fewer perpends under the lap first)
+            best, fig = got, f2
+    return best
 
 
 def tee_shifts(ctx) -> list[float]:

@@ -21,7 +21,7 @@ from kbts import gauge
 from kbts.errors import LayoutError
 from kbts.fill import fill_segment, zone_joints
 from kbts.junctions import Junctions, Run
-from kbts.layout_band_joint import fit_band_joint
+from kbts.layout_band_joint import fit_band_joint, fit_bonded_joints
 from kbts.layout_model import LayoutOptions
 from kbts.openings import OpeningSpan
 
@@ -63,6 +63,8 @@ class RunCtx:
     relay: bool = False  # header bond: courses set out from faces down and re-laid whole (kbts.layout_header.relay_header)
     lintels_centred: bool = False  # lintels centred over their openings (kbts.layout_setout.lay_and_search)
     joint_unfitted: float | None = None  # the head joint before kbts.layout_band_joint fitted it [m] (None: not fitted)
+    joint_alts: list = field(default_factory=list)  # other (head joint, header joint) fits to try (kbts.layout_setout._fitted_or_not) [m]
+    header_fit: float | None = None  # the header bands' joint kbts.layout_band_joint fitted with it [m] (None: kbts.bond.english_header_joint)
     rules: object = None  # kbts.catalog.rules.MasonryRules of the run's brick and mortar
     shift: int = 0  # course-type offset of the bond (English corners: the two walls differ)
     english_ends: tuple = (None, None)  # per end: index of the outer leaf at an English corner
@@ -152,6 +154,8 @@ class RunCtx:
         lo, hi = self.head_range
         if self.bands:
             jh = bond_bands.fitted_header_joint(self.run.length, self.w, jh, self.run.ends, self.run.tees)
+            if self.header_fit is not None:  # (fitted with the head joint, kbts.layout_band_joint.fit_bonded_joints)
+                jh = self.header_fit
         return jh if lo - 1e-9 <= jh <= hi + 1e-9 else None
 
     def per_leaf(self, k: int) -> bool:
@@ -340,11 +344,14 @@ def make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions,
             ctx.shift = 0 if corner.through_odd else 1
         ctx.g0 = round(ctx.band_origin(0) - ctx.j / 2, 9)
         ctx.g1 = round(ctx.band_origin(1) + ctx.j / 2, 9)
-        if all(e.kind == "free" for e in ends) and not run.tees and not _has_movement_joints(ctx) \
-                and not opening_spans(plan, ctx):
+        if not run.tees and not _has_movement_joints(ctx) and not opening_spans(plan, ctx):
             # the head joint within its range that brings the two ends' grids onto one
-            # another (kbts.layout_band_joint: else a make-up offset breaks the lap mid-run)
-            fit_band_joint(ctx)
+            # another (kbts.layout_band_joint: else a make-up offset breaks the lap mid-run);
+            # at a corner or a stem's end, with the header bands' joint (fit_bonded_joints)
+            if all(e.kind == "free" for e in ends):
+                fit_band_joint(ctx)
+            else:
+                fit_bonded_joints(ctx)
     if ctx.g1 is not None:
         spans = opening_spans(plan, ctx)
         if spans:
