@@ -109,16 +109,21 @@ def _loss(ctx, bands: tuple) -> float:
         far = ctx.far_anchor(k, leaf)
         if far is None:
             return 0.0
-        d = far - ctx.g0
-        header = pat.elements == ("H",)
-        p = pat.period if header else pat.period / 2
-        n = int(round(d / p))
-        s = d - p * n
-        if header or n % 2 == 0:
-            if s > TOL_MEET or (-TOL_WHOLE <= s < -TOL_MEET and (pat.period - pat.alongs[0]) - abs(s) < lo - 1e-9):
-                s = p / 2
-        worst = max(worst, abs(s))
+        worst = max(worst, meet_loss(pat, far - ctx.g0, lo))
     return worst
+
+
+def meet_loss(pat, d: float, lo: float) -> float:
+    """The lap loss [m] where a grid of pattern ``pat`` meets one anchored ``d`` [m] farther on
+    (:func:`_loss`), head joints down to ``lo`` [m]."""
+    header = pat.elements == ("H",)
+    p = pat.period if header else pat.period / 2
+    n = int(round(d / p))
+    s = d - p * n
+    if header or n % 2 == 0:
+        if s > TOL_MEET or (-TOL_WHOLE <= s < -TOL_MEET and (pat.period - pat.alongs[0]) - abs(s) < lo - 1e-9):
+            s = p / 2
+    return abs(s)
 
 
 def _drift(ctx, jh: float) -> float:

@@ -17,6 +17,7 @@ from types import SimpleNamespace
 
 import numpy as np
 
+from kbts import band_tee
 from kbts import bond as bondmod
 from kbts.courses import fill_run, lay_bats, plan_courses
 from kbts.errors import LayoutError
@@ -103,6 +104,8 @@ def lay_with_tees(plan, catalog, ctx, options, junc, fresh) -> tuple[object, lis
         # (a 1.5-brick run with its joint fitted to bring its ends' grids together,
         # kbts.layout_band_joint: laid with the joint as it was too where perpends are short)
         return _fitted_or_not(plan, catalog, best, options, junc, fresh)
+    if ctx.tee_set_out:  # (set out from its T-junction, kbts.band_tee: from its ends too)
+        return _fitted_or_not(plan, catalog, best, options, junc, fresh, list(ctx.tee_alts) + [band_tee.clear])
     if not tee_shifts(ctx) or ctx.bands or any(e.kind != "free" for e in ctx.run.ends):
         return best
     fig = figures(plan, best[0], best[1], junc)
@@ -123,20 +126,20 @@ def lay_with_tees(plan, catalog, ctx, options, junc, fresh) -> tuple[object, lis
     return best
 
 
-def _fitted_or_not(plan, catalog, best, options, junc, fresh):
+def _fitted_or_not(plan, catalog, best, options, junc, fresh, alts=None):
     """``best`` (laid with the head joint fitted, :func:`kbts.layout_band_joint.fit_band_joint`)
     or the run laid with the joint as it was, where that laps better (:func:`_laps_better`; both
     at the lap, sweep p143: fitted 62 -> 242 cuts, least lap 48 -> 40 mm). Runs without openings
     only (kbts.run_context.make_ctx): a second lay of theirs is cheap."""
     fig = figures(plan, best[0], best[1], junc)
-    # (at a corner or a stem's end, the other fits of kbts.layout_band_joint.fit_bonded_joints too)
-    for alt in list(best[0].joint_alts) + [None]:
+    # (at a corner or a stem's end, the other fits of kbts.layout_band_joint.fit_bonded_joints too;
+    # ``alts``: changes of a fresh context to lay instead)
+    if alts is None:
+        alts = [(lambda c, a=a: set_joints(c, *a)) for a in best[0].joint_alts] + [unfit_band_joint]
+    for alt in alts:
         def ufresh(alt=alt):
             c = fresh()
-            if alt is None:
-                unfit_band_joint(c)
-            else:
-                set_joints(c, *alt)
+            alt(c)
             return c
         try:
             got = lay_and_search(plan, catalog, ufresh(), options, junc, ufresh)

@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from kbts import bond as bondmod
-from kbts import bond_bands
+from kbts import band_tee, bond_bands
 from kbts import gauge
 from kbts.errors import LayoutError
 from kbts.fill import fill_segment, zone_joints
@@ -64,6 +64,9 @@ class RunCtx:
     lintels_centred: bool = False  # lintels centred over their openings (kbts.layout_setout.lay_and_search)
     joint_unfitted: float | None = None  # the head joint before kbts.layout_band_joint fitted it [m] (None: not fitted)
     joint_alts: list = field(default_factory=list)  # other (head joint, header joint) fits to try (kbts.layout_setout._fitted_or_not) [m]
+    tee_set_out: bool = False  # zones set out from the run's T-junction (kbts.band_tee)
+    tee_alts: list = field(default_factory=list)  # other set-outs of a fresh context to try (kbts.band_tee)
+    tee_j0: float = 0.0  # the head joint before kbts.band_tee fitted it [m]
     header_fit: float | None = None  # the header bands' joint kbts.layout_band_joint fitted with it [m] (None: kbts.bond.english_header_joint)
     rules: object = None  # kbts.catalog.rules.MasonryRules of the run's brick and mortar
     shift: int = 0  # course-type offset of the bond (English corners: the two walls differ)
@@ -352,6 +355,8 @@ def make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions,
                 fit_band_joint(ctx)
             else:
                 fit_bonded_joints(ctx)
+        elif band_tee.applies(ctx, opening_spans(plan, ctx), _has_movement_joints(ctx)):
+            band_tee.set_out_from_tee(ctx)  # (from its T-junction's faces, kbts.band_tee)
     if ctx.g1 is not None:
         spans = opening_spans(plan, ctx)
         if spans:
