@@ -188,15 +188,22 @@ def fit_bonded_joints(ctx) -> None:
         alts.append((ctx.j, None))
     ctx.joint_unfitted = None
     _set(ctx, j0)
-    if alts:
-        set_joints(ctx, *alts[0])
+    # (and the far end not mirrored: the corner's grid run on to the free end, which takes the
+    # cuts a wall set out from a fixed point takes, where no joint in the range brings the two
+    # grids together; 1.5-brick L leg 1280.5 mm against a 3134.5 mm one: 23 -> 0 under 40 mm)
+    fits = [(a, b, True) for a, b in alts]
+    set_joints(ctx, *(fits[0] if fits else (j0, None, True)))
+    if fits:
         ctx.joint_unfitted = j0
-        ctx.joint_alts = alts[1:]
+    ctx.joint_alts = fits[1:] + [(j0, None, False)]
 
 
-def set_joints(ctx, j: float, jh: float | None) -> None:
+def set_joints(ctx, j: float, jh: float | None, mirror: bool = True) -> None:
     """Set the head joint ``j`` and the header bands' fitted joint ``jh`` (None: none) of ``ctx``
-    (and the grids' anchors with them) [m]."""
+    (and the grids' anchors with them) [m]; not ``mirror``: no far end's grid (``g1`` None)."""
     ctx.header_fit = None
     _set(ctx, j)
     ctx.header_fit = jh
+    if not mirror:
+        ctx.g1 = None
+

@@ -100,7 +100,7 @@ def lay_with_tees(plan, catalog, ctx, options, junc, fresh) -> tuple[object, lis
     layout; moved, 36 -> 54 cuts for nothing). Returns (context, lintel placements, warnings,
     courses re-laid)."""
     best = lay_and_search(plan, catalog, ctx, options, junc, fresh)
-    if ctx.joint_unfitted is not None:
+    if ctx.joint_unfitted is not None or ctx.joint_alts:
         # (a 1.5-brick run with its joint fitted to bring its ends' grids together,
         # kbts.layout_band_joint: laid with the joint as it was too where perpends are short)
         return _fitted_or_not(plan, catalog, best, options, junc, fresh)
@@ -135,7 +135,8 @@ def _fitted_or_not(plan, catalog, best, options, junc, fresh, alts=None):
     # (at a corner or a stem's end, the other fits of kbts.layout_band_joint.fit_bonded_joints too;
     # ``alts``: changes of a fresh context to lay instead)
     if alts is None:
-        alts = [(lambda c, a=a: set_joints(c, *a)) for a in best[0].joint_alts] + [unfit_band_joint]
+        alts = [(lambda c, a=a: set_joints(c, *a)) for a in best[0].joint_alts] + \
+            ([unfit_band_joint] if best[0].joint_unfitted is not None else [])
     for alt in alts:
         def ufresh(alt=alt):
             c = fresh()
