@@ -20,6 +20,10 @@ run is laid with the joint fitted and, where perpends are left short, with it as
 Runs with openings keep their joint (:func:`kbts.run_context.make_ctx`): their lintel and pier
 searches make the second lay dear (the 800 mm band pier of a 2600 mm wall: 0.9 -> 53 s of layout
 CPU for the same bricks).
+A run with an L corner or a stem's end (:func:`fit_bonded_joints`) has its start's grid fixed by
+the partner's faces: the head joint and the header bands' joint are fitted together (signed
+offsets, :func:`meet_loss`), and the run is laid too with the stretchers' joint alone fitted and
+with the corner's grid run on to its free end (no mirror there), the best kept.
 Lengths [m].
 """
 from __future__ import annotations

@@ -2,9 +2,10 @@
 is set out from the partner's faces (kbts.bond_bands.corner_offset) and from its free far end, and
 where the two grids meet the make-up offset broke the EN 1996-1-1 8.1.4 lap up the wall. The head
 joint (and the header bands' joint) is fitted within the mortar's range and the wall's tolerance
-so the two grids meet (kbts.layout_band_joint.fit_bonded_joints). The through wall of a T is set
+so the two grids meet (kbts.layout_band_joint.fit_bonded_joints), or the leg is laid on from the
+corner with its free end taking the cuts, whichever laps better. The through wall of a T is set
 out from the stem's faces as two stopped walls of L corners (kbts.band_tee). Plans p013, p056 (L),
-p012, p076 and p139 (T) of the masonry sweep (benchmarks/bench_masonry_sweep.py, seed 15)."""
+p012, p076 and p139 (T), p179 (L) of the masonry sweep (benchmarks/bench_masonry_sweep.py, seed 15)."""
 from __future__ import annotations
 
 import importlib
@@ -32,6 +33,7 @@ def _plan(a: dict, b: dict, height: float) -> dict:
 
 
 L13 = _plan({"start": [0, 0], "end": [4510.4, 0]}, {"id": "B", "start": [0, 0], "end": [0, 2924.2]}, 1212.1)
+L179 = _plan({"start": [0, 0], "end": [3134.5, 0]}, {"id": "B", "start": [0, 0], "end": [0, 1280.5]}, 1825.3)
 L56 = _plan({"start": [0, 0], "end": [2955.2, 0]}, {"id": "B", "start": [0, 0], "end": [0, 2421.9]}, 913.7)
 T76 = _plan({"start": [0, 0], "end": [3633.7, 0]}, {"id": "S", "start": [2521.2, 0], "end": [2521.2, 2750.5]}, 965.6)
 T139 = _plan({"start": [0, 0], "end": [5403.1, 0]}, {"id": "S", "start": [2005.0, 0], "end": [2005.0, 1247.4]}, 1212.1)
@@ -65,13 +67,16 @@ def _joints_in_range(layout, lo=0.008, hi=0.012) -> None:
                 assert np.all((gaps > lo - TOL_JOINT) & (gaps < hi + TOL_JOINT)), (r, k, band, gaps)
 
 
-def test_L_corner_leg_laps_by_en_with_its_joint_fitted(monkeypatch):
+@pytest.mark.parametrize("doc,before", [(L13, 15), (L179, 23)], ids=["L-4510x2924", "L-3134x1280"])
+def test_L_corner_leg_laps_by_en_with_its_joint_fitted(doc, before, monkeypatch):
     """L 4510.4 x 2924.2 mm: with 10 mm joints the leg B keeps 15 perpends under 40 mm where its
-    corner's grid meets its free end's (warned); fitted, every perpend laps by 40 mm, each head
-    joint within 8 to 12 mm, no piece under the minimum cut, no overlap, all supported."""
-    old = _unfitted(L13, monkeypatch)
-    assert _under(old)[0] == 15
-    plan, layout = lay(L13)
+    corner's grid meets its free end's (warned); fitted, every perpend laps by 40 mm. L 3134.5 x
+    1280.5 mm: the long leg's grids cannot be brought together within 8 to 12 mm (23 under 40 mm):
+    laid on from the corner, its free end taking the cuts, every perpend laps. Each head joint
+    within 8 to 12 mm, no piece under the minimum cut, no overlap, all supported."""
+    old = _unfitted(doc, monkeypatch)
+    assert _under(old)[0] == before
+    plan, layout = lay(doc)
     n, least = _under(layout)
     assert n == 0 and least >= EN_LAP - 1e-6
     check_trade(plan, layout)
