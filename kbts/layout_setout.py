@@ -17,12 +17,13 @@ from types import SimpleNamespace
 
 import numpy as np
 
+from kbts import band_tee
 from kbts import bond as bondmod
 from kbts.courses import fill_run, lay_bats, plan_courses
 from kbts.errors import LayoutError
 from kbts.laps import measure_laps
 from kbts.layout_lap_column import relay_columns
-from kbts.layout_band_joint import unfit_band_joint
+from kbts.layout_band_joint import set_joints, unfit_band_joint
 from kbts.layout_lap_search import search_laps
 from kbts.layout_tables import bricks_table, placed_lintels
 from kbts.run_context import opening_spans, reveal_set_out_applies
@@ -99,10 +100,12 @@ def lay_with_tees(plan, catalog, ctx, options, junc, fresh) -> tuple[object, lis
     layout; moved, 36 -> 54 cuts for nothing). Returns (context, lintel placements, warnings,
     courses re-laid)."""
     best = lay_and_search(plan, catalog, ctx, options, junc, fresh)
-    if ctx.joint_unfitted is not None:
+    if ctx.joint_unfitted is not None or ctx.joint_alts:
         # (a 1.5-brick run with its joint fitted to bring its ends' grids together,
         # kbts.layout_band_joint: laid with the joint as it was too where perpends are short)
         return _fitted_or_not(plan, catalog, best, options, junc, fresh)
+    if ctx.tee_set_out:  # (set out from its T-junction, kbts.band_tee: from its ends too)
+        return _fitted_or_not(plan, catalog, best, options, junc, fresh, list(ctx.tee_alts) + [band_tee.clear])
     if not tee_shifts(ctx) or ctx.bands or any(e.kind != "free" for e in ctx.run.ends):
         return best
     fig = figures(plan, best[0], best[1], junc)
@@ -118,27 +121,35 @@ def lay_with_tees(plan, catalog, ctx, options, junc, fresh) -> tuple[object, lis
         except LayoutError:
             continue
         f2 = figures(plan, got[0], got[1], junc)
-        if _laps_better(f2, fig):
+        if f2[0] < fig[0] or _laps_better(f2, fig):  # (fewer perpends under the lap first)
             best, fig = got, f2
     return best
 
 
-def _fitted_or_not(plan, catalog, best, options, junc, fresh):
+def _fitted_or_not(plan, catalog, best, options, junc, fresh, alts=None):
     """``best`` (laid with the head joint fitted, :func:`kbts.layout_band_joint.fit_band_joint`)
     or the run laid with the joint as it was, where that laps better (:func:`_laps_better`; both
     at the lap, sweep p143: fitted 62 -> 242 cuts, least lap 48 -> 40 mm). Runs without openings
     only (kbts.run_context.make_ctx): a second lay of theirs is cheap."""
     fig = figures(plan, best[0], best[1], junc)
-
-    def ufresh():
-        c = fresh()
-        unfit_band_joint(c)
-        return c
-    try:
-        got = lay_and_search(plan, catalog, ufresh(), options, junc, ufresh)
-    except LayoutError:
-        return best
-    return got if _laps_better(figures(plan, got[0], got[1], junc), fig) else best
+    # (at a corner or a stem's end, the other fits of kbts.layout_band_joint.fit_bonded_joints too;
+    # ``alts``: changes of a fresh context to lay instead)
+    if alts is None:
+        alts = [(lambda c, a=a: set_joints(c, *a)) for a in best[0].joint_alts] + \
+            ([unfit_band_joint] if best[0].joint_unfitted is not None else [])
+    for alt in alts:
+        def ufresh(alt=alt):
+            c = fresh()
+            alt(c)
+            return c
+        try:
+            got = lay_and_search(plan, catalog, ufresh(), options, junc, ufresh)
+        except LayoutError:
+            continue
+        f2 = figures(plan, got[0], got[1], junc)
+        if f2[0] < fig[0] or _laps_better(f2, fig):  # (fewer perpends under the lap first)
+            best, fig = got, f2
+    return best
 
 
 def tee_shifts(ctx) -> list[float]:
