@@ -114,7 +114,7 @@ def course_laps(cur: np.ndarray, below: np.ndarray, joint: float) -> tuple[np.nd
         bcs, bfs = [], []
         for bb in np.unique(boc):
             row = bl[boc == bb]
-            row = row[np.argsort(row[:, 2])]
+            row = row[np.argsort(row[:, 2], kind="stable")]
             x, y = _perpends(row[:, 2], row[:, 3], jg)
             bcs.append(x)
             bfs.append(y)

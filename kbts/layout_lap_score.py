@@ -161,7 +161,7 @@ def _course_perpends(u: np.ndarray, k: int, o0: float, o1: float, jg: float, fac
     out = []
     for band in np.unique(np.round((c[:, 4] + c[:, 5]) / 2 / 1e-3)):
         row = c[np.abs((c[:, 4] + c[:, 5]) / 2 / 1e-3 - band) < 0.5 + 1e-9]
-        row = row[np.argsort(row[:, 2])]
+        row = row[np.argsort(row[:, 2], kind="stable")]
         x, y = _perpends(row[:, 2], row[:, 3], jg)
         out += [y] if faces_only else [x, y]
     return np.concatenate(out)

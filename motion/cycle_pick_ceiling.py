@@ -455,7 +455,7 @@ def _threshold_min(A: np.ndarray, lim: np.ndarray, xs: np.ndarray, below: bool) 
     """(X, U): for each x of ``xs`` (X,) and row u, the least A[u, g] (U, G) over the g with
     x <= lim[u, g] (``below``) or x >= lim[u, g]; inf where none."""
     U, Gs = A.shape
-    order = np.argsort(lim, axis=1)
+    order = np.argsort(lim, axis=1, kind="stable")
     L = np.take_along_axis(lim, order, axis=1)
     As = np.take_along_axis(A, order, axis=1)
     out = np.full((len(xs), U), np.inf)

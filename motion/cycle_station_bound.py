@@ -212,7 +212,7 @@ def _next_deck(C: np.ndarray, shared: np.ndarray, chosen: list, cands: list, hx:
     lower = np.minimum(have[:, None], shared).mean(axis=0)  # slots shared: a bound of the dealing
     polys = [_deck_poly(cands[k], hx, hy) for k in chosen]
     best, arg = math.inf, None
-    for k in np.argsort(lower):
+    for k in np.argsort(lower, kind="stable"):  # (equal bounds: the lower index first, on any machine)
         if not math.isfinite(lower[k]) or lower[k] >= best:
             break
         if k in chosen or not all(_separated(_deck_poly(cands[k], hx, hy), q) for q in polys):

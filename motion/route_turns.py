@@ -74,7 +74,7 @@ def _intermediate_turn(site: SiteMap, s: np.ndarray, g: np.ndarray, time_limit: 
     inside = shapely.contains_xy(both, pts[:, 0], pts[:, 1])
     pts = pts[inside]
     detour = np.linalg.norm(pts - s[:2], axis=1) + np.linalg.norm(pts - g[:2], axis=1)
-    cands = [pts[i] for i in np.argsort(detour)]
+    cands = [pts[i] for i in np.argsort(detour, kind="stable")]  # (equal detours: in the order made, on any machine)
     zone = both.intersection(free.turn_free())
     if not zone.is_empty:
         inner = zone.buffer(-0.05)

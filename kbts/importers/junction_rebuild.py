@@ -65,7 +65,7 @@ def near_pairs(leaves: list, margin) -> list[tuple[int, int]]:
     z1 = z0 + np.array([lw.height for lw in leaves])
     m = np.asarray(margin, float)
     out = []
-    order = np.argsort(lo[:, 0])
+    order = np.argsort(lo[:, 0], kind="stable")  # (leaves starting at the same x: in plan order, on any machine)
     for a in range(n):
         i = order[a]
         # sweep along x: candidates start before i's grown end
