@@ -208,6 +208,25 @@ def arm_points(arm, platform, station, work: np.ndarray) -> tuple[np.ndarray, np
     return site(links), site(held)
 
 
+X_SLACK = 1e-6  # [m] per metre of |x| (and 1e-6 m): arm_clear_of's x window beyond the box's extent
+_BY_X: dict[int, tuple] = {}  # id(points) -> (points, their x ascending, their rows in that order)
+BY_X_MEMO = 64
+
+
+def _by_x(P: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(x ascending, the rows of ``P`` in that order) of an (M, 3) point array, kept for the
+    last ``BY_X_MEMO`` arrays (:func:`arm_points` answers are kept and asked about many spots;
+    the memo holds the array, so its id is not reused while kept)."""
+    got = _BY_X.get(id(P))
+    if got is None or got[0] is not P:
+        order = np.argsort(P[:, 0], kind="stable")
+        got = (P, P[order, 0], P[order])
+        if len(_BY_X) >= BY_X_MEMO:
+            del _BY_X[next(iter(_BY_X))]
+        _BY_X[id(P)] = got
+    return got[1], got[2]
+
+
 def arm_clear_of(points: tuple[np.ndarray, np.ndarray], pallet: PlacedPallet, stack_height: float) -> bool:
     """True when the arm at ``points`` (:func:`arm_points`) keeps clear of the pallet's deck and
     full stack (a box ``stack_height`` [m] tall): its links ``ARM_CLEARANCE`` from the box, the
@@ -217,11 +236,57 @@ def arm_clear_of(points: tuple[np.ndarray, np.ndarray], pallet: PlacedPallet, st
     cp, sp = math.cos(pallet.yaw), math.sin(pallet.yaw)
     hx, hy = pallet.type.length / 2, pallet.type.width / 2
     for P, margin in zip(points, (ARM_CLEARANCE, HELD_CLEARANCE)):
+        # only the points whose x lies within the box's x extent (grown by a slack far above the
+        # rounding of u, v) can pass the test below: the same test on them, the same answer
+        ex = abs(cp) * (hx + margin) + abs(sp) * (hy + margin) + X_SLACK * (1.0 + abs(pallet.x))
+        xs, P = _by_x(P)
+        P = P[np.searchsorted(xs, pallet.x - ex, side="left"):np.searchsorted(xs, pallet.x + ex, side="right")]
         x, y = P[:, 0] - pallet.x, P[:, 1] - pallet.y
         u, v = cp * x + sp * y, -sp * x + cp * y
         if np.any((np.abs(u) < hx + margin) & (np.abs(v) < hy + margin) & (P[:, 2] < pallet.z + stack_height + margin)):
             return False
     return True
+
+
+SPOT_CLASHES = ("outside the boundary", "on a wall or obstacle", "on another pallet", "on the station")
+
+
+def _unique_spots(spots, x: float, y: float, yaw: float, c: float, s: float, proto: PlacedPallet) -> list[PlacedPallet]:
+    """The pallets (``proto`` moved) at the vehicle-frame ``spots`` (along, lateral, yaw) of the
+    vehicle at (x, y, yaw) (c, s: cos, sin of yaw), site frame, in order; a spot within a
+    centimetre and a degree-ish of an earlier one (rounded to 1 cm, 0.01 rad mod pi) left out."""
+    seen: set[tuple[int, int, int]] = set()
+    out = []
+    for along, lateral, pyaw in spots:
+        px, py = x + c * along - s * lateral, y + s * along + c * lateral
+        pyaw_site = float(math.remainder(yaw + pyaw, 2 * math.pi))
+        key = (round(px * 100), round(py * 100), round(math.remainder(pyaw_site, math.pi) * 100))
+        if key in seen:
+            continue
+        seen.add(key)
+        out.append(PlacedPallet(proto.id, proto.type, proto.brick, float(px), float(py), pyaw_site, z=proto.z))
+    return out
+
+
+def _spot_clashes(cands: list[PlacedPallet], boundary, statics: list, others: list, here) -> np.ndarray:
+    """Per pallet of ``cands``, the first of :data:`SPOT_CLASHES` its deck meets (its index; len(SPOT_CLASHES)
+    for none): not inside ``boundary`` (a shapely polygon, or None), intersecting one of
+    ``statics`` or ``others`` (shapely polygons), intersecting ``here``. Every deck and
+    predicate at once (shapely's vectorised predicates: the functions a polygon's own
+    ``contains`` / ``intersects`` call, so the same answers as one spot at a time)."""
+    out = np.full(len(cands), len(SPOT_CLASHES), np.int64)
+    if not cands:
+        return out
+    polys = shapely.polygons(np.array([cd.footprint() for cd in cands]))
+    tests = [None if boundary is None else ~shapely.contains(boundary, polys)]
+    for group in (statics, others):
+        tests.append(shapely.intersects(polys[:, None], np.array(group, dtype=object)[None, :]).any(axis=1)
+                     if group else None)
+    tests.append(shapely.intersects(polys, here))
+    for i in range(len(tests) - 1, -1, -1):  # the first clash wins: set the last first
+        if tests[i] is not None:
+            out[np.asarray(tests[i], bool)] = i
+    return out
 
 
 def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint: Footprint,
@@ -296,30 +361,15 @@ def _place_pallet(k: int, brick_type: str, catalog, st_poses, st_side, footprint
     shared: dict[int, tuple[float, str]] = {}  # spot order -> (rank term [s], note): rule pallet-spot-serves-next-stop
     hidden = None  # the first admissible spot that hides a reflector (taken only if nothing else will do)
     admissible: list[tuple[float, int, PlacedPallet, str]] = []  # (cost, order, pallet, mount) before the drive check
-    seen: set[tuple[int, int, int]] = set()
     geometric: list[PlacedPallet] = []  # clear of everything, slots not yet checked (weighed spots)
-    for along, lateral, pyaw in spots:
-        px, py = x + c * along - s * lateral, y + s * along + c * lateral
-        pyaw_site = float(math.remainder(yaw + pyaw, 2 * math.pi))
-        key = (round(px * 100), round(py * 100), round(math.remainder(pyaw_site, math.pi) * 100))
-        if key in seen:
-            continue
-        seen.add(key)
-        cand = PlacedPallet(f"P{number}", ptype, brick_type, float(px), float(py), pyaw_site,
-                            z=float(getattr(platform, "floor_z", 0.0)))
-        poly = shapely.Polygon(cand.footprint())
-        reason = None
-        if boundary is not None and not boundary.contains(poly):
-            reason = "outside the boundary"
-        elif any(poly.intersects(o) for o in statics):
-            reason = "on a wall or obstacle"
-        elif any(poly.intersects(o) for o in others):
-            reason = "on another pallet"
-        elif poly.intersects(here):
-            reason = "on the station"
-        elif weigh and not arm_clear_of(arm_at, cand, stack_h):
+    cands = _unique_spots(spots, x, y, yaw, c, s, PlacedPallet(f"P{number}", ptype, brick_type, 0.0, 0.0, 0.0,
+                                                               z=float(getattr(platform, "floor_z", 0.0))))
+    first_clash = _spot_clashes(cands, boundary, statics, others, here)
+    for cand, clash in zip(cands, first_clash):
+        reason = SPOT_CLASHES[clash] if clash < len(SPOT_CLASHES) else None  # (the checks in this order)
+        if reason is None and weigh and not arm_clear_of(arm_at, cand, stack_h):
             reason = "in the arm's way"
-        elif not weigh and not (_corners_ok(cand) and _slots_ok(cand)):
+        elif reason is None and not weigh and not (_corners_ok(cand) and _slots_ok(cand)):
             reason = "slots out of reach"
         if reason is not None:
             why[reason] = why.get(reason, 0) + 1

@@ -145,6 +145,28 @@ def geometry_key(site: SiteMap) -> tuple:
     return key
 
 
+PIECE_MEMO = 20_000  # pieces' shapely polygons kept by their vertices (_piece_polygons)
+_PIECES: dict = {}
+
+
+def _piece_polygons(site: SiteMap) -> list:
+    """A shapely polygon per convex piece of ``site``, each made once per vertex array (maps of
+    the worlds as built share most pieces; shapely geometries do not change, so they may share
+    the polygon too: the same vertices, the same polygon)."""
+    import shapely
+
+    out = []
+    for pc in site.pieces:
+        key = (pc.polygon.tobytes(), pc.polygon.shape)
+        poly = _PIECES.get(key)
+        if poly is None:
+            if len(_PIECES) >= PIECE_MEMO:
+                _PIECES.clear()
+            poly = _PIECES[key] = shapely.Polygon(pc.polygon)
+        out.append(poly)
+    return out
+
+
 def turn_free_zone(site: SiteMap):
     """Points (a shapely geometry) where a turn on the spot is free: the footprint's
     circumscribed disc, 1 cm larger, touches nothing (conservative). The zone this module's
@@ -157,7 +179,7 @@ def turn_free_zone(site: SiteMap):
         key = geometry_key(site)
         zone = _ZONES.get(key)
         if zone is None:
-            raw = shapely.union_all([shapely.Polygon(pc.polygon) for pc in site.pieces])
+            raw = shapely.union_all(_piece_polygons(site))
             frame = _frame(site)
             zone = frame.difference(raw.buffer(site.footprint.radius + 0.01)) if not raw.is_empty else frame
             if len(_ZONES) >= GEOMETRY_MEMO:

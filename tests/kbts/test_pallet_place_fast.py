@@ -1,0 +1,123 @@
+"""The pallet spot checks' fast paths (kbts.pallet_place) against the plain computation they
+replace: every spot's deck against the boundary, walls, pallets and the vehicle at once
+(shapely's vectorised predicates) as one spot and one polygon at a time; the arm's points in
+a window of x (sorted once) as every point; and the turn zone's piece polygons made once per
+vertex array (motion.route_turns) as made afresh."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import shapely
+
+from kbts.catalog import Catalog
+from kbts.pallet_place import ARM_CLEARANCE, HELD_CLEARANCE, SPOT_CLASHES, _spot_clashes, arm_clear_of
+from kbts.stack import PlacedPallet
+import motion.route_turns as rt
+from motion.route_turns import _PIECES, turn_free_zone
+from motion.site_map import Footprint, SiteMap, box_corners, pallet_object, wall_object
+
+CAT = Catalog.from_seed()
+PTYPE = sorted(CAT.pallets.values(), key=lambda p: p.id)[0]
+
+
+def _clash_plain(cands, boundary, statics, others, here) -> list[int]:
+    """The first clash per spot as _place_pallet checked them before (one polygon, one
+    predicate at a time)."""
+    out = []
+    for cand in cands:
+        poly = shapely.Polygon(cand.footprint())
+        if boundary is not None and not boundary.contains(poly):
+            out.append(0)
+        elif any(poly.intersects(o) for o in statics):
+            out.append(1)
+        elif any(poly.intersects(o) for o in others):
+            out.append(2)
+        elif poly.intersects(here):
+            out.append(3)
+        else:
+            out.append(len(SPOT_CLASHES))
+    return out
+
+
+def _pallet(rng, x, y, yaw) -> PlacedPallet:
+    return PlacedPallet("P1", PTYPE, "b", float(x), float(y), float(yaw))
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_the_spot_clashes_at_once_are_those_spot_by_spot(seed):
+    """Random decks (on a grid of 5 cm and quarter turns too, so that edges touch exactly),
+    walls, pallets and vehicles; with and without a boundary and other pallets."""
+    rng = np.random.default_rng(seed)
+    yaws = lambda k: np.where(rng.random(k) < 0.5, rng.choice([0.0, math.pi / 2, -math.pi, math.pi / 4], k),  # noqa: E731
+                              rng.uniform(-math.pi, math.pi, k))
+    n = int(rng.integers(1, 200))
+    xy = np.where(rng.random((n, 2)) < 0.5, np.round(rng.uniform(-1, 9, (n, 2)) * 20) / 20, rng.uniform(-1, 9, (n, 2)))
+    cands = [_pallet(rng, x, y, a) for (x, y), a in zip(xy, yaws(n))]
+    walls = [shapely.Polygon(box_corners(*rng.uniform(0, 8, 2), rng.uniform(0.5, 5), 0.3, a)) for a in yaws(int(rng.integers(0, 12)))]
+    others = [shapely.Polygon(_pallet(rng, *rng.uniform(0, 8, 2), a).footprint()).buffer(0.09)
+              for a in yaws(int(rng.integers(0, 4)))]
+    here = shapely.Polygon(box_corners(*rng.uniform(2, 6, 2), 1.6, 1.0, float(yaws(1)[0]))).buffer(0.09)
+    boundary = None if seed % 3 == 0 else shapely.Polygon([(0, 0), (8.5, 0), (8.5, 4), (4, 8), (0, 8)])
+    got = _spot_clashes(cands, boundary, walls, others, here)
+    assert got.tolist() == _clash_plain(cands, boundary, walls, others, here)
+    assert len(set(got.tolist())) > 2  # (several outcomes)
+
+
+def _clear_plain(points, pallet, stack_height) -> bool:
+    """arm_clear_of on every point (the code before its x window)."""
+    cp, sp = math.cos(pallet.yaw), math.sin(pallet.yaw)
+    hx, hy = pallet.type.length / 2, pallet.type.width / 2
+    for P, margin in zip(points, (ARM_CLEARANCE, HELD_CLEARANCE)):
+        x, y = P[:, 0] - pallet.x, P[:, 1] - pallet.y
+        u, v = cp * x + sp * y, -sp * x + cp * y
+        if np.any((np.abs(u) < hx + margin) & (np.abs(v) < hy + margin) & (P[:, 2] < pallet.z + stack_height + margin)):
+            return False
+    return True
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_the_arm_clear_check_in_a_window_is_the_check_on_every_point(seed):
+    """Random arm points and pallets, some of the points just inside and just outside a deck's
+    grown edges (where a window cut too tight would differ)."""
+    rng = np.random.default_rng(seed)
+    links = rng.uniform([-8, -8, 0], [8, 8, 2], (int(rng.integers(0, 400)), 3))
+    held = rng.uniform([-8, -8, 0], [8, 8, 2], (int(rng.integers(1, 40)), 3))
+    answers = []
+    for _ in range(60):
+        p = _pallet(rng, *rng.uniform(-3, 3, 2), rng.choice([0.0, math.pi / 2, rng.uniform(-math.pi, math.pi)]))
+        # points on the deck's grown edges (corners of the box, a hair in and out)
+        cp, sp = math.cos(p.yaw), math.sin(p.yaw)
+        edge = []
+        for k, margin in enumerate((ARM_CLEARANCE, HELD_CLEARANCE)):
+            a, b = p.type.length / 2 + margin, p.type.width / 2 + margin
+            for su, sv in ((1, 1), (1, -1), (-1, 1), (-1, -1)):
+                for f in ((1 - 1e-12, 1 + 1e-12, 0.999, 1.0) if rng.random() < 0.3 else (1 + 1e-12, 1.0, 1.001)):
+                    u, v = su * a * f, sv * b * f
+                    edge.append((k, p.x + cp * u - sp * v, p.y + sp * u + cp * v))
+        pick = rng.random(len(edge)) < 0.15
+        lk = np.array([[e[1], e[2], 0.1] for e, s in zip(edge, pick) if s and e[0] == 0]).reshape(-1, 3)
+        hk = np.array([[e[1], e[2], 0.1] for e, s in zip(edge, pick) if s and e[0] == 1]).reshape(-1, 3)
+        pts = (np.r_[links, lk], np.r_[held, hk])
+        h = float(rng.uniform(0.0, 1.5))
+        want = _clear_plain(pts, p, h)
+        assert arm_clear_of(pts, p, h) == want
+        assert arm_clear_of(pts, p, h) == want  # (again, from the memo's sorted points)
+        answers.append(want)
+    assert len(set(answers)) == 2
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_the_turn_zone_from_kept_piece_polygons_is_the_zone_made_afresh(seed):
+    rng = np.random.default_rng(seed)
+    fp = Footprint(1.6, 1.0)
+    objs = [wall_object(f"W{i}", rng.uniform(0, 10, 2), rng.uniform(0, 10, 2), 0.3, 0.1) for i in range(6)]
+    objs += [pallet_object(f"P{i}", *rng.uniform(0, 10, 2), rng.uniform(0, math.pi), 1.2, 0.8) for i in range(4)]
+    boundary = [(-1, -1), (11, -1), (11, 11), (-1, 11)]
+    _PIECES.clear()
+    fresh = turn_free_zone(SiteMap(objs, fp, boundary=boundary))
+    assert len(_PIECES) > 0
+    rt._ZONES.clear()
+    kept = turn_free_zone(SiteMap(objs, fp, boundary=boundary))
+    assert shapely.equals_exact(fresh, kept, 0.0) and fresh.wkb == kept.wkb
