@@ -68,7 +68,10 @@ search ends above the bounds it knows. Measured on the house: 31 -> 29 stops at 
 (the smallest room's gives 31 with a shorter drive, the next 29), 28 at the 11th (the open site
 with the room of seven stops); from 28, 45 re-plans more (every room, pairs of rooms) give
 none fewer; ~1-2 s CPU a re-plan (session 10; ~1 s since session 11, below), mostly the elimination of the
-31-47 stops it gives. Replaying
+31-47 stops it gives. (The house's 28 stops here and in the sessions below were read where numpy's
+default argsort ordered the merge moves' equal reach counts one way; its order of ties depends on
+the CPU's instruction set, and the house read 29 on another machine. Since the elimination's sorts
+are stable (session 19) the search gives the house 29 stops on every machine, bound 13.) Replaying
 the unbuilding up to the region's first stop instead (as the LNS repair does) finds none (31).
 Garden, room, crowded yard: at their bounds, not run.
 
@@ -318,7 +321,7 @@ def optimise_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_a
     return best, tried
 
 
-REGION_REPAIRS = 12  # re-plans of a region's stops (house: the 2nd gives 29 stops, the 11th 28; 45 more, no fewer)
+REGION_REPAIRS = 12  # re-plans of a region's stops (house, session 10: the 2nd gives 29 stops, the 11th 28; 45 more, no fewer; 29 now)
 
 
 def stop_regions(world, ref: np.ndarray, stop_poses: np.ndarray) -> list[list[int]]:
