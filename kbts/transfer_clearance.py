@@ -117,22 +117,33 @@ def _wrap(a):
     return (np.asarray(a, float) + math.pi) % (2 * math.pi) - math.pi
 
 
+_TOPS: dict[int, tuple] = {}  # id(boxes) -> (boxes, their tops [m]): _box_tops
+
+
+def _box_tops(boxes) -> np.ndarray:
+    """(n,) the tops [m] of :func:`brick_boxes`' boxes plus ``CLEARANCE`` (the bricks as laid),
+    kept for the last few box tuples (the site planner asks thousands of crossings of one)."""
+    got = _TOPS.get(id(boxes))
+    if got is None or got[0] is not boxes:
+        C, E, _ = boxes
+        got = (boxes, C[:, 2] + E[:, 2] + CLEARANCE)
+        if len(_TOPS) >= 8:
+            _TOPS.clear()
+        _TOPS[id(boxes)] = got
+    return got[1]
+
+
 def crossing_clear(base, a, b, z_floor: float, boxes, mask: np.ndarray, grow: float) -> bool:
     """True when no box of ``boxes`` (:func:`brick_boxes`) selected by ``mask`` ((n,) bool, the
     masonry built by then) within the sector about the arm axis ``base`` ((x, y, z, yaw) of the
     arm base) between the free motion's ends ``a``, ``b`` ((x, y) site [m]), grown by ``grow``
     [m], reaches above ``z_floor`` [m] (the held brick's bed at the motion's lowest less the
     clearance). See the module docstring."""
-    idx = np.flatnonzero(mask)
+    C, E, _ = boxes
+    idx = np.flatnonzero(mask & (_box_tops(boxes) > z_floor))  # (the boxes of the masonry reaching above the floor)
     if idx.size == 0:
         return True
-    C, E, _ = boxes
     c, e = C[idx], E[idx]
-    top = c[:, 2] + e[:, 2] + CLEARANCE
-    idx_hi = top > z_floor
-    if not idx_hi.any():
-        return True
-    c, e = c[idx_hi], e[idx_hi]
     bx, by, byaw = float(base[0]), float(base[1]), float(base[3])
     ends = np.array([a, b], float)[:, :2]
     r_end = np.hypot(ends[:, 0] - bx, ends[:, 1] - by)

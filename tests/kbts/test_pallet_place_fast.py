@@ -121,3 +121,56 @@ def test_the_turn_zone_from_kept_piece_polygons_is_the_zone_made_afresh(seed):
     rt._ZONES.clear()
     kept = turn_free_zone(SiteMap(objs, fp, boundary=boundary))
     assert shapely.equals_exact(fresh, kept, 0.0) and fresh.wkb == kept.wkb
+
+
+def _crossing_plain(base, a, b, z_floor, boxes, mask, grow) -> bool:
+    """kbts.transfer_clearance.crossing_clear as it was (every masked box gathered, then its top)."""
+    from kbts.transfer_clearance import CLEARANCE, _wrap
+
+    idx = np.flatnonzero(mask)
+    if idx.size == 0:
+        return True
+    C, E, _ = boxes
+    c, e = C[idx], E[idx]
+    top = c[:, 2] + e[:, 2] + CLEARANCE
+    idx_hi = top > z_floor
+    if not idx_hi.any():
+        return True
+    c, e = c[idx_hi], e[idx_hi]
+    bx, by, byaw = float(base[0]), float(base[1]), float(base[3])
+    ends = np.array([a, b], float)[:, :2]
+    r_end = np.hypot(ends[:, 0] - bx, ends[:, 1] - by)
+    ang_end = _wrap(np.arctan2(ends[:, 1] - by, ends[:, 0] - bx) - byaw)
+    lo_a, hi_a = float(ang_end.min()), float(ang_end.max())
+    rc = np.hypot(c[:, 0] - bx, c[:, 1] - by)
+    ac = _wrap(np.arctan2(c[:, 1] - by, c[:, 0] - bx) - byaw)
+    g = grow + np.hypot(e[:, 0], e[:, 1])
+    radial = (rc + g >= r_end.min()) & (rc - g <= r_end.max())
+    off = np.maximum(0.0, np.maximum(lo_a - ac, ac - hi_a))
+    ang_ok = (rc <= g) | (np.sin(np.minimum(off, math.pi / 2)) * rc <= g)
+    return not bool((radial & ang_ok).any())
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_the_crossing_check_on_the_boxes_above_the_floor_is_the_check_on_every_box(seed):
+    """kbts.transfer_clearance.crossing_clear with the tops kept per box tuple, against the check
+    that gathers every masked box first; floors at the boxes' own tops too (ties)."""
+    from kbts.transfer_clearance import CLEARANCE, crossing_clear
+
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(1, 800))
+    C = np.c_[rng.uniform(-4, 4, (n, 2)), rng.choice(np.arange(0, 2.0, 0.0625), n)]
+    E = np.c_[rng.uniform(0.05, 0.15, (n, 2)), np.full(n, 0.03)]
+    boxes = (C, E, rng.uniform(-math.pi, math.pi, n))
+    tops = C[:, 2] + E[:, 2] + CLEARANCE
+    answers = []
+    for _ in range(80):
+        base = (*rng.uniform(-1, 1, 2), 0.5, rng.uniform(-math.pi, math.pi))
+        a, b = rng.uniform(-4, 4, 2), rng.uniform(-4, 4, 2)
+        z = float(rng.choice(tops)) if rng.random() < 0.4 else float(rng.uniform(0, 2.2))
+        mask = rng.random(n) < rng.uniform(0, 1)
+        grow = float(rng.uniform(0, 0.3))
+        want = _crossing_plain(base, a, b, z, boxes, mask, grow)
+        assert crossing_clear(base, a, b, z, boxes, mask, grow) == want
+        answers.append(want)
+    assert len(set(answers)) == 2
