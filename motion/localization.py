@@ -266,6 +266,9 @@ def visible_batch(laser_xy: np.ndarray, reflectors: np.ndarray, mount_z: float,
     rz = refl[:, 2] if refl.shape[1] > 2 else np.full(r, mount_z)
     beam_z = np.minimum(mount_z, rz)  # (R,)
     edges, heights = occluder_edges(occluders)
+    low = ~(heights[None, :] > beam_z[:, None]).any(axis=0)  # edges no beam is below: they block none
+    if low.any():
+        edges, heights = edges[~low], heights[~low]
     a, b = edges[:, 0], edges[:, 1]  # (E, 2)
     ab = b - a
     tall = heights[None, :] > beam_z[:, None]  # (R, E) edges that block a beam at that height

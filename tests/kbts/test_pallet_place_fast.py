@@ -174,3 +174,50 @@ def test_the_crossing_check_on_the_boxes_above_the_floor_is_the_check_on_every_b
         assert crossing_clear(base, a, b, z, boxes, mask, grow) == want
         answers.append(want)
     assert len(set(answers)) == 2
+
+
+def _visible_plain(laser_xy, reflectors, mount_z, occluders, max_range):
+    """motion.localization.visible_batch as it was (every occluder edge in the crossing test)."""
+    from motion.localization import BEAM_END_GAP, occluder_edges
+
+    lp = np.atleast_2d(np.asarray(laser_xy, float))[:, :2]
+    refl = np.atleast_2d(np.asarray(reflectors, float))
+    rz = refl[:, 2] if refl.shape[1] > 2 else np.full(len(refl), mount_z)
+    beam_z = np.minimum(mount_z, rz)
+    edges, heights = occluder_edges(occluders)
+    a, b = edges[:, 0], edges[:, 1]
+    ab = b - a
+    tall = heights[None, :] > beam_z[:, None]
+    d = refl[None, :, :2] - lp[:, None, :]
+    dist = np.linalg.norm(d, axis=2)
+    v = dist <= max_range
+    if len(edges):
+        u = d / np.maximum(dist, 1e-12)[..., None]
+        q = (refl[None, :, :2] - u * np.minimum(BEAM_END_GAP, dist / 2)[..., None])[:, :, None, :]
+        p = lp[:, None, None, :]
+        pq = q - p
+        o1 = pq[..., 0] * (a[:, 1] - p[..., 1]) - pq[..., 1] * (a[:, 0] - p[..., 0])
+        o2 = pq[..., 0] * (b[:, 1] - p[..., 1]) - pq[..., 1] * (b[:, 0] - p[..., 0])
+        o3 = ab[:, 0] * (p[..., 1] - a[:, 1]) - ab[:, 1] * (p[..., 0] - a[:, 0])
+        o4 = ab[:, 0] * (q[..., 1] - a[:, 1]) - ab[:, 1] * (q[..., 0] - a[:, 0])
+        v &= ~((o1 * o2 <= 0) & (o3 * o4 <= 0) & tall[None]).any(axis=2)
+    return v
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_the_beams_past_the_low_edges_are_the_beams_past_every_edge(seed):
+    """motion.localization.visible_batch leaves out the occluder edges lower than every beam:
+    the same visibility as testing every edge (walls low and tall, reflectors at several heights,
+    some at the laser's own; small chunks too)."""
+    from motion.localization import Occluder, visible_batch
+
+    rng = np.random.default_rng(seed)
+    occ = [Occluder(f"W{i}", box_corners(*rng.uniform(0, 10, 2), rng.uniform(0.5, 4), 0.3, rng.uniform(0, math.pi)),
+                    float(rng.choice([0.2, 0.9, 1.2, 1.5, 2.4]))) for i in range(int(rng.integers(0, 25)))]
+    r = int(rng.integers(1, 9))
+    refl = np.c_[rng.uniform(-2, 12, (r, 2)), rng.choice([1.0, 1.2, 2.5], r)] if seed % 2 else rng.uniform(-2, 12, (r, 2))
+    lps = rng.uniform(0, 10, (int(rng.integers(1, 300)), 2))
+    for mount_z in (1.2, 0.5):
+        want = _visible_plain(lps, refl, mount_z, occ, 12.0)
+        assert np.array_equal(visible_batch(lps, refl, mount_z, occ, 12.0), want)
+        assert np.array_equal(visible_batch(lps, refl, mount_z, occ, 12.0, chunk=500), want)
