@@ -236,15 +236,26 @@ def occluder_edges(occluders: Sequence[Occluder]) -> tuple[np.ndarray, np.ndarra
     """The occluders' polygon edges as (E, 2, 2) segments [m] and their heights (E,) [m]."""
     segs, hs = [], []
     for o in occluders:
-        p = np.asarray(o.polygon, float)[:, :2]
-        if len(p) < 2:
+        poly = np.asarray(o.polygon, float)
+        key = (poly.tobytes(), poly.shape)
+        got = _EDGES.get(key)
+        if got is None:
+            p = poly[:, :2]
+            got = np.stack([p, np.roll(p, -1, axis=0)], axis=1) if len(p) >= 2 else None
+            if len(_EDGES) >= EDGES_MEMO:
+                _EDGES.clear()
+            _EDGES[key] = got
+        if got is None:
             continue
-        q = np.roll(p, -1, axis=0)
-        segs.append(np.stack([p, q], axis=1))
-        hs.append(np.full(len(p), float(o.height)))
+        segs.append(got)
+        hs.append(float(o.height))
     if not segs:
         return np.zeros((0, 2, 2)), np.zeros(0)
-    return np.concatenate(segs), np.concatenate(hs)
+    return np.concatenate(segs), np.repeat(np.array(hs, float), [len(x) for x in segs])
+
+
+EDGES_MEMO = 50_000  # occluder polygons' edges kept by their vertices (occluder_edges: the worlds as built share most)
+_EDGES: dict = {}
 
 
 def visible_batch(laser_xy: np.ndarray, reflectors: np.ndarray, mount_z: float,

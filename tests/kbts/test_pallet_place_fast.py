@@ -221,3 +221,31 @@ def test_the_beams_past_the_low_edges_are_the_beams_past_every_edge(seed):
         want = _visible_plain(lps, refl, mount_z, occ, 12.0)
         assert np.array_equal(visible_batch(lps, refl, mount_z, occ, 12.0), want)
         assert np.array_equal(visible_batch(lps, refl, mount_z, occ, 12.0, chunk=500), want)
+
+
+def test_the_occluder_edges_kept_per_polygon_are_the_edges_made_afresh():
+    """motion.localization.occluder_edges with each polygon's edges kept (by its vertices)
+    against the edges made from the polygons again (triangles, boxes, a degenerate one-point
+    polygon left out; the same polygon at two heights)."""
+    from motion import localization as lz
+
+    rng = np.random.default_rng(5)
+    polys = [rng.uniform(0, 5, (k, 2)) for k in (3, 4, 4, 1, 5)] + [rng.uniform(0, 5, (4, 3))]
+    occ = [lz.Occluder(f"O{i}", p, float(h)) for i, (p, h) in enumerate(zip(polys, (0.5, 1.0, 2.0, 1.0, 1.5, 0.7)))]
+    occ.append(lz.Occluder("again", polys[1], 3.0))
+
+    def plain(occs):
+        segs, hs = [], []
+        for o in occs:
+            p = np.asarray(o.polygon, float)[:, :2]
+            if len(p) < 2:
+                continue
+            segs.append(np.stack([p, np.roll(p, -1, axis=0)], axis=1))
+            hs.append(np.full(len(p), float(o.height)))
+        return np.concatenate(segs), np.concatenate(hs)
+
+    lz._EDGES.clear()
+    for _ in range(2):  # (made, then kept)
+        got, want = lz.occluder_edges(occ), plain(occ)
+        assert np.array_equal(got[0], want[0]) and np.array_equal(got[1], want[1])
+    assert lz.occluder_edges([])[0].shape == (0, 2, 2)
