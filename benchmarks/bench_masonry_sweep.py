@@ -109,7 +109,7 @@ def main(argv: list[str] | None = None) -> int:
     fails["program"] = []
     per: dict[str, dict] = {}
     refused = 0
-    t_lay = 0.0
+    t_lay = t_cpu = 0.0
     programs = 0
     for i in range(args.n):
         doc = random_plan(rng)
@@ -117,9 +117,11 @@ def main(argv: list[str] | None = None) -> int:
         plan = parse_plan(doc)
         try:
             check_plan(plan, catalog())
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             lay = layout_plan(plan, catalog())
             t_lay += time.perf_counter() - t0
+            cpu = time.process_time() - c0
+            t_cpu += cpu
         except WallbuilderError as exc:
             refused += 1
             per[key] = {"refused": exc.code}
@@ -133,7 +135,7 @@ def main(argv: list[str] | None = None) -> int:
         short = int(np.sum(rep.lap < EN_LAP - 1e-6))
         per[key] = {"short": short, "cuts": lay.quantities["cuts"]["count"], "bricks": len(lay.bricks),
                     "min_lap_mm": round(float(rep.min) * 1e3, 1) if np.isfinite(rep.min) else None,
-                    "bond": doc["defaults"]["bond"], "t": doc["defaults"]["thickness"]}
+                    "bond": doc["defaults"]["bond"], "t": doc["defaults"]["thickness"], "cpu_s": round(cpu, 3)}
         if programs < args.program and lay.lintels:
             programs += 1
             ok = _program_ok(plan, doc)
@@ -148,9 +150,11 @@ def main(argv: list[str] | None = None) -> int:
         return f"{before['_totals'][name]} -> {value}"
     tot = {"plans": args.n, "refused": refused, "plans_short": sum(v["short"] > 0 for v in laid),
            "laps_short": sum(v["short"] for v in laid), "cuts": sum(v["cuts"] for v in laid),
-           "bricks": sum(v["bricks"] for v in laid), "layout_s": round(t_lay, 1), "programs_checked": programs}
+           "bricks": sum(v["bricks"] for v in laid), "layout_s": round(t_lay, 1), "layout_cpu_s": round(t_cpu, 1),
+           "programs_checked": programs}
     tot.update({f"fail_{k}": len(v) for k, v in fails.items()})
-    for k in ("plans", "refused", "bricks", "cuts", "plans_short", "laps_short", "layout_s", "programs_checked") + \
+    for k in ("plans", "refused", "bricks", "cuts", "plans_short", "laps_short", "layout_s", "layout_cpu_s",
+              "programs_checked") + \
             tuple(f"fail_{k}" for k in fails):
         print(f"{k:<18} {fig(k, tot[k])}")
     for k, v in fails.items():

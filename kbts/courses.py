@@ -239,8 +239,7 @@ def plan_courses(plan, catalog, ctx: RunCtx, warnings: list[str], options: Layou
     tops = []  # (opening, lintel course) of the openings that get a lintel, along the run
     for op in spans:
         check_clear(ctx, op, op.s0, op.s1, "the side", plan)
-        for k in ctx.levels.blocked(op.sill, op.head, ctx.n_courses):
-            blocked[k].append((op.s0, op.s1, False))
+        for k in block(ctx, blocked, op):
             ctx.reveals.setdefault(k, []).extend((op.s0, op.s1))
         kl = ctx.levels.lintel_course(op.head)
         if kl > ctx.n_courses:
@@ -257,9 +256,7 @@ def plan_courses(plan, catalog, ctx: RunCtx, warnings: list[str], options: Layou
         if lp.course + lp.courses - 1 > ctx.n_courses:
             warnings.append(f"lintel of opening {op.id!r} in wall {wall.id!r} rises above the built height")
         lintels.append(lp)
-        for k in range(lp.course, min(ctx.n_courses, lp.course + lp.courses - 1) + 1):
-            # bricks stop a joint short of the lintel; that joint is not a brick perpend
-            blocked[k].append((lp.s0 - ctx.j, lp.s1 + ctx.j, False))
+        block(ctx, blocked, lp)
     # lintel bearings must rest on masonry of the course below
     for lp in lintels:
         k = lp.course - 1
@@ -295,6 +292,30 @@ def plan_courses(plan, catalog, ctx: RunCtx, warnings: list[str], options: Layou
                 path=f"walls[{op.wall_index}].openings[{op.opening_index}].offset")
     ids = ", ".join(plan.walls[rw.index].id for rw in ctx.run.walls)
     ctx.movement = place_joints(ctx, spans, lintels, warnings, ids)
+    lay_segments(ctx, blocked)
+    return lintels
+
+
+def block(ctx: RunCtx, blocked: list, item) -> range:
+    """Cut an opening (:class:`OpeningSpan`: the courses it interrupts) or a lintel
+    (:class:`LintelPlacement`: its courses, a joint each side) out of ``blocked`` (per course:
+    (s0, s1, fixed) [m]); returns the courses."""
+    if isinstance(item, LintelPlacement):
+        ks = range(item.course, min(ctx.n_courses, item.course + item.courses - 1) + 1)
+        for k in ks:
+            # bricks stop a joint short of the lintel; that joint is not a brick perpend
+            blocked[k].append((item.s0 - ctx.j, item.s1 + ctx.j, False))
+        return ks
+    ks = ctx.levels.blocked(item.sill, item.head, ctx.n_courses)
+    for k in ks:
+        blocked[k].append((item.s0, item.s1, False))
+    return ks
+
+
+def lay_segments(ctx: RunCtx, blocked: list) -> None:
+    """``ctx.courses`` (each course's segments: ``blocked``, movement joints and T-junction
+    gaps cut out of its extent, quoins split) and ``ctx.fixed`` (their fixed faces' joints) [m]."""
+    ctx.courses, ctx.fixed = [], []
     for k in range(1, ctx.n_courses + 1):
         bl = list(blocked[k]) + [(mj.s0, mj.s1, False) for mj in ctx.movement]
         leaf_bl: dict[int, list] = {0: [], 1: []}
@@ -317,11 +338,12 @@ def plan_courses(plan, catalog, ctx: RunCtx, warnings: list[str], options: Layou
         ctx.courses.append(segs)
         fixed = [sg[0] - ctx.j / 2 for sg in segs if sg[2]] + [sg[1] + ctx.j / 2 for sg in segs if sg[3]]
         ctx.fixed.append(np.unique(np.round(np.array(fixed), 9)))
-    return lintels
 
 
-def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> None:
-    """Fill every course segment of the run from the bond grid and repair it.
+def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan, start: int = 1,
+             stop: int | None = None) -> None:
+    """Fill every course segment of the run from the bond grid and repair it; ``start``,
+    ``stop``: only those courses, the others kept as laid (``ctx.pieces``).
 
     No piece shorter than the minimum cut is laid: where the repair cannot also keep the
     perpends a quarter brick (``perpend_lap_fraction``) from those of the course below, it
@@ -330,13 +352,14 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
     ends (free wall ends, reveals) a header course starts with a header and its queen closer
     next to it (:func:`kbts.fill.closer_inside`)."""
     q = options.perpend_lap_fraction * ctx.l
-    below = below_h = np.empty(0)
+    stop = ctx.n_courses if stop is None else stop
+    below, below_h = course_joints(ctx, start - 1) if start > 1 else (np.empty(0), np.empty(0))
     relaid = ctx.relay and stop_ends.applies(ctx.bond, ctx.bands, ctx.pattern(1))
 
     def wid_at(s_: float) -> str:
         return wall_at(plan, ctx, s_)
     pred, pred_pieces = predict_down(ctx) if relaid else ({}, {})
-    for k in range(1, ctx.n_courses + 1):
+    for k in range(start, stop + 1):
         pat, j, bounds, repair_el, std = course_rules(ctx, k)
         above_fixed = ctx.fixed[k] if k < ctx.n_courses else np.empty(0)
         # the faces of the courses above and below at reveals, lintel ends and gaps are perpends too
@@ -374,8 +397,6 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
         forb_h, reach_h = forb, reach
         qq = q if pat.staggered else 0.0
         course_pieces = []
-        joints = [ctx.fixed[k - 1]]
-        joints_h = [ctx.fixed[k - 1]]
         h_el = pat.elements.index("H") if "H" in pat.elements else None
         for a, b, fa, fb, leaf in ctx.courses[k - 1]:
             if ctx.bands:
@@ -481,12 +502,20 @@ def fill_run(ctx: RunCtx, options: LayoutOptions, warnings: list[str], plan) -> 
                 st, en, el = closer_inside(st, en, el, h_el, ctx.w, j, forb, qq, not fa, not fb, reach)
             st, en = ease_ends(st, en, a, b, ctx, np.concatenate((std, [ctx.w, (ctx.w - j) / 2])), bondmod.TOL_KIND)
             course_pieces.append((st, en, el, leaf))
-            joints.append((en[:-1] + st[1:]) / 2)
-            if h_el is not None:
-                joints_h.append(joints[-1])
-        ctx.pieces.append((course_pieces, pat))
-        below = np.unique(np.round(np.concatenate(joints), 9)) if joints else np.empty(0)
-        below_h = np.unique(np.round(np.concatenate(joints_h), 9))
+        ctx.pieces[k - 1:k] = [(course_pieces, pat)]
+        below, below_h = course_joints(ctx, k)
+
+
+def course_joints(ctx: RunCtx, k: int) -> tuple[np.ndarray, np.ndarray]:
+    """Head-joint centres [m] of course k as laid (``ctx.pieces``), its fixed faces' joints
+    included: all of them, and those of its pieces whose pattern has headers (a wall one and a
+    half bricks thick: its header band's)."""
+    joints, joints_h = [ctx.fixed[k - 1]], [ctx.fixed[k - 1]]
+    for st, en, _, leaf in ctx.pieces[k - 1][0]:
+        joints.append((en[:-1] + st[1:]) / 2)
+        if "H" in ctx.pattern(k, leaf).elements:
+            joints_h.append(joints[-1])
+    return np.unique(np.round(np.concatenate(joints), 9)), np.unique(np.round(np.concatenate(joints_h), 9))
 
 
 def _short(st, en, el, bounds) -> bool:
@@ -514,8 +543,8 @@ def stop_end_flags(ctx: RunCtx, k: int, a: float, b: float, fa: bool, fb: bool) 
     return rev[0] or free[0], rev[1] or free[1]
 
 
-def lay_bats(ctx: RunCtx) -> None:
-    """Header bond: the two pieces at each stop end of every course of the run, once it is laid
+def lay_bats(ctx: RunCtx, courses=None) -> None:
+    """Header bond: the two pieces at each stop end of every course of the run (of ``courses``), once it is laid
     (and chosen, :func:`kbts.layout_setout.lay_run`), laid as a pair of bats where they fit one
     (:func:`kbts.stop_ends.bat_ends`). Done last, it only takes joints away: every lap the run
     was laid and chosen for stays or grows."""
@@ -523,7 +552,7 @@ def lay_bats(ctx: RunCtx) -> None:
         return
     bat = bondmod.fraction_length(0.75, ctx.l, ctx.j_nominal)
     for k, (course_pieces, pat) in enumerate(ctx.pieces, start=1):
-        if not stop_ends.applies(ctx.bond, ctx.bands, pat):
+        if not stop_ends.applies(ctx.bond, ctx.bands, pat) or (courses is not None and k not in courses):
             continue
         segs = ctx.courses[k - 1]
         out = []

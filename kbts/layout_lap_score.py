@@ -35,14 +35,21 @@ class RunRows:
     def __init__(self, plan, ctx: RunCtx, placements, junc):
         self.plan, self.ctx, self.placements, self.junc = plan, ctx, placements, junc
         self.n = len(ctx.pieces)
-        self._lint: dict[int, list] = {}
-        for lt in placed_lintels(plan, [ctx], placements):
-            for k in range(lt.course, lt.course + lt.courses):
-                self._lint.setdefault(k, []).append([lt.run, k, lt.s0, lt.s1, -lt.width / 2, lt.width / 2])
+        self.set_lintels(placements)
         self._states: list[dict] = [{} for _ in range(self.n)]
         self._laps: dict = {}
         self._serial = 0
         self._empty = np.empty((0, 6))
+
+    def set_lintels(self, placements) -> None:
+        """The lintels laid in the run (:class:`kbts.openings.LintelPlacement`): a course's
+        units are re-built with them when its segments change (a lintel moved changes the
+        segments of its courses)."""
+        self.placements = placements
+        self._lint: dict[int, list] = {}
+        for lt in placed_lintels(self.plan, [self.ctx], placements):
+            for k in range(lt.course, lt.course + lt.courses):
+                self._lint.setdefault(k, []).append([lt.run, k, lt.s0, lt.s1, -lt.width / 2, lt.width / 2])
 
     def course(self, k: int) -> SimpleNamespace:
         """Course k as laid now: ``rows`` (run, course, s0, s1, o0, o1) of its units sorted by s0

@@ -23,6 +23,7 @@ from kbts.errors import LayoutError
 from kbts.laps import measure_laps
 from kbts.layout_lap_column import relay_columns
 from kbts.layout_band_joint import unfit_band_joint
+from kbts.layout_lintel_replace import relay_lintels
 from kbts.layout_lap_search import search_laps
 from kbts.layout_tables import bricks_table, placed_lintels
 from kbts.run_context import opening_spans, reveal_set_out_applies
@@ -81,6 +82,8 @@ def lay_and_search(plan, catalog, ctx, options, junc, fresh) -> tuple[object, li
     lintel placements, warnings, courses re-laid)."""
     ctx, lts, warns, relaid = _lay_and_search(plan, catalog, ctx, options, junc, fresh)
     ctx.lap_search, relaid = relay_columns(plan, ctx, lts, junc, ctx.lap_search, relaid)
+    # (lintel ends still short: placed against the course under them as laid, kbts.layout_lintel_replace)
+    lts, warns, relaid = relay_lintels(plan, ctx, lts, warns, relaid, options, junc)
     return ctx, lts, warns, relaid
 
 
