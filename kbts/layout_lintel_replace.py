@@ -2,27 +2,31 @@
 
 A lintel is placed before the courses are filled (:func:`kbts.courses._place_lintels`), its end
 joints set clear of the perpends of the course it bears on as :func:`kbts.layout_lintel_ends.laid_joints`
-predicts the fill will lay them. The fill does not always lay them so (a header-bond course
-set out from the faces above, a closer moved inside, a stop end's pair of courses), and an end
-then stands over a joint: a lap of 13 mm where EN 1996-1-1 8.1.4 asks for max(0.4 x unit
-height, 40 mm). Here, once the run is laid (:func:`relay_lintels`, before the lap search), each
-lintel with a perpend under that lap within a brick of its ends, in its own courses or the
-course over it, is placed again against the course under it *as laid* (its bearing on each
-side chosen, :func:`replace_one`, so that both end joints keep the lap of that course's joints,
-the pieces beside it in its own courses no shorter than the minimum cut or none, clear of its
-neighbours, junctions and the masonry's ends), and the courses from the lintel's first up are
-filled again (:func:`kbts.courses.fill_run` from that course; those under it stay as laid). The
-new lay is kept only where it laps better (fewer perpends under the lap and a smallest lap no
-smaller, or as many and a smallest lap larger by a millimetre) and leaves no gap open and no
-bond rule unmet that the old one had not. Lintels of one course are placed again together,
-their courses filled once; the lowest course first. A run whose laps near its lintels all
-meet the lap is not touched (no second fill: the CPU is spent only where a lintel end is short).
+predicts the fill will lay them. The fill and the lap search do not always lay them so (a
+header-bond stop end's make-up cut, a course re-laid by :mod:`kbts.layout_lap_search`), and an
+end then stands over a joint: a lap of 13 mm where EN 1996-1-1 8.1.4 asks for max(0.4 x unit
+height, 40 mm). Here, once the run is laid and searched (:func:`relay_lintels`, called by
+:func:`kbts.layout_setout.lay_and_search`), each lintel with a perpend under that lap within a
+brick of its ends, in its own courses or the course over them, is placed again against the
+course under it *as laid*: up to :data:`CANDIDATES` bearings (:func:`placements`) whose end
+joints lap that course's joints by the EN lap (or no less than now), the pieces beside it in its
+own courses none or no shorter than the minimum cut (no gap left open), clear of its neighbours,
+junctions and the masonry's ends. For each, the courses from the lintel's first up are laid
+again one at a time (:func:`_lay_up`): filled (:func:`kbts.courses.fill_run`), each stretch the
+search had laid put back where the course then laps no worse, up to the first course laid as it
+was (it and those over it stay; those under the lintel are never touched); then the lap search's
+re-lays run for the perpends short in those courses only (:func:`_search_near`). A placement is
+kept only where the run laps better (:func:`kbts.layout_lap_score._better`: fewer perpends under
+the lap and a smallest lap no smaller, or as many short by less) and the fill notes no gap open
+and no bond rule unmet that were not there. Lintels one at a time, the lowest first. The CPU is
+spent only on runs with a lintel end short, and the work of the courses kept is not redone.
 Positions along the run [m] (:mod:`kbts.run_context`).
 """
 from __future__ import annotations
 
 import re
 from dataclasses import replace
+
 import numpy as np
 
 from kbts.courses import (_bears_on, _en_lap, _lintel_pmin, _within_masonry, block, course_joints, fill_run,

@@ -47,6 +47,8 @@ def test_courses_over_the_lintels_and_the_sill_meet_the_en_lap(length, door, win
         m.setattr(layout_setout, "_with", lambda ctx, **f: (setattr(ctx, "pier_pairs", f.get("pier_pairs", ctx.pier_pairs))
                                                           or ctx))
         m.setattr(layout_setout, "search_laps", lambda *a: ([], set()))  # (nor the last search, kbts.layout_lap_search)
+        # (nor the lintels placed again after it, kbts.layout_lintel_replace)
+        m.setattr(layout_setout, "relay_lintels", lambda plan, ctx, lts, warns, relaid, *a: (lts, warns, relaid))
         _, plain = lay(doc)
     assert _under(plain)[0] == before
     plan, layout = lay(doc)
@@ -65,6 +67,8 @@ def test_header_wall_laps_better_where_the_set_out_cannot_reach_the_lap(monkeypa
         m.setattr(layout_setout, "_with", lambda ctx, **f: (setattr(ctx, "pier_pairs", f.get("pier_pairs", ctx.pier_pairs))
                                                           or ctx))
         m.setattr(layout_setout, "search_laps", lambda *a: ([], set()))  # (nor the last search, kbts.layout_lap_search)
+        # (nor the lintels placed again after it, kbts.layout_lintel_replace)
+        m.setattr(layout_setout, "relay_lintels", lambda plan, ctx, lts, warns, relaid, *a: (lts, warns, relaid))
         _, plain = lay(doc)
     plan, layout = lay(doc)
     assert _under(layout)[0] < _under(plain)[0] == 25  # (27 before the stop ends' bat pairs)

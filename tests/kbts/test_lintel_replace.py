@@ -1,0 +1,127 @@
+"""Issue 15 item 6: lintels placed again against the course they bear on as laid
+(kbts.layout_lintel_replace), EN 1996-1-1 8.1.4 laps at lintel ends (40 mm for 65 mm bricks)."""
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from test_layout_invariants import check_all, lay  # noqa: E402
+
+from kbts import layout_lintel_replace as replace_mod  # noqa: E402
+from kbts.laps import measure_laps  # noqa: E402
+from kbts.layout_lintel_ends import course_rules  # noqa: E402
+
+EN = 0.040  # [m]
+L_BRICK = 0.215  # [m]
+UK = "uk-215x102.5x65"
+
+
+def _doc(bond, thickness, walls):
+    return {"units": "mm", "defaults": {"brick": UK, "mortar": "m4", "bond": bond, "thickness": thickness,
+                                        "bed_joint": 10, "head_joint": 10, "head_joint_tolerance": 2},
+            "walls": walls}
+
+
+# the property sweep's plan p125 (benchmarks/bench_masonry_sweep.py, seed 15): a header-bond wall with two doors
+HEADER_DOORS = _doc("header", 215, [{"id": "A", "start": [0, 0], "end": [3985.4, 0], "height": 914.4, "openings": [
+    {"id": "A0", "kind": "door", "offset": 688.9, "width": 1077.4, "head": 504.9},
+    {"id": "A1", "kind": "door", "offset": 2402.6, "width": 664.1, "head": 465.7}]}])
+# p133: a header-bond L with a door; p160: an English wall one and a half bricks thick with a window
+HEADER_L_DOOR = _doc("header", 215, [
+    {"id": "A", "start": [0, 0], "end": [5735.7, 0], "height": 1878.1, "openings": []},
+    {"id": "B", "start": [0, 0], "end": [0, 3383.3], "height": 1878.1, "openings": [
+        {"id": "B0", "kind": "door", "offset": 951.4, "width": 666.1, "head": 414.0}]}])
+BRICK15_WINDOW = _doc("english", 327.5, [{"id": "A", "start": [0, 0], "end": [5014.4, 0], "height": 1179.4,
+                                          "openings": [{"id": "A0", "kind": "window", "offset": 1155.0,
+                                                        "width": 628.2, "head": 795.8, "sill": 357.3}]}])
+
+
+def _near_lintel(layout, lt, courses):
+    """Laps [m] of the perpends within a brick of lintel ``lt``'s ends in ``courses``."""
+    laps = measure_laps(layout.bricks, layout.lintels, 0.010)
+    sel = ((laps.run == lt.run) & np.isin(laps.course, courses)
+           & (np.minimum(np.abs(laps.s - lt.s0), np.abs(laps.s - lt.s1)) < L_BRICK))
+    return laps.lap[sel]
+
+
+def test_a_lintel_end_over_a_joint_of_the_course_as_laid_is_placed_again_to_lap_it():
+    """Hand-traced: the 1500 mm lintel over door A0 (688.9 .. 1766.3 mm) bears on course 7,
+    which the fill and the lap search lay with joints at 471 and 582 mm left of the door (a
+    stop end's make-up cut moved them off the grid the lintel was placed for) and 1984 and
+    2095 mm right of it. Placed on the predicted joints its end joints stood at 568.4 and
+    2078.4 mm: laps of 13.0 and 17.3 mm, and the course over it 18.7 mm (10 perpends under the
+    lap in the wall). Placed against course 7 as laid, an end joint is 40 mm or more from both
+    joints of course 7 beside each end (at 421.9 .. 1921.9 mm: 416.9 mm, 55 mm clear of 471 mm;
+    1926.9 mm, 57 mm clear of 1984 mm), and the courses over it are laid again."""
+    plan, layout = lay(HEADER_DOORS)
+    check_all(plan, layout)
+    lt = next(x for x in layout.lintels if "A0" in x.id)
+    near = _near_lintel(layout, lt, [lt.course])
+    assert len(near) and near.min() >= EN - 1e-6, near
+    laps = measure_laps(layout.bricks, layout.lintels, 0.010)
+    assert int(np.sum(laps.lap < EN - 1e-6)) < 10  # (10 before)
+    assert not [w for w in layout.warnings if "left open" in w]
+
+
+def test_no_lintel_placed_again_leaves_a_gap_open(monkeypatch):
+    """Every placement tried leaves the pieces beside the lintel in its own courses none or
+    no shorter than the minimum cut (a first version kept one that left a 20 mm gap open),
+    and the lintels kept leave no gap open."""
+    seen = []
+    orig = replace_mod._lay_up
+
+    def spy(plan, ctx, rr, lp, old, options, notes, need):
+        for k in range(lp.course, min(ctx.n_courses, lp.course + lp.courses - 1) + 1):
+            _, _, bounds, _, _ = course_rules(ctx, k)
+            pmin = min(b[0] for b in bounds.values())
+            for a, b, *_ in ctx.courses[k - 1]:
+                assert not (1e-4 < b - a < pmin - 1e-7), (k, a, b, pmin)
+        seen.append(lp)
+        return orig(plan, ctx, rr, lp, old, options, notes, need)
+
+    monkeypatch.setattr(replace_mod, "_lay_up", spy)
+    for doc in (HEADER_DOORS, HEADER_L_DOOR, BRICK15_WINDOW):
+        plan, layout = lay(doc)
+        check_all(plan, layout)
+        assert not [w for w in layout.warnings if "left open" in w]
+    assert seen  # (lintels were placed again)
+
+
+def test_a_placement_that_leaves_a_gap_is_not_kept(monkeypatch):
+    """A placement that leaves a gap open beside the lintel is not kept, even where the run is
+    taken to lap better with it: the 900 mm lintel over the door of a 1038 mm header-bond wall
+    (266 .. 788 mm) moved to 30 .. 930 mm leaves 20 mm between the wall end and the joint
+    beside it (the minimum cut is 46 mm), the fill notes the gap, and the lintel stays where it
+    was placed (the first version kept such a retry: a 20 mm gap left open)."""
+    from dataclasses import replace
+
+    doc = _doc("header", 215, [{"id": "W1", "start": [0, 0], "end": [1038, 0], "height": 1300, "openings": [
+        {"id": "O1", "kind": "door", "offset": 266, "width": 522, "head": 1050}]}])
+    _, before = lay(doc)
+    (lt0,) = before.lintels
+    tried = []
+
+    def gap(plan, ctx, lp, others, blocked, n):
+        g = replace(lp, s0=0.030, s1=0.030 + lp.type.length)
+        tried.append(g)
+        return [g]
+
+    score_of = replace_mod.score_of
+
+    def short(rr, need):  # (the wall laps: taken to have a perpend short at its lintel, so it is placed again)
+        rep, score = score_of(rr, need)
+        return rep, (score[0] + 1,) + tuple(score[1:])
+
+    monkeypatch.setattr(replace_mod, "score_of", short)
+    monkeypatch.setattr(replace_mod, "short_at", lambda ctx, rep, lp: True)
+    monkeypatch.setattr(replace_mod, "placements", gap)
+    monkeypatch.setattr(replace_mod, "_better", lambda new, old: True)
+    plan, layout = lay(doc)
+    assert tried
+    (lt,) = layout.lintels
+    assert abs(lt.s0 - lt0.s0) < 1e-9
+    assert not [w for w in layout.warnings if "left open" in w]
+    check_all(plan, layout)
