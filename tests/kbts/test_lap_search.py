@@ -42,9 +42,11 @@ def _under(layout) -> tuple[int, float]:
 
 def _without_search(doc, monkeypatch):
     """The plan laid without the lap search (nor the tee set-out, which lays the header tee
-    to the lap by moving its grid: kbts.layout_setout.lay_with_tees)."""
+    to the lap by moving its grid: kbts.layout_setout.lay_with_tees, nor the lintels placed
+    again after the search, which search near them: kbts.layout_lintel_replace)."""
     with monkeypatch.context() as m:
         m.setattr(layout_setout, "search_laps", lambda *a: ([], set()))
+        m.setattr(layout_setout, "relay_lintels", lambda plan, ctx, lts, warns, relaid, *a: (lts, warns, relaid))
         m.setattr(layout_setout, "tee_shifts", lambda ctx: [])
         return lay(doc)
 
