@@ -111,22 +111,12 @@ def lay_with_tees(plan, catalog, ctx, options, junc, fresh) -> tuple[object, lis
         return _fitted_or_not(plan, catalog, best, options, junc, fresh, list(ctx.tee_alts) + [band_tee.clear])
     if not tee_shifts(ctx) or ctx.bands or any(e.kind != "free" for e in ctx.run.ends):
         return best
-    fig = figures(plan, best[0], best[1], junc)
-    for d in tee_shifts(ctx):
-        if fig[0] == 0:
-            break
-        def sfresh(d=d):
-            c = fresh()
+    def shift(d):
+        def move(c):
             c.g0 = round(c.g0 + d, 9)
-            return c
-        try:
-            got = lay_and_search(plan, catalog, sfresh(), options, junc, sfresh)
-        except LayoutError:
-            continue
-        f2 = figures(plan, got[0], got[1], junc)
-        if f2[0] < fig[0] or _laps_better(f2, fig):  # (fewer perpends under the lap first)
-            best, fig = got, f2
-    return best
+        return move
+    return _best_lay(plan, catalog, best, options, junc, fresh, [shift(d) for d in tee_shifts(ctx)],
+                     until_lapped=True)
 
 
 def _fitted_or_not(plan, catalog, best, options, junc, fresh, alts=None):
@@ -134,23 +124,33 @@ def _fitted_or_not(plan, catalog, best, options, junc, fresh, alts=None):
     or the run laid with the joint as it was, where that laps better (:func:`_laps_better`; both
     at the lap, sweep p143: fitted 62 -> 242 cuts, least lap 48 -> 40 mm). Runs without openings
     only (kbts.run_context.make_ctx): a second lay of theirs is cheap."""
-    fig = figures(plan, best[0], best[1], junc)
     # (at a corner or a stem's end, the other fits of kbts.layout_band_joint.fit_bonded_joints too;
     # ``alts``: changes of a fresh context to lay instead)
     if alts is None:
         alts = [(lambda c, a=a: set_joints(c, *a)) for a in best[0].joint_alts] + \
             ([unfit_band_joint] if best[0].joint_unfitted is not None else [])
-    for alt in alts:
-        def ufresh(alt=alt):
+    return _best_lay(plan, catalog, best, options, junc, fresh, alts)
+
+
+def _best_lay(plan, catalog, best, options, junc, fresh, changes, until_lapped: bool = False):
+    """``best`` (a :func:`lay_and_search` result) or the run laid again from a fresh context
+    changed by each of ``changes`` (context -> None) in turn, the one that laps best kept
+    (:func:`figures`: fewer perpends under the lap first, then :func:`_laps_better`); a change
+    whose lay fails is passed over. ``until_lapped``: no more lays once no perpend is short."""
+    fig = figures(plan, best[0], best[1], junc)
+    for change in changes:
+        if until_lapped and fig[0] == 0:
+            break
+        def changed(change=change):
             c = fresh()
-            alt(c)
+            change(c)
             return c
         try:
-            got = lay_and_search(plan, catalog, ufresh(), options, junc, ufresh)
+            got = lay_and_search(plan, catalog, changed(), options, junc, changed)
         except LayoutError:
             continue
         f2 = figures(plan, got[0], got[1], junc)
-        if f2[0] < fig[0] or _laps_better(f2, fig):  # (fewer perpends under the lap first)
+        if f2[0] < fig[0] or _laps_better(f2, fig):
             best, fig = got, f2
     return best
 

@@ -14,6 +14,7 @@ from types import SimpleNamespace
 import numpy as np
 
 import kbts.importers.junction_rebuild as jr
+from tests.other_ties import OtherTies
 
 ROOT = Path(__file__).resolve().parents[1]
 PACKAGES = ("motion", "kbts", "sim", "service")
@@ -47,21 +48,6 @@ def test_every_argsort_in_the_planning_packages_is_stable():
     assert found == []
 
 
-class _OtherTies:
-    """numpy as another machine's: ``argsort`` without ``kind="stable"`` orders equal keys the other
-    way round (as in tests/kbts/test_station_elimination.py)."""
-
-    def __getattr__(self, name):
-        return getattr(np, name)
-
-    @staticmethod
-    def argsort(a, axis=-1, kind=None, **kw):
-        a = np.asarray(a)
-        if kind == "stable" or a.ndim != 1:
-            return np.argsort(a, axis=axis, kind=kind, **kw)
-        return len(a) - 1 - np.argsort(a[::-1], kind="stable")  # (equal keys: the highest index first)
-
-
 def test_the_junction_pairs_do_not_depend_on_how_the_machine_orders_ties(monkeypatch):
     """Leaves that start at the same x (an L's two legs, a T's stem under its top): the near pairs
     come in the same order whatever order the machine's sort gives equal keys."""
@@ -73,6 +59,6 @@ def test_the_junction_pairs_do_not_depend_on_how_the_machine_orders_ties(monkeyp
     runs = []
     for other in (False, True):
         if other:
-            monkeypatch.setattr(jr, "np", _OtherTies())
+            monkeypatch.setattr(jr, "np", OtherTies())
         runs.append(jr.near_pairs(leaves, margin))
     assert runs[0] == runs[1] and len(runs[0]) > 4

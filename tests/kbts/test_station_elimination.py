@@ -16,6 +16,7 @@ from kbts.site_world import built_walls
 from kbts.spec import check_plan, parse_plan
 from kbts.station_levels import _latest_fit, _Levels
 from motion.site_map import Footprint, SiteMap
+from tests.other_ties import OtherTies
 
 CAT = Catalog.from_seed()
 
@@ -113,22 +114,6 @@ def test_the_elimination_with_its_shortcuts_equals_the_plain_one(seed, monkeypat
     assert len(runs[0][0]) < len(start[0]) and runs[0][3] > 4  # (stops dropped, more than one batch)
 
 
-class _OtherTies:
-    """numpy as another machine's: ``argsort`` without ``kind="stable"`` orders equal keys the other
-    way round (numpy's default sort is SIMD-dispatched, and AVX-512, AVX2 and the baseline each
-    order ties their own way)."""
-
-    def __getattr__(self, name):
-        return getattr(np, name)
-
-    @staticmethod
-    def argsort(a, axis=-1, kind=None, **kw):
-        a = np.asarray(a)
-        if kind == "stable" or a.ndim != 1:
-            return np.argsort(a, axis=axis, kind=kind, **kw)
-        return len(a) - 1 - np.argsort(a[::-1], kind="stable")  # (equal keys: the highest index first)
-
-
 @pytest.mark.parametrize("seed", [1, 3, 7, 8])
 def test_the_elimination_does_not_depend_on_how_the_machine_orders_ties(seed, monkeypatch):
     """The same stops whatever order the machine's sort gives equal keys (the house gave other
@@ -138,7 +123,7 @@ def test_the_elimination_does_not_depend_on_how_the_machine_orders_ties(seed, mo
     runs = []
     for other in (False, True):
         if other:
-            monkeypatch.setattr(se, "np", _OtherTies())
+            monkeypatch.setattr(se, "np", OtherTies())
         order, sets, lints, tries = se.eliminate_stops(layout, reach, poses, ref, world_at, admissible, *start)
         runs.append((order, [s.tolist() for s in sets], lints, tries))
     assert runs[0] == runs[1]
