@@ -67,6 +67,15 @@ def _joints_in_range(layout, lo=0.008, hi=0.012) -> None:
                 assert np.all((gaps > lo - TOL_JOINT) & (gaps < hi + TOL_JOINT)), (r, k, band, gaps)
 
 
+def _laps_by_en_in_range(plan, layout):
+    """Every perpend of the plan laps by the EN lap, the trade's rules kept, every head joint
+    within 8 to 12 mm."""
+    n, least = _under(layout)
+    assert n == 0 and least >= EN_LAP - 1e-6
+    check_trade(plan, layout)
+    _joints_in_range(layout)
+
+
 @pytest.mark.parametrize("doc,before", [(L13, 15), (L179, 23)], ids=["L-4510x2924", "L-3134x1280"])
 def test_L_corner_leg_laps_by_en_with_its_joint_fitted(doc, before, monkeypatch):
     """L 4510.4 x 2924.2 mm: with 10 mm joints the leg B keeps 15 perpends under 40 mm where its
@@ -76,11 +85,7 @@ def test_L_corner_leg_laps_by_en_with_its_joint_fitted(doc, before, monkeypatch)
     within 8 to 12 mm, no piece under the minimum cut, no overlap, all supported."""
     old = _unfitted(doc, monkeypatch)
     assert _under(old)[0] == before
-    plan, layout = lay(doc)
-    n, least = _under(layout)
-    assert n == 0 and least >= EN_LAP - 1e-6
-    check_trade(plan, layout)
-    _joints_in_range(layout)
+    _laps_by_en_in_range(*lay(doc))
 
 
 @pytest.mark.parametrize("doc,run", [(L56, 1), (T12, 1)], ids=["L-2955x2422-legB", "T-stem-1637"])
@@ -135,8 +140,4 @@ def test_tee_through_wall_set_out_from_the_stem_laps_by_en(doc, before, monkeypa
             m.setattr(importlib.import_module("kbts.band_tee"), "applies", lambda *a: False)
         _, old = lay(doc)
     assert _under(old)[0] == before
-    plan, layout = lay(doc)
-    n, least = _under(layout)
-    assert n == 0 and least >= EN_LAP - 1e-6
-    check_trade(plan, layout)
-    _joints_in_range(layout)
+    _laps_by_en_in_range(*lay(doc))
