@@ -13,7 +13,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from test_layout_invariants import (EN_LAP, check_cuts, check_en_laps_warned, check_no_overlap, check_trade,  # noqa: E402
                                     lay)
 
-from kbts import courses  # noqa: E402
+from kbts import courses, layout_setout  # noqa: E402
 from kbts.laps import measure_laps  # noqa: E402
 from kbts.stop_ends import pier_pair  # noqa: E402
 
@@ -67,6 +67,9 @@ def test_end_pier_of_the_3470_wall_changes_its_alternation(monkeypatch):
     other parity (header at both ends in course 7, closer at both in course 14) every perpend of
     the pier and of the lintel's end laps by 40 mm (11 -> 8 under the lap in the wall)."""
     monkeypatch.setattr(courses, "bearing_settable", lambda *a: (lambda s0, s1: True))
+    # (nor the lintels placed again after the search, kbts.layout_lintel_replace: it moves the door's
+    # lintel, 0.4175 -> 0.4365 m, 8 -> 7 under the lap; the pier's set-out is what is under test)
+    monkeypatch.setattr(layout_setout, "relay_lintels", lambda plan, ctx, lts, warns, relaid, *a: (lts, warns, relaid))
     plan, layout = lay(_wall_3470())
     assert [round(lt.s0, 4) for lt in layout.lintels] == [0.4175, 1.8715]
     rep, n = _under(layout)
