@@ -30,6 +30,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from kbts import bond as bondmod
+
 STEP = 1e-4  # candidate head joints 0.1 mm apart [m]
 OFF_OK = 2e-3  # a largest offset this small needs no other joint [m]
 GAIN = 2e-3  # another joint is taken where it brings the largest offset down this much [m]
@@ -133,7 +135,6 @@ def meet_loss(pat, d: float, lo: float) -> float:
 def _drift(ctx, jh: float) -> float:
     """How far [m] header joints ``jh`` off :func:`kbts.bond.english_header_joint` move the header
     bands' perpends from the stretcher bands' on the way from either end to mid-run."""
-    from kbts import bond as bondmod
     return abs(jh - bondmod.english_header_joint(ctx.l, ctx.w, ctx.j)) * (ctx.run.length / 2) / (ctx.w + jh)
 
 
@@ -165,7 +166,6 @@ def fit_bonded_joints(ctx) -> None:
     lo, hi = ctx.head_range
     if not (np.isfinite(lo) and np.isfinite(hi)) or hi - lo < STEP:
         return
-    from kbts import bond as bondmod
     best = (now, j0, None)
     for j in sorted(np.arange(lo, hi + 1e-12, STEP), key=lambda x: abs(x - j0)):
         ctx.header_fit = None

@@ -347,7 +347,8 @@ def make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions,
             ctx.shift = 0 if corner.through_odd else 1
         ctx.g0 = round(ctx.band_origin(0) - ctx.j / 2, 9)
         ctx.g1 = round(ctx.band_origin(1) + ctx.j / 2, 9)
-        if not run.tees and not _has_movement_joints(ctx) and not opening_spans(plan, ctx):
+        spans, moves = opening_spans(plan, ctx), _has_movement_joints(ctx)
+        if not run.tees and not moves and not spans:
             # the head joint within its range that brings the two ends' grids onto one
             # another (kbts.layout_band_joint: else a make-up offset breaks the lap mid-run);
             # at a corner or a stem's end, with the header bands' joint (fit_bonded_joints)
@@ -355,7 +356,7 @@ def make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions,
                 fit_band_joint(ctx)
             else:
                 fit_bonded_joints(ctx)
-        elif band_tee.applies(ctx, opening_spans(plan, ctx), _has_movement_joints(ctx)):
+        elif band_tee.applies(ctx, spans, moves):
             band_tee.set_out_from_tee(ctx)  # (from its T-junction's faces, kbts.band_tee)
     if ctx.g1 is not None:
         spans = opening_spans(plan, ctx)

@@ -232,6 +232,10 @@ def localize(scan: LaserScan, reflectors: np.ndarray, mount: Sequence[float], *,
     return PoseEstimate(pose, cov, g, tuple(int(i) for i in idx), rms, int(sol.nfev))
 
 
+EDGES_MEMO = 50_000  # occluder polygons' edges kept by their vertices (occluder_edges: the worlds as built share most)
+_EDGES: dict = {}
+
+
 def occluder_edges(occluders: Sequence[Occluder]) -> tuple[np.ndarray, np.ndarray]:
     """The occluders' polygon edges as (E, 2, 2) segments [m] and their heights (E,) [m]."""
     segs, hs = [], []
@@ -252,10 +256,6 @@ def occluder_edges(occluders: Sequence[Occluder]) -> tuple[np.ndarray, np.ndarra
     if not segs:
         return np.zeros((0, 2, 2)), np.zeros(0)
     return np.concatenate(segs), np.repeat(np.array(hs, float), [len(x) for x in segs])
-
-
-EDGES_MEMO = 50_000  # occluder polygons' edges kept by their vertices (occluder_edges: the worlds as built share most)
-_EDGES: dict = {}
 
 
 def visible_batch(laser_xy: np.ndarray, reflectors: np.ndarray, mount_z: float,
