@@ -9,7 +9,8 @@ lap under EN warned with its figure); with ``--program K`` the first K laid plan
 planned for the robot and every program task checked to come after what it rests on (slow:
 seconds per plan). Prints the count of plans failing each rule, the plans (and perpends) with
 laps under EN, the cuts and the layout time. ``--save``/``--before`` as in bench_masonry.py.
-Run: ``PYTHONPATH=$PWD .venv/bin/python benchmarks/bench_masonry_sweep.py [-n 200] [--program 10]``.
+Run: ``PYTHONPATH=$PWD .venv/bin/python benchmarks/bench_masonry_sweep.py [-n 200] [--program 10]
+[--only p091,p124]``; with ``--only`` the totals (and a ``--save``) count only the plans named.
 """
 from __future__ import annotations
 
@@ -103,7 +104,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--program", type=int, default=0, help="plan the first K laid plans for the robot too")
     ap.add_argument("--save", help="write the per-plan figures to this JSON file")
     ap.add_argument("--before", help="print before -> after against a --save file")
+    ap.add_argument("--only", help="lay only these plans (comma-separated keys, e.g. p091,p124; the others are "
+                                   "still drawn so that every key names the same plan as in a full sweep)")
     args = ap.parse_args(argv)
+    only = set(args.only.split(",")) if args.only else None
     rng = random.Random(args.seed)
     fails = {name: [] for name, _ in CHECKS}
     fails["program"] = []
@@ -114,6 +118,8 @@ def main(argv: list[str] | None = None) -> int:
     for i in range(args.n):
         doc = random_plan(rng)
         key = f"p{i:03d}"
+        if only is not None and key not in only:
+            continue
         plan = parse_plan(doc)
         try:
             check_plan(plan, catalog())
@@ -143,6 +149,16 @@ def main(argv: list[str] | None = None) -> int:
                 fails["program"].append((key, "a task before its support"))
     laid = [v for v in per.values() if "short" in v]
     before = json.loads(Path(args.before).read_text()) if args.before else None
+
+    if only is not None:
+        for key in sorted(per):
+            v, b = per[key], (before or {}).get(key, {})
+            was = (f"short {b.get('short')} cuts {b.get('cuts')} least lap {b.get('min_lap_mm')} mm -> "
+                   if b else "")
+            print(f"{key} {v.get('bond', '')}-{v.get('t', 0):g}: {was}short {v.get('short')} cuts {v.get('cuts')} "
+                  f"least lap {v.get('min_lap_mm')} mm, {v.get('cpu_s')} CPU s" if "short" in v else
+                  f"{key}: refused {v['refused']}")
+        before = None  # the totals of a full sweep do not compare with a few plans'
 
     def fig(name, value):
         if before is None or name not in before.get("_totals", {}):
