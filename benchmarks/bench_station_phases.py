@@ -8,10 +8,10 @@ or checks: CPU per phase, and a dump of the chosen stops to compare before/after
 The dump holds each stop's candidate index and pose, its bricks (build order), the lintels it sets,
 the search's own stops and figures (timings left out): two dumps equal means the same stations.
 
-Measured (session 17, the house: 28 stops then, 29 now on every machine since the stable sorts of
-session 19 (:mod:`kbts.station_search`), bound 13; CPU s per phase, the commit before the
-session's speed-ups -> after, three interleaved pairs of runs on a 2-core machine loaded 4-5x,
-so each figure varies by +-30 % from run to run and the ratios to the untouched unbuilding
+Measured (session 17, the house: 28 stops then, 29 on every machine since the stable sorts of
+session 19, 27 since the region re-plans go round the groups, session 20: :mod:`kbts.station_search`;
+bound 13; CPU s per phase, the commit before the session's speed-ups -> after, three interleaved
+pairs of runs on a 2-core machine loaded 4-5x, so each figure varies by +-30 % from run to run and the ratios to the untouched unbuilding
 (``_plan_stations``, same code in both) are the steadier measure):
 optimise 39.9 / 31.9 / 27.2 -> 29.7 / 19.1 / 26.0 (its ratio to the unbuilding's 3.40 -> 2.85,
 -16 %); in it the elimination 15.9 / 12.7 / 11.5 -> 9.5 / 6.4 / 8.9 (ratio 1.38 -> 0.94, -32 %;

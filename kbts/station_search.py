@@ -74,6 +74,26 @@ the CPU's instruction set, and the house read 29 on another machine. Since the e
 are stable (session 19) the search gives the house 29 stops on every machine, bound 13.) Replaying
 the unbuilding up to the region's first stop instead (as the LNS repair does) finds none (31).
 Garden, room, crowded yard: at their bounds, not run.
+Session 20, *round the groups*: after a gain the re-plans went back to the first group (the
+smallest room), which had just been tried on a plan differing in one region; they now go on
+with the group after the one that gained (the groups formed again on the new plan) and end
+once every group of the incumbent has been tried without a gain. The house 29 -> 27 stops
+(31 -> 29 at the 2nd re-plan, 28 at the 11th, 27 at the 13th of ``REGION_REPAIRS`` 16; with a
+budget of 48 it ends at 27 after 47 re-plans), drive 228 -> 212 m, every stop localising, no
+arm collision; the house's plan CPU 56.5 -> 62.9 s on the loaded machine (optimise 19.5 ->
+26.4 s: 4 re-plans more and the longer elimination of the rounds); the other sites are at
+their bounds and run none (``benchmarks/bench_site.py --only examples``). Measured with it and
+not kept: the restart order with 40 re-plans 28 (the 27th); the re-plans' unbuilding weighted by
+rarity (``_plan_stations`` ``weight``, ``(mean reach / its reach) ** a``) 27 in the restart order
+(a = 0.25, 0.5, 1 at the 30th-39th re-plan: over the minute) and 27, 28, 28 round the groups
+(a = 0.25 at the 16th), weighted and plain alternating 28; pairs of rooms as further groups 27
+(70 re-plans). The candidates themselves (session 20, ``kbts.stations`` ``STATION_GAPS``,
+``CANDIDATE_HEADINGS``, ``ALONG_STEP``, the search before the round): of the plan's 29 stops,
+9 stand at the farthest gap (0.45 m) and 17 at the nearest (0.05 m), 26 parallel to the wall;
+a gap of 0.65 m more (12,096 candidates) 29 stops, 0.65 and 0.85 m (15,120) 31, headings
++-135 deg more (13,608) 29, half the spacing along (0.125 m, 17,976) 31, each with more reach
+CPU (4.8 -> 7-9 s) and a lower set cover (13 -> 11-12): what one stop reaches is not what
+keeps the stops (the build order and access are), so the candidates stay.
 
 **Why the house keeps its stops** (measured, sessions 7-9 on its 31-stop plan, before the
 region re-plans; ``bench_site.py --regions``). The
@@ -172,8 +192,8 @@ order (proved in :mod:`kbts.station_order`: house first-round bricks 8.714 both)
 time-indexed model or its aggregations bounds above the cover; its MILP on samples is weak and
 slow (the house's x < 1 m slice sampled 413 bricks: dual 5 after ~250 s CPU); the packing's
 integer program is 13 with every weighted slice value proved (:mod:`kbts.station_packing`). So
-29 against 13 stays undecided: no known bound exceeds 13, and no plan below 29 with access (24
-without it) has been found.
+27 (session 20) against 13 stays undecided: no known bound exceeds 13, and no plan below 27
+with access (24 without it) has been found.
 
 **Cost** (session 11, measured on the house, same stations): the search's CPU is the
 elimination's ~9,100 latest fits and the unbuilding's re-plans. A fit runs on each item's
@@ -330,7 +350,7 @@ def optimise_stations(layout, reach, poses: np.ndarray, ref: np.ndarray, world_a
     return best, tried
 
 
-REGION_REPAIRS = 12  # re-plans of a region's stops (house, session 10: the 2nd gives 29 stops, the 11th 28; 45 more, no fewer; 29 now)
+REGION_REPAIRS = 16  # re-plans of a region's stops (house, session 20, round the groups: 28 at the 11th, 27 at the 13th; 24 give 27)
 
 
 def stop_regions(world, ref: np.ndarray, stop_poses: np.ndarray) -> list[list[int]]:
@@ -351,52 +371,67 @@ def stop_regions(world, ref: np.ndarray, stop_poses: np.ndarray) -> list[list[in
     return [[int(k) for k in g] for g in groups]
 
 
+def _region_groups(full, ref, poses, seq: list[int]) -> list[list[int]]:
+    """The groups of stops (indices into ``seq``) a region re-plan drops, in the order tried:
+    each room (:func:`stop_regions`), fewest stops first, then the open site, then the open site
+    with each room, the room with most stops first."""
+    site, *rooms = stop_regions(full, ref, poses[seq])
+    groups = sorted(rooms, key=lambda g: (len(g), g[0])) + ([site] if site else [])
+    if site:
+        groups += [sorted(site + g) for g in sorted(rooms, key=lambda g: (-len(g), g[0]))]
+    return groups
+
+
 def region_stations(layout, reach, poses, ref, world_at, admissible, best, trace, elim, t_end: float, lower: int,
-                    info: dict, cancel=None, max_repairs: int = REGION_REPAIRS, checks: dict | None = None):
+                    info: dict, cancel=None, max_repairs: int | None = None, checks: dict | None = None):
     """Re-plan a whole region's stops at once (module docstring, **Regions re-planned**): destroy
-    = drop every stop of one region (:func:`stop_regions`: each room, fewest stops first, then
+    = drop every stop of one region (:func:`_region_groups`: each room, fewest stops first, then
     the open site, then the open site with each room, most stops first) from the pool, repair =
     the whole unbuilding restricted to the pool, then the elimination (``elim``). A result with
-    fewer stops, or as many and a shorter drive, replaces the incumbent and the regions are
-    formed again. Bounded by ``max_repairs`` re-plans (``t_end`` only the safety cap; the search
-    runs none when its ``max_repairs``, the site option ``optimise_repairs``, is 0). ``checks``:
-    as :func:`kbts.stations._plan_stations`'s. Returns (best, its trace, re-plans tried)."""
+    fewer stops, or as many and a shorter drive, replaces the incumbent; the regions are formed
+    again and the re-plans go on *round the groups* from the one after the group that gave it
+    (the groups before it were just tried on a plan that differs in one region), until every
+    group of the incumbent has been tried without a gain. Bounded by ``max_repairs`` re-plans
+    (``REGION_REPAIRS`` when None; ``t_end`` only the safety cap; the search runs none when its
+    ``max_repairs``, the site option ``optimise_repairs``, is 0). ``checks``: as
+    :func:`kbts.stations._plan_stations`'s. Returns (best, its trace, re-plans tried)."""
+    max_repairs = REGION_REPAIRS if max_repairs is None else max_repairs
     n = len(layout.bricks)
     full = world_at(np.ones(n, bool))
     tried = 0
-    improved = True
-    while improved and len(best[0]) > max(lower, 1) and tried < max_repairs:
-        improved = False
+    at = 0  # the next group's place in the round (the groups formed again after a gain)
+    idle = 0  # groups tried since the last gain
+    formed: tuple = (None, [])  # (the stops the groups were formed on, the groups)
+    while len(best[0]) > max(lower, 1) and tried < max_repairs:
         seq = [int(c) for c in best[0]]
-        site, *rooms = stop_regions(full, ref, poses[seq])
-        groups = sorted(rooms, key=lambda g: (len(g), g[0])) + ([site] if site else [])
-        if site:  # then the open site's stops with each room's, the room with most stops first
-            groups += [sorted(site + g) for g in sorted(rooms, key=lambda g: (-len(g), g[0]))]
-        for g in groups:
-            if tried >= max_repairs:
-                break
-            if time.monotonic() >= t_end:
-                info["time_capped"] = True
-                return best, trace, tried
-            check_cancel(cancel, "station optimisation")
-            drop = {seq[k] for k in g}
-            pool = np.zeros(len(poses), bool)
-            pool[seq] = True
-            pool[list(drop)] = False
-            tried += 1
-            tr: list = []
-            try:  # the whole unbuilding again (replaying the trace up to the region's first stop: 31 -> 31)
-                sol = _plan_stations(layout, reach, poses, ref, world_at, admissible=admissible, pool=pool, trace=tr,
-                                     checks=checks)
-            except SiteError:
-                continue
-            sol = elim(sol)
-            if (len(sol[0]), _drive_length(poses, sol[0])) < (len(seq), _drive_length(poses, seq)):
-                log.debug("regions: re-planning %d stops of a region gives %d stops (was %d)", len(g), len(sol[0]),
-                          len(seq))
-                best, trace = sol, tr
-                improved = True
-                break
+        if formed[0] != seq:
+            formed = (seq, _region_groups(full, ref, poses, seq))
+        groups = formed[1]
+        if not groups or idle >= len(groups):
+            break
+        g = groups[at % len(groups)]
+        at, idle = at % len(groups) + 1, idle + 1
+        if time.monotonic() >= t_end:
+            info["time_capped"] = True
+            return best, trace, tried
+        check_cancel(cancel, "station optimisation")
+        drop = {seq[k] for k in g}
+        pool = np.zeros(len(poses), bool)
+        pool[seq] = True
+        pool[list(drop)] = False
+        tried += 1
+        tr: list = []
+        try:  # the whole unbuilding again (replaying the trace up to the region's first stop: 31 -> 31)
+            sol = _plan_stations(layout, reach, poses, ref, world_at, admissible=admissible, pool=pool, trace=tr,
+                                 checks=checks)
+        except SiteError:
+            continue
+        sol = elim(sol)
+        if (len(sol[0]), _drive_length(poses, sol[0])) < (len(seq), _drive_length(poses, seq)):
+            log.debug("regions: re-planning %d stops of a region gives %d stops (was %d)", len(g), len(sol[0]),
+                      len(seq))
+            best, trace = sol, tr
+            idle = 0
     return best, trace, tried
 
 

@@ -356,6 +356,41 @@ def test_region_replans_stay_within_their_budget():
     assert tried == 0 and best is first
 
 
+def test_region_replans_go_round_the_groups_after_a_gain(monkeypatch):
+    """After a re-plan that gains, the next re-plan drops the group after the one that gained
+    (the groups formed again on the new plan), not the first group again; the re-plans end once
+    every group of the incumbent has been tried without a gain (house, session 20: 29 -> 27
+    stops within the same budget of 16 re-plans)."""
+    import types
+
+    import kbts.station_search as ss
+
+    dropped: list[int] = []
+
+    def regions(world, ref, stop_poses):  # no stop on the open site, each in a room of its own
+        return [[]] + [[k] for k in range(len(stop_poses))]
+
+    def plan(layout, reach, poses, ref, world_at, admissible=None, pool=None, trace=None, checks=None):
+        seq = [10, 11, 12, 13] if not dropped else last[0]
+        gone = [c for c in seq if not pool[c]]
+        assert len(gone) == 1
+        dropped.append(gone[0])
+        if gone[0] == 11 and dropped.count(11) == 1:  # the one gain: the stop 11 re-planned away
+            last[0] = [10, 12, 13]
+            return [10, 12, 13], [np.array([k]) for k in range(3)], {}
+        return list(seq) + [9], [np.array([k]) for k in range(len(seq) + 1)], {}  # one stop more: no gain
+
+    last = [[10, 11, 12, 13]]
+    monkeypatch.setattr(ss, "stop_regions", regions)
+    monkeypatch.setattr(ss, "_plan_stations", plan)
+    layout = types.SimpleNamespace(bricks=np.zeros(4))
+    first = ([10, 11, 12, 13], [np.array([k]) for k in range(4)], {})
+    best, _, tried = ss.region_stations(layout, None, np.zeros((14, 3)), None, lambda laid: None, None, first, None,
+                                        lambda sol: sol, float("inf"), 0, {}, max_repairs=20)
+    assert best[0] == [10, 12, 13]
+    assert dropped == [10, 11, 13, 10, 12] and tried == 5
+
+
 def test_reach_counts_from_the_column_form_equal_the_matrix_product():
     """The elimination's counts of bricks each candidate reaches (kbts.station_search._reach_count)
     are those of ``reach @ indicator`` (float32), repeats counted as in a column sum."""
