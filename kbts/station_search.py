@@ -80,9 +80,10 @@ with the group after the one that gained (the groups formed again on the new pla
 once every group of the incumbent has been tried without a gain. The house 29 -> 27 stops
 (31 -> 29 at the 2nd re-plan, 28 at the 11th, 27 at the 13th of ``REGION_REPAIRS`` 16; with a
 budget of 48 it ends at 27 after 47 re-plans), drive 228 -> 212 m, every stop localising, no
-arm collision; the house's plan CPU 56.5 -> 62.9 s on the loaded machine (optimise 19.5 ->
-26.4 s: 4 re-plans more and the longer elimination of the rounds); the other sites are at
-their bounds and run none (``benchmarks/bench_site.py --only examples``). Measured with it and
+arm collision, 24 build days (26); the house's plan CPU 57.3 / 63.1 -> 58.9 / 66.7 s (two
+interleaved pairs on the 2-core machine loaded ~4x; optimise 19.9 -> 24.6 s, 4 re-plans more,
+the phases after it lighter with fewer stops); the other sites are at their bounds and run
+none (``benchmarks/bench_site.py --only examples``). Measured with it and
 not kept: the restart order with 40 re-plans 28 (the 27th); the re-plans' unbuilding weighted by
 rarity (``_plan_stations`` ``weight``, ``(mean reach / its reach) ** a``) 27 in the restart order
 (a = 0.25, 0.5, 1 at the 30th-39th re-plan: over the minute) and 27, 28, 28 round the groups
