@@ -90,7 +90,7 @@ rarity (``_plan_stations`` ``weight``, ``(mean reach / its reach) ** a``) 27 in 
 (a = 0.25 at the 16th), weighted and plain alternating 28; pairs of rooms as further groups 27
 (70 re-plans). The candidates themselves (session 20, ``kbts.stations`` ``STATION_GAPS``,
 ``CANDIDATE_HEADINGS``, ``ALONG_STEP``, the search before the round): of the plan's 29 stops,
-9 stand at the farthest gap (0.45 m) and 17 at the nearest (0.05 m), 26 parallel to the wall;
+9 stand at the farthest gap (0.45 m), 17 at the nearest (0.05 m), 24 parallel to the wall (25 candidates, 4 twice);
 a gap of 0.65 m more (12,096 candidates) 29 stops, 0.65 and 0.85 m (15,120) 31, headings
 +-135 deg more (13,608) 29, half the spacing along (0.125 m, 17,976) 31, each with more reach
 CPU (4.8 -> 7-9 s) and a lower set cover (13 -> 11-12): what one stop reaches is not what
