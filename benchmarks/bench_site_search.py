@@ -97,6 +97,18 @@
    SPINE at least 8; S, SPINE and N every 6th at least 10 (and with E and W too, 10+ in 1,000,000
    nodes, 150 s): the joint walls need nearly the sum of their own stops, but the exact search cannot
    prove the 14+ a bound above the packing would need.
+
+13. Joint walls decided by CP-SAT (session 20, ``python benchmarks/bench_site_search.py --only cpsat``, needs
+   OR-Tools, not a project dependency: skipped without it; ~12 min on the house, loaded): walls sampled
+   together (reach and order only, the planner's layout scope), the exact search's bound in ``CP_NODES``
+   nodes, then ``benchmarks/station_cpsat.py`` (a time-indexed model with the earliest fit and no idle stop
+   as rows, CP-SAT's clause learning; each K from the search's bound infeasible or feasible within its
+   deterministic work), and the plan's packing with those joint slices added. House: S+SPINE 4x4 9 (8
+   infeasible in 7.5 units; the search 8+ in 300,000 nodes), N+SPINE 4x4 9, S+SPINE+N 6x6 10 (a 10-stop
+   sequence: the search's 10+ was its optimum), S+SPINE+N 4x4 12+ (10 and 11 infeasible, 12 unknown in 120
+   units), ALL 6x6 11+ (9 and 10 infeasible, 11 unknown in 120 units; with the 75 caps the packing weighs,
+   access restricted, 11+ too); the packing 12.14 -> 13 with them as without: they weigh 0, their
+   candidates being 6,453 to 9,072 of the 9,072 (module docstring of :mod:`kbts.station_packing`).
 """
 from __future__ import annotations
 
@@ -703,21 +715,11 @@ def _joint_walls(lay, reach) -> None:
     from kbts.station_exact import fewest_stops
     from kbts.station_order import _columns, _reduced_precedence
 
-    b = lay.bricks
-    n = len(b)
-    course, along = np.asarray(b.course), (np.asarray(b.s0) + np.asarray(b.s1)) / 2
+    n = len(lay.bricks)
     full_count = np.asarray(reach.getnnz(axis=1))
     out = []
     for walls, k, nodes in JOINT_WALLS:
-        m = np.zeros(n, bool)
-        for w in walls:
-            on = np.flatnonzero(b.wall == w)
-            cs = np.unique(course[on])
-            for c in cs:
-                if (c - cs[0]) % k == 0 or c == cs[-1]:
-                    r = on[course[on] == c]
-                    m[r[np.argsort(along[r], kind="stable")][::k]] = True
-        rows = np.flatnonzero(m)
+        rows = np.flatnonzero(_sample_walls(lay, walls, k))
         a, _ = _columns(reach.T.tocsr()[rows], full_count)
         before, after = _reduced_precedence(support_closure(lay, rows)[:, :n], rows)
         c0 = time.process_time()
@@ -726,3 +728,105 @@ def _joint_walls(lay, reach) -> None:
                    f"({used} nodes, {time.process_time() - c0:.1f} s)")
     print(f"  {'':>13}  walls alone and together (exact search, reach and order; '+': at least): " + ", ".join(out),
           flush=True)
+
+
+def _sample_walls(lay, walls, k: int) -> np.ndarray:
+    """(n,) bool: every k-th course (and the top one) of each wall of ``walls`` (names; ``("ALL",)``:
+    every wall), every k-th brick along each of those courses."""
+    b = lay.bricks
+    course, along = np.asarray(b.course), (np.asarray(b.s0) + np.asarray(b.s1)) / 2
+    m = np.zeros(len(b), bool)
+    for w in (sorted(set(b.wall.tolist())) if tuple(walls) == ("ALL",) else walls):
+        on = np.flatnonzero(b.wall == w)
+        cs = np.unique(course[on])
+        for c in cs:
+            if (c - cs[0]) % k == 0 or c == cs[-1]:
+                r = on[course[on] == c]
+                m[r[np.argsort(along[r], kind="stable")][::k]] = True
+    return m
+
+
+CP_WALLS = ((("S", "SPINE"), 4, 1, 60.0), (("N", "SPINE"), 4, 1, 60.0), (("S", "SPINE", "N"), 6, 1, 60.0),
+            (("S", "SPINE", "N"), 4, 2, 120.0), (("ALL",), 6, 2, 120.0))  # (walls, every k-th course and brick, K tried
+# past the exact search's bound, CP-SAT's deterministic work per K) of bench_cp_sat
+CP_NODES = 300_000  # exact-search nodes per slice of bench_cp_sat before CP-SAT takes over
+
+
+def bench_cp_sat(names: list[str]) -> None:
+    """Section 13 of the module docstring: on the house (the planner's layout scope), walls sampled
+    together, the exact search's bound (:func:`kbts.station_exact.fewest_stops`, ``CP_NODES``) and from
+    it CP-SAT's (``benchmarks/station_cpsat.py``: K proven infeasible, or feasible: the slice's optimum);
+    then the plan's build-order packing (:func:`kbts.station_slices.build_order_bound`'s slices and the
+    caps) with these joint slices added at CP-SAT's values. Skipped without OR-Tools."""
+    from benchmarks.station_cpsat import cp_sat_available, cp_sat_fewest
+    from kbts.site_stops import choose_stops
+    from kbts.station_bounds import cap_reach, support_closure
+    from kbts.station_exact import fewest_stops
+    from kbts.station_order import _columns, _reduced_precedence
+    from kbts.station_packing import packing_bound
+    from kbts.station_slices import PACK_MAX_CANDS, PACK_NODES, PACK_WORK, slice_value, wall_slices
+
+    if not cp_sat_available():
+        print("CP-SAT: OR-Tools is not installed (pip install ortools; not a project dependency): skipped")
+        return
+    robot = load_robot()
+    print("joint walls by the exact search, then CP-SAT (1 worker; reach and order only):")
+    for name in names:
+        if name != "house":
+            continue
+        cat, plan, layout, ctx, sb = _example_context(name, robot)
+        ch = choose_stops(ctx, sb)
+        lay, reach = sb.lay, ctx.reach
+        n = len(lay.bricks)
+        rt_all, full_count = reach.T.tocsr(), np.asarray(reach.getnnz(axis=1))
+        joint = []
+        for walls, k, extra, work in CP_WALLS:
+            rows = np.flatnonzero(_sample_walls(lay, walls, k))
+            a, _ = _columns(rt_all[rows], full_count)
+            before, after = _reduced_precedence(support_closure(lay, rows)[:, :n], rows)
+            c0 = time.process_time()
+            got, seq, used = fewest_stops(a, before, after, k_max=len(ch.searched), node_limit=CP_NODES)
+            c1 = time.process_time()
+            if seq is not None:
+                bound, optimal, tried = got, True, []
+            else:
+                bound, optimal, tried = cp_sat_fewest(a, before, after, got, got + extra, work)
+            c2 = time.process_time()
+            joint.append((bound, np.unique(rt_all[rows].indices)))
+            steps = ", ".join(f"K {kk} {v} ({f['branches']:,} branches, {f['conflicts']:,} conflicts, "
+                              f"{f['work']:.1f} units)" for kk, v, f in tried)
+            print(f"  {'+'.join(walls):>14} {k}x{k}: {len(rows)} bricks, {a.shape[1]} columns, {len(before)} pairs; "
+                  f"search {got}{'' if seq is not None else '+'} ({used:,} nodes, {c1 - c0:.1f} s CPU); CP-SAT "
+                  f"{steps or '-'} ({c2 - c1:.1f} s CPU): {bound}{'' if optimal else '+'}", flush=True)
+        caps = cap_reach(lay, reach, ctx.cands.poses, ctx.ref, ctx.world_at, ctx.adm)
+        cands, values, spent = [], [], 0
+        for _, m in wall_slices(lay):
+            rows = np.flatnonzero(m)
+            budget = min(PACK_NODES, PACK_WORK - spent)
+            if budget <= 0 or len(np.unique(rt_all[rows].indices)) > PACK_MAX_CANDS:
+                continue
+            got, _, cs, used = slice_value(lay, rt_all, full_count, rows, len(ch.searched), budget)
+            spent += used
+            cands.append(cs)
+            values.append(got)
+        srt = caps[1].tocsr()
+        capc = [srt.indices[srt.indptr[i]:srt.indptr[i + 1]] for i in range(srt.shape[0])]
+        lb0, _, v0 = packing_bound(cands + capc, values + [1] * len(capc), reach.shape[0])
+        lb1, w1, v1 = packing_bound(cands + [c for _, c in joint] + capc,
+                                    values + [v for v, _ in joint] + [1] * len(capc), reach.shape[0])
+        wj = w1[len(cands):len(cands) + len(joint)]
+        print(f"  {'':>14}  the packing (walls' slices and caps) {v0:.2f} -> {lb0}; "
+              f"with the joint slices {v1:.2f} -> {lb1} "
+              f"(their weights {', '.join(f'{x:.2f}' for x in wj)}; their candidates "
+              f"{', '.join(str(len(c)) for _, c in joint)} of {reach.shape[0]})", flush=True)
+
+
+if __name__ == "__main__":  # (python benchmarks/bench_site_search.py --only cpsat [--sites house])
+    import argparse
+
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--only", default="cpsat")
+    ap.add_argument("--sites", default="house")
+    args = ap.parse_args()
+    if "cpsat" in args.only.split(","):
+        bench_cp_sat(args.sites.split(","))

@@ -28,6 +28,17 @@ patterns) it is 13, the LP's 12.14 rounded up, and the 9 slices the LP weighs al
 L_j proved (the exact search found a sequence of that many stops): with these slices no
 stronger search and no integrality raises the bound; only other slices (several walls at once,
 whose exact values the search cannot prove) could.
+
+**Joint walls, decided by CP-SAT** (session 20, ``benchmarks/bench_site_search.py`` section 13; the
+model and its proof in ``benchmarks/station_cpsat.py``, OR-Tools, not a project dependency): walls
+sampled together, decided far past the exact search (reach and order, the house's cone scope):
+S and SPINE every 4th course and brick need 9 stops (8 infeasible; the search: 8+ in 300,000 nodes),
+N and SPINE 9, S, SPINE and N 12+ (11 infeasible; their own 5 + 4 + 5 = 14), all ten walls every
+6th 11+ (10 infeasible): parallel walls share almost none of their stops. But such a slice's
+candidates are most of the site's (S and SPINE 6,453 of 9,072; the three 8,954; all ten 9,072), so
+the LP gives them no weight (12.14 with them as without): above 13 one slice would have to be
+proven at 14 itself, and CP-SAT stays undecided at 12 on the three walls and at 11 on all ten
+(120 work units each). The bound stays 13.
 """
 from __future__ import annotations
 
