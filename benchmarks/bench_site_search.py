@@ -106,8 +106,9 @@
    deterministic work), and the plan's packing with those joint slices added. House: S+SPINE 4x4 9 (8
    infeasible in 7.5 units; the search 8+ in 300,000 nodes), N+SPINE 4x4 9, S+SPINE+N 6x6 10 (a 10-stop
    sequence: the search's 10+ was its optimum), S+SPINE+N 4x4 12+ (10 and 11 infeasible, 12 unknown in 120
-   units), ALL 6x6 11+ (9 and 10 infeasible, 11 unknown in 120 units; with the 75 caps the packing weighs,
-   access restricted, 11+ too); the packing 12.14 -> 13 with them as without: they weigh 0, their
+   units), ALL 6x6 11+ (9 and 10 infeasible, 11 unknown in 120 units; with 400 units 11 is infeasible, 162
+   units, and 12 unknown in 500, ~280 s CPU: 12+; with the 75 caps the packing weighs, access restricted, 11+
+   in 120 units too); the packing 12.14 -> 13 with them as without: they weigh 0, their
    candidates being 6,453 to 9,072 of the 9,072 (module docstring of :mod:`kbts.station_packing`).
 """
 from __future__ import annotations

@@ -34,11 +34,11 @@ model and its proof in ``benchmarks/station_cpsat.py``, OR-Tools, not a project 
 sampled together, decided far past the exact search (reach and order, the house's cone scope):
 S and SPINE every 4th course and brick need 9 stops (8 infeasible; the search: 8+ in 300,000 nodes),
 N and SPINE 9, S, SPINE and N 12+ (11 infeasible; their own 5 + 4 + 5 = 14), all ten walls every
-6th 11+ (10 infeasible): parallel walls share almost none of their stops. But such a slice's
+6th 12+ (11 infeasible): parallel walls share almost none of their stops. But such a slice's
 candidates are most of the site's (S and SPINE 6,453 of 9,072; the three 8,954; all ten 9,072), so
 the LP gives them no weight (12.14 with them as without): above 13 one slice would have to be
-proven at 14 itself, and CP-SAT stays undecided at 12 on the three walls and at 11 on all ten
-(120 work units each). The bound stays 13.
+proven at 14 itself, and CP-SAT stays undecided at 12 on the three walls (120 work units) and on
+all ten (11 infeasible in 162 units, 12 unknown in 500, ~280 s CPU). The bound stays 13.
 """
 from __future__ import annotations
 
