@@ -1,7 +1,9 @@
 """The CP-SAT decision of the build order's relaxation (issue 17 §1, ``benchmarks/station_cpsat.py``, the
 proof tool of ``benchmarks/bench_site_search.py`` section 13) against every sequence tried
 (:func:`tests.kbts.test_station_exact._brute`) and the exact search. Skipped where OR-Tools is not
-installed (it is not a dependency of the project)."""
+installed (it is not a dependency of the project). Kept beside the benchmark, not in tests/, so that
+the suite holds no test that always skips: run it where OR-Tools is installed, e.g.
+``PYTHONPATH=$PWD:/tmp/ortools_site .venv/bin/python -m pytest -p no:cacheprovider benchmarks/check_station_cpsat.py``."""
 from __future__ import annotations
 
 import numpy as np
