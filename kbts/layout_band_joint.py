@@ -24,6 +24,13 @@ A run with an L corner or a stem's end (:func:`fit_bonded_joints`) has its start
 the partner's faces: the head joint and the header bands' joint are fitted together (signed
 offsets, :func:`meet_loss`), and the run is laid too with the stretchers' joint alone fitted and
 with the corner's grid run on to its free end (no mirror there), the best kept.
+Such a run with openings (:func:`run_on`) is laid first with the corner's grid run on to its
+free end and then as it was (the far end's mirror meeting the corner's grid in the widest
+opening's courses): its joint is not fitted (measured, sweep p030, p049, p099, p127 of
+``benchmarks/bench_masonry_sweep.py``: no fitted joint laid fewer perpends under the lap than
+the joint as it was or the run-on grid, 1.5-brick L leg 3692.1 mm with a 483 mm door: fitted
+14, as it was 6 (least lap 15.4 mm, over the door where the grids meet), run on 0), and the
+second lay is made only where the first leaves perpends short (:func:`kbts.layout_setout._fitted_or_not`).
 Lengths [m].
 """
 from __future__ import annotations
@@ -211,3 +218,21 @@ def set_joints(ctx, j: float, jh: float | None, mirror: bool = True) -> None:
     if not mirror:
         ctx.g1 = None
 
+
+
+def run_on_applies(ctx, spans, movement: bool) -> bool:
+    """Whether run ``ctx`` (one and a half bricks thick) is laid first with its corner's grid run
+    on to its free end (:func:`run_on`): a corner or a stem's end at its start, its far end
+    free, openings ``spans``, no T-junctions, no movement joints."""
+    ends = ctx.run.ends
+    return bool(ctx.bands and spans and not ctx.run.tees and not movement and ends[0].kind in ("corner", "stem")
+                and ends[1].kind == "free")
+
+
+def run_on(ctx) -> None:
+    """Lay run ``ctx`` with the corner's grid run on to the free end (``g1`` None: the free end
+    takes the cuts a wall set out from a fixed point takes, and no make-up piece is laid over or
+    under the widest opening), and as it was (the far end's mirror, ``ctx.joint_alts``) where
+    that laps better (module docstring). Call once ``ctx.cut_at`` is set."""
+    ctx.joint_alts = [(ctx.j, ctx.header_fit, True)]
+    ctx.g1 = None

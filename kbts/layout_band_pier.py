@@ -170,13 +170,16 @@ def _stretchers(a: float, b: float, avoid: np.ndarray, s: Rows, lap: float, bans
 
 
 def solve(a: float, b: float, h: Rows, s: Rows, lap: float, forb: tuple, bans: tuple = ((), ()),
-          max_len: float = MAX_LEN) -> BandPier | None:
+          max_len: float = MAX_LEN, starts: tuple | None = None) -> BandPier | None:
     """The pier [a, b] laid in two course types (module docstring): header bands of ``h``,
     stretcher bands of ``s``, joints of the two types' header bands alternating at least ``lap``
     apart, each type's joints at least ``lap`` from ``forb[t]`` (the perpends of the courses
     next to the pier's courses of type t) and outside ``bans[t]`` ((band "H" or "S", lo, hi):
     joints of that band of type t not in [lo, hi)) [m]; none longer than ``max_len`` [m]. The
-    fewest cut pieces; None where there is none."""
+    fewest cut pieces; None where there is none. ``starts``: where each band's first piece
+    begins instead of ``a`` (((type 0's header, stretcher), (type 1's ...)) [m], each at or past
+    ``a``: the joints before them kept, :mod:`kbts.band_free_end`)."""
+    hs = (a, a) if starts is None else (starts[0][0], starts[1][0])
     L = b - a
     if L > max_len or L < 2 * h.pmin + h.j:
         return None
@@ -195,10 +198,10 @@ def solve(a: float, b: float, h: Rows, s: Rows, lap: float, forb: tuple, bans: t
         return None
     D = np.arange(dlo, dhi + 1)  # offsets cur - prev
     nd = len(D)
-    first = X - a - h.j / 2  # a joint's distance from a (the first piece of its band)
+    first = [X - hs[t] - h.j / 2 for t in (0, 1)]  # a joint's distance from its band's start (its first piece)
     last = b - X - h.j / 2
-    ok_first, ok_last = _ok(first, h), _ok(last, h)
-    cut_first, cut_last = _cut(first, h.std), _cut(last, h.std)
+    ok_first, ok_last = [_ok(f, h) for f in first], _ok(last, h)
+    cut_first, cut_last = [_cut(f, h.std) for f in first], _cut(last, h.std)
     # a band's piece between its joints before and after the other type's joint: D[d] + D[e] steps
     own = (D[:, None] + D[None, :]) * RES - h.j
     C = np.where(_ok(own, h), _cut(own, h.std) + PIECE, np.inf)
@@ -221,8 +224,8 @@ def solve(a: float, b: float, h: Rows, s: Rows, lap: float, forb: tuple, bans: t
                 e = np.argmin(M, axis=1)
                 cand = np.where(okp, M[np.arange(nd), e], np.inf)
                 if par == 1:  # the second joint: the pier's first two (one of each type), both pieces from a
-                    start = okp & ok_first[pv] & ok_first[x] & free[1 - t][pv]
-                    c0 = np.where(start, cut_first[pv] + cut_first[x], np.inf)
+                    start = okp & ok_first[1 - t][pv] & ok_first[t][x] & free[1 - t][pv]
+                    c0 = np.where(start, cut_first[1 - t][pv] + cut_first[t][x], np.inf)
                     use = c0 < cand
                     V[par][x] = np.where(use, c0, cand)
                     B[par][x] = np.where(use, -1, e)
@@ -269,7 +272,8 @@ def solve(a: float, b: float, h: Rows, s: Rows, lap: float, forb: tuple, bans: t
         st = []
         for t in (0, 1):
             avoid = np.concatenate((hj[1 - t], np.asarray(forb[t], float)))
-            got = _stretchers(a, b, avoid, s, lap, [(lo, hi) for band, lo, hi in bans[t] if band == "S"])
+            got = _stretchers(a if starts is None else starts[t][1], b, avoid, s, lap,
+                              [(lo, hi) for band, lo, hi in bans[t] if band == "S"])
             if got is None:
                 break
             st.append(np.asarray(got[0]))

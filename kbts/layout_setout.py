@@ -23,6 +23,7 @@ from kbts.courses import fill_run, lay_bats, plan_courses
 from kbts.errors import LayoutError
 from kbts.laps import measure_laps
 from kbts.layout_lap_column import relay_columns
+from kbts.band_free_end import relay_free_ends
 from kbts.layout_band_joint import set_joints, unfit_band_joint
 from kbts.layout_lintel_replace import relay_lintels
 from kbts.layout_lap_search import search_laps
@@ -83,6 +84,8 @@ def lay_and_search(plan, catalog, ctx, options, junc, fresh) -> tuple[object, li
     lintel placements, warnings, courses re-laid)."""
     ctx, lts, warns, relaid = _lay_and_search(plan, catalog, ctx, options, junc, fresh)
     ctx.lap_search, relaid = relay_columns(plan, ctx, lts, junc, ctx.lap_search, relaid)
+    # (perpends short near a free end: its last pitches re-laid in every course at once, kbts.band_free_end)
+    ctx.lap_search, relaid = relay_free_ends(plan, ctx, lts, junc, ctx.lap_search, relaid)
     # (lintel ends still short: placed against the course under them as laid, kbts.layout_lintel_replace)
     lts, warns, relaid = relay_lintels(plan, ctx, lts, warns, relaid, options, junc)
     return ctx, lts, warns, relaid
@@ -129,7 +132,9 @@ def _fitted_or_not(plan, catalog, best, options, junc, fresh, alts=None):
     if alts is None:
         alts = [(lambda c, a=a: set_joints(c, *a)) for a in best[0].joint_alts] + \
             ([unfit_band_joint] if best[0].joint_unfitted is not None else [])
-    return _best_lay(plan, catalog, best, options, junc, fresh, alts)
+    # (a run with openings, its lintel and pier searches dear: no more lays once every perpend
+    # laps, kbts.layout_band_joint.run_on)
+    return _best_lay(plan, catalog, best, options, junc, fresh, alts, until_lapped=bool(opening_spans(plan, best[0])))
 
 
 def _best_lay(plan, catalog, best, options, junc, fresh, changes, until_lapped: bool = False):

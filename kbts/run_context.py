@@ -21,7 +21,7 @@ from kbts import gauge
 from kbts.errors import LayoutError
 from kbts.fill import fill_segment, zone_joints
 from kbts.junctions import Junctions, Run
-from kbts.layout_band_joint import fit_band_joint, fit_bonded_joints
+from kbts.layout_band_joint import fit_band_joint, fit_bonded_joints, run_on, run_on_applies
 from kbts.layout_model import LayoutOptions
 from kbts.openings import OpeningSpan
 
@@ -365,6 +365,8 @@ def make_ctx(plan, bricks, junc: Junctions, r: int, options: LayoutOptions,
             ctx.cut_at = (widest.s0 + widest.s1) / 2
         else:
             ctx.cut_at = run.length / 2
+    if ctx.bands and run_on_applies(ctx, opening_spans(plan, ctx), _has_movement_joints(ctx)):
+        run_on(ctx)  # (a corner's run with openings: its grid run on to the free end first, kbts.layout_band_joint)
     return ctx
 
 

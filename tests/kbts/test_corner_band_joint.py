@@ -19,7 +19,7 @@ import pytest
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from test_layout_invariants import EN_LAP, check_trade, lay  # noqa: E402
 
-from kbts import layout_band_joint, run_context  # noqa: E402
+from kbts import layout_band_joint, layout_setout, run_context  # noqa: E402
 from kbts.laps import measure_laps  # noqa: E402
 
 TOL_JOINT = 1e-6  # [m]
@@ -92,7 +92,9 @@ def test_L_corner_leg_laps_by_en_with_its_joint_fitted(doc, before, monkeypatch)
 def test_corner_or_stem_fit_leaves_fewer_short_perpends(doc, run, monkeypatch):
     """The leg of an L (2421.9 mm) and the stem of a T (1637.4 mm): fitted, fewer perpends under
     the EN lap than with 10 mm joints (22 -> 11, 14 -> 7 measured) and no more cuts, the trade's
-    rules kept and every head joint within 8 to 12 mm."""
+    rules kept and every head joint within 8 to 12 mm. (The fit alone: both laid without the
+    free ends' re-lay, kbts.band_free_end, which trades cuts for the laps it mends.)"""
+    monkeypatch.setattr(layout_setout, "relay_free_ends", lambda plan, ctx, lts, junc, short, relaid: (short, relaid))
     old = _unfitted(doc, monkeypatch)
     plan, layout = lay(doc)
     assert _under(layout, run)[0] < _under(old, run)[0]
@@ -140,4 +142,28 @@ def test_tee_through_wall_set_out_from_the_stem_laps_by_en(doc, before, monkeypa
             m.setattr(importlib.import_module("kbts.band_tee"), "applies", lambda *a: False)
         _, old = lay(doc)
     assert _under(old)[0] == before
+    _laps_by_en_in_range(*lay(doc))
+
+
+def _door(oid: str, offset: float, width: float, head: float) -> dict:
+    return {"id": oid, "kind": "door", "offset": offset, "width": width, "head": head}
+
+
+L49 = _plan({"start": [0, 0], "end": [3692.1, 0], "openings": [_door("A0", 475.3, 483.1, 424.7)]},
+            {"id": "B", "start": [0, 0], "end": [0, 2551.4]}, 837.3)
+L99 = _plan({"start": [0, 0], "end": [3707.4, 0]},
+            {"id": "B", "start": [0, 0], "end": [0, 3567.9], "openings": [_door("B0", 1092.3, 572.3, 575.6)]}, 979.9)
+
+
+@pytest.mark.parametrize("doc,run,before", [(L49, 0, 6), (L99, 1, 21)], ids=["L-3692-door-legA", "L-3568-door-legB"])
+def test_corner_leg_with_a_door_laid_on_from_the_corner_laps_by_en(doc, run, before, monkeypatch):
+    """The leg of a 1.5-brick L with a door (sweep p049, p099): with its free end's grid mirrored,
+    the two grids meet over the door (courses over its lintel: 15.4 mm laps; and 0.8 mm beside the
+    reveal) and 6 and 21 perpends miss the EN lap. Laid on from the corner, its free end taking
+    the cuts (kbts.layout_band_joint.run_on), every perpend of the plan laps by 40 mm, the trade's
+    rules kept, every head joint within 8 to 12 mm."""
+    with monkeypatch.context() as m:
+        m.setattr(run_context, "run_on_applies", lambda *a: False, raising=False)
+        _, old = lay(doc)
+    assert _under(old, run)[0] == before
     _laps_by_en_in_range(*lay(doc))
