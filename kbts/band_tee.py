@@ -9,7 +9,7 @@ from every perpend of the course that passes over the stem, and the stopped cour
 with standard units. The through wall's grid from its free ends put the gap's faces wherever the
 stem's offset fell (1.5-brick 3633.7 mm with a stem at 2521.2 mm: perpends lapping by 2 to 12.6 mm
 beside the gap in every course, and more where the two ends' grids met mid-run). So a run free at
-both ends with one T-junction (no openings, no movement joints) is set out from the stem: the grid
+both ends with one T-junction (no movement joints, openings clear of the stem) is set out from the stem: the grid
 left of it as a far end's mirror at the gap (:func:`kbts.bond_bands.mirror_anchor`), the grid right
 of it as a start there, changing over the stem (where the course under or over a passing course is
 the stem itself, not this wall); the free ends take the cuts a wall set out from a fixed point
@@ -31,9 +31,16 @@ TOL_CUT = 1e-4  # a grid change this far past a joint keeps that joint [m] (as k
 
 def applies(ctx, spans, movement: bool) -> bool:
     """Whether run ``ctx`` (a wall one and a half bricks thick) is set out from its T-junction:
-    free at both ends, one T-junction (not a crossing), no openings ``spans``, no movement joints."""
-    return ctx.bands and len(ctx.run.tees) == 1 and not ctx.run.tees[0].crossing and not spans and \
-        not movement and all(e.kind == "free" for e in ctx.run.ends)
+    free at both ends, one T-junction (not a crossing), no movement joints, its openings
+    ``spans`` (if any) each a brick clear of the stem's faces (the piers between them and the
+    ends are laid from the stem's grids, the better of that and the ends' grids kept,
+    :func:`kbts.layout_setout.lay_with_tees`)."""
+    if not (ctx.bands and len(ctx.run.tees) == 1 and not ctx.run.tees[0].crossing and not movement and
+            all(e.kind == "free" for e in ctx.run.ends)):
+        return False
+    t = ctx.run.tees[0]
+    lo, hi = t.s - t.stem_thickness / 2 - ctx.l, t.s + t.stem_thickness / 2 + ctx.l
+    return all(o.s1 <= lo or o.s0 >= hi for o in spans)
 
 
 def set_out_from_tee(ctx) -> None:

@@ -167,3 +167,25 @@ def test_corner_leg_with_a_door_laid_on_from_the_corner_laps_by_en(doc, run, bef
         _, old = lay(doc)
     assert _under(old, run)[0] == before
     _laps_by_en_in_range(*lay(doc))
+
+
+T43 = _plan({"start": [0, 0], "end": [4164.0, 0], "openings": [_door("A0", 516.7, 1161.3, 623.9)]},
+            {"id": "S", "start": [2645.6, 0], "end": [2645.6, 1807.7]}, 1091.8)
+
+
+def test_tee_through_wall_with_a_door_set_out_from_the_stem(monkeypatch):
+    """The through wall of a 1.5-brick T with a door in its first pier (sweep p043): laid from
+    its free ends' grids, perpends beside the stem's gap lap by 2 to 6 mm in every course (34
+    under 40 mm in the plan). Set out from the stem's faces as without openings (the door a
+    brick clear of the stem, kbts.band_tee.applies), fewer perpends miss the lap (26 measured)
+    and the least lap is no smaller; the trade's rules kept, every head joint within 8 to 12 mm."""
+    band_tee = importlib.import_module("kbts.band_tee")
+    orig = band_tee.applies
+    with monkeypatch.context() as m:
+        m.setattr(band_tee, "applies", lambda ctx, spans, movement: not spans and orig(ctx, spans, movement))
+        _, old = lay(T43)
+    plan, layout = lay(T43)
+    (n0, m0), (n1, m1) = _under(old), _under(layout)
+    assert n0 == 34 and n1 < n0 and m1 >= m0 - 1e-6
+    check_trade(plan, layout)
+    _joints_in_range(layout)
