@@ -7,14 +7,20 @@ header-bond stop end's make-up cut, a course re-laid by :mod:`kbts.layout_lap_se
 end then stands over a joint: a lap of 13 mm where EN 1996-1-1 8.1.4 asks for max(0.4 x unit
 height, 40 mm). Here, once the run is laid and searched (:func:`relay_lintels`, called by
 :func:`kbts.layout_setout.lay_and_search`), each lintel with a perpend under that lap within a
-brick of its ends, in its own courses or the course over them, is placed again against the
-course under it *as laid*: up to :data:`CANDIDATES` bearings (:func:`placements`) whose end
+brick of its ends, in the course it bears on, its own courses or the course over them, is
+placed again against the course under it *as laid*: up to :data:`CANDIDATES` bearings (:func:`placements`) whose end
 joints lap that course's joints by the EN lap (or no less than now), the pieces beside it in its
 own courses none or no shorter than the minimum cut (no gap left open), clear of its neighbours,
-junctions and the masonry's ends. For each, the courses from the lintel's first up are laid
-again one at a time (:func:`_lay_up`): filled (:func:`kbts.courses.fill_run`), each stretch the
-search had laid put back where the course then laps no worse, up to the first course laid as it
-was (it and those over it stay; those under the lintel are never touched); then the lap search's
+junctions and the masonry's ends. For each, the courses from the one the lintel bears on up
+are laid again one at a time (:func:`_lay_up`): filled (:func:`kbts.courses.fill_run`), each
+stretch the search had laid put back where the course then laps no worse, up to the first course
+over the lintel laid as it was (it and those over it stay; those under the bearing course are
+never touched). The bearing course is laid again too: the fill sets its joints clear of the
+lintel's end joints, and where the lintel moves, the joints it was laid to keep clear of move
+with it; the lintel where it is is tried first, only those courses laid again (measured, the
+property sweep's header-bond wall p091: 22 perpends under the lap, 21 in the courses at its
+lintels, where only the courses from the lintel's up were laid again; 8 with the bearing
+course, 7 with the lintel as placed tried too). Then the lap search's
 re-lays run for the perpends short in those courses only (:func:`_search_near`). A placement is
 kept only where the run laps better (:func:`kbts.layout_lap_score._better`: fewer perpends under
 the lap and a smallest lap no smaller, or as many short by less) and the fill notes no gap open
@@ -47,12 +53,17 @@ CANDIDATES = 4  # placements of a lintel laid and measured [count]
 BAD_NOTES = ("left open", "bond rule not met")  # fill notes a kept re-lay may not add to
 
 
+def _first(lp: LintelPlacement) -> int:
+    """The first course laid again for ``lp``: the course it bears on (course 1 stays)."""
+    return max(2, lp.course - 1)
+
+
 def short_at(ctx: RunCtx, rep, lp: LintelPlacement) -> bool:
     """Whether a perpend of ``rep`` under the EN lap is within a brick of an end of ``lp``, in
-    its courses or the course over them."""
+    the course it bears on, its courses or the course over them."""
     if rep is None:
         return False
-    sel = ((rep.lap < _en_lap(ctx) - TOL_LAP) & (rep.course >= lp.course) & (rep.course <= lp.course + lp.courses)
+    sel = ((rep.lap < _en_lap(ctx) - TOL_LAP) & (rep.course >= _first(lp)) & (rep.course <= lp.course + lp.courses)
            & (np.minimum(np.abs(rep.s - lp.s0), np.abs(rep.s - lp.s1)) < ctx.l + ctx.j))
     return bool(np.any(sel))
 
@@ -179,7 +190,8 @@ def relay_lintels(plan, ctx: RunCtx, lts: list[LintelPlacement], warns: list[str
         others = lts[:i] + lts[i + 1:]
         best = None
         old = (ctx.courses, ctx.fixed, list(ctx.pieces))
-        for got in placements(plan, ctx, lp, others, _blocked(ctx, spans, others), CANDIDATES):
+        # (first where it is: only the courses from its bearing course up laid again)
+        for got in [lp] + placements(plan, ctx, lp, others, _blocked(ctx, spans, others), CANDIDATES):
             new = lts[:i] + [got] + lts[i + 1:]
             lay_segments(ctx, _blocked(ctx, spans, new))
             rr.set_lintels(new)
@@ -234,7 +246,7 @@ def _keys(walls, courses) -> tuple[str, ...]:
 
 def _lay_up(plan, ctx: RunCtx, rr: RunRows, lp: LintelPlacement, old: list, options, notes: list[str],
             need: float) -> tuple[set[int], dict[int, list]]:
-    """Lay the courses from ``lp``'s first up again, one at a time: each filled
+    """Lay the courses from the one ``lp`` bears on up again, one at a time: each filled
     (:func:`kbts.courses.fill_run`), then each stretch of it between joints the fill and the
     course as it was laid (``old``: ``ctx.pieces`` before) have in common put back as it was
     laid (the lap search's work there stands) where the course then laps the one under it, as
@@ -244,7 +256,7 @@ def _lay_up(plan, ctx: RunCtx, rr: RunRows, lp: LintelPlacement, old: list, opti
     laid: set[int] = set()
     kept: dict[int, list] = {}
     top = lp.course + lp.courses
-    for k in range(lp.course, ctx.n_courses + 1):
+    for k in range(_first(lp), ctx.n_courses + 1):
         mine: list[str] = []
         fill_run(ctx, options, mine, plan, start=k, stop=k)
         lay_bats(ctx, {k})
@@ -269,7 +281,8 @@ def _lay_up(plan, ctx: RunCtx, rr: RunRows, lp: LintelPlacement, old: list, opti
             for c, (o0, o1, n0, n1) in enumerate(_chunks(prev, seg)):
                 if o1 - o0 == n1 - n0 and np.allclose(prev[0][o0:o1], seg[0][n0:n1], atol=1e-9) and \
                         np.allclose(prev[1][o0:o1], seg[1][n0:n1], atol=1e-9):
-                    use[c] = True  # (the same pieces)
+                    use[c] = True  # (the same pieces: their notes stand)
+                    spans.append((float(prev[0][o0]), float(prev[1][o1 - 1])))
                     continue
                 use[c] = True
                 mixed[i] = _compose(prev, seg, use)

@@ -125,3 +125,53 @@ def test_a_placement_that_leaves_a_gap_is_not_kept(monkeypatch):
     assert abs(lt.s0 - lt0.s0) < 1e-9
     assert not [w for w in layout.warnings if "left open" in w]
     check_all(plan, layout)
+
+
+# the property sweep's plan p091: a header-bond wall with two windows, the 1200 mm lintel over A0
+# bearing on course 14 with about 100 mm each side (its ends can move 5 mm)
+HEADER_WINDOWS = _doc("header", 215, [{"id": "A", "start": [0, 0], "end": [5693.0, 0], "height": 2321.1, "openings": [
+    {"id": "A0", "kind": "window", "offset": 1132.7, "width": 994.7, "sill": 287.0, "head": 1094.4},
+    {"id": "A1", "kind": "window", "offset": 3193.9, "width": 703.5, "sill": 514.1, "head": 1396.0}]}])
+
+
+def test_the_course_a_lintel_bears_on_is_laid_again_with_the_courses_over_it():
+    """Hand-traced (p091): the fill lays course 14, under the lintel over A0 (1030.2 ..
+    2230.2 mm), with its joints clear of the lintel's end joint at 1025.2 mm; to do so it moves
+    them by 28 mm from 503 mm on (pieces of 70 and 47 mm), so that course 14 lapped course 13 by
+    25 to 27 mm over five perpends and course 15 over it by 1 to 32 mm: 21 of the wall's 22
+    perpends under the lap were in a course a lintel bears on, its own or the one over it. The
+    courses from the lintel's up were laid again and the course it bears on was not. Laid again
+    from the bearing course up, course 14 left of A0 laps course 13 by the EN lap and the
+    perpends short in those courses are fewer than half (6 here; left: no header module from
+    the wall end to a lintel end that can move only 5 mm)."""
+    plan, layout = lay(HEADER_WINDOWS)
+    check_all(plan, layout)
+    laps = measure_laps(layout.bricks, layout.lintels, 0.010)
+    short = laps.lap < EN - 1e-6
+    at = np.zeros(len(laps.lap), bool)
+    for lt in layout.lintels:
+        at |= (laps.course >= lt.course - 1) & (laps.course <= lt.course + lt.courses)
+    assert int(np.sum(short & at)) < 10, laps.lap[short & at]  # (21 before)
+    lt = next(x for x in layout.lintels if "A0" in x.id)
+    left = (laps.course == lt.course - 1) & (laps.s < lt.s0) & (laps.s > lt.s0 - 2 * L_BRICK)
+    assert np.any(left) and laps.lap[left].min() >= EN - 1e-6, laps.lap[left]  # (25.3 mm before)
+    assert not [w for w in layout.warnings if "left open" in w]
+
+
+def test_a_lintel_left_where_it_is_is_tried_with_its_bearing_course_laid_again(monkeypatch):
+    """The lintel as placed is the first placement tried (only its bearing course and the
+    courses over it laid again), and each placement lays the courses from the bearing course up."""
+    seen = []
+    orig = replace_mod._lay_up
+
+    def spy(plan, ctx, rr, lp, old, options, notes, need):
+        laid, kept = orig(plan, ctx, rr, lp, old, options, notes, need)
+        seen.append((lp, min(laid) if laid else None))
+        return laid, kept
+
+    monkeypatch.setattr(replace_mod, "_lay_up", spy)
+    plan, layout = lay(HEADER_DOORS)
+    check_all(plan, layout)
+    assert seen
+    lp0, first = seen[0]
+    assert first == lp0.course - 1
