@@ -20,7 +20,15 @@ lintel's end joints, and where the lintel moves, the joints it was laid to keep 
 with it; the lintel where it is is tried first, only those courses laid again (measured, the
 property sweep's header-bond wall p091: 22 perpends under the lap, 21 in the courses at its
 lintels, where only the courses from the lintel's up were laid again; 8 with the bearing
-course, 7 with the lintel as placed tried too). Then the lap search's
+course, 7 with the lintel as placed tried too). Where a lintel can move only a few millimetres
+(its length the opening's and two minimum bearings, to within a joint), no bearing of it may
+lap, and the next :data:`kbts.layout_lintel_ends.LONGER_LINTELS` catalogue lengths (same width,
+height, material) are tried too, as :func:`kbts.layout_lintel_ends.longer_if_unlapped` does
+when the lintels are first placed: bearings of at most the minimum and a brick each side (the
+brick's reach takes the end joint to any place in the bond's joints; a longer bearing would be
+lintel where bricks do), kept as any placement is, only where the run laps better, the shorter
+first (measured, p091: 7 -> 5 under the lap, the 1200 mm lintel over A0 a 1500 mm one bearing
+308 and 197 mm). Then the lap search's
 re-lays run for the perpends short in those courses only (:func:`_search_near`). A placement is
 kept only where the run laps better (:func:`kbts.layout_lap_score._better`: fewer perpends under
 the lap and a smallest lap no smaller, or as many short by less) and the fill notes no gap open
@@ -41,8 +49,8 @@ from kbts.laps import course_laps
 from kbts.layout_lap_score import RunRows, _better
 from kbts.layout_lap_search import _greedy
 from kbts.layout_lap_score import _measure as score_of
-from kbts.layout_lintel_ends import _fits
-from kbts.openings import LintelPlacement, _dist, _dist_side
+from kbts.layout_lintel_ends import LONGER_LINTELS, _fits
+from kbts.openings import LintelPlacement, _dist, _dist_side, lintel_slots
 from kbts.run_context import EPS, RunCtx, course_extent, opening_spans
 
 TOL_LAP = 1e-6  # [m]
@@ -87,7 +95,7 @@ def _stops(ctx: RunCtx, k: int, blocked: list) -> np.ndarray:
 
 
 def placements(plan, ctx: RunCtx, lp: LintelPlacement, others: list[LintelPlacement], blocked: list,
-               n: int) -> list[LintelPlacement]:
+               n: int, most: float = np.inf) -> list[LintelPlacement]:
     """Up to ``n`` other placements of ``lp`` over its opening, best first, a quarter brick or more
     apart: bearings (at least the lintel's minimum each side) whose end joints lap the joints of
     the course it bears on as laid (``ctx.pieces``) by the EN lap, or as much as they do now where
@@ -96,7 +104,7 @@ def placements(plan, ctx: RunCtx, lp: LintelPlacement, others: list[LintelPlacem
     courses none or no shorter than the minimum cut; clear of ``others`` (a joint, a piece and a
     joint in the same courses, the EN lap where one bears on the course the other lies in),
     within the masonry it bears on and clear of junctions and of other openings (``blocked``:
-    per course, without ``lp``)."""
+    per course, without ``lp``); ``most``: the longest bearing either side [m]."""
     op, lt, kl, nc, j = lp.opening, lp.type, lp.course, lp.courses, ctx.j
     if kl < 2:
         return []
@@ -115,7 +123,7 @@ def placements(plan, ctx: RunCtx, lp: LintelPlacement, others: list[LintelPlacem
         else:
             hi = min(hi, o.s0 - gap)
     lo, hi = _within_masonry(ctx, op, kl, nc, lo, hi)
-    b_lo, b_hi = max(lt.min_bearing, op.s1 + spare - hi), min(spare - lt.min_bearing, op.s0 - lo)
+    b_lo, b_hi = max(lt.min_bearing, op.s1 + spare - hi, spare - most), min(spare - lt.min_bearing, op.s0 - lo, most)
     if b_lo > b_hi + 1e-9:
         return []
     cand = np.arange(b_lo, b_hi + 1e-9, STEP)
@@ -163,8 +171,21 @@ def _bad(notes: list[str]) -> int:
     return sum(any(b in m for b in BAD_NOTES) for m in notes)
 
 
+def _longer(catalog, ctx: RunCtx, lt) -> list:
+    """The next :data:`kbts.layout_lintel_ends.LONGER_LINTELS` catalogue lintels longer than
+    ``lt`` of its width, height, material and course slots (none without ``catalog``)."""
+    if catalog is None:
+        return []
+    nc = lintel_slots(lt.height, ctx.h, ctx.bed)
+    return sorted((c for c in catalog.lintels.values()
+                   if c.id != lt.id and abs(c.width - lt.width) <= 1e-6 and abs(c.height - lt.height) <= 1e-6
+                   and c.material == lt.material and c.length > lt.length + 1e-6
+                   and lintel_slots(c.height, ctx.h, ctx.bed) == nc),
+                  key=lambda c: (round(c.length, 6), c.id))[:LONGER_LINTELS]
+
+
 def relay_lintels(plan, ctx: RunCtx, lts: list[LintelPlacement], warns: list[str], relaid: set[int],
-                  options, junc):
+                  options, junc, catalog=None):
     """Place the lintels of the laid run ``ctx`` again where a perpend near their ends misses
     the EN 1996-1-1 lap, and lay the courses over them again, where that laps better (module
     docstring); ``ctx`` changes in place. ``relaid``: the courses the lap search re-laid.
@@ -191,7 +212,13 @@ def relay_lintels(plan, ctx: RunCtx, lts: list[LintelPlacement], warns: list[str
         best = None
         old = (ctx.courses, ctx.fixed, list(ctx.pieces))
         # (first where it is: only the courses from its bearing course up laid again)
-        for got in [lp] + placements(plan, ctx, lp, others, _blocked(ctx, spans, others), CANDIDATES):
+        blk = _blocked(ctx, spans, others)
+        cands = [lp] + placements(plan, ctx, lp, others, blk, CANDIDATES)
+        for lt in _longer(catalog, ctx, lp.type):
+            spare = lt.length - (lp.opening.s1 - lp.opening.s0)
+            wide = replace(lp, type=lt, s0=lp.opening.s0 - spare / 2, s1=lp.opening.s1 + spare / 2)
+            cands += placements(plan, ctx, wide, others, blk, CANDIDATES, lt.min_bearing + ctx.l + ctx.j)
+        for got in cands:
             new = lts[:i] + [got] + lts[i + 1:]
             lay_segments(ctx, _blocked(ctx, spans, new))
             rr.set_lintels(new)

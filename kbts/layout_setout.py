@@ -84,7 +84,7 @@ def lay_and_search(plan, catalog, ctx, options, junc, fresh) -> tuple[object, li
     ctx, lts, warns, relaid = _lay_and_search(plan, catalog, ctx, options, junc, fresh)
     ctx.lap_search, relaid = relay_columns(plan, ctx, lts, junc, ctx.lap_search, relaid)
     # (lintel ends still short: placed against the course under them as laid, kbts.layout_lintel_replace)
-    lts, warns, relaid = relay_lintels(plan, ctx, lts, warns, relaid, options, junc)
+    lts, warns, relaid = relay_lintels(plan, ctx, lts, warns, relaid, options, junc, catalog)
     return ctx, lts, warns, relaid
 
 

@@ -104,7 +104,7 @@ def test_a_placement_that_leaves_a_gap_is_not_kept(monkeypatch):
     (lt0,) = before.lintels
     tried = []
 
-    def gap(plan, ctx, lp, others, blocked, n):
+    def gap(plan, ctx, lp, others, blocked, n, most=np.inf):
         g = replace(lp, s0=0.030, s1=0.030 + lp.type.length)
         tried.append(g)
         return [g]
@@ -175,3 +175,34 @@ def test_a_lintel_left_where_it_is_is_tried_with_its_bearing_course_laid_again(m
     assert seen
     lp0, first = seen[0]
     assert first == lp0.course - 1
+
+
+def test_a_lintel_that_can_move_only_millimetres_is_tried_in_the_next_catalogue_lengths():
+    """Hand-traced (p091): the 1200 mm lintel over A0 (994.7 mm wide) bears 100 to 105.3 mm
+    each side, so its end joint beside the wall's header pier can sit only at 1022.4 .. 1027.7
+    mm, where the headers from the wall end (9 headers and joints of 12.1 mm, a joint out of the
+    8 .. 12 mm range) leave a cut pair under the lap; 6 perpends stayed short in the courses at
+    the lintels. The next catalogue lengths (1500 and 1800 mm, 215 x 65) are tried too, bearing
+    at most the minimum and a brick (100 + 225 mm) each side: a 1500 mm one is kept, and the
+    courses at it lap better."""
+    plan, layout = lay(HEADER_WINDOWS)
+    check_all(plan, layout)
+    lt = next(x for x in layout.lintels if "A0" in x.id)
+    op0, op1 = 1.1327, 1.1327 + 0.9947
+    assert lt.length > 1.2 + 1e-6, lt.length
+    for bearing in (op0 - lt.s0, lt.s1 - op1):
+        assert 0.1 - 1e-6 <= bearing <= 0.1 + L_BRICK + 0.010 + 1e-6, bearing
+    laps = measure_laps(layout.bricks, layout.lintels, 0.010)
+    at = np.zeros(len(laps.lap), bool)
+    for x in layout.lintels:
+        at |= (laps.course >= x.course - 1) & (laps.course <= x.course + x.courses)
+    assert int(np.sum((laps.lap < EN - 1e-6) & at)) < 6, laps.lap[(laps.lap < EN - 1e-6) & at]  # (6 with 1200 mm)
+    assert not [w for w in layout.warnings if "left open" in w]
+
+
+def test_no_longer_lintel_without_a_catalogue():
+    """Without a catalogue (a caller that has none) no longer lintel is tried."""
+    from types import SimpleNamespace
+
+    ctx = SimpleNamespace(h=0.065, bed=0.010)
+    assert replace_mod._longer(None, ctx, None) == []
