@@ -29,7 +29,15 @@ brick's reach takes the end joint to any place in the bond's joints; a longer be
 lintel where bricks do), kept as any placement is, only where the run laps better, the shorter
 first (measured, p091: 7 -> 5 under the lap, the 1200 mm lintel over A0 a 1500 mm one bearing
 308 and 197 mm). Then the lap search's
-re-lays run for the perpends short in those courses only (:func:`_search_near`). A placement is
+re-lays run for the perpends short in those courses only (:func:`_search_near`); on the
+placement kept, its cut pass (:func:`kbts.layout_lap_search._fewer_cuts`) over the courses laid
+again, the laps no worse: each segment put
+back as it was where its course has the same segments and the laps hold, else re-laid with the
+fewest cuts that lap (measured, p133, a header-bond L whose 900 mm door lintel is placed again
+as a 1200 mm one: 16 -> 0 under the lap with 154 cuts for 88, 137 with the cut pass; the fill lays the
+courses over a lintel end that moved each against the one under it, so the bond's shift runs up
+the wall; the cut pass run on each placement before choosing chose other lintels in p125, 9 ->
+6 under the lap there but two at a lintel end that lapped). A placement is
 kept only where the run laps better (:func:`kbts.layout_lap_score._better`: fewer perpends under
 the lap and a smallest lap no smaller, or as many short by less) and the fill notes no gap open
 and no bond rule unmet that were not there. Lintels one at a time, the lowest first. The CPU is
@@ -47,7 +55,7 @@ from kbts.courses import (_bears_on, _en_lap, _lintel_pmin, _within_masonry, blo
                           lay_bats, lay_segments)
 from kbts.laps import course_laps
 from kbts.layout_lap_score import RunRows, _better
-from kbts.layout_lap_search import _greedy
+from kbts.layout_lap_search import _fewer_cuts, _greedy
 from kbts.layout_lap_score import _measure as score_of
 from kbts.layout_lintel_ends import LONGER_LINTELS, _fits
 from kbts.openings import LintelPlacement, _dist, _dist_side, lintel_slots
@@ -237,6 +245,8 @@ def relay_lintels(plan, ctx: RunCtx, lts: list[LintelPlacement], warns: list[str
             lts, notes, score, rep, laid, kept, state, searched, failed = best
             ctx.courses, ctx.fixed, ctx.pieces = state
             rr.set_lintels(lts)
+            # the placement chosen by its laps, then fewer cuts in the courses laid again
+            rep, score = _fewer_cuts(rr, need, rep, score, _as_was(old[2], ctx.pieces), laid | searched)
             keys = _keys(walls, laid)
             # the notes on the segments kept stay (the gaps' notes are the fill's again)
             warns = [m for m in warns if not m.startswith(keys) or _near(m, kept[_course_of(m)])] + notes
@@ -247,6 +257,18 @@ def relay_lintels(plan, ctx: RunCtx, lts: list[LintelPlacement], warns: list[str
                      if lap < need - TOL_LAP}
             ctx.lap_search = [t for t in ctx.lap_search if t.course not in moved and t.course - 1 not in moved] + \
                 [t for key, t in failed.items() if t is not None and key in short]
+
+
+def _as_was(old: list, now: list) -> list[list]:
+    """Per course, its segments as laid before (``old``: ``ctx.pieces`` then) where the course
+    has the same segments now (``now``), else as now (a lintel moved cuts it elsewhere)."""
+    out = []
+    for (o, _), (c, _) in zip(old, now):
+        same = len(o) == len(c) and all(abs(float(a[0][0]) - float(b[0][0])) < EPS and
+                                        abs(float(a[1][-1]) - float(b[1][-1])) < EPS and a[3] == b[3]
+                                        for a, b in zip(o, c))
+        out.append(list(o) if same else list(c))
+    return out
 
 
 def _search_near(rr: RunRows, need: float, laid: set[int]):

@@ -206,3 +206,18 @@ def test_no_longer_lintel_without_a_catalogue():
 
     ctx = SimpleNamespace(h=0.065, bed=0.010)
     assert replace_mod._longer(None, ctx, None) == []
+
+
+def test_the_courses_laid_again_over_a_lintel_get_the_lap_search_cut_pass():
+    """p133 (a header-bond L, a door in wall B): its 900 mm door lintel, placed again as a
+    1200 mm one, brings the wall's 16 perpends under the lap to none, but the courses over it
+    laid again by the fill, each against the one under it, carried the bond's shift up to the
+    top course: 154 cuts where the wall had 88. The lap search's cut pass over the courses
+    laid again (segments put back as laid, or re-laid with the fewest cuts that lap) keeps the
+    laps and cuts fewer."""
+    plan, layout = lay(HEADER_L_DOOR)
+    check_all(plan, layout)
+    laps = measure_laps(layout.bricks, layout.lintels, 0.010)
+    assert int(np.sum(laps.lap < EN - 1e-6)) == 0, laps.lap[laps.lap < EN - 1e-6]  # (16 before)
+    assert layout.quantities["cuts"]["count"] < 150  # (154 without the cut pass)
+    assert not [w for w in layout.warnings if "left open" in w]
