@@ -196,7 +196,8 @@ def relay_lintels(plan, ctx: RunCtx, lts: list[LintelPlacement], warns: list[str
                   options, junc, catalog=None):
     """Place the lintels of the laid run ``ctx`` again where a perpend near their ends misses
     the EN 1996-1-1 lap, and lay the courses over them again, where that laps better (module
-    docstring); ``ctx`` changes in place. ``relaid``: the courses the lap search re-laid.
+    docstring); ``ctx`` changes in place. ``relaid``: the courses the lap search re-laid;
+    ``catalog``: where the longer lintels tried come from (None: none tried).
     Returns (lintel placements, warnings, courses the search re-laid that stand)."""
     if not lts or ctx.movement or not ctx.pieces or not ctx.pattern(1).staggered:
         return lts, warns, relaid
