@@ -7,15 +7,37 @@ header-bond stop end's make-up cut, a course re-laid by :mod:`kbts.layout_lap_se
 end then stands over a joint: a lap of 13 mm where EN 1996-1-1 8.1.4 asks for max(0.4 x unit
 height, 40 mm). Here, once the run is laid and searched (:func:`relay_lintels`, called by
 :func:`kbts.layout_setout.lay_and_search`), each lintel with a perpend under that lap within a
-brick of its ends, in its own courses or the course over them, is placed again against the
-course under it *as laid*: up to :data:`CANDIDATES` bearings (:func:`placements`) whose end
+brick of its ends, in the course it bears on, its own courses or the course over them, is
+placed again against the course under it *as laid*: up to :data:`CANDIDATES` bearings (:func:`placements`) whose end
 joints lap that course's joints by the EN lap (or no less than now), the pieces beside it in its
 own courses none or no shorter than the minimum cut (no gap left open), clear of its neighbours,
-junctions and the masonry's ends. For each, the courses from the lintel's first up are laid
-again one at a time (:func:`_lay_up`): filled (:func:`kbts.courses.fill_run`), each stretch the
-search had laid put back where the course then laps no worse, up to the first course laid as it
-was (it and those over it stay; those under the lintel are never touched); then the lap search's
-re-lays run for the perpends short in those courses only (:func:`_search_near`). A placement is
+junctions and the masonry's ends. For each, the courses from the one the lintel bears on up
+are laid again one at a time (:func:`_lay_up`): filled (:func:`kbts.courses.fill_run`), each
+stretch the search had laid put back where the course then laps no worse, up to the first course
+over the lintel laid as it was (it and those over it stay; those under the bearing course are
+never touched). The bearing course is laid again too: the fill sets its joints clear of the
+lintel's end joints, and where the lintel moves, the joints it was laid to keep clear of move
+with it; the lintel where it is is tried first, only those courses laid again (measured, the
+property sweep's header-bond wall p091: 22 perpends under the lap, 21 in the courses at its
+lintels, where only the courses from the lintel's up were laid again; 8 with the bearing
+course, 7 with the lintel as placed tried too). Where a lintel can move only a few millimetres
+(its length the opening's and two minimum bearings, to within a joint), no bearing of it may
+lap, and the next :data:`kbts.layout_lintel_ends.LONGER_LINTELS` catalogue lengths (same width,
+height, material) are tried too, as :func:`kbts.layout_lintel_ends.longer_if_unlapped` does
+when the lintels are first placed: bearings of at most the minimum and a brick each side (the
+brick's reach takes the end joint to any place in the bond's joints; a longer bearing would be
+lintel where bricks do), kept as any placement is, only where the run laps better, the shorter
+first (measured, p091: 7 -> 5 under the lap, the 1200 mm lintel over A0 a 1500 mm one bearing
+308 and 197 mm). Then the lap search's
+re-lays run for the perpends short in those courses only (:func:`_search_near`); on the
+placement kept, its cut pass (:func:`kbts.layout_lap_search._fewer_cuts`) over the courses laid
+again, the laps no worse: each segment put
+back as it was where its course has the same segments and the laps hold, else re-laid with the
+fewest cuts that lap (measured, p133, a header-bond L whose 900 mm door lintel is placed again
+as a 1200 mm one: 16 -> 0 under the lap with 154 cuts for 88, 137 with the cut pass; the fill lays the
+courses over a lintel end that moved each against the one under it, so the bond's shift runs up
+the wall; the cut pass run on each placement before choosing chose other lintels in p125, 9 ->
+6 under the lap there but two at a lintel end that lapped). A placement is
 kept only where the run laps better (:func:`kbts.layout_lap_score._better`: fewer perpends under
 the lap and a smallest lap no smaller, or as many short by less) and the fill notes no gap open
 and no bond rule unmet that were not there. Lintels one at a time, the lowest first. The CPU is
@@ -33,10 +55,10 @@ from kbts.courses import (_bears_on, _en_lap, _lintel_pmin, _within_masonry, blo
                           lay_bats, lay_segments)
 from kbts.laps import course_laps
 from kbts.layout_lap_score import RunRows, _better
-from kbts.layout_lap_search import _greedy
+from kbts.layout_lap_search import _fewer_cuts, _greedy
 from kbts.layout_lap_score import _measure as score_of
-from kbts.layout_lintel_ends import _fits
-from kbts.openings import LintelPlacement, _dist, _dist_side
+from kbts.layout_lintel_ends import LONGER_LINTELS, _fits
+from kbts.openings import LintelPlacement, _dist, _dist_side, lintel_slots
 from kbts.run_context import EPS, RunCtx, course_extent, opening_spans
 
 TOL_LAP = 1e-6  # [m]
@@ -47,12 +69,17 @@ CANDIDATES = 4  # placements of a lintel laid and measured [count]
 BAD_NOTES = ("left open", "bond rule not met")  # fill notes a kept re-lay may not add to
 
 
+def _first(lp: LintelPlacement) -> int:
+    """The first course laid again for ``lp``: the course it bears on (course 1 stays)."""
+    return max(2, lp.course - 1)
+
+
 def short_at(ctx: RunCtx, rep, lp: LintelPlacement) -> bool:
     """Whether a perpend of ``rep`` under the EN lap is within a brick of an end of ``lp``, in
-    its courses or the course over them."""
+    the course it bears on, its courses or the course over them."""
     if rep is None:
         return False
-    sel = ((rep.lap < _en_lap(ctx) - TOL_LAP) & (rep.course >= lp.course) & (rep.course <= lp.course + lp.courses)
+    sel = ((rep.lap < _en_lap(ctx) - TOL_LAP) & (rep.course >= _first(lp)) & (rep.course <= lp.course + lp.courses)
            & (np.minimum(np.abs(rep.s - lp.s0), np.abs(rep.s - lp.s1)) < ctx.l + ctx.j))
     return bool(np.any(sel))
 
@@ -76,7 +103,7 @@ def _stops(ctx: RunCtx, k: int, blocked: list) -> np.ndarray:
 
 
 def placements(plan, ctx: RunCtx, lp: LintelPlacement, others: list[LintelPlacement], blocked: list,
-               n: int) -> list[LintelPlacement]:
+               n: int, most: float = np.inf) -> list[LintelPlacement]:
     """Up to ``n`` other placements of ``lp`` over its opening, best first, a quarter brick or more
     apart: bearings (at least the lintel's minimum each side) whose end joints lap the joints of
     the course it bears on as laid (``ctx.pieces``) by the EN lap, or as much as they do now where
@@ -85,7 +112,7 @@ def placements(plan, ctx: RunCtx, lp: LintelPlacement, others: list[LintelPlacem
     courses none or no shorter than the minimum cut; clear of ``others`` (a joint, a piece and a
     joint in the same courses, the EN lap where one bears on the course the other lies in),
     within the masonry it bears on and clear of junctions and of other openings (``blocked``:
-    per course, without ``lp``)."""
+    per course, without ``lp``); ``most``: the longest bearing either side [m]."""
     op, lt, kl, nc, j = lp.opening, lp.type, lp.course, lp.courses, ctx.j
     if kl < 2:
         return []
@@ -104,7 +131,7 @@ def placements(plan, ctx: RunCtx, lp: LintelPlacement, others: list[LintelPlacem
         else:
             hi = min(hi, o.s0 - gap)
     lo, hi = _within_masonry(ctx, op, kl, nc, lo, hi)
-    b_lo, b_hi = max(lt.min_bearing, op.s1 + spare - hi), min(spare - lt.min_bearing, op.s0 - lo)
+    b_lo, b_hi = max(lt.min_bearing, op.s1 + spare - hi, spare - most), min(spare - lt.min_bearing, op.s0 - lo, most)
     if b_lo > b_hi + 1e-9:
         return []
     cand = np.arange(b_lo, b_hi + 1e-9, STEP)
@@ -152,11 +179,25 @@ def _bad(notes: list[str]) -> int:
     return sum(any(b in m for b in BAD_NOTES) for m in notes)
 
 
+def _longer(catalog, ctx: RunCtx, lt) -> list:
+    """The next :data:`kbts.layout_lintel_ends.LONGER_LINTELS` catalogue lintels longer than
+    ``lt`` of its width, height, material and course slots (none without ``catalog``)."""
+    if catalog is None:
+        return []
+    nc = lintel_slots(lt.height, ctx.h, ctx.bed)
+    return sorted((c for c in catalog.lintels.values()
+                   if c.id != lt.id and abs(c.width - lt.width) <= 1e-6 and abs(c.height - lt.height) <= 1e-6
+                   and c.material == lt.material and c.length > lt.length + 1e-6
+                   and lintel_slots(c.height, ctx.h, ctx.bed) == nc),
+                  key=lambda c: (round(c.length, 6), c.id))[:LONGER_LINTELS]
+
+
 def relay_lintels(plan, ctx: RunCtx, lts: list[LintelPlacement], warns: list[str], relaid: set[int],
-                  options, junc):
+                  options, junc, catalog=None):
     """Place the lintels of the laid run ``ctx`` again where a perpend near their ends misses
     the EN 1996-1-1 lap, and lay the courses over them again, where that laps better (module
-    docstring); ``ctx`` changes in place. ``relaid``: the courses the lap search re-laid.
+    docstring); ``ctx`` changes in place. ``relaid``: the courses the lap search re-laid;
+    ``catalog``: where the longer lintels tried come from (None: none tried).
     Returns (lintel placements, warnings, courses the search re-laid that stand)."""
     if not lts or ctx.movement or not ctx.pieces or not ctx.pattern(1).staggered:
         return lts, warns, relaid
@@ -179,7 +220,14 @@ def relay_lintels(plan, ctx: RunCtx, lts: list[LintelPlacement], warns: list[str
         others = lts[:i] + lts[i + 1:]
         best = None
         old = (ctx.courses, ctx.fixed, list(ctx.pieces))
-        for got in placements(plan, ctx, lp, others, _blocked(ctx, spans, others), CANDIDATES):
+        # (first where it is: only the courses from its bearing course up laid again)
+        blk = _blocked(ctx, spans, others)
+        cands = [lp] + placements(plan, ctx, lp, others, blk, CANDIDATES)
+        for lt in _longer(catalog, ctx, lp.type):
+            spare = lt.length - (lp.opening.s1 - lp.opening.s0)
+            wide = replace(lp, type=lt, s0=lp.opening.s0 - spare / 2, s1=lp.opening.s1 + spare / 2)
+            cands += placements(plan, ctx, wide, others, blk, CANDIDATES, lt.min_bearing + ctx.l + ctx.j)
+        for got in cands:
             new = lts[:i] + [got] + lts[i + 1:]
             lay_segments(ctx, _blocked(ctx, spans, new))
             rr.set_lintels(new)
@@ -198,6 +246,8 @@ def relay_lintels(plan, ctx: RunCtx, lts: list[LintelPlacement], warns: list[str
             lts, notes, score, rep, laid, kept, state, searched, failed = best
             ctx.courses, ctx.fixed, ctx.pieces = state
             rr.set_lintels(lts)
+            # the placement chosen by its laps, then fewer cuts in the courses laid again
+            rep, score = _fewer_cuts(rr, need, rep, score, _as_was(old[2], ctx.pieces), laid | searched)
             keys = _keys(walls, laid)
             # the notes on the segments kept stay (the gaps' notes are the fill's again)
             warns = [m for m in warns if not m.startswith(keys) or _near(m, kept[_course_of(m)])] + notes
@@ -208,6 +258,18 @@ def relay_lintels(plan, ctx: RunCtx, lts: list[LintelPlacement], warns: list[str
                      if lap < need - TOL_LAP}
             ctx.lap_search = [t for t in ctx.lap_search if t.course not in moved and t.course - 1 not in moved] + \
                 [t for key, t in failed.items() if t is not None and key in short]
+
+
+def _as_was(old: list, now: list) -> list[list]:
+    """Per course, its segments as laid before (``old``: ``ctx.pieces`` then) where the course
+    has the same segments now (``now``), else as now (a lintel moved cuts it elsewhere)."""
+    out = []
+    for (o, _), (c, _) in zip(old, now):
+        same = len(o) == len(c) and all(abs(float(a[0][0]) - float(b[0][0])) < EPS and
+                                        abs(float(a[1][-1]) - float(b[1][-1])) < EPS and a[3] == b[3]
+                                        for a, b in zip(o, c))
+        out.append(list(o) if same else list(c))
+    return out
 
 
 def _search_near(rr: RunRows, need: float, laid: set[int]):
@@ -234,7 +296,7 @@ def _keys(walls, courses) -> tuple[str, ...]:
 
 def _lay_up(plan, ctx: RunCtx, rr: RunRows, lp: LintelPlacement, old: list, options, notes: list[str],
             need: float) -> tuple[set[int], dict[int, list]]:
-    """Lay the courses from ``lp``'s first up again, one at a time: each filled
+    """Lay the courses from the one ``lp`` bears on up again, one at a time: each filled
     (:func:`kbts.courses.fill_run`), then each stretch of it between joints the fill and the
     course as it was laid (``old``: ``ctx.pieces`` before) have in common put back as it was
     laid (the lap search's work there stands) where the course then laps the one under it, as
@@ -244,7 +306,7 @@ def _lay_up(plan, ctx: RunCtx, rr: RunRows, lp: LintelPlacement, old: list, opti
     laid: set[int] = set()
     kept: dict[int, list] = {}
     top = lp.course + lp.courses
-    for k in range(lp.course, ctx.n_courses + 1):
+    for k in range(_first(lp), ctx.n_courses + 1):
         mine: list[str] = []
         fill_run(ctx, options, mine, plan, start=k, stop=k)
         lay_bats(ctx, {k})
@@ -269,7 +331,8 @@ def _lay_up(plan, ctx: RunCtx, rr: RunRows, lp: LintelPlacement, old: list, opti
             for c, (o0, o1, n0, n1) in enumerate(_chunks(prev, seg)):
                 if o1 - o0 == n1 - n0 and np.allclose(prev[0][o0:o1], seg[0][n0:n1], atol=1e-9) and \
                         np.allclose(prev[1][o0:o1], seg[1][n0:n1], atol=1e-9):
-                    use[c] = True  # (the same pieces)
+                    use[c] = True  # (the same pieces: their notes stand)
+                    spans.append((float(prev[0][o0]), float(prev[1][o1 - 1])))
                     continue
                 use[c] = True
                 mixed[i] = _compose(prev, seg, use)

@@ -87,7 +87,7 @@ def lay_and_search(plan, catalog, ctx, options, junc, fresh) -> tuple[object, li
     # (perpends short near a free end: its last pitches re-laid in every course at once, kbts.band_free_end)
     ctx.lap_search, relaid = relay_free_ends(plan, ctx, lts, junc, ctx.lap_search, relaid)
     # (lintel ends still short: placed against the course under them as laid, kbts.layout_lintel_replace)
-    lts, warns, relaid = relay_lintels(plan, ctx, lts, warns, relaid, options, junc)
+    lts, warns, relaid = relay_lintels(plan, ctx, lts, warns, relaid, options, junc, catalog)
     return ctx, lts, warns, relaid
 
 

@@ -104,7 +104,7 @@ def test_a_placement_that_leaves_a_gap_is_not_kept(monkeypatch):
     (lt0,) = before.lintels
     tried = []
 
-    def gap(plan, ctx, lp, others, blocked, n):
+    def gap(plan, ctx, lp, others, blocked, n, most=np.inf):
         g = replace(lp, s0=0.030, s1=0.030 + lp.type.length)
         tried.append(g)
         return [g]
@@ -125,3 +125,99 @@ def test_a_placement_that_leaves_a_gap_is_not_kept(monkeypatch):
     assert abs(lt.s0 - lt0.s0) < 1e-9
     assert not [w for w in layout.warnings if "left open" in w]
     check_all(plan, layout)
+
+
+# the property sweep's plan p091: a header-bond wall with two windows, the 1200 mm lintel over A0
+# bearing on course 14 with about 100 mm each side (its ends can move 5 mm)
+HEADER_WINDOWS = _doc("header", 215, [{"id": "A", "start": [0, 0], "end": [5693.0, 0], "height": 2321.1, "openings": [
+    {"id": "A0", "kind": "window", "offset": 1132.7, "width": 994.7, "sill": 287.0, "head": 1094.4},
+    {"id": "A1", "kind": "window", "offset": 3193.9, "width": 703.5, "sill": 514.1, "head": 1396.0}]}])
+
+
+def test_the_course_a_lintel_bears_on_is_laid_again_with_the_courses_over_it():
+    """Hand-traced (p091): the fill lays course 14, under the lintel over A0 (1030.2 ..
+    2230.2 mm), with its joints clear of the lintel's end joint at 1025.2 mm; to do so it moves
+    them by 28 mm from 503 mm on (pieces of 70 and 47 mm), so that course 14 lapped course 13 by
+    25 to 27 mm over five perpends and course 15 over it by 1 to 32 mm: 21 of the wall's 22
+    perpends under the lap were in a course a lintel bears on, its own or the one over it. The
+    courses from the lintel's up were laid again and the course it bears on was not. Laid again
+    from the bearing course up, course 14 left of A0 laps course 13 by the EN lap and the
+    perpends short in those courses are fewer than half (6 here; left: no header module from
+    the wall end to a lintel end that can move only 5 mm)."""
+    plan, layout = lay(HEADER_WINDOWS)
+    check_all(plan, layout)
+    laps = measure_laps(layout.bricks, layout.lintels, 0.010)
+    short = laps.lap < EN - 1e-6
+    at = np.zeros(len(laps.lap), bool)
+    for lt in layout.lintels:
+        at |= (laps.course >= lt.course - 1) & (laps.course <= lt.course + lt.courses)
+    assert int(np.sum(short & at)) < 10, laps.lap[short & at]  # (21 before)
+    lt = next(x for x in layout.lintels if "A0" in x.id)
+    left = (laps.course == lt.course - 1) & (laps.s < lt.s0) & (laps.s > lt.s0 - 2 * L_BRICK)
+    assert np.any(left) and laps.lap[left].min() >= EN - 1e-6, laps.lap[left]  # (25.3 mm before)
+    assert not [w for w in layout.warnings if "left open" in w]
+
+
+def test_a_lintel_left_where_it_is_is_tried_with_its_bearing_course_laid_again(monkeypatch):
+    """The lintel as placed is the first placement tried (only its bearing course and the
+    courses over it laid again), and each placement lays the courses from the bearing course up."""
+    seen = []
+    orig = replace_mod._lay_up
+
+    def spy(plan, ctx, rr, lp, old, options, notes, need):
+        laid, kept = orig(plan, ctx, rr, lp, old, options, notes, need)
+        seen.append((lp, min(laid) if laid else None))
+        return laid, kept
+
+    monkeypatch.setattr(replace_mod, "_lay_up", spy)
+    plan, layout = lay(HEADER_DOORS)
+    check_all(plan, layout)
+    assert seen
+    lp0, first = seen[0]
+    assert first == lp0.course - 1
+
+
+def test_a_lintel_that_can_move_only_millimetres_is_tried_in_the_next_catalogue_lengths():
+    """Hand-traced (p091): the 1200 mm lintel over A0 (994.7 mm wide) bears 100 to 105.3 mm
+    each side, so its end joint beside the wall's header pier can sit only at 1022.4 .. 1027.7
+    mm, where the headers from the wall end (9 headers and joints of 12.1 mm, a joint out of the
+    8 .. 12 mm range) leave a cut pair under the lap; 6 perpends stayed short in the courses at
+    the lintels. The next catalogue lengths (1500 and 1800 mm, 215 x 65) are tried too, bearing
+    at most the minimum and a brick (100 + 225 mm) each side: a 1500 mm one is kept, and the
+    courses at it lap better."""
+    plan, layout = lay(HEADER_WINDOWS)
+    check_all(plan, layout)
+    lt = next(x for x in layout.lintels if "A0" in x.id)
+    op0, op1 = 1.1327, 1.1327 + 0.9947
+    assert lt.length > 1.2 + 1e-6, lt.length
+    for bearing in (op0 - lt.s0, lt.s1 - op1):
+        assert 0.1 - 1e-6 <= bearing <= 0.1 + L_BRICK + 0.010 + 1e-6, bearing
+    laps = measure_laps(layout.bricks, layout.lintels, 0.010)
+    at = np.zeros(len(laps.lap), bool)
+    for x in layout.lintels:
+        at |= (laps.course >= x.course - 1) & (laps.course <= x.course + x.courses)
+    assert int(np.sum((laps.lap < EN - 1e-6) & at)) < 6, laps.lap[(laps.lap < EN - 1e-6) & at]  # (6 with 1200 mm)
+    assert not [w for w in layout.warnings if "left open" in w]
+
+
+def test_no_longer_lintel_without_a_catalogue():
+    """Without a catalogue (a caller that has none) no longer lintel is tried."""
+    from types import SimpleNamespace
+
+    ctx = SimpleNamespace(h=0.065, bed=0.010)
+    assert replace_mod._longer(None, ctx, None) == []
+
+
+def test_the_courses_laid_again_over_a_lintel_get_the_lap_search_cut_pass():
+    """p133 (a header-bond L, a door in wall B): its 900 mm door lintel, placed again as a
+    1200 mm one, brings the wall's 16 perpends under the lap to none, but the courses over it
+    laid again by the fill, each against the one under it, carried the bond's shift up to the
+    top course: 154 cuts where the wall had 88. The lap search's cut pass over the courses
+    laid again (segments put back as laid, or re-laid with the fewest cuts that lap) keeps the
+    laps and cuts fewer."""
+    plan, layout = lay(HEADER_L_DOOR)
+    check_all(plan, layout)
+    laps = measure_laps(layout.bricks, layout.lintels, 0.010)
+    assert int(np.sum(laps.lap < EN - 1e-6)) == 0, laps.lap[laps.lap < EN - 1e-6]  # (16 before)
+    assert layout.quantities["cuts"]["count"] < 150  # (154 without the cut pass)
+    assert not [w for w in layout.warnings if "left open" in w]
