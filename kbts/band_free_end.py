@@ -16,6 +16,8 @@ the joints of the two types' header bands alternating at least the lap apart, th
 their bounds (closers, three-quarter bats, cut headers), the fewest cut to no standard length;
 then outwards from it (the bottom course, laid with none under it, and the courses the search
 re-laid apart) the next such stacks against the course just re-laid, or a course at a time.
+Courses "laid alike" may stand up to :data:`TOL_ALIKE` apart, the difference taken up in a
+head joint (sweep p043's far free end: 14 perpends at 4 mm -> 0; the plan 26 -> 12, cuts 121 -> 155).
 Kept where the run laps better (:func:`kbts.layout_lap_score._better`: fewer perpends under
 the lap, no smaller least lap), at the price of cuts (sweep p014, p035, p056, p067 of
 ``benchmarks/bench_masonry_sweep.py``: 56, 8, 11, 26 perpends under 40 mm -> 0; cuts 176 -> 275,
@@ -34,6 +36,14 @@ PITCHES = (2, 3, 4, 5)  # header pitches back from the free end re-laid, tried i
 REACH = 0.6  # a perpend left short this near a free end is tried for [m]
 MORE = 3  # header pitches farther back a course laid apart from the stack may be re-laid from [count]
 KEEP = 0.35  # joints kept this far before the re-laid stretch the new joints keep clear of [m]
+# Courses of a type whose kept joints (where the re-laid stretch begins) stand up to this far apart
+# are laid as one arrangement, the difference taken up in the head joint before the first re-laid
+# piece, held in the wall's head-joint range (``RunCtx.head_range``, 8 to 12 mm for 10 +- 2 mm): a
+# bricklayer keeps a perpend plumb by eye to about this, well inside the joint's tolerance. The lap
+# search and the lintel re-lay leave a course's joints 0.4 to 1.1 mm from the same joints of the
+# course two under it (sweep p043's far free end: the odd courses' stretcher band at 3.7798 /
+# 3.7805 / 3.7808 m), which held exactly alike no stack of more than 4 courses [m].
+TOL_ALIKE = 0.0015
 
 
 def _frame(seg, sign: int):
@@ -96,9 +106,34 @@ def _entries(ctx, full: dict, sign: int, xc: float) -> dict:
 
 
 def _consistent(ent: dict, ks: list[int]) -> bool:
-    """Whether the courses ``ks`` (consecutive) of ``ent`` (:func:`_entries`) two apart start alike."""
-    return all(k in ent for k in ks) and \
-        all(abs(ent[k][e] - ent[k - 2][e]) <= 1e-4 for k in ks[2:] for e in ent[k])
+    """Whether the courses ``ks`` (consecutive) of ``ent`` (:func:`_entries`) of each type start
+    alike (each band's starts within :data:`TOL_ALIKE` of one another)."""
+    if not all(k in ent for k in ks):
+        return False
+    for t in (0, 1):
+        kt = ks[t::2]
+        for e in (ent[kt[0]] if kt else ()):
+            x = [ent[k][e] for k in kt]
+            if max(x) - min(x) > TOL_ALIKE + 1e-9:
+                return False
+    return True
+
+
+def _common_start(xs: list[float], prev_ends: list[float], head_range: tuple) -> float | None:
+    """Where one band's first re-laid piece starts in every course of a type: the middle of the
+    courses' starts ``xs`` [m] (within :data:`TOL_ALIKE`), moved as little as needed so that every
+    course's head joint before it (from its kept piece's end ``prev_ends`` [m]) stays in
+    ``head_range`` [m]; None where no such place is (the end's frame)."""
+    spread = max(xs) - min(xs)
+    if spread > TOL_ALIKE + 1e-9:
+        return None
+    if spread <= 1e-4:
+        return float(xs[-1])  # (alike to 0.1 mm: the top course's, whatever its joints)
+    lo = max(e + head_range[0] for e in prev_ends)
+    hi = min(e + head_range[1] for e in prev_ends)
+    if lo > hi + 1e-9:
+        return None
+    return float(min(max((max(xs) + min(xs)) / 2, lo), hi))
 
 
 def _longest(ent: dict, n: int) -> tuple[int, int] | None:
@@ -166,7 +201,8 @@ def _stack_end(ctx, full: dict, ks: list[int], prev: int | None, sign: int, face
     F = sign * face
     lo = ks[0]
     stack = {k: full[k] for k in ks}
-    starts: dict = {}
+    xs: dict = {}
+    ends: dict = {}
     keep: dict = {}
     near: list = [[], []]
     for k in ks:
@@ -177,14 +213,18 @@ def _stack_end(ctx, full: dict, ks: list[int], prev: int | None, sign: int, face
             n = int(np.searchsorted(en, xc + 1e-9, side="right"))  # pieces ending at or before xc kept
             if n < 1 or n >= len(st):
                 return False
-            key = (t, e)
-            if key in starts and abs(starts[key] - st[n]) > 1e-4:
-                return False  # (the courses of a type differ: not one arrangement)
-            starts[key] = float(st[n])
+            xs.setdefault((t, e), []).append(float(st[n]))
+            ends.setdefault((t, e), []).append(float(en[n - 1]))
             keep[(k, leaf)] = n
             j = (en[:n - 1] + st[1:n]) / 2
             near[t].extend(float(x) for x in j if x > xc - KEEP)
-            near[t].append(float((en[n - 1] + st[n]) / 2))
+    starts: dict = {}
+    for key in xs:
+        c = _common_start(xs[key], ends[key], ctx.head_range)
+        if c is None:
+            return False  # (the courses of a type differ: not one arrangement)
+        starts[key] = c
+        near[key[0]].extend((x + c) / 2 for x in ends[key])
     # (each type's new joints clear of the other type's kept ones, its header band lying over
     # both bands of the other, and of the course just re-laid beside the stack)
     forb = [near[1], near[0]]

@@ -14,10 +14,11 @@ import numpy as np
 import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from test_corner_band_joint import L56, _laps_by_en_in_range, _plan, _under  # noqa: E402
-from test_layout_invariants import lay  # noqa: E402
+from test_corner_band_joint import L56, T43, _joints_in_range, _laps_by_en_in_range, _plan, _under  # noqa: E402
+from test_layout_invariants import EN_LAP, check_trade, lay  # noqa: E402
 
-from kbts import layout_setout  # noqa: E402
+from kbts import band_free_end, layout_setout  # noqa: E402
+from kbts.laps import measure_laps  # noqa: E402
 
 T35 = _plan({"start": [0, 0], "end": [2246.8, 0]}, {"id": "S", "start": [1057.1, 0], "end": [1057.1, 1962.5]}, 639.8)
 L67 = _plan({"start": [0, 0], "end": [1115.0, 0]}, {"id": "B", "start": [0, 0], "end": [0, 1633.0]}, 2053.6)
@@ -52,3 +53,40 @@ def test_free_end_pieces_fill_the_end():
         for band in np.unique(mid[sel & (b.course == k)]):
             m = sel & (b.course == k) & (mid == band)
             assert abs(float(b.s1[m].max()) - 2.2468) < 1e-4, (k, band)
+
+
+def _short_near(layout, s: float, reach: float = 0.6) -> int:
+    """Perpends under the EN lap within ``reach`` of ``s`` along run 0 [m]."""
+    rep = measure_laps(layout.bricks, layout.lintels, 0.010)
+    sel = (rep.run == 0) & (np.abs(rep.s - s) < reach)
+    return int(np.sum(rep.lap[sel] < EN_LAP - 1e-6))
+
+
+def test_free_end_courses_set_a_little_apart_relaid_as_one(monkeypatch):
+    """The far free end (4164 mm) of the T with a door (sweep p043): the lap search left the odd
+    courses' stretcher band starting 0.4 to 1.1 mm apart course to course, so held exactly alike
+    no stack of more than 4 courses was re-laid, the next course alone found no arrangement and
+    14 perpends there lapped by 4 mm. Courses within kbts.band_free_end.TOL_ALIKE (1.5 mm) laid
+    as one, the difference taken up in a head joint, every perpend there laps by 40 mm and the
+    plan fewer in all; the trade's rules kept, every head joint within 8 to 12 mm."""
+    with monkeypatch.context() as m:
+        m.setattr(band_free_end, "TOL_ALIKE", 1e-4, raising=False)  # (alike to 0.1 mm, as before)
+        _, old = lay(T43)
+    plan, layout = lay(T43)
+    assert _short_near(old, 4.164) == 14
+    assert _short_near(layout, 4.164) == 0
+    (n0, m0), (n1, m1) = _under(old), _under(layout)
+    assert n1 < n0 and m1 >= m0 - 1e-6
+    check_trade(plan, layout)
+    _joints_in_range(layout)
+
+
+def test_common_start_keeps_the_head_joint_in_range():
+    """Courses of a type a little apart start at their middle, moved so every head joint before it
+    stays in the range; none where they are farther apart than TOL_ALIKE or no joint fits [m]."""
+    rng = (0.008, 0.012)
+    assert band_free_end._common_start([1.0, 1.001], [0.99, 0.991], rng) == pytest.approx(1.0005)
+    assert band_free_end._common_start([1.0, 1.001], [0.9895, 0.991], rng) == pytest.approx(1.0005)
+    assert band_free_end._common_start([1.0, 1.001], [0.992, 0.993], rng) == pytest.approx(1.001)
+    assert band_free_end._common_start([1.0, 1.002], [0.99, 0.992], rng) is None
+    assert band_free_end._common_start([1.0, 1.0014], [0.9855, 0.9914], rng) is None

@@ -177,8 +177,9 @@ def test_tee_through_wall_with_a_door_set_out_from_the_stem(monkeypatch):
     """The through wall of a 1.5-brick T with a door in its first pier (sweep p043): laid from
     its free ends' grids, perpends beside the stem's gap lap by 2 to 6 mm in every course (34
     under 40 mm in the plan). Set out from the stem's faces as without openings (the door a
-    brick clear of the stem, kbts.band_tee.applies), fewer perpends miss the lap (26 measured)
-    and the least lap is no smaller; the trade's rules kept, every head joint within 8 to 12 mm."""
+    brick clear of the stem, kbts.band_tee.applies), fewer perpends miss the lap (26 measured;
+    12 with its far free end re-laid, kbts.band_free_end) and the least lap is no smaller; the
+    trade's rules kept, every head joint within 8 to 12 mm."""
     band_tee = importlib.import_module("kbts.band_tee")
     orig = band_tee.applies
     with monkeypatch.context() as m:
