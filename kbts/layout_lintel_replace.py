@@ -37,7 +37,15 @@ fewest cuts that lap (measured, p133, a header-bond L whose 900 mm door lintel i
 as a 1200 mm one: 16 -> 0 under the lap with 154 cuts for 88, 137 with the cut pass; the fill lays the
 courses over a lintel end that moved each against the one under it, so the bond's shift runs up
 the wall; the cut pass run on each placement before choosing chose other lintels in p125, 9 ->
-6 under the lap there but two at a lintel end that lapped). A placement is
+6 under the lap there but two at a lintel end that lapped). In header bond, up to
+:data:`MODULE` placements more are tried whose pieces beside the lintel, to the stop end next
+to it, are whole headers with head joints in the mortar's range (:func:`_on_module`,
+:func:`kbts.stop_ends.module_joint`; the fill lays such a pier whole), the most sides so
+first; these are not held to the joints of the course it bears on as laid now, which is laid
+again with them (measured, p091: 5 -> 4 under the lap, the 1500 mm lintel over A0 moved 94.5 mm
+right so that course 15 from it to A1's reveal is 7 headers with 8.1 mm joints; with whole
+headers on both sides, 12 mm joints left of it drift 2.7 mm a header off the 9.3 mm joints of
+the course over them, and that placement laps worse). A placement is
 kept only where the run laps better (:func:`kbts.layout_lap_score._better`: fewer perpends under
 the lap and a smallest lap no smaller, or as many short by less) and the fill notes no gap open
 and no bond rule unmet that were not there. Lintels one at a time, the lowest first. The CPU is
@@ -51,6 +59,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from kbts import stop_ends
 from kbts.courses import (_bears_on, _en_lap, _lintel_pmin, _within_masonry, block, course_joints, fill_run,
                           lay_bats, lay_segments)
 from kbts.laps import course_laps
@@ -66,6 +75,8 @@ STEP = 5e-4  # bearings tried 0.5 mm apart [m]
 MOVED = 2.5e-4  # a lintel placed again this close to where it was is where it was [m]
 TRIES = 200  # best-scored bearings checked in turn against the junctions and openings [count]
 CANDIDATES = 4  # placements of a lintel laid and measured [count]
+MODULE = 2  # header bond: placements more whose pieces beside them are whole headers [count]
+MOD_APART = 5e-3  # such placements at least this far from the others [m]
 BAD_NOTES = ("left open", "bond rule not met")  # fill notes a kept re-lay may not add to
 
 
@@ -112,7 +123,10 @@ def placements(plan, ctx: RunCtx, lp: LintelPlacement, others: list[LintelPlacem
     courses none or no shorter than the minimum cut; clear of ``others`` (a joint, a piece and a
     joint in the same courses, the EN lap where one bears on the course the other lies in),
     within the masonry it bears on and clear of junctions and of other openings (``blocked``:
-    per course, without ``lp``); ``most``: the longest bearing either side [m]."""
+    per course, without ``lp``); ``most``: the longest bearing either side [m]. In header bond,
+    then up to :data:`MODULE` more whose pieces beside it are whole headers (:func:`_on_module`),
+    the most sides and courses so first, held to all of that but the lap of the course it bears
+    on as laid now (it is laid again with them)."""
     op, lt, kl, nc, j = lp.opening, lp.type, lp.course, lp.courses, ctx.j
     if kl < 2:
         return []
@@ -143,28 +157,64 @@ def placements(plan, ctx: RunCtx, lp: LintelPlacement, others: list[LintelPlacem
     near = near[(near < op.s0) | (near > op.s1)]
     lap = np.minimum(_dist(yl, near), _dist(yr, near)) if len(near) else np.full(len(cand), q)
     now = op.s0 - lp.s0
-    ok = (lap >= min(_en_lap(ctx), lp_lap(ctx, lp, near)) - TOL_LAP) & (np.abs(cand - now) > MOVED)
+    fit = np.abs(cand - now) > MOVED  # (the pieces beside it, below)
+    ok = lap >= min(_en_lap(ctx), lp_lap(ctx, lp, near)) - TOL_LAP
+    mod = np.zeros(len(cand), int)  # (the lintel's sides and courses whose pieces beside it are on the module)
+    header = stop_ends.applies(ctx.bond, ctx.bands, ctx.pattern(kl))
     for k in range(kl, min(ctx.n_courses, kl + nc - 1) + 1):
         stops = _stops(ctx, k, blocked)
         for y, outward in ((yl, -1.0), (yr, 1.0)):
             d = _dist_side(y, stops, outward)
-            ok &= (d < 1e-4) | (d - j >= pmin - 1e-9)
+            fit &= (d < 1e-4) | (d - j >= pmin - 1e-9)
+            if header:
+                mod += _on_module(ctx, d - j, pmin)
     over = np.empty(0)
     if kl + nc <= ctx.n_courses:
         over = ctx.joints(kl + nc, op.s0 - lt.length, op.s1 + lt.length)
     above = np.minimum(_dist(yl, over), _dist(yr, over)) if len(over) else np.full(len(cand), q)
+    ok &= fit
     key = np.where(ok, np.minimum(lap, q) + 1e-2 * np.minimum(above, q) - 1e-4 * np.abs(cand - now), -np.inf)
     out: list[LintelPlacement] = []
-    for i in np.argsort(-key, kind="stable")[:TRIES]:
+    order = np.argsort(-key, kind="stable")
+    for i in order[:TRIES]:
         if len(out) >= n or not np.isfinite(key[i]):
             break
         if any(abs(op.s0 - float(cand[i]) - o.s0) < q - 1e-9 for o in out):
             continue
-        got = replace(lp, s0=op.s0 - float(cand[i]), s1=op.s1 + spare - float(cand[i]),
-                      bearing=float(min(cand[i], spare - cand[i])), clearance=float(min(lap[i], q)))
+        got = _placed(lp, op, cand[i], spare, lap[i], q)
         if _fits(ctx, got, blocked, plan):
             out.append(got)
+    # then up to MODULE more whose pieces beside them are whole headers on the module, most sides first
+    found = 0
+    # (the course it bears on is laid again with it: these are not held to its joints as laid now)
+    k2 = np.where(fit, np.minimum(lap, q) - 1e-4 * np.abs(cand - now), -np.inf)
+    by_mod = np.lexsort((-k2, -mod))
+    for i in by_mod[(mod[by_mod] > 0) & np.isfinite(k2[by_mod])][:TRIES]:
+        if found >= MODULE:
+            break
+        if any(abs(op.s0 - float(cand[i]) - o.s0) < MOD_APART - 1e-9 for o in out):
+            continue
+        got = _placed(lp, op, cand[i], spare, lap[i], q)
+        if _fits(ctx, got, blocked, plan):
+            out.append(got)
+            found += 1
     return out
+
+
+def _placed(lp: LintelPlacement, op, b: float, spare: float, lap: float, q: float) -> LintelPlacement:
+    """``lp`` bearing ``b`` [m] on its opening's start side (``spare`` [m]: its length over the opening's)."""
+    b = float(b)
+    return replace(lp, s0=op.s0 - b, s1=op.s1 + spare - b, bearing=float(min(b, spare - b)),
+                   clearance=float(min(lap, q)))
+
+
+def _on_module(ctx: RunCtx, length: np.ndarray, pmin: float) -> np.ndarray:
+    """Whether each pier ``length`` [m] (the pieces beside a lintel end, joint to joint) is a
+    whole number of headers with head joints within ``ctx.head_range``
+    (:func:`kbts.stop_ends.module_joint`)."""
+    return np.array([np.isfinite(x) and x > 0 and
+                     stop_ends.module_joint(float(x), ctx.w, ctx.j, ctx.head_range, pmin) is not None
+                     for x in length], bool)
 
 
 def lp_lap(ctx: RunCtx, lp: LintelPlacement, near: np.ndarray) -> float:

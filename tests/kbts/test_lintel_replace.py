@@ -221,3 +221,40 @@ def test_the_courses_laid_again_over_a_lintel_get_the_lap_search_cut_pass():
     assert int(np.sum(laps.lap < EN - 1e-6)) == 0, laps.lap[laps.lap < EN - 1e-6]  # (16 before)
     assert layout.quantities["cuts"]["count"] < 150  # (154 without the cut pass)
     assert not [w for w in layout.warnings if "left open" in w]
+
+
+def test_a_header_bond_lintel_is_tried_where_the_pieces_beside_it_are_whole_headers():
+    """Hand-traced (p091): the 1500 mm lintel over A0 placed at 824.2 .. 2324.2 mm (bearing
+    308 mm) leaves course 15 a pier of 860.4 mm less a joint from its right end to A1's
+    reveal at 3193.9 mm: not a whole number of headers with joints in 8 .. 12 mm (7 headers
+    need 23.8 mm joints, 8 need 5.8 mm), so the fill cuts it, and 4 perpends at the lintels lap
+    by less than 40 mm. The placements tried now include those whose pieces beside the lintel
+    are whole headers on the module (kbts.stop_ends.module_joint): at 918.7 .. 2418.7 mm the
+    pier to A1's reveal is 765.9 mm, 7 headers with 8.07 mm joints, and 3 perpends at the
+    lintels are short. Whole headers with joints of 12 mm beside the left end as well drift
+    2.7 mm a header off the 9.3 mm joints of the course over them: that placement laps worse
+    (9.0 mm at least, against 12.8 mm) and is not kept."""
+    plan, layout = lay(HEADER_WINDOWS)
+    check_all(plan, layout)
+    lt = next(x for x in layout.lintels if "A0" in x.id)
+    t = layout.bricks
+    m = (t.run == lt.run) & (t.course == lt.course) & (t.s0 > lt.s1 - 1e-6) & (t.s1 < 3.1939 + 1e-6)
+    st, en = np.sort(t.s0[m]), np.sort(t.s1[m])
+    assert len(st) >= 6 and np.all(np.abs((en - st) - 0.1025) < 1e-6), en - st  # (cut pieces there before)
+    gaps = st[1:] - en[:-1]
+    assert np.all((gaps > 0.008 - 1e-6) & (gaps < 0.012 + 1e-6)), gaps
+    laps = measure_laps(layout.bricks, layout.lintels, 0.010)
+    at = np.zeros(len(laps.lap), bool)
+    for x in layout.lintels:
+        at |= (laps.course >= x.course - 1) & (laps.course <= x.course + x.courses)
+    assert int(np.sum((laps.lap < EN - 1e-6) & at)) < 4, laps.lap[(laps.lap < EN - 1e-6) & at]  # (4 before)
+    assert laps.lap[laps.lap < EN - 1e-6].min() >= 0.0128 - 1e-4  # (no smaller than before)
+    assert not [w for w in layout.warnings if "left open" in w]
+
+
+def test_on_module_is_a_whole_number_of_headers_within_the_joint_range():
+    """7 headers with 8.07 mm joints make 765.9 mm; 909.4 mm needs 12.77 mm (8) or 32 mm (7)."""
+    class Ctx:
+        w, j, head_range = 0.1025, 0.0093, (0.008, 0.012)
+    got = replace_mod._on_module(Ctx, np.array([0.7659, 0.9094, np.inf, -0.01]), 0.04)
+    assert got.tolist() == [True, False, False, False]
