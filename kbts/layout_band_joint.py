@@ -219,7 +219,6 @@ def set_joints(ctx, j: float, jh: float | None, mirror: bool = True) -> None:
         ctx.g1 = None
 
 
-
 def run_on_applies(ctx, spans, movement: bool) -> bool:
     """Whether run ``ctx`` (one and a half bricks thick) is laid first with its corner's grid run
     on to its free end (:func:`run_on`): a corner or a stem's end at its start, its far end

@@ -19,14 +19,14 @@ import numpy as np
 
 from kbts import band_tee
 from kbts import bond as bondmod
+from kbts.band_free_end import relay_free_ends
 from kbts.courses import fill_run, lay_bats, plan_courses
 from kbts.errors import LayoutError
 from kbts.laps import measure_laps
-from kbts.layout_lap_column import relay_columns
-from kbts.band_free_end import relay_free_ends
 from kbts.layout_band_joint import set_joints, unfit_band_joint
-from kbts.layout_lintel_replace import relay_lintels
+from kbts.layout_lap_column import relay_columns
 from kbts.layout_lap_search import search_laps
+from kbts.layout_lintel_replace import relay_lintels
 from kbts.layout_tables import bricks_table, placed_lintels
 from kbts.run_context import opening_spans, reveal_set_out_applies
 
