@@ -175,29 +175,28 @@ def placements(plan, ctx: RunCtx, lp: LintelPlacement, others: list[LintelPlacem
     ok &= fit
     key = np.where(ok, np.minimum(lap, q) + 1e-2 * np.minimum(above, q) - 1e-4 * np.abs(cand - now), -np.inf)
     out: list[LintelPlacement] = []
+
+    def take(idx: np.ndarray, limit: int, apart: float) -> None:
+        """Up to ``limit`` of the bearings ``idx`` (best first, the first :data:`TRIES`) that fit,
+        each at least ``apart`` [m] from those taken, added to ``out``."""
+        found = 0
+        for i in idx[:TRIES]:
+            if found >= limit:
+                break
+            if any(abs(op.s0 - float(cand[i]) - o.s0) < apart - 1e-9 for o in out):
+                continue
+            got = _placed(lp, op, cand[i], spare, lap[i], q)
+            if _fits(ctx, got, blocked, plan):
+                out.append(got)
+                found += 1
+
     order = np.argsort(-key, kind="stable")
-    for i in order[:TRIES]:
-        if len(out) >= n or not np.isfinite(key[i]):
-            break
-        if any(abs(op.s0 - float(cand[i]) - o.s0) < q - 1e-9 for o in out):
-            continue
-        got = _placed(lp, op, cand[i], spare, lap[i], q)
-        if _fits(ctx, got, blocked, plan):
-            out.append(got)
+    take(order[np.isfinite(key[order])], n, q)
     # then up to MODULE more whose pieces beside them are whole headers on the module, most sides first
-    found = 0
     # (the course it bears on is laid again with it: these are not held to its joints as laid now)
     k2 = np.where(fit, np.minimum(lap, q) - 1e-4 * np.abs(cand - now), -np.inf)
     by_mod = np.lexsort((-k2, -mod))
-    for i in by_mod[(mod[by_mod] > 0) & np.isfinite(k2[by_mod])][:TRIES]:
-        if found >= MODULE:
-            break
-        if any(abs(op.s0 - float(cand[i]) - o.s0) < MOD_APART - 1e-9 for o in out):
-            continue
-        got = _placed(lp, op, cand[i], spare, lap[i], q)
-        if _fits(ctx, got, blocked, plan):
-            out.append(got)
-            found += 1
+    take(by_mod[(mod[by_mod] > 0) & np.isfinite(k2[by_mod])], MODULE, MOD_APART)
     return out
 
 
